@@ -1,0 +1,56 @@
+# exogen: `make run` and `make test` do all their own set-up (a virtualenv in .venv).
+PYTHON ?= python3
+VENV   := .venv
+PY     := $(VENV)/bin/python
+PIP    := $(PY) -m pip
+SCENARIO ?= hgo-do
+CORE_SOURCES := $(wildcard generated/*.c generated/*.h generated/*.pxi) src/exogen/_core.pyx setup.py pyproject.toml
+
+.PHONY: all install install-test derive check-generated build run test bench clean
+
+all: test
+
+$(VENV)/.created:
+	$(PYTHON) -m venv --system-site-packages $(VENV)
+	$(PIP) install --quiet --upgrade "pip>=23" "setuptools>=64" "Cython>=3.0" "numpy>=1.24" wheel
+	touch $@
+
+# Editable install: Python edits apply at once; the extension rebuilds when the C or .pyx changes.
+$(VENV)/.installed: $(VENV)/.created $(CORE_SOURCES)
+	$(PIP) install --quiet --no-build-isolation -e .
+	touch $@
+
+$(VENV)/.installed-test: $(VENV)/.installed
+	$(PIP) install --quiet --no-build-isolation -e ".[test]"
+	touch $@
+
+install: $(VENV)/.installed
+install-test: $(VENV)/.installed-test
+
+build: $(VENV)/.installed
+	$(PY) setup.py --quiet build_ext --inplace
+
+## derive: regenerate generated/ from derive/ (needs sympy)
+derive: $(VENV)/.installed-test
+	$(PY) -m derive --out generated
+
+## check-generated: re-derive into a temporary folder; fail with a diff if generated/ is stale
+check-generated: $(VENV)/.installed-test
+	@tmp=$$(mktemp -d) && $(PY) -m derive --out $$tmp --quiet && \
+	  if diff -ru generated $$tmp; then echo "generated/ is up to date"; rm -rf $$tmp; \
+	  else echo "generated/ is stale: run 'make derive' and commit" >&2; rm -rf $$tmp; exit 1; fi
+
+## run: install, run the main scenario and print its metrics
+run: $(VENV)/.installed
+	$(PY) -m exogen.run $(SCENARIO) --force
+
+## test: install the test extras and run the suite
+test: $(VENV)/.installed-test
+	$(PY) -m pytest -q
+
+## bench: generated kernels vs the numpy reference (writes bench/results.json)
+bench: $(VENV)/.installed-test
+	$(PY) bench/bench.py
+
+clean:
+	rm -rf build $(VENV) src/exogen/*.so src/exogen/_core.c src/*.egg-info

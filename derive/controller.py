@@ -1,0 +1,20 @@
+"""Reference trajectory and flatness control law (eq. 18-19, 28-29), DESIGN.md section 5."""
+import sympy as sp
+
+
+def reference(t, amp, freq, offset):
+    """q_d,i = amp_i sin(freq_i t) + offset_i, and its first two derivatives (section 6.1)."""
+    qd = sp.Matrix([amp[i] * sp.sin(freq[i] * t) + offset[i] for i in range(len(amp))])
+    return qd, qd.diff(t), qd.diff(t, 2)
+
+
+def flatness_v(q, w, ref, kp, kd, tauhat):
+    """v_i = qddot_d,i - kd_i (w_i - qdot_d,i) - kp_i (q_i - q_d,i) - tauhat_i  (eq. 18, 29)."""
+    qd, qd_dot, qd_ddot = ref
+    return sp.Matrix([qd_ddot[i] - kd[i] * (w[i] - qd_dot[i]) - kp[i] * (q[i] - qd[i]) - tauhat[i]
+                      for i in range(len(q))])
+
+
+def flatness_tau(M, c, G, v):
+    """tau = M(q) v + c(q, w) + G(q)  (eq. 19, 28)."""
+    return M * v + c + G

@@ -1,0 +1,64 @@
+"""Cython backend: declarations of the generated C and a table of its kernels.
+
+Writes a .pxi that src/exogen/_core.pyx includes, so the wrapper never lists
+kernels by hand: adding a kernel to derive/kernels.py is enough.
+"""
+GENERATED_BY = "derive/ (python -m derive, `make derive`)"
+
+SIG = {"block": "const double *inp, const exo_params *p, double *out",
+       "loop": "double t, const double *state, const exo_params *p, int dist_on, double *out"}
+
+
+class CythonGenerator:
+    """Prints the Cython declarations for the kernels the C backend emitted."""
+
+    def __init__(self, prefix="exo_"):
+        self.prefix = prefix
+
+    def _struct(self, name, fields):
+        lines = [f"    ctypedef struct {self.prefix}{name}:"]
+        for fname, shape, _ in fields:
+            if isinstance(shape, str):
+                lines.append(f"        {shape} {fname}")
+            else:
+                dims = "" if shape is None else "".join(
+                    f"[{d}]" for d in (shape if isinstance(shape, tuple) else (shape,)))
+                lines.append(f"        double {fname}{dims}")
+        return "\n".join(lines)
+
+    @staticmethod
+    def _layout(fields):
+        out = []
+        for fname, shape, doc in fields:
+            out.append(f"    ({fname!r}, {shape!r}, {doc!r}),")
+        return "\n".join(out)
+
+    def pxi(self, model_fields, param_fields, modules, modes):
+        """modules: [(header stem, kernels)]; modes: {mode: state size}."""
+        p = self.prefix
+        out = [f"# GENERATED FILE: written by exogen's {GENERATED_BY}. Do not edit by hand.",
+               "# Cython declarations of the generated C kernels, included by src/exogen/_core.pyx.", "",
+               f'cdef extern from "{p}params.h" nogil:',
+               self._struct("model", model_fields), self._struct("params", param_fields), ""]
+        for stem, kernels in modules:
+            out.append(f'cdef extern from "{stem}.h" nogil:')
+            out += [f"    void {p}{k.name}({SIG[k.signature]})" for k in kernels]
+            out.append("")
+        out += ["ctypedef void (*block_fn)(const double *, const exo_params *, double *) noexcept nogil",
+                "ctypedef void (*loop_fn)(double, const double *, const exo_params *, int, double *) noexcept nogil",
+                "", "MODEL_FIELDS = [", self._layout(model_fields), "]",
+                "PARAM_FIELDS = [", self._layout(param_fields), "]", "",
+                "#: block kernels: name -> (input names, output names, doc)", "BLOCKS = {"]
+        blocks = [k for _, ks in modules for k in ks if k.signature == "block"]
+        loops = [k for _, ks in modules for k in ks if k.signature == "loop"]
+        out += [f"    {k.name!r}: ({tuple(k.in_names)!r}, {tuple(k.out_names)!r}, {k.doc!r})," for k in blocks]
+        out += ["}", "", "#: closed loops: mode -> state names", "MODES = {"]
+        rhs = {k.name.split("_", 1)[1].rsplit("_", 1)[0]: k for k in loops if k.name.startswith("rhs_")}
+        out += [f"    {m!r}: {tuple(rhs[m].in_names)!r}," for m in modes]
+        out += ["}", f"OUTPUT_NAMES = {tuple(loops[1].out_names)!r}", "",
+                "cdef block_fn block_pointer(str name):"]
+        out += [f"    if name == {k.name!r}:\n        return {p}{k.name}" for k in blocks]
+        out += ["    return NULL", "", "cdef loop_fn loop_pointer(str name):"]
+        out += [f"    if name == {k.name!r}:\n        return {p}{k.name}" for k in loops]
+        out += ["    return NULL", ""]
+        return "\n".join(out)

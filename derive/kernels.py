@@ -1,0 +1,266 @@
+"""The catalogue of kernels: symbolic expressions and where each input comes from.
+
+Every kernel is a SymPy description only (inputs, outputs); `emit.py` prints it.
+Two C signatures exist:
+
+- block:  void NAME(const double *in, const exo_params *p, double *out)
+- loop:   void NAME(double t, const double *state, const exo_params *p,
+                    int dist_on, double *out)
+
+Model kernels (M, c, G, Minv, f, g, foot, J, tau_d) read the plant's
+parameters `p->plant`; controller and observer kernels (Phi, flatness, DO,
+HGO) read the controller's model `p->ctrl`. Closed loops use both, so
+plant/model mismatch needs no regeneration.
+"""
+from dataclasses import dataclass, field
+
+import sympy as sp
+
+from . import controller, interaction, observers
+from .model import EXO2, VARIANTS, ModelParams, inverse, model
+
+N = EXO2.n
+
+
+@dataclass
+class Kernel:
+    """One emitted C function: `loads` maps each input symbol to the C that reads it."""
+
+    name: str
+    doc: str
+    signature: str                  # "block" or "loop"
+    loads: dict
+    outputs: list
+    out_names: list
+    in_names: list = field(default_factory=list)
+
+    @property
+    def n_in(self):
+        return len(self.in_names)
+
+    @property
+    def n_out(self):
+        return len(self.outputs)
+
+
+# --- the parameter struct ---------------------------------------------------
+
+MODEL_FIELDS = [("m", N, "link masses [kg]"), ("l", N, "link lengths [m]"),
+                ("d", N, "centre-of-mass distances from the proximal joint [m]"),
+                ("I", N, "link inertias about the centre of mass [kg m^2]"),
+                ("g", None, "gravity [m/s^2]")]
+
+PARAM_FIELDS = [("plant", "exo_model", "the simulated plant"),
+                ("ctrl", "exo_model", "the controller's and observers' model of it"),
+                ("kp", N, "position gains [1/s^2]"), ("kd", N, "velocity gains [1/s]"),
+                ("alpha", N, "disturbance observer gains [1/s]"), ("theta", N, "high-gain observer gains [1/s]"),
+                ("ref_amp", N, "reference amplitudes [rad]"), ("ref_freq", N, "reference frequencies [rad/s]"),
+                ("ref_offset", N, "reference offsets [rad]"),
+                ("k", (N, 2), "k[i][j]: stiffness of joint i's angle in force component j (x, y) [N/rad]"),
+                ("r", (N, 2), "r[i][j]: delay of joint i's angle in force component j [s]"),
+                ("tau_load", N, "load torque step [N m]"), ("t_on", None, "disturbance onset [s]"),
+                ("hgo_uses_tauhat", None, "1: HGO fed by the DO estimate, 0: as printed (DESIGN.md section 6)")]
+
+
+def model_loads(par, where):
+    loads = {}
+    for i in range(N):
+        loads[par.m[i]] = f"{where}.m[{i}]"
+        loads[par.l[i]] = f"{where}.l[{i}]"
+        loads[par.d[i]] = f"{where}.d[{i}]"
+        loads[par.I[i]] = f"{where}.I[{i}]"
+    loads[par.g] = f"{where}.g"
+    return loads
+
+
+def vec(name):
+    return sp.Matrix([sp.Symbol(f"{name}{i + 1}", real=True) for i in range(N)])
+
+
+PLANT = ModelParams.symbols(N, "plant_")
+CTRL = ModelParams.symbols(N, "ctrl_")
+IP = interaction.InteractionParams.symbols(N)
+KP, KD, ALPHA, THETA = vec("kp"), vec("kd"), vec("alpha"), vec("theta")
+REF_AMP, REF_FREQ, REF_OFFSET = vec("ref_amp"), vec("ref_freq"), vec("ref_offset")
+T_ON, USES_TAUHAT = sp.Symbol("t_on", real=True), sp.Symbol("hgo_uses_tauhat", real=True)
+T, ON = sp.Symbol("t", real=True), sp.Symbol("dist_on", real=True)
+
+PARAM_LOADS = {**model_loads(PLANT, "p->plant"), **model_loads(CTRL, "p->ctrl"), T_ON: "p->t_on",
+               USES_TAUHAT: "p->hgo_uses_tauhat"}
+for _i in range(N):
+    for _sym, _name in [(KP, "kp"), (KD, "kd"), (ALPHA, "alpha"), (THETA, "theta"), (REF_AMP, "ref_amp"),
+                        (REF_FREQ, "ref_freq"), (REF_OFFSET, "ref_offset"), (IP.tau_load, "tau_load")]:
+        PARAM_LOADS[_sym[_i]] = f"p->{_name}[{_i}]"
+    for _j in range(2):
+        PARAM_LOADS[IP.k[_i, _j]] = f"p->k[{_i}][{_j}]"
+        PARAM_LOADS[IP.r[_i, _j]] = f"p->r[{_i}][{_j}]"
+
+
+# --- evaluating a model at a state with a parameter set ---------------------
+
+@dataclass
+class Evaluated:
+    """A model's terms at one state vector (q, qdot) with one parameter set."""
+
+    M: sp.Matrix
+    c: sp.Matrix
+    G: sp.Matrix
+    Minv: sp.Matrix
+    det: sp.Expr
+    foot: sp.Matrix
+    J: sp.Matrix
+
+
+def evaluate(variant, q, qdot, par):
+    mdl = model(variant)
+    sub = {mdl.q[i]: q[i] for i in range(N)}
+    sub.update({mdl.qdot[i]: qdot[i] for i in range(N)})
+    sub.update(dict(zip(mdl.params.all(), par.all())))
+    M = mdl.M.xreplace(sub)
+    Minv, det = inverse(M)
+    return Evaluated(M, mdl.c.xreplace(sub), mdl.G.xreplace(sub), Minv, det,
+                     mdl.foot.xreplace(sub), interaction.jacobian(mdl).xreplace(sub))
+
+
+def interleave(q, w):
+    return [e for pair in zip(q, w) for e in pair]
+
+
+def in_loads(name, symbols):
+    return {s: f"{name}[{i}]" for i, s in enumerate(symbols)}
+
+
+def flat(mat):
+    return list(mat.reshape(mat.shape[0] * mat.shape[1], 1))
+
+
+# --- building-block kernels -------------------------------------------------
+
+def block(name, doc, inputs, outputs, out_names):
+    loads = {**PARAM_LOADS, **in_loads("in", inputs)}
+    return Kernel(name, doc, "block", loads, list(outputs), out_names, [str(s) for s in inputs])
+
+
+def matrix_names(name, rows, cols):
+    return [f"{name}{i + 1}{j + 1}" for i in range(rows) for j in range(cols)]
+
+
+def block_kernels(variant):
+    q, qdot, u = vec("q"), vec("qdot"), vec("u")
+    x = interleave(q, qdot)
+    e = evaluate(variant, q, qdot, PLANT)
+    ec = evaluate(variant, q, qdot, CTRL)
+    Phi = observers.phi(ec.M, ec.c, ec.G, u)
+    z, tauhat = vec("z"), vec("tauhat")
+    qhat, what, qm = vec("qhat"), vec("what"), vec("qm")
+    xhat = interleave(qhat, what)
+    eh = evaluate(variant, qhat, what, CTRL)
+    Phi_hat = observers.phi(eh.M, eh.c, eh.G, u)
+    qhat_dot, what_dot = observers.hgo_rhs(qhat, what, qm, Phi_hat, THETA, tauhat, USES_TAUHAT)
+    ref = controller.reference(T, REF_AMP, REF_FREQ, REF_OFFSET)
+    v = controller.flatness_v(q, qdot, ref, KP, KD, tauhat)
+    tau = controller.flatness_tau(ec.M, ec.c, ec.G, v)
+    names = [f"q{i + 1}" for i in range(N)]
+    v_ = variant
+    return [
+        block(f"{v_}_M", "inertia matrix M(q), row-major (eq. 1)", list(q), flat(e.M), matrix_names("M", N, N)),
+        block(f"{v_}_c", "Coriolis vector c(q, qdot) = C qdot (eq. 1)", [*q, *qdot], list(e.c),
+              [f"c{i + 1}" for i in range(N)]),
+        block(f"{v_}_G", "gravity vector G(q) (eq. 1)", list(q), list(e.G), [f"G{i + 1}" for i in range(N)]),
+        block(f"{v_}_det", "det M(q) (eq. 4)", list(q), [e.det], ["det"]),
+        block(f"{v_}_Minv", "M(q)^-1, row-major (eq. 4)", list(q), flat(e.Minv), matrix_names("Minv", N, N)),
+        block(f"{v_}_f", "f = -Minv (c + G): f2, f4 (eq. 3-4)", x, list(-e.Minv * (e.c + e.G)),
+              [f"f{2 * i + 2}" for i in range(N)]),
+        block(f"{v_}_g", "g = Minv: g21, g22, g41, g42 (eq. 3-4)", list(q), flat(e.Minv),
+              [f"g{2 * i + 2}{j + 1}" for i in range(N) for j in range(N)]),
+        block(f"{v_}_Phi", "Phi(x, u) = Minv (u - c - G), controller's model (eq. 10)", [*x, *u], list(Phi),
+              [f"Phi{i + 1}" for i in range(N)]),
+        block(f"{v_}_do_rhs", "disturbance observer zdot (eq. 12, DESIGN.md section 4), w = qdot input",
+              [*z, *x, *u], list(observers.do_rhs(z, qdot, Phi, ALPHA)), [f"z{i + 1}dot" for i in range(N)]),
+        block(f"{v_}_hgo_rhs", "high-gain observer xhat_dot (eq. 27, DESIGN.md section 6), qm measured",
+              [*xhat, *qm, *u, *tauhat], interleave(qhat_dot, what_dot),
+              interleave([f"qhat{i + 1}dot" for i in range(N)], [f"what{i + 1}dot" for i in range(N)])),
+        block(f"{v_}_flatness", "flatness torque tau = M v + c + G, controller's model (eq. 18-19, 28-29)",
+              [T, *x, *tauhat], list(tau), [f"tau{i + 1}" for i in range(N)]),
+    ] + ([] if variant != VARIANTS[0] else [
+        block("foot", "interaction point (x, y) relative to the hip's x (eq. 5, erratum 3)", list(q), list(e.foot),
+              ["x", "y"]),
+        block("J", "J = d(x, y)/dq, row-major (eq. 6, erratum 4)", list(q), flat(e.J), matrix_names("J", 2, N)),
+        block("tau_d_taylor", "tau_d = on (J^T F + tau_load), Taylor delay (eq. 7-9)", [*x, ON],
+              list(interaction.tau_d(e.J, interaction.force_taylor(IP, q, qdot), IP, ON)),
+              [f"tau_d{i + 1}" for i in range(N)]),
+        block("tau_d_delayed", "tau_d = on (J^T F + tau_load), F from q_i(t - r_ij) inputs (eq. 5-6)",
+              [*q, *flat(interaction.delayed_symbols(N)), ON],
+              list(interaction.tau_d(e.J, interaction.force_delayed(IP, interaction.delayed_symbols(N)), IP, ON)),
+              [f"tau_d{i + 1}" for i in range(N)]),
+        block("reference", "q_d, qdot_d per joint (interleaved), then qddot_d (section 6.1)", [T],
+              [*interleave(ref[0], ref[1]), *ref[2]],
+              [*interleave([f"{s}d" for s in names], [f"{s}d_dot" for s in names]), *[f"{s}d_ddot" for s in names]]),
+    ])
+
+
+# --- closed loops -----------------------------------------------------------
+
+MODES = {"nominal": 2 * N, "do_full_state": 3 * N, "hgo_do": 5 * N}
+
+
+def state_layout(mode):
+    """Names of the closed-loop state entries: x, then xhat (hgo_do), then z."""
+    x = interleave([f"q{i + 1}" for i in range(N)], [f"q{i + 1}dot" for i in range(N)])
+    xhat = interleave([f"qhat{i + 1}" for i in range(N)], [f"what{i + 1}" for i in range(N)])
+    z = [f"z{i + 1}" for i in range(N)]
+    return {"nominal": x, "do_full_state": x + z, "hgo_do": x + xhat + z}[mode]
+
+
+OUTPUT_NAMES = [*[f"tau{i + 1}" for i in range(N)], *[f"tau_d{i + 1}" for i in range(N)],
+                *[f"tauhat{i + 1}" for i in range(N)], *[f"tauhat_d{i + 1}" for i in range(N)],
+                *interleave([f"q{i + 1}d" for i in range(N)], [f"q{i + 1}d_dot" for i in range(N)])]
+
+
+def closed_loop(mode, variant):
+    """Right-hand side and recorded outputs of one closed loop (DESIGN.md sections 3-6)."""
+    names = state_layout(mode)
+    s = sp.Matrix([sp.Symbol(nm, real=True) for nm in names])
+    q = sp.Matrix([s[2 * i] for i in range(N)])
+    qdot = sp.Matrix([s[2 * i + 1] for i in range(N)])
+    zero = sp.zeros(N, 1)
+    if mode == "hgo_do":
+        qc = sp.Matrix([s[2 * N + 2 * i] for i in range(N)])
+        wc = sp.Matrix([s[2 * N + 2 * i + 1] for i in range(N)])
+        z = sp.Matrix(s[4 * N:])
+    else:
+        qc, wc = q, qdot
+        z = sp.Matrix(s[2 * N:]) if mode == "do_full_state" else None
+    plant = evaluate(variant, q, qdot, PLANT)
+    ctrl = evaluate(variant, qc, wc, CTRL)
+    tauhat = zero if z is None else observers.do_estimate(z, wc, ALPHA)
+    ref = controller.reference(T, REF_AMP, REF_FREQ, REF_OFFSET)
+    v = controller.flatness_v(qc, wc, ref, KP, KD, tauhat)
+    tau = controller.flatness_tau(ctrl.M, ctrl.c, ctrl.G, v)
+    tau_d = interaction.tau_d(plant.J, interaction.force_taylor(IP, q, qdot), IP, ON)
+    qddot = plant.Minv * (tau + tau_d - plant.c - plant.G)
+    rhs = interleave(qdot, qddot)
+    if mode == "hgo_do":
+        Phi_hat = observers.phi(ctrl.M, ctrl.c, ctrl.G, tau)
+        qhat_dot, what_dot = observers.hgo_rhs(qc, wc, q, Phi_hat, THETA, tauhat, USES_TAUHAT)
+        rhs += interleave(qhat_dot, what_dot)
+    if z is not None:
+        rhs += list(observers.do_rhs(z, wc, observers.phi(ctrl.M, ctrl.c, ctrl.G, tau), ALPHA))
+    outputs = [*tau, *tau_d, *tauhat, *(ctrl.M * tauhat), *interleave(ref[0], ref[1])]
+    loads = {**PARAM_LOADS, **in_loads("state", list(s)), T: "t", ON: "dist_on"}
+    cite = {"nominal": "section 6.1: flatness law (18-19) without DO",
+            "do_full_state": "section 6.2: flatness law with DO (12), full state",
+            "hgo_do": "section 6.3: HGO (27) -> DO (12) -> flatness law (28-29)"}[mode]
+    return [
+        Kernel(f"rhs_{mode}_{variant}", f"closed-loop state derivative, {cite}", "loop", loads, rhs,
+               [f"d{nm}" for nm in names], names),
+        Kernel(f"outputs_{mode}_{variant}", f"recorded outputs, {cite}", "loop", loads, outputs,
+               OUTPUT_NAMES, names),
+    ]
+
+
+def all_kernels():
+    """Building blocks (model_kernels) and closed loops (loop_kernels), in emission order."""
+    blocks = [k for v in VARIANTS for k in block_kernels(v)]
+    loops = [k for mode in MODES for v in VARIANTS for k in closed_loop(mode, v)]
+    return blocks, loops

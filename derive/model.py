@@ -1,0 +1,179 @@
+"""Euler-Lagrange model of a planar serial chain (DESIGN.md sections 1-2, eq. 1-4).
+
+The chain is described by its links (mass, length, centre-of-mass distance,
+inertia) and by the sign with which each joint angle adds to the previous
+link's absolute angle. Nothing here assumes two links, except `paper_model`,
+which is eq. (2) exactly as printed.
+"""
+import functools
+from dataclasses import dataclass
+
+import sympy as sp
+
+
+@dataclass(frozen=True)
+class Chain:
+    """A planar serial chain hanging from the hip: one sign per joint."""
+
+    signs: tuple
+
+    @property
+    def n(self):
+        return len(self.signs)
+
+
+#: The paper's exoskeleton: hip (+1) and knee (-1), phi2 = q1 - q2 (DESIGN.md section 1).
+EXO2 = Chain(signs=(1, -1))
+
+
+@dataclass(frozen=True)
+class ModelParams:
+    """Symbols of one set of model parameters (the plant's, or the controller's model)."""
+
+    m: tuple
+    l: tuple
+    d: tuple
+    I: tuple
+    g: sp.Symbol
+
+    @classmethod
+    def symbols(cls, n, prefix=""):
+        def vec(name):
+            return tuple(sp.Symbol(f"{prefix}{name}{i + 1}", positive=True) for i in range(n))
+
+        return cls(vec("m"), vec("l"), vec("d"), vec("I"), sp.Symbol(f"{prefix}g", positive=True))
+
+    def all(self):
+        return [*self.m, *self.l, *self.d, *self.I, self.g]
+
+
+@dataclass
+class Model:
+    """M(q) qddot + c(q, qdot) + G(q) = tau + tau_d  (eq. 1), with its kinematics."""
+
+    name: str
+    q: sp.Matrix
+    qdot: sp.Matrix
+    params: ModelParams
+    M: sp.Matrix
+    C: sp.Matrix          # Coriolis matrix, c = C qdot
+    G: sp.Matrix
+    phi: tuple            # absolute link angles
+    foot: sp.Matrix       # interaction point (x, y), hip at (0, sum l)
+
+    @property
+    def n(self):
+        return self.q.shape[0]
+
+    @property
+    def c(self):
+        return (self.C * self.qdot).applyfunc(sp.expand)
+
+    def angles(self):
+        """Angles whose sin and cos the model uses: the joint angles, then the link angles."""
+        out = []
+        for a in [*self.q, *self.phi]:
+            if a not in out and -a not in out:
+                out.append(a)
+        return out
+
+
+def state_symbols(n):
+    q = sp.Matrix([sp.Symbol(f"q{i + 1}", real=True) for i in range(n)])
+    qdot = sp.Matrix([sp.Symbol(f"q{i + 1}dot", real=True) for i in range(n)])
+    return q, qdot
+
+
+def link_angles(chain, q):
+    """phi_i = sum_{j <= i} sign_j q_j  (DESIGN.md section 1)."""
+    phi, acc = [], sp.Integer(0)
+    for sign, qi in zip(chain.signs, q):
+        acc = acc + sign * qi
+        phi.append(acc)
+    return tuple(phi)
+
+
+def kinematics(chain, q, par):
+    """Centre-of-mass positions of the links and the chain's end point."""
+    phi = link_angles(chain, q)
+    height = sum(par.l)
+    joint = sp.Matrix([0, height])
+    centres = []
+    for i, ph in enumerate(phi):
+        axis = sp.Matrix([sp.sin(ph), -sp.cos(ph)])
+        centres.append(joint + par.d[i] * axis)
+        joint = joint + par.l[i] * axis
+    return phi, centres, joint
+
+
+def christoffel_C(M, q, qdot):
+    """C_ij = sum_k Gamma_ijk qdot_k with Gamma_ijk = (dM_ij/dq_k + dM_ik/dq_j - dM_jk/dq_i)/2."""
+    n = M.shape[0]
+    C = sp.zeros(n, n)
+    for i in range(n):
+        for j in range(n):
+            C[i, j] = sp.expand(sum(
+                sp.Rational(1, 2) * (M[i, j].diff(q[k]) + M[i, k].diff(q[j]) - M[j, k].diff(q[i])) * qdot[k]
+                for k in range(n)))
+    return C
+
+
+def lagrangian_model(chain=EXO2, par=None):
+    """Derive M, C, G from T and V (DESIGN.md section 2): M = d^2 T / dqdot^2, G = dV/dq."""
+    n = chain.n
+    par = par or ModelParams.symbols(n)
+    q, qdot = state_symbols(n)
+    phi, centres, foot = kinematics(chain, q, par)
+    phidot = [sum(ph.diff(qj) * qdj for qj, qdj in zip(q, qdot)) for ph in phi]
+    T = sp.Integer(0)
+    V = sp.Integer(0)
+    for i in range(n):
+        vc = centres[i].jacobian(q) * qdot
+        T += sp.Rational(1, 2) * par.m[i] * (vc.T * vc)[0] + sp.Rational(1, 2) * par.I[i] * phidot[i] ** 2
+        V += par.m[i] * par.g * centres[i][1]
+    M = sp.hessian(T, qdot).applyfunc(lambda e: sp.trigsimp(sp.expand(e)))
+    G = sp.Matrix([sp.expand(V.diff(qi)) for qi in q])
+    return Model("lagrangian", q, qdot, par, M, christoffel_C(M, q, qdot), G, phi, foot)
+
+
+def paper_model(par=None):
+    """Eq. (2)-(3) as printed (M12 and G2 with the paper's sign); not energy-consistent.
+
+    The paper prints the Coriolis vector only; its C matrix here is the
+    Christoffel factorisation of that vector (the printed C1, C2 equal the
+    Lagrangian ones), so that Mdot - 2C can be checked.
+    """
+    par = par or ModelParams.symbols(2)
+    base = lagrangian_model(EXO2, par)
+    m1, m2 = par.m
+    l1, _ = par.l
+    d1, d2 = par.d
+    I1, I2 = par.I
+    g = par.g
+    q1, q2 = base.q
+    M11 = m1 * d1**2 + I1 + m2 * (l1**2 + d2**2 + 2 * l1 * d2 * sp.cos(q2)) + I2
+    M12 = m2 * (d2**2 + l1 * d2 * sp.cos(q2)) + I2
+    M22 = m2 * d2**2 + I2
+    M = sp.Matrix([[M11, M12], [M12, M22]]).applyfunc(sp.expand)
+    G = sp.Matrix([(m1 * g * d1 + m2 * g * l1) * sp.sin(q1) + m2 * g * d2 * sp.sin(q1 - q2),
+                   m2 * g * d2 * sp.sin(q1 - q2)]).applyfunc(sp.expand)
+    return Model("paper", base.q, base.qdot, par, M, base.C, G, base.phi, base.foot)
+
+
+@functools.lru_cache(maxsize=None)
+def model(variant, par=None):
+    """The model of one variant: 'lagrangian' (derived) or 'paper' (as printed)."""
+    if variant == "lagrangian":
+        return lagrangian_model(EXO2, par)
+    if variant == "paper":
+        return paper_model(par)
+    raise ValueError(f"model variant {variant!r}: allowed 'lagrangian', 'paper'")
+
+
+VARIANTS = ("lagrangian", "paper")
+
+
+def inverse(M):
+    """Minv = adj(M) / det(M)  (eq. 4: g = Minv, symmetric)."""
+    det = sp.expand(M.det(method="berkowitz"))
+    return M.adjugate() / det, det

@@ -1,0 +1,45 @@
+"""Disturbance observer (eq. 10-17) and high-gain observer (eq. 24-27), DESIGN.md sections 4 and 6."""
+import sympy as sp
+
+
+def phi(M, c, G, u):
+    """Phi(x, u) = Minv (u - c - G)  (eq. 10), cancelled over opaque entries of M.
+
+    u - c - G is formed first, so that where u is the flatness torque
+    M v + c + G of the same model at the same state, c and G cancel term by
+    term; with M's entries opaque, Minv M v then cancels to v exactly (eq. 20)
+    instead of being evaluated in floating point. Where nothing cancels, the
+    smaller of the two forms is kept.
+    """
+    n = M.shape[0]
+    opaque = {}
+    for i in range(n):
+        for j in range(i, n):
+            opaque.setdefault(M[i, j], sp.Dummy(f"M{i}{j}"))
+    Ms = M.xreplace(opaque)
+    r = (u - c - G).xreplace(opaque)
+    out = Ms.adjugate() * r / Ms.det(method="berkowitz")
+    back = {d: e for e, d in opaque.items()}
+    return out.applyfunc(lambda e: min(sp.cancel(e), e, key=sp.count_ops).xreplace(back))
+
+
+def do_estimate(z, w, alpha):
+    """tauhat_i = z_i + alpha_i w_i  (eq. 12, erratum 5: no dot)."""
+    return sp.Matrix([z[i] + alpha[i] * w[i] for i in range(len(z))])
+
+
+def do_rhs(z, w, Phi, alpha):
+    """zdot_i = -alpha_i (z_i + alpha_i w_i) - alpha_i Phi_i(x, u)  (eq. 12)."""
+    return sp.Matrix([-alpha[i] * (z[i] + alpha[i] * w[i]) - alpha[i] * Phi[i] for i in range(len(z))])
+
+
+def hgo_rhs(qhat, what, q, Phi_hat, theta, tauhat, uses_tauhat):
+    """HGO (eq. 27), optionally fed by the DO estimate (DESIGN.md section 6).
+
+    qhat_dot = what - 2 theta (qhat - q)
+    what_dot = Phi(xhat, u) + uses_tauhat * tauhat - theta^2 (qhat - q)
+    """
+    n = len(qhat)
+    qhat_dot = [what[i] - 2 * theta[i] * (qhat[i] - q[i]) for i in range(n)]
+    what_dot = [Phi_hat[i] + uses_tauhat * tauhat[i] - theta[i] ** 2 * (qhat[i] - q[i]) for i in range(n)]
+    return sp.Matrix(qhat_dot), sp.Matrix(what_dot)

@@ -1,0 +1,25 @@
+/* Closed-loop right-hand sides and recorded outputs.
+ *
+ * GENERATED FILE: written by exogen's derive/ (python -m derive, `make derive`) from the
+ * Euler-Lagrange model of ../shared/DESIGN.md. Do not edit by hand:
+ * change derive/ and run `make derive`.
+ */
+#ifndef EXO_CLOSED_LOOP_H
+#define EXO_CLOSED_LOOP_H
+
+#include "exo_params.h"
+
+void exo_rhs_nominal_lagrangian(double t, const double * state, const exo_params * p, int dist_on, double * out);
+void exo_outputs_nominal_lagrangian(double t, const double * state, const exo_params * p, int dist_on, double * out);
+void exo_rhs_nominal_paper(double t, const double * state, const exo_params * p, int dist_on, double * out);
+void exo_outputs_nominal_paper(double t, const double * state, const exo_params * p, int dist_on, double * out);
+void exo_rhs_do_full_state_lagrangian(double t, const double * state, const exo_params * p, int dist_on, double * out);
+void exo_outputs_do_full_state_lagrangian(double t, const double * state, const exo_params * p, int dist_on, double * out);
+void exo_rhs_do_full_state_paper(double t, const double * state, const exo_params * p, int dist_on, double * out);
+void exo_outputs_do_full_state_paper(double t, const double * state, const exo_params * p, int dist_on, double * out);
+void exo_rhs_hgo_do_lagrangian(double t, const double * state, const exo_params * p, int dist_on, double * out);
+void exo_outputs_hgo_do_lagrangian(double t, const double * state, const exo_params * p, int dist_on, double * out);
+void exo_rhs_hgo_do_paper(double t, const double * state, const exo_params * p, int dist_on, double * out);
+void exo_outputs_hgo_do_paper(double t, const double * state, const exo_params * p, int dist_on, double * out);
+
+#endif

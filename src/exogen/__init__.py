@@ -1,0 +1,14 @@
+"""exogen: derived, compiled models, observers and flatness controllers for a 2-DoF exoskeleton.
+
+    import exogen
+    sc = exogen.load_scenario("hgo-do")
+    res = exogen.simulate(sc)          # res.t, res.x, res.xhat, res.tauhat_d, ...
+"""
+from ._core import PARAMS_DTYPE, kernel, loop_kernel
+from .errors import ScenarioError, SimulationDiverged
+from .scenario import Scenario, available, load_scenario
+from .simulate import Result, Stepper, simulate
+
+__all__ = ["PARAMS_DTYPE", "Result", "Scenario", "ScenarioError", "SimulationDiverged", "Stepper", "available",
+           "kernel", "load_scenario", "loop_kernel", "simulate"]
+__version__ = "0.1.0"

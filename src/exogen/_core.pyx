@@ -1,0 +1,224 @@
+# cython: language_level=3, boundscheck=False, wraparound=False, cdivision=True, initializedcheck=False
+"""Compiled core: the generated kernels, a fixed-step RK4 loop and a one-step Stepper.
+
+Everything per step runs without the GIL and without allocation; the only
+state lives in the arguments and in the Stepper object, so two simulations in
+two threads never share anything.
+"""
+import numpy as np
+
+from libc.math cimport isfinite
+from libc.stdlib cimport free, malloc
+from libc.string cimport memcpy
+
+include "exo_kernels.pxi"
+
+MAX_STATE = 32
+
+
+def _model_dtype():
+    return np.dtype([(name, np.float64) if shape is None else (name, np.float64, shape)
+                     for name, shape, _ in MODEL_FIELDS])
+
+
+def _params_dtype():
+    fields = []
+    for name, shape, _ in PARAM_FIELDS:
+        if isinstance(shape, str):
+            fields.append((name, _model_dtype()))
+        elif shape is None:
+            fields.append((name, np.float64))
+        else:
+            fields.append((name, np.float64, shape))
+    return np.dtype(fields)
+
+
+#: numpy structured dtype laid out exactly as the C struct exo_params.
+PARAMS_DTYPE = _params_dtype()
+if PARAMS_DTYPE.itemsize != sizeof(exo_params):
+    raise ImportError(f"exo_params layout mismatch: numpy {PARAMS_DTYPE.itemsize} B, C {sizeof(exo_params)} B")
+
+N_OUTPUTS = len(OUTPUT_NAMES)
+
+
+cdef int _load_params(object params, exo_params *out) except -1:
+    arr = np.asarray(params)
+    if arr.dtype != PARAMS_DTYPE or arr.size != 1:
+        raise TypeError("params must be one record of exogen.PARAMS_DTYPE")
+    cdef bytes raw = np.ascontiguousarray(arr).reshape(()).tobytes()
+    memcpy(out, <const char *>raw, sizeof(exo_params))
+    return 0
+
+
+cdef inline int rk4_step(loop_fn f, double t, double h, double *x, int n, const exo_params *p, int on,
+                         double *work) noexcept nogil:
+    """Classical RK4: x <- x + h/6 (k1 + 2 k2 + 2 k3 + k4). Returns 0 if the new state is not finite."""
+    cdef double *k1 = work
+    cdef double *k2 = work + n
+    cdef double *k3 = work + 2 * n
+    cdef double *k4 = work + 3 * n
+    cdef double *xs = work + 4 * n
+    cdef double half = 0.5 * h
+    cdef int i
+    cdef int finite = 1
+    f(t, x, p, on, k1)
+    for i in range(n):
+        xs[i] = x[i] + half * k1[i]
+    f(t + half, xs, p, on, k2)
+    for i in range(n):
+        xs[i] = x[i] + half * k2[i]
+    f(t + half, xs, p, on, k3)
+    for i in range(n):
+        xs[i] = x[i] + h * k3[i]
+    f(t + h, xs, p, on, k4)
+    for i in range(n):
+        x[i] = x[i] + (h / 6.0) * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i])
+        if not isfinite(x[i]):
+            finite = 0
+    return finite
+
+
+cdef loop_fn _loop(str name) except NULL:
+    cdef loop_fn f = loop_pointer(name)
+    if f == NULL:
+        raise KeyError(f"no closed-loop kernel {name!r}")
+    return f
+
+
+def kernel(str name, inp, params):
+    """Evaluate the block kernel `name` (see BLOCKS) at one input vector; returns a new array."""
+    if name not in BLOCKS:
+        raise KeyError(f"no kernel {name!r}; available: {', '.join(BLOCKS)}")
+    ins, outs, _ = BLOCKS[name]
+    cdef double[::1] x = np.ascontiguousarray(inp, dtype=np.float64).reshape(-1)
+    if x.shape[0] != len(ins):
+        raise ValueError(f"kernel {name!r} takes {len(ins)} inputs ({', '.join(ins)}), got {x.shape[0]}")
+    cdef exo_params p
+    _load_params(params, &p)
+    result = np.empty(len(outs))
+    cdef double[::1] out = result
+    cdef block_fn f = block_pointer(name)
+    with nogil:
+        f(&x[0], &p, &out[0])
+    return result
+
+
+def loop_kernel(str name, double t, state, params, int dist_on):
+    """Evaluate a closed-loop kernel (rhs_MODE_VARIANT or outputs_MODE_VARIANT); returns a new array."""
+    cdef loop_fn f = _loop(name)
+    mode = name.split("_", 1)[1].rsplit("_", 1)[0]
+    n_out = len(MODES[mode]) if name.startswith("rhs_") else N_OUTPUTS
+    cdef double[::1] x = np.ascontiguousarray(state, dtype=np.float64).reshape(-1)
+    if x.shape[0] != len(MODES[mode]):
+        raise ValueError(f"mode {mode!r} has {len(MODES[mode])} states, got {x.shape[0]}")
+    cdef exo_params p
+    _load_params(params, &p)
+    result = np.empty(n_out)
+    cdef double[::1] out = result
+    with nogil:
+        f(t, &x[0], &p, dist_on, &out[0])
+    return result
+
+
+def run(str mode, str variant, params, x0, double h, long n_steps, long decimate, long k_on):
+    """Integrate n_steps of RK4 from x0, storing every decimate-th step.
+
+    The disturbance is on in every stage of a step that starts at step index
+    k >= k_on. Returns (t, states, outputs, n_stored, bad) where bad is None
+    or (t, state) of the first non-finite state, after which nothing is stored.
+    """
+    cdef loop_fn f = _loop(f"rhs_{mode}_{variant}")
+    cdef loop_fn g = _loop(f"outputs_{mode}_{variant}")
+    cdef exo_params p
+    _load_params(params, &p)
+    cdef int n = len(MODES[mode])
+    cdef double[::1] x = np.array(x0, dtype=np.float64).reshape(-1)
+    if x.shape[0] != n:
+        raise ValueError(f"mode {mode!r} has {n} states, got {x.shape[0]}")
+    if n_steps < 1 or decimate < 1:
+        raise ValueError("n_steps and decimate must be >= 1")
+    cdef long n_samples = n_steps // decimate + 1
+    t_arr = np.empty(n_samples)
+    states = np.empty((n_samples, n))
+    outputs = np.empty((n_samples, N_OUTPUTS))
+    cdef double[::1] tv = t_arr
+    cdef double[:, ::1] xs = states
+    cdef double[:, ::1] ys = outputs
+    cdef double *work = <double *>malloc(5 * n * sizeof(double))
+    if work == NULL:
+        raise MemoryError()
+    cdef long k = 0, s = 0, bad_k = -1
+    cdef double t
+    cdef int i
+    with nogil:
+        while True:
+            if k % decimate == 0:
+                t = k * h
+                tv[s] = t
+                for i in range(n):
+                    xs[s, i] = x[i]
+                g(t, &x[0], &p, k >= k_on, &ys[s, 0])
+                s += 1
+            if k == n_steps:
+                break
+            if not rk4_step(f, k * h, h, &x[0], n, &p, k >= k_on, work):
+                bad_k = k + 1
+                break
+            k += 1
+    free(work)
+    bad = None if bad_k < 0 else (bad_k * h, np.asarray(x).copy())
+    return t_arr[:s], states[:s], outputs[:s], s, bad
+
+
+cdef class CoreStepper:
+    """The RK4 loop of `run`, advanced one step at a time from Python; same numbers bit for bit."""
+
+    cdef exo_params p
+    cdef loop_fn f
+    cdef loop_fn g
+    cdef double x[32]
+    cdef double work[160]  # 5 * MAX_STATE
+    cdef readonly int n
+    cdef readonly long k
+    cdef readonly long k_on
+    cdef readonly double h
+
+    def __init__(self, str mode, str variant, params, x0, double h, long k_on):
+        self.f = _loop(f"rhs_{mode}_{variant}")
+        self.g = _loop(f"outputs_{mode}_{variant}")
+        _load_params(params, &self.p)
+        x = np.asarray(x0, dtype=np.float64).reshape(-1)
+        if x.shape[0] != len(MODES[mode]):
+            raise ValueError(f"mode {mode!r} has {len(MODES[mode])} states, got {x.shape[0]}")
+        if x.shape[0] > MAX_STATE:
+            raise ValueError(f"at most {MAX_STATE} states")
+        self.n = x.shape[0]
+        for i in range(self.n):
+            self.x[i] = x[i]
+        self.h = h
+        self.k = 0
+        self.k_on = k_on
+
+    cpdef bint step(self):
+        """Advance one RK4 step; returns False when the new state is not finite."""
+        cdef int finite = rk4_step(self.f, self.k * self.h, self.h, self.x, self.n, &self.p,
+                                   self.k >= self.k_on, self.work)
+        self.k += 1
+        return finite
+
+    @property
+    def t(self):
+        """Time of the current state: k h."""
+        return self.k * self.h
+
+    @property
+    def state(self):
+        """A copy of the current closed-loop state."""
+        return np.array(<double[:self.n]>self.x)
+
+    def outputs(self):
+        """Recorded outputs (OUTPUT_NAMES) at the current state, as `run` stores them."""
+        result = np.empty(N_OUTPUTS)
+        cdef double[::1] out = result
+        self.g(self.k * self.h, self.x, &self.p, self.k >= self.k_on, &out[0])
+        return result

@@ -1,0 +1,14 @@
+"""Errors exogen raises on purpose."""
+
+
+class ScenarioError(ValueError):
+    """A scenario file, override or parameter is wrong: the message says what and what is allowed."""
+
+
+class SimulationDiverged(RuntimeError):
+    """The closed loop left the finite numbers: `t` and `state` where, `result` what was computed before."""
+
+    def __init__(self, t, state, result):
+        self.t, self.state, self.result = t, state, result
+        super().__init__(f"simulation diverged at t = {t:.6g} s: state = {list(state)}; "
+                         f"{0 if result is None else len(result.t)} samples kept")

@@ -1,0 +1,430 @@
+"""Scenarios: TOML files of DESIGN.md section 7, validated into a `Scenario`.
+
+A scenario document has top-level keys (name, description, mode, model,
+gains) and sections ([parameters], [plant], [reference], [controller],
+[initial], [interaction], [disturbance], [simulation]). Every key is checked
+against SCHEMA: unknown keys, wrong types and out-of-range values raise
+ScenarioError with a one-line message naming the key and what is allowed.
+"""
+import copy
+import difflib
+import math
+import tomllib
+from dataclasses import dataclass, field
+from importlib import resources
+from pathlib import Path
+
+import numpy as np
+
+from ._core import PARAMS_DTYPE
+from .errors import ScenarioError
+
+N_JOINTS = 2
+#: RK4's stability bound on the negative real axis: |h lambda| <= 2.785...
+RK4_REAL_BOUND = 2.785293563405282
+MODES = {"nominal": "nominal", "do-full-state": "do_full_state", "hgo-do": "hgo_do"}
+GAIN_SETS = ("chen", "paper-literal", "custom")
+
+
+@dataclass(frozen=True)
+class Field:
+    """One scenario key: its kind, its allowed range and its meaning."""
+
+    kind: str            # "str", "choice", "bool", "number", "joints", "vector", "matrix"
+    doc: str
+    low: float = None    # numbers: inclusive lower bound unless strict
+    strict: bool = False
+    choices: tuple = ()
+    size: int = N_JOINTS
+
+
+def _pos(doc, kind="joints", size=N_JOINTS):
+    return Field(kind, doc, 0.0, True, size=size)
+
+
+LINK = {"m": _pos("link masses [kg]"), "l": _pos("link lengths [m]"),
+        "d": _pos("centre-of-mass distance from the proximal joint [m]"),
+        "I": _pos("link inertias about the centre of mass [kg m^2]"), "g": _pos("gravity [m/s^2]", "number")}
+
+SCHEMA = {
+    "name": Field("str", "scenario name"),
+    "description": Field("str", "what the scenario shows"),
+    "mode": Field("choice", "closed loop", choices=tuple(MODES)),
+    "model": Field("choice", "model variant (DESIGN.md section 2)", choices=("lagrangian", "paper")),
+    "gains": Field("choice", "gain set (DESIGN.md section 5)", choices=GAIN_SETS),
+    "parameters": LINK,
+    "plant": LINK,
+    "reference": {"amp": Field("joints", "reference amplitude [rad]"),
+                  "freq": Field("joints", "reference frequency [rad/s]"),
+                  "offset": Field("joints", "reference offset [rad]")},
+    "controller": {"Tp": _pos("prediction horizon of the gain sets [s]", "number"),
+                   "kp": _pos("position gains, gains = 'custom' only [1/s^2]"),
+                   "kd": _pos("velocity gains, gains = 'custom' only [1/s]"),
+                   "alpha": _pos("disturbance observer gains [1/s]"),
+                   "theta": _pos("high-gain observer gains [1/s]"),
+                   "hgo_uses_tauhat": Field("bool", "feed the DO estimate into the HGO (DESIGN.md section 6)")},
+    "initial": {"x": Field("vector", "plant state [q1, q1dot, q2, q2dot]", size=2 * N_JOINTS),
+                "xhat": Field("vector", "HGO estimate [qhat1, what1, qhat2, what2]", size=2 * N_JOINTS)},
+    "interaction": {"delay": Field("choice", "delay model of the foot force", choices=("taylor", "none")),
+                    "k": Field("matrix", "k[i][j]: stiffness of joint i's angle in force j (x, y) [N/rad]"),
+                    "r": Field("matrix", "r[i][j]: delay of joint i's angle in force j [s]", 0.0)},
+    "disturbance": {"tau_load": Field("joints", "load torque step [N m]"),
+                    "t_on": Field("number", "onset of interaction and load [s]", 0.0)},
+    "simulation": {"h": _pos("RK4 step [s]", "number"), "duration": _pos("simulated time [s]", "number")},
+}
+
+OPTIONAL_SECTIONS = ("plant",)
+
+
+class Where:
+    """Where a value came from, for messages: a file, or an override."""
+
+    def __init__(self, source):
+        self.source = source
+
+    def fail(self, key, message):
+        raise ScenarioError(f"{self.source}: {key}: {message}")
+
+
+def _is_number(v):
+    return isinstance(v, (int, float)) and not isinstance(v, bool)
+
+
+def _check_number(where, key, f, v):
+    if not _is_number(v):
+        where.fail(key, f"expected a number ({f.doc}), got {type(v).__name__} {v!r}")
+    if not math.isfinite(v):
+        where.fail(key, f"must be finite, got {v!r}")
+    if f.low is not None and (v <= f.low if f.strict else v < f.low):
+        where.fail(key, f"must be {'>' if f.strict else '>='} {f.low:g} ({f.doc}), got {v!r}")
+    return float(v)
+
+
+def _check(where, key, f, v):
+    """The validated, normalised value of one key."""
+    if f.kind == "str":
+        if not isinstance(v, str):
+            where.fail(key, f"expected a string, got {type(v).__name__} {v!r}")
+        return v
+    if f.kind == "choice":
+        if v not in f.choices:
+            where.fail(key, f"{v!r} is not allowed; allowed: {', '.join(map(repr, f.choices))}")
+        return v
+    if f.kind == "bool":
+        if not isinstance(v, bool):
+            where.fail(key, f"expected true or false, got {v!r}")
+        return v
+    if f.kind == "number":
+        return _check_number(where, key, f, v)
+    if f.kind == "joints" and _is_number(v):
+        v = [v] * f.size
+    if f.kind in ("joints", "vector"):
+        if not isinstance(v, list) or len(v) != f.size:
+            extra = " (or one number for all joints)" if f.kind == "joints" else ""
+            where.fail(key, f"expected a list of {f.size} numbers{extra} ({f.doc}), got {v!r}")
+        return [_check_number(where, f"{key}[{i}]", f, e) for i, e in enumerate(v)]
+    if f.kind == "matrix":
+        if not (isinstance(v, list) and len(v) == N_JOINTS and all(isinstance(r, list) and len(r) == 2 for r in v)):
+            where.fail(key, f"expected {N_JOINTS} rows of 2 numbers ({f.doc}), got {v!r}")
+        return [[_check_number(where, f"{key}[{i}][{j}]", f, e) for j, e in enumerate(r)] for i, r in enumerate(v)]
+    raise AssertionError(f.kind)
+
+
+def _unknown(where, key, valid):
+    near = difflib.get_close_matches(key.rsplit(".", 1)[-1], [k.rsplit(".", 1)[-1] for k in valid], n=3, cutoff=0.5)
+    near = [k for k in valid if k.rsplit(".", 1)[-1] in near] or sorted(valid)[:6]
+    where.fail(key, f"unknown key; nearest valid: {', '.join(near)}")
+
+
+def _all_keys():
+    keys = []
+    for k, f in SCHEMA.items():
+        keys += [f"{k}.{s}" for s in f] if isinstance(f, dict) else [k]
+    return keys
+
+
+def _merge(where, base, doc):
+    """Validate doc against SCHEMA and lay it over base (a full document)."""
+    if not isinstance(doc, dict):
+        where.fail("(document)", "expected a table of keys")
+    out = copy.deepcopy(base)
+    for key, value in doc.items():
+        spec = SCHEMA.get(key)
+        if spec is None:
+            _unknown(where, key, _all_keys() + list(SCHEMA))
+        if isinstance(spec, dict):
+            if not isinstance(value, dict):
+                where.fail(key, f"expected a [{key}] section (a table), got {value!r}")
+            section = out.setdefault(key, {})
+            for sub, v in value.items():
+                if sub not in spec:
+                    _unknown(where, f"{key}.{sub}", [f"{key}.{s}" for s in spec])
+                section[sub] = _check(where, f"{key}.{sub}", spec[sub], v)
+        else:
+            out[key] = _check(where, key, spec, value)
+    return out
+
+
+def parse_override(text):
+    """'section.key=value' -> (key path, value); value is TOML, or a bare string."""
+    key, sep, raw = text.partition("=")
+    key, raw = key.strip(), raw.strip()
+    if not sep or not key or not raw:
+        raise ScenarioError(f"--set {text!r}: expected KEY=VALUE, e.g. controller.alpha=20")
+    try:
+        value = tomllib.loads(f"v = {raw}")["v"]
+    except tomllib.TOMLDecodeError:
+        if raw[0] in "[{\"'" or not raw.replace("-", "").replace("_", "").isalnum():
+            raise ScenarioError(f"--set {text!r}: cannot parse value {raw!r} (TOML: 20, [8, 8], true, \"paper\")")
+        value = raw
+    parts = key.split(".")
+    if len(parts) > 2 or not all(parts):
+        raise ScenarioError(f"--set {text!r}: key must be NAME or SECTION.NAME")
+    return parts, value
+
+
+def _overrides_doc(overrides):
+    doc = {}
+    for item in overrides or ():
+        parts, value = parse_override(item) if isinstance(item, str) else item
+        if len(parts) == 1:
+            doc[parts[0]] = value
+        else:
+            section = doc.setdefault(parts[0], {})
+            if not isinstance(section, dict):
+                raise ScenarioError(f"--set {'.'.join(parts)}: {parts[0]} is not a section")
+            section[parts[1]] = value
+    return doc
+
+
+def scenario_dir():
+    """The folder of the bundled scenarios (scenarios/ in the repository)."""
+    return resources.files("exogen.scenarios")
+
+
+def available():
+    """Names of the bundled scenarios."""
+    return sorted(p.name[:-5] for p in scenario_dir().iterdir() if p.name.endswith(".toml"))
+
+
+def _read(name_or_path):
+    p = Path(str(name_or_path))
+    if p.suffix == ".toml" or p.exists() or "/" in str(name_or_path):
+        if not p.is_file():
+            raise ScenarioError(f"{p}: no such scenario file")
+        return str(p), p.read_text(encoding="utf-8")
+    res = scenario_dir() / f"{name_or_path}.toml"
+    if not res.is_file():
+        raise ScenarioError(f"unknown scenario {name_or_path!r}; available: {', '.join(available())}")
+    return f"scenarios/{name_or_path}.toml", res.read_text(encoding="utf-8")
+
+
+def _defaults():
+    return {"name": "custom", "description": "", "mode": "nominal", "model": "lagrangian", "gains": "chen",
+            "parameters": {}, "reference": {}, "controller": {"hgo_uses_tauhat": False},
+            "initial": {"xhat": [0.0] * 2 * N_JOINTS}, "interaction": {"delay": "taylor"},
+            "disturbance": {}, "simulation": {}}
+
+
+def load_scenario(name_or_path, overrides=None):
+    """Read a scenario by name (scenarios/NAME.toml) or path, apply `--set` overrides, validate.
+
+    overrides: strings 'section.key=value', or a dict {section: {key: value}}.
+    """
+    source, text = _read(name_or_path)
+    try:
+        doc = tomllib.loads(text)
+    except tomllib.TOMLDecodeError as e:
+        raise ScenarioError(f"{source}: not valid TOML: {e}") from None
+    return from_document(doc, source, overrides)
+
+
+def from_document(doc, source="<document>", overrides=None):
+    """Validate a scenario document (a dict as tomllib gives) and overrides into a Scenario."""
+    data = _merge(Where(source), _defaults(), doc)
+    return Scenario(data=_apply_overrides(data, overrides), source=source)
+
+
+def _apply_overrides(data, overrides):
+    ov = overrides if isinstance(overrides, dict) else _overrides_doc(overrides)
+    return _merge(Where("--set"), data, ov)
+
+
+def gains(kind, Tp):
+    """(kp, kd) of a gain set: Chen's kp = 10/(3 Tp^2), kd = 5/(2 Tp), or the paper's print."""
+    if kind == "chen":
+        return 10.0 / (3.0 * Tp**2), 5.0 / (2.0 * Tp)
+    return 2.5 / Tp, 3.3 / Tp**2
+
+
+@dataclass(frozen=True)
+class Scenario:
+    """A validated scenario: `data` is the fully resolved document."""
+
+    data: dict
+    source: str = "<document>"
+    _params: np.ndarray = field(default=None, repr=False, compare=False)
+
+    def __post_init__(self):
+        self._validate()
+        object.__setattr__(self, "_params", self._build_params())
+
+    # names -----------------------------------------------------------------
+    @property
+    def name(self):
+        return self.data["name"]
+
+    @property
+    def mode(self):
+        """Closed loop: 'nominal', 'do-full-state' or 'hgo-do'."""
+        return self.data["mode"]
+
+    @property
+    def kernel_mode(self):
+        return MODES[self.mode]
+
+    @property
+    def model(self):
+        return self.data["model"]
+
+    @property
+    def has_do(self):
+        return self.mode != "nominal"
+
+    @property
+    def has_hgo(self):
+        return self.mode == "hgo-do"
+
+    @property
+    def h(self):
+        return self.data["simulation"]["h"]
+
+    @property
+    def duration(self):
+        return self.data["simulation"]["duration"]
+
+    @property
+    def t_on(self):
+        return self.data["disturbance"]["t_on"]
+
+    @property
+    def n_steps(self):
+        return int(round(self.duration / self.h))
+
+    @property
+    def k_on(self):
+        return int(round(self.t_on / self.h))
+
+    # checks ----------------------------------------------------------------
+    def _require(self):
+        for key, spec in SCHEMA.items():
+            if isinstance(spec, dict):
+                if key in OPTIONAL_SECTIONS:
+                    continue
+                for sub in spec:
+                    if sub in ("kp", "kd") or (sub == "Tp" and self.data["gains"] == "custom"):
+                        continue
+                    if sub not in self.data.get(key, {}):
+                        raise ScenarioError(f"{self.source}: {key}.{sub}: missing ({spec[sub].doc})")
+
+    def _validate(self):
+        self._require()
+        fail = Where(self.source).fail
+        c = self.data["controller"]
+        if self.data["gains"] == "custom":
+            for k in ("kp", "kd"):
+                if k not in c:
+                    fail(f"controller.{k}", "missing: gains = 'custom' needs controller.kp and controller.kd")
+        else:
+            for k in ("kp", "kd"):
+                if k in c:
+                    fail(f"controller.{k}", f"only used with gains = 'custom' (gains is {self.data['gains']!r})")
+        for section in ("parameters", "plant"):
+            link = {**self.data["parameters"], **self.data.get(section, {})}
+            for i in range(N_JOINTS):
+                if link["d"][i] > link["l"][i]:
+                    fail(f"{section}.d[{i}]", f"centre of mass beyond the link: d = {link['d'][i]:g} > "
+                                              f"l = {link['l'][i]:g}; allowed 0 < d <= l")
+        h, T = self.h, self.duration
+        if h > T:
+            fail("simulation.h", f"step {h:g} s is longer than the duration {T:g} s; allowed 0 < h <= duration")
+        if abs(T / h - round(T / h)) > 1e-9 * max(1.0, T / h):
+            fail("simulation.duration", f"{T:g} s is not a whole number of steps h = {h:g} s")
+        if abs(self.t_on / h - round(self.t_on / h)) > 1e-9 * max(1.0, self.t_on / h):
+            fail("disturbance.t_on", f"{self.t_on:g} s is not on the step grid (a multiple of h = {h:g} s)")
+        for key, used in (("alpha", self.has_do), ("theta", self.has_hgo)):
+            for i, g in enumerate(c[key]):
+                if used and h * g > RK4_REAL_BOUND:
+                    fail(f"controller.{key}[{i}]", f"h*{key} = {h * g:.4g} is past RK4's stability bound "
+                                                   f"{RK4_REAL_BOUND:.4f}; allowed {key} <= {RK4_REAL_BOUND / h:.4g} "
+                                                   f"at h = {h:g} s")
+
+    # what the kernels take -------------------------------------------------
+    @property
+    def kp_kd(self):
+        c = self.data["controller"]
+        if self.data["gains"] == "custom":
+            return np.array(c["kp"]), np.array(c["kd"])
+        kp, kd = gains(self.data["gains"], c["Tp"])
+        return np.full(N_JOINTS, kp), np.full(N_JOINTS, kd)
+
+    def _build_params(self):
+        p = np.zeros((), dtype=PARAMS_DTYPE)
+        base = self.data["parameters"]
+        plant = {**base, **self.data.get("plant", {})}
+        for where, link in (("plant", plant), ("ctrl", base)):
+            for k in ("m", "l", "d", "I", "g"):
+                p[where][k] = link[k]
+        c = self.data["controller"]
+        p["kp"], p["kd"] = self.kp_kd
+        p["alpha"], p["theta"] = c["alpha"], c["theta"]
+        r = self.data["reference"]
+        p["ref_amp"], p["ref_freq"], p["ref_offset"] = r["amp"], r["freq"], r["offset"]
+        ia = self.data["interaction"]
+        p["k"] = ia["k"]
+        p["r"] = ia["r"] if ia["delay"] == "taylor" else np.zeros((N_JOINTS, 2))
+        p["tau_load"] = self.data["disturbance"]["tau_load"]
+        p["t_on"] = self.t_on
+        p["hgo_uses_tauhat"] = 1.0 if c["hgo_uses_tauhat"] else 0.0
+        return p
+
+    def params(self):
+        """The kernels' parameter record (exogen.PARAMS_DTYPE), a fresh copy."""
+        return self._params.copy()
+
+    def initial_state(self):
+        """Closed-loop initial state: x, then xhat (hgo-do), then z = -alpha w (so tauhat(0) = 0)."""
+        x = np.array(self.data["initial"]["x"])
+        xhat = np.array(self.data["initial"]["xhat"])
+        alpha = np.array(self.data["controller"]["alpha"])
+        if self.mode == "nominal":
+            return x
+        if self.mode == "do-full-state":
+            return np.concatenate([x, -alpha * x[1::2]])
+        return np.concatenate([x, xhat, -alpha * xhat[1::2]])
+
+    def replace(self, overrides):
+        """A new Scenario with overrides ('section.key=value' strings or a dict) applied."""
+        return Scenario(data=_apply_overrides(self.data, overrides), source=self.source)
+
+    def to_toml(self):
+        """The fully resolved document as TOML text."""
+        lines = []
+        for key, value in self.data.items():
+            if not isinstance(value, dict):
+                lines.append(f"{key} = {_toml_value(value)}")
+        for key, value in self.data.items():
+            if isinstance(value, dict) and value:
+                lines.append(f"\n[{key}]")
+                lines += [f"{k} = {_toml_value(v)}" for k, v in value.items()]
+        return "\n".join(lines) + "\n"
+
+
+def _toml_value(v):
+    if isinstance(v, bool):
+        return "true" if v else "false"
+    if isinstance(v, str):
+        return '"' + v.replace("\\", "\\\\").replace('"', '\\"') + '"'
+    if isinstance(v, list):
+        return "[" + ", ".join(_toml_value(e) for e in v) + "]"
+    return repr(float(v))

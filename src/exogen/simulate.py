@@ -1,0 +1,90 @@
+"""Fixed-step RK4 simulation of a scenario's closed loop (compiled), and its Result."""
+from dataclasses import dataclass
+
+import numpy as np
+
+from . import _core
+from .errors import SimulationDiverged
+from .scenario import N_JOINTS, Scenario
+
+N = N_JOINTS
+# Columns of the kernels' recorded outputs (generated OUTPUT_NAMES): tau, tau_d, tauhat, tauhat_d, x_ref.
+_TAU, _TAU_D, _TAUHAT, _TAUHAT_D, _XREF = (slice(0, N), slice(N, 2 * N), slice(2 * N, 3 * N),
+                                           slice(3 * N, 4 * N), slice(4 * N, 6 * N))
+
+
+@dataclass
+class Result:
+    """A simulated run: numpy arrays over n stored samples, and the scenario it ran.
+
+    t (n,); x (n, 4) plant state [q1, q1dot, q2, q2dot]; x_ref (n, 4)
+    [q1d, q1d_dot, q2d, q2d_dot]; xhat (n, 4) HGO estimate or None; tauhat
+    (n, 2) DO estimate in acceleration units (Minv tau_d) or None; tauhat_d
+    (n, 2) its torque-unit form M tauhat (eq. 17) or None; tau (n, 2) actuator
+    torque; tau_d (n, 2) disturbance torque the plant received; state (n, k)
+    the whole closed-loop state.
+    """
+
+    t: np.ndarray
+    x: np.ndarray
+    x_ref: np.ndarray
+    xhat: np.ndarray
+    tauhat: np.ndarray
+    tauhat_d: np.ndarray
+    tau: np.ndarray
+    tau_d: np.ndarray
+    state: np.ndarray
+    scenario: Scenario
+
+    @property
+    def error(self):
+        """Tracking error q - q_d, (n, 2)."""
+        return self.x[:, 0::2] - self.x_ref[:, 0::2]
+
+
+def _result(scenario, t, states, outputs):
+    hgo, do = scenario.has_hgo, scenario.has_do
+    return Result(t=t, x=states[:, :2 * N], x_ref=outputs[:, _XREF],
+                  xhat=states[:, 2 * N:4 * N] if hgo else None,
+                  tauhat=outputs[:, _TAUHAT] if do else None, tauhat_d=outputs[:, _TAUHAT_D] if do else None,
+                  tau=outputs[:, _TAU], tau_d=outputs[:, _TAU_D], state=states, scenario=scenario)
+
+
+def simulate(scenario, decimate=1):
+    """Integrate the scenario's closed loop with classical RK4 at step scenario.h.
+
+    The loop runs in compiled code with the GIL released. decimate=k stores
+    every k-th step (the first and, when k divides the steps, the last).
+    Raises SimulationDiverged, carrying the partial Result, if the state
+    stops being finite.
+    """
+    if not isinstance(scenario, Scenario):
+        raise TypeError(f"simulate() takes a Scenario (exogen.load_scenario), got {type(scenario).__name__}")
+    if isinstance(decimate, bool) or not isinstance(decimate, (int, np.integer)) or decimate < 1:
+        raise ValueError(f"decimate must be a whole number >= 1, got {decimate!r}")
+    t, states, outputs, _, bad = _core.run(scenario.kernel_mode, scenario.model, scenario.params(),
+                                           scenario.initial_state(), scenario.h, scenario.n_steps,
+                                           int(decimate), scenario.k_on)
+    result = _result(scenario, t, states, outputs)
+    if bad is not None:
+        raise SimulationDiverged(bad[0], bad[1], result)
+    return result
+
+
+class Stepper(_core.CoreStepper):
+    """The integrator of simulate(), one RK4 step per call; its numbers equal simulate()'s bit for bit.
+
+    stepper.step() advances by h (raising SimulationDiverged on a non-finite
+    state); .t, .state (a copy) and .outputs() read the current sample.
+    """
+
+    def __init__(self, scenario):
+        if not isinstance(scenario, Scenario):
+            raise TypeError(f"Stepper() takes a Scenario, got {type(scenario).__name__}")
+        super().__init__(scenario.kernel_mode, scenario.model, scenario.params(), scenario.initial_state(),
+                         scenario.h, scenario.k_on)
+        self.scenario = scenario
+
+    def step(self):
+        if not _core.CoreStepper.step(self):
+            raise SimulationDiverged(self.t, self.state, None)
