@@ -201,7 +201,7 @@ def block_kernels(variant):
 
 # --- closed loops -----------------------------------------------------------
 
-MODES = {"nominal": 2 * N, "do_full_state": 3 * N, "hgo_do": 5 * N}
+MODES = {"passive": 2 * N, "nominal": 2 * N, "do_full_state": 3 * N, "hgo_do": 5 * N}
 
 
 def state_layout(mode):
@@ -209,7 +209,7 @@ def state_layout(mode):
     x = interleave([f"q{i + 1}" for i in range(N)], [f"q{i + 1}dot" for i in range(N)])
     xhat = interleave([f"qhat{i + 1}" for i in range(N)], [f"what{i + 1}" for i in range(N)])
     z = [f"z{i + 1}" for i in range(N)]
-    return {"nominal": x, "do_full_state": x + z, "hgo_do": x + xhat + z}[mode]
+    return {"passive": x, "nominal": x, "do_full_state": x + z, "hgo_do": x + xhat + z}[mode]
 
 
 OUTPUT_NAMES = [*[f"tau{i + 1}" for i in range(N)], *[f"tau_d{i + 1}" for i in range(N)],
@@ -235,8 +235,11 @@ def closed_loop(mode, variant):
     ctrl = evaluate(variant, qc, wc, CTRL)
     tauhat = zero if z is None else observers.do_estimate(z, wc, ALPHA)
     ref = controller.reference(T, REF_AMP, REF_FREQ, REF_OFFSET)
-    v = controller.flatness_v(qc, wc, ref, KP, KD, tauhat)
-    tau = controller.flatness_tau(ctrl.M, ctrl.c, ctrl.G, v)
+    if mode == "passive":
+        tau = zero
+    else:
+        v = controller.flatness_v(qc, wc, ref, KP, KD, tauhat)
+        tau = controller.flatness_tau(ctrl.M, ctrl.c, ctrl.G, v)
     tau_d = interaction.tau_d(plant.J, interaction.force_taylor(IP, q, qdot), IP, ON)
     qddot = plant.Minv * (tau + tau_d - plant.c - plant.G)
     rhs = interleave(qdot, qddot)
@@ -248,7 +251,8 @@ def closed_loop(mode, variant):
         rhs += list(observers.do_rhs(z, wc, observers.phi(ctrl.M, ctrl.c, ctrl.G, tau), ALPHA))
     outputs = [*tau, *tau_d, *tauhat, *(ctrl.M * tauhat), *interleave(ref[0], ref[1])]
     loads = {**PARAM_LOADS, **in_loads("state", list(s)), T: "t", ON: "dist_on"}
-    cite = {"nominal": "section 6.1: flatness law (18-19) without DO",
+    cite = {"passive": "the plant alone, tau = 0 (eq. 1)",
+            "nominal": "section 6.1: flatness law (18-19) without DO",
             "do_full_state": "section 6.2: flatness law with DO (12), full state",
             "hgo_do": "section 6.3: HGO (27) -> DO (12) -> flatness law (28-29)"}[mode]
     return [

@@ -9,6 +9,10 @@
 
 #include "exo_params.h"
 
+void exo_rhs_passive_lagrangian(double t, const double * state, const exo_params * p, int dist_on, double * out);
+void exo_outputs_passive_lagrangian(double t, const double * state, const exo_params * p, int dist_on, double * out);
+void exo_rhs_passive_paper(double t, const double * state, const exo_params * p, int dist_on, double * out);
+void exo_outputs_passive_paper(double t, const double * state, const exo_params * p, int dist_on, double * out);
 void exo_rhs_nominal_lagrangian(double t, const double * state, const exo_params * p, int dist_on, double * out);
 void exo_outputs_nominal_lagrangian(double t, const double * state, const exo_params * p, int dist_on, double * out);
 void exo_rhs_nominal_paper(double t, const double * state, const exo_params * p, int dist_on, double * out);

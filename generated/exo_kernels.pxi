@@ -54,6 +54,10 @@ cdef extern from "exo_model.h" nogil:
     void exo_paper_flatness(const double *inp, const exo_params *p, double *out)
 
 cdef extern from "exo_closed_loop.h" nogil:
+    void exo_rhs_passive_lagrangian(double t, const double *state, const exo_params *p, int dist_on, double *out)
+    void exo_outputs_passive_lagrangian(double t, const double *state, const exo_params *p, int dist_on, double *out)
+    void exo_rhs_passive_paper(double t, const double *state, const exo_params *p, int dist_on, double *out)
+    void exo_outputs_passive_paper(double t, const double *state, const exo_params *p, int dist_on, double *out)
     void exo_rhs_nominal_lagrangian(double t, const double *state, const exo_params *p, int dist_on, double *out)
     void exo_outputs_nominal_lagrangian(double t, const double *state, const exo_params *p, int dist_on, double *out)
     void exo_rhs_nominal_paper(double t, const double *state, const exo_params *p, int dist_on, double *out)
@@ -127,6 +131,7 @@ BLOCKS = {
 
 #: closed loops: mode -> state names
 MODES = {
+    'passive': ('q1', 'q1dot', 'q2', 'q2dot'),
     'nominal': ('q1', 'q1dot', 'q2', 'q2dot'),
     'do_full_state': ('q1', 'q1dot', 'q2', 'q2dot', 'z1', 'z2'),
     'hgo_do': ('q1', 'q1dot', 'q2', 'q2dot', 'qhat1', 'what1', 'qhat2', 'what2', 'z1', 'z2'),
@@ -191,6 +196,14 @@ cdef block_fn block_pointer(str name):
     return NULL
 
 cdef loop_fn loop_pointer(str name):
+    if name == 'rhs_passive_lagrangian':
+        return exo_rhs_passive_lagrangian
+    if name == 'outputs_passive_lagrangian':
+        return exo_outputs_passive_lagrangian
+    if name == 'rhs_passive_paper':
+        return exo_rhs_passive_paper
+    if name == 'outputs_passive_paper':
+        return exo_outputs_passive_paper
     if name == 'rhs_nominal_lagrangian':
         return exo_rhs_nominal_lagrangian
     if name == 'outputs_nominal_lagrangian':

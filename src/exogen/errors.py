@@ -10,5 +10,5 @@ class SimulationDiverged(RuntimeError):
 
     def __init__(self, t, state, result):
         self.t, self.state, self.result = t, state, result
-        super().__init__(f"simulation diverged at t = {t:.6g} s: state = {list(state)}; "
+        super().__init__(f"simulation diverged at t = {t:.6g} s: state = {[float(v) for v in state]}; "
                          f"{0 if result is None else len(result.t)} samples kept")

@@ -1,0 +1,182 @@
+"""RK4 driver, Stepper, threads, divergence and parameter checks (issue 3)."""
+import threading
+
+import numpy as np
+import pytest
+
+import exogen
+from exogen import _core
+
+
+def passive_params(scenario="nominal"):
+    """Table 1 plant with no interaction and no load: the undamped, unactuated leg."""
+    p = exogen.load_scenario(scenario).params()
+    p["k"] = 0.0
+    p["tau_load"] = 0.0
+    return p
+
+
+def passive_run(h, duration, x0, variant="lagrangian"):
+    n = int(round(duration / h))
+    t, x, _, _, bad = _core.run("passive", variant, passive_params(), x0, h, n, n, 0)
+    assert bad is None
+    return x[-1]
+
+
+def energy(p, x):
+    """T + V of the lagrangian plant, written from DESIGN.md sections 1-2 (not from derive/)."""
+    m1, m2 = p["plant"]["m"]
+    l1, _ = p["plant"]["l"]
+    d1, d2 = p["plant"]["d"]
+    I1, I2 = p["plant"]["I"]
+    g = p["plant"]["g"]
+    q1, w1, q2, w2 = x.T
+    phi2, phi2dot = q1 - q2, w1 - w2
+    vc1sq = (d1 * w1) ** 2
+    vx2 = l1 * np.cos(q1) * w1 + d2 * np.cos(phi2) * phi2dot
+    vy2 = l1 * np.sin(q1) * w1 + d2 * np.sin(phi2) * phi2dot
+    T = 0.5 * m1 * vc1sq + 0.5 * I1 * w1**2 + 0.5 * m2 * (vx2**2 + vy2**2) + 0.5 * I2 * phi2dot**2
+    V = -m1 * g * d1 * np.cos(q1) - m2 * g * (l1 * np.cos(q1) + d2 * np.cos(phi2))
+    return T + V
+
+
+def test_rk4_is_fourth_order():
+    x0 = [0.8, 0.0, 0.5, 0.0]
+    exact = passive_run(1e-4, 2.0, x0)
+    hs = np.array([0.01, 0.005, 0.0025, 0.00125])   # the asymptotic range for this swing
+    errs = np.array([np.abs(passive_run(h, 2.0, x0) - exact).max() for h in hs])
+    slope = np.polyfit(np.log(hs), np.log(errs), 1)[0]
+    assert abs(slope - 4.0) <= 0.3, (slope, errs)
+
+
+def test_energy_conserved_without_torque():
+    p = passive_params()
+    t, x, _, _, bad = _core.run("passive", "lagrangian", p, [0.8, 0.0, 0.5, 0.0], 1e-3, 10000, 1, 0)
+    E = energy(p, x)
+    drift = np.abs(E - E[0]).max() / abs(E[0])
+    assert drift < 1e-8, drift
+
+
+def test_paper_variant_is_not_energy_consistent():
+    """The paper's printed M12 and G2 do not come from one T and V: the same check fails for it."""
+    p = passive_params()
+    _, x, _, _, _ = _core.run("passive", "paper", p, [0.8, 0.0, 0.5, 0.0], 1e-3, 10000, 1, 0)
+    E = energy(p, x)
+    assert np.abs(E - E[0]).max() / abs(E[0]) > 1e-3
+
+
+@pytest.mark.parametrize("name", ["nominal", "do-full-state", "hgo-do", "hgo-do-fb"])
+def test_stepper_equals_simulate_bit_for_bit(name):
+    sc = exogen.load_scenario(name, ["simulation.duration=11.0"])   # spans the load step at 10 s
+    res = exogen.simulate(sc)
+    st = exogen.Stepper(sc)
+    states, outputs = [st.state], [st.outputs()]
+    for _ in range(sc.n_steps):
+        st.step()
+        states.append(st.state)
+        outputs.append(st.outputs())
+    assert np.array_equal(np.array(states), res.state)
+    assert np.array_equal(np.array(outputs)[:, :2], res.tau)
+    assert st.t == res.t[-1]
+
+
+def test_decimate_stores_every_kth_step():
+    sc = exogen.load_scenario("hgo-do", ["simulation.duration=2.0"])
+    full, dec = exogen.simulate(sc), exogen.simulate(sc, decimate=10)
+    assert len(dec.t) == 201
+    assert np.array_equal(dec.state, full.state[::10]) and np.array_equal(dec.t, full.t[::10])
+    with pytest.raises(ValueError, match="decimate"):
+        exogen.simulate(sc, decimate=0)
+
+
+def test_threads_give_serial_results():
+    scs = [exogen.load_scenario(n) for n in ("hgo-do", "do-full-state", "hgo-do", "nominal")]
+    serial = [exogen.simulate(s) for s in scs]
+    out = [None] * len(scs)
+
+    def work(i):
+        out[i] = exogen.simulate(scs[i])
+
+    threads = [threading.Thread(target=work, args=(i,)) for i in range(len(scs))]
+    for th in threads:
+        th.start()
+    for th in threads:
+        th.join()
+    for a, b in zip(serial, out):
+        assert np.array_equal(a.state, b.state) and np.array_equal(a.tau_d, b.tau_d)
+
+
+def test_disturbance_switch_is_per_step():
+    """A step starting before t_on has tau_d = 0 in all stages; one starting at t_on has it on."""
+    sc = exogen.load_scenario("nominal", ["simulation.duration=10.5"])
+    res = exogen.simulate(sc)
+    on = res.t >= sc.t_on
+    assert np.all(res.tau_d[~on] == 0.0)
+    assert np.all(np.abs(res.tau_d[on][:, 0] - 0.5) < 0.2)
+
+
+def divergent():
+    # position gain far past RK4's stability at h = 0.01: the closed loop blows up
+    return exogen.load_scenario("nominal", ["gains=custom", "controller.kp=1e5", "controller.kd=1e3",
+                                            "simulation.h=0.01"])
+
+
+def test_divergence_raises_with_time_state_and_partial_result():
+    with pytest.raises(exogen.SimulationDiverged) as info:
+        exogen.simulate(divergent())
+    e = info.value
+    assert 0 < e.t < 30
+    assert not np.all(np.isfinite(e.state))
+    assert len(e.result.t) >= 1 and np.all(np.isfinite(e.result.state))
+    assert e.result.t[-1] < e.t
+    assert f"{e.t:.6g}" in str(e)
+
+
+def test_stepper_divergence():
+    st = exogen.Stepper(divergent())
+    with pytest.raises(exogen.SimulationDiverged):
+        for _ in range(3000):
+            st.step()
+
+
+@pytest.mark.parametrize("override, field", [
+    ("parameters.m=[-3.0, 2.0]", "parameters.m[0]"),
+    ("parameters.m=0", "parameters.m[0]"),
+    ("plant.m=[3.0, -1.0]", "plant.m[1]"),
+    ("parameters.l=[0.5, 0.0]", "parameters.l[1]"),
+    ("parameters.I=[-0.05, 0.02]", "parameters.I[0]"),
+    ("parameters.d=[0.6, 0.2]", "parameters.d[0]"),
+    ("parameters.d=[0.25, 0.5]", "parameters.d[1]"),
+    ("parameters.g=0", "parameters.g"),
+    ("controller.alpha=[8, -1]", "controller.alpha[1]"),
+    ("controller.theta=0", "controller.theta[0]"),
+    ("controller.Tp=-0.5", "controller.Tp"),
+    ("simulation.h=0", "simulation.h"),
+    ("simulation.h=-0.001", "simulation.h"),
+    ("simulation.duration=0", "simulation.duration"),
+    ("simulation.h=40.0", "simulation.h"),
+    ("controller.theta=3000", "controller.theta[0]"),
+    ("controller.alpha=[8, 2800]", "controller.alpha[1]"),
+    ("disturbance.t_on=10.0005", "disturbance.t_on"),
+])
+def test_bad_parameters_raise_value_error_naming_the_field(override, field):
+    name = "hgo-do"
+    with pytest.raises(ValueError) as info:
+        exogen.load_scenario(name, [override])
+    assert field in str(info.value)
+    assert "\n" not in str(info.value)
+
+
+def test_custom_gain_checks():
+    with pytest.raises(ValueError, match=r"controller\.kp\[0\]"):
+        exogen.load_scenario("nominal", ["gains=custom", "controller.kp=[-1, 1]", "controller.kd=1"])
+    with pytest.raises(ValueError, match=r"controller\.kd\[1\]"):
+        exogen.load_scenario("nominal", ["gains=custom", "controller.kp=1", "controller.kd=[1, 0]"])
+    with pytest.raises(ValueError, match="gains = 'custom'"):
+        exogen.load_scenario("nominal", ["controller.kp=5"])
+
+
+def test_rk4_bound_applies_only_where_the_observer_runs():
+    exogen.load_scenario("nominal", ["controller.theta=3000"])            # no HGO: accepted
+    with pytest.raises(ValueError, match="stability bound"):
+        exogen.load_scenario("do-full-state", ["controller.alpha=3000"])
