@@ -21,7 +21,7 @@ $(VENV)/.installed: $(VENV)/.created $(CORE_SOURCES)
 	touch $@
 
 $(VENV)/.installed-test: $(VENV)/.installed
-	$(PIP) install --quiet --no-build-isolation -e ".[test]"
+	$(PIP) install --quiet --no-build-isolation -e ".[test,plot]"
 	touch $@
 
 install: $(VENV)/.installed
@@ -44,7 +44,7 @@ check-generated: $(VENV)/.installed-test
 run: $(VENV)/.installed
 	$(PY) -m exogen.run $(SCENARIO) --force
 
-## test: install the test extras and run the suite
+## test: install the test and plot extras and run the suite
 test: $(VENV)/.installed-test
 	$(PY) -m pytest -q
 

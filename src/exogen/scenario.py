@@ -24,6 +24,7 @@ N_JOINTS = 2
 RK4_REAL_BOUND = 2.785293563405282
 MODES = {"nominal": "nominal", "do-full-state": "do_full_state", "hgo-do": "hgo_do"}
 GAIN_SETS = ("chen", "paper-literal", "custom")
+MAX_STEPS = 10**9
 
 
 @dataclass(frozen=True)
@@ -348,6 +349,8 @@ class Scenario:
         h, T = self.h, self.duration
         if h > T:
             fail("simulation.h", f"step {h:g} s is longer than the duration {T:g} s; allowed 0 < h <= duration")
+        if T / h > MAX_STEPS:
+            fail("simulation.h", f"duration / h = {T / h:.3g} steps; allowed at most {MAX_STEPS:.0e}")
         if abs(T / h - round(T / h)) > 1e-9 * max(1.0, T / h):
             fail("simulation.duration", f"{T:g} s is not a whole number of steps h = {h:g} s")
         if abs(self.t_on / h - round(self.t_on / h)) > 1e-9 * max(1.0, self.t_on / h):

@@ -1,0 +1,55 @@
+"""Performance indices of eq. (30)-(32): IAE, ISE, RMSE per channel, over a run and after t_on."""
+import numpy as np
+
+#: The paper's Table 2 (disturbance estimation, section 6.3), for magnitudes it does not state.
+PAPER_TABLE_2 = {"IAE": 1.49, "ISE": 0.84, "RMSE": 0.20}
+
+
+def _integral(t, f):
+    """Trapezoidal integral of each column of f over t."""
+    if len(t) < 2:
+        return np.zeros(f.shape[1])
+    return (0.5 * (f[1:] + f[:-1]) * np.diff(t)[:, None]).sum(axis=0)
+
+
+def indices(t, e):
+    """IAE = int |e| dt (30), ISE = int e^2 dt (31), RMSE = sqrt(mean e^2) (32), per column of e."""
+    e = np.asarray(e, dtype=float)
+    return {"IAE": _integral(t, np.abs(e)).tolist(), "ISE": _integral(t, e**2).tolist(),
+            "RMSE": np.sqrt(np.mean(e**2, axis=0)).tolist()}
+
+
+def channels(result):
+    """The error signals a run has: tracking always, velocity estimate with an HGO, disturbance with a DO."""
+    out = {"tracking error q - q_d [rad]": result.error}
+    if result.xhat is not None:
+        out["velocity estimate error what - qdot [rad/s]"] = result.xhat[:, 1::2] - result.x[:, 1::2]
+    if result.tauhat_d is not None:
+        out["disturbance estimate error tau_d - tauhat_d [N m]"] = result.tau_d - result.tauhat_d
+    return out
+
+
+def metrics(result):
+    """{channel: {"whole run": indices, "t >= t_on": indices}} for the result's channels."""
+    t, t_on = result.t, result.scenario.t_on
+    after = t >= t_on
+    out = {}
+    for name, e in channels(result).items():
+        out[name] = {"whole run": indices(t, e)}
+        if after.any():
+            out[name]["t >= t_on"] = indices(t[after], e[after])
+    return out
+
+
+def table(m):
+    """The metrics as a text table, the paper's Table 2 beside the disturbance rows."""
+    rows = [f"{'signal':52s} {'window':10s} {'joint':>5s} {'IAE':>11s} {'ISE':>11s} {'RMSE':>11s}"]
+    for name, windows in m.items():
+        for window, ix in windows.items():
+            for j in range(len(ix["IAE"])):
+                row = (f"{name:52s} {window:10s} {j + 1:5d} {ix['IAE'][j]:11.4g} {ix['ISE'][j]:11.4g} "
+                       f"{ix['RMSE'][j]:11.4g}")
+                if name.startswith("disturbance") and window == "whole run" and j == 0:
+                    row += "   paper Table 2: IAE {IAE}, ISE {ISE}, RMSE {RMSE}".format(**PAPER_TABLE_2)
+                rows.append(row)
+    return "\n".join(rows)

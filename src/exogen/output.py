@@ -1,0 +1,69 @@
+"""Writing a run's results atomically: DIR/NAME/ appears complete or not at all."""
+import json
+import os
+import shutil
+import tempfile
+from pathlib import Path
+
+import numpy as np
+
+def columns(result):
+    """[(column name with unit, array)] of the trajectory, in CSV order."""
+    cols = [("t [s]", result.t)]
+    for i in (1, 2):
+        cols += [(f"q{i} [rad]", result.x[:, 2 * i - 2]), (f"q{i}dot [rad/s]", result.x[:, 2 * i - 1])]
+    for i in (1, 2):
+        cols += [(f"q{i}d [rad]", result.x_ref[:, 2 * i - 2]), (f"q{i}d_dot [rad/s]", result.x_ref[:, 2 * i - 1])]
+    if result.xhat is not None:
+        for i in (1, 2):
+            cols += [(f"qhat{i} [rad]", result.xhat[:, 2 * i - 2]), (f"what{i} [rad/s]", result.xhat[:, 2 * i - 1])]
+    if result.tauhat is not None:
+        cols += [(f"tauhat{i} [rad/s^2]", result.tauhat[:, i - 1]) for i in (1, 2)]
+        cols += [(f"tauhat_d{i} [N m]", result.tauhat_d[:, i - 1]) for i in (1, 2)]
+    cols += [(f"tau{i} [N m]", result.tau[:, i - 1]) for i in (1, 2)]
+    cols += [(f"tau_d{i} [N m]", result.tau_d[:, i - 1]) for i in (1, 2)]
+    return cols
+
+
+def npz_arrays(result):
+    out = {"t": result.t, "x": result.x, "x_ref": result.x_ref, "tau": result.tau, "tau_d": result.tau_d,
+           "state": result.state}
+    for name in ("xhat", "tauhat", "tauhat_d"):
+        if getattr(result, name) is not None:
+            out[name] = getattr(result, name)
+    return out
+
+
+def write_results(directory, result, metrics, force=False, figures=None, extra=None):
+    """Write trajectory.csv, trajectory.npz, metrics.json, scenario.toml (and figures) into directory.
+
+    Everything goes to a temporary sibling folder that is renamed into place
+    when complete. An existing directory is kept unless force=True.
+    """
+    directory = Path(directory)
+    if directory.exists() and not force:
+        raise FileExistsError(f"{directory} exists; pass --force to replace it")
+    directory.parent.mkdir(parents=True, exist_ok=True)
+    tmp = Path(tempfile.mkdtemp(dir=directory.parent, prefix=f".{directory.name}.tmp-"))
+    try:
+        os.chmod(tmp, 0o755)
+        cols = columns(result)
+        data = np.column_stack([c for _, c in cols])
+        np.savetxt(tmp / "trajectory.csv", data, delimiter=",", fmt="%.17g",
+                   header=",".join(n for n, _ in cols), comments="")
+        np.savez(tmp / "trajectory.npz", **npz_arrays(result))
+        (tmp / "metrics.json").write_text(json.dumps({**metrics, **(extra or {})}, indent=2) + "\n")
+        (tmp / "scenario.toml").write_text(result.scenario.to_toml())
+        for name, fig in (figures or {}).items():
+            fig.savefig(tmp / name)
+        if directory.exists():
+            old = Path(tempfile.mkdtemp(dir=directory.parent, prefix=f".{directory.name}.old-"))
+            os.replace(directory, old / directory.name)
+            os.replace(tmp, directory)
+            shutil.rmtree(old)
+        else:
+            os.replace(tmp, directory)
+    except BaseException:
+        shutil.rmtree(tmp, ignore_errors=True)
+        raise
+    return directory

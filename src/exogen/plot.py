@@ -1,0 +1,61 @@
+"""Figures in the paper's layout (Figs 3-11). Needs the optional extra exogen[plot] (matplotlib)."""
+INSTALL_HINT = "plots need matplotlib: pip install 'exogen[plot]' (or pip install matplotlib)"
+
+
+def available():
+    try:
+        import matplotlib  # noqa: F401
+    except ImportError:
+        return False
+    return True
+
+
+def figures(result):
+    """{file name: matplotlib Figure}: angles vs reference, torques, disturbance vs estimate, velocities."""
+    import matplotlib
+    matplotlib.use("Agg")
+    from matplotlib.figure import Figure
+
+    t, name = result.t, result.scenario.name
+    figs = {}
+
+    def pair(title, ylabel):
+        fig = Figure(figsize=(8, 5.5), dpi=80, layout="constrained")
+        axes = fig.subplots(2, 1, sharex=True)
+        fig.suptitle(f"{name}: {title}")
+        for i, ax in enumerate(axes):
+            ax.set_ylabel(ylabel.format(i + 1))
+            ax.grid(alpha=0.3)
+        axes[-1].set_xlabel("t [s]")
+        return fig, axes
+
+    fig, axes = pair("joint angles and references", "q{} [rad]")
+    for i, ax in enumerate(axes):
+        ax.plot(t, result.x_ref[:, 2 * i], "k--", lw=1, label="reference")
+        ax.plot(t, result.x[:, 2 * i], lw=1.2, label="q")
+        if result.xhat is not None:
+            ax.plot(t, result.xhat[:, 2 * i], ":", lw=1, label="HGO estimate")
+        ax.legend(loc="upper right", fontsize=8)
+    figs["angles.png"] = fig
+
+    fig, axes = pair("control torques", "tau{} [N m]")
+    for i, ax in enumerate(axes):
+        ax.plot(t, result.tau[:, i], lw=1.2)
+    figs["torques.png"] = fig
+
+    if result.tauhat_d is not None:
+        fig, axes = pair("disturbance torque and its estimate", "tau_d{} [N m]")
+        for i, ax in enumerate(axes):
+            ax.plot(t, result.tau_d[:, i], "k", lw=1.2, label="tau_d")
+            ax.plot(t, result.tauhat_d[:, i], "--", lw=1.2, label="DO estimate M tauhat")
+            ax.legend(loc="upper left", fontsize=8)
+        figs["disturbance.png"] = fig
+
+    if result.xhat is not None:
+        fig, axes = pair("joint velocities and HGO estimates", "q{}dot [rad/s]")
+        for i, ax in enumerate(axes):
+            ax.plot(t, result.x[:, 2 * i + 1], "k", lw=1.2, label="velocity")
+            ax.plot(t, result.xhat[:, 2 * i + 1], "--", lw=1.2, label="HGO estimate")
+            ax.legend(loc="upper right", fontsize=8)
+        figs["velocity.png"] = fig
+    return figs

@@ -1,0 +1,76 @@
+"""python -m exogen.run SCENARIO: simulate a scenario, print its metrics, write its results.
+
+Exit status: 0 done, 1 the simulation diverged (what it computed is written),
+2 bad input (nothing written).
+"""
+import argparse
+import sys
+from pathlib import Path
+
+from . import output, plot
+from .errors import ScenarioError, SimulationDiverged
+from .metrics import metrics, table
+from .scenario import available, load_scenario
+from .simulate import simulate
+
+
+def parser():
+    ap = argparse.ArgumentParser(prog="python -m exogen.run", description=__doc__,
+                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("scenario", nargs="?", help="a name from scenarios/ (see --list) or a path to a .toml file")
+    ap.add_argument("--list", action="store_true", help="list the bundled scenarios and exit")
+    ap.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
+                    help="override a scenario value, e.g. --set controller.alpha=20 (repeatable)")
+    ap.add_argument("--model", choices=("lagrangian", "paper"), help="model variant (overrides the scenario's)")
+    ap.add_argument("--out", default="results", metavar="DIR", help="results folder (default: results/)")
+    ap.add_argument("--plot", action="store_true", help="also write PNG figures (needs exogen[plot])")
+    ap.add_argument("--force", action="store_true", help="replace an existing DIR/SCENARIO")
+    ap.add_argument("--quiet", action="store_true", help="print nothing but errors")
+    return ap
+
+
+def fail(message):
+    print(f"error: {message}", file=sys.stderr)
+    return 2
+
+
+def main(argv=None):
+    args = parser().parse_args(argv)
+    if args.list:
+        for name in available():
+            sc = load_scenario(name)
+            print(f"{name:16s} {sc.data['description']}")
+        return 0
+    if not args.scenario:
+        return fail("no scenario given; choose one of: " + ", ".join(available()) + " (or a .toml path)")
+    overrides = list(args.set) + ([f"model={args.model}"] if args.model else [])
+    try:
+        sc = load_scenario(args.scenario, overrides)
+    except ScenarioError as e:
+        return fail(str(e))
+    target = Path(args.out) / sc.name
+    if target.exists() and not args.force:
+        return fail(f"{target} exists; pass --force to replace it")
+    if args.plot and not plot.available():
+        return fail(plot.INSTALL_HINT)
+
+    status, extra = 0, {}
+    try:
+        result = simulate(sc)
+    except SimulationDiverged as e:
+        print(f"error: {e}", file=sys.stderr)
+        result, status = e.result, 1
+        extra = {"diverged": {"t": e.t, "state": [float(v) for v in e.state]}}
+    m = metrics(result)
+    figs = plot.figures(result) if args.plot else None
+    output.write_results(target, result, m, force=args.force, figures=figs, extra=extra)
+    if not args.quiet:
+        print(f"{sc.name}: {sc.mode}, model {sc.model}, gains {sc.data['gains']}, "
+              f"{len(result.t)} samples to t = {result.t[-1]:g} s")
+        print(table(m))
+        print(f"wrote {target}/")
+    return status
+
+
+if __name__ == "__main__":
+    sys.exit(main())
