@@ -7,7 +7,7 @@ two threads never share anything.
 """
 import numpy as np
 
-from libc.math cimport isfinite
+from libc.math cimport NAN, fabs, isfinite
 from libc.stdlib cimport free, malloc
 from libc.string cimport memcpy
 
@@ -222,3 +222,81 @@ cdef class CoreStepper:
         cdef double[::1] out = result
         self.g(self.k * self.h, self.x, &self.p, self.k >= self.k_on, &out[0])
         return result
+
+
+cdef void _batch_run(loop_fn f, block_fn ref, const exo_params *p, double *x, int n, double h, long n_steps,
+                     long k_on, long decimate, double *traj, double *met, double *t_bad,
+                     double *work) noexcept nogil:
+    """One run of a batch: RK4 in place on x, tracking-error metrics into met, states into traj if given.
+
+    met: [IAE1, IAE2, ISE1, ISE2, SSE1, SSE2] over the whole run, then the same over k >= k_on.
+    """
+    cdef double r[6]
+    cdef double e[2]
+    cdef double e_prev[2]
+    cdef long k = 0, s = 0
+    cdef int i, j
+    cdef double t
+    for j in range(12):
+        met[j] = 0.0
+    t_bad[0] = NAN
+    while True:
+        t = k * h
+        ref(&t, p, r)
+        e[0] = x[0] - r[0]
+        e[1] = x[2] - r[2]
+        for j in range(2):
+            met[4 + j] += e[j] * e[j]
+            if k >= k_on:
+                met[10 + j] += e[j] * e[j]
+            if k > 0:
+                met[j] += 0.5 * h * (fabs(e_prev[j]) + fabs(e[j]))
+                met[2 + j] += 0.5 * h * (e_prev[j] * e_prev[j] + e[j] * e[j])
+                if k > k_on:
+                    met[6 + j] += 0.5 * h * (fabs(e_prev[j]) + fabs(e[j]))
+                    met[8 + j] += 0.5 * h * (e_prev[j] * e_prev[j] + e[j] * e[j])
+            e_prev[j] = e[j]
+        if traj != NULL and k % decimate == 0:
+            for i in range(n):
+                traj[s * n + i] = x[i]
+            s += 1
+        if k == n_steps:
+            break
+        if not rk4_step(f, t, h, x, n, p, k >= k_on, work):
+            t_bad[0] = (k + 1) * h
+            break
+        k += 1
+
+
+def run_batch_chunk(str mode, str variant, params, double[:, ::1] x, double h, long n_steps, long k_on,
+                    long decimate, traj, double[:, ::1] met, double[::1] t_bad, Py_ssize_t start, Py_ssize_t stop):
+    """Runs start..stop of a batch, in place on x (N, n), met (N, 12), t_bad (N,), traj (N, samples, n) or None.
+
+    Releases the GIL: call it from several threads on disjoint ranges.
+    """
+    cdef loop_fn f = _loop(f"rhs_{mode}_{variant}")
+    cdef block_fn ref = block_pointer("reference")
+    arr = np.ascontiguousarray(params)
+    if arr.dtype != PARAMS_DTYPE or arr.ndim != 1 or arr.shape[0] != x.shape[0]:
+        raise TypeError("params must be a 1-d array of exogen.PARAMS_DTYPE, one record per run")
+    cdef int n = x.shape[1]
+    if n != len(MODES[mode]):
+        raise ValueError(f"mode {mode!r} has {len(MODES[mode])} states, got {n}")
+    cdef const unsigned char[::1] raw = arr.view(np.uint8).reshape(-1)
+    cdef const exo_params *pp = <const exo_params *>&raw[0]
+    cdef double[:, :, ::1] tv
+    cdef double *tp = NULL
+    cdef Py_ssize_t samples = 0
+    if traj is not None:
+        tv = traj
+        samples = tv.shape[1]
+    cdef double *work = <double *>malloc(5 * n * sizeof(double))
+    if work == NULL:
+        raise MemoryError()
+    cdef Py_ssize_t i
+    with nogil:
+        for i in range(start, stop):
+            if samples:
+                tp = &tv[i, 0, 0]
+            _batch_run(f, ref, pp + i, &x[i, 0], n, h, n_steps, k_on, decimate, tp, &met[i, 0], &t_bad[i], work)
+    free(work)

@@ -1,0 +1,96 @@
+"""The hand-written numpy reference against the generated loop; the compiled batch (issue 5)."""
+import numpy as np
+import pytest
+
+import exogen
+from exogen import _core, reference
+from exogen.metrics import indices
+
+
+@pytest.mark.parametrize("name", ["nominal", "do-full-state", "hgo-do", "hgo-do-fb"])
+@pytest.mark.parametrize("model", ["lagrangian", "paper"])
+def test_generated_loop_equals_reference(name, model):
+    sc = exogen.load_scenario(name, [f"model={model}"])
+    t, states, outputs = reference.simulate(sc)
+    res = exogen.simulate(sc)
+    assert np.array_equal(t, res.t)
+    assert np.abs(states - res.state).max() <= 1e-10
+    assert np.abs(outputs[:, 0:2] - res.tau).max() <= 1e-10
+    assert np.abs(outputs[:, 2:4] - res.tau_d).max() <= 1e-10
+    assert np.abs(outputs[:, 8:12] - res.x_ref).max() <= 1e-10
+    if res.tauhat is not None:
+        assert np.abs(outputs[:, 4:6] - res.tauhat).max() <= 1e-10
+        assert np.abs(outputs[:, 6:8] - res.tauhat_d).max() <= 1e-10
+
+
+def jittered(sc, n, seed=7):
+    rng = np.random.default_rng(seed)
+    p = np.repeat(sc.params()[None], n)
+    for where in ("plant", "ctrl"):
+        p[where]["m"] *= rng.uniform(0.8, 1.2, (n, 2))
+        p[where]["I"] *= rng.uniform(0.8, 1.2, (n, 2))
+    p["alpha"] *= rng.uniform(0.5, 2.0, (n, 2))
+    p["tau_load"] *= rng.uniform(0.0, 2.0, (n, 2))
+    return p
+
+
+@pytest.mark.parametrize("name", ["nominal", "do-full-state", "hgo-do"])
+def test_batched_reference_equals_single_runs(name):
+    sc = exogen.load_scenario(name, ["simulation.duration=10.5"])
+    p = jittered(sc, 4)
+    x0 = exogen.batch.initial_states(sc, p)
+    final, states, _ = reference.run_batch(sc.kernel_mode, sc.model, p, x0, sc.h, sc.n_steps, sc.k_on, store=True)
+    for i in range(len(p)):
+        P = reference.prepare(p[i])
+        s, single, _ = reference._run(sc.kernel_mode, sc.model, P, [float(v) for v in x0[i]], sc.h, sc.n_steps,
+                                      sc.k_on, True)
+        # numpy's vectorised sin/cos may differ from math.sin in the last bit: 1e-12, not bit for bit
+        assert np.abs(np.array(single) - states[i]).max() <= 1e-12
+        assert np.abs(np.array(s) - final[i]).max() <= 1e-12
+
+
+@pytest.mark.parametrize("name", ["nominal", "do-full-state", "hgo-do", "hgo-do-fb"])
+def test_batch_equals_single_runs_bit_for_bit(name):
+    sc = exogen.load_scenario(name, ["simulation.duration=12.0"])
+    p = jittered(sc, 5)
+    b = exogen.simulate_batch(sc, p, trajectories=True)
+    x0 = exogen.batch.initial_states(sc, p)
+    for i in range(len(p)):
+        t, states, outputs, _, bad = _core.run(sc.kernel_mode, sc.model, p[i], x0[i], sc.h, sc.n_steps, 1, sc.k_on)
+        assert bad is None
+        assert np.array_equal(b.states[i], states) and np.array_equal(b.final_state[i], states[-1])
+        e = states[:, 0:4:2] - outputs[:, 8:12:2]
+        on = t >= sc.t_on
+        whole, after = indices(t, e), indices(t[on], e[on])
+        for got, want in ((b.iae[i], whole["IAE"]), (b.ise[i], whole["ISE"]), (b.rmse[i], whole["RMSE"]),
+                          (b.iae_on[i], after["IAE"]), (b.ise_on[i], after["ISE"]), (b.rmse_on[i], after["RMSE"])):
+            assert np.allclose(got, want, rtol=1e-12, atol=0)
+    assert np.array_equal(b.t, t)
+
+
+def test_batch_threads_equal_one_thread():
+    sc = exogen.load_scenario("hgo-do", ["simulation.duration=3.0"])
+    p = jittered(sc, 9)
+    one, two = exogen.simulate_batch(sc, p, threads=1), exogen.simulate_batch(sc, p, threads=2)
+    for field in ("final_state", "iae", "ise", "rmse", "iae_on", "rmse_on"):
+        assert np.array_equal(getattr(one, field), getattr(two, field))
+
+
+def test_batch_reports_divergence_per_run():
+    sc = exogen.load_scenario("nominal", ["gains=custom", "controller.kp=13.0", "controller.kd=5.0",
+                                          "simulation.h=0.01"])
+    p = np.repeat(sc.params()[None], 3)
+    p["kp"][1] = 1e5
+    p["kd"][1] = 1e3
+    b = exogen.simulate_batch(sc, p)
+    assert list(b.diverged) == [False, True, False]
+    assert 0 < b.t_diverged[1] < sc.duration
+
+
+def test_batch_bad_input():
+    sc = exogen.load_scenario("nominal")
+    with pytest.raises(ValueError, match="PARAMS_DTYPE"):
+        exogen.simulate_batch(sc, np.zeros(3))
+    with pytest.raises(ValueError, match="threads"):
+        exogen.simulate_batch(sc, np.repeat(sc.params()[None], 2), threads=0)
+    assert exogen.batch.trajectory_bytes(sc, 1000) == 1000 * 30001 * 4 * 8
