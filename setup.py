@@ -1,7 +1,20 @@
-"""Build the compiled core: the generated C (generated/) and its Cython wrapper (src/exogen)."""
+"""Build the compiled core: the generated C (generated/) and its Cython wrappers (src/exogen).
+
+exogen._core: the scalar kernels, RK4 loop, Stepper and batch (portable flags).
+exogen._lanes: the structure-of-arrays kernels for batches, vectorised for the
+build machine (EXOGEN_MARCH, default "native"; set it empty for a portable
+build) with glibc's vector sin/cos (libmvec) on x86-64 Linux.
+"""
+import os
+import platform
+import sys
+
 import numpy
 from Cython.Build import cythonize
 from setuptools import Extension, setup
+
+LIBMVEC = sys.platform.startswith("linux") and platform.machine() in ("x86_64", "AMD64")
+MARCH = os.environ.get("EXOGEN_MARCH", "native")
 
 core = Extension(
     "exogen._core",
@@ -12,9 +25,21 @@ core = Extension(
     libraries=["m"],
 )
 
+lanes = Extension(
+    "exogen._lanes",
+    sources=["src/exogen/_lanes.pyx", "generated/exo_lanes.c"],
+    include_dirs=["generated", numpy.get_include()],
+    define_macros=[("NPY_NO_DEPRECATED_API", "NPY_1_7_API_VERSION"), ("EXO_OMP_SIMD", "1")]
+    + ([("EXO_LIBMVEC", "1")] if LIBMVEC else []),
+    # no -ffast-math: the arithmetic is the scalar kernels' (no FMA contraction either); only sin/cos differ
+    extra_compile_args=["-O3", "-fno-math-errno", "-fopenmp-simd", "-ffp-contract=off",
+                        "-fno-builtin-sin", "-fno-builtin-cos"] + ([f"-march={MARCH}"] if MARCH else []),
+    libraries=(["mvec"] if LIBMVEC else []) + ["m"],
+)
+
 setup(
     package_dir={"exogen": "src/exogen", "exogen.scenarios": "scenarios"},
     packages=["exogen", "exogen.scenarios"],
     package_data={"exogen.scenarios": ["*.toml"]},
-    ext_modules=cythonize([core], include_path=["generated"], language_level=3),
+    ext_modules=cythonize([core, lanes], include_path=["generated"], language_level=3),
 )

@@ -30,7 +30,7 @@ def main(argv=None):
 
     from .emit import CGenerator
     from .emit_cython import CythonGenerator
-    from .kernels import MODEL_FIELDS, MODES, PARAM_FIELDS, all_kernels
+    from .kernels import MODEL_FIELDS, MODES, PARAM_FIELDS, all_kernels, flat_layout
 
     start = time.perf_counter()
     out = Path(args.out)
@@ -44,8 +44,13 @@ def main(argv=None):
         header, source, st = c.module(what, stem, kernels)
         files[f"{stem}.h"], files[f"{stem}.c"] = header, source
         stats += st
+    header, source, st = c.module("Closed loops, structure of arrays: EXO_LANES runs side by side (batches).",
+                                  "exo_lanes", loops, flat=flat_layout())
+    files["exo_lanes.h"], files["exo_lanes.c"] = header, source
+    stats += st
     files["exo_kernels.pxi"] = CythonGenerator().pxi(MODEL_FIELDS, PARAM_FIELDS,
                                                      [("exo_model", blocks), ("exo_closed_loop", loops)], MODES)
+    files["exo_lanes.pxi"] = CythonGenerator().lanes_pxi(loops)
     for name, text in sorted(files.items()):
         _write(out / name, text)
     elapsed = time.perf_counter() - start

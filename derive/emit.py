@@ -12,6 +12,7 @@ from dataclasses import dataclass
 import sympy as sp
 from sympy.codegen.ast import (Assignment, CodeBlock, Declaration, Element, FunctionDefinition,
                                FunctionPrototype, Pointer, Type, Variable, intc, real, value_const)
+from sympy.codegen.cnodes import restrict
 from sympy.codegen.rewriting import create_expand_pow_optimization, optimize
 from sympy.printing.c import C99CodePrinter
 
@@ -42,18 +43,41 @@ def _ident(expr):
     return re.sub(r"[^0-9A-Za-z_]", "_", s)
 
 
+def _split(a, avail):
+    """(b, c) with a = b + c and both b and +-c among avail, or None."""
+    if not isinstance(a, sp.Add):
+        return None
+    for term in a.args:
+        rest = a - term
+        if rest in avail and (term in avail or -term in avail):
+            return rest, term
+    return None
+
+
 def hoist_trig(exprs):
-    """Replace sin(a), cos(a) by locals, one sin and one cos per distinct angle a."""
+    """Replace sin(a), cos(a) by locals: one sin and one cos per distinct angle a.
+
+    An angle that is the sum of two angles already at hand (a link angle
+    q1 - q2 from q1 and q2) gets its sin and cos by the addition formula,
+    with no further call.
+    """
     args = set()
     for e in exprs:
         for f in e.atoms(sp.sin, sp.cos):
             a = f.args[0]
             args.add(-a if a.could_extract_minus_sign() else a)
-    decls, sub = [], {}
-    for a in sorted(args, key=sp.default_sort_key):
+    decls, sub, avail = [], {}, {}
+    for a in sorted(args, key=lambda a: (len(sp.Add.make_args(a)), sp.default_sort_key(a))):
         s, c = sp.Symbol(f"sin_{_ident(a)}", real=True), sp.Symbol(f"cos_{_ident(a)}", real=True)
+        split = _split(a, avail)
+        if split is None:
+            decls += [(s, sp.sin(a)), (c, sp.cos(a))]
+        else:
+            (sb, cb), t = avail[split[0]], split[1]
+            st, ct = avail[t] if t in avail else (-avail[-t][0], avail[-t][1])
+            decls += [(s, sb * ct + cb * st), (c, cb * ct - sb * st)]
+        avail[a] = (s, c)
         sub.update({sp.sin(a): s, sp.cos(a): c, sp.sin(-a): -s, sp.cos(-a): c})
-        decls += [(s, sp.sin(a)), (c, sp.cos(a))]
     out = [e.xreplace(sub) for e in exprs]
     for e in out:
         assert not e.atoms(sp.sin, sp.cos), e.atoms(sp.sin, sp.cos)
@@ -67,7 +91,11 @@ class CGenerator:
         "block": [("in", "const double *"), ("p", "const exo_params *"), ("out", "double *")],
         "loop": [("t", "double"), ("state", "const double *"), ("p", "const exo_params *"),
                  ("dist_on", "int"), ("out", "double *")],
+        # structure of arrays, EXO_LANES runs side by side: x[i] of lane l at x[i * EXO_LANES + l]
+        "lanes": [("t", "double"), ("state", "const double *restrict"), ("p", "const double *restrict"),
+                  ("dist_on", "const double *restrict"), ("out", "double *restrict")],
     }
+    LANES, LANE = sp.Symbol("EXO_LANES", integer=True), sp.Symbol("l", integer=True)
 
     def __init__(self, prefix="exo_"):
         self.prefix = prefix
@@ -84,42 +112,75 @@ class CGenerator:
             else:
                 base = Type(ctype.split()[-2]) if "exo_params" in ctype else real
                 attrs = {value_const} if ctype.startswith("const") else set()
+                if ctype.endswith("restrict"):
+                    attrs.add(restrict)
                 out.append(Pointer(sp.Symbol(name), base, attrs=attrs))
         return out
 
-    def prototype(self, k):
-        proto = FunctionPrototype(Type("void"), self.prefix + k.name, self._args(k.signature))
+    def prototype(self, k, flat=None):
+        sig, name = ("lanes", f"{self.prefix}lanes_{k.name}") if flat else (k.signature, self.prefix + k.name)
+        proto = FunctionPrototype(Type("void"), name, self._args(sig))
         return self.printer.doprint(proto) + ";"
 
-    def function(self, k):
-        """The C definition of kernel k, and its cost."""
+    def _lane_access(self, access, flat):
+        """The structure-of-arrays read of what `access` reads in the scalar kernel."""
+        m = re.fullmatch(r"state\[(\d+)\]", access)
+        if m:
+            return f"state[{m.group(1)}*EXO_LANES + l]"
+        if access == "dist_on":
+            return "dist_on[l]"
+        if access.startswith("p->"):
+            return f"p[{flat.index(access)}*EXO_LANES + l]"
+        return access
+
+    def function(self, k, flat=None):
+        """The C definition of kernel k, and its cost.
+
+        flat: the exo_params layout (kernels.flat_layout()) to print the
+        structure-of-arrays variant of a loop kernel, EXO_LANES runs per call.
+        """
         exprs = [sp.sympify(e) for e in k.outputs]
         trig, exprs = hoist_trig(exprs)
         tmps, exprs = sp.cse(exprs, symbols=sp.numbered_symbols("x"), order="canonical")
         tmps = [(s, optimize(e, self.pow)) for s, e in tmps]
         exprs = [optimize(e, self.pow) for e in exprs]
-        used = set()
-        for e in [*exprs, *(e for _, e in tmps), *(e for _, e in trig)]:
-            used |= e.free_symbols
+        needed = set().union(*(x.free_symbols for x in [*exprs, *(t for _, t in tmps)]))
+        trig_used = []
+        for s, e in reversed(trig):
+            if s in needed:
+                trig_used.insert(0, (s, e))
+                needed |= e.free_symbols
+        sig, name = ("lanes", f"{self.prefix}lanes_{k.name}") if flat else (k.signature, self.prefix + k.name)
         body = []
         params = {name for name, _ in self.SIGNATURES[k.signature]}
         for sym, access in k.loads.items():
-            if sym in used and access not in params:
-                body.append(self._const(sym, sp.Symbol(access)))
-        trig_used = [(s, e) for s, e in trig if any(s in x.free_symbols for x in [*exprs, *(t for _, t in tmps)])]
+            if sym in needed and access not in params:
+                body.append(self._const(sym, sp.Symbol(self._lane_access(access, flat) if flat else access)))
+            elif sym in needed and flat and access == "dist_on":
+                body.append(self._const(sp.Symbol("on"), sp.Symbol("dist_on[l]")))
+        if flat:
+            exprs = [e.xreplace({sp.Symbol("dist_on", real=True): sp.Symbol("on")}) for e in exprs]
+            tmps = [(s, e.xreplace({sp.Symbol("dist_on", real=True): sp.Symbol("on")})) for s, e in tmps]
         body += [self._const(s, e) for s, e in trig_used]
         body += [self._const(s, e) for s, e in tmps]
-        body += [Assignment(Element("out", [i]), e) for i, e in enumerate(exprs)]
+        out_index = (lambda i: i * self.LANES + self.LANE) if flat else (lambda i: i)
+        body += [Assignment(Element("out", [out_index(i)]), e) for i, e in enumerate(exprs)]
         text = self.printer.doprint(CodeBlock(*body))
-        unused = [name for name, _ in self.SIGNATURES[k.signature]
-                  if name != "out" and not re.search(rf"\b{name}\b", text)]
-        voids = "".join(f"   (void){name};\n" for name in unused)
-        fdef = self.printer.doprint(FunctionDefinition(Type("void"), self.prefix + k.name,
-                                                       self._args(k.signature), CodeBlock(*body)))
-        head, rest = fdef.split("{", 1)
-        ops = sum(sp.count_ops(e) for e in [*exprs, *(e for _, e in tmps)])
+        unused = [nm for nm, _ in self.SIGNATURES[sig] if nm != "out" and not re.search(rf"\b{nm}\b", text)]
+        voids = "".join(f"   (void){nm};\n" for nm in unused)
+        if flat:
+            inner = "\n".join("   " + line for line in text.splitlines())
+            fdef = self.printer.doprint(FunctionDefinition(Type("void"), name, self._args(sig), CodeBlock()))
+            head = fdef.split("{", 1)[0]
+            rest = f"EXO_SIMD\n   for (int l = 0; l < EXO_LANES; ++l) {{\n{inner}\n   }}\n}}"
+        else:
+            fdef = self.printer.doprint(FunctionDefinition(Type("void"), name, self._args(sig), CodeBlock(*body)))
+            head, rest = fdef.split("{", 1)
+        ops = sum(sp.count_ops(e) for e in [*exprs, *(e for _, e in tmps),
+                                            *(e for _, e in trig_used if not isinstance(e, (sp.sin, sp.cos)))])
         doc = self._doc(k)
-        return f"{doc}{head.rstrip()}\n{{\n{voids}{rest.lstrip(chr(10))}\n", Stats(k.name, ops, len(trig_used))
+        calls = sum(1 for _, e in trig_used if isinstance(e, (sp.sin, sp.cos)))
+        return f"{doc}{head.rstrip()}\n{{\n{voids}{rest.lstrip(chr(10))}\n", Stats(name[len(self.prefix):], ops, calls)
 
     def _const(self, sym, value):
         return Declaration(Variable(sym, type=real, attrs={value_const}, value=value))
@@ -146,16 +207,31 @@ class CGenerator:
                 f"typedef struct {{\n{model}}} {self.prefix}model;\n\n"
                 f"typedef struct {{\n{params}}} {self.prefix}params;\n\n#endif\n")
 
-    def module(self, what, stem, kernels):
-        """Header and source text of one C module, and the kernels' costs."""
+    def module(self, what, stem, kernels, flat=None, lanes=8):
+        """Header and source text of one C module, and the kernels' costs.
+
+        With flat (the exo_params layout), the module holds the structure-of-
+        arrays variants of the loop kernels, `lanes` runs per call.
+        """
         guard = f"{stem.upper()}_H"
-        protos = "\n".join(self.prototype(k) for k in kernels)
+        protos = "\n".join(self.prototype(k, flat) for k in kernels)
+        extra = (f"/* Runs side by side per call; arrays are [entry][lane]. */\n#define EXO_LANES {lanes}\n\n"
+                 if flat else "")
         header = (banner(what) + f"#ifndef {guard}\n#define {guard}\n\n#include \"{self.prefix}params.h\"\n\n"
-                  f"{protos}\n\n#endif\n")
+                  f"{extra}{protos}\n\n#endif\n")
         parts, stats = [], []
         for k in kernels:
-            text, st = self.function(k)
+            text, st = self.function(k, flat)
             parts.append(text)
             stats.append(st)
-        source = banner(what) + f"#include <math.h>\n\n#include \"{stem}.h\"\n\n" + "\n".join(parts)
+        prelude = ""
+        if flat:
+            prelude = ("/* Built with -DEXO_OMP_SIMD -fopenmp-simd the lane loops are vectorised; with\n"
+                       " * -DEXO_LIBMVEC (GCC on x86-64 glibc, with -fno-builtin-sin -fno-builtin-cos and\n"
+                       " * -lmvec) sin and cos are glibc's vector variants. errno is not read. */\n"
+                       "#if defined(EXO_LIBMVEC) && defined(__GNUC__)\n"
+                       "__attribute__((simd(\"notinbranch\"), const)) double sin(double);\n"
+                       "__attribute__((simd(\"notinbranch\"), const)) double cos(double);\n#endif\n"
+                       "#ifdef EXO_OMP_SIMD\n#define EXO_SIMD _Pragma(\"omp simd\")\n#else\n#define EXO_SIMD\n#endif\n\n")
+        source = banner(what) + f"#include <math.h>\n\n#include \"{stem}.h\"\n\n" + prelude + "\n".join(parts)
         return header, source, stats

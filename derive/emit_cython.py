@@ -5,7 +5,8 @@ kernels by hand: adding a kernel to derive/kernels.py is enough.
 """
 GENERATED_BY = "derive/ (python -m derive, `make derive`)"
 
-SIG = {"block": "const double *inp, const exo_params *p, double *out",
+SIG = {"lanes": "double t, const double *state, const double *p, const double *dist_on, double *out",
+       "block": "const double *inp, const exo_params *p, double *out",
        "loop": "double t, const double *state, const exo_params *p, int dist_on, double *out"}
 
 
@@ -55,10 +56,24 @@ class CythonGenerator:
         out += ["}", "", "#: closed loops: mode -> state names", "MODES = {"]
         rhs = {k.name.split("_", 1)[1].rsplit("_", 1)[0]: k for k in loops if k.name.startswith("rhs_")}
         out += [f"    {m!r}: {tuple(rhs[m].in_names)!r}," for m in modes]
-        out += ["}", f"OUTPUT_NAMES = {tuple(loops[1].out_names)!r}", "",
+        n_state = len(loops[0].in_names)
+        out += ["}", f"OUTPUT_NAMES = {tuple(loops[1].out_names[n_state:])!r}", "",
                 "cdef block_fn block_pointer(str name):"]
         out += [f"    if name == {k.name!r}:\n        return {p}{k.name}" for k in blocks]
         out += ["    return NULL", "", "cdef loop_fn loop_pointer(str name):"]
         out += [f"    if name == {k.name!r}:\n        return {p}{k.name}" for k in loops]
+        out += ["    return NULL", ""]
+        return "\n".join(out)
+
+    def lanes_pxi(self, loops):
+        """Declarations of the structure-of-arrays loop kernels, included by src/exogen/_lanes.pyx."""
+        p = self.prefix
+        out = [f"# GENERATED FILE: written by exogen's {GENERATED_BY}. Do not edit by hand.",
+               "# Cython declarations of the structure-of-arrays kernels, included by src/exogen/_lanes.pyx.", "",
+               'cdef extern from "exo_lanes.h" nogil:', "    int EXO_LANES"]
+        out += [f"    void {p}lanes_{k.name}({SIG['lanes']})" for k in loops]
+        out += ["", "ctypedef void (*lanes_fn)(double, const double *, const double *, const double *, double *) "
+                "noexcept nogil", "", "cdef lanes_fn lanes_pointer(str name):"]
+        out += [f"    if name == {k.name!r}:\n        return {p}lanes_{k.name}" for k in loops]
         out += ["    return NULL", ""]
         return "\n".join(out)

@@ -62,6 +62,22 @@ PARAM_FIELDS = [("plant", "exo_model", "the simulated plant"),
                 ("hgo_uses_tauhat", None, "1: HGO fed by the DO estimate, 0: as printed (DESIGN.md section 6)")]
 
 
+def flat_layout():
+    """C access of every double in exo_params, in memory order (the struct has doubles only)."""
+    out = []
+    for name, shape, _ in PARAM_FIELDS:
+        if isinstance(shape, str):
+            for fname, fshape, _ in MODEL_FIELDS:
+                out += [f"p->{name}.{fname}"] if fshape is None else [f"p->{name}.{fname}[{i}]" for i in range(fshape)]
+        elif shape is None:
+            out.append(f"p->{name}")
+        elif isinstance(shape, tuple):
+            out += [f"p->{name}[{i}][{j}]" for i in range(shape[0]) for j in range(shape[1])]
+        else:
+            out += [f"p->{name}[{i}]" for i in range(shape)]
+    return out
+
+
 def model_loads(par, where):
     loads = {}
     for i in range(N):
@@ -258,13 +274,13 @@ def closed_loop(mode, variant):
     return [
         Kernel(f"rhs_{mode}_{variant}", f"closed-loop state derivative, {cite}", "loop", loads, rhs,
                [f"d{nm}" for nm in names], names),
-        Kernel(f"outputs_{mode}_{variant}", f"recorded outputs, {cite}", "loop", loads, outputs,
-               OUTPUT_NAMES, names),
+        Kernel(f"record_{mode}_{variant}", f"state derivative, then the recorded outputs, {cite}", "loop",
+               loads, rhs + outputs, [f"d{nm}" for nm in names] + OUTPUT_NAMES, names),
     ]
 
 
 def all_kernels():
-    """Building blocks (model_kernels) and closed loops (loop_kernels), in emission order."""
+    """Building blocks and closed loops, in emission order."""
     blocks = [k for v in VARIANTS for k in block_kernels(v)]
     loops = [k for mode in MODES for v in VARIANTS for k in closed_loop(mode, v)]
     return blocks, loops

@@ -42,8 +42,8 @@ void exo_rhs_passive_lagrangian(double t, const double * state, const exo_params
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
    const double cos_q2 = cos(q2);
-   const double sin_q1_m_q2 = sin(q1 - q2);
-   const double cos_q1_m_q2 = cos(q1 - q2);
+   const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
+   const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double x0 = plant_d2*plant_l1*plant_m2;
    const double x1 = cos_q2*x0;
    const double x2 = plant_d2*plant_d2;
@@ -71,14 +71,21 @@ void exo_rhs_passive_lagrangian(double t, const double * state, const exo_params
    out[3] = x18*(plant_I1 + 2*x1 + x4 + x6 + x8) + x20*x5;
 }
 
-/* recorded outputs, the plant alone, tau = 0 (eq. 1)
+/* state derivative, then the recorded outputs, the plant alone, tau = 0 (eq. 1)
  *   state[4]: q1, q1dot, q2, q2dot
- *   out[12]: tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
+ *   out[16]: dq1, dq1dot, dq2, dq2dot, tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo_outputs_passive_lagrangian(double t, const double * state, const exo_params * p, int dist_on, double * out)
+void exo_record_passive_lagrangian(double t, const double * state, const exo_params * p, int dist_on, double * out)
 {
+   const double plant_m1 = p->plant.m[0];
    const double plant_l1 = p->plant.l[0];
+   const double plant_d1 = p->plant.d[0];
+   const double plant_I1 = p->plant.I[0];
+   const double plant_m2 = p->plant.m[1];
    const double plant_l2 = p->plant.l[1];
+   const double plant_d2 = p->plant.d[1];
+   const double plant_I2 = p->plant.I[1];
+   const double plant_g = p->plant.g;
    const double ref_amp1 = p->ref_amp[0];
    const double ref_freq1 = p->ref_freq[0];
    const double ref_offset1 = p->ref_offset[0];
@@ -101,28 +108,53 @@ void exo_outputs_passive_lagrangian(double t, const double * state, const exo_pa
    const double q2dot = state[3];
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
+   const double sin_q2 = sin(q2);
+   const double cos_q2 = cos(q2);
    const double sin_ref_freq1t = sin(ref_freq1*t);
    const double cos_ref_freq1t = cos(ref_freq1*t);
    const double sin_ref_freq2t = sin(ref_freq2*t);
    const double cos_ref_freq2t = cos(ref_freq2*t);
-   const double sin_q1_m_q2 = sin(q1 - q2);
-   const double cos_q1_m_q2 = cos(q1 - q2);
-   const double x0 = cos_q1_m_q2*plant_l2;
-   const double x1 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
-   const double x2 = plant_l2*sin_q1_m_q2;
-   const double x3 = k12*(q1 - q1dot*r12) + k22*(q2 - q2dot*r22);
-   out[0] = 0;
-   out[1] = 0;
-   out[2] = dist_on*(tau_load1 + x1*(cos_q1*plant_l1 + x0) + x3*(plant_l1*sin_q1 + x2));
-   out[3] = dist_on*(tau_load2 - x0*x1 - x2*x3);
+   const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
+   const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
+   const double x0 = plant_d2*plant_l1*plant_m2;
+   const double x1 = cos_q2*x0;
+   const double x2 = plant_d2*plant_d2;
+   const double x3 = plant_m2*x2;
+   const double x4 = plant_I2 + x3;
+   const double x5 = x1 + x4;
+   const double x6 = plant_m1*(plant_d1*plant_d1);
+   const double x7 = plant_l1*plant_l1;
+   const double x8 = plant_m2*x7;
+   const double x9 = x2*x7*(plant_m2*plant_m2);
+   const double x10 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 + x3*x6 + x9 - x9*cos_q2*cos_q2);
+   const double x11 = plant_g*plant_m2;
+   const double x12 = plant_d2*sin_q1_m_q2*x11;
+   const double x13 = sin_q2*x0;
+   const double x14 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
+   const double x15 = cos_q1_m_q2*plant_l2;
+   const double x16 = k12*(q1 - q1dot*r12) + k22*(q2 - q2dot*r22);
+   const double x17 = plant_l2*sin_q1_m_q2;
+   const double x18 = dist_on*(tau_load2 - x14*x15 - x16*x17);
+   const double x19 = x10*(x12 - x13*q1dot*q1dot + x18);
+   const double x20 = plant_l1*sin_q1;
+   const double x21 = tau_load1 + x14*(cos_q1*plant_l1 + x15) + x16*(x17 + x20);
+   const double x22 = x10*(dist_on*x21 - plant_d1*plant_g*plant_m1*sin_q1 + 2*plant_d2*plant_l1*plant_m2*q1dot*q2dot*sin_q2 - x11*x20 - x12 - x13*q2dot*q2dot);
+   out[0] = q1dot;
+   out[1] = x19*x5 + x22*x4;
+   out[2] = q2dot;
+   out[3] = x19*(plant_I1 + 2*x1 + x4 + x6 + x8) + x22*x5;
    out[4] = 0;
    out[5] = 0;
-   out[6] = 0;
-   out[7] = 0;
-   out[8] = ref_amp1*sin_ref_freq1t + ref_offset1;
-   out[9] = cos_ref_freq1t*ref_amp1*ref_freq1;
-   out[10] = ref_amp2*sin_ref_freq2t + ref_offset2;
-   out[11] = cos_ref_freq2t*ref_amp2*ref_freq2;
+   out[6] = dist_on*x21;
+   out[7] = x18;
+   out[8] = 0;
+   out[9] = 0;
+   out[10] = 0;
+   out[11] = 0;
+   out[12] = ref_amp1*sin_ref_freq1t + ref_offset1;
+   out[13] = cos_ref_freq1t*ref_amp1*ref_freq1;
+   out[14] = ref_amp2*sin_ref_freq2t + ref_offset2;
+   out[15] = cos_ref_freq2t*ref_amp2*ref_freq2;
 }
 
 /* closed-loop state derivative, the plant alone, tau = 0 (eq. 1)
@@ -159,8 +191,8 @@ void exo_rhs_passive_paper(double t, const double * state, const exo_params * p,
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
    const double cos_q2 = cos(q2);
-   const double sin_q1_m_q2 = sin(q1 - q2);
-   const double cos_q1_m_q2 = cos(q1 - q2);
+   const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
+   const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double x0 = plant_d2*plant_l1*plant_m2;
    const double x1 = cos_q2*x0;
    const double x2 = plant_d2*plant_d2;
@@ -188,14 +220,21 @@ void exo_rhs_passive_paper(double t, const double * state, const exo_params * p,
    out[3] = x18*(plant_I1 + 2*x1 + x4 + x6 + x8) + x20*x5;
 }
 
-/* recorded outputs, the plant alone, tau = 0 (eq. 1)
+/* state derivative, then the recorded outputs, the plant alone, tau = 0 (eq. 1)
  *   state[4]: q1, q1dot, q2, q2dot
- *   out[12]: tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
+ *   out[16]: dq1, dq1dot, dq2, dq2dot, tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo_outputs_passive_paper(double t, const double * state, const exo_params * p, int dist_on, double * out)
+void exo_record_passive_paper(double t, const double * state, const exo_params * p, int dist_on, double * out)
 {
+   const double plant_m1 = p->plant.m[0];
    const double plant_l1 = p->plant.l[0];
+   const double plant_d1 = p->plant.d[0];
+   const double plant_I1 = p->plant.I[0];
+   const double plant_m2 = p->plant.m[1];
    const double plant_l2 = p->plant.l[1];
+   const double plant_d2 = p->plant.d[1];
+   const double plant_I2 = p->plant.I[1];
+   const double plant_g = p->plant.g;
    const double ref_amp1 = p->ref_amp[0];
    const double ref_freq1 = p->ref_freq[0];
    const double ref_offset1 = p->ref_offset[0];
@@ -218,28 +257,53 @@ void exo_outputs_passive_paper(double t, const double * state, const exo_params 
    const double q2dot = state[3];
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
+   const double sin_q2 = sin(q2);
+   const double cos_q2 = cos(q2);
    const double sin_ref_freq1t = sin(ref_freq1*t);
    const double cos_ref_freq1t = cos(ref_freq1*t);
    const double sin_ref_freq2t = sin(ref_freq2*t);
    const double cos_ref_freq2t = cos(ref_freq2*t);
-   const double sin_q1_m_q2 = sin(q1 - q2);
-   const double cos_q1_m_q2 = cos(q1 - q2);
-   const double x0 = cos_q1_m_q2*plant_l2;
-   const double x1 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
-   const double x2 = plant_l2*sin_q1_m_q2;
-   const double x3 = k12*(q1 - q1dot*r12) + k22*(q2 - q2dot*r22);
-   out[0] = 0;
-   out[1] = 0;
-   out[2] = dist_on*(tau_load1 + x1*(cos_q1*plant_l1 + x0) + x3*(plant_l1*sin_q1 + x2));
-   out[3] = dist_on*(tau_load2 - x0*x1 - x2*x3);
+   const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
+   const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
+   const double x0 = plant_d2*plant_l1*plant_m2;
+   const double x1 = cos_q2*x0;
+   const double x2 = plant_d2*plant_d2;
+   const double x3 = plant_m2*x2;
+   const double x4 = plant_I2 + x3;
+   const double x5 = -x1 - x4;
+   const double x6 = plant_m1*(plant_d1*plant_d1);
+   const double x7 = plant_l1*plant_l1;
+   const double x8 = plant_m2*x7;
+   const double x9 = x2*x7*(plant_m2*plant_m2);
+   const double x10 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 + x3*x6 + x9 - x9*cos_q2*cos_q2);
+   const double x11 = plant_g*plant_m2;
+   const double x12 = plant_d2*sin_q1_m_q2*x11;
+   const double x13 = sin_q2*x0;
+   const double x14 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
+   const double x15 = cos_q1_m_q2*plant_l2;
+   const double x16 = k12*(q1 - q1dot*r12) + k22*(q2 - q2dot*r22);
+   const double x17 = plant_l2*sin_q1_m_q2;
+   const double x18 = tau_load2 - x14*x15 - x16*x17;
+   const double x19 = x10*(dist_on*x18 - x12 - x13*q1dot*q1dot);
+   const double x20 = plant_l1*sin_q1;
+   const double x21 = tau_load1 + x14*(cos_q1*plant_l1 + x15) + x16*(x17 + x20);
+   const double x22 = x10*(dist_on*x21 - plant_d1*plant_g*plant_m1*sin_q1 + 2*plant_d2*plant_l1*plant_m2*q1dot*q2dot*sin_q2 - x11*x20 - x12 - x13*q2dot*q2dot);
+   out[0] = q1dot;
+   out[1] = x19*x5 + x22*x4;
+   out[2] = q2dot;
+   out[3] = x19*(plant_I1 + 2*x1 + x4 + x6 + x8) + x22*x5;
    out[4] = 0;
    out[5] = 0;
-   out[6] = 0;
-   out[7] = 0;
-   out[8] = ref_amp1*sin_ref_freq1t + ref_offset1;
-   out[9] = cos_ref_freq1t*ref_amp1*ref_freq1;
-   out[10] = ref_amp2*sin_ref_freq2t + ref_offset2;
-   out[11] = cos_ref_freq2t*ref_amp2*ref_freq2;
+   out[6] = dist_on*x21;
+   out[7] = dist_on*x18;
+   out[8] = 0;
+   out[9] = 0;
+   out[10] = 0;
+   out[11] = 0;
+   out[12] = ref_amp1*sin_ref_freq1t + ref_offset1;
+   out[13] = cos_ref_freq1t*ref_amp1*ref_freq1;
+   out[14] = ref_amp2*sin_ref_freq2t + ref_offset2;
+   out[15] = cos_ref_freq2t*ref_amp2*ref_freq2;
 }
 
 /* closed-loop state derivative, section 6.1: flatness law (18-19) without DO
@@ -297,8 +361,8 @@ void exo_rhs_nominal_lagrangian(double t, const double * state, const exo_params
    const double cos_ref_freq1t = cos(ref_freq1*t);
    const double sin_ref_freq2t = sin(ref_freq2*t);
    const double cos_ref_freq2t = cos(ref_freq2*t);
-   const double sin_q1_m_q2 = sin(q1 - q2);
-   const double cos_q1_m_q2 = cos(q1 - q2);
+   const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
+   const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double x0 = plant_d2*plant_l1*plant_m2;
    const double x1 = cos_q2*x0;
    const double x2 = plant_d2*plant_d2;
@@ -339,14 +403,21 @@ void exo_rhs_nominal_lagrangian(double t, const double * state, const exo_params
    out[3] = x28*(plant_I1 + 2*x1 + x4 + x6 + x8) + x33*x5;
 }
 
-/* recorded outputs, section 6.1: flatness law (18-19) without DO
+/* state derivative, then the recorded outputs, section 6.1: flatness law (18-19) without DO
  *   state[4]: q1, q1dot, q2, q2dot
- *   out[12]: tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
+ *   out[16]: dq1, dq1dot, dq2, dq2dot, tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo_outputs_nominal_lagrangian(double t, const double * state, const exo_params * p, int dist_on, double * out)
+void exo_record_nominal_lagrangian(double t, const double * state, const exo_params * p, int dist_on, double * out)
 {
+   const double plant_m1 = p->plant.m[0];
    const double plant_l1 = p->plant.l[0];
+   const double plant_d1 = p->plant.d[0];
+   const double plant_I1 = p->plant.I[0];
+   const double plant_m2 = p->plant.m[1];
    const double plant_l2 = p->plant.l[1];
+   const double plant_d2 = p->plant.d[1];
+   const double plant_I2 = p->plant.I[1];
+   const double plant_g = p->plant.g;
    const double ctrl_m1 = p->ctrl.m[0];
    const double ctrl_l1 = p->ctrl.l[0];
    const double ctrl_d1 = p->ctrl.d[0];
@@ -387,40 +458,66 @@ void exo_outputs_nominal_lagrangian(double t, const double * state, const exo_pa
    const double cos_ref_freq1t = cos(ref_freq1*t);
    const double sin_ref_freq2t = sin(ref_freq2*t);
    const double cos_ref_freq2t = cos(ref_freq2*t);
-   const double sin_q1_m_q2 = sin(q1 - q2);
-   const double cos_q1_m_q2 = cos(q1 - q2);
-   const double x0 = ctrl_g*sin_q1;
-   const double x1 = ctrl_d2*ctrl_g*ctrl_m2*sin_q1_m_q2;
-   const double x2 = ctrl_l1*ctrl_m2;
-   const double x3 = ctrl_d2*x2;
-   const double x4 = sin_q2*x3;
-   const double x5 = cos_q2*x3;
-   const double x6 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
-   const double x7 = -x5 - x6;
-   const double x8 = ref_amp2*sin_ref_freq2t;
-   const double x9 = cos_ref_freq2t*ref_amp2*ref_freq2;
-   const double x10 = ref_offset2 + x8;
-   const double x11 = -kd2*(q2dot - x9) - kp2*(q2 - x10) - x8*ref_freq2*ref_freq2;
-   const double x12 = ref_amp1*sin_ref_freq1t;
-   const double x13 = cos_ref_freq1t*ref_amp1*ref_freq1;
-   const double x14 = ref_offset1 + x12;
-   const double x15 = -kd1*(q1dot - x13) - kp1*(q1 - x14) - x12*ref_freq1*ref_freq1;
-   const double x16 = cos_q1_m_q2*plant_l2;
-   const double x17 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
-   const double x18 = plant_l2*sin_q1_m_q2;
-   const double x19 = k12*(q1 - q1dot*r12) + k22*(q2 - q2dot*r22);
-   out[0] = ctrl_d1*ctrl_m1*x0 - 2*q1dot*q2dot*x4 + x0*x2 + x1 + x11*x7 + x15*(ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + 2*x5 + x6) + x4*(q2dot*q2dot);
-   out[1] = -x1 + x11*x6 + x15*x7 + x4*(q1dot*q1dot);
-   out[2] = dist_on*(tau_load1 + x17*(cos_q1*plant_l1 + x16) + x19*(plant_l1*sin_q1 + x18));
-   out[3] = dist_on*(tau_load2 - x16*x17 - x18*x19);
-   out[4] = 0;
-   out[5] = 0;
-   out[6] = 0;
-   out[7] = 0;
-   out[8] = x14;
-   out[9] = x13;
-   out[10] = x10;
-   out[11] = x9;
+   const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
+   const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
+   const double x0 = plant_d2*plant_l1*plant_m2;
+   const double x1 = cos_q2*x0;
+   const double x2 = plant_d2*plant_d2;
+   const double x3 = plant_m2*x2;
+   const double x4 = plant_I2 + x3;
+   const double x5 = x1 + x4;
+   const double x6 = plant_m1*(plant_d1*plant_d1);
+   const double x7 = plant_l1*plant_l1;
+   const double x8 = plant_m2*x7;
+   const double x9 = x2*x7*(plant_m2*plant_m2);
+   const double x10 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 + x3*x6 + x9 - x9*cos_q2*cos_q2);
+   const double x11 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
+   const double x12 = cos_q1_m_q2*plant_l2;
+   const double x13 = k12*(q1 - q1dot*r12) + k22*(q2 - q2dot*r22);
+   const double x14 = plant_l2*sin_q1_m_q2;
+   const double x15 = dist_on*(tau_load2 - x11*x12 - x13*x14);
+   const double x16 = plant_g*plant_m2;
+   const double x17 = plant_d2*sin_q1_m_q2*x16;
+   const double x18 = sin_q2*(q1dot*q1dot);
+   const double x19 = ctrl_d2*ctrl_g*ctrl_m2*sin_q1_m_q2;
+   const double x20 = ctrl_l1*ctrl_m2;
+   const double x21 = ctrl_d2*x20;
+   const double x22 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
+   const double x23 = ref_amp2*sin_ref_freq2t;
+   const double x24 = cos_ref_freq2t*ref_amp2*ref_freq2;
+   const double x25 = ref_offset2 + x23;
+   const double x26 = -kd2*(q2dot - x24) - kp2*(q2 - x25) - x23*ref_freq2*ref_freq2;
+   const double x27 = cos_q2*x21;
+   const double x28 = -x22 - x27;
+   const double x29 = ref_amp1*sin_ref_freq1t;
+   const double x30 = cos_ref_freq1t*ref_amp1*ref_freq1;
+   const double x31 = ref_offset1 + x29;
+   const double x32 = -kd1*(q1dot - x30) - kp1*(q1 - x31) - x29*ref_freq1*ref_freq1;
+   const double x33 = x18*x21 - x19 + x22*x26 + x28*x32;
+   const double x34 = x10*(-x0*x18 + x15 + x17 + x33);
+   const double x35 = plant_l1*sin_q1;
+   const double x36 = dist_on*(tau_load1 + x11*(cos_q1*plant_l1 + x12) + x13*(x14 + x35));
+   const double x37 = sin_q2*(q2dot*q2dot);
+   const double x38 = 2*q1dot*q2dot*sin_q2;
+   const double x39 = ctrl_g*sin_q1;
+   const double x40 = ctrl_d1*ctrl_m1*x39 + x19 + x20*x39 + x21*x37 - x21*x38 + x26*x28 + x32*(ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + x22 + 2*x27);
+   const double x41 = x10*(-plant_d1*plant_g*plant_m1*sin_q1 - x0*x37 + x0*x38 - x16*x35 - x17 + x36 + x40);
+   out[0] = q1dot;
+   out[1] = x34*x5 + x4*x41;
+   out[2] = q2dot;
+   out[3] = x34*(plant_I1 + 2*x1 + x4 + x6 + x8) + x41*x5;
+   out[4] = x40;
+   out[5] = x33;
+   out[6] = x36;
+   out[7] = x15;
+   out[8] = 0;
+   out[9] = 0;
+   out[10] = 0;
+   out[11] = 0;
+   out[12] = x31;
+   out[13] = x30;
+   out[14] = x25;
+   out[15] = x24;
 }
 
 /* closed-loop state derivative, section 6.1: flatness law (18-19) without DO
@@ -478,8 +575,8 @@ void exo_rhs_nominal_paper(double t, const double * state, const exo_params * p,
    const double cos_ref_freq1t = cos(ref_freq1*t);
    const double sin_ref_freq2t = sin(ref_freq2*t);
    const double cos_ref_freq2t = cos(ref_freq2*t);
-   const double sin_q1_m_q2 = sin(q1 - q2);
-   const double cos_q1_m_q2 = cos(q1 - q2);
+   const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
+   const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double x0 = plant_d2*plant_l1*plant_m2;
    const double x1 = cos_q2*x0;
    const double x2 = plant_d2*plant_d2;
@@ -519,14 +616,21 @@ void exo_rhs_nominal_paper(double t, const double * state, const exo_params * p,
    out[3] = x27*(plant_I1 + 2*x1 + x4 + x6 + x8) + x32*x5;
 }
 
-/* recorded outputs, section 6.1: flatness law (18-19) without DO
+/* state derivative, then the recorded outputs, section 6.1: flatness law (18-19) without DO
  *   state[4]: q1, q1dot, q2, q2dot
- *   out[12]: tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
+ *   out[16]: dq1, dq1dot, dq2, dq2dot, tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo_outputs_nominal_paper(double t, const double * state, const exo_params * p, int dist_on, double * out)
+void exo_record_nominal_paper(double t, const double * state, const exo_params * p, int dist_on, double * out)
 {
+   const double plant_m1 = p->plant.m[0];
    const double plant_l1 = p->plant.l[0];
+   const double plant_d1 = p->plant.d[0];
+   const double plant_I1 = p->plant.I[0];
+   const double plant_m2 = p->plant.m[1];
    const double plant_l2 = p->plant.l[1];
+   const double plant_d2 = p->plant.d[1];
+   const double plant_I2 = p->plant.I[1];
+   const double plant_g = p->plant.g;
    const double ctrl_m1 = p->ctrl.m[0];
    const double ctrl_l1 = p->ctrl.l[0];
    const double ctrl_d1 = p->ctrl.d[0];
@@ -567,40 +671,66 @@ void exo_outputs_nominal_paper(double t, const double * state, const exo_params 
    const double cos_ref_freq1t = cos(ref_freq1*t);
    const double sin_ref_freq2t = sin(ref_freq2*t);
    const double cos_ref_freq2t = cos(ref_freq2*t);
-   const double sin_q1_m_q2 = sin(q1 - q2);
-   const double cos_q1_m_q2 = cos(q1 - q2);
-   const double x0 = ctrl_g*sin_q1;
-   const double x1 = ctrl_d2*ctrl_g*ctrl_m2*sin_q1_m_q2;
-   const double x2 = ctrl_l1*ctrl_m2;
-   const double x3 = ctrl_d2*x2;
-   const double x4 = sin_q2*x3;
-   const double x5 = cos_q2*x3;
-   const double x6 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
-   const double x7 = x5 + x6;
-   const double x8 = ref_amp2*sin_ref_freq2t;
-   const double x9 = cos_ref_freq2t*ref_amp2*ref_freq2;
-   const double x10 = ref_offset2 + x8;
-   const double x11 = -kd2*(q2dot - x9) - kp2*(q2 - x10) - x8*ref_freq2*ref_freq2;
-   const double x12 = ref_amp1*sin_ref_freq1t;
-   const double x13 = cos_ref_freq1t*ref_amp1*ref_freq1;
-   const double x14 = ref_offset1 + x12;
-   const double x15 = -kd1*(q1dot - x13) - kp1*(q1 - x14) - x12*ref_freq1*ref_freq1;
-   const double x16 = cos_q1_m_q2*plant_l2;
-   const double x17 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
-   const double x18 = plant_l2*sin_q1_m_q2;
-   const double x19 = k12*(q1 - q1dot*r12) + k22*(q2 - q2dot*r22);
-   out[0] = ctrl_d1*ctrl_m1*x0 - 2*q1dot*q2dot*x4 + x0*x2 + x1 + x11*x7 + x15*(ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + 2*x5 + x6) + x4*(q2dot*q2dot);
-   out[1] = x1 + x11*x6 + x15*x7 + x4*(q1dot*q1dot);
-   out[2] = dist_on*(tau_load1 + x17*(cos_q1*plant_l1 + x16) + x19*(plant_l1*sin_q1 + x18));
-   out[3] = dist_on*(tau_load2 - x16*x17 - x18*x19);
-   out[4] = 0;
-   out[5] = 0;
-   out[6] = 0;
-   out[7] = 0;
-   out[8] = x14;
-   out[9] = x13;
-   out[10] = x10;
-   out[11] = x9;
+   const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
+   const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
+   const double x0 = plant_d2*plant_l1*plant_m2;
+   const double x1 = cos_q2*x0;
+   const double x2 = plant_d2*plant_d2;
+   const double x3 = plant_m2*x2;
+   const double x4 = plant_I2 + x3;
+   const double x5 = -x1 - x4;
+   const double x6 = plant_m1*(plant_d1*plant_d1);
+   const double x7 = plant_l1*plant_l1;
+   const double x8 = plant_m2*x7;
+   const double x9 = x2*x7*(plant_m2*plant_m2);
+   const double x10 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 + x3*x6 + x9 - x9*cos_q2*cos_q2);
+   const double x11 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
+   const double x12 = cos_q1_m_q2*plant_l2;
+   const double x13 = k12*(q1 - q1dot*r12) + k22*(q2 - q2dot*r22);
+   const double x14 = plant_l2*sin_q1_m_q2;
+   const double x15 = dist_on*(tau_load2 - x11*x12 - x13*x14);
+   const double x16 = plant_g*plant_m2;
+   const double x17 = -plant_d2*sin_q1_m_q2*x16;
+   const double x18 = sin_q2*(q1dot*q1dot);
+   const double x19 = ctrl_d2*ctrl_g*ctrl_m2*sin_q1_m_q2;
+   const double x20 = ctrl_l1*ctrl_m2;
+   const double x21 = ctrl_d2*x20;
+   const double x22 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
+   const double x23 = ref_amp2*sin_ref_freq2t;
+   const double x24 = cos_ref_freq2t*ref_amp2*ref_freq2;
+   const double x25 = ref_offset2 + x23;
+   const double x26 = -kd2*(q2dot - x24) - kp2*(q2 - x25) - x23*ref_freq2*ref_freq2;
+   const double x27 = cos_q2*x21;
+   const double x28 = x22 + x27;
+   const double x29 = ref_amp1*sin_ref_freq1t;
+   const double x30 = cos_ref_freq1t*ref_amp1*ref_freq1;
+   const double x31 = ref_offset1 + x29;
+   const double x32 = -kd1*(q1dot - x30) - kp1*(q1 - x31) - x29*ref_freq1*ref_freq1;
+   const double x33 = x18*x21 + x19 + x22*x26 + x28*x32;
+   const double x34 = x10*(-x0*x18 + x15 + x17 + x33);
+   const double x35 = plant_l1*sin_q1;
+   const double x36 = dist_on*(tau_load1 + x11*(cos_q1*plant_l1 + x12) + x13*(x14 + x35));
+   const double x37 = sin_q2*(q2dot*q2dot);
+   const double x38 = 2*q1dot*q2dot*sin_q2;
+   const double x39 = ctrl_g*sin_q1;
+   const double x40 = ctrl_d1*ctrl_m1*x39 + x19 + x20*x39 + x21*x37 - x21*x38 + x26*x28 + x32*(ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + x22 + 2*x27);
+   const double x41 = x10*(-plant_d1*plant_g*plant_m1*sin_q1 - x0*x37 + x0*x38 - x16*x35 + x17 + x36 + x40);
+   out[0] = q1dot;
+   out[1] = x34*x5 + x4*x41;
+   out[2] = q2dot;
+   out[3] = x34*(plant_I1 + 2*x1 + x4 + x6 + x8) + x41*x5;
+   out[4] = x40;
+   out[5] = x33;
+   out[6] = x36;
+   out[7] = x15;
+   out[8] = 0;
+   out[9] = 0;
+   out[10] = 0;
+   out[11] = 0;
+   out[12] = x31;
+   out[13] = x30;
+   out[14] = x25;
+   out[15] = x24;
 }
 
 /* closed-loop state derivative, section 6.2: flatness law with DO (12), full state
@@ -662,8 +792,8 @@ void exo_rhs_do_full_state_lagrangian(double t, const double * state, const exo_
    const double cos_ref_freq1t = cos(ref_freq1*t);
    const double sin_ref_freq2t = sin(ref_freq2*t);
    const double cos_ref_freq2t = cos(ref_freq2*t);
-   const double sin_q1_m_q2 = sin(q1 - q2);
-   const double cos_q1_m_q2 = cos(q1 - q2);
+   const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
+   const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double x0 = plant_d2*plant_l1*plant_m2;
    const double x1 = cos_q2*x0;
    const double x2 = plant_d2*plant_d2;
@@ -710,14 +840,21 @@ void exo_rhs_do_full_state_lagrangian(double t, const double * state, const exo_
    out[5] = -alpha2*x19 - alpha2*(cos_ref_freq2t*kd2*ref_amp2*ref_freq2 - kd2*q2dot - kp2*q2 + kp2*ref_amp2*sin_ref_freq2t + kp2*ref_offset2 - x20);
 }
 
-/* recorded outputs, section 6.2: flatness law with DO (12), full state
+/* state derivative, then the recorded outputs, section 6.2: flatness law with DO (12), full state
  *   state[6]: q1, q1dot, q2, q2dot, z1, z2
- *   out[12]: tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
+ *   out[18]: dq1, dq1dot, dq2, dq2dot, dz1, dz2, tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo_outputs_do_full_state_lagrangian(double t, const double * state, const exo_params * p, int dist_on, double * out)
+void exo_record_do_full_state_lagrangian(double t, const double * state, const exo_params * p, int dist_on, double * out)
 {
+   const double plant_m1 = p->plant.m[0];
    const double plant_l1 = p->plant.l[0];
+   const double plant_d1 = p->plant.d[0];
+   const double plant_I1 = p->plant.I[0];
+   const double plant_m2 = p->plant.m[1];
    const double plant_l2 = p->plant.l[1];
+   const double plant_d2 = p->plant.d[1];
+   const double plant_I2 = p->plant.I[1];
+   const double plant_g = p->plant.g;
    const double ctrl_m1 = p->ctrl.m[0];
    const double ctrl_l1 = p->ctrl.l[0];
    const double ctrl_d1 = p->ctrl.d[0];
@@ -762,43 +899,73 @@ void exo_outputs_do_full_state_lagrangian(double t, const double * state, const 
    const double cos_ref_freq1t = cos(ref_freq1*t);
    const double sin_ref_freq2t = sin(ref_freq2*t);
    const double cos_ref_freq2t = cos(ref_freq2*t);
-   const double sin_q1_m_q2 = sin(q1 - q2);
-   const double cos_q1_m_q2 = cos(q1 - q2);
-   const double x0 = ctrl_g*sin_q1;
-   const double x1 = ctrl_d2*ctrl_g*ctrl_m2*sin_q1_m_q2;
-   const double x2 = ctrl_l1*ctrl_m2;
-   const double x3 = ctrl_d2*x2;
-   const double x4 = sin_q2*x3;
-   const double x5 = cos_q2*x3;
-   const double x6 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
-   const double x7 = -x5 - x6;
-   const double x8 = cos_ref_freq2t*ref_amp2*ref_freq2;
-   const double x9 = ref_amp2*sin_ref_freq2t;
-   const double x10 = ref_offset2 + x9;
-   const double x11 = alpha2*q2dot + z2;
-   const double x12 = -kd2*(q2dot - x8) - kp2*(q2 - x10) - x11 - x9*ref_freq2*ref_freq2;
-   const double x13 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + 2*x5 + x6;
-   const double x14 = cos_ref_freq1t*ref_amp1*ref_freq1;
-   const double x15 = ref_amp1*sin_ref_freq1t;
-   const double x16 = ref_offset1 + x15;
-   const double x17 = alpha1*q1dot + z1;
-   const double x18 = -kd1*(q1dot - x14) - kp1*(q1 - x16) - x15*ref_freq1*ref_freq1 - x17;
-   const double x19 = cos_q1_m_q2*plant_l2;
-   const double x20 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
-   const double x21 = plant_l2*sin_q1_m_q2;
-   const double x22 = k12*(q1 - q1dot*r12) + k22*(q2 - q2dot*r22);
-   out[0] = ctrl_d1*ctrl_m1*x0 - 2*q1dot*q2dot*x4 + x0*x2 + x1 + x12*x7 + x13*x18 + x4*(q2dot*q2dot);
-   out[1] = -x1 + x12*x6 + x18*x7 + x4*(q1dot*q1dot);
-   out[2] = dist_on*(tau_load1 + x20*(cos_q1*plant_l1 + x19) + x22*(plant_l1*sin_q1 + x21));
-   out[3] = dist_on*(tau_load2 - x19*x20 - x21*x22);
-   out[4] = x17;
-   out[5] = x11;
-   out[6] = x11*x7 + x13*x17;
-   out[7] = x11*x6 + x17*x7;
-   out[8] = x16;
-   out[9] = x14;
-   out[10] = x10;
-   out[11] = x8;
+   const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
+   const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
+   const double x0 = plant_d2*plant_l1*plant_m2;
+   const double x1 = cos_q2*x0;
+   const double x2 = plant_d2*plant_d2;
+   const double x3 = plant_m2*x2;
+   const double x4 = plant_I2 + x3;
+   const double x5 = x1 + x4;
+   const double x6 = plant_m1*(plant_d1*plant_d1);
+   const double x7 = plant_l1*plant_l1;
+   const double x8 = plant_m2*x7;
+   const double x9 = x2*x7*(plant_m2*plant_m2);
+   const double x10 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 + x3*x6 + x9 - x9*cos_q2*cos_q2);
+   const double x11 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
+   const double x12 = cos_q1_m_q2*plant_l2;
+   const double x13 = k12*(q1 - q1dot*r12) + k22*(q2 - q2dot*r22);
+   const double x14 = plant_l2*sin_q1_m_q2;
+   const double x15 = dist_on*(tau_load2 - x11*x12 - x13*x14);
+   const double x16 = plant_g*plant_m2;
+   const double x17 = plant_d2*sin_q1_m_q2*x16;
+   const double x18 = sin_q2*(q1dot*q1dot);
+   const double x19 = ctrl_d2*ctrl_g*ctrl_m2*sin_q1_m_q2;
+   const double x20 = ctrl_l1*ctrl_m2;
+   const double x21 = ctrl_d2*x20;
+   const double x22 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
+   const double x23 = cos_ref_freq2t*ref_amp2*ref_freq2;
+   const double x24 = ref_amp2*sin_ref_freq2t;
+   const double x25 = ref_offset2 + x24;
+   const double x26 = alpha2*q2dot + z2;
+   const double x27 = x24*(ref_freq2*ref_freq2) + x26;
+   const double x28 = -kd2*(q2dot - x23) - kp2*(q2 - x25) - x27;
+   const double x29 = cos_q2*x21;
+   const double x30 = -x22 - x29;
+   const double x31 = cos_ref_freq1t*ref_amp1*ref_freq1;
+   const double x32 = ref_amp1*sin_ref_freq1t;
+   const double x33 = ref_offset1 + x32;
+   const double x34 = alpha1*q1dot + z1;
+   const double x35 = x32*(ref_freq1*ref_freq1) + x34;
+   const double x36 = -kd1*(q1dot - x31) - kp1*(q1 - x33) - x35;
+   const double x37 = x18*x21 - x19 + x22*x28 + x30*x36;
+   const double x38 = x10*(-x0*x18 + x15 + x17 + x37);
+   const double x39 = plant_l1*sin_q1;
+   const double x40 = dist_on*(tau_load1 + x11*(cos_q1*plant_l1 + x12) + x13*(x14 + x39));
+   const double x41 = sin_q2*(q2dot*q2dot);
+   const double x42 = 2*q1dot*q2dot*sin_q2;
+   const double x43 = ctrl_g*sin_q1;
+   const double x44 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + x22 + 2*x29;
+   const double x45 = ctrl_d1*ctrl_m1*x43 + x19 + x20*x43 + x21*x41 - x21*x42 + x28*x30 + x36*x44;
+   const double x46 = x10*(-plant_d1*plant_g*plant_m1*sin_q1 - x0*x41 + x0*x42 - x16*x39 - x17 + x40 + x45);
+   out[0] = q1dot;
+   out[1] = x38*x5 + x4*x46;
+   out[2] = q2dot;
+   out[3] = x38*(plant_I1 + 2*x1 + x4 + x6 + x8) + x46*x5;
+   out[4] = -alpha1*x34 - alpha1*(cos_ref_freq1t*kd1*ref_amp1*ref_freq1 - kd1*q1dot - kp1*q1 + kp1*ref_amp1*sin_ref_freq1t + kp1*ref_offset1 - x35);
+   out[5] = -alpha2*x26 - alpha2*(cos_ref_freq2t*kd2*ref_amp2*ref_freq2 - kd2*q2dot - kp2*q2 + kp2*ref_amp2*sin_ref_freq2t + kp2*ref_offset2 - x27);
+   out[6] = x45;
+   out[7] = x37;
+   out[8] = x40;
+   out[9] = x15;
+   out[10] = x34;
+   out[11] = x26;
+   out[12] = x26*x30 + x34*x44;
+   out[13] = x22*x26 + x30*x34;
+   out[14] = x33;
+   out[15] = x31;
+   out[16] = x25;
+   out[17] = x23;
 }
 
 /* closed-loop state derivative, section 6.2: flatness law with DO (12), full state
@@ -860,8 +1027,8 @@ void exo_rhs_do_full_state_paper(double t, const double * state, const exo_param
    const double cos_ref_freq1t = cos(ref_freq1*t);
    const double sin_ref_freq2t = sin(ref_freq2*t);
    const double cos_ref_freq2t = cos(ref_freq2*t);
-   const double sin_q1_m_q2 = sin(q1 - q2);
-   const double cos_q1_m_q2 = cos(q1 - q2);
+   const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
+   const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double x0 = plant_d2*plant_l1*plant_m2;
    const double x1 = cos_q2*x0;
    const double x2 = plant_d2*plant_d2;
@@ -907,14 +1074,21 @@ void exo_rhs_do_full_state_paper(double t, const double * state, const exo_param
    out[5] = -alpha2*x17 - alpha2*(cos_ref_freq2t*kd2*ref_amp2*ref_freq2 - kd2*q2dot - kp2*q2 + kp2*ref_amp2*sin_ref_freq2t + kp2*ref_offset2 - x18);
 }
 
-/* recorded outputs, section 6.2: flatness law with DO (12), full state
+/* state derivative, then the recorded outputs, section 6.2: flatness law with DO (12), full state
  *   state[6]: q1, q1dot, q2, q2dot, z1, z2
- *   out[12]: tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
+ *   out[18]: dq1, dq1dot, dq2, dq2dot, dz1, dz2, tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo_outputs_do_full_state_paper(double t, const double * state, const exo_params * p, int dist_on, double * out)
+void exo_record_do_full_state_paper(double t, const double * state, const exo_params * p, int dist_on, double * out)
 {
+   const double plant_m1 = p->plant.m[0];
    const double plant_l1 = p->plant.l[0];
+   const double plant_d1 = p->plant.d[0];
+   const double plant_I1 = p->plant.I[0];
+   const double plant_m2 = p->plant.m[1];
    const double plant_l2 = p->plant.l[1];
+   const double plant_d2 = p->plant.d[1];
+   const double plant_I2 = p->plant.I[1];
+   const double plant_g = p->plant.g;
    const double ctrl_m1 = p->ctrl.m[0];
    const double ctrl_l1 = p->ctrl.l[0];
    const double ctrl_d1 = p->ctrl.d[0];
@@ -959,43 +1133,73 @@ void exo_outputs_do_full_state_paper(double t, const double * state, const exo_p
    const double cos_ref_freq1t = cos(ref_freq1*t);
    const double sin_ref_freq2t = sin(ref_freq2*t);
    const double cos_ref_freq2t = cos(ref_freq2*t);
-   const double sin_q1_m_q2 = sin(q1 - q2);
-   const double cos_q1_m_q2 = cos(q1 - q2);
-   const double x0 = ctrl_g*sin_q1;
-   const double x1 = ctrl_d2*ctrl_g*ctrl_m2*sin_q1_m_q2;
-   const double x2 = ctrl_l1*ctrl_m2;
-   const double x3 = ctrl_d2*x2;
-   const double x4 = sin_q2*x3;
-   const double x5 = cos_q2*x3;
-   const double x6 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
-   const double x7 = x5 + x6;
-   const double x8 = cos_ref_freq2t*ref_amp2*ref_freq2;
-   const double x9 = ref_amp2*sin_ref_freq2t;
-   const double x10 = ref_offset2 + x9;
-   const double x11 = alpha2*q2dot + z2;
-   const double x12 = -kd2*(q2dot - x8) - kp2*(q2 - x10) - x11 - x9*ref_freq2*ref_freq2;
-   const double x13 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + 2*x5 + x6;
-   const double x14 = cos_ref_freq1t*ref_amp1*ref_freq1;
-   const double x15 = ref_amp1*sin_ref_freq1t;
-   const double x16 = ref_offset1 + x15;
-   const double x17 = alpha1*q1dot + z1;
-   const double x18 = -kd1*(q1dot - x14) - kp1*(q1 - x16) - x15*ref_freq1*ref_freq1 - x17;
-   const double x19 = cos_q1_m_q2*plant_l2;
-   const double x20 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
-   const double x21 = plant_l2*sin_q1_m_q2;
-   const double x22 = k12*(q1 - q1dot*r12) + k22*(q2 - q2dot*r22);
-   out[0] = ctrl_d1*ctrl_m1*x0 - 2*q1dot*q2dot*x4 + x0*x2 + x1 + x12*x7 + x13*x18 + x4*(q2dot*q2dot);
-   out[1] = x1 + x12*x6 + x18*x7 + x4*(q1dot*q1dot);
-   out[2] = dist_on*(tau_load1 + x20*(cos_q1*plant_l1 + x19) + x22*(plant_l1*sin_q1 + x21));
-   out[3] = dist_on*(tau_load2 - x19*x20 - x21*x22);
-   out[4] = x17;
-   out[5] = x11;
-   out[6] = x11*x7 + x13*x17;
-   out[7] = x11*x6 + x17*x7;
-   out[8] = x16;
-   out[9] = x14;
-   out[10] = x10;
-   out[11] = x8;
+   const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
+   const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
+   const double x0 = plant_d2*plant_l1*plant_m2;
+   const double x1 = cos_q2*x0;
+   const double x2 = plant_d2*plant_d2;
+   const double x3 = plant_m2*x2;
+   const double x4 = plant_I2 + x3;
+   const double x5 = -x1 - x4;
+   const double x6 = plant_m1*(plant_d1*plant_d1);
+   const double x7 = plant_l1*plant_l1;
+   const double x8 = plant_m2*x7;
+   const double x9 = x2*x7*(plant_m2*plant_m2);
+   const double x10 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 + x3*x6 + x9 - x9*cos_q2*cos_q2);
+   const double x11 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
+   const double x12 = cos_q1_m_q2*plant_l2;
+   const double x13 = k12*(q1 - q1dot*r12) + k22*(q2 - q2dot*r22);
+   const double x14 = plant_l2*sin_q1_m_q2;
+   const double x15 = dist_on*(tau_load2 - x11*x12 - x13*x14);
+   const double x16 = plant_g*plant_m2;
+   const double x17 = -plant_d2*sin_q1_m_q2*x16;
+   const double x18 = sin_q2*(q1dot*q1dot);
+   const double x19 = ctrl_d2*ctrl_g*ctrl_m2*sin_q1_m_q2;
+   const double x20 = ctrl_l1*ctrl_m2;
+   const double x21 = ctrl_d2*x20;
+   const double x22 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
+   const double x23 = cos_ref_freq2t*ref_amp2*ref_freq2;
+   const double x24 = ref_amp2*sin_ref_freq2t;
+   const double x25 = ref_offset2 + x24;
+   const double x26 = alpha2*q2dot + z2;
+   const double x27 = x24*(ref_freq2*ref_freq2) + x26;
+   const double x28 = -kd2*(q2dot - x23) - kp2*(q2 - x25) - x27;
+   const double x29 = cos_q2*x21;
+   const double x30 = x22 + x29;
+   const double x31 = cos_ref_freq1t*ref_amp1*ref_freq1;
+   const double x32 = ref_amp1*sin_ref_freq1t;
+   const double x33 = ref_offset1 + x32;
+   const double x34 = alpha1*q1dot + z1;
+   const double x35 = x32*(ref_freq1*ref_freq1) + x34;
+   const double x36 = -kd1*(q1dot - x31) - kp1*(q1 - x33) - x35;
+   const double x37 = x18*x21 + x19 + x22*x28 + x30*x36;
+   const double x38 = x10*(-x0*x18 + x15 + x17 + x37);
+   const double x39 = plant_l1*sin_q1;
+   const double x40 = dist_on*(tau_load1 + x11*(cos_q1*plant_l1 + x12) + x13*(x14 + x39));
+   const double x41 = sin_q2*(q2dot*q2dot);
+   const double x42 = 2*q1dot*q2dot*sin_q2;
+   const double x43 = ctrl_g*sin_q1;
+   const double x44 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + x22 + 2*x29;
+   const double x45 = ctrl_d1*ctrl_m1*x43 + x19 + x20*x43 + x21*x41 - x21*x42 + x28*x30 + x36*x44;
+   const double x46 = x10*(-plant_d1*plant_g*plant_m1*sin_q1 - x0*x41 + x0*x42 - x16*x39 + x17 + x40 + x45);
+   out[0] = q1dot;
+   out[1] = x38*x5 + x4*x46;
+   out[2] = q2dot;
+   out[3] = x38*(plant_I1 + 2*x1 + x4 + x6 + x8) + x46*x5;
+   out[4] = -alpha1*x34 - alpha1*(cos_ref_freq1t*kd1*ref_amp1*ref_freq1 - kd1*q1dot - kp1*q1 + kp1*ref_amp1*sin_ref_freq1t + kp1*ref_offset1 - x35);
+   out[5] = -alpha2*x26 - alpha2*(cos_ref_freq2t*kd2*ref_amp2*ref_freq2 - kd2*q2dot - kp2*q2 + kp2*ref_amp2*sin_ref_freq2t + kp2*ref_offset2 - x27);
+   out[6] = x45;
+   out[7] = x37;
+   out[8] = x40;
+   out[9] = x15;
+   out[10] = x34;
+   out[11] = x26;
+   out[12] = x26*x30 + x34*x44;
+   out[13] = x22*x26 + x30*x34;
+   out[14] = x33;
+   out[15] = x31;
+   out[16] = x25;
+   out[17] = x23;
 }
 
 /* closed-loop state derivative, section 6.3: HGO (27) -> DO (12) -> flatness law (28-29)
@@ -1061,15 +1265,16 @@ void exo_rhs_hgo_do_lagrangian(double t, const double * state, const exo_params 
    const double sin_q2 = sin(q2);
    const double cos_q2 = cos(q2);
    const double sin_qhat1 = sin(qhat1);
+   const double cos_qhat1 = cos(qhat1);
    const double sin_qhat2 = sin(qhat2);
    const double cos_qhat2 = cos(qhat2);
    const double sin_ref_freq1t = sin(ref_freq1*t);
    const double cos_ref_freq1t = cos(ref_freq1*t);
    const double sin_ref_freq2t = sin(ref_freq2*t);
    const double cos_ref_freq2t = cos(ref_freq2*t);
-   const double sin_q1_m_q2 = sin(q1 - q2);
-   const double cos_q1_m_q2 = cos(q1 - q2);
-   const double sin_qhat1_m_qhat2 = sin(qhat1 - qhat2);
+   const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
+   const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
+   const double sin_qhat1_m_qhat2 = -cos_qhat1*sin_qhat2 + cos_qhat2*sin_qhat1;
    const double x0 = plant_d2*plant_l1*plant_m2;
    const double x1 = cos_q2*x0;
    const double x2 = plant_d2*plant_d2;
@@ -1127,14 +1332,21 @@ void exo_rhs_hgo_do_lagrangian(double t, const double * state, const exo_params 
    out[9] = -alpha2*x22 + alpha2*x44;
 }
 
-/* recorded outputs, section 6.3: HGO (27) -> DO (12) -> flatness law (28-29)
+/* state derivative, then the recorded outputs, section 6.3: HGO (27) -> DO (12) -> flatness law (28-29)
  *   state[10]: q1, q1dot, q2, q2dot, qhat1, what1, qhat2, what2, z1, z2
- *   out[12]: tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
+ *   out[22]: dq1, dq1dot, dq2, dq2dot, dqhat1, dwhat1, dqhat2, dwhat2, dz1, dz2, tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo_outputs_hgo_do_lagrangian(double t, const double * state, const exo_params * p, int dist_on, double * out)
+void exo_record_hgo_do_lagrangian(double t, const double * state, const exo_params * p, int dist_on, double * out)
 {
+   const double plant_m1 = p->plant.m[0];
    const double plant_l1 = p->plant.l[0];
+   const double plant_d1 = p->plant.d[0];
+   const double plant_I1 = p->plant.I[0];
+   const double plant_m2 = p->plant.m[1];
    const double plant_l2 = p->plant.l[1];
+   const double plant_d2 = p->plant.d[1];
+   const double plant_I2 = p->plant.I[1];
+   const double plant_g = p->plant.g;
    const double ctrl_m1 = p->ctrl.m[0];
    const double ctrl_l1 = p->ctrl.l[0];
    const double ctrl_d1 = p->ctrl.d[0];
@@ -1143,9 +1355,11 @@ void exo_outputs_hgo_do_lagrangian(double t, const double * state, const exo_par
    const double ctrl_d2 = p->ctrl.d[1];
    const double ctrl_I2 = p->ctrl.I[1];
    const double ctrl_g = p->ctrl.g;
+   const double hgo_uses_tauhat = p->hgo_uses_tauhat;
    const double kp1 = p->kp[0];
    const double kd1 = p->kd[0];
    const double alpha1 = p->alpha[0];
+   const double theta1 = p->theta[0];
    const double ref_amp1 = p->ref_amp[0];
    const double ref_freq1 = p->ref_freq[0];
    const double ref_offset1 = p->ref_offset[0];
@@ -1157,6 +1371,7 @@ void exo_outputs_hgo_do_lagrangian(double t, const double * state, const exo_par
    const double kp2 = p->kp[1];
    const double kd2 = p->kd[1];
    const double alpha2 = p->alpha[1];
+   const double theta2 = p->theta[1];
    const double ref_amp2 = p->ref_amp[1];
    const double ref_freq2 = p->ref_freq[1];
    const double ref_offset2 = p->ref_offset[1];
@@ -1177,51 +1392,95 @@ void exo_outputs_hgo_do_lagrangian(double t, const double * state, const exo_par
    const double z2 = state[9];
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
+   const double sin_q2 = sin(q2);
+   const double cos_q2 = cos(q2);
    const double sin_qhat1 = sin(qhat1);
+   const double cos_qhat1 = cos(qhat1);
    const double sin_qhat2 = sin(qhat2);
    const double cos_qhat2 = cos(qhat2);
    const double sin_ref_freq1t = sin(ref_freq1*t);
    const double cos_ref_freq1t = cos(ref_freq1*t);
    const double sin_ref_freq2t = sin(ref_freq2*t);
    const double cos_ref_freq2t = cos(ref_freq2*t);
-   const double sin_q1_m_q2 = sin(q1 - q2);
-   const double cos_q1_m_q2 = cos(q1 - q2);
-   const double sin_qhat1_m_qhat2 = sin(qhat1 - qhat2);
-   const double x0 = ctrl_g*sin_qhat1;
-   const double x1 = ctrl_d2*ctrl_g*ctrl_m2*sin_qhat1_m_qhat2;
-   const double x2 = ctrl_l1*ctrl_m2;
-   const double x3 = ctrl_d2*x2;
-   const double x4 = sin_qhat2*x3;
-   const double x5 = cos_qhat2*x3;
-   const double x6 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
-   const double x7 = -x5 - x6;
-   const double x8 = cos_ref_freq2t*ref_amp2*ref_freq2;
-   const double x9 = ref_amp2*sin_ref_freq2t;
-   const double x10 = ref_offset2 + x9;
-   const double x11 = alpha2*what2 + z2;
-   const double x12 = -kd2*(what2 - x8) - kp2*(qhat2 - x10) - x11 - x9*ref_freq2*ref_freq2;
-   const double x13 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + 2*x5 + x6;
-   const double x14 = cos_ref_freq1t*ref_amp1*ref_freq1;
-   const double x15 = ref_amp1*sin_ref_freq1t;
-   const double x16 = ref_offset1 + x15;
-   const double x17 = alpha1*what1 + z1;
-   const double x18 = -kd1*(what1 - x14) - kp1*(qhat1 - x16) - x15*ref_freq1*ref_freq1 - x17;
-   const double x19 = cos_q1_m_q2*plant_l2;
-   const double x20 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
-   const double x21 = plant_l2*sin_q1_m_q2;
-   const double x22 = k12*(q1 - q1dot*r12) + k22*(q2 - q2dot*r22);
-   out[0] = ctrl_d1*ctrl_m1*x0 - 2*what1*what2*x4 + x0*x2 + x1 + x12*x7 + x13*x18 + x4*(what2*what2);
-   out[1] = -x1 + x12*x6 + x18*x7 + x4*(what1*what1);
-   out[2] = dist_on*(tau_load1 + x20*(cos_q1*plant_l1 + x19) + x22*(plant_l1*sin_q1 + x21));
-   out[3] = dist_on*(tau_load2 - x19*x20 - x21*x22);
-   out[4] = x17;
-   out[5] = x11;
-   out[6] = x11*x7 + x13*x17;
-   out[7] = x11*x6 + x17*x7;
-   out[8] = x16;
-   out[9] = x14;
-   out[10] = x10;
-   out[11] = x8;
+   const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
+   const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
+   const double sin_qhat1_m_qhat2 = -cos_qhat1*sin_qhat2 + cos_qhat2*sin_qhat1;
+   const double x0 = plant_d2*plant_l1*plant_m2;
+   const double x1 = cos_q2*x0;
+   const double x2 = plant_d2*plant_d2;
+   const double x3 = plant_m2*x2;
+   const double x4 = plant_I2 + x3;
+   const double x5 = x1 + x4;
+   const double x6 = plant_m1*(plant_d1*plant_d1);
+   const double x7 = plant_l1*plant_l1;
+   const double x8 = plant_m2*x7;
+   const double x9 = x2*x7*(plant_m2*plant_m2);
+   const double x10 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 + x3*x6 + x9 - x9*cos_q2*cos_q2);
+   const double x11 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
+   const double x12 = cos_q1_m_q2*plant_l2;
+   const double x13 = k12*(q1 - q1dot*r12) + k22*(q2 - q2dot*r22);
+   const double x14 = plant_l2*sin_q1_m_q2;
+   const double x15 = dist_on*(tau_load2 - x11*x12 - x13*x14);
+   const double x16 = plant_g*plant_m2;
+   const double x17 = plant_d2*sin_q1_m_q2*x16;
+   const double x18 = sin_q2*x0;
+   const double x19 = ctrl_d2*ctrl_g*ctrl_m2*sin_qhat1_m_qhat2;
+   const double x20 = ctrl_l1*ctrl_m2;
+   const double x21 = ctrl_d2*x20;
+   const double x22 = sin_qhat2*x21;
+   const double x23 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
+   const double x24 = -what2;
+   const double x25 = cos_ref_freq2t*ref_amp2*ref_freq2;
+   const double x26 = -qhat2;
+   const double x27 = ref_amp2*sin_ref_freq2t;
+   const double x28 = ref_offset2 + x27;
+   const double x29 = alpha2*what2 + z2;
+   const double x30 = x27*(ref_freq2*ref_freq2) + x29;
+   const double x31 = -kd2*(-x24 - x25) - kp2*(-x26 - x28) - x30;
+   const double x32 = cos_qhat2*x21;
+   const double x33 = -x23 - x32;
+   const double x34 = -what1;
+   const double x35 = cos_ref_freq1t*ref_amp1*ref_freq1;
+   const double x36 = -qhat1;
+   const double x37 = ref_amp1*sin_ref_freq1t;
+   const double x38 = ref_offset1 + x37;
+   const double x39 = alpha1*what1 + z1;
+   const double x40 = x37*(ref_freq1*ref_freq1) + x39;
+   const double x41 = -kd1*(-x34 - x35) - kp1*(-x36 - x38) - x40;
+   const double x42 = -x19 + x22*(what1*what1) + x23*x31 + x33*x41;
+   const double x43 = x10*(x15 + x17 - x18*q1dot*q1dot + x42);
+   const double x44 = plant_l1*sin_q1;
+   const double x45 = dist_on*(tau_load1 + x11*(cos_q1*plant_l1 + x12) + x13*(x14 + x44));
+   const double x46 = ctrl_g*sin_qhat1;
+   const double x47 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + x23 + 2*x32;
+   const double x48 = ctrl_d1*ctrl_m1*x46 - 2*what1*what2*x22 + x19 + x20*x46 + x22*(what2*what2) + x31*x33 + x41*x47;
+   const double x49 = x10*(-plant_d1*plant_g*plant_m1*sin_q1 + 2*q1dot*q2dot*x18 - x16*x44 - x17 - x18*q2dot*q2dot + x45 + x48);
+   const double x50 = -q1 - x36;
+   const double x51 = -cos_ref_freq1t*kd1*ref_amp1*ref_freq1 + kd1*what1 + kp1*qhat1 - kp1*ref_amp1*sin_ref_freq1t - kp1*ref_offset1 + x40;
+   const double x52 = -q2 - x26;
+   const double x53 = -cos_ref_freq2t*kd2*ref_amp2*ref_freq2 + kd2*what2 + kp2*qhat2 - kp2*ref_amp2*sin_ref_freq2t - kp2*ref_offset2 + x30;
+   out[0] = q1dot;
+   out[1] = x4*x49 + x43*x5;
+   out[2] = q2dot;
+   out[3] = x43*(plant_I1 + 2*x1 + x4 + x6 + x8) + x49*x5;
+   out[4] = -2*theta1*x50 - x34;
+   out[5] = hgo_uses_tauhat*x39 - x50*theta1*theta1 - x51;
+   out[6] = -2*theta2*x52 - x24;
+   out[7] = hgo_uses_tauhat*x29 - x52*theta2*theta2 - x53;
+   out[8] = -alpha1*x39 + alpha1*x51;
+   out[9] = -alpha2*x29 + alpha2*x53;
+   out[10] = x48;
+   out[11] = x42;
+   out[12] = x45;
+   out[13] = x15;
+   out[14] = x39;
+   out[15] = x29;
+   out[16] = x29*x33 + x39*x47;
+   out[17] = x23*x29 + x33*x39;
+   out[18] = x38;
+   out[19] = x35;
+   out[20] = x28;
+   out[21] = x25;
 }
 
 /* closed-loop state derivative, section 6.3: HGO (27) -> DO (12) -> flatness law (28-29)
@@ -1287,15 +1546,16 @@ void exo_rhs_hgo_do_paper(double t, const double * state, const exo_params * p, 
    const double sin_q2 = sin(q2);
    const double cos_q2 = cos(q2);
    const double sin_qhat1 = sin(qhat1);
+   const double cos_qhat1 = cos(qhat1);
    const double sin_qhat2 = sin(qhat2);
    const double cos_qhat2 = cos(qhat2);
    const double sin_ref_freq1t = sin(ref_freq1*t);
    const double cos_ref_freq1t = cos(ref_freq1*t);
    const double sin_ref_freq2t = sin(ref_freq2*t);
    const double cos_ref_freq2t = cos(ref_freq2*t);
-   const double sin_q1_m_q2 = sin(q1 - q2);
-   const double cos_q1_m_q2 = cos(q1 - q2);
-   const double sin_qhat1_m_qhat2 = sin(qhat1 - qhat2);
+   const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
+   const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
+   const double sin_qhat1_m_qhat2 = -cos_qhat1*sin_qhat2 + cos_qhat2*sin_qhat1;
    const double x0 = plant_d2*plant_l1*plant_m2;
    const double x1 = cos_q2*x0;
    const double x2 = plant_d2*plant_d2;
@@ -1352,14 +1612,21 @@ void exo_rhs_hgo_do_paper(double t, const double * state, const exo_params * p, 
    out[9] = -alpha2*x19 + alpha2*x43;
 }
 
-/* recorded outputs, section 6.3: HGO (27) -> DO (12) -> flatness law (28-29)
+/* state derivative, then the recorded outputs, section 6.3: HGO (27) -> DO (12) -> flatness law (28-29)
  *   state[10]: q1, q1dot, q2, q2dot, qhat1, what1, qhat2, what2, z1, z2
- *   out[12]: tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
+ *   out[22]: dq1, dq1dot, dq2, dq2dot, dqhat1, dwhat1, dqhat2, dwhat2, dz1, dz2, tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo_outputs_hgo_do_paper(double t, const double * state, const exo_params * p, int dist_on, double * out)
+void exo_record_hgo_do_paper(double t, const double * state, const exo_params * p, int dist_on, double * out)
 {
+   const double plant_m1 = p->plant.m[0];
    const double plant_l1 = p->plant.l[0];
+   const double plant_d1 = p->plant.d[0];
+   const double plant_I1 = p->plant.I[0];
+   const double plant_m2 = p->plant.m[1];
    const double plant_l2 = p->plant.l[1];
+   const double plant_d2 = p->plant.d[1];
+   const double plant_I2 = p->plant.I[1];
+   const double plant_g = p->plant.g;
    const double ctrl_m1 = p->ctrl.m[0];
    const double ctrl_l1 = p->ctrl.l[0];
    const double ctrl_d1 = p->ctrl.d[0];
@@ -1368,9 +1635,11 @@ void exo_outputs_hgo_do_paper(double t, const double * state, const exo_params *
    const double ctrl_d2 = p->ctrl.d[1];
    const double ctrl_I2 = p->ctrl.I[1];
    const double ctrl_g = p->ctrl.g;
+   const double hgo_uses_tauhat = p->hgo_uses_tauhat;
    const double kp1 = p->kp[0];
    const double kd1 = p->kd[0];
    const double alpha1 = p->alpha[0];
+   const double theta1 = p->theta[0];
    const double ref_amp1 = p->ref_amp[0];
    const double ref_freq1 = p->ref_freq[0];
    const double ref_offset1 = p->ref_offset[0];
@@ -1382,6 +1651,7 @@ void exo_outputs_hgo_do_paper(double t, const double * state, const exo_params *
    const double kp2 = p->kp[1];
    const double kd2 = p->kd[1];
    const double alpha2 = p->alpha[1];
+   const double theta2 = p->theta[1];
    const double ref_amp2 = p->ref_amp[1];
    const double ref_freq2 = p->ref_freq[1];
    const double ref_offset2 = p->ref_offset[1];
@@ -1402,49 +1672,93 @@ void exo_outputs_hgo_do_paper(double t, const double * state, const exo_params *
    const double z2 = state[9];
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
+   const double sin_q2 = sin(q2);
+   const double cos_q2 = cos(q2);
    const double sin_qhat1 = sin(qhat1);
+   const double cos_qhat1 = cos(qhat1);
    const double sin_qhat2 = sin(qhat2);
    const double cos_qhat2 = cos(qhat2);
    const double sin_ref_freq1t = sin(ref_freq1*t);
    const double cos_ref_freq1t = cos(ref_freq1*t);
    const double sin_ref_freq2t = sin(ref_freq2*t);
    const double cos_ref_freq2t = cos(ref_freq2*t);
-   const double sin_q1_m_q2 = sin(q1 - q2);
-   const double cos_q1_m_q2 = cos(q1 - q2);
-   const double sin_qhat1_m_qhat2 = sin(qhat1 - qhat2);
-   const double x0 = ctrl_g*sin_qhat1;
-   const double x1 = ctrl_d2*ctrl_g*ctrl_m2*sin_qhat1_m_qhat2;
-   const double x2 = ctrl_l1*ctrl_m2;
-   const double x3 = ctrl_d2*x2;
-   const double x4 = sin_qhat2*x3;
-   const double x5 = cos_qhat2*x3;
-   const double x6 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
-   const double x7 = x5 + x6;
-   const double x8 = cos_ref_freq2t*ref_amp2*ref_freq2;
-   const double x9 = ref_amp2*sin_ref_freq2t;
-   const double x10 = ref_offset2 + x9;
-   const double x11 = alpha2*what2 + z2;
-   const double x12 = -kd2*(what2 - x8) - kp2*(qhat2 - x10) - x11 - x9*ref_freq2*ref_freq2;
-   const double x13 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + 2*x5 + x6;
-   const double x14 = cos_ref_freq1t*ref_amp1*ref_freq1;
-   const double x15 = ref_amp1*sin_ref_freq1t;
-   const double x16 = ref_offset1 + x15;
-   const double x17 = alpha1*what1 + z1;
-   const double x18 = -kd1*(what1 - x14) - kp1*(qhat1 - x16) - x15*ref_freq1*ref_freq1 - x17;
-   const double x19 = cos_q1_m_q2*plant_l2;
-   const double x20 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
-   const double x21 = plant_l2*sin_q1_m_q2;
-   const double x22 = k12*(q1 - q1dot*r12) + k22*(q2 - q2dot*r22);
-   out[0] = ctrl_d1*ctrl_m1*x0 - 2*what1*what2*x4 + x0*x2 + x1 + x12*x7 + x13*x18 + x4*(what2*what2);
-   out[1] = x1 + x12*x6 + x18*x7 + x4*(what1*what1);
-   out[2] = dist_on*(tau_load1 + x20*(cos_q1*plant_l1 + x19) + x22*(plant_l1*sin_q1 + x21));
-   out[3] = dist_on*(tau_load2 - x19*x20 - x21*x22);
-   out[4] = x17;
-   out[5] = x11;
-   out[6] = x11*x7 + x13*x17;
-   out[7] = x11*x6 + x17*x7;
-   out[8] = x16;
-   out[9] = x14;
-   out[10] = x10;
-   out[11] = x8;
+   const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
+   const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
+   const double sin_qhat1_m_qhat2 = -cos_qhat1*sin_qhat2 + cos_qhat2*sin_qhat1;
+   const double x0 = plant_d2*plant_l1*plant_m2;
+   const double x1 = cos_q2*x0;
+   const double x2 = plant_d2*plant_d2;
+   const double x3 = plant_m2*x2;
+   const double x4 = plant_I2 + x3;
+   const double x5 = -x1 - x4;
+   const double x6 = plant_m1*(plant_d1*plant_d1);
+   const double x7 = plant_l1*plant_l1;
+   const double x8 = plant_m2*x7;
+   const double x9 = x2*x7*(plant_m2*plant_m2);
+   const double x10 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 + x3*x6 + x9 - x9*cos_q2*cos_q2);
+   const double x11 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
+   const double x12 = cos_q1_m_q2*plant_l2;
+   const double x13 = k12*(q1 - q1dot*r12) + k22*(q2 - q2dot*r22);
+   const double x14 = plant_l2*sin_q1_m_q2;
+   const double x15 = dist_on*(tau_load2 - x11*x12 - x13*x14);
+   const double x16 = plant_g*plant_m2;
+   const double x17 = -plant_d2*sin_q1_m_q2*x16;
+   const double x18 = sin_q2*x0;
+   const double x19 = ctrl_d2*ctrl_g*ctrl_m2*sin_qhat1_m_qhat2;
+   const double x20 = ctrl_l1*ctrl_m2;
+   const double x21 = ctrl_d2*x20;
+   const double x22 = sin_qhat2*x21;
+   const double x23 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
+   const double x24 = -what2;
+   const double x25 = cos_ref_freq2t*ref_amp2*ref_freq2;
+   const double x26 = -qhat2;
+   const double x27 = ref_amp2*sin_ref_freq2t;
+   const double x28 = ref_offset2 + x27;
+   const double x29 = alpha2*what2 + z2;
+   const double x30 = x27*(ref_freq2*ref_freq2) + x29;
+   const double x31 = -kd2*(-x24 - x25) - kp2*(-x26 - x28) - x30;
+   const double x32 = cos_qhat2*x21;
+   const double x33 = x23 + x32;
+   const double x34 = -what1;
+   const double x35 = cos_ref_freq1t*ref_amp1*ref_freq1;
+   const double x36 = -qhat1;
+   const double x37 = ref_amp1*sin_ref_freq1t;
+   const double x38 = ref_offset1 + x37;
+   const double x39 = alpha1*what1 + z1;
+   const double x40 = x37*(ref_freq1*ref_freq1) + x39;
+   const double x41 = -kd1*(-x34 - x35) - kp1*(-x36 - x38) - x40;
+   const double x42 = x19 + x22*(what1*what1) + x23*x31 + x33*x41;
+   const double x43 = x10*(x15 + x17 - x18*q1dot*q1dot + x42);
+   const double x44 = plant_l1*sin_q1;
+   const double x45 = dist_on*(tau_load1 + x11*(cos_q1*plant_l1 + x12) + x13*(x14 + x44));
+   const double x46 = ctrl_g*sin_qhat1;
+   const double x47 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + x23 + 2*x32;
+   const double x48 = ctrl_d1*ctrl_m1*x46 - 2*what1*what2*x22 + x19 + x20*x46 + x22*(what2*what2) + x31*x33 + x41*x47;
+   const double x49 = x10*(-plant_d1*plant_g*plant_m1*sin_q1 + 2*q1dot*q2dot*x18 - x16*x44 + x17 - x18*q2dot*q2dot + x45 + x48);
+   const double x50 = -q1 - x36;
+   const double x51 = -cos_ref_freq1t*kd1*ref_amp1*ref_freq1 + kd1*what1 + kp1*qhat1 - kp1*ref_amp1*sin_ref_freq1t - kp1*ref_offset1 + x40;
+   const double x52 = -q2 - x26;
+   const double x53 = -cos_ref_freq2t*kd2*ref_amp2*ref_freq2 + kd2*what2 + kp2*qhat2 - kp2*ref_amp2*sin_ref_freq2t - kp2*ref_offset2 + x30;
+   out[0] = q1dot;
+   out[1] = x4*x49 + x43*x5;
+   out[2] = q2dot;
+   out[3] = x43*(plant_I1 + 2*x1 + x4 + x6 + x8) + x49*x5;
+   out[4] = -2*theta1*x50 - x34;
+   out[5] = hgo_uses_tauhat*x39 - x50*theta1*theta1 - x51;
+   out[6] = -2*theta2*x52 - x24;
+   out[7] = hgo_uses_tauhat*x29 - x52*theta2*theta2 - x53;
+   out[8] = -alpha1*x39 + alpha1*x51;
+   out[9] = -alpha2*x29 + alpha2*x53;
+   out[10] = x48;
+   out[11] = x42;
+   out[12] = x45;
+   out[13] = x15;
+   out[14] = x39;
+   out[15] = x29;
+   out[16] = x29*x33 + x39*x47;
+   out[17] = x23*x29 + x33*x39;
+   out[18] = x38;
+   out[19] = x35;
+   out[20] = x28;
+   out[21] = x25;
 }

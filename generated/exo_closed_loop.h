@@ -10,20 +10,20 @@
 #include "exo_params.h"
 
 void exo_rhs_passive_lagrangian(double t, const double * state, const exo_params * p, int dist_on, double * out);
-void exo_outputs_passive_lagrangian(double t, const double * state, const exo_params * p, int dist_on, double * out);
+void exo_record_passive_lagrangian(double t, const double * state, const exo_params * p, int dist_on, double * out);
 void exo_rhs_passive_paper(double t, const double * state, const exo_params * p, int dist_on, double * out);
-void exo_outputs_passive_paper(double t, const double * state, const exo_params * p, int dist_on, double * out);
+void exo_record_passive_paper(double t, const double * state, const exo_params * p, int dist_on, double * out);
 void exo_rhs_nominal_lagrangian(double t, const double * state, const exo_params * p, int dist_on, double * out);
-void exo_outputs_nominal_lagrangian(double t, const double * state, const exo_params * p, int dist_on, double * out);
+void exo_record_nominal_lagrangian(double t, const double * state, const exo_params * p, int dist_on, double * out);
 void exo_rhs_nominal_paper(double t, const double * state, const exo_params * p, int dist_on, double * out);
-void exo_outputs_nominal_paper(double t, const double * state, const exo_params * p, int dist_on, double * out);
+void exo_record_nominal_paper(double t, const double * state, const exo_params * p, int dist_on, double * out);
 void exo_rhs_do_full_state_lagrangian(double t, const double * state, const exo_params * p, int dist_on, double * out);
-void exo_outputs_do_full_state_lagrangian(double t, const double * state, const exo_params * p, int dist_on, double * out);
+void exo_record_do_full_state_lagrangian(double t, const double * state, const exo_params * p, int dist_on, double * out);
 void exo_rhs_do_full_state_paper(double t, const double * state, const exo_params * p, int dist_on, double * out);
-void exo_outputs_do_full_state_paper(double t, const double * state, const exo_params * p, int dist_on, double * out);
+void exo_record_do_full_state_paper(double t, const double * state, const exo_params * p, int dist_on, double * out);
 void exo_rhs_hgo_do_lagrangian(double t, const double * state, const exo_params * p, int dist_on, double * out);
-void exo_outputs_hgo_do_lagrangian(double t, const double * state, const exo_params * p, int dist_on, double * out);
+void exo_record_hgo_do_lagrangian(double t, const double * state, const exo_params * p, int dist_on, double * out);
 void exo_rhs_hgo_do_paper(double t, const double * state, const exo_params * p, int dist_on, double * out);
-void exo_outputs_hgo_do_paper(double t, const double * state, const exo_params * p, int dist_on, double * out);
+void exo_record_hgo_do_paper(double t, const double * state, const exo_params * p, int dist_on, double * out);
 
 #endif

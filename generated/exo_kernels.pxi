@@ -55,21 +55,21 @@ cdef extern from "exo_model.h" nogil:
 
 cdef extern from "exo_closed_loop.h" nogil:
     void exo_rhs_passive_lagrangian(double t, const double *state, const exo_params *p, int dist_on, double *out)
-    void exo_outputs_passive_lagrangian(double t, const double *state, const exo_params *p, int dist_on, double *out)
+    void exo_record_passive_lagrangian(double t, const double *state, const exo_params *p, int dist_on, double *out)
     void exo_rhs_passive_paper(double t, const double *state, const exo_params *p, int dist_on, double *out)
-    void exo_outputs_passive_paper(double t, const double *state, const exo_params *p, int dist_on, double *out)
+    void exo_record_passive_paper(double t, const double *state, const exo_params *p, int dist_on, double *out)
     void exo_rhs_nominal_lagrangian(double t, const double *state, const exo_params *p, int dist_on, double *out)
-    void exo_outputs_nominal_lagrangian(double t, const double *state, const exo_params *p, int dist_on, double *out)
+    void exo_record_nominal_lagrangian(double t, const double *state, const exo_params *p, int dist_on, double *out)
     void exo_rhs_nominal_paper(double t, const double *state, const exo_params *p, int dist_on, double *out)
-    void exo_outputs_nominal_paper(double t, const double *state, const exo_params *p, int dist_on, double *out)
+    void exo_record_nominal_paper(double t, const double *state, const exo_params *p, int dist_on, double *out)
     void exo_rhs_do_full_state_lagrangian(double t, const double *state, const exo_params *p, int dist_on, double *out)
-    void exo_outputs_do_full_state_lagrangian(double t, const double *state, const exo_params *p, int dist_on, double *out)
+    void exo_record_do_full_state_lagrangian(double t, const double *state, const exo_params *p, int dist_on, double *out)
     void exo_rhs_do_full_state_paper(double t, const double *state, const exo_params *p, int dist_on, double *out)
-    void exo_outputs_do_full_state_paper(double t, const double *state, const exo_params *p, int dist_on, double *out)
+    void exo_record_do_full_state_paper(double t, const double *state, const exo_params *p, int dist_on, double *out)
     void exo_rhs_hgo_do_lagrangian(double t, const double *state, const exo_params *p, int dist_on, double *out)
-    void exo_outputs_hgo_do_lagrangian(double t, const double *state, const exo_params *p, int dist_on, double *out)
+    void exo_record_hgo_do_lagrangian(double t, const double *state, const exo_params *p, int dist_on, double *out)
     void exo_rhs_hgo_do_paper(double t, const double *state, const exo_params *p, int dist_on, double *out)
-    void exo_outputs_hgo_do_paper(double t, const double *state, const exo_params *p, int dist_on, double *out)
+    void exo_record_hgo_do_paper(double t, const double *state, const exo_params *p, int dist_on, double *out)
 
 ctypedef void (*block_fn)(const double *, const exo_params *, double *) noexcept nogil
 ctypedef void (*loop_fn)(double, const double *, const exo_params *, int, double *) noexcept nogil
@@ -198,34 +198,34 @@ cdef block_fn block_pointer(str name):
 cdef loop_fn loop_pointer(str name):
     if name == 'rhs_passive_lagrangian':
         return exo_rhs_passive_lagrangian
-    if name == 'outputs_passive_lagrangian':
-        return exo_outputs_passive_lagrangian
+    if name == 'record_passive_lagrangian':
+        return exo_record_passive_lagrangian
     if name == 'rhs_passive_paper':
         return exo_rhs_passive_paper
-    if name == 'outputs_passive_paper':
-        return exo_outputs_passive_paper
+    if name == 'record_passive_paper':
+        return exo_record_passive_paper
     if name == 'rhs_nominal_lagrangian':
         return exo_rhs_nominal_lagrangian
-    if name == 'outputs_nominal_lagrangian':
-        return exo_outputs_nominal_lagrangian
+    if name == 'record_nominal_lagrangian':
+        return exo_record_nominal_lagrangian
     if name == 'rhs_nominal_paper':
         return exo_rhs_nominal_paper
-    if name == 'outputs_nominal_paper':
-        return exo_outputs_nominal_paper
+    if name == 'record_nominal_paper':
+        return exo_record_nominal_paper
     if name == 'rhs_do_full_state_lagrangian':
         return exo_rhs_do_full_state_lagrangian
-    if name == 'outputs_do_full_state_lagrangian':
-        return exo_outputs_do_full_state_lagrangian
+    if name == 'record_do_full_state_lagrangian':
+        return exo_record_do_full_state_lagrangian
     if name == 'rhs_do_full_state_paper':
         return exo_rhs_do_full_state_paper
-    if name == 'outputs_do_full_state_paper':
-        return exo_outputs_do_full_state_paper
+    if name == 'record_do_full_state_paper':
+        return exo_record_do_full_state_paper
     if name == 'rhs_hgo_do_lagrangian':
         return exo_rhs_hgo_do_lagrangian
-    if name == 'outputs_hgo_do_lagrangian':
-        return exo_outputs_hgo_do_lagrangian
+    if name == 'record_hgo_do_lagrangian':
+        return exo_record_hgo_do_lagrangian
     if name == 'rhs_hgo_do_paper':
         return exo_rhs_hgo_do_paper
-    if name == 'outputs_hgo_do_paper':
-        return exo_outputs_hgo_do_paper
+    if name == 'record_hgo_do_paper':
+        return exo_record_hgo_do_paper
     return NULL

@@ -94,3 +94,74 @@ def test_batch_bad_input():
     with pytest.raises(ValueError, match="threads"):
         exogen.simulate_batch(sc, np.repeat(sc.params()[None], 2), threads=0)
     assert exogen.batch.trajectory_bytes(sc, 1000) == 1000 * 30001 * 4 * 8
+
+
+SIMD_CASES = [(n, m) for m in ("lagrangian", "paper") for n in ("nominal", "do-full-state", "hgo-do", "hgo-do-fb")
+              if (n, m) != ("hgo-do", "paper")]
+
+
+@pytest.mark.parametrize("name, model", SIMD_CASES)
+def test_simd_batch_equals_scalar_batch_to_1e12(name, model):
+    """SIMD lanes (vector sin/cos) against the scalar loop: 1e-12 of each state's scale over the run.
+
+    (hgo-do on the paper's printed model is ill-conditioned: see the next test.)
+    """
+    sc = exogen.load_scenario(name, [f"model={model}"])
+    p = jittered(sc, 11)                      # not a multiple of the lane count
+    a = exogen.simulate_batch(sc, p, trajectories=True, decimate=10)
+    b = exogen.simulate_batch(sc, p, trajectories=True, decimate=10, simd=True)
+    scale = np.abs(a.states).max(axis=(0, 1))
+    assert np.all(np.abs(a.states - b.states).max(axis=(0, 1)) <= 1e-12 * scale)
+    for field in ("iae", "ise", "rmse", "iae_on", "ise_on", "rmse_on"):
+        assert np.allclose(getattr(a, field), getattr(b, field), rtol=1e-12, atol=0)
+    assert not b.diverged.any()
+
+
+def test_simd_on_the_printed_hgo_do_stays_within_the_loops_own_rounding_sensitivity():
+    """On the paper's model the printed cascade amplifies any last-bit change ~1e3-fold over 30 s.
+
+    The scalar loop alone turns a 1-ulp change of q1(0) into more than 1e-13 for
+    some runs, so no implementation with other rounding can meet 1e-12 there;
+    the SIMD lanes (libmvec sin/cos, up to 4 ulp, every step) stay within 30x of
+    that sensitivity, run by run.
+    """
+    sc = exogen.load_scenario("hgo-do", ["model=paper"])
+    p = jittered(sc, 11)
+    x0 = exogen.batch.initial_states(sc, p)
+    nudged = x0.copy()
+    nudged[:, 0] = np.nextafter(nudged[:, 0], 1.0)
+    a = exogen.simulate_batch(sc, p, trajectories=True, decimate=10)
+    ulp = exogen.simulate_batch(sc, p, trajectories=True, decimate=10, x0=nudged)
+    b = exogen.simulate_batch(sc, p, trajectories=True, decimate=10, simd=True)
+    scale = np.abs(a.states).max(axis=1)
+    dev = lambda c: (np.abs(a.states - c.states).max(axis=1) / scale).max(axis=1)   # noqa: E731
+    assert dev(ulp).max() > 1e-13
+    assert np.all(dev(b) <= 30 * np.maximum(dev(ulp), 1e-15))
+
+
+def test_simd_batch_threads_and_divergence():
+    sc = exogen.load_scenario("nominal", ["gains=custom", "controller.kp=13.0", "controller.kd=5.0",
+                                          "simulation.h=0.01"])
+    p = np.repeat(sc.params()[None], 19)
+    p["kp"][[1, 17]] = 1e5
+    p["kd"][[1, 17]] = 1e3
+    one = exogen.simulate_batch(sc, p, simd=True)
+    two = exogen.simulate_batch(sc, p, simd=True, threads=2)
+    assert list(np.flatnonzero(one.diverged)) == [1, 17]
+    scalar = exogen.simulate_batch(sc, p)
+    # past 1e300 libmvec's sin/cos give NaN a few steps before glibc's: the same runs, nearly the same time
+    assert np.array_equal(one.diverged, scalar.diverged)
+    assert np.all(np.abs(one.t_diverged - scalar.t_diverged)[one.diverged] <= 5 * sc.h)
+    for field in ("final_state", "iae", "rmse_on"):
+        assert np.array_equal(getattr(one, field), getattr(two, field), equal_nan=True)
+    ok = ~one.diverged
+    assert np.allclose(one.final_state[ok], scalar.final_state[ok], rtol=0, atol=1e-12)
+
+
+def test_batch_uses_each_runs_onset():
+    sc = exogen.load_scenario("nominal", ["simulation.duration=12.0"])
+    p = np.repeat(sc.params()[None], 2)
+    p["t_on"][1] = 11.0
+    b = exogen.simulate_batch(sc, p, trajectories=True)
+    late = exogen.simulate(sc.replace(["disturbance.t_on=11.0"]))
+    assert np.array_equal(b.states[1], late.state)

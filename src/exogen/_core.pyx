@@ -13,7 +13,8 @@ from libc.string cimport memcpy
 
 include "exo_kernels.pxi"
 
-MAX_STATE = 32
+cdef enum:
+    MAX_STATE = 32
 
 
 def _model_dtype():
@@ -39,6 +40,10 @@ if PARAMS_DTYPE.itemsize != sizeof(exo_params):
     raise ImportError(f"exo_params layout mismatch: numpy {PARAMS_DTYPE.itemsize} B, C {sizeof(exo_params)} B")
 
 N_OUTPUTS = len(OUTPUT_NAMES)
+cdef enum:
+    N_OUT = 12          # len(OUTPUT_NAMES), checked at import
+if N_OUTPUTS != N_OUT:
+    raise ImportError(f"generated kernels record {N_OUTPUTS} outputs, the core expects {N_OUT}")
 
 
 cdef int _load_params(object params, exo_params *out) except -1:
@@ -50,18 +55,23 @@ cdef int _load_params(object params, exo_params *out) except -1:
     return 0
 
 
-cdef inline int rk4_step(loop_fn f, double t, double h, double *x, int n, const exo_params *p, int on,
-                         double *work) noexcept nogil:
-    """Classical RK4: x <- x + h/6 (k1 + 2 k2 + 2 k3 + k4). Returns 0 if the new state is not finite."""
+cdef inline int rk4_step(loop_fn rec, loop_fn f, double t, double h, double *x, int n, const exo_params *p,
+                         int on, double *work) noexcept nogil:
+    """Classical RK4: x <- x + h/6 (k1 + 2 k2 + 2 k3 + k4). Returns 0 if the new state is not finite.
+
+    Stage 1 is the record kernel, so that every path (run, Stepper, batch)
+    computes k1 alike and the outputs at the step's start come for free.
+    work: [k1 (n) | outputs (N_OUT) | k2 | k3 | k4 | stage state] = 5 n + N_OUT doubles.
+    """
     cdef double *k1 = work
-    cdef double *k2 = work + n
-    cdef double *k3 = work + 2 * n
-    cdef double *k4 = work + 3 * n
-    cdef double *xs = work + 4 * n
+    cdef double *k2 = work + n + N_OUT
+    cdef double *k3 = k2 + n
+    cdef double *k4 = k3 + n
+    cdef double *xs = k4 + n
     cdef double half = 0.5 * h
     cdef int i
     cdef int finite = 1
-    f(t, x, p, on, k1)
+    rec(t, x, p, on, work)
     for i in range(n):
         xs[i] = x[i] + half * k1[i]
     f(t + half, xs, p, on, k2)
@@ -104,10 +114,11 @@ def kernel(str name, inp, params):
 
 
 def loop_kernel(str name, double t, state, params, int dist_on):
-    """Evaluate a closed-loop kernel (rhs_MODE_VARIANT or outputs_MODE_VARIANT); returns a new array."""
+    """Evaluate a closed-loop kernel (rhs_MODE_VARIANT, or record_MODE_VARIANT: derivative then outputs)."""
     cdef loop_fn f = _loop(name)
     mode = name.split("_", 1)[1].rsplit("_", 1)[0]
-    n_out = len(MODES[mode]) if name.startswith("rhs_") else N_OUTPUTS
+    n_state = len(MODES[mode])
+    n_out = {"rhs": n_state, "record": n_state + N_OUTPUTS}[name.split("_", 1)[0]]
     cdef double[::1] x = np.ascontiguousarray(state, dtype=np.float64).reshape(-1)
     if x.shape[0] != len(MODES[mode]):
         raise ValueError(f"mode {mode!r} has {len(MODES[mode])} states, got {x.shape[0]}")
@@ -128,7 +139,7 @@ def run(str mode, str variant, params, x0, double h, long n_steps, long decimate
     or (t, state) of the first non-finite state, after which nothing is stored.
     """
     cdef loop_fn f = _loop(f"rhs_{mode}_{variant}")
-    cdef loop_fn g = _loop(f"outputs_{mode}_{variant}")
+    cdef loop_fn rec = _loop(f"record_{mode}_{variant}")
     cdef exo_params p
     _load_params(params, &p)
     cdef int n = len(MODES[mode])
@@ -140,29 +151,35 @@ def run(str mode, str variant, params, x0, double h, long n_steps, long decimate
     cdef long n_samples = n_steps // decimate + 1
     t_arr = np.empty(n_samples)
     states = np.empty((n_samples, n))
-    outputs = np.empty((n_samples, N_OUTPUTS))
+    outputs = np.empty((n_samples, N_OUT))
     cdef double[::1] tv = t_arr
     cdef double[:, ::1] xs = states
     cdef double[:, ::1] ys = outputs
-    cdef double *work = <double *>malloc(5 * n * sizeof(double))
+    cdef double *work = <double *>malloc((5 * n + N_OUT) * sizeof(double))
     if work == NULL:
         raise MemoryError()
     cdef long k = 0, s = 0, bad_k = -1
-    cdef double t
-    cdef int i
+    cdef int i, j, store, finite
     with nogil:
         while True:
-            if k % decimate == 0:
-                t = k * h
-                tv[s] = t
+            store = k % decimate == 0
+            if store:
+                tv[s] = k * h
                 for i in range(n):
                     xs[s, i] = x[i]
-                g(t, &x[0], &p, k >= k_on, &ys[s, 0])
-                s += 1
             if k == n_steps:
-                break
-            if not rk4_step(f, k * h, h, &x[0], n, &p, k >= k_on, work):
+                rec(k * h, &x[0], &p, k >= k_on, work)
+                finite = 1
+            else:
+                finite = rk4_step(rec, f, k * h, h, &x[0], n, &p, k >= k_on, work)
+            if store:
+                for j in range(N_OUT):
+                    ys[s, j] = work[n + j]
+                s += 1
+            if not finite:
                 bad_k = k + 1
+                break
+            if k == n_steps:
                 break
             k += 1
     free(work)
@@ -175,9 +192,9 @@ cdef class CoreStepper:
 
     cdef exo_params p
     cdef loop_fn f
-    cdef loop_fn g
-    cdef double x[32]
-    cdef double work[160]  # 5 * MAX_STATE
+    cdef loop_fn rec
+    cdef double x[MAX_STATE]
+    cdef double work[5 * MAX_STATE + N_OUT]
     cdef readonly int n
     cdef readonly long k
     cdef readonly long k_on
@@ -185,7 +202,7 @@ cdef class CoreStepper:
 
     def __init__(self, str mode, str variant, params, x0, double h, long k_on):
         self.f = _loop(f"rhs_{mode}_{variant}")
-        self.g = _loop(f"outputs_{mode}_{variant}")
+        self.rec = _loop(f"record_{mode}_{variant}")
         _load_params(params, &self.p)
         x = np.asarray(x0, dtype=np.float64).reshape(-1)
         if x.shape[0] != len(MODES[mode]):
@@ -201,7 +218,7 @@ cdef class CoreStepper:
 
     cpdef bint step(self):
         """Advance one RK4 step; returns False when the new state is not finite."""
-        cdef int finite = rk4_step(self.f, self.k * self.h, self.h, self.x, self.n, &self.p,
+        cdef int finite = rk4_step(self.rec, self.f, self.k * self.h, self.h, self.x, self.n, &self.p,
                                    self.k >= self.k_on, self.work)
         self.k += 1
         return finite
@@ -218,33 +235,42 @@ cdef class CoreStepper:
 
     def outputs(self):
         """Recorded outputs (OUTPUT_NAMES) at the current state, as `run` stores them."""
-        result = np.empty(N_OUTPUTS)
-        cdef double[::1] out = result
-        self.g(self.k * self.h, self.x, &self.p, self.k >= self.k_on, &out[0])
-        return result
+        cdef double buf[MAX_STATE + N_OUT]
+        self.rec(self.k * self.h, self.x, &self.p, self.k >= self.k_on, buf)
+        return np.array(<double[:N_OUT]>(buf + self.n))
 
 
-cdef void _batch_run(loop_fn f, block_fn ref, const exo_params *p, double *x, int n, double h, long n_steps,
+cdef void _batch_run(loop_fn rec, loop_fn f, const exo_params *p, double *x, int n, double h, long n_steps,
                      long k_on, long decimate, double *traj, double *met, double *t_bad,
                      double *work) noexcept nogil:
     """One run of a batch: RK4 in place on x, tracking-error metrics into met, states into traj if given.
 
     met: [IAE1, IAE2, ISE1, ISE2, SSE1, SSE2] over the whole run, then the same over k >= k_on.
+    The reference comes from the recorded outputs of each step's first stage.
     """
-    cdef double r[6]
     cdef double e[2]
     cdef double e_prev[2]
     cdef long k = 0, s = 0
-    cdef int i, j
+    cdef int i, j, finite
     cdef double t
     for j in range(12):
         met[j] = 0.0
     t_bad[0] = NAN
     while True:
         t = k * h
-        ref(&t, p, r)
-        e[0] = x[0] - r[0]
-        e[1] = x[2] - r[2]
+        if traj != NULL and k % decimate == 0:
+            for i in range(n):
+                traj[s * n + i] = x[i]
+            s += 1
+        e[0] = x[0]
+        e[1] = x[2]
+        if k == n_steps:
+            rec(t, x, p, k >= k_on, work)
+            finite = 1
+        else:
+            finite = rk4_step(rec, f, t, h, x, n, p, k >= k_on, work)
+        e[0] -= work[n + 8]      # q1 - q1d
+        e[1] -= work[n + 10]     # q2 - q2d
         for j in range(2):
             met[4 + j] += e[j] * e[j]
             if k >= k_on:
@@ -256,26 +282,24 @@ cdef void _batch_run(loop_fn f, block_fn ref, const exo_params *p, double *x, in
                     met[6 + j] += 0.5 * h * (fabs(e_prev[j]) + fabs(e[j]))
                     met[8 + j] += 0.5 * h * (e_prev[j] * e_prev[j] + e[j] * e[j])
             e_prev[j] = e[j]
-        if traj != NULL and k % decimate == 0:
-            for i in range(n):
-                traj[s * n + i] = x[i]
-            s += 1
-        if k == n_steps:
-            break
-        if not rk4_step(f, t, h, x, n, p, k >= k_on, work):
+        if not finite:
             t_bad[0] = (k + 1) * h
+            break
+        if k == n_steps:
             break
         k += 1
 
 
-def run_batch_chunk(str mode, str variant, params, double[:, ::1] x, double h, long n_steps, long k_on,
+def run_batch_chunk(str mode, str variant, params, double[:, ::1] x, double h, long n_steps, long[::1] k_on,
                     long decimate, traj, double[:, ::1] met, double[::1] t_bad, Py_ssize_t start, Py_ssize_t stop):
     """Runs start..stop of a batch, in place on x (N, n), met (N, 12), t_bad (N,), traj (N, samples, n) or None.
+
+    k_on (N,): each run's first step with the disturbance on.
 
     Releases the GIL: call it from several threads on disjoint ranges.
     """
     cdef loop_fn f = _loop(f"rhs_{mode}_{variant}")
-    cdef block_fn ref = block_pointer("reference")
+    cdef loop_fn rec = _loop(f"record_{mode}_{variant}")
     arr = np.ascontiguousarray(params)
     if arr.dtype != PARAMS_DTYPE or arr.ndim != 1 or arr.shape[0] != x.shape[0]:
         raise TypeError("params must be a 1-d array of exogen.PARAMS_DTYPE, one record per run")
@@ -290,7 +314,7 @@ def run_batch_chunk(str mode, str variant, params, double[:, ::1] x, double h, l
     if traj is not None:
         tv = traj
         samples = tv.shape[1]
-    cdef double *work = <double *>malloc(5 * n * sizeof(double))
+    cdef double *work = <double *>malloc((5 * n + N_OUT) * sizeof(double))
     if work == NULL:
         raise MemoryError()
     cdef Py_ssize_t i
@@ -298,5 +322,5 @@ def run_batch_chunk(str mode, str variant, params, double[:, ::1] x, double h, l
         for i in range(start, stop):
             if samples:
                 tp = &tv[i, 0, 0]
-            _batch_run(f, ref, pp + i, &x[i, 0], n, h, n_steps, k_on, decimate, tp, &met[i, 0], &t_bad[i], work)
+            _batch_run(rec, f, pp + i, &x[i, 0], n, h, n_steps, k_on[i], decimate, tp, &met[i, 0], &t_bad[i], work)
     free(work)

@@ -5,7 +5,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from . import _core
+from . import _core, _lanes
 from .scenario import Scenario
 
 
@@ -51,7 +51,7 @@ def trajectory_bytes(scenario, n_runs, decimate=1):
     return n_runs * (scenario.n_steps // decimate + 1) * len(scenario.initial_state()) * 8
 
 
-def simulate_batch(scenario, params, threads=1, trajectories=False, decimate=1, x0=None):
+def simulate_batch(scenario, params, threads=1, trajectories=False, decimate=1, x0=None, simd=False):
     """Run the scenario's closed loop once per parameter record, in compiled code.
 
     params: a record array (N,) of exogen.PARAMS_DTYPE (start from
@@ -60,7 +60,11 @@ def simulate_batch(scenario, params, threads=1, trajectories=False, decimate=1, 
     released, and results do not depend on the thread count. trajectories:
     also keep every decimate-th state of every run, which costs
     trajectory_bytes(scenario, N, decimate). Each run's numbers equal
-    simulate() with that run's parameters bit for bit.
+    simulate() with that run's parameters bit for bit. simd=True runs
+    exogen._lanes.LANES runs side by side in SIMD lanes (vector sin/cos):
+    several times faster, and equal to the scalar loop to rounding (the
+    tests hold it to 1e-12), not bit for bit. Each run's disturbance starts
+    at its own record's t_on (rounded to the step grid).
     """
     if not isinstance(scenario, Scenario):
         raise TypeError(f"simulate_batch() takes a Scenario, got {type(scenario).__name__}")
@@ -78,16 +82,25 @@ def simulate_batch(scenario, params, threads=1, trajectories=False, decimate=1, 
     t_bad = np.full(n, np.nan)
     samples = scenario.n_steps // decimate + 1
     traj = np.empty((n, samples, x.shape[1])) if trajectories else None
-    args = (scenario.kernel_mode, scenario.model, params, x, scenario.h, scenario.n_steps, scenario.k_on,
-            decimate, traj, met, t_bad)
-    bounds = np.linspace(0, n, min(threads, n) + 1).astype(int)
+    k_on = np.ascontiguousarray(np.rint(params["t_on"] / scenario.h), dtype=np.int_)
+    if simd:
+        flat = np.ascontiguousarray(params.view(np.float64).reshape(n, -1))
+        runner, first = _lanes.run_lanes_chunk, flat
+        step = _lanes.LANES
+    else:
+        runner, first, step = _core.run_batch_chunk, params, 1
+    args = (scenario.kernel_mode, scenario.model, first, x, scenario.h, scenario.n_steps, k_on, decimate, traj,
+            met, t_bad)
+    # chunk boundaries on whole groups of lanes, so that results do not depend on the thread count
+    groups = -(-n // step)
+    bounds = np.minimum(np.linspace(0, groups, min(threads, groups) + 1).astype(int) * step, n)
     if len(bounds) == 2:
-        _core.run_batch_chunk(*args, 0, n)
+        runner(*args, 0, n)
     else:
         with ThreadPoolExecutor(len(bounds) - 1) as pool:
-            list(pool.map(lambda ab: _core.run_batch_chunk(*args, ab[0], ab[1]), zip(bounds[:-1], bounds[1:])))
+            list(pool.map(lambda ab: runner(*args, ab[0], ab[1]), zip(bounds[:-1], bounds[1:])))
     n_all = scenario.n_steps + 1
-    n_on = max(scenario.n_steps - scenario.k_on + 1, 1)
+    n_on = np.maximum(scenario.n_steps - k_on + 1, 1)[:, None]
     return BatchResult(final_state=x, iae=met[:, 0:2], ise=met[:, 2:4], rmse=np.sqrt(met[:, 4:6] / n_all),
                        iae_on=met[:, 6:8], ise_on=met[:, 8:10], rmse_on=np.sqrt(met[:, 10:12] / n_on),
                        t_diverged=t_bad, params=params,

@@ -1,0 +1,134 @@
+"""Generated kernels against the numpy reference (`make bench`): prints a table, writes bench/results.json.
+
+Per scenario, 30 s at h = 1 ms, median of 5 runs in this one process:
+compiled loop (simulate), Python loop over the compiled step (Stepper), the
+numpy reference loop, and scipy's solve_ivp (RK45, rtol 1e-8, atol 1e-10) on
+the numpy right-hand side. Then the batch: simulate_batch against the batched
+numpy reference with jittered parameters, for N runs of BATCH_DURATION.
+Single-threaded unless --threads is given. Ratios are within one run.
+"""
+import argparse
+import json
+import os
+import platform
+import statistics
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+from scipy.integrate import solve_ivp
+
+import exogen
+from exogen import reference
+
+SCENARIOS = ["nominal", "do-full-state", "hgo-do", "hgo-do-fb"]
+BATCH_SIZES = [1, 10, 100, 1000, 10000]
+BATCH_DURATION = 1.0
+
+
+def median_time(fn, repeats):
+    times = []
+    for _ in range(repeats):
+        t0 = time.perf_counter()
+        fn()
+        times.append(time.perf_counter() - t0)
+    return statistics.median(times)
+
+
+def stepper_loop(sc):
+    st = exogen.Stepper(sc)
+    step = st.step
+    for _ in range(sc.n_steps):
+        step()
+
+
+def solve_ivp_run(sc):
+    """RK45 on the numpy right-hand side, in two pieces so that no step straddles the load switch."""
+    P = reference.prepare(sc.params())
+    mode, variant = sc.kernel_mode, sc.model
+    nfev = 0
+    y = sc.initial_state()
+    for t0, t1, on in ((0.0, sc.t_on, 0.0), (sc.t_on, sc.duration, 1.0)):
+        if t1 <= t0:
+            continue
+        sol = solve_ivp(lambda t, s: reference.closed_loop(mode, variant, t, list(s), P, on)[0], (t0, t1), y,
+                        method="RK45", rtol=1e-8, atol=1e-10)
+        y, nfev = sol.y[:, -1], nfev + sol.nfev
+    return nfev
+
+
+def jittered(sc, n, rng):
+    p = np.repeat(sc.params()[None], n)
+    for where in ("plant", "ctrl"):
+        p[where]["m"] *= rng.uniform(0.9, 1.1, (n, 2))
+        p[where]["I"] *= rng.uniform(0.9, 1.1, (n, 2))
+    p["tau_load"] *= rng.uniform(0.5, 1.5, (n, 2))
+    return p
+
+
+def row(name, seconds, steps, base=None):
+    us = seconds / steps * 1e6
+    out = {"what": name, "wall_s": seconds, "us_per_step": us, "steps_per_s": steps / seconds}
+    if base is not None:
+        out["speedup_vs_numpy"] = base / seconds
+    return out
+
+
+def fmt(r):
+    sp = f"{r['speedup_vs_numpy']:10.1f}x" if "speedup_vs_numpy" in r else f"{'':11s}"
+    return f"  {r['what']:38s} {r['wall_s']:10.4f} {r['us_per_step']:12.4f} {r['steps_per_s']:14.4g} {sp}"
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__)
+    ap.add_argument("--repeats", type=int, default=5)
+    ap.add_argument("--threads", type=int, default=1, help="simulate_batch threads (default 1)")
+    ap.add_argument("--quick", action="store_true", help="hgo-do only, batch up to N = 1000")
+    ap.add_argument("--out", default=str(Path(__file__).with_name("results.json")))
+    args = ap.parse_args(argv)
+    scenarios = ["hgo-do"] if args.quick else SCENARIOS
+    sizes = [n for n in BATCH_SIZES if not args.quick or n <= 1000]
+    head = f"  {'':38s} {'wall [s]':>10s} {'us/RK4 step':>12s} {'RK4 steps/s':>14s} {'vs numpy':>11s}"
+    results = {"machine": {"python": sys.version.split()[0], "numpy": np.__version__, "platform": platform.platform(),
+                           "cpus": os.cpu_count()}, "repeats": args.repeats, "scenarios": {}, "batch": {}}
+    for name in scenarios:
+        sc = exogen.load_scenario(name)
+        n = sc.n_steps
+        exogen.simulate(sc)                       # warm up
+        t_np = median_time(lambda: reference.simulate(sc, store=False), args.repeats)
+        nfev = solve_ivp_run(sc)
+        rows = [row("simulate (compiled loop)", median_time(lambda: exogen.simulate(sc), args.repeats), n, t_np),
+                row("Stepper.step() from Python", median_time(lambda: stepper_loop(sc), args.repeats), n, t_np),
+                row("numpy reference loop", t_np, n, t_np),
+                row(f"solve_ivp RK45 (numpy rhs, {nfev} rhs evals)",
+                    median_time(lambda: solve_ivp_run(sc), args.repeats), n, t_np)]
+        rows[-1]["rhs_evals"] = nfev
+        results["scenarios"][name] = rows
+        print(f"{name}: {sc.duration:g} s at h = {sc.h:g} s ({n} RK4 steps), median of {args.repeats}\n{head}")
+        for r in rows:
+            print(fmt(r))
+    sc = exogen.load_scenario("hgo-do", [f"simulation.duration={BATCH_DURATION}"])
+    rng = np.random.default_rng(0)
+    print(f"\nbatch, hgo-do, {BATCH_DURATION:g} s per run ({sc.n_steps} steps), jittered mass/inertia/load, "
+          f"threads = {args.threads}\n{head}")
+    for n in sizes:
+        p = jittered(sc, n, rng)
+        x0 = exogen.batch.initial_states(sc, p)
+        reps = args.repeats if n < 1000 else 3
+        t_np = median_time(lambda: reference.run_batch(sc.kernel_mode, sc.model, p, x0, sc.h, sc.n_steps, sc.k_on),
+                           reps)
+        t_c = median_time(lambda: exogen.simulate_batch(sc, p, threads=args.threads), args.repeats)
+        t_s = median_time(lambda: exogen.simulate_batch(sc, p, threads=args.threads, simd=True), args.repeats)
+        rows = [row(f"simulate_batch N={n}", t_c, n * sc.n_steps, t_np),
+                row(f"simulate_batch N={n} simd=True", t_s, n * sc.n_steps, t_np),
+                row(f"numpy batched reference N={n} ({reps} runs)", t_np, n * sc.n_steps, t_np)]
+        results["batch"][str(n)] = rows
+        for r in rows:
+            print(fmt(r))
+    Path(args.out).write_text(json.dumps(results, indent=2) + "\n")
+    print(f"\nwrote {args.out}")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,58 @@
+# GENERATED FILE: written by exogen's derive/ (python -m derive, `make derive`). Do not edit by hand.
+# Cython declarations of the structure-of-arrays kernels, included by src/exogen/_lanes.pyx.
+
+cdef extern from "exo_lanes.h" nogil:
+    int EXO_LANES
+    void exo_lanes_rhs_passive_lagrangian(double t, const double *state, const double *p, const double *dist_on, double *out)
+    void exo_lanes_record_passive_lagrangian(double t, const double *state, const double *p, const double *dist_on, double *out)
+    void exo_lanes_rhs_passive_paper(double t, const double *state, const double *p, const double *dist_on, double *out)
+    void exo_lanes_record_passive_paper(double t, const double *state, const double *p, const double *dist_on, double *out)
+    void exo_lanes_rhs_nominal_lagrangian(double t, const double *state, const double *p, const double *dist_on, double *out)
+    void exo_lanes_record_nominal_lagrangian(double t, const double *state, const double *p, const double *dist_on, double *out)
+    void exo_lanes_rhs_nominal_paper(double t, const double *state, const double *p, const double *dist_on, double *out)
+    void exo_lanes_record_nominal_paper(double t, const double *state, const double *p, const double *dist_on, double *out)
+    void exo_lanes_rhs_do_full_state_lagrangian(double t, const double *state, const double *p, const double *dist_on, double *out)
+    void exo_lanes_record_do_full_state_lagrangian(double t, const double *state, const double *p, const double *dist_on, double *out)
+    void exo_lanes_rhs_do_full_state_paper(double t, const double *state, const double *p, const double *dist_on, double *out)
+    void exo_lanes_record_do_full_state_paper(double t, const double *state, const double *p, const double *dist_on, double *out)
+    void exo_lanes_rhs_hgo_do_lagrangian(double t, const double *state, const double *p, const double *dist_on, double *out)
+    void exo_lanes_record_hgo_do_lagrangian(double t, const double *state, const double *p, const double *dist_on, double *out)
+    void exo_lanes_rhs_hgo_do_paper(double t, const double *state, const double *p, const double *dist_on, double *out)
+    void exo_lanes_record_hgo_do_paper(double t, const double *state, const double *p, const double *dist_on, double *out)
+
+ctypedef void (*lanes_fn)(double, const double *, const double *, const double *, double *) noexcept nogil
+
+cdef lanes_fn lanes_pointer(str name):
+    if name == 'rhs_passive_lagrangian':
+        return exo_lanes_rhs_passive_lagrangian
+    if name == 'record_passive_lagrangian':
+        return exo_lanes_record_passive_lagrangian
+    if name == 'rhs_passive_paper':
+        return exo_lanes_rhs_passive_paper
+    if name == 'record_passive_paper':
+        return exo_lanes_record_passive_paper
+    if name == 'rhs_nominal_lagrangian':
+        return exo_lanes_rhs_nominal_lagrangian
+    if name == 'record_nominal_lagrangian':
+        return exo_lanes_record_nominal_lagrangian
+    if name == 'rhs_nominal_paper':
+        return exo_lanes_rhs_nominal_paper
+    if name == 'record_nominal_paper':
+        return exo_lanes_record_nominal_paper
+    if name == 'rhs_do_full_state_lagrangian':
+        return exo_lanes_rhs_do_full_state_lagrangian
+    if name == 'record_do_full_state_lagrangian':
+        return exo_lanes_record_do_full_state_lagrangian
+    if name == 'rhs_do_full_state_paper':
+        return exo_lanes_rhs_do_full_state_paper
+    if name == 'record_do_full_state_paper':
+        return exo_lanes_record_do_full_state_paper
+    if name == 'rhs_hgo_do_lagrangian':
+        return exo_lanes_rhs_hgo_do_lagrangian
+    if name == 'record_hgo_do_lagrangian':
+        return exo_lanes_record_hgo_do_lagrangian
+    if name == 'rhs_hgo_do_paper':
+        return exo_lanes_rhs_hgo_do_paper
+    if name == 'record_hgo_do_paper':
+        return exo_lanes_record_hgo_do_paper
+    return NULL
