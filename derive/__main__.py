@@ -12,7 +12,9 @@ from pathlib import Path
 
 
 def _write(path, text):
-    """Write atomically: a temporary file in the same folder, renamed into place."""
+    """Write atomically (a temporary file renamed into place); leave an identical file untouched."""
+    if path.exists() and path.read_text() == text:
+        return
     fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.")
     with os.fdopen(fd, "w", newline="\n") as f:
         f.write(text)
@@ -53,6 +55,9 @@ def main(argv=None):
     files["exo_lanes.pxi"] = CythonGenerator().lanes_pxi(loops)
     for name, text in sorted(files.items()):
         _write(out / name, text)
+    for stale in sorted(out.iterdir()):
+        if stale.suffix in (".c", ".h", ".pxi") and stale.name not in files:
+            stale.unlink()
     elapsed = time.perf_counter() - start
     if not args.quiet:
         print(f"{'kernel':34s} {'ops after CSE':>14s} {'sin/cos':>8s}")
