@@ -4,9 +4,9 @@ VENV   := .venv
 PY     := $(VENV)/bin/python
 PIP    := $(PY) -m pip
 SCENARIO ?= hgo-do
-CORE_SOURCES := $(wildcard generated/*.c generated/*.h generated/*.pxi) src/exogen/_core.pyx setup.py pyproject.toml
+CORE_SOURCES := $(wildcard generated/*.c generated/*.h generated/*.pxi) $(wildcard src/exogen/*.pyx) setup.py pyproject.toml
 
-.PHONY: all install install-test derive check-generated build run test bench clean
+.PHONY: all install install-test derive check-generated build run test bench embedded clean
 
 all: test
 
@@ -51,6 +51,13 @@ test: $(VENV)/.installed-test
 ## bench: generated kernels vs the numpy reference (writes bench/results.json)
 bench: $(VENV)/.installed-test
 	$(PY) bench/bench.py
+
+## embedded: build and run the board example against the generated controller (strict C99)
+embedded:
+	mkdir -p build
+	$(CC) -std=c99 -Wall -Wextra -Werror -pedantic -O2 -I generated examples/embedded/main.c \
+	  generated/exo_controller.c -lm -o build/embedded-example
+	./build/embedded-example
 
 clean:
 	rm -rf build $(VENV) src/exogen/*.so src/exogen/_core.c src/*.egg-info

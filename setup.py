@@ -18,7 +18,8 @@ MARCH = os.environ.get("EXOGEN_MARCH", "native")
 
 core = Extension(
     "exogen._core",
-    sources=["src/exogen/_core.pyx", "generated/exo_model.c", "generated/exo_closed_loop.c"],
+    sources=["src/exogen/_core.pyx", "generated/exo_model.c", "generated/exo_closed_loop.c",
+             "generated/exo_controller.c", "generated/exo_controller_f32.c"],
     include_dirs=["generated", numpy.get_include()],
     define_macros=[("NPY_NO_DEPRECATED_API", "NPY_1_7_API_VERSION")],
     extra_compile_args=["-O3", "-fno-math-errno"],

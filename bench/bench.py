@@ -20,11 +20,12 @@ import numpy as np
 from scipy.integrate import solve_ivp
 
 import exogen
-from exogen import reference
+from exogen import reference, sampled
 
 SCENARIOS = ["nominal", "do-full-state", "hgo-do", "hgo-do-fb"]
 BATCH_SIZES = [1, 10, 100, 1000, 10000]
 BATCH_DURATION = 1.0
+CONTROLLER_CALLS = 200000
 
 
 def median_time(fn, repeats):
@@ -126,6 +127,18 @@ def main(argv=None):
         results["batch"][str(n)] = rows
         for r in rows:
             print(fmt(r))
+    print(f"\nembedded controller step (generated/exo_controller*.c), {CONTROLLER_CALLS} calls in a C loop, "
+          f"median of {args.repeats}")
+    results["controller_step_ns"] = {}
+    for name in SCENARIOS:
+        sc = exogen.load_scenario(name, ["controller.rate_hz=1000"])
+        cp = sampled.controller_params(sc)
+        for single in (False, True):
+            ns = median_time(lambda: exogen._core.time_controller(cp, single, CONTROLLER_CALLS),
+                             args.repeats) / CONTROLLER_CALLS * 1e9
+            label = f"{cp['config']:10s} {'float' if single else 'double':6s}"
+            results["controller_step_ns"][label.replace("  ", " ").strip()] = ns
+            print(f"  {label} {ns:8.1f} ns per step ({ns / 1e6 * 100:.4f} % of a 1 kHz period)")
     Path(args.out).write_text(json.dumps(results, indent=2) + "\n")
     print(f"\nwrote {args.out}")
 

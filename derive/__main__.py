@@ -30,7 +30,9 @@ def main(argv=None):
     ap.add_argument("--quiet", action="store_true", help="do not print the per-kernel cost table")
     args = ap.parse_args(argv)
 
+    from .embedded import controller_kernels
     from .emit import CGenerator
+    from .emit_controller import ControllerGenerator
     from .emit_cython import CythonGenerator
     from .kernels import MODEL_FIELDS, MODES, PARAM_FIELDS, all_kernels, flat_layout
 
@@ -53,6 +55,10 @@ def main(argv=None):
     files["exo_kernels.pxi"] = CythonGenerator().pxi(MODEL_FIELDS, PARAM_FIELDS,
                                                      [("exo_model", blocks), ("exo_closed_loop", loops)], MODES)
     files["exo_lanes.pxi"] = CythonGenerator().lanes_pxi(loops)
+    ctrl = controller_kernels()
+    files.update(ControllerGenerator("exo").files("exo_controller", ctrl))
+    files.update(ControllerGenerator("exof", single=True).files("exo_controller_f32", ctrl))
+    files["exo_controller.pxi"] = CythonGenerator().controller_pxi()
     for name, text in sorted(files.items()):
         _write(out / name, text)
     for stale in sorted(out.iterdir()):

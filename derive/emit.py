@@ -11,7 +11,7 @@ from dataclasses import dataclass
 
 import sympy as sp
 from sympy.codegen.ast import (Assignment, CodeBlock, Declaration, Element, FunctionDefinition,
-                               FunctionPrototype, Pointer, Type, Variable, intc, real, value_const)
+                               FunctionPrototype, Pointer, Type, Variable, float32, intc, real, value_const)
 from sympy.codegen.cnodes import restrict
 from sympy.codegen.rewriting import create_expand_pow_optimization, optimize
 from sympy.printing.c import C99CodePrinter
@@ -97,9 +97,11 @@ class CGenerator:
     }
     LANES, LANE = sp.Symbol("EXO_LANES", integer=True), sp.Symbol("l", integer=True)
 
-    def __init__(self, prefix="exo_"):
+    def __init__(self, prefix="exo_", real_type="double", single=False):
+        """real_type: the C type of locals (a typedef such as exo_real); single: float literals and sinf/cosf."""
         self.prefix = prefix
-        self.printer = C99CodePrinter()
+        self.real = Type(real_type)
+        self.printer = C99CodePrinter(settings={"type_aliases": {real: float32}} if single else {})
         self.pow = [create_expand_pow_optimization(4)]
 
     def _args(self, signature):
@@ -110,7 +112,8 @@ class CGenerator:
             elif ctype == "int":
                 out.append(Variable(sp.Symbol(name), type=intc))
             else:
-                base = Type(ctype.split()[-2]) if "exo_params" in ctype else real
+                word = ctype.replace("const", "").replace("*", "").replace("restrict", "").split()[0]
+                base = real if word == "double" else Type(word)
                 attrs = {value_const} if ctype.startswith("const") else set()
                 if ctype.endswith("restrict"):
                     attrs.add(restrict)
@@ -118,9 +121,12 @@ class CGenerator:
         return out
 
     def prototype(self, k, flat=None):
-        sig, name = ("lanes", f"{self.prefix}lanes_{k.name}") if flat else (k.signature, self.prefix + k.name)
+        sig, name = self._name(k, flat)
         proto = FunctionPrototype(Type("void"), name, self._args(sig))
         return self.printer.doprint(proto) + ";"
+
+    def _name(self, k, flat):
+        return ("lanes", f"{self.prefix}lanes_{k.name}") if flat else (k.signature, self.prefix + k.name)
 
     def _lane_access(self, access, flat):
         """The structure-of-arrays read of what `access` reads in the scalar kernel."""
@@ -150,7 +156,7 @@ class CGenerator:
             if s in needed:
                 trig_used.insert(0, (s, e))
                 needed |= e.free_symbols
-        sig, name = ("lanes", f"{self.prefix}lanes_{k.name}") if flat else (k.signature, self.prefix + k.name)
+        sig, name = self._name(k, flat)
         body = []
         params = {name for name, _ in self.SIGNATURES[k.signature]}
         for sym, access in k.loads.items():
@@ -183,11 +189,11 @@ class CGenerator:
         return f"{doc}{head.rstrip()}\n{{\n{voids}{rest.lstrip(chr(10))}\n", Stats(name[len(self.prefix):], ops, calls)
 
     def _const(self, sym, value):
-        return Declaration(Variable(sym, type=real, attrs={value_const}, value=value))
+        return Declaration(Variable(sym, type=self.real, attrs={value_const}, value=value))
 
     def _doc(self, k):
         ins = ", ".join(k.in_names) if k.in_names else ""
-        where = {"block": "in", "loop": "state"}[k.signature]
+        where = "state" if k.signature == "loop" else "in"
         return (f"/* {k.doc}\n"
                 f" *   {where}[{k.n_in}]: {ins}\n"
                 f" *   out[{k.n_out}]: {', '.join(k.out_names)}\n"

@@ -77,3 +77,25 @@ class CythonGenerator:
         out += [f"    if name == {k.name!r}:\n        return {p}lanes_{k.name}" for k in loops]
         out += ["    return NULL", ""]
         return "\n".join(out)
+
+    def controller_pxi(self):
+        """Declarations of the embedded controller in both precisions, included by src/exogen/_core.pyx."""
+        from .embedded import MODEL_FIELDS, N, N_OBS, PARAM_FIELDS
+        out = [f"# GENERATED FILE: written by exogen's {GENERATED_BY}. Do not edit by hand.",
+               "# Cython declarations of the embedded controller (double: exo_, float: exof_).", ""]
+        for ns, stem, real in (("exo", "exo_controller", "double"), ("exof", "exo_controller_f32", "float")):
+            NS = ns.upper()
+            out += [f'cdef extern from "{stem}.h" nogil:', f"    ctypedef {real} {ns}_real",
+                    f"    ctypedef struct {ns}_controller_model:"]
+            out += [f"        {ns}_real {n}{'' if s is None else f'[{s}]'}" for n, s, _ in MODEL_FIELDS]
+            out += [f"    ctypedef struct {ns}_controller_params:"]
+            out += [f"        {ns}_controller_model {n}" if s == "model" else
+                    f"        {ns}_real {n}{'' if s is None else f'[{s}]'}" for n, s, _ in PARAM_FIELDS]
+            out += ["        int config", "        int method", f"    ctypedef struct {ns}_controller:",
+                    f"        {ns}_real s[{N_OBS}]", f"        {ns}_real tau[{N}]", f"        {ns}_real tauhat[{N}]",
+                    f"        {ns}_real tauhat_d[{N}]", "        long k",
+                    f"    void {ns}_controller_init({ns}_controller *c, const {ns}_controller_params *p, "
+                    f"const {ns}_real *q0)",
+                    f"    void {ns}_controller_step({ns}_controller *c, const {ns}_controller_params *p, {ns}_real t, "
+                    f"const {ns}_real *q_meas, const {ns}_real *qdot_meas, {ns}_real *tau_out)", ""]
+        return "\n".join(out)

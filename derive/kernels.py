@@ -217,7 +217,7 @@ def block_kernels(variant):
 
 # --- closed loops -----------------------------------------------------------
 
-MODES = {"passive": 2 * N, "nominal": 2 * N, "do_full_state": 3 * N, "hgo_do": 5 * N}
+MODES = {"passive": 2 * N, "driven": 3 * N, "nominal": 2 * N, "do_full_state": 3 * N, "hgo_do": 5 * N}
 
 
 def state_layout(mode):
@@ -225,7 +225,8 @@ def state_layout(mode):
     x = interleave([f"q{i + 1}" for i in range(N)], [f"q{i + 1}dot" for i in range(N)])
     xhat = interleave([f"qhat{i + 1}" for i in range(N)], [f"what{i + 1}" for i in range(N)])
     z = [f"z{i + 1}" for i in range(N)]
-    return {"passive": x, "nominal": x, "do_full_state": x + z, "hgo_do": x + xhat + z}[mode]
+    u = [f"u{i + 1}" for i in range(N)]
+    return {"passive": x, "driven": x + u, "nominal": x, "do_full_state": x + z, "hgo_do": x + xhat + z}[mode]
 
 
 OUTPUT_NAMES = [*[f"tau{i + 1}" for i in range(N)], *[f"tau_d{i + 1}" for i in range(N)],
@@ -253,12 +254,16 @@ def closed_loop(mode, variant):
     ref = controller.reference(T, REF_AMP, REF_FREQ, REF_OFFSET)
     if mode == "passive":
         tau = zero
+    elif mode == "driven":
+        tau = sp.Matrix(s[2 * N:])
     else:
         v = controller.flatness_v(qc, wc, ref, KP, KD, tauhat)
         tau = controller.flatness_tau(ctrl.M, ctrl.c, ctrl.G, v)
     tau_d = interaction.tau_d(plant.J, interaction.force_taylor(IP, q, qdot), IP, ON)
     qddot = plant.Minv * (tau + tau_d - plant.c - plant.G)
     rhs = interleave(qdot, qddot)
+    if mode == "driven":
+        rhs += [sp.Integer(0)] * N
     if mode == "hgo_do":
         Phi_hat = observers.phi(ctrl.M, ctrl.c, ctrl.G, tau)
         qhat_dot, what_dot = observers.hgo_rhs(qc, wc, q, Phi_hat, THETA, tauhat, USES_TAUHAT)
@@ -268,6 +273,7 @@ def closed_loop(mode, variant):
     outputs = [*tau, *tau_d, *tauhat, *(ctrl.M * tauhat), *interleave(ref[0], ref[1])]
     loads = {**PARAM_LOADS, **in_loads("state", list(s)), T: "t", ON: "dist_on"}
     cite = {"passive": "the plant alone, tau = 0 (eq. 1)",
+            "driven": "the plant with a held torque u (a sampled-data controller's zero-order hold)",
             "nominal": "section 6.1: flatness law (18-19) without DO",
             "do_full_state": "section 6.2: flatness law with DO (12), full state",
             "hgo_do": "section 6.3: HGO (27) -> DO (12) -> flatness law (28-29)"}[mode]

@@ -306,6 +306,320 @@ void exo_record_passive_paper(double t, const double * state, const exo_params *
    out[15] = cos_ref_freq2t*ref_amp2*ref_freq2;
 }
 
+/* closed-loop state derivative, the plant with a held torque u (a sampled-data controller's zero-order hold)
+ *   state[6]: q1, q1dot, q2, q2dot, u1, u2
+ *   out[6]: dq1, dq1dot, dq2, dq2dot, du1, du2
+ */
+void exo_rhs_driven_lagrangian(double t, const double * state, const exo_params * p, int dist_on, double * out)
+{
+   (void)t;
+   const double plant_m1 = p->plant.m[0];
+   const double plant_l1 = p->plant.l[0];
+   const double plant_d1 = p->plant.d[0];
+   const double plant_I1 = p->plant.I[0];
+   const double plant_m2 = p->plant.m[1];
+   const double plant_l2 = p->plant.l[1];
+   const double plant_d2 = p->plant.d[1];
+   const double plant_I2 = p->plant.I[1];
+   const double plant_g = p->plant.g;
+   const double tau_load1 = p->tau_load[0];
+   const double k11 = p->k[0][0];
+   const double r11 = p->r[0][0];
+   const double k12 = p->k[0][1];
+   const double r12 = p->r[0][1];
+   const double tau_load2 = p->tau_load[1];
+   const double k21 = p->k[1][0];
+   const double r21 = p->r[1][0];
+   const double k22 = p->k[1][1];
+   const double r22 = p->r[1][1];
+   const double q1 = state[0];
+   const double q1dot = state[1];
+   const double q2 = state[2];
+   const double q2dot = state[3];
+   const double u1 = state[4];
+   const double u2 = state[5];
+   const double sin_q1 = sin(q1);
+   const double cos_q1 = cos(q1);
+   const double sin_q2 = sin(q2);
+   const double cos_q2 = cos(q2);
+   const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
+   const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
+   const double x0 = plant_d2*plant_l1*plant_m2;
+   const double x1 = cos_q2*x0;
+   const double x2 = plant_d2*plant_d2;
+   const double x3 = plant_m2*x2;
+   const double x4 = plant_I2 + x3;
+   const double x5 = x1 + x4;
+   const double x6 = plant_m1*(plant_d1*plant_d1);
+   const double x7 = plant_l1*plant_l1;
+   const double x8 = plant_m2*x7;
+   const double x9 = x2*x7*(plant_m2*plant_m2);
+   const double x10 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 + x3*x6 + x9 - x9*cos_q2*cos_q2);
+   const double x11 = plant_g*plant_m2;
+   const double x12 = plant_d2*sin_q1_m_q2*x11;
+   const double x13 = sin_q2*x0;
+   const double x14 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
+   const double x15 = cos_q1_m_q2*plant_l2;
+   const double x16 = k12*(q1 - q1dot*r12) + k22*(q2 - q2dot*r22);
+   const double x17 = plant_l2*sin_q1_m_q2;
+   const double x18 = x10*(dist_on*(tau_load2 - x14*x15 - x16*x17) + u2 + x12 - x13*q1dot*q1dot);
+   const double x19 = plant_l1*sin_q1;
+   const double x20 = x10*(dist_on*(tau_load1 + x14*(cos_q1*plant_l1 + x15) + x16*(x17 + x19)) - plant_d1*plant_g*plant_m1*sin_q1 + 2*plant_d2*plant_l1*plant_m2*q1dot*q2dot*sin_q2 + u1 - x11*x19 - x12 - x13*q2dot*q2dot);
+   out[0] = q1dot;
+   out[1] = x18*x5 + x20*x4;
+   out[2] = q2dot;
+   out[3] = x18*(plant_I1 + 2*x1 + x4 + x6 + x8) + x20*x5;
+   out[4] = 0;
+   out[5] = 0;
+}
+
+/* state derivative, then the recorded outputs, the plant with a held torque u (a sampled-data controller's zero-order hold)
+ *   state[6]: q1, q1dot, q2, q2dot, u1, u2
+ *   out[18]: dq1, dq1dot, dq2, dq2dot, du1, du2, tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
+ */
+void exo_record_driven_lagrangian(double t, const double * state, const exo_params * p, int dist_on, double * out)
+{
+   const double plant_m1 = p->plant.m[0];
+   const double plant_l1 = p->plant.l[0];
+   const double plant_d1 = p->plant.d[0];
+   const double plant_I1 = p->plant.I[0];
+   const double plant_m2 = p->plant.m[1];
+   const double plant_l2 = p->plant.l[1];
+   const double plant_d2 = p->plant.d[1];
+   const double plant_I2 = p->plant.I[1];
+   const double plant_g = p->plant.g;
+   const double ref_amp1 = p->ref_amp[0];
+   const double ref_freq1 = p->ref_freq[0];
+   const double ref_offset1 = p->ref_offset[0];
+   const double tau_load1 = p->tau_load[0];
+   const double k11 = p->k[0][0];
+   const double r11 = p->r[0][0];
+   const double k12 = p->k[0][1];
+   const double r12 = p->r[0][1];
+   const double ref_amp2 = p->ref_amp[1];
+   const double ref_freq2 = p->ref_freq[1];
+   const double ref_offset2 = p->ref_offset[1];
+   const double tau_load2 = p->tau_load[1];
+   const double k21 = p->k[1][0];
+   const double r21 = p->r[1][0];
+   const double k22 = p->k[1][1];
+   const double r22 = p->r[1][1];
+   const double q1 = state[0];
+   const double q1dot = state[1];
+   const double q2 = state[2];
+   const double q2dot = state[3];
+   const double u1 = state[4];
+   const double u2 = state[5];
+   const double sin_q1 = sin(q1);
+   const double cos_q1 = cos(q1);
+   const double sin_q2 = sin(q2);
+   const double cos_q2 = cos(q2);
+   const double sin_ref_freq1t = sin(ref_freq1*t);
+   const double cos_ref_freq1t = cos(ref_freq1*t);
+   const double sin_ref_freq2t = sin(ref_freq2*t);
+   const double cos_ref_freq2t = cos(ref_freq2*t);
+   const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
+   const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
+   const double x0 = plant_d2*plant_l1*plant_m2;
+   const double x1 = cos_q2*x0;
+   const double x2 = plant_d2*plant_d2;
+   const double x3 = plant_m2*x2;
+   const double x4 = plant_I2 + x3;
+   const double x5 = x1 + x4;
+   const double x6 = plant_m1*(plant_d1*plant_d1);
+   const double x7 = plant_l1*plant_l1;
+   const double x8 = plant_m2*x7;
+   const double x9 = x2*x7*(plant_m2*plant_m2);
+   const double x10 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 + x3*x6 + x9 - x9*cos_q2*cos_q2);
+   const double x11 = plant_g*plant_m2;
+   const double x12 = plant_d2*sin_q1_m_q2*x11;
+   const double x13 = sin_q2*x0;
+   const double x14 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
+   const double x15 = cos_q1_m_q2*plant_l2;
+   const double x16 = k12*(q1 - q1dot*r12) + k22*(q2 - q2dot*r22);
+   const double x17 = plant_l2*sin_q1_m_q2;
+   const double x18 = dist_on*(tau_load2 - x14*x15 - x16*x17);
+   const double x19 = x10*(u2 + x12 - x13*q1dot*q1dot + x18);
+   const double x20 = plant_l1*sin_q1;
+   const double x21 = tau_load1 + x14*(cos_q1*plant_l1 + x15) + x16*(x17 + x20);
+   const double x22 = x10*(dist_on*x21 - plant_d1*plant_g*plant_m1*sin_q1 + 2*plant_d2*plant_l1*plant_m2*q1dot*q2dot*sin_q2 + u1 - x11*x20 - x12 - x13*q2dot*q2dot);
+   out[0] = q1dot;
+   out[1] = x19*x5 + x22*x4;
+   out[2] = q2dot;
+   out[3] = x19*(plant_I1 + 2*x1 + x4 + x6 + x8) + x22*x5;
+   out[4] = 0;
+   out[5] = 0;
+   out[6] = u1;
+   out[7] = u2;
+   out[8] = dist_on*x21;
+   out[9] = x18;
+   out[10] = 0;
+   out[11] = 0;
+   out[12] = 0;
+   out[13] = 0;
+   out[14] = ref_amp1*sin_ref_freq1t + ref_offset1;
+   out[15] = cos_ref_freq1t*ref_amp1*ref_freq1;
+   out[16] = ref_amp2*sin_ref_freq2t + ref_offset2;
+   out[17] = cos_ref_freq2t*ref_amp2*ref_freq2;
+}
+
+/* closed-loop state derivative, the plant with a held torque u (a sampled-data controller's zero-order hold)
+ *   state[6]: q1, q1dot, q2, q2dot, u1, u2
+ *   out[6]: dq1, dq1dot, dq2, dq2dot, du1, du2
+ */
+void exo_rhs_driven_paper(double t, const double * state, const exo_params * p, int dist_on, double * out)
+{
+   (void)t;
+   const double plant_m1 = p->plant.m[0];
+   const double plant_l1 = p->plant.l[0];
+   const double plant_d1 = p->plant.d[0];
+   const double plant_I1 = p->plant.I[0];
+   const double plant_m2 = p->plant.m[1];
+   const double plant_l2 = p->plant.l[1];
+   const double plant_d2 = p->plant.d[1];
+   const double plant_I2 = p->plant.I[1];
+   const double plant_g = p->plant.g;
+   const double tau_load1 = p->tau_load[0];
+   const double k11 = p->k[0][0];
+   const double r11 = p->r[0][0];
+   const double k12 = p->k[0][1];
+   const double r12 = p->r[0][1];
+   const double tau_load2 = p->tau_load[1];
+   const double k21 = p->k[1][0];
+   const double r21 = p->r[1][0];
+   const double k22 = p->k[1][1];
+   const double r22 = p->r[1][1];
+   const double q1 = state[0];
+   const double q1dot = state[1];
+   const double q2 = state[2];
+   const double q2dot = state[3];
+   const double u1 = state[4];
+   const double u2 = state[5];
+   const double sin_q1 = sin(q1);
+   const double cos_q1 = cos(q1);
+   const double sin_q2 = sin(q2);
+   const double cos_q2 = cos(q2);
+   const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
+   const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
+   const double x0 = plant_d2*plant_l1*plant_m2;
+   const double x1 = cos_q2*x0;
+   const double x2 = plant_d2*plant_d2;
+   const double x3 = plant_m2*x2;
+   const double x4 = plant_I2 + x3;
+   const double x5 = -x1 - x4;
+   const double x6 = plant_m1*(plant_d1*plant_d1);
+   const double x7 = plant_l1*plant_l1;
+   const double x8 = plant_m2*x7;
+   const double x9 = x2*x7*(plant_m2*plant_m2);
+   const double x10 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 + x3*x6 + x9 - x9*cos_q2*cos_q2);
+   const double x11 = plant_g*plant_m2;
+   const double x12 = plant_d2*sin_q1_m_q2*x11;
+   const double x13 = sin_q2*x0;
+   const double x14 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
+   const double x15 = cos_q1_m_q2*plant_l2;
+   const double x16 = k12*(q1 - q1dot*r12) + k22*(q2 - q2dot*r22);
+   const double x17 = plant_l2*sin_q1_m_q2;
+   const double x18 = x10*(dist_on*(tau_load2 - x14*x15 - x16*x17) + u2 - x12 - x13*q1dot*q1dot);
+   const double x19 = plant_l1*sin_q1;
+   const double x20 = x10*(dist_on*(tau_load1 + x14*(cos_q1*plant_l1 + x15) + x16*(x17 + x19)) - plant_d1*plant_g*plant_m1*sin_q1 + 2*plant_d2*plant_l1*plant_m2*q1dot*q2dot*sin_q2 + u1 - x11*x19 - x12 - x13*q2dot*q2dot);
+   out[0] = q1dot;
+   out[1] = x18*x5 + x20*x4;
+   out[2] = q2dot;
+   out[3] = x18*(plant_I1 + 2*x1 + x4 + x6 + x8) + x20*x5;
+   out[4] = 0;
+   out[5] = 0;
+}
+
+/* state derivative, then the recorded outputs, the plant with a held torque u (a sampled-data controller's zero-order hold)
+ *   state[6]: q1, q1dot, q2, q2dot, u1, u2
+ *   out[18]: dq1, dq1dot, dq2, dq2dot, du1, du2, tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
+ */
+void exo_record_driven_paper(double t, const double * state, const exo_params * p, int dist_on, double * out)
+{
+   const double plant_m1 = p->plant.m[0];
+   const double plant_l1 = p->plant.l[0];
+   const double plant_d1 = p->plant.d[0];
+   const double plant_I1 = p->plant.I[0];
+   const double plant_m2 = p->plant.m[1];
+   const double plant_l2 = p->plant.l[1];
+   const double plant_d2 = p->plant.d[1];
+   const double plant_I2 = p->plant.I[1];
+   const double plant_g = p->plant.g;
+   const double ref_amp1 = p->ref_amp[0];
+   const double ref_freq1 = p->ref_freq[0];
+   const double ref_offset1 = p->ref_offset[0];
+   const double tau_load1 = p->tau_load[0];
+   const double k11 = p->k[0][0];
+   const double r11 = p->r[0][0];
+   const double k12 = p->k[0][1];
+   const double r12 = p->r[0][1];
+   const double ref_amp2 = p->ref_amp[1];
+   const double ref_freq2 = p->ref_freq[1];
+   const double ref_offset2 = p->ref_offset[1];
+   const double tau_load2 = p->tau_load[1];
+   const double k21 = p->k[1][0];
+   const double r21 = p->r[1][0];
+   const double k22 = p->k[1][1];
+   const double r22 = p->r[1][1];
+   const double q1 = state[0];
+   const double q1dot = state[1];
+   const double q2 = state[2];
+   const double q2dot = state[3];
+   const double u1 = state[4];
+   const double u2 = state[5];
+   const double sin_q1 = sin(q1);
+   const double cos_q1 = cos(q1);
+   const double sin_q2 = sin(q2);
+   const double cos_q2 = cos(q2);
+   const double sin_ref_freq1t = sin(ref_freq1*t);
+   const double cos_ref_freq1t = cos(ref_freq1*t);
+   const double sin_ref_freq2t = sin(ref_freq2*t);
+   const double cos_ref_freq2t = cos(ref_freq2*t);
+   const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
+   const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
+   const double x0 = plant_d2*plant_l1*plant_m2;
+   const double x1 = cos_q2*x0;
+   const double x2 = plant_d2*plant_d2;
+   const double x3 = plant_m2*x2;
+   const double x4 = plant_I2 + x3;
+   const double x5 = -x1 - x4;
+   const double x6 = plant_m1*(plant_d1*plant_d1);
+   const double x7 = plant_l1*plant_l1;
+   const double x8 = plant_m2*x7;
+   const double x9 = x2*x7*(plant_m2*plant_m2);
+   const double x10 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 + x3*x6 + x9 - x9*cos_q2*cos_q2);
+   const double x11 = plant_g*plant_m2;
+   const double x12 = plant_d2*sin_q1_m_q2*x11;
+   const double x13 = sin_q2*x0;
+   const double x14 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
+   const double x15 = cos_q1_m_q2*plant_l2;
+   const double x16 = k12*(q1 - q1dot*r12) + k22*(q2 - q2dot*r22);
+   const double x17 = plant_l2*sin_q1_m_q2;
+   const double x18 = dist_on*(tau_load2 - x14*x15 - x16*x17);
+   const double x19 = x10*(u2 - x12 - x13*q1dot*q1dot + x18);
+   const double x20 = plant_l1*sin_q1;
+   const double x21 = tau_load1 + x14*(cos_q1*plant_l1 + x15) + x16*(x17 + x20);
+   const double x22 = x10*(dist_on*x21 - plant_d1*plant_g*plant_m1*sin_q1 + 2*plant_d2*plant_l1*plant_m2*q1dot*q2dot*sin_q2 + u1 - x11*x20 - x12 - x13*q2dot*q2dot);
+   out[0] = q1dot;
+   out[1] = x19*x5 + x22*x4;
+   out[2] = q2dot;
+   out[3] = x19*(plant_I1 + 2*x1 + x4 + x6 + x8) + x22*x5;
+   out[4] = 0;
+   out[5] = 0;
+   out[6] = u1;
+   out[7] = u2;
+   out[8] = dist_on*x21;
+   out[9] = x18;
+   out[10] = 0;
+   out[11] = 0;
+   out[12] = 0;
+   out[13] = 0;
+   out[14] = ref_amp1*sin_ref_freq1t + ref_offset1;
+   out[15] = cos_ref_freq1t*ref_amp1*ref_freq1;
+   out[16] = ref_amp2*sin_ref_freq2t + ref_offset2;
+   out[17] = cos_ref_freq2t*ref_amp2*ref_freq2;
+}
+
 /* closed-loop state derivative, section 6.1: flatness law (18-19) without DO
  *   state[4]: q1, q1dot, q2, q2dot
  *   out[4]: dq1, dq1dot, dq2, dq2dot

@@ -13,6 +13,10 @@ void exo_rhs_passive_lagrangian(double t, const double * state, const exo_params
 void exo_record_passive_lagrangian(double t, const double * state, const exo_params * p, int dist_on, double * out);
 void exo_rhs_passive_paper(double t, const double * state, const exo_params * p, int dist_on, double * out);
 void exo_record_passive_paper(double t, const double * state, const exo_params * p, int dist_on, double * out);
+void exo_rhs_driven_lagrangian(double t, const double * state, const exo_params * p, int dist_on, double * out);
+void exo_record_driven_lagrangian(double t, const double * state, const exo_params * p, int dist_on, double * out);
+void exo_rhs_driven_paper(double t, const double * state, const exo_params * p, int dist_on, double * out);
+void exo_record_driven_paper(double t, const double * state, const exo_params * p, int dist_on, double * out);
 void exo_rhs_nominal_lagrangian(double t, const double * state, const exo_params * p, int dist_on, double * out);
 void exo_record_nominal_lagrangian(double t, const double * state, const exo_params * p, int dist_on, double * out);
 void exo_rhs_nominal_paper(double t, const double * state, const exo_params * p, int dist_on, double * out);

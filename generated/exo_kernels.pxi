@@ -58,6 +58,10 @@ cdef extern from "exo_closed_loop.h" nogil:
     void exo_record_passive_lagrangian(double t, const double *state, const exo_params *p, int dist_on, double *out)
     void exo_rhs_passive_paper(double t, const double *state, const exo_params *p, int dist_on, double *out)
     void exo_record_passive_paper(double t, const double *state, const exo_params *p, int dist_on, double *out)
+    void exo_rhs_driven_lagrangian(double t, const double *state, const exo_params *p, int dist_on, double *out)
+    void exo_record_driven_lagrangian(double t, const double *state, const exo_params *p, int dist_on, double *out)
+    void exo_rhs_driven_paper(double t, const double *state, const exo_params *p, int dist_on, double *out)
+    void exo_record_driven_paper(double t, const double *state, const exo_params *p, int dist_on, double *out)
     void exo_rhs_nominal_lagrangian(double t, const double *state, const exo_params *p, int dist_on, double *out)
     void exo_record_nominal_lagrangian(double t, const double *state, const exo_params *p, int dist_on, double *out)
     void exo_rhs_nominal_paper(double t, const double *state, const exo_params *p, int dist_on, double *out)
@@ -132,6 +136,7 @@ BLOCKS = {
 #: closed loops: mode -> state names
 MODES = {
     'passive': ('q1', 'q1dot', 'q2', 'q2dot'),
+    'driven': ('q1', 'q1dot', 'q2', 'q2dot', 'u1', 'u2'),
     'nominal': ('q1', 'q1dot', 'q2', 'q2dot'),
     'do_full_state': ('q1', 'q1dot', 'q2', 'q2dot', 'z1', 'z2'),
     'hgo_do': ('q1', 'q1dot', 'q2', 'q2dot', 'qhat1', 'what1', 'qhat2', 'what2', 'z1', 'z2'),
@@ -204,6 +209,14 @@ cdef loop_fn loop_pointer(str name):
         return exo_rhs_passive_paper
     if name == 'record_passive_paper':
         return exo_record_passive_paper
+    if name == 'rhs_driven_lagrangian':
+        return exo_rhs_driven_lagrangian
+    if name == 'record_driven_lagrangian':
+        return exo_record_driven_lagrangian
+    if name == 'rhs_driven_paper':
+        return exo_rhs_driven_paper
+    if name == 'record_driven_paper':
+        return exo_record_driven_paper
     if name == 'rhs_nominal_lagrangian':
         return exo_rhs_nominal_lagrangian
     if name == 'record_nominal_lagrangian':

@@ -16,6 +16,10 @@ void exo_lanes_rhs_passive_lagrangian(double t, const double * restrict state, c
 void exo_lanes_record_passive_lagrangian(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out);
 void exo_lanes_rhs_passive_paper(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out);
 void exo_lanes_record_passive_paper(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out);
+void exo_lanes_rhs_driven_lagrangian(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out);
+void exo_lanes_record_driven_lagrangian(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out);
+void exo_lanes_rhs_driven_paper(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out);
+void exo_lanes_record_driven_paper(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out);
 void exo_lanes_rhs_nominal_lagrangian(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out);
 void exo_lanes_record_nominal_lagrangian(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out);
 void exo_lanes_rhs_nominal_paper(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out);

@@ -7,6 +7,10 @@ cdef extern from "exo_lanes.h" nogil:
     void exo_lanes_record_passive_lagrangian(double t, const double *state, const double *p, const double *dist_on, double *out)
     void exo_lanes_rhs_passive_paper(double t, const double *state, const double *p, const double *dist_on, double *out)
     void exo_lanes_record_passive_paper(double t, const double *state, const double *p, const double *dist_on, double *out)
+    void exo_lanes_rhs_driven_lagrangian(double t, const double *state, const double *p, const double *dist_on, double *out)
+    void exo_lanes_record_driven_lagrangian(double t, const double *state, const double *p, const double *dist_on, double *out)
+    void exo_lanes_rhs_driven_paper(double t, const double *state, const double *p, const double *dist_on, double *out)
+    void exo_lanes_record_driven_paper(double t, const double *state, const double *p, const double *dist_on, double *out)
     void exo_lanes_rhs_nominal_lagrangian(double t, const double *state, const double *p, const double *dist_on, double *out)
     void exo_lanes_record_nominal_lagrangian(double t, const double *state, const double *p, const double *dist_on, double *out)
     void exo_lanes_rhs_nominal_paper(double t, const double *state, const double *p, const double *dist_on, double *out)
@@ -31,6 +35,14 @@ cdef lanes_fn lanes_pointer(str name):
         return exo_lanes_rhs_passive_paper
     if name == 'record_passive_paper':
         return exo_lanes_record_passive_paper
+    if name == 'rhs_driven_lagrangian':
+        return exo_lanes_rhs_driven_lagrangian
+    if name == 'record_driven_lagrangian':
+        return exo_lanes_record_driven_lagrangian
+    if name == 'rhs_driven_paper':
+        return exo_lanes_rhs_driven_paper
+    if name == 'record_driven_paper':
+        return exo_lanes_record_driven_paper
     if name == 'rhs_nominal_lagrangian':
         return exo_lanes_rhs_nominal_lagrangian
     if name == 'record_nominal_lagrangian':

@@ -7,11 +7,12 @@ two threads never share anything.
 """
 import numpy as np
 
-from libc.math cimport NAN, fabs, isfinite
+from libc.math cimport NAN, fabs, floor, isfinite
 from libc.stdlib cimport free, malloc
 from libc.string cimport memcpy
 
 include "exo_kernels.pxi"
+include "exo_controller.pxi"
 
 cdef enum:
     MAX_STATE = 32
@@ -324,3 +325,178 @@ def run_batch_chunk(str mode, str variant, params, double[:, ::1] x, double h, l
                 tp = &tv[i, 0, 0]
             _batch_run(rec, f, pp + i, &x[i, 0], n, h, n_steps, k_on[i], decimate, tp, &met[i, 0], &t_bad[i], work)
     free(work)
+
+
+# --- the embedded controller (generated/exo_controller*.c) ---------------------------------------
+
+CONFIGS = {"NOMINAL": 0, "DO": 1, "HGO_DO": 2, "HGO_DO_FB": 3}
+METHODS = {"rk4": 0, "euler": 1}
+
+
+cdef int _ctrl_params(dict d, exo_controller_params *pd, exof_controller_params *pf) except -1:
+    """Fill both precisions' parameter structs from a dict of the scenario's values."""
+    cdef int i
+    for i in range(2):
+        pd.model.m[i] = d["m"][i]; pd.model.l[i] = d["l"][i]; pd.model.d[i] = d["d"][i]; pd.model.I[i] = d["I"][i]
+        pd.kp[i] = d["kp"][i]; pd.kd[i] = d["kd"][i]; pd.alpha[i] = d["alpha"][i]; pd.theta[i] = d["theta"][i]
+        pd.ref_amp[i] = d["ref_amp"][i]; pd.ref_freq[i] = d["ref_freq"][i]; pd.ref_offset[i] = d["ref_offset"][i]
+        pf.model.m[i] = d["m"][i]; pf.model.l[i] = d["l"][i]; pf.model.d[i] = d["d"][i]; pf.model.I[i] = d["I"][i]
+        pf.kp[i] = d["kp"][i]; pf.kd[i] = d["kd"][i]; pf.alpha[i] = d["alpha"][i]; pf.theta[i] = d["theta"][i]
+        pf.ref_amp[i] = d["ref_amp"][i]; pf.ref_freq[i] = d["ref_freq"][i]; pf.ref_offset[i] = d["ref_offset"][i]
+    pd.model.g = d["g"]; pf.model.g = d["g"]
+    pd.Ts = d["Ts"]; pf.Ts = d["Ts"]
+    pd.config = CONFIGS[d["config"]]; pf.config = pd.config
+    pd.method = METHODS[d["method"]]; pf.method = pd.method
+    return 0
+
+
+cdef class Controller:
+    """The generated embedded controller (exo_controller_step), one sample per step() call.
+
+    params: dict with m, l, d, I, g, kp, kd, alpha, theta, ref_amp, ref_freq,
+    ref_offset, Ts, config (NOMINAL, DO, HGO_DO, HGO_DO_FB), method (rk4,
+    euler); single=True runs the float build.
+    """
+
+    cdef exo_controller cd
+    cdef exof_controller cf
+    cdef exo_controller_params pd
+    cdef exof_controller_params pf
+    cdef readonly bint single
+
+    def __init__(self, dict params, q0, bint single=False):
+        _ctrl_params(params, &self.pd, &self.pf)
+        self.single = single
+        cdef double q[2]
+        cdef float qf[2]
+        q[0], q[1] = q0[0], q0[1]
+        qf[0], qf[1] = q0[0], q0[1]
+        exo_controller_init(&self.cd, &self.pd, q)
+        exof_controller_init(&self.cf, &self.pf, qf)
+
+    def set_observer(self, s):
+        """Overwrite the observer state [qhat1, what1, qhat2, what2, z1, z2]."""
+        for i in range(6):
+            self.cd.s[i] = s[i]
+            self.cf.s[i] = s[i]
+
+    def step(self, double t, q_meas, qdot_meas=None):
+        """One sample: returns the torque to hold until the next one."""
+        cdef double q[2], w[2], tau[2]
+        cdef float qf[2], wf[2], tauf[2]
+        for i in range(2):
+            q[i] = q_meas[i]
+            qf[i] = q_meas[i]
+            w[i] = 0.0 if qdot_meas is None else qdot_meas[i]
+            wf[i] = w[i]
+        if self.single:
+            exof_controller_step(&self.cf, &self.pf, t, qf, wf, tauf)
+            return np.array([tauf[0], tauf[1]])
+        exo_controller_step(&self.cd, &self.pd, t, q, w, tau)
+        return np.array([tau[0], tau[1]])
+
+    @property
+    def observer(self):
+        return np.array([self.cf.s[i] if self.single else self.cd.s[i] for i in range(6)])
+
+
+def time_controller(dict params, bint single, long n):
+    """Seconds for n calls of the generated controller step in a C loop (for the benchmark)."""
+    import time
+    cdef exo_controller cd
+    cdef exof_controller cf
+    cdef exo_controller_params pd
+    cdef exof_controller_params pf
+    _ctrl_params(params, &pd, &pf)
+    cdef double q[2], w[2], tau[2]
+    cdef float qf[2], wf[2], tauf[2]
+    cdef long k
+    q[0] = q[1] = 0.1
+    qf[0] = qf[1] = 0.1
+    w[0] = w[1] = wf[0] = wf[1] = 0.0
+    exo_controller_init(&cd, &pd, q)
+    exof_controller_init(&cf, &pf, qf)
+    t0 = time.perf_counter()
+    with nogil:
+        for k in range(n):
+            q[0] = 0.1 + 1e-6 * (k % 100)
+            qf[0] = <float>q[0]
+            if single:
+                exof_controller_step(&cf, &pf, k * 1e-3, qf, wf, tauf)
+            else:
+                exo_controller_step(&cd, &pd, k * 1e-3, q, w, tau)
+    return time.perf_counter() - t0
+
+
+def run_sampled(str variant, params, dict ctrl, bint single, x0, s0, double h, long n_steps, long n_sub, long k_on,
+                double[:, ::1] noise, double quantum):
+    """Plant by RK4 at h; the generated controller every n_sub steps on measured angles, torque held.
+
+    Measured angles are q + noise[j] quantized to multiples of `quantum` (0: none);
+    the full-state configurations read the true qdot. Returns t, plant states (n, 4),
+    plant outputs (n, 12), controller log (n, 8: observer xhat (4), tauhat, tauhat_d), n, bad.
+    """
+    cdef loop_fn f = _loop(f"rhs_driven_{variant}")
+    cdef loop_fn rec = _loop(f"record_driven_{variant}")
+    cdef exo_params p
+    _load_params(params, &p)
+    cdef Controller c = Controller(ctrl, [x0[0], x0[2]], single)
+    c.set_observer(s0)
+    cdef double X[6]
+    cdef double work[5 * 6 + N_OUT]
+    cdef int i
+    for i in range(4):
+        X[i] = x0[i]
+    X[4] = X[5] = 0.0
+    t_arr = np.empty(n_steps + 1)
+    states = np.empty((n_steps + 1, 4))
+    outputs = np.empty((n_steps + 1, N_OUT))
+    log = np.empty((n_steps + 1, 8))
+    cdef double[::1] tv = t_arr
+    cdef double[:, ::1] xs = states
+    cdef double[:, ::1] ys = outputs
+    cdef double[:, ::1] lg = log
+    cdef double q[2], w[2], tau[2]
+    cdef float qf[2], wf[2], tauf[2]
+    cdef long k = 0, j, bad_k = -1
+    cdef int finite, single_ = single
+    with nogil:
+        while True:
+            if k % n_sub == 0:
+                j = k // n_sub
+                for i in range(2):
+                    q[i] = X[2 * i] + noise[j, i]
+                    if quantum > 0:
+                        q[i] = quantum * floor(q[i] / quantum + 0.5)
+                    w[i] = X[2 * i + 1]
+                    qf[i] = <float>q[i]
+                    wf[i] = <float>w[i]
+                if single_:
+                    exof_controller_step(&c.cf, &c.pf, <float>(k * h), qf, wf, tauf)
+                    X[4], X[5] = tauf[0], tauf[1]
+                else:
+                    exo_controller_step(&c.cd, &c.pd, k * h, q, w, tau)
+                    X[4], X[5] = tau[0], tau[1]
+            tv[k] = k * h
+            for i in range(4):
+                xs[k, i] = X[i]
+                lg[k, i] = c.cf.s[i] if single_ else c.cd.s[i]
+            for i in range(2):
+                lg[k, 4 + i] = c.cf.tauhat[i] if single_ else c.cd.tauhat[i]
+                lg[k, 6 + i] = c.cf.tauhat_d[i] if single_ else c.cd.tauhat_d[i]
+            if k == n_steps:
+                rec(k * h, X, &p, k >= k_on, work)
+                finite = 1
+            else:
+                finite = rk4_step(rec, f, k * h, h, X, 6, &p, k >= k_on, work)
+            for i in range(N_OUT):
+                ys[k, i] = work[6 + i]
+            if not finite:
+                bad_k = k + 1
+                break
+            if k == n_steps:
+                break
+            k += 1
+    n = k + 1
+    bad = None if bad_k < 0 else (bad_k * h, np.array([X[0], X[1], X[2], X[3]]))
+    return t_arr[:n], states[:n], outputs[:n], log[:n], n, bad

@@ -1812,7 +1812,7 @@ enum  {
   __pyx_e_6exogen_6_lanes_N_OUT = 12
 };
 
-/* "generated/exo_lanes.pxi":23
+/* "generated/exo_lanes.pxi":27
  *     void exo_lanes_record_hgo_do_paper(double t, const double *state, const double *p, const double *dist_on, double *out)
  * 
  * ctypedef void (*lanes_fn)(double, const double *, const double *, const double *, double *) noexcept nogil             # <<<<<<<<<<<<<<
@@ -3570,7 +3570,7 @@ namespace {
     PyObject *__pyx_slice[1];
     PyObject *__pyx_tuple[2];
     PyObject *__pyx_codeobj_tab[1];
-    PyObject *__pyx_string_tab[162];
+    PyObject *__pyx_string_tab[166];
     PyObject *__pyx_number_tab[3];
 /* #### Code section: module_state_contents ### */
 /* PyFrozenDict.module_state_decls */
@@ -3743,45 +3743,49 @@ static __pyx_mstatetype * const __pyx_mstate_global = &__pyx_mstate_global_stati
 #define __pyx_n_u_record __pyx_string_tab[120]
 #define __pyx_n_u_record_do_full_state_lagrangian __pyx_string_tab[121]
 #define __pyx_n_u_record_do_full_state_paper __pyx_string_tab[122]
-#define __pyx_n_u_record_hgo_do_lagrangian __pyx_string_tab[123]
-#define __pyx_n_u_record_hgo_do_paper __pyx_string_tab[124]
-#define __pyx_n_u_record_nominal_lagrangian __pyx_string_tab[125]
-#define __pyx_n_u_record_nominal_paper __pyx_string_tab[126]
-#define __pyx_n_u_record_passive_lagrangian __pyx_string_tab[127]
-#define __pyx_n_u_record_passive_paper __pyx_string_tab[128]
-#define __pyx_n_u_register __pyx_string_tab[129]
-#define __pyx_n_u_rhs __pyx_string_tab[130]
-#define __pyx_n_u_rhs_do_full_state_lagrangian __pyx_string_tab[131]
-#define __pyx_n_u_rhs_do_full_state_paper __pyx_string_tab[132]
-#define __pyx_n_u_rhs_hgo_do_lagrangian __pyx_string_tab[133]
-#define __pyx_n_u_rhs_hgo_do_paper __pyx_string_tab[134]
-#define __pyx_n_u_rhs_nominal_lagrangian __pyx_string_tab[135]
-#define __pyx_n_u_rhs_nominal_paper __pyx_string_tab[136]
-#define __pyx_n_u_rhs_passive_lagrangian __pyx_string_tab[137]
-#define __pyx_n_u_rhs_passive_paper __pyx_string_tab[138]
-#define __pyx_n_u_run __pyx_string_tab[139]
-#define __pyx_n_u_run_lanes_chunk __pyx_string_tab[140]
-#define __pyx_n_u_s __pyx_string_tab[141]
-#define __pyx_n_u_samples __pyx_string_tab[142]
-#define __pyx_n_u_setdefault __pyx_string_tab[143]
-#define __pyx_n_u_shape __pyx_string_tab[144]
-#define __pyx_n_u_size __pyx_string_tab[145]
-#define __pyx_n_u_start __pyx_string_tab[146]
-#define __pyx_n_u_step __pyx_string_tab[147]
-#define __pyx_n_u_stop __pyx_string_tab[148]
-#define __pyx_n_u_struct __pyx_string_tab[149]
-#define __pyx_n_u_t __pyx_string_tab[150]
-#define __pyx_n_u_t_bad __pyx_string_tab[151]
-#define __pyx_n_u_traj __pyx_string_tab[152]
-#define __pyx_n_u_tv __pyx_string_tab[153]
-#define __pyx_n_u_unpack __pyx_string_tab[154]
-#define __pyx_n_u_update __pyx_string_tab[155]
-#define __pyx_n_u_values __pyx_string_tab[156]
-#define __pyx_n_u_variant __pyx_string_tab[157]
-#define __pyx_n_u_width __pyx_string_tab[158]
-#define __pyx_n_u_x __pyx_string_tab[159]
-#define __pyx_n_b_O __pyx_string_tab[160]
-#define __pyx_kp_b_iso88591_m1F_6_Qiq_aq_r_E_D_1_ha_Qiq_34v __pyx_string_tab[161]
+#define __pyx_n_u_record_driven_lagrangian __pyx_string_tab[123]
+#define __pyx_n_u_record_driven_paper __pyx_string_tab[124]
+#define __pyx_n_u_record_hgo_do_lagrangian __pyx_string_tab[125]
+#define __pyx_n_u_record_hgo_do_paper __pyx_string_tab[126]
+#define __pyx_n_u_record_nominal_lagrangian __pyx_string_tab[127]
+#define __pyx_n_u_record_nominal_paper __pyx_string_tab[128]
+#define __pyx_n_u_record_passive_lagrangian __pyx_string_tab[129]
+#define __pyx_n_u_record_passive_paper __pyx_string_tab[130]
+#define __pyx_n_u_register __pyx_string_tab[131]
+#define __pyx_n_u_rhs __pyx_string_tab[132]
+#define __pyx_n_u_rhs_do_full_state_lagrangian __pyx_string_tab[133]
+#define __pyx_n_u_rhs_do_full_state_paper __pyx_string_tab[134]
+#define __pyx_n_u_rhs_driven_lagrangian __pyx_string_tab[135]
+#define __pyx_n_u_rhs_driven_paper __pyx_string_tab[136]
+#define __pyx_n_u_rhs_hgo_do_lagrangian __pyx_string_tab[137]
+#define __pyx_n_u_rhs_hgo_do_paper __pyx_string_tab[138]
+#define __pyx_n_u_rhs_nominal_lagrangian __pyx_string_tab[139]
+#define __pyx_n_u_rhs_nominal_paper __pyx_string_tab[140]
+#define __pyx_n_u_rhs_passive_lagrangian __pyx_string_tab[141]
+#define __pyx_n_u_rhs_passive_paper __pyx_string_tab[142]
+#define __pyx_n_u_run __pyx_string_tab[143]
+#define __pyx_n_u_run_lanes_chunk __pyx_string_tab[144]
+#define __pyx_n_u_s __pyx_string_tab[145]
+#define __pyx_n_u_samples __pyx_string_tab[146]
+#define __pyx_n_u_setdefault __pyx_string_tab[147]
+#define __pyx_n_u_shape __pyx_string_tab[148]
+#define __pyx_n_u_size __pyx_string_tab[149]
+#define __pyx_n_u_start __pyx_string_tab[150]
+#define __pyx_n_u_step __pyx_string_tab[151]
+#define __pyx_n_u_stop __pyx_string_tab[152]
+#define __pyx_n_u_struct __pyx_string_tab[153]
+#define __pyx_n_u_t __pyx_string_tab[154]
+#define __pyx_n_u_t_bad __pyx_string_tab[155]
+#define __pyx_n_u_traj __pyx_string_tab[156]
+#define __pyx_n_u_tv __pyx_string_tab[157]
+#define __pyx_n_u_unpack __pyx_string_tab[158]
+#define __pyx_n_u_update __pyx_string_tab[159]
+#define __pyx_n_u_values __pyx_string_tab[160]
+#define __pyx_n_u_variant __pyx_string_tab[161]
+#define __pyx_n_u_width __pyx_string_tab[162]
+#define __pyx_n_u_x __pyx_string_tab[163]
+#define __pyx_n_b_O __pyx_string_tab[164]
+#define __pyx_kp_b_iso88591_m1F_6_Qiq_aq_r_E_D_1_ha_Qiq_34v __pyx_string_tab[165]
 #define __pyx_int_0 __pyx_number_tab[0]
 #define __pyx_int_neg_1 __pyx_number_tab[1]
 #define __pyx_int_136983863 __pyx_number_tab[2]
@@ -3813,7 +3817,7 @@ static CYTHON_SMALL_CODE int __pyx_m_clear(PyObject *m) {
   for (int i=0; i<1; ++i) { Py_CLEAR(clear_module_state->__pyx_slice[i]); }
   for (int i=0; i<2; ++i) { Py_CLEAR(clear_module_state->__pyx_tuple[i]); }
   for (int i=0; i<1; ++i) { Py_CLEAR(clear_module_state->__pyx_codeobj_tab[i]); }
-  for (int i=0; i<162; ++i) { Py_CLEAR(clear_module_state->__pyx_string_tab[i]); }
+  for (int i=0; i<166; ++i) { Py_CLEAR(clear_module_state->__pyx_string_tab[i]); }
   for (int i=0; i<3; ++i) { Py_CLEAR(clear_module_state->__pyx_number_tab[i]); }
 /* #### Code section: module_state_clear_contents ### */
 /* CommonTypesMetaclass.module_state_clear */
@@ -3851,7 +3855,7 @@ static CYTHON_SMALL_CODE int __pyx_m_traverse(PyObject *m, visitproc visit, void
   for (int i=0; i<1; ++i) { __Pyx_VISIT_CONST(traverse_module_state->__pyx_slice[i]); }
   for (int i=0; i<2; ++i) { __Pyx_VISIT_CONST(traverse_module_state->__pyx_tuple[i]); }
   for (int i=0; i<1; ++i) { __Pyx_VISIT_CONST(traverse_module_state->__pyx_codeobj_tab[i]); }
-  for (int i=0; i<162; ++i) { __Pyx_VISIT_CONST(traverse_module_state->__pyx_string_tab[i]); }
+  for (int i=0; i<166; ++i) { __Pyx_VISIT_CONST(traverse_module_state->__pyx_string_tab[i]); }
   for (int i=0; i<3; ++i) { __Pyx_VISIT_CONST(traverse_module_state->__pyx_number_tab[i]); }
 /* #### Code section: module_state_traverse_contents ### */
 /* CommonTypesMetaclass.module_state_traverse */
@@ -18038,7 +18042,7 @@ static PyObject *__pyx_unpickle_Enum__set_state(struct __pyx_MemviewEnum_obj *__
   return __pyx_r;
 }
 
-/* "generated/exo_lanes.pxi":25
+/* "generated/exo_lanes.pxi":29
  * ctypedef void (*lanes_fn)(double, const double *, const double *, const double *, double *) noexcept nogil
  * 
  * cdef lanes_fn lanes_pointer(str name):             # <<<<<<<<<<<<<<
@@ -18053,18 +18057,18 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
   const char *__pyx_filename = NULL;
   int __pyx_clineno = 0;
 
-  /* "generated/exo_lanes.pxi":26
+  /* "generated/exo_lanes.pxi":30
  * 
  * cdef lanes_fn lanes_pointer(str name):
  *     if name == 'rhs_passive_lagrangian':             # <<<<<<<<<<<<<<
  *         return exo_lanes_rhs_passive_lagrangian
  *     if name == 'record_passive_lagrangian':
 */
-  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_rhs_passive_lagrangian, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 26, __pyx_L1_error)
+  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_rhs_passive_lagrangian, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 30, __pyx_L1_error)
   if (__pyx_t_1) {
 
 
-    /* "generated/exo_lanes.pxi":27
+    /* "generated/exo_lanes.pxi":31
  * cdef lanes_fn lanes_pointer(str name):
  *     if name == 'rhs_passive_lagrangian':
  *         return exo_lanes_rhs_passive_lagrangian             # <<<<<<<<<<<<<<
@@ -18077,7 +18081,7 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
     }
     goto __pyx_L0;
 
-    /* "generated/exo_lanes.pxi":26
+    /* "generated/exo_lanes.pxi":30
  * 
  * cdef lanes_fn lanes_pointer(str name):
  *     if name == 'rhs_passive_lagrangian':             # <<<<<<<<<<<<<<
@@ -18086,18 +18090,18 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
 */
   }
 
-  /* "generated/exo_lanes.pxi":28
+  /* "generated/exo_lanes.pxi":32
  *     if name == 'rhs_passive_lagrangian':
  *         return exo_lanes_rhs_passive_lagrangian
  *     if name == 'record_passive_lagrangian':             # <<<<<<<<<<<<<<
  *         return exo_lanes_record_passive_lagrangian
  *     if name == 'rhs_passive_paper':
 */
-  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_record_passive_lagrangian, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 28, __pyx_L1_error)
+  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_record_passive_lagrangian, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 32, __pyx_L1_error)
   if (__pyx_t_1) {
 
 
-    /* "generated/exo_lanes.pxi":29
+    /* "generated/exo_lanes.pxi":33
  *         return exo_lanes_rhs_passive_lagrangian
  *     if name == 'record_passive_lagrangian':
  *         return exo_lanes_record_passive_lagrangian             # <<<<<<<<<<<<<<
@@ -18110,7 +18114,7 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
     }
     goto __pyx_L0;
 
-    /* "generated/exo_lanes.pxi":28
+    /* "generated/exo_lanes.pxi":32
  *     if name == 'rhs_passive_lagrangian':
  *         return exo_lanes_rhs_passive_lagrangian
  *     if name == 'record_passive_lagrangian':             # <<<<<<<<<<<<<<
@@ -18119,18 +18123,18 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
 */
   }
 
-  /* "generated/exo_lanes.pxi":30
+  /* "generated/exo_lanes.pxi":34
  *     if name == 'record_passive_lagrangian':
  *         return exo_lanes_record_passive_lagrangian
  *     if name == 'rhs_passive_paper':             # <<<<<<<<<<<<<<
  *         return exo_lanes_rhs_passive_paper
  *     if name == 'record_passive_paper':
 */
-  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_rhs_passive_paper, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 30, __pyx_L1_error)
+  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_rhs_passive_paper, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 34, __pyx_L1_error)
   if (__pyx_t_1) {
 
 
-    /* "generated/exo_lanes.pxi":31
+    /* "generated/exo_lanes.pxi":35
  *         return exo_lanes_record_passive_lagrangian
  *     if name == 'rhs_passive_paper':
  *         return exo_lanes_rhs_passive_paper             # <<<<<<<<<<<<<<
@@ -18143,7 +18147,7 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
     }
     goto __pyx_L0;
 
-    /* "generated/exo_lanes.pxi":30
+    /* "generated/exo_lanes.pxi":34
  *     if name == 'record_passive_lagrangian':
  *         return exo_lanes_record_passive_lagrangian
  *     if name == 'rhs_passive_paper':             # <<<<<<<<<<<<<<
@@ -18152,23 +18156,23 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
 */
   }
 
-  /* "generated/exo_lanes.pxi":32
+  /* "generated/exo_lanes.pxi":36
  *     if name == 'rhs_passive_paper':
  *         return exo_lanes_rhs_passive_paper
  *     if name == 'record_passive_paper':             # <<<<<<<<<<<<<<
  *         return exo_lanes_record_passive_paper
- *     if name == 'rhs_nominal_lagrangian':
+ *     if name == 'rhs_driven_lagrangian':
 */
-  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_record_passive_paper, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 32, __pyx_L1_error)
+  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_record_passive_paper, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 36, __pyx_L1_error)
   if (__pyx_t_1) {
 
 
-    /* "generated/exo_lanes.pxi":33
+    /* "generated/exo_lanes.pxi":37
  *         return exo_lanes_rhs_passive_paper
  *     if name == 'record_passive_paper':
  *         return exo_lanes_record_passive_paper             # <<<<<<<<<<<<<<
- *     if name == 'rhs_nominal_lagrangian':
- *         return exo_lanes_rhs_nominal_lagrangian
+ *     if name == 'rhs_driven_lagrangian':
+ *         return exo_lanes_rhs_driven_lagrangian
 */
     {
 
@@ -18176,28 +18180,160 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
     }
     goto __pyx_L0;
 
-    /* "generated/exo_lanes.pxi":32
+    /* "generated/exo_lanes.pxi":36
  *     if name == 'rhs_passive_paper':
  *         return exo_lanes_rhs_passive_paper
  *     if name == 'record_passive_paper':             # <<<<<<<<<<<<<<
  *         return exo_lanes_record_passive_paper
+ *     if name == 'rhs_driven_lagrangian':
+*/
+  }
+
+  /* "generated/exo_lanes.pxi":38
+ *     if name == 'record_passive_paper':
+ *         return exo_lanes_record_passive_paper
+ *     if name == 'rhs_driven_lagrangian':             # <<<<<<<<<<<<<<
+ *         return exo_lanes_rhs_driven_lagrangian
+ *     if name == 'record_driven_lagrangian':
+*/
+  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_rhs_driven_lagrangian, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 38, __pyx_L1_error)
+  if (__pyx_t_1) {
+
+
+    /* "generated/exo_lanes.pxi":39
+ *         return exo_lanes_record_passive_paper
+ *     if name == 'rhs_driven_lagrangian':
+ *         return exo_lanes_rhs_driven_lagrangian             # <<<<<<<<<<<<<<
+ *     if name == 'record_driven_lagrangian':
+ *         return exo_lanes_record_driven_lagrangian
+*/
+    {
+
+      __pyx_r = exo_lanes_rhs_driven_lagrangian;
+    }
+    goto __pyx_L0;
+
+    /* "generated/exo_lanes.pxi":38
+ *     if name == 'record_passive_paper':
+ *         return exo_lanes_record_passive_paper
+ *     if name == 'rhs_driven_lagrangian':             # <<<<<<<<<<<<<<
+ *         return exo_lanes_rhs_driven_lagrangian
+ *     if name == 'record_driven_lagrangian':
+*/
+  }
+
+  /* "generated/exo_lanes.pxi":40
+ *     if name == 'rhs_driven_lagrangian':
+ *         return exo_lanes_rhs_driven_lagrangian
+ *     if name == 'record_driven_lagrangian':             # <<<<<<<<<<<<<<
+ *         return exo_lanes_record_driven_lagrangian
+ *     if name == 'rhs_driven_paper':
+*/
+  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_record_driven_lagrangian, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 40, __pyx_L1_error)
+  if (__pyx_t_1) {
+
+
+    /* "generated/exo_lanes.pxi":41
+ *         return exo_lanes_rhs_driven_lagrangian
+ *     if name == 'record_driven_lagrangian':
+ *         return exo_lanes_record_driven_lagrangian             # <<<<<<<<<<<<<<
+ *     if name == 'rhs_driven_paper':
+ *         return exo_lanes_rhs_driven_paper
+*/
+    {
+
+      __pyx_r = exo_lanes_record_driven_lagrangian;
+    }
+    goto __pyx_L0;
+
+    /* "generated/exo_lanes.pxi":40
+ *     if name == 'rhs_driven_lagrangian':
+ *         return exo_lanes_rhs_driven_lagrangian
+ *     if name == 'record_driven_lagrangian':             # <<<<<<<<<<<<<<
+ *         return exo_lanes_record_driven_lagrangian
+ *     if name == 'rhs_driven_paper':
+*/
+  }
+
+  /* "generated/exo_lanes.pxi":42
+ *     if name == 'record_driven_lagrangian':
+ *         return exo_lanes_record_driven_lagrangian
+ *     if name == 'rhs_driven_paper':             # <<<<<<<<<<<<<<
+ *         return exo_lanes_rhs_driven_paper
+ *     if name == 'record_driven_paper':
+*/
+  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_rhs_driven_paper, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 42, __pyx_L1_error)
+  if (__pyx_t_1) {
+
+
+    /* "generated/exo_lanes.pxi":43
+ *         return exo_lanes_record_driven_lagrangian
+ *     if name == 'rhs_driven_paper':
+ *         return exo_lanes_rhs_driven_paper             # <<<<<<<<<<<<<<
+ *     if name == 'record_driven_paper':
+ *         return exo_lanes_record_driven_paper
+*/
+    {
+
+      __pyx_r = exo_lanes_rhs_driven_paper;
+    }
+    goto __pyx_L0;
+
+    /* "generated/exo_lanes.pxi":42
+ *     if name == 'record_driven_lagrangian':
+ *         return exo_lanes_record_driven_lagrangian
+ *     if name == 'rhs_driven_paper':             # <<<<<<<<<<<<<<
+ *         return exo_lanes_rhs_driven_paper
+ *     if name == 'record_driven_paper':
+*/
+  }
+
+  /* "generated/exo_lanes.pxi":44
+ *     if name == 'rhs_driven_paper':
+ *         return exo_lanes_rhs_driven_paper
+ *     if name == 'record_driven_paper':             # <<<<<<<<<<<<<<
+ *         return exo_lanes_record_driven_paper
+ *     if name == 'rhs_nominal_lagrangian':
+*/
+  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_record_driven_paper, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 44, __pyx_L1_error)
+  if (__pyx_t_1) {
+
+
+    /* "generated/exo_lanes.pxi":45
+ *         return exo_lanes_rhs_driven_paper
+ *     if name == 'record_driven_paper':
+ *         return exo_lanes_record_driven_paper             # <<<<<<<<<<<<<<
+ *     if name == 'rhs_nominal_lagrangian':
+ *         return exo_lanes_rhs_nominal_lagrangian
+*/
+    {
+
+      __pyx_r = exo_lanes_record_driven_paper;
+    }
+    goto __pyx_L0;
+
+    /* "generated/exo_lanes.pxi":44
+ *     if name == 'rhs_driven_paper':
+ *         return exo_lanes_rhs_driven_paper
+ *     if name == 'record_driven_paper':             # <<<<<<<<<<<<<<
+ *         return exo_lanes_record_driven_paper
  *     if name == 'rhs_nominal_lagrangian':
 */
   }
 
-  /* "generated/exo_lanes.pxi":34
- *     if name == 'record_passive_paper':
- *         return exo_lanes_record_passive_paper
+  /* "generated/exo_lanes.pxi":46
+ *     if name == 'record_driven_paper':
+ *         return exo_lanes_record_driven_paper
  *     if name == 'rhs_nominal_lagrangian':             # <<<<<<<<<<<<<<
  *         return exo_lanes_rhs_nominal_lagrangian
  *     if name == 'record_nominal_lagrangian':
 */
-  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_rhs_nominal_lagrangian, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 34, __pyx_L1_error)
+  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_rhs_nominal_lagrangian, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 46, __pyx_L1_error)
   if (__pyx_t_1) {
 
 
-    /* "generated/exo_lanes.pxi":35
- *         return exo_lanes_record_passive_paper
+    /* "generated/exo_lanes.pxi":47
+ *         return exo_lanes_record_driven_paper
  *     if name == 'rhs_nominal_lagrangian':
  *         return exo_lanes_rhs_nominal_lagrangian             # <<<<<<<<<<<<<<
  *     if name == 'record_nominal_lagrangian':
@@ -18209,27 +18345,27 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
     }
     goto __pyx_L0;
 
-    /* "generated/exo_lanes.pxi":34
- *     if name == 'record_passive_paper':
- *         return exo_lanes_record_passive_paper
+    /* "generated/exo_lanes.pxi":46
+ *     if name == 'record_driven_paper':
+ *         return exo_lanes_record_driven_paper
  *     if name == 'rhs_nominal_lagrangian':             # <<<<<<<<<<<<<<
  *         return exo_lanes_rhs_nominal_lagrangian
  *     if name == 'record_nominal_lagrangian':
 */
   }
 
-  /* "generated/exo_lanes.pxi":36
+  /* "generated/exo_lanes.pxi":48
  *     if name == 'rhs_nominal_lagrangian':
  *         return exo_lanes_rhs_nominal_lagrangian
  *     if name == 'record_nominal_lagrangian':             # <<<<<<<<<<<<<<
  *         return exo_lanes_record_nominal_lagrangian
  *     if name == 'rhs_nominal_paper':
 */
-  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_record_nominal_lagrangian, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 36, __pyx_L1_error)
+  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_record_nominal_lagrangian, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 48, __pyx_L1_error)
   if (__pyx_t_1) {
 
 
-    /* "generated/exo_lanes.pxi":37
+    /* "generated/exo_lanes.pxi":49
  *         return exo_lanes_rhs_nominal_lagrangian
  *     if name == 'record_nominal_lagrangian':
  *         return exo_lanes_record_nominal_lagrangian             # <<<<<<<<<<<<<<
@@ -18242,7 +18378,7 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
     }
     goto __pyx_L0;
 
-    /* "generated/exo_lanes.pxi":36
+    /* "generated/exo_lanes.pxi":48
  *     if name == 'rhs_nominal_lagrangian':
  *         return exo_lanes_rhs_nominal_lagrangian
  *     if name == 'record_nominal_lagrangian':             # <<<<<<<<<<<<<<
@@ -18251,18 +18387,18 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
 */
   }
 
-  /* "generated/exo_lanes.pxi":38
+  /* "generated/exo_lanes.pxi":50
  *     if name == 'record_nominal_lagrangian':
  *         return exo_lanes_record_nominal_lagrangian
  *     if name == 'rhs_nominal_paper':             # <<<<<<<<<<<<<<
  *         return exo_lanes_rhs_nominal_paper
  *     if name == 'record_nominal_paper':
 */
-  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_rhs_nominal_paper, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 38, __pyx_L1_error)
+  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_rhs_nominal_paper, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 50, __pyx_L1_error)
   if (__pyx_t_1) {
 
 
-    /* "generated/exo_lanes.pxi":39
+    /* "generated/exo_lanes.pxi":51
  *         return exo_lanes_record_nominal_lagrangian
  *     if name == 'rhs_nominal_paper':
  *         return exo_lanes_rhs_nominal_paper             # <<<<<<<<<<<<<<
@@ -18275,7 +18411,7 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
     }
     goto __pyx_L0;
 
-    /* "generated/exo_lanes.pxi":38
+    /* "generated/exo_lanes.pxi":50
  *     if name == 'record_nominal_lagrangian':
  *         return exo_lanes_record_nominal_lagrangian
  *     if name == 'rhs_nominal_paper':             # <<<<<<<<<<<<<<
@@ -18284,18 +18420,18 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
 */
   }
 
-  /* "generated/exo_lanes.pxi":40
+  /* "generated/exo_lanes.pxi":52
  *     if name == 'rhs_nominal_paper':
  *         return exo_lanes_rhs_nominal_paper
  *     if name == 'record_nominal_paper':             # <<<<<<<<<<<<<<
  *         return exo_lanes_record_nominal_paper
  *     if name == 'rhs_do_full_state_lagrangian':
 */
-  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_record_nominal_paper, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 40, __pyx_L1_error)
+  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_record_nominal_paper, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 52, __pyx_L1_error)
   if (__pyx_t_1) {
 
 
-    /* "generated/exo_lanes.pxi":41
+    /* "generated/exo_lanes.pxi":53
  *         return exo_lanes_rhs_nominal_paper
  *     if name == 'record_nominal_paper':
  *         return exo_lanes_record_nominal_paper             # <<<<<<<<<<<<<<
@@ -18308,7 +18444,7 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
     }
     goto __pyx_L0;
 
-    /* "generated/exo_lanes.pxi":40
+    /* "generated/exo_lanes.pxi":52
  *     if name == 'rhs_nominal_paper':
  *         return exo_lanes_rhs_nominal_paper
  *     if name == 'record_nominal_paper':             # <<<<<<<<<<<<<<
@@ -18317,18 +18453,18 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
 */
   }
 
-  /* "generated/exo_lanes.pxi":42
+  /* "generated/exo_lanes.pxi":54
  *     if name == 'record_nominal_paper':
  *         return exo_lanes_record_nominal_paper
  *     if name == 'rhs_do_full_state_lagrangian':             # <<<<<<<<<<<<<<
  *         return exo_lanes_rhs_do_full_state_lagrangian
  *     if name == 'record_do_full_state_lagrangian':
 */
-  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_rhs_do_full_state_lagrangian, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 42, __pyx_L1_error)
+  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_rhs_do_full_state_lagrangian, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 54, __pyx_L1_error)
   if (__pyx_t_1) {
 
 
-    /* "generated/exo_lanes.pxi":43
+    /* "generated/exo_lanes.pxi":55
  *         return exo_lanes_record_nominal_paper
  *     if name == 'rhs_do_full_state_lagrangian':
  *         return exo_lanes_rhs_do_full_state_lagrangian             # <<<<<<<<<<<<<<
@@ -18341,7 +18477,7 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
     }
     goto __pyx_L0;
 
-    /* "generated/exo_lanes.pxi":42
+    /* "generated/exo_lanes.pxi":54
  *     if name == 'record_nominal_paper':
  *         return exo_lanes_record_nominal_paper
  *     if name == 'rhs_do_full_state_lagrangian':             # <<<<<<<<<<<<<<
@@ -18350,18 +18486,18 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
 */
   }
 
-  /* "generated/exo_lanes.pxi":44
+  /* "generated/exo_lanes.pxi":56
  *     if name == 'rhs_do_full_state_lagrangian':
  *         return exo_lanes_rhs_do_full_state_lagrangian
  *     if name == 'record_do_full_state_lagrangian':             # <<<<<<<<<<<<<<
  *         return exo_lanes_record_do_full_state_lagrangian
  *     if name == 'rhs_do_full_state_paper':
 */
-  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_record_do_full_state_lagrangian, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 44, __pyx_L1_error)
+  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_record_do_full_state_lagrangian, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 56, __pyx_L1_error)
   if (__pyx_t_1) {
 
 
-    /* "generated/exo_lanes.pxi":45
+    /* "generated/exo_lanes.pxi":57
  *         return exo_lanes_rhs_do_full_state_lagrangian
  *     if name == 'record_do_full_state_lagrangian':
  *         return exo_lanes_record_do_full_state_lagrangian             # <<<<<<<<<<<<<<
@@ -18374,7 +18510,7 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
     }
     goto __pyx_L0;
 
-    /* "generated/exo_lanes.pxi":44
+    /* "generated/exo_lanes.pxi":56
  *     if name == 'rhs_do_full_state_lagrangian':
  *         return exo_lanes_rhs_do_full_state_lagrangian
  *     if name == 'record_do_full_state_lagrangian':             # <<<<<<<<<<<<<<
@@ -18383,18 +18519,18 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
 */
   }
 
-  /* "generated/exo_lanes.pxi":46
+  /* "generated/exo_lanes.pxi":58
  *     if name == 'record_do_full_state_lagrangian':
  *         return exo_lanes_record_do_full_state_lagrangian
  *     if name == 'rhs_do_full_state_paper':             # <<<<<<<<<<<<<<
  *         return exo_lanes_rhs_do_full_state_paper
  *     if name == 'record_do_full_state_paper':
 */
-  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_rhs_do_full_state_paper, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 46, __pyx_L1_error)
+  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_rhs_do_full_state_paper, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 58, __pyx_L1_error)
   if (__pyx_t_1) {
 
 
-    /* "generated/exo_lanes.pxi":47
+    /* "generated/exo_lanes.pxi":59
  *         return exo_lanes_record_do_full_state_lagrangian
  *     if name == 'rhs_do_full_state_paper':
  *         return exo_lanes_rhs_do_full_state_paper             # <<<<<<<<<<<<<<
@@ -18407,7 +18543,7 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
     }
     goto __pyx_L0;
 
-    /* "generated/exo_lanes.pxi":46
+    /* "generated/exo_lanes.pxi":58
  *     if name == 'record_do_full_state_lagrangian':
  *         return exo_lanes_record_do_full_state_lagrangian
  *     if name == 'rhs_do_full_state_paper':             # <<<<<<<<<<<<<<
@@ -18416,18 +18552,18 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
 */
   }
 
-  /* "generated/exo_lanes.pxi":48
+  /* "generated/exo_lanes.pxi":60
  *     if name == 'rhs_do_full_state_paper':
  *         return exo_lanes_rhs_do_full_state_paper
  *     if name == 'record_do_full_state_paper':             # <<<<<<<<<<<<<<
  *         return exo_lanes_record_do_full_state_paper
  *     if name == 'rhs_hgo_do_lagrangian':
 */
-  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_record_do_full_state_paper, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 48, __pyx_L1_error)
+  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_record_do_full_state_paper, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 60, __pyx_L1_error)
   if (__pyx_t_1) {
 
 
-    /* "generated/exo_lanes.pxi":49
+    /* "generated/exo_lanes.pxi":61
  *         return exo_lanes_rhs_do_full_state_paper
  *     if name == 'record_do_full_state_paper':
  *         return exo_lanes_record_do_full_state_paper             # <<<<<<<<<<<<<<
@@ -18440,7 +18576,7 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
     }
     goto __pyx_L0;
 
-    /* "generated/exo_lanes.pxi":48
+    /* "generated/exo_lanes.pxi":60
  *     if name == 'rhs_do_full_state_paper':
  *         return exo_lanes_rhs_do_full_state_paper
  *     if name == 'record_do_full_state_paper':             # <<<<<<<<<<<<<<
@@ -18449,18 +18585,18 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
 */
   }
 
-  /* "generated/exo_lanes.pxi":50
+  /* "generated/exo_lanes.pxi":62
  *     if name == 'record_do_full_state_paper':
  *         return exo_lanes_record_do_full_state_paper
  *     if name == 'rhs_hgo_do_lagrangian':             # <<<<<<<<<<<<<<
  *         return exo_lanes_rhs_hgo_do_lagrangian
  *     if name == 'record_hgo_do_lagrangian':
 */
-  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_rhs_hgo_do_lagrangian, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 50, __pyx_L1_error)
+  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_rhs_hgo_do_lagrangian, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 62, __pyx_L1_error)
   if (__pyx_t_1) {
 
 
-    /* "generated/exo_lanes.pxi":51
+    /* "generated/exo_lanes.pxi":63
  *         return exo_lanes_record_do_full_state_paper
  *     if name == 'rhs_hgo_do_lagrangian':
  *         return exo_lanes_rhs_hgo_do_lagrangian             # <<<<<<<<<<<<<<
@@ -18473,7 +18609,7 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
     }
     goto __pyx_L0;
 
-    /* "generated/exo_lanes.pxi":50
+    /* "generated/exo_lanes.pxi":62
  *     if name == 'record_do_full_state_paper':
  *         return exo_lanes_record_do_full_state_paper
  *     if name == 'rhs_hgo_do_lagrangian':             # <<<<<<<<<<<<<<
@@ -18482,18 +18618,18 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
 */
   }
 
-  /* "generated/exo_lanes.pxi":52
+  /* "generated/exo_lanes.pxi":64
  *     if name == 'rhs_hgo_do_lagrangian':
  *         return exo_lanes_rhs_hgo_do_lagrangian
  *     if name == 'record_hgo_do_lagrangian':             # <<<<<<<<<<<<<<
  *         return exo_lanes_record_hgo_do_lagrangian
  *     if name == 'rhs_hgo_do_paper':
 */
-  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_record_hgo_do_lagrangian, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 52, __pyx_L1_error)
+  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_record_hgo_do_lagrangian, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 64, __pyx_L1_error)
   if (__pyx_t_1) {
 
 
-    /* "generated/exo_lanes.pxi":53
+    /* "generated/exo_lanes.pxi":65
  *         return exo_lanes_rhs_hgo_do_lagrangian
  *     if name == 'record_hgo_do_lagrangian':
  *         return exo_lanes_record_hgo_do_lagrangian             # <<<<<<<<<<<<<<
@@ -18506,7 +18642,7 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
     }
     goto __pyx_L0;
 
-    /* "generated/exo_lanes.pxi":52
+    /* "generated/exo_lanes.pxi":64
  *     if name == 'rhs_hgo_do_lagrangian':
  *         return exo_lanes_rhs_hgo_do_lagrangian
  *     if name == 'record_hgo_do_lagrangian':             # <<<<<<<<<<<<<<
@@ -18515,18 +18651,18 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
 */
   }
 
-  /* "generated/exo_lanes.pxi":54
+  /* "generated/exo_lanes.pxi":66
  *     if name == 'record_hgo_do_lagrangian':
  *         return exo_lanes_record_hgo_do_lagrangian
  *     if name == 'rhs_hgo_do_paper':             # <<<<<<<<<<<<<<
  *         return exo_lanes_rhs_hgo_do_paper
  *     if name == 'record_hgo_do_paper':
 */
-  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_rhs_hgo_do_paper, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 54, __pyx_L1_error)
+  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_rhs_hgo_do_paper, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 66, __pyx_L1_error)
   if (__pyx_t_1) {
 
 
-    /* "generated/exo_lanes.pxi":55
+    /* "generated/exo_lanes.pxi":67
  *         return exo_lanes_record_hgo_do_lagrangian
  *     if name == 'rhs_hgo_do_paper':
  *         return exo_lanes_rhs_hgo_do_paper             # <<<<<<<<<<<<<<
@@ -18539,7 +18675,7 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
     }
     goto __pyx_L0;
 
-    /* "generated/exo_lanes.pxi":54
+    /* "generated/exo_lanes.pxi":66
  *     if name == 'record_hgo_do_lagrangian':
  *         return exo_lanes_record_hgo_do_lagrangian
  *     if name == 'rhs_hgo_do_paper':             # <<<<<<<<<<<<<<
@@ -18548,18 +18684,18 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
 */
   }
 
-  /* "generated/exo_lanes.pxi":56
+  /* "generated/exo_lanes.pxi":68
  *     if name == 'rhs_hgo_do_paper':
  *         return exo_lanes_rhs_hgo_do_paper
  *     if name == 'record_hgo_do_paper':             # <<<<<<<<<<<<<<
  *         return exo_lanes_record_hgo_do_paper
  *     return NULL
 */
-  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_record_hgo_do_paper, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 56, __pyx_L1_error)
+  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_record_hgo_do_paper, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 68, __pyx_L1_error)
   if (__pyx_t_1) {
 
 
-    /* "generated/exo_lanes.pxi":57
+    /* "generated/exo_lanes.pxi":69
  *         return exo_lanes_rhs_hgo_do_paper
  *     if name == 'record_hgo_do_paper':
  *         return exo_lanes_record_hgo_do_paper             # <<<<<<<<<<<<<<
@@ -18571,7 +18707,7 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
     }
     goto __pyx_L0;
 
-    /* "generated/exo_lanes.pxi":56
+    /* "generated/exo_lanes.pxi":68
  *     if name == 'rhs_hgo_do_paper':
  *         return exo_lanes_rhs_hgo_do_paper
  *     if name == 'record_hgo_do_paper':             # <<<<<<<<<<<<<<
@@ -18580,7 +18716,7 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
 */
   }
 
-  /* "generated/exo_lanes.pxi":58
+  /* "generated/exo_lanes.pxi":70
  *     if name == 'record_hgo_do_paper':
  *         return exo_lanes_record_hgo_do_paper
  *     return NULL             # <<<<<<<<<<<<<<
@@ -18591,7 +18727,7 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
   }
   goto __pyx_L0;
 
-  /* "generated/exo_lanes.pxi":25
+  /* "generated/exo_lanes.pxi":29
  * ctypedef void (*lanes_fn)(double, const double *, const double *, const double *, double *) noexcept nogil
  * 
  * cdef lanes_fn lanes_pointer(str name):             # <<<<<<<<<<<<<<
@@ -22733,38 +22869,38 @@ static int __Pyx_InitConstants(__pyx_mstatetype *__pyx_mstate) {
   int __pyx_clineno = 0;
   CYTHON_UNUSED_VAR(__pyx_mstate);
   {
-    const struct { const unsigned int length: 8; } str_length_index[] = {{6},{8},{2},{1},{2},{15},{23},{25},{32},{20},{22},{1},{1},{37},{45},{22},{4},{179},{8},{15},{7},{6},{2},{9},{50},{20},{21},{30},{37},{5},{5},{1},{8},{2},{2},{2},{2},{1},{5},{2},{3},{1},{8},{15},{1},{2},{1},{20},{12},{9},{17},{8},{8},{12},{10},{8},{10},{8},{7},{14},{11},{10},{19},{14},{12},{10},{17},{13},{12},{12},{19},{8},{13},{3},{15},{18},{4},{3},{1},{18},{5},{8},{15},{1},{6},{9},{2},{5},{13},{1},{3},{5},{4},{6},{7},{1},{1},{4},{1},{2},{5},{5},{8},{1},{1},{4},{1},{4},{7},{3},{4},{1},{7},{4},{4},{4},{3},{4},{3},{3},{7},{31},{26},{24},{19},{25},{20},{25},{20},{8},{4},{28},{23},{21},{16},{22},{17},{22},{17},{3},{15},{1},{7},{10},{5},{4},{5},{4},{4},{6},{1},{5},{4},{2},{6},{6},{6},{7},{5},{1}};
+    const struct { const unsigned int length: 8; } str_length_index[] = {{6},{8},{2},{1},{2},{15},{23},{25},{32},{20},{22},{1},{1},{37},{45},{22},{4},{179},{8},{15},{7},{6},{2},{9},{50},{20},{21},{30},{37},{5},{5},{1},{8},{2},{2},{2},{2},{1},{5},{2},{3},{1},{8},{15},{1},{2},{1},{20},{12},{9},{17},{8},{8},{12},{10},{8},{10},{8},{7},{14},{11},{10},{19},{14},{12},{10},{17},{13},{12},{12},{19},{8},{13},{3},{15},{18},{4},{3},{1},{18},{5},{8},{15},{1},{6},{9},{2},{5},{13},{1},{3},{5},{4},{6},{7},{1},{1},{4},{1},{2},{5},{5},{8},{1},{1},{4},{1},{4},{7},{3},{4},{1},{7},{4},{4},{4},{3},{4},{3},{3},{7},{31},{26},{24},{19},{24},{19},{25},{20},{25},{20},{8},{4},{28},{23},{21},{16},{21},{16},{22},{17},{22},{17},{3},{15},{1},{7},{10},{5},{4},{5},{4},{4},{6},{1},{5},{4},{2},{6},{6},{6},{7},{5},{1}};
     const struct { const unsigned int length: 11; } bytes_length_index[] = {{1},{1526}};
     #ifndef CYTHON_COMPRESS_STRINGS
       #define CYTHON_COMPRESS_STRINGS 90
     #endif
-    #if (CYTHON_COMPRESS_STRINGS) == 1 /* compression: zlib (1758 bytes) */
-static const char cstring[] = "x\332\265T\273s\333F\032?JT\242\334\330\031So\373<\227\245\034[7s6s\244\350\033\337]&7\224Lg4vd\221\212\224W\201Y\000Kr-pA\356.h2UJ\226(Qn\211\022%K\226*Y\242\314\237p\177\302}\013\220\024\025)\2314\341\020\213\305\367\376~\337\003a\211\376\321G\256\371\216X\362\213\247\250\360o\364\371W\244\355\362\3019%\357\221\333@\237[.\223\264\351\271\236@\230\331\310\246\\\213\376\222L\331\214!$\2476\261\027\204\221\313\177\223\177\2356\227\374\342\277\207\2301W\",\004m2$]\304\t\266\237\271\314\031\240v\022d\017\202<b=\354P\033\265]\233<E\244\337\001]0\265g\355i\277{\r\227K\216\331\336S\324\004S3a\321\302\035\002\256\020\356S\201\216]F\216]I\220l\001\036\207\003\331r\031\002\272M\034j\022\216%\001\217:F\260\314\265\020C\047\325\223g\345\027\345$bN4z\002\t\317\264\034\010\226\010\r\234\351QG\202\0079\350\020Q@G\r4p=\304\010\304\006\231t@nQA\266\010C\202H}A{I\336XR\227\031\240NYso\n\025\355\021\255\375\n;\202\024\260m\033 G,\327q4\317e\242\200M\313\246\002\233\016!L\237M\213\212\364f3\027\022j`\317\221\31008\261=\213\030\006\262\275\304\"s\3313H\260G\261\003\\\2132*\r0\216\034\314\010\272 \234\021G \300\022\tn}F\372n\223\260\317\014\315\024\205\316\240\357%\036\264\035\3548\256\005\200!\3149\036 \033K\\\270\205\233\342\257\301KK/\n\2257G\347\325\312\351\341\321Q\265\3528\264#\250x]|]z\275\377\272\374\346M\345\270z\372\366\370\355\331\327\047\247\244\353\021f\021\335\236\205\253N\375\366\333S\3030N\006}x^B\231\214c\322\227u\3220\214)\224\220*\244\245\301\276\2724\211\244\222\2645\301\326:\360kx\314\322o`\211\231\026mw\240\207\364\255\215)K\336\256\3559\t\217\341v\372&\357\365\013\2400\254\026\261.\204\327N\277\246V\364U7Bz\363X\207Z\027`\241\312fr=\2511\3226\272\036vffgU\232\337\254\2447\027\010\244\257?\240q\346\241\210\205\320\347\367+=I\204\316\205\n\303r\271\353A\207\022\350\231Ya\014\323k4\240\343\305\200Y\324-\314E\204\211\005\001\236e9\360e\000\0140T\0261\261ua\271\036\2236\261h\033\364\355$I0\236n\024hB\013\306\222@\232\311\030\221\016\341\334\345i\377\024\322\376i4(k8""\270)\340\220\320a\355\344\3243\333l\265\260\323\240\324\206\225@\372\272T\"=~$\357..\014\330\003PF\t\233@\257\2016\221z\0030\006\220\223\216\320h\300\"i\263\016\346\020K\007\002\355\270\035\030!\370\273\3346\246/\333\205\222;\316\264L\020\205vK1\273\225\335\301:\374\224\323j\272\232{CcJ_\024en\2332\354\334\224\2351\026\205\365^\200!\277)<cL\205\233\024\322\344\274%\014\375\374j\0327x\251:\220o&pE\234\013\335\022\372\002u.vK\320\013\324T\314c\360O+\016#\342\261\013!p\273\343\020\330~r\272\226\222\245\240\253\013\241r\231\224Q\272\360p\317\222R\032&\266\241+\336\311\036\214\017\224\323\353\300r!\260\316=\"z\230\203S\371\236\332\262\325\177\373S\346\177\037\377ie\333o\253\242z\025\346\303\177F\271(\037gw\202\273\252\246h\330\215>\210p\324\215\263\037\376\304\207\353\303\252\277\356\277\014\226\203b\274\372\361\260\345\343\311\366\263\260\026\322\250;\312\304\331\234\237\363\237\004\231`g\222\337\217\312QoT\033\341\237\263\177\r\260\326\366\206_\372\240uwX\213W\327\374]\377U\220\007+\331m\377G\265\245x\270\031\232\321R\264\033\035D\346\350\203\2219^\036\227\306\3651\277\314i]9\334\037\342x\365\2438\273\351\327\364Q\367y\260\031\230\n\234n\371f\260\024\354\006\007\332\315\226o\005\353p5\325\207`3\227\022\326\202RP\017\272\277\373c\323?\005\213\200\301\375)\215\253\234\016T$^\300\351\317\331\007\301\247\311\345\243?\307\253w\206\025\r\206\351/\371\371\370\316\266\337\005x\236\253%\005\037\353~\tB\355%f\357\334\363W\374\263$\351{i\314\217\301\360\232\372O\210\343{\033~\025\362\301 \266\001\031\3163\"\252\254\272\341JX\373\r\211\242\252\250\2630\037\337\323d\242\255\247^Ap\047X\t\316T^\025\343\235\277\004\305\240\2526\025\2167\356\007\271`\0172\202\2002\323\343\256\266\177\000F3\327\034m\371\330\367\202/UI\235\206\331\260\022\326C\036mB}\226F\177\037\37709\251iW/\202r\222\306\277\302\303\360\272\313\207\251C\325\215\037B\013$B\373\312\202Bch\252Y\2513I<7\322\203<\202JP\273\312\365q\320U\031\260PR\365\244\260\340\271\350\037BI\036\005_\253\334-9k\301n\274\363\000\000\177""\016\2329\365\010\010^x\000m\226\211rW\206\237\250\254:T2,\376q\252<\\\013K0%\370JUG\275\256^\206\231\033\252\272:i\262\353`\\\253>\217\226\243RT\213\254\321\332\250<\342\343\265qq|\010\223\261qY\277\344\223Z}R?\233\234}3\371\346\273\311w\337O\276\377\341\032\226\333P\277Jp\252\226uA\356\307\033\017\246\203r\275N\2004t\363\222\332U\007P\240\265p\177a\026\227G\245Q\035\274\346f=\244kp\016\371\324\241\334@*\201\365,\264`-~\370\t\204\275\002\255\262\024>I\324+)_7\377\303<`\241\315\233\341r\242\313\001\310\251\302yX\206\317\265h?\262G\371$\303\215qm\214gl\215\337V(\001\202z$F\217 \0301\336\035\037\214\315\313\214\026\321m\245\207$\023\243G0\013\325\004\353s\330>\034\340\332\037\331\343\374\270\234\200U\273\304\267\213X\200\350>\230[\272\334\275\254\350\002\244C/\246\361\352\351\003\0349\220\001,\275\314\026;\373\223@\252\027a\021\206\2436\007\r\374<\201A\203\344\313\263\324\377\026\356B\377X\220e1%<\326\312\010\322\203\321\205\006B)\315\373\205\235\244\255Oa*76\223\371\276\266D\326\375\347\260k\327\203\303\340\372\334\351\016\322U\266\322\030\241\034\273i\357\306w`A\307\331\325af\230\373?\222r B";
-    PyObject *data = __Pyx_DecompressString(cstring, 1758, 1);
+    #if (CYTHON_COMPRESS_STRINGS) == 1 /* compression: zlib (1776 bytes) */
+static const char cstring[] = "x\332\265U\275s\333F\026?JT\242\334\330\031S\337\366y.K9\266n\346l\346H\3217\276\273Ln(\231\316h\354\310\"\025)_\005f\001,\311\265\300\005\271\273\240\311T)Y\242D\271%J\224,Y\252d\2112\177\302\375\t\367\026 )*R2i\342\021\201\305\333\367\371{\277\367\214\260D\377\350#\327|G,\371\305ST\3707\372\374+\322v\371\340\234\222\367\310m\240\317-\227I\332\364\\O \314ldS\256U\177)\246lv!$\2476\261\027\224\221\313\177\363\376\272l\256\371\305\177\0171c\256DX\010\332dH\272\210\023l?s\2313@\355$\311\036$y\304z\330\2416j\2736y\212H\277\003\266\340j\317\332\323q\367\032.\227\034\263\275\247\250\t\256f\312\242\205;\004B!\334\247\002\035\273\214\034\273\222 \331\002<\016\007\262\3452\004r\2338\324$\034K\002\021u\216\340\231k%\206N\252\047\317\312/\312I\306\234h\364\004\022\236i9\220,\021\0328\323\243\216\204\010r\320!\242\200\216\032h\340z\210\021\310\r*\351\200\336\242\201l\021\206\004\221\372\200\366\222\272\261\244.3\300\234\262\346\336\024*\332#\332\372\025v\004)`\3336@\217X\256\343\350;\227\211\0026-\233\nl:\2040\375lZT\244\047\233\271PP\003{\216D\206\301\211\355Y\3040\220\355%\036\231\313\236A\201=\212\035\270\265(\243\322\000\347\310\301\214\240\013\302\031q\004\002,\221\340\326g\244\3576\t\373\314\320\227\242\320\031\364\275$\202\366\203\035\307\265\0000\2049\307\003dc\211\013\267\334\246\370k\360\322\326\213B\345\315\321y\265rzxtT\255:\016\355\010*^\027_\227^\357\277.\277yS9\256\236\276=~{\366\365\311)\351z\204YD\323\263p\305\324o\277=5\014\343d\320\207\337Kh\223qL\372\262N\032\2061\205\022J\205\2624\330W\207&\221T\222\266\026\330\332\006\3765<f\3517\\\211\231\025mw\200C\372\324\306\224%o\327\366\234\344\216\341v\372&\357\365\013\2400\254\026\261.\204\327N\277\246^\364Q\023!=y\254C\255\013\360Pe3\275\236\324\030i\037]\017;3\267\263.\315OV\302\315\005\001\351\353\017 \316<\025\261\220\372\374|e\047\211\320\265PaX.w=`(\001\316\314\032c\230^\243\001\214\027\003fQ\2670W\021&\026\004\356,\313\201/\003`\200\241\262\210\211\255\013\313\365\230\264\211E\333`o\047E\202\363t\243\000""\t-\030K\002e&cD:\204s\227\247\374)\244\374i4(k8\270)\340!\201a\355\344\251g\266\331ja\247A\251\r+\201\364u\253D\372\370\221\274\273\2700`\017@\033%l\002\275\006\332D\352\r\300\030@N:B\243\001\213\244\315:\230C.\035H\264\343v`\204\340\317\345\2661}\331.\264\334q\246m\202,tX\212\331\255\327\035\254\323\237\336\300\254\020v\213E*_Tm5]\355\350\206\352T\276\250\312\3346e\330\271\251;\273XT\326+\004\202\335T\236]L\225\233\024\020\341\274%\014\375\373\325\212o\334\245\346Z|\243\326+\341\\\351f\225W\302\271\322-\365-H\347j\267T\266 M\325<\006\177)\203`\344<v!\004nw\034\002\333TN\327\\\262d4[\240\036.\023ZH\027~\334\263\244\224\206\211m`\331;\331\203q\004zx\035XV\004\376{\360\210\350a\016A\345{j\313V\377\355O\231\377}\374\247\225m\277\255\212\352U\230\017\377\031\345\242|\234\335\t\356\252\232\242a7\372 \302Q7\316~\370\023\037\256\017\253\376\272\3772X\016\212\361\352\307\303\226\217\047\333\317\302ZH\243\356(\023gs~\316\177\022d\202\235I~?*G\275Qm\204\177\316\3765\300\332\332\033~\351\203\325\335a-^]\363w\375WA\036\274d\267\375\037\325\226\342\341fhFK\321nt\020\231\243\017F\346xy\\\032\327\307\3742\247m\345p\177\210\343\325\217\342\354\246_\323\217\272\317\203\315\300T\020t\3137\203\245`78\320a\266|+X\207\243\251>\004\237\271T\260\026\224\202z\320\375\335\037\233\376)x\004\014\356Oe\\\345t\242\"\211\002A\177\316>\010>M\016\037\3759^\2753\254h0L\177\311\317\307w\266\375.\300\363\\-)\370X\367K\220j/q{\347\236\277\342\237%E\337Ks~\014\216\327\324\177B\034\337\333\360\253P\017\006\265\r\250p^\021Qe\325\rW\302\332oh\024UE\235\205\371\370\236\026\023\355=\215\n\212;\301Jp\246\362\252\030\357\374%(\006U\265\251p\274q?\310\005{P\021$\224\231>\356j\377\007\3404s-\320\226\217}/\370R\225\324i\230\r+a=\344\321&\364gi\364\367\361\017\223\223\232\016\365\"(\047e\374+<\014\257\207|\230\006T\335\370!P Q\332W\0264\032\003\251f\255\316$\371\334(\017\352\010*A\355\252\326\307AWe\300CI\325\223\306B\344\242\177\010-y\024|\255r\267\324\254\025\273\361\316\003\000\3749X\346\324#\020x\341\001""\320,\023\345\256\034?QYu\250dX\374\343Ly\270\026\226`J\360\225\251\316z]\275\01437Luw\322b\327\301\2716}\036-G\245\250\026Y\243\265Qy\304\307k\343\342\370\020&c\343\262~\311\047\265\372\244~69\373f\362\315w\223\357\276\237|\377\3035,\267\241\177\225\340T-\353\206\334\2177\036L\007\345z\237\000i`\363\222\332U\007\320\240\265p\177a\026\227G\245Q\035\242\346f\034\322=8\207z\352\320n\020\225\300{\026(X\213\037~\002i\257\000U\226\302\047\211y%\275\327\344\177\230\007,\264{3\\Nl9\000958\017\313\360\271\026\355G\366(\237T\2701\256\215\361\354Z\343\267\025J\200\240\036\211\321#HF\214w\307\007c\3632\243U4\255\364\220db\364\010f\241\232`}\016\333\207\003\\\373#{\234\037\227\023\260j\227\370v\025\013\020\335\007wK\227\273\227\025\335\200t\350\3054_=}\200#\0071\200\245\227\331\"\263?\t\244z\021\026a8js\320 \316\023\0304(\276<+\375o\341.\360\307\202*\213\251\340\2616FP\036\214.\020\010\2452\357\027~\022Z\237\302Tnl&\363}m\211\254\373\317a\327\256\007\207\301\365\271\323\014\322]\266\322\034\241\035\273)w\343;\260\240\343\354\35203\314\375\037\251\026AJ";
+    PyObject *data = __Pyx_DecompressString(cstring, 1776, 1);
     #define __Pyx_DecompressString_LZSS_UNUSED
     if (unlikely(!data)) __PYX_ERR(0, 1, __pyx_L1_error)
     const char* const bytes = __Pyx_PyBytes_AsString(data);
     #if !CYTHON_ASSUME_SAFE_MACROS
     if (likely(bytes)); else { Py_DECREF(data); __PYX_ERR(0, 1, __pyx_L1_error) }
     #endif
-    #elif (CYTHON_COMPRESS_STRINGS) > 0 && (CYTHON_COMPRESS_STRINGS) <= 90 /* compression: lzss (2288 bytes) */
-static const char cstring[] = "\377 at 0x o\377bject>, \377.: <Memo\377ryView o\377f <conti\377guous an\237d dir\047\001\007\ri\375n\021\005stride\275d\"\010 or \004\031>\371<(\tA\006>?Can\377not assi\377gn to re\377ad-only \365m\240\002v\242\000Inva\377lid mode\237, exp\307\000|\000\047\373c\047t\001\047fort\177ran\047, gH\000\276%\005shape\222\000 \377axis Non\377eNote th\376\215 Cython \376\025\000deliber\347ateo\000\324\001cte\375r!\001n PEP-\267484\216\"re\272!s\277 subcl\252\000e\375s\265!builti\376\264\000ypes. I\377f you ne\344\230 \307\000p\322\000%\tthe\337n set\200\000e \375\047\363\002ation_\177typing\047\361$\373iv\242\000o Fal\177se.add_\235 \237ecoll\274@+\000s\377.abcdisa\337bleen\002\001gc\373is\004\003dno d\377efault _\377_reduce_\357_ duM\002non\275-\266@vial\033\000c\337init_Z\000 l\377ane kern\357els \311  sr\377c/exogen\373/_\031\001s.pyx\371ug\002\236Aalloc\376\256  array \037data.\013\020\372#\314a\376\251cs.ALIVE\377ASCIIEEl\377lipsisK1\377K2K3K4LL\377ANESONOU\377TPSequen\353ce\233\204\001.\240\204\007XXS\277___Pyx\001\000D\377ict_Next\237Ref__\304$\350\000_\361_\231B%\000\002\004geti\227tem\r\001d0\001?\000fgunc\035\001\030\000st\365@\316)\001imp\301`3\001ma{in\003\002odulM\0027nam\002\003ewT\001\210 \377_checksu\200T\000\n\001?\004\025\001\307@\356 \037\001u\337npick?\000En\346 \005vt\260A\230\001qua\021lO\005\236E\247Fc\227\204\002\277\001\272D\023ex\314\001\266`_\203\005\302`\262\006\334\003\006.\007tes\327@_i\377s_corout\347ine\261`\257E_bu\377fferasyn\357cio.\032\006sba\273se\031\000ccl.\000_\376\204 traceba\377ckcountd\377ecimated\350\340\002Z\000\314\207\003e\250@ode\371e\344\000\302\205\002eperr\353or\272c.\272cffi\277nflags\002\000t\347forD\000\255\206\004ghh\377alfiidin\327dex\247As\000\002iz\377ejkk_onl\177lastmem\203\207\001\367met\376\206\001nn_s\357teps\225Andi\377mnparobj\375p\246\000poprec\333re\365\000d_\000\004do?_full_\347C\203\000\177rangian\n\022\363pa\273\001:\003hgo_\360:\000!\016\021\004\037\tnomi\017nal_M\016\021\005L\t\224\207\001\307ive\033""\017\021\005~\004gi>\344\000rrhs_\000\001\256\026\000\035\000\325\013\276\0034\000\257\017\013\007\034\006\250\020\300o\000\252\013\200\000\242\020\013\010\261#un\367run\254\207\003_chu\377nkssampl\237esset\220\210\004\220\212\002s\276\333@start\302Bt\377opstruct\377tt_badtr\337ajtvu\322@ck\377updateva\177luesvar\262@\377twidthxO\377\200\001\360\016\000\005\027\220\377m\2401\240F\250!\250\3776\260\021\260!\330\004\030\377\230\r\240Q\240i\250q\377\260\006\260a\260q\330\004\377\007\200r\210\023\210E\220\377\023\220D\230\003\2301\330\377\010\016\210h\220a\320\027\377-\250Q\250i\260q\270\377\001\330\004\021\220\021\220&\377\230\001\230\030\320!3\260\3774\260v\270Q\270a\340\357\004\036\230a:\001u\210G\375\2203\000\r\210Q\330\010\022\277\220\"\220F\230!C\000\004\377\027\220z\240\026\240r\250\377\025\250b\260\002\260\"\260\377B\260b\270\006\270b\300\377\003\3002\300R\300r\310\375\021v\001t\2103\210a\330\177\010\t\330\004\025\220Q\001\001\377R\220r\230\025\230b\240\376r\000\026\220b\230\002\230\"\373\230Bc\001\026\220c\230\023\216\010\000b\240\007Q\0009\000\r\001\022\037\2302\230R\230\300\000\000\n\000\027g\025\220SO\000\201 \031\2305\003;r\240\203\000\027\220sa\002r\000\337\340\004\032\230$z\001\340\t\277\n\330\010\014\210A\211!b\377\220\002\220!\330\014\027\220\275q\234 5\240\002\240\n\000\023\277\2202\220R\220vy\002\014_\020\220\005\220U\360\002\020\256\003\377%\230r\240\022\240;\250\277a\330\020\024\220E\315\000a\362\242\000\024\337\000\311\006e\2404\240\337q\250\005\250Q\007\0301\240\177A\240U\250!\330\0205\001\365e\226@\020p\003q\330\024\030\377\230\005\230U\240!\2401\377\330\030\033\2301\230E\240\377\025\240a\330\024\031\230\021\263\230\047\317\000\216\000\001\330\000\002\014\325\r~\001B\306 \001~\n\026\220\377a\220u\230G\2402\240\377S\250\004\250A\250R\250\367r\260\025\235@\002\270+\300\367[\320P\223\000\023\2208\230\2754\302\0029\250C\250e\013\034\236k\003\240q\330\034\200`\347\0023K\240c\346@a\322`\343E\001\213\002|\360\016\305\000\230A\230Q\330\205&\337%\230q""\240\001\253 2\240\271R\324B\342\0001\220C\220@#\343\230T\233@\342\017%\001q\330\030u\032\343`57\000\021\240#7\000wu\250B\344`\001\260\021O\007\377&\240\004\240C\240t\250\3611\245\047\0008a\022r\250\022\250\3072\250Q\345@\324F\262\001\023\240GD\250\001e\016\232A\347\003\023\225\000\3767\0015\260\003\2602\260Q\377\260c\270\022\2704\270r\377\300\022\3001\300C\300r\377\310\024\310R\310r\320Q\377R\320RU\320UW\320\377WY\320YZ\320Z[\372\300j\027\275@A\230S\240\003\236\200a\031\330\024\032\242\205\004\217i\034\376\346!\230b\240\002\240\"\240\335B\236@\022\2503\201\206\010\003\270W2\270Rs\000\021\274e\022\214`\245V\315\000R\354@\324`2[\000\004\177\240A\240Q\330\034\037\241@]\005\250`\002\250&\306\206\002A\363a\336\365\205\003\034!\240\021Z\002b\250\345\0037\002r\201@*\004V\2504\376\325`\022\2603\260d\270!>\335\002\024\300Q\300aH\005\354A\367\026\250t\200 R\260s\270\375#\212\000s\300\"\300B\300\307b\310\001o\001\277\205\001\241\205\001\001\330\277 #\2401\240E\347\"V\357\2604\260r\254 3\270d\357\300!\3004\250\"Q\310a\352\r\023c\317 3L\000\002\310\"\311\310\260\000\355\206\005s\251\004\372\205\001\024\027\377\220r\230\022\2301\330\030\372\311\210\001\030\317\204\010\037\230t\2408?\2501\250A\250Q\270\210\006e\000\367&\240a\360\205\0014\230q\330\356\366\002(\250\"\370`c\260\022\353\2601\013\003%\223\205\001 \240\005t\267\206\001\371` \234!%\240u9\014~\306\206\002S\230\001\330\024\025\333\206\002\375\330\271\207\t\023\2205\230\001\230\217\023\230C\230\335\206\013\334\206\001\213\211\001c\336\353\206\001\240q\250\002w\002b\260\377\001\330\014\021\220\021\330\004\037\010\210\001\210\021";
-    PyObject *data = __Pyx_DecompressString_LZSS(cstring, 2288, 3275);
+    #elif (CYTHON_COMPRESS_STRINGS) > 0 && (CYTHON_COMPRESS_STRINGS) <= 90 /* compression: lzss (2308 bytes) */
+static const char cstring[] = "\377 at 0x o\377bject>, \377.: <Memo\377ryView o\377f <conti\377guous an\237d dir\047\001\007\ri\375n\021\005stride\275d\"\010 or \004\031>\371<(\tA\006>?Can\377not assi\377gn to re\377ad-only \365m\240\002v\242\000Inva\377lid mode\237, exp\307\000|\000\047\373c\047t\001\047fort\177ran\047, gH\000\276%\005shape\222\000 \377axis Non\377eNote th\376\215 Cython \376\025\000deliber\347ateo\000\324\001cte\375r!\001n PEP-\267484\216\"re\272!s\277 subcl\252\000e\375s\265!builti\376\264\000ypes. I\377f you ne\344\230 \307\000p\322\000%\tthe\337n set\200\000e \375\047\363\002ation_\177typing\047\361$\373iv\242\000o Fal\177se.add_\235 \237ecoll\274@+\000s\377.abcdisa\337bleen\002\001gc\373is\004\003dno d\377efault _\377_reduce_\357_ duM\002non\275-\266@vial\033\000c\337init_Z\000 l\377ane kern\357els \311  sr\377c/exogen\373/_\031\001s.pyx\371ug\002\236Aalloc\376\256  array \037data.\013\020\372#\314a\376\251cs.ALIVE\377ASCIIEEl\377lipsisK1\377K2K3K4LL\377ANESONOU\377TPSequen\353ce\233\204\001.\240\204\007XXS\277___Pyx\001\000D\377ict_Next\237Ref__\304$\350\000_\361_\231B%\000\002\004geti\227tem\r\001d0\001?\000fgunc\035\001\030\000st\365@\316)\001imp\301`3\001ma{in\003\002odulM\0027nam\002\003ewT\001\210 \377_checksu\200T\000\n\001?\004\025\001\307@\356 \037\001u\337npick?\000En\346 \005vt\260A\230\001qua\021lO\005\236E\247Fc\227\204\002\277\001\272D\023ex\314\001\266`_\203\005\302`\262\006\334\003\006.\007tes\327@_i\377s_corout\347ine\261`\257E_bu\377fferasyn\357cio.\032\006sba\273se\031\000ccl.\000_\376\204 traceba\377ckcountd\377ecimated\350\340\002Z\000\314\207\003e\250@ode\371e\344\000\302\205\002eperr\353or\272c.\272cffi\277nflags\002\000t\347forD\000\255\206\004ghh\377alfiidin\327dex\247As\000\002iz\377ejkk_onl\177lastmem\203\207\001\367met\376\206\001nn_s\357teps\225Andi\377mnparobj\375p\246\000poprec\333re\365\000d_\000\004do?_full_\347C\203\000\177rangian\n\022\363pa\273\001:\003driv\307en_ \017\022\003\037\thg\303o_e\000L\016\021\004J\tno\037minalE\017\021\005w""\t\216\277\207\001iver\017\021\005\251\004g}i\217 rrhs_\000\001\000\331\026\035\000\200+\351\003\023\001\333\016\013\007\034\006\000\324\017n\000\326\n~\000\315\020\013\010h\006\307\020|\273\000\311\013unrun\374\207\003\377_chunkss\377amplesse\351t\340\210\004\340\212\002s\253`sta\373rt\222btopst\377ructtt_b\377adtrajtv\375u\242`ckupda\377tevalues\367var\202`twid\377thxO\200\001\360\016\377\000\005\027\220m\2401\240\377F\250!\2506\260\021\260\377!\330\004\030\230\r\240Q\377\240i\250q\260\006\260a\377\260q\330\004\007\200r\210\377\023\210E\220\023\220D\230\377\003\2301\330\010\016\210h\377\220a\320\027-\250Q\250\377i\260q\270\001\330\004\021\377\220\021\220&\230\001\230\030\377\320!3\2604\260v\270\377Q\270a\340\004\036\230a\336:\001u\210G\2203\000\r\210\377Q\330\010\022\220\"\220F\373\230!C\000\004\027\220z\240\377\026\240r\250\025\250b\260\377\002\260\"\260B\260b\270\377\006\270b\300\003\3002\300\337R\300r\310\021v\001t\210\3773\210a\330\010\t\330\004\367\025\220Q\001\001R\220r\230\357\025\230b\240r\000\026\220b\277\230\002\230\"\230Bc\001\026\357\220c\230\023\010\000b\240\007\370Q\0009\000\r\001\022\2302\230Rq\230\300\000\000\n\000\027\025\220SO\000\266\201 \031\2305\003r\240\203\000\027\363\220sa\002r\000\340\004\032\230\375$z\001\340\t\n\330\010\014\373\210A\211!b\220\002\220!\337\330\014\027\220q\234 5\240\373\002\240\n\000\023\2202\220R\373\220vy\002\014\020\220\005\220\365U\360\002\020\256\003%\230r\240\377\022\240;\250a\330\020\024+\220E\315\000a\242\000\024\337\000\311\006\377e\2404\240q\250\005\250\375Q\007\0301\240A\240U\250W!\330\0205\001e\226@\020p\003\377q\330\024\030\230\005\230U\377\240!\2401\330\030\033\230\3771\230E\240\025\240a\330?\024\031\230\021\230\047\317\000\216\000[\001\330\000\002\014\r~\001B\306 \375\001~\n\026\220a\220u\230\377G\2402\240S\250\004\250\177A\250R\250r\260\025\235@\177\002\270+\300[\320P\223\000\337\023\2208\2304\302\0029\250\353C\250e\013\034k\003\240q\330\271\034\200`\347\0023\240c\346@a\304\322`\343E\001\213\002\360\016""\305\000\230A\367\230Q\330\205&%\230q\240\235\001\253 2\240R\324B\342\0001;\220C\220@#\230T\233@\342\017^%\001q\330\030\032\343`57\000w\021\240#7\000u\250B\344`\367\001\260\021O\007&\240\004\240\037C\240t\2501\245\047\0008a\022\177r\250\022\2502\250Q\345@|\324F\262\001\023\240D\250\001e\016\344\232A\347\003\023\225\0007\0015\260\003\377\2602\260Q\260c\270\022\377\2704\270r\300\022\3001\377\300C\300r\310\024\310R\377\310r\320QR\320RU\377\320UW\320WY\320Y\257Z\320Z[\300j\027\275@A\357\230S\240\003\200a\031\330\024\351\032\242\205\004\217i\034\346!\230b\240\337\002\240\"\240B\236@\022\250}3\201\206\010\003\2702\270Rs\000U\021\274e\022\214`V\315\000R\354@\372\324`2[\000\004\240A\240Q\327\330\034\037\241@\005\250`\002\250\345&\306\206\002A\363a\365\205\003\034!\240]\021Z\002b\250\0037\002r\201@\356*\004V\2504\325`\022\2603\357\260d\270!\335\002\024\300Qs\300aH\005\354A\026\250t\200 \337R\260s\270#\212\000s\300\177\"\300B\300b\310\001o\001\374\277\205\001\241\205\001\001\330 #\2401\373\240E\347\"V\2604\260r\376\254 3\270d\300!\3004\256\250\"Q\310a\r\023c\317 3\236L\000\002\310\"\310\260\000\355\206\005s\374\251\004\372\205\001\024\027\220r\230\022\257\2301\330\030\311\210\001\030\317\204\010\037\377\230t\2408\2501\250As\250Q\270\210\006e\000&\240a\360\205\001\3574\230q\330\366\002(\250\"\276\370`c\260\022\2601\013\003%N\223\205\001 \240\005\267\206\001\371` \234!\347%\240u9\014\306\206\002S\230\001\327\330\024\025\333\206\002\330\271\207\t\023\220\3775\230\001\230\023\230C\230\350\335\206\013\334\206\001\213\211\001c\353\206\001\240q\250\375\002w\002b\260\001\330\014\021\377\220\021\330\004\010\210\001\210\001\021";
+    PyObject *data = __Pyx_DecompressString_LZSS(cstring, 2308, 3355);
     #define __Pyx_DecompressString_UNUSED
     if (unlikely(!data)) __PYX_ERR(0, 1, __pyx_L1_error)
     const char* const bytes = __Pyx_PyBytes_AsString(data);
     #if !CYTHON_ASSUME_SAFE_MACROS
     if (likely(bytes)); else { Py_DECREF(data); __PYX_ERR(0, 1, __pyx_L1_error) }
     #endif
-    #else /* compression: none (3275 bytes) */
-static const char bytes[] = " at 0x object>, .: <MemoryView of <contiguous and direct><contiguous and indirect><strided and direct or indirect><strided and direct><strided and indirect>>?Cannot assign to read-only memoryviewInvalid mode, expected \047c\047 or \047fortran\047, got Invalid shape in axis NoneNote that Cython is deliberately stricter than PEP-484 and rejects subclasses of builtin types. If you need to pass subclasses then set the \047annotation_typing\047 directive to False.add_notecollections.abcdisableenablegcisenabledno default __reduce__ due to non-trivial __cinit__no lane kernels for src/exogen/_lanes.pyxunable to allocate array data.unable to allocate shape and strides.ALIVEASCIIEEllipsisK1K2K3K4LLANESONOUTPSequenceView.MemoryViewXXS___Pyx_PyDict_NextRef__annotate____class____class_getitem____dict____func____getstate____import____main____module____name____new____pyx_checksum__pyx_state__pyx_type__pyx_unpickle_Enum__pyx_vtable____qualname____reduce____reduce_cython____reduce_ex____set_name____setstate____setstate_cython____test___is_coroutineabcallocate_bufferasyncio.coroutinesbasebufccline_in_tracebackcountdecimatedtype_is_objecteencodeenumerateeperrorexogen._lanesffinflagsflatformatfortranghhalfiidindexitemsitemsizejkk_onllastmemviewmetmodenn_stepsnamendimnparobjpackpoprecrecord_record_do_full_state_lagrangianrecord_do_full_state_paperrecord_hgo_do_lagrangianrecord_hgo_do_paperrecord_nominal_lagrangianrecord_nominal_paperrecord_passive_lagrangianrecord_passive_paperregisterrhs_rhs_do_full_state_lagrangianrhs_do_full_state_paperrhs_hgo_do_lagrangianrhs_hgo_do_paperrhs_nominal_lagrangianrhs_nominal_paperrhs_passive_lagrangianrhs_passive_paperrunrun_lanes_chunkssamplessetdefaultshapesizestartstepstopstructtt_badtrajtvunpackupdatevaluesvariantwidthxO\200\001\360\016\000\005\027\220m\2401\240F\250!\2506\260\021\260!\330\004\030\230\r\240Q\240i\250q\260\006\260a\260q\330\004\007\200r\210\023\210E\220\023\220D\230\003\2301\330\010\016\210h\220a\320\027-\250Q\250i\260q\270\001\330""\004\021\220\021\220&\230\001\230\030\320!3\2604\260v\270Q\270a\340\004\036\230a\330\004\007\200u\210G\2201\330\010\r\210Q\330\010\022\220\"\220F\230!\2301\330\004\027\220z\240\026\240r\250\025\250b\260\002\260\"\260B\260b\270\006\270b\300\003\3002\300R\300r\310\021\330\004\007\200t\2103\210a\330\010\t\330\004\025\220Q\330\004\025\220R\220r\230\025\230b\240\001\330\004\026\220b\230\002\230\"\230B\230a\330\004\026\220c\230\023\230B\230b\240\007\240r\250\021\330\004\026\220c\230\022\2302\230R\230q\330\004\026\220c\230\022\2302\230R\230q\330\004\026\220c\230\022\2302\230R\230q\330\004\026\220c\230\022\2302\230R\230q\330\004\025\220S\230\002\230!\330\004\031\230\022\2302\230R\230r\240\021\330\004\027\220s\230\"\230B\230b\240\001\340\004\032\230$\230b\240\001\340\t\n\330\010\014\210A\330\010\016\210b\220\002\220!\330\014\027\220q\230\003\2305\240\002\240!\330\014\023\2202\220R\220v\230R\230q\330\014\020\220\005\220U\230!\2301\330\020\026\220b\230\002\230%\230r\240\022\240;\250a\330\020\024\220E\230\025\230a\230q\330\024\025\220Q\220b\230\002\230\"\230B\230e\2404\240q\250\005\250Q\330\020\024\220E\230\025\230a\230q\330\024\025\220Q\220b\230\002\230\"\230B\230e\2401\240A\240U\250!\330\020\025\220Q\220e\2301\330\020\023\2202\220R\220q\330\024\030\230\005\230U\240!\2401\330\030\033\2301\230E\240\025\240a\330\024\031\230\021\230\047\240\021\330\014\020\220\001\330\014\020\220\001\330\014\r\330\020\024\220B\220b\230\001\330\020\024\220E\230\025\230a\230q\330\024\026\220a\220u\230G\2402\240S\250\004\250A\250R\250r\260\025\260b\270\002\270+\300[\320PQ\330\020\023\2208\2304\230r\240\022\2409\250C\250q\330\024\030\230\005\230U\240!\2401\330\030\034\230E\240\025\240a\240q\330\034\036\230a\230r\240\022\2403\240c\250\025\250a\250q\260\002\260\"\260B\260b\270\001\330\024\031\230\021\330\020\024\220E\230\025\230a\230q\330\024\025\220Q\220e\2301\230A\230Q\330\024\025\220Q\220b\230\002\230%\230q\240\001\240\022\2402\240R\240r\250\021\330\020\023\2201\220C\220s\230#\230T\240\021\330\020""\023\2202\220R\220q\330\024\030\230\005\230U\240!\2402\240R\240q\330\030\032\230!\2305\240\001\240\021\240#\240R\240u\250B\250b\260\001\260\021\330\024\025\220Q\220b\230\002\230&\240\004\240C\240t\2501\330\024\030\230\005\230U\240!\2402\240R\240q\330\030\032\230!\2305\240\001\240\021\240#\240R\240u\250B\250b\260\001\260\021\330\024\025\220Q\220b\230\002\230&\240\004\240C\240t\2501\330\024\030\230\005\230U\240!\2402\240R\240q\330\030\032\230!\2305\240\001\240\021\240#\240R\240r\250\022\2502\250Q\250a\330\024\025\220Q\220b\230\002\230#\230T\240\023\240D\250\001\330\024\030\230\005\230U\240!\2402\240R\240q\330\030\031\230\021\230%\230q\240\001\240\023\240C\240r\250\022\2505\260\003\2602\260Q\260c\270\022\2704\270r\300\022\3001\300C\300r\310\024\310R\310r\320QR\320RU\320UW\320WY\320YZ\320Z[\330\020\024\220E\230\025\230a\230q\330\024\027\220u\230A\230S\240\003\2401\330\030\031\330\024\032\230\"\230B\230a\330\024\030\230\005\230U\240!\2401\330\030\034\230A\230Q\230b\240\002\240\"\240B\240c\250\022\2503\250b\260\002\260\"\260B\260b\270\003\2702\270R\270r\300\021\330\030\033\2301\230E\240\022\2402\240V\2502\250R\250q\330\030\033\2302\230S\240\004\240A\240Q\330\034\037\230q\240\005\240S\250\002\250&\260\002\260\"\260A\330\030\033\2302\230R\230q\330\034!\240\021\240\"\240B\240b\250\003\2502\250R\250r\260\021\330\034\037\230q\240\005\240V\2504\250r\260\022\2603\260d\270!\2704\270r\300\024\300Q\300a\330\034\037\230q\240\005\240R\240r\250\026\250t\2602\260R\260s\270#\270R\270s\300\"\300B\300b\310\001\330\034\037\230r\240\022\2404\240q\250\001\330 #\2401\240E\250\022\2502\250V\2604\260r\270\022\2703\270d\300!\3004\300r\310\024\310Q\310a\330 #\2401\240E\250\022\2502\250V\2604\260r\270\022\2703\270c\300\022\3003\300b\310\002\310\"\310A\330\030\031\230\022\2302\230R\230s\240\"\240B\240b\250\005\250Q\330\024\027\220r\230\022\2301\330\030\036\230a\330\030\034\230E\240\025\240a\240q\330\034\037\230t\2408\2501\250A\250Q\250b\260\002\260\"\260B\260a\330 &\240a\330\030\033\2304\230q\330""\034!\240\021\240(\250\"\250B\250c\260\022\2601\330\034!\240\021\240%\240q\330\034 \240\005\240U\250!\2501\330 !\240\021\240%\240u\250A\250Q\250b\260\002\260\"\260B\260a\330\020\023\2202\220S\230\001\330\024\025\330\020\025\220Q\330\014\020\220\005\220U\230!\2301\330\020\023\2205\230\001\230\023\230C\230q\330\024\030\230\005\230U\240!\2401\330\030\031\230\021\230\"\230B\230c\240\025\240a\240q\250\002\250\"\250B\250b\260\001\330\014\021\220\021\330\004\010\210\001\210\021";
+    #else /* compression: none (3355 bytes) */
+static const char bytes[] = " at 0x object>, .: <MemoryView of <contiguous and direct><contiguous and indirect><strided and direct or indirect><strided and direct><strided and indirect>>?Cannot assign to read-only memoryviewInvalid mode, expected \047c\047 or \047fortran\047, got Invalid shape in axis NoneNote that Cython is deliberately stricter than PEP-484 and rejects subclasses of builtin types. If you need to pass subclasses then set the \047annotation_typing\047 directive to False.add_notecollections.abcdisableenablegcisenabledno default __reduce__ due to non-trivial __cinit__no lane kernels for src/exogen/_lanes.pyxunable to allocate array data.unable to allocate shape and strides.ALIVEASCIIEEllipsisK1K2K3K4LLANESONOUTPSequenceView.MemoryViewXXS___Pyx_PyDict_NextRef__annotate____class____class_getitem____dict____func____getstate____import____main____module____name____new____pyx_checksum__pyx_state__pyx_type__pyx_unpickle_Enum__pyx_vtable____qualname____reduce____reduce_cython____reduce_ex____set_name____setstate____setstate_cython____test___is_coroutineabcallocate_bufferasyncio.coroutinesbasebufccline_in_tracebackcountdecimatedtype_is_objecteencodeenumerateeperrorexogen._lanesffinflagsflatformatfortranghhalfiidindexitemsitemsizejkk_onllastmemviewmetmodenn_stepsnamendimnparobjpackpoprecrecord_record_do_full_state_lagrangianrecord_do_full_state_paperrecord_driven_lagrangianrecord_driven_paperrecord_hgo_do_lagrangianrecord_hgo_do_paperrecord_nominal_lagrangianrecord_nominal_paperrecord_passive_lagrangianrecord_passive_paperregisterrhs_rhs_do_full_state_lagrangianrhs_do_full_state_paperrhs_driven_lagrangianrhs_driven_paperrhs_hgo_do_lagrangianrhs_hgo_do_paperrhs_nominal_lagrangianrhs_nominal_paperrhs_passive_lagrangianrhs_passive_paperrunrun_lanes_chunkssamplessetdefaultshapesizestartstepstopstructtt_badtrajtvunpackupdatevaluesvariantwidthxO\200\001\360\016\000\005\027\220m\2401\240F\250!\2506\260\021\260!\330\004\030\230\r\240Q\240i\250q\260\006\260a\260q\330\004\007\200r\210\023\210E\220""\023\220D\230\003\2301\330\010\016\210h\220a\320\027-\250Q\250i\260q\270\001\330\004\021\220\021\220&\230\001\230\030\320!3\2604\260v\270Q\270a\340\004\036\230a\330\004\007\200u\210G\2201\330\010\r\210Q\330\010\022\220\"\220F\230!\2301\330\004\027\220z\240\026\240r\250\025\250b\260\002\260\"\260B\260b\270\006\270b\300\003\3002\300R\300r\310\021\330\004\007\200t\2103\210a\330\010\t\330\004\025\220Q\330\004\025\220R\220r\230\025\230b\240\001\330\004\026\220b\230\002\230\"\230B\230a\330\004\026\220c\230\023\230B\230b\240\007\240r\250\021\330\004\026\220c\230\022\2302\230R\230q\330\004\026\220c\230\022\2302\230R\230q\330\004\026\220c\230\022\2302\230R\230q\330\004\026\220c\230\022\2302\230R\230q\330\004\025\220S\230\002\230!\330\004\031\230\022\2302\230R\230r\240\021\330\004\027\220s\230\"\230B\230b\240\001\340\004\032\230$\230b\240\001\340\t\n\330\010\014\210A\330\010\016\210b\220\002\220!\330\014\027\220q\230\003\2305\240\002\240!\330\014\023\2202\220R\220v\230R\230q\330\014\020\220\005\220U\230!\2301\330\020\026\220b\230\002\230%\230r\240\022\240;\250a\330\020\024\220E\230\025\230a\230q\330\024\025\220Q\220b\230\002\230\"\230B\230e\2404\240q\250\005\250Q\330\020\024\220E\230\025\230a\230q\330\024\025\220Q\220b\230\002\230\"\230B\230e\2401\240A\240U\250!\330\020\025\220Q\220e\2301\330\020\023\2202\220R\220q\330\024\030\230\005\230U\240!\2401\330\030\033\2301\230E\240\025\240a\330\024\031\230\021\230\047\240\021\330\014\020\220\001\330\014\020\220\001\330\014\r\330\020\024\220B\220b\230\001\330\020\024\220E\230\025\230a\230q\330\024\026\220a\220u\230G\2402\240S\250\004\250A\250R\250r\260\025\260b\270\002\270+\300[\320PQ\330\020\023\2208\2304\230r\240\022\2409\250C\250q\330\024\030\230\005\230U\240!\2401\330\030\034\230E\240\025\240a\240q\330\034\036\230a\230r\240\022\2403\240c\250\025\250a\250q\260\002\260\"\260B\260b\270\001\330\024\031\230\021\330\020\024\220E\230\025\230a\230q\330\024\025\220Q\220e\2301\230A\230Q\330\024\025\220Q\220b\230\002\230%\230q\240\001\240""\022\2402\240R\240r\250\021\330\020\023\2201\220C\220s\230#\230T\240\021\330\020\023\2202\220R\220q\330\024\030\230\005\230U\240!\2402\240R\240q\330\030\032\230!\2305\240\001\240\021\240#\240R\240u\250B\250b\260\001\260\021\330\024\025\220Q\220b\230\002\230&\240\004\240C\240t\2501\330\024\030\230\005\230U\240!\2402\240R\240q\330\030\032\230!\2305\240\001\240\021\240#\240R\240u\250B\250b\260\001\260\021\330\024\025\220Q\220b\230\002\230&\240\004\240C\240t\2501\330\024\030\230\005\230U\240!\2402\240R\240q\330\030\032\230!\2305\240\001\240\021\240#\240R\240r\250\022\2502\250Q\250a\330\024\025\220Q\220b\230\002\230#\230T\240\023\240D\250\001\330\024\030\230\005\230U\240!\2402\240R\240q\330\030\031\230\021\230%\230q\240\001\240\023\240C\240r\250\022\2505\260\003\2602\260Q\260c\270\022\2704\270r\300\022\3001\300C\300r\310\024\310R\310r\320QR\320RU\320UW\320WY\320YZ\320Z[\330\020\024\220E\230\025\230a\230q\330\024\027\220u\230A\230S\240\003\2401\330\030\031\330\024\032\230\"\230B\230a\330\024\030\230\005\230U\240!\2401\330\030\034\230A\230Q\230b\240\002\240\"\240B\240c\250\022\2503\250b\260\002\260\"\260B\260b\270\003\2702\270R\270r\300\021\330\030\033\2301\230E\240\022\2402\240V\2502\250R\250q\330\030\033\2302\230S\240\004\240A\240Q\330\034\037\230q\240\005\240S\250\002\250&\260\002\260\"\260A\330\030\033\2302\230R\230q\330\034!\240\021\240\"\240B\240b\250\003\2502\250R\250r\260\021\330\034\037\230q\240\005\240V\2504\250r\260\022\2603\260d\270!\2704\270r\300\024\300Q\300a\330\034\037\230q\240\005\240R\240r\250\026\250t\2602\260R\260s\270#\270R\270s\300\"\300B\300b\310\001\330\034\037\230r\240\022\2404\240q\250\001\330 #\2401\240E\250\022\2502\250V\2604\260r\270\022\2703\270d\300!\3004\300r\310\024\310Q\310a\330 #\2401\240E\250\022\2502\250V\2604\260r\270\022\2703\270c\300\022\3003\300b\310\002\310\"\310A\330\030\031\230\022\2302\230R\230s\240\"\240B\240b\250\005\250Q\330\024\027\220r\230\022\2301\330\030\036\230a\330\030\034\230E\240\025\240a\240q\330\034\037\230t\2408""\2501\250A\250Q\250b\260\002\260\"\260B\260a\330 &\240a\330\030\033\2304\230q\330\034!\240\021\240(\250\"\250B\250c\260\022\2601\330\034!\240\021\240%\240q\330\034 \240\005\240U\250!\2501\330 !\240\021\240%\240u\250A\250Q\250b\260\002\260\"\260B\260a\330\020\023\2202\220S\230\001\330\024\025\330\020\025\220Q\330\014\020\220\005\220U\230!\2301\330\020\023\2205\230\001\230\023\230C\230q\330\024\030\230\005\230U\240!\2401\330\030\031\230\021\230\"\230B\230c\240\025\240a\240q\250\002\250\"\250B\250b\260\001\330\014\021\220\021\330\004\010\210\001\210\021";
     PyObject *data = NULL;
     #define __Pyx_DecompressString_UNUSED
     #define __Pyx_DecompressString_LZSS_UNUSED
     #endif
     PyObject **stringtab = __pyx_mstate->__pyx_string_tab;
     Py_ssize_t pos = 0;
-    for (int i = 0; i < 160; i++) {
+    for (int i = 0; i < 164; i++) {
       Py_ssize_t bytes_length = str_length_index[i].length;
       PyObject *string = PyUnicode_DecodeUTF8(bytes + pos, bytes_length, NULL);
       if (likely(string) && i >= 29) PyUnicode_InternInPlace(&string);
@@ -22775,8 +22911,8 @@ static const char bytes[] = " at 0x object>, .: <MemoryView of <contiguous and d
       stringtab[i] = string;
       pos += bytes_length;
     }
-    for (int i = 160; i < 162; i++) {
-      Py_ssize_t bytes_length = bytes_length_index[i-160].length;
+    for (int i = 164; i < 166; i++) {
+      Py_ssize_t bytes_length = bytes_length_index[i-164].length;
       PyObject *string = PyBytes_FromStringAndSize(bytes + pos, bytes_length);
       stringtab[i] = string;
       pos += bytes_length;
@@ -22786,14 +22922,14 @@ static const char bytes[] = " at 0x object>, .: <MemoryView of <contiguous and d
       }
     }
     Py_XDECREF(data);
-    for (Py_ssize_t i = 0; i < 162; i++) {
+    for (Py_ssize_t i = 0; i < 166; i++) {
       if (unlikely(PyObject_Hash(stringtab[i]) == -1)) {
         __PYX_ERR(0, 1, __pyx_L1_error)
       }
     }
     #if CYTHON_IMMORTAL_CONSTANTS
     {
-      PyObject **table = stringtab + 160;
+      PyObject **table = stringtab + 164;
       for (Py_ssize_t i=0; i<2; ++i) {
         #if PY_VERSION_HEX >= 0x030F0000
         PyUnstable_SetImmortal(table[i]);

@@ -37,6 +37,7 @@ class Field:
     strict: bool = False
     choices: tuple = ()
     size: int = N_JOINTS
+    optional: bool = False
 
 
 def _pos(doc, kind="joints", size=N_JOINTS):
@@ -63,7 +64,12 @@ SCHEMA = {
                    "kd": _pos("velocity gains, gains = 'custom' only [1/s]"),
                    "alpha": _pos("disturbance observer gains [1/s]"),
                    "theta": _pos("high-gain observer gains [1/s]"),
-                   "hgo_uses_tauhat": Field("bool", "feed the DO estimate into the HGO (DESIGN.md section 6)")},
+                   "hgo_uses_tauhat": Field("bool", "feed the DO estimate into the HGO (DESIGN.md section 6)"),
+                   "rate_hz": Field("number", "sample rate of the embedded controller [Hz]; absent: continuous",
+                                    0.0, True, optional=True),
+                   "discretization": Field("choice", "the embedded observers' integration over one sample",
+                                           choices=("rk4", "euler")),
+                   "precision": Field("choice", "the embedded controller's floating type", choices=("double", "float"))},
     "initial": {"x": Field("vector", "plant state [q1, q1dot, q2, q2dot]", size=2 * N_JOINTS),
                 "xhat": Field("vector", "HGO estimate [qhat1, what1, qhat2, what2]", size=2 * N_JOINTS)},
     "interaction": {"delay": Field("choice", "delay model of the foot force", choices=("taylor", "none")),
@@ -72,9 +78,12 @@ SCHEMA = {
     "disturbance": {"tau_load": Field("joints", "load torque step [N m]"),
                     "t_on": Field("number", "onset of interaction and load [s]", 0.0)},
     "simulation": {"h": _pos("RK4 step [s]", "number"), "duration": _pos("simulated time [s]", "number")},
+    "sensor": {"quantization_rad": Field("number", "encoder resolution [rad] (0: ideal)", 0.0),
+               "noise_std_rad": Field("number", "standard deviation of the angle noise [rad]", 0.0),
+               "seed": Field("number", "seed of the angle noise", 0.0)},
 }
 
-OPTIONAL_SECTIONS = ("plant",)
+OPTIONAL_SECTIONS = ("plant", "sensor")
 
 
 class Where:
@@ -222,7 +231,8 @@ def _read(name_or_path):
 
 def _defaults():
     return {"name": "custom", "description": "", "mode": "nominal", "model": "lagrangian", "gains": "chen",
-            "parameters": {}, "reference": {}, "controller": {"hgo_uses_tauhat": False},
+            "parameters": {}, "reference": {},
+            "controller": {"hgo_uses_tauhat": False, "discretization": "rk4", "precision": "double"},
             "initial": {"xhat": [0.0] * 2 * N_JOINTS}, "interaction": {"delay": "taylor"},
             "disturbance": {}, "simulation": {}}
 
@@ -309,6 +319,11 @@ class Scenario:
         return self.data["disturbance"]["t_on"]
 
     @property
+    def rate_hz(self):
+        """Sample rate of the embedded controller, or None for the continuous-time controller."""
+        return self.data["controller"].get("rate_hz")
+
+    @property
     def n_steps(self):
         return int(round(self.duration / self.h))
 
@@ -323,7 +338,7 @@ class Scenario:
                 if key in OPTIONAL_SECTIONS:
                     continue
                 for sub in spec:
-                    if sub in ("kp", "kd") or (sub == "Tp" and self.data["gains"] == "custom"):
+                    if sub in ("kp", "kd") or spec[sub].optional or (sub == "Tp" and self.data["gains"] == "custom"):
                         continue
                     if sub not in self.data.get(key, {}):
                         raise ScenarioError(f"{self.source}: {key}.{sub}: missing ({spec[sub].doc})")
@@ -355,6 +370,18 @@ class Scenario:
             fail("simulation.duration", f"{T:g} s is not a whole number of steps h = {h:g} s")
         if abs(self.t_on / h - round(self.t_on / h)) > 1e-9 * max(1.0, self.t_on / h):
             fail("disturbance.t_on", f"{self.t_on:g} s is not on the step grid (a multiple of h = {h:g} s)")
+        rate = c.get("rate_hz")
+        if rate is not None:
+            n_sub = 1.0 / (rate * h)
+            if abs(n_sub - round(n_sub)) > 1e-9 * max(1.0, n_sub) or round(n_sub) < 1:
+                fail("controller.rate_hz", f"sample period 1/{rate:g} s is not a whole number of steps h = {h:g} s")
+            if self.model != "lagrangian":
+                fail("controller.rate_hz", "the embedded controller uses the derived model: needs model = 'lagrangian'")
+        elif self.data.get("sensor"):
+            fail("sensor", "the sensor model applies to the sampled-data controller: set controller.rate_hz")
+        sensor = self.data.get("sensor", {})
+        if "seed" in sensor and sensor["seed"] != int(sensor["seed"]):
+            fail("sensor.seed", f"expected a whole number, got {sensor['seed']!r}")
         for key, used in (("alpha", self.has_do), ("theta", self.has_hgo)):
             for i, g in enumerate(c[key]):
                 if used and h * g > RK4_REAL_BOUND:

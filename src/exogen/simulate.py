@@ -3,7 +3,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from . import _core
+from . import _core, sampled
 from .errors import SimulationDiverged
 from .scenario import N_JOINTS, Scenario
 
@@ -62,10 +62,25 @@ def simulate(scenario, decimate=1):
         raise TypeError(f"simulate() takes a Scenario (exogen.load_scenario), got {type(scenario).__name__}")
     if isinstance(decimate, bool) or not isinstance(decimate, (int, np.integer)) or decimate < 1:
         raise ValueError(f"decimate must be a whole number >= 1, got {decimate!r}")
+    if scenario.rate_hz is not None:
+        return _sampled_result(scenario, decimate)
     t, states, outputs, _, bad = _core.run(scenario.kernel_mode, scenario.model, scenario.params(),
                                            scenario.initial_state(), scenario.h, scenario.n_steps,
                                            int(decimate), scenario.k_on)
     result = _result(scenario, t, states, outputs)
+    if bad is not None:
+        raise SimulationDiverged(bad[0], bad[1], result)
+    return result
+
+
+def _sampled_result(scenario, decimate):
+    """simulate() with the embedded controller at controller.rate_hz: estimates are the board's, held."""
+    t, x, outputs, log, bad = sampled.run(scenario)
+    k = slice(None, None, decimate)
+    hgo, do = scenario.has_hgo, scenario.has_do
+    result = Result(t=t[k], x=x[k], x_ref=outputs[k, _XREF], xhat=log[k, :4] if hgo else None,
+                    tauhat=log[k, 4:6] if do else None, tauhat_d=log[k, 6:8] if do else None,
+                    tau=outputs[k, _TAU], tau_d=outputs[k, _TAU_D], state=np.hstack([x, log])[k], scenario=scenario)
     if bad is not None:
         raise SimulationDiverged(bad[0], bad[1], result)
     return result
@@ -81,6 +96,9 @@ class Stepper(_core.CoreStepper):
     def __init__(self, scenario):
         if not isinstance(scenario, Scenario):
             raise TypeError(f"Stepper() takes a Scenario, got {type(scenario).__name__}")
+        if scenario.rate_hz is not None:
+            raise ValueError("Stepper runs the continuous-time controller; for controller.rate_hz use "
+                             "exogen.Controller (one board sample per call)")
         super().__init__(scenario.kernel_mode, scenario.model, scenario.params(), scenario.initial_state(),
                          scenario.h, scenario.k_on)
         self.scenario = scenario
