@@ -40,7 +40,7 @@ lanes = Extension(
 
 setup(
     package_dir={"exogen": "src/exogen", "exogen.scenarios": "scenarios"},
-    packages=["exogen", "exogen.scenarios"],
-    package_data={"exogen.scenarios": ["*.toml"]},
+    packages=["exogen", "exogen.sweep", "exogen.scenarios"],
+    package_data={"exogen.scenarios": ["*.toml", "sweeps/*.toml"]},
     ext_modules=cythonize([core, lanes], include_path=["generated"], language_level=3),
 )

@@ -9,7 +9,8 @@ from .batch import BatchResult, simulate_batch
 from .errors import ScenarioError, SimulationDiverged
 from .scenario import Scenario, available, load_scenario
 from .simulate import Result, Stepper, simulate
+from .sweep import sweep  # the function; the package exogen.sweep is also `python -m exogen.sweep`
 
 __all__ = ["PARAMS_DTYPE", "BatchResult", "Controller", "Result", "Scenario", "ScenarioError", "SimulationDiverged", "Stepper", "available",
-           "kernel", "load_scenario", "loop_kernel", "simulate", "simulate_batch"]
+           "kernel", "load_scenario", "loop_kernel", "simulate", "simulate_batch", "sweep"]
 __version__ = "0.1.0"

@@ -1,4 +1,5 @@
 """Writing a run's results atomically: DIR/NAME/ appears complete or not at all."""
+import contextlib
 import json
 import os
 import shutil
@@ -6,6 +7,7 @@ import tempfile
 from pathlib import Path
 
 import numpy as np
+
 
 def columns(result):
     """[(column name with unit, array)] of the trajectory, in CSV order."""
@@ -34,11 +36,12 @@ def npz_arrays(result):
     return out
 
 
-def write_results(directory, result, metrics, force=False, figures=None, extra=None):
-    """Write trajectory.csv, trajectory.npz, metrics.json, scenario.toml (and figures) into directory.
+@contextlib.contextmanager
+def atomic_dir(directory, force=False):
+    """Yield a temporary sibling folder; on success it replaces `directory` whole.
 
-    Everything goes to a temporary sibling folder that is renamed into place
-    when complete. An existing directory is kept unless force=True.
+    An existing directory is kept unless force=True; on any error the
+    temporary folder is removed and nothing changes.
     """
     directory = Path(directory)
     if directory.exists() and not force:
@@ -47,15 +50,7 @@ def write_results(directory, result, metrics, force=False, figures=None, extra=N
     tmp = Path(tempfile.mkdtemp(dir=directory.parent, prefix=f".{directory.name}.tmp-"))
     try:
         os.chmod(tmp, 0o755)
-        cols = columns(result)
-        data = np.column_stack([c for _, c in cols])
-        np.savetxt(tmp / "trajectory.csv", data, delimiter=",", fmt="%.17g",
-                   header=",".join(n for n, _ in cols), comments="")
-        np.savez(tmp / "trajectory.npz", **npz_arrays(result))
-        (tmp / "metrics.json").write_text(json.dumps({**metrics, **(extra or {})}, indent=2) + "\n")
-        (tmp / "scenario.toml").write_text(result.scenario.to_toml())
-        for name, fig in (figures or {}).items():
-            fig.savefig(tmp / name)
+        yield tmp
         if directory.exists():
             old = Path(tempfile.mkdtemp(dir=directory.parent, prefix=f".{directory.name}.old-"))
             os.replace(directory, old / directory.name)
@@ -66,4 +61,18 @@ def write_results(directory, result, metrics, force=False, figures=None, extra=N
     except BaseException:
         shutil.rmtree(tmp, ignore_errors=True)
         raise
-    return directory
+
+
+def write_results(directory, result, metrics, force=False, figures=None, extra=None):
+    """Write trajectory.csv, trajectory.npz, metrics.json, scenario.toml (and figures) into directory, atomically."""
+    with atomic_dir(directory, force) as tmp:
+        cols = columns(result)
+        data = np.column_stack([c for _, c in cols])
+        np.savetxt(tmp / "trajectory.csv", data, delimiter=",", fmt="%.17g",
+                   header=",".join(n for n, _ in cols), comments="")
+        np.savez(tmp / "trajectory.npz", **npz_arrays(result))
+        (tmp / "metrics.json").write_text(json.dumps({**metrics, **(extra or {})}, indent=2) + "\n")
+        (tmp / "scenario.toml").write_text(result.scenario.to_toml())
+        for name, fig in (figures or {}).items():
+            fig.savefig(tmp / name)
+    return Path(directory)

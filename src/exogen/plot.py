@@ -59,3 +59,41 @@ def figures(result):
             ax.legend(loc="upper right", fontsize=8)
         figs["velocity.png"] = fig
     return figs
+
+
+def sweep_figures(result, spec):
+    """{file name: Figure}: histograms of the tracking RMSE after t_on; a heatmap for a 2-D grid."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import numpy as np
+    from matplotlib.figure import Figure
+
+    ok = [r for r in result.rows if r["status"] == "ok"]
+    figs = {}
+    fig = Figure(figsize=(8, 3.5), dpi=80, layout="constrained")
+    axes = fig.subplots(1, 2)
+    for j, ax in enumerate(axes, start=1):
+        ax.hist([r[f"rmse_on{j}"] for r in ok], bins=40)
+        ax.set_xlabel(f"tracking RMSE after t_on, joint {j} [rad]")
+        ax.set_ylabel("runs")
+    fig.suptitle(f"{spec.name}: {len(ok)} runs")
+    figs["histograms.png"] = fig
+    grids = [v for v in spec.vary if v.dist == "grid"]
+    if len(grids) == 2 and spec.samples == 1:
+        a, b = grids
+        cols = [k for k in ok[0] if k.startswith(a.key)][:1] + [k for k in ok[0] if k.startswith(b.key)][:1]
+        xs, ys = sorted({r[cols[0]] for r in ok}), sorted({r[cols[1]] for r in ok})
+        grid = np.full((len(ys), len(xs)), np.nan)
+        for r in ok:
+            grid[ys.index(r[cols[1]]), xs.index(r[cols[0]])] = max(r["rmse_on1"], r["rmse_on2"])
+        fig = Figure(figsize=(6, 4.5), dpi=80, layout="constrained")
+        ax = fig.subplots()
+        im = ax.imshow(grid, origin="lower", aspect="auto", cmap="viridis",
+                       extent=(-0.5, len(xs) - 0.5, -0.5, len(ys) - 0.5))
+        ax.set_xticks(range(len(xs)), [f"{x:g}" for x in xs])
+        ax.set_yticks(range(len(ys)), [f"{y:g}" for y in ys])
+        ax.set_xlabel(cols[0])
+        ax.set_ylabel(cols[1])
+        fig.colorbar(im, label="max tracking RMSE after t_on [rad]")
+        figs["heatmap.png"] = fig
+    return figs

@@ -1,0 +1,353 @@
+"""Monte Carlo and grid sweeps over scenario keys, run in the compiled batch (issue: beyond the paper).
+
+A sweep spec (TOML) names a base scenario, overrides on it, and the keys to
+vary, each with a distribution:
+
+    base = "hgo-do-fb"                 # a scenario name or path
+    set = ["simulation.duration=20.0"] # overrides on the base (optional)
+    samples = 1000                     # random draws (per grid point, when there is a grid)
+    seed = 1
+    threshold = 0.02                   # tracking RMSE after t_on [rad] a run must meet
+
+    [[vary]]
+    key = "parameters.m"               # a per-joint key varies per joint
+    dist = "uniform"                   # uniform (low, high) | normal (mean, std) | grid (values)
+    scale = "relative"                 # relative: a factor on the base value; absolute: the value
+    low = 0.8
+    high = 1.2
+
+Every sample is a validated Scenario (so a sample with, say, d > l is
+reported as invalid, not run); the valid ones run in simulate_batch on all
+cores by default.
+"""
+import csv
+import itertools
+import json
+import math
+import os
+import time
+import tomllib
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from ..batch import simulate_batch
+from ..errors import ScenarioError
+from ..output import atomic_dir
+from ..scenario import SCHEMA, load_scenario
+
+SPEC_KEYS = {"base", "set", "samples", "seed", "threshold", "vary", "name", "description"}
+VARY_KEYS = {"key", "dist", "scale", "low", "high", "mean", "std", "values"}
+#: keys that a batch cannot vary: all runs of a batch share the loop, step and duration
+FIXED = {"mode", "model", "gains", "name", "description", "simulation.h", "simulation.duration",
+         "controller.rate_hz", "controller.discretization", "controller.precision", "interaction.delay",
+         "sensor.quantization_rad", "sensor.noise_std_rad", "sensor.seed"}
+METRICS = ("rmse_on", "iae_on", "ise_on", "rmse", "iae", "ise")
+
+
+@dataclass
+class Vary:
+    """One varied key and its distribution."""
+
+    key: str
+    dist: str
+    scale: str = "relative"
+    low: float = None
+    high: float = None
+    mean: float = None
+    std: float = None
+    values: list = None
+
+
+@dataclass
+class Spec:
+    name: str
+    base: object
+    vary: list
+    samples: int = 1
+    seed: int = 0
+    threshold: float = None
+    overrides: list = field(default_factory=list)
+
+
+def _fail(source, key, message):
+    raise ScenarioError(f"{source}: {key}: {message}")
+
+
+def _number(source, key, v, positive=False):
+    if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v):
+        _fail(source, key, f"expected a finite number, got {v!r}")
+    if positive and v <= 0:
+        _fail(source, key, f"must be > 0, got {v!r}")
+    return float(v)
+
+
+def parse_spec(doc, source="<spec>"):
+    """Validate a sweep document (as tomllib gives) into a Spec; ScenarioError on anything wrong."""
+    for key in doc:
+        if key not in SPEC_KEYS:
+            _fail(source, key, f"unknown key; allowed: {', '.join(sorted(SPEC_KEYS))}")
+    if "base" not in doc or not isinstance(doc["base"], str):
+        _fail(source, "base", "missing: the base scenario's name or path")
+    samples = doc.get("samples", 1)
+    if isinstance(samples, bool) or not isinstance(samples, int) or samples <= 0:
+        _fail(source, "samples", f"must be a whole number > 0, got {samples!r}")
+    seed = doc.get("seed", 0)
+    if isinstance(seed, bool) or not isinstance(seed, int) or seed < 0:
+        _fail(source, "seed", f"must be a whole number >= 0, got {seed!r}")
+    threshold = doc.get("threshold")
+    if threshold is not None:
+        threshold = _number(source, "threshold", threshold, positive=True)
+    overrides = doc.get("set", [])
+    if not isinstance(overrides, list) or not all(isinstance(s, str) for s in overrides):
+        _fail(source, "set", "expected a list of 'section.key=value' strings")
+    vary_docs = doc.get("vary", [])
+    if not isinstance(vary_docs, list) or not vary_docs:
+        _fail(source, "vary", "expected one or more [[vary]] tables")
+    valid_keys = [f"{s}.{k}" for s, f in SCHEMA.items() if isinstance(f, dict) for k in f]
+    vary = []
+    for i, v in enumerate(vary_docs):
+        where = f"vary[{i}]"
+        if not isinstance(v, dict):
+            _fail(source, where, "expected a table")
+        for k in v:
+            if k not in VARY_KEYS:
+                _fail(source, f"{where}.{k}", f"unknown key; allowed: {', '.join(sorted(VARY_KEYS))}")
+        key = v.get("key")
+        if key not in valid_keys:
+            _fail(source, f"{where}.key", f"{key!r} is not a scenario key (e.g. parameters.m, controller.alpha)")
+        if key in FIXED:
+            _fail(source, f"{where}.key", f"{key} cannot vary within a batch (all runs share it)")
+        if SCHEMA[key.split(".")[0]][key.split(".")[1]].kind not in ("number", "joints", "vector", "matrix"):
+            _fail(source, f"{where}.key", f"{key} is not numeric")
+        dist = v.get("dist")
+        scale = v.get("scale", "relative")
+        if scale not in ("relative", "absolute"):
+            _fail(source, f"{where}.scale", f"{scale!r} is not allowed; allowed: 'relative', 'absolute'")
+        if dist == "uniform":
+            low, high = (_number(source, f"{where}.{k}", v.get(k)) for k in ("low", "high"))
+            if not low < high:
+                _fail(source, where, f"empty distribution: low = {low:g} must be < high = {high:g}")
+            vary.append(Vary(key, dist, scale, low=low, high=high))
+        elif dist == "normal":
+            mean = _number(source, f"{where}.mean", v.get("mean", 1.0 if scale == "relative" else None))
+            std = _number(source, f"{where}.std", v.get("std"), positive=True)
+            vary.append(Vary(key, dist, scale, mean=mean, std=std))
+        elif dist == "grid":
+            values = v.get("values")
+            if not isinstance(values, list) or not values:
+                _fail(source, f"{where}.values", "empty distribution: a grid needs a non-empty list of values")
+            vary.append(Vary(key, dist, scale, values=[_number(source, f"{where}.values", x) for x in values]))
+        else:
+            _fail(source, f"{where}.dist", f"{dist!r} is not allowed; allowed: 'uniform', 'normal', 'grid'")
+    base = load_scenario(doc["base"], overrides)
+    return Spec(name=doc.get("name", Path(source).stem), base=base, vary=vary, samples=samples, seed=seed,
+                threshold=threshold, overrides=overrides)
+
+
+def load_spec(path):
+    p = Path(path)
+    if not p.is_file():
+        raise ScenarioError(f"{p}: no such sweep spec")
+    try:
+        doc = tomllib.loads(p.read_text(encoding="utf-8"))
+    except tomllib.TOMLDecodeError as e:
+        raise ScenarioError(f"{p}: not valid TOML: {e}") from None
+    return parse_spec(doc, str(p))
+
+
+def _base_value(spec, key):
+    """The base scenario's value of key (a plant key falls back to [parameters])."""
+    section, sub = key.split(".")
+    data = spec.base.data
+    if sub in data.get(section, {}):
+        return data[section][sub]
+    if section == "plant":
+        return data["parameters"][sub]
+    raise ScenarioError(f"sweep: {key}: the base scenario has no value to vary")
+
+
+def draws(spec):
+    """The sample inputs: [{key: value}] in sample order, deterministic for the spec's seed."""
+    rng = np.random.default_rng(spec.seed)
+    grids = [v for v in spec.vary if v.dist == "grid"]
+    randoms = [v for v in spec.vary if v.dist != "grid"]
+    points = list(itertools.product(*(v.values for v in grids))) or [()]
+    out = []
+    for point in points:
+        for _ in range(spec.samples):
+            sample = {}
+            for v, x in zip(grids, point):
+                sample[v.key] = _apply(v, _base_value(spec, v.key), lambda shape, x=x: np.full(shape, x))
+            for v in randoms:
+                if v.dist == "uniform":
+                    gen = lambda shape, v=v: rng.uniform(v.low, v.high, shape)   # noqa: E731
+                else:
+                    gen = lambda shape, v=v: rng.normal(v.mean, v.std, shape)    # noqa: E731
+                sample[v.key] = _apply(v, _base_value(spec, v.key), gen)
+            out.append(sample)
+    return out
+
+
+def _apply(v, base, gen):
+    """A drawn value: per element of the base value, relative (factor) or absolute."""
+    b = np.asarray(base, dtype=float)
+    x = gen(b.shape)
+    value = b * x if v.scale == "relative" else x
+    return value.tolist() if b.shape else float(value)
+
+
+def _flat(key, value):
+    """CSV columns of one input: parameters.m -> parameters.m[0], parameters.m[1]."""
+    a = np.asarray(value, dtype=float)
+    if not a.shape:
+        return {key: float(a)}
+    return {f"{key}{''.join(f'[{i}]' for i in idx)}": float(a[idx]) for idx in np.ndindex(a.shape)}
+
+
+@dataclass
+class SweepResult:
+    """Per-sample inputs and metrics (rows), the summary, and whether every sample ran."""
+
+    rows: list
+    summary: dict
+    complete: bool
+
+
+def _summary(spec, rows, elapsed):
+    ok = [r for r in rows if r["status"] == "ok"]
+    out = {"name": spec.name, "base": spec.base.name, "samples": len(rows), "valid": len(ok),
+           "invalid": sum(r["status"] == "invalid" for r in rows),
+           "diverged": sum(r["status"] == "diverged" for r in rows), "seconds": elapsed, "percentiles": {}}
+    for m in METRICS:
+        for j in (1, 2):
+            col = np.array([r[f"{m}{j}"] for r in ok])
+            if len(col):
+                out["percentiles"][f"{m}{j}"] = dict(zip(("p5", "p50", "p95", "max"),
+                                                         np.percentile(col, [5, 50, 95, 100]).tolist()))
+    if ok:
+        worst = max(ok, key=lambda r: max(r["rmse_on1"], r["rmse_on2"]))
+        out["worst"] = {k: v for k, v in worst.items() if k != "status"}
+    if spec.threshold is not None and rows:
+        meets = [r for r in ok if max(r["rmse_on1"], r["rmse_on2"]) <= spec.threshold]
+        out["threshold"] = spec.threshold
+        out["fraction_meeting_threshold"] = len(meets) / len(rows)
+    return out
+
+
+def sweep(spec, threads=None, chunk=None, done=None, progress=False, simd=True):
+    """Run a Spec (or a path to one): returns a SweepResult.
+
+    threads: batch threads (None: all cores). done: rows already finished (to
+    resume); they are kept and not run again. A KeyboardInterrupt between
+    chunks returns what finished, with complete=False.
+    """
+    if not isinstance(spec, Spec):
+        spec = load_spec(spec)
+    inputs = draws(spec)
+    rows = {r["sample"]: r for r in (done or [])}
+    todo = [i for i in range(len(inputs)) if i not in rows]
+    threads = os.cpu_count() if threads is None else threads
+    chunk = chunk or max(64, min(4096, len(todo) // 20 + 1))
+    bar = None
+    if progress:
+        from tqdm import tqdm
+        bar = tqdm(total=len(inputs), initial=len(rows), unit="run", desc=spec.name)
+    start = time.perf_counter()
+    complete = True
+    try:
+        for lo in range(0, len(todo), chunk):
+            ids = todo[lo:lo + chunk]
+            scs, fresh = {}, {}
+            for i in ids:
+                row = {"sample": i}
+                for key, value in inputs[i].items():
+                    row.update(_flat(key, value))
+                try:
+                    scs[i] = spec.base.replace(_nest(inputs[i]))
+                    row["status"] = "ok"
+                except ScenarioError as e:
+                    row.update(status="invalid", error=str(e))
+                fresh[i] = row
+            run_ids = [i for i in ids if i in scs]
+            if run_ids:
+                params = np.concatenate([scs[i].params()[None] for i in run_ids])
+                x0 = np.stack([scs[i].initial_state() for i in run_ids])
+                b = simulate_batch(spec.base, params, threads=threads, x0=x0, simd=simd)
+                for k, i in enumerate(run_ids):
+                    r = fresh[i]
+                    for m in METRICS:
+                        r[f"{m}1"], r[f"{m}2"] = (float(v) for v in getattr(b, m)[k])
+                    if b.diverged[k]:
+                        r.update(status="diverged", t_diverged=float(b.t_diverged[k]))
+            rows.update(fresh)          # a chunk counts once its batch has run
+            if bar is not None:
+                bar.update(len(ids))
+    except KeyboardInterrupt:
+        complete = False
+    finally:
+        if bar is not None:
+            bar.close()
+    ordered = [rows[i] for i in sorted(rows)]
+    return SweepResult(ordered, _summary(spec, ordered, time.perf_counter() - start),
+                       complete and len(ordered) == len(inputs))
+
+
+def _nest(sample):
+    out = {}
+    for k, v in sample.items():
+        section, sub = k.split(".")
+        out.setdefault(section, {})[sub] = v
+    return out
+
+
+def columns(rows):
+    cols = []
+    for r in rows:
+        for k in r:
+            if k not in cols:
+                cols.append(k)
+    return cols
+
+
+def write(directory, spec, result, force=False, figures=None):
+    """samples.csv (and samples.parquet with pyarrow), summary.json, spec inputs; atomically."""
+    with atomic_dir(directory, force) as tmp:
+        cols = columns(result.rows)
+        with open(tmp / "samples.csv", "w", newline="") as f:
+            w = csv.DictWriter(f, fieldnames=cols, restval="")
+            w.writeheader()
+            for r in result.rows:
+                w.writerow({k: (repr(v) if isinstance(v, float) else v) for k, v in r.items()})
+        try:
+            import pyarrow as pa
+            import pyarrow.parquet as pq
+        except ImportError:
+            pass
+        else:
+            pq.write_table(pa.Table.from_pylist(result.rows), tmp / "samples.parquet")
+        (tmp / "summary.json").write_text(json.dumps({**result.summary, "complete": result.complete},
+                                                     indent=2) + "\n")
+        (tmp / "base_scenario.toml").write_text(spec.base.to_toml())
+        for name, fig in (figures or {}).items():
+            fig.savefig(tmp / name)
+
+
+def read_rows(path):
+    """Rows of an earlier samples.csv, to resume a sweep."""
+    rows = []
+    with open(path, newline="") as f:
+        for r in csv.DictReader(f):
+            row = {}
+            for k, v in r.items():
+                if v == "":
+                    continue
+                if k == "sample":
+                    row[k] = int(v)
+                elif k in ("status", "error"):
+                    row[k] = v
+                else:
+                    row[k] = float(v)
+            rows.append(row)
+    return rows
