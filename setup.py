@@ -34,7 +34,7 @@ lanes = Extension(
     + ([("EXO_LIBMVEC", "1")] if LIBMVEC else []),
     # no -ffast-math: the arithmetic is the scalar kernels' (no FMA contraction either); only sin/cos differ
     extra_compile_args=["-O3", "-fno-math-errno", "-fopenmp-simd", "-ffp-contract=off",
-                        "-fno-builtin-sin", "-fno-builtin-cos"] + ([f"-march={MARCH}"] if MARCH else []),
+                        "-fno-builtin-sin", "-fno-builtin-cos", "-fno-builtin-tanh"] + ([f"-march={MARCH}"] if MARCH else []),
     libraries=(["mvec"] if LIBMVEC else []) + ["m"],
 )
 

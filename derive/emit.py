@@ -101,7 +101,9 @@ class CGenerator:
         """real_type: the C type of locals (a typedef such as exo_real); single: float literals and sinf/cosf."""
         self.prefix = prefix
         self.real = Type(real_type)
-        self.printer = C99CodePrinter(settings={"type_aliases": {real: float32}} if single else {})
+        # unknown functions print by name: fmin, fmax (derive/kernels.py) are C99's
+        self.printer = C99CodePrinter(settings={"allow_unknown_functions": True,
+                                                **({"type_aliases": {real: float32}} if single else {})})
         self.pow = [create_expand_pow_optimization(4)]
 
     def _args(self, signature):
@@ -147,7 +149,7 @@ class CGenerator:
         """
         exprs = [sp.sympify(e) for e in k.outputs]
         trig, exprs = hoist_trig(exprs)
-        tmps, exprs = sp.cse(exprs, symbols=sp.numbered_symbols("x"), order="canonical")
+        tmps, exprs = sp.cse(exprs, symbols=sp.numbered_symbols("x", real=True), order="canonical")
         tmps = [(s, optimize(e, self.pow)) for s, e in tmps]
         exprs = [optimize(e, self.pow) for e in exprs]
         needed = set().union(*(x.free_symbols for x in [*exprs, *(t for _, t in tmps)]))
@@ -233,11 +235,12 @@ class CGenerator:
         prelude = ""
         if flat:
             prelude = ("/* Built with -DEXO_OMP_SIMD -fopenmp-simd the lane loops are vectorised; with\n"
-                       " * -DEXO_LIBMVEC (GCC on x86-64 glibc, with -fno-builtin-sin -fno-builtin-cos and\n"
-                       " * -lmvec) sin and cos are glibc's vector variants. errno is not read. */\n"
+                       " * -DEXO_LIBMVEC (GCC on x86-64 glibc >= 2.35, with -fno-builtin-sin, -cos, -tanh and\n"
+                       " * -lmvec) sin, cos and tanh are glibc's vector variants. errno is not read. */\n"
                        "#if defined(EXO_LIBMVEC) && defined(__GNUC__)\n"
                        "__attribute__((simd(\"notinbranch\"), const)) double sin(double);\n"
-                       "__attribute__((simd(\"notinbranch\"), const)) double cos(double);\n#endif\n"
+                       "__attribute__((simd(\"notinbranch\"), const)) double cos(double);\n"
+                       "__attribute__((simd(\"notinbranch\"), const)) double tanh(double);\n#endif\n"
                        "#ifdef EXO_OMP_SIMD\n#define EXO_SIMD _Pragma(\"omp simd\")\n#else\n#define EXO_SIMD\n#endif\n\n")
         source = banner(what) + f"#include <math.h>\n\n#include \"{stem}.h\"\n\n" + prelude + "\n".join(parts)
         return header, source, stats

@@ -59,6 +59,10 @@ PARAM_FIELDS = [("plant", "exo_model", "the simulated plant"),
                 ("k", (N, 2), "k[i][j]: stiffness of joint i's angle in force component j (x, y) [N/rad]"),
                 ("r", (N, 2), "r[i][j]: delay of joint i's angle in force component j [s]"),
                 ("tau_load", N, "load torque step [N m]"), ("t_on", None, "disturbance onset [s]"),
+                ("friction_b", N, "plant viscous friction b [N m s/rad] (unmodelled by the controller)"),
+                ("friction_fc", N, "plant Coulomb friction Fc [N m]: Fc tanh(qdot / eps)"),
+                ("friction_eps", None, "velocity scale eps of the smooth Coulomb term [rad/s]"),
+                ("tau_max", N, "actuator limit: |tau| <= tau_max [N m] (infinity: none)"),
                 ("hgo_uses_tauhat", None, "1: HGO fed by the DO estimate, 0: as printed (DESIGN.md section 6)")]
 
 
@@ -99,13 +103,16 @@ IP = interaction.InteractionParams.symbols(N)
 KP, KD, ALPHA, THETA = vec("kp"), vec("kd"), vec("alpha"), vec("theta")
 REF_AMP, REF_FREQ, REF_OFFSET = vec("ref_amp"), vec("ref_freq"), vec("ref_offset")
 T_ON, USES_TAUHAT = sp.Symbol("t_on", real=True), sp.Symbol("hgo_uses_tauhat", real=True)
+FRICTION_B, FRICTION_FC, TAU_MAX = vec("friction_b"), vec("friction_fc"), vec("tau_max")
+FRICTION_EPS = sp.Symbol("friction_eps", positive=True)
 T, ON = sp.Symbol("t", real=True), sp.Symbol("dist_on", real=True)
 
 PARAM_LOADS = {**model_loads(PLANT, "p->plant"), **model_loads(CTRL, "p->ctrl"), T_ON: "p->t_on",
-               USES_TAUHAT: "p->hgo_uses_tauhat"}
+               USES_TAUHAT: "p->hgo_uses_tauhat", FRICTION_EPS: "p->friction_eps"}
 for _i in range(N):
     for _sym, _name in [(KP, "kp"), (KD, "kd"), (ALPHA, "alpha"), (THETA, "theta"), (REF_AMP, "ref_amp"),
-                        (REF_FREQ, "ref_freq"), (REF_OFFSET, "ref_offset"), (IP.tau_load, "tau_load")]:
+                        (REF_FREQ, "ref_freq"), (REF_OFFSET, "ref_offset"), (IP.tau_load, "tau_load"),
+                        (FRICTION_B, "friction_b"), (FRICTION_FC, "friction_fc"), (TAU_MAX, "tau_max")]:
         PARAM_LOADS[_sym[_i]] = f"p->{_name}[{_i}]"
     for _j in range(2):
         PARAM_LOADS[IP.k[_i, _j]] = f"p->k[{_i}][{_j}]"
@@ -217,6 +224,30 @@ def block_kernels(variant):
 
 # --- closed loops -----------------------------------------------------------
 
+def friction(qdot):
+    """Unmodelled plant friction b qdot + Fc tanh(qdot / eps); the tanh only where Fc != 0."""
+    return sp.Matrix([FRICTION_B[i] * qdot[i] + sp.Piecewise(
+        (0, sp.Eq(FRICTION_FC[i], 0)), (FRICTION_FC[i] * sp.tanh(qdot[i] / FRICTION_EPS), True))
+        for i in range(N)])
+
+
+class fmin(sp.Function):
+    """C99 fmin (numpy.fmin when lambdified): no symbolic sign analysis, unlike sympy.Min."""
+
+    nargs = 2
+
+
+class fmax(sp.Function):
+    """C99 fmax (numpy.fmax when lambdified)."""
+
+    nargs = 2
+
+
+def saturate(tau):
+    """Actuator limit: tau clipped to [-tau_max, tau_max] per joint."""
+    return sp.Matrix([fmin(fmax(tau[i], -TAU_MAX[i]), TAU_MAX[i]) for i in range(N)])
+
+
 MODES = {"passive": 2 * N, "driven": 3 * N, "nominal": 2 * N, "do_full_state": 3 * N, "hgo_do": 5 * N}
 
 
@@ -234,8 +265,14 @@ OUTPUT_NAMES = [*[f"tau{i + 1}" for i in range(N)], *[f"tau_d{i + 1}" for i in r
                 *interleave([f"q{i + 1}d" for i in range(N)], [f"q{i + 1}d_dot" for i in range(N)])]
 
 
-def closed_loop(mode, variant):
-    """Right-hand side and recorded outputs of one closed loop (DESIGN.md sections 3-6)."""
+def closed_loop(mode, variant, extended=False):
+    """Right-hand side and recorded outputs of one closed loop (DESIGN.md sections 3-6).
+
+    extended: with the plant's unmodelled friction and the actuator limit
+    (kernels rhsx_, recordx_); without, the ideal plant and actuator (rhs_,
+    record_), which the loops use whenever a run has neither, since the limit
+    costs the observers an inverse of M.
+    """
     names = state_layout(mode)
     s = sp.Matrix([sp.Symbol(nm, real=True) for nm in names])
     q = sp.Matrix([s[2 * i] for i in range(N)])
@@ -252,15 +289,27 @@ def closed_loop(mode, variant):
     ctrl = evaluate(variant, qc, wc, CTRL)
     tauhat = zero if z is None else observers.do_estimate(z, wc, ALPHA)
     ref = controller.reference(T, REF_AMP, REF_FREQ, REF_OFFSET)
+    excess = sp.Matrix([sp.Dummy(f"excess{i}") for i in range(N)])
     if mode == "passive":
-        tau = zero
+        tau = applied = zero
     elif mode == "driven":
+        # the torque a sampled-data controller holds; the actuator limits it, the controller does not know
         tau = sp.Matrix(s[2 * N:])
+        applied = saturate(tau) if extended else tau
     else:
         v = controller.flatness_v(qc, wc, ref, KP, KD, tauhat)
-        tau = controller.flatness_tau(ctrl.M, ctrl.c, ctrl.G, v)
+        tau_cmd = controller.flatness_tau(ctrl.M, ctrl.c, ctrl.G, v)
+        if extended:
+            # the observers see the applied torque tau_cmd - excess; with the excess opaque,
+            # Phi cancels to v - Minv excess instead of a full inverse
+            tau = tau_cmd - excess
+            applied = saturate(tau_cmd)
+            unclip = {excess[i]: tau_cmd[i] - applied[i] for i in range(N)}
+        else:
+            tau = applied = tau_cmd
+            unclip = {}
     tau_d = interaction.tau_d(plant.J, interaction.force_taylor(IP, q, qdot), IP, ON)
-    qddot = plant.Minv * (tau + tau_d - plant.c - plant.G)
+    qddot = plant.Minv * (applied + tau_d - plant.c - plant.G - (friction(qdot) if extended else zero))
     rhs = interleave(qdot, qddot)
     if mode == "driven":
         rhs += [sp.Integer(0)] * N
@@ -270,23 +319,26 @@ def closed_loop(mode, variant):
         rhs += interleave(qhat_dot, what_dot)
     if z is not None:
         rhs += list(observers.do_rhs(z, wc, observers.phi(ctrl.M, ctrl.c, ctrl.G, tau), ALPHA))
-    outputs = [*tau, *tau_d, *tauhat, *(ctrl.M * tauhat), *interleave(ref[0], ref[1])]
+    if mode not in ("passive", "driven"):
+        rhs = [sp.sympify(e).xreplace(unclip) for e in rhs]
+    outputs = [*applied, *tau_d, *tauhat, *(ctrl.M * tauhat), *interleave(ref[0], ref[1])]
     loads = {**PARAM_LOADS, **in_loads("state", list(s)), T: "t", ON: "dist_on"}
     cite = {"passive": "the plant alone, tau = 0 (eq. 1)",
             "driven": "the plant with a held torque u (a sampled-data controller's zero-order hold)",
             "nominal": "section 6.1: flatness law (18-19) without DO",
             "do_full_state": "section 6.2: flatness law with DO (12), full state",
             "hgo_do": "section 6.3: HGO (27) -> DO (12) -> flatness law (28-29)"}[mode]
+    x, what = ("x", ", with plant friction and actuator limit") if extended else ("", "")
     return [
-        Kernel(f"rhs_{mode}_{variant}", f"closed-loop state derivative, {cite}", "loop", loads, rhs,
+        Kernel(f"rhs{x}_{mode}_{variant}", f"closed-loop state derivative{what}, {cite}", "loop", loads, rhs,
                [f"d{nm}" for nm in names], names),
-        Kernel(f"record_{mode}_{variant}", f"state derivative, then the recorded outputs, {cite}", "loop",
-               loads, rhs + outputs, [f"d{nm}" for nm in names] + OUTPUT_NAMES, names),
+        Kernel(f"record{x}_{mode}_{variant}", f"state derivative, then the recorded outputs{what}, {cite}",
+               "loop", loads, rhs + outputs, [f"d{nm}" for nm in names] + OUTPUT_NAMES, names),
     ]
 
 
 def all_kernels():
     """Building blocks and closed loops, in emission order."""
     blocks = [k for v in VARIANTS for k in block_kernels(v)]
-    loops = [k for mode in MODES for v in VARIANTS for k in closed_loop(mode, v)]
+    loops = [k for ext in (False, True) for mode in MODES for v in VARIANTS for k in closed_loop(mode, v, ext)]
     return blocks, loops

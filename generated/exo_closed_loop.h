@@ -29,5 +29,25 @@ void exo_rhs_hgo_do_lagrangian(double t, const double * state, const exo_params 
 void exo_record_hgo_do_lagrangian(double t, const double * state, const exo_params * p, int dist_on, double * out);
 void exo_rhs_hgo_do_paper(double t, const double * state, const exo_params * p, int dist_on, double * out);
 void exo_record_hgo_do_paper(double t, const double * state, const exo_params * p, int dist_on, double * out);
+void exo_rhsx_passive_lagrangian(double t, const double * state, const exo_params * p, int dist_on, double * out);
+void exo_recordx_passive_lagrangian(double t, const double * state, const exo_params * p, int dist_on, double * out);
+void exo_rhsx_passive_paper(double t, const double * state, const exo_params * p, int dist_on, double * out);
+void exo_recordx_passive_paper(double t, const double * state, const exo_params * p, int dist_on, double * out);
+void exo_rhsx_driven_lagrangian(double t, const double * state, const exo_params * p, int dist_on, double * out);
+void exo_recordx_driven_lagrangian(double t, const double * state, const exo_params * p, int dist_on, double * out);
+void exo_rhsx_driven_paper(double t, const double * state, const exo_params * p, int dist_on, double * out);
+void exo_recordx_driven_paper(double t, const double * state, const exo_params * p, int dist_on, double * out);
+void exo_rhsx_nominal_lagrangian(double t, const double * state, const exo_params * p, int dist_on, double * out);
+void exo_recordx_nominal_lagrangian(double t, const double * state, const exo_params * p, int dist_on, double * out);
+void exo_rhsx_nominal_paper(double t, const double * state, const exo_params * p, int dist_on, double * out);
+void exo_recordx_nominal_paper(double t, const double * state, const exo_params * p, int dist_on, double * out);
+void exo_rhsx_do_full_state_lagrangian(double t, const double * state, const exo_params * p, int dist_on, double * out);
+void exo_recordx_do_full_state_lagrangian(double t, const double * state, const exo_params * p, int dist_on, double * out);
+void exo_rhsx_do_full_state_paper(double t, const double * state, const exo_params * p, int dist_on, double * out);
+void exo_recordx_do_full_state_paper(double t, const double * state, const exo_params * p, int dist_on, double * out);
+void exo_rhsx_hgo_do_lagrangian(double t, const double * state, const exo_params * p, int dist_on, double * out);
+void exo_recordx_hgo_do_lagrangian(double t, const double * state, const exo_params * p, int dist_on, double * out);
+void exo_rhsx_hgo_do_paper(double t, const double * state, const exo_params * p, int dist_on, double * out);
+void exo_recordx_hgo_do_paper(double t, const double * state, const exo_params * p, int dist_on, double * out);
 
 #endif

@@ -22,6 +22,10 @@ cdef extern from "exo_params.h" nogil:
         double r[2][2]
         double tau_load[2]
         double t_on
+        double friction_b[2]
+        double friction_fc[2]
+        double friction_eps
+        double tau_max[2]
         double hgo_uses_tauhat
 
 cdef extern from "exo_model.h" nogil:
@@ -74,6 +78,26 @@ cdef extern from "exo_closed_loop.h" nogil:
     void exo_record_hgo_do_lagrangian(double t, const double *state, const exo_params *p, int dist_on, double *out)
     void exo_rhs_hgo_do_paper(double t, const double *state, const exo_params *p, int dist_on, double *out)
     void exo_record_hgo_do_paper(double t, const double *state, const exo_params *p, int dist_on, double *out)
+    void exo_rhsx_passive_lagrangian(double t, const double *state, const exo_params *p, int dist_on, double *out)
+    void exo_recordx_passive_lagrangian(double t, const double *state, const exo_params *p, int dist_on, double *out)
+    void exo_rhsx_passive_paper(double t, const double *state, const exo_params *p, int dist_on, double *out)
+    void exo_recordx_passive_paper(double t, const double *state, const exo_params *p, int dist_on, double *out)
+    void exo_rhsx_driven_lagrangian(double t, const double *state, const exo_params *p, int dist_on, double *out)
+    void exo_recordx_driven_lagrangian(double t, const double *state, const exo_params *p, int dist_on, double *out)
+    void exo_rhsx_driven_paper(double t, const double *state, const exo_params *p, int dist_on, double *out)
+    void exo_recordx_driven_paper(double t, const double *state, const exo_params *p, int dist_on, double *out)
+    void exo_rhsx_nominal_lagrangian(double t, const double *state, const exo_params *p, int dist_on, double *out)
+    void exo_recordx_nominal_lagrangian(double t, const double *state, const exo_params *p, int dist_on, double *out)
+    void exo_rhsx_nominal_paper(double t, const double *state, const exo_params *p, int dist_on, double *out)
+    void exo_recordx_nominal_paper(double t, const double *state, const exo_params *p, int dist_on, double *out)
+    void exo_rhsx_do_full_state_lagrangian(double t, const double *state, const exo_params *p, int dist_on, double *out)
+    void exo_recordx_do_full_state_lagrangian(double t, const double *state, const exo_params *p, int dist_on, double *out)
+    void exo_rhsx_do_full_state_paper(double t, const double *state, const exo_params *p, int dist_on, double *out)
+    void exo_recordx_do_full_state_paper(double t, const double *state, const exo_params *p, int dist_on, double *out)
+    void exo_rhsx_hgo_do_lagrangian(double t, const double *state, const exo_params *p, int dist_on, double *out)
+    void exo_recordx_hgo_do_lagrangian(double t, const double *state, const exo_params *p, int dist_on, double *out)
+    void exo_rhsx_hgo_do_paper(double t, const double *state, const exo_params *p, int dist_on, double *out)
+    void exo_recordx_hgo_do_paper(double t, const double *state, const exo_params *p, int dist_on, double *out)
 
 ctypedef void (*block_fn)(const double *, const exo_params *, double *) noexcept nogil
 ctypedef void (*loop_fn)(double, const double *, const exo_params *, int, double *) noexcept nogil
@@ -99,6 +123,10 @@ PARAM_FIELDS = [
     ('r', (2, 2), "r[i][j]: delay of joint i's angle in force component j [s]"),
     ('tau_load', 2, 'load torque step [N m]'),
     ('t_on', None, 'disturbance onset [s]'),
+    ('friction_b', 2, 'plant viscous friction b [N m s/rad] (unmodelled by the controller)'),
+    ('friction_fc', 2, 'plant Coulomb friction Fc [N m]: Fc tanh(qdot / eps)'),
+    ('friction_eps', None, 'velocity scale eps of the smooth Coulomb term [rad/s]'),
+    ('tau_max', 2, 'actuator limit: |tau| <= tau_max [N m] (infinity: none)'),
     ('hgo_uses_tauhat', None, '1: HGO fed by the DO estimate, 0: as printed (DESIGN.md section 6)'),
 ]
 
@@ -241,4 +269,44 @@ cdef loop_fn loop_pointer(str name):
         return exo_rhs_hgo_do_paper
     if name == 'record_hgo_do_paper':
         return exo_record_hgo_do_paper
+    if name == 'rhsx_passive_lagrangian':
+        return exo_rhsx_passive_lagrangian
+    if name == 'recordx_passive_lagrangian':
+        return exo_recordx_passive_lagrangian
+    if name == 'rhsx_passive_paper':
+        return exo_rhsx_passive_paper
+    if name == 'recordx_passive_paper':
+        return exo_recordx_passive_paper
+    if name == 'rhsx_driven_lagrangian':
+        return exo_rhsx_driven_lagrangian
+    if name == 'recordx_driven_lagrangian':
+        return exo_recordx_driven_lagrangian
+    if name == 'rhsx_driven_paper':
+        return exo_rhsx_driven_paper
+    if name == 'recordx_driven_paper':
+        return exo_recordx_driven_paper
+    if name == 'rhsx_nominal_lagrangian':
+        return exo_rhsx_nominal_lagrangian
+    if name == 'recordx_nominal_lagrangian':
+        return exo_recordx_nominal_lagrangian
+    if name == 'rhsx_nominal_paper':
+        return exo_rhsx_nominal_paper
+    if name == 'recordx_nominal_paper':
+        return exo_recordx_nominal_paper
+    if name == 'rhsx_do_full_state_lagrangian':
+        return exo_rhsx_do_full_state_lagrangian
+    if name == 'recordx_do_full_state_lagrangian':
+        return exo_recordx_do_full_state_lagrangian
+    if name == 'rhsx_do_full_state_paper':
+        return exo_rhsx_do_full_state_paper
+    if name == 'recordx_do_full_state_paper':
+        return exo_recordx_do_full_state_paper
+    if name == 'rhsx_hgo_do_lagrangian':
+        return exo_rhsx_hgo_do_lagrangian
+    if name == 'recordx_hgo_do_lagrangian':
+        return exo_recordx_hgo_do_lagrangian
+    if name == 'rhsx_hgo_do_paper':
+        return exo_rhsx_hgo_do_paper
+    if name == 'recordx_hgo_do_paper':
+        return exo_recordx_hgo_do_paper
     return NULL

@@ -9,11 +9,12 @@
 #include "exo_lanes.h"
 
 /* Built with -DEXO_OMP_SIMD -fopenmp-simd the lane loops are vectorised; with
- * -DEXO_LIBMVEC (GCC on x86-64 glibc, with -fno-builtin-sin -fno-builtin-cos and
- * -lmvec) sin and cos are glibc's vector variants. errno is not read. */
+ * -DEXO_LIBMVEC (GCC on x86-64 glibc >= 2.35, with -fno-builtin-sin, -cos, -tanh and
+ * -lmvec) sin, cos and tanh are glibc's vector variants. errno is not read. */
 #if defined(EXO_LIBMVEC) && defined(__GNUC__)
 __attribute__((simd("notinbranch"), const)) double sin(double);
 __attribute__((simd("notinbranch"), const)) double cos(double);
+__attribute__((simd("notinbranch"), const)) double tanh(double);
 #endif
 #ifdef EXO_OMP_SIMD
 #define EXO_SIMD _Pragma("omp simd")
@@ -1618,7 +1619,7 @@ EXO_SIMD
    const double ctrl_d2 = p[14*EXO_LANES + l];
    const double ctrl_I2 = p[16*EXO_LANES + l];
    const double ctrl_g = p[17*EXO_LANES + l];
-   const double hgo_uses_tauhat = p[43*EXO_LANES + l];
+   const double hgo_uses_tauhat = p[50*EXO_LANES + l];
    const double kp1 = p[18*EXO_LANES + l];
    const double kd1 = p[20*EXO_LANES + l];
    const double alpha1 = p[22*EXO_LANES + l];
@@ -1752,7 +1753,7 @@ EXO_SIMD
    const double ctrl_d2 = p[14*EXO_LANES + l];
    const double ctrl_I2 = p[16*EXO_LANES + l];
    const double ctrl_g = p[17*EXO_LANES + l];
-   const double hgo_uses_tauhat = p[43*EXO_LANES + l];
+   const double hgo_uses_tauhat = p[50*EXO_LANES + l];
    const double kp1 = p[18*EXO_LANES + l];
    const double kd1 = p[20*EXO_LANES + l];
    const double alpha1 = p[22*EXO_LANES + l];
@@ -1907,7 +1908,7 @@ EXO_SIMD
    const double ctrl_d2 = p[14*EXO_LANES + l];
    const double ctrl_I2 = p[16*EXO_LANES + l];
    const double ctrl_g = p[17*EXO_LANES + l];
-   const double hgo_uses_tauhat = p[43*EXO_LANES + l];
+   const double hgo_uses_tauhat = p[50*EXO_LANES + l];
    const double kp1 = p[18*EXO_LANES + l];
    const double kd1 = p[20*EXO_LANES + l];
    const double alpha1 = p[22*EXO_LANES + l];
@@ -2040,7 +2041,7 @@ EXO_SIMD
    const double ctrl_d2 = p[14*EXO_LANES + l];
    const double ctrl_I2 = p[16*EXO_LANES + l];
    const double ctrl_g = p[17*EXO_LANES + l];
-   const double hgo_uses_tauhat = p[43*EXO_LANES + l];
+   const double hgo_uses_tauhat = p[50*EXO_LANES + l];
    const double kp1 = p[18*EXO_LANES + l];
    const double kd1 = p[20*EXO_LANES + l];
    const double alpha1 = p[22*EXO_LANES + l];
@@ -2167,5 +2168,2635 @@ EXO_SIMD
    out[19*EXO_LANES + l] = x35;
    out[20*EXO_LANES + l] = x28;
    out[21*EXO_LANES + l] = x25;
+   }
+}
+
+/* closed-loop state derivative, with plant friction and actuator limit, the plant alone, tau = 0 (eq. 1)
+ *   state[4]: q1, q1dot, q2, q2dot
+ *   out[4]: dq1, dq1dot, dq2, dq2dot
+ */
+void exo_lanes_rhsx_passive_lagrangian(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out)
+{
+   (void)t;
+EXO_SIMD
+   for (int l = 0; l < EXO_LANES; ++l) {
+   const double plant_m1 = p[0*EXO_LANES + l];
+   const double plant_l1 = p[2*EXO_LANES + l];
+   const double plant_d1 = p[4*EXO_LANES + l];
+   const double plant_I1 = p[6*EXO_LANES + l];
+   const double plant_m2 = p[1*EXO_LANES + l];
+   const double plant_l2 = p[3*EXO_LANES + l];
+   const double plant_d2 = p[5*EXO_LANES + l];
+   const double plant_I2 = p[7*EXO_LANES + l];
+   const double plant_g = p[8*EXO_LANES + l];
+   const double friction_eps = p[47*EXO_LANES + l];
+   const double tau_load1 = p[40*EXO_LANES + l];
+   const double friction_b1 = p[43*EXO_LANES + l];
+   const double friction_fc1 = p[45*EXO_LANES + l];
+   const double k11 = p[32*EXO_LANES + l];
+   const double r11 = p[36*EXO_LANES + l];
+   const double k12 = p[33*EXO_LANES + l];
+   const double r12 = p[37*EXO_LANES + l];
+   const double tau_load2 = p[41*EXO_LANES + l];
+   const double friction_b2 = p[44*EXO_LANES + l];
+   const double friction_fc2 = p[46*EXO_LANES + l];
+   const double k21 = p[34*EXO_LANES + l];
+   const double r21 = p[38*EXO_LANES + l];
+   const double k22 = p[35*EXO_LANES + l];
+   const double r22 = p[39*EXO_LANES + l];
+   const double q1 = state[0*EXO_LANES + l];
+   const double q1dot = state[1*EXO_LANES + l];
+   const double q2 = state[2*EXO_LANES + l];
+   const double q2dot = state[3*EXO_LANES + l];
+   const double on = dist_on[l];
+   const double sin_q1 = sin(q1);
+   const double cos_q1 = cos(q1);
+   const double sin_q2 = sin(q2);
+   const double cos_q2 = cos(q2);
+   const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
+   const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
+   const double x0 = plant_d2*plant_l1*plant_m2;
+   const double x1 = cos_q2*x0;
+   const double x2 = plant_d2*plant_d2;
+   const double x3 = plant_m2*x2;
+   const double x4 = plant_I2 + x3;
+   const double x5 = x1 + x4;
+   const double x6 = plant_m1*(plant_d1*plant_d1);
+   const double x7 = plant_l1*plant_l1;
+   const double x8 = plant_m2*x7;
+   const double x9 = x2*x7*(plant_m2*plant_m2);
+   const double x10 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 + x3*x6 + x9 - x9*cos_q2*cos_q2);
+   const double x11 = plant_g*plant_m2;
+   const double x12 = plant_d2*sin_q1_m_q2*x11;
+   const double x13 = sin_q2*x0;
+   const double x14 = 1.0/friction_eps;
+   const double x15 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
+   const double x16 = cos_q1_m_q2*plant_l2;
+   const double x17 = k12*(q1 - q1dot*r12) + k22*(q2 - q2dot*r22);
+   const double x18 = plant_l2*sin_q1_m_q2;
+   const double x19 = x10*(-friction_b2*q2dot + on*(tau_load2 - x15*x16 - x17*x18) + x12 - x13*q1dot*q1dot - ((friction_fc2 == 0) ? (
+      0
+   )
+   : (
+      friction_fc2*tanh(q2dot*x14)
+   )));
+   const double x20 = plant_l1*sin_q1;
+   const double x21 = x10*(-friction_b1*q1dot + on*(tau_load1 + x15*(cos_q1*plant_l1 + x16) + x17*(x18 + x20)) - plant_d1*plant_g*plant_m1*sin_q1 + 2*plant_d2*plant_l1*plant_m2*q1dot*q2dot*sin_q2 - x11*x20 - x12 - x13*q2dot*q2dot - ((friction_fc1 == 0) ? (
+      0
+   )
+   : (
+      friction_fc1*tanh(q1dot*x14)
+   )));
+   out[l] = q1dot;
+   out[EXO_LANES + l] = x19*x5 + x21*x4;
+   out[2*EXO_LANES + l] = q2dot;
+   out[3*EXO_LANES + l] = x19*(plant_I1 + 2*x1 + x4 + x6 + x8) + x21*x5;
+   }
+}
+
+/* state derivative, then the recorded outputs, with plant friction and actuator limit, the plant alone, tau = 0 (eq. 1)
+ *   state[4]: q1, q1dot, q2, q2dot
+ *   out[16]: dq1, dq1dot, dq2, dq2dot, tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
+ */
+void exo_lanes_recordx_passive_lagrangian(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out)
+{
+EXO_SIMD
+   for (int l = 0; l < EXO_LANES; ++l) {
+   const double plant_m1 = p[0*EXO_LANES + l];
+   const double plant_l1 = p[2*EXO_LANES + l];
+   const double plant_d1 = p[4*EXO_LANES + l];
+   const double plant_I1 = p[6*EXO_LANES + l];
+   const double plant_m2 = p[1*EXO_LANES + l];
+   const double plant_l2 = p[3*EXO_LANES + l];
+   const double plant_d2 = p[5*EXO_LANES + l];
+   const double plant_I2 = p[7*EXO_LANES + l];
+   const double plant_g = p[8*EXO_LANES + l];
+   const double friction_eps = p[47*EXO_LANES + l];
+   const double ref_amp1 = p[26*EXO_LANES + l];
+   const double ref_freq1 = p[28*EXO_LANES + l];
+   const double ref_offset1 = p[30*EXO_LANES + l];
+   const double tau_load1 = p[40*EXO_LANES + l];
+   const double friction_b1 = p[43*EXO_LANES + l];
+   const double friction_fc1 = p[45*EXO_LANES + l];
+   const double k11 = p[32*EXO_LANES + l];
+   const double r11 = p[36*EXO_LANES + l];
+   const double k12 = p[33*EXO_LANES + l];
+   const double r12 = p[37*EXO_LANES + l];
+   const double ref_amp2 = p[27*EXO_LANES + l];
+   const double ref_freq2 = p[29*EXO_LANES + l];
+   const double ref_offset2 = p[31*EXO_LANES + l];
+   const double tau_load2 = p[41*EXO_LANES + l];
+   const double friction_b2 = p[44*EXO_LANES + l];
+   const double friction_fc2 = p[46*EXO_LANES + l];
+   const double k21 = p[34*EXO_LANES + l];
+   const double r21 = p[38*EXO_LANES + l];
+   const double k22 = p[35*EXO_LANES + l];
+   const double r22 = p[39*EXO_LANES + l];
+   const double q1 = state[0*EXO_LANES + l];
+   const double q1dot = state[1*EXO_LANES + l];
+   const double q2 = state[2*EXO_LANES + l];
+   const double q2dot = state[3*EXO_LANES + l];
+   const double on = dist_on[l];
+   const double sin_q1 = sin(q1);
+   const double cos_q1 = cos(q1);
+   const double sin_q2 = sin(q2);
+   const double cos_q2 = cos(q2);
+   const double sin_ref_freq1t = sin(ref_freq1*t);
+   const double cos_ref_freq1t = cos(ref_freq1*t);
+   const double sin_ref_freq2t = sin(ref_freq2*t);
+   const double cos_ref_freq2t = cos(ref_freq2*t);
+   const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
+   const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
+   const double x0 = plant_d2*plant_l1*plant_m2;
+   const double x1 = cos_q2*x0;
+   const double x2 = plant_d2*plant_d2;
+   const double x3 = plant_m2*x2;
+   const double x4 = plant_I2 + x3;
+   const double x5 = x1 + x4;
+   const double x6 = plant_m1*(plant_d1*plant_d1);
+   const double x7 = plant_l1*plant_l1;
+   const double x8 = plant_m2*x7;
+   const double x9 = x2*x7*(plant_m2*plant_m2);
+   const double x10 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 + x3*x6 + x9 - x9*cos_q2*cos_q2);
+   const double x11 = plant_g*plant_m2;
+   const double x12 = plant_d2*sin_q1_m_q2*x11;
+   const double x13 = sin_q2*x0;
+   const double x14 = 1.0/friction_eps;
+   const double x15 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
+   const double x16 = cos_q1_m_q2*plant_l2;
+   const double x17 = k12*(q1 - q1dot*r12) + k22*(q2 - q2dot*r22);
+   const double x18 = plant_l2*sin_q1_m_q2;
+   const double x19 = tau_load2 - x15*x16 - x17*x18;
+   const double x20 = x10*(-friction_b2*q2dot + on*x19 + x12 - x13*q1dot*q1dot - ((friction_fc2 == 0) ? (
+      0
+   )
+   : (
+      friction_fc2*tanh(q2dot*x14)
+   )));
+   const double x21 = plant_l1*sin_q1;
+   const double x22 = tau_load1 + x15*(cos_q1*plant_l1 + x16) + x17*(x18 + x21);
+   const double x23 = x10*(-friction_b1*q1dot + on*x22 - plant_d1*plant_g*plant_m1*sin_q1 + 2*plant_d2*plant_l1*plant_m2*q1dot*q2dot*sin_q2 - x11*x21 - x12 - x13*q2dot*q2dot - ((friction_fc1 == 0) ? (
+      0
+   )
+   : (
+      friction_fc1*tanh(q1dot*x14)
+   )));
+   out[l] = q1dot;
+   out[EXO_LANES + l] = x20*x5 + x23*x4;
+   out[2*EXO_LANES + l] = q2dot;
+   out[3*EXO_LANES + l] = x20*(plant_I1 + 2*x1 + x4 + x6 + x8) + x23*x5;
+   out[4*EXO_LANES + l] = 0;
+   out[5*EXO_LANES + l] = 0;
+   out[6*EXO_LANES + l] = on*x22;
+   out[7*EXO_LANES + l] = on*x19;
+   out[8*EXO_LANES + l] = 0;
+   out[9*EXO_LANES + l] = 0;
+   out[10*EXO_LANES + l] = 0;
+   out[11*EXO_LANES + l] = 0;
+   out[12*EXO_LANES + l] = ref_amp1*sin_ref_freq1t + ref_offset1;
+   out[13*EXO_LANES + l] = cos_ref_freq1t*ref_amp1*ref_freq1;
+   out[14*EXO_LANES + l] = ref_amp2*sin_ref_freq2t + ref_offset2;
+   out[15*EXO_LANES + l] = cos_ref_freq2t*ref_amp2*ref_freq2;
+   }
+}
+
+/* closed-loop state derivative, with plant friction and actuator limit, the plant alone, tau = 0 (eq. 1)
+ *   state[4]: q1, q1dot, q2, q2dot
+ *   out[4]: dq1, dq1dot, dq2, dq2dot
+ */
+void exo_lanes_rhsx_passive_paper(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out)
+{
+   (void)t;
+EXO_SIMD
+   for (int l = 0; l < EXO_LANES; ++l) {
+   const double plant_m1 = p[0*EXO_LANES + l];
+   const double plant_l1 = p[2*EXO_LANES + l];
+   const double plant_d1 = p[4*EXO_LANES + l];
+   const double plant_I1 = p[6*EXO_LANES + l];
+   const double plant_m2 = p[1*EXO_LANES + l];
+   const double plant_l2 = p[3*EXO_LANES + l];
+   const double plant_d2 = p[5*EXO_LANES + l];
+   const double plant_I2 = p[7*EXO_LANES + l];
+   const double plant_g = p[8*EXO_LANES + l];
+   const double friction_eps = p[47*EXO_LANES + l];
+   const double tau_load1 = p[40*EXO_LANES + l];
+   const double friction_b1 = p[43*EXO_LANES + l];
+   const double friction_fc1 = p[45*EXO_LANES + l];
+   const double k11 = p[32*EXO_LANES + l];
+   const double r11 = p[36*EXO_LANES + l];
+   const double k12 = p[33*EXO_LANES + l];
+   const double r12 = p[37*EXO_LANES + l];
+   const double tau_load2 = p[41*EXO_LANES + l];
+   const double friction_b2 = p[44*EXO_LANES + l];
+   const double friction_fc2 = p[46*EXO_LANES + l];
+   const double k21 = p[34*EXO_LANES + l];
+   const double r21 = p[38*EXO_LANES + l];
+   const double k22 = p[35*EXO_LANES + l];
+   const double r22 = p[39*EXO_LANES + l];
+   const double q1 = state[0*EXO_LANES + l];
+   const double q1dot = state[1*EXO_LANES + l];
+   const double q2 = state[2*EXO_LANES + l];
+   const double q2dot = state[3*EXO_LANES + l];
+   const double on = dist_on[l];
+   const double sin_q1 = sin(q1);
+   const double cos_q1 = cos(q1);
+   const double sin_q2 = sin(q2);
+   const double cos_q2 = cos(q2);
+   const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
+   const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
+   const double x0 = plant_d2*plant_l1*plant_m2;
+   const double x1 = cos_q2*x0;
+   const double x2 = plant_d2*plant_d2;
+   const double x3 = plant_m2*x2;
+   const double x4 = plant_I2 + x3;
+   const double x5 = -x1 - x4;
+   const double x6 = plant_m1*(plant_d1*plant_d1);
+   const double x7 = plant_l1*plant_l1;
+   const double x8 = plant_m2*x7;
+   const double x9 = x2*x7*(plant_m2*plant_m2);
+   const double x10 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 + x3*x6 + x9 - x9*cos_q2*cos_q2);
+   const double x11 = plant_g*plant_m2;
+   const double x12 = plant_d2*sin_q1_m_q2*x11;
+   const double x13 = sin_q2*x0;
+   const double x14 = 1.0/friction_eps;
+   const double x15 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
+   const double x16 = cos_q1_m_q2*plant_l2;
+   const double x17 = k12*(q1 - q1dot*r12) + k22*(q2 - q2dot*r22);
+   const double x18 = plant_l2*sin_q1_m_q2;
+   const double x19 = x10*(-friction_b2*q2dot + on*(tau_load2 - x15*x16 - x17*x18) - x12 - x13*q1dot*q1dot - ((friction_fc2 == 0) ? (
+      0
+   )
+   : (
+      friction_fc2*tanh(q2dot*x14)
+   )));
+   const double x20 = plant_l1*sin_q1;
+   const double x21 = x10*(-friction_b1*q1dot + on*(tau_load1 + x15*(cos_q1*plant_l1 + x16) + x17*(x18 + x20)) - plant_d1*plant_g*plant_m1*sin_q1 + 2*plant_d2*plant_l1*plant_m2*q1dot*q2dot*sin_q2 - x11*x20 - x12 - x13*q2dot*q2dot - ((friction_fc1 == 0) ? (
+      0
+   )
+   : (
+      friction_fc1*tanh(q1dot*x14)
+   )));
+   out[l] = q1dot;
+   out[EXO_LANES + l] = x19*x5 + x21*x4;
+   out[2*EXO_LANES + l] = q2dot;
+   out[3*EXO_LANES + l] = x19*(plant_I1 + 2*x1 + x4 + x6 + x8) + x21*x5;
+   }
+}
+
+/* state derivative, then the recorded outputs, with plant friction and actuator limit, the plant alone, tau = 0 (eq. 1)
+ *   state[4]: q1, q1dot, q2, q2dot
+ *   out[16]: dq1, dq1dot, dq2, dq2dot, tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
+ */
+void exo_lanes_recordx_passive_paper(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out)
+{
+EXO_SIMD
+   for (int l = 0; l < EXO_LANES; ++l) {
+   const double plant_m1 = p[0*EXO_LANES + l];
+   const double plant_l1 = p[2*EXO_LANES + l];
+   const double plant_d1 = p[4*EXO_LANES + l];
+   const double plant_I1 = p[6*EXO_LANES + l];
+   const double plant_m2 = p[1*EXO_LANES + l];
+   const double plant_l2 = p[3*EXO_LANES + l];
+   const double plant_d2 = p[5*EXO_LANES + l];
+   const double plant_I2 = p[7*EXO_LANES + l];
+   const double plant_g = p[8*EXO_LANES + l];
+   const double friction_eps = p[47*EXO_LANES + l];
+   const double ref_amp1 = p[26*EXO_LANES + l];
+   const double ref_freq1 = p[28*EXO_LANES + l];
+   const double ref_offset1 = p[30*EXO_LANES + l];
+   const double tau_load1 = p[40*EXO_LANES + l];
+   const double friction_b1 = p[43*EXO_LANES + l];
+   const double friction_fc1 = p[45*EXO_LANES + l];
+   const double k11 = p[32*EXO_LANES + l];
+   const double r11 = p[36*EXO_LANES + l];
+   const double k12 = p[33*EXO_LANES + l];
+   const double r12 = p[37*EXO_LANES + l];
+   const double ref_amp2 = p[27*EXO_LANES + l];
+   const double ref_freq2 = p[29*EXO_LANES + l];
+   const double ref_offset2 = p[31*EXO_LANES + l];
+   const double tau_load2 = p[41*EXO_LANES + l];
+   const double friction_b2 = p[44*EXO_LANES + l];
+   const double friction_fc2 = p[46*EXO_LANES + l];
+   const double k21 = p[34*EXO_LANES + l];
+   const double r21 = p[38*EXO_LANES + l];
+   const double k22 = p[35*EXO_LANES + l];
+   const double r22 = p[39*EXO_LANES + l];
+   const double q1 = state[0*EXO_LANES + l];
+   const double q1dot = state[1*EXO_LANES + l];
+   const double q2 = state[2*EXO_LANES + l];
+   const double q2dot = state[3*EXO_LANES + l];
+   const double on = dist_on[l];
+   const double sin_q1 = sin(q1);
+   const double cos_q1 = cos(q1);
+   const double sin_q2 = sin(q2);
+   const double cos_q2 = cos(q2);
+   const double sin_ref_freq1t = sin(ref_freq1*t);
+   const double cos_ref_freq1t = cos(ref_freq1*t);
+   const double sin_ref_freq2t = sin(ref_freq2*t);
+   const double cos_ref_freq2t = cos(ref_freq2*t);
+   const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
+   const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
+   const double x0 = plant_d2*plant_l1*plant_m2;
+   const double x1 = cos_q2*x0;
+   const double x2 = plant_d2*plant_d2;
+   const double x3 = plant_m2*x2;
+   const double x4 = plant_I2 + x3;
+   const double x5 = -x1 - x4;
+   const double x6 = plant_m1*(plant_d1*plant_d1);
+   const double x7 = plant_l1*plant_l1;
+   const double x8 = plant_m2*x7;
+   const double x9 = x2*x7*(plant_m2*plant_m2);
+   const double x10 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 + x3*x6 + x9 - x9*cos_q2*cos_q2);
+   const double x11 = plant_g*plant_m2;
+   const double x12 = plant_d2*sin_q1_m_q2*x11;
+   const double x13 = sin_q2*x0;
+   const double x14 = 1.0/friction_eps;
+   const double x15 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
+   const double x16 = cos_q1_m_q2*plant_l2;
+   const double x17 = k12*(q1 - q1dot*r12) + k22*(q2 - q2dot*r22);
+   const double x18 = plant_l2*sin_q1_m_q2;
+   const double x19 = tau_load2 - x15*x16 - x17*x18;
+   const double x20 = x10*(-friction_b2*q2dot + on*x19 - x12 - x13*q1dot*q1dot - ((friction_fc2 == 0) ? (
+      0
+   )
+   : (
+      friction_fc2*tanh(q2dot*x14)
+   )));
+   const double x21 = plant_l1*sin_q1;
+   const double x22 = tau_load1 + x15*(cos_q1*plant_l1 + x16) + x17*(x18 + x21);
+   const double x23 = x10*(-friction_b1*q1dot + on*x22 - plant_d1*plant_g*plant_m1*sin_q1 + 2*plant_d2*plant_l1*plant_m2*q1dot*q2dot*sin_q2 - x11*x21 - x12 - x13*q2dot*q2dot - ((friction_fc1 == 0) ? (
+      0
+   )
+   : (
+      friction_fc1*tanh(q1dot*x14)
+   )));
+   out[l] = q1dot;
+   out[EXO_LANES + l] = x20*x5 + x23*x4;
+   out[2*EXO_LANES + l] = q2dot;
+   out[3*EXO_LANES + l] = x20*(plant_I1 + 2*x1 + x4 + x6 + x8) + x23*x5;
+   out[4*EXO_LANES + l] = 0;
+   out[5*EXO_LANES + l] = 0;
+   out[6*EXO_LANES + l] = on*x22;
+   out[7*EXO_LANES + l] = on*x19;
+   out[8*EXO_LANES + l] = 0;
+   out[9*EXO_LANES + l] = 0;
+   out[10*EXO_LANES + l] = 0;
+   out[11*EXO_LANES + l] = 0;
+   out[12*EXO_LANES + l] = ref_amp1*sin_ref_freq1t + ref_offset1;
+   out[13*EXO_LANES + l] = cos_ref_freq1t*ref_amp1*ref_freq1;
+   out[14*EXO_LANES + l] = ref_amp2*sin_ref_freq2t + ref_offset2;
+   out[15*EXO_LANES + l] = cos_ref_freq2t*ref_amp2*ref_freq2;
+   }
+}
+
+/* closed-loop state derivative, with plant friction and actuator limit, the plant with a held torque u (a sampled-data controller's zero-order hold)
+ *   state[6]: q1, q1dot, q2, q2dot, u1, u2
+ *   out[6]: dq1, dq1dot, dq2, dq2dot, du1, du2
+ */
+void exo_lanes_rhsx_driven_lagrangian(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out)
+{
+   (void)t;
+EXO_SIMD
+   for (int l = 0; l < EXO_LANES; ++l) {
+   const double plant_m1 = p[0*EXO_LANES + l];
+   const double plant_l1 = p[2*EXO_LANES + l];
+   const double plant_d1 = p[4*EXO_LANES + l];
+   const double plant_I1 = p[6*EXO_LANES + l];
+   const double plant_m2 = p[1*EXO_LANES + l];
+   const double plant_l2 = p[3*EXO_LANES + l];
+   const double plant_d2 = p[5*EXO_LANES + l];
+   const double plant_I2 = p[7*EXO_LANES + l];
+   const double plant_g = p[8*EXO_LANES + l];
+   const double friction_eps = p[47*EXO_LANES + l];
+   const double tau_load1 = p[40*EXO_LANES + l];
+   const double friction_b1 = p[43*EXO_LANES + l];
+   const double friction_fc1 = p[45*EXO_LANES + l];
+   const double tau_max1 = p[48*EXO_LANES + l];
+   const double k11 = p[32*EXO_LANES + l];
+   const double r11 = p[36*EXO_LANES + l];
+   const double k12 = p[33*EXO_LANES + l];
+   const double r12 = p[37*EXO_LANES + l];
+   const double tau_load2 = p[41*EXO_LANES + l];
+   const double friction_b2 = p[44*EXO_LANES + l];
+   const double friction_fc2 = p[46*EXO_LANES + l];
+   const double tau_max2 = p[49*EXO_LANES + l];
+   const double k21 = p[34*EXO_LANES + l];
+   const double r21 = p[38*EXO_LANES + l];
+   const double k22 = p[35*EXO_LANES + l];
+   const double r22 = p[39*EXO_LANES + l];
+   const double q1 = state[0*EXO_LANES + l];
+   const double q1dot = state[1*EXO_LANES + l];
+   const double q2 = state[2*EXO_LANES + l];
+   const double q2dot = state[3*EXO_LANES + l];
+   const double u1 = state[4*EXO_LANES + l];
+   const double u2 = state[5*EXO_LANES + l];
+   const double on = dist_on[l];
+   const double sin_q1 = sin(q1);
+   const double cos_q1 = cos(q1);
+   const double sin_q2 = sin(q2);
+   const double cos_q2 = cos(q2);
+   const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
+   const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
+   const double x0 = plant_d2*plant_l1*plant_m2;
+   const double x1 = cos_q2*x0;
+   const double x2 = plant_d2*plant_d2;
+   const double x3 = plant_m2*x2;
+   const double x4 = plant_I2 + x3;
+   const double x5 = x1 + x4;
+   const double x6 = plant_m1*(plant_d1*plant_d1);
+   const double x7 = plant_l1*plant_l1;
+   const double x8 = plant_m2*x7;
+   const double x9 = x2*x7*(plant_m2*plant_m2);
+   const double x10 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 + x3*x6 + x9 - x9*cos_q2*cos_q2);
+   const double x11 = plant_g*plant_m2;
+   const double x12 = plant_d2*sin_q1_m_q2*x11;
+   const double x13 = sin_q2*x0;
+   const double x14 = 1.0/friction_eps;
+   const double x15 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
+   const double x16 = cos_q1_m_q2*plant_l2;
+   const double x17 = k12*(q1 - q1dot*r12) + k22*(q2 - q2dot*r22);
+   const double x18 = plant_l2*sin_q1_m_q2;
+   const double x19 = x10*(-friction_b2*q2dot + on*(tau_load2 - x15*x16 - x17*x18) + x12 - x13*q1dot*q1dot - ((friction_fc2 == 0) ? (
+      0
+   )
+   : (
+      friction_fc2*tanh(q2dot*x14)
+   )) + fmin(fmax(u2, -tau_max2), tau_max2));
+   const double x20 = plant_l1*sin_q1;
+   const double x21 = x10*(-friction_b1*q1dot + on*(tau_load1 + x15*(cos_q1*plant_l1 + x16) + x17*(x18 + x20)) - plant_d1*plant_g*plant_m1*sin_q1 + 2*plant_d2*plant_l1*plant_m2*q1dot*q2dot*sin_q2 - x11*x20 - x12 - x13*q2dot*q2dot - ((friction_fc1 == 0) ? (
+      0
+   )
+   : (
+      friction_fc1*tanh(q1dot*x14)
+   )) + fmin(fmax(u1, -tau_max1), tau_max1));
+   out[l] = q1dot;
+   out[EXO_LANES + l] = x19*x5 + x21*x4;
+   out[2*EXO_LANES + l] = q2dot;
+   out[3*EXO_LANES + l] = x19*(plant_I1 + 2*x1 + x4 + x6 + x8) + x21*x5;
+   out[4*EXO_LANES + l] = 0;
+   out[5*EXO_LANES + l] = 0;
+   }
+}
+
+/* state derivative, then the recorded outputs, with plant friction and actuator limit, the plant with a held torque u (a sampled-data controller's zero-order hold)
+ *   state[6]: q1, q1dot, q2, q2dot, u1, u2
+ *   out[18]: dq1, dq1dot, dq2, dq2dot, du1, du2, tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
+ */
+void exo_lanes_recordx_driven_lagrangian(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out)
+{
+EXO_SIMD
+   for (int l = 0; l < EXO_LANES; ++l) {
+   const double plant_m1 = p[0*EXO_LANES + l];
+   const double plant_l1 = p[2*EXO_LANES + l];
+   const double plant_d1 = p[4*EXO_LANES + l];
+   const double plant_I1 = p[6*EXO_LANES + l];
+   const double plant_m2 = p[1*EXO_LANES + l];
+   const double plant_l2 = p[3*EXO_LANES + l];
+   const double plant_d2 = p[5*EXO_LANES + l];
+   const double plant_I2 = p[7*EXO_LANES + l];
+   const double plant_g = p[8*EXO_LANES + l];
+   const double friction_eps = p[47*EXO_LANES + l];
+   const double ref_amp1 = p[26*EXO_LANES + l];
+   const double ref_freq1 = p[28*EXO_LANES + l];
+   const double ref_offset1 = p[30*EXO_LANES + l];
+   const double tau_load1 = p[40*EXO_LANES + l];
+   const double friction_b1 = p[43*EXO_LANES + l];
+   const double friction_fc1 = p[45*EXO_LANES + l];
+   const double tau_max1 = p[48*EXO_LANES + l];
+   const double k11 = p[32*EXO_LANES + l];
+   const double r11 = p[36*EXO_LANES + l];
+   const double k12 = p[33*EXO_LANES + l];
+   const double r12 = p[37*EXO_LANES + l];
+   const double ref_amp2 = p[27*EXO_LANES + l];
+   const double ref_freq2 = p[29*EXO_LANES + l];
+   const double ref_offset2 = p[31*EXO_LANES + l];
+   const double tau_load2 = p[41*EXO_LANES + l];
+   const double friction_b2 = p[44*EXO_LANES + l];
+   const double friction_fc2 = p[46*EXO_LANES + l];
+   const double tau_max2 = p[49*EXO_LANES + l];
+   const double k21 = p[34*EXO_LANES + l];
+   const double r21 = p[38*EXO_LANES + l];
+   const double k22 = p[35*EXO_LANES + l];
+   const double r22 = p[39*EXO_LANES + l];
+   const double q1 = state[0*EXO_LANES + l];
+   const double q1dot = state[1*EXO_LANES + l];
+   const double q2 = state[2*EXO_LANES + l];
+   const double q2dot = state[3*EXO_LANES + l];
+   const double u1 = state[4*EXO_LANES + l];
+   const double u2 = state[5*EXO_LANES + l];
+   const double on = dist_on[l];
+   const double sin_q1 = sin(q1);
+   const double cos_q1 = cos(q1);
+   const double sin_q2 = sin(q2);
+   const double cos_q2 = cos(q2);
+   const double sin_ref_freq1t = sin(ref_freq1*t);
+   const double cos_ref_freq1t = cos(ref_freq1*t);
+   const double sin_ref_freq2t = sin(ref_freq2*t);
+   const double cos_ref_freq2t = cos(ref_freq2*t);
+   const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
+   const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
+   const double x0 = plant_d2*plant_l1*plant_m2;
+   const double x1 = cos_q2*x0;
+   const double x2 = plant_d2*plant_d2;
+   const double x3 = plant_m2*x2;
+   const double x4 = plant_I2 + x3;
+   const double x5 = x1 + x4;
+   const double x6 = plant_m1*(plant_d1*plant_d1);
+   const double x7 = plant_l1*plant_l1;
+   const double x8 = plant_m2*x7;
+   const double x9 = x2*x7*(plant_m2*plant_m2);
+   const double x10 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 + x3*x6 + x9 - x9*cos_q2*cos_q2);
+   const double x11 = plant_g*plant_m2;
+   const double x12 = plant_d2*sin_q1_m_q2*x11;
+   const double x13 = fmin(fmax(u2, -tau_max2), tau_max2);
+   const double x14 = sin_q2*x0;
+   const double x15 = 1.0/friction_eps;
+   const double x16 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
+   const double x17 = cos_q1_m_q2*plant_l2;
+   const double x18 = k12*(q1 - q1dot*r12) + k22*(q2 - q2dot*r22);
+   const double x19 = plant_l2*sin_q1_m_q2;
+   const double x20 = on*(tau_load2 - x16*x17 - x18*x19);
+   const double x21 = x10*(-friction_b2*q2dot + x12 + x13 - x14*q1dot*q1dot + x20 - ((friction_fc2 == 0) ? (
+      0
+   )
+   : (
+      friction_fc2*tanh(q2dot*x15)
+   )));
+   const double x22 = plant_l1*sin_q1;
+   const double x23 = fmin(fmax(u1, -tau_max1), tau_max1);
+   const double x24 = tau_load1 + x16*(cos_q1*plant_l1 + x17) + x18*(x19 + x22);
+   const double x25 = x10*(-friction_b1*q1dot + on*x24 - plant_d1*plant_g*plant_m1*sin_q1 + 2*plant_d2*plant_l1*plant_m2*q1dot*q2dot*sin_q2 - x11*x22 - x12 - x14*q2dot*q2dot + x23 - ((friction_fc1 == 0) ? (
+      0
+   )
+   : (
+      friction_fc1*tanh(q1dot*x15)
+   )));
+   out[l] = q1dot;
+   out[EXO_LANES + l] = x21*x5 + x25*x4;
+   out[2*EXO_LANES + l] = q2dot;
+   out[3*EXO_LANES + l] = x21*(plant_I1 + 2*x1 + x4 + x6 + x8) + x25*x5;
+   out[4*EXO_LANES + l] = 0;
+   out[5*EXO_LANES + l] = 0;
+   out[6*EXO_LANES + l] = x23;
+   out[7*EXO_LANES + l] = x13;
+   out[8*EXO_LANES + l] = on*x24;
+   out[9*EXO_LANES + l] = x20;
+   out[10*EXO_LANES + l] = 0;
+   out[11*EXO_LANES + l] = 0;
+   out[12*EXO_LANES + l] = 0;
+   out[13*EXO_LANES + l] = 0;
+   out[14*EXO_LANES + l] = ref_amp1*sin_ref_freq1t + ref_offset1;
+   out[15*EXO_LANES + l] = cos_ref_freq1t*ref_amp1*ref_freq1;
+   out[16*EXO_LANES + l] = ref_amp2*sin_ref_freq2t + ref_offset2;
+   out[17*EXO_LANES + l] = cos_ref_freq2t*ref_amp2*ref_freq2;
+   }
+}
+
+/* closed-loop state derivative, with plant friction and actuator limit, the plant with a held torque u (a sampled-data controller's zero-order hold)
+ *   state[6]: q1, q1dot, q2, q2dot, u1, u2
+ *   out[6]: dq1, dq1dot, dq2, dq2dot, du1, du2
+ */
+void exo_lanes_rhsx_driven_paper(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out)
+{
+   (void)t;
+EXO_SIMD
+   for (int l = 0; l < EXO_LANES; ++l) {
+   const double plant_m1 = p[0*EXO_LANES + l];
+   const double plant_l1 = p[2*EXO_LANES + l];
+   const double plant_d1 = p[4*EXO_LANES + l];
+   const double plant_I1 = p[6*EXO_LANES + l];
+   const double plant_m2 = p[1*EXO_LANES + l];
+   const double plant_l2 = p[3*EXO_LANES + l];
+   const double plant_d2 = p[5*EXO_LANES + l];
+   const double plant_I2 = p[7*EXO_LANES + l];
+   const double plant_g = p[8*EXO_LANES + l];
+   const double friction_eps = p[47*EXO_LANES + l];
+   const double tau_load1 = p[40*EXO_LANES + l];
+   const double friction_b1 = p[43*EXO_LANES + l];
+   const double friction_fc1 = p[45*EXO_LANES + l];
+   const double tau_max1 = p[48*EXO_LANES + l];
+   const double k11 = p[32*EXO_LANES + l];
+   const double r11 = p[36*EXO_LANES + l];
+   const double k12 = p[33*EXO_LANES + l];
+   const double r12 = p[37*EXO_LANES + l];
+   const double tau_load2 = p[41*EXO_LANES + l];
+   const double friction_b2 = p[44*EXO_LANES + l];
+   const double friction_fc2 = p[46*EXO_LANES + l];
+   const double tau_max2 = p[49*EXO_LANES + l];
+   const double k21 = p[34*EXO_LANES + l];
+   const double r21 = p[38*EXO_LANES + l];
+   const double k22 = p[35*EXO_LANES + l];
+   const double r22 = p[39*EXO_LANES + l];
+   const double q1 = state[0*EXO_LANES + l];
+   const double q1dot = state[1*EXO_LANES + l];
+   const double q2 = state[2*EXO_LANES + l];
+   const double q2dot = state[3*EXO_LANES + l];
+   const double u1 = state[4*EXO_LANES + l];
+   const double u2 = state[5*EXO_LANES + l];
+   const double on = dist_on[l];
+   const double sin_q1 = sin(q1);
+   const double cos_q1 = cos(q1);
+   const double sin_q2 = sin(q2);
+   const double cos_q2 = cos(q2);
+   const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
+   const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
+   const double x0 = plant_d2*plant_l1*plant_m2;
+   const double x1 = cos_q2*x0;
+   const double x2 = plant_d2*plant_d2;
+   const double x3 = plant_m2*x2;
+   const double x4 = plant_I2 + x3;
+   const double x5 = -x1 - x4;
+   const double x6 = plant_m1*(plant_d1*plant_d1);
+   const double x7 = plant_l1*plant_l1;
+   const double x8 = plant_m2*x7;
+   const double x9 = x2*x7*(plant_m2*plant_m2);
+   const double x10 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 + x3*x6 + x9 - x9*cos_q2*cos_q2);
+   const double x11 = plant_g*plant_m2;
+   const double x12 = plant_d2*sin_q1_m_q2*x11;
+   const double x13 = sin_q2*x0;
+   const double x14 = 1.0/friction_eps;
+   const double x15 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
+   const double x16 = cos_q1_m_q2*plant_l2;
+   const double x17 = k12*(q1 - q1dot*r12) + k22*(q2 - q2dot*r22);
+   const double x18 = plant_l2*sin_q1_m_q2;
+   const double x19 = x10*(-friction_b2*q2dot + on*(tau_load2 - x15*x16 - x17*x18) - x12 - x13*q1dot*q1dot - ((friction_fc2 == 0) ? (
+      0
+   )
+   : (
+      friction_fc2*tanh(q2dot*x14)
+   )) + fmin(fmax(u2, -tau_max2), tau_max2));
+   const double x20 = plant_l1*sin_q1;
+   const double x21 = x10*(-friction_b1*q1dot + on*(tau_load1 + x15*(cos_q1*plant_l1 + x16) + x17*(x18 + x20)) - plant_d1*plant_g*plant_m1*sin_q1 + 2*plant_d2*plant_l1*plant_m2*q1dot*q2dot*sin_q2 - x11*x20 - x12 - x13*q2dot*q2dot - ((friction_fc1 == 0) ? (
+      0
+   )
+   : (
+      friction_fc1*tanh(q1dot*x14)
+   )) + fmin(fmax(u1, -tau_max1), tau_max1));
+   out[l] = q1dot;
+   out[EXO_LANES + l] = x19*x5 + x21*x4;
+   out[2*EXO_LANES + l] = q2dot;
+   out[3*EXO_LANES + l] = x19*(plant_I1 + 2*x1 + x4 + x6 + x8) + x21*x5;
+   out[4*EXO_LANES + l] = 0;
+   out[5*EXO_LANES + l] = 0;
+   }
+}
+
+/* state derivative, then the recorded outputs, with plant friction and actuator limit, the plant with a held torque u (a sampled-data controller's zero-order hold)
+ *   state[6]: q1, q1dot, q2, q2dot, u1, u2
+ *   out[18]: dq1, dq1dot, dq2, dq2dot, du1, du2, tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
+ */
+void exo_lanes_recordx_driven_paper(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out)
+{
+EXO_SIMD
+   for (int l = 0; l < EXO_LANES; ++l) {
+   const double plant_m1 = p[0*EXO_LANES + l];
+   const double plant_l1 = p[2*EXO_LANES + l];
+   const double plant_d1 = p[4*EXO_LANES + l];
+   const double plant_I1 = p[6*EXO_LANES + l];
+   const double plant_m2 = p[1*EXO_LANES + l];
+   const double plant_l2 = p[3*EXO_LANES + l];
+   const double plant_d2 = p[5*EXO_LANES + l];
+   const double plant_I2 = p[7*EXO_LANES + l];
+   const double plant_g = p[8*EXO_LANES + l];
+   const double friction_eps = p[47*EXO_LANES + l];
+   const double ref_amp1 = p[26*EXO_LANES + l];
+   const double ref_freq1 = p[28*EXO_LANES + l];
+   const double ref_offset1 = p[30*EXO_LANES + l];
+   const double tau_load1 = p[40*EXO_LANES + l];
+   const double friction_b1 = p[43*EXO_LANES + l];
+   const double friction_fc1 = p[45*EXO_LANES + l];
+   const double tau_max1 = p[48*EXO_LANES + l];
+   const double k11 = p[32*EXO_LANES + l];
+   const double r11 = p[36*EXO_LANES + l];
+   const double k12 = p[33*EXO_LANES + l];
+   const double r12 = p[37*EXO_LANES + l];
+   const double ref_amp2 = p[27*EXO_LANES + l];
+   const double ref_freq2 = p[29*EXO_LANES + l];
+   const double ref_offset2 = p[31*EXO_LANES + l];
+   const double tau_load2 = p[41*EXO_LANES + l];
+   const double friction_b2 = p[44*EXO_LANES + l];
+   const double friction_fc2 = p[46*EXO_LANES + l];
+   const double tau_max2 = p[49*EXO_LANES + l];
+   const double k21 = p[34*EXO_LANES + l];
+   const double r21 = p[38*EXO_LANES + l];
+   const double k22 = p[35*EXO_LANES + l];
+   const double r22 = p[39*EXO_LANES + l];
+   const double q1 = state[0*EXO_LANES + l];
+   const double q1dot = state[1*EXO_LANES + l];
+   const double q2 = state[2*EXO_LANES + l];
+   const double q2dot = state[3*EXO_LANES + l];
+   const double u1 = state[4*EXO_LANES + l];
+   const double u2 = state[5*EXO_LANES + l];
+   const double on = dist_on[l];
+   const double sin_q1 = sin(q1);
+   const double cos_q1 = cos(q1);
+   const double sin_q2 = sin(q2);
+   const double cos_q2 = cos(q2);
+   const double sin_ref_freq1t = sin(ref_freq1*t);
+   const double cos_ref_freq1t = cos(ref_freq1*t);
+   const double sin_ref_freq2t = sin(ref_freq2*t);
+   const double cos_ref_freq2t = cos(ref_freq2*t);
+   const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
+   const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
+   const double x0 = plant_d2*plant_l1*plant_m2;
+   const double x1 = cos_q2*x0;
+   const double x2 = plant_d2*plant_d2;
+   const double x3 = plant_m2*x2;
+   const double x4 = plant_I2 + x3;
+   const double x5 = -x1 - x4;
+   const double x6 = plant_m1*(plant_d1*plant_d1);
+   const double x7 = plant_l1*plant_l1;
+   const double x8 = plant_m2*x7;
+   const double x9 = x2*x7*(plant_m2*plant_m2);
+   const double x10 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 + x3*x6 + x9 - x9*cos_q2*cos_q2);
+   const double x11 = plant_g*plant_m2;
+   const double x12 = plant_d2*sin_q1_m_q2*x11;
+   const double x13 = sin_q2*x0;
+   const double x14 = fmin(fmax(u2, -tau_max2), tau_max2);
+   const double x15 = 1.0/friction_eps;
+   const double x16 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
+   const double x17 = cos_q1_m_q2*plant_l2;
+   const double x18 = k12*(q1 - q1dot*r12) + k22*(q2 - q2dot*r22);
+   const double x19 = plant_l2*sin_q1_m_q2;
+   const double x20 = tau_load2 - x16*x17 - x18*x19;
+   const double x21 = x10*(-friction_b2*q2dot + on*x20 - x12 - x13*q1dot*q1dot + x14 - ((friction_fc2 == 0) ? (
+      0
+   )
+   : (
+      friction_fc2*tanh(q2dot*x15)
+   )));
+   const double x22 = plant_l1*sin_q1;
+   const double x23 = fmin(fmax(u1, -tau_max1), tau_max1);
+   const double x24 = tau_load1 + x16*(cos_q1*plant_l1 + x17) + x18*(x19 + x22);
+   const double x25 = x10*(-friction_b1*q1dot + on*x24 - plant_d1*plant_g*plant_m1*sin_q1 + 2*plant_d2*plant_l1*plant_m2*q1dot*q2dot*sin_q2 - x11*x22 - x12 - x13*q2dot*q2dot + x23 - ((friction_fc1 == 0) ? (
+      0
+   )
+   : (
+      friction_fc1*tanh(q1dot*x15)
+   )));
+   out[l] = q1dot;
+   out[EXO_LANES + l] = x21*x5 + x25*x4;
+   out[2*EXO_LANES + l] = q2dot;
+   out[3*EXO_LANES + l] = x21*(plant_I1 + 2*x1 + x4 + x6 + x8) + x25*x5;
+   out[4*EXO_LANES + l] = 0;
+   out[5*EXO_LANES + l] = 0;
+   out[6*EXO_LANES + l] = x23;
+   out[7*EXO_LANES + l] = x14;
+   out[8*EXO_LANES + l] = on*x24;
+   out[9*EXO_LANES + l] = on*x20;
+   out[10*EXO_LANES + l] = 0;
+   out[11*EXO_LANES + l] = 0;
+   out[12*EXO_LANES + l] = 0;
+   out[13*EXO_LANES + l] = 0;
+   out[14*EXO_LANES + l] = ref_amp1*sin_ref_freq1t + ref_offset1;
+   out[15*EXO_LANES + l] = cos_ref_freq1t*ref_amp1*ref_freq1;
+   out[16*EXO_LANES + l] = ref_amp2*sin_ref_freq2t + ref_offset2;
+   out[17*EXO_LANES + l] = cos_ref_freq2t*ref_amp2*ref_freq2;
+   }
+}
+
+/* closed-loop state derivative, with plant friction and actuator limit, section 6.1: flatness law (18-19) without DO
+ *   state[4]: q1, q1dot, q2, q2dot
+ *   out[4]: dq1, dq1dot, dq2, dq2dot
+ */
+void exo_lanes_rhsx_nominal_lagrangian(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out)
+{
+EXO_SIMD
+   for (int l = 0; l < EXO_LANES; ++l) {
+   const double plant_m1 = p[0*EXO_LANES + l];
+   const double plant_l1 = p[2*EXO_LANES + l];
+   const double plant_d1 = p[4*EXO_LANES + l];
+   const double plant_I1 = p[6*EXO_LANES + l];
+   const double plant_m2 = p[1*EXO_LANES + l];
+   const double plant_l2 = p[3*EXO_LANES + l];
+   const double plant_d2 = p[5*EXO_LANES + l];
+   const double plant_I2 = p[7*EXO_LANES + l];
+   const double plant_g = p[8*EXO_LANES + l];
+   const double ctrl_m1 = p[9*EXO_LANES + l];
+   const double ctrl_l1 = p[11*EXO_LANES + l];
+   const double ctrl_d1 = p[13*EXO_LANES + l];
+   const double ctrl_I1 = p[15*EXO_LANES + l];
+   const double ctrl_m2 = p[10*EXO_LANES + l];
+   const double ctrl_d2 = p[14*EXO_LANES + l];
+   const double ctrl_I2 = p[16*EXO_LANES + l];
+   const double ctrl_g = p[17*EXO_LANES + l];
+   const double friction_eps = p[47*EXO_LANES + l];
+   const double kp1 = p[18*EXO_LANES + l];
+   const double kd1 = p[20*EXO_LANES + l];
+   const double ref_amp1 = p[26*EXO_LANES + l];
+   const double ref_freq1 = p[28*EXO_LANES + l];
+   const double ref_offset1 = p[30*EXO_LANES + l];
+   const double tau_load1 = p[40*EXO_LANES + l];
+   const double friction_b1 = p[43*EXO_LANES + l];
+   const double friction_fc1 = p[45*EXO_LANES + l];
+   const double tau_max1 = p[48*EXO_LANES + l];
+   const double k11 = p[32*EXO_LANES + l];
+   const double r11 = p[36*EXO_LANES + l];
+   const double k12 = p[33*EXO_LANES + l];
+   const double r12 = p[37*EXO_LANES + l];
+   const double kp2 = p[19*EXO_LANES + l];
+   const double kd2 = p[21*EXO_LANES + l];
+   const double ref_amp2 = p[27*EXO_LANES + l];
+   const double ref_freq2 = p[29*EXO_LANES + l];
+   const double ref_offset2 = p[31*EXO_LANES + l];
+   const double tau_load2 = p[41*EXO_LANES + l];
+   const double friction_b2 = p[44*EXO_LANES + l];
+   const double friction_fc2 = p[46*EXO_LANES + l];
+   const double tau_max2 = p[49*EXO_LANES + l];
+   const double k21 = p[34*EXO_LANES + l];
+   const double r21 = p[38*EXO_LANES + l];
+   const double k22 = p[35*EXO_LANES + l];
+   const double r22 = p[39*EXO_LANES + l];
+   const double q1 = state[0*EXO_LANES + l];
+   const double q1dot = state[1*EXO_LANES + l];
+   const double q2 = state[2*EXO_LANES + l];
+   const double q2dot = state[3*EXO_LANES + l];
+   const double on = dist_on[l];
+   const double sin_q1 = sin(q1);
+   const double cos_q1 = cos(q1);
+   const double sin_q2 = sin(q2);
+   const double cos_q2 = cos(q2);
+   const double sin_ref_freq1t = sin(ref_freq1*t);
+   const double cos_ref_freq1t = cos(ref_freq1*t);
+   const double sin_ref_freq2t = sin(ref_freq2*t);
+   const double cos_ref_freq2t = cos(ref_freq2*t);
+   const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
+   const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
+   const double x0 = plant_d2*plant_l1*plant_m2;
+   const double x1 = cos_q2*x0;
+   const double x2 = plant_d2*plant_d2;
+   const double x3 = plant_m2*x2;
+   const double x4 = plant_I2 + x3;
+   const double x5 = x1 + x4;
+   const double x6 = plant_m1*(plant_d1*plant_d1);
+   const double x7 = plant_l1*plant_l1;
+   const double x8 = plant_m2*x7;
+   const double x9 = x2*x7*(plant_m2*plant_m2);
+   const double x10 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 + x3*x6 + x9 - x9*cos_q2*cos_q2);
+   const double x11 = plant_g*plant_m2;
+   const double x12 = plant_d2*sin_q1_m_q2*x11;
+   const double x13 = sin_q2*(q1dot*q1dot);
+   const double x14 = 1.0/friction_eps;
+   const double x15 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
+   const double x16 = cos_q1_m_q2*plant_l2;
+   const double x17 = k12*(q1 - q1dot*r12) + k22*(q2 - q2dot*r22);
+   const double x18 = plant_l2*sin_q1_m_q2;
+   const double x19 = ctrl_d2*ctrl_g*ctrl_m2*sin_q1_m_q2;
+   const double x20 = ctrl_l1*ctrl_m2;
+   const double x21 = ctrl_d2*x20;
+   const double x22 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
+   const double x23 = ref_amp2*sin_ref_freq2t;
+   const double x24 = -kd2*(-cos_ref_freq2t*ref_amp2*ref_freq2 + q2dot) - kp2*(q2 - ref_offset2 - x23) - x23*ref_freq2*ref_freq2;
+   const double x25 = cos_q2*x21;
+   const double x26 = -x22 - x25;
+   const double x27 = ref_amp1*sin_ref_freq1t;
+   const double x28 = -kd1*(-cos_ref_freq1t*ref_amp1*ref_freq1 + q1dot) - kp1*(q1 - ref_offset1 - x27) - x27*ref_freq1*ref_freq1;
+   const double x29 = x10*(-friction_b2*q2dot + on*(tau_load2 - x15*x16 - x17*x18) - x0*x13 + x12 - ((friction_fc2 == 0) ? (
+      0
+   )
+   : (
+      friction_fc2*tanh(q2dot*x14)
+   )) + fmin(fmax(x13*x21 - x19 + x22*x24 + x26*x28, -tau_max2), tau_max2));
+   const double x30 = plant_l1*sin_q1;
+   const double x31 = sin_q2*(q2dot*q2dot);
+   const double x32 = ctrl_g*sin_q1;
+   const double x33 = x10*(-friction_b1*q1dot + on*(tau_load1 + x15*(cos_q1*plant_l1 + x16) + x17*(x18 + x30)) - plant_d1*plant_g*plant_m1*sin_q1 + 2*plant_d2*plant_l1*plant_m2*q1dot*q2dot*sin_q2 - x0*x31 - x11*x30 - x12 - ((friction_fc1 == 0) ? (
+      0
+   )
+   : (
+      friction_fc1*tanh(q1dot*x14)
+   )) + fmin(fmax(ctrl_d1*ctrl_m1*x32 - 2*q1dot*q2dot*sin_q2*x21 + x19 + x20*x32 + x21*x31 + x24*x26 + x28*(ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + x22 + 2*x25), -tau_max1), tau_max1));
+   out[l] = q1dot;
+   out[EXO_LANES + l] = x29*x5 + x33*x4;
+   out[2*EXO_LANES + l] = q2dot;
+   out[3*EXO_LANES + l] = x29*(plant_I1 + 2*x1 + x4 + x6 + x8) + x33*x5;
+   }
+}
+
+/* state derivative, then the recorded outputs, with plant friction and actuator limit, section 6.1: flatness law (18-19) without DO
+ *   state[4]: q1, q1dot, q2, q2dot
+ *   out[16]: dq1, dq1dot, dq2, dq2dot, tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
+ */
+void exo_lanes_recordx_nominal_lagrangian(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out)
+{
+EXO_SIMD
+   for (int l = 0; l < EXO_LANES; ++l) {
+   const double plant_m1 = p[0*EXO_LANES + l];
+   const double plant_l1 = p[2*EXO_LANES + l];
+   const double plant_d1 = p[4*EXO_LANES + l];
+   const double plant_I1 = p[6*EXO_LANES + l];
+   const double plant_m2 = p[1*EXO_LANES + l];
+   const double plant_l2 = p[3*EXO_LANES + l];
+   const double plant_d2 = p[5*EXO_LANES + l];
+   const double plant_I2 = p[7*EXO_LANES + l];
+   const double plant_g = p[8*EXO_LANES + l];
+   const double ctrl_m1 = p[9*EXO_LANES + l];
+   const double ctrl_l1 = p[11*EXO_LANES + l];
+   const double ctrl_d1 = p[13*EXO_LANES + l];
+   const double ctrl_I1 = p[15*EXO_LANES + l];
+   const double ctrl_m2 = p[10*EXO_LANES + l];
+   const double ctrl_d2 = p[14*EXO_LANES + l];
+   const double ctrl_I2 = p[16*EXO_LANES + l];
+   const double ctrl_g = p[17*EXO_LANES + l];
+   const double friction_eps = p[47*EXO_LANES + l];
+   const double kp1 = p[18*EXO_LANES + l];
+   const double kd1 = p[20*EXO_LANES + l];
+   const double ref_amp1 = p[26*EXO_LANES + l];
+   const double ref_freq1 = p[28*EXO_LANES + l];
+   const double ref_offset1 = p[30*EXO_LANES + l];
+   const double tau_load1 = p[40*EXO_LANES + l];
+   const double friction_b1 = p[43*EXO_LANES + l];
+   const double friction_fc1 = p[45*EXO_LANES + l];
+   const double tau_max1 = p[48*EXO_LANES + l];
+   const double k11 = p[32*EXO_LANES + l];
+   const double r11 = p[36*EXO_LANES + l];
+   const double k12 = p[33*EXO_LANES + l];
+   const double r12 = p[37*EXO_LANES + l];
+   const double kp2 = p[19*EXO_LANES + l];
+   const double kd2 = p[21*EXO_LANES + l];
+   const double ref_amp2 = p[27*EXO_LANES + l];
+   const double ref_freq2 = p[29*EXO_LANES + l];
+   const double ref_offset2 = p[31*EXO_LANES + l];
+   const double tau_load2 = p[41*EXO_LANES + l];
+   const double friction_b2 = p[44*EXO_LANES + l];
+   const double friction_fc2 = p[46*EXO_LANES + l];
+   const double tau_max2 = p[49*EXO_LANES + l];
+   const double k21 = p[34*EXO_LANES + l];
+   const double r21 = p[38*EXO_LANES + l];
+   const double k22 = p[35*EXO_LANES + l];
+   const double r22 = p[39*EXO_LANES + l];
+   const double q1 = state[0*EXO_LANES + l];
+   const double q1dot = state[1*EXO_LANES + l];
+   const double q2 = state[2*EXO_LANES + l];
+   const double q2dot = state[3*EXO_LANES + l];
+   const double on = dist_on[l];
+   const double sin_q1 = sin(q1);
+   const double cos_q1 = cos(q1);
+   const double sin_q2 = sin(q2);
+   const double cos_q2 = cos(q2);
+   const double sin_ref_freq1t = sin(ref_freq1*t);
+   const double cos_ref_freq1t = cos(ref_freq1*t);
+   const double sin_ref_freq2t = sin(ref_freq2*t);
+   const double cos_ref_freq2t = cos(ref_freq2*t);
+   const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
+   const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
+   const double x0 = plant_d2*plant_l1*plant_m2;
+   const double x1 = cos_q2*x0;
+   const double x2 = plant_d2*plant_d2;
+   const double x3 = plant_m2*x2;
+   const double x4 = plant_I2 + x3;
+   const double x5 = x1 + x4;
+   const double x6 = plant_m1*(plant_d1*plant_d1);
+   const double x7 = plant_l1*plant_l1;
+   const double x8 = plant_m2*x7;
+   const double x9 = x2*x7*(plant_m2*plant_m2);
+   const double x10 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 + x3*x6 + x9 - x9*cos_q2*cos_q2);
+   const double x11 = plant_g*plant_m2;
+   const double x12 = plant_d2*sin_q1_m_q2*x11;
+   const double x13 = sin_q2*(q1dot*q1dot);
+   const double x14 = 1.0/friction_eps;
+   const double x15 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
+   const double x16 = cos_q1_m_q2*plant_l2;
+   const double x17 = k12*(q1 - q1dot*r12) + k22*(q2 - q2dot*r22);
+   const double x18 = plant_l2*sin_q1_m_q2;
+   const double x19 = on*(tau_load2 - x15*x16 - x17*x18);
+   const double x20 = ctrl_d2*ctrl_g*ctrl_m2*sin_q1_m_q2;
+   const double x21 = ctrl_l1*ctrl_m2;
+   const double x22 = ctrl_d2*x21;
+   const double x23 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
+   const double x24 = ref_amp2*sin_ref_freq2t;
+   const double x25 = cos_ref_freq2t*ref_amp2*ref_freq2;
+   const double x26 = ref_offset2 + x24;
+   const double x27 = -kd2*(q2dot - x25) - kp2*(q2 - x26) - x24*ref_freq2*ref_freq2;
+   const double x28 = cos_q2*x22;
+   const double x29 = -x23 - x28;
+   const double x30 = ref_amp1*sin_ref_freq1t;
+   const double x31 = cos_ref_freq1t*ref_amp1*ref_freq1;
+   const double x32 = ref_offset1 + x30;
+   const double x33 = -kd1*(q1dot - x31) - kp1*(q1 - x32) - x30*ref_freq1*ref_freq1;
+   const double x34 = fmin(fmax(x13*x22 - x20 + x23*x27 + x29*x33, -tau_max2), tau_max2);
+   const double x35 = x10*(-friction_b2*q2dot - x0*x13 + x12 + x19 + x34 - ((friction_fc2 == 0) ? (
+      0
+   )
+   : (
+      friction_fc2*tanh(q2dot*x14)
+   )));
+   const double x36 = plant_l1*sin_q1;
+   const double x37 = sin_q2*(q2dot*q2dot);
+   const double x38 = tau_load1 + x15*(cos_q1*plant_l1 + x16) + x17*(x18 + x36);
+   const double x39 = ctrl_g*sin_q1;
+   const double x40 = fmin(fmax(ctrl_d1*ctrl_m1*x39 - 2*q1dot*q2dot*sin_q2*x22 + x20 + x21*x39 + x22*x37 + x27*x29 + x33*(ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + x23 + 2*x28), -tau_max1), tau_max1);
+   const double x41 = x10*(-friction_b1*q1dot + on*x38 - plant_d1*plant_g*plant_m1*sin_q1 + 2*plant_d2*plant_l1*plant_m2*q1dot*q2dot*sin_q2 - x0*x37 - x11*x36 - x12 + x40 - ((friction_fc1 == 0) ? (
+      0
+   )
+   : (
+      friction_fc1*tanh(q1dot*x14)
+   )));
+   out[l] = q1dot;
+   out[EXO_LANES + l] = x35*x5 + x4*x41;
+   out[2*EXO_LANES + l] = q2dot;
+   out[3*EXO_LANES + l] = x35*(plant_I1 + 2*x1 + x4 + x6 + x8) + x41*x5;
+   out[4*EXO_LANES + l] = x40;
+   out[5*EXO_LANES + l] = x34;
+   out[6*EXO_LANES + l] = on*x38;
+   out[7*EXO_LANES + l] = x19;
+   out[8*EXO_LANES + l] = 0;
+   out[9*EXO_LANES + l] = 0;
+   out[10*EXO_LANES + l] = 0;
+   out[11*EXO_LANES + l] = 0;
+   out[12*EXO_LANES + l] = x32;
+   out[13*EXO_LANES + l] = x31;
+   out[14*EXO_LANES + l] = x26;
+   out[15*EXO_LANES + l] = x25;
+   }
+}
+
+/* closed-loop state derivative, with plant friction and actuator limit, section 6.1: flatness law (18-19) without DO
+ *   state[4]: q1, q1dot, q2, q2dot
+ *   out[4]: dq1, dq1dot, dq2, dq2dot
+ */
+void exo_lanes_rhsx_nominal_paper(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out)
+{
+EXO_SIMD
+   for (int l = 0; l < EXO_LANES; ++l) {
+   const double plant_m1 = p[0*EXO_LANES + l];
+   const double plant_l1 = p[2*EXO_LANES + l];
+   const double plant_d1 = p[4*EXO_LANES + l];
+   const double plant_I1 = p[6*EXO_LANES + l];
+   const double plant_m2 = p[1*EXO_LANES + l];
+   const double plant_l2 = p[3*EXO_LANES + l];
+   const double plant_d2 = p[5*EXO_LANES + l];
+   const double plant_I2 = p[7*EXO_LANES + l];
+   const double plant_g = p[8*EXO_LANES + l];
+   const double ctrl_m1 = p[9*EXO_LANES + l];
+   const double ctrl_l1 = p[11*EXO_LANES + l];
+   const double ctrl_d1 = p[13*EXO_LANES + l];
+   const double ctrl_I1 = p[15*EXO_LANES + l];
+   const double ctrl_m2 = p[10*EXO_LANES + l];
+   const double ctrl_d2 = p[14*EXO_LANES + l];
+   const double ctrl_I2 = p[16*EXO_LANES + l];
+   const double ctrl_g = p[17*EXO_LANES + l];
+   const double friction_eps = p[47*EXO_LANES + l];
+   const double kp1 = p[18*EXO_LANES + l];
+   const double kd1 = p[20*EXO_LANES + l];
+   const double ref_amp1 = p[26*EXO_LANES + l];
+   const double ref_freq1 = p[28*EXO_LANES + l];
+   const double ref_offset1 = p[30*EXO_LANES + l];
+   const double tau_load1 = p[40*EXO_LANES + l];
+   const double friction_b1 = p[43*EXO_LANES + l];
+   const double friction_fc1 = p[45*EXO_LANES + l];
+   const double tau_max1 = p[48*EXO_LANES + l];
+   const double k11 = p[32*EXO_LANES + l];
+   const double r11 = p[36*EXO_LANES + l];
+   const double k12 = p[33*EXO_LANES + l];
+   const double r12 = p[37*EXO_LANES + l];
+   const double kp2 = p[19*EXO_LANES + l];
+   const double kd2 = p[21*EXO_LANES + l];
+   const double ref_amp2 = p[27*EXO_LANES + l];
+   const double ref_freq2 = p[29*EXO_LANES + l];
+   const double ref_offset2 = p[31*EXO_LANES + l];
+   const double tau_load2 = p[41*EXO_LANES + l];
+   const double friction_b2 = p[44*EXO_LANES + l];
+   const double friction_fc2 = p[46*EXO_LANES + l];
+   const double tau_max2 = p[49*EXO_LANES + l];
+   const double k21 = p[34*EXO_LANES + l];
+   const double r21 = p[38*EXO_LANES + l];
+   const double k22 = p[35*EXO_LANES + l];
+   const double r22 = p[39*EXO_LANES + l];
+   const double q1 = state[0*EXO_LANES + l];
+   const double q1dot = state[1*EXO_LANES + l];
+   const double q2 = state[2*EXO_LANES + l];
+   const double q2dot = state[3*EXO_LANES + l];
+   const double on = dist_on[l];
+   const double sin_q1 = sin(q1);
+   const double cos_q1 = cos(q1);
+   const double sin_q2 = sin(q2);
+   const double cos_q2 = cos(q2);
+   const double sin_ref_freq1t = sin(ref_freq1*t);
+   const double cos_ref_freq1t = cos(ref_freq1*t);
+   const double sin_ref_freq2t = sin(ref_freq2*t);
+   const double cos_ref_freq2t = cos(ref_freq2*t);
+   const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
+   const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
+   const double x0 = plant_d2*plant_l1*plant_m2;
+   const double x1 = cos_q2*x0;
+   const double x2 = plant_d2*plant_d2;
+   const double x3 = plant_m2*x2;
+   const double x4 = plant_I2 + x3;
+   const double x5 = -x1 - x4;
+   const double x6 = plant_m1*(plant_d1*plant_d1);
+   const double x7 = plant_l1*plant_l1;
+   const double x8 = plant_m2*x7;
+   const double x9 = x2*x7*(plant_m2*plant_m2);
+   const double x10 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 + x3*x6 + x9 - x9*cos_q2*cos_q2);
+   const double x11 = plant_g*plant_m2;
+   const double x12 = plant_d2*sin_q1_m_q2*x11;
+   const double x13 = sin_q2*(q1dot*q1dot);
+   const double x14 = 1.0/friction_eps;
+   const double x15 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
+   const double x16 = cos_q1_m_q2*plant_l2;
+   const double x17 = k12*(q1 - q1dot*r12) + k22*(q2 - q2dot*r22);
+   const double x18 = plant_l2*sin_q1_m_q2;
+   const double x19 = ctrl_d2*ctrl_g*ctrl_m2*sin_q1_m_q2;
+   const double x20 = ctrl_l1*ctrl_m2;
+   const double x21 = ctrl_d2*x20;
+   const double x22 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
+   const double x23 = ref_amp2*sin_ref_freq2t;
+   const double x24 = -kd2*(-cos_ref_freq2t*ref_amp2*ref_freq2 + q2dot) - kp2*(q2 - ref_offset2 - x23) - x23*ref_freq2*ref_freq2;
+   const double x25 = cos_q2*x21;
+   const double x26 = x22 + x25;
+   const double x27 = ref_amp1*sin_ref_freq1t;
+   const double x28 = -kd1*(-cos_ref_freq1t*ref_amp1*ref_freq1 + q1dot) - kp1*(q1 - ref_offset1 - x27) - x27*ref_freq1*ref_freq1;
+   const double x29 = x10*(-friction_b2*q2dot + on*(tau_load2 - x15*x16 - x17*x18) - x0*x13 - x12 - ((friction_fc2 == 0) ? (
+      0
+   )
+   : (
+      friction_fc2*tanh(q2dot*x14)
+   )) + fmin(fmax(x13*x21 + x19 + x22*x24 + x26*x28, -tau_max2), tau_max2));
+   const double x30 = plant_l1*sin_q1;
+   const double x31 = sin_q2*(q2dot*q2dot);
+   const double x32 = ctrl_g*sin_q1;
+   const double x33 = x10*(-friction_b1*q1dot + on*(tau_load1 + x15*(cos_q1*plant_l1 + x16) + x17*(x18 + x30)) - plant_d1*plant_g*plant_m1*sin_q1 + 2*plant_d2*plant_l1*plant_m2*q1dot*q2dot*sin_q2 - x0*x31 - x11*x30 - x12 - ((friction_fc1 == 0) ? (
+      0
+   )
+   : (
+      friction_fc1*tanh(q1dot*x14)
+   )) + fmin(fmax(ctrl_d1*ctrl_m1*x32 - 2*q1dot*q2dot*sin_q2*x21 + x19 + x20*x32 + x21*x31 + x24*x26 + x28*(ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + x22 + 2*x25), -tau_max1), tau_max1));
+   out[l] = q1dot;
+   out[EXO_LANES + l] = x29*x5 + x33*x4;
+   out[2*EXO_LANES + l] = q2dot;
+   out[3*EXO_LANES + l] = x29*(plant_I1 + 2*x1 + x4 + x6 + x8) + x33*x5;
+   }
+}
+
+/* state derivative, then the recorded outputs, with plant friction and actuator limit, section 6.1: flatness law (18-19) without DO
+ *   state[4]: q1, q1dot, q2, q2dot
+ *   out[16]: dq1, dq1dot, dq2, dq2dot, tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
+ */
+void exo_lanes_recordx_nominal_paper(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out)
+{
+EXO_SIMD
+   for (int l = 0; l < EXO_LANES; ++l) {
+   const double plant_m1 = p[0*EXO_LANES + l];
+   const double plant_l1 = p[2*EXO_LANES + l];
+   const double plant_d1 = p[4*EXO_LANES + l];
+   const double plant_I1 = p[6*EXO_LANES + l];
+   const double plant_m2 = p[1*EXO_LANES + l];
+   const double plant_l2 = p[3*EXO_LANES + l];
+   const double plant_d2 = p[5*EXO_LANES + l];
+   const double plant_I2 = p[7*EXO_LANES + l];
+   const double plant_g = p[8*EXO_LANES + l];
+   const double ctrl_m1 = p[9*EXO_LANES + l];
+   const double ctrl_l1 = p[11*EXO_LANES + l];
+   const double ctrl_d1 = p[13*EXO_LANES + l];
+   const double ctrl_I1 = p[15*EXO_LANES + l];
+   const double ctrl_m2 = p[10*EXO_LANES + l];
+   const double ctrl_d2 = p[14*EXO_LANES + l];
+   const double ctrl_I2 = p[16*EXO_LANES + l];
+   const double ctrl_g = p[17*EXO_LANES + l];
+   const double friction_eps = p[47*EXO_LANES + l];
+   const double kp1 = p[18*EXO_LANES + l];
+   const double kd1 = p[20*EXO_LANES + l];
+   const double ref_amp1 = p[26*EXO_LANES + l];
+   const double ref_freq1 = p[28*EXO_LANES + l];
+   const double ref_offset1 = p[30*EXO_LANES + l];
+   const double tau_load1 = p[40*EXO_LANES + l];
+   const double friction_b1 = p[43*EXO_LANES + l];
+   const double friction_fc1 = p[45*EXO_LANES + l];
+   const double tau_max1 = p[48*EXO_LANES + l];
+   const double k11 = p[32*EXO_LANES + l];
+   const double r11 = p[36*EXO_LANES + l];
+   const double k12 = p[33*EXO_LANES + l];
+   const double r12 = p[37*EXO_LANES + l];
+   const double kp2 = p[19*EXO_LANES + l];
+   const double kd2 = p[21*EXO_LANES + l];
+   const double ref_amp2 = p[27*EXO_LANES + l];
+   const double ref_freq2 = p[29*EXO_LANES + l];
+   const double ref_offset2 = p[31*EXO_LANES + l];
+   const double tau_load2 = p[41*EXO_LANES + l];
+   const double friction_b2 = p[44*EXO_LANES + l];
+   const double friction_fc2 = p[46*EXO_LANES + l];
+   const double tau_max2 = p[49*EXO_LANES + l];
+   const double k21 = p[34*EXO_LANES + l];
+   const double r21 = p[38*EXO_LANES + l];
+   const double k22 = p[35*EXO_LANES + l];
+   const double r22 = p[39*EXO_LANES + l];
+   const double q1 = state[0*EXO_LANES + l];
+   const double q1dot = state[1*EXO_LANES + l];
+   const double q2 = state[2*EXO_LANES + l];
+   const double q2dot = state[3*EXO_LANES + l];
+   const double on = dist_on[l];
+   const double sin_q1 = sin(q1);
+   const double cos_q1 = cos(q1);
+   const double sin_q2 = sin(q2);
+   const double cos_q2 = cos(q2);
+   const double sin_ref_freq1t = sin(ref_freq1*t);
+   const double cos_ref_freq1t = cos(ref_freq1*t);
+   const double sin_ref_freq2t = sin(ref_freq2*t);
+   const double cos_ref_freq2t = cos(ref_freq2*t);
+   const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
+   const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
+   const double x0 = plant_d2*plant_l1*plant_m2;
+   const double x1 = cos_q2*x0;
+   const double x2 = plant_d2*plant_d2;
+   const double x3 = plant_m2*x2;
+   const double x4 = plant_I2 + x3;
+   const double x5 = -x1 - x4;
+   const double x6 = plant_m1*(plant_d1*plant_d1);
+   const double x7 = plant_l1*plant_l1;
+   const double x8 = plant_m2*x7;
+   const double x9 = x2*x7*(plant_m2*plant_m2);
+   const double x10 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 + x3*x6 + x9 - x9*cos_q2*cos_q2);
+   const double x11 = plant_g*plant_m2;
+   const double x12 = plant_d2*sin_q1_m_q2*x11;
+   const double x13 = sin_q2*(q1dot*q1dot);
+   const double x14 = 1.0/friction_eps;
+   const double x15 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
+   const double x16 = cos_q1_m_q2*plant_l2;
+   const double x17 = k12*(q1 - q1dot*r12) + k22*(q2 - q2dot*r22);
+   const double x18 = plant_l2*sin_q1_m_q2;
+   const double x19 = tau_load2 - x15*x16 - x17*x18;
+   const double x20 = ctrl_d2*ctrl_g*ctrl_m2*sin_q1_m_q2;
+   const double x21 = ctrl_l1*ctrl_m2;
+   const double x22 = ctrl_d2*x21;
+   const double x23 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
+   const double x24 = ref_amp2*sin_ref_freq2t;
+   const double x25 = cos_ref_freq2t*ref_amp2*ref_freq2;
+   const double x26 = ref_offset2 + x24;
+   const double x27 = -kd2*(q2dot - x25) - kp2*(q2 - x26) - x24*ref_freq2*ref_freq2;
+   const double x28 = cos_q2*x22;
+   const double x29 = x23 + x28;
+   const double x30 = ref_amp1*sin_ref_freq1t;
+   const double x31 = cos_ref_freq1t*ref_amp1*ref_freq1;
+   const double x32 = ref_offset1 + x30;
+   const double x33 = -kd1*(q1dot - x31) - kp1*(q1 - x32) - x30*ref_freq1*ref_freq1;
+   const double x34 = fmin(fmax(x13*x22 + x20 + x23*x27 + x29*x33, -tau_max2), tau_max2);
+   const double x35 = x10*(-friction_b2*q2dot + on*x19 - x0*x13 - x12 + x34 - ((friction_fc2 == 0) ? (
+      0
+   )
+   : (
+      friction_fc2*tanh(q2dot*x14)
+   )));
+   const double x36 = plant_l1*sin_q1;
+   const double x37 = sin_q2*(q2dot*q2dot);
+   const double x38 = tau_load1 + x15*(cos_q1*plant_l1 + x16) + x17*(x18 + x36);
+   const double x39 = ctrl_g*sin_q1;
+   const double x40 = fmin(fmax(ctrl_d1*ctrl_m1*x39 - 2*q1dot*q2dot*sin_q2*x22 + x20 + x21*x39 + x22*x37 + x27*x29 + x33*(ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + x23 + 2*x28), -tau_max1), tau_max1);
+   const double x41 = x10*(-friction_b1*q1dot + on*x38 - plant_d1*plant_g*plant_m1*sin_q1 + 2*plant_d2*plant_l1*plant_m2*q1dot*q2dot*sin_q2 - x0*x37 - x11*x36 - x12 + x40 - ((friction_fc1 == 0) ? (
+      0
+   )
+   : (
+      friction_fc1*tanh(q1dot*x14)
+   )));
+   out[l] = q1dot;
+   out[EXO_LANES + l] = x35*x5 + x4*x41;
+   out[2*EXO_LANES + l] = q2dot;
+   out[3*EXO_LANES + l] = x35*(plant_I1 + 2*x1 + x4 + x6 + x8) + x41*x5;
+   out[4*EXO_LANES + l] = x40;
+   out[5*EXO_LANES + l] = x34;
+   out[6*EXO_LANES + l] = on*x38;
+   out[7*EXO_LANES + l] = on*x19;
+   out[8*EXO_LANES + l] = 0;
+   out[9*EXO_LANES + l] = 0;
+   out[10*EXO_LANES + l] = 0;
+   out[11*EXO_LANES + l] = 0;
+   out[12*EXO_LANES + l] = x32;
+   out[13*EXO_LANES + l] = x31;
+   out[14*EXO_LANES + l] = x26;
+   out[15*EXO_LANES + l] = x25;
+   }
+}
+
+/* closed-loop state derivative, with plant friction and actuator limit, section 6.2: flatness law with DO (12), full state
+ *   state[6]: q1, q1dot, q2, q2dot, z1, z2
+ *   out[6]: dq1, dq1dot, dq2, dq2dot, dz1, dz2
+ */
+void exo_lanes_rhsx_do_full_state_lagrangian(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out)
+{
+EXO_SIMD
+   for (int l = 0; l < EXO_LANES; ++l) {
+   const double plant_m1 = p[0*EXO_LANES + l];
+   const double plant_l1 = p[2*EXO_LANES + l];
+   const double plant_d1 = p[4*EXO_LANES + l];
+   const double plant_I1 = p[6*EXO_LANES + l];
+   const double plant_m2 = p[1*EXO_LANES + l];
+   const double plant_l2 = p[3*EXO_LANES + l];
+   const double plant_d2 = p[5*EXO_LANES + l];
+   const double plant_I2 = p[7*EXO_LANES + l];
+   const double plant_g = p[8*EXO_LANES + l];
+   const double ctrl_m1 = p[9*EXO_LANES + l];
+   const double ctrl_l1 = p[11*EXO_LANES + l];
+   const double ctrl_d1 = p[13*EXO_LANES + l];
+   const double ctrl_I1 = p[15*EXO_LANES + l];
+   const double ctrl_m2 = p[10*EXO_LANES + l];
+   const double ctrl_d2 = p[14*EXO_LANES + l];
+   const double ctrl_I2 = p[16*EXO_LANES + l];
+   const double ctrl_g = p[17*EXO_LANES + l];
+   const double friction_eps = p[47*EXO_LANES + l];
+   const double kp1 = p[18*EXO_LANES + l];
+   const double kd1 = p[20*EXO_LANES + l];
+   const double alpha1 = p[22*EXO_LANES + l];
+   const double ref_amp1 = p[26*EXO_LANES + l];
+   const double ref_freq1 = p[28*EXO_LANES + l];
+   const double ref_offset1 = p[30*EXO_LANES + l];
+   const double tau_load1 = p[40*EXO_LANES + l];
+   const double friction_b1 = p[43*EXO_LANES + l];
+   const double friction_fc1 = p[45*EXO_LANES + l];
+   const double tau_max1 = p[48*EXO_LANES + l];
+   const double k11 = p[32*EXO_LANES + l];
+   const double r11 = p[36*EXO_LANES + l];
+   const double k12 = p[33*EXO_LANES + l];
+   const double r12 = p[37*EXO_LANES + l];
+   const double kp2 = p[19*EXO_LANES + l];
+   const double kd2 = p[21*EXO_LANES + l];
+   const double alpha2 = p[23*EXO_LANES + l];
+   const double ref_amp2 = p[27*EXO_LANES + l];
+   const double ref_freq2 = p[29*EXO_LANES + l];
+   const double ref_offset2 = p[31*EXO_LANES + l];
+   const double tau_load2 = p[41*EXO_LANES + l];
+   const double friction_b2 = p[44*EXO_LANES + l];
+   const double friction_fc2 = p[46*EXO_LANES + l];
+   const double tau_max2 = p[49*EXO_LANES + l];
+   const double k21 = p[34*EXO_LANES + l];
+   const double r21 = p[38*EXO_LANES + l];
+   const double k22 = p[35*EXO_LANES + l];
+   const double r22 = p[39*EXO_LANES + l];
+   const double q1 = state[0*EXO_LANES + l];
+   const double q1dot = state[1*EXO_LANES + l];
+   const double q2 = state[2*EXO_LANES + l];
+   const double q2dot = state[3*EXO_LANES + l];
+   const double z1 = state[4*EXO_LANES + l];
+   const double z2 = state[5*EXO_LANES + l];
+   const double on = dist_on[l];
+   const double sin_q1 = sin(q1);
+   const double cos_q1 = cos(q1);
+   const double sin_q2 = sin(q2);
+   const double cos_q2 = cos(q2);
+   const double sin_ref_freq1t = sin(ref_freq1*t);
+   const double cos_ref_freq1t = cos(ref_freq1*t);
+   const double sin_ref_freq2t = sin(ref_freq2*t);
+   const double cos_ref_freq2t = cos(ref_freq2*t);
+   const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
+   const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
+   const double x0 = plant_d2*plant_l1*plant_m2;
+   const double x1 = cos_q2*x0;
+   const double x2 = plant_d2*plant_d2;
+   const double x3 = plant_m2*x2;
+   const double x4 = plant_I2 + x3;
+   const double x5 = x1 + x4;
+   const double x6 = plant_m1*(plant_d1*plant_d1);
+   const double x7 = plant_l1*plant_l1;
+   const double x8 = plant_m2*x7;
+   const double x9 = x2*x7*(plant_m2*plant_m2);
+   const double x10 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 + x3*x6 + x9 - x9*cos_q2*cos_q2);
+   const double x11 = plant_g*plant_m2;
+   const double x12 = plant_d2*sin_q1_m_q2*x11;
+   const double x13 = sin_q2*(q1dot*q1dot);
+   const double x14 = 1.0/friction_eps;
+   const double x15 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
+   const double x16 = cos_q1_m_q2*plant_l2;
+   const double x17 = k12*(q1 - q1dot*r12) + k22*(q2 - q2dot*r22);
+   const double x18 = plant_l2*sin_q1_m_q2;
+   const double x19 = ctrl_d2*ctrl_g*ctrl_m2*sin_q1_m_q2;
+   const double x20 = ctrl_l1*ctrl_m2;
+   const double x21 = ctrl_d2*x20;
+   const double x22 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
+   const double x23 = cos_ref_freq2t*ref_amp2*ref_freq2;
+   const double x24 = ref_amp2*sin_ref_freq2t;
+   const double x25 = ref_freq2*ref_freq2;
+   const double x26 = x24*x25;
+   const double x27 = alpha2*q2dot;
+   const double x28 = x27 + z2;
+   const double x29 = -kd2*(q2dot - x23) - kp2*(q2 - ref_offset2 - x24) - x26 - x28;
+   const double x30 = cos_q2*x21;
+   const double x31 = -x22 - x30;
+   const double x32 = cos_ref_freq1t*ref_amp1*ref_freq1;
+   const double x33 = ref_amp1*sin_ref_freq1t;
+   const double x34 = ref_freq1*ref_freq1;
+   const double x35 = x33*x34;
+   const double x36 = alpha1*q1dot;
+   const double x37 = x36 + z1;
+   const double x38 = -kd1*(q1dot - x32) - kp1*(q1 - ref_offset1 - x33) - x35 - x37;
+   const double x39 = x13*x21 - x19 + x22*x29 + x31*x38;
+   const double x40 = fmin(fmax(x39, -tau_max2), tau_max2);
+   const double x41 = x10*(-friction_b2*q2dot + on*(tau_load2 - x15*x16 - x17*x18) - x0*x13 + x12 + x40 - ((friction_fc2 == 0) ? (
+      0
+   )
+   : (
+      friction_fc2*tanh(q2dot*x14)
+   )));
+   const double x42 = plant_l1*sin_q1;
+   const double x43 = sin_q2*(q2dot*q2dot);
+   const double x44 = ctrl_g*sin_q1;
+   const double x45 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + x22 + 2*x30;
+   const double x46 = ctrl_d1*ctrl_m1*x44 - 2*q1dot*q2dot*sin_q2*x21 + x19 + x20*x44 + x21*x43 + x29*x31 + x38*x45;
+   const double x47 = -fmin(fmax(x46, -tau_max1), tau_max1);
+   const double x48 = x10*(-friction_b1*q1dot + on*(tau_load1 + x15*(cos_q1*plant_l1 + x16) + x17*(x18 + x42)) - plant_d1*plant_g*plant_m1*sin_q1 + 2*plant_d2*plant_l1*plant_m2*q1dot*q2dot*sin_q2 - x0*x43 - x11*x42 - x12 - x47 - ((friction_fc1 == 0) ? (
+      0
+   )
+   : (
+      friction_fc1*tanh(q1dot*x14)
+   )));
+   const double x49 = x31*x31;
+   const double x50 = x22*x45;
+   const double x51 = 1.0/(-x49 + x50);
+   const double x52 = kp1*x49;
+   const double x53 = x39 - x40;
+   const double x54 = x46 + x47;
+   const double x55 = kp2*x49;
+   out[l] = q1dot;
+   out[EXO_LANES + l] = x4*x48 + x41*x5;
+   out[2*EXO_LANES + l] = q2dot;
+   out[3*EXO_LANES + l] = x41*(plant_I1 + 2*x1 + x4 + x6 + x8) + x48*x5;
+   out[4*EXO_LANES + l] = -alpha1*x37 - alpha1*x51*(alpha1*q1dot*x49 + cos_ref_freq1t*kd1*ref_amp1*ref_freq1*x22*x45 + kd1*q1dot*x49 - kd1*q1dot*x50 - kd1*x32*x49 + kp1*q1*x49 - kp1*q1*x50 + kp1*ref_amp1*sin_ref_freq1t*x22*x45 + kp1*ref_offset1*x22*x45 + ref_amp1*sin_ref_freq1t*x34*x49 - ref_offset1*x52 - x22*x54 + x31*x53 - x33*x52 - x35*x50 - x36*x50 + x49*z1 - x50*z1);
+   out[5*EXO_LANES + l] = -alpha2*x28 - alpha2*x51*(alpha2*q2dot*x49 + cos_ref_freq2t*kd2*ref_amp2*ref_freq2*x22*x45 + kd2*q2dot*x49 - kd2*q2dot*x50 - kd2*x23*x49 + kp2*q2*x49 - kp2*q2*x50 + kp2*ref_amp2*sin_ref_freq2t*x22*x45 + kp2*ref_offset2*x22*x45 + ref_amp2*sin_ref_freq2t*x25*x49 - ref_offset2*x55 - x24*x55 - x26*x50 - x27*x50 + x31*x54 - x45*x53 + x49*z2 - x50*z2);
+   }
+}
+
+/* state derivative, then the recorded outputs, with plant friction and actuator limit, section 6.2: flatness law with DO (12), full state
+ *   state[6]: q1, q1dot, q2, q2dot, z1, z2
+ *   out[18]: dq1, dq1dot, dq2, dq2dot, dz1, dz2, tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
+ */
+void exo_lanes_recordx_do_full_state_lagrangian(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out)
+{
+EXO_SIMD
+   for (int l = 0; l < EXO_LANES; ++l) {
+   const double plant_m1 = p[0*EXO_LANES + l];
+   const double plant_l1 = p[2*EXO_LANES + l];
+   const double plant_d1 = p[4*EXO_LANES + l];
+   const double plant_I1 = p[6*EXO_LANES + l];
+   const double plant_m2 = p[1*EXO_LANES + l];
+   const double plant_l2 = p[3*EXO_LANES + l];
+   const double plant_d2 = p[5*EXO_LANES + l];
+   const double plant_I2 = p[7*EXO_LANES + l];
+   const double plant_g = p[8*EXO_LANES + l];
+   const double ctrl_m1 = p[9*EXO_LANES + l];
+   const double ctrl_l1 = p[11*EXO_LANES + l];
+   const double ctrl_d1 = p[13*EXO_LANES + l];
+   const double ctrl_I1 = p[15*EXO_LANES + l];
+   const double ctrl_m2 = p[10*EXO_LANES + l];
+   const double ctrl_d2 = p[14*EXO_LANES + l];
+   const double ctrl_I2 = p[16*EXO_LANES + l];
+   const double ctrl_g = p[17*EXO_LANES + l];
+   const double friction_eps = p[47*EXO_LANES + l];
+   const double kp1 = p[18*EXO_LANES + l];
+   const double kd1 = p[20*EXO_LANES + l];
+   const double alpha1 = p[22*EXO_LANES + l];
+   const double ref_amp1 = p[26*EXO_LANES + l];
+   const double ref_freq1 = p[28*EXO_LANES + l];
+   const double ref_offset1 = p[30*EXO_LANES + l];
+   const double tau_load1 = p[40*EXO_LANES + l];
+   const double friction_b1 = p[43*EXO_LANES + l];
+   const double friction_fc1 = p[45*EXO_LANES + l];
+   const double tau_max1 = p[48*EXO_LANES + l];
+   const double k11 = p[32*EXO_LANES + l];
+   const double r11 = p[36*EXO_LANES + l];
+   const double k12 = p[33*EXO_LANES + l];
+   const double r12 = p[37*EXO_LANES + l];
+   const double kp2 = p[19*EXO_LANES + l];
+   const double kd2 = p[21*EXO_LANES + l];
+   const double alpha2 = p[23*EXO_LANES + l];
+   const double ref_amp2 = p[27*EXO_LANES + l];
+   const double ref_freq2 = p[29*EXO_LANES + l];
+   const double ref_offset2 = p[31*EXO_LANES + l];
+   const double tau_load2 = p[41*EXO_LANES + l];
+   const double friction_b2 = p[44*EXO_LANES + l];
+   const double friction_fc2 = p[46*EXO_LANES + l];
+   const double tau_max2 = p[49*EXO_LANES + l];
+   const double k21 = p[34*EXO_LANES + l];
+   const double r21 = p[38*EXO_LANES + l];
+   const double k22 = p[35*EXO_LANES + l];
+   const double r22 = p[39*EXO_LANES + l];
+   const double q1 = state[0*EXO_LANES + l];
+   const double q1dot = state[1*EXO_LANES + l];
+   const double q2 = state[2*EXO_LANES + l];
+   const double q2dot = state[3*EXO_LANES + l];
+   const double z1 = state[4*EXO_LANES + l];
+   const double z2 = state[5*EXO_LANES + l];
+   const double on = dist_on[l];
+   const double sin_q1 = sin(q1);
+   const double cos_q1 = cos(q1);
+   const double sin_q2 = sin(q2);
+   const double cos_q2 = cos(q2);
+   const double sin_ref_freq1t = sin(ref_freq1*t);
+   const double cos_ref_freq1t = cos(ref_freq1*t);
+   const double sin_ref_freq2t = sin(ref_freq2*t);
+   const double cos_ref_freq2t = cos(ref_freq2*t);
+   const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
+   const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
+   const double x0 = plant_d2*plant_l1*plant_m2;
+   const double x1 = cos_q2*x0;
+   const double x2 = plant_d2*plant_d2;
+   const double x3 = plant_m2*x2;
+   const double x4 = plant_I2 + x3;
+   const double x5 = x1 + x4;
+   const double x6 = plant_m1*(plant_d1*plant_d1);
+   const double x7 = plant_l1*plant_l1;
+   const double x8 = plant_m2*x7;
+   const double x9 = x2*x7*(plant_m2*plant_m2);
+   const double x10 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 + x3*x6 + x9 - x9*cos_q2*cos_q2);
+   const double x11 = plant_g*plant_m2;
+   const double x12 = plant_d2*sin_q1_m_q2*x11;
+   const double x13 = sin_q2*(q1dot*q1dot);
+   const double x14 = 1.0/friction_eps;
+   const double x15 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
+   const double x16 = cos_q1_m_q2*plant_l2;
+   const double x17 = k12*(q1 - q1dot*r12) + k22*(q2 - q2dot*r22);
+   const double x18 = plant_l2*sin_q1_m_q2;
+   const double x19 = on*(tau_load2 - x15*x16 - x17*x18);
+   const double x20 = ctrl_d2*ctrl_g*ctrl_m2*sin_q1_m_q2;
+   const double x21 = ctrl_l1*ctrl_m2;
+   const double x22 = ctrl_d2*x21;
+   const double x23 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
+   const double x24 = cos_ref_freq2t*ref_amp2*ref_freq2;
+   const double x25 = ref_amp2*sin_ref_freq2t;
+   const double x26 = ref_offset2 + x25;
+   const double x27 = ref_freq2*ref_freq2;
+   const double x28 = x25*x27;
+   const double x29 = alpha2*q2dot;
+   const double x30 = x29 + z2;
+   const double x31 = -kd2*(q2dot - x24) - kp2*(q2 - x26) - x28 - x30;
+   const double x32 = cos_q2*x22;
+   const double x33 = -x23 - x32;
+   const double x34 = cos_ref_freq1t*ref_amp1*ref_freq1;
+   const double x35 = ref_amp1*sin_ref_freq1t;
+   const double x36 = ref_offset1 + x35;
+   const double x37 = ref_freq1*ref_freq1;
+   const double x38 = x35*x37;
+   const double x39 = alpha1*q1dot;
+   const double x40 = x39 + z1;
+   const double x41 = -kd1*(q1dot - x34) - kp1*(q1 - x36) - x38 - x40;
+   const double x42 = x13*x22 - x20 + x23*x31 + x33*x41;
+   const double x43 = fmin(fmax(x42, -tau_max2), tau_max2);
+   const double x44 = x10*(-friction_b2*q2dot - x0*x13 + x12 + x19 + x43 - ((friction_fc2 == 0) ? (
+      0
+   )
+   : (
+      friction_fc2*tanh(q2dot*x14)
+   )));
+   const double x45 = plant_l1*sin_q1;
+   const double x46 = sin_q2*(q2dot*q2dot);
+   const double x47 = tau_load1 + x15*(cos_q1*plant_l1 + x16) + x17*(x18 + x45);
+   const double x48 = ctrl_g*sin_q1;
+   const double x49 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + x23 + 2*x32;
+   const double x50 = ctrl_d1*ctrl_m1*x48 - 2*q1dot*q2dot*sin_q2*x22 + x20 + x21*x48 + x22*x46 + x31*x33 + x41*x49;
+   const double x51 = fmin(fmax(x50, -tau_max1), tau_max1);
+   const double x52 = -x51;
+   const double x53 = x10*(-friction_b1*q1dot + on*x47 - plant_d1*plant_g*plant_m1*sin_q1 + 2*plant_d2*plant_l1*plant_m2*q1dot*q2dot*sin_q2 - x0*x46 - x11*x45 - x12 - x52 - ((friction_fc1 == 0) ? (
+      0
+   )
+   : (
+      friction_fc1*tanh(q1dot*x14)
+   )));
+   const double x54 = x33*x33;
+   const double x55 = x23*x49;
+   const double x56 = 1.0/(-x54 + x55);
+   const double x57 = kp1*x54;
+   const double x58 = x42 - x43;
+   const double x59 = x50 + x52;
+   const double x60 = kp2*x54;
+   out[l] = q1dot;
+   out[EXO_LANES + l] = x4*x53 + x44*x5;
+   out[2*EXO_LANES + l] = q2dot;
+   out[3*EXO_LANES + l] = x44*(plant_I1 + 2*x1 + x4 + x6 + x8) + x5*x53;
+   out[4*EXO_LANES + l] = -alpha1*x40 - alpha1*x56*(alpha1*q1dot*x54 + cos_ref_freq1t*kd1*ref_amp1*ref_freq1*x23*x49 + kd1*q1dot*x54 - kd1*q1dot*x55 - kd1*x34*x54 + kp1*q1*x54 - kp1*q1*x55 + kp1*ref_amp1*sin_ref_freq1t*x23*x49 + kp1*ref_offset1*x23*x49 + ref_amp1*sin_ref_freq1t*x37*x54 - ref_offset1*x57 - x23*x59 + x33*x58 - x35*x57 - x38*x55 - x39*x55 + x54*z1 - x55*z1);
+   out[5*EXO_LANES + l] = -alpha2*x30 - alpha2*x56*(alpha2*q2dot*x54 + cos_ref_freq2t*kd2*ref_amp2*ref_freq2*x23*x49 + kd2*q2dot*x54 - kd2*q2dot*x55 - kd2*x24*x54 + kp2*q2*x54 - kp2*q2*x55 + kp2*ref_amp2*sin_ref_freq2t*x23*x49 + kp2*ref_offset2*x23*x49 + ref_amp2*sin_ref_freq2t*x27*x54 - ref_offset2*x60 - x25*x60 - x28*x55 - x29*x55 + x33*x59 - x49*x58 + x54*z2 - x55*z2);
+   out[6*EXO_LANES + l] = x51;
+   out[7*EXO_LANES + l] = x43;
+   out[8*EXO_LANES + l] = on*x47;
+   out[9*EXO_LANES + l] = x19;
+   out[10*EXO_LANES + l] = x40;
+   out[11*EXO_LANES + l] = x30;
+   out[12*EXO_LANES + l] = x30*x33 + x40*x49;
+   out[13*EXO_LANES + l] = x23*x30 + x33*x40;
+   out[14*EXO_LANES + l] = x36;
+   out[15*EXO_LANES + l] = x34;
+   out[16*EXO_LANES + l] = x26;
+   out[17*EXO_LANES + l] = x24;
+   }
+}
+
+/* closed-loop state derivative, with plant friction and actuator limit, section 6.2: flatness law with DO (12), full state
+ *   state[6]: q1, q1dot, q2, q2dot, z1, z2
+ *   out[6]: dq1, dq1dot, dq2, dq2dot, dz1, dz2
+ */
+void exo_lanes_rhsx_do_full_state_paper(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out)
+{
+EXO_SIMD
+   for (int l = 0; l < EXO_LANES; ++l) {
+   const double plant_m1 = p[0*EXO_LANES + l];
+   const double plant_l1 = p[2*EXO_LANES + l];
+   const double plant_d1 = p[4*EXO_LANES + l];
+   const double plant_I1 = p[6*EXO_LANES + l];
+   const double plant_m2 = p[1*EXO_LANES + l];
+   const double plant_l2 = p[3*EXO_LANES + l];
+   const double plant_d2 = p[5*EXO_LANES + l];
+   const double plant_I2 = p[7*EXO_LANES + l];
+   const double plant_g = p[8*EXO_LANES + l];
+   const double ctrl_m1 = p[9*EXO_LANES + l];
+   const double ctrl_l1 = p[11*EXO_LANES + l];
+   const double ctrl_d1 = p[13*EXO_LANES + l];
+   const double ctrl_I1 = p[15*EXO_LANES + l];
+   const double ctrl_m2 = p[10*EXO_LANES + l];
+   const double ctrl_d2 = p[14*EXO_LANES + l];
+   const double ctrl_I2 = p[16*EXO_LANES + l];
+   const double ctrl_g = p[17*EXO_LANES + l];
+   const double friction_eps = p[47*EXO_LANES + l];
+   const double kp1 = p[18*EXO_LANES + l];
+   const double kd1 = p[20*EXO_LANES + l];
+   const double alpha1 = p[22*EXO_LANES + l];
+   const double ref_amp1 = p[26*EXO_LANES + l];
+   const double ref_freq1 = p[28*EXO_LANES + l];
+   const double ref_offset1 = p[30*EXO_LANES + l];
+   const double tau_load1 = p[40*EXO_LANES + l];
+   const double friction_b1 = p[43*EXO_LANES + l];
+   const double friction_fc1 = p[45*EXO_LANES + l];
+   const double tau_max1 = p[48*EXO_LANES + l];
+   const double k11 = p[32*EXO_LANES + l];
+   const double r11 = p[36*EXO_LANES + l];
+   const double k12 = p[33*EXO_LANES + l];
+   const double r12 = p[37*EXO_LANES + l];
+   const double kp2 = p[19*EXO_LANES + l];
+   const double kd2 = p[21*EXO_LANES + l];
+   const double alpha2 = p[23*EXO_LANES + l];
+   const double ref_amp2 = p[27*EXO_LANES + l];
+   const double ref_freq2 = p[29*EXO_LANES + l];
+   const double ref_offset2 = p[31*EXO_LANES + l];
+   const double tau_load2 = p[41*EXO_LANES + l];
+   const double friction_b2 = p[44*EXO_LANES + l];
+   const double friction_fc2 = p[46*EXO_LANES + l];
+   const double tau_max2 = p[49*EXO_LANES + l];
+   const double k21 = p[34*EXO_LANES + l];
+   const double r21 = p[38*EXO_LANES + l];
+   const double k22 = p[35*EXO_LANES + l];
+   const double r22 = p[39*EXO_LANES + l];
+   const double q1 = state[0*EXO_LANES + l];
+   const double q1dot = state[1*EXO_LANES + l];
+   const double q2 = state[2*EXO_LANES + l];
+   const double q2dot = state[3*EXO_LANES + l];
+   const double z1 = state[4*EXO_LANES + l];
+   const double z2 = state[5*EXO_LANES + l];
+   const double on = dist_on[l];
+   const double sin_q1 = sin(q1);
+   const double cos_q1 = cos(q1);
+   const double sin_q2 = sin(q2);
+   const double cos_q2 = cos(q2);
+   const double sin_ref_freq1t = sin(ref_freq1*t);
+   const double cos_ref_freq1t = cos(ref_freq1*t);
+   const double sin_ref_freq2t = sin(ref_freq2*t);
+   const double cos_ref_freq2t = cos(ref_freq2*t);
+   const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
+   const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
+   const double x0 = plant_d2*plant_l1*plant_m2;
+   const double x1 = cos_q2*x0;
+   const double x2 = plant_d2*plant_d2;
+   const double x3 = plant_m2*x2;
+   const double x4 = plant_I2 + x3;
+   const double x5 = -x1 - x4;
+   const double x6 = plant_m1*(plant_d1*plant_d1);
+   const double x7 = plant_l1*plant_l1;
+   const double x8 = plant_m2*x7;
+   const double x9 = x2*x7*(plant_m2*plant_m2);
+   const double x10 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 + x3*x6 + x9 - x9*cos_q2*cos_q2);
+   const double x11 = plant_g*plant_m2;
+   const double x12 = plant_d2*sin_q1_m_q2*x11;
+   const double x13 = sin_q2*(q1dot*q1dot);
+   const double x14 = 1.0/friction_eps;
+   const double x15 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
+   const double x16 = cos_q1_m_q2*plant_l2;
+   const double x17 = k12*(q1 - q1dot*r12) + k22*(q2 - q2dot*r22);
+   const double x18 = plant_l2*sin_q1_m_q2;
+   const double x19 = ctrl_d2*ctrl_g*ctrl_m2*sin_q1_m_q2;
+   const double x20 = ctrl_l1*ctrl_m2;
+   const double x21 = ctrl_d2*x20;
+   const double x22 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
+   const double x23 = cos_ref_freq2t*ref_amp2*ref_freq2;
+   const double x24 = ref_amp2*sin_ref_freq2t;
+   const double x25 = ref_freq2*ref_freq2;
+   const double x26 = x24*x25;
+   const double x27 = alpha2*q2dot;
+   const double x28 = x27 + z2;
+   const double x29 = -kd2*(q2dot - x23) - kp2*(q2 - ref_offset2 - x24) - x26 - x28;
+   const double x30 = cos_q2*x21;
+   const double x31 = x22 + x30;
+   const double x32 = cos_ref_freq1t*ref_amp1*ref_freq1;
+   const double x33 = ref_amp1*sin_ref_freq1t;
+   const double x34 = ref_freq1*ref_freq1;
+   const double x35 = x33*x34;
+   const double x36 = alpha1*q1dot;
+   const double x37 = x36 + z1;
+   const double x38 = -kd1*(q1dot - x32) - kp1*(q1 - ref_offset1 - x33) - x35 - x37;
+   const double x39 = x13*x21 + x19 + x22*x29 + x31*x38;
+   const double x40 = -fmin(fmax(x39, -tau_max2), tau_max2);
+   const double x41 = x10*(-friction_b2*q2dot + on*(tau_load2 - x15*x16 - x17*x18) - x0*x13 - x12 - x40 - ((friction_fc2 == 0) ? (
+      0
+   )
+   : (
+      friction_fc2*tanh(q2dot*x14)
+   )));
+   const double x42 = plant_l1*sin_q1;
+   const double x43 = sin_q2*(q2dot*q2dot);
+   const double x44 = ctrl_g*sin_q1;
+   const double x45 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + x22 + 2*x30;
+   const double x46 = ctrl_d1*ctrl_m1*x44 - 2*q1dot*q2dot*sin_q2*x21 + x19 + x20*x44 + x21*x43 + x29*x31 + x38*x45;
+   const double x47 = -fmin(fmax(x46, -tau_max1), tau_max1);
+   const double x48 = x10*(-friction_b1*q1dot + on*(tau_load1 + x15*(cos_q1*plant_l1 + x16) + x17*(x18 + x42)) - plant_d1*plant_g*plant_m1*sin_q1 + 2*plant_d2*plant_l1*plant_m2*q1dot*q2dot*sin_q2 - x0*x43 - x11*x42 - x12 - x47 - ((friction_fc1 == 0) ? (
+      0
+   )
+   : (
+      friction_fc1*tanh(q1dot*x14)
+   )));
+   const double x49 = x31*x31;
+   const double x50 = x22*x45;
+   const double x51 = 1.0/(-x49 + x50);
+   const double x52 = kp1*x49;
+   const double x53 = x39 + x40;
+   const double x54 = x46 + x47;
+   const double x55 = kp2*x49;
+   out[l] = q1dot;
+   out[EXO_LANES + l] = x4*x48 + x41*x5;
+   out[2*EXO_LANES + l] = q2dot;
+   out[3*EXO_LANES + l] = x41*(plant_I1 + 2*x1 + x4 + x6 + x8) + x48*x5;
+   out[4*EXO_LANES + l] = -alpha1*x37 - alpha1*x51*(alpha1*q1dot*x49 + cos_ref_freq1t*kd1*ref_amp1*ref_freq1*x22*x45 + kd1*q1dot*x49 - kd1*q1dot*x50 - kd1*x32*x49 + kp1*q1*x49 - kp1*q1*x50 + kp1*ref_amp1*sin_ref_freq1t*x22*x45 + kp1*ref_offset1*x22*x45 + ref_amp1*sin_ref_freq1t*x34*x49 - ref_offset1*x52 - x22*x54 + x31*x53 - x33*x52 - x35*x50 - x36*x50 + x49*z1 - x50*z1);
+   out[5*EXO_LANES + l] = -alpha2*x28 - alpha2*x51*(alpha2*q2dot*x49 + cos_ref_freq2t*kd2*ref_amp2*ref_freq2*x22*x45 + kd2*q2dot*x49 - kd2*q2dot*x50 - kd2*x23*x49 + kp2*q2*x49 - kp2*q2*x50 + kp2*ref_amp2*sin_ref_freq2t*x22*x45 + kp2*ref_offset2*x22*x45 + ref_amp2*sin_ref_freq2t*x25*x49 - ref_offset2*x55 - x24*x55 - x26*x50 - x27*x50 + x31*x54 - x45*x53 + x49*z2 - x50*z2);
+   }
+}
+
+/* state derivative, then the recorded outputs, with plant friction and actuator limit, section 6.2: flatness law with DO (12), full state
+ *   state[6]: q1, q1dot, q2, q2dot, z1, z2
+ *   out[18]: dq1, dq1dot, dq2, dq2dot, dz1, dz2, tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
+ */
+void exo_lanes_recordx_do_full_state_paper(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out)
+{
+EXO_SIMD
+   for (int l = 0; l < EXO_LANES; ++l) {
+   const double plant_m1 = p[0*EXO_LANES + l];
+   const double plant_l1 = p[2*EXO_LANES + l];
+   const double plant_d1 = p[4*EXO_LANES + l];
+   const double plant_I1 = p[6*EXO_LANES + l];
+   const double plant_m2 = p[1*EXO_LANES + l];
+   const double plant_l2 = p[3*EXO_LANES + l];
+   const double plant_d2 = p[5*EXO_LANES + l];
+   const double plant_I2 = p[7*EXO_LANES + l];
+   const double plant_g = p[8*EXO_LANES + l];
+   const double ctrl_m1 = p[9*EXO_LANES + l];
+   const double ctrl_l1 = p[11*EXO_LANES + l];
+   const double ctrl_d1 = p[13*EXO_LANES + l];
+   const double ctrl_I1 = p[15*EXO_LANES + l];
+   const double ctrl_m2 = p[10*EXO_LANES + l];
+   const double ctrl_d2 = p[14*EXO_LANES + l];
+   const double ctrl_I2 = p[16*EXO_LANES + l];
+   const double ctrl_g = p[17*EXO_LANES + l];
+   const double friction_eps = p[47*EXO_LANES + l];
+   const double kp1 = p[18*EXO_LANES + l];
+   const double kd1 = p[20*EXO_LANES + l];
+   const double alpha1 = p[22*EXO_LANES + l];
+   const double ref_amp1 = p[26*EXO_LANES + l];
+   const double ref_freq1 = p[28*EXO_LANES + l];
+   const double ref_offset1 = p[30*EXO_LANES + l];
+   const double tau_load1 = p[40*EXO_LANES + l];
+   const double friction_b1 = p[43*EXO_LANES + l];
+   const double friction_fc1 = p[45*EXO_LANES + l];
+   const double tau_max1 = p[48*EXO_LANES + l];
+   const double k11 = p[32*EXO_LANES + l];
+   const double r11 = p[36*EXO_LANES + l];
+   const double k12 = p[33*EXO_LANES + l];
+   const double r12 = p[37*EXO_LANES + l];
+   const double kp2 = p[19*EXO_LANES + l];
+   const double kd2 = p[21*EXO_LANES + l];
+   const double alpha2 = p[23*EXO_LANES + l];
+   const double ref_amp2 = p[27*EXO_LANES + l];
+   const double ref_freq2 = p[29*EXO_LANES + l];
+   const double ref_offset2 = p[31*EXO_LANES + l];
+   const double tau_load2 = p[41*EXO_LANES + l];
+   const double friction_b2 = p[44*EXO_LANES + l];
+   const double friction_fc2 = p[46*EXO_LANES + l];
+   const double tau_max2 = p[49*EXO_LANES + l];
+   const double k21 = p[34*EXO_LANES + l];
+   const double r21 = p[38*EXO_LANES + l];
+   const double k22 = p[35*EXO_LANES + l];
+   const double r22 = p[39*EXO_LANES + l];
+   const double q1 = state[0*EXO_LANES + l];
+   const double q1dot = state[1*EXO_LANES + l];
+   const double q2 = state[2*EXO_LANES + l];
+   const double q2dot = state[3*EXO_LANES + l];
+   const double z1 = state[4*EXO_LANES + l];
+   const double z2 = state[5*EXO_LANES + l];
+   const double on = dist_on[l];
+   const double sin_q1 = sin(q1);
+   const double cos_q1 = cos(q1);
+   const double sin_q2 = sin(q2);
+   const double cos_q2 = cos(q2);
+   const double sin_ref_freq1t = sin(ref_freq1*t);
+   const double cos_ref_freq1t = cos(ref_freq1*t);
+   const double sin_ref_freq2t = sin(ref_freq2*t);
+   const double cos_ref_freq2t = cos(ref_freq2*t);
+   const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
+   const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
+   const double x0 = plant_d2*plant_l1*plant_m2;
+   const double x1 = cos_q2*x0;
+   const double x2 = plant_d2*plant_d2;
+   const double x3 = plant_m2*x2;
+   const double x4 = plant_I2 + x3;
+   const double x5 = -x1 - x4;
+   const double x6 = plant_m1*(plant_d1*plant_d1);
+   const double x7 = plant_l1*plant_l1;
+   const double x8 = plant_m2*x7;
+   const double x9 = x2*x7*(plant_m2*plant_m2);
+   const double x10 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 + x3*x6 + x9 - x9*cos_q2*cos_q2);
+   const double x11 = plant_g*plant_m2;
+   const double x12 = plant_d2*sin_q1_m_q2*x11;
+   const double x13 = sin_q2*(q1dot*q1dot);
+   const double x14 = 1.0/friction_eps;
+   const double x15 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
+   const double x16 = cos_q1_m_q2*plant_l2;
+   const double x17 = k12*(q1 - q1dot*r12) + k22*(q2 - q2dot*r22);
+   const double x18 = plant_l2*sin_q1_m_q2;
+   const double x19 = tau_load2 - x15*x16 - x17*x18;
+   const double x20 = ctrl_d2*ctrl_g*ctrl_m2*sin_q1_m_q2;
+   const double x21 = ctrl_l1*ctrl_m2;
+   const double x22 = ctrl_d2*x21;
+   const double x23 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
+   const double x24 = cos_ref_freq2t*ref_amp2*ref_freq2;
+   const double x25 = ref_amp2*sin_ref_freq2t;
+   const double x26 = ref_offset2 + x25;
+   const double x27 = ref_freq2*ref_freq2;
+   const double x28 = x25*x27;
+   const double x29 = alpha2*q2dot;
+   const double x30 = x29 + z2;
+   const double x31 = -kd2*(q2dot - x24) - kp2*(q2 - x26) - x28 - x30;
+   const double x32 = cos_q2*x22;
+   const double x33 = x23 + x32;
+   const double x34 = cos_ref_freq1t*ref_amp1*ref_freq1;
+   const double x35 = ref_amp1*sin_ref_freq1t;
+   const double x36 = ref_offset1 + x35;
+   const double x37 = ref_freq1*ref_freq1;
+   const double x38 = x35*x37;
+   const double x39 = alpha1*q1dot;
+   const double x40 = x39 + z1;
+   const double x41 = -kd1*(q1dot - x34) - kp1*(q1 - x36) - x38 - x40;
+   const double x42 = x13*x22 + x20 + x23*x31 + x33*x41;
+   const double x43 = fmin(fmax(x42, -tau_max2), tau_max2);
+   const double x44 = -x43;
+   const double x45 = x10*(-friction_b2*q2dot + on*x19 - x0*x13 - x12 - x44 - ((friction_fc2 == 0) ? (
+      0
+   )
+   : (
+      friction_fc2*tanh(q2dot*x14)
+   )));
+   const double x46 = plant_l1*sin_q1;
+   const double x47 = sin_q2*(q2dot*q2dot);
+   const double x48 = tau_load1 + x15*(cos_q1*plant_l1 + x16) + x17*(x18 + x46);
+   const double x49 = ctrl_g*sin_q1;
+   const double x50 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + x23 + 2*x32;
+   const double x51 = ctrl_d1*ctrl_m1*x49 - 2*q1dot*q2dot*sin_q2*x22 + x20 + x21*x49 + x22*x47 + x31*x33 + x41*x50;
+   const double x52 = fmin(fmax(x51, -tau_max1), tau_max1);
+   const double x53 = -x52;
+   const double x54 = x10*(-friction_b1*q1dot + on*x48 - plant_d1*plant_g*plant_m1*sin_q1 + 2*plant_d2*plant_l1*plant_m2*q1dot*q2dot*sin_q2 - x0*x47 - x11*x46 - x12 - x53 - ((friction_fc1 == 0) ? (
+      0
+   )
+   : (
+      friction_fc1*tanh(q1dot*x14)
+   )));
+   const double x55 = x33*x33;
+   const double x56 = x23*x50;
+   const double x57 = 1.0/(-x55 + x56);
+   const double x58 = kp1*x55;
+   const double x59 = x42 + x44;
+   const double x60 = x51 + x53;
+   const double x61 = kp2*x55;
+   out[l] = q1dot;
+   out[EXO_LANES + l] = x4*x54 + x45*x5;
+   out[2*EXO_LANES + l] = q2dot;
+   out[3*EXO_LANES + l] = x45*(plant_I1 + 2*x1 + x4 + x6 + x8) + x5*x54;
+   out[4*EXO_LANES + l] = -alpha1*x40 - alpha1*x57*(alpha1*q1dot*x55 + cos_ref_freq1t*kd1*ref_amp1*ref_freq1*x23*x50 + kd1*q1dot*x55 - kd1*q1dot*x56 - kd1*x34*x55 + kp1*q1*x55 - kp1*q1*x56 + kp1*ref_amp1*sin_ref_freq1t*x23*x50 + kp1*ref_offset1*x23*x50 + ref_amp1*sin_ref_freq1t*x37*x55 - ref_offset1*x58 - x23*x60 + x33*x59 - x35*x58 - x38*x56 - x39*x56 + x55*z1 - x56*z1);
+   out[5*EXO_LANES + l] = -alpha2*x30 - alpha2*x57*(alpha2*q2dot*x55 + cos_ref_freq2t*kd2*ref_amp2*ref_freq2*x23*x50 + kd2*q2dot*x55 - kd2*q2dot*x56 - kd2*x24*x55 + kp2*q2*x55 - kp2*q2*x56 + kp2*ref_amp2*sin_ref_freq2t*x23*x50 + kp2*ref_offset2*x23*x50 + ref_amp2*sin_ref_freq2t*x27*x55 - ref_offset2*x61 - x25*x61 - x28*x56 - x29*x56 + x33*x60 - x50*x59 + x55*z2 - x56*z2);
+   out[6*EXO_LANES + l] = x52;
+   out[7*EXO_LANES + l] = x43;
+   out[8*EXO_LANES + l] = on*x48;
+   out[9*EXO_LANES + l] = on*x19;
+   out[10*EXO_LANES + l] = x40;
+   out[11*EXO_LANES + l] = x30;
+   out[12*EXO_LANES + l] = x30*x33 + x40*x50;
+   out[13*EXO_LANES + l] = x23*x30 + x33*x40;
+   out[14*EXO_LANES + l] = x36;
+   out[15*EXO_LANES + l] = x34;
+   out[16*EXO_LANES + l] = x26;
+   out[17*EXO_LANES + l] = x24;
+   }
+}
+
+/* closed-loop state derivative, with plant friction and actuator limit, section 6.3: HGO (27) -> DO (12) -> flatness law (28-29)
+ *   state[10]: q1, q1dot, q2, q2dot, qhat1, what1, qhat2, what2, z1, z2
+ *   out[10]: dq1, dq1dot, dq2, dq2dot, dqhat1, dwhat1, dqhat2, dwhat2, dz1, dz2
+ */
+void exo_lanes_rhsx_hgo_do_lagrangian(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out)
+{
+EXO_SIMD
+   for (int l = 0; l < EXO_LANES; ++l) {
+   const double plant_m1 = p[0*EXO_LANES + l];
+   const double plant_l1 = p[2*EXO_LANES + l];
+   const double plant_d1 = p[4*EXO_LANES + l];
+   const double plant_I1 = p[6*EXO_LANES + l];
+   const double plant_m2 = p[1*EXO_LANES + l];
+   const double plant_l2 = p[3*EXO_LANES + l];
+   const double plant_d2 = p[5*EXO_LANES + l];
+   const double plant_I2 = p[7*EXO_LANES + l];
+   const double plant_g = p[8*EXO_LANES + l];
+   const double ctrl_m1 = p[9*EXO_LANES + l];
+   const double ctrl_l1 = p[11*EXO_LANES + l];
+   const double ctrl_d1 = p[13*EXO_LANES + l];
+   const double ctrl_I1 = p[15*EXO_LANES + l];
+   const double ctrl_m2 = p[10*EXO_LANES + l];
+   const double ctrl_d2 = p[14*EXO_LANES + l];
+   const double ctrl_I2 = p[16*EXO_LANES + l];
+   const double ctrl_g = p[17*EXO_LANES + l];
+   const double hgo_uses_tauhat = p[50*EXO_LANES + l];
+   const double friction_eps = p[47*EXO_LANES + l];
+   const double kp1 = p[18*EXO_LANES + l];
+   const double kd1 = p[20*EXO_LANES + l];
+   const double alpha1 = p[22*EXO_LANES + l];
+   const double theta1 = p[24*EXO_LANES + l];
+   const double ref_amp1 = p[26*EXO_LANES + l];
+   const double ref_freq1 = p[28*EXO_LANES + l];
+   const double ref_offset1 = p[30*EXO_LANES + l];
+   const double tau_load1 = p[40*EXO_LANES + l];
+   const double friction_b1 = p[43*EXO_LANES + l];
+   const double friction_fc1 = p[45*EXO_LANES + l];
+   const double tau_max1 = p[48*EXO_LANES + l];
+   const double k11 = p[32*EXO_LANES + l];
+   const double r11 = p[36*EXO_LANES + l];
+   const double k12 = p[33*EXO_LANES + l];
+   const double r12 = p[37*EXO_LANES + l];
+   const double kp2 = p[19*EXO_LANES + l];
+   const double kd2 = p[21*EXO_LANES + l];
+   const double alpha2 = p[23*EXO_LANES + l];
+   const double theta2 = p[25*EXO_LANES + l];
+   const double ref_amp2 = p[27*EXO_LANES + l];
+   const double ref_freq2 = p[29*EXO_LANES + l];
+   const double ref_offset2 = p[31*EXO_LANES + l];
+   const double tau_load2 = p[41*EXO_LANES + l];
+   const double friction_b2 = p[44*EXO_LANES + l];
+   const double friction_fc2 = p[46*EXO_LANES + l];
+   const double tau_max2 = p[49*EXO_LANES + l];
+   const double k21 = p[34*EXO_LANES + l];
+   const double r21 = p[38*EXO_LANES + l];
+   const double k22 = p[35*EXO_LANES + l];
+   const double r22 = p[39*EXO_LANES + l];
+   const double q1 = state[0*EXO_LANES + l];
+   const double q1dot = state[1*EXO_LANES + l];
+   const double q2 = state[2*EXO_LANES + l];
+   const double q2dot = state[3*EXO_LANES + l];
+   const double qhat1 = state[4*EXO_LANES + l];
+   const double what1 = state[5*EXO_LANES + l];
+   const double qhat2 = state[6*EXO_LANES + l];
+   const double what2 = state[7*EXO_LANES + l];
+   const double z1 = state[8*EXO_LANES + l];
+   const double z2 = state[9*EXO_LANES + l];
+   const double on = dist_on[l];
+   const double sin_q1 = sin(q1);
+   const double cos_q1 = cos(q1);
+   const double sin_q2 = sin(q2);
+   const double cos_q2 = cos(q2);
+   const double sin_qhat1 = sin(qhat1);
+   const double cos_qhat1 = cos(qhat1);
+   const double sin_qhat2 = sin(qhat2);
+   const double cos_qhat2 = cos(qhat2);
+   const double sin_ref_freq1t = sin(ref_freq1*t);
+   const double cos_ref_freq1t = cos(ref_freq1*t);
+   const double sin_ref_freq2t = sin(ref_freq2*t);
+   const double cos_ref_freq2t = cos(ref_freq2*t);
+   const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
+   const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
+   const double sin_qhat1_m_qhat2 = -cos_qhat1*sin_qhat2 + cos_qhat2*sin_qhat1;
+   const double x0 = plant_d2*plant_l1*plant_m2;
+   const double x1 = cos_q2*x0;
+   const double x2 = plant_d2*plant_d2;
+   const double x3 = plant_m2*x2;
+   const double x4 = plant_I2 + x3;
+   const double x5 = x1 + x4;
+   const double x6 = plant_m1*(plant_d1*plant_d1);
+   const double x7 = plant_l1*plant_l1;
+   const double x8 = plant_m2*x7;
+   const double x9 = x2*x7*(plant_m2*plant_m2);
+   const double x10 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 + x3*x6 + x9 - x9*cos_q2*cos_q2);
+   const double x11 = plant_g*plant_m2;
+   const double x12 = plant_d2*sin_q1_m_q2*x11;
+   const double x13 = sin_q2*x0;
+   const double x14 = 1.0/friction_eps;
+   const double x15 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
+   const double x16 = cos_q1_m_q2*plant_l2;
+   const double x17 = k12*(q1 - q1dot*r12) + k22*(q2 - q2dot*r22);
+   const double x18 = plant_l2*sin_q1_m_q2;
+   const double x19 = ctrl_d2*ctrl_g*ctrl_m2*sin_qhat1_m_qhat2;
+   const double x20 = ctrl_l1*ctrl_m2;
+   const double x21 = ctrl_d2*x20;
+   const double x22 = sin_qhat2*x21;
+   const double x23 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
+   const double x24 = -what2;
+   const double x25 = cos_ref_freq2t*ref_amp2*ref_freq2;
+   const double x26 = -qhat2;
+   const double x27 = ref_amp2*sin_ref_freq2t;
+   const double x28 = ref_freq2*ref_freq2;
+   const double x29 = x27*x28;
+   const double x30 = alpha2*what2;
+   const double x31 = x30 + z2;
+   const double x32 = -kd2*(-x24 - x25) - kp2*(-ref_offset2 - x26 - x27) - x29 - x31;
+   const double x33 = cos_qhat2*x21;
+   const double x34 = -x23 - x33;
+   const double x35 = -what1;
+   const double x36 = cos_ref_freq1t*ref_amp1*ref_freq1;
+   const double x37 = -qhat1;
+   const double x38 = ref_amp1*sin_ref_freq1t;
+   const double x39 = ref_freq1*ref_freq1;
+   const double x40 = x38*x39;
+   const double x41 = alpha1*what1;
+   const double x42 = x41 + z1;
+   const double x43 = -kd1*(-x35 - x36) - kp1*(-ref_offset1 - x37 - x38) - x40 - x42;
+   const double x44 = -x19 + x22*(what1*what1) + x23*x32 + x34*x43;
+   const double x45 = fmin(fmax(x44, -tau_max2), tau_max2);
+   const double x46 = x10*(-friction_b2*q2dot + on*(tau_load2 - x15*x16 - x17*x18) + x12 - x13*q1dot*q1dot + x45 - ((friction_fc2 == 0) ? (
+      0
+   )
+   : (
+      friction_fc2*tanh(q2dot*x14)
+   )));
+   const double x47 = plant_l1*sin_q1;
+   const double x48 = ctrl_g*sin_qhat1;
+   const double x49 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + x23 + 2*x33;
+   const double x50 = ctrl_d1*ctrl_m1*x48 - 2*what1*what2*x22 + x19 + x20*x48 + x22*(what2*what2) + x32*x34 + x43*x49;
+   const double x51 = -fmin(fmax(x50, -tau_max1), tau_max1);
+   const double x52 = x10*(-friction_b1*q1dot + on*(tau_load1 + x15*(cos_q1*plant_l1 + x16) + x17*(x18 + x47)) - plant_d1*plant_g*plant_m1*sin_q1 + 2*plant_d2*plant_l1*plant_m2*q1dot*q2dot*sin_q2 - x11*x47 - x12 - x13*q2dot*q2dot - x51 - ((friction_fc1 == 0) ? (
+      0
+   )
+   : (
+      friction_fc1*tanh(q1dot*x14)
+   )));
+   const double x53 = -q1 - x37;
+   const double x54 = x34*x34;
+   const double x55 = x23*x49;
+   const double x56 = 1.0/(-x54 + x55);
+   const double x57 = kp1*x54;
+   const double x58 = x44 - x45;
+   const double x59 = x50 + x51;
+   const double x60 = x56*(alpha1*what1*x54 + cos_ref_freq1t*kd1*ref_amp1*ref_freq1*x23*x49 + kd1*what1*x54 - kd1*what1*x55 - kd1*x36*x54 + kp1*qhat1*x54 - kp1*qhat1*x55 + kp1*ref_amp1*sin_ref_freq1t*x23*x49 + kp1*ref_offset1*x23*x49 + ref_amp1*sin_ref_freq1t*x39*x54 - ref_offset1*x57 - x23*x59 + x34*x58 - x38*x57 - x40*x55 - x41*x55 + x54*z1 - x55*z1);
+   const double x61 = -q2 - x26;
+   const double x62 = kp2*x54;
+   const double x63 = x56*(alpha2*what2*x54 + cos_ref_freq2t*kd2*ref_amp2*ref_freq2*x23*x49 + kd2*what2*x54 - kd2*what2*x55 - kd2*x25*x54 + kp2*qhat2*x54 - kp2*qhat2*x55 + kp2*ref_amp2*sin_ref_freq2t*x23*x49 + kp2*ref_offset2*x23*x49 + ref_amp2*sin_ref_freq2t*x28*x54 - ref_offset2*x62 - x27*x62 - x29*x55 - x30*x55 + x34*x59 - x49*x58 + x54*z2 - x55*z2);
+   out[l] = q1dot;
+   out[EXO_LANES + l] = x4*x52 + x46*x5;
+   out[2*EXO_LANES + l] = q2dot;
+   out[3*EXO_LANES + l] = x46*(plant_I1 + 2*x1 + x4 + x6 + x8) + x5*x52;
+   out[4*EXO_LANES + l] = -2*theta1*x53 - x35;
+   out[5*EXO_LANES + l] = hgo_uses_tauhat*x42 - x53*theta1*theta1 + x60;
+   out[6*EXO_LANES + l] = -2*theta2*x61 - x24;
+   out[7*EXO_LANES + l] = hgo_uses_tauhat*x31 - x61*theta2*theta2 + x63;
+   out[8*EXO_LANES + l] = -alpha1*x42 - alpha1*x60;
+   out[9*EXO_LANES + l] = -alpha2*x31 - alpha2*x63;
+   }
+}
+
+/* state derivative, then the recorded outputs, with plant friction and actuator limit, section 6.3: HGO (27) -> DO (12) -> flatness law (28-29)
+ *   state[10]: q1, q1dot, q2, q2dot, qhat1, what1, qhat2, what2, z1, z2
+ *   out[22]: dq1, dq1dot, dq2, dq2dot, dqhat1, dwhat1, dqhat2, dwhat2, dz1, dz2, tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
+ */
+void exo_lanes_recordx_hgo_do_lagrangian(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out)
+{
+EXO_SIMD
+   for (int l = 0; l < EXO_LANES; ++l) {
+   const double plant_m1 = p[0*EXO_LANES + l];
+   const double plant_l1 = p[2*EXO_LANES + l];
+   const double plant_d1 = p[4*EXO_LANES + l];
+   const double plant_I1 = p[6*EXO_LANES + l];
+   const double plant_m2 = p[1*EXO_LANES + l];
+   const double plant_l2 = p[3*EXO_LANES + l];
+   const double plant_d2 = p[5*EXO_LANES + l];
+   const double plant_I2 = p[7*EXO_LANES + l];
+   const double plant_g = p[8*EXO_LANES + l];
+   const double ctrl_m1 = p[9*EXO_LANES + l];
+   const double ctrl_l1 = p[11*EXO_LANES + l];
+   const double ctrl_d1 = p[13*EXO_LANES + l];
+   const double ctrl_I1 = p[15*EXO_LANES + l];
+   const double ctrl_m2 = p[10*EXO_LANES + l];
+   const double ctrl_d2 = p[14*EXO_LANES + l];
+   const double ctrl_I2 = p[16*EXO_LANES + l];
+   const double ctrl_g = p[17*EXO_LANES + l];
+   const double hgo_uses_tauhat = p[50*EXO_LANES + l];
+   const double friction_eps = p[47*EXO_LANES + l];
+   const double kp1 = p[18*EXO_LANES + l];
+   const double kd1 = p[20*EXO_LANES + l];
+   const double alpha1 = p[22*EXO_LANES + l];
+   const double theta1 = p[24*EXO_LANES + l];
+   const double ref_amp1 = p[26*EXO_LANES + l];
+   const double ref_freq1 = p[28*EXO_LANES + l];
+   const double ref_offset1 = p[30*EXO_LANES + l];
+   const double tau_load1 = p[40*EXO_LANES + l];
+   const double friction_b1 = p[43*EXO_LANES + l];
+   const double friction_fc1 = p[45*EXO_LANES + l];
+   const double tau_max1 = p[48*EXO_LANES + l];
+   const double k11 = p[32*EXO_LANES + l];
+   const double r11 = p[36*EXO_LANES + l];
+   const double k12 = p[33*EXO_LANES + l];
+   const double r12 = p[37*EXO_LANES + l];
+   const double kp2 = p[19*EXO_LANES + l];
+   const double kd2 = p[21*EXO_LANES + l];
+   const double alpha2 = p[23*EXO_LANES + l];
+   const double theta2 = p[25*EXO_LANES + l];
+   const double ref_amp2 = p[27*EXO_LANES + l];
+   const double ref_freq2 = p[29*EXO_LANES + l];
+   const double ref_offset2 = p[31*EXO_LANES + l];
+   const double tau_load2 = p[41*EXO_LANES + l];
+   const double friction_b2 = p[44*EXO_LANES + l];
+   const double friction_fc2 = p[46*EXO_LANES + l];
+   const double tau_max2 = p[49*EXO_LANES + l];
+   const double k21 = p[34*EXO_LANES + l];
+   const double r21 = p[38*EXO_LANES + l];
+   const double k22 = p[35*EXO_LANES + l];
+   const double r22 = p[39*EXO_LANES + l];
+   const double q1 = state[0*EXO_LANES + l];
+   const double q1dot = state[1*EXO_LANES + l];
+   const double q2 = state[2*EXO_LANES + l];
+   const double q2dot = state[3*EXO_LANES + l];
+   const double qhat1 = state[4*EXO_LANES + l];
+   const double what1 = state[5*EXO_LANES + l];
+   const double qhat2 = state[6*EXO_LANES + l];
+   const double what2 = state[7*EXO_LANES + l];
+   const double z1 = state[8*EXO_LANES + l];
+   const double z2 = state[9*EXO_LANES + l];
+   const double on = dist_on[l];
+   const double sin_q1 = sin(q1);
+   const double cos_q1 = cos(q1);
+   const double sin_q2 = sin(q2);
+   const double cos_q2 = cos(q2);
+   const double sin_qhat1 = sin(qhat1);
+   const double cos_qhat1 = cos(qhat1);
+   const double sin_qhat2 = sin(qhat2);
+   const double cos_qhat2 = cos(qhat2);
+   const double sin_ref_freq1t = sin(ref_freq1*t);
+   const double cos_ref_freq1t = cos(ref_freq1*t);
+   const double sin_ref_freq2t = sin(ref_freq2*t);
+   const double cos_ref_freq2t = cos(ref_freq2*t);
+   const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
+   const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
+   const double sin_qhat1_m_qhat2 = -cos_qhat1*sin_qhat2 + cos_qhat2*sin_qhat1;
+   const double x0 = plant_d2*plant_l1*plant_m2;
+   const double x1 = cos_q2*x0;
+   const double x2 = plant_d2*plant_d2;
+   const double x3 = plant_m2*x2;
+   const double x4 = plant_I2 + x3;
+   const double x5 = x1 + x4;
+   const double x6 = plant_m1*(plant_d1*plant_d1);
+   const double x7 = plant_l1*plant_l1;
+   const double x8 = plant_m2*x7;
+   const double x9 = x2*x7*(plant_m2*plant_m2);
+   const double x10 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 + x3*x6 + x9 - x9*cos_q2*cos_q2);
+   const double x11 = plant_g*plant_m2;
+   const double x12 = plant_d2*sin_q1_m_q2*x11;
+   const double x13 = sin_q2*x0;
+   const double x14 = 1.0/friction_eps;
+   const double x15 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
+   const double x16 = cos_q1_m_q2*plant_l2;
+   const double x17 = k12*(q1 - q1dot*r12) + k22*(q2 - q2dot*r22);
+   const double x18 = plant_l2*sin_q1_m_q2;
+   const double x19 = on*(tau_load2 - x15*x16 - x17*x18);
+   const double x20 = ctrl_d2*ctrl_g*ctrl_m2*sin_qhat1_m_qhat2;
+   const double x21 = ctrl_l1*ctrl_m2;
+   const double x22 = ctrl_d2*x21;
+   const double x23 = sin_qhat2*x22;
+   const double x24 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
+   const double x25 = -what2;
+   const double x26 = cos_ref_freq2t*ref_amp2*ref_freq2;
+   const double x27 = -qhat2;
+   const double x28 = ref_amp2*sin_ref_freq2t;
+   const double x29 = ref_offset2 + x28;
+   const double x30 = ref_freq2*ref_freq2;
+   const double x31 = x28*x30;
+   const double x32 = alpha2*what2;
+   const double x33 = x32 + z2;
+   const double x34 = -kd2*(-x25 - x26) - kp2*(-x27 - x29) - x31 - x33;
+   const double x35 = cos_qhat2*x22;
+   const double x36 = -x24 - x35;
+   const double x37 = -what1;
+   const double x38 = cos_ref_freq1t*ref_amp1*ref_freq1;
+   const double x39 = -qhat1;
+   const double x40 = ref_amp1*sin_ref_freq1t;
+   const double x41 = ref_offset1 + x40;
+   const double x42 = ref_freq1*ref_freq1;
+   const double x43 = x40*x42;
+   const double x44 = alpha1*what1;
+   const double x45 = x44 + z1;
+   const double x46 = -kd1*(-x37 - x38) - kp1*(-x39 - x41) - x43 - x45;
+   const double x47 = -x20 + x23*(what1*what1) + x24*x34 + x36*x46;
+   const double x48 = fmin(fmax(x47, -tau_max2), tau_max2);
+   const double x49 = x10*(-friction_b2*q2dot + x12 - x13*q1dot*q1dot + x19 + x48 - ((friction_fc2 == 0) ? (
+      0
+   )
+   : (
+      friction_fc2*tanh(q2dot*x14)
+   )));
+   const double x50 = plant_l1*sin_q1;
+   const double x51 = tau_load1 + x15*(cos_q1*plant_l1 + x16) + x17*(x18 + x50);
+   const double x52 = ctrl_g*sin_qhat1;
+   const double x53 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + x24 + 2*x35;
+   const double x54 = ctrl_d1*ctrl_m1*x52 - 2*what1*what2*x23 + x20 + x21*x52 + x23*(what2*what2) + x34*x36 + x46*x53;
+   const double x55 = fmin(fmax(x54, -tau_max1), tau_max1);
+   const double x56 = -x55;
+   const double x57 = x10*(-friction_b1*q1dot + on*x51 - plant_d1*plant_g*plant_m1*sin_q1 + 2*plant_d2*plant_l1*plant_m2*q1dot*q2dot*sin_q2 - x11*x50 - x12 - x13*q2dot*q2dot - x56 - ((friction_fc1 == 0) ? (
+      0
+   )
+   : (
+      friction_fc1*tanh(q1dot*x14)
+   )));
+   const double x58 = -q1 - x39;
+   const double x59 = x36*x36;
+   const double x60 = x24*x53;
+   const double x61 = 1.0/(-x59 + x60);
+   const double x62 = kp1*x59;
+   const double x63 = x47 - x48;
+   const double x64 = x54 + x56;
+   const double x65 = x61*(alpha1*what1*x59 + cos_ref_freq1t*kd1*ref_amp1*ref_freq1*x24*x53 + kd1*what1*x59 - kd1*what1*x60 - kd1*x38*x59 + kp1*qhat1*x59 - kp1*qhat1*x60 + kp1*ref_amp1*sin_ref_freq1t*x24*x53 + kp1*ref_offset1*x24*x53 + ref_amp1*sin_ref_freq1t*x42*x59 - ref_offset1*x62 - x24*x64 + x36*x63 - x40*x62 - x43*x60 - x44*x60 + x59*z1 - x60*z1);
+   const double x66 = -q2 - x27;
+   const double x67 = kp2*x59;
+   const double x68 = x61*(alpha2*what2*x59 + cos_ref_freq2t*kd2*ref_amp2*ref_freq2*x24*x53 + kd2*what2*x59 - kd2*what2*x60 - kd2*x26*x59 + kp2*qhat2*x59 - kp2*qhat2*x60 + kp2*ref_amp2*sin_ref_freq2t*x24*x53 + kp2*ref_offset2*x24*x53 + ref_amp2*sin_ref_freq2t*x30*x59 - ref_offset2*x67 - x28*x67 - x31*x60 - x32*x60 + x36*x64 - x53*x63 + x59*z2 - x60*z2);
+   out[l] = q1dot;
+   out[EXO_LANES + l] = x4*x57 + x49*x5;
+   out[2*EXO_LANES + l] = q2dot;
+   out[3*EXO_LANES + l] = x49*(plant_I1 + 2*x1 + x4 + x6 + x8) + x5*x57;
+   out[4*EXO_LANES + l] = -2*theta1*x58 - x37;
+   out[5*EXO_LANES + l] = hgo_uses_tauhat*x45 - x58*theta1*theta1 + x65;
+   out[6*EXO_LANES + l] = -2*theta2*x66 - x25;
+   out[7*EXO_LANES + l] = hgo_uses_tauhat*x33 - x66*theta2*theta2 + x68;
+   out[8*EXO_LANES + l] = -alpha1*x45 - alpha1*x65;
+   out[9*EXO_LANES + l] = -alpha2*x33 - alpha2*x68;
+   out[10*EXO_LANES + l] = x55;
+   out[11*EXO_LANES + l] = x48;
+   out[12*EXO_LANES + l] = on*x51;
+   out[13*EXO_LANES + l] = x19;
+   out[14*EXO_LANES + l] = x45;
+   out[15*EXO_LANES + l] = x33;
+   out[16*EXO_LANES + l] = x33*x36 + x45*x53;
+   out[17*EXO_LANES + l] = x24*x33 + x36*x45;
+   out[18*EXO_LANES + l] = x41;
+   out[19*EXO_LANES + l] = x38;
+   out[20*EXO_LANES + l] = x29;
+   out[21*EXO_LANES + l] = x26;
+   }
+}
+
+/* closed-loop state derivative, with plant friction and actuator limit, section 6.3: HGO (27) -> DO (12) -> flatness law (28-29)
+ *   state[10]: q1, q1dot, q2, q2dot, qhat1, what1, qhat2, what2, z1, z2
+ *   out[10]: dq1, dq1dot, dq2, dq2dot, dqhat1, dwhat1, dqhat2, dwhat2, dz1, dz2
+ */
+void exo_lanes_rhsx_hgo_do_paper(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out)
+{
+EXO_SIMD
+   for (int l = 0; l < EXO_LANES; ++l) {
+   const double plant_m1 = p[0*EXO_LANES + l];
+   const double plant_l1 = p[2*EXO_LANES + l];
+   const double plant_d1 = p[4*EXO_LANES + l];
+   const double plant_I1 = p[6*EXO_LANES + l];
+   const double plant_m2 = p[1*EXO_LANES + l];
+   const double plant_l2 = p[3*EXO_LANES + l];
+   const double plant_d2 = p[5*EXO_LANES + l];
+   const double plant_I2 = p[7*EXO_LANES + l];
+   const double plant_g = p[8*EXO_LANES + l];
+   const double ctrl_m1 = p[9*EXO_LANES + l];
+   const double ctrl_l1 = p[11*EXO_LANES + l];
+   const double ctrl_d1 = p[13*EXO_LANES + l];
+   const double ctrl_I1 = p[15*EXO_LANES + l];
+   const double ctrl_m2 = p[10*EXO_LANES + l];
+   const double ctrl_d2 = p[14*EXO_LANES + l];
+   const double ctrl_I2 = p[16*EXO_LANES + l];
+   const double ctrl_g = p[17*EXO_LANES + l];
+   const double hgo_uses_tauhat = p[50*EXO_LANES + l];
+   const double friction_eps = p[47*EXO_LANES + l];
+   const double kp1 = p[18*EXO_LANES + l];
+   const double kd1 = p[20*EXO_LANES + l];
+   const double alpha1 = p[22*EXO_LANES + l];
+   const double theta1 = p[24*EXO_LANES + l];
+   const double ref_amp1 = p[26*EXO_LANES + l];
+   const double ref_freq1 = p[28*EXO_LANES + l];
+   const double ref_offset1 = p[30*EXO_LANES + l];
+   const double tau_load1 = p[40*EXO_LANES + l];
+   const double friction_b1 = p[43*EXO_LANES + l];
+   const double friction_fc1 = p[45*EXO_LANES + l];
+   const double tau_max1 = p[48*EXO_LANES + l];
+   const double k11 = p[32*EXO_LANES + l];
+   const double r11 = p[36*EXO_LANES + l];
+   const double k12 = p[33*EXO_LANES + l];
+   const double r12 = p[37*EXO_LANES + l];
+   const double kp2 = p[19*EXO_LANES + l];
+   const double kd2 = p[21*EXO_LANES + l];
+   const double alpha2 = p[23*EXO_LANES + l];
+   const double theta2 = p[25*EXO_LANES + l];
+   const double ref_amp2 = p[27*EXO_LANES + l];
+   const double ref_freq2 = p[29*EXO_LANES + l];
+   const double ref_offset2 = p[31*EXO_LANES + l];
+   const double tau_load2 = p[41*EXO_LANES + l];
+   const double friction_b2 = p[44*EXO_LANES + l];
+   const double friction_fc2 = p[46*EXO_LANES + l];
+   const double tau_max2 = p[49*EXO_LANES + l];
+   const double k21 = p[34*EXO_LANES + l];
+   const double r21 = p[38*EXO_LANES + l];
+   const double k22 = p[35*EXO_LANES + l];
+   const double r22 = p[39*EXO_LANES + l];
+   const double q1 = state[0*EXO_LANES + l];
+   const double q1dot = state[1*EXO_LANES + l];
+   const double q2 = state[2*EXO_LANES + l];
+   const double q2dot = state[3*EXO_LANES + l];
+   const double qhat1 = state[4*EXO_LANES + l];
+   const double what1 = state[5*EXO_LANES + l];
+   const double qhat2 = state[6*EXO_LANES + l];
+   const double what2 = state[7*EXO_LANES + l];
+   const double z1 = state[8*EXO_LANES + l];
+   const double z2 = state[9*EXO_LANES + l];
+   const double on = dist_on[l];
+   const double sin_q1 = sin(q1);
+   const double cos_q1 = cos(q1);
+   const double sin_q2 = sin(q2);
+   const double cos_q2 = cos(q2);
+   const double sin_qhat1 = sin(qhat1);
+   const double cos_qhat1 = cos(qhat1);
+   const double sin_qhat2 = sin(qhat2);
+   const double cos_qhat2 = cos(qhat2);
+   const double sin_ref_freq1t = sin(ref_freq1*t);
+   const double cos_ref_freq1t = cos(ref_freq1*t);
+   const double sin_ref_freq2t = sin(ref_freq2*t);
+   const double cos_ref_freq2t = cos(ref_freq2*t);
+   const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
+   const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
+   const double sin_qhat1_m_qhat2 = -cos_qhat1*sin_qhat2 + cos_qhat2*sin_qhat1;
+   const double x0 = plant_d2*plant_l1*plant_m2;
+   const double x1 = cos_q2*x0;
+   const double x2 = plant_d2*plant_d2;
+   const double x3 = plant_m2*x2;
+   const double x4 = plant_I2 + x3;
+   const double x5 = -x1 - x4;
+   const double x6 = plant_m1*(plant_d1*plant_d1);
+   const double x7 = plant_l1*plant_l1;
+   const double x8 = plant_m2*x7;
+   const double x9 = x2*x7*(plant_m2*plant_m2);
+   const double x10 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 + x3*x6 + x9 - x9*cos_q2*cos_q2);
+   const double x11 = plant_g*plant_m2;
+   const double x12 = plant_d2*sin_q1_m_q2*x11;
+   const double x13 = sin_q2*x0;
+   const double x14 = 1.0/friction_eps;
+   const double x15 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
+   const double x16 = cos_q1_m_q2*plant_l2;
+   const double x17 = k12*(q1 - q1dot*r12) + k22*(q2 - q2dot*r22);
+   const double x18 = plant_l2*sin_q1_m_q2;
+   const double x19 = ctrl_d2*ctrl_g*ctrl_m2*sin_qhat1_m_qhat2;
+   const double x20 = ctrl_l1*ctrl_m2;
+   const double x21 = ctrl_d2*x20;
+   const double x22 = sin_qhat2*x21;
+   const double x23 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
+   const double x24 = -what2;
+   const double x25 = cos_ref_freq2t*ref_amp2*ref_freq2;
+   const double x26 = -qhat2;
+   const double x27 = ref_amp2*sin_ref_freq2t;
+   const double x28 = ref_freq2*ref_freq2;
+   const double x29 = x27*x28;
+   const double x30 = alpha2*what2;
+   const double x31 = x30 + z2;
+   const double x32 = -kd2*(-x24 - x25) - kp2*(-ref_offset2 - x26 - x27) - x29 - x31;
+   const double x33 = cos_qhat2*x21;
+   const double x34 = x23 + x33;
+   const double x35 = -what1;
+   const double x36 = cos_ref_freq1t*ref_amp1*ref_freq1;
+   const double x37 = -qhat1;
+   const double x38 = ref_amp1*sin_ref_freq1t;
+   const double x39 = ref_freq1*ref_freq1;
+   const double x40 = x38*x39;
+   const double x41 = alpha1*what1;
+   const double x42 = x41 + z1;
+   const double x43 = -kd1*(-x35 - x36) - kp1*(-ref_offset1 - x37 - x38) - x40 - x42;
+   const double x44 = x19 + x22*(what1*what1) + x23*x32 + x34*x43;
+   const double x45 = -fmin(fmax(x44, -tau_max2), tau_max2);
+   const double x46 = x10*(-friction_b2*q2dot + on*(tau_load2 - x15*x16 - x17*x18) - x12 - x13*q1dot*q1dot - x45 - ((friction_fc2 == 0) ? (
+      0
+   )
+   : (
+      friction_fc2*tanh(q2dot*x14)
+   )));
+   const double x47 = plant_l1*sin_q1;
+   const double x48 = ctrl_g*sin_qhat1;
+   const double x49 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + x23 + 2*x33;
+   const double x50 = ctrl_d1*ctrl_m1*x48 - 2*what1*what2*x22 + x19 + x20*x48 + x22*(what2*what2) + x32*x34 + x43*x49;
+   const double x51 = -fmin(fmax(x50, -tau_max1), tau_max1);
+   const double x52 = x10*(-friction_b1*q1dot + on*(tau_load1 + x15*(cos_q1*plant_l1 + x16) + x17*(x18 + x47)) - plant_d1*plant_g*plant_m1*sin_q1 + 2*plant_d2*plant_l1*plant_m2*q1dot*q2dot*sin_q2 - x11*x47 - x12 - x13*q2dot*q2dot - x51 - ((friction_fc1 == 0) ? (
+      0
+   )
+   : (
+      friction_fc1*tanh(q1dot*x14)
+   )));
+   const double x53 = -q1 - x37;
+   const double x54 = x34*x34;
+   const double x55 = x23*x49;
+   const double x56 = 1.0/(-x54 + x55);
+   const double x57 = kp1*x54;
+   const double x58 = x44 + x45;
+   const double x59 = x50 + x51;
+   const double x60 = x56*(alpha1*what1*x54 + cos_ref_freq1t*kd1*ref_amp1*ref_freq1*x23*x49 + kd1*what1*x54 - kd1*what1*x55 - kd1*x36*x54 + kp1*qhat1*x54 - kp1*qhat1*x55 + kp1*ref_amp1*sin_ref_freq1t*x23*x49 + kp1*ref_offset1*x23*x49 + ref_amp1*sin_ref_freq1t*x39*x54 - ref_offset1*x57 - x23*x59 + x34*x58 - x38*x57 - x40*x55 - x41*x55 + x54*z1 - x55*z1);
+   const double x61 = -q2 - x26;
+   const double x62 = kp2*x54;
+   const double x63 = x56*(alpha2*what2*x54 + cos_ref_freq2t*kd2*ref_amp2*ref_freq2*x23*x49 + kd2*what2*x54 - kd2*what2*x55 - kd2*x25*x54 + kp2*qhat2*x54 - kp2*qhat2*x55 + kp2*ref_amp2*sin_ref_freq2t*x23*x49 + kp2*ref_offset2*x23*x49 + ref_amp2*sin_ref_freq2t*x28*x54 - ref_offset2*x62 - x27*x62 - x29*x55 - x30*x55 + x34*x59 - x49*x58 + x54*z2 - x55*z2);
+   out[l] = q1dot;
+   out[EXO_LANES + l] = x4*x52 + x46*x5;
+   out[2*EXO_LANES + l] = q2dot;
+   out[3*EXO_LANES + l] = x46*(plant_I1 + 2*x1 + x4 + x6 + x8) + x5*x52;
+   out[4*EXO_LANES + l] = -2*theta1*x53 - x35;
+   out[5*EXO_LANES + l] = hgo_uses_tauhat*x42 - x53*theta1*theta1 + x60;
+   out[6*EXO_LANES + l] = -2*theta2*x61 - x24;
+   out[7*EXO_LANES + l] = hgo_uses_tauhat*x31 - x61*theta2*theta2 + x63;
+   out[8*EXO_LANES + l] = -alpha1*x42 - alpha1*x60;
+   out[9*EXO_LANES + l] = -alpha2*x31 - alpha2*x63;
+   }
+}
+
+/* state derivative, then the recorded outputs, with plant friction and actuator limit, section 6.3: HGO (27) -> DO (12) -> flatness law (28-29)
+ *   state[10]: q1, q1dot, q2, q2dot, qhat1, what1, qhat2, what2, z1, z2
+ *   out[22]: dq1, dq1dot, dq2, dq2dot, dqhat1, dwhat1, dqhat2, dwhat2, dz1, dz2, tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
+ */
+void exo_lanes_recordx_hgo_do_paper(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out)
+{
+EXO_SIMD
+   for (int l = 0; l < EXO_LANES; ++l) {
+   const double plant_m1 = p[0*EXO_LANES + l];
+   const double plant_l1 = p[2*EXO_LANES + l];
+   const double plant_d1 = p[4*EXO_LANES + l];
+   const double plant_I1 = p[6*EXO_LANES + l];
+   const double plant_m2 = p[1*EXO_LANES + l];
+   const double plant_l2 = p[3*EXO_LANES + l];
+   const double plant_d2 = p[5*EXO_LANES + l];
+   const double plant_I2 = p[7*EXO_LANES + l];
+   const double plant_g = p[8*EXO_LANES + l];
+   const double ctrl_m1 = p[9*EXO_LANES + l];
+   const double ctrl_l1 = p[11*EXO_LANES + l];
+   const double ctrl_d1 = p[13*EXO_LANES + l];
+   const double ctrl_I1 = p[15*EXO_LANES + l];
+   const double ctrl_m2 = p[10*EXO_LANES + l];
+   const double ctrl_d2 = p[14*EXO_LANES + l];
+   const double ctrl_I2 = p[16*EXO_LANES + l];
+   const double ctrl_g = p[17*EXO_LANES + l];
+   const double hgo_uses_tauhat = p[50*EXO_LANES + l];
+   const double friction_eps = p[47*EXO_LANES + l];
+   const double kp1 = p[18*EXO_LANES + l];
+   const double kd1 = p[20*EXO_LANES + l];
+   const double alpha1 = p[22*EXO_LANES + l];
+   const double theta1 = p[24*EXO_LANES + l];
+   const double ref_amp1 = p[26*EXO_LANES + l];
+   const double ref_freq1 = p[28*EXO_LANES + l];
+   const double ref_offset1 = p[30*EXO_LANES + l];
+   const double tau_load1 = p[40*EXO_LANES + l];
+   const double friction_b1 = p[43*EXO_LANES + l];
+   const double friction_fc1 = p[45*EXO_LANES + l];
+   const double tau_max1 = p[48*EXO_LANES + l];
+   const double k11 = p[32*EXO_LANES + l];
+   const double r11 = p[36*EXO_LANES + l];
+   const double k12 = p[33*EXO_LANES + l];
+   const double r12 = p[37*EXO_LANES + l];
+   const double kp2 = p[19*EXO_LANES + l];
+   const double kd2 = p[21*EXO_LANES + l];
+   const double alpha2 = p[23*EXO_LANES + l];
+   const double theta2 = p[25*EXO_LANES + l];
+   const double ref_amp2 = p[27*EXO_LANES + l];
+   const double ref_freq2 = p[29*EXO_LANES + l];
+   const double ref_offset2 = p[31*EXO_LANES + l];
+   const double tau_load2 = p[41*EXO_LANES + l];
+   const double friction_b2 = p[44*EXO_LANES + l];
+   const double friction_fc2 = p[46*EXO_LANES + l];
+   const double tau_max2 = p[49*EXO_LANES + l];
+   const double k21 = p[34*EXO_LANES + l];
+   const double r21 = p[38*EXO_LANES + l];
+   const double k22 = p[35*EXO_LANES + l];
+   const double r22 = p[39*EXO_LANES + l];
+   const double q1 = state[0*EXO_LANES + l];
+   const double q1dot = state[1*EXO_LANES + l];
+   const double q2 = state[2*EXO_LANES + l];
+   const double q2dot = state[3*EXO_LANES + l];
+   const double qhat1 = state[4*EXO_LANES + l];
+   const double what1 = state[5*EXO_LANES + l];
+   const double qhat2 = state[6*EXO_LANES + l];
+   const double what2 = state[7*EXO_LANES + l];
+   const double z1 = state[8*EXO_LANES + l];
+   const double z2 = state[9*EXO_LANES + l];
+   const double on = dist_on[l];
+   const double sin_q1 = sin(q1);
+   const double cos_q1 = cos(q1);
+   const double sin_q2 = sin(q2);
+   const double cos_q2 = cos(q2);
+   const double sin_qhat1 = sin(qhat1);
+   const double cos_qhat1 = cos(qhat1);
+   const double sin_qhat2 = sin(qhat2);
+   const double cos_qhat2 = cos(qhat2);
+   const double sin_ref_freq1t = sin(ref_freq1*t);
+   const double cos_ref_freq1t = cos(ref_freq1*t);
+   const double sin_ref_freq2t = sin(ref_freq2*t);
+   const double cos_ref_freq2t = cos(ref_freq2*t);
+   const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
+   const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
+   const double sin_qhat1_m_qhat2 = -cos_qhat1*sin_qhat2 + cos_qhat2*sin_qhat1;
+   const double x0 = plant_d2*plant_l1*plant_m2;
+   const double x1 = cos_q2*x0;
+   const double x2 = plant_d2*plant_d2;
+   const double x3 = plant_m2*x2;
+   const double x4 = plant_I2 + x3;
+   const double x5 = -x1 - x4;
+   const double x6 = plant_m1*(plant_d1*plant_d1);
+   const double x7 = plant_l1*plant_l1;
+   const double x8 = plant_m2*x7;
+   const double x9 = x2*x7*(plant_m2*plant_m2);
+   const double x10 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 + x3*x6 + x9 - x9*cos_q2*cos_q2);
+   const double x11 = plant_g*plant_m2;
+   const double x12 = plant_d2*sin_q1_m_q2*x11;
+   const double x13 = sin_q2*x0;
+   const double x14 = 1.0/friction_eps;
+   const double x15 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
+   const double x16 = cos_q1_m_q2*plant_l2;
+   const double x17 = k12*(q1 - q1dot*r12) + k22*(q2 - q2dot*r22);
+   const double x18 = plant_l2*sin_q1_m_q2;
+   const double x19 = tau_load2 - x15*x16 - x17*x18;
+   const double x20 = ctrl_d2*ctrl_g*ctrl_m2*sin_qhat1_m_qhat2;
+   const double x21 = ctrl_l1*ctrl_m2;
+   const double x22 = ctrl_d2*x21;
+   const double x23 = sin_qhat2*x22;
+   const double x24 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
+   const double x25 = -what2;
+   const double x26 = cos_ref_freq2t*ref_amp2*ref_freq2;
+   const double x27 = -qhat2;
+   const double x28 = ref_amp2*sin_ref_freq2t;
+   const double x29 = ref_offset2 + x28;
+   const double x30 = ref_freq2*ref_freq2;
+   const double x31 = x28*x30;
+   const double x32 = alpha2*what2;
+   const double x33 = x32 + z2;
+   const double x34 = -kd2*(-x25 - x26) - kp2*(-x27 - x29) - x31 - x33;
+   const double x35 = cos_qhat2*x22;
+   const double x36 = x24 + x35;
+   const double x37 = -what1;
+   const double x38 = cos_ref_freq1t*ref_amp1*ref_freq1;
+   const double x39 = -qhat1;
+   const double x40 = ref_amp1*sin_ref_freq1t;
+   const double x41 = ref_offset1 + x40;
+   const double x42 = ref_freq1*ref_freq1;
+   const double x43 = x40*x42;
+   const double x44 = alpha1*what1;
+   const double x45 = x44 + z1;
+   const double x46 = -kd1*(-x37 - x38) - kp1*(-x39 - x41) - x43 - x45;
+   const double x47 = x20 + x23*(what1*what1) + x24*x34 + x36*x46;
+   const double x48 = fmin(fmax(x47, -tau_max2), tau_max2);
+   const double x49 = -x48;
+   const double x50 = x10*(-friction_b2*q2dot + on*x19 - x12 - x13*q1dot*q1dot - x49 - ((friction_fc2 == 0) ? (
+      0
+   )
+   : (
+      friction_fc2*tanh(q2dot*x14)
+   )));
+   const double x51 = plant_l1*sin_q1;
+   const double x52 = tau_load1 + x15*(cos_q1*plant_l1 + x16) + x17*(x18 + x51);
+   const double x53 = ctrl_g*sin_qhat1;
+   const double x54 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + x24 + 2*x35;
+   const double x55 = ctrl_d1*ctrl_m1*x53 - 2*what1*what2*x23 + x20 + x21*x53 + x23*(what2*what2) + x34*x36 + x46*x54;
+   const double x56 = fmin(fmax(x55, -tau_max1), tau_max1);
+   const double x57 = -x56;
+   const double x58 = x10*(-friction_b1*q1dot + on*x52 - plant_d1*plant_g*plant_m1*sin_q1 + 2*plant_d2*plant_l1*plant_m2*q1dot*q2dot*sin_q2 - x11*x51 - x12 - x13*q2dot*q2dot - x57 - ((friction_fc1 == 0) ? (
+      0
+   )
+   : (
+      friction_fc1*tanh(q1dot*x14)
+   )));
+   const double x59 = -q1 - x39;
+   const double x60 = x36*x36;
+   const double x61 = x24*x54;
+   const double x62 = 1.0/(-x60 + x61);
+   const double x63 = kp1*x60;
+   const double x64 = x47 + x49;
+   const double x65 = x55 + x57;
+   const double x66 = x62*(alpha1*what1*x60 + cos_ref_freq1t*kd1*ref_amp1*ref_freq1*x24*x54 + kd1*what1*x60 - kd1*what1*x61 - kd1*x38*x60 + kp1*qhat1*x60 - kp1*qhat1*x61 + kp1*ref_amp1*sin_ref_freq1t*x24*x54 + kp1*ref_offset1*x24*x54 + ref_amp1*sin_ref_freq1t*x42*x60 - ref_offset1*x63 - x24*x65 + x36*x64 - x40*x63 - x43*x61 - x44*x61 + x60*z1 - x61*z1);
+   const double x67 = -q2 - x27;
+   const double x68 = kp2*x60;
+   const double x69 = x62*(alpha2*what2*x60 + cos_ref_freq2t*kd2*ref_amp2*ref_freq2*x24*x54 + kd2*what2*x60 - kd2*what2*x61 - kd2*x26*x60 + kp2*qhat2*x60 - kp2*qhat2*x61 + kp2*ref_amp2*sin_ref_freq2t*x24*x54 + kp2*ref_offset2*x24*x54 + ref_amp2*sin_ref_freq2t*x30*x60 - ref_offset2*x68 - x28*x68 - x31*x61 - x32*x61 + x36*x65 - x54*x64 + x60*z2 - x61*z2);
+   out[l] = q1dot;
+   out[EXO_LANES + l] = x4*x58 + x5*x50;
+   out[2*EXO_LANES + l] = q2dot;
+   out[3*EXO_LANES + l] = x5*x58 + x50*(plant_I1 + 2*x1 + x4 + x6 + x8);
+   out[4*EXO_LANES + l] = -2*theta1*x59 - x37;
+   out[5*EXO_LANES + l] = hgo_uses_tauhat*x45 - x59*theta1*theta1 + x66;
+   out[6*EXO_LANES + l] = -2*theta2*x67 - x25;
+   out[7*EXO_LANES + l] = hgo_uses_tauhat*x33 - x67*theta2*theta2 + x69;
+   out[8*EXO_LANES + l] = -alpha1*x45 - alpha1*x66;
+   out[9*EXO_LANES + l] = -alpha2*x33 - alpha2*x69;
+   out[10*EXO_LANES + l] = x56;
+   out[11*EXO_LANES + l] = x48;
+   out[12*EXO_LANES + l] = on*x52;
+   out[13*EXO_LANES + l] = on*x19;
+   out[14*EXO_LANES + l] = x45;
+   out[15*EXO_LANES + l] = x33;
+   out[16*EXO_LANES + l] = x33*x36 + x45*x54;
+   out[17*EXO_LANES + l] = x24*x33 + x36*x45;
+   out[18*EXO_LANES + l] = x41;
+   out[19*EXO_LANES + l] = x38;
+   out[20*EXO_LANES + l] = x29;
+   out[21*EXO_LANES + l] = x26;
    }
 }

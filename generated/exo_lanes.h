@@ -32,5 +32,25 @@ void exo_lanes_rhs_hgo_do_lagrangian(double t, const double * restrict state, co
 void exo_lanes_record_hgo_do_lagrangian(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out);
 void exo_lanes_rhs_hgo_do_paper(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out);
 void exo_lanes_record_hgo_do_paper(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out);
+void exo_lanes_rhsx_passive_lagrangian(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out);
+void exo_lanes_recordx_passive_lagrangian(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out);
+void exo_lanes_rhsx_passive_paper(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out);
+void exo_lanes_recordx_passive_paper(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out);
+void exo_lanes_rhsx_driven_lagrangian(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out);
+void exo_lanes_recordx_driven_lagrangian(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out);
+void exo_lanes_rhsx_driven_paper(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out);
+void exo_lanes_recordx_driven_paper(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out);
+void exo_lanes_rhsx_nominal_lagrangian(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out);
+void exo_lanes_recordx_nominal_lagrangian(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out);
+void exo_lanes_rhsx_nominal_paper(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out);
+void exo_lanes_recordx_nominal_paper(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out);
+void exo_lanes_rhsx_do_full_state_lagrangian(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out);
+void exo_lanes_recordx_do_full_state_lagrangian(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out);
+void exo_lanes_rhsx_do_full_state_paper(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out);
+void exo_lanes_recordx_do_full_state_paper(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out);
+void exo_lanes_rhsx_hgo_do_lagrangian(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out);
+void exo_lanes_recordx_hgo_do_lagrangian(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out);
+void exo_lanes_rhsx_hgo_do_paper(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out);
+void exo_lanes_recordx_hgo_do_paper(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out);
 
 #endif

@@ -23,6 +23,26 @@ cdef extern from "exo_lanes.h" nogil:
     void exo_lanes_record_hgo_do_lagrangian(double t, const double *state, const double *p, const double *dist_on, double *out)
     void exo_lanes_rhs_hgo_do_paper(double t, const double *state, const double *p, const double *dist_on, double *out)
     void exo_lanes_record_hgo_do_paper(double t, const double *state, const double *p, const double *dist_on, double *out)
+    void exo_lanes_rhsx_passive_lagrangian(double t, const double *state, const double *p, const double *dist_on, double *out)
+    void exo_lanes_recordx_passive_lagrangian(double t, const double *state, const double *p, const double *dist_on, double *out)
+    void exo_lanes_rhsx_passive_paper(double t, const double *state, const double *p, const double *dist_on, double *out)
+    void exo_lanes_recordx_passive_paper(double t, const double *state, const double *p, const double *dist_on, double *out)
+    void exo_lanes_rhsx_driven_lagrangian(double t, const double *state, const double *p, const double *dist_on, double *out)
+    void exo_lanes_recordx_driven_lagrangian(double t, const double *state, const double *p, const double *dist_on, double *out)
+    void exo_lanes_rhsx_driven_paper(double t, const double *state, const double *p, const double *dist_on, double *out)
+    void exo_lanes_recordx_driven_paper(double t, const double *state, const double *p, const double *dist_on, double *out)
+    void exo_lanes_rhsx_nominal_lagrangian(double t, const double *state, const double *p, const double *dist_on, double *out)
+    void exo_lanes_recordx_nominal_lagrangian(double t, const double *state, const double *p, const double *dist_on, double *out)
+    void exo_lanes_rhsx_nominal_paper(double t, const double *state, const double *p, const double *dist_on, double *out)
+    void exo_lanes_recordx_nominal_paper(double t, const double *state, const double *p, const double *dist_on, double *out)
+    void exo_lanes_rhsx_do_full_state_lagrangian(double t, const double *state, const double *p, const double *dist_on, double *out)
+    void exo_lanes_recordx_do_full_state_lagrangian(double t, const double *state, const double *p, const double *dist_on, double *out)
+    void exo_lanes_rhsx_do_full_state_paper(double t, const double *state, const double *p, const double *dist_on, double *out)
+    void exo_lanes_recordx_do_full_state_paper(double t, const double *state, const double *p, const double *dist_on, double *out)
+    void exo_lanes_rhsx_hgo_do_lagrangian(double t, const double *state, const double *p, const double *dist_on, double *out)
+    void exo_lanes_recordx_hgo_do_lagrangian(double t, const double *state, const double *p, const double *dist_on, double *out)
+    void exo_lanes_rhsx_hgo_do_paper(double t, const double *state, const double *p, const double *dist_on, double *out)
+    void exo_lanes_recordx_hgo_do_paper(double t, const double *state, const double *p, const double *dist_on, double *out)
 
 ctypedef void (*lanes_fn)(double, const double *, const double *, const double *, double *) noexcept nogil
 
@@ -67,4 +87,44 @@ cdef lanes_fn lanes_pointer(str name):
         return exo_lanes_rhs_hgo_do_paper
     if name == 'record_hgo_do_paper':
         return exo_lanes_record_hgo_do_paper
+    if name == 'rhsx_passive_lagrangian':
+        return exo_lanes_rhsx_passive_lagrangian
+    if name == 'recordx_passive_lagrangian':
+        return exo_lanes_recordx_passive_lagrangian
+    if name == 'rhsx_passive_paper':
+        return exo_lanes_rhsx_passive_paper
+    if name == 'recordx_passive_paper':
+        return exo_lanes_recordx_passive_paper
+    if name == 'rhsx_driven_lagrangian':
+        return exo_lanes_rhsx_driven_lagrangian
+    if name == 'recordx_driven_lagrangian':
+        return exo_lanes_recordx_driven_lagrangian
+    if name == 'rhsx_driven_paper':
+        return exo_lanes_rhsx_driven_paper
+    if name == 'recordx_driven_paper':
+        return exo_lanes_recordx_driven_paper
+    if name == 'rhsx_nominal_lagrangian':
+        return exo_lanes_rhsx_nominal_lagrangian
+    if name == 'recordx_nominal_lagrangian':
+        return exo_lanes_recordx_nominal_lagrangian
+    if name == 'rhsx_nominal_paper':
+        return exo_lanes_rhsx_nominal_paper
+    if name == 'recordx_nominal_paper':
+        return exo_lanes_recordx_nominal_paper
+    if name == 'rhsx_do_full_state_lagrangian':
+        return exo_lanes_rhsx_do_full_state_lagrangian
+    if name == 'recordx_do_full_state_lagrangian':
+        return exo_lanes_recordx_do_full_state_lagrangian
+    if name == 'rhsx_do_full_state_paper':
+        return exo_lanes_rhsx_do_full_state_paper
+    if name == 'recordx_do_full_state_paper':
+        return exo_lanes_recordx_do_full_state_paper
+    if name == 'rhsx_hgo_do_lagrangian':
+        return exo_lanes_rhsx_hgo_do_lagrangian
+    if name == 'recordx_hgo_do_lagrangian':
+        return exo_lanes_recordx_hgo_do_lagrangian
+    if name == 'rhsx_hgo_do_paper':
+        return exo_lanes_rhsx_hgo_do_paper
+    if name == 'recordx_hgo_do_paper':
+        return exo_lanes_recordx_hgo_do_paper
     return NULL

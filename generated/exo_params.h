@@ -29,6 +29,10 @@ typedef struct {
     double r[2][2];  /* r[i][j]: delay of joint i's angle in force component j [s] */
     double tau_load[2];  /* load torque step [N m] */
     double t_on;  /* disturbance onset [s] */
+    double friction_b[2];  /* plant viscous friction b [N m s/rad] (unmodelled by the controller) */
+    double friction_fc[2];  /* plant Coulomb friction Fc [N m]: Fc tanh(qdot / eps) */
+    double friction_eps;  /* velocity scale eps of the smooth Coulomb term [rad/s] */
+    double tau_max[2];  /* actuator limit: |tau| <= tau_max [N m] (infinity: none) */
     double hgo_uses_tauhat;  /* 1: HGO fed by the DO estimate, 0: as printed (DESIGN.md section 6) */
 } exo_params;
 

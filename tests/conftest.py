@@ -20,6 +20,10 @@ def random_params(rng):
     p["k"], p["r"] = rng.uniform(-1, 1, (2, 2)), rng.uniform(0, 0.2, (2, 2))
     p["tau_load"], p["t_on"] = rng.uniform(-1, 1, 2), rng.uniform(0, 20)
     p["hgo_uses_tauhat"] = float(rng.integers(0, 2))
+    p["friction_b"] = rng.uniform(0, 0.5, 2)
+    p["friction_fc"] = rng.uniform(0, 0.5, 2) * rng.integers(0, 2, 2)      # Fc = 0 half the time
+    p["friction_eps"] = rng.uniform(0.01, 0.1)
+    p["tau_max"] = np.where(rng.integers(0, 2, 2) == 1, rng.uniform(1, 50, 2), np.inf)
     return p
 
 

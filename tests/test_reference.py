@@ -165,3 +165,41 @@ def test_batch_uses_each_runs_onset():
     b = exogen.simulate_batch(sc, p, trajectories=True)
     late = exogen.simulate(sc.replace(["disturbance.t_on=11.0"]))
     assert np.array_equal(b.states[1], late.state)
+
+
+@pytest.mark.parametrize("name", ["nominal", "do-full-state", "hgo-do-fb"])
+def test_friction_and_actuator_limit_equal_reference(name):
+    sc = exogen.load_scenario(name, ["plant.friction_b=[0.2, 0.1]", "plant.friction_fc=[0.3, 0.2]",
+                                     "plant.friction_eps=0.05", "actuator.tau_max=[4.0, 2.0]",
+                                     "simulation.duration=15.0"])
+    res = exogen.simulate(sc)
+    t, states, outputs = reference.simulate(sc)
+    assert np.abs(states - res.state).max() <= 1e-10
+    assert np.abs(outputs[:, 0:2] - res.tau).max() <= 1e-10
+    frac = exogen.metrics.saturation(res)
+    assert 0 < max(frac) < 1                                   # the limit is hit, not always
+    assert np.all(np.abs(res.tau) <= np.array([4.0, 2.0]) * (1 + 1e-15))
+
+
+def test_friction_is_unmodelled_and_the_do_compensates_it():
+    base = ["simulation.duration=20.0", "disturbance.tau_load=0.0"]
+    fric = ["plant.friction_b=[0.5, 0.3]", "plant.friction_fc=[0.4, 0.2]"]
+    nominal = exogen.simulate(exogen.load_scenario("nominal", base + fric))
+    do = exogen.simulate(exogen.load_scenario("do-full-state", base + fric))
+    late = lambda r: np.abs(r.error[r.t >= 15]).mean(axis=0)   # noqa: E731
+    assert np.all(late(nominal) > 5 * late(do))
+
+
+def test_mixed_batch_takes_each_runs_kernels():
+    """Runs with and without friction in one batch: each equals its own simulate() bit for bit."""
+    sc = exogen.load_scenario("do-full-state", ["simulation.duration=11.0"])
+    p = np.repeat(sc.params()[None], 3)
+    p["friction_b"][1] = [0.3, 0.2]
+    p["tau_max"][2] = [6.0, 3.0]
+    b = exogen.simulate_batch(sc, p, trajectories=True)
+    assert [_core.extended(r) for r in p] == [False, True, True]
+    for i, over in enumerate([[], ["plant.friction_b=[0.3, 0.2]"], ["actuator.tau_max=[6.0, 3.0]"]]):
+        assert np.array_equal(b.states[i], exogen.simulate(sc.replace(over)).state)
+    s = exogen.simulate_batch(sc, p, trajectories=True, simd=True)
+    scale = np.abs(b.states).max(axis=(0, 1))
+    assert np.all(np.abs(s.states - b.states).max(axis=(0, 1)) <= 1e-12 * scale)

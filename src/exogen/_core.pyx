@@ -89,6 +89,22 @@ cdef inline int rk4_step(loop_fn rec, loop_fn f, double t, double h, double *x, 
     return finite
 
 
+cdef inline bint _extended(const exo_params *p) noexcept nogil:
+    """Does the run need the extended kernels (plant friction or a finite actuator limit)?"""
+    cdef int i
+    for i in range(2):
+        if p.friction_b[i] != 0.0 or p.friction_fc[i] != 0.0 or isfinite(p.tau_max[i]):
+            return True
+    return False
+
+
+def extended(params):
+    """True when a parameter record needs the rhsx_/recordx_ kernels (friction or actuator limit)."""
+    cdef exo_params p
+    _load_params(params, &p)
+    return _extended(&p)
+
+
 cdef loop_fn _loop(str name) except NULL:
     cdef loop_fn f = loop_pointer(name)
     if f == NULL:
@@ -119,7 +135,8 @@ def loop_kernel(str name, double t, state, params, int dist_on):
     cdef loop_fn f = _loop(name)
     mode = name.split("_", 1)[1].rsplit("_", 1)[0]
     n_state = len(MODES[mode])
-    n_out = {"rhs": n_state, "record": n_state + N_OUTPUTS}[name.split("_", 1)[0]]
+    n_out = {"rhs": n_state, "rhsx": n_state, "record": n_state + N_OUTPUTS,
+             "recordx": n_state + N_OUTPUTS}[name.split("_", 1)[0]]
     cdef double[::1] x = np.ascontiguousarray(state, dtype=np.float64).reshape(-1)
     if x.shape[0] != len(MODES[mode]):
         raise ValueError(f"mode {mode!r} has {len(MODES[mode])} states, got {x.shape[0]}")
@@ -139,10 +156,11 @@ def run(str mode, str variant, params, x0, double h, long n_steps, long decimate
     k >= k_on. Returns (t, states, outputs, n_stored, bad) where bad is None
     or (t, state) of the first non-finite state, after which nothing is stored.
     """
-    cdef loop_fn f = _loop(f"rhs_{mode}_{variant}")
-    cdef loop_fn rec = _loop(f"record_{mode}_{variant}")
     cdef exo_params p
     _load_params(params, &p)
+    ext = "x" if _extended(&p) else ""
+    cdef loop_fn f = _loop(f"rhs{ext}_{mode}_{variant}")
+    cdef loop_fn rec = _loop(f"record{ext}_{mode}_{variant}")
     cdef int n = len(MODES[mode])
     cdef double[::1] x = np.array(x0, dtype=np.float64).reshape(-1)
     if x.shape[0] != n:
@@ -202,9 +220,10 @@ cdef class CoreStepper:
     cdef readonly double h
 
     def __init__(self, str mode, str variant, params, x0, double h, long k_on):
-        self.f = _loop(f"rhs_{mode}_{variant}")
-        self.rec = _loop(f"record_{mode}_{variant}")
         _load_params(params, &self.p)
+        ext = "x" if _extended(&self.p) else ""
+        self.f = _loop(f"rhs{ext}_{mode}_{variant}")
+        self.rec = _loop(f"record{ext}_{mode}_{variant}")
         x = np.asarray(x0, dtype=np.float64).reshape(-1)
         if x.shape[0] != len(MODES[mode]):
             raise ValueError(f"mode {mode!r} has {len(MODES[mode])} states, got {x.shape[0]}")
@@ -301,6 +320,8 @@ def run_batch_chunk(str mode, str variant, params, double[:, ::1] x, double h, l
     """
     cdef loop_fn f = _loop(f"rhs_{mode}_{variant}")
     cdef loop_fn rec = _loop(f"record_{mode}_{variant}")
+    cdef loop_fn fx = _loop(f"rhsx_{mode}_{variant}")
+    cdef loop_fn recx = _loop(f"recordx_{mode}_{variant}")
     arr = np.ascontiguousarray(params)
     if arr.dtype != PARAMS_DTYPE or arr.ndim != 1 or arr.shape[0] != x.shape[0]:
         raise TypeError("params must be a 1-d array of exogen.PARAMS_DTYPE, one record per run")
@@ -323,7 +344,8 @@ def run_batch_chunk(str mode, str variant, params, double[:, ::1] x, double h, l
         for i in range(start, stop):
             if samples:
                 tp = &tv[i, 0, 0]
-            _batch_run(rec, f, pp + i, &x[i, 0], n, h, n_steps, k_on[i], decimate, tp, &met[i, 0], &t_bad[i], work)
+            # each run takes the kernels simulate() would take for it: bit for bit the same numbers
+            _batch_run(recx if _extended(pp + i) else rec, fx if _extended(pp + i) else f, pp + i, &x[i, 0], n, h, n_steps, k_on[i], decimate, tp, &met[i, 0], &t_bad[i], work)
     free(work)
 
 
@@ -436,10 +458,11 @@ def run_sampled(str variant, params, dict ctrl, bint single, x0, s0, double h, l
     the full-state configurations read the true qdot. Returns t, plant states (n, 4),
     plant outputs (n, 12), controller log (n, 8: observer xhat (4), tauhat, tauhat_d), n, bad.
     """
-    cdef loop_fn f = _loop(f"rhs_driven_{variant}")
-    cdef loop_fn rec = _loop(f"record_driven_{variant}")
     cdef exo_params p
     _load_params(params, &p)
+    ext = "x" if _extended(&p) else ""
+    cdef loop_fn f = _loop(f"rhs{ext}_driven_{variant}")
+    cdef loop_fn rec = _loop(f"record{ext}_driven_{variant}")
     cdef Controller c = Controller(ctrl, [x0[0], x0[2]], single)
     c.set_observer(s0)
     cdef double X[6]

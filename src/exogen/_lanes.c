@@ -27,6 +27,7 @@
             "-ffp-contract=off",
             "-fno-builtin-sin",
             "-fno-builtin-cos",
+            "-fno-builtin-tanh",
             "-march=native"
         ],
         "include_dirs": [
@@ -1812,8 +1813,8 @@ enum  {
   __pyx_e_6exogen_6_lanes_N_OUT = 12
 };
 
-/* "generated/exo_lanes.pxi":27
- *     void exo_lanes_record_hgo_do_paper(double t, const double *state, const double *p, const double *dist_on, double *out)
+/* "generated/exo_lanes.pxi":47
+ *     void exo_lanes_recordx_hgo_do_paper(double t, const double *state, const double *p, const double *dist_on, double *out)
  * 
  * ctypedef void (*lanes_fn)(double, const double *, const double *, const double *, double *) noexcept nogil             # <<<<<<<<<<<<<<
  * 
@@ -3434,7 +3435,7 @@ static void __pyx_memoryviewslice___pyx_pf_15View_dot_MemoryView_16_memoryviewsl
 static PyObject *__pyx_pf___pyx_memoryviewslice___reduce_cython__(CYTHON_UNUSED struct __pyx_memoryviewslice_obj *__pyx_v_self); /* proto */
 static PyObject *__pyx_pf___pyx_memoryviewslice_2__setstate_cython__(CYTHON_UNUSED struct __pyx_memoryviewslice_obj *__pyx_v_self, CYTHON_UNUSED PyObject *__pyx_v___pyx_state); /* proto */
 static PyObject *__pyx_pf_15View_dot_MemoryView___pyx_unpickle_Enum(CYTHON_UNUSED PyObject *__pyx_self, PyObject *__pyx_v___pyx_type, long __pyx_v___pyx_checksum, PyObject *__pyx_v___pyx_state); /* proto */
-static PyObject *__pyx_pf_6exogen_6_lanes_run_lanes_chunk(CYTHON_UNUSED PyObject *__pyx_self, PyObject *__pyx_v_mode, PyObject *__pyx_v_variant, __Pyx_memviewslice __pyx_v_flat, __Pyx_memviewslice __pyx_v_x, double __pyx_v_h, long __pyx_v_n_steps, __Pyx_memviewslice __pyx_v_k_on, long __pyx_v_decimate, PyObject *__pyx_v_traj, __Pyx_memviewslice __pyx_v_met, __Pyx_memviewslice __pyx_v_t_bad, Py_ssize_t __pyx_v_start, Py_ssize_t __pyx_v_stop); /* proto */
+static PyObject *__pyx_pf_6exogen_6_lanes_run_lanes_chunk(CYTHON_UNUSED PyObject *__pyx_self, PyObject *__pyx_v_mode, PyObject *__pyx_v_variant, __Pyx_memviewslice __pyx_v_flat, __Pyx_memviewslice __pyx_v_x, double __pyx_v_h, long __pyx_v_n_steps, __Pyx_memviewslice __pyx_v_k_on, long __pyx_v_decimate, PyObject *__pyx_v_traj, __Pyx_memviewslice __pyx_v_met, __Pyx_memviewslice __pyx_v_t_bad, Py_ssize_t __pyx_v_start, Py_ssize_t __pyx_v_stop, int __pyx_v_extended); /* proto */
 static PyObject *__pyx_tp_new__initialisation_array(PyObject *o, 
 #if CYTHON_VECTORCALL_TPNEW
     PyObject *const *args, Py_ssize_t nargs, PyObject *kwnames
@@ -3570,7 +3571,7 @@ namespace {
     PyObject *__pyx_slice[1];
     PyObject *__pyx_tuple[2];
     PyObject *__pyx_codeobj_tab[1];
-    PyObject *__pyx_string_tab[166];
+    PyObject *__pyx_string_tab[189];
     PyObject *__pyx_number_tab[3];
 /* #### Code section: module_state_contents ### */
 /* PyFrozenDict.module_state_decls */
@@ -3620,172 +3621,195 @@ static __pyx_mstatetype __pyx_mstate_global_static =
 static __pyx_mstatetype * const __pyx_mstate_global = &__pyx_mstate_global_static;
 #endif
 /* #### Code section: constant_name_defines ### */
-#define __pyx_kp_u_at_0x __pyx_string_tab[0]
-#define __pyx_kp_u_object __pyx_string_tab[1]
-#define __pyx_kp_u__6 __pyx_string_tab[2]
-#define __pyx_kp_u__3 __pyx_string_tab[3]
-#define __pyx_kp_u__2 __pyx_string_tab[4]
-#define __pyx_kp_u_MemoryView_of __pyx_string_tab[5]
-#define __pyx_kp_u_contiguous_and_direct __pyx_string_tab[6]
-#define __pyx_kp_u_contiguous_and_indirect __pyx_string_tab[7]
-#define __pyx_kp_u_strided_and_direct_or_indirect __pyx_string_tab[8]
-#define __pyx_kp_u_strided_and_direct __pyx_string_tab[9]
-#define __pyx_kp_u_strided_and_indirect __pyx_string_tab[10]
-#define __pyx_kp_u__4 __pyx_string_tab[11]
-#define __pyx_kp_u_ __pyx_string_tab[12]
-#define __pyx_kp_u_Cannot_assign_to_read_only_memor __pyx_string_tab[13]
-#define __pyx_kp_u_Invalid_mode_expected_c_or_fortr __pyx_string_tab[14]
-#define __pyx_kp_u_Invalid_shape_in_axis __pyx_string_tab[15]
-#define __pyx_kp_u_None __pyx_string_tab[16]
-#define __pyx_kp_u_Note_that_Cython_is_deliberately __pyx_string_tab[17]
-#define __pyx_kp_u_add_note __pyx_string_tab[18]
-#define __pyx_kp_u_collections_abc __pyx_string_tab[19]
-#define __pyx_kp_u_disable __pyx_string_tab[20]
-#define __pyx_kp_u_enable __pyx_string_tab[21]
-#define __pyx_kp_u_gc __pyx_string_tab[22]
-#define __pyx_kp_u_isenabled __pyx_string_tab[23]
-#define __pyx_kp_u_no_default___reduce___due_to_non __pyx_string_tab[24]
-#define __pyx_kp_u_no_lane_kernels_for __pyx_string_tab[25]
-#define __pyx_kp_u_src_exogen__lanes_pyx __pyx_string_tab[26]
-#define __pyx_kp_u_unable_to_allocate_array_data __pyx_string_tab[27]
-#define __pyx_kp_u_unable_to_allocate_shape_and_str __pyx_string_tab[28]
-#define __pyx_n_u_ALIVE __pyx_string_tab[29]
-#define __pyx_n_u_ASCII __pyx_string_tab[30]
-#define __pyx_n_u_E __pyx_string_tab[31]
-#define __pyx_n_u_Ellipsis __pyx_string_tab[32]
-#define __pyx_n_u_K1 __pyx_string_tab[33]
-#define __pyx_n_u_K2 __pyx_string_tab[34]
-#define __pyx_n_u_K3 __pyx_string_tab[35]
-#define __pyx_n_u_K4 __pyx_string_tab[36]
-#define __pyx_n_u_L __pyx_string_tab[37]
-#define __pyx_n_u_LANES __pyx_string_tab[38]
-#define __pyx_n_u_ON __pyx_string_tab[39]
-#define __pyx_n_u_OUT __pyx_string_tab[40]
-#define __pyx_n_u_P __pyx_string_tab[41]
-#define __pyx_n_u_Sequence __pyx_string_tab[42]
-#define __pyx_n_u_View_MemoryView __pyx_string_tab[43]
-#define __pyx_n_u_X __pyx_string_tab[44]
-#define __pyx_n_u_XS __pyx_string_tab[45]
-#define __pyx_n_u__5 __pyx_string_tab[46]
-#define __pyx_n_u_Pyx_PyDict_NextRef __pyx_string_tab[47]
-#define __pyx_n_u_annotate __pyx_string_tab[48]
-#define __pyx_n_u_class __pyx_string_tab[49]
-#define __pyx_n_u_class_getitem __pyx_string_tab[50]
-#define __pyx_n_u_dict __pyx_string_tab[51]
-#define __pyx_n_u_func __pyx_string_tab[52]
-#define __pyx_n_u_getstate __pyx_string_tab[53]
-#define __pyx_n_u_import __pyx_string_tab[54]
-#define __pyx_n_u_main __pyx_string_tab[55]
-#define __pyx_n_u_module __pyx_string_tab[56]
-#define __pyx_n_u_name_2 __pyx_string_tab[57]
-#define __pyx_n_u_new __pyx_string_tab[58]
-#define __pyx_n_u_pyx_checksum __pyx_string_tab[59]
-#define __pyx_n_u_pyx_state __pyx_string_tab[60]
-#define __pyx_n_u_pyx_type __pyx_string_tab[61]
-#define __pyx_n_u_pyx_unpickle_Enum __pyx_string_tab[62]
-#define __pyx_n_u_pyx_vtable __pyx_string_tab[63]
-#define __pyx_n_u_qualname __pyx_string_tab[64]
-#define __pyx_n_u_reduce __pyx_string_tab[65]
-#define __pyx_n_u_reduce_cython __pyx_string_tab[66]
-#define __pyx_n_u_reduce_ex __pyx_string_tab[67]
-#define __pyx_n_u_set_name __pyx_string_tab[68]
-#define __pyx_n_u_setstate __pyx_string_tab[69]
-#define __pyx_n_u_setstate_cython __pyx_string_tab[70]
-#define __pyx_n_u_test __pyx_string_tab[71]
-#define __pyx_n_u_is_coroutine __pyx_string_tab[72]
-#define __pyx_n_u_abc __pyx_string_tab[73]
-#define __pyx_n_u_allocate_buffer __pyx_string_tab[74]
-#define __pyx_n_u_asyncio_coroutines __pyx_string_tab[75]
-#define __pyx_n_u_base __pyx_string_tab[76]
-#define __pyx_n_u_buf __pyx_string_tab[77]
-#define __pyx_n_u_c __pyx_string_tab[78]
-#define __pyx_n_u_cline_in_traceback __pyx_string_tab[79]
-#define __pyx_n_u_count __pyx_string_tab[80]
-#define __pyx_n_u_decimate __pyx_string_tab[81]
-#define __pyx_n_u_dtype_is_object __pyx_string_tab[82]
-#define __pyx_n_u_e __pyx_string_tab[83]
-#define __pyx_n_u_encode __pyx_string_tab[84]
-#define __pyx_n_u_enumerate __pyx_string_tab[85]
-#define __pyx_n_u_ep __pyx_string_tab[86]
-#define __pyx_n_u_error __pyx_string_tab[87]
-#define __pyx_n_u_exogen__lanes __pyx_string_tab[88]
-#define __pyx_n_u_f __pyx_string_tab[89]
-#define __pyx_n_u_fin __pyx_string_tab[90]
-#define __pyx_n_u_flags __pyx_string_tab[91]
-#define __pyx_n_u_flat __pyx_string_tab[92]
-#define __pyx_n_u_format __pyx_string_tab[93]
-#define __pyx_n_u_fortran __pyx_string_tab[94]
-#define __pyx_n_u_g __pyx_string_tab[95]
-#define __pyx_n_u_h __pyx_string_tab[96]
-#define __pyx_n_u_half __pyx_string_tab[97]
-#define __pyx_n_u_i __pyx_string_tab[98]
-#define __pyx_n_u_id __pyx_string_tab[99]
-#define __pyx_n_u_index __pyx_string_tab[100]
-#define __pyx_n_u_items __pyx_string_tab[101]
-#define __pyx_n_u_itemsize __pyx_string_tab[102]
-#define __pyx_n_u_j __pyx_string_tab[103]
-#define __pyx_n_u_k __pyx_string_tab[104]
-#define __pyx_n_u_k_on __pyx_string_tab[105]
-#define __pyx_n_u_l __pyx_string_tab[106]
-#define __pyx_n_u_last __pyx_string_tab[107]
-#define __pyx_n_u_memview __pyx_string_tab[108]
-#define __pyx_n_u_met __pyx_string_tab[109]
-#define __pyx_n_u_mode __pyx_string_tab[110]
-#define __pyx_n_u_n __pyx_string_tab[111]
-#define __pyx_n_u_n_steps __pyx_string_tab[112]
-#define __pyx_n_u_name __pyx_string_tab[113]
-#define __pyx_n_u_ndim __pyx_string_tab[114]
-#define __pyx_n_u_npar __pyx_string_tab[115]
-#define __pyx_n_u_obj __pyx_string_tab[116]
-#define __pyx_n_u_pack __pyx_string_tab[117]
-#define __pyx_n_u_pop __pyx_string_tab[118]
-#define __pyx_n_u_rec __pyx_string_tab[119]
-#define __pyx_n_u_record __pyx_string_tab[120]
-#define __pyx_n_u_record_do_full_state_lagrangian __pyx_string_tab[121]
-#define __pyx_n_u_record_do_full_state_paper __pyx_string_tab[122]
-#define __pyx_n_u_record_driven_lagrangian __pyx_string_tab[123]
-#define __pyx_n_u_record_driven_paper __pyx_string_tab[124]
-#define __pyx_n_u_record_hgo_do_lagrangian __pyx_string_tab[125]
-#define __pyx_n_u_record_hgo_do_paper __pyx_string_tab[126]
-#define __pyx_n_u_record_nominal_lagrangian __pyx_string_tab[127]
-#define __pyx_n_u_record_nominal_paper __pyx_string_tab[128]
-#define __pyx_n_u_record_passive_lagrangian __pyx_string_tab[129]
-#define __pyx_n_u_record_passive_paper __pyx_string_tab[130]
-#define __pyx_n_u_register __pyx_string_tab[131]
-#define __pyx_n_u_rhs __pyx_string_tab[132]
-#define __pyx_n_u_rhs_do_full_state_lagrangian __pyx_string_tab[133]
-#define __pyx_n_u_rhs_do_full_state_paper __pyx_string_tab[134]
-#define __pyx_n_u_rhs_driven_lagrangian __pyx_string_tab[135]
-#define __pyx_n_u_rhs_driven_paper __pyx_string_tab[136]
-#define __pyx_n_u_rhs_hgo_do_lagrangian __pyx_string_tab[137]
-#define __pyx_n_u_rhs_hgo_do_paper __pyx_string_tab[138]
-#define __pyx_n_u_rhs_nominal_lagrangian __pyx_string_tab[139]
-#define __pyx_n_u_rhs_nominal_paper __pyx_string_tab[140]
-#define __pyx_n_u_rhs_passive_lagrangian __pyx_string_tab[141]
-#define __pyx_n_u_rhs_passive_paper __pyx_string_tab[142]
-#define __pyx_n_u_run __pyx_string_tab[143]
-#define __pyx_n_u_run_lanes_chunk __pyx_string_tab[144]
-#define __pyx_n_u_s __pyx_string_tab[145]
-#define __pyx_n_u_samples __pyx_string_tab[146]
-#define __pyx_n_u_setdefault __pyx_string_tab[147]
-#define __pyx_n_u_shape __pyx_string_tab[148]
-#define __pyx_n_u_size __pyx_string_tab[149]
-#define __pyx_n_u_start __pyx_string_tab[150]
-#define __pyx_n_u_step __pyx_string_tab[151]
-#define __pyx_n_u_stop __pyx_string_tab[152]
-#define __pyx_n_u_struct __pyx_string_tab[153]
-#define __pyx_n_u_t __pyx_string_tab[154]
-#define __pyx_n_u_t_bad __pyx_string_tab[155]
-#define __pyx_n_u_traj __pyx_string_tab[156]
-#define __pyx_n_u_tv __pyx_string_tab[157]
-#define __pyx_n_u_unpack __pyx_string_tab[158]
-#define __pyx_n_u_update __pyx_string_tab[159]
-#define __pyx_n_u_values __pyx_string_tab[160]
-#define __pyx_n_u_variant __pyx_string_tab[161]
-#define __pyx_n_u_width __pyx_string_tab[162]
-#define __pyx_n_u_x __pyx_string_tab[163]
-#define __pyx_n_b_O __pyx_string_tab[164]
-#define __pyx_kp_b_iso88591_m1F_6_Qiq_aq_r_E_D_1_ha_Qiq_34v __pyx_string_tab[165]
+#define __pyx_kp_u__5 __pyx_string_tab[0]
+#define __pyx_kp_u_at_0x __pyx_string_tab[1]
+#define __pyx_kp_u_object __pyx_string_tab[2]
+#define __pyx_kp_u__7 __pyx_string_tab[3]
+#define __pyx_kp_u__3 __pyx_string_tab[4]
+#define __pyx_kp_u__2 __pyx_string_tab[5]
+#define __pyx_kp_u_MemoryView_of __pyx_string_tab[6]
+#define __pyx_kp_u_contiguous_and_direct __pyx_string_tab[7]
+#define __pyx_kp_u_contiguous_and_indirect __pyx_string_tab[8]
+#define __pyx_kp_u_strided_and_direct_or_indirect __pyx_string_tab[9]
+#define __pyx_kp_u_strided_and_direct __pyx_string_tab[10]
+#define __pyx_kp_u_strided_and_indirect __pyx_string_tab[11]
+#define __pyx_kp_u__4 __pyx_string_tab[12]
+#define __pyx_kp_u_ __pyx_string_tab[13]
+#define __pyx_kp_u_Cannot_assign_to_read_only_memor __pyx_string_tab[14]
+#define __pyx_kp_u_Invalid_mode_expected_c_or_fortr __pyx_string_tab[15]
+#define __pyx_kp_u_Invalid_shape_in_axis __pyx_string_tab[16]
+#define __pyx_kp_u_None __pyx_string_tab[17]
+#define __pyx_kp_u_Note_that_Cython_is_deliberately __pyx_string_tab[18]
+#define __pyx_kp_u_add_note __pyx_string_tab[19]
+#define __pyx_kp_u_collections_abc __pyx_string_tab[20]
+#define __pyx_kp_u_disable __pyx_string_tab[21]
+#define __pyx_kp_u_enable __pyx_string_tab[22]
+#define __pyx_kp_u_gc __pyx_string_tab[23]
+#define __pyx_kp_u_isenabled __pyx_string_tab[24]
+#define __pyx_kp_u_no_default___reduce___due_to_non __pyx_string_tab[25]
+#define __pyx_kp_u_no_lane_kernels_for __pyx_string_tab[26]
+#define __pyx_kp_u_src_exogen__lanes_pyx __pyx_string_tab[27]
+#define __pyx_kp_u_unable_to_allocate_array_data __pyx_string_tab[28]
+#define __pyx_kp_u_unable_to_allocate_shape_and_str __pyx_string_tab[29]
+#define __pyx_n_u_ALIVE __pyx_string_tab[30]
+#define __pyx_n_u_ASCII __pyx_string_tab[31]
+#define __pyx_n_u_E __pyx_string_tab[32]
+#define __pyx_n_u_Ellipsis __pyx_string_tab[33]
+#define __pyx_n_u_K1 __pyx_string_tab[34]
+#define __pyx_n_u_K2 __pyx_string_tab[35]
+#define __pyx_n_u_K3 __pyx_string_tab[36]
+#define __pyx_n_u_K4 __pyx_string_tab[37]
+#define __pyx_n_u_L __pyx_string_tab[38]
+#define __pyx_n_u_LANES __pyx_string_tab[39]
+#define __pyx_n_u_ON __pyx_string_tab[40]
+#define __pyx_n_u_OUT __pyx_string_tab[41]
+#define __pyx_n_u_P __pyx_string_tab[42]
+#define __pyx_n_u_Sequence __pyx_string_tab[43]
+#define __pyx_n_u_View_MemoryView __pyx_string_tab[44]
+#define __pyx_n_u_X __pyx_string_tab[45]
+#define __pyx_n_u_XS __pyx_string_tab[46]
+#define __pyx_n_u__6 __pyx_string_tab[47]
+#define __pyx_n_u_Pyx_PyDict_NextRef __pyx_string_tab[48]
+#define __pyx_n_u_annotate __pyx_string_tab[49]
+#define __pyx_n_u_class __pyx_string_tab[50]
+#define __pyx_n_u_class_getitem __pyx_string_tab[51]
+#define __pyx_n_u_dict __pyx_string_tab[52]
+#define __pyx_n_u_func __pyx_string_tab[53]
+#define __pyx_n_u_getstate __pyx_string_tab[54]
+#define __pyx_n_u_import __pyx_string_tab[55]
+#define __pyx_n_u_main __pyx_string_tab[56]
+#define __pyx_n_u_module __pyx_string_tab[57]
+#define __pyx_n_u_name_2 __pyx_string_tab[58]
+#define __pyx_n_u_new __pyx_string_tab[59]
+#define __pyx_n_u_pyx_checksum __pyx_string_tab[60]
+#define __pyx_n_u_pyx_state __pyx_string_tab[61]
+#define __pyx_n_u_pyx_type __pyx_string_tab[62]
+#define __pyx_n_u_pyx_unpickle_Enum __pyx_string_tab[63]
+#define __pyx_n_u_pyx_vtable __pyx_string_tab[64]
+#define __pyx_n_u_qualname __pyx_string_tab[65]
+#define __pyx_n_u_reduce __pyx_string_tab[66]
+#define __pyx_n_u_reduce_cython __pyx_string_tab[67]
+#define __pyx_n_u_reduce_ex __pyx_string_tab[68]
+#define __pyx_n_u_set_name __pyx_string_tab[69]
+#define __pyx_n_u_setstate __pyx_string_tab[70]
+#define __pyx_n_u_setstate_cython __pyx_string_tab[71]
+#define __pyx_n_u_test __pyx_string_tab[72]
+#define __pyx_n_u_is_coroutine __pyx_string_tab[73]
+#define __pyx_n_u_abc __pyx_string_tab[74]
+#define __pyx_n_u_allocate_buffer __pyx_string_tab[75]
+#define __pyx_n_u_asyncio_coroutines __pyx_string_tab[76]
+#define __pyx_n_u_base __pyx_string_tab[77]
+#define __pyx_n_u_buf __pyx_string_tab[78]
+#define __pyx_n_u_c __pyx_string_tab[79]
+#define __pyx_n_u_cline_in_traceback __pyx_string_tab[80]
+#define __pyx_n_u_count __pyx_string_tab[81]
+#define __pyx_n_u_decimate __pyx_string_tab[82]
+#define __pyx_n_u_dtype_is_object __pyx_string_tab[83]
+#define __pyx_n_u_e __pyx_string_tab[84]
+#define __pyx_n_u_encode __pyx_string_tab[85]
+#define __pyx_n_u_enumerate __pyx_string_tab[86]
+#define __pyx_n_u_ep __pyx_string_tab[87]
+#define __pyx_n_u_error __pyx_string_tab[88]
+#define __pyx_n_u_exogen__lanes __pyx_string_tab[89]
+#define __pyx_n_u_ext __pyx_string_tab[90]
+#define __pyx_n_u_extended __pyx_string_tab[91]
+#define __pyx_n_u_f __pyx_string_tab[92]
+#define __pyx_n_u_fin __pyx_string_tab[93]
+#define __pyx_n_u_flags __pyx_string_tab[94]
+#define __pyx_n_u_flat __pyx_string_tab[95]
+#define __pyx_n_u_format __pyx_string_tab[96]
+#define __pyx_n_u_fortran __pyx_string_tab[97]
+#define __pyx_n_u_g __pyx_string_tab[98]
+#define __pyx_n_u_h __pyx_string_tab[99]
+#define __pyx_n_u_half __pyx_string_tab[100]
+#define __pyx_n_u_i __pyx_string_tab[101]
+#define __pyx_n_u_id __pyx_string_tab[102]
+#define __pyx_n_u_index __pyx_string_tab[103]
+#define __pyx_n_u_items __pyx_string_tab[104]
+#define __pyx_n_u_itemsize __pyx_string_tab[105]
+#define __pyx_n_u_j __pyx_string_tab[106]
+#define __pyx_n_u_k __pyx_string_tab[107]
+#define __pyx_n_u_k_on __pyx_string_tab[108]
+#define __pyx_n_u_l __pyx_string_tab[109]
+#define __pyx_n_u_last __pyx_string_tab[110]
+#define __pyx_n_u_memview __pyx_string_tab[111]
+#define __pyx_n_u_met __pyx_string_tab[112]
+#define __pyx_n_u_mode __pyx_string_tab[113]
+#define __pyx_n_u_n __pyx_string_tab[114]
+#define __pyx_n_u_n_steps __pyx_string_tab[115]
+#define __pyx_n_u_name __pyx_string_tab[116]
+#define __pyx_n_u_ndim __pyx_string_tab[117]
+#define __pyx_n_u_npar __pyx_string_tab[118]
+#define __pyx_n_u_obj __pyx_string_tab[119]
+#define __pyx_n_u_pack __pyx_string_tab[120]
+#define __pyx_n_u_pop __pyx_string_tab[121]
+#define __pyx_n_u_rec __pyx_string_tab[122]
+#define __pyx_n_u_record __pyx_string_tab[123]
+#define __pyx_n_u_record_do_full_state_lagrangian __pyx_string_tab[124]
+#define __pyx_n_u_record_do_full_state_paper __pyx_string_tab[125]
+#define __pyx_n_u_record_driven_lagrangian __pyx_string_tab[126]
+#define __pyx_n_u_record_driven_paper __pyx_string_tab[127]
+#define __pyx_n_u_record_hgo_do_lagrangian __pyx_string_tab[128]
+#define __pyx_n_u_record_hgo_do_paper __pyx_string_tab[129]
+#define __pyx_n_u_record_nominal_lagrangian __pyx_string_tab[130]
+#define __pyx_n_u_record_nominal_paper __pyx_string_tab[131]
+#define __pyx_n_u_record_passive_lagrangian __pyx_string_tab[132]
+#define __pyx_n_u_record_passive_paper __pyx_string_tab[133]
+#define __pyx_n_u_recordx_do_full_state_lagrangian __pyx_string_tab[134]
+#define __pyx_n_u_recordx_do_full_state_paper __pyx_string_tab[135]
+#define __pyx_n_u_recordx_driven_lagrangian __pyx_string_tab[136]
+#define __pyx_n_u_recordx_driven_paper __pyx_string_tab[137]
+#define __pyx_n_u_recordx_hgo_do_lagrangian __pyx_string_tab[138]
+#define __pyx_n_u_recordx_hgo_do_paper __pyx_string_tab[139]
+#define __pyx_n_u_recordx_nominal_lagrangian __pyx_string_tab[140]
+#define __pyx_n_u_recordx_nominal_paper __pyx_string_tab[141]
+#define __pyx_n_u_recordx_passive_lagrangian __pyx_string_tab[142]
+#define __pyx_n_u_recordx_passive_paper __pyx_string_tab[143]
+#define __pyx_n_u_register __pyx_string_tab[144]
+#define __pyx_n_u_rhs __pyx_string_tab[145]
+#define __pyx_n_u_rhs_do_full_state_lagrangian __pyx_string_tab[146]
+#define __pyx_n_u_rhs_do_full_state_paper __pyx_string_tab[147]
+#define __pyx_n_u_rhs_driven_lagrangian __pyx_string_tab[148]
+#define __pyx_n_u_rhs_driven_paper __pyx_string_tab[149]
+#define __pyx_n_u_rhs_hgo_do_lagrangian __pyx_string_tab[150]
+#define __pyx_n_u_rhs_hgo_do_paper __pyx_string_tab[151]
+#define __pyx_n_u_rhs_nominal_lagrangian __pyx_string_tab[152]
+#define __pyx_n_u_rhs_nominal_paper __pyx_string_tab[153]
+#define __pyx_n_u_rhs_passive_lagrangian __pyx_string_tab[154]
+#define __pyx_n_u_rhs_passive_paper __pyx_string_tab[155]
+#define __pyx_n_u_rhsx_do_full_state_lagrangian __pyx_string_tab[156]
+#define __pyx_n_u_rhsx_do_full_state_paper __pyx_string_tab[157]
+#define __pyx_n_u_rhsx_driven_lagrangian __pyx_string_tab[158]
+#define __pyx_n_u_rhsx_driven_paper __pyx_string_tab[159]
+#define __pyx_n_u_rhsx_hgo_do_lagrangian __pyx_string_tab[160]
+#define __pyx_n_u_rhsx_hgo_do_paper __pyx_string_tab[161]
+#define __pyx_n_u_rhsx_nominal_lagrangian __pyx_string_tab[162]
+#define __pyx_n_u_rhsx_nominal_paper __pyx_string_tab[163]
+#define __pyx_n_u_rhsx_passive_lagrangian __pyx_string_tab[164]
+#define __pyx_n_u_rhsx_passive_paper __pyx_string_tab[165]
+#define __pyx_n_u_run __pyx_string_tab[166]
+#define __pyx_n_u_run_lanes_chunk __pyx_string_tab[167]
+#define __pyx_n_u_s __pyx_string_tab[168]
+#define __pyx_n_u_samples __pyx_string_tab[169]
+#define __pyx_n_u_setdefault __pyx_string_tab[170]
+#define __pyx_n_u_shape __pyx_string_tab[171]
+#define __pyx_n_u_size __pyx_string_tab[172]
+#define __pyx_n_u_start __pyx_string_tab[173]
+#define __pyx_n_u_step __pyx_string_tab[174]
+#define __pyx_n_u_stop __pyx_string_tab[175]
+#define __pyx_n_u_struct __pyx_string_tab[176]
+#define __pyx_n_u_t __pyx_string_tab[177]
+#define __pyx_n_u_t_bad __pyx_string_tab[178]
+#define __pyx_n_u_traj __pyx_string_tab[179]
+#define __pyx_n_u_tv __pyx_string_tab[180]
+#define __pyx_n_u_unpack __pyx_string_tab[181]
+#define __pyx_n_u_update __pyx_string_tab[182]
+#define __pyx_n_u_values __pyx_string_tab[183]
+#define __pyx_n_u_variant __pyx_string_tab[184]
+#define __pyx_n_u_width __pyx_string_tab[185]
+#define __pyx_n_u_x __pyx_string_tab[186]
+#define __pyx_n_b_O __pyx_string_tab[187]
+#define __pyx_kp_b_iso88591_78_q_m1E_q_aq_QhauAV1A_r_E_D_1 __pyx_string_tab[188]
 #define __pyx_int_0 __pyx_number_tab[0]
 #define __pyx_int_neg_1 __pyx_number_tab[1]
 #define __pyx_int_136983863 __pyx_number_tab[2]
@@ -3817,7 +3841,7 @@ static CYTHON_SMALL_CODE int __pyx_m_clear(PyObject *m) {
   for (int i=0; i<1; ++i) { Py_CLEAR(clear_module_state->__pyx_slice[i]); }
   for (int i=0; i<2; ++i) { Py_CLEAR(clear_module_state->__pyx_tuple[i]); }
   for (int i=0; i<1; ++i) { Py_CLEAR(clear_module_state->__pyx_codeobj_tab[i]); }
-  for (int i=0; i<166; ++i) { Py_CLEAR(clear_module_state->__pyx_string_tab[i]); }
+  for (int i=0; i<189; ++i) { Py_CLEAR(clear_module_state->__pyx_string_tab[i]); }
   for (int i=0; i<3; ++i) { Py_CLEAR(clear_module_state->__pyx_number_tab[i]); }
 /* #### Code section: module_state_clear_contents ### */
 /* CommonTypesMetaclass.module_state_clear */
@@ -3855,7 +3879,7 @@ static CYTHON_SMALL_CODE int __pyx_m_traverse(PyObject *m, visitproc visit, void
   for (int i=0; i<1; ++i) { __Pyx_VISIT_CONST(traverse_module_state->__pyx_slice[i]); }
   for (int i=0; i<2; ++i) { __Pyx_VISIT_CONST(traverse_module_state->__pyx_tuple[i]); }
   for (int i=0; i<1; ++i) { __Pyx_VISIT_CONST(traverse_module_state->__pyx_codeobj_tab[i]); }
-  for (int i=0; i<166; ++i) { __Pyx_VISIT_CONST(traverse_module_state->__pyx_string_tab[i]); }
+  for (int i=0; i<189; ++i) { __Pyx_VISIT_CONST(traverse_module_state->__pyx_string_tab[i]); }
   for (int i=0; i<3; ++i) { __Pyx_VISIT_CONST(traverse_module_state->__pyx_number_tab[i]); }
 /* #### Code section: module_state_traverse_contents ### */
 /* CommonTypesMetaclass.module_state_traverse */
@@ -18042,7 +18066,7 @@ static PyObject *__pyx_unpickle_Enum__set_state(struct __pyx_MemviewEnum_obj *__
   return __pyx_r;
 }
 
-/* "generated/exo_lanes.pxi":29
+/* "generated/exo_lanes.pxi":49
  * ctypedef void (*lanes_fn)(double, const double *, const double *, const double *, double *) noexcept nogil
  * 
  * cdef lanes_fn lanes_pointer(str name):             # <<<<<<<<<<<<<<
@@ -18057,18 +18081,18 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
   const char *__pyx_filename = NULL;
   int __pyx_clineno = 0;
 
-  /* "generated/exo_lanes.pxi":30
+  /* "generated/exo_lanes.pxi":50
  * 
  * cdef lanes_fn lanes_pointer(str name):
  *     if name == 'rhs_passive_lagrangian':             # <<<<<<<<<<<<<<
  *         return exo_lanes_rhs_passive_lagrangian
  *     if name == 'record_passive_lagrangian':
 */
-  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_rhs_passive_lagrangian, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 30, __pyx_L1_error)
+  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_rhs_passive_lagrangian, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 50, __pyx_L1_error)
   if (__pyx_t_1) {
 
 
-    /* "generated/exo_lanes.pxi":31
+    /* "generated/exo_lanes.pxi":51
  * cdef lanes_fn lanes_pointer(str name):
  *     if name == 'rhs_passive_lagrangian':
  *         return exo_lanes_rhs_passive_lagrangian             # <<<<<<<<<<<<<<
@@ -18081,7 +18105,7 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
     }
     goto __pyx_L0;
 
-    /* "generated/exo_lanes.pxi":30
+    /* "generated/exo_lanes.pxi":50
  * 
  * cdef lanes_fn lanes_pointer(str name):
  *     if name == 'rhs_passive_lagrangian':             # <<<<<<<<<<<<<<
@@ -18090,18 +18114,18 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
 */
   }
 
-  /* "generated/exo_lanes.pxi":32
+  /* "generated/exo_lanes.pxi":52
  *     if name == 'rhs_passive_lagrangian':
  *         return exo_lanes_rhs_passive_lagrangian
  *     if name == 'record_passive_lagrangian':             # <<<<<<<<<<<<<<
  *         return exo_lanes_record_passive_lagrangian
  *     if name == 'rhs_passive_paper':
 */
-  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_record_passive_lagrangian, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 32, __pyx_L1_error)
+  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_record_passive_lagrangian, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 52, __pyx_L1_error)
   if (__pyx_t_1) {
 
 
-    /* "generated/exo_lanes.pxi":33
+    /* "generated/exo_lanes.pxi":53
  *         return exo_lanes_rhs_passive_lagrangian
  *     if name == 'record_passive_lagrangian':
  *         return exo_lanes_record_passive_lagrangian             # <<<<<<<<<<<<<<
@@ -18114,7 +18138,7 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
     }
     goto __pyx_L0;
 
-    /* "generated/exo_lanes.pxi":32
+    /* "generated/exo_lanes.pxi":52
  *     if name == 'rhs_passive_lagrangian':
  *         return exo_lanes_rhs_passive_lagrangian
  *     if name == 'record_passive_lagrangian':             # <<<<<<<<<<<<<<
@@ -18123,18 +18147,18 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
 */
   }
 
-  /* "generated/exo_lanes.pxi":34
+  /* "generated/exo_lanes.pxi":54
  *     if name == 'record_passive_lagrangian':
  *         return exo_lanes_record_passive_lagrangian
  *     if name == 'rhs_passive_paper':             # <<<<<<<<<<<<<<
  *         return exo_lanes_rhs_passive_paper
  *     if name == 'record_passive_paper':
 */
-  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_rhs_passive_paper, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 34, __pyx_L1_error)
+  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_rhs_passive_paper, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 54, __pyx_L1_error)
   if (__pyx_t_1) {
 
 
-    /* "generated/exo_lanes.pxi":35
+    /* "generated/exo_lanes.pxi":55
  *         return exo_lanes_record_passive_lagrangian
  *     if name == 'rhs_passive_paper':
  *         return exo_lanes_rhs_passive_paper             # <<<<<<<<<<<<<<
@@ -18147,7 +18171,7 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
     }
     goto __pyx_L0;
 
-    /* "generated/exo_lanes.pxi":34
+    /* "generated/exo_lanes.pxi":54
  *     if name == 'record_passive_lagrangian':
  *         return exo_lanes_record_passive_lagrangian
  *     if name == 'rhs_passive_paper':             # <<<<<<<<<<<<<<
@@ -18156,18 +18180,18 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
 */
   }
 
-  /* "generated/exo_lanes.pxi":36
+  /* "generated/exo_lanes.pxi":56
  *     if name == 'rhs_passive_paper':
  *         return exo_lanes_rhs_passive_paper
  *     if name == 'record_passive_paper':             # <<<<<<<<<<<<<<
  *         return exo_lanes_record_passive_paper
  *     if name == 'rhs_driven_lagrangian':
 */
-  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_record_passive_paper, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 36, __pyx_L1_error)
+  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_record_passive_paper, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 56, __pyx_L1_error)
   if (__pyx_t_1) {
 
 
-    /* "generated/exo_lanes.pxi":37
+    /* "generated/exo_lanes.pxi":57
  *         return exo_lanes_rhs_passive_paper
  *     if name == 'record_passive_paper':
  *         return exo_lanes_record_passive_paper             # <<<<<<<<<<<<<<
@@ -18180,7 +18204,7 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
     }
     goto __pyx_L0;
 
-    /* "generated/exo_lanes.pxi":36
+    /* "generated/exo_lanes.pxi":56
  *     if name == 'rhs_passive_paper':
  *         return exo_lanes_rhs_passive_paper
  *     if name == 'record_passive_paper':             # <<<<<<<<<<<<<<
@@ -18189,18 +18213,18 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
 */
   }
 
-  /* "generated/exo_lanes.pxi":38
+  /* "generated/exo_lanes.pxi":58
  *     if name == 'record_passive_paper':
  *         return exo_lanes_record_passive_paper
  *     if name == 'rhs_driven_lagrangian':             # <<<<<<<<<<<<<<
  *         return exo_lanes_rhs_driven_lagrangian
  *     if name == 'record_driven_lagrangian':
 */
-  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_rhs_driven_lagrangian, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 38, __pyx_L1_error)
+  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_rhs_driven_lagrangian, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 58, __pyx_L1_error)
   if (__pyx_t_1) {
 
 
-    /* "generated/exo_lanes.pxi":39
+    /* "generated/exo_lanes.pxi":59
  *         return exo_lanes_record_passive_paper
  *     if name == 'rhs_driven_lagrangian':
  *         return exo_lanes_rhs_driven_lagrangian             # <<<<<<<<<<<<<<
@@ -18213,7 +18237,7 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
     }
     goto __pyx_L0;
 
-    /* "generated/exo_lanes.pxi":38
+    /* "generated/exo_lanes.pxi":58
  *     if name == 'record_passive_paper':
  *         return exo_lanes_record_passive_paper
  *     if name == 'rhs_driven_lagrangian':             # <<<<<<<<<<<<<<
@@ -18222,18 +18246,18 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
 */
   }
 
-  /* "generated/exo_lanes.pxi":40
+  /* "generated/exo_lanes.pxi":60
  *     if name == 'rhs_driven_lagrangian':
  *         return exo_lanes_rhs_driven_lagrangian
  *     if name == 'record_driven_lagrangian':             # <<<<<<<<<<<<<<
  *         return exo_lanes_record_driven_lagrangian
  *     if name == 'rhs_driven_paper':
 */
-  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_record_driven_lagrangian, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 40, __pyx_L1_error)
+  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_record_driven_lagrangian, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 60, __pyx_L1_error)
   if (__pyx_t_1) {
 
 
-    /* "generated/exo_lanes.pxi":41
+    /* "generated/exo_lanes.pxi":61
  *         return exo_lanes_rhs_driven_lagrangian
  *     if name == 'record_driven_lagrangian':
  *         return exo_lanes_record_driven_lagrangian             # <<<<<<<<<<<<<<
@@ -18246,7 +18270,7 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
     }
     goto __pyx_L0;
 
-    /* "generated/exo_lanes.pxi":40
+    /* "generated/exo_lanes.pxi":60
  *     if name == 'rhs_driven_lagrangian':
  *         return exo_lanes_rhs_driven_lagrangian
  *     if name == 'record_driven_lagrangian':             # <<<<<<<<<<<<<<
@@ -18255,18 +18279,18 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
 */
   }
 
-  /* "generated/exo_lanes.pxi":42
+  /* "generated/exo_lanes.pxi":62
  *     if name == 'record_driven_lagrangian':
  *         return exo_lanes_record_driven_lagrangian
  *     if name == 'rhs_driven_paper':             # <<<<<<<<<<<<<<
  *         return exo_lanes_rhs_driven_paper
  *     if name == 'record_driven_paper':
 */
-  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_rhs_driven_paper, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 42, __pyx_L1_error)
+  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_rhs_driven_paper, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 62, __pyx_L1_error)
   if (__pyx_t_1) {
 
 
-    /* "generated/exo_lanes.pxi":43
+    /* "generated/exo_lanes.pxi":63
  *         return exo_lanes_record_driven_lagrangian
  *     if name == 'rhs_driven_paper':
  *         return exo_lanes_rhs_driven_paper             # <<<<<<<<<<<<<<
@@ -18279,7 +18303,7 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
     }
     goto __pyx_L0;
 
-    /* "generated/exo_lanes.pxi":42
+    /* "generated/exo_lanes.pxi":62
  *     if name == 'record_driven_lagrangian':
  *         return exo_lanes_record_driven_lagrangian
  *     if name == 'rhs_driven_paper':             # <<<<<<<<<<<<<<
@@ -18288,18 +18312,18 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
 */
   }
 
-  /* "generated/exo_lanes.pxi":44
+  /* "generated/exo_lanes.pxi":64
  *     if name == 'rhs_driven_paper':
  *         return exo_lanes_rhs_driven_paper
  *     if name == 'record_driven_paper':             # <<<<<<<<<<<<<<
  *         return exo_lanes_record_driven_paper
  *     if name == 'rhs_nominal_lagrangian':
 */
-  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_record_driven_paper, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 44, __pyx_L1_error)
+  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_record_driven_paper, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 64, __pyx_L1_error)
   if (__pyx_t_1) {
 
 
-    /* "generated/exo_lanes.pxi":45
+    /* "generated/exo_lanes.pxi":65
  *         return exo_lanes_rhs_driven_paper
  *     if name == 'record_driven_paper':
  *         return exo_lanes_record_driven_paper             # <<<<<<<<<<<<<<
@@ -18312,7 +18336,7 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
     }
     goto __pyx_L0;
 
-    /* "generated/exo_lanes.pxi":44
+    /* "generated/exo_lanes.pxi":64
  *     if name == 'rhs_driven_paper':
  *         return exo_lanes_rhs_driven_paper
  *     if name == 'record_driven_paper':             # <<<<<<<<<<<<<<
@@ -18321,18 +18345,18 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
 */
   }
 
-  /* "generated/exo_lanes.pxi":46
+  /* "generated/exo_lanes.pxi":66
  *     if name == 'record_driven_paper':
  *         return exo_lanes_record_driven_paper
  *     if name == 'rhs_nominal_lagrangian':             # <<<<<<<<<<<<<<
  *         return exo_lanes_rhs_nominal_lagrangian
  *     if name == 'record_nominal_lagrangian':
 */
-  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_rhs_nominal_lagrangian, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 46, __pyx_L1_error)
+  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_rhs_nominal_lagrangian, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 66, __pyx_L1_error)
   if (__pyx_t_1) {
 
 
-    /* "generated/exo_lanes.pxi":47
+    /* "generated/exo_lanes.pxi":67
  *         return exo_lanes_record_driven_paper
  *     if name == 'rhs_nominal_lagrangian':
  *         return exo_lanes_rhs_nominal_lagrangian             # <<<<<<<<<<<<<<
@@ -18345,7 +18369,7 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
     }
     goto __pyx_L0;
 
-    /* "generated/exo_lanes.pxi":46
+    /* "generated/exo_lanes.pxi":66
  *     if name == 'record_driven_paper':
  *         return exo_lanes_record_driven_paper
  *     if name == 'rhs_nominal_lagrangian':             # <<<<<<<<<<<<<<
@@ -18354,18 +18378,18 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
 */
   }
 
-  /* "generated/exo_lanes.pxi":48
+  /* "generated/exo_lanes.pxi":68
  *     if name == 'rhs_nominal_lagrangian':
  *         return exo_lanes_rhs_nominal_lagrangian
  *     if name == 'record_nominal_lagrangian':             # <<<<<<<<<<<<<<
  *         return exo_lanes_record_nominal_lagrangian
  *     if name == 'rhs_nominal_paper':
 */
-  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_record_nominal_lagrangian, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 48, __pyx_L1_error)
+  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_record_nominal_lagrangian, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 68, __pyx_L1_error)
   if (__pyx_t_1) {
 
 
-    /* "generated/exo_lanes.pxi":49
+    /* "generated/exo_lanes.pxi":69
  *         return exo_lanes_rhs_nominal_lagrangian
  *     if name == 'record_nominal_lagrangian':
  *         return exo_lanes_record_nominal_lagrangian             # <<<<<<<<<<<<<<
@@ -18378,7 +18402,7 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
     }
     goto __pyx_L0;
 
-    /* "generated/exo_lanes.pxi":48
+    /* "generated/exo_lanes.pxi":68
  *     if name == 'rhs_nominal_lagrangian':
  *         return exo_lanes_rhs_nominal_lagrangian
  *     if name == 'record_nominal_lagrangian':             # <<<<<<<<<<<<<<
@@ -18387,18 +18411,18 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
 */
   }
 
-  /* "generated/exo_lanes.pxi":50
+  /* "generated/exo_lanes.pxi":70
  *     if name == 'record_nominal_lagrangian':
  *         return exo_lanes_record_nominal_lagrangian
  *     if name == 'rhs_nominal_paper':             # <<<<<<<<<<<<<<
  *         return exo_lanes_rhs_nominal_paper
  *     if name == 'record_nominal_paper':
 */
-  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_rhs_nominal_paper, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 50, __pyx_L1_error)
+  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_rhs_nominal_paper, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 70, __pyx_L1_error)
   if (__pyx_t_1) {
 
 
-    /* "generated/exo_lanes.pxi":51
+    /* "generated/exo_lanes.pxi":71
  *         return exo_lanes_record_nominal_lagrangian
  *     if name == 'rhs_nominal_paper':
  *         return exo_lanes_rhs_nominal_paper             # <<<<<<<<<<<<<<
@@ -18411,7 +18435,7 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
     }
     goto __pyx_L0;
 
-    /* "generated/exo_lanes.pxi":50
+    /* "generated/exo_lanes.pxi":70
  *     if name == 'record_nominal_lagrangian':
  *         return exo_lanes_record_nominal_lagrangian
  *     if name == 'rhs_nominal_paper':             # <<<<<<<<<<<<<<
@@ -18420,18 +18444,18 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
 */
   }
 
-  /* "generated/exo_lanes.pxi":52
+  /* "generated/exo_lanes.pxi":72
  *     if name == 'rhs_nominal_paper':
  *         return exo_lanes_rhs_nominal_paper
  *     if name == 'record_nominal_paper':             # <<<<<<<<<<<<<<
  *         return exo_lanes_record_nominal_paper
  *     if name == 'rhs_do_full_state_lagrangian':
 */
-  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_record_nominal_paper, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 52, __pyx_L1_error)
+  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_record_nominal_paper, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 72, __pyx_L1_error)
   if (__pyx_t_1) {
 
 
-    /* "generated/exo_lanes.pxi":53
+    /* "generated/exo_lanes.pxi":73
  *         return exo_lanes_rhs_nominal_paper
  *     if name == 'record_nominal_paper':
  *         return exo_lanes_record_nominal_paper             # <<<<<<<<<<<<<<
@@ -18444,7 +18468,7 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
     }
     goto __pyx_L0;
 
-    /* "generated/exo_lanes.pxi":52
+    /* "generated/exo_lanes.pxi":72
  *     if name == 'rhs_nominal_paper':
  *         return exo_lanes_rhs_nominal_paper
  *     if name == 'record_nominal_paper':             # <<<<<<<<<<<<<<
@@ -18453,18 +18477,18 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
 */
   }
 
-  /* "generated/exo_lanes.pxi":54
+  /* "generated/exo_lanes.pxi":74
  *     if name == 'record_nominal_paper':
  *         return exo_lanes_record_nominal_paper
  *     if name == 'rhs_do_full_state_lagrangian':             # <<<<<<<<<<<<<<
  *         return exo_lanes_rhs_do_full_state_lagrangian
  *     if name == 'record_do_full_state_lagrangian':
 */
-  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_rhs_do_full_state_lagrangian, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 54, __pyx_L1_error)
+  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_rhs_do_full_state_lagrangian, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 74, __pyx_L1_error)
   if (__pyx_t_1) {
 
 
-    /* "generated/exo_lanes.pxi":55
+    /* "generated/exo_lanes.pxi":75
  *         return exo_lanes_record_nominal_paper
  *     if name == 'rhs_do_full_state_lagrangian':
  *         return exo_lanes_rhs_do_full_state_lagrangian             # <<<<<<<<<<<<<<
@@ -18477,7 +18501,7 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
     }
     goto __pyx_L0;
 
-    /* "generated/exo_lanes.pxi":54
+    /* "generated/exo_lanes.pxi":74
  *     if name == 'record_nominal_paper':
  *         return exo_lanes_record_nominal_paper
  *     if name == 'rhs_do_full_state_lagrangian':             # <<<<<<<<<<<<<<
@@ -18486,18 +18510,18 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
 */
   }
 
-  /* "generated/exo_lanes.pxi":56
+  /* "generated/exo_lanes.pxi":76
  *     if name == 'rhs_do_full_state_lagrangian':
  *         return exo_lanes_rhs_do_full_state_lagrangian
  *     if name == 'record_do_full_state_lagrangian':             # <<<<<<<<<<<<<<
  *         return exo_lanes_record_do_full_state_lagrangian
  *     if name == 'rhs_do_full_state_paper':
 */
-  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_record_do_full_state_lagrangian, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 56, __pyx_L1_error)
+  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_record_do_full_state_lagrangian, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 76, __pyx_L1_error)
   if (__pyx_t_1) {
 
 
-    /* "generated/exo_lanes.pxi":57
+    /* "generated/exo_lanes.pxi":77
  *         return exo_lanes_rhs_do_full_state_lagrangian
  *     if name == 'record_do_full_state_lagrangian':
  *         return exo_lanes_record_do_full_state_lagrangian             # <<<<<<<<<<<<<<
@@ -18510,7 +18534,7 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
     }
     goto __pyx_L0;
 
-    /* "generated/exo_lanes.pxi":56
+    /* "generated/exo_lanes.pxi":76
  *     if name == 'rhs_do_full_state_lagrangian':
  *         return exo_lanes_rhs_do_full_state_lagrangian
  *     if name == 'record_do_full_state_lagrangian':             # <<<<<<<<<<<<<<
@@ -18519,18 +18543,18 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
 */
   }
 
-  /* "generated/exo_lanes.pxi":58
+  /* "generated/exo_lanes.pxi":78
  *     if name == 'record_do_full_state_lagrangian':
  *         return exo_lanes_record_do_full_state_lagrangian
  *     if name == 'rhs_do_full_state_paper':             # <<<<<<<<<<<<<<
  *         return exo_lanes_rhs_do_full_state_paper
  *     if name == 'record_do_full_state_paper':
 */
-  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_rhs_do_full_state_paper, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 58, __pyx_L1_error)
+  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_rhs_do_full_state_paper, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 78, __pyx_L1_error)
   if (__pyx_t_1) {
 
 
-    /* "generated/exo_lanes.pxi":59
+    /* "generated/exo_lanes.pxi":79
  *         return exo_lanes_record_do_full_state_lagrangian
  *     if name == 'rhs_do_full_state_paper':
  *         return exo_lanes_rhs_do_full_state_paper             # <<<<<<<<<<<<<<
@@ -18543,7 +18567,7 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
     }
     goto __pyx_L0;
 
-    /* "generated/exo_lanes.pxi":58
+    /* "generated/exo_lanes.pxi":78
  *     if name == 'record_do_full_state_lagrangian':
  *         return exo_lanes_record_do_full_state_lagrangian
  *     if name == 'rhs_do_full_state_paper':             # <<<<<<<<<<<<<<
@@ -18552,18 +18576,18 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
 */
   }
 
-  /* "generated/exo_lanes.pxi":60
+  /* "generated/exo_lanes.pxi":80
  *     if name == 'rhs_do_full_state_paper':
  *         return exo_lanes_rhs_do_full_state_paper
  *     if name == 'record_do_full_state_paper':             # <<<<<<<<<<<<<<
  *         return exo_lanes_record_do_full_state_paper
  *     if name == 'rhs_hgo_do_lagrangian':
 */
-  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_record_do_full_state_paper, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 60, __pyx_L1_error)
+  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_record_do_full_state_paper, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 80, __pyx_L1_error)
   if (__pyx_t_1) {
 
 
-    /* "generated/exo_lanes.pxi":61
+    /* "generated/exo_lanes.pxi":81
  *         return exo_lanes_rhs_do_full_state_paper
  *     if name == 'record_do_full_state_paper':
  *         return exo_lanes_record_do_full_state_paper             # <<<<<<<<<<<<<<
@@ -18576,7 +18600,7 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
     }
     goto __pyx_L0;
 
-    /* "generated/exo_lanes.pxi":60
+    /* "generated/exo_lanes.pxi":80
  *     if name == 'rhs_do_full_state_paper':
  *         return exo_lanes_rhs_do_full_state_paper
  *     if name == 'record_do_full_state_paper':             # <<<<<<<<<<<<<<
@@ -18585,18 +18609,18 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
 */
   }
 
-  /* "generated/exo_lanes.pxi":62
+  /* "generated/exo_lanes.pxi":82
  *     if name == 'record_do_full_state_paper':
  *         return exo_lanes_record_do_full_state_paper
  *     if name == 'rhs_hgo_do_lagrangian':             # <<<<<<<<<<<<<<
  *         return exo_lanes_rhs_hgo_do_lagrangian
  *     if name == 'record_hgo_do_lagrangian':
 */
-  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_rhs_hgo_do_lagrangian, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 62, __pyx_L1_error)
+  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_rhs_hgo_do_lagrangian, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 82, __pyx_L1_error)
   if (__pyx_t_1) {
 
 
-    /* "generated/exo_lanes.pxi":63
+    /* "generated/exo_lanes.pxi":83
  *         return exo_lanes_record_do_full_state_paper
  *     if name == 'rhs_hgo_do_lagrangian':
  *         return exo_lanes_rhs_hgo_do_lagrangian             # <<<<<<<<<<<<<<
@@ -18609,7 +18633,7 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
     }
     goto __pyx_L0;
 
-    /* "generated/exo_lanes.pxi":62
+    /* "generated/exo_lanes.pxi":82
  *     if name == 'record_do_full_state_paper':
  *         return exo_lanes_record_do_full_state_paper
  *     if name == 'rhs_hgo_do_lagrangian':             # <<<<<<<<<<<<<<
@@ -18618,18 +18642,18 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
 */
   }
 
-  /* "generated/exo_lanes.pxi":64
+  /* "generated/exo_lanes.pxi":84
  *     if name == 'rhs_hgo_do_lagrangian':
  *         return exo_lanes_rhs_hgo_do_lagrangian
  *     if name == 'record_hgo_do_lagrangian':             # <<<<<<<<<<<<<<
  *         return exo_lanes_record_hgo_do_lagrangian
  *     if name == 'rhs_hgo_do_paper':
 */
-  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_record_hgo_do_lagrangian, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 64, __pyx_L1_error)
+  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_record_hgo_do_lagrangian, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 84, __pyx_L1_error)
   if (__pyx_t_1) {
 
 
-    /* "generated/exo_lanes.pxi":65
+    /* "generated/exo_lanes.pxi":85
  *         return exo_lanes_rhs_hgo_do_lagrangian
  *     if name == 'record_hgo_do_lagrangian':
  *         return exo_lanes_record_hgo_do_lagrangian             # <<<<<<<<<<<<<<
@@ -18642,7 +18666,7 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
     }
     goto __pyx_L0;
 
-    /* "generated/exo_lanes.pxi":64
+    /* "generated/exo_lanes.pxi":84
  *     if name == 'rhs_hgo_do_lagrangian':
  *         return exo_lanes_rhs_hgo_do_lagrangian
  *     if name == 'record_hgo_do_lagrangian':             # <<<<<<<<<<<<<<
@@ -18651,18 +18675,18 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
 */
   }
 
-  /* "generated/exo_lanes.pxi":66
+  /* "generated/exo_lanes.pxi":86
  *     if name == 'record_hgo_do_lagrangian':
  *         return exo_lanes_record_hgo_do_lagrangian
  *     if name == 'rhs_hgo_do_paper':             # <<<<<<<<<<<<<<
  *         return exo_lanes_rhs_hgo_do_paper
  *     if name == 'record_hgo_do_paper':
 */
-  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_rhs_hgo_do_paper, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 66, __pyx_L1_error)
+  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_rhs_hgo_do_paper, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 86, __pyx_L1_error)
   if (__pyx_t_1) {
 
 
-    /* "generated/exo_lanes.pxi":67
+    /* "generated/exo_lanes.pxi":87
  *         return exo_lanes_record_hgo_do_lagrangian
  *     if name == 'rhs_hgo_do_paper':
  *         return exo_lanes_rhs_hgo_do_paper             # <<<<<<<<<<<<<<
@@ -18675,7 +18699,7 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
     }
     goto __pyx_L0;
 
-    /* "generated/exo_lanes.pxi":66
+    /* "generated/exo_lanes.pxi":86
  *     if name == 'record_hgo_do_lagrangian':
  *         return exo_lanes_record_hgo_do_lagrangian
  *     if name == 'rhs_hgo_do_paper':             # <<<<<<<<<<<<<<
@@ -18684,22 +18708,23 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
 */
   }
 
-  /* "generated/exo_lanes.pxi":68
+  /* "generated/exo_lanes.pxi":88
  *     if name == 'rhs_hgo_do_paper':
  *         return exo_lanes_rhs_hgo_do_paper
  *     if name == 'record_hgo_do_paper':             # <<<<<<<<<<<<<<
  *         return exo_lanes_record_hgo_do_paper
- *     return NULL
+ *     if name == 'rhsx_passive_lagrangian':
 */
-  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_record_hgo_do_paper, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 68, __pyx_L1_error)
+  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_record_hgo_do_paper, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 88, __pyx_L1_error)
   if (__pyx_t_1) {
 
 
-    /* "generated/exo_lanes.pxi":69
+    /* "generated/exo_lanes.pxi":89
  *         return exo_lanes_rhs_hgo_do_paper
  *     if name == 'record_hgo_do_paper':
  *         return exo_lanes_record_hgo_do_paper             # <<<<<<<<<<<<<<
- *     return NULL
+ *     if name == 'rhsx_passive_lagrangian':
+ *         return exo_lanes_rhsx_passive_lagrangian
 */
     {
 
@@ -18707,18 +18732,677 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
     }
     goto __pyx_L0;
 
-    /* "generated/exo_lanes.pxi":68
+    /* "generated/exo_lanes.pxi":88
  *     if name == 'rhs_hgo_do_paper':
  *         return exo_lanes_rhs_hgo_do_paper
  *     if name == 'record_hgo_do_paper':             # <<<<<<<<<<<<<<
  *         return exo_lanes_record_hgo_do_paper
+ *     if name == 'rhsx_passive_lagrangian':
+*/
+  }
+
+  /* "generated/exo_lanes.pxi":90
+ *     if name == 'record_hgo_do_paper':
+ *         return exo_lanes_record_hgo_do_paper
+ *     if name == 'rhsx_passive_lagrangian':             # <<<<<<<<<<<<<<
+ *         return exo_lanes_rhsx_passive_lagrangian
+ *     if name == 'recordx_passive_lagrangian':
+*/
+  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_rhsx_passive_lagrangian, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 90, __pyx_L1_error)
+  if (__pyx_t_1) {
+
+
+    /* "generated/exo_lanes.pxi":91
+ *         return exo_lanes_record_hgo_do_paper
+ *     if name == 'rhsx_passive_lagrangian':
+ *         return exo_lanes_rhsx_passive_lagrangian             # <<<<<<<<<<<<<<
+ *     if name == 'recordx_passive_lagrangian':
+ *         return exo_lanes_recordx_passive_lagrangian
+*/
+    {
+
+      __pyx_r = exo_lanes_rhsx_passive_lagrangian;
+    }
+    goto __pyx_L0;
+
+    /* "generated/exo_lanes.pxi":90
+ *     if name == 'record_hgo_do_paper':
+ *         return exo_lanes_record_hgo_do_paper
+ *     if name == 'rhsx_passive_lagrangian':             # <<<<<<<<<<<<<<
+ *         return exo_lanes_rhsx_passive_lagrangian
+ *     if name == 'recordx_passive_lagrangian':
+*/
+  }
+
+  /* "generated/exo_lanes.pxi":92
+ *     if name == 'rhsx_passive_lagrangian':
+ *         return exo_lanes_rhsx_passive_lagrangian
+ *     if name == 'recordx_passive_lagrangian':             # <<<<<<<<<<<<<<
+ *         return exo_lanes_recordx_passive_lagrangian
+ *     if name == 'rhsx_passive_paper':
+*/
+  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_recordx_passive_lagrangian, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 92, __pyx_L1_error)
+  if (__pyx_t_1) {
+
+
+    /* "generated/exo_lanes.pxi":93
+ *         return exo_lanes_rhsx_passive_lagrangian
+ *     if name == 'recordx_passive_lagrangian':
+ *         return exo_lanes_recordx_passive_lagrangian             # <<<<<<<<<<<<<<
+ *     if name == 'rhsx_passive_paper':
+ *         return exo_lanes_rhsx_passive_paper
+*/
+    {
+
+      __pyx_r = exo_lanes_recordx_passive_lagrangian;
+    }
+    goto __pyx_L0;
+
+    /* "generated/exo_lanes.pxi":92
+ *     if name == 'rhsx_passive_lagrangian':
+ *         return exo_lanes_rhsx_passive_lagrangian
+ *     if name == 'recordx_passive_lagrangian':             # <<<<<<<<<<<<<<
+ *         return exo_lanes_recordx_passive_lagrangian
+ *     if name == 'rhsx_passive_paper':
+*/
+  }
+
+  /* "generated/exo_lanes.pxi":94
+ *     if name == 'recordx_passive_lagrangian':
+ *         return exo_lanes_recordx_passive_lagrangian
+ *     if name == 'rhsx_passive_paper':             # <<<<<<<<<<<<<<
+ *         return exo_lanes_rhsx_passive_paper
+ *     if name == 'recordx_passive_paper':
+*/
+  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_rhsx_passive_paper, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 94, __pyx_L1_error)
+  if (__pyx_t_1) {
+
+
+    /* "generated/exo_lanes.pxi":95
+ *         return exo_lanes_recordx_passive_lagrangian
+ *     if name == 'rhsx_passive_paper':
+ *         return exo_lanes_rhsx_passive_paper             # <<<<<<<<<<<<<<
+ *     if name == 'recordx_passive_paper':
+ *         return exo_lanes_recordx_passive_paper
+*/
+    {
+
+      __pyx_r = exo_lanes_rhsx_passive_paper;
+    }
+    goto __pyx_L0;
+
+    /* "generated/exo_lanes.pxi":94
+ *     if name == 'recordx_passive_lagrangian':
+ *         return exo_lanes_recordx_passive_lagrangian
+ *     if name == 'rhsx_passive_paper':             # <<<<<<<<<<<<<<
+ *         return exo_lanes_rhsx_passive_paper
+ *     if name == 'recordx_passive_paper':
+*/
+  }
+
+  /* "generated/exo_lanes.pxi":96
+ *     if name == 'rhsx_passive_paper':
+ *         return exo_lanes_rhsx_passive_paper
+ *     if name == 'recordx_passive_paper':             # <<<<<<<<<<<<<<
+ *         return exo_lanes_recordx_passive_paper
+ *     if name == 'rhsx_driven_lagrangian':
+*/
+  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_recordx_passive_paper, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 96, __pyx_L1_error)
+  if (__pyx_t_1) {
+
+
+    /* "generated/exo_lanes.pxi":97
+ *         return exo_lanes_rhsx_passive_paper
+ *     if name == 'recordx_passive_paper':
+ *         return exo_lanes_recordx_passive_paper             # <<<<<<<<<<<<<<
+ *     if name == 'rhsx_driven_lagrangian':
+ *         return exo_lanes_rhsx_driven_lagrangian
+*/
+    {
+
+      __pyx_r = exo_lanes_recordx_passive_paper;
+    }
+    goto __pyx_L0;
+
+    /* "generated/exo_lanes.pxi":96
+ *     if name == 'rhsx_passive_paper':
+ *         return exo_lanes_rhsx_passive_paper
+ *     if name == 'recordx_passive_paper':             # <<<<<<<<<<<<<<
+ *         return exo_lanes_recordx_passive_paper
+ *     if name == 'rhsx_driven_lagrangian':
+*/
+  }
+
+  /* "generated/exo_lanes.pxi":98
+ *     if name == 'recordx_passive_paper':
+ *         return exo_lanes_recordx_passive_paper
+ *     if name == 'rhsx_driven_lagrangian':             # <<<<<<<<<<<<<<
+ *         return exo_lanes_rhsx_driven_lagrangian
+ *     if name == 'recordx_driven_lagrangian':
+*/
+  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_rhsx_driven_lagrangian, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 98, __pyx_L1_error)
+  if (__pyx_t_1) {
+
+
+    /* "generated/exo_lanes.pxi":99
+ *         return exo_lanes_recordx_passive_paper
+ *     if name == 'rhsx_driven_lagrangian':
+ *         return exo_lanes_rhsx_driven_lagrangian             # <<<<<<<<<<<<<<
+ *     if name == 'recordx_driven_lagrangian':
+ *         return exo_lanes_recordx_driven_lagrangian
+*/
+    {
+
+      __pyx_r = exo_lanes_rhsx_driven_lagrangian;
+    }
+    goto __pyx_L0;
+
+    /* "generated/exo_lanes.pxi":98
+ *     if name == 'recordx_passive_paper':
+ *         return exo_lanes_recordx_passive_paper
+ *     if name == 'rhsx_driven_lagrangian':             # <<<<<<<<<<<<<<
+ *         return exo_lanes_rhsx_driven_lagrangian
+ *     if name == 'recordx_driven_lagrangian':
+*/
+  }
+
+  /* "generated/exo_lanes.pxi":100
+ *     if name == 'rhsx_driven_lagrangian':
+ *         return exo_lanes_rhsx_driven_lagrangian
+ *     if name == 'recordx_driven_lagrangian':             # <<<<<<<<<<<<<<
+ *         return exo_lanes_recordx_driven_lagrangian
+ *     if name == 'rhsx_driven_paper':
+*/
+  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_recordx_driven_lagrangian, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 100, __pyx_L1_error)
+  if (__pyx_t_1) {
+
+
+    /* "generated/exo_lanes.pxi":101
+ *         return exo_lanes_rhsx_driven_lagrangian
+ *     if name == 'recordx_driven_lagrangian':
+ *         return exo_lanes_recordx_driven_lagrangian             # <<<<<<<<<<<<<<
+ *     if name == 'rhsx_driven_paper':
+ *         return exo_lanes_rhsx_driven_paper
+*/
+    {
+
+      __pyx_r = exo_lanes_recordx_driven_lagrangian;
+    }
+    goto __pyx_L0;
+
+    /* "generated/exo_lanes.pxi":100
+ *     if name == 'rhsx_driven_lagrangian':
+ *         return exo_lanes_rhsx_driven_lagrangian
+ *     if name == 'recordx_driven_lagrangian':             # <<<<<<<<<<<<<<
+ *         return exo_lanes_recordx_driven_lagrangian
+ *     if name == 'rhsx_driven_paper':
+*/
+  }
+
+  /* "generated/exo_lanes.pxi":102
+ *     if name == 'recordx_driven_lagrangian':
+ *         return exo_lanes_recordx_driven_lagrangian
+ *     if name == 'rhsx_driven_paper':             # <<<<<<<<<<<<<<
+ *         return exo_lanes_rhsx_driven_paper
+ *     if name == 'recordx_driven_paper':
+*/
+  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_rhsx_driven_paper, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 102, __pyx_L1_error)
+  if (__pyx_t_1) {
+
+
+    /* "generated/exo_lanes.pxi":103
+ *         return exo_lanes_recordx_driven_lagrangian
+ *     if name == 'rhsx_driven_paper':
+ *         return exo_lanes_rhsx_driven_paper             # <<<<<<<<<<<<<<
+ *     if name == 'recordx_driven_paper':
+ *         return exo_lanes_recordx_driven_paper
+*/
+    {
+
+      __pyx_r = exo_lanes_rhsx_driven_paper;
+    }
+    goto __pyx_L0;
+
+    /* "generated/exo_lanes.pxi":102
+ *     if name == 'recordx_driven_lagrangian':
+ *         return exo_lanes_recordx_driven_lagrangian
+ *     if name == 'rhsx_driven_paper':             # <<<<<<<<<<<<<<
+ *         return exo_lanes_rhsx_driven_paper
+ *     if name == 'recordx_driven_paper':
+*/
+  }
+
+  /* "generated/exo_lanes.pxi":104
+ *     if name == 'rhsx_driven_paper':
+ *         return exo_lanes_rhsx_driven_paper
+ *     if name == 'recordx_driven_paper':             # <<<<<<<<<<<<<<
+ *         return exo_lanes_recordx_driven_paper
+ *     if name == 'rhsx_nominal_lagrangian':
+*/
+  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_recordx_driven_paper, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 104, __pyx_L1_error)
+  if (__pyx_t_1) {
+
+
+    /* "generated/exo_lanes.pxi":105
+ *         return exo_lanes_rhsx_driven_paper
+ *     if name == 'recordx_driven_paper':
+ *         return exo_lanes_recordx_driven_paper             # <<<<<<<<<<<<<<
+ *     if name == 'rhsx_nominal_lagrangian':
+ *         return exo_lanes_rhsx_nominal_lagrangian
+*/
+    {
+
+      __pyx_r = exo_lanes_recordx_driven_paper;
+    }
+    goto __pyx_L0;
+
+    /* "generated/exo_lanes.pxi":104
+ *     if name == 'rhsx_driven_paper':
+ *         return exo_lanes_rhsx_driven_paper
+ *     if name == 'recordx_driven_paper':             # <<<<<<<<<<<<<<
+ *         return exo_lanes_recordx_driven_paper
+ *     if name == 'rhsx_nominal_lagrangian':
+*/
+  }
+
+  /* "generated/exo_lanes.pxi":106
+ *     if name == 'recordx_driven_paper':
+ *         return exo_lanes_recordx_driven_paper
+ *     if name == 'rhsx_nominal_lagrangian':             # <<<<<<<<<<<<<<
+ *         return exo_lanes_rhsx_nominal_lagrangian
+ *     if name == 'recordx_nominal_lagrangian':
+*/
+  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_rhsx_nominal_lagrangian, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 106, __pyx_L1_error)
+  if (__pyx_t_1) {
+
+
+    /* "generated/exo_lanes.pxi":107
+ *         return exo_lanes_recordx_driven_paper
+ *     if name == 'rhsx_nominal_lagrangian':
+ *         return exo_lanes_rhsx_nominal_lagrangian             # <<<<<<<<<<<<<<
+ *     if name == 'recordx_nominal_lagrangian':
+ *         return exo_lanes_recordx_nominal_lagrangian
+*/
+    {
+
+      __pyx_r = exo_lanes_rhsx_nominal_lagrangian;
+    }
+    goto __pyx_L0;
+
+    /* "generated/exo_lanes.pxi":106
+ *     if name == 'recordx_driven_paper':
+ *         return exo_lanes_recordx_driven_paper
+ *     if name == 'rhsx_nominal_lagrangian':             # <<<<<<<<<<<<<<
+ *         return exo_lanes_rhsx_nominal_lagrangian
+ *     if name == 'recordx_nominal_lagrangian':
+*/
+  }
+
+  /* "generated/exo_lanes.pxi":108
+ *     if name == 'rhsx_nominal_lagrangian':
+ *         return exo_lanes_rhsx_nominal_lagrangian
+ *     if name == 'recordx_nominal_lagrangian':             # <<<<<<<<<<<<<<
+ *         return exo_lanes_recordx_nominal_lagrangian
+ *     if name == 'rhsx_nominal_paper':
+*/
+  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_recordx_nominal_lagrangian, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 108, __pyx_L1_error)
+  if (__pyx_t_1) {
+
+
+    /* "generated/exo_lanes.pxi":109
+ *         return exo_lanes_rhsx_nominal_lagrangian
+ *     if name == 'recordx_nominal_lagrangian':
+ *         return exo_lanes_recordx_nominal_lagrangian             # <<<<<<<<<<<<<<
+ *     if name == 'rhsx_nominal_paper':
+ *         return exo_lanes_rhsx_nominal_paper
+*/
+    {
+
+      __pyx_r = exo_lanes_recordx_nominal_lagrangian;
+    }
+    goto __pyx_L0;
+
+    /* "generated/exo_lanes.pxi":108
+ *     if name == 'rhsx_nominal_lagrangian':
+ *         return exo_lanes_rhsx_nominal_lagrangian
+ *     if name == 'recordx_nominal_lagrangian':             # <<<<<<<<<<<<<<
+ *         return exo_lanes_recordx_nominal_lagrangian
+ *     if name == 'rhsx_nominal_paper':
+*/
+  }
+
+  /* "generated/exo_lanes.pxi":110
+ *     if name == 'recordx_nominal_lagrangian':
+ *         return exo_lanes_recordx_nominal_lagrangian
+ *     if name == 'rhsx_nominal_paper':             # <<<<<<<<<<<<<<
+ *         return exo_lanes_rhsx_nominal_paper
+ *     if name == 'recordx_nominal_paper':
+*/
+  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_rhsx_nominal_paper, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 110, __pyx_L1_error)
+  if (__pyx_t_1) {
+
+
+    /* "generated/exo_lanes.pxi":111
+ *         return exo_lanes_recordx_nominal_lagrangian
+ *     if name == 'rhsx_nominal_paper':
+ *         return exo_lanes_rhsx_nominal_paper             # <<<<<<<<<<<<<<
+ *     if name == 'recordx_nominal_paper':
+ *         return exo_lanes_recordx_nominal_paper
+*/
+    {
+
+      __pyx_r = exo_lanes_rhsx_nominal_paper;
+    }
+    goto __pyx_L0;
+
+    /* "generated/exo_lanes.pxi":110
+ *     if name == 'recordx_nominal_lagrangian':
+ *         return exo_lanes_recordx_nominal_lagrangian
+ *     if name == 'rhsx_nominal_paper':             # <<<<<<<<<<<<<<
+ *         return exo_lanes_rhsx_nominal_paper
+ *     if name == 'recordx_nominal_paper':
+*/
+  }
+
+  /* "generated/exo_lanes.pxi":112
+ *     if name == 'rhsx_nominal_paper':
+ *         return exo_lanes_rhsx_nominal_paper
+ *     if name == 'recordx_nominal_paper':             # <<<<<<<<<<<<<<
+ *         return exo_lanes_recordx_nominal_paper
+ *     if name == 'rhsx_do_full_state_lagrangian':
+*/
+  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_recordx_nominal_paper, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 112, __pyx_L1_error)
+  if (__pyx_t_1) {
+
+
+    /* "generated/exo_lanes.pxi":113
+ *         return exo_lanes_rhsx_nominal_paper
+ *     if name == 'recordx_nominal_paper':
+ *         return exo_lanes_recordx_nominal_paper             # <<<<<<<<<<<<<<
+ *     if name == 'rhsx_do_full_state_lagrangian':
+ *         return exo_lanes_rhsx_do_full_state_lagrangian
+*/
+    {
+
+      __pyx_r = exo_lanes_recordx_nominal_paper;
+    }
+    goto __pyx_L0;
+
+    /* "generated/exo_lanes.pxi":112
+ *     if name == 'rhsx_nominal_paper':
+ *         return exo_lanes_rhsx_nominal_paper
+ *     if name == 'recordx_nominal_paper':             # <<<<<<<<<<<<<<
+ *         return exo_lanes_recordx_nominal_paper
+ *     if name == 'rhsx_do_full_state_lagrangian':
+*/
+  }
+
+  /* "generated/exo_lanes.pxi":114
+ *     if name == 'recordx_nominal_paper':
+ *         return exo_lanes_recordx_nominal_paper
+ *     if name == 'rhsx_do_full_state_lagrangian':             # <<<<<<<<<<<<<<
+ *         return exo_lanes_rhsx_do_full_state_lagrangian
+ *     if name == 'recordx_do_full_state_lagrangian':
+*/
+  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_rhsx_do_full_state_lagrangian, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 114, __pyx_L1_error)
+  if (__pyx_t_1) {
+
+
+    /* "generated/exo_lanes.pxi":115
+ *         return exo_lanes_recordx_nominal_paper
+ *     if name == 'rhsx_do_full_state_lagrangian':
+ *         return exo_lanes_rhsx_do_full_state_lagrangian             # <<<<<<<<<<<<<<
+ *     if name == 'recordx_do_full_state_lagrangian':
+ *         return exo_lanes_recordx_do_full_state_lagrangian
+*/
+    {
+
+      __pyx_r = exo_lanes_rhsx_do_full_state_lagrangian;
+    }
+    goto __pyx_L0;
+
+    /* "generated/exo_lanes.pxi":114
+ *     if name == 'recordx_nominal_paper':
+ *         return exo_lanes_recordx_nominal_paper
+ *     if name == 'rhsx_do_full_state_lagrangian':             # <<<<<<<<<<<<<<
+ *         return exo_lanes_rhsx_do_full_state_lagrangian
+ *     if name == 'recordx_do_full_state_lagrangian':
+*/
+  }
+
+  /* "generated/exo_lanes.pxi":116
+ *     if name == 'rhsx_do_full_state_lagrangian':
+ *         return exo_lanes_rhsx_do_full_state_lagrangian
+ *     if name == 'recordx_do_full_state_lagrangian':             # <<<<<<<<<<<<<<
+ *         return exo_lanes_recordx_do_full_state_lagrangian
+ *     if name == 'rhsx_do_full_state_paper':
+*/
+  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_recordx_do_full_state_lagrangian, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 116, __pyx_L1_error)
+  if (__pyx_t_1) {
+
+
+    /* "generated/exo_lanes.pxi":117
+ *         return exo_lanes_rhsx_do_full_state_lagrangian
+ *     if name == 'recordx_do_full_state_lagrangian':
+ *         return exo_lanes_recordx_do_full_state_lagrangian             # <<<<<<<<<<<<<<
+ *     if name == 'rhsx_do_full_state_paper':
+ *         return exo_lanes_rhsx_do_full_state_paper
+*/
+    {
+
+      __pyx_r = exo_lanes_recordx_do_full_state_lagrangian;
+    }
+    goto __pyx_L0;
+
+    /* "generated/exo_lanes.pxi":116
+ *     if name == 'rhsx_do_full_state_lagrangian':
+ *         return exo_lanes_rhsx_do_full_state_lagrangian
+ *     if name == 'recordx_do_full_state_lagrangian':             # <<<<<<<<<<<<<<
+ *         return exo_lanes_recordx_do_full_state_lagrangian
+ *     if name == 'rhsx_do_full_state_paper':
+*/
+  }
+
+  /* "generated/exo_lanes.pxi":118
+ *     if name == 'recordx_do_full_state_lagrangian':
+ *         return exo_lanes_recordx_do_full_state_lagrangian
+ *     if name == 'rhsx_do_full_state_paper':             # <<<<<<<<<<<<<<
+ *         return exo_lanes_rhsx_do_full_state_paper
+ *     if name == 'recordx_do_full_state_paper':
+*/
+  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_rhsx_do_full_state_paper, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 118, __pyx_L1_error)
+  if (__pyx_t_1) {
+
+
+    /* "generated/exo_lanes.pxi":119
+ *         return exo_lanes_recordx_do_full_state_lagrangian
+ *     if name == 'rhsx_do_full_state_paper':
+ *         return exo_lanes_rhsx_do_full_state_paper             # <<<<<<<<<<<<<<
+ *     if name == 'recordx_do_full_state_paper':
+ *         return exo_lanes_recordx_do_full_state_paper
+*/
+    {
+
+      __pyx_r = exo_lanes_rhsx_do_full_state_paper;
+    }
+    goto __pyx_L0;
+
+    /* "generated/exo_lanes.pxi":118
+ *     if name == 'recordx_do_full_state_lagrangian':
+ *         return exo_lanes_recordx_do_full_state_lagrangian
+ *     if name == 'rhsx_do_full_state_paper':             # <<<<<<<<<<<<<<
+ *         return exo_lanes_rhsx_do_full_state_paper
+ *     if name == 'recordx_do_full_state_paper':
+*/
+  }
+
+  /* "generated/exo_lanes.pxi":120
+ *     if name == 'rhsx_do_full_state_paper':
+ *         return exo_lanes_rhsx_do_full_state_paper
+ *     if name == 'recordx_do_full_state_paper':             # <<<<<<<<<<<<<<
+ *         return exo_lanes_recordx_do_full_state_paper
+ *     if name == 'rhsx_hgo_do_lagrangian':
+*/
+  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_recordx_do_full_state_paper, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 120, __pyx_L1_error)
+  if (__pyx_t_1) {
+
+
+    /* "generated/exo_lanes.pxi":121
+ *         return exo_lanes_rhsx_do_full_state_paper
+ *     if name == 'recordx_do_full_state_paper':
+ *         return exo_lanes_recordx_do_full_state_paper             # <<<<<<<<<<<<<<
+ *     if name == 'rhsx_hgo_do_lagrangian':
+ *         return exo_lanes_rhsx_hgo_do_lagrangian
+*/
+    {
+
+      __pyx_r = exo_lanes_recordx_do_full_state_paper;
+    }
+    goto __pyx_L0;
+
+    /* "generated/exo_lanes.pxi":120
+ *     if name == 'rhsx_do_full_state_paper':
+ *         return exo_lanes_rhsx_do_full_state_paper
+ *     if name == 'recordx_do_full_state_paper':             # <<<<<<<<<<<<<<
+ *         return exo_lanes_recordx_do_full_state_paper
+ *     if name == 'rhsx_hgo_do_lagrangian':
+*/
+  }
+
+  /* "generated/exo_lanes.pxi":122
+ *     if name == 'recordx_do_full_state_paper':
+ *         return exo_lanes_recordx_do_full_state_paper
+ *     if name == 'rhsx_hgo_do_lagrangian':             # <<<<<<<<<<<<<<
+ *         return exo_lanes_rhsx_hgo_do_lagrangian
+ *     if name == 'recordx_hgo_do_lagrangian':
+*/
+  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_rhsx_hgo_do_lagrangian, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 122, __pyx_L1_error)
+  if (__pyx_t_1) {
+
+
+    /* "generated/exo_lanes.pxi":123
+ *         return exo_lanes_recordx_do_full_state_paper
+ *     if name == 'rhsx_hgo_do_lagrangian':
+ *         return exo_lanes_rhsx_hgo_do_lagrangian             # <<<<<<<<<<<<<<
+ *     if name == 'recordx_hgo_do_lagrangian':
+ *         return exo_lanes_recordx_hgo_do_lagrangian
+*/
+    {
+
+      __pyx_r = exo_lanes_rhsx_hgo_do_lagrangian;
+    }
+    goto __pyx_L0;
+
+    /* "generated/exo_lanes.pxi":122
+ *     if name == 'recordx_do_full_state_paper':
+ *         return exo_lanes_recordx_do_full_state_paper
+ *     if name == 'rhsx_hgo_do_lagrangian':             # <<<<<<<<<<<<<<
+ *         return exo_lanes_rhsx_hgo_do_lagrangian
+ *     if name == 'recordx_hgo_do_lagrangian':
+*/
+  }
+
+  /* "generated/exo_lanes.pxi":124
+ *     if name == 'rhsx_hgo_do_lagrangian':
+ *         return exo_lanes_rhsx_hgo_do_lagrangian
+ *     if name == 'recordx_hgo_do_lagrangian':             # <<<<<<<<<<<<<<
+ *         return exo_lanes_recordx_hgo_do_lagrangian
+ *     if name == 'rhsx_hgo_do_paper':
+*/
+  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_recordx_hgo_do_lagrangian, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 124, __pyx_L1_error)
+  if (__pyx_t_1) {
+
+
+    /* "generated/exo_lanes.pxi":125
+ *         return exo_lanes_rhsx_hgo_do_lagrangian
+ *     if name == 'recordx_hgo_do_lagrangian':
+ *         return exo_lanes_recordx_hgo_do_lagrangian             # <<<<<<<<<<<<<<
+ *     if name == 'rhsx_hgo_do_paper':
+ *         return exo_lanes_rhsx_hgo_do_paper
+*/
+    {
+
+      __pyx_r = exo_lanes_recordx_hgo_do_lagrangian;
+    }
+    goto __pyx_L0;
+
+    /* "generated/exo_lanes.pxi":124
+ *     if name == 'rhsx_hgo_do_lagrangian':
+ *         return exo_lanes_rhsx_hgo_do_lagrangian
+ *     if name == 'recordx_hgo_do_lagrangian':             # <<<<<<<<<<<<<<
+ *         return exo_lanes_recordx_hgo_do_lagrangian
+ *     if name == 'rhsx_hgo_do_paper':
+*/
+  }
+
+  /* "generated/exo_lanes.pxi":126
+ *     if name == 'recordx_hgo_do_lagrangian':
+ *         return exo_lanes_recordx_hgo_do_lagrangian
+ *     if name == 'rhsx_hgo_do_paper':             # <<<<<<<<<<<<<<
+ *         return exo_lanes_rhsx_hgo_do_paper
+ *     if name == 'recordx_hgo_do_paper':
+*/
+  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_rhsx_hgo_do_paper, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 126, __pyx_L1_error)
+  if (__pyx_t_1) {
+
+
+    /* "generated/exo_lanes.pxi":127
+ *         return exo_lanes_recordx_hgo_do_lagrangian
+ *     if name == 'rhsx_hgo_do_paper':
+ *         return exo_lanes_rhsx_hgo_do_paper             # <<<<<<<<<<<<<<
+ *     if name == 'recordx_hgo_do_paper':
+ *         return exo_lanes_recordx_hgo_do_paper
+*/
+    {
+
+      __pyx_r = exo_lanes_rhsx_hgo_do_paper;
+    }
+    goto __pyx_L0;
+
+    /* "generated/exo_lanes.pxi":126
+ *     if name == 'recordx_hgo_do_lagrangian':
+ *         return exo_lanes_recordx_hgo_do_lagrangian
+ *     if name == 'rhsx_hgo_do_paper':             # <<<<<<<<<<<<<<
+ *         return exo_lanes_rhsx_hgo_do_paper
+ *     if name == 'recordx_hgo_do_paper':
+*/
+  }
+
+  /* "generated/exo_lanes.pxi":128
+ *     if name == 'rhsx_hgo_do_paper':
+ *         return exo_lanes_rhsx_hgo_do_paper
+ *     if name == 'recordx_hgo_do_paper':             # <<<<<<<<<<<<<<
+ *         return exo_lanes_recordx_hgo_do_paper
+ *     return NULL
+*/
+  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_recordx_hgo_do_paper, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 128, __pyx_L1_error)
+  if (__pyx_t_1) {
+
+
+    /* "generated/exo_lanes.pxi":129
+ *         return exo_lanes_rhsx_hgo_do_paper
+ *     if name == 'recordx_hgo_do_paper':
+ *         return exo_lanes_recordx_hgo_do_paper             # <<<<<<<<<<<<<<
+ *     return NULL
+*/
+    {
+
+      __pyx_r = exo_lanes_recordx_hgo_do_paper;
+    }
+    goto __pyx_L0;
+
+    /* "generated/exo_lanes.pxi":128
+ *     if name == 'rhsx_hgo_do_paper':
+ *         return exo_lanes_rhsx_hgo_do_paper
+ *     if name == 'recordx_hgo_do_paper':             # <<<<<<<<<<<<<<
+ *         return exo_lanes_recordx_hgo_do_paper
  *     return NULL
 */
   }
 
-  /* "generated/exo_lanes.pxi":70
- *     if name == 'record_hgo_do_paper':
- *         return exo_lanes_record_hgo_do_paper
+  /* "generated/exo_lanes.pxi":130
+ *     if name == 'recordx_hgo_do_paper':
+ *         return exo_lanes_recordx_hgo_do_paper
  *     return NULL             # <<<<<<<<<<<<<<
 */
   {
@@ -18727,7 +19411,7 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
   }
   goto __pyx_L0;
 
-  /* "generated/exo_lanes.pxi":29
+  /* "generated/exo_lanes.pxi":49
  * ctypedef void (*lanes_fn)(double, const double *, const double *, const double *, double *) noexcept nogil
  * 
  * cdef lanes_fn lanes_pointer(str name):             # <<<<<<<<<<<<<<
@@ -18749,7 +19433,7 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
  * 
  * def run_lanes_chunk(str mode, str variant, double[:, ::1] flat, double[:, ::1] x, double h, long n_steps,             # <<<<<<<<<<<<<<
  *                     long[::1] k_on, long decimate, traj, double[:, ::1] met, double[::1] t_bad,
- *                     Py_ssize_t start, Py_ssize_t stop):
+ *                     Py_ssize_t start, Py_ssize_t stop, bint extended=False):
 */
 
 /* Python wrapper */
@@ -18760,7 +19444,7 @@ PyObject *const *__pyx_args, Py_ssize_t __pyx_nargs, PyObject *__pyx_kwds
 PyObject *__pyx_args, PyObject *__pyx_kwds
 #endif
 ); /*proto*/
-PyDoc_STRVAR(__pyx_doc_6exogen_6_lanes_run_lanes_chunk, "Runs start..stop in groups of EXO_LANES, in place on x (N, n), met (N, 12), t_bad (N,), traj or None.\n\n    flat: (N, n_params) the parameter records as doubles (PARAMS_DTYPE viewed as float64).\n    ");
+PyDoc_STRVAR(__pyx_doc_6exogen_6_lanes_run_lanes_chunk, "Runs start..stop in groups of EXO_LANES, in place on x (N, n), met (N, 12), t_bad (N,), traj or None.\n\n    flat: (N, n_params) the parameter records as doubles (PARAMS_DTYPE viewed as float64);\n    extended: use the kernels with plant friction and actuator limits (rhsx_, recordx_).\n    ");
 static PyMethodDef __pyx_mdef_6exogen_6_lanes_1run_lanes_chunk = {"run_lanes_chunk", (PyCFunction)(void(*)(void))(__Pyx_PyCFunction_FastCallWithKeywords)__pyx_pw_6exogen_6_lanes_1run_lanes_chunk, __Pyx_METH_FASTCALL|METH_KEYWORDS, __pyx_doc_6exogen_6_lanes_run_lanes_chunk};
 static PyObject *__pyx_pw_6exogen_6_lanes_1run_lanes_chunk(PyObject *__pyx_self, 
 #if CYTHON_VECTORCALL
@@ -18782,11 +19466,12 @@ PyObject *__pyx_args, PyObject *__pyx_kwds
   __Pyx_memviewslice __pyx_v_t_bad = { 0, 0, { 0 }, { 0 }, { 0 } };
   Py_ssize_t __pyx_v_start;
   Py_ssize_t __pyx_v_stop;
+  int __pyx_v_extended;
   #if !CYTHON_VECTORCALL
   CYTHON_UNUSED Py_ssize_t __pyx_nargs;
   #endif
   CYTHON_UNUSED PyObject *const *__pyx_kwvalues;
-  PyObject* values[13] = {0,0,0,0,0,0,0,0,0,0,0,0,0};
+  PyObject* values[14] = {0,0,0,0,0,0,0,0,0,0,0,0,0,0};
   int __pyx_lineno = 0;
   const char *__pyx_filename = NULL;
   int __pyx_clineno = 0;
@@ -18802,11 +19487,15 @@ PyObject *__pyx_args, PyObject *__pyx_kwds
   #endif
   __pyx_kwvalues = __Pyx_KwValues_FASTCALL(__pyx_args, __pyx_nargs);
   {
-    PyObject ** const __pyx_pyargnames[] = {&__pyx_mstate_global->__pyx_n_u_mode,&__pyx_mstate_global->__pyx_n_u_variant,&__pyx_mstate_global->__pyx_n_u_flat,&__pyx_mstate_global->__pyx_n_u_x,&__pyx_mstate_global->__pyx_n_u_h,&__pyx_mstate_global->__pyx_n_u_n_steps,&__pyx_mstate_global->__pyx_n_u_k_on,&__pyx_mstate_global->__pyx_n_u_decimate,&__pyx_mstate_global->__pyx_n_u_traj,&__pyx_mstate_global->__pyx_n_u_met,&__pyx_mstate_global->__pyx_n_u_t_bad,&__pyx_mstate_global->__pyx_n_u_start,&__pyx_mstate_global->__pyx_n_u_stop,0};
+    PyObject ** const __pyx_pyargnames[] = {&__pyx_mstate_global->__pyx_n_u_mode,&__pyx_mstate_global->__pyx_n_u_variant,&__pyx_mstate_global->__pyx_n_u_flat,&__pyx_mstate_global->__pyx_n_u_x,&__pyx_mstate_global->__pyx_n_u_h,&__pyx_mstate_global->__pyx_n_u_n_steps,&__pyx_mstate_global->__pyx_n_u_k_on,&__pyx_mstate_global->__pyx_n_u_decimate,&__pyx_mstate_global->__pyx_n_u_traj,&__pyx_mstate_global->__pyx_n_u_met,&__pyx_mstate_global->__pyx_n_u_t_bad,&__pyx_mstate_global->__pyx_n_u_start,&__pyx_mstate_global->__pyx_n_u_stop,&__pyx_mstate_global->__pyx_n_u_extended,0};
     const Py_ssize_t __pyx_kwds_len = (__pyx_kwds) ? __Pyx_NumKwargs_FASTCALL(__pyx_kwds) : 0;
     if (unlikely(__pyx_kwds_len < 0)) __PYX_ERR(0, 18, __pyx_L3_error)
     if (__pyx_kwds_len > 0) {
       switch (__pyx_nargs) {
+        case 14:
+        values[13] = __Pyx_ArgRef_FASTCALL(__pyx_args, 13);
+        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[13])) __PYX_ERR(0, 18, __pyx_L3_error)
+        CYTHON_FALLTHROUGH;
         case 13:
         values[12] = __Pyx_ArgRef_FASTCALL(__pyx_args, 12);
         if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[12])) __PYX_ERR(0, 18, __pyx_L3_error)
@@ -18865,37 +19554,44 @@ PyObject *__pyx_args, PyObject *__pyx_kwds
       const Py_ssize_t kwd_pos_args = __pyx_nargs;
       if (__Pyx_ParseKeywords(__pyx_kwds, __pyx_kwvalues, __pyx_pyargnames, 0, values, kwd_pos_args, __pyx_kwds_len, "run_lanes_chunk", 0) < (0)) __PYX_ERR(0, 18, __pyx_L3_error)
       for (Py_ssize_t i = __pyx_nargs; i < 13; i++) {
-        if (unlikely(!values[i])) { __Pyx_RaiseArgtupleInvalid("run_lanes_chunk", 1, 13, 13, i); __PYX_ERR(0, 18, __pyx_L3_error) }
+        if (unlikely(!values[i])) { __Pyx_RaiseArgtupleInvalid("run_lanes_chunk", 0, 13, 14, i); __PYX_ERR(0, 18, __pyx_L3_error) }
       }
-    } else if (unlikely(__pyx_nargs != 13)) {
-      goto __pyx_L5_argtuple_error;
     } else {
-      values[0] = __Pyx_ArgRef_FASTCALL(__pyx_args, 0);
-      if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[0])) __PYX_ERR(0, 18, __pyx_L3_error)
-      values[1] = __Pyx_ArgRef_FASTCALL(__pyx_args, 1);
-      if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[1])) __PYX_ERR(0, 18, __pyx_L3_error)
-      values[2] = __Pyx_ArgRef_FASTCALL(__pyx_args, 2);
-      if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[2])) __PYX_ERR(0, 18, __pyx_L3_error)
-      values[3] = __Pyx_ArgRef_FASTCALL(__pyx_args, 3);
-      if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[3])) __PYX_ERR(0, 18, __pyx_L3_error)
-      values[4] = __Pyx_ArgRef_FASTCALL(__pyx_args, 4);
-      if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[4])) __PYX_ERR(0, 18, __pyx_L3_error)
-      values[5] = __Pyx_ArgRef_FASTCALL(__pyx_args, 5);
-      if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[5])) __PYX_ERR(0, 18, __pyx_L3_error)
-      values[6] = __Pyx_ArgRef_FASTCALL(__pyx_args, 6);
-      if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[6])) __PYX_ERR(0, 18, __pyx_L3_error)
-      values[7] = __Pyx_ArgRef_FASTCALL(__pyx_args, 7);
-      if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[7])) __PYX_ERR(0, 18, __pyx_L3_error)
-      values[8] = __Pyx_ArgRef_FASTCALL(__pyx_args, 8);
-      if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[8])) __PYX_ERR(0, 18, __pyx_L3_error)
-      values[9] = __Pyx_ArgRef_FASTCALL(__pyx_args, 9);
-      if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[9])) __PYX_ERR(0, 18, __pyx_L3_error)
-      values[10] = __Pyx_ArgRef_FASTCALL(__pyx_args, 10);
-      if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[10])) __PYX_ERR(0, 18, __pyx_L3_error)
-      values[11] = __Pyx_ArgRef_FASTCALL(__pyx_args, 11);
-      if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[11])) __PYX_ERR(0, 18, __pyx_L3_error)
-      values[12] = __Pyx_ArgRef_FASTCALL(__pyx_args, 12);
-      if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[12])) __PYX_ERR(0, 18, __pyx_L3_error)
+      switch (__pyx_nargs) {
+        case 14:
+        values[13] = __Pyx_ArgRef_FASTCALL(__pyx_args, 13);
+        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[13])) __PYX_ERR(0, 18, __pyx_L3_error)
+        CYTHON_FALLTHROUGH;
+        case 13:
+        values[12] = __Pyx_ArgRef_FASTCALL(__pyx_args, 12);
+        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[12])) __PYX_ERR(0, 18, __pyx_L3_error)
+        values[11] = __Pyx_ArgRef_FASTCALL(__pyx_args, 11);
+        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[11])) __PYX_ERR(0, 18, __pyx_L3_error)
+        values[10] = __Pyx_ArgRef_FASTCALL(__pyx_args, 10);
+        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[10])) __PYX_ERR(0, 18, __pyx_L3_error)
+        values[9] = __Pyx_ArgRef_FASTCALL(__pyx_args, 9);
+        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[9])) __PYX_ERR(0, 18, __pyx_L3_error)
+        values[8] = __Pyx_ArgRef_FASTCALL(__pyx_args, 8);
+        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[8])) __PYX_ERR(0, 18, __pyx_L3_error)
+        values[7] = __Pyx_ArgRef_FASTCALL(__pyx_args, 7);
+        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[7])) __PYX_ERR(0, 18, __pyx_L3_error)
+        values[6] = __Pyx_ArgRef_FASTCALL(__pyx_args, 6);
+        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[6])) __PYX_ERR(0, 18, __pyx_L3_error)
+        values[5] = __Pyx_ArgRef_FASTCALL(__pyx_args, 5);
+        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[5])) __PYX_ERR(0, 18, __pyx_L3_error)
+        values[4] = __Pyx_ArgRef_FASTCALL(__pyx_args, 4);
+        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[4])) __PYX_ERR(0, 18, __pyx_L3_error)
+        values[3] = __Pyx_ArgRef_FASTCALL(__pyx_args, 3);
+        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[3])) __PYX_ERR(0, 18, __pyx_L3_error)
+        values[2] = __Pyx_ArgRef_FASTCALL(__pyx_args, 2);
+        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[2])) __PYX_ERR(0, 18, __pyx_L3_error)
+        values[1] = __Pyx_ArgRef_FASTCALL(__pyx_args, 1);
+        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[1])) __PYX_ERR(0, 18, __pyx_L3_error)
+        values[0] = __Pyx_ArgRef_FASTCALL(__pyx_args, 0);
+        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[0])) __PYX_ERR(0, 18, __pyx_L3_error)
+        break;
+        default: goto __pyx_L5_argtuple_error;
+      }
     }
     __pyx_v_mode = ((PyObject*)values[0]);
     __pyx_v_variant = ((PyObject*)values[1]);
@@ -18910,10 +19606,23 @@ PyObject *__pyx_args, PyObject *__pyx_kwds
     __pyx_v_t_bad = __Pyx_PyObject_to_MemoryviewSlice_dc_double(values[10], PyBUF_WRITABLE); if (unlikely(!__pyx_v_t_bad.memview)) __PYX_ERR(0, 19, __pyx_L3_error)
     __pyx_v_start = __Pyx_PyIndex_AsSsize_t(values[11]); if (unlikely((__pyx_v_start == (Py_ssize_t)-1) && PyErr_Occurred())) __PYX_ERR(0, 20, __pyx_L3_error)
     __pyx_v_stop = __Pyx_PyIndex_AsSsize_t(values[12]); if (unlikely((__pyx_v_stop == (Py_ssize_t)-1) && PyErr_Occurred())) __PYX_ERR(0, 20, __pyx_L3_error)
+    if (values[13]) {
+      __pyx_v_extended = __Pyx_PyObject_IsTrue(values[13]); if (unlikely((__pyx_v_extended == (int)-1) && PyErr_Occurred())) __PYX_ERR(0, 20, __pyx_L3_error)
+    } else {
+
+      /* "exogen/_lanes.pyx":20
+ * def run_lanes_chunk(str mode, str variant, double[:, ::1] flat, double[:, ::1] x, double h, long n_steps,
+ *                     long[::1] k_on, long decimate, traj, double[:, ::1] met, double[::1] t_bad,
+ *                     Py_ssize_t start, Py_ssize_t stop, bint extended=False):             # <<<<<<<<<<<<<<
+ *     """Runs start..stop in groups of EXO_LANES, in place on x (N, n), met (N, 12), t_bad (N,), traj or None.
+ * 
+*/
+      __pyx_v_extended = ((int)((int)0));
+    }
   }
   goto __pyx_L6_skip;
   __pyx_L5_argtuple_error:;
-  __Pyx_RaiseArgtupleInvalid("run_lanes_chunk", 1, 13, 13, __pyx_nargs); __PYX_ERR(0, 18, __pyx_L3_error)
+  __Pyx_RaiseArgtupleInvalid("run_lanes_chunk", 0, 13, 14, __pyx_nargs); __PYX_ERR(0, 18, __pyx_L3_error)
   __pyx_L6_skip:;
   goto __pyx_L4_argument_unpacking_done;
   __pyx_L3_error:;
@@ -18931,7 +19640,15 @@ PyObject *__pyx_args, PyObject *__pyx_kwds
   __pyx_L4_argument_unpacking_done:;
   if (unlikely(!__Pyx_ArgTypeTest(((PyObject *)__pyx_v_mode), (&PyUnicode_Type), 1, "mode", 1))) __PYX_ERR(0, 18, __pyx_L1_error)
   if (unlikely(!__Pyx_ArgTypeTest(((PyObject *)__pyx_v_variant), (&PyUnicode_Type), 1, "variant", 1))) __PYX_ERR(0, 18, __pyx_L1_error)
-  __pyx_r = __pyx_pf_6exogen_6_lanes_run_lanes_chunk(__pyx_self, __pyx_v_mode, __pyx_v_variant, __pyx_v_flat, __pyx_v_x, __pyx_v_h, __pyx_v_n_steps, __pyx_v_k_on, __pyx_v_decimate, __pyx_v_traj, __pyx_v_met, __pyx_v_t_bad, __pyx_v_start, __pyx_v_stop);
+  __pyx_r = __pyx_pf_6exogen_6_lanes_run_lanes_chunk(__pyx_self, __pyx_v_mode, __pyx_v_variant, __pyx_v_flat, __pyx_v_x, __pyx_v_h, __pyx_v_n_steps, __pyx_v_k_on, __pyx_v_decimate, __pyx_v_traj, __pyx_v_met, __pyx_v_t_bad, __pyx_v_start, __pyx_v_stop, __pyx_v_extended);
+
+  /* "exogen/_lanes.pyx":18
+ * 
+ * 
+ * def run_lanes_chunk(str mode, str variant, double[:, ::1] flat, double[:, ::1] x, double h, long n_steps,             # <<<<<<<<<<<<<<
+ *                     long[::1] k_on, long decimate, traj, double[:, ::1] met, double[::1] t_bad,
+ *                     Py_ssize_t start, Py_ssize_t stop, bint extended=False):
+*/
 
   /* function exit code */
   goto __pyx_L0;
@@ -18956,11 +19673,13 @@ PyObject *__pyx_args, PyObject *__pyx_kwds
   __PYX_XCLEAR_MEMVIEW(&__pyx_v_t_bad, 1);
 
 
+
   __Pyx_RefNannyFinishContext();
   return __pyx_r;
 }
 
-static PyObject *__pyx_pf_6exogen_6_lanes_run_lanes_chunk(CYTHON_UNUSED PyObject *__pyx_self, PyObject *__pyx_v_mode, PyObject *__pyx_v_variant, __Pyx_memviewslice __pyx_v_flat, __Pyx_memviewslice __pyx_v_x, double __pyx_v_h, long __pyx_v_n_steps, __Pyx_memviewslice __pyx_v_k_on, long __pyx_v_decimate, PyObject *__pyx_v_traj, __Pyx_memviewslice __pyx_v_met, __Pyx_memviewslice __pyx_v_t_bad, Py_ssize_t __pyx_v_start, Py_ssize_t __pyx_v_stop) {
+static PyObject *__pyx_pf_6exogen_6_lanes_run_lanes_chunk(CYTHON_UNUSED PyObject *__pyx_self, PyObject *__pyx_v_mode, PyObject *__pyx_v_variant, __Pyx_memviewslice __pyx_v_flat, __Pyx_memviewslice __pyx_v_x, double __pyx_v_h, long __pyx_v_n_steps, __Pyx_memviewslice __pyx_v_k_on, long __pyx_v_decimate, PyObject *__pyx_v_traj, __Pyx_memviewslice __pyx_v_met, __Pyx_memviewslice __pyx_v_t_bad, Py_ssize_t __pyx_v_start, Py_ssize_t __pyx_v_stop, int __pyx_v_extended) {
+  PyObject *__pyx_v_ext = NULL;
   __pyx_t_6exogen_6_lanes_lanes_fn __pyx_v_f;
   __pyx_t_6exogen_6_lanes_lanes_fn __pyx_v_rec;
   int __pyx_v_n;
@@ -18998,174 +19717,202 @@ static PyObject *__pyx_pf_6exogen_6_lanes_run_lanes_chunk(CYTHON_UNUSED PyObject
   __Pyx_RefNannyDeclarations
   PyObject *__pyx_t_1 = NULL;
   PyObject *__pyx_t_2 = NULL;
-  PyObject *__pyx_t_3[4];
-  Py_ssize_t __pyx_t_4;
-  int __pyx_t_5;
-  PyObject *__pyx_t_6 = NULL;
-  __pyx_t_6exogen_6_lanes_lanes_fn __pyx_t_7;
-  int __pyx_t_8;
+  PyObject *__pyx_t_3 = NULL;
+  PyObject *__pyx_t_4[6];
+  Py_ssize_t __pyx_t_5;
+  int __pyx_t_6;
+  PyObject *__pyx_t_7 = NULL;
+  __pyx_t_6exogen_6_lanes_lanes_fn __pyx_t_8;
   int __pyx_t_9;
-  PyObject *__pyx_t_10 = NULL;
-  PyObject *__pyx_t_11 = NULL;
-  size_t __pyx_t_12;
-  __Pyx_memviewslice __pyx_t_13 = { 0, 0, { 0 }, { 0 }, { 0 } };
-  Py_ssize_t __pyx_t_14;
-  int __pyx_t_15;
+  int __pyx_t_10;
+  PyObject *__pyx_t_11[4];
+  PyObject *__pyx_t_12 = NULL;
+  size_t __pyx_t_13;
+  __Pyx_memviewslice __pyx_t_14 = { 0, 0, { 0 }, { 0 }, { 0 } };
+  Py_ssize_t __pyx_t_15;
   int __pyx_t_16;
   int __pyx_t_17;
-  Py_ssize_t __pyx_t_18;
+  int __pyx_t_18;
   Py_ssize_t __pyx_t_19;
-  double __pyx_t_20;
-  Py_ssize_t __pyx_t_21;
+  Py_ssize_t __pyx_t_20;
+  double __pyx_t_21;
   Py_ssize_t __pyx_t_22;
   Py_ssize_t __pyx_t_23;
+  Py_ssize_t __pyx_t_24;
   int __pyx_lineno = 0;
   const char *__pyx_filename = NULL;
   int __pyx_clineno = 0;
   __Pyx_RefNannySetupContext("run_lanes_chunk", 0);
 
-  /* "exogen/_lanes.pyx":25
- *     flat: (N, n_params) the parameter records as doubles (PARAMS_DTYPE viewed as float64).
+  /* "exogen/_lanes.pyx":26
+ *     extended: use the kernels with plant friction and actuator limits (rhsx_, recordx_).
  *     """
- *     cdef lanes_fn f = lanes_pointer(f"rhs_{mode}_{variant}")             # <<<<<<<<<<<<<<
- *     cdef lanes_fn rec = lanes_pointer(f"record_{mode}_{variant}")
+ *     ext = "x" if extended else ""             # <<<<<<<<<<<<<<
+ *     cdef lanes_fn f = lanes_pointer(f"rhs{ext}_{mode}_{variant}")
+ *     cdef lanes_fn rec = lanes_pointer(f"record{ext}_{mode}_{variant}")
+*/
+  if (__pyx_v_extended) {
+    __Pyx_INCREF(__pyx_mstate_global->__pyx_n_u_x);
+    __pyx_t_1 = __pyx_mstate_global->__pyx_n_u_x;
+  } else {
+    __Pyx_INCREF(__pyx_mstate_global->__pyx_kp_u__5);
+    __pyx_t_1 = __pyx_mstate_global->__pyx_kp_u__5;
+  }
+  __pyx_v_ext = ((PyObject*)__pyx_t_1);
+  __pyx_t_1 = 0;
+
+  /* "exogen/_lanes.pyx":27
+ *     """
+ *     ext = "x" if extended else ""
+ *     cdef lanes_fn f = lanes_pointer(f"rhs{ext}_{mode}_{variant}")             # <<<<<<<<<<<<<<
+ *     cdef lanes_fn rec = lanes_pointer(f"record{ext}_{mode}_{variant}")
  *     if f == NULL or rec == NULL:
 */
-  __pyx_t_1 = __Pyx_PyUnicode_Unicode(__pyx_v_mode); if (unlikely(!__pyx_t_1)) __PYX_ERR(0, 25, __pyx_L1_error)
+  __pyx_t_1 = __Pyx_PyUnicode_Unicode(__pyx_v_ext); if (unlikely(!__pyx_t_1)) __PYX_ERR(0, 27, __pyx_L1_error)
   __Pyx_GOTREF(__pyx_t_1);
-  __pyx_t_2 = __Pyx_PyUnicode_Unicode(__pyx_v_variant); if (unlikely(!__pyx_t_2)) __PYX_ERR(0, 25, __pyx_L1_error)
+  __pyx_t_2 = __Pyx_PyUnicode_Unicode(__pyx_v_mode); if (unlikely(!__pyx_t_2)) __PYX_ERR(0, 27, __pyx_L1_error)
   __Pyx_GOTREF(__pyx_t_2);
-  __pyx_t_3[0] = __pyx_mstate_global->__pyx_n_u_rhs;
-  __pyx_t_3[1] = __pyx_t_1;
-  __pyx_t_3[2] = __pyx_mstate_global->__pyx_n_u__5;
-  __pyx_t_3[3] = __pyx_t_2;
-  __pyx_t_4 = 5;
+  __pyx_t_3 = __Pyx_PyUnicode_Unicode(__pyx_v_variant); if (unlikely(!__pyx_t_3)) __PYX_ERR(0, 27, __pyx_L1_error)
+  __Pyx_GOTREF(__pyx_t_3);
+  __pyx_t_4[0] = __pyx_mstate_global->__pyx_n_u_rhs;
+  __pyx_t_4[1] = __pyx_t_1;
+  __pyx_t_4[2] = __pyx_mstate_global->__pyx_n_u__6;
+  __pyx_t_4[3] = __pyx_t_2;
+  __pyx_t_4[4] = __pyx_mstate_global->__pyx_n_u__6;
+  __pyx_t_4[5] = __pyx_t_3;
+  __pyx_t_5 = 5;
   #if __Pyx_PyUnicode_Join_CAN_USE_KIND_AND_LENGTH
-  __pyx_t_4 += __Pyx_PyUnicode_GET_LENGTH(__pyx_t_3[1]) + __Pyx_PyUnicode_GET_LENGTH(__pyx_t_3[3]);
+  __pyx_t_5 += __Pyx_PyUnicode_GET_LENGTH(__pyx_t_4[1]) + __Pyx_PyUnicode_GET_LENGTH(__pyx_t_4[3]) + __Pyx_PyUnicode_GET_LENGTH(__pyx_t_4[5]);
   #endif
-  __pyx_t_5 = 0;
+  __pyx_t_6 = 0;
   #if __Pyx_PyUnicode_Join_CAN_USE_KIND_AND_LENGTH
-  __pyx_t_5 |= __Pyx_PyUnicode_KIND_04(__pyx_t_3[1]) | __Pyx_PyUnicode_KIND_04(__pyx_t_3[3]);
+  __pyx_t_6 |= __Pyx_PyUnicode_KIND_04(__pyx_t_4[1]) | __Pyx_PyUnicode_KIND_04(__pyx_t_4[3]) | __Pyx_PyUnicode_KIND_04(__pyx_t_4[5]);
   #endif
-  __pyx_t_6 = __Pyx_PyUnicode_Join(__pyx_t_3, 4, __pyx_t_4, __pyx_t_5);
-  if (unlikely(!__pyx_t_6)) __PYX_ERR(0, 25, __pyx_L1_error)
-  __Pyx_GOTREF(__pyx_t_6);
+  __pyx_t_7 = __Pyx_PyUnicode_Join(__pyx_t_4, 6, __pyx_t_5, __pyx_t_6);
+  if (unlikely(!__pyx_t_7)) __PYX_ERR(0, 27, __pyx_L1_error)
+  __Pyx_GOTREF(__pyx_t_7);
   __Pyx_DECREF(__pyx_t_1); __pyx_t_1 = 0;
   __Pyx_DECREF(__pyx_t_2); __pyx_t_2 = 0;
-  __pyx_t_7 = __pyx_f_6exogen_6_lanes_lanes_pointer(((PyObject*)__pyx_t_6)); if (unlikely(__pyx_t_7 == ((void *)NULL) && PyErr_Occurred())) __PYX_ERR(0, 25, __pyx_L1_error)
-  __Pyx_DECREF(__pyx_t_6); __pyx_t_6 = 0;
-  __pyx_v_f = __pyx_t_7;
+  __Pyx_DECREF(__pyx_t_3); __pyx_t_3 = 0;
+  __pyx_t_8 = __pyx_f_6exogen_6_lanes_lanes_pointer(((PyObject*)__pyx_t_7)); if (unlikely(__pyx_t_8 == ((void *)NULL) && PyErr_Occurred())) __PYX_ERR(0, 27, __pyx_L1_error)
+  __Pyx_DECREF(__pyx_t_7); __pyx_t_7 = 0;
+  __pyx_v_f = __pyx_t_8;
 
-  /* "exogen/_lanes.pyx":26
- *     """
- *     cdef lanes_fn f = lanes_pointer(f"rhs_{mode}_{variant}")
- *     cdef lanes_fn rec = lanes_pointer(f"record_{mode}_{variant}")             # <<<<<<<<<<<<<<
+  /* "exogen/_lanes.pyx":28
+ *     ext = "x" if extended else ""
+ *     cdef lanes_fn f = lanes_pointer(f"rhs{ext}_{mode}_{variant}")
+ *     cdef lanes_fn rec = lanes_pointer(f"record{ext}_{mode}_{variant}")             # <<<<<<<<<<<<<<
  *     if f == NULL or rec == NULL:
  *         raise KeyError(f"no lane kernels for {mode!r}, {variant!r}")
 */
-  __pyx_t_6 = __Pyx_PyUnicode_Unicode(__pyx_v_mode); if (unlikely(!__pyx_t_6)) __PYX_ERR(0, 26, __pyx_L1_error)
-  __Pyx_GOTREF(__pyx_t_6);
-  __pyx_t_2 = __Pyx_PyUnicode_Unicode(__pyx_v_variant); if (unlikely(!__pyx_t_2)) __PYX_ERR(0, 26, __pyx_L1_error)
+  __pyx_t_7 = __Pyx_PyUnicode_Unicode(__pyx_v_ext); if (unlikely(!__pyx_t_7)) __PYX_ERR(0, 28, __pyx_L1_error)
+  __Pyx_GOTREF(__pyx_t_7);
+  __pyx_t_3 = __Pyx_PyUnicode_Unicode(__pyx_v_mode); if (unlikely(!__pyx_t_3)) __PYX_ERR(0, 28, __pyx_L1_error)
+  __Pyx_GOTREF(__pyx_t_3);
+  __pyx_t_2 = __Pyx_PyUnicode_Unicode(__pyx_v_variant); if (unlikely(!__pyx_t_2)) __PYX_ERR(0, 28, __pyx_L1_error)
   __Pyx_GOTREF(__pyx_t_2);
-  __pyx_t_3[0] = __pyx_mstate_global->__pyx_n_u_record;
-  __pyx_t_3[1] = __pyx_t_6;
-  __pyx_t_3[2] = __pyx_mstate_global->__pyx_n_u__5;
-  __pyx_t_3[3] = __pyx_t_2;
-  __pyx_t_4 = 8;
+  __pyx_t_4[0] = __pyx_mstate_global->__pyx_n_u_record;
+  __pyx_t_4[1] = __pyx_t_7;
+  __pyx_t_4[2] = __pyx_mstate_global->__pyx_n_u__6;
+  __pyx_t_4[3] = __pyx_t_3;
+  __pyx_t_4[4] = __pyx_mstate_global->__pyx_n_u__6;
+  __pyx_t_4[5] = __pyx_t_2;
+  __pyx_t_5 = 8;
   #if __Pyx_PyUnicode_Join_CAN_USE_KIND_AND_LENGTH
-  __pyx_t_4 += __Pyx_PyUnicode_GET_LENGTH(__pyx_t_3[1]) + __Pyx_PyUnicode_GET_LENGTH(__pyx_t_3[3]);
+  __pyx_t_5 += __Pyx_PyUnicode_GET_LENGTH(__pyx_t_4[1]) + __Pyx_PyUnicode_GET_LENGTH(__pyx_t_4[3]) + __Pyx_PyUnicode_GET_LENGTH(__pyx_t_4[5]);
   #endif
-  __pyx_t_5 = 0;
+  __pyx_t_6 = 0;
   #if __Pyx_PyUnicode_Join_CAN_USE_KIND_AND_LENGTH
-  __pyx_t_5 |= __Pyx_PyUnicode_KIND_04(__pyx_t_3[1]) | __Pyx_PyUnicode_KIND_04(__pyx_t_3[3]);
+  __pyx_t_6 |= __Pyx_PyUnicode_KIND_04(__pyx_t_4[1]) | __Pyx_PyUnicode_KIND_04(__pyx_t_4[3]) | __Pyx_PyUnicode_KIND_04(__pyx_t_4[5]);
   #endif
-  __pyx_t_1 = __Pyx_PyUnicode_Join(__pyx_t_3, 4, __pyx_t_4, __pyx_t_5);
-  if (unlikely(!__pyx_t_1)) __PYX_ERR(0, 26, __pyx_L1_error)
+  __pyx_t_1 = __Pyx_PyUnicode_Join(__pyx_t_4, 6, __pyx_t_5, __pyx_t_6);
+  if (unlikely(!__pyx_t_1)) __PYX_ERR(0, 28, __pyx_L1_error)
   __Pyx_GOTREF(__pyx_t_1);
-  __Pyx_DECREF(__pyx_t_6); __pyx_t_6 = 0;
+  __Pyx_DECREF(__pyx_t_7); __pyx_t_7 = 0;
+  __Pyx_DECREF(__pyx_t_3); __pyx_t_3 = 0;
   __Pyx_DECREF(__pyx_t_2); __pyx_t_2 = 0;
-  __pyx_t_7 = __pyx_f_6exogen_6_lanes_lanes_pointer(((PyObject*)__pyx_t_1)); if (unlikely(__pyx_t_7 == ((void *)NULL) && PyErr_Occurred())) __PYX_ERR(0, 26, __pyx_L1_error)
+  __pyx_t_8 = __pyx_f_6exogen_6_lanes_lanes_pointer(((PyObject*)__pyx_t_1)); if (unlikely(__pyx_t_8 == ((void *)NULL) && PyErr_Occurred())) __PYX_ERR(0, 28, __pyx_L1_error)
   __Pyx_DECREF(__pyx_t_1); __pyx_t_1 = 0;
-  __pyx_v_rec = __pyx_t_7;
+  __pyx_v_rec = __pyx_t_8;
 
-  /* "exogen/_lanes.pyx":27
- *     cdef lanes_fn f = lanes_pointer(f"rhs_{mode}_{variant}")
- *     cdef lanes_fn rec = lanes_pointer(f"record_{mode}_{variant}")
+  /* "exogen/_lanes.pyx":29
+ *     cdef lanes_fn f = lanes_pointer(f"rhs{ext}_{mode}_{variant}")
+ *     cdef lanes_fn rec = lanes_pointer(f"record{ext}_{mode}_{variant}")
  *     if f == NULL or rec == NULL:             # <<<<<<<<<<<<<<
  *         raise KeyError(f"no lane kernels for {mode!r}, {variant!r}")
  *     cdef int n = x.shape[1], L = EXO_LANES, npar = flat.shape[1]
 */
-  __pyx_t_9 = (__pyx_v_f == NULL);
+  __pyx_t_10 = (__pyx_v_f == NULL);
 
-  if (!__pyx_t_9) {
+  if (!__pyx_t_10) {
 
   } else {
 
-    __pyx_t_8 = __pyx_t_9;
+    __pyx_t_9 = __pyx_t_10;
 
     goto __pyx_L4_bool_binop_done;
   }
-  __pyx_t_9 = (__pyx_v_rec == NULL);
+  __pyx_t_10 = (__pyx_v_rec == NULL);
 
 
-  __pyx_t_8 = __pyx_t_9;
+  __pyx_t_9 = __pyx_t_10;
 
   __pyx_L4_bool_binop_done:;
-  if (unlikely(__pyx_t_8)) {
+  if (unlikely(__pyx_t_9)) {
 
 
-    /* "exogen/_lanes.pyx":28
- *     cdef lanes_fn rec = lanes_pointer(f"record_{mode}_{variant}")
+    /* "exogen/_lanes.pyx":30
+ *     cdef lanes_fn rec = lanes_pointer(f"record{ext}_{mode}_{variant}")
  *     if f == NULL or rec == NULL:
  *         raise KeyError(f"no lane kernels for {mode!r}, {variant!r}")             # <<<<<<<<<<<<<<
  *     cdef int n = x.shape[1], L = EXO_LANES, npar = flat.shape[1]
  *     cdef double[:, :, ::1] tv
 */
     __pyx_t_2 = NULL;
-    __pyx_t_6 = __Pyx_PyObject_FormatSimpleAndDecref(PyObject_Repr(__pyx_v_mode), __pyx_mstate_global->__pyx_empty_unicode); if (unlikely(!__pyx_t_6)) __PYX_ERR(0, 28, __pyx_L1_error)
-    __Pyx_GOTREF(__pyx_t_6);
-    __pyx_t_10 = __Pyx_PyObject_FormatSimpleAndDecref(PyObject_Repr(__pyx_v_variant), __pyx_mstate_global->__pyx_empty_unicode); if (unlikely(!__pyx_t_10)) __PYX_ERR(0, 28, __pyx_L1_error)
-    __Pyx_GOTREF(__pyx_t_10);
-    __pyx_t_3[0] = __pyx_mstate_global->__pyx_kp_u_no_lane_kernels_for;
-    __pyx_t_3[1] = __pyx_t_6;
-    __pyx_t_3[2] = __pyx_mstate_global->__pyx_kp_u__6;
-    __pyx_t_3[3] = __pyx_t_10;
-    __pyx_t_4 = 22;
+    __pyx_t_3 = __Pyx_PyObject_FormatSimpleAndDecref(PyObject_Repr(__pyx_v_mode), __pyx_mstate_global->__pyx_empty_unicode); if (unlikely(!__pyx_t_3)) __PYX_ERR(0, 30, __pyx_L1_error)
+    __Pyx_GOTREF(__pyx_t_3);
+    __pyx_t_7 = __Pyx_PyObject_FormatSimpleAndDecref(PyObject_Repr(__pyx_v_variant), __pyx_mstate_global->__pyx_empty_unicode); if (unlikely(!__pyx_t_7)) __PYX_ERR(0, 30, __pyx_L1_error)
+    __Pyx_GOTREF(__pyx_t_7);
+    __pyx_t_11[0] = __pyx_mstate_global->__pyx_kp_u_no_lane_kernels_for;
+    __pyx_t_11[1] = __pyx_t_3;
+    __pyx_t_11[2] = __pyx_mstate_global->__pyx_kp_u__7;
+    __pyx_t_11[3] = __pyx_t_7;
+    __pyx_t_5 = 22;
     #if __Pyx_PyUnicode_Join_CAN_USE_KIND_AND_LENGTH
-    __pyx_t_4 += __Pyx_PyUnicode_GET_LENGTH(__pyx_t_3[1]) + __Pyx_PyUnicode_GET_LENGTH(__pyx_t_3[3]);
+    __pyx_t_5 += __Pyx_PyUnicode_GET_LENGTH(__pyx_t_11[1]) + __Pyx_PyUnicode_GET_LENGTH(__pyx_t_11[3]);
     #endif
-    __pyx_t_5 = 0;
+    __pyx_t_6 = 0;
     #if __Pyx_PyUnicode_Join_CAN_USE_KIND_AND_LENGTH
-    __pyx_t_5 |= __Pyx_PyUnicode_KIND_04(__pyx_t_3[1]) | __Pyx_PyUnicode_KIND_04(__pyx_t_3[3]);
+    __pyx_t_6 |= __Pyx_PyUnicode_KIND_04(__pyx_t_11[1]) | __Pyx_PyUnicode_KIND_04(__pyx_t_11[3]);
     #endif
-    __pyx_t_11 = __Pyx_PyUnicode_Join(__pyx_t_3, 4, __pyx_t_4, __pyx_t_5);
-    if (unlikely(!__pyx_t_11)) __PYX_ERR(0, 28, __pyx_L1_error)
-    __Pyx_GOTREF(__pyx_t_11);
-    __Pyx_DECREF(__pyx_t_6); __pyx_t_6 = 0;
-    __Pyx_DECREF(__pyx_t_10); __pyx_t_10 = 0;
-    __pyx_t_12 = 1;
+    __pyx_t_12 = __Pyx_PyUnicode_Join(__pyx_t_11, 4, __pyx_t_5, __pyx_t_6);
+    if (unlikely(!__pyx_t_12)) __PYX_ERR(0, 30, __pyx_L1_error)
+    __Pyx_GOTREF(__pyx_t_12);
+    __Pyx_DECREF(__pyx_t_3); __pyx_t_3 = 0;
+    __Pyx_DECREF(__pyx_t_7); __pyx_t_7 = 0;
+    __pyx_t_13 = 1;
     {
-      PyObject *__pyx_callargs[2] = {__pyx_t_2, __pyx_t_11};
-      __pyx_t_1 = __Pyx_PyObject_FastCall((PyObject*)(((PyTypeObject*)PyExc_KeyError)), __pyx_callargs+__pyx_t_12, (2-__pyx_t_12) | (__pyx_t_12*__Pyx_PY_VECTORCALL_ARGUMENTS_OFFSET));
+      PyObject *__pyx_callargs[2] = {__pyx_t_2, __pyx_t_12};
+      __pyx_t_1 = __Pyx_PyObject_FastCall((PyObject*)(((PyTypeObject*)PyExc_KeyError)), __pyx_callargs+__pyx_t_13, (2-__pyx_t_13) | (__pyx_t_13*__Pyx_PY_VECTORCALL_ARGUMENTS_OFFSET));
       __Pyx_XDECREF(__pyx_t_2); __pyx_t_2 = 0;
-      __Pyx_DECREF(__pyx_t_11); __pyx_t_11 = 0;
-      if (unlikely(!__pyx_t_1)) __PYX_ERR(0, 28, __pyx_L1_error)
+      __Pyx_DECREF(__pyx_t_12); __pyx_t_12 = 0;
+      if (unlikely(!__pyx_t_1)) __PYX_ERR(0, 30, __pyx_L1_error)
       __Pyx_GOTREF(__pyx_t_1);
     }
     __Pyx_Raise(__pyx_t_1, 0, 0, 0);
     __Pyx_DECREF(__pyx_t_1); __pyx_t_1 = 0;
-    __PYX_ERR(0, 28, __pyx_L1_error)
+    __PYX_ERR(0, 30, __pyx_L1_error)
 
-    /* "exogen/_lanes.pyx":27
- *     cdef lanes_fn f = lanes_pointer(f"rhs_{mode}_{variant}")
- *     cdef lanes_fn rec = lanes_pointer(f"record_{mode}_{variant}")
+    /* "exogen/_lanes.pyx":29
+ *     cdef lanes_fn f = lanes_pointer(f"rhs{ext}_{mode}_{variant}")
+ *     cdef lanes_fn rec = lanes_pointer(f"record{ext}_{mode}_{variant}")
  *     if f == NULL or rec == NULL:             # <<<<<<<<<<<<<<
  *         raise KeyError(f"no lane kernels for {mode!r}, {variant!r}")
  *     cdef int n = x.shape[1], L = EXO_LANES, npar = flat.shape[1]
 */
   }
 
-  /* "exogen/_lanes.pyx":29
+  /* "exogen/_lanes.pyx":31
  *     if f == NULL or rec == NULL:
  *         raise KeyError(f"no lane kernels for {mode!r}, {variant!r}")
  *     cdef int n = x.shape[1], L = EXO_LANES, npar = flat.shape[1]             # <<<<<<<<<<<<<<
@@ -19176,7 +19923,7 @@ static PyObject *__pyx_pf_6exogen_6_lanes_run_lanes_chunk(CYTHON_UNUSED PyObject
   __pyx_v_L = EXO_LANES;
   __pyx_v_npar = (__pyx_v_flat.shape[1]);
 
-  /* "exogen/_lanes.pyx":31
+  /* "exogen/_lanes.pyx":33
  *     cdef int n = x.shape[1], L = EXO_LANES, npar = flat.shape[1]
  *     cdef double[:, :, ::1] tv
  *     cdef Py_ssize_t samples = 0             # <<<<<<<<<<<<<<
@@ -19185,30 +19932,30 @@ static PyObject *__pyx_pf_6exogen_6_lanes_run_lanes_chunk(CYTHON_UNUSED PyObject
 */
   __pyx_v_samples = 0;
 
-  /* "exogen/_lanes.pyx":32
+  /* "exogen/_lanes.pyx":34
  *     cdef double[:, :, ::1] tv
  *     cdef Py_ssize_t samples = 0
  *     if traj is not None:             # <<<<<<<<<<<<<<
  *         tv = traj
  *         samples = tv.shape[1]
 */
-  __pyx_t_8 = (__pyx_v_traj != Py_None);
-  if (__pyx_t_8) {
+  __pyx_t_9 = (__pyx_v_traj != Py_None);
+  if (__pyx_t_9) {
 
 
-    /* "exogen/_lanes.pyx":33
+    /* "exogen/_lanes.pyx":35
  *     cdef Py_ssize_t samples = 0
  *     if traj is not None:
  *         tv = traj             # <<<<<<<<<<<<<<
  *         samples = tv.shape[1]
  *     cdef double *buf = <double *>malloc((npar + 6 * n + N_OUT + 8) * L * sizeof(double))
 */
-    __pyx_t_13 = __Pyx_PyObject_to_MemoryviewSlice_d_d_dc_double(__pyx_v_traj, PyBUF_WRITABLE); if (unlikely(!__pyx_t_13.memview)) __PYX_ERR(0, 33, __pyx_L1_error)
-    __pyx_v_tv = __pyx_t_13;
-    __pyx_t_13.memview = NULL;
-    __pyx_t_13.data = NULL;
+    __pyx_t_14 = __Pyx_PyObject_to_MemoryviewSlice_d_d_dc_double(__pyx_v_traj, PyBUF_WRITABLE); if (unlikely(!__pyx_t_14.memview)) __PYX_ERR(0, 35, __pyx_L1_error)
+    __pyx_v_tv = __pyx_t_14;
+    __pyx_t_14.memview = NULL;
+    __pyx_t_14.data = NULL;
 
-    /* "exogen/_lanes.pyx":34
+    /* "exogen/_lanes.pyx":36
  *     if traj is not None:
  *         tv = traj
  *         samples = tv.shape[1]             # <<<<<<<<<<<<<<
@@ -19217,7 +19964,7 @@ static PyObject *__pyx_pf_6exogen_6_lanes_run_lanes_chunk(CYTHON_UNUSED PyObject
 */
     __pyx_v_samples = (__pyx_v_tv.shape[1]);
 
-    /* "exogen/_lanes.pyx":32
+    /* "exogen/_lanes.pyx":34
  *     cdef double[:, :, ::1] tv
  *     cdef Py_ssize_t samples = 0
  *     if traj is not None:             # <<<<<<<<<<<<<<
@@ -19226,7 +19973,7 @@ static PyObject *__pyx_pf_6exogen_6_lanes_run_lanes_chunk(CYTHON_UNUSED PyObject
 */
   }
 
-  /* "exogen/_lanes.pyx":35
+  /* "exogen/_lanes.pyx":37
  *         tv = traj
  *         samples = tv.shape[1]
  *     cdef double *buf = <double *>malloc((npar + 6 * n + N_OUT + 8) * L * sizeof(double))             # <<<<<<<<<<<<<<
@@ -19235,28 +19982,28 @@ static PyObject *__pyx_pf_6exogen_6_lanes_run_lanes_chunk(CYTHON_UNUSED PyObject
 */
   __pyx_v_buf = ((double *)malloc((((((__pyx_v_npar + (6 * __pyx_v_n)) + __pyx_e_6exogen_6_lanes_N_OUT) + 8) * __pyx_v_L) * (sizeof(double)))));
 
-  /* "exogen/_lanes.pyx":36
+  /* "exogen/_lanes.pyx":38
  *         samples = tv.shape[1]
  *     cdef double *buf = <double *>malloc((npar + 6 * n + N_OUT + 8) * L * sizeof(double))
  *     if buf == NULL:             # <<<<<<<<<<<<<<
  *         raise MemoryError()
  *     cdef double *P = buf
 */
-  __pyx_t_8 = (__pyx_v_buf == NULL);
+  __pyx_t_9 = (__pyx_v_buf == NULL);
 
-  if (unlikely(__pyx_t_8)) {
+  if (unlikely(__pyx_t_9)) {
 
 
-    /* "exogen/_lanes.pyx":37
+    /* "exogen/_lanes.pyx":39
  *     cdef double *buf = <double *>malloc((npar + 6 * n + N_OUT + 8) * L * sizeof(double))
  *     if buf == NULL:
  *         raise MemoryError()             # <<<<<<<<<<<<<<
  *     cdef double *P = buf
  *     cdef double *X = P + npar * L
 */
-    PyErr_NoMemory(); __PYX_ERR(0, 37, __pyx_L1_error)
+    PyErr_NoMemory(); __PYX_ERR(0, 39, __pyx_L1_error)
 
-    /* "exogen/_lanes.pyx":36
+    /* "exogen/_lanes.pyx":38
  *         samples = tv.shape[1]
  *     cdef double *buf = <double *>malloc((npar + 6 * n + N_OUT + 8) * L * sizeof(double))
  *     if buf == NULL:             # <<<<<<<<<<<<<<
@@ -19265,7 +20012,7 @@ static PyObject *__pyx_pf_6exogen_6_lanes_run_lanes_chunk(CYTHON_UNUSED PyObject
 */
   }
 
-  /* "exogen/_lanes.pyx":38
+  /* "exogen/_lanes.pyx":40
  *     if buf == NULL:
  *         raise MemoryError()
  *     cdef double *P = buf             # <<<<<<<<<<<<<<
@@ -19274,7 +20021,7 @@ static PyObject *__pyx_pf_6exogen_6_lanes_run_lanes_chunk(CYTHON_UNUSED PyObject
 */
   __pyx_v_P = __pyx_v_buf;
 
-  /* "exogen/_lanes.pyx":39
+  /* "exogen/_lanes.pyx":41
  *         raise MemoryError()
  *     cdef double *P = buf
  *     cdef double *X = P + npar * L             # <<<<<<<<<<<<<<
@@ -19283,7 +20030,7 @@ static PyObject *__pyx_pf_6exogen_6_lanes_run_lanes_chunk(CYTHON_UNUSED PyObject
 */
   __pyx_v_X = (__pyx_v_P + (__pyx_v_npar * __pyx_v_L));
 
-  /* "exogen/_lanes.pyx":40
+  /* "exogen/_lanes.pyx":42
  *     cdef double *P = buf
  *     cdef double *X = P + npar * L
  *     cdef double *K1 = X + n * L           # k1 then the recorded outputs: (n + N_OUT) x L             # <<<<<<<<<<<<<<
@@ -19292,7 +20039,7 @@ static PyObject *__pyx_pf_6exogen_6_lanes_run_lanes_chunk(CYTHON_UNUSED PyObject
 */
   __pyx_v_K1 = (__pyx_v_X + (__pyx_v_n * __pyx_v_L));
 
-  /* "exogen/_lanes.pyx":41
+  /* "exogen/_lanes.pyx":43
  *     cdef double *X = P + npar * L
  *     cdef double *K1 = X + n * L           # k1 then the recorded outputs: (n + N_OUT) x L
  *     cdef double *K2 = K1 + (n + N_OUT) * L             # <<<<<<<<<<<<<<
@@ -19301,7 +20048,7 @@ static PyObject *__pyx_pf_6exogen_6_lanes_run_lanes_chunk(CYTHON_UNUSED PyObject
 */
   __pyx_v_K2 = (__pyx_v_K1 + ((__pyx_v_n + __pyx_e_6exogen_6_lanes_N_OUT) * __pyx_v_L));
 
-  /* "exogen/_lanes.pyx":42
+  /* "exogen/_lanes.pyx":44
  *     cdef double *K1 = X + n * L           # k1 then the recorded outputs: (n + N_OUT) x L
  *     cdef double *K2 = K1 + (n + N_OUT) * L
  *     cdef double *K3 = K2 + n * L             # <<<<<<<<<<<<<<
@@ -19310,7 +20057,7 @@ static PyObject *__pyx_pf_6exogen_6_lanes_run_lanes_chunk(CYTHON_UNUSED PyObject
 */
   __pyx_v_K3 = (__pyx_v_K2 + (__pyx_v_n * __pyx_v_L));
 
-  /* "exogen/_lanes.pyx":43
+  /* "exogen/_lanes.pyx":45
  *     cdef double *K2 = K1 + (n + N_OUT) * L
  *     cdef double *K3 = K2 + n * L
  *     cdef double *K4 = K3 + n * L             # <<<<<<<<<<<<<<
@@ -19319,7 +20066,7 @@ static PyObject *__pyx_pf_6exogen_6_lanes_run_lanes_chunk(CYTHON_UNUSED PyObject
 */
   __pyx_v_K4 = (__pyx_v_K3 + (__pyx_v_n * __pyx_v_L));
 
-  /* "exogen/_lanes.pyx":44
+  /* "exogen/_lanes.pyx":46
  *     cdef double *K3 = K2 + n * L
  *     cdef double *K4 = K3 + n * L
  *     cdef double *XS = K4 + n * L             # <<<<<<<<<<<<<<
@@ -19328,7 +20075,7 @@ static PyObject *__pyx_pf_6exogen_6_lanes_run_lanes_chunk(CYTHON_UNUSED PyObject
 */
   __pyx_v_XS = (__pyx_v_K4 + (__pyx_v_n * __pyx_v_L));
 
-  /* "exogen/_lanes.pyx":45
+  /* "exogen/_lanes.pyx":47
  *     cdef double *K4 = K3 + n * L
  *     cdef double *XS = K4 + n * L
  *     cdef double *ON = XS + n * L             # <<<<<<<<<<<<<<
@@ -19337,7 +20084,7 @@ static PyObject *__pyx_pf_6exogen_6_lanes_run_lanes_chunk(CYTHON_UNUSED PyObject
 */
   __pyx_v_ON = (__pyx_v_XS + (__pyx_v_n * __pyx_v_L));
 
-  /* "exogen/_lanes.pyx":46
+  /* "exogen/_lanes.pyx":48
  *     cdef double *XS = K4 + n * L
  *     cdef double *ON = XS + n * L
  *     cdef double *E = ON + L               # e1, e2 now; then e1, e2 before: 4 x L             # <<<<<<<<<<<<<<
@@ -19346,7 +20093,7 @@ static PyObject *__pyx_pf_6exogen_6_lanes_run_lanes_chunk(CYTHON_UNUSED PyObject
 */
   __pyx_v_E = (__pyx_v_ON + __pyx_v_L);
 
-  /* "exogen/_lanes.pyx":47
+  /* "exogen/_lanes.pyx":49
  *     cdef double *ON = XS + n * L
  *     cdef double *E = ON + L               # e1, e2 now; then e1, e2 before: 4 x L
  *     cdef double *ALIVE = E + 4 * L             # <<<<<<<<<<<<<<
@@ -19355,7 +20102,7 @@ static PyObject *__pyx_pf_6exogen_6_lanes_run_lanes_chunk(CYTHON_UNUSED PyObject
 */
   __pyx_v_ALIVE = (__pyx_v_E + (4 * __pyx_v_L));
 
-  /* "exogen/_lanes.pyx":48
+  /* "exogen/_lanes.pyx":50
  *     cdef double *E = ON + L               # e1, e2 now; then e1, e2 before: 4 x L
  *     cdef double *ALIVE = E + 4 * L
  *     cdef double *OUT = K1 + n * L             # <<<<<<<<<<<<<<
@@ -19364,7 +20111,7 @@ static PyObject *__pyx_pf_6exogen_6_lanes_run_lanes_chunk(CYTHON_UNUSED PyObject
 */
   __pyx_v_OUT = (__pyx_v_K1 + (__pyx_v_n * __pyx_v_L));
 
-  /* "exogen/_lanes.pyx":50
+  /* "exogen/_lanes.pyx":52
  *     cdef double *OUT = K1 + n * L
  *     cdef Py_ssize_t g, i, j, l, run, last, s, k, width
  *     cdef double t, half = 0.5 * h, e, ep             # <<<<<<<<<<<<<<
@@ -19373,7 +20120,7 @@ static PyObject *__pyx_pf_6exogen_6_lanes_run_lanes_chunk(CYTHON_UNUSED PyObject
 */
   __pyx_v_half = (0.5 * __pyx_v_h);
 
-  /* "exogen/_lanes.pyx":52
+  /* "exogen/_lanes.pyx":54
  *     cdef double t, half = 0.5 * h, e, ep
  *     cdef int fin
  *     with nogil:             # <<<<<<<<<<<<<<
@@ -19386,7 +20133,7 @@ static PyObject *__pyx_pf_6exogen_6_lanes_run_lanes_chunk(CYTHON_UNUSED PyObject
       __Pyx_FastGIL_Remember();
       /*try:*/ {
 
-        /* "exogen/_lanes.pyx":53
+        /* "exogen/_lanes.pyx":55
  *     cdef int fin
  *     with nogil:
  *         g = start             # <<<<<<<<<<<<<<
@@ -19395,7 +20142,7 @@ static PyObject *__pyx_pf_6exogen_6_lanes_run_lanes_chunk(CYTHON_UNUSED PyObject
 */
         __pyx_v_g = __pyx_v_start;
 
-        /* "exogen/_lanes.pyx":54
+        /* "exogen/_lanes.pyx":56
  *     with nogil:
  *         g = start
  *         while g < stop:             # <<<<<<<<<<<<<<
@@ -19403,12 +20150,12 @@ static PyObject *__pyx_pf_6exogen_6_lanes_run_lanes_chunk(CYTHON_UNUSED PyObject
  *             last = g + width - 1
 */
         while (1) {
-          __pyx_t_8 = (__pyx_v_g < __pyx_v_stop);
+          __pyx_t_9 = (__pyx_v_g < __pyx_v_stop);
 
 
-          if (!__pyx_t_8) break;
+          if (!__pyx_t_9) break;
 
-          /* "exogen/_lanes.pyx":55
+          /* "exogen/_lanes.pyx":57
  *         g = start
  *         while g < stop:
  *             width = min(L, stop - g)             # <<<<<<<<<<<<<<
@@ -19416,23 +20163,23 @@ static PyObject *__pyx_pf_6exogen_6_lanes_run_lanes_chunk(CYTHON_UNUSED PyObject
  *             for l in range(L):
 */
 
-          __pyx_t_4 = (__pyx_v_stop - __pyx_v_g);
+          __pyx_t_5 = (__pyx_v_stop - __pyx_v_g);
 
-          __pyx_t_5 = __pyx_v_L;
-          __pyx_t_8 = (__pyx_t_4 < __pyx_t_5);
+          __pyx_t_6 = __pyx_v_L;
+          __pyx_t_9 = (__pyx_t_5 < __pyx_t_6);
 
-          if (__pyx_t_8) {
+          if (__pyx_t_9) {
 
-            __pyx_t_14 = __pyx_t_4;
+            __pyx_t_15 = __pyx_t_5;
           } else {
 
-            __pyx_t_14 = __pyx_t_5;
+            __pyx_t_15 = __pyx_t_6;
           }
 
-          __pyx_v_width = __pyx_t_14;
+          __pyx_v_width = __pyx_t_15;
 
 
-          /* "exogen/_lanes.pyx":56
+          /* "exogen/_lanes.pyx":58
  *         while g < stop:
  *             width = min(L, stop - g)
  *             last = g + width - 1             # <<<<<<<<<<<<<<
@@ -19441,7 +20188,7 @@ static PyObject *__pyx_pf_6exogen_6_lanes_run_lanes_chunk(CYTHON_UNUSED PyObject
 */
           __pyx_v_last = ((__pyx_v_g + __pyx_v_width) - 1);
 
-          /* "exogen/_lanes.pyx":57
+          /* "exogen/_lanes.pyx":59
  *             width = min(L, stop - g)
  *             last = g + width - 1
  *             for l in range(L):             # <<<<<<<<<<<<<<
@@ -19449,32 +20196,32 @@ static PyObject *__pyx_pf_6exogen_6_lanes_run_lanes_chunk(CYTHON_UNUSED PyObject
  *                 for j in range(npar):
 */
 
-          __pyx_t_5 = __pyx_v_L;
-          __pyx_t_15 = __pyx_t_5;
+          __pyx_t_6 = __pyx_v_L;
+          __pyx_t_16 = __pyx_t_6;
 
-          for (__pyx_t_14 = 0; __pyx_t_14 < __pyx_t_15; __pyx_t_14+=1) {
-            __pyx_v_l = __pyx_t_14;
+          for (__pyx_t_15 = 0; __pyx_t_15 < __pyx_t_16; __pyx_t_15+=1) {
+            __pyx_v_l = __pyx_t_15;
 
-            /* "exogen/_lanes.pyx":58
+            /* "exogen/_lanes.pyx":60
  *             last = g + width - 1
  *             for l in range(L):
  *                 run = g + l if l < width else last          # idle lanes repeat the last run             # <<<<<<<<<<<<<<
  *                 for j in range(npar):
  *                     P[j * L + l] = flat[run, j]
 */
-            __pyx_t_8 = (__pyx_v_l < __pyx_v_width);
+            __pyx_t_9 = (__pyx_v_l < __pyx_v_width);
 
-            if (__pyx_t_8) {
+            if (__pyx_t_9) {
 
-              __pyx_t_4 = (__pyx_v_g + __pyx_v_l);
+              __pyx_t_5 = (__pyx_v_g + __pyx_v_l);
             } else {
 
-              __pyx_t_4 = __pyx_v_last;
+              __pyx_t_5 = __pyx_v_last;
             }
 
-            __pyx_v_run = __pyx_t_4;
+            __pyx_v_run = __pyx_t_5;
 
-            /* "exogen/_lanes.pyx":59
+            /* "exogen/_lanes.pyx":61
  *             for l in range(L):
  *                 run = g + l if l < width else last          # idle lanes repeat the last run
  *                 for j in range(npar):             # <<<<<<<<<<<<<<
@@ -19482,26 +20229,26 @@ static PyObject *__pyx_pf_6exogen_6_lanes_run_lanes_chunk(CYTHON_UNUSED PyObject
  *                 for i in range(n):
 */
 
-            __pyx_t_16 = __pyx_v_npar;
-            __pyx_t_17 = __pyx_t_16;
+            __pyx_t_17 = __pyx_v_npar;
+            __pyx_t_18 = __pyx_t_17;
 
-            for (__pyx_t_4 = 0; __pyx_t_4 < __pyx_t_17; __pyx_t_4+=1) {
-              __pyx_v_j = __pyx_t_4;
+            for (__pyx_t_5 = 0; __pyx_t_5 < __pyx_t_18; __pyx_t_5+=1) {
+              __pyx_v_j = __pyx_t_5;
 
-              /* "exogen/_lanes.pyx":60
+              /* "exogen/_lanes.pyx":62
  *                 run = g + l if l < width else last          # idle lanes repeat the last run
  *                 for j in range(npar):
  *                     P[j * L + l] = flat[run, j]             # <<<<<<<<<<<<<<
  *                 for i in range(n):
  *                     X[i * L + l] = x[run, i]
 */
-              __pyx_t_18 = __pyx_v_run;
-              __pyx_t_19 = __pyx_v_j;
-              (__pyx_v_P[((__pyx_v_j * __pyx_v_L) + __pyx_v_l)]) = (*((double *) ( /* dim=1 */ ((char *) (((double *) ( /* dim=0 */ (__pyx_v_flat.data + __pyx_t_18 * __pyx_v_flat.strides[0]) )) + __pyx_t_19)) )));
+              __pyx_t_19 = __pyx_v_run;
+              __pyx_t_20 = __pyx_v_j;
+              (__pyx_v_P[((__pyx_v_j * __pyx_v_L) + __pyx_v_l)]) = (*((double *) ( /* dim=1 */ ((char *) (((double *) ( /* dim=0 */ (__pyx_v_flat.data + __pyx_t_19 * __pyx_v_flat.strides[0]) )) + __pyx_t_20)) )));
             }
 
 
-            /* "exogen/_lanes.pyx":61
+            /* "exogen/_lanes.pyx":63
  *                 for j in range(npar):
  *                     P[j * L + l] = flat[run, j]
  *                 for i in range(n):             # <<<<<<<<<<<<<<
@@ -19509,26 +20256,26 @@ static PyObject *__pyx_pf_6exogen_6_lanes_run_lanes_chunk(CYTHON_UNUSED PyObject
  *                 ALIVE[l] = 1.0
 */
 
-            __pyx_t_16 = __pyx_v_n;
-            __pyx_t_17 = __pyx_t_16;
+            __pyx_t_17 = __pyx_v_n;
+            __pyx_t_18 = __pyx_t_17;
 
-            for (__pyx_t_4 = 0; __pyx_t_4 < __pyx_t_17; __pyx_t_4+=1) {
-              __pyx_v_i = __pyx_t_4;
+            for (__pyx_t_5 = 0; __pyx_t_5 < __pyx_t_18; __pyx_t_5+=1) {
+              __pyx_v_i = __pyx_t_5;
 
-              /* "exogen/_lanes.pyx":62
+              /* "exogen/_lanes.pyx":64
  *                     P[j * L + l] = flat[run, j]
  *                 for i in range(n):
  *                     X[i * L + l] = x[run, i]             # <<<<<<<<<<<<<<
  *                 ALIVE[l] = 1.0
  *                 if l < width:
 */
-              __pyx_t_19 = __pyx_v_run;
-              __pyx_t_18 = __pyx_v_i;
-              (__pyx_v_X[((__pyx_v_i * __pyx_v_L) + __pyx_v_l)]) = (*((double *) ( /* dim=1 */ ((char *) (((double *) ( /* dim=0 */ (__pyx_v_x.data + __pyx_t_19 * __pyx_v_x.strides[0]) )) + __pyx_t_18)) )));
+              __pyx_t_20 = __pyx_v_run;
+              __pyx_t_19 = __pyx_v_i;
+              (__pyx_v_X[((__pyx_v_i * __pyx_v_L) + __pyx_v_l)]) = (*((double *) ( /* dim=1 */ ((char *) (((double *) ( /* dim=0 */ (__pyx_v_x.data + __pyx_t_20 * __pyx_v_x.strides[0]) )) + __pyx_t_19)) )));
             }
 
 
-            /* "exogen/_lanes.pyx":63
+            /* "exogen/_lanes.pyx":65
  *                 for i in range(n):
  *                     X[i * L + l] = x[run, i]
  *                 ALIVE[l] = 1.0             # <<<<<<<<<<<<<<
@@ -19537,51 +20284,51 @@ static PyObject *__pyx_pf_6exogen_6_lanes_run_lanes_chunk(CYTHON_UNUSED PyObject
 */
             (__pyx_v_ALIVE[__pyx_v_l]) = 1.0;
 
-            /* "exogen/_lanes.pyx":64
+            /* "exogen/_lanes.pyx":66
  *                     X[i * L + l] = x[run, i]
  *                 ALIVE[l] = 1.0
  *                 if l < width:             # <<<<<<<<<<<<<<
  *                     for j in range(12):
  *                         met[run, j] = 0.0
 */
-            __pyx_t_8 = (__pyx_v_l < __pyx_v_width);
+            __pyx_t_9 = (__pyx_v_l < __pyx_v_width);
 
-            if (__pyx_t_8) {
+            if (__pyx_t_9) {
 
 
-              /* "exogen/_lanes.pyx":65
+              /* "exogen/_lanes.pyx":67
  *                 ALIVE[l] = 1.0
  *                 if l < width:
  *                     for j in range(12):             # <<<<<<<<<<<<<<
  *                         met[run, j] = 0.0
  *                     t_bad[run] = NAN
 */
-              for (__pyx_t_4 = 0; __pyx_t_4 < 12; __pyx_t_4+=1) {
-                __pyx_v_j = __pyx_t_4;
+              for (__pyx_t_5 = 0; __pyx_t_5 < 12; __pyx_t_5+=1) {
+                __pyx_v_j = __pyx_t_5;
 
-                /* "exogen/_lanes.pyx":66
+                /* "exogen/_lanes.pyx":68
  *                 if l < width:
  *                     for j in range(12):
  *                         met[run, j] = 0.0             # <<<<<<<<<<<<<<
  *                     t_bad[run] = NAN
  *             s = 0
 */
-                __pyx_t_18 = __pyx_v_run;
-                __pyx_t_19 = __pyx_v_j;
-                *((double *) ( /* dim=1 */ ((char *) (((double *) ( /* dim=0 */ (__pyx_v_met.data + __pyx_t_18 * __pyx_v_met.strides[0]) )) + __pyx_t_19)) )) = 0.0;
+                __pyx_t_19 = __pyx_v_run;
+                __pyx_t_20 = __pyx_v_j;
+                *((double *) ( /* dim=1 */ ((char *) (((double *) ( /* dim=0 */ (__pyx_v_met.data + __pyx_t_19 * __pyx_v_met.strides[0]) )) + __pyx_t_20)) )) = 0.0;
               }
 
-              /* "exogen/_lanes.pyx":67
+              /* "exogen/_lanes.pyx":69
  *                     for j in range(12):
  *                         met[run, j] = 0.0
  *                     t_bad[run] = NAN             # <<<<<<<<<<<<<<
  *             s = 0
  *             k = 0
 */
-              __pyx_t_19 = __pyx_v_run;
-              *((double *) ( /* dim=0 */ ((char *) (((double *) __pyx_v_t_bad.data) + __pyx_t_19)) )) = NAN;
+              __pyx_t_20 = __pyx_v_run;
+              *((double *) ( /* dim=0 */ ((char *) (((double *) __pyx_v_t_bad.data) + __pyx_t_20)) )) = NAN;
 
-              /* "exogen/_lanes.pyx":64
+              /* "exogen/_lanes.pyx":66
  *                     X[i * L + l] = x[run, i]
  *                 ALIVE[l] = 1.0
  *                 if l < width:             # <<<<<<<<<<<<<<
@@ -19592,7 +20339,7 @@ static PyObject *__pyx_pf_6exogen_6_lanes_run_lanes_chunk(CYTHON_UNUSED PyObject
           }
 
 
-          /* "exogen/_lanes.pyx":68
+          /* "exogen/_lanes.pyx":70
  *                         met[run, j] = 0.0
  *                     t_bad[run] = NAN
  *             s = 0             # <<<<<<<<<<<<<<
@@ -19601,7 +20348,7 @@ static PyObject *__pyx_pf_6exogen_6_lanes_run_lanes_chunk(CYTHON_UNUSED PyObject
 */
           __pyx_v_s = 0;
 
-          /* "exogen/_lanes.pyx":69
+          /* "exogen/_lanes.pyx":71
  *                     t_bad[run] = NAN
  *             s = 0
  *             k = 0             # <<<<<<<<<<<<<<
@@ -19610,7 +20357,7 @@ static PyObject *__pyx_pf_6exogen_6_lanes_run_lanes_chunk(CYTHON_UNUSED PyObject
 */
           __pyx_v_k = 0;
 
-          /* "exogen/_lanes.pyx":70
+          /* "exogen/_lanes.pyx":72
  *             s = 0
  *             k = 0
  *             while True:             # <<<<<<<<<<<<<<
@@ -19619,7 +20366,7 @@ static PyObject *__pyx_pf_6exogen_6_lanes_run_lanes_chunk(CYTHON_UNUSED PyObject
 */
           while (1) {
 
-            /* "exogen/_lanes.pyx":71
+            /* "exogen/_lanes.pyx":73
  *             k = 0
  *             while True:
  *                 t = k * h             # <<<<<<<<<<<<<<
@@ -19628,7 +20375,7 @@ static PyObject *__pyx_pf_6exogen_6_lanes_run_lanes_chunk(CYTHON_UNUSED PyObject
 */
             __pyx_v_t = (__pyx_v_k * __pyx_v_h);
 
-            /* "exogen/_lanes.pyx":72
+            /* "exogen/_lanes.pyx":74
  *             while True:
  *                 t = k * h
  *                 for l in range(L):             # <<<<<<<<<<<<<<
@@ -19636,73 +20383,73 @@ static PyObject *__pyx_pf_6exogen_6_lanes_run_lanes_chunk(CYTHON_UNUSED PyObject
  *                 if samples and k % decimate == 0:
 */
 
-            __pyx_t_5 = __pyx_v_L;
-            __pyx_t_15 = __pyx_t_5;
+            __pyx_t_6 = __pyx_v_L;
+            __pyx_t_16 = __pyx_t_6;
 
-            for (__pyx_t_14 = 0; __pyx_t_14 < __pyx_t_15; __pyx_t_14+=1) {
-              __pyx_v_l = __pyx_t_14;
+            for (__pyx_t_15 = 0; __pyx_t_15 < __pyx_t_16; __pyx_t_15+=1) {
+              __pyx_v_l = __pyx_t_15;
 
-              /* "exogen/_lanes.pyx":73
+              /* "exogen/_lanes.pyx":75
  *                 t = k * h
  *                 for l in range(L):
  *                     ON[l] = 1.0 if k >= k_on[g + l if l < width else last] else 0.0             # <<<<<<<<<<<<<<
  *                 if samples and k % decimate == 0:
  *                     for l in range(width):
 */
-              __pyx_t_8 = (__pyx_v_l < __pyx_v_width);
+              __pyx_t_9 = (__pyx_v_l < __pyx_v_width);
 
-              if (__pyx_t_8) {
+              if (__pyx_t_9) {
 
-                __pyx_t_4 = (__pyx_v_g + __pyx_v_l);
+                __pyx_t_5 = (__pyx_v_g + __pyx_v_l);
               } else {
 
-                __pyx_t_4 = __pyx_v_last;
+                __pyx_t_5 = __pyx_v_last;
               }
 
-              __pyx_t_19 = __pyx_t_4;
-              __pyx_t_8 = (__pyx_v_k >= (*((long *) ( /* dim=0 */ ((char *) (((long *) __pyx_v_k_on.data) + __pyx_t_19)) ))));
+              __pyx_t_20 = __pyx_t_5;
+              __pyx_t_9 = (__pyx_v_k >= (*((long *) ( /* dim=0 */ ((char *) (((long *) __pyx_v_k_on.data) + __pyx_t_20)) ))));
 
 
-              if (__pyx_t_8) {
+              if (__pyx_t_9) {
 
-                __pyx_t_20 = 1.0;
+                __pyx_t_21 = 1.0;
               } else {
 
-                __pyx_t_20 = 0.0;
+                __pyx_t_21 = 0.0;
               }
 
-              (__pyx_v_ON[__pyx_v_l]) = __pyx_t_20;
+              (__pyx_v_ON[__pyx_v_l]) = __pyx_t_21;
 
             }
 
 
-            /* "exogen/_lanes.pyx":74
+            /* "exogen/_lanes.pyx":76
  *                 for l in range(L):
  *                     ON[l] = 1.0 if k >= k_on[g + l if l < width else last] else 0.0
  *                 if samples and k % decimate == 0:             # <<<<<<<<<<<<<<
  *                     for l in range(width):
  *                         for i in range(n):
 */
-            __pyx_t_9 = (__pyx_v_samples != 0);
+            __pyx_t_10 = (__pyx_v_samples != 0);
 
-            if (__pyx_t_9) {
+            if (__pyx_t_10) {
 
             } else {
 
-              __pyx_t_8 = __pyx_t_9;
+              __pyx_t_9 = __pyx_t_10;
 
               goto __pyx_L27_bool_binop_done;
             }
-            __pyx_t_9 = ((__pyx_v_k % __pyx_v_decimate) == 0);
+            __pyx_t_10 = ((__pyx_v_k % __pyx_v_decimate) == 0);
 
 
-            __pyx_t_8 = __pyx_t_9;
+            __pyx_t_9 = __pyx_t_10;
 
             __pyx_L27_bool_binop_done:;
-            if (__pyx_t_8) {
+            if (__pyx_t_9) {
 
 
-              /* "exogen/_lanes.pyx":75
+              /* "exogen/_lanes.pyx":77
  *                     ON[l] = 1.0 if k >= k_on[g + l if l < width else last] else 0.0
  *                 if samples and k % decimate == 0:
  *                     for l in range(width):             # <<<<<<<<<<<<<<
@@ -19710,13 +20457,13 @@ static PyObject *__pyx_pf_6exogen_6_lanes_run_lanes_chunk(CYTHON_UNUSED PyObject
  *                             tv[g + l, s, i] = X[i * L + l]
 */
 
-              __pyx_t_14 = __pyx_v_width;
-              __pyx_t_4 = __pyx_t_14;
+              __pyx_t_15 = __pyx_v_width;
+              __pyx_t_5 = __pyx_t_15;
 
-              for (__pyx_t_21 = 0; __pyx_t_21 < __pyx_t_4; __pyx_t_21+=1) {
-                __pyx_v_l = __pyx_t_21;
+              for (__pyx_t_22 = 0; __pyx_t_22 < __pyx_t_5; __pyx_t_22+=1) {
+                __pyx_v_l = __pyx_t_22;
 
-                /* "exogen/_lanes.pyx":76
+                /* "exogen/_lanes.pyx":78
  *                 if samples and k % decimate == 0:
  *                     for l in range(width):
  *                         for i in range(n):             # <<<<<<<<<<<<<<
@@ -19724,29 +20471,29 @@ static PyObject *__pyx_pf_6exogen_6_lanes_run_lanes_chunk(CYTHON_UNUSED PyObject
  *                     s += 1
 */
 
-                __pyx_t_5 = __pyx_v_n;
-                __pyx_t_15 = __pyx_t_5;
+                __pyx_t_6 = __pyx_v_n;
+                __pyx_t_16 = __pyx_t_6;
 
-                for (__pyx_t_22 = 0; __pyx_t_22 < __pyx_t_15; __pyx_t_22+=1) {
-                  __pyx_v_i = __pyx_t_22;
+                for (__pyx_t_23 = 0; __pyx_t_23 < __pyx_t_16; __pyx_t_23+=1) {
+                  __pyx_v_i = __pyx_t_23;
 
-                  /* "exogen/_lanes.pyx":77
+                  /* "exogen/_lanes.pyx":79
  *                     for l in range(width):
  *                         for i in range(n):
  *                             tv[g + l, s, i] = X[i * L + l]             # <<<<<<<<<<<<<<
  *                     s += 1
  *                 for l in range(L):
 */
-                  __pyx_t_19 = (__pyx_v_g + __pyx_v_l);
-                  __pyx_t_18 = __pyx_v_s;
-                  __pyx_t_23 = __pyx_v_i;
-                  *((double *) ( /* dim=2 */ ((char *) (((double *) ( /* dim=1 */ (( /* dim=0 */ (__pyx_v_tv.data + __pyx_t_19 * __pyx_v_tv.strides[0]) ) + __pyx_t_18 * __pyx_v_tv.strides[1]) )) + __pyx_t_23)) )) = (__pyx_v_X[((__pyx_v_i * __pyx_v_L) + __pyx_v_l)]);
+                  __pyx_t_20 = (__pyx_v_g + __pyx_v_l);
+                  __pyx_t_19 = __pyx_v_s;
+                  __pyx_t_24 = __pyx_v_i;
+                  *((double *) ( /* dim=2 */ ((char *) (((double *) ( /* dim=1 */ (( /* dim=0 */ (__pyx_v_tv.data + __pyx_t_20 * __pyx_v_tv.strides[0]) ) + __pyx_t_19 * __pyx_v_tv.strides[1]) )) + __pyx_t_24)) )) = (__pyx_v_X[((__pyx_v_i * __pyx_v_L) + __pyx_v_l)]);
                 }
 
               }
 
 
-              /* "exogen/_lanes.pyx":78
+              /* "exogen/_lanes.pyx":80
  *                         for i in range(n):
  *                             tv[g + l, s, i] = X[i * L + l]
  *                     s += 1             # <<<<<<<<<<<<<<
@@ -19755,7 +20502,7 @@ static PyObject *__pyx_pf_6exogen_6_lanes_run_lanes_chunk(CYTHON_UNUSED PyObject
 */
               __pyx_v_s = (__pyx_v_s + 1);
 
-              /* "exogen/_lanes.pyx":74
+              /* "exogen/_lanes.pyx":76
  *                 for l in range(L):
  *                     ON[l] = 1.0 if k >= k_on[g + l if l < width else last] else 0.0
  *                 if samples and k % decimate == 0:             # <<<<<<<<<<<<<<
@@ -19764,7 +20511,7 @@ static PyObject *__pyx_pf_6exogen_6_lanes_run_lanes_chunk(CYTHON_UNUSED PyObject
 */
             }
 
-            /* "exogen/_lanes.pyx":79
+            /* "exogen/_lanes.pyx":81
  *                             tv[g + l, s, i] = X[i * L + l]
  *                     s += 1
  *                 for l in range(L):             # <<<<<<<<<<<<<<
@@ -19772,13 +20519,13 @@ static PyObject *__pyx_pf_6exogen_6_lanes_run_lanes_chunk(CYTHON_UNUSED PyObject
  *                     E[L + l] = X[2 * L + l]
 */
 
-            __pyx_t_5 = __pyx_v_L;
-            __pyx_t_15 = __pyx_t_5;
+            __pyx_t_6 = __pyx_v_L;
+            __pyx_t_16 = __pyx_t_6;
 
-            for (__pyx_t_14 = 0; __pyx_t_14 < __pyx_t_15; __pyx_t_14+=1) {
-              __pyx_v_l = __pyx_t_14;
+            for (__pyx_t_15 = 0; __pyx_t_15 < __pyx_t_16; __pyx_t_15+=1) {
+              __pyx_v_l = __pyx_t_15;
 
-              /* "exogen/_lanes.pyx":80
+              /* "exogen/_lanes.pyx":82
  *                     s += 1
  *                 for l in range(L):
  *                     E[l] = X[l]             # <<<<<<<<<<<<<<
@@ -19787,7 +20534,7 @@ static PyObject *__pyx_pf_6exogen_6_lanes_run_lanes_chunk(CYTHON_UNUSED PyObject
 */
               (__pyx_v_E[__pyx_v_l]) = (__pyx_v_X[__pyx_v_l]);
 
-              /* "exogen/_lanes.pyx":81
+              /* "exogen/_lanes.pyx":83
  *                 for l in range(L):
  *                     E[l] = X[l]
  *                     E[L + l] = X[2 * L + l]             # <<<<<<<<<<<<<<
@@ -19798,7 +20545,7 @@ static PyObject *__pyx_pf_6exogen_6_lanes_run_lanes_chunk(CYTHON_UNUSED PyObject
             }
 
 
-            /* "exogen/_lanes.pyx":82
+            /* "exogen/_lanes.pyx":84
  *                     E[l] = X[l]
  *                     E[L + l] = X[2 * L + l]
  *                 rec(t, X, P, ON, K1)             # <<<<<<<<<<<<<<
@@ -19807,19 +20554,19 @@ static PyObject *__pyx_pf_6exogen_6_lanes_run_lanes_chunk(CYTHON_UNUSED PyObject
 */
             __pyx_v_rec(__pyx_v_t, __pyx_v_X, __pyx_v_P, __pyx_v_ON, __pyx_v_K1);
 
-            /* "exogen/_lanes.pyx":83
+            /* "exogen/_lanes.pyx":85
  *                     E[L + l] = X[2 * L + l]
  *                 rec(t, X, P, ON, K1)
  *                 if k < n_steps:             # <<<<<<<<<<<<<<
  *                     for i in range(n * L):
  *                         XS[i] = X[i] + half * K1[i]
 */
-            __pyx_t_8 = (__pyx_v_k < __pyx_v_n_steps);
+            __pyx_t_9 = (__pyx_v_k < __pyx_v_n_steps);
 
-            if (__pyx_t_8) {
+            if (__pyx_t_9) {
 
 
-              /* "exogen/_lanes.pyx":84
+              /* "exogen/_lanes.pyx":86
  *                 rec(t, X, P, ON, K1)
  *                 if k < n_steps:
  *                     for i in range(n * L):             # <<<<<<<<<<<<<<
@@ -19827,13 +20574,13 @@ static PyObject *__pyx_pf_6exogen_6_lanes_run_lanes_chunk(CYTHON_UNUSED PyObject
  *                     f(t + half, XS, P, ON, K2)
 */
 
-              __pyx_t_5 = (__pyx_v_n * __pyx_v_L);
-              __pyx_t_15 = __pyx_t_5;
+              __pyx_t_6 = (__pyx_v_n * __pyx_v_L);
+              __pyx_t_16 = __pyx_t_6;
 
-              for (__pyx_t_14 = 0; __pyx_t_14 < __pyx_t_15; __pyx_t_14+=1) {
-                __pyx_v_i = __pyx_t_14;
+              for (__pyx_t_15 = 0; __pyx_t_15 < __pyx_t_16; __pyx_t_15+=1) {
+                __pyx_v_i = __pyx_t_15;
 
-                /* "exogen/_lanes.pyx":85
+                /* "exogen/_lanes.pyx":87
  *                 if k < n_steps:
  *                     for i in range(n * L):
  *                         XS[i] = X[i] + half * K1[i]             # <<<<<<<<<<<<<<
@@ -19844,7 +20591,7 @@ static PyObject *__pyx_pf_6exogen_6_lanes_run_lanes_chunk(CYTHON_UNUSED PyObject
               }
 
 
-              /* "exogen/_lanes.pyx":86
+              /* "exogen/_lanes.pyx":88
  *                     for i in range(n * L):
  *                         XS[i] = X[i] + half * K1[i]
  *                     f(t + half, XS, P, ON, K2)             # <<<<<<<<<<<<<<
@@ -19853,7 +20600,7 @@ static PyObject *__pyx_pf_6exogen_6_lanes_run_lanes_chunk(CYTHON_UNUSED PyObject
 */
               __pyx_v_f((__pyx_v_t + __pyx_v_half), __pyx_v_XS, __pyx_v_P, __pyx_v_ON, __pyx_v_K2);
 
-              /* "exogen/_lanes.pyx":87
+              /* "exogen/_lanes.pyx":89
  *                         XS[i] = X[i] + half * K1[i]
  *                     f(t + half, XS, P, ON, K2)
  *                     for i in range(n * L):             # <<<<<<<<<<<<<<
@@ -19861,13 +20608,13 @@ static PyObject *__pyx_pf_6exogen_6_lanes_run_lanes_chunk(CYTHON_UNUSED PyObject
  *                     f(t + half, XS, P, ON, K3)
 */
 
-              __pyx_t_5 = (__pyx_v_n * __pyx_v_L);
-              __pyx_t_15 = __pyx_t_5;
+              __pyx_t_6 = (__pyx_v_n * __pyx_v_L);
+              __pyx_t_16 = __pyx_t_6;
 
-              for (__pyx_t_14 = 0; __pyx_t_14 < __pyx_t_15; __pyx_t_14+=1) {
-                __pyx_v_i = __pyx_t_14;
+              for (__pyx_t_15 = 0; __pyx_t_15 < __pyx_t_16; __pyx_t_15+=1) {
+                __pyx_v_i = __pyx_t_15;
 
-                /* "exogen/_lanes.pyx":88
+                /* "exogen/_lanes.pyx":90
  *                     f(t + half, XS, P, ON, K2)
  *                     for i in range(n * L):
  *                         XS[i] = X[i] + half * K2[i]             # <<<<<<<<<<<<<<
@@ -19878,7 +20625,7 @@ static PyObject *__pyx_pf_6exogen_6_lanes_run_lanes_chunk(CYTHON_UNUSED PyObject
               }
 
 
-              /* "exogen/_lanes.pyx":89
+              /* "exogen/_lanes.pyx":91
  *                     for i in range(n * L):
  *                         XS[i] = X[i] + half * K2[i]
  *                     f(t + half, XS, P, ON, K3)             # <<<<<<<<<<<<<<
@@ -19887,7 +20634,7 @@ static PyObject *__pyx_pf_6exogen_6_lanes_run_lanes_chunk(CYTHON_UNUSED PyObject
 */
               __pyx_v_f((__pyx_v_t + __pyx_v_half), __pyx_v_XS, __pyx_v_P, __pyx_v_ON, __pyx_v_K3);
 
-              /* "exogen/_lanes.pyx":90
+              /* "exogen/_lanes.pyx":92
  *                         XS[i] = X[i] + half * K2[i]
  *                     f(t + half, XS, P, ON, K3)
  *                     for i in range(n * L):             # <<<<<<<<<<<<<<
@@ -19895,13 +20642,13 @@ static PyObject *__pyx_pf_6exogen_6_lanes_run_lanes_chunk(CYTHON_UNUSED PyObject
  *                     f(t + h, XS, P, ON, K4)
 */
 
-              __pyx_t_5 = (__pyx_v_n * __pyx_v_L);
-              __pyx_t_15 = __pyx_t_5;
+              __pyx_t_6 = (__pyx_v_n * __pyx_v_L);
+              __pyx_t_16 = __pyx_t_6;
 
-              for (__pyx_t_14 = 0; __pyx_t_14 < __pyx_t_15; __pyx_t_14+=1) {
-                __pyx_v_i = __pyx_t_14;
+              for (__pyx_t_15 = 0; __pyx_t_15 < __pyx_t_16; __pyx_t_15+=1) {
+                __pyx_v_i = __pyx_t_15;
 
-                /* "exogen/_lanes.pyx":91
+                /* "exogen/_lanes.pyx":93
  *                     f(t + half, XS, P, ON, K3)
  *                     for i in range(n * L):
  *                         XS[i] = X[i] + h * K3[i]             # <<<<<<<<<<<<<<
@@ -19912,7 +20659,7 @@ static PyObject *__pyx_pf_6exogen_6_lanes_run_lanes_chunk(CYTHON_UNUSED PyObject
               }
 
 
-              /* "exogen/_lanes.pyx":92
+              /* "exogen/_lanes.pyx":94
  *                     for i in range(n * L):
  *                         XS[i] = X[i] + h * K3[i]
  *                     f(t + h, XS, P, ON, K4)             # <<<<<<<<<<<<<<
@@ -19921,7 +20668,7 @@ static PyObject *__pyx_pf_6exogen_6_lanes_run_lanes_chunk(CYTHON_UNUSED PyObject
 */
               __pyx_v_f((__pyx_v_t + __pyx_v_h), __pyx_v_XS, __pyx_v_P, __pyx_v_ON, __pyx_v_K4);
 
-              /* "exogen/_lanes.pyx":93
+              /* "exogen/_lanes.pyx":95
  *                         XS[i] = X[i] + h * K3[i]
  *                     f(t + h, XS, P, ON, K4)
  *                     for i in range(n * L):             # <<<<<<<<<<<<<<
@@ -19929,13 +20676,13 @@ static PyObject *__pyx_pf_6exogen_6_lanes_run_lanes_chunk(CYTHON_UNUSED PyObject
  *                 for l in range(width):
 */
 
-              __pyx_t_5 = (__pyx_v_n * __pyx_v_L);
-              __pyx_t_15 = __pyx_t_5;
+              __pyx_t_6 = (__pyx_v_n * __pyx_v_L);
+              __pyx_t_16 = __pyx_t_6;
 
-              for (__pyx_t_14 = 0; __pyx_t_14 < __pyx_t_15; __pyx_t_14+=1) {
-                __pyx_v_i = __pyx_t_14;
+              for (__pyx_t_15 = 0; __pyx_t_15 < __pyx_t_16; __pyx_t_15+=1) {
+                __pyx_v_i = __pyx_t_15;
 
-                /* "exogen/_lanes.pyx":94
+                /* "exogen/_lanes.pyx":96
  *                     f(t + h, XS, P, ON, K4)
  *                     for i in range(n * L):
  *                         X[i] = X[i] + (h / 6.0) * (K1[i] + 2.0 * K2[i] + 2.0 * K3[i] + K4[i])             # <<<<<<<<<<<<<<
@@ -19946,7 +20693,7 @@ static PyObject *__pyx_pf_6exogen_6_lanes_run_lanes_chunk(CYTHON_UNUSED PyObject
               }
 
 
-              /* "exogen/_lanes.pyx":83
+              /* "exogen/_lanes.pyx":85
  *                     E[L + l] = X[2 * L + l]
  *                 rec(t, X, P, ON, K1)
  *                 if k < n_steps:             # <<<<<<<<<<<<<<
@@ -19955,7 +20702,7 @@ static PyObject *__pyx_pf_6exogen_6_lanes_run_lanes_chunk(CYTHON_UNUSED PyObject
 */
             }
 
-            /* "exogen/_lanes.pyx":95
+            /* "exogen/_lanes.pyx":97
  *                     for i in range(n * L):
  *                         X[i] = X[i] + (h / 6.0) * (K1[i] + 2.0 * K2[i] + 2.0 * K3[i] + K4[i])
  *                 for l in range(width):             # <<<<<<<<<<<<<<
@@ -19963,25 +20710,25 @@ static PyObject *__pyx_pf_6exogen_6_lanes_run_lanes_chunk(CYTHON_UNUSED PyObject
  *                         continue
 */
 
-            __pyx_t_14 = __pyx_v_width;
-            __pyx_t_4 = __pyx_t_14;
+            __pyx_t_15 = __pyx_v_width;
+            __pyx_t_5 = __pyx_t_15;
 
-            for (__pyx_t_21 = 0; __pyx_t_21 < __pyx_t_4; __pyx_t_21+=1) {
-              __pyx_v_l = __pyx_t_21;
+            for (__pyx_t_22 = 0; __pyx_t_22 < __pyx_t_5; __pyx_t_22+=1) {
+              __pyx_v_l = __pyx_t_22;
 
-              /* "exogen/_lanes.pyx":96
+              /* "exogen/_lanes.pyx":98
  *                         X[i] = X[i] + (h / 6.0) * (K1[i] + 2.0 * K2[i] + 2.0 * K3[i] + K4[i])
  *                 for l in range(width):
  *                     if ALIVE[l] == 0.0:             # <<<<<<<<<<<<<<
  *                         continue
  *                     run = g + l
 */
-              __pyx_t_8 = ((__pyx_v_ALIVE[__pyx_v_l]) == 0.0);
+              __pyx_t_9 = ((__pyx_v_ALIVE[__pyx_v_l]) == 0.0);
 
-              if (__pyx_t_8) {
+              if (__pyx_t_9) {
 
 
-                /* "exogen/_lanes.pyx":97
+                /* "exogen/_lanes.pyx":99
  *                 for l in range(width):
  *                     if ALIVE[l] == 0.0:
  *                         continue             # <<<<<<<<<<<<<<
@@ -19990,7 +20737,7 @@ static PyObject *__pyx_pf_6exogen_6_lanes_run_lanes_chunk(CYTHON_UNUSED PyObject
 */
                 goto __pyx_L44_continue;
 
-                /* "exogen/_lanes.pyx":96
+                /* "exogen/_lanes.pyx":98
  *                         X[i] = X[i] + (h / 6.0) * (K1[i] + 2.0 * K2[i] + 2.0 * K3[i] + K4[i])
  *                 for l in range(width):
  *                     if ALIVE[l] == 0.0:             # <<<<<<<<<<<<<<
@@ -19999,7 +20746,7 @@ static PyObject *__pyx_pf_6exogen_6_lanes_run_lanes_chunk(CYTHON_UNUSED PyObject
 */
               }
 
-              /* "exogen/_lanes.pyx":98
+              /* "exogen/_lanes.pyx":100
  *                     if ALIVE[l] == 0.0:
  *                         continue
  *                     run = g + l             # <<<<<<<<<<<<<<
@@ -20008,17 +20755,17 @@ static PyObject *__pyx_pf_6exogen_6_lanes_run_lanes_chunk(CYTHON_UNUSED PyObject
 */
               __pyx_v_run = (__pyx_v_g + __pyx_v_l);
 
-              /* "exogen/_lanes.pyx":99
+              /* "exogen/_lanes.pyx":101
  *                         continue
  *                     run = g + l
  *                     for j in range(2):             # <<<<<<<<<<<<<<
  *                         e = E[j * L + l] - OUT[(8 + 2 * j) * L + l]
  *                         met[run, 4 + j] += e * e
 */
-              for (__pyx_t_22 = 0; __pyx_t_22 < 2; __pyx_t_22+=1) {
-                __pyx_v_j = __pyx_t_22;
+              for (__pyx_t_23 = 0; __pyx_t_23 < 2; __pyx_t_23+=1) {
+                __pyx_v_j = __pyx_t_23;
 
-                /* "exogen/_lanes.pyx":100
+                /* "exogen/_lanes.pyx":102
  *                     run = g + l
  *                     for j in range(2):
  *                         e = E[j * L + l] - OUT[(8 + 2 * j) * L + l]             # <<<<<<<<<<<<<<
@@ -20027,42 +20774,42 @@ static PyObject *__pyx_pf_6exogen_6_lanes_run_lanes_chunk(CYTHON_UNUSED PyObject
 */
                 __pyx_v_e = ((__pyx_v_E[((__pyx_v_j * __pyx_v_L) + __pyx_v_l)]) - (__pyx_v_OUT[(((8 + (2 * __pyx_v_j)) * __pyx_v_L) + __pyx_v_l)]));
 
-                /* "exogen/_lanes.pyx":101
+                /* "exogen/_lanes.pyx":103
  *                     for j in range(2):
  *                         e = E[j * L + l] - OUT[(8 + 2 * j) * L + l]
  *                         met[run, 4 + j] += e * e             # <<<<<<<<<<<<<<
  *                         if k >= k_on[run]:
  *                             met[run, 10 + j] += e * e
 */
-                __pyx_t_23 = __pyx_v_run;
-                __pyx_t_18 = (4 + __pyx_v_j);
-                *((double *) ( /* dim=1 */ ((char *) (((double *) ( /* dim=0 */ (__pyx_v_met.data + __pyx_t_23 * __pyx_v_met.strides[0]) )) + __pyx_t_18)) )) += (__pyx_v_e * __pyx_v_e);
+                __pyx_t_24 = __pyx_v_run;
+                __pyx_t_19 = (4 + __pyx_v_j);
+                *((double *) ( /* dim=1 */ ((char *) (((double *) ( /* dim=0 */ (__pyx_v_met.data + __pyx_t_24 * __pyx_v_met.strides[0]) )) + __pyx_t_19)) )) += (__pyx_v_e * __pyx_v_e);
 
-                /* "exogen/_lanes.pyx":102
+                /* "exogen/_lanes.pyx":104
  *                         e = E[j * L + l] - OUT[(8 + 2 * j) * L + l]
  *                         met[run, 4 + j] += e * e
  *                         if k >= k_on[run]:             # <<<<<<<<<<<<<<
  *                             met[run, 10 + j] += e * e
  *                         if k > 0:
 */
-                __pyx_t_18 = __pyx_v_run;
-                __pyx_t_8 = (__pyx_v_k >= (*((long *) ( /* dim=0 */ ((char *) (((long *) __pyx_v_k_on.data) + __pyx_t_18)) ))));
+                __pyx_t_19 = __pyx_v_run;
+                __pyx_t_9 = (__pyx_v_k >= (*((long *) ( /* dim=0 */ ((char *) (((long *) __pyx_v_k_on.data) + __pyx_t_19)) ))));
 
-                if (__pyx_t_8) {
+                if (__pyx_t_9) {
 
 
-                  /* "exogen/_lanes.pyx":103
+                  /* "exogen/_lanes.pyx":105
  *                         met[run, 4 + j] += e * e
  *                         if k >= k_on[run]:
  *                             met[run, 10 + j] += e * e             # <<<<<<<<<<<<<<
  *                         if k > 0:
  *                             ep = E[(2 + j) * L + l]
 */
-                  __pyx_t_18 = __pyx_v_run;
-                  __pyx_t_23 = (10 + __pyx_v_j);
-                  *((double *) ( /* dim=1 */ ((char *) (((double *) ( /* dim=0 */ (__pyx_v_met.data + __pyx_t_18 * __pyx_v_met.strides[0]) )) + __pyx_t_23)) )) += (__pyx_v_e * __pyx_v_e);
+                  __pyx_t_19 = __pyx_v_run;
+                  __pyx_t_24 = (10 + __pyx_v_j);
+                  *((double *) ( /* dim=1 */ ((char *) (((double *) ( /* dim=0 */ (__pyx_v_met.data + __pyx_t_19 * __pyx_v_met.strides[0]) )) + __pyx_t_24)) )) += (__pyx_v_e * __pyx_v_e);
 
-                  /* "exogen/_lanes.pyx":102
+                  /* "exogen/_lanes.pyx":104
  *                         e = E[j * L + l] - OUT[(8 + 2 * j) * L + l]
  *                         met[run, 4 + j] += e * e
  *                         if k >= k_on[run]:             # <<<<<<<<<<<<<<
@@ -20071,19 +20818,19 @@ static PyObject *__pyx_pf_6exogen_6_lanes_run_lanes_chunk(CYTHON_UNUSED PyObject
 */
                 }
 
-                /* "exogen/_lanes.pyx":104
+                /* "exogen/_lanes.pyx":106
  *                         if k >= k_on[run]:
  *                             met[run, 10 + j] += e * e
  *                         if k > 0:             # <<<<<<<<<<<<<<
  *                             ep = E[(2 + j) * L + l]
  *                             met[run, j] += 0.5 * h * (fabs(ep) + fabs(e))
 */
-                __pyx_t_8 = (__pyx_v_k > 0);
+                __pyx_t_9 = (__pyx_v_k > 0);
 
-                if (__pyx_t_8) {
+                if (__pyx_t_9) {
 
 
-                  /* "exogen/_lanes.pyx":105
+                  /* "exogen/_lanes.pyx":107
  *                             met[run, 10 + j] += e * e
  *                         if k > 0:
  *                             ep = E[(2 + j) * L + l]             # <<<<<<<<<<<<<<
@@ -20092,64 +20839,64 @@ static PyObject *__pyx_pf_6exogen_6_lanes_run_lanes_chunk(CYTHON_UNUSED PyObject
 */
                   __pyx_v_ep = (__pyx_v_E[(((2 + __pyx_v_j) * __pyx_v_L) + __pyx_v_l)]);
 
-                  /* "exogen/_lanes.pyx":106
+                  /* "exogen/_lanes.pyx":108
  *                         if k > 0:
  *                             ep = E[(2 + j) * L + l]
  *                             met[run, j] += 0.5 * h * (fabs(ep) + fabs(e))             # <<<<<<<<<<<<<<
  *                             met[run, 2 + j] += 0.5 * h * (ep * ep + e * e)
  *                             if k > k_on[run]:
 */
-                  __pyx_t_23 = __pyx_v_run;
-                  __pyx_t_18 = __pyx_v_j;
-                  *((double *) ( /* dim=1 */ ((char *) (((double *) ( /* dim=0 */ (__pyx_v_met.data + __pyx_t_23 * __pyx_v_met.strides[0]) )) + __pyx_t_18)) )) += ((0.5 * __pyx_v_h) * (fabs(__pyx_v_ep) + fabs(__pyx_v_e)));
+                  __pyx_t_24 = __pyx_v_run;
+                  __pyx_t_19 = __pyx_v_j;
+                  *((double *) ( /* dim=1 */ ((char *) (((double *) ( /* dim=0 */ (__pyx_v_met.data + __pyx_t_24 * __pyx_v_met.strides[0]) )) + __pyx_t_19)) )) += ((0.5 * __pyx_v_h) * (fabs(__pyx_v_ep) + fabs(__pyx_v_e)));
 
-                  /* "exogen/_lanes.pyx":107
+                  /* "exogen/_lanes.pyx":109
  *                             ep = E[(2 + j) * L + l]
  *                             met[run, j] += 0.5 * h * (fabs(ep) + fabs(e))
  *                             met[run, 2 + j] += 0.5 * h * (ep * ep + e * e)             # <<<<<<<<<<<<<<
  *                             if k > k_on[run]:
  *                                 met[run, 6 + j] += 0.5 * h * (fabs(ep) + fabs(e))
 */
-                  __pyx_t_18 = __pyx_v_run;
-                  __pyx_t_23 = (2 + __pyx_v_j);
-                  *((double *) ( /* dim=1 */ ((char *) (((double *) ( /* dim=0 */ (__pyx_v_met.data + __pyx_t_18 * __pyx_v_met.strides[0]) )) + __pyx_t_23)) )) += ((0.5 * __pyx_v_h) * ((__pyx_v_ep * __pyx_v_ep) + (__pyx_v_e * __pyx_v_e)));
+                  __pyx_t_19 = __pyx_v_run;
+                  __pyx_t_24 = (2 + __pyx_v_j);
+                  *((double *) ( /* dim=1 */ ((char *) (((double *) ( /* dim=0 */ (__pyx_v_met.data + __pyx_t_19 * __pyx_v_met.strides[0]) )) + __pyx_t_24)) )) += ((0.5 * __pyx_v_h) * ((__pyx_v_ep * __pyx_v_ep) + (__pyx_v_e * __pyx_v_e)));
 
-                  /* "exogen/_lanes.pyx":108
+                  /* "exogen/_lanes.pyx":110
  *                             met[run, j] += 0.5 * h * (fabs(ep) + fabs(e))
  *                             met[run, 2 + j] += 0.5 * h * (ep * ep + e * e)
  *                             if k > k_on[run]:             # <<<<<<<<<<<<<<
  *                                 met[run, 6 + j] += 0.5 * h * (fabs(ep) + fabs(e))
  *                                 met[run, 8 + j] += 0.5 * h * (ep * ep + e * e)
 */
-                  __pyx_t_23 = __pyx_v_run;
-                  __pyx_t_8 = (__pyx_v_k > (*((long *) ( /* dim=0 */ ((char *) (((long *) __pyx_v_k_on.data) + __pyx_t_23)) ))));
+                  __pyx_t_24 = __pyx_v_run;
+                  __pyx_t_9 = (__pyx_v_k > (*((long *) ( /* dim=0 */ ((char *) (((long *) __pyx_v_k_on.data) + __pyx_t_24)) ))));
 
-                  if (__pyx_t_8) {
+                  if (__pyx_t_9) {
 
 
-                    /* "exogen/_lanes.pyx":109
+                    /* "exogen/_lanes.pyx":111
  *                             met[run, 2 + j] += 0.5 * h * (ep * ep + e * e)
  *                             if k > k_on[run]:
  *                                 met[run, 6 + j] += 0.5 * h * (fabs(ep) + fabs(e))             # <<<<<<<<<<<<<<
  *                                 met[run, 8 + j] += 0.5 * h * (ep * ep + e * e)
  *                         E[(2 + j) * L + l] = e
 */
-                    __pyx_t_23 = __pyx_v_run;
-                    __pyx_t_18 = (6 + __pyx_v_j);
-                    *((double *) ( /* dim=1 */ ((char *) (((double *) ( /* dim=0 */ (__pyx_v_met.data + __pyx_t_23 * __pyx_v_met.strides[0]) )) + __pyx_t_18)) )) += ((0.5 * __pyx_v_h) * (fabs(__pyx_v_ep) + fabs(__pyx_v_e)));
+                    __pyx_t_24 = __pyx_v_run;
+                    __pyx_t_19 = (6 + __pyx_v_j);
+                    *((double *) ( /* dim=1 */ ((char *) (((double *) ( /* dim=0 */ (__pyx_v_met.data + __pyx_t_24 * __pyx_v_met.strides[0]) )) + __pyx_t_19)) )) += ((0.5 * __pyx_v_h) * (fabs(__pyx_v_ep) + fabs(__pyx_v_e)));
 
-                    /* "exogen/_lanes.pyx":110
+                    /* "exogen/_lanes.pyx":112
  *                             if k > k_on[run]:
  *                                 met[run, 6 + j] += 0.5 * h * (fabs(ep) + fabs(e))
  *                                 met[run, 8 + j] += 0.5 * h * (ep * ep + e * e)             # <<<<<<<<<<<<<<
  *                         E[(2 + j) * L + l] = e
  *                     if k < n_steps:
 */
-                    __pyx_t_18 = __pyx_v_run;
-                    __pyx_t_23 = (8 + __pyx_v_j);
-                    *((double *) ( /* dim=1 */ ((char *) (((double *) ( /* dim=0 */ (__pyx_v_met.data + __pyx_t_18 * __pyx_v_met.strides[0]) )) + __pyx_t_23)) )) += ((0.5 * __pyx_v_h) * ((__pyx_v_ep * __pyx_v_ep) + (__pyx_v_e * __pyx_v_e)));
+                    __pyx_t_19 = __pyx_v_run;
+                    __pyx_t_24 = (8 + __pyx_v_j);
+                    *((double *) ( /* dim=1 */ ((char *) (((double *) ( /* dim=0 */ (__pyx_v_met.data + __pyx_t_19 * __pyx_v_met.strides[0]) )) + __pyx_t_24)) )) += ((0.5 * __pyx_v_h) * ((__pyx_v_ep * __pyx_v_ep) + (__pyx_v_e * __pyx_v_e)));
 
-                    /* "exogen/_lanes.pyx":108
+                    /* "exogen/_lanes.pyx":110
  *                             met[run, j] += 0.5 * h * (fabs(ep) + fabs(e))
  *                             met[run, 2 + j] += 0.5 * h * (ep * ep + e * e)
  *                             if k > k_on[run]:             # <<<<<<<<<<<<<<
@@ -20158,7 +20905,7 @@ static PyObject *__pyx_pf_6exogen_6_lanes_run_lanes_chunk(CYTHON_UNUSED PyObject
 */
                   }
 
-                  /* "exogen/_lanes.pyx":104
+                  /* "exogen/_lanes.pyx":106
  *                         if k >= k_on[run]:
  *                             met[run, 10 + j] += e * e
  *                         if k > 0:             # <<<<<<<<<<<<<<
@@ -20167,7 +20914,7 @@ static PyObject *__pyx_pf_6exogen_6_lanes_run_lanes_chunk(CYTHON_UNUSED PyObject
 */
                 }
 
-                /* "exogen/_lanes.pyx":111
+                /* "exogen/_lanes.pyx":113
  *                                 met[run, 6 + j] += 0.5 * h * (fabs(ep) + fabs(e))
  *                                 met[run, 8 + j] += 0.5 * h * (ep * ep + e * e)
  *                         E[(2 + j) * L + l] = e             # <<<<<<<<<<<<<<
@@ -20177,19 +20924,19 @@ static PyObject *__pyx_pf_6exogen_6_lanes_run_lanes_chunk(CYTHON_UNUSED PyObject
                 (__pyx_v_E[(((2 + __pyx_v_j) * __pyx_v_L) + __pyx_v_l)]) = __pyx_v_e;
               }
 
-              /* "exogen/_lanes.pyx":112
+              /* "exogen/_lanes.pyx":114
  *                                 met[run, 8 + j] += 0.5 * h * (ep * ep + e * e)
  *                         E[(2 + j) * L + l] = e
  *                     if k < n_steps:             # <<<<<<<<<<<<<<
  *                         fin = 1
  *                         for i in range(n):
 */
-              __pyx_t_8 = (__pyx_v_k < __pyx_v_n_steps);
+              __pyx_t_9 = (__pyx_v_k < __pyx_v_n_steps);
 
-              if (__pyx_t_8) {
+              if (__pyx_t_9) {
 
 
-                /* "exogen/_lanes.pyx":113
+                /* "exogen/_lanes.pyx":115
  *                         E[(2 + j) * L + l] = e
  *                     if k < n_steps:
  *                         fin = 1             # <<<<<<<<<<<<<<
@@ -20198,7 +20945,7 @@ static PyObject *__pyx_pf_6exogen_6_lanes_run_lanes_chunk(CYTHON_UNUSED PyObject
 */
                 __pyx_v_fin = 1;
 
-                /* "exogen/_lanes.pyx":114
+                /* "exogen/_lanes.pyx":116
  *                     if k < n_steps:
  *                         fin = 1
  *                         for i in range(n):             # <<<<<<<<<<<<<<
@@ -20206,25 +20953,25 @@ static PyObject *__pyx_pf_6exogen_6_lanes_run_lanes_chunk(CYTHON_UNUSED PyObject
  *                                 fin = 0
 */
 
-                __pyx_t_5 = __pyx_v_n;
-                __pyx_t_15 = __pyx_t_5;
+                __pyx_t_6 = __pyx_v_n;
+                __pyx_t_16 = __pyx_t_6;
 
-                for (__pyx_t_22 = 0; __pyx_t_22 < __pyx_t_15; __pyx_t_22+=1) {
-                  __pyx_v_i = __pyx_t_22;
+                for (__pyx_t_23 = 0; __pyx_t_23 < __pyx_t_16; __pyx_t_23+=1) {
+                  __pyx_v_i = __pyx_t_23;
 
-                  /* "exogen/_lanes.pyx":115
+                  /* "exogen/_lanes.pyx":117
  *                         fin = 1
  *                         for i in range(n):
  *                             if not isfinite(X[i * L + l]):             # <<<<<<<<<<<<<<
  *                                 fin = 0
  *                         if not fin:
 */
-                  __pyx_t_8 = (!isfinite((__pyx_v_X[((__pyx_v_i * __pyx_v_L) + __pyx_v_l)])));
+                  __pyx_t_9 = (!isfinite((__pyx_v_X[((__pyx_v_i * __pyx_v_L) + __pyx_v_l)])));
 
-                  if (__pyx_t_8) {
+                  if (__pyx_t_9) {
 
 
-                    /* "exogen/_lanes.pyx":116
+                    /* "exogen/_lanes.pyx":118
  *                         for i in range(n):
  *                             if not isfinite(X[i * L + l]):
  *                                 fin = 0             # <<<<<<<<<<<<<<
@@ -20233,7 +20980,7 @@ static PyObject *__pyx_pf_6exogen_6_lanes_run_lanes_chunk(CYTHON_UNUSED PyObject
 */
                     __pyx_v_fin = 0;
 
-                    /* "exogen/_lanes.pyx":115
+                    /* "exogen/_lanes.pyx":117
  *                         fin = 1
  *                         for i in range(n):
  *                             if not isfinite(X[i * L + l]):             # <<<<<<<<<<<<<<
@@ -20244,29 +20991,29 @@ static PyObject *__pyx_pf_6exogen_6_lanes_run_lanes_chunk(CYTHON_UNUSED PyObject
                 }
 
 
-                /* "exogen/_lanes.pyx":117
+                /* "exogen/_lanes.pyx":119
  *                             if not isfinite(X[i * L + l]):
  *                                 fin = 0
  *                         if not fin:             # <<<<<<<<<<<<<<
  *                             t_bad[run] = (k + 1) * h
  *                             ALIVE[l] = 0.0
 */
-                __pyx_t_8 = (!(__pyx_v_fin != 0));
+                __pyx_t_9 = (!(__pyx_v_fin != 0));
 
-                if (__pyx_t_8) {
+                if (__pyx_t_9) {
 
 
-                  /* "exogen/_lanes.pyx":118
+                  /* "exogen/_lanes.pyx":120
  *                                 fin = 0
  *                         if not fin:
  *                             t_bad[run] = (k + 1) * h             # <<<<<<<<<<<<<<
  *                             ALIVE[l] = 0.0
  *                             for i in range(n):
 */
-                  __pyx_t_23 = __pyx_v_run;
-                  *((double *) ( /* dim=0 */ ((char *) (((double *) __pyx_v_t_bad.data) + __pyx_t_23)) )) = ((__pyx_v_k + 1) * __pyx_v_h);
+                  __pyx_t_24 = __pyx_v_run;
+                  *((double *) ( /* dim=0 */ ((char *) (((double *) __pyx_v_t_bad.data) + __pyx_t_24)) )) = ((__pyx_v_k + 1) * __pyx_v_h);
 
-                  /* "exogen/_lanes.pyx":119
+                  /* "exogen/_lanes.pyx":121
  *                         if not fin:
  *                             t_bad[run] = (k + 1) * h
  *                             ALIVE[l] = 0.0             # <<<<<<<<<<<<<<
@@ -20275,7 +21022,7 @@ static PyObject *__pyx_pf_6exogen_6_lanes_run_lanes_chunk(CYTHON_UNUSED PyObject
 */
                   (__pyx_v_ALIVE[__pyx_v_l]) = 0.0;
 
-                  /* "exogen/_lanes.pyx":120
+                  /* "exogen/_lanes.pyx":122
  *                             t_bad[run] = (k + 1) * h
  *                             ALIVE[l] = 0.0
  *                             for i in range(n):             # <<<<<<<<<<<<<<
@@ -20283,26 +21030,26 @@ static PyObject *__pyx_pf_6exogen_6_lanes_run_lanes_chunk(CYTHON_UNUSED PyObject
  *                 if k == n_steps:
 */
 
-                  __pyx_t_5 = __pyx_v_n;
-                  __pyx_t_15 = __pyx_t_5;
+                  __pyx_t_6 = __pyx_v_n;
+                  __pyx_t_16 = __pyx_t_6;
 
-                  for (__pyx_t_22 = 0; __pyx_t_22 < __pyx_t_15; __pyx_t_22+=1) {
-                    __pyx_v_i = __pyx_t_22;
+                  for (__pyx_t_23 = 0; __pyx_t_23 < __pyx_t_16; __pyx_t_23+=1) {
+                    __pyx_v_i = __pyx_t_23;
 
-                    /* "exogen/_lanes.pyx":121
+                    /* "exogen/_lanes.pyx":123
  *                             ALIVE[l] = 0.0
  *                             for i in range(n):
  *                                 x[run, i] = X[i * L + l]             # <<<<<<<<<<<<<<
  *                 if k == n_steps:
  *                     break
 */
-                    __pyx_t_23 = __pyx_v_run;
-                    __pyx_t_18 = __pyx_v_i;
-                    *((double *) ( /* dim=1 */ ((char *) (((double *) ( /* dim=0 */ (__pyx_v_x.data + __pyx_t_23 * __pyx_v_x.strides[0]) )) + __pyx_t_18)) )) = (__pyx_v_X[((__pyx_v_i * __pyx_v_L) + __pyx_v_l)]);
+                    __pyx_t_24 = __pyx_v_run;
+                    __pyx_t_19 = __pyx_v_i;
+                    *((double *) ( /* dim=1 */ ((char *) (((double *) ( /* dim=0 */ (__pyx_v_x.data + __pyx_t_24 * __pyx_v_x.strides[0]) )) + __pyx_t_19)) )) = (__pyx_v_X[((__pyx_v_i * __pyx_v_L) + __pyx_v_l)]);
                   }
 
 
-                  /* "exogen/_lanes.pyx":117
+                  /* "exogen/_lanes.pyx":119
  *                             if not isfinite(X[i * L + l]):
  *                                 fin = 0
  *                         if not fin:             # <<<<<<<<<<<<<<
@@ -20311,7 +21058,7 @@ static PyObject *__pyx_pf_6exogen_6_lanes_run_lanes_chunk(CYTHON_UNUSED PyObject
 */
                 }
 
-                /* "exogen/_lanes.pyx":112
+                /* "exogen/_lanes.pyx":114
  *                                 met[run, 8 + j] += 0.5 * h * (ep * ep + e * e)
  *                         E[(2 + j) * L + l] = e
  *                     if k < n_steps:             # <<<<<<<<<<<<<<
@@ -20323,19 +21070,19 @@ static PyObject *__pyx_pf_6exogen_6_lanes_run_lanes_chunk(CYTHON_UNUSED PyObject
             }
 
 
-            /* "exogen/_lanes.pyx":122
+            /* "exogen/_lanes.pyx":124
  *                             for i in range(n):
  *                                 x[run, i] = X[i * L + l]
  *                 if k == n_steps:             # <<<<<<<<<<<<<<
  *                     break
  *                 k += 1
 */
-            __pyx_t_8 = (__pyx_v_k == __pyx_v_n_steps);
+            __pyx_t_9 = (__pyx_v_k == __pyx_v_n_steps);
 
-            if (__pyx_t_8) {
+            if (__pyx_t_9) {
 
 
-              /* "exogen/_lanes.pyx":123
+              /* "exogen/_lanes.pyx":125
  *                                 x[run, i] = X[i * L + l]
  *                 if k == n_steps:
  *                     break             # <<<<<<<<<<<<<<
@@ -20344,7 +21091,7 @@ static PyObject *__pyx_pf_6exogen_6_lanes_run_lanes_chunk(CYTHON_UNUSED PyObject
 */
               goto __pyx_L23_break;
 
-              /* "exogen/_lanes.pyx":122
+              /* "exogen/_lanes.pyx":124
  *                             for i in range(n):
  *                                 x[run, i] = X[i * L + l]
  *                 if k == n_steps:             # <<<<<<<<<<<<<<
@@ -20353,7 +21100,7 @@ static PyObject *__pyx_pf_6exogen_6_lanes_run_lanes_chunk(CYTHON_UNUSED PyObject
 */
             }
 
-            /* "exogen/_lanes.pyx":124
+            /* "exogen/_lanes.pyx":126
  *                 if k == n_steps:
  *                     break
  *                 k += 1             # <<<<<<<<<<<<<<
@@ -20364,7 +21111,7 @@ static PyObject *__pyx_pf_6exogen_6_lanes_run_lanes_chunk(CYTHON_UNUSED PyObject
           }
           __pyx_L23_break:;
 
-          /* "exogen/_lanes.pyx":125
+          /* "exogen/_lanes.pyx":127
  *                     break
  *                 k += 1
  *             for l in range(width):             # <<<<<<<<<<<<<<
@@ -20372,25 +21119,25 @@ static PyObject *__pyx_pf_6exogen_6_lanes_run_lanes_chunk(CYTHON_UNUSED PyObject
  *                     for i in range(n):
 */
 
-          __pyx_t_14 = __pyx_v_width;
-          __pyx_t_4 = __pyx_t_14;
+          __pyx_t_15 = __pyx_v_width;
+          __pyx_t_5 = __pyx_t_15;
 
-          for (__pyx_t_21 = 0; __pyx_t_21 < __pyx_t_4; __pyx_t_21+=1) {
-            __pyx_v_l = __pyx_t_21;
+          for (__pyx_t_22 = 0; __pyx_t_22 < __pyx_t_5; __pyx_t_22+=1) {
+            __pyx_v_l = __pyx_t_22;
 
-            /* "exogen/_lanes.pyx":126
+            /* "exogen/_lanes.pyx":128
  *                 k += 1
  *             for l in range(width):
  *                 if ALIVE[l] != 0.0:             # <<<<<<<<<<<<<<
  *                     for i in range(n):
  *                         x[g + l, i] = X[i * L + l]
 */
-            __pyx_t_8 = ((__pyx_v_ALIVE[__pyx_v_l]) != 0.0);
+            __pyx_t_9 = ((__pyx_v_ALIVE[__pyx_v_l]) != 0.0);
 
-            if (__pyx_t_8) {
+            if (__pyx_t_9) {
 
 
-              /* "exogen/_lanes.pyx":127
+              /* "exogen/_lanes.pyx":129
  *             for l in range(width):
  *                 if ALIVE[l] != 0.0:
  *                     for i in range(n):             # <<<<<<<<<<<<<<
@@ -20398,26 +21145,26 @@ static PyObject *__pyx_pf_6exogen_6_lanes_run_lanes_chunk(CYTHON_UNUSED PyObject
  *             g += width
 */
 
-              __pyx_t_5 = __pyx_v_n;
-              __pyx_t_15 = __pyx_t_5;
+              __pyx_t_6 = __pyx_v_n;
+              __pyx_t_16 = __pyx_t_6;
 
-              for (__pyx_t_22 = 0; __pyx_t_22 < __pyx_t_15; __pyx_t_22+=1) {
-                __pyx_v_i = __pyx_t_22;
+              for (__pyx_t_23 = 0; __pyx_t_23 < __pyx_t_16; __pyx_t_23+=1) {
+                __pyx_v_i = __pyx_t_23;
 
-                /* "exogen/_lanes.pyx":128
+                /* "exogen/_lanes.pyx":130
  *                 if ALIVE[l] != 0.0:
  *                     for i in range(n):
  *                         x[g + l, i] = X[i * L + l]             # <<<<<<<<<<<<<<
  *             g += width
  *     free(buf)
 */
-                __pyx_t_18 = (__pyx_v_g + __pyx_v_l);
-                __pyx_t_23 = __pyx_v_i;
-                *((double *) ( /* dim=1 */ ((char *) (((double *) ( /* dim=0 */ (__pyx_v_x.data + __pyx_t_18 * __pyx_v_x.strides[0]) )) + __pyx_t_23)) )) = (__pyx_v_X[((__pyx_v_i * __pyx_v_L) + __pyx_v_l)]);
+                __pyx_t_19 = (__pyx_v_g + __pyx_v_l);
+                __pyx_t_24 = __pyx_v_i;
+                *((double *) ( /* dim=1 */ ((char *) (((double *) ( /* dim=0 */ (__pyx_v_x.data + __pyx_t_19 * __pyx_v_x.strides[0]) )) + __pyx_t_24)) )) = (__pyx_v_X[((__pyx_v_i * __pyx_v_L) + __pyx_v_l)]);
               }
 
 
-              /* "exogen/_lanes.pyx":126
+              /* "exogen/_lanes.pyx":128
  *                 k += 1
  *             for l in range(width):
  *                 if ALIVE[l] != 0.0:             # <<<<<<<<<<<<<<
@@ -20428,7 +21175,7 @@ static PyObject *__pyx_pf_6exogen_6_lanes_run_lanes_chunk(CYTHON_UNUSED PyObject
           }
 
 
-          /* "exogen/_lanes.pyx":129
+          /* "exogen/_lanes.pyx":131
  *                     for i in range(n):
  *                         x[g + l, i] = X[i * L + l]
  *             g += width             # <<<<<<<<<<<<<<
@@ -20438,7 +21185,7 @@ static PyObject *__pyx_pf_6exogen_6_lanes_run_lanes_chunk(CYTHON_UNUSED PyObject
         }
       }
 
-      /* "exogen/_lanes.pyx":52
+      /* "exogen/_lanes.pyx":54
  *     cdef double t, half = 0.5 * h, e, ep
  *     cdef int fin
  *     with nogil:             # <<<<<<<<<<<<<<
@@ -20455,7 +21202,7 @@ static PyObject *__pyx_pf_6exogen_6_lanes_run_lanes_chunk(CYTHON_UNUSED PyObject
       }
   }
 
-  /* "exogen/_lanes.pyx":130
+  /* "exogen/_lanes.pyx":132
  *                         x[g + l, i] = X[i * L + l]
  *             g += width
  *     free(buf)             # <<<<<<<<<<<<<<
@@ -20467,7 +21214,7 @@ static PyObject *__pyx_pf_6exogen_6_lanes_run_lanes_chunk(CYTHON_UNUSED PyObject
  * 
  * def run_lanes_chunk(str mode, str variant, double[:, ::1] flat, double[:, ::1] x, double h, long n_steps,             # <<<<<<<<<<<<<<
  *                     long[::1] k_on, long decimate, traj, double[:, ::1] met, double[::1] t_bad,
- *                     Py_ssize_t start, Py_ssize_t stop):
+ *                     Py_ssize_t start, Py_ssize_t stop, bint extended=False):
 */
 
   /* function exit code */
@@ -20476,13 +21223,14 @@ static PyObject *__pyx_pf_6exogen_6_lanes_run_lanes_chunk(CYTHON_UNUSED PyObject
   __pyx_L1_error:;
   __Pyx_XDECREF(__pyx_t_1);
   __Pyx_XDECREF(__pyx_t_2);
-  __Pyx_XDECREF(__pyx_t_6);
-  __Pyx_XDECREF(__pyx_t_10);
-  __Pyx_XDECREF(__pyx_t_11);
-  __PYX_XCLEAR_MEMVIEW(&__pyx_t_13, 1);
+  __Pyx_XDECREF(__pyx_t_3);
+  __Pyx_XDECREF(__pyx_t_7);
+  __Pyx_XDECREF(__pyx_t_12);
+  __PYX_XCLEAR_MEMVIEW(&__pyx_t_14, 1);
   __Pyx_AddTraceback("exogen._lanes.run_lanes_chunk", __pyx_clineno, __pyx_lineno, __pyx_filename);
   __pyx_r = NULL;
   __pyx_L0:;
+  __Pyx_XDECREF(__pyx_v_ext);
 
 
 
@@ -22680,18 +23428,36 @@ __Pyx_RefNannySetupContext("PyInit__lanes", 0);
   if (PyDict_SetItem(__pyx_mstate_global->__pyx_d, __pyx_mstate_global->__pyx_n_u_LANES, __pyx_t_4) < (0)) __PYX_ERR(0, 13, __pyx_L1_error)
   __Pyx_DECREF(__pyx_t_4); __pyx_t_4 = 0;
 
+  /* "exogen/_lanes.pyx":20
+ * def run_lanes_chunk(str mode, str variant, double[:, ::1] flat, double[:, ::1] x, double h, long n_steps,
+ *                     long[::1] k_on, long decimate, traj, double[:, ::1] met, double[::1] t_bad,
+ *                     Py_ssize_t start, Py_ssize_t stop, bint extended=False):             # <<<<<<<<<<<<<<
+ *     """Runs start..stop in groups of EXO_LANES, in place on x (N, n), met (N, 12), t_bad (N,), traj or None.
+ * 
+*/
+  __pyx_t_4 = __Pyx_PyBool_FromLong(((int)0)); if (unlikely(!__pyx_t_4)) __PYX_ERR(0, 20, __pyx_L1_error)
+  __Pyx_GOTREF(__pyx_t_4);
+
   /* "exogen/_lanes.pyx":18
  * 
  * 
  * def run_lanes_chunk(str mode, str variant, double[:, ::1] flat, double[:, ::1] x, double h, long n_steps,             # <<<<<<<<<<<<<<
  *                     long[::1] k_on, long decimate, traj, double[:, ::1] met, double[::1] t_bad,
- *                     Py_ssize_t start, Py_ssize_t stop):
+ *                     Py_ssize_t start, Py_ssize_t stop, bint extended=False):
 */
+  {
+    PyObject* __pyx_temp[1] = {__pyx_t_4};
+    __pyx_t_5 = __Pyx_PyTuple_FromArray(__pyx_temp, 1); if (unlikely(!__pyx_t_5)) __PYX_ERR(0, 18, __pyx_L1_error)
+    __Pyx_GOTREF(__pyx_t_5);
+  }
+  __Pyx_DECREF(__pyx_t_4); __pyx_t_4 = 0;
   __pyx_t_4 = __Pyx_CyFunction_New(&__pyx_mdef_6exogen_6_lanes_1run_lanes_chunk, 0, __pyx_mstate_global->__pyx_n_u_run_lanes_chunk, NULL, __pyx_mstate_global->__pyx_n_u_exogen__lanes, __pyx_mstate_global->__pyx_d, ((PyObject *)__pyx_mstate_global->__pyx_codeobj_tab[0])); if (unlikely(!__pyx_t_4)) __PYX_ERR(0, 18, __pyx_L1_error)
   __Pyx_GOTREF(__pyx_t_4);
   #if CYTHON_COMPILING_IN_CPYTHON && PY_VERSION_HEX >= 0x030E0000
   PyUnstable_Object_EnableDeferredRefcount(__pyx_t_4);
   #endif
+  __Pyx_CyFunction_SetDefaultsTuple(__pyx_t_4, __pyx_t_5);
+  __Pyx_DECREF(__pyx_t_5); __pyx_t_5 = 0;
   if (PyDict_SetItem(__pyx_mstate_global->__pyx_d, __pyx_mstate_global->__pyx_n_u_run_lanes_chunk, __pyx_t_4) < (0)) __PYX_ERR(0, 18, __pyx_L1_error)
   __Pyx_DECREF(__pyx_t_4); __pyx_t_4 = 0;
 
@@ -22869,41 +23635,41 @@ static int __Pyx_InitConstants(__pyx_mstatetype *__pyx_mstate) {
   int __pyx_clineno = 0;
   CYTHON_UNUSED_VAR(__pyx_mstate);
   {
-    const struct { const unsigned int length: 8; } str_length_index[] = {{6},{8},{2},{1},{2},{15},{23},{25},{32},{20},{22},{1},{1},{37},{45},{22},{4},{179},{8},{15},{7},{6},{2},{9},{50},{20},{21},{30},{37},{5},{5},{1},{8},{2},{2},{2},{2},{1},{5},{2},{3},{1},{8},{15},{1},{2},{1},{20},{12},{9},{17},{8},{8},{12},{10},{8},{10},{8},{7},{14},{11},{10},{19},{14},{12},{10},{17},{13},{12},{12},{19},{8},{13},{3},{15},{18},{4},{3},{1},{18},{5},{8},{15},{1},{6},{9},{2},{5},{13},{1},{3},{5},{4},{6},{7},{1},{1},{4},{1},{2},{5},{5},{8},{1},{1},{4},{1},{4},{7},{3},{4},{1},{7},{4},{4},{4},{3},{4},{3},{3},{7},{31},{26},{24},{19},{24},{19},{25},{20},{25},{20},{8},{4},{28},{23},{21},{16},{21},{16},{22},{17},{22},{17},{3},{15},{1},{7},{10},{5},{4},{5},{4},{4},{6},{1},{5},{4},{2},{6},{6},{6},{7},{5},{1}};
-    const struct { const unsigned int length: 11; } bytes_length_index[] = {{1},{1526}};
+    const struct { const unsigned int length: 8; } str_length_index[] = {{0},{6},{8},{2},{1},{2},{15},{23},{25},{32},{20},{22},{1},{1},{37},{45},{22},{4},{179},{8},{15},{7},{6},{2},{9},{50},{20},{21},{30},{37},{5},{5},{1},{8},{2},{2},{2},{2},{1},{5},{2},{3},{1},{8},{15},{1},{2},{1},{20},{12},{9},{17},{8},{8},{12},{10},{8},{10},{8},{7},{14},{11},{10},{19},{14},{12},{10},{17},{13},{12},{12},{19},{8},{13},{3},{15},{18},{4},{3},{1},{18},{5},{8},{15},{1},{6},{9},{2},{5},{13},{3},{8},{1},{3},{5},{4},{6},{7},{1},{1},{4},{1},{2},{5},{5},{8},{1},{1},{4},{1},{4},{7},{3},{4},{1},{7},{4},{4},{4},{3},{4},{3},{3},{6},{31},{26},{24},{19},{24},{19},{25},{20},{25},{20},{32},{27},{25},{20},{25},{20},{26},{21},{26},{21},{8},{3},{28},{23},{21},{16},{21},{16},{22},{17},{22},{17},{29},{24},{22},{17},{22},{17},{23},{18},{23},{18},{3},{15},{1},{7},{10},{5},{4},{5},{4},{4},{6},{1},{5},{4},{2},{6},{6},{6},{7},{5},{1}};
+    const struct { const unsigned int length: 11; } bytes_length_index[] = {{1},{1546}};
     #ifndef CYTHON_COMPRESS_STRINGS
       #define CYTHON_COMPRESS_STRINGS 90
     #endif
-    #if (CYTHON_COMPRESS_STRINGS) == 1 /* compression: zlib (1776 bytes) */
-static const char cstring[] = "x\332\265U\275s\333F\026?JT\242\334\330\031S\337\366y.K9\266n\346l\346H\3217\276\273Ln(\231\316h\354\310\"\025)_\005f\001,\311\265\300\005\271\273\240\311T)Y\242D\271%J\224,Y\252d\2112\177\302\375\t\367\026 )*R2i\342\021\201\305\333\367\371{\277\367\214\260D\377\350#\327|G,\371\305ST\3707\372\374+\322v\371\340\234\222\367\310m\240\317-\227I\332\364\\O \314ldS\256U\177)\246lv!$\2476\261\027\224\221\313\177\363\376\272l\256\371\305\177\0171c\256DX\010\332dH\272\210\023l?s\2313@\355$\311\036$y\304z\330\2416j\2736y\212H\277\003\266\340j\317\332\323q\367\032.\227\034\263\275\247\250\t\256f\312\242\205;\004B!\334\247\002\035\273\214\034\273\222 \331\002<\016\007\262\3452\004r\2338\324$\034K\002\021u\216\340\231k%\206N\252\047\317\312/\312I\306\234h\364\004\022\236i9\220,\021\0328\323\243\216\204\010r\320!\242\200\216\032h\340z\210\021\310\r*\351\200\336\242\201l\021\206\004\221\372\200\366\222\272\261\244.3\300\234\262\346\336\024*\332#\332\372\025v\004)`\3336@\217X\256\343\350;\227\211\0026-\233\nl:\2040\375lZT\244\047\233\271PP\003{\216D\206\301\211\355Y\3040\220\355%\036\231\313\236A\201=\212\035\270\265(\243\322\000\347\310\301\214\240\013\302\031q\004\002,\221\340\326g\244\3576\t\373\314\320\227\242\320\031\364\275$\202\366\203\035\307\265\0000\2049\307\003dc\211\013\267\334\246\370k\360\322\326\213B\345\315\321y\265rzxtT\255:\016\355\010*^\027_\227^\357\277.\277yS9\256\236\276=~{\366\365\311)\351z\204YD\323\263p\305\324o\277=5\014\343d\320\207\337Kh\223qL\372\262N\032\2061\205\022J\205\2624\330W\207&\221T\222\266\026\330\332\006\3765<f\3517\\\211\231\025mw\200C\372\324\306\224%o\327\366\234\344\216\341v\372&\357\365\013\2400\254\026\261.\204\327N\277\246^\364Q\023!=y\254C\255\013\360Pe3\275\236\324\030i\037]\017;3\267\263.\315OV\302\315\005\001\351\353\017 \316<\025\261\220\372\374|e\047\211\320\265PaX.w=`(\001\316\314\032c\230^\243\001\214\027\003fQ\2670W\021&\026\004\356,\313\201/\003`\200\241\262\210\211\255\013\313\365\230\264\211E\333`o\047E\202\363t\243\000""\t-\030K\002e&cD:\204s\227\247\374)\244\374i4(k8\270)\340!\201a\355\344\251g\266\331ja\247A\251\r+\201\364u\253D\372\370\221\274\273\2700`\017@\033%l\002\275\006\332D\352\r\300\030@N:B\243\001\213\244\315:\230C.\035H\264\343v`\204\340\317\345\2661}\331.\264\334q\246m\202,tX\212\331\255\327\035\254\323\237\336\300\254\020v\213E*_Tm5]\355\350\206\352T\276\250\312\3346e\330\271\251;\273XT\326+\004\202\335T\236]L\225\233\024\020\341\274%\014\375\373\325\212o\334\245\346Z|\243\326+\341\\\351f\225W\302\271\322-\365-H\347j\267T\266 M\325<\006\177)\203`\344<v!\004nw\034\002\333TN\327\\\262d4[\240\036.\023ZH\027~\334\263\244\224\206\211m`\331;\331\203q\004zx\035XV\004\376{\360\210\350a\016A\345{j\313V\377\355O\231\377}\374\247\225m\277\255\212\352U\230\017\377\031\345\242|\234\335\t\356\252\232\242a7\372 \302Q7\316~\370\023\037\256\017\253\376\272\3772X\016\212\361\352\307\303\226\217\047\333\317\302ZH\243\356(\023gs~\316\177\022d\202\235I~?*G\275Qm\204\177\316\3765\300\332\332\033~\351\203\325\335a-^]\363w\375WA\036\274d\267\375\037\325\226\342\341fhFK\321nt\020\231\243\017F\346xy\\\032\327\307\3742\247m\345p\177\210\343\325\217\342\354\246_\323\217\272\317\203\315\300T\020t\3137\203\245`78\320a\266|+X\207\243\251>\004\237\271T\260\026\224\202z\320\375\335\037\233\376)x\004\014\356Oe\\\345t\242\"\211\002A\177\316>\010>M\016\037\3759^\2753\254h0L\177\311\317\307w\266\375.\300\363\\-)\370X\367K\220j/q{\347\236\277\342\237%E\337Ks~\014\216\327\324\177B\034\337\333\360\253P\017\006\265\r\250p^\021Qe\325\rW\302\332oh\024UE\235\205\371\370\236\026\023\355=\215\n\212;\301Jp\246\362\252\030\357\374%(\006U\265\251p\274q?\310\005{P\021$\224\231>\356j\377\007\3404s-\320\226\217}/\370R\225\324i\230\r+a=\344\321&\364gi\364\367\361\017\223\223\232\016\365\"(\047e\374+<\014\257\207|\230\006T\335\370!P Q\332W\0264\032\003\251f\255\316$\371\334(\017\352\010*A\355\252\326\307AWe\300CI\325\223\306B\344\242\177\010-y\024|\255r\267\324\254\025\273\361\316\003\000\3749X\346\324#\020x\341\001""\320,\023\345\256\034?QYu\250dX\374\343Ly\270\026\226`J\360\225\251\316z]\275\01437Luw\322b\327\301\2716}\036-G\245\250\026Y\243\265Qy\304\307k\343\342\370\020&c\343\262~\311\047\265\372\244~69\373f\362\315w\223\357\276\237|\377\3035,\267\241\177\225\340T-\353\206\334\2177\036L\007\345z\237\000i`\363\222\332U\007\320\240\265p\177a\026\227G\245Q\035\242\346f\034\322=8\207z\352\320n\020\225\300{\026(X\213\037~\002i\257\000U\226\302\047\211y%\275\327\344\177\230\007,\264{3\\Nl9\000958\017\313\360\271\026\355G\366(\237T\2701\256\215\361\354Z\343\267\025J\200\240\036\211\321#HF\214w\307\007c\3632\243U4\255\364\220db\364\010f\241\232`}\016\333\207\003\\\373#{\234\037\227\023\260j\227\370v\025\013\020\335\007wK\227\273\227\025\335\200t\350\3054_=}\200#\0071\200\245\227\331\"\263?\t\244z\021\026a8js\320 \316\023\0304(\276<+\375o\341.\360\307\202*\213\251\340\2616FP\036\214.\020\010\2452\357\027~\022Z\237\302Tnl&\363}m\211\254\373\317a\327\256\007\207\301\365\271\323\014\322]\266\322\034\241\035\273)w\343;\260\240\343\354\35203\314\375\037\251\026AJ";
-    PyObject *data = __Pyx_DecompressString(cstring, 1776, 1);
+    #if (CYTHON_COMPRESS_STRINGS) == 1 /* compression: zlib (1862 bytes) */
+static const char cstring[] = "x\332\265U\313s\333\306\031/%*QZ\271c\352e\331\365$K\271\266:S\233))z\352&\231t(\231\311h\354\312\"\025)\257\003f\001,IX\340\202\334]\320`N9\362\210#\216{\304\021G\036y\324QG\034\375\047\344O\310\267\000IQ\022\345\366R\016\010,\276\367\357{\001a\201\376\341!G\177K\014\361\365ST\370\002}\365\037\322vX\377\324\"\357\220\323@_\031\016\025V\323u\\\21605\221i1%z\235l\321\t\203\013f\231\304\234\021F\016\373 \377*m*\371\365\277\3671\245\216@\230s\253I\221p\020#\330|\346P\273\217\332I\220=\010\362\200\366\260m\231\250\355\230\344)\"^\007t\301\324\216\261\243\374\3564\034&\030\246;OQ\023LM\204y\013w\010\270B\330\2638:t(9t\004A\242\005\371\330\357\213\226C\021\320Mb[:aX\020\360\250b\004\313L\tQtT=zV~QN\"fDe\217#\356\352\206\r\301\022\256\022\247\273\226-\300\203\350w\010/\240\203\006\352;.\242\004b\003$\035\220\233U\020-B\021\047B\035\320N\202\033\013\313\241\032\250[\264\2713N\225\325#J\373\033lsR\300\246\251\201\0341\034\333V<\207\362\002\326\r\323\342X\267\t\241\352\3364,\236\236L\352\000\240\006vm\2014\215\021\3235\210\246!\323M,R\207>\003\200=\013\333\3005,j\t\r\214#\033S\202\316\010\243\304\346\010r\21183>\047\236\323$\364sM1y\241\323\367\334\304\203\262\203m\3331 a\0103\206\373\310\304\002\027\346p\323\374\253\344\245\245\347\205\312\353\203\323j\345x\377\340\240Z\265m\253\303-\376\252\370\252\364j\367U\371\365\353\312a\365\370\315\341\233\223\357\216\216I\327%\324 \252=\013\227\235\372\303\017\307\232\246\035\365=\370\277\2042i\207\304\023u\322\320\264q*\001*\300R\311\276<4\211\260\004i+\202\251t\340\327p\251\241\236\300\342\023-\253\335\201\036R\2476\266h\362tL\327Nx\024\267\323\047y\247\036\220\n\315h\021\343\214\273\355\364mlE\035U#\244\047\227v,\343\014,T\351D\256\047T\216\224\215\256\213\355\211\331I\225\246\047#\351\315\031\002\361\324\0134\3164\024>\023\372\364|\251\047\010WX,\256\031\016s\\\350P\002=3)\214\246\273\215\006t<\357S\303r\nS\021\256cN\200g\0306\274i\220\006\030*\203\350\33083\034\227\n\223\030V\033\364\315\004$\030O7\n4\241\001cI\000f2F\244C\030sX""\332?\205\264\177\240P\352\2420\377\215\206E\0336nr\270\th\266vrW\343\333l\265\260\335\260,\023\266\003\361T\325xz\373\205\274=;\323`%@E\005,\005\265\021\332D\250e@)d\237t\270J\014\354\2246\355`\006au \346\216\323\201i\202\313afz\327L\007\212o\333\343\202A\020\312\253\205\351\\v\007+ c\016L\r\241s4R\372\254h\253\351(C7D\307\364YQ\352\264-\212\355\233\262\023\306\254\260Z&\340\354\246\360\2041#\354\375\027\244\336\355P\275\333\260zs\300z\267\241\365\346\300\365n\305\353\315\003\354\335\212\330\273\016\271iA\0170\326\342p\335\216\374\006/\325V\344\033\210/\211S\241\233H/\211S\2419\010g\250S\2619\310f\250\0231\357CX\274[\300xs\321x\327\341xs\361x\327\001y\363\021y7 y\3631]/\225K\341JW\002\354P\227\236q\216\333\035\233\300\347Q\214\277[\311WC\315<\340b\"\031n\341\300\237\271\206\020B\323\261\t\273\342\255\350\301~\205!w;\360\365!\360\275w\t\357a\006^\305;\313\024-\357\315\257\231\367\377|\361\333\312\037\226\3764\330\361?\r\272qv\323o\313\242\254\206\271\360q\330\215>\212p\004\304\255\340\216\254\311V\210C7\252D\247\303\342\260\022g?\376\225\r\326\006U\177\315\177\031,\006\305x\371\317\203\226\217/\356=\013k\241\025u\207\2318\233\363s\376\223 \023l]\344w\243r\324\033\326\206\370}\366\323\000+mw\360\255\017Zw\006\265xy\325\337\366\277\t\362`%{\317\377EnJ\026n\204z\264\020mG{\221>\374h\250\217\026G\245Q}\304\316sJW\014v\0078^\376$\316n\3705u\253\373,\330\010t\231Q\010\364`!\330\016\366\224\233M\337\010\326\340\250\313\217\301f.%\254\006\245\240\236\202\375\237^6\374c\260\230\217\263\367\3074&s*P\236x\001\247\357\263\017\202\277&\207O\376\030/\257\014**\031\272\277\340\347\343\225{~\027\322\363\\.HxY\363K\020j/1\273r\327_\362O\022\320w\323\230\037\203\341U\371e\210\343\273\353~\025\360`\020[\007\204SDD\226e7\\\nk\037\220(\312\212<\t\363\361]E&\312z\352\025\004\267\202\245\340D\346e1\336\372KP\014\252rC\342x\375~\220\013v\000\021\004\224\031\337\356(\373{`4s\305\321\246\217}7\370V\226\344q\230\r+a=d\321\006\324ga\370\367\321\317\027G5\345\352EPN`\374+\334\017\257\272|\230:""\224\335\370!\264@\"\264+\r(4\206N\233\224:\223\304s\003\036\340\010*A\355\022\353\343\240+3`\241$\353Ia\301s\321\337\207\222<\n\276\223\2719\230\225`7\336z\000\t\177\016\2329\371\010\010n\270\007m\226\211r\227\206\237\310\254\334\227\",\376\377TY\270\032\226`J\360\245\252\212zM\276\01437TUuR\260k`\\\251>\217\026\243RT\213\214\341\352\260<d\243\325Qq\264\017\223\261~^?g\027\265\372E\375\344\342\344\373\213\357\177\274\370\361\247\213\237~\276\222\313{P\277Jp,\027UA\356\307\353\017\306\203r\265N\220i\350\346\005\271-\367\240@\253\341\356\314,.\016K\303:x\315MzH\325\340\024\360\324\241\334@*\201\365,\264`-~\370\031\204\275\004\255\262\020>I\324+)_5\377\303<\344B\231\327\303\305D\227A\"\307\n\247a\031^W\243\335\310\034\346\023\204\353\243\332\010O\330*\177\233\241\200\024\324#>|\004\301\360\321\366ho\244\237g\224\210j+5$\231\030=J6\231\312\365)l\037\006\351\332\035\232\243\374\250\234$\253v\216\347\213\030\220\321]0\267p\276}^Q\005H\207\236\217\343U\323\007yd@\206d\251e6\333\331\237\005B\276\010\2130\034\265i\322\300\317\023\0304\000_\236@\377[\270\r\375c\000\312bJx\254\224\021\300\203\321\205\006B)\315\275f\047i\353c\230\312\365\215d\276\257,\2215\3779\354\332\265`?\270:w\252\203T\225\2154F(\307v\332\273\361\n,\3508\273<\310\014r\277\003\260\231\013 ";
+    PyObject *data = __Pyx_DecompressString(cstring, 1862, 1);
     #define __Pyx_DecompressString_LZSS_UNUSED
     if (unlikely(!data)) __PYX_ERR(0, 1, __pyx_L1_error)
     const char* const bytes = __Pyx_PyBytes_AsString(data);
     #if !CYTHON_ASSUME_SAFE_MACROS
     if (likely(bytes)); else { Py_DECREF(data); __PYX_ERR(0, 1, __pyx_L1_error) }
     #endif
-    #elif (CYTHON_COMPRESS_STRINGS) > 0 && (CYTHON_COMPRESS_STRINGS) <= 90 /* compression: lzss (2308 bytes) */
-static const char cstring[] = "\377 at 0x o\377bject>, \377.: <Memo\377ryView o\377f <conti\377guous an\237d dir\047\001\007\ri\375n\021\005stride\275d\"\010 or \004\031>\371<(\tA\006>?Can\377not assi\377gn to re\377ad-only \365m\240\002v\242\000Inva\377lid mode\237, exp\307\000|\000\047\373c\047t\001\047fort\177ran\047, gH\000\276%\005shape\222\000 \377axis Non\377eNote th\376\215 Cython \376\025\000deliber\347ateo\000\324\001cte\375r!\001n PEP-\267484\216\"re\272!s\277 subcl\252\000e\375s\265!builti\376\264\000ypes. I\377f you ne\344\230 \307\000p\322\000%\tthe\337n set\200\000e \375\047\363\002ation_\177typing\047\361$\373iv\242\000o Fal\177se.add_\235 \237ecoll\274@+\000s\377.abcdisa\337bleen\002\001gc\373is\004\003dno d\377efault _\377_reduce_\357_ duM\002non\275-\266@vial\033\000c\337init_Z\000 l\377ane kern\357els \311  sr\377c/exogen\373/_\031\001s.pyx\371ug\002\236Aalloc\376\256  array \037data.\013\020\372#\314a\376\251cs.ALIVE\377ASCIIEEl\377lipsisK1\377K2K3K4LL\377ANESONOU\377TPSequen\353ce\233\204\001.\240\204\007XXS\277___Pyx\001\000D\377ict_Next\237Ref__\304$\350\000_\361_\231B%\000\002\004geti\227tem\r\001d0\001?\000fgunc\035\001\030\000st\365@\316)\001imp\301`3\001ma{in\003\002odulM\0027nam\002\003ewT\001\210 \377_checksu\200T\000\n\001?\004\025\001\307@\356 \037\001u\337npick?\000En\346 \005vt\260A\230\001qua\021lO\005\236E\247Fc\227\204\002\277\001\272D\023ex\314\001\266`_\203\005\302`\262\006\334\003\006.\007tes\327@_i\377s_corout\347ine\261`\257E_bu\377fferasyn\357cio.\032\006sba\273se\031\000ccl.\000_\376\204 traceba\377ckcountd\377ecimated\350\340\002Z\000\314\207\003e\250@ode\371e\344\000\302\205\002eperr\353or\272c.\272cffi\277nflags\002\000t\347forD\000\255\206\004ghh\377alfiidin\327dex\247As\000\002iz\377ejkk_onl\177lastmem\203\207\001\367met\376\206\001nn_s\357teps\225Andi\377mnparobj\375p\246\000poprec\333re\365\000d_\000\004do?_full_\347C\203\000\177rangian\n\022\363pa\273\001:\003driv\307en_ \017\022\003\037\thg\303o_e\000L\016\021\004J\tno\037minalE\017\021\005w""\t\216\277\207\001iver\017\021\005\251\004g}i\217 rrhs_\000\001\000\331\026\035\000\200+\351\003\023\001\333\016\013\007\034\006\000\324\017n\000\326\n~\000\315\020\013\010h\006\307\020|\273\000\311\013unrun\374\207\003\377_chunkss\377amplesse\351t\340\210\004\340\212\002s\253`sta\373rt\222btopst\377ructtt_b\377adtrajtv\375u\242`ckupda\377tevalues\367var\202`twid\377thxO\200\001\360\016\377\000\005\027\220m\2401\240\377F\250!\2506\260\021\260\377!\330\004\030\230\r\240Q\377\240i\250q\260\006\260a\377\260q\330\004\007\200r\210\377\023\210E\220\023\220D\230\377\003\2301\330\010\016\210h\377\220a\320\027-\250Q\250\377i\260q\270\001\330\004\021\377\220\021\220&\230\001\230\030\377\320!3\2604\260v\270\377Q\270a\340\004\036\230a\336:\001u\210G\2203\000\r\210\377Q\330\010\022\220\"\220F\373\230!C\000\004\027\220z\240\377\026\240r\250\025\250b\260\377\002\260\"\260B\260b\270\377\006\270b\300\003\3002\300\337R\300r\310\021v\001t\210\3773\210a\330\010\t\330\004\367\025\220Q\001\001R\220r\230\357\025\230b\240r\000\026\220b\277\230\002\230\"\230Bc\001\026\357\220c\230\023\010\000b\240\007\370Q\0009\000\r\001\022\2302\230Rq\230\300\000\000\n\000\027\025\220SO\000\266\201 \031\2305\003r\240\203\000\027\363\220sa\002r\000\340\004\032\230\375$z\001\340\t\n\330\010\014\373\210A\211!b\220\002\220!\337\330\014\027\220q\234 5\240\373\002\240\n\000\023\2202\220R\373\220vy\002\014\020\220\005\220\365U\360\002\020\256\003%\230r\240\377\022\240;\250a\330\020\024+\220E\315\000a\242\000\024\337\000\311\006\377e\2404\240q\250\005\250\375Q\007\0301\240A\240U\250W!\330\0205\001e\226@\020p\003\377q\330\024\030\230\005\230U\377\240!\2401\330\030\033\230\3771\230E\240\025\240a\330?\024\031\230\021\230\047\317\000\216\000[\001\330\000\002\014\r~\001B\306 \375\001~\n\026\220a\220u\230\377G\2402\240S\250\004\250\177A\250R\250r\260\025\235@\177\002\270+\300[\320P\223\000\337\023\2208\2304\302\0029\250\353C\250e\013\034k\003\240q\330\271\034\200`\347\0023\240c\346@a\304\322`\343E\001\213\002\360\016""\305\000\230A\367\230Q\330\205&%\230q\240\235\001\253 2\240R\324B\342\0001;\220C\220@#\230T\233@\342\017^%\001q\330\030\032\343`57\000w\021\240#7\000u\250B\344`\367\001\260\021O\007&\240\004\240\037C\240t\2501\245\047\0008a\022\177r\250\022\2502\250Q\345@|\324F\262\001\023\240D\250\001e\016\344\232A\347\003\023\225\0007\0015\260\003\377\2602\260Q\260c\270\022\377\2704\270r\300\022\3001\377\300C\300r\310\024\310R\377\310r\320QR\320RU\377\320UW\320WY\320Y\257Z\320Z[\300j\027\275@A\357\230S\240\003\200a\031\330\024\351\032\242\205\004\217i\034\346!\230b\240\337\002\240\"\240B\236@\022\250}3\201\206\010\003\2702\270Rs\000U\021\274e\022\214`V\315\000R\354@\372\324`2[\000\004\240A\240Q\327\330\034\037\241@\005\250`\002\250\345&\306\206\002A\363a\365\205\003\034!\240]\021Z\002b\250\0037\002r\201@\356*\004V\2504\325`\022\2603\357\260d\270!\335\002\024\300Qs\300aH\005\354A\026\250t\200 \337R\260s\270#\212\000s\300\177\"\300B\300b\310\001o\001\374\277\205\001\241\205\001\001\330 #\2401\373\240E\347\"V\2604\260r\376\254 3\270d\300!\3004\256\250\"Q\310a\r\023c\317 3\236L\000\002\310\"\310\260\000\355\206\005s\374\251\004\372\205\001\024\027\220r\230\022\257\2301\330\030\311\210\001\030\317\204\010\037\377\230t\2408\2501\250As\250Q\270\210\006e\000&\240a\360\205\001\3574\230q\330\366\002(\250\"\276\370`c\260\022\2601\013\003%N\223\205\001 \240\005\267\206\001\371` \234!\347%\240u9\014\306\206\002S\230\001\327\330\024\025\333\206\002\330\271\207\t\023\220\3775\230\001\230\023\230C\230\350\335\206\013\334\206\001\213\211\001c\353\206\001\240q\250\375\002w\002b\260\001\330\014\021\377\220\021\330\004\010\210\001\210\001\021";
-    PyObject *data = __Pyx_DecompressString_LZSS(cstring, 2308, 3355);
+    #elif (CYTHON_COMPRESS_STRINGS) > 0 && (CYTHON_COMPRESS_STRINGS) <= 90 /* compression: lzss (2414 bytes) */
+static const char cstring[] = "\377 at 0x o\377bject>, \377.: <Memo\377ryView o\377f <conti\377guous an\237d dir\047\001\007\ri\375n\021\005stride\275d\"\010 or \004\031>\371<(\tA\006>?Can\377not assi\377gn to re\377ad-only \365m\240\002v\242\000Inva\377lid mode\237, exp\307\000|\000\047\373c\047t\001\047fort\177ran\047, gH\000\276%\005shape\222\000 \377axis Non\377eNote th\376\215 Cython \376\025\000deliber\347ateo\000\324\001cte\375r!\001n PEP-\267484\216\"re\272!s\277 subcl\252\000e\375s\265!builti\376\264\000ypes. I\377f you ne\344\230 \307\000p\322\000%\tthe\337n set\200\000e \375\047\363\002ation_\177typing\047\361$\373iv\242\000o Fal\177se.add_\235 \237ecoll\274@+\000s\377.abcdisa\337bleen\002\001gc\373is\004\003dno d\377efault _\377_reduce_\357_ duM\002non\275-\266@vial\033\000c\337init_Z\000 l\377ane kern\357els \311  sr\377c/exogen\373/_\031\001s.pyx\371ug\002\236Aalloc\376\256  array \037data.\013\020\372#\314a\376\251cs.ALIVE\377ASCIIEEl\377lipsisK1\377K2K3K4LL\377ANESONOU\377TPSequen\353ce\233\204\001.\240\204\007XXS\277___Pyx\001\000D\377ict_Next\237Ref__\304$\350\000_\361_\231B%\000\002\004geti\227tem\r\001d0\001?\000fgunc\035\001\030\000st\365@\316)\001imp\301`3\001ma{in\003\002odulM\0027nam\002\003ewT\001\210 \377_checksu\200T\000\n\001?\004\025\001\307@\356 \037\001u\337npick?\000En\346 \005vt\260A\230\001qua\021lO\005\236E\247Fc\227\204\002\277\001\272D\023ex\314\001\266`_\203\005\302`\262\006\334\003\006.\007tes\327@_i\377s_corout\347ine\261`\257E_bu\377fferasyn\357cio.\032\006sba\273se\031\000ccl.\000_\376\204 traceba\377ckcountd\377ecimated\350\340\002Z\000\314\207\003e\250@ode\371e\344\000\302\205\002eperr\213or\272c.\272c\246@\251@e\377ndedffin\337flags\002\000tf\363orO\000\270\206\004ghha\277lfiidi%\000x\372\262As\000\002izejk\377k_onllas\357tmem\216\207\001met\376\211\207\001nn_step\375s\240Andimnp\277arobjp\261\000p\177oprecre\200 \375d\000\003_do_fu\347ll_\361C\202\000ranogian\n\022pa\305\001\376:\002_drivenq_ \017\022\003\037\thgod\001\370L\016\021\004J\tnomin\303alE""\017\021\005w\t\311\207\001iv\021er\017\021\005\245\010x\313\034\020\r-\013b\326\023x\375\005[\n\327\024x_\335\017\303x_\330\025\020\007\267\n\332\025x_\366\344\014gi\201`rrhs\014\000\000\312Whs\361L\333C\023\001\315N\000\013\007\034\006\306ON\000\310J^\000\277P\013\0100h\006\271P\233\000\273Khs\253X\013\017\002\305\005x\231\204\020F\002\236\204\tX\001\274\021\250L\300\177\001\275\022\241M\250\001\277\022\233Mun\367run\315\213\003_chu\377nkssampl\237esset\261\214\004\261\216\002s\377izestart\376\330\206\002topstru\377cttt_bad\377trajtvun\376\341\206\001updatev\377aluesvar\377iantwidt\377hxO\200\001\34078\377\360\014\000\005\013\210\047\220\377\036\230q\330\004\026\220m\377\2401\240E\250\021\250%\177\250q\260\006\260a\260\022\000\377\030\230\r\240Q\240h\250\377a\250u\260A\260V\270\3771\270A\330\004\007\200r\377\210\023\210E\220\023\220D\377\230\003\2301\330\010\016\210\377h\220a\320\027-\250Q\377\250i\260q\270\001\330\004\377\021\220\021\220&\230\001\230\377\030\320!3\2604\260v\377\270Q\270a\340\004\036\230\275a:\001u\210G\2203\000\r\377\210Q\330\010\022\220\"\220\367F\230!C\000\004\027\220z\377\240\026\240r\250\025\250b\377\260\002\260\"\260B\260b\377\270\006\270b\300\003\3002\277\300R\300r\310\021v\001t\377\2103\210a\330\010\t\330\357\004\025\220Q\001\001R\220r\337\230\025\230b\240r\000\026\220\177b\230\002\230\"\230Bc\001\337\026\220c\230\023\010\000b\240\361\007Q\0009\000\r\001\022\2302\230\315R\347\003c\230\000\n\004\023\025\220\275SO\000!\330\004\031\047\004r\235\240\203\000\027\220sa\002r\000\340\357\004\032\230$z\001\340\t\n\337\330\010\014\210A\211!b\220\377\002\220!\330\014\027\220q\336\234 5\240\002\240\n\000\023\220\3372\220R\220vy\002\014\020\257\220\005\220U\360\002\020\256\003%\377\230r\240\022\240;\250a_\330\020\024\220E\315\000a\217@\371\024\337\000\311\006e\2404\240q\357\250\005\250Q\007\0301\240A\277\240U\250!\330\0205\001e\372\226@\020p\003q\330\024\030\230\377\005\230U\240!\2401\330\377\030\033\2301\230E\240\025\377\240a\330\024\031\230\021\230""\331\047\317\000\216\000\001\330\000\002\014\r\352~\001B\306 \001~\n\026\220a\377\220u\230G\2402\240S\377\250\004\250A\250R\250r\373\260\025\235@\002\270+\300[\373\320P\223\000\023\2208\2304^\302\0029\250C\250e\013\034k\003\317\240q\330\034\200`\347\0023\240%c\346@a\347`\343E\001\213\002\360\016\276\305\000\230A\230Q\330\205&%\357\230q\240\001\253 2\240R\334\324B\342\0001\220C\220@#\230\361T\233@\342\017%\001q\330\030\032\272\343`57\000\021\240#7\000u\273\250B\344`\001\260\021O\007&\377\240\004\240C\240t\2501\370\245\047\0008a\022r\250\022\2502\343\250Q\345@\324F\262\001\023\240D#\250\001e\016\232A\347\003\023\225\0007\001\3775\260\003\2602\260Q\260\377c\270\022\2704\270r\300\377\022\3001\300C\300r\310\377\024\310R\310r\320QR\377\320RU\320UW\320W\177Y\320YZ\320Z[\300j}\027\275@A\230S\240\003\200aO\031\330\024\032\242\205\004\217i\034\346!\377\230b\240\002\240\"\240B\356\236@\022\2503\201\206\010\003\2702\253\270Rs\000\021\274e\022\214`V\322\315\000R\354@\324`2[\000\004\240\277A\240Q\330\034\037\241@\005.\250`\002\250&\306\206\002A\363a\365\205\003\357\034!\240\021Z\002b\250\003r7\002r\201@*\004V\2504\325`\177\022\2603\260d\270!\335\002\237\024\300Q\300aH\005\354A\026\373\250t\200 R\260s\270#\376\212\000s\300\"\300B\300b\343\310\001o\001\277\205\001\241\205\001\001\330 \371#\305\210\002\350!V\2604\260r\376\254 3\270d\300!\3004\256\250\"Q\310a\r\023c\317 3\236L\000\002\310\"\310\260\000\355\206\005s\374\251\004\372\205\001\024\027\220r\230\022\257\2301\330\030\311\210\001\030\317\204\010\037\377\230t\2408\2501\250As\250Q\270\210\006e\000&\240a\360\205\001\3574\230q\330\366\002(\250\"\276\370`c\260\022\2601\013\003%N\223\205\001 \240\005\267\206\001\371` \234!\347%\240u9\014\306\206\002S\230\001\327\330\024\025\333\206\002\330\271\207\t\023\220\3775\230\001\230\023\230C\230\350\335\206\013\334\206\001\213\211\001c\353\206\001\240q\250\375\002w\002b\260\001\330\014\021\377\220\021\330\004\010\210\001\210\001\021";
+    PyObject *data = __Pyx_DecompressString_LZSS(cstring, 2414, 3840);
     #define __Pyx_DecompressString_UNUSED
     if (unlikely(!data)) __PYX_ERR(0, 1, __pyx_L1_error)
     const char* const bytes = __Pyx_PyBytes_AsString(data);
     #if !CYTHON_ASSUME_SAFE_MACROS
     if (likely(bytes)); else { Py_DECREF(data); __PYX_ERR(0, 1, __pyx_L1_error) }
     #endif
-    #else /* compression: none (3355 bytes) */
-static const char bytes[] = " at 0x object>, .: <MemoryView of <contiguous and direct><contiguous and indirect><strided and direct or indirect><strided and direct><strided and indirect>>?Cannot assign to read-only memoryviewInvalid mode, expected \047c\047 or \047fortran\047, got Invalid shape in axis NoneNote that Cython is deliberately stricter than PEP-484 and rejects subclasses of builtin types. If you need to pass subclasses then set the \047annotation_typing\047 directive to False.add_notecollections.abcdisableenablegcisenabledno default __reduce__ due to non-trivial __cinit__no lane kernels for src/exogen/_lanes.pyxunable to allocate array data.unable to allocate shape and strides.ALIVEASCIIEEllipsisK1K2K3K4LLANESONOUTPSequenceView.MemoryViewXXS___Pyx_PyDict_NextRef__annotate____class____class_getitem____dict____func____getstate____import____main____module____name____new____pyx_checksum__pyx_state__pyx_type__pyx_unpickle_Enum__pyx_vtable____qualname____reduce____reduce_cython____reduce_ex____set_name____setstate____setstate_cython____test___is_coroutineabcallocate_bufferasyncio.coroutinesbasebufccline_in_tracebackcountdecimatedtype_is_objecteencodeenumerateeperrorexogen._lanesffinflagsflatformatfortranghhalfiidindexitemsitemsizejkk_onllastmemviewmetmodenn_stepsnamendimnparobjpackpoprecrecord_record_do_full_state_lagrangianrecord_do_full_state_paperrecord_driven_lagrangianrecord_driven_paperrecord_hgo_do_lagrangianrecord_hgo_do_paperrecord_nominal_lagrangianrecord_nominal_paperrecord_passive_lagrangianrecord_passive_paperregisterrhs_rhs_do_full_state_lagrangianrhs_do_full_state_paperrhs_driven_lagrangianrhs_driven_paperrhs_hgo_do_lagrangianrhs_hgo_do_paperrhs_nominal_lagrangianrhs_nominal_paperrhs_passive_lagrangianrhs_passive_paperrunrun_lanes_chunkssamplessetdefaultshapesizestartstepstopstructtt_badtrajtvunpackupdatevaluesvariantwidthxO\200\001\360\016\000\005\027\220m\2401\240F\250!\2506\260\021\260!\330\004\030\230\r\240Q\240i\250q\260\006\260a\260q\330\004\007\200r\210\023\210E\220""\023\220D\230\003\2301\330\010\016\210h\220a\320\027-\250Q\250i\260q\270\001\330\004\021\220\021\220&\230\001\230\030\320!3\2604\260v\270Q\270a\340\004\036\230a\330\004\007\200u\210G\2201\330\010\r\210Q\330\010\022\220\"\220F\230!\2301\330\004\027\220z\240\026\240r\250\025\250b\260\002\260\"\260B\260b\270\006\270b\300\003\3002\300R\300r\310\021\330\004\007\200t\2103\210a\330\010\t\330\004\025\220Q\330\004\025\220R\220r\230\025\230b\240\001\330\004\026\220b\230\002\230\"\230B\230a\330\004\026\220c\230\023\230B\230b\240\007\240r\250\021\330\004\026\220c\230\022\2302\230R\230q\330\004\026\220c\230\022\2302\230R\230q\330\004\026\220c\230\022\2302\230R\230q\330\004\026\220c\230\022\2302\230R\230q\330\004\025\220S\230\002\230!\330\004\031\230\022\2302\230R\230r\240\021\330\004\027\220s\230\"\230B\230b\240\001\340\004\032\230$\230b\240\001\340\t\n\330\010\014\210A\330\010\016\210b\220\002\220!\330\014\027\220q\230\003\2305\240\002\240!\330\014\023\2202\220R\220v\230R\230q\330\014\020\220\005\220U\230!\2301\330\020\026\220b\230\002\230%\230r\240\022\240;\250a\330\020\024\220E\230\025\230a\230q\330\024\025\220Q\220b\230\002\230\"\230B\230e\2404\240q\250\005\250Q\330\020\024\220E\230\025\230a\230q\330\024\025\220Q\220b\230\002\230\"\230B\230e\2401\240A\240U\250!\330\020\025\220Q\220e\2301\330\020\023\2202\220R\220q\330\024\030\230\005\230U\240!\2401\330\030\033\2301\230E\240\025\240a\330\024\031\230\021\230\047\240\021\330\014\020\220\001\330\014\020\220\001\330\014\r\330\020\024\220B\220b\230\001\330\020\024\220E\230\025\230a\230q\330\024\026\220a\220u\230G\2402\240S\250\004\250A\250R\250r\260\025\260b\270\002\270+\300[\320PQ\330\020\023\2208\2304\230r\240\022\2409\250C\250q\330\024\030\230\005\230U\240!\2401\330\030\034\230E\240\025\240a\240q\330\034\036\230a\230r\240\022\2403\240c\250\025\250a\250q\260\002\260\"\260B\260b\270\001\330\024\031\230\021\330\020\024\220E\230\025\230a\230q\330\024\025\220Q\220e\2301\230A\230Q\330\024\025\220Q\220b\230\002\230%\230q\240\001\240""\022\2402\240R\240r\250\021\330\020\023\2201\220C\220s\230#\230T\240\021\330\020\023\2202\220R\220q\330\024\030\230\005\230U\240!\2402\240R\240q\330\030\032\230!\2305\240\001\240\021\240#\240R\240u\250B\250b\260\001\260\021\330\024\025\220Q\220b\230\002\230&\240\004\240C\240t\2501\330\024\030\230\005\230U\240!\2402\240R\240q\330\030\032\230!\2305\240\001\240\021\240#\240R\240u\250B\250b\260\001\260\021\330\024\025\220Q\220b\230\002\230&\240\004\240C\240t\2501\330\024\030\230\005\230U\240!\2402\240R\240q\330\030\032\230!\2305\240\001\240\021\240#\240R\240r\250\022\2502\250Q\250a\330\024\025\220Q\220b\230\002\230#\230T\240\023\240D\250\001\330\024\030\230\005\230U\240!\2402\240R\240q\330\030\031\230\021\230%\230q\240\001\240\023\240C\240r\250\022\2505\260\003\2602\260Q\260c\270\022\2704\270r\300\022\3001\300C\300r\310\024\310R\310r\320QR\320RU\320UW\320WY\320YZ\320Z[\330\020\024\220E\230\025\230a\230q\330\024\027\220u\230A\230S\240\003\2401\330\030\031\330\024\032\230\"\230B\230a\330\024\030\230\005\230U\240!\2401\330\030\034\230A\230Q\230b\240\002\240\"\240B\240c\250\022\2503\250b\260\002\260\"\260B\260b\270\003\2702\270R\270r\300\021\330\030\033\2301\230E\240\022\2402\240V\2502\250R\250q\330\030\033\2302\230S\240\004\240A\240Q\330\034\037\230q\240\005\240S\250\002\250&\260\002\260\"\260A\330\030\033\2302\230R\230q\330\034!\240\021\240\"\240B\240b\250\003\2502\250R\250r\260\021\330\034\037\230q\240\005\240V\2504\250r\260\022\2603\260d\270!\2704\270r\300\024\300Q\300a\330\034\037\230q\240\005\240R\240r\250\026\250t\2602\260R\260s\270#\270R\270s\300\"\300B\300b\310\001\330\034\037\230r\240\022\2404\240q\250\001\330 #\2401\240E\250\022\2502\250V\2604\260r\270\022\2703\270d\300!\3004\300r\310\024\310Q\310a\330 #\2401\240E\250\022\2502\250V\2604\260r\270\022\2703\270c\300\022\3003\300b\310\002\310\"\310A\330\030\031\230\022\2302\230R\230s\240\"\240B\240b\250\005\250Q\330\024\027\220r\230\022\2301\330\030\036\230a\330\030\034\230E\240\025\240a\240q\330\034\037\230t\2408""\2501\250A\250Q\250b\260\002\260\"\260B\260a\330 &\240a\330\030\033\2304\230q\330\034!\240\021\240(\250\"\250B\250c\260\022\2601\330\034!\240\021\240%\240q\330\034 \240\005\240U\250!\2501\330 !\240\021\240%\240u\250A\250Q\250b\260\002\260\"\260B\260a\330\020\023\2202\220S\230\001\330\024\025\330\020\025\220Q\330\014\020\220\005\220U\230!\2301\330\020\023\2205\230\001\230\023\230C\230q\330\024\030\230\005\230U\240!\2401\330\030\031\230\021\230\"\230B\230c\240\025\240a\240q\250\002\250\"\250B\250b\260\001\330\014\021\220\021\330\004\010\210\001\210\021";
+    #else /* compression: none (3840 bytes) */
+static const char bytes[] = " at 0x object>, .: <MemoryView of <contiguous and direct><contiguous and indirect><strided and direct or indirect><strided and direct><strided and indirect>>?Cannot assign to read-only memoryviewInvalid mode, expected \047c\047 or \047fortran\047, got Invalid shape in axis NoneNote that Cython is deliberately stricter than PEP-484 and rejects subclasses of builtin types. If you need to pass subclasses then set the \047annotation_typing\047 directive to False.add_notecollections.abcdisableenablegcisenabledno default __reduce__ due to non-trivial __cinit__no lane kernels for src/exogen/_lanes.pyxunable to allocate array data.unable to allocate shape and strides.ALIVEASCIIEEllipsisK1K2K3K4LLANESONOUTPSequenceView.MemoryViewXXS___Pyx_PyDict_NextRef__annotate____class____class_getitem____dict____func____getstate____import____main____module____name____new____pyx_checksum__pyx_state__pyx_type__pyx_unpickle_Enum__pyx_vtable____qualname____reduce____reduce_cython____reduce_ex____set_name____setstate____setstate_cython____test___is_coroutineabcallocate_bufferasyncio.coroutinesbasebufccline_in_tracebackcountdecimatedtype_is_objecteencodeenumerateeperrorexogen._lanesextextendedffinflagsflatformatfortranghhalfiidindexitemsitemsizejkk_onllastmemviewmetmodenn_stepsnamendimnparobjpackpoprecrecordrecord_do_full_state_lagrangianrecord_do_full_state_paperrecord_driven_lagrangianrecord_driven_paperrecord_hgo_do_lagrangianrecord_hgo_do_paperrecord_nominal_lagrangianrecord_nominal_paperrecord_passive_lagrangianrecord_passive_paperrecordx_do_full_state_lagrangianrecordx_do_full_state_paperrecordx_driven_lagrangianrecordx_driven_paperrecordx_hgo_do_lagrangianrecordx_hgo_do_paperrecordx_nominal_lagrangianrecordx_nominal_paperrecordx_passive_lagrangianrecordx_passive_paperregisterrhsrhs_do_full_state_lagrangianrhs_do_full_state_paperrhs_driven_lagrangianrhs_driven_paperrhs_hgo_do_lagrangianrhs_hgo_do_paperrhs_nominal_lagrangianrhs_nominal_paperrhs_passive_lagrangianrhs_passive_paperrhsx_do_f""ull_state_lagrangianrhsx_do_full_state_paperrhsx_driven_lagrangianrhsx_driven_paperrhsx_hgo_do_lagrangianrhsx_hgo_do_paperrhsx_nominal_lagrangianrhsx_nominal_paperrhsx_passive_lagrangianrhsx_passive_paperrunrun_lanes_chunkssamplessetdefaultshapesizestartstepstopstructtt_badtrajtvunpackupdatevaluesvariantwidthxO\200\001\34078\360\014\000\005\013\210\047\220\036\230q\330\004\026\220m\2401\240E\250\021\250%\250q\260\006\260a\260q\330\004\030\230\r\240Q\240h\250a\250u\260A\260V\2701\270A\330\004\007\200r\210\023\210E\220\023\220D\230\003\2301\330\010\016\210h\220a\320\027-\250Q\250i\260q\270\001\330\004\021\220\021\220&\230\001\230\030\320!3\2604\260v\270Q\270a\340\004\036\230a\330\004\007\200u\210G\2201\330\010\r\210Q\330\010\022\220\"\220F\230!\2301\330\004\027\220z\240\026\240r\250\025\250b\260\002\260\"\260B\260b\270\006\270b\300\003\3002\300R\300r\310\021\330\004\007\200t\2103\210a\330\010\t\330\004\025\220Q\330\004\025\220R\220r\230\025\230b\240\001\330\004\026\220b\230\002\230\"\230B\230a\330\004\026\220c\230\023\230B\230b\240\007\240r\250\021\330\004\026\220c\230\022\2302\230R\230q\330\004\026\220c\230\022\2302\230R\230q\330\004\026\220c\230\022\2302\230R\230q\330\004\026\220c\230\022\2302\230R\230q\330\004\025\220S\230\002\230!\330\004\031\230\022\2302\230R\230r\240\021\330\004\027\220s\230\"\230B\230b\240\001\340\004\032\230$\230b\240\001\340\t\n\330\010\014\210A\330\010\016\210b\220\002\220!\330\014\027\220q\230\003\2305\240\002\240!\330\014\023\2202\220R\220v\230R\230q\330\014\020\220\005\220U\230!\2301\330\020\026\220b\230\002\230%\230r\240\022\240;\250a\330\020\024\220E\230\025\230a\230q\330\024\025\220Q\220b\230\002\230\"\230B\230e\2404\240q\250\005\250Q\330\020\024\220E\230\025\230a\230q\330\024\025\220Q\220b\230\002\230\"\230B\230e\2401\240A\240U\250!\330\020\025\220Q\220e\2301\330\020\023\2202\220R\220q\330\024\030\230\005\230U\240!\2401\330\030\033\2301\230E\240\025\240a\330\024\031\230\021\230\047\240\021\330\014\020\220\001\330\014\020\220\001\330""\014\r\330\020\024\220B\220b\230\001\330\020\024\220E\230\025\230a\230q\330\024\026\220a\220u\230G\2402\240S\250\004\250A\250R\250r\260\025\260b\270\002\270+\300[\320PQ\330\020\023\2208\2304\230r\240\022\2409\250C\250q\330\024\030\230\005\230U\240!\2401\330\030\034\230E\240\025\240a\240q\330\034\036\230a\230r\240\022\2403\240c\250\025\250a\250q\260\002\260\"\260B\260b\270\001\330\024\031\230\021\330\020\024\220E\230\025\230a\230q\330\024\025\220Q\220e\2301\230A\230Q\330\024\025\220Q\220b\230\002\230%\230q\240\001\240\022\2402\240R\240r\250\021\330\020\023\2201\220C\220s\230#\230T\240\021\330\020\023\2202\220R\220q\330\024\030\230\005\230U\240!\2402\240R\240q\330\030\032\230!\2305\240\001\240\021\240#\240R\240u\250B\250b\260\001\260\021\330\024\025\220Q\220b\230\002\230&\240\004\240C\240t\2501\330\024\030\230\005\230U\240!\2402\240R\240q\330\030\032\230!\2305\240\001\240\021\240#\240R\240u\250B\250b\260\001\260\021\330\024\025\220Q\220b\230\002\230&\240\004\240C\240t\2501\330\024\030\230\005\230U\240!\2402\240R\240q\330\030\032\230!\2305\240\001\240\021\240#\240R\240r\250\022\2502\250Q\250a\330\024\025\220Q\220b\230\002\230#\230T\240\023\240D\250\001\330\024\030\230\005\230U\240!\2402\240R\240q\330\030\031\230\021\230%\230q\240\001\240\023\240C\240r\250\022\2505\260\003\2602\260Q\260c\270\022\2704\270r\300\022\3001\300C\300r\310\024\310R\310r\320QR\320RU\320UW\320WY\320YZ\320Z[\330\020\024\220E\230\025\230a\230q\330\024\027\220u\230A\230S\240\003\2401\330\030\031\330\024\032\230\"\230B\230a\330\024\030\230\005\230U\240!\2401\330\030\034\230A\230Q\230b\240\002\240\"\240B\240c\250\022\2503\250b\260\002\260\"\260B\260b\270\003\2702\270R\270r\300\021\330\030\033\2301\230E\240\022\2402\240V\2502\250R\250q\330\030\033\2302\230S\240\004\240A\240Q\330\034\037\230q\240\005\240S\250\002\250&\260\002\260\"\260A\330\030\033\2302\230R\230q\330\034!\240\021\240\"\240B\240b\250\003\2502\250R\250r\260\021\330\034\037\230q\240\005\240V\2504\250r\260\022\2603\260d\270!\2704\270r\300""\024\300Q\300a\330\034\037\230q\240\005\240R\240r\250\026\250t\2602\260R\260s\270#\270R\270s\300\"\300B\300b\310\001\330\034\037\230r\240\022\2404\240q\250\001\330 #\2401\240E\250\022\2502\250V\2604\260r\270\022\2703\270d\300!\3004\300r\310\024\310Q\310a\330 #\2401\240E\250\022\2502\250V\2604\260r\270\022\2703\270c\300\022\3003\300b\310\002\310\"\310A\330\030\031\230\022\2302\230R\230s\240\"\240B\240b\250\005\250Q\330\024\027\220r\230\022\2301\330\030\036\230a\330\030\034\230E\240\025\240a\240q\330\034\037\230t\2408\2501\250A\250Q\250b\260\002\260\"\260B\260a\330 &\240a\330\030\033\2304\230q\330\034!\240\021\240(\250\"\250B\250c\260\022\2601\330\034!\240\021\240%\240q\330\034 \240\005\240U\250!\2501\330 !\240\021\240%\240u\250A\250Q\250b\260\002\260\"\260B\260a\330\020\023\2202\220S\230\001\330\024\025\330\020\025\220Q\330\014\020\220\005\220U\230!\2301\330\020\023\2205\230\001\230\023\230C\230q\330\024\030\230\005\230U\240!\2401\330\030\031\230\021\230\"\230B\230c\240\025\240a\240q\250\002\250\"\250B\250b\260\001\330\014\021\220\021\330\004\010\210\001\210\021";
     PyObject *data = NULL;
     #define __Pyx_DecompressString_UNUSED
     #define __Pyx_DecompressString_LZSS_UNUSED
     #endif
     PyObject **stringtab = __pyx_mstate->__pyx_string_tab;
     Py_ssize_t pos = 0;
-    for (int i = 0; i < 164; i++) {
+    for (int i = 0; i < 187; i++) {
       Py_ssize_t bytes_length = str_length_index[i].length;
       PyObject *string = PyUnicode_DecodeUTF8(bytes + pos, bytes_length, NULL);
-      if (likely(string) && i >= 29) PyUnicode_InternInPlace(&string);
+      if (likely(string) && i >= 30) PyUnicode_InternInPlace(&string);
       if (unlikely(!string)) {
         Py_XDECREF(data);
         __PYX_ERR(0, 1, __pyx_L1_error)
@@ -22911,8 +23677,8 @@ static const char bytes[] = " at 0x object>, .: <MemoryView of <contiguous and d
       stringtab[i] = string;
       pos += bytes_length;
     }
-    for (int i = 164; i < 166; i++) {
-      Py_ssize_t bytes_length = bytes_length_index[i-164].length;
+    for (int i = 187; i < 189; i++) {
+      Py_ssize_t bytes_length = bytes_length_index[i-187].length;
       PyObject *string = PyBytes_FromStringAndSize(bytes + pos, bytes_length);
       stringtab[i] = string;
       pos += bytes_length;
@@ -22922,14 +23688,14 @@ static const char bytes[] = " at 0x object>, .: <MemoryView of <contiguous and d
       }
     }
     Py_XDECREF(data);
-    for (Py_ssize_t i = 0; i < 166; i++) {
+    for (Py_ssize_t i = 0; i < 189; i++) {
       if (unlikely(PyObject_Hash(stringtab[i]) == -1)) {
         __PYX_ERR(0, 1, __pyx_L1_error)
       }
     }
     #if CYTHON_IMMORTAL_CONSTANTS
     {
-      PyObject **table = stringtab + 164;
+      PyObject **table = stringtab + 187;
       for (Py_ssize_t i=0; i<2; ++i) {
         #if PY_VERSION_HEX >= 0x030F0000
         PyUnstable_SetImmortal(table[i]);
@@ -23017,9 +23783,9 @@ static int __Pyx_CreateCodeObjects(__pyx_mstatetype *__pyx_mstate) {
   PyObject* tuple_dedup_map = PyDict_New();
   if (unlikely(!tuple_dedup_map)) return -1;
   {
-    const __Pyx_PyCode_New_function_description descr = {13, 0, 0, 46, (unsigned int)(CO_OPTIMIZED|CO_NEWLOCALS), 18};
-    PyObject* const varnames[] = {__pyx_mstate->__pyx_n_u_mode, __pyx_mstate->__pyx_n_u_variant, __pyx_mstate->__pyx_n_u_flat, __pyx_mstate->__pyx_n_u_x, __pyx_mstate->__pyx_n_u_h, __pyx_mstate->__pyx_n_u_n_steps, __pyx_mstate->__pyx_n_u_k_on, __pyx_mstate->__pyx_n_u_decimate, __pyx_mstate->__pyx_n_u_traj, __pyx_mstate->__pyx_n_u_met, __pyx_mstate->__pyx_n_u_t_bad, __pyx_mstate->__pyx_n_u_start, __pyx_mstate->__pyx_n_u_stop, __pyx_mstate->__pyx_n_u_f, __pyx_mstate->__pyx_n_u_rec, __pyx_mstate->__pyx_n_u_n, __pyx_mstate->__pyx_n_u_L, __pyx_mstate->__pyx_n_u_npar, __pyx_mstate->__pyx_n_u_tv, __pyx_mstate->__pyx_n_u_samples, __pyx_mstate->__pyx_n_u_buf, __pyx_mstate->__pyx_n_u_P, __pyx_mstate->__pyx_n_u_X, __pyx_mstate->__pyx_n_u_K1, __pyx_mstate->__pyx_n_u_K2, __pyx_mstate->__pyx_n_u_K3, __pyx_mstate->__pyx_n_u_K4, __pyx_mstate->__pyx_n_u_XS, __pyx_mstate->__pyx_n_u_ON, __pyx_mstate->__pyx_n_u_E, __pyx_mstate->__pyx_n_u_ALIVE, __pyx_mstate->__pyx_n_u_OUT, __pyx_mstate->__pyx_n_u_g, __pyx_mstate->__pyx_n_u_i, __pyx_mstate->__pyx_n_u_j, __pyx_mstate->__pyx_n_u_l, __pyx_mstate->__pyx_n_u_run, __pyx_mstate->__pyx_n_u_last, __pyx_mstate->__pyx_n_u_s, __pyx_mstate->__pyx_n_u_k, __pyx_mstate->__pyx_n_u_width, __pyx_mstate->__pyx_n_u_t, __pyx_mstate->__pyx_n_u_half, __pyx_mstate->__pyx_n_u_e, __pyx_mstate->__pyx_n_u_ep, __pyx_mstate->__pyx_n_u_fin};
-    __pyx_mstate_global->__pyx_codeobj_tab[0] = __Pyx_PyCode_New(descr, varnames, __pyx_mstate->__pyx_kp_u_src_exogen__lanes_pyx, __pyx_mstate->__pyx_n_u_run_lanes_chunk, __pyx_mstate->__pyx_kp_b_iso88591_m1F_6_Qiq_aq_r_E_D_1_ha_Qiq_34v, tuple_dedup_map); if (unlikely(!__pyx_mstate_global->__pyx_codeobj_tab[0])) goto bad;
+    const __Pyx_PyCode_New_function_description descr = {14, 0, 0, 48, (unsigned int)(CO_OPTIMIZED|CO_NEWLOCALS), 18};
+    PyObject* const varnames[] = {__pyx_mstate->__pyx_n_u_mode, __pyx_mstate->__pyx_n_u_variant, __pyx_mstate->__pyx_n_u_flat, __pyx_mstate->__pyx_n_u_x, __pyx_mstate->__pyx_n_u_h, __pyx_mstate->__pyx_n_u_n_steps, __pyx_mstate->__pyx_n_u_k_on, __pyx_mstate->__pyx_n_u_decimate, __pyx_mstate->__pyx_n_u_traj, __pyx_mstate->__pyx_n_u_met, __pyx_mstate->__pyx_n_u_t_bad, __pyx_mstate->__pyx_n_u_start, __pyx_mstate->__pyx_n_u_stop, __pyx_mstate->__pyx_n_u_extended, __pyx_mstate->__pyx_n_u_ext, __pyx_mstate->__pyx_n_u_f, __pyx_mstate->__pyx_n_u_rec, __pyx_mstate->__pyx_n_u_n, __pyx_mstate->__pyx_n_u_L, __pyx_mstate->__pyx_n_u_npar, __pyx_mstate->__pyx_n_u_tv, __pyx_mstate->__pyx_n_u_samples, __pyx_mstate->__pyx_n_u_buf, __pyx_mstate->__pyx_n_u_P, __pyx_mstate->__pyx_n_u_X, __pyx_mstate->__pyx_n_u_K1, __pyx_mstate->__pyx_n_u_K2, __pyx_mstate->__pyx_n_u_K3, __pyx_mstate->__pyx_n_u_K4, __pyx_mstate->__pyx_n_u_XS, __pyx_mstate->__pyx_n_u_ON, __pyx_mstate->__pyx_n_u_E, __pyx_mstate->__pyx_n_u_ALIVE, __pyx_mstate->__pyx_n_u_OUT, __pyx_mstate->__pyx_n_u_g, __pyx_mstate->__pyx_n_u_i, __pyx_mstate->__pyx_n_u_j, __pyx_mstate->__pyx_n_u_l, __pyx_mstate->__pyx_n_u_run, __pyx_mstate->__pyx_n_u_last, __pyx_mstate->__pyx_n_u_s, __pyx_mstate->__pyx_n_u_k, __pyx_mstate->__pyx_n_u_width, __pyx_mstate->__pyx_n_u_t, __pyx_mstate->__pyx_n_u_half, __pyx_mstate->__pyx_n_u_e, __pyx_mstate->__pyx_n_u_ep, __pyx_mstate->__pyx_n_u_fin};
+    __pyx_mstate_global->__pyx_codeobj_tab[0] = __Pyx_PyCode_New(descr, varnames, __pyx_mstate->__pyx_kp_u_src_exogen__lanes_pyx, __pyx_mstate->__pyx_n_u_run_lanes_chunk, __pyx_mstate->__pyx_kp_b_iso88591_78_q_m1E_q_aq_QhauAV1A_r_E_D_1, tuple_dedup_map); if (unlikely(!__pyx_mstate_global->__pyx_codeobj_tab[0])) goto bad;
   }
   Py_DECREF(tuple_dedup_map);
   return 0;

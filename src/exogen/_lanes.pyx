@@ -17,13 +17,15 @@ cdef enum:
 
 def run_lanes_chunk(str mode, str variant, double[:, ::1] flat, double[:, ::1] x, double h, long n_steps,
                     long[::1] k_on, long decimate, traj, double[:, ::1] met, double[::1] t_bad,
-                    Py_ssize_t start, Py_ssize_t stop):
+                    Py_ssize_t start, Py_ssize_t stop, bint extended=False):
     """Runs start..stop in groups of EXO_LANES, in place on x (N, n), met (N, 12), t_bad (N,), traj or None.
 
-    flat: (N, n_params) the parameter records as doubles (PARAMS_DTYPE viewed as float64).
+    flat: (N, n_params) the parameter records as doubles (PARAMS_DTYPE viewed as float64);
+    extended: use the kernels with plant friction and actuator limits (rhsx_, recordx_).
     """
-    cdef lanes_fn f = lanes_pointer(f"rhs_{mode}_{variant}")
-    cdef lanes_fn rec = lanes_pointer(f"record_{mode}_{variant}")
+    ext = "x" if extended else ""
+    cdef lanes_fn f = lanes_pointer(f"rhs{ext}_{mode}_{variant}")
+    cdef lanes_fn rec = lanes_pointer(f"record{ext}_{mode}_{variant}")
     if f == NULL or rec == NULL:
         raise KeyError(f"no lane kernels for {mode!r}, {variant!r}")
     cdef int n = x.shape[1], L = EXO_LANES, npar = flat.shape[1]

@@ -85,7 +85,8 @@ def simulate_batch(scenario, params, threads=1, trajectories=False, decimate=1, 
     k_on = np.ascontiguousarray(np.rint(params["t_on"] / scenario.h), dtype=np.int_)
     if simd:
         flat = np.ascontiguousarray(params.view(np.float64).reshape(n, -1))
-        runner, first = _lanes.run_lanes_chunk, flat
+        ext = any(_core.extended(p) for p in params)     # one kernel family for the whole batch
+        runner, first = (lambda *a: _lanes.run_lanes_chunk(*a, ext)), flat
         step = _lanes.LANES
     else:
         runner, first, step = _core.run_batch_chunk, params, 1

@@ -29,8 +29,22 @@ def channels(result):
     return out
 
 
+SATURATION = "actuator saturation"
+
+
+def saturation(result):
+    """Per joint, the fraction of samples with the torque at its limit (None without actuator.tau_max)."""
+    tau_max = result.scenario.params()["tau_max"]
+    if not np.isfinite(tau_max).any():
+        return None
+    return (np.abs(result.tau) >= tau_max * (1 - 1e-12)).mean(axis=0).tolist()
+
+
 def metrics(result):
-    """{channel: {"whole run": indices, "t >= t_on": indices}} for the result's channels."""
+    """{channel: {"whole run": indices, "t >= t_on": indices}} for the result's channels.
+
+    With actuator.tau_max, also {"actuator saturation": {"fraction of samples at the limit": [j1, j2]}}.
+    """
     t, t_on = result.t, result.scenario.t_on
     after = t >= t_on
     out = {}
@@ -38,6 +52,9 @@ def metrics(result):
         out[name] = {"whole run": indices(t, e)}
         if after.any():
             out[name]["t >= t_on"] = indices(t[after], e[after])
+    sat = saturation(result)
+    if sat is not None:
+        out[SATURATION] = {"fraction of samples at the limit": sat}
     return out
 
 
@@ -45,6 +62,8 @@ def table(m):
     """The metrics as a text table, the paper's Table 2 beside the disturbance rows."""
     rows = [f"{'signal':52s} {'window':10s} {'joint':>5s} {'IAE':>11s} {'ISE':>11s} {'RMSE':>11s}"]
     for name, windows in m.items():
+        if name == SATURATION:
+            continue
         for window, ix in windows.items():
             for j in range(len(ix["IAE"])):
                 row = (f"{name:52s} {window:10s} {j + 1:5d} {ix['IAE'][j]:11.4g} {ix['ISE'][j]:11.4g} "
@@ -52,4 +71,8 @@ def table(m):
                 if name.startswith("disturbance") and window == "whole run" and j == 0:
                     row += "   paper Table 2: IAE {IAE}, ISE {ISE}, RMSE {RMSE}".format(**PAPER_TABLE_2)
                 rows.append(row)
+    if SATURATION in m:
+        frac = m[SATURATION]["fraction of samples at the limit"]
+        rows.append(f"{SATURATION}: torque at its limit in " + ", ".join(
+            f"{100 * f:.1f} % of samples (joint {j + 1})" for j, f in enumerate(frac)))
     return "\n".join(rows)

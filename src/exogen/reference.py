@@ -21,7 +21,8 @@ def prepare(params):
         m = p[where]
         setattr(P, where, SimpleNamespace(**{f"{k}{i + 1}": get(m[k][..., i]) for k in "mldI" for i in range(2)},
                                           g=get(m["g"])))
-    for k in ("kp", "kd", "alpha", "theta", "ref_amp", "ref_freq", "ref_offset", "tau_load"):
+    for k in ("kp", "kd", "alpha", "theta", "ref_amp", "ref_freq", "ref_offset", "tau_load", "friction_b",
+              "friction_fc", "tau_max"):
         for i in range(2):
             setattr(P, f"{k}{i + 1}", get(p[k][..., i]))
     for k in ("k", "r"):
@@ -29,7 +30,10 @@ def prepare(params):
             for j in range(2):
                 setattr(P, f"{k}{i + 1}{j + 1}", get(p[k][..., i, j]))
     P.beta = get(p["hgo_uses_tauhat"])
+    P.eps = get(p["friction_eps"])
     P.sin, P.cos = (math.sin, math.cos) if one else (np.sin, np.cos)
+    P.tanh = math.tanh if one else np.tanh
+    P.clip = (lambda x, m: min(max(x, -m), m)) if one else (lambda x, m: np.minimum(np.maximum(x, -m), m))
     return P
 
 
@@ -95,15 +99,19 @@ def closed_loop(mode, variant, t, s, P, on):
     Mc11, Mc12, Mc22, cc1, cc2, Gc1, Gc2 = model_terms(P, P.ctrl, variant, qc1, wc1, qc2, wc2)
     if mode == "passive":
         tau1 = tau2 = 0.0 * q1
+    elif mode == "driven":
+        tau1, tau2 = P.clip(s[4], P.tau_max1), P.clip(s[5], P.tau_max2)       # the held torque, limited
     else:
         v1 = qd1_ddot - P.kd1 * (wc1 - qd1_dot) - P.kp1 * (qc1 - qd1) - th1  # eq. 18, 29
         v2 = qd2_ddot - P.kd2 * (wc2 - qd2_dot) - P.kp2 * (qc2 - qd2) - th2
-        tau1 = Mc11 * v1 + Mc12 * v2 + cc1 + Gc1                               # eq. 19, 28
-        tau2 = Mc12 * v1 + Mc22 * v2 + cc2 + Gc2
+        tau1 = P.clip(Mc11 * v1 + Mc12 * v2 + cc1 + Gc1, P.tau_max1)          # eq. 19, 28; actuator limit
+        tau2 = P.clip(Mc12 * v1 + Mc22 * v2 + cc2 + Gc2, P.tau_max2)
     td1, td2 = interaction_torque(P, q1, q1dot, q2, q2dot, on)
     M11, M12, M22, c1, c2, G1, G2 = model_terms(P, P.plant, variant, q1, q1dot, q2, q2dot)
-    a1, a2 = solve(M11, M12, M22, tau1 + td1 - c1 - G1, tau2 + td2 - c2 - G2)  # eq. 1
-    d = [q1dot, a1, q2dot, a2]
+    f1 = P.friction_b1 * q1dot + P.friction_fc1 * P.tanh(q1dot / P.eps)        # unmodelled plant friction
+    f2 = P.friction_b2 * q2dot + P.friction_fc2 * P.tanh(q2dot / P.eps)
+    a1, a2 = solve(M11, M12, M22, tau1 + td1 - c1 - G1 - f1, tau2 + td2 - c2 - G2 - f2)  # eq. 1
+    d = [q1dot, a1, q2dot, a2] + ([0.0 * q1, 0.0 * q1] if mode == "driven" else [])
     if has_do:
         Phi1, Phi2 = solve(Mc11, Mc12, Mc22, tau1 - cc1 - Gc1, tau2 - cc2 - Gc2)  # eq. 10
         if mode == "hgo_do":

@@ -55,7 +55,10 @@ SCHEMA = {
     "model": Field("choice", "model variant (DESIGN.md section 2)", choices=("lagrangian", "paper")),
     "gains": Field("choice", "gain set (DESIGN.md section 5)", choices=GAIN_SETS),
     "parameters": LINK,
-    "plant": LINK,
+    "plant": {**LINK, "friction_b": Field("joints", "unmodelled viscous friction b [N m s/rad]", 0.0),
+              "friction_fc": Field("joints", "unmodelled Coulomb friction Fc [N m], as Fc tanh(qdot/eps)", 0.0),
+              "friction_eps": _pos("velocity scale eps of the smooth Coulomb term [rad/s]", "number")},
+    "actuator": {"tau_max": _pos("actuator limit |tau| <= tau_max [N m]; absent: none")},
     "reference": {"amp": Field("joints", "reference amplitude [rad]"),
                   "freq": Field("joints", "reference frequency [rad/s]"),
                   "offset": Field("joints", "reference offset [rad]")},
@@ -83,7 +86,8 @@ SCHEMA = {
                "seed": Field("number", "seed of the angle noise", 0.0)},
 }
 
-OPTIONAL_SECTIONS = ("plant", "sensor")
+OPTIONAL_SECTIONS = ("plant", "sensor", "actuator")
+FRICTION_DEFAULTS = {"friction_b": [0.0] * N_JOINTS, "friction_fc": [0.0] * N_JOINTS, "friction_eps": 0.01}
 
 
 class Where:
@@ -356,7 +360,7 @@ class Scenario:
                 if k in c:
                     fail(f"controller.{k}", f"only used with gains = 'custom' (gains is {self.data['gains']!r})")
         for section in ("parameters", "plant"):
-            link = {**self.data["parameters"], **self.data.get(section, {})}
+            link = {**self.data["parameters"], **{k: v for k, v in self.data.get(section, {}).items() if k in LINK}}
             for i in range(N_JOINTS):
                 if link["d"][i] > link["l"][i]:
                     fail(f"{section}.d[{i}]", f"centre of mass beyond the link: d = {link['d'][i]:g} > "
@@ -416,6 +420,9 @@ class Scenario:
         p["tau_load"] = self.data["disturbance"]["tau_load"]
         p["t_on"] = self.t_on
         p["hgo_uses_tauhat"] = 1.0 if c["hgo_uses_tauhat"] else 0.0
+        for k, default in FRICTION_DEFAULTS.items():
+            p[k] = plant.get(k, default)
+        p["tau_max"] = self.data.get("actuator", {}).get("tau_max", [np.inf] * N_JOINTS)
         return p
 
     def params(self):
