@@ -248,7 +248,8 @@ def saturate(tau):
     return sp.Matrix([fmin(fmax(tau[i], -TAU_MAX[i]), TAU_MAX[i]) for i in range(N)])
 
 
-MODES = {"passive": 2 * N, "driven": 3 * N, "nominal": 2 * N, "do_full_state": 3 * N, "hgo_do": 5 * N}
+MODES = {"passive": 2 * N, "driven": 3 * N, "nominal": 2 * N, "do_full_state": 3 * N, "hgo_do": 5 * N,
+         "do_full_state_momentum": 3 * N, "hgo_do_momentum": 5 * N}
 
 
 def state_layout(mode):
@@ -257,7 +258,9 @@ def state_layout(mode):
     xhat = interleave([f"qhat{i + 1}" for i in range(N)], [f"what{i + 1}" for i in range(N)])
     z = [f"z{i + 1}" for i in range(N)]
     u = [f"u{i + 1}" for i in range(N)]
-    return {"passive": x, "driven": x + u, "nominal": x, "do_full_state": x + z, "hgo_do": x + xhat + z}[mode]
+    xi = [f"xi{i + 1}" for i in range(N)]
+    return {"passive": x, "driven": x + u, "nominal": x, "do_full_state": x + z, "hgo_do": x + xhat + z,
+            "do_full_state_momentum": x + xi, "hgo_do_momentum": x + xhat + xi}[mode]
 
 
 OUTPUT_NAMES = [*[f"tau{i + 1}" for i in range(N)], *[f"tau_d{i + 1}" for i in range(N)],
@@ -274,20 +277,29 @@ def closed_loop(mode, variant, extended=False):
     costs the observers an inverse of M.
     """
     names = state_layout(mode)
+    momentum = mode.endswith("_momentum")
+    base = mode[:-len("_momentum")] if momentum else mode
     s = sp.Matrix([sp.Symbol(nm, real=True) for nm in names])
     q = sp.Matrix([s[2 * i] for i in range(N)])
     qdot = sp.Matrix([s[2 * i + 1] for i in range(N)])
     zero = sp.zeros(N, 1)
-    if mode == "hgo_do":
+    if base == "hgo_do":
         qc = sp.Matrix([s[2 * N + 2 * i] for i in range(N)])
         wc = sp.Matrix([s[2 * N + 2 * i + 1] for i in range(N)])
         z = sp.Matrix(s[4 * N:])
     else:
         qc, wc = q, qdot
-        z = sp.Matrix(s[2 * N:]) if mode == "do_full_state" else None
+        z = sp.Matrix(s[2 * N:]) if base == "do_full_state" else None
     plant = evaluate(variant, q, qdot, PLANT)
     ctrl = evaluate(variant, qc, wc, CTRL)
-    tauhat = zero if z is None else observers.do_estimate(z, wc, ALPHA)
+    if momentum:
+        # z holds the momentum observer's xi; its estimate r is in torque units, tauhat = Minv r
+        C_ctrl = model(variant).C.xreplace({**dict(zip(model(variant).q, qc)), **dict(zip(model(variant).qdot, wc)),
+                                            **dict(zip(model(variant).params.all(), CTRL.all()))})
+        r_dummy = sp.Matrix([sp.Dummy(f"r{i}") for i in range(N)])
+        tauhat = zero
+    else:
+        tauhat = zero if z is None else observers.do_estimate(z, wc, ALPHA)
     ref = controller.reference(T, REF_AMP, REF_FREQ, REF_OFFSET)
     excess = sp.Matrix([sp.Dummy(f"excess{i}") for i in range(N)])
     if mode == "passive":
@@ -299,6 +311,8 @@ def closed_loop(mode, variant, extended=False):
     else:
         v = controller.flatness_v(qc, wc, ref, KP, KD, tauhat)
         tau_cmd = controller.flatness_tau(ctrl.M, ctrl.c, ctrl.G, v)
+        if momentum:
+            tau_cmd = tau_cmd - r_dummy             # compensation in torque: M (v - Minv r) + c + G
         if extended:
             # the observers see the applied torque tau_cmd - excess; with the excess opaque,
             # Phi cancels to v - Minv excess instead of a full inverse
@@ -313,21 +327,38 @@ def closed_loop(mode, variant, extended=False):
     rhs = interleave(qdot, qddot)
     if mode == "driven":
         rhs += [sp.Integer(0)] * N
-    if mode == "hgo_do":
+    if momentum:
+        xi_dot, r = observers.momentum_rhs(z, ctrl.M, C_ctrl, ctrl.G, wc, tau, ALPHA)
+        tauhat_m = ctrl.Minv * r_dummy
+    if base == "hgo_do":
         Phi_hat = observers.phi(ctrl.M, ctrl.c, ctrl.G, tau)
-        qhat_dot, what_dot = observers.hgo_rhs(qc, wc, q, Phi_hat, THETA, tauhat, USES_TAUHAT)
+        qhat_dot, what_dot = observers.hgo_rhs(qc, wc, q, Phi_hat, THETA, tauhat_m if momentum else tauhat,
+                                               USES_TAUHAT)
         rhs += interleave(qhat_dot, what_dot)
-    if z is not None:
+    if momentum:
+        rhs += list(xi_dot)
+    elif z is not None:
         rhs += list(observers.do_rhs(z, wc, observers.phi(ctrl.M, ctrl.c, ctrl.G, tau), ALPHA))
     if mode not in ("passive", "driven"):
         rhs = [sp.sympify(e).xreplace(unclip) for e in rhs]
-    outputs = [*applied, *tau_d, *tauhat, *(ctrl.M * tauhat), *interleave(ref[0], ref[1])]
+    if momentum:
+        estimate, estimate_d = tauhat_m, r_dummy
+        r_of = {r_dummy[i]: r[i] for i in range(N)}
+        rhs = [sp.sympify(e).xreplace(unclip).xreplace(r_of).xreplace(unclip) for e in rhs]
+        applied = applied.xreplace(r_of)
+    else:
+        estimate, estimate_d = tauhat, ctrl.M * tauhat
+    outputs = [*applied, *tau_d, *estimate, *estimate_d, *interleave(ref[0], ref[1])]
+    if momentum:
+        outputs = [sp.sympify(e).xreplace(unclip).xreplace(r_of).xreplace(unclip) for e in outputs]
     loads = {**PARAM_LOADS, **in_loads("state", list(s)), T: "t", ON: "dist_on"}
     cite = {"passive": "the plant alone, tau = 0 (eq. 1)",
             "driven": "the plant with a held torque u (a sampled-data controller's zero-order hold)",
             "nominal": "section 6.1: flatness law (18-19) without DO",
             "do_full_state": "section 6.2: flatness law with DO (12), full state",
-            "hgo_do": "section 6.3: HGO (27) -> DO (12) -> flatness law (28-29)"}[mode]
+            "hgo_do": "section 6.3: HGO (27) -> DO (12) -> flatness law (28-29)",
+            "do_full_state_momentum": "beyond the paper: momentum DO, full state",
+            "hgo_do_momentum": "beyond the paper: HGO (27) -> momentum DO -> flatness law"}[mode]
     x, what = ("x", ", with plant friction and actuator limit") if extended else ("", "")
     return [
         Kernel(f"rhs{x}_{mode}_{variant}", f"closed-loop state derivative{what}, {cite}", "loop", loads, rhs,

@@ -43,3 +43,16 @@ def hgo_rhs(qhat, what, q, Phi_hat, theta, tauhat, uses_tauhat):
     qhat_dot = [what[i] - 2 * theta[i] * (qhat[i] - q[i]) for i in range(n)]
     what_dot = [Phi_hat[i] + uses_tauhat * tauhat[i] - theta[i] ** 2 * (qhat[i] - q[i]) for i in range(n)]
     return sp.Matrix(qhat_dot), sp.Matrix(what_dot)
+
+
+def momentum_rhs(xi, M, C, G, w, u, K):
+    """Generalized-momentum disturbance observer (De Luca and Mattone), in torque units.
+
+    r = K (M(q) w - xi),   xi_dot = u + C(q, w)^T w - G(q) + r,
+
+    so that with Mdot = C + C^T, r_dot = K (tau_d - r): first-order tracking of
+    tau_d itself, not of Minv tau_d (DESIGN.md section 7: that one moves with
+    q). Returns (xi_dot, r).
+    """
+    r = sp.Matrix([K[i] * e for i, e in enumerate(M * w - xi)])
+    return u + C.T * w - G + r, r

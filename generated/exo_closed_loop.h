@@ -29,6 +29,14 @@ void exo_rhs_hgo_do_lagrangian(double t, const double * state, const exo_params 
 void exo_record_hgo_do_lagrangian(double t, const double * state, const exo_params * p, int dist_on, double * out);
 void exo_rhs_hgo_do_paper(double t, const double * state, const exo_params * p, int dist_on, double * out);
 void exo_record_hgo_do_paper(double t, const double * state, const exo_params * p, int dist_on, double * out);
+void exo_rhs_do_full_state_momentum_lagrangian(double t, const double * state, const exo_params * p, int dist_on, double * out);
+void exo_record_do_full_state_momentum_lagrangian(double t, const double * state, const exo_params * p, int dist_on, double * out);
+void exo_rhs_do_full_state_momentum_paper(double t, const double * state, const exo_params * p, int dist_on, double * out);
+void exo_record_do_full_state_momentum_paper(double t, const double * state, const exo_params * p, int dist_on, double * out);
+void exo_rhs_hgo_do_momentum_lagrangian(double t, const double * state, const exo_params * p, int dist_on, double * out);
+void exo_record_hgo_do_momentum_lagrangian(double t, const double * state, const exo_params * p, int dist_on, double * out);
+void exo_rhs_hgo_do_momentum_paper(double t, const double * state, const exo_params * p, int dist_on, double * out);
+void exo_record_hgo_do_momentum_paper(double t, const double * state, const exo_params * p, int dist_on, double * out);
 void exo_rhsx_passive_lagrangian(double t, const double * state, const exo_params * p, int dist_on, double * out);
 void exo_recordx_passive_lagrangian(double t, const double * state, const exo_params * p, int dist_on, double * out);
 void exo_rhsx_passive_paper(double t, const double * state, const exo_params * p, int dist_on, double * out);
@@ -49,5 +57,13 @@ void exo_rhsx_hgo_do_lagrangian(double t, const double * state, const exo_params
 void exo_recordx_hgo_do_lagrangian(double t, const double * state, const exo_params * p, int dist_on, double * out);
 void exo_rhsx_hgo_do_paper(double t, const double * state, const exo_params * p, int dist_on, double * out);
 void exo_recordx_hgo_do_paper(double t, const double * state, const exo_params * p, int dist_on, double * out);
+void exo_rhsx_do_full_state_momentum_lagrangian(double t, const double * state, const exo_params * p, int dist_on, double * out);
+void exo_recordx_do_full_state_momentum_lagrangian(double t, const double * state, const exo_params * p, int dist_on, double * out);
+void exo_rhsx_do_full_state_momentum_paper(double t, const double * state, const exo_params * p, int dist_on, double * out);
+void exo_recordx_do_full_state_momentum_paper(double t, const double * state, const exo_params * p, int dist_on, double * out);
+void exo_rhsx_hgo_do_momentum_lagrangian(double t, const double * state, const exo_params * p, int dist_on, double * out);
+void exo_recordx_hgo_do_momentum_lagrangian(double t, const double * state, const exo_params * p, int dist_on, double * out);
+void exo_rhsx_hgo_do_momentum_paper(double t, const double * state, const exo_params * p, int dist_on, double * out);
+void exo_recordx_hgo_do_momentum_paper(double t, const double * state, const exo_params * p, int dist_on, double * out);
 
 #endif

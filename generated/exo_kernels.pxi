@@ -78,6 +78,14 @@ cdef extern from "exo_closed_loop.h" nogil:
     void exo_record_hgo_do_lagrangian(double t, const double *state, const exo_params *p, int dist_on, double *out)
     void exo_rhs_hgo_do_paper(double t, const double *state, const exo_params *p, int dist_on, double *out)
     void exo_record_hgo_do_paper(double t, const double *state, const exo_params *p, int dist_on, double *out)
+    void exo_rhs_do_full_state_momentum_lagrangian(double t, const double *state, const exo_params *p, int dist_on, double *out)
+    void exo_record_do_full_state_momentum_lagrangian(double t, const double *state, const exo_params *p, int dist_on, double *out)
+    void exo_rhs_do_full_state_momentum_paper(double t, const double *state, const exo_params *p, int dist_on, double *out)
+    void exo_record_do_full_state_momentum_paper(double t, const double *state, const exo_params *p, int dist_on, double *out)
+    void exo_rhs_hgo_do_momentum_lagrangian(double t, const double *state, const exo_params *p, int dist_on, double *out)
+    void exo_record_hgo_do_momentum_lagrangian(double t, const double *state, const exo_params *p, int dist_on, double *out)
+    void exo_rhs_hgo_do_momentum_paper(double t, const double *state, const exo_params *p, int dist_on, double *out)
+    void exo_record_hgo_do_momentum_paper(double t, const double *state, const exo_params *p, int dist_on, double *out)
     void exo_rhsx_passive_lagrangian(double t, const double *state, const exo_params *p, int dist_on, double *out)
     void exo_recordx_passive_lagrangian(double t, const double *state, const exo_params *p, int dist_on, double *out)
     void exo_rhsx_passive_paper(double t, const double *state, const exo_params *p, int dist_on, double *out)
@@ -98,6 +106,14 @@ cdef extern from "exo_closed_loop.h" nogil:
     void exo_recordx_hgo_do_lagrangian(double t, const double *state, const exo_params *p, int dist_on, double *out)
     void exo_rhsx_hgo_do_paper(double t, const double *state, const exo_params *p, int dist_on, double *out)
     void exo_recordx_hgo_do_paper(double t, const double *state, const exo_params *p, int dist_on, double *out)
+    void exo_rhsx_do_full_state_momentum_lagrangian(double t, const double *state, const exo_params *p, int dist_on, double *out)
+    void exo_recordx_do_full_state_momentum_lagrangian(double t, const double *state, const exo_params *p, int dist_on, double *out)
+    void exo_rhsx_do_full_state_momentum_paper(double t, const double *state, const exo_params *p, int dist_on, double *out)
+    void exo_recordx_do_full_state_momentum_paper(double t, const double *state, const exo_params *p, int dist_on, double *out)
+    void exo_rhsx_hgo_do_momentum_lagrangian(double t, const double *state, const exo_params *p, int dist_on, double *out)
+    void exo_recordx_hgo_do_momentum_lagrangian(double t, const double *state, const exo_params *p, int dist_on, double *out)
+    void exo_rhsx_hgo_do_momentum_paper(double t, const double *state, const exo_params *p, int dist_on, double *out)
+    void exo_recordx_hgo_do_momentum_paper(double t, const double *state, const exo_params *p, int dist_on, double *out)
 
 ctypedef void (*block_fn)(const double *, const exo_params *, double *) noexcept nogil
 ctypedef void (*loop_fn)(double, const double *, const exo_params *, int, double *) noexcept nogil
@@ -168,6 +184,8 @@ MODES = {
     'nominal': ('q1', 'q1dot', 'q2', 'q2dot'),
     'do_full_state': ('q1', 'q1dot', 'q2', 'q2dot', 'z1', 'z2'),
     'hgo_do': ('q1', 'q1dot', 'q2', 'q2dot', 'qhat1', 'what1', 'qhat2', 'what2', 'z1', 'z2'),
+    'do_full_state_momentum': ('q1', 'q1dot', 'q2', 'q2dot', 'xi1', 'xi2'),
+    'hgo_do_momentum': ('q1', 'q1dot', 'q2', 'q2dot', 'qhat1', 'what1', 'qhat2', 'what2', 'xi1', 'xi2'),
 }
 OUTPUT_NAMES = ('tau1', 'tau2', 'tau_d1', 'tau_d2', 'tauhat1', 'tauhat2', 'tauhat_d1', 'tauhat_d2', 'q1d', 'q1d_dot', 'q2d', 'q2d_dot')
 
@@ -269,6 +287,22 @@ cdef loop_fn loop_pointer(str name):
         return exo_rhs_hgo_do_paper
     if name == 'record_hgo_do_paper':
         return exo_record_hgo_do_paper
+    if name == 'rhs_do_full_state_momentum_lagrangian':
+        return exo_rhs_do_full_state_momentum_lagrangian
+    if name == 'record_do_full_state_momentum_lagrangian':
+        return exo_record_do_full_state_momentum_lagrangian
+    if name == 'rhs_do_full_state_momentum_paper':
+        return exo_rhs_do_full_state_momentum_paper
+    if name == 'record_do_full_state_momentum_paper':
+        return exo_record_do_full_state_momentum_paper
+    if name == 'rhs_hgo_do_momentum_lagrangian':
+        return exo_rhs_hgo_do_momentum_lagrangian
+    if name == 'record_hgo_do_momentum_lagrangian':
+        return exo_record_hgo_do_momentum_lagrangian
+    if name == 'rhs_hgo_do_momentum_paper':
+        return exo_rhs_hgo_do_momentum_paper
+    if name == 'record_hgo_do_momentum_paper':
+        return exo_record_hgo_do_momentum_paper
     if name == 'rhsx_passive_lagrangian':
         return exo_rhsx_passive_lagrangian
     if name == 'recordx_passive_lagrangian':
@@ -309,4 +343,20 @@ cdef loop_fn loop_pointer(str name):
         return exo_rhsx_hgo_do_paper
     if name == 'recordx_hgo_do_paper':
         return exo_recordx_hgo_do_paper
+    if name == 'rhsx_do_full_state_momentum_lagrangian':
+        return exo_rhsx_do_full_state_momentum_lagrangian
+    if name == 'recordx_do_full_state_momentum_lagrangian':
+        return exo_recordx_do_full_state_momentum_lagrangian
+    if name == 'rhsx_do_full_state_momentum_paper':
+        return exo_rhsx_do_full_state_momentum_paper
+    if name == 'recordx_do_full_state_momentum_paper':
+        return exo_recordx_do_full_state_momentum_paper
+    if name == 'rhsx_hgo_do_momentum_lagrangian':
+        return exo_rhsx_hgo_do_momentum_lagrangian
+    if name == 'recordx_hgo_do_momentum_lagrangian':
+        return exo_recordx_hgo_do_momentum_lagrangian
+    if name == 'rhsx_hgo_do_momentum_paper':
+        return exo_rhsx_hgo_do_momentum_paper
+    if name == 'recordx_hgo_do_momentum_paper':
+        return exo_recordx_hgo_do_momentum_paper
     return NULL

@@ -2171,6 +2171,1188 @@ EXO_SIMD
    }
 }
 
+/* closed-loop state derivative, beyond the paper: momentum DO, full state
+ *   state[6]: q1, q1dot, q2, q2dot, xi1, xi2
+ *   out[6]: dq1, dq1dot, dq2, dq2dot, dxi1, dxi2
+ */
+void exo_lanes_rhs_do_full_state_momentum_lagrangian(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out)
+{
+EXO_SIMD
+   for (int l = 0; l < EXO_LANES; ++l) {
+   const double plant_m1 = p[0*EXO_LANES + l];
+   const double plant_l1 = p[2*EXO_LANES + l];
+   const double plant_d1 = p[4*EXO_LANES + l];
+   const double plant_I1 = p[6*EXO_LANES + l];
+   const double plant_m2 = p[1*EXO_LANES + l];
+   const double plant_l2 = p[3*EXO_LANES + l];
+   const double plant_d2 = p[5*EXO_LANES + l];
+   const double plant_I2 = p[7*EXO_LANES + l];
+   const double plant_g = p[8*EXO_LANES + l];
+   const double ctrl_m1 = p[9*EXO_LANES + l];
+   const double ctrl_l1 = p[11*EXO_LANES + l];
+   const double ctrl_d1 = p[13*EXO_LANES + l];
+   const double ctrl_I1 = p[15*EXO_LANES + l];
+   const double ctrl_m2 = p[10*EXO_LANES + l];
+   const double ctrl_d2 = p[14*EXO_LANES + l];
+   const double ctrl_I2 = p[16*EXO_LANES + l];
+   const double ctrl_g = p[17*EXO_LANES + l];
+   const double kp1 = p[18*EXO_LANES + l];
+   const double kd1 = p[20*EXO_LANES + l];
+   const double alpha1 = p[22*EXO_LANES + l];
+   const double ref_amp1 = p[26*EXO_LANES + l];
+   const double ref_freq1 = p[28*EXO_LANES + l];
+   const double ref_offset1 = p[30*EXO_LANES + l];
+   const double tau_load1 = p[40*EXO_LANES + l];
+   const double k11 = p[32*EXO_LANES + l];
+   const double r11 = p[36*EXO_LANES + l];
+   const double k12 = p[33*EXO_LANES + l];
+   const double r12 = p[37*EXO_LANES + l];
+   const double kp2 = p[19*EXO_LANES + l];
+   const double kd2 = p[21*EXO_LANES + l];
+   const double alpha2 = p[23*EXO_LANES + l];
+   const double ref_amp2 = p[27*EXO_LANES + l];
+   const double ref_freq2 = p[29*EXO_LANES + l];
+   const double ref_offset2 = p[31*EXO_LANES + l];
+   const double tau_load2 = p[41*EXO_LANES + l];
+   const double k21 = p[34*EXO_LANES + l];
+   const double r21 = p[38*EXO_LANES + l];
+   const double k22 = p[35*EXO_LANES + l];
+   const double r22 = p[39*EXO_LANES + l];
+   const double q1 = state[0*EXO_LANES + l];
+   const double q1dot = state[1*EXO_LANES + l];
+   const double q2 = state[2*EXO_LANES + l];
+   const double q2dot = state[3*EXO_LANES + l];
+   const double xi1 = state[4*EXO_LANES + l];
+   const double xi2 = state[5*EXO_LANES + l];
+   const double on = dist_on[l];
+   const double sin_q1 = sin(q1);
+   const double cos_q1 = cos(q1);
+   const double sin_q2 = sin(q2);
+   const double cos_q2 = cos(q2);
+   const double sin_ref_freq1t = sin(ref_freq1*t);
+   const double cos_ref_freq1t = cos(ref_freq1*t);
+   const double sin_ref_freq2t = sin(ref_freq2*t);
+   const double cos_ref_freq2t = cos(ref_freq2*t);
+   const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
+   const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
+   const double x0 = plant_d2*plant_l1*plant_m2;
+   const double x1 = cos_q2*x0;
+   const double x2 = plant_d2*plant_d2;
+   const double x3 = plant_m2*x2;
+   const double x4 = plant_I2 + x3;
+   const double x5 = x1 + x4;
+   const double x6 = plant_m1*(plant_d1*plant_d1);
+   const double x7 = plant_l1*plant_l1;
+   const double x8 = plant_m2*x7;
+   const double x9 = x2*x7*(plant_m2*plant_m2);
+   const double x10 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 + x3*x6 + x9 - x9*cos_q2*cos_q2);
+   const double x11 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
+   const double x12 = cos_q1_m_q2*plant_l2;
+   const double x13 = k12*(q1 - q1dot*r12) + k22*(q2 - q2dot*r22);
+   const double x14 = plant_l2*sin_q1_m_q2;
+   const double x15 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
+   const double x16 = ctrl_l1*ctrl_m2;
+   const double x17 = ctrl_d2*x16;
+   const double x18 = cos_q2*x17;
+   const double x19 = -x15 - x18;
+   const double x20 = plant_g*plant_m2;
+   const double x21 = plant_d2*sin_q1_m_q2*x20;
+   const double x22 = ctrl_d2*ctrl_g*ctrl_m2*sin_q1_m_q2;
+   const double x23 = sin_q2*(q1dot*q1dot);
+   const double x24 = ref_amp2*sin_ref_freq2t;
+   const double x25 = -kd2*(-cos_ref_freq2t*ref_amp2*ref_freq2 + q2dot) - kp2*(q2 - ref_offset2 - x24) - x24*ref_freq2*ref_freq2;
+   const double x26 = ref_amp1*sin_ref_freq1t;
+   const double x27 = -kd1*(-cos_ref_freq1t*ref_amp1*ref_freq1 + q1dot) - kp1*(q1 - ref_offset1 - x26) - x26*ref_freq1*ref_freq1;
+   const double x28 = x15*x25 + x17*x23 + x19*x27;
+   const double x29 = x10*(-alpha2*(q1dot*x19 + q2dot*x15 - xi2) + on*(tau_load2 - x11*x12 - x13*x14) - x0*x23 + x21 - x22 + x28);
+   const double x30 = plant_l1*sin_q1;
+   const double x31 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + x15 + 2*x18;
+   const double x32 = ctrl_g*sin_q1;
+   const double x33 = sin_q2*(q2dot*q2dot);
+   const double x34 = 2*q1dot;
+   const double x35 = sin_q2*x17;
+   const double x36 = -q2dot*x34*x35 + x17*x33 + x19*x25 + x27*x31;
+   const double x37 = x10*(-alpha1*(q1dot*x31 + q2dot*x19 - xi1) + ctrl_d1*ctrl_m1*x32 + on*(tau_load1 + x11*(cos_q1*plant_l1 + x12) + x13*(x14 + x30)) - plant_d1*plant_g*plant_m1*sin_q1 + q2dot*sin_q2*x0*x34 - x0*x33 + x16*x32 - x20*x30 - x21 + x22 + x36);
+   out[l] = q1dot;
+   out[EXO_LANES + l] = x29*x5 + x37*x4;
+   out[2*EXO_LANES + l] = q2dot;
+   out[3*EXO_LANES + l] = x29*(plant_I1 + 2*x1 + x4 + x6 + x8) + x37*x5;
+   out[4*EXO_LANES + l] = x36;
+   out[5*EXO_LANES + l] = q1dot*(ctrl_d2*ctrl_l1*ctrl_m2*q2dot*sin_q2 - q1dot*x35) + x28;
+   }
+}
+
+/* state derivative, then the recorded outputs, beyond the paper: momentum DO, full state
+ *   state[6]: q1, q1dot, q2, q2dot, xi1, xi2
+ *   out[18]: dq1, dq1dot, dq2, dq2dot, dxi1, dxi2, tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
+ */
+void exo_lanes_record_do_full_state_momentum_lagrangian(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out)
+{
+EXO_SIMD
+   for (int l = 0; l < EXO_LANES; ++l) {
+   const double plant_m1 = p[0*EXO_LANES + l];
+   const double plant_l1 = p[2*EXO_LANES + l];
+   const double plant_d1 = p[4*EXO_LANES + l];
+   const double plant_I1 = p[6*EXO_LANES + l];
+   const double plant_m2 = p[1*EXO_LANES + l];
+   const double plant_l2 = p[3*EXO_LANES + l];
+   const double plant_d2 = p[5*EXO_LANES + l];
+   const double plant_I2 = p[7*EXO_LANES + l];
+   const double plant_g = p[8*EXO_LANES + l];
+   const double ctrl_m1 = p[9*EXO_LANES + l];
+   const double ctrl_l1 = p[11*EXO_LANES + l];
+   const double ctrl_d1 = p[13*EXO_LANES + l];
+   const double ctrl_I1 = p[15*EXO_LANES + l];
+   const double ctrl_m2 = p[10*EXO_LANES + l];
+   const double ctrl_d2 = p[14*EXO_LANES + l];
+   const double ctrl_I2 = p[16*EXO_LANES + l];
+   const double ctrl_g = p[17*EXO_LANES + l];
+   const double kp1 = p[18*EXO_LANES + l];
+   const double kd1 = p[20*EXO_LANES + l];
+   const double alpha1 = p[22*EXO_LANES + l];
+   const double ref_amp1 = p[26*EXO_LANES + l];
+   const double ref_freq1 = p[28*EXO_LANES + l];
+   const double ref_offset1 = p[30*EXO_LANES + l];
+   const double tau_load1 = p[40*EXO_LANES + l];
+   const double k11 = p[32*EXO_LANES + l];
+   const double r11 = p[36*EXO_LANES + l];
+   const double k12 = p[33*EXO_LANES + l];
+   const double r12 = p[37*EXO_LANES + l];
+   const double kp2 = p[19*EXO_LANES + l];
+   const double kd2 = p[21*EXO_LANES + l];
+   const double alpha2 = p[23*EXO_LANES + l];
+   const double ref_amp2 = p[27*EXO_LANES + l];
+   const double ref_freq2 = p[29*EXO_LANES + l];
+   const double ref_offset2 = p[31*EXO_LANES + l];
+   const double tau_load2 = p[41*EXO_LANES + l];
+   const double k21 = p[34*EXO_LANES + l];
+   const double r21 = p[38*EXO_LANES + l];
+   const double k22 = p[35*EXO_LANES + l];
+   const double r22 = p[39*EXO_LANES + l];
+   const double q1 = state[0*EXO_LANES + l];
+   const double q1dot = state[1*EXO_LANES + l];
+   const double q2 = state[2*EXO_LANES + l];
+   const double q2dot = state[3*EXO_LANES + l];
+   const double xi1 = state[4*EXO_LANES + l];
+   const double xi2 = state[5*EXO_LANES + l];
+   const double on = dist_on[l];
+   const double sin_q1 = sin(q1);
+   const double cos_q1 = cos(q1);
+   const double sin_q2 = sin(q2);
+   const double cos_q2 = cos(q2);
+   const double sin_ref_freq1t = sin(ref_freq1*t);
+   const double cos_ref_freq1t = cos(ref_freq1*t);
+   const double sin_ref_freq2t = sin(ref_freq2*t);
+   const double cos_ref_freq2t = cos(ref_freq2*t);
+   const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
+   const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
+   const double x0 = plant_d2*plant_l1*plant_m2;
+   const double x1 = cos_q2*x0;
+   const double x2 = plant_d2*plant_d2;
+   const double x3 = plant_m2*x2;
+   const double x4 = plant_I2 + x3;
+   const double x5 = x1 + x4;
+   const double x6 = plant_m1*(plant_d1*plant_d1);
+   const double x7 = plant_l1*plant_l1;
+   const double x8 = plant_m2*x7;
+   const double x9 = x2*x7*(plant_m2*plant_m2);
+   const double x10 = cos_q2*cos_q2;
+   const double x11 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 - x10*x9 + x3*x6 + x9);
+   const double x12 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
+   const double x13 = cos_q1_m_q2*plant_l2;
+   const double x14 = k12*(q1 - q1dot*r12) + k22*(q2 - q2dot*r22);
+   const double x15 = plant_l2*sin_q1_m_q2;
+   const double x16 = on*(tau_load2 - x12*x13 - x14*x15);
+   const double x17 = plant_g*plant_m2;
+   const double x18 = plant_d2*sin_q1_m_q2*x17;
+   const double x19 = sin_q2*(q1dot*q1dot);
+   const double x20 = ctrl_d2*ctrl_d2;
+   const double x21 = ctrl_m2*x20;
+   const double x22 = ctrl_I2 + x21;
+   const double x23 = ctrl_l1*ctrl_m2;
+   const double x24 = ctrl_d2*x23;
+   const double x25 = cos_q2*x24;
+   const double x26 = x22 + x25;
+   const double x27 = -x26;
+   const double x28 = alpha2*(q1dot*x27 + q2dot*x22 - xi2);
+   const double x29 = ctrl_d2*ctrl_g*ctrl_m2*sin_q1_m_q2;
+   const double x30 = ref_amp2*sin_ref_freq2t;
+   const double x31 = cos_ref_freq2t*ref_amp2*ref_freq2;
+   const double x32 = ref_offset2 + x30;
+   const double x33 = -kd2*(q2dot - x31) - kp2*(q2 - x32) - x30*ref_freq2*ref_freq2;
+   const double x34 = ref_amp1*sin_ref_freq1t;
+   const double x35 = cos_ref_freq1t*ref_amp1*ref_freq1;
+   const double x36 = ref_offset1 + x34;
+   const double x37 = -kd1*(q1dot - x35) - kp1*(q1 - x36) - x34*ref_freq1*ref_freq1;
+   const double x38 = x19*x24 + x22*x33 + x27*x37;
+   const double x39 = -x28 - x29 + x38;
+   const double x40 = x11*(-x0*x19 + x16 + x18 + x39);
+   const double x41 = plant_l1*sin_q1;
+   const double x42 = on*(tau_load1 + x12*(cos_q1*plant_l1 + x13) + x14*(x15 + x41));
+   const double x43 = sin_q2*(q2dot*q2dot);
+   const double x44 = 2*q1dot;
+   const double x45 = ctrl_m1*(ctrl_d1*ctrl_d1);
+   const double x46 = ctrl_l1*ctrl_l1;
+   const double x47 = ctrl_m2*x46;
+   const double x48 = ctrl_I1 + x22 + 2*x25 + x45 + x47;
+   const double x49 = alpha1*(q1dot*x48 + q2dot*x27 - xi1);
+   const double x50 = ctrl_g*sin_q1;
+   const double x51 = sin_q2*x24;
+   const double x52 = -q2dot*x44*x51 + x24*x43 + x27*x33 + x37*x48;
+   const double x53 = ctrl_d1*ctrl_m1*x50 + x23*x50 + x29 - x49 + x52;
+   const double x54 = x11*(-plant_d1*plant_g*plant_m1*sin_q1 + q2dot*sin_q2*x0*x44 - x0*x43 - x17*x41 - x18 + x42 + x53);
+   const double x55 = x20*x46*(ctrl_m2*ctrl_m2);
+   const double x56 = 1.0/(ctrl_I1*ctrl_I2 + ctrl_I1*x21 + ctrl_I2*x45 + ctrl_I2*x47 - x10*x55 + x21*x45 + x55);
+   const double x57 = x28*x56;
+   const double x58 = x49*x56;
+   out[l] = q1dot;
+   out[EXO_LANES + l] = x4*x54 + x40*x5;
+   out[2*EXO_LANES + l] = q2dot;
+   out[3*EXO_LANES + l] = x40*(plant_I1 + 2*x1 + x4 + x6 + x8) + x5*x54;
+   out[4*EXO_LANES + l] = x52;
+   out[5*EXO_LANES + l] = q1dot*(ctrl_d2*ctrl_l1*ctrl_m2*q2dot*sin_q2 - q1dot*x51) + x38;
+   out[6*EXO_LANES + l] = x53;
+   out[7*EXO_LANES + l] = x39;
+   out[8*EXO_LANES + l] = x42;
+   out[9*EXO_LANES + l] = x16;
+   out[10*EXO_LANES + l] = x22*x58 + x26*x57;
+   out[11*EXO_LANES + l] = x26*x58 + x48*x57;
+   out[12*EXO_LANES + l] = x49;
+   out[13*EXO_LANES + l] = x28;
+   out[14*EXO_LANES + l] = x36;
+   out[15*EXO_LANES + l] = x35;
+   out[16*EXO_LANES + l] = x32;
+   out[17*EXO_LANES + l] = x31;
+   }
+}
+
+/* closed-loop state derivative, beyond the paper: momentum DO, full state
+ *   state[6]: q1, q1dot, q2, q2dot, xi1, xi2
+ *   out[6]: dq1, dq1dot, dq2, dq2dot, dxi1, dxi2
+ */
+void exo_lanes_rhs_do_full_state_momentum_paper(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out)
+{
+EXO_SIMD
+   for (int l = 0; l < EXO_LANES; ++l) {
+   const double plant_m1 = p[0*EXO_LANES + l];
+   const double plant_l1 = p[2*EXO_LANES + l];
+   const double plant_d1 = p[4*EXO_LANES + l];
+   const double plant_I1 = p[6*EXO_LANES + l];
+   const double plant_m2 = p[1*EXO_LANES + l];
+   const double plant_l2 = p[3*EXO_LANES + l];
+   const double plant_d2 = p[5*EXO_LANES + l];
+   const double plant_I2 = p[7*EXO_LANES + l];
+   const double plant_g = p[8*EXO_LANES + l];
+   const double ctrl_m1 = p[9*EXO_LANES + l];
+   const double ctrl_l1 = p[11*EXO_LANES + l];
+   const double ctrl_d1 = p[13*EXO_LANES + l];
+   const double ctrl_I1 = p[15*EXO_LANES + l];
+   const double ctrl_m2 = p[10*EXO_LANES + l];
+   const double ctrl_d2 = p[14*EXO_LANES + l];
+   const double ctrl_I2 = p[16*EXO_LANES + l];
+   const double ctrl_g = p[17*EXO_LANES + l];
+   const double kp1 = p[18*EXO_LANES + l];
+   const double kd1 = p[20*EXO_LANES + l];
+   const double alpha1 = p[22*EXO_LANES + l];
+   const double ref_amp1 = p[26*EXO_LANES + l];
+   const double ref_freq1 = p[28*EXO_LANES + l];
+   const double ref_offset1 = p[30*EXO_LANES + l];
+   const double tau_load1 = p[40*EXO_LANES + l];
+   const double k11 = p[32*EXO_LANES + l];
+   const double r11 = p[36*EXO_LANES + l];
+   const double k12 = p[33*EXO_LANES + l];
+   const double r12 = p[37*EXO_LANES + l];
+   const double kp2 = p[19*EXO_LANES + l];
+   const double kd2 = p[21*EXO_LANES + l];
+   const double alpha2 = p[23*EXO_LANES + l];
+   const double ref_amp2 = p[27*EXO_LANES + l];
+   const double ref_freq2 = p[29*EXO_LANES + l];
+   const double ref_offset2 = p[31*EXO_LANES + l];
+   const double tau_load2 = p[41*EXO_LANES + l];
+   const double k21 = p[34*EXO_LANES + l];
+   const double r21 = p[38*EXO_LANES + l];
+   const double k22 = p[35*EXO_LANES + l];
+   const double r22 = p[39*EXO_LANES + l];
+   const double q1 = state[0*EXO_LANES + l];
+   const double q1dot = state[1*EXO_LANES + l];
+   const double q2 = state[2*EXO_LANES + l];
+   const double q2dot = state[3*EXO_LANES + l];
+   const double xi1 = state[4*EXO_LANES + l];
+   const double xi2 = state[5*EXO_LANES + l];
+   const double on = dist_on[l];
+   const double sin_q1 = sin(q1);
+   const double cos_q1 = cos(q1);
+   const double sin_q2 = sin(q2);
+   const double cos_q2 = cos(q2);
+   const double sin_ref_freq1t = sin(ref_freq1*t);
+   const double cos_ref_freq1t = cos(ref_freq1*t);
+   const double sin_ref_freq2t = sin(ref_freq2*t);
+   const double cos_ref_freq2t = cos(ref_freq2*t);
+   const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
+   const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
+   const double x0 = plant_d2*plant_l1*plant_m2;
+   const double x1 = cos_q2*x0;
+   const double x2 = plant_d2*plant_d2;
+   const double x3 = plant_m2*x2;
+   const double x4 = plant_I2 + x3;
+   const double x5 = -x1 - x4;
+   const double x6 = plant_m1*(plant_d1*plant_d1);
+   const double x7 = plant_l1*plant_l1;
+   const double x8 = plant_m2*x7;
+   const double x9 = x2*x7*(plant_m2*plant_m2);
+   const double x10 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 + x3*x6 + x9 - x9*cos_q2*cos_q2);
+   const double x11 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
+   const double x12 = cos_q1_m_q2*plant_l2;
+   const double x13 = k12*(q1 - q1dot*r12) + k22*(q2 - q2dot*r22);
+   const double x14 = plant_l2*sin_q1_m_q2;
+   const double x15 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
+   const double x16 = ctrl_l1*ctrl_m2;
+   const double x17 = ctrl_d2*x16;
+   const double x18 = cos_q2*x17;
+   const double x19 = x15 + x18;
+   const double x20 = sin_q2*(q1dot*q1dot);
+   const double x21 = ref_amp2*sin_ref_freq2t;
+   const double x22 = -kd2*(-cos_ref_freq2t*ref_amp2*ref_freq2 + q2dot) - kp2*(q2 - ref_offset2 - x21) - x21*ref_freq2*ref_freq2;
+   const double x23 = ref_amp1*sin_ref_freq1t;
+   const double x24 = -kd1*(-cos_ref_freq1t*ref_amp1*ref_freq1 + q1dot) - kp1*(q1 - ref_offset1 - x23) - x23*ref_freq1*ref_freq1;
+   const double x25 = x15*x22 + x17*x20 + x19*x24;
+   const double x26 = plant_g*plant_m2;
+   const double x27 = ctrl_d2*ctrl_g*ctrl_m2*sin_q1_m_q2 - plant_d2*sin_q1_m_q2*x26;
+   const double x28 = x10*(-alpha2*(q1dot*x19 + q2dot*x15 - xi2) + on*(tau_load2 - x11*x12 - x13*x14) - x0*x20 + x25 + x27);
+   const double x29 = plant_l1*sin_q1;
+   const double x30 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + x15 + 2*x18;
+   const double x31 = ctrl_g*sin_q1;
+   const double x32 = sin_q2*(q2dot*q2dot);
+   const double x33 = 2*q1dot;
+   const double x34 = sin_q2*x17;
+   const double x35 = -q2dot*x33*x34 + x17*x32 + x19*x22 + x24*x30;
+   const double x36 = x10*(-alpha1*(q1dot*x30 + q2dot*x19 - xi1) + ctrl_d1*ctrl_m1*x31 + on*(tau_load1 + x11*(cos_q1*plant_l1 + x12) + x13*(x14 + x29)) - plant_d1*plant_g*plant_m1*sin_q1 + q2dot*sin_q2*x0*x33 - x0*x32 + x16*x31 - x26*x29 + x27 + x35);
+   out[l] = q1dot;
+   out[EXO_LANES + l] = x28*x5 + x36*x4;
+   out[2*EXO_LANES + l] = q2dot;
+   out[3*EXO_LANES + l] = x28*(plant_I1 + 2*x1 + x4 + x6 + x8) + x36*x5;
+   out[4*EXO_LANES + l] = x35;
+   out[5*EXO_LANES + l] = q1dot*(ctrl_d2*ctrl_l1*ctrl_m2*q2dot*sin_q2 - q1dot*x34) + x25;
+   }
+}
+
+/* state derivative, then the recorded outputs, beyond the paper: momentum DO, full state
+ *   state[6]: q1, q1dot, q2, q2dot, xi1, xi2
+ *   out[18]: dq1, dq1dot, dq2, dq2dot, dxi1, dxi2, tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
+ */
+void exo_lanes_record_do_full_state_momentum_paper(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out)
+{
+EXO_SIMD
+   for (int l = 0; l < EXO_LANES; ++l) {
+   const double plant_m1 = p[0*EXO_LANES + l];
+   const double plant_l1 = p[2*EXO_LANES + l];
+   const double plant_d1 = p[4*EXO_LANES + l];
+   const double plant_I1 = p[6*EXO_LANES + l];
+   const double plant_m2 = p[1*EXO_LANES + l];
+   const double plant_l2 = p[3*EXO_LANES + l];
+   const double plant_d2 = p[5*EXO_LANES + l];
+   const double plant_I2 = p[7*EXO_LANES + l];
+   const double plant_g = p[8*EXO_LANES + l];
+   const double ctrl_m1 = p[9*EXO_LANES + l];
+   const double ctrl_l1 = p[11*EXO_LANES + l];
+   const double ctrl_d1 = p[13*EXO_LANES + l];
+   const double ctrl_I1 = p[15*EXO_LANES + l];
+   const double ctrl_m2 = p[10*EXO_LANES + l];
+   const double ctrl_d2 = p[14*EXO_LANES + l];
+   const double ctrl_I2 = p[16*EXO_LANES + l];
+   const double ctrl_g = p[17*EXO_LANES + l];
+   const double kp1 = p[18*EXO_LANES + l];
+   const double kd1 = p[20*EXO_LANES + l];
+   const double alpha1 = p[22*EXO_LANES + l];
+   const double ref_amp1 = p[26*EXO_LANES + l];
+   const double ref_freq1 = p[28*EXO_LANES + l];
+   const double ref_offset1 = p[30*EXO_LANES + l];
+   const double tau_load1 = p[40*EXO_LANES + l];
+   const double k11 = p[32*EXO_LANES + l];
+   const double r11 = p[36*EXO_LANES + l];
+   const double k12 = p[33*EXO_LANES + l];
+   const double r12 = p[37*EXO_LANES + l];
+   const double kp2 = p[19*EXO_LANES + l];
+   const double kd2 = p[21*EXO_LANES + l];
+   const double alpha2 = p[23*EXO_LANES + l];
+   const double ref_amp2 = p[27*EXO_LANES + l];
+   const double ref_freq2 = p[29*EXO_LANES + l];
+   const double ref_offset2 = p[31*EXO_LANES + l];
+   const double tau_load2 = p[41*EXO_LANES + l];
+   const double k21 = p[34*EXO_LANES + l];
+   const double r21 = p[38*EXO_LANES + l];
+   const double k22 = p[35*EXO_LANES + l];
+   const double r22 = p[39*EXO_LANES + l];
+   const double q1 = state[0*EXO_LANES + l];
+   const double q1dot = state[1*EXO_LANES + l];
+   const double q2 = state[2*EXO_LANES + l];
+   const double q2dot = state[3*EXO_LANES + l];
+   const double xi1 = state[4*EXO_LANES + l];
+   const double xi2 = state[5*EXO_LANES + l];
+   const double on = dist_on[l];
+   const double sin_q1 = sin(q1);
+   const double cos_q1 = cos(q1);
+   const double sin_q2 = sin(q2);
+   const double cos_q2 = cos(q2);
+   const double sin_ref_freq1t = sin(ref_freq1*t);
+   const double cos_ref_freq1t = cos(ref_freq1*t);
+   const double sin_ref_freq2t = sin(ref_freq2*t);
+   const double cos_ref_freq2t = cos(ref_freq2*t);
+   const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
+   const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
+   const double x0 = plant_d2*plant_l1*plant_m2;
+   const double x1 = cos_q2*x0;
+   const double x2 = plant_d2*plant_d2;
+   const double x3 = plant_m2*x2;
+   const double x4 = plant_I2 + x3;
+   const double x5 = -x1 - x4;
+   const double x6 = plant_m1*(plant_d1*plant_d1);
+   const double x7 = plant_l1*plant_l1;
+   const double x8 = plant_m2*x7;
+   const double x9 = x2*x7*(plant_m2*plant_m2);
+   const double x10 = cos_q2*cos_q2;
+   const double x11 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 - x10*x9 + x3*x6 + x9);
+   const double x12 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
+   const double x13 = cos_q1_m_q2*plant_l2;
+   const double x14 = k12*(q1 - q1dot*r12) + k22*(q2 - q2dot*r22);
+   const double x15 = plant_l2*sin_q1_m_q2;
+   const double x16 = on*(tau_load2 - x12*x13 - x14*x15);
+   const double x17 = plant_g*plant_m2;
+   const double x18 = -plant_d2*sin_q1_m_q2*x17;
+   const double x19 = sin_q2*(q1dot*q1dot);
+   const double x20 = ctrl_d2*ctrl_d2;
+   const double x21 = ctrl_m2*x20;
+   const double x22 = ctrl_I2 + x21;
+   const double x23 = ctrl_l1*ctrl_m2;
+   const double x24 = ctrl_d2*x23;
+   const double x25 = cos_q2*x24;
+   const double x26 = x22 + x25;
+   const double x27 = alpha2*(q1dot*x26 + q2dot*x22 - xi2);
+   const double x28 = ctrl_d2*ctrl_g*ctrl_m2*sin_q1_m_q2;
+   const double x29 = ref_amp2*sin_ref_freq2t;
+   const double x30 = cos_ref_freq2t*ref_amp2*ref_freq2;
+   const double x31 = ref_offset2 + x29;
+   const double x32 = -kd2*(q2dot - x30) - kp2*(q2 - x31) - x29*ref_freq2*ref_freq2;
+   const double x33 = ref_amp1*sin_ref_freq1t;
+   const double x34 = cos_ref_freq1t*ref_amp1*ref_freq1;
+   const double x35 = ref_offset1 + x33;
+   const double x36 = -kd1*(q1dot - x34) - kp1*(q1 - x35) - x33*ref_freq1*ref_freq1;
+   const double x37 = x19*x24 + x22*x32 + x26*x36;
+   const double x38 = -x27 + x28 + x37;
+   const double x39 = x11*(-x0*x19 + x16 + x18 + x38);
+   const double x40 = plant_l1*sin_q1;
+   const double x41 = on*(tau_load1 + x12*(cos_q1*plant_l1 + x13) + x14*(x15 + x40));
+   const double x42 = sin_q2*(q2dot*q2dot);
+   const double x43 = 2*q1dot;
+   const double x44 = ctrl_m1*(ctrl_d1*ctrl_d1);
+   const double x45 = ctrl_l1*ctrl_l1;
+   const double x46 = ctrl_m2*x45;
+   const double x47 = ctrl_I1 + x22 + 2*x25 + x44 + x46;
+   const double x48 = alpha1*(q1dot*x47 + q2dot*x26 - xi1);
+   const double x49 = ctrl_g*sin_q1;
+   const double x50 = sin_q2*x24;
+   const double x51 = -q2dot*x43*x50 + x24*x42 + x26*x32 + x36*x47;
+   const double x52 = ctrl_d1*ctrl_m1*x49 + x23*x49 + x28 - x48 + x51;
+   const double x53 = x11*(-plant_d1*plant_g*plant_m1*sin_q1 + q2dot*sin_q2*x0*x43 - x0*x42 - x17*x40 + x18 + x41 + x52);
+   const double x54 = -x26;
+   const double x55 = x20*x45*(ctrl_m2*ctrl_m2);
+   const double x56 = 1.0/(ctrl_I1*ctrl_I2 + ctrl_I1*x21 + ctrl_I2*x44 + ctrl_I2*x46 - x10*x55 + x21*x44 + x55);
+   const double x57 = x27*x56;
+   const double x58 = x48*x56;
+   out[l] = q1dot;
+   out[EXO_LANES + l] = x39*x5 + x4*x53;
+   out[2*EXO_LANES + l] = q2dot;
+   out[3*EXO_LANES + l] = x39*(plant_I1 + 2*x1 + x4 + x6 + x8) + x5*x53;
+   out[4*EXO_LANES + l] = x51;
+   out[5*EXO_LANES + l] = q1dot*(ctrl_d2*ctrl_l1*ctrl_m2*q2dot*sin_q2 - q1dot*x50) + x37;
+   out[6*EXO_LANES + l] = x52;
+   out[7*EXO_LANES + l] = x38;
+   out[8*EXO_LANES + l] = x41;
+   out[9*EXO_LANES + l] = x16;
+   out[10*EXO_LANES + l] = x22*x58 + x54*x57;
+   out[11*EXO_LANES + l] = x47*x57 + x54*x58;
+   out[12*EXO_LANES + l] = x48;
+   out[13*EXO_LANES + l] = x27;
+   out[14*EXO_LANES + l] = x35;
+   out[15*EXO_LANES + l] = x34;
+   out[16*EXO_LANES + l] = x31;
+   out[17*EXO_LANES + l] = x30;
+   }
+}
+
+/* closed-loop state derivative, beyond the paper: HGO (27) -> momentum DO -> flatness law
+ *   state[10]: q1, q1dot, q2, q2dot, qhat1, what1, qhat2, what2, xi1, xi2
+ *   out[10]: dq1, dq1dot, dq2, dq2dot, dqhat1, dwhat1, dqhat2, dwhat2, dxi1, dxi2
+ */
+void exo_lanes_rhs_hgo_do_momentum_lagrangian(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out)
+{
+EXO_SIMD
+   for (int l = 0; l < EXO_LANES; ++l) {
+   const double plant_m1 = p[0*EXO_LANES + l];
+   const double plant_l1 = p[2*EXO_LANES + l];
+   const double plant_d1 = p[4*EXO_LANES + l];
+   const double plant_I1 = p[6*EXO_LANES + l];
+   const double plant_m2 = p[1*EXO_LANES + l];
+   const double plant_l2 = p[3*EXO_LANES + l];
+   const double plant_d2 = p[5*EXO_LANES + l];
+   const double plant_I2 = p[7*EXO_LANES + l];
+   const double plant_g = p[8*EXO_LANES + l];
+   const double ctrl_m1 = p[9*EXO_LANES + l];
+   const double ctrl_l1 = p[11*EXO_LANES + l];
+   const double ctrl_d1 = p[13*EXO_LANES + l];
+   const double ctrl_I1 = p[15*EXO_LANES + l];
+   const double ctrl_m2 = p[10*EXO_LANES + l];
+   const double ctrl_d2 = p[14*EXO_LANES + l];
+   const double ctrl_I2 = p[16*EXO_LANES + l];
+   const double ctrl_g = p[17*EXO_LANES + l];
+   const double hgo_uses_tauhat = p[50*EXO_LANES + l];
+   const double kp1 = p[18*EXO_LANES + l];
+   const double kd1 = p[20*EXO_LANES + l];
+   const double alpha1 = p[22*EXO_LANES + l];
+   const double theta1 = p[24*EXO_LANES + l];
+   const double ref_amp1 = p[26*EXO_LANES + l];
+   const double ref_freq1 = p[28*EXO_LANES + l];
+   const double ref_offset1 = p[30*EXO_LANES + l];
+   const double tau_load1 = p[40*EXO_LANES + l];
+   const double k11 = p[32*EXO_LANES + l];
+   const double r11 = p[36*EXO_LANES + l];
+   const double k12 = p[33*EXO_LANES + l];
+   const double r12 = p[37*EXO_LANES + l];
+   const double kp2 = p[19*EXO_LANES + l];
+   const double kd2 = p[21*EXO_LANES + l];
+   const double alpha2 = p[23*EXO_LANES + l];
+   const double theta2 = p[25*EXO_LANES + l];
+   const double ref_amp2 = p[27*EXO_LANES + l];
+   const double ref_freq2 = p[29*EXO_LANES + l];
+   const double ref_offset2 = p[31*EXO_LANES + l];
+   const double tau_load2 = p[41*EXO_LANES + l];
+   const double k21 = p[34*EXO_LANES + l];
+   const double r21 = p[38*EXO_LANES + l];
+   const double k22 = p[35*EXO_LANES + l];
+   const double r22 = p[39*EXO_LANES + l];
+   const double q1 = state[0*EXO_LANES + l];
+   const double q1dot = state[1*EXO_LANES + l];
+   const double q2 = state[2*EXO_LANES + l];
+   const double q2dot = state[3*EXO_LANES + l];
+   const double qhat1 = state[4*EXO_LANES + l];
+   const double what1 = state[5*EXO_LANES + l];
+   const double qhat2 = state[6*EXO_LANES + l];
+   const double what2 = state[7*EXO_LANES + l];
+   const double xi1 = state[8*EXO_LANES + l];
+   const double xi2 = state[9*EXO_LANES + l];
+   const double on = dist_on[l];
+   const double sin_q1 = sin(q1);
+   const double cos_q1 = cos(q1);
+   const double sin_q2 = sin(q2);
+   const double cos_q2 = cos(q2);
+   const double sin_qhat1 = sin(qhat1);
+   const double cos_qhat1 = cos(qhat1);
+   const double sin_qhat2 = sin(qhat2);
+   const double cos_qhat2 = cos(qhat2);
+   const double sin_ref_freq1t = sin(ref_freq1*t);
+   const double cos_ref_freq1t = cos(ref_freq1*t);
+   const double sin_ref_freq2t = sin(ref_freq2*t);
+   const double cos_ref_freq2t = cos(ref_freq2*t);
+   const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
+   const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
+   const double sin_qhat1_m_qhat2 = -cos_qhat1*sin_qhat2 + cos_qhat2*sin_qhat1;
+   const double x0 = plant_d2*plant_l1*plant_m2;
+   const double x1 = cos_q2*x0;
+   const double x2 = plant_d2*plant_d2;
+   const double x3 = plant_m2*x2;
+   const double x4 = plant_I2 + x3;
+   const double x5 = x1 + x4;
+   const double x6 = plant_m1*(plant_d1*plant_d1);
+   const double x7 = plant_l1*plant_l1;
+   const double x8 = plant_m2*x7;
+   const double x9 = x2*x7*(plant_m2*plant_m2);
+   const double x10 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 + x3*x6 + x9 - x9*cos_q2*cos_q2);
+   const double x11 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
+   const double x12 = cos_q1_m_q2*plant_l2;
+   const double x13 = k12*(q1 - q1dot*r12) + k22*(q2 - q2dot*r22);
+   const double x14 = plant_l2*sin_q1_m_q2;
+   const double x15 = ctrl_d2*ctrl_d2;
+   const double x16 = ctrl_m2*x15;
+   const double x17 = ctrl_I2 + x16;
+   const double x18 = what2*x17;
+   const double x19 = ctrl_l1*ctrl_m2;
+   const double x20 = ctrl_d2*x19;
+   const double x21 = cos_qhat2*x20;
+   const double x22 = x17 + x21;
+   const double x23 = -x22;
+   const double x24 = what1*x23 + x18 - xi2;
+   const double x25 = alpha2*x24;
+   const double x26 = plant_g*plant_m2;
+   const double x27 = plant_d2*sin_q1_m_q2*x26;
+   const double x28 = ctrl_d2*ctrl_g*ctrl_m2*sin_qhat1_m_qhat2;
+   const double x29 = sin_q2*x0;
+   const double x30 = ref_amp2*sin_ref_freq2t;
+   const double x31 = x30*(ref_freq2*ref_freq2);
+   const double x32 = -what2;
+   const double x33 = cos_ref_freq2t*ref_amp2*ref_freq2;
+   const double x34 = -qhat2;
+   const double x35 = -kd2*(-x32 - x33) - kp2*(-ref_offset2 - x30 - x34) - x31;
+   const double x36 = ref_freq1*ref_freq1;
+   const double x37 = ref_amp1*sin_ref_freq1t;
+   const double x38 = x36*x37;
+   const double x39 = -what1;
+   const double x40 = cos_ref_freq1t*ref_amp1*ref_freq1;
+   const double x41 = -qhat1;
+   const double x42 = -kd1*(-x39 - x40) - kp1*(-ref_offset1 - x37 - x41) - x38;
+   const double x43 = sin_qhat2*x20;
+   const double x44 = x17*x35 + x23*x42 + x43*(what1*what1);
+   const double x45 = x10*(on*(tau_load2 - x11*x12 - x13*x14) - x25 + x27 - x28 - x29*q1dot*q1dot + x44);
+   const double x46 = plant_l1*sin_q1;
+   const double x47 = ctrl_m1*(ctrl_d1*ctrl_d1);
+   const double x48 = ctrl_l1*ctrl_l1;
+   const double x49 = ctrl_m2*x48;
+   const double x50 = ctrl_I1 + x17 + 2*x21 + x47 + x49;
+   const double x51 = what1*x50;
+   const double x52 = alpha1*(what2*x23 + x51 - xi1);
+   const double x53 = ctrl_g*sin_qhat1;
+   const double x54 = -2*what1*what2*x43 + x23*x35 + x42*x50 + x43*(what2*what2);
+   const double x55 = x10*(ctrl_d1*ctrl_m1*x53 + on*(tau_load1 + x11*(cos_q1*plant_l1 + x12) + x13*(x14 + x46)) - plant_d1*plant_g*plant_m1*sin_q1 + 2*q1dot*q2dot*x29 + x19*x53 - x26*x46 - x27 + x28 - x29*q2dot*q2dot - x52 + x54);
+   const double x56 = -q1 - x41;
+   const double x57 = x15*x48*(ctrl_m2*ctrl_m2);
+   const double x58 = 1.0/(ctrl_I1*ctrl_I2 + ctrl_I1*x16 + ctrl_I2*x47 + ctrl_I2*x49 + x16*x47 + x57 - x57*cos_qhat2*cos_qhat2);
+   const double x59 = x22*x58;
+   const double x60 = x17*x52;
+   const double x61 = x23*x23;
+   const double x62 = x17*x50;
+   const double x63 = 1.0/(-x61 + x62);
+   const double x64 = kp1*x61;
+   const double x65 = -q2 - x34;
+   const double x66 = x25*x50;
+   const double x67 = kd2*x61;
+   const double x68 = kp2*x61;
+   const double x69 = kp2*x62;
+   out[l] = q1dot;
+   out[EXO_LANES + l] = x4*x55 + x45*x5;
+   out[2*EXO_LANES + l] = q2dot;
+   out[3*EXO_LANES + l] = x45*(plant_I1 + 2*x1 + x4 + x6 + x8) + x5*x55;
+   out[4*EXO_LANES + l] = -2*theta1*x56 - x39;
+   out[5*EXO_LANES + l] = hgo_uses_tauhat*(x25*x59 + x58*x60) - x56*theta1*theta1 + x63*(alpha2*x23*x24 + cos_ref_freq1t*kd1*ref_amp1*ref_freq1*x17*x50 + kd1*what1*x61 - kd1*x17*x51 - kd1*x40*x61 + kp1*qhat1*x61 - kp1*qhat1*x62 + kp1*ref_amp1*sin_ref_freq1t*x17*x50 + kp1*ref_offset1*x17*x50 + ref_amp1*sin_ref_freq1t*x36*x61 - ref_offset1*x64 - x37*x64 - x38*x62 - x60);
+   out[6*EXO_LANES + l] = -2*theta2*x65 - x32;
+   out[7*EXO_LANES + l] = hgo_uses_tauhat*(x52*x59 + x58*x66) + x63*(-kd2*x18*x50 + kd2*x33*x62 + qhat2*x68 - qhat2*x69 - ref_offset2*x68 + ref_offset2*x69 + what2*x67 + x23*x52 - x30*x68 + x30*x69 + x31*x61 - x31*x62 - x33*x67 - x66) - x65*theta2*theta2;
+   out[8*EXO_LANES + l] = x54;
+   out[9*EXO_LANES + l] = what1*(ctrl_d2*ctrl_l1*ctrl_m2*sin_qhat2*what2 - what1*x43) + x44;
+   }
+}
+
+/* state derivative, then the recorded outputs, beyond the paper: HGO (27) -> momentum DO -> flatness law
+ *   state[10]: q1, q1dot, q2, q2dot, qhat1, what1, qhat2, what2, xi1, xi2
+ *   out[22]: dq1, dq1dot, dq2, dq2dot, dqhat1, dwhat1, dqhat2, dwhat2, dxi1, dxi2, tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
+ */
+void exo_lanes_record_hgo_do_momentum_lagrangian(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out)
+{
+EXO_SIMD
+   for (int l = 0; l < EXO_LANES; ++l) {
+   const double plant_m1 = p[0*EXO_LANES + l];
+   const double plant_l1 = p[2*EXO_LANES + l];
+   const double plant_d1 = p[4*EXO_LANES + l];
+   const double plant_I1 = p[6*EXO_LANES + l];
+   const double plant_m2 = p[1*EXO_LANES + l];
+   const double plant_l2 = p[3*EXO_LANES + l];
+   const double plant_d2 = p[5*EXO_LANES + l];
+   const double plant_I2 = p[7*EXO_LANES + l];
+   const double plant_g = p[8*EXO_LANES + l];
+   const double ctrl_m1 = p[9*EXO_LANES + l];
+   const double ctrl_l1 = p[11*EXO_LANES + l];
+   const double ctrl_d1 = p[13*EXO_LANES + l];
+   const double ctrl_I1 = p[15*EXO_LANES + l];
+   const double ctrl_m2 = p[10*EXO_LANES + l];
+   const double ctrl_d2 = p[14*EXO_LANES + l];
+   const double ctrl_I2 = p[16*EXO_LANES + l];
+   const double ctrl_g = p[17*EXO_LANES + l];
+   const double hgo_uses_tauhat = p[50*EXO_LANES + l];
+   const double kp1 = p[18*EXO_LANES + l];
+   const double kd1 = p[20*EXO_LANES + l];
+   const double alpha1 = p[22*EXO_LANES + l];
+   const double theta1 = p[24*EXO_LANES + l];
+   const double ref_amp1 = p[26*EXO_LANES + l];
+   const double ref_freq1 = p[28*EXO_LANES + l];
+   const double ref_offset1 = p[30*EXO_LANES + l];
+   const double tau_load1 = p[40*EXO_LANES + l];
+   const double k11 = p[32*EXO_LANES + l];
+   const double r11 = p[36*EXO_LANES + l];
+   const double k12 = p[33*EXO_LANES + l];
+   const double r12 = p[37*EXO_LANES + l];
+   const double kp2 = p[19*EXO_LANES + l];
+   const double kd2 = p[21*EXO_LANES + l];
+   const double alpha2 = p[23*EXO_LANES + l];
+   const double theta2 = p[25*EXO_LANES + l];
+   const double ref_amp2 = p[27*EXO_LANES + l];
+   const double ref_freq2 = p[29*EXO_LANES + l];
+   const double ref_offset2 = p[31*EXO_LANES + l];
+   const double tau_load2 = p[41*EXO_LANES + l];
+   const double k21 = p[34*EXO_LANES + l];
+   const double r21 = p[38*EXO_LANES + l];
+   const double k22 = p[35*EXO_LANES + l];
+   const double r22 = p[39*EXO_LANES + l];
+   const double q1 = state[0*EXO_LANES + l];
+   const double q1dot = state[1*EXO_LANES + l];
+   const double q2 = state[2*EXO_LANES + l];
+   const double q2dot = state[3*EXO_LANES + l];
+   const double qhat1 = state[4*EXO_LANES + l];
+   const double what1 = state[5*EXO_LANES + l];
+   const double qhat2 = state[6*EXO_LANES + l];
+   const double what2 = state[7*EXO_LANES + l];
+   const double xi1 = state[8*EXO_LANES + l];
+   const double xi2 = state[9*EXO_LANES + l];
+   const double on = dist_on[l];
+   const double sin_q1 = sin(q1);
+   const double cos_q1 = cos(q1);
+   const double sin_q2 = sin(q2);
+   const double cos_q2 = cos(q2);
+   const double sin_qhat1 = sin(qhat1);
+   const double cos_qhat1 = cos(qhat1);
+   const double sin_qhat2 = sin(qhat2);
+   const double cos_qhat2 = cos(qhat2);
+   const double sin_ref_freq1t = sin(ref_freq1*t);
+   const double cos_ref_freq1t = cos(ref_freq1*t);
+   const double sin_ref_freq2t = sin(ref_freq2*t);
+   const double cos_ref_freq2t = cos(ref_freq2*t);
+   const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
+   const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
+   const double sin_qhat1_m_qhat2 = -cos_qhat1*sin_qhat2 + cos_qhat2*sin_qhat1;
+   const double x0 = plant_d2*plant_l1*plant_m2;
+   const double x1 = cos_q2*x0;
+   const double x2 = plant_d2*plant_d2;
+   const double x3 = plant_m2*x2;
+   const double x4 = plant_I2 + x3;
+   const double x5 = x1 + x4;
+   const double x6 = plant_m1*(plant_d1*plant_d1);
+   const double x7 = plant_l1*plant_l1;
+   const double x8 = plant_m2*x7;
+   const double x9 = x2*x7*(plant_m2*plant_m2);
+   const double x10 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 + x3*x6 + x9 - x9*cos_q2*cos_q2);
+   const double x11 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
+   const double x12 = cos_q1_m_q2*plant_l2;
+   const double x13 = k12*(q1 - q1dot*r12) + k22*(q2 - q2dot*r22);
+   const double x14 = plant_l2*sin_q1_m_q2;
+   const double x15 = on*(tau_load2 - x11*x12 - x13*x14);
+   const double x16 = plant_g*plant_m2;
+   const double x17 = plant_d2*sin_q1_m_q2*x16;
+   const double x18 = sin_q2*x0;
+   const double x19 = ctrl_d2*ctrl_d2;
+   const double x20 = ctrl_m2*x19;
+   const double x21 = ctrl_I2 + x20;
+   const double x22 = what2*x21;
+   const double x23 = ctrl_l1*ctrl_m2;
+   const double x24 = ctrl_d2*x23;
+   const double x25 = cos_qhat2*x24;
+   const double x26 = x21 + x25;
+   const double x27 = -x26;
+   const double x28 = what1*x27 + x22 - xi2;
+   const double x29 = alpha2*x28;
+   const double x30 = ctrl_d2*ctrl_g*ctrl_m2*sin_qhat1_m_qhat2;
+   const double x31 = ref_amp2*sin_ref_freq2t;
+   const double x32 = x31*(ref_freq2*ref_freq2);
+   const double x33 = -what2;
+   const double x34 = cos_ref_freq2t*ref_amp2*ref_freq2;
+   const double x35 = -qhat2;
+   const double x36 = ref_offset2 + x31;
+   const double x37 = -kd2*(-x33 - x34) - kp2*(-x35 - x36) - x32;
+   const double x38 = ref_freq1*ref_freq1;
+   const double x39 = ref_amp1*sin_ref_freq1t;
+   const double x40 = x38*x39;
+   const double x41 = -what1;
+   const double x42 = cos_ref_freq1t*ref_amp1*ref_freq1;
+   const double x43 = -qhat1;
+   const double x44 = ref_offset1 + x39;
+   const double x45 = -kd1*(-x41 - x42) - kp1*(-x43 - x44) - x40;
+   const double x46 = sin_qhat2*x24;
+   const double x47 = x21*x37 + x27*x45 + x46*(what1*what1);
+   const double x48 = -x29 - x30 + x47;
+   const double x49 = x10*(x15 + x17 - x18*q1dot*q1dot + x48);
+   const double x50 = plant_l1*sin_q1;
+   const double x51 = on*(tau_load1 + x11*(cos_q1*plant_l1 + x12) + x13*(x14 + x50));
+   const double x52 = ctrl_m1*(ctrl_d1*ctrl_d1);
+   const double x53 = ctrl_l1*ctrl_l1;
+   const double x54 = ctrl_m2*x53;
+   const double x55 = ctrl_I1 + x21 + 2*x25 + x52 + x54;
+   const double x56 = what1*x55;
+   const double x57 = alpha1*(what2*x27 + x56 - xi1);
+   const double x58 = ctrl_g*sin_qhat1;
+   const double x59 = -2*what1*what2*x46 + x27*x37 + x45*x55 + x46*(what2*what2);
+   const double x60 = ctrl_d1*ctrl_m1*x58 + x23*x58 + x30 - x57 + x59;
+   const double x61 = x10*(-plant_d1*plant_g*plant_m1*sin_q1 + 2*q1dot*q2dot*x18 - x16*x50 - x17 - x18*q2dot*q2dot + x51 + x60);
+   const double x62 = -q1 - x43;
+   const double x63 = x19*x53*(ctrl_m2*ctrl_m2);
+   const double x64 = 1.0/(ctrl_I1*ctrl_I2 + ctrl_I1*x20 + ctrl_I2*x52 + ctrl_I2*x54 + x20*x52 + x63 - x63*cos_qhat2*cos_qhat2);
+   const double x65 = x26*x64;
+   const double x66 = x21*x57;
+   const double x67 = x29*x65 + x64*x66;
+   const double x68 = x27*x27;
+   const double x69 = x21*x55;
+   const double x70 = 1.0/(-x68 + x69);
+   const double x71 = kp1*x68;
+   const double x72 = -q2 - x35;
+   const double x73 = x29*x55;
+   const double x74 = x57*x65 + x64*x73;
+   const double x75 = kd2*x68;
+   const double x76 = kp2*x68;
+   const double x77 = kp2*x69;
+   out[l] = q1dot;
+   out[EXO_LANES + l] = x4*x61 + x49*x5;
+   out[2*EXO_LANES + l] = q2dot;
+   out[3*EXO_LANES + l] = x49*(plant_I1 + 2*x1 + x4 + x6 + x8) + x5*x61;
+   out[4*EXO_LANES + l] = -2*theta1*x62 - x41;
+   out[5*EXO_LANES + l] = hgo_uses_tauhat*x67 - x62*theta1*theta1 + x70*(alpha2*x27*x28 + cos_ref_freq1t*kd1*ref_amp1*ref_freq1*x21*x55 + kd1*what1*x68 - kd1*x21*x56 - kd1*x42*x68 + kp1*qhat1*x68 - kp1*qhat1*x69 + kp1*ref_amp1*sin_ref_freq1t*x21*x55 + kp1*ref_offset1*x21*x55 + ref_amp1*sin_ref_freq1t*x38*x68 - ref_offset1*x71 - x39*x71 - x40*x69 - x66);
+   out[6*EXO_LANES + l] = -2*theta2*x72 - x33;
+   out[7*EXO_LANES + l] = hgo_uses_tauhat*x74 + x70*(-kd2*x22*x55 + kd2*x34*x69 + qhat2*x76 - qhat2*x77 - ref_offset2*x76 + ref_offset2*x77 + what2*x75 + x27*x57 - x31*x76 + x31*x77 + x32*x68 - x32*x69 - x34*x75 - x73) - x72*theta2*theta2;
+   out[8*EXO_LANES + l] = x59;
+   out[9*EXO_LANES + l] = what1*(ctrl_d2*ctrl_l1*ctrl_m2*sin_qhat2*what2 - what1*x46) + x47;
+   out[10*EXO_LANES + l] = x60;
+   out[11*EXO_LANES + l] = x48;
+   out[12*EXO_LANES + l] = x51;
+   out[13*EXO_LANES + l] = x15;
+   out[14*EXO_LANES + l] = x67;
+   out[15*EXO_LANES + l] = x74;
+   out[16*EXO_LANES + l] = x57;
+   out[17*EXO_LANES + l] = x29;
+   out[18*EXO_LANES + l] = x44;
+   out[19*EXO_LANES + l] = x42;
+   out[20*EXO_LANES + l] = x36;
+   out[21*EXO_LANES + l] = x34;
+   }
+}
+
+/* closed-loop state derivative, beyond the paper: HGO (27) -> momentum DO -> flatness law
+ *   state[10]: q1, q1dot, q2, q2dot, qhat1, what1, qhat2, what2, xi1, xi2
+ *   out[10]: dq1, dq1dot, dq2, dq2dot, dqhat1, dwhat1, dqhat2, dwhat2, dxi1, dxi2
+ */
+void exo_lanes_rhs_hgo_do_momentum_paper(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out)
+{
+EXO_SIMD
+   for (int l = 0; l < EXO_LANES; ++l) {
+   const double plant_m1 = p[0*EXO_LANES + l];
+   const double plant_l1 = p[2*EXO_LANES + l];
+   const double plant_d1 = p[4*EXO_LANES + l];
+   const double plant_I1 = p[6*EXO_LANES + l];
+   const double plant_m2 = p[1*EXO_LANES + l];
+   const double plant_l2 = p[3*EXO_LANES + l];
+   const double plant_d2 = p[5*EXO_LANES + l];
+   const double plant_I2 = p[7*EXO_LANES + l];
+   const double plant_g = p[8*EXO_LANES + l];
+   const double ctrl_m1 = p[9*EXO_LANES + l];
+   const double ctrl_l1 = p[11*EXO_LANES + l];
+   const double ctrl_d1 = p[13*EXO_LANES + l];
+   const double ctrl_I1 = p[15*EXO_LANES + l];
+   const double ctrl_m2 = p[10*EXO_LANES + l];
+   const double ctrl_d2 = p[14*EXO_LANES + l];
+   const double ctrl_I2 = p[16*EXO_LANES + l];
+   const double ctrl_g = p[17*EXO_LANES + l];
+   const double hgo_uses_tauhat = p[50*EXO_LANES + l];
+   const double kp1 = p[18*EXO_LANES + l];
+   const double kd1 = p[20*EXO_LANES + l];
+   const double alpha1 = p[22*EXO_LANES + l];
+   const double theta1 = p[24*EXO_LANES + l];
+   const double ref_amp1 = p[26*EXO_LANES + l];
+   const double ref_freq1 = p[28*EXO_LANES + l];
+   const double ref_offset1 = p[30*EXO_LANES + l];
+   const double tau_load1 = p[40*EXO_LANES + l];
+   const double k11 = p[32*EXO_LANES + l];
+   const double r11 = p[36*EXO_LANES + l];
+   const double k12 = p[33*EXO_LANES + l];
+   const double r12 = p[37*EXO_LANES + l];
+   const double kp2 = p[19*EXO_LANES + l];
+   const double kd2 = p[21*EXO_LANES + l];
+   const double alpha2 = p[23*EXO_LANES + l];
+   const double theta2 = p[25*EXO_LANES + l];
+   const double ref_amp2 = p[27*EXO_LANES + l];
+   const double ref_freq2 = p[29*EXO_LANES + l];
+   const double ref_offset2 = p[31*EXO_LANES + l];
+   const double tau_load2 = p[41*EXO_LANES + l];
+   const double k21 = p[34*EXO_LANES + l];
+   const double r21 = p[38*EXO_LANES + l];
+   const double k22 = p[35*EXO_LANES + l];
+   const double r22 = p[39*EXO_LANES + l];
+   const double q1 = state[0*EXO_LANES + l];
+   const double q1dot = state[1*EXO_LANES + l];
+   const double q2 = state[2*EXO_LANES + l];
+   const double q2dot = state[3*EXO_LANES + l];
+   const double qhat1 = state[4*EXO_LANES + l];
+   const double what1 = state[5*EXO_LANES + l];
+   const double qhat2 = state[6*EXO_LANES + l];
+   const double what2 = state[7*EXO_LANES + l];
+   const double xi1 = state[8*EXO_LANES + l];
+   const double xi2 = state[9*EXO_LANES + l];
+   const double on = dist_on[l];
+   const double sin_q1 = sin(q1);
+   const double cos_q1 = cos(q1);
+   const double sin_q2 = sin(q2);
+   const double cos_q2 = cos(q2);
+   const double sin_qhat1 = sin(qhat1);
+   const double cos_qhat1 = cos(qhat1);
+   const double sin_qhat2 = sin(qhat2);
+   const double cos_qhat2 = cos(qhat2);
+   const double sin_ref_freq1t = sin(ref_freq1*t);
+   const double cos_ref_freq1t = cos(ref_freq1*t);
+   const double sin_ref_freq2t = sin(ref_freq2*t);
+   const double cos_ref_freq2t = cos(ref_freq2*t);
+   const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
+   const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
+   const double sin_qhat1_m_qhat2 = -cos_qhat1*sin_qhat2 + cos_qhat2*sin_qhat1;
+   const double x0 = plant_d2*plant_l1*plant_m2;
+   const double x1 = cos_q2*x0;
+   const double x2 = plant_d2*plant_d2;
+   const double x3 = plant_m2*x2;
+   const double x4 = plant_I2 + x3;
+   const double x5 = -x1 - x4;
+   const double x6 = plant_m1*(plant_d1*plant_d1);
+   const double x7 = plant_l1*plant_l1;
+   const double x8 = plant_m2*x7;
+   const double x9 = x2*x7*(plant_m2*plant_m2);
+   const double x10 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 + x3*x6 + x9 - x9*cos_q2*cos_q2);
+   const double x11 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
+   const double x12 = cos_q1_m_q2*plant_l2;
+   const double x13 = k12*(q1 - q1dot*r12) + k22*(q2 - q2dot*r22);
+   const double x14 = plant_l2*sin_q1_m_q2;
+   const double x15 = ctrl_d2*ctrl_d2;
+   const double x16 = ctrl_m2*x15;
+   const double x17 = ctrl_I2 + x16;
+   const double x18 = what2*x17;
+   const double x19 = ctrl_l1*ctrl_m2;
+   const double x20 = ctrl_d2*x19;
+   const double x21 = cos_qhat2*x20;
+   const double x22 = x17 + x21;
+   const double x23 = what1*x22 + x18 - xi2;
+   const double x24 = alpha2*x23;
+   const double x25 = sin_q2*x0;
+   const double x26 = ref_amp2*sin_ref_freq2t;
+   const double x27 = x26*(ref_freq2*ref_freq2);
+   const double x28 = -what2;
+   const double x29 = cos_ref_freq2t*ref_amp2*ref_freq2;
+   const double x30 = -qhat2;
+   const double x31 = -kd2*(-x28 - x29) - kp2*(-ref_offset2 - x26 - x30) - x27;
+   const double x32 = ref_freq1*ref_freq1;
+   const double x33 = ref_amp1*sin_ref_freq1t;
+   const double x34 = x32*x33;
+   const double x35 = -what1;
+   const double x36 = cos_ref_freq1t*ref_amp1*ref_freq1;
+   const double x37 = -qhat1;
+   const double x38 = -kd1*(-x35 - x36) - kp1*(-ref_offset1 - x33 - x37) - x34;
+   const double x39 = sin_qhat2*x20;
+   const double x40 = x17*x31 + x22*x38 + x39*(what1*what1);
+   const double x41 = plant_g*plant_m2;
+   const double x42 = ctrl_d2*ctrl_g*ctrl_m2*sin_qhat1_m_qhat2 - plant_d2*sin_q1_m_q2*x41;
+   const double x43 = x10*(on*(tau_load2 - x11*x12 - x13*x14) - x24 - x25*q1dot*q1dot + x40 + x42);
+   const double x44 = plant_l1*sin_q1;
+   const double x45 = ctrl_m1*(ctrl_d1*ctrl_d1);
+   const double x46 = ctrl_l1*ctrl_l1;
+   const double x47 = ctrl_m2*x46;
+   const double x48 = ctrl_I1 + x17 + 2*x21 + x45 + x47;
+   const double x49 = what1*x48;
+   const double x50 = alpha1*(what2*x22 + x49 - xi1);
+   const double x51 = ctrl_g*sin_qhat1;
+   const double x52 = -2*what1*what2*x39 + x22*x31 + x38*x48 + x39*(what2*what2);
+   const double x53 = x10*(ctrl_d1*ctrl_m1*x51 + on*(tau_load1 + x11*(cos_q1*plant_l1 + x12) + x13*(x14 + x44)) - plant_d1*plant_g*plant_m1*sin_q1 + 2*q1dot*q2dot*x25 + x19*x51 - x25*q2dot*q2dot - x41*x44 + x42 - x50 + x52);
+   const double x54 = -q1 - x37;
+   const double x55 = x15*x46*(ctrl_m2*ctrl_m2);
+   const double x56 = 1.0/(ctrl_I1*ctrl_I2 + ctrl_I1*x16 + ctrl_I2*x45 + ctrl_I2*x47 + x16*x45 + x55 - x55*cos_qhat2*cos_qhat2);
+   const double x57 = -x22*x56;
+   const double x58 = x17*x50;
+   const double x59 = x22*x22;
+   const double x60 = x17*x48;
+   const double x61 = 1.0/(-x59 + x60);
+   const double x62 = kp1*x59;
+   const double x63 = -q2 - x30;
+   const double x64 = x24*x48;
+   const double x65 = kd2*x59;
+   const double x66 = kp2*x59;
+   const double x67 = kp2*x60;
+   out[l] = q1dot;
+   out[EXO_LANES + l] = x4*x53 + x43*x5;
+   out[2*EXO_LANES + l] = q2dot;
+   out[3*EXO_LANES + l] = x43*(plant_I1 + 2*x1 + x4 + x6 + x8) + x5*x53;
+   out[4*EXO_LANES + l] = -2*theta1*x54 - x35;
+   out[5*EXO_LANES + l] = hgo_uses_tauhat*(x24*x57 + x56*x58) - x54*theta1*theta1 + x61*(alpha2*x22*x23 + cos_ref_freq1t*kd1*ref_amp1*ref_freq1*x17*x48 + kd1*what1*x59 - kd1*x17*x49 - kd1*x36*x59 + kp1*qhat1*x59 - kp1*qhat1*x60 + kp1*ref_amp1*sin_ref_freq1t*x17*x48 + kp1*ref_offset1*x17*x48 + ref_amp1*sin_ref_freq1t*x32*x59 - ref_offset1*x62 - x33*x62 - x34*x60 - x58);
+   out[6*EXO_LANES + l] = -2*theta2*x63 - x28;
+   out[7*EXO_LANES + l] = hgo_uses_tauhat*(x50*x57 + x56*x64) + x61*(-kd2*x18*x48 + kd2*x29*x60 + qhat2*x66 - qhat2*x67 - ref_offset2*x66 + ref_offset2*x67 + what2*x65 + x22*x50 - x26*x66 + x26*x67 + x27*x59 - x27*x60 - x29*x65 - x64) - x63*theta2*theta2;
+   out[8*EXO_LANES + l] = x52;
+   out[9*EXO_LANES + l] = what1*(ctrl_d2*ctrl_l1*ctrl_m2*sin_qhat2*what2 - what1*x39) + x40;
+   }
+}
+
+/* state derivative, then the recorded outputs, beyond the paper: HGO (27) -> momentum DO -> flatness law
+ *   state[10]: q1, q1dot, q2, q2dot, qhat1, what1, qhat2, what2, xi1, xi2
+ *   out[22]: dq1, dq1dot, dq2, dq2dot, dqhat1, dwhat1, dqhat2, dwhat2, dxi1, dxi2, tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
+ */
+void exo_lanes_record_hgo_do_momentum_paper(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out)
+{
+EXO_SIMD
+   for (int l = 0; l < EXO_LANES; ++l) {
+   const double plant_m1 = p[0*EXO_LANES + l];
+   const double plant_l1 = p[2*EXO_LANES + l];
+   const double plant_d1 = p[4*EXO_LANES + l];
+   const double plant_I1 = p[6*EXO_LANES + l];
+   const double plant_m2 = p[1*EXO_LANES + l];
+   const double plant_l2 = p[3*EXO_LANES + l];
+   const double plant_d2 = p[5*EXO_LANES + l];
+   const double plant_I2 = p[7*EXO_LANES + l];
+   const double plant_g = p[8*EXO_LANES + l];
+   const double ctrl_m1 = p[9*EXO_LANES + l];
+   const double ctrl_l1 = p[11*EXO_LANES + l];
+   const double ctrl_d1 = p[13*EXO_LANES + l];
+   const double ctrl_I1 = p[15*EXO_LANES + l];
+   const double ctrl_m2 = p[10*EXO_LANES + l];
+   const double ctrl_d2 = p[14*EXO_LANES + l];
+   const double ctrl_I2 = p[16*EXO_LANES + l];
+   const double ctrl_g = p[17*EXO_LANES + l];
+   const double hgo_uses_tauhat = p[50*EXO_LANES + l];
+   const double kp1 = p[18*EXO_LANES + l];
+   const double kd1 = p[20*EXO_LANES + l];
+   const double alpha1 = p[22*EXO_LANES + l];
+   const double theta1 = p[24*EXO_LANES + l];
+   const double ref_amp1 = p[26*EXO_LANES + l];
+   const double ref_freq1 = p[28*EXO_LANES + l];
+   const double ref_offset1 = p[30*EXO_LANES + l];
+   const double tau_load1 = p[40*EXO_LANES + l];
+   const double k11 = p[32*EXO_LANES + l];
+   const double r11 = p[36*EXO_LANES + l];
+   const double k12 = p[33*EXO_LANES + l];
+   const double r12 = p[37*EXO_LANES + l];
+   const double kp2 = p[19*EXO_LANES + l];
+   const double kd2 = p[21*EXO_LANES + l];
+   const double alpha2 = p[23*EXO_LANES + l];
+   const double theta2 = p[25*EXO_LANES + l];
+   const double ref_amp2 = p[27*EXO_LANES + l];
+   const double ref_freq2 = p[29*EXO_LANES + l];
+   const double ref_offset2 = p[31*EXO_LANES + l];
+   const double tau_load2 = p[41*EXO_LANES + l];
+   const double k21 = p[34*EXO_LANES + l];
+   const double r21 = p[38*EXO_LANES + l];
+   const double k22 = p[35*EXO_LANES + l];
+   const double r22 = p[39*EXO_LANES + l];
+   const double q1 = state[0*EXO_LANES + l];
+   const double q1dot = state[1*EXO_LANES + l];
+   const double q2 = state[2*EXO_LANES + l];
+   const double q2dot = state[3*EXO_LANES + l];
+   const double qhat1 = state[4*EXO_LANES + l];
+   const double what1 = state[5*EXO_LANES + l];
+   const double qhat2 = state[6*EXO_LANES + l];
+   const double what2 = state[7*EXO_LANES + l];
+   const double xi1 = state[8*EXO_LANES + l];
+   const double xi2 = state[9*EXO_LANES + l];
+   const double on = dist_on[l];
+   const double sin_q1 = sin(q1);
+   const double cos_q1 = cos(q1);
+   const double sin_q2 = sin(q2);
+   const double cos_q2 = cos(q2);
+   const double sin_qhat1 = sin(qhat1);
+   const double cos_qhat1 = cos(qhat1);
+   const double sin_qhat2 = sin(qhat2);
+   const double cos_qhat2 = cos(qhat2);
+   const double sin_ref_freq1t = sin(ref_freq1*t);
+   const double cos_ref_freq1t = cos(ref_freq1*t);
+   const double sin_ref_freq2t = sin(ref_freq2*t);
+   const double cos_ref_freq2t = cos(ref_freq2*t);
+   const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
+   const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
+   const double sin_qhat1_m_qhat2 = -cos_qhat1*sin_qhat2 + cos_qhat2*sin_qhat1;
+   const double x0 = plant_d2*plant_l1*plant_m2;
+   const double x1 = cos_q2*x0;
+   const double x2 = plant_d2*plant_d2;
+   const double x3 = plant_m2*x2;
+   const double x4 = plant_I2 + x3;
+   const double x5 = -x1 - x4;
+   const double x6 = plant_m1*(plant_d1*plant_d1);
+   const double x7 = plant_l1*plant_l1;
+   const double x8 = plant_m2*x7;
+   const double x9 = x2*x7*(plant_m2*plant_m2);
+   const double x10 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 + x3*x6 + x9 - x9*cos_q2*cos_q2);
+   const double x11 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
+   const double x12 = cos_q1_m_q2*plant_l2;
+   const double x13 = k12*(q1 - q1dot*r12) + k22*(q2 - q2dot*r22);
+   const double x14 = plant_l2*sin_q1_m_q2;
+   const double x15 = on*(tau_load2 - x11*x12 - x13*x14);
+   const double x16 = plant_g*plant_m2;
+   const double x17 = -plant_d2*sin_q1_m_q2*x16;
+   const double x18 = sin_q2*x0;
+   const double x19 = ctrl_d2*ctrl_d2;
+   const double x20 = ctrl_m2*x19;
+   const double x21 = ctrl_I2 + x20;
+   const double x22 = what2*x21;
+   const double x23 = ctrl_l1*ctrl_m2;
+   const double x24 = ctrl_d2*x23;
+   const double x25 = cos_qhat2*x24;
+   const double x26 = x21 + x25;
+   const double x27 = what1*x26 + x22 - xi2;
+   const double x28 = alpha2*x27;
+   const double x29 = ctrl_d2*ctrl_g*ctrl_m2*sin_qhat1_m_qhat2;
+   const double x30 = ref_amp2*sin_ref_freq2t;
+   const double x31 = x30*(ref_freq2*ref_freq2);
+   const double x32 = -what2;
+   const double x33 = cos_ref_freq2t*ref_amp2*ref_freq2;
+   const double x34 = -qhat2;
+   const double x35 = ref_offset2 + x30;
+   const double x36 = -kd2*(-x32 - x33) - kp2*(-x34 - x35) - x31;
+   const double x37 = ref_freq1*ref_freq1;
+   const double x38 = ref_amp1*sin_ref_freq1t;
+   const double x39 = x37*x38;
+   const double x40 = -what1;
+   const double x41 = cos_ref_freq1t*ref_amp1*ref_freq1;
+   const double x42 = -qhat1;
+   const double x43 = ref_offset1 + x38;
+   const double x44 = -kd1*(-x40 - x41) - kp1*(-x42 - x43) - x39;
+   const double x45 = sin_qhat2*x24;
+   const double x46 = x21*x36 + x26*x44 + x45*(what1*what1);
+   const double x47 = -x28 + x29 + x46;
+   const double x48 = x10*(x15 + x17 - x18*q1dot*q1dot + x47);
+   const double x49 = plant_l1*sin_q1;
+   const double x50 = on*(tau_load1 + x11*(cos_q1*plant_l1 + x12) + x13*(x14 + x49));
+   const double x51 = ctrl_m1*(ctrl_d1*ctrl_d1);
+   const double x52 = ctrl_l1*ctrl_l1;
+   const double x53 = ctrl_m2*x52;
+   const double x54 = ctrl_I1 + x21 + 2*x25 + x51 + x53;
+   const double x55 = what1*x54;
+   const double x56 = alpha1*(what2*x26 + x55 - xi1);
+   const double x57 = ctrl_g*sin_qhat1;
+   const double x58 = -2*what1*what2*x45 + x26*x36 + x44*x54 + x45*(what2*what2);
+   const double x59 = ctrl_d1*ctrl_m1*x57 + x23*x57 + x29 - x56 + x58;
+   const double x60 = x10*(-plant_d1*plant_g*plant_m1*sin_q1 + 2*q1dot*q2dot*x18 - x16*x49 + x17 - x18*q2dot*q2dot + x50 + x59);
+   const double x61 = -q1 - x42;
+   const double x62 = x19*x52*(ctrl_m2*ctrl_m2);
+   const double x63 = 1.0/(ctrl_I1*ctrl_I2 + ctrl_I1*x20 + ctrl_I2*x51 + ctrl_I2*x53 + x20*x51 + x62 - x62*cos_qhat2*cos_qhat2);
+   const double x64 = -x26*x63;
+   const double x65 = x21*x56;
+   const double x66 = x28*x64 + x63*x65;
+   const double x67 = x26*x26;
+   const double x68 = x21*x54;
+   const double x69 = 1.0/(-x67 + x68);
+   const double x70 = kp1*x67;
+   const double x71 = -q2 - x34;
+   const double x72 = x28*x54;
+   const double x73 = x56*x64 + x63*x72;
+   const double x74 = kd2*x67;
+   const double x75 = kp2*x67;
+   const double x76 = kp2*x68;
+   out[l] = q1dot;
+   out[EXO_LANES + l] = x4*x60 + x48*x5;
+   out[2*EXO_LANES + l] = q2dot;
+   out[3*EXO_LANES + l] = x48*(plant_I1 + 2*x1 + x4 + x6 + x8) + x5*x60;
+   out[4*EXO_LANES + l] = -2*theta1*x61 - x40;
+   out[5*EXO_LANES + l] = hgo_uses_tauhat*x66 - x61*theta1*theta1 + x69*(alpha2*x26*x27 + cos_ref_freq1t*kd1*ref_amp1*ref_freq1*x21*x54 + kd1*what1*x67 - kd1*x21*x55 - kd1*x41*x67 + kp1*qhat1*x67 - kp1*qhat1*x68 + kp1*ref_amp1*sin_ref_freq1t*x21*x54 + kp1*ref_offset1*x21*x54 + ref_amp1*sin_ref_freq1t*x37*x67 - ref_offset1*x70 - x38*x70 - x39*x68 - x65);
+   out[6*EXO_LANES + l] = -2*theta2*x71 - x32;
+   out[7*EXO_LANES + l] = hgo_uses_tauhat*x73 + x69*(-kd2*x22*x54 + kd2*x33*x68 + qhat2*x75 - qhat2*x76 - ref_offset2*x75 + ref_offset2*x76 + what2*x74 + x26*x56 - x30*x75 + x30*x76 + x31*x67 - x31*x68 - x33*x74 - x72) - x71*theta2*theta2;
+   out[8*EXO_LANES + l] = x58;
+   out[9*EXO_LANES + l] = what1*(ctrl_d2*ctrl_l1*ctrl_m2*sin_qhat2*what2 - what1*x45) + x46;
+   out[10*EXO_LANES + l] = x59;
+   out[11*EXO_LANES + l] = x47;
+   out[12*EXO_LANES + l] = x50;
+   out[13*EXO_LANES + l] = x15;
+   out[14*EXO_LANES + l] = x66;
+   out[15*EXO_LANES + l] = x73;
+   out[16*EXO_LANES + l] = x56;
+   out[17*EXO_LANES + l] = x28;
+   out[18*EXO_LANES + l] = x43;
+   out[19*EXO_LANES + l] = x41;
+   out[20*EXO_LANES + l] = x35;
+   out[21*EXO_LANES + l] = x33;
+   }
+}
+
 /* closed-loop state derivative, with plant friction and actuator limit, the plant alone, tau = 0 (eq. 1)
  *   state[4]: q1, q1dot, q2, q2dot
  *   out[4]: dq1, dq1dot, dq2, dq2dot
@@ -4798,5 +5980,1359 @@ EXO_SIMD
    out[19*EXO_LANES + l] = x38;
    out[20*EXO_LANES + l] = x29;
    out[21*EXO_LANES + l] = x26;
+   }
+}
+
+/* closed-loop state derivative, with plant friction and actuator limit, beyond the paper: momentum DO, full state
+ *   state[6]: q1, q1dot, q2, q2dot, xi1, xi2
+ *   out[6]: dq1, dq1dot, dq2, dq2dot, dxi1, dxi2
+ */
+void exo_lanes_rhsx_do_full_state_momentum_lagrangian(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out)
+{
+EXO_SIMD
+   for (int l = 0; l < EXO_LANES; ++l) {
+   const double plant_m1 = p[0*EXO_LANES + l];
+   const double plant_l1 = p[2*EXO_LANES + l];
+   const double plant_d1 = p[4*EXO_LANES + l];
+   const double plant_I1 = p[6*EXO_LANES + l];
+   const double plant_m2 = p[1*EXO_LANES + l];
+   const double plant_l2 = p[3*EXO_LANES + l];
+   const double plant_d2 = p[5*EXO_LANES + l];
+   const double plant_I2 = p[7*EXO_LANES + l];
+   const double plant_g = p[8*EXO_LANES + l];
+   const double ctrl_m1 = p[9*EXO_LANES + l];
+   const double ctrl_l1 = p[11*EXO_LANES + l];
+   const double ctrl_d1 = p[13*EXO_LANES + l];
+   const double ctrl_I1 = p[15*EXO_LANES + l];
+   const double ctrl_m2 = p[10*EXO_LANES + l];
+   const double ctrl_d2 = p[14*EXO_LANES + l];
+   const double ctrl_I2 = p[16*EXO_LANES + l];
+   const double ctrl_g = p[17*EXO_LANES + l];
+   const double friction_eps = p[47*EXO_LANES + l];
+   const double kp1 = p[18*EXO_LANES + l];
+   const double kd1 = p[20*EXO_LANES + l];
+   const double alpha1 = p[22*EXO_LANES + l];
+   const double ref_amp1 = p[26*EXO_LANES + l];
+   const double ref_freq1 = p[28*EXO_LANES + l];
+   const double ref_offset1 = p[30*EXO_LANES + l];
+   const double tau_load1 = p[40*EXO_LANES + l];
+   const double friction_b1 = p[43*EXO_LANES + l];
+   const double friction_fc1 = p[45*EXO_LANES + l];
+   const double tau_max1 = p[48*EXO_LANES + l];
+   const double k11 = p[32*EXO_LANES + l];
+   const double r11 = p[36*EXO_LANES + l];
+   const double k12 = p[33*EXO_LANES + l];
+   const double r12 = p[37*EXO_LANES + l];
+   const double kp2 = p[19*EXO_LANES + l];
+   const double kd2 = p[21*EXO_LANES + l];
+   const double alpha2 = p[23*EXO_LANES + l];
+   const double ref_amp2 = p[27*EXO_LANES + l];
+   const double ref_freq2 = p[29*EXO_LANES + l];
+   const double ref_offset2 = p[31*EXO_LANES + l];
+   const double tau_load2 = p[41*EXO_LANES + l];
+   const double friction_b2 = p[44*EXO_LANES + l];
+   const double friction_fc2 = p[46*EXO_LANES + l];
+   const double tau_max2 = p[49*EXO_LANES + l];
+   const double k21 = p[34*EXO_LANES + l];
+   const double r21 = p[38*EXO_LANES + l];
+   const double k22 = p[35*EXO_LANES + l];
+   const double r22 = p[39*EXO_LANES + l];
+   const double q1 = state[0*EXO_LANES + l];
+   const double q1dot = state[1*EXO_LANES + l];
+   const double q2 = state[2*EXO_LANES + l];
+   const double q2dot = state[3*EXO_LANES + l];
+   const double xi1 = state[4*EXO_LANES + l];
+   const double xi2 = state[5*EXO_LANES + l];
+   const double on = dist_on[l];
+   const double sin_q1 = sin(q1);
+   const double cos_q1 = cos(q1);
+   const double sin_q2 = sin(q2);
+   const double cos_q2 = cos(q2);
+   const double sin_ref_freq1t = sin(ref_freq1*t);
+   const double cos_ref_freq1t = cos(ref_freq1*t);
+   const double sin_ref_freq2t = sin(ref_freq2*t);
+   const double cos_ref_freq2t = cos(ref_freq2*t);
+   const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
+   const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
+   const double x0 = plant_d2*plant_l1*plant_m2;
+   const double x1 = cos_q2*x0;
+   const double x2 = plant_d2*plant_d2;
+   const double x3 = plant_m2*x2;
+   const double x4 = plant_I2 + x3;
+   const double x5 = x1 + x4;
+   const double x6 = plant_m1*(plant_d1*plant_d1);
+   const double x7 = plant_l1*plant_l1;
+   const double x8 = plant_m2*x7;
+   const double x9 = x2*x7*(plant_m2*plant_m2);
+   const double x10 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 + x3*x6 + x9 - x9*cos_q2*cos_q2);
+   const double x11 = plant_g*plant_m2;
+   const double x12 = plant_d2*sin_q1_m_q2*x11;
+   const double x13 = sin_q2*(q1dot*q1dot);
+   const double x14 = 1.0/friction_eps;
+   const double x15 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
+   const double x16 = cos_q1_m_q2*plant_l2;
+   const double x17 = k12*(q1 - q1dot*r12) + k22*(q2 - q2dot*r22);
+   const double x18 = plant_l2*sin_q1_m_q2;
+   const double x19 = ctrl_d2*ctrl_g*ctrl_m2*sin_q1_m_q2;
+   const double x20 = ctrl_l1*ctrl_m2;
+   const double x21 = ctrl_d2*x20;
+   const double x22 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
+   const double x23 = cos_q2*x21;
+   const double x24 = -x22 - x23;
+   const double x25 = alpha2*(q1dot*x24 + q2dot*x22 - xi2);
+   const double x26 = ref_amp2*sin_ref_freq2t;
+   const double x27 = -kd2*(-cos_ref_freq2t*ref_amp2*ref_freq2 + q2dot) - kp2*(q2 - ref_offset2 - x26) - x26*ref_freq2*ref_freq2;
+   const double x28 = ref_amp1*sin_ref_freq1t;
+   const double x29 = -kd1*(-cos_ref_freq1t*ref_amp1*ref_freq1 + q1dot) - kp1*(q1 - ref_offset1 - x28) - x28*ref_freq1*ref_freq1;
+   const double x30 = fmin(fmax(x13*x21 - x19 + x22*x27 + x24*x29 - x25, -tau_max2), tau_max2);
+   const double x31 = x10*(-friction_b2*q2dot + on*(tau_load2 - x15*x16 - x17*x18) - x0*x13 + x12 + x30 - ((friction_fc2 == 0) ? (
+      0
+   )
+   : (
+      friction_fc2*tanh(q2dot*x14)
+   )));
+   const double x32 = plant_l1*sin_q1;
+   const double x33 = sin_q2*(q2dot*q2dot);
+   const double x34 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + x22 + 2*x23;
+   const double x35 = sin_q2*x21;
+   const double x36 = ctrl_g*sin_q1;
+   const double x37 = -alpha1*(q1dot*x34 + q2dot*x24 - xi1) + ctrl_d1*ctrl_m1*x36 + x19 + x20*x36;
+   const double x38 = -fmin(fmax(-2*q1dot*q2dot*x35 + x21*x33 + x24*x27 + x29*x34 + x37, -tau_max1), tau_max1);
+   const double x39 = x10*(-friction_b1*q1dot + on*(tau_load1 + x15*(cos_q1*plant_l1 + x16) + x17*(x18 + x32)) - plant_d1*plant_g*plant_m1*sin_q1 + 2*plant_d2*plant_l1*plant_m2*q1dot*q2dot*sin_q2 - x0*x33 - x11*x32 - x12 - x38 - ((friction_fc1 == 0) ? (
+      0
+   )
+   : (
+      friction_fc1*tanh(q1dot*x14)
+   )));
+   out[l] = q1dot;
+   out[EXO_LANES + l] = x31*x5 + x39*x4;
+   out[2*EXO_LANES + l] = q2dot;
+   out[3*EXO_LANES + l] = x31*(plant_I1 + 2*x1 + x4 + x6 + x8) + x39*x5;
+   out[4*EXO_LANES + l] = -x37 - x38;
+   out[5*EXO_LANES + l] = q1dot*(ctrl_d2*ctrl_l1*ctrl_m2*q2dot*sin_q2 - q1dot*x35) + x19 + x25 + x30;
+   }
+}
+
+/* state derivative, then the recorded outputs, with plant friction and actuator limit, beyond the paper: momentum DO, full state
+ *   state[6]: q1, q1dot, q2, q2dot, xi1, xi2
+ *   out[18]: dq1, dq1dot, dq2, dq2dot, dxi1, dxi2, tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
+ */
+void exo_lanes_recordx_do_full_state_momentum_lagrangian(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out)
+{
+EXO_SIMD
+   for (int l = 0; l < EXO_LANES; ++l) {
+   const double plant_m1 = p[0*EXO_LANES + l];
+   const double plant_l1 = p[2*EXO_LANES + l];
+   const double plant_d1 = p[4*EXO_LANES + l];
+   const double plant_I1 = p[6*EXO_LANES + l];
+   const double plant_m2 = p[1*EXO_LANES + l];
+   const double plant_l2 = p[3*EXO_LANES + l];
+   const double plant_d2 = p[5*EXO_LANES + l];
+   const double plant_I2 = p[7*EXO_LANES + l];
+   const double plant_g = p[8*EXO_LANES + l];
+   const double ctrl_m1 = p[9*EXO_LANES + l];
+   const double ctrl_l1 = p[11*EXO_LANES + l];
+   const double ctrl_d1 = p[13*EXO_LANES + l];
+   const double ctrl_I1 = p[15*EXO_LANES + l];
+   const double ctrl_m2 = p[10*EXO_LANES + l];
+   const double ctrl_d2 = p[14*EXO_LANES + l];
+   const double ctrl_I2 = p[16*EXO_LANES + l];
+   const double ctrl_g = p[17*EXO_LANES + l];
+   const double friction_eps = p[47*EXO_LANES + l];
+   const double kp1 = p[18*EXO_LANES + l];
+   const double kd1 = p[20*EXO_LANES + l];
+   const double alpha1 = p[22*EXO_LANES + l];
+   const double ref_amp1 = p[26*EXO_LANES + l];
+   const double ref_freq1 = p[28*EXO_LANES + l];
+   const double ref_offset1 = p[30*EXO_LANES + l];
+   const double tau_load1 = p[40*EXO_LANES + l];
+   const double friction_b1 = p[43*EXO_LANES + l];
+   const double friction_fc1 = p[45*EXO_LANES + l];
+   const double tau_max1 = p[48*EXO_LANES + l];
+   const double k11 = p[32*EXO_LANES + l];
+   const double r11 = p[36*EXO_LANES + l];
+   const double k12 = p[33*EXO_LANES + l];
+   const double r12 = p[37*EXO_LANES + l];
+   const double kp2 = p[19*EXO_LANES + l];
+   const double kd2 = p[21*EXO_LANES + l];
+   const double alpha2 = p[23*EXO_LANES + l];
+   const double ref_amp2 = p[27*EXO_LANES + l];
+   const double ref_freq2 = p[29*EXO_LANES + l];
+   const double ref_offset2 = p[31*EXO_LANES + l];
+   const double tau_load2 = p[41*EXO_LANES + l];
+   const double friction_b2 = p[44*EXO_LANES + l];
+   const double friction_fc2 = p[46*EXO_LANES + l];
+   const double tau_max2 = p[49*EXO_LANES + l];
+   const double k21 = p[34*EXO_LANES + l];
+   const double r21 = p[38*EXO_LANES + l];
+   const double k22 = p[35*EXO_LANES + l];
+   const double r22 = p[39*EXO_LANES + l];
+   const double q1 = state[0*EXO_LANES + l];
+   const double q1dot = state[1*EXO_LANES + l];
+   const double q2 = state[2*EXO_LANES + l];
+   const double q2dot = state[3*EXO_LANES + l];
+   const double xi1 = state[4*EXO_LANES + l];
+   const double xi2 = state[5*EXO_LANES + l];
+   const double on = dist_on[l];
+   const double sin_q1 = sin(q1);
+   const double cos_q1 = cos(q1);
+   const double sin_q2 = sin(q2);
+   const double cos_q2 = cos(q2);
+   const double sin_ref_freq1t = sin(ref_freq1*t);
+   const double cos_ref_freq1t = cos(ref_freq1*t);
+   const double sin_ref_freq2t = sin(ref_freq2*t);
+   const double cos_ref_freq2t = cos(ref_freq2*t);
+   const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
+   const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
+   const double x0 = plant_d2*plant_l1*plant_m2;
+   const double x1 = cos_q2*x0;
+   const double x2 = plant_d2*plant_d2;
+   const double x3 = plant_m2*x2;
+   const double x4 = plant_I2 + x3;
+   const double x5 = x1 + x4;
+   const double x6 = plant_m1*(plant_d1*plant_d1);
+   const double x7 = plant_l1*plant_l1;
+   const double x8 = plant_m2*x7;
+   const double x9 = x2*x7*(plant_m2*plant_m2);
+   const double x10 = cos_q2*cos_q2;
+   const double x11 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 - x10*x9 + x3*x6 + x9);
+   const double x12 = plant_g*plant_m2;
+   const double x13 = plant_d2*sin_q1_m_q2*x12;
+   const double x14 = sin_q2*(q1dot*q1dot);
+   const double x15 = 1.0/friction_eps;
+   const double x16 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
+   const double x17 = cos_q1_m_q2*plant_l2;
+   const double x18 = k12*(q1 - q1dot*r12) + k22*(q2 - q2dot*r22);
+   const double x19 = plant_l2*sin_q1_m_q2;
+   const double x20 = on*(tau_load2 - x16*x17 - x18*x19);
+   const double x21 = ctrl_d2*ctrl_g*ctrl_m2*sin_q1_m_q2;
+   const double x22 = ctrl_l1*ctrl_m2;
+   const double x23 = ctrl_d2*x22;
+   const double x24 = ctrl_d2*ctrl_d2;
+   const double x25 = ctrl_m2*x24;
+   const double x26 = ctrl_I2 + x25;
+   const double x27 = cos_q2*x23;
+   const double x28 = x26 + x27;
+   const double x29 = -x28;
+   const double x30 = alpha2*(q1dot*x29 + q2dot*x26 - xi2);
+   const double x31 = ref_amp2*sin_ref_freq2t;
+   const double x32 = cos_ref_freq2t*ref_amp2*ref_freq2;
+   const double x33 = ref_offset2 + x31;
+   const double x34 = -kd2*(q2dot - x32) - kp2*(q2 - x33) - x31*ref_freq2*ref_freq2;
+   const double x35 = ref_amp1*sin_ref_freq1t;
+   const double x36 = cos_ref_freq1t*ref_amp1*ref_freq1;
+   const double x37 = ref_offset1 + x35;
+   const double x38 = -kd1*(q1dot - x36) - kp1*(q1 - x37) - x35*ref_freq1*ref_freq1;
+   const double x39 = fmin(fmax(x14*x23 - x21 + x26*x34 + x29*x38 - x30, -tau_max2), tau_max2);
+   const double x40 = x11*(-friction_b2*q2dot - x0*x14 + x13 + x20 + x39 - ((friction_fc2 == 0) ? (
+      0
+   )
+   : (
+      friction_fc2*tanh(q2dot*x15)
+   )));
+   const double x41 = plant_l1*sin_q1;
+   const double x42 = sin_q2*(q2dot*q2dot);
+   const double x43 = tau_load1 + x16*(cos_q1*plant_l1 + x17) + x18*(x19 + x41);
+   const double x44 = ctrl_m1*(ctrl_d1*ctrl_d1);
+   const double x45 = ctrl_l1*ctrl_l1;
+   const double x46 = ctrl_m2*x45;
+   const double x47 = ctrl_I1 + x26 + 2*x27 + x44 + x46;
+   const double x48 = sin_q2*x23;
+   const double x49 = alpha1*(q1dot*x47 + q2dot*x29 - xi1);
+   const double x50 = ctrl_g*sin_q1;
+   const double x51 = ctrl_d1*ctrl_m1*x50 + x21 + x22*x50 - x49;
+   const double x52 = fmin(fmax(-2*q1dot*q2dot*x48 + x23*x42 + x29*x34 + x38*x47 + x51, -tau_max1), tau_max1);
+   const double x53 = -x52;
+   const double x54 = x11*(-friction_b1*q1dot + on*x43 - plant_d1*plant_g*plant_m1*sin_q1 + 2*plant_d2*plant_l1*plant_m2*q1dot*q2dot*sin_q2 - x0*x42 - x12*x41 - x13 - x53 - ((friction_fc1 == 0) ? (
+      0
+   )
+   : (
+      friction_fc1*tanh(q1dot*x15)
+   )));
+   const double x55 = x24*x45*(ctrl_m2*ctrl_m2);
+   const double x56 = 1.0/(ctrl_I1*ctrl_I2 + ctrl_I1*x25 + ctrl_I2*x44 + ctrl_I2*x46 - x10*x55 + x25*x44 + x55);
+   const double x57 = x30*x56;
+   const double x58 = x49*x56;
+   out[l] = q1dot;
+   out[EXO_LANES + l] = x4*x54 + x40*x5;
+   out[2*EXO_LANES + l] = q2dot;
+   out[3*EXO_LANES + l] = x40*(plant_I1 + 2*x1 + x4 + x6 + x8) + x5*x54;
+   out[4*EXO_LANES + l] = -x51 - x53;
+   out[5*EXO_LANES + l] = q1dot*(ctrl_d2*ctrl_l1*ctrl_m2*q2dot*sin_q2 - q1dot*x48) + x21 + x30 + x39;
+   out[6*EXO_LANES + l] = x52;
+   out[7*EXO_LANES + l] = x39;
+   out[8*EXO_LANES + l] = on*x43;
+   out[9*EXO_LANES + l] = x20;
+   out[10*EXO_LANES + l] = x26*x58 + x28*x57;
+   out[11*EXO_LANES + l] = x28*x58 + x47*x57;
+   out[12*EXO_LANES + l] = x49;
+   out[13*EXO_LANES + l] = x30;
+   out[14*EXO_LANES + l] = x37;
+   out[15*EXO_LANES + l] = x36;
+   out[16*EXO_LANES + l] = x33;
+   out[17*EXO_LANES + l] = x32;
+   }
+}
+
+/* closed-loop state derivative, with plant friction and actuator limit, beyond the paper: momentum DO, full state
+ *   state[6]: q1, q1dot, q2, q2dot, xi1, xi2
+ *   out[6]: dq1, dq1dot, dq2, dq2dot, dxi1, dxi2
+ */
+void exo_lanes_rhsx_do_full_state_momentum_paper(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out)
+{
+EXO_SIMD
+   for (int l = 0; l < EXO_LANES; ++l) {
+   const double plant_m1 = p[0*EXO_LANES + l];
+   const double plant_l1 = p[2*EXO_LANES + l];
+   const double plant_d1 = p[4*EXO_LANES + l];
+   const double plant_I1 = p[6*EXO_LANES + l];
+   const double plant_m2 = p[1*EXO_LANES + l];
+   const double plant_l2 = p[3*EXO_LANES + l];
+   const double plant_d2 = p[5*EXO_LANES + l];
+   const double plant_I2 = p[7*EXO_LANES + l];
+   const double plant_g = p[8*EXO_LANES + l];
+   const double ctrl_m1 = p[9*EXO_LANES + l];
+   const double ctrl_l1 = p[11*EXO_LANES + l];
+   const double ctrl_d1 = p[13*EXO_LANES + l];
+   const double ctrl_I1 = p[15*EXO_LANES + l];
+   const double ctrl_m2 = p[10*EXO_LANES + l];
+   const double ctrl_d2 = p[14*EXO_LANES + l];
+   const double ctrl_I2 = p[16*EXO_LANES + l];
+   const double ctrl_g = p[17*EXO_LANES + l];
+   const double friction_eps = p[47*EXO_LANES + l];
+   const double kp1 = p[18*EXO_LANES + l];
+   const double kd1 = p[20*EXO_LANES + l];
+   const double alpha1 = p[22*EXO_LANES + l];
+   const double ref_amp1 = p[26*EXO_LANES + l];
+   const double ref_freq1 = p[28*EXO_LANES + l];
+   const double ref_offset1 = p[30*EXO_LANES + l];
+   const double tau_load1 = p[40*EXO_LANES + l];
+   const double friction_b1 = p[43*EXO_LANES + l];
+   const double friction_fc1 = p[45*EXO_LANES + l];
+   const double tau_max1 = p[48*EXO_LANES + l];
+   const double k11 = p[32*EXO_LANES + l];
+   const double r11 = p[36*EXO_LANES + l];
+   const double k12 = p[33*EXO_LANES + l];
+   const double r12 = p[37*EXO_LANES + l];
+   const double kp2 = p[19*EXO_LANES + l];
+   const double kd2 = p[21*EXO_LANES + l];
+   const double alpha2 = p[23*EXO_LANES + l];
+   const double ref_amp2 = p[27*EXO_LANES + l];
+   const double ref_freq2 = p[29*EXO_LANES + l];
+   const double ref_offset2 = p[31*EXO_LANES + l];
+   const double tau_load2 = p[41*EXO_LANES + l];
+   const double friction_b2 = p[44*EXO_LANES + l];
+   const double friction_fc2 = p[46*EXO_LANES + l];
+   const double tau_max2 = p[49*EXO_LANES + l];
+   const double k21 = p[34*EXO_LANES + l];
+   const double r21 = p[38*EXO_LANES + l];
+   const double k22 = p[35*EXO_LANES + l];
+   const double r22 = p[39*EXO_LANES + l];
+   const double q1 = state[0*EXO_LANES + l];
+   const double q1dot = state[1*EXO_LANES + l];
+   const double q2 = state[2*EXO_LANES + l];
+   const double q2dot = state[3*EXO_LANES + l];
+   const double xi1 = state[4*EXO_LANES + l];
+   const double xi2 = state[5*EXO_LANES + l];
+   const double on = dist_on[l];
+   const double sin_q1 = sin(q1);
+   const double cos_q1 = cos(q1);
+   const double sin_q2 = sin(q2);
+   const double cos_q2 = cos(q2);
+   const double sin_ref_freq1t = sin(ref_freq1*t);
+   const double cos_ref_freq1t = cos(ref_freq1*t);
+   const double sin_ref_freq2t = sin(ref_freq2*t);
+   const double cos_ref_freq2t = cos(ref_freq2*t);
+   const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
+   const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
+   const double x0 = plant_d2*plant_l1*plant_m2;
+   const double x1 = cos_q2*x0;
+   const double x2 = plant_d2*plant_d2;
+   const double x3 = plant_m2*x2;
+   const double x4 = plant_I2 + x3;
+   const double x5 = -x1 - x4;
+   const double x6 = plant_m1*(plant_d1*plant_d1);
+   const double x7 = plant_l1*plant_l1;
+   const double x8 = plant_m2*x7;
+   const double x9 = x2*x7*(plant_m2*plant_m2);
+   const double x10 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 + x3*x6 + x9 - x9*cos_q2*cos_q2);
+   const double x11 = plant_g*plant_m2;
+   const double x12 = plant_d2*sin_q1_m_q2*x11;
+   const double x13 = sin_q2*(q1dot*q1dot);
+   const double x14 = 1.0/friction_eps;
+   const double x15 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
+   const double x16 = cos_q1_m_q2*plant_l2;
+   const double x17 = k12*(q1 - q1dot*r12) + k22*(q2 - q2dot*r22);
+   const double x18 = plant_l2*sin_q1_m_q2;
+   const double x19 = ctrl_d2*ctrl_g*ctrl_m2*sin_q1_m_q2;
+   const double x20 = ctrl_l1*ctrl_m2;
+   const double x21 = ctrl_d2*x20;
+   const double x22 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
+   const double x23 = cos_q2*x21;
+   const double x24 = x22 + x23;
+   const double x25 = alpha2*(q1dot*x24 + q2dot*x22 - xi2);
+   const double x26 = ref_amp2*sin_ref_freq2t;
+   const double x27 = -kd2*(-cos_ref_freq2t*ref_amp2*ref_freq2 + q2dot) - kp2*(q2 - ref_offset2 - x26) - x26*ref_freq2*ref_freq2;
+   const double x28 = ref_amp1*sin_ref_freq1t;
+   const double x29 = -kd1*(-cos_ref_freq1t*ref_amp1*ref_freq1 + q1dot) - kp1*(q1 - ref_offset1 - x28) - x28*ref_freq1*ref_freq1;
+   const double x30 = fmin(fmax(x13*x21 + x19 + x22*x27 + x24*x29 - x25, -tau_max2), tau_max2);
+   const double x31 = x10*(-friction_b2*q2dot + on*(tau_load2 - x15*x16 - x17*x18) - x0*x13 - x12 + x30 - ((friction_fc2 == 0) ? (
+      0
+   )
+   : (
+      friction_fc2*tanh(q2dot*x14)
+   )));
+   const double x32 = plant_l1*sin_q1;
+   const double x33 = sin_q2*(q2dot*q2dot);
+   const double x34 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + x22 + 2*x23;
+   const double x35 = sin_q2*x21;
+   const double x36 = ctrl_g*sin_q1;
+   const double x37 = -alpha1*(q1dot*x34 + q2dot*x24 - xi1) + ctrl_d1*ctrl_m1*x36 + x19 + x20*x36;
+   const double x38 = -fmin(fmax(-2*q1dot*q2dot*x35 + x21*x33 + x24*x27 + x29*x34 + x37, -tau_max1), tau_max1);
+   const double x39 = x10*(-friction_b1*q1dot + on*(tau_load1 + x15*(cos_q1*plant_l1 + x16) + x17*(x18 + x32)) - plant_d1*plant_g*plant_m1*sin_q1 + 2*plant_d2*plant_l1*plant_m2*q1dot*q2dot*sin_q2 - x0*x33 - x11*x32 - x12 - x38 - ((friction_fc1 == 0) ? (
+      0
+   )
+   : (
+      friction_fc1*tanh(q1dot*x14)
+   )));
+   out[l] = q1dot;
+   out[EXO_LANES + l] = x31*x5 + x39*x4;
+   out[2*EXO_LANES + l] = q2dot;
+   out[3*EXO_LANES + l] = x31*(plant_I1 + 2*x1 + x4 + x6 + x8) + x39*x5;
+   out[4*EXO_LANES + l] = -x37 - x38;
+   out[5*EXO_LANES + l] = q1dot*(ctrl_d2*ctrl_l1*ctrl_m2*q2dot*sin_q2 - q1dot*x35) - x19 + x25 + x30;
+   }
+}
+
+/* state derivative, then the recorded outputs, with plant friction and actuator limit, beyond the paper: momentum DO, full state
+ *   state[6]: q1, q1dot, q2, q2dot, xi1, xi2
+ *   out[18]: dq1, dq1dot, dq2, dq2dot, dxi1, dxi2, tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
+ */
+void exo_lanes_recordx_do_full_state_momentum_paper(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out)
+{
+EXO_SIMD
+   for (int l = 0; l < EXO_LANES; ++l) {
+   const double plant_m1 = p[0*EXO_LANES + l];
+   const double plant_l1 = p[2*EXO_LANES + l];
+   const double plant_d1 = p[4*EXO_LANES + l];
+   const double plant_I1 = p[6*EXO_LANES + l];
+   const double plant_m2 = p[1*EXO_LANES + l];
+   const double plant_l2 = p[3*EXO_LANES + l];
+   const double plant_d2 = p[5*EXO_LANES + l];
+   const double plant_I2 = p[7*EXO_LANES + l];
+   const double plant_g = p[8*EXO_LANES + l];
+   const double ctrl_m1 = p[9*EXO_LANES + l];
+   const double ctrl_l1 = p[11*EXO_LANES + l];
+   const double ctrl_d1 = p[13*EXO_LANES + l];
+   const double ctrl_I1 = p[15*EXO_LANES + l];
+   const double ctrl_m2 = p[10*EXO_LANES + l];
+   const double ctrl_d2 = p[14*EXO_LANES + l];
+   const double ctrl_I2 = p[16*EXO_LANES + l];
+   const double ctrl_g = p[17*EXO_LANES + l];
+   const double friction_eps = p[47*EXO_LANES + l];
+   const double kp1 = p[18*EXO_LANES + l];
+   const double kd1 = p[20*EXO_LANES + l];
+   const double alpha1 = p[22*EXO_LANES + l];
+   const double ref_amp1 = p[26*EXO_LANES + l];
+   const double ref_freq1 = p[28*EXO_LANES + l];
+   const double ref_offset1 = p[30*EXO_LANES + l];
+   const double tau_load1 = p[40*EXO_LANES + l];
+   const double friction_b1 = p[43*EXO_LANES + l];
+   const double friction_fc1 = p[45*EXO_LANES + l];
+   const double tau_max1 = p[48*EXO_LANES + l];
+   const double k11 = p[32*EXO_LANES + l];
+   const double r11 = p[36*EXO_LANES + l];
+   const double k12 = p[33*EXO_LANES + l];
+   const double r12 = p[37*EXO_LANES + l];
+   const double kp2 = p[19*EXO_LANES + l];
+   const double kd2 = p[21*EXO_LANES + l];
+   const double alpha2 = p[23*EXO_LANES + l];
+   const double ref_amp2 = p[27*EXO_LANES + l];
+   const double ref_freq2 = p[29*EXO_LANES + l];
+   const double ref_offset2 = p[31*EXO_LANES + l];
+   const double tau_load2 = p[41*EXO_LANES + l];
+   const double friction_b2 = p[44*EXO_LANES + l];
+   const double friction_fc2 = p[46*EXO_LANES + l];
+   const double tau_max2 = p[49*EXO_LANES + l];
+   const double k21 = p[34*EXO_LANES + l];
+   const double r21 = p[38*EXO_LANES + l];
+   const double k22 = p[35*EXO_LANES + l];
+   const double r22 = p[39*EXO_LANES + l];
+   const double q1 = state[0*EXO_LANES + l];
+   const double q1dot = state[1*EXO_LANES + l];
+   const double q2 = state[2*EXO_LANES + l];
+   const double q2dot = state[3*EXO_LANES + l];
+   const double xi1 = state[4*EXO_LANES + l];
+   const double xi2 = state[5*EXO_LANES + l];
+   const double on = dist_on[l];
+   const double sin_q1 = sin(q1);
+   const double cos_q1 = cos(q1);
+   const double sin_q2 = sin(q2);
+   const double cos_q2 = cos(q2);
+   const double sin_ref_freq1t = sin(ref_freq1*t);
+   const double cos_ref_freq1t = cos(ref_freq1*t);
+   const double sin_ref_freq2t = sin(ref_freq2*t);
+   const double cos_ref_freq2t = cos(ref_freq2*t);
+   const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
+   const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
+   const double x0 = plant_d2*plant_l1*plant_m2;
+   const double x1 = cos_q2*x0;
+   const double x2 = plant_d2*plant_d2;
+   const double x3 = plant_m2*x2;
+   const double x4 = plant_I2 + x3;
+   const double x5 = -x1 - x4;
+   const double x6 = plant_m1*(plant_d1*plant_d1);
+   const double x7 = plant_l1*plant_l1;
+   const double x8 = plant_m2*x7;
+   const double x9 = x2*x7*(plant_m2*plant_m2);
+   const double x10 = cos_q2*cos_q2;
+   const double x11 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 - x10*x9 + x3*x6 + x9);
+   const double x12 = plant_g*plant_m2;
+   const double x13 = plant_d2*sin_q1_m_q2*x12;
+   const double x14 = sin_q2*(q1dot*q1dot);
+   const double x15 = 1.0/friction_eps;
+   const double x16 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
+   const double x17 = cos_q1_m_q2*plant_l2;
+   const double x18 = k12*(q1 - q1dot*r12) + k22*(q2 - q2dot*r22);
+   const double x19 = plant_l2*sin_q1_m_q2;
+   const double x20 = tau_load2 - x16*x17 - x18*x19;
+   const double x21 = ctrl_d2*ctrl_g*ctrl_m2*sin_q1_m_q2;
+   const double x22 = ctrl_l1*ctrl_m2;
+   const double x23 = ctrl_d2*x22;
+   const double x24 = ctrl_d2*ctrl_d2;
+   const double x25 = ctrl_m2*x24;
+   const double x26 = ctrl_I2 + x25;
+   const double x27 = cos_q2*x23;
+   const double x28 = x26 + x27;
+   const double x29 = alpha2*(q1dot*x28 + q2dot*x26 - xi2);
+   const double x30 = ref_amp2*sin_ref_freq2t;
+   const double x31 = cos_ref_freq2t*ref_amp2*ref_freq2;
+   const double x32 = ref_offset2 + x30;
+   const double x33 = -kd2*(q2dot - x31) - kp2*(q2 - x32) - x30*ref_freq2*ref_freq2;
+   const double x34 = ref_amp1*sin_ref_freq1t;
+   const double x35 = cos_ref_freq1t*ref_amp1*ref_freq1;
+   const double x36 = ref_offset1 + x34;
+   const double x37 = -kd1*(q1dot - x35) - kp1*(q1 - x36) - x34*ref_freq1*ref_freq1;
+   const double x38 = fmin(fmax(x14*x23 + x21 + x26*x33 + x28*x37 - x29, -tau_max2), tau_max2);
+   const double x39 = x11*(-friction_b2*q2dot + on*x20 - x0*x14 - x13 + x38 - ((friction_fc2 == 0) ? (
+      0
+   )
+   : (
+      friction_fc2*tanh(q2dot*x15)
+   )));
+   const double x40 = plant_l1*sin_q1;
+   const double x41 = sin_q2*(q2dot*q2dot);
+   const double x42 = tau_load1 + x16*(cos_q1*plant_l1 + x17) + x18*(x19 + x40);
+   const double x43 = ctrl_m1*(ctrl_d1*ctrl_d1);
+   const double x44 = ctrl_l1*ctrl_l1;
+   const double x45 = ctrl_m2*x44;
+   const double x46 = ctrl_I1 + x26 + 2*x27 + x43 + x45;
+   const double x47 = sin_q2*x23;
+   const double x48 = alpha1*(q1dot*x46 + q2dot*x28 - xi1);
+   const double x49 = ctrl_g*sin_q1;
+   const double x50 = ctrl_d1*ctrl_m1*x49 + x21 + x22*x49 - x48;
+   const double x51 = fmin(fmax(-2*q1dot*q2dot*x47 + x23*x41 + x28*x33 + x37*x46 + x50, -tau_max1), tau_max1);
+   const double x52 = -x51;
+   const double x53 = x11*(-friction_b1*q1dot + on*x42 - plant_d1*plant_g*plant_m1*sin_q1 + 2*plant_d2*plant_l1*plant_m2*q1dot*q2dot*sin_q2 - x0*x41 - x12*x40 - x13 - x52 - ((friction_fc1 == 0) ? (
+      0
+   )
+   : (
+      friction_fc1*tanh(q1dot*x15)
+   )));
+   const double x54 = -x28;
+   const double x55 = x24*x44*(ctrl_m2*ctrl_m2);
+   const double x56 = 1.0/(ctrl_I1*ctrl_I2 + ctrl_I1*x25 + ctrl_I2*x43 + ctrl_I2*x45 - x10*x55 + x25*x43 + x55);
+   const double x57 = x29*x56;
+   const double x58 = x48*x56;
+   out[l] = q1dot;
+   out[EXO_LANES + l] = x39*x5 + x4*x53;
+   out[2*EXO_LANES + l] = q2dot;
+   out[3*EXO_LANES + l] = x39*(plant_I1 + 2*x1 + x4 + x6 + x8) + x5*x53;
+   out[4*EXO_LANES + l] = -x50 - x52;
+   out[5*EXO_LANES + l] = q1dot*(ctrl_d2*ctrl_l1*ctrl_m2*q2dot*sin_q2 - q1dot*x47) - x21 + x29 + x38;
+   out[6*EXO_LANES + l] = x51;
+   out[7*EXO_LANES + l] = x38;
+   out[8*EXO_LANES + l] = on*x42;
+   out[9*EXO_LANES + l] = on*x20;
+   out[10*EXO_LANES + l] = x26*x58 + x54*x57;
+   out[11*EXO_LANES + l] = x46*x57 + x54*x58;
+   out[12*EXO_LANES + l] = x48;
+   out[13*EXO_LANES + l] = x29;
+   out[14*EXO_LANES + l] = x36;
+   out[15*EXO_LANES + l] = x35;
+   out[16*EXO_LANES + l] = x32;
+   out[17*EXO_LANES + l] = x31;
+   }
+}
+
+/* closed-loop state derivative, with plant friction and actuator limit, beyond the paper: HGO (27) -> momentum DO -> flatness law
+ *   state[10]: q1, q1dot, q2, q2dot, qhat1, what1, qhat2, what2, xi1, xi2
+ *   out[10]: dq1, dq1dot, dq2, dq2dot, dqhat1, dwhat1, dqhat2, dwhat2, dxi1, dxi2
+ */
+void exo_lanes_rhsx_hgo_do_momentum_lagrangian(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out)
+{
+EXO_SIMD
+   for (int l = 0; l < EXO_LANES; ++l) {
+   const double plant_m1 = p[0*EXO_LANES + l];
+   const double plant_l1 = p[2*EXO_LANES + l];
+   const double plant_d1 = p[4*EXO_LANES + l];
+   const double plant_I1 = p[6*EXO_LANES + l];
+   const double plant_m2 = p[1*EXO_LANES + l];
+   const double plant_l2 = p[3*EXO_LANES + l];
+   const double plant_d2 = p[5*EXO_LANES + l];
+   const double plant_I2 = p[7*EXO_LANES + l];
+   const double plant_g = p[8*EXO_LANES + l];
+   const double ctrl_m1 = p[9*EXO_LANES + l];
+   const double ctrl_l1 = p[11*EXO_LANES + l];
+   const double ctrl_d1 = p[13*EXO_LANES + l];
+   const double ctrl_I1 = p[15*EXO_LANES + l];
+   const double ctrl_m2 = p[10*EXO_LANES + l];
+   const double ctrl_d2 = p[14*EXO_LANES + l];
+   const double ctrl_I2 = p[16*EXO_LANES + l];
+   const double ctrl_g = p[17*EXO_LANES + l];
+   const double hgo_uses_tauhat = p[50*EXO_LANES + l];
+   const double friction_eps = p[47*EXO_LANES + l];
+   const double kp1 = p[18*EXO_LANES + l];
+   const double kd1 = p[20*EXO_LANES + l];
+   const double alpha1 = p[22*EXO_LANES + l];
+   const double theta1 = p[24*EXO_LANES + l];
+   const double ref_amp1 = p[26*EXO_LANES + l];
+   const double ref_freq1 = p[28*EXO_LANES + l];
+   const double ref_offset1 = p[30*EXO_LANES + l];
+   const double tau_load1 = p[40*EXO_LANES + l];
+   const double friction_b1 = p[43*EXO_LANES + l];
+   const double friction_fc1 = p[45*EXO_LANES + l];
+   const double tau_max1 = p[48*EXO_LANES + l];
+   const double k11 = p[32*EXO_LANES + l];
+   const double r11 = p[36*EXO_LANES + l];
+   const double k12 = p[33*EXO_LANES + l];
+   const double r12 = p[37*EXO_LANES + l];
+   const double kp2 = p[19*EXO_LANES + l];
+   const double kd2 = p[21*EXO_LANES + l];
+   const double alpha2 = p[23*EXO_LANES + l];
+   const double theta2 = p[25*EXO_LANES + l];
+   const double ref_amp2 = p[27*EXO_LANES + l];
+   const double ref_freq2 = p[29*EXO_LANES + l];
+   const double ref_offset2 = p[31*EXO_LANES + l];
+   const double tau_load2 = p[41*EXO_LANES + l];
+   const double friction_b2 = p[44*EXO_LANES + l];
+   const double friction_fc2 = p[46*EXO_LANES + l];
+   const double tau_max2 = p[49*EXO_LANES + l];
+   const double k21 = p[34*EXO_LANES + l];
+   const double r21 = p[38*EXO_LANES + l];
+   const double k22 = p[35*EXO_LANES + l];
+   const double r22 = p[39*EXO_LANES + l];
+   const double q1 = state[0*EXO_LANES + l];
+   const double q1dot = state[1*EXO_LANES + l];
+   const double q2 = state[2*EXO_LANES + l];
+   const double q2dot = state[3*EXO_LANES + l];
+   const double qhat1 = state[4*EXO_LANES + l];
+   const double what1 = state[5*EXO_LANES + l];
+   const double qhat2 = state[6*EXO_LANES + l];
+   const double what2 = state[7*EXO_LANES + l];
+   const double xi1 = state[8*EXO_LANES + l];
+   const double xi2 = state[9*EXO_LANES + l];
+   const double on = dist_on[l];
+   const double sin_q1 = sin(q1);
+   const double cos_q1 = cos(q1);
+   const double sin_q2 = sin(q2);
+   const double cos_q2 = cos(q2);
+   const double sin_qhat1 = sin(qhat1);
+   const double cos_qhat1 = cos(qhat1);
+   const double sin_qhat2 = sin(qhat2);
+   const double cos_qhat2 = cos(qhat2);
+   const double sin_ref_freq1t = sin(ref_freq1*t);
+   const double cos_ref_freq1t = cos(ref_freq1*t);
+   const double sin_ref_freq2t = sin(ref_freq2*t);
+   const double cos_ref_freq2t = cos(ref_freq2*t);
+   const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
+   const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
+   const double sin_qhat1_m_qhat2 = -cos_qhat1*sin_qhat2 + cos_qhat2*sin_qhat1;
+   const double x0 = plant_d2*plant_l1*plant_m2;
+   const double x1 = cos_q2*x0;
+   const double x2 = plant_d2*plant_d2;
+   const double x3 = plant_m2*x2;
+   const double x4 = plant_I2 + x3;
+   const double x5 = x1 + x4;
+   const double x6 = plant_m1*(plant_d1*plant_d1);
+   const double x7 = plant_l1*plant_l1;
+   const double x8 = plant_m2*x7;
+   const double x9 = x2*x7*(plant_m2*plant_m2);
+   const double x10 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 + x3*x6 + x9 - x9*cos_q2*cos_q2);
+   const double x11 = plant_g*plant_m2;
+   const double x12 = plant_d2*sin_q1_m_q2*x11;
+   const double x13 = sin_q2*x0;
+   const double x14 = 1.0/friction_eps;
+   const double x15 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
+   const double x16 = cos_q1_m_q2*plant_l2;
+   const double x17 = k12*(q1 - q1dot*r12) + k22*(q2 - q2dot*r22);
+   const double x18 = plant_l2*sin_q1_m_q2;
+   const double x19 = ctrl_d2*ctrl_g*ctrl_m2*sin_qhat1_m_qhat2;
+   const double x20 = what1*what1;
+   const double x21 = ctrl_l1*ctrl_m2;
+   const double x22 = ctrl_d2*x21;
+   const double x23 = sin_qhat2*x22;
+   const double x24 = ctrl_d2*ctrl_d2;
+   const double x25 = ctrl_m2*x24;
+   const double x26 = ctrl_I2 + x25;
+   const double x27 = what2*x26;
+   const double x28 = cos_qhat2*x22;
+   const double x29 = x26 + x28;
+   const double x30 = -x29;
+   const double x31 = what1*x30 + x27 - xi2;
+   const double x32 = alpha2*x31;
+   const double x33 = ref_amp2*sin_ref_freq2t;
+   const double x34 = x33*(ref_freq2*ref_freq2);
+   const double x35 = -what2;
+   const double x36 = cos_ref_freq2t*ref_amp2*ref_freq2;
+   const double x37 = -qhat2;
+   const double x38 = -kd2*(-x35 - x36) - kp2*(-ref_offset2 - x33 - x37) - x34;
+   const double x39 = ref_freq1*ref_freq1;
+   const double x40 = ref_amp1*sin_ref_freq1t;
+   const double x41 = x39*x40;
+   const double x42 = -what1;
+   const double x43 = cos_ref_freq1t*ref_amp1*ref_freq1;
+   const double x44 = -qhat1;
+   const double x45 = -kd1*(-x42 - x43) - kp1*(-ref_offset1 - x40 - x44) - x41;
+   const double x46 = fmin(fmax(-x19 + x20*x23 + x26*x38 + x30*x45 - x32, -tau_max2), tau_max2);
+   const double x47 = x10*(-friction_b2*q2dot + on*(tau_load2 - x15*x16 - x17*x18) + x12 - x13*q1dot*q1dot + x46 - ((friction_fc2 == 0) ? (
+      0
+   )
+   : (
+      friction_fc2*tanh(q2dot*x14)
+   )));
+   const double x48 = plant_l1*sin_q1;
+   const double x49 = ctrl_m1*(ctrl_d1*ctrl_d1);
+   const double x50 = ctrl_l1*ctrl_l1;
+   const double x51 = ctrl_m2*x50;
+   const double x52 = ctrl_I1 + x26 + 2*x28 + x49 + x51;
+   const double x53 = what1*x52;
+   const double x54 = alpha1*(what2*x30 + x53 - xi1);
+   const double x55 = ctrl_g*sin_qhat1;
+   const double x56 = ctrl_d1*ctrl_m1*x55 + x19 + x21*x55 - x54;
+   const double x57 = -2*what1*what2*x23 + x23*(what2*what2) + x30*x38 + x45*x52;
+   const double x58 = -fmin(fmax(x56 + x57, -tau_max1), tau_max1);
+   const double x59 = x10*(-friction_b1*q1dot + on*(tau_load1 + x15*(cos_q1*plant_l1 + x16) + x17*(x18 + x48)) - plant_d1*plant_g*plant_m1*sin_q1 + 2*plant_d2*plant_l1*plant_m2*q1dot*q2dot*sin_q2 - x11*x48 - x12 - x13*q2dot*q2dot - x58 - ((friction_fc1 == 0) ? (
+      0
+   )
+   : (
+      friction_fc1*tanh(q1dot*x14)
+   )));
+   const double x60 = -q1 - x44;
+   const double x61 = x24*x50*(ctrl_m2*ctrl_m2);
+   const double x62 = 1.0/(ctrl_I1*ctrl_I2 + ctrl_I1*x25 + ctrl_I2*x49 + ctrl_I2*x51 + x25*x49 + x61 - x61*cos_qhat2*cos_qhat2);
+   const double x63 = x29*x62;
+   const double x64 = x26*x54;
+   const double x65 = x30*x30;
+   const double x66 = x26*x52;
+   const double x67 = 1.0/(-x65 + x66);
+   const double x68 = kp1*x65;
+   const double x69 = x19 + x32 + x46;
+   const double x70 = ctrl_d2*ctrl_l1*ctrl_m2*sin_qhat2*x20 + x26*x38 + x30*x45 - x69;
+   const double x71 = x56 + x58;
+   const double x72 = x57 + x71;
+   const double x73 = -q2 - x37;
+   const double x74 = x32*x52;
+   const double x75 = kd2*x65;
+   const double x76 = kp2*x65;
+   const double x77 = kp2*x66;
+   out[l] = q1dot;
+   out[EXO_LANES + l] = x4*x59 + x47*x5;
+   out[2*EXO_LANES + l] = q2dot;
+   out[3*EXO_LANES + l] = x47*(plant_I1 + 2*x1 + x4 + x6 + x8) + x5*x59;
+   out[4*EXO_LANES + l] = -2*theta1*x60 - x42;
+   out[5*EXO_LANES + l] = hgo_uses_tauhat*(x32*x63 + x62*x64) - x60*theta1*theta1 + x67*(alpha2*x30*x31 + cos_ref_freq1t*kd1*ref_amp1*ref_freq1*x26*x52 + kd1*what1*x65 - kd1*x26*x53 - kd1*x43*x65 + kp1*qhat1*x65 - kp1*qhat1*x66 + kp1*ref_amp1*sin_ref_freq1t*x26*x52 + kp1*ref_offset1*x26*x52 + ref_amp1*sin_ref_freq1t*x39*x65 - ref_offset1*x68 - x26*x72 + x30*x70 - x40*x68 - x41*x66 - x64);
+   out[6*EXO_LANES + l] = -2*theta2*x73 - x35;
+   out[7*EXO_LANES + l] = hgo_uses_tauhat*(x54*x63 + x62*x74) + x67*(-kd2*x27*x52 + kd2*x36*x66 + qhat2*x76 - qhat2*x77 - ref_offset2*x76 + ref_offset2*x77 + what2*x75 + x30*x54 + x30*x72 - x33*x76 + x33*x77 + x34*x65 - x34*x66 - x36*x75 - x52*x70 - x74) - x73*theta2*theta2;
+   out[8*EXO_LANES + l] = -x71;
+   out[9*EXO_LANES + l] = what1*(ctrl_d2*ctrl_l1*ctrl_m2*sin_qhat2*what2 - what1*x23) + x69;
+   }
+}
+
+/* state derivative, then the recorded outputs, with plant friction and actuator limit, beyond the paper: HGO (27) -> momentum DO -> flatness law
+ *   state[10]: q1, q1dot, q2, q2dot, qhat1, what1, qhat2, what2, xi1, xi2
+ *   out[22]: dq1, dq1dot, dq2, dq2dot, dqhat1, dwhat1, dqhat2, dwhat2, dxi1, dxi2, tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
+ */
+void exo_lanes_recordx_hgo_do_momentum_lagrangian(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out)
+{
+EXO_SIMD
+   for (int l = 0; l < EXO_LANES; ++l) {
+   const double plant_m1 = p[0*EXO_LANES + l];
+   const double plant_l1 = p[2*EXO_LANES + l];
+   const double plant_d1 = p[4*EXO_LANES + l];
+   const double plant_I1 = p[6*EXO_LANES + l];
+   const double plant_m2 = p[1*EXO_LANES + l];
+   const double plant_l2 = p[3*EXO_LANES + l];
+   const double plant_d2 = p[5*EXO_LANES + l];
+   const double plant_I2 = p[7*EXO_LANES + l];
+   const double plant_g = p[8*EXO_LANES + l];
+   const double ctrl_m1 = p[9*EXO_LANES + l];
+   const double ctrl_l1 = p[11*EXO_LANES + l];
+   const double ctrl_d1 = p[13*EXO_LANES + l];
+   const double ctrl_I1 = p[15*EXO_LANES + l];
+   const double ctrl_m2 = p[10*EXO_LANES + l];
+   const double ctrl_d2 = p[14*EXO_LANES + l];
+   const double ctrl_I2 = p[16*EXO_LANES + l];
+   const double ctrl_g = p[17*EXO_LANES + l];
+   const double hgo_uses_tauhat = p[50*EXO_LANES + l];
+   const double friction_eps = p[47*EXO_LANES + l];
+   const double kp1 = p[18*EXO_LANES + l];
+   const double kd1 = p[20*EXO_LANES + l];
+   const double alpha1 = p[22*EXO_LANES + l];
+   const double theta1 = p[24*EXO_LANES + l];
+   const double ref_amp1 = p[26*EXO_LANES + l];
+   const double ref_freq1 = p[28*EXO_LANES + l];
+   const double ref_offset1 = p[30*EXO_LANES + l];
+   const double tau_load1 = p[40*EXO_LANES + l];
+   const double friction_b1 = p[43*EXO_LANES + l];
+   const double friction_fc1 = p[45*EXO_LANES + l];
+   const double tau_max1 = p[48*EXO_LANES + l];
+   const double k11 = p[32*EXO_LANES + l];
+   const double r11 = p[36*EXO_LANES + l];
+   const double k12 = p[33*EXO_LANES + l];
+   const double r12 = p[37*EXO_LANES + l];
+   const double kp2 = p[19*EXO_LANES + l];
+   const double kd2 = p[21*EXO_LANES + l];
+   const double alpha2 = p[23*EXO_LANES + l];
+   const double theta2 = p[25*EXO_LANES + l];
+   const double ref_amp2 = p[27*EXO_LANES + l];
+   const double ref_freq2 = p[29*EXO_LANES + l];
+   const double ref_offset2 = p[31*EXO_LANES + l];
+   const double tau_load2 = p[41*EXO_LANES + l];
+   const double friction_b2 = p[44*EXO_LANES + l];
+   const double friction_fc2 = p[46*EXO_LANES + l];
+   const double tau_max2 = p[49*EXO_LANES + l];
+   const double k21 = p[34*EXO_LANES + l];
+   const double r21 = p[38*EXO_LANES + l];
+   const double k22 = p[35*EXO_LANES + l];
+   const double r22 = p[39*EXO_LANES + l];
+   const double q1 = state[0*EXO_LANES + l];
+   const double q1dot = state[1*EXO_LANES + l];
+   const double q2 = state[2*EXO_LANES + l];
+   const double q2dot = state[3*EXO_LANES + l];
+   const double qhat1 = state[4*EXO_LANES + l];
+   const double what1 = state[5*EXO_LANES + l];
+   const double qhat2 = state[6*EXO_LANES + l];
+   const double what2 = state[7*EXO_LANES + l];
+   const double xi1 = state[8*EXO_LANES + l];
+   const double xi2 = state[9*EXO_LANES + l];
+   const double on = dist_on[l];
+   const double sin_q1 = sin(q1);
+   const double cos_q1 = cos(q1);
+   const double sin_q2 = sin(q2);
+   const double cos_q2 = cos(q2);
+   const double sin_qhat1 = sin(qhat1);
+   const double cos_qhat1 = cos(qhat1);
+   const double sin_qhat2 = sin(qhat2);
+   const double cos_qhat2 = cos(qhat2);
+   const double sin_ref_freq1t = sin(ref_freq1*t);
+   const double cos_ref_freq1t = cos(ref_freq1*t);
+   const double sin_ref_freq2t = sin(ref_freq2*t);
+   const double cos_ref_freq2t = cos(ref_freq2*t);
+   const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
+   const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
+   const double sin_qhat1_m_qhat2 = -cos_qhat1*sin_qhat2 + cos_qhat2*sin_qhat1;
+   const double x0 = plant_d2*plant_l1*plant_m2;
+   const double x1 = cos_q2*x0;
+   const double x2 = plant_d2*plant_d2;
+   const double x3 = plant_m2*x2;
+   const double x4 = plant_I2 + x3;
+   const double x5 = x1 + x4;
+   const double x6 = plant_m1*(plant_d1*plant_d1);
+   const double x7 = plant_l1*plant_l1;
+   const double x8 = plant_m2*x7;
+   const double x9 = x2*x7*(plant_m2*plant_m2);
+   const double x10 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 + x3*x6 + x9 - x9*cos_q2*cos_q2);
+   const double x11 = plant_g*plant_m2;
+   const double x12 = plant_d2*sin_q1_m_q2*x11;
+   const double x13 = sin_q2*x0;
+   const double x14 = 1.0/friction_eps;
+   const double x15 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
+   const double x16 = cos_q1_m_q2*plant_l2;
+   const double x17 = k12*(q1 - q1dot*r12) + k22*(q2 - q2dot*r22);
+   const double x18 = plant_l2*sin_q1_m_q2;
+   const double x19 = on*(tau_load2 - x15*x16 - x17*x18);
+   const double x20 = ctrl_d2*ctrl_g*ctrl_m2*sin_qhat1_m_qhat2;
+   const double x21 = what1*what1;
+   const double x22 = ctrl_l1*ctrl_m2;
+   const double x23 = ctrl_d2*x22;
+   const double x24 = sin_qhat2*x23;
+   const double x25 = ctrl_d2*ctrl_d2;
+   const double x26 = ctrl_m2*x25;
+   const double x27 = ctrl_I2 + x26;
+   const double x28 = what2*x27;
+   const double x29 = cos_qhat2*x23;
+   const double x30 = x27 + x29;
+   const double x31 = -x30;
+   const double x32 = what1*x31 + x28 - xi2;
+   const double x33 = alpha2*x32;
+   const double x34 = ref_amp2*sin_ref_freq2t;
+   const double x35 = x34*(ref_freq2*ref_freq2);
+   const double x36 = -what2;
+   const double x37 = cos_ref_freq2t*ref_amp2*ref_freq2;
+   const double x38 = -qhat2;
+   const double x39 = ref_offset2 + x34;
+   const double x40 = -kd2*(-x36 - x37) - kp2*(-x38 - x39) - x35;
+   const double x41 = ref_freq1*ref_freq1;
+   const double x42 = ref_amp1*sin_ref_freq1t;
+   const double x43 = x41*x42;
+   const double x44 = -what1;
+   const double x45 = cos_ref_freq1t*ref_amp1*ref_freq1;
+   const double x46 = -qhat1;
+   const double x47 = ref_offset1 + x42;
+   const double x48 = -kd1*(-x44 - x45) - kp1*(-x46 - x47) - x43;
+   const double x49 = fmin(fmax(-x20 + x21*x24 + x27*x40 + x31*x48 - x33, -tau_max2), tau_max2);
+   const double x50 = x10*(-friction_b2*q2dot + x12 - x13*q1dot*q1dot + x19 + x49 - ((friction_fc2 == 0) ? (
+      0
+   )
+   : (
+      friction_fc2*tanh(q2dot*x14)
+   )));
+   const double x51 = plant_l1*sin_q1;
+   const double x52 = tau_load1 + x15*(cos_q1*plant_l1 + x16) + x17*(x18 + x51);
+   const double x53 = ctrl_m1*(ctrl_d1*ctrl_d1);
+   const double x54 = ctrl_l1*ctrl_l1;
+   const double x55 = ctrl_m2*x54;
+   const double x56 = ctrl_I1 + x27 + 2*x29 + x53 + x55;
+   const double x57 = what1*x56;
+   const double x58 = alpha1*(what2*x31 + x57 - xi1);
+   const double x59 = ctrl_g*sin_qhat1;
+   const double x60 = ctrl_d1*ctrl_m1*x59 + x20 + x22*x59 - x58;
+   const double x61 = -2*what1*what2*x24 + x24*(what2*what2) + x31*x40 + x48*x56;
+   const double x62 = fmin(fmax(x60 + x61, -tau_max1), tau_max1);
+   const double x63 = -x62;
+   const double x64 = x10*(-friction_b1*q1dot + on*x52 - plant_d1*plant_g*plant_m1*sin_q1 + 2*plant_d2*plant_l1*plant_m2*q1dot*q2dot*sin_q2 - x11*x51 - x12 - x13*q2dot*q2dot - x63 - ((friction_fc1 == 0) ? (
+      0
+   )
+   : (
+      friction_fc1*tanh(q1dot*x14)
+   )));
+   const double x65 = -q1 - x46;
+   const double x66 = x25*x54*(ctrl_m2*ctrl_m2);
+   const double x67 = 1.0/(ctrl_I1*ctrl_I2 + ctrl_I1*x26 + ctrl_I2*x53 + ctrl_I2*x55 + x26*x53 + x66 - x66*cos_qhat2*cos_qhat2);
+   const double x68 = x30*x67;
+   const double x69 = x27*x58;
+   const double x70 = x33*x68 + x67*x69;
+   const double x71 = x31*x31;
+   const double x72 = x27*x56;
+   const double x73 = 1.0/(-x71 + x72);
+   const double x74 = kp1*x71;
+   const double x75 = x20 + x33 + x49;
+   const double x76 = ctrl_d2*ctrl_l1*ctrl_m2*sin_qhat2*x21 + x27*x40 + x31*x48 - x75;
+   const double x77 = x60 + x63;
+   const double x78 = x61 + x77;
+   const double x79 = -q2 - x38;
+   const double x80 = x33*x56;
+   const double x81 = x58*x68 + x67*x80;
+   const double x82 = kd2*x71;
+   const double x83 = kp2*x71;
+   const double x84 = kp2*x72;
+   out[l] = q1dot;
+   out[EXO_LANES + l] = x4*x64 + x5*x50;
+   out[2*EXO_LANES + l] = q2dot;
+   out[3*EXO_LANES + l] = x5*x64 + x50*(plant_I1 + 2*x1 + x4 + x6 + x8);
+   out[4*EXO_LANES + l] = -2*theta1*x65 - x44;
+   out[5*EXO_LANES + l] = hgo_uses_tauhat*x70 - x65*theta1*theta1 + x73*(alpha2*x31*x32 + cos_ref_freq1t*kd1*ref_amp1*ref_freq1*x27*x56 + kd1*what1*x71 - kd1*x27*x57 - kd1*x45*x71 + kp1*qhat1*x71 - kp1*qhat1*x72 + kp1*ref_amp1*sin_ref_freq1t*x27*x56 + kp1*ref_offset1*x27*x56 + ref_amp1*sin_ref_freq1t*x41*x71 - ref_offset1*x74 - x27*x78 + x31*x76 - x42*x74 - x43*x72 - x69);
+   out[6*EXO_LANES + l] = -2*theta2*x79 - x36;
+   out[7*EXO_LANES + l] = hgo_uses_tauhat*x81 + x73*(-kd2*x28*x56 + kd2*x37*x72 + qhat2*x83 - qhat2*x84 - ref_offset2*x83 + ref_offset2*x84 + what2*x82 + x31*x58 + x31*x78 - x34*x83 + x34*x84 + x35*x71 - x35*x72 - x37*x82 - x56*x76 - x80) - x79*theta2*theta2;
+   out[8*EXO_LANES + l] = -x77;
+   out[9*EXO_LANES + l] = what1*(ctrl_d2*ctrl_l1*ctrl_m2*sin_qhat2*what2 - what1*x24) + x75;
+   out[10*EXO_LANES + l] = x62;
+   out[11*EXO_LANES + l] = x49;
+   out[12*EXO_LANES + l] = on*x52;
+   out[13*EXO_LANES + l] = x19;
+   out[14*EXO_LANES + l] = x70;
+   out[15*EXO_LANES + l] = x81;
+   out[16*EXO_LANES + l] = x58;
+   out[17*EXO_LANES + l] = x33;
+   out[18*EXO_LANES + l] = x47;
+   out[19*EXO_LANES + l] = x45;
+   out[20*EXO_LANES + l] = x39;
+   out[21*EXO_LANES + l] = x37;
+   }
+}
+
+/* closed-loop state derivative, with plant friction and actuator limit, beyond the paper: HGO (27) -> momentum DO -> flatness law
+ *   state[10]: q1, q1dot, q2, q2dot, qhat1, what1, qhat2, what2, xi1, xi2
+ *   out[10]: dq1, dq1dot, dq2, dq2dot, dqhat1, dwhat1, dqhat2, dwhat2, dxi1, dxi2
+ */
+void exo_lanes_rhsx_hgo_do_momentum_paper(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out)
+{
+EXO_SIMD
+   for (int l = 0; l < EXO_LANES; ++l) {
+   const double plant_m1 = p[0*EXO_LANES + l];
+   const double plant_l1 = p[2*EXO_LANES + l];
+   const double plant_d1 = p[4*EXO_LANES + l];
+   const double plant_I1 = p[6*EXO_LANES + l];
+   const double plant_m2 = p[1*EXO_LANES + l];
+   const double plant_l2 = p[3*EXO_LANES + l];
+   const double plant_d2 = p[5*EXO_LANES + l];
+   const double plant_I2 = p[7*EXO_LANES + l];
+   const double plant_g = p[8*EXO_LANES + l];
+   const double ctrl_m1 = p[9*EXO_LANES + l];
+   const double ctrl_l1 = p[11*EXO_LANES + l];
+   const double ctrl_d1 = p[13*EXO_LANES + l];
+   const double ctrl_I1 = p[15*EXO_LANES + l];
+   const double ctrl_m2 = p[10*EXO_LANES + l];
+   const double ctrl_d2 = p[14*EXO_LANES + l];
+   const double ctrl_I2 = p[16*EXO_LANES + l];
+   const double ctrl_g = p[17*EXO_LANES + l];
+   const double hgo_uses_tauhat = p[50*EXO_LANES + l];
+   const double friction_eps = p[47*EXO_LANES + l];
+   const double kp1 = p[18*EXO_LANES + l];
+   const double kd1 = p[20*EXO_LANES + l];
+   const double alpha1 = p[22*EXO_LANES + l];
+   const double theta1 = p[24*EXO_LANES + l];
+   const double ref_amp1 = p[26*EXO_LANES + l];
+   const double ref_freq1 = p[28*EXO_LANES + l];
+   const double ref_offset1 = p[30*EXO_LANES + l];
+   const double tau_load1 = p[40*EXO_LANES + l];
+   const double friction_b1 = p[43*EXO_LANES + l];
+   const double friction_fc1 = p[45*EXO_LANES + l];
+   const double tau_max1 = p[48*EXO_LANES + l];
+   const double k11 = p[32*EXO_LANES + l];
+   const double r11 = p[36*EXO_LANES + l];
+   const double k12 = p[33*EXO_LANES + l];
+   const double r12 = p[37*EXO_LANES + l];
+   const double kp2 = p[19*EXO_LANES + l];
+   const double kd2 = p[21*EXO_LANES + l];
+   const double alpha2 = p[23*EXO_LANES + l];
+   const double theta2 = p[25*EXO_LANES + l];
+   const double ref_amp2 = p[27*EXO_LANES + l];
+   const double ref_freq2 = p[29*EXO_LANES + l];
+   const double ref_offset2 = p[31*EXO_LANES + l];
+   const double tau_load2 = p[41*EXO_LANES + l];
+   const double friction_b2 = p[44*EXO_LANES + l];
+   const double friction_fc2 = p[46*EXO_LANES + l];
+   const double tau_max2 = p[49*EXO_LANES + l];
+   const double k21 = p[34*EXO_LANES + l];
+   const double r21 = p[38*EXO_LANES + l];
+   const double k22 = p[35*EXO_LANES + l];
+   const double r22 = p[39*EXO_LANES + l];
+   const double q1 = state[0*EXO_LANES + l];
+   const double q1dot = state[1*EXO_LANES + l];
+   const double q2 = state[2*EXO_LANES + l];
+   const double q2dot = state[3*EXO_LANES + l];
+   const double qhat1 = state[4*EXO_LANES + l];
+   const double what1 = state[5*EXO_LANES + l];
+   const double qhat2 = state[6*EXO_LANES + l];
+   const double what2 = state[7*EXO_LANES + l];
+   const double xi1 = state[8*EXO_LANES + l];
+   const double xi2 = state[9*EXO_LANES + l];
+   const double on = dist_on[l];
+   const double sin_q1 = sin(q1);
+   const double cos_q1 = cos(q1);
+   const double sin_q2 = sin(q2);
+   const double cos_q2 = cos(q2);
+   const double sin_qhat1 = sin(qhat1);
+   const double cos_qhat1 = cos(qhat1);
+   const double sin_qhat2 = sin(qhat2);
+   const double cos_qhat2 = cos(qhat2);
+   const double sin_ref_freq1t = sin(ref_freq1*t);
+   const double cos_ref_freq1t = cos(ref_freq1*t);
+   const double sin_ref_freq2t = sin(ref_freq2*t);
+   const double cos_ref_freq2t = cos(ref_freq2*t);
+   const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
+   const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
+   const double sin_qhat1_m_qhat2 = -cos_qhat1*sin_qhat2 + cos_qhat2*sin_qhat1;
+   const double x0 = plant_d2*plant_l1*plant_m2;
+   const double x1 = cos_q2*x0;
+   const double x2 = plant_d2*plant_d2;
+   const double x3 = plant_m2*x2;
+   const double x4 = plant_I2 + x3;
+   const double x5 = -x1 - x4;
+   const double x6 = plant_m1*(plant_d1*plant_d1);
+   const double x7 = plant_l1*plant_l1;
+   const double x8 = plant_m2*x7;
+   const double x9 = x2*x7*(plant_m2*plant_m2);
+   const double x10 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 + x3*x6 + x9 - x9*cos_q2*cos_q2);
+   const double x11 = plant_g*plant_m2;
+   const double x12 = plant_d2*sin_q1_m_q2*x11;
+   const double x13 = sin_q2*x0;
+   const double x14 = 1.0/friction_eps;
+   const double x15 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
+   const double x16 = cos_q1_m_q2*plant_l2;
+   const double x17 = k12*(q1 - q1dot*r12) + k22*(q2 - q2dot*r22);
+   const double x18 = plant_l2*sin_q1_m_q2;
+   const double x19 = ctrl_d2*ctrl_g*ctrl_m2*sin_qhat1_m_qhat2;
+   const double x20 = ctrl_l1*ctrl_m2;
+   const double x21 = ctrl_d2*x20;
+   const double x22 = sin_qhat2*x21;
+   const double x23 = ctrl_d2*ctrl_d2;
+   const double x24 = ctrl_m2*x23;
+   const double x25 = ctrl_I2 + x24;
+   const double x26 = what2*x25;
+   const double x27 = cos_qhat2*x21;
+   const double x28 = x25 + x27;
+   const double x29 = what1*x28 + x26 - xi2;
+   const double x30 = alpha2*x29;
+   const double x31 = ref_amp2*sin_ref_freq2t;
+   const double x32 = x31*(ref_freq2*ref_freq2);
+   const double x33 = -what2;
+   const double x34 = cos_ref_freq2t*ref_amp2*ref_freq2;
+   const double x35 = -qhat2;
+   const double x36 = -kd2*(-x33 - x34) - kp2*(-ref_offset2 - x31 - x35) - x32;
+   const double x37 = ref_freq1*ref_freq1;
+   const double x38 = ref_amp1*sin_ref_freq1t;
+   const double x39 = x37*x38;
+   const double x40 = -what1;
+   const double x41 = cos_ref_freq1t*ref_amp1*ref_freq1;
+   const double x42 = -qhat1;
+   const double x43 = -kd1*(-x40 - x41) - kp1*(-ref_offset1 - x38 - x42) - x39;
+   const double x44 = x19 + x22*(what1*what1) + x25*x36 + x28*x43 - x30;
+   const double x45 = fmin(fmax(x44, -tau_max2), tau_max2);
+   const double x46 = -x45;
+   const double x47 = x10*(-friction_b2*q2dot + on*(tau_load2 - x15*x16 - x17*x18) - x12 - x13*q1dot*q1dot - x46 - ((friction_fc2 == 0) ? (
+      0
+   )
+   : (
+      friction_fc2*tanh(q2dot*x14)
+   )));
+   const double x48 = plant_l1*sin_q1;
+   const double x49 = ctrl_m1*(ctrl_d1*ctrl_d1);
+   const double x50 = ctrl_l1*ctrl_l1;
+   const double x51 = ctrl_m2*x50;
+   const double x52 = ctrl_I1 + x25 + 2*x27 + x49 + x51;
+   const double x53 = what1*x52;
+   const double x54 = alpha1*(what2*x28 + x53 - xi1);
+   const double x55 = ctrl_g*sin_qhat1;
+   const double x56 = ctrl_d1*ctrl_m1*x55 + x19 + x20*x55 - x54;
+   const double x57 = -2*what1*what2*x22 + x22*(what2*what2) + x28*x36 + x43*x52;
+   const double x58 = -fmin(fmax(x56 + x57, -tau_max1), tau_max1);
+   const double x59 = x10*(-friction_b1*q1dot + on*(tau_load1 + x15*(cos_q1*plant_l1 + x16) + x17*(x18 + x48)) - plant_d1*plant_g*plant_m1*sin_q1 + 2*plant_d2*plant_l1*plant_m2*q1dot*q2dot*sin_q2 - x11*x48 - x12 - x13*q2dot*q2dot - x58 - ((friction_fc1 == 0) ? (
+      0
+   )
+   : (
+      friction_fc1*tanh(q1dot*x14)
+   )));
+   const double x60 = -q1 - x42;
+   const double x61 = x23*x50*(ctrl_m2*ctrl_m2);
+   const double x62 = 1.0/(ctrl_I1*ctrl_I2 + ctrl_I1*x24 + ctrl_I2*x49 + ctrl_I2*x51 + x24*x49 + x61 - x61*cos_qhat2*cos_qhat2);
+   const double x63 = -x28*x62;
+   const double x64 = x25*x54;
+   const double x65 = x28*x28;
+   const double x66 = x25*x52;
+   const double x67 = 1.0/(-x65 + x66);
+   const double x68 = kp1*x65;
+   const double x69 = x44 + x46;
+   const double x70 = x56 + x58;
+   const double x71 = x57 + x70;
+   const double x72 = -q2 - x35;
+   const double x73 = x30*x52;
+   const double x74 = kd2*x65;
+   const double x75 = kp2*x65;
+   const double x76 = kp2*x66;
+   out[l] = q1dot;
+   out[EXO_LANES + l] = x4*x59 + x47*x5;
+   out[2*EXO_LANES + l] = q2dot;
+   out[3*EXO_LANES + l] = x47*(plant_I1 + 2*x1 + x4 + x6 + x8) + x5*x59;
+   out[4*EXO_LANES + l] = -2*theta1*x60 - x40;
+   out[5*EXO_LANES + l] = hgo_uses_tauhat*(x30*x63 + x62*x64) - x60*theta1*theta1 + x67*(alpha2*x28*x29 + cos_ref_freq1t*kd1*ref_amp1*ref_freq1*x25*x52 + kd1*what1*x65 - kd1*x25*x53 - kd1*x41*x65 + kp1*qhat1*x65 - kp1*qhat1*x66 + kp1*ref_amp1*sin_ref_freq1t*x25*x52 + kp1*ref_offset1*x25*x52 + ref_amp1*sin_ref_freq1t*x37*x65 - ref_offset1*x68 - x25*x71 + x28*x69 - x38*x68 - x39*x66 - x64);
+   out[6*EXO_LANES + l] = -2*theta2*x72 - x33;
+   out[7*EXO_LANES + l] = hgo_uses_tauhat*(x54*x63 + x62*x73) + x67*(-kd2*x26*x52 + kd2*x34*x66 + qhat2*x75 - qhat2*x76 - ref_offset2*x75 + ref_offset2*x76 + what2*x74 + x28*x54 + x28*x71 - x31*x75 + x31*x76 + x32*x65 - x32*x66 - x34*x74 - x52*x69 - x73) - x72*theta2*theta2;
+   out[8*EXO_LANES + l] = -x70;
+   out[9*EXO_LANES + l] = what1*(ctrl_d2*ctrl_l1*ctrl_m2*sin_qhat2*what2 - what1*x22) - x19 + x30 + x45;
+   }
+}
+
+/* state derivative, then the recorded outputs, with plant friction and actuator limit, beyond the paper: HGO (27) -> momentum DO -> flatness law
+ *   state[10]: q1, q1dot, q2, q2dot, qhat1, what1, qhat2, what2, xi1, xi2
+ *   out[22]: dq1, dq1dot, dq2, dq2dot, dqhat1, dwhat1, dqhat2, dwhat2, dxi1, dxi2, tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
+ */
+void exo_lanes_recordx_hgo_do_momentum_paper(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out)
+{
+EXO_SIMD
+   for (int l = 0; l < EXO_LANES; ++l) {
+   const double plant_m1 = p[0*EXO_LANES + l];
+   const double plant_l1 = p[2*EXO_LANES + l];
+   const double plant_d1 = p[4*EXO_LANES + l];
+   const double plant_I1 = p[6*EXO_LANES + l];
+   const double plant_m2 = p[1*EXO_LANES + l];
+   const double plant_l2 = p[3*EXO_LANES + l];
+   const double plant_d2 = p[5*EXO_LANES + l];
+   const double plant_I2 = p[7*EXO_LANES + l];
+   const double plant_g = p[8*EXO_LANES + l];
+   const double ctrl_m1 = p[9*EXO_LANES + l];
+   const double ctrl_l1 = p[11*EXO_LANES + l];
+   const double ctrl_d1 = p[13*EXO_LANES + l];
+   const double ctrl_I1 = p[15*EXO_LANES + l];
+   const double ctrl_m2 = p[10*EXO_LANES + l];
+   const double ctrl_d2 = p[14*EXO_LANES + l];
+   const double ctrl_I2 = p[16*EXO_LANES + l];
+   const double ctrl_g = p[17*EXO_LANES + l];
+   const double hgo_uses_tauhat = p[50*EXO_LANES + l];
+   const double friction_eps = p[47*EXO_LANES + l];
+   const double kp1 = p[18*EXO_LANES + l];
+   const double kd1 = p[20*EXO_LANES + l];
+   const double alpha1 = p[22*EXO_LANES + l];
+   const double theta1 = p[24*EXO_LANES + l];
+   const double ref_amp1 = p[26*EXO_LANES + l];
+   const double ref_freq1 = p[28*EXO_LANES + l];
+   const double ref_offset1 = p[30*EXO_LANES + l];
+   const double tau_load1 = p[40*EXO_LANES + l];
+   const double friction_b1 = p[43*EXO_LANES + l];
+   const double friction_fc1 = p[45*EXO_LANES + l];
+   const double tau_max1 = p[48*EXO_LANES + l];
+   const double k11 = p[32*EXO_LANES + l];
+   const double r11 = p[36*EXO_LANES + l];
+   const double k12 = p[33*EXO_LANES + l];
+   const double r12 = p[37*EXO_LANES + l];
+   const double kp2 = p[19*EXO_LANES + l];
+   const double kd2 = p[21*EXO_LANES + l];
+   const double alpha2 = p[23*EXO_LANES + l];
+   const double theta2 = p[25*EXO_LANES + l];
+   const double ref_amp2 = p[27*EXO_LANES + l];
+   const double ref_freq2 = p[29*EXO_LANES + l];
+   const double ref_offset2 = p[31*EXO_LANES + l];
+   const double tau_load2 = p[41*EXO_LANES + l];
+   const double friction_b2 = p[44*EXO_LANES + l];
+   const double friction_fc2 = p[46*EXO_LANES + l];
+   const double tau_max2 = p[49*EXO_LANES + l];
+   const double k21 = p[34*EXO_LANES + l];
+   const double r21 = p[38*EXO_LANES + l];
+   const double k22 = p[35*EXO_LANES + l];
+   const double r22 = p[39*EXO_LANES + l];
+   const double q1 = state[0*EXO_LANES + l];
+   const double q1dot = state[1*EXO_LANES + l];
+   const double q2 = state[2*EXO_LANES + l];
+   const double q2dot = state[3*EXO_LANES + l];
+   const double qhat1 = state[4*EXO_LANES + l];
+   const double what1 = state[5*EXO_LANES + l];
+   const double qhat2 = state[6*EXO_LANES + l];
+   const double what2 = state[7*EXO_LANES + l];
+   const double xi1 = state[8*EXO_LANES + l];
+   const double xi2 = state[9*EXO_LANES + l];
+   const double on = dist_on[l];
+   const double sin_q1 = sin(q1);
+   const double cos_q1 = cos(q1);
+   const double sin_q2 = sin(q2);
+   const double cos_q2 = cos(q2);
+   const double sin_qhat1 = sin(qhat1);
+   const double cos_qhat1 = cos(qhat1);
+   const double sin_qhat2 = sin(qhat2);
+   const double cos_qhat2 = cos(qhat2);
+   const double sin_ref_freq1t = sin(ref_freq1*t);
+   const double cos_ref_freq1t = cos(ref_freq1*t);
+   const double sin_ref_freq2t = sin(ref_freq2*t);
+   const double cos_ref_freq2t = cos(ref_freq2*t);
+   const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
+   const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
+   const double sin_qhat1_m_qhat2 = -cos_qhat1*sin_qhat2 + cos_qhat2*sin_qhat1;
+   const double x0 = plant_d2*plant_l1*plant_m2;
+   const double x1 = cos_q2*x0;
+   const double x2 = plant_d2*plant_d2;
+   const double x3 = plant_m2*x2;
+   const double x4 = plant_I2 + x3;
+   const double x5 = -x1 - x4;
+   const double x6 = plant_m1*(plant_d1*plant_d1);
+   const double x7 = plant_l1*plant_l1;
+   const double x8 = plant_m2*x7;
+   const double x9 = x2*x7*(plant_m2*plant_m2);
+   const double x10 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 + x3*x6 + x9 - x9*cos_q2*cos_q2);
+   const double x11 = plant_g*plant_m2;
+   const double x12 = plant_d2*sin_q1_m_q2*x11;
+   const double x13 = sin_q2*x0;
+   const double x14 = 1.0/friction_eps;
+   const double x15 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
+   const double x16 = cos_q1_m_q2*plant_l2;
+   const double x17 = k12*(q1 - q1dot*r12) + k22*(q2 - q2dot*r22);
+   const double x18 = plant_l2*sin_q1_m_q2;
+   const double x19 = tau_load2 - x15*x16 - x17*x18;
+   const double x20 = ctrl_d2*ctrl_g*ctrl_m2*sin_qhat1_m_qhat2;
+   const double x21 = ctrl_l1*ctrl_m2;
+   const double x22 = ctrl_d2*x21;
+   const double x23 = sin_qhat2*x22;
+   const double x24 = ctrl_d2*ctrl_d2;
+   const double x25 = ctrl_m2*x24;
+   const double x26 = ctrl_I2 + x25;
+   const double x27 = what2*x26;
+   const double x28 = cos_qhat2*x22;
+   const double x29 = x26 + x28;
+   const double x30 = what1*x29 + x27 - xi2;
+   const double x31 = alpha2*x30;
+   const double x32 = ref_amp2*sin_ref_freq2t;
+   const double x33 = x32*(ref_freq2*ref_freq2);
+   const double x34 = -what2;
+   const double x35 = cos_ref_freq2t*ref_amp2*ref_freq2;
+   const double x36 = -qhat2;
+   const double x37 = ref_offset2 + x32;
+   const double x38 = -kd2*(-x34 - x35) - kp2*(-x36 - x37) - x33;
+   const double x39 = ref_freq1*ref_freq1;
+   const double x40 = ref_amp1*sin_ref_freq1t;
+   const double x41 = x39*x40;
+   const double x42 = -what1;
+   const double x43 = cos_ref_freq1t*ref_amp1*ref_freq1;
+   const double x44 = -qhat1;
+   const double x45 = ref_offset1 + x40;
+   const double x46 = -kd1*(-x42 - x43) - kp1*(-x44 - x45) - x41;
+   const double x47 = x20 + x23*(what1*what1) + x26*x38 + x29*x46 - x31;
+   const double x48 = fmin(fmax(x47, -tau_max2), tau_max2);
+   const double x49 = -x48;
+   const double x50 = x10*(-friction_b2*q2dot + on*x19 - x12 - x13*q1dot*q1dot - x49 - ((friction_fc2 == 0) ? (
+      0
+   )
+   : (
+      friction_fc2*tanh(q2dot*x14)
+   )));
+   const double x51 = plant_l1*sin_q1;
+   const double x52 = tau_load1 + x15*(cos_q1*plant_l1 + x16) + x17*(x18 + x51);
+   const double x53 = ctrl_m1*(ctrl_d1*ctrl_d1);
+   const double x54 = ctrl_l1*ctrl_l1;
+   const double x55 = ctrl_m2*x54;
+   const double x56 = ctrl_I1 + x26 + 2*x28 + x53 + x55;
+   const double x57 = what1*x56;
+   const double x58 = alpha1*(what2*x29 + x57 - xi1);
+   const double x59 = ctrl_g*sin_qhat1;
+   const double x60 = ctrl_d1*ctrl_m1*x59 + x20 + x21*x59 - x58;
+   const double x61 = -2*what1*what2*x23 + x23*(what2*what2) + x29*x38 + x46*x56;
+   const double x62 = fmin(fmax(x60 + x61, -tau_max1), tau_max1);
+   const double x63 = -x62;
+   const double x64 = x10*(-friction_b1*q1dot + on*x52 - plant_d1*plant_g*plant_m1*sin_q1 + 2*plant_d2*plant_l1*plant_m2*q1dot*q2dot*sin_q2 - x11*x51 - x12 - x13*q2dot*q2dot - x63 - ((friction_fc1 == 0) ? (
+      0
+   )
+   : (
+      friction_fc1*tanh(q1dot*x14)
+   )));
+   const double x65 = -q1 - x44;
+   const double x66 = x24*x54*(ctrl_m2*ctrl_m2);
+   const double x67 = 1.0/(ctrl_I1*ctrl_I2 + ctrl_I1*x25 + ctrl_I2*x53 + ctrl_I2*x55 + x25*x53 + x66 - x66*cos_qhat2*cos_qhat2);
+   const double x68 = -x29*x67;
+   const double x69 = x26*x58;
+   const double x70 = x31*x68 + x67*x69;
+   const double x71 = x29*x29;
+   const double x72 = x26*x56;
+   const double x73 = 1.0/(-x71 + x72);
+   const double x74 = kp1*x71;
+   const double x75 = x47 + x49;
+   const double x76 = x60 + x63;
+   const double x77 = x61 + x76;
+   const double x78 = -q2 - x36;
+   const double x79 = x31*x56;
+   const double x80 = x58*x68 + x67*x79;
+   const double x81 = kd2*x71;
+   const double x82 = kp2*x71;
+   const double x83 = kp2*x72;
+   out[l] = q1dot;
+   out[EXO_LANES + l] = x4*x64 + x5*x50;
+   out[2*EXO_LANES + l] = q2dot;
+   out[3*EXO_LANES + l] = x5*x64 + x50*(plant_I1 + 2*x1 + x4 + x6 + x8);
+   out[4*EXO_LANES + l] = -2*theta1*x65 - x42;
+   out[5*EXO_LANES + l] = hgo_uses_tauhat*x70 - x65*theta1*theta1 + x73*(alpha2*x29*x30 + cos_ref_freq1t*kd1*ref_amp1*ref_freq1*x26*x56 + kd1*what1*x71 - kd1*x26*x57 - kd1*x43*x71 + kp1*qhat1*x71 - kp1*qhat1*x72 + kp1*ref_amp1*sin_ref_freq1t*x26*x56 + kp1*ref_offset1*x26*x56 + ref_amp1*sin_ref_freq1t*x39*x71 - ref_offset1*x74 - x26*x77 + x29*x75 - x40*x74 - x41*x72 - x69);
+   out[6*EXO_LANES + l] = -2*theta2*x78 - x34;
+   out[7*EXO_LANES + l] = hgo_uses_tauhat*x80 + x73*(-kd2*x27*x56 + kd2*x35*x72 + qhat2*x82 - qhat2*x83 - ref_offset2*x82 + ref_offset2*x83 + what2*x81 + x29*x58 + x29*x77 - x32*x82 + x32*x83 + x33*x71 - x33*x72 - x35*x81 - x56*x75 - x79) - x78*theta2*theta2;
+   out[8*EXO_LANES + l] = -x76;
+   out[9*EXO_LANES + l] = what1*(ctrl_d2*ctrl_l1*ctrl_m2*sin_qhat2*what2 - what1*x23) - x20 + x31 + x48;
+   out[10*EXO_LANES + l] = x62;
+   out[11*EXO_LANES + l] = x48;
+   out[12*EXO_LANES + l] = on*x52;
+   out[13*EXO_LANES + l] = on*x19;
+   out[14*EXO_LANES + l] = x70;
+   out[15*EXO_LANES + l] = x80;
+   out[16*EXO_LANES + l] = x58;
+   out[17*EXO_LANES + l] = x31;
+   out[18*EXO_LANES + l] = x45;
+   out[19*EXO_LANES + l] = x43;
+   out[20*EXO_LANES + l] = x37;
+   out[21*EXO_LANES + l] = x35;
    }
 }

@@ -32,6 +32,14 @@ void exo_lanes_rhs_hgo_do_lagrangian(double t, const double * restrict state, co
 void exo_lanes_record_hgo_do_lagrangian(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out);
 void exo_lanes_rhs_hgo_do_paper(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out);
 void exo_lanes_record_hgo_do_paper(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out);
+void exo_lanes_rhs_do_full_state_momentum_lagrangian(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out);
+void exo_lanes_record_do_full_state_momentum_lagrangian(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out);
+void exo_lanes_rhs_do_full_state_momentum_paper(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out);
+void exo_lanes_record_do_full_state_momentum_paper(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out);
+void exo_lanes_rhs_hgo_do_momentum_lagrangian(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out);
+void exo_lanes_record_hgo_do_momentum_lagrangian(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out);
+void exo_lanes_rhs_hgo_do_momentum_paper(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out);
+void exo_lanes_record_hgo_do_momentum_paper(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out);
 void exo_lanes_rhsx_passive_lagrangian(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out);
 void exo_lanes_recordx_passive_lagrangian(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out);
 void exo_lanes_rhsx_passive_paper(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out);
@@ -52,5 +60,13 @@ void exo_lanes_rhsx_hgo_do_lagrangian(double t, const double * restrict state, c
 void exo_lanes_recordx_hgo_do_lagrangian(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out);
 void exo_lanes_rhsx_hgo_do_paper(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out);
 void exo_lanes_recordx_hgo_do_paper(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out);
+void exo_lanes_rhsx_do_full_state_momentum_lagrangian(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out);
+void exo_lanes_recordx_do_full_state_momentum_lagrangian(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out);
+void exo_lanes_rhsx_do_full_state_momentum_paper(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out);
+void exo_lanes_recordx_do_full_state_momentum_paper(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out);
+void exo_lanes_rhsx_hgo_do_momentum_lagrangian(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out);
+void exo_lanes_recordx_hgo_do_momentum_lagrangian(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out);
+void exo_lanes_rhsx_hgo_do_momentum_paper(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out);
+void exo_lanes_recordx_hgo_do_momentum_paper(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out);
 
 #endif

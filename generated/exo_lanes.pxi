@@ -23,6 +23,14 @@ cdef extern from "exo_lanes.h" nogil:
     void exo_lanes_record_hgo_do_lagrangian(double t, const double *state, const double *p, const double *dist_on, double *out)
     void exo_lanes_rhs_hgo_do_paper(double t, const double *state, const double *p, const double *dist_on, double *out)
     void exo_lanes_record_hgo_do_paper(double t, const double *state, const double *p, const double *dist_on, double *out)
+    void exo_lanes_rhs_do_full_state_momentum_lagrangian(double t, const double *state, const double *p, const double *dist_on, double *out)
+    void exo_lanes_record_do_full_state_momentum_lagrangian(double t, const double *state, const double *p, const double *dist_on, double *out)
+    void exo_lanes_rhs_do_full_state_momentum_paper(double t, const double *state, const double *p, const double *dist_on, double *out)
+    void exo_lanes_record_do_full_state_momentum_paper(double t, const double *state, const double *p, const double *dist_on, double *out)
+    void exo_lanes_rhs_hgo_do_momentum_lagrangian(double t, const double *state, const double *p, const double *dist_on, double *out)
+    void exo_lanes_record_hgo_do_momentum_lagrangian(double t, const double *state, const double *p, const double *dist_on, double *out)
+    void exo_lanes_rhs_hgo_do_momentum_paper(double t, const double *state, const double *p, const double *dist_on, double *out)
+    void exo_lanes_record_hgo_do_momentum_paper(double t, const double *state, const double *p, const double *dist_on, double *out)
     void exo_lanes_rhsx_passive_lagrangian(double t, const double *state, const double *p, const double *dist_on, double *out)
     void exo_lanes_recordx_passive_lagrangian(double t, const double *state, const double *p, const double *dist_on, double *out)
     void exo_lanes_rhsx_passive_paper(double t, const double *state, const double *p, const double *dist_on, double *out)
@@ -43,6 +51,14 @@ cdef extern from "exo_lanes.h" nogil:
     void exo_lanes_recordx_hgo_do_lagrangian(double t, const double *state, const double *p, const double *dist_on, double *out)
     void exo_lanes_rhsx_hgo_do_paper(double t, const double *state, const double *p, const double *dist_on, double *out)
     void exo_lanes_recordx_hgo_do_paper(double t, const double *state, const double *p, const double *dist_on, double *out)
+    void exo_lanes_rhsx_do_full_state_momentum_lagrangian(double t, const double *state, const double *p, const double *dist_on, double *out)
+    void exo_lanes_recordx_do_full_state_momentum_lagrangian(double t, const double *state, const double *p, const double *dist_on, double *out)
+    void exo_lanes_rhsx_do_full_state_momentum_paper(double t, const double *state, const double *p, const double *dist_on, double *out)
+    void exo_lanes_recordx_do_full_state_momentum_paper(double t, const double *state, const double *p, const double *dist_on, double *out)
+    void exo_lanes_rhsx_hgo_do_momentum_lagrangian(double t, const double *state, const double *p, const double *dist_on, double *out)
+    void exo_lanes_recordx_hgo_do_momentum_lagrangian(double t, const double *state, const double *p, const double *dist_on, double *out)
+    void exo_lanes_rhsx_hgo_do_momentum_paper(double t, const double *state, const double *p, const double *dist_on, double *out)
+    void exo_lanes_recordx_hgo_do_momentum_paper(double t, const double *state, const double *p, const double *dist_on, double *out)
 
 ctypedef void (*lanes_fn)(double, const double *, const double *, const double *, double *) noexcept nogil
 
@@ -87,6 +103,22 @@ cdef lanes_fn lanes_pointer(str name):
         return exo_lanes_rhs_hgo_do_paper
     if name == 'record_hgo_do_paper':
         return exo_lanes_record_hgo_do_paper
+    if name == 'rhs_do_full_state_momentum_lagrangian':
+        return exo_lanes_rhs_do_full_state_momentum_lagrangian
+    if name == 'record_do_full_state_momentum_lagrangian':
+        return exo_lanes_record_do_full_state_momentum_lagrangian
+    if name == 'rhs_do_full_state_momentum_paper':
+        return exo_lanes_rhs_do_full_state_momentum_paper
+    if name == 'record_do_full_state_momentum_paper':
+        return exo_lanes_record_do_full_state_momentum_paper
+    if name == 'rhs_hgo_do_momentum_lagrangian':
+        return exo_lanes_rhs_hgo_do_momentum_lagrangian
+    if name == 'record_hgo_do_momentum_lagrangian':
+        return exo_lanes_record_hgo_do_momentum_lagrangian
+    if name == 'rhs_hgo_do_momentum_paper':
+        return exo_lanes_rhs_hgo_do_momentum_paper
+    if name == 'record_hgo_do_momentum_paper':
+        return exo_lanes_record_hgo_do_momentum_paper
     if name == 'rhsx_passive_lagrangian':
         return exo_lanes_rhsx_passive_lagrangian
     if name == 'recordx_passive_lagrangian':
@@ -127,4 +159,20 @@ cdef lanes_fn lanes_pointer(str name):
         return exo_lanes_rhsx_hgo_do_paper
     if name == 'recordx_hgo_do_paper':
         return exo_lanes_recordx_hgo_do_paper
+    if name == 'rhsx_do_full_state_momentum_lagrangian':
+        return exo_lanes_rhsx_do_full_state_momentum_lagrangian
+    if name == 'recordx_do_full_state_momentum_lagrangian':
+        return exo_lanes_recordx_do_full_state_momentum_lagrangian
+    if name == 'rhsx_do_full_state_momentum_paper':
+        return exo_lanes_rhsx_do_full_state_momentum_paper
+    if name == 'recordx_do_full_state_momentum_paper':
+        return exo_lanes_recordx_do_full_state_momentum_paper
+    if name == 'rhsx_hgo_do_momentum_lagrangian':
+        return exo_lanes_rhsx_hgo_do_momentum_lagrangian
+    if name == 'recordx_hgo_do_momentum_lagrangian':
+        return exo_lanes_recordx_hgo_do_momentum_lagrangian
+    if name == 'rhsx_hgo_do_momentum_paper':
+        return exo_lanes_rhsx_hgo_do_momentum_paper
+    if name == 'recordx_hgo_do_momentum_paper':
+        return exo_lanes_recordx_hgo_do_momentum_paper
     return NULL

@@ -203,3 +203,37 @@ def test_mixed_batch_takes_each_runs_kernels():
     s = exogen.simulate_batch(sc, p, trajectories=True, simd=True)
     scale = np.abs(b.states).max(axis=(0, 1))
     assert np.all(np.abs(s.states - b.states).max(axis=(0, 1)) <= 1e-12 * scale)
+
+
+@pytest.mark.parametrize("name", ["do-full-state", "hgo-do", "hgo-do-fb"])
+@pytest.mark.parametrize("model", ["lagrangian", "paper"])
+def test_momentum_observer_equals_reference(name, model):
+    sc = exogen.load_scenario(name, ["controller.do=momentum", f"model={model}", "simulation.duration=15.0"])
+    res = exogen.simulate(sc)
+    t, states, outputs = reference.simulate(sc)
+    assert np.abs(states - res.state).max() <= 1e-10
+    assert np.abs(outputs[:, 4:8] - np.hstack([res.tauhat, res.tauhat_d])).max() <= 1e-10
+    assert np.all(res.tauhat_d[0] == 0.0)                   # xi(0) = M(q0) w0: no estimate at t = 0
+
+
+@pytest.mark.parametrize("name", ["do-full-state", "hgo-do-fb"])
+def test_momentum_observer_lags_less_than_the_acceleration_do(name):
+    """The momentum DO tracks tau_d itself; eq. (12) tracks Minv tau_d, which moves with q."""
+    acc = exogen.simulate(exogen.load_scenario(name))
+    mom = exogen.simulate(exogen.load_scenario(name, ["controller.do=momentum"]))
+    est = lambda r: np.sqrt(np.mean((r.tau_d - r.tauhat_d)[r.t >= 11] ** 2, axis=0))   # noqa: E731
+    trk = lambda r: np.sqrt(np.mean(r.error[r.t >= 15] ** 2, axis=0))                   # noqa: E731
+    assert np.all(est(mom) < 0.9 * est(acc))
+    assert np.all(trk(mom) < 0.5 * trk(acc))
+
+
+def test_momentum_batch_and_errors():
+    sc = exogen.load_scenario("do-full-state", ["controller.do=momentum", "simulation.duration=11.0"])
+    p = jittered(sc, 3)
+    b = exogen.simulate_batch(sc, p, trajectories=True)
+    x0 = exogen.batch.initial_states(sc, p)
+    for i in range(3):
+        _, states, _, _, _ = _core.run(sc.kernel_mode, sc.model, p[i], x0[i], sc.h, sc.n_steps, 1, sc.k_on)
+        assert np.array_equal(b.states[i], states)
+    with pytest.raises(exogen.ScenarioError, match="do = 'acceleration'"):
+        exogen.load_scenario("hgo-do", ["controller.do=momentum", "controller.rate_hz=1000"])

@@ -1813,8 +1813,8 @@ enum  {
   __pyx_e_6exogen_6_lanes_N_OUT = 12
 };
 
-/* "generated/exo_lanes.pxi":47
- *     void exo_lanes_recordx_hgo_do_paper(double t, const double *state, const double *p, const double *dist_on, double *out)
+/* "generated/exo_lanes.pxi":63
+ *     void exo_lanes_recordx_hgo_do_momentum_paper(double t, const double *state, const double *p, const double *dist_on, double *out)
  * 
  * ctypedef void (*lanes_fn)(double, const double *, const double *, const double *, double *) noexcept nogil             # <<<<<<<<<<<<<<
  * 
@@ -3571,7 +3571,7 @@ namespace {
     PyObject *__pyx_slice[1];
     PyObject *__pyx_tuple[2];
     PyObject *__pyx_codeobj_tab[1];
-    PyObject *__pyx_string_tab[189];
+    PyObject *__pyx_string_tab[205];
     PyObject *__pyx_number_tab[3];
 /* #### Code section: module_state_contents ### */
 /* PyFrozenDict.module_state_decls */
@@ -3746,70 +3746,86 @@ static __pyx_mstatetype * const __pyx_mstate_global = &__pyx_mstate_global_stati
 #define __pyx_n_u_rec __pyx_string_tab[122]
 #define __pyx_n_u_record __pyx_string_tab[123]
 #define __pyx_n_u_record_do_full_state_lagrangian __pyx_string_tab[124]
-#define __pyx_n_u_record_do_full_state_paper __pyx_string_tab[125]
-#define __pyx_n_u_record_driven_lagrangian __pyx_string_tab[126]
-#define __pyx_n_u_record_driven_paper __pyx_string_tab[127]
-#define __pyx_n_u_record_hgo_do_lagrangian __pyx_string_tab[128]
-#define __pyx_n_u_record_hgo_do_paper __pyx_string_tab[129]
-#define __pyx_n_u_record_nominal_lagrangian __pyx_string_tab[130]
-#define __pyx_n_u_record_nominal_paper __pyx_string_tab[131]
-#define __pyx_n_u_record_passive_lagrangian __pyx_string_tab[132]
-#define __pyx_n_u_record_passive_paper __pyx_string_tab[133]
-#define __pyx_n_u_recordx_do_full_state_lagrangian __pyx_string_tab[134]
-#define __pyx_n_u_recordx_do_full_state_paper __pyx_string_tab[135]
-#define __pyx_n_u_recordx_driven_lagrangian __pyx_string_tab[136]
-#define __pyx_n_u_recordx_driven_paper __pyx_string_tab[137]
-#define __pyx_n_u_recordx_hgo_do_lagrangian __pyx_string_tab[138]
-#define __pyx_n_u_recordx_hgo_do_paper __pyx_string_tab[139]
-#define __pyx_n_u_recordx_nominal_lagrangian __pyx_string_tab[140]
-#define __pyx_n_u_recordx_nominal_paper __pyx_string_tab[141]
-#define __pyx_n_u_recordx_passive_lagrangian __pyx_string_tab[142]
-#define __pyx_n_u_recordx_passive_paper __pyx_string_tab[143]
-#define __pyx_n_u_register __pyx_string_tab[144]
-#define __pyx_n_u_rhs __pyx_string_tab[145]
-#define __pyx_n_u_rhs_do_full_state_lagrangian __pyx_string_tab[146]
-#define __pyx_n_u_rhs_do_full_state_paper __pyx_string_tab[147]
-#define __pyx_n_u_rhs_driven_lagrangian __pyx_string_tab[148]
-#define __pyx_n_u_rhs_driven_paper __pyx_string_tab[149]
-#define __pyx_n_u_rhs_hgo_do_lagrangian __pyx_string_tab[150]
-#define __pyx_n_u_rhs_hgo_do_paper __pyx_string_tab[151]
-#define __pyx_n_u_rhs_nominal_lagrangian __pyx_string_tab[152]
-#define __pyx_n_u_rhs_nominal_paper __pyx_string_tab[153]
-#define __pyx_n_u_rhs_passive_lagrangian __pyx_string_tab[154]
-#define __pyx_n_u_rhs_passive_paper __pyx_string_tab[155]
-#define __pyx_n_u_rhsx_do_full_state_lagrangian __pyx_string_tab[156]
-#define __pyx_n_u_rhsx_do_full_state_paper __pyx_string_tab[157]
-#define __pyx_n_u_rhsx_driven_lagrangian __pyx_string_tab[158]
-#define __pyx_n_u_rhsx_driven_paper __pyx_string_tab[159]
-#define __pyx_n_u_rhsx_hgo_do_lagrangian __pyx_string_tab[160]
-#define __pyx_n_u_rhsx_hgo_do_paper __pyx_string_tab[161]
-#define __pyx_n_u_rhsx_nominal_lagrangian __pyx_string_tab[162]
-#define __pyx_n_u_rhsx_nominal_paper __pyx_string_tab[163]
-#define __pyx_n_u_rhsx_passive_lagrangian __pyx_string_tab[164]
-#define __pyx_n_u_rhsx_passive_paper __pyx_string_tab[165]
-#define __pyx_n_u_run __pyx_string_tab[166]
-#define __pyx_n_u_run_lanes_chunk __pyx_string_tab[167]
-#define __pyx_n_u_s __pyx_string_tab[168]
-#define __pyx_n_u_samples __pyx_string_tab[169]
-#define __pyx_n_u_setdefault __pyx_string_tab[170]
-#define __pyx_n_u_shape __pyx_string_tab[171]
-#define __pyx_n_u_size __pyx_string_tab[172]
-#define __pyx_n_u_start __pyx_string_tab[173]
-#define __pyx_n_u_step __pyx_string_tab[174]
-#define __pyx_n_u_stop __pyx_string_tab[175]
-#define __pyx_n_u_struct __pyx_string_tab[176]
-#define __pyx_n_u_t __pyx_string_tab[177]
-#define __pyx_n_u_t_bad __pyx_string_tab[178]
-#define __pyx_n_u_traj __pyx_string_tab[179]
-#define __pyx_n_u_tv __pyx_string_tab[180]
-#define __pyx_n_u_unpack __pyx_string_tab[181]
-#define __pyx_n_u_update __pyx_string_tab[182]
-#define __pyx_n_u_values __pyx_string_tab[183]
-#define __pyx_n_u_variant __pyx_string_tab[184]
-#define __pyx_n_u_width __pyx_string_tab[185]
-#define __pyx_n_u_x __pyx_string_tab[186]
-#define __pyx_n_b_O __pyx_string_tab[187]
-#define __pyx_kp_b_iso88591_78_q_m1E_q_aq_QhauAV1A_r_E_D_1 __pyx_string_tab[188]
+#define __pyx_n_u_record_do_full_state_momentum_la __pyx_string_tab[125]
+#define __pyx_n_u_record_do_full_state_momentum_pa __pyx_string_tab[126]
+#define __pyx_n_u_record_do_full_state_paper __pyx_string_tab[127]
+#define __pyx_n_u_record_driven_lagrangian __pyx_string_tab[128]
+#define __pyx_n_u_record_driven_paper __pyx_string_tab[129]
+#define __pyx_n_u_record_hgo_do_lagrangian __pyx_string_tab[130]
+#define __pyx_n_u_record_hgo_do_momentum_lagrangia __pyx_string_tab[131]
+#define __pyx_n_u_record_hgo_do_momentum_paper __pyx_string_tab[132]
+#define __pyx_n_u_record_hgo_do_paper __pyx_string_tab[133]
+#define __pyx_n_u_record_nominal_lagrangian __pyx_string_tab[134]
+#define __pyx_n_u_record_nominal_paper __pyx_string_tab[135]
+#define __pyx_n_u_record_passive_lagrangian __pyx_string_tab[136]
+#define __pyx_n_u_record_passive_paper __pyx_string_tab[137]
+#define __pyx_n_u_recordx_do_full_state_lagrangian __pyx_string_tab[138]
+#define __pyx_n_u_recordx_do_full_state_momentum_l __pyx_string_tab[139]
+#define __pyx_n_u_recordx_do_full_state_momentum_p __pyx_string_tab[140]
+#define __pyx_n_u_recordx_do_full_state_paper __pyx_string_tab[141]
+#define __pyx_n_u_recordx_driven_lagrangian __pyx_string_tab[142]
+#define __pyx_n_u_recordx_driven_paper __pyx_string_tab[143]
+#define __pyx_n_u_recordx_hgo_do_lagrangian __pyx_string_tab[144]
+#define __pyx_n_u_recordx_hgo_do_momentum_lagrangi __pyx_string_tab[145]
+#define __pyx_n_u_recordx_hgo_do_momentum_paper __pyx_string_tab[146]
+#define __pyx_n_u_recordx_hgo_do_paper __pyx_string_tab[147]
+#define __pyx_n_u_recordx_nominal_lagrangian __pyx_string_tab[148]
+#define __pyx_n_u_recordx_nominal_paper __pyx_string_tab[149]
+#define __pyx_n_u_recordx_passive_lagrangian __pyx_string_tab[150]
+#define __pyx_n_u_recordx_passive_paper __pyx_string_tab[151]
+#define __pyx_n_u_register __pyx_string_tab[152]
+#define __pyx_n_u_rhs __pyx_string_tab[153]
+#define __pyx_n_u_rhs_do_full_state_lagrangian __pyx_string_tab[154]
+#define __pyx_n_u_rhs_do_full_state_momentum_lagra __pyx_string_tab[155]
+#define __pyx_n_u_rhs_do_full_state_momentum_paper __pyx_string_tab[156]
+#define __pyx_n_u_rhs_do_full_state_paper __pyx_string_tab[157]
+#define __pyx_n_u_rhs_driven_lagrangian __pyx_string_tab[158]
+#define __pyx_n_u_rhs_driven_paper __pyx_string_tab[159]
+#define __pyx_n_u_rhs_hgo_do_lagrangian __pyx_string_tab[160]
+#define __pyx_n_u_rhs_hgo_do_momentum_lagrangian __pyx_string_tab[161]
+#define __pyx_n_u_rhs_hgo_do_momentum_paper __pyx_string_tab[162]
+#define __pyx_n_u_rhs_hgo_do_paper __pyx_string_tab[163]
+#define __pyx_n_u_rhs_nominal_lagrangian __pyx_string_tab[164]
+#define __pyx_n_u_rhs_nominal_paper __pyx_string_tab[165]
+#define __pyx_n_u_rhs_passive_lagrangian __pyx_string_tab[166]
+#define __pyx_n_u_rhs_passive_paper __pyx_string_tab[167]
+#define __pyx_n_u_rhsx_do_full_state_lagrangian __pyx_string_tab[168]
+#define __pyx_n_u_rhsx_do_full_state_momentum_lagr __pyx_string_tab[169]
+#define __pyx_n_u_rhsx_do_full_state_momentum_pape __pyx_string_tab[170]
+#define __pyx_n_u_rhsx_do_full_state_paper __pyx_string_tab[171]
+#define __pyx_n_u_rhsx_driven_lagrangian __pyx_string_tab[172]
+#define __pyx_n_u_rhsx_driven_paper __pyx_string_tab[173]
+#define __pyx_n_u_rhsx_hgo_do_lagrangian __pyx_string_tab[174]
+#define __pyx_n_u_rhsx_hgo_do_momentum_lagrangian __pyx_string_tab[175]
+#define __pyx_n_u_rhsx_hgo_do_momentum_paper __pyx_string_tab[176]
+#define __pyx_n_u_rhsx_hgo_do_paper __pyx_string_tab[177]
+#define __pyx_n_u_rhsx_nominal_lagrangian __pyx_string_tab[178]
+#define __pyx_n_u_rhsx_nominal_paper __pyx_string_tab[179]
+#define __pyx_n_u_rhsx_passive_lagrangian __pyx_string_tab[180]
+#define __pyx_n_u_rhsx_passive_paper __pyx_string_tab[181]
+#define __pyx_n_u_run __pyx_string_tab[182]
+#define __pyx_n_u_run_lanes_chunk __pyx_string_tab[183]
+#define __pyx_n_u_s __pyx_string_tab[184]
+#define __pyx_n_u_samples __pyx_string_tab[185]
+#define __pyx_n_u_setdefault __pyx_string_tab[186]
+#define __pyx_n_u_shape __pyx_string_tab[187]
+#define __pyx_n_u_size __pyx_string_tab[188]
+#define __pyx_n_u_start __pyx_string_tab[189]
+#define __pyx_n_u_step __pyx_string_tab[190]
+#define __pyx_n_u_stop __pyx_string_tab[191]
+#define __pyx_n_u_struct __pyx_string_tab[192]
+#define __pyx_n_u_t __pyx_string_tab[193]
+#define __pyx_n_u_t_bad __pyx_string_tab[194]
+#define __pyx_n_u_traj __pyx_string_tab[195]
+#define __pyx_n_u_tv __pyx_string_tab[196]
+#define __pyx_n_u_unpack __pyx_string_tab[197]
+#define __pyx_n_u_update __pyx_string_tab[198]
+#define __pyx_n_u_values __pyx_string_tab[199]
+#define __pyx_n_u_variant __pyx_string_tab[200]
+#define __pyx_n_u_width __pyx_string_tab[201]
+#define __pyx_n_u_x __pyx_string_tab[202]
+#define __pyx_n_b_O __pyx_string_tab[203]
+#define __pyx_kp_b_iso88591_78_q_m1E_q_aq_QhauAV1A_r_E_D_1 __pyx_string_tab[204]
 #define __pyx_int_0 __pyx_number_tab[0]
 #define __pyx_int_neg_1 __pyx_number_tab[1]
 #define __pyx_int_136983863 __pyx_number_tab[2]
@@ -3841,7 +3857,7 @@ static CYTHON_SMALL_CODE int __pyx_m_clear(PyObject *m) {
   for (int i=0; i<1; ++i) { Py_CLEAR(clear_module_state->__pyx_slice[i]); }
   for (int i=0; i<2; ++i) { Py_CLEAR(clear_module_state->__pyx_tuple[i]); }
   for (int i=0; i<1; ++i) { Py_CLEAR(clear_module_state->__pyx_codeobj_tab[i]); }
-  for (int i=0; i<189; ++i) { Py_CLEAR(clear_module_state->__pyx_string_tab[i]); }
+  for (int i=0; i<205; ++i) { Py_CLEAR(clear_module_state->__pyx_string_tab[i]); }
   for (int i=0; i<3; ++i) { Py_CLEAR(clear_module_state->__pyx_number_tab[i]); }
 /* #### Code section: module_state_clear_contents ### */
 /* CommonTypesMetaclass.module_state_clear */
@@ -3879,7 +3895,7 @@ static CYTHON_SMALL_CODE int __pyx_m_traverse(PyObject *m, visitproc visit, void
   for (int i=0; i<1; ++i) { __Pyx_VISIT_CONST(traverse_module_state->__pyx_slice[i]); }
   for (int i=0; i<2; ++i) { __Pyx_VISIT_CONST(traverse_module_state->__pyx_tuple[i]); }
   for (int i=0; i<1; ++i) { __Pyx_VISIT_CONST(traverse_module_state->__pyx_codeobj_tab[i]); }
-  for (int i=0; i<189; ++i) { __Pyx_VISIT_CONST(traverse_module_state->__pyx_string_tab[i]); }
+  for (int i=0; i<205; ++i) { __Pyx_VISIT_CONST(traverse_module_state->__pyx_string_tab[i]); }
   for (int i=0; i<3; ++i) { __Pyx_VISIT_CONST(traverse_module_state->__pyx_number_tab[i]); }
 /* #### Code section: module_state_traverse_contents ### */
 /* CommonTypesMetaclass.module_state_traverse */
@@ -18066,7 +18082,7 @@ static PyObject *__pyx_unpickle_Enum__set_state(struct __pyx_MemviewEnum_obj *__
   return __pyx_r;
 }
 
-/* "generated/exo_lanes.pxi":49
+/* "generated/exo_lanes.pxi":65
  * ctypedef void (*lanes_fn)(double, const double *, const double *, const double *, double *) noexcept nogil
  * 
  * cdef lanes_fn lanes_pointer(str name):             # <<<<<<<<<<<<<<
@@ -18081,18 +18097,18 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
   const char *__pyx_filename = NULL;
   int __pyx_clineno = 0;
 
-  /* "generated/exo_lanes.pxi":50
+  /* "generated/exo_lanes.pxi":66
  * 
  * cdef lanes_fn lanes_pointer(str name):
  *     if name == 'rhs_passive_lagrangian':             # <<<<<<<<<<<<<<
  *         return exo_lanes_rhs_passive_lagrangian
  *     if name == 'record_passive_lagrangian':
 */
-  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_rhs_passive_lagrangian, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 50, __pyx_L1_error)
+  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_rhs_passive_lagrangian, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 66, __pyx_L1_error)
   if (__pyx_t_1) {
 
 
-    /* "generated/exo_lanes.pxi":51
+    /* "generated/exo_lanes.pxi":67
  * cdef lanes_fn lanes_pointer(str name):
  *     if name == 'rhs_passive_lagrangian':
  *         return exo_lanes_rhs_passive_lagrangian             # <<<<<<<<<<<<<<
@@ -18105,7 +18121,7 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
     }
     goto __pyx_L0;
 
-    /* "generated/exo_lanes.pxi":50
+    /* "generated/exo_lanes.pxi":66
  * 
  * cdef lanes_fn lanes_pointer(str name):
  *     if name == 'rhs_passive_lagrangian':             # <<<<<<<<<<<<<<
@@ -18114,18 +18130,18 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
 */
   }
 
-  /* "generated/exo_lanes.pxi":52
+  /* "generated/exo_lanes.pxi":68
  *     if name == 'rhs_passive_lagrangian':
  *         return exo_lanes_rhs_passive_lagrangian
  *     if name == 'record_passive_lagrangian':             # <<<<<<<<<<<<<<
  *         return exo_lanes_record_passive_lagrangian
  *     if name == 'rhs_passive_paper':
 */
-  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_record_passive_lagrangian, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 52, __pyx_L1_error)
+  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_record_passive_lagrangian, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 68, __pyx_L1_error)
   if (__pyx_t_1) {
 
 
-    /* "generated/exo_lanes.pxi":53
+    /* "generated/exo_lanes.pxi":69
  *         return exo_lanes_rhs_passive_lagrangian
  *     if name == 'record_passive_lagrangian':
  *         return exo_lanes_record_passive_lagrangian             # <<<<<<<<<<<<<<
@@ -18138,7 +18154,7 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
     }
     goto __pyx_L0;
 
-    /* "generated/exo_lanes.pxi":52
+    /* "generated/exo_lanes.pxi":68
  *     if name == 'rhs_passive_lagrangian':
  *         return exo_lanes_rhs_passive_lagrangian
  *     if name == 'record_passive_lagrangian':             # <<<<<<<<<<<<<<
@@ -18147,18 +18163,18 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
 */
   }
 
-  /* "generated/exo_lanes.pxi":54
+  /* "generated/exo_lanes.pxi":70
  *     if name == 'record_passive_lagrangian':
  *         return exo_lanes_record_passive_lagrangian
  *     if name == 'rhs_passive_paper':             # <<<<<<<<<<<<<<
  *         return exo_lanes_rhs_passive_paper
  *     if name == 'record_passive_paper':
 */
-  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_rhs_passive_paper, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 54, __pyx_L1_error)
+  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_rhs_passive_paper, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 70, __pyx_L1_error)
   if (__pyx_t_1) {
 
 
-    /* "generated/exo_lanes.pxi":55
+    /* "generated/exo_lanes.pxi":71
  *         return exo_lanes_record_passive_lagrangian
  *     if name == 'rhs_passive_paper':
  *         return exo_lanes_rhs_passive_paper             # <<<<<<<<<<<<<<
@@ -18171,7 +18187,7 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
     }
     goto __pyx_L0;
 
-    /* "generated/exo_lanes.pxi":54
+    /* "generated/exo_lanes.pxi":70
  *     if name == 'record_passive_lagrangian':
  *         return exo_lanes_record_passive_lagrangian
  *     if name == 'rhs_passive_paper':             # <<<<<<<<<<<<<<
@@ -18180,18 +18196,18 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
 */
   }
 
-  /* "generated/exo_lanes.pxi":56
+  /* "generated/exo_lanes.pxi":72
  *     if name == 'rhs_passive_paper':
  *         return exo_lanes_rhs_passive_paper
  *     if name == 'record_passive_paper':             # <<<<<<<<<<<<<<
  *         return exo_lanes_record_passive_paper
  *     if name == 'rhs_driven_lagrangian':
 */
-  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_record_passive_paper, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 56, __pyx_L1_error)
+  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_record_passive_paper, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 72, __pyx_L1_error)
   if (__pyx_t_1) {
 
 
-    /* "generated/exo_lanes.pxi":57
+    /* "generated/exo_lanes.pxi":73
  *         return exo_lanes_rhs_passive_paper
  *     if name == 'record_passive_paper':
  *         return exo_lanes_record_passive_paper             # <<<<<<<<<<<<<<
@@ -18204,7 +18220,7 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
     }
     goto __pyx_L0;
 
-    /* "generated/exo_lanes.pxi":56
+    /* "generated/exo_lanes.pxi":72
  *     if name == 'rhs_passive_paper':
  *         return exo_lanes_rhs_passive_paper
  *     if name == 'record_passive_paper':             # <<<<<<<<<<<<<<
@@ -18213,18 +18229,18 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
 */
   }
 
-  /* "generated/exo_lanes.pxi":58
+  /* "generated/exo_lanes.pxi":74
  *     if name == 'record_passive_paper':
  *         return exo_lanes_record_passive_paper
  *     if name == 'rhs_driven_lagrangian':             # <<<<<<<<<<<<<<
  *         return exo_lanes_rhs_driven_lagrangian
  *     if name == 'record_driven_lagrangian':
 */
-  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_rhs_driven_lagrangian, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 58, __pyx_L1_error)
+  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_rhs_driven_lagrangian, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 74, __pyx_L1_error)
   if (__pyx_t_1) {
 
 
-    /* "generated/exo_lanes.pxi":59
+    /* "generated/exo_lanes.pxi":75
  *         return exo_lanes_record_passive_paper
  *     if name == 'rhs_driven_lagrangian':
  *         return exo_lanes_rhs_driven_lagrangian             # <<<<<<<<<<<<<<
@@ -18237,7 +18253,7 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
     }
     goto __pyx_L0;
 
-    /* "generated/exo_lanes.pxi":58
+    /* "generated/exo_lanes.pxi":74
  *     if name == 'record_passive_paper':
  *         return exo_lanes_record_passive_paper
  *     if name == 'rhs_driven_lagrangian':             # <<<<<<<<<<<<<<
@@ -18246,18 +18262,18 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
 */
   }
 
-  /* "generated/exo_lanes.pxi":60
+  /* "generated/exo_lanes.pxi":76
  *     if name == 'rhs_driven_lagrangian':
  *         return exo_lanes_rhs_driven_lagrangian
  *     if name == 'record_driven_lagrangian':             # <<<<<<<<<<<<<<
  *         return exo_lanes_record_driven_lagrangian
  *     if name == 'rhs_driven_paper':
 */
-  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_record_driven_lagrangian, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 60, __pyx_L1_error)
+  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_record_driven_lagrangian, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 76, __pyx_L1_error)
   if (__pyx_t_1) {
 
 
-    /* "generated/exo_lanes.pxi":61
+    /* "generated/exo_lanes.pxi":77
  *         return exo_lanes_rhs_driven_lagrangian
  *     if name == 'record_driven_lagrangian':
  *         return exo_lanes_record_driven_lagrangian             # <<<<<<<<<<<<<<
@@ -18270,7 +18286,7 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
     }
     goto __pyx_L0;
 
-    /* "generated/exo_lanes.pxi":60
+    /* "generated/exo_lanes.pxi":76
  *     if name == 'rhs_driven_lagrangian':
  *         return exo_lanes_rhs_driven_lagrangian
  *     if name == 'record_driven_lagrangian':             # <<<<<<<<<<<<<<
@@ -18279,18 +18295,18 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
 */
   }
 
-  /* "generated/exo_lanes.pxi":62
+  /* "generated/exo_lanes.pxi":78
  *     if name == 'record_driven_lagrangian':
  *         return exo_lanes_record_driven_lagrangian
  *     if name == 'rhs_driven_paper':             # <<<<<<<<<<<<<<
  *         return exo_lanes_rhs_driven_paper
  *     if name == 'record_driven_paper':
 */
-  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_rhs_driven_paper, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 62, __pyx_L1_error)
+  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_rhs_driven_paper, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 78, __pyx_L1_error)
   if (__pyx_t_1) {
 
 
-    /* "generated/exo_lanes.pxi":63
+    /* "generated/exo_lanes.pxi":79
  *         return exo_lanes_record_driven_lagrangian
  *     if name == 'rhs_driven_paper':
  *         return exo_lanes_rhs_driven_paper             # <<<<<<<<<<<<<<
@@ -18303,7 +18319,7 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
     }
     goto __pyx_L0;
 
-    /* "generated/exo_lanes.pxi":62
+    /* "generated/exo_lanes.pxi":78
  *     if name == 'record_driven_lagrangian':
  *         return exo_lanes_record_driven_lagrangian
  *     if name == 'rhs_driven_paper':             # <<<<<<<<<<<<<<
@@ -18312,18 +18328,18 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
 */
   }
 
-  /* "generated/exo_lanes.pxi":64
+  /* "generated/exo_lanes.pxi":80
  *     if name == 'rhs_driven_paper':
  *         return exo_lanes_rhs_driven_paper
  *     if name == 'record_driven_paper':             # <<<<<<<<<<<<<<
  *         return exo_lanes_record_driven_paper
  *     if name == 'rhs_nominal_lagrangian':
 */
-  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_record_driven_paper, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 64, __pyx_L1_error)
+  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_record_driven_paper, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 80, __pyx_L1_error)
   if (__pyx_t_1) {
 
 
-    /* "generated/exo_lanes.pxi":65
+    /* "generated/exo_lanes.pxi":81
  *         return exo_lanes_rhs_driven_paper
  *     if name == 'record_driven_paper':
  *         return exo_lanes_record_driven_paper             # <<<<<<<<<<<<<<
@@ -18336,7 +18352,7 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
     }
     goto __pyx_L0;
 
-    /* "generated/exo_lanes.pxi":64
+    /* "generated/exo_lanes.pxi":80
  *     if name == 'rhs_driven_paper':
  *         return exo_lanes_rhs_driven_paper
  *     if name == 'record_driven_paper':             # <<<<<<<<<<<<<<
@@ -18345,18 +18361,18 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
 */
   }
 
-  /* "generated/exo_lanes.pxi":66
+  /* "generated/exo_lanes.pxi":82
  *     if name == 'record_driven_paper':
  *         return exo_lanes_record_driven_paper
  *     if name == 'rhs_nominal_lagrangian':             # <<<<<<<<<<<<<<
  *         return exo_lanes_rhs_nominal_lagrangian
  *     if name == 'record_nominal_lagrangian':
 */
-  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_rhs_nominal_lagrangian, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 66, __pyx_L1_error)
+  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_rhs_nominal_lagrangian, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 82, __pyx_L1_error)
   if (__pyx_t_1) {
 
 
-    /* "generated/exo_lanes.pxi":67
+    /* "generated/exo_lanes.pxi":83
  *         return exo_lanes_record_driven_paper
  *     if name == 'rhs_nominal_lagrangian':
  *         return exo_lanes_rhs_nominal_lagrangian             # <<<<<<<<<<<<<<
@@ -18369,7 +18385,7 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
     }
     goto __pyx_L0;
 
-    /* "generated/exo_lanes.pxi":66
+    /* "generated/exo_lanes.pxi":82
  *     if name == 'record_driven_paper':
  *         return exo_lanes_record_driven_paper
  *     if name == 'rhs_nominal_lagrangian':             # <<<<<<<<<<<<<<
@@ -18378,18 +18394,18 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
 */
   }
 
-  /* "generated/exo_lanes.pxi":68
+  /* "generated/exo_lanes.pxi":84
  *     if name == 'rhs_nominal_lagrangian':
  *         return exo_lanes_rhs_nominal_lagrangian
  *     if name == 'record_nominal_lagrangian':             # <<<<<<<<<<<<<<
  *         return exo_lanes_record_nominal_lagrangian
  *     if name == 'rhs_nominal_paper':
 */
-  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_record_nominal_lagrangian, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 68, __pyx_L1_error)
+  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_record_nominal_lagrangian, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 84, __pyx_L1_error)
   if (__pyx_t_1) {
 
 
-    /* "generated/exo_lanes.pxi":69
+    /* "generated/exo_lanes.pxi":85
  *         return exo_lanes_rhs_nominal_lagrangian
  *     if name == 'record_nominal_lagrangian':
  *         return exo_lanes_record_nominal_lagrangian             # <<<<<<<<<<<<<<
@@ -18402,7 +18418,7 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
     }
     goto __pyx_L0;
 
-    /* "generated/exo_lanes.pxi":68
+    /* "generated/exo_lanes.pxi":84
  *     if name == 'rhs_nominal_lagrangian':
  *         return exo_lanes_rhs_nominal_lagrangian
  *     if name == 'record_nominal_lagrangian':             # <<<<<<<<<<<<<<
@@ -18411,18 +18427,18 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
 */
   }
 
-  /* "generated/exo_lanes.pxi":70
+  /* "generated/exo_lanes.pxi":86
  *     if name == 'record_nominal_lagrangian':
  *         return exo_lanes_record_nominal_lagrangian
  *     if name == 'rhs_nominal_paper':             # <<<<<<<<<<<<<<
  *         return exo_lanes_rhs_nominal_paper
  *     if name == 'record_nominal_paper':
 */
-  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_rhs_nominal_paper, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 70, __pyx_L1_error)
+  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_rhs_nominal_paper, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 86, __pyx_L1_error)
   if (__pyx_t_1) {
 
 
-    /* "generated/exo_lanes.pxi":71
+    /* "generated/exo_lanes.pxi":87
  *         return exo_lanes_record_nominal_lagrangian
  *     if name == 'rhs_nominal_paper':
  *         return exo_lanes_rhs_nominal_paper             # <<<<<<<<<<<<<<
@@ -18435,7 +18451,7 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
     }
     goto __pyx_L0;
 
-    /* "generated/exo_lanes.pxi":70
+    /* "generated/exo_lanes.pxi":86
  *     if name == 'record_nominal_lagrangian':
  *         return exo_lanes_record_nominal_lagrangian
  *     if name == 'rhs_nominal_paper':             # <<<<<<<<<<<<<<
@@ -18444,18 +18460,18 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
 */
   }
 
-  /* "generated/exo_lanes.pxi":72
+  /* "generated/exo_lanes.pxi":88
  *     if name == 'rhs_nominal_paper':
  *         return exo_lanes_rhs_nominal_paper
  *     if name == 'record_nominal_paper':             # <<<<<<<<<<<<<<
  *         return exo_lanes_record_nominal_paper
  *     if name == 'rhs_do_full_state_lagrangian':
 */
-  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_record_nominal_paper, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 72, __pyx_L1_error)
+  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_record_nominal_paper, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 88, __pyx_L1_error)
   if (__pyx_t_1) {
 
 
-    /* "generated/exo_lanes.pxi":73
+    /* "generated/exo_lanes.pxi":89
  *         return exo_lanes_rhs_nominal_paper
  *     if name == 'record_nominal_paper':
  *         return exo_lanes_record_nominal_paper             # <<<<<<<<<<<<<<
@@ -18468,7 +18484,7 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
     }
     goto __pyx_L0;
 
-    /* "generated/exo_lanes.pxi":72
+    /* "generated/exo_lanes.pxi":88
  *     if name == 'rhs_nominal_paper':
  *         return exo_lanes_rhs_nominal_paper
  *     if name == 'record_nominal_paper':             # <<<<<<<<<<<<<<
@@ -18477,18 +18493,18 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
 */
   }
 
-  /* "generated/exo_lanes.pxi":74
+  /* "generated/exo_lanes.pxi":90
  *     if name == 'record_nominal_paper':
  *         return exo_lanes_record_nominal_paper
  *     if name == 'rhs_do_full_state_lagrangian':             # <<<<<<<<<<<<<<
  *         return exo_lanes_rhs_do_full_state_lagrangian
  *     if name == 'record_do_full_state_lagrangian':
 */
-  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_rhs_do_full_state_lagrangian, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 74, __pyx_L1_error)
+  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_rhs_do_full_state_lagrangian, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 90, __pyx_L1_error)
   if (__pyx_t_1) {
 
 
-    /* "generated/exo_lanes.pxi":75
+    /* "generated/exo_lanes.pxi":91
  *         return exo_lanes_record_nominal_paper
  *     if name == 'rhs_do_full_state_lagrangian':
  *         return exo_lanes_rhs_do_full_state_lagrangian             # <<<<<<<<<<<<<<
@@ -18501,7 +18517,7 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
     }
     goto __pyx_L0;
 
-    /* "generated/exo_lanes.pxi":74
+    /* "generated/exo_lanes.pxi":90
  *     if name == 'record_nominal_paper':
  *         return exo_lanes_record_nominal_paper
  *     if name == 'rhs_do_full_state_lagrangian':             # <<<<<<<<<<<<<<
@@ -18510,18 +18526,18 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
 */
   }
 
-  /* "generated/exo_lanes.pxi":76
+  /* "generated/exo_lanes.pxi":92
  *     if name == 'rhs_do_full_state_lagrangian':
  *         return exo_lanes_rhs_do_full_state_lagrangian
  *     if name == 'record_do_full_state_lagrangian':             # <<<<<<<<<<<<<<
  *         return exo_lanes_record_do_full_state_lagrangian
  *     if name == 'rhs_do_full_state_paper':
 */
-  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_record_do_full_state_lagrangian, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 76, __pyx_L1_error)
+  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_record_do_full_state_lagrangian, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 92, __pyx_L1_error)
   if (__pyx_t_1) {
 
 
-    /* "generated/exo_lanes.pxi":77
+    /* "generated/exo_lanes.pxi":93
  *         return exo_lanes_rhs_do_full_state_lagrangian
  *     if name == 'record_do_full_state_lagrangian':
  *         return exo_lanes_record_do_full_state_lagrangian             # <<<<<<<<<<<<<<
@@ -18534,7 +18550,7 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
     }
     goto __pyx_L0;
 
-    /* "generated/exo_lanes.pxi":76
+    /* "generated/exo_lanes.pxi":92
  *     if name == 'rhs_do_full_state_lagrangian':
  *         return exo_lanes_rhs_do_full_state_lagrangian
  *     if name == 'record_do_full_state_lagrangian':             # <<<<<<<<<<<<<<
@@ -18543,18 +18559,18 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
 */
   }
 
-  /* "generated/exo_lanes.pxi":78
+  /* "generated/exo_lanes.pxi":94
  *     if name == 'record_do_full_state_lagrangian':
  *         return exo_lanes_record_do_full_state_lagrangian
  *     if name == 'rhs_do_full_state_paper':             # <<<<<<<<<<<<<<
  *         return exo_lanes_rhs_do_full_state_paper
  *     if name == 'record_do_full_state_paper':
 */
-  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_rhs_do_full_state_paper, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 78, __pyx_L1_error)
+  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_rhs_do_full_state_paper, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 94, __pyx_L1_error)
   if (__pyx_t_1) {
 
 
-    /* "generated/exo_lanes.pxi":79
+    /* "generated/exo_lanes.pxi":95
  *         return exo_lanes_record_do_full_state_lagrangian
  *     if name == 'rhs_do_full_state_paper':
  *         return exo_lanes_rhs_do_full_state_paper             # <<<<<<<<<<<<<<
@@ -18567,7 +18583,7 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
     }
     goto __pyx_L0;
 
-    /* "generated/exo_lanes.pxi":78
+    /* "generated/exo_lanes.pxi":94
  *     if name == 'record_do_full_state_lagrangian':
  *         return exo_lanes_record_do_full_state_lagrangian
  *     if name == 'rhs_do_full_state_paper':             # <<<<<<<<<<<<<<
@@ -18576,18 +18592,18 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
 */
   }
 
-  /* "generated/exo_lanes.pxi":80
+  /* "generated/exo_lanes.pxi":96
  *     if name == 'rhs_do_full_state_paper':
  *         return exo_lanes_rhs_do_full_state_paper
  *     if name == 'record_do_full_state_paper':             # <<<<<<<<<<<<<<
  *         return exo_lanes_record_do_full_state_paper
  *     if name == 'rhs_hgo_do_lagrangian':
 */
-  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_record_do_full_state_paper, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 80, __pyx_L1_error)
+  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_record_do_full_state_paper, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 96, __pyx_L1_error)
   if (__pyx_t_1) {
 
 
-    /* "generated/exo_lanes.pxi":81
+    /* "generated/exo_lanes.pxi":97
  *         return exo_lanes_rhs_do_full_state_paper
  *     if name == 'record_do_full_state_paper':
  *         return exo_lanes_record_do_full_state_paper             # <<<<<<<<<<<<<<
@@ -18600,7 +18616,7 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
     }
     goto __pyx_L0;
 
-    /* "generated/exo_lanes.pxi":80
+    /* "generated/exo_lanes.pxi":96
  *     if name == 'rhs_do_full_state_paper':
  *         return exo_lanes_rhs_do_full_state_paper
  *     if name == 'record_do_full_state_paper':             # <<<<<<<<<<<<<<
@@ -18609,18 +18625,18 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
 */
   }
 
-  /* "generated/exo_lanes.pxi":82
+  /* "generated/exo_lanes.pxi":98
  *     if name == 'record_do_full_state_paper':
  *         return exo_lanes_record_do_full_state_paper
  *     if name == 'rhs_hgo_do_lagrangian':             # <<<<<<<<<<<<<<
  *         return exo_lanes_rhs_hgo_do_lagrangian
  *     if name == 'record_hgo_do_lagrangian':
 */
-  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_rhs_hgo_do_lagrangian, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 82, __pyx_L1_error)
+  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_rhs_hgo_do_lagrangian, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 98, __pyx_L1_error)
   if (__pyx_t_1) {
 
 
-    /* "generated/exo_lanes.pxi":83
+    /* "generated/exo_lanes.pxi":99
  *         return exo_lanes_record_do_full_state_paper
  *     if name == 'rhs_hgo_do_lagrangian':
  *         return exo_lanes_rhs_hgo_do_lagrangian             # <<<<<<<<<<<<<<
@@ -18633,7 +18649,7 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
     }
     goto __pyx_L0;
 
-    /* "generated/exo_lanes.pxi":82
+    /* "generated/exo_lanes.pxi":98
  *     if name == 'record_do_full_state_paper':
  *         return exo_lanes_record_do_full_state_paper
  *     if name == 'rhs_hgo_do_lagrangian':             # <<<<<<<<<<<<<<
@@ -18642,18 +18658,18 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
 */
   }
 
-  /* "generated/exo_lanes.pxi":84
+  /* "generated/exo_lanes.pxi":100
  *     if name == 'rhs_hgo_do_lagrangian':
  *         return exo_lanes_rhs_hgo_do_lagrangian
  *     if name == 'record_hgo_do_lagrangian':             # <<<<<<<<<<<<<<
  *         return exo_lanes_record_hgo_do_lagrangian
  *     if name == 'rhs_hgo_do_paper':
 */
-  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_record_hgo_do_lagrangian, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 84, __pyx_L1_error)
+  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_record_hgo_do_lagrangian, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 100, __pyx_L1_error)
   if (__pyx_t_1) {
 
 
-    /* "generated/exo_lanes.pxi":85
+    /* "generated/exo_lanes.pxi":101
  *         return exo_lanes_rhs_hgo_do_lagrangian
  *     if name == 'record_hgo_do_lagrangian':
  *         return exo_lanes_record_hgo_do_lagrangian             # <<<<<<<<<<<<<<
@@ -18666,7 +18682,7 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
     }
     goto __pyx_L0;
 
-    /* "generated/exo_lanes.pxi":84
+    /* "generated/exo_lanes.pxi":100
  *     if name == 'rhs_hgo_do_lagrangian':
  *         return exo_lanes_rhs_hgo_do_lagrangian
  *     if name == 'record_hgo_do_lagrangian':             # <<<<<<<<<<<<<<
@@ -18675,18 +18691,18 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
 */
   }
 
-  /* "generated/exo_lanes.pxi":86
+  /* "generated/exo_lanes.pxi":102
  *     if name == 'record_hgo_do_lagrangian':
  *         return exo_lanes_record_hgo_do_lagrangian
  *     if name == 'rhs_hgo_do_paper':             # <<<<<<<<<<<<<<
  *         return exo_lanes_rhs_hgo_do_paper
  *     if name == 'record_hgo_do_paper':
 */
-  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_rhs_hgo_do_paper, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 86, __pyx_L1_error)
+  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_rhs_hgo_do_paper, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 102, __pyx_L1_error)
   if (__pyx_t_1) {
 
 
-    /* "generated/exo_lanes.pxi":87
+    /* "generated/exo_lanes.pxi":103
  *         return exo_lanes_record_hgo_do_lagrangian
  *     if name == 'rhs_hgo_do_paper':
  *         return exo_lanes_rhs_hgo_do_paper             # <<<<<<<<<<<<<<
@@ -18699,7 +18715,7 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
     }
     goto __pyx_L0;
 
-    /* "generated/exo_lanes.pxi":86
+    /* "generated/exo_lanes.pxi":102
  *     if name == 'record_hgo_do_lagrangian':
  *         return exo_lanes_record_hgo_do_lagrangian
  *     if name == 'rhs_hgo_do_paper':             # <<<<<<<<<<<<<<
@@ -18708,23 +18724,23 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
 */
   }
 
-  /* "generated/exo_lanes.pxi":88
+  /* "generated/exo_lanes.pxi":104
  *     if name == 'rhs_hgo_do_paper':
  *         return exo_lanes_rhs_hgo_do_paper
  *     if name == 'record_hgo_do_paper':             # <<<<<<<<<<<<<<
  *         return exo_lanes_record_hgo_do_paper
- *     if name == 'rhsx_passive_lagrangian':
+ *     if name == 'rhs_do_full_state_momentum_lagrangian':
 */
-  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_record_hgo_do_paper, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 88, __pyx_L1_error)
+  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_record_hgo_do_paper, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 104, __pyx_L1_error)
   if (__pyx_t_1) {
 
 
-    /* "generated/exo_lanes.pxi":89
+    /* "generated/exo_lanes.pxi":105
  *         return exo_lanes_rhs_hgo_do_paper
  *     if name == 'record_hgo_do_paper':
  *         return exo_lanes_record_hgo_do_paper             # <<<<<<<<<<<<<<
- *     if name == 'rhsx_passive_lagrangian':
- *         return exo_lanes_rhsx_passive_lagrangian
+ *     if name == 'rhs_do_full_state_momentum_lagrangian':
+ *         return exo_lanes_rhs_do_full_state_momentum_lagrangian
 */
     {
 
@@ -18732,28 +18748,292 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
     }
     goto __pyx_L0;
 
-    /* "generated/exo_lanes.pxi":88
+    /* "generated/exo_lanes.pxi":104
  *     if name == 'rhs_hgo_do_paper':
  *         return exo_lanes_rhs_hgo_do_paper
  *     if name == 'record_hgo_do_paper':             # <<<<<<<<<<<<<<
  *         return exo_lanes_record_hgo_do_paper
+ *     if name == 'rhs_do_full_state_momentum_lagrangian':
+*/
+  }
+
+  /* "generated/exo_lanes.pxi":106
+ *     if name == 'record_hgo_do_paper':
+ *         return exo_lanes_record_hgo_do_paper
+ *     if name == 'rhs_do_full_state_momentum_lagrangian':             # <<<<<<<<<<<<<<
+ *         return exo_lanes_rhs_do_full_state_momentum_lagrangian
+ *     if name == 'record_do_full_state_momentum_lagrangian':
+*/
+  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_rhs_do_full_state_momentum_lagra, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 106, __pyx_L1_error)
+  if (__pyx_t_1) {
+
+
+    /* "generated/exo_lanes.pxi":107
+ *         return exo_lanes_record_hgo_do_paper
+ *     if name == 'rhs_do_full_state_momentum_lagrangian':
+ *         return exo_lanes_rhs_do_full_state_momentum_lagrangian             # <<<<<<<<<<<<<<
+ *     if name == 'record_do_full_state_momentum_lagrangian':
+ *         return exo_lanes_record_do_full_state_momentum_lagrangian
+*/
+    {
+
+      __pyx_r = exo_lanes_rhs_do_full_state_momentum_lagrangian;
+    }
+    goto __pyx_L0;
+
+    /* "generated/exo_lanes.pxi":106
+ *     if name == 'record_hgo_do_paper':
+ *         return exo_lanes_record_hgo_do_paper
+ *     if name == 'rhs_do_full_state_momentum_lagrangian':             # <<<<<<<<<<<<<<
+ *         return exo_lanes_rhs_do_full_state_momentum_lagrangian
+ *     if name == 'record_do_full_state_momentum_lagrangian':
+*/
+  }
+
+  /* "generated/exo_lanes.pxi":108
+ *     if name == 'rhs_do_full_state_momentum_lagrangian':
+ *         return exo_lanes_rhs_do_full_state_momentum_lagrangian
+ *     if name == 'record_do_full_state_momentum_lagrangian':             # <<<<<<<<<<<<<<
+ *         return exo_lanes_record_do_full_state_momentum_lagrangian
+ *     if name == 'rhs_do_full_state_momentum_paper':
+*/
+  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_record_do_full_state_momentum_la, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 108, __pyx_L1_error)
+  if (__pyx_t_1) {
+
+
+    /* "generated/exo_lanes.pxi":109
+ *         return exo_lanes_rhs_do_full_state_momentum_lagrangian
+ *     if name == 'record_do_full_state_momentum_lagrangian':
+ *         return exo_lanes_record_do_full_state_momentum_lagrangian             # <<<<<<<<<<<<<<
+ *     if name == 'rhs_do_full_state_momentum_paper':
+ *         return exo_lanes_rhs_do_full_state_momentum_paper
+*/
+    {
+
+      __pyx_r = exo_lanes_record_do_full_state_momentum_lagrangian;
+    }
+    goto __pyx_L0;
+
+    /* "generated/exo_lanes.pxi":108
+ *     if name == 'rhs_do_full_state_momentum_lagrangian':
+ *         return exo_lanes_rhs_do_full_state_momentum_lagrangian
+ *     if name == 'record_do_full_state_momentum_lagrangian':             # <<<<<<<<<<<<<<
+ *         return exo_lanes_record_do_full_state_momentum_lagrangian
+ *     if name == 'rhs_do_full_state_momentum_paper':
+*/
+  }
+
+  /* "generated/exo_lanes.pxi":110
+ *     if name == 'record_do_full_state_momentum_lagrangian':
+ *         return exo_lanes_record_do_full_state_momentum_lagrangian
+ *     if name == 'rhs_do_full_state_momentum_paper':             # <<<<<<<<<<<<<<
+ *         return exo_lanes_rhs_do_full_state_momentum_paper
+ *     if name == 'record_do_full_state_momentum_paper':
+*/
+  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_rhs_do_full_state_momentum_paper, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 110, __pyx_L1_error)
+  if (__pyx_t_1) {
+
+
+    /* "generated/exo_lanes.pxi":111
+ *         return exo_lanes_record_do_full_state_momentum_lagrangian
+ *     if name == 'rhs_do_full_state_momentum_paper':
+ *         return exo_lanes_rhs_do_full_state_momentum_paper             # <<<<<<<<<<<<<<
+ *     if name == 'record_do_full_state_momentum_paper':
+ *         return exo_lanes_record_do_full_state_momentum_paper
+*/
+    {
+
+      __pyx_r = exo_lanes_rhs_do_full_state_momentum_paper;
+    }
+    goto __pyx_L0;
+
+    /* "generated/exo_lanes.pxi":110
+ *     if name == 'record_do_full_state_momentum_lagrangian':
+ *         return exo_lanes_record_do_full_state_momentum_lagrangian
+ *     if name == 'rhs_do_full_state_momentum_paper':             # <<<<<<<<<<<<<<
+ *         return exo_lanes_rhs_do_full_state_momentum_paper
+ *     if name == 'record_do_full_state_momentum_paper':
+*/
+  }
+
+  /* "generated/exo_lanes.pxi":112
+ *     if name == 'rhs_do_full_state_momentum_paper':
+ *         return exo_lanes_rhs_do_full_state_momentum_paper
+ *     if name == 'record_do_full_state_momentum_paper':             # <<<<<<<<<<<<<<
+ *         return exo_lanes_record_do_full_state_momentum_paper
+ *     if name == 'rhs_hgo_do_momentum_lagrangian':
+*/
+  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_record_do_full_state_momentum_pa, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 112, __pyx_L1_error)
+  if (__pyx_t_1) {
+
+
+    /* "generated/exo_lanes.pxi":113
+ *         return exo_lanes_rhs_do_full_state_momentum_paper
+ *     if name == 'record_do_full_state_momentum_paper':
+ *         return exo_lanes_record_do_full_state_momentum_paper             # <<<<<<<<<<<<<<
+ *     if name == 'rhs_hgo_do_momentum_lagrangian':
+ *         return exo_lanes_rhs_hgo_do_momentum_lagrangian
+*/
+    {
+
+      __pyx_r = exo_lanes_record_do_full_state_momentum_paper;
+    }
+    goto __pyx_L0;
+
+    /* "generated/exo_lanes.pxi":112
+ *     if name == 'rhs_do_full_state_momentum_paper':
+ *         return exo_lanes_rhs_do_full_state_momentum_paper
+ *     if name == 'record_do_full_state_momentum_paper':             # <<<<<<<<<<<<<<
+ *         return exo_lanes_record_do_full_state_momentum_paper
+ *     if name == 'rhs_hgo_do_momentum_lagrangian':
+*/
+  }
+
+  /* "generated/exo_lanes.pxi":114
+ *     if name == 'record_do_full_state_momentum_paper':
+ *         return exo_lanes_record_do_full_state_momentum_paper
+ *     if name == 'rhs_hgo_do_momentum_lagrangian':             # <<<<<<<<<<<<<<
+ *         return exo_lanes_rhs_hgo_do_momentum_lagrangian
+ *     if name == 'record_hgo_do_momentum_lagrangian':
+*/
+  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_rhs_hgo_do_momentum_lagrangian, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 114, __pyx_L1_error)
+  if (__pyx_t_1) {
+
+
+    /* "generated/exo_lanes.pxi":115
+ *         return exo_lanes_record_do_full_state_momentum_paper
+ *     if name == 'rhs_hgo_do_momentum_lagrangian':
+ *         return exo_lanes_rhs_hgo_do_momentum_lagrangian             # <<<<<<<<<<<<<<
+ *     if name == 'record_hgo_do_momentum_lagrangian':
+ *         return exo_lanes_record_hgo_do_momentum_lagrangian
+*/
+    {
+
+      __pyx_r = exo_lanes_rhs_hgo_do_momentum_lagrangian;
+    }
+    goto __pyx_L0;
+
+    /* "generated/exo_lanes.pxi":114
+ *     if name == 'record_do_full_state_momentum_paper':
+ *         return exo_lanes_record_do_full_state_momentum_paper
+ *     if name == 'rhs_hgo_do_momentum_lagrangian':             # <<<<<<<<<<<<<<
+ *         return exo_lanes_rhs_hgo_do_momentum_lagrangian
+ *     if name == 'record_hgo_do_momentum_lagrangian':
+*/
+  }
+
+  /* "generated/exo_lanes.pxi":116
+ *     if name == 'rhs_hgo_do_momentum_lagrangian':
+ *         return exo_lanes_rhs_hgo_do_momentum_lagrangian
+ *     if name == 'record_hgo_do_momentum_lagrangian':             # <<<<<<<<<<<<<<
+ *         return exo_lanes_record_hgo_do_momentum_lagrangian
+ *     if name == 'rhs_hgo_do_momentum_paper':
+*/
+  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_record_hgo_do_momentum_lagrangia, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 116, __pyx_L1_error)
+  if (__pyx_t_1) {
+
+
+    /* "generated/exo_lanes.pxi":117
+ *         return exo_lanes_rhs_hgo_do_momentum_lagrangian
+ *     if name == 'record_hgo_do_momentum_lagrangian':
+ *         return exo_lanes_record_hgo_do_momentum_lagrangian             # <<<<<<<<<<<<<<
+ *     if name == 'rhs_hgo_do_momentum_paper':
+ *         return exo_lanes_rhs_hgo_do_momentum_paper
+*/
+    {
+
+      __pyx_r = exo_lanes_record_hgo_do_momentum_lagrangian;
+    }
+    goto __pyx_L0;
+
+    /* "generated/exo_lanes.pxi":116
+ *     if name == 'rhs_hgo_do_momentum_lagrangian':
+ *         return exo_lanes_rhs_hgo_do_momentum_lagrangian
+ *     if name == 'record_hgo_do_momentum_lagrangian':             # <<<<<<<<<<<<<<
+ *         return exo_lanes_record_hgo_do_momentum_lagrangian
+ *     if name == 'rhs_hgo_do_momentum_paper':
+*/
+  }
+
+  /* "generated/exo_lanes.pxi":118
+ *     if name == 'record_hgo_do_momentum_lagrangian':
+ *         return exo_lanes_record_hgo_do_momentum_lagrangian
+ *     if name == 'rhs_hgo_do_momentum_paper':             # <<<<<<<<<<<<<<
+ *         return exo_lanes_rhs_hgo_do_momentum_paper
+ *     if name == 'record_hgo_do_momentum_paper':
+*/
+  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_rhs_hgo_do_momentum_paper, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 118, __pyx_L1_error)
+  if (__pyx_t_1) {
+
+
+    /* "generated/exo_lanes.pxi":119
+ *         return exo_lanes_record_hgo_do_momentum_lagrangian
+ *     if name == 'rhs_hgo_do_momentum_paper':
+ *         return exo_lanes_rhs_hgo_do_momentum_paper             # <<<<<<<<<<<<<<
+ *     if name == 'record_hgo_do_momentum_paper':
+ *         return exo_lanes_record_hgo_do_momentum_paper
+*/
+    {
+
+      __pyx_r = exo_lanes_rhs_hgo_do_momentum_paper;
+    }
+    goto __pyx_L0;
+
+    /* "generated/exo_lanes.pxi":118
+ *     if name == 'record_hgo_do_momentum_lagrangian':
+ *         return exo_lanes_record_hgo_do_momentum_lagrangian
+ *     if name == 'rhs_hgo_do_momentum_paper':             # <<<<<<<<<<<<<<
+ *         return exo_lanes_rhs_hgo_do_momentum_paper
+ *     if name == 'record_hgo_do_momentum_paper':
+*/
+  }
+
+  /* "generated/exo_lanes.pxi":120
+ *     if name == 'rhs_hgo_do_momentum_paper':
+ *         return exo_lanes_rhs_hgo_do_momentum_paper
+ *     if name == 'record_hgo_do_momentum_paper':             # <<<<<<<<<<<<<<
+ *         return exo_lanes_record_hgo_do_momentum_paper
+ *     if name == 'rhsx_passive_lagrangian':
+*/
+  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_record_hgo_do_momentum_paper, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 120, __pyx_L1_error)
+  if (__pyx_t_1) {
+
+
+    /* "generated/exo_lanes.pxi":121
+ *         return exo_lanes_rhs_hgo_do_momentum_paper
+ *     if name == 'record_hgo_do_momentum_paper':
+ *         return exo_lanes_record_hgo_do_momentum_paper             # <<<<<<<<<<<<<<
+ *     if name == 'rhsx_passive_lagrangian':
+ *         return exo_lanes_rhsx_passive_lagrangian
+*/
+    {
+
+      __pyx_r = exo_lanes_record_hgo_do_momentum_paper;
+    }
+    goto __pyx_L0;
+
+    /* "generated/exo_lanes.pxi":120
+ *     if name == 'rhs_hgo_do_momentum_paper':
+ *         return exo_lanes_rhs_hgo_do_momentum_paper
+ *     if name == 'record_hgo_do_momentum_paper':             # <<<<<<<<<<<<<<
+ *         return exo_lanes_record_hgo_do_momentum_paper
  *     if name == 'rhsx_passive_lagrangian':
 */
   }
 
-  /* "generated/exo_lanes.pxi":90
- *     if name == 'record_hgo_do_paper':
- *         return exo_lanes_record_hgo_do_paper
+  /* "generated/exo_lanes.pxi":122
+ *     if name == 'record_hgo_do_momentum_paper':
+ *         return exo_lanes_record_hgo_do_momentum_paper
  *     if name == 'rhsx_passive_lagrangian':             # <<<<<<<<<<<<<<
  *         return exo_lanes_rhsx_passive_lagrangian
  *     if name == 'recordx_passive_lagrangian':
 */
-  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_rhsx_passive_lagrangian, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 90, __pyx_L1_error)
+  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_rhsx_passive_lagrangian, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 122, __pyx_L1_error)
   if (__pyx_t_1) {
 
 
-    /* "generated/exo_lanes.pxi":91
- *         return exo_lanes_record_hgo_do_paper
+    /* "generated/exo_lanes.pxi":123
+ *         return exo_lanes_record_hgo_do_momentum_paper
  *     if name == 'rhsx_passive_lagrangian':
  *         return exo_lanes_rhsx_passive_lagrangian             # <<<<<<<<<<<<<<
  *     if name == 'recordx_passive_lagrangian':
@@ -18765,27 +19045,27 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
     }
     goto __pyx_L0;
 
-    /* "generated/exo_lanes.pxi":90
- *     if name == 'record_hgo_do_paper':
- *         return exo_lanes_record_hgo_do_paper
+    /* "generated/exo_lanes.pxi":122
+ *     if name == 'record_hgo_do_momentum_paper':
+ *         return exo_lanes_record_hgo_do_momentum_paper
  *     if name == 'rhsx_passive_lagrangian':             # <<<<<<<<<<<<<<
  *         return exo_lanes_rhsx_passive_lagrangian
  *     if name == 'recordx_passive_lagrangian':
 */
   }
 
-  /* "generated/exo_lanes.pxi":92
+  /* "generated/exo_lanes.pxi":124
  *     if name == 'rhsx_passive_lagrangian':
  *         return exo_lanes_rhsx_passive_lagrangian
  *     if name == 'recordx_passive_lagrangian':             # <<<<<<<<<<<<<<
  *         return exo_lanes_recordx_passive_lagrangian
  *     if name == 'rhsx_passive_paper':
 */
-  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_recordx_passive_lagrangian, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 92, __pyx_L1_error)
+  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_recordx_passive_lagrangian, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 124, __pyx_L1_error)
   if (__pyx_t_1) {
 
 
-    /* "generated/exo_lanes.pxi":93
+    /* "generated/exo_lanes.pxi":125
  *         return exo_lanes_rhsx_passive_lagrangian
  *     if name == 'recordx_passive_lagrangian':
  *         return exo_lanes_recordx_passive_lagrangian             # <<<<<<<<<<<<<<
@@ -18798,7 +19078,7 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
     }
     goto __pyx_L0;
 
-    /* "generated/exo_lanes.pxi":92
+    /* "generated/exo_lanes.pxi":124
  *     if name == 'rhsx_passive_lagrangian':
  *         return exo_lanes_rhsx_passive_lagrangian
  *     if name == 'recordx_passive_lagrangian':             # <<<<<<<<<<<<<<
@@ -18807,18 +19087,18 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
 */
   }
 
-  /* "generated/exo_lanes.pxi":94
+  /* "generated/exo_lanes.pxi":126
  *     if name == 'recordx_passive_lagrangian':
  *         return exo_lanes_recordx_passive_lagrangian
  *     if name == 'rhsx_passive_paper':             # <<<<<<<<<<<<<<
  *         return exo_lanes_rhsx_passive_paper
  *     if name == 'recordx_passive_paper':
 */
-  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_rhsx_passive_paper, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 94, __pyx_L1_error)
+  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_rhsx_passive_paper, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 126, __pyx_L1_error)
   if (__pyx_t_1) {
 
 
-    /* "generated/exo_lanes.pxi":95
+    /* "generated/exo_lanes.pxi":127
  *         return exo_lanes_recordx_passive_lagrangian
  *     if name == 'rhsx_passive_paper':
  *         return exo_lanes_rhsx_passive_paper             # <<<<<<<<<<<<<<
@@ -18831,7 +19111,7 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
     }
     goto __pyx_L0;
 
-    /* "generated/exo_lanes.pxi":94
+    /* "generated/exo_lanes.pxi":126
  *     if name == 'recordx_passive_lagrangian':
  *         return exo_lanes_recordx_passive_lagrangian
  *     if name == 'rhsx_passive_paper':             # <<<<<<<<<<<<<<
@@ -18840,18 +19120,18 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
 */
   }
 
-  /* "generated/exo_lanes.pxi":96
+  /* "generated/exo_lanes.pxi":128
  *     if name == 'rhsx_passive_paper':
  *         return exo_lanes_rhsx_passive_paper
  *     if name == 'recordx_passive_paper':             # <<<<<<<<<<<<<<
  *         return exo_lanes_recordx_passive_paper
  *     if name == 'rhsx_driven_lagrangian':
 */
-  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_recordx_passive_paper, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 96, __pyx_L1_error)
+  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_recordx_passive_paper, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 128, __pyx_L1_error)
   if (__pyx_t_1) {
 
 
-    /* "generated/exo_lanes.pxi":97
+    /* "generated/exo_lanes.pxi":129
  *         return exo_lanes_rhsx_passive_paper
  *     if name == 'recordx_passive_paper':
  *         return exo_lanes_recordx_passive_paper             # <<<<<<<<<<<<<<
@@ -18864,7 +19144,7 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
     }
     goto __pyx_L0;
 
-    /* "generated/exo_lanes.pxi":96
+    /* "generated/exo_lanes.pxi":128
  *     if name == 'rhsx_passive_paper':
  *         return exo_lanes_rhsx_passive_paper
  *     if name == 'recordx_passive_paper':             # <<<<<<<<<<<<<<
@@ -18873,18 +19153,18 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
 */
   }
 
-  /* "generated/exo_lanes.pxi":98
+  /* "generated/exo_lanes.pxi":130
  *     if name == 'recordx_passive_paper':
  *         return exo_lanes_recordx_passive_paper
  *     if name == 'rhsx_driven_lagrangian':             # <<<<<<<<<<<<<<
  *         return exo_lanes_rhsx_driven_lagrangian
  *     if name == 'recordx_driven_lagrangian':
 */
-  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_rhsx_driven_lagrangian, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 98, __pyx_L1_error)
+  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_rhsx_driven_lagrangian, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 130, __pyx_L1_error)
   if (__pyx_t_1) {
 
 
-    /* "generated/exo_lanes.pxi":99
+    /* "generated/exo_lanes.pxi":131
  *         return exo_lanes_recordx_passive_paper
  *     if name == 'rhsx_driven_lagrangian':
  *         return exo_lanes_rhsx_driven_lagrangian             # <<<<<<<<<<<<<<
@@ -18897,7 +19177,7 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
     }
     goto __pyx_L0;
 
-    /* "generated/exo_lanes.pxi":98
+    /* "generated/exo_lanes.pxi":130
  *     if name == 'recordx_passive_paper':
  *         return exo_lanes_recordx_passive_paper
  *     if name == 'rhsx_driven_lagrangian':             # <<<<<<<<<<<<<<
@@ -18906,18 +19186,18 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
 */
   }
 
-  /* "generated/exo_lanes.pxi":100
+  /* "generated/exo_lanes.pxi":132
  *     if name == 'rhsx_driven_lagrangian':
  *         return exo_lanes_rhsx_driven_lagrangian
  *     if name == 'recordx_driven_lagrangian':             # <<<<<<<<<<<<<<
  *         return exo_lanes_recordx_driven_lagrangian
  *     if name == 'rhsx_driven_paper':
 */
-  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_recordx_driven_lagrangian, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 100, __pyx_L1_error)
+  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_recordx_driven_lagrangian, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 132, __pyx_L1_error)
   if (__pyx_t_1) {
 
 
-    /* "generated/exo_lanes.pxi":101
+    /* "generated/exo_lanes.pxi":133
  *         return exo_lanes_rhsx_driven_lagrangian
  *     if name == 'recordx_driven_lagrangian':
  *         return exo_lanes_recordx_driven_lagrangian             # <<<<<<<<<<<<<<
@@ -18930,7 +19210,7 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
     }
     goto __pyx_L0;
 
-    /* "generated/exo_lanes.pxi":100
+    /* "generated/exo_lanes.pxi":132
  *     if name == 'rhsx_driven_lagrangian':
  *         return exo_lanes_rhsx_driven_lagrangian
  *     if name == 'recordx_driven_lagrangian':             # <<<<<<<<<<<<<<
@@ -18939,18 +19219,18 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
 */
   }
 
-  /* "generated/exo_lanes.pxi":102
+  /* "generated/exo_lanes.pxi":134
  *     if name == 'recordx_driven_lagrangian':
  *         return exo_lanes_recordx_driven_lagrangian
  *     if name == 'rhsx_driven_paper':             # <<<<<<<<<<<<<<
  *         return exo_lanes_rhsx_driven_paper
  *     if name == 'recordx_driven_paper':
 */
-  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_rhsx_driven_paper, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 102, __pyx_L1_error)
+  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_rhsx_driven_paper, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 134, __pyx_L1_error)
   if (__pyx_t_1) {
 
 
-    /* "generated/exo_lanes.pxi":103
+    /* "generated/exo_lanes.pxi":135
  *         return exo_lanes_recordx_driven_lagrangian
  *     if name == 'rhsx_driven_paper':
  *         return exo_lanes_rhsx_driven_paper             # <<<<<<<<<<<<<<
@@ -18963,7 +19243,7 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
     }
     goto __pyx_L0;
 
-    /* "generated/exo_lanes.pxi":102
+    /* "generated/exo_lanes.pxi":134
  *     if name == 'recordx_driven_lagrangian':
  *         return exo_lanes_recordx_driven_lagrangian
  *     if name == 'rhsx_driven_paper':             # <<<<<<<<<<<<<<
@@ -18972,18 +19252,18 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
 */
   }
 
-  /* "generated/exo_lanes.pxi":104
+  /* "generated/exo_lanes.pxi":136
  *     if name == 'rhsx_driven_paper':
  *         return exo_lanes_rhsx_driven_paper
  *     if name == 'recordx_driven_paper':             # <<<<<<<<<<<<<<
  *         return exo_lanes_recordx_driven_paper
  *     if name == 'rhsx_nominal_lagrangian':
 */
-  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_recordx_driven_paper, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 104, __pyx_L1_error)
+  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_recordx_driven_paper, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 136, __pyx_L1_error)
   if (__pyx_t_1) {
 
 
-    /* "generated/exo_lanes.pxi":105
+    /* "generated/exo_lanes.pxi":137
  *         return exo_lanes_rhsx_driven_paper
  *     if name == 'recordx_driven_paper':
  *         return exo_lanes_recordx_driven_paper             # <<<<<<<<<<<<<<
@@ -18996,7 +19276,7 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
     }
     goto __pyx_L0;
 
-    /* "generated/exo_lanes.pxi":104
+    /* "generated/exo_lanes.pxi":136
  *     if name == 'rhsx_driven_paper':
  *         return exo_lanes_rhsx_driven_paper
  *     if name == 'recordx_driven_paper':             # <<<<<<<<<<<<<<
@@ -19005,18 +19285,18 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
 */
   }
 
-  /* "generated/exo_lanes.pxi":106
+  /* "generated/exo_lanes.pxi":138
  *     if name == 'recordx_driven_paper':
  *         return exo_lanes_recordx_driven_paper
  *     if name == 'rhsx_nominal_lagrangian':             # <<<<<<<<<<<<<<
  *         return exo_lanes_rhsx_nominal_lagrangian
  *     if name == 'recordx_nominal_lagrangian':
 */
-  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_rhsx_nominal_lagrangian, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 106, __pyx_L1_error)
+  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_rhsx_nominal_lagrangian, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 138, __pyx_L1_error)
   if (__pyx_t_1) {
 
 
-    /* "generated/exo_lanes.pxi":107
+    /* "generated/exo_lanes.pxi":139
  *         return exo_lanes_recordx_driven_paper
  *     if name == 'rhsx_nominal_lagrangian':
  *         return exo_lanes_rhsx_nominal_lagrangian             # <<<<<<<<<<<<<<
@@ -19029,7 +19309,7 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
     }
     goto __pyx_L0;
 
-    /* "generated/exo_lanes.pxi":106
+    /* "generated/exo_lanes.pxi":138
  *     if name == 'recordx_driven_paper':
  *         return exo_lanes_recordx_driven_paper
  *     if name == 'rhsx_nominal_lagrangian':             # <<<<<<<<<<<<<<
@@ -19038,18 +19318,18 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
 */
   }
 
-  /* "generated/exo_lanes.pxi":108
+  /* "generated/exo_lanes.pxi":140
  *     if name == 'rhsx_nominal_lagrangian':
  *         return exo_lanes_rhsx_nominal_lagrangian
  *     if name == 'recordx_nominal_lagrangian':             # <<<<<<<<<<<<<<
  *         return exo_lanes_recordx_nominal_lagrangian
  *     if name == 'rhsx_nominal_paper':
 */
-  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_recordx_nominal_lagrangian, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 108, __pyx_L1_error)
+  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_recordx_nominal_lagrangian, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 140, __pyx_L1_error)
   if (__pyx_t_1) {
 
 
-    /* "generated/exo_lanes.pxi":109
+    /* "generated/exo_lanes.pxi":141
  *         return exo_lanes_rhsx_nominal_lagrangian
  *     if name == 'recordx_nominal_lagrangian':
  *         return exo_lanes_recordx_nominal_lagrangian             # <<<<<<<<<<<<<<
@@ -19062,7 +19342,7 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
     }
     goto __pyx_L0;
 
-    /* "generated/exo_lanes.pxi":108
+    /* "generated/exo_lanes.pxi":140
  *     if name == 'rhsx_nominal_lagrangian':
  *         return exo_lanes_rhsx_nominal_lagrangian
  *     if name == 'recordx_nominal_lagrangian':             # <<<<<<<<<<<<<<
@@ -19071,18 +19351,18 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
 */
   }
 
-  /* "generated/exo_lanes.pxi":110
+  /* "generated/exo_lanes.pxi":142
  *     if name == 'recordx_nominal_lagrangian':
  *         return exo_lanes_recordx_nominal_lagrangian
  *     if name == 'rhsx_nominal_paper':             # <<<<<<<<<<<<<<
  *         return exo_lanes_rhsx_nominal_paper
  *     if name == 'recordx_nominal_paper':
 */
-  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_rhsx_nominal_paper, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 110, __pyx_L1_error)
+  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_rhsx_nominal_paper, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 142, __pyx_L1_error)
   if (__pyx_t_1) {
 
 
-    /* "generated/exo_lanes.pxi":111
+    /* "generated/exo_lanes.pxi":143
  *         return exo_lanes_recordx_nominal_lagrangian
  *     if name == 'rhsx_nominal_paper':
  *         return exo_lanes_rhsx_nominal_paper             # <<<<<<<<<<<<<<
@@ -19095,7 +19375,7 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
     }
     goto __pyx_L0;
 
-    /* "generated/exo_lanes.pxi":110
+    /* "generated/exo_lanes.pxi":142
  *     if name == 'recordx_nominal_lagrangian':
  *         return exo_lanes_recordx_nominal_lagrangian
  *     if name == 'rhsx_nominal_paper':             # <<<<<<<<<<<<<<
@@ -19104,18 +19384,18 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
 */
   }
 
-  /* "generated/exo_lanes.pxi":112
+  /* "generated/exo_lanes.pxi":144
  *     if name == 'rhsx_nominal_paper':
  *         return exo_lanes_rhsx_nominal_paper
  *     if name == 'recordx_nominal_paper':             # <<<<<<<<<<<<<<
  *         return exo_lanes_recordx_nominal_paper
  *     if name == 'rhsx_do_full_state_lagrangian':
 */
-  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_recordx_nominal_paper, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 112, __pyx_L1_error)
+  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_recordx_nominal_paper, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 144, __pyx_L1_error)
   if (__pyx_t_1) {
 
 
-    /* "generated/exo_lanes.pxi":113
+    /* "generated/exo_lanes.pxi":145
  *         return exo_lanes_rhsx_nominal_paper
  *     if name == 'recordx_nominal_paper':
  *         return exo_lanes_recordx_nominal_paper             # <<<<<<<<<<<<<<
@@ -19128,7 +19408,7 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
     }
     goto __pyx_L0;
 
-    /* "generated/exo_lanes.pxi":112
+    /* "generated/exo_lanes.pxi":144
  *     if name == 'rhsx_nominal_paper':
  *         return exo_lanes_rhsx_nominal_paper
  *     if name == 'recordx_nominal_paper':             # <<<<<<<<<<<<<<
@@ -19137,18 +19417,18 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
 */
   }
 
-  /* "generated/exo_lanes.pxi":114
+  /* "generated/exo_lanes.pxi":146
  *     if name == 'recordx_nominal_paper':
  *         return exo_lanes_recordx_nominal_paper
  *     if name == 'rhsx_do_full_state_lagrangian':             # <<<<<<<<<<<<<<
  *         return exo_lanes_rhsx_do_full_state_lagrangian
  *     if name == 'recordx_do_full_state_lagrangian':
 */
-  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_rhsx_do_full_state_lagrangian, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 114, __pyx_L1_error)
+  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_rhsx_do_full_state_lagrangian, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 146, __pyx_L1_error)
   if (__pyx_t_1) {
 
 
-    /* "generated/exo_lanes.pxi":115
+    /* "generated/exo_lanes.pxi":147
  *         return exo_lanes_recordx_nominal_paper
  *     if name == 'rhsx_do_full_state_lagrangian':
  *         return exo_lanes_rhsx_do_full_state_lagrangian             # <<<<<<<<<<<<<<
@@ -19161,7 +19441,7 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
     }
     goto __pyx_L0;
 
-    /* "generated/exo_lanes.pxi":114
+    /* "generated/exo_lanes.pxi":146
  *     if name == 'recordx_nominal_paper':
  *         return exo_lanes_recordx_nominal_paper
  *     if name == 'rhsx_do_full_state_lagrangian':             # <<<<<<<<<<<<<<
@@ -19170,18 +19450,18 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
 */
   }
 
-  /* "generated/exo_lanes.pxi":116
+  /* "generated/exo_lanes.pxi":148
  *     if name == 'rhsx_do_full_state_lagrangian':
  *         return exo_lanes_rhsx_do_full_state_lagrangian
  *     if name == 'recordx_do_full_state_lagrangian':             # <<<<<<<<<<<<<<
  *         return exo_lanes_recordx_do_full_state_lagrangian
  *     if name == 'rhsx_do_full_state_paper':
 */
-  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_recordx_do_full_state_lagrangian, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 116, __pyx_L1_error)
+  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_recordx_do_full_state_lagrangian, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 148, __pyx_L1_error)
   if (__pyx_t_1) {
 
 
-    /* "generated/exo_lanes.pxi":117
+    /* "generated/exo_lanes.pxi":149
  *         return exo_lanes_rhsx_do_full_state_lagrangian
  *     if name == 'recordx_do_full_state_lagrangian':
  *         return exo_lanes_recordx_do_full_state_lagrangian             # <<<<<<<<<<<<<<
@@ -19194,7 +19474,7 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
     }
     goto __pyx_L0;
 
-    /* "generated/exo_lanes.pxi":116
+    /* "generated/exo_lanes.pxi":148
  *     if name == 'rhsx_do_full_state_lagrangian':
  *         return exo_lanes_rhsx_do_full_state_lagrangian
  *     if name == 'recordx_do_full_state_lagrangian':             # <<<<<<<<<<<<<<
@@ -19203,18 +19483,18 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
 */
   }
 
-  /* "generated/exo_lanes.pxi":118
+  /* "generated/exo_lanes.pxi":150
  *     if name == 'recordx_do_full_state_lagrangian':
  *         return exo_lanes_recordx_do_full_state_lagrangian
  *     if name == 'rhsx_do_full_state_paper':             # <<<<<<<<<<<<<<
  *         return exo_lanes_rhsx_do_full_state_paper
  *     if name == 'recordx_do_full_state_paper':
 */
-  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_rhsx_do_full_state_paper, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 118, __pyx_L1_error)
+  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_rhsx_do_full_state_paper, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 150, __pyx_L1_error)
   if (__pyx_t_1) {
 
 
-    /* "generated/exo_lanes.pxi":119
+    /* "generated/exo_lanes.pxi":151
  *         return exo_lanes_recordx_do_full_state_lagrangian
  *     if name == 'rhsx_do_full_state_paper':
  *         return exo_lanes_rhsx_do_full_state_paper             # <<<<<<<<<<<<<<
@@ -19227,7 +19507,7 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
     }
     goto __pyx_L0;
 
-    /* "generated/exo_lanes.pxi":118
+    /* "generated/exo_lanes.pxi":150
  *     if name == 'recordx_do_full_state_lagrangian':
  *         return exo_lanes_recordx_do_full_state_lagrangian
  *     if name == 'rhsx_do_full_state_paper':             # <<<<<<<<<<<<<<
@@ -19236,18 +19516,18 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
 */
   }
 
-  /* "generated/exo_lanes.pxi":120
+  /* "generated/exo_lanes.pxi":152
  *     if name == 'rhsx_do_full_state_paper':
  *         return exo_lanes_rhsx_do_full_state_paper
  *     if name == 'recordx_do_full_state_paper':             # <<<<<<<<<<<<<<
  *         return exo_lanes_recordx_do_full_state_paper
  *     if name == 'rhsx_hgo_do_lagrangian':
 */
-  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_recordx_do_full_state_paper, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 120, __pyx_L1_error)
+  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_recordx_do_full_state_paper, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 152, __pyx_L1_error)
   if (__pyx_t_1) {
 
 
-    /* "generated/exo_lanes.pxi":121
+    /* "generated/exo_lanes.pxi":153
  *         return exo_lanes_rhsx_do_full_state_paper
  *     if name == 'recordx_do_full_state_paper':
  *         return exo_lanes_recordx_do_full_state_paper             # <<<<<<<<<<<<<<
@@ -19260,7 +19540,7 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
     }
     goto __pyx_L0;
 
-    /* "generated/exo_lanes.pxi":120
+    /* "generated/exo_lanes.pxi":152
  *     if name == 'rhsx_do_full_state_paper':
  *         return exo_lanes_rhsx_do_full_state_paper
  *     if name == 'recordx_do_full_state_paper':             # <<<<<<<<<<<<<<
@@ -19269,18 +19549,18 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
 */
   }
 
-  /* "generated/exo_lanes.pxi":122
+  /* "generated/exo_lanes.pxi":154
  *     if name == 'recordx_do_full_state_paper':
  *         return exo_lanes_recordx_do_full_state_paper
  *     if name == 'rhsx_hgo_do_lagrangian':             # <<<<<<<<<<<<<<
  *         return exo_lanes_rhsx_hgo_do_lagrangian
  *     if name == 'recordx_hgo_do_lagrangian':
 */
-  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_rhsx_hgo_do_lagrangian, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 122, __pyx_L1_error)
+  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_rhsx_hgo_do_lagrangian, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 154, __pyx_L1_error)
   if (__pyx_t_1) {
 
 
-    /* "generated/exo_lanes.pxi":123
+    /* "generated/exo_lanes.pxi":155
  *         return exo_lanes_recordx_do_full_state_paper
  *     if name == 'rhsx_hgo_do_lagrangian':
  *         return exo_lanes_rhsx_hgo_do_lagrangian             # <<<<<<<<<<<<<<
@@ -19293,7 +19573,7 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
     }
     goto __pyx_L0;
 
-    /* "generated/exo_lanes.pxi":122
+    /* "generated/exo_lanes.pxi":154
  *     if name == 'recordx_do_full_state_paper':
  *         return exo_lanes_recordx_do_full_state_paper
  *     if name == 'rhsx_hgo_do_lagrangian':             # <<<<<<<<<<<<<<
@@ -19302,18 +19582,18 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
 */
   }
 
-  /* "generated/exo_lanes.pxi":124
+  /* "generated/exo_lanes.pxi":156
  *     if name == 'rhsx_hgo_do_lagrangian':
  *         return exo_lanes_rhsx_hgo_do_lagrangian
  *     if name == 'recordx_hgo_do_lagrangian':             # <<<<<<<<<<<<<<
  *         return exo_lanes_recordx_hgo_do_lagrangian
  *     if name == 'rhsx_hgo_do_paper':
 */
-  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_recordx_hgo_do_lagrangian, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 124, __pyx_L1_error)
+  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_recordx_hgo_do_lagrangian, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 156, __pyx_L1_error)
   if (__pyx_t_1) {
 
 
-    /* "generated/exo_lanes.pxi":125
+    /* "generated/exo_lanes.pxi":157
  *         return exo_lanes_rhsx_hgo_do_lagrangian
  *     if name == 'recordx_hgo_do_lagrangian':
  *         return exo_lanes_recordx_hgo_do_lagrangian             # <<<<<<<<<<<<<<
@@ -19326,7 +19606,7 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
     }
     goto __pyx_L0;
 
-    /* "generated/exo_lanes.pxi":124
+    /* "generated/exo_lanes.pxi":156
  *     if name == 'rhsx_hgo_do_lagrangian':
  *         return exo_lanes_rhsx_hgo_do_lagrangian
  *     if name == 'recordx_hgo_do_lagrangian':             # <<<<<<<<<<<<<<
@@ -19335,18 +19615,18 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
 */
   }
 
-  /* "generated/exo_lanes.pxi":126
+  /* "generated/exo_lanes.pxi":158
  *     if name == 'recordx_hgo_do_lagrangian':
  *         return exo_lanes_recordx_hgo_do_lagrangian
  *     if name == 'rhsx_hgo_do_paper':             # <<<<<<<<<<<<<<
  *         return exo_lanes_rhsx_hgo_do_paper
  *     if name == 'recordx_hgo_do_paper':
 */
-  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_rhsx_hgo_do_paper, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 126, __pyx_L1_error)
+  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_rhsx_hgo_do_paper, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 158, __pyx_L1_error)
   if (__pyx_t_1) {
 
 
-    /* "generated/exo_lanes.pxi":127
+    /* "generated/exo_lanes.pxi":159
  *         return exo_lanes_recordx_hgo_do_lagrangian
  *     if name == 'rhsx_hgo_do_paper':
  *         return exo_lanes_rhsx_hgo_do_paper             # <<<<<<<<<<<<<<
@@ -19359,7 +19639,7 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
     }
     goto __pyx_L0;
 
-    /* "generated/exo_lanes.pxi":126
+    /* "generated/exo_lanes.pxi":158
  *     if name == 'recordx_hgo_do_lagrangian':
  *         return exo_lanes_recordx_hgo_do_lagrangian
  *     if name == 'rhsx_hgo_do_paper':             # <<<<<<<<<<<<<<
@@ -19368,22 +19648,23 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
 */
   }
 
-  /* "generated/exo_lanes.pxi":128
+  /* "generated/exo_lanes.pxi":160
  *     if name == 'rhsx_hgo_do_paper':
  *         return exo_lanes_rhsx_hgo_do_paper
  *     if name == 'recordx_hgo_do_paper':             # <<<<<<<<<<<<<<
  *         return exo_lanes_recordx_hgo_do_paper
- *     return NULL
+ *     if name == 'rhsx_do_full_state_momentum_lagrangian':
 */
-  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_recordx_hgo_do_paper, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 128, __pyx_L1_error)
+  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_recordx_hgo_do_paper, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 160, __pyx_L1_error)
   if (__pyx_t_1) {
 
 
-    /* "generated/exo_lanes.pxi":129
+    /* "generated/exo_lanes.pxi":161
  *         return exo_lanes_rhsx_hgo_do_paper
  *     if name == 'recordx_hgo_do_paper':
  *         return exo_lanes_recordx_hgo_do_paper             # <<<<<<<<<<<<<<
- *     return NULL
+ *     if name == 'rhsx_do_full_state_momentum_lagrangian':
+ *         return exo_lanes_rhsx_do_full_state_momentum_lagrangian
 */
     {
 
@@ -19391,18 +19672,281 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
     }
     goto __pyx_L0;
 
-    /* "generated/exo_lanes.pxi":128
+    /* "generated/exo_lanes.pxi":160
  *     if name == 'rhsx_hgo_do_paper':
  *         return exo_lanes_rhsx_hgo_do_paper
  *     if name == 'recordx_hgo_do_paper':             # <<<<<<<<<<<<<<
  *         return exo_lanes_recordx_hgo_do_paper
+ *     if name == 'rhsx_do_full_state_momentum_lagrangian':
+*/
+  }
+
+  /* "generated/exo_lanes.pxi":162
+ *     if name == 'recordx_hgo_do_paper':
+ *         return exo_lanes_recordx_hgo_do_paper
+ *     if name == 'rhsx_do_full_state_momentum_lagrangian':             # <<<<<<<<<<<<<<
+ *         return exo_lanes_rhsx_do_full_state_momentum_lagrangian
+ *     if name == 'recordx_do_full_state_momentum_lagrangian':
+*/
+  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_rhsx_do_full_state_momentum_lagr, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 162, __pyx_L1_error)
+  if (__pyx_t_1) {
+
+
+    /* "generated/exo_lanes.pxi":163
+ *         return exo_lanes_recordx_hgo_do_paper
+ *     if name == 'rhsx_do_full_state_momentum_lagrangian':
+ *         return exo_lanes_rhsx_do_full_state_momentum_lagrangian             # <<<<<<<<<<<<<<
+ *     if name == 'recordx_do_full_state_momentum_lagrangian':
+ *         return exo_lanes_recordx_do_full_state_momentum_lagrangian
+*/
+    {
+
+      __pyx_r = exo_lanes_rhsx_do_full_state_momentum_lagrangian;
+    }
+    goto __pyx_L0;
+
+    /* "generated/exo_lanes.pxi":162
+ *     if name == 'recordx_hgo_do_paper':
+ *         return exo_lanes_recordx_hgo_do_paper
+ *     if name == 'rhsx_do_full_state_momentum_lagrangian':             # <<<<<<<<<<<<<<
+ *         return exo_lanes_rhsx_do_full_state_momentum_lagrangian
+ *     if name == 'recordx_do_full_state_momentum_lagrangian':
+*/
+  }
+
+  /* "generated/exo_lanes.pxi":164
+ *     if name == 'rhsx_do_full_state_momentum_lagrangian':
+ *         return exo_lanes_rhsx_do_full_state_momentum_lagrangian
+ *     if name == 'recordx_do_full_state_momentum_lagrangian':             # <<<<<<<<<<<<<<
+ *         return exo_lanes_recordx_do_full_state_momentum_lagrangian
+ *     if name == 'rhsx_do_full_state_momentum_paper':
+*/
+  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_recordx_do_full_state_momentum_l, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 164, __pyx_L1_error)
+  if (__pyx_t_1) {
+
+
+    /* "generated/exo_lanes.pxi":165
+ *         return exo_lanes_rhsx_do_full_state_momentum_lagrangian
+ *     if name == 'recordx_do_full_state_momentum_lagrangian':
+ *         return exo_lanes_recordx_do_full_state_momentum_lagrangian             # <<<<<<<<<<<<<<
+ *     if name == 'rhsx_do_full_state_momentum_paper':
+ *         return exo_lanes_rhsx_do_full_state_momentum_paper
+*/
+    {
+
+      __pyx_r = exo_lanes_recordx_do_full_state_momentum_lagrangian;
+    }
+    goto __pyx_L0;
+
+    /* "generated/exo_lanes.pxi":164
+ *     if name == 'rhsx_do_full_state_momentum_lagrangian':
+ *         return exo_lanes_rhsx_do_full_state_momentum_lagrangian
+ *     if name == 'recordx_do_full_state_momentum_lagrangian':             # <<<<<<<<<<<<<<
+ *         return exo_lanes_recordx_do_full_state_momentum_lagrangian
+ *     if name == 'rhsx_do_full_state_momentum_paper':
+*/
+  }
+
+  /* "generated/exo_lanes.pxi":166
+ *     if name == 'recordx_do_full_state_momentum_lagrangian':
+ *         return exo_lanes_recordx_do_full_state_momentum_lagrangian
+ *     if name == 'rhsx_do_full_state_momentum_paper':             # <<<<<<<<<<<<<<
+ *         return exo_lanes_rhsx_do_full_state_momentum_paper
+ *     if name == 'recordx_do_full_state_momentum_paper':
+*/
+  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_rhsx_do_full_state_momentum_pape, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 166, __pyx_L1_error)
+  if (__pyx_t_1) {
+
+
+    /* "generated/exo_lanes.pxi":167
+ *         return exo_lanes_recordx_do_full_state_momentum_lagrangian
+ *     if name == 'rhsx_do_full_state_momentum_paper':
+ *         return exo_lanes_rhsx_do_full_state_momentum_paper             # <<<<<<<<<<<<<<
+ *     if name == 'recordx_do_full_state_momentum_paper':
+ *         return exo_lanes_recordx_do_full_state_momentum_paper
+*/
+    {
+
+      __pyx_r = exo_lanes_rhsx_do_full_state_momentum_paper;
+    }
+    goto __pyx_L0;
+
+    /* "generated/exo_lanes.pxi":166
+ *     if name == 'recordx_do_full_state_momentum_lagrangian':
+ *         return exo_lanes_recordx_do_full_state_momentum_lagrangian
+ *     if name == 'rhsx_do_full_state_momentum_paper':             # <<<<<<<<<<<<<<
+ *         return exo_lanes_rhsx_do_full_state_momentum_paper
+ *     if name == 'recordx_do_full_state_momentum_paper':
+*/
+  }
+
+  /* "generated/exo_lanes.pxi":168
+ *     if name == 'rhsx_do_full_state_momentum_paper':
+ *         return exo_lanes_rhsx_do_full_state_momentum_paper
+ *     if name == 'recordx_do_full_state_momentum_paper':             # <<<<<<<<<<<<<<
+ *         return exo_lanes_recordx_do_full_state_momentum_paper
+ *     if name == 'rhsx_hgo_do_momentum_lagrangian':
+*/
+  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_recordx_do_full_state_momentum_p, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 168, __pyx_L1_error)
+  if (__pyx_t_1) {
+
+
+    /* "generated/exo_lanes.pxi":169
+ *         return exo_lanes_rhsx_do_full_state_momentum_paper
+ *     if name == 'recordx_do_full_state_momentum_paper':
+ *         return exo_lanes_recordx_do_full_state_momentum_paper             # <<<<<<<<<<<<<<
+ *     if name == 'rhsx_hgo_do_momentum_lagrangian':
+ *         return exo_lanes_rhsx_hgo_do_momentum_lagrangian
+*/
+    {
+
+      __pyx_r = exo_lanes_recordx_do_full_state_momentum_paper;
+    }
+    goto __pyx_L0;
+
+    /* "generated/exo_lanes.pxi":168
+ *     if name == 'rhsx_do_full_state_momentum_paper':
+ *         return exo_lanes_rhsx_do_full_state_momentum_paper
+ *     if name == 'recordx_do_full_state_momentum_paper':             # <<<<<<<<<<<<<<
+ *         return exo_lanes_recordx_do_full_state_momentum_paper
+ *     if name == 'rhsx_hgo_do_momentum_lagrangian':
+*/
+  }
+
+  /* "generated/exo_lanes.pxi":170
+ *     if name == 'recordx_do_full_state_momentum_paper':
+ *         return exo_lanes_recordx_do_full_state_momentum_paper
+ *     if name == 'rhsx_hgo_do_momentum_lagrangian':             # <<<<<<<<<<<<<<
+ *         return exo_lanes_rhsx_hgo_do_momentum_lagrangian
+ *     if name == 'recordx_hgo_do_momentum_lagrangian':
+*/
+  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_rhsx_hgo_do_momentum_lagrangian, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 170, __pyx_L1_error)
+  if (__pyx_t_1) {
+
+
+    /* "generated/exo_lanes.pxi":171
+ *         return exo_lanes_recordx_do_full_state_momentum_paper
+ *     if name == 'rhsx_hgo_do_momentum_lagrangian':
+ *         return exo_lanes_rhsx_hgo_do_momentum_lagrangian             # <<<<<<<<<<<<<<
+ *     if name == 'recordx_hgo_do_momentum_lagrangian':
+ *         return exo_lanes_recordx_hgo_do_momentum_lagrangian
+*/
+    {
+
+      __pyx_r = exo_lanes_rhsx_hgo_do_momentum_lagrangian;
+    }
+    goto __pyx_L0;
+
+    /* "generated/exo_lanes.pxi":170
+ *     if name == 'recordx_do_full_state_momentum_paper':
+ *         return exo_lanes_recordx_do_full_state_momentum_paper
+ *     if name == 'rhsx_hgo_do_momentum_lagrangian':             # <<<<<<<<<<<<<<
+ *         return exo_lanes_rhsx_hgo_do_momentum_lagrangian
+ *     if name == 'recordx_hgo_do_momentum_lagrangian':
+*/
+  }
+
+  /* "generated/exo_lanes.pxi":172
+ *     if name == 'rhsx_hgo_do_momentum_lagrangian':
+ *         return exo_lanes_rhsx_hgo_do_momentum_lagrangian
+ *     if name == 'recordx_hgo_do_momentum_lagrangian':             # <<<<<<<<<<<<<<
+ *         return exo_lanes_recordx_hgo_do_momentum_lagrangian
+ *     if name == 'rhsx_hgo_do_momentum_paper':
+*/
+  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_recordx_hgo_do_momentum_lagrangi, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 172, __pyx_L1_error)
+  if (__pyx_t_1) {
+
+
+    /* "generated/exo_lanes.pxi":173
+ *         return exo_lanes_rhsx_hgo_do_momentum_lagrangian
+ *     if name == 'recordx_hgo_do_momentum_lagrangian':
+ *         return exo_lanes_recordx_hgo_do_momentum_lagrangian             # <<<<<<<<<<<<<<
+ *     if name == 'rhsx_hgo_do_momentum_paper':
+ *         return exo_lanes_rhsx_hgo_do_momentum_paper
+*/
+    {
+
+      __pyx_r = exo_lanes_recordx_hgo_do_momentum_lagrangian;
+    }
+    goto __pyx_L0;
+
+    /* "generated/exo_lanes.pxi":172
+ *     if name == 'rhsx_hgo_do_momentum_lagrangian':
+ *         return exo_lanes_rhsx_hgo_do_momentum_lagrangian
+ *     if name == 'recordx_hgo_do_momentum_lagrangian':             # <<<<<<<<<<<<<<
+ *         return exo_lanes_recordx_hgo_do_momentum_lagrangian
+ *     if name == 'rhsx_hgo_do_momentum_paper':
+*/
+  }
+
+  /* "generated/exo_lanes.pxi":174
+ *     if name == 'recordx_hgo_do_momentum_lagrangian':
+ *         return exo_lanes_recordx_hgo_do_momentum_lagrangian
+ *     if name == 'rhsx_hgo_do_momentum_paper':             # <<<<<<<<<<<<<<
+ *         return exo_lanes_rhsx_hgo_do_momentum_paper
+ *     if name == 'recordx_hgo_do_momentum_paper':
+*/
+  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_rhsx_hgo_do_momentum_paper, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 174, __pyx_L1_error)
+  if (__pyx_t_1) {
+
+
+    /* "generated/exo_lanes.pxi":175
+ *         return exo_lanes_recordx_hgo_do_momentum_lagrangian
+ *     if name == 'rhsx_hgo_do_momentum_paper':
+ *         return exo_lanes_rhsx_hgo_do_momentum_paper             # <<<<<<<<<<<<<<
+ *     if name == 'recordx_hgo_do_momentum_paper':
+ *         return exo_lanes_recordx_hgo_do_momentum_paper
+*/
+    {
+
+      __pyx_r = exo_lanes_rhsx_hgo_do_momentum_paper;
+    }
+    goto __pyx_L0;
+
+    /* "generated/exo_lanes.pxi":174
+ *     if name == 'recordx_hgo_do_momentum_lagrangian':
+ *         return exo_lanes_recordx_hgo_do_momentum_lagrangian
+ *     if name == 'rhsx_hgo_do_momentum_paper':             # <<<<<<<<<<<<<<
+ *         return exo_lanes_rhsx_hgo_do_momentum_paper
+ *     if name == 'recordx_hgo_do_momentum_paper':
+*/
+  }
+
+  /* "generated/exo_lanes.pxi":176
+ *     if name == 'rhsx_hgo_do_momentum_paper':
+ *         return exo_lanes_rhsx_hgo_do_momentum_paper
+ *     if name == 'recordx_hgo_do_momentum_paper':             # <<<<<<<<<<<<<<
+ *         return exo_lanes_recordx_hgo_do_momentum_paper
+ *     return NULL
+*/
+  __pyx_t_1 = __Pyx_PyObject_CompareBoolEq_str_str(__pyx_v_name, __pyx_mstate_global->__pyx_n_u_recordx_hgo_do_momentum_paper, Py_EQ); if (unlikely((__pyx_t_1 < 0))) __PYX_ERR(2, 176, __pyx_L1_error)
+  if (__pyx_t_1) {
+
+
+    /* "generated/exo_lanes.pxi":177
+ *         return exo_lanes_rhsx_hgo_do_momentum_paper
+ *     if name == 'recordx_hgo_do_momentum_paper':
+ *         return exo_lanes_recordx_hgo_do_momentum_paper             # <<<<<<<<<<<<<<
+ *     return NULL
+*/
+    {
+
+      __pyx_r = exo_lanes_recordx_hgo_do_momentum_paper;
+    }
+    goto __pyx_L0;
+
+    /* "generated/exo_lanes.pxi":176
+ *     if name == 'rhsx_hgo_do_momentum_paper':
+ *         return exo_lanes_rhsx_hgo_do_momentum_paper
+ *     if name == 'recordx_hgo_do_momentum_paper':             # <<<<<<<<<<<<<<
+ *         return exo_lanes_recordx_hgo_do_momentum_paper
  *     return NULL
 */
   }
 
-  /* "generated/exo_lanes.pxi":130
- *     if name == 'recordx_hgo_do_paper':
- *         return exo_lanes_recordx_hgo_do_paper
+  /* "generated/exo_lanes.pxi":178
+ *     if name == 'recordx_hgo_do_momentum_paper':
+ *         return exo_lanes_recordx_hgo_do_momentum_paper
  *     return NULL             # <<<<<<<<<<<<<<
 */
   {
@@ -19411,7 +19955,7 @@ static __pyx_t_6exogen_6_lanes_lanes_fn __pyx_f_6exogen_6_lanes_lanes_pointer(Py
   }
   goto __pyx_L0;
 
-  /* "generated/exo_lanes.pxi":49
+  /* "generated/exo_lanes.pxi":65
  * ctypedef void (*lanes_fn)(double, const double *, const double *, const double *, double *) noexcept nogil
  * 
  * cdef lanes_fn lanes_pointer(str name):             # <<<<<<<<<<<<<<
@@ -23635,38 +24179,38 @@ static int __Pyx_InitConstants(__pyx_mstatetype *__pyx_mstate) {
   int __pyx_clineno = 0;
   CYTHON_UNUSED_VAR(__pyx_mstate);
   {
-    const struct { const unsigned int length: 8; } str_length_index[] = {{0},{6},{8},{2},{1},{2},{15},{23},{25},{32},{20},{22},{1},{1},{37},{45},{22},{4},{179},{8},{15},{7},{6},{2},{9},{50},{20},{21},{30},{37},{5},{5},{1},{8},{2},{2},{2},{2},{1},{5},{2},{3},{1},{8},{15},{1},{2},{1},{20},{12},{9},{17},{8},{8},{12},{10},{8},{10},{8},{7},{14},{11},{10},{19},{14},{12},{10},{17},{13},{12},{12},{19},{8},{13},{3},{15},{18},{4},{3},{1},{18},{5},{8},{15},{1},{6},{9},{2},{5},{13},{3},{8},{1},{3},{5},{4},{6},{7},{1},{1},{4},{1},{2},{5},{5},{8},{1},{1},{4},{1},{4},{7},{3},{4},{1},{7},{4},{4},{4},{3},{4},{3},{3},{6},{31},{26},{24},{19},{24},{19},{25},{20},{25},{20},{32},{27},{25},{20},{25},{20},{26},{21},{26},{21},{8},{3},{28},{23},{21},{16},{21},{16},{22},{17},{22},{17},{29},{24},{22},{17},{22},{17},{23},{18},{23},{18},{3},{15},{1},{7},{10},{5},{4},{5},{4},{4},{6},{1},{5},{4},{2},{6},{6},{6},{7},{5},{1}};
+    const struct { const unsigned int length: 8; } str_length_index[] = {{0},{6},{8},{2},{1},{2},{15},{23},{25},{32},{20},{22},{1},{1},{37},{45},{22},{4},{179},{8},{15},{7},{6},{2},{9},{50},{20},{21},{30},{37},{5},{5},{1},{8},{2},{2},{2},{2},{1},{5},{2},{3},{1},{8},{15},{1},{2},{1},{20},{12},{9},{17},{8},{8},{12},{10},{8},{10},{8},{7},{14},{11},{10},{19},{14},{12},{10},{17},{13},{12},{12},{19},{8},{13},{3},{15},{18},{4},{3},{1},{18},{5},{8},{15},{1},{6},{9},{2},{5},{13},{3},{8},{1},{3},{5},{4},{6},{7},{1},{1},{4},{1},{2},{5},{5},{8},{1},{1},{4},{1},{4},{7},{3},{4},{1},{7},{4},{4},{4},{3},{4},{3},{3},{6},{31},{40},{35},{26},{24},{19},{24},{33},{28},{19},{25},{20},{25},{20},{32},{41},{36},{27},{25},{20},{25},{34},{29},{20},{26},{21},{26},{21},{8},{3},{28},{37},{32},{23},{21},{16},{21},{30},{25},{16},{22},{17},{22},{17},{29},{38},{33},{24},{22},{17},{22},{31},{26},{17},{23},{18},{23},{18},{3},{15},{1},{7},{10},{5},{4},{5},{4},{4},{6},{1},{5},{4},{2},{6},{6},{6},{7},{5},{1}};
     const struct { const unsigned int length: 11; } bytes_length_index[] = {{1},{1546}};
     #ifndef CYTHON_COMPRESS_STRINGS
       #define CYTHON_COMPRESS_STRINGS 90
     #endif
-    #if (CYTHON_COMPRESS_STRINGS) == 1 /* compression: zlib (1862 bytes) */
-static const char cstring[] = "x\332\265U\313s\333\306\031/%*QZ\271c\352e\331\365$K\271\266:S\233))z\352&\231t(\231\311h\354\312\"\025)\257\003f\001,IX\340\202\334]\320`N9\362\210#\216{\304\021G\036y\324QG\034\375\047\344O\310\267\000IQ\022\345\366R\016\010,\276\367\357{\001a\201\376\341!G\177K\014\361\365ST\370\002}\365\037\322vX\377\324\"\357\220\323@_\031\016\025V\323u\\\21605\221i1%z\235l\321\t\203\013f\231\304\234\021F\016\373 \377*m*\371\365\277\3671\245\216@\230s\253I\221p\020#\330|\346P\273\217\332I\220=\010\362\200\366\260m\231\250\355\230\344)\"^\007t\301\324\216\261\243\374\3564\034&\030\246;OQ\023LM\204y\013w\010\270B\330\2638:t(9t\004A\242\005\371\330\357\213\226C\021\320Mb[:aX\020\360\250b\004\313L\tQtT=zV~QN\"fDe\217#\356\352\206\r\301\022\256\022\247\273\226-\300\203\350w\010/\240\203\006\352;.\242\004b\003$\035\220\233U\020-B\021\047B\035\320N\202\033\013\313\241\032\250[\264\2713N\225\325#J\373\033lsR\300\246\251\201\0341\034\333V<\207\362\002\326\r\323\342X\267\t\241\352\3364,\236\236L\352\000\240\006vm\2014\215\021\3235\210\246!\323M,R\207>\003\200=\013\333\3005,j\t\r\214#\033S\202\316\010\243\304\346\010r\21183>\047\236\323$\364sM1y\241\323\367\334\304\203\262\203m\3331 a\0103\206\373\310\304\002\027\346p\323\374\253\344\245\245\347\205\312\353\203\323j\345x\377\340\240Z\265m\253\303-\376\252\370\252\364j\367U\371\365\353\312a\365\370\315\341\233\223\357\216\216I\327%\324 \252=\013\227\235\372\303\017\307\232\246\035\365=\370\277\2042i\207\304\023u\322\320\264q*\001*\300R\311\276<4\211\260\004i+\202\251t\340\327p\251\241\236\300\342\023-\253\335\201\036R\2476\266h\362tL\327Nx\024\267\323\047y\247\036\220\n\315h\021\343\214\273\355\364mlE\035U#\244\047\227v,\343\014,T\351D\256\047T\216\224\215\256\213\355\211\331I\225\246\047#\351\315\031\002\361\324\0134\3164\024>\023\372\364|\251\047\010WX,\256\031\016s\\\350P\002=3)\214\246\273\215\006t<\357S\303r\nS\021\256cN\200g\0306\274i\220\006\030*\203\350\33083\034\227\n\223\030V\033\364\315\004$\030O7\n4\241\001cI\000f2F\244C\030sX""\332?\205\264\177\240P\352\2420\377\215\206E\0336nr\270\th\266vrW\343\333l\265\260\335\260,\023\266\003\361T\325xz\373\205\274=;\323`%@E\005,\005\265\021\332D\250e@)d\237t\270J\014\354\2246\355`\006au \346\216\323\201i\202\313afz\327L\007\212o\333\343\202A\020\312\253\205\351\\v\007+ c\016L\r\241s4R\372\254h\253\351(C7D\307\364YQ\352\264-\212\355\233\262\023\306\254\260Z&\340\354\246\360\2041#\354\375\027\244\336\355P\275\333\260zs\300z\267\241\365\346\300\365n\305\353\315\003\354\335\212\330\273\016\271iA\0170\326\342p\335\216\374\006/\325V\344\033\210/\211S\241\233H/\211S\2419\010g\250S\2619\310f\250\0231\357CX\274[\300xs\321x\327\341xs\361x\327\001y\363\021y7 y\3631]/\225K\341JW\002\354P\227\236q\216\333\035\233\300\347Q\214\277[\311WC\315<\340b\"\031n\341\300\237\271\206\020B\323\261\t\273\342\255\350\301~\205!w;\360\365!\360\275w\t\357a\006^\305;\313\024-\357\315\257\231\367\377|\361\333\312\037\226\3764\330\361?\r\272qv\323o\313\242\254\206\271\360q\330\215>\212p\004\304\255\340\216\254\311V\210C7\252D\247\303\342\260\022g?\376\225\r\326\006U\177\315\177\031,\006\305x\371\317\203\226\217/\356=\013k\241\025u\207\2318\233\363s\376\223 \023l]\344w\243r\324\033\326\206\370}\366\323\000+mw\360\255\017Zw\006\265xy\325\337\366\277\t\362`%{\317\377EnJ\026n\204z\264\020mG{\221>\374h\250\217\026G\245Q}\304\316sJW\014v\0078^\376$\316n\3705u\253\373,\330\010t\231Q\010\364`!\330\016\366\224\233M\337\010\326\340\250\313\217\301f.%\254\006\245\240\236\202\375\237^6\374c\260\230\217\263\367\3074&s*P\236x\001\247\357\263\017\202\277&\207O\376\030/\257\014**\031\272\277\340\347\343\225{~\027\322\363\\.HxY\363K\020j/1\273r\327_\362O\022\320w\323\230\037\203\341U\371e\210\343\273\353~\025\360`\020[\007\204SDD\226e7\\\nk\037\220(\312\212<\t\363\361]E&\312z\352\025\004\267\202\245\340D\346e1\336\372KP\014\252rC\342x\375~\220\013v\000\021\004\224\031\337\356(\373{`4s\305\321\246\217}7\370V\226\344q\230\r+a=d\321\006\324ga\370\367\321\317\027G5\345\352EPN`\374+\334\017\257\272|\230:""\224\335\370!\264@\"\264+\r(4\206N\233\224:\223\304s\003\036\340\010*A\355\022\353\343\240+3`\241$\353Ia\301s\321\337\207\222<\n\276\223\2719\230\225`7\336z\000\t\177\016\2329\371\010\010n\270\007m\226\211r\227\206\237\310\254\334\227\",\376\377TY\270\032\226`J\360\245\252\212zM\276\01437TUuR\260k`\\\251>\217\026\243RT\213\214\341\352\260<d\243\325Qq\264\017\223\261~^?g\027\265\372E\375\344\342\344\373\213\357\177\274\370\361\247\213\237~\276\222\313{P\277Jp,\027UA\356\307\353\017\306\203r\265N\220i\350\346\005\271-\367\240@\253\341\356\314,.\016K\303:x\315MzH\325\340\024\360\324\241\334@*\201\365,\264`-~\370\031\204\275\004\255\262\020>I\324+)_5\377\303<\344B\231\327\303\305D\227A\"\307\n\247a\031^W\243\335\310\034\346\023\204\353\243\332\010O\330*\177\233\241\200\024\324#>|\004\301\360\321\366ho\244\237g\224\210j+5$\231\030=J6\231\312\365)l\037\006\351\332\035\232\243\374\250\234$\253v\216\347\213\030\220\321]0\267p\276}^Q\005H\207\236\217\343U\323\007yd@\206d\251e6\333\331\237\005B\276\010\2130\034\265i\322\300\317\023\0304\000_\236@\377[\270\r\375c\000\312bJx\254\224\021\300\203\321\205\006B)\315\275f\047i\353c\230\312\365\215d\276\257,\2215\3779\354\332\265`?\270:w\252\203T\225\2154F(\307v\332\273\361\n,\3508\273<\310\014r\277\003\260\231\013 ";
-    PyObject *data = __Pyx_DecompressString(cstring, 1862, 1);
+    #if (CYTHON_COMPRESS_STRINGS) == 1 /* compression: zlib (1927 bytes) */
+static const char cstring[] = "x\332\265V\273s\333F\032?JT\242\334\3117\246^\226}\236d%\237\255\233\211\315\204\024=\347K2\271\241d&\243\261O\026\251Hy\025\230\005\260$a\201\013rwAC\251R\262D\211\022%J\224,Y\252d\211\322\177B\376\204|\013\360%\221\224\325\234\206\002\026\337\373\373}\017\000a\201\276t\220\245\276%\232\370\366)\312~\205\276\371\037iX\354\342\314 \357\220UE\337h\026\025F\315\266l\2160\325\221n0)z\235l\320!\203\013f\350D\237\020F\026\273\221\177\2256\222\374\366\277\007\230RK \314\271Q\243HX\210\021\254?\263\250y\201\032q\220m\010\362\220\266\261i\350\250a\351\344)\"N\023t\301\324\256\266+\375\356V-&\030\246\273OQ\rL\r\205y\0357\t\270B\33018:\262(9\262\004A\242\016x\034\\\210\272E\021\320ub\032*aX\020\360(c\004\313L\nQt\\:~VxQ\210#fD\242\307\021\267U\315\204`\t\227\300\251\266a\n\360 .\232\204g\321a\025]X6\242\004b\203L\232 7\251 \352\204\"N\204<\240\3358o,\014\213*\240n\320\332\356\000*\243M\244\366w\330\344$\213u]\0019\242Y\246)y\026\345Y\254j\272\301\261j\022B\345\265\246\031<9\351\324\202\204\252\3306\005R\024Ft[#\212\202t;\266H-\372\014\022l\033\330\004\256fPC(`\034\231\230\022tN\030%&G\200%\342L\373\2028V\215\320/\024\311\344\331\346\205c\307\036\244\035l\232\226\006\200!\314\030\276@:\0268;\203\233\340/\301KJ\317\263\305\327\207g\245\342\311\301\341a\251d\232F\223\033\374U\356U\376\325\336\253\302\353\327\305\243\322\311\233\2437\247?\034\237\220\226M\250Fd{f\307\235\372\323O\047\212\242\034_8\360\377\022\312\244\034\021GTHUQ\006PB\252\220\226\004{|\250\021a\010\322\220\004]\352\300_\325\246\232\274\003\213\017\265\214F\023zH\236\032\330\240\361\335\322m3\346Q\334H\356\344\235\274\001\024\212V\047\3329\267\033\311\323\300\212<\312FHN6m\032\3329X(\321\241\\[H\214\244\215\226\215\315\241\331a\225F\047-\356\315\t\002q\344\0034\316(\024>\021\372\350<\326\023\204\313\\\014\256h\026\263l\350P\002=3,\214\242\332\325*t<\277\240\232aeG\"\\\305\234\000O\323LxR\000\006\030*\215\250X;\327,\233\n\235hF\003\364\3658I0\236l\024hB\r\306\222@\232\361\030\221&a\314bI\377d\223\376\201B\311\037""\205\371\257V\rZ5q\215\303E@\2635\342\253\034\337Z\275\216\315\252a\350\260\035\210#\253\306\223\313o\344\355\371\271\002+\001**`)\310\215\320 B.\003J\001}\322\344\022\030\330)\r\332\304\014\302jB\314M\253\t\323\004?\213\351\311U\321-(\276i\016\n\006AH\257\006\2463\331\r\013L\n\250\335m\345\232Xf>K\344\n\007\006\220\320\031F\023\372\244h\275fICS\242\003\372\374\000\257\013\3140:I\242V\303\240\330\234\2663dL\n\313\245\006\221N\013\017\031\023\302\316\007\020wn\013\271s\013\314\235\371\240;\363Pwf\300\356\314\303\335\371 \360\316M\310;3\240w\346b\357\314\002\337\231\213\276s\035\376\232\001s\301X\235\303o~\025\246x\263R\233/\224\370\232\342\217\311S\250\217\211#\241i\264\307\3049\341\314Fy\314\030=\317@w\202:\022\233\201\352\004u(\346\334\204\243s+ \235\017!\351\314\201\322\231\211\245s\035Lg&\232\316\315p:s\361t\256\003\352\314F\324\231\202\324\231\215\351\3656\265)\374\222W\004\274Smz\3169n4M\002\237Kb\360\035\023\177E\310w\000\000\302D\274\354\205\005\377\314\326\204\020\212\212uxw\274\025mx\337\302\322\267\233\3605B\340\373\317&\274\215\031x\025\357\014]\324\2357\277\247\336\377\373\305\037+\177Y\372[g\327\375\324kE\351M\267\341\347\374R\220\t\036\007\255\360\243\020\207@\334\362\356\370e\277\036\340\300\016\213\341Y7\327-F\351\217\177g\235\265N\311]s_z\213^.Z\376{\247\356\342\376\275gA90\302V7\025\2453n\306}\342\245\274\255\376\366^X\010\333\335r\027\277O\177\352a\251mw\276wA\353N\247\034-\257\272;\356w\3366XI\337s\177\3637}\026l\004j\270\020\356\204\373\241\332\375\250\253\366\026{\371^\245\307.3RWt\366:8Z\376$Jo\270ey\251\270\314\333\360T?%3P\275\005o\307\333\227n6]\315[\203\243\352\177\01463\ta\325\313{\225$\331[=l\270\047`q;J\337\037\320\230\237\221\201\362\330\0138}\237~\340\3753>|\362\327hy\245S\224`\250\356\202\273\035\255\334s[\000\317s\177\301\207\20757\017\241\266c\263+w\335%\3674N\372n\022\363c0\274\352\177\035\340\350\356\272[\202|0\210\255C\206\243\214\210_\360[\301RP\276A\"\347\027\375\323`;\272+\311DZO\274\202\340\226\267\344\235\372\333~.\332\372""\207\227\363J\376\206\217\243\365\373^\306\333\205\214 \240\324\340rG\332\337\007\243\251+\2166]\354\332\336\367~\336?\t\322A1\250\004,\334\200\372,t?\357\375\332?.KW/\274B\234\306\177\202\203\340\252\313\207\211C\277\025=\204\026\210\205\366|\r\n\215\241\323\206\245N\305\361L\245\007yxE\257<\316\365\261\327\362S`!\357W\342\302\202\347\234{\000%y\344\375\340gf\344,\005[\321\326\003\000\3749hf\374G@\260\203}h\263T\230\031\033~\342\247\375\003_\004\271\377\237*\013V\203<L\t\036\253\312\250\327\374\227AjJUV\047Iv\r\214K\325\347\341b\230\017\313\241\326]\355\026\272\254\267\332\313\365\016`2\326/+\227\254_\256\364+\247\375\323\037\373?\376\334\377\371\227\376/\277^\301\362\036\324\257\350\235\370\213\262 \367\243\365\007\203A\271Z\047@\032\272y\301\337\361\367\241@\253\301\336\304,.v\363\335\nx\315\014{H\326\340\014\362\251@\271\201\224\007\353ih\301r\364\3603\010{\tZe!x\022\253\027\023\276l\376\207\333\200\2054\257\006\213\261.\003 \007\ngA\001\036W\303\275P\357n\307\031\256\367\312=<dK\3746\003\001\020TB\336}\004\301\360\336No\277\247^\246\244\210l+9$\251\010=\2127\231\304\372\014\266\017\003\270\366\272zo\273W\210\301*_\342\331\"\032 \272\007\346\026.w.\213\262\000\311\320\363A\274r\372\000G\006d\000K.\263\311\316\376\314\023\376\213 \007\303Q\036\201\006~\236\300\240A\362\205a\352\377\nv\240\1774\3102\227\020\036Ke\004\351\301\350B\003\241\204f_\263\023\267\365\tL\345\372F<\337W\226\310\232\373\034v\355\232w\340]\235;\331A\262\312Z\022#\224c\047\351\335h\005\026t\224^\356\244:\231?\001\340Q\3468";
+    PyObject *data = __Pyx_DecompressString(cstring, 1927, 1);
     #define __Pyx_DecompressString_LZSS_UNUSED
     if (unlikely(!data)) __PYX_ERR(0, 1, __pyx_L1_error)
     const char* const bytes = __Pyx_PyBytes_AsString(data);
     #if !CYTHON_ASSUME_SAFE_MACROS
     if (likely(bytes)); else { Py_DECREF(data); __PYX_ERR(0, 1, __pyx_L1_error) }
     #endif
-    #elif (CYTHON_COMPRESS_STRINGS) > 0 && (CYTHON_COMPRESS_STRINGS) <= 90 /* compression: lzss (2414 bytes) */
-static const char cstring[] = "\377 at 0x o\377bject>, \377.: <Memo\377ryView o\377f <conti\377guous an\237d dir\047\001\007\ri\375n\021\005stride\275d\"\010 or \004\031>\371<(\tA\006>?Can\377not assi\377gn to re\377ad-only \365m\240\002v\242\000Inva\377lid mode\237, exp\307\000|\000\047\373c\047t\001\047fort\177ran\047, gH\000\276%\005shape\222\000 \377axis Non\377eNote th\376\215 Cython \376\025\000deliber\347ateo\000\324\001cte\375r!\001n PEP-\267484\216\"re\272!s\277 subcl\252\000e\375s\265!builti\376\264\000ypes. I\377f you ne\344\230 \307\000p\322\000%\tthe\337n set\200\000e \375\047\363\002ation_\177typing\047\361$\373iv\242\000o Fal\177se.add_\235 \237ecoll\274@+\000s\377.abcdisa\337bleen\002\001gc\373is\004\003dno d\377efault _\377_reduce_\357_ duM\002non\275-\266@vial\033\000c\337init_Z\000 l\377ane kern\357els \311  sr\377c/exogen\373/_\031\001s.pyx\371ug\002\236Aalloc\376\256  array \037data.\013\020\372#\314a\376\251cs.ALIVE\377ASCIIEEl\377lipsisK1\377K2K3K4LL\377ANESONOU\377TPSequen\353ce\233\204\001.\240\204\007XXS\277___Pyx\001\000D\377ict_Next\237Ref__\304$\350\000_\361_\231B%\000\002\004geti\227tem\r\001d0\001?\000fgunc\035\001\030\000st\365@\316)\001imp\301`3\001ma{in\003\002odulM\0027nam\002\003ewT\001\210 \377_checksu\200T\000\n\001?\004\025\001\307@\356 \037\001u\337npick?\000En\346 \005vt\260A\230\001qua\021lO\005\236E\247Fc\227\204\002\277\001\272D\023ex\314\001\266`_\203\005\302`\262\006\334\003\006.\007tes\327@_i\377s_corout\347ine\261`\257E_bu\377fferasyn\357cio.\032\006sba\273se\031\000ccl.\000_\376\204 traceba\377ckcountd\377ecimated\350\340\002Z\000\314\207\003e\250@ode\371e\344\000\302\205\002eperr\213or\272c.\272c\246@\251@e\377ndedffin\337flags\002\000tf\363orO\000\270\206\004ghha\277lfiidi%\000x\372\262As\000\002izejk\377k_onllas\357tmem\216\207\001met\376\211\207\001nn_step\375s\240Andimnp\277arobjp\261\000p\177oprecre\200 \375d\000\003_do_fu\347ll_\361C\202\000ranogian\n\022pa\305\001\376:\002_drivenq_ \017\022\003\037\thgod\001\370L\016\021\004J\tnomin\303alE""\017\021\005w\t\311\207\001iv\021er\017\021\005\245\010x\313\034\020\r-\013b\326\023x\375\005[\n\327\024x_\335\017\303x_\330\025\020\007\267\n\332\025x_\366\344\014gi\201`rrhs\014\000\000\312Whs\361L\333C\023\001\315N\000\013\007\034\006\306ON\000\310J^\000\277P\013\0100h\006\271P\233\000\273Khs\253X\013\017\002\305\005x\231\204\020F\002\236\204\tX\001\274\021\250L\300\177\001\275\022\241M\250\001\277\022\233Mun\367run\315\213\003_chu\377nkssampl\237esset\261\214\004\261\216\002s\377izestart\376\330\206\002topstru\377cttt_bad\377trajtvun\376\341\206\001updatev\377aluesvar\377iantwidt\377hxO\200\001\34078\377\360\014\000\005\013\210\047\220\377\036\230q\330\004\026\220m\377\2401\240E\250\021\250%\177\250q\260\006\260a\260\022\000\377\030\230\r\240Q\240h\250\377a\250u\260A\260V\270\3771\270A\330\004\007\200r\377\210\023\210E\220\023\220D\377\230\003\2301\330\010\016\210\377h\220a\320\027-\250Q\377\250i\260q\270\001\330\004\377\021\220\021\220&\230\001\230\377\030\320!3\2604\260v\377\270Q\270a\340\004\036\230\275a:\001u\210G\2203\000\r\377\210Q\330\010\022\220\"\220\367F\230!C\000\004\027\220z\377\240\026\240r\250\025\250b\377\260\002\260\"\260B\260b\377\270\006\270b\300\003\3002\277\300R\300r\310\021v\001t\377\2103\210a\330\010\t\330\357\004\025\220Q\001\001R\220r\337\230\025\230b\240r\000\026\220\177b\230\002\230\"\230Bc\001\337\026\220c\230\023\010\000b\240\361\007Q\0009\000\r\001\022\2302\230\315R\347\003c\230\000\n\004\023\025\220\275SO\000!\330\004\031\047\004r\235\240\203\000\027\220sa\002r\000\340\357\004\032\230$z\001\340\t\n\337\330\010\014\210A\211!b\220\377\002\220!\330\014\027\220q\336\234 5\240\002\240\n\000\023\220\3372\220R\220vy\002\014\020\257\220\005\220U\360\002\020\256\003%\377\230r\240\022\240;\250a_\330\020\024\220E\315\000a\217@\371\024\337\000\311\006e\2404\240q\357\250\005\250Q\007\0301\240A\277\240U\250!\330\0205\001e\372\226@\020p\003q\330\024\030\230\377\005\230U\240!\2401\330\377\030\033\2301\230E\240\025\377\240a\330\024\031\230\021\230""\331\047\317\000\216\000\001\330\000\002\014\r\352~\001B\306 \001~\n\026\220a\377\220u\230G\2402\240S\377\250\004\250A\250R\250r\373\260\025\235@\002\270+\300[\373\320P\223\000\023\2208\2304^\302\0029\250C\250e\013\034k\003\317\240q\330\034\200`\347\0023\240%c\346@a\347`\343E\001\213\002\360\016\276\305\000\230A\230Q\330\205&%\357\230q\240\001\253 2\240R\334\324B\342\0001\220C\220@#\230\361T\233@\342\017%\001q\330\030\032\272\343`57\000\021\240#7\000u\273\250B\344`\001\260\021O\007&\377\240\004\240C\240t\2501\370\245\047\0008a\022r\250\022\2502\343\250Q\345@\324F\262\001\023\240D#\250\001e\016\232A\347\003\023\225\0007\001\3775\260\003\2602\260Q\260\377c\270\022\2704\270r\300\377\022\3001\300C\300r\310\377\024\310R\310r\320QR\377\320RU\320UW\320W\177Y\320YZ\320Z[\300j}\027\275@A\230S\240\003\200aO\031\330\024\032\242\205\004\217i\034\346!\377\230b\240\002\240\"\240B\356\236@\022\2503\201\206\010\003\2702\253\270Rs\000\021\274e\022\214`V\322\315\000R\354@\324`2[\000\004\240\277A\240Q\330\034\037\241@\005.\250`\002\250&\306\206\002A\363a\365\205\003\357\034!\240\021Z\002b\250\003r7\002r\201@*\004V\2504\325`\177\022\2603\260d\270!\335\002\237\024\300Q\300aH\005\354A\026\373\250t\200 R\260s\270#\376\212\000s\300\"\300B\300b\343\310\001o\001\277\205\001\241\205\001\001\330 \371#\305\210\002\350!V\2604\260r\376\254 3\270d\300!\3004\256\250\"Q\310a\r\023c\317 3\236L\000\002\310\"\310\260\000\355\206\005s\374\251\004\372\205\001\024\027\220r\230\022\257\2301\330\030\311\210\001\030\317\204\010\037\377\230t\2408\2501\250As\250Q\270\210\006e\000&\240a\360\205\001\3574\230q\330\366\002(\250\"\276\370`c\260\022\2601\013\003%N\223\205\001 \240\005\267\206\001\371` \234!\347%\240u9\014\306\206\002S\230\001\327\330\024\025\333\206\002\330\271\207\t\023\220\3775\230\001\230\023\230C\230\350\335\206\013\334\206\001\213\211\001c\353\206\001\240q\250\375\002w\002b\260\001\330\014\021\377\220\021\330\004\010\210\001\210\001\021";
-    PyObject *data = __Pyx_DecompressString_LZSS(cstring, 2414, 3840);
+    #elif (CYTHON_COMPRESS_STRINGS) > 0 && (CYTHON_COMPRESS_STRINGS) <= 90 /* compression: lzss (2489 bytes) */
+static const char cstring[] = "\377 at 0x o\377bject>, \377.: <Memo\377ryView o\377f <conti\377guous an\237d dir\047\001\007\ri\375n\021\005stride\275d\"\010 or \004\031>\371<(\tA\006>?Can\377not assi\377gn to re\377ad-only \365m\240\002v\242\000Inva\377lid mode\237, exp\307\000|\000\047\373c\047t\001\047fort\177ran\047, gH\000\276%\005shape\222\000 \377axis Non\377eNote th\376\215 Cython \376\025\000deliber\347ateo\000\324\001cte\375r!\001n PEP-\267484\216\"re\272!s\277 subcl\252\000e\375s\265!builti\376\264\000ypes. I\377f you ne\344\230 \307\000p\322\000%\tthe\337n set\200\000e \375\047\363\002ation_\177typing\047\361$\373iv\242\000o Fal\177se.add_\235 \237ecoll\274@+\000s\377.abcdisa\337bleen\002\001gc\373is\004\003dno d\377efault _\377_reduce_\357_ duM\002non\275-\266@vial\033\000c\337init_Z\000 l\377ane kern\357els \311  sr\377c/exogen\373/_\031\001s.pyx\371ug\002\236Aalloc\376\256  array \037data.\013\020\372#\314a\376\251cs.ALIVE\377ASCIIEEl\377lipsisK1\377K2K3K4LL\377ANESONOU\377TPSequen\353ce\233\204\001.\240\204\007XXS\277___Pyx\001\000D\377ict_Next\237Ref__\304$\350\000_\361_\231B%\000\002\004geti\227tem\r\001d0\001?\000fgunc\035\001\030\000st\365@\316)\001imp\301`3\001ma{in\003\002odulM\0027nam\002\003ewT\001\210 \377_checksu\200T\000\n\001?\004\025\001\307@\356 \037\001u\337npick?\000En\346 \005vt\260A\230\001qua\021lO\005\236E\247Fc\227\204\002\277\001\272D\023ex\314\001\266`_\203\005\302`\262\006\334\003\006.\007tes\327@_i\377s_corout\347ine\261`\257E_bu\377fferasyn\357cio.\032\006sba\273se\031\000ccl.\000_\376\204 traceba\377ckcountd\377ecimated\350\340\002Z\000\314\207\003e\250@ode\371e\344\000\302\205\002eperr\213or\272c.\272c\246@\251@e\377ndedffin\337flags\002\000tf\363orO\000\270\206\004ghha\277lfiidi%\000x\372\262As\000\002izejk\377k_onllas\357tmem\216\207\001met\376\211\207\001nn_step\375s\240Andimnp\277arobjp\261\000p\177oprecre\200 \375d\000\003_do_fu\347ll_\361C\202\000ran\357gian\n\022momgent\341@\000%pa\366\001\370k\002[\014\r\nrivenq_k\017\022\0039\thgo\257\001\300""\227\016\021\004\207\027\021\rB\020\241\tno\037minal\202\017\021\005\316\t\216\321\210\001ive\257\017\021\005\374\010x\000\323<\020\r\3326\020\026R\030z\013\3403\236\000\006\346.x_\3414\020\006\214\030\3378O\006l\224*\3445x_\3520x_\3465\374\020\007\377dgistergrhs\000\000\336\204\027hs\205\205\014\000\341\204\021\013\027\354\204\0034\016\r\007\333\204\016m\001\335\204\t\000~\000\324\204\017\013\007x\024\312\204\023B\007\217\006\307\204\020\200\360\000\311\204\013\201 \301\204\020\013\010\336\005\263\204\030h\001s\247\204!\013\030L\025q\010\2710\260\204\014\202\001\000\2721\234\204\032*\010\351\210\006\350\007\374\207\004\371\007\2752\360\235\204\r\213!\2772\227\204\runru\375n\335\217\003_chunk\377ssamples\347set\301\220\004\301\222\002siz\277estart\350\212\002t\377opstruct\377tt_badtr\277ajtvun\361\212\001u\377pdateval\377uesvaria\377ntwidthx\377O\200\001\34078\360\014\377\000\005\013\210\047\220\036\230\377q\330\004\026\220m\2401\377\240E\250\021\250%\250q\337\260\006\260a\260\022\000\030\230\377\r\240Q\240h\250a\250\377u\260A\260V\2701\270\377A\330\004\007\200r\210\023\377\210E\220\023\220D\230\003\377\2301\330\010\016\210h\220\377a\320\027-\250Q\250i\377\260q\270\001\330\004\021\220\377\021\220&\230\001\230\030\320\377!3\2604\260v\270Q\177\270a\340\004\036\230a:\001\357u\210G\2203\000\r\210Q\377\330\010\022\220\"\220F\230\375!C\000\004\027\220z\240\026\377\240r\250\025\250b\260\002\377\260\"\260B\260b\270\006\377\270b\300\003\3002\300R\357\300r\310\021v\001t\2103\377\210a\330\010\t\330\004\025\373\220Q\001\001R\220r\230\025\367\230b\240r\000\026\220b\230\337\002\230\"\230Bc\001\026\220wc\230\023\010\000b\240\007Q\000|9\000\r\001\022\2302\230R\347\003sc\230\000\n\004\023\025\220SO\000o!\330\004\031\047\004r\240\203\000\347\027\220sa\002r\000\340\004\032\373\230$z\001\340\t\n\330\010\367\014\210A\211!b\220\002\220\277!\330\014\027\220q\234 5\367\240\002\240\n\000\023\2202\220\367R\220vy\002\014\020\220\005\353\220U\360\002\020\256\003%\230r\377\240\022\240;\250a""\330\020W\024\220E\315\000a\217@\024\337\000\376\311\006e\2404\240q\250\005\373\250Q\007\0301\240A\240U\257\250!\330\0205\001e\226@\020\376p\003q\330\024\030\230\005\230\377U\240!\2401\330\030\033\377\2301\230E\240\025\240a\177\330\024\031\230\021\230\047\317\000\266\216\000\001\330\000\002\014\r~\001B\372\306 \001~\n\026\220a\220u\377\230G\2402\240S\250\004\377\250A\250R\250r\260\025\376\235@\002\270+\300[\320P\276\223\000\023\2208\2304\302\0029\327\250C\250e\013\034k\003\240qs\330\034\200`\347\0023\240c\346@\211a\347`\343E\001\213\002\360\016\305\000\230\357A\230Q\330\205&%\230q;\240\001\253 2\240R\324B\342\000w1\220C\220@#\230T\233@\274\342\017%\001q\330\030\032\343`5\3567\000\021\240#7\000u\250B\356\344`\001\260\021O\007&\240\004?\240C\240t\2501\245\047\0008\376a\022r\250\022\2502\250Q\370\345@\324F\262\001\023\240D\250\001\310e\016\232A\347\003\023\225\0007\0015\260\377\003\2602\260Q\260c\270\377\022\2704\270r\300\022\300\3771\300C\300r\310\024\310\377R\310r\320QR\320R\377U\320UW\320WY\320_YZ\320Z[\300j\027\275@\337A\230S\240\003\200a\031\330\323\024\032\242\205\004\217i\034\346!\230b\277\240\002\240\"\240B\236@\022\373\2503\201\206\010\003\2702\270R\252s\000\021\274e\022\214`V\315\000R\364\354@\324`2[\000\004\240A\240\257Q\330\034\037\241@\005\250`\002\313\250&\306\206\002A\363a\365\205\003\034!\273\240\021Z\002b\250\0037\002r\334\201@*\004V\2504\325`\022\260\3373\260d\270!\335\002\024\300\347Q\300aH\005\354A\026\250t\276\200 R\260s\270#\212\000s\377\300\"\300B\300b\310\001xo\001\277\205\001\241\205\001\001\330 #\305\210\002\276\350!V\2604\260r\254 3\277\270d\300!\3004\250\"Q\253\310a\r\023c\317 3L\000\002\047\310\"\310\260\000\355\206\005s\251\004\372\205\001\377\024\027\220r\230\022\2301\353\330\030\311\210\001\030\317\204\010\037\230t\377\2408\2501\250A\250Q\334\270\210\006e\000&\240a\360\205\0014\230\273q\330\366\002(\250\"\370`c\257\260\022\2601\013\003%\223\205\001 \323\240\005\267\206\001\371` \234!%\240\371u9\014\306\206\002S\230\001\330\024\365\025""\333\206\002\330\271\207\t\023\2205\230?\001\230\023\230C\230\335\206\013\334\206\001z\213\211\001c\353\206\001\240q\250\002w\002\377b\260\001\330\014\021\220\021\177\330\004\010\210\001\210\021";
+    PyObject *data = __Pyx_DecompressString_LZSS(cstring, 2489, 4368);
     #define __Pyx_DecompressString_UNUSED
     if (unlikely(!data)) __PYX_ERR(0, 1, __pyx_L1_error)
     const char* const bytes = __Pyx_PyBytes_AsString(data);
     #if !CYTHON_ASSUME_SAFE_MACROS
     if (likely(bytes)); else { Py_DECREF(data); __PYX_ERR(0, 1, __pyx_L1_error) }
     #endif
-    #else /* compression: none (3840 bytes) */
-static const char bytes[] = " at 0x object>, .: <MemoryView of <contiguous and direct><contiguous and indirect><strided and direct or indirect><strided and direct><strided and indirect>>?Cannot assign to read-only memoryviewInvalid mode, expected \047c\047 or \047fortran\047, got Invalid shape in axis NoneNote that Cython is deliberately stricter than PEP-484 and rejects subclasses of builtin types. If you need to pass subclasses then set the \047annotation_typing\047 directive to False.add_notecollections.abcdisableenablegcisenabledno default __reduce__ due to non-trivial __cinit__no lane kernels for src/exogen/_lanes.pyxunable to allocate array data.unable to allocate shape and strides.ALIVEASCIIEEllipsisK1K2K3K4LLANESONOUTPSequenceView.MemoryViewXXS___Pyx_PyDict_NextRef__annotate____class____class_getitem____dict____func____getstate____import____main____module____name____new____pyx_checksum__pyx_state__pyx_type__pyx_unpickle_Enum__pyx_vtable____qualname____reduce____reduce_cython____reduce_ex____set_name____setstate____setstate_cython____test___is_coroutineabcallocate_bufferasyncio.coroutinesbasebufccline_in_tracebackcountdecimatedtype_is_objecteencodeenumerateeperrorexogen._lanesextextendedffinflagsflatformatfortranghhalfiidindexitemsitemsizejkk_onllastmemviewmetmodenn_stepsnamendimnparobjpackpoprecrecordrecord_do_full_state_lagrangianrecord_do_full_state_paperrecord_driven_lagrangianrecord_driven_paperrecord_hgo_do_lagrangianrecord_hgo_do_paperrecord_nominal_lagrangianrecord_nominal_paperrecord_passive_lagrangianrecord_passive_paperrecordx_do_full_state_lagrangianrecordx_do_full_state_paperrecordx_driven_lagrangianrecordx_driven_paperrecordx_hgo_do_lagrangianrecordx_hgo_do_paperrecordx_nominal_lagrangianrecordx_nominal_paperrecordx_passive_lagrangianrecordx_passive_paperregisterrhsrhs_do_full_state_lagrangianrhs_do_full_state_paperrhs_driven_lagrangianrhs_driven_paperrhs_hgo_do_lagrangianrhs_hgo_do_paperrhs_nominal_lagrangianrhs_nominal_paperrhs_passive_lagrangianrhs_passive_paperrhsx_do_f""ull_state_lagrangianrhsx_do_full_state_paperrhsx_driven_lagrangianrhsx_driven_paperrhsx_hgo_do_lagrangianrhsx_hgo_do_paperrhsx_nominal_lagrangianrhsx_nominal_paperrhsx_passive_lagrangianrhsx_passive_paperrunrun_lanes_chunkssamplessetdefaultshapesizestartstepstopstructtt_badtrajtvunpackupdatevaluesvariantwidthxO\200\001\34078\360\014\000\005\013\210\047\220\036\230q\330\004\026\220m\2401\240E\250\021\250%\250q\260\006\260a\260q\330\004\030\230\r\240Q\240h\250a\250u\260A\260V\2701\270A\330\004\007\200r\210\023\210E\220\023\220D\230\003\2301\330\010\016\210h\220a\320\027-\250Q\250i\260q\270\001\330\004\021\220\021\220&\230\001\230\030\320!3\2604\260v\270Q\270a\340\004\036\230a\330\004\007\200u\210G\2201\330\010\r\210Q\330\010\022\220\"\220F\230!\2301\330\004\027\220z\240\026\240r\250\025\250b\260\002\260\"\260B\260b\270\006\270b\300\003\3002\300R\300r\310\021\330\004\007\200t\2103\210a\330\010\t\330\004\025\220Q\330\004\025\220R\220r\230\025\230b\240\001\330\004\026\220b\230\002\230\"\230B\230a\330\004\026\220c\230\023\230B\230b\240\007\240r\250\021\330\004\026\220c\230\022\2302\230R\230q\330\004\026\220c\230\022\2302\230R\230q\330\004\026\220c\230\022\2302\230R\230q\330\004\026\220c\230\022\2302\230R\230q\330\004\025\220S\230\002\230!\330\004\031\230\022\2302\230R\230r\240\021\330\004\027\220s\230\"\230B\230b\240\001\340\004\032\230$\230b\240\001\340\t\n\330\010\014\210A\330\010\016\210b\220\002\220!\330\014\027\220q\230\003\2305\240\002\240!\330\014\023\2202\220R\220v\230R\230q\330\014\020\220\005\220U\230!\2301\330\020\026\220b\230\002\230%\230r\240\022\240;\250a\330\020\024\220E\230\025\230a\230q\330\024\025\220Q\220b\230\002\230\"\230B\230e\2404\240q\250\005\250Q\330\020\024\220E\230\025\230a\230q\330\024\025\220Q\220b\230\002\230\"\230B\230e\2401\240A\240U\250!\330\020\025\220Q\220e\2301\330\020\023\2202\220R\220q\330\024\030\230\005\230U\240!\2401\330\030\033\2301\230E\240\025\240a\330\024\031\230\021\230\047\240\021\330\014\020\220\001\330\014\020\220\001\330""\014\r\330\020\024\220B\220b\230\001\330\020\024\220E\230\025\230a\230q\330\024\026\220a\220u\230G\2402\240S\250\004\250A\250R\250r\260\025\260b\270\002\270+\300[\320PQ\330\020\023\2208\2304\230r\240\022\2409\250C\250q\330\024\030\230\005\230U\240!\2401\330\030\034\230E\240\025\240a\240q\330\034\036\230a\230r\240\022\2403\240c\250\025\250a\250q\260\002\260\"\260B\260b\270\001\330\024\031\230\021\330\020\024\220E\230\025\230a\230q\330\024\025\220Q\220e\2301\230A\230Q\330\024\025\220Q\220b\230\002\230%\230q\240\001\240\022\2402\240R\240r\250\021\330\020\023\2201\220C\220s\230#\230T\240\021\330\020\023\2202\220R\220q\330\024\030\230\005\230U\240!\2402\240R\240q\330\030\032\230!\2305\240\001\240\021\240#\240R\240u\250B\250b\260\001\260\021\330\024\025\220Q\220b\230\002\230&\240\004\240C\240t\2501\330\024\030\230\005\230U\240!\2402\240R\240q\330\030\032\230!\2305\240\001\240\021\240#\240R\240u\250B\250b\260\001\260\021\330\024\025\220Q\220b\230\002\230&\240\004\240C\240t\2501\330\024\030\230\005\230U\240!\2402\240R\240q\330\030\032\230!\2305\240\001\240\021\240#\240R\240r\250\022\2502\250Q\250a\330\024\025\220Q\220b\230\002\230#\230T\240\023\240D\250\001\330\024\030\230\005\230U\240!\2402\240R\240q\330\030\031\230\021\230%\230q\240\001\240\023\240C\240r\250\022\2505\260\003\2602\260Q\260c\270\022\2704\270r\300\022\3001\300C\300r\310\024\310R\310r\320QR\320RU\320UW\320WY\320YZ\320Z[\330\020\024\220E\230\025\230a\230q\330\024\027\220u\230A\230S\240\003\2401\330\030\031\330\024\032\230\"\230B\230a\330\024\030\230\005\230U\240!\2401\330\030\034\230A\230Q\230b\240\002\240\"\240B\240c\250\022\2503\250b\260\002\260\"\260B\260b\270\003\2702\270R\270r\300\021\330\030\033\2301\230E\240\022\2402\240V\2502\250R\250q\330\030\033\2302\230S\240\004\240A\240Q\330\034\037\230q\240\005\240S\250\002\250&\260\002\260\"\260A\330\030\033\2302\230R\230q\330\034!\240\021\240\"\240B\240b\250\003\2502\250R\250r\260\021\330\034\037\230q\240\005\240V\2504\250r\260\022\2603\260d\270!\2704\270r\300""\024\300Q\300a\330\034\037\230q\240\005\240R\240r\250\026\250t\2602\260R\260s\270#\270R\270s\300\"\300B\300b\310\001\330\034\037\230r\240\022\2404\240q\250\001\330 #\2401\240E\250\022\2502\250V\2604\260r\270\022\2703\270d\300!\3004\300r\310\024\310Q\310a\330 #\2401\240E\250\022\2502\250V\2604\260r\270\022\2703\270c\300\022\3003\300b\310\002\310\"\310A\330\030\031\230\022\2302\230R\230s\240\"\240B\240b\250\005\250Q\330\024\027\220r\230\022\2301\330\030\036\230a\330\030\034\230E\240\025\240a\240q\330\034\037\230t\2408\2501\250A\250Q\250b\260\002\260\"\260B\260a\330 &\240a\330\030\033\2304\230q\330\034!\240\021\240(\250\"\250B\250c\260\022\2601\330\034!\240\021\240%\240q\330\034 \240\005\240U\250!\2501\330 !\240\021\240%\240u\250A\250Q\250b\260\002\260\"\260B\260a\330\020\023\2202\220S\230\001\330\024\025\330\020\025\220Q\330\014\020\220\005\220U\230!\2301\330\020\023\2205\230\001\230\023\230C\230q\330\024\030\230\005\230U\240!\2401\330\030\031\230\021\230\"\230B\230c\240\025\240a\240q\250\002\250\"\250B\250b\260\001\330\014\021\220\021\330\004\010\210\001\210\021";
+    #else /* compression: none (4368 bytes) */
+static const char bytes[] = " at 0x object>, .: <MemoryView of <contiguous and direct><contiguous and indirect><strided and direct or indirect><strided and direct><strided and indirect>>?Cannot assign to read-only memoryviewInvalid mode, expected \047c\047 or \047fortran\047, got Invalid shape in axis NoneNote that Cython is deliberately stricter than PEP-484 and rejects subclasses of builtin types. If you need to pass subclasses then set the \047annotation_typing\047 directive to False.add_notecollections.abcdisableenablegcisenabledno default __reduce__ due to non-trivial __cinit__no lane kernels for src/exogen/_lanes.pyxunable to allocate array data.unable to allocate shape and strides.ALIVEASCIIEEllipsisK1K2K3K4LLANESONOUTPSequenceView.MemoryViewXXS___Pyx_PyDict_NextRef__annotate____class____class_getitem____dict____func____getstate____import____main____module____name____new____pyx_checksum__pyx_state__pyx_type__pyx_unpickle_Enum__pyx_vtable____qualname____reduce____reduce_cython____reduce_ex____set_name____setstate____setstate_cython____test___is_coroutineabcallocate_bufferasyncio.coroutinesbasebufccline_in_tracebackcountdecimatedtype_is_objecteencodeenumerateeperrorexogen._lanesextextendedffinflagsflatformatfortranghhalfiidindexitemsitemsizejkk_onllastmemviewmetmodenn_stepsnamendimnparobjpackpoprecrecordrecord_do_full_state_lagrangianrecord_do_full_state_momentum_lagrangianrecord_do_full_state_momentum_paperrecord_do_full_state_paperrecord_driven_lagrangianrecord_driven_paperrecord_hgo_do_lagrangianrecord_hgo_do_momentum_lagrangianrecord_hgo_do_momentum_paperrecord_hgo_do_paperrecord_nominal_lagrangianrecord_nominal_paperrecord_passive_lagrangianrecord_passive_paperrecordx_do_full_state_lagrangianrecordx_do_full_state_momentum_lagrangianrecordx_do_full_state_momentum_paperrecordx_do_full_state_paperrecordx_driven_lagrangianrecordx_driven_paperrecordx_hgo_do_lagrangianrecordx_hgo_do_momentum_lagrangianrecordx_hgo_do_momentum_paperrecordx_hgo_do_paperrecordx_nominal_lagrangianrecordx_nominal""_paperrecordx_passive_lagrangianrecordx_passive_paperregisterrhsrhs_do_full_state_lagrangianrhs_do_full_state_momentum_lagrangianrhs_do_full_state_momentum_paperrhs_do_full_state_paperrhs_driven_lagrangianrhs_driven_paperrhs_hgo_do_lagrangianrhs_hgo_do_momentum_lagrangianrhs_hgo_do_momentum_paperrhs_hgo_do_paperrhs_nominal_lagrangianrhs_nominal_paperrhs_passive_lagrangianrhs_passive_paperrhsx_do_full_state_lagrangianrhsx_do_full_state_momentum_lagrangianrhsx_do_full_state_momentum_paperrhsx_do_full_state_paperrhsx_driven_lagrangianrhsx_driven_paperrhsx_hgo_do_lagrangianrhsx_hgo_do_momentum_lagrangianrhsx_hgo_do_momentum_paperrhsx_hgo_do_paperrhsx_nominal_lagrangianrhsx_nominal_paperrhsx_passive_lagrangianrhsx_passive_paperrunrun_lanes_chunkssamplessetdefaultshapesizestartstepstopstructtt_badtrajtvunpackupdatevaluesvariantwidthxO\200\001\34078\360\014\000\005\013\210\047\220\036\230q\330\004\026\220m\2401\240E\250\021\250%\250q\260\006\260a\260q\330\004\030\230\r\240Q\240h\250a\250u\260A\260V\2701\270A\330\004\007\200r\210\023\210E\220\023\220D\230\003\2301\330\010\016\210h\220a\320\027-\250Q\250i\260q\270\001\330\004\021\220\021\220&\230\001\230\030\320!3\2604\260v\270Q\270a\340\004\036\230a\330\004\007\200u\210G\2201\330\010\r\210Q\330\010\022\220\"\220F\230!\2301\330\004\027\220z\240\026\240r\250\025\250b\260\002\260\"\260B\260b\270\006\270b\300\003\3002\300R\300r\310\021\330\004\007\200t\2103\210a\330\010\t\330\004\025\220Q\330\004\025\220R\220r\230\025\230b\240\001\330\004\026\220b\230\002\230\"\230B\230a\330\004\026\220c\230\023\230B\230b\240\007\240r\250\021\330\004\026\220c\230\022\2302\230R\230q\330\004\026\220c\230\022\2302\230R\230q\330\004\026\220c\230\022\2302\230R\230q\330\004\026\220c\230\022\2302\230R\230q\330\004\025\220S\230\002\230!\330\004\031\230\022\2302\230R\230r\240\021\330\004\027\220s\230\"\230B\230b\240\001\340\004\032\230$\230b\240\001\340\t\n\330\010\014\210A\330\010\016\210b\220\002\220!\330\014\027\220q\230\003\2305\240\002\240!\330""\014\023\2202\220R\220v\230R\230q\330\014\020\220\005\220U\230!\2301\330\020\026\220b\230\002\230%\230r\240\022\240;\250a\330\020\024\220E\230\025\230a\230q\330\024\025\220Q\220b\230\002\230\"\230B\230e\2404\240q\250\005\250Q\330\020\024\220E\230\025\230a\230q\330\024\025\220Q\220b\230\002\230\"\230B\230e\2401\240A\240U\250!\330\020\025\220Q\220e\2301\330\020\023\2202\220R\220q\330\024\030\230\005\230U\240!\2401\330\030\033\2301\230E\240\025\240a\330\024\031\230\021\230\047\240\021\330\014\020\220\001\330\014\020\220\001\330\014\r\330\020\024\220B\220b\230\001\330\020\024\220E\230\025\230a\230q\330\024\026\220a\220u\230G\2402\240S\250\004\250A\250R\250r\260\025\260b\270\002\270+\300[\320PQ\330\020\023\2208\2304\230r\240\022\2409\250C\250q\330\024\030\230\005\230U\240!\2401\330\030\034\230E\240\025\240a\240q\330\034\036\230a\230r\240\022\2403\240c\250\025\250a\250q\260\002\260\"\260B\260b\270\001\330\024\031\230\021\330\020\024\220E\230\025\230a\230q\330\024\025\220Q\220e\2301\230A\230Q\330\024\025\220Q\220b\230\002\230%\230q\240\001\240\022\2402\240R\240r\250\021\330\020\023\2201\220C\220s\230#\230T\240\021\330\020\023\2202\220R\220q\330\024\030\230\005\230U\240!\2402\240R\240q\330\030\032\230!\2305\240\001\240\021\240#\240R\240u\250B\250b\260\001\260\021\330\024\025\220Q\220b\230\002\230&\240\004\240C\240t\2501\330\024\030\230\005\230U\240!\2402\240R\240q\330\030\032\230!\2305\240\001\240\021\240#\240R\240u\250B\250b\260\001\260\021\330\024\025\220Q\220b\230\002\230&\240\004\240C\240t\2501\330\024\030\230\005\230U\240!\2402\240R\240q\330\030\032\230!\2305\240\001\240\021\240#\240R\240r\250\022\2502\250Q\250a\330\024\025\220Q\220b\230\002\230#\230T\240\023\240D\250\001\330\024\030\230\005\230U\240!\2402\240R\240q\330\030\031\230\021\230%\230q\240\001\240\023\240C\240r\250\022\2505\260\003\2602\260Q\260c\270\022\2704\270r\300\022\3001\300C\300r\310\024\310R\310r\320QR\320RU\320UW\320WY\320YZ\320Z[\330\020\024\220E\230\025\230a\230q\330\024\027\220u\230A\230S\240\003""\2401\330\030\031\330\024\032\230\"\230B\230a\330\024\030\230\005\230U\240!\2401\330\030\034\230A\230Q\230b\240\002\240\"\240B\240c\250\022\2503\250b\260\002\260\"\260B\260b\270\003\2702\270R\270r\300\021\330\030\033\2301\230E\240\022\2402\240V\2502\250R\250q\330\030\033\2302\230S\240\004\240A\240Q\330\034\037\230q\240\005\240S\250\002\250&\260\002\260\"\260A\330\030\033\2302\230R\230q\330\034!\240\021\240\"\240B\240b\250\003\2502\250R\250r\260\021\330\034\037\230q\240\005\240V\2504\250r\260\022\2603\260d\270!\2704\270r\300\024\300Q\300a\330\034\037\230q\240\005\240R\240r\250\026\250t\2602\260R\260s\270#\270R\270s\300\"\300B\300b\310\001\330\034\037\230r\240\022\2404\240q\250\001\330 #\2401\240E\250\022\2502\250V\2604\260r\270\022\2703\270d\300!\3004\300r\310\024\310Q\310a\330 #\2401\240E\250\022\2502\250V\2604\260r\270\022\2703\270c\300\022\3003\300b\310\002\310\"\310A\330\030\031\230\022\2302\230R\230s\240\"\240B\240b\250\005\250Q\330\024\027\220r\230\022\2301\330\030\036\230a\330\030\034\230E\240\025\240a\240q\330\034\037\230t\2408\2501\250A\250Q\250b\260\002\260\"\260B\260a\330 &\240a\330\030\033\2304\230q\330\034!\240\021\240(\250\"\250B\250c\260\022\2601\330\034!\240\021\240%\240q\330\034 \240\005\240U\250!\2501\330 !\240\021\240%\240u\250A\250Q\250b\260\002\260\"\260B\260a\330\020\023\2202\220S\230\001\330\024\025\330\020\025\220Q\330\014\020\220\005\220U\230!\2301\330\020\023\2205\230\001\230\023\230C\230q\330\024\030\230\005\230U\240!\2401\330\030\031\230\021\230\"\230B\230c\240\025\240a\240q\250\002\250\"\250B\250b\260\001\330\014\021\220\021\330\004\010\210\001\210\021";
     PyObject *data = NULL;
     #define __Pyx_DecompressString_UNUSED
     #define __Pyx_DecompressString_LZSS_UNUSED
     #endif
     PyObject **stringtab = __pyx_mstate->__pyx_string_tab;
     Py_ssize_t pos = 0;
-    for (int i = 0; i < 187; i++) {
+    for (int i = 0; i < 203; i++) {
       Py_ssize_t bytes_length = str_length_index[i].length;
       PyObject *string = PyUnicode_DecodeUTF8(bytes + pos, bytes_length, NULL);
       if (likely(string) && i >= 30) PyUnicode_InternInPlace(&string);
@@ -23677,8 +24221,8 @@ static const char bytes[] = " at 0x object>, .: <MemoryView of <contiguous and d
       stringtab[i] = string;
       pos += bytes_length;
     }
-    for (int i = 187; i < 189; i++) {
-      Py_ssize_t bytes_length = bytes_length_index[i-187].length;
+    for (int i = 203; i < 205; i++) {
+      Py_ssize_t bytes_length = bytes_length_index[i-203].length;
       PyObject *string = PyBytes_FromStringAndSize(bytes + pos, bytes_length);
       stringtab[i] = string;
       pos += bytes_length;
@@ -23688,14 +24232,14 @@ static const char bytes[] = " at 0x object>, .: <MemoryView of <contiguous and d
       }
     }
     Py_XDECREF(data);
-    for (Py_ssize_t i = 0; i < 189; i++) {
+    for (Py_ssize_t i = 0; i < 205; i++) {
       if (unlikely(PyObject_Hash(stringtab[i]) == -1)) {
         __PYX_ERR(0, 1, __pyx_L1_error)
       }
     }
     #if CYTHON_IMMORTAL_CONSTANTS
     {
-      PyObject **table = stringtab + 187;
+      PyObject **table = stringtab + 203;
       for (Py_ssize_t i=0; i<2; ++i) {
         #if PY_VERSION_HEX >= 0x030F0000
         PyUnstable_SetImmortal(table[i]);

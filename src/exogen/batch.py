@@ -38,12 +38,8 @@ class BatchResult:
 
 
 def initial_states(scenario, params):
-    """Per-run closed-loop initial states: z(0) = -alpha w(0) with each run's own alpha."""
-    x0 = np.repeat(scenario.initial_state()[None, :], len(params), axis=0)
-    if scenario.has_do:
-        w = x0[:, 5:8:2] if scenario.has_hgo else x0[:, 1:4:2]
-        x0[:, -2:] = -params["alpha"] * w
-    return x0
+    """Per-run closed-loop initial states: the DO's state from each run's own alpha and model."""
+    return np.stack([scenario.initial_state(p) for p in params])
 
 
 def trajectory_bytes(scenario, n_runs, decimate=1):

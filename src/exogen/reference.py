@@ -83,20 +83,27 @@ def closed_loop(mode, variant, t, s, P, on):
     s: [q1, q1dot, q2, q2dot] (+ [qhat1, what1, qhat2, what2] for hgo_do) (+ [z1, z2] with a DO).
     Outputs in the generated kernels' order: tau, tau_d, tauhat, tauhat_d, q1d, q1d_dot, q2d, q2d_dot.
     """
+    momentum = mode.endswith("_momentum")
+    mode = mode[:-len("_momentum")] if momentum else mode
     q1, q1dot, q2, q2dot = s[0], s[1], s[2], s[3]
     if mode == "hgo_do":
         qc1, wc1, qc2, wc2 = s[4], s[5], s[6], s[7]
     else:
         qc1, wc1, qc2, wc2 = q1, q1dot, q2, q2dot
     has_do = mode in ("do_full_state", "hgo_do")
-    if has_do:
+    Mc11, Mc12, Mc22, cc1, cc2, Gc1, Gc2 = model_terms(P, P.ctrl, variant, qc1, wc1, qc2, wc2)
+    if has_do and momentum:
+        z1, z2 = s[-2], s[-1]                                                  # xi, momentum integrator
+        r1 = P.alpha1 * (Mc11 * wc1 + Mc12 * wc2 - z1)                         # r = K (M w - xi)
+        r2 = P.alpha2 * (Mc12 * wc1 + Mc22 * wc2 - z2)
+        th1, th2 = solve(Mc11, Mc12, Mc22, r1, r2)                              # tauhat = Minv r
+    elif has_do:
         z1, z2 = s[-2], s[-1]
         th1, th2 = z1 + P.alpha1 * wc1, z2 + P.alpha2 * wc2                    # eq. 12
     else:
         th1 = th2 = 0.0 * q1
     qd1, qd1_dot, qd1_ddot = reference_signal(P, t, 1)
     qd2, qd2_dot, qd2_ddot = reference_signal(P, t, 2)
-    Mc11, Mc12, Mc22, cc1, cc2, Gc1, Gc2 = model_terms(P, P.ctrl, variant, qc1, wc1, qc2, wc2)
     if mode == "passive":
         tau1 = tau2 = 0.0 * q1
     elif mode == "driven":
@@ -118,8 +125,13 @@ def closed_loop(mode, variant, t, s, P, on):
             e1, e2 = qc1 - q1, qc2 - q2                                        # eq. 27, DESIGN.md 6
             d += [wc1 - 2 * P.theta1 * e1, Phi1 + P.beta * th1 - P.theta1**2 * e1,
                   wc2 - 2 * P.theta2 * e2, Phi2 + P.beta * th2 - P.theta2**2 * e2]
-        d += [-P.alpha1 * (z1 + P.alpha1 * wc1) - P.alpha1 * Phi1,             # eq. 12
-              -P.alpha2 * (z2 + P.alpha2 * wc2) - P.alpha2 * Phi2]
+        if momentum:
+            # xi_dot = u + C^T w - G + r, with C^T w = b sin q2 [0, w1 (w2 - w1)] for both variants
+            b = P.ctrl.m2 * P.ctrl.l1 * P.ctrl.d2 * P.sin(qc2)
+            d += [tau1 - Gc1 + r1, tau2 + b * wc1 * (wc2 - wc1) - Gc2 + r2]
+        else:
+            d += [-P.alpha1 * (z1 + P.alpha1 * wc1) - P.alpha1 * Phi1,             # eq. 12
+                  -P.alpha2 * (z2 + P.alpha2 * wc2) - P.alpha2 * Phi2]
     outputs = [tau1, tau2, td1, td2, th1, th2, Mc11 * th1 + Mc12 * th2, Mc12 * th1 + Mc22 * th2,  # eq. 17
                qd1, qd1_dot, qd2, qd2_dot]
     return d, outputs

@@ -16,7 +16,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ._core import PARAMS_DTYPE
+from ._core import PARAMS_DTYPE, kernel
 from .errors import ScenarioError
 
 N_JOINTS = 2
@@ -72,7 +72,9 @@ SCHEMA = {
                                     0.0, True, optional=True),
                    "discretization": Field("choice", "the embedded observers' integration over one sample",
                                            choices=("rk4", "euler")),
-                   "precision": Field("choice", "the embedded controller's floating type", choices=("double", "float"))},
+                   "precision": Field("choice", "the embedded controller's floating type", choices=("double", "float")),
+                   "do": Field("choice", "disturbance observer: eq. (12) in acceleration units, or the "
+                                         "generalized-momentum observer in torque units", choices=("acceleration", "momentum"))},
     "initial": {"x": Field("vector", "plant state [q1, q1dot, q2, q2dot]", size=2 * N_JOINTS),
                 "xhat": Field("vector", "HGO estimate [qhat1, what1, qhat2, what2]", size=2 * N_JOINTS)},
     "interaction": {"delay": Field("choice", "delay model of the foot force", choices=("taylor", "none")),
@@ -236,7 +238,8 @@ def _read(name_or_path):
 def _defaults():
     return {"name": "custom", "description": "", "mode": "nominal", "model": "lagrangian", "gains": "chen",
             "parameters": {}, "reference": {},
-            "controller": {"hgo_uses_tauhat": False, "discretization": "rk4", "precision": "double"},
+            "controller": {"hgo_uses_tauhat": False, "discretization": "rk4", "precision": "double",
+                           "do": "acceleration"},
             "initial": {"xhat": [0.0] * 2 * N_JOINTS}, "interaction": {"delay": "taylor"},
             "disturbance": {}, "simulation": {}}
 
@@ -295,8 +298,13 @@ class Scenario:
         return self.data["mode"]
 
     @property
+    def momentum(self):
+        """Does the DO run as the generalized-momentum observer (controller.do = "momentum")?"""
+        return self.has_do and self.data["controller"]["do"] == "momentum"
+
+    @property
     def kernel_mode(self):
-        return MODES[self.mode]
+        return MODES[self.mode] + ("_momentum" if self.momentum else "")
 
     @property
     def model(self):
@@ -381,6 +389,8 @@ class Scenario:
                 fail("controller.rate_hz", f"sample period 1/{rate:g} s is not a whole number of steps h = {h:g} s")
             if self.model != "lagrangian":
                 fail("controller.rate_hz", "the embedded controller uses the derived model: needs model = 'lagrangian'")
+            if c["do"] != "acceleration":
+                fail("controller.do", "the embedded controller has the acceleration-unit DO: needs do = 'acceleration'")
         elif self.data.get("sensor"):
             fail("sensor", "the sensor model applies to the sampled-data controller: set controller.rate_hz")
         sensor = self.data.get("sensor", {})
@@ -429,16 +439,26 @@ class Scenario:
         """The kernels' parameter record (exogen.PARAMS_DTYPE), a fresh copy."""
         return self._params.copy()
 
-    def initial_state(self):
-        """Closed-loop initial state: x, then xhat (hgo-do), then z = -alpha w (so tauhat(0) = 0)."""
+    def initial_state(self, params=None):
+        """Closed-loop initial state: x, then xhat (hgo-do), then the DO's state with a zero estimate.
+
+        That is z = -alpha w for the DO of eq. (12), xi = M(q) w for the
+        momentum observer, at the controller's (q, w) and model; params: a
+        record to take alpha and the model from (default: the scenario's).
+        """
+        p = self._params if params is None else params
         x = np.array(self.data["initial"]["x"])
         xhat = np.array(self.data["initial"]["xhat"])
-        alpha = np.array(self.data["controller"]["alpha"])
         if self.mode == "nominal":
             return x
-        if self.mode == "do-full-state":
-            return np.concatenate([x, -alpha * x[1::2]])
-        return np.concatenate([x, xhat, -alpha * xhat[1::2]])
+        xc = x if self.mode == "do-full-state" else xhat
+        if self.momentum:
+            own = p.copy()
+            own["plant"] = p["ctrl"]
+            obs = kernel(f"{self.model}_M", xc[0::2], own).reshape(N_JOINTS, N_JOINTS) @ xc[1::2]
+        else:
+            obs = -p["alpha"] * xc[1::2]
+        return np.concatenate([x, obs] if self.mode == "do-full-state" else [x, xhat, obs])
 
     def replace(self, overrides):
         """A new Scenario with overrides ('section.key=value' strings or a dict) applied."""
