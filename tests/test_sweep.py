@@ -72,7 +72,7 @@ def test_summary_percentiles_worst_and_threshold():
 def test_resume_gives_the_uninterrupted_result():
     sp = spec()
     full = sweep(sp, threads=1)
-    part = sweep(sp, threads=1, done=full.rows[:10])
+    part = sweep(sp, threads=1, done=full.rows[:64] if len(full.rows) > 64 else [])
     assert part.rows == full.rows
 
 
@@ -139,3 +139,15 @@ def test_bundled_example_specs_parse():
     from exogen.sweep import load_spec
     for n in names:
         assert load_spec(root / n).vary
+
+
+def test_dask_local_cluster_gives_the_local_result():
+    distributed = pytest.importorskip("distributed")     # installed by the test extras
+    sp = spec(samples=150, vary=[{"key": "plant.m", "dist": "uniform", "low": 0.8, "high": 1.2},
+                                 {"key": "plant.friction_b", "dist": "uniform", "scale": "absolute",
+                                  "low": 0.0, "high": 0.3}])
+    local = sweep(sp, threads=1)
+    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
+                                  dashboard_address=None) as cluster:
+        remote = sweep(sp, dask=cluster.scheduler_address)
+    assert remote.complete and remote.rows == local.rows

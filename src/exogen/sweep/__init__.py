@@ -35,7 +35,7 @@ import numpy as np
 from ..batch import simulate_batch
 from ..errors import ScenarioError
 from ..output import atomic_dir
-from ..scenario import SCHEMA, load_scenario
+from ..scenario import FRICTION_DEFAULTS, SCHEMA, load_scenario
 
 SPEC_KEYS = {"base", "set", "samples", "seed", "threshold", "vary", "name", "description"}
 VARY_KEYS = {"key", "dist", "scale", "low", "high", "mean", "std", "values"}
@@ -157,15 +157,19 @@ def load_spec(path):
     return parse_spec(doc, str(p))
 
 
-def _base_value(spec, key):
-    """The base scenario's value of key (a plant key falls back to [parameters])."""
-    section, sub = key.split(".")
+def _base_value(spec, v):
+    """The base scenario's value of v.key: a plant key falls back to [parameters] or the friction
+    defaults; with scale = "absolute" a key the base lacks takes its shape from the schema."""
+    section, sub = v.key.split(".")
     data = spec.base.data
     if sub in data.get(section, {}):
         return data[section][sub]
-    if section == "plant":
-        return data["parameters"][sub]
-    raise ScenarioError(f"sweep: {key}: the base scenario has no value to vary")
+    if section == "plant" and (sub in data["parameters"] or sub in FRICTION_DEFAULTS):
+        return data["parameters"].get(sub, FRICTION_DEFAULTS.get(sub))
+    if v.scale == "absolute":
+        f = SCHEMA[section][sub]
+        return {"number": 0.0, "matrix": [[0.0, 0.0] for _ in range(f.size)]}.get(f.kind, [0.0] * f.size)
+    raise ScenarioError(f"sweep: {v.key}: the base scenario has no value to scale; use scale = \"absolute\"")
 
 
 def draws(spec):
@@ -179,13 +183,13 @@ def draws(spec):
         for _ in range(spec.samples):
             sample = {}
             for v, x in zip(grids, point):
-                sample[v.key] = _apply(v, _base_value(spec, v.key), lambda shape, x=x: np.full(shape, x))
+                sample[v.key] = _apply(v, _base_value(spec, v), lambda shape, x=x: np.full(shape, x))
             for v in randoms:
                 if v.dist == "uniform":
                     gen = lambda shape, v=v: rng.uniform(v.low, v.high, shape)   # noqa: E731
                 else:
                     gen = lambda shape, v=v: rng.normal(v.mean, v.std, shape)    # noqa: E731
-                sample[v.key] = _apply(v, _base_value(spec, v.key), gen)
+                sample[v.key] = _apply(v, _base_value(spec, v), gen)
             out.append(sample)
     return out
 
@@ -236,59 +240,97 @@ def _summary(spec, rows, elapsed):
     return out
 
 
-def sweep(spec, threads=None, chunk=None, done=None, progress=False, simd=True):
+def run_chunk(base, ids, inputs, threads=1, simd=True):
+    """Rows of samples ids (with their inputs) on the base scenario: validated, then one batch.
+
+    A pure function of its arguments, so that a dask worker computes what a
+    local run computes.
+    """
+    scs, rows = {}, {}
+    for i, sample in zip(ids, inputs):
+        row = {"sample": i}
+        for key, value in sample.items():
+            row.update(_flat(key, value))
+        try:
+            scs[i] = base.replace(_nest(sample))
+            row["status"] = "ok"
+        except ScenarioError as e:
+            row.update(status="invalid", error=str(e))
+        rows[i] = row
+    run_ids = [i for i in ids if i in scs]
+    if run_ids:
+        params = np.concatenate([scs[i].params()[None] for i in run_ids])
+        x0 = np.stack([scs[i].initial_state() for i in run_ids])
+        b = simulate_batch(base, params, threads=threads, x0=x0, simd=simd)
+        for k, i in enumerate(run_ids):
+            r = rows[i]
+            for m in METRICS:
+                r[f"{m}1"], r[f"{m}2"] = (float(v) for v in getattr(b, m)[k])
+            if b.diverged[k]:
+                r.update(status="diverged", t_diverged=float(b.t_diverged[k]))
+    return [rows[i] for i in ids]
+
+
+def chunks(n, todo):
+    """Fixed blocks of sample indices (their size depends on n only), restricted to todo."""
+    size = max(64, min(4096, n // 20 + 1))
+    todo = set(todo)
+    out = []
+    for lo in range(0, n, size):
+        ids = [i for i in range(lo, min(lo + size, n)) if i in todo]
+        if ids:
+            out.append(ids)
+    return out
+
+
+def sweep(spec, threads=None, done=None, progress=False, simd=True, dask=None):
     """Run a Spec (or a path to one): returns a SweepResult.
 
     threads: batch threads (None: all cores). done: rows already finished (to
-    resume); they are kept and not run again. A KeyboardInterrupt between
-    chunks returns what finished, with complete=False.
+    resume); they are kept and not run again. dask: a dask.distributed
+    scheduler address or Client; chunks of samples then run on its workers,
+    with the same results as locally. A KeyboardInterrupt returns what
+    finished, with complete=False.
     """
     if not isinstance(spec, Spec):
         spec = load_spec(spec)
     inputs = draws(spec)
     rows = {r["sample"]: r for r in (done or [])}
-    todo = [i for i in range(len(inputs)) if i not in rows]
+    blocks = chunks(len(inputs), [i for i in range(len(inputs)) if i not in rows])
     threads = os.cpu_count() if threads is None else threads
-    chunk = chunk or max(64, min(4096, len(todo) // 20 + 1))
     bar = None
     if progress:
         from tqdm import tqdm
         bar = tqdm(total=len(inputs), initial=len(rows), unit="run", desc=spec.name)
     start = time.perf_counter()
     complete = True
+    client = futures = None
     try:
-        for lo in range(0, len(todo), chunk):
-            ids = todo[lo:lo + chunk]
-            scs, fresh = {}, {}
-            for i in ids:
-                row = {"sample": i}
-                for key, value in inputs[i].items():
-                    row.update(_flat(key, value))
-                try:
-                    scs[i] = spec.base.replace(_nest(inputs[i]))
-                    row["status"] = "ok"
-                except ScenarioError as e:
-                    row.update(status="invalid", error=str(e))
-                fresh[i] = row
-            run_ids = [i for i in ids if i in scs]
-            if run_ids:
-                params = np.concatenate([scs[i].params()[None] for i in run_ids])
-                x0 = np.stack([scs[i].initial_state() for i in run_ids])
-                b = simulate_batch(spec.base, params, threads=threads, x0=x0, simd=simd)
-                for k, i in enumerate(run_ids):
-                    r = fresh[i]
-                    for m in METRICS:
-                        r[f"{m}1"], r[f"{m}2"] = (float(v) for v in getattr(b, m)[k])
-                    if b.diverged[k]:
-                        r.update(status="diverged", t_diverged=float(b.t_diverged[k]))
-            rows.update(fresh)          # a chunk counts once its batch has run
-            if bar is not None:
-                bar.update(len(ids))
+        if dask is None:
+            for ids in blocks:
+                rows.update((r["sample"], r) for r in run_chunk(spec.base, ids, [inputs[i] for i in ids], threads,
+                                                                  simd))
+                if bar is not None:
+                    bar.update(len(ids))
+        else:
+            from distributed import Client, as_completed
+            client = dask if isinstance(dask, Client) else Client(dask)
+            futures = [client.submit(run_chunk, spec.base, ids, [inputs[i] for i in ids], 1, simd, pure=False)
+                       for ids in blocks]
+            for fut in as_completed(futures):
+                done_rows = fut.result()
+                rows.update((r["sample"], r) for r in done_rows)
+                if bar is not None:
+                    bar.update(len(done_rows))
     except KeyboardInterrupt:
         complete = False
+        if futures:
+            client.cancel(futures)
     finally:
         if bar is not None:
             bar.close()
+        if client is not None and client is not dask:
+            client.close()
     ordered = [rows[i] for i in sorted(rows)]
     return SweepResult(ordered, _summary(spec, ordered, time.perf_counter() - start),
                        complete and len(ordered) == len(inputs))

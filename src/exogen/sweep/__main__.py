@@ -23,6 +23,7 @@ def main(argv=None):
     ap.add_argument("--force", action="store_true", help="replace an existing DIR/NAME")
     ap.add_argument("--resume", action="store_true", help="keep the finished samples of DIR/NAME, run the rest")
     ap.add_argument("--plot", action="store_true", help="also write histograms (and a heatmap for 2-D grids)")
+    ap.add_argument("--dask", metavar="ADDRESS", help="run chunks on a dask.distributed scheduler (exogen[dask])")
     ap.add_argument("--quiet", action="store_true", help="no progress bar or summary")
     args = ap.parse_args(argv)
 
@@ -46,7 +47,12 @@ def main(argv=None):
         return fail(f"{target} exists; pass --force to replace it or --resume to continue it")
     if args.plot and not plot.available():
         return fail(plot.INSTALL_HINT)
-    result = sweep(spec, threads=args.threads, done=done, progress=not args.quiet)
+    if args.dask:
+        try:
+            import distributed  # noqa: F401
+        except ImportError:
+            return fail("--dask needs dask.distributed: pip install 'exogen[dask]'")
+    result = sweep(spec, threads=args.threads, done=done, progress=not args.quiet, dask=args.dask)
     figs = plot.sweep_figures(result, spec) if args.plot else None
     write(target, spec, result, force=True, figures=figs)
     s = result.summary
