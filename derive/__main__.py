@@ -39,12 +39,13 @@ def main(argv=None):
     start = time.perf_counter()
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
-    blocks, loops = all_kernels()
+    blocks, loops, delayed = all_kernels()
     c = CGenerator()
     files = {"exo_params.h": c.params_header(MODEL_FIELDS, PARAM_FIELDS)}
     stats = []
     for stem, what, kernels in [("exo_model", "Model, interaction, observer and controller kernels.", blocks),
-                                ("exo_closed_loop", "Closed-loop right-hand sides and recorded outputs.", loops)]:
+                                ("exo_closed_loop", "Closed-loop right-hand sides and recorded outputs.",
+                                 loops + delayed)]:
         header, source, st = c.module(what, stem, kernels)
         files[f"{stem}.h"], files[f"{stem}.c"] = header, source
         stats += st
@@ -53,7 +54,8 @@ def main(argv=None):
     files["exo_lanes.h"], files["exo_lanes.c"] = header, source
     stats += st
     files["exo_kernels.pxi"] = CythonGenerator().pxi(MODEL_FIELDS, PARAM_FIELDS,
-                                                     [("exo_model", blocks), ("exo_closed_loop", loops)], MODES)
+                                                     [("exo_model", blocks), ("exo_closed_loop", loops + delayed)],
+                                                     MODES)
     files["exo_lanes.pxi"] = CythonGenerator().lanes_pxi(loops)
     ctrl = controller_kernels()
     files.update(ControllerGenerator("exo").files("exo_controller", ctrl))

@@ -91,6 +91,8 @@ class CGenerator:
         "block": [("in", "const double *"), ("p", "const exo_params *"), ("out", "double *")],
         "loop": [("t", "double"), ("state", "const double *"), ("p", "const exo_params *"),
                  ("dist_on", "int"), ("out", "double *")],
+        "delayed": [("t", "double"), ("state", "const double *"), ("p", "const exo_params *"),
+                    ("dist_on", "int"), ("qdel", "const double *"), ("out", "double *")],
         # structure of arrays, EXO_LANES runs side by side: x[i] of lane l at x[i * EXO_LANES + l]
         "lanes": [("t", "double"), ("state", "const double *restrict"), ("p", "const double *restrict"),
                   ("dist_on", "const double *restrict"), ("out", "double *restrict")],
@@ -195,7 +197,7 @@ class CGenerator:
 
     def _doc(self, k):
         ins = ", ".join(k.in_names) if k.in_names else ""
-        where = "state" if k.signature == "loop" else "in"
+        where = "state" if k.signature in ("loop", "delayed") else "in"
         return (f"/* {k.doc}\n"
                 f" *   {where}[{k.n_in}]: {ins}\n"
                 f" *   out[{k.n_out}]: {', '.join(k.out_names)}\n"

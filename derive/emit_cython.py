@@ -5,7 +5,9 @@ kernels by hand: adding a kernel to derive/kernels.py is enough.
 """
 GENERATED_BY = "derive/ (python -m derive, `make derive`)"
 
-SIG = {"lanes": "double t, const double *state, const double *p, const double *dist_on, double *out",
+SIG = {"delayed": "double t, const double *state, const exo_params *p, int dist_on, const double *qdel, "
+                  "double *out",
+       "lanes": "double t, const double *state, const double *p, const double *dist_on, double *out",
        "block": "const double *inp, const exo_params *p, double *out",
        "loop": "double t, const double *state, const exo_params *p, int dist_on, double *out"}
 
@@ -45,13 +47,16 @@ class CythonGenerator:
             out.append(f'cdef extern from "{stem}.h" nogil:')
             out += [f"    void {p}{k.name}({SIG[k.signature]})" for k in kernels]
             out.append("")
-        out += ["ctypedef void (*block_fn)(const double *, const exo_params *, double *) noexcept nogil",
+        out += ["ctypedef void (*delayed_fn)(double, const double *, const exo_params *, int, const double *, "
+                "double *) noexcept nogil",
+                "ctypedef void (*block_fn)(const double *, const exo_params *, double *) noexcept nogil",
                 "ctypedef void (*loop_fn)(double, const double *, const exo_params *, int, double *) noexcept nogil",
                 "", "MODEL_FIELDS = [", self._layout(model_fields), "]",
                 "PARAM_FIELDS = [", self._layout(param_fields), "]", "",
                 "#: block kernels: name -> (input names, output names, doc)", "BLOCKS = {"]
         blocks = [k for _, ks in modules for k in ks if k.signature == "block"]
         loops = [k for _, ks in modules for k in ks if k.signature == "loop"]
+        delayed = [k for _, ks in modules for k in ks if k.signature == "delayed"]
         out += [f"    {k.name!r}: ({tuple(k.in_names)!r}, {tuple(k.out_names)!r}, {k.doc!r})," for k in blocks]
         out += ["}", "", "#: closed loops: mode -> state names", "MODES = {"]
         rhs = {k.name.split("_", 1)[1].rsplit("_", 1)[0]: k for k in loops if k.name.startswith("rhs_")}
@@ -62,6 +67,8 @@ class CythonGenerator:
         out += [f"    if name == {k.name!r}:\n        return {p}{k.name}" for k in blocks]
         out += ["    return NULL", "", "cdef loop_fn loop_pointer(str name):"]
         out += [f"    if name == {k.name!r}:\n        return {p}{k.name}" for k in loops]
+        out += ["    return NULL", "", "cdef delayed_fn delayed_pointer(str name):"]
+        out += [f"    if name == {k.name!r}:\n        return {p}{k.name}" for k in delayed]
         out += ["    return NULL", ""]
         return "\n".join(out)
 

@@ -268,13 +268,15 @@ OUTPUT_NAMES = [*[f"tau{i + 1}" for i in range(N)], *[f"tau_d{i + 1}" for i in r
                 *interleave([f"q{i + 1}d" for i in range(N)], [f"q{i + 1}d_dot" for i in range(N)])]
 
 
-def closed_loop(mode, variant, extended=False):
+def closed_loop(mode, variant, extended=False, delayed=False):
     """Right-hand side and recorded outputs of one closed loop (DESIGN.md sections 3-6).
 
     extended: with the plant's unmodelled friction and the actuator limit
     (kernels rhsx_, recordx_); without, the ideal plant and actuator (rhs_,
     record_), which the loops use whenever a run has neither, since the limit
     costs the observers an inverse of M.
+    delayed: the interaction force from the true delayed angles q_i(t - r_ij),
+    an input array qdel[i][j] (kernels rhsd_, recordd_; DESIGN.md section 3).
     """
     names = state_layout(mode)
     momentum = mode.endswith("_momentum")
@@ -322,7 +324,11 @@ def closed_loop(mode, variant, extended=False):
         else:
             tau = applied = tau_cmd
             unclip = {}
-    tau_d = interaction.tau_d(plant.J, interaction.force_taylor(IP, q, qdot), IP, ON)
+    if delayed:
+        F = interaction.force_delayed(IP, interaction.delayed_symbols(N))
+    else:
+        F = interaction.force_taylor(IP, q, qdot)
+    tau_d = interaction.tau_d(plant.J, F, IP, ON)
     qddot = plant.Minv * (applied + tau_d - plant.c - plant.G - (friction(qdot) if extended else zero))
     rhs = interleave(qdot, qddot)
     if mode == "driven":
@@ -352,6 +358,8 @@ def closed_loop(mode, variant, extended=False):
     if momentum:
         outputs = [sp.sympify(e).xreplace(unclip).xreplace(r_of).xreplace(unclip) for e in outputs]
     loads = {**PARAM_LOADS, **in_loads("state", list(s)), T: "t", ON: "dist_on"}
+    if delayed:
+        loads.update(in_loads("qdel", flat(interaction.delayed_symbols(N))))
     cite = {"passive": "the plant alone, tau = 0 (eq. 1)",
             "driven": "the plant with a held torque u (a sampled-data controller's zero-order hold)",
             "nominal": "section 6.1: flatness law (18-19) without DO",
@@ -360,11 +368,14 @@ def closed_loop(mode, variant, extended=False):
             "do_full_state_momentum": "beyond the paper: momentum DO, full state",
             "hgo_do_momentum": "beyond the paper: HGO (27) -> momentum DO -> flatness law"}[mode]
     x, what = ("x", ", with plant friction and actuator limit") if extended else ("", "")
+    if delayed:
+        x, what = "d", ", interaction force from the delayed angles qdel[i][j] = q_i(t - r_ij)"
+    sig = "delayed" if delayed else "loop"
     return [
-        Kernel(f"rhs{x}_{mode}_{variant}", f"closed-loop state derivative{what}, {cite}", "loop", loads, rhs,
+        Kernel(f"rhs{x}_{mode}_{variant}", f"closed-loop state derivative{what}, {cite}", sig, loads, rhs,
                [f"d{nm}" for nm in names], names),
         Kernel(f"record{x}_{mode}_{variant}", f"state derivative, then the recorded outputs{what}, {cite}",
-               "loop", loads, rhs + outputs, [f"d{nm}" for nm in names] + OUTPUT_NAMES, names),
+               sig, loads, rhs + outputs, [f"d{nm}" for nm in names] + OUTPUT_NAMES, names),
     ]
 
 
@@ -372,4 +383,9 @@ def all_kernels():
     """Building blocks and closed loops, in emission order."""
     blocks = [k for v in VARIANTS for k in block_kernels(v)]
     loops = [k for ext in (False, True) for mode in MODES for v in VARIANTS for k in closed_loop(mode, v, ext)]
-    return blocks, loops
+    delayed = [k for mode in DELAY_MODES for v in VARIANTS for k in closed_loop(mode, v, delayed=True)]
+    return blocks, loops, delayed
+
+
+#: closed loops with exact delays (the paper's three, ideal plant)
+DELAY_MODES = ("nominal", "do_full_state", "hgo_do")

@@ -65,5 +65,17 @@ void exo_rhsx_hgo_do_momentum_lagrangian(double t, const double * state, const e
 void exo_recordx_hgo_do_momentum_lagrangian(double t, const double * state, const exo_params * p, int dist_on, double * out);
 void exo_rhsx_hgo_do_momentum_paper(double t, const double * state, const exo_params * p, int dist_on, double * out);
 void exo_recordx_hgo_do_momentum_paper(double t, const double * state, const exo_params * p, int dist_on, double * out);
+void exo_rhsd_nominal_lagrangian(double t, const double * state, const exo_params * p, int dist_on, const double * qdel, double * out);
+void exo_recordd_nominal_lagrangian(double t, const double * state, const exo_params * p, int dist_on, const double * qdel, double * out);
+void exo_rhsd_nominal_paper(double t, const double * state, const exo_params * p, int dist_on, const double * qdel, double * out);
+void exo_recordd_nominal_paper(double t, const double * state, const exo_params * p, int dist_on, const double * qdel, double * out);
+void exo_rhsd_do_full_state_lagrangian(double t, const double * state, const exo_params * p, int dist_on, const double * qdel, double * out);
+void exo_recordd_do_full_state_lagrangian(double t, const double * state, const exo_params * p, int dist_on, const double * qdel, double * out);
+void exo_rhsd_do_full_state_paper(double t, const double * state, const exo_params * p, int dist_on, const double * qdel, double * out);
+void exo_recordd_do_full_state_paper(double t, const double * state, const exo_params * p, int dist_on, const double * qdel, double * out);
+void exo_rhsd_hgo_do_lagrangian(double t, const double * state, const exo_params * p, int dist_on, const double * qdel, double * out);
+void exo_recordd_hgo_do_lagrangian(double t, const double * state, const exo_params * p, int dist_on, const double * qdel, double * out);
+void exo_rhsd_hgo_do_paper(double t, const double * state, const exo_params * p, int dist_on, const double * qdel, double * out);
+void exo_recordd_hgo_do_paper(double t, const double * state, const exo_params * p, int dist_on, const double * qdel, double * out);
 
 #endif

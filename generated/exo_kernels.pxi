@@ -114,7 +114,20 @@ cdef extern from "exo_closed_loop.h" nogil:
     void exo_recordx_hgo_do_momentum_lagrangian(double t, const double *state, const exo_params *p, int dist_on, double *out)
     void exo_rhsx_hgo_do_momentum_paper(double t, const double *state, const exo_params *p, int dist_on, double *out)
     void exo_recordx_hgo_do_momentum_paper(double t, const double *state, const exo_params *p, int dist_on, double *out)
+    void exo_rhsd_nominal_lagrangian(double t, const double *state, const exo_params *p, int dist_on, const double *qdel, double *out)
+    void exo_recordd_nominal_lagrangian(double t, const double *state, const exo_params *p, int dist_on, const double *qdel, double *out)
+    void exo_rhsd_nominal_paper(double t, const double *state, const exo_params *p, int dist_on, const double *qdel, double *out)
+    void exo_recordd_nominal_paper(double t, const double *state, const exo_params *p, int dist_on, const double *qdel, double *out)
+    void exo_rhsd_do_full_state_lagrangian(double t, const double *state, const exo_params *p, int dist_on, const double *qdel, double *out)
+    void exo_recordd_do_full_state_lagrangian(double t, const double *state, const exo_params *p, int dist_on, const double *qdel, double *out)
+    void exo_rhsd_do_full_state_paper(double t, const double *state, const exo_params *p, int dist_on, const double *qdel, double *out)
+    void exo_recordd_do_full_state_paper(double t, const double *state, const exo_params *p, int dist_on, const double *qdel, double *out)
+    void exo_rhsd_hgo_do_lagrangian(double t, const double *state, const exo_params *p, int dist_on, const double *qdel, double *out)
+    void exo_recordd_hgo_do_lagrangian(double t, const double *state, const exo_params *p, int dist_on, const double *qdel, double *out)
+    void exo_rhsd_hgo_do_paper(double t, const double *state, const exo_params *p, int dist_on, const double *qdel, double *out)
+    void exo_recordd_hgo_do_paper(double t, const double *state, const exo_params *p, int dist_on, const double *qdel, double *out)
 
+ctypedef void (*delayed_fn)(double, const double *, const exo_params *, int, const double *, double *) noexcept nogil
 ctypedef void (*block_fn)(const double *, const exo_params *, double *) noexcept nogil
 ctypedef void (*loop_fn)(double, const double *, const exo_params *, int, double *) noexcept nogil
 
@@ -359,4 +372,31 @@ cdef loop_fn loop_pointer(str name):
         return exo_rhsx_hgo_do_momentum_paper
     if name == 'recordx_hgo_do_momentum_paper':
         return exo_recordx_hgo_do_momentum_paper
+    return NULL
+
+cdef delayed_fn delayed_pointer(str name):
+    if name == 'rhsd_nominal_lagrangian':
+        return exo_rhsd_nominal_lagrangian
+    if name == 'recordd_nominal_lagrangian':
+        return exo_recordd_nominal_lagrangian
+    if name == 'rhsd_nominal_paper':
+        return exo_rhsd_nominal_paper
+    if name == 'recordd_nominal_paper':
+        return exo_recordd_nominal_paper
+    if name == 'rhsd_do_full_state_lagrangian':
+        return exo_rhsd_do_full_state_lagrangian
+    if name == 'recordd_do_full_state_lagrangian':
+        return exo_recordd_do_full_state_lagrangian
+    if name == 'rhsd_do_full_state_paper':
+        return exo_rhsd_do_full_state_paper
+    if name == 'recordd_do_full_state_paper':
+        return exo_recordd_do_full_state_paper
+    if name == 'rhsd_hgo_do_lagrangian':
+        return exo_rhsd_hgo_do_lagrangian
+    if name == 'recordd_hgo_do_lagrangian':
+        return exo_recordd_hgo_do_lagrangian
+    if name == 'rhsd_hgo_do_paper':
+        return exo_rhsd_hgo_do_paper
+    if name == 'recordd_hgo_do_paper':
+        return exo_recordd_hgo_do_paper
     return NULL

@@ -15,7 +15,7 @@ from derive.kernels import all_kernels
 from conftest import random_params
 
 ROOT = Path(__file__).resolve().parents[1]
-BLOCKS, LOOPS = all_kernels()
+BLOCKS, LOOPS, DELAYED = all_kernels()
 N_POINTS = 1000
 
 
@@ -83,6 +83,22 @@ def test_loop_kernel_equals_its_sympy_expression(kernel, rng):
     compiled = np.array([exogen.loop_kernel(kernel.name, ts[i], states[i], params[i], int(ons[i]))
                          for i in range(N_POINTS)])
     assert_close(compiled, evaluate_sympy(kernel, params, states, ts, ons.astype(float)), kernel.name)
+
+
+@pytest.mark.parametrize("kernel", DELAYED, ids=lambda k: k.name)
+def test_delayed_kernel_equals_its_sympy_expression(kernel, rng):
+    n = len(kernel.in_names)
+    states = random_inputs(rng, kernel.in_names, N_POINTS)
+    qdel = rng.uniform(-np.pi, np.pi, (N_POINTS, 4))
+    ts, ons = rng.uniform(0, 30, N_POINTS), rng.integers(0, 2, N_POINTS)
+    params = np.array([random_params(rng) for _ in range(N_POINTS)])
+    compiled = np.array([_core.delayed_kernel(kernel.name, ts[i], states[i], qdel[i], params[i], int(ons[i]))
+                         for i in range(N_POINTS)])
+    both = np.hstack([states, qdel])
+    loads = {s: (f"state[{int(a[5:-1]) + n}]" if a.startswith("qdel[") else a) for s, a in kernel.loads.items()}
+    shifted = type(kernel)(kernel.name, kernel.doc, kernel.signature, loads, kernel.outputs, kernel.out_names,
+                           kernel.in_names)
+    assert_close(compiled, evaluate_sympy(shifted, params, both, ts, ons.astype(float)), kernel.name)
 
 
 def test_M_positive_definite_at_random_states(rng):

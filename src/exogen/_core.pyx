@@ -149,6 +149,26 @@ def loop_kernel(str name, double t, state, params, int dist_on):
     return result
 
 
+def delayed_kernel(str name, double t, state, qdel, params, int dist_on):
+    """Evaluate an exact-delay kernel (rhsd_/recordd_MODE_VARIANT); qdel[2 i + j] = q_i(t - r_ij)."""
+    cdef delayed_fn f = delayed_pointer(name)
+    if f == NULL:
+        raise KeyError(f"no exact-delay kernel {name!r}")
+    mode = name.split("_", 1)[1].rsplit("_", 1)[0]
+    n_state = len(MODES[mode])
+    cdef double[::1] x = np.ascontiguousarray(state, dtype=np.float64).reshape(-1)
+    cdef double[::1] d = np.ascontiguousarray(qdel, dtype=np.float64).reshape(-1)
+    if x.shape[0] != n_state or d.shape[0] != 4:
+        raise ValueError(f"{name} takes {n_state} states and 4 delayed angles")
+    cdef exo_params p
+    _load_params(params, &p)
+    result = np.empty(n_state + (N_OUTPUTS if name.startswith("recordd_") else 0))
+    cdef double[::1] out = result
+    with nogil:
+        f(t, &x[0], &p, dist_on, &d[0], &out[0])
+    return result
+
+
 def run(str mode, str variant, params, x0, double h, long n_steps, long decimate, long k_on):
     """Integrate n_steps of RK4 from x0, storing every decimate-th step.
 
@@ -523,3 +543,115 @@ def run_sampled(str variant, params, dict ctrl, bint single, x0, s0, double h, l
     n = k + 1
     bad = None if bad_k < 0 else (bad_k * h, np.array([X[0], X[1], X[2], X[3]]))
     return t_arr[:n], states[:n], outputs[:n], log[:n], n, bad
+
+
+# --- exact delays: the interaction force from the simulated history (interaction.delay = "exact") ---
+
+cdef inline double _hermite(const double *Q, const double *W, int i, long k, double h, double s,
+                            double q0) noexcept nogil:
+    """q_i(s) from the stored steps 0..k: cubic Hermite from q and qdot; q_i(0) before t = 0.
+
+    A time past step k (a delay shorter than the stage offset) reads step k.
+    """
+    if s <= 0.0:
+        return q0
+    cdef long m = <long>floor(s / h)
+    if m >= k:
+        return Q[2 * k + i]
+    cdef double th = s / h - m
+    cdef double th2 = th * th, th3 = th2 * th
+    return ((2 * th3 - 3 * th2 + 1) * Q[2 * m + i] + (th3 - 2 * th2 + th) * h * W[2 * m + i]
+            + (-2 * th3 + 3 * th2) * Q[2 * m + 2 + i] + (th3 - th2) * h * W[2 * m + 2 + i])
+
+
+cdef inline void _delayed(const double *Q, const double *W, long k, double h, double t, const exo_params *p,
+                          const double *x0, double *qdel) noexcept nogil:
+    """qdel[2 i + j] = q_i(t - r_ij) from the history."""
+    cdef int i, j
+    for i in range(2):
+        for j in range(2):
+            qdel[2 * i + j] = _hermite(Q, W, i, k, h, t - p.r[i][j], x0[2 * i])
+
+
+def run_delayed(str mode, str variant, params, x0, double h, long n_steps, long decimate, long k_on):
+    """`run` with the interaction force from the true delayed angles (history interpolated in each stage)."""
+    cdef delayed_fn f = delayed_pointer(f"rhsd_{mode}_{variant}")
+    cdef delayed_fn rec = delayed_pointer(f"recordd_{mode}_{variant}")
+    if f == NULL or rec == NULL:
+        raise KeyError(f"no exact-delay kernels for {mode!r}, {variant!r}")
+    cdef exo_params p
+    _load_params(params, &p)
+    cdef int n = len(MODES[mode])
+    cdef double[::1] x = np.array(x0, dtype=np.float64).reshape(-1)
+    if x.shape[0] != n:
+        raise ValueError(f"mode {mode!r} has {n} states, got {x.shape[0]}")
+    if n_steps < 1 or decimate < 1:
+        raise ValueError("n_steps and decimate must be >= 1")
+    cdef long n_samples = n_steps // decimate + 1
+    t_arr = np.empty(n_samples)
+    states = np.empty((n_samples, n))
+    outputs = np.empty((n_samples, N_OUT))
+    hist_q = np.empty((n_steps + 1, 2))
+    hist_w = np.empty((n_steps + 1, 2))
+    cdef double[::1] tv = t_arr
+    cdef double[:, ::1] xs = states
+    cdef double[:, ::1] ys = outputs
+    cdef double[:, ::1] hq = hist_q
+    cdef double[:, ::1] hw = hist_w
+    cdef double xinit[4]
+    cdef double qdel[4]
+    cdef double *work = <double *>malloc((5 * n + N_OUT) * sizeof(double))
+    if work == NULL:
+        raise MemoryError()
+    cdef double *k1 = work
+    cdef double *k2 = work + n + N_OUT
+    cdef double *k3 = k2 + n
+    cdef double *k4 = k3 + n
+    cdef double *st = k4 + n
+    cdef long k = 0, s = 0, bad_k = -1
+    cdef int i, j, on, finite
+    cdef double t, half = 0.5 * h
+    for i in range(4):
+        xinit[i] = x[i]
+    with nogil:
+        while True:
+            t = k * h
+            on = k >= k_on
+            for i in range(2):
+                hq[k, i] = x[2 * i]
+                hw[k, i] = x[2 * i + 1]
+            if k % decimate == 0:
+                tv[s] = t
+                for i in range(n):
+                    xs[s, i] = x[i]
+            _delayed(&hq[0, 0], &hw[0, 0], k, h, t, &p, xinit, qdel)
+            rec(t, &x[0], &p, on, qdel, work)
+            if k % decimate == 0:
+                for j in range(N_OUT):
+                    ys[s, j] = work[n + j]
+                s += 1
+            if k == n_steps:
+                break
+            for i in range(n):
+                st[i] = x[i] + half * k1[i]
+            _delayed(&hq[0, 0], &hw[0, 0], k, h, t + half, &p, xinit, qdel)
+            f(t + half, st, &p, on, qdel, k2)
+            for i in range(n):
+                st[i] = x[i] + half * k2[i]
+            f(t + half, st, &p, on, qdel, k3)
+            for i in range(n):
+                st[i] = x[i] + h * k3[i]
+            _delayed(&hq[0, 0], &hw[0, 0], k, h, t + h, &p, xinit, qdel)
+            f(t + h, st, &p, on, qdel, k4)
+            finite = 1
+            for i in range(n):
+                x[i] = x[i] + (h / 6.0) * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i])
+                if not isfinite(x[i]):
+                    finite = 0
+            if not finite:
+                bad_k = k + 1
+                break
+            k += 1
+    free(work)
+    bad = None if bad_k < 0 else (bad_k * h, np.asarray(x).copy())
+    return t_arr[:s], states[:s], outputs[:s], s, bad

@@ -72,6 +72,8 @@ def simulate_batch(scenario, params, threads=1, trajectories=False, decimate=1, 
         raise ValueError(f"threads must be >= 1, got {threads}")
     if decimate < 1:
         raise ValueError(f"decimate must be >= 1, got {decimate}")
+    if scenario.data["interaction"]["delay"] == "exact":
+        raise ValueError("simulate_batch runs the Taylor or no delay; interaction.delay = 'exact' runs in simulate()")
     n = len(params)
     x = np.ascontiguousarray(initial_states(scenario, params) if x0 is None else np.array(x0, dtype=float))
     met = np.zeros((n, 12))

@@ -77,7 +77,9 @@ SCHEMA = {
                                          "generalized-momentum observer in torque units", choices=("acceleration", "momentum"))},
     "initial": {"x": Field("vector", "plant state [q1, q1dot, q2, q2dot]", size=2 * N_JOINTS),
                 "xhat": Field("vector", "HGO estimate [qhat1, what1, qhat2, what2]", size=2 * N_JOINTS)},
-    "interaction": {"delay": Field("choice", "delay model of the foot force", choices=("taylor", "none")),
+    "interaction": {"delay": Field("choice", "delay model of the foot force: first-order Taylor (eq. 7-8), "
+                                             "the exact delayed angles from the history, or none (r = 0)",
+                                   choices=("taylor", "exact", "none")),
                     "k": Field("matrix", "k[i][j]: stiffness of joint i's angle in force j (x, y) [N/rad]"),
                     "r": Field("matrix", "r[i][j]: delay of joint i's angle in force j [s]", 0.0)},
     "disturbance": {"tau_load": Field("joints", "load torque step [N m]"),
@@ -393,6 +395,11 @@ class Scenario:
                 fail("controller.do", "the embedded controller has the acceleration-unit DO: needs do = 'acceleration'")
         elif self.data.get("sensor"):
             fail("sensor", "the sensor model applies to the sampled-data controller: set controller.rate_hz")
+        if self.data["interaction"]["delay"] == "exact":
+            if rate is not None or c["do"] != "acceleration" or self._params_extended():
+                fail("interaction.delay", "'exact' runs the ideal plant and actuator with the acceleration DO and "
+                                          "the continuous controller: no [plant] friction, [actuator], "
+                                          "controller.do = 'momentum' or controller.rate_hz with it")
         sensor = self.data.get("sensor", {})
         if "seed" in sensor and sensor["seed"] != int(sensor["seed"]):
             fail("sensor.seed", f"expected a whole number, got {sensor['seed']!r}")
@@ -402,6 +409,11 @@ class Scenario:
                     fail(f"controller.{key}[{i}]", f"h*{key} = {h * g:.4g} is past RK4's stability bound "
                                                    f"{RK4_REAL_BOUND:.4f}; allowed {key} <= {RK4_REAL_BOUND / h:.4g} "
                                                    f"at h = {h:g} s")
+
+    def _params_extended(self):
+        plant = self.data.get("plant", {})
+        return (any(v != 0.0 for k in ("friction_b", "friction_fc") for v in plant.get(k, [0.0]))
+                or "tau_max" in self.data.get("actuator", {}))
 
     # what the kernels take -------------------------------------------------
     @property
@@ -426,7 +438,7 @@ class Scenario:
         p["ref_amp"], p["ref_freq"], p["ref_offset"] = r["amp"], r["freq"], r["offset"]
         ia = self.data["interaction"]
         p["k"] = ia["k"]
-        p["r"] = ia["r"] if ia["delay"] == "taylor" else np.zeros((N_JOINTS, 2))
+        p["r"] = np.zeros((N_JOINTS, 2)) if ia["delay"] == "none" else ia["r"]
         p["tau_load"] = self.data["disturbance"]["tau_load"]
         p["t_on"] = self.t_on
         p["hgo_uses_tauhat"] = 1.0 if c["hgo_uses_tauhat"] else 0.0

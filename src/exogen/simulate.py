@@ -64,7 +64,8 @@ def simulate(scenario, decimate=1):
         raise ValueError(f"decimate must be a whole number >= 1, got {decimate!r}")
     if scenario.rate_hz is not None:
         return _sampled_result(scenario, decimate)
-    t, states, outputs, _, bad = _core.run(scenario.kernel_mode, scenario.model, scenario.params(),
+    run = _core.run_delayed if scenario.data["interaction"]["delay"] == "exact" else _core.run
+    t, states, outputs, _, bad = run(scenario.kernel_mode, scenario.model, scenario.params(),
                                            scenario.initial_state(), scenario.h, scenario.n_steps,
                                            int(decimate), scenario.k_on)
     result = _result(scenario, t, states, outputs)
@@ -99,6 +100,8 @@ class Stepper(_core.CoreStepper):
         if scenario.rate_hz is not None:
             raise ValueError("Stepper runs the continuous-time controller; for controller.rate_hz use "
                              "exogen.Controller (one board sample per call)")
+        if scenario.data["interaction"]["delay"] == "exact":
+            raise ValueError("Stepper has no history: interaction.delay = 'exact' runs in simulate()")
         super().__init__(scenario.kernel_mode, scenario.model, scenario.params(), scenario.initial_state(),
                          scenario.h, scenario.k_on)
         self.scenario = scenario
