@@ -21,7 +21,8 @@ PARAM_FIELDS = [("model", "model", "the controller's model of the leg"),
                 ("ref_amp", N, "reference amplitudes [rad]"), ("ref_freq", N, "reference frequencies [rad/s]"),
                 ("ref_offset", N, "reference offsets [rad]"), ("Ts", None, "sample period [s]")]
 CONFIGS = ["NOMINAL", "DO", "HGO_DO", "HGO_DO_FB"]     # the scenarios' four controller configurations
-N_OBS = 3 * N                                           # qhat, what per joint, then z
+N_OBS = 4 * N                                           # qhat, what per joint, then z, then eta (filtered HGO)
+OBSERVERS = ["HGO", "FILTERED_HGO"]
 
 
 def loads():
@@ -41,7 +42,7 @@ def kernel(name, doc, inputs, outputs, out_names):
 
 
 def controller_kernels():
-    """obs_hgo, obs_do, estimates and flatness, for the lagrangian model."""
+    """obs_hgo, obs_fhgo, obs_do, estimates and flatness, for the lagrangian model."""
     qhat, what, z, qm, u = vec("qhat"), vec("what"), vec("z"), vec("qm"), vec("u")
     q, w, tauhat = vec("q"), vec("w"), vec("tauhat")
     beta, t = sp.Symbol("beta", real=True), sp.Symbol("t", real=True)
@@ -50,6 +51,8 @@ def controller_kernels():
     th_hat = observers.do_estimate(z, what, ALPHA)
     qhat_dot, what_dot = observers.hgo_rhs(qhat, what, qm, Phi_hat, THETA, th_hat, beta)
     zdot_hat = observers.do_rhs(z, what, Phi_hat, ALPHA)
+    eta = vec("eta")
+    fq_dot, fw_dot, eta_dot = observers.filtered_hgo_rhs(qhat, what, eta, qm, Phi_hat, THETA, th_hat, beta)
     em = evaluate("lagrangian", q, w, CTRL)
     Phi_m = observers.phi(em.M, em.c, em.G, u)
     th = observers.do_estimate(z, w, ALPHA)
@@ -61,6 +64,9 @@ def controller_kernels():
         kernel("obs_hgo", "HGO (27) and DO (12) on the estimate, torque u held; beta: HGO fed tauhat",
                [*interleave(qhat, what), *z, *qm, *u, beta], [*interleave(qhat_dot, what_dot), *zdot_hat],
                [*interleave(names("qhat_dot"), names("what_dot")), *names("zdot")]),
+        kernel("obs_fhgo", "filtered HGO (innovation low-pass, triple pole at -theta) and DO (12), torque u held",
+               [*interleave(qhat, what), *z, *eta, *qm, *u, beta], [*interleave(fq_dot, fw_dot), *zdot_hat, *eta_dot],
+               [*interleave(names("qhat_dot"), names("what_dot")), *names("zdot"), *names("eta_dot")]),
         kernel("obs_do", "DO (12) on measured q, qdot, torque u held", [*z, *interleave(q, w), *u],
                list(observers.do_rhs(z, w, Phi_m, ALPHA)), names("zdot")),
         kernel("estimates", "tauhat = z + alpha w (12) and its torque form M(q) tauhat (17)",

@@ -19,6 +19,7 @@ typedef ${real} ${ns}_real;
 /* Controller configurations (the scenarios' four) and observer discretizations. */
 enum { ${configs} };
 enum { ${NS}_RK4 = 0, ${NS}_EULER = 1 };
+enum { ${NS}_HGO = 0, ${NS}_FILTERED_HGO = 1 };
 
 typedef struct {
 ${model}} ${ns}_controller_model;
@@ -26,10 +27,11 @@ ${model}} ${ns}_controller_model;
 typedef struct {
 ${params}    int config;   /* ${NS}_CTRL_NOMINAL, _DO (measured qdot), _HGO_DO (as printed), _HGO_DO_FB (HGO fed tauhat) */
     int method;   /* ${NS}_RK4 (default) or ${NS}_EULER: the observers' integration over one sample */
+    int observer; /* ${NS}_HGO (27) or ${NS}_FILTERED_HGO (low-pass filtered innovation) */
 } ${ns}_controller_params;
 
 typedef struct {
-    ${ns}_real s[${n_obs}];        /* observer state: qhat1, what1, ..., then z1, ... */
+    ${ns}_real s[${n_obs}];        /* observer state: qhat1, what1, ..., then z1, ..., then eta1, ... */
     ${ns}_real tau[${n}];          /* torque applied since the last sample (zero-order hold) */
     ${ns}_real tauhat[${n}];       /* DO estimate, acceleration units */
     ${ns}_real tauhat_d[${n}];     /* its torque-unit form M tauhat */
@@ -65,12 +67,17 @@ static void ${ns}_ctrl_observe(const ${ns}_controller *c, const ${ns}_controller
         for (i = 0; i < ${n_obs}; ++i) {
             in[i] = s[i];
         }
+        const int m = p->observer == ${NS}_FILTERED_HGO ? ${n_obs} : 3 * ${n};   /* states the observer uses */
         for (i = 0; i < ${n}; ++i) {
-            in[${n_obs} + i] = qm[i];
-            in[${n_obs} + ${n} + i] = c->tau[i];
+            in[m + i] = qm[i];
+            in[m + ${n} + i] = c->tau[i];
         }
-        in[${n_obs} + 2 * ${n}] = p->config == ${NS}_CTRL_HGO_DO_FB ? 1 : 0;
-        ${ns}_ctrl_obs_hgo(in, p, ds);
+        in[m + 2 * ${n}] = p->config == ${NS}_CTRL_HGO_DO_FB ? 1 : 0;
+        if (p->observer == ${NS}_FILTERED_HGO) {
+            ${ns}_ctrl_obs_fhgo(in, p, ds);
+        } else {
+            ${ns}_ctrl_obs_hgo(in, p, ds);
+        }
     } else if (p->config == ${NS}_CTRL_DO) {
         for (i = 0; i < ${n}; ++i) {
             in[i] = s[2 * ${n} + i];
@@ -90,6 +97,7 @@ void ${ns}_controller_init(${ns}_controller *c, const ${ns}_controller_params *p
         c->s[2 * i] = q0[i];
         c->s[2 * i + 1] = 0;
         c->s[2 * ${n} + i] = 0;   /* z = -alpha what: tauhat(0) = 0 */
+        c->s[3 * ${n} + i] = 0;   /* filtered innovation */
         c->tau[i] = 0;
         c->tauhat[i] = 0;
         c->tauhat_d[i] = 0;

@@ -98,7 +98,8 @@ class CythonGenerator:
             out += [f"    ctypedef struct {ns}_controller_params:"]
             out += [f"        {ns}_controller_model {n}" if s == "model" else
                     f"        {ns}_real {n}{'' if s is None else f'[{s}]'}" for n, s, _ in PARAM_FIELDS]
-            out += ["        int config", "        int method", f"    ctypedef struct {ns}_controller:",
+            out += ["        int config", "        int method", "        int observer",
+                    f"    ctypedef struct {ns}_controller:",
                     f"        {ns}_real s[{N_OBS}]", f"        {ns}_real tau[{N}]", f"        {ns}_real tauhat[{N}]",
                     f"        {ns}_real tauhat_d[{N}]", "        long k",
                     f"    void {ns}_controller_init({ns}_controller *c, const {ns}_controller_params *p, "

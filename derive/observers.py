@@ -56,3 +56,22 @@ def momentum_rhs(xi, M, C, G, w, u, K):
     """
     r = sp.Matrix([K[i] * e for i, e in enumerate(M * w - xi)])
     return u + C.T * w - G + r, r
+
+
+def filtered_hgo_rhs(qhat, what, eta, q, Phi_hat, theta, tauhat, uses_tauhat):
+    """Filtered HGO: the HGO (27) driven by a low-pass filtered innovation eta instead of qhat - q.
+
+    eta_dot  = 3 theta (qhat - q - eta)
+    qhat_dot = what - theta eta
+    what_dot = Phi(xhat, u) + uses_tauhat * tauhat - theta^2 / 3 eta
+
+    The linear error dynamics s^3 + 3 theta s^2 + 3 theta^2 s + theta^3 have a
+    triple pole at -theta (the plain HGO: a double pole at -theta), and the
+    measurement noise reaches what through one more pole.
+    """
+    n = len(qhat)
+    e = [qhat[i] - q[i] - eta[i] for i in range(n)]
+    eta_dot = [3 * theta[i] * e[i] for i in range(n)]
+    qhat_dot = [what[i] - theta[i] * eta[i] for i in range(n)]
+    what_dot = [Phi_hat[i] + uses_tauhat * tauhat[i] - theta[i] ** 2 / 3 * eta[i] for i in range(n)]
+    return sp.Matrix(qhat_dot), sp.Matrix(what_dot), sp.Matrix(eta_dot)

@@ -12,6 +12,7 @@ typedef double exo_real;
 /* Controller configurations (the scenarios' four) and observer discretizations. */
 enum { EXO_CTRL_NOMINAL = 0, EXO_CTRL_DO = 1, EXO_CTRL_HGO_DO = 2, EXO_CTRL_HGO_DO_FB = 3 };
 enum { EXO_RK4 = 0, EXO_EULER = 1 };
+enum { EXO_HGO = 0, EXO_FILTERED_HGO = 1 };
 
 typedef struct {
     exo_real m[2];  /* link masses [kg] */
@@ -33,10 +34,11 @@ typedef struct {
     exo_real Ts;  /* sample period [s] */
     int config;   /* EXO_CTRL_NOMINAL, _DO (measured qdot), _HGO_DO (as printed), _HGO_DO_FB (HGO fed tauhat) */
     int method;   /* EXO_RK4 (default) or EXO_EULER: the observers' integration over one sample */
+    int observer; /* EXO_HGO (27) or EXO_FILTERED_HGO (low-pass filtered innovation) */
 } exo_controller_params;
 
 typedef struct {
-    exo_real s[6];        /* observer state: qhat1, what1, ..., then z1, ... */
+    exo_real s[8];        /* observer state: qhat1, what1, ..., then z1, ..., then eta1, ... */
     exo_real tau[2];          /* torque applied since the last sample (zero-order hold) */
     exo_real tauhat[2];       /* DO estimate, acceleration units */
     exo_real tauhat_d[2];     /* its torque-unit form M tauhat */

@@ -21,8 +21,9 @@ cdef extern from "exo_controller.h" nogil:
         exo_real Ts
         int config
         int method
+        int observer
     ctypedef struct exo_controller:
-        exo_real s[6]
+        exo_real s[8]
         exo_real tau[2]
         exo_real tauhat[2]
         exo_real tauhat_d[2]
@@ -50,8 +51,9 @@ cdef extern from "exo_controller_f32.h" nogil:
         exof_real Ts
         int config
         int method
+        int observer
     ctypedef struct exof_controller:
-        exof_real s[6]
+        exof_real s[8]
         exof_real tau[2]
         exof_real tauhat[2]
         exof_real tauhat_d[2]

@@ -12,6 +12,7 @@ typedef float exof_real;
 /* Controller configurations (the scenarios' four) and observer discretizations. */
 enum { EXOF_CTRL_NOMINAL = 0, EXOF_CTRL_DO = 1, EXOF_CTRL_HGO_DO = 2, EXOF_CTRL_HGO_DO_FB = 3 };
 enum { EXOF_RK4 = 0, EXOF_EULER = 1 };
+enum { EXOF_HGO = 0, EXOF_FILTERED_HGO = 1 };
 
 typedef struct {
     exof_real m[2];  /* link masses [kg] */
@@ -33,10 +34,11 @@ typedef struct {
     exof_real Ts;  /* sample period [s] */
     int config;   /* EXOF_CTRL_NOMINAL, _DO (measured qdot), _HGO_DO (as printed), _HGO_DO_FB (HGO fed tauhat) */
     int method;   /* EXOF_RK4 (default) or EXOF_EULER: the observers' integration over one sample */
+    int observer; /* EXOF_HGO (27) or EXOF_FILTERED_HGO (low-pass filtered innovation) */
 } exof_controller_params;
 
 typedef struct {
-    exof_real s[6];        /* observer state: qhat1, what1, ..., then z1, ... */
+    exof_real s[8];        /* observer state: qhat1, what1, ..., then z1, ..., then eta1, ... */
     exof_real tau[2];          /* torque applied since the last sample (zero-order hold) */
     exof_real tauhat[2];       /* DO estimate, acceleration units */
     exof_real tauhat_d[2];     /* its torque-unit form M tauhat */

@@ -177,3 +177,37 @@ def test_builds_for_cortex_m4f(source, tmp_path):
     stack = (tmp_path / "c.su").read_text()
     assert "controller_step" in stack
     print(f"\n{source}:\n{size}{stack}")
+
+
+def convergence_time(r, tol=0.05):
+    """First time after which the velocity estimates stay within tol of the truth (before the load)."""
+    e = np.abs(r.xhat[:, 1::2] - r.x[:, 1::2]).max(axis=1)
+    bad = np.flatnonzero((e > tol) & (r.t < 10))
+    return r.t[bad[-1] + 1] if len(bad) else 0.0
+
+
+def test_filtered_hgo_lowers_velocity_noise_at_equal_convergence_time():
+    base = ["controller.rate_hz=1000"]
+    vel_rmse = lambda r: np.sqrt(np.mean((r.xhat[:, 1::2] - r.x[:, 1::2])[(r.t >= 2) & (r.t < 10)] ** 2,  # noqa: E731
+                                         axis=0))
+    hgo = ["controller.observer=hgo", "controller.theta=30"]
+    t_hgo = convergence_time(exogen.simulate(exogen.load_scenario("hgo-do-fb", base + hgo)))
+    # the smallest filtered theta that converges no slower than the HGO
+    for theta in (35, 40, 45, 50, 60):
+        filt = ["controller.observer=filtered-hgo", f"controller.theta={theta}"]
+        if convergence_time(exogen.simulate(exogen.load_scenario("hgo-do-fb", base + filt))) <= t_hgo:
+            break
+    else:
+        pytest.fail("no filtered theta converges as fast as the HGO")
+    # paired runs (the same noise for both): lower on every seed; measured 3 to 7 % lower at theta 45 vs 30
+    for seed in (1, 2, 3):
+        noise = ["sensor.noise_std_rad=0.001", f"sensor.seed={seed}"]
+        noisy_hgo = exogen.simulate(exogen.load_scenario("hgo-do-fb", base + hgo + noise))
+        noisy_filt = exogen.simulate(exogen.load_scenario("hgo-do-fb", base + filt + noise))
+        assert np.all(vel_rmse(noisy_filt) < vel_rmse(noisy_hgo)), (seed, theta, vel_rmse(noisy_filt),
+                                                                    vel_rmse(noisy_hgo))
+
+
+def test_filtered_hgo_needs_the_embedded_controller():
+    with pytest.raises(exogen.ScenarioError, match="controller.rate_hz"):
+        exogen.load_scenario("hgo-do", ["controller.observer=filtered-hgo"])

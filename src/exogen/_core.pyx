@@ -373,6 +373,7 @@ def run_batch_chunk(str mode, str variant, params, double[:, ::1] x, double h, l
 
 CONFIGS = {"NOMINAL": 0, "DO": 1, "HGO_DO": 2, "HGO_DO_FB": 3}
 METHODS = {"rk4": 0, "euler": 1}
+OBSERVERS = {"hgo": 0, "filtered-hgo": 1}
 
 
 cdef int _ctrl_params(dict d, exo_controller_params *pd, exof_controller_params *pf) except -1:
@@ -389,6 +390,7 @@ cdef int _ctrl_params(dict d, exo_controller_params *pd, exof_controller_params 
     pd.Ts = d["Ts"]; pf.Ts = d["Ts"]
     pd.config = CONFIGS[d["config"]]; pf.config = pd.config
     pd.method = METHODS[d["method"]]; pf.method = pd.method
+    pd.observer = OBSERVERS[d.get("observer", "hgo")]; pf.observer = pd.observer
     return 0
 
 
@@ -417,8 +419,8 @@ cdef class Controller:
         exof_controller_init(&self.cf, &self.pf, qf)
 
     def set_observer(self, s):
-        """Overwrite the observer state [qhat1, what1, qhat2, what2, z1, z2]."""
-        for i in range(6):
+        """Overwrite the observer state [qhat1, what1, qhat2, what2, z1, z2, eta1, eta2] (eta: filtered HGO)."""
+        for i in range(len(s)):
             self.cd.s[i] = s[i]
             self.cf.s[i] = s[i]
 
@@ -439,7 +441,7 @@ cdef class Controller:
 
     @property
     def observer(self):
-        return np.array([self.cf.s[i] if self.single else self.cd.s[i] for i in range(6)])
+        return np.array([self.cf.s[i] if self.single else self.cd.s[i] for i in range(8)])
 
 
 def time_controller(dict params, bint single, long n):

@@ -25,7 +25,7 @@ def controller_params(scenario):
     c = scenario.data["controller"]
     out = {k: list(p["ctrl"][k]) for k in ("m", "l", "d", "I")}
     out.update(g=float(p["ctrl"]["g"]), Ts=1.0 / scenario.rate_hz, config=config(scenario),
-               method=c["discretization"])
+               method=c["discretization"], observer=c["observer"])
     for k in ("kp", "kd", "alpha", "theta", "ref_amp", "ref_freq", "ref_offset"):
         out[k] = list(p[k])
     return out

@@ -73,6 +73,8 @@ SCHEMA = {
                    "discretization": Field("choice", "the embedded observers' integration over one sample",
                                            choices=("rk4", "euler")),
                    "precision": Field("choice", "the embedded controller's floating type", choices=("double", "float")),
+                   "observer": Field("choice", "state observer: the HGO of eq. (27), or the filtered HGO "
+                                               "(embedded controller, controller.rate_hz)", choices=("hgo", "filtered-hgo")),
                    "do": Field("choice", "disturbance observer: eq. (12) in acceleration units, or the "
                                          "generalized-momentum observer in torque units", choices=("acceleration", "momentum"))},
     "initial": {"x": Field("vector", "plant state [q1, q1dot, q2, q2dot]", size=2 * N_JOINTS),
@@ -241,7 +243,7 @@ def _defaults():
     return {"name": "custom", "description": "", "mode": "nominal", "model": "lagrangian", "gains": "chen",
             "parameters": {}, "reference": {},
             "controller": {"hgo_uses_tauhat": False, "discretization": "rk4", "precision": "double",
-                           "do": "acceleration"},
+                           "do": "acceleration", "observer": "hgo"},
             "initial": {"xhat": [0.0] * 2 * N_JOINTS}, "interaction": {"delay": "taylor"},
             "disturbance": {}, "simulation": {}}
 
@@ -393,6 +395,8 @@ class Scenario:
                 fail("controller.rate_hz", "the embedded controller uses the derived model: needs model = 'lagrangian'")
             if c["do"] != "acceleration":
                 fail("controller.do", "the embedded controller has the acceleration-unit DO: needs do = 'acceleration'")
+        elif c["observer"] != "hgo":
+            fail("controller.observer", "the filtered HGO runs in the embedded controller: set controller.rate_hz")
         elif self.data.get("sensor"):
             fail("sensor", "the sensor model applies to the sampled-data controller: set controller.rate_hz")
         if self.data["interaction"]["delay"] == "exact":
