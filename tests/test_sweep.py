@@ -135,7 +135,7 @@ def test_cli_bad_spec_exits_2_one_line(tmp_path):
 def test_bundled_example_specs_parse():
     root = exogen.scenario.scenario_dir() / "sweeps"
     names = sorted(p.name for p in root.iterdir() if p.name.endswith(".toml"))
-    assert names == ["delay-sweep.toml", "gain-grid.toml", "mass-inertia-mc.toml"]
+    assert names == ["delay-sweep.toml", "gain-grid.toml", "mass-inertia-mc.toml", "noise-sweep.toml"]
     from exogen.sweep import load_spec
     for n in names:
         assert load_spec(root / n).vary
@@ -151,3 +151,19 @@ def test_dask_local_cluster_gives_the_local_result():
                                   dashboard_address=None) as cluster:
         remote = sweep(sp, dask=cluster.scheduler_address)
     assert remote.complete and remote.rows == local.rows
+
+
+def test_sampled_data_base_runs_sample_by_sample():
+    sp = parse_spec({"base": "hgo-do-fb", "set": ["controller.rate_hz=1000", "simulation.duration=11.0"],
+                     "vary": [{"key": "sensor.noise_std_rad", "dist": "grid", "scale": "absolute",
+                               "values": [0.0, 1e-3]}]}, "noise.toml")
+    res = sweep(sp, threads=1)
+    assert [r["status"] for r in res.rows] == ["ok", "ok"]
+    one = exogen.simulate(sp.base.replace(["sensor.noise_std_rad=0.001"]))
+    on = one.t >= one.scenario.t_on
+    assert np.allclose([res.rows[1]["rmse_on1"], res.rows[1]["rmse_on2"]],
+                       indices(one.t[on], one.error[on])["RMSE"], rtol=1e-15)
+    assert res.rows[0]["rmse_on1"] != res.rows[1]["rmse_on1"]
+    with pytest.raises(exogen.ScenarioError, match="sample by sample"):
+        parse_spec({"base": "hgo-do-fb", "vary": [{"key": "sensor.noise_std_rad", "dist": "grid",
+                                                    "values": [0.0]}]})

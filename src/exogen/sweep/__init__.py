@@ -18,7 +18,9 @@ vary, each with a distribution:
 
 Every sample is a validated Scenario (so a sample with, say, d > l is
 reported as invalid, not run); the valid ones run in simulate_batch on all
-cores by default.
+cores by default. A base that the batch cannot run (the sampled-data
+controller, controller.rate_hz, or exact delays) runs sample by sample through
+simulate(), and then any numeric key may vary, the sensor's included.
 """
 import csv
 import itertools
@@ -33,7 +35,9 @@ from pathlib import Path
 import numpy as np
 
 from ..batch import simulate_batch
-from ..errors import ScenarioError
+from ..errors import ScenarioError, SimulationDiverged
+from ..metrics import indices
+from ..simulate import simulate
 from ..output import atomic_dir
 from ..scenario import FRICTION_DEFAULTS, SCHEMA, load_scenario
 
@@ -44,6 +48,26 @@ FIXED = {"mode", "model", "gains", "name", "description", "simulation.h", "simul
          "controller.rate_hz", "controller.discretization", "controller.precision", "interaction.delay",
          "sensor.quantization_rad", "sensor.noise_std_rad", "sensor.seed"}
 METRICS = ("rmse_on", "iae_on", "ise_on", "rmse", "iae", "ise")
+#: numeric keys a batch cannot vary but a sample-by-sample sweep can
+PER_SAMPLE_OK = {"simulation.h", "simulation.duration", "controller.rate_hz", "sensor.quantization_rad",
+                 "sensor.noise_std_rad", "sensor.seed"}
+
+
+def batchable(scenario):
+    """Can simulate_batch run the scenario (no sampled-data controller, no exact delays)?"""
+    return scenario.rate_hz is None and scenario.data["interaction"]["delay"] != "exact"
+
+
+def _metric_row(result):
+    """The sweep's metrics of one simulate() Result: tracking IAE, ISE, RMSE, whole and after t_on."""
+    t, e = result.t, result.error
+    on = t >= result.scenario.t_on
+    whole, after = indices(t, e), indices(t[on], e[on]) if on.any() else indices(t[:1], e[:1])
+    row = {}
+    for name, ix in (("", whole), ("_on", after)):
+        for m, key in (("rmse", "RMSE"), ("iae", "IAE"), ("ise", "ISE")):
+            row[f"{m}{name}1"], row[f"{m}{name}2"] = (float(v) for v in ix[key])
+    return row
 
 
 @dataclass
@@ -117,7 +141,7 @@ def parse_spec(doc, source="<spec>"):
         key = v.get("key")
         if key not in valid_keys:
             _fail(source, f"{where}.key", f"{key!r} is not a scenario key (e.g. parameters.m, controller.alpha)")
-        if key in FIXED:
+        if key in FIXED and key not in PER_SAMPLE_OK:
             _fail(source, f"{where}.key", f"{key} cannot vary within a batch (all runs share it)")
         if SCHEMA[key.split(".")[0]][key.split(".")[1]].kind not in ("number", "joints", "vector", "matrix"):
             _fail(source, f"{where}.key", f"{key} is not numeric")
@@ -142,6 +166,11 @@ def parse_spec(doc, source="<spec>"):
         else:
             _fail(source, f"{where}.dist", f"{dist!r} is not allowed; allowed: 'uniform', 'normal', 'grid'")
     base = load_scenario(doc["base"], overrides)
+    if batchable(base):
+        for v in vary:
+            if v.key in FIXED:
+                _fail(source, "vary", f"{v.key} cannot vary within a batch (all runs share it); "
+                                      f"a sampled-data base (controller.rate_hz) runs sample by sample")
     return Spec(name=doc.get("name", Path(source).stem), base=base, vary=vary, samples=samples, seed=seed,
                 threshold=threshold, overrides=overrides)
 
@@ -258,7 +287,13 @@ def run_chunk(base, ids, inputs, threads=1, simd=True):
             row.update(status="invalid", error=str(e))
         rows[i] = row
     run_ids = [i for i in ids if i in scs]
-    if run_ids:
+    if run_ids and not batchable(base):
+        for i in run_ids:
+            try:
+                rows[i].update(_metric_row(simulate(scs[i])))
+            except SimulationDiverged as e:
+                rows[i].update(_metric_row(e.result), status="diverged", t_diverged=float(e.t))
+    elif run_ids:
         params = np.concatenate([scs[i].params()[None] for i in run_ids])
         x0 = np.stack([scs[i].initial_state() for i in run_ids])
         b = simulate_batch(base, params, threads=threads, x0=x0, simd=simd)
