@@ -7,6 +7,7 @@ import numpy as np
 import pytest
 
 import exogen
+import exogen.plot
 from exogen import batch
 from exogen.metrics import indices
 from exogen.sweep import draws, parse_spec, read_rows, sweep
@@ -167,3 +168,18 @@ def test_sampled_data_base_runs_sample_by_sample():
     with pytest.raises(exogen.ScenarioError, match="sample by sample"):
         parse_spec({"base": "hgo-do-fb", "vary": [{"key": "sensor.noise_std_rad", "dist": "grid",
                                                     "values": [0.0]}]})
+
+
+@pytest.mark.skipif(not exogen.plot.available(), reason="matplotlib (exogen[plot]) not installed")
+def test_plot_writes_histograms_line_and_heatmap(tmp_path):
+    one = tmp_path / "one.toml"
+    one.write_text('base = "nominal"\nset = ["simulation.duration=11.0"]\n[[vary]]\nkey = "controller.Tp"\n'
+                   'dist = "grid"\nvalues = [0.8, 1.0]\n')
+    two = tmp_path / "two.toml"
+    two.write_text('base = "hgo-do-fb"\nset = ["simulation.duration=11.0"]\n[[vary]]\nkey = "controller.alpha"\n'
+                   'dist = "grid"\nscale = "absolute"\nvalues = [4, 8]\n[[vary]]\nkey = "controller.theta"\n'
+                   'dist = "grid"\nscale = "absolute"\nvalues = [20, 30]\n')
+    assert main([str(one), "--out", str(tmp_path), "--quiet", "--plot"]) == 0
+    assert main([str(two), "--out", str(tmp_path), "--quiet", "--plot"]) == 0
+    assert {p.name for p in (tmp_path / "one").glob("*.png")} == {"histograms.png", "sweep.png"}
+    assert {p.name for p in (tmp_path / "two").glob("*.png")} == {"histograms.png", "heatmap.png"}

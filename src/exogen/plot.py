@@ -79,6 +79,19 @@ def sweep_figures(result, spec):
     fig.suptitle(f"{spec.name}: {len(ok)} runs")
     figs["histograms.png"] = fig
     grids = [v for v in spec.vary if v.dist == "grid"]
+    if len(grids) == 1 and len(spec.vary) == 1 and spec.samples == 1 and ok:
+        col = [k for k in ok[0] if k.startswith(grids[0].key)][0]
+        xs = [r[col] for r in ok]
+        fig = Figure(figsize=(6, 3.8), dpi=80, layout="constrained")
+        ax = fig.subplots()
+        for j in (1, 2):
+            ax.plot(xs, [r[f"rmse_on{j}"] for r in ok], "o-", label=f"joint {j}")
+        ax.set_xlabel(grids[0].key + (" (factor on the base)" if grids[0].scale == "relative" else ""))
+        ax.set_ylabel("tracking RMSE after t_on [rad]")
+        ax.grid(alpha=0.3)
+        ax.legend()
+        fig.suptitle(spec.name)
+        figs["sweep.png"] = fig
     if len(grids) == 2 and spec.samples == 1:
         a, b = grids
         cols = [k for k in ok[0] if k.startswith(a.key)][:1] + [k for k in ok[0] if k.startswith(b.key)][:1]
