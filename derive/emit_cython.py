@@ -91,7 +91,6 @@ class CythonGenerator:
         out = [f"# GENERATED FILE: written by exogen's {GENERATED_BY}. Do not edit by hand.",
                "# Cython declarations of the embedded controller (double: exo_, float: exof_).", ""]
         for ns, stem, real in (("exo", "exo_controller", "double"), ("exof", "exo_controller_f32", "float")):
-            NS = ns.upper()
             out += [f'cdef extern from "{stem}.h" nogil:', f"    ctypedef {real} {ns}_real",
                     f"    ctypedef struct {ns}_controller_model:"]
             out += [f"        {ns}_real {n}{'' if s is None else f'[{s}]'}" for n, s, _ in MODEL_FIELDS]

@@ -126,6 +126,7 @@ class Evaluated:
     """A model's terms at one state vector (q, qdot) with one parameter set."""
 
     M: sp.Matrix
+    C: sp.Matrix
     c: sp.Matrix
     G: sp.Matrix
     Minv: sp.Matrix
@@ -141,7 +142,7 @@ def evaluate(variant, q, qdot, par):
     sub.update(dict(zip(mdl.params.all(), par.all())))
     M = mdl.M.xreplace(sub)
     Minv, det = inverse(M)
-    return Evaluated(M, mdl.c.xreplace(sub), mdl.G.xreplace(sub), Minv, det,
+    return Evaluated(M, mdl.C.xreplace(sub), mdl.c.xreplace(sub), mdl.G.xreplace(sub), Minv, det,
                      mdl.foot.xreplace(sub), interaction.jacobian(mdl).xreplace(sub))
 
 
@@ -294,16 +295,15 @@ def closed_loop(mode, variant, extended=False, delayed=False):
         z = sp.Matrix(s[2 * N:]) if base == "do_full_state" else None
     plant = evaluate(variant, q, qdot, PLANT)
     ctrl = evaluate(variant, qc, wc, CTRL)
+    # opaque symbols, resolved in this order once the observers' Phi is cancelled over them
+    later = []
     if momentum:
         # z holds the momentum observer's xi; its estimate r is in torque units, tauhat = Minv r
-        C_ctrl = model(variant).C.xreplace({**dict(zip(model(variant).q, qc)), **dict(zip(model(variant).qdot, wc)),
-                                            **dict(zip(model(variant).params.all(), CTRL.all()))})
-        r_dummy = sp.Matrix([sp.Dummy(f"r{i}") for i in range(N)])
-        tauhat = zero
+        r_opaque = sp.Matrix([sp.Dummy(f"r{i}") for i in range(N)])
+        tauhat = ctrl.Minv * r_opaque
     else:
         tauhat = zero if z is None else observers.do_estimate(z, wc, ALPHA)
     ref = controller.reference(T, REF_AMP, REF_FREQ, REF_OFFSET)
-    excess = sp.Matrix([sp.Dummy(f"excess{i}") for i in range(N)])
     if mode == "passive":
         tau = applied = zero
     elif mode == "driven":
@@ -311,19 +311,16 @@ def closed_loop(mode, variant, extended=False, delayed=False):
         tau = sp.Matrix(s[2 * N:])
         applied = saturate(tau) if extended else tau
     else:
-        v = controller.flatness_v(qc, wc, ref, KP, KD, tauhat)
-        tau_cmd = controller.flatness_tau(ctrl.M, ctrl.c, ctrl.G, v)
-        if momentum:
-            tau_cmd = tau_cmd - r_dummy             # compensation in torque: M (v - Minv r) + c + G
+        # the momentum DO compensates in torque: M (v - Minv r) + c + G = M v + c + G - r
+        v = controller.flatness_v(qc, wc, ref, KP, KD, zero if momentum else tauhat)
+        tau_cmd = controller.flatness_tau(ctrl.M, ctrl.c, ctrl.G, v) - (r_opaque if momentum else zero)
+        tau = applied = tau_cmd
         if extended:
             # the observers see the applied torque tau_cmd - excess; with the excess opaque,
             # Phi cancels to v - Minv excess instead of a full inverse
-            tau = tau_cmd - excess
-            applied = saturate(tau_cmd)
-            unclip = {excess[i]: tau_cmd[i] - applied[i] for i in range(N)}
-        else:
-            tau = applied = tau_cmd
-            unclip = {}
+            excess = sp.Matrix([sp.Dummy(f"excess{i}") for i in range(N)])
+            tau, applied = tau_cmd - excess, saturate(tau_cmd)
+            later.append({excess[i]: tau_cmd[i] - applied[i] for i in range(N)})
     if delayed:
         F = interaction.force_delayed(IP, interaction.delayed_symbols(N))
     else:
@@ -333,30 +330,28 @@ def closed_loop(mode, variant, extended=False, delayed=False):
     rhs = interleave(qdot, qddot)
     if mode == "driven":
         rhs += [sp.Integer(0)] * N
-    if momentum:
-        xi_dot, r = observers.momentum_rhs(z, ctrl.M, C_ctrl, ctrl.G, wc, tau, ALPHA)
-        tauhat_m = ctrl.Minv * r_dummy
     if base == "hgo_do":
         Phi_hat = observers.phi(ctrl.M, ctrl.c, ctrl.G, tau)
-        qhat_dot, what_dot = observers.hgo_rhs(qc, wc, q, Phi_hat, THETA, tauhat_m if momentum else tauhat,
-                                               USES_TAUHAT)
+        qhat_dot, what_dot = observers.hgo_rhs(qc, wc, q, Phi_hat, THETA, tauhat, USES_TAUHAT)
         rhs += interleave(qhat_dot, what_dot)
     if momentum:
+        xi_dot, r = observers.momentum_rhs(z, ctrl.M, ctrl.C, ctrl.G, wc, tau, ALPHA)
         rhs += list(xi_dot)
+        later.append({r_opaque[i]: r[i] for i in range(N)})
+        estimate_d = r_opaque
     elif z is not None:
         rhs += list(observers.do_rhs(z, wc, observers.phi(ctrl.M, ctrl.c, ctrl.G, tau), ALPHA))
-    if mode not in ("passive", "driven"):
-        rhs = [sp.sympify(e).xreplace(unclip) for e in rhs]
-    if momentum:
-        estimate, estimate_d = tauhat_m, r_dummy
-        r_of = {r_dummy[i]: r[i] for i in range(N)}
-        rhs = [sp.sympify(e).xreplace(unclip).xreplace(r_of).xreplace(unclip) for e in rhs]
-        applied = applied.xreplace(r_of)
-    else:
-        estimate, estimate_d = tauhat, ctrl.M * tauhat
-    outputs = [*applied, *tau_d, *estimate, *estimate_d, *interleave(ref[0], ref[1])]
-    if momentum:
-        outputs = [sp.sympify(e).xreplace(unclip).xreplace(r_of).xreplace(unclip) for e in outputs]
+    if not momentum:
+        estimate_d = ctrl.M * tauhat
+
+    def resolve(e):
+        e = sp.sympify(e)
+        for sub in later:
+            e = e.xreplace(sub)
+        return e
+
+    outputs = [resolve(e) for e in [*applied, *tau_d, *tauhat, *estimate_d, *interleave(ref[0], ref[1])]]
+    rhs = [resolve(e) for e in rhs]
     loads = {**PARAM_LOADS, **in_loads("state", list(s)), T: "t", ON: "dist_on"}
     if delayed:
         loads.update(in_loads("qdel", flat(interaction.delayed_symbols(N))))

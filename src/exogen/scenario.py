@@ -195,7 +195,8 @@ def parse_override(text):
         value = tomllib.loads(f"v = {raw}")["v"]
     except tomllib.TOMLDecodeError:
         if raw[0] in "[{\"'" or not raw.replace("-", "").replace("_", "").isalnum():
-            raise ScenarioError(f"--set {text!r}: cannot parse value {raw!r} (TOML: 20, [8, 8], true, \"paper\")")
+            raise ScenarioError(f"--set {text!r}: cannot parse value {raw!r} (TOML: 20, [8, 8], true, "
+                                f"\"paper\")") from None
         value = raw
     parts = key.split(".")
     if len(parts) > 2 or not all(parts):
