@@ -211,3 +211,13 @@ def test_filtered_hgo_lowers_velocity_noise_at_equal_convergence_time():
 def test_filtered_hgo_needs_the_embedded_controller():
     with pytest.raises(exogen.ScenarioError, match="controller.rate_hz"):
         exogen.load_scenario("hgo-do", ["controller.observer=filtered-hgo"])
+
+
+@needs_gcc
+def test_the_board_example_builds_strict_and_runs(tmp_path):
+    exe = tmp_path / "example"
+    subprocess.run(["gcc", "-std=c99", "-Wall", "-Wextra", "-Werror", "-pedantic", "-O2", "-I", str(GEN),
+                    str(ROOT / "examples" / "embedded" / "main.c"), str(GEN / "exo_controller.c"), "-lm",
+                    "-o", str(exe)], check=True)
+    out = subprocess.run([str(exe)], capture_output=True, text=True, check=True).stdout
+    assert out.count("tau = [") == 5

@@ -3,7 +3,8 @@
  * Build and run: `make embedded` (or: cc -std=c99 -I generated examples/embedded/main.c
  * generated/exo_controller.c -lm). On a board, replace read_encoders() and
  * write_motor_torques() with the drivers and call control_tick() from the 1 kHz timer
- * interrupt. For a single-precision FPU, use exo_controller_f32.{h,c} (types exof_*).
+ * interrupt. For a single-precision FPU, use exo_controller_f32.{h,c} (types exof_*);
+ * EXO_FILTERED_HGO in place of EXO_HGO filters the innovation against encoder noise.
  */
 #include <stdio.h>
 
@@ -31,7 +32,7 @@ int main(void)
         {13.333333333333334, 13.333333333333334}, {5.0, 5.0}, {8.0, 8.0}, {30.0, 30.0},
         {0.5, 0.6}, {0.4, 0.7}, {0.4, 0.8},
         1e-3,                       /* Ts: 1 kHz */
-        EXO_CTRL_HGO_DO_FB, EXO_RK4,
+        EXO_CTRL_HGO_DO_FB, EXO_RK4, EXO_HGO,
     };
     exo_controller c;             /* all the controller's state: no globals, no allocation */
     exo_real q[2], tau[2];

@@ -28,7 +28,7 @@
             "-fno-builtin-sin",
             "-fno-builtin-cos",
             "-fno-builtin-tanh",
-            "-march=native"
+            "-march=haswell"
         ],
         "include_dirs": [
             "generated",
