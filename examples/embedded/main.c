@@ -2,7 +2,7 @@
  *
  * Build and run: `make embedded` (or: cc -std=c99 -I generated examples/embedded/main.c
  * generated/exo_controller.c -lm). On a board, replace read_encoders() and
- * write_motor_torques() with the drivers and call control_tick() from the 1 kHz timer
+ * write_motor_torques() with the drivers and run the loop body from the 1 kHz timer
  * interrupt. For a single-precision FPU, use exo_controller_f32.{h,c} (types exof_*);
  * EXO_FILTERED_HGO in place of EXO_HGO filters the innovation against encoder noise.
  */
