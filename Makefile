@@ -24,6 +24,11 @@ $(VENV)/.installed-test: $(VENV)/.installed
 	$(PIP) install --quiet --no-build-isolation -e ".[test,plot]"
 	touch $@
 
+# derive/ needs sympy only, not the compiled core
+$(VENV)/.derive: $(VENV)/.created
+	$(PIP) install --quiet "sympy>=1.12"
+	touch $@
+
 install: $(VENV)/.installed
 install-test: $(VENV)/.installed-test
 
@@ -31,11 +36,11 @@ build: $(VENV)/.installed
 	$(PY) setup.py --quiet build_ext --inplace
 
 ## derive: regenerate generated/ from derive/ (needs sympy)
-derive: $(VENV)/.installed-test
+derive: $(VENV)/.derive
 	$(PY) -m derive --out generated
 
 ## check-generated: re-derive into a temporary folder; fail with a diff if generated/ is stale
-check-generated: $(VENV)/.installed-test
+check-generated: $(VENV)/.derive
 	@tmp=$$(mktemp -d) && $(PY) -m derive --out $$tmp --quiet && \
 	  if diff -ru generated $$tmp; then echo "generated/ is up to date"; rm -rf $$tmp; \
 	  else echo "generated/ is stale: run 'make derive' and commit" >&2; rm -rf $$tmp; exit 1; fi
