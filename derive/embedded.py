@@ -22,7 +22,6 @@ PARAM_FIELDS = [("model", "model", "the controller's model of the leg"),
                 ("ref_offset", N, "reference offsets [rad]"), ("Ts", None, "sample period [s]")]
 CONFIGS = ["NOMINAL", "DO", "HGO_DO", "HGO_DO_FB"]     # the scenarios' four controller configurations
 N_OBS = 4 * N                                           # qhat, what per joint, then z, then eta (filtered HGO)
-OBSERVERS = ["HGO", "FILTERED_HGO"]
 
 
 def loads():

@@ -69,14 +69,6 @@ class Model:
     def c(self):
         return (self.C * self.qdot).applyfunc(sp.expand)
 
-    def angles(self):
-        """Angles whose sin and cos the model uses: the joint angles, then the link angles."""
-        out = []
-        for a in [*self.q, *self.phi]:
-            if a not in out and -a not in out:
-                out.append(a)
-        return out
-
 
 def state_symbols(n):
     q = sp.Matrix([sp.Symbol(f"q{i + 1}", real=True) for i in range(n)])
