@@ -111,7 +111,14 @@ def christoffel_C(M, q, qdot):
 
 
 def lagrangian_model(chain=EXO2, par=None):
-    """Derive M, C, G from T and V (DESIGN.md section 2): M = d^2 T / dqdot^2, G = dV/dq."""
+    """Derive M, C, G from T and V (DESIGN.md section 2): M = d^2 T / dqdot^2, G = dV/dq.
+
+    For a planar chain the centre-of-mass speeds are written with the
+    identity |sum_a L_a e(phi_a) phidot_a|^2 = sum_ab L_a L_b cos(phi_a - phi_b)
+    phidot_a phidot_b (e(phi) the unit vector along a link), so that M comes
+    out in relative angles without trigonometric simplification, which for
+    n >= 4 links takes minutes.
+    """
     n = chain.n
     par = par or ModelParams.symbols(n)
     q, qdot = state_symbols(n)
@@ -119,11 +126,13 @@ def lagrangian_model(chain=EXO2, par=None):
     phidot = [sum(ph.diff(qj) * qdj for qj, qdj in zip(q, qdot)) for ph in phi]
     T = sp.Integer(0)
     V = sp.Integer(0)
-    for i in range(n):
-        vc = centres[i].jacobian(q) * qdot
-        T += sp.Rational(1, 2) * par.m[i] * (vc.T * vc)[0] + sp.Rational(1, 2) * par.I[i] * phidot[i] ** 2
-        V += par.m[i] * par.g * centres[i][1]
-    M = sp.hessian(T, qdot).applyfunc(lambda e: sp.trigsimp(sp.expand(e)))
+    for k in range(n):
+        arms = [par.l[a] for a in range(k)] + [par.d[k]]      # lever of link a in the centre of link k
+        vsq = sum(arms[a] * arms[b] * sp.cos(phi[a] - phi[b]) * phidot[a] * phidot[b]
+                  for a in range(k + 1) for b in range(k + 1))
+        T += sp.Rational(1, 2) * par.m[k] * vsq + sp.Rational(1, 2) * par.I[k] * phidot[k] ** 2
+        V += par.m[k] * par.g * centres[k][1]
+    M = sp.hessian(T, qdot).applyfunc(sp.expand)
     G = sp.Matrix([sp.expand(V.diff(qi)) for qi in q])
     return Model("lagrangian", q, qdot, par, M, christoffel_C(M, q, qdot), G, phi, foot)
 

@@ -1,0 +1,76 @@
+"""The Lagrangian of any planar serial chain: the 3-link hip-knee-ankle chain (toward issue 8)."""
+import numpy as np
+import sympy as sp
+from sympy.physics import mechanics as me
+
+from derive.model import Chain, ModelParams, lagrangian_model
+
+CHAIN3 = Chain(signs=(1, -1, 1))       # hip, knee (flexion), ankle
+
+
+def independent(chain, par):
+    """M and the forcing from sympy.physics.mechanics.LagrangesMethod, built with frames and rigid bodies."""
+    n = chain.n
+    q = me.dynamicsymbols(f"q1:{n + 1}")
+    qd = [qi.diff(me.dynamicsymbols._t) for qi in q]
+    N = me.ReferenceFrame("N")
+    hip = me.Point("O")
+    hip.set_vel(N, 0)
+    frames, joint, angle, bodies = [], hip, 0, []
+    for i in range(n):
+        angle = angle + chain.signs[i] * q[i]
+        A = N.orientnew(f"A{i}", "Axis", (angle, N.z))
+        down = -A.y                       # the link hangs along -y when its absolute angle is 0
+        com = joint.locatenew(f"C{i}", par.d[i] * down)
+        com.v2pt_theory(joint, N, A)
+        body = me.RigidBody(f"B{i}", com, A, par.m[i], (me.inertia(A, 0, 0, par.I[i]), com))
+        body.potential_energy = par.m[i] * par.g * com.pos_from(hip).dot(N.y)
+        bodies.append(body)
+        nxt = joint.locatenew(f"J{i}", par.l[i] * down)
+        nxt.v2pt_theory(joint, N, A)
+        joint = nxt
+    L = me.Lagrangian(N, *bodies)
+    lm = me.LagrangesMethod(L, q)
+    lm.form_lagranges_equations()
+    sub = {**{qd[i]: sp.Symbol(f"q{i + 1}dot", real=True) for i in range(n)},
+           **{q[i]: sp.Symbol(f"q{i + 1}", real=True) for i in range(n)}}
+    return lm.mass_matrix.xreplace(sub), lm.forcing.xreplace(sub)
+
+
+def test_three_link_chain_agrees_with_lagranges_method_at_random_states():
+    par = ModelParams.symbols(3)
+    mdl = lagrangian_model(CHAIN3, par)
+    M_ref, forcing = independent(CHAIN3, par)
+    syms = [*mdl.q, *mdl.qdot, *par.all()]
+    ours = sp.lambdify(syms, [mdl.M, -(mdl.c + mdl.G)], "numpy")
+    theirs = sp.lambdify(syms, [M_ref, forcing], "numpy")
+    rng = np.random.default_rng(3)
+    for _ in range(1000):
+        x = [*rng.uniform(-np.pi, np.pi, 3), *rng.uniform(-3, 3, 3), *rng.uniform(0.5, 5, 3),
+             *rng.uniform(0.2, 1, 3), *rng.uniform(0.05, 0.2, 3), *rng.uniform(0.01, 0.2, 3), 9.81]
+        (Ma, fa), (Mb, fb) = ours(*x), theirs(*x)
+        assert np.allclose(Ma, Mb, rtol=1e-12, atol=1e-12 * np.abs(Mb).max())
+        assert np.allclose(np.ravel(fa), np.ravel(fb), rtol=1e-12, atol=1e-12 * np.abs(fb).max())
+
+
+def test_three_link_M_spd_and_Mdot_minus_2C_skew_at_random_states():
+    par = ModelParams.symbols(3)
+    mdl = lagrangian_model(CHAIN3, par)
+    Mdot = sp.Matrix(3, 3, lambda i, j: sum(mdl.M[i, j].diff(qk) * qdk for qk, qdk in zip(mdl.q, mdl.qdot)))
+    syms = [*mdl.q, *mdl.qdot, *par.all()]
+    f = sp.lambdify(syms, [mdl.M, Mdot - 2 * mdl.C], "numpy")
+    rng = np.random.default_rng(4)
+    for _ in range(1000):
+        x = [*rng.uniform(-np.pi, np.pi, 3), *rng.uniform(-3, 3, 3), *rng.uniform(0.5, 5, 3),
+             *rng.uniform(0.2, 1, 3), *rng.uniform(0.05, 0.2, 3), *rng.uniform(0.01, 0.2, 3), 9.81]
+        M, S = (np.array(a, dtype=float) for a in f(*x))
+        assert np.all(np.linalg.eigvalsh(M) > 0)
+        assert np.abs(S + S.T).max() <= 1e-12 * max(1.0, np.abs(S).max())
+
+
+def test_five_link_chain_derives_with_relative_angles_only():
+    """The planar identity gives M in relative angles directly (trigsimp took minutes at n = 5)."""
+    mdl = lagrangian_model(Chain(signs=(1, -1, 1, -1, 1)), ModelParams.symbols(5))
+    assert mdl.M.shape == (5, 5) and mdl.M.is_symmetric()
+    assert mdl.q[0] not in mdl.M.free_symbols                # M never depends on the hip angle
+    assert sp.expand(mdl.M[4, 4] - (mdl.params.m[4] * mdl.params.d[4] ** 2 + mdl.params.I[4])) == 0
