@@ -16,7 +16,7 @@ def independent(chain, par):
     N = me.ReferenceFrame("N")
     hip = me.Point("O")
     hip.set_vel(N, 0)
-    frames, joint, angle, bodies = [], hip, 0, []
+    joint, angle, bodies = hip, 0, []
     for i in range(n):
         angle = angle + chain.signs[i] * q[i]
         A = N.orientnew(f"A{i}", "Axis", (angle, N.z))
