@@ -169,6 +169,18 @@ def delayed_kernel(str name, double t, state, qdel, params, int dist_on):
     return result
 
 
+def _loop_buffers(str mode, x0, long n_steps, long decimate):
+    """Checked initial state and the stored-sample buffers (t, states, outputs) of a loop run."""
+    n = len(MODES[mode])
+    x = np.array(x0, dtype=np.float64).reshape(-1)
+    if x.shape[0] != n:
+        raise ValueError(f"mode {mode!r} has {n} states, got {x.shape[0]}")
+    if n_steps < 1 or decimate < 1:
+        raise ValueError("n_steps and decimate must be >= 1")
+    n_samples = n_steps // decimate + 1
+    return x, np.empty(n_samples), np.empty((n_samples, n)), np.empty((n_samples, N_OUT))
+
+
 def run(str mode, str variant, params, x0, double h, long n_steps, long decimate, long k_on):
     """Integrate n_steps of RK4 from x0, storing every decimate-th step.
 
@@ -182,15 +194,8 @@ def run(str mode, str variant, params, x0, double h, long n_steps, long decimate
     cdef loop_fn f = _loop(f"rhs{ext}_{mode}_{variant}")
     cdef loop_fn rec = _loop(f"record{ext}_{mode}_{variant}")
     cdef int n = len(MODES[mode])
-    cdef double[::1] x = np.array(x0, dtype=np.float64).reshape(-1)
-    if x.shape[0] != n:
-        raise ValueError(f"mode {mode!r} has {n} states, got {x.shape[0]}")
-    if n_steps < 1 or decimate < 1:
-        raise ValueError("n_steps and decimate must be >= 1")
-    cdef long n_samples = n_steps // decimate + 1
-    t_arr = np.empty(n_samples)
-    states = np.empty((n_samples, n))
-    outputs = np.empty((n_samples, N_OUT))
+    x_arr, t_arr, states, outputs = _loop_buffers(mode, x0, n_steps, decimate)
+    cdef double[::1] x = x_arr
     cdef double[::1] tv = t_arr
     cdef double[:, ::1] xs = states
     cdef double[:, ::1] ys = outputs
@@ -584,15 +589,8 @@ def run_delayed(str mode, str variant, params, x0, double h, long n_steps, long 
     cdef exo_params p
     _load_params(params, &p)
     cdef int n = len(MODES[mode])
-    cdef double[::1] x = np.array(x0, dtype=np.float64).reshape(-1)
-    if x.shape[0] != n:
-        raise ValueError(f"mode {mode!r} has {n} states, got {x.shape[0]}")
-    if n_steps < 1 or decimate < 1:
-        raise ValueError("n_steps and decimate must be >= 1")
-    cdef long n_samples = n_steps // decimate + 1
-    t_arr = np.empty(n_samples)
-    states = np.empty((n_samples, n))
-    outputs = np.empty((n_samples, N_OUT))
+    x_arr, t_arr, states, outputs = _loop_buffers(mode, x0, n_steps, decimate)
+    cdef double[::1] x = x_arr
     hist_q = np.empty((n_steps + 1, 2))
     hist_w = np.empty((n_steps + 1, 2))
     cdef double[::1] tv = t_arr

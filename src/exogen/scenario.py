@@ -16,7 +16,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ._core import PARAMS_DTYPE, kernel
+from ._core import PARAMS_DTYPE, extended, kernel
 from .errors import ScenarioError
 
 N_JOINTS = 2
@@ -289,8 +289,9 @@ class Scenario:
     _params: np.ndarray = field(default=None, repr=False, compare=False)
 
     def __post_init__(self):
-        self._validate()
+        self._require()
         object.__setattr__(self, "_params", self._build_params())
+        self._validate()
 
     # names -----------------------------------------------------------------
     @property
@@ -359,19 +360,17 @@ class Scenario:
                         continue
                     if sub not in self.data.get(key, {}):
                         raise ScenarioError(f"{self.source}: {key}.{sub}: missing ({spec[sub].doc})")
-
-    def _validate(self):
-        self._require()
         fail = Where(self.source).fail
         c = self.data["controller"]
-        if self.data["gains"] == "custom":
-            for k in ("kp", "kd"):
-                if k not in c:
-                    fail(f"controller.{k}", "missing: gains = 'custom' needs controller.kp and controller.kd")
-        else:
-            for k in ("kp", "kd"):
-                if k in c:
-                    fail(f"controller.{k}", f"only used with gains = 'custom' (gains is {self.data['gains']!r})")
+        for k in ("kp", "kd"):
+            if self.data["gains"] == "custom" and k not in c:
+                fail(f"controller.{k}", "missing: gains = 'custom' needs controller.kp and controller.kd")
+            if self.data["gains"] != "custom" and k in c:
+                fail(f"controller.{k}", f"only used with gains = 'custom' (gains is {self.data['gains']!r})")
+
+    def _validate(self):
+        fail = Where(self.source).fail
+        c = self.data["controller"]
         for section in ("parameters", "plant"):
             link = {**self.data["parameters"], **{k: v for k, v in self.data.get(section, {}).items() if k in LINK}}
             for i in range(N_JOINTS):
@@ -401,7 +400,7 @@ class Scenario:
         elif self.data.get("sensor"):
             fail("sensor", "the sensor model applies to the sampled-data controller: set controller.rate_hz")
         if self.data["interaction"]["delay"] == "exact":
-            if rate is not None or c["do"] != "acceleration" or self._params_extended():
+            if rate is not None or c["do"] != "acceleration" or extended(self._params):
                 fail("interaction.delay", "'exact' runs the ideal plant and actuator with the acceleration DO and "
                                           "the continuous controller: no [plant] friction, [actuator], "
                                           "controller.do = 'momentum' or controller.rate_hz with it")
@@ -414,11 +413,6 @@ class Scenario:
                     fail(f"controller.{key}[{i}]", f"h*{key} = {h * g:.4g} is past RK4's stability bound "
                                                    f"{RK4_REAL_BOUND:.4f}; allowed {key} <= {RK4_REAL_BOUND / h:.4g} "
                                                    f"at h = {h:g} s")
-
-    def _params_extended(self):
-        plant = self.data.get("plant", {})
-        return (any(v != 0.0 for k in ("friction_b", "friction_fc") for v in plant.get(k, [0.0]))
-                or "tau_max" in self.data.get("actuator", {}))
 
     # what the kernels take -------------------------------------------------
     @property
