@@ -65,4 +65,4 @@ embedded:
 	./build/embedded-example
 
 clean:
-	rm -rf build $(VENV) src/exogen/*.so src/exogen/_core.c src/*.egg-info
+	rm -rf build $(VENV) src/exogen/*.so src/exogen/_core.c src/exogen/_lanes.c src/exogen/_chain.c src/*.egg-info

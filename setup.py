@@ -1,6 +1,7 @@
 """Build the compiled core: the generated C (generated/) and its Cython wrappers (src/exogen).
 
 exogen._core: the scalar kernels, RK4 loop, Stepper and batch (portable flags).
+exogen._chain: every model's own namespace (models/*.toml), n joints, one RK4 loop.
 exogen._lanes: the structure-of-arrays kernels for batches, vectorised for the
 build machine (EXOGEN_MARCH, default "native"; set it empty for a portable
 build) with glibc's vector sin/cos (libmvec) on x86-64 Linux.
@@ -8,6 +9,7 @@ build) with glibc's vector sin/cos (libmvec) on x86-64 Linux.
 import os
 import platform
 import sys
+from pathlib import Path
 
 import numpy
 from Cython.Build import cythonize
@@ -20,6 +22,17 @@ core = Extension(
     "exogen._core",
     sources=["src/exogen/_core.pyx", "generated/exo_model.c", "generated/exo_closed_loop.c",
              "generated/exo_controller.c", "generated/exo_controller_f32.c"],
+    include_dirs=["generated", numpy.get_include()],
+    define_macros=[("NPY_NO_DEPRECATED_API", "NPY_1_7_API_VERSION")],
+    extra_compile_args=["-O3", "-fno-math-errno"],
+    libraries=["m"],
+)
+
+# every model's own namespace (models/*.toml -> generated/NAME_closed_loop.c); exo_ is the full 2-DoF build
+chain = Extension(
+    "exogen._chain",
+    sources=["src/exogen/_chain.pyx"] + sorted(str(p) for p in Path("generated").glob("*_closed_loop.c")
+                                                if p.name != "exo_closed_loop.c"),
     include_dirs=["generated", numpy.get_include()],
     define_macros=[("NPY_NO_DEPRECATED_API", "NPY_1_7_API_VERSION")],
     extra_compile_args=["-O3", "-fno-math-errno"],
@@ -42,5 +55,5 @@ setup(
     package_dir={"exogen": "src/exogen", "exogen.scenarios": "scenarios"},
     packages=["exogen", "exogen.sweep", "exogen.scenarios"],
     package_data={"exogen.scenarios": ["*.toml", "sweeps/*.toml"]},
-    ext_modules=cythonize([core, lanes], include_path=["generated"], language_level=3),
+    ext_modules=cythonize([core, chain, lanes], include_path=["generated"], language_level=3),
 )

@@ -9,8 +9,11 @@ torque of the current estimate, and does not cancel to v.
 import sympy as sp
 
 from . import controller, observers
-from .kernels import (ALPHA, CTRL, KD, KP, REF_AMP, REF_FREQ, REF_OFFSET, THETA, Kernel, N, evaluate,
-                      interleave, vec)
+from .kernels import Kernel, N, evaluate, interleave, syms, vec
+
+_S = syms(N)
+ALPHA, CTRL, KD, KP, THETA = _S.alpha, _S.ctrl, _S.kd, _S.kp, _S.theta
+REF_AMP, REF_FREQ, REF_OFFSET = _S.ref_amp, _S.ref_freq, _S.ref_offset
 
 MODEL_FIELDS = [("m", N, "link masses [kg]"), ("l", N, "link lengths [m]"),
                 ("d", N, "centre-of-mass distances [m]"), ("I", N, "link inertias [kg m^2]"),

@@ -88,10 +88,10 @@ class CGenerator:
     """Prints kernels as C99 functions; `real` is the floating type (double, or float for boards)."""
 
     SIGNATURES = {
-        "block": [("in", "const double *"), ("p", "const exo_params *"), ("out", "double *")],
-        "loop": [("t", "double"), ("state", "const double *"), ("p", "const exo_params *"),
+        "block": [("in", "const double *"), ("p", "const params *"), ("out", "double *")],
+        "loop": [("t", "double"), ("state", "const double *"), ("p", "const params *"),
                  ("dist_on", "int"), ("out", "double *")],
-        "delayed": [("t", "double"), ("state", "const double *"), ("p", "const exo_params *"),
+        "delayed": [("t", "double"), ("state", "const double *"), ("p", "const params *"),
                     ("dist_on", "int"), ("qdel", "const double *"), ("out", "double *")],
         # structure of arrays, EXO_LANES runs side by side: x[i] of lane l at x[i * EXO_LANES + l]
         "lanes": [("t", "double"), ("state", "const double *restrict"), ("p", "const double *restrict"),
@@ -117,7 +117,7 @@ class CGenerator:
                 out.append(Variable(sp.Symbol(name), type=intc))
             else:
                 word = ctype.replace("const", "").replace("*", "").replace("restrict", "").split()[0]
-                base = real if word == "double" else Type(word)
+                base = real if word == "double" else Type(self.prefix + word if word == "params" else word)
                 attrs = {value_const} if ctype.startswith("const") else set()
                 if ctype.endswith("restrict"):
                     attrs.add(restrict)
@@ -209,7 +209,8 @@ class CGenerator:
             return f"    double {name}{dims};  /* {doc} */\n"
 
         model = "".join(member(*f) for f in model_fields)
-        params = "".join(f"    {shape} {name};  /* {doc} */\n" if isinstance(shape, str) else member(name, shape, doc)
+        params = "".join(f"    {self.prefix}{shape} {name};  /* {doc} */\n" if isinstance(shape, str)
+                         else member(name, shape, doc)
                          for name, shape, doc in param_fields)
         guard = f"{self.prefix.upper()}PARAMS_H"
         return (banner("Parameter structs of the exogen kernels (DESIGN.md sections 2-7).") +

@@ -22,7 +22,7 @@ class CythonGenerator:
         lines = [f"    ctypedef struct {self.prefix}{name}:"]
         for fname, shape, _ in fields:
             if isinstance(shape, str):
-                lines.append(f"        {shape} {fname}")
+                lines.append(f"        {self.prefix}{shape} {fname}")
             else:
                 dims = "" if shape is None else "".join(
                     f"[{d}]" for d in (shape if isinstance(shape, tuple) else (shape,)))
@@ -106,3 +106,52 @@ class CythonGenerator:
                     f"    void {ns}_controller_step({ns}_controller *c, const {ns}_controller_params *p, {ns}_real t, "
                     f"const {ns}_real *q_meas, const {ns}_real *qdot_meas, {ns}_real *tau_out)", ""]
         return "\n".join(out)
+
+
+def chains_pxi(models):
+    """Declarations and tables of every model's own namespace, included by src/exogen/_chain.pyx.
+
+    models: [(ModelSpec, model_fields, param_fields, modes {mode: state names}, output names, kernels)].
+    chain_call(model, kernel, ...) dispatches to the kernel by index, with the
+    parameter record cast to the model's struct, so one RK4 loop serves all.
+    """
+    out = [f"# GENERATED FILE: written by exogen's {GENERATED_BY}. Do not edit by hand.",
+           "# Cython declarations of every model's namespace (models/*.toml), included by src/exogen/_chain.pyx.", ""]
+    for spec, mfields, pfields, _, _, kernels in models:
+        gen = CythonGenerator(spec.prefix)
+        p = spec.prefix
+        out += [f'cdef extern from "{p}params.h" nogil:', gen._struct("model", mfields), gen._struct("params", pfields),
+                "", f'cdef extern from "{p}closed_loop.h" nogil:']
+        out += [f"    void {p}{k.name}(double t, const double *state, const {p}params *p, int dist_on, double *out)"
+                for k in kernels]
+        out.append("")
+    out += ["#: model name -> what its namespace holds: joints, defaults (the model file's numbers), layouts",
+            "CHAIN_MODELS = {"]
+    for spec, mfields, pfields, modes, outputs, kernels in models:
+        defaults = {"m": list(spec.m), "l": list(spec.l), "d": list(spec.d), "I": list(spec.I), "g": spec.g,
+                    "k": [list(r) for r in spec.k]}
+        out += [f"    {spec.name!r}: {{",
+                f"        'n': {spec.n!r}, 'description': {spec.description!r},",
+                f"        'links': {spec.link_names!r}, 'joints': {spec.joint_names!r},",
+                f"        'defaults': {defaults!r},",
+                "        'model_fields': [", CythonGenerator._layout(mfields).replace("    (", "            ("), "        ],",
+                "        'param_fields': [", CythonGenerator._layout(pfields).replace("    (", "            ("), "        ],",
+                f"        'modes': {{{', '.join(f'{m!r}: {tuple(v)!r}' for m, v in modes.items())}}},",
+                f"        'outputs': {tuple(outputs)!r},",
+                f"        'kernels': {tuple(k.name for k in kernels)!r},",
+                "    },"]
+    out += ["}", "", "cdef size_t chain_params_size(int model) noexcept nogil:"]
+    for i, (spec, *_rest) in enumerate(models):
+        out += [f"    if model == {i}:", f"        return sizeof({spec.prefix}params)"]
+    out += ["    return 0", "",
+            "cdef int chain_call(int model, int kernel, double t, const double *state, const void *p, int dist_on,",
+            "                    double *out) noexcept nogil:",
+            "    \"\"\"Kernel number `kernel` of model number `model` (CHAIN_MODELS order); -1 if there is none.\"\"\""]
+    for i, (spec, *_rest, kernels) in enumerate(models):
+        out.append(f"    {'if' if i == 0 else 'elif'} model == {i}:")
+        for j, k in enumerate(kernels):
+            out += [f"        {'if' if j == 0 else 'elif'} kernel == {j}:",
+                    f"            {spec.prefix}{k.name}(t, state, <const {spec.prefix}params *>p, dist_on, out)"]
+        out += ["        else:", "            return -1"]
+    out += ["    else:", "        return -1", "    return 0", ""]
+    return "\n".join(out)

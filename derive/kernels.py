@@ -12,13 +12,16 @@ parameters `p->plant`; controller and observer kernels (Phi, flatness, DO,
 HGO) read the controller's model `p->ctrl`. Closed loops use both, so
 plant/model mismatch needs no regeneration.
 """
+import functools
 from dataclasses import dataclass, field
 
 import sympy as sp
 
 from . import controller, interaction, observers
-from .model import EXO2, VARIANTS, ModelParams, inverse, model
+from .linalg import inverse, solve
+from .model import EXO2, VARIANTS, ModelParams, model
 
+#: joints of the full 2-DoF build (models/exo2.toml); every other function takes n
 N = EXO2.n
 
 
@@ -45,31 +48,44 @@ class Kernel:
 
 # --- the parameter struct ---------------------------------------------------
 
-MODEL_FIELDS = [("m", N, "link masses [kg]"), ("l", N, "link lengths [m]"),
-                ("d", N, "centre-of-mass distances from the proximal joint [m]"),
-                ("I", N, "link inertias about the centre of mass [kg m^2]"),
-                ("g", None, "gravity [m/s^2]")]
-
-PARAM_FIELDS = [("plant", "exo_model", "the simulated plant"),
-                ("ctrl", "exo_model", "the controller's and observers' model of it"),
-                ("kp", N, "position gains [1/s^2]"), ("kd", N, "velocity gains [1/s]"),
-                ("alpha", N, "disturbance observer gains [1/s]"), ("theta", N, "high-gain observer gains [1/s]"),
-                ("ref_amp", N, "reference amplitudes [rad]"), ("ref_freq", N, "reference frequencies [rad/s]"),
-                ("ref_offset", N, "reference offsets [rad]"),
-                ("k", (N, 2), "k[i][j]: stiffness of joint i's angle in force component j (x, y) [N/rad]"),
-                ("r", (N, 2), "r[i][j]: delay of joint i's angle in force component j [s]"),
-                ("tau_load", N, "load torque step [N m]"), ("t_on", None, "disturbance onset [s]"),
-                ("friction_b", N, "plant viscous friction b [N m s/rad] (unmodelled by the controller)"),
-                ("friction_fc", N, "plant Coulomb friction Fc [N m]: Fc tanh(qdot / eps)"),
-                ("friction_eps", None, "velocity scale eps of the smooth Coulomb term [rad/s]"),
-                ("tau_max", N, "actuator limit: |tau| <= tau_max [N m] (infinity: none)"),
-                ("hgo_uses_tauhat", None, "1: HGO fed by the DO estimate, 0: as printed (DESIGN.md section 6)")]
+def model_fields(n):
+    """Members of the model struct NAME_model (one set of link parameters)."""
+    return [("m", n, "link masses [kg]"), ("l", n, "link lengths [m]"),
+            ("d", n, "centre-of-mass distances from the proximal joint [m]"),
+            ("I", n, "link inertias about the centre of mass [kg m^2]"),
+            ("g", None, "gravity [m/s^2]")]
 
 
-def flat_layout():
-    """C access of every double in exo_params, in memory order (the struct has doubles only)."""
+#: members of the full build's parameter struct that only the extended kernels (rhsx_, recordx_) read
+EXTENDED_FIELDS = ("friction_b", "friction_fc", "friction_eps", "tau_max")
+
+
+def param_fields(n, extended=True):
+    """Members of the parameter struct NAME_params; extended=False: the ideal plant and actuator only."""
+    fields = [("plant", "model", "the simulated plant"),
+              ("ctrl", "model", "the controller's and observers' model of it"),
+              ("kp", n, "position gains [1/s^2]"), ("kd", n, "velocity gains [1/s]"),
+              ("alpha", n, "disturbance observer gains [1/s]"), ("theta", n, "high-gain observer gains [1/s]"),
+              ("ref_amp", n, "reference amplitudes [rad]"), ("ref_freq", n, "reference frequencies [rad/s]"),
+              ("ref_offset", n, "reference offsets [rad]"),
+              ("k", (n, 2), "k[i][j]: stiffness of joint i's angle in force component j (x, y) [N/rad]"),
+              ("r", (n, 2), "r[i][j]: delay of joint i's angle in force component j [s]"),
+              ("tau_load", n, "load torque step [N m]"), ("t_on", None, "disturbance onset [s]"),
+              ("friction_b", n, "plant viscous friction b [N m s/rad] (unmodelled by the controller)"),
+              ("friction_fc", n, "plant Coulomb friction Fc [N m]: Fc tanh(qdot / eps)"),
+              ("friction_eps", None, "velocity scale eps of the smooth Coulomb term [rad/s]"),
+              ("tau_max", n, "actuator limit: |tau| <= tau_max [N m] (infinity: none)"),
+              ("hgo_uses_tauhat", None, "1: HGO fed by the DO estimate, 0: as printed (DESIGN.md section 6)")]
+    return [f for f in fields if extended or f[0] not in EXTENDED_FIELDS]
+
+
+MODEL_FIELDS, PARAM_FIELDS = model_fields(N), param_fields(N)
+
+
+def flat_layout(fields=None):
+    """C access of every double in the parameter struct, in memory order (the struct has doubles only)."""
     out = []
-    for name, shape, _ in PARAM_FIELDS:
+    for name, shape, _ in fields or PARAM_FIELDS:
         if isinstance(shape, str):
             for fname, fshape, _ in MODEL_FIELDS:
                 out += [f"p->{name}.{fname}"] if fshape is None else [f"p->{name}.{fname}[{i}]" for i in range(fshape)]
@@ -84,7 +100,7 @@ def flat_layout():
 
 def model_loads(par, where):
     loads = {}
-    for i in range(N):
+    for i in range(len(par.m)):
         loads[par.m[i]] = f"{where}.m[{i}]"
         loads[par.l[i]] = f"{where}.l[{i}]"
         loads[par.d[i]] = f"{where}.d[{i}]"
@@ -93,57 +109,86 @@ def model_loads(par, where):
     return loads
 
 
-def vec(name):
-    return sp.Matrix([sp.Symbol(f"{name}{i + 1}", real=True) for i in range(N)])
+def vec(name, n=N):
+    return sp.Matrix([sp.Symbol(f"{name}{i + 1}", real=True) for i in range(n)])
 
 
-PLANT = ModelParams.symbols(N, "plant_")
-CTRL = ModelParams.symbols(N, "ctrl_")
-IP = interaction.InteractionParams.symbols(N)
-KP, KD, ALPHA, THETA = vec("kp"), vec("kd"), vec("alpha"), vec("theta")
-REF_AMP, REF_FREQ, REF_OFFSET = vec("ref_amp"), vec("ref_freq"), vec("ref_offset")
-T_ON, USES_TAUHAT = sp.Symbol("t_on", real=True), sp.Symbol("hgo_uses_tauhat", real=True)
-FRICTION_B, FRICTION_FC, TAU_MAX = vec("friction_b"), vec("friction_fc"), vec("tau_max")
-FRICTION_EPS = sp.Symbol("friction_eps", positive=True)
+@dataclass(eq=False)
+class Syms:
+    """The symbols of one n-joint parameter struct, and the C that reads each (loads)."""
+
+    n: int
+    plant: ModelParams
+    ctrl: ModelParams
+    ip: interaction.InteractionParams
+    kp: sp.Matrix
+    kd: sp.Matrix
+    alpha: sp.Matrix
+    theta: sp.Matrix
+    ref_amp: sp.Matrix
+    ref_freq: sp.Matrix
+    ref_offset: sp.Matrix
+    friction_b: sp.Matrix
+    friction_fc: sp.Matrix
+    tau_max: sp.Matrix
+    t_on: sp.Symbol = sp.Symbol("t_on", real=True)
+    uses_tauhat: sp.Symbol = sp.Symbol("hgo_uses_tauhat", real=True)
+    friction_eps: sp.Symbol = sp.Symbol("friction_eps", positive=True)
+
+    @property
+    def loads(self):
+        out = {**model_loads(self.plant, "p->plant"), **model_loads(self.ctrl, "p->ctrl"), self.t_on: "p->t_on",
+               self.uses_tauhat: "p->hgo_uses_tauhat", self.friction_eps: "p->friction_eps"}
+        for i in range(self.n):
+            for name in ("kp", "kd", "alpha", "theta", "ref_amp", "ref_freq", "ref_offset", "tau_load", "friction_b",
+                         "friction_fc", "tau_max"):
+                sym = self.ip.tau_load if name == "tau_load" else getattr(self, name)
+                out[sym[i]] = f"p->{name}[{i}]"
+            for j in range(2):
+                out[self.ip.k[i, j]] = f"p->k[{i}][{j}]"
+                out[self.ip.r[i, j]] = f"p->r[{i}][{j}]"
+        return out
+
+
+@functools.lru_cache(maxsize=None)
+def syms(n):
+    """The parameter symbols of an n-joint chain (the same Symbols on every call)."""
+    return Syms(n, ModelParams.symbols(n, "plant_"), ModelParams.symbols(n, "ctrl_"),
+                interaction.InteractionParams.symbols(n), *(vec(name, n) for name in (
+                    "kp", "kd", "alpha", "theta", "ref_amp", "ref_freq", "ref_offset", "friction_b", "friction_fc",
+                    "tau_max")))
+
+
 T, ON = sp.Symbol("t", real=True), sp.Symbol("dist_on", real=True)
-
-PARAM_LOADS = {**model_loads(PLANT, "p->plant"), **model_loads(CTRL, "p->ctrl"), T_ON: "p->t_on",
-               USES_TAUHAT: "p->hgo_uses_tauhat", FRICTION_EPS: "p->friction_eps"}
-for _i in range(N):
-    for _sym, _name in [(KP, "kp"), (KD, "kd"), (ALPHA, "alpha"), (THETA, "theta"), (REF_AMP, "ref_amp"),
-                        (REF_FREQ, "ref_freq"), (REF_OFFSET, "ref_offset"), (IP.tau_load, "tau_load"),
-                        (FRICTION_B, "friction_b"), (FRICTION_FC, "friction_fc"), (TAU_MAX, "tau_max")]:
-        PARAM_LOADS[_sym[_i]] = f"p->{_name}[{_i}]"
-    for _j in range(2):
-        PARAM_LOADS[IP.k[_i, _j]] = f"p->k[{_i}][{_j}]"
-        PARAM_LOADS[IP.r[_i, _j]] = f"p->r[{_i}][{_j}]"
 
 
 # --- evaluating a model at a state with a parameter set ---------------------
 
-@dataclass
 class Evaluated:
-    """A model's terms at one state vector (q, qdot) with one parameter set."""
+    """A model's terms at one state vector (q, qdot) with one parameter set; Minv and det on demand."""
 
-    M: sp.Matrix
-    C: sp.Matrix
-    c: sp.Matrix
-    G: sp.Matrix
-    Minv: sp.Matrix
-    det: sp.Expr
-    foot: sp.Matrix
-    J: sp.Matrix
+    def __init__(self, mdl, q, qdot, par):
+        sub = {mdl.q[i]: q[i] for i in range(mdl.n)}
+        sub.update({mdl.qdot[i]: qdot[i] for i in range(mdl.n)})
+        sub.update(dict(zip(mdl.params.all(), par.all())))
+        self.M, self.C, self.c, self.G = (e.xreplace(sub) for e in (mdl.M, mdl.C, mdl.c, mdl.G))
+        self.foot, self.J = mdl.foot.xreplace(sub), interaction.jacobian(mdl).xreplace(sub)
+
+    @functools.cached_property
+    def _inverse(self):
+        return inverse(self.M)
+
+    @property
+    def Minv(self):
+        return self._inverse[0]
+
+    @property
+    def det(self):
+        return self._inverse[1]
 
 
-def evaluate(variant, q, qdot, par):
-    mdl = model(variant)
-    sub = {mdl.q[i]: q[i] for i in range(N)}
-    sub.update({mdl.qdot[i]: qdot[i] for i in range(N)})
-    sub.update(dict(zip(mdl.params.all(), par.all())))
-    M = mdl.M.xreplace(sub)
-    Minv, det = inverse(M)
-    return Evaluated(M, mdl.C.xreplace(sub), mdl.c.xreplace(sub), mdl.G.xreplace(sub), Minv, det,
-                     mdl.foot.xreplace(sub), interaction.jacobian(mdl).xreplace(sub))
+def evaluate(variant, q, qdot, par, chain=EXO2):
+    return Evaluated(model(variant, chain), q, qdot, par)
 
 
 def interleave(q, w):
@@ -161,7 +206,7 @@ def flat(mat):
 # --- building-block kernels -------------------------------------------------
 
 def block(name, doc, inputs, outputs, out_names):
-    loads = {**PARAM_LOADS, **in_loads("in", inputs)}
+    loads = {**syms(N).loads, **in_loads("in", inputs)}
     return Kernel(name, doc, "block", loads, list(outputs), out_names, [str(s) for s in inputs])
 
 
@@ -170,6 +215,9 @@ def matrix_names(name, rows, cols):
 
 
 def block_kernels(variant):
+    """The full build's building blocks of one variant (2-DoF): model, observers, controller, interaction."""
+    S = syms(N)
+    PLANT, CTRL, IP, THETA, ALPHA, KP, KD = S.plant, S.ctrl, S.ip, S.theta, S.alpha, S.kp, S.kd
     q, qdot, u = vec("q"), vec("qdot"), vec("u")
     x = interleave(q, qdot)
     e = evaluate(variant, q, qdot, PLANT)
@@ -180,8 +228,8 @@ def block_kernels(variant):
     xhat = interleave(qhat, what)
     eh = evaluate(variant, qhat, what, CTRL)
     Phi_hat = observers.phi(eh.M, eh.c, eh.G, u)
-    qhat_dot, what_dot = observers.hgo_rhs(qhat, what, qm, Phi_hat, THETA, tauhat, USES_TAUHAT)
-    ref = controller.reference(T, REF_AMP, REF_FREQ, REF_OFFSET)
+    qhat_dot, what_dot = observers.hgo_rhs(qhat, what, qm, Phi_hat, THETA, tauhat, S.uses_tauhat)
+    ref = controller.reference(T, S.ref_amp, S.ref_freq, S.ref_offset)
     v = controller.flatness_v(q, qdot, ref, KP, KD, tauhat)
     tau = controller.flatness_tau(ec.M, ec.c, ec.G, v)
     names = [f"q{i + 1}" for i in range(N)]
@@ -225,11 +273,11 @@ def block_kernels(variant):
 
 # --- closed loops -----------------------------------------------------------
 
-def friction(qdot):
+def friction(S, qdot):
     """Unmodelled plant friction b qdot + Fc tanh(qdot / eps); the tanh only where Fc != 0."""
-    return sp.Matrix([FRICTION_B[i] * qdot[i] + sp.Piecewise(
-        (0, sp.Eq(FRICTION_FC[i], 0)), (FRICTION_FC[i] * sp.tanh(qdot[i] / FRICTION_EPS), True))
-        for i in range(N)])
+    return sp.Matrix([S.friction_b[i] * qdot[i] + sp.Piecewise(
+        (0, sp.Eq(S.friction_fc[i], 0)), (S.friction_fc[i] * sp.tanh(qdot[i] / S.friction_eps), True))
+        for i in range(S.n)])
 
 
 class fmin(sp.Function):
@@ -244,32 +292,35 @@ class fmax(sp.Function):
     nargs = 2
 
 
-def saturate(tau):
+def saturate(S, tau):
     """Actuator limit: tau clipped to [-tau_max, tau_max] per joint."""
-    return sp.Matrix([fmin(fmax(tau[i], -TAU_MAX[i]), TAU_MAX[i]) for i in range(N)])
+    return sp.Matrix([fmin(fmax(tau[i], -S.tau_max[i]), S.tau_max[i]) for i in range(S.n)])
 
 
-MODES = {"passive": 2 * N, "driven": 3 * N, "nominal": 2 * N, "do_full_state": 3 * N, "hgo_do": 5 * N,
-         "do_full_state_momentum": 3 * N, "hgo_do_momentum": 5 * N}
-
-
-def state_layout(mode):
-    """Names of the closed-loop state entries: x, then xhat (hgo_do), then z."""
-    x = interleave([f"q{i + 1}" for i in range(N)], [f"q{i + 1}dot" for i in range(N)])
-    xhat = interleave([f"qhat{i + 1}" for i in range(N)], [f"what{i + 1}" for i in range(N)])
-    z = [f"z{i + 1}" for i in range(N)]
-    u = [f"u{i + 1}" for i in range(N)]
-    xi = [f"xi{i + 1}" for i in range(N)]
+def state_layouts(n=N):
+    """Names of the closed-loop state entries per mode: x, then xhat (hgo_do), then z (or u, xi)."""
+    x = interleave([f"q{i + 1}" for i in range(n)], [f"q{i + 1}dot" for i in range(n)])
+    xhat = interleave([f"qhat{i + 1}" for i in range(n)], [f"what{i + 1}" for i in range(n)])
+    z = [f"z{i + 1}" for i in range(n)]
+    u = [f"u{i + 1}" for i in range(n)]
+    xi = [f"xi{i + 1}" for i in range(n)]
     return {"passive": x, "driven": x + u, "nominal": x, "do_full_state": x + z, "hgo_do": x + xhat + z,
-            "do_full_state_momentum": x + xi, "hgo_do_momentum": x + xhat + xi}[mode]
+            "do_full_state_momentum": x + xi, "hgo_do_momentum": x + xhat + xi}
 
 
-OUTPUT_NAMES = [*[f"tau{i + 1}" for i in range(N)], *[f"tau_d{i + 1}" for i in range(N)],
-                *[f"tauhat{i + 1}" for i in range(N)], *[f"tauhat_d{i + 1}" for i in range(N)],
-                *interleave([f"q{i + 1}d" for i in range(N)], [f"q{i + 1}d_dot" for i in range(N)])]
+MODES = {mode: len(names) for mode, names in state_layouts().items()}
+#: the closed loops of every model's own namespace (the ideal plant, lagrangian variant)
+CHAIN_MODES = ("passive", "nominal", "do_full_state", "hgo_do")
 
 
-def closed_loop(mode, variant, extended=False, delayed=False):
+def output_names(n=N):
+    """The recorded outputs: tau, tau_d, tauhat, tauhat_d, then (q_d, qdot_d) per joint."""
+    return [*[f"tau{i + 1}" for i in range(n)], *[f"tau_d{i + 1}" for i in range(n)],
+            *[f"tauhat{i + 1}" for i in range(n)], *[f"tauhat_d{i + 1}" for i in range(n)],
+            *interleave([f"q{i + 1}d" for i in range(n)], [f"q{i + 1}d_dot" for i in range(n)])]
+
+
+def closed_loop(mode, variant, extended=False, delayed=False, chain=EXO2):
     """Right-hand side and recorded outputs of one closed loop (DESIGN.md sections 3-6).
 
     extended: with the plant's unmodelled friction and the actuator limit
@@ -278,69 +329,73 @@ def closed_loop(mode, variant, extended=False, delayed=False):
     costs the observers an inverse of M.
     delayed: the interaction force from the true delayed angles q_i(t - r_ij),
     an input array qdel[i][j] (kernels rhsd_, recordd_; DESIGN.md section 3).
+    chain: the planar chain (n joints); the plant's qddot = M^-1 (...) is
+    solved as linalg.solve chooses by n.
     """
-    names = state_layout(mode)
+    n = chain.n
+    S = syms(n)
+    names = state_layouts(n)[mode]
     momentum = mode.endswith("_momentum")
     base = mode[:-len("_momentum")] if momentum else mode
     s = sp.Matrix([sp.Symbol(nm, real=True) for nm in names])
-    q = sp.Matrix([s[2 * i] for i in range(N)])
-    qdot = sp.Matrix([s[2 * i + 1] for i in range(N)])
-    zero = sp.zeros(N, 1)
+    q = sp.Matrix([s[2 * i] for i in range(n)])
+    qdot = sp.Matrix([s[2 * i + 1] for i in range(n)])
+    zero = sp.zeros(n, 1)
     if base == "hgo_do":
-        qc = sp.Matrix([s[2 * N + 2 * i] for i in range(N)])
-        wc = sp.Matrix([s[2 * N + 2 * i + 1] for i in range(N)])
-        z = sp.Matrix(s[4 * N:])
+        qc = sp.Matrix([s[2 * n + 2 * i] for i in range(n)])
+        wc = sp.Matrix([s[2 * n + 2 * i + 1] for i in range(n)])
+        z = sp.Matrix(s[4 * n:])
     else:
         qc, wc = q, qdot
-        z = sp.Matrix(s[2 * N:]) if base == "do_full_state" else None
-    plant = evaluate(variant, q, qdot, PLANT)
-    ctrl = evaluate(variant, qc, wc, CTRL)
+        z = sp.Matrix(s[2 * n:]) if base == "do_full_state" else None
+    plant = evaluate(variant, q, qdot, S.plant, chain)
+    ctrl = evaluate(variant, qc, wc, S.ctrl, chain)
     # opaque symbols, resolved in this order once the observers' Phi is cancelled over them
     later = []
     if momentum:
         # z holds the momentum observer's xi; its estimate r is in torque units, tauhat = Minv r
-        r_opaque = sp.Matrix([sp.Dummy(f"r{i}") for i in range(N)])
+        r_opaque = sp.Matrix([sp.Dummy(f"r{i}") for i in range(n)])
         tauhat = ctrl.Minv * r_opaque
     else:
-        tauhat = zero if z is None else observers.do_estimate(z, wc, ALPHA)
-    ref = controller.reference(T, REF_AMP, REF_FREQ, REF_OFFSET)
+        tauhat = zero if z is None else observers.do_estimate(z, wc, S.alpha)
+    ref = controller.reference(T, S.ref_amp, S.ref_freq, S.ref_offset)
     if mode == "passive":
         tau = applied = zero
     elif mode == "driven":
         # the torque a sampled-data controller holds; the actuator limits it, the controller does not know
-        tau = sp.Matrix(s[2 * N:])
-        applied = saturate(tau) if extended else tau
+        tau = sp.Matrix(s[2 * n:])
+        applied = saturate(S, tau) if extended else tau
     else:
         # the momentum DO compensates in torque: M (v - Minv r) + c + G = M v + c + G - r
-        v = controller.flatness_v(qc, wc, ref, KP, KD, zero if momentum else tauhat)
+        v = controller.flatness_v(qc, wc, ref, S.kp, S.kd, zero if momentum else tauhat)
         tau_cmd = controller.flatness_tau(ctrl.M, ctrl.c, ctrl.G, v) - (r_opaque if momentum else zero)
         tau = applied = tau_cmd
         if extended:
             # the observers see the applied torque tau_cmd - excess; with the excess opaque,
             # Phi cancels to v - Minv excess instead of a full inverse
-            excess = sp.Matrix([sp.Dummy(f"excess{i}") for i in range(N)])
-            tau, applied = tau_cmd - excess, saturate(tau_cmd)
-            later.append({excess[i]: tau_cmd[i] - applied[i] for i in range(N)})
+            excess = sp.Matrix([sp.Dummy(f"excess{i}") for i in range(n)])
+            tau, applied = tau_cmd - excess, saturate(S, tau_cmd)
+            later.append({excess[i]: tau_cmd[i] - applied[i] for i in range(n)})
     if delayed:
-        F = interaction.force_delayed(IP, interaction.delayed_symbols(N))
+        F = interaction.force_delayed(S.ip, interaction.delayed_symbols(n))
     else:
-        F = interaction.force_taylor(IP, q, qdot)
-    tau_d = interaction.tau_d(plant.J, F, IP, ON)
-    qddot = plant.Minv * (applied + tau_d - plant.c - plant.G - (friction(qdot) if extended else zero))
+        F = interaction.force_taylor(S.ip, q, qdot)
+    tau_d = interaction.tau_d(plant.J, F, S.ip, ON)
+    qddot = solve(plant.M, applied + tau_d - plant.c - plant.G - (friction(S, qdot) if extended else zero))
     rhs = interleave(qdot, qddot)
     if mode == "driven":
-        rhs += [sp.Integer(0)] * N
+        rhs += [sp.Integer(0)] * n
     if base == "hgo_do":
         Phi_hat = observers.phi(ctrl.M, ctrl.c, ctrl.G, tau)
-        qhat_dot, what_dot = observers.hgo_rhs(qc, wc, q, Phi_hat, THETA, tauhat, USES_TAUHAT)
+        qhat_dot, what_dot = observers.hgo_rhs(qc, wc, q, Phi_hat, S.theta, tauhat, S.uses_tauhat)
         rhs += interleave(qhat_dot, what_dot)
     if momentum:
-        xi_dot, r = observers.momentum_rhs(z, ctrl.M, ctrl.C, ctrl.G, wc, tau, ALPHA)
+        xi_dot, r = observers.momentum_rhs(z, ctrl.M, ctrl.C, ctrl.G, wc, tau, S.alpha)
         rhs += list(xi_dot)
-        later.append({r_opaque[i]: r[i] for i in range(N)})
+        later.append({r_opaque[i]: r[i] for i in range(n)})
         estimate_d = r_opaque
     elif z is not None:
-        rhs += list(observers.do_rhs(z, wc, observers.phi(ctrl.M, ctrl.c, ctrl.G, tau), ALPHA))
+        rhs += list(observers.do_rhs(z, wc, observers.phi(ctrl.M, ctrl.c, ctrl.G, tau), S.alpha))
     if not momentum:
         estimate_d = ctrl.M * tauhat
 
@@ -352,9 +407,9 @@ def closed_loop(mode, variant, extended=False, delayed=False):
 
     outputs = [resolve(e) for e in [*applied, *tau_d, *tauhat, *estimate_d, *interleave(ref[0], ref[1])]]
     rhs = [resolve(e) for e in rhs]
-    loads = {**PARAM_LOADS, **in_loads("state", list(s)), T: "t", ON: "dist_on"}
+    loads = {**S.loads, **in_loads("state", list(s)), T: "t", ON: "dist_on"}
     if delayed:
-        loads.update(in_loads("qdel", flat(interaction.delayed_symbols(N))))
+        loads.update(in_loads("qdel", flat(interaction.delayed_symbols(n))))
     cite = {"passive": "the plant alone, tau = 0 (eq. 1)",
             "driven": "the plant with a held torque u (a sampled-data controller's zero-order hold)",
             "nominal": "section 6.1: flatness law (18-19) without DO",
@@ -370,16 +425,21 @@ def closed_loop(mode, variant, extended=False, delayed=False):
         Kernel(f"rhs{x}_{mode}_{variant}", f"closed-loop state derivative{what}, {cite}", sig, loads, rhs,
                [f"d{nm}" for nm in names], names),
         Kernel(f"record{x}_{mode}_{variant}", f"state derivative, then the recorded outputs{what}, {cite}",
-               sig, loads, rhs + outputs, [f"d{nm}" for nm in names] + OUTPUT_NAMES, names),
+               sig, loads, rhs + outputs, [f"d{nm}" for nm in names] + output_names(n), names),
     ]
 
 
 def all_kernels():
-    """Building blocks and closed loops, in emission order."""
+    """The full 2-DoF build (prefix exo_, the paper's chain): building blocks and closed loops, in emission order."""
     blocks = [k for v in VARIANTS for k in block_kernels(v)]
     loops = [k for ext in (False, True) for mode in MODES for v in VARIANTS for k in closed_loop(mode, v, ext)]
     delayed = [k for mode in DELAY_MODES for v in VARIANTS for k in closed_loop(mode, v, delayed=True)]
     return blocks, loops, delayed
+
+
+def chain_kernels(chain):
+    """A model's own namespace (prefix NAME_): the closed loops of CHAIN_MODES, ideal plant, derived model."""
+    return [k for mode in CHAIN_MODES for k in closed_loop(mode, "lagrangian", chain=chain)]
 
 
 #: closed loops with exact delays (the paper's three, ideal plant)

@@ -13,16 +13,30 @@ import sympy as sp
 
 @dataclass(frozen=True)
 class Chain:
-    """A planar serial chain hanging from the hip: one sign per joint."""
+    """A planar serial chain hanging from the hip.
+
+    signs: per joint, how its angle adds to the previous link's absolute
+    angle; rest: per joint, the link's absolute angle at q = 0 relative to the
+    previous link's (a foot at right angles to the shank: pi/2), default 0;
+    contact: (link index, "end" or "com"), where the wearer's force acts.
+    """
 
     signs: tuple
+    rest: tuple = ()
+    contact: tuple = None
+
+    def __post_init__(self):
+        if not self.rest:
+            object.__setattr__(self, "rest", (sp.Integer(0),) * len(self.signs))
+        if self.contact is None:
+            object.__setattr__(self, "contact", (len(self.signs) - 1, "end"))
 
     @property
     def n(self):
         return len(self.signs)
 
 
-#: The paper's exoskeleton: hip (+1) and knee (-1), phi2 = q1 - q2 (DESIGN.md section 1).
+#: The paper's exoskeleton: hip (+1) and knee (-1), phi2 = q1 - q2, force at the foot (DESIGN.md section 1).
 EXO2 = Chain(signs=(1, -1))
 
 
@@ -77,16 +91,16 @@ def state_symbols(n):
 
 
 def link_angles(chain, q):
-    """phi_i = sum_{j <= i} sign_j q_j  (DESIGN.md section 1)."""
+    """phi_i = sum_{j <= i} (sign_j q_j + rest_j)  (DESIGN.md section 1)."""
     phi, acc = [], sp.Integer(0)
-    for sign, qi in zip(chain.signs, q):
-        acc = acc + sign * qi
+    for sign, rest, qi in zip(chain.signs, chain.rest, q):
+        acc = acc + sign * qi + rest
         phi.append(acc)
     return tuple(phi)
 
 
 def kinematics(chain, q, par):
-    """Centre-of-mass positions of the links and the chain's end point."""
+    """Centre-of-mass positions of the links and the interaction point (chain.contact)."""
     phi = link_angles(chain, q)
     height = sum(par.l)
     joint = sp.Matrix([0, height])
@@ -95,7 +109,9 @@ def kinematics(chain, q, par):
         axis = sp.Matrix([sp.sin(ph), -sp.cos(ph)])
         centres.append(joint + par.d[i] * axis)
         joint = joint + par.l[i] * axis
-    return phi, centres, joint
+        if i == chain.contact[0]:
+            contact = joint if chain.contact[1] == "end" else centres[-1]
+    return phi, centres, contact
 
 
 def christoffel_C(M, q, qdot):
@@ -162,19 +178,16 @@ def paper_model(par=None):
 
 
 @functools.lru_cache(maxsize=None)
-def model(variant, par=None):
-    """The model of one variant: 'lagrangian' (derived) or 'paper' (as printed)."""
+def model(variant, chain=EXO2):
+    """The model of one variant: 'lagrangian' (derived) or 'paper' (as printed, the paper's chain only)."""
     if variant == "lagrangian":
-        return lagrangian_model(EXO2, par)
+        return lagrangian_model(chain)
     if variant == "paper":
-        return paper_model(par)
+        if chain != EXO2:
+            raise ValueError("model variant 'paper' is eq. (2) as printed: the paper's hip-knee chain only")
+        return paper_model()
     raise ValueError(f"model variant {variant!r}: allowed 'lagrangian', 'paper'")
 
 
 VARIANTS = ("lagrangian", "paper")
 
-
-def inverse(M):
-    """Minv = adj(M) / det(M)  (eq. 4: g = Minv, symmetric)."""
-    det = sp.expand(M.det(method="berkowitz"))
-    return M.adjugate() / det, det

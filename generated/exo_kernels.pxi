@@ -139,8 +139,8 @@ MODEL_FIELDS = [
     ('g', None, 'gravity [m/s^2]'),
 ]
 PARAM_FIELDS = [
-    ('plant', 'exo_model', 'the simulated plant'),
-    ('ctrl', 'exo_model', "the controller's and observers' model of it"),
+    ('plant', 'model', 'the simulated plant'),
+    ('ctrl', 'model', "the controller's and observers' model of it"),
     ('kp', 2, 'position gains [1/s^2]'),
     ('kd', 2, 'velocity gains [1/s]'),
     ('alpha', 2, 'disturbance observer gains [1/s]'),

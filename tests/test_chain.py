@@ -1,11 +1,19 @@
-"""The Lagrangian of any planar serial chain: the 3-link hip-knee-ankle chain (toward issue 8)."""
+"""The Lagrangian of any planar serial chain: the hip-knee-ankle chain of models/exo3.toml (issue 8)."""
+from pathlib import Path
+
 import numpy as np
 import sympy as sp
 from sympy.physics import mechanics as me
 
 from derive.model import Chain, ModelParams, lagrangian_model
+from derive.model_file import load_model
+from exogen import _chain
 
-CHAIN3 = Chain(signs=(1, -1, 1))       # hip, knee (flexion), ankle
+from conftest import random_params
+
+ROOT = Path(__file__).resolve().parents[1]
+EXO3 = load_model(ROOT / "models" / "exo3.toml")
+CHAIN3 = EXO3.chain                     # hip +1, knee -1, ankle +1 with the foot at right angles
 
 
 def independent(chain, par):
@@ -18,7 +26,7 @@ def independent(chain, par):
     hip.set_vel(N, 0)
     joint, angle, bodies = hip, 0, []
     for i in range(n):
-        angle = angle + chain.signs[i] * q[i]
+        angle = angle + chain.signs[i] * q[i] + chain.rest[i]
         A = N.orientnew(f"A{i}", "Axis", (angle, N.z))
         down = -A.y                       # the link hangs along -y when its absolute angle is 0
         com = joint.locatenew(f"C{i}", par.d[i] * down)
@@ -74,3 +82,32 @@ def test_five_link_chain_derives_with_relative_angles_only():
     assert mdl.M.shape == (5, 5) and mdl.M.is_symmetric()
     assert mdl.q[0] not in mdl.M.free_symbols                # M never depends on the hip angle
     assert sp.expand(mdl.M[4, 4] - (mdl.params.m[4] * mdl.params.d[4] ** 2 + mdl.params.I[4])) == 0
+
+
+def test_model_file_chain_is_hip_knee_ankle_with_the_foot_forward():
+    assert CHAIN3.signs == (1, -1, 1) and CHAIN3.rest == (0, 0, sp.pi / 2) and CHAIN3.contact == (2, "com")
+    mdl = lagrangian_model(CHAIN3, ModelParams.symbols(3))
+    q0 = {s: 0 for s in mdl.q}
+    x_foot = mdl.foot[0].xreplace(q0)                           # the foot plate ahead of the ankle at q = 0
+    assert sp.simplify(x_foot - mdl.params.d[2]) == 0
+
+
+def test_compiled_exo3_acceleration_equals_lagranges_method_solved_by_numpy(rng):
+    """The whole pipeline, independently: model file -> Lagrangian -> LDL^T in C, against
+    LagrangesMethod's M and forcing solved by numpy.linalg.solve, at 1,000 random states and parameter sets."""
+    par = ModelParams.symbols(3, "plant_")
+    M_ref, forcing = independent(CHAIN3, par)
+    q, qd = [sp.Symbol(f"q{i + 1}", real=True) for i in range(3)], [sp.Symbol(f"q{i + 1}dot", real=True) for i in range(3)]
+    f = sp.lambdify([*q, *qd, *par.all()], [M_ref, forcing], "numpy")
+    dtype = _chain.params_dtype("exo3")
+    worst = 0.0
+    for _ in range(1000):
+        p = random_params(rng, dtype)
+        x = np.column_stack([rng.uniform(-np.pi, np.pi, 3), rng.uniform(-3, 3, 3)]).ravel()
+        out = _chain.loop_kernel("exo3", "rhs_passive_lagrangian", 0.0, x, p, 0)
+        pl = p["plant"]
+        M, F = f(*x[0::2], *x[1::2], *pl["m"], *pl["l"], *pl["d"], *pl["I"], float(pl["g"]))
+        qddot = np.linalg.solve(np.array(M, dtype=float), np.array(F, dtype=float).ravel())
+        assert np.array_equal(out[0::2], x[1::2])
+        worst = max(worst, np.abs(out[1::2] - qddot).max() / max(1.0, np.abs(qddot).max()))
+    assert worst <= 1e-10, worst

@@ -9,8 +9,9 @@ import pytest
 import sympy as sp
 
 import exogen
-from exogen import _core
-from derive.kernels import all_kernels
+from exogen import _chain, _core
+from derive.kernels import all_kernels, chain_kernels
+from derive.model_file import load_models
 
 from conftest import random_params
 
@@ -149,3 +150,29 @@ def test_generated_files_say_they_are_generated():
 def test_block_table_matches_generated_catalogue():
     assert set(_core.BLOCKS) == {k.name for k in BLOCKS}
     assert set(_core.MODES) == {k.name.split("_", 1)[1].rsplit("_", 1)[0] for k in LOOPS}
+
+
+CHAIN_SPECS = load_models(ROOT / "models")
+CHAIN_KERNELS = [(spec.name, k) for spec in CHAIN_SPECS for k in chain_kernels(spec.chain)]
+
+
+@pytest.mark.parametrize("name, kernel", CHAIN_KERNELS, ids=lambda v: v if isinstance(v, str) else v.name)
+def test_model_namespace_kernel_equals_its_sympy_expression(name, kernel, rng):
+    """Every model's own kernels (exo3: qddot by the unrolled LDL^T), 1,000 random points, to 1e-12."""
+    n = CHAIN_SPECS[[s.name for s in CHAIN_SPECS].index(name)].n
+    dtype = _chain.params_dtype(name)
+    states = random_inputs(rng, kernel.in_names, N_POINTS)
+    ts, ons = rng.uniform(0, 30, N_POINTS), rng.integers(0, 2, N_POINTS)
+    params = np.array([random_params(rng, dtype) for _ in range(N_POINTS)])
+    compiled = np.array([_chain.loop_kernel(name, kernel.name, ts[i], states[i], params[i], int(ons[i]))
+                         for i in range(N_POINTS)])
+    assert compiled.shape[1] == len(kernel.outputs) and n >= 2
+    assert_close(compiled, evaluate_sympy(kernel, params, states, ts, ons.astype(float)), f"{name}_{kernel.name}")
+
+
+def test_model_namespace_table_matches_the_model_files():
+    assert _chain.MODELS == tuple(s.name for s in CHAIN_SPECS)
+    for spec in CHAIN_SPECS:
+        info = _chain.CHAIN_MODELS[spec.name]
+        assert info["n"] == spec.n and info["defaults"]["m"] == list(spec.m)
+        assert info["kernels"] == tuple(k.name for k in chain_kernels(spec.chain))

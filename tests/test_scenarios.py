@@ -26,7 +26,8 @@ def tau_bar(r):
 
 
 def test_bundled_scenarios():
-    assert exogen.available() == ["do-full-state", "hgo-do", "hgo-do-fb", "nominal"]
+    assert exogen.available() == ["do-full-state", "exo3-do-full-state", "exo3-hgo-do-fb", "exo3-nominal", "hgo-do",
+                                  "hgo-do-fb", "nominal"]
 
 
 def test_nominal_tracks_before_the_load_and_not_after(runs):

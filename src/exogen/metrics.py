@@ -34,7 +34,10 @@ SATURATION = "actuator saturation"
 
 def saturation(result):
     """Per joint, the fraction of samples with the torque at its limit (None without actuator.tau_max)."""
-    tau_max = result.scenario.params()["tau_max"]
+    params = result.scenario.params()
+    if "tau_max" not in params.dtype.names:
+        return None
+    tau_max = params["tau_max"]
     if not np.isfinite(tau_max).any():
         return None
     return (np.abs(result.tau) >= tau_max * (1 - 1e-12)).mean(axis=0).tolist()

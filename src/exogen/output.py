@@ -11,19 +11,20 @@ import numpy as np
 
 def columns(result):
     """[(column name with unit, array)] of the trajectory, in CSV order."""
+    joints = range(1, result.tau.shape[1] + 1)
     cols = [("t [s]", result.t)]
-    for i in (1, 2):
+    for i in joints:
         cols += [(f"q{i} [rad]", result.x[:, 2 * i - 2]), (f"q{i}dot [rad/s]", result.x[:, 2 * i - 1])]
-    for i in (1, 2):
+    for i in joints:
         cols += [(f"q{i}d [rad]", result.x_ref[:, 2 * i - 2]), (f"q{i}d_dot [rad/s]", result.x_ref[:, 2 * i - 1])]
     if result.xhat is not None:
-        for i in (1, 2):
+        for i in joints:
             cols += [(f"qhat{i} [rad]", result.xhat[:, 2 * i - 2]), (f"what{i} [rad/s]", result.xhat[:, 2 * i - 1])]
     if result.tauhat is not None:
-        cols += [(f"tauhat{i} [rad/s^2]", result.tauhat[:, i - 1]) for i in (1, 2)]
-        cols += [(f"tauhat_d{i} [N m]", result.tauhat_d[:, i - 1]) for i in (1, 2)]
-    cols += [(f"tau{i} [N m]", result.tau[:, i - 1]) for i in (1, 2)]
-    cols += [(f"tau_d{i} [N m]", result.tau_d[:, i - 1]) for i in (1, 2)]
+        cols += [(f"tauhat{i} [rad/s^2]", result.tauhat[:, i - 1]) for i in joints]
+        cols += [(f"tauhat_d{i} [N m]", result.tauhat_d[:, i - 1]) for i in joints]
+    cols += [(f"tau{i} [N m]", result.tau[:, i - 1]) for i in joints]
+    cols += [(f"tau_d{i} [N m]", result.tau_d[:, i - 1]) for i in joints]
     return cols
 
 

@@ -19,9 +19,12 @@ def figures(result):
     t, name = result.t, result.scenario.name
     figs = {}
 
+    joints = result.tau.shape[1]
+
     def pair(title, ylabel):
-        fig = Figure(figsize=(8, 5.5), dpi=80, layout="constrained")
-        axes = fig.subplots(2, 1, sharex=True)
+        """One panel per joint (a pair on the paper's leg)."""
+        fig = Figure(figsize=(8, 2.75 * joints), dpi=80, layout="constrained")
+        axes = fig.subplots(joints, 1, sharex=True)
         fig.suptitle(f"{name}: {title}")
         for i, ax in enumerate(axes):
             ax.set_ylabel(ylabel.format(i + 1))

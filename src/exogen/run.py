@@ -65,8 +65,8 @@ def main(argv=None):
     figs = plot.figures(result) if args.plot else None
     output.write_results(target, result, m, force=args.force, figures=figs, extra=extra)
     if not args.quiet:
-        print(f"{sc.name}: {sc.mode}, model {sc.model}, gains {sc.data['gains']}, "
-              f"{len(result.t)} samples to t = {result.t[-1]:g} s")
+        print(f"{sc.name}: {sc.mode}, {sc.model_file} ({sc.n_joints} joints), model {sc.model}, "
+              f"gains {sc.data['gains']}, {len(result.t)} samples to t = {result.t[-1]:g} s")
         print(table(m))
         print(f"wrote {target}/")
     return status

@@ -16,10 +16,15 @@ from pathlib import Path
 
 import numpy as np
 
+from . import _chain
 from ._core import PARAMS_DTYPE, extended, kernel
 from .errors import ScenarioError
 
+#: joints of the full 2-DoF build (model_file = "exo2", prefix exo_): every mode, variant and extension
 N_JOINTS = 2
+FULL_BUILD = "exo2"
+#: generated models (models/*.toml): name -> joints, defaults and layouts
+MODEL_FILES = _chain.CHAIN_MODELS
 #: RK4's stability bound on the negative real axis: |h lambda| <= 2.785...
 RK4_REAL_BOUND = 2.785293563405282
 MODES = {"nominal": "nominal", "do-full-state": "do_full_state", "hgo-do": "hgo_do"}
@@ -36,12 +41,12 @@ class Field:
     low: float = None    # numbers: inclusive lower bound unless strict
     strict: bool = False
     choices: tuple = ()
-    size: int = N_JOINTS
+    size: int = 1        # joints, vector, matrix rows: this many per joint of the scenario's model
     optional: bool = False
 
 
-def _pos(doc, kind="joints", size=N_JOINTS):
-    return Field(kind, doc, 0.0, True, size=size)
+def _pos(doc, kind="joints"):
+    return Field(kind, doc, 0.0, True)
 
 
 LINK = {"m": _pos("link masses [kg]"), "l": _pos("link lengths [m]"),
@@ -53,6 +58,8 @@ SCHEMA = {
     "description": Field("str", "what the scenario shows"),
     "mode": Field("choice", "closed loop", choices=tuple(MODES)),
     "model": Field("choice", "model variant (DESIGN.md section 2)", choices=("lagrangian", "paper")),
+    "model_file": Field("choice", "the chain (models/NAME.toml): its joints and the defaults of [parameters] "
+                                  "and interaction.k", choices=tuple(MODEL_FILES)),
     "gains": Field("choice", "gain set (DESIGN.md section 5)", choices=GAIN_SETS),
     "parameters": LINK,
     "plant": {**LINK, "friction_b": Field("joints", "unmodelled viscous friction b [N m s/rad]", 0.0),
@@ -77,8 +84,8 @@ SCHEMA = {
                                                "(embedded controller, controller.rate_hz)", choices=("hgo", "filtered-hgo")),
                    "do": Field("choice", "disturbance observer: eq. (12) in acceleration units, or the "
                                          "generalized-momentum observer in torque units", choices=("acceleration", "momentum"))},
-    "initial": {"x": Field("vector", "plant state [q1, q1dot, q2, q2dot]", size=2 * N_JOINTS),
-                "xhat": Field("vector", "HGO estimate [qhat1, what1, qhat2, what2]", size=2 * N_JOINTS)},
+    "initial": {"x": Field("vector", "plant state [q1, q1dot, q2, q2dot, ...]", size=2),
+                "xhat": Field("vector", "HGO estimate [qhat1, what1, qhat2, what2, ...]", size=2, optional=True)},
     "interaction": {"delay": Field("choice", "delay model of the foot force: first-order Taylor (eq. 7-8), "
                                              "the exact delayed angles from the history, or none (r = 0)",
                                    choices=("taylor", "exact", "none")),
@@ -94,6 +101,9 @@ SCHEMA = {
 
 OPTIONAL_SECTIONS = ("plant", "sensor", "actuator")
 FRICTION_DEFAULTS = {"friction_b": [0.0] * N_JOINTS, "friction_fc": [0.0] * N_JOINTS, "friction_eps": 0.01}
+#: what only the full 2-DoF build has; other models run the ideal plant and the continuous controller
+FULL_BUILD_ONLY = ("model = 'paper'", "[plant] friction", "[actuator]", "[sensor]", "controller.rate_hz",
+                   "controller.do = 'momentum'", "controller.observer = 'filtered-hgo'", "interaction.delay = 'exact'")
 
 
 class Where:
@@ -120,8 +130,8 @@ def _check_number(where, key, f, v):
     return float(v)
 
 
-def _check(where, key, f, v):
-    """The validated, normalised value of one key."""
+def _check(where, key, f, v, n=N_JOINTS):
+    """The validated, normalised value of one key; n: the joints of the scenario's model."""
     if f.kind == "str":
         if not isinstance(v, str):
             where.fail(key, f"expected a string, got {type(v).__name__} {v!r}")
@@ -136,16 +146,17 @@ def _check(where, key, f, v):
         return v
     if f.kind == "number":
         return _check_number(where, key, f, v)
+    size = f.size * n
     if f.kind == "joints" and _is_number(v):
-        v = [v] * f.size
+        v = [v] * size
     if f.kind in ("joints", "vector"):
-        if not isinstance(v, list) or len(v) != f.size:
+        if not isinstance(v, list) or len(v) != size:
             extra = " (or one number for all joints)" if f.kind == "joints" else ""
-            where.fail(key, f"expected a list of {f.size} numbers{extra} ({f.doc}), got {v!r}")
+            where.fail(key, f"expected a list of {size} numbers{extra} ({f.doc}), got {v!r}")
         return [_check_number(where, f"{key}[{i}]", f, e) for i, e in enumerate(v)]
     if f.kind == "matrix":
-        if not (isinstance(v, list) and len(v) == N_JOINTS and all(isinstance(r, list) and len(r) == 2 for r in v)):
-            where.fail(key, f"expected {N_JOINTS} rows of 2 numbers ({f.doc}), got {v!r}")
+        if not (isinstance(v, list) and len(v) == n and all(isinstance(r, list) and len(r) == 2 for r in v)):
+            where.fail(key, f"expected {n} rows of 2 numbers ({f.doc}), got {v!r}")
         return [[_check_number(where, f"{key}[{i}][{j}]", f, e) for j, e in enumerate(r)] for i, r in enumerate(v)]
     raise AssertionError(f.kind)
 
@@ -167,7 +178,15 @@ def _merge(where, base, doc):
     """Validate doc against SCHEMA and lay it over base (a full document)."""
     if not isinstance(doc, dict):
         where.fail("(document)", "expected a table of keys")
+    model_file = _check(where, "model_file", SCHEMA["model_file"], doc.get("model_file", base["model_file"]))
+    n = MODEL_FILES[model_file]["n"]
     out = copy.deepcopy(base)
+    if model_file != base["model_file"]:
+        # the values the document keeps must fit the new model's joints
+        for key, section in base.items():
+            for sub, v in (section.items() if isinstance(section, dict) else ()):
+                if SCHEMA[key][sub].kind in ("joints", "vector", "matrix") and sub not in doc.get(key, {}):
+                    _check(where, f"{key}.{sub}", SCHEMA[key][sub], v, n)
     for key, value in doc.items():
         spec = SCHEMA.get(key)
         if spec is None:
@@ -179,9 +198,9 @@ def _merge(where, base, doc):
             for sub, v in value.items():
                 if sub not in spec:
                     _unknown(where, f"{key}.{sub}", [f"{key}.{s}" for s in spec])
-                section[sub] = _check(where, f"{key}.{sub}", spec[sub], v)
+                section[sub] = _check(where, f"{key}.{sub}", spec[sub], v, n)
         else:
-            out[key] = _check(where, key, spec, value)
+            out[key] = _check(where, key, spec, value, n)
     return out
 
 
@@ -242,11 +261,10 @@ def _read(name_or_path):
 
 def _defaults():
     return {"name": "custom", "description": "", "mode": "nominal", "model": "lagrangian", "gains": "chen",
-            "parameters": {}, "reference": {},
+            "model_file": FULL_BUILD, "parameters": {}, "reference": {},
             "controller": {"hgo_uses_tauhat": False, "discretization": "rk4", "precision": "double",
                            "do": "acceleration", "observer": "hgo"},
-            "initial": {"xhat": [0.0] * 2 * N_JOINTS}, "interaction": {"delay": "taylor"},
-            "disturbance": {}, "simulation": {}}
+            "initial": {}, "interaction": {"delay": "taylor"}, "disturbance": {}, "simulation": {}}
 
 
 def load_scenario(name_or_path, overrides=None):
@@ -317,6 +335,27 @@ class Scenario:
         return self.data["model"]
 
     @property
+    def model_file(self):
+        """The chain: a name from models/ (exogen.scenario.MODEL_FILES)."""
+        return self.data["model_file"]
+
+    @property
+    def full(self):
+        """Does the scenario run on the full 2-DoF build (exogen._core) rather than its model's namespace?"""
+        return self.model_file == FULL_BUILD
+
+    @property
+    def n_joints(self):
+        return MODEL_FILES[self.model_file]["n"]
+
+    @property
+    def parameters(self):
+        """[parameters]: the controller's model (and the plant's, unless [plant] says otherwise), the
+        model file's numbers where the scenario gives none."""
+        dflt = MODEL_FILES[self.model_file]["defaults"]
+        return {**{k: dflt[k] for k in LINK}, **self.data["parameters"]}
+
+    @property
     def has_do(self):
         return self.mode != "nominal"
 
@@ -358,6 +397,8 @@ class Scenario:
                 for sub in spec:
                     if sub in ("kp", "kd") or spec[sub].optional or (sub == "Tp" and self.data["gains"] == "custom"):
                         continue
+                    if key == "parameters" or (key, sub) == ("interaction", "k"):
+                        continue                 # the model file's numbers (models/NAME.toml)
                     if sub not in self.data.get(key, {}):
                         raise ScenarioError(f"{self.source}: {key}.{sub}: missing ({spec[sub].doc})")
         fail = Where(self.source).fail
@@ -371,9 +412,11 @@ class Scenario:
     def _validate(self):
         fail = Where(self.source).fail
         c = self.data["controller"]
+        if not self.full:
+            self._validate_namespace()
         for section in ("parameters", "plant"):
-            link = {**self.data["parameters"], **{k: v for k, v in self.data.get(section, {}).items() if k in LINK}}
-            for i in range(N_JOINTS):
+            link = {**self.parameters, **{k: v for k, v in self.data.get(section, {}).items() if k in LINK}}
+            for i in range(self.n_joints):
                 if link["d"][i] > link["l"][i]:
                     fail(f"{section}.d[{i}]", f"centre of mass beyond the link: d = {link['d'][i]:g} > "
                                               f"l = {link['l'][i]:g}; allowed 0 < d <= l")
@@ -414,6 +457,20 @@ class Scenario:
                                                    f"{RK4_REAL_BOUND:.4f}; allowed {key} <= {RK4_REAL_BOUND / h:.4g} "
                                                    f"at h = {h:g} s")
 
+    def _validate_namespace(self):
+        """A model other than the full build runs the ideal plant with the continuous controller."""
+        fail = Where(self.source).fail
+        c, d = self.data["controller"], self.data
+        used = [("model", d["model"] != "lagrangian"),
+                ("plant", any(k not in LINK for k in d.get("plant", {}))), ("actuator", bool(d.get("actuator"))),
+                ("sensor", bool(d.get("sensor"))), ("controller.rate_hz", c.get("rate_hz") is not None),
+                ("controller.do", c["do"] != "acceleration"), ("controller.observer", c["observer"] != "hgo"),
+                ("interaction.delay", d["interaction"]["delay"] == "exact")]
+        for key, on in used:
+            if on:
+                fail(key, f"model_file {self.model_file!r} has the ideal plant, the derived model and the "
+                          f"continuous controller; {', '.join(FULL_BUILD_ONLY)} need model_file = {FULL_BUILD!r}")
+
     # what the kernels take -------------------------------------------------
     @property
     def kp_kd(self):
@@ -421,11 +478,12 @@ class Scenario:
         if self.data["gains"] == "custom":
             return np.array(c["kp"]), np.array(c["kd"])
         kp, kd = gains(self.data["gains"], c["Tp"])
-        return np.full(N_JOINTS, kp), np.full(N_JOINTS, kd)
+        return np.full(self.n_joints, kp), np.full(self.n_joints, kd)
 
     def _build_params(self):
-        p = np.zeros((), dtype=PARAMS_DTYPE)
-        base = self.data["parameters"]
+        n = self.n_joints
+        p = np.zeros((), dtype=PARAMS_DTYPE if self.full else _chain.params_dtype(self.model_file))
+        base = self.parameters
         plant = {**base, **self.data.get("plant", {})}
         for where, link in (("plant", plant), ("ctrl", base)):
             for k in ("m", "l", "d", "I", "g"):
@@ -436,18 +494,21 @@ class Scenario:
         r = self.data["reference"]
         p["ref_amp"], p["ref_freq"], p["ref_offset"] = r["amp"], r["freq"], r["offset"]
         ia = self.data["interaction"]
-        p["k"] = ia["k"]
-        p["r"] = np.zeros((N_JOINTS, 2)) if ia["delay"] == "none" else ia["r"]
+        p["k"] = ia.get("k", MODEL_FILES[self.model_file]["defaults"]["k"])
+        p["r"] = np.zeros((n, 2)) if ia["delay"] == "none" else ia["r"]
         p["tau_load"] = self.data["disturbance"]["tau_load"]
         p["t_on"] = self.t_on
         p["hgo_uses_tauhat"] = 1.0 if c["hgo_uses_tauhat"] else 0.0
+        if not self.full:
+            return p
         for k, default in FRICTION_DEFAULTS.items():
             p[k] = plant.get(k, default)
         p["tau_max"] = self.data.get("actuator", {}).get("tau_max", [np.inf] * N_JOINTS)
         return p
 
     def params(self):
-        """The kernels' parameter record (exogen.PARAMS_DTYPE), a fresh copy."""
+        """The kernels' parameter record, a fresh copy: exogen.PARAMS_DTYPE on the full build, else
+        exogen._chain.params_dtype(model_file)."""
         return self._params.copy()
 
     def initial_state(self, params=None):
@@ -459,7 +520,7 @@ class Scenario:
         """
         p = self._params if params is None else params
         x = np.array(self.data["initial"]["x"])
-        xhat = np.array(self.data["initial"]["xhat"])
+        xhat = np.array(self.data["initial"].get("xhat", [0.0] * 2 * self.n_joints))
         if self.mode == "nominal":
             return x
         xc = x if self.mode == "do-full-state" else xhat

@@ -3,26 +3,26 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from . import _core, sampled
+from . import _chain, _core, sampled
 from .errors import SimulationDiverged
-from .scenario import N_JOINTS, Scenario
+from .scenario import Scenario
 
-N = N_JOINTS
-# Columns of the kernels' recorded outputs (generated OUTPUT_NAMES): tau, tau_d, tauhat, tauhat_d, x_ref.
-_TAU, _TAU_D, _TAUHAT, _TAUHAT_D, _XREF = (slice(0, N), slice(N, 2 * N), slice(2 * N, 3 * N),
-                                           slice(3 * N, 4 * N), slice(4 * N, 6 * N))
+
+def _columns(n):
+    """Columns of the kernels' recorded outputs (generated OUTPUT_NAMES): tau, tau_d, tauhat, tauhat_d, x_ref."""
+    return slice(0, n), slice(n, 2 * n), slice(2 * n, 3 * n), slice(3 * n, 4 * n), slice(4 * n, 6 * n)
 
 
 @dataclass
 class Result:
     """A simulated run: numpy arrays over n stored samples, and the scenario it ran.
 
-    t (n,); x (n, 4) plant state [q1, q1dot, q2, q2dot]; x_ref (n, 4)
-    [q1d, q1d_dot, q2d, q2d_dot]; xhat (n, 4) HGO estimate or None; tauhat
-    (n, 2) DO estimate in acceleration units (Minv tau_d) or None; tauhat_d
-    (n, 2) its torque-unit form M tauhat (eq. 17) or None; tau (n, 2) actuator
-    torque; tau_d (n, 2) disturbance torque the plant received; state (n, k)
-    the whole closed-loop state.
+    With J joints (2 on the paper's leg): t (n,); x (n, 2J) plant state
+    [q1, q1dot, q2, q2dot, ...]; x_ref (n, 2J) [q1d, q1d_dot, ...]; xhat
+    (n, 2J) HGO estimate or None; tauhat (n, J) DO estimate in acceleration
+    units (Minv tau_d) or None; tauhat_d (n, J) its torque-unit form M tauhat
+    (eq. 17) or None; tau (n, J) actuator torque; tau_d (n, J) disturbance
+    torque the plant received; state (n, k) the whole closed-loop state.
     """
 
     t: np.ndarray
@@ -38,16 +38,17 @@ class Result:
 
     @property
     def error(self):
-        """Tracking error q - q_d, (n, 2)."""
+        """Tracking error q - q_d, (n, J)."""
         return self.x[:, 0::2] - self.x_ref[:, 0::2]
 
 
 def _result(scenario, t, states, outputs):
-    hgo, do = scenario.has_hgo, scenario.has_do
-    return Result(t=t, x=states[:, :2 * N], x_ref=outputs[:, _XREF],
-                  xhat=states[:, 2 * N:4 * N] if hgo else None,
-                  tauhat=outputs[:, _TAUHAT] if do else None, tauhat_d=outputs[:, _TAUHAT_D] if do else None,
-                  tau=outputs[:, _TAU], tau_d=outputs[:, _TAU_D], state=states, scenario=scenario)
+    hgo, do, n = scenario.has_hgo, scenario.has_do, scenario.n_joints
+    tau, tau_d, tauhat, tauhat_d, x_ref = _columns(n)
+    return Result(t=t, x=states[:, :2 * n], x_ref=outputs[:, x_ref],
+                  xhat=states[:, 2 * n:4 * n] if hgo else None,
+                  tauhat=outputs[:, tauhat] if do else None, tauhat_d=outputs[:, tauhat_d] if do else None,
+                  tau=outputs[:, tau], tau_d=outputs[:, tau_d], state=states, scenario=scenario)
 
 
 def simulate(scenario, decimate=1):
@@ -64,10 +65,15 @@ def simulate(scenario, decimate=1):
         raise ValueError(f"decimate must be a whole number >= 1, got {decimate!r}")
     if scenario.rate_hz is not None:
         return _sampled_result(scenario, decimate)
-    run = _core.run_delayed if scenario.data["interaction"]["delay"] == "exact" else _core.run
-    t, states, outputs, _, bad = run(scenario.kernel_mode, scenario.model, scenario.params(),
-                                           scenario.initial_state(), scenario.h, scenario.n_steps,
-                                           int(decimate), scenario.k_on)
+    if not scenario.full:
+        t, states, outputs, _, bad = _chain.run(scenario.model_file, scenario.kernel_mode, scenario.params(),
+                                                scenario.initial_state(), scenario.h, scenario.n_steps,
+                                                int(decimate), scenario.k_on)
+    else:
+        run = _core.run_delayed if scenario.data["interaction"]["delay"] == "exact" else _core.run
+        t, states, outputs, _, bad = run(scenario.kernel_mode, scenario.model, scenario.params(),
+                                         scenario.initial_state(), scenario.h, scenario.n_steps,
+                                         int(decimate), scenario.k_on)
     result = _result(scenario, t, states, outputs)
     if bad is not None:
         raise SimulationDiverged(bad[0], bad[1], result)
@@ -79,9 +85,10 @@ def _sampled_result(scenario, decimate):
     t, x, outputs, log, bad = sampled.run(scenario)
     k = slice(None, None, decimate)
     hgo, do = scenario.has_hgo, scenario.has_do
-    result = Result(t=t[k], x=x[k], x_ref=outputs[k, _XREF], xhat=log[k, :4] if hgo else None,
+    tau, tau_d, _, _, x_ref = _columns(scenario.n_joints)
+    result = Result(t=t[k], x=x[k], x_ref=outputs[k, x_ref], xhat=log[k, :4] if hgo else None,
                     tauhat=log[k, 4:6] if do else None, tauhat_d=log[k, 6:8] if do else None,
-                    tau=outputs[k, _TAU], tau_d=outputs[k, _TAU_D], state=np.hstack([x, log])[k], scenario=scenario)
+                    tau=outputs[k, tau], tau_d=outputs[k, tau_d], state=np.hstack([x, log])[k], scenario=scenario)
     if bad is not None:
         raise SimulationDiverged(bad[0], bad[1], result)
     return result
@@ -102,6 +109,9 @@ class Stepper(_core.CoreStepper):
                              "exogen.Controller (one board sample per call)")
         if scenario.data["interaction"]["delay"] == "exact":
             raise ValueError("Stepper has no history: interaction.delay = 'exact' runs in simulate()")
+        if not scenario.full:
+            raise ValueError(f"Stepper runs the full 2-DoF build; model_file {scenario.model_file!r} runs in "
+                             f"simulate()")
         super().__init__(scenario.kernel_mode, scenario.model, scenario.params(), scenario.initial_state(),
                          scenario.h, scenario.k_on)
         self.scenario = scenario

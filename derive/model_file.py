@@ -1,0 +1,161 @@
+"""Model files (models/NAME.toml): a planar serial chain's links, joints and interaction point.
+
+A model file is checked before anything is derived; a bad one raises
+ModelFileError with one line naming the file, the link or joint, and the
+field. The numbers in it are the defaults of the scenarios that name the
+model; the derivation itself is symbolic in them.
+"""
+import math
+import re
+import tomllib
+from dataclasses import dataclass
+from pathlib import Path
+
+import sympy as sp
+
+from .model import Chain
+
+LINK_FIELDS = {"mass": "link mass [kg]", "length": "link length [m]",
+               "com": "centre-of-mass distance from the proximal joint [m]",
+               "inertia": "inertia about the centre of mass [kg m^2]"}
+SIGNS = (1, -1)
+POINTS = ("end", "com")
+RESERVED = ("exo", "exof")
+TOP_KEYS = ("name", "description", "g", "links", "joints", "interaction")
+
+
+class ModelFileError(ValueError):
+    """A model file that cannot be derived: one line naming the file, the item and the field."""
+
+
+@dataclass(frozen=True)
+class ModelSpec:
+    """A validated model file: the chain to derive, and its numbers (the scenarios' defaults)."""
+
+    name: str
+    description: str
+    chain: Chain
+    link_names: tuple
+    joint_names: tuple
+    m: tuple
+    l: tuple
+    d: tuple
+    I: tuple
+    g: float
+    k: tuple            # k[i][j]: joint i's angle in force component j (x, y) [N/rad]
+
+    @property
+    def n(self):
+        return self.chain.n
+
+    @property
+    def prefix(self):
+        """C namespace of the model's kernels: NAME_."""
+        return f"{self.name}_"
+
+
+def _number(fail, where, key, value, positive=True):
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        fail(f"{where}: {key}: expected a number, got {value!r}")
+    if not math.isfinite(value) or (positive and value <= 0):
+        fail(f"{where}: {key}: must be a finite number{' > 0' if positive else ''}, got {value!r}")
+    return float(value)
+
+
+def _table_list(fail, doc, key):
+    items = doc.get(key)
+    if items is None:
+        fail(f"{key}: missing (one [[{key}]] table per link, from the hip down)")
+    if not isinstance(items, list) or not all(isinstance(t, dict) for t in items):
+        fail(f"{key}: expected [[{key}]] tables, got {items!r}")
+    if not items:
+        fail(f"{key}: zero {key}; a chain needs at least one")
+    return items
+
+
+def _unknown(fail, where, table, allowed):
+    for key in table:
+        if key not in allowed:
+            fail(f"{where}: {key}: unknown field; allowed: {', '.join(allowed)}")
+
+
+def load_model(path):
+    """Read and validate one model file into a ModelSpec."""
+    path = Path(path)
+
+    def fail(message):
+        raise ModelFileError(f"{path}: {message}")
+
+    try:
+        doc = tomllib.loads(path.read_text(encoding="utf-8"))
+    except OSError as e:
+        fail(f"cannot read: {e.strerror}")
+    except tomllib.TOMLDecodeError as e:
+        fail(f"not valid TOML: {e}")
+    _unknown(fail, "(top level)", doc, TOP_KEYS)
+    name = doc.get("name")
+    if not isinstance(name, str) or not re.fullmatch(r"[a-z][a-z0-9]*", name):
+        fail(f"name: expected a lower-case C identifier without underscores (the kernels' prefix), got {name!r}")
+    if name in RESERVED:
+        fail(f"name: {name!r} is reserved (the full 2-DoF build's and the float controller's prefixes); "
+             f"choose another")
+    if name != path.stem:
+        fail(f"name: {name!r} differs from the file name {path.stem!r}")
+    g = _number(fail, "(top level)", "g", doc.get("g", 9.81))
+    links = _table_list(fail, doc, "links")
+    joints = _table_list(fail, doc, "joints")
+    values = {f: [] for f in LINK_FIELDS}
+    link_names = []
+    for i, link in enumerate(links):
+        lname = link.get("name", f"{i + 1}")
+        where = f"link {i + 1} ({lname})"
+        _unknown(fail, where, link, ("name", *LINK_FIELDS))
+        for f, doc_f in LINK_FIELDS.items():
+            if f not in link:
+                fail(f"{where}: {f}: missing ({doc_f})")
+            values[f].append(_number(fail, where, f, link[f]))
+        if values["com"][-1] > values["length"][-1]:
+            fail(f"{where}: com: {values['com'][-1]:g} is beyond the link's length {values['length'][-1]:g}; "
+                 f"allowed 0 < com <= length")
+        link_names.append(str(lname))
+    if len(joints) != len(links):
+        fail(f"joints: {len(joints)} joints for {len(links)} links; one joint per link")
+    signs, rests, joint_names = [], [], []
+    for i, joint in enumerate(joints):
+        jname = joint.get("name", f"{i + 1}")
+        where = f"joint {i + 1} ({jname})"
+        _unknown(fail, where, joint, ("name", "sign", "rest_deg"))
+        if "sign" not in joint:
+            fail(f"{where}: sign: missing (+1 or -1, DESIGN.md section 9)")
+        if joint["sign"] not in SIGNS or isinstance(joint["sign"], bool):
+            fail(f"{where}: sign: {joint['sign']!r} is not a joint sign; allowed: 1, -1")
+        signs.append(int(joint["sign"]))
+        rest = _number(fail, where, "rest_deg", joint.get("rest_deg", 0), positive=False)
+        rests.append(sp.Rational(str(rest)) * sp.pi / 180)
+        joint_names.append(str(jname))
+    ia = doc.get("interaction")
+    if not isinstance(ia, dict):
+        fail("interaction: missing ([interaction] with link, point and k)")
+    _unknown(fail, "interaction", ia, ("link", "point", "k"))
+    if ia.get("link") not in link_names:
+        fail(f"interaction: link: {ia.get('link')!r} is not a link; allowed: {', '.join(map(repr, link_names))}")
+    if ia.get("point") not in POINTS:
+        fail(f"interaction: point: {ia.get('point')!r}; allowed: {', '.join(map(repr, POINTS))}")
+    k = ia.get("k")
+    n = len(links)
+    if not (isinstance(k, list) and len(k) == n and all(isinstance(r, list) and len(r) == 2 for r in k)):
+        fail(f"interaction: k: expected {n} rows of 2 numbers (joint i's angle in force x, y) [N/rad], got {k!r}")
+    k = tuple(tuple(_number(fail, "interaction", f"k[{i}][{j}]", v, positive=False) for j, v in enumerate(r))
+              for i, r in enumerate(k))
+    chain = Chain(signs=tuple(signs), rest=tuple(rests), contact=(link_names.index(ia["link"]), ia["point"]))
+    return ModelSpec(name, str(doc.get("description", "")), chain, tuple(link_names), tuple(joint_names),
+                     tuple(values["mass"]), tuple(values["length"]), tuple(values["com"]),
+                     tuple(values["inertia"]), g, k)
+
+
+def load_models(folder):
+    """Every models/*.toml, sorted by name."""
+    paths = sorted(Path(folder).glob("*.toml"))
+    if not paths:
+        raise ModelFileError(f"{folder}: no model files (*.toml)")
+    return [load_model(p) for p in paths]
