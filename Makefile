@@ -6,7 +6,7 @@ PIP    := $(PY) -m pip
 SCENARIO ?= hgo-do
 CORE_SOURCES := $(wildcard generated/*.c generated/*.h generated/*.pxi) $(wildcard src/exogen/*.pyx) setup.py pyproject.toml
 
-.PHONY: all install install-test derive check-generated build run test bench embedded clean
+.PHONY: all install install-test derive check-generated build run test bench bench-derive embedded clean
 
 all: test
 
@@ -56,6 +56,10 @@ test: $(VENV)/.installed-test
 ## bench: generated kernels vs the numpy reference (writes bench/results.json)
 bench: $(VENV)/.installed-test
 	$(PY) bench/bench.py
+
+## bench-derive: derive time and operation counts of n-link chains, n = 2..5 (writes bench/derive_scaling.json)
+bench-derive: $(VENV)/.derive
+	$(PY) bench/derive_scaling.py
 
 ## embedded: build and run the board example against the generated controller (strict C99)
 embedded:

@@ -20,7 +20,7 @@ import numpy as np
 from scipy.integrate import solve_ivp
 
 import exogen
-from exogen import reference, sampled
+from exogen import _chain, reference, sampled
 
 SCENARIOS = ["nominal", "do-full-state", "hgo-do", "hgo-do-fb"]
 BATCH_SIZES = [1, 10, 100, 1000, 10000]
@@ -125,6 +125,23 @@ def main(argv=None):
                 row(f"simulate_batch N={n} simd=True", t_s, n * sc.n_steps, t_np),
                 row(f"numpy batched reference N={n} ({reps} runs)", t_np, n * sc.n_steps, t_np)]
         results["batch"][str(n)] = rows
+        for r in rows:
+            print(fmt(r))
+    print(f"\nper model (models/*.toml): the full 2-DoF build (exo_), the same leg in its own namespace (exo2_, "
+          f"exogen._chain), the 3-DoF leg (exo3_); median of {args.repeats}\n{head}")
+    results["models"] = {}
+    for two, three in (("nominal", "exo3-nominal"), ("hgo-do-fb", "exo3-hgo-do-fb")):
+        sc2, sc3 = exogen.load_scenario(two), exogen.load_scenario(three)
+        p2 = np.zeros((), _chain.params_dtype("exo2"))
+        for field in p2.dtype.names:
+            p2[field] = sc2.params()[field]
+        x2 = sc2.initial_state()
+        own = (lambda: _chain.run("exo2", sc2.kernel_mode, p2, x2, sc2.h, sc2.n_steps, 1, sc2.k_on))
+        rows = [row(f"{two} exo_ (simulate)", median_time(lambda: exogen.simulate(sc2), args.repeats), sc2.n_steps),
+                row(f"{two} exo2_ (_chain.run)", median_time(own, args.repeats), sc2.n_steps),
+                row(f"{three} exo3_ (simulate)", median_time(lambda: exogen.simulate(sc3), args.repeats),
+                    sc3.n_steps)]
+        results["models"][two] = rows
         for r in rows:
             print(fmt(r))
     print(f"\nembedded controller step (generated/exo_controller*.c), {CONTROLLER_CALLS} calls in a C loop, "

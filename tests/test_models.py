@@ -124,7 +124,7 @@ def test_exo3_nominal_tracks_then_loses_tracking_at_t_on(exo3_runs):
     assert r.x.shape[1] == 6 and r.tau.shape[1] == 3
     before = np.abs(r.error[(r.t >= 8) & (r.t < 10)]).max(axis=0)
     after = np.abs(r.error[(r.t >= 20)]).mean(axis=0)
-    assert np.all(before < 1e-6), before
+    assert np.all(before < 1e-8), before
     assert np.all(after > 0.05), after                 # every joint, the ankle too, is pushed off
 
 
@@ -170,3 +170,17 @@ def test_run_cli_writes_a_3dof_scenario(tmp_path, capsys):
     assert run_main(["exo3-hgo-do-fb", "--out", str(tmp_path), "--quiet"]) == 0
     header = (tmp_path / "exo3-hgo-do-fb" / "trajectory.csv").read_text().splitlines()[0]
     assert "q3 [rad]" in header and "what3 [rad/s]" in header and "tau_d3 [N m]" in header
+
+
+def test_batches_and_sweeps_say_they_run_the_full_build(tmp_path):
+    sc = exogen.load_scenario("exo3-nominal")
+    with pytest.raises(ValueError, match="simulate_batch runs the full 2-DoF build"):
+        exogen.simulate_batch(sc, np.repeat(sc.params()[None], 2))
+    with pytest.raises(ValueError, match="Stepper runs the full 2-DoF build"):
+        exogen.Stepper(sc)
+    spec = tmp_path / "s.toml"
+    spec.write_text('base = "exo3-nominal"\nsamples = 2\n[[vary]]\nkey = "controller.alpha"\n'
+                    'dist = "uniform"\nlow = 5.0\nhigh = 10.0\n')
+    from exogen.sweep import load_spec
+    with pytest.raises(ScenarioError, match="base: sweeps run the full 2-DoF build"):
+        load_spec(spec)

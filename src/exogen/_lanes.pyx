@@ -5,7 +5,7 @@ The same RK4 and metrics as _core.run_batch_chunk, per lane; sin and cos are
 glibc's vector variants (libmvec), so results agree with the scalar loop to
 rounding, not bit for bit.
 """
-from libc.math cimport NAN, fabs, isfinite
+from libc.math cimport NAN, fabs
 from libc.stdlib cimport free, malloc
 
 include "exo_lanes.pxi"
@@ -34,7 +34,7 @@ def run_lanes_chunk(str mode, str variant, double[:, ::1] flat, double[:, ::1] x
     if traj is not None:
         tv = traj
         samples = tv.shape[1]
-    cdef double *buf = <double *>malloc((npar + 6 * n + N_OUT + 8) * L * sizeof(double))
+    cdef double *buf = <double *>malloc((npar + 6 * n + N_OUT + 8 + 2 + 12) * L * sizeof(double))
     if buf == NULL:
         raise MemoryError()
     cdef double *P = buf
@@ -47,10 +47,12 @@ def run_lanes_chunk(str mode, str variant, double[:, ::1] flat, double[:, ::1] x
     cdef double *ON = XS + n * L
     cdef double *E = ON + L               # e1, e2 now; then e1, e2 before: 4 x L
     cdef double *ALIVE = E + 4 * L
+    cdef double *AFTER = ALIVE + L        # 1 where k > k_on: the trapezoids after t_on
+    cdef double *FIN = AFTER + L          # per lane, sum of x - x: 0 while the state is finite
+    cdef double *MET = FIN + L            # the metrics of met, 12 x L, accumulated in the lanes
     cdef double *OUT = K1 + n * L
     cdef Py_ssize_t g, i, j, l, run, last, s, k, width
-    cdef double t, half = 0.5 * h, e, ep
-    cdef int fin
+    cdef double t, half = 0.5 * h, e, ep, sq, ia, isq
     with nogil:
         g = start
         while g < stop:
@@ -63,16 +65,18 @@ def run_lanes_chunk(str mode, str variant, double[:, ::1] flat, double[:, ::1] x
                 for i in range(n):
                     X[i * L + l] = x[run, i]
                 ALIVE[l] = 1.0
+                for j in range(12):
+                    MET[j * L + l] = 0.0
                 if l < width:
-                    for j in range(12):
-                        met[run, j] = 0.0
                     t_bad[run] = NAN
             s = 0
             k = 0
             while True:
                 t = k * h
                 for l in range(L):
-                    ON[l] = 1.0 if k >= k_on[g + l if l < width else last] else 0.0
+                    run = g + l if l < width else last
+                    ON[l] = 1.0 if k >= k_on[run] else 0.0
+                    AFTER[l] = 1.0 if k > k_on[run] else 0.0
                 if samples and k % decimate == 0:
                     for l in range(width):
                         for i in range(n):
@@ -94,33 +98,40 @@ def run_lanes_chunk(str mode, str variant, double[:, ::1] flat, double[:, ::1] x
                     f(t + h, XS, P, ON, K4)
                     for i in range(n * L):
                         X[i] = X[i] + (h / 6.0) * (K1[i] + 2.0 * K2[i] + 2.0 * K3[i] + K4[i])
-                for l in range(width):
-                    if ALIVE[l] == 0.0:
-                        continue
-                    run = g + l
-                    for j in range(2):
+                # the metrics of _core._batch_run, in the same order, across the lanes at once
+                for j in range(2):
+                    for l in range(L):
                         e = E[j * L + l] - OUT[(8 + 2 * j) * L + l]
-                        met[run, 4 + j] += e * e
-                        if k >= k_on[run]:
-                            met[run, 10 + j] += e * e
-                        if k > 0:
-                            ep = E[(2 + j) * L + l]
-                            met[run, j] += 0.5 * h * (fabs(ep) + fabs(e))
-                            met[run, 2 + j] += 0.5 * h * (ep * ep + e * e)
-                            if k > k_on[run]:
-                                met[run, 6 + j] += 0.5 * h * (fabs(ep) + fabs(e))
-                                met[run, 8 + j] += 0.5 * h * (ep * ep + e * e)
-                        E[(2 + j) * L + l] = e
-                    if k < n_steps:
-                        fin = 1
-                        for i in range(n):
-                            if not isfinite(X[i * L + l]):
-                                fin = 0
-                        if not fin:
+                        sq = e * e
+                        MET[(4 + j) * L + l] += sq
+                        MET[(10 + j) * L + l] += sq if ON[l] != 0.0 else 0.0
+                        E[j * L + l] = e
+                    if k > 0:
+                        for l in range(L):
+                            e, ep = E[j * L + l], E[(2 + j) * L + l]
+                            ia = 0.5 * h * (fabs(ep) + fabs(e))
+                            isq = 0.5 * h * (ep * ep + e * e)
+                            MET[j * L + l] += ia
+                            MET[(2 + j) * L + l] += isq
+                            MET[(6 + j) * L + l] += ia if AFTER[l] != 0.0 else 0.0
+                            MET[(8 + j) * L + l] += isq if AFTER[l] != 0.0 else 0.0
+                    for l in range(L):
+                        E[(2 + j) * L + l] = E[j * L + l]
+                if k < n_steps:
+                    for l in range(L):
+                        FIN[l] = 0.0
+                    for i in range(n):
+                        for l in range(L):
+                            FIN[l] += X[i * L + l] - X[i * L + l]
+                    for l in range(width):
+                        if ALIVE[l] != 0.0 and FIN[l] != 0.0:      # NaN: this lane's state is not finite
+                            run = g + l
                             t_bad[run] = (k + 1) * h
                             ALIVE[l] = 0.0
                             for i in range(n):
                                 x[run, i] = X[i * L + l]
+                            for j in range(12):
+                                met[run, j] = MET[j * L + l]
                 if k == n_steps:
                     break
                 k += 1
@@ -128,5 +139,7 @@ def run_lanes_chunk(str mode, str variant, double[:, ::1] flat, double[:, ::1] x
                 if ALIVE[l] != 0.0:
                     for i in range(n):
                         x[g + l, i] = X[i * L + l]
+                    for j in range(12):
+                        met[g + l, j] = MET[j * L + l]
             g += width
     free(buf)

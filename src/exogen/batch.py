@@ -64,6 +64,9 @@ def simulate_batch(scenario, params, threads=1, trajectories=False, decimate=1, 
     """
     if not isinstance(scenario, Scenario):
         raise TypeError(f"simulate_batch() takes a Scenario, got {type(scenario).__name__}")
+    if not scenario.full:
+        raise ValueError(f"simulate_batch runs the full 2-DoF build (model_file = 'exo2'); model_file "
+                         f"{scenario.model_file!r} runs in simulate()")
     params = np.ascontiguousarray(np.atleast_1d(params))
     if params.dtype != _core.PARAMS_DTYPE or params.ndim != 1 or len(params) == 0:
         raise ValueError("params must be a non-empty 1-d record array of exogen.PARAMS_DTYPE")

@@ -166,6 +166,9 @@ def parse_spec(doc, source="<spec>"):
         else:
             _fail(source, f"{where}.dist", f"{dist!r} is not allowed; allowed: 'uniform', 'normal', 'grid'")
     base = load_scenario(doc["base"], overrides)
+    if not base.full:
+        _fail(source, "base", f"sweeps run the full 2-DoF build; the base's model_file is {base.model_file!r} "
+                              f"(allowed: 'exo2')")
     if batchable(base):
         for v in vary:
             if v.key in FIXED:
