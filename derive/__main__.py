@@ -53,7 +53,7 @@ def main(argv=None):
     from .emit_controller import ControllerGenerator
     from .emit_cython import CythonGenerator, chains_pxi
     from .kernels import (CHAIN_MODES, MODEL_FIELDS, MODES, PARAM_FIELDS, all_kernels, chain_kernels, flat_layout,
-                          model_fields, output_names, param_fields, state_layouts)
+                          lane_kernels, model_fields, output_names, param_fields, state_layouts)
 
     start = time.perf_counter()
     out = Path(args.out)
@@ -69,14 +69,15 @@ def main(argv=None):
         header, source, st = c.module(what, stem, kernels)
         files[f"{stem}.h"], files[f"{stem}.c"] = header, source
         stats += st
+    lanes = lane_kernels(loops)
     header, source, st = c.module("Closed loops, structure of arrays: EXO_LANES runs side by side (batches).",
-                                  "exo_lanes", loops, flat=flat_layout())
+                                  "exo_lanes", lanes, flat=flat_layout())
     files["exo_lanes.h"], files["exo_lanes.c"] = header, source
     stats += st
     files["exo_kernels.pxi"] = CythonGenerator().pxi(MODEL_FIELDS, PARAM_FIELDS,
                                                      [("exo_model", blocks), ("exo_closed_loop", loops + delayed)],
                                                      MODES)
-    files["exo_lanes.pxi"] = CythonGenerator().lanes_pxi(loops)
+    files["exo_lanes.pxi"] = CythonGenerator().lanes_pxi(lanes)
     ctrl = controller_kernels()
     files.update(ControllerGenerator("exo").files("exo_controller", ctrl))
     files.update(ControllerGenerator("exof", single=True).files("exo_controller_f32", ctrl))

@@ -95,7 +95,8 @@ class CGenerator:
                     ("dist_on", "int"), ("qdel", "const double *"), ("out", "double *")],
         # structure of arrays, EXO_LANES runs side by side: x[i] of lane l at x[i * EXO_LANES + l]
         "lanes": [("t", "double"), ("state", "const double *restrict"), ("p", "const double *restrict"),
-                  ("dist_on", "const double *restrict"), ("out", "double *restrict")],
+                  ("dist_on", "const double *restrict"), ("trig", "const double *restrict"),
+                  ("out", "double *restrict")],
     }
     LANES, LANE = sp.Symbol("EXO_LANES", integer=True), sp.Symbol("l", integer=True)
 
@@ -134,9 +135,9 @@ class CGenerator:
 
     def _lane_access(self, access, flat):
         """The structure-of-arrays read of what `access` reads in the scalar kernel."""
-        m = re.fullmatch(r"state\[(\d+)\]", access)
+        m = re.fullmatch(r"(state|trig)\[(\d+)\]", access)
         if m:
-            return f"state[{m.group(1)}*EXO_LANES + l]"
+            return f"{m.group(1)}[{m.group(2)}*EXO_LANES + l]"
         if access == "dist_on":
             return "dist_on[l]"
         if access.startswith("p->"):

@@ -7,7 +7,8 @@ GENERATED_BY = "derive/ (python -m derive, `make derive`)"
 
 SIG = {"delayed": "double t, const double *state, const exo_params *p, int dist_on, const double *qdel, "
                   "double *out",
-       "lanes": "double t, const double *state, const double *p, const double *dist_on, double *out",
+       "lanes": "double t, const double *state, const double *p, const double *dist_on, const double *trig, "
+                "double *out",
        "block": "const double *inp, const exo_params *p, double *out",
        "loop": "double t, const double *state, const exo_params *p, int dist_on, double *out"}
 
@@ -79,8 +80,8 @@ class CythonGenerator:
                "# Cython declarations of the structure-of-arrays kernels, included by src/exogen/_lanes.pyx.", "",
                'cdef extern from "exo_lanes.h" nogil:', "    int EXO_LANES"]
         out += [f"    void {p}lanes_{k.name}({SIG['lanes']})" for k in loops]
-        out += ["", "ctypedef void (*lanes_fn)(double, const double *, const double *, const double *, double *) "
-                "noexcept nogil", "", "cdef lanes_fn lanes_pointer(str name):"]
+        out += ["", "ctypedef void (*lanes_fn)(double, const double *, const double *, const double *, const double *, "
+                "double *) noexcept nogil", "", "cdef lanes_fn lanes_pointer(str name):"]
         out += [f"    if name == {k.name!r}:\n        return {p}lanes_{k.name}" for k in loops]
         out += ["    return NULL", ""]
         return "\n".join(out)

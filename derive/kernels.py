@@ -437,6 +437,34 @@ def all_kernels():
     return blocks, loops, delayed
 
 
+def reference_trig(n=N):
+    """sin and cos of ref_freq_i t per joint (eq. of section 6.1): the reference's only transcendental terms."""
+    S = syms(n)
+    return [f(S.ref_freq[i] * T) for i in range(n) for f in (sp.sin, sp.cos)]
+
+
+def lane_kernels(loops):
+    """The loop kernels as the SIMD lanes take them: the reference's sin and cos as an input, trig[j].
+
+    A batch shares the time grid, so the loop computes reference_trig once per
+    distinct time (RK4 stages 2 and 3 share t + h/2; stage 4's t + h is the
+    next step's stage 1) instead of in every stage: 20 sin/cos pairs per hgo_do
+    step instead of 24. The first kernel, reference_trig, computes them.
+    """
+    trig = reference_trig()
+    symbols = [sp.Symbol(f"trig{j}", real=True) for j in range(len(trig))]
+    sub = dict(zip(trig, symbols))
+    first = Kernel("reference_trig", "sin, cos of ref_freq_i t per joint: the trig input of the lane kernels",
+                   "loop", {**syms(N).loads, T: "t"}, trig, [str(e) for e in trig], [])
+    out = [first]
+    for k in loops:
+        outputs = [sp.sympify(e).xreplace(sub) for e in k.outputs]
+        assert not any(T in e.free_symbols for e in outputs), k.name
+        out.append(Kernel(k.name, k.doc, k.signature, {**k.loads, **{s: f"trig[{j}]" for j, s in enumerate(symbols)}},
+                          outputs, k.out_names, k.in_names))
+    return out
+
+
 def chain_kernels(chain):
     """A model's own namespace (prefix NAME_): the closed loops of CHAIN_MODES, ideal plant, derived model."""
     return [k for mode in CHAIN_MODES for k in closed_loop(mode, "lagrangian", chain=chain)]

@@ -22,13 +22,38 @@ __attribute__((simd("notinbranch"), const)) double tanh(double);
 #define EXO_SIMD
 #endif
 
+/* sin, cos of ref_freq_i t per joint: the trig input of the lane kernels
+ *   state[0]: 
+ *   out[4]: sin(ref_freq1*t), cos(ref_freq1*t), sin(ref_freq2*t), cos(ref_freq2*t)
+ */
+void exo_lanes_reference_trig(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, const double * restrict trig, double * restrict out)
+{
+   (void)state;
+   (void)dist_on;
+   (void)trig;
+EXO_SIMD
+   for (int l = 0; l < EXO_LANES; ++l) {
+   const double ref_freq1 = p[28*EXO_LANES + l];
+   const double ref_freq2 = p[29*EXO_LANES + l];
+   const double sin_ref_freq1t = sin(ref_freq1*t);
+   const double cos_ref_freq1t = cos(ref_freq1*t);
+   const double sin_ref_freq2t = sin(ref_freq2*t);
+   const double cos_ref_freq2t = cos(ref_freq2*t);
+   out[l] = sin_ref_freq1t;
+   out[EXO_LANES + l] = cos_ref_freq1t;
+   out[2*EXO_LANES + l] = sin_ref_freq2t;
+   out[3*EXO_LANES + l] = cos_ref_freq2t;
+   }
+}
+
 /* closed-loop state derivative, the plant alone, tau = 0 (eq. 1)
  *   state[4]: q1, q1dot, q2, q2dot
  *   out[4]: dq1, dq1dot, dq2, dq2dot
  */
-void exo_lanes_rhs_passive_lagrangian(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out)
+void exo_lanes_rhs_passive_lagrangian(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, const double * restrict trig, double * restrict out)
 {
    (void)t;
+   (void)trig;
 EXO_SIMD
    for (int l = 0; l < EXO_LANES; ++l) {
    const double plant_m1 = p[0*EXO_LANES + l];
@@ -93,8 +118,9 @@ EXO_SIMD
  *   state[4]: q1, q1dot, q2, q2dot
  *   out[16]: dq1, dq1dot, dq2, dq2dot, tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo_lanes_record_passive_lagrangian(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out)
+void exo_lanes_record_passive_lagrangian(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, const double * restrict trig, double * restrict out)
 {
+   (void)t;
 EXO_SIMD
    for (int l = 0; l < EXO_LANES; ++l) {
    const double plant_m1 = p[0*EXO_LANES + l];
@@ -127,14 +153,14 @@ EXO_SIMD
    const double q2 = state[2*EXO_LANES + l];
    const double q2dot = state[3*EXO_LANES + l];
    const double on = dist_on[l];
+   const double trig0 = trig[0*EXO_LANES + l];
+   const double trig1 = trig[1*EXO_LANES + l];
+   const double trig2 = trig[2*EXO_LANES + l];
+   const double trig3 = trig[3*EXO_LANES + l];
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
    const double cos_q2 = cos(q2);
-   const double sin_ref_freq1t = sin(ref_freq1*t);
-   const double cos_ref_freq1t = cos(ref_freq1*t);
-   const double sin_ref_freq2t = sin(ref_freq2*t);
-   const double cos_ref_freq2t = cos(ref_freq2*t);
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double x0 = plant_d2*plant_l1*plant_m2;
@@ -172,10 +198,10 @@ EXO_SIMD
    out[9*EXO_LANES + l] = 0;
    out[10*EXO_LANES + l] = 0;
    out[11*EXO_LANES + l] = 0;
-   out[12*EXO_LANES + l] = ref_amp1*sin_ref_freq1t + ref_offset1;
-   out[13*EXO_LANES + l] = cos_ref_freq1t*ref_amp1*ref_freq1;
-   out[14*EXO_LANES + l] = ref_amp2*sin_ref_freq2t + ref_offset2;
-   out[15*EXO_LANES + l] = cos_ref_freq2t*ref_amp2*ref_freq2;
+   out[12*EXO_LANES + l] = ref_amp1*trig0 + ref_offset1;
+   out[13*EXO_LANES + l] = ref_amp1*ref_freq1*trig1;
+   out[14*EXO_LANES + l] = ref_amp2*trig2 + ref_offset2;
+   out[15*EXO_LANES + l] = ref_amp2*ref_freq2*trig3;
    }
 }
 
@@ -183,9 +209,10 @@ EXO_SIMD
  *   state[4]: q1, q1dot, q2, q2dot
  *   out[4]: dq1, dq1dot, dq2, dq2dot
  */
-void exo_lanes_rhs_passive_paper(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out)
+void exo_lanes_rhs_passive_paper(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, const double * restrict trig, double * restrict out)
 {
    (void)t;
+   (void)trig;
 EXO_SIMD
    for (int l = 0; l < EXO_LANES; ++l) {
    const double plant_m1 = p[0*EXO_LANES + l];
@@ -250,8 +277,9 @@ EXO_SIMD
  *   state[4]: q1, q1dot, q2, q2dot
  *   out[16]: dq1, dq1dot, dq2, dq2dot, tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo_lanes_record_passive_paper(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out)
+void exo_lanes_record_passive_paper(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, const double * restrict trig, double * restrict out)
 {
+   (void)t;
 EXO_SIMD
    for (int l = 0; l < EXO_LANES; ++l) {
    const double plant_m1 = p[0*EXO_LANES + l];
@@ -284,14 +312,14 @@ EXO_SIMD
    const double q2 = state[2*EXO_LANES + l];
    const double q2dot = state[3*EXO_LANES + l];
    const double on = dist_on[l];
+   const double trig0 = trig[0*EXO_LANES + l];
+   const double trig1 = trig[1*EXO_LANES + l];
+   const double trig2 = trig[2*EXO_LANES + l];
+   const double trig3 = trig[3*EXO_LANES + l];
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
    const double cos_q2 = cos(q2);
-   const double sin_ref_freq1t = sin(ref_freq1*t);
-   const double cos_ref_freq1t = cos(ref_freq1*t);
-   const double sin_ref_freq2t = sin(ref_freq2*t);
-   const double cos_ref_freq2t = cos(ref_freq2*t);
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double x0 = plant_d2*plant_l1*plant_m2;
@@ -329,10 +357,10 @@ EXO_SIMD
    out[9*EXO_LANES + l] = 0;
    out[10*EXO_LANES + l] = 0;
    out[11*EXO_LANES + l] = 0;
-   out[12*EXO_LANES + l] = ref_amp1*sin_ref_freq1t + ref_offset1;
-   out[13*EXO_LANES + l] = cos_ref_freq1t*ref_amp1*ref_freq1;
-   out[14*EXO_LANES + l] = ref_amp2*sin_ref_freq2t + ref_offset2;
-   out[15*EXO_LANES + l] = cos_ref_freq2t*ref_amp2*ref_freq2;
+   out[12*EXO_LANES + l] = ref_amp1*trig0 + ref_offset1;
+   out[13*EXO_LANES + l] = ref_amp1*ref_freq1*trig1;
+   out[14*EXO_LANES + l] = ref_amp2*trig2 + ref_offset2;
+   out[15*EXO_LANES + l] = ref_amp2*ref_freq2*trig3;
    }
 }
 
@@ -340,9 +368,10 @@ EXO_SIMD
  *   state[6]: q1, q1dot, q2, q2dot, u1, u2
  *   out[6]: dq1, dq1dot, dq2, dq2dot, du1, du2
  */
-void exo_lanes_rhs_driven_lagrangian(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out)
+void exo_lanes_rhs_driven_lagrangian(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, const double * restrict trig, double * restrict out)
 {
    (void)t;
+   (void)trig;
 EXO_SIMD
    for (int l = 0; l < EXO_LANES; ++l) {
    const double plant_m1 = p[0*EXO_LANES + l];
@@ -411,8 +440,9 @@ EXO_SIMD
  *   state[6]: q1, q1dot, q2, q2dot, u1, u2
  *   out[18]: dq1, dq1dot, dq2, dq2dot, du1, du2, tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo_lanes_record_driven_lagrangian(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out)
+void exo_lanes_record_driven_lagrangian(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, const double * restrict trig, double * restrict out)
 {
+   (void)t;
 EXO_SIMD
    for (int l = 0; l < EXO_LANES; ++l) {
    const double plant_m1 = p[0*EXO_LANES + l];
@@ -447,14 +477,14 @@ EXO_SIMD
    const double u1 = state[4*EXO_LANES + l];
    const double u2 = state[5*EXO_LANES + l];
    const double on = dist_on[l];
+   const double trig0 = trig[0*EXO_LANES + l];
+   const double trig1 = trig[1*EXO_LANES + l];
+   const double trig2 = trig[2*EXO_LANES + l];
+   const double trig3 = trig[3*EXO_LANES + l];
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
    const double cos_q2 = cos(q2);
-   const double sin_ref_freq1t = sin(ref_freq1*t);
-   const double cos_ref_freq1t = cos(ref_freq1*t);
-   const double sin_ref_freq2t = sin(ref_freq2*t);
-   const double cos_ref_freq2t = cos(ref_freq2*t);
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double x0 = plant_d2*plant_l1*plant_m2;
@@ -494,10 +524,10 @@ EXO_SIMD
    out[11*EXO_LANES + l] = 0;
    out[12*EXO_LANES + l] = 0;
    out[13*EXO_LANES + l] = 0;
-   out[14*EXO_LANES + l] = ref_amp1*sin_ref_freq1t + ref_offset1;
-   out[15*EXO_LANES + l] = cos_ref_freq1t*ref_amp1*ref_freq1;
-   out[16*EXO_LANES + l] = ref_amp2*sin_ref_freq2t + ref_offset2;
-   out[17*EXO_LANES + l] = cos_ref_freq2t*ref_amp2*ref_freq2;
+   out[14*EXO_LANES + l] = ref_amp1*trig0 + ref_offset1;
+   out[15*EXO_LANES + l] = ref_amp1*ref_freq1*trig1;
+   out[16*EXO_LANES + l] = ref_amp2*trig2 + ref_offset2;
+   out[17*EXO_LANES + l] = ref_amp2*ref_freq2*trig3;
    }
 }
 
@@ -505,9 +535,10 @@ EXO_SIMD
  *   state[6]: q1, q1dot, q2, q2dot, u1, u2
  *   out[6]: dq1, dq1dot, dq2, dq2dot, du1, du2
  */
-void exo_lanes_rhs_driven_paper(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out)
+void exo_lanes_rhs_driven_paper(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, const double * restrict trig, double * restrict out)
 {
    (void)t;
+   (void)trig;
 EXO_SIMD
    for (int l = 0; l < EXO_LANES; ++l) {
    const double plant_m1 = p[0*EXO_LANES + l];
@@ -576,8 +607,9 @@ EXO_SIMD
  *   state[6]: q1, q1dot, q2, q2dot, u1, u2
  *   out[18]: dq1, dq1dot, dq2, dq2dot, du1, du2, tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo_lanes_record_driven_paper(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out)
+void exo_lanes_record_driven_paper(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, const double * restrict trig, double * restrict out)
 {
+   (void)t;
 EXO_SIMD
    for (int l = 0; l < EXO_LANES; ++l) {
    const double plant_m1 = p[0*EXO_LANES + l];
@@ -612,14 +644,14 @@ EXO_SIMD
    const double u1 = state[4*EXO_LANES + l];
    const double u2 = state[5*EXO_LANES + l];
    const double on = dist_on[l];
+   const double trig0 = trig[0*EXO_LANES + l];
+   const double trig1 = trig[1*EXO_LANES + l];
+   const double trig2 = trig[2*EXO_LANES + l];
+   const double trig3 = trig[3*EXO_LANES + l];
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
    const double cos_q2 = cos(q2);
-   const double sin_ref_freq1t = sin(ref_freq1*t);
-   const double cos_ref_freq1t = cos(ref_freq1*t);
-   const double sin_ref_freq2t = sin(ref_freq2*t);
-   const double cos_ref_freq2t = cos(ref_freq2*t);
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double x0 = plant_d2*plant_l1*plant_m2;
@@ -659,10 +691,10 @@ EXO_SIMD
    out[11*EXO_LANES + l] = 0;
    out[12*EXO_LANES + l] = 0;
    out[13*EXO_LANES + l] = 0;
-   out[14*EXO_LANES + l] = ref_amp1*sin_ref_freq1t + ref_offset1;
-   out[15*EXO_LANES + l] = cos_ref_freq1t*ref_amp1*ref_freq1;
-   out[16*EXO_LANES + l] = ref_amp2*sin_ref_freq2t + ref_offset2;
-   out[17*EXO_LANES + l] = cos_ref_freq2t*ref_amp2*ref_freq2;
+   out[14*EXO_LANES + l] = ref_amp1*trig0 + ref_offset1;
+   out[15*EXO_LANES + l] = ref_amp1*ref_freq1*trig1;
+   out[16*EXO_LANES + l] = ref_amp2*trig2 + ref_offset2;
+   out[17*EXO_LANES + l] = ref_amp2*ref_freq2*trig3;
    }
 }
 
@@ -670,8 +702,9 @@ EXO_SIMD
  *   state[4]: q1, q1dot, q2, q2dot
  *   out[4]: dq1, dq1dot, dq2, dq2dot
  */
-void exo_lanes_rhs_nominal_lagrangian(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out)
+void exo_lanes_rhs_nominal_lagrangian(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, const double * restrict trig, double * restrict out)
 {
+   (void)t;
 EXO_SIMD
    for (int l = 0; l < EXO_LANES; ++l) {
    const double plant_m1 = p[0*EXO_LANES + l];
@@ -716,14 +749,14 @@ EXO_SIMD
    const double q2 = state[2*EXO_LANES + l];
    const double q2dot = state[3*EXO_LANES + l];
    const double on = dist_on[l];
+   const double trig0 = trig[0*EXO_LANES + l];
+   const double trig1 = trig[1*EXO_LANES + l];
+   const double trig2 = trig[2*EXO_LANES + l];
+   const double trig3 = trig[3*EXO_LANES + l];
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
    const double cos_q2 = cos(q2);
-   const double sin_ref_freq1t = sin(ref_freq1*t);
-   const double cos_ref_freq1t = cos(ref_freq1*t);
-   const double sin_ref_freq2t = sin(ref_freq2*t);
-   const double cos_ref_freq2t = cos(ref_freq2*t);
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double x0 = plant_d2*plant_l1*plant_m2;
@@ -744,16 +777,16 @@ EXO_SIMD
    const double x15 = ctrl_d2*x14;
    const double x16 = sin_q2*(q1dot*q1dot);
    const double x17 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
-   const double x18 = ref_amp2*sin_ref_freq2t;
-   const double x19 = -kd2*(-cos_ref_freq2t*ref_amp2*ref_freq2 + q2dot) - kp2*(q2 - ref_offset2 - x18) - x18*ref_freq2*ref_freq2;
+   const double x18 = ref_amp2*trig2;
+   const double x19 = -kd2*(q2dot - ref_amp2*ref_freq2*trig3) - kp2*(q2 - ref_offset2 - x18) - x18*ref_freq2*ref_freq2;
    const double x20 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
    const double x21 = cos_q1_m_q2*plant_l2;
    const double x22 = k12*(q1 - q1dot*r12) + k22*(q2 - q2dot*r22);
    const double x23 = plant_l2*sin_q1_m_q2;
    const double x24 = cos_q2*x15;
    const double x25 = -x17 - x24;
-   const double x26 = ref_amp1*sin_ref_freq1t;
-   const double x27 = -kd1*(-cos_ref_freq1t*ref_amp1*ref_freq1 + q1dot) - kp1*(q1 - ref_offset1 - x26) - x26*ref_freq1*ref_freq1;
+   const double x26 = ref_amp1*trig0;
+   const double x27 = -kd1*(q1dot - ref_amp1*ref_freq1*trig1) - kp1*(q1 - ref_offset1 - x26) - x26*ref_freq1*ref_freq1;
    const double x28 = x10*(on*(tau_load2 - x20*x21 - x22*x23) - x0*x16 + x12 - x13 + x15*x16 + x17*x19 + x25*x27);
    const double x29 = ctrl_g*sin_q1;
    const double x30 = plant_l1*sin_q1;
@@ -771,8 +804,9 @@ EXO_SIMD
  *   state[4]: q1, q1dot, q2, q2dot
  *   out[16]: dq1, dq1dot, dq2, dq2dot, tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo_lanes_record_nominal_lagrangian(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out)
+void exo_lanes_record_nominal_lagrangian(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, const double * restrict trig, double * restrict out)
 {
+   (void)t;
 EXO_SIMD
    for (int l = 0; l < EXO_LANES; ++l) {
    const double plant_m1 = p[0*EXO_LANES + l];
@@ -817,14 +851,14 @@ EXO_SIMD
    const double q2 = state[2*EXO_LANES + l];
    const double q2dot = state[3*EXO_LANES + l];
    const double on = dist_on[l];
+   const double trig0 = trig[0*EXO_LANES + l];
+   const double trig1 = trig[1*EXO_LANES + l];
+   const double trig2 = trig[2*EXO_LANES + l];
+   const double trig3 = trig[3*EXO_LANES + l];
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
    const double cos_q2 = cos(q2);
-   const double sin_ref_freq1t = sin(ref_freq1*t);
-   const double cos_ref_freq1t = cos(ref_freq1*t);
-   const double sin_ref_freq2t = sin(ref_freq2*t);
-   const double cos_ref_freq2t = cos(ref_freq2*t);
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double x0 = plant_d2*plant_l1*plant_m2;
@@ -850,14 +884,14 @@ EXO_SIMD
    const double x20 = ctrl_l1*ctrl_m2;
    const double x21 = ctrl_d2*x20;
    const double x22 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
-   const double x23 = ref_amp2*sin_ref_freq2t;
-   const double x24 = cos_ref_freq2t*ref_amp2*ref_freq2;
+   const double x23 = ref_amp2*trig2;
+   const double x24 = ref_amp2*ref_freq2*trig3;
    const double x25 = ref_offset2 + x23;
    const double x26 = -kd2*(q2dot - x24) - kp2*(q2 - x25) - x23*ref_freq2*ref_freq2;
    const double x27 = cos_q2*x21;
    const double x28 = -x22 - x27;
-   const double x29 = ref_amp1*sin_ref_freq1t;
-   const double x30 = cos_ref_freq1t*ref_amp1*ref_freq1;
+   const double x29 = ref_amp1*trig0;
+   const double x30 = ref_amp1*ref_freq1*trig1;
    const double x31 = ref_offset1 + x29;
    const double x32 = -kd1*(q1dot - x30) - kp1*(q1 - x31) - x29*ref_freq1*ref_freq1;
    const double x33 = x18*x21 - x19 + x22*x26 + x28*x32;
@@ -892,8 +926,9 @@ EXO_SIMD
  *   state[4]: q1, q1dot, q2, q2dot
  *   out[4]: dq1, dq1dot, dq2, dq2dot
  */
-void exo_lanes_rhs_nominal_paper(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out)
+void exo_lanes_rhs_nominal_paper(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, const double * restrict trig, double * restrict out)
 {
+   (void)t;
 EXO_SIMD
    for (int l = 0; l < EXO_LANES; ++l) {
    const double plant_m1 = p[0*EXO_LANES + l];
@@ -938,14 +973,14 @@ EXO_SIMD
    const double q2 = state[2*EXO_LANES + l];
    const double q2dot = state[3*EXO_LANES + l];
    const double on = dist_on[l];
+   const double trig0 = trig[0*EXO_LANES + l];
+   const double trig1 = trig[1*EXO_LANES + l];
+   const double trig2 = trig[2*EXO_LANES + l];
+   const double trig3 = trig[3*EXO_LANES + l];
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
    const double cos_q2 = cos(q2);
-   const double sin_ref_freq1t = sin(ref_freq1*t);
-   const double cos_ref_freq1t = cos(ref_freq1*t);
-   const double sin_ref_freq2t = sin(ref_freq2*t);
-   const double cos_ref_freq2t = cos(ref_freq2*t);
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double x0 = plant_d2*plant_l1*plant_m2;
@@ -964,14 +999,14 @@ EXO_SIMD
    const double x13 = k12*(q1 - q1dot*r12) + k22*(q2 - q2dot*r22);
    const double x14 = plant_l2*sin_q1_m_q2;
    const double x15 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
-   const double x16 = ref_amp2*sin_ref_freq2t;
-   const double x17 = -kd2*(-cos_ref_freq2t*ref_amp2*ref_freq2 + q2dot) - kp2*(q2 - ref_offset2 - x16) - x16*ref_freq2*ref_freq2;
+   const double x16 = ref_amp2*trig2;
+   const double x17 = -kd2*(q2dot - ref_amp2*ref_freq2*trig3) - kp2*(q2 - ref_offset2 - x16) - x16*ref_freq2*ref_freq2;
    const double x18 = ctrl_l1*ctrl_m2;
    const double x19 = ctrl_d2*x18;
    const double x20 = cos_q2*x19;
    const double x21 = x15 + x20;
-   const double x22 = ref_amp1*sin_ref_freq1t;
-   const double x23 = -kd1*(-cos_ref_freq1t*ref_amp1*ref_freq1 + q1dot) - kp1*(q1 - ref_offset1 - x22) - x22*ref_freq1*ref_freq1;
+   const double x22 = ref_amp1*trig0;
+   const double x23 = -kd1*(q1dot - ref_amp1*ref_freq1*trig1) - kp1*(q1 - ref_offset1 - x22) - x22*ref_freq1*ref_freq1;
    const double x24 = sin_q2*(q1dot*q1dot);
    const double x25 = plant_g*plant_m2;
    const double x26 = ctrl_d2*ctrl_g*ctrl_m2*sin_q1_m_q2 - plant_d2*sin_q1_m_q2*x25;
@@ -992,8 +1027,9 @@ EXO_SIMD
  *   state[4]: q1, q1dot, q2, q2dot
  *   out[16]: dq1, dq1dot, dq2, dq2dot, tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo_lanes_record_nominal_paper(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out)
+void exo_lanes_record_nominal_paper(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, const double * restrict trig, double * restrict out)
 {
+   (void)t;
 EXO_SIMD
    for (int l = 0; l < EXO_LANES; ++l) {
    const double plant_m1 = p[0*EXO_LANES + l];
@@ -1038,14 +1074,14 @@ EXO_SIMD
    const double q2 = state[2*EXO_LANES + l];
    const double q2dot = state[3*EXO_LANES + l];
    const double on = dist_on[l];
+   const double trig0 = trig[0*EXO_LANES + l];
+   const double trig1 = trig[1*EXO_LANES + l];
+   const double trig2 = trig[2*EXO_LANES + l];
+   const double trig3 = trig[3*EXO_LANES + l];
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
    const double cos_q2 = cos(q2);
-   const double sin_ref_freq1t = sin(ref_freq1*t);
-   const double cos_ref_freq1t = cos(ref_freq1*t);
-   const double sin_ref_freq2t = sin(ref_freq2*t);
-   const double cos_ref_freq2t = cos(ref_freq2*t);
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double x0 = plant_d2*plant_l1*plant_m2;
@@ -1071,14 +1107,14 @@ EXO_SIMD
    const double x20 = ctrl_l1*ctrl_m2;
    const double x21 = ctrl_d2*x20;
    const double x22 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
-   const double x23 = ref_amp2*sin_ref_freq2t;
-   const double x24 = cos_ref_freq2t*ref_amp2*ref_freq2;
+   const double x23 = ref_amp2*trig2;
+   const double x24 = ref_amp2*ref_freq2*trig3;
    const double x25 = ref_offset2 + x23;
    const double x26 = -kd2*(q2dot - x24) - kp2*(q2 - x25) - x23*ref_freq2*ref_freq2;
    const double x27 = cos_q2*x21;
    const double x28 = x22 + x27;
-   const double x29 = ref_amp1*sin_ref_freq1t;
-   const double x30 = cos_ref_freq1t*ref_amp1*ref_freq1;
+   const double x29 = ref_amp1*trig0;
+   const double x30 = ref_amp1*ref_freq1*trig1;
    const double x31 = ref_offset1 + x29;
    const double x32 = -kd1*(q1dot - x30) - kp1*(q1 - x31) - x29*ref_freq1*ref_freq1;
    const double x33 = x18*x21 + x19 + x22*x26 + x28*x32;
@@ -1113,8 +1149,9 @@ EXO_SIMD
  *   state[6]: q1, q1dot, q2, q2dot, z1, z2
  *   out[6]: dq1, dq1dot, dq2, dq2dot, dz1, dz2
  */
-void exo_lanes_rhs_do_full_state_lagrangian(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out)
+void exo_lanes_rhs_do_full_state_lagrangian(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, const double * restrict trig, double * restrict out)
 {
+   (void)t;
 EXO_SIMD
    for (int l = 0; l < EXO_LANES; ++l) {
    const double plant_m1 = p[0*EXO_LANES + l];
@@ -1163,14 +1200,14 @@ EXO_SIMD
    const double z1 = state[4*EXO_LANES + l];
    const double z2 = state[5*EXO_LANES + l];
    const double on = dist_on[l];
+   const double trig0 = trig[0*EXO_LANES + l];
+   const double trig1 = trig[1*EXO_LANES + l];
+   const double trig2 = trig[2*EXO_LANES + l];
+   const double trig3 = trig[3*EXO_LANES + l];
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
    const double cos_q2 = cos(q2);
-   const double sin_ref_freq1t = sin(ref_freq1*t);
-   const double cos_ref_freq1t = cos(ref_freq1*t);
-   const double sin_ref_freq2t = sin(ref_freq2*t);
-   const double cos_ref_freq2t = cos(ref_freq2*t);
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double x0 = plant_d2*plant_l1*plant_m2;
@@ -1191,20 +1228,20 @@ EXO_SIMD
    const double x15 = ctrl_d2*x14;
    const double x16 = sin_q2*(q1dot*q1dot);
    const double x17 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
-   const double x18 = ref_amp2*sin_ref_freq2t;
+   const double x18 = ref_amp2*trig2;
    const double x19 = alpha2*q2dot + z2;
    const double x20 = x18*(ref_freq2*ref_freq2) + x19;
-   const double x21 = -kd2*(-cos_ref_freq2t*ref_amp2*ref_freq2 + q2dot) - kp2*(q2 - ref_offset2 - x18) - x20;
+   const double x21 = -kd2*(q2dot - ref_amp2*ref_freq2*trig3) - kp2*(q2 - ref_offset2 - x18) - x20;
    const double x22 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
    const double x23 = cos_q1_m_q2*plant_l2;
    const double x24 = k12*(q1 - q1dot*r12) + k22*(q2 - q2dot*r22);
    const double x25 = plant_l2*sin_q1_m_q2;
    const double x26 = cos_q2*x15;
    const double x27 = -x17 - x26;
-   const double x28 = ref_amp1*sin_ref_freq1t;
+   const double x28 = ref_amp1*trig0;
    const double x29 = alpha1*q1dot + z1;
    const double x30 = x28*(ref_freq1*ref_freq1) + x29;
-   const double x31 = -kd1*(-cos_ref_freq1t*ref_amp1*ref_freq1 + q1dot) - kp1*(q1 - ref_offset1 - x28) - x30;
+   const double x31 = -kd1*(q1dot - ref_amp1*ref_freq1*trig1) - kp1*(q1 - ref_offset1 - x28) - x30;
    const double x32 = x10*(on*(tau_load2 - x22*x23 - x24*x25) - x0*x16 + x12 - x13 + x15*x16 + x17*x21 + x27*x31);
    const double x33 = ctrl_g*sin_q1;
    const double x34 = plant_l1*sin_q1;
@@ -1215,8 +1252,8 @@ EXO_SIMD
    out[EXO_LANES + l] = x32*x5 + x37*x4;
    out[2*EXO_LANES + l] = q2dot;
    out[3*EXO_LANES + l] = x32*(plant_I1 + 2*x1 + x4 + x6 + x8) + x37*x5;
-   out[4*EXO_LANES + l] = -alpha1*x29 - alpha1*(cos_ref_freq1t*kd1*ref_amp1*ref_freq1 - kd1*q1dot - kp1*q1 + kp1*ref_amp1*sin_ref_freq1t + kp1*ref_offset1 - x30);
-   out[5*EXO_LANES + l] = -alpha2*x19 - alpha2*(cos_ref_freq2t*kd2*ref_amp2*ref_freq2 - kd2*q2dot - kp2*q2 + kp2*ref_amp2*sin_ref_freq2t + kp2*ref_offset2 - x20);
+   out[4*EXO_LANES + l] = -alpha1*x29 - alpha1*(-kd1*q1dot + kd1*ref_amp1*ref_freq1*trig1 - kp1*q1 + kp1*ref_amp1*trig0 + kp1*ref_offset1 - x30);
+   out[5*EXO_LANES + l] = -alpha2*x19 - alpha2*(-kd2*q2dot + kd2*ref_amp2*ref_freq2*trig3 - kp2*q2 + kp2*ref_amp2*trig2 + kp2*ref_offset2 - x20);
    }
 }
 
@@ -1224,8 +1261,9 @@ EXO_SIMD
  *   state[6]: q1, q1dot, q2, q2dot, z1, z2
  *   out[18]: dq1, dq1dot, dq2, dq2dot, dz1, dz2, tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo_lanes_record_do_full_state_lagrangian(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out)
+void exo_lanes_record_do_full_state_lagrangian(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, const double * restrict trig, double * restrict out)
 {
+   (void)t;
 EXO_SIMD
    for (int l = 0; l < EXO_LANES; ++l) {
    const double plant_m1 = p[0*EXO_LANES + l];
@@ -1274,14 +1312,14 @@ EXO_SIMD
    const double z1 = state[4*EXO_LANES + l];
    const double z2 = state[5*EXO_LANES + l];
    const double on = dist_on[l];
+   const double trig0 = trig[0*EXO_LANES + l];
+   const double trig1 = trig[1*EXO_LANES + l];
+   const double trig2 = trig[2*EXO_LANES + l];
+   const double trig3 = trig[3*EXO_LANES + l];
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
    const double cos_q2 = cos(q2);
-   const double sin_ref_freq1t = sin(ref_freq1*t);
-   const double cos_ref_freq1t = cos(ref_freq1*t);
-   const double sin_ref_freq2t = sin(ref_freq2*t);
-   const double cos_ref_freq2t = cos(ref_freq2*t);
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double x0 = plant_d2*plant_l1*plant_m2;
@@ -1307,16 +1345,16 @@ EXO_SIMD
    const double x20 = ctrl_l1*ctrl_m2;
    const double x21 = ctrl_d2*x20;
    const double x22 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
-   const double x23 = cos_ref_freq2t*ref_amp2*ref_freq2;
-   const double x24 = ref_amp2*sin_ref_freq2t;
+   const double x23 = ref_amp2*ref_freq2*trig3;
+   const double x24 = ref_amp2*trig2;
    const double x25 = ref_offset2 + x24;
    const double x26 = alpha2*q2dot + z2;
    const double x27 = x24*(ref_freq2*ref_freq2) + x26;
    const double x28 = -kd2*(q2dot - x23) - kp2*(q2 - x25) - x27;
    const double x29 = cos_q2*x21;
    const double x30 = -x22 - x29;
-   const double x31 = cos_ref_freq1t*ref_amp1*ref_freq1;
-   const double x32 = ref_amp1*sin_ref_freq1t;
+   const double x31 = ref_amp1*ref_freq1*trig1;
+   const double x32 = ref_amp1*trig0;
    const double x33 = ref_offset1 + x32;
    const double x34 = alpha1*q1dot + z1;
    const double x35 = x32*(ref_freq1*ref_freq1) + x34;
@@ -1335,8 +1373,8 @@ EXO_SIMD
    out[EXO_LANES + l] = x38*x5 + x4*x46;
    out[2*EXO_LANES + l] = q2dot;
    out[3*EXO_LANES + l] = x38*(plant_I1 + 2*x1 + x4 + x6 + x8) + x46*x5;
-   out[4*EXO_LANES + l] = -alpha1*x34 - alpha1*(cos_ref_freq1t*kd1*ref_amp1*ref_freq1 - kd1*q1dot - kp1*q1 + kp1*ref_amp1*sin_ref_freq1t + kp1*ref_offset1 - x35);
-   out[5*EXO_LANES + l] = -alpha2*x26 - alpha2*(cos_ref_freq2t*kd2*ref_amp2*ref_freq2 - kd2*q2dot - kp2*q2 + kp2*ref_amp2*sin_ref_freq2t + kp2*ref_offset2 - x27);
+   out[4*EXO_LANES + l] = -alpha1*x34 - alpha1*(-kd1*q1dot + kd1*ref_amp1*ref_freq1*trig1 - kp1*q1 + kp1*ref_amp1*trig0 + kp1*ref_offset1 - x35);
+   out[5*EXO_LANES + l] = -alpha2*x26 - alpha2*(-kd2*q2dot + kd2*ref_amp2*ref_freq2*trig3 - kp2*q2 + kp2*ref_amp2*trig2 + kp2*ref_offset2 - x27);
    out[6*EXO_LANES + l] = x45;
    out[7*EXO_LANES + l] = x37;
    out[8*EXO_LANES + l] = x40;
@@ -1356,8 +1394,9 @@ EXO_SIMD
  *   state[6]: q1, q1dot, q2, q2dot, z1, z2
  *   out[6]: dq1, dq1dot, dq2, dq2dot, dz1, dz2
  */
-void exo_lanes_rhs_do_full_state_paper(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out)
+void exo_lanes_rhs_do_full_state_paper(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, const double * restrict trig, double * restrict out)
 {
+   (void)t;
 EXO_SIMD
    for (int l = 0; l < EXO_LANES; ++l) {
    const double plant_m1 = p[0*EXO_LANES + l];
@@ -1406,14 +1445,14 @@ EXO_SIMD
    const double z1 = state[4*EXO_LANES + l];
    const double z2 = state[5*EXO_LANES + l];
    const double on = dist_on[l];
+   const double trig0 = trig[0*EXO_LANES + l];
+   const double trig1 = trig[1*EXO_LANES + l];
+   const double trig2 = trig[2*EXO_LANES + l];
+   const double trig3 = trig[3*EXO_LANES + l];
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
    const double cos_q2 = cos(q2);
-   const double sin_ref_freq1t = sin(ref_freq1*t);
-   const double cos_ref_freq1t = cos(ref_freq1*t);
-   const double sin_ref_freq2t = sin(ref_freq2*t);
-   const double cos_ref_freq2t = cos(ref_freq2*t);
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double x0 = plant_d2*plant_l1*plant_m2;
@@ -1432,18 +1471,18 @@ EXO_SIMD
    const double x13 = k12*(q1 - q1dot*r12) + k22*(q2 - q2dot*r22);
    const double x14 = plant_l2*sin_q1_m_q2;
    const double x15 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
-   const double x16 = ref_amp2*sin_ref_freq2t;
+   const double x16 = ref_amp2*trig2;
    const double x17 = alpha2*q2dot + z2;
    const double x18 = x16*(ref_freq2*ref_freq2) + x17;
-   const double x19 = -kd2*(-cos_ref_freq2t*ref_amp2*ref_freq2 + q2dot) - kp2*(q2 - ref_offset2 - x16) - x18;
+   const double x19 = -kd2*(q2dot - ref_amp2*ref_freq2*trig3) - kp2*(q2 - ref_offset2 - x16) - x18;
    const double x20 = ctrl_l1*ctrl_m2;
    const double x21 = ctrl_d2*x20;
    const double x22 = cos_q2*x21;
    const double x23 = x15 + x22;
-   const double x24 = ref_amp1*sin_ref_freq1t;
+   const double x24 = ref_amp1*trig0;
    const double x25 = alpha1*q1dot + z1;
    const double x26 = x24*(ref_freq1*ref_freq1) + x25;
-   const double x27 = -kd1*(-cos_ref_freq1t*ref_amp1*ref_freq1 + q1dot) - kp1*(q1 - ref_offset1 - x24) - x26;
+   const double x27 = -kd1*(q1dot - ref_amp1*ref_freq1*trig1) - kp1*(q1 - ref_offset1 - x24) - x26;
    const double x28 = sin_q2*(q1dot*q1dot);
    const double x29 = plant_g*plant_m2;
    const double x30 = ctrl_d2*ctrl_g*ctrl_m2*sin_q1_m_q2 - plant_d2*sin_q1_m_q2*x29;
@@ -1457,8 +1496,8 @@ EXO_SIMD
    out[EXO_LANES + l] = x31*x5 + x36*x4;
    out[2*EXO_LANES + l] = q2dot;
    out[3*EXO_LANES + l] = x31*(plant_I1 + 2*x1 + x4 + x6 + x8) + x36*x5;
-   out[4*EXO_LANES + l] = -alpha1*x25 - alpha1*(cos_ref_freq1t*kd1*ref_amp1*ref_freq1 - kd1*q1dot - kp1*q1 + kp1*ref_amp1*sin_ref_freq1t + kp1*ref_offset1 - x26);
-   out[5*EXO_LANES + l] = -alpha2*x17 - alpha2*(cos_ref_freq2t*kd2*ref_amp2*ref_freq2 - kd2*q2dot - kp2*q2 + kp2*ref_amp2*sin_ref_freq2t + kp2*ref_offset2 - x18);
+   out[4*EXO_LANES + l] = -alpha1*x25 - alpha1*(-kd1*q1dot + kd1*ref_amp1*ref_freq1*trig1 - kp1*q1 + kp1*ref_amp1*trig0 + kp1*ref_offset1 - x26);
+   out[5*EXO_LANES + l] = -alpha2*x17 - alpha2*(-kd2*q2dot + kd2*ref_amp2*ref_freq2*trig3 - kp2*q2 + kp2*ref_amp2*trig2 + kp2*ref_offset2 - x18);
    }
 }
 
@@ -1466,8 +1505,9 @@ EXO_SIMD
  *   state[6]: q1, q1dot, q2, q2dot, z1, z2
  *   out[18]: dq1, dq1dot, dq2, dq2dot, dz1, dz2, tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo_lanes_record_do_full_state_paper(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out)
+void exo_lanes_record_do_full_state_paper(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, const double * restrict trig, double * restrict out)
 {
+   (void)t;
 EXO_SIMD
    for (int l = 0; l < EXO_LANES; ++l) {
    const double plant_m1 = p[0*EXO_LANES + l];
@@ -1516,14 +1556,14 @@ EXO_SIMD
    const double z1 = state[4*EXO_LANES + l];
    const double z2 = state[5*EXO_LANES + l];
    const double on = dist_on[l];
+   const double trig0 = trig[0*EXO_LANES + l];
+   const double trig1 = trig[1*EXO_LANES + l];
+   const double trig2 = trig[2*EXO_LANES + l];
+   const double trig3 = trig[3*EXO_LANES + l];
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
    const double cos_q2 = cos(q2);
-   const double sin_ref_freq1t = sin(ref_freq1*t);
-   const double cos_ref_freq1t = cos(ref_freq1*t);
-   const double sin_ref_freq2t = sin(ref_freq2*t);
-   const double cos_ref_freq2t = cos(ref_freq2*t);
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double x0 = plant_d2*plant_l1*plant_m2;
@@ -1549,16 +1589,16 @@ EXO_SIMD
    const double x20 = ctrl_l1*ctrl_m2;
    const double x21 = ctrl_d2*x20;
    const double x22 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
-   const double x23 = cos_ref_freq2t*ref_amp2*ref_freq2;
-   const double x24 = ref_amp2*sin_ref_freq2t;
+   const double x23 = ref_amp2*ref_freq2*trig3;
+   const double x24 = ref_amp2*trig2;
    const double x25 = ref_offset2 + x24;
    const double x26 = alpha2*q2dot + z2;
    const double x27 = x24*(ref_freq2*ref_freq2) + x26;
    const double x28 = -kd2*(q2dot - x23) - kp2*(q2 - x25) - x27;
    const double x29 = cos_q2*x21;
    const double x30 = x22 + x29;
-   const double x31 = cos_ref_freq1t*ref_amp1*ref_freq1;
-   const double x32 = ref_amp1*sin_ref_freq1t;
+   const double x31 = ref_amp1*ref_freq1*trig1;
+   const double x32 = ref_amp1*trig0;
    const double x33 = ref_offset1 + x32;
    const double x34 = alpha1*q1dot + z1;
    const double x35 = x32*(ref_freq1*ref_freq1) + x34;
@@ -1577,8 +1617,8 @@ EXO_SIMD
    out[EXO_LANES + l] = x38*x5 + x4*x46;
    out[2*EXO_LANES + l] = q2dot;
    out[3*EXO_LANES + l] = x38*(plant_I1 + 2*x1 + x4 + x6 + x8) + x46*x5;
-   out[4*EXO_LANES + l] = -alpha1*x34 - alpha1*(cos_ref_freq1t*kd1*ref_amp1*ref_freq1 - kd1*q1dot - kp1*q1 + kp1*ref_amp1*sin_ref_freq1t + kp1*ref_offset1 - x35);
-   out[5*EXO_LANES + l] = -alpha2*x26 - alpha2*(cos_ref_freq2t*kd2*ref_amp2*ref_freq2 - kd2*q2dot - kp2*q2 + kp2*ref_amp2*sin_ref_freq2t + kp2*ref_offset2 - x27);
+   out[4*EXO_LANES + l] = -alpha1*x34 - alpha1*(-kd1*q1dot + kd1*ref_amp1*ref_freq1*trig1 - kp1*q1 + kp1*ref_amp1*trig0 + kp1*ref_offset1 - x35);
+   out[5*EXO_LANES + l] = -alpha2*x26 - alpha2*(-kd2*q2dot + kd2*ref_amp2*ref_freq2*trig3 - kp2*q2 + kp2*ref_amp2*trig2 + kp2*ref_offset2 - x27);
    out[6*EXO_LANES + l] = x45;
    out[7*EXO_LANES + l] = x37;
    out[8*EXO_LANES + l] = x40;
@@ -1598,8 +1638,9 @@ EXO_SIMD
  *   state[10]: q1, q1dot, q2, q2dot, qhat1, what1, qhat2, what2, z1, z2
  *   out[10]: dq1, dq1dot, dq2, dq2dot, dqhat1, dwhat1, dqhat2, dwhat2, dz1, dz2
  */
-void exo_lanes_rhs_hgo_do_lagrangian(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out)
+void exo_lanes_rhs_hgo_do_lagrangian(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, const double * restrict trig, double * restrict out)
 {
+   (void)t;
 EXO_SIMD
    for (int l = 0; l < EXO_LANES; ++l) {
    const double plant_m1 = p[0*EXO_LANES + l];
@@ -1655,6 +1696,10 @@ EXO_SIMD
    const double z1 = state[8*EXO_LANES + l];
    const double z2 = state[9*EXO_LANES + l];
    const double on = dist_on[l];
+   const double trig0 = trig[0*EXO_LANES + l];
+   const double trig1 = trig[1*EXO_LANES + l];
+   const double trig2 = trig[2*EXO_LANES + l];
+   const double trig3 = trig[3*EXO_LANES + l];
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
@@ -1663,10 +1708,6 @@ EXO_SIMD
    const double cos_qhat1 = cos(qhat1);
    const double sin_qhat2 = sin(qhat2);
    const double cos_qhat2 = cos(qhat2);
-   const double sin_ref_freq1t = sin(ref_freq1*t);
-   const double cos_ref_freq1t = cos(ref_freq1*t);
-   const double sin_ref_freq2t = sin(ref_freq2*t);
-   const double cos_ref_freq2t = cos(ref_freq2*t);
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double sin_qhat1_m_qhat2 = -cos_qhat1*sin_qhat2 + cos_qhat2*sin_qhat1;
@@ -1691,10 +1732,10 @@ EXO_SIMD
    const double x18 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
    const double x19 = -what2;
    const double x20 = -qhat2;
-   const double x21 = ref_amp2*sin_ref_freq2t;
+   const double x21 = ref_amp2*trig2;
    const double x22 = alpha2*what2 + z2;
    const double x23 = x21*(ref_freq2*ref_freq2) + x22;
-   const double x24 = -kd2*(-cos_ref_freq2t*ref_amp2*ref_freq2 - x19) - kp2*(-ref_offset2 - x20 - x21) - x23;
+   const double x24 = -kd2*(-ref_amp2*ref_freq2*trig3 - x19) - kp2*(-ref_offset2 - x20 - x21) - x23;
    const double x25 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
    const double x26 = cos_q1_m_q2*plant_l2;
    const double x27 = k12*(q1 - q1dot*r12) + k22*(q2 - q2dot*r22);
@@ -1703,18 +1744,18 @@ EXO_SIMD
    const double x30 = -x18 - x29;
    const double x31 = -what1;
    const double x32 = -qhat1;
-   const double x33 = ref_amp1*sin_ref_freq1t;
+   const double x33 = ref_amp1*trig0;
    const double x34 = alpha1*what1 + z1;
    const double x35 = x33*(ref_freq1*ref_freq1) + x34;
-   const double x36 = -kd1*(-cos_ref_freq1t*ref_amp1*ref_freq1 - x31) - kp1*(-ref_offset1 - x32 - x33) - x35;
+   const double x36 = -kd1*(-ref_amp1*ref_freq1*trig1 - x31) - kp1*(-ref_offset1 - x32 - x33) - x35;
    const double x37 = x10*(on*(tau_load2 - x25*x26 - x27*x28) + x12 - x13 + x16*(what1*what1) - x17*q1dot*q1dot + x18*x24 + x30*x36);
    const double x38 = ctrl_g*sin_qhat1;
    const double x39 = plant_l1*sin_q1;
    const double x40 = x10*(ctrl_d1*ctrl_m1*x38 + on*(tau_load1 + x25*(cos_q1*plant_l1 + x26) + x27*(x28 + x39)) - plant_d1*plant_g*plant_m1*sin_q1 + 2*q1dot*q2dot*x17 - 2*what1*what2*x16 - x11*x39 - x12 + x13 + x14*x38 + x16*(what2*what2) - x17*q2dot*q2dot + x24*x30 + x36*(ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + x18 + 2*x29));
    const double x41 = -q1 - x32;
-   const double x42 = -cos_ref_freq1t*kd1*ref_amp1*ref_freq1 + kd1*what1 + kp1*qhat1 - kp1*ref_amp1*sin_ref_freq1t - kp1*ref_offset1 + x35;
+   const double x42 = -kd1*ref_amp1*ref_freq1*trig1 + kd1*what1 + kp1*qhat1 - kp1*ref_amp1*trig0 - kp1*ref_offset1 + x35;
    const double x43 = -q2 - x20;
-   const double x44 = -cos_ref_freq2t*kd2*ref_amp2*ref_freq2 + kd2*what2 + kp2*qhat2 - kp2*ref_amp2*sin_ref_freq2t - kp2*ref_offset2 + x23;
+   const double x44 = -kd2*ref_amp2*ref_freq2*trig3 + kd2*what2 + kp2*qhat2 - kp2*ref_amp2*trig2 - kp2*ref_offset2 + x23;
    out[l] = q1dot;
    out[EXO_LANES + l] = x37*x5 + x4*x40;
    out[2*EXO_LANES + l] = q2dot;
@@ -1732,8 +1773,9 @@ EXO_SIMD
  *   state[10]: q1, q1dot, q2, q2dot, qhat1, what1, qhat2, what2, z1, z2
  *   out[22]: dq1, dq1dot, dq2, dq2dot, dqhat1, dwhat1, dqhat2, dwhat2, dz1, dz2, tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo_lanes_record_hgo_do_lagrangian(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out)
+void exo_lanes_record_hgo_do_lagrangian(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, const double * restrict trig, double * restrict out)
 {
+   (void)t;
 EXO_SIMD
    for (int l = 0; l < EXO_LANES; ++l) {
    const double plant_m1 = p[0*EXO_LANES + l];
@@ -1789,6 +1831,10 @@ EXO_SIMD
    const double z1 = state[8*EXO_LANES + l];
    const double z2 = state[9*EXO_LANES + l];
    const double on = dist_on[l];
+   const double trig0 = trig[0*EXO_LANES + l];
+   const double trig1 = trig[1*EXO_LANES + l];
+   const double trig2 = trig[2*EXO_LANES + l];
+   const double trig3 = trig[3*EXO_LANES + l];
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
@@ -1797,10 +1843,6 @@ EXO_SIMD
    const double cos_qhat1 = cos(qhat1);
    const double sin_qhat2 = sin(qhat2);
    const double cos_qhat2 = cos(qhat2);
-   const double sin_ref_freq1t = sin(ref_freq1*t);
-   const double cos_ref_freq1t = cos(ref_freq1*t);
-   const double sin_ref_freq2t = sin(ref_freq2*t);
-   const double cos_ref_freq2t = cos(ref_freq2*t);
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double sin_qhat1_m_qhat2 = -cos_qhat1*sin_qhat2 + cos_qhat2*sin_qhat1;
@@ -1829,9 +1871,9 @@ EXO_SIMD
    const double x22 = sin_qhat2*x21;
    const double x23 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
    const double x24 = -what2;
-   const double x25 = cos_ref_freq2t*ref_amp2*ref_freq2;
+   const double x25 = ref_amp2*ref_freq2*trig3;
    const double x26 = -qhat2;
-   const double x27 = ref_amp2*sin_ref_freq2t;
+   const double x27 = ref_amp2*trig2;
    const double x28 = ref_offset2 + x27;
    const double x29 = alpha2*what2 + z2;
    const double x30 = x27*(ref_freq2*ref_freq2) + x29;
@@ -1839,9 +1881,9 @@ EXO_SIMD
    const double x32 = cos_qhat2*x21;
    const double x33 = -x23 - x32;
    const double x34 = -what1;
-   const double x35 = cos_ref_freq1t*ref_amp1*ref_freq1;
+   const double x35 = ref_amp1*ref_freq1*trig1;
    const double x36 = -qhat1;
-   const double x37 = ref_amp1*sin_ref_freq1t;
+   const double x37 = ref_amp1*trig0;
    const double x38 = ref_offset1 + x37;
    const double x39 = alpha1*what1 + z1;
    const double x40 = x37*(ref_freq1*ref_freq1) + x39;
@@ -1855,9 +1897,9 @@ EXO_SIMD
    const double x48 = ctrl_d1*ctrl_m1*x46 - 2*what1*what2*x22 + x19 + x20*x46 + x22*(what2*what2) + x31*x33 + x41*x47;
    const double x49 = x10*(-plant_d1*plant_g*plant_m1*sin_q1 + 2*q1dot*q2dot*x18 - x16*x44 - x17 - x18*q2dot*q2dot + x45 + x48);
    const double x50 = -q1 - x36;
-   const double x51 = -cos_ref_freq1t*kd1*ref_amp1*ref_freq1 + kd1*what1 + kp1*qhat1 - kp1*ref_amp1*sin_ref_freq1t - kp1*ref_offset1 + x40;
+   const double x51 = -kd1*ref_amp1*ref_freq1*trig1 + kd1*what1 + kp1*qhat1 - kp1*ref_amp1*trig0 - kp1*ref_offset1 + x40;
    const double x52 = -q2 - x26;
-   const double x53 = -cos_ref_freq2t*kd2*ref_amp2*ref_freq2 + kd2*what2 + kp2*qhat2 - kp2*ref_amp2*sin_ref_freq2t - kp2*ref_offset2 + x30;
+   const double x53 = -kd2*ref_amp2*ref_freq2*trig3 + kd2*what2 + kp2*qhat2 - kp2*ref_amp2*trig2 - kp2*ref_offset2 + x30;
    out[l] = q1dot;
    out[EXO_LANES + l] = x4*x49 + x43*x5;
    out[2*EXO_LANES + l] = q2dot;
@@ -1887,8 +1929,9 @@ EXO_SIMD
  *   state[10]: q1, q1dot, q2, q2dot, qhat1, what1, qhat2, what2, z1, z2
  *   out[10]: dq1, dq1dot, dq2, dq2dot, dqhat1, dwhat1, dqhat2, dwhat2, dz1, dz2
  */
-void exo_lanes_rhs_hgo_do_paper(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out)
+void exo_lanes_rhs_hgo_do_paper(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, const double * restrict trig, double * restrict out)
 {
+   (void)t;
 EXO_SIMD
    for (int l = 0; l < EXO_LANES; ++l) {
    const double plant_m1 = p[0*EXO_LANES + l];
@@ -1944,6 +1987,10 @@ EXO_SIMD
    const double z1 = state[8*EXO_LANES + l];
    const double z2 = state[9*EXO_LANES + l];
    const double on = dist_on[l];
+   const double trig0 = trig[0*EXO_LANES + l];
+   const double trig1 = trig[1*EXO_LANES + l];
+   const double trig2 = trig[2*EXO_LANES + l];
+   const double trig3 = trig[3*EXO_LANES + l];
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
@@ -1952,10 +1999,6 @@ EXO_SIMD
    const double cos_qhat1 = cos(qhat1);
    const double sin_qhat2 = sin(qhat2);
    const double cos_qhat2 = cos(qhat2);
-   const double sin_ref_freq1t = sin(ref_freq1*t);
-   const double cos_ref_freq1t = cos(ref_freq1*t);
-   const double sin_ref_freq2t = sin(ref_freq2*t);
-   const double cos_ref_freq2t = cos(ref_freq2*t);
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double sin_qhat1_m_qhat2 = -cos_qhat1*sin_qhat2 + cos_qhat2*sin_qhat1;
@@ -1977,20 +2020,20 @@ EXO_SIMD
    const double x15 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
    const double x16 = -what2;
    const double x17 = -qhat2;
-   const double x18 = ref_amp2*sin_ref_freq2t;
+   const double x18 = ref_amp2*trig2;
    const double x19 = alpha2*what2 + z2;
    const double x20 = x18*(ref_freq2*ref_freq2) + x19;
-   const double x21 = -kd2*(-cos_ref_freq2t*ref_amp2*ref_freq2 - x16) - kp2*(-ref_offset2 - x17 - x18) - x20;
+   const double x21 = -kd2*(-ref_amp2*ref_freq2*trig3 - x16) - kp2*(-ref_offset2 - x17 - x18) - x20;
    const double x22 = ctrl_l1*ctrl_m2;
    const double x23 = ctrl_d2*x22;
    const double x24 = cos_qhat2*x23;
    const double x25 = x15 + x24;
    const double x26 = -what1;
    const double x27 = -qhat1;
-   const double x28 = ref_amp1*sin_ref_freq1t;
+   const double x28 = ref_amp1*trig0;
    const double x29 = alpha1*what1 + z1;
    const double x30 = x28*(ref_freq1*ref_freq1) + x29;
-   const double x31 = -kd1*(-cos_ref_freq1t*ref_amp1*ref_freq1 - x26) - kp1*(-ref_offset1 - x27 - x28) - x30;
+   const double x31 = -kd1*(-ref_amp1*ref_freq1*trig1 - x26) - kp1*(-ref_offset1 - x27 - x28) - x30;
    const double x32 = sin_qhat2*x23;
    const double x33 = sin_q2*x0;
    const double x34 = plant_g*plant_m2;
@@ -2000,9 +2043,9 @@ EXO_SIMD
    const double x38 = ctrl_g*sin_qhat1;
    const double x39 = x10*(ctrl_d1*ctrl_m1*x38 + on*(tau_load1 + x11*(cos_q1*plant_l1 + x12) + x13*(x14 + x37)) - plant_d1*plant_g*plant_m1*sin_q1 + 2*q1dot*q2dot*x33 - 2*what1*what2*x32 + x21*x25 + x22*x38 + x31*(ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + x15 + 2*x24) + x32*(what2*what2) - x33*q2dot*q2dot - x34*x37 + x35);
    const double x40 = -q1 - x27;
-   const double x41 = -cos_ref_freq1t*kd1*ref_amp1*ref_freq1 + kd1*what1 + kp1*qhat1 - kp1*ref_amp1*sin_ref_freq1t - kp1*ref_offset1 + x30;
+   const double x41 = -kd1*ref_amp1*ref_freq1*trig1 + kd1*what1 + kp1*qhat1 - kp1*ref_amp1*trig0 - kp1*ref_offset1 + x30;
    const double x42 = -q2 - x17;
-   const double x43 = -cos_ref_freq2t*kd2*ref_amp2*ref_freq2 + kd2*what2 + kp2*qhat2 - kp2*ref_amp2*sin_ref_freq2t - kp2*ref_offset2 + x20;
+   const double x43 = -kd2*ref_amp2*ref_freq2*trig3 + kd2*what2 + kp2*qhat2 - kp2*ref_amp2*trig2 - kp2*ref_offset2 + x20;
    out[l] = q1dot;
    out[EXO_LANES + l] = x36*x5 + x39*x4;
    out[2*EXO_LANES + l] = q2dot;
@@ -2020,8 +2063,9 @@ EXO_SIMD
  *   state[10]: q1, q1dot, q2, q2dot, qhat1, what1, qhat2, what2, z1, z2
  *   out[22]: dq1, dq1dot, dq2, dq2dot, dqhat1, dwhat1, dqhat2, dwhat2, dz1, dz2, tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo_lanes_record_hgo_do_paper(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out)
+void exo_lanes_record_hgo_do_paper(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, const double * restrict trig, double * restrict out)
 {
+   (void)t;
 EXO_SIMD
    for (int l = 0; l < EXO_LANES; ++l) {
    const double plant_m1 = p[0*EXO_LANES + l];
@@ -2077,6 +2121,10 @@ EXO_SIMD
    const double z1 = state[8*EXO_LANES + l];
    const double z2 = state[9*EXO_LANES + l];
    const double on = dist_on[l];
+   const double trig0 = trig[0*EXO_LANES + l];
+   const double trig1 = trig[1*EXO_LANES + l];
+   const double trig2 = trig[2*EXO_LANES + l];
+   const double trig3 = trig[3*EXO_LANES + l];
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
@@ -2085,10 +2133,6 @@ EXO_SIMD
    const double cos_qhat1 = cos(qhat1);
    const double sin_qhat2 = sin(qhat2);
    const double cos_qhat2 = cos(qhat2);
-   const double sin_ref_freq1t = sin(ref_freq1*t);
-   const double cos_ref_freq1t = cos(ref_freq1*t);
-   const double sin_ref_freq2t = sin(ref_freq2*t);
-   const double cos_ref_freq2t = cos(ref_freq2*t);
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double sin_qhat1_m_qhat2 = -cos_qhat1*sin_qhat2 + cos_qhat2*sin_qhat1;
@@ -2117,9 +2161,9 @@ EXO_SIMD
    const double x22 = sin_qhat2*x21;
    const double x23 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
    const double x24 = -what2;
-   const double x25 = cos_ref_freq2t*ref_amp2*ref_freq2;
+   const double x25 = ref_amp2*ref_freq2*trig3;
    const double x26 = -qhat2;
-   const double x27 = ref_amp2*sin_ref_freq2t;
+   const double x27 = ref_amp2*trig2;
    const double x28 = ref_offset2 + x27;
    const double x29 = alpha2*what2 + z2;
    const double x30 = x27*(ref_freq2*ref_freq2) + x29;
@@ -2127,9 +2171,9 @@ EXO_SIMD
    const double x32 = cos_qhat2*x21;
    const double x33 = x23 + x32;
    const double x34 = -what1;
-   const double x35 = cos_ref_freq1t*ref_amp1*ref_freq1;
+   const double x35 = ref_amp1*ref_freq1*trig1;
    const double x36 = -qhat1;
-   const double x37 = ref_amp1*sin_ref_freq1t;
+   const double x37 = ref_amp1*trig0;
    const double x38 = ref_offset1 + x37;
    const double x39 = alpha1*what1 + z1;
    const double x40 = x37*(ref_freq1*ref_freq1) + x39;
@@ -2143,9 +2187,9 @@ EXO_SIMD
    const double x48 = ctrl_d1*ctrl_m1*x46 - 2*what1*what2*x22 + x19 + x20*x46 + x22*(what2*what2) + x31*x33 + x41*x47;
    const double x49 = x10*(-plant_d1*plant_g*plant_m1*sin_q1 + 2*q1dot*q2dot*x18 - x16*x44 + x17 - x18*q2dot*q2dot + x45 + x48);
    const double x50 = -q1 - x36;
-   const double x51 = -cos_ref_freq1t*kd1*ref_amp1*ref_freq1 + kd1*what1 + kp1*qhat1 - kp1*ref_amp1*sin_ref_freq1t - kp1*ref_offset1 + x40;
+   const double x51 = -kd1*ref_amp1*ref_freq1*trig1 + kd1*what1 + kp1*qhat1 - kp1*ref_amp1*trig0 - kp1*ref_offset1 + x40;
    const double x52 = -q2 - x26;
-   const double x53 = -cos_ref_freq2t*kd2*ref_amp2*ref_freq2 + kd2*what2 + kp2*qhat2 - kp2*ref_amp2*sin_ref_freq2t - kp2*ref_offset2 + x30;
+   const double x53 = -kd2*ref_amp2*ref_freq2*trig3 + kd2*what2 + kp2*qhat2 - kp2*ref_amp2*trig2 - kp2*ref_offset2 + x30;
    out[l] = q1dot;
    out[EXO_LANES + l] = x4*x49 + x43*x5;
    out[2*EXO_LANES + l] = q2dot;
@@ -2175,8 +2219,9 @@ EXO_SIMD
  *   state[6]: q1, q1dot, q2, q2dot, xi1, xi2
  *   out[6]: dq1, dq1dot, dq2, dq2dot, dxi1, dxi2
  */
-void exo_lanes_rhs_do_full_state_momentum_lagrangian(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out)
+void exo_lanes_rhs_do_full_state_momentum_lagrangian(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, const double * restrict trig, double * restrict out)
 {
+   (void)t;
 EXO_SIMD
    for (int l = 0; l < EXO_LANES; ++l) {
    const double plant_m1 = p[0*EXO_LANES + l];
@@ -2225,14 +2270,14 @@ EXO_SIMD
    const double xi1 = state[4*EXO_LANES + l];
    const double xi2 = state[5*EXO_LANES + l];
    const double on = dist_on[l];
+   const double trig0 = trig[0*EXO_LANES + l];
+   const double trig1 = trig[1*EXO_LANES + l];
+   const double trig2 = trig[2*EXO_LANES + l];
+   const double trig3 = trig[3*EXO_LANES + l];
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
    const double cos_q2 = cos(q2);
-   const double sin_ref_freq1t = sin(ref_freq1*t);
-   const double cos_ref_freq1t = cos(ref_freq1*t);
-   const double sin_ref_freq2t = sin(ref_freq2*t);
-   const double cos_ref_freq2t = cos(ref_freq2*t);
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double x0 = plant_d2*plant_l1*plant_m2;
@@ -2259,10 +2304,10 @@ EXO_SIMD
    const double x21 = plant_d2*sin_q1_m_q2*x20;
    const double x22 = ctrl_d2*ctrl_g*ctrl_m2*sin_q1_m_q2;
    const double x23 = sin_q2*(q1dot*q1dot);
-   const double x24 = ref_amp2*sin_ref_freq2t;
-   const double x25 = -kd2*(-cos_ref_freq2t*ref_amp2*ref_freq2 + q2dot) - kp2*(q2 - ref_offset2 - x24) - x24*ref_freq2*ref_freq2;
-   const double x26 = ref_amp1*sin_ref_freq1t;
-   const double x27 = -kd1*(-cos_ref_freq1t*ref_amp1*ref_freq1 + q1dot) - kp1*(q1 - ref_offset1 - x26) - x26*ref_freq1*ref_freq1;
+   const double x24 = ref_amp2*trig2;
+   const double x25 = -kd2*(q2dot - ref_amp2*ref_freq2*trig3) - kp2*(q2 - ref_offset2 - x24) - x24*ref_freq2*ref_freq2;
+   const double x26 = ref_amp1*trig0;
+   const double x27 = -kd1*(q1dot - ref_amp1*ref_freq1*trig1) - kp1*(q1 - ref_offset1 - x26) - x26*ref_freq1*ref_freq1;
    const double x28 = x15*x25 + x17*x23 + x19*x27;
    const double x29 = x10*(-alpha2*(q1dot*x19 + q2dot*x15 - xi2) + on*(tau_load2 - x11*x12 - x13*x14) - x0*x23 + x21 - x22 + x28);
    const double x30 = plant_l1*sin_q1;
@@ -2286,8 +2331,9 @@ EXO_SIMD
  *   state[6]: q1, q1dot, q2, q2dot, xi1, xi2
  *   out[18]: dq1, dq1dot, dq2, dq2dot, dxi1, dxi2, tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo_lanes_record_do_full_state_momentum_lagrangian(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out)
+void exo_lanes_record_do_full_state_momentum_lagrangian(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, const double * restrict trig, double * restrict out)
 {
+   (void)t;
 EXO_SIMD
    for (int l = 0; l < EXO_LANES; ++l) {
    const double plant_m1 = p[0*EXO_LANES + l];
@@ -2336,14 +2382,14 @@ EXO_SIMD
    const double xi1 = state[4*EXO_LANES + l];
    const double xi2 = state[5*EXO_LANES + l];
    const double on = dist_on[l];
+   const double trig0 = trig[0*EXO_LANES + l];
+   const double trig1 = trig[1*EXO_LANES + l];
+   const double trig2 = trig[2*EXO_LANES + l];
+   const double trig3 = trig[3*EXO_LANES + l];
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
    const double cos_q2 = cos(q2);
-   const double sin_ref_freq1t = sin(ref_freq1*t);
-   const double cos_ref_freq1t = cos(ref_freq1*t);
-   const double sin_ref_freq2t = sin(ref_freq2*t);
-   const double cos_ref_freq2t = cos(ref_freq2*t);
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double x0 = plant_d2*plant_l1*plant_m2;
@@ -2376,12 +2422,12 @@ EXO_SIMD
    const double x27 = -x26;
    const double x28 = alpha2*(q1dot*x27 + q2dot*x22 - xi2);
    const double x29 = ctrl_d2*ctrl_g*ctrl_m2*sin_q1_m_q2;
-   const double x30 = ref_amp2*sin_ref_freq2t;
-   const double x31 = cos_ref_freq2t*ref_amp2*ref_freq2;
+   const double x30 = ref_amp2*trig2;
+   const double x31 = ref_amp2*ref_freq2*trig3;
    const double x32 = ref_offset2 + x30;
    const double x33 = -kd2*(q2dot - x31) - kp2*(q2 - x32) - x30*ref_freq2*ref_freq2;
-   const double x34 = ref_amp1*sin_ref_freq1t;
-   const double x35 = cos_ref_freq1t*ref_amp1*ref_freq1;
+   const double x34 = ref_amp1*trig0;
+   const double x35 = ref_amp1*ref_freq1*trig1;
    const double x36 = ref_offset1 + x34;
    const double x37 = -kd1*(q1dot - x35) - kp1*(q1 - x36) - x34*ref_freq1*ref_freq1;
    const double x38 = x19*x24 + x22*x33 + x27*x37;
@@ -2430,8 +2476,9 @@ EXO_SIMD
  *   state[6]: q1, q1dot, q2, q2dot, xi1, xi2
  *   out[6]: dq1, dq1dot, dq2, dq2dot, dxi1, dxi2
  */
-void exo_lanes_rhs_do_full_state_momentum_paper(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out)
+void exo_lanes_rhs_do_full_state_momentum_paper(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, const double * restrict trig, double * restrict out)
 {
+   (void)t;
 EXO_SIMD
    for (int l = 0; l < EXO_LANES; ++l) {
    const double plant_m1 = p[0*EXO_LANES + l];
@@ -2480,14 +2527,14 @@ EXO_SIMD
    const double xi1 = state[4*EXO_LANES + l];
    const double xi2 = state[5*EXO_LANES + l];
    const double on = dist_on[l];
+   const double trig0 = trig[0*EXO_LANES + l];
+   const double trig1 = trig[1*EXO_LANES + l];
+   const double trig2 = trig[2*EXO_LANES + l];
+   const double trig3 = trig[3*EXO_LANES + l];
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
    const double cos_q2 = cos(q2);
-   const double sin_ref_freq1t = sin(ref_freq1*t);
-   const double cos_ref_freq1t = cos(ref_freq1*t);
-   const double sin_ref_freq2t = sin(ref_freq2*t);
-   const double cos_ref_freq2t = cos(ref_freq2*t);
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double x0 = plant_d2*plant_l1*plant_m2;
@@ -2511,10 +2558,10 @@ EXO_SIMD
    const double x18 = cos_q2*x17;
    const double x19 = x15 + x18;
    const double x20 = sin_q2*(q1dot*q1dot);
-   const double x21 = ref_amp2*sin_ref_freq2t;
-   const double x22 = -kd2*(-cos_ref_freq2t*ref_amp2*ref_freq2 + q2dot) - kp2*(q2 - ref_offset2 - x21) - x21*ref_freq2*ref_freq2;
-   const double x23 = ref_amp1*sin_ref_freq1t;
-   const double x24 = -kd1*(-cos_ref_freq1t*ref_amp1*ref_freq1 + q1dot) - kp1*(q1 - ref_offset1 - x23) - x23*ref_freq1*ref_freq1;
+   const double x21 = ref_amp2*trig2;
+   const double x22 = -kd2*(q2dot - ref_amp2*ref_freq2*trig3) - kp2*(q2 - ref_offset2 - x21) - x21*ref_freq2*ref_freq2;
+   const double x23 = ref_amp1*trig0;
+   const double x24 = -kd1*(q1dot - ref_amp1*ref_freq1*trig1) - kp1*(q1 - ref_offset1 - x23) - x23*ref_freq1*ref_freq1;
    const double x25 = x15*x22 + x17*x20 + x19*x24;
    const double x26 = plant_g*plant_m2;
    const double x27 = ctrl_d2*ctrl_g*ctrl_m2*sin_q1_m_q2 - plant_d2*sin_q1_m_q2*x26;
@@ -2540,8 +2587,9 @@ EXO_SIMD
  *   state[6]: q1, q1dot, q2, q2dot, xi1, xi2
  *   out[18]: dq1, dq1dot, dq2, dq2dot, dxi1, dxi2, tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo_lanes_record_do_full_state_momentum_paper(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out)
+void exo_lanes_record_do_full_state_momentum_paper(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, const double * restrict trig, double * restrict out)
 {
+   (void)t;
 EXO_SIMD
    for (int l = 0; l < EXO_LANES; ++l) {
    const double plant_m1 = p[0*EXO_LANES + l];
@@ -2590,14 +2638,14 @@ EXO_SIMD
    const double xi1 = state[4*EXO_LANES + l];
    const double xi2 = state[5*EXO_LANES + l];
    const double on = dist_on[l];
+   const double trig0 = trig[0*EXO_LANES + l];
+   const double trig1 = trig[1*EXO_LANES + l];
+   const double trig2 = trig[2*EXO_LANES + l];
+   const double trig3 = trig[3*EXO_LANES + l];
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
    const double cos_q2 = cos(q2);
-   const double sin_ref_freq1t = sin(ref_freq1*t);
-   const double cos_ref_freq1t = cos(ref_freq1*t);
-   const double sin_ref_freq2t = sin(ref_freq2*t);
-   const double cos_ref_freq2t = cos(ref_freq2*t);
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double x0 = plant_d2*plant_l1*plant_m2;
@@ -2629,12 +2677,12 @@ EXO_SIMD
    const double x26 = x22 + x25;
    const double x27 = alpha2*(q1dot*x26 + q2dot*x22 - xi2);
    const double x28 = ctrl_d2*ctrl_g*ctrl_m2*sin_q1_m_q2;
-   const double x29 = ref_amp2*sin_ref_freq2t;
-   const double x30 = cos_ref_freq2t*ref_amp2*ref_freq2;
+   const double x29 = ref_amp2*trig2;
+   const double x30 = ref_amp2*ref_freq2*trig3;
    const double x31 = ref_offset2 + x29;
    const double x32 = -kd2*(q2dot - x30) - kp2*(q2 - x31) - x29*ref_freq2*ref_freq2;
-   const double x33 = ref_amp1*sin_ref_freq1t;
-   const double x34 = cos_ref_freq1t*ref_amp1*ref_freq1;
+   const double x33 = ref_amp1*trig0;
+   const double x34 = ref_amp1*ref_freq1*trig1;
    const double x35 = ref_offset1 + x33;
    const double x36 = -kd1*(q1dot - x34) - kp1*(q1 - x35) - x33*ref_freq1*ref_freq1;
    const double x37 = x19*x24 + x22*x32 + x26*x36;
@@ -2684,8 +2732,9 @@ EXO_SIMD
  *   state[10]: q1, q1dot, q2, q2dot, qhat1, what1, qhat2, what2, xi1, xi2
  *   out[10]: dq1, dq1dot, dq2, dq2dot, dqhat1, dwhat1, dqhat2, dwhat2, dxi1, dxi2
  */
-void exo_lanes_rhs_hgo_do_momentum_lagrangian(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out)
+void exo_lanes_rhs_hgo_do_momentum_lagrangian(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, const double * restrict trig, double * restrict out)
 {
+   (void)t;
 EXO_SIMD
    for (int l = 0; l < EXO_LANES; ++l) {
    const double plant_m1 = p[0*EXO_LANES + l];
@@ -2741,6 +2790,10 @@ EXO_SIMD
    const double xi1 = state[8*EXO_LANES + l];
    const double xi2 = state[9*EXO_LANES + l];
    const double on = dist_on[l];
+   const double trig0 = trig[0*EXO_LANES + l];
+   const double trig1 = trig[1*EXO_LANES + l];
+   const double trig2 = trig[2*EXO_LANES + l];
+   const double trig3 = trig[3*EXO_LANES + l];
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
@@ -2749,10 +2802,6 @@ EXO_SIMD
    const double cos_qhat1 = cos(qhat1);
    const double sin_qhat2 = sin(qhat2);
    const double cos_qhat2 = cos(qhat2);
-   const double sin_ref_freq1t = sin(ref_freq1*t);
-   const double cos_ref_freq1t = cos(ref_freq1*t);
-   const double sin_ref_freq2t = sin(ref_freq2*t);
-   const double cos_ref_freq2t = cos(ref_freq2*t);
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double sin_qhat1_m_qhat2 = -cos_qhat1*sin_qhat2 + cos_qhat2*sin_qhat1;
@@ -2786,17 +2835,17 @@ EXO_SIMD
    const double x27 = plant_d2*sin_q1_m_q2*x26;
    const double x28 = ctrl_d2*ctrl_g*ctrl_m2*sin_qhat1_m_qhat2;
    const double x29 = sin_q2*x0;
-   const double x30 = ref_amp2*sin_ref_freq2t;
+   const double x30 = ref_amp2*trig2;
    const double x31 = x30*(ref_freq2*ref_freq2);
    const double x32 = -what2;
-   const double x33 = cos_ref_freq2t*ref_amp2*ref_freq2;
+   const double x33 = ref_amp2*ref_freq2*trig3;
    const double x34 = -qhat2;
    const double x35 = -kd2*(-x32 - x33) - kp2*(-ref_offset2 - x30 - x34) - x31;
    const double x36 = ref_freq1*ref_freq1;
-   const double x37 = ref_amp1*sin_ref_freq1t;
+   const double x37 = ref_amp1*trig0;
    const double x38 = x36*x37;
    const double x39 = -what1;
-   const double x40 = cos_ref_freq1t*ref_amp1*ref_freq1;
+   const double x40 = ref_amp1*ref_freq1*trig1;
    const double x41 = -qhat1;
    const double x42 = -kd1*(-x39 - x40) - kp1*(-ref_offset1 - x37 - x41) - x38;
    const double x43 = sin_qhat2*x20;
@@ -2831,7 +2880,7 @@ EXO_SIMD
    out[2*EXO_LANES + l] = q2dot;
    out[3*EXO_LANES + l] = x45*(plant_I1 + 2*x1 + x4 + x6 + x8) + x5*x55;
    out[4*EXO_LANES + l] = -2*theta1*x56 - x39;
-   out[5*EXO_LANES + l] = hgo_uses_tauhat*(x25*x59 + x58*x60) - x56*theta1*theta1 + x63*(alpha2*x23*x24 + cos_ref_freq1t*kd1*ref_amp1*ref_freq1*x17*x50 + kd1*what1*x61 - kd1*x17*x51 - kd1*x40*x61 + kp1*qhat1*x61 - kp1*qhat1*x62 + kp1*ref_amp1*sin_ref_freq1t*x17*x50 + kp1*ref_offset1*x17*x50 + ref_amp1*sin_ref_freq1t*x36*x61 - ref_offset1*x64 - x37*x64 - x38*x62 - x60);
+   out[5*EXO_LANES + l] = hgo_uses_tauhat*(x25*x59 + x58*x60) - x56*theta1*theta1 + x63*(alpha2*x23*x24 + kd1*ref_amp1*ref_freq1*trig1*x17*x50 + kd1*what1*x61 - kd1*x17*x51 - kd1*x40*x61 + kp1*qhat1*x61 - kp1*qhat1*x62 + kp1*ref_amp1*trig0*x17*x50 + kp1*ref_offset1*x17*x50 + ref_amp1*trig0*x36*x61 - ref_offset1*x64 - x37*x64 - x38*x62 - x60);
    out[6*EXO_LANES + l] = -2*theta2*x65 - x32;
    out[7*EXO_LANES + l] = hgo_uses_tauhat*(x52*x59 + x58*x66) + x63*(-kd2*x18*x50 + kd2*x33*x62 + qhat2*x68 - qhat2*x69 - ref_offset2*x68 + ref_offset2*x69 + what2*x67 + x23*x52 - x30*x68 + x30*x69 + x31*x61 - x31*x62 - x33*x67 - x66) - x65*theta2*theta2;
    out[8*EXO_LANES + l] = x54;
@@ -2843,8 +2892,9 @@ EXO_SIMD
  *   state[10]: q1, q1dot, q2, q2dot, qhat1, what1, qhat2, what2, xi1, xi2
  *   out[22]: dq1, dq1dot, dq2, dq2dot, dqhat1, dwhat1, dqhat2, dwhat2, dxi1, dxi2, tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo_lanes_record_hgo_do_momentum_lagrangian(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out)
+void exo_lanes_record_hgo_do_momentum_lagrangian(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, const double * restrict trig, double * restrict out)
 {
+   (void)t;
 EXO_SIMD
    for (int l = 0; l < EXO_LANES; ++l) {
    const double plant_m1 = p[0*EXO_LANES + l];
@@ -2900,6 +2950,10 @@ EXO_SIMD
    const double xi1 = state[8*EXO_LANES + l];
    const double xi2 = state[9*EXO_LANES + l];
    const double on = dist_on[l];
+   const double trig0 = trig[0*EXO_LANES + l];
+   const double trig1 = trig[1*EXO_LANES + l];
+   const double trig2 = trig[2*EXO_LANES + l];
+   const double trig3 = trig[3*EXO_LANES + l];
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
@@ -2908,10 +2962,6 @@ EXO_SIMD
    const double cos_qhat1 = cos(qhat1);
    const double sin_qhat2 = sin(qhat2);
    const double cos_qhat2 = cos(qhat2);
-   const double sin_ref_freq1t = sin(ref_freq1*t);
-   const double cos_ref_freq1t = cos(ref_freq1*t);
-   const double sin_ref_freq2t = sin(ref_freq2*t);
-   const double cos_ref_freq2t = cos(ref_freq2*t);
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double sin_qhat1_m_qhat2 = -cos_qhat1*sin_qhat2 + cos_qhat2*sin_qhat1;
@@ -2946,18 +2996,18 @@ EXO_SIMD
    const double x28 = what1*x27 + x22 - xi2;
    const double x29 = alpha2*x28;
    const double x30 = ctrl_d2*ctrl_g*ctrl_m2*sin_qhat1_m_qhat2;
-   const double x31 = ref_amp2*sin_ref_freq2t;
+   const double x31 = ref_amp2*trig2;
    const double x32 = x31*(ref_freq2*ref_freq2);
    const double x33 = -what2;
-   const double x34 = cos_ref_freq2t*ref_amp2*ref_freq2;
+   const double x34 = ref_amp2*ref_freq2*trig3;
    const double x35 = -qhat2;
    const double x36 = ref_offset2 + x31;
    const double x37 = -kd2*(-x33 - x34) - kp2*(-x35 - x36) - x32;
    const double x38 = ref_freq1*ref_freq1;
-   const double x39 = ref_amp1*sin_ref_freq1t;
+   const double x39 = ref_amp1*trig0;
    const double x40 = x38*x39;
    const double x41 = -what1;
-   const double x42 = cos_ref_freq1t*ref_amp1*ref_freq1;
+   const double x42 = ref_amp1*ref_freq1*trig1;
    const double x43 = -qhat1;
    const double x44 = ref_offset1 + x39;
    const double x45 = -kd1*(-x41 - x42) - kp1*(-x43 - x44) - x40;
@@ -2998,7 +3048,7 @@ EXO_SIMD
    out[2*EXO_LANES + l] = q2dot;
    out[3*EXO_LANES + l] = x49*(plant_I1 + 2*x1 + x4 + x6 + x8) + x5*x61;
    out[4*EXO_LANES + l] = -2*theta1*x62 - x41;
-   out[5*EXO_LANES + l] = hgo_uses_tauhat*x67 - x62*theta1*theta1 + x70*(alpha2*x27*x28 + cos_ref_freq1t*kd1*ref_amp1*ref_freq1*x21*x55 + kd1*what1*x68 - kd1*x21*x56 - kd1*x42*x68 + kp1*qhat1*x68 - kp1*qhat1*x69 + kp1*ref_amp1*sin_ref_freq1t*x21*x55 + kp1*ref_offset1*x21*x55 + ref_amp1*sin_ref_freq1t*x38*x68 - ref_offset1*x71 - x39*x71 - x40*x69 - x66);
+   out[5*EXO_LANES + l] = hgo_uses_tauhat*x67 - x62*theta1*theta1 + x70*(alpha2*x27*x28 + kd1*ref_amp1*ref_freq1*trig1*x21*x55 + kd1*what1*x68 - kd1*x21*x56 - kd1*x42*x68 + kp1*qhat1*x68 - kp1*qhat1*x69 + kp1*ref_amp1*trig0*x21*x55 + kp1*ref_offset1*x21*x55 + ref_amp1*trig0*x38*x68 - ref_offset1*x71 - x39*x71 - x40*x69 - x66);
    out[6*EXO_LANES + l] = -2*theta2*x72 - x33;
    out[7*EXO_LANES + l] = hgo_uses_tauhat*x74 + x70*(-kd2*x22*x55 + kd2*x34*x69 + qhat2*x76 - qhat2*x77 - ref_offset2*x76 + ref_offset2*x77 + what2*x75 + x27*x57 - x31*x76 + x31*x77 + x32*x68 - x32*x69 - x34*x75 - x73) - x72*theta2*theta2;
    out[8*EXO_LANES + l] = x59;
@@ -3022,8 +3072,9 @@ EXO_SIMD
  *   state[10]: q1, q1dot, q2, q2dot, qhat1, what1, qhat2, what2, xi1, xi2
  *   out[10]: dq1, dq1dot, dq2, dq2dot, dqhat1, dwhat1, dqhat2, dwhat2, dxi1, dxi2
  */
-void exo_lanes_rhs_hgo_do_momentum_paper(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out)
+void exo_lanes_rhs_hgo_do_momentum_paper(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, const double * restrict trig, double * restrict out)
 {
+   (void)t;
 EXO_SIMD
    for (int l = 0; l < EXO_LANES; ++l) {
    const double plant_m1 = p[0*EXO_LANES + l];
@@ -3079,6 +3130,10 @@ EXO_SIMD
    const double xi1 = state[8*EXO_LANES + l];
    const double xi2 = state[9*EXO_LANES + l];
    const double on = dist_on[l];
+   const double trig0 = trig[0*EXO_LANES + l];
+   const double trig1 = trig[1*EXO_LANES + l];
+   const double trig2 = trig[2*EXO_LANES + l];
+   const double trig3 = trig[3*EXO_LANES + l];
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
@@ -3087,10 +3142,6 @@ EXO_SIMD
    const double cos_qhat1 = cos(qhat1);
    const double sin_qhat2 = sin(qhat2);
    const double cos_qhat2 = cos(qhat2);
-   const double sin_ref_freq1t = sin(ref_freq1*t);
-   const double cos_ref_freq1t = cos(ref_freq1*t);
-   const double sin_ref_freq2t = sin(ref_freq2*t);
-   const double cos_ref_freq2t = cos(ref_freq2*t);
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double sin_qhat1_m_qhat2 = -cos_qhat1*sin_qhat2 + cos_qhat2*sin_qhat1;
@@ -3120,17 +3171,17 @@ EXO_SIMD
    const double x23 = what1*x22 + x18 - xi2;
    const double x24 = alpha2*x23;
    const double x25 = sin_q2*x0;
-   const double x26 = ref_amp2*sin_ref_freq2t;
+   const double x26 = ref_amp2*trig2;
    const double x27 = x26*(ref_freq2*ref_freq2);
    const double x28 = -what2;
-   const double x29 = cos_ref_freq2t*ref_amp2*ref_freq2;
+   const double x29 = ref_amp2*ref_freq2*trig3;
    const double x30 = -qhat2;
    const double x31 = -kd2*(-x28 - x29) - kp2*(-ref_offset2 - x26 - x30) - x27;
    const double x32 = ref_freq1*ref_freq1;
-   const double x33 = ref_amp1*sin_ref_freq1t;
+   const double x33 = ref_amp1*trig0;
    const double x34 = x32*x33;
    const double x35 = -what1;
-   const double x36 = cos_ref_freq1t*ref_amp1*ref_freq1;
+   const double x36 = ref_amp1*ref_freq1*trig1;
    const double x37 = -qhat1;
    const double x38 = -kd1*(-x35 - x36) - kp1*(-ref_offset1 - x33 - x37) - x34;
    const double x39 = sin_qhat2*x20;
@@ -3167,7 +3218,7 @@ EXO_SIMD
    out[2*EXO_LANES + l] = q2dot;
    out[3*EXO_LANES + l] = x43*(plant_I1 + 2*x1 + x4 + x6 + x8) + x5*x53;
    out[4*EXO_LANES + l] = -2*theta1*x54 - x35;
-   out[5*EXO_LANES + l] = hgo_uses_tauhat*(x24*x57 + x56*x58) - x54*theta1*theta1 + x61*(alpha2*x22*x23 + cos_ref_freq1t*kd1*ref_amp1*ref_freq1*x17*x48 + kd1*what1*x59 - kd1*x17*x49 - kd1*x36*x59 + kp1*qhat1*x59 - kp1*qhat1*x60 + kp1*ref_amp1*sin_ref_freq1t*x17*x48 + kp1*ref_offset1*x17*x48 + ref_amp1*sin_ref_freq1t*x32*x59 - ref_offset1*x62 - x33*x62 - x34*x60 - x58);
+   out[5*EXO_LANES + l] = hgo_uses_tauhat*(x24*x57 + x56*x58) - x54*theta1*theta1 + x61*(alpha2*x22*x23 + kd1*ref_amp1*ref_freq1*trig1*x17*x48 + kd1*what1*x59 - kd1*x17*x49 - kd1*x36*x59 + kp1*qhat1*x59 - kp1*qhat1*x60 + kp1*ref_amp1*trig0*x17*x48 + kp1*ref_offset1*x17*x48 + ref_amp1*trig0*x32*x59 - ref_offset1*x62 - x33*x62 - x34*x60 - x58);
    out[6*EXO_LANES + l] = -2*theta2*x63 - x28;
    out[7*EXO_LANES + l] = hgo_uses_tauhat*(x50*x57 + x56*x64) + x61*(-kd2*x18*x48 + kd2*x29*x60 + qhat2*x66 - qhat2*x67 - ref_offset2*x66 + ref_offset2*x67 + what2*x65 + x22*x50 - x26*x66 + x26*x67 + x27*x59 - x27*x60 - x29*x65 - x64) - x63*theta2*theta2;
    out[8*EXO_LANES + l] = x52;
@@ -3179,8 +3230,9 @@ EXO_SIMD
  *   state[10]: q1, q1dot, q2, q2dot, qhat1, what1, qhat2, what2, xi1, xi2
  *   out[22]: dq1, dq1dot, dq2, dq2dot, dqhat1, dwhat1, dqhat2, dwhat2, dxi1, dxi2, tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo_lanes_record_hgo_do_momentum_paper(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out)
+void exo_lanes_record_hgo_do_momentum_paper(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, const double * restrict trig, double * restrict out)
 {
+   (void)t;
 EXO_SIMD
    for (int l = 0; l < EXO_LANES; ++l) {
    const double plant_m1 = p[0*EXO_LANES + l];
@@ -3236,6 +3288,10 @@ EXO_SIMD
    const double xi1 = state[8*EXO_LANES + l];
    const double xi2 = state[9*EXO_LANES + l];
    const double on = dist_on[l];
+   const double trig0 = trig[0*EXO_LANES + l];
+   const double trig1 = trig[1*EXO_LANES + l];
+   const double trig2 = trig[2*EXO_LANES + l];
+   const double trig3 = trig[3*EXO_LANES + l];
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
@@ -3244,10 +3300,6 @@ EXO_SIMD
    const double cos_qhat1 = cos(qhat1);
    const double sin_qhat2 = sin(qhat2);
    const double cos_qhat2 = cos(qhat2);
-   const double sin_ref_freq1t = sin(ref_freq1*t);
-   const double cos_ref_freq1t = cos(ref_freq1*t);
-   const double sin_ref_freq2t = sin(ref_freq2*t);
-   const double cos_ref_freq2t = cos(ref_freq2*t);
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double sin_qhat1_m_qhat2 = -cos_qhat1*sin_qhat2 + cos_qhat2*sin_qhat1;
@@ -3281,18 +3333,18 @@ EXO_SIMD
    const double x27 = what1*x26 + x22 - xi2;
    const double x28 = alpha2*x27;
    const double x29 = ctrl_d2*ctrl_g*ctrl_m2*sin_qhat1_m_qhat2;
-   const double x30 = ref_amp2*sin_ref_freq2t;
+   const double x30 = ref_amp2*trig2;
    const double x31 = x30*(ref_freq2*ref_freq2);
    const double x32 = -what2;
-   const double x33 = cos_ref_freq2t*ref_amp2*ref_freq2;
+   const double x33 = ref_amp2*ref_freq2*trig3;
    const double x34 = -qhat2;
    const double x35 = ref_offset2 + x30;
    const double x36 = -kd2*(-x32 - x33) - kp2*(-x34 - x35) - x31;
    const double x37 = ref_freq1*ref_freq1;
-   const double x38 = ref_amp1*sin_ref_freq1t;
+   const double x38 = ref_amp1*trig0;
    const double x39 = x37*x38;
    const double x40 = -what1;
-   const double x41 = cos_ref_freq1t*ref_amp1*ref_freq1;
+   const double x41 = ref_amp1*ref_freq1*trig1;
    const double x42 = -qhat1;
    const double x43 = ref_offset1 + x38;
    const double x44 = -kd1*(-x40 - x41) - kp1*(-x42 - x43) - x39;
@@ -3333,7 +3385,7 @@ EXO_SIMD
    out[2*EXO_LANES + l] = q2dot;
    out[3*EXO_LANES + l] = x48*(plant_I1 + 2*x1 + x4 + x6 + x8) + x5*x60;
    out[4*EXO_LANES + l] = -2*theta1*x61 - x40;
-   out[5*EXO_LANES + l] = hgo_uses_tauhat*x66 - x61*theta1*theta1 + x69*(alpha2*x26*x27 + cos_ref_freq1t*kd1*ref_amp1*ref_freq1*x21*x54 + kd1*what1*x67 - kd1*x21*x55 - kd1*x41*x67 + kp1*qhat1*x67 - kp1*qhat1*x68 + kp1*ref_amp1*sin_ref_freq1t*x21*x54 + kp1*ref_offset1*x21*x54 + ref_amp1*sin_ref_freq1t*x37*x67 - ref_offset1*x70 - x38*x70 - x39*x68 - x65);
+   out[5*EXO_LANES + l] = hgo_uses_tauhat*x66 - x61*theta1*theta1 + x69*(alpha2*x26*x27 + kd1*ref_amp1*ref_freq1*trig1*x21*x54 + kd1*what1*x67 - kd1*x21*x55 - kd1*x41*x67 + kp1*qhat1*x67 - kp1*qhat1*x68 + kp1*ref_amp1*trig0*x21*x54 + kp1*ref_offset1*x21*x54 + ref_amp1*trig0*x37*x67 - ref_offset1*x70 - x38*x70 - x39*x68 - x65);
    out[6*EXO_LANES + l] = -2*theta2*x71 - x32;
    out[7*EXO_LANES + l] = hgo_uses_tauhat*x73 + x69*(-kd2*x22*x54 + kd2*x33*x68 + qhat2*x75 - qhat2*x76 - ref_offset2*x75 + ref_offset2*x76 + what2*x74 + x26*x56 - x30*x75 + x30*x76 + x31*x67 - x31*x68 - x33*x74 - x72) - x71*theta2*theta2;
    out[8*EXO_LANES + l] = x58;
@@ -3357,9 +3409,10 @@ EXO_SIMD
  *   state[4]: q1, q1dot, q2, q2dot
  *   out[4]: dq1, dq1dot, dq2, dq2dot
  */
-void exo_lanes_rhsx_passive_lagrangian(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out)
+void exo_lanes_rhsx_passive_lagrangian(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, const double * restrict trig, double * restrict out)
 {
    (void)t;
+   (void)trig;
 EXO_SIMD
    for (int l = 0; l < EXO_LANES; ++l) {
    const double plant_m1 = p[0*EXO_LANES + l];
@@ -3440,8 +3493,9 @@ EXO_SIMD
  *   state[4]: q1, q1dot, q2, q2dot
  *   out[16]: dq1, dq1dot, dq2, dq2dot, tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo_lanes_recordx_passive_lagrangian(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out)
+void exo_lanes_recordx_passive_lagrangian(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, const double * restrict trig, double * restrict out)
 {
+   (void)t;
 EXO_SIMD
    for (int l = 0; l < EXO_LANES; ++l) {
    const double plant_m1 = p[0*EXO_LANES + l];
@@ -3479,14 +3533,14 @@ EXO_SIMD
    const double q2 = state[2*EXO_LANES + l];
    const double q2dot = state[3*EXO_LANES + l];
    const double on = dist_on[l];
+   const double trig0 = trig[0*EXO_LANES + l];
+   const double trig1 = trig[1*EXO_LANES + l];
+   const double trig2 = trig[2*EXO_LANES + l];
+   const double trig3 = trig[3*EXO_LANES + l];
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
    const double cos_q2 = cos(q2);
-   const double sin_ref_freq1t = sin(ref_freq1*t);
-   const double cos_ref_freq1t = cos(ref_freq1*t);
-   const double sin_ref_freq2t = sin(ref_freq2*t);
-   const double cos_ref_freq2t = cos(ref_freq2*t);
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double x0 = plant_d2*plant_l1*plant_m2;
@@ -3535,10 +3589,10 @@ EXO_SIMD
    out[9*EXO_LANES + l] = 0;
    out[10*EXO_LANES + l] = 0;
    out[11*EXO_LANES + l] = 0;
-   out[12*EXO_LANES + l] = ref_amp1*sin_ref_freq1t + ref_offset1;
-   out[13*EXO_LANES + l] = cos_ref_freq1t*ref_amp1*ref_freq1;
-   out[14*EXO_LANES + l] = ref_amp2*sin_ref_freq2t + ref_offset2;
-   out[15*EXO_LANES + l] = cos_ref_freq2t*ref_amp2*ref_freq2;
+   out[12*EXO_LANES + l] = ref_amp1*trig0 + ref_offset1;
+   out[13*EXO_LANES + l] = ref_amp1*ref_freq1*trig1;
+   out[14*EXO_LANES + l] = ref_amp2*trig2 + ref_offset2;
+   out[15*EXO_LANES + l] = ref_amp2*ref_freq2*trig3;
    }
 }
 
@@ -3546,9 +3600,10 @@ EXO_SIMD
  *   state[4]: q1, q1dot, q2, q2dot
  *   out[4]: dq1, dq1dot, dq2, dq2dot
  */
-void exo_lanes_rhsx_passive_paper(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out)
+void exo_lanes_rhsx_passive_paper(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, const double * restrict trig, double * restrict out)
 {
    (void)t;
+   (void)trig;
 EXO_SIMD
    for (int l = 0; l < EXO_LANES; ++l) {
    const double plant_m1 = p[0*EXO_LANES + l];
@@ -3629,8 +3684,9 @@ EXO_SIMD
  *   state[4]: q1, q1dot, q2, q2dot
  *   out[16]: dq1, dq1dot, dq2, dq2dot, tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo_lanes_recordx_passive_paper(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out)
+void exo_lanes_recordx_passive_paper(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, const double * restrict trig, double * restrict out)
 {
+   (void)t;
 EXO_SIMD
    for (int l = 0; l < EXO_LANES; ++l) {
    const double plant_m1 = p[0*EXO_LANES + l];
@@ -3668,14 +3724,14 @@ EXO_SIMD
    const double q2 = state[2*EXO_LANES + l];
    const double q2dot = state[3*EXO_LANES + l];
    const double on = dist_on[l];
+   const double trig0 = trig[0*EXO_LANES + l];
+   const double trig1 = trig[1*EXO_LANES + l];
+   const double trig2 = trig[2*EXO_LANES + l];
+   const double trig3 = trig[3*EXO_LANES + l];
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
    const double cos_q2 = cos(q2);
-   const double sin_ref_freq1t = sin(ref_freq1*t);
-   const double cos_ref_freq1t = cos(ref_freq1*t);
-   const double sin_ref_freq2t = sin(ref_freq2*t);
-   const double cos_ref_freq2t = cos(ref_freq2*t);
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double x0 = plant_d2*plant_l1*plant_m2;
@@ -3724,10 +3780,10 @@ EXO_SIMD
    out[9*EXO_LANES + l] = 0;
    out[10*EXO_LANES + l] = 0;
    out[11*EXO_LANES + l] = 0;
-   out[12*EXO_LANES + l] = ref_amp1*sin_ref_freq1t + ref_offset1;
-   out[13*EXO_LANES + l] = cos_ref_freq1t*ref_amp1*ref_freq1;
-   out[14*EXO_LANES + l] = ref_amp2*sin_ref_freq2t + ref_offset2;
-   out[15*EXO_LANES + l] = cos_ref_freq2t*ref_amp2*ref_freq2;
+   out[12*EXO_LANES + l] = ref_amp1*trig0 + ref_offset1;
+   out[13*EXO_LANES + l] = ref_amp1*ref_freq1*trig1;
+   out[14*EXO_LANES + l] = ref_amp2*trig2 + ref_offset2;
+   out[15*EXO_LANES + l] = ref_amp2*ref_freq2*trig3;
    }
 }
 
@@ -3735,9 +3791,10 @@ EXO_SIMD
  *   state[6]: q1, q1dot, q2, q2dot, u1, u2
  *   out[6]: dq1, dq1dot, dq2, dq2dot, du1, du2
  */
-void exo_lanes_rhsx_driven_lagrangian(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out)
+void exo_lanes_rhsx_driven_lagrangian(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, const double * restrict trig, double * restrict out)
 {
    (void)t;
+   (void)trig;
 EXO_SIMD
    for (int l = 0; l < EXO_LANES; ++l) {
    const double plant_m1 = p[0*EXO_LANES + l];
@@ -3824,8 +3881,9 @@ EXO_SIMD
  *   state[6]: q1, q1dot, q2, q2dot, u1, u2
  *   out[18]: dq1, dq1dot, dq2, dq2dot, du1, du2, tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo_lanes_recordx_driven_lagrangian(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out)
+void exo_lanes_recordx_driven_lagrangian(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, const double * restrict trig, double * restrict out)
 {
+   (void)t;
 EXO_SIMD
    for (int l = 0; l < EXO_LANES; ++l) {
    const double plant_m1 = p[0*EXO_LANES + l];
@@ -3867,14 +3925,14 @@ EXO_SIMD
    const double u1 = state[4*EXO_LANES + l];
    const double u2 = state[5*EXO_LANES + l];
    const double on = dist_on[l];
+   const double trig0 = trig[0*EXO_LANES + l];
+   const double trig1 = trig[1*EXO_LANES + l];
+   const double trig2 = trig[2*EXO_LANES + l];
+   const double trig3 = trig[3*EXO_LANES + l];
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
    const double cos_q2 = cos(q2);
-   const double sin_ref_freq1t = sin(ref_freq1*t);
-   const double cos_ref_freq1t = cos(ref_freq1*t);
-   const double sin_ref_freq2t = sin(ref_freq2*t);
-   const double cos_ref_freq2t = cos(ref_freq2*t);
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double x0 = plant_d2*plant_l1*plant_m2;
@@ -3927,10 +3985,10 @@ EXO_SIMD
    out[11*EXO_LANES + l] = 0;
    out[12*EXO_LANES + l] = 0;
    out[13*EXO_LANES + l] = 0;
-   out[14*EXO_LANES + l] = ref_amp1*sin_ref_freq1t + ref_offset1;
-   out[15*EXO_LANES + l] = cos_ref_freq1t*ref_amp1*ref_freq1;
-   out[16*EXO_LANES + l] = ref_amp2*sin_ref_freq2t + ref_offset2;
-   out[17*EXO_LANES + l] = cos_ref_freq2t*ref_amp2*ref_freq2;
+   out[14*EXO_LANES + l] = ref_amp1*trig0 + ref_offset1;
+   out[15*EXO_LANES + l] = ref_amp1*ref_freq1*trig1;
+   out[16*EXO_LANES + l] = ref_amp2*trig2 + ref_offset2;
+   out[17*EXO_LANES + l] = ref_amp2*ref_freq2*trig3;
    }
 }
 
@@ -3938,9 +3996,10 @@ EXO_SIMD
  *   state[6]: q1, q1dot, q2, q2dot, u1, u2
  *   out[6]: dq1, dq1dot, dq2, dq2dot, du1, du2
  */
-void exo_lanes_rhsx_driven_paper(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out)
+void exo_lanes_rhsx_driven_paper(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, const double * restrict trig, double * restrict out)
 {
    (void)t;
+   (void)trig;
 EXO_SIMD
    for (int l = 0; l < EXO_LANES; ++l) {
    const double plant_m1 = p[0*EXO_LANES + l];
@@ -4027,8 +4086,9 @@ EXO_SIMD
  *   state[6]: q1, q1dot, q2, q2dot, u1, u2
  *   out[18]: dq1, dq1dot, dq2, dq2dot, du1, du2, tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo_lanes_recordx_driven_paper(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out)
+void exo_lanes_recordx_driven_paper(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, const double * restrict trig, double * restrict out)
 {
+   (void)t;
 EXO_SIMD
    for (int l = 0; l < EXO_LANES; ++l) {
    const double plant_m1 = p[0*EXO_LANES + l];
@@ -4070,14 +4130,14 @@ EXO_SIMD
    const double u1 = state[4*EXO_LANES + l];
    const double u2 = state[5*EXO_LANES + l];
    const double on = dist_on[l];
+   const double trig0 = trig[0*EXO_LANES + l];
+   const double trig1 = trig[1*EXO_LANES + l];
+   const double trig2 = trig[2*EXO_LANES + l];
+   const double trig3 = trig[3*EXO_LANES + l];
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
    const double cos_q2 = cos(q2);
-   const double sin_ref_freq1t = sin(ref_freq1*t);
-   const double cos_ref_freq1t = cos(ref_freq1*t);
-   const double sin_ref_freq2t = sin(ref_freq2*t);
-   const double cos_ref_freq2t = cos(ref_freq2*t);
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double x0 = plant_d2*plant_l1*plant_m2;
@@ -4130,10 +4190,10 @@ EXO_SIMD
    out[11*EXO_LANES + l] = 0;
    out[12*EXO_LANES + l] = 0;
    out[13*EXO_LANES + l] = 0;
-   out[14*EXO_LANES + l] = ref_amp1*sin_ref_freq1t + ref_offset1;
-   out[15*EXO_LANES + l] = cos_ref_freq1t*ref_amp1*ref_freq1;
-   out[16*EXO_LANES + l] = ref_amp2*sin_ref_freq2t + ref_offset2;
-   out[17*EXO_LANES + l] = cos_ref_freq2t*ref_amp2*ref_freq2;
+   out[14*EXO_LANES + l] = ref_amp1*trig0 + ref_offset1;
+   out[15*EXO_LANES + l] = ref_amp1*ref_freq1*trig1;
+   out[16*EXO_LANES + l] = ref_amp2*trig2 + ref_offset2;
+   out[17*EXO_LANES + l] = ref_amp2*ref_freq2*trig3;
    }
 }
 
@@ -4141,8 +4201,9 @@ EXO_SIMD
  *   state[4]: q1, q1dot, q2, q2dot
  *   out[4]: dq1, dq1dot, dq2, dq2dot
  */
-void exo_lanes_rhsx_nominal_lagrangian(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out)
+void exo_lanes_rhsx_nominal_lagrangian(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, const double * restrict trig, double * restrict out)
 {
+   (void)t;
 EXO_SIMD
    for (int l = 0; l < EXO_LANES; ++l) {
    const double plant_m1 = p[0*EXO_LANES + l];
@@ -4194,14 +4255,14 @@ EXO_SIMD
    const double q2 = state[2*EXO_LANES + l];
    const double q2dot = state[3*EXO_LANES + l];
    const double on = dist_on[l];
+   const double trig0 = trig[0*EXO_LANES + l];
+   const double trig1 = trig[1*EXO_LANES + l];
+   const double trig2 = trig[2*EXO_LANES + l];
+   const double trig3 = trig[3*EXO_LANES + l];
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
    const double cos_q2 = cos(q2);
-   const double sin_ref_freq1t = sin(ref_freq1*t);
-   const double cos_ref_freq1t = cos(ref_freq1*t);
-   const double sin_ref_freq2t = sin(ref_freq2*t);
-   const double cos_ref_freq2t = cos(ref_freq2*t);
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double x0 = plant_d2*plant_l1*plant_m2;
@@ -4227,12 +4288,12 @@ EXO_SIMD
    const double x20 = ctrl_l1*ctrl_m2;
    const double x21 = ctrl_d2*x20;
    const double x22 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
-   const double x23 = ref_amp2*sin_ref_freq2t;
-   const double x24 = -kd2*(-cos_ref_freq2t*ref_amp2*ref_freq2 + q2dot) - kp2*(q2 - ref_offset2 - x23) - x23*ref_freq2*ref_freq2;
+   const double x23 = ref_amp2*trig2;
+   const double x24 = -kd2*(q2dot - ref_amp2*ref_freq2*trig3) - kp2*(q2 - ref_offset2 - x23) - x23*ref_freq2*ref_freq2;
    const double x25 = cos_q2*x21;
    const double x26 = -x22 - x25;
-   const double x27 = ref_amp1*sin_ref_freq1t;
-   const double x28 = -kd1*(-cos_ref_freq1t*ref_amp1*ref_freq1 + q1dot) - kp1*(q1 - ref_offset1 - x27) - x27*ref_freq1*ref_freq1;
+   const double x27 = ref_amp1*trig0;
+   const double x28 = -kd1*(q1dot - ref_amp1*ref_freq1*trig1) - kp1*(q1 - ref_offset1 - x27) - x27*ref_freq1*ref_freq1;
    const double x29 = x10*(-friction_b2*q2dot + on*(tau_load2 - x15*x16 - x17*x18) - x0*x13 + x12 - ((friction_fc2 == 0) ? (
       0
    )
@@ -4259,8 +4320,9 @@ EXO_SIMD
  *   state[4]: q1, q1dot, q2, q2dot
  *   out[16]: dq1, dq1dot, dq2, dq2dot, tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo_lanes_recordx_nominal_lagrangian(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out)
+void exo_lanes_recordx_nominal_lagrangian(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, const double * restrict trig, double * restrict out)
 {
+   (void)t;
 EXO_SIMD
    for (int l = 0; l < EXO_LANES; ++l) {
    const double plant_m1 = p[0*EXO_LANES + l];
@@ -4312,14 +4374,14 @@ EXO_SIMD
    const double q2 = state[2*EXO_LANES + l];
    const double q2dot = state[3*EXO_LANES + l];
    const double on = dist_on[l];
+   const double trig0 = trig[0*EXO_LANES + l];
+   const double trig1 = trig[1*EXO_LANES + l];
+   const double trig2 = trig[2*EXO_LANES + l];
+   const double trig3 = trig[3*EXO_LANES + l];
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
    const double cos_q2 = cos(q2);
-   const double sin_ref_freq1t = sin(ref_freq1*t);
-   const double cos_ref_freq1t = cos(ref_freq1*t);
-   const double sin_ref_freq2t = sin(ref_freq2*t);
-   const double cos_ref_freq2t = cos(ref_freq2*t);
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double x0 = plant_d2*plant_l1*plant_m2;
@@ -4346,14 +4408,14 @@ EXO_SIMD
    const double x21 = ctrl_l1*ctrl_m2;
    const double x22 = ctrl_d2*x21;
    const double x23 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
-   const double x24 = ref_amp2*sin_ref_freq2t;
-   const double x25 = cos_ref_freq2t*ref_amp2*ref_freq2;
+   const double x24 = ref_amp2*trig2;
+   const double x25 = ref_amp2*ref_freq2*trig3;
    const double x26 = ref_offset2 + x24;
    const double x27 = -kd2*(q2dot - x25) - kp2*(q2 - x26) - x24*ref_freq2*ref_freq2;
    const double x28 = cos_q2*x22;
    const double x29 = -x23 - x28;
-   const double x30 = ref_amp1*sin_ref_freq1t;
-   const double x31 = cos_ref_freq1t*ref_amp1*ref_freq1;
+   const double x30 = ref_amp1*trig0;
+   const double x31 = ref_amp1*ref_freq1*trig1;
    const double x32 = ref_offset1 + x30;
    const double x33 = -kd1*(q1dot - x31) - kp1*(q1 - x32) - x30*ref_freq1*ref_freq1;
    const double x34 = fmin(fmax(x13*x22 - x20 + x23*x27 + x29*x33, -tau_max2), tau_max2);
@@ -4397,8 +4459,9 @@ EXO_SIMD
  *   state[4]: q1, q1dot, q2, q2dot
  *   out[4]: dq1, dq1dot, dq2, dq2dot
  */
-void exo_lanes_rhsx_nominal_paper(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out)
+void exo_lanes_rhsx_nominal_paper(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, const double * restrict trig, double * restrict out)
 {
+   (void)t;
 EXO_SIMD
    for (int l = 0; l < EXO_LANES; ++l) {
    const double plant_m1 = p[0*EXO_LANES + l];
@@ -4450,14 +4513,14 @@ EXO_SIMD
    const double q2 = state[2*EXO_LANES + l];
    const double q2dot = state[3*EXO_LANES + l];
    const double on = dist_on[l];
+   const double trig0 = trig[0*EXO_LANES + l];
+   const double trig1 = trig[1*EXO_LANES + l];
+   const double trig2 = trig[2*EXO_LANES + l];
+   const double trig3 = trig[3*EXO_LANES + l];
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
    const double cos_q2 = cos(q2);
-   const double sin_ref_freq1t = sin(ref_freq1*t);
-   const double cos_ref_freq1t = cos(ref_freq1*t);
-   const double sin_ref_freq2t = sin(ref_freq2*t);
-   const double cos_ref_freq2t = cos(ref_freq2*t);
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double x0 = plant_d2*plant_l1*plant_m2;
@@ -4483,12 +4546,12 @@ EXO_SIMD
    const double x20 = ctrl_l1*ctrl_m2;
    const double x21 = ctrl_d2*x20;
    const double x22 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
-   const double x23 = ref_amp2*sin_ref_freq2t;
-   const double x24 = -kd2*(-cos_ref_freq2t*ref_amp2*ref_freq2 + q2dot) - kp2*(q2 - ref_offset2 - x23) - x23*ref_freq2*ref_freq2;
+   const double x23 = ref_amp2*trig2;
+   const double x24 = -kd2*(q2dot - ref_amp2*ref_freq2*trig3) - kp2*(q2 - ref_offset2 - x23) - x23*ref_freq2*ref_freq2;
    const double x25 = cos_q2*x21;
    const double x26 = x22 + x25;
-   const double x27 = ref_amp1*sin_ref_freq1t;
-   const double x28 = -kd1*(-cos_ref_freq1t*ref_amp1*ref_freq1 + q1dot) - kp1*(q1 - ref_offset1 - x27) - x27*ref_freq1*ref_freq1;
+   const double x27 = ref_amp1*trig0;
+   const double x28 = -kd1*(q1dot - ref_amp1*ref_freq1*trig1) - kp1*(q1 - ref_offset1 - x27) - x27*ref_freq1*ref_freq1;
    const double x29 = x10*(-friction_b2*q2dot + on*(tau_load2 - x15*x16 - x17*x18) - x0*x13 - x12 - ((friction_fc2 == 0) ? (
       0
    )
@@ -4515,8 +4578,9 @@ EXO_SIMD
  *   state[4]: q1, q1dot, q2, q2dot
  *   out[16]: dq1, dq1dot, dq2, dq2dot, tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo_lanes_recordx_nominal_paper(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out)
+void exo_lanes_recordx_nominal_paper(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, const double * restrict trig, double * restrict out)
 {
+   (void)t;
 EXO_SIMD
    for (int l = 0; l < EXO_LANES; ++l) {
    const double plant_m1 = p[0*EXO_LANES + l];
@@ -4568,14 +4632,14 @@ EXO_SIMD
    const double q2 = state[2*EXO_LANES + l];
    const double q2dot = state[3*EXO_LANES + l];
    const double on = dist_on[l];
+   const double trig0 = trig[0*EXO_LANES + l];
+   const double trig1 = trig[1*EXO_LANES + l];
+   const double trig2 = trig[2*EXO_LANES + l];
+   const double trig3 = trig[3*EXO_LANES + l];
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
    const double cos_q2 = cos(q2);
-   const double sin_ref_freq1t = sin(ref_freq1*t);
-   const double cos_ref_freq1t = cos(ref_freq1*t);
-   const double sin_ref_freq2t = sin(ref_freq2*t);
-   const double cos_ref_freq2t = cos(ref_freq2*t);
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double x0 = plant_d2*plant_l1*plant_m2;
@@ -4602,14 +4666,14 @@ EXO_SIMD
    const double x21 = ctrl_l1*ctrl_m2;
    const double x22 = ctrl_d2*x21;
    const double x23 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
-   const double x24 = ref_amp2*sin_ref_freq2t;
-   const double x25 = cos_ref_freq2t*ref_amp2*ref_freq2;
+   const double x24 = ref_amp2*trig2;
+   const double x25 = ref_amp2*ref_freq2*trig3;
    const double x26 = ref_offset2 + x24;
    const double x27 = -kd2*(q2dot - x25) - kp2*(q2 - x26) - x24*ref_freq2*ref_freq2;
    const double x28 = cos_q2*x22;
    const double x29 = x23 + x28;
-   const double x30 = ref_amp1*sin_ref_freq1t;
-   const double x31 = cos_ref_freq1t*ref_amp1*ref_freq1;
+   const double x30 = ref_amp1*trig0;
+   const double x31 = ref_amp1*ref_freq1*trig1;
    const double x32 = ref_offset1 + x30;
    const double x33 = -kd1*(q1dot - x31) - kp1*(q1 - x32) - x30*ref_freq1*ref_freq1;
    const double x34 = fmin(fmax(x13*x22 + x20 + x23*x27 + x29*x33, -tau_max2), tau_max2);
@@ -4653,8 +4717,9 @@ EXO_SIMD
  *   state[6]: q1, q1dot, q2, q2dot, z1, z2
  *   out[6]: dq1, dq1dot, dq2, dq2dot, dz1, dz2
  */
-void exo_lanes_rhsx_do_full_state_lagrangian(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out)
+void exo_lanes_rhsx_do_full_state_lagrangian(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, const double * restrict trig, double * restrict out)
 {
+   (void)t;
 EXO_SIMD
    for (int l = 0; l < EXO_LANES; ++l) {
    const double plant_m1 = p[0*EXO_LANES + l];
@@ -4710,14 +4775,14 @@ EXO_SIMD
    const double z1 = state[4*EXO_LANES + l];
    const double z2 = state[5*EXO_LANES + l];
    const double on = dist_on[l];
+   const double trig0 = trig[0*EXO_LANES + l];
+   const double trig1 = trig[1*EXO_LANES + l];
+   const double trig2 = trig[2*EXO_LANES + l];
+   const double trig3 = trig[3*EXO_LANES + l];
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
    const double cos_q2 = cos(q2);
-   const double sin_ref_freq1t = sin(ref_freq1*t);
-   const double cos_ref_freq1t = cos(ref_freq1*t);
-   const double sin_ref_freq2t = sin(ref_freq2*t);
-   const double cos_ref_freq2t = cos(ref_freq2*t);
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double x0 = plant_d2*plant_l1*plant_m2;
@@ -4743,8 +4808,8 @@ EXO_SIMD
    const double x20 = ctrl_l1*ctrl_m2;
    const double x21 = ctrl_d2*x20;
    const double x22 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
-   const double x23 = cos_ref_freq2t*ref_amp2*ref_freq2;
-   const double x24 = ref_amp2*sin_ref_freq2t;
+   const double x23 = ref_amp2*ref_freq2*trig3;
+   const double x24 = ref_amp2*trig2;
    const double x25 = ref_freq2*ref_freq2;
    const double x26 = x24*x25;
    const double x27 = alpha2*q2dot;
@@ -4752,8 +4817,8 @@ EXO_SIMD
    const double x29 = -kd2*(q2dot - x23) - kp2*(q2 - ref_offset2 - x24) - x26 - x28;
    const double x30 = cos_q2*x21;
    const double x31 = -x22 - x30;
-   const double x32 = cos_ref_freq1t*ref_amp1*ref_freq1;
-   const double x33 = ref_amp1*sin_ref_freq1t;
+   const double x32 = ref_amp1*ref_freq1*trig1;
+   const double x33 = ref_amp1*trig0;
    const double x34 = ref_freq1*ref_freq1;
    const double x35 = x33*x34;
    const double x36 = alpha1*q1dot;
@@ -4790,8 +4855,8 @@ EXO_SIMD
    out[EXO_LANES + l] = x4*x48 + x41*x5;
    out[2*EXO_LANES + l] = q2dot;
    out[3*EXO_LANES + l] = x41*(plant_I1 + 2*x1 + x4 + x6 + x8) + x48*x5;
-   out[4*EXO_LANES + l] = -alpha1*x37 - alpha1*x51*(alpha1*q1dot*x49 + cos_ref_freq1t*kd1*ref_amp1*ref_freq1*x22*x45 + kd1*q1dot*x49 - kd1*q1dot*x50 - kd1*x32*x49 + kp1*q1*x49 - kp1*q1*x50 + kp1*ref_amp1*sin_ref_freq1t*x22*x45 + kp1*ref_offset1*x22*x45 + ref_amp1*sin_ref_freq1t*x34*x49 - ref_offset1*x52 - x22*x54 + x31*x53 - x33*x52 - x35*x50 - x36*x50 + x49*z1 - x50*z1);
-   out[5*EXO_LANES + l] = -alpha2*x28 - alpha2*x51*(alpha2*q2dot*x49 + cos_ref_freq2t*kd2*ref_amp2*ref_freq2*x22*x45 + kd2*q2dot*x49 - kd2*q2dot*x50 - kd2*x23*x49 + kp2*q2*x49 - kp2*q2*x50 + kp2*ref_amp2*sin_ref_freq2t*x22*x45 + kp2*ref_offset2*x22*x45 + ref_amp2*sin_ref_freq2t*x25*x49 - ref_offset2*x55 - x24*x55 - x26*x50 - x27*x50 + x31*x54 - x45*x53 + x49*z2 - x50*z2);
+   out[4*EXO_LANES + l] = -alpha1*x37 - alpha1*x51*(alpha1*q1dot*x49 + kd1*q1dot*x49 - kd1*q1dot*x50 + kd1*ref_amp1*ref_freq1*trig1*x22*x45 - kd1*x32*x49 + kp1*q1*x49 - kp1*q1*x50 + kp1*ref_amp1*trig0*x22*x45 + kp1*ref_offset1*x22*x45 + ref_amp1*trig0*x34*x49 - ref_offset1*x52 - x22*x54 + x31*x53 - x33*x52 - x35*x50 - x36*x50 + x49*z1 - x50*z1);
+   out[5*EXO_LANES + l] = -alpha2*x28 - alpha2*x51*(alpha2*q2dot*x49 + kd2*q2dot*x49 - kd2*q2dot*x50 + kd2*ref_amp2*ref_freq2*trig3*x22*x45 - kd2*x23*x49 + kp2*q2*x49 - kp2*q2*x50 + kp2*ref_amp2*trig2*x22*x45 + kp2*ref_offset2*x22*x45 + ref_amp2*trig2*x25*x49 - ref_offset2*x55 - x24*x55 - x26*x50 - x27*x50 + x31*x54 - x45*x53 + x49*z2 - x50*z2);
    }
 }
 
@@ -4799,8 +4864,9 @@ EXO_SIMD
  *   state[6]: q1, q1dot, q2, q2dot, z1, z2
  *   out[18]: dq1, dq1dot, dq2, dq2dot, dz1, dz2, tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo_lanes_recordx_do_full_state_lagrangian(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out)
+void exo_lanes_recordx_do_full_state_lagrangian(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, const double * restrict trig, double * restrict out)
 {
+   (void)t;
 EXO_SIMD
    for (int l = 0; l < EXO_LANES; ++l) {
    const double plant_m1 = p[0*EXO_LANES + l];
@@ -4856,14 +4922,14 @@ EXO_SIMD
    const double z1 = state[4*EXO_LANES + l];
    const double z2 = state[5*EXO_LANES + l];
    const double on = dist_on[l];
+   const double trig0 = trig[0*EXO_LANES + l];
+   const double trig1 = trig[1*EXO_LANES + l];
+   const double trig2 = trig[2*EXO_LANES + l];
+   const double trig3 = trig[3*EXO_LANES + l];
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
    const double cos_q2 = cos(q2);
-   const double sin_ref_freq1t = sin(ref_freq1*t);
-   const double cos_ref_freq1t = cos(ref_freq1*t);
-   const double sin_ref_freq2t = sin(ref_freq2*t);
-   const double cos_ref_freq2t = cos(ref_freq2*t);
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double x0 = plant_d2*plant_l1*plant_m2;
@@ -4890,8 +4956,8 @@ EXO_SIMD
    const double x21 = ctrl_l1*ctrl_m2;
    const double x22 = ctrl_d2*x21;
    const double x23 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
-   const double x24 = cos_ref_freq2t*ref_amp2*ref_freq2;
-   const double x25 = ref_amp2*sin_ref_freq2t;
+   const double x24 = ref_amp2*ref_freq2*trig3;
+   const double x25 = ref_amp2*trig2;
    const double x26 = ref_offset2 + x25;
    const double x27 = ref_freq2*ref_freq2;
    const double x28 = x25*x27;
@@ -4900,8 +4966,8 @@ EXO_SIMD
    const double x31 = -kd2*(q2dot - x24) - kp2*(q2 - x26) - x28 - x30;
    const double x32 = cos_q2*x22;
    const double x33 = -x23 - x32;
-   const double x34 = cos_ref_freq1t*ref_amp1*ref_freq1;
-   const double x35 = ref_amp1*sin_ref_freq1t;
+   const double x34 = ref_amp1*ref_freq1*trig1;
+   const double x35 = ref_amp1*trig0;
    const double x36 = ref_offset1 + x35;
    const double x37 = ref_freq1*ref_freq1;
    const double x38 = x35*x37;
@@ -4941,8 +5007,8 @@ EXO_SIMD
    out[EXO_LANES + l] = x4*x53 + x44*x5;
    out[2*EXO_LANES + l] = q2dot;
    out[3*EXO_LANES + l] = x44*(plant_I1 + 2*x1 + x4 + x6 + x8) + x5*x53;
-   out[4*EXO_LANES + l] = -alpha1*x40 - alpha1*x56*(alpha1*q1dot*x54 + cos_ref_freq1t*kd1*ref_amp1*ref_freq1*x23*x49 + kd1*q1dot*x54 - kd1*q1dot*x55 - kd1*x34*x54 + kp1*q1*x54 - kp1*q1*x55 + kp1*ref_amp1*sin_ref_freq1t*x23*x49 + kp1*ref_offset1*x23*x49 + ref_amp1*sin_ref_freq1t*x37*x54 - ref_offset1*x57 - x23*x59 + x33*x58 - x35*x57 - x38*x55 - x39*x55 + x54*z1 - x55*z1);
-   out[5*EXO_LANES + l] = -alpha2*x30 - alpha2*x56*(alpha2*q2dot*x54 + cos_ref_freq2t*kd2*ref_amp2*ref_freq2*x23*x49 + kd2*q2dot*x54 - kd2*q2dot*x55 - kd2*x24*x54 + kp2*q2*x54 - kp2*q2*x55 + kp2*ref_amp2*sin_ref_freq2t*x23*x49 + kp2*ref_offset2*x23*x49 + ref_amp2*sin_ref_freq2t*x27*x54 - ref_offset2*x60 - x25*x60 - x28*x55 - x29*x55 + x33*x59 - x49*x58 + x54*z2 - x55*z2);
+   out[4*EXO_LANES + l] = -alpha1*x40 - alpha1*x56*(alpha1*q1dot*x54 + kd1*q1dot*x54 - kd1*q1dot*x55 + kd1*ref_amp1*ref_freq1*trig1*x23*x49 - kd1*x34*x54 + kp1*q1*x54 - kp1*q1*x55 + kp1*ref_amp1*trig0*x23*x49 + kp1*ref_offset1*x23*x49 + ref_amp1*trig0*x37*x54 - ref_offset1*x57 - x23*x59 + x33*x58 - x35*x57 - x38*x55 - x39*x55 + x54*z1 - x55*z1);
+   out[5*EXO_LANES + l] = -alpha2*x30 - alpha2*x56*(alpha2*q2dot*x54 + kd2*q2dot*x54 - kd2*q2dot*x55 + kd2*ref_amp2*ref_freq2*trig3*x23*x49 - kd2*x24*x54 + kp2*q2*x54 - kp2*q2*x55 + kp2*ref_amp2*trig2*x23*x49 + kp2*ref_offset2*x23*x49 + ref_amp2*trig2*x27*x54 - ref_offset2*x60 - x25*x60 - x28*x55 - x29*x55 + x33*x59 - x49*x58 + x54*z2 - x55*z2);
    out[6*EXO_LANES + l] = x51;
    out[7*EXO_LANES + l] = x43;
    out[8*EXO_LANES + l] = on*x47;
@@ -4962,8 +5028,9 @@ EXO_SIMD
  *   state[6]: q1, q1dot, q2, q2dot, z1, z2
  *   out[6]: dq1, dq1dot, dq2, dq2dot, dz1, dz2
  */
-void exo_lanes_rhsx_do_full_state_paper(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out)
+void exo_lanes_rhsx_do_full_state_paper(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, const double * restrict trig, double * restrict out)
 {
+   (void)t;
 EXO_SIMD
    for (int l = 0; l < EXO_LANES; ++l) {
    const double plant_m1 = p[0*EXO_LANES + l];
@@ -5019,14 +5086,14 @@ EXO_SIMD
    const double z1 = state[4*EXO_LANES + l];
    const double z2 = state[5*EXO_LANES + l];
    const double on = dist_on[l];
+   const double trig0 = trig[0*EXO_LANES + l];
+   const double trig1 = trig[1*EXO_LANES + l];
+   const double trig2 = trig[2*EXO_LANES + l];
+   const double trig3 = trig[3*EXO_LANES + l];
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
    const double cos_q2 = cos(q2);
-   const double sin_ref_freq1t = sin(ref_freq1*t);
-   const double cos_ref_freq1t = cos(ref_freq1*t);
-   const double sin_ref_freq2t = sin(ref_freq2*t);
-   const double cos_ref_freq2t = cos(ref_freq2*t);
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double x0 = plant_d2*plant_l1*plant_m2;
@@ -5052,8 +5119,8 @@ EXO_SIMD
    const double x20 = ctrl_l1*ctrl_m2;
    const double x21 = ctrl_d2*x20;
    const double x22 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
-   const double x23 = cos_ref_freq2t*ref_amp2*ref_freq2;
-   const double x24 = ref_amp2*sin_ref_freq2t;
+   const double x23 = ref_amp2*ref_freq2*trig3;
+   const double x24 = ref_amp2*trig2;
    const double x25 = ref_freq2*ref_freq2;
    const double x26 = x24*x25;
    const double x27 = alpha2*q2dot;
@@ -5061,8 +5128,8 @@ EXO_SIMD
    const double x29 = -kd2*(q2dot - x23) - kp2*(q2 - ref_offset2 - x24) - x26 - x28;
    const double x30 = cos_q2*x21;
    const double x31 = x22 + x30;
-   const double x32 = cos_ref_freq1t*ref_amp1*ref_freq1;
-   const double x33 = ref_amp1*sin_ref_freq1t;
+   const double x32 = ref_amp1*ref_freq1*trig1;
+   const double x33 = ref_amp1*trig0;
    const double x34 = ref_freq1*ref_freq1;
    const double x35 = x33*x34;
    const double x36 = alpha1*q1dot;
@@ -5099,8 +5166,8 @@ EXO_SIMD
    out[EXO_LANES + l] = x4*x48 + x41*x5;
    out[2*EXO_LANES + l] = q2dot;
    out[3*EXO_LANES + l] = x41*(plant_I1 + 2*x1 + x4 + x6 + x8) + x48*x5;
-   out[4*EXO_LANES + l] = -alpha1*x37 - alpha1*x51*(alpha1*q1dot*x49 + cos_ref_freq1t*kd1*ref_amp1*ref_freq1*x22*x45 + kd1*q1dot*x49 - kd1*q1dot*x50 - kd1*x32*x49 + kp1*q1*x49 - kp1*q1*x50 + kp1*ref_amp1*sin_ref_freq1t*x22*x45 + kp1*ref_offset1*x22*x45 + ref_amp1*sin_ref_freq1t*x34*x49 - ref_offset1*x52 - x22*x54 + x31*x53 - x33*x52 - x35*x50 - x36*x50 + x49*z1 - x50*z1);
-   out[5*EXO_LANES + l] = -alpha2*x28 - alpha2*x51*(alpha2*q2dot*x49 + cos_ref_freq2t*kd2*ref_amp2*ref_freq2*x22*x45 + kd2*q2dot*x49 - kd2*q2dot*x50 - kd2*x23*x49 + kp2*q2*x49 - kp2*q2*x50 + kp2*ref_amp2*sin_ref_freq2t*x22*x45 + kp2*ref_offset2*x22*x45 + ref_amp2*sin_ref_freq2t*x25*x49 - ref_offset2*x55 - x24*x55 - x26*x50 - x27*x50 + x31*x54 - x45*x53 + x49*z2 - x50*z2);
+   out[4*EXO_LANES + l] = -alpha1*x37 - alpha1*x51*(alpha1*q1dot*x49 + kd1*q1dot*x49 - kd1*q1dot*x50 + kd1*ref_amp1*ref_freq1*trig1*x22*x45 - kd1*x32*x49 + kp1*q1*x49 - kp1*q1*x50 + kp1*ref_amp1*trig0*x22*x45 + kp1*ref_offset1*x22*x45 + ref_amp1*trig0*x34*x49 - ref_offset1*x52 - x22*x54 + x31*x53 - x33*x52 - x35*x50 - x36*x50 + x49*z1 - x50*z1);
+   out[5*EXO_LANES + l] = -alpha2*x28 - alpha2*x51*(alpha2*q2dot*x49 + kd2*q2dot*x49 - kd2*q2dot*x50 + kd2*ref_amp2*ref_freq2*trig3*x22*x45 - kd2*x23*x49 + kp2*q2*x49 - kp2*q2*x50 + kp2*ref_amp2*trig2*x22*x45 + kp2*ref_offset2*x22*x45 + ref_amp2*trig2*x25*x49 - ref_offset2*x55 - x24*x55 - x26*x50 - x27*x50 + x31*x54 - x45*x53 + x49*z2 - x50*z2);
    }
 }
 
@@ -5108,8 +5175,9 @@ EXO_SIMD
  *   state[6]: q1, q1dot, q2, q2dot, z1, z2
  *   out[18]: dq1, dq1dot, dq2, dq2dot, dz1, dz2, tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo_lanes_recordx_do_full_state_paper(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out)
+void exo_lanes_recordx_do_full_state_paper(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, const double * restrict trig, double * restrict out)
 {
+   (void)t;
 EXO_SIMD
    for (int l = 0; l < EXO_LANES; ++l) {
    const double plant_m1 = p[0*EXO_LANES + l];
@@ -5165,14 +5233,14 @@ EXO_SIMD
    const double z1 = state[4*EXO_LANES + l];
    const double z2 = state[5*EXO_LANES + l];
    const double on = dist_on[l];
+   const double trig0 = trig[0*EXO_LANES + l];
+   const double trig1 = trig[1*EXO_LANES + l];
+   const double trig2 = trig[2*EXO_LANES + l];
+   const double trig3 = trig[3*EXO_LANES + l];
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
    const double cos_q2 = cos(q2);
-   const double sin_ref_freq1t = sin(ref_freq1*t);
-   const double cos_ref_freq1t = cos(ref_freq1*t);
-   const double sin_ref_freq2t = sin(ref_freq2*t);
-   const double cos_ref_freq2t = cos(ref_freq2*t);
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double x0 = plant_d2*plant_l1*plant_m2;
@@ -5199,8 +5267,8 @@ EXO_SIMD
    const double x21 = ctrl_l1*ctrl_m2;
    const double x22 = ctrl_d2*x21;
    const double x23 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
-   const double x24 = cos_ref_freq2t*ref_amp2*ref_freq2;
-   const double x25 = ref_amp2*sin_ref_freq2t;
+   const double x24 = ref_amp2*ref_freq2*trig3;
+   const double x25 = ref_amp2*trig2;
    const double x26 = ref_offset2 + x25;
    const double x27 = ref_freq2*ref_freq2;
    const double x28 = x25*x27;
@@ -5209,8 +5277,8 @@ EXO_SIMD
    const double x31 = -kd2*(q2dot - x24) - kp2*(q2 - x26) - x28 - x30;
    const double x32 = cos_q2*x22;
    const double x33 = x23 + x32;
-   const double x34 = cos_ref_freq1t*ref_amp1*ref_freq1;
-   const double x35 = ref_amp1*sin_ref_freq1t;
+   const double x34 = ref_amp1*ref_freq1*trig1;
+   const double x35 = ref_amp1*trig0;
    const double x36 = ref_offset1 + x35;
    const double x37 = ref_freq1*ref_freq1;
    const double x38 = x35*x37;
@@ -5251,8 +5319,8 @@ EXO_SIMD
    out[EXO_LANES + l] = x4*x54 + x45*x5;
    out[2*EXO_LANES + l] = q2dot;
    out[3*EXO_LANES + l] = x45*(plant_I1 + 2*x1 + x4 + x6 + x8) + x5*x54;
-   out[4*EXO_LANES + l] = -alpha1*x40 - alpha1*x57*(alpha1*q1dot*x55 + cos_ref_freq1t*kd1*ref_amp1*ref_freq1*x23*x50 + kd1*q1dot*x55 - kd1*q1dot*x56 - kd1*x34*x55 + kp1*q1*x55 - kp1*q1*x56 + kp1*ref_amp1*sin_ref_freq1t*x23*x50 + kp1*ref_offset1*x23*x50 + ref_amp1*sin_ref_freq1t*x37*x55 - ref_offset1*x58 - x23*x60 + x33*x59 - x35*x58 - x38*x56 - x39*x56 + x55*z1 - x56*z1);
-   out[5*EXO_LANES + l] = -alpha2*x30 - alpha2*x57*(alpha2*q2dot*x55 + cos_ref_freq2t*kd2*ref_amp2*ref_freq2*x23*x50 + kd2*q2dot*x55 - kd2*q2dot*x56 - kd2*x24*x55 + kp2*q2*x55 - kp2*q2*x56 + kp2*ref_amp2*sin_ref_freq2t*x23*x50 + kp2*ref_offset2*x23*x50 + ref_amp2*sin_ref_freq2t*x27*x55 - ref_offset2*x61 - x25*x61 - x28*x56 - x29*x56 + x33*x60 - x50*x59 + x55*z2 - x56*z2);
+   out[4*EXO_LANES + l] = -alpha1*x40 - alpha1*x57*(alpha1*q1dot*x55 + kd1*q1dot*x55 - kd1*q1dot*x56 + kd1*ref_amp1*ref_freq1*trig1*x23*x50 - kd1*x34*x55 + kp1*q1*x55 - kp1*q1*x56 + kp1*ref_amp1*trig0*x23*x50 + kp1*ref_offset1*x23*x50 + ref_amp1*trig0*x37*x55 - ref_offset1*x58 - x23*x60 + x33*x59 - x35*x58 - x38*x56 - x39*x56 + x55*z1 - x56*z1);
+   out[5*EXO_LANES + l] = -alpha2*x30 - alpha2*x57*(alpha2*q2dot*x55 + kd2*q2dot*x55 - kd2*q2dot*x56 + kd2*ref_amp2*ref_freq2*trig3*x23*x50 - kd2*x24*x55 + kp2*q2*x55 - kp2*q2*x56 + kp2*ref_amp2*trig2*x23*x50 + kp2*ref_offset2*x23*x50 + ref_amp2*trig2*x27*x55 - ref_offset2*x61 - x25*x61 - x28*x56 - x29*x56 + x33*x60 - x50*x59 + x55*z2 - x56*z2);
    out[6*EXO_LANES + l] = x52;
    out[7*EXO_LANES + l] = x43;
    out[8*EXO_LANES + l] = on*x48;
@@ -5272,8 +5340,9 @@ EXO_SIMD
  *   state[10]: q1, q1dot, q2, q2dot, qhat1, what1, qhat2, what2, z1, z2
  *   out[10]: dq1, dq1dot, dq2, dq2dot, dqhat1, dwhat1, dqhat2, dwhat2, dz1, dz2
  */
-void exo_lanes_rhsx_hgo_do_lagrangian(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out)
+void exo_lanes_rhsx_hgo_do_lagrangian(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, const double * restrict trig, double * restrict out)
 {
+   (void)t;
 EXO_SIMD
    for (int l = 0; l < EXO_LANES; ++l) {
    const double plant_m1 = p[0*EXO_LANES + l];
@@ -5336,6 +5405,10 @@ EXO_SIMD
    const double z1 = state[8*EXO_LANES + l];
    const double z2 = state[9*EXO_LANES + l];
    const double on = dist_on[l];
+   const double trig0 = trig[0*EXO_LANES + l];
+   const double trig1 = trig[1*EXO_LANES + l];
+   const double trig2 = trig[2*EXO_LANES + l];
+   const double trig3 = trig[3*EXO_LANES + l];
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
@@ -5344,10 +5417,6 @@ EXO_SIMD
    const double cos_qhat1 = cos(qhat1);
    const double sin_qhat2 = sin(qhat2);
    const double cos_qhat2 = cos(qhat2);
-   const double sin_ref_freq1t = sin(ref_freq1*t);
-   const double cos_ref_freq1t = cos(ref_freq1*t);
-   const double sin_ref_freq2t = sin(ref_freq2*t);
-   const double cos_ref_freq2t = cos(ref_freq2*t);
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double sin_qhat1_m_qhat2 = -cos_qhat1*sin_qhat2 + cos_qhat2*sin_qhat1;
@@ -5376,9 +5445,9 @@ EXO_SIMD
    const double x22 = sin_qhat2*x21;
    const double x23 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
    const double x24 = -what2;
-   const double x25 = cos_ref_freq2t*ref_amp2*ref_freq2;
+   const double x25 = ref_amp2*ref_freq2*trig3;
    const double x26 = -qhat2;
-   const double x27 = ref_amp2*sin_ref_freq2t;
+   const double x27 = ref_amp2*trig2;
    const double x28 = ref_freq2*ref_freq2;
    const double x29 = x27*x28;
    const double x30 = alpha2*what2;
@@ -5387,9 +5456,9 @@ EXO_SIMD
    const double x33 = cos_qhat2*x21;
    const double x34 = -x23 - x33;
    const double x35 = -what1;
-   const double x36 = cos_ref_freq1t*ref_amp1*ref_freq1;
+   const double x36 = ref_amp1*ref_freq1*trig1;
    const double x37 = -qhat1;
-   const double x38 = ref_amp1*sin_ref_freq1t;
+   const double x38 = ref_amp1*trig0;
    const double x39 = ref_freq1*ref_freq1;
    const double x40 = x38*x39;
    const double x41 = alpha1*what1;
@@ -5421,10 +5490,10 @@ EXO_SIMD
    const double x57 = kp1*x54;
    const double x58 = x44 - x45;
    const double x59 = x50 + x51;
-   const double x60 = x56*(alpha1*what1*x54 + cos_ref_freq1t*kd1*ref_amp1*ref_freq1*x23*x49 + kd1*what1*x54 - kd1*what1*x55 - kd1*x36*x54 + kp1*qhat1*x54 - kp1*qhat1*x55 + kp1*ref_amp1*sin_ref_freq1t*x23*x49 + kp1*ref_offset1*x23*x49 + ref_amp1*sin_ref_freq1t*x39*x54 - ref_offset1*x57 - x23*x59 + x34*x58 - x38*x57 - x40*x55 - x41*x55 + x54*z1 - x55*z1);
+   const double x60 = x56*(alpha1*what1*x54 + kd1*ref_amp1*ref_freq1*trig1*x23*x49 + kd1*what1*x54 - kd1*what1*x55 - kd1*x36*x54 + kp1*qhat1*x54 - kp1*qhat1*x55 + kp1*ref_amp1*trig0*x23*x49 + kp1*ref_offset1*x23*x49 + ref_amp1*trig0*x39*x54 - ref_offset1*x57 - x23*x59 + x34*x58 - x38*x57 - x40*x55 - x41*x55 + x54*z1 - x55*z1);
    const double x61 = -q2 - x26;
    const double x62 = kp2*x54;
-   const double x63 = x56*(alpha2*what2*x54 + cos_ref_freq2t*kd2*ref_amp2*ref_freq2*x23*x49 + kd2*what2*x54 - kd2*what2*x55 - kd2*x25*x54 + kp2*qhat2*x54 - kp2*qhat2*x55 + kp2*ref_amp2*sin_ref_freq2t*x23*x49 + kp2*ref_offset2*x23*x49 + ref_amp2*sin_ref_freq2t*x28*x54 - ref_offset2*x62 - x27*x62 - x29*x55 - x30*x55 + x34*x59 - x49*x58 + x54*z2 - x55*z2);
+   const double x63 = x56*(alpha2*what2*x54 + kd2*ref_amp2*ref_freq2*trig3*x23*x49 + kd2*what2*x54 - kd2*what2*x55 - kd2*x25*x54 + kp2*qhat2*x54 - kp2*qhat2*x55 + kp2*ref_amp2*trig2*x23*x49 + kp2*ref_offset2*x23*x49 + ref_amp2*trig2*x28*x54 - ref_offset2*x62 - x27*x62 - x29*x55 - x30*x55 + x34*x59 - x49*x58 + x54*z2 - x55*z2);
    out[l] = q1dot;
    out[EXO_LANES + l] = x4*x52 + x46*x5;
    out[2*EXO_LANES + l] = q2dot;
@@ -5442,8 +5511,9 @@ EXO_SIMD
  *   state[10]: q1, q1dot, q2, q2dot, qhat1, what1, qhat2, what2, z1, z2
  *   out[22]: dq1, dq1dot, dq2, dq2dot, dqhat1, dwhat1, dqhat2, dwhat2, dz1, dz2, tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo_lanes_recordx_hgo_do_lagrangian(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out)
+void exo_lanes_recordx_hgo_do_lagrangian(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, const double * restrict trig, double * restrict out)
 {
+   (void)t;
 EXO_SIMD
    for (int l = 0; l < EXO_LANES; ++l) {
    const double plant_m1 = p[0*EXO_LANES + l];
@@ -5506,6 +5576,10 @@ EXO_SIMD
    const double z1 = state[8*EXO_LANES + l];
    const double z2 = state[9*EXO_LANES + l];
    const double on = dist_on[l];
+   const double trig0 = trig[0*EXO_LANES + l];
+   const double trig1 = trig[1*EXO_LANES + l];
+   const double trig2 = trig[2*EXO_LANES + l];
+   const double trig3 = trig[3*EXO_LANES + l];
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
@@ -5514,10 +5588,6 @@ EXO_SIMD
    const double cos_qhat1 = cos(qhat1);
    const double sin_qhat2 = sin(qhat2);
    const double cos_qhat2 = cos(qhat2);
-   const double sin_ref_freq1t = sin(ref_freq1*t);
-   const double cos_ref_freq1t = cos(ref_freq1*t);
-   const double sin_ref_freq2t = sin(ref_freq2*t);
-   const double cos_ref_freq2t = cos(ref_freq2*t);
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double sin_qhat1_m_qhat2 = -cos_qhat1*sin_qhat2 + cos_qhat2*sin_qhat1;
@@ -5547,9 +5617,9 @@ EXO_SIMD
    const double x23 = sin_qhat2*x22;
    const double x24 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
    const double x25 = -what2;
-   const double x26 = cos_ref_freq2t*ref_amp2*ref_freq2;
+   const double x26 = ref_amp2*ref_freq2*trig3;
    const double x27 = -qhat2;
-   const double x28 = ref_amp2*sin_ref_freq2t;
+   const double x28 = ref_amp2*trig2;
    const double x29 = ref_offset2 + x28;
    const double x30 = ref_freq2*ref_freq2;
    const double x31 = x28*x30;
@@ -5559,9 +5629,9 @@ EXO_SIMD
    const double x35 = cos_qhat2*x22;
    const double x36 = -x24 - x35;
    const double x37 = -what1;
-   const double x38 = cos_ref_freq1t*ref_amp1*ref_freq1;
+   const double x38 = ref_amp1*ref_freq1*trig1;
    const double x39 = -qhat1;
-   const double x40 = ref_amp1*sin_ref_freq1t;
+   const double x40 = ref_amp1*trig0;
    const double x41 = ref_offset1 + x40;
    const double x42 = ref_freq1*ref_freq1;
    const double x43 = x40*x42;
@@ -5596,10 +5666,10 @@ EXO_SIMD
    const double x62 = kp1*x59;
    const double x63 = x47 - x48;
    const double x64 = x54 + x56;
-   const double x65 = x61*(alpha1*what1*x59 + cos_ref_freq1t*kd1*ref_amp1*ref_freq1*x24*x53 + kd1*what1*x59 - kd1*what1*x60 - kd1*x38*x59 + kp1*qhat1*x59 - kp1*qhat1*x60 + kp1*ref_amp1*sin_ref_freq1t*x24*x53 + kp1*ref_offset1*x24*x53 + ref_amp1*sin_ref_freq1t*x42*x59 - ref_offset1*x62 - x24*x64 + x36*x63 - x40*x62 - x43*x60 - x44*x60 + x59*z1 - x60*z1);
+   const double x65 = x61*(alpha1*what1*x59 + kd1*ref_amp1*ref_freq1*trig1*x24*x53 + kd1*what1*x59 - kd1*what1*x60 - kd1*x38*x59 + kp1*qhat1*x59 - kp1*qhat1*x60 + kp1*ref_amp1*trig0*x24*x53 + kp1*ref_offset1*x24*x53 + ref_amp1*trig0*x42*x59 - ref_offset1*x62 - x24*x64 + x36*x63 - x40*x62 - x43*x60 - x44*x60 + x59*z1 - x60*z1);
    const double x66 = -q2 - x27;
    const double x67 = kp2*x59;
-   const double x68 = x61*(alpha2*what2*x59 + cos_ref_freq2t*kd2*ref_amp2*ref_freq2*x24*x53 + kd2*what2*x59 - kd2*what2*x60 - kd2*x26*x59 + kp2*qhat2*x59 - kp2*qhat2*x60 + kp2*ref_amp2*sin_ref_freq2t*x24*x53 + kp2*ref_offset2*x24*x53 + ref_amp2*sin_ref_freq2t*x30*x59 - ref_offset2*x67 - x28*x67 - x31*x60 - x32*x60 + x36*x64 - x53*x63 + x59*z2 - x60*z2);
+   const double x68 = x61*(alpha2*what2*x59 + kd2*ref_amp2*ref_freq2*trig3*x24*x53 + kd2*what2*x59 - kd2*what2*x60 - kd2*x26*x59 + kp2*qhat2*x59 - kp2*qhat2*x60 + kp2*ref_amp2*trig2*x24*x53 + kp2*ref_offset2*x24*x53 + ref_amp2*trig2*x30*x59 - ref_offset2*x67 - x28*x67 - x31*x60 - x32*x60 + x36*x64 - x53*x63 + x59*z2 - x60*z2);
    out[l] = q1dot;
    out[EXO_LANES + l] = x4*x57 + x49*x5;
    out[2*EXO_LANES + l] = q2dot;
@@ -5629,8 +5699,9 @@ EXO_SIMD
  *   state[10]: q1, q1dot, q2, q2dot, qhat1, what1, qhat2, what2, z1, z2
  *   out[10]: dq1, dq1dot, dq2, dq2dot, dqhat1, dwhat1, dqhat2, dwhat2, dz1, dz2
  */
-void exo_lanes_rhsx_hgo_do_paper(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out)
+void exo_lanes_rhsx_hgo_do_paper(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, const double * restrict trig, double * restrict out)
 {
+   (void)t;
 EXO_SIMD
    for (int l = 0; l < EXO_LANES; ++l) {
    const double plant_m1 = p[0*EXO_LANES + l];
@@ -5693,6 +5764,10 @@ EXO_SIMD
    const double z1 = state[8*EXO_LANES + l];
    const double z2 = state[9*EXO_LANES + l];
    const double on = dist_on[l];
+   const double trig0 = trig[0*EXO_LANES + l];
+   const double trig1 = trig[1*EXO_LANES + l];
+   const double trig2 = trig[2*EXO_LANES + l];
+   const double trig3 = trig[3*EXO_LANES + l];
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
@@ -5701,10 +5776,6 @@ EXO_SIMD
    const double cos_qhat1 = cos(qhat1);
    const double sin_qhat2 = sin(qhat2);
    const double cos_qhat2 = cos(qhat2);
-   const double sin_ref_freq1t = sin(ref_freq1*t);
-   const double cos_ref_freq1t = cos(ref_freq1*t);
-   const double sin_ref_freq2t = sin(ref_freq2*t);
-   const double cos_ref_freq2t = cos(ref_freq2*t);
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double sin_qhat1_m_qhat2 = -cos_qhat1*sin_qhat2 + cos_qhat2*sin_qhat1;
@@ -5733,9 +5804,9 @@ EXO_SIMD
    const double x22 = sin_qhat2*x21;
    const double x23 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
    const double x24 = -what2;
-   const double x25 = cos_ref_freq2t*ref_amp2*ref_freq2;
+   const double x25 = ref_amp2*ref_freq2*trig3;
    const double x26 = -qhat2;
-   const double x27 = ref_amp2*sin_ref_freq2t;
+   const double x27 = ref_amp2*trig2;
    const double x28 = ref_freq2*ref_freq2;
    const double x29 = x27*x28;
    const double x30 = alpha2*what2;
@@ -5744,9 +5815,9 @@ EXO_SIMD
    const double x33 = cos_qhat2*x21;
    const double x34 = x23 + x33;
    const double x35 = -what1;
-   const double x36 = cos_ref_freq1t*ref_amp1*ref_freq1;
+   const double x36 = ref_amp1*ref_freq1*trig1;
    const double x37 = -qhat1;
-   const double x38 = ref_amp1*sin_ref_freq1t;
+   const double x38 = ref_amp1*trig0;
    const double x39 = ref_freq1*ref_freq1;
    const double x40 = x38*x39;
    const double x41 = alpha1*what1;
@@ -5778,10 +5849,10 @@ EXO_SIMD
    const double x57 = kp1*x54;
    const double x58 = x44 + x45;
    const double x59 = x50 + x51;
-   const double x60 = x56*(alpha1*what1*x54 + cos_ref_freq1t*kd1*ref_amp1*ref_freq1*x23*x49 + kd1*what1*x54 - kd1*what1*x55 - kd1*x36*x54 + kp1*qhat1*x54 - kp1*qhat1*x55 + kp1*ref_amp1*sin_ref_freq1t*x23*x49 + kp1*ref_offset1*x23*x49 + ref_amp1*sin_ref_freq1t*x39*x54 - ref_offset1*x57 - x23*x59 + x34*x58 - x38*x57 - x40*x55 - x41*x55 + x54*z1 - x55*z1);
+   const double x60 = x56*(alpha1*what1*x54 + kd1*ref_amp1*ref_freq1*trig1*x23*x49 + kd1*what1*x54 - kd1*what1*x55 - kd1*x36*x54 + kp1*qhat1*x54 - kp1*qhat1*x55 + kp1*ref_amp1*trig0*x23*x49 + kp1*ref_offset1*x23*x49 + ref_amp1*trig0*x39*x54 - ref_offset1*x57 - x23*x59 + x34*x58 - x38*x57 - x40*x55 - x41*x55 + x54*z1 - x55*z1);
    const double x61 = -q2 - x26;
    const double x62 = kp2*x54;
-   const double x63 = x56*(alpha2*what2*x54 + cos_ref_freq2t*kd2*ref_amp2*ref_freq2*x23*x49 + kd2*what2*x54 - kd2*what2*x55 - kd2*x25*x54 + kp2*qhat2*x54 - kp2*qhat2*x55 + kp2*ref_amp2*sin_ref_freq2t*x23*x49 + kp2*ref_offset2*x23*x49 + ref_amp2*sin_ref_freq2t*x28*x54 - ref_offset2*x62 - x27*x62 - x29*x55 - x30*x55 + x34*x59 - x49*x58 + x54*z2 - x55*z2);
+   const double x63 = x56*(alpha2*what2*x54 + kd2*ref_amp2*ref_freq2*trig3*x23*x49 + kd2*what2*x54 - kd2*what2*x55 - kd2*x25*x54 + kp2*qhat2*x54 - kp2*qhat2*x55 + kp2*ref_amp2*trig2*x23*x49 + kp2*ref_offset2*x23*x49 + ref_amp2*trig2*x28*x54 - ref_offset2*x62 - x27*x62 - x29*x55 - x30*x55 + x34*x59 - x49*x58 + x54*z2 - x55*z2);
    out[l] = q1dot;
    out[EXO_LANES + l] = x4*x52 + x46*x5;
    out[2*EXO_LANES + l] = q2dot;
@@ -5799,8 +5870,9 @@ EXO_SIMD
  *   state[10]: q1, q1dot, q2, q2dot, qhat1, what1, qhat2, what2, z1, z2
  *   out[22]: dq1, dq1dot, dq2, dq2dot, dqhat1, dwhat1, dqhat2, dwhat2, dz1, dz2, tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo_lanes_recordx_hgo_do_paper(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out)
+void exo_lanes_recordx_hgo_do_paper(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, const double * restrict trig, double * restrict out)
 {
+   (void)t;
 EXO_SIMD
    for (int l = 0; l < EXO_LANES; ++l) {
    const double plant_m1 = p[0*EXO_LANES + l];
@@ -5863,6 +5935,10 @@ EXO_SIMD
    const double z1 = state[8*EXO_LANES + l];
    const double z2 = state[9*EXO_LANES + l];
    const double on = dist_on[l];
+   const double trig0 = trig[0*EXO_LANES + l];
+   const double trig1 = trig[1*EXO_LANES + l];
+   const double trig2 = trig[2*EXO_LANES + l];
+   const double trig3 = trig[3*EXO_LANES + l];
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
@@ -5871,10 +5947,6 @@ EXO_SIMD
    const double cos_qhat1 = cos(qhat1);
    const double sin_qhat2 = sin(qhat2);
    const double cos_qhat2 = cos(qhat2);
-   const double sin_ref_freq1t = sin(ref_freq1*t);
-   const double cos_ref_freq1t = cos(ref_freq1*t);
-   const double sin_ref_freq2t = sin(ref_freq2*t);
-   const double cos_ref_freq2t = cos(ref_freq2*t);
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double sin_qhat1_m_qhat2 = -cos_qhat1*sin_qhat2 + cos_qhat2*sin_qhat1;
@@ -5904,9 +5976,9 @@ EXO_SIMD
    const double x23 = sin_qhat2*x22;
    const double x24 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
    const double x25 = -what2;
-   const double x26 = cos_ref_freq2t*ref_amp2*ref_freq2;
+   const double x26 = ref_amp2*ref_freq2*trig3;
    const double x27 = -qhat2;
-   const double x28 = ref_amp2*sin_ref_freq2t;
+   const double x28 = ref_amp2*trig2;
    const double x29 = ref_offset2 + x28;
    const double x30 = ref_freq2*ref_freq2;
    const double x31 = x28*x30;
@@ -5916,9 +5988,9 @@ EXO_SIMD
    const double x35 = cos_qhat2*x22;
    const double x36 = x24 + x35;
    const double x37 = -what1;
-   const double x38 = cos_ref_freq1t*ref_amp1*ref_freq1;
+   const double x38 = ref_amp1*ref_freq1*trig1;
    const double x39 = -qhat1;
-   const double x40 = ref_amp1*sin_ref_freq1t;
+   const double x40 = ref_amp1*trig0;
    const double x41 = ref_offset1 + x40;
    const double x42 = ref_freq1*ref_freq1;
    const double x43 = x40*x42;
@@ -5954,10 +6026,10 @@ EXO_SIMD
    const double x63 = kp1*x60;
    const double x64 = x47 + x49;
    const double x65 = x55 + x57;
-   const double x66 = x62*(alpha1*what1*x60 + cos_ref_freq1t*kd1*ref_amp1*ref_freq1*x24*x54 + kd1*what1*x60 - kd1*what1*x61 - kd1*x38*x60 + kp1*qhat1*x60 - kp1*qhat1*x61 + kp1*ref_amp1*sin_ref_freq1t*x24*x54 + kp1*ref_offset1*x24*x54 + ref_amp1*sin_ref_freq1t*x42*x60 - ref_offset1*x63 - x24*x65 + x36*x64 - x40*x63 - x43*x61 - x44*x61 + x60*z1 - x61*z1);
+   const double x66 = x62*(alpha1*what1*x60 + kd1*ref_amp1*ref_freq1*trig1*x24*x54 + kd1*what1*x60 - kd1*what1*x61 - kd1*x38*x60 + kp1*qhat1*x60 - kp1*qhat1*x61 + kp1*ref_amp1*trig0*x24*x54 + kp1*ref_offset1*x24*x54 + ref_amp1*trig0*x42*x60 - ref_offset1*x63 - x24*x65 + x36*x64 - x40*x63 - x43*x61 - x44*x61 + x60*z1 - x61*z1);
    const double x67 = -q2 - x27;
    const double x68 = kp2*x60;
-   const double x69 = x62*(alpha2*what2*x60 + cos_ref_freq2t*kd2*ref_amp2*ref_freq2*x24*x54 + kd2*what2*x60 - kd2*what2*x61 - kd2*x26*x60 + kp2*qhat2*x60 - kp2*qhat2*x61 + kp2*ref_amp2*sin_ref_freq2t*x24*x54 + kp2*ref_offset2*x24*x54 + ref_amp2*sin_ref_freq2t*x30*x60 - ref_offset2*x68 - x28*x68 - x31*x61 - x32*x61 + x36*x65 - x54*x64 + x60*z2 - x61*z2);
+   const double x69 = x62*(alpha2*what2*x60 + kd2*ref_amp2*ref_freq2*trig3*x24*x54 + kd2*what2*x60 - kd2*what2*x61 - kd2*x26*x60 + kp2*qhat2*x60 - kp2*qhat2*x61 + kp2*ref_amp2*trig2*x24*x54 + kp2*ref_offset2*x24*x54 + ref_amp2*trig2*x30*x60 - ref_offset2*x68 - x28*x68 - x31*x61 - x32*x61 + x36*x65 - x54*x64 + x60*z2 - x61*z2);
    out[l] = q1dot;
    out[EXO_LANES + l] = x4*x58 + x5*x50;
    out[2*EXO_LANES + l] = q2dot;
@@ -5987,8 +6059,9 @@ EXO_SIMD
  *   state[6]: q1, q1dot, q2, q2dot, xi1, xi2
  *   out[6]: dq1, dq1dot, dq2, dq2dot, dxi1, dxi2
  */
-void exo_lanes_rhsx_do_full_state_momentum_lagrangian(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out)
+void exo_lanes_rhsx_do_full_state_momentum_lagrangian(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, const double * restrict trig, double * restrict out)
 {
+   (void)t;
 EXO_SIMD
    for (int l = 0; l < EXO_LANES; ++l) {
    const double plant_m1 = p[0*EXO_LANES + l];
@@ -6044,14 +6117,14 @@ EXO_SIMD
    const double xi1 = state[4*EXO_LANES + l];
    const double xi2 = state[5*EXO_LANES + l];
    const double on = dist_on[l];
+   const double trig0 = trig[0*EXO_LANES + l];
+   const double trig1 = trig[1*EXO_LANES + l];
+   const double trig2 = trig[2*EXO_LANES + l];
+   const double trig3 = trig[3*EXO_LANES + l];
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
    const double cos_q2 = cos(q2);
-   const double sin_ref_freq1t = sin(ref_freq1*t);
-   const double cos_ref_freq1t = cos(ref_freq1*t);
-   const double sin_ref_freq2t = sin(ref_freq2*t);
-   const double cos_ref_freq2t = cos(ref_freq2*t);
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double x0 = plant_d2*plant_l1*plant_m2;
@@ -6080,10 +6153,10 @@ EXO_SIMD
    const double x23 = cos_q2*x21;
    const double x24 = -x22 - x23;
    const double x25 = alpha2*(q1dot*x24 + q2dot*x22 - xi2);
-   const double x26 = ref_amp2*sin_ref_freq2t;
-   const double x27 = -kd2*(-cos_ref_freq2t*ref_amp2*ref_freq2 + q2dot) - kp2*(q2 - ref_offset2 - x26) - x26*ref_freq2*ref_freq2;
-   const double x28 = ref_amp1*sin_ref_freq1t;
-   const double x29 = -kd1*(-cos_ref_freq1t*ref_amp1*ref_freq1 + q1dot) - kp1*(q1 - ref_offset1 - x28) - x28*ref_freq1*ref_freq1;
+   const double x26 = ref_amp2*trig2;
+   const double x27 = -kd2*(q2dot - ref_amp2*ref_freq2*trig3) - kp2*(q2 - ref_offset2 - x26) - x26*ref_freq2*ref_freq2;
+   const double x28 = ref_amp1*trig0;
+   const double x29 = -kd1*(q1dot - ref_amp1*ref_freq1*trig1) - kp1*(q1 - ref_offset1 - x28) - x28*ref_freq1*ref_freq1;
    const double x30 = fmin(fmax(x13*x21 - x19 + x22*x27 + x24*x29 - x25, -tau_max2), tau_max2);
    const double x31 = x10*(-friction_b2*q2dot + on*(tau_load2 - x15*x16 - x17*x18) - x0*x13 + x12 + x30 - ((friction_fc2 == 0) ? (
       0
@@ -6117,8 +6190,9 @@ EXO_SIMD
  *   state[6]: q1, q1dot, q2, q2dot, xi1, xi2
  *   out[18]: dq1, dq1dot, dq2, dq2dot, dxi1, dxi2, tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo_lanes_recordx_do_full_state_momentum_lagrangian(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out)
+void exo_lanes_recordx_do_full_state_momentum_lagrangian(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, const double * restrict trig, double * restrict out)
 {
+   (void)t;
 EXO_SIMD
    for (int l = 0; l < EXO_LANES; ++l) {
    const double plant_m1 = p[0*EXO_LANES + l];
@@ -6174,14 +6248,14 @@ EXO_SIMD
    const double xi1 = state[4*EXO_LANES + l];
    const double xi2 = state[5*EXO_LANES + l];
    const double on = dist_on[l];
+   const double trig0 = trig[0*EXO_LANES + l];
+   const double trig1 = trig[1*EXO_LANES + l];
+   const double trig2 = trig[2*EXO_LANES + l];
+   const double trig3 = trig[3*EXO_LANES + l];
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
    const double cos_q2 = cos(q2);
-   const double sin_ref_freq1t = sin(ref_freq1*t);
-   const double cos_ref_freq1t = cos(ref_freq1*t);
-   const double sin_ref_freq2t = sin(ref_freq2*t);
-   const double cos_ref_freq2t = cos(ref_freq2*t);
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double x0 = plant_d2*plant_l1*plant_m2;
@@ -6215,12 +6289,12 @@ EXO_SIMD
    const double x28 = x26 + x27;
    const double x29 = -x28;
    const double x30 = alpha2*(q1dot*x29 + q2dot*x26 - xi2);
-   const double x31 = ref_amp2*sin_ref_freq2t;
-   const double x32 = cos_ref_freq2t*ref_amp2*ref_freq2;
+   const double x31 = ref_amp2*trig2;
+   const double x32 = ref_amp2*ref_freq2*trig3;
    const double x33 = ref_offset2 + x31;
    const double x34 = -kd2*(q2dot - x32) - kp2*(q2 - x33) - x31*ref_freq2*ref_freq2;
-   const double x35 = ref_amp1*sin_ref_freq1t;
-   const double x36 = cos_ref_freq1t*ref_amp1*ref_freq1;
+   const double x35 = ref_amp1*trig0;
+   const double x36 = ref_amp1*ref_freq1*trig1;
    const double x37 = ref_offset1 + x35;
    const double x38 = -kd1*(q1dot - x36) - kp1*(q1 - x37) - x35*ref_freq1*ref_freq1;
    const double x39 = fmin(fmax(x14*x23 - x21 + x26*x34 + x29*x38 - x30, -tau_max2), tau_max2);
@@ -6278,8 +6352,9 @@ EXO_SIMD
  *   state[6]: q1, q1dot, q2, q2dot, xi1, xi2
  *   out[6]: dq1, dq1dot, dq2, dq2dot, dxi1, dxi2
  */
-void exo_lanes_rhsx_do_full_state_momentum_paper(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out)
+void exo_lanes_rhsx_do_full_state_momentum_paper(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, const double * restrict trig, double * restrict out)
 {
+   (void)t;
 EXO_SIMD
    for (int l = 0; l < EXO_LANES; ++l) {
    const double plant_m1 = p[0*EXO_LANES + l];
@@ -6335,14 +6410,14 @@ EXO_SIMD
    const double xi1 = state[4*EXO_LANES + l];
    const double xi2 = state[5*EXO_LANES + l];
    const double on = dist_on[l];
+   const double trig0 = trig[0*EXO_LANES + l];
+   const double trig1 = trig[1*EXO_LANES + l];
+   const double trig2 = trig[2*EXO_LANES + l];
+   const double trig3 = trig[3*EXO_LANES + l];
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
    const double cos_q2 = cos(q2);
-   const double sin_ref_freq1t = sin(ref_freq1*t);
-   const double cos_ref_freq1t = cos(ref_freq1*t);
-   const double sin_ref_freq2t = sin(ref_freq2*t);
-   const double cos_ref_freq2t = cos(ref_freq2*t);
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double x0 = plant_d2*plant_l1*plant_m2;
@@ -6371,10 +6446,10 @@ EXO_SIMD
    const double x23 = cos_q2*x21;
    const double x24 = x22 + x23;
    const double x25 = alpha2*(q1dot*x24 + q2dot*x22 - xi2);
-   const double x26 = ref_amp2*sin_ref_freq2t;
-   const double x27 = -kd2*(-cos_ref_freq2t*ref_amp2*ref_freq2 + q2dot) - kp2*(q2 - ref_offset2 - x26) - x26*ref_freq2*ref_freq2;
-   const double x28 = ref_amp1*sin_ref_freq1t;
-   const double x29 = -kd1*(-cos_ref_freq1t*ref_amp1*ref_freq1 + q1dot) - kp1*(q1 - ref_offset1 - x28) - x28*ref_freq1*ref_freq1;
+   const double x26 = ref_amp2*trig2;
+   const double x27 = -kd2*(q2dot - ref_amp2*ref_freq2*trig3) - kp2*(q2 - ref_offset2 - x26) - x26*ref_freq2*ref_freq2;
+   const double x28 = ref_amp1*trig0;
+   const double x29 = -kd1*(q1dot - ref_amp1*ref_freq1*trig1) - kp1*(q1 - ref_offset1 - x28) - x28*ref_freq1*ref_freq1;
    const double x30 = fmin(fmax(x13*x21 + x19 + x22*x27 + x24*x29 - x25, -tau_max2), tau_max2);
    const double x31 = x10*(-friction_b2*q2dot + on*(tau_load2 - x15*x16 - x17*x18) - x0*x13 - x12 + x30 - ((friction_fc2 == 0) ? (
       0
@@ -6408,8 +6483,9 @@ EXO_SIMD
  *   state[6]: q1, q1dot, q2, q2dot, xi1, xi2
  *   out[18]: dq1, dq1dot, dq2, dq2dot, dxi1, dxi2, tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo_lanes_recordx_do_full_state_momentum_paper(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out)
+void exo_lanes_recordx_do_full_state_momentum_paper(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, const double * restrict trig, double * restrict out)
 {
+   (void)t;
 EXO_SIMD
    for (int l = 0; l < EXO_LANES; ++l) {
    const double plant_m1 = p[0*EXO_LANES + l];
@@ -6465,14 +6541,14 @@ EXO_SIMD
    const double xi1 = state[4*EXO_LANES + l];
    const double xi2 = state[5*EXO_LANES + l];
    const double on = dist_on[l];
+   const double trig0 = trig[0*EXO_LANES + l];
+   const double trig1 = trig[1*EXO_LANES + l];
+   const double trig2 = trig[2*EXO_LANES + l];
+   const double trig3 = trig[3*EXO_LANES + l];
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
    const double cos_q2 = cos(q2);
-   const double sin_ref_freq1t = sin(ref_freq1*t);
-   const double cos_ref_freq1t = cos(ref_freq1*t);
-   const double sin_ref_freq2t = sin(ref_freq2*t);
-   const double cos_ref_freq2t = cos(ref_freq2*t);
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double x0 = plant_d2*plant_l1*plant_m2;
@@ -6505,12 +6581,12 @@ EXO_SIMD
    const double x27 = cos_q2*x23;
    const double x28 = x26 + x27;
    const double x29 = alpha2*(q1dot*x28 + q2dot*x26 - xi2);
-   const double x30 = ref_amp2*sin_ref_freq2t;
-   const double x31 = cos_ref_freq2t*ref_amp2*ref_freq2;
+   const double x30 = ref_amp2*trig2;
+   const double x31 = ref_amp2*ref_freq2*trig3;
    const double x32 = ref_offset2 + x30;
    const double x33 = -kd2*(q2dot - x31) - kp2*(q2 - x32) - x30*ref_freq2*ref_freq2;
-   const double x34 = ref_amp1*sin_ref_freq1t;
-   const double x35 = cos_ref_freq1t*ref_amp1*ref_freq1;
+   const double x34 = ref_amp1*trig0;
+   const double x35 = ref_amp1*ref_freq1*trig1;
    const double x36 = ref_offset1 + x34;
    const double x37 = -kd1*(q1dot - x35) - kp1*(q1 - x36) - x34*ref_freq1*ref_freq1;
    const double x38 = fmin(fmax(x14*x23 + x21 + x26*x33 + x28*x37 - x29, -tau_max2), tau_max2);
@@ -6569,8 +6645,9 @@ EXO_SIMD
  *   state[10]: q1, q1dot, q2, q2dot, qhat1, what1, qhat2, what2, xi1, xi2
  *   out[10]: dq1, dq1dot, dq2, dq2dot, dqhat1, dwhat1, dqhat2, dwhat2, dxi1, dxi2
  */
-void exo_lanes_rhsx_hgo_do_momentum_lagrangian(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out)
+void exo_lanes_rhsx_hgo_do_momentum_lagrangian(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, const double * restrict trig, double * restrict out)
 {
+   (void)t;
 EXO_SIMD
    for (int l = 0; l < EXO_LANES; ++l) {
    const double plant_m1 = p[0*EXO_LANES + l];
@@ -6633,6 +6710,10 @@ EXO_SIMD
    const double xi1 = state[8*EXO_LANES + l];
    const double xi2 = state[9*EXO_LANES + l];
    const double on = dist_on[l];
+   const double trig0 = trig[0*EXO_LANES + l];
+   const double trig1 = trig[1*EXO_LANES + l];
+   const double trig2 = trig[2*EXO_LANES + l];
+   const double trig3 = trig[3*EXO_LANES + l];
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
@@ -6641,10 +6722,6 @@ EXO_SIMD
    const double cos_qhat1 = cos(qhat1);
    const double sin_qhat2 = sin(qhat2);
    const double cos_qhat2 = cos(qhat2);
-   const double sin_ref_freq1t = sin(ref_freq1*t);
-   const double cos_ref_freq1t = cos(ref_freq1*t);
-   const double sin_ref_freq2t = sin(ref_freq2*t);
-   const double cos_ref_freq2t = cos(ref_freq2*t);
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double sin_qhat1_m_qhat2 = -cos_qhat1*sin_qhat2 + cos_qhat2*sin_qhat1;
@@ -6681,17 +6758,17 @@ EXO_SIMD
    const double x30 = -x29;
    const double x31 = what1*x30 + x27 - xi2;
    const double x32 = alpha2*x31;
-   const double x33 = ref_amp2*sin_ref_freq2t;
+   const double x33 = ref_amp2*trig2;
    const double x34 = x33*(ref_freq2*ref_freq2);
    const double x35 = -what2;
-   const double x36 = cos_ref_freq2t*ref_amp2*ref_freq2;
+   const double x36 = ref_amp2*ref_freq2*trig3;
    const double x37 = -qhat2;
    const double x38 = -kd2*(-x35 - x36) - kp2*(-ref_offset2 - x33 - x37) - x34;
    const double x39 = ref_freq1*ref_freq1;
-   const double x40 = ref_amp1*sin_ref_freq1t;
+   const double x40 = ref_amp1*trig0;
    const double x41 = x39*x40;
    const double x42 = -what1;
-   const double x43 = cos_ref_freq1t*ref_amp1*ref_freq1;
+   const double x43 = ref_amp1*ref_freq1*trig1;
    const double x44 = -qhat1;
    const double x45 = -kd1*(-x42 - x43) - kp1*(-ref_offset1 - x40 - x44) - x41;
    const double x46 = fmin(fmax(-x19 + x20*x23 + x26*x38 + x30*x45 - x32, -tau_max2), tau_max2);
@@ -6741,7 +6818,7 @@ EXO_SIMD
    out[2*EXO_LANES + l] = q2dot;
    out[3*EXO_LANES + l] = x47*(plant_I1 + 2*x1 + x4 + x6 + x8) + x5*x59;
    out[4*EXO_LANES + l] = -2*theta1*x60 - x42;
-   out[5*EXO_LANES + l] = hgo_uses_tauhat*(x32*x63 + x62*x64) - x60*theta1*theta1 + x67*(alpha2*x30*x31 + cos_ref_freq1t*kd1*ref_amp1*ref_freq1*x26*x52 + kd1*what1*x65 - kd1*x26*x53 - kd1*x43*x65 + kp1*qhat1*x65 - kp1*qhat1*x66 + kp1*ref_amp1*sin_ref_freq1t*x26*x52 + kp1*ref_offset1*x26*x52 + ref_amp1*sin_ref_freq1t*x39*x65 - ref_offset1*x68 - x26*x72 + x30*x70 - x40*x68 - x41*x66 - x64);
+   out[5*EXO_LANES + l] = hgo_uses_tauhat*(x32*x63 + x62*x64) - x60*theta1*theta1 + x67*(alpha2*x30*x31 + kd1*ref_amp1*ref_freq1*trig1*x26*x52 + kd1*what1*x65 - kd1*x26*x53 - kd1*x43*x65 + kp1*qhat1*x65 - kp1*qhat1*x66 + kp1*ref_amp1*trig0*x26*x52 + kp1*ref_offset1*x26*x52 + ref_amp1*trig0*x39*x65 - ref_offset1*x68 - x26*x72 + x30*x70 - x40*x68 - x41*x66 - x64);
    out[6*EXO_LANES + l] = -2*theta2*x73 - x35;
    out[7*EXO_LANES + l] = hgo_uses_tauhat*(x54*x63 + x62*x74) + x67*(-kd2*x27*x52 + kd2*x36*x66 + qhat2*x76 - qhat2*x77 - ref_offset2*x76 + ref_offset2*x77 + what2*x75 + x30*x54 + x30*x72 - x33*x76 + x33*x77 + x34*x65 - x34*x66 - x36*x75 - x52*x70 - x74) - x73*theta2*theta2;
    out[8*EXO_LANES + l] = -x71;
@@ -6753,8 +6830,9 @@ EXO_SIMD
  *   state[10]: q1, q1dot, q2, q2dot, qhat1, what1, qhat2, what2, xi1, xi2
  *   out[22]: dq1, dq1dot, dq2, dq2dot, dqhat1, dwhat1, dqhat2, dwhat2, dxi1, dxi2, tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo_lanes_recordx_hgo_do_momentum_lagrangian(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out)
+void exo_lanes_recordx_hgo_do_momentum_lagrangian(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, const double * restrict trig, double * restrict out)
 {
+   (void)t;
 EXO_SIMD
    for (int l = 0; l < EXO_LANES; ++l) {
    const double plant_m1 = p[0*EXO_LANES + l];
@@ -6817,6 +6895,10 @@ EXO_SIMD
    const double xi1 = state[8*EXO_LANES + l];
    const double xi2 = state[9*EXO_LANES + l];
    const double on = dist_on[l];
+   const double trig0 = trig[0*EXO_LANES + l];
+   const double trig1 = trig[1*EXO_LANES + l];
+   const double trig2 = trig[2*EXO_LANES + l];
+   const double trig3 = trig[3*EXO_LANES + l];
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
@@ -6825,10 +6907,6 @@ EXO_SIMD
    const double cos_qhat1 = cos(qhat1);
    const double sin_qhat2 = sin(qhat2);
    const double cos_qhat2 = cos(qhat2);
-   const double sin_ref_freq1t = sin(ref_freq1*t);
-   const double cos_ref_freq1t = cos(ref_freq1*t);
-   const double sin_ref_freq2t = sin(ref_freq2*t);
-   const double cos_ref_freq2t = cos(ref_freq2*t);
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double sin_qhat1_m_qhat2 = -cos_qhat1*sin_qhat2 + cos_qhat2*sin_qhat1;
@@ -6866,18 +6944,18 @@ EXO_SIMD
    const double x31 = -x30;
    const double x32 = what1*x31 + x28 - xi2;
    const double x33 = alpha2*x32;
-   const double x34 = ref_amp2*sin_ref_freq2t;
+   const double x34 = ref_amp2*trig2;
    const double x35 = x34*(ref_freq2*ref_freq2);
    const double x36 = -what2;
-   const double x37 = cos_ref_freq2t*ref_amp2*ref_freq2;
+   const double x37 = ref_amp2*ref_freq2*trig3;
    const double x38 = -qhat2;
    const double x39 = ref_offset2 + x34;
    const double x40 = -kd2*(-x36 - x37) - kp2*(-x38 - x39) - x35;
    const double x41 = ref_freq1*ref_freq1;
-   const double x42 = ref_amp1*sin_ref_freq1t;
+   const double x42 = ref_amp1*trig0;
    const double x43 = x41*x42;
    const double x44 = -what1;
-   const double x45 = cos_ref_freq1t*ref_amp1*ref_freq1;
+   const double x45 = ref_amp1*ref_freq1*trig1;
    const double x46 = -qhat1;
    const double x47 = ref_offset1 + x42;
    const double x48 = -kd1*(-x44 - x45) - kp1*(-x46 - x47) - x43;
@@ -6932,7 +7010,7 @@ EXO_SIMD
    out[2*EXO_LANES + l] = q2dot;
    out[3*EXO_LANES + l] = x5*x64 + x50*(plant_I1 + 2*x1 + x4 + x6 + x8);
    out[4*EXO_LANES + l] = -2*theta1*x65 - x44;
-   out[5*EXO_LANES + l] = hgo_uses_tauhat*x70 - x65*theta1*theta1 + x73*(alpha2*x31*x32 + cos_ref_freq1t*kd1*ref_amp1*ref_freq1*x27*x56 + kd1*what1*x71 - kd1*x27*x57 - kd1*x45*x71 + kp1*qhat1*x71 - kp1*qhat1*x72 + kp1*ref_amp1*sin_ref_freq1t*x27*x56 + kp1*ref_offset1*x27*x56 + ref_amp1*sin_ref_freq1t*x41*x71 - ref_offset1*x74 - x27*x78 + x31*x76 - x42*x74 - x43*x72 - x69);
+   out[5*EXO_LANES + l] = hgo_uses_tauhat*x70 - x65*theta1*theta1 + x73*(alpha2*x31*x32 + kd1*ref_amp1*ref_freq1*trig1*x27*x56 + kd1*what1*x71 - kd1*x27*x57 - kd1*x45*x71 + kp1*qhat1*x71 - kp1*qhat1*x72 + kp1*ref_amp1*trig0*x27*x56 + kp1*ref_offset1*x27*x56 + ref_amp1*trig0*x41*x71 - ref_offset1*x74 - x27*x78 + x31*x76 - x42*x74 - x43*x72 - x69);
    out[6*EXO_LANES + l] = -2*theta2*x79 - x36;
    out[7*EXO_LANES + l] = hgo_uses_tauhat*x81 + x73*(-kd2*x28*x56 + kd2*x37*x72 + qhat2*x83 - qhat2*x84 - ref_offset2*x83 + ref_offset2*x84 + what2*x82 + x31*x58 + x31*x78 - x34*x83 + x34*x84 + x35*x71 - x35*x72 - x37*x82 - x56*x76 - x80) - x79*theta2*theta2;
    out[8*EXO_LANES + l] = -x77;
@@ -6956,8 +7034,9 @@ EXO_SIMD
  *   state[10]: q1, q1dot, q2, q2dot, qhat1, what1, qhat2, what2, xi1, xi2
  *   out[10]: dq1, dq1dot, dq2, dq2dot, dqhat1, dwhat1, dqhat2, dwhat2, dxi1, dxi2
  */
-void exo_lanes_rhsx_hgo_do_momentum_paper(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out)
+void exo_lanes_rhsx_hgo_do_momentum_paper(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, const double * restrict trig, double * restrict out)
 {
+   (void)t;
 EXO_SIMD
    for (int l = 0; l < EXO_LANES; ++l) {
    const double plant_m1 = p[0*EXO_LANES + l];
@@ -7020,6 +7099,10 @@ EXO_SIMD
    const double xi1 = state[8*EXO_LANES + l];
    const double xi2 = state[9*EXO_LANES + l];
    const double on = dist_on[l];
+   const double trig0 = trig[0*EXO_LANES + l];
+   const double trig1 = trig[1*EXO_LANES + l];
+   const double trig2 = trig[2*EXO_LANES + l];
+   const double trig3 = trig[3*EXO_LANES + l];
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
@@ -7028,10 +7111,6 @@ EXO_SIMD
    const double cos_qhat1 = cos(qhat1);
    const double sin_qhat2 = sin(qhat2);
    const double cos_qhat2 = cos(qhat2);
-   const double sin_ref_freq1t = sin(ref_freq1*t);
-   const double cos_ref_freq1t = cos(ref_freq1*t);
-   const double sin_ref_freq2t = sin(ref_freq2*t);
-   const double cos_ref_freq2t = cos(ref_freq2*t);
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double sin_qhat1_m_qhat2 = -cos_qhat1*sin_qhat2 + cos_qhat2*sin_qhat1;
@@ -7066,17 +7145,17 @@ EXO_SIMD
    const double x28 = x25 + x27;
    const double x29 = what1*x28 + x26 - xi2;
    const double x30 = alpha2*x29;
-   const double x31 = ref_amp2*sin_ref_freq2t;
+   const double x31 = ref_amp2*trig2;
    const double x32 = x31*(ref_freq2*ref_freq2);
    const double x33 = -what2;
-   const double x34 = cos_ref_freq2t*ref_amp2*ref_freq2;
+   const double x34 = ref_amp2*ref_freq2*trig3;
    const double x35 = -qhat2;
    const double x36 = -kd2*(-x33 - x34) - kp2*(-ref_offset2 - x31 - x35) - x32;
    const double x37 = ref_freq1*ref_freq1;
-   const double x38 = ref_amp1*sin_ref_freq1t;
+   const double x38 = ref_amp1*trig0;
    const double x39 = x37*x38;
    const double x40 = -what1;
-   const double x41 = cos_ref_freq1t*ref_amp1*ref_freq1;
+   const double x41 = ref_amp1*ref_freq1*trig1;
    const double x42 = -qhat1;
    const double x43 = -kd1*(-x40 - x41) - kp1*(-ref_offset1 - x38 - x42) - x39;
    const double x44 = x19 + x22*(what1*what1) + x25*x36 + x28*x43 - x30;
@@ -7127,7 +7206,7 @@ EXO_SIMD
    out[2*EXO_LANES + l] = q2dot;
    out[3*EXO_LANES + l] = x47*(plant_I1 + 2*x1 + x4 + x6 + x8) + x5*x59;
    out[4*EXO_LANES + l] = -2*theta1*x60 - x40;
-   out[5*EXO_LANES + l] = hgo_uses_tauhat*(x30*x63 + x62*x64) - x60*theta1*theta1 + x67*(alpha2*x28*x29 + cos_ref_freq1t*kd1*ref_amp1*ref_freq1*x25*x52 + kd1*what1*x65 - kd1*x25*x53 - kd1*x41*x65 + kp1*qhat1*x65 - kp1*qhat1*x66 + kp1*ref_amp1*sin_ref_freq1t*x25*x52 + kp1*ref_offset1*x25*x52 + ref_amp1*sin_ref_freq1t*x37*x65 - ref_offset1*x68 - x25*x71 + x28*x69 - x38*x68 - x39*x66 - x64);
+   out[5*EXO_LANES + l] = hgo_uses_tauhat*(x30*x63 + x62*x64) - x60*theta1*theta1 + x67*(alpha2*x28*x29 + kd1*ref_amp1*ref_freq1*trig1*x25*x52 + kd1*what1*x65 - kd1*x25*x53 - kd1*x41*x65 + kp1*qhat1*x65 - kp1*qhat1*x66 + kp1*ref_amp1*trig0*x25*x52 + kp1*ref_offset1*x25*x52 + ref_amp1*trig0*x37*x65 - ref_offset1*x68 - x25*x71 + x28*x69 - x38*x68 - x39*x66 - x64);
    out[6*EXO_LANES + l] = -2*theta2*x72 - x33;
    out[7*EXO_LANES + l] = hgo_uses_tauhat*(x54*x63 + x62*x73) + x67*(-kd2*x26*x52 + kd2*x34*x66 + qhat2*x75 - qhat2*x76 - ref_offset2*x75 + ref_offset2*x76 + what2*x74 + x28*x54 + x28*x71 - x31*x75 + x31*x76 + x32*x65 - x32*x66 - x34*x74 - x52*x69 - x73) - x72*theta2*theta2;
    out[8*EXO_LANES + l] = -x70;
@@ -7139,8 +7218,9 @@ EXO_SIMD
  *   state[10]: q1, q1dot, q2, q2dot, qhat1, what1, qhat2, what2, xi1, xi2
  *   out[22]: dq1, dq1dot, dq2, dq2dot, dqhat1, dwhat1, dqhat2, dwhat2, dxi1, dxi2, tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo_lanes_recordx_hgo_do_momentum_paper(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, double * restrict out)
+void exo_lanes_recordx_hgo_do_momentum_paper(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, const double * restrict trig, double * restrict out)
 {
+   (void)t;
 EXO_SIMD
    for (int l = 0; l < EXO_LANES; ++l) {
    const double plant_m1 = p[0*EXO_LANES + l];
@@ -7203,6 +7283,10 @@ EXO_SIMD
    const double xi1 = state[8*EXO_LANES + l];
    const double xi2 = state[9*EXO_LANES + l];
    const double on = dist_on[l];
+   const double trig0 = trig[0*EXO_LANES + l];
+   const double trig1 = trig[1*EXO_LANES + l];
+   const double trig2 = trig[2*EXO_LANES + l];
+   const double trig3 = trig[3*EXO_LANES + l];
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
@@ -7211,10 +7295,6 @@ EXO_SIMD
    const double cos_qhat1 = cos(qhat1);
    const double sin_qhat2 = sin(qhat2);
    const double cos_qhat2 = cos(qhat2);
-   const double sin_ref_freq1t = sin(ref_freq1*t);
-   const double cos_ref_freq1t = cos(ref_freq1*t);
-   const double sin_ref_freq2t = sin(ref_freq2*t);
-   const double cos_ref_freq2t = cos(ref_freq2*t);
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double sin_qhat1_m_qhat2 = -cos_qhat1*sin_qhat2 + cos_qhat2*sin_qhat1;
@@ -7250,18 +7330,18 @@ EXO_SIMD
    const double x29 = x26 + x28;
    const double x30 = what1*x29 + x27 - xi2;
    const double x31 = alpha2*x30;
-   const double x32 = ref_amp2*sin_ref_freq2t;
+   const double x32 = ref_amp2*trig2;
    const double x33 = x32*(ref_freq2*ref_freq2);
    const double x34 = -what2;
-   const double x35 = cos_ref_freq2t*ref_amp2*ref_freq2;
+   const double x35 = ref_amp2*ref_freq2*trig3;
    const double x36 = -qhat2;
    const double x37 = ref_offset2 + x32;
    const double x38 = -kd2*(-x34 - x35) - kp2*(-x36 - x37) - x33;
    const double x39 = ref_freq1*ref_freq1;
-   const double x40 = ref_amp1*sin_ref_freq1t;
+   const double x40 = ref_amp1*trig0;
    const double x41 = x39*x40;
    const double x42 = -what1;
-   const double x43 = cos_ref_freq1t*ref_amp1*ref_freq1;
+   const double x43 = ref_amp1*ref_freq1*trig1;
    const double x44 = -qhat1;
    const double x45 = ref_offset1 + x40;
    const double x46 = -kd1*(-x42 - x43) - kp1*(-x44 - x45) - x41;
@@ -7317,7 +7397,7 @@ EXO_SIMD
    out[2*EXO_LANES + l] = q2dot;
    out[3*EXO_LANES + l] = x5*x64 + x50*(plant_I1 + 2*x1 + x4 + x6 + x8);
    out[4*EXO_LANES + l] = -2*theta1*x65 - x42;
-   out[5*EXO_LANES + l] = hgo_uses_tauhat*x70 - x65*theta1*theta1 + x73*(alpha2*x29*x30 + cos_ref_freq1t*kd1*ref_amp1*ref_freq1*x26*x56 + kd1*what1*x71 - kd1*x26*x57 - kd1*x43*x71 + kp1*qhat1*x71 - kp1*qhat1*x72 + kp1*ref_amp1*sin_ref_freq1t*x26*x56 + kp1*ref_offset1*x26*x56 + ref_amp1*sin_ref_freq1t*x39*x71 - ref_offset1*x74 - x26*x77 + x29*x75 - x40*x74 - x41*x72 - x69);
+   out[5*EXO_LANES + l] = hgo_uses_tauhat*x70 - x65*theta1*theta1 + x73*(alpha2*x29*x30 + kd1*ref_amp1*ref_freq1*trig1*x26*x56 + kd1*what1*x71 - kd1*x26*x57 - kd1*x43*x71 + kp1*qhat1*x71 - kp1*qhat1*x72 + kp1*ref_amp1*trig0*x26*x56 + kp1*ref_offset1*x26*x56 + ref_amp1*trig0*x39*x71 - ref_offset1*x74 - x26*x77 + x29*x75 - x40*x74 - x41*x72 - x69);
    out[6*EXO_LANES + l] = -2*theta2*x78 - x34;
    out[7*EXO_LANES + l] = hgo_uses_tauhat*x80 + x73*(-kd2*x27*x56 + kd2*x35*x72 + qhat2*x82 - qhat2*x83 - ref_offset2*x82 + ref_offset2*x83 + what2*x81 + x29*x58 + x29*x77 - x32*x82 + x32*x83 + x33*x71 - x33*x72 - x35*x81 - x56*x75 - x79) - x78*theta2*theta2;
    out[8*EXO_LANES + l] = -x76;
