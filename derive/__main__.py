@@ -53,7 +53,8 @@ def main(argv=None):
     from .emit_controller import ControllerGenerator
     from .emit_cython import CythonGenerator, chains_pxi
     from .kernels import (CHAIN_MODES, MODEL_FIELDS, MODES, PARAM_FIELDS, all_kernels, chain_kernels, flat_layout,
-                          lane_kernels, model_fields, output_names, param_fields, state_layouts)
+                          lane_kernels, model_fields, output_names, param_fields, stage_kernels,
+                          state_layouts)
 
     start = time.perf_counter()
     out = Path(args.out)
@@ -63,9 +64,10 @@ def main(argv=None):
     c = CGenerator()
     files = {"exo_params.h": c.params_header(MODEL_FIELDS, PARAM_FIELDS)}
     stats = []
+    stages = stage_kernels(loops)
     for stem, what, kernels in [("exo_model", "Model, interaction, observer and controller kernels.", blocks),
                                 ("exo_closed_loop", "Closed-loop right-hand sides and recorded outputs.",
-                                 loops + delayed)]:
+                                 stages + delayed)]:
         header, source, st = c.module(what, stem, kernels)
         files[f"{stem}.h"], files[f"{stem}.c"] = header, source
         stats += st
@@ -75,7 +77,7 @@ def main(argv=None):
     files["exo_lanes.h"], files["exo_lanes.c"] = header, source
     stats += st
     files["exo_kernels.pxi"] = CythonGenerator().pxi(MODEL_FIELDS, PARAM_FIELDS,
-                                                     [("exo_model", blocks), ("exo_closed_loop", loops + delayed)],
+                                                     [("exo_model", blocks), ("exo_closed_loop", stages + delayed)],
                                                      MODES)
     files["exo_lanes.pxi"] = CythonGenerator().lanes_pxi(lanes)
     ctrl = controller_kernels()

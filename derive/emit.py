@@ -91,6 +91,9 @@ class CGenerator:
         "block": [("in", "const double *"), ("p", "const params *"), ("out", "double *")],
         "loop": [("t", "double"), ("state", "const double *"), ("p", "const params *"),
                  ("dist_on", "int"), ("out", "double *")],
+        "loopref": [("t", "double"), ("state", "const double *"), ("p", "const params *"),
+                    ("dist_on", "int"), ("trig", "const double *"), ("out", "double *")],
+        "trig": [("t", "double"), ("p", "const params *"), ("out", "double *")],
         "delayed": [("t", "double"), ("state", "const double *"), ("p", "const params *"),
                     ("dist_on", "int"), ("qdel", "const double *"), ("out", "double *")],
         # structure of arrays, EXO_LANES runs side by side: x[i] of lane l at x[i * EXO_LANES + l]
@@ -150,6 +153,8 @@ class CGenerator:
         flat: the exo_params layout (kernels.flat_layout()) to print the
         structure-of-arrays variant of a loop kernel, EXO_LANES runs per call.
         """
+        if k.calls:
+            return self._wrapper(k), Stats(k.name, 0, 0)
         exprs = [sp.sympify(e) for e in k.outputs]
         trig, exprs = hoist_trig(exprs)
         tmps, exprs = sp.cse(exprs, symbols=sp.numbered_symbols("x", real=True), order="canonical")
@@ -193,6 +198,14 @@ class CGenerator:
         calls = sum(1 for _, e in trig_used if isinstance(e, (sp.sin, sp.cos)))
         return f"{doc}{head.rstrip()}\n{{\n{voids}{rest.lstrip(chr(10))}\n", Stats(name[len(self.prefix):], ops, calls)
 
+    def _wrapper(self, k):
+        """NAME(t, state, p, dist_on, out): the reference's sin and cos, then NAME_ref (kernels.stage_kernels)."""
+        callee, n_trig = k.calls
+        head = self.prototype(k)[:-1]
+        p = self.prefix
+        return (f"{self._doc(k)}{head}\n{{\n   double trig[{n_trig}];\n   {p}reference_trig(t, p, trig);\n"
+                f"   {p}{callee}(t, state, p, dist_on, trig, out);\n}}\n")
+
     def _const(self, sym, value):
         return Declaration(Variable(sym, type=self.real, attrs={value_const}, value=value))
 
@@ -235,7 +248,8 @@ class CGenerator:
         for k in kernels:
             text, st = self.function(k, flat)
             parts.append(text)
-            stats.append(st)
+            if not k.calls:                    # a wrapper's cost is its NAME_ref's and reference_trig's
+                stats.append(st)
         prelude = ""
         if flat:
             prelude = ("/* Built with -DEXO_OMP_SIMD -fopenmp-simd the lane loops are vectorised; with\n"

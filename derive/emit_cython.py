@@ -10,7 +10,9 @@ SIG = {"delayed": "double t, const double *state, const exo_params *p, int dist_
        "lanes": "double t, const double *state, const double *p, const double *dist_on, const double *trig, "
                 "double *out",
        "block": "const double *inp, const exo_params *p, double *out",
-       "loop": "double t, const double *state, const exo_params *p, int dist_on, double *out"}
+       "loop": "double t, const double *state, const exo_params *p, int dist_on, double *out",
+       "loopref": "double t, const double *state, const exo_params *p, int dist_on, const double *trig, double *out",
+       "trig": "double t, const exo_params *p, double *out"}
 
 
 class CythonGenerator:
@@ -52,12 +54,16 @@ class CythonGenerator:
                 "double *) noexcept nogil",
                 "ctypedef void (*block_fn)(const double *, const exo_params *, double *) noexcept nogil",
                 "ctypedef void (*loop_fn)(double, const double *, const exo_params *, int, double *) noexcept nogil",
+                "ctypedef void (*loopref_fn)(double, const double *, const exo_params *, int, const double *, "
+                "double *) noexcept nogil",
                 "", "MODEL_FIELDS = [", self._layout(model_fields), "]",
                 "PARAM_FIELDS = [", self._layout(param_fields), "]", "",
                 "#: block kernels: name -> (input names, output names, doc)", "BLOCKS = {"]
         blocks = [k for _, ks in modules for k in ks if k.signature == "block"]
         loops = [k for _, ks in modules for k in ks if k.signature == "loop"]
         delayed = [k for _, ks in modules for k in ks if k.signature == "delayed"]
+        staged = [k for _, ks in modules for k in ks if k.signature == "loopref"]
+        n_trig = [len(k.outputs) for _, ks in modules for k in ks if k.signature == "trig"]
         out += [f"    {k.name!r}: ({tuple(k.in_names)!r}, {tuple(k.out_names)!r}, {k.doc!r})," for k in blocks]
         out += ["}", "", "#: closed loops: mode -> state names", "MODES = {"]
         rhs = {k.name.split("_", 1)[1].rsplit("_", 1)[0]: k for k in loops if k.name.startswith("rhs_")}
@@ -68,7 +74,10 @@ class CythonGenerator:
         out += [f"    if name == {k.name!r}:\n        return {p}{k.name}" for k in blocks]
         out += ["    return NULL", "", "cdef loop_fn loop_pointer(str name):"]
         out += [f"    if name == {k.name!r}:\n        return {p}{k.name}" for k in loops]
-        out += ["    return NULL", "", "cdef delayed_fn delayed_pointer(str name):"]
+        out += ["    return NULL", "", "cdef loopref_fn loopref_pointer(str name):",
+                "    \"\"\"NAME_ref: the loop kernel NAME with the reference's sin and cos as an input (reference_trig).\"\"\""]
+        out += [f"    if name == {k.name!r}:\n        return {p}{k.name}" for k in staged]
+        out += ["    return NULL", "", f"N_TRIG = {n_trig[0]}", "", "cdef delayed_fn delayed_pointer(str name):"]
         out += [f"    if name == {k.name!r}:\n        return {p}{k.name}" for k in delayed]
         out += ["    return NULL", ""]
         return "\n".join(out)
@@ -114,8 +123,13 @@ def chains_pxi(models):
 
     models: [(ModelSpec, model_fields, param_fields, modes {mode: state names}, output names, kernels)].
     chain_call(model, kernel, ...) dispatches to the kernel by index, with the
-    parameter record cast to the model's struct, so one RK4 loop serves all.
+    parameter record cast to the model's struct, so one RK4 loop serves all;
+    it takes the arguments of every signature (loop, loopref, trig) and passes
+    each kernel those it has.
     """
+    args = {"loop": "t, state, <const {p}params *>p, dist_on, out",
+            "loopref": "t, state, <const {p}params *>p, dist_on, trig, out",
+            "trig": "t, <const {p}params *>p, out"}
     out = [f"# GENERATED FILE: written by exogen's {GENERATED_BY}. Do not edit by hand.",
            "# Cython declarations of every model's namespace (models/*.toml), included by src/exogen/_chain.pyx.", ""]
     for spec, mfields, pfields, _, _, kernels in models:
@@ -123,8 +137,7 @@ def chains_pxi(models):
         p = spec.prefix
         out += [f'cdef extern from "{p}params.h" nogil:', gen._struct("model", mfields), gen._struct("params", pfields),
                 "", f'cdef extern from "{p}closed_loop.h" nogil:']
-        out += [f"    void {p}{k.name}(double t, const double *state, const {p}params *p, int dist_on, double *out)"
-                for k in kernels]
+        out += [f"    void {p}{k.name}({SIG[k.signature].replace('exo_params', p + 'params')})" for k in kernels]
         out.append("")
     out += ["#: model name -> what its namespace holds: joints, defaults (the model file's numbers), layouts",
             "CHAIN_MODELS = {"]
@@ -146,13 +159,13 @@ def chains_pxi(models):
         out += [f"    if model == {i}:", f"        return sizeof({spec.prefix}params)"]
     out += ["    return 0", "",
             "cdef int chain_call(int model, int kernel, double t, const double *state, const void *p, int dist_on,",
-            "                    double *out) noexcept nogil:",
+            "                    const double *trig, double *out) noexcept nogil:",
             "    \"\"\"Kernel number `kernel` of model number `model` (CHAIN_MODELS order); -1 if there is none.\"\"\""]
     for i, (spec, *_rest, kernels) in enumerate(models):
         out.append(f"    {'if' if i == 0 else 'elif'} model == {i}:")
         for j, k in enumerate(kernels):
             out += [f"        {'if' if j == 0 else 'elif'} kernel == {j}:",
-                    f"            {spec.prefix}{k.name}(t, state, <const {spec.prefix}params *>p, dist_on, out)"]
+                    f"            {spec.prefix}{k.name}({args[k.signature].format(p=spec.prefix)})"]
         out += ["        else:", "            return -1"]
     out += ["    else:", "        return -1", "    return 0", ""]
     return "\n".join(out)

@@ -36,6 +36,7 @@ class Kernel:
     outputs: list
     out_names: list
     in_names: list = field(default_factory=list)
+    calls: tuple = None             # a wrapper: (kernel it calls, sin/cos it computes for it) (stage_kernels)
 
     @property
     def n_in(self):
@@ -443,31 +444,56 @@ def reference_trig(n=N):
     return [f(S.ref_freq[i] * T) for i in range(n) for f in (sp.sin, sp.cos)]
 
 
-def lane_kernels(loops):
-    """The loop kernels as the SIMD lanes take them: the reference's sin and cos as an input, trig[j].
+def reference_trig_kernel(signature, n=N):
+    """The kernel reference_trig: sin, cos of ref_freq_i t per joint (what reference_input kernels read)."""
+    trig = reference_trig(n)
+    return Kernel("reference_trig", "sin, cos of ref_freq_i t per joint: the trig input of the _ref and lane kernels",
+                  signature, {**syms(n).loads, T: "t"}, trig, [str(e) for e in trig], [])
 
-    A batch shares the time grid, so the loop computes reference_trig once per
-    distinct time (RK4 stages 2 and 3 share t + h/2; stage 4's t + h is the
-    next step's stage 1) instead of in every stage: 20 sin/cos pairs per hgo_do
-    step instead of 24. The first kernel, reference_trig, computes them.
-    """
-    trig = reference_trig()
+
+def reference_input(k, name=None, signature=None, n=N):
+    """Kernel k with the reference's sin and cos read from the input trig[j] (reference_trig's order)."""
+    trig = reference_trig(n)
     symbols = [sp.Symbol(f"trig{j}", real=True) for j in range(len(trig))]
     sub = dict(zip(trig, symbols))
-    first = Kernel("reference_trig", "sin, cos of ref_freq_i t per joint: the trig input of the lane kernels",
-                   "loop", {**syms(N).loads, T: "t"}, trig, [str(e) for e in trig], [])
-    out = [first]
+    outputs = [sp.sympify(e).xreplace(sub) for e in k.outputs]
+    assert not any(T in e.free_symbols for e in outputs), k.name
+    return Kernel(name or k.name, k.doc, signature or k.signature,
+                  {**k.loads, **{s: f"trig[{j}]" for j, s in enumerate(symbols)}}, outputs, k.out_names, k.in_names)
+
+
+def stage_kernels(loops, n=N):
+    """The closed loops as the RK4 loops call them, sharing the reference's sin and cos between stages.
+
+    A step's stages run at t, t + h/2 (twice) and t + h, and the next step's
+    first stage at that t + h again: computed once per distinct time
+    (reference_trig), 20 sin/cos pairs per hgo_do step instead of 24. Each
+    loop kernel NAME becomes NAME_ref (signature loopref: the sin and cos as
+    an input, trig) and NAME itself a wrapper that computes them and calls
+    NAME_ref, with the same numbers as the kernel written out whole.
+    """
+    out = [reference_trig_kernel("trig", n)]
     for k in loops:
-        outputs = [sp.sympify(e).xreplace(sub) for e in k.outputs]
-        assert not any(T in e.free_symbols for e in outputs), k.name
-        out.append(Kernel(k.name, k.doc, k.signature, {**k.loads, **{s: f"trig[{j}]" for j, s in enumerate(symbols)}},
-                          outputs, k.out_names, k.in_names))
+        out.append(reference_input(k, f"{k.name}_ref", "loopref", n))
+        out.append(Kernel(k.name, k.doc, "loop", k.loads, k.outputs, k.out_names, k.in_names,
+                          calls=(f"{k.name}_ref", len(out[0].outputs))))
     return out
 
 
+def lane_kernels(loops):
+    """The loop kernels as the SIMD lanes take them: the reference's sin and cos as an input, trig[j].
+
+    As stage_kernels, per lane: the loop computes reference_trig once per
+    distinct time. The first kernel, reference_trig, computes them.
+    """
+    return [reference_trig_kernel("loop")] + [reference_input(k) for k in loops]
+
+
 def chain_kernels(chain):
-    """A model's own namespace (prefix NAME_): the closed loops of CHAIN_MODES, ideal plant, derived model."""
-    return [k for mode in CHAIN_MODES for k in closed_loop(mode, "lagrangian", chain=chain)]
+    """A model's own namespace (prefix NAME_): the closed loops of CHAIN_MODES, ideal plant, derived model,
+    as stage_kernels gives them (NAME_ref kernels for the RK4 loop, NAME wrappers, reference_trig)."""
+    loops = [k for mode in CHAIN_MODES for k in closed_loop(mode, "lagrangian", chain=chain)]
+    return stage_kernels(loops, chain.n)
 
 
 #: closed loops with exact delays (the paper's three, ideal plant)

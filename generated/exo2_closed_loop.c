@@ -8,13 +8,32 @@
 
 #include "exo2_closed_loop.h"
 
+/* sin, cos of ref_freq_i t per joint: the trig input of the _ref and lane kernels
+ *   in[0]: 
+ *   out[4]: sin(ref_freq1*t), cos(ref_freq1*t), sin(ref_freq2*t), cos(ref_freq2*t)
+ */
+void exo2_reference_trig(double t, const exo2_params * p, double * out)
+{
+   const double ref_freq1 = p->ref_freq[0];
+   const double ref_freq2 = p->ref_freq[1];
+   const double sin_ref_freq1t = sin(ref_freq1*t);
+   const double cos_ref_freq1t = cos(ref_freq1*t);
+   const double sin_ref_freq2t = sin(ref_freq2*t);
+   const double cos_ref_freq2t = cos(ref_freq2*t);
+   out[0] = sin_ref_freq1t;
+   out[1] = cos_ref_freq1t;
+   out[2] = sin_ref_freq2t;
+   out[3] = cos_ref_freq2t;
+}
+
 /* closed-loop state derivative, the plant alone, tau = 0 (eq. 1)
- *   state[4]: q1, q1dot, q2, q2dot
+ *   in[4]: q1, q1dot, q2, q2dot
  *   out[4]: dq1, dq1dot, dq2, dq2dot
  */
-void exo2_rhs_passive_lagrangian(double t, const double * state, const exo2_params * p, int dist_on, double * out)
+void exo2_rhs_passive_lagrangian_ref(double t, const double * state, const exo2_params * p, int dist_on, const double * trig, double * out)
 {
    (void)t;
+   (void)trig;
    const double plant_m1 = p->plant.m[0];
    const double plant_l1 = p->plant.l[0];
    const double plant_d1 = p->plant.d[0];
@@ -71,12 +90,24 @@ void exo2_rhs_passive_lagrangian(double t, const double * state, const exo2_para
    out[3] = x18*(plant_I1 + 2*x1 + x4 + x6 + x8) + x20*x5;
 }
 
-/* state derivative, then the recorded outputs, the plant alone, tau = 0 (eq. 1)
+/* closed-loop state derivative, the plant alone, tau = 0 (eq. 1)
  *   state[4]: q1, q1dot, q2, q2dot
+ *   out[4]: dq1, dq1dot, dq2, dq2dot
+ */
+void exo2_rhs_passive_lagrangian(double t, const double * state, const exo2_params * p, int dist_on, double * out)
+{
+   double trig[4];
+   exo2_reference_trig(t, p, trig);
+   exo2_rhs_passive_lagrangian_ref(t, state, p, dist_on, trig, out);
+}
+
+/* state derivative, then the recorded outputs, the plant alone, tau = 0 (eq. 1)
+ *   in[4]: q1, q1dot, q2, q2dot
  *   out[16]: dq1, dq1dot, dq2, dq2dot, tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo2_record_passive_lagrangian(double t, const double * state, const exo2_params * p, int dist_on, double * out)
+void exo2_record_passive_lagrangian_ref(double t, const double * state, const exo2_params * p, int dist_on, const double * trig, double * out)
 {
+   (void)t;
    const double plant_m1 = p->plant.m[0];
    const double plant_l1 = p->plant.l[0];
    const double plant_d1 = p->plant.d[0];
@@ -106,14 +137,14 @@ void exo2_record_passive_lagrangian(double t, const double * state, const exo2_p
    const double q1dot = state[1];
    const double q2 = state[2];
    const double q2dot = state[3];
+   const double trig0 = trig[0];
+   const double trig1 = trig[1];
+   const double trig2 = trig[2];
+   const double trig3 = trig[3];
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
    const double cos_q2 = cos(q2);
-   const double sin_ref_freq1t = sin(ref_freq1*t);
-   const double cos_ref_freq1t = cos(ref_freq1*t);
-   const double sin_ref_freq2t = sin(ref_freq2*t);
-   const double cos_ref_freq2t = cos(ref_freq2*t);
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double x0 = plant_d2*plant_l1*plant_m2;
@@ -151,18 +182,30 @@ void exo2_record_passive_lagrangian(double t, const double * state, const exo2_p
    out[9] = 0;
    out[10] = 0;
    out[11] = 0;
-   out[12] = ref_amp1*sin_ref_freq1t + ref_offset1;
-   out[13] = cos_ref_freq1t*ref_amp1*ref_freq1;
-   out[14] = ref_amp2*sin_ref_freq2t + ref_offset2;
-   out[15] = cos_ref_freq2t*ref_amp2*ref_freq2;
+   out[12] = ref_amp1*trig0 + ref_offset1;
+   out[13] = ref_amp1*ref_freq1*trig1;
+   out[14] = ref_amp2*trig2 + ref_offset2;
+   out[15] = ref_amp2*ref_freq2*trig3;
+}
+
+/* state derivative, then the recorded outputs, the plant alone, tau = 0 (eq. 1)
+ *   state[4]: q1, q1dot, q2, q2dot
+ *   out[16]: dq1, dq1dot, dq2, dq2dot, tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
+ */
+void exo2_record_passive_lagrangian(double t, const double * state, const exo2_params * p, int dist_on, double * out)
+{
+   double trig[4];
+   exo2_reference_trig(t, p, trig);
+   exo2_record_passive_lagrangian_ref(t, state, p, dist_on, trig, out);
 }
 
 /* closed-loop state derivative, section 6.1: flatness law (18-19) without DO
- *   state[4]: q1, q1dot, q2, q2dot
+ *   in[4]: q1, q1dot, q2, q2dot
  *   out[4]: dq1, dq1dot, dq2, dq2dot
  */
-void exo2_rhs_nominal_lagrangian(double t, const double * state, const exo2_params * p, int dist_on, double * out)
+void exo2_rhs_nominal_lagrangian_ref(double t, const double * state, const exo2_params * p, int dist_on, const double * trig, double * out)
 {
+   (void)t;
    const double plant_m1 = p->plant.m[0];
    const double plant_l1 = p->plant.l[0];
    const double plant_d1 = p->plant.d[0];
@@ -204,14 +247,14 @@ void exo2_rhs_nominal_lagrangian(double t, const double * state, const exo2_para
    const double q1dot = state[1];
    const double q2 = state[2];
    const double q2dot = state[3];
+   const double trig0 = trig[0];
+   const double trig1 = trig[1];
+   const double trig2 = trig[2];
+   const double trig3 = trig[3];
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
    const double cos_q2 = cos(q2);
-   const double sin_ref_freq1t = sin(ref_freq1*t);
-   const double cos_ref_freq1t = cos(ref_freq1*t);
-   const double sin_ref_freq2t = sin(ref_freq2*t);
-   const double cos_ref_freq2t = cos(ref_freq2*t);
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double x0 = plant_d2*plant_l1*plant_m2;
@@ -232,16 +275,16 @@ void exo2_rhs_nominal_lagrangian(double t, const double * state, const exo2_para
    const double x15 = ctrl_d2*x14;
    const double x16 = sin_q2*(q1dot*q1dot);
    const double x17 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
-   const double x18 = ref_amp2*sin_ref_freq2t;
-   const double x19 = -kd2*(-cos_ref_freq2t*ref_amp2*ref_freq2 + q2dot) - kp2*(q2 - ref_offset2 - x18) - x18*ref_freq2*ref_freq2;
+   const double x18 = ref_amp2*trig2;
+   const double x19 = -kd2*(q2dot - ref_amp2*ref_freq2*trig3) - kp2*(q2 - ref_offset2 - x18) - x18*ref_freq2*ref_freq2;
    const double x20 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
    const double x21 = cos_q1_m_q2*plant_l2;
    const double x22 = k12*(q1 - q1dot*r12) + k22*(q2 - q2dot*r22);
    const double x23 = plant_l2*sin_q1_m_q2;
    const double x24 = cos_q2*x15;
    const double x25 = -x17 - x24;
-   const double x26 = ref_amp1*sin_ref_freq1t;
-   const double x27 = -kd1*(-cos_ref_freq1t*ref_amp1*ref_freq1 + q1dot) - kp1*(q1 - ref_offset1 - x26) - x26*ref_freq1*ref_freq1;
+   const double x26 = ref_amp1*trig0;
+   const double x27 = -kd1*(q1dot - ref_amp1*ref_freq1*trig1) - kp1*(q1 - ref_offset1 - x26) - x26*ref_freq1*ref_freq1;
    const double x28 = x10*(dist_on*(tau_load2 - x20*x21 - x22*x23) - x0*x16 + x12 - x13 + x15*x16 + x17*x19 + x25*x27);
    const double x29 = ctrl_g*sin_q1;
    const double x30 = plant_l1*sin_q1;
@@ -254,12 +297,24 @@ void exo2_rhs_nominal_lagrangian(double t, const double * state, const exo2_para
    out[3] = x28*(plant_I1 + 2*x1 + x4 + x6 + x8) + x33*x5;
 }
 
-/* state derivative, then the recorded outputs, section 6.1: flatness law (18-19) without DO
+/* closed-loop state derivative, section 6.1: flatness law (18-19) without DO
  *   state[4]: q1, q1dot, q2, q2dot
+ *   out[4]: dq1, dq1dot, dq2, dq2dot
+ */
+void exo2_rhs_nominal_lagrangian(double t, const double * state, const exo2_params * p, int dist_on, double * out)
+{
+   double trig[4];
+   exo2_reference_trig(t, p, trig);
+   exo2_rhs_nominal_lagrangian_ref(t, state, p, dist_on, trig, out);
+}
+
+/* state derivative, then the recorded outputs, section 6.1: flatness law (18-19) without DO
+ *   in[4]: q1, q1dot, q2, q2dot
  *   out[16]: dq1, dq1dot, dq2, dq2dot, tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo2_record_nominal_lagrangian(double t, const double * state, const exo2_params * p, int dist_on, double * out)
+void exo2_record_nominal_lagrangian_ref(double t, const double * state, const exo2_params * p, int dist_on, const double * trig, double * out)
 {
+   (void)t;
    const double plant_m1 = p->plant.m[0];
    const double plant_l1 = p->plant.l[0];
    const double plant_d1 = p->plant.d[0];
@@ -301,14 +356,14 @@ void exo2_record_nominal_lagrangian(double t, const double * state, const exo2_p
    const double q1dot = state[1];
    const double q2 = state[2];
    const double q2dot = state[3];
+   const double trig0 = trig[0];
+   const double trig1 = trig[1];
+   const double trig2 = trig[2];
+   const double trig3 = trig[3];
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
    const double cos_q2 = cos(q2);
-   const double sin_ref_freq1t = sin(ref_freq1*t);
-   const double cos_ref_freq1t = cos(ref_freq1*t);
-   const double sin_ref_freq2t = sin(ref_freq2*t);
-   const double cos_ref_freq2t = cos(ref_freq2*t);
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double x0 = plant_d2*plant_l1*plant_m2;
@@ -334,14 +389,14 @@ void exo2_record_nominal_lagrangian(double t, const double * state, const exo2_p
    const double x20 = ctrl_l1*ctrl_m2;
    const double x21 = ctrl_d2*x20;
    const double x22 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
-   const double x23 = ref_amp2*sin_ref_freq2t;
-   const double x24 = cos_ref_freq2t*ref_amp2*ref_freq2;
+   const double x23 = ref_amp2*trig2;
+   const double x24 = ref_amp2*ref_freq2*trig3;
    const double x25 = ref_offset2 + x23;
    const double x26 = -kd2*(q2dot - x24) - kp2*(q2 - x25) - x23*ref_freq2*ref_freq2;
    const double x27 = cos_q2*x21;
    const double x28 = -x22 - x27;
-   const double x29 = ref_amp1*sin_ref_freq1t;
-   const double x30 = cos_ref_freq1t*ref_amp1*ref_freq1;
+   const double x29 = ref_amp1*trig0;
+   const double x30 = ref_amp1*ref_freq1*trig1;
    const double x31 = ref_offset1 + x29;
    const double x32 = -kd1*(q1dot - x30) - kp1*(q1 - x31) - x29*ref_freq1*ref_freq1;
    const double x33 = x18*x21 - x19 + x22*x26 + x28*x32;
@@ -371,12 +426,24 @@ void exo2_record_nominal_lagrangian(double t, const double * state, const exo2_p
    out[15] = x24;
 }
 
+/* state derivative, then the recorded outputs, section 6.1: flatness law (18-19) without DO
+ *   state[4]: q1, q1dot, q2, q2dot
+ *   out[16]: dq1, dq1dot, dq2, dq2dot, tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
+ */
+void exo2_record_nominal_lagrangian(double t, const double * state, const exo2_params * p, int dist_on, double * out)
+{
+   double trig[4];
+   exo2_reference_trig(t, p, trig);
+   exo2_record_nominal_lagrangian_ref(t, state, p, dist_on, trig, out);
+}
+
 /* closed-loop state derivative, section 6.2: flatness law with DO (12), full state
- *   state[6]: q1, q1dot, q2, q2dot, z1, z2
+ *   in[6]: q1, q1dot, q2, q2dot, z1, z2
  *   out[6]: dq1, dq1dot, dq2, dq2dot, dz1, dz2
  */
-void exo2_rhs_do_full_state_lagrangian(double t, const double * state, const exo2_params * p, int dist_on, double * out)
+void exo2_rhs_do_full_state_lagrangian_ref(double t, const double * state, const exo2_params * p, int dist_on, const double * trig, double * out)
 {
+   (void)t;
    const double plant_m1 = p->plant.m[0];
    const double plant_l1 = p->plant.l[0];
    const double plant_d1 = p->plant.d[0];
@@ -422,14 +489,14 @@ void exo2_rhs_do_full_state_lagrangian(double t, const double * state, const exo
    const double q2dot = state[3];
    const double z1 = state[4];
    const double z2 = state[5];
+   const double trig0 = trig[0];
+   const double trig1 = trig[1];
+   const double trig2 = trig[2];
+   const double trig3 = trig[3];
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
    const double cos_q2 = cos(q2);
-   const double sin_ref_freq1t = sin(ref_freq1*t);
-   const double cos_ref_freq1t = cos(ref_freq1*t);
-   const double sin_ref_freq2t = sin(ref_freq2*t);
-   const double cos_ref_freq2t = cos(ref_freq2*t);
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double x0 = plant_d2*plant_l1*plant_m2;
@@ -450,20 +517,20 @@ void exo2_rhs_do_full_state_lagrangian(double t, const double * state, const exo
    const double x15 = ctrl_d2*x14;
    const double x16 = sin_q2*(q1dot*q1dot);
    const double x17 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
-   const double x18 = ref_amp2*sin_ref_freq2t;
+   const double x18 = ref_amp2*trig2;
    const double x19 = alpha2*q2dot + z2;
    const double x20 = x18*(ref_freq2*ref_freq2) + x19;
-   const double x21 = -kd2*(-cos_ref_freq2t*ref_amp2*ref_freq2 + q2dot) - kp2*(q2 - ref_offset2 - x18) - x20;
+   const double x21 = -kd2*(q2dot - ref_amp2*ref_freq2*trig3) - kp2*(q2 - ref_offset2 - x18) - x20;
    const double x22 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
    const double x23 = cos_q1_m_q2*plant_l2;
    const double x24 = k12*(q1 - q1dot*r12) + k22*(q2 - q2dot*r22);
    const double x25 = plant_l2*sin_q1_m_q2;
    const double x26 = cos_q2*x15;
    const double x27 = -x17 - x26;
-   const double x28 = ref_amp1*sin_ref_freq1t;
+   const double x28 = ref_amp1*trig0;
    const double x29 = alpha1*q1dot + z1;
    const double x30 = x28*(ref_freq1*ref_freq1) + x29;
-   const double x31 = -kd1*(-cos_ref_freq1t*ref_amp1*ref_freq1 + q1dot) - kp1*(q1 - ref_offset1 - x28) - x30;
+   const double x31 = -kd1*(q1dot - ref_amp1*ref_freq1*trig1) - kp1*(q1 - ref_offset1 - x28) - x30;
    const double x32 = x10*(dist_on*(tau_load2 - x22*x23 - x24*x25) - x0*x16 + x12 - x13 + x15*x16 + x17*x21 + x27*x31);
    const double x33 = ctrl_g*sin_q1;
    const double x34 = plant_l1*sin_q1;
@@ -474,16 +541,28 @@ void exo2_rhs_do_full_state_lagrangian(double t, const double * state, const exo
    out[1] = x32*x5 + x37*x4;
    out[2] = q2dot;
    out[3] = x32*(plant_I1 + 2*x1 + x4 + x6 + x8) + x37*x5;
-   out[4] = -alpha1*x29 - alpha1*(cos_ref_freq1t*kd1*ref_amp1*ref_freq1 - kd1*q1dot - kp1*q1 + kp1*ref_amp1*sin_ref_freq1t + kp1*ref_offset1 - x30);
-   out[5] = -alpha2*x19 - alpha2*(cos_ref_freq2t*kd2*ref_amp2*ref_freq2 - kd2*q2dot - kp2*q2 + kp2*ref_amp2*sin_ref_freq2t + kp2*ref_offset2 - x20);
+   out[4] = -alpha1*x29 - alpha1*(-kd1*q1dot + kd1*ref_amp1*ref_freq1*trig1 - kp1*q1 + kp1*ref_amp1*trig0 + kp1*ref_offset1 - x30);
+   out[5] = -alpha2*x19 - alpha2*(-kd2*q2dot + kd2*ref_amp2*ref_freq2*trig3 - kp2*q2 + kp2*ref_amp2*trig2 + kp2*ref_offset2 - x20);
+}
+
+/* closed-loop state derivative, section 6.2: flatness law with DO (12), full state
+ *   state[6]: q1, q1dot, q2, q2dot, z1, z2
+ *   out[6]: dq1, dq1dot, dq2, dq2dot, dz1, dz2
+ */
+void exo2_rhs_do_full_state_lagrangian(double t, const double * state, const exo2_params * p, int dist_on, double * out)
+{
+   double trig[4];
+   exo2_reference_trig(t, p, trig);
+   exo2_rhs_do_full_state_lagrangian_ref(t, state, p, dist_on, trig, out);
 }
 
 /* state derivative, then the recorded outputs, section 6.2: flatness law with DO (12), full state
- *   state[6]: q1, q1dot, q2, q2dot, z1, z2
+ *   in[6]: q1, q1dot, q2, q2dot, z1, z2
  *   out[18]: dq1, dq1dot, dq2, dq2dot, dz1, dz2, tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo2_record_do_full_state_lagrangian(double t, const double * state, const exo2_params * p, int dist_on, double * out)
+void exo2_record_do_full_state_lagrangian_ref(double t, const double * state, const exo2_params * p, int dist_on, const double * trig, double * out)
 {
+   (void)t;
    const double plant_m1 = p->plant.m[0];
    const double plant_l1 = p->plant.l[0];
    const double plant_d1 = p->plant.d[0];
@@ -529,14 +608,14 @@ void exo2_record_do_full_state_lagrangian(double t, const double * state, const 
    const double q2dot = state[3];
    const double z1 = state[4];
    const double z2 = state[5];
+   const double trig0 = trig[0];
+   const double trig1 = trig[1];
+   const double trig2 = trig[2];
+   const double trig3 = trig[3];
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
    const double cos_q2 = cos(q2);
-   const double sin_ref_freq1t = sin(ref_freq1*t);
-   const double cos_ref_freq1t = cos(ref_freq1*t);
-   const double sin_ref_freq2t = sin(ref_freq2*t);
-   const double cos_ref_freq2t = cos(ref_freq2*t);
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double x0 = plant_d2*plant_l1*plant_m2;
@@ -562,16 +641,16 @@ void exo2_record_do_full_state_lagrangian(double t, const double * state, const 
    const double x20 = ctrl_l1*ctrl_m2;
    const double x21 = ctrl_d2*x20;
    const double x22 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
-   const double x23 = cos_ref_freq2t*ref_amp2*ref_freq2;
-   const double x24 = ref_amp2*sin_ref_freq2t;
+   const double x23 = ref_amp2*ref_freq2*trig3;
+   const double x24 = ref_amp2*trig2;
    const double x25 = ref_offset2 + x24;
    const double x26 = alpha2*q2dot + z2;
    const double x27 = x24*(ref_freq2*ref_freq2) + x26;
    const double x28 = -kd2*(q2dot - x23) - kp2*(q2 - x25) - x27;
    const double x29 = cos_q2*x21;
    const double x30 = -x22 - x29;
-   const double x31 = cos_ref_freq1t*ref_amp1*ref_freq1;
-   const double x32 = ref_amp1*sin_ref_freq1t;
+   const double x31 = ref_amp1*ref_freq1*trig1;
+   const double x32 = ref_amp1*trig0;
    const double x33 = ref_offset1 + x32;
    const double x34 = alpha1*q1dot + z1;
    const double x35 = x32*(ref_freq1*ref_freq1) + x34;
@@ -590,8 +669,8 @@ void exo2_record_do_full_state_lagrangian(double t, const double * state, const 
    out[1] = x38*x5 + x4*x46;
    out[2] = q2dot;
    out[3] = x38*(plant_I1 + 2*x1 + x4 + x6 + x8) + x46*x5;
-   out[4] = -alpha1*x34 - alpha1*(cos_ref_freq1t*kd1*ref_amp1*ref_freq1 - kd1*q1dot - kp1*q1 + kp1*ref_amp1*sin_ref_freq1t + kp1*ref_offset1 - x35);
-   out[5] = -alpha2*x26 - alpha2*(cos_ref_freq2t*kd2*ref_amp2*ref_freq2 - kd2*q2dot - kp2*q2 + kp2*ref_amp2*sin_ref_freq2t + kp2*ref_offset2 - x27);
+   out[4] = -alpha1*x34 - alpha1*(-kd1*q1dot + kd1*ref_amp1*ref_freq1*trig1 - kp1*q1 + kp1*ref_amp1*trig0 + kp1*ref_offset1 - x35);
+   out[5] = -alpha2*x26 - alpha2*(-kd2*q2dot + kd2*ref_amp2*ref_freq2*trig3 - kp2*q2 + kp2*ref_amp2*trig2 + kp2*ref_offset2 - x27);
    out[6] = x45;
    out[7] = x37;
    out[8] = x40;
@@ -606,12 +685,24 @@ void exo2_record_do_full_state_lagrangian(double t, const double * state, const 
    out[17] = x23;
 }
 
+/* state derivative, then the recorded outputs, section 6.2: flatness law with DO (12), full state
+ *   state[6]: q1, q1dot, q2, q2dot, z1, z2
+ *   out[18]: dq1, dq1dot, dq2, dq2dot, dz1, dz2, tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
+ */
+void exo2_record_do_full_state_lagrangian(double t, const double * state, const exo2_params * p, int dist_on, double * out)
+{
+   double trig[4];
+   exo2_reference_trig(t, p, trig);
+   exo2_record_do_full_state_lagrangian_ref(t, state, p, dist_on, trig, out);
+}
+
 /* closed-loop state derivative, section 6.3: HGO (27) -> DO (12) -> flatness law (28-29)
- *   state[10]: q1, q1dot, q2, q2dot, qhat1, what1, qhat2, what2, z1, z2
+ *   in[10]: q1, q1dot, q2, q2dot, qhat1, what1, qhat2, what2, z1, z2
  *   out[10]: dq1, dq1dot, dq2, dq2dot, dqhat1, dwhat1, dqhat2, dwhat2, dz1, dz2
  */
-void exo2_rhs_hgo_do_lagrangian(double t, const double * state, const exo2_params * p, int dist_on, double * out)
+void exo2_rhs_hgo_do_lagrangian_ref(double t, const double * state, const exo2_params * p, int dist_on, const double * trig, double * out)
 {
+   (void)t;
    const double plant_m1 = p->plant.m[0];
    const double plant_l1 = p->plant.l[0];
    const double plant_d1 = p->plant.d[0];
@@ -664,6 +755,10 @@ void exo2_rhs_hgo_do_lagrangian(double t, const double * state, const exo2_param
    const double what2 = state[7];
    const double z1 = state[8];
    const double z2 = state[9];
+   const double trig0 = trig[0];
+   const double trig1 = trig[1];
+   const double trig2 = trig[2];
+   const double trig3 = trig[3];
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
@@ -672,10 +767,6 @@ void exo2_rhs_hgo_do_lagrangian(double t, const double * state, const exo2_param
    const double cos_qhat1 = cos(qhat1);
    const double sin_qhat2 = sin(qhat2);
    const double cos_qhat2 = cos(qhat2);
-   const double sin_ref_freq1t = sin(ref_freq1*t);
-   const double cos_ref_freq1t = cos(ref_freq1*t);
-   const double sin_ref_freq2t = sin(ref_freq2*t);
-   const double cos_ref_freq2t = cos(ref_freq2*t);
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double sin_qhat1_m_qhat2 = -cos_qhat1*sin_qhat2 + cos_qhat2*sin_qhat1;
@@ -700,10 +791,10 @@ void exo2_rhs_hgo_do_lagrangian(double t, const double * state, const exo2_param
    const double x18 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
    const double x19 = -what2;
    const double x20 = -qhat2;
-   const double x21 = ref_amp2*sin_ref_freq2t;
+   const double x21 = ref_amp2*trig2;
    const double x22 = alpha2*what2 + z2;
    const double x23 = x21*(ref_freq2*ref_freq2) + x22;
-   const double x24 = -kd2*(-cos_ref_freq2t*ref_amp2*ref_freq2 - x19) - kp2*(-ref_offset2 - x20 - x21) - x23;
+   const double x24 = -kd2*(-ref_amp2*ref_freq2*trig3 - x19) - kp2*(-ref_offset2 - x20 - x21) - x23;
    const double x25 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
    const double x26 = cos_q1_m_q2*plant_l2;
    const double x27 = k12*(q1 - q1dot*r12) + k22*(q2 - q2dot*r22);
@@ -712,18 +803,18 @@ void exo2_rhs_hgo_do_lagrangian(double t, const double * state, const exo2_param
    const double x30 = -x18 - x29;
    const double x31 = -what1;
    const double x32 = -qhat1;
-   const double x33 = ref_amp1*sin_ref_freq1t;
+   const double x33 = ref_amp1*trig0;
    const double x34 = alpha1*what1 + z1;
    const double x35 = x33*(ref_freq1*ref_freq1) + x34;
-   const double x36 = -kd1*(-cos_ref_freq1t*ref_amp1*ref_freq1 - x31) - kp1*(-ref_offset1 - x32 - x33) - x35;
+   const double x36 = -kd1*(-ref_amp1*ref_freq1*trig1 - x31) - kp1*(-ref_offset1 - x32 - x33) - x35;
    const double x37 = x10*(dist_on*(tau_load2 - x25*x26 - x27*x28) + x12 - x13 + x16*(what1*what1) - x17*q1dot*q1dot + x18*x24 + x30*x36);
    const double x38 = ctrl_g*sin_qhat1;
    const double x39 = plant_l1*sin_q1;
    const double x40 = x10*(ctrl_d1*ctrl_m1*x38 + dist_on*(tau_load1 + x25*(cos_q1*plant_l1 + x26) + x27*(x28 + x39)) - plant_d1*plant_g*plant_m1*sin_q1 + 2*q1dot*q2dot*x17 - 2*what1*what2*x16 - x11*x39 - x12 + x13 + x14*x38 + x16*(what2*what2) - x17*q2dot*q2dot + x24*x30 + x36*(ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + x18 + 2*x29));
    const double x41 = -q1 - x32;
-   const double x42 = -cos_ref_freq1t*kd1*ref_amp1*ref_freq1 + kd1*what1 + kp1*qhat1 - kp1*ref_amp1*sin_ref_freq1t - kp1*ref_offset1 + x35;
+   const double x42 = -kd1*ref_amp1*ref_freq1*trig1 + kd1*what1 + kp1*qhat1 - kp1*ref_amp1*trig0 - kp1*ref_offset1 + x35;
    const double x43 = -q2 - x20;
-   const double x44 = -cos_ref_freq2t*kd2*ref_amp2*ref_freq2 + kd2*what2 + kp2*qhat2 - kp2*ref_amp2*sin_ref_freq2t - kp2*ref_offset2 + x23;
+   const double x44 = -kd2*ref_amp2*ref_freq2*trig3 + kd2*what2 + kp2*qhat2 - kp2*ref_amp2*trig2 - kp2*ref_offset2 + x23;
    out[0] = q1dot;
    out[1] = x37*x5 + x4*x40;
    out[2] = q2dot;
@@ -736,12 +827,24 @@ void exo2_rhs_hgo_do_lagrangian(double t, const double * state, const exo2_param
    out[9] = -alpha2*x22 + alpha2*x44;
 }
 
-/* state derivative, then the recorded outputs, section 6.3: HGO (27) -> DO (12) -> flatness law (28-29)
+/* closed-loop state derivative, section 6.3: HGO (27) -> DO (12) -> flatness law (28-29)
  *   state[10]: q1, q1dot, q2, q2dot, qhat1, what1, qhat2, what2, z1, z2
+ *   out[10]: dq1, dq1dot, dq2, dq2dot, dqhat1, dwhat1, dqhat2, dwhat2, dz1, dz2
+ */
+void exo2_rhs_hgo_do_lagrangian(double t, const double * state, const exo2_params * p, int dist_on, double * out)
+{
+   double trig[4];
+   exo2_reference_trig(t, p, trig);
+   exo2_rhs_hgo_do_lagrangian_ref(t, state, p, dist_on, trig, out);
+}
+
+/* state derivative, then the recorded outputs, section 6.3: HGO (27) -> DO (12) -> flatness law (28-29)
+ *   in[10]: q1, q1dot, q2, q2dot, qhat1, what1, qhat2, what2, z1, z2
  *   out[22]: dq1, dq1dot, dq2, dq2dot, dqhat1, dwhat1, dqhat2, dwhat2, dz1, dz2, tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo2_record_hgo_do_lagrangian(double t, const double * state, const exo2_params * p, int dist_on, double * out)
+void exo2_record_hgo_do_lagrangian_ref(double t, const double * state, const exo2_params * p, int dist_on, const double * trig, double * out)
 {
+   (void)t;
    const double plant_m1 = p->plant.m[0];
    const double plant_l1 = p->plant.l[0];
    const double plant_d1 = p->plant.d[0];
@@ -794,6 +897,10 @@ void exo2_record_hgo_do_lagrangian(double t, const double * state, const exo2_pa
    const double what2 = state[7];
    const double z1 = state[8];
    const double z2 = state[9];
+   const double trig0 = trig[0];
+   const double trig1 = trig[1];
+   const double trig2 = trig[2];
+   const double trig3 = trig[3];
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
@@ -802,10 +909,6 @@ void exo2_record_hgo_do_lagrangian(double t, const double * state, const exo2_pa
    const double cos_qhat1 = cos(qhat1);
    const double sin_qhat2 = sin(qhat2);
    const double cos_qhat2 = cos(qhat2);
-   const double sin_ref_freq1t = sin(ref_freq1*t);
-   const double cos_ref_freq1t = cos(ref_freq1*t);
-   const double sin_ref_freq2t = sin(ref_freq2*t);
-   const double cos_ref_freq2t = cos(ref_freq2*t);
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double sin_qhat1_m_qhat2 = -cos_qhat1*sin_qhat2 + cos_qhat2*sin_qhat1;
@@ -834,9 +937,9 @@ void exo2_record_hgo_do_lagrangian(double t, const double * state, const exo2_pa
    const double x22 = sin_qhat2*x21;
    const double x23 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
    const double x24 = -what2;
-   const double x25 = cos_ref_freq2t*ref_amp2*ref_freq2;
+   const double x25 = ref_amp2*ref_freq2*trig3;
    const double x26 = -qhat2;
-   const double x27 = ref_amp2*sin_ref_freq2t;
+   const double x27 = ref_amp2*trig2;
    const double x28 = ref_offset2 + x27;
    const double x29 = alpha2*what2 + z2;
    const double x30 = x27*(ref_freq2*ref_freq2) + x29;
@@ -844,9 +947,9 @@ void exo2_record_hgo_do_lagrangian(double t, const double * state, const exo2_pa
    const double x32 = cos_qhat2*x21;
    const double x33 = -x23 - x32;
    const double x34 = -what1;
-   const double x35 = cos_ref_freq1t*ref_amp1*ref_freq1;
+   const double x35 = ref_amp1*ref_freq1*trig1;
    const double x36 = -qhat1;
-   const double x37 = ref_amp1*sin_ref_freq1t;
+   const double x37 = ref_amp1*trig0;
    const double x38 = ref_offset1 + x37;
    const double x39 = alpha1*what1 + z1;
    const double x40 = x37*(ref_freq1*ref_freq1) + x39;
@@ -860,9 +963,9 @@ void exo2_record_hgo_do_lagrangian(double t, const double * state, const exo2_pa
    const double x48 = ctrl_d1*ctrl_m1*x46 - 2*what1*what2*x22 + x19 + x20*x46 + x22*(what2*what2) + x31*x33 + x41*x47;
    const double x49 = x10*(-plant_d1*plant_g*plant_m1*sin_q1 + 2*q1dot*q2dot*x18 - x16*x44 - x17 - x18*q2dot*q2dot + x45 + x48);
    const double x50 = -q1 - x36;
-   const double x51 = -cos_ref_freq1t*kd1*ref_amp1*ref_freq1 + kd1*what1 + kp1*qhat1 - kp1*ref_amp1*sin_ref_freq1t - kp1*ref_offset1 + x40;
+   const double x51 = -kd1*ref_amp1*ref_freq1*trig1 + kd1*what1 + kp1*qhat1 - kp1*ref_amp1*trig0 - kp1*ref_offset1 + x40;
    const double x52 = -q2 - x26;
-   const double x53 = -cos_ref_freq2t*kd2*ref_amp2*ref_freq2 + kd2*what2 + kp2*qhat2 - kp2*ref_amp2*sin_ref_freq2t - kp2*ref_offset2 + x30;
+   const double x53 = -kd2*ref_amp2*ref_freq2*trig3 + kd2*what2 + kp2*qhat2 - kp2*ref_amp2*trig2 - kp2*ref_offset2 + x30;
    out[0] = q1dot;
    out[1] = x4*x49 + x43*x5;
    out[2] = q2dot;
@@ -885,4 +988,15 @@ void exo2_record_hgo_do_lagrangian(double t, const double * state, const exo2_pa
    out[19] = x35;
    out[20] = x28;
    out[21] = x25;
+}
+
+/* state derivative, then the recorded outputs, section 6.3: HGO (27) -> DO (12) -> flatness law (28-29)
+ *   state[10]: q1, q1dot, q2, q2dot, qhat1, what1, qhat2, what2, z1, z2
+ *   out[22]: dq1, dq1dot, dq2, dq2dot, dqhat1, dwhat1, dqhat2, dwhat2, dz1, dz2, tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
+ */
+void exo2_record_hgo_do_lagrangian(double t, const double * state, const exo2_params * p, int dist_on, double * out)
+{
+   double trig[4];
+   exo2_reference_trig(t, p, trig);
+   exo2_record_hgo_do_lagrangian_ref(t, state, p, dist_on, trig, out);
 }

@@ -8,13 +8,37 @@
 
 #include "exo3_closed_loop.h"
 
+/* sin, cos of ref_freq_i t per joint: the trig input of the _ref and lane kernels
+ *   in[0]: 
+ *   out[6]: sin(ref_freq1*t), cos(ref_freq1*t), sin(ref_freq2*t), cos(ref_freq2*t), sin(ref_freq3*t), cos(ref_freq3*t)
+ */
+void exo3_reference_trig(double t, const exo3_params * p, double * out)
+{
+   const double ref_freq1 = p->ref_freq[0];
+   const double ref_freq2 = p->ref_freq[1];
+   const double ref_freq3 = p->ref_freq[2];
+   const double sin_ref_freq1t = sin(ref_freq1*t);
+   const double cos_ref_freq1t = cos(ref_freq1*t);
+   const double sin_ref_freq2t = sin(ref_freq2*t);
+   const double cos_ref_freq2t = cos(ref_freq2*t);
+   const double sin_ref_freq3t = sin(ref_freq3*t);
+   const double cos_ref_freq3t = cos(ref_freq3*t);
+   out[0] = sin_ref_freq1t;
+   out[1] = cos_ref_freq1t;
+   out[2] = sin_ref_freq2t;
+   out[3] = cos_ref_freq2t;
+   out[4] = sin_ref_freq3t;
+   out[5] = cos_ref_freq3t;
+}
+
 /* closed-loop state derivative, the plant alone, tau = 0 (eq. 1)
- *   state[6]: q1, q1dot, q2, q2dot, q3, q3dot
+ *   in[6]: q1, q1dot, q2, q2dot, q3, q3dot
  *   out[6]: dq1, dq1dot, dq2, dq2dot, dq3, dq3dot
  */
-void exo3_rhs_passive_lagrangian(double t, const double * state, const exo3_params * p, int dist_on, double * out)
+void exo3_rhs_passive_lagrangian_ref(double t, const double * state, const exo3_params * p, int dist_on, const double * trig, double * out)
 {
    (void)t;
+   (void)trig;
    const double plant_m1 = p->plant.m[0];
    const double plant_l1 = p->plant.l[0];
    const double plant_d1 = p->plant.d[0];
@@ -116,12 +140,24 @@ void exo3_rhs_passive_lagrangian(double t, const double * state, const exo3_para
    out[5] = x46;
 }
 
-/* state derivative, then the recorded outputs, the plant alone, tau = 0 (eq. 1)
+/* closed-loop state derivative, the plant alone, tau = 0 (eq. 1)
  *   state[6]: q1, q1dot, q2, q2dot, q3, q3dot
+ *   out[6]: dq1, dq1dot, dq2, dq2dot, dq3, dq3dot
+ */
+void exo3_rhs_passive_lagrangian(double t, const double * state, const exo3_params * p, int dist_on, double * out)
+{
+   double trig[6];
+   exo3_reference_trig(t, p, trig);
+   exo3_rhs_passive_lagrangian_ref(t, state, p, dist_on, trig, out);
+}
+
+/* state derivative, then the recorded outputs, the plant alone, tau = 0 (eq. 1)
+ *   in[6]: q1, q1dot, q2, q2dot, q3, q3dot
  *   out[24]: dq1, dq1dot, dq2, dq2dot, dq3, dq3dot, tau1, tau2, tau3, tau_d1, tau_d2, tau_d3, tauhat1, tauhat2, tauhat3, tauhat_d1, tauhat_d2, tauhat_d3, q1d, q1d_dot, q2d, q2d_dot, q3d, q3d_dot
  */
-void exo3_record_passive_lagrangian(double t, const double * state, const exo3_params * p, int dist_on, double * out)
+void exo3_record_passive_lagrangian_ref(double t, const double * state, const exo3_params * p, int dist_on, const double * trig, double * out)
 {
+   (void)t;
    const double plant_m1 = p->plant.m[0];
    const double plant_l1 = p->plant.l[0];
    const double plant_d1 = p->plant.d[0];
@@ -164,18 +200,18 @@ void exo3_record_passive_lagrangian(double t, const double * state, const exo3_p
    const double q2dot = state[3];
    const double q3 = state[4];
    const double q3dot = state[5];
+   const double trig0 = trig[0];
+   const double trig1 = trig[1];
+   const double trig2 = trig[2];
+   const double trig3 = trig[3];
+   const double trig4 = trig[4];
+   const double trig5 = trig[5];
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
    const double cos_q2 = cos(q2);
    const double sin_q3 = sin(q3);
    const double cos_q3 = cos(q3);
-   const double sin_ref_freq1t = sin(ref_freq1*t);
-   const double cos_ref_freq1t = cos(ref_freq1*t);
-   const double sin_ref_freq2t = sin(ref_freq2*t);
-   const double cos_ref_freq2t = cos(ref_freq2*t);
-   const double sin_ref_freq3t = sin(ref_freq3*t);
-   const double cos_ref_freq3t = cos(ref_freq3*t);
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double sin_q2_m_q3 = -cos_q2*sin_q3 + cos_q3*sin_q2;
@@ -251,20 +287,32 @@ void exo3_record_passive_lagrangian(double t, const double * state, const exo3_p
    out[15] = 0;
    out[16] = 0;
    out[17] = 0;
-   out[18] = ref_amp1*sin_ref_freq1t + ref_offset1;
-   out[19] = cos_ref_freq1t*ref_amp1*ref_freq1;
-   out[20] = ref_amp2*sin_ref_freq2t + ref_offset2;
-   out[21] = cos_ref_freq2t*ref_amp2*ref_freq2;
-   out[22] = ref_amp3*sin_ref_freq3t + ref_offset3;
-   out[23] = cos_ref_freq3t*ref_amp3*ref_freq3;
+   out[18] = ref_amp1*trig0 + ref_offset1;
+   out[19] = ref_amp1*ref_freq1*trig1;
+   out[20] = ref_amp2*trig2 + ref_offset2;
+   out[21] = ref_amp2*ref_freq2*trig3;
+   out[22] = ref_amp3*trig4 + ref_offset3;
+   out[23] = ref_amp3*ref_freq3*trig5;
+}
+
+/* state derivative, then the recorded outputs, the plant alone, tau = 0 (eq. 1)
+ *   state[6]: q1, q1dot, q2, q2dot, q3, q3dot
+ *   out[24]: dq1, dq1dot, dq2, dq2dot, dq3, dq3dot, tau1, tau2, tau3, tau_d1, tau_d2, tau_d3, tauhat1, tauhat2, tauhat3, tauhat_d1, tauhat_d2, tauhat_d3, q1d, q1d_dot, q2d, q2d_dot, q3d, q3d_dot
+ */
+void exo3_record_passive_lagrangian(double t, const double * state, const exo3_params * p, int dist_on, double * out)
+{
+   double trig[6];
+   exo3_reference_trig(t, p, trig);
+   exo3_record_passive_lagrangian_ref(t, state, p, dist_on, trig, out);
 }
 
 /* closed-loop state derivative, section 6.1: flatness law (18-19) without DO
- *   state[6]: q1, q1dot, q2, q2dot, q3, q3dot
+ *   in[6]: q1, q1dot, q2, q2dot, q3, q3dot
  *   out[6]: dq1, dq1dot, dq2, dq2dot, dq3, dq3dot
  */
-void exo3_rhs_nominal_lagrangian(double t, const double * state, const exo3_params * p, int dist_on, double * out)
+void exo3_rhs_nominal_lagrangian_ref(double t, const double * state, const exo3_params * p, int dist_on, const double * trig, double * out)
 {
+   (void)t;
    const double plant_m1 = p->plant.m[0];
    const double plant_l1 = p->plant.l[0];
    const double plant_d1 = p->plant.d[0];
@@ -325,18 +373,18 @@ void exo3_rhs_nominal_lagrangian(double t, const double * state, const exo3_para
    const double q2dot = state[3];
    const double q3 = state[4];
    const double q3dot = state[5];
+   const double trig0 = trig[0];
+   const double trig1 = trig[1];
+   const double trig2 = trig[2];
+   const double trig3 = trig[3];
+   const double trig4 = trig[4];
+   const double trig5 = trig[5];
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
    const double cos_q2 = cos(q2);
    const double sin_q3 = sin(q3);
    const double cos_q3 = cos(q3);
-   const double sin_ref_freq1t = sin(ref_freq1*t);
-   const double cos_ref_freq1t = cos(ref_freq1*t);
-   const double sin_ref_freq2t = sin(ref_freq2*t);
-   const double cos_ref_freq2t = cos(ref_freq2*t);
-   const double sin_ref_freq3t = sin(ref_freq3*t);
-   const double cos_ref_freq3t = cos(ref_freq3*t);
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double sin_q2_m_q3 = -cos_q2*sin_q3 + cos_q3*sin_q2;
@@ -364,8 +412,8 @@ void exo3_rhs_nominal_lagrangian(double t, const double * state, const exo3_para
    const double x18 = plant_d3*sin_q1_m_q2_p_q3;
    const double x19 = cos_q1_m_q2*plant_l2 - x18;
    const double x20 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21) + k31*(q3 - q3dot*r31);
-   const double x21 = ref_amp1*sin_ref_freq1t;
-   const double x22 = -kd1*(-cos_ref_freq1t*ref_amp1*ref_freq1 + q1dot) - kp1*(q1 - ref_offset1 - x21) - x21*ref_freq1*ref_freq1;
+   const double x21 = ref_amp1*trig0;
+   const double x22 = -kd1*(q1dot - ref_amp1*ref_freq1*trig1) - kp1*(q1 - ref_offset1 - x21) - x21*ref_freq1*ref_freq1;
    const double x23 = ctrl_l1*ctrl_l1;
    const double x24 = cos_q2*ctrl_l1;
    const double x25 = ctrl_d2*ctrl_m2;
@@ -379,13 +427,13 @@ void exo3_rhs_nominal_lagrangian(double t, const double * state, const exo3_para
    const double x33 = sin_q3*x32;
    const double x34 = ctrl_I3 + ctrl_m3*(ctrl_d3*ctrl_d3);
    const double x35 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2) + ctrl_m3*(ctrl_l2*ctrl_l2) - 2*x33 + x34;
-   const double x36 = ref_amp2*sin_ref_freq2t;
-   const double x37 = -kd2*(-cos_ref_freq2t*ref_amp2*ref_freq2 + q2dot) - kp2*(q2 - ref_offset2 - x36) - x36*ref_freq2*ref_freq2;
+   const double x36 = ref_amp2*trig2;
+   const double x37 = -kd2*(q2dot - ref_amp2*ref_freq2*trig3) - kp2*(q2 - ref_offset2 - x36) - x36*ref_freq2*ref_freq2;
    const double x38 = -x26 - x28 - x31 - x35;
    const double x39 = -x33 + x34;
    const double x40 = x31 + x39;
-   const double x41 = ref_amp3*sin_ref_freq3t;
-   const double x42 = -kd3*(-cos_ref_freq3t*ref_amp3*ref_freq3 + q3dot) - kp3*(q3 - ref_offset3 - x41) - x41*ref_freq3*ref_freq3;
+   const double x41 = ref_amp3*trig4;
+   const double x42 = -kd3*(q3dot - ref_amp3*ref_freq3*trig5) - kp3*(q3 - ref_offset3 - x41) - x41*ref_freq3*ref_freq3;
    const double x43 = ctrl_g*sin_q1;
    const double x44 = ctrl_l1*x43;
    const double x45 = ctrl_g*sin_q1_m_q2;
@@ -449,12 +497,24 @@ void exo3_rhs_nominal_lagrangian(double t, const double * state, const exo3_para
    out[5] = x96;
 }
 
-/* state derivative, then the recorded outputs, section 6.1: flatness law (18-19) without DO
+/* closed-loop state derivative, section 6.1: flatness law (18-19) without DO
  *   state[6]: q1, q1dot, q2, q2dot, q3, q3dot
+ *   out[6]: dq1, dq1dot, dq2, dq2dot, dq3, dq3dot
+ */
+void exo3_rhs_nominal_lagrangian(double t, const double * state, const exo3_params * p, int dist_on, double * out)
+{
+   double trig[6];
+   exo3_reference_trig(t, p, trig);
+   exo3_rhs_nominal_lagrangian_ref(t, state, p, dist_on, trig, out);
+}
+
+/* state derivative, then the recorded outputs, section 6.1: flatness law (18-19) without DO
+ *   in[6]: q1, q1dot, q2, q2dot, q3, q3dot
  *   out[24]: dq1, dq1dot, dq2, dq2dot, dq3, dq3dot, tau1, tau2, tau3, tau_d1, tau_d2, tau_d3, tauhat1, tauhat2, tauhat3, tauhat_d1, tauhat_d2, tauhat_d3, q1d, q1d_dot, q2d, q2d_dot, q3d, q3d_dot
  */
-void exo3_record_nominal_lagrangian(double t, const double * state, const exo3_params * p, int dist_on, double * out)
+void exo3_record_nominal_lagrangian_ref(double t, const double * state, const exo3_params * p, int dist_on, const double * trig, double * out)
 {
+   (void)t;
    const double plant_m1 = p->plant.m[0];
    const double plant_l1 = p->plant.l[0];
    const double plant_d1 = p->plant.d[0];
@@ -515,18 +575,18 @@ void exo3_record_nominal_lagrangian(double t, const double * state, const exo3_p
    const double q2dot = state[3];
    const double q3 = state[4];
    const double q3dot = state[5];
+   const double trig0 = trig[0];
+   const double trig1 = trig[1];
+   const double trig2 = trig[2];
+   const double trig3 = trig[3];
+   const double trig4 = trig[4];
+   const double trig5 = trig[5];
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
    const double cos_q2 = cos(q2);
    const double sin_q3 = sin(q3);
    const double cos_q3 = cos(q3);
-   const double sin_ref_freq1t = sin(ref_freq1*t);
-   const double cos_ref_freq1t = cos(ref_freq1*t);
-   const double sin_ref_freq2t = sin(ref_freq2*t);
-   const double cos_ref_freq2t = cos(ref_freq2*t);
-   const double sin_ref_freq3t = sin(ref_freq3*t);
-   const double cos_ref_freq3t = cos(ref_freq3*t);
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double sin_q2_m_q3 = -cos_q2*sin_q3 + cos_q3*sin_q2;
@@ -602,12 +662,12 @@ void exo3_record_nominal_lagrangian(double t, const double * state, const exo3_p
    const double x66 = ctrl_I3 + ctrl_m3*(ctrl_d3*ctrl_d3);
    const double x67 = -x65 + x66;
    const double x68 = x64 + x67;
-   const double x69 = ref_amp3*sin_ref_freq3t;
-   const double x70 = cos_ref_freq3t*ref_amp3*ref_freq3;
+   const double x69 = ref_amp3*trig4;
+   const double x70 = ref_amp3*ref_freq3*trig5;
    const double x71 = ref_offset3 + x69;
    const double x72 = -kd3*(q3dot - x70) - kp3*(q3 - x71) - x69*ref_freq3*ref_freq3;
-   const double x73 = ref_amp2*sin_ref_freq2t;
-   const double x74 = cos_ref_freq2t*ref_amp2*ref_freq2;
+   const double x73 = ref_amp2*trig2;
+   const double x74 = ref_amp2*ref_freq2*trig3;
    const double x75 = ref_offset2 + x73;
    const double x76 = -kd2*(q2dot - x74) - kp2*(q2 - x75) - x73*ref_freq2*ref_freq2;
    const double x77 = cos_q2*ctrl_l1;
@@ -615,8 +675,8 @@ void exo3_record_nominal_lagrangian(double t, const double * state, const exo3_p
    const double x79 = x53*x77;
    const double x80 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2) + ctrl_m3*(ctrl_l2*ctrl_l2) - 2*x65 + x66;
    const double x81 = -x64 - x78 - x79 - x80;
-   const double x82 = ref_amp1*sin_ref_freq1t;
-   const double x83 = cos_ref_freq1t*ref_amp1*ref_freq1;
+   const double x82 = ref_amp1*trig0;
+   const double x83 = ref_amp1*ref_freq1*trig1;
    const double x84 = ref_offset1 + x82;
    const double x85 = -kd1*(q1dot - x83) - kp1*(q1 - x84) - x82*ref_freq1*ref_freq1;
    const double x86 = ctrl_l1*ctrl_l1;
@@ -669,12 +729,24 @@ void exo3_record_nominal_lagrangian(double t, const double * state, const exo3_p
    out[23] = x70;
 }
 
+/* state derivative, then the recorded outputs, section 6.1: flatness law (18-19) without DO
+ *   state[6]: q1, q1dot, q2, q2dot, q3, q3dot
+ *   out[24]: dq1, dq1dot, dq2, dq2dot, dq3, dq3dot, tau1, tau2, tau3, tau_d1, tau_d2, tau_d3, tauhat1, tauhat2, tauhat3, tauhat_d1, tauhat_d2, tauhat_d3, q1d, q1d_dot, q2d, q2d_dot, q3d, q3d_dot
+ */
+void exo3_record_nominal_lagrangian(double t, const double * state, const exo3_params * p, int dist_on, double * out)
+{
+   double trig[6];
+   exo3_reference_trig(t, p, trig);
+   exo3_record_nominal_lagrangian_ref(t, state, p, dist_on, trig, out);
+}
+
 /* closed-loop state derivative, section 6.2: flatness law with DO (12), full state
- *   state[9]: q1, q1dot, q2, q2dot, q3, q3dot, z1, z2, z3
+ *   in[9]: q1, q1dot, q2, q2dot, q3, q3dot, z1, z2, z3
  *   out[9]: dq1, dq1dot, dq2, dq2dot, dq3, dq3dot, dz1, dz2, dz3
  */
-void exo3_rhs_do_full_state_lagrangian(double t, const double * state, const exo3_params * p, int dist_on, double * out)
+void exo3_rhs_do_full_state_lagrangian_ref(double t, const double * state, const exo3_params * p, int dist_on, const double * trig, double * out)
 {
+   (void)t;
    const double plant_m1 = p->plant.m[0];
    const double plant_l1 = p->plant.l[0];
    const double plant_d1 = p->plant.d[0];
@@ -741,18 +813,18 @@ void exo3_rhs_do_full_state_lagrangian(double t, const double * state, const exo
    const double z1 = state[6];
    const double z2 = state[7];
    const double z3 = state[8];
+   const double trig0 = trig[0];
+   const double trig1 = trig[1];
+   const double trig2 = trig[2];
+   const double trig3 = trig[3];
+   const double trig4 = trig[4];
+   const double trig5 = trig[5];
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
    const double cos_q2 = cos(q2);
    const double sin_q3 = sin(q3);
    const double cos_q3 = cos(q3);
-   const double sin_ref_freq1t = sin(ref_freq1*t);
-   const double cos_ref_freq1t = cos(ref_freq1*t);
-   const double sin_ref_freq2t = sin(ref_freq2*t);
-   const double cos_ref_freq2t = cos(ref_freq2*t);
-   const double sin_ref_freq3t = sin(ref_freq3*t);
-   const double cos_ref_freq3t = cos(ref_freq3*t);
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double sin_q2_m_q3 = -cos_q2*sin_q3 + cos_q3*sin_q2;
@@ -788,14 +860,14 @@ void exo3_rhs_do_full_state_lagrangian(double t, const double * state, const exo
    const double x26 = ctrl_I3 + ctrl_m3*(ctrl_d3*ctrl_d3);
    const double x27 = -x25 + x26;
    const double x28 = x23 + x27;
-   const double x29 = ref_amp3*sin_ref_freq3t;
+   const double x29 = ref_amp3*trig4;
    const double x30 = alpha3*q3dot + z3;
    const double x31 = x29*(ref_freq3*ref_freq3) + x30;
-   const double x32 = -kd3*(-cos_ref_freq3t*ref_amp3*ref_freq3 + q3dot) - kp3*(q3 - ref_offset3 - x29) - x31;
-   const double x33 = ref_amp1*sin_ref_freq1t;
+   const double x32 = -kd3*(q3dot - ref_amp3*ref_freq3*trig5) - kp3*(q3 - ref_offset3 - x29) - x31;
+   const double x33 = ref_amp1*trig0;
    const double x34 = alpha1*q1dot + z1;
    const double x35 = x33*(ref_freq1*ref_freq1) + x34;
-   const double x36 = -kd1*(-cos_ref_freq1t*ref_amp1*ref_freq1 + q1dot) - kp1*(q1 - ref_offset1 - x33) - x35;
+   const double x36 = -kd1*(q1dot - ref_amp1*ref_freq1*trig1) - kp1*(q1 - ref_offset1 - x33) - x35;
    const double x37 = ctrl_l1*ctrl_l1;
    const double x38 = cos_q2*ctrl_l1;
    const double x39 = ctrl_d2*ctrl_m2;
@@ -803,10 +875,10 @@ void exo3_rhs_do_full_state_lagrangian(double t, const double * state, const exo
    const double x41 = ctrl_l2*ctrl_m3;
    const double x42 = x38*x41;
    const double x43 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2) + ctrl_m3*(ctrl_l2*ctrl_l2) - 2*x25 + x26;
-   const double x44 = ref_amp2*sin_ref_freq2t;
+   const double x44 = ref_amp2*trig2;
    const double x45 = alpha2*q2dot + z2;
    const double x46 = x44*(ref_freq2*ref_freq2) + x45;
-   const double x47 = -kd2*(-cos_ref_freq2t*ref_amp2*ref_freq2 + q2dot) - kp2*(q2 - ref_offset2 - x44) - x46;
+   const double x47 = -kd2*(q2dot - ref_amp2*ref_freq2*trig3) - kp2*(q2 - ref_offset2 - x44) - x46;
    const double x48 = -x23 - x40 - x42 - x43;
    const double x49 = ctrl_g*sin_q1;
    const double x50 = ctrl_l1*x49;
@@ -869,17 +941,29 @@ void exo3_rhs_do_full_state_lagrangian(double t, const double * state, const exo
    out[3] = x103;
    out[4] = q3dot;
    out[5] = x102;
-   out[6] = -alpha1*x34 - alpha1*(cos_ref_freq1t*kd1*ref_amp1*ref_freq1 - kd1*q1dot - kp1*q1 + kp1*ref_amp1*sin_ref_freq1t + kp1*ref_offset1 - x35);
-   out[7] = -alpha2*x45 - alpha2*(cos_ref_freq2t*kd2*ref_amp2*ref_freq2 - kd2*q2dot - kp2*q2 + kp2*ref_amp2*sin_ref_freq2t + kp2*ref_offset2 - x46);
-   out[8] = -alpha3*x30 - alpha3*(cos_ref_freq3t*kd3*ref_amp3*ref_freq3 - kd3*q3dot - kp3*q3 + kp3*ref_amp3*sin_ref_freq3t + kp3*ref_offset3 - x31);
+   out[6] = -alpha1*x34 - alpha1*(-kd1*q1dot + kd1*ref_amp1*ref_freq1*trig1 - kp1*q1 + kp1*ref_amp1*trig0 + kp1*ref_offset1 - x35);
+   out[7] = -alpha2*x45 - alpha2*(-kd2*q2dot + kd2*ref_amp2*ref_freq2*trig3 - kp2*q2 + kp2*ref_amp2*trig2 + kp2*ref_offset2 - x46);
+   out[8] = -alpha3*x30 - alpha3*(-kd3*q3dot + kd3*ref_amp3*ref_freq3*trig5 - kp3*q3 + kp3*ref_amp3*trig4 + kp3*ref_offset3 - x31);
+}
+
+/* closed-loop state derivative, section 6.2: flatness law with DO (12), full state
+ *   state[9]: q1, q1dot, q2, q2dot, q3, q3dot, z1, z2, z3
+ *   out[9]: dq1, dq1dot, dq2, dq2dot, dq3, dq3dot, dz1, dz2, dz3
+ */
+void exo3_rhs_do_full_state_lagrangian(double t, const double * state, const exo3_params * p, int dist_on, double * out)
+{
+   double trig[6];
+   exo3_reference_trig(t, p, trig);
+   exo3_rhs_do_full_state_lagrangian_ref(t, state, p, dist_on, trig, out);
 }
 
 /* state derivative, then the recorded outputs, section 6.2: flatness law with DO (12), full state
- *   state[9]: q1, q1dot, q2, q2dot, q3, q3dot, z1, z2, z3
+ *   in[9]: q1, q1dot, q2, q2dot, q3, q3dot, z1, z2, z3
  *   out[27]: dq1, dq1dot, dq2, dq2dot, dq3, dq3dot, dz1, dz2, dz3, tau1, tau2, tau3, tau_d1, tau_d2, tau_d3, tauhat1, tauhat2, tauhat3, tauhat_d1, tauhat_d2, tauhat_d3, q1d, q1d_dot, q2d, q2d_dot, q3d, q3d_dot
  */
-void exo3_record_do_full_state_lagrangian(double t, const double * state, const exo3_params * p, int dist_on, double * out)
+void exo3_record_do_full_state_lagrangian_ref(double t, const double * state, const exo3_params * p, int dist_on, const double * trig, double * out)
 {
+   (void)t;
    const double plant_m1 = p->plant.m[0];
    const double plant_l1 = p->plant.l[0];
    const double plant_d1 = p->plant.d[0];
@@ -946,18 +1030,18 @@ void exo3_record_do_full_state_lagrangian(double t, const double * state, const 
    const double z1 = state[6];
    const double z2 = state[7];
    const double z3 = state[8];
+   const double trig0 = trig[0];
+   const double trig1 = trig[1];
+   const double trig2 = trig[2];
+   const double trig3 = trig[3];
+   const double trig4 = trig[4];
+   const double trig5 = trig[5];
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
    const double cos_q2 = cos(q2);
    const double sin_q3 = sin(q3);
    const double cos_q3 = cos(q3);
-   const double sin_ref_freq1t = sin(ref_freq1*t);
-   const double cos_ref_freq1t = cos(ref_freq1*t);
-   const double sin_ref_freq2t = sin(ref_freq2*t);
-   const double cos_ref_freq2t = cos(ref_freq2*t);
-   const double sin_ref_freq3t = sin(ref_freq3*t);
-   const double cos_ref_freq3t = cos(ref_freq3*t);
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double sin_q2_m_q3 = -cos_q2*sin_q3 + cos_q3*sin_q2;
@@ -1033,14 +1117,14 @@ void exo3_record_do_full_state_lagrangian(double t, const double * state, const 
    const double x66 = ctrl_I3 + ctrl_m3*(ctrl_d3*ctrl_d3);
    const double x67 = -x65 + x66;
    const double x68 = x64 + x67;
-   const double x69 = cos_ref_freq3t*ref_amp3*ref_freq3;
-   const double x70 = ref_amp3*sin_ref_freq3t;
+   const double x69 = ref_amp3*ref_freq3*trig5;
+   const double x70 = ref_amp3*trig4;
    const double x71 = ref_offset3 + x70;
    const double x72 = alpha3*q3dot + z3;
    const double x73 = x70*(ref_freq3*ref_freq3) + x72;
    const double x74 = -kd3*(q3dot - x69) - kp3*(q3 - x71) - x73;
-   const double x75 = cos_ref_freq2t*ref_amp2*ref_freq2;
-   const double x76 = ref_amp2*sin_ref_freq2t;
+   const double x75 = ref_amp2*ref_freq2*trig3;
+   const double x76 = ref_amp2*trig2;
    const double x77 = ref_offset2 + x76;
    const double x78 = alpha2*q2dot + z2;
    const double x79 = x76*(ref_freq2*ref_freq2) + x78;
@@ -1050,8 +1134,8 @@ void exo3_record_do_full_state_lagrangian(double t, const double * state, const 
    const double x83 = x53*x81;
    const double x84 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2) + ctrl_m3*(ctrl_l2*ctrl_l2) - 2*x65 + x66;
    const double x85 = -x64 - x82 - x83 - x84;
-   const double x86 = cos_ref_freq1t*ref_amp1*ref_freq1;
-   const double x87 = ref_amp1*sin_ref_freq1t;
+   const double x86 = ref_amp1*ref_freq1*trig1;
+   const double x87 = ref_amp1*trig0;
    const double x88 = ref_offset1 + x87;
    const double x89 = alpha1*q1dot + z1;
    const double x90 = x87*(ref_freq1*ref_freq1) + x89;
@@ -1087,9 +1171,9 @@ void exo3_record_do_full_state_lagrangian(double t, const double * state, const 
    out[3] = x116;
    out[4] = q3dot;
    out[5] = x115;
-   out[6] = -alpha1*x89 - alpha1*(cos_ref_freq1t*kd1*ref_amp1*ref_freq1 - kd1*q1dot - kp1*q1 + kp1*ref_amp1*sin_ref_freq1t + kp1*ref_offset1 - x90);
-   out[7] = -alpha2*x78 - alpha2*(cos_ref_freq2t*kd2*ref_amp2*ref_freq2 - kd2*q2dot - kp2*q2 + kp2*ref_amp2*sin_ref_freq2t + kp2*ref_offset2 - x79);
-   out[8] = -alpha3*x72 - alpha3*(cos_ref_freq3t*kd3*ref_amp3*ref_freq3 - kd3*q3dot - kp3*q3 + kp3*ref_amp3*sin_ref_freq3t + kp3*ref_offset3 - x73);
+   out[6] = -alpha1*x89 - alpha1*(-kd1*q1dot + kd1*ref_amp1*ref_freq1*trig1 - kp1*q1 + kp1*ref_amp1*trig0 + kp1*ref_offset1 - x90);
+   out[7] = -alpha2*x78 - alpha2*(-kd2*q2dot + kd2*ref_amp2*ref_freq2*trig3 - kp2*q2 + kp2*ref_amp2*trig2 + kp2*ref_offset2 - x79);
+   out[8] = -alpha3*x72 - alpha3*(-kd3*q3dot + kd3*ref_amp3*ref_freq3*trig5 - kp3*q3 + kp3*ref_amp3*trig4 + kp3*ref_offset3 - x73);
    out[9] = x94;
    out[10] = x112;
    out[11] = x114;
@@ -1110,12 +1194,24 @@ void exo3_record_do_full_state_lagrangian(double t, const double * state, const 
    out[26] = x69;
 }
 
+/* state derivative, then the recorded outputs, section 6.2: flatness law with DO (12), full state
+ *   state[9]: q1, q1dot, q2, q2dot, q3, q3dot, z1, z2, z3
+ *   out[27]: dq1, dq1dot, dq2, dq2dot, dq3, dq3dot, dz1, dz2, dz3, tau1, tau2, tau3, tau_d1, tau_d2, tau_d3, tauhat1, tauhat2, tauhat3, tauhat_d1, tauhat_d2, tauhat_d3, q1d, q1d_dot, q2d, q2d_dot, q3d, q3d_dot
+ */
+void exo3_record_do_full_state_lagrangian(double t, const double * state, const exo3_params * p, int dist_on, double * out)
+{
+   double trig[6];
+   exo3_reference_trig(t, p, trig);
+   exo3_record_do_full_state_lagrangian_ref(t, state, p, dist_on, trig, out);
+}
+
 /* closed-loop state derivative, section 6.3: HGO (27) -> DO (12) -> flatness law (28-29)
- *   state[15]: q1, q1dot, q2, q2dot, q3, q3dot, qhat1, what1, qhat2, what2, qhat3, what3, z1, z2, z3
+ *   in[15]: q1, q1dot, q2, q2dot, q3, q3dot, qhat1, what1, qhat2, what2, qhat3, what3, z1, z2, z3
  *   out[15]: dq1, dq1dot, dq2, dq2dot, dq3, dq3dot, dqhat1, dwhat1, dqhat2, dwhat2, dqhat3, dwhat3, dz1, dz2, dz3
  */
-void exo3_rhs_hgo_do_lagrangian(double t, const double * state, const exo3_params * p, int dist_on, double * out)
+void exo3_rhs_hgo_do_lagrangian_ref(double t, const double * state, const exo3_params * p, int dist_on, const double * trig, double * out)
 {
+   (void)t;
    const double plant_m1 = p->plant.m[0];
    const double plant_l1 = p->plant.l[0];
    const double plant_d1 = p->plant.d[0];
@@ -1192,6 +1288,12 @@ void exo3_rhs_hgo_do_lagrangian(double t, const double * state, const exo3_param
    const double z1 = state[12];
    const double z2 = state[13];
    const double z3 = state[14];
+   const double trig0 = trig[0];
+   const double trig1 = trig[1];
+   const double trig2 = trig[2];
+   const double trig3 = trig[3];
+   const double trig4 = trig[4];
+   const double trig5 = trig[5];
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
@@ -1204,12 +1306,6 @@ void exo3_rhs_hgo_do_lagrangian(double t, const double * state, const exo3_param
    const double cos_qhat2 = cos(qhat2);
    const double sin_qhat3 = sin(qhat3);
    const double cos_qhat3 = cos(qhat3);
-   const double sin_ref_freq1t = sin(ref_freq1*t);
-   const double cos_ref_freq1t = cos(ref_freq1*t);
-   const double sin_ref_freq2t = sin(ref_freq2*t);
-   const double cos_ref_freq2t = cos(ref_freq2*t);
-   const double sin_ref_freq3t = sin(ref_freq3*t);
-   const double cos_ref_freq3t = cos(ref_freq3*t);
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double sin_q2_m_q3 = -cos_q2*sin_q3 + cos_q3*sin_q2;
@@ -1252,16 +1348,16 @@ void exo3_rhs_hgo_do_lagrangian(double t, const double * state, const exo3_param
    const double x28 = x23 + x27;
    const double x29 = -what3;
    const double x30 = -qhat3;
-   const double x31 = ref_amp3*sin_ref_freq3t;
+   const double x31 = ref_amp3*trig4;
    const double x32 = alpha3*what3 + z3;
    const double x33 = x31*(ref_freq3*ref_freq3) + x32;
-   const double x34 = -kd3*(-cos_ref_freq3t*ref_amp3*ref_freq3 - x29) - kp3*(-ref_offset3 - x30 - x31) - x33;
+   const double x34 = -kd3*(-ref_amp3*ref_freq3*trig5 - x29) - kp3*(-ref_offset3 - x30 - x31) - x33;
    const double x35 = -what1;
    const double x36 = -qhat1;
-   const double x37 = ref_amp1*sin_ref_freq1t;
+   const double x37 = ref_amp1*trig0;
    const double x38 = alpha1*what1 + z1;
    const double x39 = x37*(ref_freq1*ref_freq1) + x38;
-   const double x40 = -kd1*(-cos_ref_freq1t*ref_amp1*ref_freq1 - x35) - kp1*(-ref_offset1 - x36 - x37) - x39;
+   const double x40 = -kd1*(-ref_amp1*ref_freq1*trig1 - x35) - kp1*(-ref_offset1 - x36 - x37) - x39;
    const double x41 = ctrl_l1*ctrl_l1;
    const double x42 = cos_qhat2*ctrl_l1;
    const double x43 = ctrl_d2*ctrl_m2;
@@ -1271,10 +1367,10 @@ void exo3_rhs_hgo_do_lagrangian(double t, const double * state, const exo3_param
    const double x47 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2) + ctrl_m3*(ctrl_l2*ctrl_l2) - 2*x25 + x26;
    const double x48 = -what2;
    const double x49 = -qhat2;
-   const double x50 = ref_amp2*sin_ref_freq2t;
+   const double x50 = ref_amp2*trig2;
    const double x51 = alpha2*what2 + z2;
    const double x52 = x50*(ref_freq2*ref_freq2) + x51;
-   const double x53 = -kd2*(-cos_ref_freq2t*ref_amp2*ref_freq2 - x48) - kp2*(-ref_offset2 - x49 - x50) - x52;
+   const double x53 = -kd2*(-ref_amp2*ref_freq2*trig3 - x48) - kp2*(-ref_offset2 - x49 - x50) - x52;
    const double x54 = -x23 - x44 - x46 - x47;
    const double x55 = ctrl_g*sin_qhat1;
    const double x56 = ctrl_l1*x55;
@@ -1336,11 +1432,11 @@ void exo3_rhs_hgo_do_lagrangian(double t, const double * state, const exo3_param
    const double x112 = (dist_on*(tau_load3 + x14*x17 - x18*x20) - x100*x102*x111 + x103*x53 - x104*x67 - x105 + x106*x74 + x108 - x110*x98 + x26*x34 + x28*x40 - x64*x67 + x67*x91 + x69*x74 - x74*x85 + x95)*1.0/(x10 - x100*x102*x102 - x12*x98*x98);
    const double x113 = -x100*x102*x112 + x100*x111;
    const double x114 = -q1 - x36;
-   const double x115 = -cos_ref_freq1t*kd1*ref_amp1*ref_freq1 + kd1*what1 + kp1*qhat1 - kp1*ref_amp1*sin_ref_freq1t - kp1*ref_offset1 + x39;
+   const double x115 = -kd1*ref_amp1*ref_freq1*trig1 + kd1*what1 + kp1*qhat1 - kp1*ref_amp1*trig0 - kp1*ref_offset1 + x39;
    const double x116 = -q2 - x49;
-   const double x117 = -cos_ref_freq2t*kd2*ref_amp2*ref_freq2 + kd2*what2 + kp2*qhat2 - kp2*ref_amp2*sin_ref_freq2t - kp2*ref_offset2 + x52;
+   const double x117 = -kd2*ref_amp2*ref_freq2*trig3 + kd2*what2 + kp2*qhat2 - kp2*ref_amp2*trig2 - kp2*ref_offset2 + x52;
    const double x118 = -q3 - x30;
-   const double x119 = -cos_ref_freq3t*kd3*ref_amp3*ref_freq3 + kd3*what3 + kp3*qhat3 - kp3*ref_amp3*sin_ref_freq3t - kp3*ref_offset3 + x33;
+   const double x119 = -kd3*ref_amp3*ref_freq3*trig5 + kd3*what3 + kp3*qhat3 - kp3*ref_amp3*trig4 - kp3*ref_offset3 + x33;
    out[0] = q1dot;
    out[1] = -x101*x113 - x112*x12*x98 + x12*x96;
    out[2] = q2dot;
@@ -1358,12 +1454,24 @@ void exo3_rhs_hgo_do_lagrangian(double t, const double * state, const exo3_param
    out[14] = alpha3*x119 - alpha3*x32;
 }
 
-/* state derivative, then the recorded outputs, section 6.3: HGO (27) -> DO (12) -> flatness law (28-29)
+/* closed-loop state derivative, section 6.3: HGO (27) -> DO (12) -> flatness law (28-29)
  *   state[15]: q1, q1dot, q2, q2dot, q3, q3dot, qhat1, what1, qhat2, what2, qhat3, what3, z1, z2, z3
+ *   out[15]: dq1, dq1dot, dq2, dq2dot, dq3, dq3dot, dqhat1, dwhat1, dqhat2, dwhat2, dqhat3, dwhat3, dz1, dz2, dz3
+ */
+void exo3_rhs_hgo_do_lagrangian(double t, const double * state, const exo3_params * p, int dist_on, double * out)
+{
+   double trig[6];
+   exo3_reference_trig(t, p, trig);
+   exo3_rhs_hgo_do_lagrangian_ref(t, state, p, dist_on, trig, out);
+}
+
+/* state derivative, then the recorded outputs, section 6.3: HGO (27) -> DO (12) -> flatness law (28-29)
+ *   in[15]: q1, q1dot, q2, q2dot, q3, q3dot, qhat1, what1, qhat2, what2, qhat3, what3, z1, z2, z3
  *   out[33]: dq1, dq1dot, dq2, dq2dot, dq3, dq3dot, dqhat1, dwhat1, dqhat2, dwhat2, dqhat3, dwhat3, dz1, dz2, dz3, tau1, tau2, tau3, tau_d1, tau_d2, tau_d3, tauhat1, tauhat2, tauhat3, tauhat_d1, tauhat_d2, tauhat_d3, q1d, q1d_dot, q2d, q2d_dot, q3d, q3d_dot
  */
-void exo3_record_hgo_do_lagrangian(double t, const double * state, const exo3_params * p, int dist_on, double * out)
+void exo3_record_hgo_do_lagrangian_ref(double t, const double * state, const exo3_params * p, int dist_on, const double * trig, double * out)
 {
+   (void)t;
    const double plant_m1 = p->plant.m[0];
    const double plant_l1 = p->plant.l[0];
    const double plant_d1 = p->plant.d[0];
@@ -1440,6 +1548,12 @@ void exo3_record_hgo_do_lagrangian(double t, const double * state, const exo3_pa
    const double z1 = state[12];
    const double z2 = state[13];
    const double z3 = state[14];
+   const double trig0 = trig[0];
+   const double trig1 = trig[1];
+   const double trig2 = trig[2];
+   const double trig3 = trig[3];
+   const double trig4 = trig[4];
+   const double trig5 = trig[5];
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
@@ -1452,12 +1566,6 @@ void exo3_record_hgo_do_lagrangian(double t, const double * state, const exo3_pa
    const double cos_qhat2 = cos(qhat2);
    const double sin_qhat3 = sin(qhat3);
    const double cos_qhat3 = cos(qhat3);
-   const double sin_ref_freq1t = sin(ref_freq1*t);
-   const double cos_ref_freq1t = cos(ref_freq1*t);
-   const double sin_ref_freq2t = sin(ref_freq2*t);
-   const double cos_ref_freq2t = cos(ref_freq2*t);
-   const double sin_ref_freq3t = sin(ref_freq3*t);
-   const double cos_ref_freq3t = cos(ref_freq3*t);
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double sin_q2_m_q3 = -cos_q2*sin_q3 + cos_q3*sin_q2;
@@ -1543,17 +1651,17 @@ void exo3_record_hgo_do_lagrangian(double t, const double * state, const exo3_pa
    const double x71 = -x69 + x70;
    const double x72 = x68 + x71;
    const double x73 = -what3;
-   const double x74 = cos_ref_freq3t*ref_amp3*ref_freq3;
+   const double x74 = ref_amp3*ref_freq3*trig5;
    const double x75 = -qhat3;
-   const double x76 = ref_amp3*sin_ref_freq3t;
+   const double x76 = ref_amp3*trig4;
    const double x77 = ref_offset3 + x76;
    const double x78 = alpha3*what3 + z3;
    const double x79 = x76*(ref_freq3*ref_freq3) + x78;
    const double x80 = -kd3*(-x73 - x74) - kp3*(-x75 - x77) - x79;
    const double x81 = -what2;
-   const double x82 = cos_ref_freq2t*ref_amp2*ref_freq2;
+   const double x82 = ref_amp2*ref_freq2*trig3;
    const double x83 = -qhat2;
-   const double x84 = ref_amp2*sin_ref_freq2t;
+   const double x84 = ref_amp2*trig2;
    const double x85 = ref_offset2 + x84;
    const double x86 = alpha2*what2 + z2;
    const double x87 = x84*(ref_freq2*ref_freq2) + x86;
@@ -1564,9 +1672,9 @@ void exo3_record_hgo_do_lagrangian(double t, const double * state, const exo3_pa
    const double x92 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2) + ctrl_m3*(ctrl_l2*ctrl_l2) - 2*x69 + x70;
    const double x93 = -x68 - x90 - x91 - x92;
    const double x94 = -what1;
-   const double x95 = cos_ref_freq1t*ref_amp1*ref_freq1;
+   const double x95 = ref_amp1*ref_freq1*trig1;
    const double x96 = -qhat1;
-   const double x97 = ref_amp1*sin_ref_freq1t;
+   const double x97 = ref_amp1*trig0;
    const double x98 = ref_offset1 + x97;
    const double x99 = alpha1*what1 + z1;
    const double x100 = x97*(ref_freq1*ref_freq1) + x99;
@@ -1597,11 +1705,11 @@ void exo3_record_hgo_do_lagrangian(double t, const double * state, const exo3_pa
    const double x125 = (-x107*x114 - x109*x111*x123 + x112 - x115*x31 - x116 + x124 + x16 - x28*x31 + x31*x41)*1.0/(x10 - x109*x111*x111 - x12*x107*x107);
    const double x126 = -x109*x111*x125 + x109*x123;
    const double x127 = -q1 - x96;
-   const double x128 = -cos_ref_freq1t*kd1*ref_amp1*ref_freq1 + kd1*what1 + kp1*qhat1 - kp1*ref_amp1*sin_ref_freq1t - kp1*ref_offset1 + x100;
+   const double x128 = -kd1*ref_amp1*ref_freq1*trig1 + kd1*what1 + kp1*qhat1 - kp1*ref_amp1*trig0 - kp1*ref_offset1 + x100;
    const double x129 = -q2 - x83;
-   const double x130 = -cos_ref_freq2t*kd2*ref_amp2*ref_freq2 + kd2*what2 + kp2*qhat2 - kp2*ref_amp2*sin_ref_freq2t - kp2*ref_offset2 + x87;
+   const double x130 = -kd2*ref_amp2*ref_freq2*trig3 + kd2*what2 + kp2*qhat2 - kp2*ref_amp2*trig2 - kp2*ref_offset2 + x87;
    const double x131 = -q3 - x75;
-   const double x132 = -cos_ref_freq3t*kd3*ref_amp3*ref_freq3 + kd3*what3 + kp3*qhat3 - kp3*ref_amp3*sin_ref_freq3t - kp3*ref_offset3 + x79;
+   const double x132 = -kd3*ref_amp3*ref_freq3*trig5 + kd3*what3 + kp3*qhat3 - kp3*ref_amp3*trig4 - kp3*ref_offset3 + x79;
    out[0] = q1dot;
    out[1] = x105*x12 - x107*x12*x125 - x110*x126;
    out[2] = q2dot;
@@ -1635,4 +1743,15 @@ void exo3_record_hgo_do_lagrangian(double t, const double * state, const exo3_pa
    out[30] = x82;
    out[31] = x77;
    out[32] = x74;
+}
+
+/* state derivative, then the recorded outputs, section 6.3: HGO (27) -> DO (12) -> flatness law (28-29)
+ *   state[15]: q1, q1dot, q2, q2dot, q3, q3dot, qhat1, what1, qhat2, what2, qhat3, what3, z1, z2, z3
+ *   out[33]: dq1, dq1dot, dq2, dq2dot, dq3, dq3dot, dqhat1, dwhat1, dqhat2, dwhat2, dqhat3, dwhat3, dz1, dz2, dz3, tau1, tau2, tau3, tau_d1, tau_d2, tau_d3, tauhat1, tauhat2, tauhat3, tauhat_d1, tauhat_d2, tauhat_d3, q1d, q1d_dot, q2d, q2d_dot, q3d, q3d_dot
+ */
+void exo3_record_hgo_do_lagrangian(double t, const double * state, const exo3_params * p, int dist_on, double * out)
+{
+   double trig[6];
+   exo3_reference_trig(t, p, trig);
+   exo3_record_hgo_do_lagrangian_ref(t, state, p, dist_on, trig, out);
 }

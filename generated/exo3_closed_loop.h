@@ -9,13 +9,22 @@
 
 #include "exo3_params.h"
 
+void exo3_reference_trig(double t, const exo3_params * p, double * out);
+void exo3_rhs_passive_lagrangian_ref(double t, const double * state, const exo3_params * p, int dist_on, const double * trig, double * out);
 void exo3_rhs_passive_lagrangian(double t, const double * state, const exo3_params * p, int dist_on, double * out);
+void exo3_record_passive_lagrangian_ref(double t, const double * state, const exo3_params * p, int dist_on, const double * trig, double * out);
 void exo3_record_passive_lagrangian(double t, const double * state, const exo3_params * p, int dist_on, double * out);
+void exo3_rhs_nominal_lagrangian_ref(double t, const double * state, const exo3_params * p, int dist_on, const double * trig, double * out);
 void exo3_rhs_nominal_lagrangian(double t, const double * state, const exo3_params * p, int dist_on, double * out);
+void exo3_record_nominal_lagrangian_ref(double t, const double * state, const exo3_params * p, int dist_on, const double * trig, double * out);
 void exo3_record_nominal_lagrangian(double t, const double * state, const exo3_params * p, int dist_on, double * out);
+void exo3_rhs_do_full_state_lagrangian_ref(double t, const double * state, const exo3_params * p, int dist_on, const double * trig, double * out);
 void exo3_rhs_do_full_state_lagrangian(double t, const double * state, const exo3_params * p, int dist_on, double * out);
+void exo3_record_do_full_state_lagrangian_ref(double t, const double * state, const exo3_params * p, int dist_on, const double * trig, double * out);
 void exo3_record_do_full_state_lagrangian(double t, const double * state, const exo3_params * p, int dist_on, double * out);
+void exo3_rhs_hgo_do_lagrangian_ref(double t, const double * state, const exo3_params * p, int dist_on, const double * trig, double * out);
 void exo3_rhs_hgo_do_lagrangian(double t, const double * state, const exo3_params * p, int dist_on, double * out);
+void exo3_record_hgo_do_lagrangian_ref(double t, const double * state, const exo3_params * p, int dist_on, const double * trig, double * out);
 void exo3_record_hgo_do_lagrangian(double t, const double * state, const exo3_params * p, int dist_on, double * out);
 
 #endif

@@ -25,13 +25,22 @@ cdef extern from "exo2_params.h" nogil:
         double hgo_uses_tauhat
 
 cdef extern from "exo2_closed_loop.h" nogil:
+    void exo2_reference_trig(double t, const exo2_params *p, double *out)
+    void exo2_rhs_passive_lagrangian_ref(double t, const double *state, const exo2_params *p, int dist_on, const double *trig, double *out)
     void exo2_rhs_passive_lagrangian(double t, const double *state, const exo2_params *p, int dist_on, double *out)
+    void exo2_record_passive_lagrangian_ref(double t, const double *state, const exo2_params *p, int dist_on, const double *trig, double *out)
     void exo2_record_passive_lagrangian(double t, const double *state, const exo2_params *p, int dist_on, double *out)
+    void exo2_rhs_nominal_lagrangian_ref(double t, const double *state, const exo2_params *p, int dist_on, const double *trig, double *out)
     void exo2_rhs_nominal_lagrangian(double t, const double *state, const exo2_params *p, int dist_on, double *out)
+    void exo2_record_nominal_lagrangian_ref(double t, const double *state, const exo2_params *p, int dist_on, const double *trig, double *out)
     void exo2_record_nominal_lagrangian(double t, const double *state, const exo2_params *p, int dist_on, double *out)
+    void exo2_rhs_do_full_state_lagrangian_ref(double t, const double *state, const exo2_params *p, int dist_on, const double *trig, double *out)
     void exo2_rhs_do_full_state_lagrangian(double t, const double *state, const exo2_params *p, int dist_on, double *out)
+    void exo2_record_do_full_state_lagrangian_ref(double t, const double *state, const exo2_params *p, int dist_on, const double *trig, double *out)
     void exo2_record_do_full_state_lagrangian(double t, const double *state, const exo2_params *p, int dist_on, double *out)
+    void exo2_rhs_hgo_do_lagrangian_ref(double t, const double *state, const exo2_params *p, int dist_on, const double *trig, double *out)
     void exo2_rhs_hgo_do_lagrangian(double t, const double *state, const exo2_params *p, int dist_on, double *out)
+    void exo2_record_hgo_do_lagrangian_ref(double t, const double *state, const exo2_params *p, int dist_on, const double *trig, double *out)
     void exo2_record_hgo_do_lagrangian(double t, const double *state, const exo2_params *p, int dist_on, double *out)
 
 cdef extern from "exo3_params.h" nogil:
@@ -58,13 +67,22 @@ cdef extern from "exo3_params.h" nogil:
         double hgo_uses_tauhat
 
 cdef extern from "exo3_closed_loop.h" nogil:
+    void exo3_reference_trig(double t, const exo3_params *p, double *out)
+    void exo3_rhs_passive_lagrangian_ref(double t, const double *state, const exo3_params *p, int dist_on, const double *trig, double *out)
     void exo3_rhs_passive_lagrangian(double t, const double *state, const exo3_params *p, int dist_on, double *out)
+    void exo3_record_passive_lagrangian_ref(double t, const double *state, const exo3_params *p, int dist_on, const double *trig, double *out)
     void exo3_record_passive_lagrangian(double t, const double *state, const exo3_params *p, int dist_on, double *out)
+    void exo3_rhs_nominal_lagrangian_ref(double t, const double *state, const exo3_params *p, int dist_on, const double *trig, double *out)
     void exo3_rhs_nominal_lagrangian(double t, const double *state, const exo3_params *p, int dist_on, double *out)
+    void exo3_record_nominal_lagrangian_ref(double t, const double *state, const exo3_params *p, int dist_on, const double *trig, double *out)
     void exo3_record_nominal_lagrangian(double t, const double *state, const exo3_params *p, int dist_on, double *out)
+    void exo3_rhs_do_full_state_lagrangian_ref(double t, const double *state, const exo3_params *p, int dist_on, const double *trig, double *out)
     void exo3_rhs_do_full_state_lagrangian(double t, const double *state, const exo3_params *p, int dist_on, double *out)
+    void exo3_record_do_full_state_lagrangian_ref(double t, const double *state, const exo3_params *p, int dist_on, const double *trig, double *out)
     void exo3_record_do_full_state_lagrangian(double t, const double *state, const exo3_params *p, int dist_on, double *out)
+    void exo3_rhs_hgo_do_lagrangian_ref(double t, const double *state, const exo3_params *p, int dist_on, const double *trig, double *out)
     void exo3_rhs_hgo_do_lagrangian(double t, const double *state, const exo3_params *p, int dist_on, double *out)
+    void exo3_record_hgo_do_lagrangian_ref(double t, const double *state, const exo3_params *p, int dist_on, const double *trig, double *out)
     void exo3_record_hgo_do_lagrangian(double t, const double *state, const exo3_params *p, int dist_on, double *out)
 
 #: model name -> what its namespace holds: joints, defaults (the model file's numbers), layouts
@@ -98,7 +116,7 @@ CHAIN_MODELS = {
         ],
         'modes': {'passive': ('q1', 'q1dot', 'q2', 'q2dot'), 'nominal': ('q1', 'q1dot', 'q2', 'q2dot'), 'do_full_state': ('q1', 'q1dot', 'q2', 'q2dot', 'z1', 'z2'), 'hgo_do': ('q1', 'q1dot', 'q2', 'q2dot', 'qhat1', 'what1', 'qhat2', 'what2', 'z1', 'z2')},
         'outputs': ('tau1', 'tau2', 'tau_d1', 'tau_d2', 'tauhat1', 'tauhat2', 'tauhat_d1', 'tauhat_d2', 'q1d', 'q1d_dot', 'q2d', 'q2d_dot'),
-        'kernels': ('rhs_passive_lagrangian', 'record_passive_lagrangian', 'rhs_nominal_lagrangian', 'record_nominal_lagrangian', 'rhs_do_full_state_lagrangian', 'record_do_full_state_lagrangian', 'rhs_hgo_do_lagrangian', 'record_hgo_do_lagrangian'),
+        'kernels': ('reference_trig', 'rhs_passive_lagrangian_ref', 'rhs_passive_lagrangian', 'record_passive_lagrangian_ref', 'record_passive_lagrangian', 'rhs_nominal_lagrangian_ref', 'rhs_nominal_lagrangian', 'record_nominal_lagrangian_ref', 'record_nominal_lagrangian', 'rhs_do_full_state_lagrangian_ref', 'rhs_do_full_state_lagrangian', 'record_do_full_state_lagrangian_ref', 'record_do_full_state_lagrangian', 'rhs_hgo_do_lagrangian_ref', 'rhs_hgo_do_lagrangian', 'record_hgo_do_lagrangian_ref', 'record_hgo_do_lagrangian'),
     },
     'exo3': {
         'n': 3, 'description': "hip, knee and ankle: the paper's leg with a Winter-scaled foot",
@@ -129,7 +147,7 @@ CHAIN_MODELS = {
         ],
         'modes': {'passive': ('q1', 'q1dot', 'q2', 'q2dot', 'q3', 'q3dot'), 'nominal': ('q1', 'q1dot', 'q2', 'q2dot', 'q3', 'q3dot'), 'do_full_state': ('q1', 'q1dot', 'q2', 'q2dot', 'q3', 'q3dot', 'z1', 'z2', 'z3'), 'hgo_do': ('q1', 'q1dot', 'q2', 'q2dot', 'q3', 'q3dot', 'qhat1', 'what1', 'qhat2', 'what2', 'qhat3', 'what3', 'z1', 'z2', 'z3')},
         'outputs': ('tau1', 'tau2', 'tau3', 'tau_d1', 'tau_d2', 'tau_d3', 'tauhat1', 'tauhat2', 'tauhat3', 'tauhat_d1', 'tauhat_d2', 'tauhat_d3', 'q1d', 'q1d_dot', 'q2d', 'q2d_dot', 'q3d', 'q3d_dot'),
-        'kernels': ('rhs_passive_lagrangian', 'record_passive_lagrangian', 'rhs_nominal_lagrangian', 'record_nominal_lagrangian', 'rhs_do_full_state_lagrangian', 'record_do_full_state_lagrangian', 'rhs_hgo_do_lagrangian', 'record_hgo_do_lagrangian'),
+        'kernels': ('reference_trig', 'rhs_passive_lagrangian_ref', 'rhs_passive_lagrangian', 'record_passive_lagrangian_ref', 'record_passive_lagrangian', 'rhs_nominal_lagrangian_ref', 'rhs_nominal_lagrangian', 'record_nominal_lagrangian_ref', 'record_nominal_lagrangian', 'rhs_do_full_state_lagrangian_ref', 'rhs_do_full_state_lagrangian', 'record_do_full_state_lagrangian_ref', 'record_do_full_state_lagrangian', 'rhs_hgo_do_lagrangian_ref', 'rhs_hgo_do_lagrangian', 'record_hgo_do_lagrangian_ref', 'record_hgo_do_lagrangian'),
     },
 }
 
@@ -141,43 +159,79 @@ cdef size_t chain_params_size(int model) noexcept nogil:
     return 0
 
 cdef int chain_call(int model, int kernel, double t, const double *state, const void *p, int dist_on,
-                    double *out) noexcept nogil:
+                    const double *trig, double *out) noexcept nogil:
     """Kernel number `kernel` of model number `model` (CHAIN_MODELS order); -1 if there is none."""
     if model == 0:
         if kernel == 0:
-            exo2_rhs_passive_lagrangian(t, state, <const exo2_params *>p, dist_on, out)
+            exo2_reference_trig(t, <const exo2_params *>p, out)
         elif kernel == 1:
-            exo2_record_passive_lagrangian(t, state, <const exo2_params *>p, dist_on, out)
+            exo2_rhs_passive_lagrangian_ref(t, state, <const exo2_params *>p, dist_on, trig, out)
         elif kernel == 2:
-            exo2_rhs_nominal_lagrangian(t, state, <const exo2_params *>p, dist_on, out)
+            exo2_rhs_passive_lagrangian(t, state, <const exo2_params *>p, dist_on, out)
         elif kernel == 3:
-            exo2_record_nominal_lagrangian(t, state, <const exo2_params *>p, dist_on, out)
+            exo2_record_passive_lagrangian_ref(t, state, <const exo2_params *>p, dist_on, trig, out)
         elif kernel == 4:
-            exo2_rhs_do_full_state_lagrangian(t, state, <const exo2_params *>p, dist_on, out)
+            exo2_record_passive_lagrangian(t, state, <const exo2_params *>p, dist_on, out)
         elif kernel == 5:
-            exo2_record_do_full_state_lagrangian(t, state, <const exo2_params *>p, dist_on, out)
+            exo2_rhs_nominal_lagrangian_ref(t, state, <const exo2_params *>p, dist_on, trig, out)
         elif kernel == 6:
-            exo2_rhs_hgo_do_lagrangian(t, state, <const exo2_params *>p, dist_on, out)
+            exo2_rhs_nominal_lagrangian(t, state, <const exo2_params *>p, dist_on, out)
         elif kernel == 7:
+            exo2_record_nominal_lagrangian_ref(t, state, <const exo2_params *>p, dist_on, trig, out)
+        elif kernel == 8:
+            exo2_record_nominal_lagrangian(t, state, <const exo2_params *>p, dist_on, out)
+        elif kernel == 9:
+            exo2_rhs_do_full_state_lagrangian_ref(t, state, <const exo2_params *>p, dist_on, trig, out)
+        elif kernel == 10:
+            exo2_rhs_do_full_state_lagrangian(t, state, <const exo2_params *>p, dist_on, out)
+        elif kernel == 11:
+            exo2_record_do_full_state_lagrangian_ref(t, state, <const exo2_params *>p, dist_on, trig, out)
+        elif kernel == 12:
+            exo2_record_do_full_state_lagrangian(t, state, <const exo2_params *>p, dist_on, out)
+        elif kernel == 13:
+            exo2_rhs_hgo_do_lagrangian_ref(t, state, <const exo2_params *>p, dist_on, trig, out)
+        elif kernel == 14:
+            exo2_rhs_hgo_do_lagrangian(t, state, <const exo2_params *>p, dist_on, out)
+        elif kernel == 15:
+            exo2_record_hgo_do_lagrangian_ref(t, state, <const exo2_params *>p, dist_on, trig, out)
+        elif kernel == 16:
             exo2_record_hgo_do_lagrangian(t, state, <const exo2_params *>p, dist_on, out)
         else:
             return -1
     elif model == 1:
         if kernel == 0:
-            exo3_rhs_passive_lagrangian(t, state, <const exo3_params *>p, dist_on, out)
+            exo3_reference_trig(t, <const exo3_params *>p, out)
         elif kernel == 1:
-            exo3_record_passive_lagrangian(t, state, <const exo3_params *>p, dist_on, out)
+            exo3_rhs_passive_lagrangian_ref(t, state, <const exo3_params *>p, dist_on, trig, out)
         elif kernel == 2:
-            exo3_rhs_nominal_lagrangian(t, state, <const exo3_params *>p, dist_on, out)
+            exo3_rhs_passive_lagrangian(t, state, <const exo3_params *>p, dist_on, out)
         elif kernel == 3:
-            exo3_record_nominal_lagrangian(t, state, <const exo3_params *>p, dist_on, out)
+            exo3_record_passive_lagrangian_ref(t, state, <const exo3_params *>p, dist_on, trig, out)
         elif kernel == 4:
-            exo3_rhs_do_full_state_lagrangian(t, state, <const exo3_params *>p, dist_on, out)
+            exo3_record_passive_lagrangian(t, state, <const exo3_params *>p, dist_on, out)
         elif kernel == 5:
-            exo3_record_do_full_state_lagrangian(t, state, <const exo3_params *>p, dist_on, out)
+            exo3_rhs_nominal_lagrangian_ref(t, state, <const exo3_params *>p, dist_on, trig, out)
         elif kernel == 6:
-            exo3_rhs_hgo_do_lagrangian(t, state, <const exo3_params *>p, dist_on, out)
+            exo3_rhs_nominal_lagrangian(t, state, <const exo3_params *>p, dist_on, out)
         elif kernel == 7:
+            exo3_record_nominal_lagrangian_ref(t, state, <const exo3_params *>p, dist_on, trig, out)
+        elif kernel == 8:
+            exo3_record_nominal_lagrangian(t, state, <const exo3_params *>p, dist_on, out)
+        elif kernel == 9:
+            exo3_rhs_do_full_state_lagrangian_ref(t, state, <const exo3_params *>p, dist_on, trig, out)
+        elif kernel == 10:
+            exo3_rhs_do_full_state_lagrangian(t, state, <const exo3_params *>p, dist_on, out)
+        elif kernel == 11:
+            exo3_record_do_full_state_lagrangian_ref(t, state, <const exo3_params *>p, dist_on, trig, out)
+        elif kernel == 12:
+            exo3_record_do_full_state_lagrangian(t, state, <const exo3_params *>p, dist_on, out)
+        elif kernel == 13:
+            exo3_rhs_hgo_do_lagrangian_ref(t, state, <const exo3_params *>p, dist_on, trig, out)
+        elif kernel == 14:
+            exo3_rhs_hgo_do_lagrangian(t, state, <const exo3_params *>p, dist_on, out)
+        elif kernel == 15:
+            exo3_record_hgo_do_lagrangian_ref(t, state, <const exo3_params *>p, dist_on, trig, out)
+        elif kernel == 16:
             exo3_record_hgo_do_lagrangian(t, state, <const exo3_params *>p, dist_on, out)
         else:
             return -1

@@ -8,13 +8,32 @@
 
 #include "exo_closed_loop.h"
 
+/* sin, cos of ref_freq_i t per joint: the trig input of the _ref and lane kernels
+ *   in[0]: 
+ *   out[4]: sin(ref_freq1*t), cos(ref_freq1*t), sin(ref_freq2*t), cos(ref_freq2*t)
+ */
+void exo_reference_trig(double t, const exo_params * p, double * out)
+{
+   const double ref_freq1 = p->ref_freq[0];
+   const double ref_freq2 = p->ref_freq[1];
+   const double sin_ref_freq1t = sin(ref_freq1*t);
+   const double cos_ref_freq1t = cos(ref_freq1*t);
+   const double sin_ref_freq2t = sin(ref_freq2*t);
+   const double cos_ref_freq2t = cos(ref_freq2*t);
+   out[0] = sin_ref_freq1t;
+   out[1] = cos_ref_freq1t;
+   out[2] = sin_ref_freq2t;
+   out[3] = cos_ref_freq2t;
+}
+
 /* closed-loop state derivative, the plant alone, tau = 0 (eq. 1)
- *   state[4]: q1, q1dot, q2, q2dot
+ *   in[4]: q1, q1dot, q2, q2dot
  *   out[4]: dq1, dq1dot, dq2, dq2dot
  */
-void exo_rhs_passive_lagrangian(double t, const double * state, const exo_params * p, int dist_on, double * out)
+void exo_rhs_passive_lagrangian_ref(double t, const double * state, const exo_params * p, int dist_on, const double * trig, double * out)
 {
    (void)t;
+   (void)trig;
    const double plant_m1 = p->plant.m[0];
    const double plant_l1 = p->plant.l[0];
    const double plant_d1 = p->plant.d[0];
@@ -71,12 +90,24 @@ void exo_rhs_passive_lagrangian(double t, const double * state, const exo_params
    out[3] = x18*(plant_I1 + 2*x1 + x4 + x6 + x8) + x20*x5;
 }
 
-/* state derivative, then the recorded outputs, the plant alone, tau = 0 (eq. 1)
+/* closed-loop state derivative, the plant alone, tau = 0 (eq. 1)
  *   state[4]: q1, q1dot, q2, q2dot
+ *   out[4]: dq1, dq1dot, dq2, dq2dot
+ */
+void exo_rhs_passive_lagrangian(double t, const double * state, const exo_params * p, int dist_on, double * out)
+{
+   double trig[4];
+   exo_reference_trig(t, p, trig);
+   exo_rhs_passive_lagrangian_ref(t, state, p, dist_on, trig, out);
+}
+
+/* state derivative, then the recorded outputs, the plant alone, tau = 0 (eq. 1)
+ *   in[4]: q1, q1dot, q2, q2dot
  *   out[16]: dq1, dq1dot, dq2, dq2dot, tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo_record_passive_lagrangian(double t, const double * state, const exo_params * p, int dist_on, double * out)
+void exo_record_passive_lagrangian_ref(double t, const double * state, const exo_params * p, int dist_on, const double * trig, double * out)
 {
+   (void)t;
    const double plant_m1 = p->plant.m[0];
    const double plant_l1 = p->plant.l[0];
    const double plant_d1 = p->plant.d[0];
@@ -106,14 +137,14 @@ void exo_record_passive_lagrangian(double t, const double * state, const exo_par
    const double q1dot = state[1];
    const double q2 = state[2];
    const double q2dot = state[3];
+   const double trig0 = trig[0];
+   const double trig1 = trig[1];
+   const double trig2 = trig[2];
+   const double trig3 = trig[3];
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
    const double cos_q2 = cos(q2);
-   const double sin_ref_freq1t = sin(ref_freq1*t);
-   const double cos_ref_freq1t = cos(ref_freq1*t);
-   const double sin_ref_freq2t = sin(ref_freq2*t);
-   const double cos_ref_freq2t = cos(ref_freq2*t);
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double x0 = plant_d2*plant_l1*plant_m2;
@@ -151,19 +182,31 @@ void exo_record_passive_lagrangian(double t, const double * state, const exo_par
    out[9] = 0;
    out[10] = 0;
    out[11] = 0;
-   out[12] = ref_amp1*sin_ref_freq1t + ref_offset1;
-   out[13] = cos_ref_freq1t*ref_amp1*ref_freq1;
-   out[14] = ref_amp2*sin_ref_freq2t + ref_offset2;
-   out[15] = cos_ref_freq2t*ref_amp2*ref_freq2;
+   out[12] = ref_amp1*trig0 + ref_offset1;
+   out[13] = ref_amp1*ref_freq1*trig1;
+   out[14] = ref_amp2*trig2 + ref_offset2;
+   out[15] = ref_amp2*ref_freq2*trig3;
+}
+
+/* state derivative, then the recorded outputs, the plant alone, tau = 0 (eq. 1)
+ *   state[4]: q1, q1dot, q2, q2dot
+ *   out[16]: dq1, dq1dot, dq2, dq2dot, tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
+ */
+void exo_record_passive_lagrangian(double t, const double * state, const exo_params * p, int dist_on, double * out)
+{
+   double trig[4];
+   exo_reference_trig(t, p, trig);
+   exo_record_passive_lagrangian_ref(t, state, p, dist_on, trig, out);
 }
 
 /* closed-loop state derivative, the plant alone, tau = 0 (eq. 1)
- *   state[4]: q1, q1dot, q2, q2dot
+ *   in[4]: q1, q1dot, q2, q2dot
  *   out[4]: dq1, dq1dot, dq2, dq2dot
  */
-void exo_rhs_passive_paper(double t, const double * state, const exo_params * p, int dist_on, double * out)
+void exo_rhs_passive_paper_ref(double t, const double * state, const exo_params * p, int dist_on, const double * trig, double * out)
 {
    (void)t;
+   (void)trig;
    const double plant_m1 = p->plant.m[0];
    const double plant_l1 = p->plant.l[0];
    const double plant_d1 = p->plant.d[0];
@@ -220,12 +263,24 @@ void exo_rhs_passive_paper(double t, const double * state, const exo_params * p,
    out[3] = x18*(plant_I1 + 2*x1 + x4 + x6 + x8) + x20*x5;
 }
 
-/* state derivative, then the recorded outputs, the plant alone, tau = 0 (eq. 1)
+/* closed-loop state derivative, the plant alone, tau = 0 (eq. 1)
  *   state[4]: q1, q1dot, q2, q2dot
+ *   out[4]: dq1, dq1dot, dq2, dq2dot
+ */
+void exo_rhs_passive_paper(double t, const double * state, const exo_params * p, int dist_on, double * out)
+{
+   double trig[4];
+   exo_reference_trig(t, p, trig);
+   exo_rhs_passive_paper_ref(t, state, p, dist_on, trig, out);
+}
+
+/* state derivative, then the recorded outputs, the plant alone, tau = 0 (eq. 1)
+ *   in[4]: q1, q1dot, q2, q2dot
  *   out[16]: dq1, dq1dot, dq2, dq2dot, tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo_record_passive_paper(double t, const double * state, const exo_params * p, int dist_on, double * out)
+void exo_record_passive_paper_ref(double t, const double * state, const exo_params * p, int dist_on, const double * trig, double * out)
 {
+   (void)t;
    const double plant_m1 = p->plant.m[0];
    const double plant_l1 = p->plant.l[0];
    const double plant_d1 = p->plant.d[0];
@@ -255,14 +310,14 @@ void exo_record_passive_paper(double t, const double * state, const exo_params *
    const double q1dot = state[1];
    const double q2 = state[2];
    const double q2dot = state[3];
+   const double trig0 = trig[0];
+   const double trig1 = trig[1];
+   const double trig2 = trig[2];
+   const double trig3 = trig[3];
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
    const double cos_q2 = cos(q2);
-   const double sin_ref_freq1t = sin(ref_freq1*t);
-   const double cos_ref_freq1t = cos(ref_freq1*t);
-   const double sin_ref_freq2t = sin(ref_freq2*t);
-   const double cos_ref_freq2t = cos(ref_freq2*t);
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double x0 = plant_d2*plant_l1*plant_m2;
@@ -300,19 +355,31 @@ void exo_record_passive_paper(double t, const double * state, const exo_params *
    out[9] = 0;
    out[10] = 0;
    out[11] = 0;
-   out[12] = ref_amp1*sin_ref_freq1t + ref_offset1;
-   out[13] = cos_ref_freq1t*ref_amp1*ref_freq1;
-   out[14] = ref_amp2*sin_ref_freq2t + ref_offset2;
-   out[15] = cos_ref_freq2t*ref_amp2*ref_freq2;
+   out[12] = ref_amp1*trig0 + ref_offset1;
+   out[13] = ref_amp1*ref_freq1*trig1;
+   out[14] = ref_amp2*trig2 + ref_offset2;
+   out[15] = ref_amp2*ref_freq2*trig3;
+}
+
+/* state derivative, then the recorded outputs, the plant alone, tau = 0 (eq. 1)
+ *   state[4]: q1, q1dot, q2, q2dot
+ *   out[16]: dq1, dq1dot, dq2, dq2dot, tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
+ */
+void exo_record_passive_paper(double t, const double * state, const exo_params * p, int dist_on, double * out)
+{
+   double trig[4];
+   exo_reference_trig(t, p, trig);
+   exo_record_passive_paper_ref(t, state, p, dist_on, trig, out);
 }
 
 /* closed-loop state derivative, the plant with a held torque u (a sampled-data controller's zero-order hold)
- *   state[6]: q1, q1dot, q2, q2dot, u1, u2
+ *   in[6]: q1, q1dot, q2, q2dot, u1, u2
  *   out[6]: dq1, dq1dot, dq2, dq2dot, du1, du2
  */
-void exo_rhs_driven_lagrangian(double t, const double * state, const exo_params * p, int dist_on, double * out)
+void exo_rhs_driven_lagrangian_ref(double t, const double * state, const exo_params * p, int dist_on, const double * trig, double * out)
 {
    (void)t;
+   (void)trig;
    const double plant_m1 = p->plant.m[0];
    const double plant_l1 = p->plant.l[0];
    const double plant_d1 = p->plant.d[0];
@@ -373,12 +440,24 @@ void exo_rhs_driven_lagrangian(double t, const double * state, const exo_params 
    out[5] = 0;
 }
 
-/* state derivative, then the recorded outputs, the plant with a held torque u (a sampled-data controller's zero-order hold)
+/* closed-loop state derivative, the plant with a held torque u (a sampled-data controller's zero-order hold)
  *   state[6]: q1, q1dot, q2, q2dot, u1, u2
+ *   out[6]: dq1, dq1dot, dq2, dq2dot, du1, du2
+ */
+void exo_rhs_driven_lagrangian(double t, const double * state, const exo_params * p, int dist_on, double * out)
+{
+   double trig[4];
+   exo_reference_trig(t, p, trig);
+   exo_rhs_driven_lagrangian_ref(t, state, p, dist_on, trig, out);
+}
+
+/* state derivative, then the recorded outputs, the plant with a held torque u (a sampled-data controller's zero-order hold)
+ *   in[6]: q1, q1dot, q2, q2dot, u1, u2
  *   out[18]: dq1, dq1dot, dq2, dq2dot, du1, du2, tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo_record_driven_lagrangian(double t, const double * state, const exo_params * p, int dist_on, double * out)
+void exo_record_driven_lagrangian_ref(double t, const double * state, const exo_params * p, int dist_on, const double * trig, double * out)
 {
+   (void)t;
    const double plant_m1 = p->plant.m[0];
    const double plant_l1 = p->plant.l[0];
    const double plant_d1 = p->plant.d[0];
@@ -410,14 +489,14 @@ void exo_record_driven_lagrangian(double t, const double * state, const exo_para
    const double q2dot = state[3];
    const double u1 = state[4];
    const double u2 = state[5];
+   const double trig0 = trig[0];
+   const double trig1 = trig[1];
+   const double trig2 = trig[2];
+   const double trig3 = trig[3];
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
    const double cos_q2 = cos(q2);
-   const double sin_ref_freq1t = sin(ref_freq1*t);
-   const double cos_ref_freq1t = cos(ref_freq1*t);
-   const double sin_ref_freq2t = sin(ref_freq2*t);
-   const double cos_ref_freq2t = cos(ref_freq2*t);
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double x0 = plant_d2*plant_l1*plant_m2;
@@ -457,19 +536,31 @@ void exo_record_driven_lagrangian(double t, const double * state, const exo_para
    out[11] = 0;
    out[12] = 0;
    out[13] = 0;
-   out[14] = ref_amp1*sin_ref_freq1t + ref_offset1;
-   out[15] = cos_ref_freq1t*ref_amp1*ref_freq1;
-   out[16] = ref_amp2*sin_ref_freq2t + ref_offset2;
-   out[17] = cos_ref_freq2t*ref_amp2*ref_freq2;
+   out[14] = ref_amp1*trig0 + ref_offset1;
+   out[15] = ref_amp1*ref_freq1*trig1;
+   out[16] = ref_amp2*trig2 + ref_offset2;
+   out[17] = ref_amp2*ref_freq2*trig3;
+}
+
+/* state derivative, then the recorded outputs, the plant with a held torque u (a sampled-data controller's zero-order hold)
+ *   state[6]: q1, q1dot, q2, q2dot, u1, u2
+ *   out[18]: dq1, dq1dot, dq2, dq2dot, du1, du2, tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
+ */
+void exo_record_driven_lagrangian(double t, const double * state, const exo_params * p, int dist_on, double * out)
+{
+   double trig[4];
+   exo_reference_trig(t, p, trig);
+   exo_record_driven_lagrangian_ref(t, state, p, dist_on, trig, out);
 }
 
 /* closed-loop state derivative, the plant with a held torque u (a sampled-data controller's zero-order hold)
- *   state[6]: q1, q1dot, q2, q2dot, u1, u2
+ *   in[6]: q1, q1dot, q2, q2dot, u1, u2
  *   out[6]: dq1, dq1dot, dq2, dq2dot, du1, du2
  */
-void exo_rhs_driven_paper(double t, const double * state, const exo_params * p, int dist_on, double * out)
+void exo_rhs_driven_paper_ref(double t, const double * state, const exo_params * p, int dist_on, const double * trig, double * out)
 {
    (void)t;
+   (void)trig;
    const double plant_m1 = p->plant.m[0];
    const double plant_l1 = p->plant.l[0];
    const double plant_d1 = p->plant.d[0];
@@ -530,12 +621,24 @@ void exo_rhs_driven_paper(double t, const double * state, const exo_params * p, 
    out[5] = 0;
 }
 
-/* state derivative, then the recorded outputs, the plant with a held torque u (a sampled-data controller's zero-order hold)
+/* closed-loop state derivative, the plant with a held torque u (a sampled-data controller's zero-order hold)
  *   state[6]: q1, q1dot, q2, q2dot, u1, u2
+ *   out[6]: dq1, dq1dot, dq2, dq2dot, du1, du2
+ */
+void exo_rhs_driven_paper(double t, const double * state, const exo_params * p, int dist_on, double * out)
+{
+   double trig[4];
+   exo_reference_trig(t, p, trig);
+   exo_rhs_driven_paper_ref(t, state, p, dist_on, trig, out);
+}
+
+/* state derivative, then the recorded outputs, the plant with a held torque u (a sampled-data controller's zero-order hold)
+ *   in[6]: q1, q1dot, q2, q2dot, u1, u2
  *   out[18]: dq1, dq1dot, dq2, dq2dot, du1, du2, tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo_record_driven_paper(double t, const double * state, const exo_params * p, int dist_on, double * out)
+void exo_record_driven_paper_ref(double t, const double * state, const exo_params * p, int dist_on, const double * trig, double * out)
 {
+   (void)t;
    const double plant_m1 = p->plant.m[0];
    const double plant_l1 = p->plant.l[0];
    const double plant_d1 = p->plant.d[0];
@@ -567,14 +670,14 @@ void exo_record_driven_paper(double t, const double * state, const exo_params * 
    const double q2dot = state[3];
    const double u1 = state[4];
    const double u2 = state[5];
+   const double trig0 = trig[0];
+   const double trig1 = trig[1];
+   const double trig2 = trig[2];
+   const double trig3 = trig[3];
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
    const double cos_q2 = cos(q2);
-   const double sin_ref_freq1t = sin(ref_freq1*t);
-   const double cos_ref_freq1t = cos(ref_freq1*t);
-   const double sin_ref_freq2t = sin(ref_freq2*t);
-   const double cos_ref_freq2t = cos(ref_freq2*t);
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double x0 = plant_d2*plant_l1*plant_m2;
@@ -614,18 +717,30 @@ void exo_record_driven_paper(double t, const double * state, const exo_params * 
    out[11] = 0;
    out[12] = 0;
    out[13] = 0;
-   out[14] = ref_amp1*sin_ref_freq1t + ref_offset1;
-   out[15] = cos_ref_freq1t*ref_amp1*ref_freq1;
-   out[16] = ref_amp2*sin_ref_freq2t + ref_offset2;
-   out[17] = cos_ref_freq2t*ref_amp2*ref_freq2;
+   out[14] = ref_amp1*trig0 + ref_offset1;
+   out[15] = ref_amp1*ref_freq1*trig1;
+   out[16] = ref_amp2*trig2 + ref_offset2;
+   out[17] = ref_amp2*ref_freq2*trig3;
+}
+
+/* state derivative, then the recorded outputs, the plant with a held torque u (a sampled-data controller's zero-order hold)
+ *   state[6]: q1, q1dot, q2, q2dot, u1, u2
+ *   out[18]: dq1, dq1dot, dq2, dq2dot, du1, du2, tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
+ */
+void exo_record_driven_paper(double t, const double * state, const exo_params * p, int dist_on, double * out)
+{
+   double trig[4];
+   exo_reference_trig(t, p, trig);
+   exo_record_driven_paper_ref(t, state, p, dist_on, trig, out);
 }
 
 /* closed-loop state derivative, section 6.1: flatness law (18-19) without DO
- *   state[4]: q1, q1dot, q2, q2dot
+ *   in[4]: q1, q1dot, q2, q2dot
  *   out[4]: dq1, dq1dot, dq2, dq2dot
  */
-void exo_rhs_nominal_lagrangian(double t, const double * state, const exo_params * p, int dist_on, double * out)
+void exo_rhs_nominal_lagrangian_ref(double t, const double * state, const exo_params * p, int dist_on, const double * trig, double * out)
 {
+   (void)t;
    const double plant_m1 = p->plant.m[0];
    const double plant_l1 = p->plant.l[0];
    const double plant_d1 = p->plant.d[0];
@@ -667,14 +782,14 @@ void exo_rhs_nominal_lagrangian(double t, const double * state, const exo_params
    const double q1dot = state[1];
    const double q2 = state[2];
    const double q2dot = state[3];
+   const double trig0 = trig[0];
+   const double trig1 = trig[1];
+   const double trig2 = trig[2];
+   const double trig3 = trig[3];
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
    const double cos_q2 = cos(q2);
-   const double sin_ref_freq1t = sin(ref_freq1*t);
-   const double cos_ref_freq1t = cos(ref_freq1*t);
-   const double sin_ref_freq2t = sin(ref_freq2*t);
-   const double cos_ref_freq2t = cos(ref_freq2*t);
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double x0 = plant_d2*plant_l1*plant_m2;
@@ -695,16 +810,16 @@ void exo_rhs_nominal_lagrangian(double t, const double * state, const exo_params
    const double x15 = ctrl_d2*x14;
    const double x16 = sin_q2*(q1dot*q1dot);
    const double x17 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
-   const double x18 = ref_amp2*sin_ref_freq2t;
-   const double x19 = -kd2*(-cos_ref_freq2t*ref_amp2*ref_freq2 + q2dot) - kp2*(q2 - ref_offset2 - x18) - x18*ref_freq2*ref_freq2;
+   const double x18 = ref_amp2*trig2;
+   const double x19 = -kd2*(q2dot - ref_amp2*ref_freq2*trig3) - kp2*(q2 - ref_offset2 - x18) - x18*ref_freq2*ref_freq2;
    const double x20 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
    const double x21 = cos_q1_m_q2*plant_l2;
    const double x22 = k12*(q1 - q1dot*r12) + k22*(q2 - q2dot*r22);
    const double x23 = plant_l2*sin_q1_m_q2;
    const double x24 = cos_q2*x15;
    const double x25 = -x17 - x24;
-   const double x26 = ref_amp1*sin_ref_freq1t;
-   const double x27 = -kd1*(-cos_ref_freq1t*ref_amp1*ref_freq1 + q1dot) - kp1*(q1 - ref_offset1 - x26) - x26*ref_freq1*ref_freq1;
+   const double x26 = ref_amp1*trig0;
+   const double x27 = -kd1*(q1dot - ref_amp1*ref_freq1*trig1) - kp1*(q1 - ref_offset1 - x26) - x26*ref_freq1*ref_freq1;
    const double x28 = x10*(dist_on*(tau_load2 - x20*x21 - x22*x23) - x0*x16 + x12 - x13 + x15*x16 + x17*x19 + x25*x27);
    const double x29 = ctrl_g*sin_q1;
    const double x30 = plant_l1*sin_q1;
@@ -717,12 +832,24 @@ void exo_rhs_nominal_lagrangian(double t, const double * state, const exo_params
    out[3] = x28*(plant_I1 + 2*x1 + x4 + x6 + x8) + x33*x5;
 }
 
-/* state derivative, then the recorded outputs, section 6.1: flatness law (18-19) without DO
+/* closed-loop state derivative, section 6.1: flatness law (18-19) without DO
  *   state[4]: q1, q1dot, q2, q2dot
+ *   out[4]: dq1, dq1dot, dq2, dq2dot
+ */
+void exo_rhs_nominal_lagrangian(double t, const double * state, const exo_params * p, int dist_on, double * out)
+{
+   double trig[4];
+   exo_reference_trig(t, p, trig);
+   exo_rhs_nominal_lagrangian_ref(t, state, p, dist_on, trig, out);
+}
+
+/* state derivative, then the recorded outputs, section 6.1: flatness law (18-19) without DO
+ *   in[4]: q1, q1dot, q2, q2dot
  *   out[16]: dq1, dq1dot, dq2, dq2dot, tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo_record_nominal_lagrangian(double t, const double * state, const exo_params * p, int dist_on, double * out)
+void exo_record_nominal_lagrangian_ref(double t, const double * state, const exo_params * p, int dist_on, const double * trig, double * out)
 {
+   (void)t;
    const double plant_m1 = p->plant.m[0];
    const double plant_l1 = p->plant.l[0];
    const double plant_d1 = p->plant.d[0];
@@ -764,14 +891,14 @@ void exo_record_nominal_lagrangian(double t, const double * state, const exo_par
    const double q1dot = state[1];
    const double q2 = state[2];
    const double q2dot = state[3];
+   const double trig0 = trig[0];
+   const double trig1 = trig[1];
+   const double trig2 = trig[2];
+   const double trig3 = trig[3];
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
    const double cos_q2 = cos(q2);
-   const double sin_ref_freq1t = sin(ref_freq1*t);
-   const double cos_ref_freq1t = cos(ref_freq1*t);
-   const double sin_ref_freq2t = sin(ref_freq2*t);
-   const double cos_ref_freq2t = cos(ref_freq2*t);
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double x0 = plant_d2*plant_l1*plant_m2;
@@ -797,14 +924,14 @@ void exo_record_nominal_lagrangian(double t, const double * state, const exo_par
    const double x20 = ctrl_l1*ctrl_m2;
    const double x21 = ctrl_d2*x20;
    const double x22 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
-   const double x23 = ref_amp2*sin_ref_freq2t;
-   const double x24 = cos_ref_freq2t*ref_amp2*ref_freq2;
+   const double x23 = ref_amp2*trig2;
+   const double x24 = ref_amp2*ref_freq2*trig3;
    const double x25 = ref_offset2 + x23;
    const double x26 = -kd2*(q2dot - x24) - kp2*(q2 - x25) - x23*ref_freq2*ref_freq2;
    const double x27 = cos_q2*x21;
    const double x28 = -x22 - x27;
-   const double x29 = ref_amp1*sin_ref_freq1t;
-   const double x30 = cos_ref_freq1t*ref_amp1*ref_freq1;
+   const double x29 = ref_amp1*trig0;
+   const double x30 = ref_amp1*ref_freq1*trig1;
    const double x31 = ref_offset1 + x29;
    const double x32 = -kd1*(q1dot - x30) - kp1*(q1 - x31) - x29*ref_freq1*ref_freq1;
    const double x33 = x18*x21 - x19 + x22*x26 + x28*x32;
@@ -834,12 +961,24 @@ void exo_record_nominal_lagrangian(double t, const double * state, const exo_par
    out[15] = x24;
 }
 
-/* closed-loop state derivative, section 6.1: flatness law (18-19) without DO
+/* state derivative, then the recorded outputs, section 6.1: flatness law (18-19) without DO
  *   state[4]: q1, q1dot, q2, q2dot
+ *   out[16]: dq1, dq1dot, dq2, dq2dot, tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
+ */
+void exo_record_nominal_lagrangian(double t, const double * state, const exo_params * p, int dist_on, double * out)
+{
+   double trig[4];
+   exo_reference_trig(t, p, trig);
+   exo_record_nominal_lagrangian_ref(t, state, p, dist_on, trig, out);
+}
+
+/* closed-loop state derivative, section 6.1: flatness law (18-19) without DO
+ *   in[4]: q1, q1dot, q2, q2dot
  *   out[4]: dq1, dq1dot, dq2, dq2dot
  */
-void exo_rhs_nominal_paper(double t, const double * state, const exo_params * p, int dist_on, double * out)
+void exo_rhs_nominal_paper_ref(double t, const double * state, const exo_params * p, int dist_on, const double * trig, double * out)
 {
+   (void)t;
    const double plant_m1 = p->plant.m[0];
    const double plant_l1 = p->plant.l[0];
    const double plant_d1 = p->plant.d[0];
@@ -881,14 +1020,14 @@ void exo_rhs_nominal_paper(double t, const double * state, const exo_params * p,
    const double q1dot = state[1];
    const double q2 = state[2];
    const double q2dot = state[3];
+   const double trig0 = trig[0];
+   const double trig1 = trig[1];
+   const double trig2 = trig[2];
+   const double trig3 = trig[3];
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
    const double cos_q2 = cos(q2);
-   const double sin_ref_freq1t = sin(ref_freq1*t);
-   const double cos_ref_freq1t = cos(ref_freq1*t);
-   const double sin_ref_freq2t = sin(ref_freq2*t);
-   const double cos_ref_freq2t = cos(ref_freq2*t);
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double x0 = plant_d2*plant_l1*plant_m2;
@@ -907,14 +1046,14 @@ void exo_rhs_nominal_paper(double t, const double * state, const exo_params * p,
    const double x13 = k12*(q1 - q1dot*r12) + k22*(q2 - q2dot*r22);
    const double x14 = plant_l2*sin_q1_m_q2;
    const double x15 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
-   const double x16 = ref_amp2*sin_ref_freq2t;
-   const double x17 = -kd2*(-cos_ref_freq2t*ref_amp2*ref_freq2 + q2dot) - kp2*(q2 - ref_offset2 - x16) - x16*ref_freq2*ref_freq2;
+   const double x16 = ref_amp2*trig2;
+   const double x17 = -kd2*(q2dot - ref_amp2*ref_freq2*trig3) - kp2*(q2 - ref_offset2 - x16) - x16*ref_freq2*ref_freq2;
    const double x18 = ctrl_l1*ctrl_m2;
    const double x19 = ctrl_d2*x18;
    const double x20 = cos_q2*x19;
    const double x21 = x15 + x20;
-   const double x22 = ref_amp1*sin_ref_freq1t;
-   const double x23 = -kd1*(-cos_ref_freq1t*ref_amp1*ref_freq1 + q1dot) - kp1*(q1 - ref_offset1 - x22) - x22*ref_freq1*ref_freq1;
+   const double x22 = ref_amp1*trig0;
+   const double x23 = -kd1*(q1dot - ref_amp1*ref_freq1*trig1) - kp1*(q1 - ref_offset1 - x22) - x22*ref_freq1*ref_freq1;
    const double x24 = sin_q2*(q1dot*q1dot);
    const double x25 = plant_g*plant_m2;
    const double x26 = ctrl_d2*ctrl_g*ctrl_m2*sin_q1_m_q2 - plant_d2*sin_q1_m_q2*x25;
@@ -930,12 +1069,24 @@ void exo_rhs_nominal_paper(double t, const double * state, const exo_params * p,
    out[3] = x27*(plant_I1 + 2*x1 + x4 + x6 + x8) + x32*x5;
 }
 
-/* state derivative, then the recorded outputs, section 6.1: flatness law (18-19) without DO
+/* closed-loop state derivative, section 6.1: flatness law (18-19) without DO
  *   state[4]: q1, q1dot, q2, q2dot
+ *   out[4]: dq1, dq1dot, dq2, dq2dot
+ */
+void exo_rhs_nominal_paper(double t, const double * state, const exo_params * p, int dist_on, double * out)
+{
+   double trig[4];
+   exo_reference_trig(t, p, trig);
+   exo_rhs_nominal_paper_ref(t, state, p, dist_on, trig, out);
+}
+
+/* state derivative, then the recorded outputs, section 6.1: flatness law (18-19) without DO
+ *   in[4]: q1, q1dot, q2, q2dot
  *   out[16]: dq1, dq1dot, dq2, dq2dot, tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo_record_nominal_paper(double t, const double * state, const exo_params * p, int dist_on, double * out)
+void exo_record_nominal_paper_ref(double t, const double * state, const exo_params * p, int dist_on, const double * trig, double * out)
 {
+   (void)t;
    const double plant_m1 = p->plant.m[0];
    const double plant_l1 = p->plant.l[0];
    const double plant_d1 = p->plant.d[0];
@@ -977,14 +1128,14 @@ void exo_record_nominal_paper(double t, const double * state, const exo_params *
    const double q1dot = state[1];
    const double q2 = state[2];
    const double q2dot = state[3];
+   const double trig0 = trig[0];
+   const double trig1 = trig[1];
+   const double trig2 = trig[2];
+   const double trig3 = trig[3];
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
    const double cos_q2 = cos(q2);
-   const double sin_ref_freq1t = sin(ref_freq1*t);
-   const double cos_ref_freq1t = cos(ref_freq1*t);
-   const double sin_ref_freq2t = sin(ref_freq2*t);
-   const double cos_ref_freq2t = cos(ref_freq2*t);
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double x0 = plant_d2*plant_l1*plant_m2;
@@ -1010,14 +1161,14 @@ void exo_record_nominal_paper(double t, const double * state, const exo_params *
    const double x20 = ctrl_l1*ctrl_m2;
    const double x21 = ctrl_d2*x20;
    const double x22 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
-   const double x23 = ref_amp2*sin_ref_freq2t;
-   const double x24 = cos_ref_freq2t*ref_amp2*ref_freq2;
+   const double x23 = ref_amp2*trig2;
+   const double x24 = ref_amp2*ref_freq2*trig3;
    const double x25 = ref_offset2 + x23;
    const double x26 = -kd2*(q2dot - x24) - kp2*(q2 - x25) - x23*ref_freq2*ref_freq2;
    const double x27 = cos_q2*x21;
    const double x28 = x22 + x27;
-   const double x29 = ref_amp1*sin_ref_freq1t;
-   const double x30 = cos_ref_freq1t*ref_amp1*ref_freq1;
+   const double x29 = ref_amp1*trig0;
+   const double x30 = ref_amp1*ref_freq1*trig1;
    const double x31 = ref_offset1 + x29;
    const double x32 = -kd1*(q1dot - x30) - kp1*(q1 - x31) - x29*ref_freq1*ref_freq1;
    const double x33 = x18*x21 + x19 + x22*x26 + x28*x32;
@@ -1047,12 +1198,24 @@ void exo_record_nominal_paper(double t, const double * state, const exo_params *
    out[15] = x24;
 }
 
+/* state derivative, then the recorded outputs, section 6.1: flatness law (18-19) without DO
+ *   state[4]: q1, q1dot, q2, q2dot
+ *   out[16]: dq1, dq1dot, dq2, dq2dot, tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
+ */
+void exo_record_nominal_paper(double t, const double * state, const exo_params * p, int dist_on, double * out)
+{
+   double trig[4];
+   exo_reference_trig(t, p, trig);
+   exo_record_nominal_paper_ref(t, state, p, dist_on, trig, out);
+}
+
 /* closed-loop state derivative, section 6.2: flatness law with DO (12), full state
- *   state[6]: q1, q1dot, q2, q2dot, z1, z2
+ *   in[6]: q1, q1dot, q2, q2dot, z1, z2
  *   out[6]: dq1, dq1dot, dq2, dq2dot, dz1, dz2
  */
-void exo_rhs_do_full_state_lagrangian(double t, const double * state, const exo_params * p, int dist_on, double * out)
+void exo_rhs_do_full_state_lagrangian_ref(double t, const double * state, const exo_params * p, int dist_on, const double * trig, double * out)
 {
+   (void)t;
    const double plant_m1 = p->plant.m[0];
    const double plant_l1 = p->plant.l[0];
    const double plant_d1 = p->plant.d[0];
@@ -1098,14 +1261,14 @@ void exo_rhs_do_full_state_lagrangian(double t, const double * state, const exo_
    const double q2dot = state[3];
    const double z1 = state[4];
    const double z2 = state[5];
+   const double trig0 = trig[0];
+   const double trig1 = trig[1];
+   const double trig2 = trig[2];
+   const double trig3 = trig[3];
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
    const double cos_q2 = cos(q2);
-   const double sin_ref_freq1t = sin(ref_freq1*t);
-   const double cos_ref_freq1t = cos(ref_freq1*t);
-   const double sin_ref_freq2t = sin(ref_freq2*t);
-   const double cos_ref_freq2t = cos(ref_freq2*t);
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double x0 = plant_d2*plant_l1*plant_m2;
@@ -1126,20 +1289,20 @@ void exo_rhs_do_full_state_lagrangian(double t, const double * state, const exo_
    const double x15 = ctrl_d2*x14;
    const double x16 = sin_q2*(q1dot*q1dot);
    const double x17 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
-   const double x18 = ref_amp2*sin_ref_freq2t;
+   const double x18 = ref_amp2*trig2;
    const double x19 = alpha2*q2dot + z2;
    const double x20 = x18*(ref_freq2*ref_freq2) + x19;
-   const double x21 = -kd2*(-cos_ref_freq2t*ref_amp2*ref_freq2 + q2dot) - kp2*(q2 - ref_offset2 - x18) - x20;
+   const double x21 = -kd2*(q2dot - ref_amp2*ref_freq2*trig3) - kp2*(q2 - ref_offset2 - x18) - x20;
    const double x22 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
    const double x23 = cos_q1_m_q2*plant_l2;
    const double x24 = k12*(q1 - q1dot*r12) + k22*(q2 - q2dot*r22);
    const double x25 = plant_l2*sin_q1_m_q2;
    const double x26 = cos_q2*x15;
    const double x27 = -x17 - x26;
-   const double x28 = ref_amp1*sin_ref_freq1t;
+   const double x28 = ref_amp1*trig0;
    const double x29 = alpha1*q1dot + z1;
    const double x30 = x28*(ref_freq1*ref_freq1) + x29;
-   const double x31 = -kd1*(-cos_ref_freq1t*ref_amp1*ref_freq1 + q1dot) - kp1*(q1 - ref_offset1 - x28) - x30;
+   const double x31 = -kd1*(q1dot - ref_amp1*ref_freq1*trig1) - kp1*(q1 - ref_offset1 - x28) - x30;
    const double x32 = x10*(dist_on*(tau_load2 - x22*x23 - x24*x25) - x0*x16 + x12 - x13 + x15*x16 + x17*x21 + x27*x31);
    const double x33 = ctrl_g*sin_q1;
    const double x34 = plant_l1*sin_q1;
@@ -1150,16 +1313,28 @@ void exo_rhs_do_full_state_lagrangian(double t, const double * state, const exo_
    out[1] = x32*x5 + x37*x4;
    out[2] = q2dot;
    out[3] = x32*(plant_I1 + 2*x1 + x4 + x6 + x8) + x37*x5;
-   out[4] = -alpha1*x29 - alpha1*(cos_ref_freq1t*kd1*ref_amp1*ref_freq1 - kd1*q1dot - kp1*q1 + kp1*ref_amp1*sin_ref_freq1t + kp1*ref_offset1 - x30);
-   out[5] = -alpha2*x19 - alpha2*(cos_ref_freq2t*kd2*ref_amp2*ref_freq2 - kd2*q2dot - kp2*q2 + kp2*ref_amp2*sin_ref_freq2t + kp2*ref_offset2 - x20);
+   out[4] = -alpha1*x29 - alpha1*(-kd1*q1dot + kd1*ref_amp1*ref_freq1*trig1 - kp1*q1 + kp1*ref_amp1*trig0 + kp1*ref_offset1 - x30);
+   out[5] = -alpha2*x19 - alpha2*(-kd2*q2dot + kd2*ref_amp2*ref_freq2*trig3 - kp2*q2 + kp2*ref_amp2*trig2 + kp2*ref_offset2 - x20);
+}
+
+/* closed-loop state derivative, section 6.2: flatness law with DO (12), full state
+ *   state[6]: q1, q1dot, q2, q2dot, z1, z2
+ *   out[6]: dq1, dq1dot, dq2, dq2dot, dz1, dz2
+ */
+void exo_rhs_do_full_state_lagrangian(double t, const double * state, const exo_params * p, int dist_on, double * out)
+{
+   double trig[4];
+   exo_reference_trig(t, p, trig);
+   exo_rhs_do_full_state_lagrangian_ref(t, state, p, dist_on, trig, out);
 }
 
 /* state derivative, then the recorded outputs, section 6.2: flatness law with DO (12), full state
- *   state[6]: q1, q1dot, q2, q2dot, z1, z2
+ *   in[6]: q1, q1dot, q2, q2dot, z1, z2
  *   out[18]: dq1, dq1dot, dq2, dq2dot, dz1, dz2, tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo_record_do_full_state_lagrangian(double t, const double * state, const exo_params * p, int dist_on, double * out)
+void exo_record_do_full_state_lagrangian_ref(double t, const double * state, const exo_params * p, int dist_on, const double * trig, double * out)
 {
+   (void)t;
    const double plant_m1 = p->plant.m[0];
    const double plant_l1 = p->plant.l[0];
    const double plant_d1 = p->plant.d[0];
@@ -1205,14 +1380,14 @@ void exo_record_do_full_state_lagrangian(double t, const double * state, const e
    const double q2dot = state[3];
    const double z1 = state[4];
    const double z2 = state[5];
+   const double trig0 = trig[0];
+   const double trig1 = trig[1];
+   const double trig2 = trig[2];
+   const double trig3 = trig[3];
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
    const double cos_q2 = cos(q2);
-   const double sin_ref_freq1t = sin(ref_freq1*t);
-   const double cos_ref_freq1t = cos(ref_freq1*t);
-   const double sin_ref_freq2t = sin(ref_freq2*t);
-   const double cos_ref_freq2t = cos(ref_freq2*t);
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double x0 = plant_d2*plant_l1*plant_m2;
@@ -1238,16 +1413,16 @@ void exo_record_do_full_state_lagrangian(double t, const double * state, const e
    const double x20 = ctrl_l1*ctrl_m2;
    const double x21 = ctrl_d2*x20;
    const double x22 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
-   const double x23 = cos_ref_freq2t*ref_amp2*ref_freq2;
-   const double x24 = ref_amp2*sin_ref_freq2t;
+   const double x23 = ref_amp2*ref_freq2*trig3;
+   const double x24 = ref_amp2*trig2;
    const double x25 = ref_offset2 + x24;
    const double x26 = alpha2*q2dot + z2;
    const double x27 = x24*(ref_freq2*ref_freq2) + x26;
    const double x28 = -kd2*(q2dot - x23) - kp2*(q2 - x25) - x27;
    const double x29 = cos_q2*x21;
    const double x30 = -x22 - x29;
-   const double x31 = cos_ref_freq1t*ref_amp1*ref_freq1;
-   const double x32 = ref_amp1*sin_ref_freq1t;
+   const double x31 = ref_amp1*ref_freq1*trig1;
+   const double x32 = ref_amp1*trig0;
    const double x33 = ref_offset1 + x32;
    const double x34 = alpha1*q1dot + z1;
    const double x35 = x32*(ref_freq1*ref_freq1) + x34;
@@ -1266,8 +1441,8 @@ void exo_record_do_full_state_lagrangian(double t, const double * state, const e
    out[1] = x38*x5 + x4*x46;
    out[2] = q2dot;
    out[3] = x38*(plant_I1 + 2*x1 + x4 + x6 + x8) + x46*x5;
-   out[4] = -alpha1*x34 - alpha1*(cos_ref_freq1t*kd1*ref_amp1*ref_freq1 - kd1*q1dot - kp1*q1 + kp1*ref_amp1*sin_ref_freq1t + kp1*ref_offset1 - x35);
-   out[5] = -alpha2*x26 - alpha2*(cos_ref_freq2t*kd2*ref_amp2*ref_freq2 - kd2*q2dot - kp2*q2 + kp2*ref_amp2*sin_ref_freq2t + kp2*ref_offset2 - x27);
+   out[4] = -alpha1*x34 - alpha1*(-kd1*q1dot + kd1*ref_amp1*ref_freq1*trig1 - kp1*q1 + kp1*ref_amp1*trig0 + kp1*ref_offset1 - x35);
+   out[5] = -alpha2*x26 - alpha2*(-kd2*q2dot + kd2*ref_amp2*ref_freq2*trig3 - kp2*q2 + kp2*ref_amp2*trig2 + kp2*ref_offset2 - x27);
    out[6] = x45;
    out[7] = x37;
    out[8] = x40;
@@ -1282,12 +1457,24 @@ void exo_record_do_full_state_lagrangian(double t, const double * state, const e
    out[17] = x23;
 }
 
-/* closed-loop state derivative, section 6.2: flatness law with DO (12), full state
+/* state derivative, then the recorded outputs, section 6.2: flatness law with DO (12), full state
  *   state[6]: q1, q1dot, q2, q2dot, z1, z2
+ *   out[18]: dq1, dq1dot, dq2, dq2dot, dz1, dz2, tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
+ */
+void exo_record_do_full_state_lagrangian(double t, const double * state, const exo_params * p, int dist_on, double * out)
+{
+   double trig[4];
+   exo_reference_trig(t, p, trig);
+   exo_record_do_full_state_lagrangian_ref(t, state, p, dist_on, trig, out);
+}
+
+/* closed-loop state derivative, section 6.2: flatness law with DO (12), full state
+ *   in[6]: q1, q1dot, q2, q2dot, z1, z2
  *   out[6]: dq1, dq1dot, dq2, dq2dot, dz1, dz2
  */
-void exo_rhs_do_full_state_paper(double t, const double * state, const exo_params * p, int dist_on, double * out)
+void exo_rhs_do_full_state_paper_ref(double t, const double * state, const exo_params * p, int dist_on, const double * trig, double * out)
 {
+   (void)t;
    const double plant_m1 = p->plant.m[0];
    const double plant_l1 = p->plant.l[0];
    const double plant_d1 = p->plant.d[0];
@@ -1333,14 +1520,14 @@ void exo_rhs_do_full_state_paper(double t, const double * state, const exo_param
    const double q2dot = state[3];
    const double z1 = state[4];
    const double z2 = state[5];
+   const double trig0 = trig[0];
+   const double trig1 = trig[1];
+   const double trig2 = trig[2];
+   const double trig3 = trig[3];
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
    const double cos_q2 = cos(q2);
-   const double sin_ref_freq1t = sin(ref_freq1*t);
-   const double cos_ref_freq1t = cos(ref_freq1*t);
-   const double sin_ref_freq2t = sin(ref_freq2*t);
-   const double cos_ref_freq2t = cos(ref_freq2*t);
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double x0 = plant_d2*plant_l1*plant_m2;
@@ -1359,18 +1546,18 @@ void exo_rhs_do_full_state_paper(double t, const double * state, const exo_param
    const double x13 = k12*(q1 - q1dot*r12) + k22*(q2 - q2dot*r22);
    const double x14 = plant_l2*sin_q1_m_q2;
    const double x15 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
-   const double x16 = ref_amp2*sin_ref_freq2t;
+   const double x16 = ref_amp2*trig2;
    const double x17 = alpha2*q2dot + z2;
    const double x18 = x16*(ref_freq2*ref_freq2) + x17;
-   const double x19 = -kd2*(-cos_ref_freq2t*ref_amp2*ref_freq2 + q2dot) - kp2*(q2 - ref_offset2 - x16) - x18;
+   const double x19 = -kd2*(q2dot - ref_amp2*ref_freq2*trig3) - kp2*(q2 - ref_offset2 - x16) - x18;
    const double x20 = ctrl_l1*ctrl_m2;
    const double x21 = ctrl_d2*x20;
    const double x22 = cos_q2*x21;
    const double x23 = x15 + x22;
-   const double x24 = ref_amp1*sin_ref_freq1t;
+   const double x24 = ref_amp1*trig0;
    const double x25 = alpha1*q1dot + z1;
    const double x26 = x24*(ref_freq1*ref_freq1) + x25;
-   const double x27 = -kd1*(-cos_ref_freq1t*ref_amp1*ref_freq1 + q1dot) - kp1*(q1 - ref_offset1 - x24) - x26;
+   const double x27 = -kd1*(q1dot - ref_amp1*ref_freq1*trig1) - kp1*(q1 - ref_offset1 - x24) - x26;
    const double x28 = sin_q2*(q1dot*q1dot);
    const double x29 = plant_g*plant_m2;
    const double x30 = ctrl_d2*ctrl_g*ctrl_m2*sin_q1_m_q2 - plant_d2*sin_q1_m_q2*x29;
@@ -1384,16 +1571,28 @@ void exo_rhs_do_full_state_paper(double t, const double * state, const exo_param
    out[1] = x31*x5 + x36*x4;
    out[2] = q2dot;
    out[3] = x31*(plant_I1 + 2*x1 + x4 + x6 + x8) + x36*x5;
-   out[4] = -alpha1*x25 - alpha1*(cos_ref_freq1t*kd1*ref_amp1*ref_freq1 - kd1*q1dot - kp1*q1 + kp1*ref_amp1*sin_ref_freq1t + kp1*ref_offset1 - x26);
-   out[5] = -alpha2*x17 - alpha2*(cos_ref_freq2t*kd2*ref_amp2*ref_freq2 - kd2*q2dot - kp2*q2 + kp2*ref_amp2*sin_ref_freq2t + kp2*ref_offset2 - x18);
+   out[4] = -alpha1*x25 - alpha1*(-kd1*q1dot + kd1*ref_amp1*ref_freq1*trig1 - kp1*q1 + kp1*ref_amp1*trig0 + kp1*ref_offset1 - x26);
+   out[5] = -alpha2*x17 - alpha2*(-kd2*q2dot + kd2*ref_amp2*ref_freq2*trig3 - kp2*q2 + kp2*ref_amp2*trig2 + kp2*ref_offset2 - x18);
+}
+
+/* closed-loop state derivative, section 6.2: flatness law with DO (12), full state
+ *   state[6]: q1, q1dot, q2, q2dot, z1, z2
+ *   out[6]: dq1, dq1dot, dq2, dq2dot, dz1, dz2
+ */
+void exo_rhs_do_full_state_paper(double t, const double * state, const exo_params * p, int dist_on, double * out)
+{
+   double trig[4];
+   exo_reference_trig(t, p, trig);
+   exo_rhs_do_full_state_paper_ref(t, state, p, dist_on, trig, out);
 }
 
 /* state derivative, then the recorded outputs, section 6.2: flatness law with DO (12), full state
- *   state[6]: q1, q1dot, q2, q2dot, z1, z2
+ *   in[6]: q1, q1dot, q2, q2dot, z1, z2
  *   out[18]: dq1, dq1dot, dq2, dq2dot, dz1, dz2, tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo_record_do_full_state_paper(double t, const double * state, const exo_params * p, int dist_on, double * out)
+void exo_record_do_full_state_paper_ref(double t, const double * state, const exo_params * p, int dist_on, const double * trig, double * out)
 {
+   (void)t;
    const double plant_m1 = p->plant.m[0];
    const double plant_l1 = p->plant.l[0];
    const double plant_d1 = p->plant.d[0];
@@ -1439,14 +1638,14 @@ void exo_record_do_full_state_paper(double t, const double * state, const exo_pa
    const double q2dot = state[3];
    const double z1 = state[4];
    const double z2 = state[5];
+   const double trig0 = trig[0];
+   const double trig1 = trig[1];
+   const double trig2 = trig[2];
+   const double trig3 = trig[3];
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
    const double cos_q2 = cos(q2);
-   const double sin_ref_freq1t = sin(ref_freq1*t);
-   const double cos_ref_freq1t = cos(ref_freq1*t);
-   const double sin_ref_freq2t = sin(ref_freq2*t);
-   const double cos_ref_freq2t = cos(ref_freq2*t);
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double x0 = plant_d2*plant_l1*plant_m2;
@@ -1472,16 +1671,16 @@ void exo_record_do_full_state_paper(double t, const double * state, const exo_pa
    const double x20 = ctrl_l1*ctrl_m2;
    const double x21 = ctrl_d2*x20;
    const double x22 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
-   const double x23 = cos_ref_freq2t*ref_amp2*ref_freq2;
-   const double x24 = ref_amp2*sin_ref_freq2t;
+   const double x23 = ref_amp2*ref_freq2*trig3;
+   const double x24 = ref_amp2*trig2;
    const double x25 = ref_offset2 + x24;
    const double x26 = alpha2*q2dot + z2;
    const double x27 = x24*(ref_freq2*ref_freq2) + x26;
    const double x28 = -kd2*(q2dot - x23) - kp2*(q2 - x25) - x27;
    const double x29 = cos_q2*x21;
    const double x30 = x22 + x29;
-   const double x31 = cos_ref_freq1t*ref_amp1*ref_freq1;
-   const double x32 = ref_amp1*sin_ref_freq1t;
+   const double x31 = ref_amp1*ref_freq1*trig1;
+   const double x32 = ref_amp1*trig0;
    const double x33 = ref_offset1 + x32;
    const double x34 = alpha1*q1dot + z1;
    const double x35 = x32*(ref_freq1*ref_freq1) + x34;
@@ -1500,8 +1699,8 @@ void exo_record_do_full_state_paper(double t, const double * state, const exo_pa
    out[1] = x38*x5 + x4*x46;
    out[2] = q2dot;
    out[3] = x38*(plant_I1 + 2*x1 + x4 + x6 + x8) + x46*x5;
-   out[4] = -alpha1*x34 - alpha1*(cos_ref_freq1t*kd1*ref_amp1*ref_freq1 - kd1*q1dot - kp1*q1 + kp1*ref_amp1*sin_ref_freq1t + kp1*ref_offset1 - x35);
-   out[5] = -alpha2*x26 - alpha2*(cos_ref_freq2t*kd2*ref_amp2*ref_freq2 - kd2*q2dot - kp2*q2 + kp2*ref_amp2*sin_ref_freq2t + kp2*ref_offset2 - x27);
+   out[4] = -alpha1*x34 - alpha1*(-kd1*q1dot + kd1*ref_amp1*ref_freq1*trig1 - kp1*q1 + kp1*ref_amp1*trig0 + kp1*ref_offset1 - x35);
+   out[5] = -alpha2*x26 - alpha2*(-kd2*q2dot + kd2*ref_amp2*ref_freq2*trig3 - kp2*q2 + kp2*ref_amp2*trig2 + kp2*ref_offset2 - x27);
    out[6] = x45;
    out[7] = x37;
    out[8] = x40;
@@ -1516,12 +1715,24 @@ void exo_record_do_full_state_paper(double t, const double * state, const exo_pa
    out[17] = x23;
 }
 
+/* state derivative, then the recorded outputs, section 6.2: flatness law with DO (12), full state
+ *   state[6]: q1, q1dot, q2, q2dot, z1, z2
+ *   out[18]: dq1, dq1dot, dq2, dq2dot, dz1, dz2, tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
+ */
+void exo_record_do_full_state_paper(double t, const double * state, const exo_params * p, int dist_on, double * out)
+{
+   double trig[4];
+   exo_reference_trig(t, p, trig);
+   exo_record_do_full_state_paper_ref(t, state, p, dist_on, trig, out);
+}
+
 /* closed-loop state derivative, section 6.3: HGO (27) -> DO (12) -> flatness law (28-29)
- *   state[10]: q1, q1dot, q2, q2dot, qhat1, what1, qhat2, what2, z1, z2
+ *   in[10]: q1, q1dot, q2, q2dot, qhat1, what1, qhat2, what2, z1, z2
  *   out[10]: dq1, dq1dot, dq2, dq2dot, dqhat1, dwhat1, dqhat2, dwhat2, dz1, dz2
  */
-void exo_rhs_hgo_do_lagrangian(double t, const double * state, const exo_params * p, int dist_on, double * out)
+void exo_rhs_hgo_do_lagrangian_ref(double t, const double * state, const exo_params * p, int dist_on, const double * trig, double * out)
 {
+   (void)t;
    const double plant_m1 = p->plant.m[0];
    const double plant_l1 = p->plant.l[0];
    const double plant_d1 = p->plant.d[0];
@@ -1574,6 +1785,10 @@ void exo_rhs_hgo_do_lagrangian(double t, const double * state, const exo_params 
    const double what2 = state[7];
    const double z1 = state[8];
    const double z2 = state[9];
+   const double trig0 = trig[0];
+   const double trig1 = trig[1];
+   const double trig2 = trig[2];
+   const double trig3 = trig[3];
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
@@ -1582,10 +1797,6 @@ void exo_rhs_hgo_do_lagrangian(double t, const double * state, const exo_params 
    const double cos_qhat1 = cos(qhat1);
    const double sin_qhat2 = sin(qhat2);
    const double cos_qhat2 = cos(qhat2);
-   const double sin_ref_freq1t = sin(ref_freq1*t);
-   const double cos_ref_freq1t = cos(ref_freq1*t);
-   const double sin_ref_freq2t = sin(ref_freq2*t);
-   const double cos_ref_freq2t = cos(ref_freq2*t);
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double sin_qhat1_m_qhat2 = -cos_qhat1*sin_qhat2 + cos_qhat2*sin_qhat1;
@@ -1610,10 +1821,10 @@ void exo_rhs_hgo_do_lagrangian(double t, const double * state, const exo_params 
    const double x18 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
    const double x19 = -what2;
    const double x20 = -qhat2;
-   const double x21 = ref_amp2*sin_ref_freq2t;
+   const double x21 = ref_amp2*trig2;
    const double x22 = alpha2*what2 + z2;
    const double x23 = x21*(ref_freq2*ref_freq2) + x22;
-   const double x24 = -kd2*(-cos_ref_freq2t*ref_amp2*ref_freq2 - x19) - kp2*(-ref_offset2 - x20 - x21) - x23;
+   const double x24 = -kd2*(-ref_amp2*ref_freq2*trig3 - x19) - kp2*(-ref_offset2 - x20 - x21) - x23;
    const double x25 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
    const double x26 = cos_q1_m_q2*plant_l2;
    const double x27 = k12*(q1 - q1dot*r12) + k22*(q2 - q2dot*r22);
@@ -1622,18 +1833,18 @@ void exo_rhs_hgo_do_lagrangian(double t, const double * state, const exo_params 
    const double x30 = -x18 - x29;
    const double x31 = -what1;
    const double x32 = -qhat1;
-   const double x33 = ref_amp1*sin_ref_freq1t;
+   const double x33 = ref_amp1*trig0;
    const double x34 = alpha1*what1 + z1;
    const double x35 = x33*(ref_freq1*ref_freq1) + x34;
-   const double x36 = -kd1*(-cos_ref_freq1t*ref_amp1*ref_freq1 - x31) - kp1*(-ref_offset1 - x32 - x33) - x35;
+   const double x36 = -kd1*(-ref_amp1*ref_freq1*trig1 - x31) - kp1*(-ref_offset1 - x32 - x33) - x35;
    const double x37 = x10*(dist_on*(tau_load2 - x25*x26 - x27*x28) + x12 - x13 + x16*(what1*what1) - x17*q1dot*q1dot + x18*x24 + x30*x36);
    const double x38 = ctrl_g*sin_qhat1;
    const double x39 = plant_l1*sin_q1;
    const double x40 = x10*(ctrl_d1*ctrl_m1*x38 + dist_on*(tau_load1 + x25*(cos_q1*plant_l1 + x26) + x27*(x28 + x39)) - plant_d1*plant_g*plant_m1*sin_q1 + 2*q1dot*q2dot*x17 - 2*what1*what2*x16 - x11*x39 - x12 + x13 + x14*x38 + x16*(what2*what2) - x17*q2dot*q2dot + x24*x30 + x36*(ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + x18 + 2*x29));
    const double x41 = -q1 - x32;
-   const double x42 = -cos_ref_freq1t*kd1*ref_amp1*ref_freq1 + kd1*what1 + kp1*qhat1 - kp1*ref_amp1*sin_ref_freq1t - kp1*ref_offset1 + x35;
+   const double x42 = -kd1*ref_amp1*ref_freq1*trig1 + kd1*what1 + kp1*qhat1 - kp1*ref_amp1*trig0 - kp1*ref_offset1 + x35;
    const double x43 = -q2 - x20;
-   const double x44 = -cos_ref_freq2t*kd2*ref_amp2*ref_freq2 + kd2*what2 + kp2*qhat2 - kp2*ref_amp2*sin_ref_freq2t - kp2*ref_offset2 + x23;
+   const double x44 = -kd2*ref_amp2*ref_freq2*trig3 + kd2*what2 + kp2*qhat2 - kp2*ref_amp2*trig2 - kp2*ref_offset2 + x23;
    out[0] = q1dot;
    out[1] = x37*x5 + x4*x40;
    out[2] = q2dot;
@@ -1646,12 +1857,24 @@ void exo_rhs_hgo_do_lagrangian(double t, const double * state, const exo_params 
    out[9] = -alpha2*x22 + alpha2*x44;
 }
 
-/* state derivative, then the recorded outputs, section 6.3: HGO (27) -> DO (12) -> flatness law (28-29)
+/* closed-loop state derivative, section 6.3: HGO (27) -> DO (12) -> flatness law (28-29)
  *   state[10]: q1, q1dot, q2, q2dot, qhat1, what1, qhat2, what2, z1, z2
+ *   out[10]: dq1, dq1dot, dq2, dq2dot, dqhat1, dwhat1, dqhat2, dwhat2, dz1, dz2
+ */
+void exo_rhs_hgo_do_lagrangian(double t, const double * state, const exo_params * p, int dist_on, double * out)
+{
+   double trig[4];
+   exo_reference_trig(t, p, trig);
+   exo_rhs_hgo_do_lagrangian_ref(t, state, p, dist_on, trig, out);
+}
+
+/* state derivative, then the recorded outputs, section 6.3: HGO (27) -> DO (12) -> flatness law (28-29)
+ *   in[10]: q1, q1dot, q2, q2dot, qhat1, what1, qhat2, what2, z1, z2
  *   out[22]: dq1, dq1dot, dq2, dq2dot, dqhat1, dwhat1, dqhat2, dwhat2, dz1, dz2, tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo_record_hgo_do_lagrangian(double t, const double * state, const exo_params * p, int dist_on, double * out)
+void exo_record_hgo_do_lagrangian_ref(double t, const double * state, const exo_params * p, int dist_on, const double * trig, double * out)
 {
+   (void)t;
    const double plant_m1 = p->plant.m[0];
    const double plant_l1 = p->plant.l[0];
    const double plant_d1 = p->plant.d[0];
@@ -1704,6 +1927,10 @@ void exo_record_hgo_do_lagrangian(double t, const double * state, const exo_para
    const double what2 = state[7];
    const double z1 = state[8];
    const double z2 = state[9];
+   const double trig0 = trig[0];
+   const double trig1 = trig[1];
+   const double trig2 = trig[2];
+   const double trig3 = trig[3];
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
@@ -1712,10 +1939,6 @@ void exo_record_hgo_do_lagrangian(double t, const double * state, const exo_para
    const double cos_qhat1 = cos(qhat1);
    const double sin_qhat2 = sin(qhat2);
    const double cos_qhat2 = cos(qhat2);
-   const double sin_ref_freq1t = sin(ref_freq1*t);
-   const double cos_ref_freq1t = cos(ref_freq1*t);
-   const double sin_ref_freq2t = sin(ref_freq2*t);
-   const double cos_ref_freq2t = cos(ref_freq2*t);
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double sin_qhat1_m_qhat2 = -cos_qhat1*sin_qhat2 + cos_qhat2*sin_qhat1;
@@ -1744,9 +1967,9 @@ void exo_record_hgo_do_lagrangian(double t, const double * state, const exo_para
    const double x22 = sin_qhat2*x21;
    const double x23 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
    const double x24 = -what2;
-   const double x25 = cos_ref_freq2t*ref_amp2*ref_freq2;
+   const double x25 = ref_amp2*ref_freq2*trig3;
    const double x26 = -qhat2;
-   const double x27 = ref_amp2*sin_ref_freq2t;
+   const double x27 = ref_amp2*trig2;
    const double x28 = ref_offset2 + x27;
    const double x29 = alpha2*what2 + z2;
    const double x30 = x27*(ref_freq2*ref_freq2) + x29;
@@ -1754,9 +1977,9 @@ void exo_record_hgo_do_lagrangian(double t, const double * state, const exo_para
    const double x32 = cos_qhat2*x21;
    const double x33 = -x23 - x32;
    const double x34 = -what1;
-   const double x35 = cos_ref_freq1t*ref_amp1*ref_freq1;
+   const double x35 = ref_amp1*ref_freq1*trig1;
    const double x36 = -qhat1;
-   const double x37 = ref_amp1*sin_ref_freq1t;
+   const double x37 = ref_amp1*trig0;
    const double x38 = ref_offset1 + x37;
    const double x39 = alpha1*what1 + z1;
    const double x40 = x37*(ref_freq1*ref_freq1) + x39;
@@ -1770,9 +1993,9 @@ void exo_record_hgo_do_lagrangian(double t, const double * state, const exo_para
    const double x48 = ctrl_d1*ctrl_m1*x46 - 2*what1*what2*x22 + x19 + x20*x46 + x22*(what2*what2) + x31*x33 + x41*x47;
    const double x49 = x10*(-plant_d1*plant_g*plant_m1*sin_q1 + 2*q1dot*q2dot*x18 - x16*x44 - x17 - x18*q2dot*q2dot + x45 + x48);
    const double x50 = -q1 - x36;
-   const double x51 = -cos_ref_freq1t*kd1*ref_amp1*ref_freq1 + kd1*what1 + kp1*qhat1 - kp1*ref_amp1*sin_ref_freq1t - kp1*ref_offset1 + x40;
+   const double x51 = -kd1*ref_amp1*ref_freq1*trig1 + kd1*what1 + kp1*qhat1 - kp1*ref_amp1*trig0 - kp1*ref_offset1 + x40;
    const double x52 = -q2 - x26;
-   const double x53 = -cos_ref_freq2t*kd2*ref_amp2*ref_freq2 + kd2*what2 + kp2*qhat2 - kp2*ref_amp2*sin_ref_freq2t - kp2*ref_offset2 + x30;
+   const double x53 = -kd2*ref_amp2*ref_freq2*trig3 + kd2*what2 + kp2*qhat2 - kp2*ref_amp2*trig2 - kp2*ref_offset2 + x30;
    out[0] = q1dot;
    out[1] = x4*x49 + x43*x5;
    out[2] = q2dot;
@@ -1797,12 +2020,24 @@ void exo_record_hgo_do_lagrangian(double t, const double * state, const exo_para
    out[21] = x25;
 }
 
-/* closed-loop state derivative, section 6.3: HGO (27) -> DO (12) -> flatness law (28-29)
+/* state derivative, then the recorded outputs, section 6.3: HGO (27) -> DO (12) -> flatness law (28-29)
  *   state[10]: q1, q1dot, q2, q2dot, qhat1, what1, qhat2, what2, z1, z2
+ *   out[22]: dq1, dq1dot, dq2, dq2dot, dqhat1, dwhat1, dqhat2, dwhat2, dz1, dz2, tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
+ */
+void exo_record_hgo_do_lagrangian(double t, const double * state, const exo_params * p, int dist_on, double * out)
+{
+   double trig[4];
+   exo_reference_trig(t, p, trig);
+   exo_record_hgo_do_lagrangian_ref(t, state, p, dist_on, trig, out);
+}
+
+/* closed-loop state derivative, section 6.3: HGO (27) -> DO (12) -> flatness law (28-29)
+ *   in[10]: q1, q1dot, q2, q2dot, qhat1, what1, qhat2, what2, z1, z2
  *   out[10]: dq1, dq1dot, dq2, dq2dot, dqhat1, dwhat1, dqhat2, dwhat2, dz1, dz2
  */
-void exo_rhs_hgo_do_paper(double t, const double * state, const exo_params * p, int dist_on, double * out)
+void exo_rhs_hgo_do_paper_ref(double t, const double * state, const exo_params * p, int dist_on, const double * trig, double * out)
 {
+   (void)t;
    const double plant_m1 = p->plant.m[0];
    const double plant_l1 = p->plant.l[0];
    const double plant_d1 = p->plant.d[0];
@@ -1855,6 +2090,10 @@ void exo_rhs_hgo_do_paper(double t, const double * state, const exo_params * p, 
    const double what2 = state[7];
    const double z1 = state[8];
    const double z2 = state[9];
+   const double trig0 = trig[0];
+   const double trig1 = trig[1];
+   const double trig2 = trig[2];
+   const double trig3 = trig[3];
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
@@ -1863,10 +2102,6 @@ void exo_rhs_hgo_do_paper(double t, const double * state, const exo_params * p, 
    const double cos_qhat1 = cos(qhat1);
    const double sin_qhat2 = sin(qhat2);
    const double cos_qhat2 = cos(qhat2);
-   const double sin_ref_freq1t = sin(ref_freq1*t);
-   const double cos_ref_freq1t = cos(ref_freq1*t);
-   const double sin_ref_freq2t = sin(ref_freq2*t);
-   const double cos_ref_freq2t = cos(ref_freq2*t);
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double sin_qhat1_m_qhat2 = -cos_qhat1*sin_qhat2 + cos_qhat2*sin_qhat1;
@@ -1888,20 +2123,20 @@ void exo_rhs_hgo_do_paper(double t, const double * state, const exo_params * p, 
    const double x15 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
    const double x16 = -what2;
    const double x17 = -qhat2;
-   const double x18 = ref_amp2*sin_ref_freq2t;
+   const double x18 = ref_amp2*trig2;
    const double x19 = alpha2*what2 + z2;
    const double x20 = x18*(ref_freq2*ref_freq2) + x19;
-   const double x21 = -kd2*(-cos_ref_freq2t*ref_amp2*ref_freq2 - x16) - kp2*(-ref_offset2 - x17 - x18) - x20;
+   const double x21 = -kd2*(-ref_amp2*ref_freq2*trig3 - x16) - kp2*(-ref_offset2 - x17 - x18) - x20;
    const double x22 = ctrl_l1*ctrl_m2;
    const double x23 = ctrl_d2*x22;
    const double x24 = cos_qhat2*x23;
    const double x25 = x15 + x24;
    const double x26 = -what1;
    const double x27 = -qhat1;
-   const double x28 = ref_amp1*sin_ref_freq1t;
+   const double x28 = ref_amp1*trig0;
    const double x29 = alpha1*what1 + z1;
    const double x30 = x28*(ref_freq1*ref_freq1) + x29;
-   const double x31 = -kd1*(-cos_ref_freq1t*ref_amp1*ref_freq1 - x26) - kp1*(-ref_offset1 - x27 - x28) - x30;
+   const double x31 = -kd1*(-ref_amp1*ref_freq1*trig1 - x26) - kp1*(-ref_offset1 - x27 - x28) - x30;
    const double x32 = sin_qhat2*x23;
    const double x33 = sin_q2*x0;
    const double x34 = plant_g*plant_m2;
@@ -1911,9 +2146,9 @@ void exo_rhs_hgo_do_paper(double t, const double * state, const exo_params * p, 
    const double x38 = ctrl_g*sin_qhat1;
    const double x39 = x10*(ctrl_d1*ctrl_m1*x38 + dist_on*(tau_load1 + x11*(cos_q1*plant_l1 + x12) + x13*(x14 + x37)) - plant_d1*plant_g*plant_m1*sin_q1 + 2*q1dot*q2dot*x33 - 2*what1*what2*x32 + x21*x25 + x22*x38 + x31*(ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + x15 + 2*x24) + x32*(what2*what2) - x33*q2dot*q2dot - x34*x37 + x35);
    const double x40 = -q1 - x27;
-   const double x41 = -cos_ref_freq1t*kd1*ref_amp1*ref_freq1 + kd1*what1 + kp1*qhat1 - kp1*ref_amp1*sin_ref_freq1t - kp1*ref_offset1 + x30;
+   const double x41 = -kd1*ref_amp1*ref_freq1*trig1 + kd1*what1 + kp1*qhat1 - kp1*ref_amp1*trig0 - kp1*ref_offset1 + x30;
    const double x42 = -q2 - x17;
-   const double x43 = -cos_ref_freq2t*kd2*ref_amp2*ref_freq2 + kd2*what2 + kp2*qhat2 - kp2*ref_amp2*sin_ref_freq2t - kp2*ref_offset2 + x20;
+   const double x43 = -kd2*ref_amp2*ref_freq2*trig3 + kd2*what2 + kp2*qhat2 - kp2*ref_amp2*trig2 - kp2*ref_offset2 + x20;
    out[0] = q1dot;
    out[1] = x36*x5 + x39*x4;
    out[2] = q2dot;
@@ -1926,12 +2161,24 @@ void exo_rhs_hgo_do_paper(double t, const double * state, const exo_params * p, 
    out[9] = -alpha2*x19 + alpha2*x43;
 }
 
-/* state derivative, then the recorded outputs, section 6.3: HGO (27) -> DO (12) -> flatness law (28-29)
+/* closed-loop state derivative, section 6.3: HGO (27) -> DO (12) -> flatness law (28-29)
  *   state[10]: q1, q1dot, q2, q2dot, qhat1, what1, qhat2, what2, z1, z2
+ *   out[10]: dq1, dq1dot, dq2, dq2dot, dqhat1, dwhat1, dqhat2, dwhat2, dz1, dz2
+ */
+void exo_rhs_hgo_do_paper(double t, const double * state, const exo_params * p, int dist_on, double * out)
+{
+   double trig[4];
+   exo_reference_trig(t, p, trig);
+   exo_rhs_hgo_do_paper_ref(t, state, p, dist_on, trig, out);
+}
+
+/* state derivative, then the recorded outputs, section 6.3: HGO (27) -> DO (12) -> flatness law (28-29)
+ *   in[10]: q1, q1dot, q2, q2dot, qhat1, what1, qhat2, what2, z1, z2
  *   out[22]: dq1, dq1dot, dq2, dq2dot, dqhat1, dwhat1, dqhat2, dwhat2, dz1, dz2, tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo_record_hgo_do_paper(double t, const double * state, const exo_params * p, int dist_on, double * out)
+void exo_record_hgo_do_paper_ref(double t, const double * state, const exo_params * p, int dist_on, const double * trig, double * out)
 {
+   (void)t;
    const double plant_m1 = p->plant.m[0];
    const double plant_l1 = p->plant.l[0];
    const double plant_d1 = p->plant.d[0];
@@ -1984,6 +2231,10 @@ void exo_record_hgo_do_paper(double t, const double * state, const exo_params * 
    const double what2 = state[7];
    const double z1 = state[8];
    const double z2 = state[9];
+   const double trig0 = trig[0];
+   const double trig1 = trig[1];
+   const double trig2 = trig[2];
+   const double trig3 = trig[3];
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
@@ -1992,10 +2243,6 @@ void exo_record_hgo_do_paper(double t, const double * state, const exo_params * 
    const double cos_qhat1 = cos(qhat1);
    const double sin_qhat2 = sin(qhat2);
    const double cos_qhat2 = cos(qhat2);
-   const double sin_ref_freq1t = sin(ref_freq1*t);
-   const double cos_ref_freq1t = cos(ref_freq1*t);
-   const double sin_ref_freq2t = sin(ref_freq2*t);
-   const double cos_ref_freq2t = cos(ref_freq2*t);
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double sin_qhat1_m_qhat2 = -cos_qhat1*sin_qhat2 + cos_qhat2*sin_qhat1;
@@ -2024,9 +2271,9 @@ void exo_record_hgo_do_paper(double t, const double * state, const exo_params * 
    const double x22 = sin_qhat2*x21;
    const double x23 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
    const double x24 = -what2;
-   const double x25 = cos_ref_freq2t*ref_amp2*ref_freq2;
+   const double x25 = ref_amp2*ref_freq2*trig3;
    const double x26 = -qhat2;
-   const double x27 = ref_amp2*sin_ref_freq2t;
+   const double x27 = ref_amp2*trig2;
    const double x28 = ref_offset2 + x27;
    const double x29 = alpha2*what2 + z2;
    const double x30 = x27*(ref_freq2*ref_freq2) + x29;
@@ -2034,9 +2281,9 @@ void exo_record_hgo_do_paper(double t, const double * state, const exo_params * 
    const double x32 = cos_qhat2*x21;
    const double x33 = x23 + x32;
    const double x34 = -what1;
-   const double x35 = cos_ref_freq1t*ref_amp1*ref_freq1;
+   const double x35 = ref_amp1*ref_freq1*trig1;
    const double x36 = -qhat1;
-   const double x37 = ref_amp1*sin_ref_freq1t;
+   const double x37 = ref_amp1*trig0;
    const double x38 = ref_offset1 + x37;
    const double x39 = alpha1*what1 + z1;
    const double x40 = x37*(ref_freq1*ref_freq1) + x39;
@@ -2050,9 +2297,9 @@ void exo_record_hgo_do_paper(double t, const double * state, const exo_params * 
    const double x48 = ctrl_d1*ctrl_m1*x46 - 2*what1*what2*x22 + x19 + x20*x46 + x22*(what2*what2) + x31*x33 + x41*x47;
    const double x49 = x10*(-plant_d1*plant_g*plant_m1*sin_q1 + 2*q1dot*q2dot*x18 - x16*x44 + x17 - x18*q2dot*q2dot + x45 + x48);
    const double x50 = -q1 - x36;
-   const double x51 = -cos_ref_freq1t*kd1*ref_amp1*ref_freq1 + kd1*what1 + kp1*qhat1 - kp1*ref_amp1*sin_ref_freq1t - kp1*ref_offset1 + x40;
+   const double x51 = -kd1*ref_amp1*ref_freq1*trig1 + kd1*what1 + kp1*qhat1 - kp1*ref_amp1*trig0 - kp1*ref_offset1 + x40;
    const double x52 = -q2 - x26;
-   const double x53 = -cos_ref_freq2t*kd2*ref_amp2*ref_freq2 + kd2*what2 + kp2*qhat2 - kp2*ref_amp2*sin_ref_freq2t - kp2*ref_offset2 + x30;
+   const double x53 = -kd2*ref_amp2*ref_freq2*trig3 + kd2*what2 + kp2*qhat2 - kp2*ref_amp2*trig2 - kp2*ref_offset2 + x30;
    out[0] = q1dot;
    out[1] = x4*x49 + x43*x5;
    out[2] = q2dot;
@@ -2077,12 +2324,24 @@ void exo_record_hgo_do_paper(double t, const double * state, const exo_params * 
    out[21] = x25;
 }
 
+/* state derivative, then the recorded outputs, section 6.3: HGO (27) -> DO (12) -> flatness law (28-29)
+ *   state[10]: q1, q1dot, q2, q2dot, qhat1, what1, qhat2, what2, z1, z2
+ *   out[22]: dq1, dq1dot, dq2, dq2dot, dqhat1, dwhat1, dqhat2, dwhat2, dz1, dz2, tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
+ */
+void exo_record_hgo_do_paper(double t, const double * state, const exo_params * p, int dist_on, double * out)
+{
+   double trig[4];
+   exo_reference_trig(t, p, trig);
+   exo_record_hgo_do_paper_ref(t, state, p, dist_on, trig, out);
+}
+
 /* closed-loop state derivative, beyond the paper: momentum DO, full state
- *   state[6]: q1, q1dot, q2, q2dot, xi1, xi2
+ *   in[6]: q1, q1dot, q2, q2dot, xi1, xi2
  *   out[6]: dq1, dq1dot, dq2, dq2dot, dxi1, dxi2
  */
-void exo_rhs_do_full_state_momentum_lagrangian(double t, const double * state, const exo_params * p, int dist_on, double * out)
+void exo_rhs_do_full_state_momentum_lagrangian_ref(double t, const double * state, const exo_params * p, int dist_on, const double * trig, double * out)
 {
+   (void)t;
    const double plant_m1 = p->plant.m[0];
    const double plant_l1 = p->plant.l[0];
    const double plant_d1 = p->plant.d[0];
@@ -2128,14 +2387,14 @@ void exo_rhs_do_full_state_momentum_lagrangian(double t, const double * state, c
    const double q2dot = state[3];
    const double xi1 = state[4];
    const double xi2 = state[5];
+   const double trig0 = trig[0];
+   const double trig1 = trig[1];
+   const double trig2 = trig[2];
+   const double trig3 = trig[3];
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
    const double cos_q2 = cos(q2);
-   const double sin_ref_freq1t = sin(ref_freq1*t);
-   const double cos_ref_freq1t = cos(ref_freq1*t);
-   const double sin_ref_freq2t = sin(ref_freq2*t);
-   const double cos_ref_freq2t = cos(ref_freq2*t);
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double x0 = plant_d2*plant_l1*plant_m2;
@@ -2162,10 +2421,10 @@ void exo_rhs_do_full_state_momentum_lagrangian(double t, const double * state, c
    const double x21 = plant_d2*sin_q1_m_q2*x20;
    const double x22 = ctrl_d2*ctrl_g*ctrl_m2*sin_q1_m_q2;
    const double x23 = sin_q2*(q1dot*q1dot);
-   const double x24 = ref_amp2*sin_ref_freq2t;
-   const double x25 = -kd2*(-cos_ref_freq2t*ref_amp2*ref_freq2 + q2dot) - kp2*(q2 - ref_offset2 - x24) - x24*ref_freq2*ref_freq2;
-   const double x26 = ref_amp1*sin_ref_freq1t;
-   const double x27 = -kd1*(-cos_ref_freq1t*ref_amp1*ref_freq1 + q1dot) - kp1*(q1 - ref_offset1 - x26) - x26*ref_freq1*ref_freq1;
+   const double x24 = ref_amp2*trig2;
+   const double x25 = -kd2*(q2dot - ref_amp2*ref_freq2*trig3) - kp2*(q2 - ref_offset2 - x24) - x24*ref_freq2*ref_freq2;
+   const double x26 = ref_amp1*trig0;
+   const double x27 = -kd1*(q1dot - ref_amp1*ref_freq1*trig1) - kp1*(q1 - ref_offset1 - x26) - x26*ref_freq1*ref_freq1;
    const double x28 = x15*x25 + x17*x23 + x19*x27;
    const double x29 = x10*(-alpha2*(q1dot*x19 + q2dot*x15 - xi2) + dist_on*(tau_load2 - x11*x12 - x13*x14) - x0*x23 + x21 - x22 + x28);
    const double x30 = plant_l1*sin_q1;
@@ -2184,12 +2443,24 @@ void exo_rhs_do_full_state_momentum_lagrangian(double t, const double * state, c
    out[5] = q1dot*(ctrl_d2*ctrl_l1*ctrl_m2*q2dot*sin_q2 - q1dot*x35) + x28;
 }
 
-/* state derivative, then the recorded outputs, beyond the paper: momentum DO, full state
+/* closed-loop state derivative, beyond the paper: momentum DO, full state
  *   state[6]: q1, q1dot, q2, q2dot, xi1, xi2
+ *   out[6]: dq1, dq1dot, dq2, dq2dot, dxi1, dxi2
+ */
+void exo_rhs_do_full_state_momentum_lagrangian(double t, const double * state, const exo_params * p, int dist_on, double * out)
+{
+   double trig[4];
+   exo_reference_trig(t, p, trig);
+   exo_rhs_do_full_state_momentum_lagrangian_ref(t, state, p, dist_on, trig, out);
+}
+
+/* state derivative, then the recorded outputs, beyond the paper: momentum DO, full state
+ *   in[6]: q1, q1dot, q2, q2dot, xi1, xi2
  *   out[18]: dq1, dq1dot, dq2, dq2dot, dxi1, dxi2, tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo_record_do_full_state_momentum_lagrangian(double t, const double * state, const exo_params * p, int dist_on, double * out)
+void exo_record_do_full_state_momentum_lagrangian_ref(double t, const double * state, const exo_params * p, int dist_on, const double * trig, double * out)
 {
+   (void)t;
    const double plant_m1 = p->plant.m[0];
    const double plant_l1 = p->plant.l[0];
    const double plant_d1 = p->plant.d[0];
@@ -2235,14 +2506,14 @@ void exo_record_do_full_state_momentum_lagrangian(double t, const double * state
    const double q2dot = state[3];
    const double xi1 = state[4];
    const double xi2 = state[5];
+   const double trig0 = trig[0];
+   const double trig1 = trig[1];
+   const double trig2 = trig[2];
+   const double trig3 = trig[3];
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
    const double cos_q2 = cos(q2);
-   const double sin_ref_freq1t = sin(ref_freq1*t);
-   const double cos_ref_freq1t = cos(ref_freq1*t);
-   const double sin_ref_freq2t = sin(ref_freq2*t);
-   const double cos_ref_freq2t = cos(ref_freq2*t);
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double x0 = plant_d2*plant_l1*plant_m2;
@@ -2275,12 +2546,12 @@ void exo_record_do_full_state_momentum_lagrangian(double t, const double * state
    const double x27 = -x26;
    const double x28 = alpha2*(q1dot*x27 + q2dot*x22 - xi2);
    const double x29 = ctrl_d2*ctrl_g*ctrl_m2*sin_q1_m_q2;
-   const double x30 = ref_amp2*sin_ref_freq2t;
-   const double x31 = cos_ref_freq2t*ref_amp2*ref_freq2;
+   const double x30 = ref_amp2*trig2;
+   const double x31 = ref_amp2*ref_freq2*trig3;
    const double x32 = ref_offset2 + x30;
    const double x33 = -kd2*(q2dot - x31) - kp2*(q2 - x32) - x30*ref_freq2*ref_freq2;
-   const double x34 = ref_amp1*sin_ref_freq1t;
-   const double x35 = cos_ref_freq1t*ref_amp1*ref_freq1;
+   const double x34 = ref_amp1*trig0;
+   const double x35 = ref_amp1*ref_freq1*trig1;
    const double x36 = ref_offset1 + x34;
    const double x37 = -kd1*(q1dot - x35) - kp1*(q1 - x36) - x34*ref_freq1*ref_freq1;
    const double x38 = x19*x24 + x22*x33 + x27*x37;
@@ -2324,12 +2595,24 @@ void exo_record_do_full_state_momentum_lagrangian(double t, const double * state
    out[17] = x31;
 }
 
-/* closed-loop state derivative, beyond the paper: momentum DO, full state
+/* state derivative, then the recorded outputs, beyond the paper: momentum DO, full state
  *   state[6]: q1, q1dot, q2, q2dot, xi1, xi2
+ *   out[18]: dq1, dq1dot, dq2, dq2dot, dxi1, dxi2, tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
+ */
+void exo_record_do_full_state_momentum_lagrangian(double t, const double * state, const exo_params * p, int dist_on, double * out)
+{
+   double trig[4];
+   exo_reference_trig(t, p, trig);
+   exo_record_do_full_state_momentum_lagrangian_ref(t, state, p, dist_on, trig, out);
+}
+
+/* closed-loop state derivative, beyond the paper: momentum DO, full state
+ *   in[6]: q1, q1dot, q2, q2dot, xi1, xi2
  *   out[6]: dq1, dq1dot, dq2, dq2dot, dxi1, dxi2
  */
-void exo_rhs_do_full_state_momentum_paper(double t, const double * state, const exo_params * p, int dist_on, double * out)
+void exo_rhs_do_full_state_momentum_paper_ref(double t, const double * state, const exo_params * p, int dist_on, const double * trig, double * out)
 {
+   (void)t;
    const double plant_m1 = p->plant.m[0];
    const double plant_l1 = p->plant.l[0];
    const double plant_d1 = p->plant.d[0];
@@ -2375,14 +2658,14 @@ void exo_rhs_do_full_state_momentum_paper(double t, const double * state, const 
    const double q2dot = state[3];
    const double xi1 = state[4];
    const double xi2 = state[5];
+   const double trig0 = trig[0];
+   const double trig1 = trig[1];
+   const double trig2 = trig[2];
+   const double trig3 = trig[3];
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
    const double cos_q2 = cos(q2);
-   const double sin_ref_freq1t = sin(ref_freq1*t);
-   const double cos_ref_freq1t = cos(ref_freq1*t);
-   const double sin_ref_freq2t = sin(ref_freq2*t);
-   const double cos_ref_freq2t = cos(ref_freq2*t);
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double x0 = plant_d2*plant_l1*plant_m2;
@@ -2406,10 +2689,10 @@ void exo_rhs_do_full_state_momentum_paper(double t, const double * state, const 
    const double x18 = cos_q2*x17;
    const double x19 = x15 + x18;
    const double x20 = sin_q2*(q1dot*q1dot);
-   const double x21 = ref_amp2*sin_ref_freq2t;
-   const double x22 = -kd2*(-cos_ref_freq2t*ref_amp2*ref_freq2 + q2dot) - kp2*(q2 - ref_offset2 - x21) - x21*ref_freq2*ref_freq2;
-   const double x23 = ref_amp1*sin_ref_freq1t;
-   const double x24 = -kd1*(-cos_ref_freq1t*ref_amp1*ref_freq1 + q1dot) - kp1*(q1 - ref_offset1 - x23) - x23*ref_freq1*ref_freq1;
+   const double x21 = ref_amp2*trig2;
+   const double x22 = -kd2*(q2dot - ref_amp2*ref_freq2*trig3) - kp2*(q2 - ref_offset2 - x21) - x21*ref_freq2*ref_freq2;
+   const double x23 = ref_amp1*trig0;
+   const double x24 = -kd1*(q1dot - ref_amp1*ref_freq1*trig1) - kp1*(q1 - ref_offset1 - x23) - x23*ref_freq1*ref_freq1;
    const double x25 = x15*x22 + x17*x20 + x19*x24;
    const double x26 = plant_g*plant_m2;
    const double x27 = ctrl_d2*ctrl_g*ctrl_m2*sin_q1_m_q2 - plant_d2*sin_q1_m_q2*x26;
@@ -2430,12 +2713,24 @@ void exo_rhs_do_full_state_momentum_paper(double t, const double * state, const 
    out[5] = q1dot*(ctrl_d2*ctrl_l1*ctrl_m2*q2dot*sin_q2 - q1dot*x34) + x25;
 }
 
-/* state derivative, then the recorded outputs, beyond the paper: momentum DO, full state
+/* closed-loop state derivative, beyond the paper: momentum DO, full state
  *   state[6]: q1, q1dot, q2, q2dot, xi1, xi2
+ *   out[6]: dq1, dq1dot, dq2, dq2dot, dxi1, dxi2
+ */
+void exo_rhs_do_full_state_momentum_paper(double t, const double * state, const exo_params * p, int dist_on, double * out)
+{
+   double trig[4];
+   exo_reference_trig(t, p, trig);
+   exo_rhs_do_full_state_momentum_paper_ref(t, state, p, dist_on, trig, out);
+}
+
+/* state derivative, then the recorded outputs, beyond the paper: momentum DO, full state
+ *   in[6]: q1, q1dot, q2, q2dot, xi1, xi2
  *   out[18]: dq1, dq1dot, dq2, dq2dot, dxi1, dxi2, tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo_record_do_full_state_momentum_paper(double t, const double * state, const exo_params * p, int dist_on, double * out)
+void exo_record_do_full_state_momentum_paper_ref(double t, const double * state, const exo_params * p, int dist_on, const double * trig, double * out)
 {
+   (void)t;
    const double plant_m1 = p->plant.m[0];
    const double plant_l1 = p->plant.l[0];
    const double plant_d1 = p->plant.d[0];
@@ -2481,14 +2776,14 @@ void exo_record_do_full_state_momentum_paper(double t, const double * state, con
    const double q2dot = state[3];
    const double xi1 = state[4];
    const double xi2 = state[5];
+   const double trig0 = trig[0];
+   const double trig1 = trig[1];
+   const double trig2 = trig[2];
+   const double trig3 = trig[3];
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
    const double cos_q2 = cos(q2);
-   const double sin_ref_freq1t = sin(ref_freq1*t);
-   const double cos_ref_freq1t = cos(ref_freq1*t);
-   const double sin_ref_freq2t = sin(ref_freq2*t);
-   const double cos_ref_freq2t = cos(ref_freq2*t);
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double x0 = plant_d2*plant_l1*plant_m2;
@@ -2520,12 +2815,12 @@ void exo_record_do_full_state_momentum_paper(double t, const double * state, con
    const double x26 = x22 + x25;
    const double x27 = alpha2*(q1dot*x26 + q2dot*x22 - xi2);
    const double x28 = ctrl_d2*ctrl_g*ctrl_m2*sin_q1_m_q2;
-   const double x29 = ref_amp2*sin_ref_freq2t;
-   const double x30 = cos_ref_freq2t*ref_amp2*ref_freq2;
+   const double x29 = ref_amp2*trig2;
+   const double x30 = ref_amp2*ref_freq2*trig3;
    const double x31 = ref_offset2 + x29;
    const double x32 = -kd2*(q2dot - x30) - kp2*(q2 - x31) - x29*ref_freq2*ref_freq2;
-   const double x33 = ref_amp1*sin_ref_freq1t;
-   const double x34 = cos_ref_freq1t*ref_amp1*ref_freq1;
+   const double x33 = ref_amp1*trig0;
+   const double x34 = ref_amp1*ref_freq1*trig1;
    const double x35 = ref_offset1 + x33;
    const double x36 = -kd1*(q1dot - x34) - kp1*(q1 - x35) - x33*ref_freq1*ref_freq1;
    const double x37 = x19*x24 + x22*x32 + x26*x36;
@@ -2570,12 +2865,24 @@ void exo_record_do_full_state_momentum_paper(double t, const double * state, con
    out[17] = x30;
 }
 
+/* state derivative, then the recorded outputs, beyond the paper: momentum DO, full state
+ *   state[6]: q1, q1dot, q2, q2dot, xi1, xi2
+ *   out[18]: dq1, dq1dot, dq2, dq2dot, dxi1, dxi2, tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
+ */
+void exo_record_do_full_state_momentum_paper(double t, const double * state, const exo_params * p, int dist_on, double * out)
+{
+   double trig[4];
+   exo_reference_trig(t, p, trig);
+   exo_record_do_full_state_momentum_paper_ref(t, state, p, dist_on, trig, out);
+}
+
 /* closed-loop state derivative, beyond the paper: HGO (27) -> momentum DO -> flatness law
- *   state[10]: q1, q1dot, q2, q2dot, qhat1, what1, qhat2, what2, xi1, xi2
+ *   in[10]: q1, q1dot, q2, q2dot, qhat1, what1, qhat2, what2, xi1, xi2
  *   out[10]: dq1, dq1dot, dq2, dq2dot, dqhat1, dwhat1, dqhat2, dwhat2, dxi1, dxi2
  */
-void exo_rhs_hgo_do_momentum_lagrangian(double t, const double * state, const exo_params * p, int dist_on, double * out)
+void exo_rhs_hgo_do_momentum_lagrangian_ref(double t, const double * state, const exo_params * p, int dist_on, const double * trig, double * out)
 {
+   (void)t;
    const double plant_m1 = p->plant.m[0];
    const double plant_l1 = p->plant.l[0];
    const double plant_d1 = p->plant.d[0];
@@ -2628,6 +2935,10 @@ void exo_rhs_hgo_do_momentum_lagrangian(double t, const double * state, const ex
    const double what2 = state[7];
    const double xi1 = state[8];
    const double xi2 = state[9];
+   const double trig0 = trig[0];
+   const double trig1 = trig[1];
+   const double trig2 = trig[2];
+   const double trig3 = trig[3];
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
@@ -2636,10 +2947,6 @@ void exo_rhs_hgo_do_momentum_lagrangian(double t, const double * state, const ex
    const double cos_qhat1 = cos(qhat1);
    const double sin_qhat2 = sin(qhat2);
    const double cos_qhat2 = cos(qhat2);
-   const double sin_ref_freq1t = sin(ref_freq1*t);
-   const double cos_ref_freq1t = cos(ref_freq1*t);
-   const double sin_ref_freq2t = sin(ref_freq2*t);
-   const double cos_ref_freq2t = cos(ref_freq2*t);
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double sin_qhat1_m_qhat2 = -cos_qhat1*sin_qhat2 + cos_qhat2*sin_qhat1;
@@ -2673,17 +2980,17 @@ void exo_rhs_hgo_do_momentum_lagrangian(double t, const double * state, const ex
    const double x27 = plant_d2*sin_q1_m_q2*x26;
    const double x28 = ctrl_d2*ctrl_g*ctrl_m2*sin_qhat1_m_qhat2;
    const double x29 = sin_q2*x0;
-   const double x30 = ref_amp2*sin_ref_freq2t;
+   const double x30 = ref_amp2*trig2;
    const double x31 = x30*(ref_freq2*ref_freq2);
    const double x32 = -what2;
-   const double x33 = cos_ref_freq2t*ref_amp2*ref_freq2;
+   const double x33 = ref_amp2*ref_freq2*trig3;
    const double x34 = -qhat2;
    const double x35 = -kd2*(-x32 - x33) - kp2*(-ref_offset2 - x30 - x34) - x31;
    const double x36 = ref_freq1*ref_freq1;
-   const double x37 = ref_amp1*sin_ref_freq1t;
+   const double x37 = ref_amp1*trig0;
    const double x38 = x36*x37;
    const double x39 = -what1;
-   const double x40 = cos_ref_freq1t*ref_amp1*ref_freq1;
+   const double x40 = ref_amp1*ref_freq1*trig1;
    const double x41 = -qhat1;
    const double x42 = -kd1*(-x39 - x40) - kp1*(-ref_offset1 - x37 - x41) - x38;
    const double x43 = sin_qhat2*x20;
@@ -2718,19 +3025,31 @@ void exo_rhs_hgo_do_momentum_lagrangian(double t, const double * state, const ex
    out[2] = q2dot;
    out[3] = x45*(plant_I1 + 2*x1 + x4 + x6 + x8) + x5*x55;
    out[4] = -2*theta1*x56 - x39;
-   out[5] = hgo_uses_tauhat*(x25*x59 + x58*x60) - x56*theta1*theta1 + x63*(alpha2*x23*x24 + cos_ref_freq1t*kd1*ref_amp1*ref_freq1*x17*x50 + kd1*what1*x61 - kd1*x17*x51 - kd1*x40*x61 + kp1*qhat1*x61 - kp1*qhat1*x62 + kp1*ref_amp1*sin_ref_freq1t*x17*x50 + kp1*ref_offset1*x17*x50 + ref_amp1*sin_ref_freq1t*x36*x61 - ref_offset1*x64 - x37*x64 - x38*x62 - x60);
+   out[5] = hgo_uses_tauhat*(x25*x59 + x58*x60) - x56*theta1*theta1 + x63*(alpha2*x23*x24 + kd1*ref_amp1*ref_freq1*trig1*x17*x50 + kd1*what1*x61 - kd1*x17*x51 - kd1*x40*x61 + kp1*qhat1*x61 - kp1*qhat1*x62 + kp1*ref_amp1*trig0*x17*x50 + kp1*ref_offset1*x17*x50 + ref_amp1*trig0*x36*x61 - ref_offset1*x64 - x37*x64 - x38*x62 - x60);
    out[6] = -2*theta2*x65 - x32;
    out[7] = hgo_uses_tauhat*(x52*x59 + x58*x66) + x63*(-kd2*x18*x50 + kd2*x33*x62 + qhat2*x68 - qhat2*x69 - ref_offset2*x68 + ref_offset2*x69 + what2*x67 + x23*x52 - x30*x68 + x30*x69 + x31*x61 - x31*x62 - x33*x67 - x66) - x65*theta2*theta2;
    out[8] = x54;
    out[9] = what1*(ctrl_d2*ctrl_l1*ctrl_m2*sin_qhat2*what2 - what1*x43) + x44;
 }
 
-/* state derivative, then the recorded outputs, beyond the paper: HGO (27) -> momentum DO -> flatness law
+/* closed-loop state derivative, beyond the paper: HGO (27) -> momentum DO -> flatness law
  *   state[10]: q1, q1dot, q2, q2dot, qhat1, what1, qhat2, what2, xi1, xi2
+ *   out[10]: dq1, dq1dot, dq2, dq2dot, dqhat1, dwhat1, dqhat2, dwhat2, dxi1, dxi2
+ */
+void exo_rhs_hgo_do_momentum_lagrangian(double t, const double * state, const exo_params * p, int dist_on, double * out)
+{
+   double trig[4];
+   exo_reference_trig(t, p, trig);
+   exo_rhs_hgo_do_momentum_lagrangian_ref(t, state, p, dist_on, trig, out);
+}
+
+/* state derivative, then the recorded outputs, beyond the paper: HGO (27) -> momentum DO -> flatness law
+ *   in[10]: q1, q1dot, q2, q2dot, qhat1, what1, qhat2, what2, xi1, xi2
  *   out[22]: dq1, dq1dot, dq2, dq2dot, dqhat1, dwhat1, dqhat2, dwhat2, dxi1, dxi2, tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo_record_hgo_do_momentum_lagrangian(double t, const double * state, const exo_params * p, int dist_on, double * out)
+void exo_record_hgo_do_momentum_lagrangian_ref(double t, const double * state, const exo_params * p, int dist_on, const double * trig, double * out)
 {
+   (void)t;
    const double plant_m1 = p->plant.m[0];
    const double plant_l1 = p->plant.l[0];
    const double plant_d1 = p->plant.d[0];
@@ -2783,6 +3102,10 @@ void exo_record_hgo_do_momentum_lagrangian(double t, const double * state, const
    const double what2 = state[7];
    const double xi1 = state[8];
    const double xi2 = state[9];
+   const double trig0 = trig[0];
+   const double trig1 = trig[1];
+   const double trig2 = trig[2];
+   const double trig3 = trig[3];
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
@@ -2791,10 +3114,6 @@ void exo_record_hgo_do_momentum_lagrangian(double t, const double * state, const
    const double cos_qhat1 = cos(qhat1);
    const double sin_qhat2 = sin(qhat2);
    const double cos_qhat2 = cos(qhat2);
-   const double sin_ref_freq1t = sin(ref_freq1*t);
-   const double cos_ref_freq1t = cos(ref_freq1*t);
-   const double sin_ref_freq2t = sin(ref_freq2*t);
-   const double cos_ref_freq2t = cos(ref_freq2*t);
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double sin_qhat1_m_qhat2 = -cos_qhat1*sin_qhat2 + cos_qhat2*sin_qhat1;
@@ -2829,18 +3148,18 @@ void exo_record_hgo_do_momentum_lagrangian(double t, const double * state, const
    const double x28 = what1*x27 + x22 - xi2;
    const double x29 = alpha2*x28;
    const double x30 = ctrl_d2*ctrl_g*ctrl_m2*sin_qhat1_m_qhat2;
-   const double x31 = ref_amp2*sin_ref_freq2t;
+   const double x31 = ref_amp2*trig2;
    const double x32 = x31*(ref_freq2*ref_freq2);
    const double x33 = -what2;
-   const double x34 = cos_ref_freq2t*ref_amp2*ref_freq2;
+   const double x34 = ref_amp2*ref_freq2*trig3;
    const double x35 = -qhat2;
    const double x36 = ref_offset2 + x31;
    const double x37 = -kd2*(-x33 - x34) - kp2*(-x35 - x36) - x32;
    const double x38 = ref_freq1*ref_freq1;
-   const double x39 = ref_amp1*sin_ref_freq1t;
+   const double x39 = ref_amp1*trig0;
    const double x40 = x38*x39;
    const double x41 = -what1;
-   const double x42 = cos_ref_freq1t*ref_amp1*ref_freq1;
+   const double x42 = ref_amp1*ref_freq1*trig1;
    const double x43 = -qhat1;
    const double x44 = ref_offset1 + x39;
    const double x45 = -kd1*(-x41 - x42) - kp1*(-x43 - x44) - x40;
@@ -2881,7 +3200,7 @@ void exo_record_hgo_do_momentum_lagrangian(double t, const double * state, const
    out[2] = q2dot;
    out[3] = x49*(plant_I1 + 2*x1 + x4 + x6 + x8) + x5*x61;
    out[4] = -2*theta1*x62 - x41;
-   out[5] = hgo_uses_tauhat*x67 - x62*theta1*theta1 + x70*(alpha2*x27*x28 + cos_ref_freq1t*kd1*ref_amp1*ref_freq1*x21*x55 + kd1*what1*x68 - kd1*x21*x56 - kd1*x42*x68 + kp1*qhat1*x68 - kp1*qhat1*x69 + kp1*ref_amp1*sin_ref_freq1t*x21*x55 + kp1*ref_offset1*x21*x55 + ref_amp1*sin_ref_freq1t*x38*x68 - ref_offset1*x71 - x39*x71 - x40*x69 - x66);
+   out[5] = hgo_uses_tauhat*x67 - x62*theta1*theta1 + x70*(alpha2*x27*x28 + kd1*ref_amp1*ref_freq1*trig1*x21*x55 + kd1*what1*x68 - kd1*x21*x56 - kd1*x42*x68 + kp1*qhat1*x68 - kp1*qhat1*x69 + kp1*ref_amp1*trig0*x21*x55 + kp1*ref_offset1*x21*x55 + ref_amp1*trig0*x38*x68 - ref_offset1*x71 - x39*x71 - x40*x69 - x66);
    out[6] = -2*theta2*x72 - x33;
    out[7] = hgo_uses_tauhat*x74 + x70*(-kd2*x22*x55 + kd2*x34*x69 + qhat2*x76 - qhat2*x77 - ref_offset2*x76 + ref_offset2*x77 + what2*x75 + x27*x57 - x31*x76 + x31*x77 + x32*x68 - x32*x69 - x34*x75 - x73) - x72*theta2*theta2;
    out[8] = x59;
@@ -2900,12 +3219,24 @@ void exo_record_hgo_do_momentum_lagrangian(double t, const double * state, const
    out[21] = x34;
 }
 
-/* closed-loop state derivative, beyond the paper: HGO (27) -> momentum DO -> flatness law
+/* state derivative, then the recorded outputs, beyond the paper: HGO (27) -> momentum DO -> flatness law
  *   state[10]: q1, q1dot, q2, q2dot, qhat1, what1, qhat2, what2, xi1, xi2
+ *   out[22]: dq1, dq1dot, dq2, dq2dot, dqhat1, dwhat1, dqhat2, dwhat2, dxi1, dxi2, tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
+ */
+void exo_record_hgo_do_momentum_lagrangian(double t, const double * state, const exo_params * p, int dist_on, double * out)
+{
+   double trig[4];
+   exo_reference_trig(t, p, trig);
+   exo_record_hgo_do_momentum_lagrangian_ref(t, state, p, dist_on, trig, out);
+}
+
+/* closed-loop state derivative, beyond the paper: HGO (27) -> momentum DO -> flatness law
+ *   in[10]: q1, q1dot, q2, q2dot, qhat1, what1, qhat2, what2, xi1, xi2
  *   out[10]: dq1, dq1dot, dq2, dq2dot, dqhat1, dwhat1, dqhat2, dwhat2, dxi1, dxi2
  */
-void exo_rhs_hgo_do_momentum_paper(double t, const double * state, const exo_params * p, int dist_on, double * out)
+void exo_rhs_hgo_do_momentum_paper_ref(double t, const double * state, const exo_params * p, int dist_on, const double * trig, double * out)
 {
+   (void)t;
    const double plant_m1 = p->plant.m[0];
    const double plant_l1 = p->plant.l[0];
    const double plant_d1 = p->plant.d[0];
@@ -2958,6 +3289,10 @@ void exo_rhs_hgo_do_momentum_paper(double t, const double * state, const exo_par
    const double what2 = state[7];
    const double xi1 = state[8];
    const double xi2 = state[9];
+   const double trig0 = trig[0];
+   const double trig1 = trig[1];
+   const double trig2 = trig[2];
+   const double trig3 = trig[3];
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
@@ -2966,10 +3301,6 @@ void exo_rhs_hgo_do_momentum_paper(double t, const double * state, const exo_par
    const double cos_qhat1 = cos(qhat1);
    const double sin_qhat2 = sin(qhat2);
    const double cos_qhat2 = cos(qhat2);
-   const double sin_ref_freq1t = sin(ref_freq1*t);
-   const double cos_ref_freq1t = cos(ref_freq1*t);
-   const double sin_ref_freq2t = sin(ref_freq2*t);
-   const double cos_ref_freq2t = cos(ref_freq2*t);
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double sin_qhat1_m_qhat2 = -cos_qhat1*sin_qhat2 + cos_qhat2*sin_qhat1;
@@ -2999,17 +3330,17 @@ void exo_rhs_hgo_do_momentum_paper(double t, const double * state, const exo_par
    const double x23 = what1*x22 + x18 - xi2;
    const double x24 = alpha2*x23;
    const double x25 = sin_q2*x0;
-   const double x26 = ref_amp2*sin_ref_freq2t;
+   const double x26 = ref_amp2*trig2;
    const double x27 = x26*(ref_freq2*ref_freq2);
    const double x28 = -what2;
-   const double x29 = cos_ref_freq2t*ref_amp2*ref_freq2;
+   const double x29 = ref_amp2*ref_freq2*trig3;
    const double x30 = -qhat2;
    const double x31 = -kd2*(-x28 - x29) - kp2*(-ref_offset2 - x26 - x30) - x27;
    const double x32 = ref_freq1*ref_freq1;
-   const double x33 = ref_amp1*sin_ref_freq1t;
+   const double x33 = ref_amp1*trig0;
    const double x34 = x32*x33;
    const double x35 = -what1;
-   const double x36 = cos_ref_freq1t*ref_amp1*ref_freq1;
+   const double x36 = ref_amp1*ref_freq1*trig1;
    const double x37 = -qhat1;
    const double x38 = -kd1*(-x35 - x36) - kp1*(-ref_offset1 - x33 - x37) - x34;
    const double x39 = sin_qhat2*x20;
@@ -3046,19 +3377,31 @@ void exo_rhs_hgo_do_momentum_paper(double t, const double * state, const exo_par
    out[2] = q2dot;
    out[3] = x43*(plant_I1 + 2*x1 + x4 + x6 + x8) + x5*x53;
    out[4] = -2*theta1*x54 - x35;
-   out[5] = hgo_uses_tauhat*(x24*x57 + x56*x58) - x54*theta1*theta1 + x61*(alpha2*x22*x23 + cos_ref_freq1t*kd1*ref_amp1*ref_freq1*x17*x48 + kd1*what1*x59 - kd1*x17*x49 - kd1*x36*x59 + kp1*qhat1*x59 - kp1*qhat1*x60 + kp1*ref_amp1*sin_ref_freq1t*x17*x48 + kp1*ref_offset1*x17*x48 + ref_amp1*sin_ref_freq1t*x32*x59 - ref_offset1*x62 - x33*x62 - x34*x60 - x58);
+   out[5] = hgo_uses_tauhat*(x24*x57 + x56*x58) - x54*theta1*theta1 + x61*(alpha2*x22*x23 + kd1*ref_amp1*ref_freq1*trig1*x17*x48 + kd1*what1*x59 - kd1*x17*x49 - kd1*x36*x59 + kp1*qhat1*x59 - kp1*qhat1*x60 + kp1*ref_amp1*trig0*x17*x48 + kp1*ref_offset1*x17*x48 + ref_amp1*trig0*x32*x59 - ref_offset1*x62 - x33*x62 - x34*x60 - x58);
    out[6] = -2*theta2*x63 - x28;
    out[7] = hgo_uses_tauhat*(x50*x57 + x56*x64) + x61*(-kd2*x18*x48 + kd2*x29*x60 + qhat2*x66 - qhat2*x67 - ref_offset2*x66 + ref_offset2*x67 + what2*x65 + x22*x50 - x26*x66 + x26*x67 + x27*x59 - x27*x60 - x29*x65 - x64) - x63*theta2*theta2;
    out[8] = x52;
    out[9] = what1*(ctrl_d2*ctrl_l1*ctrl_m2*sin_qhat2*what2 - what1*x39) + x40;
 }
 
-/* state derivative, then the recorded outputs, beyond the paper: HGO (27) -> momentum DO -> flatness law
+/* closed-loop state derivative, beyond the paper: HGO (27) -> momentum DO -> flatness law
  *   state[10]: q1, q1dot, q2, q2dot, qhat1, what1, qhat2, what2, xi1, xi2
+ *   out[10]: dq1, dq1dot, dq2, dq2dot, dqhat1, dwhat1, dqhat2, dwhat2, dxi1, dxi2
+ */
+void exo_rhs_hgo_do_momentum_paper(double t, const double * state, const exo_params * p, int dist_on, double * out)
+{
+   double trig[4];
+   exo_reference_trig(t, p, trig);
+   exo_rhs_hgo_do_momentum_paper_ref(t, state, p, dist_on, trig, out);
+}
+
+/* state derivative, then the recorded outputs, beyond the paper: HGO (27) -> momentum DO -> flatness law
+ *   in[10]: q1, q1dot, q2, q2dot, qhat1, what1, qhat2, what2, xi1, xi2
  *   out[22]: dq1, dq1dot, dq2, dq2dot, dqhat1, dwhat1, dqhat2, dwhat2, dxi1, dxi2, tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo_record_hgo_do_momentum_paper(double t, const double * state, const exo_params * p, int dist_on, double * out)
+void exo_record_hgo_do_momentum_paper_ref(double t, const double * state, const exo_params * p, int dist_on, const double * trig, double * out)
 {
+   (void)t;
    const double plant_m1 = p->plant.m[0];
    const double plant_l1 = p->plant.l[0];
    const double plant_d1 = p->plant.d[0];
@@ -3111,6 +3454,10 @@ void exo_record_hgo_do_momentum_paper(double t, const double * state, const exo_
    const double what2 = state[7];
    const double xi1 = state[8];
    const double xi2 = state[9];
+   const double trig0 = trig[0];
+   const double trig1 = trig[1];
+   const double trig2 = trig[2];
+   const double trig3 = trig[3];
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
@@ -3119,10 +3466,6 @@ void exo_record_hgo_do_momentum_paper(double t, const double * state, const exo_
    const double cos_qhat1 = cos(qhat1);
    const double sin_qhat2 = sin(qhat2);
    const double cos_qhat2 = cos(qhat2);
-   const double sin_ref_freq1t = sin(ref_freq1*t);
-   const double cos_ref_freq1t = cos(ref_freq1*t);
-   const double sin_ref_freq2t = sin(ref_freq2*t);
-   const double cos_ref_freq2t = cos(ref_freq2*t);
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double sin_qhat1_m_qhat2 = -cos_qhat1*sin_qhat2 + cos_qhat2*sin_qhat1;
@@ -3156,18 +3499,18 @@ void exo_record_hgo_do_momentum_paper(double t, const double * state, const exo_
    const double x27 = what1*x26 + x22 - xi2;
    const double x28 = alpha2*x27;
    const double x29 = ctrl_d2*ctrl_g*ctrl_m2*sin_qhat1_m_qhat2;
-   const double x30 = ref_amp2*sin_ref_freq2t;
+   const double x30 = ref_amp2*trig2;
    const double x31 = x30*(ref_freq2*ref_freq2);
    const double x32 = -what2;
-   const double x33 = cos_ref_freq2t*ref_amp2*ref_freq2;
+   const double x33 = ref_amp2*ref_freq2*trig3;
    const double x34 = -qhat2;
    const double x35 = ref_offset2 + x30;
    const double x36 = -kd2*(-x32 - x33) - kp2*(-x34 - x35) - x31;
    const double x37 = ref_freq1*ref_freq1;
-   const double x38 = ref_amp1*sin_ref_freq1t;
+   const double x38 = ref_amp1*trig0;
    const double x39 = x37*x38;
    const double x40 = -what1;
-   const double x41 = cos_ref_freq1t*ref_amp1*ref_freq1;
+   const double x41 = ref_amp1*ref_freq1*trig1;
    const double x42 = -qhat1;
    const double x43 = ref_offset1 + x38;
    const double x44 = -kd1*(-x40 - x41) - kp1*(-x42 - x43) - x39;
@@ -3208,7 +3551,7 @@ void exo_record_hgo_do_momentum_paper(double t, const double * state, const exo_
    out[2] = q2dot;
    out[3] = x48*(plant_I1 + 2*x1 + x4 + x6 + x8) + x5*x60;
    out[4] = -2*theta1*x61 - x40;
-   out[5] = hgo_uses_tauhat*x66 - x61*theta1*theta1 + x69*(alpha2*x26*x27 + cos_ref_freq1t*kd1*ref_amp1*ref_freq1*x21*x54 + kd1*what1*x67 - kd1*x21*x55 - kd1*x41*x67 + kp1*qhat1*x67 - kp1*qhat1*x68 + kp1*ref_amp1*sin_ref_freq1t*x21*x54 + kp1*ref_offset1*x21*x54 + ref_amp1*sin_ref_freq1t*x37*x67 - ref_offset1*x70 - x38*x70 - x39*x68 - x65);
+   out[5] = hgo_uses_tauhat*x66 - x61*theta1*theta1 + x69*(alpha2*x26*x27 + kd1*ref_amp1*ref_freq1*trig1*x21*x54 + kd1*what1*x67 - kd1*x21*x55 - kd1*x41*x67 + kp1*qhat1*x67 - kp1*qhat1*x68 + kp1*ref_amp1*trig0*x21*x54 + kp1*ref_offset1*x21*x54 + ref_amp1*trig0*x37*x67 - ref_offset1*x70 - x38*x70 - x39*x68 - x65);
    out[6] = -2*theta2*x71 - x32;
    out[7] = hgo_uses_tauhat*x73 + x69*(-kd2*x22*x54 + kd2*x33*x68 + qhat2*x75 - qhat2*x76 - ref_offset2*x75 + ref_offset2*x76 + what2*x74 + x26*x56 - x30*x75 + x30*x76 + x31*x67 - x31*x68 - x33*x74 - x72) - x71*theta2*theta2;
    out[8] = x58;
@@ -3227,13 +3570,25 @@ void exo_record_hgo_do_momentum_paper(double t, const double * state, const exo_
    out[21] = x33;
 }
 
+/* state derivative, then the recorded outputs, beyond the paper: HGO (27) -> momentum DO -> flatness law
+ *   state[10]: q1, q1dot, q2, q2dot, qhat1, what1, qhat2, what2, xi1, xi2
+ *   out[22]: dq1, dq1dot, dq2, dq2dot, dqhat1, dwhat1, dqhat2, dwhat2, dxi1, dxi2, tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
+ */
+void exo_record_hgo_do_momentum_paper(double t, const double * state, const exo_params * p, int dist_on, double * out)
+{
+   double trig[4];
+   exo_reference_trig(t, p, trig);
+   exo_record_hgo_do_momentum_paper_ref(t, state, p, dist_on, trig, out);
+}
+
 /* closed-loop state derivative, with plant friction and actuator limit, the plant alone, tau = 0 (eq. 1)
- *   state[4]: q1, q1dot, q2, q2dot
+ *   in[4]: q1, q1dot, q2, q2dot
  *   out[4]: dq1, dq1dot, dq2, dq2dot
  */
-void exo_rhsx_passive_lagrangian(double t, const double * state, const exo_params * p, int dist_on, double * out)
+void exo_rhsx_passive_lagrangian_ref(double t, const double * state, const exo_params * p, int dist_on, const double * trig, double * out)
 {
    (void)t;
+   (void)trig;
    const double plant_m1 = p->plant.m[0];
    const double plant_l1 = p->plant.l[0];
    const double plant_d1 = p->plant.d[0];
@@ -3306,12 +3661,24 @@ void exo_rhsx_passive_lagrangian(double t, const double * state, const exo_param
    out[3] = x19*(plant_I1 + 2*x1 + x4 + x6 + x8) + x21*x5;
 }
 
-/* state derivative, then the recorded outputs, with plant friction and actuator limit, the plant alone, tau = 0 (eq. 1)
+/* closed-loop state derivative, with plant friction and actuator limit, the plant alone, tau = 0 (eq. 1)
  *   state[4]: q1, q1dot, q2, q2dot
+ *   out[4]: dq1, dq1dot, dq2, dq2dot
+ */
+void exo_rhsx_passive_lagrangian(double t, const double * state, const exo_params * p, int dist_on, double * out)
+{
+   double trig[4];
+   exo_reference_trig(t, p, trig);
+   exo_rhsx_passive_lagrangian_ref(t, state, p, dist_on, trig, out);
+}
+
+/* state derivative, then the recorded outputs, with plant friction and actuator limit, the plant alone, tau = 0 (eq. 1)
+ *   in[4]: q1, q1dot, q2, q2dot
  *   out[16]: dq1, dq1dot, dq2, dq2dot, tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo_recordx_passive_lagrangian(double t, const double * state, const exo_params * p, int dist_on, double * out)
+void exo_recordx_passive_lagrangian_ref(double t, const double * state, const exo_params * p, int dist_on, const double * trig, double * out)
 {
+   (void)t;
    const double plant_m1 = p->plant.m[0];
    const double plant_l1 = p->plant.l[0];
    const double plant_d1 = p->plant.d[0];
@@ -3346,14 +3713,14 @@ void exo_recordx_passive_lagrangian(double t, const double * state, const exo_pa
    const double q1dot = state[1];
    const double q2 = state[2];
    const double q2dot = state[3];
+   const double trig0 = trig[0];
+   const double trig1 = trig[1];
+   const double trig2 = trig[2];
+   const double trig3 = trig[3];
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
    const double cos_q2 = cos(q2);
-   const double sin_ref_freq1t = sin(ref_freq1*t);
-   const double cos_ref_freq1t = cos(ref_freq1*t);
-   const double sin_ref_freq2t = sin(ref_freq2*t);
-   const double cos_ref_freq2t = cos(ref_freq2*t);
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double x0 = plant_d2*plant_l1*plant_m2;
@@ -3402,19 +3769,31 @@ void exo_recordx_passive_lagrangian(double t, const double * state, const exo_pa
    out[9] = 0;
    out[10] = 0;
    out[11] = 0;
-   out[12] = ref_amp1*sin_ref_freq1t + ref_offset1;
-   out[13] = cos_ref_freq1t*ref_amp1*ref_freq1;
-   out[14] = ref_amp2*sin_ref_freq2t + ref_offset2;
-   out[15] = cos_ref_freq2t*ref_amp2*ref_freq2;
+   out[12] = ref_amp1*trig0 + ref_offset1;
+   out[13] = ref_amp1*ref_freq1*trig1;
+   out[14] = ref_amp2*trig2 + ref_offset2;
+   out[15] = ref_amp2*ref_freq2*trig3;
+}
+
+/* state derivative, then the recorded outputs, with plant friction and actuator limit, the plant alone, tau = 0 (eq. 1)
+ *   state[4]: q1, q1dot, q2, q2dot
+ *   out[16]: dq1, dq1dot, dq2, dq2dot, tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
+ */
+void exo_recordx_passive_lagrangian(double t, const double * state, const exo_params * p, int dist_on, double * out)
+{
+   double trig[4];
+   exo_reference_trig(t, p, trig);
+   exo_recordx_passive_lagrangian_ref(t, state, p, dist_on, trig, out);
 }
 
 /* closed-loop state derivative, with plant friction and actuator limit, the plant alone, tau = 0 (eq. 1)
- *   state[4]: q1, q1dot, q2, q2dot
+ *   in[4]: q1, q1dot, q2, q2dot
  *   out[4]: dq1, dq1dot, dq2, dq2dot
  */
-void exo_rhsx_passive_paper(double t, const double * state, const exo_params * p, int dist_on, double * out)
+void exo_rhsx_passive_paper_ref(double t, const double * state, const exo_params * p, int dist_on, const double * trig, double * out)
 {
    (void)t;
+   (void)trig;
    const double plant_m1 = p->plant.m[0];
    const double plant_l1 = p->plant.l[0];
    const double plant_d1 = p->plant.d[0];
@@ -3487,12 +3866,24 @@ void exo_rhsx_passive_paper(double t, const double * state, const exo_params * p
    out[3] = x19*(plant_I1 + 2*x1 + x4 + x6 + x8) + x21*x5;
 }
 
-/* state derivative, then the recorded outputs, with plant friction and actuator limit, the plant alone, tau = 0 (eq. 1)
+/* closed-loop state derivative, with plant friction and actuator limit, the plant alone, tau = 0 (eq. 1)
  *   state[4]: q1, q1dot, q2, q2dot
+ *   out[4]: dq1, dq1dot, dq2, dq2dot
+ */
+void exo_rhsx_passive_paper(double t, const double * state, const exo_params * p, int dist_on, double * out)
+{
+   double trig[4];
+   exo_reference_trig(t, p, trig);
+   exo_rhsx_passive_paper_ref(t, state, p, dist_on, trig, out);
+}
+
+/* state derivative, then the recorded outputs, with plant friction and actuator limit, the plant alone, tau = 0 (eq. 1)
+ *   in[4]: q1, q1dot, q2, q2dot
  *   out[16]: dq1, dq1dot, dq2, dq2dot, tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo_recordx_passive_paper(double t, const double * state, const exo_params * p, int dist_on, double * out)
+void exo_recordx_passive_paper_ref(double t, const double * state, const exo_params * p, int dist_on, const double * trig, double * out)
 {
+   (void)t;
    const double plant_m1 = p->plant.m[0];
    const double plant_l1 = p->plant.l[0];
    const double plant_d1 = p->plant.d[0];
@@ -3527,14 +3918,14 @@ void exo_recordx_passive_paper(double t, const double * state, const exo_params 
    const double q1dot = state[1];
    const double q2 = state[2];
    const double q2dot = state[3];
+   const double trig0 = trig[0];
+   const double trig1 = trig[1];
+   const double trig2 = trig[2];
+   const double trig3 = trig[3];
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
    const double cos_q2 = cos(q2);
-   const double sin_ref_freq1t = sin(ref_freq1*t);
-   const double cos_ref_freq1t = cos(ref_freq1*t);
-   const double sin_ref_freq2t = sin(ref_freq2*t);
-   const double cos_ref_freq2t = cos(ref_freq2*t);
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double x0 = plant_d2*plant_l1*plant_m2;
@@ -3583,19 +3974,31 @@ void exo_recordx_passive_paper(double t, const double * state, const exo_params 
    out[9] = 0;
    out[10] = 0;
    out[11] = 0;
-   out[12] = ref_amp1*sin_ref_freq1t + ref_offset1;
-   out[13] = cos_ref_freq1t*ref_amp1*ref_freq1;
-   out[14] = ref_amp2*sin_ref_freq2t + ref_offset2;
-   out[15] = cos_ref_freq2t*ref_amp2*ref_freq2;
+   out[12] = ref_amp1*trig0 + ref_offset1;
+   out[13] = ref_amp1*ref_freq1*trig1;
+   out[14] = ref_amp2*trig2 + ref_offset2;
+   out[15] = ref_amp2*ref_freq2*trig3;
+}
+
+/* state derivative, then the recorded outputs, with plant friction and actuator limit, the plant alone, tau = 0 (eq. 1)
+ *   state[4]: q1, q1dot, q2, q2dot
+ *   out[16]: dq1, dq1dot, dq2, dq2dot, tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
+ */
+void exo_recordx_passive_paper(double t, const double * state, const exo_params * p, int dist_on, double * out)
+{
+   double trig[4];
+   exo_reference_trig(t, p, trig);
+   exo_recordx_passive_paper_ref(t, state, p, dist_on, trig, out);
 }
 
 /* closed-loop state derivative, with plant friction and actuator limit, the plant with a held torque u (a sampled-data controller's zero-order hold)
- *   state[6]: q1, q1dot, q2, q2dot, u1, u2
+ *   in[6]: q1, q1dot, q2, q2dot, u1, u2
  *   out[6]: dq1, dq1dot, dq2, dq2dot, du1, du2
  */
-void exo_rhsx_driven_lagrangian(double t, const double * state, const exo_params * p, int dist_on, double * out)
+void exo_rhsx_driven_lagrangian_ref(double t, const double * state, const exo_params * p, int dist_on, const double * trig, double * out)
 {
    (void)t;
+   (void)trig;
    const double plant_m1 = p->plant.m[0];
    const double plant_l1 = p->plant.l[0];
    const double plant_d1 = p->plant.d[0];
@@ -3674,12 +4077,24 @@ void exo_rhsx_driven_lagrangian(double t, const double * state, const exo_params
    out[5] = 0;
 }
 
-/* state derivative, then the recorded outputs, with plant friction and actuator limit, the plant with a held torque u (a sampled-data controller's zero-order hold)
+/* closed-loop state derivative, with plant friction and actuator limit, the plant with a held torque u (a sampled-data controller's zero-order hold)
  *   state[6]: q1, q1dot, q2, q2dot, u1, u2
+ *   out[6]: dq1, dq1dot, dq2, dq2dot, du1, du2
+ */
+void exo_rhsx_driven_lagrangian(double t, const double * state, const exo_params * p, int dist_on, double * out)
+{
+   double trig[4];
+   exo_reference_trig(t, p, trig);
+   exo_rhsx_driven_lagrangian_ref(t, state, p, dist_on, trig, out);
+}
+
+/* state derivative, then the recorded outputs, with plant friction and actuator limit, the plant with a held torque u (a sampled-data controller's zero-order hold)
+ *   in[6]: q1, q1dot, q2, q2dot, u1, u2
  *   out[18]: dq1, dq1dot, dq2, dq2dot, du1, du2, tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo_recordx_driven_lagrangian(double t, const double * state, const exo_params * p, int dist_on, double * out)
+void exo_recordx_driven_lagrangian_ref(double t, const double * state, const exo_params * p, int dist_on, const double * trig, double * out)
 {
+   (void)t;
    const double plant_m1 = p->plant.m[0];
    const double plant_l1 = p->plant.l[0];
    const double plant_d1 = p->plant.d[0];
@@ -3718,14 +4133,14 @@ void exo_recordx_driven_lagrangian(double t, const double * state, const exo_par
    const double q2dot = state[3];
    const double u1 = state[4];
    const double u2 = state[5];
+   const double trig0 = trig[0];
+   const double trig1 = trig[1];
+   const double trig2 = trig[2];
+   const double trig3 = trig[3];
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
    const double cos_q2 = cos(q2);
-   const double sin_ref_freq1t = sin(ref_freq1*t);
-   const double cos_ref_freq1t = cos(ref_freq1*t);
-   const double sin_ref_freq2t = sin(ref_freq2*t);
-   const double cos_ref_freq2t = cos(ref_freq2*t);
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double x0 = plant_d2*plant_l1*plant_m2;
@@ -3778,19 +4193,31 @@ void exo_recordx_driven_lagrangian(double t, const double * state, const exo_par
    out[11] = 0;
    out[12] = 0;
    out[13] = 0;
-   out[14] = ref_amp1*sin_ref_freq1t + ref_offset1;
-   out[15] = cos_ref_freq1t*ref_amp1*ref_freq1;
-   out[16] = ref_amp2*sin_ref_freq2t + ref_offset2;
-   out[17] = cos_ref_freq2t*ref_amp2*ref_freq2;
+   out[14] = ref_amp1*trig0 + ref_offset1;
+   out[15] = ref_amp1*ref_freq1*trig1;
+   out[16] = ref_amp2*trig2 + ref_offset2;
+   out[17] = ref_amp2*ref_freq2*trig3;
+}
+
+/* state derivative, then the recorded outputs, with plant friction and actuator limit, the plant with a held torque u (a sampled-data controller's zero-order hold)
+ *   state[6]: q1, q1dot, q2, q2dot, u1, u2
+ *   out[18]: dq1, dq1dot, dq2, dq2dot, du1, du2, tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
+ */
+void exo_recordx_driven_lagrangian(double t, const double * state, const exo_params * p, int dist_on, double * out)
+{
+   double trig[4];
+   exo_reference_trig(t, p, trig);
+   exo_recordx_driven_lagrangian_ref(t, state, p, dist_on, trig, out);
 }
 
 /* closed-loop state derivative, with plant friction and actuator limit, the plant with a held torque u (a sampled-data controller's zero-order hold)
- *   state[6]: q1, q1dot, q2, q2dot, u1, u2
+ *   in[6]: q1, q1dot, q2, q2dot, u1, u2
  *   out[6]: dq1, dq1dot, dq2, dq2dot, du1, du2
  */
-void exo_rhsx_driven_paper(double t, const double * state, const exo_params * p, int dist_on, double * out)
+void exo_rhsx_driven_paper_ref(double t, const double * state, const exo_params * p, int dist_on, const double * trig, double * out)
 {
    (void)t;
+   (void)trig;
    const double plant_m1 = p->plant.m[0];
    const double plant_l1 = p->plant.l[0];
    const double plant_d1 = p->plant.d[0];
@@ -3869,12 +4296,24 @@ void exo_rhsx_driven_paper(double t, const double * state, const exo_params * p,
    out[5] = 0;
 }
 
-/* state derivative, then the recorded outputs, with plant friction and actuator limit, the plant with a held torque u (a sampled-data controller's zero-order hold)
+/* closed-loop state derivative, with plant friction and actuator limit, the plant with a held torque u (a sampled-data controller's zero-order hold)
  *   state[6]: q1, q1dot, q2, q2dot, u1, u2
+ *   out[6]: dq1, dq1dot, dq2, dq2dot, du1, du2
+ */
+void exo_rhsx_driven_paper(double t, const double * state, const exo_params * p, int dist_on, double * out)
+{
+   double trig[4];
+   exo_reference_trig(t, p, trig);
+   exo_rhsx_driven_paper_ref(t, state, p, dist_on, trig, out);
+}
+
+/* state derivative, then the recorded outputs, with plant friction and actuator limit, the plant with a held torque u (a sampled-data controller's zero-order hold)
+ *   in[6]: q1, q1dot, q2, q2dot, u1, u2
  *   out[18]: dq1, dq1dot, dq2, dq2dot, du1, du2, tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo_recordx_driven_paper(double t, const double * state, const exo_params * p, int dist_on, double * out)
+void exo_recordx_driven_paper_ref(double t, const double * state, const exo_params * p, int dist_on, const double * trig, double * out)
 {
+   (void)t;
    const double plant_m1 = p->plant.m[0];
    const double plant_l1 = p->plant.l[0];
    const double plant_d1 = p->plant.d[0];
@@ -3913,14 +4352,14 @@ void exo_recordx_driven_paper(double t, const double * state, const exo_params *
    const double q2dot = state[3];
    const double u1 = state[4];
    const double u2 = state[5];
+   const double trig0 = trig[0];
+   const double trig1 = trig[1];
+   const double trig2 = trig[2];
+   const double trig3 = trig[3];
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
    const double cos_q2 = cos(q2);
-   const double sin_ref_freq1t = sin(ref_freq1*t);
-   const double cos_ref_freq1t = cos(ref_freq1*t);
-   const double sin_ref_freq2t = sin(ref_freq2*t);
-   const double cos_ref_freq2t = cos(ref_freq2*t);
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double x0 = plant_d2*plant_l1*plant_m2;
@@ -3973,18 +4412,30 @@ void exo_recordx_driven_paper(double t, const double * state, const exo_params *
    out[11] = 0;
    out[12] = 0;
    out[13] = 0;
-   out[14] = ref_amp1*sin_ref_freq1t + ref_offset1;
-   out[15] = cos_ref_freq1t*ref_amp1*ref_freq1;
-   out[16] = ref_amp2*sin_ref_freq2t + ref_offset2;
-   out[17] = cos_ref_freq2t*ref_amp2*ref_freq2;
+   out[14] = ref_amp1*trig0 + ref_offset1;
+   out[15] = ref_amp1*ref_freq1*trig1;
+   out[16] = ref_amp2*trig2 + ref_offset2;
+   out[17] = ref_amp2*ref_freq2*trig3;
+}
+
+/* state derivative, then the recorded outputs, with plant friction and actuator limit, the plant with a held torque u (a sampled-data controller's zero-order hold)
+ *   state[6]: q1, q1dot, q2, q2dot, u1, u2
+ *   out[18]: dq1, dq1dot, dq2, dq2dot, du1, du2, tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
+ */
+void exo_recordx_driven_paper(double t, const double * state, const exo_params * p, int dist_on, double * out)
+{
+   double trig[4];
+   exo_reference_trig(t, p, trig);
+   exo_recordx_driven_paper_ref(t, state, p, dist_on, trig, out);
 }
 
 /* closed-loop state derivative, with plant friction and actuator limit, section 6.1: flatness law (18-19) without DO
- *   state[4]: q1, q1dot, q2, q2dot
+ *   in[4]: q1, q1dot, q2, q2dot
  *   out[4]: dq1, dq1dot, dq2, dq2dot
  */
-void exo_rhsx_nominal_lagrangian(double t, const double * state, const exo_params * p, int dist_on, double * out)
+void exo_rhsx_nominal_lagrangian_ref(double t, const double * state, const exo_params * p, int dist_on, const double * trig, double * out)
 {
+   (void)t;
    const double plant_m1 = p->plant.m[0];
    const double plant_l1 = p->plant.l[0];
    const double plant_d1 = p->plant.d[0];
@@ -4033,14 +4484,14 @@ void exo_rhsx_nominal_lagrangian(double t, const double * state, const exo_param
    const double q1dot = state[1];
    const double q2 = state[2];
    const double q2dot = state[3];
+   const double trig0 = trig[0];
+   const double trig1 = trig[1];
+   const double trig2 = trig[2];
+   const double trig3 = trig[3];
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
    const double cos_q2 = cos(q2);
-   const double sin_ref_freq1t = sin(ref_freq1*t);
-   const double cos_ref_freq1t = cos(ref_freq1*t);
-   const double sin_ref_freq2t = sin(ref_freq2*t);
-   const double cos_ref_freq2t = cos(ref_freq2*t);
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double x0 = plant_d2*plant_l1*plant_m2;
@@ -4066,12 +4517,12 @@ void exo_rhsx_nominal_lagrangian(double t, const double * state, const exo_param
    const double x20 = ctrl_l1*ctrl_m2;
    const double x21 = ctrl_d2*x20;
    const double x22 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
-   const double x23 = ref_amp2*sin_ref_freq2t;
-   const double x24 = -kd2*(-cos_ref_freq2t*ref_amp2*ref_freq2 + q2dot) - kp2*(q2 - ref_offset2 - x23) - x23*ref_freq2*ref_freq2;
+   const double x23 = ref_amp2*trig2;
+   const double x24 = -kd2*(q2dot - ref_amp2*ref_freq2*trig3) - kp2*(q2 - ref_offset2 - x23) - x23*ref_freq2*ref_freq2;
    const double x25 = cos_q2*x21;
    const double x26 = -x22 - x25;
-   const double x27 = ref_amp1*sin_ref_freq1t;
-   const double x28 = -kd1*(-cos_ref_freq1t*ref_amp1*ref_freq1 + q1dot) - kp1*(q1 - ref_offset1 - x27) - x27*ref_freq1*ref_freq1;
+   const double x27 = ref_amp1*trig0;
+   const double x28 = -kd1*(q1dot - ref_amp1*ref_freq1*trig1) - kp1*(q1 - ref_offset1 - x27) - x27*ref_freq1*ref_freq1;
    const double x29 = x10*(dist_on*(tau_load2 - x15*x16 - x17*x18) - friction_b2*q2dot - x0*x13 + x12 - ((friction_fc2 == 0) ? (
       0
    )
@@ -4093,12 +4544,24 @@ void exo_rhsx_nominal_lagrangian(double t, const double * state, const exo_param
    out[3] = x29*(plant_I1 + 2*x1 + x4 + x6 + x8) + x33*x5;
 }
 
-/* state derivative, then the recorded outputs, with plant friction and actuator limit, section 6.1: flatness law (18-19) without DO
+/* closed-loop state derivative, with plant friction and actuator limit, section 6.1: flatness law (18-19) without DO
  *   state[4]: q1, q1dot, q2, q2dot
+ *   out[4]: dq1, dq1dot, dq2, dq2dot
+ */
+void exo_rhsx_nominal_lagrangian(double t, const double * state, const exo_params * p, int dist_on, double * out)
+{
+   double trig[4];
+   exo_reference_trig(t, p, trig);
+   exo_rhsx_nominal_lagrangian_ref(t, state, p, dist_on, trig, out);
+}
+
+/* state derivative, then the recorded outputs, with plant friction and actuator limit, section 6.1: flatness law (18-19) without DO
+ *   in[4]: q1, q1dot, q2, q2dot
  *   out[16]: dq1, dq1dot, dq2, dq2dot, tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo_recordx_nominal_lagrangian(double t, const double * state, const exo_params * p, int dist_on, double * out)
+void exo_recordx_nominal_lagrangian_ref(double t, const double * state, const exo_params * p, int dist_on, const double * trig, double * out)
 {
+   (void)t;
    const double plant_m1 = p->plant.m[0];
    const double plant_l1 = p->plant.l[0];
    const double plant_d1 = p->plant.d[0];
@@ -4147,14 +4610,14 @@ void exo_recordx_nominal_lagrangian(double t, const double * state, const exo_pa
    const double q1dot = state[1];
    const double q2 = state[2];
    const double q2dot = state[3];
+   const double trig0 = trig[0];
+   const double trig1 = trig[1];
+   const double trig2 = trig[2];
+   const double trig3 = trig[3];
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
    const double cos_q2 = cos(q2);
-   const double sin_ref_freq1t = sin(ref_freq1*t);
-   const double cos_ref_freq1t = cos(ref_freq1*t);
-   const double sin_ref_freq2t = sin(ref_freq2*t);
-   const double cos_ref_freq2t = cos(ref_freq2*t);
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double x0 = plant_d2*plant_l1*plant_m2;
@@ -4181,14 +4644,14 @@ void exo_recordx_nominal_lagrangian(double t, const double * state, const exo_pa
    const double x21 = ctrl_l1*ctrl_m2;
    const double x22 = ctrl_d2*x21;
    const double x23 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
-   const double x24 = ref_amp2*sin_ref_freq2t;
-   const double x25 = cos_ref_freq2t*ref_amp2*ref_freq2;
+   const double x24 = ref_amp2*trig2;
+   const double x25 = ref_amp2*ref_freq2*trig3;
    const double x26 = ref_offset2 + x24;
    const double x27 = -kd2*(q2dot - x25) - kp2*(q2 - x26) - x24*ref_freq2*ref_freq2;
    const double x28 = cos_q2*x22;
    const double x29 = -x23 - x28;
-   const double x30 = ref_amp1*sin_ref_freq1t;
-   const double x31 = cos_ref_freq1t*ref_amp1*ref_freq1;
+   const double x30 = ref_amp1*trig0;
+   const double x31 = ref_amp1*ref_freq1*trig1;
    const double x32 = ref_offset1 + x30;
    const double x33 = -kd1*(q1dot - x31) - kp1*(q1 - x32) - x30*ref_freq1*ref_freq1;
    const double x34 = fmin(fmax(x13*x22 - x20 + x23*x27 + x29*x33, -tau_max2), tau_max2);
@@ -4227,12 +4690,24 @@ void exo_recordx_nominal_lagrangian(double t, const double * state, const exo_pa
    out[15] = x25;
 }
 
-/* closed-loop state derivative, with plant friction and actuator limit, section 6.1: flatness law (18-19) without DO
+/* state derivative, then the recorded outputs, with plant friction and actuator limit, section 6.1: flatness law (18-19) without DO
  *   state[4]: q1, q1dot, q2, q2dot
+ *   out[16]: dq1, dq1dot, dq2, dq2dot, tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
+ */
+void exo_recordx_nominal_lagrangian(double t, const double * state, const exo_params * p, int dist_on, double * out)
+{
+   double trig[4];
+   exo_reference_trig(t, p, trig);
+   exo_recordx_nominal_lagrangian_ref(t, state, p, dist_on, trig, out);
+}
+
+/* closed-loop state derivative, with plant friction and actuator limit, section 6.1: flatness law (18-19) without DO
+ *   in[4]: q1, q1dot, q2, q2dot
  *   out[4]: dq1, dq1dot, dq2, dq2dot
  */
-void exo_rhsx_nominal_paper(double t, const double * state, const exo_params * p, int dist_on, double * out)
+void exo_rhsx_nominal_paper_ref(double t, const double * state, const exo_params * p, int dist_on, const double * trig, double * out)
 {
+   (void)t;
    const double plant_m1 = p->plant.m[0];
    const double plant_l1 = p->plant.l[0];
    const double plant_d1 = p->plant.d[0];
@@ -4281,14 +4756,14 @@ void exo_rhsx_nominal_paper(double t, const double * state, const exo_params * p
    const double q1dot = state[1];
    const double q2 = state[2];
    const double q2dot = state[3];
+   const double trig0 = trig[0];
+   const double trig1 = trig[1];
+   const double trig2 = trig[2];
+   const double trig3 = trig[3];
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
    const double cos_q2 = cos(q2);
-   const double sin_ref_freq1t = sin(ref_freq1*t);
-   const double cos_ref_freq1t = cos(ref_freq1*t);
-   const double sin_ref_freq2t = sin(ref_freq2*t);
-   const double cos_ref_freq2t = cos(ref_freq2*t);
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double x0 = plant_d2*plant_l1*plant_m2;
@@ -4314,12 +4789,12 @@ void exo_rhsx_nominal_paper(double t, const double * state, const exo_params * p
    const double x20 = ctrl_l1*ctrl_m2;
    const double x21 = ctrl_d2*x20;
    const double x22 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
-   const double x23 = ref_amp2*sin_ref_freq2t;
-   const double x24 = -kd2*(-cos_ref_freq2t*ref_amp2*ref_freq2 + q2dot) - kp2*(q2 - ref_offset2 - x23) - x23*ref_freq2*ref_freq2;
+   const double x23 = ref_amp2*trig2;
+   const double x24 = -kd2*(q2dot - ref_amp2*ref_freq2*trig3) - kp2*(q2 - ref_offset2 - x23) - x23*ref_freq2*ref_freq2;
    const double x25 = cos_q2*x21;
    const double x26 = x22 + x25;
-   const double x27 = ref_amp1*sin_ref_freq1t;
-   const double x28 = -kd1*(-cos_ref_freq1t*ref_amp1*ref_freq1 + q1dot) - kp1*(q1 - ref_offset1 - x27) - x27*ref_freq1*ref_freq1;
+   const double x27 = ref_amp1*trig0;
+   const double x28 = -kd1*(q1dot - ref_amp1*ref_freq1*trig1) - kp1*(q1 - ref_offset1 - x27) - x27*ref_freq1*ref_freq1;
    const double x29 = x10*(dist_on*(tau_load2 - x15*x16 - x17*x18) - friction_b2*q2dot - x0*x13 - x12 - ((friction_fc2 == 0) ? (
       0
    )
@@ -4341,12 +4816,24 @@ void exo_rhsx_nominal_paper(double t, const double * state, const exo_params * p
    out[3] = x29*(plant_I1 + 2*x1 + x4 + x6 + x8) + x33*x5;
 }
 
-/* state derivative, then the recorded outputs, with plant friction and actuator limit, section 6.1: flatness law (18-19) without DO
+/* closed-loop state derivative, with plant friction and actuator limit, section 6.1: flatness law (18-19) without DO
  *   state[4]: q1, q1dot, q2, q2dot
+ *   out[4]: dq1, dq1dot, dq2, dq2dot
+ */
+void exo_rhsx_nominal_paper(double t, const double * state, const exo_params * p, int dist_on, double * out)
+{
+   double trig[4];
+   exo_reference_trig(t, p, trig);
+   exo_rhsx_nominal_paper_ref(t, state, p, dist_on, trig, out);
+}
+
+/* state derivative, then the recorded outputs, with plant friction and actuator limit, section 6.1: flatness law (18-19) without DO
+ *   in[4]: q1, q1dot, q2, q2dot
  *   out[16]: dq1, dq1dot, dq2, dq2dot, tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo_recordx_nominal_paper(double t, const double * state, const exo_params * p, int dist_on, double * out)
+void exo_recordx_nominal_paper_ref(double t, const double * state, const exo_params * p, int dist_on, const double * trig, double * out)
 {
+   (void)t;
    const double plant_m1 = p->plant.m[0];
    const double plant_l1 = p->plant.l[0];
    const double plant_d1 = p->plant.d[0];
@@ -4395,14 +4882,14 @@ void exo_recordx_nominal_paper(double t, const double * state, const exo_params 
    const double q1dot = state[1];
    const double q2 = state[2];
    const double q2dot = state[3];
+   const double trig0 = trig[0];
+   const double trig1 = trig[1];
+   const double trig2 = trig[2];
+   const double trig3 = trig[3];
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
    const double cos_q2 = cos(q2);
-   const double sin_ref_freq1t = sin(ref_freq1*t);
-   const double cos_ref_freq1t = cos(ref_freq1*t);
-   const double sin_ref_freq2t = sin(ref_freq2*t);
-   const double cos_ref_freq2t = cos(ref_freq2*t);
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double x0 = plant_d2*plant_l1*plant_m2;
@@ -4429,14 +4916,14 @@ void exo_recordx_nominal_paper(double t, const double * state, const exo_params 
    const double x21 = ctrl_l1*ctrl_m2;
    const double x22 = ctrl_d2*x21;
    const double x23 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
-   const double x24 = ref_amp2*sin_ref_freq2t;
-   const double x25 = cos_ref_freq2t*ref_amp2*ref_freq2;
+   const double x24 = ref_amp2*trig2;
+   const double x25 = ref_amp2*ref_freq2*trig3;
    const double x26 = ref_offset2 + x24;
    const double x27 = -kd2*(q2dot - x25) - kp2*(q2 - x26) - x24*ref_freq2*ref_freq2;
    const double x28 = cos_q2*x22;
    const double x29 = x23 + x28;
-   const double x30 = ref_amp1*sin_ref_freq1t;
-   const double x31 = cos_ref_freq1t*ref_amp1*ref_freq1;
+   const double x30 = ref_amp1*trig0;
+   const double x31 = ref_amp1*ref_freq1*trig1;
    const double x32 = ref_offset1 + x30;
    const double x33 = -kd1*(q1dot - x31) - kp1*(q1 - x32) - x30*ref_freq1*ref_freq1;
    const double x34 = fmin(fmax(x13*x22 + x20 + x23*x27 + x29*x33, -tau_max2), tau_max2);
@@ -4475,12 +4962,24 @@ void exo_recordx_nominal_paper(double t, const double * state, const exo_params 
    out[15] = x25;
 }
 
+/* state derivative, then the recorded outputs, with plant friction and actuator limit, section 6.1: flatness law (18-19) without DO
+ *   state[4]: q1, q1dot, q2, q2dot
+ *   out[16]: dq1, dq1dot, dq2, dq2dot, tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
+ */
+void exo_recordx_nominal_paper(double t, const double * state, const exo_params * p, int dist_on, double * out)
+{
+   double trig[4];
+   exo_reference_trig(t, p, trig);
+   exo_recordx_nominal_paper_ref(t, state, p, dist_on, trig, out);
+}
+
 /* closed-loop state derivative, with plant friction and actuator limit, section 6.2: flatness law with DO (12), full state
- *   state[6]: q1, q1dot, q2, q2dot, z1, z2
+ *   in[6]: q1, q1dot, q2, q2dot, z1, z2
  *   out[6]: dq1, dq1dot, dq2, dq2dot, dz1, dz2
  */
-void exo_rhsx_do_full_state_lagrangian(double t, const double * state, const exo_params * p, int dist_on, double * out)
+void exo_rhsx_do_full_state_lagrangian_ref(double t, const double * state, const exo_params * p, int dist_on, const double * trig, double * out)
 {
+   (void)t;
    const double plant_m1 = p->plant.m[0];
    const double plant_l1 = p->plant.l[0];
    const double plant_d1 = p->plant.d[0];
@@ -4533,14 +5032,14 @@ void exo_rhsx_do_full_state_lagrangian(double t, const double * state, const exo
    const double q2dot = state[3];
    const double z1 = state[4];
    const double z2 = state[5];
+   const double trig0 = trig[0];
+   const double trig1 = trig[1];
+   const double trig2 = trig[2];
+   const double trig3 = trig[3];
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
    const double cos_q2 = cos(q2);
-   const double sin_ref_freq1t = sin(ref_freq1*t);
-   const double cos_ref_freq1t = cos(ref_freq1*t);
-   const double sin_ref_freq2t = sin(ref_freq2*t);
-   const double cos_ref_freq2t = cos(ref_freq2*t);
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double x0 = plant_d2*plant_l1*plant_m2;
@@ -4566,8 +5065,8 @@ void exo_rhsx_do_full_state_lagrangian(double t, const double * state, const exo
    const double x20 = ctrl_l1*ctrl_m2;
    const double x21 = ctrl_d2*x20;
    const double x22 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
-   const double x23 = cos_ref_freq2t*ref_amp2*ref_freq2;
-   const double x24 = ref_amp2*sin_ref_freq2t;
+   const double x23 = ref_amp2*ref_freq2*trig3;
+   const double x24 = ref_amp2*trig2;
    const double x25 = ref_freq2*ref_freq2;
    const double x26 = x24*x25;
    const double x27 = alpha2*q2dot;
@@ -4575,8 +5074,8 @@ void exo_rhsx_do_full_state_lagrangian(double t, const double * state, const exo
    const double x29 = -kd2*(q2dot - x23) - kp2*(q2 - ref_offset2 - x24) - x26 - x28;
    const double x30 = cos_q2*x21;
    const double x31 = -x22 - x30;
-   const double x32 = cos_ref_freq1t*ref_amp1*ref_freq1;
-   const double x33 = ref_amp1*sin_ref_freq1t;
+   const double x32 = ref_amp1*ref_freq1*trig1;
+   const double x33 = ref_amp1*trig0;
    const double x34 = ref_freq1*ref_freq1;
    const double x35 = x33*x34;
    const double x36 = alpha1*q1dot;
@@ -4613,16 +5112,28 @@ void exo_rhsx_do_full_state_lagrangian(double t, const double * state, const exo
    out[1] = x4*x48 + x41*x5;
    out[2] = q2dot;
    out[3] = x41*(plant_I1 + 2*x1 + x4 + x6 + x8) + x48*x5;
-   out[4] = -alpha1*x37 - alpha1*x51*(alpha1*q1dot*x49 + cos_ref_freq1t*kd1*ref_amp1*ref_freq1*x22*x45 + kd1*q1dot*x49 - kd1*q1dot*x50 - kd1*x32*x49 + kp1*q1*x49 - kp1*q1*x50 + kp1*ref_amp1*sin_ref_freq1t*x22*x45 + kp1*ref_offset1*x22*x45 + ref_amp1*sin_ref_freq1t*x34*x49 - ref_offset1*x52 - x22*x54 + x31*x53 - x33*x52 - x35*x50 - x36*x50 + x49*z1 - x50*z1);
-   out[5] = -alpha2*x28 - alpha2*x51*(alpha2*q2dot*x49 + cos_ref_freq2t*kd2*ref_amp2*ref_freq2*x22*x45 + kd2*q2dot*x49 - kd2*q2dot*x50 - kd2*x23*x49 + kp2*q2*x49 - kp2*q2*x50 + kp2*ref_amp2*sin_ref_freq2t*x22*x45 + kp2*ref_offset2*x22*x45 + ref_amp2*sin_ref_freq2t*x25*x49 - ref_offset2*x55 - x24*x55 - x26*x50 - x27*x50 + x31*x54 - x45*x53 + x49*z2 - x50*z2);
+   out[4] = -alpha1*x37 - alpha1*x51*(alpha1*q1dot*x49 + kd1*q1dot*x49 - kd1*q1dot*x50 + kd1*ref_amp1*ref_freq1*trig1*x22*x45 - kd1*x32*x49 + kp1*q1*x49 - kp1*q1*x50 + kp1*ref_amp1*trig0*x22*x45 + kp1*ref_offset1*x22*x45 + ref_amp1*trig0*x34*x49 - ref_offset1*x52 - x22*x54 + x31*x53 - x33*x52 - x35*x50 - x36*x50 + x49*z1 - x50*z1);
+   out[5] = -alpha2*x28 - alpha2*x51*(alpha2*q2dot*x49 + kd2*q2dot*x49 - kd2*q2dot*x50 + kd2*ref_amp2*ref_freq2*trig3*x22*x45 - kd2*x23*x49 + kp2*q2*x49 - kp2*q2*x50 + kp2*ref_amp2*trig2*x22*x45 + kp2*ref_offset2*x22*x45 + ref_amp2*trig2*x25*x49 - ref_offset2*x55 - x24*x55 - x26*x50 - x27*x50 + x31*x54 - x45*x53 + x49*z2 - x50*z2);
+}
+
+/* closed-loop state derivative, with plant friction and actuator limit, section 6.2: flatness law with DO (12), full state
+ *   state[6]: q1, q1dot, q2, q2dot, z1, z2
+ *   out[6]: dq1, dq1dot, dq2, dq2dot, dz1, dz2
+ */
+void exo_rhsx_do_full_state_lagrangian(double t, const double * state, const exo_params * p, int dist_on, double * out)
+{
+   double trig[4];
+   exo_reference_trig(t, p, trig);
+   exo_rhsx_do_full_state_lagrangian_ref(t, state, p, dist_on, trig, out);
 }
 
 /* state derivative, then the recorded outputs, with plant friction and actuator limit, section 6.2: flatness law with DO (12), full state
- *   state[6]: q1, q1dot, q2, q2dot, z1, z2
+ *   in[6]: q1, q1dot, q2, q2dot, z1, z2
  *   out[18]: dq1, dq1dot, dq2, dq2dot, dz1, dz2, tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo_recordx_do_full_state_lagrangian(double t, const double * state, const exo_params * p, int dist_on, double * out)
+void exo_recordx_do_full_state_lagrangian_ref(double t, const double * state, const exo_params * p, int dist_on, const double * trig, double * out)
 {
+   (void)t;
    const double plant_m1 = p->plant.m[0];
    const double plant_l1 = p->plant.l[0];
    const double plant_d1 = p->plant.d[0];
@@ -4675,14 +5186,14 @@ void exo_recordx_do_full_state_lagrangian(double t, const double * state, const 
    const double q2dot = state[3];
    const double z1 = state[4];
    const double z2 = state[5];
+   const double trig0 = trig[0];
+   const double trig1 = trig[1];
+   const double trig2 = trig[2];
+   const double trig3 = trig[3];
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
    const double cos_q2 = cos(q2);
-   const double sin_ref_freq1t = sin(ref_freq1*t);
-   const double cos_ref_freq1t = cos(ref_freq1*t);
-   const double sin_ref_freq2t = sin(ref_freq2*t);
-   const double cos_ref_freq2t = cos(ref_freq2*t);
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double x0 = plant_d2*plant_l1*plant_m2;
@@ -4709,8 +5220,8 @@ void exo_recordx_do_full_state_lagrangian(double t, const double * state, const 
    const double x21 = ctrl_l1*ctrl_m2;
    const double x22 = ctrl_d2*x21;
    const double x23 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
-   const double x24 = cos_ref_freq2t*ref_amp2*ref_freq2;
-   const double x25 = ref_amp2*sin_ref_freq2t;
+   const double x24 = ref_amp2*ref_freq2*trig3;
+   const double x25 = ref_amp2*trig2;
    const double x26 = ref_offset2 + x25;
    const double x27 = ref_freq2*ref_freq2;
    const double x28 = x25*x27;
@@ -4719,8 +5230,8 @@ void exo_recordx_do_full_state_lagrangian(double t, const double * state, const 
    const double x31 = -kd2*(q2dot - x24) - kp2*(q2 - x26) - x28 - x30;
    const double x32 = cos_q2*x22;
    const double x33 = -x23 - x32;
-   const double x34 = cos_ref_freq1t*ref_amp1*ref_freq1;
-   const double x35 = ref_amp1*sin_ref_freq1t;
+   const double x34 = ref_amp1*ref_freq1*trig1;
+   const double x35 = ref_amp1*trig0;
    const double x36 = ref_offset1 + x35;
    const double x37 = ref_freq1*ref_freq1;
    const double x38 = x35*x37;
@@ -4760,8 +5271,8 @@ void exo_recordx_do_full_state_lagrangian(double t, const double * state, const 
    out[1] = x4*x53 + x44*x5;
    out[2] = q2dot;
    out[3] = x44*(plant_I1 + 2*x1 + x4 + x6 + x8) + x5*x53;
-   out[4] = -alpha1*x40 - alpha1*x56*(alpha1*q1dot*x54 + cos_ref_freq1t*kd1*ref_amp1*ref_freq1*x23*x49 + kd1*q1dot*x54 - kd1*q1dot*x55 - kd1*x34*x54 + kp1*q1*x54 - kp1*q1*x55 + kp1*ref_amp1*sin_ref_freq1t*x23*x49 + kp1*ref_offset1*x23*x49 + ref_amp1*sin_ref_freq1t*x37*x54 - ref_offset1*x57 - x23*x59 + x33*x58 - x35*x57 - x38*x55 - x39*x55 + x54*z1 - x55*z1);
-   out[5] = -alpha2*x30 - alpha2*x56*(alpha2*q2dot*x54 + cos_ref_freq2t*kd2*ref_amp2*ref_freq2*x23*x49 + kd2*q2dot*x54 - kd2*q2dot*x55 - kd2*x24*x54 + kp2*q2*x54 - kp2*q2*x55 + kp2*ref_amp2*sin_ref_freq2t*x23*x49 + kp2*ref_offset2*x23*x49 + ref_amp2*sin_ref_freq2t*x27*x54 - ref_offset2*x60 - x25*x60 - x28*x55 - x29*x55 + x33*x59 - x49*x58 + x54*z2 - x55*z2);
+   out[4] = -alpha1*x40 - alpha1*x56*(alpha1*q1dot*x54 + kd1*q1dot*x54 - kd1*q1dot*x55 + kd1*ref_amp1*ref_freq1*trig1*x23*x49 - kd1*x34*x54 + kp1*q1*x54 - kp1*q1*x55 + kp1*ref_amp1*trig0*x23*x49 + kp1*ref_offset1*x23*x49 + ref_amp1*trig0*x37*x54 - ref_offset1*x57 - x23*x59 + x33*x58 - x35*x57 - x38*x55 - x39*x55 + x54*z1 - x55*z1);
+   out[5] = -alpha2*x30 - alpha2*x56*(alpha2*q2dot*x54 + kd2*q2dot*x54 - kd2*q2dot*x55 + kd2*ref_amp2*ref_freq2*trig3*x23*x49 - kd2*x24*x54 + kp2*q2*x54 - kp2*q2*x55 + kp2*ref_amp2*trig2*x23*x49 + kp2*ref_offset2*x23*x49 + ref_amp2*trig2*x27*x54 - ref_offset2*x60 - x25*x60 - x28*x55 - x29*x55 + x33*x59 - x49*x58 + x54*z2 - x55*z2);
    out[6] = x51;
    out[7] = x43;
    out[8] = dist_on*x47;
@@ -4776,12 +5287,24 @@ void exo_recordx_do_full_state_lagrangian(double t, const double * state, const 
    out[17] = x24;
 }
 
-/* closed-loop state derivative, with plant friction and actuator limit, section 6.2: flatness law with DO (12), full state
+/* state derivative, then the recorded outputs, with plant friction and actuator limit, section 6.2: flatness law with DO (12), full state
  *   state[6]: q1, q1dot, q2, q2dot, z1, z2
+ *   out[18]: dq1, dq1dot, dq2, dq2dot, dz1, dz2, tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
+ */
+void exo_recordx_do_full_state_lagrangian(double t, const double * state, const exo_params * p, int dist_on, double * out)
+{
+   double trig[4];
+   exo_reference_trig(t, p, trig);
+   exo_recordx_do_full_state_lagrangian_ref(t, state, p, dist_on, trig, out);
+}
+
+/* closed-loop state derivative, with plant friction and actuator limit, section 6.2: flatness law with DO (12), full state
+ *   in[6]: q1, q1dot, q2, q2dot, z1, z2
  *   out[6]: dq1, dq1dot, dq2, dq2dot, dz1, dz2
  */
-void exo_rhsx_do_full_state_paper(double t, const double * state, const exo_params * p, int dist_on, double * out)
+void exo_rhsx_do_full_state_paper_ref(double t, const double * state, const exo_params * p, int dist_on, const double * trig, double * out)
 {
+   (void)t;
    const double plant_m1 = p->plant.m[0];
    const double plant_l1 = p->plant.l[0];
    const double plant_d1 = p->plant.d[0];
@@ -4834,14 +5357,14 @@ void exo_rhsx_do_full_state_paper(double t, const double * state, const exo_para
    const double q2dot = state[3];
    const double z1 = state[4];
    const double z2 = state[5];
+   const double trig0 = trig[0];
+   const double trig1 = trig[1];
+   const double trig2 = trig[2];
+   const double trig3 = trig[3];
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
    const double cos_q2 = cos(q2);
-   const double sin_ref_freq1t = sin(ref_freq1*t);
-   const double cos_ref_freq1t = cos(ref_freq1*t);
-   const double sin_ref_freq2t = sin(ref_freq2*t);
-   const double cos_ref_freq2t = cos(ref_freq2*t);
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double x0 = plant_d2*plant_l1*plant_m2;
@@ -4867,8 +5390,8 @@ void exo_rhsx_do_full_state_paper(double t, const double * state, const exo_para
    const double x20 = ctrl_l1*ctrl_m2;
    const double x21 = ctrl_d2*x20;
    const double x22 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
-   const double x23 = cos_ref_freq2t*ref_amp2*ref_freq2;
-   const double x24 = ref_amp2*sin_ref_freq2t;
+   const double x23 = ref_amp2*ref_freq2*trig3;
+   const double x24 = ref_amp2*trig2;
    const double x25 = ref_freq2*ref_freq2;
    const double x26 = x24*x25;
    const double x27 = alpha2*q2dot;
@@ -4876,8 +5399,8 @@ void exo_rhsx_do_full_state_paper(double t, const double * state, const exo_para
    const double x29 = -kd2*(q2dot - x23) - kp2*(q2 - ref_offset2 - x24) - x26 - x28;
    const double x30 = cos_q2*x21;
    const double x31 = x22 + x30;
-   const double x32 = cos_ref_freq1t*ref_amp1*ref_freq1;
-   const double x33 = ref_amp1*sin_ref_freq1t;
+   const double x32 = ref_amp1*ref_freq1*trig1;
+   const double x33 = ref_amp1*trig0;
    const double x34 = ref_freq1*ref_freq1;
    const double x35 = x33*x34;
    const double x36 = alpha1*q1dot;
@@ -4914,16 +5437,28 @@ void exo_rhsx_do_full_state_paper(double t, const double * state, const exo_para
    out[1] = x4*x48 + x41*x5;
    out[2] = q2dot;
    out[3] = x41*(plant_I1 + 2*x1 + x4 + x6 + x8) + x48*x5;
-   out[4] = -alpha1*x37 - alpha1*x51*(alpha1*q1dot*x49 + cos_ref_freq1t*kd1*ref_amp1*ref_freq1*x22*x45 + kd1*q1dot*x49 - kd1*q1dot*x50 - kd1*x32*x49 + kp1*q1*x49 - kp1*q1*x50 + kp1*ref_amp1*sin_ref_freq1t*x22*x45 + kp1*ref_offset1*x22*x45 + ref_amp1*sin_ref_freq1t*x34*x49 - ref_offset1*x52 - x22*x54 + x31*x53 - x33*x52 - x35*x50 - x36*x50 + x49*z1 - x50*z1);
-   out[5] = -alpha2*x28 - alpha2*x51*(alpha2*q2dot*x49 + cos_ref_freq2t*kd2*ref_amp2*ref_freq2*x22*x45 + kd2*q2dot*x49 - kd2*q2dot*x50 - kd2*x23*x49 + kp2*q2*x49 - kp2*q2*x50 + kp2*ref_amp2*sin_ref_freq2t*x22*x45 + kp2*ref_offset2*x22*x45 + ref_amp2*sin_ref_freq2t*x25*x49 - ref_offset2*x55 - x24*x55 - x26*x50 - x27*x50 + x31*x54 - x45*x53 + x49*z2 - x50*z2);
+   out[4] = -alpha1*x37 - alpha1*x51*(alpha1*q1dot*x49 + kd1*q1dot*x49 - kd1*q1dot*x50 + kd1*ref_amp1*ref_freq1*trig1*x22*x45 - kd1*x32*x49 + kp1*q1*x49 - kp1*q1*x50 + kp1*ref_amp1*trig0*x22*x45 + kp1*ref_offset1*x22*x45 + ref_amp1*trig0*x34*x49 - ref_offset1*x52 - x22*x54 + x31*x53 - x33*x52 - x35*x50 - x36*x50 + x49*z1 - x50*z1);
+   out[5] = -alpha2*x28 - alpha2*x51*(alpha2*q2dot*x49 + kd2*q2dot*x49 - kd2*q2dot*x50 + kd2*ref_amp2*ref_freq2*trig3*x22*x45 - kd2*x23*x49 + kp2*q2*x49 - kp2*q2*x50 + kp2*ref_amp2*trig2*x22*x45 + kp2*ref_offset2*x22*x45 + ref_amp2*trig2*x25*x49 - ref_offset2*x55 - x24*x55 - x26*x50 - x27*x50 + x31*x54 - x45*x53 + x49*z2 - x50*z2);
+}
+
+/* closed-loop state derivative, with plant friction and actuator limit, section 6.2: flatness law with DO (12), full state
+ *   state[6]: q1, q1dot, q2, q2dot, z1, z2
+ *   out[6]: dq1, dq1dot, dq2, dq2dot, dz1, dz2
+ */
+void exo_rhsx_do_full_state_paper(double t, const double * state, const exo_params * p, int dist_on, double * out)
+{
+   double trig[4];
+   exo_reference_trig(t, p, trig);
+   exo_rhsx_do_full_state_paper_ref(t, state, p, dist_on, trig, out);
 }
 
 /* state derivative, then the recorded outputs, with plant friction and actuator limit, section 6.2: flatness law with DO (12), full state
- *   state[6]: q1, q1dot, q2, q2dot, z1, z2
+ *   in[6]: q1, q1dot, q2, q2dot, z1, z2
  *   out[18]: dq1, dq1dot, dq2, dq2dot, dz1, dz2, tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo_recordx_do_full_state_paper(double t, const double * state, const exo_params * p, int dist_on, double * out)
+void exo_recordx_do_full_state_paper_ref(double t, const double * state, const exo_params * p, int dist_on, const double * trig, double * out)
 {
+   (void)t;
    const double plant_m1 = p->plant.m[0];
    const double plant_l1 = p->plant.l[0];
    const double plant_d1 = p->plant.d[0];
@@ -4976,14 +5511,14 @@ void exo_recordx_do_full_state_paper(double t, const double * state, const exo_p
    const double q2dot = state[3];
    const double z1 = state[4];
    const double z2 = state[5];
+   const double trig0 = trig[0];
+   const double trig1 = trig[1];
+   const double trig2 = trig[2];
+   const double trig3 = trig[3];
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
    const double cos_q2 = cos(q2);
-   const double sin_ref_freq1t = sin(ref_freq1*t);
-   const double cos_ref_freq1t = cos(ref_freq1*t);
-   const double sin_ref_freq2t = sin(ref_freq2*t);
-   const double cos_ref_freq2t = cos(ref_freq2*t);
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double x0 = plant_d2*plant_l1*plant_m2;
@@ -5010,8 +5545,8 @@ void exo_recordx_do_full_state_paper(double t, const double * state, const exo_p
    const double x21 = ctrl_l1*ctrl_m2;
    const double x22 = ctrl_d2*x21;
    const double x23 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
-   const double x24 = cos_ref_freq2t*ref_amp2*ref_freq2;
-   const double x25 = ref_amp2*sin_ref_freq2t;
+   const double x24 = ref_amp2*ref_freq2*trig3;
+   const double x25 = ref_amp2*trig2;
    const double x26 = ref_offset2 + x25;
    const double x27 = ref_freq2*ref_freq2;
    const double x28 = x25*x27;
@@ -5020,8 +5555,8 @@ void exo_recordx_do_full_state_paper(double t, const double * state, const exo_p
    const double x31 = -kd2*(q2dot - x24) - kp2*(q2 - x26) - x28 - x30;
    const double x32 = cos_q2*x22;
    const double x33 = x23 + x32;
-   const double x34 = cos_ref_freq1t*ref_amp1*ref_freq1;
-   const double x35 = ref_amp1*sin_ref_freq1t;
+   const double x34 = ref_amp1*ref_freq1*trig1;
+   const double x35 = ref_amp1*trig0;
    const double x36 = ref_offset1 + x35;
    const double x37 = ref_freq1*ref_freq1;
    const double x38 = x35*x37;
@@ -5062,8 +5597,8 @@ void exo_recordx_do_full_state_paper(double t, const double * state, const exo_p
    out[1] = x4*x54 + x45*x5;
    out[2] = q2dot;
    out[3] = x45*(plant_I1 + 2*x1 + x4 + x6 + x8) + x5*x54;
-   out[4] = -alpha1*x40 - alpha1*x57*(alpha1*q1dot*x55 + cos_ref_freq1t*kd1*ref_amp1*ref_freq1*x23*x50 + kd1*q1dot*x55 - kd1*q1dot*x56 - kd1*x34*x55 + kp1*q1*x55 - kp1*q1*x56 + kp1*ref_amp1*sin_ref_freq1t*x23*x50 + kp1*ref_offset1*x23*x50 + ref_amp1*sin_ref_freq1t*x37*x55 - ref_offset1*x58 - x23*x60 + x33*x59 - x35*x58 - x38*x56 - x39*x56 + x55*z1 - x56*z1);
-   out[5] = -alpha2*x30 - alpha2*x57*(alpha2*q2dot*x55 + cos_ref_freq2t*kd2*ref_amp2*ref_freq2*x23*x50 + kd2*q2dot*x55 - kd2*q2dot*x56 - kd2*x24*x55 + kp2*q2*x55 - kp2*q2*x56 + kp2*ref_amp2*sin_ref_freq2t*x23*x50 + kp2*ref_offset2*x23*x50 + ref_amp2*sin_ref_freq2t*x27*x55 - ref_offset2*x61 - x25*x61 - x28*x56 - x29*x56 + x33*x60 - x50*x59 + x55*z2 - x56*z2);
+   out[4] = -alpha1*x40 - alpha1*x57*(alpha1*q1dot*x55 + kd1*q1dot*x55 - kd1*q1dot*x56 + kd1*ref_amp1*ref_freq1*trig1*x23*x50 - kd1*x34*x55 + kp1*q1*x55 - kp1*q1*x56 + kp1*ref_amp1*trig0*x23*x50 + kp1*ref_offset1*x23*x50 + ref_amp1*trig0*x37*x55 - ref_offset1*x58 - x23*x60 + x33*x59 - x35*x58 - x38*x56 - x39*x56 + x55*z1 - x56*z1);
+   out[5] = -alpha2*x30 - alpha2*x57*(alpha2*q2dot*x55 + kd2*q2dot*x55 - kd2*q2dot*x56 + kd2*ref_amp2*ref_freq2*trig3*x23*x50 - kd2*x24*x55 + kp2*q2*x55 - kp2*q2*x56 + kp2*ref_amp2*trig2*x23*x50 + kp2*ref_offset2*x23*x50 + ref_amp2*trig2*x27*x55 - ref_offset2*x61 - x25*x61 - x28*x56 - x29*x56 + x33*x60 - x50*x59 + x55*z2 - x56*z2);
    out[6] = x52;
    out[7] = x43;
    out[8] = dist_on*x48;
@@ -5078,12 +5613,24 @@ void exo_recordx_do_full_state_paper(double t, const double * state, const exo_p
    out[17] = x24;
 }
 
+/* state derivative, then the recorded outputs, with plant friction and actuator limit, section 6.2: flatness law with DO (12), full state
+ *   state[6]: q1, q1dot, q2, q2dot, z1, z2
+ *   out[18]: dq1, dq1dot, dq2, dq2dot, dz1, dz2, tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
+ */
+void exo_recordx_do_full_state_paper(double t, const double * state, const exo_params * p, int dist_on, double * out)
+{
+   double trig[4];
+   exo_reference_trig(t, p, trig);
+   exo_recordx_do_full_state_paper_ref(t, state, p, dist_on, trig, out);
+}
+
 /* closed-loop state derivative, with plant friction and actuator limit, section 6.3: HGO (27) -> DO (12) -> flatness law (28-29)
- *   state[10]: q1, q1dot, q2, q2dot, qhat1, what1, qhat2, what2, z1, z2
+ *   in[10]: q1, q1dot, q2, q2dot, qhat1, what1, qhat2, what2, z1, z2
  *   out[10]: dq1, dq1dot, dq2, dq2dot, dqhat1, dwhat1, dqhat2, dwhat2, dz1, dz2
  */
-void exo_rhsx_hgo_do_lagrangian(double t, const double * state, const exo_params * p, int dist_on, double * out)
+void exo_rhsx_hgo_do_lagrangian_ref(double t, const double * state, const exo_params * p, int dist_on, const double * trig, double * out)
 {
+   (void)t;
    const double plant_m1 = p->plant.m[0];
    const double plant_l1 = p->plant.l[0];
    const double plant_d1 = p->plant.d[0];
@@ -5143,6 +5690,10 @@ void exo_rhsx_hgo_do_lagrangian(double t, const double * state, const exo_params
    const double what2 = state[7];
    const double z1 = state[8];
    const double z2 = state[9];
+   const double trig0 = trig[0];
+   const double trig1 = trig[1];
+   const double trig2 = trig[2];
+   const double trig3 = trig[3];
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
@@ -5151,10 +5702,6 @@ void exo_rhsx_hgo_do_lagrangian(double t, const double * state, const exo_params
    const double cos_qhat1 = cos(qhat1);
    const double sin_qhat2 = sin(qhat2);
    const double cos_qhat2 = cos(qhat2);
-   const double sin_ref_freq1t = sin(ref_freq1*t);
-   const double cos_ref_freq1t = cos(ref_freq1*t);
-   const double sin_ref_freq2t = sin(ref_freq2*t);
-   const double cos_ref_freq2t = cos(ref_freq2*t);
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double sin_qhat1_m_qhat2 = -cos_qhat1*sin_qhat2 + cos_qhat2*sin_qhat1;
@@ -5183,9 +5730,9 @@ void exo_rhsx_hgo_do_lagrangian(double t, const double * state, const exo_params
    const double x22 = sin_qhat2*x21;
    const double x23 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
    const double x24 = -what2;
-   const double x25 = cos_ref_freq2t*ref_amp2*ref_freq2;
+   const double x25 = ref_amp2*ref_freq2*trig3;
    const double x26 = -qhat2;
-   const double x27 = ref_amp2*sin_ref_freq2t;
+   const double x27 = ref_amp2*trig2;
    const double x28 = ref_freq2*ref_freq2;
    const double x29 = x27*x28;
    const double x30 = alpha2*what2;
@@ -5194,9 +5741,9 @@ void exo_rhsx_hgo_do_lagrangian(double t, const double * state, const exo_params
    const double x33 = cos_qhat2*x21;
    const double x34 = -x23 - x33;
    const double x35 = -what1;
-   const double x36 = cos_ref_freq1t*ref_amp1*ref_freq1;
+   const double x36 = ref_amp1*ref_freq1*trig1;
    const double x37 = -qhat1;
-   const double x38 = ref_amp1*sin_ref_freq1t;
+   const double x38 = ref_amp1*trig0;
    const double x39 = ref_freq1*ref_freq1;
    const double x40 = x38*x39;
    const double x41 = alpha1*what1;
@@ -5228,10 +5775,10 @@ void exo_rhsx_hgo_do_lagrangian(double t, const double * state, const exo_params
    const double x57 = kp1*x54;
    const double x58 = x44 - x45;
    const double x59 = x50 + x51;
-   const double x60 = x56*(alpha1*what1*x54 + cos_ref_freq1t*kd1*ref_amp1*ref_freq1*x23*x49 + kd1*what1*x54 - kd1*what1*x55 - kd1*x36*x54 + kp1*qhat1*x54 - kp1*qhat1*x55 + kp1*ref_amp1*sin_ref_freq1t*x23*x49 + kp1*ref_offset1*x23*x49 + ref_amp1*sin_ref_freq1t*x39*x54 - ref_offset1*x57 - x23*x59 + x34*x58 - x38*x57 - x40*x55 - x41*x55 + x54*z1 - x55*z1);
+   const double x60 = x56*(alpha1*what1*x54 + kd1*ref_amp1*ref_freq1*trig1*x23*x49 + kd1*what1*x54 - kd1*what1*x55 - kd1*x36*x54 + kp1*qhat1*x54 - kp1*qhat1*x55 + kp1*ref_amp1*trig0*x23*x49 + kp1*ref_offset1*x23*x49 + ref_amp1*trig0*x39*x54 - ref_offset1*x57 - x23*x59 + x34*x58 - x38*x57 - x40*x55 - x41*x55 + x54*z1 - x55*z1);
    const double x61 = -q2 - x26;
    const double x62 = kp2*x54;
-   const double x63 = x56*(alpha2*what2*x54 + cos_ref_freq2t*kd2*ref_amp2*ref_freq2*x23*x49 + kd2*what2*x54 - kd2*what2*x55 - kd2*x25*x54 + kp2*qhat2*x54 - kp2*qhat2*x55 + kp2*ref_amp2*sin_ref_freq2t*x23*x49 + kp2*ref_offset2*x23*x49 + ref_amp2*sin_ref_freq2t*x28*x54 - ref_offset2*x62 - x27*x62 - x29*x55 - x30*x55 + x34*x59 - x49*x58 + x54*z2 - x55*z2);
+   const double x63 = x56*(alpha2*what2*x54 + kd2*ref_amp2*ref_freq2*trig3*x23*x49 + kd2*what2*x54 - kd2*what2*x55 - kd2*x25*x54 + kp2*qhat2*x54 - kp2*qhat2*x55 + kp2*ref_amp2*trig2*x23*x49 + kp2*ref_offset2*x23*x49 + ref_amp2*trig2*x28*x54 - ref_offset2*x62 - x27*x62 - x29*x55 - x30*x55 + x34*x59 - x49*x58 + x54*z2 - x55*z2);
    out[0] = q1dot;
    out[1] = x4*x52 + x46*x5;
    out[2] = q2dot;
@@ -5244,12 +5791,24 @@ void exo_rhsx_hgo_do_lagrangian(double t, const double * state, const exo_params
    out[9] = -alpha2*x31 - alpha2*x63;
 }
 
-/* state derivative, then the recorded outputs, with plant friction and actuator limit, section 6.3: HGO (27) -> DO (12) -> flatness law (28-29)
+/* closed-loop state derivative, with plant friction and actuator limit, section 6.3: HGO (27) -> DO (12) -> flatness law (28-29)
  *   state[10]: q1, q1dot, q2, q2dot, qhat1, what1, qhat2, what2, z1, z2
+ *   out[10]: dq1, dq1dot, dq2, dq2dot, dqhat1, dwhat1, dqhat2, dwhat2, dz1, dz2
+ */
+void exo_rhsx_hgo_do_lagrangian(double t, const double * state, const exo_params * p, int dist_on, double * out)
+{
+   double trig[4];
+   exo_reference_trig(t, p, trig);
+   exo_rhsx_hgo_do_lagrangian_ref(t, state, p, dist_on, trig, out);
+}
+
+/* state derivative, then the recorded outputs, with plant friction and actuator limit, section 6.3: HGO (27) -> DO (12) -> flatness law (28-29)
+ *   in[10]: q1, q1dot, q2, q2dot, qhat1, what1, qhat2, what2, z1, z2
  *   out[22]: dq1, dq1dot, dq2, dq2dot, dqhat1, dwhat1, dqhat2, dwhat2, dz1, dz2, tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo_recordx_hgo_do_lagrangian(double t, const double * state, const exo_params * p, int dist_on, double * out)
+void exo_recordx_hgo_do_lagrangian_ref(double t, const double * state, const exo_params * p, int dist_on, const double * trig, double * out)
 {
+   (void)t;
    const double plant_m1 = p->plant.m[0];
    const double plant_l1 = p->plant.l[0];
    const double plant_d1 = p->plant.d[0];
@@ -5309,6 +5868,10 @@ void exo_recordx_hgo_do_lagrangian(double t, const double * state, const exo_par
    const double what2 = state[7];
    const double z1 = state[8];
    const double z2 = state[9];
+   const double trig0 = trig[0];
+   const double trig1 = trig[1];
+   const double trig2 = trig[2];
+   const double trig3 = trig[3];
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
@@ -5317,10 +5880,6 @@ void exo_recordx_hgo_do_lagrangian(double t, const double * state, const exo_par
    const double cos_qhat1 = cos(qhat1);
    const double sin_qhat2 = sin(qhat2);
    const double cos_qhat2 = cos(qhat2);
-   const double sin_ref_freq1t = sin(ref_freq1*t);
-   const double cos_ref_freq1t = cos(ref_freq1*t);
-   const double sin_ref_freq2t = sin(ref_freq2*t);
-   const double cos_ref_freq2t = cos(ref_freq2*t);
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double sin_qhat1_m_qhat2 = -cos_qhat1*sin_qhat2 + cos_qhat2*sin_qhat1;
@@ -5350,9 +5909,9 @@ void exo_recordx_hgo_do_lagrangian(double t, const double * state, const exo_par
    const double x23 = sin_qhat2*x22;
    const double x24 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
    const double x25 = -what2;
-   const double x26 = cos_ref_freq2t*ref_amp2*ref_freq2;
+   const double x26 = ref_amp2*ref_freq2*trig3;
    const double x27 = -qhat2;
-   const double x28 = ref_amp2*sin_ref_freq2t;
+   const double x28 = ref_amp2*trig2;
    const double x29 = ref_offset2 + x28;
    const double x30 = ref_freq2*ref_freq2;
    const double x31 = x28*x30;
@@ -5362,9 +5921,9 @@ void exo_recordx_hgo_do_lagrangian(double t, const double * state, const exo_par
    const double x35 = cos_qhat2*x22;
    const double x36 = -x24 - x35;
    const double x37 = -what1;
-   const double x38 = cos_ref_freq1t*ref_amp1*ref_freq1;
+   const double x38 = ref_amp1*ref_freq1*trig1;
    const double x39 = -qhat1;
-   const double x40 = ref_amp1*sin_ref_freq1t;
+   const double x40 = ref_amp1*trig0;
    const double x41 = ref_offset1 + x40;
    const double x42 = ref_freq1*ref_freq1;
    const double x43 = x40*x42;
@@ -5399,10 +5958,10 @@ void exo_recordx_hgo_do_lagrangian(double t, const double * state, const exo_par
    const double x62 = kp1*x59;
    const double x63 = x47 - x48;
    const double x64 = x54 + x56;
-   const double x65 = x61*(alpha1*what1*x59 + cos_ref_freq1t*kd1*ref_amp1*ref_freq1*x24*x53 + kd1*what1*x59 - kd1*what1*x60 - kd1*x38*x59 + kp1*qhat1*x59 - kp1*qhat1*x60 + kp1*ref_amp1*sin_ref_freq1t*x24*x53 + kp1*ref_offset1*x24*x53 + ref_amp1*sin_ref_freq1t*x42*x59 - ref_offset1*x62 - x24*x64 + x36*x63 - x40*x62 - x43*x60 - x44*x60 + x59*z1 - x60*z1);
+   const double x65 = x61*(alpha1*what1*x59 + kd1*ref_amp1*ref_freq1*trig1*x24*x53 + kd1*what1*x59 - kd1*what1*x60 - kd1*x38*x59 + kp1*qhat1*x59 - kp1*qhat1*x60 + kp1*ref_amp1*trig0*x24*x53 + kp1*ref_offset1*x24*x53 + ref_amp1*trig0*x42*x59 - ref_offset1*x62 - x24*x64 + x36*x63 - x40*x62 - x43*x60 - x44*x60 + x59*z1 - x60*z1);
    const double x66 = -q2 - x27;
    const double x67 = kp2*x59;
-   const double x68 = x61*(alpha2*what2*x59 + cos_ref_freq2t*kd2*ref_amp2*ref_freq2*x24*x53 + kd2*what2*x59 - kd2*what2*x60 - kd2*x26*x59 + kp2*qhat2*x59 - kp2*qhat2*x60 + kp2*ref_amp2*sin_ref_freq2t*x24*x53 + kp2*ref_offset2*x24*x53 + ref_amp2*sin_ref_freq2t*x30*x59 - ref_offset2*x67 - x28*x67 - x31*x60 - x32*x60 + x36*x64 - x53*x63 + x59*z2 - x60*z2);
+   const double x68 = x61*(alpha2*what2*x59 + kd2*ref_amp2*ref_freq2*trig3*x24*x53 + kd2*what2*x59 - kd2*what2*x60 - kd2*x26*x59 + kp2*qhat2*x59 - kp2*qhat2*x60 + kp2*ref_amp2*trig2*x24*x53 + kp2*ref_offset2*x24*x53 + ref_amp2*trig2*x30*x59 - ref_offset2*x67 - x28*x67 - x31*x60 - x32*x60 + x36*x64 - x53*x63 + x59*z2 - x60*z2);
    out[0] = q1dot;
    out[1] = x4*x57 + x49*x5;
    out[2] = q2dot;
@@ -5427,12 +5986,24 @@ void exo_recordx_hgo_do_lagrangian(double t, const double * state, const exo_par
    out[21] = x26;
 }
 
-/* closed-loop state derivative, with plant friction and actuator limit, section 6.3: HGO (27) -> DO (12) -> flatness law (28-29)
+/* state derivative, then the recorded outputs, with plant friction and actuator limit, section 6.3: HGO (27) -> DO (12) -> flatness law (28-29)
  *   state[10]: q1, q1dot, q2, q2dot, qhat1, what1, qhat2, what2, z1, z2
+ *   out[22]: dq1, dq1dot, dq2, dq2dot, dqhat1, dwhat1, dqhat2, dwhat2, dz1, dz2, tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
+ */
+void exo_recordx_hgo_do_lagrangian(double t, const double * state, const exo_params * p, int dist_on, double * out)
+{
+   double trig[4];
+   exo_reference_trig(t, p, trig);
+   exo_recordx_hgo_do_lagrangian_ref(t, state, p, dist_on, trig, out);
+}
+
+/* closed-loop state derivative, with plant friction and actuator limit, section 6.3: HGO (27) -> DO (12) -> flatness law (28-29)
+ *   in[10]: q1, q1dot, q2, q2dot, qhat1, what1, qhat2, what2, z1, z2
  *   out[10]: dq1, dq1dot, dq2, dq2dot, dqhat1, dwhat1, dqhat2, dwhat2, dz1, dz2
  */
-void exo_rhsx_hgo_do_paper(double t, const double * state, const exo_params * p, int dist_on, double * out)
+void exo_rhsx_hgo_do_paper_ref(double t, const double * state, const exo_params * p, int dist_on, const double * trig, double * out)
 {
+   (void)t;
    const double plant_m1 = p->plant.m[0];
    const double plant_l1 = p->plant.l[0];
    const double plant_d1 = p->plant.d[0];
@@ -5492,6 +6063,10 @@ void exo_rhsx_hgo_do_paper(double t, const double * state, const exo_params * p,
    const double what2 = state[7];
    const double z1 = state[8];
    const double z2 = state[9];
+   const double trig0 = trig[0];
+   const double trig1 = trig[1];
+   const double trig2 = trig[2];
+   const double trig3 = trig[3];
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
@@ -5500,10 +6075,6 @@ void exo_rhsx_hgo_do_paper(double t, const double * state, const exo_params * p,
    const double cos_qhat1 = cos(qhat1);
    const double sin_qhat2 = sin(qhat2);
    const double cos_qhat2 = cos(qhat2);
-   const double sin_ref_freq1t = sin(ref_freq1*t);
-   const double cos_ref_freq1t = cos(ref_freq1*t);
-   const double sin_ref_freq2t = sin(ref_freq2*t);
-   const double cos_ref_freq2t = cos(ref_freq2*t);
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double sin_qhat1_m_qhat2 = -cos_qhat1*sin_qhat2 + cos_qhat2*sin_qhat1;
@@ -5532,9 +6103,9 @@ void exo_rhsx_hgo_do_paper(double t, const double * state, const exo_params * p,
    const double x22 = sin_qhat2*x21;
    const double x23 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
    const double x24 = -what2;
-   const double x25 = cos_ref_freq2t*ref_amp2*ref_freq2;
+   const double x25 = ref_amp2*ref_freq2*trig3;
    const double x26 = -qhat2;
-   const double x27 = ref_amp2*sin_ref_freq2t;
+   const double x27 = ref_amp2*trig2;
    const double x28 = ref_freq2*ref_freq2;
    const double x29 = x27*x28;
    const double x30 = alpha2*what2;
@@ -5543,9 +6114,9 @@ void exo_rhsx_hgo_do_paper(double t, const double * state, const exo_params * p,
    const double x33 = cos_qhat2*x21;
    const double x34 = x23 + x33;
    const double x35 = -what1;
-   const double x36 = cos_ref_freq1t*ref_amp1*ref_freq1;
+   const double x36 = ref_amp1*ref_freq1*trig1;
    const double x37 = -qhat1;
-   const double x38 = ref_amp1*sin_ref_freq1t;
+   const double x38 = ref_amp1*trig0;
    const double x39 = ref_freq1*ref_freq1;
    const double x40 = x38*x39;
    const double x41 = alpha1*what1;
@@ -5577,10 +6148,10 @@ void exo_rhsx_hgo_do_paper(double t, const double * state, const exo_params * p,
    const double x57 = kp1*x54;
    const double x58 = x44 + x45;
    const double x59 = x50 + x51;
-   const double x60 = x56*(alpha1*what1*x54 + cos_ref_freq1t*kd1*ref_amp1*ref_freq1*x23*x49 + kd1*what1*x54 - kd1*what1*x55 - kd1*x36*x54 + kp1*qhat1*x54 - kp1*qhat1*x55 + kp1*ref_amp1*sin_ref_freq1t*x23*x49 + kp1*ref_offset1*x23*x49 + ref_amp1*sin_ref_freq1t*x39*x54 - ref_offset1*x57 - x23*x59 + x34*x58 - x38*x57 - x40*x55 - x41*x55 + x54*z1 - x55*z1);
+   const double x60 = x56*(alpha1*what1*x54 + kd1*ref_amp1*ref_freq1*trig1*x23*x49 + kd1*what1*x54 - kd1*what1*x55 - kd1*x36*x54 + kp1*qhat1*x54 - kp1*qhat1*x55 + kp1*ref_amp1*trig0*x23*x49 + kp1*ref_offset1*x23*x49 + ref_amp1*trig0*x39*x54 - ref_offset1*x57 - x23*x59 + x34*x58 - x38*x57 - x40*x55 - x41*x55 + x54*z1 - x55*z1);
    const double x61 = -q2 - x26;
    const double x62 = kp2*x54;
-   const double x63 = x56*(alpha2*what2*x54 + cos_ref_freq2t*kd2*ref_amp2*ref_freq2*x23*x49 + kd2*what2*x54 - kd2*what2*x55 - kd2*x25*x54 + kp2*qhat2*x54 - kp2*qhat2*x55 + kp2*ref_amp2*sin_ref_freq2t*x23*x49 + kp2*ref_offset2*x23*x49 + ref_amp2*sin_ref_freq2t*x28*x54 - ref_offset2*x62 - x27*x62 - x29*x55 - x30*x55 + x34*x59 - x49*x58 + x54*z2 - x55*z2);
+   const double x63 = x56*(alpha2*what2*x54 + kd2*ref_amp2*ref_freq2*trig3*x23*x49 + kd2*what2*x54 - kd2*what2*x55 - kd2*x25*x54 + kp2*qhat2*x54 - kp2*qhat2*x55 + kp2*ref_amp2*trig2*x23*x49 + kp2*ref_offset2*x23*x49 + ref_amp2*trig2*x28*x54 - ref_offset2*x62 - x27*x62 - x29*x55 - x30*x55 + x34*x59 - x49*x58 + x54*z2 - x55*z2);
    out[0] = q1dot;
    out[1] = x4*x52 + x46*x5;
    out[2] = q2dot;
@@ -5593,12 +6164,24 @@ void exo_rhsx_hgo_do_paper(double t, const double * state, const exo_params * p,
    out[9] = -alpha2*x31 - alpha2*x63;
 }
 
-/* state derivative, then the recorded outputs, with plant friction and actuator limit, section 6.3: HGO (27) -> DO (12) -> flatness law (28-29)
+/* closed-loop state derivative, with plant friction and actuator limit, section 6.3: HGO (27) -> DO (12) -> flatness law (28-29)
  *   state[10]: q1, q1dot, q2, q2dot, qhat1, what1, qhat2, what2, z1, z2
+ *   out[10]: dq1, dq1dot, dq2, dq2dot, dqhat1, dwhat1, dqhat2, dwhat2, dz1, dz2
+ */
+void exo_rhsx_hgo_do_paper(double t, const double * state, const exo_params * p, int dist_on, double * out)
+{
+   double trig[4];
+   exo_reference_trig(t, p, trig);
+   exo_rhsx_hgo_do_paper_ref(t, state, p, dist_on, trig, out);
+}
+
+/* state derivative, then the recorded outputs, with plant friction and actuator limit, section 6.3: HGO (27) -> DO (12) -> flatness law (28-29)
+ *   in[10]: q1, q1dot, q2, q2dot, qhat1, what1, qhat2, what2, z1, z2
  *   out[22]: dq1, dq1dot, dq2, dq2dot, dqhat1, dwhat1, dqhat2, dwhat2, dz1, dz2, tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo_recordx_hgo_do_paper(double t, const double * state, const exo_params * p, int dist_on, double * out)
+void exo_recordx_hgo_do_paper_ref(double t, const double * state, const exo_params * p, int dist_on, const double * trig, double * out)
 {
+   (void)t;
    const double plant_m1 = p->plant.m[0];
    const double plant_l1 = p->plant.l[0];
    const double plant_d1 = p->plant.d[0];
@@ -5658,6 +6241,10 @@ void exo_recordx_hgo_do_paper(double t, const double * state, const exo_params *
    const double what2 = state[7];
    const double z1 = state[8];
    const double z2 = state[9];
+   const double trig0 = trig[0];
+   const double trig1 = trig[1];
+   const double trig2 = trig[2];
+   const double trig3 = trig[3];
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
@@ -5666,10 +6253,6 @@ void exo_recordx_hgo_do_paper(double t, const double * state, const exo_params *
    const double cos_qhat1 = cos(qhat1);
    const double sin_qhat2 = sin(qhat2);
    const double cos_qhat2 = cos(qhat2);
-   const double sin_ref_freq1t = sin(ref_freq1*t);
-   const double cos_ref_freq1t = cos(ref_freq1*t);
-   const double sin_ref_freq2t = sin(ref_freq2*t);
-   const double cos_ref_freq2t = cos(ref_freq2*t);
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double sin_qhat1_m_qhat2 = -cos_qhat1*sin_qhat2 + cos_qhat2*sin_qhat1;
@@ -5699,9 +6282,9 @@ void exo_recordx_hgo_do_paper(double t, const double * state, const exo_params *
    const double x23 = sin_qhat2*x22;
    const double x24 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
    const double x25 = -what2;
-   const double x26 = cos_ref_freq2t*ref_amp2*ref_freq2;
+   const double x26 = ref_amp2*ref_freq2*trig3;
    const double x27 = -qhat2;
-   const double x28 = ref_amp2*sin_ref_freq2t;
+   const double x28 = ref_amp2*trig2;
    const double x29 = ref_offset2 + x28;
    const double x30 = ref_freq2*ref_freq2;
    const double x31 = x28*x30;
@@ -5711,9 +6294,9 @@ void exo_recordx_hgo_do_paper(double t, const double * state, const exo_params *
    const double x35 = cos_qhat2*x22;
    const double x36 = x24 + x35;
    const double x37 = -what1;
-   const double x38 = cos_ref_freq1t*ref_amp1*ref_freq1;
+   const double x38 = ref_amp1*ref_freq1*trig1;
    const double x39 = -qhat1;
-   const double x40 = ref_amp1*sin_ref_freq1t;
+   const double x40 = ref_amp1*trig0;
    const double x41 = ref_offset1 + x40;
    const double x42 = ref_freq1*ref_freq1;
    const double x43 = x40*x42;
@@ -5749,10 +6332,10 @@ void exo_recordx_hgo_do_paper(double t, const double * state, const exo_params *
    const double x63 = kp1*x60;
    const double x64 = x47 + x49;
    const double x65 = x55 + x57;
-   const double x66 = x62*(alpha1*what1*x60 + cos_ref_freq1t*kd1*ref_amp1*ref_freq1*x24*x54 + kd1*what1*x60 - kd1*what1*x61 - kd1*x38*x60 + kp1*qhat1*x60 - kp1*qhat1*x61 + kp1*ref_amp1*sin_ref_freq1t*x24*x54 + kp1*ref_offset1*x24*x54 + ref_amp1*sin_ref_freq1t*x42*x60 - ref_offset1*x63 - x24*x65 + x36*x64 - x40*x63 - x43*x61 - x44*x61 + x60*z1 - x61*z1);
+   const double x66 = x62*(alpha1*what1*x60 + kd1*ref_amp1*ref_freq1*trig1*x24*x54 + kd1*what1*x60 - kd1*what1*x61 - kd1*x38*x60 + kp1*qhat1*x60 - kp1*qhat1*x61 + kp1*ref_amp1*trig0*x24*x54 + kp1*ref_offset1*x24*x54 + ref_amp1*trig0*x42*x60 - ref_offset1*x63 - x24*x65 + x36*x64 - x40*x63 - x43*x61 - x44*x61 + x60*z1 - x61*z1);
    const double x67 = -q2 - x27;
    const double x68 = kp2*x60;
-   const double x69 = x62*(alpha2*what2*x60 + cos_ref_freq2t*kd2*ref_amp2*ref_freq2*x24*x54 + kd2*what2*x60 - kd2*what2*x61 - kd2*x26*x60 + kp2*qhat2*x60 - kp2*qhat2*x61 + kp2*ref_amp2*sin_ref_freq2t*x24*x54 + kp2*ref_offset2*x24*x54 + ref_amp2*sin_ref_freq2t*x30*x60 - ref_offset2*x68 - x28*x68 - x31*x61 - x32*x61 + x36*x65 - x54*x64 + x60*z2 - x61*z2);
+   const double x69 = x62*(alpha2*what2*x60 + kd2*ref_amp2*ref_freq2*trig3*x24*x54 + kd2*what2*x60 - kd2*what2*x61 - kd2*x26*x60 + kp2*qhat2*x60 - kp2*qhat2*x61 + kp2*ref_amp2*trig2*x24*x54 + kp2*ref_offset2*x24*x54 + ref_amp2*trig2*x30*x60 - ref_offset2*x68 - x28*x68 - x31*x61 - x32*x61 + x36*x65 - x54*x64 + x60*z2 - x61*z2);
    out[0] = q1dot;
    out[1] = x4*x58 + x5*x50;
    out[2] = q2dot;
@@ -5777,12 +6360,24 @@ void exo_recordx_hgo_do_paper(double t, const double * state, const exo_params *
    out[21] = x26;
 }
 
+/* state derivative, then the recorded outputs, with plant friction and actuator limit, section 6.3: HGO (27) -> DO (12) -> flatness law (28-29)
+ *   state[10]: q1, q1dot, q2, q2dot, qhat1, what1, qhat2, what2, z1, z2
+ *   out[22]: dq1, dq1dot, dq2, dq2dot, dqhat1, dwhat1, dqhat2, dwhat2, dz1, dz2, tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
+ */
+void exo_recordx_hgo_do_paper(double t, const double * state, const exo_params * p, int dist_on, double * out)
+{
+   double trig[4];
+   exo_reference_trig(t, p, trig);
+   exo_recordx_hgo_do_paper_ref(t, state, p, dist_on, trig, out);
+}
+
 /* closed-loop state derivative, with plant friction and actuator limit, beyond the paper: momentum DO, full state
- *   state[6]: q1, q1dot, q2, q2dot, xi1, xi2
+ *   in[6]: q1, q1dot, q2, q2dot, xi1, xi2
  *   out[6]: dq1, dq1dot, dq2, dq2dot, dxi1, dxi2
  */
-void exo_rhsx_do_full_state_momentum_lagrangian(double t, const double * state, const exo_params * p, int dist_on, double * out)
+void exo_rhsx_do_full_state_momentum_lagrangian_ref(double t, const double * state, const exo_params * p, int dist_on, const double * trig, double * out)
 {
+   (void)t;
    const double plant_m1 = p->plant.m[0];
    const double plant_l1 = p->plant.l[0];
    const double plant_d1 = p->plant.d[0];
@@ -5835,14 +6430,14 @@ void exo_rhsx_do_full_state_momentum_lagrangian(double t, const double * state, 
    const double q2dot = state[3];
    const double xi1 = state[4];
    const double xi2 = state[5];
+   const double trig0 = trig[0];
+   const double trig1 = trig[1];
+   const double trig2 = trig[2];
+   const double trig3 = trig[3];
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
    const double cos_q2 = cos(q2);
-   const double sin_ref_freq1t = sin(ref_freq1*t);
-   const double cos_ref_freq1t = cos(ref_freq1*t);
-   const double sin_ref_freq2t = sin(ref_freq2*t);
-   const double cos_ref_freq2t = cos(ref_freq2*t);
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double x0 = plant_d2*plant_l1*plant_m2;
@@ -5871,10 +6466,10 @@ void exo_rhsx_do_full_state_momentum_lagrangian(double t, const double * state, 
    const double x23 = cos_q2*x21;
    const double x24 = -x22 - x23;
    const double x25 = alpha2*(q1dot*x24 + q2dot*x22 - xi2);
-   const double x26 = ref_amp2*sin_ref_freq2t;
-   const double x27 = -kd2*(-cos_ref_freq2t*ref_amp2*ref_freq2 + q2dot) - kp2*(q2 - ref_offset2 - x26) - x26*ref_freq2*ref_freq2;
-   const double x28 = ref_amp1*sin_ref_freq1t;
-   const double x29 = -kd1*(-cos_ref_freq1t*ref_amp1*ref_freq1 + q1dot) - kp1*(q1 - ref_offset1 - x28) - x28*ref_freq1*ref_freq1;
+   const double x26 = ref_amp2*trig2;
+   const double x27 = -kd2*(q2dot - ref_amp2*ref_freq2*trig3) - kp2*(q2 - ref_offset2 - x26) - x26*ref_freq2*ref_freq2;
+   const double x28 = ref_amp1*trig0;
+   const double x29 = -kd1*(q1dot - ref_amp1*ref_freq1*trig1) - kp1*(q1 - ref_offset1 - x28) - x28*ref_freq1*ref_freq1;
    const double x30 = fmin(fmax(x13*x21 - x19 + x22*x27 + x24*x29 - x25, -tau_max2), tau_max2);
    const double x31 = x10*(dist_on*(tau_load2 - x15*x16 - x17*x18) - friction_b2*q2dot - x0*x13 + x12 + x30 - ((friction_fc2 == 0) ? (
       0
@@ -5903,12 +6498,24 @@ void exo_rhsx_do_full_state_momentum_lagrangian(double t, const double * state, 
    out[5] = q1dot*(ctrl_d2*ctrl_l1*ctrl_m2*q2dot*sin_q2 - q1dot*x35) + x19 + x25 + x30;
 }
 
-/* state derivative, then the recorded outputs, with plant friction and actuator limit, beyond the paper: momentum DO, full state
+/* closed-loop state derivative, with plant friction and actuator limit, beyond the paper: momentum DO, full state
  *   state[6]: q1, q1dot, q2, q2dot, xi1, xi2
+ *   out[6]: dq1, dq1dot, dq2, dq2dot, dxi1, dxi2
+ */
+void exo_rhsx_do_full_state_momentum_lagrangian(double t, const double * state, const exo_params * p, int dist_on, double * out)
+{
+   double trig[4];
+   exo_reference_trig(t, p, trig);
+   exo_rhsx_do_full_state_momentum_lagrangian_ref(t, state, p, dist_on, trig, out);
+}
+
+/* state derivative, then the recorded outputs, with plant friction and actuator limit, beyond the paper: momentum DO, full state
+ *   in[6]: q1, q1dot, q2, q2dot, xi1, xi2
  *   out[18]: dq1, dq1dot, dq2, dq2dot, dxi1, dxi2, tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo_recordx_do_full_state_momentum_lagrangian(double t, const double * state, const exo_params * p, int dist_on, double * out)
+void exo_recordx_do_full_state_momentum_lagrangian_ref(double t, const double * state, const exo_params * p, int dist_on, const double * trig, double * out)
 {
+   (void)t;
    const double plant_m1 = p->plant.m[0];
    const double plant_l1 = p->plant.l[0];
    const double plant_d1 = p->plant.d[0];
@@ -5961,14 +6568,14 @@ void exo_recordx_do_full_state_momentum_lagrangian(double t, const double * stat
    const double q2dot = state[3];
    const double xi1 = state[4];
    const double xi2 = state[5];
+   const double trig0 = trig[0];
+   const double trig1 = trig[1];
+   const double trig2 = trig[2];
+   const double trig3 = trig[3];
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
    const double cos_q2 = cos(q2);
-   const double sin_ref_freq1t = sin(ref_freq1*t);
-   const double cos_ref_freq1t = cos(ref_freq1*t);
-   const double sin_ref_freq2t = sin(ref_freq2*t);
-   const double cos_ref_freq2t = cos(ref_freq2*t);
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double x0 = plant_d2*plant_l1*plant_m2;
@@ -6002,12 +6609,12 @@ void exo_recordx_do_full_state_momentum_lagrangian(double t, const double * stat
    const double x28 = x26 + x27;
    const double x29 = -x28;
    const double x30 = alpha2*(q1dot*x29 + q2dot*x26 - xi2);
-   const double x31 = ref_amp2*sin_ref_freq2t;
-   const double x32 = cos_ref_freq2t*ref_amp2*ref_freq2;
+   const double x31 = ref_amp2*trig2;
+   const double x32 = ref_amp2*ref_freq2*trig3;
    const double x33 = ref_offset2 + x31;
    const double x34 = -kd2*(q2dot - x32) - kp2*(q2 - x33) - x31*ref_freq2*ref_freq2;
-   const double x35 = ref_amp1*sin_ref_freq1t;
-   const double x36 = cos_ref_freq1t*ref_amp1*ref_freq1;
+   const double x35 = ref_amp1*trig0;
+   const double x36 = ref_amp1*ref_freq1*trig1;
    const double x37 = ref_offset1 + x35;
    const double x38 = -kd1*(q1dot - x36) - kp1*(q1 - x37) - x35*ref_freq1*ref_freq1;
    const double x39 = fmin(fmax(x14*x23 - x21 + x26*x34 + x29*x38 - x30, -tau_max2), tau_max2);
@@ -6060,12 +6667,24 @@ void exo_recordx_do_full_state_momentum_lagrangian(double t, const double * stat
    out[17] = x32;
 }
 
-/* closed-loop state derivative, with plant friction and actuator limit, beyond the paper: momentum DO, full state
+/* state derivative, then the recorded outputs, with plant friction and actuator limit, beyond the paper: momentum DO, full state
  *   state[6]: q1, q1dot, q2, q2dot, xi1, xi2
+ *   out[18]: dq1, dq1dot, dq2, dq2dot, dxi1, dxi2, tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
+ */
+void exo_recordx_do_full_state_momentum_lagrangian(double t, const double * state, const exo_params * p, int dist_on, double * out)
+{
+   double trig[4];
+   exo_reference_trig(t, p, trig);
+   exo_recordx_do_full_state_momentum_lagrangian_ref(t, state, p, dist_on, trig, out);
+}
+
+/* closed-loop state derivative, with plant friction and actuator limit, beyond the paper: momentum DO, full state
+ *   in[6]: q1, q1dot, q2, q2dot, xi1, xi2
  *   out[6]: dq1, dq1dot, dq2, dq2dot, dxi1, dxi2
  */
-void exo_rhsx_do_full_state_momentum_paper(double t, const double * state, const exo_params * p, int dist_on, double * out)
+void exo_rhsx_do_full_state_momentum_paper_ref(double t, const double * state, const exo_params * p, int dist_on, const double * trig, double * out)
 {
+   (void)t;
    const double plant_m1 = p->plant.m[0];
    const double plant_l1 = p->plant.l[0];
    const double plant_d1 = p->plant.d[0];
@@ -6118,14 +6737,14 @@ void exo_rhsx_do_full_state_momentum_paper(double t, const double * state, const
    const double q2dot = state[3];
    const double xi1 = state[4];
    const double xi2 = state[5];
+   const double trig0 = trig[0];
+   const double trig1 = trig[1];
+   const double trig2 = trig[2];
+   const double trig3 = trig[3];
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
    const double cos_q2 = cos(q2);
-   const double sin_ref_freq1t = sin(ref_freq1*t);
-   const double cos_ref_freq1t = cos(ref_freq1*t);
-   const double sin_ref_freq2t = sin(ref_freq2*t);
-   const double cos_ref_freq2t = cos(ref_freq2*t);
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double x0 = plant_d2*plant_l1*plant_m2;
@@ -6154,10 +6773,10 @@ void exo_rhsx_do_full_state_momentum_paper(double t, const double * state, const
    const double x23 = cos_q2*x21;
    const double x24 = x22 + x23;
    const double x25 = alpha2*(q1dot*x24 + q2dot*x22 - xi2);
-   const double x26 = ref_amp2*sin_ref_freq2t;
-   const double x27 = -kd2*(-cos_ref_freq2t*ref_amp2*ref_freq2 + q2dot) - kp2*(q2 - ref_offset2 - x26) - x26*ref_freq2*ref_freq2;
-   const double x28 = ref_amp1*sin_ref_freq1t;
-   const double x29 = -kd1*(-cos_ref_freq1t*ref_amp1*ref_freq1 + q1dot) - kp1*(q1 - ref_offset1 - x28) - x28*ref_freq1*ref_freq1;
+   const double x26 = ref_amp2*trig2;
+   const double x27 = -kd2*(q2dot - ref_amp2*ref_freq2*trig3) - kp2*(q2 - ref_offset2 - x26) - x26*ref_freq2*ref_freq2;
+   const double x28 = ref_amp1*trig0;
+   const double x29 = -kd1*(q1dot - ref_amp1*ref_freq1*trig1) - kp1*(q1 - ref_offset1 - x28) - x28*ref_freq1*ref_freq1;
    const double x30 = fmin(fmax(x13*x21 + x19 + x22*x27 + x24*x29 - x25, -tau_max2), tau_max2);
    const double x31 = x10*(dist_on*(tau_load2 - x15*x16 - x17*x18) - friction_b2*q2dot - x0*x13 - x12 + x30 - ((friction_fc2 == 0) ? (
       0
@@ -6186,12 +6805,24 @@ void exo_rhsx_do_full_state_momentum_paper(double t, const double * state, const
    out[5] = q1dot*(ctrl_d2*ctrl_l1*ctrl_m2*q2dot*sin_q2 - q1dot*x35) - x19 + x25 + x30;
 }
 
-/* state derivative, then the recorded outputs, with plant friction and actuator limit, beyond the paper: momentum DO, full state
+/* closed-loop state derivative, with plant friction and actuator limit, beyond the paper: momentum DO, full state
  *   state[6]: q1, q1dot, q2, q2dot, xi1, xi2
+ *   out[6]: dq1, dq1dot, dq2, dq2dot, dxi1, dxi2
+ */
+void exo_rhsx_do_full_state_momentum_paper(double t, const double * state, const exo_params * p, int dist_on, double * out)
+{
+   double trig[4];
+   exo_reference_trig(t, p, trig);
+   exo_rhsx_do_full_state_momentum_paper_ref(t, state, p, dist_on, trig, out);
+}
+
+/* state derivative, then the recorded outputs, with plant friction and actuator limit, beyond the paper: momentum DO, full state
+ *   in[6]: q1, q1dot, q2, q2dot, xi1, xi2
  *   out[18]: dq1, dq1dot, dq2, dq2dot, dxi1, dxi2, tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo_recordx_do_full_state_momentum_paper(double t, const double * state, const exo_params * p, int dist_on, double * out)
+void exo_recordx_do_full_state_momentum_paper_ref(double t, const double * state, const exo_params * p, int dist_on, const double * trig, double * out)
 {
+   (void)t;
    const double plant_m1 = p->plant.m[0];
    const double plant_l1 = p->plant.l[0];
    const double plant_d1 = p->plant.d[0];
@@ -6244,14 +6875,14 @@ void exo_recordx_do_full_state_momentum_paper(double t, const double * state, co
    const double q2dot = state[3];
    const double xi1 = state[4];
    const double xi2 = state[5];
+   const double trig0 = trig[0];
+   const double trig1 = trig[1];
+   const double trig2 = trig[2];
+   const double trig3 = trig[3];
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
    const double cos_q2 = cos(q2);
-   const double sin_ref_freq1t = sin(ref_freq1*t);
-   const double cos_ref_freq1t = cos(ref_freq1*t);
-   const double sin_ref_freq2t = sin(ref_freq2*t);
-   const double cos_ref_freq2t = cos(ref_freq2*t);
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double x0 = plant_d2*plant_l1*plant_m2;
@@ -6284,12 +6915,12 @@ void exo_recordx_do_full_state_momentum_paper(double t, const double * state, co
    const double x27 = cos_q2*x23;
    const double x28 = x26 + x27;
    const double x29 = alpha2*(q1dot*x28 + q2dot*x26 - xi2);
-   const double x30 = ref_amp2*sin_ref_freq2t;
-   const double x31 = cos_ref_freq2t*ref_amp2*ref_freq2;
+   const double x30 = ref_amp2*trig2;
+   const double x31 = ref_amp2*ref_freq2*trig3;
    const double x32 = ref_offset2 + x30;
    const double x33 = -kd2*(q2dot - x31) - kp2*(q2 - x32) - x30*ref_freq2*ref_freq2;
-   const double x34 = ref_amp1*sin_ref_freq1t;
-   const double x35 = cos_ref_freq1t*ref_amp1*ref_freq1;
+   const double x34 = ref_amp1*trig0;
+   const double x35 = ref_amp1*ref_freq1*trig1;
    const double x36 = ref_offset1 + x34;
    const double x37 = -kd1*(q1dot - x35) - kp1*(q1 - x36) - x34*ref_freq1*ref_freq1;
    const double x38 = fmin(fmax(x14*x23 + x21 + x26*x33 + x28*x37 - x29, -tau_max2), tau_max2);
@@ -6343,12 +6974,24 @@ void exo_recordx_do_full_state_momentum_paper(double t, const double * state, co
    out[17] = x31;
 }
 
+/* state derivative, then the recorded outputs, with plant friction and actuator limit, beyond the paper: momentum DO, full state
+ *   state[6]: q1, q1dot, q2, q2dot, xi1, xi2
+ *   out[18]: dq1, dq1dot, dq2, dq2dot, dxi1, dxi2, tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
+ */
+void exo_recordx_do_full_state_momentum_paper(double t, const double * state, const exo_params * p, int dist_on, double * out)
+{
+   double trig[4];
+   exo_reference_trig(t, p, trig);
+   exo_recordx_do_full_state_momentum_paper_ref(t, state, p, dist_on, trig, out);
+}
+
 /* closed-loop state derivative, with plant friction and actuator limit, beyond the paper: HGO (27) -> momentum DO -> flatness law
- *   state[10]: q1, q1dot, q2, q2dot, qhat1, what1, qhat2, what2, xi1, xi2
+ *   in[10]: q1, q1dot, q2, q2dot, qhat1, what1, qhat2, what2, xi1, xi2
  *   out[10]: dq1, dq1dot, dq2, dq2dot, dqhat1, dwhat1, dqhat2, dwhat2, dxi1, dxi2
  */
-void exo_rhsx_hgo_do_momentum_lagrangian(double t, const double * state, const exo_params * p, int dist_on, double * out)
+void exo_rhsx_hgo_do_momentum_lagrangian_ref(double t, const double * state, const exo_params * p, int dist_on, const double * trig, double * out)
 {
+   (void)t;
    const double plant_m1 = p->plant.m[0];
    const double plant_l1 = p->plant.l[0];
    const double plant_d1 = p->plant.d[0];
@@ -6408,6 +7051,10 @@ void exo_rhsx_hgo_do_momentum_lagrangian(double t, const double * state, const e
    const double what2 = state[7];
    const double xi1 = state[8];
    const double xi2 = state[9];
+   const double trig0 = trig[0];
+   const double trig1 = trig[1];
+   const double trig2 = trig[2];
+   const double trig3 = trig[3];
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
@@ -6416,10 +7063,6 @@ void exo_rhsx_hgo_do_momentum_lagrangian(double t, const double * state, const e
    const double cos_qhat1 = cos(qhat1);
    const double sin_qhat2 = sin(qhat2);
    const double cos_qhat2 = cos(qhat2);
-   const double sin_ref_freq1t = sin(ref_freq1*t);
-   const double cos_ref_freq1t = cos(ref_freq1*t);
-   const double sin_ref_freq2t = sin(ref_freq2*t);
-   const double cos_ref_freq2t = cos(ref_freq2*t);
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double sin_qhat1_m_qhat2 = -cos_qhat1*sin_qhat2 + cos_qhat2*sin_qhat1;
@@ -6456,17 +7099,17 @@ void exo_rhsx_hgo_do_momentum_lagrangian(double t, const double * state, const e
    const double x30 = -x29;
    const double x31 = what1*x30 + x27 - xi2;
    const double x32 = alpha2*x31;
-   const double x33 = ref_amp2*sin_ref_freq2t;
+   const double x33 = ref_amp2*trig2;
    const double x34 = x33*(ref_freq2*ref_freq2);
    const double x35 = -what2;
-   const double x36 = cos_ref_freq2t*ref_amp2*ref_freq2;
+   const double x36 = ref_amp2*ref_freq2*trig3;
    const double x37 = -qhat2;
    const double x38 = -kd2*(-x35 - x36) - kp2*(-ref_offset2 - x33 - x37) - x34;
    const double x39 = ref_freq1*ref_freq1;
-   const double x40 = ref_amp1*sin_ref_freq1t;
+   const double x40 = ref_amp1*trig0;
    const double x41 = x39*x40;
    const double x42 = -what1;
-   const double x43 = cos_ref_freq1t*ref_amp1*ref_freq1;
+   const double x43 = ref_amp1*ref_freq1*trig1;
    const double x44 = -qhat1;
    const double x45 = -kd1*(-x42 - x43) - kp1*(-ref_offset1 - x40 - x44) - x41;
    const double x46 = fmin(fmax(-x19 + x20*x23 + x26*x38 + x30*x45 - x32, -tau_max2), tau_max2);
@@ -6516,19 +7159,31 @@ void exo_rhsx_hgo_do_momentum_lagrangian(double t, const double * state, const e
    out[2] = q2dot;
    out[3] = x47*(plant_I1 + 2*x1 + x4 + x6 + x8) + x5*x59;
    out[4] = -2*theta1*x60 - x42;
-   out[5] = hgo_uses_tauhat*(x32*x63 + x62*x64) - x60*theta1*theta1 + x67*(alpha2*x30*x31 + cos_ref_freq1t*kd1*ref_amp1*ref_freq1*x26*x52 + kd1*what1*x65 - kd1*x26*x53 - kd1*x43*x65 + kp1*qhat1*x65 - kp1*qhat1*x66 + kp1*ref_amp1*sin_ref_freq1t*x26*x52 + kp1*ref_offset1*x26*x52 + ref_amp1*sin_ref_freq1t*x39*x65 - ref_offset1*x68 - x26*x72 + x30*x70 - x40*x68 - x41*x66 - x64);
+   out[5] = hgo_uses_tauhat*(x32*x63 + x62*x64) - x60*theta1*theta1 + x67*(alpha2*x30*x31 + kd1*ref_amp1*ref_freq1*trig1*x26*x52 + kd1*what1*x65 - kd1*x26*x53 - kd1*x43*x65 + kp1*qhat1*x65 - kp1*qhat1*x66 + kp1*ref_amp1*trig0*x26*x52 + kp1*ref_offset1*x26*x52 + ref_amp1*trig0*x39*x65 - ref_offset1*x68 - x26*x72 + x30*x70 - x40*x68 - x41*x66 - x64);
    out[6] = -2*theta2*x73 - x35;
    out[7] = hgo_uses_tauhat*(x54*x63 + x62*x74) + x67*(-kd2*x27*x52 + kd2*x36*x66 + qhat2*x76 - qhat2*x77 - ref_offset2*x76 + ref_offset2*x77 + what2*x75 + x30*x54 + x30*x72 - x33*x76 + x33*x77 + x34*x65 - x34*x66 - x36*x75 - x52*x70 - x74) - x73*theta2*theta2;
    out[8] = -x71;
    out[9] = what1*(ctrl_d2*ctrl_l1*ctrl_m2*sin_qhat2*what2 - what1*x23) + x69;
 }
 
-/* state derivative, then the recorded outputs, with plant friction and actuator limit, beyond the paper: HGO (27) -> momentum DO -> flatness law
+/* closed-loop state derivative, with plant friction and actuator limit, beyond the paper: HGO (27) -> momentum DO -> flatness law
  *   state[10]: q1, q1dot, q2, q2dot, qhat1, what1, qhat2, what2, xi1, xi2
+ *   out[10]: dq1, dq1dot, dq2, dq2dot, dqhat1, dwhat1, dqhat2, dwhat2, dxi1, dxi2
+ */
+void exo_rhsx_hgo_do_momentum_lagrangian(double t, const double * state, const exo_params * p, int dist_on, double * out)
+{
+   double trig[4];
+   exo_reference_trig(t, p, trig);
+   exo_rhsx_hgo_do_momentum_lagrangian_ref(t, state, p, dist_on, trig, out);
+}
+
+/* state derivative, then the recorded outputs, with plant friction and actuator limit, beyond the paper: HGO (27) -> momentum DO -> flatness law
+ *   in[10]: q1, q1dot, q2, q2dot, qhat1, what1, qhat2, what2, xi1, xi2
  *   out[22]: dq1, dq1dot, dq2, dq2dot, dqhat1, dwhat1, dqhat2, dwhat2, dxi1, dxi2, tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo_recordx_hgo_do_momentum_lagrangian(double t, const double * state, const exo_params * p, int dist_on, double * out)
+void exo_recordx_hgo_do_momentum_lagrangian_ref(double t, const double * state, const exo_params * p, int dist_on, const double * trig, double * out)
 {
+   (void)t;
    const double plant_m1 = p->plant.m[0];
    const double plant_l1 = p->plant.l[0];
    const double plant_d1 = p->plant.d[0];
@@ -6588,6 +7243,10 @@ void exo_recordx_hgo_do_momentum_lagrangian(double t, const double * state, cons
    const double what2 = state[7];
    const double xi1 = state[8];
    const double xi2 = state[9];
+   const double trig0 = trig[0];
+   const double trig1 = trig[1];
+   const double trig2 = trig[2];
+   const double trig3 = trig[3];
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
@@ -6596,10 +7255,6 @@ void exo_recordx_hgo_do_momentum_lagrangian(double t, const double * state, cons
    const double cos_qhat1 = cos(qhat1);
    const double sin_qhat2 = sin(qhat2);
    const double cos_qhat2 = cos(qhat2);
-   const double sin_ref_freq1t = sin(ref_freq1*t);
-   const double cos_ref_freq1t = cos(ref_freq1*t);
-   const double sin_ref_freq2t = sin(ref_freq2*t);
-   const double cos_ref_freq2t = cos(ref_freq2*t);
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double sin_qhat1_m_qhat2 = -cos_qhat1*sin_qhat2 + cos_qhat2*sin_qhat1;
@@ -6637,18 +7292,18 @@ void exo_recordx_hgo_do_momentum_lagrangian(double t, const double * state, cons
    const double x31 = -x30;
    const double x32 = what1*x31 + x28 - xi2;
    const double x33 = alpha2*x32;
-   const double x34 = ref_amp2*sin_ref_freq2t;
+   const double x34 = ref_amp2*trig2;
    const double x35 = x34*(ref_freq2*ref_freq2);
    const double x36 = -what2;
-   const double x37 = cos_ref_freq2t*ref_amp2*ref_freq2;
+   const double x37 = ref_amp2*ref_freq2*trig3;
    const double x38 = -qhat2;
    const double x39 = ref_offset2 + x34;
    const double x40 = -kd2*(-x36 - x37) - kp2*(-x38 - x39) - x35;
    const double x41 = ref_freq1*ref_freq1;
-   const double x42 = ref_amp1*sin_ref_freq1t;
+   const double x42 = ref_amp1*trig0;
    const double x43 = x41*x42;
    const double x44 = -what1;
-   const double x45 = cos_ref_freq1t*ref_amp1*ref_freq1;
+   const double x45 = ref_amp1*ref_freq1*trig1;
    const double x46 = -qhat1;
    const double x47 = ref_offset1 + x42;
    const double x48 = -kd1*(-x44 - x45) - kp1*(-x46 - x47) - x43;
@@ -6703,7 +7358,7 @@ void exo_recordx_hgo_do_momentum_lagrangian(double t, const double * state, cons
    out[2] = q2dot;
    out[3] = x5*x64 + x50*(plant_I1 + 2*x1 + x4 + x6 + x8);
    out[4] = -2*theta1*x65 - x44;
-   out[5] = hgo_uses_tauhat*x70 - x65*theta1*theta1 + x73*(alpha2*x31*x32 + cos_ref_freq1t*kd1*ref_amp1*ref_freq1*x27*x56 + kd1*what1*x71 - kd1*x27*x57 - kd1*x45*x71 + kp1*qhat1*x71 - kp1*qhat1*x72 + kp1*ref_amp1*sin_ref_freq1t*x27*x56 + kp1*ref_offset1*x27*x56 + ref_amp1*sin_ref_freq1t*x41*x71 - ref_offset1*x74 - x27*x78 + x31*x76 - x42*x74 - x43*x72 - x69);
+   out[5] = hgo_uses_tauhat*x70 - x65*theta1*theta1 + x73*(alpha2*x31*x32 + kd1*ref_amp1*ref_freq1*trig1*x27*x56 + kd1*what1*x71 - kd1*x27*x57 - kd1*x45*x71 + kp1*qhat1*x71 - kp1*qhat1*x72 + kp1*ref_amp1*trig0*x27*x56 + kp1*ref_offset1*x27*x56 + ref_amp1*trig0*x41*x71 - ref_offset1*x74 - x27*x78 + x31*x76 - x42*x74 - x43*x72 - x69);
    out[6] = -2*theta2*x79 - x36;
    out[7] = hgo_uses_tauhat*x81 + x73*(-kd2*x28*x56 + kd2*x37*x72 + qhat2*x83 - qhat2*x84 - ref_offset2*x83 + ref_offset2*x84 + what2*x82 + x31*x58 + x31*x78 - x34*x83 + x34*x84 + x35*x71 - x35*x72 - x37*x82 - x56*x76 - x80) - x79*theta2*theta2;
    out[8] = -x77;
@@ -6722,12 +7377,24 @@ void exo_recordx_hgo_do_momentum_lagrangian(double t, const double * state, cons
    out[21] = x37;
 }
 
-/* closed-loop state derivative, with plant friction and actuator limit, beyond the paper: HGO (27) -> momentum DO -> flatness law
+/* state derivative, then the recorded outputs, with plant friction and actuator limit, beyond the paper: HGO (27) -> momentum DO -> flatness law
  *   state[10]: q1, q1dot, q2, q2dot, qhat1, what1, qhat2, what2, xi1, xi2
+ *   out[22]: dq1, dq1dot, dq2, dq2dot, dqhat1, dwhat1, dqhat2, dwhat2, dxi1, dxi2, tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
+ */
+void exo_recordx_hgo_do_momentum_lagrangian(double t, const double * state, const exo_params * p, int dist_on, double * out)
+{
+   double trig[4];
+   exo_reference_trig(t, p, trig);
+   exo_recordx_hgo_do_momentum_lagrangian_ref(t, state, p, dist_on, trig, out);
+}
+
+/* closed-loop state derivative, with plant friction and actuator limit, beyond the paper: HGO (27) -> momentum DO -> flatness law
+ *   in[10]: q1, q1dot, q2, q2dot, qhat1, what1, qhat2, what2, xi1, xi2
  *   out[10]: dq1, dq1dot, dq2, dq2dot, dqhat1, dwhat1, dqhat2, dwhat2, dxi1, dxi2
  */
-void exo_rhsx_hgo_do_momentum_paper(double t, const double * state, const exo_params * p, int dist_on, double * out)
+void exo_rhsx_hgo_do_momentum_paper_ref(double t, const double * state, const exo_params * p, int dist_on, const double * trig, double * out)
 {
+   (void)t;
    const double plant_m1 = p->plant.m[0];
    const double plant_l1 = p->plant.l[0];
    const double plant_d1 = p->plant.d[0];
@@ -6787,6 +7454,10 @@ void exo_rhsx_hgo_do_momentum_paper(double t, const double * state, const exo_pa
    const double what2 = state[7];
    const double xi1 = state[8];
    const double xi2 = state[9];
+   const double trig0 = trig[0];
+   const double trig1 = trig[1];
+   const double trig2 = trig[2];
+   const double trig3 = trig[3];
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
@@ -6795,10 +7466,6 @@ void exo_rhsx_hgo_do_momentum_paper(double t, const double * state, const exo_pa
    const double cos_qhat1 = cos(qhat1);
    const double sin_qhat2 = sin(qhat2);
    const double cos_qhat2 = cos(qhat2);
-   const double sin_ref_freq1t = sin(ref_freq1*t);
-   const double cos_ref_freq1t = cos(ref_freq1*t);
-   const double sin_ref_freq2t = sin(ref_freq2*t);
-   const double cos_ref_freq2t = cos(ref_freq2*t);
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double sin_qhat1_m_qhat2 = -cos_qhat1*sin_qhat2 + cos_qhat2*sin_qhat1;
@@ -6833,17 +7500,17 @@ void exo_rhsx_hgo_do_momentum_paper(double t, const double * state, const exo_pa
    const double x28 = x25 + x27;
    const double x29 = what1*x28 + x26 - xi2;
    const double x30 = alpha2*x29;
-   const double x31 = ref_amp2*sin_ref_freq2t;
+   const double x31 = ref_amp2*trig2;
    const double x32 = x31*(ref_freq2*ref_freq2);
    const double x33 = -what2;
-   const double x34 = cos_ref_freq2t*ref_amp2*ref_freq2;
+   const double x34 = ref_amp2*ref_freq2*trig3;
    const double x35 = -qhat2;
    const double x36 = -kd2*(-x33 - x34) - kp2*(-ref_offset2 - x31 - x35) - x32;
    const double x37 = ref_freq1*ref_freq1;
-   const double x38 = ref_amp1*sin_ref_freq1t;
+   const double x38 = ref_amp1*trig0;
    const double x39 = x37*x38;
    const double x40 = -what1;
-   const double x41 = cos_ref_freq1t*ref_amp1*ref_freq1;
+   const double x41 = ref_amp1*ref_freq1*trig1;
    const double x42 = -qhat1;
    const double x43 = -kd1*(-x40 - x41) - kp1*(-ref_offset1 - x38 - x42) - x39;
    const double x44 = x19 + x22*(what1*what1) + x25*x36 + x28*x43 - x30;
@@ -6894,19 +7561,31 @@ void exo_rhsx_hgo_do_momentum_paper(double t, const double * state, const exo_pa
    out[2] = q2dot;
    out[3] = x47*(plant_I1 + 2*x1 + x4 + x6 + x8) + x5*x59;
    out[4] = -2*theta1*x60 - x40;
-   out[5] = hgo_uses_tauhat*(x30*x63 + x62*x64) - x60*theta1*theta1 + x67*(alpha2*x28*x29 + cos_ref_freq1t*kd1*ref_amp1*ref_freq1*x25*x52 + kd1*what1*x65 - kd1*x25*x53 - kd1*x41*x65 + kp1*qhat1*x65 - kp1*qhat1*x66 + kp1*ref_amp1*sin_ref_freq1t*x25*x52 + kp1*ref_offset1*x25*x52 + ref_amp1*sin_ref_freq1t*x37*x65 - ref_offset1*x68 - x25*x71 + x28*x69 - x38*x68 - x39*x66 - x64);
+   out[5] = hgo_uses_tauhat*(x30*x63 + x62*x64) - x60*theta1*theta1 + x67*(alpha2*x28*x29 + kd1*ref_amp1*ref_freq1*trig1*x25*x52 + kd1*what1*x65 - kd1*x25*x53 - kd1*x41*x65 + kp1*qhat1*x65 - kp1*qhat1*x66 + kp1*ref_amp1*trig0*x25*x52 + kp1*ref_offset1*x25*x52 + ref_amp1*trig0*x37*x65 - ref_offset1*x68 - x25*x71 + x28*x69 - x38*x68 - x39*x66 - x64);
    out[6] = -2*theta2*x72 - x33;
    out[7] = hgo_uses_tauhat*(x54*x63 + x62*x73) + x67*(-kd2*x26*x52 + kd2*x34*x66 + qhat2*x75 - qhat2*x76 - ref_offset2*x75 + ref_offset2*x76 + what2*x74 + x28*x54 + x28*x71 - x31*x75 + x31*x76 + x32*x65 - x32*x66 - x34*x74 - x52*x69 - x73) - x72*theta2*theta2;
    out[8] = -x70;
    out[9] = what1*(ctrl_d2*ctrl_l1*ctrl_m2*sin_qhat2*what2 - what1*x22) - x19 + x30 + x45;
 }
 
-/* state derivative, then the recorded outputs, with plant friction and actuator limit, beyond the paper: HGO (27) -> momentum DO -> flatness law
+/* closed-loop state derivative, with plant friction and actuator limit, beyond the paper: HGO (27) -> momentum DO -> flatness law
  *   state[10]: q1, q1dot, q2, q2dot, qhat1, what1, qhat2, what2, xi1, xi2
+ *   out[10]: dq1, dq1dot, dq2, dq2dot, dqhat1, dwhat1, dqhat2, dwhat2, dxi1, dxi2
+ */
+void exo_rhsx_hgo_do_momentum_paper(double t, const double * state, const exo_params * p, int dist_on, double * out)
+{
+   double trig[4];
+   exo_reference_trig(t, p, trig);
+   exo_rhsx_hgo_do_momentum_paper_ref(t, state, p, dist_on, trig, out);
+}
+
+/* state derivative, then the recorded outputs, with plant friction and actuator limit, beyond the paper: HGO (27) -> momentum DO -> flatness law
+ *   in[10]: q1, q1dot, q2, q2dot, qhat1, what1, qhat2, what2, xi1, xi2
  *   out[22]: dq1, dq1dot, dq2, dq2dot, dqhat1, dwhat1, dqhat2, dwhat2, dxi1, dxi2, tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo_recordx_hgo_do_momentum_paper(double t, const double * state, const exo_params * p, int dist_on, double * out)
+void exo_recordx_hgo_do_momentum_paper_ref(double t, const double * state, const exo_params * p, int dist_on, const double * trig, double * out)
 {
+   (void)t;
    const double plant_m1 = p->plant.m[0];
    const double plant_l1 = p->plant.l[0];
    const double plant_d1 = p->plant.d[0];
@@ -6966,6 +7645,10 @@ void exo_recordx_hgo_do_momentum_paper(double t, const double * state, const exo
    const double what2 = state[7];
    const double xi1 = state[8];
    const double xi2 = state[9];
+   const double trig0 = trig[0];
+   const double trig1 = trig[1];
+   const double trig2 = trig[2];
+   const double trig3 = trig[3];
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
@@ -6974,10 +7657,6 @@ void exo_recordx_hgo_do_momentum_paper(double t, const double * state, const exo
    const double cos_qhat1 = cos(qhat1);
    const double sin_qhat2 = sin(qhat2);
    const double cos_qhat2 = cos(qhat2);
-   const double sin_ref_freq1t = sin(ref_freq1*t);
-   const double cos_ref_freq1t = cos(ref_freq1*t);
-   const double sin_ref_freq2t = sin(ref_freq2*t);
-   const double cos_ref_freq2t = cos(ref_freq2*t);
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double sin_qhat1_m_qhat2 = -cos_qhat1*sin_qhat2 + cos_qhat2*sin_qhat1;
@@ -7013,18 +7692,18 @@ void exo_recordx_hgo_do_momentum_paper(double t, const double * state, const exo
    const double x29 = x26 + x28;
    const double x30 = what1*x29 + x27 - xi2;
    const double x31 = alpha2*x30;
-   const double x32 = ref_amp2*sin_ref_freq2t;
+   const double x32 = ref_amp2*trig2;
    const double x33 = x32*(ref_freq2*ref_freq2);
    const double x34 = -what2;
-   const double x35 = cos_ref_freq2t*ref_amp2*ref_freq2;
+   const double x35 = ref_amp2*ref_freq2*trig3;
    const double x36 = -qhat2;
    const double x37 = ref_offset2 + x32;
    const double x38 = -kd2*(-x34 - x35) - kp2*(-x36 - x37) - x33;
    const double x39 = ref_freq1*ref_freq1;
-   const double x40 = ref_amp1*sin_ref_freq1t;
+   const double x40 = ref_amp1*trig0;
    const double x41 = x39*x40;
    const double x42 = -what1;
-   const double x43 = cos_ref_freq1t*ref_amp1*ref_freq1;
+   const double x43 = ref_amp1*ref_freq1*trig1;
    const double x44 = -qhat1;
    const double x45 = ref_offset1 + x40;
    const double x46 = -kd1*(-x42 - x43) - kp1*(-x44 - x45) - x41;
@@ -7080,7 +7759,7 @@ void exo_recordx_hgo_do_momentum_paper(double t, const double * state, const exo
    out[2] = q2dot;
    out[3] = x5*x64 + x50*(plant_I1 + 2*x1 + x4 + x6 + x8);
    out[4] = -2*theta1*x65 - x42;
-   out[5] = hgo_uses_tauhat*x70 - x65*theta1*theta1 + x73*(alpha2*x29*x30 + cos_ref_freq1t*kd1*ref_amp1*ref_freq1*x26*x56 + kd1*what1*x71 - kd1*x26*x57 - kd1*x43*x71 + kp1*qhat1*x71 - kp1*qhat1*x72 + kp1*ref_amp1*sin_ref_freq1t*x26*x56 + kp1*ref_offset1*x26*x56 + ref_amp1*sin_ref_freq1t*x39*x71 - ref_offset1*x74 - x26*x77 + x29*x75 - x40*x74 - x41*x72 - x69);
+   out[5] = hgo_uses_tauhat*x70 - x65*theta1*theta1 + x73*(alpha2*x29*x30 + kd1*ref_amp1*ref_freq1*trig1*x26*x56 + kd1*what1*x71 - kd1*x26*x57 - kd1*x43*x71 + kp1*qhat1*x71 - kp1*qhat1*x72 + kp1*ref_amp1*trig0*x26*x56 + kp1*ref_offset1*x26*x56 + ref_amp1*trig0*x39*x71 - ref_offset1*x74 - x26*x77 + x29*x75 - x40*x74 - x41*x72 - x69);
    out[6] = -2*theta2*x78 - x34;
    out[7] = hgo_uses_tauhat*x80 + x73*(-kd2*x27*x56 + kd2*x35*x72 + qhat2*x82 - qhat2*x83 - ref_offset2*x82 + ref_offset2*x83 + what2*x81 + x29*x58 + x29*x77 - x32*x82 + x32*x83 + x33*x71 - x33*x72 - x35*x81 - x56*x75 - x79) - x78*theta2*theta2;
    out[8] = -x76;
@@ -7097,6 +7776,17 @@ void exo_recordx_hgo_do_momentum_paper(double t, const double * state, const exo
    out[19] = x43;
    out[20] = x37;
    out[21] = x35;
+}
+
+/* state derivative, then the recorded outputs, with plant friction and actuator limit, beyond the paper: HGO (27) -> momentum DO -> flatness law
+ *   state[10]: q1, q1dot, q2, q2dot, qhat1, what1, qhat2, what2, xi1, xi2
+ *   out[22]: dq1, dq1dot, dq2, dq2dot, dqhat1, dwhat1, dqhat2, dwhat2, dxi1, dxi2, tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
+ */
+void exo_recordx_hgo_do_momentum_paper(double t, const double * state, const exo_params * p, int dist_on, double * out)
+{
+   double trig[4];
+   exo_reference_trig(t, p, trig);
+   exo_recordx_hgo_do_momentum_paper_ref(t, state, p, dist_on, trig, out);
 }
 
 /* closed-loop state derivative, interaction force from the delayed angles qdel[i][j] = q_i(t - r_ij), section 6.1: flatness law (18-19) without DO

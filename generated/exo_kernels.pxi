@@ -58,61 +58,118 @@ cdef extern from "exo_model.h" nogil:
     void exo_paper_flatness(const double *inp, const exo_params *p, double *out)
 
 cdef extern from "exo_closed_loop.h" nogil:
+    void exo_reference_trig(double t, const exo_params *p, double *out)
+    void exo_rhs_passive_lagrangian_ref(double t, const double *state, const exo_params *p, int dist_on, const double *trig, double *out)
     void exo_rhs_passive_lagrangian(double t, const double *state, const exo_params *p, int dist_on, double *out)
+    void exo_record_passive_lagrangian_ref(double t, const double *state, const exo_params *p, int dist_on, const double *trig, double *out)
     void exo_record_passive_lagrangian(double t, const double *state, const exo_params *p, int dist_on, double *out)
+    void exo_rhs_passive_paper_ref(double t, const double *state, const exo_params *p, int dist_on, const double *trig, double *out)
     void exo_rhs_passive_paper(double t, const double *state, const exo_params *p, int dist_on, double *out)
+    void exo_record_passive_paper_ref(double t, const double *state, const exo_params *p, int dist_on, const double *trig, double *out)
     void exo_record_passive_paper(double t, const double *state, const exo_params *p, int dist_on, double *out)
+    void exo_rhs_driven_lagrangian_ref(double t, const double *state, const exo_params *p, int dist_on, const double *trig, double *out)
     void exo_rhs_driven_lagrangian(double t, const double *state, const exo_params *p, int dist_on, double *out)
+    void exo_record_driven_lagrangian_ref(double t, const double *state, const exo_params *p, int dist_on, const double *trig, double *out)
     void exo_record_driven_lagrangian(double t, const double *state, const exo_params *p, int dist_on, double *out)
+    void exo_rhs_driven_paper_ref(double t, const double *state, const exo_params *p, int dist_on, const double *trig, double *out)
     void exo_rhs_driven_paper(double t, const double *state, const exo_params *p, int dist_on, double *out)
+    void exo_record_driven_paper_ref(double t, const double *state, const exo_params *p, int dist_on, const double *trig, double *out)
     void exo_record_driven_paper(double t, const double *state, const exo_params *p, int dist_on, double *out)
+    void exo_rhs_nominal_lagrangian_ref(double t, const double *state, const exo_params *p, int dist_on, const double *trig, double *out)
     void exo_rhs_nominal_lagrangian(double t, const double *state, const exo_params *p, int dist_on, double *out)
+    void exo_record_nominal_lagrangian_ref(double t, const double *state, const exo_params *p, int dist_on, const double *trig, double *out)
     void exo_record_nominal_lagrangian(double t, const double *state, const exo_params *p, int dist_on, double *out)
+    void exo_rhs_nominal_paper_ref(double t, const double *state, const exo_params *p, int dist_on, const double *trig, double *out)
     void exo_rhs_nominal_paper(double t, const double *state, const exo_params *p, int dist_on, double *out)
+    void exo_record_nominal_paper_ref(double t, const double *state, const exo_params *p, int dist_on, const double *trig, double *out)
     void exo_record_nominal_paper(double t, const double *state, const exo_params *p, int dist_on, double *out)
+    void exo_rhs_do_full_state_lagrangian_ref(double t, const double *state, const exo_params *p, int dist_on, const double *trig, double *out)
     void exo_rhs_do_full_state_lagrangian(double t, const double *state, const exo_params *p, int dist_on, double *out)
+    void exo_record_do_full_state_lagrangian_ref(double t, const double *state, const exo_params *p, int dist_on, const double *trig, double *out)
     void exo_record_do_full_state_lagrangian(double t, const double *state, const exo_params *p, int dist_on, double *out)
+    void exo_rhs_do_full_state_paper_ref(double t, const double *state, const exo_params *p, int dist_on, const double *trig, double *out)
     void exo_rhs_do_full_state_paper(double t, const double *state, const exo_params *p, int dist_on, double *out)
+    void exo_record_do_full_state_paper_ref(double t, const double *state, const exo_params *p, int dist_on, const double *trig, double *out)
     void exo_record_do_full_state_paper(double t, const double *state, const exo_params *p, int dist_on, double *out)
+    void exo_rhs_hgo_do_lagrangian_ref(double t, const double *state, const exo_params *p, int dist_on, const double *trig, double *out)
     void exo_rhs_hgo_do_lagrangian(double t, const double *state, const exo_params *p, int dist_on, double *out)
+    void exo_record_hgo_do_lagrangian_ref(double t, const double *state, const exo_params *p, int dist_on, const double *trig, double *out)
     void exo_record_hgo_do_lagrangian(double t, const double *state, const exo_params *p, int dist_on, double *out)
+    void exo_rhs_hgo_do_paper_ref(double t, const double *state, const exo_params *p, int dist_on, const double *trig, double *out)
     void exo_rhs_hgo_do_paper(double t, const double *state, const exo_params *p, int dist_on, double *out)
+    void exo_record_hgo_do_paper_ref(double t, const double *state, const exo_params *p, int dist_on, const double *trig, double *out)
     void exo_record_hgo_do_paper(double t, const double *state, const exo_params *p, int dist_on, double *out)
+    void exo_rhs_do_full_state_momentum_lagrangian_ref(double t, const double *state, const exo_params *p, int dist_on, const double *trig, double *out)
     void exo_rhs_do_full_state_momentum_lagrangian(double t, const double *state, const exo_params *p, int dist_on, double *out)
+    void exo_record_do_full_state_momentum_lagrangian_ref(double t, const double *state, const exo_params *p, int dist_on, const double *trig, double *out)
     void exo_record_do_full_state_momentum_lagrangian(double t, const double *state, const exo_params *p, int dist_on, double *out)
+    void exo_rhs_do_full_state_momentum_paper_ref(double t, const double *state, const exo_params *p, int dist_on, const double *trig, double *out)
     void exo_rhs_do_full_state_momentum_paper(double t, const double *state, const exo_params *p, int dist_on, double *out)
+    void exo_record_do_full_state_momentum_paper_ref(double t, const double *state, const exo_params *p, int dist_on, const double *trig, double *out)
     void exo_record_do_full_state_momentum_paper(double t, const double *state, const exo_params *p, int dist_on, double *out)
+    void exo_rhs_hgo_do_momentum_lagrangian_ref(double t, const double *state, const exo_params *p, int dist_on, const double *trig, double *out)
     void exo_rhs_hgo_do_momentum_lagrangian(double t, const double *state, const exo_params *p, int dist_on, double *out)
+    void exo_record_hgo_do_momentum_lagrangian_ref(double t, const double *state, const exo_params *p, int dist_on, const double *trig, double *out)
     void exo_record_hgo_do_momentum_lagrangian(double t, const double *state, const exo_params *p, int dist_on, double *out)
+    void exo_rhs_hgo_do_momentum_paper_ref(double t, const double *state, const exo_params *p, int dist_on, const double *trig, double *out)
     void exo_rhs_hgo_do_momentum_paper(double t, const double *state, const exo_params *p, int dist_on, double *out)
+    void exo_record_hgo_do_momentum_paper_ref(double t, const double *state, const exo_params *p, int dist_on, const double *trig, double *out)
     void exo_record_hgo_do_momentum_paper(double t, const double *state, const exo_params *p, int dist_on, double *out)
+    void exo_rhsx_passive_lagrangian_ref(double t, const double *state, const exo_params *p, int dist_on, const double *trig, double *out)
     void exo_rhsx_passive_lagrangian(double t, const double *state, const exo_params *p, int dist_on, double *out)
+    void exo_recordx_passive_lagrangian_ref(double t, const double *state, const exo_params *p, int dist_on, const double *trig, double *out)
     void exo_recordx_passive_lagrangian(double t, const double *state, const exo_params *p, int dist_on, double *out)
+    void exo_rhsx_passive_paper_ref(double t, const double *state, const exo_params *p, int dist_on, const double *trig, double *out)
     void exo_rhsx_passive_paper(double t, const double *state, const exo_params *p, int dist_on, double *out)
+    void exo_recordx_passive_paper_ref(double t, const double *state, const exo_params *p, int dist_on, const double *trig, double *out)
     void exo_recordx_passive_paper(double t, const double *state, const exo_params *p, int dist_on, double *out)
+    void exo_rhsx_driven_lagrangian_ref(double t, const double *state, const exo_params *p, int dist_on, const double *trig, double *out)
     void exo_rhsx_driven_lagrangian(double t, const double *state, const exo_params *p, int dist_on, double *out)
+    void exo_recordx_driven_lagrangian_ref(double t, const double *state, const exo_params *p, int dist_on, const double *trig, double *out)
     void exo_recordx_driven_lagrangian(double t, const double *state, const exo_params *p, int dist_on, double *out)
+    void exo_rhsx_driven_paper_ref(double t, const double *state, const exo_params *p, int dist_on, const double *trig, double *out)
     void exo_rhsx_driven_paper(double t, const double *state, const exo_params *p, int dist_on, double *out)
+    void exo_recordx_driven_paper_ref(double t, const double *state, const exo_params *p, int dist_on, const double *trig, double *out)
     void exo_recordx_driven_paper(double t, const double *state, const exo_params *p, int dist_on, double *out)
+    void exo_rhsx_nominal_lagrangian_ref(double t, const double *state, const exo_params *p, int dist_on, const double *trig, double *out)
     void exo_rhsx_nominal_lagrangian(double t, const double *state, const exo_params *p, int dist_on, double *out)
+    void exo_recordx_nominal_lagrangian_ref(double t, const double *state, const exo_params *p, int dist_on, const double *trig, double *out)
     void exo_recordx_nominal_lagrangian(double t, const double *state, const exo_params *p, int dist_on, double *out)
+    void exo_rhsx_nominal_paper_ref(double t, const double *state, const exo_params *p, int dist_on, const double *trig, double *out)
     void exo_rhsx_nominal_paper(double t, const double *state, const exo_params *p, int dist_on, double *out)
+    void exo_recordx_nominal_paper_ref(double t, const double *state, const exo_params *p, int dist_on, const double *trig, double *out)
     void exo_recordx_nominal_paper(double t, const double *state, const exo_params *p, int dist_on, double *out)
+    void exo_rhsx_do_full_state_lagrangian_ref(double t, const double *state, const exo_params *p, int dist_on, const double *trig, double *out)
     void exo_rhsx_do_full_state_lagrangian(double t, const double *state, const exo_params *p, int dist_on, double *out)
+    void exo_recordx_do_full_state_lagrangian_ref(double t, const double *state, const exo_params *p, int dist_on, const double *trig, double *out)
     void exo_recordx_do_full_state_lagrangian(double t, const double *state, const exo_params *p, int dist_on, double *out)
+    void exo_rhsx_do_full_state_paper_ref(double t, const double *state, const exo_params *p, int dist_on, const double *trig, double *out)
     void exo_rhsx_do_full_state_paper(double t, const double *state, const exo_params *p, int dist_on, double *out)
+    void exo_recordx_do_full_state_paper_ref(double t, const double *state, const exo_params *p, int dist_on, const double *trig, double *out)
     void exo_recordx_do_full_state_paper(double t, const double *state, const exo_params *p, int dist_on, double *out)
+    void exo_rhsx_hgo_do_lagrangian_ref(double t, const double *state, const exo_params *p, int dist_on, const double *trig, double *out)
     void exo_rhsx_hgo_do_lagrangian(double t, const double *state, const exo_params *p, int dist_on, double *out)
+    void exo_recordx_hgo_do_lagrangian_ref(double t, const double *state, const exo_params *p, int dist_on, const double *trig, double *out)
     void exo_recordx_hgo_do_lagrangian(double t, const double *state, const exo_params *p, int dist_on, double *out)
+    void exo_rhsx_hgo_do_paper_ref(double t, const double *state, const exo_params *p, int dist_on, const double *trig, double *out)
     void exo_rhsx_hgo_do_paper(double t, const double *state, const exo_params *p, int dist_on, double *out)
+    void exo_recordx_hgo_do_paper_ref(double t, const double *state, const exo_params *p, int dist_on, const double *trig, double *out)
     void exo_recordx_hgo_do_paper(double t, const double *state, const exo_params *p, int dist_on, double *out)
+    void exo_rhsx_do_full_state_momentum_lagrangian_ref(double t, const double *state, const exo_params *p, int dist_on, const double *trig, double *out)
     void exo_rhsx_do_full_state_momentum_lagrangian(double t, const double *state, const exo_params *p, int dist_on, double *out)
+    void exo_recordx_do_full_state_momentum_lagrangian_ref(double t, const double *state, const exo_params *p, int dist_on, const double *trig, double *out)
     void exo_recordx_do_full_state_momentum_lagrangian(double t, const double *state, const exo_params *p, int dist_on, double *out)
+    void exo_rhsx_do_full_state_momentum_paper_ref(double t, const double *state, const exo_params *p, int dist_on, const double *trig, double *out)
     void exo_rhsx_do_full_state_momentum_paper(double t, const double *state, const exo_params *p, int dist_on, double *out)
+    void exo_recordx_do_full_state_momentum_paper_ref(double t, const double *state, const exo_params *p, int dist_on, const double *trig, double *out)
     void exo_recordx_do_full_state_momentum_paper(double t, const double *state, const exo_params *p, int dist_on, double *out)
+    void exo_rhsx_hgo_do_momentum_lagrangian_ref(double t, const double *state, const exo_params *p, int dist_on, const double *trig, double *out)
     void exo_rhsx_hgo_do_momentum_lagrangian(double t, const double *state, const exo_params *p, int dist_on, double *out)
+    void exo_recordx_hgo_do_momentum_lagrangian_ref(double t, const double *state, const exo_params *p, int dist_on, const double *trig, double *out)
     void exo_recordx_hgo_do_momentum_lagrangian(double t, const double *state, const exo_params *p, int dist_on, double *out)
+    void exo_rhsx_hgo_do_momentum_paper_ref(double t, const double *state, const exo_params *p, int dist_on, const double *trig, double *out)
     void exo_rhsx_hgo_do_momentum_paper(double t, const double *state, const exo_params *p, int dist_on, double *out)
+    void exo_recordx_hgo_do_momentum_paper_ref(double t, const double *state, const exo_params *p, int dist_on, const double *trig, double *out)
     void exo_recordx_hgo_do_momentum_paper(double t, const double *state, const exo_params *p, int dist_on, double *out)
     void exo_rhsd_nominal_lagrangian(double t, const double *state, const exo_params *p, int dist_on, const double *qdel, double *out)
     void exo_recordd_nominal_lagrangian(double t, const double *state, const exo_params *p, int dist_on, const double *qdel, double *out)
@@ -130,6 +187,7 @@ cdef extern from "exo_closed_loop.h" nogil:
 ctypedef void (*delayed_fn)(double, const double *, const exo_params *, int, const double *, double *) noexcept nogil
 ctypedef void (*block_fn)(const double *, const exo_params *, double *) noexcept nogil
 ctypedef void (*loop_fn)(double, const double *, const exo_params *, int, double *) noexcept nogil
+ctypedef void (*loopref_fn)(double, const double *, const exo_params *, int, const double *, double *) noexcept nogil
 
 MODEL_FIELDS = [
     ('m', 2, 'link masses [kg]'),
@@ -373,6 +431,124 @@ cdef loop_fn loop_pointer(str name):
     if name == 'recordx_hgo_do_momentum_paper':
         return exo_recordx_hgo_do_momentum_paper
     return NULL
+
+cdef loopref_fn loopref_pointer(str name):
+    """NAME_ref: the loop kernel NAME with the reference's sin and cos as an input (reference_trig)."""
+    if name == 'rhs_passive_lagrangian_ref':
+        return exo_rhs_passive_lagrangian_ref
+    if name == 'record_passive_lagrangian_ref':
+        return exo_record_passive_lagrangian_ref
+    if name == 'rhs_passive_paper_ref':
+        return exo_rhs_passive_paper_ref
+    if name == 'record_passive_paper_ref':
+        return exo_record_passive_paper_ref
+    if name == 'rhs_driven_lagrangian_ref':
+        return exo_rhs_driven_lagrangian_ref
+    if name == 'record_driven_lagrangian_ref':
+        return exo_record_driven_lagrangian_ref
+    if name == 'rhs_driven_paper_ref':
+        return exo_rhs_driven_paper_ref
+    if name == 'record_driven_paper_ref':
+        return exo_record_driven_paper_ref
+    if name == 'rhs_nominal_lagrangian_ref':
+        return exo_rhs_nominal_lagrangian_ref
+    if name == 'record_nominal_lagrangian_ref':
+        return exo_record_nominal_lagrangian_ref
+    if name == 'rhs_nominal_paper_ref':
+        return exo_rhs_nominal_paper_ref
+    if name == 'record_nominal_paper_ref':
+        return exo_record_nominal_paper_ref
+    if name == 'rhs_do_full_state_lagrangian_ref':
+        return exo_rhs_do_full_state_lagrangian_ref
+    if name == 'record_do_full_state_lagrangian_ref':
+        return exo_record_do_full_state_lagrangian_ref
+    if name == 'rhs_do_full_state_paper_ref':
+        return exo_rhs_do_full_state_paper_ref
+    if name == 'record_do_full_state_paper_ref':
+        return exo_record_do_full_state_paper_ref
+    if name == 'rhs_hgo_do_lagrangian_ref':
+        return exo_rhs_hgo_do_lagrangian_ref
+    if name == 'record_hgo_do_lagrangian_ref':
+        return exo_record_hgo_do_lagrangian_ref
+    if name == 'rhs_hgo_do_paper_ref':
+        return exo_rhs_hgo_do_paper_ref
+    if name == 'record_hgo_do_paper_ref':
+        return exo_record_hgo_do_paper_ref
+    if name == 'rhs_do_full_state_momentum_lagrangian_ref':
+        return exo_rhs_do_full_state_momentum_lagrangian_ref
+    if name == 'record_do_full_state_momentum_lagrangian_ref':
+        return exo_record_do_full_state_momentum_lagrangian_ref
+    if name == 'rhs_do_full_state_momentum_paper_ref':
+        return exo_rhs_do_full_state_momentum_paper_ref
+    if name == 'record_do_full_state_momentum_paper_ref':
+        return exo_record_do_full_state_momentum_paper_ref
+    if name == 'rhs_hgo_do_momentum_lagrangian_ref':
+        return exo_rhs_hgo_do_momentum_lagrangian_ref
+    if name == 'record_hgo_do_momentum_lagrangian_ref':
+        return exo_record_hgo_do_momentum_lagrangian_ref
+    if name == 'rhs_hgo_do_momentum_paper_ref':
+        return exo_rhs_hgo_do_momentum_paper_ref
+    if name == 'record_hgo_do_momentum_paper_ref':
+        return exo_record_hgo_do_momentum_paper_ref
+    if name == 'rhsx_passive_lagrangian_ref':
+        return exo_rhsx_passive_lagrangian_ref
+    if name == 'recordx_passive_lagrangian_ref':
+        return exo_recordx_passive_lagrangian_ref
+    if name == 'rhsx_passive_paper_ref':
+        return exo_rhsx_passive_paper_ref
+    if name == 'recordx_passive_paper_ref':
+        return exo_recordx_passive_paper_ref
+    if name == 'rhsx_driven_lagrangian_ref':
+        return exo_rhsx_driven_lagrangian_ref
+    if name == 'recordx_driven_lagrangian_ref':
+        return exo_recordx_driven_lagrangian_ref
+    if name == 'rhsx_driven_paper_ref':
+        return exo_rhsx_driven_paper_ref
+    if name == 'recordx_driven_paper_ref':
+        return exo_recordx_driven_paper_ref
+    if name == 'rhsx_nominal_lagrangian_ref':
+        return exo_rhsx_nominal_lagrangian_ref
+    if name == 'recordx_nominal_lagrangian_ref':
+        return exo_recordx_nominal_lagrangian_ref
+    if name == 'rhsx_nominal_paper_ref':
+        return exo_rhsx_nominal_paper_ref
+    if name == 'recordx_nominal_paper_ref':
+        return exo_recordx_nominal_paper_ref
+    if name == 'rhsx_do_full_state_lagrangian_ref':
+        return exo_rhsx_do_full_state_lagrangian_ref
+    if name == 'recordx_do_full_state_lagrangian_ref':
+        return exo_recordx_do_full_state_lagrangian_ref
+    if name == 'rhsx_do_full_state_paper_ref':
+        return exo_rhsx_do_full_state_paper_ref
+    if name == 'recordx_do_full_state_paper_ref':
+        return exo_recordx_do_full_state_paper_ref
+    if name == 'rhsx_hgo_do_lagrangian_ref':
+        return exo_rhsx_hgo_do_lagrangian_ref
+    if name == 'recordx_hgo_do_lagrangian_ref':
+        return exo_recordx_hgo_do_lagrangian_ref
+    if name == 'rhsx_hgo_do_paper_ref':
+        return exo_rhsx_hgo_do_paper_ref
+    if name == 'recordx_hgo_do_paper_ref':
+        return exo_recordx_hgo_do_paper_ref
+    if name == 'rhsx_do_full_state_momentum_lagrangian_ref':
+        return exo_rhsx_do_full_state_momentum_lagrangian_ref
+    if name == 'recordx_do_full_state_momentum_lagrangian_ref':
+        return exo_recordx_do_full_state_momentum_lagrangian_ref
+    if name == 'rhsx_do_full_state_momentum_paper_ref':
+        return exo_rhsx_do_full_state_momentum_paper_ref
+    if name == 'recordx_do_full_state_momentum_paper_ref':
+        return exo_recordx_do_full_state_momentum_paper_ref
+    if name == 'rhsx_hgo_do_momentum_lagrangian_ref':
+        return exo_rhsx_hgo_do_momentum_lagrangian_ref
+    if name == 'recordx_hgo_do_momentum_lagrangian_ref':
+        return exo_recordx_hgo_do_momentum_lagrangian_ref
+    if name == 'rhsx_hgo_do_momentum_paper_ref':
+        return exo_rhsx_hgo_do_momentum_paper_ref
+    if name == 'recordx_hgo_do_momentum_paper_ref':
+        return exo_recordx_hgo_do_momentum_paper_ref
+    return NULL
+
+N_TRIG = 4
 
 cdef delayed_fn delayed_pointer(str name):
     if name == 'rhsd_nominal_lagrangian':

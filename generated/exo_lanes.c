@@ -22,7 +22,7 @@ __attribute__((simd("notinbranch"), const)) double tanh(double);
 #define EXO_SIMD
 #endif
 
-/* sin, cos of ref_freq_i t per joint: the trig input of the lane kernels
+/* sin, cos of ref_freq_i t per joint: the trig input of the _ref and lane kernels
  *   state[0]: 
  *   out[4]: sin(ref_freq1*t), cos(ref_freq1*t), sin(ref_freq2*t), cos(ref_freq2*t)
  */

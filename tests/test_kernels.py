@@ -153,7 +153,7 @@ def test_block_table_matches_generated_catalogue():
 
 
 CHAIN_SPECS = load_models(ROOT / "models")
-CHAIN_KERNELS = [(spec.name, k) for spec in CHAIN_SPECS for k in chain_kernels(spec.chain)]
+CHAIN_KERNELS = [(spec.name, k) for spec in CHAIN_SPECS for k in chain_kernels(spec.chain) if k.signature == "loop"]
 
 
 @pytest.mark.parametrize("name, kernel", CHAIN_KERNELS, ids=lambda v: v if isinstance(v, str) else v.name)

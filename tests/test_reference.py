@@ -120,7 +120,7 @@ def test_simd_batch_equals_scalar_batch_to_1e12(name, model):
 def test_simd_on_the_printed_hgo_do_stays_within_the_loops_own_rounding_sensitivity():
     """On the paper's model the printed cascade amplifies any last-bit change ~1e3-fold over 30 s.
 
-    The scalar loop alone turns a 1-ulp change of q1(0) into more than 1e-13 for
+    The scalar loop alone turns a 1-ulp change of x(0) into more than 1e-13 for
     some runs, so no implementation with other rounding can meet 1e-12 there;
     the SIMD lanes (libmvec sin/cos, up to 4 ulp, every step) stay within 30x of
     that sensitivity, run by run.
@@ -128,15 +128,19 @@ def test_simd_on_the_printed_hgo_do_stays_within_the_loops_own_rounding_sensitiv
     sc = exogen.load_scenario("hgo-do", ["model=paper"])
     p = jittered(sc, 11)
     x0 = exogen.batch.initial_states(sc, p)
-    nudged = x0.copy()
-    nudged[:, 0] = np.nextafter(nudged[:, 0], 1.0)
     a = exogen.simulate_batch(sc, p, trajectories=True, decimate=10)
-    ulp = exogen.simulate_batch(sc, p, trajectories=True, decimate=10, x0=nudged)
     b = exogen.simulate_batch(sc, p, trajectories=True, decimate=10, simd=True)
     scale = np.abs(a.states).max(axis=1)
     dev = lambda c: (np.abs(a.states - c.states).max(axis=1) / scale).max(axis=1)   # noqa: E731
-    assert dev(ulp).max() > 1e-13
-    assert np.all(dev(b) <= 30 * np.maximum(dev(ulp), 1e-15))
+    # the loop's own sensitivity, run by run: the largest effect of a 1-ulp change of one entry of x0
+    # (one entry alone can be a lucky direction: q1(0) moves some runs by 1e-17 and others by 1e-11)
+    ulp = np.zeros(len(p))
+    for i in range(x0.shape[1]):
+        nudged = x0.copy()
+        nudged[:, i] = np.nextafter(nudged[:, i], np.inf)
+        ulp = np.maximum(ulp, dev(exogen.simulate_batch(sc, p, trajectories=True, decimate=10, x0=nudged)))
+    assert ulp.max() > 1e-13
+    assert np.all(dev(b) <= 30 * np.maximum(ulp, 1e-15))
 
 
 def test_simd_batch_threads_and_divergence():

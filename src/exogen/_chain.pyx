@@ -61,6 +61,8 @@ cdef int _kernel_id(str model, str name) except -1:
 
 def loop_kernel(str model, str name, double t, state, params, int dist_on):
     """Evaluate one closed-loop kernel of a model (rhs_MODE_lagrangian, or record_: derivative then outputs)."""
+    if name.endswith("_ref") or name == "reference_trig":
+        raise KeyError(f"{name!r} is an RK4 stage kernel (kernels.stage_kernels); evaluate {name[:-4]!r}")
     cdef int kid = _kernel_id(model, name)
     info = CHAIN_MODELS[model]
     mode = name.split("_", 1)[1].rsplit("_", 1)[0]
@@ -74,16 +76,21 @@ def loop_kernel(str model, str name, double t, state, params, int dist_on):
     cdef int mid = MODELS.index(model)
     cdef const double *p = &raw[0]
     with nogil:
-        chain_call(mid, kid, t, &x[0], p, dist_on, &out[0])
+        chain_call(mid, kid, t, &x[0], p, dist_on, NULL, &out[0])
     return result
 
 
-cdef int _rk4_step(int mid, int rec, int f, double t, double h, double *x, int n, const void *p, int on,
-                   double *work, int n_out) noexcept nogil:
-    """Classical RK4 in place on x; stage 1 is the record kernel (outputs at work + n). 0 if not finite.
+cdef int _rk4_step(int mid, int rec, int f, int ref, double t, double h, double *x, int n, const void *p, int on,
+                   double *work, int n_out, double *trig, int n_trig) noexcept nogil:
+    """Classical RK4 in place on x, as exogen._core's rk4_step; stage 1 is the record kernel (outputs at
+    work + n). 0 if not finite.
 
     work: [k1 (n) | outputs (n_out) | k2 | k3 | k4 | stage state] = 5 n + n_out doubles.
+    trig: [at t | at t + h/2 | at t + h], n_trig each: the reference's sin and cos (kernel ref), at
+    t on entry and at t + h on return.
     """
+    cdef double *trig_half = trig + n_trig
+    cdef double *trig_end = trig_half + n_trig
     cdef double *k1 = work
     cdef double *k2 = work + n + n_out
     cdef double *k3 = k2 + n
@@ -92,20 +99,24 @@ cdef int _rk4_step(int mid, int rec, int f, double t, double h, double *x, int n
     cdef double half = 0.5 * h
     cdef int i
     cdef int finite = 1
-    chain_call(mid, rec, t, x, p, on, work)
+    chain_call(mid, rec, t, x, p, on, trig, work)
+    chain_call(mid, ref, t + half, x, p, on, NULL, trig_half)
+    chain_call(mid, ref, t + h, x, p, on, NULL, trig_end)
     for i in range(n):
         xs[i] = x[i] + half * k1[i]
-    chain_call(mid, f, t + half, xs, p, on, k2)
+    chain_call(mid, f, t + half, xs, p, on, trig_half, k2)
     for i in range(n):
         xs[i] = x[i] + half * k2[i]
-    chain_call(mid, f, t + half, xs, p, on, k3)
+    chain_call(mid, f, t + half, xs, p, on, trig_half, k3)
     for i in range(n):
         xs[i] = x[i] + h * k3[i]
-    chain_call(mid, f, t + h, xs, p, on, k4)
+    chain_call(mid, f, t + h, xs, p, on, trig_end, k4)
     for i in range(n):
         x[i] = x[i] + (h / 6.0) * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i])
         if not isfinite(x[i]):
             finite = 0
+    for i in range(n_trig):
+        trig[i] = trig_end[i]
     return finite
 
 
@@ -118,8 +129,10 @@ def run(str model, str mode, params, x0, double h, long n_steps, long decimate, 
     info = CHAIN_MODELS[_known(model)]
     if mode not in info["modes"]:
         raise KeyError(f"model {model!r} has no closed loop {mode!r}; available: {', '.join(info['modes'])}")
-    cdef int f = _kernel_id(model, f"rhs_{mode}_lagrangian")
-    cdef int rec = _kernel_id(model, f"record_{mode}_lagrangian")
+    cdef int f = _kernel_id(model, f"rhs_{mode}_lagrangian_ref")
+    cdef int rec = _kernel_id(model, f"record_{mode}_lagrangian_ref")
+    cdef int ref = _kernel_id(model, "reference_trig")
+    cdef int n_trig = 2 * info["n"]
     cdef int mid = MODELS.index(model)
     cdef int n = len(info["modes"][mode])
     cdef int n_out = len(info["outputs"])
@@ -136,12 +149,14 @@ def run(str model, str mode, params, x0, double h, long n_steps, long decimate, 
     cdef double[::1] tv = t_arr
     cdef double[:, ::1] xs = states
     cdef double[:, ::1] ys = outputs
-    cdef double *work = <double *>malloc((5 * n + n_out) * sizeof(double))
+    cdef double *work = <double *>malloc((5 * n + n_out + 3 * n_trig) * sizeof(double))
     if work == NULL:
         raise MemoryError()
+    cdef double *trig = work + 5 * n + n_out
     cdef long k = 0, s = 0, bad_k = -1
     cdef int i, j, store, finite
     with nogil:
+        chain_call(mid, ref, 0.0, &x[0], p, 0, NULL, trig)
         while True:
             store = k % decimate == 0
             if store:
@@ -149,10 +164,10 @@ def run(str model, str mode, params, x0, double h, long n_steps, long decimate, 
                 for i in range(n):
                     xs[s, i] = x[i]
             if k == n_steps:
-                chain_call(mid, rec, k * h, &x[0], p, k >= k_on, work)
+                chain_call(mid, rec, k * h, &x[0], p, k >= k_on, trig, work)
                 finite = 1
             else:
-                finite = _rk4_step(mid, rec, f, k * h, h, &x[0], n, p, k >= k_on, work, n_out)
+                finite = _rk4_step(mid, rec, f, ref, k * h, h, &x[0], n, p, k >= k_on, work, n_out, trig, n_trig)
             if store:
                 for j in range(n_out):
                     ys[s, j] = work[n + j]

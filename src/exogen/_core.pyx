@@ -43,8 +43,10 @@ if PARAMS_DTYPE.itemsize != sizeof(exo_params):
 N_OUTPUTS = len(OUTPUT_NAMES)
 cdef enum:
     N_OUT = 12          # len(OUTPUT_NAMES), checked at import
-if N_OUTPUTS != N_OUT:
-    raise ImportError(f"generated kernels record {N_OUTPUTS} outputs, the core expects {N_OUT}")
+    N_TR = 4            # N_TRIG: the reference's sin and cos (kernel reference_trig), checked at import
+if N_OUTPUTS != N_OUT or N_TRIG != N_TR:
+    raise ImportError(f"generated kernels record {N_OUTPUTS} outputs and {N_TRIG} reference sin/cos, "
+                      f"the core expects {N_OUT} and {N_TR}")
 
 
 cdef int _load_params(object params, exo_params *out) except -1:
@@ -56,14 +58,19 @@ cdef int _load_params(object params, exo_params *out) except -1:
     return 0
 
 
-cdef inline int rk4_step(loop_fn rec, loop_fn f, double t, double h, double *x, int n, const exo_params *p,
-                         int on, double *work) noexcept nogil:
+cdef inline int rk4_step(loopref_fn rec, loopref_fn f, double t, double h, double *x, int n, const exo_params *p,
+                         int on, double *work, double *trig) noexcept nogil:
     """Classical RK4: x <- x + h/6 (k1 + 2 k2 + 2 k3 + k4). Returns 0 if the new state is not finite.
 
     Stage 1 is the record kernel, so that every path (run, Stepper, batch)
     computes k1 alike and the outputs at the step's start come for free.
     work: [k1 (n) | outputs (N_OUT) | k2 | k3 | k4 | stage state] = 5 n + N_OUT doubles.
+    trig: [at t | at t + h/2 | at t + h], N_TRIG doubles each, the reference's sin and cos
+    (kernels.stage_kernels): on entry the first holds them at t, on return at t + h, the next
+    step's t. Stages 2 and 3 share t + h/2.
     """
+    cdef double *trig_half = trig + N_TR
+    cdef double *trig_end = trig_half + N_TR
     cdef double *k1 = work
     cdef double *k2 = work + n + N_OUT
     cdef double *k3 = k2 + n
@@ -72,20 +79,23 @@ cdef inline int rk4_step(loop_fn rec, loop_fn f, double t, double h, double *x, 
     cdef double half = 0.5 * h
     cdef int i
     cdef int finite = 1
-    rec(t, x, p, on, work)
+    rec(t, x, p, on, trig, work)
+    exo_reference_trig(t + half, p, trig_half)
+    exo_reference_trig(t + h, p, trig_end)
     for i in range(n):
         xs[i] = x[i] + half * k1[i]
-    f(t + half, xs, p, on, k2)
+    f(t + half, xs, p, on, trig_half, k2)
     for i in range(n):
         xs[i] = x[i] + half * k2[i]
-    f(t + half, xs, p, on, k3)
+    f(t + half, xs, p, on, trig_half, k3)
     for i in range(n):
         xs[i] = x[i] + h * k3[i]
-    f(t + h, xs, p, on, k4)
+    f(t + h, xs, p, on, trig_end, k4)
     for i in range(n):
         x[i] = x[i] + (h / 6.0) * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i])
         if not isfinite(x[i]):
             finite = 0
+    memcpy(trig, trig_end, N_TR * sizeof(double))
     return finite
 
 
@@ -107,6 +117,14 @@ def extended(params):
 
 cdef loop_fn _loop(str name) except NULL:
     cdef loop_fn f = loop_pointer(name)
+    if f == NULL:
+        raise KeyError(f"no closed-loop kernel {name!r}")
+    return f
+
+
+cdef loopref_fn _stage(str name) except NULL:
+    """The RK4 loops' form of loop kernel `name`: name_ref, the reference's sin and cos an input."""
+    cdef loopref_fn f = loopref_pointer(f"{name}_ref")
     if f == NULL:
         raise KeyError(f"no closed-loop kernel {name!r}")
     return f
@@ -191,9 +209,10 @@ def run(str mode, str variant, params, x0, double h, long n_steps, long decimate
     cdef exo_params p
     _load_params(params, &p)
     ext = "x" if _extended(&p) else ""
-    cdef loop_fn f = _loop(f"rhs{ext}_{mode}_{variant}")
-    cdef loop_fn rec = _loop(f"record{ext}_{mode}_{variant}")
+    cdef loopref_fn f = _stage(f"rhs{ext}_{mode}_{variant}")
+    cdef loopref_fn rec = _stage(f"record{ext}_{mode}_{variant}")
     cdef int n = len(MODES[mode])
+    cdef double trig[3 * N_TR]
     x_arr, t_arr, states, outputs = _loop_buffers(mode, x0, n_steps, decimate)
     cdef double[::1] x = x_arr
     cdef double[::1] tv = t_arr
@@ -205,6 +224,7 @@ def run(str mode, str variant, params, x0, double h, long n_steps, long decimate
     cdef long k = 0, s = 0, bad_k = -1
     cdef int i, j, store, finite
     with nogil:
+        exo_reference_trig(0.0, &p, trig)
         while True:
             store = k % decimate == 0
             if store:
@@ -212,10 +232,10 @@ def run(str mode, str variant, params, x0, double h, long n_steps, long decimate
                 for i in range(n):
                     xs[s, i] = x[i]
             if k == n_steps:
-                rec(k * h, &x[0], &p, k >= k_on, work)
+                rec(k * h, &x[0], &p, k >= k_on, trig, work)
                 finite = 1
             else:
-                finite = rk4_step(rec, f, k * h, h, &x[0], n, &p, k >= k_on, work)
+                finite = rk4_step(rec, f, k * h, h, &x[0], n, &p, k >= k_on, work, trig)
             if store:
                 for j in range(N_OUT):
                     ys[s, j] = work[n + j]
@@ -235,8 +255,9 @@ cdef class CoreStepper:
     """The RK4 loop of `run`, advanced one step at a time from Python; same numbers bit for bit."""
 
     cdef exo_params p
-    cdef loop_fn f
-    cdef loop_fn rec
+    cdef loopref_fn f
+    cdef loopref_fn rec
+    cdef double trig[3 * N_TR]
     cdef double x[MAX_STATE]
     cdef double work[5 * MAX_STATE + N_OUT]
     cdef readonly int n
@@ -247,8 +268,9 @@ cdef class CoreStepper:
     def __init__(self, str mode, str variant, params, x0, double h, long k_on):
         _load_params(params, &self.p)
         ext = "x" if _extended(&self.p) else ""
-        self.f = _loop(f"rhs{ext}_{mode}_{variant}")
-        self.rec = _loop(f"record{ext}_{mode}_{variant}")
+        self.f = _stage(f"rhs{ext}_{mode}_{variant}")
+        self.rec = _stage(f"record{ext}_{mode}_{variant}")
+        exo_reference_trig(0.0, &self.p, self.trig)
         x = np.asarray(x0, dtype=np.float64).reshape(-1)
         if x.shape[0] != len(MODES[mode]):
             raise ValueError(f"mode {mode!r} has {len(MODES[mode])} states, got {x.shape[0]}")
@@ -264,7 +286,7 @@ cdef class CoreStepper:
     cpdef bint step(self):
         """Advance one RK4 step; returns False when the new state is not finite."""
         cdef int finite = rk4_step(self.rec, self.f, self.k * self.h, self.h, self.x, self.n, &self.p,
-                                   self.k >= self.k_on, self.work)
+                                   self.k >= self.k_on, self.work, self.trig)
         self.k += 1
         return finite
 
@@ -281,11 +303,11 @@ cdef class CoreStepper:
     def outputs(self):
         """Recorded outputs (OUTPUT_NAMES) at the current state, as `run` stores them."""
         cdef double buf[MAX_STATE + N_OUT]
-        self.rec(self.k * self.h, self.x, &self.p, self.k >= self.k_on, buf)
+        self.rec(self.k * self.h, self.x, &self.p, self.k >= self.k_on, self.trig, buf)
         return np.array(<double[:N_OUT]>(buf + self.n))
 
 
-cdef void _batch_run(loop_fn rec, loop_fn f, const exo_params *p, double *x, int n, double h, long n_steps,
+cdef void _batch_run(loopref_fn rec, loopref_fn f, const exo_params *p, double *x, int n, double h, long n_steps,
                      long k_on, long decimate, double *traj, double *met, double *t_bad,
                      double *work) noexcept nogil:
     """One run of a batch: RK4 in place on x, tracking-error metrics into met, states into traj if given.
@@ -295,12 +317,14 @@ cdef void _batch_run(loop_fn rec, loop_fn f, const exo_params *p, double *x, int
     """
     cdef double e[2]
     cdef double e_prev[2]
+    cdef double trig[3 * N_TR]
     cdef long k = 0, s = 0
     cdef int i, j, finite
     cdef double t
     for j in range(12):
         met[j] = 0.0
     t_bad[0] = NAN
+    exo_reference_trig(0.0, p, trig)
     while True:
         t = k * h
         if traj != NULL and k % decimate == 0:
@@ -310,10 +334,10 @@ cdef void _batch_run(loop_fn rec, loop_fn f, const exo_params *p, double *x, int
         e[0] = x[0]
         e[1] = x[2]
         if k == n_steps:
-            rec(t, x, p, k >= k_on, work)
+            rec(t, x, p, k >= k_on, trig, work)
             finite = 1
         else:
-            finite = rk4_step(rec, f, t, h, x, n, p, k >= k_on, work)
+            finite = rk4_step(rec, f, t, h, x, n, p, k >= k_on, work, trig)
         e[0] -= work[n + 8]      # q1 - q1d
         e[1] -= work[n + 10]     # q2 - q2d
         for j in range(2):
@@ -343,10 +367,10 @@ def run_batch_chunk(str mode, str variant, params, double[:, ::1] x, double h, l
 
     Releases the GIL: call it from several threads on disjoint ranges.
     """
-    cdef loop_fn f = _loop(f"rhs_{mode}_{variant}")
-    cdef loop_fn rec = _loop(f"record_{mode}_{variant}")
-    cdef loop_fn fx = _loop(f"rhsx_{mode}_{variant}")
-    cdef loop_fn recx = _loop(f"recordx_{mode}_{variant}")
+    cdef loopref_fn f = _stage(f"rhs_{mode}_{variant}")
+    cdef loopref_fn rec = _stage(f"record_{mode}_{variant}")
+    cdef loopref_fn fx = _stage(f"rhsx_{mode}_{variant}")
+    cdef loopref_fn recx = _stage(f"recordx_{mode}_{variant}")
     arr = np.ascontiguousarray(params)
     if arr.dtype != PARAMS_DTYPE or arr.ndim != 1 or arr.shape[0] != x.shape[0]:
         raise TypeError("params must be a 1-d array of exogen.PARAMS_DTYPE, one record per run")
@@ -488,8 +512,9 @@ def run_sampled(str variant, params, dict ctrl, bint single, x0, s0, double h, l
     cdef exo_params p
     _load_params(params, &p)
     ext = "x" if _extended(&p) else ""
-    cdef loop_fn f = _loop(f"rhs{ext}_driven_{variant}")
-    cdef loop_fn rec = _loop(f"record{ext}_driven_{variant}")
+    cdef loopref_fn f = _stage(f"rhs{ext}_driven_{variant}")
+    cdef loopref_fn rec = _stage(f"record{ext}_driven_{variant}")
+    cdef double trig[3 * N_TR]
     cdef Controller c = Controller(ctrl, [x0[0], x0[2]], single)
     c.set_observer(s0)
     cdef double X[6]
@@ -511,6 +536,7 @@ def run_sampled(str variant, params, dict ctrl, bint single, x0, s0, double h, l
     cdef long k = 0, j, bad_k = -1
     cdef int finite, single_ = single
     with nogil:
+        exo_reference_trig(0.0, &p, trig)
         while True:
             if k % n_sub == 0:
                 j = k // n_sub
@@ -535,10 +561,10 @@ def run_sampled(str variant, params, dict ctrl, bint single, x0, s0, double h, l
                 lg[k, 4 + i] = c.cf.tauhat[i] if single_ else c.cd.tauhat[i]
                 lg[k, 6 + i] = c.cf.tauhat_d[i] if single_ else c.cd.tauhat_d[i]
             if k == n_steps:
-                rec(k * h, X, &p, k >= k_on, work)
+                rec(k * h, X, &p, k >= k_on, trig, work)
                 finite = 1
             else:
-                finite = rk4_step(rec, f, k * h, h, X, 6, &p, k >= k_on, work)
+                finite = rk4_step(rec, f, k * h, h, X, 6, &p, k >= k_on, work, trig)
             for i in range(N_OUT):
                 ys[k, i] = work[6 + i]
             if not finite:
