@@ -12,6 +12,7 @@ import json
 import os
 import platform
 import statistics
+import subprocess
 import sys
 import time
 from pathlib import Path
@@ -57,6 +58,23 @@ def solve_ivp_run(sc):
                         method="RK45", rtol=1e-8, atol=1e-10)
         y, nfev = sol.y[:, -1], nfev + sol.nfev
     return nfev
+
+
+def handwritten(sc):
+    """bench/handwritten_hgo_do.c, built with exogen._core's flags: (final state, median ns per RK4 step)."""
+    exe = Path(__file__).resolve().parents[1] / "build" / "handwritten_hgo_do"
+    exe.parent.mkdir(exist_ok=True)
+    src = Path(__file__).with_name("handwritten_hgo_do.c")
+    subprocess.run(["gcc", "-std=c99", "-O3", "-fno-math-errno", str(src), "-o", str(exe), "-lm"], check=True)
+    p = sc.params()
+    c, r = p["ctrl"], sc.data
+    nums = [*c["m"], *c["l"], *c["d"], *c["I"], c["g"], *p["kp"], *p["kd"], *p["alpha"], *p["theta"],
+            *p["ref_amp"], *p["ref_freq"], *p["ref_offset"], *p["k"].ravel(), *p["r"].ravel(), *p["tau_load"],
+            p["t_on"], sc.h, sc.duration, *sc.initial_state()]
+    assert r["controller"]["hgo_uses_tauhat"] is False and sc.mode == "hgo-do" and not r.get("plant")
+    out = subprocess.run([str(exe), *map(repr, map(float, nums))], check=True, capture_output=True, text=True)
+    state, ns = out.stdout.split("\n")[:2]
+    return np.array(state.split(), dtype=float), float(ns)
 
 
 def jittered(sc, n, rng):
@@ -105,10 +123,19 @@ def main(argv=None):
                 row(f"solve_ivp RK45 (numpy rhs, {nfev} rhs evals)",
                     median_time(lambda: solve_ivp_run(sc), args.repeats), n, t_np)]
         rows[-1]["rhs_evals"] = nfev
+        if name == "hgo-do":
+            final, ns = handwritten(sc)
+            deviation = float(np.abs(final - exogen.simulate(sc).state[-1]).max())
+            rows.append(row("hand-written C (bench/handwritten_hgo_do.c)", ns * 1e-9 * n, n, t_np))
+            rows[-1]["final_state_vs_simulate"] = deviation
+            rows[-1]["simulate_vs_handwritten"] = rows[0]["us_per_step"] / rows[-1]["us_per_step"]
         results["scenarios"][name] = rows
         print(f"{name}: {sc.duration:g} s at h = {sc.h:g} s ({n} RK4 steps), median of {args.repeats}\n{head}")
         for r in rows:
             print(fmt(r))
+        if name == "hgo-do":
+            print(f"  simulate / hand-written C: {rows[-1]['simulate_vs_handwritten']:.2f}x; final states agree to "
+                  f"{rows[-1]['final_state_vs_simulate']:.1e}")
     sc = exogen.load_scenario("hgo-do", [f"simulation.duration={BATCH_DURATION}"])
     rng = np.random.default_rng(0)
     print(f"\nbatch, hgo-do, {BATCH_DURATION:g} s per run ({sc.n_steps} steps), jittered mass/inertia/load, "
