@@ -83,10 +83,10 @@ def param_fields(n, extended=True):
 MODEL_FIELDS, PARAM_FIELDS = model_fields(N), param_fields(N)
 
 
-def flat_layout(fields=None):
-    """C access of every double in the parameter struct, in memory order (the struct has doubles only)."""
+def flat_layout():
+    """C access of every double in the full build's exo_params, in memory order (the struct has doubles only)."""
     out = []
-    for name, shape, _ in fields or PARAM_FIELDS:
+    for name, shape, _ in PARAM_FIELDS:
         if isinstance(shape, str):
             for fname, fshape, _ in MODEL_FIELDS:
                 out += [f"p->{name}.{fname}"] if fshape is None else [f"p->{name}.{fname}[{i}]" for i in range(fshape)]

@@ -184,3 +184,12 @@ def test_batches_and_sweeps_say_they_run_the_full_build(tmp_path):
     from exogen.sweep import load_spec
     with pytest.raises(ScenarioError, match="base: sweeps run the full 2-DoF build"):
         load_spec(spec)
+
+
+def test_resolved_scenario_writes_the_model_files_numbers_and_reloads_the_same(tmp_path):
+    sc = exogen.load_scenario("exo3-do-full-state")
+    path = tmp_path / "resolved.toml"
+    path.write_text(sc.to_toml())
+    again = exogen.load_scenario(path)
+    assert again.data["parameters"]["m"] == [3.0, 2.0, 0.62] and len(again.data["interaction"]["k"]) == 3
+    assert again.params().tobytes() == sc.params().tobytes()

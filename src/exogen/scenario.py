@@ -537,12 +537,16 @@ class Scenario:
         return Scenario(data=_apply_overrides(self.data, overrides), source=self.source)
 
     def to_toml(self):
-        """The fully resolved document as TOML text."""
+        """The fully resolved document as TOML text, the model file's defaults written out."""
+        data = copy.deepcopy(self.data)
+        data["parameters"] = self.parameters
+        data["interaction"].setdefault("k", MODEL_FILES[self.model_file]["defaults"]["k"])
+        data["initial"].setdefault("xhat", [0.0] * 2 * self.n_joints)
         lines = []
-        for key, value in self.data.items():
+        for key, value in data.items():
             if not isinstance(value, dict):
                 lines.append(f"{key} = {_toml_value(value)}")
-        for key, value in self.data.items():
+        for key, value in data.items():
             if isinstance(value, dict) and value:
                 lines.append(f"\n[{key}]")
                 lines += [f"{k} = {_toml_value(v)}" for k, v in value.items()]
