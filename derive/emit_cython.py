@@ -3,6 +3,8 @@
 Writes a .pxi that src/exogen/_core.pyx includes, so the wrapper never lists
 kernels by hand: adding a kernel to derive/kernels.py is enough.
 """
+from .kernels import angle_states
+
 GENERATED_BY = "derive/ (python -m derive, `make derive`)"
 
 SIG = {"delayed": "double t, const double *state, const exo_params *p, int dist_on, const double *qdel, "
@@ -92,7 +94,13 @@ class CythonGenerator:
         out += ["", "ctypedef void (*lanes_fn)(double, const double *, const double *, const double *, const double *, "
                 "double *) noexcept nogil", "", "cdef lanes_fn lanes_pointer(str name):"]
         out += [f"    if name == {k.name!r}:\n        return {p}lanes_{k.name}" for k in loops]
-        out += ["    return NULL", ""]
+        out += ["    return NULL", "", "#: the reference's sin and cos at the head of a lane kernel's trig input",
+                f"N_REF_TRIG = {len(loops[0].outputs)}",
+                "#: mode -> the state entries that are angles: their sin and cos follow in trig",
+                "LANE_ANGLES = {"]
+        rhs = {k.name.split("_", 1)[1].rsplit("_", 1)[0]: k for k in loops if k.name.startswith("rhs_")}
+        out += [f"    {m!r}: {tuple(angle_states(k.in_names))!r}," for m, k in rhs.items()]
+        out += ["}", ""]
         return "\n".join(out)
 
     def controller_pxi(self):

@@ -13,6 +13,7 @@ HGO) read the controller's model `p->ctrl`. Closed loops use both, so
 plant/model mismatch needs no regeneration.
 """
 import functools
+import re
 from dataclasses import dataclass, field
 
 import sympy as sp
@@ -480,13 +481,42 @@ def stage_kernels(loops, n=N):
     return out
 
 
-def lane_kernels(loops):
-    """The loop kernels as the SIMD lanes take them: the reference's sin and cos as an input, trig[j].
+def angle_states(names):
+    """Indices of the state entries that are joint angles (q_i, qhat_i), in state order."""
+    return [i for i, nm in enumerate(names) if re.fullmatch(r"q(hat)?\d+", nm)]
 
-    As stage_kernels, per lane: the loop computes reference_trig once per
-    distinct time. The first kernel, reference_trig, computes them.
+
+def lane_kernels(loops):
+    """The loop kernels as the SIMD lanes take them: every sin and cos an input, trig[j].
+
+    trig holds the reference's sin and cos (reference_trig's order), then sin
+    and cos of each angle of the state (angle_states) in turn; sin(q1 - q2)
+    and its kind are expanded by the addition formula. The lane loop computes
+    the reference's once per distinct time, and the angles' at the step's
+    start with libmvec and at the later stages by the addition formula from
+    there (src/exogen/_lanes.pyx), so the kernels call no sin or cos.
     """
-    return [reference_trig_kernel("loop")] + [reference_input(k) for k in loops]
+    first = reference_trig_kernel("loop")
+    n_ref = len(first.outputs)
+    out = [first]
+    for k in loops:
+        k = reference_input(k)
+        angles = [sp.Symbol(k.in_names[i], real=True) for i in angle_states(k.in_names)]
+        sub, loads = {}, dict(k.loads)
+        for j, a in enumerate(angles):
+            for row, f in ((n_ref + 2 * j, sp.sin), (n_ref + 2 * j + 1, sp.cos)):
+                sym = sp.Symbol(f"{f.__name__}_{a}", real=True)
+                sub[f(a)] = sym
+                loads[sym] = f"trig[{row}]"
+        outputs = []
+        for e in k.outputs:
+            e = sp.sympify(e)
+            e = e.xreplace({f: sp.expand_trig(f) for f in e.atoms(sp.sin, sp.cos) if not f.args[0].is_Symbol})
+            e = e.xreplace(sub)
+            assert not e.atoms(sp.sin, sp.cos), (k.name, e.atoms(sp.sin, sp.cos))
+            outputs.append(e)
+        out.append(Kernel(k.name, k.doc, k.signature, loads, outputs, k.out_names, k.in_names))
+    return out
 
 
 def chain_kernels(chain):

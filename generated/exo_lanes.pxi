@@ -179,3 +179,16 @@ cdef lanes_fn lanes_pointer(str name):
     if name == 'recordx_hgo_do_momentum_paper':
         return exo_lanes_recordx_hgo_do_momentum_paper
     return NULL
+
+#: the reference's sin and cos at the head of a lane kernel's trig input
+N_REF_TRIG = 4
+#: mode -> the state entries that are angles: their sin and cos follow in trig
+LANE_ANGLES = {
+    'passive': (0, 2),
+    'driven': (0, 2),
+    'nominal': (0, 2),
+    'do_full_state': (0, 2),
+    'hgo_do': (0, 2, 4, 6),
+    'do_full_state_momentum': (0, 2),
+    'hgo_do_momentum': (0, 2, 4, 6),
+}

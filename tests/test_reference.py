@@ -143,6 +143,19 @@ def test_simd_on_the_printed_hgo_do_stays_within_the_loops_own_rounding_sensitiv
     assert np.all(dev(b) <= 30 * np.maximum(ulp, 1e-15))
 
 
+def test_simd_large_stage_increments_agree_with_the_scalar_loop():
+    """The lanes take the stages' sin and cos by the addition formula from the step's start while every
+    increment is at most 0.05 rad, else from libmvec: runs with increments of 0.1 rad take the latter."""
+    sc = exogen.load_scenario("nominal", ["simulation.h=0.01", "simulation.duration=3.0",
+                                          "initial.x=[0.1, 10.0, 0.1, -10.0]"])
+    p = jittered(sc, 11)
+    a = exogen.simulate_batch(sc, p, trajectories=True)
+    b = exogen.simulate_batch(sc, p, trajectories=True, simd=True)
+    assert np.abs(np.diff(a.states[:, :2, 0], axis=1)).max() > 0.05          # q1 moves > 0.05 rad in one step
+    scale = np.abs(a.states).max(axis=(0, 1))
+    assert np.all(np.abs(a.states - b.states).max(axis=(0, 1)) <= 1e-12 * scale)
+
+
 def test_simd_batch_threads_and_divergence():
     sc = exogen.load_scenario("nominal", ["gains=custom", "controller.kp=13.0", "controller.kd=5.0",
                                           "simulation.h=0.01"])

@@ -1,17 +1,80 @@
 # cython: language_level=3, boundscheck=False, wraparound=False, cdivision=True, initializedcheck=False
 """Batches in SIMD lanes: EXO_LANES runs side by side through the structure-of-arrays kernels.
 
-The same RK4 and metrics as _core.run_batch_chunk, per lane; sin and cos are
-glibc's vector variants (libmvec), so results agree with the scalar loop to
-rounding, not bit for bit.
+The same RK4 and metrics as _core.run_batch_chunk, per lane. The kernels
+call no sin or cos: they take them as an input (kernels.lane_kernels). The
+loop computes the reference's once per distinct time, the angles' at each
+step's start with glibc's vector variants (libmvec), and the angles' at the
+later stages by the addition formula from the step's start, so results agree
+with the scalar loop to rounding, not bit for bit.
 """
 from libc.math cimport NAN, fabs
 from libc.stdlib cimport free, malloc
+from libc.string cimport memcpy
 
 include "exo_lanes.pxi"
 
 cdef extern from *:
     """
+    #include <string.h>
+    #if defined(EXO_LIBMVEC) && defined(__GNUC__)
+    __attribute__((simd("notinbranch"), const)) double sin(double);
+    __attribute__((simd("notinbranch"), const)) double cos(double);
+    #endif
+    /* sin and cos of the angle rows idx[j] of x into trig rows first + 2 j and first + 2 j + 1
+     * (kernels.lane_kernels' layout), by libmvec across the lanes. */
+    static inline void exo_lanes_angle_trig(int lanes, int n_angles, const int *idx, const double *restrict x,
+                                            double *restrict trig, int first) {
+        for (int j = 0; j < n_angles; ++j) {
+            const double *restrict a = x + (size_t)idx[j] * lanes;
+            double *restrict s = trig + (size_t)(first + 2 * j) * lanes;
+            double *restrict c = s + lanes;
+    #ifdef EXO_OMP_SIMD
+    #pragma omp simd
+    #endif
+            for (int l = 0; l < lanes; ++l) {
+                s[l] = sin(a[l]);
+                c[l] = cos(a[l]);
+            }
+        }
+    }
+    /* The same at the stage state xs from their values trig0 at the step's start x: with
+     * d = xs - x, sin(x + d) = sin x cos d + cos x sin d, sin d and cos d by their series to
+     * d^9 and d^10 (truncation below 1e-21 for |d| <= 0.05). An angle whose increment
+     * exceeds 0.05 in any lane (or is not finite) takes libmvec instead. */
+    static inline void exo_lanes_angle_trig_from(int lanes, int n_angles, const int *idx,
+                                                 const double *restrict x, const double *restrict xs,
+                                                 const double *restrict trig0, double *restrict trig, int first) {
+        for (int j = 0; j < n_angles; ++j) {
+            const double *restrict a0 = x + (size_t)idx[j] * lanes, *restrict a = xs + (size_t)idx[j] * lanes;
+            const double *restrict s0 = trig0 + (size_t)(first + 2 * j) * lanes, *restrict c0 = s0 + lanes;
+            double *restrict s = trig + (size_t)(first + 2 * j) * lanes;
+            double *restrict c = s + lanes;
+            int small = 1;
+            for (int l = 0; l < lanes; ++l) small &= fabs(a[l] - a0[l]) <= 0.05;
+            if (!small) {
+    #ifdef EXO_OMP_SIMD
+    #pragma omp simd
+    #endif
+                for (int l = 0; l < lanes; ++l) {
+                    s[l] = sin(a[l]);
+                    c[l] = cos(a[l]);
+                }
+                continue;
+            }
+    #ifdef EXO_OMP_SIMD
+    #pragma omp simd
+    #endif
+            for (int l = 0; l < lanes; ++l) {
+                const double d = a[l] - a0[l], z = d * d;
+                const double sd = d + d * z * (-1.0 / 6.0 + z * (1.0 / 120.0 + z * (-1.0 / 5040.0 + z * (1.0 / 362880.0))));
+                const double cd = 1.0 + z * (-0.5 + z * (1.0 / 24.0 + z * (-1.0 / 720.0 + z * (1.0 / 40320.0
+                                  + z * (-1.0 / 3628800.0)))));
+                s[l] = s0[l] * cd + c0[l] * sd;
+                c[l] = c0[l] * cd - s0[l] * sd;
+            }
+        }
+    }
     /* The lane loop's RK4 arithmetic, vectorised (restrict, omp simd): the same operations in the
      * same order as _core's rk4_step, per entry, so each lane's x equals the scalar loop's to rounding
      * of the kernels alone. */
@@ -78,6 +141,10 @@ cdef extern from *:
         }
     }
     """
+    void exo_lanes_angle_trig(int lanes, int n_angles, const int *idx, const double *x, double *trig,
+                              int first) nogil
+    void exo_lanes_angle_trig_from(int lanes, int n_angles, const int *idx, const double *x, const double *xs,
+                                   const double *trig0, double *trig, int first) nogil
     void exo_lanes_axpy(int m, double *out, const double *x, double a, const double *k) nogil
     void exo_lanes_metrics(int lanes, int trapezoid, double h, double *e, const double *out, const double *on,
                            const double *after, double *met) nogil
@@ -87,7 +154,7 @@ cdef extern from *:
 LANES = EXO_LANES
 cdef enum:
     N_OUT = 12
-    N_TRIG = 4          # sin, cos of the reference per joint (kernel reference_trig)
+    MAX_ANGLES = 8
 
 
 def run_lanes_chunk(str mode, str variant, double[:, ::1] flat, double[:, ::1] x, double h, long n_steps,
@@ -105,12 +172,17 @@ def run_lanes_chunk(str mode, str variant, double[:, ::1] flat, double[:, ::1] x
     if f == NULL or rec == NULL:
         raise KeyError(f"no lane kernels for {mode!r}, {variant!r}")
     cdef int n = x.shape[1], L = EXO_LANES, npar = flat.shape[1]
+    # trig of a stage (kernels.lane_kernels): the reference's sin, cos, then the state angles'
+    cdef int angles[MAX_ANGLES]
+    cdef int n_angles = len(LANE_ANGLES[mode]), n_ref = N_REF_TRIG, rows = N_REF_TRIG + 2 * n_angles
+    for ai, av in enumerate(LANE_ANGLES[mode]):
+        angles[ai] = av
     cdef double[:, :, ::1] tv
     cdef Py_ssize_t samples = 0
     if traj is not None:
         tv = traj
         samples = tv.shape[1]
-    cdef double *buf = <double *>malloc((npar + 6 * n + N_OUT + 8 + 2 + 12 + 3 * N_TRIG) * L * sizeof(double))
+    cdef double *buf = <double *>malloc((npar + 6 * n + N_OUT + 8 + 2 + 12 + 4 * rows) * L * sizeof(double))
     if buf == NULL:
         raise MemoryError()
     cdef double *P = buf
@@ -126,10 +198,11 @@ def run_lanes_chunk(str mode, str variant, double[:, ::1] flat, double[:, ::1] x
     cdef double *AFTER = ALIVE + L        # 1 where k > k_on: the trapezoids after t_on
     cdef double *FIN = AFTER + L          # per lane, sum of x - x: 0 while the state is finite
     cdef double *MET = FIN + L            # the metrics of met, 12 x L, accumulated in the lanes
-    # sin, cos of the reference (kernel reference_trig) at the step's t, t + h/2 and t + h
-    cdef double *TR0 = MET + 12 * L
-    cdef double *TRH = TR0 + N_TRIG * L
-    cdef double *TR1 = TRH + N_TRIG * L
+    # the four stages' trig: stage 1 at (t, x), 2 and 3 at t + h/2, 4 at t + h
+    cdef double *T1 = MET + 12 * L
+    cdef double *T2 = T1 + rows * L
+    cdef double *T3 = T2 + rows * L
+    cdef double *T4 = T3 + rows * L
     cdef double *OUT = K1 + n * L
     cdef Py_ssize_t g, i, j, l, run, last, s, k, width
     cdef double t, half = 0.5 * h
@@ -153,7 +226,7 @@ def run_lanes_chunk(str mode, str variant, double[:, ::1] flat, double[:, ::1] x
                     t_bad[run] = NAN
             s = 0
             k = 0
-            ref(0.0, X, P, ON, TRH, TR0)
+            ref(0.0, X, P, ON, T2, T1)
             while True:
                 t = k * h
                 for l in range(L):
@@ -168,17 +241,22 @@ def run_lanes_chunk(str mode, str variant, double[:, ::1] flat, double[:, ::1] x
                 for l in range(L):
                     E[l] = X[l]
                     E[L + l] = X[2 * L + l]
-                rec(t, X, P, ON, TR0, K1)
+                exo_lanes_angle_trig(L, n_angles, angles, X, T1, n_ref)
+                rec(t, X, P, ON, T1, K1)
                 if k < n_steps:
-                    ref(t + half, X, P, ON, TR0, TRH)
-                    ref(t + h, X, P, ON, TR0, TR1)
+                    ref(t + half, X, P, ON, T1, T2)
+                    memcpy(T3, T2, n_ref * L * sizeof(double))
+                    ref(t + h, X, P, ON, T1, T4)
                     exo_lanes_axpy(n * L, XS, X, half, K1)
-                    f(t + half, XS, P, ON, TRH, K2)
+                    exo_lanes_angle_trig_from(L, n_angles, angles, X, XS, T1, T2, n_ref)
+                    f(t + half, XS, P, ON, T2, K2)
                     exo_lanes_axpy(n * L, XS, X, half, K2)
-                    f(t + half, XS, P, ON, TRH, K3)
+                    exo_lanes_angle_trig_from(L, n_angles, angles, X, XS, T1, T3, n_ref)
+                    f(t + half, XS, P, ON, T3, K3)
                     exo_lanes_axpy(n * L, XS, X, h, K3)
-                    f(t + h, XS, P, ON, TR1, K4)
-                    TR0, TR1 = TR1, TR0                   # the next step's stage 1 is at this t + h
+                    exo_lanes_angle_trig_from(L, n_angles, angles, X, XS, T1, T4, n_ref)
+                    f(t + h, XS, P, ON, T4, K4)
+                    memcpy(T1, T4, n_ref * L * sizeof(double))    # the next step's stage 1 is at this t + h
                     exo_lanes_rk4_update(n, L, X, h, K1, K2, K3, K4, FIN)
                 exo_lanes_metrics(L, k > 0, h, E, OUT, ON, AFTER, MET)
                 if k < n_steps:
