@@ -21,6 +21,23 @@ cdef extern from *:
     __attribute__((simd("notinbranch"), const)) double sin(double);
     __attribute__((simd("notinbranch"), const)) double cos(double);
     #endif
+    /* Rows of (sin, cos) pairs advanced by an angle: sc = (sin(a + d), cos(a + d)) from sc0 = (sin a,
+     * cos a) and dsc = (sin d, cos d), by the addition formula. */
+    static inline void exo_lanes_rotate(int lanes, int pairs, const double *restrict sc0,
+                                        const double *restrict dsc, double *restrict sc) {
+        for (int p = 0; p < pairs; ++p) {
+            const double *restrict s0 = sc0 + (size_t)(2 * p) * lanes, *restrict c0 = s0 + lanes;
+            const double *restrict ds = dsc + (size_t)(2 * p) * lanes, *restrict dc = ds + lanes;
+            double *restrict s = sc + (size_t)(2 * p) * lanes, *restrict c = s + lanes;
+    #ifdef EXO_OMP_SIMD
+    #pragma omp simd
+    #endif
+            for (int l = 0; l < lanes; ++l) {
+                s[l] = s0[l] * dc[l] + c0[l] * ds[l];
+                c[l] = c0[l] * dc[l] - s0[l] * ds[l];
+            }
+        }
+    }
     /* sin and cos of the angle rows idx[j] of x into trig rows first + 2 j and first + 2 j + 1
      * (kernels.lane_kernels' layout), by libmvec across the lanes. */
     static inline void exo_lanes_angle_trig(int lanes, int n_angles, const int *idx, const double *restrict x,
@@ -141,6 +158,7 @@ cdef extern from *:
         }
     }
     """
+    void exo_lanes_rotate(int lanes, int pairs, const double *sc0, const double *dsc, double *sc) nogil
     void exo_lanes_angle_trig(int lanes, int n_angles, const int *idx, const double *x, double *trig,
                               int first) nogil
     void exo_lanes_angle_trig_from(int lanes, int n_angles, const int *idx, const double *x, const double *xs,
@@ -155,6 +173,9 @@ LANES = EXO_LANES
 cdef enum:
     N_OUT = 12
     MAX_ANGLES = 8
+    # every REFRESH steps the step's sin and cos come from libmvec again; in between each step's
+    # from the last by the addition formula, so that their rounding error never grows past a few ulp
+    REFRESH = 8
 
 
 def run_lanes_chunk(str mode, str variant, double[:, ::1] flat, double[:, ::1] x, double h, long n_steps,
@@ -182,7 +203,8 @@ def run_lanes_chunk(str mode, str variant, double[:, ::1] flat, double[:, ::1] x
     if traj is not None:
         tv = traj
         samples = tv.shape[1]
-    cdef double *buf = <double *>malloc((npar + 6 * n + N_OUT + 8 + 2 + 12 + 4 * rows) * L * sizeof(double))
+    cdef double *buf = <double *>malloc((npar + 7 * n + N_OUT + 8 + 2 + 12 + 4 * rows + 2 * N_REF_TRIG) * L
+                                        * sizeof(double))
     if buf == NULL:
         raise MemoryError()
     cdef double *P = buf
@@ -203,6 +225,10 @@ def run_lanes_chunk(str mode, str variant, double[:, ::1] flat, double[:, ::1] x
     cdef double *T2 = T1 + rows * L
     cdef double *T3 = T2 + rows * L
     cdef double *T4 = T3 + rows * L
+    # sin, cos of the reference's advance over h/2 and h (kernel reference_trig at t = h/2, h)
+    cdef double *DH = T4 + rows * L
+    cdef double *DF = DH + n_ref * L
+    cdef double *X0 = DF + n_ref * L      # the state at the step's start
     cdef double *OUT = K1 + n * L
     cdef Py_ssize_t g, i, j, l, run, last, s, k, width
     cdef double t, half = 0.5 * h
@@ -227,6 +253,9 @@ def run_lanes_chunk(str mode, str variant, double[:, ::1] flat, double[:, ::1] x
             s = 0
             k = 0
             ref(0.0, X, P, ON, T2, T1)
+            ref(half, X, P, ON, T2, DH)
+            ref(h, X, P, ON, T2, DF)
+            exo_lanes_angle_trig(L, n_angles, angles, X, T1, n_ref)
             while True:
                 t = k * h
                 for l in range(L):
@@ -241,12 +270,11 @@ def run_lanes_chunk(str mode, str variant, double[:, ::1] flat, double[:, ::1] x
                 for l in range(L):
                     E[l] = X[l]
                     E[L + l] = X[2 * L + l]
-                exo_lanes_angle_trig(L, n_angles, angles, X, T1, n_ref)
                 rec(t, X, P, ON, T1, K1)
                 if k < n_steps:
-                    ref(t + half, X, P, ON, T1, T2)
+                    exo_lanes_rotate(L, n_ref // 2, T1, DH, T2)
                     memcpy(T3, T2, n_ref * L * sizeof(double))
-                    ref(t + h, X, P, ON, T1, T4)
+                    exo_lanes_rotate(L, n_ref // 2, T1, DF, T4)
                     exo_lanes_axpy(n * L, XS, X, half, K1)
                     exo_lanes_angle_trig_from(L, n_angles, angles, X, XS, T1, T2, n_ref)
                     f(t + half, XS, P, ON, T2, K2)
@@ -256,8 +284,16 @@ def run_lanes_chunk(str mode, str variant, double[:, ::1] flat, double[:, ::1] x
                     exo_lanes_axpy(n * L, XS, X, h, K3)
                     exo_lanes_angle_trig_from(L, n_angles, angles, X, XS, T1, T4, n_ref)
                     f(t + h, XS, P, ON, T4, K4)
-                    memcpy(T1, T4, n_ref * L * sizeof(double))    # the next step's stage 1 is at this t + h
+                    memcpy(X0, X, n * L * sizeof(double))
                     exo_lanes_rk4_update(n, L, X, h, K1, K2, K3, K4, FIN)
+                    # the next step's stage-1 sin and cos
+                    if (k + 1) % REFRESH == 0:
+                        ref((k + 1) * h, X, P, ON, T2, T1)
+                        exo_lanes_angle_trig(L, n_angles, angles, X, T1, n_ref)
+                    else:
+                        memcpy(T1, T4, n_ref * L * sizeof(double))     # the reference at this t + h
+                        exo_lanes_angle_trig_from(L, n_angles, angles, X0, X, T1, T2, n_ref)
+                        memcpy(T1 + n_ref * L, T2 + n_ref * L, 2 * n_angles * L * sizeof(double))
                 exo_lanes_metrics(L, k > 0, h, E, OUT, ON, AFTER, MET)
                 if k < n_steps:
                     for l in range(width):

@@ -39,7 +39,7 @@ class BatchResult:
 
 def initial_states(scenario, params):
     """Per-run closed-loop initial states: the DO's state from each run's own alpha and model."""
-    return np.stack([scenario.initial_state(p) for p in params])
+    return scenario.initial_state(np.asarray(params))
 
 
 def trajectory_bytes(scenario, n_runs, decimate=1):

@@ -515,22 +515,35 @@ class Scenario:
         """Closed-loop initial state: x, then xhat (hgo-do), then the DO's state with a zero estimate.
 
         That is z = -alpha w for the DO of eq. (12), xi = M(q) w for the
-        momentum observer, at the controller's (q, w) and model; params: a
-        record to take alpha and the model from (default: the scenario's).
+        momentum observer, at the controller's (q, w) and model. params: a
+        record to take alpha and the model from (default: the scenario's), or
+        a record array (N,) for one state per record, (N, states).
         """
-        p = self._params if params is None else params
+        p = self._params if params is None else np.asarray(params)
+        if p.ndim == 1:
+            if self.momentum:
+                return np.stack([self.initial_state(r) for r in p])
+            x = self.initial_state()
+            out = np.repeat(x[None], len(p), axis=0)
+            if self.has_do:
+                out[:, -self.n_joints:] = self._do_state(p, x)
+            return out
         x = np.array(self.data["initial"]["x"])
         xhat = np.array(self.data["initial"].get("xhat", [0.0] * 2 * self.n_joints))
         if self.mode == "nominal":
             return x
-        xc = x if self.mode == "do-full-state" else xhat
+        obs = self._do_state(p, np.concatenate([x, xhat]))
+        return np.concatenate([x, obs] if self.mode == "do-full-state" else [x, xhat, obs])
+
+    def _do_state(self, p, x):
+        """The DO's initial state with a zero estimate, from record(s) p and x = [x, xhat, ...]."""
+        n = self.n_joints
+        xc = x[:2 * n] if self.mode == "do-full-state" else x[2 * n:4 * n]
         if self.momentum:
             own = p.copy()
             own["plant"] = p["ctrl"]
-            obs = kernel(f"{self.model}_M", xc[0::2], own).reshape(N_JOINTS, N_JOINTS) @ xc[1::2]
-        else:
-            obs = -p["alpha"] * xc[1::2]
-        return np.concatenate([x, obs] if self.mode == "do-full-state" else [x, xhat, obs])
+            return kernel(f"{self.model}_M", xc[0::2], own).reshape(N_JOINTS, N_JOINTS) @ xc[1::2]
+        return -p["alpha"] * xc[1::2]
 
     def replace(self, overrides):
         """A new Scenario with overrides ('section.key=value' strings or a dict) applied."""
