@@ -67,9 +67,20 @@ cdef extern from *:
             const double *restrict s0 = trig0 + (size_t)(first + 2 * j) * lanes, *restrict c0 = s0 + lanes;
             double *restrict s = trig + (size_t)(first + 2 * j) * lanes;
             double *restrict c = s + lanes;
-            int small = 1;
-            for (int l = 0; l < lanes; ++l) small &= fabs(a[l] - a0[l]) <= 0.05;
-            if (!small) {
+            int big = 0;
+    #ifdef EXO_OMP_SIMD
+    #pragma omp simd reduction(|:big)
+    #endif
+            for (int l = 0; l < lanes; ++l) {
+                const double d = a[l] - a0[l], z = d * d;
+                big |= !(fabs(d) <= 0.05);
+                const double sd = d + d * z * (-1.0 / 6.0 + z * (1.0 / 120.0 + z * (-1.0 / 5040.0 + z * (1.0 / 362880.0))));
+                const double cd = 1.0 + z * (-0.5 + z * (1.0 / 24.0 + z * (-1.0 / 720.0 + z * (1.0 / 40320.0
+                                  + z * (-1.0 / 3628800.0)))));
+                s[l] = s0[l] * cd + c0[l] * sd;
+                c[l] = c0[l] * cd - s0[l] * sd;
+            }
+            if (big) {
     #ifdef EXO_OMP_SIMD
     #pragma omp simd
     #endif
@@ -77,18 +88,6 @@ cdef extern from *:
                     s[l] = sin(a[l]);
                     c[l] = cos(a[l]);
                 }
-                continue;
-            }
-    #ifdef EXO_OMP_SIMD
-    #pragma omp simd
-    #endif
-            for (int l = 0; l < lanes; ++l) {
-                const double d = a[l] - a0[l], z = d * d;
-                const double sd = d + d * z * (-1.0 / 6.0 + z * (1.0 / 120.0 + z * (-1.0 / 5040.0 + z * (1.0 / 362880.0))));
-                const double cd = 1.0 + z * (-0.5 + z * (1.0 / 24.0 + z * (-1.0 / 720.0 + z * (1.0 / 40320.0
-                                  + z * (-1.0 / 3628800.0)))));
-                s[l] = s0[l] * cd + c0[l] * sd;
-                c[l] = c0[l] * cd - s0[l] * sd;
             }
         }
     }
