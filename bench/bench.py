@@ -4,8 +4,10 @@ Per scenario, 30 s at h = 1 ms, median of 5 runs in this one process:
 compiled loop (simulate), Python loop over the compiled step (Stepper), the
 numpy reference loop, and scipy's solve_ivp (RK45, rtol 1e-8, atol 1e-10) on
 the numpy right-hand side. Then the batch: simulate_batch against the batched
-numpy reference with jittered parameters, for N runs of BATCH_DURATION.
-Single-threaded unless --threads is given. Ratios are within one run.
+numpy reference with jittered parameters, for N runs of BATCH_DURATION, in
+interleaved rounds (each round times all three), the speed-ups the median of
+the rounds' ratios. Single-threaded unless --threads is given. Ratios are
+within one run.
 """
 import argparse
 import json
@@ -86,11 +88,22 @@ def jittered(sc, n, rng):
     return p
 
 
-def row(name, seconds, steps, base=None):
+def interleaved(*fns):
+    """One round: the wall time of each function, run one after the other."""
+    out = []
+    for fn in fns:
+        t0 = time.perf_counter()
+        fn()
+        out.append(time.perf_counter() - t0)
+    return out
+
+
+def row(name, seconds, steps, base=None, ratio=None):
+    """A table row; the speed-up over numpy is base / seconds, or ratio when the rounds were interleaved."""
     us = seconds / steps * 1e6
     out = {"what": name, "wall_s": seconds, "us_per_step": us, "steps_per_s": steps / seconds}
-    if base is not None:
-        out["speedup_vs_numpy"] = base / seconds
+    if base is not None or ratio is not None:
+        out["speedup_vs_numpy"] = base / seconds if ratio is None else ratio
     return out
 
 
@@ -139,18 +152,23 @@ def main(argv=None):
     sc = exogen.load_scenario("hgo-do", [f"simulation.duration={BATCH_DURATION}"])
     rng = np.random.default_rng(0)
     print(f"\nbatch, hgo-do, {BATCH_DURATION:g} s per run ({sc.n_steps} steps), jittered mass/inertia/load, "
-          f"threads = {args.threads}\n{head}")
+          f"threads = {args.threads}; {args.repeats} interleaved rounds (3 at N = 10000), medians\n{head}")
     for n in sizes:
         p = jittered(sc, n, rng)
         x0 = exogen.batch.initial_states(sc, p)
-        reps = args.repeats if n < 1000 else 3
-        t_np = median_time(lambda: reference.run_batch(sc.kernel_mode, sc.model, p, x0, sc.h, sc.n_steps, sc.k_on),
-                           reps)
-        t_c = median_time(lambda: exogen.simulate_batch(sc, p, threads=args.threads), args.repeats)
-        t_s = median_time(lambda: exogen.simulate_batch(sc, p, threads=args.threads, simd=True), args.repeats)
-        rows = [row(f"simulate_batch N={n}", t_c, n * sc.n_steps, t_np),
-                row(f"simulate_batch N={n} simd=True", t_s, n * sc.n_steps, t_np),
-                row(f"numpy batched reference N={n} ({reps} runs)", t_np, n * sc.n_steps, t_np)]
+        reps = args.repeats if n <= 1000 else 3
+        # interleaved rounds: each round times all three, so that a slow spell of the machine slows
+        # them alike; the speed-ups are medians of the rounds' ratios
+        rounds = [interleaved(lambda: reference.run_batch(sc.kernel_mode, sc.model, p, x0, sc.h, sc.n_steps,
+                                                          sc.k_on),
+                              lambda: exogen.simulate_batch(sc, p, threads=args.threads),
+                              lambda: exogen.simulate_batch(sc, p, threads=args.threads, simd=True))
+                  for _ in range(reps)]
+        t_np, t_c, t_s = (statistics.median(r[i] for r in rounds) for i in range(3))
+        rows = [row(f"simulate_batch N={n}", t_c, n * sc.n_steps, ratio=statistics.median(r[0] / r[1] for r in rounds)),
+                row(f"simulate_batch N={n} simd=True", t_s, n * sc.n_steps,
+                    ratio=statistics.median(r[0] / r[2] for r in rounds)),
+                row(f"numpy batched reference N={n}", t_np, n * sc.n_steps, ratio=1.0)]
         results["batch"][str(n)] = rows
         for r in rows:
             print(fmt(r))
