@@ -8,6 +8,8 @@ exogen._core: no allocation per step, no globals, the GIL released.
 """
 import numpy as np
 
+from ._core import loop_buffers
+
 from libc.math cimport isfinite
 from libc.stdlib cimport free, malloc
 
@@ -136,15 +138,10 @@ def run(str model, str mode, params, x0, double h, long n_steps, long decimate, 
     cdef int mid = MODELS.index(model)
     cdef int n = len(info["modes"][mode])
     cdef int n_out = len(info["outputs"])
-    x_arr = np.array(x0, dtype=np.float64).reshape(-1)
-    if x_arr.shape[0] != n:
-        raise ValueError(f"mode {mode!r} of model {model!r} has {n} states, got {x_arr.shape[0]}")
-    if n_steps < 1 or decimate < 1:
-        raise ValueError("n_steps and decimate must be >= 1")
+    x_arr, t_arr, states, outputs = loop_buffers(f"mode {mode!r} of model {model!r}", n, n_out, x0, n_steps,
+                                                 decimate)
     cdef double[::1] raw = _raw_params(model, params)
     cdef const double *p = &raw[0]
-    n_samples = n_steps // decimate + 1
-    t_arr, states, outputs = np.empty(n_samples), np.empty((n_samples, n)), np.empty((n_samples, n_out))
     cdef double[::1] x = x_arr
     cdef double[::1] tv = t_arr
     cdef double[:, ::1] xs = states

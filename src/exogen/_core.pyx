@@ -187,16 +187,19 @@ def delayed_kernel(str name, double t, state, qdel, params, int dist_on):
     return result
 
 
-def _loop_buffers(str mode, x0, long n_steps, long decimate):
-    """Checked initial state and the stored-sample buffers (t, states, outputs) of a loop run."""
-    n = len(MODES[mode])
+def loop_buffers(str what, int n, int n_out, x0, long n_steps, long decimate):
+    """Checked initial state and the stored-sample buffers (t, states, outputs) of a loop run.
+
+    what: the closed loop, for the message; n states, n_out recorded outputs.
+    Shared by this module's loops and exogen._chain's.
+    """
     x = np.array(x0, dtype=np.float64).reshape(-1)
     if x.shape[0] != n:
-        raise ValueError(f"mode {mode!r} has {n} states, got {x.shape[0]}")
+        raise ValueError(f"{what} has {n} states, got {x.shape[0]}")
     if n_steps < 1 or decimate < 1:
         raise ValueError("n_steps and decimate must be >= 1")
     n_samples = n_steps // decimate + 1
-    return x, np.empty(n_samples), np.empty((n_samples, n)), np.empty((n_samples, N_OUT))
+    return x, np.empty(n_samples), np.empty((n_samples, n)), np.empty((n_samples, n_out))
 
 
 def run(str mode, str variant, params, x0, double h, long n_steps, long decimate, long k_on):
@@ -213,7 +216,7 @@ def run(str mode, str variant, params, x0, double h, long n_steps, long decimate
     cdef loopref_fn rec = _stage(f"record{ext}_{mode}_{variant}")
     cdef int n = len(MODES[mode])
     cdef double trig[3 * N_TR]
-    x_arr, t_arr, states, outputs = _loop_buffers(mode, x0, n_steps, decimate)
+    x_arr, t_arr, states, outputs = loop_buffers(f"mode {mode!r}", n, N_OUT, x0, n_steps, decimate)
     cdef double[::1] x = x_arr
     cdef double[::1] tv = t_arr
     cdef double[:, ::1] xs = states
@@ -615,7 +618,7 @@ def run_delayed(str mode, str variant, params, x0, double h, long n_steps, long 
     cdef exo_params p
     _load_params(params, &p)
     cdef int n = len(MODES[mode])
-    x_arr, t_arr, states, outputs = _loop_buffers(mode, x0, n_steps, decimate)
+    x_arr, t_arr, states, outputs = loop_buffers(f"mode {mode!r}", n, N_OUT, x0, n_steps, decimate)
     cdef double[::1] x = x_arr
     hist_q = np.empty((n_steps + 1, 2))
     hist_w = np.empty((n_steps + 1, 2))
