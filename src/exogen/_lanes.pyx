@@ -8,7 +8,7 @@ step's start with glibc's vector variants (libmvec), and the angles' at the
 later stages by the addition formula from the step's start, so results agree
 with the scalar loop to rounding, not bit for bit.
 """
-from libc.math cimport NAN, fabs
+from libc.math cimport NAN
 from libc.stdlib cimport free, malloc
 from libc.string cimport memcpy
 
