@@ -19,12 +19,18 @@ from sympy.printing.c import C99CodePrinter
 GENERATED_BY = "derive/ (python -m derive, `make derive`)"
 
 
+def c_comment(text):
+    """Text safe inside a C block comment: no comment end, no control or non-ASCII characters."""
+    text = str(text).replace("*/", "* /").replace("/*", "/ *")
+    return "".join(ch if " " <= ch <= "~" else "?" for ch in text)
+
+
 def banner(what):
-    return (f"/* {what}\n"
+    return (f"/* {c_comment(what)}\n"
             f" *\n"
             f" * GENERATED FILE: written by exogen's {GENERATED_BY} from the\n"
-            f" * Euler-Lagrange model of ../shared/DESIGN.md. Do not edit by hand:\n"
-            f" * change derive/ and run `make derive`.\n"
+            f" * Euler-Lagrange model of docs/design.md. Do not edit by hand:\n"
+            f" * change derive/ or models/ and run `make derive`.\n"
             f" */\n")
 
 
@@ -84,30 +90,45 @@ def hoist_trig(exprs):
     return decls, out
 
 
+#: C argument lists of the kernel signatures (the ABI the runtime's tables assume)
+SIGNATURES = {
+    "block": [("in", "const double *"), ("params", "const void *"), ("out", "double *")],
+    "trig": [("t", "double"), ("params", "const void *"), ("out", "double *")],
+    "loop": [("t", "double"), ("state", "const double *"), ("params", "const void *"), ("dist_on", "int"),
+             ("trig", "const double *"), ("qdel", "const double *"), ("dx", "double *"), ("out", "double *")],
+    # structure of arrays, EXO_LANES runs side by side: x[i] of lane l at x[i * EXO_LANES + l]
+    "lanes": [("t", "double"), ("state", "const double *restrict"), ("p", "const double *restrict"),
+              ("dist_on", "const double *restrict"), ("trig", "const double *restrict"),
+              ("dx", "double *restrict")],
+    "lanes_block": [("t", "double"), ("p", "const double *restrict"), ("trig", "const double *restrict"),
+                    ("out", "double *restrict")],
+}
+#: where each signature writes its outputs and (optionally) its extra outputs
+TARGETS = {"block": "out", "trig": "out", "loop": "dx", "lanes": "dx", "lanes_block": "out", "ctrl": "out"}
+
+
+def _needed(decls, roots):
+    """The symbols of decls [(sym, expr)] that roots (a set of symbols) need, transitively."""
+    needed = set(roots)
+    for sym, e in reversed(decls):
+        if sym in needed:
+            needed |= e.free_symbols
+    return needed
+
+
 class CGenerator:
     """Prints kernels as C99 functions; `real` is the floating type (double, or float for boards)."""
 
-    SIGNATURES = {
-        "block": [("in", "const double *"), ("p", "const params *"), ("out", "double *")],
-        "loop": [("t", "double"), ("state", "const double *"), ("p", "const params *"),
-                 ("dist_on", "int"), ("out", "double *")],
-        "loopref": [("t", "double"), ("state", "const double *"), ("p", "const params *"),
-                    ("dist_on", "int"), ("trig", "const double *"), ("out", "double *")],
-        "trig": [("t", "double"), ("p", "const params *"), ("out", "double *")],
-        "delayed": [("t", "double"), ("state", "const double *"), ("p", "const params *"),
-                    ("dist_on", "int"), ("qdel", "const double *"), ("out", "double *")],
-        # structure of arrays, EXO_LANES runs side by side: x[i] of lane l at x[i * EXO_LANES + l]
-        "lanes": [("t", "double"), ("state", "const double *restrict"), ("p", "const double *restrict"),
-                  ("dist_on", "const double *restrict"), ("trig", "const double *restrict"),
-                  ("out", "double *restrict")],
-    }
+    SIGNATURES = SIGNATURES
     LANES, LANE = sp.Symbol("EXO_LANES", integer=True), sp.Symbol("l", integer=True)
 
-    def __init__(self, prefix="exo_", real_type="double", single=False):
-        """real_type: the C type of locals (a typedef such as exo_real); single: float literals and sinf/cosf."""
+    def __init__(self, prefix="exo_", real_type="double", single=False, flat=None):
+        """real_type: the C type of locals; single: float literals and sinf/cosf; flat: the params layout
+        (kernels.flat_layout) that lane kernels index."""
         self.prefix = prefix
         self.real = Type(real_type)
-        # unknown functions print by name: fmin, fmax (derive/kernels.py) are C99's
+        self.flat = flat
+        # unknown functions print by name: fmin, fmax (derive/systems.py) are C99's
         self.printer = C99CodePrinter(settings={"allow_unknown_functions": True,
                                                 **({"type_aliases": {real: float32}} if single else {})})
         self.pow = [create_expand_pow_optimization(4)]
@@ -121,22 +142,21 @@ class CGenerator:
                 out.append(Variable(sp.Symbol(name), type=intc))
             else:
                 word = ctype.replace("const", "").replace("*", "").replace("restrict", "").split()[0]
-                base = real if word == "double" else Type(self.prefix + word if word == "params" else word)
+                base = real if word == "double" else Type(word)
                 attrs = {value_const} if ctype.startswith("const") else set()
                 if ctype.endswith("restrict"):
                     attrs.add(restrict)
                 out.append(Pointer(sp.Symbol(name), base, attrs=attrs))
         return out
 
-    def prototype(self, k, flat=None):
-        sig, name = self._name(k, flat)
-        proto = FunctionPrototype(Type("void"), name, self._args(sig))
+    def prototype(self, k):
+        proto = FunctionPrototype(Type("void"), self.prefix + self._cname(k), self._args(k.signature))
         return self.printer.doprint(proto) + ";"
 
-    def _name(self, k, flat):
-        return ("lanes", f"{self.prefix}lanes_{k.name}") if flat else (k.signature, self.prefix + k.name)
+    def _cname(self, k):
+        return f"lanes_{k.name}" if k.signature.startswith("lanes") else k.name
 
-    def _lane_access(self, access, flat):
+    def _lane_access(self, access):
         """The structure-of-arrays read of what `access` reads in the scalar kernel."""
         m = re.fullmatch(r"(state|trig)\[(\d+)\]", access)
         if m:
@@ -144,120 +164,144 @@ class CGenerator:
         if access == "dist_on":
             return "dist_on[l]"
         if access.startswith("p->"):
-            return f"p[{flat.index(access)}*EXO_LANES + l]"
+            return f"p[{self.flat.index(access)}*EXO_LANES + l]"
         return access
 
-    def function(self, k, flat=None):
+    def _optimized(self, k):
+        """(decls, outputs, extra) after hoisting sin/cos and CSE: decls [(sym, expr)] in order."""
+        required, extra = [sp.sympify(e) for e in k.outputs], [sp.sympify(e) for e in k.extra]
+        trig, exprs = hoist_trig(required + extra)
+        tmps, exprs = sp.cse(exprs, symbols=sp.numbered_symbols("x", real=True), order="canonical")
+        decls = trig + [(s, optimize(e, self.pow)) for s, e in tmps]
+        exprs = [optimize(e, self.pow) for e in exprs]
+        return decls, exprs[:len(required)], exprs[len(required):]
+
+    def function(self, k):
         """The C definition of kernel k, and its cost.
 
-        flat: the exo_params layout (kernels.flat_layout()) to print the
-        structure-of-arrays variant of a loop kernel, EXO_LANES runs per call.
+        The outputs go to the signature's target (dx or out); a loop
+        kernel's extra outputs go to out, computed only when out != NULL
+        (the temporaries only they need inside the guard).
         """
-        if k.calls:
-            return self._wrapper(k), Stats(k.name, 0, 0)
-        exprs = [sp.sympify(e) for e in k.outputs]
-        trig, exprs = hoist_trig(exprs)
-        tmps, exprs = sp.cse(exprs, symbols=sp.numbered_symbols("x", real=True), order="canonical")
-        tmps = [(s, optimize(e, self.pow)) for s, e in tmps]
-        exprs = [optimize(e, self.pow) for e in exprs]
-        needed = set().union(*(x.free_symbols for x in [*exprs, *(t for _, t in tmps)]))
-        trig_used = []
-        for s, e in reversed(trig):
-            if s in needed:
-                trig_used.insert(0, (s, e))
-                needed |= e.free_symbols
-        sig, name = self._name(k, flat)
-        body = []
+        decls, outs, extra = self._optimized(k)
+        lanes = k.signature.startswith("lanes")
+        need_req = _needed(decls, set().union(*(e.free_symbols for e in outs)))
+        need_all = _needed(decls, need_req.union(*(e.free_symbols for e in extra)))
         params = {name for name, _ in self.SIGNATURES[k.signature]}
+        reads = []
         for sym, access in k.loads.items():
-            if sym in needed and access not in params:
-                body.append(self._const(sym, sp.Symbol(self._lane_access(access, flat) if flat else access)))
-            elif sym in needed and flat and access == "dist_on":
-                body.append(self._const(sp.Symbol("on"), sp.Symbol("dist_on[l]")))
-        if flat:
-            exprs = [e.xreplace({sp.Symbol("dist_on", real=True): sp.Symbol("on")}) for e in exprs]
-            tmps = [(s, e.xreplace({sp.Symbol("dist_on", real=True): sp.Symbol("on")})) for s, e in tmps]
-        body += [self._const(s, e) for s, e in trig_used]
-        body += [self._const(s, e) for s, e in tmps]
-        out_index = (lambda i: i * self.LANES + self.LANE) if flat else (lambda i: i)
-        body += [Assignment(Element("out", [out_index(i)]), e) for i, e in enumerate(exprs)]
-        text = self.printer.doprint(CodeBlock(*body))
-        unused = [nm for nm, _ in self.SIGNATURES[sig] if nm != "out" and not re.search(rf"\b{nm}\b", text)]
-        voids = "".join(f"   (void){nm};\n" for nm in unused)
-        if flat:
-            inner = "\n".join("   " + line for line in text.splitlines())
-            fdef = self.printer.doprint(FunctionDefinition(Type("void"), name, self._args(sig), CodeBlock()))
-            head = fdef.split("{", 1)[0]
-            rest = f"EXO_SIMD\n   for (int l = 0; l < EXO_LANES; ++l) {{\n{inner}\n   }}\n}}"
-        else:
-            fdef = self.printer.doprint(FunctionDefinition(Type("void"), name, self._args(sig), CodeBlock(*body)))
-            head, rest = fdef.split("{", 1)
-        ops = sum(sp.count_ops(e) for e in [*exprs, *(e for _, e in tmps),
-                                            *(e for _, e in trig_used if not isinstance(e, (sp.sin, sp.cos)))])
-        doc = self._doc(k)
-        calls = sum(1 for _, e in trig_used if isinstance(e, (sp.sin, sp.cos)))
-        return f"{doc}{head.rstrip()}\n{{\n{voids}{rest.lstrip(chr(10))}\n", Stats(name[len(self.prefix):], ops, calls)
+            if sym in need_all and access not in params:
+                reads.append((str(sym), self._lane_access(access) if lanes else access, access))
+            elif sym in need_all and lanes and access == "dist_on":
+                reads.append(("on", "dist_on[l]", access))
+        body = []
+        if lanes:
+            on = {sp.Symbol("dist_on", real=True): sp.Symbol("on")}
+            decls = [(s, e.xreplace(on)) for s, e in decls]
+            outs = [e.xreplace(on) for e in outs]
+        index = (lambda i: i * self.LANES + self.LANE) if lanes else (lambda i: i)
+        target = TARGETS[k.signature]
+        body += [self._const(s, e) for s, e in decls if s in need_req]
+        body += [Assignment(Element(target, [index(i)]), e) for i, e in enumerate(outs)]
+        text = self._reads(reads) + (self.printer.doprint(CodeBlock(*body)) if body else "")
+        if extra:
+            guarded = [self._const(s, e) for s, e in decls if s in need_all and s not in need_req]
+            guarded += [Assignment(Element("out", [i]), e) for i, e in enumerate(extra)]
+            inner = self.printer.doprint(CodeBlock(*guarded))
+            text += "\nif (out) {\n" + "\n".join("   " + line for line in inner.splitlines()) + "\n}"
+        return self._assemble(k, text, lanes), self._stats(k, decls, outs, extra, need_req, need_all)
 
-    def _wrapper(self, k):
-        """NAME(t, state, p, dist_on, out): the reference's sin and cos, then NAME_ref (kernels.stage_kernels)."""
-        callee, n_trig = k.calls
+    def _reads(self, reads):
+        """The kernel's input reads as const locals, one declaration per struct member (wrapped)."""
+        groups = {}
+        for name, access, scalar in reads:
+            groups.setdefault(re.sub(r"\[[^\]]*\]", "", scalar.split("(")[0]) or scalar, []).append(
+                f"{name} = {access}")
+        real = self.printer.doprint(self.real)
+        lines = []
+        for items in groups.values():
+            line = f"const {real} "
+            for i, item in enumerate(items):
+                if i and len(line) + len(item) > 110:
+                    lines.append(line[:-2] + ";")
+                    line = f"const {real} "
+                line += item + ", "
+            lines.append(line[:-2] + ";")
+        return "".join(line + "\n" for line in lines)
+
+    def _assemble(self, k, text, lanes):
+        """Head, (void) casts of unused arguments, the params cast, and the body."""
+        sig = k.signature
+        unused = [nm for nm, _ in self.SIGNATURES[sig] if not re.search(rf"\b{nm}\b", text)
+                  and nm != TARGETS[sig] and not (nm == "params" and re.search(r"\bp->", text))]
+        pre = "".join(f"   (void){nm};\n" for nm in unused)
+        if any(t == "const void *" and nm == "params" for nm, t in self.SIGNATURES[sig]) and "p->" in text:
+            pre += f"   const {self.prefix}params *p = (const {self.prefix}params *)params;\n"
         head = self.prototype(k)[:-1]
-        p = self.prefix
-        return (f"{self._doc(k)}{head}\n{{\n   double trig[{n_trig}];\n   {p}reference_trig(t, p, trig);\n"
-                f"   {p}{callee}(t, state, p, dist_on, trig, out);\n}}\n")
+        if lanes:
+            inner = "\n".join("      " + line for line in text.splitlines())
+            text = f"   EXO_SIMD\n   for (int l = 0; l < EXO_LANES; ++l) {{\n{inner}\n   }}"
+        else:
+            text = "\n".join("   " + line for line in text.splitlines())
+        return f"{self._doc(k)}{head}\n{{\n{pre}{text}\n}}\n"
+
+    def _stats(self, k, decls, outs, extra, need_req, need_all):
+        def ops(exprs, keep):
+            return sum(sp.count_ops(e) for e in exprs) + sum(
+                sp.count_ops(e) for s, e in decls if s in keep and not isinstance(e, (sp.sin, sp.cos)))
+        calls = sum(1 for s, e in decls if s in need_all and isinstance(e, (sp.sin, sp.cos)))
+        st = Stats(self._cname(k), ops(outs, need_req), calls)
+        st.ops_out = ops(outs + extra, need_all) - st.ops
+        return st
 
     def _const(self, sym, value):
         return Declaration(Variable(sym, type=self.real, attrs={value_const}, value=value))
 
     def _doc(self, k):
-        ins = ", ".join(k.in_names) if k.in_names else ""
-        where = "state" if k.signature in ("loop", "delayed") else "in"
-        return (f"/* {k.doc}\n"
-                f" *   {where}[{k.n_in}]: {ins}\n"
-                f" *   out[{k.n_out}]: {', '.join(k.out_names)}\n"
+        ins = ", ".join(k.in_names)
+        extra = f"\n *   out[{len(k.extra)}] (optional, NULL: not computed): {', '.join(k.extra_names)}" if k.extra else ""
+        return (f"/* {c_comment(k.doc)}\n"
+                f" *   in[{k.n_in}]: {ins}\n"
+                f" *   {TARGETS.get(k.signature, 'out')}[{k.n_out}]: {', '.join(k.out_names)}{extra}\n"
                 f" */\n")
 
     def params_header(self, model_fields, param_fields):
         def member(name, shape, doc):
             dims = "" if shape is None else "".join(f"[{d}]" for d in (shape if isinstance(shape, tuple) else (shape,)))
-            return f"    double {name}{dims};  /* {doc} */\n"
+            return f"    double {name}{dims};  /* {c_comment(doc)} */\n"
 
         model = "".join(member(*f) for f in model_fields)
-        params = "".join(f"    {self.prefix}{shape} {name};  /* {doc} */\n" if isinstance(shape, str)
+        params = "".join(f"    {self.prefix}{shape} {name};  /* {c_comment(doc)} */\n" if isinstance(shape, str)
                          else member(name, shape, doc)
                          for name, shape, doc in param_fields)
         guard = f"{self.prefix.upper()}PARAMS_H"
-        return (banner("Parameter structs of the exogen kernels (DESIGN.md sections 2-7).") +
+        return (banner("Parameter structs of the exogen kernels (docs/design.md sections 2-7).") +
                 f"#ifndef {guard}\n#define {guard}\n\n"
                 f"typedef struct {{\n{model}}} {self.prefix}model;\n\n"
                 f"typedef struct {{\n{params}}} {self.prefix}params;\n\n#endif\n")
 
-    def module(self, what, stem, kernels, flat=None, lanes=8):
-        """Header and source text of one C module, and the kernels' costs.
-
-        With flat (the exo_params layout), the module holds the structure-of-
-        arrays variants of the loop kernels, `lanes` runs per call.
-        """
+    def module(self, what, stem, kernels, lanes=None):
+        """Header and source text of one C module, and the kernels' costs (lanes: runs per call)."""
         guard = f"{stem.upper()}_H"
-        protos = "\n".join(self.prototype(k, flat) for k in kernels)
-        extra = (f"/* Runs side by side per call; arrays are [entry][lane]. */\n#define EXO_LANES {lanes}\n\n"
-                 if flat else "")
-        header = (banner(what) + f"#ifndef {guard}\n#define {guard}\n\n#include \"{self.prefix}params.h\"\n\n"
-                  f"{extra}{protos}\n\n#endif\n")
-        parts, stats = [], []
+        stats, parts = [], []
         for k in kernels:
-            text, st = self.function(k, flat)
+            text, st = self.function(k)
             parts.append(text)
-            if not k.calls:                    # a wrapper's cost is its NAME_ref's and reference_trig's
-                stats.append(st)
+            stats.append(st)
+        costs = "\n".join(f" *   {self.prefix}{st.name}: {st.ops} ops"
+                          + (f" (+{st.ops_out} with out)" if st.ops_out else "") + f", {st.trig} sin/cos"
+                          for st in stats)
+        protos = "\n".join(self.prototype(k) for k in kernels)
+        extra = (f"/* Runs side by side per call; arrays are [entry][lane]. */\n#ifndef EXO_LANES\n"
+                 f"#define EXO_LANES {lanes}\n#endif\n\n" if lanes else "")
+        header = (banner(what) + f"#ifndef {guard}\n#define {guard}\n\n#include \"{self.prefix}params.h\"\n\n"
+                  f"{extra}/* Operations after CSE per kernel:\n{costs}\n */\n{protos}\n\n#endif\n")
         prelude = ""
-        if flat:
+        if lanes:
             prelude = ("/* Built with -DEXO_OMP_SIMD -fopenmp-simd the lane loops are vectorised; with\n"
-                       " * -DEXO_LIBMVEC (GCC on x86-64 glibc >= 2.35, with -fno-builtin-sin, -cos, -tanh and\n"
-                       " * -lmvec) sin, cos and tanh are glibc's vector variants. errno is not read. */\n"
+                       " * -DEXO_LIBMVEC (GCC on x86-64 glibc >= 2.35, with -fno-builtin-tanh and -lmvec)\n"
+                       " * tanh is glibc's vector variant. errno is not read. */\n"
                        "#if defined(EXO_LIBMVEC) && defined(__GNUC__)\n"
-                       "__attribute__((simd(\"notinbranch\"), const)) double sin(double);\n"
-                       "__attribute__((simd(\"notinbranch\"), const)) double cos(double);\n"
                        "__attribute__((simd(\"notinbranch\"), const)) double tanh(double);\n#endif\n"
                        "#ifdef EXO_OMP_SIMD\n#define EXO_SIMD _Pragma(\"omp simd\")\n#else\n#define EXO_SIMD\n#endif\n\n")
         source = banner(what) + f"#include <math.h>\n\n#include \"{stem}.h\"\n\n" + prelude + "\n".join(parts)

@@ -13,15 +13,17 @@ from pathlib import Path
 
 import sympy as sp
 
-from .model import Chain
+from .model import EXO2, Chain
 
 LINK_FIELDS = {"mass": "link mass [kg]", "length": "link length [m]",
                "com": "centre-of-mass distance from the proximal joint [m]",
                "inertia": "inertia about the centre of mass [kg m^2]"}
 SIGNS = (1, -1)
 POINTS = ("end", "com")
-RESERVED = ("exo", "exof")
-TOP_KEYS = ("name", "description", "g", "links", "joints", "interaction")
+RESERVED = ("exo",)
+TOP_KEYS = ("name", "description", "g", "variants", "links", "joints", "interaction")
+#: model variants: the derived model, and eq. (2)-(3) as printed (the paper's chain only)
+VARIANTS = ("lagrangian", "paper")
 
 
 class ModelFileError(ValueError):
@@ -43,6 +45,7 @@ class ModelSpec:
     I: tuple
     g: float
     k: tuple            # k[i][j]: joint i's angle in force component j (x, y) [N/rad]
+    variants: tuple = ("lagrangian",)
 
     @property
     def n(self):
@@ -97,8 +100,7 @@ def load_model(path):
     if not isinstance(name, str) or not re.fullmatch(r"[a-z][a-z0-9]*", name):
         fail(f"name: expected a lower-case C identifier without underscores (the kernels' prefix), got {name!r}")
     if name in RESERVED:
-        fail(f"name: {name!r} is reserved (the full 2-DoF build's and the float controller's prefixes); "
-             f"choose another")
+        fail(f"name: {name!r} is reserved (the runtime's own C prefix); choose another")
     if name != path.stem:
         fail(f"name: {name!r} differs from the file name {path.stem!r}")
     g = _number(fail, "(top level)", "g", doc.get("g", 9.81))
@@ -126,7 +128,7 @@ def load_model(path):
         where = f"joint {i + 1} ({jname})"
         _unknown(fail, where, joint, ("name", "sign", "rest_deg"))
         if "sign" not in joint:
-            fail(f"{where}: sign: missing (+1 or -1, DESIGN.md section 9)")
+            fail(f"{where}: sign: missing (+1 or -1, docs/design.md section 9)")
         if joint["sign"] not in SIGNS or isinstance(joint["sign"], bool):
             fail(f"{where}: sign: {joint['sign']!r} is not a joint sign; allowed: 1, -1")
         signs.append(int(joint["sign"]))
@@ -148,9 +150,25 @@ def load_model(path):
     k = tuple(tuple(_number(fail, "interaction", f"k[{i}][{j}]", v, positive=False) for j, v in enumerate(r))
               for i, r in enumerate(k))
     chain = Chain(signs=tuple(signs), rest=tuple(rests), contact=(link_names.index(ia["link"]), ia["point"]))
-    return ModelSpec(name, str(doc.get("description", "")), chain, tuple(link_names), tuple(joint_names),
+    description = doc.get("description", "")
+    if not isinstance(description, str):
+        fail(f"description: expected a string, got {description!r}")
+    return ModelSpec(name, description, chain, tuple(link_names), tuple(joint_names),
                      tuple(values["mass"]), tuple(values["length"]), tuple(values["com"]),
-                     tuple(values["inertia"]), g, k)
+                     tuple(values["inertia"]), g, k, _variants(fail, doc, chain))
+
+
+def _variants(fail, doc, chain):
+    """The model variants to derive: 'lagrangian' always, 'paper' for the paper's chain only."""
+    variants = doc.get("variants", ["lagrangian"])
+    if not isinstance(variants, list) or not variants or any(v not in VARIANTS for v in variants):
+        fail(f"variants: expected a list from {', '.join(map(repr, VARIANTS))}, got {variants!r}")
+    if "lagrangian" not in variants:
+        fail("variants: 'lagrangian' (the derived model) is always derived; list it")
+    if "paper" in variants and chain != EXO2:
+        fail("variants: 'paper' is eq. (2)-(3) as printed, for the paper's chain only (two links, hip +1, "
+             "knee -1, force at the shank's end)")
+    return tuple(v for v in VARIANTS if v in variants)
 
 
 def load_models(folder):

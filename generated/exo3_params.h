@@ -1,8 +1,8 @@
-/* Parameter structs of the exogen kernels (DESIGN.md sections 2-7).
+/* Parameter structs of the exogen kernels (docs/design.md sections 2-7).
  *
  * GENERATED FILE: written by exogen's derive/ (python -m derive, `make derive`) from the
- * Euler-Lagrange model of ../shared/DESIGN.md. Do not edit by hand:
- * change derive/ and run `make derive`.
+ * Euler-Lagrange model of docs/design.md. Do not edit by hand:
+ * change derive/ or models/ and run `make derive`.
  */
 #ifndef EXO3_PARAMS_H
 #define EXO3_PARAMS_H
@@ -29,7 +29,11 @@ typedef struct {
     double r[3][2];  /* r[i][j]: delay of joint i's angle in force component j [s] */
     double tau_load[3];  /* load torque step [N m] */
     double t_on;  /* disturbance onset [s] */
-    double hgo_uses_tauhat;  /* 1: HGO fed by the DO estimate, 0: as printed (DESIGN.md section 6) */
+    double friction_b[3];  /* plant viscous friction b [N m s/rad] (unmodelled by the controller) */
+    double friction_fc[3];  /* plant Coulomb friction Fc [N m]: Fc tanh(qdot / eps) */
+    double friction_eps;  /* velocity scale eps of the smooth Coulomb term [rad/s] */
+    double tau_max[3];  /* actuator limit: |tau| <= tau_max [N m] (infinity: none) */
+    double hgo_uses_tauhat;  /* 1: HGO fed by the DO estimate, 0: as printed (docs/design.md section 6) */
 } exo3_params;
 
 #endif

@@ -5,18 +5,16 @@ import numpy as np
 PAPER_TABLE_2 = {"IAE": 1.49, "ISE": 0.84, "RMSE": 0.20}
 
 
-def _integral(t, f):
-    """Trapezoidal integral of each column of f over t."""
-    if len(t) < 2:
-        return np.zeros(f.shape[1])
-    return (0.5 * (f[1:] + f[:-1]) * np.diff(t)[:, None]).sum(axis=0)
-
-
 def indices(t, e):
-    """IAE = int |e| dt (30), ISE = int e^2 dt (31), RMSE = sqrt(mean e^2) (32), per column of e."""
-    e = np.asarray(e, dtype=float)
-    return {"IAE": _integral(t, np.abs(e)).tolist(), "ISE": _integral(t, e**2).tolist(),
-            "RMSE": np.sqrt(np.mean(e**2, axis=0)).tolist()}
+    """IAE = int |e| dt (30), ISE = int e^2 dt (31), RMSE = sqrt(mean e^2) (32), per column of e.
+
+    The compiled metrics of the batch (exogen._native.indices), on stored samples.
+    """
+    from . import _native
+    t = np.ascontiguousarray(t, dtype=float)
+    e = np.ascontiguousarray(np.asarray(e, dtype=float).reshape(len(t), -1))
+    iae, ise, rmse = _native.indices(t, e)
+    return {"IAE": iae.tolist(), "ISE": ise.tolist(), "RMSE": rmse.tolist()}
 
 
 def channels(result):

@@ -1,4 +1,4 @@
-"""Scenarios: TOML files of DESIGN.md section 7, validated into a `Scenario`.
+"""Scenarios: TOML files of docs/design.md section 7, validated into a `Scenario`.
 
 A scenario document has top-level keys (name, description, mode, model,
 gains) and sections ([parameters], [plant], [reference], [controller],
@@ -16,15 +16,13 @@ from pathlib import Path
 
 import numpy as np
 
-from . import _chain
-from ._core import PARAMS_DTYPE, extended, kernel
+from . import models
 from .errors import ScenarioError
 
-#: joints of the full 2-DoF build (model_file = "exo2", prefix exo_): every mode, variant and extension
-N_JOINTS = 2
-FULL_BUILD = "exo2"
-#: generated models (models/*.toml): name -> joints, defaults and layouts
-MODEL_FILES = _chain.CHAIN_MODELS
+#: the model file a scenario runs unless it names one (the paper's leg)
+DEFAULT_MODEL = "exo2"
+#: generated models (models/*.toml): name -> joints, defaults and layouts (plain data)
+MODEL_FILES = {name: models.meta(name) for name in models.names()}
 #: RK4's stability bound on the negative real axis: |h lambda| <= 2.785...
 RK4_REAL_BOUND = 2.785293563405282
 MODES = {"nominal": "nominal", "do-full-state": "do_full_state", "hgo-do": "hgo_do"}
@@ -57,10 +55,10 @@ SCHEMA = {
     "name": Field("str", "scenario name"),
     "description": Field("str", "what the scenario shows"),
     "mode": Field("choice", "closed loop", choices=tuple(MODES)),
-    "model": Field("choice", "model variant (DESIGN.md section 2)", choices=("lagrangian", "paper")),
+    "model": Field("choice", "model variant (docs/design.md section 2)", choices=("lagrangian", "paper")),
     "model_file": Field("choice", "the chain (models/NAME.toml): its joints and the defaults of [parameters] "
                                   "and interaction.k", choices=tuple(MODEL_FILES)),
-    "gains": Field("choice", "gain set (DESIGN.md section 5)", choices=GAIN_SETS),
+    "gains": Field("choice", "gain set (docs/design.md section 5)", choices=GAIN_SETS),
     "parameters": LINK,
     "plant": {**LINK, "friction_b": Field("joints", "unmodelled viscous friction b [N m s/rad]", 0.0),
               "friction_fc": Field("joints", "unmodelled Coulomb friction Fc [N m], as Fc tanh(qdot/eps)", 0.0),
@@ -74,7 +72,7 @@ SCHEMA = {
                    "kd": _pos("velocity gains, gains = 'custom' only [1/s]"),
                    "alpha": _pos("disturbance observer gains [1/s]"),
                    "theta": _pos("high-gain observer gains [1/s]"),
-                   "hgo_uses_tauhat": Field("bool", "feed the DO estimate into the HGO (DESIGN.md section 6)"),
+                   "hgo_uses_tauhat": Field("bool", "feed the DO estimate into the HGO (docs/design.md section 6)"),
                    "rate_hz": Field("number", "sample rate of the embedded controller [Hz]; absent: continuous",
                                     0.0, True, optional=True),
                    "discretization": Field("choice", "the embedded observers' integration over one sample",
@@ -100,10 +98,17 @@ SCHEMA = {
 }
 
 OPTIONAL_SECTIONS = ("plant", "sensor", "actuator")
-FRICTION_DEFAULTS = {"friction_b": [0.0] * N_JOINTS, "friction_fc": [0.0] * N_JOINTS, "friction_eps": 0.01}
-#: what only the full 2-DoF build has; other models run the ideal plant and the continuous controller
-FULL_BUILD_ONLY = ("model = 'paper'", "[plant] friction", "[actuator]", "[sensor]", "controller.rate_hz",
-                   "controller.do = 'momentum'", "controller.observer = 'filtered-hgo'", "interaction.delay = 'exact'")
+
+
+def friction_defaults(n):
+    """[plant] friction when a scenario gives none: no viscous, no Coulomb friction."""
+    return {"friction_b": [0.0] * n, "friction_fc": [0.0] * n, "friction_eps": 0.01}
+
+
+def extended(params):
+    """Does a record need the extended closed loops (plant friction or a finite actuator limit)?"""
+    p = np.asarray(params)
+    return bool(np.any(p["friction_b"] != 0) or np.any(p["friction_fc"] != 0) or np.any(np.isfinite(p["tau_max"])))
 
 
 class Where:
@@ -130,7 +135,7 @@ def _check_number(where, key, f, v):
     return float(v)
 
 
-def _check(where, key, f, v, n=N_JOINTS):
+def _check(where, key, f, v, n=None):
     """The validated, normalised value of one key; n: the joints of the scenario's model."""
     if f.kind == "str":
         if not isinstance(v, str):
@@ -261,7 +266,7 @@ def _read(name_or_path):
 
 def _defaults():
     return {"name": "custom", "description": "", "mode": "nominal", "model": "lagrangian", "gains": "chen",
-            "model_file": FULL_BUILD, "parameters": {}, "reference": {},
+            "model_file": DEFAULT_MODEL, "parameters": {}, "reference": {},
             "controller": {"hgo_uses_tauhat": False, "discretization": "rk4", "precision": "double",
                            "do": "acceleration", "observer": "hgo"},
             "initial": {}, "interaction": {"delay": "taylor"}, "disturbance": {}, "simulation": {}}
@@ -340,11 +345,6 @@ class Scenario:
         return self.data["model_file"]
 
     @property
-    def full(self):
-        """Does the scenario run on the full 2-DoF build (exogen._core) rather than its model's namespace?"""
-        return self.model_file == FULL_BUILD
-
-    @property
     def n_joints(self):
         return MODEL_FILES[self.model_file]["n"]
 
@@ -412,8 +412,10 @@ class Scenario:
     def _validate(self):
         fail = Where(self.source).fail
         c = self.data["controller"]
-        if not self.full:
-            self._validate_namespace()
+        if self.model not in MODEL_FILES[self.model_file]["variants"]:
+            fail("model", f"{self.model!r}: model_file {self.model_file!r} has the variants "
+                          f"{', '.join(map(repr, MODEL_FILES[self.model_file]['variants']))} (the printed "
+                          f"eq. (2)-(3) exists for the paper's leg only)")
         for section in ("parameters", "plant"):
             link = {**self.parameters, **{k: v for k, v in self.data.get(section, {}).items() if k in LINK}}
             for i in range(self.n_joints):
@@ -442,11 +444,6 @@ class Scenario:
             fail("controller.observer", "the filtered HGO runs in the embedded controller: set controller.rate_hz")
         elif self.data.get("sensor"):
             fail("sensor", "the sensor model applies to the sampled-data controller: set controller.rate_hz")
-        if self.data["interaction"]["delay"] == "exact":
-            if rate is not None or c["do"] != "acceleration" or extended(self._params):
-                fail("interaction.delay", "'exact' runs the ideal plant and actuator with the acceleration DO and "
-                                          "the continuous controller: no [plant] friction, [actuator], "
-                                          "controller.do = 'momentum' or controller.rate_hz with it")
         sensor = self.data.get("sensor", {})
         if "seed" in sensor and sensor["seed"] != int(sensor["seed"]):
             fail("sensor.seed", f"expected a whole number, got {sensor['seed']!r}")
@@ -456,20 +453,6 @@ class Scenario:
                     fail(f"controller.{key}[{i}]", f"h*{key} = {h * g:.4g} is past RK4's stability bound "
                                                    f"{RK4_REAL_BOUND:.4f}; allowed {key} <= {RK4_REAL_BOUND / h:.4g} "
                                                    f"at h = {h:g} s")
-
-    def _validate_namespace(self):
-        """A model other than the full build runs the ideal plant with the continuous controller."""
-        fail = Where(self.source).fail
-        c, d = self.data["controller"], self.data
-        used = [("model", d["model"] != "lagrangian"),
-                ("plant", any(k not in LINK for k in d.get("plant", {}))), ("actuator", bool(d.get("actuator"))),
-                ("sensor", bool(d.get("sensor"))), ("controller.rate_hz", c.get("rate_hz") is not None),
-                ("controller.do", c["do"] != "acceleration"), ("controller.observer", c["observer"] != "hgo"),
-                ("interaction.delay", d["interaction"]["delay"] == "exact")]
-        for key, on in used:
-            if on:
-                fail(key, f"model_file {self.model_file!r} has the ideal plant, the derived model and the "
-                          f"continuous controller; {', '.join(FULL_BUILD_ONLY)} need model_file = {FULL_BUILD!r}")
 
     # what the kernels take -------------------------------------------------
     @property
@@ -482,7 +465,7 @@ class Scenario:
 
     def _build_params(self):
         n = self.n_joints
-        p = np.zeros((), dtype=PARAMS_DTYPE if self.full else _chain.params_dtype(self.model_file))
+        p = np.zeros((), dtype=models.params_dtype(self.model_file))
         base = self.parameters
         plant = {**base, **self.data.get("plant", {})}
         for where, link in (("plant", plant), ("ctrl", base)):
@@ -499,16 +482,13 @@ class Scenario:
         p["tau_load"] = self.data["disturbance"]["tau_load"]
         p["t_on"] = self.t_on
         p["hgo_uses_tauhat"] = 1.0 if c["hgo_uses_tauhat"] else 0.0
-        if not self.full:
-            return p
-        for k, default in FRICTION_DEFAULTS.items():
+        for k, default in friction_defaults(n).items():
             p[k] = plant.get(k, default)
-        p["tau_max"] = self.data.get("actuator", {}).get("tau_max", [np.inf] * N_JOINTS)
+        p["tau_max"] = self.data.get("actuator", {}).get("tau_max", [np.inf] * n)
         return p
 
     def params(self):
-        """The kernels' parameter record, a fresh copy: exogen.PARAMS_DTYPE on the full build, else
-        exogen._chain.params_dtype(model_file)."""
+        """The kernels' parameter record, a fresh copy (dtype exogen.model(model_file).dtype)."""
         return self._params.copy()
 
     def initial_state(self, params=None):
@@ -542,7 +522,7 @@ class Scenario:
         if self.momentum:
             own = p.copy()
             own["plant"] = p["ctrl"]
-            return kernel(f"{self.model}_M", xc[0::2], own).reshape(N_JOINTS, N_JOINTS) @ xc[1::2]
+            return models.model(self.model_file).M(xc[0::2], self.model, own) @ xc[1::2]
         return -p["alpha"] * xc[1::2]
 
     def replace(self, overrides):
@@ -564,6 +544,34 @@ class Scenario:
                 lines.append(f"\n[{key}]")
                 lines += [f"{k} = {_toml_value(v)}" for k, v in value.items()]
         return "\n".join(lines) + "\n"
+
+
+def validate_records(scenario, params):
+    """Check batch records as a scenario's own record is checked: finite, positive links, d <= l, the
+    gains inside RK4's stability bound, t_on on [0, duration]; ScenarioError naming the run and field."""
+    p = np.atleast_1d(params)
+    h = scenario.h
+    for i, rec in enumerate(p):
+        where = f"params[{i}]"
+        for name in rec.dtype.names:
+            for sub in (rec.dtype[name].names or (None,)):
+                v = np.asarray(rec[name] if sub is None else rec[name][sub])
+                bad = ~np.isfinite(v) if name != "tau_max" else np.isnan(v) | (v <= 0)
+                if np.any(bad):
+                    raise ScenarioError(f"{where}: {name}{'.' + sub if sub else ''}: must be finite"
+                                        f"{' and > 0' if name == 'tau_max' else ''}, got {v.tolist()}")
+        for where_m in ("plant", "ctrl"):
+            m = rec[where_m]
+            if np.any(np.concatenate([m[k] for k in ("m", "l", "d", "I")]) <= 0) or m["g"] <= 0:
+                raise ScenarioError(f"{where}: {where_m}: link parameters and g must be > 0")
+            if np.any(m["d"] > m["l"]):
+                raise ScenarioError(f"{where}: {where_m}.d: centre of mass beyond the link (d > l)")
+        for key in ("alpha", "theta"):
+            if np.any(h * rec[key] > RK4_REAL_BOUND) or np.any(rec[key] <= 0):
+                raise ScenarioError(f"{where}: {key}: must be in (0, {RK4_REAL_BOUND / h:.4g}] at h = {h:g} s "
+                                    f"(RK4's stability bound), got {rec[key].tolist()}")
+        if not 0 <= rec["t_on"] <= scenario.duration:
+            raise ScenarioError(f"{where}: t_on: must be in [0, {scenario.duration:g}] s, got {float(rec['t_on'])!r}")
 
 
 def _toml_value(v):

@@ -1,15 +1,15 @@
-"""Fixed-step RK4 simulation of a scenario's closed loop (compiled), and its Result."""
+"""Fixed-step RK4 simulation of a scenario's closed loop (compiled: exogen._native), and its Result."""
 from dataclasses import dataclass
 
 import numpy as np
 
-from . import _chain, _core, sampled
+from . import _native, models, sampled
 from .errors import SimulationDiverged
-from .scenario import Scenario
+from .scenario import Scenario, extended
 
 
 def _columns(n):
-    """Columns of the kernels' recorded outputs (generated OUTPUT_NAMES): tau, tau_d, tauhat, tauhat_d, x_ref."""
+    """Columns of the recorded outputs (generated outputs): tau, tau_d, tauhat, tauhat_d, x_ref."""
     return slice(0, n), slice(n, 2 * n), slice(2 * n, 3 * n), slice(3 * n, 4 * n), slice(4 * n, 6 * n)
 
 
@@ -17,12 +17,12 @@ def _columns(n):
 class Result:
     """A simulated run: numpy arrays over n stored samples, and the scenario it ran.
 
-    With J joints (2 on the paper's leg): t (n,); x (n, 2J) plant state
-    [q1, q1dot, q2, q2dot, ...]; x_ref (n, 2J) [q1d, q1d_dot, ...]; xhat
-    (n, 2J) HGO estimate or None; tauhat (n, J) DO estimate in acceleration
-    units (Minv tau_d) or None; tauhat_d (n, J) its torque-unit form M tauhat
-    (eq. 17) or None; tau (n, J) actuator torque; tau_d (n, J) disturbance
-    torque the plant received; state (n, k) the whole closed-loop state.
+    With J joints: t (n,); x (n, 2J) plant state [q1, q1dot, q2, q2dot, ...];
+    x_ref (n, 2J) [q1d, q1d_dot, ...]; xhat (n, 2J) HGO estimate or None;
+    tauhat (n, J) DO estimate in acceleration units (Minv tau_d) or None;
+    tauhat_d (n, J) its torque-unit form M tauhat (eq. 17) or None; tau (n, J)
+    applied torque; tau_d (n, J) disturbance torque the plant received;
+    state (n, k) the whole closed-loop state.
     """
 
     t: np.ndarray
@@ -42,13 +42,40 @@ class Result:
         return self.x[:, 0::2] - self.x_ref[:, 0::2]
 
 
-def _result(scenario, t, states, outputs):
-    hgo, do, n = scenario.has_hgo, scenario.has_do, scenario.n_joints
-    tau, tau_d, tauhat, tauhat_d, x_ref = _columns(n)
-    return Result(t=t, x=states[:, :2 * n], x_ref=outputs[:, x_ref],
-                  xhat=states[:, 2 * n:4 * n] if hgo else None,
-                  tauhat=outputs[:, tauhat] if do else None, tauhat_d=outputs[:, tauhat_d] if do else None,
-                  tau=outputs[:, tau], tau_d=outputs[:, tau_d], state=states, scenario=scenario)
+class Loop:
+    """What the compiled loop needs of a scenario: its model's closed loop, record, initial state, hooks."""
+
+    def __init__(self, scenario):
+        if not isinstance(scenario, Scenario):
+            raise TypeError(f"expected a Scenario (exogen.load_scenario), got {type(scenario).__name__}")
+        self.scenario = sc = scenario
+        self.model = models.model(sc.model_file)
+        self.params = sc.params()
+        mode = "driven" if sc.rate_hz is not None else sc.kernel_mode
+        self.index = self.model.loop_index(mode, sc.model, extended(self.params))
+        self.raw = models.check_record(sc.model_file, self.params)
+        self.n_out = len(self.model.outputs)
+        self.sampler = sampled.sampler(sc) if sc.rate_hz is not None else None
+        self.x0 = sampled.driven_state(sc) if self.sampler is not None else sc.initial_state()
+
+    def delay(self):
+        """A fresh exact-delay history for one run (interaction.delay = "exact"), or None."""
+        sc = self.scenario
+        if sc.data["interaction"]["delay"] != "exact":
+            return None
+        return _native._Delay(self.model.n, np.ascontiguousarray(self.params["r"], dtype=float).reshape(-1),
+                              np.ascontiguousarray(self.x0, dtype=float), sc.h)
+
+    def result(self, t, states, outputs, log):
+        sc, n = self.scenario, self.model.n
+        tau, tau_d, tauhat, tauhat_d, x_ref = _columns(n)
+        if log is not None:
+            return sampled.result(self, t, states, outputs, log)
+        return Result(t=t, x=states[:, :2 * n], x_ref=outputs[:, x_ref],
+                      xhat=states[:, 2 * n:4 * n] if sc.has_hgo else None,
+                      tauhat=outputs[:, tauhat] if sc.has_do else None,
+                      tauhat_d=outputs[:, tauhat_d] if sc.has_do else None,
+                      tau=outputs[:, tau], tau_d=outputs[:, tau_d], state=states, scenario=sc)
 
 
 def simulate(scenario, decimate=1):
@@ -59,63 +86,61 @@ def simulate(scenario, decimate=1):
     Raises SimulationDiverged, carrying the partial Result, if the state
     stops being finite.
     """
-    if not isinstance(scenario, Scenario):
-        raise TypeError(f"simulate() takes a Scenario (exogen.load_scenario), got {type(scenario).__name__}")
+    loop = Loop(scenario)
     if isinstance(decimate, bool) or not isinstance(decimate, (int, np.integer)) or decimate < 1:
         raise ValueError(f"decimate must be a whole number >= 1, got {decimate!r}")
-    if scenario.rate_hz is not None:
-        return _sampled_result(scenario, decimate)
-    if not scenario.full:
-        t, states, outputs, _, bad = _chain.run(scenario.model_file, scenario.kernel_mode, scenario.params(),
-                                                scenario.initial_state(), scenario.h, scenario.n_steps,
-                                                int(decimate), scenario.k_on)
-    else:
-        run = _core.run_delayed if scenario.data["interaction"]["delay"] == "exact" else _core.run
-        t, states, outputs, _, bad = run(scenario.kernel_mode, scenario.model, scenario.params(),
-                                         scenario.initial_state(), scenario.h, scenario.n_steps,
-                                         int(decimate), scenario.k_on)
-    result = _result(scenario, t, states, outputs)
+    sc = loop.scenario
+    sampler = None if loop.sampler is None else loop.sampler.fresh()
+    t, states, outputs, log, bad = _native.run(
+        loop.model.index, loop.index, loop.raw, np.ascontiguousarray(loop.x0, dtype=float), loop.n_out,
+        loop.model.n, sc.h, sc.n_steps, int(decimate), sc.k_on, loop.delay(), sampler)
+    result = loop.result(t, states, outputs, log)
     if bad is not None:
         raise SimulationDiverged(bad[0], bad[1], result)
     return result
 
 
-def _sampled_result(scenario, decimate):
-    """simulate() with the embedded controller at controller.rate_hz: estimates are the board's, held."""
-    t, x, outputs, log, bad = sampled.run(scenario)
-    k = slice(None, None, decimate)
-    hgo, do = scenario.has_hgo, scenario.has_do
-    tau, tau_d, _, _, x_ref = _columns(scenario.n_joints)
-    result = Result(t=t[k], x=x[k], x_ref=outputs[k, x_ref], xhat=log[k, :4] if hgo else None,
-                    tauhat=log[k, 4:6] if do else None, tauhat_d=log[k, 6:8] if do else None,
-                    tau=outputs[k, tau], tau_d=outputs[k, tau_d], state=np.hstack([x, log])[k], scenario=scenario)
-    if bad is not None:
-        raise SimulationDiverged(bad[0], bad[1], result)
-    return result
-
-
-class Stepper(_core.CoreStepper):
+class Stepper:
     """The integrator of simulate(), one RK4 step per call; its numbers equal simulate()'s bit for bit.
 
-    stepper.step() advances by h (raising SimulationDiverged on a non-finite
-    state); .t, .state (a copy) and .outputs() read the current sample.
+    stepper.step() advances by h, stepper.step(n) by n steps in one call
+    (raising SimulationDiverged on a non-finite state); .t, .k, .state (a
+    copy) and .outputs() read the current sample. The run ends at the
+    scenario's duration.
     """
 
     def __init__(self, scenario):
-        if not isinstance(scenario, Scenario):
-            raise TypeError(f"Stepper() takes a Scenario, got {type(scenario).__name__}")
-        if scenario.rate_hz is not None:
-            raise ValueError("Stepper runs the continuous-time controller; for controller.rate_hz use "
-                             "exogen.Controller (one board sample per call)")
-        if scenario.data["interaction"]["delay"] == "exact":
-            raise ValueError("Stepper has no history: interaction.delay = 'exact' runs in simulate()")
-        if not scenario.full:
-            raise ValueError(f"Stepper runs the full 2-DoF build; model_file {scenario.model_file!r} runs in "
-                             f"simulate()")
-        super().__init__(scenario.kernel_mode, scenario.model, scenario.params(), scenario.initial_state(),
-                         scenario.h, scenario.k_on)
-        self.scenario = scenario
+        self._loop = loop = Loop(scenario)
+        self.scenario = sc = loop.scenario
+        self._sampler = None if loop.sampler is None else loop.sampler.fresh()
+        self._core = _native.Stepper(loop.model.index, loop.index, loop.raw,
+                                     np.ascontiguousarray(loop.x0, dtype=float), loop.n_out, loop.model.n, sc.h,
+                                     sc.k_on, sc.n_steps, loop.delay(), self._sampler)
 
-    def step(self):
-        if not _core.CoreStepper.step(self):
+    def step(self, n=1):
+        """Advance n steps (default 1); returns the number taken (fewer at the end of the run)."""
+        if isinstance(n, bool) or not isinstance(n, (int, np.integer)) or n < 0:
+            raise ValueError(f"n must be a whole number >= 0, got {n!r}")
+        taken, finite = self._core.advance(int(n))
+        if not finite:
             raise SimulationDiverged(self.t, self.state, None)
+        return taken
+
+    @property
+    def k(self):
+        """Steps taken."""
+        return self._core.k
+
+    @property
+    def t(self):
+        """Time of the current state: k h."""
+        return self._core.k * self.scenario.h
+
+    @property
+    def state(self):
+        """A copy of the current closed-loop state."""
+        return self._core.state
+
+    def outputs(self):
+        """Recorded outputs (exogen.model(...).outputs) at the current state, as simulate() stores them."""
+        return self._core.outputs()

@@ -39,7 +39,7 @@ from ..errors import ScenarioError, SimulationDiverged
 from ..metrics import indices
 from ..simulate import simulate
 from ..output import atomic_dir
-from ..scenario import FRICTION_DEFAULTS, SCHEMA, load_scenario
+from ..scenario import SCHEMA, friction_defaults, load_scenario
 
 SPEC_KEYS = {"base", "set", "samples", "seed", "threshold", "vary", "name", "description"}
 VARY_KEYS = {"key", "dist", "scale", "low", "high", "mean", "std", "values"}
@@ -66,7 +66,7 @@ def _metric_row(result):
     row = {}
     for name, ix in (("", whole), ("_on", after)):
         for m, key in (("rmse", "RMSE"), ("iae", "IAE"), ("ise", "ISE")):
-            row[f"{m}{name}1"], row[f"{m}{name}2"] = (float(v) for v in ix[key])
+            row.update({f"{m}{name}{j + 1}": float(v) for j, v in enumerate(ix[key])})
     return row
 
 
@@ -166,9 +166,6 @@ def parse_spec(doc, source="<spec>"):
         else:
             _fail(source, f"{where}.dist", f"{dist!r} is not allowed; allowed: 'uniform', 'normal', 'grid'")
     base = load_scenario(doc["base"], overrides)
-    if not base.full:
-        _fail(source, "base", f"sweeps run the full 2-DoF build; the base's model_file is {base.model_file!r} "
-                              f"(allowed: 'exo2')")
     if batchable(base):
         for v in vary:
             if v.key in FIXED:
@@ -196,11 +193,12 @@ def _base_value(spec, v):
     data = spec.base.data
     if sub in data.get(section, {}):
         return data[section][sub]
-    if section == "plant" and (sub in data["parameters"] or sub in FRICTION_DEFAULTS):
-        return data["parameters"].get(sub, FRICTION_DEFAULTS.get(sub))
+    friction = friction_defaults(spec.base.n_joints)
+    if section == "plant" and (sub in spec.base.parameters or sub in friction):
+        return spec.base.parameters.get(sub, friction.get(sub))
     if v.scale == "absolute":
-        f = SCHEMA[section][sub]
-        return {"number": 0.0, "matrix": [[0.0, 0.0] for _ in range(f.size)]}.get(f.kind, [0.0] * f.size)
+        f, n = SCHEMA[section][sub], spec.base.n_joints
+        return {"number": 0.0, "matrix": [[0.0, 0.0] for _ in range(n)]}.get(f.kind, [0.0] * f.size * n)
     raise ScenarioError(f"sweep: {v.key}: the base scenario has no value to scale; use scale = \"absolute\"")
 
 
@@ -251,22 +249,27 @@ class SweepResult:
     complete: bool
 
 
+def _worst_rmse_on(spec, row):
+    """The largest tracking RMSE after t_on over the joints of one row."""
+    return max(row[f"rmse_on{j + 1}"] for j in range(spec.base.n_joints))
+
+
 def _summary(spec, rows, elapsed):
     ok = [r for r in rows if r["status"] == "ok"]
     out = {"name": spec.name, "base": spec.base.name, "samples": len(rows), "valid": len(ok),
            "invalid": sum(r["status"] == "invalid" for r in rows),
            "diverged": sum(r["status"] == "diverged" for r in rows), "seconds": elapsed, "percentiles": {}}
     for m in METRICS:
-        for j in (1, 2):
+        for j in range(1, spec.base.n_joints + 1):
             col = np.array([r[f"{m}{j}"] for r in ok])
             if len(col):
                 out["percentiles"][f"{m}{j}"] = dict(zip(("p5", "p50", "p95", "max"),
                                                          np.percentile(col, [5, 50, 95, 100]).tolist()))
     if ok:
-        worst = max(ok, key=lambda r: max(r["rmse_on1"], r["rmse_on2"]))
+        worst = max(ok, key=lambda r: _worst_rmse_on(spec, r))
         out["worst"] = {k: v for k, v in worst.items() if k != "status"}
     if spec.threshold is not None and rows:
-        meets = [r for r in ok if max(r["rmse_on1"], r["rmse_on2"]) <= spec.threshold]
+        meets = [r for r in ok if _worst_rmse_on(spec, r) <= spec.threshold]
         out["threshold"] = spec.threshold
         out["fraction_meeting_threshold"] = len(meets) / len(rows)
     return out
@@ -303,7 +306,7 @@ def run_chunk(base, ids, inputs, threads=1, simd=True):
         for k, i in enumerate(run_ids):
             r = rows[i]
             for m in METRICS:
-                r[f"{m}1"], r[f"{m}2"] = (float(v) for v in getattr(b, m)[k])
+                r.update({f"{m}{j + 1}": float(v) for j, v in enumerate(getattr(b, m)[k])})
             if b.diverged[k]:
                 r.update(status="diverged", t_diverged=float(b.t_diverged[k]))
     return [rows[i] for i in ids]

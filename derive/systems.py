@@ -1,0 +1,296 @@
+"""The systems a model file gives: its model kernels and its closed loops, as Kernels (docs/design.md 2-7).
+
+Every model (models/NAME.toml) gets the same catalogue (`catalogue`):
+
+- model kernels (signature block, the plant's parameters): M, c, G, J, foot
+  and qddot = M^-1 (tau - c - G) per variant, the public model API;
+- closed loops (signature loop) per mode, variant and plant: the state
+  derivative dx always, the recorded outputs (OUTPUTS) when asked; the
+  interaction force from the delayed angles qdel[i][j] = q_i(t - r_ij) when
+  given, else the first-order Taylor delay of eq. (7-8); the reference's sin
+  and cos an input (reference_trig); extended: with the plant's friction and
+  the actuator limit;
+- the same closed loops for SIMD lanes (signature lanes): every sin and cos
+  an input, the Taylor delay, no recorded outputs.
+"""
+import re
+from dataclasses import dataclass
+
+import sympy as sp
+
+from . import controller, interaction, observers
+from .kernels import (ON, T, Kernel, evaluate, flat, in_loads, interleave, matrix_names, syms, vec)
+from .linalg import solve
+
+#: every closed loop; the SIMD batch runs the controlled ones (LANE_MODES)
+MODES = ("passive", "driven", "nominal", "do_full_state", "hgo_do", "do_full_state_momentum", "hgo_do_momentum")
+LANE_MODES = MODES[2:]
+
+CITE = {"passive": "the plant alone, tau = 0 (eq. 1)",
+        "driven": "the plant with a held torque u (a sampled-data controller's zero-order hold)",
+        "nominal": "section 6.1: flatness law (18-19) without DO",
+        "do_full_state": "section 6.2: flatness law with DO (12), full state",
+        "hgo_do": "section 6.3: HGO (27) -> DO (12) -> flatness law (28-29)",
+        "do_full_state_momentum": "beyond the paper: momentum DO, full state",
+        "hgo_do_momentum": "beyond the paper: HGO (27) -> momentum DO -> flatness law"}
+
+
+@dataclass(frozen=True)
+class LoopKey:
+    """What a closed-loop kernel is: its mode, model variant and plant (extended: friction and limit)."""
+
+    mode: str
+    variant: str
+    extended: bool
+
+    @property
+    def name(self):
+        return f"{self.mode}_{self.variant}{'_x' if self.extended else ''}"
+
+
+def state_names(mode, n):
+    """Names of the closed-loop state entries: x, then xhat (hgo_do), then z (or u, xi)."""
+    x = interleave([f"q{i + 1}" for i in range(n)], [f"q{i + 1}dot" for i in range(n)])
+    xhat = interleave([f"qhat{i + 1}" for i in range(n)], [f"what{i + 1}" for i in range(n)])
+    tail = {"passive": [], "driven": [f"u{i + 1}" for i in range(n)], "nominal": [],
+            "do_full_state": [f"z{i + 1}" for i in range(n)], "hgo_do": [f"z{i + 1}" for i in range(n)],
+            "do_full_state_momentum": [f"xi{i + 1}" for i in range(n)],
+            "hgo_do_momentum": [f"xi{i + 1}" for i in range(n)]}[mode]
+    return x + (xhat if mode.startswith("hgo_do") else []) + tail
+
+
+def output_names(n):
+    """The recorded outputs: tau, tau_d, tauhat, tauhat_d, then (q_d, qdot_d) per joint."""
+    return [*[f"tau{i + 1}" for i in range(n)], *[f"tau_d{i + 1}" for i in range(n)],
+            *[f"tauhat{i + 1}" for i in range(n)], *[f"tauhat_d{i + 1}" for i in range(n)],
+            *interleave([f"q{i + 1}d" for i in range(n)], [f"q{i + 1}d_dot" for i in range(n)])]
+
+
+def angle_states(names):
+    """Indices of the state entries that are joint angles (q_i, qhat_i), in state order."""
+    return [i for i, nm in enumerate(names) if re.fullmatch(r"q(hat)?\d+", nm)]
+
+
+# --- model kernels ----------------------------------------------------------
+
+def model_kernels(variant, chain):
+    """M, c, G, J, foot and the forward dynamics qddot of one variant, on the plant's parameters (eq. 1-6)."""
+    n = chain.n
+    S = syms(n)
+    q, qdot, tau = vec("q", n), vec("qdot", n), vec("tau", n)
+    e = evaluate(variant, q, qdot, S.plant, chain)
+
+    def block(name, doc, inputs, outputs, out_names):
+        return Kernel(f"{variant}_{name}", doc, "block", {**S.loads, **in_loads("in", inputs)}, list(outputs),
+                      out_names, [str(s) for s in inputs])
+
+    x = interleave(q, qdot)
+    return [
+        block("M", "inertia matrix M(q), row-major (eq. 1-2)", list(q), flat(e.M), matrix_names("M", n, n)),
+        block("c", "Coriolis and centrifugal vector c(q, qdot) = C(q, qdot) qdot (eq. 1-2)", x, list(e.c),
+              [f"c{i + 1}" for i in range(n)]),
+        block("G", "gravity vector G(q) = dV/dq (eq. 1-2)", list(q), list(e.G), [f"G{i + 1}" for i in range(n)]),
+        block("J", "J = d(x, y)/dq of the interaction point, row-major (eq. 6, erratum 4)", list(q), flat(e.J),
+              matrix_names("J", 2, n)),
+        block("foot", "interaction point (x, y), the hip at (0, sum l) (eq. 5, erratum 3)", list(q), list(e.foot),
+              ["x", "y"]),
+        block("qddot", "forward dynamics qddot = M^-1 (tau - c - G), no interaction (eq. 1, 4)", [*x, *tau],
+              list(solve(e.M, tau - e.c - e.G)), [f"q{i + 1}ddot" for i in range(n)]),
+    ]
+
+
+# --- closed loops -----------------------------------------------------------
+
+def friction(S, qdot):
+    """Unmodelled plant friction b qdot + Fc tanh(qdot / eps); the tanh only where Fc != 0."""
+    return sp.Matrix([S.friction_b[i] * qdot[i] + sp.Piecewise(
+        (0, sp.Eq(S.friction_fc[i], 0)), (S.friction_fc[i] * sp.tanh(qdot[i] / S.friction_eps), True))
+        for i in range(S.n)])
+
+
+class fmin(sp.Function):
+    """C99 fmin (numpy.fmin when lambdified): no symbolic sign analysis, unlike sympy.Min."""
+
+    nargs = 2
+
+
+class fmax(sp.Function):
+    """C99 fmax (numpy.fmax when lambdified)."""
+
+    nargs = 2
+
+
+def saturate(S, tau):
+    """Actuator limit: tau clipped to [-tau_max, tau_max] per joint."""
+    return sp.Matrix([fmin(fmax(tau[i], -S.tau_max[i]), S.tau_max[i]) for i in range(S.n)])
+
+
+def _split_state(mode, s, n):
+    """(q, qdot, qc, wc, z) of a closed-loop state: the plant's state, the controller's view, the DO's state."""
+    q = sp.Matrix([s[2 * i] for i in range(n)])
+    qdot = sp.Matrix([s[2 * i + 1] for i in range(n)])
+    if mode.startswith("hgo_do"):
+        qc = sp.Matrix([s[2 * n + 2 * i] for i in range(n)])
+        wc = sp.Matrix([s[2 * n + 2 * i + 1] for i in range(n)])
+        return q, qdot, qc, wc, sp.Matrix(s[4 * n:])
+    z = sp.Matrix(s[2 * n:]) if mode.startswith("do_full_state") else None
+    return q, qdot, q, qdot, z
+
+
+def _controller(key, S, s, ctrl, qc, wc, z, later):
+    """(tau seen by the observers, applied torque, tauhat, r_opaque) of the mode's control law (eq. 12, 18-19)."""
+    n, momentum = S.n, key.mode.endswith("_momentum")
+    zero = sp.zeros(n, 1)
+    r_opaque = sp.Matrix([sp.Dummy(f"r{i}") for i in range(n)]) if momentum else None
+    # the momentum DO's estimate r is in torque units, tauhat = Minv r
+    tauhat = ctrl.Minv * r_opaque if momentum else (zero if z is None else observers.do_estimate(z, wc, S.alpha))
+    if key.mode == "passive":
+        return zero, zero, tauhat, r_opaque
+    if key.mode == "driven":
+        # the torque a sampled-data controller holds; the actuator limits it, the controller does not know
+        tau = sp.Matrix(s[2 * n:])
+        return tau, (saturate(S, tau) if key.extended else tau), tauhat, r_opaque
+    ref = controller.reference(T, S.ref_amp, S.ref_freq, S.ref_offset)
+    # the momentum DO compensates in torque: M (v - Minv r) + c + G = M v + c + G - r
+    v = controller.flatness_v(qc, wc, ref, S.kp, S.kd, zero if momentum else tauhat)
+    tau_cmd = controller.flatness_tau(ctrl.M, ctrl.c, ctrl.G, v) - (r_opaque if momentum else zero)
+    if not key.extended:
+        return tau_cmd, tau_cmd, tauhat, r_opaque
+    # the observers see the applied torque tau_cmd - excess; with the excess opaque,
+    # Phi cancels to v - Minv excess instead of a full inverse
+    excess = sp.Matrix([sp.Dummy(f"excess{i}") for i in range(n)])
+    applied = saturate(S, tau_cmd)
+    later.append({excess[i]: tau_cmd[i] - applied[i] for i in range(n)})
+    return tau_cmd - excess, applied, tauhat, r_opaque
+
+
+def closed_loop(key, chain):
+    """The closed loop of `key` on `chain`: dx always, the recorded outputs optional (docs/design.md 3-6).
+
+    qddot = M^-1 (...) is solved as linalg.solve chooses by n; the delayed
+    angles qdel are opaque symbols, read from qdel or, without it, the Taylor
+    form q_i - r_ij qdot_i (eq. 7-8).
+    """
+    n = chain.n
+    S = syms(n)
+    names = state_names(key.mode, n)
+    s = sp.Matrix([sp.Symbol(nm, real=True) for nm in names])
+    q, qdot, qc, wc, z = _split_state(key.mode, s, n)
+    plant = evaluate(key.variant, q, qdot, S.plant, chain)
+    ctrl = evaluate(key.variant, qc, wc, S.ctrl, chain)
+    later = []                      # opaque symbols, resolved in order once Phi is cancelled over them
+    tau, applied, tauhat, r_opaque = _controller(key, S, s, ctrl, qc, wc, z, later)
+    qdel = interaction.delayed_symbols(n)
+    tau_d = interaction.tau_d(plant.J, interaction.force_delayed(S.ip, qdel), S.ip, ON)
+    drag = friction(S, qdot) if key.extended else sp.zeros(n, 1)
+    rhs = interleave(qdot, solve(plant.M, applied + tau_d - plant.c - plant.G - drag))
+    if key.mode == "driven":
+        rhs += [sp.Integer(0)] * n
+    if key.mode.startswith("hgo_do"):
+        Phi_hat = observers.phi(ctrl.M, ctrl.c, ctrl.G, tau)
+        rhs += interleave(*observers.hgo_rhs(qc, wc, q, Phi_hat, S.theta, tauhat, S.uses_tauhat))
+    if r_opaque is not None:
+        xi_dot, r = observers.momentum_rhs(z, ctrl.M, ctrl.C, ctrl.G, wc, tau, S.alpha)
+        rhs += list(xi_dot)
+        later.append({r_opaque[i]: r[i] for i in range(n)})
+    elif z is not None:
+        rhs += list(observers.do_rhs(z, wc, observers.phi(ctrl.M, ctrl.c, ctrl.G, tau), S.alpha))
+    estimate_d = r_opaque if r_opaque is not None else ctrl.M * tauhat
+    ref = controller.reference(T, S.ref_amp, S.ref_freq, S.ref_offset)
+
+    def resolve(e):
+        e = sp.sympify(e)
+        for sub in later:
+            e = e.xreplace(sub)
+        return e
+
+    outputs = [*applied, *tau_d, *tauhat, *estimate_d, *interleave(ref[0], ref[1])]
+    loads = {**S.loads, **in_loads("state", list(s)), T: "t", ON: "dist_on"}
+    for i in range(n):
+        for j in range(2):
+            loads[qdel[i, j]] = f"(qdel ? qdel[{2 * i + j}] : state[{2 * i}] - p->r[{i}][{j}] * state[{2 * i + 1}])"
+    what = ", with plant friction and actuator limit" if key.extended else ""
+    return Kernel(key.name, f"closed loop{what}, {CITE[key.mode]}", "loop", loads, [resolve(e) for e in rhs],
+                  [f"d{nm}" for nm in names], names, [resolve(e) for e in outputs], output_names(n))
+
+
+# --- the reference's sin and cos as an input --------------------------------
+
+def reference_trig(n):
+    """sin and cos of ref_freq_i t per joint (section 6.1): the reference's only transcendental terms."""
+    S = syms(n)
+    return [f(S.ref_freq[i] * T) for i in range(n) for f in (sp.sin, sp.cos)]
+
+
+def reference_trig_kernel(n, signature="trig"):
+    """sin, cos of ref_freq_i t per joint: what the closed loops read as trig[0 .. 2n - 1]."""
+    trig = reference_trig(n)
+    return Kernel("reference_trig", "sin, cos of ref_freq_i t per joint: the trig input of the closed loops",
+                  signature, {**syms(n).loads, T: "t"}, trig, [str(e) for e in trig], [])
+
+
+def trig_input(k, n):
+    """Kernel k with the reference's sin and cos read from trig[j] (reference_trig's order)."""
+    trig = reference_trig(n)
+    symbols = [sp.Symbol(f"trig{j}", real=True) for j in range(len(trig))]
+    sub = dict(zip(trig, symbols))
+    outputs = [sp.sympify(e).xreplace(sub) for e in k.outputs]
+    extra = [sp.sympify(e).xreplace(sub) for e in k.extra]
+    assert not any(T in e.free_symbols for e in outputs + extra), k.name
+    return Kernel(k.name, k.doc, k.signature, {**k.loads, **{s: f"trig[{j}]" for j, s in enumerate(symbols)}},
+                  outputs, k.out_names, k.in_names, extra, k.extra_names)
+
+
+def reference_kernel(n):
+    """(q_d, qdot_d) per joint from the reference's sin and cos: what the batch's tracking metrics read."""
+    S = syms(n)
+    ref = controller.reference(T, S.ref_amp, S.ref_freq, S.ref_offset)
+    k = Kernel("reference", "q_d, qdot_d per joint (interleaved) from trig (section 6.1)", "lanes_block",
+               {**S.loads, T: "t"}, interleave(ref[0], ref[1]),
+               interleave([f"q{i + 1}d" for i in range(n)], [f"q{i + 1}d_dot" for i in range(n)]), [])
+    return trig_input(k, n)
+
+
+def lane_kernel(k, n):
+    """The loop kernel k as the SIMD lanes take it: every sin and cos an input, the Taylor delay, dx only.
+
+    trig holds the reference's sin and cos (reference_trig's order), then sin
+    and cos of each angle of the state (angle_states) in turn; sin(q1 - q2)
+    and its kind are expanded by the addition formula. The lane loop
+    supplies them (src/exogen/_native.pyx), so the kernels call no sin or cos.
+    """
+    S = syms(n)
+    qdel = interaction.delayed_symbols(n)
+    taylor = {qdel[i, j]: sp.Symbol(k.in_names[2 * i], real=True) - S.ip.r[i, j] * sp.Symbol(
+        k.in_names[2 * i + 1], real=True) for i in range(n) for j in range(2)}
+    n_ref = 2 * n
+    angles = [sp.Symbol(k.in_names[i], real=True) for i in angle_states(k.in_names)]
+    sub, loads = {}, {s: a for s, a in k.loads.items() if s not in taylor}
+    for j, a in enumerate(angles):
+        for row, f in ((n_ref + 2 * j, sp.sin), (n_ref + 2 * j + 1, sp.cos)):
+            sym = sp.Symbol(f"{f.__name__}_{a}", real=True)
+            sub[f(a)] = sym
+            loads[sym] = f"trig[{row}]"
+    outputs = []
+    for e in k.outputs:
+        e = sp.sympify(e).xreplace(taylor)
+        e = e.xreplace({f: sp.expand_trig(f) for f in e.atoms(sp.sin, sp.cos) if not f.args[0].is_Symbol})
+        e = e.xreplace(sub)
+        assert not e.atoms(sp.sin, sp.cos), (k.name, e.atoms(sp.sin, sp.cos))
+        outputs.append(e)
+    return Kernel(k.name, k.doc, "lanes", loads, outputs, k.out_names, k.in_names)
+
+
+def loop_keys(variants):
+    """The closed loops of a model, in table order."""
+    return [LoopKey(mode, v, ext) for mode in MODES for v in variants for ext in (False, True)]
+
+
+def catalogue(spec):
+    """Every kernel of one model: (model kernels, closed loops, lane kernels), each in table order."""
+    n = spec.n
+    blocks = [k for v in spec.variants for k in model_kernels(v, spec.chain)]
+    keys = loop_keys(spec.variants)
+    loops = [trig_input(closed_loop(key, spec.chain), n) for key in keys]
+    lanes = [lane_kernel(k, n) for key, k in zip(keys, loops) if key.mode in LANE_MODES]
+    return blocks, keys, loops, lanes

@@ -1,0 +1,290 @@
+# cython: language_level=3, boundscheck=False, wraparound=False, cdivision=True, initializedcheck=False
+"""exogen's compiled runtime: every model's generated kernels, one RK4 step and one run loop over them.
+
+The kernels come from generated/exo_models.pxi by (model, index), the rows
+of generated/NAME_meta.py's tables (exogen.models reads those); nothing here
+knows a model, a layout or a kernel name. Everything per step runs without
+the GIL and without allocation; all state lives in the arguments or in the
+Stepper, so two runs in two threads share nothing.
+
+These functions trust their callers (exogen.models, simulate, batch) to have
+checked types, shapes and finiteness; each still checks the sizes it
+indexes with, so that no call can read or write out of bounds.
+"""
+import numpy as np
+
+from libc.math cimport NAN, cos, floor, isfinite, sin
+from libc.stdlib cimport free, malloc
+from libc.string cimport memcpy, memset
+
+cdef enum:
+    MAX_JOINTS = 16
+
+include "exo_models.pxi"
+include "native/metrics.pxi"
+include "native/sampled.pxi"
+include "native/loop.pxi"
+
+
+def indices(double[::1] t, double[:, ::1] e):
+    """IAE = int |e| dt (30), ISE = int e^2 dt (31), RMSE = sqrt(mean e^2) (32) per column of e (samples, J).
+
+    Returns (IAE, ISE, RMSE), arrays (J,): the batch's compiled metrics, on stored samples.
+    """
+    cdef Py_ssize_t m = e.shape[0], J = e.shape[1], k
+    if t.shape[0] != m or m == 0 or J == 0:
+        raise ValueError(f"indices need matching samples: t has {t.shape[0]}, e has {m} x {J}")
+    met, prev = np.zeros(6 * J), np.zeros(J)
+    cdef double[::1] mv = met
+    cdef double[::1] pv = prev
+    cdef double zero = 0.0
+    with nogil:
+        for k in range(m):
+            exo_metrics_step(1, <int>J, k > 0, t[k] - t[k - 1] if k > 0 else 0.0, &e[k, 0], &pv[0], &zero,
+                             &zero, &mv[0])
+    return met[:J].copy(), met[J:2 * J].copy(), np.sqrt(met[2 * J:3 * J] / m)
+
+
+cdef const unsigned char *_record(int model, object raw, Py_ssize_t count=1) except NULL:
+    """The bytes of `count` parameter records of `model` (a C-contiguous uint8 array), checked by size."""
+    cdef const unsigned char[::1] view = raw
+    if view.shape[0] != count * params_size(model) or view.shape[0] == 0:
+        raise ValueError(f"parameter records of model {model}: expected {count} x {params_size(model)} bytes, "
+                         f"got {view.shape[0]}")
+    return &view[0]
+
+
+def block(int model, int index, double[::1] inp, raw, int n_out):
+    """Evaluate model kernel `index` of `model` at one input vector; a new array of n_out values."""
+    cdef block_fn f = block_pointer(model, index)
+    if f == NULL:
+        raise IndexError(f"model {model} has no model kernel {index}")
+    cdef const unsigned char *p = _record(model, raw)
+    result = np.empty(n_out)
+    cdef double[::1] out = result
+    with nogil:
+        f(&inp[0], p, &out[0])
+    return result
+
+
+def closed_loop(int model, int index, double t, double[::1] state, raw, int dist_on, int n_out, qdel=None):
+    """(dx, outputs) of closed loop `index` at one state; qdel: the delayed angles (None: Taylor)."""
+    cdef loop_fn f = loop_pointer(model, index)
+    if f == NULL:
+        raise IndexError(f"model {model} has no closed loop {index}")
+    cdef const unsigned char *p = _record(model, raw)
+    cdef trig_fn ref = trig_pointer(model, 0)
+    cdef double[::1] d
+    cdef const double *dp = NULL
+    if qdel is not None:
+        d = qdel
+        dp = &d[0]
+    dx, out = np.empty(state.shape[0]), np.empty(n_out)
+    cdef double[::1] dv = dx
+    cdef double[::1] ov = out
+    cdef double trig[2 * MAX_JOINTS]
+    with nogil:
+        ref(t, p, trig)
+        f(t, &state[0], p, dist_on, trig, dp, &dv[0], &ov[0])
+    return dx, out
+
+
+cdef int _system(System *s, int model, int index, const void *p, int n, int n_out, int joints, double h,
+                 long k_on) except -1:
+    s.f = loop_pointer(model, index)
+    s.ref = trig_pointer(model, 0)
+    if s.f == NULL or s.ref == NULL:
+        raise IndexError(f"model {model} has no closed loop {index}")
+    if joints > MAX_JOINTS or joints < 1 or n < 2 * joints:
+        raise ValueError(f"{joints} joints, {n} states: at most {MAX_JOINTS} joints")
+    s.p, s.n, s.n_out, s.n_trig, s.h, s.k_on, s.delay = p, n, n_out, 2 * joints, h, k_on, NULL
+    return 0
+
+
+cdef class _Delay:
+    """The exact-delay ring of a run (interaction.delay = "exact"): owns its memory."""
+    cdef Delay d
+    cdef object keep
+
+    def __cinit__(self, int joints, double[::1] r, double[::1] x0, double h):
+        if r.shape[0] != 2 * joints or x0.shape[0] < 2 * joints or joints > MAX_JOINTS:
+            raise ValueError("exact delays: r needs 2 entries per joint")
+        self.keep = np.asarray(r).copy()
+        cdef double[::1] rv = self.keep
+        self.d.joints = joints
+        self.d.size = <long>(np.max(np.asarray(r)) / h) + 3
+        self.d.q = <double *>malloc(self.d.size * joints * sizeof(double))
+        self.d.w = <double *>malloc(self.d.size * joints * sizeof(double))
+        if self.d.q == NULL or self.d.w == NULL:
+            raise MemoryError()
+        self.d.r = &rv[0]
+        for i in range(joints):
+            self.d.q0[i] = x0[2 * i]
+
+    def __dealloc__(self):
+        free(self.d.q)
+        free(self.d.w)
+
+
+cdef class Stepper:
+    """One closed loop advanced step by step from Python: the run loop of `run`, the same numbers bit for bit.
+
+    model, index: the closed loop (exogen.models tables); raw: the parameter record's bytes; delay: a
+    _Delay or None; sampler: a _Sampled or None.
+    """
+    cdef System s
+    cdef Track *tr
+    cdef Sampler *smp
+    cdef double *buf
+    cdef double *x
+    cdef double *work
+    cdef double *trig
+    cdef object keep
+    cdef readonly long k
+    cdef readonly long n_steps
+    cdef readonly int n
+
+    def __cinit__(self, int model, int index, raw, double[::1] x0, int n_out, int joints, double h, long k_on,
+                  long n_steps, _Delay delay=None, _Sampled sampler=None):
+        cdef const unsigned char *p = _record(model, raw)
+        self.keep = (np.frombuffer(bytes(raw), dtype=np.uint8).copy(), delay, sampler)
+        cdef const unsigned char[::1] own = self.keep[0]
+        _system(&self.s, model, index, &own[0], x0.shape[0], n_out, joints, h, k_on)
+        if delay is not None:
+            self.s.delay = &delay.d
+        self.smp = NULL if sampler is None else &sampler.s
+        self.n, self.k, self.n_steps = x0.shape[0], 0, n_steps
+        cdef int n = self.n
+        self.buf = <double *>malloc((7 * n + n_out + 2 * joints + 3 * 2 * joints) * sizeof(double))
+        if self.buf == NULL:
+            raise MemoryError()
+        self.x, self.work = self.buf, self.buf + n
+        self.trig = self.work + 5 * n + n_out + 2 * joints
+        for i in range(n):
+            self.x[i] = x0[i]
+        self.s.ref(0.0, self.s.p, self.trig)
+
+    def __dealloc__(self):
+        free(self.buf)
+
+    def advance(self, long steps):
+        """Up to `steps` RK4 steps (never past n_steps); returns (steps taken, finite)."""
+        if steps < 0:
+            raise ValueError(f"steps must be >= 0, got {steps}")
+        cdef long k0 = self.k, end = min(self.k + steps, self.n_steps), k
+        with nogil:
+            k = advance(&self.s, self.x, self.k, end, self.n_steps, NULL, NULL, self.smp, self.work, self.trig)
+        self.k = -k if k < 0 else k
+        return self.k - k0, k >= 0
+
+    @property
+    def state(self):
+        """A copy of the current closed-loop state."""
+        return np.array(<double[:self.n]>self.x)
+
+    def outputs(self):
+        """The recorded outputs at the current state, as `run` stores them."""
+        with nogil:
+            record_outputs(&self.s, self.k, self.x, self.work, self.trig)
+        return np.array(<double[:self.s.n_out]>(self.work + self.n))
+
+
+def run(int model, int index, raw, double[::1] x0, int n_out, int joints, double h, long n_steps, long decimate,
+        long k_on, _Delay delay=None, _Sampled sampler=None):
+    """Integrate n_steps of RK4 from x0, storing every decimate-th step (the one run loop, `advance`).
+
+    Returns (t, states, outputs, log, bad): log the sampler's per sample (or None); bad None or
+    (t, state) of the first non-finite state, after which nothing is stored.
+    """
+    if n_steps < 1 or decimate < 1:
+        raise ValueError("n_steps and decimate must be >= 1")
+    cdef System s
+    _system(&s, model, index, _record(model, raw), x0.shape[0], n_out, joints, h, k_on)
+    if delay is not None:
+        s.delay = &delay.d
+    cdef int n = s.n
+    x_arr = np.array(x0)
+    cdef double[::1] x = x_arr
+    samples = n_steps // decimate + 1
+    t_arr, states, outputs = np.empty(samples), np.empty((samples, n)), np.empty((samples, n_out))
+    log = None if sampler is None else np.empty((samples, sampler.n_log))
+    cdef double[::1] tv = t_arr
+    cdef double[:, ::1] xs = states
+    cdef double[:, ::1] ys = outputs
+    cdef double[:, ::1] lg
+    cdef Store st
+    st.decimate, st.count, st.t, st.x, st.y, st.log, st.n_log = decimate, 0, &tv[0], &xs[0, 0], &ys[0, 0], NULL, 0
+    cdef Sampler *smp = NULL
+    if sampler is not None:
+        lg = log
+        st.log, st.n_log, smp = &lg[0, 0], sampler.n_log, &sampler.s
+    cdef double *work = <double *>malloc((6 * n + n_out + 2 * joints + 6 * joints) * sizeof(double))
+    if work == NULL:
+        raise MemoryError()
+    cdef double *trig = work + 5 * n + n_out + 2 * joints
+    cdef long k
+    with nogil:
+        s.ref(0.0, s.p, trig)
+        k = advance(&s, &x[0], 0, n_steps + 1, n_steps, &st, NULL, smp, work, trig)
+    free(work)
+    m = st.count
+    bad = None if k >= 0 else (-k * h, x_arr.copy())
+    return t_arr[:m], states[:m], outputs[:m], None if log is None else log[:m], bad
+
+
+def run_batch_chunk(int model, int ideal, int extended, raw, unsigned char[::1] use_extended, double[:, ::1] x,
+                    double h, long n_steps, long[::1] k_on, long decimate, traj, double[:, ::1] met,
+                    double[::1] t_bad, int n_out, int[::1] q_index, int[::1] qd_index, Py_ssize_t start,
+                    Py_ssize_t stop):
+    """Runs start..stop of a batch, in place on x (N, n), met (N, 6 joints), t_bad (N,), traj or None.
+
+    Each run is `run`'s loop with its record (raw: N records' bytes), its kernel (closed loop `ideal`,
+    or `extended` where use_extended[i]) and its k_on, so its numbers equal simulate()'s bit for bit.
+    Releases the GIL: call it from several threads on disjoint ranges.
+    """
+    cdef Py_ssize_t N = x.shape[0], size = params_size(model)
+    cdef const unsigned char *pp = _record(model, raw, N)
+    cdef int n = x.shape[1], joints = q_index.shape[0], i
+    if not (met.shape[0] == N and met.shape[1] == 6 * joints and t_bad.shape[0] == N and k_on.shape[0] == N
+            and use_extended.shape[0] == N and qd_index.shape[0] == joints and 0 <= start <= stop <= N):
+        raise ValueError("batch buffers disagree with the number of runs")
+    cdef System s
+    _system(&s, model, ideal, pp, n, n_out, joints, h, 0)
+    cdef loop_fn f_ideal = s.f
+    _system(&s, model, extended, pp, n, n_out, joints, h, 0)
+    cdef loop_fn f_ext = s.f
+    cdef double[:, :, ::1] tv
+    cdef Store st
+    cdef Store *stp = NULL
+    if traj is not None:
+        tv = traj
+        if tv.shape[0] != N or tv.shape[1] != n_steps // decimate + 1 or tv.shape[2] != n:
+            raise ValueError("trajectory buffer has the wrong shape")
+        stp = &st
+    cdef Track tr
+    tr.joints = joints
+    for i in range(joints):
+        tr.q_index[i], tr.qd_index[i] = q_index[i], qd_index[i]
+    cdef double *work = <double *>malloc((6 * n + n_out + 2 * joints + 6 * joints + n_steps // decimate + 1)
+                                         * sizeof(double))
+    if work == NULL:
+        raise MemoryError()
+    cdef double *trig = work + 5 * n + n_out + 2 * joints
+    cdef double *tbuf = trig + 6 * joints
+    cdef Py_ssize_t r
+    cdef long k
+    with nogil:
+        for r in range(start, stop):
+            s.p, s.k_on = pp + r * size, k_on[r]
+            s.f = f_ext if use_extended[r] else f_ideal
+            if stp != NULL:
+                st.decimate, st.count, st.t, st.x, st.y, st.log = decimate, 0, tbuf, &tv[r, 0, 0], NULL, NULL
+            memset(&met[r, 0], 0, 6 * joints * sizeof(double))
+            memset(tr.prev, 0, joints * sizeof(double))
+            tr.met = &met[r, 0]
+            t_bad[r] = NAN
+            s.ref(0.0, s.p, trig)
+            k = advance(&s, &x[r, 0], 0, n_steps + 1, n_steps, stp, &tr, NULL, work, trig)
+            if k < 0:
+                t_bad[r] = -k * h
+    free(work)

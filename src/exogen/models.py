@@ -1,0 +1,199 @@
+"""Every model file (models/*.toml) as generated: the registry, parameter records and `exogen.model(NAME)`.
+
+The registry is plain data (exogen.generated, written by `make derive`), so
+reading it imports no compiled code; the Model's methods evaluate the
+generated C (exogen._native) on numpy arrays:
+
+    m = exogen.model("exo3")
+    m.n, m.joints, m.links
+    m.M(q), m.c(q, qdot), m.G(q), m.J(q), m.foot(q), m.qddot(q, qdot, tau)
+
+Parameters default to the model file's numbers; m=, l=, d=, I=, g=
+override them by keyword (a number for every joint, or one per joint).
+"""
+import functools
+
+import numpy as np
+
+from .generated import MODELS as _META
+
+LINK_KEYS = ("m", "l", "d", "I", "g")
+
+
+def names():
+    """The generated models, in table order."""
+    return tuple(_META)
+
+
+def meta(name):
+    """The generated metadata of model `name` (generated/NAME_meta.py)."""
+    if not isinstance(name, str) or name not in _META:
+        raise KeyError(f"no model {name!r}; generated: {', '.join(_META)} (add models/NAME.toml, then "
+                       f"`make derive && make install`)")
+    return _META[name]
+
+
+@functools.lru_cache(maxsize=None)
+def params_dtype(name):
+    """numpy structured dtype laid out exactly as the C struct NAME_params (doubles only)."""
+    info = meta(name)
+    link = np.dtype([(f, np.float64) if s is None else (f, np.float64, s) for f, s, _ in info["model_fields"]])
+    fields = [(f, link) if isinstance(s, str) else (f, np.float64) if s is None else (f, np.float64, tuple(s)
+              if isinstance(s, list) else s) for f, s, _ in info["param_fields"]]
+    dt = np.dtype(fields)
+    if dt.itemsize != 8 * info["n_params"]:
+        raise ImportError(f"{name}_params: {dt.itemsize} bytes in numpy, {8 * info['n_params']} generated")
+    return dt
+
+
+def as_vector(value, size, what):
+    """A finite float64 vector of `size` entries (a number stands for all of them), or ValueError/TypeError."""
+    if isinstance(value, (bool, np.bool_)) or value is None:
+        raise TypeError(f"{what}: expected {size} numbers, got {value!r}")
+    try:
+        arr = np.array(value, dtype=np.float64)
+    except (TypeError, ValueError):
+        raise TypeError(f"{what}: expected {size} numbers, got {type(value).__name__}") from None
+    if arr.ndim == 0:
+        arr = np.full(size, float(arr))
+    if arr.shape != (size,):
+        raise ValueError(f"{what}: expected shape ({size},), got {arr.shape}")
+    if not np.all(np.isfinite(arr)):
+        raise ValueError(f"{what}: must be finite, got {arr.tolist()}")
+    return np.ascontiguousarray(arr)
+
+
+def default_params(name):
+    """A record of model `name` with its model file's numbers for plant and controller, no interaction,
+    no load, no friction and no actuator limit."""
+    info = meta(name)
+    p = np.zeros((), params_dtype(name))
+    for where in ("plant", "ctrl"):
+        for k in LINK_KEYS:
+            p[where][k] = info["defaults"][k]
+    p["k"] = info["defaults"]["k"]
+    p["friction_eps"] = 0.01
+    p["tau_max"] = np.inf
+    return p
+
+
+def check_record(name, params, count=None):
+    """params as a C-contiguous record array of model `name` (one record, or `count`), as bytes for _native."""
+    dt = params_dtype(name)
+    arr = np.asarray(params)
+    if arr.dtype != dt:
+        raise TypeError(f"params must be records of exogen.model({name!r}).dtype, got dtype {arr.dtype}")
+    if (count is None and arr.size != 1) or (count is not None and arr.shape != (count,)):
+        raise ValueError(f"params: expected {'one record' if count is None else f'{count} records'}, "
+                         f"got shape {arr.shape}")
+    return np.ascontiguousarray(arr).reshape(-1).view(np.uint8)
+
+
+class Model:
+    """One generated model: its chain, its parameter layout, and its model kernels on numpy arrays."""
+
+    def __init__(self, name):
+        self.meta = meta(name)
+        self.name = name
+        self.index = self.meta["index"]
+        self.n = self.meta["n"]
+        self.joints = tuple(self.meta["joints"])
+        self.links = tuple(self.meta["links"])
+        self.variants = tuple(self.meta["variants"])
+        self.dtype = params_dtype(name)
+        self._blocks = {(b["variant"], b["name"]): (i, b) for i, b in enumerate(self.meta["blocks"])}
+        self._loops = {tuple(k): i for i, k in enumerate(self.meta["loops"])}
+        self._lanes = {tuple(k): i for i, k in enumerate(self.meta["lanes"])}
+
+    def __repr__(self):
+        return f"exogen.model({self.name!r}): {self.n} joints ({', '.join(self.joints)})"
+
+    def params(self, **links):
+        """A parameter record with the model file's numbers, the plant's and the controller's model
+        overridden by m=, l=, d=, I=, g= (see default_params)."""
+        p = default_params(self.name)
+        for key, value in links.items():
+            if key not in LINK_KEYS:
+                raise TypeError(f"unknown parameter {key!r}; allowed: {', '.join(LINK_KEYS)}")
+            v = as_vector(value, 1, key)[0] if key == "g" else as_vector(value, self.n, key)
+            if np.any(v <= 0):
+                raise ValueError(f"{key}: must be > 0, got {np.atleast_1d(v).tolist()}")
+            p["plant"][key] = p["ctrl"][key] = v
+        return p
+
+    def variant(self, variant):
+        if variant not in self.variants:
+            raise ValueError(f"model {self.name!r} has variants {', '.join(map(repr, self.variants))}, "
+                             f"not {variant!r}")
+        return variant
+
+    def _block(self, what, variant, inp, params, links):
+        from . import _native
+        index, info = self._blocks[(self.variant(variant), what)]
+        if params is not None and links:
+            raise TypeError("give params or m=, l=, d=, I=, g=, not both")
+        raw = check_record(self.name, self.params(**links) if params is None else params)
+        return _native.block(self.index, index, inp, raw, len(info["outputs"]))
+
+    def _state(self, q, qdot):
+        x = np.empty(2 * self.n)
+        x[0::2], x[1::2] = as_vector(q, self.n, "q"), as_vector(qdot, self.n, "qdot")
+        return x
+
+    def M(self, q, variant="lagrangian", params=None, **links):
+        """Inertia matrix M(q), (n, n) (eq. 1-2)."""
+        return self._block("M", variant, as_vector(q, self.n, "q"), params, links).reshape(self.n, self.n)
+
+    def c(self, q, qdot, variant="lagrangian", params=None, **links):
+        """Coriolis and centrifugal vector c(q, qdot) = C(q, qdot) qdot, (n,) (eq. 1-2)."""
+        return self._block("c", variant, self._state(q, qdot), params, links)
+
+    def G(self, q, variant="lagrangian", params=None, **links):
+        """Gravity vector G(q), (n,) (eq. 1-2)."""
+        return self._block("G", variant, as_vector(q, self.n, "q"), params, links)
+
+    def J(self, q, variant="lagrangian", params=None, **links):
+        """Jacobian of the interaction point d(x, y)/dq, (2, n) (eq. 6)."""
+        return self._block("J", variant, as_vector(q, self.n, "q"), params, links).reshape(2, self.n)
+
+    def foot(self, q, variant="lagrangian", params=None, **links):
+        """Interaction point (x, y), (2,): the hip at (0, sum l) (eq. 5)."""
+        return self._block("foot", variant, as_vector(q, self.n, "q"), params, links)
+
+    def qddot(self, q, qdot, tau, variant="lagrangian", params=None, **links):
+        """Forward dynamics of the plant without interaction: M^-1 (tau - c - G), (n,) (eq. 1)."""
+        inp = np.concatenate([self._state(q, qdot), as_vector(tau, self.n, "tau")])
+        return self._block("qddot", variant, inp, params, links)
+
+    def loop_index(self, mode, variant="lagrangian", extended=False):
+        """Row of the closed loop (mode, variant, extended) in the generated kernel table."""
+        return self._loops[(mode, self.variant(variant), bool(extended))]
+
+    def lane_index(self, mode, variant="lagrangian", extended=False):
+        return self._lanes[(mode, self.variant(variant), bool(extended))]
+
+    def states(self, mode):
+        """Names of the closed-loop state entries of `mode`."""
+        return list(self.meta["modes"][mode])
+
+    @property
+    def outputs(self):
+        """Names of the closed loops' recorded outputs."""
+        return list(self.meta["outputs"])
+
+    def closed_loop(self, mode, t, state, params, dist_on=False, variant="lagrangian", extended=False, qdel=None):
+        """(dx, outputs) of one closed loop at one state (eq. 1-29); qdel: q_i(t - r_ij), (n, 2), or the
+        Taylor delay (eq. 7-8) when None."""
+        from . import _native
+        index = self.loop_index(mode, variant, extended)
+        x = as_vector(state, len(self.states(mode)), "state")
+        d = None if qdel is None else as_vector(np.asarray(qdel, dtype=float).reshape(-1), 2 * self.n, "qdel")
+        t = float(as_vector(t, 1, "t")[0])
+        return _native.closed_loop(self.index, index, t, x, check_record(self.name, params), int(bool(dist_on)),
+                                   len(self.outputs), d)
+
+
+@functools.lru_cache(maxsize=None)
+def model(name):
+    """The Model of a generated model file: exogen.model("exo3")."""
+    return Model(meta(name)["name"])
