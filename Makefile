@@ -4,7 +4,8 @@ VENV   := .venv
 PY     := $(VENV)/bin/python
 PIP    := $(PY) -m pip
 SCENARIO ?= hgo-do
-CORE_SOURCES := $(wildcard generated/*.c generated/*.h generated/*.pxi) $(wildcard src/exogen/*.pyx) setup.py pyproject.toml
+CORE_SOURCES := $(wildcard generated/*.c generated/*.h generated/*.pxi generated/*.py) \
+                $(wildcard src/exogen/*.pyx src/exogen/native/*) setup.py pyproject.toml
 
 .PHONY: all install install-test derive check-generated build run test bench bench-derive embedded clean
 
@@ -42,7 +43,7 @@ derive: $(VENV)/.derive
 ## check-generated: re-derive into a temporary folder; fail with a diff if generated/ is stale
 check-generated: $(VENV)/.derive
 	@tmp=$$(mktemp -d) && $(PY) -m derive --out $$tmp --quiet && \
-	  if diff -ru generated $$tmp; then echo "generated/ is up to date"; rm -rf $$tmp; \
+	  if diff -ru -x __pycache__ generated $$tmp; then echo "generated/ is up to date"; rm -rf $$tmp; \
 	  else echo "generated/ is stale: run 'make derive' and commit" >&2; rm -rf $$tmp; exit 1; fi
 
 ## run: install, run the main scenario and print its metrics
@@ -69,4 +70,4 @@ embedded:
 	./build/embedded-example
 
 clean:
-	rm -rf build $(VENV) src/exogen/*.so src/exogen/_core.c src/exogen/_lanes.c src/exogen/_chain.c src/*.egg-info
+	rm -rf build $(VENV) src/exogen/*.so src/exogen/_native.c src/exogen/_lanes.c src/*.egg-info

@@ -33,6 +33,7 @@ def _stale(out, files):
 def model_files(spec, index):
     """{file name: text} of one model's namespace, its kernel costs, and its metadata (docs/design.md)."""
     from .emit import CGenerator
+    from .emit_controller import controller_files, controller_meta, controller_pxi
     from .emit_cython import meta, meta_py
     from .kernels import flat_layout, model_fields, param_fields
     from .systems import catalogue, reference_kernel, reference_trig_kernel
@@ -47,9 +48,10 @@ def model_files(spec, index):
     h, src, lane_stats = c.module(f"{what}: closed loops, structure of arrays (batches).", f"{p}lanes",
                                   [reference_trig_kernel(n, "lanes_block"), reference_kernel(n)] + lanes, lanes=8)
     files[f"{p}lanes.h"], files[f"{p}lanes.c"] = h, src
-    info = meta(spec, index, blocks, keys, loops, lanes)
+    files.update(controller_files(spec))
+    info = meta(spec, index, blocks, keys, loops, lanes, {"controller": controller_meta(spec)})
     files[f"{spec.name}_meta.py"] = meta_py(info)
-    return files, stats + lane_stats, (spec, blocks, loops, lanes, "")
+    return files, stats + lane_stats, (spec, blocks, loops, lanes, controller_pxi(spec))
 
 
 def main(argv=None):

@@ -1,78 +1,117 @@
-"""The embedded controller's kernels: observers and flatness law of one sample (DESIGN.md sections 4-6).
+"""The embedded controller's kernels: observers and flatness law of one sample (docs/design.md sections 4-6).
 
 The board measures q (and, for the full-state configurations, qdot) once per
 sample period Ts and holds the torque in between. Its observers are the
 continuous ones of observers.py integrated over Ts with the torque u held, so
 Phi(xhat, u) is evaluated in full: u is the held torque, not the flatness
 torque of the current estimate, and does not cancel to v.
+
+`controller_kernels(spec)` derives them for any model file's chain (n joints;
+the reference q_d, qdot_d, qddot_d of the sample is an input of the flatness
+kernel).
 """
 import sympy as sp
 
 from . import controller, observers
-from .kernels import Kernel, N, evaluate, interleave, syms, vec
+from .kernels import Kernel, evaluate, interleave, syms, vec
 
-_S = syms(N)
-ALPHA, CTRL, KD, KP, THETA = _S.alpha, _S.ctrl, _S.kd, _S.kp, _S.theta
-REF_AMP, REF_FREQ, REF_OFFSET = _S.ref_amp, _S.ref_freq, _S.ref_offset
-
-MODEL_FIELDS = [("m", N, "link masses [kg]"), ("l", N, "link lengths [m]"),
-                ("d", N, "centre-of-mass distances [m]"), ("I", N, "link inertias [kg m^2]"),
-                ("g", None, "gravity [m/s^2]")]
-PARAM_FIELDS = [("model", "model", "the controller's model of the leg"),
-                ("kp", N, "position gains [1/s^2]"), ("kd", N, "velocity gains [1/s]"),
-                ("alpha", N, "disturbance observer gains [1/s]"), ("theta", N, "high-gain observer gains [1/s]"),
-                ("ref_amp", N, "reference amplitudes [rad]"), ("ref_freq", N, "reference frequencies [rad/s]"),
-                ("ref_offset", N, "reference offsets [rad]"), ("Ts", None, "sample period [s]")]
 CONFIGS = ["NOMINAL", "DO", "HGO_DO", "HGO_DO_FB"]     # the scenarios' four controller configurations
-N_OBS = 4 * N                                           # qhat, what per joint, then z, then eta (filtered HGO)
+STATUS = {"OK": 0, "SATURATED": 1, "BAD_MEASUREMENT": 2, "BAD_STATE": 3}
 
 
-def loads():
+def model_fields(n):
+    """Members of NAME_controller_model: the controller's model of the chain."""
+    return [("m", n, "link masses [kg]"), ("l", n, "link lengths [m]"),
+            ("d", n, "centre-of-mass distances [m]"), ("I", n, "link inertias [kg m^2]"),
+            ("g", None, "gravity [m/s^2]")]
+
+
+def param_fields(n):
+    """Members of NAME_controller_params before the three ints (config, method, observer)."""
+    return [("model", "model", "the controller's model of the chain"),
+            ("kp", n, "position gains [1/s^2]"), ("kd", n, "velocity gains [1/s]"),
+            ("alpha", n, "disturbance observer gains [1/s]"), ("theta", n, "high-gain observer gains [1/s]"),
+            ("tau_max", n, "actuator limit |tau_i| <= tau_max_i [N m] (INFINITY or a large number: none)"),
+            ("Ts", None, "sample period [s]")]
+
+
+def loads(n):
+    """C reads of the controller's parameter symbols: p->model.m[i], p->kp[i], ..."""
+    S = syms(n)
     out = {}
-    for i in range(N):
-        for sym, name in [(CTRL.m, "model.m"), (CTRL.l, "model.l"), (CTRL.d, "model.d"), (CTRL.I, "model.I"),
-                          (KP, "kp"), (KD, "kd"), (ALPHA, "alpha"), (THETA, "theta"), (REF_AMP, "ref_amp"),
-                          (REF_FREQ, "ref_freq"), (REF_OFFSET, "ref_offset")]:
+    for i in range(n):
+        for sym, name in [(S.ctrl.m, "model.m"), (S.ctrl.l, "model.l"), (S.ctrl.d, "model.d"),
+                          (S.ctrl.I, "model.I"), (S.kp, "kp"), (S.kd, "kd"), (S.alpha, "alpha"), (S.theta, "theta")]:
             out[sym[i]] = f"p->{name}[{i}]"
-    out[CTRL.g] = "p->model.g"
+    out[S.ctrl.g] = "p->model.g"
     return out
 
 
-def kernel(name, doc, inputs, outputs, out_names):
-    ld = {**loads(), **{s: f"in[{i}]" for i, s in enumerate(inputs)}}
-    return Kernel(name, doc, "ctrl", ld, list(outputs), out_names, [str(s) for s in inputs])
+def kernel(name, doc, signature, inputs, outputs, out_names, n):
+    """A controller kernel; inputs: [(symbol, C read)] (the arrays of the signature, derive/emit_controller.py)."""
+    ld = {**loads(n), **dict(inputs)}
+    return Kernel(name, doc, signature, ld, list(outputs), out_names, [f"{s}={a}" for s, a in inputs])
 
 
-def controller_kernels():
-    """obs_hgo, obs_fhgo, obs_do, estimates and flatness, for the lagrangian model."""
-    qhat, what, z, qm, u = vec("qhat"), vec("what"), vec("z"), vec("qm"), vec("u")
-    q, w, tauhat = vec("q"), vec("w"), vec("tauhat")
-    beta, t = sp.Symbol("beta", real=True), sp.Symbol("t", real=True)
-    eh = evaluate("lagrangian", qhat, what, CTRL)
+def _reads(array, symbols, stride=1, offset=0):
+    return [(s, f"{array}[{offset + stride * i}]") for i, s in enumerate(symbols)]
+
+
+def observer_kernels(spec):
+    """obs_hgo (HGO eq. 27 + DO eq. 12), obs_fhgo (filtered HGO + DO), obs_do (DO eq. 12 on measurements).
+
+    Each reads the observer state s[4n], the measurement qm (and wm), the held torque u, and writes the
+    whole derivative ds[4n] (zero for the states it does not use). beta = 1: the HGO fed tauhat (HGO_DO_FB).
+    """
+    n, chain = spec.n, spec.chain
+    S = syms(n)
+    qhat, what, z, qm, u, eta = (vec(s, n) for s in ("qhat", "what", "z", "qm", "u", "eta"))
+    w = vec("w", n)
+    beta = sp.Symbol("beta", real=True)
+    eh = evaluate("lagrangian", qhat, what, S.ctrl, chain)
     Phi_hat = observers.phi(eh.M, eh.c, eh.G, u)
-    th_hat = observers.do_estimate(z, what, ALPHA)
-    qhat_dot, what_dot = observers.hgo_rhs(qhat, what, qm, Phi_hat, THETA, th_hat, beta)
-    zdot_hat = observers.do_rhs(z, what, Phi_hat, ALPHA)
-    eta = vec("eta")
-    fq_dot, fw_dot, eta_dot = observers.filtered_hgo_rhs(qhat, what, eta, qm, Phi_hat, THETA, th_hat, beta)
-    em = evaluate("lagrangian", q, w, CTRL)
+    th_hat = observers.do_estimate(z, what, S.alpha)
+    qhat_dot, what_dot = observers.hgo_rhs(qhat, what, qm, Phi_hat, S.theta, th_hat, beta)
+    zdot_hat = observers.do_rhs(z, what, Phi_hat, S.alpha)
+    fq_dot, fw_dot, eta_dot = observers.filtered_hgo_rhs(qhat, what, eta, qm, Phi_hat, S.theta, th_hat, beta)
+    em = evaluate("lagrangian", qm, w, S.ctrl, chain)
     Phi_m = observers.phi(em.M, em.c, em.G, u)
-    th = observers.do_estimate(z, w, ALPHA)
-    ref = controller.reference(t, REF_AMP, REF_FREQ, REF_OFFSET)
-    v = controller.flatness_v(q, w, ref, KP, KD, tauhat)
-    tau = controller.flatness_tau(em.M, em.c, em.G, v)
-    names = lambda base: [f"{base}{i + 1}" for i in range(N)]   # noqa: E731
+    names = lambda base: [f"{base}{i + 1}" for i in range(n)]   # noqa: E731
+    ds = [*interleave(names("qhat_dot"), names("what_dot")), *names("zdot"), *names("eta_dot")]
+    state = (_reads("s", qhat, 2) + _reads("s", what, 2, 1) + _reads("s", z, 1, 2 * n) + _reads("s", eta, 1, 3 * n))
+    common = _reads("qm", qm) + _reads("u", u) + [(beta, "(p->config == 3)")]
+    zero = [sp.Integer(0)] * n
     return [
-        kernel("obs_hgo", "HGO (27) and DO (12) on the estimate, torque u held; beta: HGO fed tauhat",
-               [*interleave(qhat, what), *z, *qm, *u, beta], [*interleave(qhat_dot, what_dot), *zdot_hat],
-               [*interleave(names("qhat_dot"), names("what_dot")), *names("zdot")]),
+        kernel("obs_hgo", "HGO (27) and DO (12) on the estimate, torque u held; beta: HGO fed tauhat", "obs",
+               state + common, [*interleave(qhat_dot, what_dot), *zdot_hat, *zero], ds, n),
         kernel("obs_fhgo", "filtered HGO (innovation low-pass, triple pole at -theta) and DO (12), torque u held",
-               [*interleave(qhat, what), *z, *eta, *qm, *u, beta], [*interleave(fq_dot, fw_dot), *zdot_hat, *eta_dot],
-               [*interleave(names("qhat_dot"), names("what_dot")), *names("zdot"), *names("eta_dot")]),
-        kernel("obs_do", "DO (12) on measured q, qdot, torque u held", [*z, *interleave(q, w), *u],
-               list(observers.do_rhs(z, w, Phi_m, ALPHA)), names("zdot")),
-        kernel("estimates", "tauhat = z + alpha w (12) and its torque form M(q) tauhat (17)",
-               [*z, *interleave(q, w)], [*th, *(em.M * th)], [*names("tauhat"), *names("tauhat_d")]),
-        kernel("flatness", "flatness torque (18-19, 28-29) at time t from (q, w) and tauhat",
-               [t, *interleave(q, w), *tauhat], list(tau), names("tau")),
+               "obs", state + common, [*interleave(fq_dot, fw_dot), *zdot_hat, *eta_dot], ds, n),
+        kernel("obs_do", "DO (12) on the measured q, qdot, torque u held", "obs",
+               _reads("s", z, 1, 2 * n) + _reads("qm", qm) + _reads("wm", w) + _reads("u", u),
+               [*zero, *zero, *observers.do_rhs(z, w, Phi_m, S.alpha), *zero], ds, n),
     ]
+
+
+def controller_kernels(spec):
+    """The kernels of model `spec` (a ModelSpec): observers, estimates (eq. 12, 17), flatness law (eq. 18-19,
+    28-29) with the sample's reference q_d, qdot_d, qddot_d as inputs; the controller's model is spec.chain."""
+    n = spec.n
+    S = syms(n)
+    z, q, w, tauhat = vec("z", n), vec("q", n), vec("w", n), vec("tauhat", n)
+    qd, qd_dot, qd_ddot = vec("qd", n), vec("qd_dot", n), vec("qd_ddot", n)
+    em = evaluate("lagrangian", q, w, S.ctrl, spec.chain)
+    th = observers.do_estimate(z, w, S.alpha)
+    v = controller.flatness_v(q, w, (qd, qd_dot, qd_ddot), S.kp, S.kd, tauhat)
+    tau = controller.flatness_tau(em.M, em.c, em.G, v)
+    names = lambda base: [f"{base}{i + 1}" for i in range(n)]   # noqa: E731
+    x = _reads("x", q, 2) + _reads("x", w, 2, 1)
+    return observer_kernels(spec) + [
+        kernel("estimates", "tauhat = z + alpha w (12) and its torque form M(q) tauhat (17)", "est",
+               x + _reads("z", z), [*th, *(em.M * th)], [*names("tauhat"), *names("tauhat_d")], n),
+        kernel("flatness", "flatness torque (18-19, 28-29) from (q, w), tauhat and the reference q_d, qdot_d, qddot_d",
+               "flat", x + _reads("tauhat", tauhat) + _reads("qd", qd) + _reads("qd_dot", qd_dot)
+               + _reads("qd_ddot", qd_ddot), list(tau), names("tau"), n),
+    ]
+
+
+# --- legacy: the 2-DoF exo_controller.{c,h} of the runtime (reference inside the step) ---

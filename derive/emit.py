@@ -10,7 +10,7 @@ import re
 from dataclasses import dataclass
 
 import sympy as sp
-from sympy.codegen.ast import (Assignment, CodeBlock, Declaration, Element, FunctionDefinition,
+from sympy.codegen.ast import (Assignment, CodeBlock, Declaration, Element,
                                FunctionPrototype, Pointer, Type, Variable, float32, intc, real, value_const)
 from sympy.codegen.cnodes import restrict
 from sympy.codegen.rewriting import create_expand_pow_optimization, optimize
@@ -20,9 +20,19 @@ GENERATED_BY = "derive/ (python -m derive, `make derive`)"
 
 
 def c_comment(text):
-    """Text safe inside a C block comment: no comment end, no control or non-ASCII characters."""
-    text = str(text).replace("*/", "* /").replace("/*", "/ *")
-    return "".join(ch if " " <= ch <= "~" else "?" for ch in text)
+    """text made safe inside a C block comment: no comment end or start, printable ASCII only, one line."""
+    out = []
+    for ch in str(text):
+        if ch in "\t\n\r":
+            out.append(" ")
+        elif " " <= ch <= "~":
+            out.append(ch)
+        else:
+            out.append(f"\\u{ord(ch):04x}" if ord(ch) <= 0xFFFF else f"\\U{ord(ch):08x}")
+    s = "".join(out)
+    while "*/" in s or "/*" in s:
+        s = s.replace("*/", "* /").replace("/*", "/ *")
+    return s
 
 
 def banner(what):
@@ -200,7 +210,7 @@ class CGenerator:
             decls = [(s, e.xreplace(on)) for s, e in decls]
             outs = [e.xreplace(on) for e in outs]
         index = (lambda i: i * self.LANES + self.LANE) if lanes else (lambda i: i)
-        target = TARGETS[k.signature]
+        target = TARGETS.get(k.signature, "out")
         body += [self._const(s, e) for s, e in decls if s in need_req]
         body += [Assignment(Element(target, [index(i)]), e) for i, e in enumerate(outs)]
         text = self._reads(reads) + (self.printer.doprint(CodeBlock(*body)) if body else "")
@@ -233,7 +243,7 @@ class CGenerator:
         """Head, (void) casts of unused arguments, the params cast, and the body."""
         sig = k.signature
         unused = [nm for nm, _ in self.SIGNATURES[sig] if not re.search(rf"\b{nm}\b", text)
-                  and nm != TARGETS[sig] and not (nm == "params" and re.search(r"\bp->", text))]
+                  and nm != TARGETS.get(sig, "out") and not (nm == "params" and re.search(r"\bp->", text))]
         pre = "".join(f"   (void){nm};\n" for nm in unused)
         if any(t == "const void *" and nm == "params" for nm, t in self.SIGNATURES[sig]) and "p->" in text:
             pre += f"   const {self.prefix}params *p = (const {self.prefix}params *)params;\n"

@@ -1,25 +1,45 @@
-"""Embedded C backend: the standalone sampled-data controller (exo_controller.{h,c}, float: exo_controller_f32).
+"""Embedded C backend: a firmware-ready sampled-data controller per model file (NAME_controller{,_f32}.{c,h}).
 
 Plain C99 for a controller board: no allocation, no globals, no I/O, nothing
 from libc but sin and cos (sinf and cosf in single precision). The kernels of
-derive/embedded.py are printed by the C99 backend as static functions; the
-sample step around them (zero-order hold, RK4 or forward Euler over one
-sample period) is the template below.
+derive/embedded.py (HGO eq. 27, DO eq. 12, flatness law eq. 18-19, 28-29) are
+printed by the C99 backend as static functions; the sample step around them
+(zero-order hold, RK4 or forward Euler over one sample period, the actuator
+limit, the finiteness checks) is the template below, written for n joints.
+
+controller_files(spec) gives the four files of a model, controller_pxi(spec)
+the Cython declarations and type-erased shims, controller_meta(spec) the
+layouts a runtime needs.
 """
+import textwrap
 from string import Template
 
-from .emit import CGenerator, banner
-from .embedded import CONFIGS, N_OBS, N
+from .emit import GENERATED_BY, CGenerator, banner, c_comment
+from .embedded import CONFIGS, STATUS, controller_kernels, model_fields, param_fields
 
-HEADER = Template('''#ifndef ${NS}_CONTROLLER_H
+
+def namespaces(spec):
+    """[(namespace, file stem, C floating type)] of the double and the float build."""
+    return [(spec.name, f"{spec.name}_controller", "double"),
+            (f"{spec.name}_f32", f"{spec.name}_controller_f32", "float")]
+
+
+CTRL_HEADER = Template('''#ifndef ${NS}_CONTROLLER_H
 #define ${NS}_CONTROLLER_H
 
 typedef ${real} ${ns}_real;
 
-/* Controller configurations (the scenarios' four) and observer discretizations. */
+/* Joints, in the order of every array of ${n}: ${joints}. */
+
+/* Controller configurations (the scenarios' four), observer discretizations and observers. */
 enum { ${configs} };
 enum { ${NS}_RK4 = 0, ${NS}_EULER = 1 };
 enum { ${NS}_HGO = 0, ${NS}_FILTERED_HGO = 1 };
+
+/* What a step did: OK; SATURATED: some joint's torque was clipped to its limit; BAD_MEASUREMENT:
+ * a measurement it reads was not finite, nothing advanced, the last torque held; BAD_STATE: the
+ * update was not finite, rolled back, the last torque held. */
+typedef enum { ${status} } ${ns}_status;
 
 typedef struct {
 ${model}} ${ns}_controller_model;
@@ -31,180 +51,383 @@ ${params}    int config;   /* ${NS}_CTRL_NOMINAL, _DO (measured qdot), _HGO_DO (
 } ${ns}_controller_params;
 
 typedef struct {
-    ${ns}_real s[${n_obs}];        /* observer state: qhat1, what1, ..., then z1, ..., then eta1, ... */
-    ${ns}_real tau[${n}];          /* torque applied since the last sample (zero-order hold) */
-    ${ns}_real tauhat[${n}];       /* DO estimate, acceleration units */
-    ${ns}_real tauhat_d[${n}];     /* its torque-unit form M tauhat */
-    long k;                   /* samples taken */
+    ${ns}_real s[${n_obs}];        /* observer state: qhat1, what1, ..., qhat${n}, what${n}, then z1..z${n}, then eta1..eta${n} */
+    ${ns}_real tau[${n}];          /* torque applied (after the limit) since the last sample: zero-order hold */
+    ${ns}_real tauhat[${n}];       /* DO estimate, acceleration units (12) */
+    ${ns}_real tauhat_d[${n}];     /* its torque-unit form M tauhat (17) */
+    long k;                   /* samples taken since init or reset */
 } ${ns}_controller;
 
 /* Start the estimates at the first measured angles q0, velocities and disturbance at zero. */
 void ${ns}_controller_init(${ns}_controller *c, const ${ns}_controller_params *p, const ${ns}_real q0[${n}]);
 
-/* One sample at time t: advance the observers over Ts with the held torque, then the flatness law.
- * qdot_meas is read by the full-state configurations only (NULL is fine with an HGO). */
-void ${ns}_controller_step(${ns}_controller *c, const ${ns}_controller_params *p, ${ns}_real t,
-                        const ${ns}_real q_meas[${n}], const ${ns}_real qdot_meas[${n}], ${ns}_real tau_out[${n}]);
+/* Restart the observers from the measurement q (as init): qhat = q, what = 0, tauhat = 0, torque 0. */
+void ${ns}_controller_reset(${ns}_controller *c, const ${ns}_controller_params *p, const ${ns}_real q[${n}]);
+
+/* One sample: advance the observers over Ts with the held torque, then the flatness law toward the
+ * reference q_d, qdot_d, qddot_d of this sample, clipped to [-tau_max, tau_max]. qdot_meas is read by
+ * the NOMINAL and DO configurations only (NULL is fine with an HGO). tau_out: the torque to apply. */
+${ns}_status ${ns}_controller_step(${ns}_controller *c, const ${ns}_controller_params *p,
+    const ${ns}_real q_meas[${n}], const ${ns}_real qdot_meas[${n}], const ${ns}_real q_d[${n}],
+    const ${ns}_real qdot_d[${n}], const ${ns}_real qddot_d[${n}], ${ns}_real tau_out[${n}]);
+
+/* Optional helper, not called by step: q_d = amp sin(freq t) + offset and its exact derivatives. */
+void ${ns}_controller_sine_reference(${ns}_real t, const ${ns}_real amp[${n}], const ${ns}_real freq[${n}],
+    const ${ns}_real offset[${n}], ${ns}_real q_d[${n}], ${ns}_real qdot_d[${n}], ${ns}_real qddot_d[${n}]);
 
 #endif
 ''')
 
-SOURCE = Template('''#include <math.h>
+CTRL_SOURCE = Template('''#include <math.h>
 
 #include "${stem}.h"
 
 ${kernels}
-/* Observer state derivative with the torque held at c->tau and the latest measurement. */
-static void ${ns}_ctrl_observe(const ${ns}_controller *c, const ${ns}_controller_params *p, const ${ns}_real *s,
-                            const ${ns}_real *qm, const ${ns}_real *wm, ${ns}_real *ds)
+${copies}
+/* Observer state derivative ds[${n_obs}] at s: HGO (27) or filtered HGO with the DO (12), or the DO alone on
+ * the measurements (qm, wm); the torque held at u. */
+static void ${ns}_ctrl_observe(const ${ns}_controller_params *p, const ${ns}_real *s, const ${ns}_real *qm,
+                               const ${ns}_real *wm, const ${ns}_real *u, ${ns}_real *ds)
 {
-    ${ns}_real in[${n_in}];
+    if (p->config == ${NS}_CTRL_DO) {
+        ${ns}_ctrl_obs_do(s, qm, wm, u, p, ds);
+    } else if (p->observer == ${NS}_FILTERED_HGO) {
+        ${ns}_ctrl_obs_fhgo(s, qm, wm, u, p, ds);
+    } else {
+        ${ns}_ctrl_obs_hgo(s, qm, wm, u, p, ds);
+    }
+}
+
+/* The observers over one sample period Ts from src into dst, torque u held: RK4 or forward Euler. */
+static void ${ns}_ctrl_advance(const ${ns}_controller_params *p, const ${ns}_real *qm, const ${ns}_real *wm,
+                               const ${ns}_real *u, const ${ns}_real *src, ${ns}_real *dst)
+{
+    ${ns}_real k1[${n_obs}], k2[${n_obs}], k3[${n_obs}], k4[${n_obs}], xs[${n_obs}];
+    const ${ns}_real h = p->Ts;
+    const ${ns}_real half = h / 2;
     int i;
-    for (i = 0; i < ${n_obs}; ++i) {
-        ds[i] = 0;
-    }
-    if (p->config == ${NS}_CTRL_HGO_DO || p->config == ${NS}_CTRL_HGO_DO_FB) {
+    ${ns}_ctrl_observe(p, src, qm, wm, u, k1);
+    if (p->method == ${NS}_EULER) {
         for (i = 0; i < ${n_obs}; ++i) {
-            in[i] = s[i];
+            dst[i] = src[i] + h * k1[i];
         }
-        const int m = p->observer == ${NS}_FILTERED_HGO ? ${n_obs} : 3 * ${n};   /* states the observer uses */
-        for (i = 0; i < ${n}; ++i) {
-            in[m + i] = qm[i];
-            in[m + ${n} + i] = c->tau[i];
-        }
-        in[m + 2 * ${n}] = p->config == ${NS}_CTRL_HGO_DO_FB ? 1 : 0;
-        if (p->observer == ${NS}_FILTERED_HGO) {
-            ${ns}_ctrl_obs_fhgo(in, p, ds);
-        } else {
-            ${ns}_ctrl_obs_hgo(in, p, ds);
-        }
-    } else if (p->config == ${NS}_CTRL_DO) {
-        for (i = 0; i < ${n}; ++i) {
-            in[i] = s[2 * ${n} + i];
-            in[${n} + 2 * i] = qm[i];
-            in[${n} + 2 * i + 1] = wm[i];
-            in[3 * ${n} + i] = c->tau[i];
-        }
-        ${ns}_ctrl_obs_do(in, p, ds + 2 * ${n});
+        return;
     }
+    for (i = 0; i < ${n_obs}; ++i) {
+        xs[i] = src[i] + half * k1[i];
+    }
+    ${ns}_ctrl_observe(p, xs, qm, wm, u, k2);
+    for (i = 0; i < ${n_obs}; ++i) {
+        xs[i] = src[i] + half * k2[i];
+    }
+    ${ns}_ctrl_observe(p, xs, qm, wm, u, k3);
+    for (i = 0; i < ${n_obs}; ++i) {
+        xs[i] = src[i] + h * k3[i];
+    }
+    ${ns}_ctrl_observe(p, xs, qm, wm, u, k4);
+    for (i = 0; i < ${n_obs}; ++i) {
+        dst[i] = src[i] + (h / 6) * (k1[i] + 2 * k2[i] + 2 * k3[i] + k4[i]);
+    }
+}
+
+/* Estimates (12, 17) and the flatness torque (18-19, 28-29) at the controller's view of the state
+ * (the estimates with an HGO, the measurements otherwise), clipped to the limit: 1 if any joint clipped. */
+static int ${ns}_ctrl_law(const ${ns}_controller_params *p, const ${ns}_real *s, const ${ns}_real *qm,
+                          const ${ns}_real *wm, const ${ns}_real *const ref[3], ${ns}_real *tauhat,
+                          ${ns}_real *tauhat_d, ${ns}_real *tau)
+{
+    ${ns}_real xm[2 * ${n}], out[2 * ${n}];
+    const ${ns}_real *x = s;
+    const int nominal = p->config == ${NS}_CTRL_NOMINAL;
+    int i, sat = 0;
+    if (nominal || p->config == ${NS}_CTRL_DO) {
+        for (i = 0; i < ${n}; ++i) {
+            xm[2 * i] = qm[i];
+            xm[2 * i + 1] = wm[i];
+        }
+        x = xm;
+    }
+    ${ns}_ctrl_estimates(x, s + 2 * ${n}, p, out);
+    for (i = 0; i < ${n}; ++i) {
+        tauhat[i] = nominal ? 0 : out[i];
+        tauhat_d[i] = nominal ? 0 : out[${n} + i];
+    }
+    ${ns}_ctrl_flatness(x, tauhat, ref[0], ref[1], ref[2], p, out);
+    for (i = 0; i < ${n}; ++i) {
+        const ${ns}_real lim = p->tau_max[i];
+        const ${ns}_real t = out[i];
+        sat |= (t > lim) | (t < -lim);
+        tau[i] = t > lim ? lim : (t < -lim ? -lim : t);
+    }
+    return sat;
+}
+
+/* 1 if x[0..m-1] are all finite. */
+static int ${ns}_ctrl_finite(const ${ns}_real *x, int m)
+{
+    int i, ok = 1;
+    for (i = 0; i < m; ++i) {
+        ok &= isfinite(x[i]) != 0;
+    }
+    return ok;
+}
+
+void ${ns}_controller_reset(${ns}_controller *c, const ${ns}_controller_params *p, const ${ns}_real q[${n}])
+{
+    /* qhat = q, what = 0, z = -alpha what = 0 (tauhat(0) = 0), eta = 0; no torque applied yet */
+    (void)p;
+${reset}    c->k = 0;
 }
 
 void ${ns}_controller_init(${ns}_controller *c, const ${ns}_controller_params *p, const ${ns}_real q0[${n}])
 {
-    int i;
-    (void)p;
-    for (i = 0; i < ${n}; ++i) {
-        c->s[2 * i] = q0[i];
-        c->s[2 * i + 1] = 0;
-        c->s[2 * ${n} + i] = 0;   /* z = -alpha what: tauhat(0) = 0 */
-        c->s[3 * ${n} + i] = 0;   /* filtered innovation */
-        c->tau[i] = 0;
-        c->tauhat[i] = 0;
-        c->tauhat_d[i] = 0;
-    }
-    c->k = 0;
+    ${ns}_controller_reset(c, p, q0);
 }
 
-void ${ns}_controller_step(${ns}_controller *c, const ${ns}_controller_params *p, ${ns}_real t,
-                        const ${ns}_real q_meas[${n}], const ${ns}_real qdot_meas[${n}], ${ns}_real tau_out[${n}])
+${ns}_status ${ns}_controller_step(${ns}_controller *c, const ${ns}_controller_params *p,
+    const ${ns}_real q_meas[${n}], const ${ns}_real qdot_meas[${n}], const ${ns}_real q_d[${n}],
+    const ${ns}_real qdot_d[${n}], const ${ns}_real qddot_d[${n}], ${ns}_real tau_out[${n}])
 {
-    ${ns}_real k1[${n_obs}], k2[${n_obs}], k3[${n_obs}], k4[${n_obs}], xs[${n_obs}], in[${n_in}], out[2 * ${n}];
-    const ${ns}_real h = p->Ts;
-    const ${ns}_real half = h / 2;
-    const int hgo = p->config == ${NS}_CTRL_HGO_DO || p->config == ${NS}_CTRL_HGO_DO_FB;
-    int i;
-    if (c->k == 0 && p->config == ${NS}_CTRL_DO) {
-        for (i = 0; i < ${n}; ++i) {
-            c->s[2 * ${n} + i] = -p->alpha[i] * qdot_meas[i];
-        }
+    ${ns}_real s[${n_obs}], tau[${n}], tauhat[${n}], tauhat_d[${n}];
+    const ${ns}_real *const ref[3] = {q_d, qdot_d, qddot_d};
+    const int full = p->config == ${NS}_CTRL_NOMINAL || p->config == ${NS}_CTRL_DO;   /* reads qdot_meas */
+    int i, sat, ok;
+    ok = ${ns}_ctrl_finite(q_meas, ${n}) && (!full || ${ns}_ctrl_finite(qdot_meas, ${n}));
+    if (!ok) {
+        ${ns}_ctrl_copy_joints(tau_out, c->tau);   /* hold the last good torque */
+        return ${NS}_BAD_MEASUREMENT;
     }
     if (c->k > 0 && p->config != ${NS}_CTRL_NOMINAL) {
-        ${ns}_ctrl_observe(c, p, c->s, q_meas, qdot_meas, k1);
-        if (p->method == ${NS}_EULER) {
-            for (i = 0; i < ${n_obs}; ++i) {
-                c->s[i] += h * k1[i];
-            }
-        } else {
-            for (i = 0; i < ${n_obs}; ++i) {
-                xs[i] = c->s[i] + half * k1[i];
-            }
-            ${ns}_ctrl_observe(c, p, xs, q_meas, qdot_meas, k2);
-            for (i = 0; i < ${n_obs}; ++i) {
-                xs[i] = c->s[i] + half * k2[i];
-            }
-            ${ns}_ctrl_observe(c, p, xs, q_meas, qdot_meas, k3);
-            for (i = 0; i < ${n_obs}; ++i) {
-                xs[i] = c->s[i] + h * k3[i];
-            }
-            ${ns}_ctrl_observe(c, p, xs, q_meas, qdot_meas, k4);
-            for (i = 0; i < ${n_obs}; ++i) {
-                c->s[i] += (h / 6) * (k1[i] + 2 * k2[i] + 2 * k3[i] + k4[i]);
+        ${ns}_ctrl_advance(p, q_meas, qdot_meas, c->tau, c->s, s);
+    } else {
+        ${ns}_ctrl_copy_obs(s, c->s);
+        if (p->config == ${NS}_CTRL_DO) {
+            for (i = 0; i < ${n}; ++i) {
+                s[2 * ${n} + i] = -p->alpha[i] * qdot_meas[i];   /* tauhat(0) = 0 at the measured qdot */
             }
         }
     }
-    /* the controller's view of the state: estimates with an HGO, measurements otherwise */
-    for (i = 0; i < ${n}; ++i) {
-        in[i] = c->s[2 * ${n} + i];
-        in[${n} + 2 * i] = hgo ? c->s[2 * i] : q_meas[i];
-        in[${n} + 2 * i + 1] = hgo ? c->s[2 * i + 1] : qdot_meas[i];
+    sat = ${ns}_ctrl_law(p, s, q_meas, qdot_meas, ref, tauhat, tauhat_d, tau);
+    ok = ${ns}_ctrl_finite(s, ${n_obs}) & ${ns}_ctrl_finite(tau, ${n}) & ${ns}_ctrl_finite(tauhat, ${n}) &
+         ${ns}_ctrl_finite(tauhat_d, ${n});
+    if (!ok) {
+        ${ns}_ctrl_copy_joints(tau_out, c->tau);   /* c untouched: the state as before this step */
+        return ${NS}_BAD_STATE;
     }
-    ${ns}_ctrl_estimates(in, p, out);
-    for (i = 0; i < ${n}; ++i) {
-        c->tauhat[i] = p->config == ${NS}_CTRL_NOMINAL ? 0 : out[i];
-        c->tauhat_d[i] = p->config == ${NS}_CTRL_NOMINAL ? 0 : out[${n} + i];
-    }
-    in[0] = t;
-    for (i = 0; i < 2 * ${n}; ++i) {
-        in[1 + i] = in[${n} + i];
-    }
-    for (i = 0; i < ${n}; ++i) {
-        in[1 + 2 * ${n} + i] = c->tauhat[i];
-    }
-    ${ns}_ctrl_flatness(in, p, out);
-    for (i = 0; i < ${n}; ++i) {
-        c->tau[i] = out[i];
-        tau_out[i] = out[i];
-    }
+    ${ns}_ctrl_copy_obs(c->s, s);
+    ${ns}_ctrl_copy_joints(c->tau, tau);
+    ${ns}_ctrl_copy_joints(c->tauhat, tauhat);
+    ${ns}_ctrl_copy_joints(c->tauhat_d, tauhat_d);
+    ${ns}_ctrl_copy_joints(tau_out, tau);
     c->k += 1;
+    return sat ? ${NS}_SATURATED : ${NS}_OK;
+}
+
+void ${ns}_controller_sine_reference(${ns}_real t, const ${ns}_real amp[${n}], const ${ns}_real freq[${n}],
+    const ${ns}_real offset[${n}], ${ns}_real q_d[${n}], ${ns}_real qdot_d[${n}], ${ns}_real qddot_d[${n}])
+{
+    int i;
+    for (i = 0; i < ${n}; ++i) {
+        const ${ns}_real sn = ${sin}(freq[i] * t);
+        const ${ns}_real cs = ${cos}(freq[i] * t);
+        q_d[i] = amp[i] * sn + offset[i];
+        qdot_d[i] = amp[i] * freq[i] * cs;
+        qddot_d[i] = -amp[i] * freq[i] * freq[i] * sn;
+    }
 }
 ''')
 
 
-class ControllerGenerator(CGenerator):
-    """Prints the embedded controller in one precision: ns 'exo' (double) or 'exof' (float)."""
+def _copy_function(ns, name, doc, m):
+    # straight-line: a copy loop may be compiled to a memcpy call, which the board's code must not need
+    body = "".join(f"    dst[{i}] = src[{i}];\n" for i in range(m))
+    return (f"/* {doc} (straight-line: no library copy) */\n"
+            f"static void {ns}_ctrl_{name}({ns}_real *dst, const {ns}_real *src)\n{{\n{body}}}\n")
 
-    def __init__(self, ns="exo", single=False):
-        super().__init__(prefix=f"{ns}_ctrl_", real_type=f"{ns}_real", single=single)
-        self.ns, self.single = ns, single
+
+def _reset_body(n):
+    lines = [f"    c->s[{2 * i}] = q[{i}];\n    c->s[{2 * i + 1}] = 0;\n" for i in range(n)]
+    lines += [f"    c->s[{i}] = 0;\n" for i in range(2 * n, 4 * n)]
+    lines += [f"    c->{a}[{i}] = 0;\n" for a in ("tau", "tauhat", "tauhat_d") for i in range(n)]
+    return "".join(lines)
+
+
+class SpecControllerGenerator(CGenerator):
+    """Prints one model's controller in one precision (namespace ns, C type real)."""
+
+    def __init__(self, ns, real):
+        super().__init__(prefix=f"{ns}_ctrl_", real_type=f"{ns}_real", single=real == "float")
+        self.ns, self.real_name = ns, real
+        r, cr, P = f"{ns}_real *", f"const {ns}_real *", ("p", f"const {ns}_controller_params *")
         self.SIGNATURES = {**CGenerator.SIGNATURES,
-                           "ctrl": [("in", f"const {ns}_real *"), ("p", f"const {ns}_controller_params *"),
-                                    ("out", f"{ns}_real *")]}
+                           "obs": [("s", cr), ("qm", cr), ("wm", cr), ("u", cr), P, ("out", r)],
+                           "est": [("x", cr), ("z", cr), P, ("out", r)],
+                           "flat": [("x", cr), ("tauhat", cr), ("qd", cr), ("qd_dot", cr), ("qd_ddot", cr), P,
+                                    ("out", r)]}
 
-    def files(self, stem, kernels):
-        """{file name: text} of the header and source."""
-        ns, NS = self.ns, self.ns.upper()
+    def _doc(self, k):
+        reads = textwrap.wrap(c_comment(", ".join(k.in_names)), 100)
+        outs = textwrap.wrap(c_comment(", ".join(k.out_names)), 100)
+        return (f"/* {c_comment(k.doc)}\n *   reads: " + "\n *          ".join(reads) +
+                f"\n *   out[{k.n_out}]: " + "\n *          ".join(outs) + "\n */\n")
 
-        def members(fields, indent="    "):
-            out = ""
-            for name, shape, doc in fields:
-                if shape == "model":
-                    out += f"{indent}{ns}_controller_model {name};  /* {doc} */\n"
-                else:
-                    out += f"{indent}{ns}_real {name}{'' if shape is None else f'[{shape}]'};  /* {doc} */\n"
-            return out
+    def _members(self, fields):
+        out = ""
+        for name, shape, doc in fields:
+            kind = f"{self.ns}_controller_model" if shape == "model" else f"{self.ns}_real"
+            dims = "" if shape in (None, "model") else f"[{shape}]"
+            out += f"    {kind} {name}{dims};  /* {c_comment(doc)} */\n"
+        return out
 
-        from .embedded import MODEL_FIELDS, PARAM_FIELDS
-        what = (f"Embedded sampled-data controller, {'single' if self.single else 'double'} precision: "
-                f"HGO (27), DO (12), flatness law (18-19, 28-29).")
-        header = banner(what) + HEADER.substitute(
-            ns=ns, NS=NS, real="float" if self.single else "double",
+    def files(self, spec, stem, kernels):
+        """{file name: text} of the header and the source."""
+        ns, NS, n = self.ns, self.ns.upper(), spec.n
+        what = c_comment(f"Embedded sampled-data controller of model {spec.name} ({spec.description}), "
+                         f"{'single' if self.real_name == 'float' else 'double'} precision: "
+                         f"HGO (27), DO (12), flatness law (18-19, 28-29); models/{spec.name}.toml.")
+        joints = ", ".join(f"q{i + 1} {c_comment(j)} ({c_comment(lk)})"
+                           for i, (j, lk) in enumerate(zip(spec.joint_names, spec.link_names)))
+        header = banner(what) + CTRL_HEADER.substitute(
+            ns=ns, NS=NS, real=self.real_name, n=n, n_obs=4 * n, joints=joints,
             configs=", ".join(f"{NS}_CTRL_{c} = {i}" for i, c in enumerate(CONFIGS)),
-            model=members(MODEL_FIELDS), params=members(PARAM_FIELDS), n=N, n_obs=N_OBS)
+            status=", ".join(f"{NS}_{k} = {v}" for k, v in STATUS.items()),
+            model=self._members(model_fields(n)), params=self._members(param_fields(n)))
         parts = []
         for k in kernels:
             text, _ = self.function(k)
             parts.append(text.replace(f"void {self.prefix}", f"static void {self.prefix}", 1))
-        n_in = max(k.n_in for k in kernels)
-        source = banner(what) + SOURCE.substitute(ns=ns, NS=NS, stem=stem, kernels="\n".join(parts), n=N,
-                                                  n_obs=N_OBS, n_in=n_in)
+        copies = (_copy_function(ns, "copy_obs", "dst = src, the observer state", 4 * n) + "\n" +
+                  _copy_function(ns, "copy_joints", "dst = src, one value per joint", n))
+        single = self.real_name == "float"
+        source = banner(what) + CTRL_SOURCE.substitute(
+            ns=ns, NS=NS, stem=stem, kernels="\n".join(parts), copies=copies, reset=_reset_body(n), n=n,
+            n_obs=4 * n, sin="sinf" if single else "sin", cos="cosf" if single else "cos")
         return {f"{stem}.h": header, f"{stem}.c": source}
+
+
+def controller_files(spec):
+    """{file name: text}: NAME_controller.{c,h} (double) and NAME_controller_f32.{c,h} (float) of model spec."""
+    kernels = controller_kernels(spec)
+    out = {}
+    for ns, stem, real in namespaces(spec):
+        out.update(SpecControllerGenerator(ns, real).files(spec, stem, kernels))
+    return out
+
+
+def controller_meta(spec):
+    """Layouts of a model's controller for a runtime: observer size, the shims' values order, enums."""
+    n = spec.n
+    values = [(name, 1 if shape is None else shape) for name, shape, _ in model_fields(n)]
+    values += [(name, 1 if shape is None else shape) for name, shape, _ in param_fields(n) if shape != "model"]
+    return {"n": n, "n_obs": 4 * n, "param_values": values, "configs": list(CONFIGS),
+            "methods": ["RK4", "EULER"], "observers": ["HGO", "FILTERED_HGO"], "status": dict(STATUS),
+            "log": [("s", 4 * n), ("tauhat", n), ("tauhat_d", n), ("tau", n)],
+            "namespaces": {real: ns for ns, _, real in namespaces(spec)}}
+
+
+def _pxi_externs(spec, ns, stem, real):
+    """The opaque declarations of one precision, and field views of the same structs for the shims."""
+    n = spec.n
+    P = f"{ns}_controller_params"
+    C = f"{ns}_controller"
+    out = [f'cdef extern from "{stem}.h" nogil:',
+           f"    ctypedef struct {P}:", "        pass",
+           f"    ctypedef struct {C}:", "        pass",
+           f"    void {ns}_controller_init({C} *c, const {P} *p, const {real} *q0)",
+           f"    void {ns}_controller_reset({C} *c, const {P} *p, const {real} *q)",
+           f"    int {ns}_controller_step({C} *c, const {P} *p, const {real} *q_meas, const {real} *qdot_meas, "
+           f"const {real} *q_d, const {real} *qdot_d, const {real} *qddot_d, {real} *tau_out)", ""]
+    out += ["# field views of the same C structs, for the shims below only",
+            f'cdef extern from "{stem}.h" nogil:',
+            f'    ctypedef struct _{ns}_model_view "{ns}_controller_model":']
+    out += [f"        {real} {name}{'' if shape is None else f'[{shape}]'}" for name, shape, _ in model_fields(n)]
+    out += [f'    ctypedef struct _{ns}_params_view "{P}":']
+    out += [f"        _{ns}_model_view model" if shape == "model" else
+            f"        {real} {name}{'' if shape is None else f'[{shape}]'}" for name, shape, _ in param_fields(n)]
+    out += ["        int config", "        int method", "        int observer",
+            f'    ctypedef struct _{ns}_state_view "{C}":',
+            f"        {real} s[{4 * n}]", f"        {real} tau[{n}]", f"        {real} tauhat[{n}]",
+            f"        {real} tauhat_d[{n}]", "        long k", ""]
+    return out
+
+
+def _pxi_params_shim(spec, ns, real, suffix):
+    """NAME_ctrl_params_{d,f}: fill a params struct from the double values (controller_meta's order)."""
+    n = spec.n
+    cast = f"<{real}> " if real == "float" else ""
+    lines = [f"cdef int {spec.name}_ctrl_params_{suffix}(void *p, const double *values, int config, int method, "
+             f"int observer) noexcept nogil:",
+             f"    cdef _{ns}_params_view *q = <_{ns}_params_view *> p",
+             "    cdef int i",
+             "    if config < 0 or config > 3 or method < 0 or method > 1 or observer < 0 or observer > 1:",
+             "        return -1",
+             f"    if not values[{9 * n + 1}] > 0:",
+             "        return -1   # Ts",
+             f"    for i in range({n}):"]
+    at, scalars = 0, []
+    for where, fields in (("q.model.", model_fields(n)), ("q.", param_fields(n))):
+        for name, shape, _ in fields:
+            if shape == "model":
+                continue
+            if shape is None:
+                scalars.append(f"    {where}{name} = {cast}values[{at}]")
+                at += 1
+            else:
+                lines.append(f"        {where}{name}[i] = {cast}values[{at} + i]")
+                at += shape
+    return lines + scalars + ["    q.config = config", "    q.method = method", "    q.observer = observer",
+                              "    return 0", ""]
+
+
+def _pxi_state_shims(spec, ns, real, suffix):
+    """NAME_ctrl_{init,reset,step,log,set_observer}_{d,f}: the controller behind void pointers, double arrays."""
+    n, name = spec.n, spec.name
+    C, P, V = f"{ns}_controller", f"{ns}_controller_params", f"_{ns}_state_view"
+    lines = []
+    if real == "double":
+        for verb in ("init", "reset"):
+            lines += [f"cdef int {name}_ctrl_{verb}_d(void *c, const void *p, const double *q0) noexcept nogil:",
+                      f"    {ns}_controller_{verb}(<{C} *> c, <const {P} *> p, q0)", "    return 0", ""]
+        lines += [f"cdef int {name}_ctrl_step_d(void *c, const void *p, const double *q, const double *w, "
+                  f"const double *qd, const double *qdd, const double *qddd, double *tau) noexcept nogil:",
+                  f"    return {ns}_controller_step(<{C} *> c, <const {P} *> p, q, w, qd, qdd, qddd, tau)", ""]
+    else:
+        for verb in ("init", "reset"):
+            lines += [f"cdef int {name}_ctrl_{verb}_f(void *c, const void *p, const double *q0) noexcept nogil:",
+                      f"    cdef float qf[{n}]", "    cdef int i", f"    for i in range({n}):",
+                      "        qf[i] = <float> q0[i]",
+                      f"    {ns}_controller_{verb}(<{C} *> c, <const {P} *> p, qf)", "    return 0", ""]
+        lines += [f"cdef int {name}_ctrl_step_f(void *c, const void *p, const double *q, const double *w, "
+                  f"const double *qd, const double *qdd, const double *qddd, double *tau) noexcept nogil:",
+                  f"    cdef float qf[{n}]", f"    cdef float wf[{n}]", f"    cdef float r0[{n}]",
+                  f"    cdef float r1[{n}]", f"    cdef float r2[{n}]", f"    cdef float tf[{n}]",
+                  "    cdef int i, status", f"    for i in range({n}):",
+                  "        qf[i] = <float> q[i]", "        wf[i] = <float> w[i] if w != NULL else 0",
+                  "        r0[i] = <float> qd[i]", "        r1[i] = <float> qdd[i]", "        r2[i] = <float> qddd[i]",
+                  f"    status = {ns}_controller_step(<{C} *> c, <const {P} *> p, qf, wf if w != NULL else NULL, "
+                  "r0, r1, r2, tf)",
+                  f"    for i in range({n}):", "        tau[i] = tf[i]", "    return status", ""]
+    lines += [f"cdef int {name}_ctrl_log_{suffix}(const void *c, double *out) noexcept nogil:",
+              f"    cdef const {V} *x = <const {V} *> c", "    cdef int i",
+              f"    for i in range({4 * n}):", "        out[i] = x.s[i]",
+              f"    for i in range({n}):", f"        out[{4 * n} + i] = x.tauhat[i]",
+              f"        out[{5 * n} + i] = x.tauhat_d[i]", f"        out[{6 * n} + i] = x.tau[i]", "    return 0", "",
+              f"cdef int {name}_ctrl_set_observer_{suffix}(void *c, const double *s) noexcept nogil:",
+              f"    cdef {V} *x = <{V} *> c", "    cdef int i",
+              f"    for i in range({4 * n}):", f"        x.s[i] = {'<float> ' if real == 'float' else ''}s[i]",
+              "    return 0", ""]
+    return lines
+
+
+def controller_pxi(spec):
+    """Cython declarations of model spec's controller in both precisions, and type-erased shims
+    (NAME_ctrl_*_d for the double build, NAME_ctrl_*_f for the float one) taking double arrays."""
+    out = [f"# GENERATED FILE: written by exogen's {GENERATED_BY}. Do not edit by hand.",
+           f"# Model {spec.name}: its embedded controller (double: {spec.name}_, float: {spec.name}_f32_).",
+           f"# Shim values: {', '.join(f'{nm}[{k}]' for nm, k in controller_meta(spec)['param_values'])}.",
+           f"# Shim log: s[{4 * spec.n}], tauhat[{spec.n}], tauhat_d[{spec.n}], tau[{spec.n}].", ""]
+    for (ns, stem, real), suffix in zip(namespaces(spec), ("d", "f")):
+        out += _pxi_externs(spec, ns, stem, real)
+        out += _pxi_params_shim(spec, ns, real, suffix)
+        out += _pxi_state_shims(spec, ns, real, suffix)
+    return "\n".join(out).rstrip() + "\n"

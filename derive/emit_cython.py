@@ -18,7 +18,14 @@ ABI = {"block": ("void", "const double *, const void *, double *"),
        "loop": ("void", "double, const double *, const void *, int, const double *, const double *, double *, "
                         "double *"),
        "lanes": ("void", "double, const double *, const double *, const double *, const double *, double *"),
-       "lanes_block": ("void", "double, const double *, const double *, double *")}
+       "lanes_block": ("void", "double, const double *, const double *, double *"),
+       # the embedded controllers' type-erased shims (derive/emit_controller.py controller_pxi)
+       "ctrl_params": ("int", "void *, const double *, int, int, int"),
+       "ctrl_init": ("int", "void *, const void *, const double *"),
+       "ctrl_step": ("int", "void *, const void *, const double *, const double *, const double *, const double *, "
+                            "const double *, double *"),
+       "ctrl_log": ("int", "const void *, double *"),
+       "ctrl_set": ("int", "void *, const double *")}
 ARGS = {"block": "const double *inp, const void *params, double *out",
         "trig": "double t, const void *params, double *out",
         "loop": "double t, const double *state, const void *params, int dist_on, const double *trig, "
@@ -101,12 +108,30 @@ def _head(what, sigs):
     return out + [f"ctypedef {ABI[s][0]} (*{s}_fn)({ABI[s][1]}) noexcept nogil" for s in sigs] + [""]
 
 
+def _controllers(specs):
+    """Dispatchers of the embedded controllers by (model, precision: 0 double, 1 float)."""
+    out = ["cdef size_t ctrl_size(int model, int index) noexcept nogil:",
+           "    \"\"\"index 0, 1: the double build's params and state structs; 2, 3: the float build's.\"\"\""]
+    for i, spec in enumerate(specs):
+        out.append(f"    {'if' if i == 0 else 'elif'} model == {i}:")
+        for j, (ns, what) in enumerate([(ns, w) for ns in (spec.name, f"{spec.name}_f32")
+                                        for w in ("controller_params", "controller")]):
+            out += [f"        {'if' if j == 0 else 'elif'} index == {j}:", f"            return sizeof({ns}_{what})"]
+    out += ["    return 0", ""]
+    for verb, fn in (("params", "ctrl_params"), ("init", "ctrl_init"), ("reset", "ctrl_init"),
+                     ("step", "ctrl_step"), ("log", "ctrl_log"), ("set_observer", "ctrl_set")):
+        out += _switch(f"ctrl_{verb}_pointer", f"{fn}_fn",
+                       [(s, [f"{s.name}_ctrl_{verb}_d", f"{s.name}_ctrl_{verb}_f"]) for s in specs])
+    return out
+
+
 def models_pxi(models):
     """exo_models.pxi (scalar kernels, for exogen._native) and exo_lanes.pxi (lane kernels, exogen._lanes).
 
     models: [(spec, blocks, loops, lanes, extra_pxi)] in META index order.
     """
-    out = _head("Every model's kernels", ("block", "trig", "loop"))
+    out = _head("Every model's kernels", ("block", "trig", "loop", "ctrl_params", "ctrl_init", "ctrl_step",
+                                          "ctrl_log", "ctrl_set"))
     for spec, blocks, loops, _, extra_pxi in models:
         out += _declarations(spec, blocks, loops, extra_pxi)
     out += [f"N_MODELS = {len(models)}", "", "cdef size_t params_size(int model) noexcept nogil:"]
@@ -115,6 +140,7 @@ def models_pxi(models):
     out += _switch("block_pointer", "block_fn", [(m[0], [m[0].prefix + k.name for k in m[1]]) for m in models])
     out += _switch("loop_pointer", "loop_fn", [(m[0], [m[0].prefix + k.name for k in m[2]]) for m in models])
     out += _switch("trig_pointer", "trig_fn", [(m[0], [f"{m[0].prefix}reference_trig"]) for m in models])
+    out += _controllers([m[0] for m in models])
     lanes = _head("Every model's lane kernels", ("lanes", "lanes_block"))
     for spec, _, _, kernels, _ in models:
         lanes += _lane_declarations(spec, kernels)

@@ -10,8 +10,12 @@
             ]
         ],
         "depends": [
+            "generated/exo2_controller.h",
+            "generated/exo2_controller_f32.h",
             "generated/exo2_kernels.h",
             "generated/exo2_params.h",
+            "generated/exo3_controller.h",
+            "generated/exo3_controller_f32.h",
             "generated/exo3_kernels.h",
             "generated/exo3_params.h",
             "src/exogen/native/metrics.h"
@@ -21,8 +25,8 @@
             "-fno-math-errno"
         ],
         "include_dirs": [
-            "generated",
             "src/exogen",
+            "generated",
             "/root/.pyenv/versions/3.11.7/lib/python3.11/site-packages/numpy/_core/include"
         ],
         "libraries": [
@@ -32,7 +36,11 @@
         "sources": [
             "src/exogen/_native.pyx",
             "generated/exo2_kernels.c",
-            "generated/exo3_kernels.c"
+            "generated/exo3_kernels.c",
+            "generated/exo2_controller.c",
+            "generated/exo2_controller_f32.c",
+            "generated/exo3_controller.c",
+            "generated/exo3_controller_f32.c"
         ]
     },
     "module_name": "exogen._native"
@@ -1311,8 +1319,12 @@ static int __Pyx_init_tpflags_variables(void) {
 #include <stdlib.h>
 #include "exo2_params.h"
 #include "exo2_kernels.h"
+#include "exo2_controller.h"
+#include "exo2_controller_f32.h"
 #include "exo3_params.h"
 #include "exo3_kernels.h"
+#include "exo3_controller.h"
+#include "exo3_controller_f32.h"
 #include "native/metrics.h"
 #include "pythread.h"
 
@@ -1538,6 +1550,7 @@ static const char* const __pyx_f[] = {
   "src/exogen/_native.pyx",
   "View.MemoryView",
   "src/exogen/native/sampled.pxi",
+  "src/exogen/native/controller.pxi",
   "generated/exo_models.pxi",
 };
 /* #### Code section: utility_code_proto_before_types ### */
@@ -1794,6 +1807,7 @@ typedef struct {
 
 /*--- Type declarations ---*/
 struct __pyx_obj_6exogen_7_native__Sampled;
+struct __pyx_obj_6exogen_7_native_Controller;
 struct __pyx_obj_6exogen_7_native__Delay;
 struct __pyx_obj_6exogen_7_native_Stepper;
 struct __pyx_array_obj;
@@ -1832,7 +1846,7 @@ typedef void (*__pyx_t_6exogen_7_native_block_fn)(double const *, void const *, 
  * ctypedef void (*block_fn)(const double *, const void *, double *) noexcept nogil
  * ctypedef void (*trig_fn)(double, const void *, double *) noexcept nogil             # <<<<<<<<<<<<<<
  * ctypedef void (*loop_fn)(double, const double *, const void *, int, const double *, const double *, double *, double *) noexcept nogil
- * 
+ * ctypedef int (*ctrl_params_fn)(void *, const double *, int, int, int) noexcept nogil
 */
 typedef void (*__pyx_t_6exogen_7_native_trig_fn)(double, void const *, double *);
 
@@ -1840,31 +1854,58 @@ typedef void (*__pyx_t_6exogen_7_native_trig_fn)(double, void const *, double *)
  * ctypedef void (*block_fn)(const double *, const void *, double *) noexcept nogil
  * ctypedef void (*trig_fn)(double, const void *, double *) noexcept nogil
  * ctypedef void (*loop_fn)(double, const double *, const void *, int, const double *, const double *, double *, double *) noexcept nogil             # <<<<<<<<<<<<<<
- * 
- * cdef extern from "exo2_params.h" nogil:
+ * ctypedef int (*ctrl_params_fn)(void *, const double *, int, int, int) noexcept nogil
+ * ctypedef int (*ctrl_init_fn)(void *, const void *, const double *) noexcept nogil
 */
 typedef void (*__pyx_t_6exogen_7_native_loop_fn)(double, double const *, void const *, int, double const *, double const *, double *, double *);
 
-/* "src/exogen/native/sampled.pxi":4
- * # n_sub steps on measured angles, its torque held in the driven plant's state. Included by _native.pyx.
- * 
- * ctypedef int (*ctrl_step_fn)(void *c, const void *p, const double *q, const double *w, const double *qd,             # <<<<<<<<<<<<<<
- *                              const double *qdd, const double *qddd, double *tau) noexcept nogil
- * ctypedef int (*ctrl_log_fn)(const void *c, double *out) noexcept nogil
+/* "generated/exo_models.pxi":7
+ * ctypedef void (*trig_fn)(double, const void *, double *) noexcept nogil
+ * ctypedef void (*loop_fn)(double, const double *, const void *, int, const double *, const double *, double *, double *) noexcept nogil
+ * ctypedef int (*ctrl_params_fn)(void *, const double *, int, int, int) noexcept nogil             # <<<<<<<<<<<<<<
+ * ctypedef int (*ctrl_init_fn)(void *, const void *, const double *) noexcept nogil
+ * ctypedef int (*ctrl_step_fn)(void *, const void *, const double *, const double *, const double *, const double *, const double *, double *) noexcept nogil
+*/
+typedef int (*__pyx_t_6exogen_7_native_ctrl_params_fn)(void *, double const *, int, int, int);
+
+/* "generated/exo_models.pxi":8
+ * ctypedef void (*loop_fn)(double, const double *, const void *, int, const double *, const double *, double *, double *) noexcept nogil
+ * ctypedef int (*ctrl_params_fn)(void *, const double *, int, int, int) noexcept nogil
+ * ctypedef int (*ctrl_init_fn)(void *, const void *, const double *) noexcept nogil             # <<<<<<<<<<<<<<
+ * ctypedef int (*ctrl_step_fn)(void *, const void *, const double *, const double *, const double *, const double *, const double *, double *) noexcept nogil
+ * ctypedef int (*ctrl_log_fn)(const void *, double *) noexcept nogil
+*/
+typedef int (*__pyx_t_6exogen_7_native_ctrl_init_fn)(void *, void const *, double const *);
+
+/* "generated/exo_models.pxi":9
+ * ctypedef int (*ctrl_params_fn)(void *, const double *, int, int, int) noexcept nogil
+ * ctypedef int (*ctrl_init_fn)(void *, const void *, const double *) noexcept nogil
+ * ctypedef int (*ctrl_step_fn)(void *, const void *, const double *, const double *, const double *, const double *, const double *, double *) noexcept nogil             # <<<<<<<<<<<<<<
+ * ctypedef int (*ctrl_log_fn)(const void *, double *) noexcept nogil
+ * ctypedef int (*ctrl_set_fn)(void *, const double *) noexcept nogil
 */
 typedef int (*__pyx_t_6exogen_7_native_ctrl_step_fn)(void *, void const *, double const *, double const *, double const *, double const *, double const *, double *);
 
-/* "src/exogen/native/sampled.pxi":6
- * ctypedef int (*ctrl_step_fn)(void *c, const void *p, const double *q, const double *w, const double *qd,
- *                              const double *qdd, const double *qddd, double *tau) noexcept nogil
- * ctypedef int (*ctrl_log_fn)(const void *c, double *out) noexcept nogil             # <<<<<<<<<<<<<<
- * 
+/* "generated/exo_models.pxi":10
+ * ctypedef int (*ctrl_init_fn)(void *, const void *, const double *) noexcept nogil
+ * ctypedef int (*ctrl_step_fn)(void *, const void *, const double *, const double *, const double *, const double *, const double *, double *) noexcept nogil
+ * ctypedef int (*ctrl_log_fn)(const void *, double *) noexcept nogil             # <<<<<<<<<<<<<<
+ * ctypedef int (*ctrl_set_fn)(void *, const double *) noexcept nogil
  * 
 */
 typedef int (*__pyx_t_6exogen_7_native_ctrl_log_fn)(void const *, double *);
 
-/* "src/exogen/native/sampled.pxi":9
+/* "generated/exo_models.pxi":11
+ * ctypedef int (*ctrl_step_fn)(void *, const void *, const double *, const double *, const double *, const double *, const double *, double *) noexcept nogil
+ * ctypedef int (*ctrl_log_fn)(const void *, double *) noexcept nogil
+ * ctypedef int (*ctrl_set_fn)(void *, const double *) noexcept nogil             # <<<<<<<<<<<<<<
  * 
+ * cdef extern from "exo2_params.h" nogil:
+*/
+typedef int (*__pyx_t_6exogen_7_native_ctrl_set_fn)(void *, double const *);
+
+/* "src/exogen/native/sampled.pxi":4
+ * # n_sub steps on measured angles, its torque held in the driven plant's state. Included by _native.pyx.
  * 
  * cdef struct Sampler:             # <<<<<<<<<<<<<<
  *     long n_sub               # plant steps per controller sample
@@ -1955,7 +1996,7 @@ struct __pyx_t_6exogen_7_native_Track {
   double *met;
 };
 
-/* "exogen/_native.pyx":48
+/* "exogen/_native.pyx":49
  * 
  * 
  * cdef const unsigned char *_record(int model, object raw, Py_ssize_t count=1) except NULL:             # <<<<<<<<<<<<<<
@@ -1967,22 +2008,44 @@ struct __pyx_opt_args_6exogen_7_native__record {
   Py_ssize_t count;
 };
 
-/* "src/exogen/native/sampled.pxi":55
+/* "src/exogen/native/sampled.pxi":50
  * 
  * 
  * cdef class _Sampled:             # <<<<<<<<<<<<<<
- *     """A run's sampler: the controller (exogen.Controller) it calls, the noise and the reference it reads."""
+ *     """A run's sampler: the controller it calls, the noise and the reference it reads (Controller.sampler)."""
  *     cdef Sampler s
 */
 struct __pyx_obj_6exogen_7_native__Sampled {
   PyObject_HEAD
   struct __pyx_t_6exogen_7_native_Sampler s;
   int n_log;
+  long samples;
   PyObject *keep;
 };
 
 
-/* "exogen/_native.pyx":104
+/* "src/exogen/native/controller.pxi":5
+ * 
+ * 
+ * cdef class Controller:             # <<<<<<<<<<<<<<
+ *     """One model's embedded controller in one precision, one board sample per step() (exogen.Controller).
+ * 
+*/
+struct __pyx_obj_6exogen_7_native_Controller {
+  PyObject_HEAD
+  void *c;
+  void *p;
+  __pyx_t_6exogen_7_native_ctrl_init_fn reset_;
+  __pyx_t_6exogen_7_native_ctrl_step_fn step_;
+  __pyx_t_6exogen_7_native_ctrl_log_fn log_;
+  __pyx_t_6exogen_7_native_ctrl_set_fn set_;
+  int joints;
+  int n_log;
+  int status;
+};
+
+
+/* "exogen/_native.pyx":105
  * 
  * 
  * cdef class _Delay:             # <<<<<<<<<<<<<<
@@ -1996,7 +2059,7 @@ struct __pyx_obj_6exogen_7_native__Delay {
 };
 
 
-/* "exogen/_native.pyx":129
+/* "exogen/_native.pyx":130
  * 
  * 
  * cdef class Stepper:             # <<<<<<<<<<<<<<
@@ -3426,12 +3489,12 @@ static CYTHON_INLINE __Pyx_memviewslice __Pyx_PyObject_to_MemoryviewSlice_dc_lon
 /* ObjectToMemviewSlice.proto */
 static CYTHON_INLINE __Pyx_memviewslice __Pyx_PyObject_to_MemoryviewSlice_dc_int(PyObject *, int writable_flag);
 
-/* ObjectToMemviewSlice.proto */
-static CYTHON_INLINE __Pyx_memviewslice __Pyx_PyObject_to_MemoryviewSlice_dc_unsigned_char__const__(PyObject *, int writable_flag);
-
 /* MemviewDtypeToObject.proto */
 static CYTHON_INLINE PyObject *__pyx_memview_get_double(const char *itemp);
 static CYTHON_INLINE int __pyx_memview_set_double(char *itemp, PyObject *obj);
+
+/* ObjectToMemviewSlice.proto */
+static CYTHON_INLINE __Pyx_memviewslice __Pyx_PyObject_to_MemoryviewSlice_dc_unsigned_char__const__(PyObject *, int writable_flag);
 
 /* ObjectToMemviewSlice.proto */
 static CYTHON_INLINE __Pyx_memviewslice __Pyx_PyObject_to_MemoryviewSlice_d_d_dc_double(PyObject *, int writable_flag);
@@ -3459,14 +3522,14 @@ static PyObject *__Pyx_Object_VectorcallMethodKwds(PyObject *name, PyObject *con
 /* CIntToPy.proto */
 static CYTHON_INLINE PyObject* __Pyx_PyLong_From_int(int value);
 
+/* CIntToPy.proto */
+static CYTHON_INLINE PyObject* __Pyx_PyLong_From_long(long value);
+
 /* TypeInfoToFormat.proto */
 struct __pyx_typeinfo_string {
     char string[3];
 };
 static struct __pyx_typeinfo_string __Pyx_TypeInfoToFormat(const __Pyx_TypeInfo *type);
-
-/* CIntToPy.proto */
-static CYTHON_INLINE PyObject* __Pyx_PyLong_From_long(long value);
 
 /* UpdateUnpickledDict.export */
 static int __Pyx_UpdateUnpickledDict(PyObject *obj, PyObject *state, Py_ssize_t index);
@@ -3599,10 +3662,41 @@ static PyObject *contiguous = 0;
 static PyObject *indirect_contiguous = 0;
 static int __pyx_memoryview_thread_locks_used;
 static PyThread_type_lock __pyx_memoryview_thread_locks[8];
+static int __pyx_f_6exogen_7_native_exo2_ctrl_params_d(void *, double const *, int, int, int); /*proto*/
+static int __pyx_f_6exogen_7_native_exo2_ctrl_init_d(void *, void const *, double const *); /*proto*/
+static int __pyx_f_6exogen_7_native_exo2_ctrl_reset_d(void *, void const *, double const *); /*proto*/
+static int __pyx_f_6exogen_7_native_exo2_ctrl_step_d(void *, void const *, double const *, double const *, double const *, double const *, double const *, double *); /*proto*/
+static int __pyx_f_6exogen_7_native_exo2_ctrl_log_d(void const *, double *); /*proto*/
+static int __pyx_f_6exogen_7_native_exo2_ctrl_set_observer_d(void *, double const *); /*proto*/
+static int __pyx_f_6exogen_7_native_exo2_ctrl_params_f(void *, double const *, int, int, int); /*proto*/
+static int __pyx_f_6exogen_7_native_exo2_ctrl_init_f(void *, void const *, double const *); /*proto*/
+static int __pyx_f_6exogen_7_native_exo2_ctrl_reset_f(void *, void const *, double const *); /*proto*/
+static int __pyx_f_6exogen_7_native_exo2_ctrl_step_f(void *, void const *, double const *, double const *, double const *, double const *, double const *, double *); /*proto*/
+static int __pyx_f_6exogen_7_native_exo2_ctrl_log_f(void const *, double *); /*proto*/
+static int __pyx_f_6exogen_7_native_exo2_ctrl_set_observer_f(void *, double const *); /*proto*/
+static int __pyx_f_6exogen_7_native_exo3_ctrl_params_d(void *, double const *, int, int, int); /*proto*/
+static int __pyx_f_6exogen_7_native_exo3_ctrl_init_d(void *, void const *, double const *); /*proto*/
+static int __pyx_f_6exogen_7_native_exo3_ctrl_reset_d(void *, void const *, double const *); /*proto*/
+static int __pyx_f_6exogen_7_native_exo3_ctrl_step_d(void *, void const *, double const *, double const *, double const *, double const *, double const *, double *); /*proto*/
+static int __pyx_f_6exogen_7_native_exo3_ctrl_log_d(void const *, double *); /*proto*/
+static int __pyx_f_6exogen_7_native_exo3_ctrl_set_observer_d(void *, double const *); /*proto*/
+static int __pyx_f_6exogen_7_native_exo3_ctrl_params_f(void *, double const *, int, int, int); /*proto*/
+static int __pyx_f_6exogen_7_native_exo3_ctrl_init_f(void *, void const *, double const *); /*proto*/
+static int __pyx_f_6exogen_7_native_exo3_ctrl_reset_f(void *, void const *, double const *); /*proto*/
+static int __pyx_f_6exogen_7_native_exo3_ctrl_step_f(void *, void const *, double const *, double const *, double const *, double const *, double const *, double *); /*proto*/
+static int __pyx_f_6exogen_7_native_exo3_ctrl_log_f(void const *, double *); /*proto*/
+static int __pyx_f_6exogen_7_native_exo3_ctrl_set_observer_f(void *, double const *); /*proto*/
 static size_t __pyx_f_6exogen_7_native_params_size(int); /*proto*/
 static __pyx_t_6exogen_7_native_block_fn __pyx_f_6exogen_7_native_block_pointer(int, int); /*proto*/
 static __pyx_t_6exogen_7_native_loop_fn __pyx_f_6exogen_7_native_loop_pointer(int, int); /*proto*/
 static __pyx_t_6exogen_7_native_trig_fn __pyx_f_6exogen_7_native_trig_pointer(int, int); /*proto*/
+static size_t __pyx_f_6exogen_7_native_ctrl_size(int, int); /*proto*/
+static __pyx_t_6exogen_7_native_ctrl_params_fn __pyx_f_6exogen_7_native_ctrl_params_pointer(int, int); /*proto*/
+static __pyx_t_6exogen_7_native_ctrl_init_fn __pyx_f_6exogen_7_native_ctrl_init_pointer(int, int); /*proto*/
+static __pyx_t_6exogen_7_native_ctrl_init_fn __pyx_f_6exogen_7_native_ctrl_reset_pointer(int, int); /*proto*/
+static __pyx_t_6exogen_7_native_ctrl_step_fn __pyx_f_6exogen_7_native_ctrl_step_pointer(int, int); /*proto*/
+static __pyx_t_6exogen_7_native_ctrl_log_fn __pyx_f_6exogen_7_native_ctrl_log_pointer(int, int); /*proto*/
+static __pyx_t_6exogen_7_native_ctrl_set_fn __pyx_f_6exogen_7_native_ctrl_set_observer_pointer(int, int); /*proto*/
 static CYTHON_INLINE void __pyx_f_6exogen_7_native_sample(struct __pyx_t_6exogen_7_native_Sampler *, long, double, double *); /*proto*/
 static CYTHON_INLINE void __pyx_f_6exogen_7_native_sampler_log(struct __pyx_t_6exogen_7_native_Sampler const *, double *); /*proto*/
 static CYTHON_INLINE double __pyx_f_6exogen_7_native__hermite(struct __pyx_t_6exogen_7_native_Delay const *, int, long, double, double); /*proto*/
@@ -3729,9 +3823,23 @@ static void __pyx_memoryviewslice___pyx_pf_15View_dot_MemoryView_16_memoryviewsl
 static PyObject *__pyx_pf___pyx_memoryviewslice___reduce_cython__(CYTHON_UNUSED struct __pyx_memoryviewslice_obj *__pyx_v_self); /* proto */
 static PyObject *__pyx_pf___pyx_memoryviewslice_2__setstate_cython__(CYTHON_UNUSED struct __pyx_memoryviewslice_obj *__pyx_v_self, CYTHON_UNUSED PyObject *__pyx_v___pyx_state); /* proto */
 static PyObject *__pyx_pf_15View_dot_MemoryView___pyx_unpickle_Enum(CYTHON_UNUSED PyObject *__pyx_self, PyObject *__pyx_v___pyx_type, long __pyx_v___pyx_checksum, PyObject *__pyx_v___pyx_state); /* proto */
+static PyObject *__pyx_pf_6exogen_7_native_8_Sampled_6faults___get__(struct __pyx_obj_6exogen_7_native__Sampled *__pyx_v_self); /* proto */
 static PyObject *__pyx_pf_6exogen_7_native_8_Sampled_5n_log___get__(struct __pyx_obj_6exogen_7_native__Sampled *__pyx_v_self); /* proto */
+static PyObject *__pyx_pf_6exogen_7_native_8_Sampled_7samples___get__(struct __pyx_obj_6exogen_7_native__Sampled *__pyx_v_self); /* proto */
 static PyObject *__pyx_pf_6exogen_7_native_8_Sampled___reduce_cython__(CYTHON_UNUSED struct __pyx_obj_6exogen_7_native__Sampled *__pyx_v_self); /* proto */
 static PyObject *__pyx_pf_6exogen_7_native_8_Sampled_2__setstate_cython__(CYTHON_UNUSED struct __pyx_obj_6exogen_7_native__Sampled *__pyx_v_self, CYTHON_UNUSED PyObject *__pyx_v___pyx_state); /* proto */
+static int __pyx_pf_6exogen_7_native_10Controller___cinit__(struct __pyx_obj_6exogen_7_native_Controller *__pyx_v_self, int __pyx_v_model, int __pyx_v_single, int __pyx_v_joints, __Pyx_memviewslice __pyx_v_values, int __pyx_v_config, int __pyx_v_method, int __pyx_v_observer, __Pyx_memviewslice __pyx_v_q0); /* proto */
+static void __pyx_pf_6exogen_7_native_10Controller_2__dealloc__(struct __pyx_obj_6exogen_7_native_Controller *__pyx_v_self); /* proto */
+static PyObject *__pyx_pf_6exogen_7_native_10Controller_4step(struct __pyx_obj_6exogen_7_native_Controller *__pyx_v_self, __Pyx_memviewslice __pyx_v_q, PyObject *__pyx_v_w, __Pyx_memviewslice __pyx_v_qd, __Pyx_memviewslice __pyx_v_qdd, __Pyx_memviewslice __pyx_v_qddd); /* proto */
+static PyObject *__pyx_pf_6exogen_7_native_10Controller_6reset(struct __pyx_obj_6exogen_7_native_Controller *__pyx_v_self, __Pyx_memviewslice __pyx_v_q); /* proto */
+static PyObject *__pyx_pf_6exogen_7_native_10Controller_8set_observer(struct __pyx_obj_6exogen_7_native_Controller *__pyx_v_self, __Pyx_memviewslice __pyx_v_s); /* proto */
+static PyObject *__pyx_pf_6exogen_7_native_10Controller_10log(struct __pyx_obj_6exogen_7_native_Controller *__pyx_v_self); /* proto */
+static PyObject *__pyx_pf_6exogen_7_native_10Controller_12sampler(struct __pyx_obj_6exogen_7_native_Controller *__pyx_v_self, long __pyx_v_n_sub, __Pyx_memviewslice __pyx_v_noise, double __pyx_v_quantum, __Pyx_memviewslice __pyx_v_amp, __Pyx_memviewslice __pyx_v_freq, __Pyx_memviewslice __pyx_v_offset); /* proto */
+static PyObject *__pyx_pf_6exogen_7_native_10Controller_6joints___get__(struct __pyx_obj_6exogen_7_native_Controller *__pyx_v_self); /* proto */
+static PyObject *__pyx_pf_6exogen_7_native_10Controller_5n_log___get__(struct __pyx_obj_6exogen_7_native_Controller *__pyx_v_self); /* proto */
+static PyObject *__pyx_pf_6exogen_7_native_10Controller_6status___get__(struct __pyx_obj_6exogen_7_native_Controller *__pyx_v_self); /* proto */
+static PyObject *__pyx_pf_6exogen_7_native_10Controller_14__reduce_cython__(CYTHON_UNUSED struct __pyx_obj_6exogen_7_native_Controller *__pyx_v_self); /* proto */
+static PyObject *__pyx_pf_6exogen_7_native_10Controller_16__setstate_cython__(CYTHON_UNUSED struct __pyx_obj_6exogen_7_native_Controller *__pyx_v_self, CYTHON_UNUSED PyObject *__pyx_v___pyx_state); /* proto */
 static PyObject *__pyx_pf_6exogen_7_native_indices(CYTHON_UNUSED PyObject *__pyx_self, __Pyx_memviewslice __pyx_v_t, __Pyx_memviewslice __pyx_v_e); /* proto */
 static PyObject *__pyx_pf_6exogen_7_native_2block(CYTHON_UNUSED PyObject *__pyx_self, int __pyx_v_model, int __pyx_v_index, __Pyx_memviewslice __pyx_v_inp, PyObject *__pyx_v_raw, int __pyx_v_n_out); /* proto */
 static PyObject *__pyx_pf_6exogen_7_native_4closed_loop(CYTHON_UNUSED PyObject *__pyx_self, int __pyx_v_model, int __pyx_v_index, double __pyx_v_t, __Pyx_memviewslice __pyx_v_state, PyObject *__pyx_v_raw, int __pyx_v_dist_on, int __pyx_v_n_out, PyObject *__pyx_v_qdel); /* proto */
@@ -3773,6 +3881,29 @@ static PyObject *__pyx_tp_new_6exogen_7_native__Sampled(PyTypeObject *t, PyObjec
 #endif
 #if CYTHON_VECTORCALL_TPNEW
 static PyObject *__pyx_tp_vectorcall_6exogen_7_native__Sampled(PyObject *t, PyObject *const *args, size_t nargsf, PyObject *kwnames); /*proto*/
+#endif
+static PyObject *__pyx_tp_new__initialisation_6exogen_7_native_Controller(PyObject *o, 
+#if CYTHON_VECTORCALL_TPNEW
+    PyObject *const *args, Py_ssize_t nargs, PyObject *kwnames
+#else
+    PyObject *a, PyObject *k
+#endif
+); /*proto*/
+static PyObject *__pyx_tp_new_vectorcall_6exogen_7_native_Controller(PyTypeObject *t, 
+#if CYTHON_VECTORCALL_TPNEW
+    PyObject *const *args, Py_ssize_t nargs, PyObject *kwnames
+#else
+    PyObject *a, PyObject *k
+#endif
+); /*proto*/
+#if CYTHON_VECTORCALL_TPNEW
+static PyObject *__pyx_tp_new_6exogen_7_native_Controller(PyTypeObject *t, PyObject *a, PyObject *k); /*proto*/
+#endif
+#if !CYTHON_VECTORCALL_TPNEW
+#define __pyx_tp_new_6exogen_7_native_Controller __pyx_tp_new_vectorcall_6exogen_7_native_Controller
+#endif
+#if CYTHON_VECTORCALL_TPNEW
+static PyObject *__pyx_tp_vectorcall_6exogen_7_native_Controller(PyObject *t, PyObject *const *args, size_t nargsf, PyObject *kwnames); /*proto*/
 #endif
 static PyObject *__pyx_tp_new__initialisation_6exogen_7_native__Delay(PyObject *o, 
 #if CYTHON_VECTORCALL_TPNEW
@@ -3942,6 +4073,7 @@ namespace {
     PyObject *__pyx_empty_bytes;
     PyObject *__pyx_empty_unicode;
     PyObject *__pyx_type_6exogen_7_native__Sampled;
+    PyObject *__pyx_type_6exogen_7_native_Controller;
     PyObject *__pyx_type_6exogen_7_native__Delay;
     PyObject *__pyx_type_6exogen_7_native_Stepper;
     PyObject *__pyx_type___pyx_array;
@@ -3949,6 +4081,7 @@ namespace {
     PyObject *__pyx_type___pyx_memoryview;
     PyObject *__pyx_type___pyx_memoryviewslice;
     PyTypeObject *__pyx_ptype_6exogen_7_native__Sampled;
+    PyTypeObject *__pyx_ptype_6exogen_7_native_Controller;
     PyTypeObject *__pyx_ptype_6exogen_7_native__Delay;
     PyTypeObject *__pyx_ptype_6exogen_7_native_Stepper;
     PyTypeObject *__pyx_array_type;
@@ -3960,8 +4093,8 @@ namespace {
     __Pyx_CachedCFunction __pyx_umethod_PyDict_Type_values;
     PyObject *__pyx_slice[1];
     PyObject *__pyx_tuple[5];
-    PyObject *__pyx_codeobj_tab[13];
-    PyObject *__pyx_string_tab[233];
+    PyObject *__pyx_codeobj_tab[20];
+    PyObject *__pyx_string_tab[274];
     PyObject *__pyx_number_tab[4];
 /* #### Code section: module_state_contents ### */
 /* PyFrozenDict.module_state_decls */
@@ -4014,236 +4147,277 @@ static __pyx_mstatetype * const __pyx_mstate_global = &__pyx_mstate_global_stati
 #define __pyx_kp_u_at_0x __pyx_string_tab[0]
 #define __pyx_kp_u_bytes_got __pyx_string_tab[1]
 #define __pyx_kp_u_has_no_closed_loop __pyx_string_tab[2]
-#define __pyx_kp_u_has_no_model_kernel __pyx_string_tab[3]
-#define __pyx_kp_u_joints_2 __pyx_string_tab[4]
-#define __pyx_kp_u_joints __pyx_string_tab[5]
-#define __pyx_kp_u_object __pyx_string_tab[6]
-#define __pyx_kp_u_states_at_most __pyx_string_tab[7]
-#define __pyx_kp_u_x_2 __pyx_string_tab[8]
-#define __pyx_kp_u__9 __pyx_string_tab[9]
-#define __pyx_kp_u_tree_fragment __pyx_string_tab[10]
-#define __pyx_kp_u__11 __pyx_string_tab[11]
-#define __pyx_kp_u__10 __pyx_string_tab[12]
-#define __pyx_kp_u_e_has __pyx_string_tab[13]
-#define __pyx_kp_u__3 __pyx_string_tab[14]
-#define __pyx_kp_u__2 __pyx_string_tab[15]
-#define __pyx_kp_u_expected __pyx_string_tab[16]
-#define __pyx_kp_u_MemoryView_of __pyx_string_tab[17]
-#define __pyx_kp_u_contiguous_and_direct __pyx_string_tab[18]
-#define __pyx_kp_u_contiguous_and_indirect __pyx_string_tab[19]
-#define __pyx_kp_u_strided_and_direct_or_indirect __pyx_string_tab[20]
-#define __pyx_kp_u_strided_and_direct __pyx_string_tab[21]
-#define __pyx_kp_u_strided_and_indirect __pyx_string_tab[22]
-#define __pyx_kp_u__4 __pyx_string_tab[23]
-#define __pyx_kp_u_ __pyx_string_tab[24]
-#define __pyx_kp_u_Cannot_assign_to_read_only_memor __pyx_string_tab[25]
-#define __pyx_kp_u_Invalid_mode_expected_c_or_fortr __pyx_string_tab[26]
-#define __pyx_kp_u_Invalid_shape_in_axis __pyx_string_tab[27]
-#define __pyx_kp_u_Note_that_Cython_is_deliberately __pyx_string_tab[28]
-#define __pyx_kp_u_add_note __pyx_string_tab[29]
-#define __pyx_kp_u_batch_buffers_disagree_with_the __pyx_string_tab[30]
-#define __pyx_kp_u_collections_abc __pyx_string_tab[31]
-#define __pyx_kp_u_disable __pyx_string_tab[32]
-#define __pyx_kp_u_enable __pyx_string_tab[33]
-#define __pyx_kp_u_exact_delays_r_needs_2_entries_p __pyx_string_tab[34]
-#define __pyx_kp_u_gc __pyx_string_tab[35]
-#define __pyx_kp_u_indices_need_matching_samples_t __pyx_string_tab[36]
-#define __pyx_kp_u_isenabled __pyx_string_tab[37]
-#define __pyx_kp_u_model_2 __pyx_string_tab[38]
-#define __pyx_kp_u_n_steps_and_decimate_must_be_1 __pyx_string_tab[39]
-#define __pyx_kp_u_no_default___reduce___due_to_non __pyx_string_tab[40]
-#define __pyx_kp_u_parameter_records_of_model __pyx_string_tab[41]
-#define __pyx_kp_u_self_s_cannot_be_converted_to_a __pyx_string_tab[42]
-#define __pyx_kp_u_src_exogen__native_pyx __pyx_string_tab[43]
-#define __pyx_kp_u_steps_must_be_0_got __pyx_string_tab[44]
-#define __pyx_kp_u_trajectory_buffer_has_the_wrong __pyx_string_tab[45]
-#define __pyx_kp_u_unable_to_allocate_array_data __pyx_string_tab[46]
-#define __pyx_kp_u_unable_to_allocate_shape_and_str __pyx_string_tab[47]
-#define __pyx_n_u_ASCII __pyx_string_tab[48]
-#define __pyx_n_u_Ellipsis __pyx_string_tab[49]
-#define __pyx_n_u_J __pyx_string_tab[50]
-#define __pyx_n_u_N __pyx_string_tab[51]
-#define __pyx_n_u_N_MODELS __pyx_string_tab[52]
-#define __pyx_n_u_Sequence __pyx_string_tab[53]
-#define __pyx_n_u_Stepper __pyx_string_tab[54]
-#define __pyx_n_u_Stepper___reduce_cython __pyx_string_tab[55]
-#define __pyx_n_u_Stepper___setstate_cython __pyx_string_tab[56]
-#define __pyx_n_u_Stepper_advance __pyx_string_tab[57]
-#define __pyx_n_u_Stepper_outputs __pyx_string_tab[58]
-#define __pyx_n_u_View_MemoryView __pyx_string_tab[59]
-#define __pyx_n_u_Delay __pyx_string_tab[60]
-#define __pyx_n_u_Delay___reduce_cython __pyx_string_tab[61]
-#define __pyx_n_u_Delay___setstate_cython __pyx_string_tab[62]
-#define __pyx_n_u_Sampled __pyx_string_tab[63]
-#define __pyx_n_u_Sampled___reduce_cython __pyx_string_tab[64]
-#define __pyx_n_u_Sampled___setstate_cython __pyx_string_tab[65]
-#define __pyx_n_u_Pyx_PyDict_NextRef __pyx_string_tab[66]
-#define __pyx_n_u_annotate __pyx_string_tab[67]
-#define __pyx_n_u_class __pyx_string_tab[68]
-#define __pyx_n_u_class_getitem __pyx_string_tab[69]
-#define __pyx_n_u_dict __pyx_string_tab[70]
-#define __pyx_n_u_func __pyx_string_tab[71]
-#define __pyx_n_u_getstate __pyx_string_tab[72]
-#define __pyx_n_u_import __pyx_string_tab[73]
-#define __pyx_n_u_main __pyx_string_tab[74]
-#define __pyx_n_u_module __pyx_string_tab[75]
-#define __pyx_n_u_name_2 __pyx_string_tab[76]
-#define __pyx_n_u_new __pyx_string_tab[77]
-#define __pyx_n_u_pyx_checksum __pyx_string_tab[78]
-#define __pyx_n_u_pyx_state __pyx_string_tab[79]
-#define __pyx_n_u_pyx_type __pyx_string_tab[80]
-#define __pyx_n_u_pyx_unpickle_Enum __pyx_string_tab[81]
-#define __pyx_n_u_pyx_vtable __pyx_string_tab[82]
-#define __pyx_n_u_qualname __pyx_string_tab[83]
-#define __pyx_n_u_reduce __pyx_string_tab[84]
-#define __pyx_n_u_reduce_cython __pyx_string_tab[85]
-#define __pyx_n_u_reduce_ex __pyx_string_tab[86]
-#define __pyx_n_u_set_name __pyx_string_tab[87]
-#define __pyx_n_u_setstate __pyx_string_tab[88]
-#define __pyx_n_u_setstate_cython __pyx_string_tab[89]
-#define __pyx_n_u_test __pyx_string_tab[90]
-#define __pyx_n_u_is_coroutine __pyx_string_tab[91]
-#define __pyx_n_u_abc __pyx_string_tab[92]
-#define __pyx_n_u_advance __pyx_string_tab[93]
-#define __pyx_n_u_allocate_buffer __pyx_string_tab[94]
-#define __pyx_n_u_array __pyx_string_tab[95]
-#define __pyx_n_u_asarray __pyx_string_tab[96]
-#define __pyx_n_u_asyncio_coroutines __pyx_string_tab[97]
-#define __pyx_n_u_bad __pyx_string_tab[98]
-#define __pyx_n_u_base __pyx_string_tab[99]
-#define __pyx_n_u_block __pyx_string_tab[100]
-#define __pyx_n_u_c __pyx_string_tab[101]
-#define __pyx_n_u_cline_in_traceback __pyx_string_tab[102]
-#define __pyx_n_u_closed_loop __pyx_string_tab[103]
-#define __pyx_n_u_copy __pyx_string_tab[104]
-#define __pyx_n_u_count __pyx_string_tab[105]
-#define __pyx_n_u_d __pyx_string_tab[106]
-#define __pyx_n_u_decimate __pyx_string_tab[107]
-#define __pyx_n_u_delay __pyx_string_tab[108]
-#define __pyx_n_u_dist_on __pyx_string_tab[109]
-#define __pyx_n_u_dp __pyx_string_tab[110]
-#define __pyx_n_u_dtype __pyx_string_tab[111]
-#define __pyx_n_u_dtype_is_object __pyx_string_tab[112]
-#define __pyx_n_u_dv __pyx_string_tab[113]
-#define __pyx_n_u_dx __pyx_string_tab[114]
-#define __pyx_n_u_e __pyx_string_tab[115]
-#define __pyx_n_u_empty __pyx_string_tab[116]
-#define __pyx_n_u_encode __pyx_string_tab[117]
-#define __pyx_n_u_end __pyx_string_tab[118]
-#define __pyx_n_u_enumerate __pyx_string_tab[119]
-#define __pyx_n_u_error __pyx_string_tab[120]
-#define __pyx_n_u_exogen__native __pyx_string_tab[121]
-#define __pyx_n_u_extended __pyx_string_tab[122]
-#define __pyx_n_u_f __pyx_string_tab[123]
-#define __pyx_n_u_f_ext __pyx_string_tab[124]
-#define __pyx_n_u_f_ideal __pyx_string_tab[125]
-#define __pyx_n_u_flags __pyx_string_tab[126]
-#define __pyx_n_u_format __pyx_string_tab[127]
-#define __pyx_n_u_fortran __pyx_string_tab[128]
-#define __pyx_n_u_frombuffer __pyx_string_tab[129]
-#define __pyx_n_u_h __pyx_string_tab[130]
-#define __pyx_n_u_i __pyx_string_tab[131]
-#define __pyx_n_u_id __pyx_string_tab[132]
-#define __pyx_n_u_ideal __pyx_string_tab[133]
-#define __pyx_n_u_index __pyx_string_tab[134]
-#define __pyx_n_u_indices __pyx_string_tab[135]
-#define __pyx_n_u_inp __pyx_string_tab[136]
-#define __pyx_n_u_items __pyx_string_tab[137]
-#define __pyx_n_u_itemsize __pyx_string_tab[138]
-#define __pyx_n_u_join __pyx_string_tab[139]
-#define __pyx_n_u_joints_3 __pyx_string_tab[140]
-#define __pyx_n_u_k __pyx_string_tab[141]
-#define __pyx_n_u_k0 __pyx_string_tab[142]
-#define __pyx_n_u_k_on __pyx_string_tab[143]
-#define __pyx_n_u_lg __pyx_string_tab[144]
-#define __pyx_n_u_log __pyx_string_tab[145]
-#define __pyx_n_u_m __pyx_string_tab[146]
-#define __pyx_n_u_max __pyx_string_tab[147]
-#define __pyx_n_u_memview __pyx_string_tab[148]
-#define __pyx_n_u_met __pyx_string_tab[149]
-#define __pyx_n_u_mode __pyx_string_tab[150]
-#define __pyx_n_u_model __pyx_string_tab[151]
-#define __pyx_n_u_mv __pyx_string_tab[152]
-#define __pyx_n_u_n __pyx_string_tab[153]
-#define __pyx_n_u_n_out __pyx_string_tab[154]
-#define __pyx_n_u_n_steps __pyx_string_tab[155]
-#define __pyx_n_u_name __pyx_string_tab[156]
-#define __pyx_n_u_ndim __pyx_string_tab[157]
-#define __pyx_n_u_np __pyx_string_tab[158]
-#define __pyx_n_u_numpy __pyx_string_tab[159]
-#define __pyx_n_u_obj __pyx_string_tab[160]
-#define __pyx_n_u_out __pyx_string_tab[161]
-#define __pyx_n_u_outputs __pyx_string_tab[162]
-#define __pyx_n_u_ov __pyx_string_tab[163]
-#define __pyx_n_u_p __pyx_string_tab[164]
-#define __pyx_n_u_pack __pyx_string_tab[165]
-#define __pyx_n_u_pop __pyx_string_tab[166]
-#define __pyx_n_u_pp __pyx_string_tab[167]
-#define __pyx_n_u_prev __pyx_string_tab[168]
-#define __pyx_n_u_pv __pyx_string_tab[169]
-#define __pyx_n_u_q_index __pyx_string_tab[170]
-#define __pyx_n_u_qd_index __pyx_string_tab[171]
-#define __pyx_n_u_qdel __pyx_string_tab[172]
-#define __pyx_n_u_r __pyx_string_tab[173]
-#define __pyx_n_u_raw __pyx_string_tab[174]
-#define __pyx_n_u_ref __pyx_string_tab[175]
-#define __pyx_n_u_register __pyx_string_tab[176]
-#define __pyx_n_u_result __pyx_string_tab[177]
-#define __pyx_n_u_run __pyx_string_tab[178]
-#define __pyx_n_u_run_batch_chunk __pyx_string_tab[179]
-#define __pyx_n_u_s __pyx_string_tab[180]
-#define __pyx_n_u_sampler __pyx_string_tab[181]
-#define __pyx_n_u_samples __pyx_string_tab[182]
-#define __pyx_n_u_self __pyx_string_tab[183]
-#define __pyx_n_u_setdefault __pyx_string_tab[184]
-#define __pyx_n_u_shape __pyx_string_tab[185]
-#define __pyx_n_u_size __pyx_string_tab[186]
-#define __pyx_n_u_smp __pyx_string_tab[187]
-#define __pyx_n_u_sqrt __pyx_string_tab[188]
-#define __pyx_n_u_st __pyx_string_tab[189]
-#define __pyx_n_u_start __pyx_string_tab[190]
-#define __pyx_n_u_state __pyx_string_tab[191]
-#define __pyx_n_u_states __pyx_string_tab[192]
-#define __pyx_n_u_step __pyx_string_tab[193]
-#define __pyx_n_u_steps __pyx_string_tab[194]
-#define __pyx_n_u_stop __pyx_string_tab[195]
-#define __pyx_n_u_stp __pyx_string_tab[196]
-#define __pyx_n_u_struct __pyx_string_tab[197]
-#define __pyx_n_u_t __pyx_string_tab[198]
-#define __pyx_n_u_t_arr __pyx_string_tab[199]
-#define __pyx_n_u_t_bad __pyx_string_tab[200]
-#define __pyx_n_u_tbuf __pyx_string_tab[201]
-#define __pyx_n_u_tr __pyx_string_tab[202]
-#define __pyx_n_u_traj __pyx_string_tab[203]
-#define __pyx_n_u_trig __pyx_string_tab[204]
-#define __pyx_n_u_tv __pyx_string_tab[205]
-#define __pyx_n_u_uint8 __pyx_string_tab[206]
-#define __pyx_n_u_unpack __pyx_string_tab[207]
-#define __pyx_n_u_update __pyx_string_tab[208]
-#define __pyx_n_u_use_extended __pyx_string_tab[209]
-#define __pyx_n_u_values __pyx_string_tab[210]
-#define __pyx_n_u_work __pyx_string_tab[211]
-#define __pyx_n_u_x __pyx_string_tab[212]
-#define __pyx_n_u_x0 __pyx_string_tab[213]
-#define __pyx_n_u_x_arr __pyx_string_tab[214]
-#define __pyx_n_u_xs __pyx_string_tab[215]
-#define __pyx_n_u_ys __pyx_string_tab[216]
-#define __pyx_n_u_zero __pyx_string_tab[217]
-#define __pyx_n_u_zeros __pyx_string_tab[218]
-#define __pyx_kp_b__6 __pyx_string_tab[219]
-#define __pyx_kp_b__7 __pyx_string_tab[220]
-#define __pyx_n_b_O __pyx_string_tab[221]
-#define __pyx_kp_b_T __pyx_string_tab[222]
-#define __pyx_kp_b__5 __pyx_string_tab[223]
-#define __pyx_kp_b__8 __pyx_string_tab[224]
-#define __pyx_kp_b_iso88591_Q __pyx_string_tab[225]
-#define __pyx_kp_b_iso88591_a_xr_3ir_j_1AS_wgQgV2V1D_xsRS_v __pyx_string_tab[226]
-#define __pyx_kp_b_iso88591_m1G1_r_A_j_Qa_RvQa_1_3at3as_1_1 __pyx_string_tab[227]
-#define __pyx_kp_b_iso88591_q_q_q_as_Rs_Cr_Bc_j_TUUZZ_2T_6 __pyx_string_tab[228]
-#define __pyx_kp_b_iso88591_q_aq_7_7_q_gV1A_uCvQc_Bd_V1Cs_B __pyx_string_tab[229]
-#define __pyx_kp_b_iso88591_A_6_1_A_7q_t_S_Q_q_T_T_T_d_F_PTT __pyx_string_tab[230]
-#define __pyx_kp_b_iso88591_A_1D_D_D_D_t1_r_q_Ry_F_D __pyx_string_tab[231]
-#define __pyx_kp_b_iso88591_a_r_A_j_AQ_1G1_A_uG1_A_Qaq_b_au __pyx_string_tab[232]
+#define __pyx_kp_u_has_no_controller_of __pyx_string_tab[3]
+#define __pyx_kp_u_has_no_model_kernel __pyx_string_tab[4]
+#define __pyx_kp_u_joints_2 __pyx_string_tab[5]
+#define __pyx_kp_u_joints_3 __pyx_string_tab[6]
+#define __pyx_kp_u_noise_rows_the_run_takes __pyx_string_tab[7]
+#define __pyx_kp_u_noise_rows_the_run_takes_more __pyx_string_tab[8]
+#define __pyx_kp_u_object __pyx_string_tab[9]
+#define __pyx_kp_u_states_at_most __pyx_string_tab[10]
+#define __pyx_kp_u_x_2 __pyx_string_tab[11]
+#define __pyx_kp_u__9 __pyx_string_tab[12]
+#define __pyx_kp_u_tree_fragment __pyx_string_tab[13]
+#define __pyx_kp_u__11 __pyx_string_tab[14]
+#define __pyx_kp_u__10 __pyx_string_tab[15]
+#define __pyx_kp_u_e_has __pyx_string_tab[16]
+#define __pyx_kp_u__3 __pyx_string_tab[17]
+#define __pyx_kp_u__2 __pyx_string_tab[18]
+#define __pyx_kp_u_expected __pyx_string_tab[19]
+#define __pyx_kp_u_MemoryView_of __pyx_string_tab[20]
+#define __pyx_kp_u_contiguous_and_direct __pyx_string_tab[21]
+#define __pyx_kp_u_contiguous_and_indirect __pyx_string_tab[22]
+#define __pyx_kp_u_strided_and_direct_or_indirect __pyx_string_tab[23]
+#define __pyx_kp_u_strided_and_direct __pyx_string_tab[24]
+#define __pyx_kp_u_strided_and_indirect __pyx_string_tab[25]
+#define __pyx_kp_u__4 __pyx_string_tab[26]
+#define __pyx_kp_u_ __pyx_string_tab[27]
+#define __pyx_kp_u_Cannot_assign_to_read_only_memor __pyx_string_tab[28]
+#define __pyx_kp_u_Invalid_mode_expected_c_or_fortr __pyx_string_tab[29]
+#define __pyx_kp_u_Invalid_shape_in_axis __pyx_string_tab[30]
+#define __pyx_kp_u_Note_that_Cython_is_deliberately __pyx_string_tab[31]
+#define __pyx_kp_u_add_note __pyx_string_tab[32]
+#define __pyx_kp_u_batch_buffers_disagree_with_the __pyx_string_tab[33]
+#define __pyx_kp_u_collections_abc __pyx_string_tab[34]
+#define __pyx_kp_u_controller_parameters_Ts_must_be __pyx_string_tab[35]
+#define __pyx_kp_u_disable __pyx_string_tab[36]
+#define __pyx_kp_u_enable __pyx_string_tab[37]
+#define __pyx_kp_u_exact_delays_r_needs_2_entries_p __pyx_string_tab[38]
+#define __pyx_kp_u_gc __pyx_string_tab[39]
+#define __pyx_kp_u_indices_need_matching_samples_t __pyx_string_tab[40]
+#define __pyx_kp_u_isenabled __pyx_string_tab[41]
+#define __pyx_kp_u_model_2 __pyx_string_tab[42]
+#define __pyx_kp_u_n_steps_and_decimate_must_be_1 __pyx_string_tab[43]
+#define __pyx_kp_u_no_default___reduce___due_to_non __pyx_string_tab[44]
+#define __pyx_kp_u_parameter_records_of_model __pyx_string_tab[45]
+#define __pyx_kp_u_sampler_n_sub_1_and_noise_refere __pyx_string_tab[46]
+#define __pyx_kp_u_self_s_cannot_be_converted_to_a __pyx_string_tab[47]
+#define __pyx_kp_u_src_exogen__native_pyx __pyx_string_tab[48]
+#define __pyx_kp_u_src_exogen_native_controller_pxi __pyx_string_tab[49]
+#define __pyx_kp_u_steps_must_be_0_got __pyx_string_tab[50]
+#define __pyx_kp_u_the_sampler_has __pyx_string_tab[51]
+#define __pyx_kp_u_trajectory_buffer_has_the_wrong __pyx_string_tab[52]
+#define __pyx_kp_u_unable_to_allocate_array_data __pyx_string_tab[53]
+#define __pyx_kp_u_unable_to_allocate_shape_and_str __pyx_string_tab[54]
+#define __pyx_n_u_ASCII __pyx_string_tab[55]
+#define __pyx_n_u_Controller __pyx_string_tab[56]
+#define __pyx_n_u_Controller___reduce_cython __pyx_string_tab[57]
+#define __pyx_n_u_Controller___setstate_cython __pyx_string_tab[58]
+#define __pyx_n_u_Controller_log __pyx_string_tab[59]
+#define __pyx_n_u_Controller_reset __pyx_string_tab[60]
+#define __pyx_n_u_Controller_sampler __pyx_string_tab[61]
+#define __pyx_n_u_Controller_set_observer __pyx_string_tab[62]
+#define __pyx_n_u_Controller_step __pyx_string_tab[63]
+#define __pyx_n_u_Ellipsis __pyx_string_tab[64]
+#define __pyx_n_u_J __pyx_string_tab[65]
+#define __pyx_n_u_N __pyx_string_tab[66]
+#define __pyx_n_u_N_MODELS __pyx_string_tab[67]
+#define __pyx_n_u_Sequence __pyx_string_tab[68]
+#define __pyx_n_u_Stepper __pyx_string_tab[69]
+#define __pyx_n_u_Stepper___reduce_cython __pyx_string_tab[70]
+#define __pyx_n_u_Stepper___setstate_cython __pyx_string_tab[71]
+#define __pyx_n_u_Stepper_advance __pyx_string_tab[72]
+#define __pyx_n_u_Stepper_outputs __pyx_string_tab[73]
+#define __pyx_n_u_View_MemoryView __pyx_string_tab[74]
+#define __pyx_n_u_Delay __pyx_string_tab[75]
+#define __pyx_n_u_Delay___reduce_cython __pyx_string_tab[76]
+#define __pyx_n_u_Delay___setstate_cython __pyx_string_tab[77]
+#define __pyx_n_u_Sampled __pyx_string_tab[78]
+#define __pyx_n_u_Sampled___reduce_cython __pyx_string_tab[79]
+#define __pyx_n_u_Sampled___setstate_cython __pyx_string_tab[80]
+#define __pyx_n_u_Pyx_PyDict_NextRef __pyx_string_tab[81]
+#define __pyx_n_u_annotate __pyx_string_tab[82]
+#define __pyx_n_u_class __pyx_string_tab[83]
+#define __pyx_n_u_class_getitem __pyx_string_tab[84]
+#define __pyx_n_u_dict __pyx_string_tab[85]
+#define __pyx_n_u_func __pyx_string_tab[86]
+#define __pyx_n_u_getstate __pyx_string_tab[87]
+#define __pyx_n_u_import __pyx_string_tab[88]
+#define __pyx_n_u_main __pyx_string_tab[89]
+#define __pyx_n_u_module __pyx_string_tab[90]
+#define __pyx_n_u_name_2 __pyx_string_tab[91]
+#define __pyx_n_u_new __pyx_string_tab[92]
+#define __pyx_n_u_pyx_checksum __pyx_string_tab[93]
+#define __pyx_n_u_pyx_state __pyx_string_tab[94]
+#define __pyx_n_u_pyx_type __pyx_string_tab[95]
+#define __pyx_n_u_pyx_unpickle_Enum __pyx_string_tab[96]
+#define __pyx_n_u_pyx_vtable __pyx_string_tab[97]
+#define __pyx_n_u_qualname __pyx_string_tab[98]
+#define __pyx_n_u_reduce __pyx_string_tab[99]
+#define __pyx_n_u_reduce_cython __pyx_string_tab[100]
+#define __pyx_n_u_reduce_ex __pyx_string_tab[101]
+#define __pyx_n_u_set_name __pyx_string_tab[102]
+#define __pyx_n_u_setstate __pyx_string_tab[103]
+#define __pyx_n_u_setstate_cython __pyx_string_tab[104]
+#define __pyx_n_u_test __pyx_string_tab[105]
+#define __pyx_n_u_is_coroutine __pyx_string_tab[106]
+#define __pyx_n_u_abc __pyx_string_tab[107]
+#define __pyx_n_u_advance __pyx_string_tab[108]
+#define __pyx_n_u_allocate_buffer __pyx_string_tab[109]
+#define __pyx_n_u_amp __pyx_string_tab[110]
+#define __pyx_n_u_array __pyx_string_tab[111]
+#define __pyx_n_u_asarray __pyx_string_tab[112]
+#define __pyx_n_u_asyncio_coroutines __pyx_string_tab[113]
+#define __pyx_n_u_bad __pyx_string_tab[114]
+#define __pyx_n_u_base __pyx_string_tab[115]
+#define __pyx_n_u_block __pyx_string_tab[116]
+#define __pyx_n_u_c __pyx_string_tab[117]
+#define __pyx_n_u_cline_in_traceback __pyx_string_tab[118]
+#define __pyx_n_u_closed_loop __pyx_string_tab[119]
+#define __pyx_n_u_config __pyx_string_tab[120]
+#define __pyx_n_u_copy __pyx_string_tab[121]
+#define __pyx_n_u_count __pyx_string_tab[122]
+#define __pyx_n_u_d __pyx_string_tab[123]
+#define __pyx_n_u_decimate __pyx_string_tab[124]
+#define __pyx_n_u_delay __pyx_string_tab[125]
+#define __pyx_n_u_dist_on __pyx_string_tab[126]
+#define __pyx_n_u_dp __pyx_string_tab[127]
+#define __pyx_n_u_dtype __pyx_string_tab[128]
+#define __pyx_n_u_dtype_is_object __pyx_string_tab[129]
+#define __pyx_n_u_dv __pyx_string_tab[130]
+#define __pyx_n_u_dx __pyx_string_tab[131]
+#define __pyx_n_u_e __pyx_string_tab[132]
+#define __pyx_n_u_empty __pyx_string_tab[133]
+#define __pyx_n_u_encode __pyx_string_tab[134]
+#define __pyx_n_u_end __pyx_string_tab[135]
+#define __pyx_n_u_enumerate __pyx_string_tab[136]
+#define __pyx_n_u_error __pyx_string_tab[137]
+#define __pyx_n_u_exogen__native __pyx_string_tab[138]
+#define __pyx_n_u_extended __pyx_string_tab[139]
+#define __pyx_n_u_f __pyx_string_tab[140]
+#define __pyx_n_u_f_ext __pyx_string_tab[141]
+#define __pyx_n_u_f_ideal __pyx_string_tab[142]
+#define __pyx_n_u_flags __pyx_string_tab[143]
+#define __pyx_n_u_format __pyx_string_tab[144]
+#define __pyx_n_u_fortran __pyx_string_tab[145]
+#define __pyx_n_u_freq __pyx_string_tab[146]
+#define __pyx_n_u_frombuffer __pyx_string_tab[147]
+#define __pyx_n_u_h __pyx_string_tab[148]
+#define __pyx_n_u_i __pyx_string_tab[149]
+#define __pyx_n_u_id __pyx_string_tab[150]
+#define __pyx_n_u_ideal __pyx_string_tab[151]
+#define __pyx_n_u_index __pyx_string_tab[152]
+#define __pyx_n_u_indices __pyx_string_tab[153]
+#define __pyx_n_u_inp __pyx_string_tab[154]
+#define __pyx_n_u_items __pyx_string_tab[155]
+#define __pyx_n_u_itemsize __pyx_string_tab[156]
+#define __pyx_n_u_join __pyx_string_tab[157]
+#define __pyx_n_u_joints __pyx_string_tab[158]
+#define __pyx_n_u_k __pyx_string_tab[159]
+#define __pyx_n_u_k0 __pyx_string_tab[160]
+#define __pyx_n_u_k_on __pyx_string_tab[161]
+#define __pyx_n_u_lg __pyx_string_tab[162]
+#define __pyx_n_u_log __pyx_string_tab[163]
+#define __pyx_n_u_m __pyx_string_tab[164]
+#define __pyx_n_u_max __pyx_string_tab[165]
+#define __pyx_n_u_memview __pyx_string_tab[166]
+#define __pyx_n_u_met __pyx_string_tab[167]
+#define __pyx_n_u_method __pyx_string_tab[168]
+#define __pyx_n_u_mode __pyx_string_tab[169]
+#define __pyx_n_u_model __pyx_string_tab[170]
+#define __pyx_n_u_mv __pyx_string_tab[171]
+#define __pyx_n_u_n __pyx_string_tab[172]
+#define __pyx_n_u_n_out __pyx_string_tab[173]
+#define __pyx_n_u_n_steps __pyx_string_tab[174]
+#define __pyx_n_u_n_sub __pyx_string_tab[175]
+#define __pyx_n_u_name __pyx_string_tab[176]
+#define __pyx_n_u_ndim __pyx_string_tab[177]
+#define __pyx_n_u_noise __pyx_string_tab[178]
+#define __pyx_n_u_np __pyx_string_tab[179]
+#define __pyx_n_u_numpy __pyx_string_tab[180]
+#define __pyx_n_u_obj __pyx_string_tab[181]
+#define __pyx_n_u_observer __pyx_string_tab[182]
+#define __pyx_n_u_offset __pyx_string_tab[183]
+#define __pyx_n_u_out __pyx_string_tab[184]
+#define __pyx_n_u_outputs __pyx_string_tab[185]
+#define __pyx_n_u_ov __pyx_string_tab[186]
+#define __pyx_n_u_p __pyx_string_tab[187]
+#define __pyx_n_u_pack __pyx_string_tab[188]
+#define __pyx_n_u_pop __pyx_string_tab[189]
+#define __pyx_n_u_pp __pyx_string_tab[190]
+#define __pyx_n_u_prev __pyx_string_tab[191]
+#define __pyx_n_u_pv __pyx_string_tab[192]
+#define __pyx_n_u_q __pyx_string_tab[193]
+#define __pyx_n_u_q0 __pyx_string_tab[194]
+#define __pyx_n_u_q_index __pyx_string_tab[195]
+#define __pyx_n_u_qd __pyx_string_tab[196]
+#define __pyx_n_u_qd_index __pyx_string_tab[197]
+#define __pyx_n_u_qdd __pyx_string_tab[198]
+#define __pyx_n_u_qddd __pyx_string_tab[199]
+#define __pyx_n_u_qdel __pyx_string_tab[200]
+#define __pyx_n_u_quantum __pyx_string_tab[201]
+#define __pyx_n_u_r __pyx_string_tab[202]
+#define __pyx_n_u_raw __pyx_string_tab[203]
+#define __pyx_n_u_ref __pyx_string_tab[204]
+#define __pyx_n_u_register __pyx_string_tab[205]
+#define __pyx_n_u_reset __pyx_string_tab[206]
+#define __pyx_n_u_result __pyx_string_tab[207]
+#define __pyx_n_u_run __pyx_string_tab[208]
+#define __pyx_n_u_run_batch_chunk __pyx_string_tab[209]
+#define __pyx_n_u_s __pyx_string_tab[210]
+#define __pyx_n_u_sampler __pyx_string_tab[211]
+#define __pyx_n_u_samples __pyx_string_tab[212]
+#define __pyx_n_u_self __pyx_string_tab[213]
+#define __pyx_n_u_set_observer __pyx_string_tab[214]
+#define __pyx_n_u_setdefault __pyx_string_tab[215]
+#define __pyx_n_u_shape __pyx_string_tab[216]
+#define __pyx_n_u_single __pyx_string_tab[217]
+#define __pyx_n_u_size __pyx_string_tab[218]
+#define __pyx_n_u_smp __pyx_string_tab[219]
+#define __pyx_n_u_sqrt __pyx_string_tab[220]
+#define __pyx_n_u_st __pyx_string_tab[221]
+#define __pyx_n_u_start __pyx_string_tab[222]
+#define __pyx_n_u_state __pyx_string_tab[223]
+#define __pyx_n_u_states __pyx_string_tab[224]
+#define __pyx_n_u_step __pyx_string_tab[225]
+#define __pyx_n_u_steps __pyx_string_tab[226]
+#define __pyx_n_u_stop __pyx_string_tab[227]
+#define __pyx_n_u_stp __pyx_string_tab[228]
+#define __pyx_n_u_struct __pyx_string_tab[229]
+#define __pyx_n_u_t __pyx_string_tab[230]
+#define __pyx_n_u_t_arr __pyx_string_tab[231]
+#define __pyx_n_u_t_bad __pyx_string_tab[232]
+#define __pyx_n_u_tau __pyx_string_tab[233]
+#define __pyx_n_u_tbuf __pyx_string_tab[234]
+#define __pyx_n_u_tr __pyx_string_tab[235]
+#define __pyx_n_u_traj __pyx_string_tab[236]
+#define __pyx_n_u_trig __pyx_string_tab[237]
+#define __pyx_n_u_tv __pyx_string_tab[238]
+#define __pyx_n_u_uint8 __pyx_string_tab[239]
+#define __pyx_n_u_unpack __pyx_string_tab[240]
+#define __pyx_n_u_update __pyx_string_tab[241]
+#define __pyx_n_u_use_extended __pyx_string_tab[242]
+#define __pyx_n_u_values __pyx_string_tab[243]
+#define __pyx_n_u_w __pyx_string_tab[244]
+#define __pyx_n_u_work __pyx_string_tab[245]
+#define __pyx_n_u_wp __pyx_string_tab[246]
+#define __pyx_n_u_wv __pyx_string_tab[247]
+#define __pyx_n_u_x __pyx_string_tab[248]
+#define __pyx_n_u_x0 __pyx_string_tab[249]
+#define __pyx_n_u_x_arr __pyx_string_tab[250]
+#define __pyx_n_u_xs __pyx_string_tab[251]
+#define __pyx_n_u_ys __pyx_string_tab[252]
+#define __pyx_n_u_zero __pyx_string_tab[253]
+#define __pyx_n_u_zeros __pyx_string_tab[254]
+#define __pyx_kp_b__6 __pyx_string_tab[255]
+#define __pyx_kp_b__7 __pyx_string_tab[256]
+#define __pyx_n_b_O __pyx_string_tab[257]
+#define __pyx_kp_b_T __pyx_string_tab[258]
+#define __pyx_kp_b__5 __pyx_string_tab[259]
+#define __pyx_kp_b__8 __pyx_string_tab[260]
+#define __pyx_kp_b_iso88591_Q __pyx_string_tab[261]
+#define __pyx_kp_b_iso88591_a_xr_3ir_j_1AS_wgQgV2V1D_xsRS_v __pyx_string_tab[262]
+#define __pyx_kp_b_iso88591_m1G1_r_A_j_Qa_RvQa_1_3at3as_1_1 __pyx_string_tab[263]
+#define __pyx_kp_b_iso88591_q_q_q_as_Rs_Cr_Bc_j_TUUZZ_2T_6 __pyx_string_tab[264]
+#define __pyx_kp_b_iso88591_q_aq_7_7_q_gV1A_uCvQc_Bd_V1Cs_B __pyx_string_tab[265]
+#define __pyx_kp_b_iso88591_A_6_1_A_7q_t_S_Q_q_T_T_T_d_F_PTT __pyx_string_tab[266]
+#define __pyx_kp_b_iso88591_A_E_d_1AQ __pyx_string_tab[267]
+#define __pyx_kp_b_iso88591_A_G1D_D_AQaq __pyx_string_tab[268]
+#define __pyx_kp_b_iso88591_A_b_at1_a_E_d_2Qa_q __pyx_string_tab[269]
+#define __pyx_kp_b_iso88591_A_1D_D_D_D_t1_r_q_Ry_F_D __pyx_string_tab[270]
+#define __pyx_kp_b_iso88591_A_T_6_2S_V1Cs_Cs_Cr_D_asRUUWWZZ __pyx_string_tab[271]
+#define __pyx_kp_b_iso88591_A_2WA_AQ_b_at1_a_Jd_T_T_1D_ARq_A __pyx_string_tab[272]
+#define __pyx_kp_b_iso88591_a_r_A_j_AQ_1G1_A_uG1_A_Qaq_b_au __pyx_string_tab[273]
 #define __pyx_int_0 __pyx_number_tab[0]
 #define __pyx_int_neg_1 __pyx_number_tab[1]
 #define __pyx_int_2 __pyx_number_tab[2]
@@ -4264,6 +4438,8 @@ static CYTHON_SMALL_CODE int __pyx_m_clear(PyObject *m) {
   #endif
   Py_CLEAR(clear_module_state->__pyx_ptype_6exogen_7_native__Sampled);
   Py_CLEAR(clear_module_state->__pyx_type_6exogen_7_native__Sampled);
+  Py_CLEAR(clear_module_state->__pyx_ptype_6exogen_7_native_Controller);
+  Py_CLEAR(clear_module_state->__pyx_type_6exogen_7_native_Controller);
   Py_CLEAR(clear_module_state->__pyx_ptype_6exogen_7_native__Delay);
   Py_CLEAR(clear_module_state->__pyx_type_6exogen_7_native__Delay);
   Py_CLEAR(clear_module_state->__pyx_ptype_6exogen_7_native_Stepper);
@@ -4281,8 +4457,8 @@ static CYTHON_SMALL_CODE int __pyx_m_clear(PyObject *m) {
   Py_CLEAR(clear_module_state->__pyx_umethod_PyDict_Type_values.method);
   for (int i=0; i<1; ++i) { Py_CLEAR(clear_module_state->__pyx_slice[i]); }
   for (int i=0; i<5; ++i) { Py_CLEAR(clear_module_state->__pyx_tuple[i]); }
-  for (int i=0; i<13; ++i) { Py_CLEAR(clear_module_state->__pyx_codeobj_tab[i]); }
-  for (int i=0; i<233; ++i) { Py_CLEAR(clear_module_state->__pyx_string_tab[i]); }
+  for (int i=0; i<20; ++i) { Py_CLEAR(clear_module_state->__pyx_codeobj_tab[i]); }
+  for (int i=0; i<274; ++i) { Py_CLEAR(clear_module_state->__pyx_string_tab[i]); }
   for (int i=0; i<4; ++i) { Py_CLEAR(clear_module_state->__pyx_number_tab[i]); }
 /* #### Code section: module_state_clear_contents ### */
 /* CommonTypesMetaclass.module_state_clear */
@@ -4308,6 +4484,8 @@ static CYTHON_SMALL_CODE int __pyx_m_traverse(PyObject *m, visitproc visit, void
   __Pyx_VISIT_CONST(traverse_module_state->__pyx_empty_unicode);
   Py_VISIT(traverse_module_state->__pyx_ptype_6exogen_7_native__Sampled);
   Py_VISIT(traverse_module_state->__pyx_type_6exogen_7_native__Sampled);
+  Py_VISIT(traverse_module_state->__pyx_ptype_6exogen_7_native_Controller);
+  Py_VISIT(traverse_module_state->__pyx_type_6exogen_7_native_Controller);
   Py_VISIT(traverse_module_state->__pyx_ptype_6exogen_7_native__Delay);
   Py_VISIT(traverse_module_state->__pyx_type_6exogen_7_native__Delay);
   Py_VISIT(traverse_module_state->__pyx_ptype_6exogen_7_native_Stepper);
@@ -4325,8 +4503,8 @@ static CYTHON_SMALL_CODE int __pyx_m_traverse(PyObject *m, visitproc visit, void
   Py_VISIT(traverse_module_state->__pyx_umethod_PyDict_Type_values.method);
   for (int i=0; i<1; ++i) { __Pyx_VISIT_CONST(traverse_module_state->__pyx_slice[i]); }
   for (int i=0; i<5; ++i) { __Pyx_VISIT_CONST(traverse_module_state->__pyx_tuple[i]); }
-  for (int i=0; i<13; ++i) { __Pyx_VISIT_CONST(traverse_module_state->__pyx_codeobj_tab[i]); }
-  for (int i=0; i<233; ++i) { __Pyx_VISIT_CONST(traverse_module_state->__pyx_string_tab[i]); }
+  for (int i=0; i<20; ++i) { __Pyx_VISIT_CONST(traverse_module_state->__pyx_codeobj_tab[i]); }
+  for (int i=0; i<274; ++i) { __Pyx_VISIT_CONST(traverse_module_state->__pyx_string_tab[i]); }
   for (int i=0; i<4; ++i) { __Pyx_VISIT_CONST(traverse_module_state->__pyx_number_tab[i]); }
 /* #### Code section: module_state_traverse_contents ### */
 /* CommonTypesMetaclass.module_state_traverse */
@@ -18904,7 +19082,2845 @@ static PyObject *__pyx_format_from_typeinfo(__Pyx_TypeInfo const *__pyx_v_type) 
   return __pyx_r;
 }
 
-/* "generated/exo_models.pxi":86
+/* "generated/exo_models.pxi":100
+ *         long k
+ * 
+ * cdef int exo2_ctrl_params_d(void *p, const double *values, int config, int method, int observer) noexcept nogil:             # <<<<<<<<<<<<<<
+ *     cdef _exo2_params_view *q = <_exo2_params_view *> p
+ *     cdef int i
+*/
+
+static int __pyx_f_6exogen_7_native_exo2_ctrl_params_d(void *__pyx_v_p, double const *__pyx_v_values, int __pyx_v_config, int __pyx_v_method, int __pyx_v_observer) {
+  exo2_controller_params *__pyx_v_q;
+  int __pyx_v_i;
+  int __pyx_r;
+  int __pyx_t_1;
+  int __pyx_t_2;
+  int __pyx_t_3;
+
+  /* "generated/exo_models.pxi":101
+ * 
+ * cdef int exo2_ctrl_params_d(void *p, const double *values, int config, int method, int observer) noexcept nogil:
+ *     cdef _exo2_params_view *q = <_exo2_params_view *> p             # <<<<<<<<<<<<<<
+ *     cdef int i
+ *     if config < 0 or config > 3 or method < 0 or method > 1 or observer < 0 or observer > 1:
+*/
+  __pyx_v_q = ((exo2_controller_params *)__pyx_v_p);
+
+  /* "generated/exo_models.pxi":103
+ *     cdef _exo2_params_view *q = <_exo2_params_view *> p
+ *     cdef int i
+ *     if config < 0 or config > 3 or method < 0 or method > 1 or observer < 0 or observer > 1:             # <<<<<<<<<<<<<<
+ *         return -1
+ *     if not values[19] > 0:
+*/
+  __pyx_t_2 = (__pyx_v_config < 0);
+
+  if (!__pyx_t_2) {
+
+  } else {
+
+    __pyx_t_1 = __pyx_t_2;
+
+    goto __pyx_L4_bool_binop_done;
+  }
+  __pyx_t_2 = (__pyx_v_config > 3);
+
+  if (!__pyx_t_2) {
+
+  } else {
+
+    __pyx_t_1 = __pyx_t_2;
+
+    goto __pyx_L4_bool_binop_done;
+  }
+  __pyx_t_2 = (__pyx_v_method < 0);
+
+  if (!__pyx_t_2) {
+
+  } else {
+
+    __pyx_t_1 = __pyx_t_2;
+
+    goto __pyx_L4_bool_binop_done;
+  }
+  __pyx_t_2 = (__pyx_v_method > 1);
+
+  if (!__pyx_t_2) {
+
+  } else {
+
+    __pyx_t_1 = __pyx_t_2;
+
+    goto __pyx_L4_bool_binop_done;
+  }
+  __pyx_t_2 = (__pyx_v_observer < 0);
+
+  if (!__pyx_t_2) {
+
+  } else {
+
+    __pyx_t_1 = __pyx_t_2;
+
+    goto __pyx_L4_bool_binop_done;
+  }
+  __pyx_t_2 = (__pyx_v_observer > 1);
+
+
+  __pyx_t_1 = __pyx_t_2;
+
+  __pyx_L4_bool_binop_done:;
+  if (__pyx_t_1) {
+
+
+    /* "generated/exo_models.pxi":104
+ *     cdef int i
+ *     if config < 0 or config > 3 or method < 0 or method > 1 or observer < 0 or observer > 1:
+ *         return -1             # <<<<<<<<<<<<<<
+ *     if not values[19] > 0:
+ *         return -1   # Ts
+*/
+    {
+
+      __pyx_r = -1;
+    }
+    goto __pyx_L0;
+
+    /* "generated/exo_models.pxi":103
+ *     cdef _exo2_params_view *q = <_exo2_params_view *> p
+ *     cdef int i
+ *     if config < 0 or config > 3 or method < 0 or method > 1 or observer < 0 or observer > 1:             # <<<<<<<<<<<<<<
+ *         return -1
+ *     if not values[19] > 0:
+*/
+  }
+
+  /* "generated/exo_models.pxi":105
+ *     if config < 0 or config > 3 or method < 0 or method > 1 or observer < 0 or observer > 1:
+ *         return -1
+ *     if not values[19] > 0:             # <<<<<<<<<<<<<<
+ *         return -1   # Ts
+ *     for i in range(2):
+*/
+  __pyx_t_1 = (!((__pyx_v_values[19]) > 0.0));
+
+  if (__pyx_t_1) {
+
+
+    /* "generated/exo_models.pxi":106
+ *         return -1
+ *     if not values[19] > 0:
+ *         return -1   # Ts             # <<<<<<<<<<<<<<
+ *     for i in range(2):
+ *         q.model.m[i] = values[0 + i]
+*/
+    {
+
+      __pyx_r = -1;
+    }
+    goto __pyx_L0;
+
+    /* "generated/exo_models.pxi":105
+ *     if config < 0 or config > 3 or method < 0 or method > 1 or observer < 0 or observer > 1:
+ *         return -1
+ *     if not values[19] > 0:             # <<<<<<<<<<<<<<
+ *         return -1   # Ts
+ *     for i in range(2):
+*/
+  }
+
+  /* "generated/exo_models.pxi":107
+ *     if not values[19] > 0:
+ *         return -1   # Ts
+ *     for i in range(2):             # <<<<<<<<<<<<<<
+ *         q.model.m[i] = values[0 + i]
+ *         q.model.l[i] = values[2 + i]
+*/
+  for (__pyx_t_3 = 0; __pyx_t_3 < 2; __pyx_t_3+=1) {
+    __pyx_v_i = __pyx_t_3;
+
+    /* "generated/exo_models.pxi":108
+ *         return -1   # Ts
+ *     for i in range(2):
+ *         q.model.m[i] = values[0 + i]             # <<<<<<<<<<<<<<
+ *         q.model.l[i] = values[2 + i]
+ *         q.model.d[i] = values[4 + i]
+*/
+    (__pyx_v_q->model.m[__pyx_v_i]) = (__pyx_v_values[(0 + __pyx_v_i)]);
+
+    /* "generated/exo_models.pxi":109
+ *     for i in range(2):
+ *         q.model.m[i] = values[0 + i]
+ *         q.model.l[i] = values[2 + i]             # <<<<<<<<<<<<<<
+ *         q.model.d[i] = values[4 + i]
+ *         q.model.I[i] = values[6 + i]
+*/
+    (__pyx_v_q->model.l[__pyx_v_i]) = (__pyx_v_values[(2 + __pyx_v_i)]);
+
+    /* "generated/exo_models.pxi":110
+ *         q.model.m[i] = values[0 + i]
+ *         q.model.l[i] = values[2 + i]
+ *         q.model.d[i] = values[4 + i]             # <<<<<<<<<<<<<<
+ *         q.model.I[i] = values[6 + i]
+ *         q.kp[i] = values[9 + i]
+*/
+    (__pyx_v_q->model.d[__pyx_v_i]) = (__pyx_v_values[(4 + __pyx_v_i)]);
+
+    /* "generated/exo_models.pxi":111
+ *         q.model.l[i] = values[2 + i]
+ *         q.model.d[i] = values[4 + i]
+ *         q.model.I[i] = values[6 + i]             # <<<<<<<<<<<<<<
+ *         q.kp[i] = values[9 + i]
+ *         q.kd[i] = values[11 + i]
+*/
+    (__pyx_v_q->model.I[__pyx_v_i]) = (__pyx_v_values[(6 + __pyx_v_i)]);
+
+    /* "generated/exo_models.pxi":112
+ *         q.model.d[i] = values[4 + i]
+ *         q.model.I[i] = values[6 + i]
+ *         q.kp[i] = values[9 + i]             # <<<<<<<<<<<<<<
+ *         q.kd[i] = values[11 + i]
+ *         q.alpha[i] = values[13 + i]
+*/
+    (__pyx_v_q->kp[__pyx_v_i]) = (__pyx_v_values[(9 + __pyx_v_i)]);
+
+    /* "generated/exo_models.pxi":113
+ *         q.model.I[i] = values[6 + i]
+ *         q.kp[i] = values[9 + i]
+ *         q.kd[i] = values[11 + i]             # <<<<<<<<<<<<<<
+ *         q.alpha[i] = values[13 + i]
+ *         q.theta[i] = values[15 + i]
+*/
+    (__pyx_v_q->kd[__pyx_v_i]) = (__pyx_v_values[(11 + __pyx_v_i)]);
+
+    /* "generated/exo_models.pxi":114
+ *         q.kp[i] = values[9 + i]
+ *         q.kd[i] = values[11 + i]
+ *         q.alpha[i] = values[13 + i]             # <<<<<<<<<<<<<<
+ *         q.theta[i] = values[15 + i]
+ *         q.tau_max[i] = values[17 + i]
+*/
+    (__pyx_v_q->alpha[__pyx_v_i]) = (__pyx_v_values[(13 + __pyx_v_i)]);
+
+    /* "generated/exo_models.pxi":115
+ *         q.kd[i] = values[11 + i]
+ *         q.alpha[i] = values[13 + i]
+ *         q.theta[i] = values[15 + i]             # <<<<<<<<<<<<<<
+ *         q.tau_max[i] = values[17 + i]
+ *     q.model.g = values[8]
+*/
+    (__pyx_v_q->theta[__pyx_v_i]) = (__pyx_v_values[(15 + __pyx_v_i)]);
+
+    /* "generated/exo_models.pxi":116
+ *         q.alpha[i] = values[13 + i]
+ *         q.theta[i] = values[15 + i]
+ *         q.tau_max[i] = values[17 + i]             # <<<<<<<<<<<<<<
+ *     q.model.g = values[8]
+ *     q.Ts = values[19]
+*/
+    (__pyx_v_q->tau_max[__pyx_v_i]) = (__pyx_v_values[(17 + __pyx_v_i)]);
+  }
+
+  /* "generated/exo_models.pxi":117
+ *         q.theta[i] = values[15 + i]
+ *         q.tau_max[i] = values[17 + i]
+ *     q.model.g = values[8]             # <<<<<<<<<<<<<<
+ *     q.Ts = values[19]
+ *     q.config = config
+*/
+  __pyx_v_q->model.g = (__pyx_v_values[8]);
+
+  /* "generated/exo_models.pxi":118
+ *         q.tau_max[i] = values[17 + i]
+ *     q.model.g = values[8]
+ *     q.Ts = values[19]             # <<<<<<<<<<<<<<
+ *     q.config = config
+ *     q.method = method
+*/
+  __pyx_v_q->Ts = (__pyx_v_values[19]);
+
+  /* "generated/exo_models.pxi":119
+ *     q.model.g = values[8]
+ *     q.Ts = values[19]
+ *     q.config = config             # <<<<<<<<<<<<<<
+ *     q.method = method
+ *     q.observer = observer
+*/
+  __pyx_v_q->config = __pyx_v_config;
+
+  /* "generated/exo_models.pxi":120
+ *     q.Ts = values[19]
+ *     q.config = config
+ *     q.method = method             # <<<<<<<<<<<<<<
+ *     q.observer = observer
+ *     return 0
+*/
+  __pyx_v_q->method = __pyx_v_method;
+
+  /* "generated/exo_models.pxi":121
+ *     q.config = config
+ *     q.method = method
+ *     q.observer = observer             # <<<<<<<<<<<<<<
+ *     return 0
+ * 
+*/
+  __pyx_v_q->observer = __pyx_v_observer;
+
+  /* "generated/exo_models.pxi":122
+ *     q.method = method
+ *     q.observer = observer
+ *     return 0             # <<<<<<<<<<<<<<
+ * 
+ * cdef int exo2_ctrl_init_d(void *c, const void *p, const double *q0) noexcept nogil:
+*/
+  {
+
+    __pyx_r = 0;
+  }
+  goto __pyx_L0;
+
+  /* "generated/exo_models.pxi":100
+ *         long k
+ * 
+ * cdef int exo2_ctrl_params_d(void *p, const double *values, int config, int method, int observer) noexcept nogil:             # <<<<<<<<<<<<<<
+ *     cdef _exo2_params_view *q = <_exo2_params_view *> p
+ *     cdef int i
+*/
+
+  /* function exit code */
+  __pyx_L0:;
+
+
+  return __pyx_r;
+}
+
+/* "generated/exo_models.pxi":124
+ *     return 0
+ * 
+ * cdef int exo2_ctrl_init_d(void *c, const void *p, const double *q0) noexcept nogil:             # <<<<<<<<<<<<<<
+ *     exo2_controller_init(<exo2_controller *> c, <const exo2_controller_params *> p, q0)
+ *     return 0
+*/
+
+static int __pyx_f_6exogen_7_native_exo2_ctrl_init_d(void *__pyx_v_c, void const *__pyx_v_p, double const *__pyx_v_q0) {
+  int __pyx_r;
+
+  /* "generated/exo_models.pxi":125
+ * 
+ * cdef int exo2_ctrl_init_d(void *c, const void *p, const double *q0) noexcept nogil:
+ *     exo2_controller_init(<exo2_controller *> c, <const exo2_controller_params *> p, q0)             # <<<<<<<<<<<<<<
+ *     return 0
+ * 
+*/
+  exo2_controller_init(((exo2_controller *)__pyx_v_c), ((exo2_controller_params const *)__pyx_v_p), __pyx_v_q0);
+
+  /* "generated/exo_models.pxi":126
+ * cdef int exo2_ctrl_init_d(void *c, const void *p, const double *q0) noexcept nogil:
+ *     exo2_controller_init(<exo2_controller *> c, <const exo2_controller_params *> p, q0)
+ *     return 0             # <<<<<<<<<<<<<<
+ * 
+ * cdef int exo2_ctrl_reset_d(void *c, const void *p, const double *q0) noexcept nogil:
+*/
+  {
+
+    __pyx_r = 0;
+  }
+  goto __pyx_L0;
+
+  /* "generated/exo_models.pxi":124
+ *     return 0
+ * 
+ * cdef int exo2_ctrl_init_d(void *c, const void *p, const double *q0) noexcept nogil:             # <<<<<<<<<<<<<<
+ *     exo2_controller_init(<exo2_controller *> c, <const exo2_controller_params *> p, q0)
+ *     return 0
+*/
+
+  /* function exit code */
+  __pyx_L0:;
+  return __pyx_r;
+}
+
+/* "generated/exo_models.pxi":128
+ *     return 0
+ * 
+ * cdef int exo2_ctrl_reset_d(void *c, const void *p, const double *q0) noexcept nogil:             # <<<<<<<<<<<<<<
+ *     exo2_controller_reset(<exo2_controller *> c, <const exo2_controller_params *> p, q0)
+ *     return 0
+*/
+
+static int __pyx_f_6exogen_7_native_exo2_ctrl_reset_d(void *__pyx_v_c, void const *__pyx_v_p, double const *__pyx_v_q0) {
+  int __pyx_r;
+
+  /* "generated/exo_models.pxi":129
+ * 
+ * cdef int exo2_ctrl_reset_d(void *c, const void *p, const double *q0) noexcept nogil:
+ *     exo2_controller_reset(<exo2_controller *> c, <const exo2_controller_params *> p, q0)             # <<<<<<<<<<<<<<
+ *     return 0
+ * 
+*/
+  exo2_controller_reset(((exo2_controller *)__pyx_v_c), ((exo2_controller_params const *)__pyx_v_p), __pyx_v_q0);
+
+  /* "generated/exo_models.pxi":130
+ * cdef int exo2_ctrl_reset_d(void *c, const void *p, const double *q0) noexcept nogil:
+ *     exo2_controller_reset(<exo2_controller *> c, <const exo2_controller_params *> p, q0)
+ *     return 0             # <<<<<<<<<<<<<<
+ * 
+ * cdef int exo2_ctrl_step_d(void *c, const void *p, const double *q, const double *w, const double *qd, const double *qdd, const double *qddd, double *tau) noexcept nogil:
+*/
+  {
+
+    __pyx_r = 0;
+  }
+  goto __pyx_L0;
+
+  /* "generated/exo_models.pxi":128
+ *     return 0
+ * 
+ * cdef int exo2_ctrl_reset_d(void *c, const void *p, const double *q0) noexcept nogil:             # <<<<<<<<<<<<<<
+ *     exo2_controller_reset(<exo2_controller *> c, <const exo2_controller_params *> p, q0)
+ *     return 0
+*/
+
+  /* function exit code */
+  __pyx_L0:;
+  return __pyx_r;
+}
+
+/* "generated/exo_models.pxi":132
+ *     return 0
+ * 
+ * cdef int exo2_ctrl_step_d(void *c, const void *p, const double *q, const double *w, const double *qd, const double *qdd, const double *qddd, double *tau) noexcept nogil:             # <<<<<<<<<<<<<<
+ *     return exo2_controller_step(<exo2_controller *> c, <const exo2_controller_params *> p, q, w, qd, qdd, qddd, tau)
+ * 
+*/
+
+static int __pyx_f_6exogen_7_native_exo2_ctrl_step_d(void *__pyx_v_c, void const *__pyx_v_p, double const *__pyx_v_q, double const *__pyx_v_w, double const *__pyx_v_qd, double const *__pyx_v_qdd, double const *__pyx_v_qddd, double *__pyx_v_tau) {
+  int __pyx_r;
+
+  /* "generated/exo_models.pxi":133
+ * 
+ * cdef int exo2_ctrl_step_d(void *c, const void *p, const double *q, const double *w, const double *qd, const double *qdd, const double *qddd, double *tau) noexcept nogil:
+ *     return exo2_controller_step(<exo2_controller *> c, <const exo2_controller_params *> p, q, w, qd, qdd, qddd, tau)             # <<<<<<<<<<<<<<
+ * 
+ * cdef int exo2_ctrl_log_d(const void *c, double *out) noexcept nogil:
+*/
+  {
+
+    __pyx_r = exo2_controller_step(((exo2_controller *)__pyx_v_c), ((exo2_controller_params const *)__pyx_v_p), __pyx_v_q, __pyx_v_w, __pyx_v_qd, __pyx_v_qdd, __pyx_v_qddd, __pyx_v_tau);
+  }
+  goto __pyx_L0;
+
+  /* "generated/exo_models.pxi":132
+ *     return 0
+ * 
+ * cdef int exo2_ctrl_step_d(void *c, const void *p, const double *q, const double *w, const double *qd, const double *qdd, const double *qddd, double *tau) noexcept nogil:             # <<<<<<<<<<<<<<
+ *     return exo2_controller_step(<exo2_controller *> c, <const exo2_controller_params *> p, q, w, qd, qdd, qddd, tau)
+ * 
+*/
+
+  /* function exit code */
+  __pyx_L0:;
+  return __pyx_r;
+}
+
+/* "generated/exo_models.pxi":135
+ *     return exo2_controller_step(<exo2_controller *> c, <const exo2_controller_params *> p, q, w, qd, qdd, qddd, tau)
+ * 
+ * cdef int exo2_ctrl_log_d(const void *c, double *out) noexcept nogil:             # <<<<<<<<<<<<<<
+ *     cdef const _exo2_state_view *x = <const _exo2_state_view *> c
+ *     cdef int i
+*/
+
+static int __pyx_f_6exogen_7_native_exo2_ctrl_log_d(void const *__pyx_v_c, double *__pyx_v_out) {
+  exo2_controller const *__pyx_v_x;
+  int __pyx_v_i;
+  int __pyx_r;
+  int __pyx_t_1;
+
+  /* "generated/exo_models.pxi":136
+ * 
+ * cdef int exo2_ctrl_log_d(const void *c, double *out) noexcept nogil:
+ *     cdef const _exo2_state_view *x = <const _exo2_state_view *> c             # <<<<<<<<<<<<<<
+ *     cdef int i
+ *     for i in range(8):
+*/
+  __pyx_v_x = ((exo2_controller const *)__pyx_v_c);
+
+  /* "generated/exo_models.pxi":138
+ *     cdef const _exo2_state_view *x = <const _exo2_state_view *> c
+ *     cdef int i
+ *     for i in range(8):             # <<<<<<<<<<<<<<
+ *         out[i] = x.s[i]
+ *     for i in range(2):
+*/
+  for (__pyx_t_1 = 0; __pyx_t_1 < 8; __pyx_t_1+=1) {
+    __pyx_v_i = __pyx_t_1;
+
+    /* "generated/exo_models.pxi":139
+ *     cdef int i
+ *     for i in range(8):
+ *         out[i] = x.s[i]             # <<<<<<<<<<<<<<
+ *     for i in range(2):
+ *         out[8 + i] = x.tauhat[i]
+*/
+    (__pyx_v_out[__pyx_v_i]) = (__pyx_v_x->s[__pyx_v_i]);
+  }
+
+  /* "generated/exo_models.pxi":140
+ *     for i in range(8):
+ *         out[i] = x.s[i]
+ *     for i in range(2):             # <<<<<<<<<<<<<<
+ *         out[8 + i] = x.tauhat[i]
+ *         out[10 + i] = x.tauhat_d[i]
+*/
+  for (__pyx_t_1 = 0; __pyx_t_1 < 2; __pyx_t_1+=1) {
+    __pyx_v_i = __pyx_t_1;
+
+    /* "generated/exo_models.pxi":141
+ *         out[i] = x.s[i]
+ *     for i in range(2):
+ *         out[8 + i] = x.tauhat[i]             # <<<<<<<<<<<<<<
+ *         out[10 + i] = x.tauhat_d[i]
+ *         out[12 + i] = x.tau[i]
+*/
+    (__pyx_v_out[(8 + __pyx_v_i)]) = (__pyx_v_x->tauhat[__pyx_v_i]);
+
+    /* "generated/exo_models.pxi":142
+ *     for i in range(2):
+ *         out[8 + i] = x.tauhat[i]
+ *         out[10 + i] = x.tauhat_d[i]             # <<<<<<<<<<<<<<
+ *         out[12 + i] = x.tau[i]
+ *     return 0
+*/
+    (__pyx_v_out[(10 + __pyx_v_i)]) = (__pyx_v_x->tauhat_d[__pyx_v_i]);
+
+    /* "generated/exo_models.pxi":143
+ *         out[8 + i] = x.tauhat[i]
+ *         out[10 + i] = x.tauhat_d[i]
+ *         out[12 + i] = x.tau[i]             # <<<<<<<<<<<<<<
+ *     return 0
+ * 
+*/
+    (__pyx_v_out[(12 + __pyx_v_i)]) = (__pyx_v_x->tau[__pyx_v_i]);
+  }
+
+  /* "generated/exo_models.pxi":144
+ *         out[10 + i] = x.tauhat_d[i]
+ *         out[12 + i] = x.tau[i]
+ *     return 0             # <<<<<<<<<<<<<<
+ * 
+ * cdef int exo2_ctrl_set_observer_d(void *c, const double *s) noexcept nogil:
+*/
+  {
+
+    __pyx_r = 0;
+  }
+  goto __pyx_L0;
+
+  /* "generated/exo_models.pxi":135
+ *     return exo2_controller_step(<exo2_controller *> c, <const exo2_controller_params *> p, q, w, qd, qdd, qddd, tau)
+ * 
+ * cdef int exo2_ctrl_log_d(const void *c, double *out) noexcept nogil:             # <<<<<<<<<<<<<<
+ *     cdef const _exo2_state_view *x = <const _exo2_state_view *> c
+ *     cdef int i
+*/
+
+  /* function exit code */
+  __pyx_L0:;
+
+
+  return __pyx_r;
+}
+
+/* "generated/exo_models.pxi":146
+ *     return 0
+ * 
+ * cdef int exo2_ctrl_set_observer_d(void *c, const double *s) noexcept nogil:             # <<<<<<<<<<<<<<
+ *     cdef _exo2_state_view *x = <_exo2_state_view *> c
+ *     cdef int i
+*/
+
+static int __pyx_f_6exogen_7_native_exo2_ctrl_set_observer_d(void *__pyx_v_c, double const *__pyx_v_s) {
+  exo2_controller *__pyx_v_x;
+  int __pyx_v_i;
+  int __pyx_r;
+  int __pyx_t_1;
+
+  /* "generated/exo_models.pxi":147
+ * 
+ * cdef int exo2_ctrl_set_observer_d(void *c, const double *s) noexcept nogil:
+ *     cdef _exo2_state_view *x = <_exo2_state_view *> c             # <<<<<<<<<<<<<<
+ *     cdef int i
+ *     for i in range(8):
+*/
+  __pyx_v_x = ((exo2_controller *)__pyx_v_c);
+
+  /* "generated/exo_models.pxi":149
+ *     cdef _exo2_state_view *x = <_exo2_state_view *> c
+ *     cdef int i
+ *     for i in range(8):             # <<<<<<<<<<<<<<
+ *         x.s[i] = s[i]
+ *     return 0
+*/
+  for (__pyx_t_1 = 0; __pyx_t_1 < 8; __pyx_t_1+=1) {
+    __pyx_v_i = __pyx_t_1;
+
+    /* "generated/exo_models.pxi":150
+ *     cdef int i
+ *     for i in range(8):
+ *         x.s[i] = s[i]             # <<<<<<<<<<<<<<
+ *     return 0
+ * 
+*/
+    (__pyx_v_x->s[__pyx_v_i]) = (__pyx_v_s[__pyx_v_i]);
+  }
+
+  /* "generated/exo_models.pxi":151
+ *     for i in range(8):
+ *         x.s[i] = s[i]
+ *     return 0             # <<<<<<<<<<<<<<
+ * 
+ * cdef extern from "exo2_controller_f32.h" nogil:
+*/
+  {
+
+    __pyx_r = 0;
+  }
+  goto __pyx_L0;
+
+  /* "generated/exo_models.pxi":146
+ *     return 0
+ * 
+ * cdef int exo2_ctrl_set_observer_d(void *c, const double *s) noexcept nogil:             # <<<<<<<<<<<<<<
+ *     cdef _exo2_state_view *x = <_exo2_state_view *> c
+ *     cdef int i
+*/
+
+  /* function exit code */
+  __pyx_L0:;
+
+
+  return __pyx_r;
+}
+
+/* "generated/exo_models.pxi":188
+ *         long k
+ * 
+ * cdef int exo2_ctrl_params_f(void *p, const double *values, int config, int method, int observer) noexcept nogil:             # <<<<<<<<<<<<<<
+ *     cdef _exo2_f32_params_view *q = <_exo2_f32_params_view *> p
+ *     cdef int i
+*/
+
+static int __pyx_f_6exogen_7_native_exo2_ctrl_params_f(void *__pyx_v_p, double const *__pyx_v_values, int __pyx_v_config, int __pyx_v_method, int __pyx_v_observer) {
+  exo2_f32_controller_params *__pyx_v_q;
+  int __pyx_v_i;
+  int __pyx_r;
+  int __pyx_t_1;
+  int __pyx_t_2;
+  int __pyx_t_3;
+
+  /* "generated/exo_models.pxi":189
+ * 
+ * cdef int exo2_ctrl_params_f(void *p, const double *values, int config, int method, int observer) noexcept nogil:
+ *     cdef _exo2_f32_params_view *q = <_exo2_f32_params_view *> p             # <<<<<<<<<<<<<<
+ *     cdef int i
+ *     if config < 0 or config > 3 or method < 0 or method > 1 or observer < 0 or observer > 1:
+*/
+  __pyx_v_q = ((exo2_f32_controller_params *)__pyx_v_p);
+
+  /* "generated/exo_models.pxi":191
+ *     cdef _exo2_f32_params_view *q = <_exo2_f32_params_view *> p
+ *     cdef int i
+ *     if config < 0 or config > 3 or method < 0 or method > 1 or observer < 0 or observer > 1:             # <<<<<<<<<<<<<<
+ *         return -1
+ *     if not values[19] > 0:
+*/
+  __pyx_t_2 = (__pyx_v_config < 0);
+
+  if (!__pyx_t_2) {
+
+  } else {
+
+    __pyx_t_1 = __pyx_t_2;
+
+    goto __pyx_L4_bool_binop_done;
+  }
+  __pyx_t_2 = (__pyx_v_config > 3);
+
+  if (!__pyx_t_2) {
+
+  } else {
+
+    __pyx_t_1 = __pyx_t_2;
+
+    goto __pyx_L4_bool_binop_done;
+  }
+  __pyx_t_2 = (__pyx_v_method < 0);
+
+  if (!__pyx_t_2) {
+
+  } else {
+
+    __pyx_t_1 = __pyx_t_2;
+
+    goto __pyx_L4_bool_binop_done;
+  }
+  __pyx_t_2 = (__pyx_v_method > 1);
+
+  if (!__pyx_t_2) {
+
+  } else {
+
+    __pyx_t_1 = __pyx_t_2;
+
+    goto __pyx_L4_bool_binop_done;
+  }
+  __pyx_t_2 = (__pyx_v_observer < 0);
+
+  if (!__pyx_t_2) {
+
+  } else {
+
+    __pyx_t_1 = __pyx_t_2;
+
+    goto __pyx_L4_bool_binop_done;
+  }
+  __pyx_t_2 = (__pyx_v_observer > 1);
+
+
+  __pyx_t_1 = __pyx_t_2;
+
+  __pyx_L4_bool_binop_done:;
+  if (__pyx_t_1) {
+
+
+    /* "generated/exo_models.pxi":192
+ *     cdef int i
+ *     if config < 0 or config > 3 or method < 0 or method > 1 or observer < 0 or observer > 1:
+ *         return -1             # <<<<<<<<<<<<<<
+ *     if not values[19] > 0:
+ *         return -1   # Ts
+*/
+    {
+
+      __pyx_r = -1;
+    }
+    goto __pyx_L0;
+
+    /* "generated/exo_models.pxi":191
+ *     cdef _exo2_f32_params_view *q = <_exo2_f32_params_view *> p
+ *     cdef int i
+ *     if config < 0 or config > 3 or method < 0 or method > 1 or observer < 0 or observer > 1:             # <<<<<<<<<<<<<<
+ *         return -1
+ *     if not values[19] > 0:
+*/
+  }
+
+  /* "generated/exo_models.pxi":193
+ *     if config < 0 or config > 3 or method < 0 or method > 1 or observer < 0 or observer > 1:
+ *         return -1
+ *     if not values[19] > 0:             # <<<<<<<<<<<<<<
+ *         return -1   # Ts
+ *     for i in range(2):
+*/
+  __pyx_t_1 = (!((__pyx_v_values[19]) > 0.0));
+
+  if (__pyx_t_1) {
+
+
+    /* "generated/exo_models.pxi":194
+ *         return -1
+ *     if not values[19] > 0:
+ *         return -1   # Ts             # <<<<<<<<<<<<<<
+ *     for i in range(2):
+ *         q.model.m[i] = <float> values[0 + i]
+*/
+    {
+
+      __pyx_r = -1;
+    }
+    goto __pyx_L0;
+
+    /* "generated/exo_models.pxi":193
+ *     if config < 0 or config > 3 or method < 0 or method > 1 or observer < 0 or observer > 1:
+ *         return -1
+ *     if not values[19] > 0:             # <<<<<<<<<<<<<<
+ *         return -1   # Ts
+ *     for i in range(2):
+*/
+  }
+
+  /* "generated/exo_models.pxi":195
+ *     if not values[19] > 0:
+ *         return -1   # Ts
+ *     for i in range(2):             # <<<<<<<<<<<<<<
+ *         q.model.m[i] = <float> values[0 + i]
+ *         q.model.l[i] = <float> values[2 + i]
+*/
+  for (__pyx_t_3 = 0; __pyx_t_3 < 2; __pyx_t_3+=1) {
+    __pyx_v_i = __pyx_t_3;
+
+    /* "generated/exo_models.pxi":196
+ *         return -1   # Ts
+ *     for i in range(2):
+ *         q.model.m[i] = <float> values[0 + i]             # <<<<<<<<<<<<<<
+ *         q.model.l[i] = <float> values[2 + i]
+ *         q.model.d[i] = <float> values[4 + i]
+*/
+    (__pyx_v_q->model.m[__pyx_v_i]) = ((float)(__pyx_v_values[(0 + __pyx_v_i)]));
+
+    /* "generated/exo_models.pxi":197
+ *     for i in range(2):
+ *         q.model.m[i] = <float> values[0 + i]
+ *         q.model.l[i] = <float> values[2 + i]             # <<<<<<<<<<<<<<
+ *         q.model.d[i] = <float> values[4 + i]
+ *         q.model.I[i] = <float> values[6 + i]
+*/
+    (__pyx_v_q->model.l[__pyx_v_i]) = ((float)(__pyx_v_values[(2 + __pyx_v_i)]));
+
+    /* "generated/exo_models.pxi":198
+ *         q.model.m[i] = <float> values[0 + i]
+ *         q.model.l[i] = <float> values[2 + i]
+ *         q.model.d[i] = <float> values[4 + i]             # <<<<<<<<<<<<<<
+ *         q.model.I[i] = <float> values[6 + i]
+ *         q.kp[i] = <float> values[9 + i]
+*/
+    (__pyx_v_q->model.d[__pyx_v_i]) = ((float)(__pyx_v_values[(4 + __pyx_v_i)]));
+
+    /* "generated/exo_models.pxi":199
+ *         q.model.l[i] = <float> values[2 + i]
+ *         q.model.d[i] = <float> values[4 + i]
+ *         q.model.I[i] = <float> values[6 + i]             # <<<<<<<<<<<<<<
+ *         q.kp[i] = <float> values[9 + i]
+ *         q.kd[i] = <float> values[11 + i]
+*/
+    (__pyx_v_q->model.I[__pyx_v_i]) = ((float)(__pyx_v_values[(6 + __pyx_v_i)]));
+
+    /* "generated/exo_models.pxi":200
+ *         q.model.d[i] = <float> values[4 + i]
+ *         q.model.I[i] = <float> values[6 + i]
+ *         q.kp[i] = <float> values[9 + i]             # <<<<<<<<<<<<<<
+ *         q.kd[i] = <float> values[11 + i]
+ *         q.alpha[i] = <float> values[13 + i]
+*/
+    (__pyx_v_q->kp[__pyx_v_i]) = ((float)(__pyx_v_values[(9 + __pyx_v_i)]));
+
+    /* "generated/exo_models.pxi":201
+ *         q.model.I[i] = <float> values[6 + i]
+ *         q.kp[i] = <float> values[9 + i]
+ *         q.kd[i] = <float> values[11 + i]             # <<<<<<<<<<<<<<
+ *         q.alpha[i] = <float> values[13 + i]
+ *         q.theta[i] = <float> values[15 + i]
+*/
+    (__pyx_v_q->kd[__pyx_v_i]) = ((float)(__pyx_v_values[(11 + __pyx_v_i)]));
+
+    /* "generated/exo_models.pxi":202
+ *         q.kp[i] = <float> values[9 + i]
+ *         q.kd[i] = <float> values[11 + i]
+ *         q.alpha[i] = <float> values[13 + i]             # <<<<<<<<<<<<<<
+ *         q.theta[i] = <float> values[15 + i]
+ *         q.tau_max[i] = <float> values[17 + i]
+*/
+    (__pyx_v_q->alpha[__pyx_v_i]) = ((float)(__pyx_v_values[(13 + __pyx_v_i)]));
+
+    /* "generated/exo_models.pxi":203
+ *         q.kd[i] = <float> values[11 + i]
+ *         q.alpha[i] = <float> values[13 + i]
+ *         q.theta[i] = <float> values[15 + i]             # <<<<<<<<<<<<<<
+ *         q.tau_max[i] = <float> values[17 + i]
+ *     q.model.g = <float> values[8]
+*/
+    (__pyx_v_q->theta[__pyx_v_i]) = ((float)(__pyx_v_values[(15 + __pyx_v_i)]));
+
+    /* "generated/exo_models.pxi":204
+ *         q.alpha[i] = <float> values[13 + i]
+ *         q.theta[i] = <float> values[15 + i]
+ *         q.tau_max[i] = <float> values[17 + i]             # <<<<<<<<<<<<<<
+ *     q.model.g = <float> values[8]
+ *     q.Ts = <float> values[19]
+*/
+    (__pyx_v_q->tau_max[__pyx_v_i]) = ((float)(__pyx_v_values[(17 + __pyx_v_i)]));
+  }
+
+  /* "generated/exo_models.pxi":205
+ *         q.theta[i] = <float> values[15 + i]
+ *         q.tau_max[i] = <float> values[17 + i]
+ *     q.model.g = <float> values[8]             # <<<<<<<<<<<<<<
+ *     q.Ts = <float> values[19]
+ *     q.config = config
+*/
+  __pyx_v_q->model.g = ((float)(__pyx_v_values[8]));
+
+  /* "generated/exo_models.pxi":206
+ *         q.tau_max[i] = <float> values[17 + i]
+ *     q.model.g = <float> values[8]
+ *     q.Ts = <float> values[19]             # <<<<<<<<<<<<<<
+ *     q.config = config
+ *     q.method = method
+*/
+  __pyx_v_q->Ts = ((float)(__pyx_v_values[19]));
+
+  /* "generated/exo_models.pxi":207
+ *     q.model.g = <float> values[8]
+ *     q.Ts = <float> values[19]
+ *     q.config = config             # <<<<<<<<<<<<<<
+ *     q.method = method
+ *     q.observer = observer
+*/
+  __pyx_v_q->config = __pyx_v_config;
+
+  /* "generated/exo_models.pxi":208
+ *     q.Ts = <float> values[19]
+ *     q.config = config
+ *     q.method = method             # <<<<<<<<<<<<<<
+ *     q.observer = observer
+ *     return 0
+*/
+  __pyx_v_q->method = __pyx_v_method;
+
+  /* "generated/exo_models.pxi":209
+ *     q.config = config
+ *     q.method = method
+ *     q.observer = observer             # <<<<<<<<<<<<<<
+ *     return 0
+ * 
+*/
+  __pyx_v_q->observer = __pyx_v_observer;
+
+  /* "generated/exo_models.pxi":210
+ *     q.method = method
+ *     q.observer = observer
+ *     return 0             # <<<<<<<<<<<<<<
+ * 
+ * cdef int exo2_ctrl_init_f(void *c, const void *p, const double *q0) noexcept nogil:
+*/
+  {
+
+    __pyx_r = 0;
+  }
+  goto __pyx_L0;
+
+  /* "generated/exo_models.pxi":188
+ *         long k
+ * 
+ * cdef int exo2_ctrl_params_f(void *p, const double *values, int config, int method, int observer) noexcept nogil:             # <<<<<<<<<<<<<<
+ *     cdef _exo2_f32_params_view *q = <_exo2_f32_params_view *> p
+ *     cdef int i
+*/
+
+  /* function exit code */
+  __pyx_L0:;
+
+
+  return __pyx_r;
+}
+
+/* "generated/exo_models.pxi":212
+ *     return 0
+ * 
+ * cdef int exo2_ctrl_init_f(void *c, const void *p, const double *q0) noexcept nogil:             # <<<<<<<<<<<<<<
+ *     cdef float qf[2]
+ *     cdef int i
+*/
+
+static int __pyx_f_6exogen_7_native_exo2_ctrl_init_f(void *__pyx_v_c, void const *__pyx_v_p, double const *__pyx_v_q0) {
+  float __pyx_v_qf[2];
+  int __pyx_v_i;
+  int __pyx_r;
+  int __pyx_t_1;
+
+  /* "generated/exo_models.pxi":215
+ *     cdef float qf[2]
+ *     cdef int i
+ *     for i in range(2):             # <<<<<<<<<<<<<<
+ *         qf[i] = <float> q0[i]
+ *     exo2_f32_controller_init(<exo2_f32_controller *> c, <const exo2_f32_controller_params *> p, qf)
+*/
+  for (__pyx_t_1 = 0; __pyx_t_1 < 2; __pyx_t_1+=1) {
+    __pyx_v_i = __pyx_t_1;
+
+    /* "generated/exo_models.pxi":216
+ *     cdef int i
+ *     for i in range(2):
+ *         qf[i] = <float> q0[i]             # <<<<<<<<<<<<<<
+ *     exo2_f32_controller_init(<exo2_f32_controller *> c, <const exo2_f32_controller_params *> p, qf)
+ *     return 0
+*/
+    (__pyx_v_qf[__pyx_v_i]) = ((float)(__pyx_v_q0[__pyx_v_i]));
+  }
+
+  /* "generated/exo_models.pxi":217
+ *     for i in range(2):
+ *         qf[i] = <float> q0[i]
+ *     exo2_f32_controller_init(<exo2_f32_controller *> c, <const exo2_f32_controller_params *> p, qf)             # <<<<<<<<<<<<<<
+ *     return 0
+ * 
+*/
+  exo2_f32_controller_init(((exo2_f32_controller *)__pyx_v_c), ((exo2_f32_controller_params const *)__pyx_v_p), __pyx_v_qf);
+
+  /* "generated/exo_models.pxi":218
+ *         qf[i] = <float> q0[i]
+ *     exo2_f32_controller_init(<exo2_f32_controller *> c, <const exo2_f32_controller_params *> p, qf)
+ *     return 0             # <<<<<<<<<<<<<<
+ * 
+ * cdef int exo2_ctrl_reset_f(void *c, const void *p, const double *q0) noexcept nogil:
+*/
+  {
+
+    __pyx_r = 0;
+  }
+  goto __pyx_L0;
+
+  /* "generated/exo_models.pxi":212
+ *     return 0
+ * 
+ * cdef int exo2_ctrl_init_f(void *c, const void *p, const double *q0) noexcept nogil:             # <<<<<<<<<<<<<<
+ *     cdef float qf[2]
+ *     cdef int i
+*/
+
+  /* function exit code */
+  __pyx_L0:;
+
+
+  return __pyx_r;
+}
+
+/* "generated/exo_models.pxi":220
+ *     return 0
+ * 
+ * cdef int exo2_ctrl_reset_f(void *c, const void *p, const double *q0) noexcept nogil:             # <<<<<<<<<<<<<<
+ *     cdef float qf[2]
+ *     cdef int i
+*/
+
+static int __pyx_f_6exogen_7_native_exo2_ctrl_reset_f(void *__pyx_v_c, void const *__pyx_v_p, double const *__pyx_v_q0) {
+  float __pyx_v_qf[2];
+  int __pyx_v_i;
+  int __pyx_r;
+  int __pyx_t_1;
+
+  /* "generated/exo_models.pxi":223
+ *     cdef float qf[2]
+ *     cdef int i
+ *     for i in range(2):             # <<<<<<<<<<<<<<
+ *         qf[i] = <float> q0[i]
+ *     exo2_f32_controller_reset(<exo2_f32_controller *> c, <const exo2_f32_controller_params *> p, qf)
+*/
+  for (__pyx_t_1 = 0; __pyx_t_1 < 2; __pyx_t_1+=1) {
+    __pyx_v_i = __pyx_t_1;
+
+    /* "generated/exo_models.pxi":224
+ *     cdef int i
+ *     for i in range(2):
+ *         qf[i] = <float> q0[i]             # <<<<<<<<<<<<<<
+ *     exo2_f32_controller_reset(<exo2_f32_controller *> c, <const exo2_f32_controller_params *> p, qf)
+ *     return 0
+*/
+    (__pyx_v_qf[__pyx_v_i]) = ((float)(__pyx_v_q0[__pyx_v_i]));
+  }
+
+  /* "generated/exo_models.pxi":225
+ *     for i in range(2):
+ *         qf[i] = <float> q0[i]
+ *     exo2_f32_controller_reset(<exo2_f32_controller *> c, <const exo2_f32_controller_params *> p, qf)             # <<<<<<<<<<<<<<
+ *     return 0
+ * 
+*/
+  exo2_f32_controller_reset(((exo2_f32_controller *)__pyx_v_c), ((exo2_f32_controller_params const *)__pyx_v_p), __pyx_v_qf);
+
+  /* "generated/exo_models.pxi":226
+ *         qf[i] = <float> q0[i]
+ *     exo2_f32_controller_reset(<exo2_f32_controller *> c, <const exo2_f32_controller_params *> p, qf)
+ *     return 0             # <<<<<<<<<<<<<<
+ * 
+ * cdef int exo2_ctrl_step_f(void *c, const void *p, const double *q, const double *w, const double *qd, const double *qdd, const double *qddd, double *tau) noexcept nogil:
+*/
+  {
+
+    __pyx_r = 0;
+  }
+  goto __pyx_L0;
+
+  /* "generated/exo_models.pxi":220
+ *     return 0
+ * 
+ * cdef int exo2_ctrl_reset_f(void *c, const void *p, const double *q0) noexcept nogil:             # <<<<<<<<<<<<<<
+ *     cdef float qf[2]
+ *     cdef int i
+*/
+
+  /* function exit code */
+  __pyx_L0:;
+
+
+  return __pyx_r;
+}
+
+/* "generated/exo_models.pxi":228
+ *     return 0
+ * 
+ * cdef int exo2_ctrl_step_f(void *c, const void *p, const double *q, const double *w, const double *qd, const double *qdd, const double *qddd, double *tau) noexcept nogil:             # <<<<<<<<<<<<<<
+ *     cdef float qf[2]
+ *     cdef float wf[2]
+*/
+
+static int __pyx_f_6exogen_7_native_exo2_ctrl_step_f(void *__pyx_v_c, void const *__pyx_v_p, double const *__pyx_v_q, double const *__pyx_v_w, double const *__pyx_v_qd, double const *__pyx_v_qdd, double const *__pyx_v_qddd, double *__pyx_v_tau) {
+  float __pyx_v_qf[2];
+  float __pyx_v_wf[2];
+  float __pyx_v_r0[2];
+  float __pyx_v_r1[2];
+  float __pyx_v_r2[2];
+  float __pyx_v_tf[2];
+  int __pyx_v_i;
+  int __pyx_v_status;
+  int __pyx_r;
+  int __pyx_t_1;
+  float __pyx_t_2;
+  int __pyx_t_3;
+  void *__pyx_t_4;
+
+  /* "generated/exo_models.pxi":236
+ *     cdef float tf[2]
+ *     cdef int i, status
+ *     for i in range(2):             # <<<<<<<<<<<<<<
+ *         qf[i] = <float> q[i]
+ *         wf[i] = <float> w[i] if w != NULL else 0
+*/
+  for (__pyx_t_1 = 0; __pyx_t_1 < 2; __pyx_t_1+=1) {
+    __pyx_v_i = __pyx_t_1;
+
+    /* "generated/exo_models.pxi":237
+ *     cdef int i, status
+ *     for i in range(2):
+ *         qf[i] = <float> q[i]             # <<<<<<<<<<<<<<
+ *         wf[i] = <float> w[i] if w != NULL else 0
+ *         r0[i] = <float> qd[i]
+*/
+    (__pyx_v_qf[__pyx_v_i]) = ((float)(__pyx_v_q[__pyx_v_i]));
+
+    /* "generated/exo_models.pxi":238
+ *     for i in range(2):
+ *         qf[i] = <float> q[i]
+ *         wf[i] = <float> w[i] if w != NULL else 0             # <<<<<<<<<<<<<<
+ *         r0[i] = <float> qd[i]
+ *         r1[i] = <float> qdd[i]
+*/
+    __pyx_t_3 = (__pyx_v_w != NULL);
+
+    if (__pyx_t_3) {
+
+      __pyx_t_2 = ((float)(__pyx_v_w[__pyx_v_i]));
+    } else {
+
+      __pyx_t_2 = 0.0;
+    }
+
+    (__pyx_v_wf[__pyx_v_i]) = __pyx_t_2;
+
+
+    /* "generated/exo_models.pxi":239
+ *         qf[i] = <float> q[i]
+ *         wf[i] = <float> w[i] if w != NULL else 0
+ *         r0[i] = <float> qd[i]             # <<<<<<<<<<<<<<
+ *         r1[i] = <float> qdd[i]
+ *         r2[i] = <float> qddd[i]
+*/
+    (__pyx_v_r0[__pyx_v_i]) = ((float)(__pyx_v_qd[__pyx_v_i]));
+
+    /* "generated/exo_models.pxi":240
+ *         wf[i] = <float> w[i] if w != NULL else 0
+ *         r0[i] = <float> qd[i]
+ *         r1[i] = <float> qdd[i]             # <<<<<<<<<<<<<<
+ *         r2[i] = <float> qddd[i]
+ *     status = exo2_f32_controller_step(<exo2_f32_controller *> c, <const exo2_f32_controller_params *> p, qf, wf if w != NULL else NULL, r0, r1, r2, tf)
+*/
+    (__pyx_v_r1[__pyx_v_i]) = ((float)(__pyx_v_qdd[__pyx_v_i]));
+
+    /* "generated/exo_models.pxi":241
+ *         r0[i] = <float> qd[i]
+ *         r1[i] = <float> qdd[i]
+ *         r2[i] = <float> qddd[i]             # <<<<<<<<<<<<<<
+ *     status = exo2_f32_controller_step(<exo2_f32_controller *> c, <const exo2_f32_controller_params *> p, qf, wf if w != NULL else NULL, r0, r1, r2, tf)
+ *     for i in range(2):
+*/
+    (__pyx_v_r2[__pyx_v_i]) = ((float)(__pyx_v_qddd[__pyx_v_i]));
+  }
+
+  /* "generated/exo_models.pxi":242
+ *         r1[i] = <float> qdd[i]
+ *         r2[i] = <float> qddd[i]
+ *     status = exo2_f32_controller_step(<exo2_f32_controller *> c, <const exo2_f32_controller_params *> p, qf, wf if w != NULL else NULL, r0, r1, r2, tf)             # <<<<<<<<<<<<<<
+ *     for i in range(2):
+ *         tau[i] = tf[i]
+*/
+  __pyx_t_3 = (__pyx_v_w != NULL);
+
+  if (__pyx_t_3) {
+
+    __pyx_t_4 = __pyx_v_wf;
+  } else {
+
+    __pyx_t_4 = NULL;
+  }
+
+  __pyx_v_status = exo2_f32_controller_step(((exo2_f32_controller *)__pyx_v_c), ((exo2_f32_controller_params const *)__pyx_v_p), __pyx_v_qf, __pyx_t_4, __pyx_v_r0, __pyx_v_r1, __pyx_v_r2, __pyx_v_tf);
+
+
+  /* "generated/exo_models.pxi":243
+ *         r2[i] = <float> qddd[i]
+ *     status = exo2_f32_controller_step(<exo2_f32_controller *> c, <const exo2_f32_controller_params *> p, qf, wf if w != NULL else NULL, r0, r1, r2, tf)
+ *     for i in range(2):             # <<<<<<<<<<<<<<
+ *         tau[i] = tf[i]
+ *     return status
+*/
+  for (__pyx_t_1 = 0; __pyx_t_1 < 2; __pyx_t_1+=1) {
+    __pyx_v_i = __pyx_t_1;
+
+    /* "generated/exo_models.pxi":244
+ *     status = exo2_f32_controller_step(<exo2_f32_controller *> c, <const exo2_f32_controller_params *> p, qf, wf if w != NULL else NULL, r0, r1, r2, tf)
+ *     for i in range(2):
+ *         tau[i] = tf[i]             # <<<<<<<<<<<<<<
+ *     return status
+ * 
+*/
+    (__pyx_v_tau[__pyx_v_i]) = (__pyx_v_tf[__pyx_v_i]);
+  }
+
+  /* "generated/exo_models.pxi":245
+ *     for i in range(2):
+ *         tau[i] = tf[i]
+ *     return status             # <<<<<<<<<<<<<<
+ * 
+ * cdef int exo2_ctrl_log_f(const void *c, double *out) noexcept nogil:
+*/
+  {
+
+    __pyx_r = __pyx_v_status;
+  }
+  goto __pyx_L0;
+
+  /* "generated/exo_models.pxi":228
+ *     return 0
+ * 
+ * cdef int exo2_ctrl_step_f(void *c, const void *p, const double *q, const double *w, const double *qd, const double *qdd, const double *qddd, double *tau) noexcept nogil:             # <<<<<<<<<<<<<<
+ *     cdef float qf[2]
+ *     cdef float wf[2]
+*/
+
+  /* function exit code */
+  __pyx_L0:;
+
+
+
+
+
+
+
+
+  return __pyx_r;
+}
+
+/* "generated/exo_models.pxi":247
+ *     return status
+ * 
+ * cdef int exo2_ctrl_log_f(const void *c, double *out) noexcept nogil:             # <<<<<<<<<<<<<<
+ *     cdef const _exo2_f32_state_view *x = <const _exo2_f32_state_view *> c
+ *     cdef int i
+*/
+
+static int __pyx_f_6exogen_7_native_exo2_ctrl_log_f(void const *__pyx_v_c, double *__pyx_v_out) {
+  exo2_f32_controller const *__pyx_v_x;
+  int __pyx_v_i;
+  int __pyx_r;
+  int __pyx_t_1;
+
+  /* "generated/exo_models.pxi":248
+ * 
+ * cdef int exo2_ctrl_log_f(const void *c, double *out) noexcept nogil:
+ *     cdef const _exo2_f32_state_view *x = <const _exo2_f32_state_view *> c             # <<<<<<<<<<<<<<
+ *     cdef int i
+ *     for i in range(8):
+*/
+  __pyx_v_x = ((exo2_f32_controller const *)__pyx_v_c);
+
+  /* "generated/exo_models.pxi":250
+ *     cdef const _exo2_f32_state_view *x = <const _exo2_f32_state_view *> c
+ *     cdef int i
+ *     for i in range(8):             # <<<<<<<<<<<<<<
+ *         out[i] = x.s[i]
+ *     for i in range(2):
+*/
+  for (__pyx_t_1 = 0; __pyx_t_1 < 8; __pyx_t_1+=1) {
+    __pyx_v_i = __pyx_t_1;
+
+    /* "generated/exo_models.pxi":251
+ *     cdef int i
+ *     for i in range(8):
+ *         out[i] = x.s[i]             # <<<<<<<<<<<<<<
+ *     for i in range(2):
+ *         out[8 + i] = x.tauhat[i]
+*/
+    (__pyx_v_out[__pyx_v_i]) = (__pyx_v_x->s[__pyx_v_i]);
+  }
+
+  /* "generated/exo_models.pxi":252
+ *     for i in range(8):
+ *         out[i] = x.s[i]
+ *     for i in range(2):             # <<<<<<<<<<<<<<
+ *         out[8 + i] = x.tauhat[i]
+ *         out[10 + i] = x.tauhat_d[i]
+*/
+  for (__pyx_t_1 = 0; __pyx_t_1 < 2; __pyx_t_1+=1) {
+    __pyx_v_i = __pyx_t_1;
+
+    /* "generated/exo_models.pxi":253
+ *         out[i] = x.s[i]
+ *     for i in range(2):
+ *         out[8 + i] = x.tauhat[i]             # <<<<<<<<<<<<<<
+ *         out[10 + i] = x.tauhat_d[i]
+ *         out[12 + i] = x.tau[i]
+*/
+    (__pyx_v_out[(8 + __pyx_v_i)]) = (__pyx_v_x->tauhat[__pyx_v_i]);
+
+    /* "generated/exo_models.pxi":254
+ *     for i in range(2):
+ *         out[8 + i] = x.tauhat[i]
+ *         out[10 + i] = x.tauhat_d[i]             # <<<<<<<<<<<<<<
+ *         out[12 + i] = x.tau[i]
+ *     return 0
+*/
+    (__pyx_v_out[(10 + __pyx_v_i)]) = (__pyx_v_x->tauhat_d[__pyx_v_i]);
+
+    /* "generated/exo_models.pxi":255
+ *         out[8 + i] = x.tauhat[i]
+ *         out[10 + i] = x.tauhat_d[i]
+ *         out[12 + i] = x.tau[i]             # <<<<<<<<<<<<<<
+ *     return 0
+ * 
+*/
+    (__pyx_v_out[(12 + __pyx_v_i)]) = (__pyx_v_x->tau[__pyx_v_i]);
+  }
+
+  /* "generated/exo_models.pxi":256
+ *         out[10 + i] = x.tauhat_d[i]
+ *         out[12 + i] = x.tau[i]
+ *     return 0             # <<<<<<<<<<<<<<
+ * 
+ * cdef int exo2_ctrl_set_observer_f(void *c, const double *s) noexcept nogil:
+*/
+  {
+
+    __pyx_r = 0;
+  }
+  goto __pyx_L0;
+
+  /* "generated/exo_models.pxi":247
+ *     return status
+ * 
+ * cdef int exo2_ctrl_log_f(const void *c, double *out) noexcept nogil:             # <<<<<<<<<<<<<<
+ *     cdef const _exo2_f32_state_view *x = <const _exo2_f32_state_view *> c
+ *     cdef int i
+*/
+
+  /* function exit code */
+  __pyx_L0:;
+
+
+  return __pyx_r;
+}
+
+/* "generated/exo_models.pxi":258
+ *     return 0
+ * 
+ * cdef int exo2_ctrl_set_observer_f(void *c, const double *s) noexcept nogil:             # <<<<<<<<<<<<<<
+ *     cdef _exo2_f32_state_view *x = <_exo2_f32_state_view *> c
+ *     cdef int i
+*/
+
+static int __pyx_f_6exogen_7_native_exo2_ctrl_set_observer_f(void *__pyx_v_c, double const *__pyx_v_s) {
+  exo2_f32_controller *__pyx_v_x;
+  int __pyx_v_i;
+  int __pyx_r;
+  int __pyx_t_1;
+
+  /* "generated/exo_models.pxi":259
+ * 
+ * cdef int exo2_ctrl_set_observer_f(void *c, const double *s) noexcept nogil:
+ *     cdef _exo2_f32_state_view *x = <_exo2_f32_state_view *> c             # <<<<<<<<<<<<<<
+ *     cdef int i
+ *     for i in range(8):
+*/
+  __pyx_v_x = ((exo2_f32_controller *)__pyx_v_c);
+
+  /* "generated/exo_models.pxi":261
+ *     cdef _exo2_f32_state_view *x = <_exo2_f32_state_view *> c
+ *     cdef int i
+ *     for i in range(8):             # <<<<<<<<<<<<<<
+ *         x.s[i] = <float> s[i]
+ *     return 0
+*/
+  for (__pyx_t_1 = 0; __pyx_t_1 < 8; __pyx_t_1+=1) {
+    __pyx_v_i = __pyx_t_1;
+
+    /* "generated/exo_models.pxi":262
+ *     cdef int i
+ *     for i in range(8):
+ *         x.s[i] = <float> s[i]             # <<<<<<<<<<<<<<
+ *     return 0
+ * 
+*/
+    (__pyx_v_x->s[__pyx_v_i]) = ((float)(__pyx_v_s[__pyx_v_i]));
+  }
+
+  /* "generated/exo_models.pxi":263
+ *     for i in range(8):
+ *         x.s[i] = <float> s[i]
+ *     return 0             # <<<<<<<<<<<<<<
+ * 
+ * cdef extern from "exo3_params.h" nogil:
+*/
+  {
+
+    __pyx_r = 0;
+  }
+  goto __pyx_L0;
+
+  /* "generated/exo_models.pxi":258
+ *     return 0
+ * 
+ * cdef int exo2_ctrl_set_observer_f(void *c, const double *s) noexcept nogil:             # <<<<<<<<<<<<<<
+ *     cdef _exo2_f32_state_view *x = <_exo2_f32_state_view *> c
+ *     cdef int i
+*/
+
+  /* function exit code */
+  __pyx_L0:;
+
+
+  return __pyx_r;
+}
+
+/* "generated/exo_models.pxi":332
+ *         long k
+ * 
+ * cdef int exo3_ctrl_params_d(void *p, const double *values, int config, int method, int observer) noexcept nogil:             # <<<<<<<<<<<<<<
+ *     cdef _exo3_params_view *q = <_exo3_params_view *> p
+ *     cdef int i
+*/
+
+static int __pyx_f_6exogen_7_native_exo3_ctrl_params_d(void *__pyx_v_p, double const *__pyx_v_values, int __pyx_v_config, int __pyx_v_method, int __pyx_v_observer) {
+  exo3_controller_params *__pyx_v_q;
+  int __pyx_v_i;
+  int __pyx_r;
+  int __pyx_t_1;
+  int __pyx_t_2;
+  int __pyx_t_3;
+
+  /* "generated/exo_models.pxi":333
+ * 
+ * cdef int exo3_ctrl_params_d(void *p, const double *values, int config, int method, int observer) noexcept nogil:
+ *     cdef _exo3_params_view *q = <_exo3_params_view *> p             # <<<<<<<<<<<<<<
+ *     cdef int i
+ *     if config < 0 or config > 3 or method < 0 or method > 1 or observer < 0 or observer > 1:
+*/
+  __pyx_v_q = ((exo3_controller_params *)__pyx_v_p);
+
+  /* "generated/exo_models.pxi":335
+ *     cdef _exo3_params_view *q = <_exo3_params_view *> p
+ *     cdef int i
+ *     if config < 0 or config > 3 or method < 0 or method > 1 or observer < 0 or observer > 1:             # <<<<<<<<<<<<<<
+ *         return -1
+ *     if not values[28] > 0:
+*/
+  __pyx_t_2 = (__pyx_v_config < 0);
+
+  if (!__pyx_t_2) {
+
+  } else {
+
+    __pyx_t_1 = __pyx_t_2;
+
+    goto __pyx_L4_bool_binop_done;
+  }
+  __pyx_t_2 = (__pyx_v_config > 3);
+
+  if (!__pyx_t_2) {
+
+  } else {
+
+    __pyx_t_1 = __pyx_t_2;
+
+    goto __pyx_L4_bool_binop_done;
+  }
+  __pyx_t_2 = (__pyx_v_method < 0);
+
+  if (!__pyx_t_2) {
+
+  } else {
+
+    __pyx_t_1 = __pyx_t_2;
+
+    goto __pyx_L4_bool_binop_done;
+  }
+  __pyx_t_2 = (__pyx_v_method > 1);
+
+  if (!__pyx_t_2) {
+
+  } else {
+
+    __pyx_t_1 = __pyx_t_2;
+
+    goto __pyx_L4_bool_binop_done;
+  }
+  __pyx_t_2 = (__pyx_v_observer < 0);
+
+  if (!__pyx_t_2) {
+
+  } else {
+
+    __pyx_t_1 = __pyx_t_2;
+
+    goto __pyx_L4_bool_binop_done;
+  }
+  __pyx_t_2 = (__pyx_v_observer > 1);
+
+
+  __pyx_t_1 = __pyx_t_2;
+
+  __pyx_L4_bool_binop_done:;
+  if (__pyx_t_1) {
+
+
+    /* "generated/exo_models.pxi":336
+ *     cdef int i
+ *     if config < 0 or config > 3 or method < 0 or method > 1 or observer < 0 or observer > 1:
+ *         return -1             # <<<<<<<<<<<<<<
+ *     if not values[28] > 0:
+ *         return -1   # Ts
+*/
+    {
+
+      __pyx_r = -1;
+    }
+    goto __pyx_L0;
+
+    /* "generated/exo_models.pxi":335
+ *     cdef _exo3_params_view *q = <_exo3_params_view *> p
+ *     cdef int i
+ *     if config < 0 or config > 3 or method < 0 or method > 1 or observer < 0 or observer > 1:             # <<<<<<<<<<<<<<
+ *         return -1
+ *     if not values[28] > 0:
+*/
+  }
+
+  /* "generated/exo_models.pxi":337
+ *     if config < 0 or config > 3 or method < 0 or method > 1 or observer < 0 or observer > 1:
+ *         return -1
+ *     if not values[28] > 0:             # <<<<<<<<<<<<<<
+ *         return -1   # Ts
+ *     for i in range(3):
+*/
+  __pyx_t_1 = (!((__pyx_v_values[28]) > 0.0));
+
+  if (__pyx_t_1) {
+
+
+    /* "generated/exo_models.pxi":338
+ *         return -1
+ *     if not values[28] > 0:
+ *         return -1   # Ts             # <<<<<<<<<<<<<<
+ *     for i in range(3):
+ *         q.model.m[i] = values[0 + i]
+*/
+    {
+
+      __pyx_r = -1;
+    }
+    goto __pyx_L0;
+
+    /* "generated/exo_models.pxi":337
+ *     if config < 0 or config > 3 or method < 0 or method > 1 or observer < 0 or observer > 1:
+ *         return -1
+ *     if not values[28] > 0:             # <<<<<<<<<<<<<<
+ *         return -1   # Ts
+ *     for i in range(3):
+*/
+  }
+
+  /* "generated/exo_models.pxi":339
+ *     if not values[28] > 0:
+ *         return -1   # Ts
+ *     for i in range(3):             # <<<<<<<<<<<<<<
+ *         q.model.m[i] = values[0 + i]
+ *         q.model.l[i] = values[3 + i]
+*/
+  for (__pyx_t_3 = 0; __pyx_t_3 < 3; __pyx_t_3+=1) {
+    __pyx_v_i = __pyx_t_3;
+
+    /* "generated/exo_models.pxi":340
+ *         return -1   # Ts
+ *     for i in range(3):
+ *         q.model.m[i] = values[0 + i]             # <<<<<<<<<<<<<<
+ *         q.model.l[i] = values[3 + i]
+ *         q.model.d[i] = values[6 + i]
+*/
+    (__pyx_v_q->model.m[__pyx_v_i]) = (__pyx_v_values[(0 + __pyx_v_i)]);
+
+    /* "generated/exo_models.pxi":341
+ *     for i in range(3):
+ *         q.model.m[i] = values[0 + i]
+ *         q.model.l[i] = values[3 + i]             # <<<<<<<<<<<<<<
+ *         q.model.d[i] = values[6 + i]
+ *         q.model.I[i] = values[9 + i]
+*/
+    (__pyx_v_q->model.l[__pyx_v_i]) = (__pyx_v_values[(3 + __pyx_v_i)]);
+
+    /* "generated/exo_models.pxi":342
+ *         q.model.m[i] = values[0 + i]
+ *         q.model.l[i] = values[3 + i]
+ *         q.model.d[i] = values[6 + i]             # <<<<<<<<<<<<<<
+ *         q.model.I[i] = values[9 + i]
+ *         q.kp[i] = values[13 + i]
+*/
+    (__pyx_v_q->model.d[__pyx_v_i]) = (__pyx_v_values[(6 + __pyx_v_i)]);
+
+    /* "generated/exo_models.pxi":343
+ *         q.model.l[i] = values[3 + i]
+ *         q.model.d[i] = values[6 + i]
+ *         q.model.I[i] = values[9 + i]             # <<<<<<<<<<<<<<
+ *         q.kp[i] = values[13 + i]
+ *         q.kd[i] = values[16 + i]
+*/
+    (__pyx_v_q->model.I[__pyx_v_i]) = (__pyx_v_values[(9 + __pyx_v_i)]);
+
+    /* "generated/exo_models.pxi":344
+ *         q.model.d[i] = values[6 + i]
+ *         q.model.I[i] = values[9 + i]
+ *         q.kp[i] = values[13 + i]             # <<<<<<<<<<<<<<
+ *         q.kd[i] = values[16 + i]
+ *         q.alpha[i] = values[19 + i]
+*/
+    (__pyx_v_q->kp[__pyx_v_i]) = (__pyx_v_values[(13 + __pyx_v_i)]);
+
+    /* "generated/exo_models.pxi":345
+ *         q.model.I[i] = values[9 + i]
+ *         q.kp[i] = values[13 + i]
+ *         q.kd[i] = values[16 + i]             # <<<<<<<<<<<<<<
+ *         q.alpha[i] = values[19 + i]
+ *         q.theta[i] = values[22 + i]
+*/
+    (__pyx_v_q->kd[__pyx_v_i]) = (__pyx_v_values[(16 + __pyx_v_i)]);
+
+    /* "generated/exo_models.pxi":346
+ *         q.kp[i] = values[13 + i]
+ *         q.kd[i] = values[16 + i]
+ *         q.alpha[i] = values[19 + i]             # <<<<<<<<<<<<<<
+ *         q.theta[i] = values[22 + i]
+ *         q.tau_max[i] = values[25 + i]
+*/
+    (__pyx_v_q->alpha[__pyx_v_i]) = (__pyx_v_values[(19 + __pyx_v_i)]);
+
+    /* "generated/exo_models.pxi":347
+ *         q.kd[i] = values[16 + i]
+ *         q.alpha[i] = values[19 + i]
+ *         q.theta[i] = values[22 + i]             # <<<<<<<<<<<<<<
+ *         q.tau_max[i] = values[25 + i]
+ *     q.model.g = values[12]
+*/
+    (__pyx_v_q->theta[__pyx_v_i]) = (__pyx_v_values[(22 + __pyx_v_i)]);
+
+    /* "generated/exo_models.pxi":348
+ *         q.alpha[i] = values[19 + i]
+ *         q.theta[i] = values[22 + i]
+ *         q.tau_max[i] = values[25 + i]             # <<<<<<<<<<<<<<
+ *     q.model.g = values[12]
+ *     q.Ts = values[28]
+*/
+    (__pyx_v_q->tau_max[__pyx_v_i]) = (__pyx_v_values[(25 + __pyx_v_i)]);
+  }
+
+  /* "generated/exo_models.pxi":349
+ *         q.theta[i] = values[22 + i]
+ *         q.tau_max[i] = values[25 + i]
+ *     q.model.g = values[12]             # <<<<<<<<<<<<<<
+ *     q.Ts = values[28]
+ *     q.config = config
+*/
+  __pyx_v_q->model.g = (__pyx_v_values[12]);
+
+  /* "generated/exo_models.pxi":350
+ *         q.tau_max[i] = values[25 + i]
+ *     q.model.g = values[12]
+ *     q.Ts = values[28]             # <<<<<<<<<<<<<<
+ *     q.config = config
+ *     q.method = method
+*/
+  __pyx_v_q->Ts = (__pyx_v_values[28]);
+
+  /* "generated/exo_models.pxi":351
+ *     q.model.g = values[12]
+ *     q.Ts = values[28]
+ *     q.config = config             # <<<<<<<<<<<<<<
+ *     q.method = method
+ *     q.observer = observer
+*/
+  __pyx_v_q->config = __pyx_v_config;
+
+  /* "generated/exo_models.pxi":352
+ *     q.Ts = values[28]
+ *     q.config = config
+ *     q.method = method             # <<<<<<<<<<<<<<
+ *     q.observer = observer
+ *     return 0
+*/
+  __pyx_v_q->method = __pyx_v_method;
+
+  /* "generated/exo_models.pxi":353
+ *     q.config = config
+ *     q.method = method
+ *     q.observer = observer             # <<<<<<<<<<<<<<
+ *     return 0
+ * 
+*/
+  __pyx_v_q->observer = __pyx_v_observer;
+
+  /* "generated/exo_models.pxi":354
+ *     q.method = method
+ *     q.observer = observer
+ *     return 0             # <<<<<<<<<<<<<<
+ * 
+ * cdef int exo3_ctrl_init_d(void *c, const void *p, const double *q0) noexcept nogil:
+*/
+  {
+
+    __pyx_r = 0;
+  }
+  goto __pyx_L0;
+
+  /* "generated/exo_models.pxi":332
+ *         long k
+ * 
+ * cdef int exo3_ctrl_params_d(void *p, const double *values, int config, int method, int observer) noexcept nogil:             # <<<<<<<<<<<<<<
+ *     cdef _exo3_params_view *q = <_exo3_params_view *> p
+ *     cdef int i
+*/
+
+  /* function exit code */
+  __pyx_L0:;
+
+
+  return __pyx_r;
+}
+
+/* "generated/exo_models.pxi":356
+ *     return 0
+ * 
+ * cdef int exo3_ctrl_init_d(void *c, const void *p, const double *q0) noexcept nogil:             # <<<<<<<<<<<<<<
+ *     exo3_controller_init(<exo3_controller *> c, <const exo3_controller_params *> p, q0)
+ *     return 0
+*/
+
+static int __pyx_f_6exogen_7_native_exo3_ctrl_init_d(void *__pyx_v_c, void const *__pyx_v_p, double const *__pyx_v_q0) {
+  int __pyx_r;
+
+  /* "generated/exo_models.pxi":357
+ * 
+ * cdef int exo3_ctrl_init_d(void *c, const void *p, const double *q0) noexcept nogil:
+ *     exo3_controller_init(<exo3_controller *> c, <const exo3_controller_params *> p, q0)             # <<<<<<<<<<<<<<
+ *     return 0
+ * 
+*/
+  exo3_controller_init(((exo3_controller *)__pyx_v_c), ((exo3_controller_params const *)__pyx_v_p), __pyx_v_q0);
+
+  /* "generated/exo_models.pxi":358
+ * cdef int exo3_ctrl_init_d(void *c, const void *p, const double *q0) noexcept nogil:
+ *     exo3_controller_init(<exo3_controller *> c, <const exo3_controller_params *> p, q0)
+ *     return 0             # <<<<<<<<<<<<<<
+ * 
+ * cdef int exo3_ctrl_reset_d(void *c, const void *p, const double *q0) noexcept nogil:
+*/
+  {
+
+    __pyx_r = 0;
+  }
+  goto __pyx_L0;
+
+  /* "generated/exo_models.pxi":356
+ *     return 0
+ * 
+ * cdef int exo3_ctrl_init_d(void *c, const void *p, const double *q0) noexcept nogil:             # <<<<<<<<<<<<<<
+ *     exo3_controller_init(<exo3_controller *> c, <const exo3_controller_params *> p, q0)
+ *     return 0
+*/
+
+  /* function exit code */
+  __pyx_L0:;
+  return __pyx_r;
+}
+
+/* "generated/exo_models.pxi":360
+ *     return 0
+ * 
+ * cdef int exo3_ctrl_reset_d(void *c, const void *p, const double *q0) noexcept nogil:             # <<<<<<<<<<<<<<
+ *     exo3_controller_reset(<exo3_controller *> c, <const exo3_controller_params *> p, q0)
+ *     return 0
+*/
+
+static int __pyx_f_6exogen_7_native_exo3_ctrl_reset_d(void *__pyx_v_c, void const *__pyx_v_p, double const *__pyx_v_q0) {
+  int __pyx_r;
+
+  /* "generated/exo_models.pxi":361
+ * 
+ * cdef int exo3_ctrl_reset_d(void *c, const void *p, const double *q0) noexcept nogil:
+ *     exo3_controller_reset(<exo3_controller *> c, <const exo3_controller_params *> p, q0)             # <<<<<<<<<<<<<<
+ *     return 0
+ * 
+*/
+  exo3_controller_reset(((exo3_controller *)__pyx_v_c), ((exo3_controller_params const *)__pyx_v_p), __pyx_v_q0);
+
+  /* "generated/exo_models.pxi":362
+ * cdef int exo3_ctrl_reset_d(void *c, const void *p, const double *q0) noexcept nogil:
+ *     exo3_controller_reset(<exo3_controller *> c, <const exo3_controller_params *> p, q0)
+ *     return 0             # <<<<<<<<<<<<<<
+ * 
+ * cdef int exo3_ctrl_step_d(void *c, const void *p, const double *q, const double *w, const double *qd, const double *qdd, const double *qddd, double *tau) noexcept nogil:
+*/
+  {
+
+    __pyx_r = 0;
+  }
+  goto __pyx_L0;
+
+  /* "generated/exo_models.pxi":360
+ *     return 0
+ * 
+ * cdef int exo3_ctrl_reset_d(void *c, const void *p, const double *q0) noexcept nogil:             # <<<<<<<<<<<<<<
+ *     exo3_controller_reset(<exo3_controller *> c, <const exo3_controller_params *> p, q0)
+ *     return 0
+*/
+
+  /* function exit code */
+  __pyx_L0:;
+  return __pyx_r;
+}
+
+/* "generated/exo_models.pxi":364
+ *     return 0
+ * 
+ * cdef int exo3_ctrl_step_d(void *c, const void *p, const double *q, const double *w, const double *qd, const double *qdd, const double *qddd, double *tau) noexcept nogil:             # <<<<<<<<<<<<<<
+ *     return exo3_controller_step(<exo3_controller *> c, <const exo3_controller_params *> p, q, w, qd, qdd, qddd, tau)
+ * 
+*/
+
+static int __pyx_f_6exogen_7_native_exo3_ctrl_step_d(void *__pyx_v_c, void const *__pyx_v_p, double const *__pyx_v_q, double const *__pyx_v_w, double const *__pyx_v_qd, double const *__pyx_v_qdd, double const *__pyx_v_qddd, double *__pyx_v_tau) {
+  int __pyx_r;
+
+  /* "generated/exo_models.pxi":365
+ * 
+ * cdef int exo3_ctrl_step_d(void *c, const void *p, const double *q, const double *w, const double *qd, const double *qdd, const double *qddd, double *tau) noexcept nogil:
+ *     return exo3_controller_step(<exo3_controller *> c, <const exo3_controller_params *> p, q, w, qd, qdd, qddd, tau)             # <<<<<<<<<<<<<<
+ * 
+ * cdef int exo3_ctrl_log_d(const void *c, double *out) noexcept nogil:
+*/
+  {
+
+    __pyx_r = exo3_controller_step(((exo3_controller *)__pyx_v_c), ((exo3_controller_params const *)__pyx_v_p), __pyx_v_q, __pyx_v_w, __pyx_v_qd, __pyx_v_qdd, __pyx_v_qddd, __pyx_v_tau);
+  }
+  goto __pyx_L0;
+
+  /* "generated/exo_models.pxi":364
+ *     return 0
+ * 
+ * cdef int exo3_ctrl_step_d(void *c, const void *p, const double *q, const double *w, const double *qd, const double *qdd, const double *qddd, double *tau) noexcept nogil:             # <<<<<<<<<<<<<<
+ *     return exo3_controller_step(<exo3_controller *> c, <const exo3_controller_params *> p, q, w, qd, qdd, qddd, tau)
+ * 
+*/
+
+  /* function exit code */
+  __pyx_L0:;
+  return __pyx_r;
+}
+
+/* "generated/exo_models.pxi":367
+ *     return exo3_controller_step(<exo3_controller *> c, <const exo3_controller_params *> p, q, w, qd, qdd, qddd, tau)
+ * 
+ * cdef int exo3_ctrl_log_d(const void *c, double *out) noexcept nogil:             # <<<<<<<<<<<<<<
+ *     cdef const _exo3_state_view *x = <const _exo3_state_view *> c
+ *     cdef int i
+*/
+
+static int __pyx_f_6exogen_7_native_exo3_ctrl_log_d(void const *__pyx_v_c, double *__pyx_v_out) {
+  exo3_controller const *__pyx_v_x;
+  int __pyx_v_i;
+  int __pyx_r;
+  int __pyx_t_1;
+
+  /* "generated/exo_models.pxi":368
+ * 
+ * cdef int exo3_ctrl_log_d(const void *c, double *out) noexcept nogil:
+ *     cdef const _exo3_state_view *x = <const _exo3_state_view *> c             # <<<<<<<<<<<<<<
+ *     cdef int i
+ *     for i in range(12):
+*/
+  __pyx_v_x = ((exo3_controller const *)__pyx_v_c);
+
+  /* "generated/exo_models.pxi":370
+ *     cdef const _exo3_state_view *x = <const _exo3_state_view *> c
+ *     cdef int i
+ *     for i in range(12):             # <<<<<<<<<<<<<<
+ *         out[i] = x.s[i]
+ *     for i in range(3):
+*/
+  for (__pyx_t_1 = 0; __pyx_t_1 < 12; __pyx_t_1+=1) {
+    __pyx_v_i = __pyx_t_1;
+
+    /* "generated/exo_models.pxi":371
+ *     cdef int i
+ *     for i in range(12):
+ *         out[i] = x.s[i]             # <<<<<<<<<<<<<<
+ *     for i in range(3):
+ *         out[12 + i] = x.tauhat[i]
+*/
+    (__pyx_v_out[__pyx_v_i]) = (__pyx_v_x->s[__pyx_v_i]);
+  }
+
+  /* "generated/exo_models.pxi":372
+ *     for i in range(12):
+ *         out[i] = x.s[i]
+ *     for i in range(3):             # <<<<<<<<<<<<<<
+ *         out[12 + i] = x.tauhat[i]
+ *         out[15 + i] = x.tauhat_d[i]
+*/
+  for (__pyx_t_1 = 0; __pyx_t_1 < 3; __pyx_t_1+=1) {
+    __pyx_v_i = __pyx_t_1;
+
+    /* "generated/exo_models.pxi":373
+ *         out[i] = x.s[i]
+ *     for i in range(3):
+ *         out[12 + i] = x.tauhat[i]             # <<<<<<<<<<<<<<
+ *         out[15 + i] = x.tauhat_d[i]
+ *         out[18 + i] = x.tau[i]
+*/
+    (__pyx_v_out[(12 + __pyx_v_i)]) = (__pyx_v_x->tauhat[__pyx_v_i]);
+
+    /* "generated/exo_models.pxi":374
+ *     for i in range(3):
+ *         out[12 + i] = x.tauhat[i]
+ *         out[15 + i] = x.tauhat_d[i]             # <<<<<<<<<<<<<<
+ *         out[18 + i] = x.tau[i]
+ *     return 0
+*/
+    (__pyx_v_out[(15 + __pyx_v_i)]) = (__pyx_v_x->tauhat_d[__pyx_v_i]);
+
+    /* "generated/exo_models.pxi":375
+ *         out[12 + i] = x.tauhat[i]
+ *         out[15 + i] = x.tauhat_d[i]
+ *         out[18 + i] = x.tau[i]             # <<<<<<<<<<<<<<
+ *     return 0
+ * 
+*/
+    (__pyx_v_out[(18 + __pyx_v_i)]) = (__pyx_v_x->tau[__pyx_v_i]);
+  }
+
+  /* "generated/exo_models.pxi":376
+ *         out[15 + i] = x.tauhat_d[i]
+ *         out[18 + i] = x.tau[i]
+ *     return 0             # <<<<<<<<<<<<<<
+ * 
+ * cdef int exo3_ctrl_set_observer_d(void *c, const double *s) noexcept nogil:
+*/
+  {
+
+    __pyx_r = 0;
+  }
+  goto __pyx_L0;
+
+  /* "generated/exo_models.pxi":367
+ *     return exo3_controller_step(<exo3_controller *> c, <const exo3_controller_params *> p, q, w, qd, qdd, qddd, tau)
+ * 
+ * cdef int exo3_ctrl_log_d(const void *c, double *out) noexcept nogil:             # <<<<<<<<<<<<<<
+ *     cdef const _exo3_state_view *x = <const _exo3_state_view *> c
+ *     cdef int i
+*/
+
+  /* function exit code */
+  __pyx_L0:;
+
+
+  return __pyx_r;
+}
+
+/* "generated/exo_models.pxi":378
+ *     return 0
+ * 
+ * cdef int exo3_ctrl_set_observer_d(void *c, const double *s) noexcept nogil:             # <<<<<<<<<<<<<<
+ *     cdef _exo3_state_view *x = <_exo3_state_view *> c
+ *     cdef int i
+*/
+
+static int __pyx_f_6exogen_7_native_exo3_ctrl_set_observer_d(void *__pyx_v_c, double const *__pyx_v_s) {
+  exo3_controller *__pyx_v_x;
+  int __pyx_v_i;
+  int __pyx_r;
+  int __pyx_t_1;
+
+  /* "generated/exo_models.pxi":379
+ * 
+ * cdef int exo3_ctrl_set_observer_d(void *c, const double *s) noexcept nogil:
+ *     cdef _exo3_state_view *x = <_exo3_state_view *> c             # <<<<<<<<<<<<<<
+ *     cdef int i
+ *     for i in range(12):
+*/
+  __pyx_v_x = ((exo3_controller *)__pyx_v_c);
+
+  /* "generated/exo_models.pxi":381
+ *     cdef _exo3_state_view *x = <_exo3_state_view *> c
+ *     cdef int i
+ *     for i in range(12):             # <<<<<<<<<<<<<<
+ *         x.s[i] = s[i]
+ *     return 0
+*/
+  for (__pyx_t_1 = 0; __pyx_t_1 < 12; __pyx_t_1+=1) {
+    __pyx_v_i = __pyx_t_1;
+
+    /* "generated/exo_models.pxi":382
+ *     cdef int i
+ *     for i in range(12):
+ *         x.s[i] = s[i]             # <<<<<<<<<<<<<<
+ *     return 0
+ * 
+*/
+    (__pyx_v_x->s[__pyx_v_i]) = (__pyx_v_s[__pyx_v_i]);
+  }
+
+  /* "generated/exo_models.pxi":383
+ *     for i in range(12):
+ *         x.s[i] = s[i]
+ *     return 0             # <<<<<<<<<<<<<<
+ * 
+ * cdef extern from "exo3_controller_f32.h" nogil:
+*/
+  {
+
+    __pyx_r = 0;
+  }
+  goto __pyx_L0;
+
+  /* "generated/exo_models.pxi":378
+ *     return 0
+ * 
+ * cdef int exo3_ctrl_set_observer_d(void *c, const double *s) noexcept nogil:             # <<<<<<<<<<<<<<
+ *     cdef _exo3_state_view *x = <_exo3_state_view *> c
+ *     cdef int i
+*/
+
+  /* function exit code */
+  __pyx_L0:;
+
+
+  return __pyx_r;
+}
+
+/* "generated/exo_models.pxi":420
+ *         long k
+ * 
+ * cdef int exo3_ctrl_params_f(void *p, const double *values, int config, int method, int observer) noexcept nogil:             # <<<<<<<<<<<<<<
+ *     cdef _exo3_f32_params_view *q = <_exo3_f32_params_view *> p
+ *     cdef int i
+*/
+
+static int __pyx_f_6exogen_7_native_exo3_ctrl_params_f(void *__pyx_v_p, double const *__pyx_v_values, int __pyx_v_config, int __pyx_v_method, int __pyx_v_observer) {
+  exo3_f32_controller_params *__pyx_v_q;
+  int __pyx_v_i;
+  int __pyx_r;
+  int __pyx_t_1;
+  int __pyx_t_2;
+  int __pyx_t_3;
+
+  /* "generated/exo_models.pxi":421
+ * 
+ * cdef int exo3_ctrl_params_f(void *p, const double *values, int config, int method, int observer) noexcept nogil:
+ *     cdef _exo3_f32_params_view *q = <_exo3_f32_params_view *> p             # <<<<<<<<<<<<<<
+ *     cdef int i
+ *     if config < 0 or config > 3 or method < 0 or method > 1 or observer < 0 or observer > 1:
+*/
+  __pyx_v_q = ((exo3_f32_controller_params *)__pyx_v_p);
+
+  /* "generated/exo_models.pxi":423
+ *     cdef _exo3_f32_params_view *q = <_exo3_f32_params_view *> p
+ *     cdef int i
+ *     if config < 0 or config > 3 or method < 0 or method > 1 or observer < 0 or observer > 1:             # <<<<<<<<<<<<<<
+ *         return -1
+ *     if not values[28] > 0:
+*/
+  __pyx_t_2 = (__pyx_v_config < 0);
+
+  if (!__pyx_t_2) {
+
+  } else {
+
+    __pyx_t_1 = __pyx_t_2;
+
+    goto __pyx_L4_bool_binop_done;
+  }
+  __pyx_t_2 = (__pyx_v_config > 3);
+
+  if (!__pyx_t_2) {
+
+  } else {
+
+    __pyx_t_1 = __pyx_t_2;
+
+    goto __pyx_L4_bool_binop_done;
+  }
+  __pyx_t_2 = (__pyx_v_method < 0);
+
+  if (!__pyx_t_2) {
+
+  } else {
+
+    __pyx_t_1 = __pyx_t_2;
+
+    goto __pyx_L4_bool_binop_done;
+  }
+  __pyx_t_2 = (__pyx_v_method > 1);
+
+  if (!__pyx_t_2) {
+
+  } else {
+
+    __pyx_t_1 = __pyx_t_2;
+
+    goto __pyx_L4_bool_binop_done;
+  }
+  __pyx_t_2 = (__pyx_v_observer < 0);
+
+  if (!__pyx_t_2) {
+
+  } else {
+
+    __pyx_t_1 = __pyx_t_2;
+
+    goto __pyx_L4_bool_binop_done;
+  }
+  __pyx_t_2 = (__pyx_v_observer > 1);
+
+
+  __pyx_t_1 = __pyx_t_2;
+
+  __pyx_L4_bool_binop_done:;
+  if (__pyx_t_1) {
+
+
+    /* "generated/exo_models.pxi":424
+ *     cdef int i
+ *     if config < 0 or config > 3 or method < 0 or method > 1 or observer < 0 or observer > 1:
+ *         return -1             # <<<<<<<<<<<<<<
+ *     if not values[28] > 0:
+ *         return -1   # Ts
+*/
+    {
+
+      __pyx_r = -1;
+    }
+    goto __pyx_L0;
+
+    /* "generated/exo_models.pxi":423
+ *     cdef _exo3_f32_params_view *q = <_exo3_f32_params_view *> p
+ *     cdef int i
+ *     if config < 0 or config > 3 or method < 0 or method > 1 or observer < 0 or observer > 1:             # <<<<<<<<<<<<<<
+ *         return -1
+ *     if not values[28] > 0:
+*/
+  }
+
+  /* "generated/exo_models.pxi":425
+ *     if config < 0 or config > 3 or method < 0 or method > 1 or observer < 0 or observer > 1:
+ *         return -1
+ *     if not values[28] > 0:             # <<<<<<<<<<<<<<
+ *         return -1   # Ts
+ *     for i in range(3):
+*/
+  __pyx_t_1 = (!((__pyx_v_values[28]) > 0.0));
+
+  if (__pyx_t_1) {
+
+
+    /* "generated/exo_models.pxi":426
+ *         return -1
+ *     if not values[28] > 0:
+ *         return -1   # Ts             # <<<<<<<<<<<<<<
+ *     for i in range(3):
+ *         q.model.m[i] = <float> values[0 + i]
+*/
+    {
+
+      __pyx_r = -1;
+    }
+    goto __pyx_L0;
+
+    /* "generated/exo_models.pxi":425
+ *     if config < 0 or config > 3 or method < 0 or method > 1 or observer < 0 or observer > 1:
+ *         return -1
+ *     if not values[28] > 0:             # <<<<<<<<<<<<<<
+ *         return -1   # Ts
+ *     for i in range(3):
+*/
+  }
+
+  /* "generated/exo_models.pxi":427
+ *     if not values[28] > 0:
+ *         return -1   # Ts
+ *     for i in range(3):             # <<<<<<<<<<<<<<
+ *         q.model.m[i] = <float> values[0 + i]
+ *         q.model.l[i] = <float> values[3 + i]
+*/
+  for (__pyx_t_3 = 0; __pyx_t_3 < 3; __pyx_t_3+=1) {
+    __pyx_v_i = __pyx_t_3;
+
+    /* "generated/exo_models.pxi":428
+ *         return -1   # Ts
+ *     for i in range(3):
+ *         q.model.m[i] = <float> values[0 + i]             # <<<<<<<<<<<<<<
+ *         q.model.l[i] = <float> values[3 + i]
+ *         q.model.d[i] = <float> values[6 + i]
+*/
+    (__pyx_v_q->model.m[__pyx_v_i]) = ((float)(__pyx_v_values[(0 + __pyx_v_i)]));
+
+    /* "generated/exo_models.pxi":429
+ *     for i in range(3):
+ *         q.model.m[i] = <float> values[0 + i]
+ *         q.model.l[i] = <float> values[3 + i]             # <<<<<<<<<<<<<<
+ *         q.model.d[i] = <float> values[6 + i]
+ *         q.model.I[i] = <float> values[9 + i]
+*/
+    (__pyx_v_q->model.l[__pyx_v_i]) = ((float)(__pyx_v_values[(3 + __pyx_v_i)]));
+
+    /* "generated/exo_models.pxi":430
+ *         q.model.m[i] = <float> values[0 + i]
+ *         q.model.l[i] = <float> values[3 + i]
+ *         q.model.d[i] = <float> values[6 + i]             # <<<<<<<<<<<<<<
+ *         q.model.I[i] = <float> values[9 + i]
+ *         q.kp[i] = <float> values[13 + i]
+*/
+    (__pyx_v_q->model.d[__pyx_v_i]) = ((float)(__pyx_v_values[(6 + __pyx_v_i)]));
+
+    /* "generated/exo_models.pxi":431
+ *         q.model.l[i] = <float> values[3 + i]
+ *         q.model.d[i] = <float> values[6 + i]
+ *         q.model.I[i] = <float> values[9 + i]             # <<<<<<<<<<<<<<
+ *         q.kp[i] = <float> values[13 + i]
+ *         q.kd[i] = <float> values[16 + i]
+*/
+    (__pyx_v_q->model.I[__pyx_v_i]) = ((float)(__pyx_v_values[(9 + __pyx_v_i)]));
+
+    /* "generated/exo_models.pxi":432
+ *         q.model.d[i] = <float> values[6 + i]
+ *         q.model.I[i] = <float> values[9 + i]
+ *         q.kp[i] = <float> values[13 + i]             # <<<<<<<<<<<<<<
+ *         q.kd[i] = <float> values[16 + i]
+ *         q.alpha[i] = <float> values[19 + i]
+*/
+    (__pyx_v_q->kp[__pyx_v_i]) = ((float)(__pyx_v_values[(13 + __pyx_v_i)]));
+
+    /* "generated/exo_models.pxi":433
+ *         q.model.I[i] = <float> values[9 + i]
+ *         q.kp[i] = <float> values[13 + i]
+ *         q.kd[i] = <float> values[16 + i]             # <<<<<<<<<<<<<<
+ *         q.alpha[i] = <float> values[19 + i]
+ *         q.theta[i] = <float> values[22 + i]
+*/
+    (__pyx_v_q->kd[__pyx_v_i]) = ((float)(__pyx_v_values[(16 + __pyx_v_i)]));
+
+    /* "generated/exo_models.pxi":434
+ *         q.kp[i] = <float> values[13 + i]
+ *         q.kd[i] = <float> values[16 + i]
+ *         q.alpha[i] = <float> values[19 + i]             # <<<<<<<<<<<<<<
+ *         q.theta[i] = <float> values[22 + i]
+ *         q.tau_max[i] = <float> values[25 + i]
+*/
+    (__pyx_v_q->alpha[__pyx_v_i]) = ((float)(__pyx_v_values[(19 + __pyx_v_i)]));
+
+    /* "generated/exo_models.pxi":435
+ *         q.kd[i] = <float> values[16 + i]
+ *         q.alpha[i] = <float> values[19 + i]
+ *         q.theta[i] = <float> values[22 + i]             # <<<<<<<<<<<<<<
+ *         q.tau_max[i] = <float> values[25 + i]
+ *     q.model.g = <float> values[12]
+*/
+    (__pyx_v_q->theta[__pyx_v_i]) = ((float)(__pyx_v_values[(22 + __pyx_v_i)]));
+
+    /* "generated/exo_models.pxi":436
+ *         q.alpha[i] = <float> values[19 + i]
+ *         q.theta[i] = <float> values[22 + i]
+ *         q.tau_max[i] = <float> values[25 + i]             # <<<<<<<<<<<<<<
+ *     q.model.g = <float> values[12]
+ *     q.Ts = <float> values[28]
+*/
+    (__pyx_v_q->tau_max[__pyx_v_i]) = ((float)(__pyx_v_values[(25 + __pyx_v_i)]));
+  }
+
+  /* "generated/exo_models.pxi":437
+ *         q.theta[i] = <float> values[22 + i]
+ *         q.tau_max[i] = <float> values[25 + i]
+ *     q.model.g = <float> values[12]             # <<<<<<<<<<<<<<
+ *     q.Ts = <float> values[28]
+ *     q.config = config
+*/
+  __pyx_v_q->model.g = ((float)(__pyx_v_values[12]));
+
+  /* "generated/exo_models.pxi":438
+ *         q.tau_max[i] = <float> values[25 + i]
+ *     q.model.g = <float> values[12]
+ *     q.Ts = <float> values[28]             # <<<<<<<<<<<<<<
+ *     q.config = config
+ *     q.method = method
+*/
+  __pyx_v_q->Ts = ((float)(__pyx_v_values[28]));
+
+  /* "generated/exo_models.pxi":439
+ *     q.model.g = <float> values[12]
+ *     q.Ts = <float> values[28]
+ *     q.config = config             # <<<<<<<<<<<<<<
+ *     q.method = method
+ *     q.observer = observer
+*/
+  __pyx_v_q->config = __pyx_v_config;
+
+  /* "generated/exo_models.pxi":440
+ *     q.Ts = <float> values[28]
+ *     q.config = config
+ *     q.method = method             # <<<<<<<<<<<<<<
+ *     q.observer = observer
+ *     return 0
+*/
+  __pyx_v_q->method = __pyx_v_method;
+
+  /* "generated/exo_models.pxi":441
+ *     q.config = config
+ *     q.method = method
+ *     q.observer = observer             # <<<<<<<<<<<<<<
+ *     return 0
+ * 
+*/
+  __pyx_v_q->observer = __pyx_v_observer;
+
+  /* "generated/exo_models.pxi":442
+ *     q.method = method
+ *     q.observer = observer
+ *     return 0             # <<<<<<<<<<<<<<
+ * 
+ * cdef int exo3_ctrl_init_f(void *c, const void *p, const double *q0) noexcept nogil:
+*/
+  {
+
+    __pyx_r = 0;
+  }
+  goto __pyx_L0;
+
+  /* "generated/exo_models.pxi":420
+ *         long k
+ * 
+ * cdef int exo3_ctrl_params_f(void *p, const double *values, int config, int method, int observer) noexcept nogil:             # <<<<<<<<<<<<<<
+ *     cdef _exo3_f32_params_view *q = <_exo3_f32_params_view *> p
+ *     cdef int i
+*/
+
+  /* function exit code */
+  __pyx_L0:;
+
+
+  return __pyx_r;
+}
+
+/* "generated/exo_models.pxi":444
+ *     return 0
+ * 
+ * cdef int exo3_ctrl_init_f(void *c, const void *p, const double *q0) noexcept nogil:             # <<<<<<<<<<<<<<
+ *     cdef float qf[3]
+ *     cdef int i
+*/
+
+static int __pyx_f_6exogen_7_native_exo3_ctrl_init_f(void *__pyx_v_c, void const *__pyx_v_p, double const *__pyx_v_q0) {
+  float __pyx_v_qf[3];
+  int __pyx_v_i;
+  int __pyx_r;
+  int __pyx_t_1;
+
+  /* "generated/exo_models.pxi":447
+ *     cdef float qf[3]
+ *     cdef int i
+ *     for i in range(3):             # <<<<<<<<<<<<<<
+ *         qf[i] = <float> q0[i]
+ *     exo3_f32_controller_init(<exo3_f32_controller *> c, <const exo3_f32_controller_params *> p, qf)
+*/
+  for (__pyx_t_1 = 0; __pyx_t_1 < 3; __pyx_t_1+=1) {
+    __pyx_v_i = __pyx_t_1;
+
+    /* "generated/exo_models.pxi":448
+ *     cdef int i
+ *     for i in range(3):
+ *         qf[i] = <float> q0[i]             # <<<<<<<<<<<<<<
+ *     exo3_f32_controller_init(<exo3_f32_controller *> c, <const exo3_f32_controller_params *> p, qf)
+ *     return 0
+*/
+    (__pyx_v_qf[__pyx_v_i]) = ((float)(__pyx_v_q0[__pyx_v_i]));
+  }
+
+  /* "generated/exo_models.pxi":449
+ *     for i in range(3):
+ *         qf[i] = <float> q0[i]
+ *     exo3_f32_controller_init(<exo3_f32_controller *> c, <const exo3_f32_controller_params *> p, qf)             # <<<<<<<<<<<<<<
+ *     return 0
+ * 
+*/
+  exo3_f32_controller_init(((exo3_f32_controller *)__pyx_v_c), ((exo3_f32_controller_params const *)__pyx_v_p), __pyx_v_qf);
+
+  /* "generated/exo_models.pxi":450
+ *         qf[i] = <float> q0[i]
+ *     exo3_f32_controller_init(<exo3_f32_controller *> c, <const exo3_f32_controller_params *> p, qf)
+ *     return 0             # <<<<<<<<<<<<<<
+ * 
+ * cdef int exo3_ctrl_reset_f(void *c, const void *p, const double *q0) noexcept nogil:
+*/
+  {
+
+    __pyx_r = 0;
+  }
+  goto __pyx_L0;
+
+  /* "generated/exo_models.pxi":444
+ *     return 0
+ * 
+ * cdef int exo3_ctrl_init_f(void *c, const void *p, const double *q0) noexcept nogil:             # <<<<<<<<<<<<<<
+ *     cdef float qf[3]
+ *     cdef int i
+*/
+
+  /* function exit code */
+  __pyx_L0:;
+
+
+  return __pyx_r;
+}
+
+/* "generated/exo_models.pxi":452
+ *     return 0
+ * 
+ * cdef int exo3_ctrl_reset_f(void *c, const void *p, const double *q0) noexcept nogil:             # <<<<<<<<<<<<<<
+ *     cdef float qf[3]
+ *     cdef int i
+*/
+
+static int __pyx_f_6exogen_7_native_exo3_ctrl_reset_f(void *__pyx_v_c, void const *__pyx_v_p, double const *__pyx_v_q0) {
+  float __pyx_v_qf[3];
+  int __pyx_v_i;
+  int __pyx_r;
+  int __pyx_t_1;
+
+  /* "generated/exo_models.pxi":455
+ *     cdef float qf[3]
+ *     cdef int i
+ *     for i in range(3):             # <<<<<<<<<<<<<<
+ *         qf[i] = <float> q0[i]
+ *     exo3_f32_controller_reset(<exo3_f32_controller *> c, <const exo3_f32_controller_params *> p, qf)
+*/
+  for (__pyx_t_1 = 0; __pyx_t_1 < 3; __pyx_t_1+=1) {
+    __pyx_v_i = __pyx_t_1;
+
+    /* "generated/exo_models.pxi":456
+ *     cdef int i
+ *     for i in range(3):
+ *         qf[i] = <float> q0[i]             # <<<<<<<<<<<<<<
+ *     exo3_f32_controller_reset(<exo3_f32_controller *> c, <const exo3_f32_controller_params *> p, qf)
+ *     return 0
+*/
+    (__pyx_v_qf[__pyx_v_i]) = ((float)(__pyx_v_q0[__pyx_v_i]));
+  }
+
+  /* "generated/exo_models.pxi":457
+ *     for i in range(3):
+ *         qf[i] = <float> q0[i]
+ *     exo3_f32_controller_reset(<exo3_f32_controller *> c, <const exo3_f32_controller_params *> p, qf)             # <<<<<<<<<<<<<<
+ *     return 0
+ * 
+*/
+  exo3_f32_controller_reset(((exo3_f32_controller *)__pyx_v_c), ((exo3_f32_controller_params const *)__pyx_v_p), __pyx_v_qf);
+
+  /* "generated/exo_models.pxi":458
+ *         qf[i] = <float> q0[i]
+ *     exo3_f32_controller_reset(<exo3_f32_controller *> c, <const exo3_f32_controller_params *> p, qf)
+ *     return 0             # <<<<<<<<<<<<<<
+ * 
+ * cdef int exo3_ctrl_step_f(void *c, const void *p, const double *q, const double *w, const double *qd, const double *qdd, const double *qddd, double *tau) noexcept nogil:
+*/
+  {
+
+    __pyx_r = 0;
+  }
+  goto __pyx_L0;
+
+  /* "generated/exo_models.pxi":452
+ *     return 0
+ * 
+ * cdef int exo3_ctrl_reset_f(void *c, const void *p, const double *q0) noexcept nogil:             # <<<<<<<<<<<<<<
+ *     cdef float qf[3]
+ *     cdef int i
+*/
+
+  /* function exit code */
+  __pyx_L0:;
+
+
+  return __pyx_r;
+}
+
+/* "generated/exo_models.pxi":460
+ *     return 0
+ * 
+ * cdef int exo3_ctrl_step_f(void *c, const void *p, const double *q, const double *w, const double *qd, const double *qdd, const double *qddd, double *tau) noexcept nogil:             # <<<<<<<<<<<<<<
+ *     cdef float qf[3]
+ *     cdef float wf[3]
+*/
+
+static int __pyx_f_6exogen_7_native_exo3_ctrl_step_f(void *__pyx_v_c, void const *__pyx_v_p, double const *__pyx_v_q, double const *__pyx_v_w, double const *__pyx_v_qd, double const *__pyx_v_qdd, double const *__pyx_v_qddd, double *__pyx_v_tau) {
+  float __pyx_v_qf[3];
+  float __pyx_v_wf[3];
+  float __pyx_v_r0[3];
+  float __pyx_v_r1[3];
+  float __pyx_v_r2[3];
+  float __pyx_v_tf[3];
+  int __pyx_v_i;
+  int __pyx_v_status;
+  int __pyx_r;
+  int __pyx_t_1;
+  float __pyx_t_2;
+  int __pyx_t_3;
+  void *__pyx_t_4;
+
+  /* "generated/exo_models.pxi":468
+ *     cdef float tf[3]
+ *     cdef int i, status
+ *     for i in range(3):             # <<<<<<<<<<<<<<
+ *         qf[i] = <float> q[i]
+ *         wf[i] = <float> w[i] if w != NULL else 0
+*/
+  for (__pyx_t_1 = 0; __pyx_t_1 < 3; __pyx_t_1+=1) {
+    __pyx_v_i = __pyx_t_1;
+
+    /* "generated/exo_models.pxi":469
+ *     cdef int i, status
+ *     for i in range(3):
+ *         qf[i] = <float> q[i]             # <<<<<<<<<<<<<<
+ *         wf[i] = <float> w[i] if w != NULL else 0
+ *         r0[i] = <float> qd[i]
+*/
+    (__pyx_v_qf[__pyx_v_i]) = ((float)(__pyx_v_q[__pyx_v_i]));
+
+    /* "generated/exo_models.pxi":470
+ *     for i in range(3):
+ *         qf[i] = <float> q[i]
+ *         wf[i] = <float> w[i] if w != NULL else 0             # <<<<<<<<<<<<<<
+ *         r0[i] = <float> qd[i]
+ *         r1[i] = <float> qdd[i]
+*/
+    __pyx_t_3 = (__pyx_v_w != NULL);
+
+    if (__pyx_t_3) {
+
+      __pyx_t_2 = ((float)(__pyx_v_w[__pyx_v_i]));
+    } else {
+
+      __pyx_t_2 = 0.0;
+    }
+
+    (__pyx_v_wf[__pyx_v_i]) = __pyx_t_2;
+
+
+    /* "generated/exo_models.pxi":471
+ *         qf[i] = <float> q[i]
+ *         wf[i] = <float> w[i] if w != NULL else 0
+ *         r0[i] = <float> qd[i]             # <<<<<<<<<<<<<<
+ *         r1[i] = <float> qdd[i]
+ *         r2[i] = <float> qddd[i]
+*/
+    (__pyx_v_r0[__pyx_v_i]) = ((float)(__pyx_v_qd[__pyx_v_i]));
+
+    /* "generated/exo_models.pxi":472
+ *         wf[i] = <float> w[i] if w != NULL else 0
+ *         r0[i] = <float> qd[i]
+ *         r1[i] = <float> qdd[i]             # <<<<<<<<<<<<<<
+ *         r2[i] = <float> qddd[i]
+ *     status = exo3_f32_controller_step(<exo3_f32_controller *> c, <const exo3_f32_controller_params *> p, qf, wf if w != NULL else NULL, r0, r1, r2, tf)
+*/
+    (__pyx_v_r1[__pyx_v_i]) = ((float)(__pyx_v_qdd[__pyx_v_i]));
+
+    /* "generated/exo_models.pxi":473
+ *         r0[i] = <float> qd[i]
+ *         r1[i] = <float> qdd[i]
+ *         r2[i] = <float> qddd[i]             # <<<<<<<<<<<<<<
+ *     status = exo3_f32_controller_step(<exo3_f32_controller *> c, <const exo3_f32_controller_params *> p, qf, wf if w != NULL else NULL, r0, r1, r2, tf)
+ *     for i in range(3):
+*/
+    (__pyx_v_r2[__pyx_v_i]) = ((float)(__pyx_v_qddd[__pyx_v_i]));
+  }
+
+  /* "generated/exo_models.pxi":474
+ *         r1[i] = <float> qdd[i]
+ *         r2[i] = <float> qddd[i]
+ *     status = exo3_f32_controller_step(<exo3_f32_controller *> c, <const exo3_f32_controller_params *> p, qf, wf if w != NULL else NULL, r0, r1, r2, tf)             # <<<<<<<<<<<<<<
+ *     for i in range(3):
+ *         tau[i] = tf[i]
+*/
+  __pyx_t_3 = (__pyx_v_w != NULL);
+
+  if (__pyx_t_3) {
+
+    __pyx_t_4 = __pyx_v_wf;
+  } else {
+
+    __pyx_t_4 = NULL;
+  }
+
+  __pyx_v_status = exo3_f32_controller_step(((exo3_f32_controller *)__pyx_v_c), ((exo3_f32_controller_params const *)__pyx_v_p), __pyx_v_qf, __pyx_t_4, __pyx_v_r0, __pyx_v_r1, __pyx_v_r2, __pyx_v_tf);
+
+
+  /* "generated/exo_models.pxi":475
+ *         r2[i] = <float> qddd[i]
+ *     status = exo3_f32_controller_step(<exo3_f32_controller *> c, <const exo3_f32_controller_params *> p, qf, wf if w != NULL else NULL, r0, r1, r2, tf)
+ *     for i in range(3):             # <<<<<<<<<<<<<<
+ *         tau[i] = tf[i]
+ *     return status
+*/
+  for (__pyx_t_1 = 0; __pyx_t_1 < 3; __pyx_t_1+=1) {
+    __pyx_v_i = __pyx_t_1;
+
+    /* "generated/exo_models.pxi":476
+ *     status = exo3_f32_controller_step(<exo3_f32_controller *> c, <const exo3_f32_controller_params *> p, qf, wf if w != NULL else NULL, r0, r1, r2, tf)
+ *     for i in range(3):
+ *         tau[i] = tf[i]             # <<<<<<<<<<<<<<
+ *     return status
+ * 
+*/
+    (__pyx_v_tau[__pyx_v_i]) = (__pyx_v_tf[__pyx_v_i]);
+  }
+
+  /* "generated/exo_models.pxi":477
+ *     for i in range(3):
+ *         tau[i] = tf[i]
+ *     return status             # <<<<<<<<<<<<<<
+ * 
+ * cdef int exo3_ctrl_log_f(const void *c, double *out) noexcept nogil:
+*/
+  {
+
+    __pyx_r = __pyx_v_status;
+  }
+  goto __pyx_L0;
+
+  /* "generated/exo_models.pxi":460
+ *     return 0
+ * 
+ * cdef int exo3_ctrl_step_f(void *c, const void *p, const double *q, const double *w, const double *qd, const double *qdd, const double *qddd, double *tau) noexcept nogil:             # <<<<<<<<<<<<<<
+ *     cdef float qf[3]
+ *     cdef float wf[3]
+*/
+
+  /* function exit code */
+  __pyx_L0:;
+
+
+
+
+
+
+
+
+  return __pyx_r;
+}
+
+/* "generated/exo_models.pxi":479
+ *     return status
+ * 
+ * cdef int exo3_ctrl_log_f(const void *c, double *out) noexcept nogil:             # <<<<<<<<<<<<<<
+ *     cdef const _exo3_f32_state_view *x = <const _exo3_f32_state_view *> c
+ *     cdef int i
+*/
+
+static int __pyx_f_6exogen_7_native_exo3_ctrl_log_f(void const *__pyx_v_c, double *__pyx_v_out) {
+  exo3_f32_controller const *__pyx_v_x;
+  int __pyx_v_i;
+  int __pyx_r;
+  int __pyx_t_1;
+
+  /* "generated/exo_models.pxi":480
+ * 
+ * cdef int exo3_ctrl_log_f(const void *c, double *out) noexcept nogil:
+ *     cdef const _exo3_f32_state_view *x = <const _exo3_f32_state_view *> c             # <<<<<<<<<<<<<<
+ *     cdef int i
+ *     for i in range(12):
+*/
+  __pyx_v_x = ((exo3_f32_controller const *)__pyx_v_c);
+
+  /* "generated/exo_models.pxi":482
+ *     cdef const _exo3_f32_state_view *x = <const _exo3_f32_state_view *> c
+ *     cdef int i
+ *     for i in range(12):             # <<<<<<<<<<<<<<
+ *         out[i] = x.s[i]
+ *     for i in range(3):
+*/
+  for (__pyx_t_1 = 0; __pyx_t_1 < 12; __pyx_t_1+=1) {
+    __pyx_v_i = __pyx_t_1;
+
+    /* "generated/exo_models.pxi":483
+ *     cdef int i
+ *     for i in range(12):
+ *         out[i] = x.s[i]             # <<<<<<<<<<<<<<
+ *     for i in range(3):
+ *         out[12 + i] = x.tauhat[i]
+*/
+    (__pyx_v_out[__pyx_v_i]) = (__pyx_v_x->s[__pyx_v_i]);
+  }
+
+  /* "generated/exo_models.pxi":484
+ *     for i in range(12):
+ *         out[i] = x.s[i]
+ *     for i in range(3):             # <<<<<<<<<<<<<<
+ *         out[12 + i] = x.tauhat[i]
+ *         out[15 + i] = x.tauhat_d[i]
+*/
+  for (__pyx_t_1 = 0; __pyx_t_1 < 3; __pyx_t_1+=1) {
+    __pyx_v_i = __pyx_t_1;
+
+    /* "generated/exo_models.pxi":485
+ *         out[i] = x.s[i]
+ *     for i in range(3):
+ *         out[12 + i] = x.tauhat[i]             # <<<<<<<<<<<<<<
+ *         out[15 + i] = x.tauhat_d[i]
+ *         out[18 + i] = x.tau[i]
+*/
+    (__pyx_v_out[(12 + __pyx_v_i)]) = (__pyx_v_x->tauhat[__pyx_v_i]);
+
+    /* "generated/exo_models.pxi":486
+ *     for i in range(3):
+ *         out[12 + i] = x.tauhat[i]
+ *         out[15 + i] = x.tauhat_d[i]             # <<<<<<<<<<<<<<
+ *         out[18 + i] = x.tau[i]
+ *     return 0
+*/
+    (__pyx_v_out[(15 + __pyx_v_i)]) = (__pyx_v_x->tauhat_d[__pyx_v_i]);
+
+    /* "generated/exo_models.pxi":487
+ *         out[12 + i] = x.tauhat[i]
+ *         out[15 + i] = x.tauhat_d[i]
+ *         out[18 + i] = x.tau[i]             # <<<<<<<<<<<<<<
+ *     return 0
+ * 
+*/
+    (__pyx_v_out[(18 + __pyx_v_i)]) = (__pyx_v_x->tau[__pyx_v_i]);
+  }
+
+  /* "generated/exo_models.pxi":488
+ *         out[15 + i] = x.tauhat_d[i]
+ *         out[18 + i] = x.tau[i]
+ *     return 0             # <<<<<<<<<<<<<<
+ * 
+ * cdef int exo3_ctrl_set_observer_f(void *c, const double *s) noexcept nogil:
+*/
+  {
+
+    __pyx_r = 0;
+  }
+  goto __pyx_L0;
+
+  /* "generated/exo_models.pxi":479
+ *     return status
+ * 
+ * cdef int exo3_ctrl_log_f(const void *c, double *out) noexcept nogil:             # <<<<<<<<<<<<<<
+ *     cdef const _exo3_f32_state_view *x = <const _exo3_f32_state_view *> c
+ *     cdef int i
+*/
+
+  /* function exit code */
+  __pyx_L0:;
+
+
+  return __pyx_r;
+}
+
+/* "generated/exo_models.pxi":490
+ *     return 0
+ * 
+ * cdef int exo3_ctrl_set_observer_f(void *c, const double *s) noexcept nogil:             # <<<<<<<<<<<<<<
+ *     cdef _exo3_f32_state_view *x = <_exo3_f32_state_view *> c
+ *     cdef int i
+*/
+
+static int __pyx_f_6exogen_7_native_exo3_ctrl_set_observer_f(void *__pyx_v_c, double const *__pyx_v_s) {
+  exo3_f32_controller *__pyx_v_x;
+  int __pyx_v_i;
+  int __pyx_r;
+  int __pyx_t_1;
+
+  /* "generated/exo_models.pxi":491
+ * 
+ * cdef int exo3_ctrl_set_observer_f(void *c, const double *s) noexcept nogil:
+ *     cdef _exo3_f32_state_view *x = <_exo3_f32_state_view *> c             # <<<<<<<<<<<<<<
+ *     cdef int i
+ *     for i in range(12):
+*/
+  __pyx_v_x = ((exo3_f32_controller *)__pyx_v_c);
+
+  /* "generated/exo_models.pxi":493
+ *     cdef _exo3_f32_state_view *x = <_exo3_f32_state_view *> c
+ *     cdef int i
+ *     for i in range(12):             # <<<<<<<<<<<<<<
+ *         x.s[i] = <float> s[i]
+ *     return 0
+*/
+  for (__pyx_t_1 = 0; __pyx_t_1 < 12; __pyx_t_1+=1) {
+    __pyx_v_i = __pyx_t_1;
+
+    /* "generated/exo_models.pxi":494
+ *     cdef int i
+ *     for i in range(12):
+ *         x.s[i] = <float> s[i]             # <<<<<<<<<<<<<<
+ *     return 0
+ * 
+*/
+    (__pyx_v_x->s[__pyx_v_i]) = ((float)(__pyx_v_s[__pyx_v_i]));
+  }
+
+  /* "generated/exo_models.pxi":495
+ *     for i in range(12):
+ *         x.s[i] = <float> s[i]
+ *     return 0             # <<<<<<<<<<<<<<
+ * 
+ * N_MODELS = 2
+*/
+  {
+
+    __pyx_r = 0;
+  }
+  goto __pyx_L0;
+
+  /* "generated/exo_models.pxi":490
+ *     return 0
+ * 
+ * cdef int exo3_ctrl_set_observer_f(void *c, const double *s) noexcept nogil:             # <<<<<<<<<<<<<<
+ *     cdef _exo3_f32_state_view *x = <_exo3_f32_state_view *> c
+ *     cdef int i
+*/
+
+  /* function exit code */
+  __pyx_L0:;
+
+
+  return __pyx_r;
+}
+
+/* "generated/exo_models.pxi":499
  * N_MODELS = 2
  * 
  * cdef size_t params_size(int model) noexcept nogil:             # <<<<<<<<<<<<<<
@@ -18916,7 +21932,7 @@ static size_t __pyx_f_6exogen_7_native_params_size(int __pyx_v_model) {
   size_t __pyx_r;
   int __pyx_t_1;
 
-  /* "generated/exo_models.pxi":87
+  /* "generated/exo_models.pxi":500
  * 
  * cdef size_t params_size(int model) noexcept nogil:
  *     if model == 0:             # <<<<<<<<<<<<<<
@@ -18928,7 +21944,7 @@ static size_t __pyx_f_6exogen_7_native_params_size(int __pyx_v_model) {
   if (__pyx_t_1) {
 
 
-    /* "generated/exo_models.pxi":88
+    /* "generated/exo_models.pxi":501
  * cdef size_t params_size(int model) noexcept nogil:
  *     if model == 0:
  *         return sizeof(exo2_params)             # <<<<<<<<<<<<<<
@@ -18941,7 +21957,7 @@ static size_t __pyx_f_6exogen_7_native_params_size(int __pyx_v_model) {
     }
     goto __pyx_L0;
 
-    /* "generated/exo_models.pxi":87
+    /* "generated/exo_models.pxi":500
  * 
  * cdef size_t params_size(int model) noexcept nogil:
  *     if model == 0:             # <<<<<<<<<<<<<<
@@ -18950,7 +21966,7 @@ static size_t __pyx_f_6exogen_7_native_params_size(int __pyx_v_model) {
 */
   }
 
-  /* "generated/exo_models.pxi":89
+  /* "generated/exo_models.pxi":502
  *     if model == 0:
  *         return sizeof(exo2_params)
  *     if model == 1:             # <<<<<<<<<<<<<<
@@ -18962,7 +21978,7 @@ static size_t __pyx_f_6exogen_7_native_params_size(int __pyx_v_model) {
   if (__pyx_t_1) {
 
 
-    /* "generated/exo_models.pxi":90
+    /* "generated/exo_models.pxi":503
  *         return sizeof(exo2_params)
  *     if model == 1:
  *         return sizeof(exo3_params)             # <<<<<<<<<<<<<<
@@ -18975,7 +21991,7 @@ static size_t __pyx_f_6exogen_7_native_params_size(int __pyx_v_model) {
     }
     goto __pyx_L0;
 
-    /* "generated/exo_models.pxi":89
+    /* "generated/exo_models.pxi":502
  *     if model == 0:
  *         return sizeof(exo2_params)
  *     if model == 1:             # <<<<<<<<<<<<<<
@@ -18984,7 +22000,7 @@ static size_t __pyx_f_6exogen_7_native_params_size(int __pyx_v_model) {
 */
   }
 
-  /* "generated/exo_models.pxi":91
+  /* "generated/exo_models.pxi":504
  *     if model == 1:
  *         return sizeof(exo3_params)
  *     return 0             # <<<<<<<<<<<<<<
@@ -18997,7 +22013,7 @@ static size_t __pyx_f_6exogen_7_native_params_size(int __pyx_v_model) {
   }
   goto __pyx_L0;
 
-  /* "generated/exo_models.pxi":86
+  /* "generated/exo_models.pxi":499
  * N_MODELS = 2
  * 
  * cdef size_t params_size(int model) noexcept nogil:             # <<<<<<<<<<<<<<
@@ -19010,7 +22026,7 @@ static size_t __pyx_f_6exogen_7_native_params_size(int __pyx_v_model) {
   return __pyx_r;
 }
 
-/* "generated/exo_models.pxi":93
+/* "generated/exo_models.pxi":506
  *     return 0
  * 
  * cdef block_fn block_pointer(int model, int index) noexcept nogil:             # <<<<<<<<<<<<<<
@@ -19021,7 +22037,7 @@ static size_t __pyx_f_6exogen_7_native_params_size(int __pyx_v_model) {
 static __pyx_t_6exogen_7_native_block_fn __pyx_f_6exogen_7_native_block_pointer(int __pyx_v_model, int __pyx_v_index) {
   __pyx_t_6exogen_7_native_block_fn __pyx_r;
 
-  /* "generated/exo_models.pxi":94
+  /* "generated/exo_models.pxi":507
  * 
  * cdef block_fn block_pointer(int model, int index) noexcept nogil:
  *     if model == 0:             # <<<<<<<<<<<<<<
@@ -19031,7 +22047,7 @@ static __pyx_t_6exogen_7_native_block_fn __pyx_f_6exogen_7_native_block_pointer(
   switch (__pyx_v_model) {
     case 0:
 
-    /* "generated/exo_models.pxi":95
+    /* "generated/exo_models.pxi":508
  * cdef block_fn block_pointer(int model, int index) noexcept nogil:
  *     if model == 0:
  *         if index == 0:             # <<<<<<<<<<<<<<
@@ -19041,7 +22057,7 @@ static __pyx_t_6exogen_7_native_block_fn __pyx_f_6exogen_7_native_block_pointer(
     switch (__pyx_v_index) {
       case 0:
 
-      /* "generated/exo_models.pxi":96
+      /* "generated/exo_models.pxi":509
  *     if model == 0:
  *         if index == 0:
  *             return exo2_lagrangian_M             # <<<<<<<<<<<<<<
@@ -19054,7 +22070,7 @@ static __pyx_t_6exogen_7_native_block_fn __pyx_f_6exogen_7_native_block_pointer(
       }
       goto __pyx_L0;
 
-      /* "generated/exo_models.pxi":95
+      /* "generated/exo_models.pxi":508
  * cdef block_fn block_pointer(int model, int index) noexcept nogil:
  *     if model == 0:
  *         if index == 0:             # <<<<<<<<<<<<<<
@@ -19064,7 +22080,7 @@ static __pyx_t_6exogen_7_native_block_fn __pyx_f_6exogen_7_native_block_pointer(
       break;
       case 1:
 
-      /* "generated/exo_models.pxi":98
+      /* "generated/exo_models.pxi":511
  *             return exo2_lagrangian_M
  *         elif index == 1:
  *             return exo2_lagrangian_c             # <<<<<<<<<<<<<<
@@ -19077,7 +22093,7 @@ static __pyx_t_6exogen_7_native_block_fn __pyx_f_6exogen_7_native_block_pointer(
       }
       goto __pyx_L0;
 
-      /* "generated/exo_models.pxi":97
+      /* "generated/exo_models.pxi":510
  *         if index == 0:
  *             return exo2_lagrangian_M
  *         elif index == 1:             # <<<<<<<<<<<<<<
@@ -19087,7 +22103,7 @@ static __pyx_t_6exogen_7_native_block_fn __pyx_f_6exogen_7_native_block_pointer(
       break;
       case 2:
 
-      /* "generated/exo_models.pxi":100
+      /* "generated/exo_models.pxi":513
  *             return exo2_lagrangian_c
  *         elif index == 2:
  *             return exo2_lagrangian_G             # <<<<<<<<<<<<<<
@@ -19100,7 +22116,7 @@ static __pyx_t_6exogen_7_native_block_fn __pyx_f_6exogen_7_native_block_pointer(
       }
       goto __pyx_L0;
 
-      /* "generated/exo_models.pxi":99
+      /* "generated/exo_models.pxi":512
  *         elif index == 1:
  *             return exo2_lagrangian_c
  *         elif index == 2:             # <<<<<<<<<<<<<<
@@ -19110,7 +22126,7 @@ static __pyx_t_6exogen_7_native_block_fn __pyx_f_6exogen_7_native_block_pointer(
       break;
       case 3:
 
-      /* "generated/exo_models.pxi":102
+      /* "generated/exo_models.pxi":515
  *             return exo2_lagrangian_G
  *         elif index == 3:
  *             return exo2_lagrangian_J             # <<<<<<<<<<<<<<
@@ -19123,7 +22139,7 @@ static __pyx_t_6exogen_7_native_block_fn __pyx_f_6exogen_7_native_block_pointer(
       }
       goto __pyx_L0;
 
-      /* "generated/exo_models.pxi":101
+      /* "generated/exo_models.pxi":514
  *         elif index == 2:
  *             return exo2_lagrangian_G
  *         elif index == 3:             # <<<<<<<<<<<<<<
@@ -19133,7 +22149,7 @@ static __pyx_t_6exogen_7_native_block_fn __pyx_f_6exogen_7_native_block_pointer(
       break;
       case 4:
 
-      /* "generated/exo_models.pxi":104
+      /* "generated/exo_models.pxi":517
  *             return exo2_lagrangian_J
  *         elif index == 4:
  *             return exo2_lagrangian_foot             # <<<<<<<<<<<<<<
@@ -19146,7 +22162,7 @@ static __pyx_t_6exogen_7_native_block_fn __pyx_f_6exogen_7_native_block_pointer(
       }
       goto __pyx_L0;
 
-      /* "generated/exo_models.pxi":103
+      /* "generated/exo_models.pxi":516
  *         elif index == 3:
  *             return exo2_lagrangian_J
  *         elif index == 4:             # <<<<<<<<<<<<<<
@@ -19156,7 +22172,7 @@ static __pyx_t_6exogen_7_native_block_fn __pyx_f_6exogen_7_native_block_pointer(
       break;
       case 5:
 
-      /* "generated/exo_models.pxi":106
+      /* "generated/exo_models.pxi":519
  *             return exo2_lagrangian_foot
  *         elif index == 5:
  *             return exo2_lagrangian_qddot             # <<<<<<<<<<<<<<
@@ -19169,7 +22185,7 @@ static __pyx_t_6exogen_7_native_block_fn __pyx_f_6exogen_7_native_block_pointer(
       }
       goto __pyx_L0;
 
-      /* "generated/exo_models.pxi":105
+      /* "generated/exo_models.pxi":518
  *         elif index == 4:
  *             return exo2_lagrangian_foot
  *         elif index == 5:             # <<<<<<<<<<<<<<
@@ -19179,7 +22195,7 @@ static __pyx_t_6exogen_7_native_block_fn __pyx_f_6exogen_7_native_block_pointer(
       break;
       case 6:
 
-      /* "generated/exo_models.pxi":108
+      /* "generated/exo_models.pxi":521
  *             return exo2_lagrangian_qddot
  *         elif index == 6:
  *             return exo2_paper_M             # <<<<<<<<<<<<<<
@@ -19192,7 +22208,7 @@ static __pyx_t_6exogen_7_native_block_fn __pyx_f_6exogen_7_native_block_pointer(
       }
       goto __pyx_L0;
 
-      /* "generated/exo_models.pxi":107
+      /* "generated/exo_models.pxi":520
  *         elif index == 5:
  *             return exo2_lagrangian_qddot
  *         elif index == 6:             # <<<<<<<<<<<<<<
@@ -19202,7 +22218,7 @@ static __pyx_t_6exogen_7_native_block_fn __pyx_f_6exogen_7_native_block_pointer(
       break;
       case 7:
 
-      /* "generated/exo_models.pxi":110
+      /* "generated/exo_models.pxi":523
  *             return exo2_paper_M
  *         elif index == 7:
  *             return exo2_paper_c             # <<<<<<<<<<<<<<
@@ -19215,7 +22231,7 @@ static __pyx_t_6exogen_7_native_block_fn __pyx_f_6exogen_7_native_block_pointer(
       }
       goto __pyx_L0;
 
-      /* "generated/exo_models.pxi":109
+      /* "generated/exo_models.pxi":522
  *         elif index == 6:
  *             return exo2_paper_M
  *         elif index == 7:             # <<<<<<<<<<<<<<
@@ -19225,7 +22241,7 @@ static __pyx_t_6exogen_7_native_block_fn __pyx_f_6exogen_7_native_block_pointer(
       break;
       case 8:
 
-      /* "generated/exo_models.pxi":112
+      /* "generated/exo_models.pxi":525
  *             return exo2_paper_c
  *         elif index == 8:
  *             return exo2_paper_G             # <<<<<<<<<<<<<<
@@ -19238,7 +22254,7 @@ static __pyx_t_6exogen_7_native_block_fn __pyx_f_6exogen_7_native_block_pointer(
       }
       goto __pyx_L0;
 
-      /* "generated/exo_models.pxi":111
+      /* "generated/exo_models.pxi":524
  *         elif index == 7:
  *             return exo2_paper_c
  *         elif index == 8:             # <<<<<<<<<<<<<<
@@ -19248,7 +22264,7 @@ static __pyx_t_6exogen_7_native_block_fn __pyx_f_6exogen_7_native_block_pointer(
       break;
       case 9:
 
-      /* "generated/exo_models.pxi":114
+      /* "generated/exo_models.pxi":527
  *             return exo2_paper_G
  *         elif index == 9:
  *             return exo2_paper_J             # <<<<<<<<<<<<<<
@@ -19261,7 +22277,7 @@ static __pyx_t_6exogen_7_native_block_fn __pyx_f_6exogen_7_native_block_pointer(
       }
       goto __pyx_L0;
 
-      /* "generated/exo_models.pxi":113
+      /* "generated/exo_models.pxi":526
  *         elif index == 8:
  *             return exo2_paper_G
  *         elif index == 9:             # <<<<<<<<<<<<<<
@@ -19271,7 +22287,7 @@ static __pyx_t_6exogen_7_native_block_fn __pyx_f_6exogen_7_native_block_pointer(
       break;
       case 10:
 
-      /* "generated/exo_models.pxi":116
+      /* "generated/exo_models.pxi":529
  *             return exo2_paper_J
  *         elif index == 10:
  *             return exo2_paper_foot             # <<<<<<<<<<<<<<
@@ -19284,7 +22300,7 @@ static __pyx_t_6exogen_7_native_block_fn __pyx_f_6exogen_7_native_block_pointer(
       }
       goto __pyx_L0;
 
-      /* "generated/exo_models.pxi":115
+      /* "generated/exo_models.pxi":528
  *         elif index == 9:
  *             return exo2_paper_J
  *         elif index == 10:             # <<<<<<<<<<<<<<
@@ -19294,7 +22310,7 @@ static __pyx_t_6exogen_7_native_block_fn __pyx_f_6exogen_7_native_block_pointer(
       break;
       case 11:
 
-      /* "generated/exo_models.pxi":118
+      /* "generated/exo_models.pxi":531
  *             return exo2_paper_foot
  *         elif index == 11:
  *             return exo2_paper_qddot             # <<<<<<<<<<<<<<
@@ -19307,7 +22323,7 @@ static __pyx_t_6exogen_7_native_block_fn __pyx_f_6exogen_7_native_block_pointer(
       }
       goto __pyx_L0;
 
-      /* "generated/exo_models.pxi":117
+      /* "generated/exo_models.pxi":530
  *         elif index == 10:
  *             return exo2_paper_foot
  *         elif index == 11:             # <<<<<<<<<<<<<<
@@ -19318,7 +22334,7 @@ static __pyx_t_6exogen_7_native_block_fn __pyx_f_6exogen_7_native_block_pointer(
       default: break;
     }
 
-    /* "generated/exo_models.pxi":94
+    /* "generated/exo_models.pxi":507
  * 
  * cdef block_fn block_pointer(int model, int index) noexcept nogil:
  *     if model == 0:             # <<<<<<<<<<<<<<
@@ -19328,7 +22344,7 @@ static __pyx_t_6exogen_7_native_block_fn __pyx_f_6exogen_7_native_block_pointer(
     break;
     case 1:
 
-    /* "generated/exo_models.pxi":120
+    /* "generated/exo_models.pxi":533
  *             return exo2_paper_qddot
  *     elif model == 1:
  *         if index == 0:             # <<<<<<<<<<<<<<
@@ -19338,7 +22354,7 @@ static __pyx_t_6exogen_7_native_block_fn __pyx_f_6exogen_7_native_block_pointer(
     switch (__pyx_v_index) {
       case 0:
 
-      /* "generated/exo_models.pxi":121
+      /* "generated/exo_models.pxi":534
  *     elif model == 1:
  *         if index == 0:
  *             return exo3_lagrangian_M             # <<<<<<<<<<<<<<
@@ -19351,7 +22367,7 @@ static __pyx_t_6exogen_7_native_block_fn __pyx_f_6exogen_7_native_block_pointer(
       }
       goto __pyx_L0;
 
-      /* "generated/exo_models.pxi":120
+      /* "generated/exo_models.pxi":533
  *             return exo2_paper_qddot
  *     elif model == 1:
  *         if index == 0:             # <<<<<<<<<<<<<<
@@ -19361,7 +22377,7 @@ static __pyx_t_6exogen_7_native_block_fn __pyx_f_6exogen_7_native_block_pointer(
       break;
       case 1:
 
-      /* "generated/exo_models.pxi":123
+      /* "generated/exo_models.pxi":536
  *             return exo3_lagrangian_M
  *         elif index == 1:
  *             return exo3_lagrangian_c             # <<<<<<<<<<<<<<
@@ -19374,7 +22390,7 @@ static __pyx_t_6exogen_7_native_block_fn __pyx_f_6exogen_7_native_block_pointer(
       }
       goto __pyx_L0;
 
-      /* "generated/exo_models.pxi":122
+      /* "generated/exo_models.pxi":535
  *         if index == 0:
  *             return exo3_lagrangian_M
  *         elif index == 1:             # <<<<<<<<<<<<<<
@@ -19384,7 +22400,7 @@ static __pyx_t_6exogen_7_native_block_fn __pyx_f_6exogen_7_native_block_pointer(
       break;
       case 2:
 
-      /* "generated/exo_models.pxi":125
+      /* "generated/exo_models.pxi":538
  *             return exo3_lagrangian_c
  *         elif index == 2:
  *             return exo3_lagrangian_G             # <<<<<<<<<<<<<<
@@ -19397,7 +22413,7 @@ static __pyx_t_6exogen_7_native_block_fn __pyx_f_6exogen_7_native_block_pointer(
       }
       goto __pyx_L0;
 
-      /* "generated/exo_models.pxi":124
+      /* "generated/exo_models.pxi":537
  *         elif index == 1:
  *             return exo3_lagrangian_c
  *         elif index == 2:             # <<<<<<<<<<<<<<
@@ -19407,7 +22423,7 @@ static __pyx_t_6exogen_7_native_block_fn __pyx_f_6exogen_7_native_block_pointer(
       break;
       case 3:
 
-      /* "generated/exo_models.pxi":127
+      /* "generated/exo_models.pxi":540
  *             return exo3_lagrangian_G
  *         elif index == 3:
  *             return exo3_lagrangian_J             # <<<<<<<<<<<<<<
@@ -19420,7 +22436,7 @@ static __pyx_t_6exogen_7_native_block_fn __pyx_f_6exogen_7_native_block_pointer(
       }
       goto __pyx_L0;
 
-      /* "generated/exo_models.pxi":126
+      /* "generated/exo_models.pxi":539
  *         elif index == 2:
  *             return exo3_lagrangian_G
  *         elif index == 3:             # <<<<<<<<<<<<<<
@@ -19430,7 +22446,7 @@ static __pyx_t_6exogen_7_native_block_fn __pyx_f_6exogen_7_native_block_pointer(
       break;
       case 4:
 
-      /* "generated/exo_models.pxi":129
+      /* "generated/exo_models.pxi":542
  *             return exo3_lagrangian_J
  *         elif index == 4:
  *             return exo3_lagrangian_foot             # <<<<<<<<<<<<<<
@@ -19443,7 +22459,7 @@ static __pyx_t_6exogen_7_native_block_fn __pyx_f_6exogen_7_native_block_pointer(
       }
       goto __pyx_L0;
 
-      /* "generated/exo_models.pxi":128
+      /* "generated/exo_models.pxi":541
  *         elif index == 3:
  *             return exo3_lagrangian_J
  *         elif index == 4:             # <<<<<<<<<<<<<<
@@ -19453,7 +22469,7 @@ static __pyx_t_6exogen_7_native_block_fn __pyx_f_6exogen_7_native_block_pointer(
       break;
       case 5:
 
-      /* "generated/exo_models.pxi":131
+      /* "generated/exo_models.pxi":544
  *             return exo3_lagrangian_foot
  *         elif index == 5:
  *             return exo3_lagrangian_qddot             # <<<<<<<<<<<<<<
@@ -19466,7 +22482,7 @@ static __pyx_t_6exogen_7_native_block_fn __pyx_f_6exogen_7_native_block_pointer(
       }
       goto __pyx_L0;
 
-      /* "generated/exo_models.pxi":130
+      /* "generated/exo_models.pxi":543
  *         elif index == 4:
  *             return exo3_lagrangian_foot
  *         elif index == 5:             # <<<<<<<<<<<<<<
@@ -19477,7 +22493,7 @@ static __pyx_t_6exogen_7_native_block_fn __pyx_f_6exogen_7_native_block_pointer(
       default: break;
     }
 
-    /* "generated/exo_models.pxi":119
+    /* "generated/exo_models.pxi":532
  *         elif index == 11:
  *             return exo2_paper_qddot
  *     elif model == 1:             # <<<<<<<<<<<<<<
@@ -19488,7 +22504,7 @@ static __pyx_t_6exogen_7_native_block_fn __pyx_f_6exogen_7_native_block_pointer(
     default: break;
   }
 
-  /* "generated/exo_models.pxi":132
+  /* "generated/exo_models.pxi":545
  *         elif index == 5:
  *             return exo3_lagrangian_qddot
  *     return NULL             # <<<<<<<<<<<<<<
@@ -19501,7 +22517,7 @@ static __pyx_t_6exogen_7_native_block_fn __pyx_f_6exogen_7_native_block_pointer(
   }
   goto __pyx_L0;
 
-  /* "generated/exo_models.pxi":93
+  /* "generated/exo_models.pxi":506
  *     return 0
  * 
  * cdef block_fn block_pointer(int model, int index) noexcept nogil:             # <<<<<<<<<<<<<<
@@ -19514,7 +22530,7 @@ static __pyx_t_6exogen_7_native_block_fn __pyx_f_6exogen_7_native_block_pointer(
   return __pyx_r;
 }
 
-/* "generated/exo_models.pxi":134
+/* "generated/exo_models.pxi":547
  *     return NULL
  * 
  * cdef loop_fn loop_pointer(int model, int index) noexcept nogil:             # <<<<<<<<<<<<<<
@@ -19525,7 +22541,7 @@ static __pyx_t_6exogen_7_native_block_fn __pyx_f_6exogen_7_native_block_pointer(
 static __pyx_t_6exogen_7_native_loop_fn __pyx_f_6exogen_7_native_loop_pointer(int __pyx_v_model, int __pyx_v_index) {
   __pyx_t_6exogen_7_native_loop_fn __pyx_r;
 
-  /* "generated/exo_models.pxi":135
+  /* "generated/exo_models.pxi":548
  * 
  * cdef loop_fn loop_pointer(int model, int index) noexcept nogil:
  *     if model == 0:             # <<<<<<<<<<<<<<
@@ -19535,7 +22551,7 @@ static __pyx_t_6exogen_7_native_loop_fn __pyx_f_6exogen_7_native_loop_pointer(in
   switch (__pyx_v_model) {
     case 0:
 
-    /* "generated/exo_models.pxi":136
+    /* "generated/exo_models.pxi":549
  * cdef loop_fn loop_pointer(int model, int index) noexcept nogil:
  *     if model == 0:
  *         if index == 0:             # <<<<<<<<<<<<<<
@@ -19545,7 +22561,7 @@ static __pyx_t_6exogen_7_native_loop_fn __pyx_f_6exogen_7_native_loop_pointer(in
     switch (__pyx_v_index) {
       case 0:
 
-      /* "generated/exo_models.pxi":137
+      /* "generated/exo_models.pxi":550
  *     if model == 0:
  *         if index == 0:
  *             return exo2_passive_lagrangian             # <<<<<<<<<<<<<<
@@ -19558,7 +22574,7 @@ static __pyx_t_6exogen_7_native_loop_fn __pyx_f_6exogen_7_native_loop_pointer(in
       }
       goto __pyx_L0;
 
-      /* "generated/exo_models.pxi":136
+      /* "generated/exo_models.pxi":549
  * cdef loop_fn loop_pointer(int model, int index) noexcept nogil:
  *     if model == 0:
  *         if index == 0:             # <<<<<<<<<<<<<<
@@ -19568,7 +22584,7 @@ static __pyx_t_6exogen_7_native_loop_fn __pyx_f_6exogen_7_native_loop_pointer(in
       break;
       case 1:
 
-      /* "generated/exo_models.pxi":139
+      /* "generated/exo_models.pxi":552
  *             return exo2_passive_lagrangian
  *         elif index == 1:
  *             return exo2_passive_lagrangian_x             # <<<<<<<<<<<<<<
@@ -19581,7 +22597,7 @@ static __pyx_t_6exogen_7_native_loop_fn __pyx_f_6exogen_7_native_loop_pointer(in
       }
       goto __pyx_L0;
 
-      /* "generated/exo_models.pxi":138
+      /* "generated/exo_models.pxi":551
  *         if index == 0:
  *             return exo2_passive_lagrangian
  *         elif index == 1:             # <<<<<<<<<<<<<<
@@ -19591,7 +22607,7 @@ static __pyx_t_6exogen_7_native_loop_fn __pyx_f_6exogen_7_native_loop_pointer(in
       break;
       case 2:
 
-      /* "generated/exo_models.pxi":141
+      /* "generated/exo_models.pxi":554
  *             return exo2_passive_lagrangian_x
  *         elif index == 2:
  *             return exo2_passive_paper             # <<<<<<<<<<<<<<
@@ -19604,7 +22620,7 @@ static __pyx_t_6exogen_7_native_loop_fn __pyx_f_6exogen_7_native_loop_pointer(in
       }
       goto __pyx_L0;
 
-      /* "generated/exo_models.pxi":140
+      /* "generated/exo_models.pxi":553
  *         elif index == 1:
  *             return exo2_passive_lagrangian_x
  *         elif index == 2:             # <<<<<<<<<<<<<<
@@ -19614,7 +22630,7 @@ static __pyx_t_6exogen_7_native_loop_fn __pyx_f_6exogen_7_native_loop_pointer(in
       break;
       case 3:
 
-      /* "generated/exo_models.pxi":143
+      /* "generated/exo_models.pxi":556
  *             return exo2_passive_paper
  *         elif index == 3:
  *             return exo2_passive_paper_x             # <<<<<<<<<<<<<<
@@ -19627,7 +22643,7 @@ static __pyx_t_6exogen_7_native_loop_fn __pyx_f_6exogen_7_native_loop_pointer(in
       }
       goto __pyx_L0;
 
-      /* "generated/exo_models.pxi":142
+      /* "generated/exo_models.pxi":555
  *         elif index == 2:
  *             return exo2_passive_paper
  *         elif index == 3:             # <<<<<<<<<<<<<<
@@ -19637,7 +22653,7 @@ static __pyx_t_6exogen_7_native_loop_fn __pyx_f_6exogen_7_native_loop_pointer(in
       break;
       case 4:
 
-      /* "generated/exo_models.pxi":145
+      /* "generated/exo_models.pxi":558
  *             return exo2_passive_paper_x
  *         elif index == 4:
  *             return exo2_driven_lagrangian             # <<<<<<<<<<<<<<
@@ -19650,7 +22666,7 @@ static __pyx_t_6exogen_7_native_loop_fn __pyx_f_6exogen_7_native_loop_pointer(in
       }
       goto __pyx_L0;
 
-      /* "generated/exo_models.pxi":144
+      /* "generated/exo_models.pxi":557
  *         elif index == 3:
  *             return exo2_passive_paper_x
  *         elif index == 4:             # <<<<<<<<<<<<<<
@@ -19660,7 +22676,7 @@ static __pyx_t_6exogen_7_native_loop_fn __pyx_f_6exogen_7_native_loop_pointer(in
       break;
       case 5:
 
-      /* "generated/exo_models.pxi":147
+      /* "generated/exo_models.pxi":560
  *             return exo2_driven_lagrangian
  *         elif index == 5:
  *             return exo2_driven_lagrangian_x             # <<<<<<<<<<<<<<
@@ -19673,7 +22689,7 @@ static __pyx_t_6exogen_7_native_loop_fn __pyx_f_6exogen_7_native_loop_pointer(in
       }
       goto __pyx_L0;
 
-      /* "generated/exo_models.pxi":146
+      /* "generated/exo_models.pxi":559
  *         elif index == 4:
  *             return exo2_driven_lagrangian
  *         elif index == 5:             # <<<<<<<<<<<<<<
@@ -19683,7 +22699,7 @@ static __pyx_t_6exogen_7_native_loop_fn __pyx_f_6exogen_7_native_loop_pointer(in
       break;
       case 6:
 
-      /* "generated/exo_models.pxi":149
+      /* "generated/exo_models.pxi":562
  *             return exo2_driven_lagrangian_x
  *         elif index == 6:
  *             return exo2_driven_paper             # <<<<<<<<<<<<<<
@@ -19696,7 +22712,7 @@ static __pyx_t_6exogen_7_native_loop_fn __pyx_f_6exogen_7_native_loop_pointer(in
       }
       goto __pyx_L0;
 
-      /* "generated/exo_models.pxi":148
+      /* "generated/exo_models.pxi":561
  *         elif index == 5:
  *             return exo2_driven_lagrangian_x
  *         elif index == 6:             # <<<<<<<<<<<<<<
@@ -19706,7 +22722,7 @@ static __pyx_t_6exogen_7_native_loop_fn __pyx_f_6exogen_7_native_loop_pointer(in
       break;
       case 7:
 
-      /* "generated/exo_models.pxi":151
+      /* "generated/exo_models.pxi":564
  *             return exo2_driven_paper
  *         elif index == 7:
  *             return exo2_driven_paper_x             # <<<<<<<<<<<<<<
@@ -19719,7 +22735,7 @@ static __pyx_t_6exogen_7_native_loop_fn __pyx_f_6exogen_7_native_loop_pointer(in
       }
       goto __pyx_L0;
 
-      /* "generated/exo_models.pxi":150
+      /* "generated/exo_models.pxi":563
  *         elif index == 6:
  *             return exo2_driven_paper
  *         elif index == 7:             # <<<<<<<<<<<<<<
@@ -19729,7 +22745,7 @@ static __pyx_t_6exogen_7_native_loop_fn __pyx_f_6exogen_7_native_loop_pointer(in
       break;
       case 8:
 
-      /* "generated/exo_models.pxi":153
+      /* "generated/exo_models.pxi":566
  *             return exo2_driven_paper_x
  *         elif index == 8:
  *             return exo2_nominal_lagrangian             # <<<<<<<<<<<<<<
@@ -19742,7 +22758,7 @@ static __pyx_t_6exogen_7_native_loop_fn __pyx_f_6exogen_7_native_loop_pointer(in
       }
       goto __pyx_L0;
 
-      /* "generated/exo_models.pxi":152
+      /* "generated/exo_models.pxi":565
  *         elif index == 7:
  *             return exo2_driven_paper_x
  *         elif index == 8:             # <<<<<<<<<<<<<<
@@ -19752,7 +22768,7 @@ static __pyx_t_6exogen_7_native_loop_fn __pyx_f_6exogen_7_native_loop_pointer(in
       break;
       case 9:
 
-      /* "generated/exo_models.pxi":155
+      /* "generated/exo_models.pxi":568
  *             return exo2_nominal_lagrangian
  *         elif index == 9:
  *             return exo2_nominal_lagrangian_x             # <<<<<<<<<<<<<<
@@ -19765,7 +22781,7 @@ static __pyx_t_6exogen_7_native_loop_fn __pyx_f_6exogen_7_native_loop_pointer(in
       }
       goto __pyx_L0;
 
-      /* "generated/exo_models.pxi":154
+      /* "generated/exo_models.pxi":567
  *         elif index == 8:
  *             return exo2_nominal_lagrangian
  *         elif index == 9:             # <<<<<<<<<<<<<<
@@ -19775,7 +22791,7 @@ static __pyx_t_6exogen_7_native_loop_fn __pyx_f_6exogen_7_native_loop_pointer(in
       break;
       case 10:
 
-      /* "generated/exo_models.pxi":157
+      /* "generated/exo_models.pxi":570
  *             return exo2_nominal_lagrangian_x
  *         elif index == 10:
  *             return exo2_nominal_paper             # <<<<<<<<<<<<<<
@@ -19788,7 +22804,7 @@ static __pyx_t_6exogen_7_native_loop_fn __pyx_f_6exogen_7_native_loop_pointer(in
       }
       goto __pyx_L0;
 
-      /* "generated/exo_models.pxi":156
+      /* "generated/exo_models.pxi":569
  *         elif index == 9:
  *             return exo2_nominal_lagrangian_x
  *         elif index == 10:             # <<<<<<<<<<<<<<
@@ -19798,7 +22814,7 @@ static __pyx_t_6exogen_7_native_loop_fn __pyx_f_6exogen_7_native_loop_pointer(in
       break;
       case 11:
 
-      /* "generated/exo_models.pxi":159
+      /* "generated/exo_models.pxi":572
  *             return exo2_nominal_paper
  *         elif index == 11:
  *             return exo2_nominal_paper_x             # <<<<<<<<<<<<<<
@@ -19811,7 +22827,7 @@ static __pyx_t_6exogen_7_native_loop_fn __pyx_f_6exogen_7_native_loop_pointer(in
       }
       goto __pyx_L0;
 
-      /* "generated/exo_models.pxi":158
+      /* "generated/exo_models.pxi":571
  *         elif index == 10:
  *             return exo2_nominal_paper
  *         elif index == 11:             # <<<<<<<<<<<<<<
@@ -19821,7 +22837,7 @@ static __pyx_t_6exogen_7_native_loop_fn __pyx_f_6exogen_7_native_loop_pointer(in
       break;
       case 12:
 
-      /* "generated/exo_models.pxi":161
+      /* "generated/exo_models.pxi":574
  *             return exo2_nominal_paper_x
  *         elif index == 12:
  *             return exo2_do_full_state_lagrangian             # <<<<<<<<<<<<<<
@@ -19834,7 +22850,7 @@ static __pyx_t_6exogen_7_native_loop_fn __pyx_f_6exogen_7_native_loop_pointer(in
       }
       goto __pyx_L0;
 
-      /* "generated/exo_models.pxi":160
+      /* "generated/exo_models.pxi":573
  *         elif index == 11:
  *             return exo2_nominal_paper_x
  *         elif index == 12:             # <<<<<<<<<<<<<<
@@ -19844,7 +22860,7 @@ static __pyx_t_6exogen_7_native_loop_fn __pyx_f_6exogen_7_native_loop_pointer(in
       break;
       case 13:
 
-      /* "generated/exo_models.pxi":163
+      /* "generated/exo_models.pxi":576
  *             return exo2_do_full_state_lagrangian
  *         elif index == 13:
  *             return exo2_do_full_state_lagrangian_x             # <<<<<<<<<<<<<<
@@ -19857,7 +22873,7 @@ static __pyx_t_6exogen_7_native_loop_fn __pyx_f_6exogen_7_native_loop_pointer(in
       }
       goto __pyx_L0;
 
-      /* "generated/exo_models.pxi":162
+      /* "generated/exo_models.pxi":575
  *         elif index == 12:
  *             return exo2_do_full_state_lagrangian
  *         elif index == 13:             # <<<<<<<<<<<<<<
@@ -19867,7 +22883,7 @@ static __pyx_t_6exogen_7_native_loop_fn __pyx_f_6exogen_7_native_loop_pointer(in
       break;
       case 14:
 
-      /* "generated/exo_models.pxi":165
+      /* "generated/exo_models.pxi":578
  *             return exo2_do_full_state_lagrangian_x
  *         elif index == 14:
  *             return exo2_do_full_state_paper             # <<<<<<<<<<<<<<
@@ -19880,7 +22896,7 @@ static __pyx_t_6exogen_7_native_loop_fn __pyx_f_6exogen_7_native_loop_pointer(in
       }
       goto __pyx_L0;
 
-      /* "generated/exo_models.pxi":164
+      /* "generated/exo_models.pxi":577
  *         elif index == 13:
  *             return exo2_do_full_state_lagrangian_x
  *         elif index == 14:             # <<<<<<<<<<<<<<
@@ -19890,7 +22906,7 @@ static __pyx_t_6exogen_7_native_loop_fn __pyx_f_6exogen_7_native_loop_pointer(in
       break;
       case 15:
 
-      /* "generated/exo_models.pxi":167
+      /* "generated/exo_models.pxi":580
  *             return exo2_do_full_state_paper
  *         elif index == 15:
  *             return exo2_do_full_state_paper_x             # <<<<<<<<<<<<<<
@@ -19903,7 +22919,7 @@ static __pyx_t_6exogen_7_native_loop_fn __pyx_f_6exogen_7_native_loop_pointer(in
       }
       goto __pyx_L0;
 
-      /* "generated/exo_models.pxi":166
+      /* "generated/exo_models.pxi":579
  *         elif index == 14:
  *             return exo2_do_full_state_paper
  *         elif index == 15:             # <<<<<<<<<<<<<<
@@ -19913,7 +22929,7 @@ static __pyx_t_6exogen_7_native_loop_fn __pyx_f_6exogen_7_native_loop_pointer(in
       break;
       case 16:
 
-      /* "generated/exo_models.pxi":169
+      /* "generated/exo_models.pxi":582
  *             return exo2_do_full_state_paper_x
  *         elif index == 16:
  *             return exo2_hgo_do_lagrangian             # <<<<<<<<<<<<<<
@@ -19926,7 +22942,7 @@ static __pyx_t_6exogen_7_native_loop_fn __pyx_f_6exogen_7_native_loop_pointer(in
       }
       goto __pyx_L0;
 
-      /* "generated/exo_models.pxi":168
+      /* "generated/exo_models.pxi":581
  *         elif index == 15:
  *             return exo2_do_full_state_paper_x
  *         elif index == 16:             # <<<<<<<<<<<<<<
@@ -19936,7 +22952,7 @@ static __pyx_t_6exogen_7_native_loop_fn __pyx_f_6exogen_7_native_loop_pointer(in
       break;
       case 17:
 
-      /* "generated/exo_models.pxi":171
+      /* "generated/exo_models.pxi":584
  *             return exo2_hgo_do_lagrangian
  *         elif index == 17:
  *             return exo2_hgo_do_lagrangian_x             # <<<<<<<<<<<<<<
@@ -19949,7 +22965,7 @@ static __pyx_t_6exogen_7_native_loop_fn __pyx_f_6exogen_7_native_loop_pointer(in
       }
       goto __pyx_L0;
 
-      /* "generated/exo_models.pxi":170
+      /* "generated/exo_models.pxi":583
  *         elif index == 16:
  *             return exo2_hgo_do_lagrangian
  *         elif index == 17:             # <<<<<<<<<<<<<<
@@ -19959,7 +22975,7 @@ static __pyx_t_6exogen_7_native_loop_fn __pyx_f_6exogen_7_native_loop_pointer(in
       break;
       case 18:
 
-      /* "generated/exo_models.pxi":173
+      /* "generated/exo_models.pxi":586
  *             return exo2_hgo_do_lagrangian_x
  *         elif index == 18:
  *             return exo2_hgo_do_paper             # <<<<<<<<<<<<<<
@@ -19972,7 +22988,7 @@ static __pyx_t_6exogen_7_native_loop_fn __pyx_f_6exogen_7_native_loop_pointer(in
       }
       goto __pyx_L0;
 
-      /* "generated/exo_models.pxi":172
+      /* "generated/exo_models.pxi":585
  *         elif index == 17:
  *             return exo2_hgo_do_lagrangian_x
  *         elif index == 18:             # <<<<<<<<<<<<<<
@@ -19982,7 +22998,7 @@ static __pyx_t_6exogen_7_native_loop_fn __pyx_f_6exogen_7_native_loop_pointer(in
       break;
       case 19:
 
-      /* "generated/exo_models.pxi":175
+      /* "generated/exo_models.pxi":588
  *             return exo2_hgo_do_paper
  *         elif index == 19:
  *             return exo2_hgo_do_paper_x             # <<<<<<<<<<<<<<
@@ -19995,7 +23011,7 @@ static __pyx_t_6exogen_7_native_loop_fn __pyx_f_6exogen_7_native_loop_pointer(in
       }
       goto __pyx_L0;
 
-      /* "generated/exo_models.pxi":174
+      /* "generated/exo_models.pxi":587
  *         elif index == 18:
  *             return exo2_hgo_do_paper
  *         elif index == 19:             # <<<<<<<<<<<<<<
@@ -20005,7 +23021,7 @@ static __pyx_t_6exogen_7_native_loop_fn __pyx_f_6exogen_7_native_loop_pointer(in
       break;
       case 20:
 
-      /* "generated/exo_models.pxi":177
+      /* "generated/exo_models.pxi":590
  *             return exo2_hgo_do_paper_x
  *         elif index == 20:
  *             return exo2_do_full_state_momentum_lagrangian             # <<<<<<<<<<<<<<
@@ -20018,7 +23034,7 @@ static __pyx_t_6exogen_7_native_loop_fn __pyx_f_6exogen_7_native_loop_pointer(in
       }
       goto __pyx_L0;
 
-      /* "generated/exo_models.pxi":176
+      /* "generated/exo_models.pxi":589
  *         elif index == 19:
  *             return exo2_hgo_do_paper_x
  *         elif index == 20:             # <<<<<<<<<<<<<<
@@ -20028,7 +23044,7 @@ static __pyx_t_6exogen_7_native_loop_fn __pyx_f_6exogen_7_native_loop_pointer(in
       break;
       case 21:
 
-      /* "generated/exo_models.pxi":179
+      /* "generated/exo_models.pxi":592
  *             return exo2_do_full_state_momentum_lagrangian
  *         elif index == 21:
  *             return exo2_do_full_state_momentum_lagrangian_x             # <<<<<<<<<<<<<<
@@ -20041,7 +23057,7 @@ static __pyx_t_6exogen_7_native_loop_fn __pyx_f_6exogen_7_native_loop_pointer(in
       }
       goto __pyx_L0;
 
-      /* "generated/exo_models.pxi":178
+      /* "generated/exo_models.pxi":591
  *         elif index == 20:
  *             return exo2_do_full_state_momentum_lagrangian
  *         elif index == 21:             # <<<<<<<<<<<<<<
@@ -20051,7 +23067,7 @@ static __pyx_t_6exogen_7_native_loop_fn __pyx_f_6exogen_7_native_loop_pointer(in
       break;
       case 22:
 
-      /* "generated/exo_models.pxi":181
+      /* "generated/exo_models.pxi":594
  *             return exo2_do_full_state_momentum_lagrangian_x
  *         elif index == 22:
  *             return exo2_do_full_state_momentum_paper             # <<<<<<<<<<<<<<
@@ -20064,7 +23080,7 @@ static __pyx_t_6exogen_7_native_loop_fn __pyx_f_6exogen_7_native_loop_pointer(in
       }
       goto __pyx_L0;
 
-      /* "generated/exo_models.pxi":180
+      /* "generated/exo_models.pxi":593
  *         elif index == 21:
  *             return exo2_do_full_state_momentum_lagrangian_x
  *         elif index == 22:             # <<<<<<<<<<<<<<
@@ -20074,7 +23090,7 @@ static __pyx_t_6exogen_7_native_loop_fn __pyx_f_6exogen_7_native_loop_pointer(in
       break;
       case 23:
 
-      /* "generated/exo_models.pxi":183
+      /* "generated/exo_models.pxi":596
  *             return exo2_do_full_state_momentum_paper
  *         elif index == 23:
  *             return exo2_do_full_state_momentum_paper_x             # <<<<<<<<<<<<<<
@@ -20087,7 +23103,7 @@ static __pyx_t_6exogen_7_native_loop_fn __pyx_f_6exogen_7_native_loop_pointer(in
       }
       goto __pyx_L0;
 
-      /* "generated/exo_models.pxi":182
+      /* "generated/exo_models.pxi":595
  *         elif index == 22:
  *             return exo2_do_full_state_momentum_paper
  *         elif index == 23:             # <<<<<<<<<<<<<<
@@ -20097,7 +23113,7 @@ static __pyx_t_6exogen_7_native_loop_fn __pyx_f_6exogen_7_native_loop_pointer(in
       break;
       case 24:
 
-      /* "generated/exo_models.pxi":185
+      /* "generated/exo_models.pxi":598
  *             return exo2_do_full_state_momentum_paper_x
  *         elif index == 24:
  *             return exo2_hgo_do_momentum_lagrangian             # <<<<<<<<<<<<<<
@@ -20110,7 +23126,7 @@ static __pyx_t_6exogen_7_native_loop_fn __pyx_f_6exogen_7_native_loop_pointer(in
       }
       goto __pyx_L0;
 
-      /* "generated/exo_models.pxi":184
+      /* "generated/exo_models.pxi":597
  *         elif index == 23:
  *             return exo2_do_full_state_momentum_paper_x
  *         elif index == 24:             # <<<<<<<<<<<<<<
@@ -20120,7 +23136,7 @@ static __pyx_t_6exogen_7_native_loop_fn __pyx_f_6exogen_7_native_loop_pointer(in
       break;
       case 25:
 
-      /* "generated/exo_models.pxi":187
+      /* "generated/exo_models.pxi":600
  *             return exo2_hgo_do_momentum_lagrangian
  *         elif index == 25:
  *             return exo2_hgo_do_momentum_lagrangian_x             # <<<<<<<<<<<<<<
@@ -20133,7 +23149,7 @@ static __pyx_t_6exogen_7_native_loop_fn __pyx_f_6exogen_7_native_loop_pointer(in
       }
       goto __pyx_L0;
 
-      /* "generated/exo_models.pxi":186
+      /* "generated/exo_models.pxi":599
  *         elif index == 24:
  *             return exo2_hgo_do_momentum_lagrangian
  *         elif index == 25:             # <<<<<<<<<<<<<<
@@ -20143,7 +23159,7 @@ static __pyx_t_6exogen_7_native_loop_fn __pyx_f_6exogen_7_native_loop_pointer(in
       break;
       case 26:
 
-      /* "generated/exo_models.pxi":189
+      /* "generated/exo_models.pxi":602
  *             return exo2_hgo_do_momentum_lagrangian_x
  *         elif index == 26:
  *             return exo2_hgo_do_momentum_paper             # <<<<<<<<<<<<<<
@@ -20156,7 +23172,7 @@ static __pyx_t_6exogen_7_native_loop_fn __pyx_f_6exogen_7_native_loop_pointer(in
       }
       goto __pyx_L0;
 
-      /* "generated/exo_models.pxi":188
+      /* "generated/exo_models.pxi":601
  *         elif index == 25:
  *             return exo2_hgo_do_momentum_lagrangian_x
  *         elif index == 26:             # <<<<<<<<<<<<<<
@@ -20166,7 +23182,7 @@ static __pyx_t_6exogen_7_native_loop_fn __pyx_f_6exogen_7_native_loop_pointer(in
       break;
       case 27:
 
-      /* "generated/exo_models.pxi":191
+      /* "generated/exo_models.pxi":604
  *             return exo2_hgo_do_momentum_paper
  *         elif index == 27:
  *             return exo2_hgo_do_momentum_paper_x             # <<<<<<<<<<<<<<
@@ -20179,7 +23195,7 @@ static __pyx_t_6exogen_7_native_loop_fn __pyx_f_6exogen_7_native_loop_pointer(in
       }
       goto __pyx_L0;
 
-      /* "generated/exo_models.pxi":190
+      /* "generated/exo_models.pxi":603
  *         elif index == 26:
  *             return exo2_hgo_do_momentum_paper
  *         elif index == 27:             # <<<<<<<<<<<<<<
@@ -20190,7 +23206,7 @@ static __pyx_t_6exogen_7_native_loop_fn __pyx_f_6exogen_7_native_loop_pointer(in
       default: break;
     }
 
-    /* "generated/exo_models.pxi":135
+    /* "generated/exo_models.pxi":548
  * 
  * cdef loop_fn loop_pointer(int model, int index) noexcept nogil:
  *     if model == 0:             # <<<<<<<<<<<<<<
@@ -20200,7 +23216,7 @@ static __pyx_t_6exogen_7_native_loop_fn __pyx_f_6exogen_7_native_loop_pointer(in
     break;
     case 1:
 
-    /* "generated/exo_models.pxi":193
+    /* "generated/exo_models.pxi":606
  *             return exo2_hgo_do_momentum_paper_x
  *     elif model == 1:
  *         if index == 0:             # <<<<<<<<<<<<<<
@@ -20210,7 +23226,7 @@ static __pyx_t_6exogen_7_native_loop_fn __pyx_f_6exogen_7_native_loop_pointer(in
     switch (__pyx_v_index) {
       case 0:
 
-      /* "generated/exo_models.pxi":194
+      /* "generated/exo_models.pxi":607
  *     elif model == 1:
  *         if index == 0:
  *             return exo3_passive_lagrangian             # <<<<<<<<<<<<<<
@@ -20223,7 +23239,7 @@ static __pyx_t_6exogen_7_native_loop_fn __pyx_f_6exogen_7_native_loop_pointer(in
       }
       goto __pyx_L0;
 
-      /* "generated/exo_models.pxi":193
+      /* "generated/exo_models.pxi":606
  *             return exo2_hgo_do_momentum_paper_x
  *     elif model == 1:
  *         if index == 0:             # <<<<<<<<<<<<<<
@@ -20233,7 +23249,7 @@ static __pyx_t_6exogen_7_native_loop_fn __pyx_f_6exogen_7_native_loop_pointer(in
       break;
       case 1:
 
-      /* "generated/exo_models.pxi":196
+      /* "generated/exo_models.pxi":609
  *             return exo3_passive_lagrangian
  *         elif index == 1:
  *             return exo3_passive_lagrangian_x             # <<<<<<<<<<<<<<
@@ -20246,7 +23262,7 @@ static __pyx_t_6exogen_7_native_loop_fn __pyx_f_6exogen_7_native_loop_pointer(in
       }
       goto __pyx_L0;
 
-      /* "generated/exo_models.pxi":195
+      /* "generated/exo_models.pxi":608
  *         if index == 0:
  *             return exo3_passive_lagrangian
  *         elif index == 1:             # <<<<<<<<<<<<<<
@@ -20256,7 +23272,7 @@ static __pyx_t_6exogen_7_native_loop_fn __pyx_f_6exogen_7_native_loop_pointer(in
       break;
       case 2:
 
-      /* "generated/exo_models.pxi":198
+      /* "generated/exo_models.pxi":611
  *             return exo3_passive_lagrangian_x
  *         elif index == 2:
  *             return exo3_driven_lagrangian             # <<<<<<<<<<<<<<
@@ -20269,7 +23285,7 @@ static __pyx_t_6exogen_7_native_loop_fn __pyx_f_6exogen_7_native_loop_pointer(in
       }
       goto __pyx_L0;
 
-      /* "generated/exo_models.pxi":197
+      /* "generated/exo_models.pxi":610
  *         elif index == 1:
  *             return exo3_passive_lagrangian_x
  *         elif index == 2:             # <<<<<<<<<<<<<<
@@ -20279,7 +23295,7 @@ static __pyx_t_6exogen_7_native_loop_fn __pyx_f_6exogen_7_native_loop_pointer(in
       break;
       case 3:
 
-      /* "generated/exo_models.pxi":200
+      /* "generated/exo_models.pxi":613
  *             return exo3_driven_lagrangian
  *         elif index == 3:
  *             return exo3_driven_lagrangian_x             # <<<<<<<<<<<<<<
@@ -20292,7 +23308,7 @@ static __pyx_t_6exogen_7_native_loop_fn __pyx_f_6exogen_7_native_loop_pointer(in
       }
       goto __pyx_L0;
 
-      /* "generated/exo_models.pxi":199
+      /* "generated/exo_models.pxi":612
  *         elif index == 2:
  *             return exo3_driven_lagrangian
  *         elif index == 3:             # <<<<<<<<<<<<<<
@@ -20302,7 +23318,7 @@ static __pyx_t_6exogen_7_native_loop_fn __pyx_f_6exogen_7_native_loop_pointer(in
       break;
       case 4:
 
-      /* "generated/exo_models.pxi":202
+      /* "generated/exo_models.pxi":615
  *             return exo3_driven_lagrangian_x
  *         elif index == 4:
  *             return exo3_nominal_lagrangian             # <<<<<<<<<<<<<<
@@ -20315,7 +23331,7 @@ static __pyx_t_6exogen_7_native_loop_fn __pyx_f_6exogen_7_native_loop_pointer(in
       }
       goto __pyx_L0;
 
-      /* "generated/exo_models.pxi":201
+      /* "generated/exo_models.pxi":614
  *         elif index == 3:
  *             return exo3_driven_lagrangian_x
  *         elif index == 4:             # <<<<<<<<<<<<<<
@@ -20325,7 +23341,7 @@ static __pyx_t_6exogen_7_native_loop_fn __pyx_f_6exogen_7_native_loop_pointer(in
       break;
       case 5:
 
-      /* "generated/exo_models.pxi":204
+      /* "generated/exo_models.pxi":617
  *             return exo3_nominal_lagrangian
  *         elif index == 5:
  *             return exo3_nominal_lagrangian_x             # <<<<<<<<<<<<<<
@@ -20338,7 +23354,7 @@ static __pyx_t_6exogen_7_native_loop_fn __pyx_f_6exogen_7_native_loop_pointer(in
       }
       goto __pyx_L0;
 
-      /* "generated/exo_models.pxi":203
+      /* "generated/exo_models.pxi":616
  *         elif index == 4:
  *             return exo3_nominal_lagrangian
  *         elif index == 5:             # <<<<<<<<<<<<<<
@@ -20348,7 +23364,7 @@ static __pyx_t_6exogen_7_native_loop_fn __pyx_f_6exogen_7_native_loop_pointer(in
       break;
       case 6:
 
-      /* "generated/exo_models.pxi":206
+      /* "generated/exo_models.pxi":619
  *             return exo3_nominal_lagrangian_x
  *         elif index == 6:
  *             return exo3_do_full_state_lagrangian             # <<<<<<<<<<<<<<
@@ -20361,7 +23377,7 @@ static __pyx_t_6exogen_7_native_loop_fn __pyx_f_6exogen_7_native_loop_pointer(in
       }
       goto __pyx_L0;
 
-      /* "generated/exo_models.pxi":205
+      /* "generated/exo_models.pxi":618
  *         elif index == 5:
  *             return exo3_nominal_lagrangian_x
  *         elif index == 6:             # <<<<<<<<<<<<<<
@@ -20371,7 +23387,7 @@ static __pyx_t_6exogen_7_native_loop_fn __pyx_f_6exogen_7_native_loop_pointer(in
       break;
       case 7:
 
-      /* "generated/exo_models.pxi":208
+      /* "generated/exo_models.pxi":621
  *             return exo3_do_full_state_lagrangian
  *         elif index == 7:
  *             return exo3_do_full_state_lagrangian_x             # <<<<<<<<<<<<<<
@@ -20384,7 +23400,7 @@ static __pyx_t_6exogen_7_native_loop_fn __pyx_f_6exogen_7_native_loop_pointer(in
       }
       goto __pyx_L0;
 
-      /* "generated/exo_models.pxi":207
+      /* "generated/exo_models.pxi":620
  *         elif index == 6:
  *             return exo3_do_full_state_lagrangian
  *         elif index == 7:             # <<<<<<<<<<<<<<
@@ -20394,7 +23410,7 @@ static __pyx_t_6exogen_7_native_loop_fn __pyx_f_6exogen_7_native_loop_pointer(in
       break;
       case 8:
 
-      /* "generated/exo_models.pxi":210
+      /* "generated/exo_models.pxi":623
  *             return exo3_do_full_state_lagrangian_x
  *         elif index == 8:
  *             return exo3_hgo_do_lagrangian             # <<<<<<<<<<<<<<
@@ -20407,7 +23423,7 @@ static __pyx_t_6exogen_7_native_loop_fn __pyx_f_6exogen_7_native_loop_pointer(in
       }
       goto __pyx_L0;
 
-      /* "generated/exo_models.pxi":209
+      /* "generated/exo_models.pxi":622
  *         elif index == 7:
  *             return exo3_do_full_state_lagrangian_x
  *         elif index == 8:             # <<<<<<<<<<<<<<
@@ -20417,7 +23433,7 @@ static __pyx_t_6exogen_7_native_loop_fn __pyx_f_6exogen_7_native_loop_pointer(in
       break;
       case 9:
 
-      /* "generated/exo_models.pxi":212
+      /* "generated/exo_models.pxi":625
  *             return exo3_hgo_do_lagrangian
  *         elif index == 9:
  *             return exo3_hgo_do_lagrangian_x             # <<<<<<<<<<<<<<
@@ -20430,7 +23446,7 @@ static __pyx_t_6exogen_7_native_loop_fn __pyx_f_6exogen_7_native_loop_pointer(in
       }
       goto __pyx_L0;
 
-      /* "generated/exo_models.pxi":211
+      /* "generated/exo_models.pxi":624
  *         elif index == 8:
  *             return exo3_hgo_do_lagrangian
  *         elif index == 9:             # <<<<<<<<<<<<<<
@@ -20440,7 +23456,7 @@ static __pyx_t_6exogen_7_native_loop_fn __pyx_f_6exogen_7_native_loop_pointer(in
       break;
       case 10:
 
-      /* "generated/exo_models.pxi":214
+      /* "generated/exo_models.pxi":627
  *             return exo3_hgo_do_lagrangian_x
  *         elif index == 10:
  *             return exo3_do_full_state_momentum_lagrangian             # <<<<<<<<<<<<<<
@@ -20453,7 +23469,7 @@ static __pyx_t_6exogen_7_native_loop_fn __pyx_f_6exogen_7_native_loop_pointer(in
       }
       goto __pyx_L0;
 
-      /* "generated/exo_models.pxi":213
+      /* "generated/exo_models.pxi":626
  *         elif index == 9:
  *             return exo3_hgo_do_lagrangian_x
  *         elif index == 10:             # <<<<<<<<<<<<<<
@@ -20463,7 +23479,7 @@ static __pyx_t_6exogen_7_native_loop_fn __pyx_f_6exogen_7_native_loop_pointer(in
       break;
       case 11:
 
-      /* "generated/exo_models.pxi":216
+      /* "generated/exo_models.pxi":629
  *             return exo3_do_full_state_momentum_lagrangian
  *         elif index == 11:
  *             return exo3_do_full_state_momentum_lagrangian_x             # <<<<<<<<<<<<<<
@@ -20476,7 +23492,7 @@ static __pyx_t_6exogen_7_native_loop_fn __pyx_f_6exogen_7_native_loop_pointer(in
       }
       goto __pyx_L0;
 
-      /* "generated/exo_models.pxi":215
+      /* "generated/exo_models.pxi":628
  *         elif index == 10:
  *             return exo3_do_full_state_momentum_lagrangian
  *         elif index == 11:             # <<<<<<<<<<<<<<
@@ -20486,7 +23502,7 @@ static __pyx_t_6exogen_7_native_loop_fn __pyx_f_6exogen_7_native_loop_pointer(in
       break;
       case 12:
 
-      /* "generated/exo_models.pxi":218
+      /* "generated/exo_models.pxi":631
  *             return exo3_do_full_state_momentum_lagrangian_x
  *         elif index == 12:
  *             return exo3_hgo_do_momentum_lagrangian             # <<<<<<<<<<<<<<
@@ -20499,7 +23515,7 @@ static __pyx_t_6exogen_7_native_loop_fn __pyx_f_6exogen_7_native_loop_pointer(in
       }
       goto __pyx_L0;
 
-      /* "generated/exo_models.pxi":217
+      /* "generated/exo_models.pxi":630
  *         elif index == 11:
  *             return exo3_do_full_state_momentum_lagrangian_x
  *         elif index == 12:             # <<<<<<<<<<<<<<
@@ -20509,7 +23525,7 @@ static __pyx_t_6exogen_7_native_loop_fn __pyx_f_6exogen_7_native_loop_pointer(in
       break;
       case 13:
 
-      /* "generated/exo_models.pxi":220
+      /* "generated/exo_models.pxi":633
  *             return exo3_hgo_do_momentum_lagrangian
  *         elif index == 13:
  *             return exo3_hgo_do_momentum_lagrangian_x             # <<<<<<<<<<<<<<
@@ -20522,7 +23538,7 @@ static __pyx_t_6exogen_7_native_loop_fn __pyx_f_6exogen_7_native_loop_pointer(in
       }
       goto __pyx_L0;
 
-      /* "generated/exo_models.pxi":219
+      /* "generated/exo_models.pxi":632
  *         elif index == 12:
  *             return exo3_hgo_do_momentum_lagrangian
  *         elif index == 13:             # <<<<<<<<<<<<<<
@@ -20533,7 +23549,7 @@ static __pyx_t_6exogen_7_native_loop_fn __pyx_f_6exogen_7_native_loop_pointer(in
       default: break;
     }
 
-    /* "generated/exo_models.pxi":192
+    /* "generated/exo_models.pxi":605
  *         elif index == 27:
  *             return exo2_hgo_do_momentum_paper_x
  *     elif model == 1:             # <<<<<<<<<<<<<<
@@ -20544,7 +23560,7 @@ static __pyx_t_6exogen_7_native_loop_fn __pyx_f_6exogen_7_native_loop_pointer(in
     default: break;
   }
 
-  /* "generated/exo_models.pxi":221
+  /* "generated/exo_models.pxi":634
  *         elif index == 13:
  *             return exo3_hgo_do_momentum_lagrangian_x
  *     return NULL             # <<<<<<<<<<<<<<
@@ -20557,7 +23573,7 @@ static __pyx_t_6exogen_7_native_loop_fn __pyx_f_6exogen_7_native_loop_pointer(in
   }
   goto __pyx_L0;
 
-  /* "generated/exo_models.pxi":134
+  /* "generated/exo_models.pxi":547
  *     return NULL
  * 
  * cdef loop_fn loop_pointer(int model, int index) noexcept nogil:             # <<<<<<<<<<<<<<
@@ -20570,7 +23586,7 @@ static __pyx_t_6exogen_7_native_loop_fn __pyx_f_6exogen_7_native_loop_pointer(in
   return __pyx_r;
 }
 
-/* "generated/exo_models.pxi":223
+/* "generated/exo_models.pxi":636
  *     return NULL
  * 
  * cdef trig_fn trig_pointer(int model, int index) noexcept nogil:             # <<<<<<<<<<<<<<
@@ -20582,7 +23598,7 @@ static __pyx_t_6exogen_7_native_trig_fn __pyx_f_6exogen_7_native_trig_pointer(in
   __pyx_t_6exogen_7_native_trig_fn __pyx_r;
   int __pyx_t_1;
 
-  /* "generated/exo_models.pxi":224
+  /* "generated/exo_models.pxi":637
  * 
  * cdef trig_fn trig_pointer(int model, int index) noexcept nogil:
  *     if model == 0:             # <<<<<<<<<<<<<<
@@ -20592,7 +23608,7 @@ static __pyx_t_6exogen_7_native_trig_fn __pyx_f_6exogen_7_native_trig_pointer(in
   switch (__pyx_v_model) {
     case 0:
 
-    /* "generated/exo_models.pxi":225
+    /* "generated/exo_models.pxi":638
  * cdef trig_fn trig_pointer(int model, int index) noexcept nogil:
  *     if model == 0:
  *         if index == 0:             # <<<<<<<<<<<<<<
@@ -20604,7 +23620,7 @@ static __pyx_t_6exogen_7_native_trig_fn __pyx_f_6exogen_7_native_trig_pointer(in
     if (__pyx_t_1) {
 
 
-      /* "generated/exo_models.pxi":226
+      /* "generated/exo_models.pxi":639
  *     if model == 0:
  *         if index == 0:
  *             return exo2_reference_trig             # <<<<<<<<<<<<<<
@@ -20617,7 +23633,7 @@ static __pyx_t_6exogen_7_native_trig_fn __pyx_f_6exogen_7_native_trig_pointer(in
       }
       goto __pyx_L0;
 
-      /* "generated/exo_models.pxi":225
+      /* "generated/exo_models.pxi":638
  * cdef trig_fn trig_pointer(int model, int index) noexcept nogil:
  *     if model == 0:
  *         if index == 0:             # <<<<<<<<<<<<<<
@@ -20626,7 +23642,7 @@ static __pyx_t_6exogen_7_native_trig_fn __pyx_f_6exogen_7_native_trig_pointer(in
 */
     }
 
-    /* "generated/exo_models.pxi":224
+    /* "generated/exo_models.pxi":637
  * 
  * cdef trig_fn trig_pointer(int model, int index) noexcept nogil:
  *     if model == 0:             # <<<<<<<<<<<<<<
@@ -20636,7 +23652,7 @@ static __pyx_t_6exogen_7_native_trig_fn __pyx_f_6exogen_7_native_trig_pointer(in
     break;
     case 1:
 
-    /* "generated/exo_models.pxi":228
+    /* "generated/exo_models.pxi":641
  *             return exo2_reference_trig
  *     elif model == 1:
  *         if index == 0:             # <<<<<<<<<<<<<<
@@ -20648,11 +23664,12 @@ static __pyx_t_6exogen_7_native_trig_fn __pyx_f_6exogen_7_native_trig_pointer(in
     if (__pyx_t_1) {
 
 
-      /* "generated/exo_models.pxi":229
+      /* "generated/exo_models.pxi":642
  *     elif model == 1:
  *         if index == 0:
  *             return exo3_reference_trig             # <<<<<<<<<<<<<<
  *     return NULL
+ * 
 */
       {
 
@@ -20660,7 +23677,7 @@ static __pyx_t_6exogen_7_native_trig_fn __pyx_f_6exogen_7_native_trig_pointer(in
       }
       goto __pyx_L0;
 
-      /* "generated/exo_models.pxi":228
+      /* "generated/exo_models.pxi":641
  *             return exo2_reference_trig
  *     elif model == 1:
  *         if index == 0:             # <<<<<<<<<<<<<<
@@ -20669,7 +23686,7 @@ static __pyx_t_6exogen_7_native_trig_fn __pyx_f_6exogen_7_native_trig_pointer(in
 */
     }
 
-    /* "generated/exo_models.pxi":227
+    /* "generated/exo_models.pxi":640
  *         if index == 0:
  *             return exo2_reference_trig
  *     elif model == 1:             # <<<<<<<<<<<<<<
@@ -20680,10 +23697,12 @@ static __pyx_t_6exogen_7_native_trig_fn __pyx_f_6exogen_7_native_trig_pointer(in
     default: break;
   }
 
-  /* "generated/exo_models.pxi":230
+  /* "generated/exo_models.pxi":643
  *         if index == 0:
  *             return exo3_reference_trig
  *     return NULL             # <<<<<<<<<<<<<<
+ * 
+ * cdef size_t ctrl_size(int model, int index) noexcept nogil:
 */
   {
 
@@ -20691,7 +23710,7 @@ static __pyx_t_6exogen_7_native_trig_fn __pyx_f_6exogen_7_native_trig_pointer(in
   }
   goto __pyx_L0;
 
-  /* "generated/exo_models.pxi":223
+  /* "generated/exo_models.pxi":636
  *     return NULL
  * 
  * cdef trig_fn trig_pointer(int model, int index) noexcept nogil:             # <<<<<<<<<<<<<<
@@ -20704,7 +23723,1370 @@ static __pyx_t_6exogen_7_native_trig_fn __pyx_f_6exogen_7_native_trig_pointer(in
   return __pyx_r;
 }
 
-/* "src/exogen/native/sampled.pxi":26
+/* "generated/exo_models.pxi":645
+ *     return NULL
+ * 
+ * cdef size_t ctrl_size(int model, int index) noexcept nogil:             # <<<<<<<<<<<<<<
+ *     """index 0, 1: the double build's params and state structs; 2, 3: the float build's."""
+ *     if model == 0:
+*/
+
+static size_t __pyx_f_6exogen_7_native_ctrl_size(int __pyx_v_model, int __pyx_v_index) {
+  size_t __pyx_r;
+
+  /* "generated/exo_models.pxi":647
+ * cdef size_t ctrl_size(int model, int index) noexcept nogil:
+ *     """index 0, 1: the double build's params and state structs; 2, 3: the float build's."""
+ *     if model == 0:             # <<<<<<<<<<<<<<
+ *         if index == 0:
+ *             return sizeof(exo2_controller_params)
+*/
+  switch (__pyx_v_model) {
+    case 0:
+
+    /* "generated/exo_models.pxi":648
+ *     """index 0, 1: the double build's params and state structs; 2, 3: the float build's."""
+ *     if model == 0:
+ *         if index == 0:             # <<<<<<<<<<<<<<
+ *             return sizeof(exo2_controller_params)
+ *         elif index == 1:
+*/
+    switch (__pyx_v_index) {
+      case 0:
+
+      /* "generated/exo_models.pxi":649
+ *     if model == 0:
+ *         if index == 0:
+ *             return sizeof(exo2_controller_params)             # <<<<<<<<<<<<<<
+ *         elif index == 1:
+ *             return sizeof(exo2_controller)
+*/
+      {
+
+        __pyx_r = (sizeof(exo2_controller_params));
+      }
+      goto __pyx_L0;
+
+      /* "generated/exo_models.pxi":648
+ *     """index 0, 1: the double build's params and state structs; 2, 3: the float build's."""
+ *     if model == 0:
+ *         if index == 0:             # <<<<<<<<<<<<<<
+ *             return sizeof(exo2_controller_params)
+ *         elif index == 1:
+*/
+      break;
+      case 1:
+
+      /* "generated/exo_models.pxi":651
+ *             return sizeof(exo2_controller_params)
+ *         elif index == 1:
+ *             return sizeof(exo2_controller)             # <<<<<<<<<<<<<<
+ *         elif index == 2:
+ *             return sizeof(exo2_f32_controller_params)
+*/
+      {
+
+        __pyx_r = (sizeof(exo2_controller));
+      }
+      goto __pyx_L0;
+
+      /* "generated/exo_models.pxi":650
+ *         if index == 0:
+ *             return sizeof(exo2_controller_params)
+ *         elif index == 1:             # <<<<<<<<<<<<<<
+ *             return sizeof(exo2_controller)
+ *         elif index == 2:
+*/
+      break;
+      case 2:
+
+      /* "generated/exo_models.pxi":653
+ *             return sizeof(exo2_controller)
+ *         elif index == 2:
+ *             return sizeof(exo2_f32_controller_params)             # <<<<<<<<<<<<<<
+ *         elif index == 3:
+ *             return sizeof(exo2_f32_controller)
+*/
+      {
+
+        __pyx_r = (sizeof(exo2_f32_controller_params));
+      }
+      goto __pyx_L0;
+
+      /* "generated/exo_models.pxi":652
+ *         elif index == 1:
+ *             return sizeof(exo2_controller)
+ *         elif index == 2:             # <<<<<<<<<<<<<<
+ *             return sizeof(exo2_f32_controller_params)
+ *         elif index == 3:
+*/
+      break;
+      case 3:
+
+      /* "generated/exo_models.pxi":655
+ *             return sizeof(exo2_f32_controller_params)
+ *         elif index == 3:
+ *             return sizeof(exo2_f32_controller)             # <<<<<<<<<<<<<<
+ *     elif model == 1:
+ *         if index == 0:
+*/
+      {
+
+        __pyx_r = (sizeof(exo2_f32_controller));
+      }
+      goto __pyx_L0;
+
+      /* "generated/exo_models.pxi":654
+ *         elif index == 2:
+ *             return sizeof(exo2_f32_controller_params)
+ *         elif index == 3:             # <<<<<<<<<<<<<<
+ *             return sizeof(exo2_f32_controller)
+ *     elif model == 1:
+*/
+      break;
+      default: break;
+    }
+
+    /* "generated/exo_models.pxi":647
+ * cdef size_t ctrl_size(int model, int index) noexcept nogil:
+ *     """index 0, 1: the double build's params and state structs; 2, 3: the float build's."""
+ *     if model == 0:             # <<<<<<<<<<<<<<
+ *         if index == 0:
+ *             return sizeof(exo2_controller_params)
+*/
+    break;
+    case 1:
+
+    /* "generated/exo_models.pxi":657
+ *             return sizeof(exo2_f32_controller)
+ *     elif model == 1:
+ *         if index == 0:             # <<<<<<<<<<<<<<
+ *             return sizeof(exo3_controller_params)
+ *         elif index == 1:
+*/
+    switch (__pyx_v_index) {
+      case 0:
+
+      /* "generated/exo_models.pxi":658
+ *     elif model == 1:
+ *         if index == 0:
+ *             return sizeof(exo3_controller_params)             # <<<<<<<<<<<<<<
+ *         elif index == 1:
+ *             return sizeof(exo3_controller)
+*/
+      {
+
+        __pyx_r = (sizeof(exo3_controller_params));
+      }
+      goto __pyx_L0;
+
+      /* "generated/exo_models.pxi":657
+ *             return sizeof(exo2_f32_controller)
+ *     elif model == 1:
+ *         if index == 0:             # <<<<<<<<<<<<<<
+ *             return sizeof(exo3_controller_params)
+ *         elif index == 1:
+*/
+      break;
+      case 1:
+
+      /* "generated/exo_models.pxi":660
+ *             return sizeof(exo3_controller_params)
+ *         elif index == 1:
+ *             return sizeof(exo3_controller)             # <<<<<<<<<<<<<<
+ *         elif index == 2:
+ *             return sizeof(exo3_f32_controller_params)
+*/
+      {
+
+        __pyx_r = (sizeof(exo3_controller));
+      }
+      goto __pyx_L0;
+
+      /* "generated/exo_models.pxi":659
+ *         if index == 0:
+ *             return sizeof(exo3_controller_params)
+ *         elif index == 1:             # <<<<<<<<<<<<<<
+ *             return sizeof(exo3_controller)
+ *         elif index == 2:
+*/
+      break;
+      case 2:
+
+      /* "generated/exo_models.pxi":662
+ *             return sizeof(exo3_controller)
+ *         elif index == 2:
+ *             return sizeof(exo3_f32_controller_params)             # <<<<<<<<<<<<<<
+ *         elif index == 3:
+ *             return sizeof(exo3_f32_controller)
+*/
+      {
+
+        __pyx_r = (sizeof(exo3_f32_controller_params));
+      }
+      goto __pyx_L0;
+
+      /* "generated/exo_models.pxi":661
+ *         elif index == 1:
+ *             return sizeof(exo3_controller)
+ *         elif index == 2:             # <<<<<<<<<<<<<<
+ *             return sizeof(exo3_f32_controller_params)
+ *         elif index == 3:
+*/
+      break;
+      case 3:
+
+      /* "generated/exo_models.pxi":664
+ *             return sizeof(exo3_f32_controller_params)
+ *         elif index == 3:
+ *             return sizeof(exo3_f32_controller)             # <<<<<<<<<<<<<<
+ *     return 0
+ * 
+*/
+      {
+
+        __pyx_r = (sizeof(exo3_f32_controller));
+      }
+      goto __pyx_L0;
+
+      /* "generated/exo_models.pxi":663
+ *         elif index == 2:
+ *             return sizeof(exo3_f32_controller_params)
+ *         elif index == 3:             # <<<<<<<<<<<<<<
+ *             return sizeof(exo3_f32_controller)
+ *     return 0
+*/
+      break;
+      default: break;
+    }
+
+    /* "generated/exo_models.pxi":656
+ *         elif index == 3:
+ *             return sizeof(exo2_f32_controller)
+ *     elif model == 1:             # <<<<<<<<<<<<<<
+ *         if index == 0:
+ *             return sizeof(exo3_controller_params)
+*/
+    break;
+    default: break;
+  }
+
+  /* "generated/exo_models.pxi":665
+ *         elif index == 3:
+ *             return sizeof(exo3_f32_controller)
+ *     return 0             # <<<<<<<<<<<<<<
+ * 
+ * cdef ctrl_params_fn ctrl_params_pointer(int model, int index) noexcept nogil:
+*/
+  {
+
+    __pyx_r = 0;
+  }
+  goto __pyx_L0;
+
+  /* "generated/exo_models.pxi":645
+ *     return NULL
+ * 
+ * cdef size_t ctrl_size(int model, int index) noexcept nogil:             # <<<<<<<<<<<<<<
+ *     """index 0, 1: the double build's params and state structs; 2, 3: the float build's."""
+ *     if model == 0:
+*/
+
+  /* function exit code */
+  __pyx_L0:;
+  return __pyx_r;
+}
+
+/* "generated/exo_models.pxi":667
+ *     return 0
+ * 
+ * cdef ctrl_params_fn ctrl_params_pointer(int model, int index) noexcept nogil:             # <<<<<<<<<<<<<<
+ *     if model == 0:
+ *         if index == 0:
+*/
+
+static __pyx_t_6exogen_7_native_ctrl_params_fn __pyx_f_6exogen_7_native_ctrl_params_pointer(int __pyx_v_model, int __pyx_v_index) {
+  __pyx_t_6exogen_7_native_ctrl_params_fn __pyx_r;
+
+  /* "generated/exo_models.pxi":668
+ * 
+ * cdef ctrl_params_fn ctrl_params_pointer(int model, int index) noexcept nogil:
+ *     if model == 0:             # <<<<<<<<<<<<<<
+ *         if index == 0:
+ *             return exo2_ctrl_params_d
+*/
+  switch (__pyx_v_model) {
+    case 0:
+
+    /* "generated/exo_models.pxi":669
+ * cdef ctrl_params_fn ctrl_params_pointer(int model, int index) noexcept nogil:
+ *     if model == 0:
+ *         if index == 0:             # <<<<<<<<<<<<<<
+ *             return exo2_ctrl_params_d
+ *         elif index == 1:
+*/
+    switch (__pyx_v_index) {
+      case 0:
+
+      /* "generated/exo_models.pxi":670
+ *     if model == 0:
+ *         if index == 0:
+ *             return exo2_ctrl_params_d             # <<<<<<<<<<<<<<
+ *         elif index == 1:
+ *             return exo2_ctrl_params_f
+*/
+      {
+
+        __pyx_r = __pyx_f_6exogen_7_native_exo2_ctrl_params_d;
+      }
+      goto __pyx_L0;
+
+      /* "generated/exo_models.pxi":669
+ * cdef ctrl_params_fn ctrl_params_pointer(int model, int index) noexcept nogil:
+ *     if model == 0:
+ *         if index == 0:             # <<<<<<<<<<<<<<
+ *             return exo2_ctrl_params_d
+ *         elif index == 1:
+*/
+      break;
+      case 1:
+
+      /* "generated/exo_models.pxi":672
+ *             return exo2_ctrl_params_d
+ *         elif index == 1:
+ *             return exo2_ctrl_params_f             # <<<<<<<<<<<<<<
+ *     elif model == 1:
+ *         if index == 0:
+*/
+      {
+
+        __pyx_r = __pyx_f_6exogen_7_native_exo2_ctrl_params_f;
+      }
+      goto __pyx_L0;
+
+      /* "generated/exo_models.pxi":671
+ *         if index == 0:
+ *             return exo2_ctrl_params_d
+ *         elif index == 1:             # <<<<<<<<<<<<<<
+ *             return exo2_ctrl_params_f
+ *     elif model == 1:
+*/
+      break;
+      default: break;
+    }
+
+    /* "generated/exo_models.pxi":668
+ * 
+ * cdef ctrl_params_fn ctrl_params_pointer(int model, int index) noexcept nogil:
+ *     if model == 0:             # <<<<<<<<<<<<<<
+ *         if index == 0:
+ *             return exo2_ctrl_params_d
+*/
+    break;
+    case 1:
+
+    /* "generated/exo_models.pxi":674
+ *             return exo2_ctrl_params_f
+ *     elif model == 1:
+ *         if index == 0:             # <<<<<<<<<<<<<<
+ *             return exo3_ctrl_params_d
+ *         elif index == 1:
+*/
+    switch (__pyx_v_index) {
+      case 0:
+
+      /* "generated/exo_models.pxi":675
+ *     elif model == 1:
+ *         if index == 0:
+ *             return exo3_ctrl_params_d             # <<<<<<<<<<<<<<
+ *         elif index == 1:
+ *             return exo3_ctrl_params_f
+*/
+      {
+
+        __pyx_r = __pyx_f_6exogen_7_native_exo3_ctrl_params_d;
+      }
+      goto __pyx_L0;
+
+      /* "generated/exo_models.pxi":674
+ *             return exo2_ctrl_params_f
+ *     elif model == 1:
+ *         if index == 0:             # <<<<<<<<<<<<<<
+ *             return exo3_ctrl_params_d
+ *         elif index == 1:
+*/
+      break;
+      case 1:
+
+      /* "generated/exo_models.pxi":677
+ *             return exo3_ctrl_params_d
+ *         elif index == 1:
+ *             return exo3_ctrl_params_f             # <<<<<<<<<<<<<<
+ *     return NULL
+ * 
+*/
+      {
+
+        __pyx_r = __pyx_f_6exogen_7_native_exo3_ctrl_params_f;
+      }
+      goto __pyx_L0;
+
+      /* "generated/exo_models.pxi":676
+ *         if index == 0:
+ *             return exo3_ctrl_params_d
+ *         elif index == 1:             # <<<<<<<<<<<<<<
+ *             return exo3_ctrl_params_f
+ *     return NULL
+*/
+      break;
+      default: break;
+    }
+
+    /* "generated/exo_models.pxi":673
+ *         elif index == 1:
+ *             return exo2_ctrl_params_f
+ *     elif model == 1:             # <<<<<<<<<<<<<<
+ *         if index == 0:
+ *             return exo3_ctrl_params_d
+*/
+    break;
+    default: break;
+  }
+
+  /* "generated/exo_models.pxi":678
+ *         elif index == 1:
+ *             return exo3_ctrl_params_f
+ *     return NULL             # <<<<<<<<<<<<<<
+ * 
+ * cdef ctrl_init_fn ctrl_init_pointer(int model, int index) noexcept nogil:
+*/
+  {
+
+    __pyx_r = NULL;
+  }
+  goto __pyx_L0;
+
+  /* "generated/exo_models.pxi":667
+ *     return 0
+ * 
+ * cdef ctrl_params_fn ctrl_params_pointer(int model, int index) noexcept nogil:             # <<<<<<<<<<<<<<
+ *     if model == 0:
+ *         if index == 0:
+*/
+
+  /* function exit code */
+  __pyx_L0:;
+  return __pyx_r;
+}
+
+/* "generated/exo_models.pxi":680
+ *     return NULL
+ * 
+ * cdef ctrl_init_fn ctrl_init_pointer(int model, int index) noexcept nogil:             # <<<<<<<<<<<<<<
+ *     if model == 0:
+ *         if index == 0:
+*/
+
+static __pyx_t_6exogen_7_native_ctrl_init_fn __pyx_f_6exogen_7_native_ctrl_init_pointer(int __pyx_v_model, int __pyx_v_index) {
+  __pyx_t_6exogen_7_native_ctrl_init_fn __pyx_r;
+
+  /* "generated/exo_models.pxi":681
+ * 
+ * cdef ctrl_init_fn ctrl_init_pointer(int model, int index) noexcept nogil:
+ *     if model == 0:             # <<<<<<<<<<<<<<
+ *         if index == 0:
+ *             return exo2_ctrl_init_d
+*/
+  switch (__pyx_v_model) {
+    case 0:
+
+    /* "generated/exo_models.pxi":682
+ * cdef ctrl_init_fn ctrl_init_pointer(int model, int index) noexcept nogil:
+ *     if model == 0:
+ *         if index == 0:             # <<<<<<<<<<<<<<
+ *             return exo2_ctrl_init_d
+ *         elif index == 1:
+*/
+    switch (__pyx_v_index) {
+      case 0:
+
+      /* "generated/exo_models.pxi":683
+ *     if model == 0:
+ *         if index == 0:
+ *             return exo2_ctrl_init_d             # <<<<<<<<<<<<<<
+ *         elif index == 1:
+ *             return exo2_ctrl_init_f
+*/
+      {
+
+        __pyx_r = __pyx_f_6exogen_7_native_exo2_ctrl_init_d;
+      }
+      goto __pyx_L0;
+
+      /* "generated/exo_models.pxi":682
+ * cdef ctrl_init_fn ctrl_init_pointer(int model, int index) noexcept nogil:
+ *     if model == 0:
+ *         if index == 0:             # <<<<<<<<<<<<<<
+ *             return exo2_ctrl_init_d
+ *         elif index == 1:
+*/
+      break;
+      case 1:
+
+      /* "generated/exo_models.pxi":685
+ *             return exo2_ctrl_init_d
+ *         elif index == 1:
+ *             return exo2_ctrl_init_f             # <<<<<<<<<<<<<<
+ *     elif model == 1:
+ *         if index == 0:
+*/
+      {
+
+        __pyx_r = __pyx_f_6exogen_7_native_exo2_ctrl_init_f;
+      }
+      goto __pyx_L0;
+
+      /* "generated/exo_models.pxi":684
+ *         if index == 0:
+ *             return exo2_ctrl_init_d
+ *         elif index == 1:             # <<<<<<<<<<<<<<
+ *             return exo2_ctrl_init_f
+ *     elif model == 1:
+*/
+      break;
+      default: break;
+    }
+
+    /* "generated/exo_models.pxi":681
+ * 
+ * cdef ctrl_init_fn ctrl_init_pointer(int model, int index) noexcept nogil:
+ *     if model == 0:             # <<<<<<<<<<<<<<
+ *         if index == 0:
+ *             return exo2_ctrl_init_d
+*/
+    break;
+    case 1:
+
+    /* "generated/exo_models.pxi":687
+ *             return exo2_ctrl_init_f
+ *     elif model == 1:
+ *         if index == 0:             # <<<<<<<<<<<<<<
+ *             return exo3_ctrl_init_d
+ *         elif index == 1:
+*/
+    switch (__pyx_v_index) {
+      case 0:
+
+      /* "generated/exo_models.pxi":688
+ *     elif model == 1:
+ *         if index == 0:
+ *             return exo3_ctrl_init_d             # <<<<<<<<<<<<<<
+ *         elif index == 1:
+ *             return exo3_ctrl_init_f
+*/
+      {
+
+        __pyx_r = __pyx_f_6exogen_7_native_exo3_ctrl_init_d;
+      }
+      goto __pyx_L0;
+
+      /* "generated/exo_models.pxi":687
+ *             return exo2_ctrl_init_f
+ *     elif model == 1:
+ *         if index == 0:             # <<<<<<<<<<<<<<
+ *             return exo3_ctrl_init_d
+ *         elif index == 1:
+*/
+      break;
+      case 1:
+
+      /* "generated/exo_models.pxi":690
+ *             return exo3_ctrl_init_d
+ *         elif index == 1:
+ *             return exo3_ctrl_init_f             # <<<<<<<<<<<<<<
+ *     return NULL
+ * 
+*/
+      {
+
+        __pyx_r = __pyx_f_6exogen_7_native_exo3_ctrl_init_f;
+      }
+      goto __pyx_L0;
+
+      /* "generated/exo_models.pxi":689
+ *         if index == 0:
+ *             return exo3_ctrl_init_d
+ *         elif index == 1:             # <<<<<<<<<<<<<<
+ *             return exo3_ctrl_init_f
+ *     return NULL
+*/
+      break;
+      default: break;
+    }
+
+    /* "generated/exo_models.pxi":686
+ *         elif index == 1:
+ *             return exo2_ctrl_init_f
+ *     elif model == 1:             # <<<<<<<<<<<<<<
+ *         if index == 0:
+ *             return exo3_ctrl_init_d
+*/
+    break;
+    default: break;
+  }
+
+  /* "generated/exo_models.pxi":691
+ *         elif index == 1:
+ *             return exo3_ctrl_init_f
+ *     return NULL             # <<<<<<<<<<<<<<
+ * 
+ * cdef ctrl_init_fn ctrl_reset_pointer(int model, int index) noexcept nogil:
+*/
+  {
+
+    __pyx_r = NULL;
+  }
+  goto __pyx_L0;
+
+  /* "generated/exo_models.pxi":680
+ *     return NULL
+ * 
+ * cdef ctrl_init_fn ctrl_init_pointer(int model, int index) noexcept nogil:             # <<<<<<<<<<<<<<
+ *     if model == 0:
+ *         if index == 0:
+*/
+
+  /* function exit code */
+  __pyx_L0:;
+  return __pyx_r;
+}
+
+/* "generated/exo_models.pxi":693
+ *     return NULL
+ * 
+ * cdef ctrl_init_fn ctrl_reset_pointer(int model, int index) noexcept nogil:             # <<<<<<<<<<<<<<
+ *     if model == 0:
+ *         if index == 0:
+*/
+
+static __pyx_t_6exogen_7_native_ctrl_init_fn __pyx_f_6exogen_7_native_ctrl_reset_pointer(int __pyx_v_model, int __pyx_v_index) {
+  __pyx_t_6exogen_7_native_ctrl_init_fn __pyx_r;
+
+  /* "generated/exo_models.pxi":694
+ * 
+ * cdef ctrl_init_fn ctrl_reset_pointer(int model, int index) noexcept nogil:
+ *     if model == 0:             # <<<<<<<<<<<<<<
+ *         if index == 0:
+ *             return exo2_ctrl_reset_d
+*/
+  switch (__pyx_v_model) {
+    case 0:
+
+    /* "generated/exo_models.pxi":695
+ * cdef ctrl_init_fn ctrl_reset_pointer(int model, int index) noexcept nogil:
+ *     if model == 0:
+ *         if index == 0:             # <<<<<<<<<<<<<<
+ *             return exo2_ctrl_reset_d
+ *         elif index == 1:
+*/
+    switch (__pyx_v_index) {
+      case 0:
+
+      /* "generated/exo_models.pxi":696
+ *     if model == 0:
+ *         if index == 0:
+ *             return exo2_ctrl_reset_d             # <<<<<<<<<<<<<<
+ *         elif index == 1:
+ *             return exo2_ctrl_reset_f
+*/
+      {
+
+        __pyx_r = __pyx_f_6exogen_7_native_exo2_ctrl_reset_d;
+      }
+      goto __pyx_L0;
+
+      /* "generated/exo_models.pxi":695
+ * cdef ctrl_init_fn ctrl_reset_pointer(int model, int index) noexcept nogil:
+ *     if model == 0:
+ *         if index == 0:             # <<<<<<<<<<<<<<
+ *             return exo2_ctrl_reset_d
+ *         elif index == 1:
+*/
+      break;
+      case 1:
+
+      /* "generated/exo_models.pxi":698
+ *             return exo2_ctrl_reset_d
+ *         elif index == 1:
+ *             return exo2_ctrl_reset_f             # <<<<<<<<<<<<<<
+ *     elif model == 1:
+ *         if index == 0:
+*/
+      {
+
+        __pyx_r = __pyx_f_6exogen_7_native_exo2_ctrl_reset_f;
+      }
+      goto __pyx_L0;
+
+      /* "generated/exo_models.pxi":697
+ *         if index == 0:
+ *             return exo2_ctrl_reset_d
+ *         elif index == 1:             # <<<<<<<<<<<<<<
+ *             return exo2_ctrl_reset_f
+ *     elif model == 1:
+*/
+      break;
+      default: break;
+    }
+
+    /* "generated/exo_models.pxi":694
+ * 
+ * cdef ctrl_init_fn ctrl_reset_pointer(int model, int index) noexcept nogil:
+ *     if model == 0:             # <<<<<<<<<<<<<<
+ *         if index == 0:
+ *             return exo2_ctrl_reset_d
+*/
+    break;
+    case 1:
+
+    /* "generated/exo_models.pxi":700
+ *             return exo2_ctrl_reset_f
+ *     elif model == 1:
+ *         if index == 0:             # <<<<<<<<<<<<<<
+ *             return exo3_ctrl_reset_d
+ *         elif index == 1:
+*/
+    switch (__pyx_v_index) {
+      case 0:
+
+      /* "generated/exo_models.pxi":701
+ *     elif model == 1:
+ *         if index == 0:
+ *             return exo3_ctrl_reset_d             # <<<<<<<<<<<<<<
+ *         elif index == 1:
+ *             return exo3_ctrl_reset_f
+*/
+      {
+
+        __pyx_r = __pyx_f_6exogen_7_native_exo3_ctrl_reset_d;
+      }
+      goto __pyx_L0;
+
+      /* "generated/exo_models.pxi":700
+ *             return exo2_ctrl_reset_f
+ *     elif model == 1:
+ *         if index == 0:             # <<<<<<<<<<<<<<
+ *             return exo3_ctrl_reset_d
+ *         elif index == 1:
+*/
+      break;
+      case 1:
+
+      /* "generated/exo_models.pxi":703
+ *             return exo3_ctrl_reset_d
+ *         elif index == 1:
+ *             return exo3_ctrl_reset_f             # <<<<<<<<<<<<<<
+ *     return NULL
+ * 
+*/
+      {
+
+        __pyx_r = __pyx_f_6exogen_7_native_exo3_ctrl_reset_f;
+      }
+      goto __pyx_L0;
+
+      /* "generated/exo_models.pxi":702
+ *         if index == 0:
+ *             return exo3_ctrl_reset_d
+ *         elif index == 1:             # <<<<<<<<<<<<<<
+ *             return exo3_ctrl_reset_f
+ *     return NULL
+*/
+      break;
+      default: break;
+    }
+
+    /* "generated/exo_models.pxi":699
+ *         elif index == 1:
+ *             return exo2_ctrl_reset_f
+ *     elif model == 1:             # <<<<<<<<<<<<<<
+ *         if index == 0:
+ *             return exo3_ctrl_reset_d
+*/
+    break;
+    default: break;
+  }
+
+  /* "generated/exo_models.pxi":704
+ *         elif index == 1:
+ *             return exo3_ctrl_reset_f
+ *     return NULL             # <<<<<<<<<<<<<<
+ * 
+ * cdef ctrl_step_fn ctrl_step_pointer(int model, int index) noexcept nogil:
+*/
+  {
+
+    __pyx_r = NULL;
+  }
+  goto __pyx_L0;
+
+  /* "generated/exo_models.pxi":693
+ *     return NULL
+ * 
+ * cdef ctrl_init_fn ctrl_reset_pointer(int model, int index) noexcept nogil:             # <<<<<<<<<<<<<<
+ *     if model == 0:
+ *         if index == 0:
+*/
+
+  /* function exit code */
+  __pyx_L0:;
+  return __pyx_r;
+}
+
+/* "generated/exo_models.pxi":706
+ *     return NULL
+ * 
+ * cdef ctrl_step_fn ctrl_step_pointer(int model, int index) noexcept nogil:             # <<<<<<<<<<<<<<
+ *     if model == 0:
+ *         if index == 0:
+*/
+
+static __pyx_t_6exogen_7_native_ctrl_step_fn __pyx_f_6exogen_7_native_ctrl_step_pointer(int __pyx_v_model, int __pyx_v_index) {
+  __pyx_t_6exogen_7_native_ctrl_step_fn __pyx_r;
+
+  /* "generated/exo_models.pxi":707
+ * 
+ * cdef ctrl_step_fn ctrl_step_pointer(int model, int index) noexcept nogil:
+ *     if model == 0:             # <<<<<<<<<<<<<<
+ *         if index == 0:
+ *             return exo2_ctrl_step_d
+*/
+  switch (__pyx_v_model) {
+    case 0:
+
+    /* "generated/exo_models.pxi":708
+ * cdef ctrl_step_fn ctrl_step_pointer(int model, int index) noexcept nogil:
+ *     if model == 0:
+ *         if index == 0:             # <<<<<<<<<<<<<<
+ *             return exo2_ctrl_step_d
+ *         elif index == 1:
+*/
+    switch (__pyx_v_index) {
+      case 0:
+
+      /* "generated/exo_models.pxi":709
+ *     if model == 0:
+ *         if index == 0:
+ *             return exo2_ctrl_step_d             # <<<<<<<<<<<<<<
+ *         elif index == 1:
+ *             return exo2_ctrl_step_f
+*/
+      {
+
+        __pyx_r = __pyx_f_6exogen_7_native_exo2_ctrl_step_d;
+      }
+      goto __pyx_L0;
+
+      /* "generated/exo_models.pxi":708
+ * cdef ctrl_step_fn ctrl_step_pointer(int model, int index) noexcept nogil:
+ *     if model == 0:
+ *         if index == 0:             # <<<<<<<<<<<<<<
+ *             return exo2_ctrl_step_d
+ *         elif index == 1:
+*/
+      break;
+      case 1:
+
+      /* "generated/exo_models.pxi":711
+ *             return exo2_ctrl_step_d
+ *         elif index == 1:
+ *             return exo2_ctrl_step_f             # <<<<<<<<<<<<<<
+ *     elif model == 1:
+ *         if index == 0:
+*/
+      {
+
+        __pyx_r = __pyx_f_6exogen_7_native_exo2_ctrl_step_f;
+      }
+      goto __pyx_L0;
+
+      /* "generated/exo_models.pxi":710
+ *         if index == 0:
+ *             return exo2_ctrl_step_d
+ *         elif index == 1:             # <<<<<<<<<<<<<<
+ *             return exo2_ctrl_step_f
+ *     elif model == 1:
+*/
+      break;
+      default: break;
+    }
+
+    /* "generated/exo_models.pxi":707
+ * 
+ * cdef ctrl_step_fn ctrl_step_pointer(int model, int index) noexcept nogil:
+ *     if model == 0:             # <<<<<<<<<<<<<<
+ *         if index == 0:
+ *             return exo2_ctrl_step_d
+*/
+    break;
+    case 1:
+
+    /* "generated/exo_models.pxi":713
+ *             return exo2_ctrl_step_f
+ *     elif model == 1:
+ *         if index == 0:             # <<<<<<<<<<<<<<
+ *             return exo3_ctrl_step_d
+ *         elif index == 1:
+*/
+    switch (__pyx_v_index) {
+      case 0:
+
+      /* "generated/exo_models.pxi":714
+ *     elif model == 1:
+ *         if index == 0:
+ *             return exo3_ctrl_step_d             # <<<<<<<<<<<<<<
+ *         elif index == 1:
+ *             return exo3_ctrl_step_f
+*/
+      {
+
+        __pyx_r = __pyx_f_6exogen_7_native_exo3_ctrl_step_d;
+      }
+      goto __pyx_L0;
+
+      /* "generated/exo_models.pxi":713
+ *             return exo2_ctrl_step_f
+ *     elif model == 1:
+ *         if index == 0:             # <<<<<<<<<<<<<<
+ *             return exo3_ctrl_step_d
+ *         elif index == 1:
+*/
+      break;
+      case 1:
+
+      /* "generated/exo_models.pxi":716
+ *             return exo3_ctrl_step_d
+ *         elif index == 1:
+ *             return exo3_ctrl_step_f             # <<<<<<<<<<<<<<
+ *     return NULL
+ * 
+*/
+      {
+
+        __pyx_r = __pyx_f_6exogen_7_native_exo3_ctrl_step_f;
+      }
+      goto __pyx_L0;
+
+      /* "generated/exo_models.pxi":715
+ *         if index == 0:
+ *             return exo3_ctrl_step_d
+ *         elif index == 1:             # <<<<<<<<<<<<<<
+ *             return exo3_ctrl_step_f
+ *     return NULL
+*/
+      break;
+      default: break;
+    }
+
+    /* "generated/exo_models.pxi":712
+ *         elif index == 1:
+ *             return exo2_ctrl_step_f
+ *     elif model == 1:             # <<<<<<<<<<<<<<
+ *         if index == 0:
+ *             return exo3_ctrl_step_d
+*/
+    break;
+    default: break;
+  }
+
+  /* "generated/exo_models.pxi":717
+ *         elif index == 1:
+ *             return exo3_ctrl_step_f
+ *     return NULL             # <<<<<<<<<<<<<<
+ * 
+ * cdef ctrl_log_fn ctrl_log_pointer(int model, int index) noexcept nogil:
+*/
+  {
+
+    __pyx_r = NULL;
+  }
+  goto __pyx_L0;
+
+  /* "generated/exo_models.pxi":706
+ *     return NULL
+ * 
+ * cdef ctrl_step_fn ctrl_step_pointer(int model, int index) noexcept nogil:             # <<<<<<<<<<<<<<
+ *     if model == 0:
+ *         if index == 0:
+*/
+
+  /* function exit code */
+  __pyx_L0:;
+  return __pyx_r;
+}
+
+/* "generated/exo_models.pxi":719
+ *     return NULL
+ * 
+ * cdef ctrl_log_fn ctrl_log_pointer(int model, int index) noexcept nogil:             # <<<<<<<<<<<<<<
+ *     if model == 0:
+ *         if index == 0:
+*/
+
+static __pyx_t_6exogen_7_native_ctrl_log_fn __pyx_f_6exogen_7_native_ctrl_log_pointer(int __pyx_v_model, int __pyx_v_index) {
+  __pyx_t_6exogen_7_native_ctrl_log_fn __pyx_r;
+
+  /* "generated/exo_models.pxi":720
+ * 
+ * cdef ctrl_log_fn ctrl_log_pointer(int model, int index) noexcept nogil:
+ *     if model == 0:             # <<<<<<<<<<<<<<
+ *         if index == 0:
+ *             return exo2_ctrl_log_d
+*/
+  switch (__pyx_v_model) {
+    case 0:
+
+    /* "generated/exo_models.pxi":721
+ * cdef ctrl_log_fn ctrl_log_pointer(int model, int index) noexcept nogil:
+ *     if model == 0:
+ *         if index == 0:             # <<<<<<<<<<<<<<
+ *             return exo2_ctrl_log_d
+ *         elif index == 1:
+*/
+    switch (__pyx_v_index) {
+      case 0:
+
+      /* "generated/exo_models.pxi":722
+ *     if model == 0:
+ *         if index == 0:
+ *             return exo2_ctrl_log_d             # <<<<<<<<<<<<<<
+ *         elif index == 1:
+ *             return exo2_ctrl_log_f
+*/
+      {
+
+        __pyx_r = __pyx_f_6exogen_7_native_exo2_ctrl_log_d;
+      }
+      goto __pyx_L0;
+
+      /* "generated/exo_models.pxi":721
+ * cdef ctrl_log_fn ctrl_log_pointer(int model, int index) noexcept nogil:
+ *     if model == 0:
+ *         if index == 0:             # <<<<<<<<<<<<<<
+ *             return exo2_ctrl_log_d
+ *         elif index == 1:
+*/
+      break;
+      case 1:
+
+      /* "generated/exo_models.pxi":724
+ *             return exo2_ctrl_log_d
+ *         elif index == 1:
+ *             return exo2_ctrl_log_f             # <<<<<<<<<<<<<<
+ *     elif model == 1:
+ *         if index == 0:
+*/
+      {
+
+        __pyx_r = __pyx_f_6exogen_7_native_exo2_ctrl_log_f;
+      }
+      goto __pyx_L0;
+
+      /* "generated/exo_models.pxi":723
+ *         if index == 0:
+ *             return exo2_ctrl_log_d
+ *         elif index == 1:             # <<<<<<<<<<<<<<
+ *             return exo2_ctrl_log_f
+ *     elif model == 1:
+*/
+      break;
+      default: break;
+    }
+
+    /* "generated/exo_models.pxi":720
+ * 
+ * cdef ctrl_log_fn ctrl_log_pointer(int model, int index) noexcept nogil:
+ *     if model == 0:             # <<<<<<<<<<<<<<
+ *         if index == 0:
+ *             return exo2_ctrl_log_d
+*/
+    break;
+    case 1:
+
+    /* "generated/exo_models.pxi":726
+ *             return exo2_ctrl_log_f
+ *     elif model == 1:
+ *         if index == 0:             # <<<<<<<<<<<<<<
+ *             return exo3_ctrl_log_d
+ *         elif index == 1:
+*/
+    switch (__pyx_v_index) {
+      case 0:
+
+      /* "generated/exo_models.pxi":727
+ *     elif model == 1:
+ *         if index == 0:
+ *             return exo3_ctrl_log_d             # <<<<<<<<<<<<<<
+ *         elif index == 1:
+ *             return exo3_ctrl_log_f
+*/
+      {
+
+        __pyx_r = __pyx_f_6exogen_7_native_exo3_ctrl_log_d;
+      }
+      goto __pyx_L0;
+
+      /* "generated/exo_models.pxi":726
+ *             return exo2_ctrl_log_f
+ *     elif model == 1:
+ *         if index == 0:             # <<<<<<<<<<<<<<
+ *             return exo3_ctrl_log_d
+ *         elif index == 1:
+*/
+      break;
+      case 1:
+
+      /* "generated/exo_models.pxi":729
+ *             return exo3_ctrl_log_d
+ *         elif index == 1:
+ *             return exo3_ctrl_log_f             # <<<<<<<<<<<<<<
+ *     return NULL
+ * 
+*/
+      {
+
+        __pyx_r = __pyx_f_6exogen_7_native_exo3_ctrl_log_f;
+      }
+      goto __pyx_L0;
+
+      /* "generated/exo_models.pxi":728
+ *         if index == 0:
+ *             return exo3_ctrl_log_d
+ *         elif index == 1:             # <<<<<<<<<<<<<<
+ *             return exo3_ctrl_log_f
+ *     return NULL
+*/
+      break;
+      default: break;
+    }
+
+    /* "generated/exo_models.pxi":725
+ *         elif index == 1:
+ *             return exo2_ctrl_log_f
+ *     elif model == 1:             # <<<<<<<<<<<<<<
+ *         if index == 0:
+ *             return exo3_ctrl_log_d
+*/
+    break;
+    default: break;
+  }
+
+  /* "generated/exo_models.pxi":730
+ *         elif index == 1:
+ *             return exo3_ctrl_log_f
+ *     return NULL             # <<<<<<<<<<<<<<
+ * 
+ * cdef ctrl_set_fn ctrl_set_observer_pointer(int model, int index) noexcept nogil:
+*/
+  {
+
+    __pyx_r = NULL;
+  }
+  goto __pyx_L0;
+
+  /* "generated/exo_models.pxi":719
+ *     return NULL
+ * 
+ * cdef ctrl_log_fn ctrl_log_pointer(int model, int index) noexcept nogil:             # <<<<<<<<<<<<<<
+ *     if model == 0:
+ *         if index == 0:
+*/
+
+  /* function exit code */
+  __pyx_L0:;
+  return __pyx_r;
+}
+
+/* "generated/exo_models.pxi":732
+ *     return NULL
+ * 
+ * cdef ctrl_set_fn ctrl_set_observer_pointer(int model, int index) noexcept nogil:             # <<<<<<<<<<<<<<
+ *     if model == 0:
+ *         if index == 0:
+*/
+
+static __pyx_t_6exogen_7_native_ctrl_set_fn __pyx_f_6exogen_7_native_ctrl_set_observer_pointer(int __pyx_v_model, int __pyx_v_index) {
+  __pyx_t_6exogen_7_native_ctrl_set_fn __pyx_r;
+
+  /* "generated/exo_models.pxi":733
+ * 
+ * cdef ctrl_set_fn ctrl_set_observer_pointer(int model, int index) noexcept nogil:
+ *     if model == 0:             # <<<<<<<<<<<<<<
+ *         if index == 0:
+ *             return exo2_ctrl_set_observer_d
+*/
+  switch (__pyx_v_model) {
+    case 0:
+
+    /* "generated/exo_models.pxi":734
+ * cdef ctrl_set_fn ctrl_set_observer_pointer(int model, int index) noexcept nogil:
+ *     if model == 0:
+ *         if index == 0:             # <<<<<<<<<<<<<<
+ *             return exo2_ctrl_set_observer_d
+ *         elif index == 1:
+*/
+    switch (__pyx_v_index) {
+      case 0:
+
+      /* "generated/exo_models.pxi":735
+ *     if model == 0:
+ *         if index == 0:
+ *             return exo2_ctrl_set_observer_d             # <<<<<<<<<<<<<<
+ *         elif index == 1:
+ *             return exo2_ctrl_set_observer_f
+*/
+      {
+
+        __pyx_r = __pyx_f_6exogen_7_native_exo2_ctrl_set_observer_d;
+      }
+      goto __pyx_L0;
+
+      /* "generated/exo_models.pxi":734
+ * cdef ctrl_set_fn ctrl_set_observer_pointer(int model, int index) noexcept nogil:
+ *     if model == 0:
+ *         if index == 0:             # <<<<<<<<<<<<<<
+ *             return exo2_ctrl_set_observer_d
+ *         elif index == 1:
+*/
+      break;
+      case 1:
+
+      /* "generated/exo_models.pxi":737
+ *             return exo2_ctrl_set_observer_d
+ *         elif index == 1:
+ *             return exo2_ctrl_set_observer_f             # <<<<<<<<<<<<<<
+ *     elif model == 1:
+ *         if index == 0:
+*/
+      {
+
+        __pyx_r = __pyx_f_6exogen_7_native_exo2_ctrl_set_observer_f;
+      }
+      goto __pyx_L0;
+
+      /* "generated/exo_models.pxi":736
+ *         if index == 0:
+ *             return exo2_ctrl_set_observer_d
+ *         elif index == 1:             # <<<<<<<<<<<<<<
+ *             return exo2_ctrl_set_observer_f
+ *     elif model == 1:
+*/
+      break;
+      default: break;
+    }
+
+    /* "generated/exo_models.pxi":733
+ * 
+ * cdef ctrl_set_fn ctrl_set_observer_pointer(int model, int index) noexcept nogil:
+ *     if model == 0:             # <<<<<<<<<<<<<<
+ *         if index == 0:
+ *             return exo2_ctrl_set_observer_d
+*/
+    break;
+    case 1:
+
+    /* "generated/exo_models.pxi":739
+ *             return exo2_ctrl_set_observer_f
+ *     elif model == 1:
+ *         if index == 0:             # <<<<<<<<<<<<<<
+ *             return exo3_ctrl_set_observer_d
+ *         elif index == 1:
+*/
+    switch (__pyx_v_index) {
+      case 0:
+
+      /* "generated/exo_models.pxi":740
+ *     elif model == 1:
+ *         if index == 0:
+ *             return exo3_ctrl_set_observer_d             # <<<<<<<<<<<<<<
+ *         elif index == 1:
+ *             return exo3_ctrl_set_observer_f
+*/
+      {
+
+        __pyx_r = __pyx_f_6exogen_7_native_exo3_ctrl_set_observer_d;
+      }
+      goto __pyx_L0;
+
+      /* "generated/exo_models.pxi":739
+ *             return exo2_ctrl_set_observer_f
+ *     elif model == 1:
+ *         if index == 0:             # <<<<<<<<<<<<<<
+ *             return exo3_ctrl_set_observer_d
+ *         elif index == 1:
+*/
+      break;
+      case 1:
+
+      /* "generated/exo_models.pxi":742
+ *             return exo3_ctrl_set_observer_d
+ *         elif index == 1:
+ *             return exo3_ctrl_set_observer_f             # <<<<<<<<<<<<<<
+ *     return NULL
+*/
+      {
+
+        __pyx_r = __pyx_f_6exogen_7_native_exo3_ctrl_set_observer_f;
+      }
+      goto __pyx_L0;
+
+      /* "generated/exo_models.pxi":741
+ *         if index == 0:
+ *             return exo3_ctrl_set_observer_d
+ *         elif index == 1:             # <<<<<<<<<<<<<<
+ *             return exo3_ctrl_set_observer_f
+ *     return NULL
+*/
+      break;
+      default: break;
+    }
+
+    /* "generated/exo_models.pxi":738
+ *         elif index == 1:
+ *             return exo2_ctrl_set_observer_f
+ *     elif model == 1:             # <<<<<<<<<<<<<<
+ *         if index == 0:
+ *             return exo3_ctrl_set_observer_d
+*/
+    break;
+    default: break;
+  }
+
+  /* "generated/exo_models.pxi":743
+ *         elif index == 1:
+ *             return exo3_ctrl_set_observer_f
+ *     return NULL             # <<<<<<<<<<<<<<
+*/
+  {
+
+    __pyx_r = NULL;
+  }
+  goto __pyx_L0;
+
+  /* "generated/exo_models.pxi":732
+ *     return NULL
+ * 
+ * cdef ctrl_set_fn ctrl_set_observer_pointer(int model, int index) noexcept nogil:             # <<<<<<<<<<<<<<
+ *     if model == 0:
+ *         if index == 0:
+*/
+
+  /* function exit code */
+  __pyx_L0:;
+  return __pyx_r;
+}
+
+/* "src/exogen/native/sampled.pxi":21
  * 
  * 
  * cdef inline void sample(Sampler *smp, long k, double h, double *x) noexcept nogil:             # <<<<<<<<<<<<<<
@@ -20730,37 +25112,37 @@ static CYTHON_INLINE void __pyx_f_6exogen_7_native_sample(struct __pyx_t_6exogen
   double __pyx_t_5;
   double __pyx_t_6;
 
-  /* "src/exogen/native/sampled.pxi":32
+  /* "src/exogen/native/sampled.pxi":27
  *     cdef double qd[3 * MAX_JOINTS]
  *     cdef double tau[MAX_JOINTS]
  *     cdef int i, J = smp.joints             # <<<<<<<<<<<<<<
- *     cdef long j = k // smp.n_sub
+ *     cdef long j = k // smp.n_sub     # the noise has a row per sample (Controller.sampler checks the count)
  *     cdef double t = k * h, s, c
 */
   __pyx_t_1 = __pyx_v_smp->joints;
 
   __pyx_v_J = __pyx_t_1;
 
-  /* "src/exogen/native/sampled.pxi":33
+  /* "src/exogen/native/sampled.pxi":28
  *     cdef double tau[MAX_JOINTS]
  *     cdef int i, J = smp.joints
- *     cdef long j = k // smp.n_sub             # <<<<<<<<<<<<<<
+ *     cdef long j = k // smp.n_sub     # the noise has a row per sample (Controller.sampler checks the count)             # <<<<<<<<<<<<<<
  *     cdef double t = k * h, s, c
  *     for i in range(J):
 */
   __pyx_v_j = (__pyx_v_k / __pyx_v_smp->n_sub);
 
-  /* "src/exogen/native/sampled.pxi":34
+  /* "src/exogen/native/sampled.pxi":29
  *     cdef int i, J = smp.joints
- *     cdef long j = k // smp.n_sub
+ *     cdef long j = k // smp.n_sub     # the noise has a row per sample (Controller.sampler checks the count)
  *     cdef double t = k * h, s, c             # <<<<<<<<<<<<<<
  *     for i in range(J):
  *         q[i] = x[2 * i] + smp.noise[j * J + i]
 */
   __pyx_v_t = (__pyx_v_k * __pyx_v_h);
 
-  /* "src/exogen/native/sampled.pxi":35
- *     cdef long j = k // smp.n_sub
+  /* "src/exogen/native/sampled.pxi":30
+ *     cdef long j = k // smp.n_sub     # the noise has a row per sample (Controller.sampler checks the count)
  *     cdef double t = k * h, s, c
  *     for i in range(J):             # <<<<<<<<<<<<<<
  *         q[i] = x[2 * i] + smp.noise[j * J + i]
@@ -20773,7 +25155,7 @@ static CYTHON_INLINE void __pyx_f_6exogen_7_native_sample(struct __pyx_t_6exogen
   for (__pyx_t_3 = 0; __pyx_t_3 < __pyx_t_2; __pyx_t_3+=1) {
     __pyx_v_i = __pyx_t_3;
 
-    /* "src/exogen/native/sampled.pxi":36
+    /* "src/exogen/native/sampled.pxi":31
  *     cdef double t = k * h, s, c
  *     for i in range(J):
  *         q[i] = x[2 * i] + smp.noise[j * J + i]             # <<<<<<<<<<<<<<
@@ -20782,7 +25164,7 @@ static CYTHON_INLINE void __pyx_f_6exogen_7_native_sample(struct __pyx_t_6exogen
 */
     (__pyx_v_q[__pyx_v_i]) = ((__pyx_v_x[(2 * __pyx_v_i)]) + (__pyx_v_smp->noise[((__pyx_v_j * __pyx_v_J) + __pyx_v_i)]));
 
-    /* "src/exogen/native/sampled.pxi":37
+    /* "src/exogen/native/sampled.pxi":32
  *     for i in range(J):
  *         q[i] = x[2 * i] + smp.noise[j * J + i]
  *         if smp.quantum > 0:             # <<<<<<<<<<<<<<
@@ -20794,7 +25176,7 @@ static CYTHON_INLINE void __pyx_f_6exogen_7_native_sample(struct __pyx_t_6exogen
     if (__pyx_t_4) {
 
 
-      /* "src/exogen/native/sampled.pxi":38
+      /* "src/exogen/native/sampled.pxi":33
  *         q[i] = x[2 * i] + smp.noise[j * J + i]
  *         if smp.quantum > 0:
  *             q[i] = smp.quantum * floor(q[i] / smp.quantum + 0.5)             # <<<<<<<<<<<<<<
@@ -20803,7 +25185,7 @@ static CYTHON_INLINE void __pyx_f_6exogen_7_native_sample(struct __pyx_t_6exogen
 */
       (__pyx_v_q[__pyx_v_i]) = (__pyx_v_smp->quantum * floor((((__pyx_v_q[__pyx_v_i]) / __pyx_v_smp->quantum) + 0.5)));
 
-      /* "src/exogen/native/sampled.pxi":37
+      /* "src/exogen/native/sampled.pxi":32
  *     for i in range(J):
  *         q[i] = x[2 * i] + smp.noise[j * J + i]
  *         if smp.quantum > 0:             # <<<<<<<<<<<<<<
@@ -20812,7 +25194,7 @@ static CYTHON_INLINE void __pyx_f_6exogen_7_native_sample(struct __pyx_t_6exogen
 */
     }
 
-    /* "src/exogen/native/sampled.pxi":39
+    /* "src/exogen/native/sampled.pxi":34
  *         if smp.quantum > 0:
  *             q[i] = smp.quantum * floor(q[i] / smp.quantum + 0.5)
  *         w[i] = x[2 * i + 1]             # <<<<<<<<<<<<<<
@@ -20821,7 +25203,7 @@ static CYTHON_INLINE void __pyx_f_6exogen_7_native_sample(struct __pyx_t_6exogen
 */
     (__pyx_v_w[__pyx_v_i]) = (__pyx_v_x[((2 * __pyx_v_i) + 1)]);
 
-    /* "src/exogen/native/sampled.pxi":40
+    /* "src/exogen/native/sampled.pxi":35
  *             q[i] = smp.quantum * floor(q[i] / smp.quantum + 0.5)
  *         w[i] = x[2 * i + 1]
  *         s, c = sin(smp.freq[i] * t), cos(smp.freq[i] * t)             # <<<<<<<<<<<<<<
@@ -20835,7 +25217,7 @@ static CYTHON_INLINE void __pyx_f_6exogen_7_native_sample(struct __pyx_t_6exogen
     __pyx_v_s = __pyx_t_5;
     __pyx_v_c = __pyx_t_6;
 
-    /* "src/exogen/native/sampled.pxi":41
+    /* "src/exogen/native/sampled.pxi":36
  *         w[i] = x[2 * i + 1]
  *         s, c = sin(smp.freq[i] * t), cos(smp.freq[i] * t)
  *         qd[i] = smp.amp[i] * s + smp.offset[i]             # <<<<<<<<<<<<<<
@@ -20844,7 +25226,7 @@ static CYTHON_INLINE void __pyx_f_6exogen_7_native_sample(struct __pyx_t_6exogen
 */
     (__pyx_v_qd[__pyx_v_i]) = (((__pyx_v_smp->amp[__pyx_v_i]) * __pyx_v_s) + (__pyx_v_smp->offset[__pyx_v_i]));
 
-    /* "src/exogen/native/sampled.pxi":42
+    /* "src/exogen/native/sampled.pxi":37
  *         s, c = sin(smp.freq[i] * t), cos(smp.freq[i] * t)
  *         qd[i] = smp.amp[i] * s + smp.offset[i]
  *         qd[J + i] = smp.amp[i] * smp.freq[i] * c             # <<<<<<<<<<<<<<
@@ -20853,7 +25235,7 @@ static CYTHON_INLINE void __pyx_f_6exogen_7_native_sample(struct __pyx_t_6exogen
 */
     (__pyx_v_qd[(__pyx_v_J + __pyx_v_i)]) = (((__pyx_v_smp->amp[__pyx_v_i]) * (__pyx_v_smp->freq[__pyx_v_i])) * __pyx_v_c);
 
-    /* "src/exogen/native/sampled.pxi":43
+    /* "src/exogen/native/sampled.pxi":38
  *         qd[i] = smp.amp[i] * s + smp.offset[i]
  *         qd[J + i] = smp.amp[i] * smp.freq[i] * c
  *         qd[2 * J + i] = -smp.amp[i] * smp.freq[i] * smp.freq[i] * s             # <<<<<<<<<<<<<<
@@ -20864,7 +25246,7 @@ static CYTHON_INLINE void __pyx_f_6exogen_7_native_sample(struct __pyx_t_6exogen
   }
 
 
-  /* "src/exogen/native/sampled.pxi":44
+  /* "src/exogen/native/sampled.pxi":39
  *         qd[J + i] = smp.amp[i] * smp.freq[i] * c
  *         qd[2 * J + i] = -smp.amp[i] * smp.freq[i] * smp.freq[i] * s
  *     smp.status = smp.step(smp.ctrl, smp.cparams, q, w, qd, qd + J, qd + 2 * J, tau)             # <<<<<<<<<<<<<<
@@ -20873,7 +25255,7 @@ static CYTHON_INLINE void __pyx_f_6exogen_7_native_sample(struct __pyx_t_6exogen
 */
   __pyx_v_smp->status = __pyx_v_smp->step(__pyx_v_smp->ctrl, __pyx_v_smp->cparams, __pyx_v_q, __pyx_v_w, __pyx_v_qd, (__pyx_v_qd + __pyx_v_J), (__pyx_v_qd + (2 * __pyx_v_J)), __pyx_v_tau);
 
-  /* "src/exogen/native/sampled.pxi":45
+  /* "src/exogen/native/sampled.pxi":40
  *         qd[2 * J + i] = -smp.amp[i] * smp.freq[i] * smp.freq[i] * s
  *     smp.status = smp.step(smp.ctrl, smp.cparams, q, w, qd, qd + J, qd + 2 * J, tau)
  *     if smp.status != 0:             # <<<<<<<<<<<<<<
@@ -20885,7 +25267,7 @@ static CYTHON_INLINE void __pyx_f_6exogen_7_native_sample(struct __pyx_t_6exogen
   if (__pyx_t_4) {
 
 
-    /* "src/exogen/native/sampled.pxi":46
+    /* "src/exogen/native/sampled.pxi":41
  *     smp.status = smp.step(smp.ctrl, smp.cparams, q, w, qd, qd + J, qd + 2 * J, tau)
  *     if smp.status != 0:
  *         smp.faults += 1             # <<<<<<<<<<<<<<
@@ -20894,7 +25276,7 @@ static CYTHON_INLINE void __pyx_f_6exogen_7_native_sample(struct __pyx_t_6exogen
 */
     __pyx_v_smp->faults = (__pyx_v_smp->faults + 1);
 
-    /* "src/exogen/native/sampled.pxi":45
+    /* "src/exogen/native/sampled.pxi":40
  *         qd[2 * J + i] = -smp.amp[i] * smp.freq[i] * smp.freq[i] * s
  *     smp.status = smp.step(smp.ctrl, smp.cparams, q, w, qd, qd + J, qd + 2 * J, tau)
  *     if smp.status != 0:             # <<<<<<<<<<<<<<
@@ -20903,7 +25285,7 @@ static CYTHON_INLINE void __pyx_f_6exogen_7_native_sample(struct __pyx_t_6exogen
 */
   }
 
-  /* "src/exogen/native/sampled.pxi":47
+  /* "src/exogen/native/sampled.pxi":42
  *     if smp.status != 0:
  *         smp.faults += 1
  *     for i in range(J):             # <<<<<<<<<<<<<<
@@ -20917,7 +25299,7 @@ static CYTHON_INLINE void __pyx_f_6exogen_7_native_sample(struct __pyx_t_6exogen
   for (__pyx_t_3 = 0; __pyx_t_3 < __pyx_t_2; __pyx_t_3+=1) {
     __pyx_v_i = __pyx_t_3;
 
-    /* "src/exogen/native/sampled.pxi":48
+    /* "src/exogen/native/sampled.pxi":43
  *         smp.faults += 1
  *     for i in range(J):
  *         x[smp.u_index + i] = tau[i]             # <<<<<<<<<<<<<<
@@ -20928,7 +25310,7 @@ static CYTHON_INLINE void __pyx_f_6exogen_7_native_sample(struct __pyx_t_6exogen
   }
 
 
-  /* "src/exogen/native/sampled.pxi":26
+  /* "src/exogen/native/sampled.pxi":21
  * 
  * 
  * cdef inline void sample(Sampler *smp, long k, double h, double *x) noexcept nogil:             # <<<<<<<<<<<<<<
@@ -20949,7 +25331,7 @@ static CYTHON_INLINE void __pyx_f_6exogen_7_native_sample(struct __pyx_t_6exogen
 
 }
 
-/* "src/exogen/native/sampled.pxi":51
+/* "src/exogen/native/sampled.pxi":46
  * 
  * 
  * cdef inline void sampler_log(const Sampler *smp, double *out) noexcept nogil:             # <<<<<<<<<<<<<<
@@ -20959,7 +25341,7 @@ static CYTHON_INLINE void __pyx_f_6exogen_7_native_sample(struct __pyx_t_6exogen
 
 static CYTHON_INLINE void __pyx_f_6exogen_7_native_sampler_log(struct __pyx_t_6exogen_7_native_Sampler const *__pyx_v_smp, double *__pyx_v_out) {
 
-  /* "src/exogen/native/sampled.pxi":52
+  /* "src/exogen/native/sampled.pxi":47
  * 
  * cdef inline void sampler_log(const Sampler *smp, double *out) noexcept nogil:
  *     smp.log(smp.ctrl, out)             # <<<<<<<<<<<<<<
@@ -20968,7 +25350,7 @@ static CYTHON_INLINE void __pyx_f_6exogen_7_native_sampler_log(struct __pyx_t_6e
 */
   (void)(__pyx_v_smp->log(__pyx_v_smp->ctrl, __pyx_v_out));
 
-  /* "src/exogen/native/sampled.pxi":51
+  /* "src/exogen/native/sampled.pxi":46
  * 
  * 
  * cdef inline void sampler_log(const Sampler *smp, double *out) noexcept nogil:             # <<<<<<<<<<<<<<
@@ -20979,10 +25361,80 @@ static CYTHON_INLINE void __pyx_f_6exogen_7_native_sampler_log(struct __pyx_t_6e
   /* function exit code */
 }
 
-/* "src/exogen/native/sampled.pxi":58
- *     """A run's sampler: the controller (exogen.Controller) it calls, the noise and the reference it reads."""
+/* "src/exogen/native/sampled.pxi":57
+ *     cdef object keep
+ * 
+ *     @property             # <<<<<<<<<<<<<<
+ *     def faults(self):
+ *         """Samples whose status was not OK."""
+*/
+
+/* Python wrapper */
+static PyObject *__pyx_pw_6exogen_7_native_8_Sampled_6faults_1__get__(PyObject *__pyx_v_self); /*proto*/
+static PyObject *__pyx_pw_6exogen_7_native_8_Sampled_6faults_1__get__(PyObject *__pyx_v_self) {
+  CYTHON_UNUSED PyObject *const *__pyx_kwvalues;
+  PyObject *__pyx_r = 0;
+  __Pyx_RefNannyDeclarations
+  __Pyx_RefNannySetupContext("__get__ (wrapper)", 0);
+  __pyx_kwvalues = __Pyx_KwValues_VARARGS(__pyx_args, __pyx_nargs);
+  __pyx_r = __pyx_pf_6exogen_7_native_8_Sampled_6faults___get__(((struct __pyx_obj_6exogen_7_native__Sampled *)__pyx_v_self));
+
+  /* function exit code */
+  __Pyx_RefNannyFinishContext();
+  return __pyx_r;
+}
+
+static PyObject *__pyx_pf_6exogen_7_native_8_Sampled_6faults___get__(struct __pyx_obj_6exogen_7_native__Sampled *__pyx_v_self) {
+  PyObject *__pyx_r = NULL;
+  __Pyx_RefNannyDeclarations
+  PyObject *__pyx_t_1 = NULL;
+  int __pyx_lineno = 0;
+  const char *__pyx_filename = NULL;
+  int __pyx_clineno = 0;
+  __Pyx_RefNannySetupContext("__get__", 0);
+
+  /* "src/exogen/native/sampled.pxi":60
+ *     def faults(self):
+ *         """Samples whose status was not OK."""
+ *         return self.s.faults             # <<<<<<<<<<<<<<
+*/
+  __pyx_t_1 = __Pyx_PyLong_From_long(__pyx_v_self->s.faults); if (unlikely(!__pyx_t_1)) __PYX_ERR(2, 60, __pyx_L1_error)
+  __Pyx_GOTREF(__pyx_t_1);
+  {
+    PyObject *__pyx_temp;
+    {
+      __pyx_temp = __pyx_r;
+      __pyx_r = __pyx_t_1;
+    }
+    __Pyx_XDECREF(__pyx_temp);
+  }
+  __pyx_t_1 = 0;
+  goto __pyx_L0;
+
+  /* "src/exogen/native/sampled.pxi":57
+ *     cdef object keep
+ * 
+ *     @property             # <<<<<<<<<<<<<<
+ *     def faults(self):
+ *         """Samples whose status was not OK."""
+*/
+
+  /* function exit code */
+  __pyx_L1_error:;
+  __Pyx_XDECREF(__pyx_t_1);
+  __Pyx_AddTraceback("exogen._native._Sampled.faults.__get__", __pyx_clineno, __pyx_lineno, __pyx_filename);
+  __pyx_r = NULL;
+  __pyx_L0:;
+  __Pyx_XGIVEREF(__pyx_r);
+  __Pyx_RefNannyFinishContext();
+  return __pyx_r;
+}
+
+/* "src/exogen/native/sampled.pxi":53
+ *     """A run's sampler: the controller it calls, the noise and the reference it reads (Controller.sampler)."""
  *     cdef Sampler s
  *     cdef readonly int n_log             # <<<<<<<<<<<<<<
+ *     cdef readonly long samples
  *     cdef object keep
 */
 
@@ -21017,7 +25469,7 @@ static PyObject *__pyx_pf_6exogen_7_native_8_Sampled_5n_log___get__(struct __pyx
       __Pyx_INCREF(__pyx_t_1);
       __Pyx_PyCriticalSection_Begin(&__pyx_cs, (PyObject*)__pyx_t_1);
       /*try:*/ {
-        __pyx_t_2 = __Pyx_PyLong_From_int(__pyx_v_self->n_log); if (unlikely(!__pyx_t_2)) __PYX_ERR(2, 58, __pyx_L4_error)
+        __pyx_t_2 = __Pyx_PyLong_From_int(__pyx_v_self->n_log); if (unlikely(!__pyx_t_2)) __PYX_ERR(2, 53, __pyx_L4_error)
         __Pyx_GOTREF(__pyx_t_2);
         {
           PyObject *__pyx_temp;
@@ -21053,6 +25505,88 @@ static PyObject *__pyx_pf_6exogen_7_native_8_Sampled_5n_log___get__(struct __pyx
   __Pyx_XDECREF(__pyx_t_1);
   __Pyx_XDECREF(__pyx_t_2);
   __Pyx_AddTraceback("exogen._native._Sampled.n_log.__get__", __pyx_clineno, __pyx_lineno, __pyx_filename);
+  __pyx_r = NULL;
+  __pyx_L0:;
+  __Pyx_XGIVEREF(__pyx_r);
+  __Pyx_RefNannyFinishContext();
+  return __pyx_r;
+}
+
+/* "src/exogen/native/sampled.pxi":54
+ *     cdef Sampler s
+ *     cdef readonly int n_log
+ *     cdef readonly long samples             # <<<<<<<<<<<<<<
+ *     cdef object keep
+ * 
+*/
+
+/* Python wrapper */
+static PyObject *__pyx_pw_6exogen_7_native_8_Sampled_7samples_1__get__(PyObject *__pyx_v_self); /*proto*/
+static PyObject *__pyx_pw_6exogen_7_native_8_Sampled_7samples_1__get__(PyObject *__pyx_v_self) {
+  CYTHON_UNUSED PyObject *const *__pyx_kwvalues;
+  PyObject *__pyx_r = 0;
+  __Pyx_RefNannyDeclarations
+  __Pyx_RefNannySetupContext("__get__ (wrapper)", 0);
+  __pyx_kwvalues = __Pyx_KwValues_VARARGS(__pyx_args, __pyx_nargs);
+  __pyx_r = __pyx_pf_6exogen_7_native_8_Sampled_7samples___get__(((struct __pyx_obj_6exogen_7_native__Sampled *)__pyx_v_self));
+
+  /* function exit code */
+  __Pyx_RefNannyFinishContext();
+  return __pyx_r;
+}
+
+static PyObject *__pyx_pf_6exogen_7_native_8_Sampled_7samples___get__(struct __pyx_obj_6exogen_7_native__Sampled *__pyx_v_self) {
+  PyObject *__pyx_r = NULL;
+  __Pyx_RefNannyDeclarations
+  PyObject *__pyx_t_1 = NULL;
+  PyObject *__pyx_t_2 = NULL;
+  PyObject *__pyx_t_3 = NULL;
+  int __pyx_lineno = 0;
+  const char *__pyx_filename = NULL;
+  int __pyx_clineno = 0;
+  __Pyx_RefNannySetupContext("__get__", 0);
+  {
+      __Pyx_PyCriticalSection __pyx_cs;
+      __pyx_t_1 = ((PyObject *)__pyx_v_self);
+      __Pyx_INCREF(__pyx_t_1);
+      __Pyx_PyCriticalSection_Begin(&__pyx_cs, (PyObject*)__pyx_t_1);
+      /*try:*/ {
+        __pyx_t_2 = __Pyx_PyLong_From_long(__pyx_v_self->samples); if (unlikely(!__pyx_t_2)) __PYX_ERR(2, 54, __pyx_L4_error)
+        __Pyx_GOTREF(__pyx_t_2);
+        {
+          PyObject *__pyx_temp;
+          {
+            __pyx_temp = __pyx_r;
+            __pyx_r = __pyx_t_2;
+          }
+          __Pyx_XDECREF(__pyx_temp);
+        }
+        __pyx_t_2 = 0;
+        __Pyx_DECREF(__pyx_t_1); __pyx_t_1 = 0;
+        goto __pyx_L3_return;
+      }
+      /*finally:*/ {
+        __pyx_L3_return: {
+          __pyx_t_3 = __pyx_r;
+          __pyx_r = 0;
+          __Pyx_PyCriticalSection_End(&__pyx_cs);
+          __pyx_r = __pyx_t_3;
+          __pyx_t_3 = 0;
+          goto __pyx_L0;
+        }
+        __pyx_L4_error: {
+          __Pyx_PyCriticalSection_End(&__pyx_cs);
+          goto __pyx_L1_error;
+        }
+      }
+      __Pyx_DECREF(__pyx_t_1); __pyx_t_1 = 0;
+  }
+
+  /* function exit code */
+  __pyx_L1_error:;
+  __Pyx_XDECREF(__pyx_t_1);
+  __Pyx_XDECREF(__pyx_t_2);
+  __Pyx_AddTraceback("exogen._native._Sampled.samples.__get__", __pyx_clineno, __pyx_lineno, __pyx_filename);
   __pyx_r = NULL;
   __pyx_L0:;
   __Pyx_XGIVEREF(__pyx_r);
@@ -22703,7 +27237,2337 @@ static CYTHON_INLINE void __pyx_f_6exogen_7_native_track(struct __pyx_t_6exogen_
 
 }
 
-/* "exogen/_native.pyx":29
+/* "src/exogen/native/controller.pxi":21
+ *     cdef readonly int status
+ * 
+ *     def __cinit__(self, int model, int single, int joints, double[::1] values, int config, int method,             # <<<<<<<<<<<<<<
+ *                   int observer, double[::1] q0):
+ *         cdef ctrl_params_fn fill = ctrl_params_pointer(model, single)
+*/
+
+/* Python wrapper */
+static int __pyx_pw_6exogen_7_native_10Controller_1__cinit__(PyObject *__pyx_v_self, 
+#if CYTHON_VECTORCALL_TPNEW
+PyObject *const *__pyx_args, Py_ssize_t __pyx_nargs, PyObject *__pyx_kwds
+#else
+PyObject *__pyx_args, PyObject *__pyx_kwds
+#endif
+); /*proto*/
+static int __pyx_pw_6exogen_7_native_10Controller_1__cinit__(PyObject *__pyx_v_self, 
+#if CYTHON_VECTORCALL_TPNEW
+PyObject *const *__pyx_args, Py_ssize_t __pyx_nargs, PyObject *__pyx_kwds
+#else
+PyObject *__pyx_args, PyObject *__pyx_kwds
+#endif
+) {
+  int __pyx_v_model;
+  int __pyx_v_single;
+  int __pyx_v_joints;
+  __Pyx_memviewslice __pyx_v_values = { 0, 0, { 0 }, { 0 }, { 0 } };
+  int __pyx_v_config;
+  int __pyx_v_method;
+  int __pyx_v_observer;
+  __Pyx_memviewslice __pyx_v_q0 = { 0, 0, { 0 }, { 0 }, { 0 } };
+  #if !CYTHON_VECTORCALL_TPNEW
+  CYTHON_UNUSED Py_ssize_t __pyx_nargs;
+  #endif
+  CYTHON_UNUSED PyObject *const *__pyx_kwvalues;
+  PyObject* values[8] = {0,0,0,0,0,0,0,0};
+  int __pyx_lineno = 0;
+  const char *__pyx_filename = NULL;
+  int __pyx_clineno = 0;
+  int __pyx_r;
+  __Pyx_RefNannyDeclarations
+  __Pyx_RefNannySetupContext("__cinit__ (wrapper)", 0);
+  #if !CYTHON_VECTORCALL_TPNEW
+  #if CYTHON_ASSUME_SAFE_SIZE
+  __pyx_nargs = PyTuple_GET_SIZE(__pyx_args);
+  #else
+  __pyx_nargs = PyTuple_Size(__pyx_args); if (unlikely(__pyx_nargs < 0)) return -1;
+  #endif
+  #endif
+  __pyx_kwvalues = __Pyx_KwValues_FASTCALL_TPNEW(__pyx_args, __pyx_nargs);
+  {
+    PyObject ** const __pyx_pyargnames[] = {&__pyx_mstate_global->__pyx_n_u_model,&__pyx_mstate_global->__pyx_n_u_single,&__pyx_mstate_global->__pyx_n_u_joints,&__pyx_mstate_global->__pyx_n_u_values,&__pyx_mstate_global->__pyx_n_u_config,&__pyx_mstate_global->__pyx_n_u_method,&__pyx_mstate_global->__pyx_n_u_observer,&__pyx_mstate_global->__pyx_n_u_q0,0};
+    const Py_ssize_t __pyx_kwds_len = (__pyx_kwds) ? __Pyx_NumKwargs_FASTCALL_TPNEW(__pyx_kwds) : 0;
+    if (unlikely(__pyx_kwds_len < 0)) __PYX_ERR(3, 21, __pyx_L3_error)
+    if (__pyx_kwds_len > 0) {
+      switch (__pyx_nargs) {
+        case  8:
+        values[7] = __Pyx_ArgRef_FASTCALL_TPNEW(__pyx_args, 7);
+        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[7])) __PYX_ERR(3, 21, __pyx_L3_error)
+        CYTHON_FALLTHROUGH;
+        case  7:
+        values[6] = __Pyx_ArgRef_FASTCALL_TPNEW(__pyx_args, 6);
+        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[6])) __PYX_ERR(3, 21, __pyx_L3_error)
+        CYTHON_FALLTHROUGH;
+        case  6:
+        values[5] = __Pyx_ArgRef_FASTCALL_TPNEW(__pyx_args, 5);
+        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[5])) __PYX_ERR(3, 21, __pyx_L3_error)
+        CYTHON_FALLTHROUGH;
+        case  5:
+        values[4] = __Pyx_ArgRef_FASTCALL_TPNEW(__pyx_args, 4);
+        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[4])) __PYX_ERR(3, 21, __pyx_L3_error)
+        CYTHON_FALLTHROUGH;
+        case  4:
+        values[3] = __Pyx_ArgRef_FASTCALL_TPNEW(__pyx_args, 3);
+        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[3])) __PYX_ERR(3, 21, __pyx_L3_error)
+        CYTHON_FALLTHROUGH;
+        case  3:
+        values[2] = __Pyx_ArgRef_FASTCALL_TPNEW(__pyx_args, 2);
+        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[2])) __PYX_ERR(3, 21, __pyx_L3_error)
+        CYTHON_FALLTHROUGH;
+        case  2:
+        values[1] = __Pyx_ArgRef_FASTCALL_TPNEW(__pyx_args, 1);
+        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[1])) __PYX_ERR(3, 21, __pyx_L3_error)
+        CYTHON_FALLTHROUGH;
+        case  1:
+        values[0] = __Pyx_ArgRef_FASTCALL_TPNEW(__pyx_args, 0);
+        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[0])) __PYX_ERR(3, 21, __pyx_L3_error)
+        CYTHON_FALLTHROUGH;
+        case  0: break;
+        default: goto __pyx_L5_argtuple_error;
+      }
+      const Py_ssize_t kwd_pos_args = __pyx_nargs;
+      if (__Pyx_ParseKeywords(__pyx_kwds, __pyx_kwvalues, __pyx_pyargnames, 0, values, kwd_pos_args, __pyx_kwds_len, "__cinit__", 0) < (0)) __PYX_ERR(3, 21, __pyx_L3_error)
+      for (Py_ssize_t i = __pyx_nargs; i < 8; i++) {
+        if (unlikely(!values[i])) { __Pyx_RaiseArgtupleInvalid("__cinit__", 1, 8, 8, i); __PYX_ERR(3, 21, __pyx_L3_error) }
+      }
+    } else if (unlikely(__pyx_nargs != 8)) {
+      goto __pyx_L5_argtuple_error;
+    } else {
+      values[0] = __Pyx_ArgRef_FASTCALL_TPNEW(__pyx_args, 0);
+      if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[0])) __PYX_ERR(3, 21, __pyx_L3_error)
+      values[1] = __Pyx_ArgRef_FASTCALL_TPNEW(__pyx_args, 1);
+      if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[1])) __PYX_ERR(3, 21, __pyx_L3_error)
+      values[2] = __Pyx_ArgRef_FASTCALL_TPNEW(__pyx_args, 2);
+      if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[2])) __PYX_ERR(3, 21, __pyx_L3_error)
+      values[3] = __Pyx_ArgRef_FASTCALL_TPNEW(__pyx_args, 3);
+      if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[3])) __PYX_ERR(3, 21, __pyx_L3_error)
+      values[4] = __Pyx_ArgRef_FASTCALL_TPNEW(__pyx_args, 4);
+      if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[4])) __PYX_ERR(3, 21, __pyx_L3_error)
+      values[5] = __Pyx_ArgRef_FASTCALL_TPNEW(__pyx_args, 5);
+      if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[5])) __PYX_ERR(3, 21, __pyx_L3_error)
+      values[6] = __Pyx_ArgRef_FASTCALL_TPNEW(__pyx_args, 6);
+      if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[6])) __PYX_ERR(3, 21, __pyx_L3_error)
+      values[7] = __Pyx_ArgRef_FASTCALL_TPNEW(__pyx_args, 7);
+      if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[7])) __PYX_ERR(3, 21, __pyx_L3_error)
+    }
+    __pyx_v_model = __Pyx_PyLong_As_int(values[0]); if (unlikely((__pyx_v_model == (int)-1) && PyErr_Occurred())) __PYX_ERR(3, 21, __pyx_L3_error)
+    __pyx_v_single = __Pyx_PyLong_As_int(values[1]); if (unlikely((__pyx_v_single == (int)-1) && PyErr_Occurred())) __PYX_ERR(3, 21, __pyx_L3_error)
+    __pyx_v_joints = __Pyx_PyLong_As_int(values[2]); if (unlikely((__pyx_v_joints == (int)-1) && PyErr_Occurred())) __PYX_ERR(3, 21, __pyx_L3_error)
+    __pyx_v_values = __Pyx_PyObject_to_MemoryviewSlice_dc_double(values[3], PyBUF_WRITABLE); if (unlikely(!__pyx_v_values.memview)) __PYX_ERR(3, 21, __pyx_L3_error)
+    __pyx_v_config = __Pyx_PyLong_As_int(values[4]); if (unlikely((__pyx_v_config == (int)-1) && PyErr_Occurred())) __PYX_ERR(3, 21, __pyx_L3_error)
+    __pyx_v_method = __Pyx_PyLong_As_int(values[5]); if (unlikely((__pyx_v_method == (int)-1) && PyErr_Occurred())) __PYX_ERR(3, 21, __pyx_L3_error)
+    __pyx_v_observer = __Pyx_PyLong_As_int(values[6]); if (unlikely((__pyx_v_observer == (int)-1) && PyErr_Occurred())) __PYX_ERR(3, 22, __pyx_L3_error)
+    __pyx_v_q0 = __Pyx_PyObject_to_MemoryviewSlice_dc_double(values[7], PyBUF_WRITABLE); if (unlikely(!__pyx_v_q0.memview)) __PYX_ERR(3, 22, __pyx_L3_error)
+  }
+  goto __pyx_L6_skip;
+  __pyx_L5_argtuple_error:;
+  __Pyx_RaiseArgtupleInvalid("__cinit__", 1, 8, 8, __pyx_nargs); __PYX_ERR(3, 21, __pyx_L3_error)
+  __pyx_L6_skip:;
+  goto __pyx_L4_argument_unpacking_done;
+  __pyx_L3_error:;
+  for (Py_ssize_t __pyx_temp=0; __pyx_temp < (Py_ssize_t)(sizeof(values)/sizeof(values[0])); ++__pyx_temp) {
+    Py_XDECREF(values[__pyx_temp]);
+  }
+  __PYX_XCLEAR_MEMVIEW(&__pyx_v_values, 1);
+  __PYX_XCLEAR_MEMVIEW(&__pyx_v_q0, 1);
+  __Pyx_AddTraceback("exogen._native.Controller.__cinit__", __pyx_clineno, __pyx_lineno, __pyx_filename);
+  __Pyx_RefNannyFinishContext();
+  return -1;
+  __pyx_L4_argument_unpacking_done:;
+  __pyx_r = __pyx_pf_6exogen_7_native_10Controller___cinit__(((struct __pyx_obj_6exogen_7_native_Controller *)__pyx_v_self), __pyx_v_model, __pyx_v_single, __pyx_v_joints, __pyx_v_values, __pyx_v_config, __pyx_v_method, __pyx_v_observer, __pyx_v_q0);
+
+  /* function exit code */
+  for (Py_ssize_t __pyx_temp=0; __pyx_temp < (Py_ssize_t)(sizeof(values)/sizeof(values[0])); ++__pyx_temp) {
+    Py_XDECREF(values[__pyx_temp]);
+  }
+
+
+
+  __PYX_XCLEAR_MEMVIEW(&__pyx_v_values, 1);
+
+
+
+  __PYX_XCLEAR_MEMVIEW(&__pyx_v_q0, 1);
+  __Pyx_RefNannyFinishContext();
+  return __pyx_r;
+}
+
+static int __pyx_pf_6exogen_7_native_10Controller___cinit__(struct __pyx_obj_6exogen_7_native_Controller *__pyx_v_self, int __pyx_v_model, int __pyx_v_single, int __pyx_v_joints, __Pyx_memviewslice __pyx_v_values, int __pyx_v_config, int __pyx_v_method, int __pyx_v_observer, __Pyx_memviewslice __pyx_v_q0) {
+  __pyx_t_6exogen_7_native_ctrl_params_fn __pyx_v_fill;
+  __pyx_t_6exogen_7_native_ctrl_init_fn __pyx_v_init;
+  int __pyx_r;
+  __Pyx_RefNannyDeclarations
+  __pyx_t_6exogen_7_native_ctrl_init_fn __pyx_t_1;
+  __pyx_t_6exogen_7_native_ctrl_step_fn __pyx_t_2;
+  __pyx_t_6exogen_7_native_ctrl_log_fn __pyx_t_3;
+  __pyx_t_6exogen_7_native_ctrl_set_fn __pyx_t_4;
+  int __pyx_t_5;
+  int __pyx_t_6;
+  PyObject *__pyx_t_7 = NULL;
+  PyObject *__pyx_t_8 = NULL;
+  PyObject *__pyx_t_9 = NULL;
+  PyObject *__pyx_t_10 = NULL;
+  PyObject *__pyx_t_11[5];
+  Py_ssize_t __pyx_t_12;
+  int __pyx_t_13;
+  PyObject *__pyx_t_14 = NULL;
+  size_t __pyx_t_15;
+  long __pyx_t_16;
+  Py_ssize_t __pyx_t_17;
+  int __pyx_lineno = 0;
+  const char *__pyx_filename = NULL;
+  int __pyx_clineno = 0;
+  __Pyx_RefNannySetupContext("__cinit__", 0);
+
+  /* "src/exogen/native/controller.pxi":23
+ *     def __cinit__(self, int model, int single, int joints, double[::1] values, int config, int method,
+ *                   int observer, double[::1] q0):
+ *         cdef ctrl_params_fn fill = ctrl_params_pointer(model, single)             # <<<<<<<<<<<<<<
+ *         cdef ctrl_init_fn init = ctrl_init_pointer(model, single)
+ *         self.reset_, self.step_ = ctrl_reset_pointer(model, single), ctrl_step_pointer(model, single)
+*/
+  __pyx_v_fill = __pyx_f_6exogen_7_native_ctrl_params_pointer(__pyx_v_model, __pyx_v_single);
+
+  /* "src/exogen/native/controller.pxi":24
+ *                   int observer, double[::1] q0):
+ *         cdef ctrl_params_fn fill = ctrl_params_pointer(model, single)
+ *         cdef ctrl_init_fn init = ctrl_init_pointer(model, single)             # <<<<<<<<<<<<<<
+ *         self.reset_, self.step_ = ctrl_reset_pointer(model, single), ctrl_step_pointer(model, single)
+ *         self.log_, self.set_ = ctrl_log_pointer(model, single), ctrl_set_observer_pointer(model, single)
+*/
+  __pyx_v_init = __pyx_f_6exogen_7_native_ctrl_init_pointer(__pyx_v_model, __pyx_v_single);
+
+  /* "src/exogen/native/controller.pxi":25
+ *         cdef ctrl_params_fn fill = ctrl_params_pointer(model, single)
+ *         cdef ctrl_init_fn init = ctrl_init_pointer(model, single)
+ *         self.reset_, self.step_ = ctrl_reset_pointer(model, single), ctrl_step_pointer(model, single)             # <<<<<<<<<<<<<<
+ *         self.log_, self.set_ = ctrl_log_pointer(model, single), ctrl_set_observer_pointer(model, single)
+ *         if fill == NULL or init == NULL or self.step_ == NULL or joints > MAX_JOINTS or q0.shape[0] != joints:
+*/
+  __pyx_t_1 = __pyx_f_6exogen_7_native_ctrl_reset_pointer(__pyx_v_model, __pyx_v_single);
+
+  __pyx_t_2 = __pyx_f_6exogen_7_native_ctrl_step_pointer(__pyx_v_model, __pyx_v_single);
+
+  __pyx_v_self->reset_ = __pyx_t_1;
+  __pyx_v_self->step_ = __pyx_t_2;
+
+  /* "src/exogen/native/controller.pxi":26
+ *         cdef ctrl_init_fn init = ctrl_init_pointer(model, single)
+ *         self.reset_, self.step_ = ctrl_reset_pointer(model, single), ctrl_step_pointer(model, single)
+ *         self.log_, self.set_ = ctrl_log_pointer(model, single), ctrl_set_observer_pointer(model, single)             # <<<<<<<<<<<<<<
+ *         if fill == NULL or init == NULL or self.step_ == NULL or joints > MAX_JOINTS or q0.shape[0] != joints:
+ *             raise ValueError(f"model {model} has no controller of {joints} joints")
+*/
+  __pyx_t_3 = __pyx_f_6exogen_7_native_ctrl_log_pointer(__pyx_v_model, __pyx_v_single);
+
+  __pyx_t_4 = __pyx_f_6exogen_7_native_ctrl_set_observer_pointer(__pyx_v_model, __pyx_v_single);
+
+  __pyx_v_self->log_ = __pyx_t_3;
+  __pyx_v_self->set_ = __pyx_t_4;
+
+  /* "src/exogen/native/controller.pxi":27
+ *         self.reset_, self.step_ = ctrl_reset_pointer(model, single), ctrl_step_pointer(model, single)
+ *         self.log_, self.set_ = ctrl_log_pointer(model, single), ctrl_set_observer_pointer(model, single)
+ *         if fill == NULL or init == NULL or self.step_ == NULL or joints > MAX_JOINTS or q0.shape[0] != joints:             # <<<<<<<<<<<<<<
+ *             raise ValueError(f"model {model} has no controller of {joints} joints")
+ *         self.joints, self.n_log = joints, 7 * joints
+*/
+  __pyx_t_6 = (__pyx_v_fill == NULL);
+
+  if (!__pyx_t_6) {
+
+  } else {
+
+    __pyx_t_5 = __pyx_t_6;
+
+    goto __pyx_L4_bool_binop_done;
+  }
+  __pyx_t_6 = (__pyx_v_init == NULL);
+
+  if (!__pyx_t_6) {
+
+  } else {
+
+    __pyx_t_5 = __pyx_t_6;
+
+    goto __pyx_L4_bool_binop_done;
+  }
+  __pyx_t_6 = (__pyx_v_self->step_ == NULL);
+
+  if (!__pyx_t_6) {
+
+  } else {
+
+    __pyx_t_5 = __pyx_t_6;
+
+    goto __pyx_L4_bool_binop_done;
+  }
+  __pyx_t_6 = (__pyx_v_joints > __pyx_e_6exogen_7_native_MAX_JOINTS);
+
+  if (!__pyx_t_6) {
+
+  } else {
+
+    __pyx_t_5 = __pyx_t_6;
+
+    goto __pyx_L4_bool_binop_done;
+  }
+  __pyx_t_6 = ((__pyx_v_q0.shape[0]) != __pyx_v_joints);
+
+
+  __pyx_t_5 = __pyx_t_6;
+
+  __pyx_L4_bool_binop_done:;
+  if (unlikely(__pyx_t_5)) {
+
+
+    /* "src/exogen/native/controller.pxi":28
+ *         self.log_, self.set_ = ctrl_log_pointer(model, single), ctrl_set_observer_pointer(model, single)
+ *         if fill == NULL or init == NULL or self.step_ == NULL or joints > MAX_JOINTS or q0.shape[0] != joints:
+ *             raise ValueError(f"model {model} has no controller of {joints} joints")             # <<<<<<<<<<<<<<
+ *         self.joints, self.n_log = joints, 7 * joints
+ *         self.p = malloc(ctrl_size(model, 2 * single))
+*/
+    __pyx_t_8 = NULL;
+    __pyx_t_9 = __Pyx_PyUnicode_From_int(__pyx_v_model, 0, ' ', 'd'); if (unlikely(!__pyx_t_9)) __PYX_ERR(3, 28, __pyx_L1_error)
+    __Pyx_GOTREF(__pyx_t_9);
+    __pyx_t_10 = __Pyx_PyUnicode_From_int(__pyx_v_joints, 0, ' ', 'd'); if (unlikely(!__pyx_t_10)) __PYX_ERR(3, 28, __pyx_L1_error)
+    __Pyx_GOTREF(__pyx_t_10);
+    __pyx_t_11[0] = __pyx_mstate_global->__pyx_kp_u_model_2;
+    __pyx_t_11[1] = __pyx_t_9;
+    __pyx_t_11[2] = __pyx_mstate_global->__pyx_kp_u_has_no_controller_of;
+    __pyx_t_11[3] = __pyx_t_10;
+    __pyx_t_11[4] = __pyx_mstate_global->__pyx_kp_u_joints_2;
+    __pyx_t_12 = 35;
+    #if __Pyx_PyUnicode_Join_CAN_USE_KIND_AND_LENGTH
+    __pyx_t_12 += __Pyx_PyUnicode_GET_LENGTH(__pyx_t_11[1]) + __Pyx_PyUnicode_GET_LENGTH(__pyx_t_11[3]);
+    #endif
+    __pyx_t_13 = 0;
+    __pyx_t_14 = __Pyx_PyUnicode_Join(__pyx_t_11, 5, __pyx_t_12, __pyx_t_13);
+    if (unlikely(!__pyx_t_14)) __PYX_ERR(3, 28, __pyx_L1_error)
+    __Pyx_GOTREF(__pyx_t_14);
+    __Pyx_DECREF(__pyx_t_9); __pyx_t_9 = 0;
+    __Pyx_DECREF(__pyx_t_10); __pyx_t_10 = 0;
+    __pyx_t_15 = 1;
+    {
+      PyObject *__pyx_callargs[2] = {__pyx_t_8, __pyx_t_14};
+      __pyx_t_7 = __Pyx_PyObject_FastCall((PyObject*)(((PyTypeObject*)PyExc_ValueError)), __pyx_callargs+__pyx_t_15, (2-__pyx_t_15) | (__pyx_t_15*__Pyx_PY_VECTORCALL_ARGUMENTS_OFFSET));
+      __Pyx_XDECREF(__pyx_t_8); __pyx_t_8 = 0;
+      __Pyx_DECREF(__pyx_t_14); __pyx_t_14 = 0;
+      if (unlikely(!__pyx_t_7)) __PYX_ERR(3, 28, __pyx_L1_error)
+      __Pyx_GOTREF(__pyx_t_7);
+    }
+    __Pyx_Raise(__pyx_t_7, 0, 0, 0);
+    __Pyx_DECREF(__pyx_t_7); __pyx_t_7 = 0;
+    __PYX_ERR(3, 28, __pyx_L1_error)
+
+    /* "src/exogen/native/controller.pxi":27
+ *         self.reset_, self.step_ = ctrl_reset_pointer(model, single), ctrl_step_pointer(model, single)
+ *         self.log_, self.set_ = ctrl_log_pointer(model, single), ctrl_set_observer_pointer(model, single)
+ *         if fill == NULL or init == NULL or self.step_ == NULL or joints > MAX_JOINTS or q0.shape[0] != joints:             # <<<<<<<<<<<<<<
+ *             raise ValueError(f"model {model} has no controller of {joints} joints")
+ *         self.joints, self.n_log = joints, 7 * joints
+*/
+  }
+
+  /* "src/exogen/native/controller.pxi":29
+ *         if fill == NULL or init == NULL or self.step_ == NULL or joints > MAX_JOINTS or q0.shape[0] != joints:
+ *             raise ValueError(f"model {model} has no controller of {joints} joints")
+ *         self.joints, self.n_log = joints, 7 * joints             # <<<<<<<<<<<<<<
+ *         self.p = malloc(ctrl_size(model, 2 * single))
+ *         self.c = malloc(ctrl_size(model, 2 * single + 1))
+*/
+  __pyx_t_13 = __pyx_v_joints;
+
+  __pyx_t_16 = (7 * __pyx_v_joints);
+
+  __pyx_v_self->joints = __pyx_t_13;
+  __pyx_v_self->n_log = __pyx_t_16;
+
+  /* "src/exogen/native/controller.pxi":30
+ *             raise ValueError(f"model {model} has no controller of {joints} joints")
+ *         self.joints, self.n_log = joints, 7 * joints
+ *         self.p = malloc(ctrl_size(model, 2 * single))             # <<<<<<<<<<<<<<
+ *         self.c = malloc(ctrl_size(model, 2 * single + 1))
+ *         if self.p == NULL or self.c == NULL:
+*/
+  __pyx_v_self->p = malloc(__pyx_f_6exogen_7_native_ctrl_size(__pyx_v_model, (2 * __pyx_v_single)));
+
+  /* "src/exogen/native/controller.pxi":31
+ *         self.joints, self.n_log = joints, 7 * joints
+ *         self.p = malloc(ctrl_size(model, 2 * single))
+ *         self.c = malloc(ctrl_size(model, 2 * single + 1))             # <<<<<<<<<<<<<<
+ *         if self.p == NULL or self.c == NULL:
+ *             raise MemoryError()
+*/
+  __pyx_v_self->c = malloc(__pyx_f_6exogen_7_native_ctrl_size(__pyx_v_model, ((2 * __pyx_v_single) + 1)));
+
+  /* "src/exogen/native/controller.pxi":32
+ *         self.p = malloc(ctrl_size(model, 2 * single))
+ *         self.c = malloc(ctrl_size(model, 2 * single + 1))
+ *         if self.p == NULL or self.c == NULL:             # <<<<<<<<<<<<<<
+ *             raise MemoryError()
+ *         if fill(self.p, &values[0], config, method, observer) != 0:
+*/
+  __pyx_t_6 = (__pyx_v_self->p == NULL);
+
+  if (!__pyx_t_6) {
+
+  } else {
+
+    __pyx_t_5 = __pyx_t_6;
+
+    goto __pyx_L10_bool_binop_done;
+  }
+  __pyx_t_6 = (__pyx_v_self->c == NULL);
+
+
+  __pyx_t_5 = __pyx_t_6;
+
+  __pyx_L10_bool_binop_done:;
+  if (unlikely(__pyx_t_5)) {
+
+
+    /* "src/exogen/native/controller.pxi":33
+ *         self.c = malloc(ctrl_size(model, 2 * single + 1))
+ *         if self.p == NULL or self.c == NULL:
+ *             raise MemoryError()             # <<<<<<<<<<<<<<
+ *         if fill(self.p, &values[0], config, method, observer) != 0:
+ *             raise ValueError("controller parameters: Ts must be > 0 and the configuration known")
+*/
+    PyErr_NoMemory(); __PYX_ERR(3, 33, __pyx_L1_error)
+
+    /* "src/exogen/native/controller.pxi":32
+ *         self.p = malloc(ctrl_size(model, 2 * single))
+ *         self.c = malloc(ctrl_size(model, 2 * single + 1))
+ *         if self.p == NULL or self.c == NULL:             # <<<<<<<<<<<<<<
+ *             raise MemoryError()
+ *         if fill(self.p, &values[0], config, method, observer) != 0:
+*/
+  }
+
+  /* "src/exogen/native/controller.pxi":34
+ *         if self.p == NULL or self.c == NULL:
+ *             raise MemoryError()
+ *         if fill(self.p, &values[0], config, method, observer) != 0:             # <<<<<<<<<<<<<<
+ *             raise ValueError("controller parameters: Ts must be > 0 and the configuration known")
+ *         init(self.c, self.p, &q0[0])
+*/
+  __pyx_t_17 = 0;
+  __pyx_t_5 = (__pyx_v_fill(__pyx_v_self->p, (&(*((double *) ( /* dim=0 */ ((char *) (((double *) __pyx_v_values.data) + __pyx_t_17)) )))), __pyx_v_config, __pyx_v_method, __pyx_v_observer) != 0);
+
+  if (unlikely(__pyx_t_5)) {
+
+
+    /* "src/exogen/native/controller.pxi":35
+ *             raise MemoryError()
+ *         if fill(self.p, &values[0], config, method, observer) != 0:
+ *             raise ValueError("controller parameters: Ts must be > 0 and the configuration known")             # <<<<<<<<<<<<<<
+ *         init(self.c, self.p, &q0[0])
+ * 
+*/
+    __pyx_t_14 = NULL;
+    __pyx_t_15 = 1;
+    {
+      PyObject *__pyx_callargs[2] = {__pyx_t_14, __pyx_mstate_global->__pyx_kp_u_controller_parameters_Ts_must_be};
+      __pyx_t_7 = __Pyx_PyObject_FastCall((PyObject*)(((PyTypeObject*)PyExc_ValueError)), __pyx_callargs+__pyx_t_15, (2-__pyx_t_15) | (__pyx_t_15*__Pyx_PY_VECTORCALL_ARGUMENTS_OFFSET));
+      __Pyx_XDECREF(__pyx_t_14); __pyx_t_14 = 0;
+      if (unlikely(!__pyx_t_7)) __PYX_ERR(3, 35, __pyx_L1_error)
+      __Pyx_GOTREF(__pyx_t_7);
+    }
+    __Pyx_Raise(__pyx_t_7, 0, 0, 0);
+    __Pyx_DECREF(__pyx_t_7); __pyx_t_7 = 0;
+    __PYX_ERR(3, 35, __pyx_L1_error)
+
+    /* "src/exogen/native/controller.pxi":34
+ *         if self.p == NULL or self.c == NULL:
+ *             raise MemoryError()
+ *         if fill(self.p, &values[0], config, method, observer) != 0:             # <<<<<<<<<<<<<<
+ *             raise ValueError("controller parameters: Ts must be > 0 and the configuration known")
+ *         init(self.c, self.p, &q0[0])
+*/
+  }
+
+  /* "src/exogen/native/controller.pxi":36
+ *         if fill(self.p, &values[0], config, method, observer) != 0:
+ *             raise ValueError("controller parameters: Ts must be > 0 and the configuration known")
+ *         init(self.c, self.p, &q0[0])             # <<<<<<<<<<<<<<
+ * 
+ *     def __dealloc__(self):
+*/
+  __pyx_t_17 = 0;
+  (void)(__pyx_v_init(__pyx_v_self->c, __pyx_v_self->p, (&(*((double *) ( /* dim=0 */ ((char *) (((double *) __pyx_v_q0.data) + __pyx_t_17)) ))))));
+
+  /* "src/exogen/native/controller.pxi":21
+ *     cdef readonly int status
+ * 
+ *     def __cinit__(self, int model, int single, int joints, double[::1] values, int config, int method,             # <<<<<<<<<<<<<<
+ *                   int observer, double[::1] q0):
+ *         cdef ctrl_params_fn fill = ctrl_params_pointer(model, single)
+*/
+
+  /* function exit code */
+  __pyx_r = 0;
+  goto __pyx_L0;
+  __pyx_L1_error:;
+  __Pyx_XDECREF(__pyx_t_7);
+  __Pyx_XDECREF(__pyx_t_8);
+  __Pyx_XDECREF(__pyx_t_9);
+  __Pyx_XDECREF(__pyx_t_10);
+  __Pyx_XDECREF(__pyx_t_14);
+  __Pyx_AddTraceback("exogen._native.Controller.__cinit__", __pyx_clineno, __pyx_lineno, __pyx_filename);
+  __pyx_r = -1;
+  __pyx_L0:;
+
+
+
+  __Pyx_RefNannyFinishContext();
+  return __pyx_r;
+}
+
+/* "src/exogen/native/controller.pxi":38
+ *         init(self.c, self.p, &q0[0])
+ * 
+ *     def __dealloc__(self):             # <<<<<<<<<<<<<<
+ *         free(self.c)
+ *         free(self.p)
+*/
+
+/* Python wrapper */
+static void __pyx_pw_6exogen_7_native_10Controller_3__dealloc__(PyObject *__pyx_v_self); /*proto*/
+static void __pyx_pw_6exogen_7_native_10Controller_3__dealloc__(PyObject *__pyx_v_self) {
+  CYTHON_UNUSED PyObject *const *__pyx_kwvalues;
+  __Pyx_RefNannyDeclarations
+  __Pyx_RefNannySetupContext("__dealloc__ (wrapper)", 0);
+  __pyx_kwvalues = __Pyx_KwValues_VARARGS(__pyx_args, __pyx_nargs);
+  __pyx_pf_6exogen_7_native_10Controller_2__dealloc__(((struct __pyx_obj_6exogen_7_native_Controller *)__pyx_v_self));
+
+  /* function exit code */
+  __Pyx_RefNannyFinishContext();
+}
+
+static void __pyx_pf_6exogen_7_native_10Controller_2__dealloc__(struct __pyx_obj_6exogen_7_native_Controller *__pyx_v_self) {
+
+  /* "src/exogen/native/controller.pxi":39
+ * 
+ *     def __dealloc__(self):
+ *         free(self.c)             # <<<<<<<<<<<<<<
+ *         free(self.p)
+ * 
+*/
+  free(__pyx_v_self->c);
+
+  /* "src/exogen/native/controller.pxi":40
+ *     def __dealloc__(self):
+ *         free(self.c)
+ *         free(self.p)             # <<<<<<<<<<<<<<
+ * 
+ *     def step(self, double[::1] q, w, double[::1] qd, double[::1] qdd, double[::1] qddd):
+*/
+  free(__pyx_v_self->p);
+
+  /* "src/exogen/native/controller.pxi":38
+ *         init(self.c, self.p, &q0[0])
+ * 
+ *     def __dealloc__(self):             # <<<<<<<<<<<<<<
+ *         free(self.c)
+ *         free(self.p)
+*/
+
+  /* function exit code */
+
+}
+
+/* "src/exogen/native/controller.pxi":42
+ *         free(self.p)
+ * 
+ *     def step(self, double[::1] q, w, double[::1] qd, double[::1] qdd, double[::1] qddd):             # <<<<<<<<<<<<<<
+ *         """One sample: (torque to hold, status) from the measured q (and qdot, w) and the reference."""
+ *         cdef double[::1] wv
+*/
+
+/* Python wrapper */
+static PyObject *__pyx_pw_6exogen_7_native_10Controller_5step(PyObject *__pyx_v_self, 
+#if CYTHON_VECTORCALL
+PyObject *const *__pyx_args, Py_ssize_t __pyx_nargs, PyObject *__pyx_kwds
+#else
+PyObject *__pyx_args, PyObject *__pyx_kwds
+#endif
+); /*proto*/
+PyDoc_STRVAR(__pyx_doc_6exogen_7_native_10Controller_4step, "One sample: (torque to hold, status) from the measured q (and qdot, w) and the reference.");
+static PyMethodDef __pyx_mdef_6exogen_7_native_10Controller_5step = {"step", (PyCFunction)(void(*)(void))(__Pyx_PyCFunction_FastCallWithKeywords)__pyx_pw_6exogen_7_native_10Controller_5step, __Pyx_METH_FASTCALL|METH_KEYWORDS, __pyx_doc_6exogen_7_native_10Controller_4step};
+static PyObject *__pyx_pw_6exogen_7_native_10Controller_5step(PyObject *__pyx_v_self, 
+#if CYTHON_VECTORCALL
+PyObject *const *__pyx_args, Py_ssize_t __pyx_nargs, PyObject *__pyx_kwds
+#else
+PyObject *__pyx_args, PyObject *__pyx_kwds
+#endif
+) {
+  __Pyx_memviewslice __pyx_v_q = { 0, 0, { 0 }, { 0 }, { 0 } };
+  PyObject *__pyx_v_w = 0;
+  __Pyx_memviewslice __pyx_v_qd = { 0, 0, { 0 }, { 0 }, { 0 } };
+  __Pyx_memviewslice __pyx_v_qdd = { 0, 0, { 0 }, { 0 }, { 0 } };
+  __Pyx_memviewslice __pyx_v_qddd = { 0, 0, { 0 }, { 0 }, { 0 } };
+  #if !CYTHON_VECTORCALL
+  CYTHON_UNUSED Py_ssize_t __pyx_nargs;
+  #endif
+  CYTHON_UNUSED PyObject *const *__pyx_kwvalues;
+  PyObject* values[5] = {0,0,0,0,0};
+  int __pyx_lineno = 0;
+  const char *__pyx_filename = NULL;
+  int __pyx_clineno = 0;
+  PyObject *__pyx_r = 0;
+  __Pyx_RefNannyDeclarations
+  __Pyx_RefNannySetupContext("step (wrapper)", 0);
+  #if !CYTHON_VECTORCALL
+  #if CYTHON_ASSUME_SAFE_SIZE
+  __pyx_nargs = PyTuple_GET_SIZE(__pyx_args);
+  #else
+  __pyx_nargs = PyTuple_Size(__pyx_args); if (unlikely(__pyx_nargs < 0)) return NULL;
+  #endif
+  #endif
+  __pyx_kwvalues = __Pyx_KwValues_FASTCALL(__pyx_args, __pyx_nargs);
+  {
+    PyObject ** const __pyx_pyargnames[] = {&__pyx_mstate_global->__pyx_n_u_q,&__pyx_mstate_global->__pyx_n_u_w,&__pyx_mstate_global->__pyx_n_u_qd,&__pyx_mstate_global->__pyx_n_u_qdd,&__pyx_mstate_global->__pyx_n_u_qddd,0};
+    const Py_ssize_t __pyx_kwds_len = (__pyx_kwds) ? __Pyx_NumKwargs_FASTCALL(__pyx_kwds) : 0;
+    if (unlikely(__pyx_kwds_len < 0)) __PYX_ERR(3, 42, __pyx_L3_error)
+    if (__pyx_kwds_len > 0) {
+      switch (__pyx_nargs) {
+        case  5:
+        values[4] = __Pyx_ArgRef_FASTCALL(__pyx_args, 4);
+        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[4])) __PYX_ERR(3, 42, __pyx_L3_error)
+        CYTHON_FALLTHROUGH;
+        case  4:
+        values[3] = __Pyx_ArgRef_FASTCALL(__pyx_args, 3);
+        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[3])) __PYX_ERR(3, 42, __pyx_L3_error)
+        CYTHON_FALLTHROUGH;
+        case  3:
+        values[2] = __Pyx_ArgRef_FASTCALL(__pyx_args, 2);
+        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[2])) __PYX_ERR(3, 42, __pyx_L3_error)
+        CYTHON_FALLTHROUGH;
+        case  2:
+        values[1] = __Pyx_ArgRef_FASTCALL(__pyx_args, 1);
+        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[1])) __PYX_ERR(3, 42, __pyx_L3_error)
+        CYTHON_FALLTHROUGH;
+        case  1:
+        values[0] = __Pyx_ArgRef_FASTCALL(__pyx_args, 0);
+        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[0])) __PYX_ERR(3, 42, __pyx_L3_error)
+        CYTHON_FALLTHROUGH;
+        case  0: break;
+        default: goto __pyx_L5_argtuple_error;
+      }
+      const Py_ssize_t kwd_pos_args = __pyx_nargs;
+      if (__Pyx_ParseKeywords(__pyx_kwds, __pyx_kwvalues, __pyx_pyargnames, 0, values, kwd_pos_args, __pyx_kwds_len, "step", 0) < (0)) __PYX_ERR(3, 42, __pyx_L3_error)
+      for (Py_ssize_t i = __pyx_nargs; i < 5; i++) {
+        if (unlikely(!values[i])) { __Pyx_RaiseArgtupleInvalid("step", 1, 5, 5, i); __PYX_ERR(3, 42, __pyx_L3_error) }
+      }
+    } else if (unlikely(__pyx_nargs != 5)) {
+      goto __pyx_L5_argtuple_error;
+    } else {
+      values[0] = __Pyx_ArgRef_FASTCALL(__pyx_args, 0);
+      if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[0])) __PYX_ERR(3, 42, __pyx_L3_error)
+      values[1] = __Pyx_ArgRef_FASTCALL(__pyx_args, 1);
+      if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[1])) __PYX_ERR(3, 42, __pyx_L3_error)
+      values[2] = __Pyx_ArgRef_FASTCALL(__pyx_args, 2);
+      if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[2])) __PYX_ERR(3, 42, __pyx_L3_error)
+      values[3] = __Pyx_ArgRef_FASTCALL(__pyx_args, 3);
+      if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[3])) __PYX_ERR(3, 42, __pyx_L3_error)
+      values[4] = __Pyx_ArgRef_FASTCALL(__pyx_args, 4);
+      if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[4])) __PYX_ERR(3, 42, __pyx_L3_error)
+    }
+    __pyx_v_q = __Pyx_PyObject_to_MemoryviewSlice_dc_double(values[0], PyBUF_WRITABLE); if (unlikely(!__pyx_v_q.memview)) __PYX_ERR(3, 42, __pyx_L3_error)
+    __pyx_v_w = values[1];
+    __pyx_v_qd = __Pyx_PyObject_to_MemoryviewSlice_dc_double(values[2], PyBUF_WRITABLE); if (unlikely(!__pyx_v_qd.memview)) __PYX_ERR(3, 42, __pyx_L3_error)
+    __pyx_v_qdd = __Pyx_PyObject_to_MemoryviewSlice_dc_double(values[3], PyBUF_WRITABLE); if (unlikely(!__pyx_v_qdd.memview)) __PYX_ERR(3, 42, __pyx_L3_error)
+    __pyx_v_qddd = __Pyx_PyObject_to_MemoryviewSlice_dc_double(values[4], PyBUF_WRITABLE); if (unlikely(!__pyx_v_qddd.memview)) __PYX_ERR(3, 42, __pyx_L3_error)
+  }
+  goto __pyx_L6_skip;
+  __pyx_L5_argtuple_error:;
+  __Pyx_RaiseArgtupleInvalid("step", 1, 5, 5, __pyx_nargs); __PYX_ERR(3, 42, __pyx_L3_error)
+  __pyx_L6_skip:;
+  goto __pyx_L4_argument_unpacking_done;
+  __pyx_L3_error:;
+  for (Py_ssize_t __pyx_temp=0; __pyx_temp < (Py_ssize_t)(sizeof(values)/sizeof(values[0])); ++__pyx_temp) {
+    Py_XDECREF(values[__pyx_temp]);
+  }
+  __PYX_XCLEAR_MEMVIEW(&__pyx_v_q, 1);
+  __PYX_XCLEAR_MEMVIEW(&__pyx_v_qd, 1);
+  __PYX_XCLEAR_MEMVIEW(&__pyx_v_qdd, 1);
+  __PYX_XCLEAR_MEMVIEW(&__pyx_v_qddd, 1);
+  __Pyx_AddTraceback("exogen._native.Controller.step", __pyx_clineno, __pyx_lineno, __pyx_filename);
+  __Pyx_RefNannyFinishContext();
+  return NULL;
+  __pyx_L4_argument_unpacking_done:;
+  __pyx_r = __pyx_pf_6exogen_7_native_10Controller_4step(((struct __pyx_obj_6exogen_7_native_Controller *)__pyx_v_self), __pyx_v_q, __pyx_v_w, __pyx_v_qd, __pyx_v_qdd, __pyx_v_qddd);
+
+  /* function exit code */
+  for (Py_ssize_t __pyx_temp=0; __pyx_temp < (Py_ssize_t)(sizeof(values)/sizeof(values[0])); ++__pyx_temp) {
+    Py_XDECREF(values[__pyx_temp]);
+  }
+  __PYX_XCLEAR_MEMVIEW(&__pyx_v_q, 1);
+  __PYX_XCLEAR_MEMVIEW(&__pyx_v_qd, 1);
+  __PYX_XCLEAR_MEMVIEW(&__pyx_v_qdd, 1);
+  __PYX_XCLEAR_MEMVIEW(&__pyx_v_qddd, 1);
+  __Pyx_RefNannyFinishContext();
+  return __pyx_r;
+}
+
+static PyObject *__pyx_pf_6exogen_7_native_10Controller_4step(struct __pyx_obj_6exogen_7_native_Controller *__pyx_v_self, __Pyx_memviewslice __pyx_v_q, PyObject *__pyx_v_w, __Pyx_memviewslice __pyx_v_qd, __Pyx_memviewslice __pyx_v_qdd, __Pyx_memviewslice __pyx_v_qddd) {
+  __Pyx_memviewslice __pyx_v_wv = { 0, 0, { 0 }, { 0 }, { 0 } };
+  double const *__pyx_v_wp;
+  PyObject *__pyx_v_tau = NULL;
+  __Pyx_memviewslice __pyx_v_tv = { 0, 0, { 0 }, { 0 }, { 0 } };
+  PyObject *__pyx_r = NULL;
+  __Pyx_RefNannyDeclarations
+  int __pyx_t_1;
+  __Pyx_memviewslice __pyx_t_2 = { 0, 0, { 0 }, { 0 }, { 0 } };
+  Py_ssize_t __pyx_t_3;
+  PyObject *__pyx_t_4 = NULL;
+  PyObject *__pyx_t_5 = NULL;
+  PyObject *__pyx_t_6 = NULL;
+  PyObject *__pyx_t_7 = NULL;
+  size_t __pyx_t_8;
+  Py_ssize_t __pyx_t_9;
+  Py_ssize_t __pyx_t_10;
+  Py_ssize_t __pyx_t_11;
+  Py_ssize_t __pyx_t_12;
+  int __pyx_lineno = 0;
+  const char *__pyx_filename = NULL;
+  int __pyx_clineno = 0;
+  __Pyx_RefNannySetupContext("step", 0);
+
+  /* "src/exogen/native/controller.pxi":45
+ *         """One sample: (torque to hold, status) from the measured q (and qdot, w) and the reference."""
+ *         cdef double[::1] wv
+ *         cdef const double *wp = NULL             # <<<<<<<<<<<<<<
+ *         if w is not None:
+ *             wv = w
+*/
+  __pyx_v_wp = NULL;
+
+  /* "src/exogen/native/controller.pxi":46
+ *         cdef double[::1] wv
+ *         cdef const double *wp = NULL
+ *         if w is not None:             # <<<<<<<<<<<<<<
+ *             wv = w
+ *             wp = &wv[0]
+*/
+  __pyx_t_1 = (__pyx_v_w != Py_None);
+  if (__pyx_t_1) {
+
+
+    /* "src/exogen/native/controller.pxi":47
+ *         cdef const double *wp = NULL
+ *         if w is not None:
+ *             wv = w             # <<<<<<<<<<<<<<
+ *             wp = &wv[0]
+ *         tau = np.empty(self.joints)
+*/
+    __pyx_t_2 = __Pyx_PyObject_to_MemoryviewSlice_dc_double(__pyx_v_w, PyBUF_WRITABLE); if (unlikely(!__pyx_t_2.memview)) __PYX_ERR(3, 47, __pyx_L1_error)
+    __pyx_v_wv = __pyx_t_2;
+    __pyx_t_2.memview = NULL;
+    __pyx_t_2.data = NULL;
+
+    /* "src/exogen/native/controller.pxi":48
+ *         if w is not None:
+ *             wv = w
+ *             wp = &wv[0]             # <<<<<<<<<<<<<<
+ *         tau = np.empty(self.joints)
+ *         cdef double[::1] tv = tau
+*/
+    __pyx_t_3 = 0;
+    __pyx_v_wp = (&(*((double *) ( /* dim=0 */ ((char *) (((double *) __pyx_v_wv.data) + __pyx_t_3)) ))));
+
+    /* "src/exogen/native/controller.pxi":46
+ *         cdef double[::1] wv
+ *         cdef const double *wp = NULL
+ *         if w is not None:             # <<<<<<<<<<<<<<
+ *             wv = w
+ *             wp = &wv[0]
+*/
+  }
+
+  /* "src/exogen/native/controller.pxi":49
+ *             wv = w
+ *             wp = &wv[0]
+ *         tau = np.empty(self.joints)             # <<<<<<<<<<<<<<
+ *         cdef double[::1] tv = tau
+ *         self.status = self.step_(self.c, self.p, &q[0], wp, &qd[0], &qdd[0], &qddd[0], &tv[0])
+*/
+  __pyx_t_5 = NULL;
+  __Pyx_GetModuleGlobalName(__pyx_t_6, __pyx_mstate_global->__pyx_n_u_np); if (unlikely(!__pyx_t_6)) __PYX_ERR(3, 49, __pyx_L1_error)
+  __Pyx_GOTREF(__pyx_t_6);
+  __pyx_t_7 = __Pyx_PyObject_GetAttrStr(__pyx_t_6, __pyx_mstate_global->__pyx_n_u_empty); if (unlikely(!__pyx_t_7)) __PYX_ERR(3, 49, __pyx_L1_error)
+  __Pyx_GOTREF(__pyx_t_7);
+  __Pyx_DECREF(__pyx_t_6); __pyx_t_6 = 0;
+  __pyx_t_6 = __Pyx_PyLong_From_int(__pyx_v_self->joints); if (unlikely(!__pyx_t_6)) __PYX_ERR(3, 49, __pyx_L1_error)
+  __Pyx_GOTREF(__pyx_t_6);
+  __pyx_t_8 = 1;
+  #if CYTHON_UNPACK_METHODS
+  if (unlikely(PyMethod_Check(__pyx_t_7))) {
+    __pyx_t_5 = PyMethod_GET_SELF(__pyx_t_7);
+    assert(__pyx_t_5);
+    PyObject* __pyx__function = PyMethod_GET_FUNCTION(__pyx_t_7);
+    __Pyx_INCREF(__pyx_t_5);
+    __Pyx_INCREF(__pyx__function);
+    __Pyx_DECREF_SET(__pyx_t_7, __pyx__function);
+    __pyx_t_8 = 0;
+  }
+  #endif
+  {
+    PyObject *__pyx_callargs[2] = {__pyx_t_5, __pyx_t_6};
+    __pyx_t_4 = __Pyx_PyObject_FastCall((PyObject*)__pyx_t_7, __pyx_callargs+__pyx_t_8, (2-__pyx_t_8) | (__pyx_t_8*__Pyx_PY_VECTORCALL_ARGUMENTS_OFFSET));
+    __Pyx_XDECREF(__pyx_t_5); __pyx_t_5 = 0;
+    __Pyx_DECREF(__pyx_t_6); __pyx_t_6 = 0;
+    __Pyx_DECREF(__pyx_t_7); __pyx_t_7 = 0;
+    if (unlikely(!__pyx_t_4)) __PYX_ERR(3, 49, __pyx_L1_error)
+    __Pyx_GOTREF(__pyx_t_4);
+  }
+  __pyx_v_tau = __pyx_t_4;
+  __pyx_t_4 = 0;
+
+  /* "src/exogen/native/controller.pxi":50
+ *             wp = &wv[0]
+ *         tau = np.empty(self.joints)
+ *         cdef double[::1] tv = tau             # <<<<<<<<<<<<<<
+ *         self.status = self.step_(self.c, self.p, &q[0], wp, &qd[0], &qdd[0], &qddd[0], &tv[0])
+ *         return tau, self.status
+*/
+  __pyx_t_2 = __Pyx_PyObject_to_MemoryviewSlice_dc_double(__pyx_v_tau, PyBUF_WRITABLE); if (unlikely(!__pyx_t_2.memview)) __PYX_ERR(3, 50, __pyx_L1_error)
+  __pyx_v_tv = __pyx_t_2;
+  __pyx_t_2.memview = NULL;
+  __pyx_t_2.data = NULL;
+
+  /* "src/exogen/native/controller.pxi":51
+ *         tau = np.empty(self.joints)
+ *         cdef double[::1] tv = tau
+ *         self.status = self.step_(self.c, self.p, &q[0], wp, &qd[0], &qdd[0], &qddd[0], &tv[0])             # <<<<<<<<<<<<<<
+ *         return tau, self.status
+ * 
+*/
+  __pyx_t_3 = 0;
+  __pyx_t_9 = 0;
+  __pyx_t_10 = 0;
+  __pyx_t_11 = 0;
+  __pyx_t_12 = 0;
+  __pyx_v_self->status = __pyx_v_self->step_(__pyx_v_self->c, __pyx_v_self->p, (&(*((double *) ( /* dim=0 */ ((char *) (((double *) __pyx_v_q.data) + __pyx_t_3)) )))), __pyx_v_wp, (&(*((double *) ( /* dim=0 */ ((char *) (((double *) __pyx_v_qd.data) + __pyx_t_9)) )))), (&(*((double *) ( /* dim=0 */ ((char *) (((double *) __pyx_v_qdd.data) + __pyx_t_10)) )))), (&(*((double *) ( /* dim=0 */ ((char *) (((double *) __pyx_v_qddd.data) + __pyx_t_11)) )))), (&(*((double *) ( /* dim=0 */ ((char *) (((double *) __pyx_v_tv.data) + __pyx_t_12)) )))));
+
+  /* "src/exogen/native/controller.pxi":52
+ *         cdef double[::1] tv = tau
+ *         self.status = self.step_(self.c, self.p, &q[0], wp, &qd[0], &qdd[0], &qddd[0], &tv[0])
+ *         return tau, self.status             # <<<<<<<<<<<<<<
+ * 
+ *     def reset(self, double[::1] q):
+*/
+  __pyx_t_4 = __Pyx_PyLong_From_int(__pyx_v_self->status); if (unlikely(!__pyx_t_4)) __PYX_ERR(3, 52, __pyx_L1_error)
+  __Pyx_GOTREF(__pyx_t_4);
+  __pyx_t_7 = PyTuple_New(2); if (unlikely(!__pyx_t_7)) __PYX_ERR(3, 52, __pyx_L1_error)
+  __Pyx_GOTREF(__pyx_t_7);
+  __Pyx_INCREF(__pyx_v_tau);
+  __Pyx_GIVEREF(__pyx_v_tau);
+  if (__Pyx_PyTuple_SET_ITEM(__pyx_t_7, 0, __pyx_v_tau) != (0)) __PYX_ERR(3, 52, __pyx_L1_error);
+  __Pyx_GIVEREF(__pyx_t_4);
+  if (__Pyx_PyTuple_SET_ITEM(__pyx_t_7, 1, __pyx_t_4) != (0)) __PYX_ERR(3, 52, __pyx_L1_error);
+  __pyx_t_4 = 0;
+  {
+    PyObject *__pyx_temp;
+    {
+      __pyx_temp = __pyx_r;
+      __pyx_r = __pyx_t_7;
+    }
+    __Pyx_XDECREF(__pyx_temp);
+  }
+  __pyx_t_7 = 0;
+  goto __pyx_L0;
+
+  /* "src/exogen/native/controller.pxi":42
+ *         free(self.p)
+ * 
+ *     def step(self, double[::1] q, w, double[::1] qd, double[::1] qdd, double[::1] qddd):             # <<<<<<<<<<<<<<
+ *         """One sample: (torque to hold, status) from the measured q (and qdot, w) and the reference."""
+ *         cdef double[::1] wv
+*/
+
+  /* function exit code */
+  __pyx_L1_error:;
+  __PYX_XCLEAR_MEMVIEW(&__pyx_t_2, 1);
+  __Pyx_XDECREF(__pyx_t_4);
+  __Pyx_XDECREF(__pyx_t_5);
+  __Pyx_XDECREF(__pyx_t_6);
+  __Pyx_XDECREF(__pyx_t_7);
+  __Pyx_AddTraceback("exogen._native.Controller.step", __pyx_clineno, __pyx_lineno, __pyx_filename);
+  __pyx_r = NULL;
+  __pyx_L0:;
+  __PYX_XCLEAR_MEMVIEW(&__pyx_v_wv, 1);
+
+  __Pyx_XDECREF(__pyx_v_tau);
+  __PYX_XCLEAR_MEMVIEW(&__pyx_v_tv, 1);
+  __Pyx_XGIVEREF(__pyx_r);
+  __Pyx_RefNannyFinishContext();
+  return __pyx_r;
+}
+
+/* "src/exogen/native/controller.pxi":54
+ *         return tau, self.status
+ * 
+ *     def reset(self, double[::1] q):             # <<<<<<<<<<<<<<
+ *         """Restart the observers from the measured angles q."""
+ *         self.reset_(self.c, self.p, &q[0])
+*/
+
+/* Python wrapper */
+static PyObject *__pyx_pw_6exogen_7_native_10Controller_7reset(PyObject *__pyx_v_self, 
+#if CYTHON_VECTORCALL
+PyObject *const *__pyx_args, Py_ssize_t __pyx_nargs, PyObject *__pyx_kwds
+#else
+PyObject *__pyx_args, PyObject *__pyx_kwds
+#endif
+); /*proto*/
+PyDoc_STRVAR(__pyx_doc_6exogen_7_native_10Controller_6reset, "Restart the observers from the measured angles q.");
+static PyMethodDef __pyx_mdef_6exogen_7_native_10Controller_7reset = {"reset", (PyCFunction)(void(*)(void))(__Pyx_PyCFunction_FastCallWithKeywords)__pyx_pw_6exogen_7_native_10Controller_7reset, __Pyx_METH_FASTCALL|METH_KEYWORDS, __pyx_doc_6exogen_7_native_10Controller_6reset};
+static PyObject *__pyx_pw_6exogen_7_native_10Controller_7reset(PyObject *__pyx_v_self, 
+#if CYTHON_VECTORCALL
+PyObject *const *__pyx_args, Py_ssize_t __pyx_nargs, PyObject *__pyx_kwds
+#else
+PyObject *__pyx_args, PyObject *__pyx_kwds
+#endif
+) {
+  __Pyx_memviewslice __pyx_v_q = { 0, 0, { 0 }, { 0 }, { 0 } };
+  #if !CYTHON_VECTORCALL
+  CYTHON_UNUSED Py_ssize_t __pyx_nargs;
+  #endif
+  CYTHON_UNUSED PyObject *const *__pyx_kwvalues;
+  PyObject* values[1] = {0};
+  int __pyx_lineno = 0;
+  const char *__pyx_filename = NULL;
+  int __pyx_clineno = 0;
+  PyObject *__pyx_r = 0;
+  __Pyx_RefNannyDeclarations
+  __Pyx_RefNannySetupContext("reset (wrapper)", 0);
+  #if !CYTHON_VECTORCALL
+  #if CYTHON_ASSUME_SAFE_SIZE
+  __pyx_nargs = PyTuple_GET_SIZE(__pyx_args);
+  #else
+  __pyx_nargs = PyTuple_Size(__pyx_args); if (unlikely(__pyx_nargs < 0)) return NULL;
+  #endif
+  #endif
+  __pyx_kwvalues = __Pyx_KwValues_FASTCALL(__pyx_args, __pyx_nargs);
+  {
+    PyObject ** const __pyx_pyargnames[] = {&__pyx_mstate_global->__pyx_n_u_q,0};
+    const Py_ssize_t __pyx_kwds_len = (__pyx_kwds) ? __Pyx_NumKwargs_FASTCALL(__pyx_kwds) : 0;
+    if (unlikely(__pyx_kwds_len < 0)) __PYX_ERR(3, 54, __pyx_L3_error)
+    if (__pyx_kwds_len > 0) {
+      switch (__pyx_nargs) {
+        case  1:
+        values[0] = __Pyx_ArgRef_FASTCALL(__pyx_args, 0);
+        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[0])) __PYX_ERR(3, 54, __pyx_L3_error)
+        CYTHON_FALLTHROUGH;
+        case  0: break;
+        default: goto __pyx_L5_argtuple_error;
+      }
+      const Py_ssize_t kwd_pos_args = __pyx_nargs;
+      if (__Pyx_ParseKeywords(__pyx_kwds, __pyx_kwvalues, __pyx_pyargnames, 0, values, kwd_pos_args, __pyx_kwds_len, "reset", 0) < (0)) __PYX_ERR(3, 54, __pyx_L3_error)
+      for (Py_ssize_t i = __pyx_nargs; i < 1; i++) {
+        if (unlikely(!values[i])) { __Pyx_RaiseArgtupleInvalid("reset", 1, 1, 1, i); __PYX_ERR(3, 54, __pyx_L3_error) }
+      }
+    } else if (unlikely(__pyx_nargs != 1)) {
+      goto __pyx_L5_argtuple_error;
+    } else {
+      values[0] = __Pyx_ArgRef_FASTCALL(__pyx_args, 0);
+      if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[0])) __PYX_ERR(3, 54, __pyx_L3_error)
+    }
+    __pyx_v_q = __Pyx_PyObject_to_MemoryviewSlice_dc_double(values[0], PyBUF_WRITABLE); if (unlikely(!__pyx_v_q.memview)) __PYX_ERR(3, 54, __pyx_L3_error)
+  }
+  goto __pyx_L6_skip;
+  __pyx_L5_argtuple_error:;
+  __Pyx_RaiseArgtupleInvalid("reset", 1, 1, 1, __pyx_nargs); __PYX_ERR(3, 54, __pyx_L3_error)
+  __pyx_L6_skip:;
+  goto __pyx_L4_argument_unpacking_done;
+  __pyx_L3_error:;
+  for (Py_ssize_t __pyx_temp=0; __pyx_temp < (Py_ssize_t)(sizeof(values)/sizeof(values[0])); ++__pyx_temp) {
+    Py_XDECREF(values[__pyx_temp]);
+  }
+  __PYX_XCLEAR_MEMVIEW(&__pyx_v_q, 1);
+  __Pyx_AddTraceback("exogen._native.Controller.reset", __pyx_clineno, __pyx_lineno, __pyx_filename);
+  __Pyx_RefNannyFinishContext();
+  return NULL;
+  __pyx_L4_argument_unpacking_done:;
+  __pyx_r = __pyx_pf_6exogen_7_native_10Controller_6reset(((struct __pyx_obj_6exogen_7_native_Controller *)__pyx_v_self), __pyx_v_q);
+
+  /* function exit code */
+  for (Py_ssize_t __pyx_temp=0; __pyx_temp < (Py_ssize_t)(sizeof(values)/sizeof(values[0])); ++__pyx_temp) {
+    Py_XDECREF(values[__pyx_temp]);
+  }
+  __PYX_XCLEAR_MEMVIEW(&__pyx_v_q, 1);
+  __Pyx_RefNannyFinishContext();
+  return __pyx_r;
+}
+
+static PyObject *__pyx_pf_6exogen_7_native_10Controller_6reset(struct __pyx_obj_6exogen_7_native_Controller *__pyx_v_self, __Pyx_memviewslice __pyx_v_q) {
+  PyObject *__pyx_r = NULL;
+  __Pyx_RefNannyDeclarations
+  Py_ssize_t __pyx_t_1;
+  __Pyx_RefNannySetupContext("reset", 0);
+
+  /* "src/exogen/native/controller.pxi":56
+ *     def reset(self, double[::1] q):
+ *         """Restart the observers from the measured angles q."""
+ *         self.reset_(self.c, self.p, &q[0])             # <<<<<<<<<<<<<<
+ * 
+ *     def set_observer(self, double[::1] s):
+*/
+  __pyx_t_1 = 0;
+  (void)(__pyx_v_self->reset_(__pyx_v_self->c, __pyx_v_self->p, (&(*((double *) ( /* dim=0 */ ((char *) (((double *) __pyx_v_q.data) + __pyx_t_1)) ))))));
+
+  /* "src/exogen/native/controller.pxi":54
+ *         return tau, self.status
+ * 
+ *     def reset(self, double[::1] q):             # <<<<<<<<<<<<<<
+ *         """Restart the observers from the measured angles q."""
+ *         self.reset_(self.c, self.p, &q[0])
+*/
+
+  /* function exit code */
+  __pyx_r = Py_None; __Pyx_INCREF(Py_None);
+  __Pyx_XGIVEREF(__pyx_r);
+  __Pyx_RefNannyFinishContext();
+  return __pyx_r;
+}
+
+/* "src/exogen/native/controller.pxi":58
+ *         self.reset_(self.c, self.p, &q[0])
+ * 
+ *     def set_observer(self, double[::1] s):             # <<<<<<<<<<<<<<
+ *         """Overwrite the observer state s (4 joints: qhat, what per joint, then z, then eta)."""
+ *         self.set_(self.c, &s[0])
+*/
+
+/* Python wrapper */
+static PyObject *__pyx_pw_6exogen_7_native_10Controller_9set_observer(PyObject *__pyx_v_self, 
+#if CYTHON_VECTORCALL
+PyObject *const *__pyx_args, Py_ssize_t __pyx_nargs, PyObject *__pyx_kwds
+#else
+PyObject *__pyx_args, PyObject *__pyx_kwds
+#endif
+); /*proto*/
+PyDoc_STRVAR(__pyx_doc_6exogen_7_native_10Controller_8set_observer, "Overwrite the observer state s (4 joints: qhat, what per joint, then z, then eta).");
+static PyMethodDef __pyx_mdef_6exogen_7_native_10Controller_9set_observer = {"set_observer", (PyCFunction)(void(*)(void))(__Pyx_PyCFunction_FastCallWithKeywords)__pyx_pw_6exogen_7_native_10Controller_9set_observer, __Pyx_METH_FASTCALL|METH_KEYWORDS, __pyx_doc_6exogen_7_native_10Controller_8set_observer};
+static PyObject *__pyx_pw_6exogen_7_native_10Controller_9set_observer(PyObject *__pyx_v_self, 
+#if CYTHON_VECTORCALL
+PyObject *const *__pyx_args, Py_ssize_t __pyx_nargs, PyObject *__pyx_kwds
+#else
+PyObject *__pyx_args, PyObject *__pyx_kwds
+#endif
+) {
+  __Pyx_memviewslice __pyx_v_s = { 0, 0, { 0 }, { 0 }, { 0 } };
+  #if !CYTHON_VECTORCALL
+  CYTHON_UNUSED Py_ssize_t __pyx_nargs;
+  #endif
+  CYTHON_UNUSED PyObject *const *__pyx_kwvalues;
+  PyObject* values[1] = {0};
+  int __pyx_lineno = 0;
+  const char *__pyx_filename = NULL;
+  int __pyx_clineno = 0;
+  PyObject *__pyx_r = 0;
+  __Pyx_RefNannyDeclarations
+  __Pyx_RefNannySetupContext("set_observer (wrapper)", 0);
+  #if !CYTHON_VECTORCALL
+  #if CYTHON_ASSUME_SAFE_SIZE
+  __pyx_nargs = PyTuple_GET_SIZE(__pyx_args);
+  #else
+  __pyx_nargs = PyTuple_Size(__pyx_args); if (unlikely(__pyx_nargs < 0)) return NULL;
+  #endif
+  #endif
+  __pyx_kwvalues = __Pyx_KwValues_FASTCALL(__pyx_args, __pyx_nargs);
+  {
+    PyObject ** const __pyx_pyargnames[] = {&__pyx_mstate_global->__pyx_n_u_s,0};
+    const Py_ssize_t __pyx_kwds_len = (__pyx_kwds) ? __Pyx_NumKwargs_FASTCALL(__pyx_kwds) : 0;
+    if (unlikely(__pyx_kwds_len < 0)) __PYX_ERR(3, 58, __pyx_L3_error)
+    if (__pyx_kwds_len > 0) {
+      switch (__pyx_nargs) {
+        case  1:
+        values[0] = __Pyx_ArgRef_FASTCALL(__pyx_args, 0);
+        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[0])) __PYX_ERR(3, 58, __pyx_L3_error)
+        CYTHON_FALLTHROUGH;
+        case  0: break;
+        default: goto __pyx_L5_argtuple_error;
+      }
+      const Py_ssize_t kwd_pos_args = __pyx_nargs;
+      if (__Pyx_ParseKeywords(__pyx_kwds, __pyx_kwvalues, __pyx_pyargnames, 0, values, kwd_pos_args, __pyx_kwds_len, "set_observer", 0) < (0)) __PYX_ERR(3, 58, __pyx_L3_error)
+      for (Py_ssize_t i = __pyx_nargs; i < 1; i++) {
+        if (unlikely(!values[i])) { __Pyx_RaiseArgtupleInvalid("set_observer", 1, 1, 1, i); __PYX_ERR(3, 58, __pyx_L3_error) }
+      }
+    } else if (unlikely(__pyx_nargs != 1)) {
+      goto __pyx_L5_argtuple_error;
+    } else {
+      values[0] = __Pyx_ArgRef_FASTCALL(__pyx_args, 0);
+      if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[0])) __PYX_ERR(3, 58, __pyx_L3_error)
+    }
+    __pyx_v_s = __Pyx_PyObject_to_MemoryviewSlice_dc_double(values[0], PyBUF_WRITABLE); if (unlikely(!__pyx_v_s.memview)) __PYX_ERR(3, 58, __pyx_L3_error)
+  }
+  goto __pyx_L6_skip;
+  __pyx_L5_argtuple_error:;
+  __Pyx_RaiseArgtupleInvalid("set_observer", 1, 1, 1, __pyx_nargs); __PYX_ERR(3, 58, __pyx_L3_error)
+  __pyx_L6_skip:;
+  goto __pyx_L4_argument_unpacking_done;
+  __pyx_L3_error:;
+  for (Py_ssize_t __pyx_temp=0; __pyx_temp < (Py_ssize_t)(sizeof(values)/sizeof(values[0])); ++__pyx_temp) {
+    Py_XDECREF(values[__pyx_temp]);
+  }
+  __PYX_XCLEAR_MEMVIEW(&__pyx_v_s, 1);
+  __Pyx_AddTraceback("exogen._native.Controller.set_observer", __pyx_clineno, __pyx_lineno, __pyx_filename);
+  __Pyx_RefNannyFinishContext();
+  return NULL;
+  __pyx_L4_argument_unpacking_done:;
+  __pyx_r = __pyx_pf_6exogen_7_native_10Controller_8set_observer(((struct __pyx_obj_6exogen_7_native_Controller *)__pyx_v_self), __pyx_v_s);
+
+  /* function exit code */
+  for (Py_ssize_t __pyx_temp=0; __pyx_temp < (Py_ssize_t)(sizeof(values)/sizeof(values[0])); ++__pyx_temp) {
+    Py_XDECREF(values[__pyx_temp]);
+  }
+  __PYX_XCLEAR_MEMVIEW(&__pyx_v_s, 1);
+  __Pyx_RefNannyFinishContext();
+  return __pyx_r;
+}
+
+static PyObject *__pyx_pf_6exogen_7_native_10Controller_8set_observer(struct __pyx_obj_6exogen_7_native_Controller *__pyx_v_self, __Pyx_memviewslice __pyx_v_s) {
+  PyObject *__pyx_r = NULL;
+  __Pyx_RefNannyDeclarations
+  Py_ssize_t __pyx_t_1;
+  __Pyx_RefNannySetupContext("set_observer", 0);
+
+  /* "src/exogen/native/controller.pxi":60
+ *     def set_observer(self, double[::1] s):
+ *         """Overwrite the observer state s (4 joints: qhat, what per joint, then z, then eta)."""
+ *         self.set_(self.c, &s[0])             # <<<<<<<<<<<<<<
+ * 
+ *     def log(self):
+*/
+  __pyx_t_1 = 0;
+  (void)(__pyx_v_self->set_(__pyx_v_self->c, (&(*((double *) ( /* dim=0 */ ((char *) (((double *) __pyx_v_s.data) + __pyx_t_1)) ))))));
+
+  /* "src/exogen/native/controller.pxi":58
+ *         self.reset_(self.c, self.p, &q[0])
+ * 
+ *     def set_observer(self, double[::1] s):             # <<<<<<<<<<<<<<
+ *         """Overwrite the observer state s (4 joints: qhat, what per joint, then z, then eta)."""
+ *         self.set_(self.c, &s[0])
+*/
+
+  /* function exit code */
+  __pyx_r = Py_None; __Pyx_INCREF(Py_None);
+  __Pyx_XGIVEREF(__pyx_r);
+  __Pyx_RefNannyFinishContext();
+  return __pyx_r;
+}
+
+/* "src/exogen/native/controller.pxi":62
+ *         self.set_(self.c, &s[0])
+ * 
+ *     def log(self):             # <<<<<<<<<<<<<<
+ *         """[observer state (4 joints), tauhat, tauhat_d, the torque held], as the sampled runs log it."""
+ *         out = np.empty(self.n_log)
+*/
+
+/* Python wrapper */
+static PyObject *__pyx_pw_6exogen_7_native_10Controller_11log(PyObject *__pyx_v_self, 
+#if CYTHON_VECTORCALL
+PyObject *const *__pyx_args, Py_ssize_t __pyx_nargs, PyObject *__pyx_kwds
+#else
+PyObject *__pyx_args, PyObject *__pyx_kwds
+#endif
+); /*proto*/
+PyDoc_STRVAR(__pyx_doc_6exogen_7_native_10Controller_10log, "[observer state (4 joints), tauhat, tauhat_d, the torque held], as the sampled runs log it.");
+static PyMethodDef __pyx_mdef_6exogen_7_native_10Controller_11log = {"log", (PyCFunction)(void(*)(void))(__Pyx_PyCFunction_FastCallWithKeywords)__pyx_pw_6exogen_7_native_10Controller_11log, __Pyx_METH_FASTCALL|METH_KEYWORDS, __pyx_doc_6exogen_7_native_10Controller_10log};
+static PyObject *__pyx_pw_6exogen_7_native_10Controller_11log(PyObject *__pyx_v_self, 
+#if CYTHON_VECTORCALL
+PyObject *const *__pyx_args, Py_ssize_t __pyx_nargs, PyObject *__pyx_kwds
+#else
+PyObject *__pyx_args, PyObject *__pyx_kwds
+#endif
+) {
+  #if !CYTHON_VECTORCALL
+  CYTHON_UNUSED Py_ssize_t __pyx_nargs;
+  #endif
+  CYTHON_UNUSED PyObject *const *__pyx_kwvalues;
+  PyObject *__pyx_r = 0;
+  __Pyx_RefNannyDeclarations
+  __Pyx_RefNannySetupContext("log (wrapper)", 0);
+  #if !CYTHON_VECTORCALL
+  #if CYTHON_ASSUME_SAFE_SIZE
+  __pyx_nargs = PyTuple_GET_SIZE(__pyx_args);
+  #else
+  __pyx_nargs = PyTuple_Size(__pyx_args); if (unlikely(__pyx_nargs < 0)) return NULL;
+  #endif
+  #endif
+  __pyx_kwvalues = __Pyx_KwValues_FASTCALL(__pyx_args, __pyx_nargs);
+  if (unlikely(__pyx_nargs > 0)) { __Pyx_RaiseArgtupleInvalid("log", 1, 0, 0, __pyx_nargs); return NULL; }
+  const Py_ssize_t __pyx_kwds_len = unlikely(__pyx_kwds) ? __Pyx_NumKwargs_FASTCALL(__pyx_kwds) : 0;
+  if (unlikely(__pyx_kwds_len < 0)) return NULL;
+  if (unlikely(__pyx_kwds_len > 0)) {__Pyx_RejectKeywords("log", __pyx_kwds); return NULL;}
+  __pyx_r = __pyx_pf_6exogen_7_native_10Controller_10log(((struct __pyx_obj_6exogen_7_native_Controller *)__pyx_v_self));
+
+  /* function exit code */
+  __Pyx_RefNannyFinishContext();
+  return __pyx_r;
+}
+
+static PyObject *__pyx_pf_6exogen_7_native_10Controller_10log(struct __pyx_obj_6exogen_7_native_Controller *__pyx_v_self) {
+  PyObject *__pyx_v_out = NULL;
+  __Pyx_memviewslice __pyx_v_ov = { 0, 0, { 0 }, { 0 }, { 0 } };
+  PyObject *__pyx_r = NULL;
+  __Pyx_RefNannyDeclarations
+  PyObject *__pyx_t_1 = NULL;
+  PyObject *__pyx_t_2 = NULL;
+  PyObject *__pyx_t_3 = NULL;
+  PyObject *__pyx_t_4 = NULL;
+  size_t __pyx_t_5;
+  __Pyx_memviewslice __pyx_t_6 = { 0, 0, { 0 }, { 0 }, { 0 } };
+  Py_ssize_t __pyx_t_7;
+  int __pyx_lineno = 0;
+  const char *__pyx_filename = NULL;
+  int __pyx_clineno = 0;
+  __Pyx_RefNannySetupContext("log", 0);
+
+  /* "src/exogen/native/controller.pxi":64
+ *     def log(self):
+ *         """[observer state (4 joints), tauhat, tauhat_d, the torque held], as the sampled runs log it."""
+ *         out = np.empty(self.n_log)             # <<<<<<<<<<<<<<
+ *         cdef double[::1] ov = out
+ *         self.log_(self.c, &ov[0])
+*/
+  __pyx_t_2 = NULL;
+  __Pyx_GetModuleGlobalName(__pyx_t_3, __pyx_mstate_global->__pyx_n_u_np); if (unlikely(!__pyx_t_3)) __PYX_ERR(3, 64, __pyx_L1_error)
+  __Pyx_GOTREF(__pyx_t_3);
+  __pyx_t_4 = __Pyx_PyObject_GetAttrStr(__pyx_t_3, __pyx_mstate_global->__pyx_n_u_empty); if (unlikely(!__pyx_t_4)) __PYX_ERR(3, 64, __pyx_L1_error)
+  __Pyx_GOTREF(__pyx_t_4);
+  __Pyx_DECREF(__pyx_t_3); __pyx_t_3 = 0;
+  __pyx_t_3 = __Pyx_PyLong_From_int(__pyx_v_self->n_log); if (unlikely(!__pyx_t_3)) __PYX_ERR(3, 64, __pyx_L1_error)
+  __Pyx_GOTREF(__pyx_t_3);
+  __pyx_t_5 = 1;
+  #if CYTHON_UNPACK_METHODS
+  if (unlikely(PyMethod_Check(__pyx_t_4))) {
+    __pyx_t_2 = PyMethod_GET_SELF(__pyx_t_4);
+    assert(__pyx_t_2);
+    PyObject* __pyx__function = PyMethod_GET_FUNCTION(__pyx_t_4);
+    __Pyx_INCREF(__pyx_t_2);
+    __Pyx_INCREF(__pyx__function);
+    __Pyx_DECREF_SET(__pyx_t_4, __pyx__function);
+    __pyx_t_5 = 0;
+  }
+  #endif
+  {
+    PyObject *__pyx_callargs[2] = {__pyx_t_2, __pyx_t_3};
+    __pyx_t_1 = __Pyx_PyObject_FastCall((PyObject*)__pyx_t_4, __pyx_callargs+__pyx_t_5, (2-__pyx_t_5) | (__pyx_t_5*__Pyx_PY_VECTORCALL_ARGUMENTS_OFFSET));
+    __Pyx_XDECREF(__pyx_t_2); __pyx_t_2 = 0;
+    __Pyx_DECREF(__pyx_t_3); __pyx_t_3 = 0;
+    __Pyx_DECREF(__pyx_t_4); __pyx_t_4 = 0;
+    if (unlikely(!__pyx_t_1)) __PYX_ERR(3, 64, __pyx_L1_error)
+    __Pyx_GOTREF(__pyx_t_1);
+  }
+  __pyx_v_out = __pyx_t_1;
+  __pyx_t_1 = 0;
+
+  /* "src/exogen/native/controller.pxi":65
+ *         """[observer state (4 joints), tauhat, tauhat_d, the torque held], as the sampled runs log it."""
+ *         out = np.empty(self.n_log)
+ *         cdef double[::1] ov = out             # <<<<<<<<<<<<<<
+ *         self.log_(self.c, &ov[0])
+ *         return out
+*/
+  __pyx_t_6 = __Pyx_PyObject_to_MemoryviewSlice_dc_double(__pyx_v_out, PyBUF_WRITABLE); if (unlikely(!__pyx_t_6.memview)) __PYX_ERR(3, 65, __pyx_L1_error)
+  __pyx_v_ov = __pyx_t_6;
+  __pyx_t_6.memview = NULL;
+  __pyx_t_6.data = NULL;
+
+  /* "src/exogen/native/controller.pxi":66
+ *         out = np.empty(self.n_log)
+ *         cdef double[::1] ov = out
+ *         self.log_(self.c, &ov[0])             # <<<<<<<<<<<<<<
+ *         return out
+ * 
+*/
+  __pyx_t_7 = 0;
+  (void)(__pyx_v_self->log_(__pyx_v_self->c, (&(*((double *) ( /* dim=0 */ ((char *) (((double *) __pyx_v_ov.data) + __pyx_t_7)) ))))));
+
+  /* "src/exogen/native/controller.pxi":67
+ *         cdef double[::1] ov = out
+ *         self.log_(self.c, &ov[0])
+ *         return out             # <<<<<<<<<<<<<<
+ * 
+ *     def sampler(self, long n_sub, double[:, ::1] noise, double quantum, double[::1] amp, double[::1] freq,
+*/
+  {
+    PyObject *__pyx_temp;
+    {
+      __pyx_temp = __pyx_r;
+      __Pyx_INCREF(__pyx_v_out);
+      __pyx_r = __pyx_v_out;
+    }
+    __Pyx_XDECREF(__pyx_temp);
+  }
+  goto __pyx_L0;
+
+  /* "src/exogen/native/controller.pxi":62
+ *         self.set_(self.c, &s[0])
+ * 
+ *     def log(self):             # <<<<<<<<<<<<<<
+ *         """[observer state (4 joints), tauhat, tauhat_d, the torque held], as the sampled runs log it."""
+ *         out = np.empty(self.n_log)
+*/
+
+  /* function exit code */
+  __pyx_L1_error:;
+  __Pyx_XDECREF(__pyx_t_1);
+  __Pyx_XDECREF(__pyx_t_2);
+  __Pyx_XDECREF(__pyx_t_3);
+  __Pyx_XDECREF(__pyx_t_4);
+  __PYX_XCLEAR_MEMVIEW(&__pyx_t_6, 1);
+  __Pyx_AddTraceback("exogen._native.Controller.log", __pyx_clineno, __pyx_lineno, __pyx_filename);
+  __pyx_r = NULL;
+  __pyx_L0:;
+  __Pyx_XDECREF(__pyx_v_out);
+  __PYX_XCLEAR_MEMVIEW(&__pyx_v_ov, 1);
+  __Pyx_XGIVEREF(__pyx_r);
+  __Pyx_RefNannyFinishContext();
+  return __pyx_r;
+}
+
+/* "src/exogen/native/controller.pxi":69
+ *         return out
+ * 
+ *     def sampler(self, long n_sub, double[:, ::1] noise, double quantum, double[::1] amp, double[::1] freq,             # <<<<<<<<<<<<<<
+ *                 double[::1] offset):
+ *         """The run loop's sampled-data hook (Sampler) around this controller, for one run."""
+*/
+
+/* Python wrapper */
+static PyObject *__pyx_pw_6exogen_7_native_10Controller_13sampler(PyObject *__pyx_v_self, 
+#if CYTHON_VECTORCALL
+PyObject *const *__pyx_args, Py_ssize_t __pyx_nargs, PyObject *__pyx_kwds
+#else
+PyObject *__pyx_args, PyObject *__pyx_kwds
+#endif
+); /*proto*/
+PyDoc_STRVAR(__pyx_doc_6exogen_7_native_10Controller_12sampler, "The run loop\047s sampled-data hook (Sampler) around this controller, for one run.");
+static PyMethodDef __pyx_mdef_6exogen_7_native_10Controller_13sampler = {"sampler", (PyCFunction)(void(*)(void))(__Pyx_PyCFunction_FastCallWithKeywords)__pyx_pw_6exogen_7_native_10Controller_13sampler, __Pyx_METH_FASTCALL|METH_KEYWORDS, __pyx_doc_6exogen_7_native_10Controller_12sampler};
+static PyObject *__pyx_pw_6exogen_7_native_10Controller_13sampler(PyObject *__pyx_v_self, 
+#if CYTHON_VECTORCALL
+PyObject *const *__pyx_args, Py_ssize_t __pyx_nargs, PyObject *__pyx_kwds
+#else
+PyObject *__pyx_args, PyObject *__pyx_kwds
+#endif
+) {
+  long __pyx_v_n_sub;
+  __Pyx_memviewslice __pyx_v_noise = { 0, 0, { 0 }, { 0 }, { 0 } };
+  double __pyx_v_quantum;
+  __Pyx_memviewslice __pyx_v_amp = { 0, 0, { 0 }, { 0 }, { 0 } };
+  __Pyx_memviewslice __pyx_v_freq = { 0, 0, { 0 }, { 0 }, { 0 } };
+  __Pyx_memviewslice __pyx_v_offset = { 0, 0, { 0 }, { 0 }, { 0 } };
+  #if !CYTHON_VECTORCALL
+  CYTHON_UNUSED Py_ssize_t __pyx_nargs;
+  #endif
+  CYTHON_UNUSED PyObject *const *__pyx_kwvalues;
+  PyObject* values[6] = {0,0,0,0,0,0};
+  int __pyx_lineno = 0;
+  const char *__pyx_filename = NULL;
+  int __pyx_clineno = 0;
+  PyObject *__pyx_r = 0;
+  __Pyx_RefNannyDeclarations
+  __Pyx_RefNannySetupContext("sampler (wrapper)", 0);
+  #if !CYTHON_VECTORCALL
+  #if CYTHON_ASSUME_SAFE_SIZE
+  __pyx_nargs = PyTuple_GET_SIZE(__pyx_args);
+  #else
+  __pyx_nargs = PyTuple_Size(__pyx_args); if (unlikely(__pyx_nargs < 0)) return NULL;
+  #endif
+  #endif
+  __pyx_kwvalues = __Pyx_KwValues_FASTCALL(__pyx_args, __pyx_nargs);
+  {
+    PyObject ** const __pyx_pyargnames[] = {&__pyx_mstate_global->__pyx_n_u_n_sub,&__pyx_mstate_global->__pyx_n_u_noise,&__pyx_mstate_global->__pyx_n_u_quantum,&__pyx_mstate_global->__pyx_n_u_amp,&__pyx_mstate_global->__pyx_n_u_freq,&__pyx_mstate_global->__pyx_n_u_offset,0};
+    const Py_ssize_t __pyx_kwds_len = (__pyx_kwds) ? __Pyx_NumKwargs_FASTCALL(__pyx_kwds) : 0;
+    if (unlikely(__pyx_kwds_len < 0)) __PYX_ERR(3, 69, __pyx_L3_error)
+    if (__pyx_kwds_len > 0) {
+      switch (__pyx_nargs) {
+        case  6:
+        values[5] = __Pyx_ArgRef_FASTCALL(__pyx_args, 5);
+        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[5])) __PYX_ERR(3, 69, __pyx_L3_error)
+        CYTHON_FALLTHROUGH;
+        case  5:
+        values[4] = __Pyx_ArgRef_FASTCALL(__pyx_args, 4);
+        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[4])) __PYX_ERR(3, 69, __pyx_L3_error)
+        CYTHON_FALLTHROUGH;
+        case  4:
+        values[3] = __Pyx_ArgRef_FASTCALL(__pyx_args, 3);
+        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[3])) __PYX_ERR(3, 69, __pyx_L3_error)
+        CYTHON_FALLTHROUGH;
+        case  3:
+        values[2] = __Pyx_ArgRef_FASTCALL(__pyx_args, 2);
+        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[2])) __PYX_ERR(3, 69, __pyx_L3_error)
+        CYTHON_FALLTHROUGH;
+        case  2:
+        values[1] = __Pyx_ArgRef_FASTCALL(__pyx_args, 1);
+        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[1])) __PYX_ERR(3, 69, __pyx_L3_error)
+        CYTHON_FALLTHROUGH;
+        case  1:
+        values[0] = __Pyx_ArgRef_FASTCALL(__pyx_args, 0);
+        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[0])) __PYX_ERR(3, 69, __pyx_L3_error)
+        CYTHON_FALLTHROUGH;
+        case  0: break;
+        default: goto __pyx_L5_argtuple_error;
+      }
+      const Py_ssize_t kwd_pos_args = __pyx_nargs;
+      if (__Pyx_ParseKeywords(__pyx_kwds, __pyx_kwvalues, __pyx_pyargnames, 0, values, kwd_pos_args, __pyx_kwds_len, "sampler", 0) < (0)) __PYX_ERR(3, 69, __pyx_L3_error)
+      for (Py_ssize_t i = __pyx_nargs; i < 6; i++) {
+        if (unlikely(!values[i])) { __Pyx_RaiseArgtupleInvalid("sampler", 1, 6, 6, i); __PYX_ERR(3, 69, __pyx_L3_error) }
+      }
+    } else if (unlikely(__pyx_nargs != 6)) {
+      goto __pyx_L5_argtuple_error;
+    } else {
+      values[0] = __Pyx_ArgRef_FASTCALL(__pyx_args, 0);
+      if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[0])) __PYX_ERR(3, 69, __pyx_L3_error)
+      values[1] = __Pyx_ArgRef_FASTCALL(__pyx_args, 1);
+      if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[1])) __PYX_ERR(3, 69, __pyx_L3_error)
+      values[2] = __Pyx_ArgRef_FASTCALL(__pyx_args, 2);
+      if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[2])) __PYX_ERR(3, 69, __pyx_L3_error)
+      values[3] = __Pyx_ArgRef_FASTCALL(__pyx_args, 3);
+      if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[3])) __PYX_ERR(3, 69, __pyx_L3_error)
+      values[4] = __Pyx_ArgRef_FASTCALL(__pyx_args, 4);
+      if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[4])) __PYX_ERR(3, 69, __pyx_L3_error)
+      values[5] = __Pyx_ArgRef_FASTCALL(__pyx_args, 5);
+      if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[5])) __PYX_ERR(3, 69, __pyx_L3_error)
+    }
+    __pyx_v_n_sub = __Pyx_PyLong_As_long(values[0]); if (unlikely((__pyx_v_n_sub == (long)-1) && PyErr_Occurred())) __PYX_ERR(3, 69, __pyx_L3_error)
+    __pyx_v_noise = __Pyx_PyObject_to_MemoryviewSlice_d_dc_double(values[1], PyBUF_WRITABLE); if (unlikely(!__pyx_v_noise.memview)) __PYX_ERR(3, 69, __pyx_L3_error)
+    __pyx_v_quantum = __Pyx_PyFloat_AsDouble(values[2]); if (unlikely((__pyx_v_quantum == (double)-1) && PyErr_Occurred())) __PYX_ERR(3, 69, __pyx_L3_error)
+    __pyx_v_amp = __Pyx_PyObject_to_MemoryviewSlice_dc_double(values[3], PyBUF_WRITABLE); if (unlikely(!__pyx_v_amp.memview)) __PYX_ERR(3, 69, __pyx_L3_error)
+    __pyx_v_freq = __Pyx_PyObject_to_MemoryviewSlice_dc_double(values[4], PyBUF_WRITABLE); if (unlikely(!__pyx_v_freq.memview)) __PYX_ERR(3, 69, __pyx_L3_error)
+    __pyx_v_offset = __Pyx_PyObject_to_MemoryviewSlice_dc_double(values[5], PyBUF_WRITABLE); if (unlikely(!__pyx_v_offset.memview)) __PYX_ERR(3, 70, __pyx_L3_error)
+  }
+  goto __pyx_L6_skip;
+  __pyx_L5_argtuple_error:;
+  __Pyx_RaiseArgtupleInvalid("sampler", 1, 6, 6, __pyx_nargs); __PYX_ERR(3, 69, __pyx_L3_error)
+  __pyx_L6_skip:;
+  goto __pyx_L4_argument_unpacking_done;
+  __pyx_L3_error:;
+  for (Py_ssize_t __pyx_temp=0; __pyx_temp < (Py_ssize_t)(sizeof(values)/sizeof(values[0])); ++__pyx_temp) {
+    Py_XDECREF(values[__pyx_temp]);
+  }
+  __PYX_XCLEAR_MEMVIEW(&__pyx_v_noise, 1);
+  __PYX_XCLEAR_MEMVIEW(&__pyx_v_amp, 1);
+  __PYX_XCLEAR_MEMVIEW(&__pyx_v_freq, 1);
+  __PYX_XCLEAR_MEMVIEW(&__pyx_v_offset, 1);
+  __Pyx_AddTraceback("exogen._native.Controller.sampler", __pyx_clineno, __pyx_lineno, __pyx_filename);
+  __Pyx_RefNannyFinishContext();
+  return NULL;
+  __pyx_L4_argument_unpacking_done:;
+  __pyx_r = __pyx_pf_6exogen_7_native_10Controller_12sampler(((struct __pyx_obj_6exogen_7_native_Controller *)__pyx_v_self), __pyx_v_n_sub, __pyx_v_noise, __pyx_v_quantum, __pyx_v_amp, __pyx_v_freq, __pyx_v_offset);
+
+  /* function exit code */
+  for (Py_ssize_t __pyx_temp=0; __pyx_temp < (Py_ssize_t)(sizeof(values)/sizeof(values[0])); ++__pyx_temp) {
+    Py_XDECREF(values[__pyx_temp]);
+  }
+
+  __PYX_XCLEAR_MEMVIEW(&__pyx_v_noise, 1);
+
+  __PYX_XCLEAR_MEMVIEW(&__pyx_v_amp, 1);
+  __PYX_XCLEAR_MEMVIEW(&__pyx_v_freq, 1);
+  __PYX_XCLEAR_MEMVIEW(&__pyx_v_offset, 1);
+  __Pyx_RefNannyFinishContext();
+  return __pyx_r;
+}
+
+static PyObject *__pyx_pf_6exogen_7_native_10Controller_12sampler(struct __pyx_obj_6exogen_7_native_Controller *__pyx_v_self, long __pyx_v_n_sub, __Pyx_memviewslice __pyx_v_noise, double __pyx_v_quantum, __Pyx_memviewslice __pyx_v_amp, __Pyx_memviewslice __pyx_v_freq, __Pyx_memviewslice __pyx_v_offset) {
+  int __pyx_v_J;
+  struct __pyx_obj_6exogen_7_native__Sampled *__pyx_v_out = 0;
+  PyObject *__pyx_r = NULL;
+  __Pyx_RefNannyDeclarations
+  int __pyx_t_1;
+  int __pyx_t_2;
+  int __pyx_t_3;
+  PyObject *__pyx_t_4 = NULL;
+  PyObject *__pyx_t_5 = NULL;
+  size_t __pyx_t_6;
+  PyObject *__pyx_t_7 = NULL;
+  PyObject *__pyx_t_8 = NULL;
+  PyObject *__pyx_t_9 = NULL;
+  PyObject *__pyx_t_10 = NULL;
+  PyObject *__pyx_t_11 = NULL;
+  Py_ssize_t __pyx_t_12;
+  long __pyx_t_13;
+  long __pyx_t_14;
+  void *__pyx_t_15;
+  void *__pyx_t_16;
+  __pyx_t_6exogen_7_native_ctrl_step_fn __pyx_t_17;
+  __pyx_t_6exogen_7_native_ctrl_log_fn __pyx_t_18;
+  Py_ssize_t __pyx_t_19;
+  Py_ssize_t __pyx_t_20;
+  double *__pyx_t_21;
+  double __pyx_t_22;
+  double *__pyx_t_23;
+  double *__pyx_t_24;
+  int __pyx_lineno = 0;
+  const char *__pyx_filename = NULL;
+  int __pyx_clineno = 0;
+  __Pyx_RefNannySetupContext("sampler", 0);
+
+  /* "src/exogen/native/controller.pxi":72
+ *                 double[::1] offset):
+ *         """The run loop's sampled-data hook (Sampler) around this controller, for one run."""
+ *         cdef int J = self.joints             # <<<<<<<<<<<<<<
+ *         if n_sub < 1 or noise.shape[1] != J or amp.shape[0] != J or freq.shape[0] != J or offset.shape[0] != J:
+ *             raise ValueError("sampler: n_sub >= 1 and noise, reference per joint")
+*/
+  __pyx_t_1 = __pyx_v_self->joints;
+
+  __pyx_v_J = __pyx_t_1;
+
+  /* "src/exogen/native/controller.pxi":73
+ *         """The run loop's sampled-data hook (Sampler) around this controller, for one run."""
+ *         cdef int J = self.joints
+ *         if n_sub < 1 or noise.shape[1] != J or amp.shape[0] != J or freq.shape[0] != J or offset.shape[0] != J:             # <<<<<<<<<<<<<<
+ *             raise ValueError("sampler: n_sub >= 1 and noise, reference per joint")
+ *         cdef _Sampled out = _Sampled()
+*/
+  __pyx_t_3 = (__pyx_v_n_sub < 1);
+
+  if (!__pyx_t_3) {
+
+  } else {
+
+    __pyx_t_2 = __pyx_t_3;
+
+    goto __pyx_L4_bool_binop_done;
+  }
+  __pyx_t_3 = ((__pyx_v_noise.shape[1]) != __pyx_v_J);
+
+  if (!__pyx_t_3) {
+
+  } else {
+
+    __pyx_t_2 = __pyx_t_3;
+
+    goto __pyx_L4_bool_binop_done;
+  }
+  __pyx_t_3 = ((__pyx_v_amp.shape[0]) != __pyx_v_J);
+
+  if (!__pyx_t_3) {
+
+  } else {
+
+    __pyx_t_2 = __pyx_t_3;
+
+    goto __pyx_L4_bool_binop_done;
+  }
+  __pyx_t_3 = ((__pyx_v_freq.shape[0]) != __pyx_v_J);
+
+  if (!__pyx_t_3) {
+
+  } else {
+
+    __pyx_t_2 = __pyx_t_3;
+
+    goto __pyx_L4_bool_binop_done;
+  }
+  __pyx_t_3 = ((__pyx_v_offset.shape[0]) != __pyx_v_J);
+
+
+  __pyx_t_2 = __pyx_t_3;
+
+  __pyx_L4_bool_binop_done:;
+  if (unlikely(__pyx_t_2)) {
+
+
+    /* "src/exogen/native/controller.pxi":74
+ *         cdef int J = self.joints
+ *         if n_sub < 1 or noise.shape[1] != J or amp.shape[0] != J or freq.shape[0] != J or offset.shape[0] != J:
+ *             raise ValueError("sampler: n_sub >= 1 and noise, reference per joint")             # <<<<<<<<<<<<<<
+ *         cdef _Sampled out = _Sampled()
+ *         out.keep = (self, np.asarray(noise), np.asarray(amp), np.asarray(freq), np.asarray(offset))
+*/
+    __pyx_t_5 = NULL;
+    __pyx_t_6 = 1;
+    {
+      PyObject *__pyx_callargs[2] = {__pyx_t_5, __pyx_mstate_global->__pyx_kp_u_sampler_n_sub_1_and_noise_refere};
+      __pyx_t_4 = __Pyx_PyObject_FastCall((PyObject*)(((PyTypeObject*)PyExc_ValueError)), __pyx_callargs+__pyx_t_6, (2-__pyx_t_6) | (__pyx_t_6*__Pyx_PY_VECTORCALL_ARGUMENTS_OFFSET));
+      __Pyx_XDECREF(__pyx_t_5); __pyx_t_5 = 0;
+      if (unlikely(!__pyx_t_4)) __PYX_ERR(3, 74, __pyx_L1_error)
+      __Pyx_GOTREF(__pyx_t_4);
+    }
+    __Pyx_Raise(__pyx_t_4, 0, 0, 0);
+    __Pyx_DECREF(__pyx_t_4); __pyx_t_4 = 0;
+    __PYX_ERR(3, 74, __pyx_L1_error)
+
+    /* "src/exogen/native/controller.pxi":73
+ *         """The run loop's sampled-data hook (Sampler) around this controller, for one run."""
+ *         cdef int J = self.joints
+ *         if n_sub < 1 or noise.shape[1] != J or amp.shape[0] != J or freq.shape[0] != J or offset.shape[0] != J:             # <<<<<<<<<<<<<<
+ *             raise ValueError("sampler: n_sub >= 1 and noise, reference per joint")
+ *         cdef _Sampled out = _Sampled()
+*/
+  }
+
+  /* "src/exogen/native/controller.pxi":75
+ *         if n_sub < 1 or noise.shape[1] != J or amp.shape[0] != J or freq.shape[0] != J or offset.shape[0] != J:
+ *             raise ValueError("sampler: n_sub >= 1 and noise, reference per joint")
+ *         cdef _Sampled out = _Sampled()             # <<<<<<<<<<<<<<
+ *         out.keep = (self, np.asarray(noise), np.asarray(amp), np.asarray(freq), np.asarray(offset))
+ *         out.n_log, out.samples = self.n_log, noise.shape[0]
+*/
+  __pyx_t_5 = NULL;
+  __pyx_t_6 = 1;
+  {
+    PyObject *__pyx_callargs[2] = {__pyx_t_5, NULL};
+    __pyx_t_4 = __Pyx_PyObject_FastCall((PyObject*)__pyx_mstate_global->__pyx_ptype_6exogen_7_native__Sampled, __pyx_callargs+__pyx_t_6, (1-__pyx_t_6) | (__pyx_t_6*__Pyx_PY_VECTORCALL_ARGUMENTS_OFFSET));
+    __Pyx_XDECREF(__pyx_t_5); __pyx_t_5 = 0;
+    if (unlikely(!__pyx_t_4)) __PYX_ERR(3, 75, __pyx_L1_error)
+    __Pyx_GOTREF((PyObject *)__pyx_t_4);
+  }
+  __pyx_v_out = ((struct __pyx_obj_6exogen_7_native__Sampled *)__pyx_t_4);
+  __pyx_t_4 = 0;
+
+  /* "src/exogen/native/controller.pxi":76
+ *             raise ValueError("sampler: n_sub >= 1 and noise, reference per joint")
+ *         cdef _Sampled out = _Sampled()
+ *         out.keep = (self, np.asarray(noise), np.asarray(amp), np.asarray(freq), np.asarray(offset))             # <<<<<<<<<<<<<<
+ *         out.n_log, out.samples = self.n_log, noise.shape[0]
+ *         out.s.n_sub, out.s.joints, out.s.u_index = n_sub, J, 2 * J
+*/
+  __pyx_t_5 = NULL;
+  __Pyx_GetModuleGlobalName(__pyx_t_7, __pyx_mstate_global->__pyx_n_u_np); if (unlikely(!__pyx_t_7)) __PYX_ERR(3, 76, __pyx_L1_error)
+  __Pyx_GOTREF(__pyx_t_7);
+  __pyx_t_8 = __Pyx_PyObject_GetAttrStr(__pyx_t_7, __pyx_mstate_global->__pyx_n_u_asarray); if (unlikely(!__pyx_t_8)) __PYX_ERR(3, 76, __pyx_L1_error)
+  __Pyx_GOTREF(__pyx_t_8);
+  __Pyx_DECREF(__pyx_t_7); __pyx_t_7 = 0;
+  __pyx_t_7 = __pyx_memoryview_fromslice(__pyx_v_noise, 2, (PyObject *(*)(char *)) __pyx_memview_get_double, (int (*)(char *, PyObject *)) __pyx_memview_set_double, 0);; if (unlikely(!__pyx_t_7)) __PYX_ERR(3, 76, __pyx_L1_error)
+  __Pyx_GOTREF(__pyx_t_7);
+  __pyx_t_6 = 1;
+  #if CYTHON_UNPACK_METHODS
+  if (unlikely(PyMethod_Check(__pyx_t_8))) {
+    __pyx_t_5 = PyMethod_GET_SELF(__pyx_t_8);
+    assert(__pyx_t_5);
+    PyObject* __pyx__function = PyMethod_GET_FUNCTION(__pyx_t_8);
+    __Pyx_INCREF(__pyx_t_5);
+    __Pyx_INCREF(__pyx__function);
+    __Pyx_DECREF_SET(__pyx_t_8, __pyx__function);
+    __pyx_t_6 = 0;
+  }
+  #endif
+  {
+    PyObject *__pyx_callargs[2] = {__pyx_t_5, __pyx_t_7};
+    __pyx_t_4 = __Pyx_PyObject_FastCall((PyObject*)__pyx_t_8, __pyx_callargs+__pyx_t_6, (2-__pyx_t_6) | (__pyx_t_6*__Pyx_PY_VECTORCALL_ARGUMENTS_OFFSET));
+    __Pyx_XDECREF(__pyx_t_5); __pyx_t_5 = 0;
+    __Pyx_DECREF(__pyx_t_7); __pyx_t_7 = 0;
+    __Pyx_DECREF(__pyx_t_8); __pyx_t_8 = 0;
+    if (unlikely(!__pyx_t_4)) __PYX_ERR(3, 76, __pyx_L1_error)
+    __Pyx_GOTREF(__pyx_t_4);
+  }
+  __pyx_t_7 = NULL;
+  __Pyx_GetModuleGlobalName(__pyx_t_5, __pyx_mstate_global->__pyx_n_u_np); if (unlikely(!__pyx_t_5)) __PYX_ERR(3, 76, __pyx_L1_error)
+  __Pyx_GOTREF(__pyx_t_5);
+  __pyx_t_9 = __Pyx_PyObject_GetAttrStr(__pyx_t_5, __pyx_mstate_global->__pyx_n_u_asarray); if (unlikely(!__pyx_t_9)) __PYX_ERR(3, 76, __pyx_L1_error)
+  __Pyx_GOTREF(__pyx_t_9);
+  __Pyx_DECREF(__pyx_t_5); __pyx_t_5 = 0;
+  __pyx_t_5 = __pyx_memoryview_fromslice(__pyx_v_amp, 1, (PyObject *(*)(char *)) __pyx_memview_get_double, (int (*)(char *, PyObject *)) __pyx_memview_set_double, 0);; if (unlikely(!__pyx_t_5)) __PYX_ERR(3, 76, __pyx_L1_error)
+  __Pyx_GOTREF(__pyx_t_5);
+  __pyx_t_6 = 1;
+  #if CYTHON_UNPACK_METHODS
+  if (unlikely(PyMethod_Check(__pyx_t_9))) {
+    __pyx_t_7 = PyMethod_GET_SELF(__pyx_t_9);
+    assert(__pyx_t_7);
+    PyObject* __pyx__function = PyMethod_GET_FUNCTION(__pyx_t_9);
+    __Pyx_INCREF(__pyx_t_7);
+    __Pyx_INCREF(__pyx__function);
+    __Pyx_DECREF_SET(__pyx_t_9, __pyx__function);
+    __pyx_t_6 = 0;
+  }
+  #endif
+  {
+    PyObject *__pyx_callargs[2] = {__pyx_t_7, __pyx_t_5};
+    __pyx_t_8 = __Pyx_PyObject_FastCall((PyObject*)__pyx_t_9, __pyx_callargs+__pyx_t_6, (2-__pyx_t_6) | (__pyx_t_6*__Pyx_PY_VECTORCALL_ARGUMENTS_OFFSET));
+    __Pyx_XDECREF(__pyx_t_7); __pyx_t_7 = 0;
+    __Pyx_DECREF(__pyx_t_5); __pyx_t_5 = 0;
+    __Pyx_DECREF(__pyx_t_9); __pyx_t_9 = 0;
+    if (unlikely(!__pyx_t_8)) __PYX_ERR(3, 76, __pyx_L1_error)
+    __Pyx_GOTREF(__pyx_t_8);
+  }
+  __pyx_t_5 = NULL;
+  __Pyx_GetModuleGlobalName(__pyx_t_7, __pyx_mstate_global->__pyx_n_u_np); if (unlikely(!__pyx_t_7)) __PYX_ERR(3, 76, __pyx_L1_error)
+  __Pyx_GOTREF(__pyx_t_7);
+  __pyx_t_10 = __Pyx_PyObject_GetAttrStr(__pyx_t_7, __pyx_mstate_global->__pyx_n_u_asarray); if (unlikely(!__pyx_t_10)) __PYX_ERR(3, 76, __pyx_L1_error)
+  __Pyx_GOTREF(__pyx_t_10);
+  __Pyx_DECREF(__pyx_t_7); __pyx_t_7 = 0;
+  __pyx_t_7 = __pyx_memoryview_fromslice(__pyx_v_freq, 1, (PyObject *(*)(char *)) __pyx_memview_get_double, (int (*)(char *, PyObject *)) __pyx_memview_set_double, 0);; if (unlikely(!__pyx_t_7)) __PYX_ERR(3, 76, __pyx_L1_error)
+  __Pyx_GOTREF(__pyx_t_7);
+  __pyx_t_6 = 1;
+  #if CYTHON_UNPACK_METHODS
+  if (unlikely(PyMethod_Check(__pyx_t_10))) {
+    __pyx_t_5 = PyMethod_GET_SELF(__pyx_t_10);
+    assert(__pyx_t_5);
+    PyObject* __pyx__function = PyMethod_GET_FUNCTION(__pyx_t_10);
+    __Pyx_INCREF(__pyx_t_5);
+    __Pyx_INCREF(__pyx__function);
+    __Pyx_DECREF_SET(__pyx_t_10, __pyx__function);
+    __pyx_t_6 = 0;
+  }
+  #endif
+  {
+    PyObject *__pyx_callargs[2] = {__pyx_t_5, __pyx_t_7};
+    __pyx_t_9 = __Pyx_PyObject_FastCall((PyObject*)__pyx_t_10, __pyx_callargs+__pyx_t_6, (2-__pyx_t_6) | (__pyx_t_6*__Pyx_PY_VECTORCALL_ARGUMENTS_OFFSET));
+    __Pyx_XDECREF(__pyx_t_5); __pyx_t_5 = 0;
+    __Pyx_DECREF(__pyx_t_7); __pyx_t_7 = 0;
+    __Pyx_DECREF(__pyx_t_10); __pyx_t_10 = 0;
+    if (unlikely(!__pyx_t_9)) __PYX_ERR(3, 76, __pyx_L1_error)
+    __Pyx_GOTREF(__pyx_t_9);
+  }
+  __pyx_t_7 = NULL;
+  __Pyx_GetModuleGlobalName(__pyx_t_5, __pyx_mstate_global->__pyx_n_u_np); if (unlikely(!__pyx_t_5)) __PYX_ERR(3, 76, __pyx_L1_error)
+  __Pyx_GOTREF(__pyx_t_5);
+  __pyx_t_11 = __Pyx_PyObject_GetAttrStr(__pyx_t_5, __pyx_mstate_global->__pyx_n_u_asarray); if (unlikely(!__pyx_t_11)) __PYX_ERR(3, 76, __pyx_L1_error)
+  __Pyx_GOTREF(__pyx_t_11);
+  __Pyx_DECREF(__pyx_t_5); __pyx_t_5 = 0;
+  __pyx_t_5 = __pyx_memoryview_fromslice(__pyx_v_offset, 1, (PyObject *(*)(char *)) __pyx_memview_get_double, (int (*)(char *, PyObject *)) __pyx_memview_set_double, 0);; if (unlikely(!__pyx_t_5)) __PYX_ERR(3, 76, __pyx_L1_error)
+  __Pyx_GOTREF(__pyx_t_5);
+  __pyx_t_6 = 1;
+  #if CYTHON_UNPACK_METHODS
+  if (unlikely(PyMethod_Check(__pyx_t_11))) {
+    __pyx_t_7 = PyMethod_GET_SELF(__pyx_t_11);
+    assert(__pyx_t_7);
+    PyObject* __pyx__function = PyMethod_GET_FUNCTION(__pyx_t_11);
+    __Pyx_INCREF(__pyx_t_7);
+    __Pyx_INCREF(__pyx__function);
+    __Pyx_DECREF_SET(__pyx_t_11, __pyx__function);
+    __pyx_t_6 = 0;
+  }
+  #endif
+  {
+    PyObject *__pyx_callargs[2] = {__pyx_t_7, __pyx_t_5};
+    __pyx_t_10 = __Pyx_PyObject_FastCall((PyObject*)__pyx_t_11, __pyx_callargs+__pyx_t_6, (2-__pyx_t_6) | (__pyx_t_6*__Pyx_PY_VECTORCALL_ARGUMENTS_OFFSET));
+    __Pyx_XDECREF(__pyx_t_7); __pyx_t_7 = 0;
+    __Pyx_DECREF(__pyx_t_5); __pyx_t_5 = 0;
+    __Pyx_DECREF(__pyx_t_11); __pyx_t_11 = 0;
+    if (unlikely(!__pyx_t_10)) __PYX_ERR(3, 76, __pyx_L1_error)
+    __Pyx_GOTREF(__pyx_t_10);
+  }
+  __pyx_t_11 = PyTuple_New(5); if (unlikely(!__pyx_t_11)) __PYX_ERR(3, 76, __pyx_L1_error)
+  __Pyx_GOTREF(__pyx_t_11);
+  __Pyx_INCREF((PyObject *)__pyx_v_self);
+  __Pyx_GIVEREF((PyObject *)__pyx_v_self);
+  if (__Pyx_PyTuple_SET_ITEM(__pyx_t_11, 0, ((PyObject *)__pyx_v_self)) != (0)) __PYX_ERR(3, 76, __pyx_L1_error);
+  __Pyx_GIVEREF(__pyx_t_4);
+  if (__Pyx_PyTuple_SET_ITEM(__pyx_t_11, 1, __pyx_t_4) != (0)) __PYX_ERR(3, 76, __pyx_L1_error);
+  __Pyx_GIVEREF(__pyx_t_8);
+  if (__Pyx_PyTuple_SET_ITEM(__pyx_t_11, 2, __pyx_t_8) != (0)) __PYX_ERR(3, 76, __pyx_L1_error);
+  __Pyx_GIVEREF(__pyx_t_9);
+  if (__Pyx_PyTuple_SET_ITEM(__pyx_t_11, 3, __pyx_t_9) != (0)) __PYX_ERR(3, 76, __pyx_L1_error);
+  __Pyx_GIVEREF(__pyx_t_10);
+  if (__Pyx_PyTuple_SET_ITEM(__pyx_t_11, 4, __pyx_t_10) != (0)) __PYX_ERR(3, 76, __pyx_L1_error);
+  __pyx_t_4 = 0;
+  __pyx_t_8 = 0;
+  __pyx_t_9 = 0;
+  __pyx_t_10 = 0;
+  __Pyx_GIVEREF(__pyx_t_11);
+  __Pyx_GOTREF(__pyx_v_out->keep);
+  __Pyx_DECREF_SET(__pyx_v_out->keep, __pyx_t_11);
+  __pyx_t_11 = 0;
+
+  /* "src/exogen/native/controller.pxi":77
+ *         cdef _Sampled out = _Sampled()
+ *         out.keep = (self, np.asarray(noise), np.asarray(amp), np.asarray(freq), np.asarray(offset))
+ *         out.n_log, out.samples = self.n_log, noise.shape[0]             # <<<<<<<<<<<<<<
+ *         out.s.n_sub, out.s.joints, out.s.u_index = n_sub, J, 2 * J
+ *         out.s.ctrl, out.s.cparams, out.s.step, out.s.log = self.c, self.p, self.step_, self.log_
+*/
+  __pyx_t_1 = __pyx_v_self->n_log;
+
+  __pyx_t_12 = (__pyx_v_noise.shape[0]);
+
+  __pyx_v_out->n_log = __pyx_t_1;
+  __pyx_v_out->samples = __pyx_t_12;
+
+  /* "src/exogen/native/controller.pxi":78
+ *         out.keep = (self, np.asarray(noise), np.asarray(amp), np.asarray(freq), np.asarray(offset))
+ *         out.n_log, out.samples = self.n_log, noise.shape[0]
+ *         out.s.n_sub, out.s.joints, out.s.u_index = n_sub, J, 2 * J             # <<<<<<<<<<<<<<
+ *         out.s.ctrl, out.s.cparams, out.s.step, out.s.log = self.c, self.p, self.step_, self.log_
+ *         out.s.noise, out.s.quantum = &noise[0, 0], quantum
+*/
+  __pyx_t_13 = __pyx_v_n_sub;
+
+  __pyx_t_1 = __pyx_v_J;
+
+  __pyx_t_14 = (2 * __pyx_v_J);
+
+  __pyx_v_out->s.n_sub = __pyx_t_13;
+  __pyx_v_out->s.joints = __pyx_t_1;
+  __pyx_v_out->s.u_index = __pyx_t_14;
+
+  /* "src/exogen/native/controller.pxi":79
+ *         out.n_log, out.samples = self.n_log, noise.shape[0]
+ *         out.s.n_sub, out.s.joints, out.s.u_index = n_sub, J, 2 * J
+ *         out.s.ctrl, out.s.cparams, out.s.step, out.s.log = self.c, self.p, self.step_, self.log_             # <<<<<<<<<<<<<<
+ *         out.s.noise, out.s.quantum = &noise[0, 0], quantum
+ *         out.s.amp, out.s.freq, out.s.offset = &amp[0], &freq[0], &offset[0]
+*/
+  __pyx_t_15 = __pyx_v_self->c;
+
+  __pyx_t_16 = __pyx_v_self->p;
+
+  __pyx_t_17 = __pyx_v_self->step_;
+
+  __pyx_t_18 = __pyx_v_self->log_;
+
+  __pyx_v_out->s.ctrl = __pyx_t_15;
+  __pyx_v_out->s.cparams = __pyx_t_16;
+  __pyx_v_out->s.step = __pyx_t_17;
+  __pyx_v_out->s.log = __pyx_t_18;
+
+  /* "src/exogen/native/controller.pxi":80
+ *         out.s.n_sub, out.s.joints, out.s.u_index = n_sub, J, 2 * J
+ *         out.s.ctrl, out.s.cparams, out.s.step, out.s.log = self.c, self.p, self.step_, self.log_
+ *         out.s.noise, out.s.quantum = &noise[0, 0], quantum             # <<<<<<<<<<<<<<
+ *         out.s.amp, out.s.freq, out.s.offset = &amp[0], &freq[0], &offset[0]
+ *         out.s.status, out.s.faults = 0, 0
+*/
+  __pyx_t_19 = 0;
+  __pyx_t_20 = 0;
+  __pyx_t_21 = (&(*((double *) ( /* dim=1 */ ((char *) (((double *) ( /* dim=0 */ (__pyx_v_noise.data + __pyx_t_19 * __pyx_v_noise.strides[0]) )) + __pyx_t_20)) ))));
+
+  __pyx_t_22 = __pyx_v_quantum;
+
+  __pyx_v_out->s.noise = __pyx_t_21;
+  __pyx_v_out->s.quantum = __pyx_t_22;
+
+  /* "src/exogen/native/controller.pxi":81
+ *         out.s.ctrl, out.s.cparams, out.s.step, out.s.log = self.c, self.p, self.step_, self.log_
+ *         out.s.noise, out.s.quantum = &noise[0, 0], quantum
+ *         out.s.amp, out.s.freq, out.s.offset = &amp[0], &freq[0], &offset[0]             # <<<<<<<<<<<<<<
+ *         out.s.status, out.s.faults = 0, 0
+ *         return out
+*/
+  __pyx_t_20 = 0;
+  __pyx_t_21 = (&(*((double *) ( /* dim=0 */ ((char *) (((double *) __pyx_v_amp.data) + __pyx_t_20)) ))));
+
+  __pyx_t_20 = 0;
+  __pyx_t_23 = (&(*((double *) ( /* dim=0 */ ((char *) (((double *) __pyx_v_freq.data) + __pyx_t_20)) ))));
+
+  __pyx_t_20 = 0;
+  __pyx_t_24 = (&(*((double *) ( /* dim=0 */ ((char *) (((double *) __pyx_v_offset.data) + __pyx_t_20)) ))));
+
+  __pyx_v_out->s.amp = __pyx_t_21;
+  __pyx_v_out->s.freq = __pyx_t_23;
+  __pyx_v_out->s.offset = __pyx_t_24;
+
+  /* "src/exogen/native/controller.pxi":82
+ *         out.s.noise, out.s.quantum = &noise[0, 0], quantum
+ *         out.s.amp, out.s.freq, out.s.offset = &amp[0], &freq[0], &offset[0]
+ *         out.s.status, out.s.faults = 0, 0             # <<<<<<<<<<<<<<
+ *         return out
+*/
+  __pyx_t_1 = 0;
+
+  __pyx_t_14 = 0;
+
+  __pyx_v_out->s.status = __pyx_t_1;
+  __pyx_v_out->s.faults = __pyx_t_14;
+
+  /* "src/exogen/native/controller.pxi":83
+ *         out.s.amp, out.s.freq, out.s.offset = &amp[0], &freq[0], &offset[0]
+ *         out.s.status, out.s.faults = 0, 0
+ *         return out             # <<<<<<<<<<<<<<
+*/
+  {
+    PyObject *__pyx_temp;
+    {
+      __pyx_temp = __pyx_r;
+      __Pyx_INCREF((PyObject *)__pyx_v_out);
+      __pyx_r = ((PyObject *)__pyx_v_out);
+    }
+    __Pyx_XDECREF(__pyx_temp);
+  }
+  goto __pyx_L0;
+
+  /* "src/exogen/native/controller.pxi":69
+ *         return out
+ * 
+ *     def sampler(self, long n_sub, double[:, ::1] noise, double quantum, double[::1] amp, double[::1] freq,             # <<<<<<<<<<<<<<
+ *                 double[::1] offset):
+ *         """The run loop's sampled-data hook (Sampler) around this controller, for one run."""
+*/
+
+  /* function exit code */
+  __pyx_L1_error:;
+  __Pyx_XDECREF(__pyx_t_4);
+  __Pyx_XDECREF(__pyx_t_5);
+  __Pyx_XDECREF(__pyx_t_7);
+  __Pyx_XDECREF(__pyx_t_8);
+  __Pyx_XDECREF(__pyx_t_9);
+  __Pyx_XDECREF(__pyx_t_10);
+  __Pyx_XDECREF(__pyx_t_11);
+  __Pyx_AddTraceback("exogen._native.Controller.sampler", __pyx_clineno, __pyx_lineno, __pyx_filename);
+  __pyx_r = NULL;
+  __pyx_L0:;
+
+  __Pyx_XDECREF((PyObject *)__pyx_v_out);
+  __Pyx_XGIVEREF(__pyx_r);
+  __Pyx_RefNannyFinishContext();
+  return __pyx_r;
+}
+
+/* "src/exogen/native/controller.pxi":17
+ *     cdef ctrl_log_fn log_
+ *     cdef ctrl_set_fn set_
+ *     cdef readonly int joints             # <<<<<<<<<<<<<<
+ *     cdef readonly int n_log
+ *     cdef readonly int status
+*/
+
+/* Python wrapper */
+static PyObject *__pyx_pw_6exogen_7_native_10Controller_6joints_1__get__(PyObject *__pyx_v_self); /*proto*/
+static PyObject *__pyx_pw_6exogen_7_native_10Controller_6joints_1__get__(PyObject *__pyx_v_self) {
+  CYTHON_UNUSED PyObject *const *__pyx_kwvalues;
+  PyObject *__pyx_r = 0;
+  __Pyx_RefNannyDeclarations
+  __Pyx_RefNannySetupContext("__get__ (wrapper)", 0);
+  __pyx_kwvalues = __Pyx_KwValues_VARARGS(__pyx_args, __pyx_nargs);
+  __pyx_r = __pyx_pf_6exogen_7_native_10Controller_6joints___get__(((struct __pyx_obj_6exogen_7_native_Controller *)__pyx_v_self));
+
+  /* function exit code */
+  __Pyx_RefNannyFinishContext();
+  return __pyx_r;
+}
+
+static PyObject *__pyx_pf_6exogen_7_native_10Controller_6joints___get__(struct __pyx_obj_6exogen_7_native_Controller *__pyx_v_self) {
+  PyObject *__pyx_r = NULL;
+  __Pyx_RefNannyDeclarations
+  PyObject *__pyx_t_1 = NULL;
+  PyObject *__pyx_t_2 = NULL;
+  PyObject *__pyx_t_3 = NULL;
+  int __pyx_lineno = 0;
+  const char *__pyx_filename = NULL;
+  int __pyx_clineno = 0;
+  __Pyx_RefNannySetupContext("__get__", 0);
+  {
+      __Pyx_PyCriticalSection __pyx_cs;
+      __pyx_t_1 = ((PyObject *)__pyx_v_self);
+      __Pyx_INCREF(__pyx_t_1);
+      __Pyx_PyCriticalSection_Begin(&__pyx_cs, (PyObject*)__pyx_t_1);
+      /*try:*/ {
+        __pyx_t_2 = __Pyx_PyLong_From_int(__pyx_v_self->joints); if (unlikely(!__pyx_t_2)) __PYX_ERR(3, 17, __pyx_L4_error)
+        __Pyx_GOTREF(__pyx_t_2);
+        {
+          PyObject *__pyx_temp;
+          {
+            __pyx_temp = __pyx_r;
+            __pyx_r = __pyx_t_2;
+          }
+          __Pyx_XDECREF(__pyx_temp);
+        }
+        __pyx_t_2 = 0;
+        __Pyx_DECREF(__pyx_t_1); __pyx_t_1 = 0;
+        goto __pyx_L3_return;
+      }
+      /*finally:*/ {
+        __pyx_L3_return: {
+          __pyx_t_3 = __pyx_r;
+          __pyx_r = 0;
+          __Pyx_PyCriticalSection_End(&__pyx_cs);
+          __pyx_r = __pyx_t_3;
+          __pyx_t_3 = 0;
+          goto __pyx_L0;
+        }
+        __pyx_L4_error: {
+          __Pyx_PyCriticalSection_End(&__pyx_cs);
+          goto __pyx_L1_error;
+        }
+      }
+      __Pyx_DECREF(__pyx_t_1); __pyx_t_1 = 0;
+  }
+
+  /* function exit code */
+  __pyx_L1_error:;
+  __Pyx_XDECREF(__pyx_t_1);
+  __Pyx_XDECREF(__pyx_t_2);
+  __Pyx_AddTraceback("exogen._native.Controller.joints.__get__", __pyx_clineno, __pyx_lineno, __pyx_filename);
+  __pyx_r = NULL;
+  __pyx_L0:;
+  __Pyx_XGIVEREF(__pyx_r);
+  __Pyx_RefNannyFinishContext();
+  return __pyx_r;
+}
+
+/* "src/exogen/native/controller.pxi":18
+ *     cdef ctrl_set_fn set_
+ *     cdef readonly int joints
+ *     cdef readonly int n_log             # <<<<<<<<<<<<<<
+ *     cdef readonly int status
+ * 
+*/
+
+/* Python wrapper */
+static PyObject *__pyx_pw_6exogen_7_native_10Controller_5n_log_1__get__(PyObject *__pyx_v_self); /*proto*/
+static PyObject *__pyx_pw_6exogen_7_native_10Controller_5n_log_1__get__(PyObject *__pyx_v_self) {
+  CYTHON_UNUSED PyObject *const *__pyx_kwvalues;
+  PyObject *__pyx_r = 0;
+  __Pyx_RefNannyDeclarations
+  __Pyx_RefNannySetupContext("__get__ (wrapper)", 0);
+  __pyx_kwvalues = __Pyx_KwValues_VARARGS(__pyx_args, __pyx_nargs);
+  __pyx_r = __pyx_pf_6exogen_7_native_10Controller_5n_log___get__(((struct __pyx_obj_6exogen_7_native_Controller *)__pyx_v_self));
+
+  /* function exit code */
+  __Pyx_RefNannyFinishContext();
+  return __pyx_r;
+}
+
+static PyObject *__pyx_pf_6exogen_7_native_10Controller_5n_log___get__(struct __pyx_obj_6exogen_7_native_Controller *__pyx_v_self) {
+  PyObject *__pyx_r = NULL;
+  __Pyx_RefNannyDeclarations
+  PyObject *__pyx_t_1 = NULL;
+  PyObject *__pyx_t_2 = NULL;
+  PyObject *__pyx_t_3 = NULL;
+  int __pyx_lineno = 0;
+  const char *__pyx_filename = NULL;
+  int __pyx_clineno = 0;
+  __Pyx_RefNannySetupContext("__get__", 0);
+  {
+      __Pyx_PyCriticalSection __pyx_cs;
+      __pyx_t_1 = ((PyObject *)__pyx_v_self);
+      __Pyx_INCREF(__pyx_t_1);
+      __Pyx_PyCriticalSection_Begin(&__pyx_cs, (PyObject*)__pyx_t_1);
+      /*try:*/ {
+        __pyx_t_2 = __Pyx_PyLong_From_int(__pyx_v_self->n_log); if (unlikely(!__pyx_t_2)) __PYX_ERR(3, 18, __pyx_L4_error)
+        __Pyx_GOTREF(__pyx_t_2);
+        {
+          PyObject *__pyx_temp;
+          {
+            __pyx_temp = __pyx_r;
+            __pyx_r = __pyx_t_2;
+          }
+          __Pyx_XDECREF(__pyx_temp);
+        }
+        __pyx_t_2 = 0;
+        __Pyx_DECREF(__pyx_t_1); __pyx_t_1 = 0;
+        goto __pyx_L3_return;
+      }
+      /*finally:*/ {
+        __pyx_L3_return: {
+          __pyx_t_3 = __pyx_r;
+          __pyx_r = 0;
+          __Pyx_PyCriticalSection_End(&__pyx_cs);
+          __pyx_r = __pyx_t_3;
+          __pyx_t_3 = 0;
+          goto __pyx_L0;
+        }
+        __pyx_L4_error: {
+          __Pyx_PyCriticalSection_End(&__pyx_cs);
+          goto __pyx_L1_error;
+        }
+      }
+      __Pyx_DECREF(__pyx_t_1); __pyx_t_1 = 0;
+  }
+
+  /* function exit code */
+  __pyx_L1_error:;
+  __Pyx_XDECREF(__pyx_t_1);
+  __Pyx_XDECREF(__pyx_t_2);
+  __Pyx_AddTraceback("exogen._native.Controller.n_log.__get__", __pyx_clineno, __pyx_lineno, __pyx_filename);
+  __pyx_r = NULL;
+  __pyx_L0:;
+  __Pyx_XGIVEREF(__pyx_r);
+  __Pyx_RefNannyFinishContext();
+  return __pyx_r;
+}
+
+/* "src/exogen/native/controller.pxi":19
+ *     cdef readonly int joints
+ *     cdef readonly int n_log
+ *     cdef readonly int status             # <<<<<<<<<<<<<<
+ * 
+ *     def __cinit__(self, int model, int single, int joints, double[::1] values, int config, int method,
+*/
+
+/* Python wrapper */
+static PyObject *__pyx_pw_6exogen_7_native_10Controller_6status_1__get__(PyObject *__pyx_v_self); /*proto*/
+static PyObject *__pyx_pw_6exogen_7_native_10Controller_6status_1__get__(PyObject *__pyx_v_self) {
+  CYTHON_UNUSED PyObject *const *__pyx_kwvalues;
+  PyObject *__pyx_r = 0;
+  __Pyx_RefNannyDeclarations
+  __Pyx_RefNannySetupContext("__get__ (wrapper)", 0);
+  __pyx_kwvalues = __Pyx_KwValues_VARARGS(__pyx_args, __pyx_nargs);
+  __pyx_r = __pyx_pf_6exogen_7_native_10Controller_6status___get__(((struct __pyx_obj_6exogen_7_native_Controller *)__pyx_v_self));
+
+  /* function exit code */
+  __Pyx_RefNannyFinishContext();
+  return __pyx_r;
+}
+
+static PyObject *__pyx_pf_6exogen_7_native_10Controller_6status___get__(struct __pyx_obj_6exogen_7_native_Controller *__pyx_v_self) {
+  PyObject *__pyx_r = NULL;
+  __Pyx_RefNannyDeclarations
+  PyObject *__pyx_t_1 = NULL;
+  PyObject *__pyx_t_2 = NULL;
+  PyObject *__pyx_t_3 = NULL;
+  int __pyx_lineno = 0;
+  const char *__pyx_filename = NULL;
+  int __pyx_clineno = 0;
+  __Pyx_RefNannySetupContext("__get__", 0);
+  {
+      __Pyx_PyCriticalSection __pyx_cs;
+      __pyx_t_1 = ((PyObject *)__pyx_v_self);
+      __Pyx_INCREF(__pyx_t_1);
+      __Pyx_PyCriticalSection_Begin(&__pyx_cs, (PyObject*)__pyx_t_1);
+      /*try:*/ {
+        __pyx_t_2 = __Pyx_PyLong_From_int(__pyx_v_self->status); if (unlikely(!__pyx_t_2)) __PYX_ERR(3, 19, __pyx_L4_error)
+        __Pyx_GOTREF(__pyx_t_2);
+        {
+          PyObject *__pyx_temp;
+          {
+            __pyx_temp = __pyx_r;
+            __pyx_r = __pyx_t_2;
+          }
+          __Pyx_XDECREF(__pyx_temp);
+        }
+        __pyx_t_2 = 0;
+        __Pyx_DECREF(__pyx_t_1); __pyx_t_1 = 0;
+        goto __pyx_L3_return;
+      }
+      /*finally:*/ {
+        __pyx_L3_return: {
+          __pyx_t_3 = __pyx_r;
+          __pyx_r = 0;
+          __Pyx_PyCriticalSection_End(&__pyx_cs);
+          __pyx_r = __pyx_t_3;
+          __pyx_t_3 = 0;
+          goto __pyx_L0;
+        }
+        __pyx_L4_error: {
+          __Pyx_PyCriticalSection_End(&__pyx_cs);
+          goto __pyx_L1_error;
+        }
+      }
+      __Pyx_DECREF(__pyx_t_1); __pyx_t_1 = 0;
+  }
+
+  /* function exit code */
+  __pyx_L1_error:;
+  __Pyx_XDECREF(__pyx_t_1);
+  __Pyx_XDECREF(__pyx_t_2);
+  __Pyx_AddTraceback("exogen._native.Controller.status.__get__", __pyx_clineno, __pyx_lineno, __pyx_filename);
+  __pyx_r = NULL;
+  __pyx_L0:;
+  __Pyx_XGIVEREF(__pyx_r);
+  __Pyx_RefNannyFinishContext();
+  return __pyx_r;
+}
+
+/* "(tree fragment)":1
+ * def __reduce_cython__(self):             # <<<<<<<<<<<<<<
+ *     raise TypeError, "no default __reduce__ due to non-trivial __cinit__"
+ * def __setstate_cython__(self, __pyx_state):
+*/
+
+/* Python wrapper */
+static PyObject *__pyx_pw_6exogen_7_native_10Controller_15__reduce_cython__(PyObject *__pyx_v_self, 
+#if CYTHON_VECTORCALL
+PyObject *const *__pyx_args, Py_ssize_t __pyx_nargs, PyObject *__pyx_kwds
+#else
+PyObject *__pyx_args, PyObject *__pyx_kwds
+#endif
+); /*proto*/
+static PyMethodDef __pyx_mdef_6exogen_7_native_10Controller_15__reduce_cython__ = {"__reduce_cython__", (PyCFunction)(void(*)(void))(__Pyx_PyCFunction_FastCallWithKeywords)__pyx_pw_6exogen_7_native_10Controller_15__reduce_cython__, __Pyx_METH_FASTCALL|METH_KEYWORDS, 0};
+static PyObject *__pyx_pw_6exogen_7_native_10Controller_15__reduce_cython__(PyObject *__pyx_v_self, 
+#if CYTHON_VECTORCALL
+PyObject *const *__pyx_args, Py_ssize_t __pyx_nargs, PyObject *__pyx_kwds
+#else
+PyObject *__pyx_args, PyObject *__pyx_kwds
+#endif
+) {
+  #if !CYTHON_VECTORCALL
+  CYTHON_UNUSED Py_ssize_t __pyx_nargs;
+  #endif
+  CYTHON_UNUSED PyObject *const *__pyx_kwvalues;
+  PyObject *__pyx_r = 0;
+  __Pyx_RefNannyDeclarations
+  __Pyx_RefNannySetupContext("__reduce_cython__ (wrapper)", 0);
+  #if !CYTHON_VECTORCALL
+  #if CYTHON_ASSUME_SAFE_SIZE
+  __pyx_nargs = PyTuple_GET_SIZE(__pyx_args);
+  #else
+  __pyx_nargs = PyTuple_Size(__pyx_args); if (unlikely(__pyx_nargs < 0)) return NULL;
+  #endif
+  #endif
+  __pyx_kwvalues = __Pyx_KwValues_FASTCALL(__pyx_args, __pyx_nargs);
+  if (unlikely(__pyx_nargs > 0)) { __Pyx_RaiseArgtupleInvalid("__reduce_cython__", 1, 0, 0, __pyx_nargs); return NULL; }
+  const Py_ssize_t __pyx_kwds_len = unlikely(__pyx_kwds) ? __Pyx_NumKwargs_FASTCALL(__pyx_kwds) : 0;
+  if (unlikely(__pyx_kwds_len < 0)) return NULL;
+  if (unlikely(__pyx_kwds_len > 0)) {__Pyx_RejectKeywords("__reduce_cython__", __pyx_kwds); return NULL;}
+  __pyx_r = __pyx_pf_6exogen_7_native_10Controller_14__reduce_cython__(((struct __pyx_obj_6exogen_7_native_Controller *)__pyx_v_self));
+
+  /* function exit code */
+  __Pyx_RefNannyFinishContext();
+  return __pyx_r;
+}
+
+static PyObject *__pyx_pf_6exogen_7_native_10Controller_14__reduce_cython__(CYTHON_UNUSED struct __pyx_obj_6exogen_7_native_Controller *__pyx_v_self) {
+  PyObject *__pyx_r = NULL;
+  __Pyx_RefNannyDeclarations
+  int __pyx_lineno = 0;
+  const char *__pyx_filename = NULL;
+  int __pyx_clineno = 0;
+  __Pyx_RefNannySetupContext("__reduce_cython__", 0);
+
+  /* "(tree fragment)":2
+ * def __reduce_cython__(self):
+ *     raise TypeError, "no default __reduce__ due to non-trivial __cinit__"             # <<<<<<<<<<<<<<
+ * def __setstate_cython__(self, __pyx_state):
+ *     raise TypeError, "no default __reduce__ due to non-trivial __cinit__"
+*/
+  __Pyx_Raise(((PyObject *)(((PyTypeObject*)PyExc_TypeError))), __pyx_mstate_global->__pyx_kp_u_no_default___reduce___due_to_non, 0, 0);
+  __PYX_ERR(1, 2, __pyx_L1_error)
+
+  /* "(tree fragment)":1
+ * def __reduce_cython__(self):             # <<<<<<<<<<<<<<
+ *     raise TypeError, "no default __reduce__ due to non-trivial __cinit__"
+ * def __setstate_cython__(self, __pyx_state):
+*/
+
+  /* function exit code */
+  __pyx_L1_error:;
+  __Pyx_AddTraceback("exogen._native.Controller.__reduce_cython__", __pyx_clineno, __pyx_lineno, __pyx_filename);
+  __pyx_r = NULL;
+  __Pyx_XGIVEREF(__pyx_r);
+  __Pyx_RefNannyFinishContext();
+  return __pyx_r;
+}
+
+/* "(tree fragment)":3
+ * def __reduce_cython__(self):
+ *     raise TypeError, "no default __reduce__ due to non-trivial __cinit__"
+ * def __setstate_cython__(self, __pyx_state):             # <<<<<<<<<<<<<<
+ *     raise TypeError, "no default __reduce__ due to non-trivial __cinit__"
+*/
+
+/* Python wrapper */
+static PyObject *__pyx_pw_6exogen_7_native_10Controller_17__setstate_cython__(PyObject *__pyx_v_self, 
+#if CYTHON_VECTORCALL
+PyObject *const *__pyx_args, Py_ssize_t __pyx_nargs, PyObject *__pyx_kwds
+#else
+PyObject *__pyx_args, PyObject *__pyx_kwds
+#endif
+); /*proto*/
+static PyMethodDef __pyx_mdef_6exogen_7_native_10Controller_17__setstate_cython__ = {"__setstate_cython__", (PyCFunction)(void(*)(void))(__Pyx_PyCFunction_FastCallWithKeywords)__pyx_pw_6exogen_7_native_10Controller_17__setstate_cython__, __Pyx_METH_FASTCALL|METH_KEYWORDS, 0};
+static PyObject *__pyx_pw_6exogen_7_native_10Controller_17__setstate_cython__(PyObject *__pyx_v_self, 
+#if CYTHON_VECTORCALL
+PyObject *const *__pyx_args, Py_ssize_t __pyx_nargs, PyObject *__pyx_kwds
+#else
+PyObject *__pyx_args, PyObject *__pyx_kwds
+#endif
+) {
+  CYTHON_UNUSED PyObject *__pyx_v___pyx_state = 0;
+  #if !CYTHON_VECTORCALL
+  CYTHON_UNUSED Py_ssize_t __pyx_nargs;
+  #endif
+  CYTHON_UNUSED PyObject *const *__pyx_kwvalues;
+  PyObject* values[1] = {0};
+  int __pyx_lineno = 0;
+  const char *__pyx_filename = NULL;
+  int __pyx_clineno = 0;
+  PyObject *__pyx_r = 0;
+  __Pyx_RefNannyDeclarations
+  __Pyx_RefNannySetupContext("__setstate_cython__ (wrapper)", 0);
+  #if !CYTHON_VECTORCALL
+  #if CYTHON_ASSUME_SAFE_SIZE
+  __pyx_nargs = PyTuple_GET_SIZE(__pyx_args);
+  #else
+  __pyx_nargs = PyTuple_Size(__pyx_args); if (unlikely(__pyx_nargs < 0)) return NULL;
+  #endif
+  #endif
+  __pyx_kwvalues = __Pyx_KwValues_FASTCALL(__pyx_args, __pyx_nargs);
+  {
+    PyObject ** const __pyx_pyargnames[] = {&__pyx_mstate_global->__pyx_n_u_pyx_state,0};
+    const Py_ssize_t __pyx_kwds_len = (__pyx_kwds) ? __Pyx_NumKwargs_FASTCALL(__pyx_kwds) : 0;
+    if (unlikely(__pyx_kwds_len < 0)) __PYX_ERR(1, 3, __pyx_L3_error)
+    if (__pyx_kwds_len > 0) {
+      switch (__pyx_nargs) {
+        case  1:
+        values[0] = __Pyx_ArgRef_FASTCALL(__pyx_args, 0);
+        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[0])) __PYX_ERR(1, 3, __pyx_L3_error)
+        CYTHON_FALLTHROUGH;
+        case  0: break;
+        default: goto __pyx_L5_argtuple_error;
+      }
+      const Py_ssize_t kwd_pos_args = __pyx_nargs;
+      if (__Pyx_ParseKeywords(__pyx_kwds, __pyx_kwvalues, __pyx_pyargnames, 0, values, kwd_pos_args, __pyx_kwds_len, "__setstate_cython__", 0) < (0)) __PYX_ERR(1, 3, __pyx_L3_error)
+      for (Py_ssize_t i = __pyx_nargs; i < 1; i++) {
+        if (unlikely(!values[i])) { __Pyx_RaiseArgtupleInvalid("__setstate_cython__", 1, 1, 1, i); __PYX_ERR(1, 3, __pyx_L3_error) }
+      }
+    } else if (unlikely(__pyx_nargs != 1)) {
+      goto __pyx_L5_argtuple_error;
+    } else {
+      values[0] = __Pyx_ArgRef_FASTCALL(__pyx_args, 0);
+      if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[0])) __PYX_ERR(1, 3, __pyx_L3_error)
+    }
+    __pyx_v___pyx_state = values[0];
+  }
+  goto __pyx_L6_skip;
+  __pyx_L5_argtuple_error:;
+  __Pyx_RaiseArgtupleInvalid("__setstate_cython__", 1, 1, 1, __pyx_nargs); __PYX_ERR(1, 3, __pyx_L3_error)
+  __pyx_L6_skip:;
+  goto __pyx_L4_argument_unpacking_done;
+  __pyx_L3_error:;
+  for (Py_ssize_t __pyx_temp=0; __pyx_temp < (Py_ssize_t)(sizeof(values)/sizeof(values[0])); ++__pyx_temp) {
+    Py_XDECREF(values[__pyx_temp]);
+  }
+  __Pyx_AddTraceback("exogen._native.Controller.__setstate_cython__", __pyx_clineno, __pyx_lineno, __pyx_filename);
+  __Pyx_RefNannyFinishContext();
+  return NULL;
+  __pyx_L4_argument_unpacking_done:;
+  __pyx_r = __pyx_pf_6exogen_7_native_10Controller_16__setstate_cython__(((struct __pyx_obj_6exogen_7_native_Controller *)__pyx_v_self), __pyx_v___pyx_state);
+
+  /* function exit code */
+  for (Py_ssize_t __pyx_temp=0; __pyx_temp < (Py_ssize_t)(sizeof(values)/sizeof(values[0])); ++__pyx_temp) {
+    Py_XDECREF(values[__pyx_temp]);
+  }
+  __Pyx_RefNannyFinishContext();
+  return __pyx_r;
+}
+
+static PyObject *__pyx_pf_6exogen_7_native_10Controller_16__setstate_cython__(CYTHON_UNUSED struct __pyx_obj_6exogen_7_native_Controller *__pyx_v_self, CYTHON_UNUSED PyObject *__pyx_v___pyx_state) {
+  PyObject *__pyx_r = NULL;
+  __Pyx_RefNannyDeclarations
+  int __pyx_lineno = 0;
+  const char *__pyx_filename = NULL;
+  int __pyx_clineno = 0;
+  __Pyx_RefNannySetupContext("__setstate_cython__", 0);
+
+  /* "(tree fragment)":4
+ *     raise TypeError, "no default __reduce__ due to non-trivial __cinit__"
+ * def __setstate_cython__(self, __pyx_state):
+ *     raise TypeError, "no default __reduce__ due to non-trivial __cinit__"             # <<<<<<<<<<<<<<
+*/
+  __Pyx_Raise(((PyObject *)(((PyTypeObject*)PyExc_TypeError))), __pyx_mstate_global->__pyx_kp_u_no_default___reduce___due_to_non, 0, 0);
+  __PYX_ERR(1, 4, __pyx_L1_error)
+
+  /* "(tree fragment)":3
+ * def __reduce_cython__(self):
+ *     raise TypeError, "no default __reduce__ due to non-trivial __cinit__"
+ * def __setstate_cython__(self, __pyx_state):             # <<<<<<<<<<<<<<
+ *     raise TypeError, "no default __reduce__ due to non-trivial __cinit__"
+*/
+
+  /* function exit code */
+  __pyx_L1_error:;
+  __Pyx_AddTraceback("exogen._native.Controller.__setstate_cython__", __pyx_clineno, __pyx_lineno, __pyx_filename);
+  __pyx_r = NULL;
+  __Pyx_XGIVEREF(__pyx_r);
+  __Pyx_RefNannyFinishContext();
+  return __pyx_r;
+}
+
+/* "exogen/_native.pyx":30
  * 
  * 
  * def indices(double[::1] t, double[:, ::1] e):             # <<<<<<<<<<<<<<
@@ -22752,39 +29616,39 @@ PyObject *__pyx_args, PyObject *__pyx_kwds
   {
     PyObject ** const __pyx_pyargnames[] = {&__pyx_mstate_global->__pyx_n_u_t,&__pyx_mstate_global->__pyx_n_u_e,0};
     const Py_ssize_t __pyx_kwds_len = (__pyx_kwds) ? __Pyx_NumKwargs_FASTCALL(__pyx_kwds) : 0;
-    if (unlikely(__pyx_kwds_len < 0)) __PYX_ERR(0, 29, __pyx_L3_error)
+    if (unlikely(__pyx_kwds_len < 0)) __PYX_ERR(0, 30, __pyx_L3_error)
     if (__pyx_kwds_len > 0) {
       switch (__pyx_nargs) {
         case  2:
         values[1] = __Pyx_ArgRef_FASTCALL(__pyx_args, 1);
-        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[1])) __PYX_ERR(0, 29, __pyx_L3_error)
+        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[1])) __PYX_ERR(0, 30, __pyx_L3_error)
         CYTHON_FALLTHROUGH;
         case  1:
         values[0] = __Pyx_ArgRef_FASTCALL(__pyx_args, 0);
-        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[0])) __PYX_ERR(0, 29, __pyx_L3_error)
+        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[0])) __PYX_ERR(0, 30, __pyx_L3_error)
         CYTHON_FALLTHROUGH;
         case  0: break;
         default: goto __pyx_L5_argtuple_error;
       }
       const Py_ssize_t kwd_pos_args = __pyx_nargs;
-      if (__Pyx_ParseKeywords(__pyx_kwds, __pyx_kwvalues, __pyx_pyargnames, 0, values, kwd_pos_args, __pyx_kwds_len, "indices", 0) < (0)) __PYX_ERR(0, 29, __pyx_L3_error)
+      if (__Pyx_ParseKeywords(__pyx_kwds, __pyx_kwvalues, __pyx_pyargnames, 0, values, kwd_pos_args, __pyx_kwds_len, "indices", 0) < (0)) __PYX_ERR(0, 30, __pyx_L3_error)
       for (Py_ssize_t i = __pyx_nargs; i < 2; i++) {
-        if (unlikely(!values[i])) { __Pyx_RaiseArgtupleInvalid("indices", 1, 2, 2, i); __PYX_ERR(0, 29, __pyx_L3_error) }
+        if (unlikely(!values[i])) { __Pyx_RaiseArgtupleInvalid("indices", 1, 2, 2, i); __PYX_ERR(0, 30, __pyx_L3_error) }
       }
     } else if (unlikely(__pyx_nargs != 2)) {
       goto __pyx_L5_argtuple_error;
     } else {
       values[0] = __Pyx_ArgRef_FASTCALL(__pyx_args, 0);
-      if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[0])) __PYX_ERR(0, 29, __pyx_L3_error)
+      if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[0])) __PYX_ERR(0, 30, __pyx_L3_error)
       values[1] = __Pyx_ArgRef_FASTCALL(__pyx_args, 1);
-      if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[1])) __PYX_ERR(0, 29, __pyx_L3_error)
+      if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[1])) __PYX_ERR(0, 30, __pyx_L3_error)
     }
-    __pyx_v_t = __Pyx_PyObject_to_MemoryviewSlice_dc_double(values[0], PyBUF_WRITABLE); if (unlikely(!__pyx_v_t.memview)) __PYX_ERR(0, 29, __pyx_L3_error)
-    __pyx_v_e = __Pyx_PyObject_to_MemoryviewSlice_d_dc_double(values[1], PyBUF_WRITABLE); if (unlikely(!__pyx_v_e.memview)) __PYX_ERR(0, 29, __pyx_L3_error)
+    __pyx_v_t = __Pyx_PyObject_to_MemoryviewSlice_dc_double(values[0], PyBUF_WRITABLE); if (unlikely(!__pyx_v_t.memview)) __PYX_ERR(0, 30, __pyx_L3_error)
+    __pyx_v_e = __Pyx_PyObject_to_MemoryviewSlice_d_dc_double(values[1], PyBUF_WRITABLE); if (unlikely(!__pyx_v_e.memview)) __PYX_ERR(0, 30, __pyx_L3_error)
   }
   goto __pyx_L6_skip;
   __pyx_L5_argtuple_error:;
-  __Pyx_RaiseArgtupleInvalid("indices", 1, 2, 2, __pyx_nargs); __PYX_ERR(0, 29, __pyx_L3_error)
+  __Pyx_RaiseArgtupleInvalid("indices", 1, 2, 2, __pyx_nargs); __PYX_ERR(0, 30, __pyx_L3_error)
   __pyx_L6_skip:;
   goto __pyx_L4_argument_unpacking_done;
   __pyx_L3_error:;
@@ -22847,7 +29711,7 @@ static PyObject *__pyx_pf_6exogen_7_native_indices(CYTHON_UNUSED PyObject *__pyx
   int __pyx_clineno = 0;
   __Pyx_RefNannySetupContext("indices", 0);
 
-  /* "exogen/_native.pyx":34
+  /* "exogen/_native.pyx":35
  *     Returns (IAE, ISE, RMSE), arrays (J,): the batch's compiled metrics, on stored samples.
  *     """
  *     cdef Py_ssize_t m = e.shape[0], J = e.shape[1], k             # <<<<<<<<<<<<<<
@@ -22857,7 +29721,7 @@ static PyObject *__pyx_pf_6exogen_7_native_indices(CYTHON_UNUSED PyObject *__pyx
   __pyx_v_m = (__pyx_v_e.shape[0]);
   __pyx_v_J = (__pyx_v_e.shape[1]);
 
-  /* "exogen/_native.pyx":35
+  /* "exogen/_native.pyx":36
  *     """
  *     cdef Py_ssize_t m = e.shape[0], J = e.shape[1], k
  *     if t.shape[0] != m or m == 0 or J == 0:             # <<<<<<<<<<<<<<
@@ -22893,7 +29757,7 @@ static PyObject *__pyx_pf_6exogen_7_native_indices(CYTHON_UNUSED PyObject *__pyx
   if (unlikely(__pyx_t_1)) {
 
 
-    /* "exogen/_native.pyx":36
+    /* "exogen/_native.pyx":37
  *     cdef Py_ssize_t m = e.shape[0], J = e.shape[1], k
  *     if t.shape[0] != m or m == 0 or J == 0:
  *         raise ValueError(f"indices need matching samples: t has {t.shape[0]}, e has {m} x {J}")             # <<<<<<<<<<<<<<
@@ -22901,11 +29765,11 @@ static PyObject *__pyx_pf_6exogen_7_native_indices(CYTHON_UNUSED PyObject *__pyx
  *     cdef double[::1] mv = met
 */
     __pyx_t_4 = NULL;
-    __pyx_t_5 = __Pyx_PyUnicode_From_Py_ssize_t((__pyx_v_t.shape[0]), 0, ' ', 'd'); if (unlikely(!__pyx_t_5)) __PYX_ERR(0, 36, __pyx_L1_error)
+    __pyx_t_5 = __Pyx_PyUnicode_From_Py_ssize_t((__pyx_v_t.shape[0]), 0, ' ', 'd'); if (unlikely(!__pyx_t_5)) __PYX_ERR(0, 37, __pyx_L1_error)
     __Pyx_GOTREF(__pyx_t_5);
-    __pyx_t_6 = __Pyx_PyUnicode_From_Py_ssize_t(__pyx_v_m, 0, ' ', 'd'); if (unlikely(!__pyx_t_6)) __PYX_ERR(0, 36, __pyx_L1_error)
+    __pyx_t_6 = __Pyx_PyUnicode_From_Py_ssize_t(__pyx_v_m, 0, ' ', 'd'); if (unlikely(!__pyx_t_6)) __PYX_ERR(0, 37, __pyx_L1_error)
     __Pyx_GOTREF(__pyx_t_6);
-    __pyx_t_7 = __Pyx_PyUnicode_From_Py_ssize_t(__pyx_v_J, 0, ' ', 'd'); if (unlikely(!__pyx_t_7)) __PYX_ERR(0, 36, __pyx_L1_error)
+    __pyx_t_7 = __Pyx_PyUnicode_From_Py_ssize_t(__pyx_v_J, 0, ' ', 'd'); if (unlikely(!__pyx_t_7)) __PYX_ERR(0, 37, __pyx_L1_error)
     __Pyx_GOTREF(__pyx_t_7);
     __pyx_t_8[0] = __pyx_mstate_global->__pyx_kp_u_indices_need_matching_samples_t;
     __pyx_t_8[1] = __pyx_t_5;
@@ -22919,7 +29783,7 @@ static PyObject *__pyx_pf_6exogen_7_native_indices(CYTHON_UNUSED PyObject *__pyx
     #endif
     __pyx_t_10 = 0;
     __pyx_t_11 = __Pyx_PyUnicode_Join(__pyx_t_8, 6, __pyx_t_9, __pyx_t_10);
-    if (unlikely(!__pyx_t_11)) __PYX_ERR(0, 36, __pyx_L1_error)
+    if (unlikely(!__pyx_t_11)) __PYX_ERR(0, 37, __pyx_L1_error)
     __Pyx_GOTREF(__pyx_t_11);
     __Pyx_DECREF(__pyx_t_5); __pyx_t_5 = 0;
     __Pyx_DECREF(__pyx_t_6); __pyx_t_6 = 0;
@@ -22930,14 +29794,14 @@ static PyObject *__pyx_pf_6exogen_7_native_indices(CYTHON_UNUSED PyObject *__pyx
       __pyx_t_3 = __Pyx_PyObject_FastCall((PyObject*)(((PyTypeObject*)PyExc_ValueError)), __pyx_callargs+__pyx_t_12, (2-__pyx_t_12) | (__pyx_t_12*__Pyx_PY_VECTORCALL_ARGUMENTS_OFFSET));
       __Pyx_XDECREF(__pyx_t_4); __pyx_t_4 = 0;
       __Pyx_DECREF(__pyx_t_11); __pyx_t_11 = 0;
-      if (unlikely(!__pyx_t_3)) __PYX_ERR(0, 36, __pyx_L1_error)
+      if (unlikely(!__pyx_t_3)) __PYX_ERR(0, 37, __pyx_L1_error)
       __Pyx_GOTREF(__pyx_t_3);
     }
     __Pyx_Raise(__pyx_t_3, 0, 0, 0);
     __Pyx_DECREF(__pyx_t_3); __pyx_t_3 = 0;
-    __PYX_ERR(0, 36, __pyx_L1_error)
+    __PYX_ERR(0, 37, __pyx_L1_error)
 
-    /* "exogen/_native.pyx":35
+    /* "exogen/_native.pyx":36
  *     """
  *     cdef Py_ssize_t m = e.shape[0], J = e.shape[1], k
  *     if t.shape[0] != m or m == 0 or J == 0:             # <<<<<<<<<<<<<<
@@ -22946,7 +29810,7 @@ static PyObject *__pyx_pf_6exogen_7_native_indices(CYTHON_UNUSED PyObject *__pyx
 */
   }
 
-  /* "exogen/_native.pyx":37
+  /* "exogen/_native.pyx":38
  *     if t.shape[0] != m or m == 0 or J == 0:
  *         raise ValueError(f"indices need matching samples: t has {t.shape[0]}, e has {m} x {J}")
  *     met, prev = np.zeros(6 * J), np.zeros(J)             # <<<<<<<<<<<<<<
@@ -22954,12 +29818,12 @@ static PyObject *__pyx_pf_6exogen_7_native_indices(CYTHON_UNUSED PyObject *__pyx
  *     cdef double[::1] pv = prev
 */
   __pyx_t_11 = NULL;
-  __Pyx_GetModuleGlobalName(__pyx_t_4, __pyx_mstate_global->__pyx_n_u_np); if (unlikely(!__pyx_t_4)) __PYX_ERR(0, 37, __pyx_L1_error)
+  __Pyx_GetModuleGlobalName(__pyx_t_4, __pyx_mstate_global->__pyx_n_u_np); if (unlikely(!__pyx_t_4)) __PYX_ERR(0, 38, __pyx_L1_error)
   __Pyx_GOTREF(__pyx_t_4);
-  __pyx_t_7 = __Pyx_PyObject_GetAttrStr(__pyx_t_4, __pyx_mstate_global->__pyx_n_u_zeros); if (unlikely(!__pyx_t_7)) __PYX_ERR(0, 37, __pyx_L1_error)
+  __pyx_t_7 = __Pyx_PyObject_GetAttrStr(__pyx_t_4, __pyx_mstate_global->__pyx_n_u_zeros); if (unlikely(!__pyx_t_7)) __PYX_ERR(0, 38, __pyx_L1_error)
   __Pyx_GOTREF(__pyx_t_7);
   __Pyx_DECREF(__pyx_t_4); __pyx_t_4 = 0;
-  __pyx_t_4 = PyLong_FromSsize_t((6 * __pyx_v_J)); if (unlikely(!__pyx_t_4)) __PYX_ERR(0, 37, __pyx_L1_error)
+  __pyx_t_4 = PyLong_FromSsize_t((6 * __pyx_v_J)); if (unlikely(!__pyx_t_4)) __PYX_ERR(0, 38, __pyx_L1_error)
   __Pyx_GOTREF(__pyx_t_4);
   __pyx_t_12 = 1;
   #if CYTHON_UNPACK_METHODS
@@ -22979,16 +29843,16 @@ static PyObject *__pyx_pf_6exogen_7_native_indices(CYTHON_UNUSED PyObject *__pyx
     __Pyx_XDECREF(__pyx_t_11); __pyx_t_11 = 0;
     __Pyx_DECREF(__pyx_t_4); __pyx_t_4 = 0;
     __Pyx_DECREF(__pyx_t_7); __pyx_t_7 = 0;
-    if (unlikely(!__pyx_t_3)) __PYX_ERR(0, 37, __pyx_L1_error)
+    if (unlikely(!__pyx_t_3)) __PYX_ERR(0, 38, __pyx_L1_error)
     __Pyx_GOTREF(__pyx_t_3);
   }
   __pyx_t_4 = NULL;
-  __Pyx_GetModuleGlobalName(__pyx_t_11, __pyx_mstate_global->__pyx_n_u_np); if (unlikely(!__pyx_t_11)) __PYX_ERR(0, 37, __pyx_L1_error)
+  __Pyx_GetModuleGlobalName(__pyx_t_11, __pyx_mstate_global->__pyx_n_u_np); if (unlikely(!__pyx_t_11)) __PYX_ERR(0, 38, __pyx_L1_error)
   __Pyx_GOTREF(__pyx_t_11);
-  __pyx_t_6 = __Pyx_PyObject_GetAttrStr(__pyx_t_11, __pyx_mstate_global->__pyx_n_u_zeros); if (unlikely(!__pyx_t_6)) __PYX_ERR(0, 37, __pyx_L1_error)
+  __pyx_t_6 = __Pyx_PyObject_GetAttrStr(__pyx_t_11, __pyx_mstate_global->__pyx_n_u_zeros); if (unlikely(!__pyx_t_6)) __PYX_ERR(0, 38, __pyx_L1_error)
   __Pyx_GOTREF(__pyx_t_6);
   __Pyx_DECREF(__pyx_t_11); __pyx_t_11 = 0;
-  __pyx_t_11 = PyLong_FromSsize_t(__pyx_v_J); if (unlikely(!__pyx_t_11)) __PYX_ERR(0, 37, __pyx_L1_error)
+  __pyx_t_11 = PyLong_FromSsize_t(__pyx_v_J); if (unlikely(!__pyx_t_11)) __PYX_ERR(0, 38, __pyx_L1_error)
   __Pyx_GOTREF(__pyx_t_11);
   __pyx_t_12 = 1;
   #if CYTHON_UNPACK_METHODS
@@ -23008,7 +29872,7 @@ static PyObject *__pyx_pf_6exogen_7_native_indices(CYTHON_UNUSED PyObject *__pyx
     __Pyx_XDECREF(__pyx_t_4); __pyx_t_4 = 0;
     __Pyx_DECREF(__pyx_t_11); __pyx_t_11 = 0;
     __Pyx_DECREF(__pyx_t_6); __pyx_t_6 = 0;
-    if (unlikely(!__pyx_t_7)) __PYX_ERR(0, 37, __pyx_L1_error)
+    if (unlikely(!__pyx_t_7)) __PYX_ERR(0, 38, __pyx_L1_error)
     __Pyx_GOTREF(__pyx_t_7);
   }
   __pyx_v_met = __pyx_t_3;
@@ -23016,31 +29880,31 @@ static PyObject *__pyx_pf_6exogen_7_native_indices(CYTHON_UNUSED PyObject *__pyx
   __pyx_v_prev = __pyx_t_7;
   __pyx_t_7 = 0;
 
-  /* "exogen/_native.pyx":38
+  /* "exogen/_native.pyx":39
  *         raise ValueError(f"indices need matching samples: t has {t.shape[0]}, e has {m} x {J}")
  *     met, prev = np.zeros(6 * J), np.zeros(J)
  *     cdef double[::1] mv = met             # <<<<<<<<<<<<<<
  *     cdef double[::1] pv = prev
  *     cdef double zero = 0.0
 */
-  __pyx_t_13 = __Pyx_PyObject_to_MemoryviewSlice_dc_double(__pyx_v_met, PyBUF_WRITABLE); if (unlikely(!__pyx_t_13.memview)) __PYX_ERR(0, 38, __pyx_L1_error)
+  __pyx_t_13 = __Pyx_PyObject_to_MemoryviewSlice_dc_double(__pyx_v_met, PyBUF_WRITABLE); if (unlikely(!__pyx_t_13.memview)) __PYX_ERR(0, 39, __pyx_L1_error)
   __pyx_v_mv = __pyx_t_13;
   __pyx_t_13.memview = NULL;
   __pyx_t_13.data = NULL;
 
-  /* "exogen/_native.pyx":39
+  /* "exogen/_native.pyx":40
  *     met, prev = np.zeros(6 * J), np.zeros(J)
  *     cdef double[::1] mv = met
  *     cdef double[::1] pv = prev             # <<<<<<<<<<<<<<
  *     cdef double zero = 0.0
  *     with nogil:
 */
-  __pyx_t_13 = __Pyx_PyObject_to_MemoryviewSlice_dc_double(__pyx_v_prev, PyBUF_WRITABLE); if (unlikely(!__pyx_t_13.memview)) __PYX_ERR(0, 39, __pyx_L1_error)
+  __pyx_t_13 = __Pyx_PyObject_to_MemoryviewSlice_dc_double(__pyx_v_prev, PyBUF_WRITABLE); if (unlikely(!__pyx_t_13.memview)) __PYX_ERR(0, 40, __pyx_L1_error)
   __pyx_v_pv = __pyx_t_13;
   __pyx_t_13.memview = NULL;
   __pyx_t_13.data = NULL;
 
-  /* "exogen/_native.pyx":40
+  /* "exogen/_native.pyx":41
  *     cdef double[::1] mv = met
  *     cdef double[::1] pv = prev
  *     cdef double zero = 0.0             # <<<<<<<<<<<<<<
@@ -23049,7 +29913,7 @@ static PyObject *__pyx_pf_6exogen_7_native_indices(CYTHON_UNUSED PyObject *__pyx
 */
   __pyx_v_zero = 0.0;
 
-  /* "exogen/_native.pyx":41
+  /* "exogen/_native.pyx":42
  *     cdef double[::1] pv = prev
  *     cdef double zero = 0.0
  *     with nogil:             # <<<<<<<<<<<<<<
@@ -23062,7 +29926,7 @@ static PyObject *__pyx_pf_6exogen_7_native_indices(CYTHON_UNUSED PyObject *__pyx
       __Pyx_FastGIL_Remember();
       /*try:*/ {
 
-        /* "exogen/_native.pyx":42
+        /* "exogen/_native.pyx":43
  *     cdef double zero = 0.0
  *     with nogil:
  *         for k in range(m):             # <<<<<<<<<<<<<<
@@ -23076,7 +29940,7 @@ static PyObject *__pyx_pf_6exogen_7_native_indices(CYTHON_UNUSED PyObject *__pyx
         for (__pyx_t_15 = 0; __pyx_t_15 < __pyx_t_14; __pyx_t_15+=1) {
           __pyx_v_k = __pyx_t_15;
 
-          /* "exogen/_native.pyx":43
+          /* "exogen/_native.pyx":44
  *     with nogil:
  *         for k in range(m):
  *             exo_metrics_step(1, <int>J, k > 0, t[k] - t[k - 1] if k > 0 else 0.0, &e[k, 0], &pv[0], &zero,             # <<<<<<<<<<<<<<
@@ -23099,7 +29963,7 @@ static PyObject *__pyx_pf_6exogen_7_native_indices(CYTHON_UNUSED PyObject *__pyx
           __pyx_t_17 = 0;
           __pyx_t_19 = 0;
 
-          /* "exogen/_native.pyx":44
+          /* "exogen/_native.pyx":45
  *         for k in range(m):
  *             exo_metrics_step(1, <int>J, k > 0, t[k] - t[k - 1] if k > 0 else 0.0, &e[k, 0], &pv[0], &zero,
  *                              &zero, &mv[0])             # <<<<<<<<<<<<<<
@@ -23108,7 +29972,7 @@ static PyObject *__pyx_pf_6exogen_7_native_indices(CYTHON_UNUSED PyObject *__pyx
 */
           __pyx_t_20 = 0;
 
-          /* "exogen/_native.pyx":43
+          /* "exogen/_native.pyx":44
  *     with nogil:
  *         for k in range(m):
  *             exo_metrics_step(1, <int>J, k > 0, t[k] - t[k - 1] if k > 0 else 0.0, &e[k, 0], &pv[0], &zero,             # <<<<<<<<<<<<<<
@@ -23121,7 +29985,7 @@ static PyObject *__pyx_pf_6exogen_7_native_indices(CYTHON_UNUSED PyObject *__pyx
 
       }
 
-      /* "exogen/_native.pyx":41
+      /* "exogen/_native.pyx":42
  *     cdef double[::1] pv = prev
  *     cdef double zero = 0.0
  *     with nogil:             # <<<<<<<<<<<<<<
@@ -23138,14 +30002,14 @@ static PyObject *__pyx_pf_6exogen_7_native_indices(CYTHON_UNUSED PyObject *__pyx
       }
   }
 
-  /* "exogen/_native.pyx":45
+  /* "exogen/_native.pyx":46
  *             exo_metrics_step(1, <int>J, k > 0, t[k] - t[k - 1] if k > 0 else 0.0, &e[k, 0], &pv[0], &zero,
  *                              &zero, &mv[0])
  *     return met[:J].copy(), met[J:2 * J].copy(), np.sqrt(met[2 * J:3 * J] / m)             # <<<<<<<<<<<<<<
  * 
  * 
 */
-  __pyx_t_6 = __Pyx_PyObject_GetSlice(__pyx_v_met, 0, __pyx_v_J, NULL, NULL, NULL, 0, 1, 0); if (unlikely(!__pyx_t_6)) __PYX_ERR(0, 45, __pyx_L1_error)
+  __pyx_t_6 = __Pyx_PyObject_GetSlice(__pyx_v_met, 0, __pyx_v_J, NULL, NULL, NULL, 0, 1, 0); if (unlikely(!__pyx_t_6)) __PYX_ERR(0, 46, __pyx_L1_error)
   __Pyx_GOTREF(__pyx_t_6);
   __pyx_t_3 = __pyx_t_6;
   __Pyx_INCREF(__pyx_t_3);
@@ -23155,10 +30019,10 @@ static PyObject *__pyx_pf_6exogen_7_native_indices(CYTHON_UNUSED PyObject *__pyx
     __pyx_t_7 = __Pyx_PyObject_FastCallMethod((PyObject*)__pyx_mstate_global->__pyx_n_u_copy, __pyx_callargs+__pyx_t_12, (1-__pyx_t_12) | (1*__Pyx_PY_VECTORCALL_ARGUMENTS_OFFSET));
     __Pyx_XDECREF(__pyx_t_3); __pyx_t_3 = 0;
     __Pyx_DECREF(__pyx_t_6); __pyx_t_6 = 0;
-    if (unlikely(!__pyx_t_7)) __PYX_ERR(0, 45, __pyx_L1_error)
+    if (unlikely(!__pyx_t_7)) __PYX_ERR(0, 46, __pyx_L1_error)
     __Pyx_GOTREF(__pyx_t_7);
   }
-  __pyx_t_11 = __Pyx_PyObject_GetSlice(__pyx_v_met, __pyx_v_J, (2 * __pyx_v_J), NULL, NULL, NULL, 1, 1, 0); if (unlikely(!__pyx_t_11)) __PYX_ERR(0, 45, __pyx_L1_error)
+  __pyx_t_11 = __Pyx_PyObject_GetSlice(__pyx_v_met, __pyx_v_J, (2 * __pyx_v_J), NULL, NULL, NULL, 1, 1, 0); if (unlikely(!__pyx_t_11)) __PYX_ERR(0, 46, __pyx_L1_error)
   __Pyx_GOTREF(__pyx_t_11);
   __pyx_t_3 = __pyx_t_11;
   __Pyx_INCREF(__pyx_t_3);
@@ -23168,20 +30032,20 @@ static PyObject *__pyx_pf_6exogen_7_native_indices(CYTHON_UNUSED PyObject *__pyx
     __pyx_t_6 = __Pyx_PyObject_FastCallMethod((PyObject*)__pyx_mstate_global->__pyx_n_u_copy, __pyx_callargs+__pyx_t_12, (1-__pyx_t_12) | (1*__Pyx_PY_VECTORCALL_ARGUMENTS_OFFSET));
     __Pyx_XDECREF(__pyx_t_3); __pyx_t_3 = 0;
     __Pyx_DECREF(__pyx_t_11); __pyx_t_11 = 0;
-    if (unlikely(!__pyx_t_6)) __PYX_ERR(0, 45, __pyx_L1_error)
+    if (unlikely(!__pyx_t_6)) __PYX_ERR(0, 46, __pyx_L1_error)
     __Pyx_GOTREF(__pyx_t_6);
   }
   __pyx_t_3 = NULL;
-  __Pyx_GetModuleGlobalName(__pyx_t_4, __pyx_mstate_global->__pyx_n_u_np); if (unlikely(!__pyx_t_4)) __PYX_ERR(0, 45, __pyx_L1_error)
+  __Pyx_GetModuleGlobalName(__pyx_t_4, __pyx_mstate_global->__pyx_n_u_np); if (unlikely(!__pyx_t_4)) __PYX_ERR(0, 46, __pyx_L1_error)
   __Pyx_GOTREF(__pyx_t_4);
-  __pyx_t_5 = __Pyx_PyObject_GetAttrStr(__pyx_t_4, __pyx_mstate_global->__pyx_n_u_sqrt); if (unlikely(!__pyx_t_5)) __PYX_ERR(0, 45, __pyx_L1_error)
+  __pyx_t_5 = __Pyx_PyObject_GetAttrStr(__pyx_t_4, __pyx_mstate_global->__pyx_n_u_sqrt); if (unlikely(!__pyx_t_5)) __PYX_ERR(0, 46, __pyx_L1_error)
   __Pyx_GOTREF(__pyx_t_5);
   __Pyx_DECREF(__pyx_t_4); __pyx_t_4 = 0;
-  __pyx_t_4 = __Pyx_PyObject_GetSlice(__pyx_v_met, (2 * __pyx_v_J), (3 * __pyx_v_J), NULL, NULL, NULL, 1, 1, 0); if (unlikely(!__pyx_t_4)) __PYX_ERR(0, 45, __pyx_L1_error)
+  __pyx_t_4 = __Pyx_PyObject_GetSlice(__pyx_v_met, (2 * __pyx_v_J), (3 * __pyx_v_J), NULL, NULL, NULL, 1, 1, 0); if (unlikely(!__pyx_t_4)) __PYX_ERR(0, 46, __pyx_L1_error)
   __Pyx_GOTREF(__pyx_t_4);
-  __pyx_t_21 = PyLong_FromSsize_t(__pyx_v_m); if (unlikely(!__pyx_t_21)) __PYX_ERR(0, 45, __pyx_L1_error)
+  __pyx_t_21 = PyLong_FromSsize_t(__pyx_v_m); if (unlikely(!__pyx_t_21)) __PYX_ERR(0, 46, __pyx_L1_error)
   __Pyx_GOTREF(__pyx_t_21);
-  __pyx_t_22 = __Pyx_PyNumber_Divide(__pyx_t_4, __pyx_t_21); if (unlikely(!__pyx_t_22)) __PYX_ERR(0, 45, __pyx_L1_error)
+  __pyx_t_22 = __Pyx_PyNumber_Divide(__pyx_t_4, __pyx_t_21); if (unlikely(!__pyx_t_22)) __PYX_ERR(0, 46, __pyx_L1_error)
   __Pyx_GOTREF(__pyx_t_22);
   __Pyx_DECREF(__pyx_t_4); __pyx_t_4 = 0;
   __Pyx_DECREF(__pyx_t_21); __pyx_t_21 = 0;
@@ -23203,17 +30067,17 @@ static PyObject *__pyx_pf_6exogen_7_native_indices(CYTHON_UNUSED PyObject *__pyx
     __Pyx_XDECREF(__pyx_t_3); __pyx_t_3 = 0;
     __Pyx_DECREF(__pyx_t_22); __pyx_t_22 = 0;
     __Pyx_DECREF(__pyx_t_5); __pyx_t_5 = 0;
-    if (unlikely(!__pyx_t_11)) __PYX_ERR(0, 45, __pyx_L1_error)
+    if (unlikely(!__pyx_t_11)) __PYX_ERR(0, 46, __pyx_L1_error)
     __Pyx_GOTREF(__pyx_t_11);
   }
-  __pyx_t_5 = PyTuple_New(3); if (unlikely(!__pyx_t_5)) __PYX_ERR(0, 45, __pyx_L1_error)
+  __pyx_t_5 = PyTuple_New(3); if (unlikely(!__pyx_t_5)) __PYX_ERR(0, 46, __pyx_L1_error)
   __Pyx_GOTREF(__pyx_t_5);
   __Pyx_GIVEREF(__pyx_t_7);
-  if (__Pyx_PyTuple_SET_ITEM(__pyx_t_5, 0, __pyx_t_7) != (0)) __PYX_ERR(0, 45, __pyx_L1_error);
+  if (__Pyx_PyTuple_SET_ITEM(__pyx_t_5, 0, __pyx_t_7) != (0)) __PYX_ERR(0, 46, __pyx_L1_error);
   __Pyx_GIVEREF(__pyx_t_6);
-  if (__Pyx_PyTuple_SET_ITEM(__pyx_t_5, 1, __pyx_t_6) != (0)) __PYX_ERR(0, 45, __pyx_L1_error);
+  if (__Pyx_PyTuple_SET_ITEM(__pyx_t_5, 1, __pyx_t_6) != (0)) __PYX_ERR(0, 46, __pyx_L1_error);
   __Pyx_GIVEREF(__pyx_t_11);
-  if (__Pyx_PyTuple_SET_ITEM(__pyx_t_5, 2, __pyx_t_11) != (0)) __PYX_ERR(0, 45, __pyx_L1_error);
+  if (__Pyx_PyTuple_SET_ITEM(__pyx_t_5, 2, __pyx_t_11) != (0)) __PYX_ERR(0, 46, __pyx_L1_error);
   __pyx_t_7 = 0;
   __pyx_t_6 = 0;
   __pyx_t_11 = 0;
@@ -23228,7 +30092,7 @@ static PyObject *__pyx_pf_6exogen_7_native_indices(CYTHON_UNUSED PyObject *__pyx
   __pyx_t_5 = 0;
   goto __pyx_L0;
 
-  /* "exogen/_native.pyx":29
+  /* "exogen/_native.pyx":30
  * 
  * 
  * def indices(double[::1] t, double[:, ::1] e):             # <<<<<<<<<<<<<<
@@ -23263,7 +30127,7 @@ static PyObject *__pyx_pf_6exogen_7_native_indices(CYTHON_UNUSED PyObject *__pyx
   return __pyx_r;
 }
 
-/* "exogen/_native.pyx":48
+/* "exogen/_native.pyx":49
  * 
  * 
  * cdef const unsigned char *_record(int model, object raw, Py_ssize_t count=1) except NULL:             # <<<<<<<<<<<<<<
@@ -23301,19 +30165,19 @@ static unsigned char const *__pyx_f_6exogen_7_native__record(int __pyx_v_model, 
     }
   }
 
-  /* "exogen/_native.pyx":50
+  /* "exogen/_native.pyx":51
  * cdef const unsigned char *_record(int model, object raw, Py_ssize_t count=1) except NULL:
  *     """The bytes of `count` parameter records of `model` (a C-contiguous uint8 array), checked by size."""
  *     cdef const unsigned char[::1] view = raw             # <<<<<<<<<<<<<<
  *     if view.shape[0] != count * params_size(model) or view.shape[0] == 0:
  *         raise ValueError(f"parameter records of model {model}: expected {count} x {params_size(model)} bytes, "
 */
-  __pyx_t_1 = __Pyx_PyObject_to_MemoryviewSlice_dc_unsigned_char__const__(__pyx_v_raw, 0); if (unlikely(!__pyx_t_1.memview)) __PYX_ERR(0, 50, __pyx_L1_error)
+  __pyx_t_1 = __Pyx_PyObject_to_MemoryviewSlice_dc_unsigned_char__const__(__pyx_v_raw, 0); if (unlikely(!__pyx_t_1.memview)) __PYX_ERR(0, 51, __pyx_L1_error)
   __pyx_v_view = __pyx_t_1;
   __pyx_t_1.memview = NULL;
   __pyx_t_1.data = NULL;
 
-  /* "exogen/_native.pyx":51
+  /* "exogen/_native.pyx":52
  *     """The bytes of `count` parameter records of `model` (a C-contiguous uint8 array), checked by size."""
  *     cdef const unsigned char[::1] view = raw
  *     if view.shape[0] != count * params_size(model) or view.shape[0] == 0:             # <<<<<<<<<<<<<<
@@ -23339,7 +30203,7 @@ static unsigned char const *__pyx_f_6exogen_7_native__record(int __pyx_v_model, 
   if (unlikely(__pyx_t_2)) {
 
 
-    /* "exogen/_native.pyx":52
+    /* "exogen/_native.pyx":53
  *     cdef const unsigned char[::1] view = raw
  *     if view.shape[0] != count * params_size(model) or view.shape[0] == 0:
  *         raise ValueError(f"parameter records of model {model}: expected {count} x {params_size(model)} bytes, "             # <<<<<<<<<<<<<<
@@ -23347,21 +30211,21 @@ static unsigned char const *__pyx_f_6exogen_7_native__record(int __pyx_v_model, 
  *     return &view[0]
 */
     __pyx_t_5 = NULL;
-    __pyx_t_6 = __Pyx_PyUnicode_From_int(__pyx_v_model, 0, ' ', 'd'); if (unlikely(!__pyx_t_6)) __PYX_ERR(0, 52, __pyx_L1_error)
+    __pyx_t_6 = __Pyx_PyUnicode_From_int(__pyx_v_model, 0, ' ', 'd'); if (unlikely(!__pyx_t_6)) __PYX_ERR(0, 53, __pyx_L1_error)
     __Pyx_GOTREF(__pyx_t_6);
-    __pyx_t_7 = __Pyx_PyUnicode_From_Py_ssize_t(__pyx_v_count, 0, ' ', 'd'); if (unlikely(!__pyx_t_7)) __PYX_ERR(0, 52, __pyx_L1_error)
+    __pyx_t_7 = __Pyx_PyUnicode_From_Py_ssize_t(__pyx_v_count, 0, ' ', 'd'); if (unlikely(!__pyx_t_7)) __PYX_ERR(0, 53, __pyx_L1_error)
     __Pyx_GOTREF(__pyx_t_7);
-    __pyx_t_8 = __Pyx_PyUnicode_From_size_t(__pyx_f_6exogen_7_native_params_size(__pyx_v_model), 0, ' ', 'd'); if (unlikely(!__pyx_t_8)) __PYX_ERR(0, 52, __pyx_L1_error)
+    __pyx_t_8 = __Pyx_PyUnicode_From_size_t(__pyx_f_6exogen_7_native_params_size(__pyx_v_model), 0, ' ', 'd'); if (unlikely(!__pyx_t_8)) __PYX_ERR(0, 53, __pyx_L1_error)
     __Pyx_GOTREF(__pyx_t_8);
 
-    /* "exogen/_native.pyx":53
+    /* "exogen/_native.pyx":54
  *     if view.shape[0] != count * params_size(model) or view.shape[0] == 0:
  *         raise ValueError(f"parameter records of model {model}: expected {count} x {params_size(model)} bytes, "
  *                          f"got {view.shape[0]}")             # <<<<<<<<<<<<<<
  *     return &view[0]
  * 
 */
-    __pyx_t_9 = __Pyx_PyUnicode_From_Py_ssize_t((__pyx_v_view.shape[0]), 0, ' ', 'd'); if (unlikely(!__pyx_t_9)) __PYX_ERR(0, 53, __pyx_L1_error)
+    __pyx_t_9 = __Pyx_PyUnicode_From_Py_ssize_t((__pyx_v_view.shape[0]), 0, ' ', 'd'); if (unlikely(!__pyx_t_9)) __PYX_ERR(0, 54, __pyx_L1_error)
     __Pyx_GOTREF(__pyx_t_9);
     __pyx_t_10[0] = __pyx_mstate_global->__pyx_kp_u_parameter_records_of_model;
     __pyx_t_10[1] = __pyx_t_6;
@@ -23372,7 +30236,7 @@ static unsigned char const *__pyx_f_6exogen_7_native__record(int __pyx_v_model, 
     __pyx_t_10[6] = __pyx_mstate_global->__pyx_kp_u_bytes_got;
     __pyx_t_10[7] = __pyx_t_9;
 
-    /* "exogen/_native.pyx":52
+    /* "exogen/_native.pyx":53
  *     cdef const unsigned char[::1] view = raw
  *     if view.shape[0] != count * params_size(model) or view.shape[0] == 0:
  *         raise ValueError(f"parameter records of model {model}: expected {count} x {params_size(model)} bytes, "             # <<<<<<<<<<<<<<
@@ -23388,7 +30252,7 @@ static unsigned char const *__pyx_f_6exogen_7_native__record(int __pyx_v_model, 
     #endif
     __pyx_t_12 = 0;
     __pyx_t_13 = __Pyx_PyUnicode_Join(__pyx_t_10, 8, __pyx_t_11, __pyx_t_12);
-    if (unlikely(!__pyx_t_13)) __PYX_ERR(0, 52, __pyx_L1_error)
+    if (unlikely(!__pyx_t_13)) __PYX_ERR(0, 53, __pyx_L1_error)
     __Pyx_GOTREF(__pyx_t_13);
     __Pyx_DECREF(__pyx_t_6); __pyx_t_6 = 0;
     __Pyx_DECREF(__pyx_t_7); __pyx_t_7 = 0;
@@ -23400,14 +30264,14 @@ static unsigned char const *__pyx_f_6exogen_7_native__record(int __pyx_v_model, 
       __pyx_t_4 = __Pyx_PyObject_FastCall((PyObject*)(((PyTypeObject*)PyExc_ValueError)), __pyx_callargs+__pyx_t_14, (2-__pyx_t_14) | (__pyx_t_14*__Pyx_PY_VECTORCALL_ARGUMENTS_OFFSET));
       __Pyx_XDECREF(__pyx_t_5); __pyx_t_5 = 0;
       __Pyx_DECREF(__pyx_t_13); __pyx_t_13 = 0;
-      if (unlikely(!__pyx_t_4)) __PYX_ERR(0, 52, __pyx_L1_error)
+      if (unlikely(!__pyx_t_4)) __PYX_ERR(0, 53, __pyx_L1_error)
       __Pyx_GOTREF(__pyx_t_4);
     }
     __Pyx_Raise(__pyx_t_4, 0, 0, 0);
     __Pyx_DECREF(__pyx_t_4); __pyx_t_4 = 0;
-    __PYX_ERR(0, 52, __pyx_L1_error)
+    __PYX_ERR(0, 53, __pyx_L1_error)
 
-    /* "exogen/_native.pyx":51
+    /* "exogen/_native.pyx":52
  *     """The bytes of `count` parameter records of `model` (a C-contiguous uint8 array), checked by size."""
  *     cdef const unsigned char[::1] view = raw
  *     if view.shape[0] != count * params_size(model) or view.shape[0] == 0:             # <<<<<<<<<<<<<<
@@ -23416,7 +30280,7 @@ static unsigned char const *__pyx_f_6exogen_7_native__record(int __pyx_v_model, 
 */
   }
 
-  /* "exogen/_native.pyx":54
+  /* "exogen/_native.pyx":55
  *         raise ValueError(f"parameter records of model {model}: expected {count} x {params_size(model)} bytes, "
  *                          f"got {view.shape[0]}")
  *     return &view[0]             # <<<<<<<<<<<<<<
@@ -23430,7 +30294,7 @@ static unsigned char const *__pyx_f_6exogen_7_native__record(int __pyx_v_model, 
   }
   goto __pyx_L0;
 
-  /* "exogen/_native.pyx":48
+  /* "exogen/_native.pyx":49
  * 
  * 
  * cdef const unsigned char *_record(int model, object raw, Py_ssize_t count=1) except NULL:             # <<<<<<<<<<<<<<
@@ -23457,7 +30321,7 @@ static unsigned char const *__pyx_f_6exogen_7_native__record(int __pyx_v_model, 
   return __pyx_r;
 }
 
-/* "exogen/_native.pyx":57
+/* "exogen/_native.pyx":58
  * 
  * 
  * def block(int model, int index, double[::1] inp, raw, int n_out):             # <<<<<<<<<<<<<<
@@ -23509,60 +30373,60 @@ PyObject *__pyx_args, PyObject *__pyx_kwds
   {
     PyObject ** const __pyx_pyargnames[] = {&__pyx_mstate_global->__pyx_n_u_model,&__pyx_mstate_global->__pyx_n_u_index,&__pyx_mstate_global->__pyx_n_u_inp,&__pyx_mstate_global->__pyx_n_u_raw,&__pyx_mstate_global->__pyx_n_u_n_out,0};
     const Py_ssize_t __pyx_kwds_len = (__pyx_kwds) ? __Pyx_NumKwargs_FASTCALL(__pyx_kwds) : 0;
-    if (unlikely(__pyx_kwds_len < 0)) __PYX_ERR(0, 57, __pyx_L3_error)
+    if (unlikely(__pyx_kwds_len < 0)) __PYX_ERR(0, 58, __pyx_L3_error)
     if (__pyx_kwds_len > 0) {
       switch (__pyx_nargs) {
         case  5:
         values[4] = __Pyx_ArgRef_FASTCALL(__pyx_args, 4);
-        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[4])) __PYX_ERR(0, 57, __pyx_L3_error)
+        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[4])) __PYX_ERR(0, 58, __pyx_L3_error)
         CYTHON_FALLTHROUGH;
         case  4:
         values[3] = __Pyx_ArgRef_FASTCALL(__pyx_args, 3);
-        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[3])) __PYX_ERR(0, 57, __pyx_L3_error)
+        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[3])) __PYX_ERR(0, 58, __pyx_L3_error)
         CYTHON_FALLTHROUGH;
         case  3:
         values[2] = __Pyx_ArgRef_FASTCALL(__pyx_args, 2);
-        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[2])) __PYX_ERR(0, 57, __pyx_L3_error)
+        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[2])) __PYX_ERR(0, 58, __pyx_L3_error)
         CYTHON_FALLTHROUGH;
         case  2:
         values[1] = __Pyx_ArgRef_FASTCALL(__pyx_args, 1);
-        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[1])) __PYX_ERR(0, 57, __pyx_L3_error)
+        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[1])) __PYX_ERR(0, 58, __pyx_L3_error)
         CYTHON_FALLTHROUGH;
         case  1:
         values[0] = __Pyx_ArgRef_FASTCALL(__pyx_args, 0);
-        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[0])) __PYX_ERR(0, 57, __pyx_L3_error)
+        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[0])) __PYX_ERR(0, 58, __pyx_L3_error)
         CYTHON_FALLTHROUGH;
         case  0: break;
         default: goto __pyx_L5_argtuple_error;
       }
       const Py_ssize_t kwd_pos_args = __pyx_nargs;
-      if (__Pyx_ParseKeywords(__pyx_kwds, __pyx_kwvalues, __pyx_pyargnames, 0, values, kwd_pos_args, __pyx_kwds_len, "block", 0) < (0)) __PYX_ERR(0, 57, __pyx_L3_error)
+      if (__Pyx_ParseKeywords(__pyx_kwds, __pyx_kwvalues, __pyx_pyargnames, 0, values, kwd_pos_args, __pyx_kwds_len, "block", 0) < (0)) __PYX_ERR(0, 58, __pyx_L3_error)
       for (Py_ssize_t i = __pyx_nargs; i < 5; i++) {
-        if (unlikely(!values[i])) { __Pyx_RaiseArgtupleInvalid("block", 1, 5, 5, i); __PYX_ERR(0, 57, __pyx_L3_error) }
+        if (unlikely(!values[i])) { __Pyx_RaiseArgtupleInvalid("block", 1, 5, 5, i); __PYX_ERR(0, 58, __pyx_L3_error) }
       }
     } else if (unlikely(__pyx_nargs != 5)) {
       goto __pyx_L5_argtuple_error;
     } else {
       values[0] = __Pyx_ArgRef_FASTCALL(__pyx_args, 0);
-      if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[0])) __PYX_ERR(0, 57, __pyx_L3_error)
+      if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[0])) __PYX_ERR(0, 58, __pyx_L3_error)
       values[1] = __Pyx_ArgRef_FASTCALL(__pyx_args, 1);
-      if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[1])) __PYX_ERR(0, 57, __pyx_L3_error)
+      if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[1])) __PYX_ERR(0, 58, __pyx_L3_error)
       values[2] = __Pyx_ArgRef_FASTCALL(__pyx_args, 2);
-      if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[2])) __PYX_ERR(0, 57, __pyx_L3_error)
+      if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[2])) __PYX_ERR(0, 58, __pyx_L3_error)
       values[3] = __Pyx_ArgRef_FASTCALL(__pyx_args, 3);
-      if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[3])) __PYX_ERR(0, 57, __pyx_L3_error)
+      if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[3])) __PYX_ERR(0, 58, __pyx_L3_error)
       values[4] = __Pyx_ArgRef_FASTCALL(__pyx_args, 4);
-      if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[4])) __PYX_ERR(0, 57, __pyx_L3_error)
+      if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[4])) __PYX_ERR(0, 58, __pyx_L3_error)
     }
-    __pyx_v_model = __Pyx_PyLong_As_int(values[0]); if (unlikely((__pyx_v_model == (int)-1) && PyErr_Occurred())) __PYX_ERR(0, 57, __pyx_L3_error)
-    __pyx_v_index = __Pyx_PyLong_As_int(values[1]); if (unlikely((__pyx_v_index == (int)-1) && PyErr_Occurred())) __PYX_ERR(0, 57, __pyx_L3_error)
-    __pyx_v_inp = __Pyx_PyObject_to_MemoryviewSlice_dc_double(values[2], PyBUF_WRITABLE); if (unlikely(!__pyx_v_inp.memview)) __PYX_ERR(0, 57, __pyx_L3_error)
+    __pyx_v_model = __Pyx_PyLong_As_int(values[0]); if (unlikely((__pyx_v_model == (int)-1) && PyErr_Occurred())) __PYX_ERR(0, 58, __pyx_L3_error)
+    __pyx_v_index = __Pyx_PyLong_As_int(values[1]); if (unlikely((__pyx_v_index == (int)-1) && PyErr_Occurred())) __PYX_ERR(0, 58, __pyx_L3_error)
+    __pyx_v_inp = __Pyx_PyObject_to_MemoryviewSlice_dc_double(values[2], PyBUF_WRITABLE); if (unlikely(!__pyx_v_inp.memview)) __PYX_ERR(0, 58, __pyx_L3_error)
     __pyx_v_raw = values[3];
-    __pyx_v_n_out = __Pyx_PyLong_As_int(values[4]); if (unlikely((__pyx_v_n_out == (int)-1) && PyErr_Occurred())) __PYX_ERR(0, 57, __pyx_L3_error)
+    __pyx_v_n_out = __Pyx_PyLong_As_int(values[4]); if (unlikely((__pyx_v_n_out == (int)-1) && PyErr_Occurred())) __PYX_ERR(0, 58, __pyx_L3_error)
   }
   goto __pyx_L6_skip;
   __pyx_L5_argtuple_error:;
-  __Pyx_RaiseArgtupleInvalid("block", 1, 5, 5, __pyx_nargs); __PYX_ERR(0, 57, __pyx_L3_error)
+  __Pyx_RaiseArgtupleInvalid("block", 1, 5, 5, __pyx_nargs); __PYX_ERR(0, 58, __pyx_L3_error)
   __pyx_L6_skip:;
   goto __pyx_L4_argument_unpacking_done;
   __pyx_L3_error:;
@@ -23614,7 +30478,7 @@ static PyObject *__pyx_pf_6exogen_7_native_2block(CYTHON_UNUSED PyObject *__pyx_
   int __pyx_clineno = 0;
   __Pyx_RefNannySetupContext("block", 0);
 
-  /* "exogen/_native.pyx":59
+  /* "exogen/_native.pyx":60
  * def block(int model, int index, double[::1] inp, raw, int n_out):
  *     """Evaluate model kernel `index` of `model` at one input vector; a new array of n_out values."""
  *     cdef block_fn f = block_pointer(model, index)             # <<<<<<<<<<<<<<
@@ -23623,7 +30487,7 @@ static PyObject *__pyx_pf_6exogen_7_native_2block(CYTHON_UNUSED PyObject *__pyx_
 */
   __pyx_v_f = __pyx_f_6exogen_7_native_block_pointer(__pyx_v_model, __pyx_v_index);
 
-  /* "exogen/_native.pyx":60
+  /* "exogen/_native.pyx":61
  *     """Evaluate model kernel `index` of `model` at one input vector; a new array of n_out values."""
  *     cdef block_fn f = block_pointer(model, index)
  *     if f == NULL:             # <<<<<<<<<<<<<<
@@ -23635,7 +30499,7 @@ static PyObject *__pyx_pf_6exogen_7_native_2block(CYTHON_UNUSED PyObject *__pyx_
   if (unlikely(__pyx_t_1)) {
 
 
-    /* "exogen/_native.pyx":61
+    /* "exogen/_native.pyx":62
  *     cdef block_fn f = block_pointer(model, index)
  *     if f == NULL:
  *         raise IndexError(f"model {model} has no model kernel {index}")             # <<<<<<<<<<<<<<
@@ -23643,9 +30507,9 @@ static PyObject *__pyx_pf_6exogen_7_native_2block(CYTHON_UNUSED PyObject *__pyx_
  *     result = np.empty(n_out)
 */
     __pyx_t_3 = NULL;
-    __pyx_t_4 = __Pyx_PyUnicode_From_int(__pyx_v_model, 0, ' ', 'd'); if (unlikely(!__pyx_t_4)) __PYX_ERR(0, 61, __pyx_L1_error)
+    __pyx_t_4 = __Pyx_PyUnicode_From_int(__pyx_v_model, 0, ' ', 'd'); if (unlikely(!__pyx_t_4)) __PYX_ERR(0, 62, __pyx_L1_error)
     __Pyx_GOTREF(__pyx_t_4);
-    __pyx_t_5 = __Pyx_PyUnicode_From_int(__pyx_v_index, 0, ' ', 'd'); if (unlikely(!__pyx_t_5)) __PYX_ERR(0, 61, __pyx_L1_error)
+    __pyx_t_5 = __Pyx_PyUnicode_From_int(__pyx_v_index, 0, ' ', 'd'); if (unlikely(!__pyx_t_5)) __PYX_ERR(0, 62, __pyx_L1_error)
     __Pyx_GOTREF(__pyx_t_5);
     __pyx_t_6[0] = __pyx_mstate_global->__pyx_kp_u_model_2;
     __pyx_t_6[1] = __pyx_t_4;
@@ -23657,7 +30521,7 @@ static PyObject *__pyx_pf_6exogen_7_native_2block(CYTHON_UNUSED PyObject *__pyx_
     #endif
     __pyx_t_8 = 0;
     __pyx_t_9 = __Pyx_PyUnicode_Join(__pyx_t_6, 4, __pyx_t_7, __pyx_t_8);
-    if (unlikely(!__pyx_t_9)) __PYX_ERR(0, 61, __pyx_L1_error)
+    if (unlikely(!__pyx_t_9)) __PYX_ERR(0, 62, __pyx_L1_error)
     __Pyx_GOTREF(__pyx_t_9);
     __Pyx_DECREF(__pyx_t_4); __pyx_t_4 = 0;
     __Pyx_DECREF(__pyx_t_5); __pyx_t_5 = 0;
@@ -23667,14 +30531,14 @@ static PyObject *__pyx_pf_6exogen_7_native_2block(CYTHON_UNUSED PyObject *__pyx_
       __pyx_t_2 = __Pyx_PyObject_FastCall((PyObject*)(((PyTypeObject*)PyExc_IndexError)), __pyx_callargs+__pyx_t_10, (2-__pyx_t_10) | (__pyx_t_10*__Pyx_PY_VECTORCALL_ARGUMENTS_OFFSET));
       __Pyx_XDECREF(__pyx_t_3); __pyx_t_3 = 0;
       __Pyx_DECREF(__pyx_t_9); __pyx_t_9 = 0;
-      if (unlikely(!__pyx_t_2)) __PYX_ERR(0, 61, __pyx_L1_error)
+      if (unlikely(!__pyx_t_2)) __PYX_ERR(0, 62, __pyx_L1_error)
       __Pyx_GOTREF(__pyx_t_2);
     }
     __Pyx_Raise(__pyx_t_2, 0, 0, 0);
     __Pyx_DECREF(__pyx_t_2); __pyx_t_2 = 0;
-    __PYX_ERR(0, 61, __pyx_L1_error)
+    __PYX_ERR(0, 62, __pyx_L1_error)
 
-    /* "exogen/_native.pyx":60
+    /* "exogen/_native.pyx":61
  *     """Evaluate model kernel `index` of `model` at one input vector; a new array of n_out values."""
  *     cdef block_fn f = block_pointer(model, index)
  *     if f == NULL:             # <<<<<<<<<<<<<<
@@ -23683,17 +30547,17 @@ static PyObject *__pyx_pf_6exogen_7_native_2block(CYTHON_UNUSED PyObject *__pyx_
 */
   }
 
-  /* "exogen/_native.pyx":62
+  /* "exogen/_native.pyx":63
  *     if f == NULL:
  *         raise IndexError(f"model {model} has no model kernel {index}")
  *     cdef const unsigned char *p = _record(model, raw)             # <<<<<<<<<<<<<<
  *     result = np.empty(n_out)
  *     cdef double[::1] out = result
 */
-  __pyx_t_11 = __pyx_f_6exogen_7_native__record(__pyx_v_model, __pyx_v_raw, NULL); if (unlikely(__pyx_t_11 == ((void *)NULL))) __PYX_ERR(0, 62, __pyx_L1_error)
+  __pyx_t_11 = __pyx_f_6exogen_7_native__record(__pyx_v_model, __pyx_v_raw, NULL); if (unlikely(__pyx_t_11 == ((void *)NULL))) __PYX_ERR(0, 63, __pyx_L1_error)
   __pyx_v_p = __pyx_t_11;
 
-  /* "exogen/_native.pyx":63
+  /* "exogen/_native.pyx":64
  *         raise IndexError(f"model {model} has no model kernel {index}")
  *     cdef const unsigned char *p = _record(model, raw)
  *     result = np.empty(n_out)             # <<<<<<<<<<<<<<
@@ -23701,12 +30565,12 @@ static PyObject *__pyx_pf_6exogen_7_native_2block(CYTHON_UNUSED PyObject *__pyx_
  *     with nogil:
 */
   __pyx_t_9 = NULL;
-  __Pyx_GetModuleGlobalName(__pyx_t_3, __pyx_mstate_global->__pyx_n_u_np); if (unlikely(!__pyx_t_3)) __PYX_ERR(0, 63, __pyx_L1_error)
+  __Pyx_GetModuleGlobalName(__pyx_t_3, __pyx_mstate_global->__pyx_n_u_np); if (unlikely(!__pyx_t_3)) __PYX_ERR(0, 64, __pyx_L1_error)
   __Pyx_GOTREF(__pyx_t_3);
-  __pyx_t_5 = __Pyx_PyObject_GetAttrStr(__pyx_t_3, __pyx_mstate_global->__pyx_n_u_empty); if (unlikely(!__pyx_t_5)) __PYX_ERR(0, 63, __pyx_L1_error)
+  __pyx_t_5 = __Pyx_PyObject_GetAttrStr(__pyx_t_3, __pyx_mstate_global->__pyx_n_u_empty); if (unlikely(!__pyx_t_5)) __PYX_ERR(0, 64, __pyx_L1_error)
   __Pyx_GOTREF(__pyx_t_5);
   __Pyx_DECREF(__pyx_t_3); __pyx_t_3 = 0;
-  __pyx_t_3 = __Pyx_PyLong_From_int(__pyx_v_n_out); if (unlikely(!__pyx_t_3)) __PYX_ERR(0, 63, __pyx_L1_error)
+  __pyx_t_3 = __Pyx_PyLong_From_int(__pyx_v_n_out); if (unlikely(!__pyx_t_3)) __PYX_ERR(0, 64, __pyx_L1_error)
   __Pyx_GOTREF(__pyx_t_3);
   __pyx_t_10 = 1;
   #if CYTHON_UNPACK_METHODS
@@ -23726,25 +30590,25 @@ static PyObject *__pyx_pf_6exogen_7_native_2block(CYTHON_UNUSED PyObject *__pyx_
     __Pyx_XDECREF(__pyx_t_9); __pyx_t_9 = 0;
     __Pyx_DECREF(__pyx_t_3); __pyx_t_3 = 0;
     __Pyx_DECREF(__pyx_t_5); __pyx_t_5 = 0;
-    if (unlikely(!__pyx_t_2)) __PYX_ERR(0, 63, __pyx_L1_error)
+    if (unlikely(!__pyx_t_2)) __PYX_ERR(0, 64, __pyx_L1_error)
     __Pyx_GOTREF(__pyx_t_2);
   }
   __pyx_v_result = __pyx_t_2;
   __pyx_t_2 = 0;
 
-  /* "exogen/_native.pyx":64
+  /* "exogen/_native.pyx":65
  *     cdef const unsigned char *p = _record(model, raw)
  *     result = np.empty(n_out)
  *     cdef double[::1] out = result             # <<<<<<<<<<<<<<
  *     with nogil:
  *         f(&inp[0], p, &out[0])
 */
-  __pyx_t_12 = __Pyx_PyObject_to_MemoryviewSlice_dc_double(__pyx_v_result, PyBUF_WRITABLE); if (unlikely(!__pyx_t_12.memview)) __PYX_ERR(0, 64, __pyx_L1_error)
+  __pyx_t_12 = __Pyx_PyObject_to_MemoryviewSlice_dc_double(__pyx_v_result, PyBUF_WRITABLE); if (unlikely(!__pyx_t_12.memview)) __PYX_ERR(0, 65, __pyx_L1_error)
   __pyx_v_out = __pyx_t_12;
   __pyx_t_12.memview = NULL;
   __pyx_t_12.data = NULL;
 
-  /* "exogen/_native.pyx":65
+  /* "exogen/_native.pyx":66
  *     result = np.empty(n_out)
  *     cdef double[::1] out = result
  *     with nogil:             # <<<<<<<<<<<<<<
@@ -23757,7 +30621,7 @@ static PyObject *__pyx_pf_6exogen_7_native_2block(CYTHON_UNUSED PyObject *__pyx_
       __Pyx_FastGIL_Remember();
       /*try:*/ {
 
-        /* "exogen/_native.pyx":66
+        /* "exogen/_native.pyx":67
  *     cdef double[::1] out = result
  *     with nogil:
  *         f(&inp[0], p, &out[0])             # <<<<<<<<<<<<<<
@@ -23769,7 +30633,7 @@ static PyObject *__pyx_pf_6exogen_7_native_2block(CYTHON_UNUSED PyObject *__pyx_
         __pyx_v_f((&(*((double *) ( /* dim=0 */ ((char *) (((double *) __pyx_v_inp.data) + __pyx_t_13)) )))), __pyx_v_p, (&(*((double *) ( /* dim=0 */ ((char *) (((double *) __pyx_v_out.data) + __pyx_t_14)) )))));
       }
 
-      /* "exogen/_native.pyx":65
+      /* "exogen/_native.pyx":66
  *     result = np.empty(n_out)
  *     cdef double[::1] out = result
  *     with nogil:             # <<<<<<<<<<<<<<
@@ -23786,7 +30650,7 @@ static PyObject *__pyx_pf_6exogen_7_native_2block(CYTHON_UNUSED PyObject *__pyx_
       }
   }
 
-  /* "exogen/_native.pyx":67
+  /* "exogen/_native.pyx":68
  *     with nogil:
  *         f(&inp[0], p, &out[0])
  *     return result             # <<<<<<<<<<<<<<
@@ -23804,7 +30668,7 @@ static PyObject *__pyx_pf_6exogen_7_native_2block(CYTHON_UNUSED PyObject *__pyx_
   }
   goto __pyx_L0;
 
-  /* "exogen/_native.pyx":57
+  /* "exogen/_native.pyx":58
  * 
  * 
  * def block(int model, int index, double[::1] inp, raw, int n_out):             # <<<<<<<<<<<<<<
@@ -23832,7 +30696,7 @@ static PyObject *__pyx_pf_6exogen_7_native_2block(CYTHON_UNUSED PyObject *__pyx_
   return __pyx_r;
 }
 
-/* "exogen/_native.pyx":70
+/* "exogen/_native.pyx":71
  * 
  * 
  * def closed_loop(int model, int index, double t, double[::1] state, raw, int dist_on, int n_out, qdel=None):             # <<<<<<<<<<<<<<
@@ -23887,88 +30751,88 @@ PyObject *__pyx_args, PyObject *__pyx_kwds
   {
     PyObject ** const __pyx_pyargnames[] = {&__pyx_mstate_global->__pyx_n_u_model,&__pyx_mstate_global->__pyx_n_u_index,&__pyx_mstate_global->__pyx_n_u_t,&__pyx_mstate_global->__pyx_n_u_state,&__pyx_mstate_global->__pyx_n_u_raw,&__pyx_mstate_global->__pyx_n_u_dist_on,&__pyx_mstate_global->__pyx_n_u_n_out,&__pyx_mstate_global->__pyx_n_u_qdel,0};
     const Py_ssize_t __pyx_kwds_len = (__pyx_kwds) ? __Pyx_NumKwargs_FASTCALL(__pyx_kwds) : 0;
-    if (unlikely(__pyx_kwds_len < 0)) __PYX_ERR(0, 70, __pyx_L3_error)
+    if (unlikely(__pyx_kwds_len < 0)) __PYX_ERR(0, 71, __pyx_L3_error)
     if (__pyx_kwds_len > 0) {
       switch (__pyx_nargs) {
         case  8:
         values[7] = __Pyx_ArgRef_FASTCALL(__pyx_args, 7);
-        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[7])) __PYX_ERR(0, 70, __pyx_L3_error)
+        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[7])) __PYX_ERR(0, 71, __pyx_L3_error)
         CYTHON_FALLTHROUGH;
         case  7:
         values[6] = __Pyx_ArgRef_FASTCALL(__pyx_args, 6);
-        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[6])) __PYX_ERR(0, 70, __pyx_L3_error)
+        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[6])) __PYX_ERR(0, 71, __pyx_L3_error)
         CYTHON_FALLTHROUGH;
         case  6:
         values[5] = __Pyx_ArgRef_FASTCALL(__pyx_args, 5);
-        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[5])) __PYX_ERR(0, 70, __pyx_L3_error)
+        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[5])) __PYX_ERR(0, 71, __pyx_L3_error)
         CYTHON_FALLTHROUGH;
         case  5:
         values[4] = __Pyx_ArgRef_FASTCALL(__pyx_args, 4);
-        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[4])) __PYX_ERR(0, 70, __pyx_L3_error)
+        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[4])) __PYX_ERR(0, 71, __pyx_L3_error)
         CYTHON_FALLTHROUGH;
         case  4:
         values[3] = __Pyx_ArgRef_FASTCALL(__pyx_args, 3);
-        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[3])) __PYX_ERR(0, 70, __pyx_L3_error)
+        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[3])) __PYX_ERR(0, 71, __pyx_L3_error)
         CYTHON_FALLTHROUGH;
         case  3:
         values[2] = __Pyx_ArgRef_FASTCALL(__pyx_args, 2);
-        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[2])) __PYX_ERR(0, 70, __pyx_L3_error)
+        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[2])) __PYX_ERR(0, 71, __pyx_L3_error)
         CYTHON_FALLTHROUGH;
         case  2:
         values[1] = __Pyx_ArgRef_FASTCALL(__pyx_args, 1);
-        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[1])) __PYX_ERR(0, 70, __pyx_L3_error)
+        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[1])) __PYX_ERR(0, 71, __pyx_L3_error)
         CYTHON_FALLTHROUGH;
         case  1:
         values[0] = __Pyx_ArgRef_FASTCALL(__pyx_args, 0);
-        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[0])) __PYX_ERR(0, 70, __pyx_L3_error)
+        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[0])) __PYX_ERR(0, 71, __pyx_L3_error)
         CYTHON_FALLTHROUGH;
         case  0: break;
         default: goto __pyx_L5_argtuple_error;
       }
       const Py_ssize_t kwd_pos_args = __pyx_nargs;
-      if (__Pyx_ParseKeywords(__pyx_kwds, __pyx_kwvalues, __pyx_pyargnames, 0, values, kwd_pos_args, __pyx_kwds_len, "closed_loop", 0) < (0)) __PYX_ERR(0, 70, __pyx_L3_error)
+      if (__Pyx_ParseKeywords(__pyx_kwds, __pyx_kwvalues, __pyx_pyargnames, 0, values, kwd_pos_args, __pyx_kwds_len, "closed_loop", 0) < (0)) __PYX_ERR(0, 71, __pyx_L3_error)
       if (!values[7]) values[7] = __Pyx_NewRef(((PyObject *)Py_None));
       for (Py_ssize_t i = __pyx_nargs; i < 7; i++) {
-        if (unlikely(!values[i])) { __Pyx_RaiseArgtupleInvalid("closed_loop", 0, 7, 8, i); __PYX_ERR(0, 70, __pyx_L3_error) }
+        if (unlikely(!values[i])) { __Pyx_RaiseArgtupleInvalid("closed_loop", 0, 7, 8, i); __PYX_ERR(0, 71, __pyx_L3_error) }
       }
     } else {
       switch (__pyx_nargs) {
         case  8:
         values[7] = __Pyx_ArgRef_FASTCALL(__pyx_args, 7);
-        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[7])) __PYX_ERR(0, 70, __pyx_L3_error)
+        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[7])) __PYX_ERR(0, 71, __pyx_L3_error)
         CYTHON_FALLTHROUGH;
         case  7:
         values[6] = __Pyx_ArgRef_FASTCALL(__pyx_args, 6);
-        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[6])) __PYX_ERR(0, 70, __pyx_L3_error)
+        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[6])) __PYX_ERR(0, 71, __pyx_L3_error)
         values[5] = __Pyx_ArgRef_FASTCALL(__pyx_args, 5);
-        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[5])) __PYX_ERR(0, 70, __pyx_L3_error)
+        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[5])) __PYX_ERR(0, 71, __pyx_L3_error)
         values[4] = __Pyx_ArgRef_FASTCALL(__pyx_args, 4);
-        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[4])) __PYX_ERR(0, 70, __pyx_L3_error)
+        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[4])) __PYX_ERR(0, 71, __pyx_L3_error)
         values[3] = __Pyx_ArgRef_FASTCALL(__pyx_args, 3);
-        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[3])) __PYX_ERR(0, 70, __pyx_L3_error)
+        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[3])) __PYX_ERR(0, 71, __pyx_L3_error)
         values[2] = __Pyx_ArgRef_FASTCALL(__pyx_args, 2);
-        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[2])) __PYX_ERR(0, 70, __pyx_L3_error)
+        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[2])) __PYX_ERR(0, 71, __pyx_L3_error)
         values[1] = __Pyx_ArgRef_FASTCALL(__pyx_args, 1);
-        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[1])) __PYX_ERR(0, 70, __pyx_L3_error)
+        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[1])) __PYX_ERR(0, 71, __pyx_L3_error)
         values[0] = __Pyx_ArgRef_FASTCALL(__pyx_args, 0);
-        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[0])) __PYX_ERR(0, 70, __pyx_L3_error)
+        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[0])) __PYX_ERR(0, 71, __pyx_L3_error)
         break;
         default: goto __pyx_L5_argtuple_error;
       }
       if (!values[7]) values[7] = __Pyx_NewRef(((PyObject *)Py_None));
     }
-    __pyx_v_model = __Pyx_PyLong_As_int(values[0]); if (unlikely((__pyx_v_model == (int)-1) && PyErr_Occurred())) __PYX_ERR(0, 70, __pyx_L3_error)
-    __pyx_v_index = __Pyx_PyLong_As_int(values[1]); if (unlikely((__pyx_v_index == (int)-1) && PyErr_Occurred())) __PYX_ERR(0, 70, __pyx_L3_error)
-    __pyx_v_t = __Pyx_PyFloat_AsDouble(values[2]); if (unlikely((__pyx_v_t == (double)-1) && PyErr_Occurred())) __PYX_ERR(0, 70, __pyx_L3_error)
-    __pyx_v_state = __Pyx_PyObject_to_MemoryviewSlice_dc_double(values[3], PyBUF_WRITABLE); if (unlikely(!__pyx_v_state.memview)) __PYX_ERR(0, 70, __pyx_L3_error)
+    __pyx_v_model = __Pyx_PyLong_As_int(values[0]); if (unlikely((__pyx_v_model == (int)-1) && PyErr_Occurred())) __PYX_ERR(0, 71, __pyx_L3_error)
+    __pyx_v_index = __Pyx_PyLong_As_int(values[1]); if (unlikely((__pyx_v_index == (int)-1) && PyErr_Occurred())) __PYX_ERR(0, 71, __pyx_L3_error)
+    __pyx_v_t = __Pyx_PyFloat_AsDouble(values[2]); if (unlikely((__pyx_v_t == (double)-1) && PyErr_Occurred())) __PYX_ERR(0, 71, __pyx_L3_error)
+    __pyx_v_state = __Pyx_PyObject_to_MemoryviewSlice_dc_double(values[3], PyBUF_WRITABLE); if (unlikely(!__pyx_v_state.memview)) __PYX_ERR(0, 71, __pyx_L3_error)
     __pyx_v_raw = values[4];
-    __pyx_v_dist_on = __Pyx_PyLong_As_int(values[5]); if (unlikely((__pyx_v_dist_on == (int)-1) && PyErr_Occurred())) __PYX_ERR(0, 70, __pyx_L3_error)
-    __pyx_v_n_out = __Pyx_PyLong_As_int(values[6]); if (unlikely((__pyx_v_n_out == (int)-1) && PyErr_Occurred())) __PYX_ERR(0, 70, __pyx_L3_error)
+    __pyx_v_dist_on = __Pyx_PyLong_As_int(values[5]); if (unlikely((__pyx_v_dist_on == (int)-1) && PyErr_Occurred())) __PYX_ERR(0, 71, __pyx_L3_error)
+    __pyx_v_n_out = __Pyx_PyLong_As_int(values[6]); if (unlikely((__pyx_v_n_out == (int)-1) && PyErr_Occurred())) __PYX_ERR(0, 71, __pyx_L3_error)
     __pyx_v_qdel = values[7];
   }
   goto __pyx_L6_skip;
   __pyx_L5_argtuple_error:;
-  __Pyx_RaiseArgtupleInvalid("closed_loop", 0, 7, 8, __pyx_nargs); __PYX_ERR(0, 70, __pyx_L3_error)
+  __Pyx_RaiseArgtupleInvalid("closed_loop", 0, 7, 8, __pyx_nargs); __PYX_ERR(0, 71, __pyx_L3_error)
   __pyx_L6_skip:;
   goto __pyx_L4_argument_unpacking_done;
   __pyx_L3_error:;
@@ -24029,7 +30893,7 @@ static PyObject *__pyx_pf_6exogen_7_native_4closed_loop(CYTHON_UNUSED PyObject *
   int __pyx_clineno = 0;
   __Pyx_RefNannySetupContext("closed_loop", 0);
 
-  /* "exogen/_native.pyx":72
+  /* "exogen/_native.pyx":73
  * def closed_loop(int model, int index, double t, double[::1] state, raw, int dist_on, int n_out, qdel=None):
  *     """(dx, outputs) of closed loop `index` at one state; qdel: the delayed angles (None: Taylor)."""
  *     cdef loop_fn f = loop_pointer(model, index)             # <<<<<<<<<<<<<<
@@ -24038,7 +30902,7 @@ static PyObject *__pyx_pf_6exogen_7_native_4closed_loop(CYTHON_UNUSED PyObject *
 */
   __pyx_v_f = __pyx_f_6exogen_7_native_loop_pointer(__pyx_v_model, __pyx_v_index);
 
-  /* "exogen/_native.pyx":73
+  /* "exogen/_native.pyx":74
  *     """(dx, outputs) of closed loop `index` at one state; qdel: the delayed angles (None: Taylor)."""
  *     cdef loop_fn f = loop_pointer(model, index)
  *     if f == NULL:             # <<<<<<<<<<<<<<
@@ -24050,7 +30914,7 @@ static PyObject *__pyx_pf_6exogen_7_native_4closed_loop(CYTHON_UNUSED PyObject *
   if (unlikely(__pyx_t_1)) {
 
 
-    /* "exogen/_native.pyx":74
+    /* "exogen/_native.pyx":75
  *     cdef loop_fn f = loop_pointer(model, index)
  *     if f == NULL:
  *         raise IndexError(f"model {model} has no closed loop {index}")             # <<<<<<<<<<<<<<
@@ -24058,9 +30922,9 @@ static PyObject *__pyx_pf_6exogen_7_native_4closed_loop(CYTHON_UNUSED PyObject *
  *     cdef trig_fn ref = trig_pointer(model, 0)
 */
     __pyx_t_3 = NULL;
-    __pyx_t_4 = __Pyx_PyUnicode_From_int(__pyx_v_model, 0, ' ', 'd'); if (unlikely(!__pyx_t_4)) __PYX_ERR(0, 74, __pyx_L1_error)
+    __pyx_t_4 = __Pyx_PyUnicode_From_int(__pyx_v_model, 0, ' ', 'd'); if (unlikely(!__pyx_t_4)) __PYX_ERR(0, 75, __pyx_L1_error)
     __Pyx_GOTREF(__pyx_t_4);
-    __pyx_t_5 = __Pyx_PyUnicode_From_int(__pyx_v_index, 0, ' ', 'd'); if (unlikely(!__pyx_t_5)) __PYX_ERR(0, 74, __pyx_L1_error)
+    __pyx_t_5 = __Pyx_PyUnicode_From_int(__pyx_v_index, 0, ' ', 'd'); if (unlikely(!__pyx_t_5)) __PYX_ERR(0, 75, __pyx_L1_error)
     __Pyx_GOTREF(__pyx_t_5);
     __pyx_t_6[0] = __pyx_mstate_global->__pyx_kp_u_model_2;
     __pyx_t_6[1] = __pyx_t_4;
@@ -24072,7 +30936,7 @@ static PyObject *__pyx_pf_6exogen_7_native_4closed_loop(CYTHON_UNUSED PyObject *
     #endif
     __pyx_t_8 = 0;
     __pyx_t_9 = __Pyx_PyUnicode_Join(__pyx_t_6, 4, __pyx_t_7, __pyx_t_8);
-    if (unlikely(!__pyx_t_9)) __PYX_ERR(0, 74, __pyx_L1_error)
+    if (unlikely(!__pyx_t_9)) __PYX_ERR(0, 75, __pyx_L1_error)
     __Pyx_GOTREF(__pyx_t_9);
     __Pyx_DECREF(__pyx_t_4); __pyx_t_4 = 0;
     __Pyx_DECREF(__pyx_t_5); __pyx_t_5 = 0;
@@ -24082,14 +30946,14 @@ static PyObject *__pyx_pf_6exogen_7_native_4closed_loop(CYTHON_UNUSED PyObject *
       __pyx_t_2 = __Pyx_PyObject_FastCall((PyObject*)(((PyTypeObject*)PyExc_IndexError)), __pyx_callargs+__pyx_t_10, (2-__pyx_t_10) | (__pyx_t_10*__Pyx_PY_VECTORCALL_ARGUMENTS_OFFSET));
       __Pyx_XDECREF(__pyx_t_3); __pyx_t_3 = 0;
       __Pyx_DECREF(__pyx_t_9); __pyx_t_9 = 0;
-      if (unlikely(!__pyx_t_2)) __PYX_ERR(0, 74, __pyx_L1_error)
+      if (unlikely(!__pyx_t_2)) __PYX_ERR(0, 75, __pyx_L1_error)
       __Pyx_GOTREF(__pyx_t_2);
     }
     __Pyx_Raise(__pyx_t_2, 0, 0, 0);
     __Pyx_DECREF(__pyx_t_2); __pyx_t_2 = 0;
-    __PYX_ERR(0, 74, __pyx_L1_error)
+    __PYX_ERR(0, 75, __pyx_L1_error)
 
-    /* "exogen/_native.pyx":73
+    /* "exogen/_native.pyx":74
  *     """(dx, outputs) of closed loop `index` at one state; qdel: the delayed angles (None: Taylor)."""
  *     cdef loop_fn f = loop_pointer(model, index)
  *     if f == NULL:             # <<<<<<<<<<<<<<
@@ -24098,17 +30962,17 @@ static PyObject *__pyx_pf_6exogen_7_native_4closed_loop(CYTHON_UNUSED PyObject *
 */
   }
 
-  /* "exogen/_native.pyx":75
+  /* "exogen/_native.pyx":76
  *     if f == NULL:
  *         raise IndexError(f"model {model} has no closed loop {index}")
  *     cdef const unsigned char *p = _record(model, raw)             # <<<<<<<<<<<<<<
  *     cdef trig_fn ref = trig_pointer(model, 0)
  *     cdef double[::1] d
 */
-  __pyx_t_11 = __pyx_f_6exogen_7_native__record(__pyx_v_model, __pyx_v_raw, NULL); if (unlikely(__pyx_t_11 == ((void *)NULL))) __PYX_ERR(0, 75, __pyx_L1_error)
+  __pyx_t_11 = __pyx_f_6exogen_7_native__record(__pyx_v_model, __pyx_v_raw, NULL); if (unlikely(__pyx_t_11 == ((void *)NULL))) __PYX_ERR(0, 76, __pyx_L1_error)
   __pyx_v_p = __pyx_t_11;
 
-  /* "exogen/_native.pyx":76
+  /* "exogen/_native.pyx":77
  *         raise IndexError(f"model {model} has no closed loop {index}")
  *     cdef const unsigned char *p = _record(model, raw)
  *     cdef trig_fn ref = trig_pointer(model, 0)             # <<<<<<<<<<<<<<
@@ -24117,7 +30981,7 @@ static PyObject *__pyx_pf_6exogen_7_native_4closed_loop(CYTHON_UNUSED PyObject *
 */
   __pyx_v_ref = __pyx_f_6exogen_7_native_trig_pointer(__pyx_v_model, 0);
 
-  /* "exogen/_native.pyx":78
+  /* "exogen/_native.pyx":79
  *     cdef trig_fn ref = trig_pointer(model, 0)
  *     cdef double[::1] d
  *     cdef const double *dp = NULL             # <<<<<<<<<<<<<<
@@ -24126,7 +30990,7 @@ static PyObject *__pyx_pf_6exogen_7_native_4closed_loop(CYTHON_UNUSED PyObject *
 */
   __pyx_v_dp = NULL;
 
-  /* "exogen/_native.pyx":79
+  /* "exogen/_native.pyx":80
  *     cdef double[::1] d
  *     cdef const double *dp = NULL
  *     if qdel is not None:             # <<<<<<<<<<<<<<
@@ -24137,19 +31001,19 @@ static PyObject *__pyx_pf_6exogen_7_native_4closed_loop(CYTHON_UNUSED PyObject *
   if (__pyx_t_1) {
 
 
-    /* "exogen/_native.pyx":80
+    /* "exogen/_native.pyx":81
  *     cdef const double *dp = NULL
  *     if qdel is not None:
  *         d = qdel             # <<<<<<<<<<<<<<
  *         dp = &d[0]
  *     dx, out = np.empty(state.shape[0]), np.empty(n_out)
 */
-    __pyx_t_12 = __Pyx_PyObject_to_MemoryviewSlice_dc_double(__pyx_v_qdel, PyBUF_WRITABLE); if (unlikely(!__pyx_t_12.memview)) __PYX_ERR(0, 80, __pyx_L1_error)
+    __pyx_t_12 = __Pyx_PyObject_to_MemoryviewSlice_dc_double(__pyx_v_qdel, PyBUF_WRITABLE); if (unlikely(!__pyx_t_12.memview)) __PYX_ERR(0, 81, __pyx_L1_error)
     __pyx_v_d = __pyx_t_12;
     __pyx_t_12.memview = NULL;
     __pyx_t_12.data = NULL;
 
-    /* "exogen/_native.pyx":81
+    /* "exogen/_native.pyx":82
  *     if qdel is not None:
  *         d = qdel
  *         dp = &d[0]             # <<<<<<<<<<<<<<
@@ -24159,7 +31023,7 @@ static PyObject *__pyx_pf_6exogen_7_native_4closed_loop(CYTHON_UNUSED PyObject *
     __pyx_t_13 = 0;
     __pyx_v_dp = (&(*((double *) ( /* dim=0 */ ((char *) (((double *) __pyx_v_d.data) + __pyx_t_13)) ))));
 
-    /* "exogen/_native.pyx":79
+    /* "exogen/_native.pyx":80
  *     cdef double[::1] d
  *     cdef const double *dp = NULL
  *     if qdel is not None:             # <<<<<<<<<<<<<<
@@ -24168,7 +31032,7 @@ static PyObject *__pyx_pf_6exogen_7_native_4closed_loop(CYTHON_UNUSED PyObject *
 */
   }
 
-  /* "exogen/_native.pyx":82
+  /* "exogen/_native.pyx":83
  *         d = qdel
  *         dp = &d[0]
  *     dx, out = np.empty(state.shape[0]), np.empty(n_out)             # <<<<<<<<<<<<<<
@@ -24176,12 +31040,12 @@ static PyObject *__pyx_pf_6exogen_7_native_4closed_loop(CYTHON_UNUSED PyObject *
  *     cdef double[::1] ov = out
 */
   __pyx_t_9 = NULL;
-  __Pyx_GetModuleGlobalName(__pyx_t_3, __pyx_mstate_global->__pyx_n_u_np); if (unlikely(!__pyx_t_3)) __PYX_ERR(0, 82, __pyx_L1_error)
+  __Pyx_GetModuleGlobalName(__pyx_t_3, __pyx_mstate_global->__pyx_n_u_np); if (unlikely(!__pyx_t_3)) __PYX_ERR(0, 83, __pyx_L1_error)
   __Pyx_GOTREF(__pyx_t_3);
-  __pyx_t_5 = __Pyx_PyObject_GetAttrStr(__pyx_t_3, __pyx_mstate_global->__pyx_n_u_empty); if (unlikely(!__pyx_t_5)) __PYX_ERR(0, 82, __pyx_L1_error)
+  __pyx_t_5 = __Pyx_PyObject_GetAttrStr(__pyx_t_3, __pyx_mstate_global->__pyx_n_u_empty); if (unlikely(!__pyx_t_5)) __PYX_ERR(0, 83, __pyx_L1_error)
   __Pyx_GOTREF(__pyx_t_5);
   __Pyx_DECREF(__pyx_t_3); __pyx_t_3 = 0;
-  __pyx_t_3 = PyLong_FromSsize_t((__pyx_v_state.shape[0])); if (unlikely(!__pyx_t_3)) __PYX_ERR(0, 82, __pyx_L1_error)
+  __pyx_t_3 = PyLong_FromSsize_t((__pyx_v_state.shape[0])); if (unlikely(!__pyx_t_3)) __PYX_ERR(0, 83, __pyx_L1_error)
   __Pyx_GOTREF(__pyx_t_3);
   __pyx_t_10 = 1;
   #if CYTHON_UNPACK_METHODS
@@ -24201,16 +31065,16 @@ static PyObject *__pyx_pf_6exogen_7_native_4closed_loop(CYTHON_UNUSED PyObject *
     __Pyx_XDECREF(__pyx_t_9); __pyx_t_9 = 0;
     __Pyx_DECREF(__pyx_t_3); __pyx_t_3 = 0;
     __Pyx_DECREF(__pyx_t_5); __pyx_t_5 = 0;
-    if (unlikely(!__pyx_t_2)) __PYX_ERR(0, 82, __pyx_L1_error)
+    if (unlikely(!__pyx_t_2)) __PYX_ERR(0, 83, __pyx_L1_error)
     __Pyx_GOTREF(__pyx_t_2);
   }
   __pyx_t_3 = NULL;
-  __Pyx_GetModuleGlobalName(__pyx_t_9, __pyx_mstate_global->__pyx_n_u_np); if (unlikely(!__pyx_t_9)) __PYX_ERR(0, 82, __pyx_L1_error)
+  __Pyx_GetModuleGlobalName(__pyx_t_9, __pyx_mstate_global->__pyx_n_u_np); if (unlikely(!__pyx_t_9)) __PYX_ERR(0, 83, __pyx_L1_error)
   __Pyx_GOTREF(__pyx_t_9);
-  __pyx_t_4 = __Pyx_PyObject_GetAttrStr(__pyx_t_9, __pyx_mstate_global->__pyx_n_u_empty); if (unlikely(!__pyx_t_4)) __PYX_ERR(0, 82, __pyx_L1_error)
+  __pyx_t_4 = __Pyx_PyObject_GetAttrStr(__pyx_t_9, __pyx_mstate_global->__pyx_n_u_empty); if (unlikely(!__pyx_t_4)) __PYX_ERR(0, 83, __pyx_L1_error)
   __Pyx_GOTREF(__pyx_t_4);
   __Pyx_DECREF(__pyx_t_9); __pyx_t_9 = 0;
-  __pyx_t_9 = __Pyx_PyLong_From_int(__pyx_v_n_out); if (unlikely(!__pyx_t_9)) __PYX_ERR(0, 82, __pyx_L1_error)
+  __pyx_t_9 = __Pyx_PyLong_From_int(__pyx_v_n_out); if (unlikely(!__pyx_t_9)) __PYX_ERR(0, 83, __pyx_L1_error)
   __Pyx_GOTREF(__pyx_t_9);
   __pyx_t_10 = 1;
   #if CYTHON_UNPACK_METHODS
@@ -24230,7 +31094,7 @@ static PyObject *__pyx_pf_6exogen_7_native_4closed_loop(CYTHON_UNUSED PyObject *
     __Pyx_XDECREF(__pyx_t_3); __pyx_t_3 = 0;
     __Pyx_DECREF(__pyx_t_9); __pyx_t_9 = 0;
     __Pyx_DECREF(__pyx_t_4); __pyx_t_4 = 0;
-    if (unlikely(!__pyx_t_5)) __PYX_ERR(0, 82, __pyx_L1_error)
+    if (unlikely(!__pyx_t_5)) __PYX_ERR(0, 83, __pyx_L1_error)
     __Pyx_GOTREF(__pyx_t_5);
   }
   __pyx_v_dx = __pyx_t_2;
@@ -24238,31 +31102,31 @@ static PyObject *__pyx_pf_6exogen_7_native_4closed_loop(CYTHON_UNUSED PyObject *
   __pyx_v_out = __pyx_t_5;
   __pyx_t_5 = 0;
 
-  /* "exogen/_native.pyx":83
+  /* "exogen/_native.pyx":84
  *         dp = &d[0]
  *     dx, out = np.empty(state.shape[0]), np.empty(n_out)
  *     cdef double[::1] dv = dx             # <<<<<<<<<<<<<<
  *     cdef double[::1] ov = out
  *     cdef double trig[2 * MAX_JOINTS]
 */
-  __pyx_t_12 = __Pyx_PyObject_to_MemoryviewSlice_dc_double(__pyx_v_dx, PyBUF_WRITABLE); if (unlikely(!__pyx_t_12.memview)) __PYX_ERR(0, 83, __pyx_L1_error)
+  __pyx_t_12 = __Pyx_PyObject_to_MemoryviewSlice_dc_double(__pyx_v_dx, PyBUF_WRITABLE); if (unlikely(!__pyx_t_12.memview)) __PYX_ERR(0, 84, __pyx_L1_error)
   __pyx_v_dv = __pyx_t_12;
   __pyx_t_12.memview = NULL;
   __pyx_t_12.data = NULL;
 
-  /* "exogen/_native.pyx":84
+  /* "exogen/_native.pyx":85
  *     dx, out = np.empty(state.shape[0]), np.empty(n_out)
  *     cdef double[::1] dv = dx
  *     cdef double[::1] ov = out             # <<<<<<<<<<<<<<
  *     cdef double trig[2 * MAX_JOINTS]
  *     with nogil:
 */
-  __pyx_t_12 = __Pyx_PyObject_to_MemoryviewSlice_dc_double(__pyx_v_out, PyBUF_WRITABLE); if (unlikely(!__pyx_t_12.memview)) __PYX_ERR(0, 84, __pyx_L1_error)
+  __pyx_t_12 = __Pyx_PyObject_to_MemoryviewSlice_dc_double(__pyx_v_out, PyBUF_WRITABLE); if (unlikely(!__pyx_t_12.memview)) __PYX_ERR(0, 85, __pyx_L1_error)
   __pyx_v_ov = __pyx_t_12;
   __pyx_t_12.memview = NULL;
   __pyx_t_12.data = NULL;
 
-  /* "exogen/_native.pyx":86
+  /* "exogen/_native.pyx":87
  *     cdef double[::1] ov = out
  *     cdef double trig[2 * MAX_JOINTS]
  *     with nogil:             # <<<<<<<<<<<<<<
@@ -24275,7 +31139,7 @@ static PyObject *__pyx_pf_6exogen_7_native_4closed_loop(CYTHON_UNUSED PyObject *
       __Pyx_FastGIL_Remember();
       /*try:*/ {
 
-        /* "exogen/_native.pyx":87
+        /* "exogen/_native.pyx":88
  *     cdef double trig[2 * MAX_JOINTS]
  *     with nogil:
  *         ref(t, p, trig)             # <<<<<<<<<<<<<<
@@ -24284,7 +31148,7 @@ static PyObject *__pyx_pf_6exogen_7_native_4closed_loop(CYTHON_UNUSED PyObject *
 */
         __pyx_v_ref(__pyx_v_t, __pyx_v_p, __pyx_v_trig);
 
-        /* "exogen/_native.pyx":88
+        /* "exogen/_native.pyx":89
  *     with nogil:
  *         ref(t, p, trig)
  *         f(t, &state[0], p, dist_on, trig, dp, &dv[0], &ov[0])             # <<<<<<<<<<<<<<
@@ -24297,7 +31161,7 @@ static PyObject *__pyx_pf_6exogen_7_native_4closed_loop(CYTHON_UNUSED PyObject *
         __pyx_v_f(__pyx_v_t, (&(*((double *) ( /* dim=0 */ ((char *) (((double *) __pyx_v_state.data) + __pyx_t_13)) )))), __pyx_v_p, __pyx_v_dist_on, __pyx_v_trig, __pyx_v_dp, (&(*((double *) ( /* dim=0 */ ((char *) (((double *) __pyx_v_dv.data) + __pyx_t_14)) )))), (&(*((double *) ( /* dim=0 */ ((char *) (((double *) __pyx_v_ov.data) + __pyx_t_15)) )))));
       }
 
-      /* "exogen/_native.pyx":86
+      /* "exogen/_native.pyx":87
  *     cdef double[::1] ov = out
  *     cdef double trig[2 * MAX_JOINTS]
  *     with nogil:             # <<<<<<<<<<<<<<
@@ -24314,21 +31178,21 @@ static PyObject *__pyx_pf_6exogen_7_native_4closed_loop(CYTHON_UNUSED PyObject *
       }
   }
 
-  /* "exogen/_native.pyx":89
+  /* "exogen/_native.pyx":90
  *         ref(t, p, trig)
  *         f(t, &state[0], p, dist_on, trig, dp, &dv[0], &ov[0])
  *     return dx, out             # <<<<<<<<<<<<<<
  * 
  * 
 */
-  __pyx_t_5 = PyTuple_New(2); if (unlikely(!__pyx_t_5)) __PYX_ERR(0, 89, __pyx_L1_error)
+  __pyx_t_5 = PyTuple_New(2); if (unlikely(!__pyx_t_5)) __PYX_ERR(0, 90, __pyx_L1_error)
   __Pyx_GOTREF(__pyx_t_5);
   __Pyx_INCREF(__pyx_v_dx);
   __Pyx_GIVEREF(__pyx_v_dx);
-  if (__Pyx_PyTuple_SET_ITEM(__pyx_t_5, 0, __pyx_v_dx) != (0)) __PYX_ERR(0, 89, __pyx_L1_error);
+  if (__Pyx_PyTuple_SET_ITEM(__pyx_t_5, 0, __pyx_v_dx) != (0)) __PYX_ERR(0, 90, __pyx_L1_error);
   __Pyx_INCREF(__pyx_v_out);
   __Pyx_GIVEREF(__pyx_v_out);
-  if (__Pyx_PyTuple_SET_ITEM(__pyx_t_5, 1, __pyx_v_out) != (0)) __PYX_ERR(0, 89, __pyx_L1_error);
+  if (__Pyx_PyTuple_SET_ITEM(__pyx_t_5, 1, __pyx_v_out) != (0)) __PYX_ERR(0, 90, __pyx_L1_error);
   {
     PyObject *__pyx_temp;
     {
@@ -24340,7 +31204,7 @@ static PyObject *__pyx_pf_6exogen_7_native_4closed_loop(CYTHON_UNUSED PyObject *
   __pyx_t_5 = 0;
   goto __pyx_L0;
 
-  /* "exogen/_native.pyx":70
+  /* "exogen/_native.pyx":71
  * 
  * 
  * def closed_loop(int model, int index, double t, double[::1] state, raw, int dist_on, int n_out, qdel=None):             # <<<<<<<<<<<<<<
@@ -24374,7 +31238,7 @@ static PyObject *__pyx_pf_6exogen_7_native_4closed_loop(CYTHON_UNUSED PyObject *
   return __pyx_r;
 }
 
-/* "exogen/_native.pyx":92
+/* "exogen/_native.pyx":93
  * 
  * 
  * cdef int _system(System *s, int model, int index, const void *p, int n, int n_out, int joints, double h,             # <<<<<<<<<<<<<<
@@ -24409,7 +31273,7 @@ static int __pyx_f_6exogen_7_native__system(struct __pyx_t_6exogen_7_native_Syst
   int __pyx_clineno = 0;
   __Pyx_RefNannySetupContext("_system", 0);
 
-  /* "exogen/_native.pyx":94
+  /* "exogen/_native.pyx":95
  * cdef int _system(System *s, int model, int index, const void *p, int n, int n_out, int joints, double h,
  *                  long k_on) except -1:
  *     s.f = loop_pointer(model, index)             # <<<<<<<<<<<<<<
@@ -24418,7 +31282,7 @@ static int __pyx_f_6exogen_7_native__system(struct __pyx_t_6exogen_7_native_Syst
 */
   __pyx_v_s->f = __pyx_f_6exogen_7_native_loop_pointer(__pyx_v_model, __pyx_v_index);
 
-  /* "exogen/_native.pyx":95
+  /* "exogen/_native.pyx":96
  *                  long k_on) except -1:
  *     s.f = loop_pointer(model, index)
  *     s.ref = trig_pointer(model, 0)             # <<<<<<<<<<<<<<
@@ -24427,7 +31291,7 @@ static int __pyx_f_6exogen_7_native__system(struct __pyx_t_6exogen_7_native_Syst
 */
   __pyx_v_s->ref = __pyx_f_6exogen_7_native_trig_pointer(__pyx_v_model, 0);
 
-  /* "exogen/_native.pyx":96
+  /* "exogen/_native.pyx":97
  *     s.f = loop_pointer(model, index)
  *     s.ref = trig_pointer(model, 0)
  *     if s.f == NULL or s.ref == NULL:             # <<<<<<<<<<<<<<
@@ -24453,7 +31317,7 @@ static int __pyx_f_6exogen_7_native__system(struct __pyx_t_6exogen_7_native_Syst
   if (unlikely(__pyx_t_1)) {
 
 
-    /* "exogen/_native.pyx":97
+    /* "exogen/_native.pyx":98
  *     s.ref = trig_pointer(model, 0)
  *     if s.f == NULL or s.ref == NULL:
  *         raise IndexError(f"model {model} has no closed loop {index}")             # <<<<<<<<<<<<<<
@@ -24461,9 +31325,9 @@ static int __pyx_f_6exogen_7_native__system(struct __pyx_t_6exogen_7_native_Syst
  *         raise ValueError(f"{joints} joints, {n} states: at most {MAX_JOINTS} joints")
 */
     __pyx_t_4 = NULL;
-    __pyx_t_5 = __Pyx_PyUnicode_From_int(__pyx_v_model, 0, ' ', 'd'); if (unlikely(!__pyx_t_5)) __PYX_ERR(0, 97, __pyx_L1_error)
+    __pyx_t_5 = __Pyx_PyUnicode_From_int(__pyx_v_model, 0, ' ', 'd'); if (unlikely(!__pyx_t_5)) __PYX_ERR(0, 98, __pyx_L1_error)
     __Pyx_GOTREF(__pyx_t_5);
-    __pyx_t_6 = __Pyx_PyUnicode_From_int(__pyx_v_index, 0, ' ', 'd'); if (unlikely(!__pyx_t_6)) __PYX_ERR(0, 97, __pyx_L1_error)
+    __pyx_t_6 = __Pyx_PyUnicode_From_int(__pyx_v_index, 0, ' ', 'd'); if (unlikely(!__pyx_t_6)) __PYX_ERR(0, 98, __pyx_L1_error)
     __Pyx_GOTREF(__pyx_t_6);
     __pyx_t_7[0] = __pyx_mstate_global->__pyx_kp_u_model_2;
     __pyx_t_7[1] = __pyx_t_5;
@@ -24475,7 +31339,7 @@ static int __pyx_f_6exogen_7_native__system(struct __pyx_t_6exogen_7_native_Syst
     #endif
     __pyx_t_9 = 0;
     __pyx_t_10 = __Pyx_PyUnicode_Join(__pyx_t_7, 4, __pyx_t_8, __pyx_t_9);
-    if (unlikely(!__pyx_t_10)) __PYX_ERR(0, 97, __pyx_L1_error)
+    if (unlikely(!__pyx_t_10)) __PYX_ERR(0, 98, __pyx_L1_error)
     __Pyx_GOTREF(__pyx_t_10);
     __Pyx_DECREF(__pyx_t_5); __pyx_t_5 = 0;
     __Pyx_DECREF(__pyx_t_6); __pyx_t_6 = 0;
@@ -24485,14 +31349,14 @@ static int __pyx_f_6exogen_7_native__system(struct __pyx_t_6exogen_7_native_Syst
       __pyx_t_3 = __Pyx_PyObject_FastCall((PyObject*)(((PyTypeObject*)PyExc_IndexError)), __pyx_callargs+__pyx_t_11, (2-__pyx_t_11) | (__pyx_t_11*__Pyx_PY_VECTORCALL_ARGUMENTS_OFFSET));
       __Pyx_XDECREF(__pyx_t_4); __pyx_t_4 = 0;
       __Pyx_DECREF(__pyx_t_10); __pyx_t_10 = 0;
-      if (unlikely(!__pyx_t_3)) __PYX_ERR(0, 97, __pyx_L1_error)
+      if (unlikely(!__pyx_t_3)) __PYX_ERR(0, 98, __pyx_L1_error)
       __Pyx_GOTREF(__pyx_t_3);
     }
     __Pyx_Raise(__pyx_t_3, 0, 0, 0);
     __Pyx_DECREF(__pyx_t_3); __pyx_t_3 = 0;
-    __PYX_ERR(0, 97, __pyx_L1_error)
+    __PYX_ERR(0, 98, __pyx_L1_error)
 
-    /* "exogen/_native.pyx":96
+    /* "exogen/_native.pyx":97
  *     s.f = loop_pointer(model, index)
  *     s.ref = trig_pointer(model, 0)
  *     if s.f == NULL or s.ref == NULL:             # <<<<<<<<<<<<<<
@@ -24501,7 +31365,7 @@ static int __pyx_f_6exogen_7_native__system(struct __pyx_t_6exogen_7_native_Syst
 */
   }
 
-  /* "exogen/_native.pyx":98
+  /* "exogen/_native.pyx":99
  *     if s.f == NULL or s.ref == NULL:
  *         raise IndexError(f"model {model} has no closed loop {index}")
  *     if joints > MAX_JOINTS or joints < 1 or n < 2 * joints:             # <<<<<<<<<<<<<<
@@ -24537,7 +31401,7 @@ static int __pyx_f_6exogen_7_native__system(struct __pyx_t_6exogen_7_native_Syst
   if (unlikely(__pyx_t_1)) {
 
 
-    /* "exogen/_native.pyx":99
+    /* "exogen/_native.pyx":100
  *         raise IndexError(f"model {model} has no closed loop {index}")
  *     if joints > MAX_JOINTS or joints < 1 or n < 2 * joints:
  *         raise ValueError(f"{joints} joints, {n} states: at most {MAX_JOINTS} joints")             # <<<<<<<<<<<<<<
@@ -24545,14 +31409,14 @@ static int __pyx_f_6exogen_7_native__system(struct __pyx_t_6exogen_7_native_Syst
  *     return 0
 */
     __pyx_t_10 = NULL;
-    __pyx_t_4 = __Pyx_PyUnicode_From_int(__pyx_v_joints, 0, ' ', 'd'); if (unlikely(!__pyx_t_4)) __PYX_ERR(0, 99, __pyx_L1_error)
+    __pyx_t_4 = __Pyx_PyUnicode_From_int(__pyx_v_joints, 0, ' ', 'd'); if (unlikely(!__pyx_t_4)) __PYX_ERR(0, 100, __pyx_L1_error)
     __Pyx_GOTREF(__pyx_t_4);
-    __pyx_t_6 = __Pyx_PyUnicode_From_int(__pyx_v_n, 0, ' ', 'd'); if (unlikely(!__pyx_t_6)) __PYX_ERR(0, 99, __pyx_L1_error)
+    __pyx_t_6 = __Pyx_PyUnicode_From_int(__pyx_v_n, 0, ' ', 'd'); if (unlikely(!__pyx_t_6)) __PYX_ERR(0, 100, __pyx_L1_error)
     __Pyx_GOTREF(__pyx_t_6);
-    __pyx_t_5 = __Pyx_PyUnicode_From___pyx_anon_enum(__pyx_e_6exogen_7_native_MAX_JOINTS, 0, ' ', 'd'); if (unlikely(!__pyx_t_5)) __PYX_ERR(0, 99, __pyx_L1_error)
+    __pyx_t_5 = __Pyx_PyUnicode_From___pyx_anon_enum(__pyx_e_6exogen_7_native_MAX_JOINTS, 0, ' ', 'd'); if (unlikely(!__pyx_t_5)) __PYX_ERR(0, 100, __pyx_L1_error)
     __Pyx_GOTREF(__pyx_t_5);
     __pyx_t_12[0] = __pyx_t_4;
-    __pyx_t_12[1] = __pyx_mstate_global->__pyx_kp_u_joints;
+    __pyx_t_12[1] = __pyx_mstate_global->__pyx_kp_u_joints_3;
     __pyx_t_12[2] = __pyx_t_6;
     __pyx_t_12[3] = __pyx_mstate_global->__pyx_kp_u_states_at_most;
     __pyx_t_12[4] = __pyx_t_5;
@@ -24563,7 +31427,7 @@ static int __pyx_f_6exogen_7_native__system(struct __pyx_t_6exogen_7_native_Syst
     #endif
     __pyx_t_9 = 0;
     __pyx_t_13 = __Pyx_PyUnicode_Join(__pyx_t_12, 6, __pyx_t_8, __pyx_t_9);
-    if (unlikely(!__pyx_t_13)) __PYX_ERR(0, 99, __pyx_L1_error)
+    if (unlikely(!__pyx_t_13)) __PYX_ERR(0, 100, __pyx_L1_error)
     __Pyx_GOTREF(__pyx_t_13);
     __Pyx_DECREF(__pyx_t_4); __pyx_t_4 = 0;
     __Pyx_DECREF(__pyx_t_6); __pyx_t_6 = 0;
@@ -24574,14 +31438,14 @@ static int __pyx_f_6exogen_7_native__system(struct __pyx_t_6exogen_7_native_Syst
       __pyx_t_3 = __Pyx_PyObject_FastCall((PyObject*)(((PyTypeObject*)PyExc_ValueError)), __pyx_callargs+__pyx_t_11, (2-__pyx_t_11) | (__pyx_t_11*__Pyx_PY_VECTORCALL_ARGUMENTS_OFFSET));
       __Pyx_XDECREF(__pyx_t_10); __pyx_t_10 = 0;
       __Pyx_DECREF(__pyx_t_13); __pyx_t_13 = 0;
-      if (unlikely(!__pyx_t_3)) __PYX_ERR(0, 99, __pyx_L1_error)
+      if (unlikely(!__pyx_t_3)) __PYX_ERR(0, 100, __pyx_L1_error)
       __Pyx_GOTREF(__pyx_t_3);
     }
     __Pyx_Raise(__pyx_t_3, 0, 0, 0);
     __Pyx_DECREF(__pyx_t_3); __pyx_t_3 = 0;
-    __PYX_ERR(0, 99, __pyx_L1_error)
+    __PYX_ERR(0, 100, __pyx_L1_error)
 
-    /* "exogen/_native.pyx":98
+    /* "exogen/_native.pyx":99
  *     if s.f == NULL or s.ref == NULL:
  *         raise IndexError(f"model {model} has no closed loop {index}")
  *     if joints > MAX_JOINTS or joints < 1 or n < 2 * joints:             # <<<<<<<<<<<<<<
@@ -24590,7 +31454,7 @@ static int __pyx_f_6exogen_7_native__system(struct __pyx_t_6exogen_7_native_Syst
 */
   }
 
-  /* "exogen/_native.pyx":100
+  /* "exogen/_native.pyx":101
  *     if joints > MAX_JOINTS or joints < 1 or n < 2 * joints:
  *         raise ValueError(f"{joints} joints, {n} states: at most {MAX_JOINTS} joints")
  *     s.p, s.n, s.n_out, s.n_trig, s.h, s.k_on, s.delay = p, n, n_out, 2 * joints, h, k_on, NULL             # <<<<<<<<<<<<<<
@@ -24619,7 +31483,7 @@ static int __pyx_f_6exogen_7_native__system(struct __pyx_t_6exogen_7_native_Syst
   __pyx_v_s->k_on = __pyx_t_18;
   __pyx_v_s->delay = __pyx_t_19;
 
-  /* "exogen/_native.pyx":101
+  /* "exogen/_native.pyx":102
  *         raise ValueError(f"{joints} joints, {n} states: at most {MAX_JOINTS} joints")
  *     s.p, s.n, s.n_out, s.n_trig, s.h, s.k_on, s.delay = p, n, n_out, 2 * joints, h, k_on, NULL
  *     return 0             # <<<<<<<<<<<<<<
@@ -24632,7 +31496,7 @@ static int __pyx_f_6exogen_7_native__system(struct __pyx_t_6exogen_7_native_Syst
   }
   goto __pyx_L0;
 
-  /* "exogen/_native.pyx":92
+  /* "exogen/_native.pyx":93
  * 
  * 
  * cdef int _system(System *s, int model, int index, const void *p, int n, int n_out, int joints, double h,             # <<<<<<<<<<<<<<
@@ -24656,7 +31520,7 @@ static int __pyx_f_6exogen_7_native__system(struct __pyx_t_6exogen_7_native_Syst
   return __pyx_r;
 }
 
-/* "exogen/_native.pyx":109
+/* "exogen/_native.pyx":110
  *     cdef object keep
  * 
  *     def __cinit__(self, int joints, double[::1] r, double[::1] x0, double h):             # <<<<<<<<<<<<<<
@@ -24703,55 +31567,55 @@ PyObject *__pyx_args, PyObject *__pyx_kwds
   #endif
   __pyx_kwvalues = __Pyx_KwValues_FASTCALL_TPNEW(__pyx_args, __pyx_nargs);
   {
-    PyObject ** const __pyx_pyargnames[] = {&__pyx_mstate_global->__pyx_n_u_joints_3,&__pyx_mstate_global->__pyx_n_u_r,&__pyx_mstate_global->__pyx_n_u_x0,&__pyx_mstate_global->__pyx_n_u_h,0};
+    PyObject ** const __pyx_pyargnames[] = {&__pyx_mstate_global->__pyx_n_u_joints,&__pyx_mstate_global->__pyx_n_u_r,&__pyx_mstate_global->__pyx_n_u_x0,&__pyx_mstate_global->__pyx_n_u_h,0};
     const Py_ssize_t __pyx_kwds_len = (__pyx_kwds) ? __Pyx_NumKwargs_FASTCALL_TPNEW(__pyx_kwds) : 0;
-    if (unlikely(__pyx_kwds_len < 0)) __PYX_ERR(0, 109, __pyx_L3_error)
+    if (unlikely(__pyx_kwds_len < 0)) __PYX_ERR(0, 110, __pyx_L3_error)
     if (__pyx_kwds_len > 0) {
       switch (__pyx_nargs) {
         case  4:
         values[3] = __Pyx_ArgRef_FASTCALL_TPNEW(__pyx_args, 3);
-        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[3])) __PYX_ERR(0, 109, __pyx_L3_error)
+        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[3])) __PYX_ERR(0, 110, __pyx_L3_error)
         CYTHON_FALLTHROUGH;
         case  3:
         values[2] = __Pyx_ArgRef_FASTCALL_TPNEW(__pyx_args, 2);
-        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[2])) __PYX_ERR(0, 109, __pyx_L3_error)
+        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[2])) __PYX_ERR(0, 110, __pyx_L3_error)
         CYTHON_FALLTHROUGH;
         case  2:
         values[1] = __Pyx_ArgRef_FASTCALL_TPNEW(__pyx_args, 1);
-        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[1])) __PYX_ERR(0, 109, __pyx_L3_error)
+        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[1])) __PYX_ERR(0, 110, __pyx_L3_error)
         CYTHON_FALLTHROUGH;
         case  1:
         values[0] = __Pyx_ArgRef_FASTCALL_TPNEW(__pyx_args, 0);
-        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[0])) __PYX_ERR(0, 109, __pyx_L3_error)
+        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[0])) __PYX_ERR(0, 110, __pyx_L3_error)
         CYTHON_FALLTHROUGH;
         case  0: break;
         default: goto __pyx_L5_argtuple_error;
       }
       const Py_ssize_t kwd_pos_args = __pyx_nargs;
-      if (__Pyx_ParseKeywords(__pyx_kwds, __pyx_kwvalues, __pyx_pyargnames, 0, values, kwd_pos_args, __pyx_kwds_len, "__cinit__", 0) < (0)) __PYX_ERR(0, 109, __pyx_L3_error)
+      if (__Pyx_ParseKeywords(__pyx_kwds, __pyx_kwvalues, __pyx_pyargnames, 0, values, kwd_pos_args, __pyx_kwds_len, "__cinit__", 0) < (0)) __PYX_ERR(0, 110, __pyx_L3_error)
       for (Py_ssize_t i = __pyx_nargs; i < 4; i++) {
-        if (unlikely(!values[i])) { __Pyx_RaiseArgtupleInvalid("__cinit__", 1, 4, 4, i); __PYX_ERR(0, 109, __pyx_L3_error) }
+        if (unlikely(!values[i])) { __Pyx_RaiseArgtupleInvalid("__cinit__", 1, 4, 4, i); __PYX_ERR(0, 110, __pyx_L3_error) }
       }
     } else if (unlikely(__pyx_nargs != 4)) {
       goto __pyx_L5_argtuple_error;
     } else {
       values[0] = __Pyx_ArgRef_FASTCALL_TPNEW(__pyx_args, 0);
-      if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[0])) __PYX_ERR(0, 109, __pyx_L3_error)
+      if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[0])) __PYX_ERR(0, 110, __pyx_L3_error)
       values[1] = __Pyx_ArgRef_FASTCALL_TPNEW(__pyx_args, 1);
-      if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[1])) __PYX_ERR(0, 109, __pyx_L3_error)
+      if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[1])) __PYX_ERR(0, 110, __pyx_L3_error)
       values[2] = __Pyx_ArgRef_FASTCALL_TPNEW(__pyx_args, 2);
-      if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[2])) __PYX_ERR(0, 109, __pyx_L3_error)
+      if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[2])) __PYX_ERR(0, 110, __pyx_L3_error)
       values[3] = __Pyx_ArgRef_FASTCALL_TPNEW(__pyx_args, 3);
-      if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[3])) __PYX_ERR(0, 109, __pyx_L3_error)
+      if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[3])) __PYX_ERR(0, 110, __pyx_L3_error)
     }
-    __pyx_v_joints = __Pyx_PyLong_As_int(values[0]); if (unlikely((__pyx_v_joints == (int)-1) && PyErr_Occurred())) __PYX_ERR(0, 109, __pyx_L3_error)
-    __pyx_v_r = __Pyx_PyObject_to_MemoryviewSlice_dc_double(values[1], PyBUF_WRITABLE); if (unlikely(!__pyx_v_r.memview)) __PYX_ERR(0, 109, __pyx_L3_error)
-    __pyx_v_x0 = __Pyx_PyObject_to_MemoryviewSlice_dc_double(values[2], PyBUF_WRITABLE); if (unlikely(!__pyx_v_x0.memview)) __PYX_ERR(0, 109, __pyx_L3_error)
-    __pyx_v_h = __Pyx_PyFloat_AsDouble(values[3]); if (unlikely((__pyx_v_h == (double)-1) && PyErr_Occurred())) __PYX_ERR(0, 109, __pyx_L3_error)
+    __pyx_v_joints = __Pyx_PyLong_As_int(values[0]); if (unlikely((__pyx_v_joints == (int)-1) && PyErr_Occurred())) __PYX_ERR(0, 110, __pyx_L3_error)
+    __pyx_v_r = __Pyx_PyObject_to_MemoryviewSlice_dc_double(values[1], PyBUF_WRITABLE); if (unlikely(!__pyx_v_r.memview)) __PYX_ERR(0, 110, __pyx_L3_error)
+    __pyx_v_x0 = __Pyx_PyObject_to_MemoryviewSlice_dc_double(values[2], PyBUF_WRITABLE); if (unlikely(!__pyx_v_x0.memview)) __PYX_ERR(0, 110, __pyx_L3_error)
+    __pyx_v_h = __Pyx_PyFloat_AsDouble(values[3]); if (unlikely((__pyx_v_h == (double)-1) && PyErr_Occurred())) __PYX_ERR(0, 110, __pyx_L3_error)
   }
   goto __pyx_L6_skip;
   __pyx_L5_argtuple_error:;
-  __Pyx_RaiseArgtupleInvalid("__cinit__", 1, 4, 4, __pyx_nargs); __PYX_ERR(0, 109, __pyx_L3_error)
+  __Pyx_RaiseArgtupleInvalid("__cinit__", 1, 4, 4, __pyx_nargs); __PYX_ERR(0, 110, __pyx_L3_error)
   __pyx_L6_skip:;
   goto __pyx_L4_argument_unpacking_done;
   __pyx_L3_error:;
@@ -24804,7 +31668,7 @@ static int __pyx_pf_6exogen_7_native_6_Delay___cinit__(struct __pyx_obj_6exogen_
   int __pyx_clineno = 0;
   __Pyx_RefNannySetupContext("__cinit__", 0);
 
-  /* "exogen/_native.pyx":110
+  /* "exogen/_native.pyx":111
  * 
  *     def __cinit__(self, int joints, double[::1] r, double[::1] x0, double h):
  *         if r.shape[0] != 2 * joints or x0.shape[0] < 2 * joints or joints > MAX_JOINTS:             # <<<<<<<<<<<<<<
@@ -24840,7 +31704,7 @@ static int __pyx_pf_6exogen_7_native_6_Delay___cinit__(struct __pyx_obj_6exogen_
   if (unlikely(__pyx_t_1)) {
 
 
-    /* "exogen/_native.pyx":111
+    /* "exogen/_native.pyx":112
  *     def __cinit__(self, int joints, double[::1] r, double[::1] x0, double h):
  *         if r.shape[0] != 2 * joints or x0.shape[0] < 2 * joints or joints > MAX_JOINTS:
  *             raise ValueError("exact delays: r needs 2 entries per joint")             # <<<<<<<<<<<<<<
@@ -24853,14 +31717,14 @@ static int __pyx_pf_6exogen_7_native_6_Delay___cinit__(struct __pyx_obj_6exogen_
       PyObject *__pyx_callargs[2] = {__pyx_t_4, __pyx_mstate_global->__pyx_kp_u_exact_delays_r_needs_2_entries_p};
       __pyx_t_3 = __Pyx_PyObject_FastCall((PyObject*)(((PyTypeObject*)PyExc_ValueError)), __pyx_callargs+__pyx_t_5, (2-__pyx_t_5) | (__pyx_t_5*__Pyx_PY_VECTORCALL_ARGUMENTS_OFFSET));
       __Pyx_XDECREF(__pyx_t_4); __pyx_t_4 = 0;
-      if (unlikely(!__pyx_t_3)) __PYX_ERR(0, 111, __pyx_L1_error)
+      if (unlikely(!__pyx_t_3)) __PYX_ERR(0, 112, __pyx_L1_error)
       __Pyx_GOTREF(__pyx_t_3);
     }
     __Pyx_Raise(__pyx_t_3, 0, 0, 0);
     __Pyx_DECREF(__pyx_t_3); __pyx_t_3 = 0;
-    __PYX_ERR(0, 111, __pyx_L1_error)
+    __PYX_ERR(0, 112, __pyx_L1_error)
 
-    /* "exogen/_native.pyx":110
+    /* "exogen/_native.pyx":111
  * 
  *     def __cinit__(self, int joints, double[::1] r, double[::1] x0, double h):
  *         if r.shape[0] != 2 * joints or x0.shape[0] < 2 * joints or joints > MAX_JOINTS:             # <<<<<<<<<<<<<<
@@ -24869,7 +31733,7 @@ static int __pyx_pf_6exogen_7_native_6_Delay___cinit__(struct __pyx_obj_6exogen_
 */
   }
 
-  /* "exogen/_native.pyx":112
+  /* "exogen/_native.pyx":113
  *         if r.shape[0] != 2 * joints or x0.shape[0] < 2 * joints or joints > MAX_JOINTS:
  *             raise ValueError("exact delays: r needs 2 entries per joint")
  *         self.keep = np.asarray(r).copy()             # <<<<<<<<<<<<<<
@@ -24877,12 +31741,12 @@ static int __pyx_pf_6exogen_7_native_6_Delay___cinit__(struct __pyx_obj_6exogen_
  *         self.d.joints = joints
 */
   __pyx_t_7 = NULL;
-  __Pyx_GetModuleGlobalName(__pyx_t_8, __pyx_mstate_global->__pyx_n_u_np); if (unlikely(!__pyx_t_8)) __PYX_ERR(0, 112, __pyx_L1_error)
+  __Pyx_GetModuleGlobalName(__pyx_t_8, __pyx_mstate_global->__pyx_n_u_np); if (unlikely(!__pyx_t_8)) __PYX_ERR(0, 113, __pyx_L1_error)
   __Pyx_GOTREF(__pyx_t_8);
-  __pyx_t_9 = __Pyx_PyObject_GetAttrStr(__pyx_t_8, __pyx_mstate_global->__pyx_n_u_asarray); if (unlikely(!__pyx_t_9)) __PYX_ERR(0, 112, __pyx_L1_error)
+  __pyx_t_9 = __Pyx_PyObject_GetAttrStr(__pyx_t_8, __pyx_mstate_global->__pyx_n_u_asarray); if (unlikely(!__pyx_t_9)) __PYX_ERR(0, 113, __pyx_L1_error)
   __Pyx_GOTREF(__pyx_t_9);
   __Pyx_DECREF(__pyx_t_8); __pyx_t_8 = 0;
-  __pyx_t_8 = __pyx_memoryview_fromslice(__pyx_v_r, 1, (PyObject *(*)(char *)) __pyx_memview_get_double, (int (*)(char *, PyObject *)) __pyx_memview_set_double, 0);; if (unlikely(!__pyx_t_8)) __PYX_ERR(0, 112, __pyx_L1_error)
+  __pyx_t_8 = __pyx_memoryview_fromslice(__pyx_v_r, 1, (PyObject *(*)(char *)) __pyx_memview_get_double, (int (*)(char *, PyObject *)) __pyx_memview_set_double, 0);; if (unlikely(!__pyx_t_8)) __PYX_ERR(0, 113, __pyx_L1_error)
   __Pyx_GOTREF(__pyx_t_8);
   __pyx_t_5 = 1;
   #if CYTHON_UNPACK_METHODS
@@ -24902,7 +31766,7 @@ static int __pyx_pf_6exogen_7_native_6_Delay___cinit__(struct __pyx_obj_6exogen_
     __Pyx_XDECREF(__pyx_t_7); __pyx_t_7 = 0;
     __Pyx_DECREF(__pyx_t_8); __pyx_t_8 = 0;
     __Pyx_DECREF(__pyx_t_9); __pyx_t_9 = 0;
-    if (unlikely(!__pyx_t_6)) __PYX_ERR(0, 112, __pyx_L1_error)
+    if (unlikely(!__pyx_t_6)) __PYX_ERR(0, 113, __pyx_L1_error)
     __Pyx_GOTREF(__pyx_t_6);
   }
   __pyx_t_4 = __pyx_t_6;
@@ -24913,7 +31777,7 @@ static int __pyx_pf_6exogen_7_native_6_Delay___cinit__(struct __pyx_obj_6exogen_
     __pyx_t_3 = __Pyx_PyObject_FastCallMethod((PyObject*)__pyx_mstate_global->__pyx_n_u_copy, __pyx_callargs+__pyx_t_5, (1-__pyx_t_5) | (1*__Pyx_PY_VECTORCALL_ARGUMENTS_OFFSET));
     __Pyx_XDECREF(__pyx_t_4); __pyx_t_4 = 0;
     __Pyx_DECREF(__pyx_t_6); __pyx_t_6 = 0;
-    if (unlikely(!__pyx_t_3)) __PYX_ERR(0, 112, __pyx_L1_error)
+    if (unlikely(!__pyx_t_3)) __PYX_ERR(0, 113, __pyx_L1_error)
     __Pyx_GOTREF(__pyx_t_3);
   }
   __Pyx_GIVEREF(__pyx_t_3);
@@ -24921,19 +31785,19 @@ static int __pyx_pf_6exogen_7_native_6_Delay___cinit__(struct __pyx_obj_6exogen_
   __Pyx_DECREF_SET(__pyx_v_self->keep, __pyx_t_3);
   __pyx_t_3 = 0;
 
-  /* "exogen/_native.pyx":113
+  /* "exogen/_native.pyx":114
  *             raise ValueError("exact delays: r needs 2 entries per joint")
  *         self.keep = np.asarray(r).copy()
  *         cdef double[::1] rv = self.keep             # <<<<<<<<<<<<<<
  *         self.d.joints = joints
  *         self.d.size = <long>(np.max(np.asarray(r)) / h) + 3
 */
-  __pyx_t_10 = __Pyx_PyObject_to_MemoryviewSlice_dc_double(__pyx_v_self->keep, PyBUF_WRITABLE); if (unlikely(!__pyx_t_10.memview)) __PYX_ERR(0, 113, __pyx_L1_error)
+  __pyx_t_10 = __Pyx_PyObject_to_MemoryviewSlice_dc_double(__pyx_v_self->keep, PyBUF_WRITABLE); if (unlikely(!__pyx_t_10.memview)) __PYX_ERR(0, 114, __pyx_L1_error)
   __pyx_v_rv = __pyx_t_10;
   __pyx_t_10.memview = NULL;
   __pyx_t_10.data = NULL;
 
-  /* "exogen/_native.pyx":114
+  /* "exogen/_native.pyx":115
  *         self.keep = np.asarray(r).copy()
  *         cdef double[::1] rv = self.keep
  *         self.d.joints = joints             # <<<<<<<<<<<<<<
@@ -24942,7 +31806,7 @@ static int __pyx_pf_6exogen_7_native_6_Delay___cinit__(struct __pyx_obj_6exogen_
 */
   __pyx_v_self->d.joints = __pyx_v_joints;
 
-  /* "exogen/_native.pyx":115
+  /* "exogen/_native.pyx":116
  *         cdef double[::1] rv = self.keep
  *         self.d.joints = joints
  *         self.d.size = <long>(np.max(np.asarray(r)) / h) + 3             # <<<<<<<<<<<<<<
@@ -24950,18 +31814,18 @@ static int __pyx_pf_6exogen_7_native_6_Delay___cinit__(struct __pyx_obj_6exogen_
  *         self.d.w = <double *>malloc(self.d.size * joints * sizeof(double))
 */
   __pyx_t_6 = NULL;
-  __Pyx_GetModuleGlobalName(__pyx_t_4, __pyx_mstate_global->__pyx_n_u_np); if (unlikely(!__pyx_t_4)) __PYX_ERR(0, 115, __pyx_L1_error)
+  __Pyx_GetModuleGlobalName(__pyx_t_4, __pyx_mstate_global->__pyx_n_u_np); if (unlikely(!__pyx_t_4)) __PYX_ERR(0, 116, __pyx_L1_error)
   __Pyx_GOTREF(__pyx_t_4);
-  __pyx_t_9 = __Pyx_PyObject_GetAttrStr(__pyx_t_4, __pyx_mstate_global->__pyx_n_u_max); if (unlikely(!__pyx_t_9)) __PYX_ERR(0, 115, __pyx_L1_error)
+  __pyx_t_9 = __Pyx_PyObject_GetAttrStr(__pyx_t_4, __pyx_mstate_global->__pyx_n_u_max); if (unlikely(!__pyx_t_9)) __PYX_ERR(0, 116, __pyx_L1_error)
   __Pyx_GOTREF(__pyx_t_9);
   __Pyx_DECREF(__pyx_t_4); __pyx_t_4 = 0;
   __pyx_t_8 = NULL;
-  __Pyx_GetModuleGlobalName(__pyx_t_7, __pyx_mstate_global->__pyx_n_u_np); if (unlikely(!__pyx_t_7)) __PYX_ERR(0, 115, __pyx_L1_error)
+  __Pyx_GetModuleGlobalName(__pyx_t_7, __pyx_mstate_global->__pyx_n_u_np); if (unlikely(!__pyx_t_7)) __PYX_ERR(0, 116, __pyx_L1_error)
   __Pyx_GOTREF(__pyx_t_7);
-  __pyx_t_11 = __Pyx_PyObject_GetAttrStr(__pyx_t_7, __pyx_mstate_global->__pyx_n_u_asarray); if (unlikely(!__pyx_t_11)) __PYX_ERR(0, 115, __pyx_L1_error)
+  __pyx_t_11 = __Pyx_PyObject_GetAttrStr(__pyx_t_7, __pyx_mstate_global->__pyx_n_u_asarray); if (unlikely(!__pyx_t_11)) __PYX_ERR(0, 116, __pyx_L1_error)
   __Pyx_GOTREF(__pyx_t_11);
   __Pyx_DECREF(__pyx_t_7); __pyx_t_7 = 0;
-  __pyx_t_7 = __pyx_memoryview_fromslice(__pyx_v_r, 1, (PyObject *(*)(char *)) __pyx_memview_get_double, (int (*)(char *, PyObject *)) __pyx_memview_set_double, 0);; if (unlikely(!__pyx_t_7)) __PYX_ERR(0, 115, __pyx_L1_error)
+  __pyx_t_7 = __pyx_memoryview_fromslice(__pyx_v_r, 1, (PyObject *(*)(char *)) __pyx_memview_get_double, (int (*)(char *, PyObject *)) __pyx_memview_set_double, 0);; if (unlikely(!__pyx_t_7)) __PYX_ERR(0, 116, __pyx_L1_error)
   __Pyx_GOTREF(__pyx_t_7);
   __pyx_t_5 = 1;
   #if CYTHON_UNPACK_METHODS
@@ -24981,7 +31845,7 @@ static int __pyx_pf_6exogen_7_native_6_Delay___cinit__(struct __pyx_obj_6exogen_
     __Pyx_XDECREF(__pyx_t_8); __pyx_t_8 = 0;
     __Pyx_DECREF(__pyx_t_7); __pyx_t_7 = 0;
     __Pyx_DECREF(__pyx_t_11); __pyx_t_11 = 0;
-    if (unlikely(!__pyx_t_4)) __PYX_ERR(0, 115, __pyx_L1_error)
+    if (unlikely(!__pyx_t_4)) __PYX_ERR(0, 116, __pyx_L1_error)
     __Pyx_GOTREF(__pyx_t_4);
   }
   __pyx_t_5 = 1;
@@ -25002,21 +31866,21 @@ static int __pyx_pf_6exogen_7_native_6_Delay___cinit__(struct __pyx_obj_6exogen_
     __Pyx_XDECREF(__pyx_t_6); __pyx_t_6 = 0;
     __Pyx_DECREF(__pyx_t_4); __pyx_t_4 = 0;
     __Pyx_DECREF(__pyx_t_9); __pyx_t_9 = 0;
-    if (unlikely(!__pyx_t_3)) __PYX_ERR(0, 115, __pyx_L1_error)
+    if (unlikely(!__pyx_t_3)) __PYX_ERR(0, 116, __pyx_L1_error)
     __Pyx_GOTREF(__pyx_t_3);
   }
-  __pyx_t_9 = PyFloat_FromDouble(__pyx_v_h); if (unlikely(!__pyx_t_9)) __PYX_ERR(0, 115, __pyx_L1_error)
+  __pyx_t_9 = PyFloat_FromDouble(__pyx_v_h); if (unlikely(!__pyx_t_9)) __PYX_ERR(0, 116, __pyx_L1_error)
   __Pyx_GOTREF(__pyx_t_9);
-  __pyx_t_4 = __Pyx_PyNumber_Divide(__pyx_t_3, __pyx_t_9); if (unlikely(!__pyx_t_4)) __PYX_ERR(0, 115, __pyx_L1_error)
+  __pyx_t_4 = __Pyx_PyNumber_Divide(__pyx_t_3, __pyx_t_9); if (unlikely(!__pyx_t_4)) __PYX_ERR(0, 116, __pyx_L1_error)
   __Pyx_GOTREF(__pyx_t_4);
   __Pyx_DECREF(__pyx_t_3); __pyx_t_3 = 0;
   __Pyx_DECREF(__pyx_t_9); __pyx_t_9 = 0;
-  __pyx_t_12 = __Pyx_PyLong_As_long(__pyx_t_4); if (unlikely((__pyx_t_12 == (long)-1) && PyErr_Occurred())) __PYX_ERR(0, 115, __pyx_L1_error)
+  __pyx_t_12 = __Pyx_PyLong_As_long(__pyx_t_4); if (unlikely((__pyx_t_12 == (long)-1) && PyErr_Occurred())) __PYX_ERR(0, 116, __pyx_L1_error)
   __Pyx_DECREF(__pyx_t_4); __pyx_t_4 = 0;
   __pyx_v_self->d.size = (((long)__pyx_t_12) + 3);
 
 
-  /* "exogen/_native.pyx":116
+  /* "exogen/_native.pyx":117
  *         self.d.joints = joints
  *         self.d.size = <long>(np.max(np.asarray(r)) / h) + 3
  *         self.d.q = <double *>malloc(self.d.size * joints * sizeof(double))             # <<<<<<<<<<<<<<
@@ -25025,7 +31889,7 @@ static int __pyx_pf_6exogen_7_native_6_Delay___cinit__(struct __pyx_obj_6exogen_
 */
   __pyx_v_self->d.q = ((double *)malloc(((__pyx_v_self->d.size * __pyx_v_joints) * (sizeof(double)))));
 
-  /* "exogen/_native.pyx":117
+  /* "exogen/_native.pyx":118
  *         self.d.size = <long>(np.max(np.asarray(r)) / h) + 3
  *         self.d.q = <double *>malloc(self.d.size * joints * sizeof(double))
  *         self.d.w = <double *>malloc(self.d.size * joints * sizeof(double))             # <<<<<<<<<<<<<<
@@ -25034,7 +31898,7 @@ static int __pyx_pf_6exogen_7_native_6_Delay___cinit__(struct __pyx_obj_6exogen_
 */
   __pyx_v_self->d.w = ((double *)malloc(((__pyx_v_self->d.size * __pyx_v_joints) * (sizeof(double)))));
 
-  /* "exogen/_native.pyx":118
+  /* "exogen/_native.pyx":119
  *         self.d.q = <double *>malloc(self.d.size * joints * sizeof(double))
  *         self.d.w = <double *>malloc(self.d.size * joints * sizeof(double))
  *         if self.d.q == NULL or self.d.w == NULL:             # <<<<<<<<<<<<<<
@@ -25060,16 +31924,16 @@ static int __pyx_pf_6exogen_7_native_6_Delay___cinit__(struct __pyx_obj_6exogen_
   if (unlikely(__pyx_t_1)) {
 
 
-    /* "exogen/_native.pyx":119
+    /* "exogen/_native.pyx":120
  *         self.d.w = <double *>malloc(self.d.size * joints * sizeof(double))
  *         if self.d.q == NULL or self.d.w == NULL:
  *             raise MemoryError()             # <<<<<<<<<<<<<<
  *         self.d.r = &rv[0]
  *         for i in range(joints):
 */
-    PyErr_NoMemory(); __PYX_ERR(0, 119, __pyx_L1_error)
+    PyErr_NoMemory(); __PYX_ERR(0, 120, __pyx_L1_error)
 
-    /* "exogen/_native.pyx":118
+    /* "exogen/_native.pyx":119
  *         self.d.q = <double *>malloc(self.d.size * joints * sizeof(double))
  *         self.d.w = <double *>malloc(self.d.size * joints * sizeof(double))
  *         if self.d.q == NULL or self.d.w == NULL:             # <<<<<<<<<<<<<<
@@ -25078,7 +31942,7 @@ static int __pyx_pf_6exogen_7_native_6_Delay___cinit__(struct __pyx_obj_6exogen_
 */
   }
 
-  /* "exogen/_native.pyx":120
+  /* "exogen/_native.pyx":121
  *         if self.d.q == NULL or self.d.w == NULL:
  *             raise MemoryError()
  *         self.d.r = &rv[0]             # <<<<<<<<<<<<<<
@@ -25088,7 +31952,7 @@ static int __pyx_pf_6exogen_7_native_6_Delay___cinit__(struct __pyx_obj_6exogen_
   __pyx_t_13 = 0;
   __pyx_v_self->d.r = (&(*((double *) ( /* dim=0 */ ((char *) (((double *) __pyx_v_rv.data) + __pyx_t_13)) ))));
 
-  /* "exogen/_native.pyx":121
+  /* "exogen/_native.pyx":122
  *             raise MemoryError()
  *         self.d.r = &rv[0]
  *         for i in range(joints):             # <<<<<<<<<<<<<<
@@ -25096,7 +31960,7 @@ static int __pyx_pf_6exogen_7_native_6_Delay___cinit__(struct __pyx_obj_6exogen_
  * 
 */
   __pyx_t_9 = NULL;
-  __pyx_t_3 = __Pyx_PyLong_From_int(__pyx_v_joints); if (unlikely(!__pyx_t_3)) __PYX_ERR(0, 121, __pyx_L1_error)
+  __pyx_t_3 = __Pyx_PyLong_From_int(__pyx_v_joints); if (unlikely(!__pyx_t_3)) __PYX_ERR(0, 122, __pyx_L1_error)
   __Pyx_GOTREF(__pyx_t_3);
   __pyx_t_5 = 1;
   {
@@ -25104,12 +31968,12 @@ static int __pyx_pf_6exogen_7_native_6_Delay___cinit__(struct __pyx_obj_6exogen_
     __pyx_t_4 = __Pyx_PyObject_FastCall((PyObject*)(&PyRange_Type), __pyx_callargs+__pyx_t_5, (2-__pyx_t_5) | (__pyx_t_5*__Pyx_PY_VECTORCALL_ARGUMENTS_OFFSET));
     __Pyx_XDECREF(__pyx_t_9); __pyx_t_9 = 0;
     __Pyx_DECREF(__pyx_t_3); __pyx_t_3 = 0;
-    if (unlikely(!__pyx_t_4)) __PYX_ERR(0, 121, __pyx_L1_error)
+    if (unlikely(!__pyx_t_4)) __PYX_ERR(0, 122, __pyx_L1_error)
     __Pyx_GOTREF(__pyx_t_4);
   }
-  __pyx_t_3 = PyObject_GetIter(__pyx_t_4); if (unlikely(!__pyx_t_3)) __PYX_ERR(0, 121, __pyx_L1_error)
+  __pyx_t_3 = PyObject_GetIter(__pyx_t_4); if (unlikely(!__pyx_t_3)) __PYX_ERR(0, 122, __pyx_L1_error)
   __Pyx_GOTREF(__pyx_t_3);
-  __pyx_t_14 = (CYTHON_COMPILING_IN_LIMITED_API) ? PyIter_Next : __Pyx_PyObject_GetIterNextFunc(__pyx_t_3); if (unlikely(!__pyx_t_14)) __PYX_ERR(0, 121, __pyx_L1_error)
+  __pyx_t_14 = (CYTHON_COMPILING_IN_LIMITED_API) ? PyIter_Next : __Pyx_PyObject_GetIterNextFunc(__pyx_t_3); if (unlikely(!__pyx_t_14)) __PYX_ERR(0, 122, __pyx_L1_error)
   __Pyx_DECREF(__pyx_t_4); __pyx_t_4 = 0;
   for (;;) {
     {
@@ -25117,35 +31981,35 @@ static int __pyx_pf_6exogen_7_native_6_Delay___cinit__(struct __pyx_obj_6exogen_
       if (unlikely(!__pyx_t_4)) {
         PyObject* exc_type = PyErr_Occurred();
         if (exc_type) {
-          if (unlikely(!__Pyx_PyErr_GivenExceptionMatches(exc_type, PyExc_StopIteration))) __PYX_ERR(0, 121, __pyx_L1_error)
+          if (unlikely(!__Pyx_PyErr_GivenExceptionMatches(exc_type, PyExc_StopIteration))) __PYX_ERR(0, 122, __pyx_L1_error)
           PyErr_Clear();
         }
         break;
       }
     }
     __Pyx_GOTREF(__pyx_t_4);
-    if (__Pyx_PyInt_FromNumber(&__pyx_t_4, NULL, 1) < (0)) __PYX_ERR(0, 121, __pyx_L1_error)
+    if (__Pyx_PyInt_FromNumber(&__pyx_t_4, NULL, 1) < (0)) __PYX_ERR(0, 122, __pyx_L1_error)
     __Pyx_XDECREF_SET(__pyx_v_i, ((PyObject*)__pyx_t_4));
     __pyx_t_4 = 0;
 
-    /* "exogen/_native.pyx":122
+    /* "exogen/_native.pyx":123
  *         self.d.r = &rv[0]
  *         for i in range(joints):
  *             self.d.q0[i] = x0[2 * i]             # <<<<<<<<<<<<<<
  * 
  *     def __dealloc__(self):
 */
-    __pyx_t_4 = __Pyx_PyLong_MultiplyCObj(__pyx_mstate_global->__pyx_int_2, __pyx_v_i, 2, 0, 0); if (unlikely(!__pyx_t_4)) __PYX_ERR(0, 122, __pyx_L1_error)
+    __pyx_t_4 = __Pyx_PyLong_MultiplyCObj(__pyx_mstate_global->__pyx_int_2, __pyx_v_i, 2, 0, 0); if (unlikely(!__pyx_t_4)) __PYX_ERR(0, 123, __pyx_L1_error)
     __Pyx_GOTREF(__pyx_t_4);
-    __pyx_t_15 = __Pyx_PyIndex_AsSsize_t(__pyx_t_4); if (unlikely((__pyx_t_15 == (Py_ssize_t)-1) && PyErr_Occurred())) __PYX_ERR(0, 122, __pyx_L1_error)
+    __pyx_t_15 = __Pyx_PyIndex_AsSsize_t(__pyx_t_4); if (unlikely((__pyx_t_15 == (Py_ssize_t)-1) && PyErr_Occurred())) __PYX_ERR(0, 123, __pyx_L1_error)
     __Pyx_DECREF(__pyx_t_4); __pyx_t_4 = 0;
     __pyx_t_13 = __pyx_t_15;
-    __pyx_t_16 = __Pyx_PyIndex_AsSsize_t(__pyx_v_i); if (unlikely((__pyx_t_16 == (Py_ssize_t)-1) && PyErr_Occurred())) __PYX_ERR(0, 122, __pyx_L1_error)
+    __pyx_t_16 = __Pyx_PyIndex_AsSsize_t(__pyx_v_i); if (unlikely((__pyx_t_16 == (Py_ssize_t)-1) && PyErr_Occurred())) __PYX_ERR(0, 123, __pyx_L1_error)
     (__pyx_v_self->d.q0[__pyx_t_16]) = (*((double *) ( /* dim=0 */ ((char *) (((double *) __pyx_v_x0.data) + __pyx_t_13)) )));
 
 
 
-    /* "exogen/_native.pyx":121
+    /* "exogen/_native.pyx":122
  *             raise MemoryError()
  *         self.d.r = &rv[0]
  *         for i in range(joints):             # <<<<<<<<<<<<<<
@@ -25155,7 +32019,7 @@ static int __pyx_pf_6exogen_7_native_6_Delay___cinit__(struct __pyx_obj_6exogen_
   }
   __Pyx_DECREF(__pyx_t_3); __pyx_t_3 = 0;
 
-  /* "exogen/_native.pyx":109
+  /* "exogen/_native.pyx":110
  *     cdef object keep
  * 
  *     def __cinit__(self, int joints, double[::1] r, double[::1] x0, double h):             # <<<<<<<<<<<<<<
@@ -25185,7 +32049,7 @@ static int __pyx_pf_6exogen_7_native_6_Delay___cinit__(struct __pyx_obj_6exogen_
   return __pyx_r;
 }
 
-/* "exogen/_native.pyx":124
+/* "exogen/_native.pyx":125
  *             self.d.q0[i] = x0[2 * i]
  * 
  *     def __dealloc__(self):             # <<<<<<<<<<<<<<
@@ -25208,7 +32072,7 @@ static void __pyx_pw_6exogen_7_native_6_Delay_3__dealloc__(PyObject *__pyx_v_sel
 
 static void __pyx_pf_6exogen_7_native_6_Delay_2__dealloc__(struct __pyx_obj_6exogen_7_native__Delay *__pyx_v_self) {
 
-  /* "exogen/_native.pyx":125
+  /* "exogen/_native.pyx":126
  * 
  *     def __dealloc__(self):
  *         free(self.d.q)             # <<<<<<<<<<<<<<
@@ -25217,7 +32081,7 @@ static void __pyx_pf_6exogen_7_native_6_Delay_2__dealloc__(struct __pyx_obj_6exo
 */
   free(__pyx_v_self->d.q);
 
-  /* "exogen/_native.pyx":126
+  /* "exogen/_native.pyx":127
  *     def __dealloc__(self):
  *         free(self.d.q)
  *         free(self.d.w)             # <<<<<<<<<<<<<<
@@ -25226,7 +32090,7 @@ static void __pyx_pf_6exogen_7_native_6_Delay_2__dealloc__(struct __pyx_obj_6exo
 */
   free(__pyx_v_self->d.w);
 
-  /* "exogen/_native.pyx":124
+  /* "exogen/_native.pyx":125
  *             self.d.q0[i] = x0[2 * i]
  * 
  *     def __dealloc__(self):             # <<<<<<<<<<<<<<
@@ -25442,7 +32306,7 @@ static PyObject *__pyx_pf_6exogen_7_native_6_Delay_6__setstate_cython__(CYTHON_U
   return __pyx_r;
 }
 
-/* "exogen/_native.pyx":147
+/* "exogen/_native.pyx":148
  *     cdef readonly int n
  * 
  *     def __cinit__(self, int model, int index, raw, double[::1] x0, int n_out, int joints, double h, long k_on,             # <<<<<<<<<<<<<<
@@ -25496,62 +32360,62 @@ PyObject *__pyx_args, PyObject *__pyx_kwds
   #endif
   __pyx_kwvalues = __Pyx_KwValues_FASTCALL_TPNEW(__pyx_args, __pyx_nargs);
   {
-    PyObject ** const __pyx_pyargnames[] = {&__pyx_mstate_global->__pyx_n_u_model,&__pyx_mstate_global->__pyx_n_u_index,&__pyx_mstate_global->__pyx_n_u_raw,&__pyx_mstate_global->__pyx_n_u_x0,&__pyx_mstate_global->__pyx_n_u_n_out,&__pyx_mstate_global->__pyx_n_u_joints_3,&__pyx_mstate_global->__pyx_n_u_h,&__pyx_mstate_global->__pyx_n_u_k_on,&__pyx_mstate_global->__pyx_n_u_n_steps,&__pyx_mstate_global->__pyx_n_u_delay,&__pyx_mstate_global->__pyx_n_u_sampler,0};
+    PyObject ** const __pyx_pyargnames[] = {&__pyx_mstate_global->__pyx_n_u_model,&__pyx_mstate_global->__pyx_n_u_index,&__pyx_mstate_global->__pyx_n_u_raw,&__pyx_mstate_global->__pyx_n_u_x0,&__pyx_mstate_global->__pyx_n_u_n_out,&__pyx_mstate_global->__pyx_n_u_joints,&__pyx_mstate_global->__pyx_n_u_h,&__pyx_mstate_global->__pyx_n_u_k_on,&__pyx_mstate_global->__pyx_n_u_n_steps,&__pyx_mstate_global->__pyx_n_u_delay,&__pyx_mstate_global->__pyx_n_u_sampler,0};
     const Py_ssize_t __pyx_kwds_len = (__pyx_kwds) ? __Pyx_NumKwargs_FASTCALL_TPNEW(__pyx_kwds) : 0;
-    if (unlikely(__pyx_kwds_len < 0)) __PYX_ERR(0, 147, __pyx_L3_error)
+    if (unlikely(__pyx_kwds_len < 0)) __PYX_ERR(0, 148, __pyx_L3_error)
     if (__pyx_kwds_len > 0) {
       switch (__pyx_nargs) {
         case 11:
         values[10] = __Pyx_ArgRef_FASTCALL_TPNEW(__pyx_args, 10);
-        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[10])) __PYX_ERR(0, 147, __pyx_L3_error)
+        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[10])) __PYX_ERR(0, 148, __pyx_L3_error)
         CYTHON_FALLTHROUGH;
         case 10:
         values[9] = __Pyx_ArgRef_FASTCALL_TPNEW(__pyx_args, 9);
-        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[9])) __PYX_ERR(0, 147, __pyx_L3_error)
+        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[9])) __PYX_ERR(0, 148, __pyx_L3_error)
         CYTHON_FALLTHROUGH;
         case  9:
         values[8] = __Pyx_ArgRef_FASTCALL_TPNEW(__pyx_args, 8);
-        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[8])) __PYX_ERR(0, 147, __pyx_L3_error)
+        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[8])) __PYX_ERR(0, 148, __pyx_L3_error)
         CYTHON_FALLTHROUGH;
         case  8:
         values[7] = __Pyx_ArgRef_FASTCALL_TPNEW(__pyx_args, 7);
-        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[7])) __PYX_ERR(0, 147, __pyx_L3_error)
+        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[7])) __PYX_ERR(0, 148, __pyx_L3_error)
         CYTHON_FALLTHROUGH;
         case  7:
         values[6] = __Pyx_ArgRef_FASTCALL_TPNEW(__pyx_args, 6);
-        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[6])) __PYX_ERR(0, 147, __pyx_L3_error)
+        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[6])) __PYX_ERR(0, 148, __pyx_L3_error)
         CYTHON_FALLTHROUGH;
         case  6:
         values[5] = __Pyx_ArgRef_FASTCALL_TPNEW(__pyx_args, 5);
-        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[5])) __PYX_ERR(0, 147, __pyx_L3_error)
+        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[5])) __PYX_ERR(0, 148, __pyx_L3_error)
         CYTHON_FALLTHROUGH;
         case  5:
         values[4] = __Pyx_ArgRef_FASTCALL_TPNEW(__pyx_args, 4);
-        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[4])) __PYX_ERR(0, 147, __pyx_L3_error)
+        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[4])) __PYX_ERR(0, 148, __pyx_L3_error)
         CYTHON_FALLTHROUGH;
         case  4:
         values[3] = __Pyx_ArgRef_FASTCALL_TPNEW(__pyx_args, 3);
-        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[3])) __PYX_ERR(0, 147, __pyx_L3_error)
+        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[3])) __PYX_ERR(0, 148, __pyx_L3_error)
         CYTHON_FALLTHROUGH;
         case  3:
         values[2] = __Pyx_ArgRef_FASTCALL_TPNEW(__pyx_args, 2);
-        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[2])) __PYX_ERR(0, 147, __pyx_L3_error)
+        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[2])) __PYX_ERR(0, 148, __pyx_L3_error)
         CYTHON_FALLTHROUGH;
         case  2:
         values[1] = __Pyx_ArgRef_FASTCALL_TPNEW(__pyx_args, 1);
-        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[1])) __PYX_ERR(0, 147, __pyx_L3_error)
+        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[1])) __PYX_ERR(0, 148, __pyx_L3_error)
         CYTHON_FALLTHROUGH;
         case  1:
         values[0] = __Pyx_ArgRef_FASTCALL_TPNEW(__pyx_args, 0);
-        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[0])) __PYX_ERR(0, 147, __pyx_L3_error)
+        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[0])) __PYX_ERR(0, 148, __pyx_L3_error)
         CYTHON_FALLTHROUGH;
         case  0: break;
         default: goto __pyx_L5_argtuple_error;
       }
       const Py_ssize_t kwd_pos_args = __pyx_nargs;
-      if (__Pyx_ParseKeywords(__pyx_kwds, __pyx_kwvalues, __pyx_pyargnames, 0, values, kwd_pos_args, __pyx_kwds_len, "__cinit__", 0) < (0)) __PYX_ERR(0, 147, __pyx_L3_error)
+      if (__Pyx_ParseKeywords(__pyx_kwds, __pyx_kwvalues, __pyx_pyargnames, 0, values, kwd_pos_args, __pyx_kwds_len, "__cinit__", 0) < (0)) __PYX_ERR(0, 148, __pyx_L3_error)
 
-      /* "exogen/_native.pyx":148
+      /* "exogen/_native.pyx":149
  * 
  *     def __cinit__(self, int model, int index, raw, double[::1] x0, int n_out, int joints, double h, long k_on,
  *                   long n_steps, _Delay delay=None, _Sampled sampler=None):             # <<<<<<<<<<<<<<
@@ -25561,58 +32425,58 @@ PyObject *__pyx_args, PyObject *__pyx_kwds
       if (!values[9]) values[9] = __Pyx_NewRef((PyObject *)((struct __pyx_obj_6exogen_7_native__Delay *)Py_None));
       if (!values[10]) values[10] = __Pyx_NewRef((PyObject *)((struct __pyx_obj_6exogen_7_native__Sampled *)Py_None));
       for (Py_ssize_t i = __pyx_nargs; i < 9; i++) {
-        if (unlikely(!values[i])) { __Pyx_RaiseArgtupleInvalid("__cinit__", 0, 9, 11, i); __PYX_ERR(0, 147, __pyx_L3_error) }
+        if (unlikely(!values[i])) { __Pyx_RaiseArgtupleInvalid("__cinit__", 0, 9, 11, i); __PYX_ERR(0, 148, __pyx_L3_error) }
       }
     } else {
       switch (__pyx_nargs) {
         case 11:
         values[10] = __Pyx_ArgRef_FASTCALL_TPNEW(__pyx_args, 10);
-        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[10])) __PYX_ERR(0, 147, __pyx_L3_error)
+        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[10])) __PYX_ERR(0, 148, __pyx_L3_error)
         CYTHON_FALLTHROUGH;
         case 10:
         values[9] = __Pyx_ArgRef_FASTCALL_TPNEW(__pyx_args, 9);
-        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[9])) __PYX_ERR(0, 147, __pyx_L3_error)
+        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[9])) __PYX_ERR(0, 148, __pyx_L3_error)
         CYTHON_FALLTHROUGH;
         case  9:
         values[8] = __Pyx_ArgRef_FASTCALL_TPNEW(__pyx_args, 8);
-        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[8])) __PYX_ERR(0, 147, __pyx_L3_error)
+        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[8])) __PYX_ERR(0, 148, __pyx_L3_error)
         values[7] = __Pyx_ArgRef_FASTCALL_TPNEW(__pyx_args, 7);
-        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[7])) __PYX_ERR(0, 147, __pyx_L3_error)
+        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[7])) __PYX_ERR(0, 148, __pyx_L3_error)
         values[6] = __Pyx_ArgRef_FASTCALL_TPNEW(__pyx_args, 6);
-        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[6])) __PYX_ERR(0, 147, __pyx_L3_error)
+        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[6])) __PYX_ERR(0, 148, __pyx_L3_error)
         values[5] = __Pyx_ArgRef_FASTCALL_TPNEW(__pyx_args, 5);
-        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[5])) __PYX_ERR(0, 147, __pyx_L3_error)
+        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[5])) __PYX_ERR(0, 148, __pyx_L3_error)
         values[4] = __Pyx_ArgRef_FASTCALL_TPNEW(__pyx_args, 4);
-        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[4])) __PYX_ERR(0, 147, __pyx_L3_error)
+        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[4])) __PYX_ERR(0, 148, __pyx_L3_error)
         values[3] = __Pyx_ArgRef_FASTCALL_TPNEW(__pyx_args, 3);
-        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[3])) __PYX_ERR(0, 147, __pyx_L3_error)
+        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[3])) __PYX_ERR(0, 148, __pyx_L3_error)
         values[2] = __Pyx_ArgRef_FASTCALL_TPNEW(__pyx_args, 2);
-        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[2])) __PYX_ERR(0, 147, __pyx_L3_error)
+        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[2])) __PYX_ERR(0, 148, __pyx_L3_error)
         values[1] = __Pyx_ArgRef_FASTCALL_TPNEW(__pyx_args, 1);
-        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[1])) __PYX_ERR(0, 147, __pyx_L3_error)
+        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[1])) __PYX_ERR(0, 148, __pyx_L3_error)
         values[0] = __Pyx_ArgRef_FASTCALL_TPNEW(__pyx_args, 0);
-        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[0])) __PYX_ERR(0, 147, __pyx_L3_error)
+        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[0])) __PYX_ERR(0, 148, __pyx_L3_error)
         break;
         default: goto __pyx_L5_argtuple_error;
       }
       if (!values[9]) values[9] = __Pyx_NewRef((PyObject *)((struct __pyx_obj_6exogen_7_native__Delay *)Py_None));
       if (!values[10]) values[10] = __Pyx_NewRef((PyObject *)((struct __pyx_obj_6exogen_7_native__Sampled *)Py_None));
     }
-    __pyx_v_model = __Pyx_PyLong_As_int(values[0]); if (unlikely((__pyx_v_model == (int)-1) && PyErr_Occurred())) __PYX_ERR(0, 147, __pyx_L3_error)
-    __pyx_v_index = __Pyx_PyLong_As_int(values[1]); if (unlikely((__pyx_v_index == (int)-1) && PyErr_Occurred())) __PYX_ERR(0, 147, __pyx_L3_error)
+    __pyx_v_model = __Pyx_PyLong_As_int(values[0]); if (unlikely((__pyx_v_model == (int)-1) && PyErr_Occurred())) __PYX_ERR(0, 148, __pyx_L3_error)
+    __pyx_v_index = __Pyx_PyLong_As_int(values[1]); if (unlikely((__pyx_v_index == (int)-1) && PyErr_Occurred())) __PYX_ERR(0, 148, __pyx_L3_error)
     __pyx_v_raw = values[2];
-    __pyx_v_x0 = __Pyx_PyObject_to_MemoryviewSlice_dc_double(values[3], PyBUF_WRITABLE); if (unlikely(!__pyx_v_x0.memview)) __PYX_ERR(0, 147, __pyx_L3_error)
-    __pyx_v_n_out = __Pyx_PyLong_As_int(values[4]); if (unlikely((__pyx_v_n_out == (int)-1) && PyErr_Occurred())) __PYX_ERR(0, 147, __pyx_L3_error)
-    __pyx_v_joints = __Pyx_PyLong_As_int(values[5]); if (unlikely((__pyx_v_joints == (int)-1) && PyErr_Occurred())) __PYX_ERR(0, 147, __pyx_L3_error)
-    __pyx_v_h = __Pyx_PyFloat_AsDouble(values[6]); if (unlikely((__pyx_v_h == (double)-1) && PyErr_Occurred())) __PYX_ERR(0, 147, __pyx_L3_error)
-    __pyx_v_k_on = __Pyx_PyLong_As_long(values[7]); if (unlikely((__pyx_v_k_on == (long)-1) && PyErr_Occurred())) __PYX_ERR(0, 147, __pyx_L3_error)
-    __pyx_v_n_steps = __Pyx_PyLong_As_long(values[8]); if (unlikely((__pyx_v_n_steps == (long)-1) && PyErr_Occurred())) __PYX_ERR(0, 148, __pyx_L3_error)
+    __pyx_v_x0 = __Pyx_PyObject_to_MemoryviewSlice_dc_double(values[3], PyBUF_WRITABLE); if (unlikely(!__pyx_v_x0.memview)) __PYX_ERR(0, 148, __pyx_L3_error)
+    __pyx_v_n_out = __Pyx_PyLong_As_int(values[4]); if (unlikely((__pyx_v_n_out == (int)-1) && PyErr_Occurred())) __PYX_ERR(0, 148, __pyx_L3_error)
+    __pyx_v_joints = __Pyx_PyLong_As_int(values[5]); if (unlikely((__pyx_v_joints == (int)-1) && PyErr_Occurred())) __PYX_ERR(0, 148, __pyx_L3_error)
+    __pyx_v_h = __Pyx_PyFloat_AsDouble(values[6]); if (unlikely((__pyx_v_h == (double)-1) && PyErr_Occurred())) __PYX_ERR(0, 148, __pyx_L3_error)
+    __pyx_v_k_on = __Pyx_PyLong_As_long(values[7]); if (unlikely((__pyx_v_k_on == (long)-1) && PyErr_Occurred())) __PYX_ERR(0, 148, __pyx_L3_error)
+    __pyx_v_n_steps = __Pyx_PyLong_As_long(values[8]); if (unlikely((__pyx_v_n_steps == (long)-1) && PyErr_Occurred())) __PYX_ERR(0, 149, __pyx_L3_error)
     __pyx_v_delay = ((struct __pyx_obj_6exogen_7_native__Delay *)values[9]);
     __pyx_v_sampler = ((struct __pyx_obj_6exogen_7_native__Sampled *)values[10]);
   }
   goto __pyx_L6_skip;
   __pyx_L5_argtuple_error:;
-  __Pyx_RaiseArgtupleInvalid("__cinit__", 0, 9, 11, __pyx_nargs); __PYX_ERR(0, 147, __pyx_L3_error)
+  __Pyx_RaiseArgtupleInvalid("__cinit__", 0, 9, 11, __pyx_nargs); __PYX_ERR(0, 148, __pyx_L3_error)
   __pyx_L6_skip:;
   goto __pyx_L4_argument_unpacking_done;
   __pyx_L3_error:;
@@ -25624,11 +32488,11 @@ PyObject *__pyx_args, PyObject *__pyx_kwds
   __Pyx_RefNannyFinishContext();
   return -1;
   __pyx_L4_argument_unpacking_done:;
-  if (unlikely(!__Pyx_ArgTypeTest(((PyObject *)__pyx_v_delay), __pyx_mstate_global->__pyx_ptype_6exogen_7_native__Delay, 1, "delay", 0))) __PYX_ERR(0, 148, __pyx_L1_error)
-  if (unlikely(!__Pyx_ArgTypeTest(((PyObject *)__pyx_v_sampler), __pyx_mstate_global->__pyx_ptype_6exogen_7_native__Sampled, 1, "sampler", 0))) __PYX_ERR(0, 148, __pyx_L1_error)
+  if (unlikely(!__Pyx_ArgTypeTest(((PyObject *)__pyx_v_delay), __pyx_mstate_global->__pyx_ptype_6exogen_7_native__Delay, 1, "delay", 0))) __PYX_ERR(0, 149, __pyx_L1_error)
+  if (unlikely(!__Pyx_ArgTypeTest(((PyObject *)__pyx_v_sampler), __pyx_mstate_global->__pyx_ptype_6exogen_7_native__Sampled, 1, "sampler", 0))) __PYX_ERR(0, 149, __pyx_L1_error)
   __pyx_r = __pyx_pf_6exogen_7_native_7Stepper___cinit__(((struct __pyx_obj_6exogen_7_native_Stepper *)__pyx_v_self), __pyx_v_model, __pyx_v_index, __pyx_v_raw, __pyx_v_x0, __pyx_v_n_out, __pyx_v_joints, __pyx_v_h, __pyx_v_k_on, __pyx_v_n_steps, __pyx_v_delay, __pyx_v_sampler);
 
-  /* "exogen/_native.pyx":147
+  /* "exogen/_native.pyx":148
  *     cdef readonly int n
  * 
  *     def __cinit__(self, int model, int index, raw, double[::1] x0, int n_out, int joints, double h, long k_on,             # <<<<<<<<<<<<<<
@@ -25682,30 +32546,32 @@ static int __pyx_pf_6exogen_7_native_7Stepper___cinit__(struct __pyx_obj_6exogen
   Py_ssize_t __pyx_t_12;
   int __pyx_t_13;
   int __pyx_t_14;
-  void *__pyx_t_15;
-  Py_ssize_t __pyx_t_16;
-  long __pyx_t_17;
-  long __pyx_t_18;
-  double *__pyx_t_19;
-  double *__pyx_t_20;
-  int __pyx_t_21;
-  int __pyx_t_22;
+  int __pyx_t_15;
+  PyObject *__pyx_t_16[3];
+  Py_ssize_t __pyx_t_17;
+  void *__pyx_t_18;
+  long __pyx_t_19;
+  long __pyx_t_20;
+  double *__pyx_t_21;
+  double *__pyx_t_22;
+  int __pyx_t_23;
+  int __pyx_t_24;
   int __pyx_lineno = 0;
   const char *__pyx_filename = NULL;
   int __pyx_clineno = 0;
   __Pyx_RefNannySetupContext("__cinit__", 0);
 
-  /* "exogen/_native.pyx":149
+  /* "exogen/_native.pyx":150
  *     def __cinit__(self, int model, int index, raw, double[::1] x0, int n_out, int joints, double h, long k_on,
  *                   long n_steps, _Delay delay=None, _Sampled sampler=None):
  *         cdef const unsigned char *p = _record(model, raw)             # <<<<<<<<<<<<<<
  *         self.keep = (np.frombuffer(bytes(raw), dtype=np.uint8).copy(), delay, sampler)
  *         cdef const unsigned char[::1] own = self.keep[0]
 */
-  __pyx_t_1 = __pyx_f_6exogen_7_native__record(__pyx_v_model, __pyx_v_raw, NULL); if (unlikely(__pyx_t_1 == ((void *)NULL))) __PYX_ERR(0, 149, __pyx_L1_error)
+  __pyx_t_1 = __pyx_f_6exogen_7_native__record(__pyx_v_model, __pyx_v_raw, NULL); if (unlikely(__pyx_t_1 == ((void *)NULL))) __PYX_ERR(0, 150, __pyx_L1_error)
   __pyx_v_p = __pyx_t_1;
 
-  /* "exogen/_native.pyx":150
+  /* "exogen/_native.pyx":151
  *                   long n_steps, _Delay delay=None, _Sampled sampler=None):
  *         cdef const unsigned char *p = _record(model, raw)
  *         self.keep = (np.frombuffer(bytes(raw), dtype=np.uint8).copy(), delay, sampler)             # <<<<<<<<<<<<<<
@@ -25713,9 +32579,9 @@ static int __pyx_pf_6exogen_7_native_7Stepper___cinit__(struct __pyx_obj_6exogen
  *         _system(&self.s, model, index, &own[0], x0.shape[0], n_out, joints, h, k_on)
 */
   __pyx_t_5 = NULL;
-  __Pyx_GetModuleGlobalName(__pyx_t_6, __pyx_mstate_global->__pyx_n_u_np); if (unlikely(!__pyx_t_6)) __PYX_ERR(0, 150, __pyx_L1_error)
+  __Pyx_GetModuleGlobalName(__pyx_t_6, __pyx_mstate_global->__pyx_n_u_np); if (unlikely(!__pyx_t_6)) __PYX_ERR(0, 151, __pyx_L1_error)
   __Pyx_GOTREF(__pyx_t_6);
-  __pyx_t_7 = __Pyx_PyObject_GetAttrStr(__pyx_t_6, __pyx_mstate_global->__pyx_n_u_frombuffer); if (unlikely(!__pyx_t_7)) __PYX_ERR(0, 150, __pyx_L1_error)
+  __pyx_t_7 = __Pyx_PyObject_GetAttrStr(__pyx_t_6, __pyx_mstate_global->__pyx_n_u_frombuffer); if (unlikely(!__pyx_t_7)) __PYX_ERR(0, 151, __pyx_L1_error)
   __Pyx_GOTREF(__pyx_t_7);
   __Pyx_DECREF(__pyx_t_6); __pyx_t_6 = 0;
   __pyx_t_8 = NULL;
@@ -25724,12 +32590,12 @@ static int __pyx_pf_6exogen_7_native_7Stepper___cinit__(struct __pyx_obj_6exogen
     PyObject *__pyx_callargs[2] = {__pyx_t_8, __pyx_v_raw};
     __pyx_t_6 = __Pyx_PyObject_FastCall((PyObject*)(&PyBytes_Type), __pyx_callargs+__pyx_t_9, (2-__pyx_t_9) | (__pyx_t_9*__Pyx_PY_VECTORCALL_ARGUMENTS_OFFSET));
     __Pyx_XDECREF(__pyx_t_8); __pyx_t_8 = 0;
-    if (unlikely(!__pyx_t_6)) __PYX_ERR(0, 150, __pyx_L1_error)
+    if (unlikely(!__pyx_t_6)) __PYX_ERR(0, 151, __pyx_L1_error)
     __Pyx_GOTREF(__pyx_t_6);
   }
-  __Pyx_GetModuleGlobalName(__pyx_t_8, __pyx_mstate_global->__pyx_n_u_np); if (unlikely(!__pyx_t_8)) __PYX_ERR(0, 150, __pyx_L1_error)
+  __Pyx_GetModuleGlobalName(__pyx_t_8, __pyx_mstate_global->__pyx_n_u_np); if (unlikely(!__pyx_t_8)) __PYX_ERR(0, 151, __pyx_L1_error)
   __Pyx_GOTREF(__pyx_t_8);
-  __pyx_t_10 = __Pyx_PyObject_GetAttrStr(__pyx_t_8, __pyx_mstate_global->__pyx_n_u_uint8); if (unlikely(!__pyx_t_10)) __PYX_ERR(0, 150, __pyx_L1_error)
+  __pyx_t_10 = __Pyx_PyObject_GetAttrStr(__pyx_t_8, __pyx_mstate_global->__pyx_n_u_uint8); if (unlikely(!__pyx_t_10)) __PYX_ERR(0, 151, __pyx_L1_error)
   __Pyx_GOTREF(__pyx_t_10);
   __Pyx_DECREF(__pyx_t_8); __pyx_t_8 = 0;
   #if CYTHON_VECTORCALL
@@ -25750,13 +32616,13 @@ static int __pyx_pf_6exogen_7_native_7Stepper___cinit__(struct __pyx_obj_6exogen
     PyObject *__pyx_callargs[3] = {__pyx_t_5, __pyx_t_6, __pyx_t_10};
     #if CYTHON_VECTORCALL
     __pyx_t_8 = __pyx_mstate_global->__pyx_tuple[2];
-    if (unlikely(!__pyx_t_8)) __PYX_ERR(0, 150, __pyx_L1_error)
+    if (unlikely(!__pyx_t_8)) __PYX_ERR(0, 151, __pyx_L1_error)
     __Pyx_INCREF(__pyx_t_8);
     #else
     {
       PyObject *__pyx_temp[1] = {__pyx_mstate_global->__pyx_n_u_dtype};
       __pyx_t_8 = __Pyx_MakeKwargDict(__pyx_temp, __pyx_callargs+2, 1);
-      if (unlikely(!__pyx_t_8)) __PYX_ERR(0, 150, __pyx_L1_error)
+      if (unlikely(!__pyx_t_8)) __PYX_ERR(0, 151, __pyx_L1_error)
       __Pyx_GOTREF(__pyx_t_8);
     }
     #endif
@@ -25768,7 +32634,7 @@ static int __pyx_pf_6exogen_7_native_7Stepper___cinit__(struct __pyx_obj_6exogen
     __Pyx_DECREF(__pyx_t_10); __pyx_t_10 = 0;
     __Pyx_DECREF(__pyx_t_8); __pyx_t_8 = 0;
     __Pyx_DECREF(__pyx_t_7); __pyx_t_7 = 0;
-    if (unlikely(!__pyx_t_4)) __PYX_ERR(0, 150, __pyx_L1_error)
+    if (unlikely(!__pyx_t_4)) __PYX_ERR(0, 151, __pyx_L1_error)
     __Pyx_GOTREF(__pyx_t_4);
   }
   __pyx_t_3 = __pyx_t_4;
@@ -25779,41 +32645,41 @@ static int __pyx_pf_6exogen_7_native_7Stepper___cinit__(struct __pyx_obj_6exogen
     __pyx_t_2 = __Pyx_PyObject_FastCallMethod((PyObject*)__pyx_mstate_global->__pyx_n_u_copy, __pyx_callargs+__pyx_t_9, (1-__pyx_t_9) | (1*__Pyx_PY_VECTORCALL_ARGUMENTS_OFFSET));
     __Pyx_XDECREF(__pyx_t_3); __pyx_t_3 = 0;
     __Pyx_DECREF(__pyx_t_4); __pyx_t_4 = 0;
-    if (unlikely(!__pyx_t_2)) __PYX_ERR(0, 150, __pyx_L1_error)
+    if (unlikely(!__pyx_t_2)) __PYX_ERR(0, 151, __pyx_L1_error)
     __Pyx_GOTREF(__pyx_t_2);
   }
-  __pyx_t_4 = PyTuple_New(3); if (unlikely(!__pyx_t_4)) __PYX_ERR(0, 150, __pyx_L1_error)
+  __pyx_t_4 = PyTuple_New(3); if (unlikely(!__pyx_t_4)) __PYX_ERR(0, 151, __pyx_L1_error)
   __Pyx_GOTREF(__pyx_t_4);
   __Pyx_GIVEREF(__pyx_t_2);
-  if (__Pyx_PyTuple_SET_ITEM(__pyx_t_4, 0, __pyx_t_2) != (0)) __PYX_ERR(0, 150, __pyx_L1_error);
+  if (__Pyx_PyTuple_SET_ITEM(__pyx_t_4, 0, __pyx_t_2) != (0)) __PYX_ERR(0, 151, __pyx_L1_error);
   __Pyx_INCREF((PyObject *)__pyx_v_delay);
   __Pyx_GIVEREF((PyObject *)__pyx_v_delay);
-  if (__Pyx_PyTuple_SET_ITEM(__pyx_t_4, 1, ((PyObject *)__pyx_v_delay)) != (0)) __PYX_ERR(0, 150, __pyx_L1_error);
+  if (__Pyx_PyTuple_SET_ITEM(__pyx_t_4, 1, ((PyObject *)__pyx_v_delay)) != (0)) __PYX_ERR(0, 151, __pyx_L1_error);
   __Pyx_INCREF((PyObject *)__pyx_v_sampler);
   __Pyx_GIVEREF((PyObject *)__pyx_v_sampler);
-  if (__Pyx_PyTuple_SET_ITEM(__pyx_t_4, 2, ((PyObject *)__pyx_v_sampler)) != (0)) __PYX_ERR(0, 150, __pyx_L1_error);
+  if (__Pyx_PyTuple_SET_ITEM(__pyx_t_4, 2, ((PyObject *)__pyx_v_sampler)) != (0)) __PYX_ERR(0, 151, __pyx_L1_error);
   __pyx_t_2 = 0;
   __Pyx_GIVEREF(__pyx_t_4);
   __Pyx_GOTREF(__pyx_v_self->keep);
   __Pyx_DECREF_SET(__pyx_v_self->keep, __pyx_t_4);
   __pyx_t_4 = 0;
 
-  /* "exogen/_native.pyx":151
+  /* "exogen/_native.pyx":152
  *         cdef const unsigned char *p = _record(model, raw)
  *         self.keep = (np.frombuffer(bytes(raw), dtype=np.uint8).copy(), delay, sampler)
  *         cdef const unsigned char[::1] own = self.keep[0]             # <<<<<<<<<<<<<<
  *         _system(&self.s, model, index, &own[0], x0.shape[0], n_out, joints, h, k_on)
  *         if delay is not None:
 */
-  __pyx_t_4 = __Pyx_GetItemInt(__pyx_v_self->keep, 0, long, 1, __Pyx_PyLong_From_long, 0, 0, 1, __Pyx_ReferenceSharing_SharedReference); if (unlikely(!__pyx_t_4)) __PYX_ERR(0, 151, __pyx_L1_error)
+  __pyx_t_4 = __Pyx_GetItemInt(__pyx_v_self->keep, 0, long, 1, __Pyx_PyLong_From_long, 0, 0, 1, __Pyx_ReferenceSharing_SharedReference); if (unlikely(!__pyx_t_4)) __PYX_ERR(0, 152, __pyx_L1_error)
   __Pyx_GOTREF(__pyx_t_4);
-  __pyx_t_11 = __Pyx_PyObject_to_MemoryviewSlice_dc_unsigned_char__const__(__pyx_t_4, 0); if (unlikely(!__pyx_t_11.memview)) __PYX_ERR(0, 151, __pyx_L1_error)
+  __pyx_t_11 = __Pyx_PyObject_to_MemoryviewSlice_dc_unsigned_char__const__(__pyx_t_4, 0); if (unlikely(!__pyx_t_11.memview)) __PYX_ERR(0, 152, __pyx_L1_error)
   __Pyx_DECREF(__pyx_t_4); __pyx_t_4 = 0;
   __pyx_v_own = __pyx_t_11;
   __pyx_t_11.memview = NULL;
   __pyx_t_11.data = NULL;
 
-  /* "exogen/_native.pyx":152
+  /* "exogen/_native.pyx":153
  *         self.keep = (np.frombuffer(bytes(raw), dtype=np.uint8).copy(), delay, sampler)
  *         cdef const unsigned char[::1] own = self.keep[0]
  *         _system(&self.s, model, index, &own[0], x0.shape[0], n_out, joints, h, k_on)             # <<<<<<<<<<<<<<
@@ -25821,41 +32687,110 @@ static int __pyx_pf_6exogen_7_native_7Stepper___cinit__(struct __pyx_obj_6exogen
  *             self.s.delay = &delay.d
 */
   __pyx_t_12 = 0;
-  __pyx_t_13 = __pyx_f_6exogen_7_native__system((&__pyx_v_self->s), __pyx_v_model, __pyx_v_index, (&(*((unsigned char const  *) ( /* dim=0 */ ((char *) (((unsigned char const  *) __pyx_v_own.data) + __pyx_t_12)) )))), (__pyx_v_x0.shape[0]), __pyx_v_n_out, __pyx_v_joints, __pyx_v_h, __pyx_v_k_on); if (unlikely(__pyx_t_13 == ((int)-1))) __PYX_ERR(0, 152, __pyx_L1_error)
+  __pyx_t_13 = __pyx_f_6exogen_7_native__system((&__pyx_v_self->s), __pyx_v_model, __pyx_v_index, (&(*((unsigned char const  *) ( /* dim=0 */ ((char *) (((unsigned char const  *) __pyx_v_own.data) + __pyx_t_12)) )))), (__pyx_v_x0.shape[0]), __pyx_v_n_out, __pyx_v_joints, __pyx_v_h, __pyx_v_k_on); if (unlikely(__pyx_t_13 == ((int)-1))) __PYX_ERR(0, 153, __pyx_L1_error)
 
 
-  /* "exogen/_native.pyx":153
+  /* "exogen/_native.pyx":154
  *         cdef const unsigned char[::1] own = self.keep[0]
  *         _system(&self.s, model, index, &own[0], x0.shape[0], n_out, joints, h, k_on)
  *         if delay is not None:             # <<<<<<<<<<<<<<
  *             self.s.delay = &delay.d
- *         self.smp = NULL if sampler is None else &sampler.s
+ *         if sampler is not None and sampler.samples < n_steps // sampler.s.n_sub + 1:
 */
   __pyx_t_14 = (((PyObject *)__pyx_v_delay) != Py_None);
   if (__pyx_t_14) {
 
 
-    /* "exogen/_native.pyx":154
+    /* "exogen/_native.pyx":155
  *         _system(&self.s, model, index, &own[0], x0.shape[0], n_out, joints, h, k_on)
  *         if delay is not None:
  *             self.s.delay = &delay.d             # <<<<<<<<<<<<<<
- *         self.smp = NULL if sampler is None else &sampler.s
- *         self.n, self.k, self.n_steps = x0.shape[0], 0, n_steps
+ *         if sampler is not None and sampler.samples < n_steps // sampler.s.n_sub + 1:
+ *             raise ValueError(f"the sampler has {sampler.samples} noise rows, the run takes more")
 */
     __pyx_v_self->s.delay = (&__pyx_v_delay->d);
 
-    /* "exogen/_native.pyx":153
+    /* "exogen/_native.pyx":154
  *         cdef const unsigned char[::1] own = self.keep[0]
  *         _system(&self.s, model, index, &own[0], x0.shape[0], n_out, joints, h, k_on)
  *         if delay is not None:             # <<<<<<<<<<<<<<
  *             self.s.delay = &delay.d
+ *         if sampler is not None and sampler.samples < n_steps // sampler.s.n_sub + 1:
+*/
+  }
+
+  /* "exogen/_native.pyx":156
+ *         if delay is not None:
+ *             self.s.delay = &delay.d
+ *         if sampler is not None and sampler.samples < n_steps // sampler.s.n_sub + 1:             # <<<<<<<<<<<<<<
+ *             raise ValueError(f"the sampler has {sampler.samples} noise rows, the run takes more")
+ *         self.smp = NULL if sampler is None else &sampler.s
+*/
+  __pyx_t_15 = (((PyObject *)__pyx_v_sampler) != Py_None);
+  if (__pyx_t_15) {
+
+  } else {
+
+    __pyx_t_14 = __pyx_t_15;
+
+    goto __pyx_L5_bool_binop_done;
+  }
+  __pyx_t_15 = (__pyx_v_sampler->samples < ((__pyx_v_n_steps / __pyx_v_sampler->s.n_sub) + 1));
+
+
+  __pyx_t_14 = __pyx_t_15;
+
+  __pyx_L5_bool_binop_done:;
+  if (unlikely(__pyx_t_14)) {
+
+
+    /* "exogen/_native.pyx":157
+ *             self.s.delay = &delay.d
+ *         if sampler is not None and sampler.samples < n_steps // sampler.s.n_sub + 1:
+ *             raise ValueError(f"the sampler has {sampler.samples} noise rows, the run takes more")             # <<<<<<<<<<<<<<
+ *         self.smp = NULL if sampler is None else &sampler.s
+ *         self.n, self.k, self.n_steps = x0.shape[0], 0, n_steps
+*/
+    __pyx_t_2 = NULL;
+    __pyx_t_3 = __Pyx_PyUnicode_From_long(__pyx_v_sampler->samples, 0, ' ', 'd'); if (unlikely(!__pyx_t_3)) __PYX_ERR(0, 157, __pyx_L1_error)
+    __Pyx_GOTREF(__pyx_t_3);
+    __pyx_t_16[0] = __pyx_mstate_global->__pyx_kp_u_the_sampler_has;
+    __pyx_t_16[1] = __pyx_t_3;
+    __pyx_t_16[2] = __pyx_mstate_global->__pyx_kp_u_noise_rows_the_run_takes_more;
+    __pyx_t_17 = 47;
+    #if __Pyx_PyUnicode_Join_CAN_USE_KIND_AND_LENGTH
+    __pyx_t_17 += __Pyx_PyUnicode_GET_LENGTH(__pyx_t_16[1]);
+    #endif
+    __pyx_t_13 = 0;
+    __pyx_t_7 = __Pyx_PyUnicode_Join(__pyx_t_16, 3, __pyx_t_17, __pyx_t_13);
+    if (unlikely(!__pyx_t_7)) __PYX_ERR(0, 157, __pyx_L1_error)
+    __Pyx_GOTREF(__pyx_t_7);
+    __Pyx_DECREF(__pyx_t_3); __pyx_t_3 = 0;
+    __pyx_t_9 = 1;
+    {
+      PyObject *__pyx_callargs[2] = {__pyx_t_2, __pyx_t_7};
+      __pyx_t_4 = __Pyx_PyObject_FastCall((PyObject*)(((PyTypeObject*)PyExc_ValueError)), __pyx_callargs+__pyx_t_9, (2-__pyx_t_9) | (__pyx_t_9*__Pyx_PY_VECTORCALL_ARGUMENTS_OFFSET));
+      __Pyx_XDECREF(__pyx_t_2); __pyx_t_2 = 0;
+      __Pyx_DECREF(__pyx_t_7); __pyx_t_7 = 0;
+      if (unlikely(!__pyx_t_4)) __PYX_ERR(0, 157, __pyx_L1_error)
+      __Pyx_GOTREF(__pyx_t_4);
+    }
+    __Pyx_Raise(__pyx_t_4, 0, 0, 0);
+    __Pyx_DECREF(__pyx_t_4); __pyx_t_4 = 0;
+    __PYX_ERR(0, 157, __pyx_L1_error)
+
+    /* "exogen/_native.pyx":156
+ *         if delay is not None:
+ *             self.s.delay = &delay.d
+ *         if sampler is not None and sampler.samples < n_steps // sampler.s.n_sub + 1:             # <<<<<<<<<<<<<<
+ *             raise ValueError(f"the sampler has {sampler.samples} noise rows, the run takes more")
  *         self.smp = NULL if sampler is None else &sampler.s
 */
   }
 
-  /* "exogen/_native.pyx":155
- *         if delay is not None:
- *             self.s.delay = &delay.d
+  /* "exogen/_native.pyx":158
+ *         if sampler is not None and sampler.samples < n_steps // sampler.s.n_sub + 1:
+ *             raise ValueError(f"the sampler has {sampler.samples} noise rows, the run takes more")
  *         self.smp = NULL if sampler is None else &sampler.s             # <<<<<<<<<<<<<<
  *         self.n, self.k, self.n_steps = x0.shape[0], 0, n_steps
  *         cdef int n = self.n
@@ -25863,32 +32798,32 @@ static int __pyx_pf_6exogen_7_native_7Stepper___cinit__(struct __pyx_obj_6exogen
   __pyx_t_14 = (((PyObject *)__pyx_v_sampler) == Py_None);
   if (__pyx_t_14) {
 
-    __pyx_t_15 = NULL;
+    __pyx_t_18 = NULL;
   } else {
 
-    __pyx_t_15 = (&__pyx_v_sampler->s);
+    __pyx_t_18 = (&__pyx_v_sampler->s);
   }
 
-  __pyx_v_self->smp = __pyx_t_15;
+  __pyx_v_self->smp = __pyx_t_18;
 
-  /* "exogen/_native.pyx":156
- *             self.s.delay = &delay.d
+  /* "exogen/_native.pyx":159
+ *             raise ValueError(f"the sampler has {sampler.samples} noise rows, the run takes more")
  *         self.smp = NULL if sampler is None else &sampler.s
  *         self.n, self.k, self.n_steps = x0.shape[0], 0, n_steps             # <<<<<<<<<<<<<<
  *         cdef int n = self.n
  *         self.buf = <double *>malloc((7 * n + n_out + 2 * joints + 3 * 2 * joints) * sizeof(double))
 */
-  __pyx_t_16 = (__pyx_v_x0.shape[0]);
+  __pyx_t_17 = (__pyx_v_x0.shape[0]);
 
-  __pyx_t_17 = 0;
+  __pyx_t_19 = 0;
 
-  __pyx_t_18 = __pyx_v_n_steps;
+  __pyx_t_20 = __pyx_v_n_steps;
 
-  __pyx_v_self->n = __pyx_t_16;
-  __pyx_v_self->k = __pyx_t_17;
-  __pyx_v_self->n_steps = __pyx_t_18;
+  __pyx_v_self->n = __pyx_t_17;
+  __pyx_v_self->k = __pyx_t_19;
+  __pyx_v_self->n_steps = __pyx_t_20;
 
-  /* "exogen/_native.pyx":157
+  /* "exogen/_native.pyx":160
  *         self.smp = NULL if sampler is None else &sampler.s
  *         self.n, self.k, self.n_steps = x0.shape[0], 0, n_steps
  *         cdef int n = self.n             # <<<<<<<<<<<<<<
@@ -25899,7 +32834,7 @@ static int __pyx_pf_6exogen_7_native_7Stepper___cinit__(struct __pyx_obj_6exogen
 
   __pyx_v_n = __pyx_t_13;
 
-  /* "exogen/_native.pyx":158
+  /* "exogen/_native.pyx":161
  *         self.n, self.k, self.n_steps = x0.shape[0], 0, n_steps
  *         cdef int n = self.n
  *         self.buf = <double *>malloc((7 * n + n_out + 2 * joints + 3 * 2 * joints) * sizeof(double))             # <<<<<<<<<<<<<<
@@ -25908,7 +32843,7 @@ static int __pyx_pf_6exogen_7_native_7Stepper___cinit__(struct __pyx_obj_6exogen
 */
   __pyx_v_self->buf = ((double *)malloc((((((7 * __pyx_v_n) + __pyx_v_n_out) + (2 * __pyx_v_joints)) + (0x6 * __pyx_v_joints)) * (sizeof(double)))));
 
-  /* "exogen/_native.pyx":159
+  /* "exogen/_native.pyx":162
  *         cdef int n = self.n
  *         self.buf = <double *>malloc((7 * n + n_out + 2 * joints + 3 * 2 * joints) * sizeof(double))
  *         if self.buf == NULL:             # <<<<<<<<<<<<<<
@@ -25920,16 +32855,16 @@ static int __pyx_pf_6exogen_7_native_7Stepper___cinit__(struct __pyx_obj_6exogen
   if (unlikely(__pyx_t_14)) {
 
 
-    /* "exogen/_native.pyx":160
+    /* "exogen/_native.pyx":163
  *         self.buf = <double *>malloc((7 * n + n_out + 2 * joints + 3 * 2 * joints) * sizeof(double))
  *         if self.buf == NULL:
  *             raise MemoryError()             # <<<<<<<<<<<<<<
  *         self.x, self.work = self.buf, self.buf + n
  *         self.trig = self.work + 5 * n + n_out + 2 * joints
 */
-    PyErr_NoMemory(); __PYX_ERR(0, 160, __pyx_L1_error)
+    PyErr_NoMemory(); __PYX_ERR(0, 163, __pyx_L1_error)
 
-    /* "exogen/_native.pyx":159
+    /* "exogen/_native.pyx":162
  *         cdef int n = self.n
  *         self.buf = <double *>malloc((7 * n + n_out + 2 * joints + 3 * 2 * joints) * sizeof(double))
  *         if self.buf == NULL:             # <<<<<<<<<<<<<<
@@ -25938,21 +32873,21 @@ static int __pyx_pf_6exogen_7_native_7Stepper___cinit__(struct __pyx_obj_6exogen
 */
   }
 
-  /* "exogen/_native.pyx":161
+  /* "exogen/_native.pyx":164
  *         if self.buf == NULL:
  *             raise MemoryError()
  *         self.x, self.work = self.buf, self.buf + n             # <<<<<<<<<<<<<<
  *         self.trig = self.work + 5 * n + n_out + 2 * joints
  *         for i in range(n):
 */
-  __pyx_t_19 = __pyx_v_self->buf;
+  __pyx_t_21 = __pyx_v_self->buf;
 
-  __pyx_t_20 = (__pyx_v_self->buf + __pyx_v_n);
+  __pyx_t_22 = (__pyx_v_self->buf + __pyx_v_n);
 
-  __pyx_v_self->x = __pyx_t_19;
-  __pyx_v_self->work = __pyx_t_20;
+  __pyx_v_self->x = __pyx_t_21;
+  __pyx_v_self->work = __pyx_t_22;
 
-  /* "exogen/_native.pyx":162
+  /* "exogen/_native.pyx":165
  *             raise MemoryError()
  *         self.x, self.work = self.buf, self.buf + n
  *         self.trig = self.work + 5 * n + n_out + 2 * joints             # <<<<<<<<<<<<<<
@@ -25961,7 +32896,7 @@ static int __pyx_pf_6exogen_7_native_7Stepper___cinit__(struct __pyx_obj_6exogen
 */
   __pyx_v_self->trig = (((__pyx_v_self->work + (5 * __pyx_v_n)) + __pyx_v_n_out) + (2 * __pyx_v_joints));
 
-  /* "exogen/_native.pyx":163
+  /* "exogen/_native.pyx":166
  *         self.x, self.work = self.buf, self.buf + n
  *         self.trig = self.work + 5 * n + n_out + 2 * joints
  *         for i in range(n):             # <<<<<<<<<<<<<<
@@ -25970,12 +32905,12 @@ static int __pyx_pf_6exogen_7_native_7Stepper___cinit__(struct __pyx_obj_6exogen
 */
 
   __pyx_t_13 = __pyx_v_n;
-  __pyx_t_21 = __pyx_t_13;
+  __pyx_t_23 = __pyx_t_13;
 
-  for (__pyx_t_22 = 0; __pyx_t_22 < __pyx_t_21; __pyx_t_22+=1) {
-    __pyx_v_i = __pyx_t_22;
+  for (__pyx_t_24 = 0; __pyx_t_24 < __pyx_t_23; __pyx_t_24+=1) {
+    __pyx_v_i = __pyx_t_24;
 
-    /* "exogen/_native.pyx":164
+    /* "exogen/_native.pyx":167
  *         self.trig = self.work + 5 * n + n_out + 2 * joints
  *         for i in range(n):
  *             self.x[i] = x0[i]             # <<<<<<<<<<<<<<
@@ -25987,7 +32922,7 @@ static int __pyx_pf_6exogen_7_native_7Stepper___cinit__(struct __pyx_obj_6exogen
   }
 
 
-  /* "exogen/_native.pyx":165
+  /* "exogen/_native.pyx":168
  *         for i in range(n):
  *             self.x[i] = x0[i]
  *         self.s.ref(0.0, self.s.p, self.trig)             # <<<<<<<<<<<<<<
@@ -25996,7 +32931,7 @@ static int __pyx_pf_6exogen_7_native_7Stepper___cinit__(struct __pyx_obj_6exogen
 */
   __pyx_v_self->s.ref(0.0, __pyx_v_self->s.p, __pyx_v_self->trig);
 
-  /* "exogen/_native.pyx":147
+  /* "exogen/_native.pyx":148
  *     cdef readonly int n
  * 
  *     def __cinit__(self, int model, int index, raw, double[::1] x0, int n_out, int joints, double h, long k_on,             # <<<<<<<<<<<<<<
@@ -26029,7 +32964,7 @@ static int __pyx_pf_6exogen_7_native_7Stepper___cinit__(struct __pyx_obj_6exogen
   return __pyx_r;
 }
 
-/* "exogen/_native.pyx":167
+/* "exogen/_native.pyx":170
  *         self.s.ref(0.0, self.s.p, self.trig)
  * 
  *     def __dealloc__(self):             # <<<<<<<<<<<<<<
@@ -26052,7 +32987,7 @@ static void __pyx_pw_6exogen_7_native_7Stepper_3__dealloc__(PyObject *__pyx_v_se
 
 static void __pyx_pf_6exogen_7_native_7Stepper_2__dealloc__(struct __pyx_obj_6exogen_7_native_Stepper *__pyx_v_self) {
 
-  /* "exogen/_native.pyx":168
+  /* "exogen/_native.pyx":171
  * 
  *     def __dealloc__(self):
  *         free(self.buf)             # <<<<<<<<<<<<<<
@@ -26061,7 +32996,7 @@ static void __pyx_pf_6exogen_7_native_7Stepper_2__dealloc__(struct __pyx_obj_6ex
 */
   free(__pyx_v_self->buf);
 
-  /* "exogen/_native.pyx":167
+  /* "exogen/_native.pyx":170
  *         self.s.ref(0.0, self.s.p, self.trig)
  * 
  *     def __dealloc__(self):             # <<<<<<<<<<<<<<
@@ -26073,7 +33008,7 @@ static void __pyx_pf_6exogen_7_native_7Stepper_2__dealloc__(struct __pyx_obj_6ex
 
 }
 
-/* "exogen/_native.pyx":170
+/* "exogen/_native.pyx":173
  *         free(self.buf)
  * 
  *     def advance(self, long steps):             # <<<<<<<<<<<<<<
@@ -26121,32 +33056,32 @@ PyObject *__pyx_args, PyObject *__pyx_kwds
   {
     PyObject ** const __pyx_pyargnames[] = {&__pyx_mstate_global->__pyx_n_u_steps,0};
     const Py_ssize_t __pyx_kwds_len = (__pyx_kwds) ? __Pyx_NumKwargs_FASTCALL(__pyx_kwds) : 0;
-    if (unlikely(__pyx_kwds_len < 0)) __PYX_ERR(0, 170, __pyx_L3_error)
+    if (unlikely(__pyx_kwds_len < 0)) __PYX_ERR(0, 173, __pyx_L3_error)
     if (__pyx_kwds_len > 0) {
       switch (__pyx_nargs) {
         case  1:
         values[0] = __Pyx_ArgRef_FASTCALL(__pyx_args, 0);
-        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[0])) __PYX_ERR(0, 170, __pyx_L3_error)
+        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[0])) __PYX_ERR(0, 173, __pyx_L3_error)
         CYTHON_FALLTHROUGH;
         case  0: break;
         default: goto __pyx_L5_argtuple_error;
       }
       const Py_ssize_t kwd_pos_args = __pyx_nargs;
-      if (__Pyx_ParseKeywords(__pyx_kwds, __pyx_kwvalues, __pyx_pyargnames, 0, values, kwd_pos_args, __pyx_kwds_len, "advance", 0) < (0)) __PYX_ERR(0, 170, __pyx_L3_error)
+      if (__Pyx_ParseKeywords(__pyx_kwds, __pyx_kwvalues, __pyx_pyargnames, 0, values, kwd_pos_args, __pyx_kwds_len, "advance", 0) < (0)) __PYX_ERR(0, 173, __pyx_L3_error)
       for (Py_ssize_t i = __pyx_nargs; i < 1; i++) {
-        if (unlikely(!values[i])) { __Pyx_RaiseArgtupleInvalid("advance", 1, 1, 1, i); __PYX_ERR(0, 170, __pyx_L3_error) }
+        if (unlikely(!values[i])) { __Pyx_RaiseArgtupleInvalid("advance", 1, 1, 1, i); __PYX_ERR(0, 173, __pyx_L3_error) }
       }
     } else if (unlikely(__pyx_nargs != 1)) {
       goto __pyx_L5_argtuple_error;
     } else {
       values[0] = __Pyx_ArgRef_FASTCALL(__pyx_args, 0);
-      if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[0])) __PYX_ERR(0, 170, __pyx_L3_error)
+      if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[0])) __PYX_ERR(0, 173, __pyx_L3_error)
     }
-    __pyx_v_steps = __Pyx_PyLong_As_long(values[0]); if (unlikely((__pyx_v_steps == (long)-1) && PyErr_Occurred())) __PYX_ERR(0, 170, __pyx_L3_error)
+    __pyx_v_steps = __Pyx_PyLong_As_long(values[0]); if (unlikely((__pyx_v_steps == (long)-1) && PyErr_Occurred())) __PYX_ERR(0, 173, __pyx_L3_error)
   }
   goto __pyx_L6_skip;
   __pyx_L5_argtuple_error:;
-  __Pyx_RaiseArgtupleInvalid("advance", 1, 1, 1, __pyx_nargs); __PYX_ERR(0, 170, __pyx_L3_error)
+  __Pyx_RaiseArgtupleInvalid("advance", 1, 1, 1, __pyx_nargs); __PYX_ERR(0, 173, __pyx_L3_error)
   __pyx_L6_skip:;
   goto __pyx_L4_argument_unpacking_done;
   __pyx_L3_error:;
@@ -26188,7 +33123,7 @@ static PyObject *__pyx_pf_6exogen_7_native_7Stepper_4advance(struct __pyx_obj_6e
   int __pyx_clineno = 0;
   __Pyx_RefNannySetupContext("advance", 0);
 
-  /* "exogen/_native.pyx":172
+  /* "exogen/_native.pyx":175
  *     def advance(self, long steps):
  *         """Up to `steps` RK4 steps (never past n_steps); returns (steps taken, finite)."""
  *         if steps < 0:             # <<<<<<<<<<<<<<
@@ -26200,7 +33135,7 @@ static PyObject *__pyx_pf_6exogen_7_native_7Stepper_4advance(struct __pyx_obj_6e
   if (unlikely(__pyx_t_1)) {
 
 
-    /* "exogen/_native.pyx":173
+    /* "exogen/_native.pyx":176
  *         """Up to `steps` RK4 steps (never past n_steps); returns (steps taken, finite)."""
  *         if steps < 0:
  *             raise ValueError(f"steps must be >= 0, got {steps}")             # <<<<<<<<<<<<<<
@@ -26208,9 +33143,9 @@ static PyObject *__pyx_pf_6exogen_7_native_7Stepper_4advance(struct __pyx_obj_6e
  *         with nogil:
 */
     __pyx_t_3 = NULL;
-    __pyx_t_4 = __Pyx_PyUnicode_From_long(__pyx_v_steps, 0, ' ', 'd'); if (unlikely(!__pyx_t_4)) __PYX_ERR(0, 173, __pyx_L1_error)
+    __pyx_t_4 = __Pyx_PyUnicode_From_long(__pyx_v_steps, 0, ' ', 'd'); if (unlikely(!__pyx_t_4)) __PYX_ERR(0, 176, __pyx_L1_error)
     __Pyx_GOTREF(__pyx_t_4);
-    __pyx_t_5 = __Pyx_PyUnicode_Concat(__pyx_mstate_global->__pyx_kp_u_steps_must_be_0_got, __pyx_t_4); if (unlikely(!__pyx_t_5)) __PYX_ERR(0, 173, __pyx_L1_error)
+    __pyx_t_5 = __Pyx_PyUnicode_Concat(__pyx_mstate_global->__pyx_kp_u_steps_must_be_0_got, __pyx_t_4); if (unlikely(!__pyx_t_5)) __PYX_ERR(0, 176, __pyx_L1_error)
     __Pyx_GOTREF(__pyx_t_5);
     __Pyx_DECREF(__pyx_t_4); __pyx_t_4 = 0;
     __pyx_t_6 = 1;
@@ -26219,14 +33154,14 @@ static PyObject *__pyx_pf_6exogen_7_native_7Stepper_4advance(struct __pyx_obj_6e
       __pyx_t_2 = __Pyx_PyObject_FastCall((PyObject*)(((PyTypeObject*)PyExc_ValueError)), __pyx_callargs+__pyx_t_6, (2-__pyx_t_6) | (__pyx_t_6*__Pyx_PY_VECTORCALL_ARGUMENTS_OFFSET));
       __Pyx_XDECREF(__pyx_t_3); __pyx_t_3 = 0;
       __Pyx_DECREF(__pyx_t_5); __pyx_t_5 = 0;
-      if (unlikely(!__pyx_t_2)) __PYX_ERR(0, 173, __pyx_L1_error)
+      if (unlikely(!__pyx_t_2)) __PYX_ERR(0, 176, __pyx_L1_error)
       __Pyx_GOTREF(__pyx_t_2);
     }
     __Pyx_Raise(__pyx_t_2, 0, 0, 0);
     __Pyx_DECREF(__pyx_t_2); __pyx_t_2 = 0;
-    __PYX_ERR(0, 173, __pyx_L1_error)
+    __PYX_ERR(0, 176, __pyx_L1_error)
 
-    /* "exogen/_native.pyx":172
+    /* "exogen/_native.pyx":175
  *     def advance(self, long steps):
  *         """Up to `steps` RK4 steps (never past n_steps); returns (steps taken, finite)."""
  *         if steps < 0:             # <<<<<<<<<<<<<<
@@ -26235,7 +33170,7 @@ static PyObject *__pyx_pf_6exogen_7_native_7Stepper_4advance(struct __pyx_obj_6e
 */
   }
 
-  /* "exogen/_native.pyx":174
+  /* "exogen/_native.pyx":177
  *         if steps < 0:
  *             raise ValueError(f"steps must be >= 0, got {steps}")
  *         cdef long k0 = self.k, end = min(self.k + steps, self.n_steps), k             # <<<<<<<<<<<<<<
@@ -26262,7 +33197,7 @@ static PyObject *__pyx_pf_6exogen_7_native_7Stepper_4advance(struct __pyx_obj_6e
   __pyx_v_end = __pyx_t_9;
 
 
-  /* "exogen/_native.pyx":175
+  /* "exogen/_native.pyx":178
  *             raise ValueError(f"steps must be >= 0, got {steps}")
  *         cdef long k0 = self.k, end = min(self.k + steps, self.n_steps), k
  *         with nogil:             # <<<<<<<<<<<<<<
@@ -26275,7 +33210,7 @@ static PyObject *__pyx_pf_6exogen_7_native_7Stepper_4advance(struct __pyx_obj_6e
       __Pyx_FastGIL_Remember();
       /*try:*/ {
 
-        /* "exogen/_native.pyx":176
+        /* "exogen/_native.pyx":179
  *         cdef long k0 = self.k, end = min(self.k + steps, self.n_steps), k
  *         with nogil:
  *             k = advance(&self.s, self.x, self.k, end, self.n_steps, NULL, NULL, self.smp, self.work, self.trig)             # <<<<<<<<<<<<<<
@@ -26285,7 +33220,7 @@ static PyObject *__pyx_pf_6exogen_7_native_7Stepper_4advance(struct __pyx_obj_6e
         __pyx_v_k = __pyx_f_6exogen_7_native_advance((&__pyx_v_self->s), __pyx_v_self->x, __pyx_v_self->k, __pyx_v_end, __pyx_v_self->n_steps, NULL, NULL, __pyx_v_self->smp, __pyx_v_self->work, __pyx_v_self->trig);
       }
 
-      /* "exogen/_native.pyx":175
+      /* "exogen/_native.pyx":178
  *             raise ValueError(f"steps must be >= 0, got {steps}")
  *         cdef long k0 = self.k, end = min(self.k + steps, self.n_steps), k
  *         with nogil:             # <<<<<<<<<<<<<<
@@ -26302,7 +33237,7 @@ static PyObject *__pyx_pf_6exogen_7_native_7Stepper_4advance(struct __pyx_obj_6e
       }
   }
 
-  /* "exogen/_native.pyx":177
+  /* "exogen/_native.pyx":180
  *         with nogil:
  *             k = advance(&self.s, self.x, self.k, end, self.n_steps, NULL, NULL, self.smp, self.work, self.trig)
  *         self.k = -k if k < 0 else k             # <<<<<<<<<<<<<<
@@ -26321,23 +33256,23 @@ static PyObject *__pyx_pf_6exogen_7_native_7Stepper_4advance(struct __pyx_obj_6e
 
   __pyx_v_self->k = __pyx_t_9;
 
-  /* "exogen/_native.pyx":178
+  /* "exogen/_native.pyx":181
  *             k = advance(&self.s, self.x, self.k, end, self.n_steps, NULL, NULL, self.smp, self.work, self.trig)
  *         self.k = -k if k < 0 else k
  *         return self.k - k0, k >= 0             # <<<<<<<<<<<<<<
  * 
  *     @property
 */
-  __pyx_t_2 = __Pyx_PyLong_From_long((__pyx_v_self->k - __pyx_v_k0)); if (unlikely(!__pyx_t_2)) __PYX_ERR(0, 178, __pyx_L1_error)
+  __pyx_t_2 = __Pyx_PyLong_From_long((__pyx_v_self->k - __pyx_v_k0)); if (unlikely(!__pyx_t_2)) __PYX_ERR(0, 181, __pyx_L1_error)
   __Pyx_GOTREF(__pyx_t_2);
-  __pyx_t_5 = __Pyx_PyBool_FromLong((__pyx_v_k >= 0)); if (unlikely(!__pyx_t_5)) __PYX_ERR(0, 178, __pyx_L1_error)
+  __pyx_t_5 = __Pyx_PyBool_FromLong((__pyx_v_k >= 0)); if (unlikely(!__pyx_t_5)) __PYX_ERR(0, 181, __pyx_L1_error)
   __Pyx_GOTREF(__pyx_t_5);
-  __pyx_t_3 = PyTuple_New(2); if (unlikely(!__pyx_t_3)) __PYX_ERR(0, 178, __pyx_L1_error)
+  __pyx_t_3 = PyTuple_New(2); if (unlikely(!__pyx_t_3)) __PYX_ERR(0, 181, __pyx_L1_error)
   __Pyx_GOTREF(__pyx_t_3);
   __Pyx_GIVEREF(__pyx_t_2);
-  if (__Pyx_PyTuple_SET_ITEM(__pyx_t_3, 0, __pyx_t_2) != (0)) __PYX_ERR(0, 178, __pyx_L1_error);
+  if (__Pyx_PyTuple_SET_ITEM(__pyx_t_3, 0, __pyx_t_2) != (0)) __PYX_ERR(0, 181, __pyx_L1_error);
   __Pyx_GIVEREF(__pyx_t_5);
-  if (__Pyx_PyTuple_SET_ITEM(__pyx_t_3, 1, __pyx_t_5) != (0)) __PYX_ERR(0, 178, __pyx_L1_error);
+  if (__Pyx_PyTuple_SET_ITEM(__pyx_t_3, 1, __pyx_t_5) != (0)) __PYX_ERR(0, 181, __pyx_L1_error);
   __pyx_t_2 = 0;
   __pyx_t_5 = 0;
   {
@@ -26351,7 +33286,7 @@ static PyObject *__pyx_pf_6exogen_7_native_7Stepper_4advance(struct __pyx_obj_6e
   __pyx_t_3 = 0;
   goto __pyx_L0;
 
-  /* "exogen/_native.pyx":170
+  /* "exogen/_native.pyx":173
  *         free(self.buf)
  * 
  *     def advance(self, long steps):             # <<<<<<<<<<<<<<
@@ -26376,7 +33311,7 @@ static PyObject *__pyx_pf_6exogen_7_native_7Stepper_4advance(struct __pyx_obj_6e
   return __pyx_r;
 }
 
-/* "exogen/_native.pyx":180
+/* "exogen/_native.pyx":183
  *         return self.k - k0, k >= 0
  * 
  *     @property             # <<<<<<<<<<<<<<
@@ -26416,7 +33351,7 @@ static PyObject *__pyx_pf_6exogen_7_native_7Stepper_5state___get__(struct __pyx_
   int __pyx_clineno = 0;
   __Pyx_RefNannySetupContext("__get__", 0);
 
-  /* "exogen/_native.pyx":183
+  /* "exogen/_native.pyx":186
  *     def state(self):
  *         """A copy of the current closed-loop state."""
  *         return np.array(<double[:self.n]>self.x)             # <<<<<<<<<<<<<<
@@ -26424,27 +33359,27 @@ static PyObject *__pyx_pf_6exogen_7_native_7Stepper_5state___get__(struct __pyx_
  *     def outputs(self):
 */
   __pyx_t_2 = NULL;
-  __Pyx_GetModuleGlobalName(__pyx_t_3, __pyx_mstate_global->__pyx_n_u_np); if (unlikely(!__pyx_t_3)) __PYX_ERR(0, 183, __pyx_L1_error)
+  __Pyx_GetModuleGlobalName(__pyx_t_3, __pyx_mstate_global->__pyx_n_u_np); if (unlikely(!__pyx_t_3)) __PYX_ERR(0, 186, __pyx_L1_error)
   __Pyx_GOTREF(__pyx_t_3);
-  __pyx_t_4 = __Pyx_PyObject_GetAttrStr(__pyx_t_3, __pyx_mstate_global->__pyx_n_u_array); if (unlikely(!__pyx_t_4)) __PYX_ERR(0, 183, __pyx_L1_error)
+  __pyx_t_4 = __Pyx_PyObject_GetAttrStr(__pyx_t_3, __pyx_mstate_global->__pyx_n_u_array); if (unlikely(!__pyx_t_4)) __PYX_ERR(0, 186, __pyx_L1_error)
   __Pyx_GOTREF(__pyx_t_4);
   __Pyx_DECREF(__pyx_t_3); __pyx_t_3 = 0;
   __pyx_t_5 = __pyx_v_self->x;
 
   if (!__pyx_t_5) {
     PyErr_SetString(PyExc_ValueError,"Cannot create cython.array from NULL pointer");
-    __PYX_ERR(0, 183, __pyx_L1_error)
+    __PYX_ERR(0, 186, __pyx_L1_error)
   }
-  __pyx_t_7 = __pyx_format_from_typeinfo(&__Pyx_TypeInfo_double); if (unlikely(!__pyx_t_7)) __PYX_ERR(0, 183, __pyx_L1_error)
+  __pyx_t_7 = __pyx_format_from_typeinfo(&__Pyx_TypeInfo_double); if (unlikely(!__pyx_t_7)) __PYX_ERR(0, 186, __pyx_L1_error)
   __Pyx_GOTREF(__pyx_t_7);
-  __pyx_t_3 = Py_BuildValue("("  __PYX_BUILD_PY_SSIZE_T  ")", ((Py_ssize_t)__pyx_v_self->n)); if (unlikely(!__pyx_t_3)) __PYX_ERR(0, 183, __pyx_L1_error)
+  __pyx_t_3 = Py_BuildValue("("  __PYX_BUILD_PY_SSIZE_T  ")", ((Py_ssize_t)__pyx_v_self->n)); if (unlikely(!__pyx_t_3)) __PYX_ERR(0, 186, __pyx_L1_error)
   __Pyx_GOTREF(__pyx_t_3);
   #if CYTHON_COMPILING_IN_LIMITED_API
-  __pyx_t_8 = PyBytes_AsString(__pyx_t_7); if (unlikely(!__pyx_t_8)) __PYX_ERR(0, 183, __pyx_L1_error)
+  __pyx_t_8 = PyBytes_AsString(__pyx_t_7); if (unlikely(!__pyx_t_8)) __PYX_ERR(0, 186, __pyx_L1_error)
   #else
   __pyx_t_8 = PyBytes_AS_STRING(__pyx_t_7);
   #endif
-  __pyx_t_6 = __pyx_array_new(__pyx_t_3, sizeof(double), __pyx_t_8, "c", (char *) __pyx_t_5); if (unlikely(!__pyx_t_6)) __PYX_ERR(0, 183, __pyx_L1_error)
+  __pyx_t_6 = __pyx_array_new(__pyx_t_3, sizeof(double), __pyx_t_8, "c", (char *) __pyx_t_5); if (unlikely(!__pyx_t_6)) __PYX_ERR(0, 186, __pyx_L1_error)
   __Pyx_GOTREF((PyObject *)__pyx_t_6);
   __Pyx_DECREF(__pyx_t_3); __pyx_t_3 = 0;
   __Pyx_DECREF(__pyx_t_7); __pyx_t_7 = 0;
@@ -26467,7 +33402,7 @@ static PyObject *__pyx_pf_6exogen_7_native_7Stepper_5state___get__(struct __pyx_
     __Pyx_XDECREF(__pyx_t_2); __pyx_t_2 = 0;
     __Pyx_DECREF((PyObject *)__pyx_t_6); __pyx_t_6 = 0;
     __Pyx_DECREF(__pyx_t_4); __pyx_t_4 = 0;
-    if (unlikely(!__pyx_t_1)) __PYX_ERR(0, 183, __pyx_L1_error)
+    if (unlikely(!__pyx_t_1)) __PYX_ERR(0, 186, __pyx_L1_error)
     __Pyx_GOTREF(__pyx_t_1);
   }
   {
@@ -26481,7 +33416,7 @@ static PyObject *__pyx_pf_6exogen_7_native_7Stepper_5state___get__(struct __pyx_
   __pyx_t_1 = 0;
   goto __pyx_L0;
 
-  /* "exogen/_native.pyx":180
+  /* "exogen/_native.pyx":183
  *         return self.k - k0, k >= 0
  * 
  *     @property             # <<<<<<<<<<<<<<
@@ -26505,7 +33440,7 @@ static PyObject *__pyx_pf_6exogen_7_native_7Stepper_5state___get__(struct __pyx_
   return __pyx_r;
 }
 
-/* "exogen/_native.pyx":185
+/* "exogen/_native.pyx":188
  *         return np.array(<double[:self.n]>self.x)
  * 
  *     def outputs(self):             # <<<<<<<<<<<<<<
@@ -26573,7 +33508,7 @@ static PyObject *__pyx_pf_6exogen_7_native_7Stepper_6outputs(struct __pyx_obj_6e
   int __pyx_clineno = 0;
   __Pyx_RefNannySetupContext("outputs", 0);
 
-  /* "exogen/_native.pyx":187
+  /* "exogen/_native.pyx":190
  *     def outputs(self):
  *         """The recorded outputs at the current state, as `run` stores them."""
  *         with nogil:             # <<<<<<<<<<<<<<
@@ -26586,7 +33521,7 @@ static PyObject *__pyx_pf_6exogen_7_native_7Stepper_6outputs(struct __pyx_obj_6e
       __Pyx_FastGIL_Remember();
       /*try:*/ {
 
-        /* "exogen/_native.pyx":188
+        /* "exogen/_native.pyx":191
  *         """The recorded outputs at the current state, as `run` stores them."""
  *         with nogil:
  *             record_outputs(&self.s, self.k, self.x, self.work, self.trig)             # <<<<<<<<<<<<<<
@@ -26596,7 +33531,7 @@ static PyObject *__pyx_pf_6exogen_7_native_7Stepper_6outputs(struct __pyx_obj_6e
         __pyx_f_6exogen_7_native_record_outputs((&__pyx_v_self->s), __pyx_v_self->k, __pyx_v_self->x, __pyx_v_self->work, __pyx_v_self->trig);
       }
 
-      /* "exogen/_native.pyx":187
+      /* "exogen/_native.pyx":190
  *     def outputs(self):
  *         """The recorded outputs at the current state, as `run` stores them."""
  *         with nogil:             # <<<<<<<<<<<<<<
@@ -26613,7 +33548,7 @@ static PyObject *__pyx_pf_6exogen_7_native_7Stepper_6outputs(struct __pyx_obj_6e
       }
   }
 
-  /* "exogen/_native.pyx":189
+  /* "exogen/_native.pyx":192
  *         with nogil:
  *             record_outputs(&self.s, self.k, self.x, self.work, self.trig)
  *         return np.array(<double[:self.s.n_out]>(self.work + self.n))             # <<<<<<<<<<<<<<
@@ -26621,27 +33556,27 @@ static PyObject *__pyx_pf_6exogen_7_native_7Stepper_6outputs(struct __pyx_obj_6e
  * 
 */
   __pyx_t_2 = NULL;
-  __Pyx_GetModuleGlobalName(__pyx_t_3, __pyx_mstate_global->__pyx_n_u_np); if (unlikely(!__pyx_t_3)) __PYX_ERR(0, 189, __pyx_L1_error)
+  __Pyx_GetModuleGlobalName(__pyx_t_3, __pyx_mstate_global->__pyx_n_u_np); if (unlikely(!__pyx_t_3)) __PYX_ERR(0, 192, __pyx_L1_error)
   __Pyx_GOTREF(__pyx_t_3);
-  __pyx_t_4 = __Pyx_PyObject_GetAttrStr(__pyx_t_3, __pyx_mstate_global->__pyx_n_u_array); if (unlikely(!__pyx_t_4)) __PYX_ERR(0, 189, __pyx_L1_error)
+  __pyx_t_4 = __Pyx_PyObject_GetAttrStr(__pyx_t_3, __pyx_mstate_global->__pyx_n_u_array); if (unlikely(!__pyx_t_4)) __PYX_ERR(0, 192, __pyx_L1_error)
   __Pyx_GOTREF(__pyx_t_4);
   __Pyx_DECREF(__pyx_t_3); __pyx_t_3 = 0;
   __pyx_t_5 = (__pyx_v_self->work + __pyx_v_self->n);
 
   if (!__pyx_t_5) {
     PyErr_SetString(PyExc_ValueError,"Cannot create cython.array from NULL pointer");
-    __PYX_ERR(0, 189, __pyx_L1_error)
+    __PYX_ERR(0, 192, __pyx_L1_error)
   }
-  __pyx_t_7 = __pyx_format_from_typeinfo(&__Pyx_TypeInfo_double); if (unlikely(!__pyx_t_7)) __PYX_ERR(0, 189, __pyx_L1_error)
+  __pyx_t_7 = __pyx_format_from_typeinfo(&__Pyx_TypeInfo_double); if (unlikely(!__pyx_t_7)) __PYX_ERR(0, 192, __pyx_L1_error)
   __Pyx_GOTREF(__pyx_t_7);
-  __pyx_t_3 = Py_BuildValue("("  __PYX_BUILD_PY_SSIZE_T  ")", ((Py_ssize_t)__pyx_v_self->s.n_out)); if (unlikely(!__pyx_t_3)) __PYX_ERR(0, 189, __pyx_L1_error)
+  __pyx_t_3 = Py_BuildValue("("  __PYX_BUILD_PY_SSIZE_T  ")", ((Py_ssize_t)__pyx_v_self->s.n_out)); if (unlikely(!__pyx_t_3)) __PYX_ERR(0, 192, __pyx_L1_error)
   __Pyx_GOTREF(__pyx_t_3);
   #if CYTHON_COMPILING_IN_LIMITED_API
-  __pyx_t_8 = PyBytes_AsString(__pyx_t_7); if (unlikely(!__pyx_t_8)) __PYX_ERR(0, 189, __pyx_L1_error)
+  __pyx_t_8 = PyBytes_AsString(__pyx_t_7); if (unlikely(!__pyx_t_8)) __PYX_ERR(0, 192, __pyx_L1_error)
   #else
   __pyx_t_8 = PyBytes_AS_STRING(__pyx_t_7);
   #endif
-  __pyx_t_6 = __pyx_array_new(__pyx_t_3, sizeof(double), __pyx_t_8, "c", (char *) __pyx_t_5); if (unlikely(!__pyx_t_6)) __PYX_ERR(0, 189, __pyx_L1_error)
+  __pyx_t_6 = __pyx_array_new(__pyx_t_3, sizeof(double), __pyx_t_8, "c", (char *) __pyx_t_5); if (unlikely(!__pyx_t_6)) __PYX_ERR(0, 192, __pyx_L1_error)
   __Pyx_GOTREF((PyObject *)__pyx_t_6);
   __Pyx_DECREF(__pyx_t_3); __pyx_t_3 = 0;
   __Pyx_DECREF(__pyx_t_7); __pyx_t_7 = 0;
@@ -26664,7 +33599,7 @@ static PyObject *__pyx_pf_6exogen_7_native_7Stepper_6outputs(struct __pyx_obj_6e
     __Pyx_XDECREF(__pyx_t_2); __pyx_t_2 = 0;
     __Pyx_DECREF((PyObject *)__pyx_t_6); __pyx_t_6 = 0;
     __Pyx_DECREF(__pyx_t_4); __pyx_t_4 = 0;
-    if (unlikely(!__pyx_t_1)) __PYX_ERR(0, 189, __pyx_L1_error)
+    if (unlikely(!__pyx_t_1)) __PYX_ERR(0, 192, __pyx_L1_error)
     __Pyx_GOTREF(__pyx_t_1);
   }
   {
@@ -26678,7 +33613,7 @@ static PyObject *__pyx_pf_6exogen_7_native_7Stepper_6outputs(struct __pyx_obj_6e
   __pyx_t_1 = 0;
   goto __pyx_L0;
 
-  /* "exogen/_native.pyx":185
+  /* "exogen/_native.pyx":188
  *         return np.array(<double[:self.n]>self.x)
  * 
  *     def outputs(self):             # <<<<<<<<<<<<<<
@@ -26702,7 +33637,7 @@ static PyObject *__pyx_pf_6exogen_7_native_7Stepper_6outputs(struct __pyx_obj_6e
   return __pyx_r;
 }
 
-/* "exogen/_native.pyx":143
+/* "exogen/_native.pyx":144
  *     cdef double *trig
  *     cdef object keep
  *     cdef readonly long k             # <<<<<<<<<<<<<<
@@ -26741,7 +33676,7 @@ static PyObject *__pyx_pf_6exogen_7_native_7Stepper_1k___get__(struct __pyx_obj_
       __Pyx_INCREF(__pyx_t_1);
       __Pyx_PyCriticalSection_Begin(&__pyx_cs, (PyObject*)__pyx_t_1);
       /*try:*/ {
-        __pyx_t_2 = __Pyx_PyLong_From_long(__pyx_v_self->k); if (unlikely(!__pyx_t_2)) __PYX_ERR(0, 143, __pyx_L4_error)
+        __pyx_t_2 = __Pyx_PyLong_From_long(__pyx_v_self->k); if (unlikely(!__pyx_t_2)) __PYX_ERR(0, 144, __pyx_L4_error)
         __Pyx_GOTREF(__pyx_t_2);
         {
           PyObject *__pyx_temp;
@@ -26784,7 +33719,7 @@ static PyObject *__pyx_pf_6exogen_7_native_7Stepper_1k___get__(struct __pyx_obj_
   return __pyx_r;
 }
 
-/* "exogen/_native.pyx":144
+/* "exogen/_native.pyx":145
  *     cdef object keep
  *     cdef readonly long k
  *     cdef readonly long n_steps             # <<<<<<<<<<<<<<
@@ -26823,7 +33758,7 @@ static PyObject *__pyx_pf_6exogen_7_native_7Stepper_7n_steps___get__(struct __py
       __Pyx_INCREF(__pyx_t_1);
       __Pyx_PyCriticalSection_Begin(&__pyx_cs, (PyObject*)__pyx_t_1);
       /*try:*/ {
-        __pyx_t_2 = __Pyx_PyLong_From_long(__pyx_v_self->n_steps); if (unlikely(!__pyx_t_2)) __PYX_ERR(0, 144, __pyx_L4_error)
+        __pyx_t_2 = __Pyx_PyLong_From_long(__pyx_v_self->n_steps); if (unlikely(!__pyx_t_2)) __PYX_ERR(0, 145, __pyx_L4_error)
         __Pyx_GOTREF(__pyx_t_2);
         {
           PyObject *__pyx_temp;
@@ -26866,7 +33801,7 @@ static PyObject *__pyx_pf_6exogen_7_native_7Stepper_7n_steps___get__(struct __py
   return __pyx_r;
 }
 
-/* "exogen/_native.pyx":145
+/* "exogen/_native.pyx":146
  *     cdef readonly long k
  *     cdef readonly long n_steps
  *     cdef readonly int n             # <<<<<<<<<<<<<<
@@ -26905,7 +33840,7 @@ static PyObject *__pyx_pf_6exogen_7_native_7Stepper_1n___get__(struct __pyx_obj_
       __Pyx_INCREF(__pyx_t_1);
       __Pyx_PyCriticalSection_Begin(&__pyx_cs, (PyObject*)__pyx_t_1);
       /*try:*/ {
-        __pyx_t_2 = __Pyx_PyLong_From_int(__pyx_v_self->n); if (unlikely(!__pyx_t_2)) __PYX_ERR(0, 145, __pyx_L4_error)
+        __pyx_t_2 = __Pyx_PyLong_From_int(__pyx_v_self->n); if (unlikely(!__pyx_t_2)) __PYX_ERR(0, 146, __pyx_L4_error)
         __Pyx_GOTREF(__pyx_t_2);
         {
           PyObject *__pyx_temp;
@@ -27152,7 +34087,7 @@ static PyObject *__pyx_pf_6exogen_7_native_7Stepper_10__setstate_cython__(CYTHON
   return __pyx_r;
 }
 
-/* "exogen/_native.pyx":192
+/* "exogen/_native.pyx":195
  * 
  * 
  * def run(int model, int index, raw, double[::1] x0, int n_out, int joints, double h, long n_steps, long decimate,             # <<<<<<<<<<<<<<
@@ -27209,66 +34144,66 @@ PyObject *__pyx_args, PyObject *__pyx_kwds
   #endif
   __pyx_kwvalues = __Pyx_KwValues_FASTCALL(__pyx_args, __pyx_nargs);
   {
-    PyObject ** const __pyx_pyargnames[] = {&__pyx_mstate_global->__pyx_n_u_model,&__pyx_mstate_global->__pyx_n_u_index,&__pyx_mstate_global->__pyx_n_u_raw,&__pyx_mstate_global->__pyx_n_u_x0,&__pyx_mstate_global->__pyx_n_u_n_out,&__pyx_mstate_global->__pyx_n_u_joints_3,&__pyx_mstate_global->__pyx_n_u_h,&__pyx_mstate_global->__pyx_n_u_n_steps,&__pyx_mstate_global->__pyx_n_u_decimate,&__pyx_mstate_global->__pyx_n_u_k_on,&__pyx_mstate_global->__pyx_n_u_delay,&__pyx_mstate_global->__pyx_n_u_sampler,0};
+    PyObject ** const __pyx_pyargnames[] = {&__pyx_mstate_global->__pyx_n_u_model,&__pyx_mstate_global->__pyx_n_u_index,&__pyx_mstate_global->__pyx_n_u_raw,&__pyx_mstate_global->__pyx_n_u_x0,&__pyx_mstate_global->__pyx_n_u_n_out,&__pyx_mstate_global->__pyx_n_u_joints,&__pyx_mstate_global->__pyx_n_u_h,&__pyx_mstate_global->__pyx_n_u_n_steps,&__pyx_mstate_global->__pyx_n_u_decimate,&__pyx_mstate_global->__pyx_n_u_k_on,&__pyx_mstate_global->__pyx_n_u_delay,&__pyx_mstate_global->__pyx_n_u_sampler,0};
     const Py_ssize_t __pyx_kwds_len = (__pyx_kwds) ? __Pyx_NumKwargs_FASTCALL(__pyx_kwds) : 0;
-    if (unlikely(__pyx_kwds_len < 0)) __PYX_ERR(0, 192, __pyx_L3_error)
+    if (unlikely(__pyx_kwds_len < 0)) __PYX_ERR(0, 195, __pyx_L3_error)
     if (__pyx_kwds_len > 0) {
       switch (__pyx_nargs) {
         case 12:
         values[11] = __Pyx_ArgRef_FASTCALL(__pyx_args, 11);
-        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[11])) __PYX_ERR(0, 192, __pyx_L3_error)
+        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[11])) __PYX_ERR(0, 195, __pyx_L3_error)
         CYTHON_FALLTHROUGH;
         case 11:
         values[10] = __Pyx_ArgRef_FASTCALL(__pyx_args, 10);
-        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[10])) __PYX_ERR(0, 192, __pyx_L3_error)
+        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[10])) __PYX_ERR(0, 195, __pyx_L3_error)
         CYTHON_FALLTHROUGH;
         case 10:
         values[9] = __Pyx_ArgRef_FASTCALL(__pyx_args, 9);
-        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[9])) __PYX_ERR(0, 192, __pyx_L3_error)
+        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[9])) __PYX_ERR(0, 195, __pyx_L3_error)
         CYTHON_FALLTHROUGH;
         case  9:
         values[8] = __Pyx_ArgRef_FASTCALL(__pyx_args, 8);
-        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[8])) __PYX_ERR(0, 192, __pyx_L3_error)
+        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[8])) __PYX_ERR(0, 195, __pyx_L3_error)
         CYTHON_FALLTHROUGH;
         case  8:
         values[7] = __Pyx_ArgRef_FASTCALL(__pyx_args, 7);
-        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[7])) __PYX_ERR(0, 192, __pyx_L3_error)
+        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[7])) __PYX_ERR(0, 195, __pyx_L3_error)
         CYTHON_FALLTHROUGH;
         case  7:
         values[6] = __Pyx_ArgRef_FASTCALL(__pyx_args, 6);
-        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[6])) __PYX_ERR(0, 192, __pyx_L3_error)
+        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[6])) __PYX_ERR(0, 195, __pyx_L3_error)
         CYTHON_FALLTHROUGH;
         case  6:
         values[5] = __Pyx_ArgRef_FASTCALL(__pyx_args, 5);
-        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[5])) __PYX_ERR(0, 192, __pyx_L3_error)
+        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[5])) __PYX_ERR(0, 195, __pyx_L3_error)
         CYTHON_FALLTHROUGH;
         case  5:
         values[4] = __Pyx_ArgRef_FASTCALL(__pyx_args, 4);
-        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[4])) __PYX_ERR(0, 192, __pyx_L3_error)
+        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[4])) __PYX_ERR(0, 195, __pyx_L3_error)
         CYTHON_FALLTHROUGH;
         case  4:
         values[3] = __Pyx_ArgRef_FASTCALL(__pyx_args, 3);
-        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[3])) __PYX_ERR(0, 192, __pyx_L3_error)
+        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[3])) __PYX_ERR(0, 195, __pyx_L3_error)
         CYTHON_FALLTHROUGH;
         case  3:
         values[2] = __Pyx_ArgRef_FASTCALL(__pyx_args, 2);
-        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[2])) __PYX_ERR(0, 192, __pyx_L3_error)
+        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[2])) __PYX_ERR(0, 195, __pyx_L3_error)
         CYTHON_FALLTHROUGH;
         case  2:
         values[1] = __Pyx_ArgRef_FASTCALL(__pyx_args, 1);
-        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[1])) __PYX_ERR(0, 192, __pyx_L3_error)
+        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[1])) __PYX_ERR(0, 195, __pyx_L3_error)
         CYTHON_FALLTHROUGH;
         case  1:
         values[0] = __Pyx_ArgRef_FASTCALL(__pyx_args, 0);
-        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[0])) __PYX_ERR(0, 192, __pyx_L3_error)
+        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[0])) __PYX_ERR(0, 195, __pyx_L3_error)
         CYTHON_FALLTHROUGH;
         case  0: break;
         default: goto __pyx_L5_argtuple_error;
       }
       const Py_ssize_t kwd_pos_args = __pyx_nargs;
-      if (__Pyx_ParseKeywords(__pyx_kwds, __pyx_kwvalues, __pyx_pyargnames, 0, values, kwd_pos_args, __pyx_kwds_len, "run", 0) < (0)) __PYX_ERR(0, 192, __pyx_L3_error)
+      if (__Pyx_ParseKeywords(__pyx_kwds, __pyx_kwvalues, __pyx_pyargnames, 0, values, kwd_pos_args, __pyx_kwds_len, "run", 0) < (0)) __PYX_ERR(0, 195, __pyx_L3_error)
 
-      /* "exogen/_native.pyx":193
+      /* "exogen/_native.pyx":196
  * 
  * def run(int model, int index, raw, double[::1] x0, int n_out, int joints, double h, long n_steps, long decimate,
  *         long k_on, _Delay delay=None, _Sampled sampler=None):             # <<<<<<<<<<<<<<
@@ -27278,61 +34213,61 @@ PyObject *__pyx_args, PyObject *__pyx_kwds
       if (!values[10]) values[10] = __Pyx_NewRef((PyObject *)((struct __pyx_obj_6exogen_7_native__Delay *)Py_None));
       if (!values[11]) values[11] = __Pyx_NewRef((PyObject *)((struct __pyx_obj_6exogen_7_native__Sampled *)Py_None));
       for (Py_ssize_t i = __pyx_nargs; i < 10; i++) {
-        if (unlikely(!values[i])) { __Pyx_RaiseArgtupleInvalid("run", 0, 10, 12, i); __PYX_ERR(0, 192, __pyx_L3_error) }
+        if (unlikely(!values[i])) { __Pyx_RaiseArgtupleInvalid("run", 0, 10, 12, i); __PYX_ERR(0, 195, __pyx_L3_error) }
       }
     } else {
       switch (__pyx_nargs) {
         case 12:
         values[11] = __Pyx_ArgRef_FASTCALL(__pyx_args, 11);
-        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[11])) __PYX_ERR(0, 192, __pyx_L3_error)
+        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[11])) __PYX_ERR(0, 195, __pyx_L3_error)
         CYTHON_FALLTHROUGH;
         case 11:
         values[10] = __Pyx_ArgRef_FASTCALL(__pyx_args, 10);
-        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[10])) __PYX_ERR(0, 192, __pyx_L3_error)
+        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[10])) __PYX_ERR(0, 195, __pyx_L3_error)
         CYTHON_FALLTHROUGH;
         case 10:
         values[9] = __Pyx_ArgRef_FASTCALL(__pyx_args, 9);
-        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[9])) __PYX_ERR(0, 192, __pyx_L3_error)
+        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[9])) __PYX_ERR(0, 195, __pyx_L3_error)
         values[8] = __Pyx_ArgRef_FASTCALL(__pyx_args, 8);
-        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[8])) __PYX_ERR(0, 192, __pyx_L3_error)
+        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[8])) __PYX_ERR(0, 195, __pyx_L3_error)
         values[7] = __Pyx_ArgRef_FASTCALL(__pyx_args, 7);
-        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[7])) __PYX_ERR(0, 192, __pyx_L3_error)
+        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[7])) __PYX_ERR(0, 195, __pyx_L3_error)
         values[6] = __Pyx_ArgRef_FASTCALL(__pyx_args, 6);
-        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[6])) __PYX_ERR(0, 192, __pyx_L3_error)
+        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[6])) __PYX_ERR(0, 195, __pyx_L3_error)
         values[5] = __Pyx_ArgRef_FASTCALL(__pyx_args, 5);
-        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[5])) __PYX_ERR(0, 192, __pyx_L3_error)
+        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[5])) __PYX_ERR(0, 195, __pyx_L3_error)
         values[4] = __Pyx_ArgRef_FASTCALL(__pyx_args, 4);
-        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[4])) __PYX_ERR(0, 192, __pyx_L3_error)
+        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[4])) __PYX_ERR(0, 195, __pyx_L3_error)
         values[3] = __Pyx_ArgRef_FASTCALL(__pyx_args, 3);
-        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[3])) __PYX_ERR(0, 192, __pyx_L3_error)
+        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[3])) __PYX_ERR(0, 195, __pyx_L3_error)
         values[2] = __Pyx_ArgRef_FASTCALL(__pyx_args, 2);
-        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[2])) __PYX_ERR(0, 192, __pyx_L3_error)
+        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[2])) __PYX_ERR(0, 195, __pyx_L3_error)
         values[1] = __Pyx_ArgRef_FASTCALL(__pyx_args, 1);
-        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[1])) __PYX_ERR(0, 192, __pyx_L3_error)
+        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[1])) __PYX_ERR(0, 195, __pyx_L3_error)
         values[0] = __Pyx_ArgRef_FASTCALL(__pyx_args, 0);
-        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[0])) __PYX_ERR(0, 192, __pyx_L3_error)
+        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[0])) __PYX_ERR(0, 195, __pyx_L3_error)
         break;
         default: goto __pyx_L5_argtuple_error;
       }
       if (!values[10]) values[10] = __Pyx_NewRef((PyObject *)((struct __pyx_obj_6exogen_7_native__Delay *)Py_None));
       if (!values[11]) values[11] = __Pyx_NewRef((PyObject *)((struct __pyx_obj_6exogen_7_native__Sampled *)Py_None));
     }
-    __pyx_v_model = __Pyx_PyLong_As_int(values[0]); if (unlikely((__pyx_v_model == (int)-1) && PyErr_Occurred())) __PYX_ERR(0, 192, __pyx_L3_error)
-    __pyx_v_index = __Pyx_PyLong_As_int(values[1]); if (unlikely((__pyx_v_index == (int)-1) && PyErr_Occurred())) __PYX_ERR(0, 192, __pyx_L3_error)
+    __pyx_v_model = __Pyx_PyLong_As_int(values[0]); if (unlikely((__pyx_v_model == (int)-1) && PyErr_Occurred())) __PYX_ERR(0, 195, __pyx_L3_error)
+    __pyx_v_index = __Pyx_PyLong_As_int(values[1]); if (unlikely((__pyx_v_index == (int)-1) && PyErr_Occurred())) __PYX_ERR(0, 195, __pyx_L3_error)
     __pyx_v_raw = values[2];
-    __pyx_v_x0 = __Pyx_PyObject_to_MemoryviewSlice_dc_double(values[3], PyBUF_WRITABLE); if (unlikely(!__pyx_v_x0.memview)) __PYX_ERR(0, 192, __pyx_L3_error)
-    __pyx_v_n_out = __Pyx_PyLong_As_int(values[4]); if (unlikely((__pyx_v_n_out == (int)-1) && PyErr_Occurred())) __PYX_ERR(0, 192, __pyx_L3_error)
-    __pyx_v_joints = __Pyx_PyLong_As_int(values[5]); if (unlikely((__pyx_v_joints == (int)-1) && PyErr_Occurred())) __PYX_ERR(0, 192, __pyx_L3_error)
-    __pyx_v_h = __Pyx_PyFloat_AsDouble(values[6]); if (unlikely((__pyx_v_h == (double)-1) && PyErr_Occurred())) __PYX_ERR(0, 192, __pyx_L3_error)
-    __pyx_v_n_steps = __Pyx_PyLong_As_long(values[7]); if (unlikely((__pyx_v_n_steps == (long)-1) && PyErr_Occurred())) __PYX_ERR(0, 192, __pyx_L3_error)
-    __pyx_v_decimate = __Pyx_PyLong_As_long(values[8]); if (unlikely((__pyx_v_decimate == (long)-1) && PyErr_Occurred())) __PYX_ERR(0, 192, __pyx_L3_error)
-    __pyx_v_k_on = __Pyx_PyLong_As_long(values[9]); if (unlikely((__pyx_v_k_on == (long)-1) && PyErr_Occurred())) __PYX_ERR(0, 193, __pyx_L3_error)
+    __pyx_v_x0 = __Pyx_PyObject_to_MemoryviewSlice_dc_double(values[3], PyBUF_WRITABLE); if (unlikely(!__pyx_v_x0.memview)) __PYX_ERR(0, 195, __pyx_L3_error)
+    __pyx_v_n_out = __Pyx_PyLong_As_int(values[4]); if (unlikely((__pyx_v_n_out == (int)-1) && PyErr_Occurred())) __PYX_ERR(0, 195, __pyx_L3_error)
+    __pyx_v_joints = __Pyx_PyLong_As_int(values[5]); if (unlikely((__pyx_v_joints == (int)-1) && PyErr_Occurred())) __PYX_ERR(0, 195, __pyx_L3_error)
+    __pyx_v_h = __Pyx_PyFloat_AsDouble(values[6]); if (unlikely((__pyx_v_h == (double)-1) && PyErr_Occurred())) __PYX_ERR(0, 195, __pyx_L3_error)
+    __pyx_v_n_steps = __Pyx_PyLong_As_long(values[7]); if (unlikely((__pyx_v_n_steps == (long)-1) && PyErr_Occurred())) __PYX_ERR(0, 195, __pyx_L3_error)
+    __pyx_v_decimate = __Pyx_PyLong_As_long(values[8]); if (unlikely((__pyx_v_decimate == (long)-1) && PyErr_Occurred())) __PYX_ERR(0, 195, __pyx_L3_error)
+    __pyx_v_k_on = __Pyx_PyLong_As_long(values[9]); if (unlikely((__pyx_v_k_on == (long)-1) && PyErr_Occurred())) __PYX_ERR(0, 196, __pyx_L3_error)
     __pyx_v_delay = ((struct __pyx_obj_6exogen_7_native__Delay *)values[10]);
     __pyx_v_sampler = ((struct __pyx_obj_6exogen_7_native__Sampled *)values[11]);
   }
   goto __pyx_L6_skip;
   __pyx_L5_argtuple_error:;
-  __Pyx_RaiseArgtupleInvalid("run", 0, 10, 12, __pyx_nargs); __PYX_ERR(0, 192, __pyx_L3_error)
+  __Pyx_RaiseArgtupleInvalid("run", 0, 10, 12, __pyx_nargs); __PYX_ERR(0, 195, __pyx_L3_error)
   __pyx_L6_skip:;
   goto __pyx_L4_argument_unpacking_done;
   __pyx_L3_error:;
@@ -27344,11 +34279,11 @@ PyObject *__pyx_args, PyObject *__pyx_kwds
   __Pyx_RefNannyFinishContext();
   return NULL;
   __pyx_L4_argument_unpacking_done:;
-  if (unlikely(!__Pyx_ArgTypeTest(((PyObject *)__pyx_v_delay), __pyx_mstate_global->__pyx_ptype_6exogen_7_native__Delay, 1, "delay", 0))) __PYX_ERR(0, 193, __pyx_L1_error)
-  if (unlikely(!__Pyx_ArgTypeTest(((PyObject *)__pyx_v_sampler), __pyx_mstate_global->__pyx_ptype_6exogen_7_native__Sampled, 1, "sampler", 0))) __PYX_ERR(0, 193, __pyx_L1_error)
+  if (unlikely(!__Pyx_ArgTypeTest(((PyObject *)__pyx_v_delay), __pyx_mstate_global->__pyx_ptype_6exogen_7_native__Delay, 1, "delay", 0))) __PYX_ERR(0, 196, __pyx_L1_error)
+  if (unlikely(!__Pyx_ArgTypeTest(((PyObject *)__pyx_v_sampler), __pyx_mstate_global->__pyx_ptype_6exogen_7_native__Sampled, 1, "sampler", 0))) __PYX_ERR(0, 196, __pyx_L1_error)
   __pyx_r = __pyx_pf_6exogen_7_native_6run(__pyx_self, __pyx_v_model, __pyx_v_index, __pyx_v_raw, __pyx_v_x0, __pyx_v_n_out, __pyx_v_joints, __pyx_v_h, __pyx_v_n_steps, __pyx_v_decimate, __pyx_v_k_on, __pyx_v_delay, __pyx_v_sampler);
 
-  /* "exogen/_native.pyx":192
+  /* "exogen/_native.pyx":195
  * 
  * 
  * def run(int model, int index, raw, double[::1] x0, int n_out, int joints, double h, long n_steps, long decimate,             # <<<<<<<<<<<<<<
@@ -27428,13 +34363,15 @@ static PyObject *__pyx_pf_6exogen_7_native_6run(CYTHON_UNUSED PyObject *__pyx_se
   double *__pyx_t_21;
   double *__pyx_t_22;
   void *__pyx_t_23;
-  struct __pyx_t_6exogen_7_native_Sampler *__pyx_t_24;
+  PyObject *__pyx_t_24[4];
+  Py_ssize_t __pyx_t_25;
+  struct __pyx_t_6exogen_7_native_Sampler *__pyx_t_26;
   int __pyx_lineno = 0;
   const char *__pyx_filename = NULL;
   int __pyx_clineno = 0;
   __Pyx_RefNannySetupContext("run", 0);
 
-  /* "exogen/_native.pyx":199
+  /* "exogen/_native.pyx":202
  *     (t, state) of the first non-finite state, after which nothing is stored.
  *     """
  *     if n_steps < 1 or decimate < 1:             # <<<<<<<<<<<<<<
@@ -27460,7 +34397,7 @@ static PyObject *__pyx_pf_6exogen_7_native_6run(CYTHON_UNUSED PyObject *__pyx_se
   if (unlikely(__pyx_t_1)) {
 
 
-    /* "exogen/_native.pyx":200
+    /* "exogen/_native.pyx":203
  *     """
  *     if n_steps < 1 or decimate < 1:
  *         raise ValueError("n_steps and decimate must be >= 1")             # <<<<<<<<<<<<<<
@@ -27473,14 +34410,14 @@ static PyObject *__pyx_pf_6exogen_7_native_6run(CYTHON_UNUSED PyObject *__pyx_se
       PyObject *__pyx_callargs[2] = {__pyx_t_4, __pyx_mstate_global->__pyx_kp_u_n_steps_and_decimate_must_be_1};
       __pyx_t_3 = __Pyx_PyObject_FastCall((PyObject*)(((PyTypeObject*)PyExc_ValueError)), __pyx_callargs+__pyx_t_5, (2-__pyx_t_5) | (__pyx_t_5*__Pyx_PY_VECTORCALL_ARGUMENTS_OFFSET));
       __Pyx_XDECREF(__pyx_t_4); __pyx_t_4 = 0;
-      if (unlikely(!__pyx_t_3)) __PYX_ERR(0, 200, __pyx_L1_error)
+      if (unlikely(!__pyx_t_3)) __PYX_ERR(0, 203, __pyx_L1_error)
       __Pyx_GOTREF(__pyx_t_3);
     }
     __Pyx_Raise(__pyx_t_3, 0, 0, 0);
     __Pyx_DECREF(__pyx_t_3); __pyx_t_3 = 0;
-    __PYX_ERR(0, 200, __pyx_L1_error)
+    __PYX_ERR(0, 203, __pyx_L1_error)
 
-    /* "exogen/_native.pyx":199
+    /* "exogen/_native.pyx":202
  *     (t, state) of the first non-finite state, after which nothing is stored.
  *     """
  *     if n_steps < 1 or decimate < 1:             # <<<<<<<<<<<<<<
@@ -27489,19 +34426,19 @@ static PyObject *__pyx_pf_6exogen_7_native_6run(CYTHON_UNUSED PyObject *__pyx_se
 */
   }
 
-  /* "exogen/_native.pyx":202
+  /* "exogen/_native.pyx":205
  *         raise ValueError("n_steps and decimate must be >= 1")
  *     cdef System s
  *     _system(&s, model, index, _record(model, raw), x0.shape[0], n_out, joints, h, k_on)             # <<<<<<<<<<<<<<
  *     if delay is not None:
  *         s.delay = &delay.d
 */
-  __pyx_t_6 = __pyx_f_6exogen_7_native__record(__pyx_v_model, __pyx_v_raw, NULL); if (unlikely(__pyx_t_6 == ((void *)NULL))) __PYX_ERR(0, 202, __pyx_L1_error)
-  __pyx_t_7 = __pyx_f_6exogen_7_native__system((&__pyx_v_s), __pyx_v_model, __pyx_v_index, __pyx_t_6, (__pyx_v_x0.shape[0]), __pyx_v_n_out, __pyx_v_joints, __pyx_v_h, __pyx_v_k_on); if (unlikely(__pyx_t_7 == ((int)-1))) __PYX_ERR(0, 202, __pyx_L1_error)
+  __pyx_t_6 = __pyx_f_6exogen_7_native__record(__pyx_v_model, __pyx_v_raw, NULL); if (unlikely(__pyx_t_6 == ((void *)NULL))) __PYX_ERR(0, 205, __pyx_L1_error)
+  __pyx_t_7 = __pyx_f_6exogen_7_native__system((&__pyx_v_s), __pyx_v_model, __pyx_v_index, __pyx_t_6, (__pyx_v_x0.shape[0]), __pyx_v_n_out, __pyx_v_joints, __pyx_v_h, __pyx_v_k_on); if (unlikely(__pyx_t_7 == ((int)-1))) __PYX_ERR(0, 205, __pyx_L1_error)
 
 
 
-  /* "exogen/_native.pyx":203
+  /* "exogen/_native.pyx":206
  *     cdef System s
  *     _system(&s, model, index, _record(model, raw), x0.shape[0], n_out, joints, h, k_on)
  *     if delay is not None:             # <<<<<<<<<<<<<<
@@ -27512,7 +34449,7 @@ static PyObject *__pyx_pf_6exogen_7_native_6run(CYTHON_UNUSED PyObject *__pyx_se
   if (__pyx_t_1) {
 
 
-    /* "exogen/_native.pyx":204
+    /* "exogen/_native.pyx":207
  *     _system(&s, model, index, _record(model, raw), x0.shape[0], n_out, joints, h, k_on)
  *     if delay is not None:
  *         s.delay = &delay.d             # <<<<<<<<<<<<<<
@@ -27521,7 +34458,7 @@ static PyObject *__pyx_pf_6exogen_7_native_6run(CYTHON_UNUSED PyObject *__pyx_se
 */
     __pyx_v_s.delay = (&__pyx_v_delay->d);
 
-    /* "exogen/_native.pyx":203
+    /* "exogen/_native.pyx":206
  *     cdef System s
  *     _system(&s, model, index, _record(model, raw), x0.shape[0], n_out, joints, h, k_on)
  *     if delay is not None:             # <<<<<<<<<<<<<<
@@ -27530,7 +34467,7 @@ static PyObject *__pyx_pf_6exogen_7_native_6run(CYTHON_UNUSED PyObject *__pyx_se
 */
   }
 
-  /* "exogen/_native.pyx":205
+  /* "exogen/_native.pyx":208
  *     if delay is not None:
  *         s.delay = &delay.d
  *     cdef int n = s.n             # <<<<<<<<<<<<<<
@@ -27541,7 +34478,7 @@ static PyObject *__pyx_pf_6exogen_7_native_6run(CYTHON_UNUSED PyObject *__pyx_se
 
   __pyx_v_n = __pyx_t_7;
 
-  /* "exogen/_native.pyx":206
+  /* "exogen/_native.pyx":209
  *         s.delay = &delay.d
  *     cdef int n = s.n
  *     x_arr = np.array(x0)             # <<<<<<<<<<<<<<
@@ -27549,12 +34486,12 @@ static PyObject *__pyx_pf_6exogen_7_native_6run(CYTHON_UNUSED PyObject *__pyx_se
  *     samples = n_steps // decimate + 1
 */
   __pyx_t_4 = NULL;
-  __Pyx_GetModuleGlobalName(__pyx_t_8, __pyx_mstate_global->__pyx_n_u_np); if (unlikely(!__pyx_t_8)) __PYX_ERR(0, 206, __pyx_L1_error)
+  __Pyx_GetModuleGlobalName(__pyx_t_8, __pyx_mstate_global->__pyx_n_u_np); if (unlikely(!__pyx_t_8)) __PYX_ERR(0, 209, __pyx_L1_error)
   __Pyx_GOTREF(__pyx_t_8);
-  __pyx_t_9 = __Pyx_PyObject_GetAttrStr(__pyx_t_8, __pyx_mstate_global->__pyx_n_u_array); if (unlikely(!__pyx_t_9)) __PYX_ERR(0, 206, __pyx_L1_error)
+  __pyx_t_9 = __Pyx_PyObject_GetAttrStr(__pyx_t_8, __pyx_mstate_global->__pyx_n_u_array); if (unlikely(!__pyx_t_9)) __PYX_ERR(0, 209, __pyx_L1_error)
   __Pyx_GOTREF(__pyx_t_9);
   __Pyx_DECREF(__pyx_t_8); __pyx_t_8 = 0;
-  __pyx_t_8 = __pyx_memoryview_fromslice(__pyx_v_x0, 1, (PyObject *(*)(char *)) __pyx_memview_get_double, (int (*)(char *, PyObject *)) __pyx_memview_set_double, 0);; if (unlikely(!__pyx_t_8)) __PYX_ERR(0, 206, __pyx_L1_error)
+  __pyx_t_8 = __pyx_memoryview_fromslice(__pyx_v_x0, 1, (PyObject *(*)(char *)) __pyx_memview_get_double, (int (*)(char *, PyObject *)) __pyx_memview_set_double, 0);; if (unlikely(!__pyx_t_8)) __PYX_ERR(0, 209, __pyx_L1_error)
   __Pyx_GOTREF(__pyx_t_8);
   __pyx_t_5 = 1;
   #if CYTHON_UNPACK_METHODS
@@ -27574,25 +34511,25 @@ static PyObject *__pyx_pf_6exogen_7_native_6run(CYTHON_UNUSED PyObject *__pyx_se
     __Pyx_XDECREF(__pyx_t_4); __pyx_t_4 = 0;
     __Pyx_DECREF(__pyx_t_8); __pyx_t_8 = 0;
     __Pyx_DECREF(__pyx_t_9); __pyx_t_9 = 0;
-    if (unlikely(!__pyx_t_3)) __PYX_ERR(0, 206, __pyx_L1_error)
+    if (unlikely(!__pyx_t_3)) __PYX_ERR(0, 209, __pyx_L1_error)
     __Pyx_GOTREF(__pyx_t_3);
   }
   __pyx_v_x_arr = __pyx_t_3;
   __pyx_t_3 = 0;
 
-  /* "exogen/_native.pyx":207
+  /* "exogen/_native.pyx":210
  *     cdef int n = s.n
  *     x_arr = np.array(x0)
  *     cdef double[::1] x = x_arr             # <<<<<<<<<<<<<<
  *     samples = n_steps // decimate + 1
  *     t_arr, states, outputs = np.empty(samples), np.empty((samples, n)), np.empty((samples, n_out))
 */
-  __pyx_t_10 = __Pyx_PyObject_to_MemoryviewSlice_dc_double(__pyx_v_x_arr, PyBUF_WRITABLE); if (unlikely(!__pyx_t_10.memview)) __PYX_ERR(0, 207, __pyx_L1_error)
+  __pyx_t_10 = __Pyx_PyObject_to_MemoryviewSlice_dc_double(__pyx_v_x_arr, PyBUF_WRITABLE); if (unlikely(!__pyx_t_10.memview)) __PYX_ERR(0, 210, __pyx_L1_error)
   __pyx_v_x = __pyx_t_10;
   __pyx_t_10.memview = NULL;
   __pyx_t_10.data = NULL;
 
-  /* "exogen/_native.pyx":208
+  /* "exogen/_native.pyx":211
  *     x_arr = np.array(x0)
  *     cdef double[::1] x = x_arr
  *     samples = n_steps // decimate + 1             # <<<<<<<<<<<<<<
@@ -27601,7 +34538,7 @@ static PyObject *__pyx_pf_6exogen_7_native_6run(CYTHON_UNUSED PyObject *__pyx_se
 */
   __pyx_v_samples = ((__pyx_v_n_steps / __pyx_v_decimate) + 1);
 
-  /* "exogen/_native.pyx":209
+  /* "exogen/_native.pyx":212
  *     cdef double[::1] x = x_arr
  *     samples = n_steps // decimate + 1
  *     t_arr, states, outputs = np.empty(samples), np.empty((samples, n)), np.empty((samples, n_out))             # <<<<<<<<<<<<<<
@@ -27609,12 +34546,12 @@ static PyObject *__pyx_pf_6exogen_7_native_6run(CYTHON_UNUSED PyObject *__pyx_se
  *     cdef double[::1] tv = t_arr
 */
   __pyx_t_9 = NULL;
-  __Pyx_GetModuleGlobalName(__pyx_t_8, __pyx_mstate_global->__pyx_n_u_np); if (unlikely(!__pyx_t_8)) __PYX_ERR(0, 209, __pyx_L1_error)
+  __Pyx_GetModuleGlobalName(__pyx_t_8, __pyx_mstate_global->__pyx_n_u_np); if (unlikely(!__pyx_t_8)) __PYX_ERR(0, 212, __pyx_L1_error)
   __Pyx_GOTREF(__pyx_t_8);
-  __pyx_t_4 = __Pyx_PyObject_GetAttrStr(__pyx_t_8, __pyx_mstate_global->__pyx_n_u_empty); if (unlikely(!__pyx_t_4)) __PYX_ERR(0, 209, __pyx_L1_error)
+  __pyx_t_4 = __Pyx_PyObject_GetAttrStr(__pyx_t_8, __pyx_mstate_global->__pyx_n_u_empty); if (unlikely(!__pyx_t_4)) __PYX_ERR(0, 212, __pyx_L1_error)
   __Pyx_GOTREF(__pyx_t_4);
   __Pyx_DECREF(__pyx_t_8); __pyx_t_8 = 0;
-  __pyx_t_8 = __Pyx_PyLong_From_long(__pyx_v_samples); if (unlikely(!__pyx_t_8)) __PYX_ERR(0, 209, __pyx_L1_error)
+  __pyx_t_8 = __Pyx_PyLong_From_long(__pyx_v_samples); if (unlikely(!__pyx_t_8)) __PYX_ERR(0, 212, __pyx_L1_error)
   __Pyx_GOTREF(__pyx_t_8);
   __pyx_t_5 = 1;
   #if CYTHON_UNPACK_METHODS
@@ -27634,25 +34571,25 @@ static PyObject *__pyx_pf_6exogen_7_native_6run(CYTHON_UNUSED PyObject *__pyx_se
     __Pyx_XDECREF(__pyx_t_9); __pyx_t_9 = 0;
     __Pyx_DECREF(__pyx_t_8); __pyx_t_8 = 0;
     __Pyx_DECREF(__pyx_t_4); __pyx_t_4 = 0;
-    if (unlikely(!__pyx_t_3)) __PYX_ERR(0, 209, __pyx_L1_error)
+    if (unlikely(!__pyx_t_3)) __PYX_ERR(0, 212, __pyx_L1_error)
     __Pyx_GOTREF(__pyx_t_3);
   }
   __pyx_t_8 = NULL;
-  __Pyx_GetModuleGlobalName(__pyx_t_9, __pyx_mstate_global->__pyx_n_u_np); if (unlikely(!__pyx_t_9)) __PYX_ERR(0, 209, __pyx_L1_error)
+  __Pyx_GetModuleGlobalName(__pyx_t_9, __pyx_mstate_global->__pyx_n_u_np); if (unlikely(!__pyx_t_9)) __PYX_ERR(0, 212, __pyx_L1_error)
   __Pyx_GOTREF(__pyx_t_9);
-  __pyx_t_11 = __Pyx_PyObject_GetAttrStr(__pyx_t_9, __pyx_mstate_global->__pyx_n_u_empty); if (unlikely(!__pyx_t_11)) __PYX_ERR(0, 209, __pyx_L1_error)
+  __pyx_t_11 = __Pyx_PyObject_GetAttrStr(__pyx_t_9, __pyx_mstate_global->__pyx_n_u_empty); if (unlikely(!__pyx_t_11)) __PYX_ERR(0, 212, __pyx_L1_error)
   __Pyx_GOTREF(__pyx_t_11);
   __Pyx_DECREF(__pyx_t_9); __pyx_t_9 = 0;
-  __pyx_t_9 = __Pyx_PyLong_From_long(__pyx_v_samples); if (unlikely(!__pyx_t_9)) __PYX_ERR(0, 209, __pyx_L1_error)
+  __pyx_t_9 = __Pyx_PyLong_From_long(__pyx_v_samples); if (unlikely(!__pyx_t_9)) __PYX_ERR(0, 212, __pyx_L1_error)
   __Pyx_GOTREF(__pyx_t_9);
-  __pyx_t_12 = __Pyx_PyLong_From_int(__pyx_v_n); if (unlikely(!__pyx_t_12)) __PYX_ERR(0, 209, __pyx_L1_error)
+  __pyx_t_12 = __Pyx_PyLong_From_int(__pyx_v_n); if (unlikely(!__pyx_t_12)) __PYX_ERR(0, 212, __pyx_L1_error)
   __Pyx_GOTREF(__pyx_t_12);
-  __pyx_t_13 = PyTuple_New(2); if (unlikely(!__pyx_t_13)) __PYX_ERR(0, 209, __pyx_L1_error)
+  __pyx_t_13 = PyTuple_New(2); if (unlikely(!__pyx_t_13)) __PYX_ERR(0, 212, __pyx_L1_error)
   __Pyx_GOTREF(__pyx_t_13);
   __Pyx_GIVEREF(__pyx_t_9);
-  if (__Pyx_PyTuple_SET_ITEM(__pyx_t_13, 0, __pyx_t_9) != (0)) __PYX_ERR(0, 209, __pyx_L1_error);
+  if (__Pyx_PyTuple_SET_ITEM(__pyx_t_13, 0, __pyx_t_9) != (0)) __PYX_ERR(0, 212, __pyx_L1_error);
   __Pyx_GIVEREF(__pyx_t_12);
-  if (__Pyx_PyTuple_SET_ITEM(__pyx_t_13, 1, __pyx_t_12) != (0)) __PYX_ERR(0, 209, __pyx_L1_error);
+  if (__Pyx_PyTuple_SET_ITEM(__pyx_t_13, 1, __pyx_t_12) != (0)) __PYX_ERR(0, 212, __pyx_L1_error);
   __pyx_t_9 = 0;
   __pyx_t_12 = 0;
   __pyx_t_5 = 1;
@@ -27673,25 +34610,25 @@ static PyObject *__pyx_pf_6exogen_7_native_6run(CYTHON_UNUSED PyObject *__pyx_se
     __Pyx_XDECREF(__pyx_t_8); __pyx_t_8 = 0;
     __Pyx_DECREF(__pyx_t_13); __pyx_t_13 = 0;
     __Pyx_DECREF(__pyx_t_11); __pyx_t_11 = 0;
-    if (unlikely(!__pyx_t_4)) __PYX_ERR(0, 209, __pyx_L1_error)
+    if (unlikely(!__pyx_t_4)) __PYX_ERR(0, 212, __pyx_L1_error)
     __Pyx_GOTREF(__pyx_t_4);
   }
   __pyx_t_13 = NULL;
-  __Pyx_GetModuleGlobalName(__pyx_t_8, __pyx_mstate_global->__pyx_n_u_np); if (unlikely(!__pyx_t_8)) __PYX_ERR(0, 209, __pyx_L1_error)
+  __Pyx_GetModuleGlobalName(__pyx_t_8, __pyx_mstate_global->__pyx_n_u_np); if (unlikely(!__pyx_t_8)) __PYX_ERR(0, 212, __pyx_L1_error)
   __Pyx_GOTREF(__pyx_t_8);
-  __pyx_t_12 = __Pyx_PyObject_GetAttrStr(__pyx_t_8, __pyx_mstate_global->__pyx_n_u_empty); if (unlikely(!__pyx_t_12)) __PYX_ERR(0, 209, __pyx_L1_error)
+  __pyx_t_12 = __Pyx_PyObject_GetAttrStr(__pyx_t_8, __pyx_mstate_global->__pyx_n_u_empty); if (unlikely(!__pyx_t_12)) __PYX_ERR(0, 212, __pyx_L1_error)
   __Pyx_GOTREF(__pyx_t_12);
   __Pyx_DECREF(__pyx_t_8); __pyx_t_8 = 0;
-  __pyx_t_8 = __Pyx_PyLong_From_long(__pyx_v_samples); if (unlikely(!__pyx_t_8)) __PYX_ERR(0, 209, __pyx_L1_error)
+  __pyx_t_8 = __Pyx_PyLong_From_long(__pyx_v_samples); if (unlikely(!__pyx_t_8)) __PYX_ERR(0, 212, __pyx_L1_error)
   __Pyx_GOTREF(__pyx_t_8);
-  __pyx_t_9 = __Pyx_PyLong_From_int(__pyx_v_n_out); if (unlikely(!__pyx_t_9)) __PYX_ERR(0, 209, __pyx_L1_error)
+  __pyx_t_9 = __Pyx_PyLong_From_int(__pyx_v_n_out); if (unlikely(!__pyx_t_9)) __PYX_ERR(0, 212, __pyx_L1_error)
   __Pyx_GOTREF(__pyx_t_9);
-  __pyx_t_14 = PyTuple_New(2); if (unlikely(!__pyx_t_14)) __PYX_ERR(0, 209, __pyx_L1_error)
+  __pyx_t_14 = PyTuple_New(2); if (unlikely(!__pyx_t_14)) __PYX_ERR(0, 212, __pyx_L1_error)
   __Pyx_GOTREF(__pyx_t_14);
   __Pyx_GIVEREF(__pyx_t_8);
-  if (__Pyx_PyTuple_SET_ITEM(__pyx_t_14, 0, __pyx_t_8) != (0)) __PYX_ERR(0, 209, __pyx_L1_error);
+  if (__Pyx_PyTuple_SET_ITEM(__pyx_t_14, 0, __pyx_t_8) != (0)) __PYX_ERR(0, 212, __pyx_L1_error);
   __Pyx_GIVEREF(__pyx_t_9);
-  if (__Pyx_PyTuple_SET_ITEM(__pyx_t_14, 1, __pyx_t_9) != (0)) __PYX_ERR(0, 209, __pyx_L1_error);
+  if (__Pyx_PyTuple_SET_ITEM(__pyx_t_14, 1, __pyx_t_9) != (0)) __PYX_ERR(0, 212, __pyx_L1_error);
   __pyx_t_8 = 0;
   __pyx_t_9 = 0;
   __pyx_t_5 = 1;
@@ -27712,7 +34649,7 @@ static PyObject *__pyx_pf_6exogen_7_native_6run(CYTHON_UNUSED PyObject *__pyx_se
     __Pyx_XDECREF(__pyx_t_13); __pyx_t_13 = 0;
     __Pyx_DECREF(__pyx_t_14); __pyx_t_14 = 0;
     __Pyx_DECREF(__pyx_t_12); __pyx_t_12 = 0;
-    if (unlikely(!__pyx_t_11)) __PYX_ERR(0, 209, __pyx_L1_error)
+    if (unlikely(!__pyx_t_11)) __PYX_ERR(0, 212, __pyx_L1_error)
     __Pyx_GOTREF(__pyx_t_11);
   }
   __pyx_v_t_arr = __pyx_t_3;
@@ -27722,7 +34659,7 @@ static PyObject *__pyx_pf_6exogen_7_native_6run(CYTHON_UNUSED PyObject *__pyx_se
   __pyx_v_outputs = __pyx_t_11;
   __pyx_t_11 = 0;
 
-  /* "exogen/_native.pyx":210
+  /* "exogen/_native.pyx":213
  *     samples = n_steps // decimate + 1
  *     t_arr, states, outputs = np.empty(samples), np.empty((samples, n)), np.empty((samples, n_out))
  *     log = None if sampler is None else np.empty((samples, sampler.n_log))             # <<<<<<<<<<<<<<
@@ -27735,21 +34672,21 @@ static PyObject *__pyx_pf_6exogen_7_native_6run(CYTHON_UNUSED PyObject *__pyx_se
     __pyx_t_11 = Py_None;
   } else {
     __pyx_t_3 = NULL;
-    __Pyx_GetModuleGlobalName(__pyx_t_12, __pyx_mstate_global->__pyx_n_u_np); if (unlikely(!__pyx_t_12)) __PYX_ERR(0, 210, __pyx_L1_error)
+    __Pyx_GetModuleGlobalName(__pyx_t_12, __pyx_mstate_global->__pyx_n_u_np); if (unlikely(!__pyx_t_12)) __PYX_ERR(0, 213, __pyx_L1_error)
     __Pyx_GOTREF(__pyx_t_12);
-    __pyx_t_14 = __Pyx_PyObject_GetAttrStr(__pyx_t_12, __pyx_mstate_global->__pyx_n_u_empty); if (unlikely(!__pyx_t_14)) __PYX_ERR(0, 210, __pyx_L1_error)
+    __pyx_t_14 = __Pyx_PyObject_GetAttrStr(__pyx_t_12, __pyx_mstate_global->__pyx_n_u_empty); if (unlikely(!__pyx_t_14)) __PYX_ERR(0, 213, __pyx_L1_error)
     __Pyx_GOTREF(__pyx_t_14);
     __Pyx_DECREF(__pyx_t_12); __pyx_t_12 = 0;
-    __pyx_t_12 = __Pyx_PyLong_From_long(__pyx_v_samples); if (unlikely(!__pyx_t_12)) __PYX_ERR(0, 210, __pyx_L1_error)
+    __pyx_t_12 = __Pyx_PyLong_From_long(__pyx_v_samples); if (unlikely(!__pyx_t_12)) __PYX_ERR(0, 213, __pyx_L1_error)
     __Pyx_GOTREF(__pyx_t_12);
-    __pyx_t_13 = __Pyx_PyLong_From_int(__pyx_v_sampler->n_log); if (unlikely(!__pyx_t_13)) __PYX_ERR(0, 210, __pyx_L1_error)
+    __pyx_t_13 = __Pyx_PyLong_From_int(__pyx_v_sampler->n_log); if (unlikely(!__pyx_t_13)) __PYX_ERR(0, 213, __pyx_L1_error)
     __Pyx_GOTREF(__pyx_t_13);
-    __pyx_t_9 = PyTuple_New(2); if (unlikely(!__pyx_t_9)) __PYX_ERR(0, 210, __pyx_L1_error)
+    __pyx_t_9 = PyTuple_New(2); if (unlikely(!__pyx_t_9)) __PYX_ERR(0, 213, __pyx_L1_error)
     __Pyx_GOTREF(__pyx_t_9);
     __Pyx_GIVEREF(__pyx_t_12);
-    if (__Pyx_PyTuple_SET_ITEM(__pyx_t_9, 0, __pyx_t_12) != (0)) __PYX_ERR(0, 210, __pyx_L1_error);
+    if (__Pyx_PyTuple_SET_ITEM(__pyx_t_9, 0, __pyx_t_12) != (0)) __PYX_ERR(0, 213, __pyx_L1_error);
     __Pyx_GIVEREF(__pyx_t_13);
-    if (__Pyx_PyTuple_SET_ITEM(__pyx_t_9, 1, __pyx_t_13) != (0)) __PYX_ERR(0, 210, __pyx_L1_error);
+    if (__Pyx_PyTuple_SET_ITEM(__pyx_t_9, 1, __pyx_t_13) != (0)) __PYX_ERR(0, 213, __pyx_L1_error);
     __pyx_t_12 = 0;
     __pyx_t_13 = 0;
     __pyx_t_5 = 1;
@@ -27770,7 +34707,7 @@ static PyObject *__pyx_pf_6exogen_7_native_6run(CYTHON_UNUSED PyObject *__pyx_se
       __Pyx_XDECREF(__pyx_t_3); __pyx_t_3 = 0;
       __Pyx_DECREF(__pyx_t_9); __pyx_t_9 = 0;
       __Pyx_DECREF(__pyx_t_14); __pyx_t_14 = 0;
-      if (unlikely(!__pyx_t_4)) __PYX_ERR(0, 210, __pyx_L1_error)
+      if (unlikely(!__pyx_t_4)) __PYX_ERR(0, 213, __pyx_L1_error)
       __Pyx_GOTREF(__pyx_t_4);
     }
     __pyx_t_11 = __pyx_t_4;
@@ -27780,48 +34717,48 @@ static PyObject *__pyx_pf_6exogen_7_native_6run(CYTHON_UNUSED PyObject *__pyx_se
   __pyx_v_log = __pyx_t_11;
   __pyx_t_11 = 0;
 
-  /* "exogen/_native.pyx":211
+  /* "exogen/_native.pyx":214
  *     t_arr, states, outputs = np.empty(samples), np.empty((samples, n)), np.empty((samples, n_out))
  *     log = None if sampler is None else np.empty((samples, sampler.n_log))
  *     cdef double[::1] tv = t_arr             # <<<<<<<<<<<<<<
  *     cdef double[:, ::1] xs = states
  *     cdef double[:, ::1] ys = outputs
 */
-  __pyx_t_10 = __Pyx_PyObject_to_MemoryviewSlice_dc_double(__pyx_v_t_arr, PyBUF_WRITABLE); if (unlikely(!__pyx_t_10.memview)) __PYX_ERR(0, 211, __pyx_L1_error)
+  __pyx_t_10 = __Pyx_PyObject_to_MemoryviewSlice_dc_double(__pyx_v_t_arr, PyBUF_WRITABLE); if (unlikely(!__pyx_t_10.memview)) __PYX_ERR(0, 214, __pyx_L1_error)
   __pyx_v_tv = __pyx_t_10;
   __pyx_t_10.memview = NULL;
   __pyx_t_10.data = NULL;
 
-  /* "exogen/_native.pyx":212
+  /* "exogen/_native.pyx":215
  *     log = None if sampler is None else np.empty((samples, sampler.n_log))
  *     cdef double[::1] tv = t_arr
  *     cdef double[:, ::1] xs = states             # <<<<<<<<<<<<<<
  *     cdef double[:, ::1] ys = outputs
  *     cdef double[:, ::1] lg
 */
-  __pyx_t_15 = __Pyx_PyObject_to_MemoryviewSlice_d_dc_double(__pyx_v_states, PyBUF_WRITABLE); if (unlikely(!__pyx_t_15.memview)) __PYX_ERR(0, 212, __pyx_L1_error)
+  __pyx_t_15 = __Pyx_PyObject_to_MemoryviewSlice_d_dc_double(__pyx_v_states, PyBUF_WRITABLE); if (unlikely(!__pyx_t_15.memview)) __PYX_ERR(0, 215, __pyx_L1_error)
   __pyx_v_xs = __pyx_t_15;
   __pyx_t_15.memview = NULL;
   __pyx_t_15.data = NULL;
 
-  /* "exogen/_native.pyx":213
+  /* "exogen/_native.pyx":216
  *     cdef double[::1] tv = t_arr
  *     cdef double[:, ::1] xs = states
  *     cdef double[:, ::1] ys = outputs             # <<<<<<<<<<<<<<
  *     cdef double[:, ::1] lg
  *     cdef Store st
 */
-  __pyx_t_15 = __Pyx_PyObject_to_MemoryviewSlice_d_dc_double(__pyx_v_outputs, PyBUF_WRITABLE); if (unlikely(!__pyx_t_15.memview)) __PYX_ERR(0, 213, __pyx_L1_error)
+  __pyx_t_15 = __Pyx_PyObject_to_MemoryviewSlice_d_dc_double(__pyx_v_outputs, PyBUF_WRITABLE); if (unlikely(!__pyx_t_15.memview)) __PYX_ERR(0, 216, __pyx_L1_error)
   __pyx_v_ys = __pyx_t_15;
   __pyx_t_15.memview = NULL;
   __pyx_t_15.data = NULL;
 
-  /* "exogen/_native.pyx":216
+  /* "exogen/_native.pyx":219
  *     cdef double[:, ::1] lg
  *     cdef Store st
  *     st.decimate, st.count, st.t, st.x, st.y, st.log, st.n_log = decimate, 0, &tv[0], &xs[0, 0], &ys[0, 0], NULL, 0             # <<<<<<<<<<<<<<
  *     cdef Sampler *smp = NULL
- *     if sampler is not None:
+ *     if sampler is not None and sampler.samples < n_steps // sampler.s.n_sub + 1:
 */
   __pyx_t_16 = __pyx_v_decimate;
 
@@ -27850,18 +34787,91 @@ static PyObject *__pyx_pf_6exogen_7_native_6run(CYTHON_UNUSED PyObject *__pyx_se
   __pyx_v_st.log = __pyx_t_23;
   __pyx_v_st.n_log = __pyx_t_7;
 
-  /* "exogen/_native.pyx":217
+  /* "exogen/_native.pyx":220
  *     cdef Store st
  *     st.decimate, st.count, st.t, st.x, st.y, st.log, st.n_log = decimate, 0, &tv[0], &xs[0, 0], &ys[0, 0], NULL, 0
  *     cdef Sampler *smp = NULL             # <<<<<<<<<<<<<<
- *     if sampler is not None:
- *         lg = log
+ *     if sampler is not None and sampler.samples < n_steps // sampler.s.n_sub + 1:
+ *         raise ValueError(f"the sampler has {sampler.samples} noise rows, the run takes {n_steps // sampler.s.n_sub + 1}")
 */
   __pyx_v_smp = NULL;
 
-  /* "exogen/_native.pyx":218
+  /* "exogen/_native.pyx":221
  *     st.decimate, st.count, st.t, st.x, st.y, st.log, st.n_log = decimate, 0, &tv[0], &xs[0, 0], &ys[0, 0], NULL, 0
  *     cdef Sampler *smp = NULL
+ *     if sampler is not None and sampler.samples < n_steps // sampler.s.n_sub + 1:             # <<<<<<<<<<<<<<
+ *         raise ValueError(f"the sampler has {sampler.samples} noise rows, the run takes {n_steps // sampler.s.n_sub + 1}")
+ *     if sampler is not None:
+*/
+  __pyx_t_2 = (((PyObject *)__pyx_v_sampler) != Py_None);
+  if (__pyx_t_2) {
+
+  } else {
+
+    __pyx_t_1 = __pyx_t_2;
+
+    goto __pyx_L8_bool_binop_done;
+  }
+  __pyx_t_2 = (__pyx_v_sampler->samples < ((__pyx_v_n_steps / __pyx_v_sampler->s.n_sub) + 1));
+
+
+  __pyx_t_1 = __pyx_t_2;
+
+  __pyx_L8_bool_binop_done:;
+  if (unlikely(__pyx_t_1)) {
+
+
+    /* "exogen/_native.pyx":222
+ *     cdef Sampler *smp = NULL
+ *     if sampler is not None and sampler.samples < n_steps // sampler.s.n_sub + 1:
+ *         raise ValueError(f"the sampler has {sampler.samples} noise rows, the run takes {n_steps // sampler.s.n_sub + 1}")             # <<<<<<<<<<<<<<
+ *     if sampler is not None:
+ *         lg = log
+*/
+    __pyx_t_4 = NULL;
+    __pyx_t_14 = __Pyx_PyUnicode_From_long(__pyx_v_sampler->samples, 0, ' ', 'd'); if (unlikely(!__pyx_t_14)) __PYX_ERR(0, 222, __pyx_L1_error)
+    __Pyx_GOTREF(__pyx_t_14);
+    __pyx_t_9 = __Pyx_PyUnicode_From_long(((__pyx_v_n_steps / __pyx_v_sampler->s.n_sub) + 1), 0, ' ', 'd'); if (unlikely(!__pyx_t_9)) __PYX_ERR(0, 222, __pyx_L1_error)
+    __Pyx_GOTREF(__pyx_t_9);
+    __pyx_t_24[0] = __pyx_mstate_global->__pyx_kp_u_the_sampler_has;
+    __pyx_t_24[1] = __pyx_t_14;
+    __pyx_t_24[2] = __pyx_mstate_global->__pyx_kp_u_noise_rows_the_run_takes;
+    __pyx_t_24[3] = __pyx_t_9;
+    __pyx_t_25 = 43;
+    #if __Pyx_PyUnicode_Join_CAN_USE_KIND_AND_LENGTH
+    __pyx_t_25 += __Pyx_PyUnicode_GET_LENGTH(__pyx_t_24[1]) + __Pyx_PyUnicode_GET_LENGTH(__pyx_t_24[3]);
+    #endif
+    __pyx_t_7 = 0;
+    __pyx_t_3 = __Pyx_PyUnicode_Join(__pyx_t_24, 4, __pyx_t_25, __pyx_t_7);
+    if (unlikely(!__pyx_t_3)) __PYX_ERR(0, 222, __pyx_L1_error)
+    __Pyx_GOTREF(__pyx_t_3);
+    __Pyx_DECREF(__pyx_t_14); __pyx_t_14 = 0;
+    __Pyx_DECREF(__pyx_t_9); __pyx_t_9 = 0;
+    __pyx_t_5 = 1;
+    {
+      PyObject *__pyx_callargs[2] = {__pyx_t_4, __pyx_t_3};
+      __pyx_t_11 = __Pyx_PyObject_FastCall((PyObject*)(((PyTypeObject*)PyExc_ValueError)), __pyx_callargs+__pyx_t_5, (2-__pyx_t_5) | (__pyx_t_5*__Pyx_PY_VECTORCALL_ARGUMENTS_OFFSET));
+      __Pyx_XDECREF(__pyx_t_4); __pyx_t_4 = 0;
+      __Pyx_DECREF(__pyx_t_3); __pyx_t_3 = 0;
+      if (unlikely(!__pyx_t_11)) __PYX_ERR(0, 222, __pyx_L1_error)
+      __Pyx_GOTREF(__pyx_t_11);
+    }
+    __Pyx_Raise(__pyx_t_11, 0, 0, 0);
+    __Pyx_DECREF(__pyx_t_11); __pyx_t_11 = 0;
+    __PYX_ERR(0, 222, __pyx_L1_error)
+
+    /* "exogen/_native.pyx":221
+ *     st.decimate, st.count, st.t, st.x, st.y, st.log, st.n_log = decimate, 0, &tv[0], &xs[0, 0], &ys[0, 0], NULL, 0
+ *     cdef Sampler *smp = NULL
+ *     if sampler is not None and sampler.samples < n_steps // sampler.s.n_sub + 1:             # <<<<<<<<<<<<<<
+ *         raise ValueError(f"the sampler has {sampler.samples} noise rows, the run takes {n_steps // sampler.s.n_sub + 1}")
+ *     if sampler is not None:
+*/
+  }
+
+  /* "exogen/_native.pyx":223
+ *     if sampler is not None and sampler.samples < n_steps // sampler.s.n_sub + 1:
+ *         raise ValueError(f"the sampler has {sampler.samples} noise rows, the run takes {n_steps // sampler.s.n_sub + 1}")
  *     if sampler is not None:             # <<<<<<<<<<<<<<
  *         lg = log
  *         st.log, st.n_log, smp = &lg[0, 0], sampler.n_log, &sampler.s
@@ -27870,19 +34880,19 @@ static PyObject *__pyx_pf_6exogen_7_native_6run(CYTHON_UNUSED PyObject *__pyx_se
   if (__pyx_t_1) {
 
 
-    /* "exogen/_native.pyx":219
- *     cdef Sampler *smp = NULL
+    /* "exogen/_native.pyx":224
+ *         raise ValueError(f"the sampler has {sampler.samples} noise rows, the run takes {n_steps // sampler.s.n_sub + 1}")
  *     if sampler is not None:
  *         lg = log             # <<<<<<<<<<<<<<
  *         st.log, st.n_log, smp = &lg[0, 0], sampler.n_log, &sampler.s
  *     cdef double *work = <double *>malloc((6 * n + n_out + 2 * joints + 6 * joints) * sizeof(double))
 */
-    __pyx_t_15 = __Pyx_PyObject_to_MemoryviewSlice_d_dc_double(__pyx_v_log, PyBUF_WRITABLE); if (unlikely(!__pyx_t_15.memview)) __PYX_ERR(0, 219, __pyx_L1_error)
+    __pyx_t_15 = __Pyx_PyObject_to_MemoryviewSlice_d_dc_double(__pyx_v_log, PyBUF_WRITABLE); if (unlikely(!__pyx_t_15.memview)) __PYX_ERR(0, 224, __pyx_L1_error)
     __pyx_v_lg = __pyx_t_15;
     __pyx_t_15.memview = NULL;
     __pyx_t_15.data = NULL;
 
-    /* "exogen/_native.pyx":220
+    /* "exogen/_native.pyx":225
  *     if sampler is not None:
  *         lg = log
  *         st.log, st.n_log, smp = &lg[0, 0], sampler.n_log, &sampler.s             # <<<<<<<<<<<<<<
@@ -27895,22 +34905,22 @@ static PyObject *__pyx_pf_6exogen_7_native_6run(CYTHON_UNUSED PyObject *__pyx_se
 
     __pyx_t_7 = __pyx_v_sampler->n_log;
 
-    __pyx_t_24 = (&__pyx_v_sampler->s);
+    __pyx_t_26 = (&__pyx_v_sampler->s);
 
     __pyx_v_st.log = __pyx_t_22;
     __pyx_v_st.n_log = __pyx_t_7;
-    __pyx_v_smp = __pyx_t_24;
+    __pyx_v_smp = __pyx_t_26;
 
-    /* "exogen/_native.pyx":218
- *     st.decimate, st.count, st.t, st.x, st.y, st.log, st.n_log = decimate, 0, &tv[0], &xs[0, 0], &ys[0, 0], NULL, 0
- *     cdef Sampler *smp = NULL
+    /* "exogen/_native.pyx":223
+ *     if sampler is not None and sampler.samples < n_steps // sampler.s.n_sub + 1:
+ *         raise ValueError(f"the sampler has {sampler.samples} noise rows, the run takes {n_steps // sampler.s.n_sub + 1}")
  *     if sampler is not None:             # <<<<<<<<<<<<<<
  *         lg = log
  *         st.log, st.n_log, smp = &lg[0, 0], sampler.n_log, &sampler.s
 */
   }
 
-  /* "exogen/_native.pyx":221
+  /* "exogen/_native.pyx":226
  *         lg = log
  *         st.log, st.n_log, smp = &lg[0, 0], sampler.n_log, &sampler.s
  *     cdef double *work = <double *>malloc((6 * n + n_out + 2 * joints + 6 * joints) * sizeof(double))             # <<<<<<<<<<<<<<
@@ -27919,7 +34929,7 @@ static PyObject *__pyx_pf_6exogen_7_native_6run(CYTHON_UNUSED PyObject *__pyx_se
 */
   __pyx_v_work = ((double *)malloc((((((6 * __pyx_v_n) + __pyx_v_n_out) + (2 * __pyx_v_joints)) + (6 * __pyx_v_joints)) * (sizeof(double)))));
 
-  /* "exogen/_native.pyx":222
+  /* "exogen/_native.pyx":227
  *         st.log, st.n_log, smp = &lg[0, 0], sampler.n_log, &sampler.s
  *     cdef double *work = <double *>malloc((6 * n + n_out + 2 * joints + 6 * joints) * sizeof(double))
  *     if work == NULL:             # <<<<<<<<<<<<<<
@@ -27931,16 +34941,16 @@ static PyObject *__pyx_pf_6exogen_7_native_6run(CYTHON_UNUSED PyObject *__pyx_se
   if (unlikely(__pyx_t_1)) {
 
 
-    /* "exogen/_native.pyx":223
+    /* "exogen/_native.pyx":228
  *     cdef double *work = <double *>malloc((6 * n + n_out + 2 * joints + 6 * joints) * sizeof(double))
  *     if work == NULL:
  *         raise MemoryError()             # <<<<<<<<<<<<<<
  *     cdef double *trig = work + 5 * n + n_out + 2 * joints
  *     cdef long k
 */
-    PyErr_NoMemory(); __PYX_ERR(0, 223, __pyx_L1_error)
+    PyErr_NoMemory(); __PYX_ERR(0, 228, __pyx_L1_error)
 
-    /* "exogen/_native.pyx":222
+    /* "exogen/_native.pyx":227
  *         st.log, st.n_log, smp = &lg[0, 0], sampler.n_log, &sampler.s
  *     cdef double *work = <double *>malloc((6 * n + n_out + 2 * joints + 6 * joints) * sizeof(double))
  *     if work == NULL:             # <<<<<<<<<<<<<<
@@ -27949,7 +34959,7 @@ static PyObject *__pyx_pf_6exogen_7_native_6run(CYTHON_UNUSED PyObject *__pyx_se
 */
   }
 
-  /* "exogen/_native.pyx":224
+  /* "exogen/_native.pyx":229
  *     if work == NULL:
  *         raise MemoryError()
  *     cdef double *trig = work + 5 * n + n_out + 2 * joints             # <<<<<<<<<<<<<<
@@ -27958,7 +34968,7 @@ static PyObject *__pyx_pf_6exogen_7_native_6run(CYTHON_UNUSED PyObject *__pyx_se
 */
   __pyx_v_trig = (((__pyx_v_work + (5 * __pyx_v_n)) + __pyx_v_n_out) + (2 * __pyx_v_joints));
 
-  /* "exogen/_native.pyx":226
+  /* "exogen/_native.pyx":231
  *     cdef double *trig = work + 5 * n + n_out + 2 * joints
  *     cdef long k
  *     with nogil:             # <<<<<<<<<<<<<<
@@ -27971,7 +34981,7 @@ static PyObject *__pyx_pf_6exogen_7_native_6run(CYTHON_UNUSED PyObject *__pyx_se
       __Pyx_FastGIL_Remember();
       /*try:*/ {
 
-        /* "exogen/_native.pyx":227
+        /* "exogen/_native.pyx":232
  *     cdef long k
  *     with nogil:
  *         s.ref(0.0, s.p, trig)             # <<<<<<<<<<<<<<
@@ -27980,7 +34990,7 @@ static PyObject *__pyx_pf_6exogen_7_native_6run(CYTHON_UNUSED PyObject *__pyx_se
 */
         __pyx_v_s.ref(0.0, __pyx_v_s.p, __pyx_v_trig);
 
-        /* "exogen/_native.pyx":228
+        /* "exogen/_native.pyx":233
  *     with nogil:
  *         s.ref(0.0, s.p, trig)
  *         k = advance(&s, &x[0], 0, n_steps + 1, n_steps, &st, NULL, smp, work, trig)             # <<<<<<<<<<<<<<
@@ -27991,7 +35001,7 @@ static PyObject *__pyx_pf_6exogen_7_native_6run(CYTHON_UNUSED PyObject *__pyx_se
         __pyx_v_k = __pyx_f_6exogen_7_native_advance((&__pyx_v_s), (&(*((double *) ( /* dim=0 */ ((char *) (((double *) __pyx_v_x.data) + __pyx_t_20)) )))), 0, (__pyx_v_n_steps + 1), __pyx_v_n_steps, (&__pyx_v_st), NULL, __pyx_v_smp, __pyx_v_work, __pyx_v_trig);
       }
 
-      /* "exogen/_native.pyx":226
+      /* "exogen/_native.pyx":231
  *     cdef double *trig = work + 5 * n + n_out + 2 * joints
  *     cdef long k
  *     with nogil:             # <<<<<<<<<<<<<<
@@ -28002,13 +35012,13 @@ static PyObject *__pyx_pf_6exogen_7_native_6run(CYTHON_UNUSED PyObject *__pyx_se
         /*normal exit:*/{
           __Pyx_FastGIL_Forget();
           PyEval_RestoreThread(_save);
-          goto __pyx_L11;
+          goto __pyx_L14;
         }
-        __pyx_L11:;
+        __pyx_L14:;
       }
   }
 
-  /* "exogen/_native.pyx":229
+  /* "exogen/_native.pyx":234
  *         s.ref(0.0, s.p, trig)
  *         k = advance(&s, &x[0], 0, n_steps + 1, n_steps, &st, NULL, smp, work, trig)
  *     free(work)             # <<<<<<<<<<<<<<
@@ -28017,7 +35027,7 @@ static PyObject *__pyx_pf_6exogen_7_native_6run(CYTHON_UNUSED PyObject *__pyx_se
 */
   free(__pyx_v_work);
 
-  /* "exogen/_native.pyx":230
+  /* "exogen/_native.pyx":235
  *         k = advance(&s, &x[0], 0, n_steps + 1, n_steps, &st, NULL, smp, work, trig)
  *     free(work)
  *     m = st.count             # <<<<<<<<<<<<<<
@@ -28028,7 +35038,7 @@ static PyObject *__pyx_pf_6exogen_7_native_6run(CYTHON_UNUSED PyObject *__pyx_se
 
   __pyx_v_m = __pyx_t_17;
 
-  /* "exogen/_native.pyx":231
+  /* "exogen/_native.pyx":236
  *     free(work)
  *     m = st.count
  *     bad = None if k >= 0 else (-k * h, x_arr.copy())             # <<<<<<<<<<<<<<
@@ -28041,26 +35051,26 @@ static PyObject *__pyx_pf_6exogen_7_native_6run(CYTHON_UNUSED PyObject *__pyx_se
     __Pyx_INCREF(Py_None);
     __pyx_t_11 = Py_None;
   } else {
-    __pyx_t_4 = PyFloat_FromDouble(((-__pyx_v_k) * __pyx_v_h)); if (unlikely(!__pyx_t_4)) __PYX_ERR(0, 231, __pyx_L1_error)
-    __Pyx_GOTREF(__pyx_t_4);
+    __pyx_t_3 = PyFloat_FromDouble(((-__pyx_v_k) * __pyx_v_h)); if (unlikely(!__pyx_t_3)) __PYX_ERR(0, 236, __pyx_L1_error)
+    __Pyx_GOTREF(__pyx_t_3);
     __pyx_t_9 = __pyx_v_x_arr;
     __Pyx_INCREF(__pyx_t_9);
     __pyx_t_5 = 0;
     {
       PyObject *__pyx_callargs[2] = {__pyx_t_9, NULL};
-      __pyx_t_14 = __Pyx_PyObject_FastCallMethod((PyObject*)__pyx_mstate_global->__pyx_n_u_copy, __pyx_callargs+__pyx_t_5, (1-__pyx_t_5) | (1*__Pyx_PY_VECTORCALL_ARGUMENTS_OFFSET));
+      __pyx_t_4 = __Pyx_PyObject_FastCallMethod((PyObject*)__pyx_mstate_global->__pyx_n_u_copy, __pyx_callargs+__pyx_t_5, (1-__pyx_t_5) | (1*__Pyx_PY_VECTORCALL_ARGUMENTS_OFFSET));
       __Pyx_XDECREF(__pyx_t_9); __pyx_t_9 = 0;
-      if (unlikely(!__pyx_t_14)) __PYX_ERR(0, 231, __pyx_L1_error)
-      __Pyx_GOTREF(__pyx_t_14);
+      if (unlikely(!__pyx_t_4)) __PYX_ERR(0, 236, __pyx_L1_error)
+      __Pyx_GOTREF(__pyx_t_4);
     }
-    __pyx_t_9 = PyTuple_New(2); if (unlikely(!__pyx_t_9)) __PYX_ERR(0, 231, __pyx_L1_error)
+    __pyx_t_9 = PyTuple_New(2); if (unlikely(!__pyx_t_9)) __PYX_ERR(0, 236, __pyx_L1_error)
     __Pyx_GOTREF(__pyx_t_9);
+    __Pyx_GIVEREF(__pyx_t_3);
+    if (__Pyx_PyTuple_SET_ITEM(__pyx_t_9, 0, __pyx_t_3) != (0)) __PYX_ERR(0, 236, __pyx_L1_error);
     __Pyx_GIVEREF(__pyx_t_4);
-    if (__Pyx_PyTuple_SET_ITEM(__pyx_t_9, 0, __pyx_t_4) != (0)) __PYX_ERR(0, 231, __pyx_L1_error);
-    __Pyx_GIVEREF(__pyx_t_14);
-    if (__Pyx_PyTuple_SET_ITEM(__pyx_t_9, 1, __pyx_t_14) != (0)) __PYX_ERR(0, 231, __pyx_L1_error);
+    if (__Pyx_PyTuple_SET_ITEM(__pyx_t_9, 1, __pyx_t_4) != (0)) __PYX_ERR(0, 236, __pyx_L1_error);
+    __pyx_t_3 = 0;
     __pyx_t_4 = 0;
-    __pyx_t_14 = 0;
     __pyx_t_11 = __pyx_t_9;
     __pyx_t_9 = 0;
   }
@@ -28068,59 +35078,59 @@ static PyObject *__pyx_pf_6exogen_7_native_6run(CYTHON_UNUSED PyObject *__pyx_se
   __pyx_v_bad = __pyx_t_11;
   __pyx_t_11 = 0;
 
-  /* "exogen/_native.pyx":232
+  /* "exogen/_native.pyx":237
  *     m = st.count
  *     bad = None if k >= 0 else (-k * h, x_arr.copy())
  *     return t_arr[:m], states[:m], outputs[:m], None if log is None else log[:m], bad             # <<<<<<<<<<<<<<
  * 
  * 
 */
-  __pyx_t_11 = __Pyx_PyObject_GetSlice(__pyx_v_t_arr, 0, __pyx_v_m, NULL, NULL, NULL, 0, 1, 0); if (unlikely(!__pyx_t_11)) __PYX_ERR(0, 232, __pyx_L1_error)
+  __pyx_t_11 = __Pyx_PyObject_GetSlice(__pyx_v_t_arr, 0, __pyx_v_m, NULL, NULL, NULL, 0, 1, 0); if (unlikely(!__pyx_t_11)) __PYX_ERR(0, 237, __pyx_L1_error)
   __Pyx_GOTREF(__pyx_t_11);
-  __pyx_t_9 = __Pyx_PyObject_GetSlice(__pyx_v_states, 0, __pyx_v_m, NULL, NULL, NULL, 0, 1, 0); if (unlikely(!__pyx_t_9)) __PYX_ERR(0, 232, __pyx_L1_error)
+  __pyx_t_9 = __Pyx_PyObject_GetSlice(__pyx_v_states, 0, __pyx_v_m, NULL, NULL, NULL, 0, 1, 0); if (unlikely(!__pyx_t_9)) __PYX_ERR(0, 237, __pyx_L1_error)
   __Pyx_GOTREF(__pyx_t_9);
-  __pyx_t_14 = __Pyx_PyObject_GetSlice(__pyx_v_outputs, 0, __pyx_v_m, NULL, NULL, NULL, 0, 1, 0); if (unlikely(!__pyx_t_14)) __PYX_ERR(0, 232, __pyx_L1_error)
-  __Pyx_GOTREF(__pyx_t_14);
+  __pyx_t_4 = __Pyx_PyObject_GetSlice(__pyx_v_outputs, 0, __pyx_v_m, NULL, NULL, NULL, 0, 1, 0); if (unlikely(!__pyx_t_4)) __PYX_ERR(0, 237, __pyx_L1_error)
+  __Pyx_GOTREF(__pyx_t_4);
   __pyx_t_1 = (__pyx_v_log == Py_None);
   if (__pyx_t_1) {
     __Pyx_INCREF(Py_None);
-    __pyx_t_4 = Py_None;
+    __pyx_t_3 = Py_None;
   } else {
-    __pyx_t_3 = __Pyx_PyObject_GetSlice(__pyx_v_log, 0, __pyx_v_m, NULL, NULL, NULL, 0, 1, 0); if (unlikely(!__pyx_t_3)) __PYX_ERR(0, 232, __pyx_L1_error)
-    __Pyx_GOTREF(__pyx_t_3);
-    __pyx_t_4 = __pyx_t_3;
-    __pyx_t_3 = 0;
+    __pyx_t_14 = __Pyx_PyObject_GetSlice(__pyx_v_log, 0, __pyx_v_m, NULL, NULL, NULL, 0, 1, 0); if (unlikely(!__pyx_t_14)) __PYX_ERR(0, 237, __pyx_L1_error)
+    __Pyx_GOTREF(__pyx_t_14);
+    __pyx_t_3 = __pyx_t_14;
+    __pyx_t_14 = 0;
   }
 
-  __pyx_t_3 = PyTuple_New(5); if (unlikely(!__pyx_t_3)) __PYX_ERR(0, 232, __pyx_L1_error)
-  __Pyx_GOTREF(__pyx_t_3);
+  __pyx_t_14 = PyTuple_New(5); if (unlikely(!__pyx_t_14)) __PYX_ERR(0, 237, __pyx_L1_error)
+  __Pyx_GOTREF(__pyx_t_14);
   __Pyx_GIVEREF(__pyx_t_11);
-  if (__Pyx_PyTuple_SET_ITEM(__pyx_t_3, 0, __pyx_t_11) != (0)) __PYX_ERR(0, 232, __pyx_L1_error);
+  if (__Pyx_PyTuple_SET_ITEM(__pyx_t_14, 0, __pyx_t_11) != (0)) __PYX_ERR(0, 237, __pyx_L1_error);
   __Pyx_GIVEREF(__pyx_t_9);
-  if (__Pyx_PyTuple_SET_ITEM(__pyx_t_3, 1, __pyx_t_9) != (0)) __PYX_ERR(0, 232, __pyx_L1_error);
-  __Pyx_GIVEREF(__pyx_t_14);
-  if (__Pyx_PyTuple_SET_ITEM(__pyx_t_3, 2, __pyx_t_14) != (0)) __PYX_ERR(0, 232, __pyx_L1_error);
+  if (__Pyx_PyTuple_SET_ITEM(__pyx_t_14, 1, __pyx_t_9) != (0)) __PYX_ERR(0, 237, __pyx_L1_error);
   __Pyx_GIVEREF(__pyx_t_4);
-  if (__Pyx_PyTuple_SET_ITEM(__pyx_t_3, 3, __pyx_t_4) != (0)) __PYX_ERR(0, 232, __pyx_L1_error);
+  if (__Pyx_PyTuple_SET_ITEM(__pyx_t_14, 2, __pyx_t_4) != (0)) __PYX_ERR(0, 237, __pyx_L1_error);
+  __Pyx_GIVEREF(__pyx_t_3);
+  if (__Pyx_PyTuple_SET_ITEM(__pyx_t_14, 3, __pyx_t_3) != (0)) __PYX_ERR(0, 237, __pyx_L1_error);
   __Pyx_INCREF(__pyx_v_bad);
   __Pyx_GIVEREF(__pyx_v_bad);
-  if (__Pyx_PyTuple_SET_ITEM(__pyx_t_3, 4, __pyx_v_bad) != (0)) __PYX_ERR(0, 232, __pyx_L1_error);
+  if (__Pyx_PyTuple_SET_ITEM(__pyx_t_14, 4, __pyx_v_bad) != (0)) __PYX_ERR(0, 237, __pyx_L1_error);
   __pyx_t_11 = 0;
   __pyx_t_9 = 0;
-  __pyx_t_14 = 0;
   __pyx_t_4 = 0;
+  __pyx_t_3 = 0;
   {
     PyObject *__pyx_temp;
     {
       __pyx_temp = __pyx_r;
-      __pyx_r = __pyx_t_3;
+      __pyx_r = __pyx_t_14;
     }
     __Pyx_XDECREF(__pyx_temp);
   }
-  __pyx_t_3 = 0;
+  __pyx_t_14 = 0;
   goto __pyx_L0;
 
-  /* "exogen/_native.pyx":192
+  /* "exogen/_native.pyx":195
  * 
  * 
  * def run(int model, int index, raw, double[::1] x0, int n_out, int joints, double h, long n_steps, long decimate,             # <<<<<<<<<<<<<<
@@ -28168,7 +35178,7 @@ static PyObject *__pyx_pf_6exogen_7_native_6run(CYTHON_UNUSED PyObject *__pyx_se
   return __pyx_r;
 }
 
-/* "exogen/_native.pyx":235
+/* "exogen/_native.pyx":240
  * 
  * 
  * def run_batch_chunk(int model, int ideal, int extended, raw, unsigned char[::1] use_extended, double[:, ::1] x,             # <<<<<<<<<<<<<<
@@ -28233,151 +35243,151 @@ PyObject *__pyx_args, PyObject *__pyx_kwds
   {
     PyObject ** const __pyx_pyargnames[] = {&__pyx_mstate_global->__pyx_n_u_model,&__pyx_mstate_global->__pyx_n_u_ideal,&__pyx_mstate_global->__pyx_n_u_extended,&__pyx_mstate_global->__pyx_n_u_raw,&__pyx_mstate_global->__pyx_n_u_use_extended,&__pyx_mstate_global->__pyx_n_u_x,&__pyx_mstate_global->__pyx_n_u_h,&__pyx_mstate_global->__pyx_n_u_n_steps,&__pyx_mstate_global->__pyx_n_u_k_on,&__pyx_mstate_global->__pyx_n_u_decimate,&__pyx_mstate_global->__pyx_n_u_traj,&__pyx_mstate_global->__pyx_n_u_met,&__pyx_mstate_global->__pyx_n_u_t_bad,&__pyx_mstate_global->__pyx_n_u_n_out,&__pyx_mstate_global->__pyx_n_u_q_index,&__pyx_mstate_global->__pyx_n_u_qd_index,&__pyx_mstate_global->__pyx_n_u_start,&__pyx_mstate_global->__pyx_n_u_stop,0};
     const Py_ssize_t __pyx_kwds_len = (__pyx_kwds) ? __Pyx_NumKwargs_FASTCALL(__pyx_kwds) : 0;
-    if (unlikely(__pyx_kwds_len < 0)) __PYX_ERR(0, 235, __pyx_L3_error)
+    if (unlikely(__pyx_kwds_len < 0)) __PYX_ERR(0, 240, __pyx_L3_error)
     if (__pyx_kwds_len > 0) {
       switch (__pyx_nargs) {
         case 18:
         values[17] = __Pyx_ArgRef_FASTCALL(__pyx_args, 17);
-        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[17])) __PYX_ERR(0, 235, __pyx_L3_error)
+        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[17])) __PYX_ERR(0, 240, __pyx_L3_error)
         CYTHON_FALLTHROUGH;
         case 17:
         values[16] = __Pyx_ArgRef_FASTCALL(__pyx_args, 16);
-        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[16])) __PYX_ERR(0, 235, __pyx_L3_error)
+        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[16])) __PYX_ERR(0, 240, __pyx_L3_error)
         CYTHON_FALLTHROUGH;
         case 16:
         values[15] = __Pyx_ArgRef_FASTCALL(__pyx_args, 15);
-        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[15])) __PYX_ERR(0, 235, __pyx_L3_error)
+        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[15])) __PYX_ERR(0, 240, __pyx_L3_error)
         CYTHON_FALLTHROUGH;
         case 15:
         values[14] = __Pyx_ArgRef_FASTCALL(__pyx_args, 14);
-        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[14])) __PYX_ERR(0, 235, __pyx_L3_error)
+        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[14])) __PYX_ERR(0, 240, __pyx_L3_error)
         CYTHON_FALLTHROUGH;
         case 14:
         values[13] = __Pyx_ArgRef_FASTCALL(__pyx_args, 13);
-        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[13])) __PYX_ERR(0, 235, __pyx_L3_error)
+        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[13])) __PYX_ERR(0, 240, __pyx_L3_error)
         CYTHON_FALLTHROUGH;
         case 13:
         values[12] = __Pyx_ArgRef_FASTCALL(__pyx_args, 12);
-        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[12])) __PYX_ERR(0, 235, __pyx_L3_error)
+        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[12])) __PYX_ERR(0, 240, __pyx_L3_error)
         CYTHON_FALLTHROUGH;
         case 12:
         values[11] = __Pyx_ArgRef_FASTCALL(__pyx_args, 11);
-        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[11])) __PYX_ERR(0, 235, __pyx_L3_error)
+        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[11])) __PYX_ERR(0, 240, __pyx_L3_error)
         CYTHON_FALLTHROUGH;
         case 11:
         values[10] = __Pyx_ArgRef_FASTCALL(__pyx_args, 10);
-        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[10])) __PYX_ERR(0, 235, __pyx_L3_error)
+        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[10])) __PYX_ERR(0, 240, __pyx_L3_error)
         CYTHON_FALLTHROUGH;
         case 10:
         values[9] = __Pyx_ArgRef_FASTCALL(__pyx_args, 9);
-        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[9])) __PYX_ERR(0, 235, __pyx_L3_error)
+        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[9])) __PYX_ERR(0, 240, __pyx_L3_error)
         CYTHON_FALLTHROUGH;
         case  9:
         values[8] = __Pyx_ArgRef_FASTCALL(__pyx_args, 8);
-        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[8])) __PYX_ERR(0, 235, __pyx_L3_error)
+        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[8])) __PYX_ERR(0, 240, __pyx_L3_error)
         CYTHON_FALLTHROUGH;
         case  8:
         values[7] = __Pyx_ArgRef_FASTCALL(__pyx_args, 7);
-        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[7])) __PYX_ERR(0, 235, __pyx_L3_error)
+        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[7])) __PYX_ERR(0, 240, __pyx_L3_error)
         CYTHON_FALLTHROUGH;
         case  7:
         values[6] = __Pyx_ArgRef_FASTCALL(__pyx_args, 6);
-        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[6])) __PYX_ERR(0, 235, __pyx_L3_error)
+        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[6])) __PYX_ERR(0, 240, __pyx_L3_error)
         CYTHON_FALLTHROUGH;
         case  6:
         values[5] = __Pyx_ArgRef_FASTCALL(__pyx_args, 5);
-        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[5])) __PYX_ERR(0, 235, __pyx_L3_error)
+        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[5])) __PYX_ERR(0, 240, __pyx_L3_error)
         CYTHON_FALLTHROUGH;
         case  5:
         values[4] = __Pyx_ArgRef_FASTCALL(__pyx_args, 4);
-        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[4])) __PYX_ERR(0, 235, __pyx_L3_error)
+        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[4])) __PYX_ERR(0, 240, __pyx_L3_error)
         CYTHON_FALLTHROUGH;
         case  4:
         values[3] = __Pyx_ArgRef_FASTCALL(__pyx_args, 3);
-        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[3])) __PYX_ERR(0, 235, __pyx_L3_error)
+        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[3])) __PYX_ERR(0, 240, __pyx_L3_error)
         CYTHON_FALLTHROUGH;
         case  3:
         values[2] = __Pyx_ArgRef_FASTCALL(__pyx_args, 2);
-        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[2])) __PYX_ERR(0, 235, __pyx_L3_error)
+        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[2])) __PYX_ERR(0, 240, __pyx_L3_error)
         CYTHON_FALLTHROUGH;
         case  2:
         values[1] = __Pyx_ArgRef_FASTCALL(__pyx_args, 1);
-        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[1])) __PYX_ERR(0, 235, __pyx_L3_error)
+        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[1])) __PYX_ERR(0, 240, __pyx_L3_error)
         CYTHON_FALLTHROUGH;
         case  1:
         values[0] = __Pyx_ArgRef_FASTCALL(__pyx_args, 0);
-        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[0])) __PYX_ERR(0, 235, __pyx_L3_error)
+        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[0])) __PYX_ERR(0, 240, __pyx_L3_error)
         CYTHON_FALLTHROUGH;
         case  0: break;
         default: goto __pyx_L5_argtuple_error;
       }
       const Py_ssize_t kwd_pos_args = __pyx_nargs;
-      if (__Pyx_ParseKeywords(__pyx_kwds, __pyx_kwvalues, __pyx_pyargnames, 0, values, kwd_pos_args, __pyx_kwds_len, "run_batch_chunk", 0) < (0)) __PYX_ERR(0, 235, __pyx_L3_error)
+      if (__Pyx_ParseKeywords(__pyx_kwds, __pyx_kwvalues, __pyx_pyargnames, 0, values, kwd_pos_args, __pyx_kwds_len, "run_batch_chunk", 0) < (0)) __PYX_ERR(0, 240, __pyx_L3_error)
       for (Py_ssize_t i = __pyx_nargs; i < 18; i++) {
-        if (unlikely(!values[i])) { __Pyx_RaiseArgtupleInvalid("run_batch_chunk", 1, 18, 18, i); __PYX_ERR(0, 235, __pyx_L3_error) }
+        if (unlikely(!values[i])) { __Pyx_RaiseArgtupleInvalid("run_batch_chunk", 1, 18, 18, i); __PYX_ERR(0, 240, __pyx_L3_error) }
       }
     } else if (unlikely(__pyx_nargs != 18)) {
       goto __pyx_L5_argtuple_error;
     } else {
       values[0] = __Pyx_ArgRef_FASTCALL(__pyx_args, 0);
-      if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[0])) __PYX_ERR(0, 235, __pyx_L3_error)
+      if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[0])) __PYX_ERR(0, 240, __pyx_L3_error)
       values[1] = __Pyx_ArgRef_FASTCALL(__pyx_args, 1);
-      if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[1])) __PYX_ERR(0, 235, __pyx_L3_error)
+      if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[1])) __PYX_ERR(0, 240, __pyx_L3_error)
       values[2] = __Pyx_ArgRef_FASTCALL(__pyx_args, 2);
-      if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[2])) __PYX_ERR(0, 235, __pyx_L3_error)
+      if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[2])) __PYX_ERR(0, 240, __pyx_L3_error)
       values[3] = __Pyx_ArgRef_FASTCALL(__pyx_args, 3);
-      if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[3])) __PYX_ERR(0, 235, __pyx_L3_error)
+      if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[3])) __PYX_ERR(0, 240, __pyx_L3_error)
       values[4] = __Pyx_ArgRef_FASTCALL(__pyx_args, 4);
-      if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[4])) __PYX_ERR(0, 235, __pyx_L3_error)
+      if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[4])) __PYX_ERR(0, 240, __pyx_L3_error)
       values[5] = __Pyx_ArgRef_FASTCALL(__pyx_args, 5);
-      if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[5])) __PYX_ERR(0, 235, __pyx_L3_error)
+      if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[5])) __PYX_ERR(0, 240, __pyx_L3_error)
       values[6] = __Pyx_ArgRef_FASTCALL(__pyx_args, 6);
-      if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[6])) __PYX_ERR(0, 235, __pyx_L3_error)
+      if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[6])) __PYX_ERR(0, 240, __pyx_L3_error)
       values[7] = __Pyx_ArgRef_FASTCALL(__pyx_args, 7);
-      if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[7])) __PYX_ERR(0, 235, __pyx_L3_error)
+      if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[7])) __PYX_ERR(0, 240, __pyx_L3_error)
       values[8] = __Pyx_ArgRef_FASTCALL(__pyx_args, 8);
-      if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[8])) __PYX_ERR(0, 235, __pyx_L3_error)
+      if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[8])) __PYX_ERR(0, 240, __pyx_L3_error)
       values[9] = __Pyx_ArgRef_FASTCALL(__pyx_args, 9);
-      if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[9])) __PYX_ERR(0, 235, __pyx_L3_error)
+      if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[9])) __PYX_ERR(0, 240, __pyx_L3_error)
       values[10] = __Pyx_ArgRef_FASTCALL(__pyx_args, 10);
-      if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[10])) __PYX_ERR(0, 235, __pyx_L3_error)
+      if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[10])) __PYX_ERR(0, 240, __pyx_L3_error)
       values[11] = __Pyx_ArgRef_FASTCALL(__pyx_args, 11);
-      if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[11])) __PYX_ERR(0, 235, __pyx_L3_error)
+      if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[11])) __PYX_ERR(0, 240, __pyx_L3_error)
       values[12] = __Pyx_ArgRef_FASTCALL(__pyx_args, 12);
-      if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[12])) __PYX_ERR(0, 235, __pyx_L3_error)
+      if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[12])) __PYX_ERR(0, 240, __pyx_L3_error)
       values[13] = __Pyx_ArgRef_FASTCALL(__pyx_args, 13);
-      if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[13])) __PYX_ERR(0, 235, __pyx_L3_error)
+      if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[13])) __PYX_ERR(0, 240, __pyx_L3_error)
       values[14] = __Pyx_ArgRef_FASTCALL(__pyx_args, 14);
-      if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[14])) __PYX_ERR(0, 235, __pyx_L3_error)
+      if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[14])) __PYX_ERR(0, 240, __pyx_L3_error)
       values[15] = __Pyx_ArgRef_FASTCALL(__pyx_args, 15);
-      if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[15])) __PYX_ERR(0, 235, __pyx_L3_error)
+      if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[15])) __PYX_ERR(0, 240, __pyx_L3_error)
       values[16] = __Pyx_ArgRef_FASTCALL(__pyx_args, 16);
-      if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[16])) __PYX_ERR(0, 235, __pyx_L3_error)
+      if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[16])) __PYX_ERR(0, 240, __pyx_L3_error)
       values[17] = __Pyx_ArgRef_FASTCALL(__pyx_args, 17);
-      if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[17])) __PYX_ERR(0, 235, __pyx_L3_error)
+      if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[17])) __PYX_ERR(0, 240, __pyx_L3_error)
     }
-    __pyx_v_model = __Pyx_PyLong_As_int(values[0]); if (unlikely((__pyx_v_model == (int)-1) && PyErr_Occurred())) __PYX_ERR(0, 235, __pyx_L3_error)
-    __pyx_v_ideal = __Pyx_PyLong_As_int(values[1]); if (unlikely((__pyx_v_ideal == (int)-1) && PyErr_Occurred())) __PYX_ERR(0, 235, __pyx_L3_error)
-    __pyx_v_extended = __Pyx_PyLong_As_int(values[2]); if (unlikely((__pyx_v_extended == (int)-1) && PyErr_Occurred())) __PYX_ERR(0, 235, __pyx_L3_error)
+    __pyx_v_model = __Pyx_PyLong_As_int(values[0]); if (unlikely((__pyx_v_model == (int)-1) && PyErr_Occurred())) __PYX_ERR(0, 240, __pyx_L3_error)
+    __pyx_v_ideal = __Pyx_PyLong_As_int(values[1]); if (unlikely((__pyx_v_ideal == (int)-1) && PyErr_Occurred())) __PYX_ERR(0, 240, __pyx_L3_error)
+    __pyx_v_extended = __Pyx_PyLong_As_int(values[2]); if (unlikely((__pyx_v_extended == (int)-1) && PyErr_Occurred())) __PYX_ERR(0, 240, __pyx_L3_error)
     __pyx_v_raw = values[3];
-    __pyx_v_use_extended = __Pyx_PyObject_to_MemoryviewSlice_dc_unsigned_char(values[4], PyBUF_WRITABLE); if (unlikely(!__pyx_v_use_extended.memview)) __PYX_ERR(0, 235, __pyx_L3_error)
-    __pyx_v_x = __Pyx_PyObject_to_MemoryviewSlice_d_dc_double(values[5], PyBUF_WRITABLE); if (unlikely(!__pyx_v_x.memview)) __PYX_ERR(0, 235, __pyx_L3_error)
-    __pyx_v_h = __Pyx_PyFloat_AsDouble(values[6]); if (unlikely((__pyx_v_h == (double)-1) && PyErr_Occurred())) __PYX_ERR(0, 236, __pyx_L3_error)
-    __pyx_v_n_steps = __Pyx_PyLong_As_long(values[7]); if (unlikely((__pyx_v_n_steps == (long)-1) && PyErr_Occurred())) __PYX_ERR(0, 236, __pyx_L3_error)
-    __pyx_v_k_on = __Pyx_PyObject_to_MemoryviewSlice_dc_long(values[8], PyBUF_WRITABLE); if (unlikely(!__pyx_v_k_on.memview)) __PYX_ERR(0, 236, __pyx_L3_error)
-    __pyx_v_decimate = __Pyx_PyLong_As_long(values[9]); if (unlikely((__pyx_v_decimate == (long)-1) && PyErr_Occurred())) __PYX_ERR(0, 236, __pyx_L3_error)
+    __pyx_v_use_extended = __Pyx_PyObject_to_MemoryviewSlice_dc_unsigned_char(values[4], PyBUF_WRITABLE); if (unlikely(!__pyx_v_use_extended.memview)) __PYX_ERR(0, 240, __pyx_L3_error)
+    __pyx_v_x = __Pyx_PyObject_to_MemoryviewSlice_d_dc_double(values[5], PyBUF_WRITABLE); if (unlikely(!__pyx_v_x.memview)) __PYX_ERR(0, 240, __pyx_L3_error)
+    __pyx_v_h = __Pyx_PyFloat_AsDouble(values[6]); if (unlikely((__pyx_v_h == (double)-1) && PyErr_Occurred())) __PYX_ERR(0, 241, __pyx_L3_error)
+    __pyx_v_n_steps = __Pyx_PyLong_As_long(values[7]); if (unlikely((__pyx_v_n_steps == (long)-1) && PyErr_Occurred())) __PYX_ERR(0, 241, __pyx_L3_error)
+    __pyx_v_k_on = __Pyx_PyObject_to_MemoryviewSlice_dc_long(values[8], PyBUF_WRITABLE); if (unlikely(!__pyx_v_k_on.memview)) __PYX_ERR(0, 241, __pyx_L3_error)
+    __pyx_v_decimate = __Pyx_PyLong_As_long(values[9]); if (unlikely((__pyx_v_decimate == (long)-1) && PyErr_Occurred())) __PYX_ERR(0, 241, __pyx_L3_error)
     __pyx_v_traj = values[10];
-    __pyx_v_met = __Pyx_PyObject_to_MemoryviewSlice_d_dc_double(values[11], PyBUF_WRITABLE); if (unlikely(!__pyx_v_met.memview)) __PYX_ERR(0, 236, __pyx_L3_error)
-    __pyx_v_t_bad = __Pyx_PyObject_to_MemoryviewSlice_dc_double(values[12], PyBUF_WRITABLE); if (unlikely(!__pyx_v_t_bad.memview)) __PYX_ERR(0, 237, __pyx_L3_error)
-    __pyx_v_n_out = __Pyx_PyLong_As_int(values[13]); if (unlikely((__pyx_v_n_out == (int)-1) && PyErr_Occurred())) __PYX_ERR(0, 237, __pyx_L3_error)
-    __pyx_v_q_index = __Pyx_PyObject_to_MemoryviewSlice_dc_int(values[14], PyBUF_WRITABLE); if (unlikely(!__pyx_v_q_index.memview)) __PYX_ERR(0, 237, __pyx_L3_error)
-    __pyx_v_qd_index = __Pyx_PyObject_to_MemoryviewSlice_dc_int(values[15], PyBUF_WRITABLE); if (unlikely(!__pyx_v_qd_index.memview)) __PYX_ERR(0, 237, __pyx_L3_error)
-    __pyx_v_start = __Pyx_PyIndex_AsSsize_t(values[16]); if (unlikely((__pyx_v_start == (Py_ssize_t)-1) && PyErr_Occurred())) __PYX_ERR(0, 237, __pyx_L3_error)
-    __pyx_v_stop = __Pyx_PyIndex_AsSsize_t(values[17]); if (unlikely((__pyx_v_stop == (Py_ssize_t)-1) && PyErr_Occurred())) __PYX_ERR(0, 238, __pyx_L3_error)
+    __pyx_v_met = __Pyx_PyObject_to_MemoryviewSlice_d_dc_double(values[11], PyBUF_WRITABLE); if (unlikely(!__pyx_v_met.memview)) __PYX_ERR(0, 241, __pyx_L3_error)
+    __pyx_v_t_bad = __Pyx_PyObject_to_MemoryviewSlice_dc_double(values[12], PyBUF_WRITABLE); if (unlikely(!__pyx_v_t_bad.memview)) __PYX_ERR(0, 242, __pyx_L3_error)
+    __pyx_v_n_out = __Pyx_PyLong_As_int(values[13]); if (unlikely((__pyx_v_n_out == (int)-1) && PyErr_Occurred())) __PYX_ERR(0, 242, __pyx_L3_error)
+    __pyx_v_q_index = __Pyx_PyObject_to_MemoryviewSlice_dc_int(values[14], PyBUF_WRITABLE); if (unlikely(!__pyx_v_q_index.memview)) __PYX_ERR(0, 242, __pyx_L3_error)
+    __pyx_v_qd_index = __Pyx_PyObject_to_MemoryviewSlice_dc_int(values[15], PyBUF_WRITABLE); if (unlikely(!__pyx_v_qd_index.memview)) __PYX_ERR(0, 242, __pyx_L3_error)
+    __pyx_v_start = __Pyx_PyIndex_AsSsize_t(values[16]); if (unlikely((__pyx_v_start == (Py_ssize_t)-1) && PyErr_Occurred())) __PYX_ERR(0, 242, __pyx_L3_error)
+    __pyx_v_stop = __Pyx_PyIndex_AsSsize_t(values[17]); if (unlikely((__pyx_v_stop == (Py_ssize_t)-1) && PyErr_Occurred())) __PYX_ERR(0, 243, __pyx_L3_error)
   }
   goto __pyx_L6_skip;
   __pyx_L5_argtuple_error:;
-  __Pyx_RaiseArgtupleInvalid("run_batch_chunk", 1, 18, 18, __pyx_nargs); __PYX_ERR(0, 235, __pyx_L3_error)
+  __Pyx_RaiseArgtupleInvalid("run_batch_chunk", 1, 18, 18, __pyx_nargs); __PYX_ERR(0, 240, __pyx_L3_error)
   __pyx_L6_skip:;
   goto __pyx_L4_argument_unpacking_done;
   __pyx_L3_error:;
@@ -28474,7 +35484,7 @@ static PyObject *__pyx_pf_6exogen_7_native_8run_batch_chunk(CYTHON_UNUSED PyObje
   int __pyx_clineno = 0;
   __Pyx_RefNannySetupContext("run_batch_chunk", 0);
 
-  /* "exogen/_native.pyx":245
+  /* "exogen/_native.pyx":250
  *     Releases the GIL: call it from several threads on disjoint ranges.
  *     """
  *     cdef Py_ssize_t N = x.shape[0], size = params_size(model)             # <<<<<<<<<<<<<<
@@ -28484,7 +35494,7 @@ static PyObject *__pyx_pf_6exogen_7_native_8run_batch_chunk(CYTHON_UNUSED PyObje
   __pyx_v_N = (__pyx_v_x.shape[0]);
   __pyx_v_size = __pyx_f_6exogen_7_native_params_size(__pyx_v_model);
 
-  /* "exogen/_native.pyx":246
+  /* "exogen/_native.pyx":251
  *     """
  *     cdef Py_ssize_t N = x.shape[0], size = params_size(model)
  *     cdef const unsigned char *pp = _record(model, raw, N)             # <<<<<<<<<<<<<<
@@ -28493,10 +35503,10 @@ static PyObject *__pyx_pf_6exogen_7_native_8run_batch_chunk(CYTHON_UNUSED PyObje
 */
   __pyx_t_2.__pyx_n = 1;
   __pyx_t_2.count = __pyx_v_N;
-  __pyx_t_1 = __pyx_f_6exogen_7_native__record(__pyx_v_model, __pyx_v_raw, &__pyx_t_2); if (unlikely(__pyx_t_1 == ((void *)NULL))) __PYX_ERR(0, 246, __pyx_L1_error)
+  __pyx_t_1 = __pyx_f_6exogen_7_native__record(__pyx_v_model, __pyx_v_raw, &__pyx_t_2); if (unlikely(__pyx_t_1 == ((void *)NULL))) __PYX_ERR(0, 251, __pyx_L1_error)
   __pyx_v_pp = __pyx_t_1;
 
-  /* "exogen/_native.pyx":247
+  /* "exogen/_native.pyx":252
  *     cdef Py_ssize_t N = x.shape[0], size = params_size(model)
  *     cdef const unsigned char *pp = _record(model, raw, N)
  *     cdef int n = x.shape[1], joints = q_index.shape[0], i             # <<<<<<<<<<<<<<
@@ -28506,7 +35516,7 @@ static PyObject *__pyx_pf_6exogen_7_native_8run_batch_chunk(CYTHON_UNUSED PyObje
   __pyx_v_n = (__pyx_v_x.shape[1]);
   __pyx_v_joints = (__pyx_v_q_index.shape[0]);
 
-  /* "exogen/_native.pyx":248
+  /* "exogen/_native.pyx":253
  *     cdef const unsigned char *pp = _record(model, raw, N)
  *     cdef int n = x.shape[1], joints = q_index.shape[0], i
  *     if not (met.shape[0] == N and met.shape[1] == 6 * joints and t_bad.shape[0] == N and k_on.shape[0] == N             # <<<<<<<<<<<<<<
@@ -28544,7 +35554,7 @@ static PyObject *__pyx_pf_6exogen_7_native_8run_batch_chunk(CYTHON_UNUSED PyObje
     goto __pyx_L4_bool_binop_done;
   }
 
-  /* "exogen/_native.pyx":249
+  /* "exogen/_native.pyx":254
  *     cdef int n = x.shape[1], joints = q_index.shape[0], i
  *     if not (met.shape[0] == N and met.shape[1] == 6 * joints and t_bad.shape[0] == N and k_on.shape[0] == N
  *             and use_extended.shape[0] == N and qd_index.shape[0] == joints and 0 <= start <= stop <= N):             # <<<<<<<<<<<<<<
@@ -28593,7 +35603,7 @@ static PyObject *__pyx_pf_6exogen_7_native_8run_batch_chunk(CYTHON_UNUSED PyObje
 
   __pyx_L4_bool_binop_done:;
 
-  /* "exogen/_native.pyx":248
+  /* "exogen/_native.pyx":253
  *     cdef const unsigned char *pp = _record(model, raw, N)
  *     cdef int n = x.shape[1], joints = q_index.shape[0], i
  *     if not (met.shape[0] == N and met.shape[1] == 6 * joints and t_bad.shape[0] == N and k_on.shape[0] == N             # <<<<<<<<<<<<<<
@@ -28606,7 +35616,7 @@ static PyObject *__pyx_pf_6exogen_7_native_8run_batch_chunk(CYTHON_UNUSED PyObje
   if (unlikely(__pyx_t_4)) {
 
 
-    /* "exogen/_native.pyx":250
+    /* "exogen/_native.pyx":255
  *     if not (met.shape[0] == N and met.shape[1] == 6 * joints and t_bad.shape[0] == N and k_on.shape[0] == N
  *             and use_extended.shape[0] == N and qd_index.shape[0] == joints and 0 <= start <= stop <= N):
  *         raise ValueError("batch buffers disagree with the number of runs")             # <<<<<<<<<<<<<<
@@ -28619,14 +35629,14 @@ static PyObject *__pyx_pf_6exogen_7_native_8run_batch_chunk(CYTHON_UNUSED PyObje
       PyObject *__pyx_callargs[2] = {__pyx_t_6, __pyx_mstate_global->__pyx_kp_u_batch_buffers_disagree_with_the};
       __pyx_t_5 = __Pyx_PyObject_FastCall((PyObject*)(((PyTypeObject*)PyExc_ValueError)), __pyx_callargs+__pyx_t_7, (2-__pyx_t_7) | (__pyx_t_7*__Pyx_PY_VECTORCALL_ARGUMENTS_OFFSET));
       __Pyx_XDECREF(__pyx_t_6); __pyx_t_6 = 0;
-      if (unlikely(!__pyx_t_5)) __PYX_ERR(0, 250, __pyx_L1_error)
+      if (unlikely(!__pyx_t_5)) __PYX_ERR(0, 255, __pyx_L1_error)
       __Pyx_GOTREF(__pyx_t_5);
     }
     __Pyx_Raise(__pyx_t_5, 0, 0, 0);
     __Pyx_DECREF(__pyx_t_5); __pyx_t_5 = 0;
-    __PYX_ERR(0, 250, __pyx_L1_error)
+    __PYX_ERR(0, 255, __pyx_L1_error)
 
-    /* "exogen/_native.pyx":248
+    /* "exogen/_native.pyx":253
  *     cdef const unsigned char *pp = _record(model, raw, N)
  *     cdef int n = x.shape[1], joints = q_index.shape[0], i
  *     if not (met.shape[0] == N and met.shape[1] == 6 * joints and t_bad.shape[0] == N and k_on.shape[0] == N             # <<<<<<<<<<<<<<
@@ -28635,17 +35645,17 @@ static PyObject *__pyx_pf_6exogen_7_native_8run_batch_chunk(CYTHON_UNUSED PyObje
 */
   }
 
-  /* "exogen/_native.pyx":252
+  /* "exogen/_native.pyx":257
  *         raise ValueError("batch buffers disagree with the number of runs")
  *     cdef System s
  *     _system(&s, model, ideal, pp, n, n_out, joints, h, 0)             # <<<<<<<<<<<<<<
  *     cdef loop_fn f_ideal = s.f
  *     _system(&s, model, extended, pp, n, n_out, joints, h, 0)
 */
-  __pyx_t_8 = __pyx_f_6exogen_7_native__system((&__pyx_v_s), __pyx_v_model, __pyx_v_ideal, __pyx_v_pp, __pyx_v_n, __pyx_v_n_out, __pyx_v_joints, __pyx_v_h, 0); if (unlikely(__pyx_t_8 == ((int)-1))) __PYX_ERR(0, 252, __pyx_L1_error)
+  __pyx_t_8 = __pyx_f_6exogen_7_native__system((&__pyx_v_s), __pyx_v_model, __pyx_v_ideal, __pyx_v_pp, __pyx_v_n, __pyx_v_n_out, __pyx_v_joints, __pyx_v_h, 0); if (unlikely(__pyx_t_8 == ((int)-1))) __PYX_ERR(0, 257, __pyx_L1_error)
 
 
-  /* "exogen/_native.pyx":253
+  /* "exogen/_native.pyx":258
  *     cdef System s
  *     _system(&s, model, ideal, pp, n, n_out, joints, h, 0)
  *     cdef loop_fn f_ideal = s.f             # <<<<<<<<<<<<<<
@@ -28656,17 +35666,17 @@ static PyObject *__pyx_pf_6exogen_7_native_8run_batch_chunk(CYTHON_UNUSED PyObje
 
   __pyx_v_f_ideal = __pyx_t_9;
 
-  /* "exogen/_native.pyx":254
+  /* "exogen/_native.pyx":259
  *     _system(&s, model, ideal, pp, n, n_out, joints, h, 0)
  *     cdef loop_fn f_ideal = s.f
  *     _system(&s, model, extended, pp, n, n_out, joints, h, 0)             # <<<<<<<<<<<<<<
  *     cdef loop_fn f_ext = s.f
  *     cdef double[:, :, ::1] tv
 */
-  __pyx_t_8 = __pyx_f_6exogen_7_native__system((&__pyx_v_s), __pyx_v_model, __pyx_v_extended, __pyx_v_pp, __pyx_v_n, __pyx_v_n_out, __pyx_v_joints, __pyx_v_h, 0); if (unlikely(__pyx_t_8 == ((int)-1))) __PYX_ERR(0, 254, __pyx_L1_error)
+  __pyx_t_8 = __pyx_f_6exogen_7_native__system((&__pyx_v_s), __pyx_v_model, __pyx_v_extended, __pyx_v_pp, __pyx_v_n, __pyx_v_n_out, __pyx_v_joints, __pyx_v_h, 0); if (unlikely(__pyx_t_8 == ((int)-1))) __PYX_ERR(0, 259, __pyx_L1_error)
 
 
-  /* "exogen/_native.pyx":255
+  /* "exogen/_native.pyx":260
  *     cdef loop_fn f_ideal = s.f
  *     _system(&s, model, extended, pp, n, n_out, joints, h, 0)
  *     cdef loop_fn f_ext = s.f             # <<<<<<<<<<<<<<
@@ -28677,7 +35687,7 @@ static PyObject *__pyx_pf_6exogen_7_native_8run_batch_chunk(CYTHON_UNUSED PyObje
 
   __pyx_v_f_ext = __pyx_t_9;
 
-  /* "exogen/_native.pyx":258
+  /* "exogen/_native.pyx":263
  *     cdef double[:, :, ::1] tv
  *     cdef Store st
  *     cdef Store *stp = NULL             # <<<<<<<<<<<<<<
@@ -28686,7 +35696,7 @@ static PyObject *__pyx_pf_6exogen_7_native_8run_batch_chunk(CYTHON_UNUSED PyObje
 */
   __pyx_v_stp = NULL;
 
-  /* "exogen/_native.pyx":259
+  /* "exogen/_native.pyx":264
  *     cdef Store st
  *     cdef Store *stp = NULL
  *     if traj is not None:             # <<<<<<<<<<<<<<
@@ -28697,19 +35707,19 @@ static PyObject *__pyx_pf_6exogen_7_native_8run_batch_chunk(CYTHON_UNUSED PyObje
   if (__pyx_t_4) {
 
 
-    /* "exogen/_native.pyx":260
+    /* "exogen/_native.pyx":265
  *     cdef Store *stp = NULL
  *     if traj is not None:
  *         tv = traj             # <<<<<<<<<<<<<<
  *         if tv.shape[0] != N or tv.shape[1] != n_steps // decimate + 1 or tv.shape[2] != n:
  *             raise ValueError("trajectory buffer has the wrong shape")
 */
-    __pyx_t_10 = __Pyx_PyObject_to_MemoryviewSlice_d_d_dc_double(__pyx_v_traj, PyBUF_WRITABLE); if (unlikely(!__pyx_t_10.memview)) __PYX_ERR(0, 260, __pyx_L1_error)
+    __pyx_t_10 = __Pyx_PyObject_to_MemoryviewSlice_d_d_dc_double(__pyx_v_traj, PyBUF_WRITABLE); if (unlikely(!__pyx_t_10.memview)) __PYX_ERR(0, 265, __pyx_L1_error)
     __pyx_v_tv = __pyx_t_10;
     __pyx_t_10.memview = NULL;
     __pyx_t_10.data = NULL;
 
-    /* "exogen/_native.pyx":261
+    /* "exogen/_native.pyx":266
  *     if traj is not None:
  *         tv = traj
  *         if tv.shape[0] != N or tv.shape[1] != n_steps // decimate + 1 or tv.shape[2] != n:             # <<<<<<<<<<<<<<
@@ -28745,7 +35755,7 @@ static PyObject *__pyx_pf_6exogen_7_native_8run_batch_chunk(CYTHON_UNUSED PyObje
     if (unlikely(__pyx_t_4)) {
 
 
-      /* "exogen/_native.pyx":262
+      /* "exogen/_native.pyx":267
  *         tv = traj
  *         if tv.shape[0] != N or tv.shape[1] != n_steps // decimate + 1 or tv.shape[2] != n:
  *             raise ValueError("trajectory buffer has the wrong shape")             # <<<<<<<<<<<<<<
@@ -28758,14 +35768,14 @@ static PyObject *__pyx_pf_6exogen_7_native_8run_batch_chunk(CYTHON_UNUSED PyObje
         PyObject *__pyx_callargs[2] = {__pyx_t_6, __pyx_mstate_global->__pyx_kp_u_trajectory_buffer_has_the_wrong};
         __pyx_t_5 = __Pyx_PyObject_FastCall((PyObject*)(((PyTypeObject*)PyExc_ValueError)), __pyx_callargs+__pyx_t_7, (2-__pyx_t_7) | (__pyx_t_7*__Pyx_PY_VECTORCALL_ARGUMENTS_OFFSET));
         __Pyx_XDECREF(__pyx_t_6); __pyx_t_6 = 0;
-        if (unlikely(!__pyx_t_5)) __PYX_ERR(0, 262, __pyx_L1_error)
+        if (unlikely(!__pyx_t_5)) __PYX_ERR(0, 267, __pyx_L1_error)
         __Pyx_GOTREF(__pyx_t_5);
       }
       __Pyx_Raise(__pyx_t_5, 0, 0, 0);
       __Pyx_DECREF(__pyx_t_5); __pyx_t_5 = 0;
-      __PYX_ERR(0, 262, __pyx_L1_error)
+      __PYX_ERR(0, 267, __pyx_L1_error)
 
-      /* "exogen/_native.pyx":261
+      /* "exogen/_native.pyx":266
  *     if traj is not None:
  *         tv = traj
  *         if tv.shape[0] != N or tv.shape[1] != n_steps // decimate + 1 or tv.shape[2] != n:             # <<<<<<<<<<<<<<
@@ -28774,7 +35784,7 @@ static PyObject *__pyx_pf_6exogen_7_native_8run_batch_chunk(CYTHON_UNUSED PyObje
 */
     }
 
-    /* "exogen/_native.pyx":263
+    /* "exogen/_native.pyx":268
  *         if tv.shape[0] != N or tv.shape[1] != n_steps // decimate + 1 or tv.shape[2] != n:
  *             raise ValueError("trajectory buffer has the wrong shape")
  *         stp = &st             # <<<<<<<<<<<<<<
@@ -28783,7 +35793,7 @@ static PyObject *__pyx_pf_6exogen_7_native_8run_batch_chunk(CYTHON_UNUSED PyObje
 */
     __pyx_v_stp = (&__pyx_v_st);
 
-    /* "exogen/_native.pyx":259
+    /* "exogen/_native.pyx":264
  *     cdef Store st
  *     cdef Store *stp = NULL
  *     if traj is not None:             # <<<<<<<<<<<<<<
@@ -28792,7 +35802,7 @@ static PyObject *__pyx_pf_6exogen_7_native_8run_batch_chunk(CYTHON_UNUSED PyObje
 */
   }
 
-  /* "exogen/_native.pyx":265
+  /* "exogen/_native.pyx":270
  *         stp = &st
  *     cdef Track tr
  *     tr.joints = joints             # <<<<<<<<<<<<<<
@@ -28801,7 +35811,7 @@ static PyObject *__pyx_pf_6exogen_7_native_8run_batch_chunk(CYTHON_UNUSED PyObje
 */
   __pyx_v_tr.joints = __pyx_v_joints;
 
-  /* "exogen/_native.pyx":266
+  /* "exogen/_native.pyx":271
  *     cdef Track tr
  *     tr.joints = joints
  *     for i in range(joints):             # <<<<<<<<<<<<<<
@@ -28815,7 +35825,7 @@ static PyObject *__pyx_pf_6exogen_7_native_8run_batch_chunk(CYTHON_UNUSED PyObje
   for (__pyx_t_12 = 0; __pyx_t_12 < __pyx_t_11; __pyx_t_12+=1) {
     __pyx_v_i = __pyx_t_12;
 
-    /* "exogen/_native.pyx":267
+    /* "exogen/_native.pyx":272
  *     tr.joints = joints
  *     for i in range(joints):
  *         tr.q_index[i], tr.qd_index[i] = q_index[i], qd_index[i]             # <<<<<<<<<<<<<<
@@ -28835,7 +35845,7 @@ static PyObject *__pyx_pf_6exogen_7_native_8run_batch_chunk(CYTHON_UNUSED PyObje
   }
 
 
-  /* "exogen/_native.pyx":268
+  /* "exogen/_native.pyx":273
  *     for i in range(joints):
  *         tr.q_index[i], tr.qd_index[i] = q_index[i], qd_index[i]
  *     cdef double *work = <double *>malloc((6 * n + n_out + 2 * joints + 6 * joints + n_steps // decimate + 1)             # <<<<<<<<<<<<<<
@@ -28844,7 +35854,7 @@ static PyObject *__pyx_pf_6exogen_7_native_8run_batch_chunk(CYTHON_UNUSED PyObje
 */
   __pyx_v_work = ((double *)malloc((((((((6 * __pyx_v_n) + __pyx_v_n_out) + (2 * __pyx_v_joints)) + (6 * __pyx_v_joints)) + (__pyx_v_n_steps / __pyx_v_decimate)) + 1) * (sizeof(double)))));
 
-  /* "exogen/_native.pyx":270
+  /* "exogen/_native.pyx":275
  *     cdef double *work = <double *>malloc((6 * n + n_out + 2 * joints + 6 * joints + n_steps // decimate + 1)
  *                                          * sizeof(double))
  *     if work == NULL:             # <<<<<<<<<<<<<<
@@ -28856,16 +35866,16 @@ static PyObject *__pyx_pf_6exogen_7_native_8run_batch_chunk(CYTHON_UNUSED PyObje
   if (unlikely(__pyx_t_4)) {
 
 
-    /* "exogen/_native.pyx":271
+    /* "exogen/_native.pyx":276
  *                                          * sizeof(double))
  *     if work == NULL:
  *         raise MemoryError()             # <<<<<<<<<<<<<<
  *     cdef double *trig = work + 5 * n + n_out + 2 * joints
  *     cdef double *tbuf = trig + 6 * joints
 */
-    PyErr_NoMemory(); __PYX_ERR(0, 271, __pyx_L1_error)
+    PyErr_NoMemory(); __PYX_ERR(0, 276, __pyx_L1_error)
 
-    /* "exogen/_native.pyx":270
+    /* "exogen/_native.pyx":275
  *     cdef double *work = <double *>malloc((6 * n + n_out + 2 * joints + 6 * joints + n_steps // decimate + 1)
  *                                          * sizeof(double))
  *     if work == NULL:             # <<<<<<<<<<<<<<
@@ -28874,7 +35884,7 @@ static PyObject *__pyx_pf_6exogen_7_native_8run_batch_chunk(CYTHON_UNUSED PyObje
 */
   }
 
-  /* "exogen/_native.pyx":272
+  /* "exogen/_native.pyx":277
  *     if work == NULL:
  *         raise MemoryError()
  *     cdef double *trig = work + 5 * n + n_out + 2 * joints             # <<<<<<<<<<<<<<
@@ -28883,7 +35893,7 @@ static PyObject *__pyx_pf_6exogen_7_native_8run_batch_chunk(CYTHON_UNUSED PyObje
 */
   __pyx_v_trig = (((__pyx_v_work + (5 * __pyx_v_n)) + __pyx_v_n_out) + (2 * __pyx_v_joints));
 
-  /* "exogen/_native.pyx":273
+  /* "exogen/_native.pyx":278
  *         raise MemoryError()
  *     cdef double *trig = work + 5 * n + n_out + 2 * joints
  *     cdef double *tbuf = trig + 6 * joints             # <<<<<<<<<<<<<<
@@ -28892,7 +35902,7 @@ static PyObject *__pyx_pf_6exogen_7_native_8run_batch_chunk(CYTHON_UNUSED PyObje
 */
   __pyx_v_tbuf = (__pyx_v_trig + (6 * __pyx_v_joints));
 
-  /* "exogen/_native.pyx":276
+  /* "exogen/_native.pyx":281
  *     cdef Py_ssize_t r
  *     cdef long k
  *     with nogil:             # <<<<<<<<<<<<<<
@@ -28905,7 +35915,7 @@ static PyObject *__pyx_pf_6exogen_7_native_8run_batch_chunk(CYTHON_UNUSED PyObje
       __Pyx_FastGIL_Remember();
       /*try:*/ {
 
-        /* "exogen/_native.pyx":277
+        /* "exogen/_native.pyx":282
  *     cdef long k
  *     with nogil:
  *         for r in range(start, stop):             # <<<<<<<<<<<<<<
@@ -28919,7 +35929,7 @@ static PyObject *__pyx_pf_6exogen_7_native_8run_batch_chunk(CYTHON_UNUSED PyObje
         for (__pyx_t_18 = __pyx_v_start; __pyx_t_18 < __pyx_t_17; __pyx_t_18+=1) {
           __pyx_v_r = __pyx_t_18;
 
-          /* "exogen/_native.pyx":278
+          /* "exogen/_native.pyx":283
  *     with nogil:
  *         for r in range(start, stop):
  *             s.p, s.k_on = pp + r * size, k_on[r]             # <<<<<<<<<<<<<<
@@ -28934,7 +35944,7 @@ static PyObject *__pyx_pf_6exogen_7_native_8run_batch_chunk(CYTHON_UNUSED PyObje
           __pyx_v_s.p = __pyx_t_19;
           __pyx_v_s.k_on = __pyx_t_20;
 
-          /* "exogen/_native.pyx":279
+          /* "exogen/_native.pyx":284
  *         for r in range(start, stop):
  *             s.p, s.k_on = pp + r * size, k_on[r]
  *             s.f = f_ext if use_extended[r] else f_ideal             # <<<<<<<<<<<<<<
@@ -28954,7 +35964,7 @@ static PyObject *__pyx_pf_6exogen_7_native_8run_batch_chunk(CYTHON_UNUSED PyObje
 
           __pyx_v_s.f = __pyx_t_9;
 
-          /* "exogen/_native.pyx":280
+          /* "exogen/_native.pyx":285
  *             s.p, s.k_on = pp + r * size, k_on[r]
  *             s.f = f_ext if use_extended[r] else f_ideal
  *             if stp != NULL:             # <<<<<<<<<<<<<<
@@ -28966,7 +35976,7 @@ static PyObject *__pyx_pf_6exogen_7_native_8run_batch_chunk(CYTHON_UNUSED PyObje
           if (__pyx_t_4) {
 
 
-            /* "exogen/_native.pyx":281
+            /* "exogen/_native.pyx":286
  *             s.f = f_ext if use_extended[r] else f_ideal
  *             if stp != NULL:
  *                 st.decimate, st.count, st.t, st.x, st.y, st.log = decimate, 0, tbuf, &tv[r, 0, 0], NULL, NULL             # <<<<<<<<<<<<<<
@@ -28995,7 +36005,7 @@ static PyObject *__pyx_pf_6exogen_7_native_8run_batch_chunk(CYTHON_UNUSED PyObje
             __pyx_v_st.y = __pyx_t_26;
             __pyx_v_st.log = __pyx_t_27;
 
-            /* "exogen/_native.pyx":280
+            /* "exogen/_native.pyx":285
  *             s.p, s.k_on = pp + r * size, k_on[r]
  *             s.f = f_ext if use_extended[r] else f_ideal
  *             if stp != NULL:             # <<<<<<<<<<<<<<
@@ -29004,7 +36014,7 @@ static PyObject *__pyx_pf_6exogen_7_native_8run_batch_chunk(CYTHON_UNUSED PyObje
 */
           }
 
-          /* "exogen/_native.pyx":282
+          /* "exogen/_native.pyx":287
  *             if stp != NULL:
  *                 st.decimate, st.count, st.t, st.x, st.y, st.log = decimate, 0, tbuf, &tv[r, 0, 0], NULL, NULL
  *             memset(&met[r, 0], 0, 6 * joints * sizeof(double))             # <<<<<<<<<<<<<<
@@ -29015,7 +36025,7 @@ static PyObject *__pyx_pf_6exogen_7_native_8run_batch_chunk(CYTHON_UNUSED PyObje
           __pyx_t_23 = 0;
           (void)(memset((&(*((double *) ( /* dim=1 */ ((char *) (((double *) ( /* dim=0 */ (__pyx_v_met.data + __pyx_t_24 * __pyx_v_met.strides[0]) )) + __pyx_t_23)) )))), 0, ((6 * __pyx_v_joints) * (sizeof(double)))));
 
-          /* "exogen/_native.pyx":283
+          /* "exogen/_native.pyx":288
  *                 st.decimate, st.count, st.t, st.x, st.y, st.log = decimate, 0, tbuf, &tv[r, 0, 0], NULL, NULL
  *             memset(&met[r, 0], 0, 6 * joints * sizeof(double))
  *             memset(tr.prev, 0, joints * sizeof(double))             # <<<<<<<<<<<<<<
@@ -29024,7 +36034,7 @@ static PyObject *__pyx_pf_6exogen_7_native_8run_batch_chunk(CYTHON_UNUSED PyObje
 */
           (void)(memset(__pyx_v_tr.prev, 0, (__pyx_v_joints * (sizeof(double)))));
 
-          /* "exogen/_native.pyx":284
+          /* "exogen/_native.pyx":289
  *             memset(&met[r, 0], 0, 6 * joints * sizeof(double))
  *             memset(tr.prev, 0, joints * sizeof(double))
  *             tr.met = &met[r, 0]             # <<<<<<<<<<<<<<
@@ -29035,7 +36045,7 @@ static PyObject *__pyx_pf_6exogen_7_native_8run_batch_chunk(CYTHON_UNUSED PyObje
           __pyx_t_24 = 0;
           __pyx_v_tr.met = (&(*((double *) ( /* dim=1 */ ((char *) (((double *) ( /* dim=0 */ (__pyx_v_met.data + __pyx_t_23 * __pyx_v_met.strides[0]) )) + __pyx_t_24)) ))));
 
-          /* "exogen/_native.pyx":285
+          /* "exogen/_native.pyx":290
  *             memset(tr.prev, 0, joints * sizeof(double))
  *             tr.met = &met[r, 0]
  *             t_bad[r] = NAN             # <<<<<<<<<<<<<<
@@ -29045,7 +36055,7 @@ static PyObject *__pyx_pf_6exogen_7_native_8run_batch_chunk(CYTHON_UNUSED PyObje
           __pyx_t_24 = __pyx_v_r;
           *((double *) ( /* dim=0 */ ((char *) (((double *) __pyx_v_t_bad.data) + __pyx_t_24)) )) = NAN;
 
-          /* "exogen/_native.pyx":286
+          /* "exogen/_native.pyx":291
  *             tr.met = &met[r, 0]
  *             t_bad[r] = NAN
  *             s.ref(0.0, s.p, trig)             # <<<<<<<<<<<<<<
@@ -29054,7 +36064,7 @@ static PyObject *__pyx_pf_6exogen_7_native_8run_batch_chunk(CYTHON_UNUSED PyObje
 */
           __pyx_v_s.ref(0.0, __pyx_v_s.p, __pyx_v_trig);
 
-          /* "exogen/_native.pyx":287
+          /* "exogen/_native.pyx":292
  *             t_bad[r] = NAN
  *             s.ref(0.0, s.p, trig)
  *             k = advance(&s, &x[r, 0], 0, n_steps + 1, n_steps, stp, &tr, NULL, work, trig)             # <<<<<<<<<<<<<<
@@ -29065,7 +36075,7 @@ static PyObject *__pyx_pf_6exogen_7_native_8run_batch_chunk(CYTHON_UNUSED PyObje
           __pyx_t_23 = 0;
           __pyx_v_k = __pyx_f_6exogen_7_native_advance((&__pyx_v_s), (&(*((double *) ( /* dim=1 */ ((char *) (((double *) ( /* dim=0 */ (__pyx_v_x.data + __pyx_t_24 * __pyx_v_x.strides[0]) )) + __pyx_t_23)) )))), 0, (__pyx_v_n_steps + 1), __pyx_v_n_steps, __pyx_v_stp, (&__pyx_v_tr), NULL, __pyx_v_work, __pyx_v_trig);
 
-          /* "exogen/_native.pyx":288
+          /* "exogen/_native.pyx":293
  *             s.ref(0.0, s.p, trig)
  *             k = advance(&s, &x[r, 0], 0, n_steps + 1, n_steps, stp, &tr, NULL, work, trig)
  *             if k < 0:             # <<<<<<<<<<<<<<
@@ -29077,7 +36087,7 @@ static PyObject *__pyx_pf_6exogen_7_native_8run_batch_chunk(CYTHON_UNUSED PyObje
           if (__pyx_t_4) {
 
 
-            /* "exogen/_native.pyx":289
+            /* "exogen/_native.pyx":294
  *             k = advance(&s, &x[r, 0], 0, n_steps + 1, n_steps, stp, &tr, NULL, work, trig)
  *             if k < 0:
  *                 t_bad[r] = -k * h             # <<<<<<<<<<<<<<
@@ -29086,7 +36096,7 @@ static PyObject *__pyx_pf_6exogen_7_native_8run_batch_chunk(CYTHON_UNUSED PyObje
             __pyx_t_23 = __pyx_v_r;
             *((double *) ( /* dim=0 */ ((char *) (((double *) __pyx_v_t_bad.data) + __pyx_t_23)) )) = ((-__pyx_v_k) * __pyx_v_h);
 
-            /* "exogen/_native.pyx":288
+            /* "exogen/_native.pyx":293
  *             s.ref(0.0, s.p, trig)
  *             k = advance(&s, &x[r, 0], 0, n_steps + 1, n_steps, stp, &tr, NULL, work, trig)
  *             if k < 0:             # <<<<<<<<<<<<<<
@@ -29098,7 +36108,7 @@ static PyObject *__pyx_pf_6exogen_7_native_8run_batch_chunk(CYTHON_UNUSED PyObje
 
       }
 
-      /* "exogen/_native.pyx":276
+      /* "exogen/_native.pyx":281
  *     cdef Py_ssize_t r
  *     cdef long k
  *     with nogil:             # <<<<<<<<<<<<<<
@@ -29115,14 +36125,14 @@ static PyObject *__pyx_pf_6exogen_7_native_8run_batch_chunk(CYTHON_UNUSED PyObje
       }
   }
 
-  /* "exogen/_native.pyx":290
+  /* "exogen/_native.pyx":295
  *             if k < 0:
  *                 t_bad[r] = -k * h
  *     free(work)             # <<<<<<<<<<<<<<
 */
   free(__pyx_v_work);
 
-  /* "exogen/_native.pyx":235
+  /* "exogen/_native.pyx":240
  * 
  * 
  * def run_batch_chunk(int model, int ideal, int extended, raw, unsigned char[::1] use_extended, double[:, ::1] x,             # <<<<<<<<<<<<<<
@@ -29259,8 +36269,16 @@ static int __pyx_tp_clear_6exogen_7_native__Sampled(PyObject *o) {
   return 0;
 }
 
+static PyObject *__pyx_getprop_6exogen_7_native_8_Sampled_faults(PyObject *o, CYTHON_UNUSED void *x) {
+  return __pyx_pw_6exogen_7_native_8_Sampled_6faults_1__get__(o);
+}
+
 static PyObject *__pyx_getprop_6exogen_7_native_8_Sampled_n_log(PyObject *o, CYTHON_UNUSED void *x) {
   return __pyx_pw_6exogen_7_native_8_Sampled_5n_log_1__get__(o);
+}
+
+static PyObject *__pyx_getprop_6exogen_7_native_8_Sampled_samples(PyObject *o, CYTHON_UNUSED void *x) {
+  return __pyx_pw_6exogen_7_native_8_Sampled_7samples_1__get__(o);
 }
 
 static PyMethodDef __pyx_methods_6exogen_7_native__Sampled[] = {
@@ -29270,13 +36288,15 @@ static PyMethodDef __pyx_methods_6exogen_7_native__Sampled[] = {
 };
 
 static struct PyGetSetDef __pyx_getsets_6exogen_7_native__Sampled[] = {
+  {"faults", __pyx_getprop_6exogen_7_native_8_Sampled_faults, 0, PyDoc_STR("Samples whose status was not OK."), 0},
   {"n_log", __pyx_getprop_6exogen_7_native_8_Sampled_n_log, 0, 0, 0},
+  {"samples", __pyx_getprop_6exogen_7_native_8_Sampled_samples, 0, 0, 0},
   {0, 0, 0, 0, 0}
 };
 #if CYTHON_USE_TYPE_SPECS
 static PyType_Slot __pyx_type_6exogen_7_native__Sampled_slots[] = {
   {Py_tp_dealloc, (void *)__pyx_tp_dealloc_6exogen_7_native__Sampled},
-  {Py_tp_doc, (void *)PyDoc_STR("A run\047s sampler: the controller (exogen.Controller) it calls, the noise and the reference it reads.")},
+  {Py_tp_doc, (void *)PyDoc_STR("A run\047s sampler: the controller it calls, the noise and the reference it reads (Controller.sampler).")},
   {Py_tp_traverse, (void *)__pyx_tp_traverse_6exogen_7_native__Sampled},
   {Py_tp_clear, (void *)__pyx_tp_clear_6exogen_7_native__Sampled},
   {Py_tp_methods, (void *)__pyx_methods_6exogen_7_native__Sampled},
@@ -29319,7 +36339,7 @@ static PyTypeObject __pyx_type_6exogen_7_native__Sampled = {
   0, /*tp_setattro*/
   0, /*tp_as_buffer*/
   Py_TPFLAGS_DEFAULT|Py_TPFLAGS_HAVE_VERSION_TAG|Py_TPFLAGS_BASETYPE|Py_TPFLAGS_HAVE_GC, /*tp_flags*/
-  PyDoc_STR("A run\047s sampler: the controller (exogen.Controller) it calls, the noise and the reference it reads."), /*tp_doc*/
+  PyDoc_STR("A run\047s sampler: the controller it calls, the noise and the reference it reads (Controller.sampler)."), /*tp_doc*/
   __pyx_tp_traverse_6exogen_7_native__Sampled, /*tp_traverse*/
   __pyx_tp_clear_6exogen_7_native__Sampled, /*tp_clear*/
   0, /*tp_richcompare*/
@@ -29356,6 +36376,224 @@ static PyTypeObject __pyx_type_6exogen_7_native__Sampled = {
   #if (!CYTHON_COMPILING_IN_PYPY || PYPY_VERSION_NUM >= 0x07030800) && (!CYTHON_COMPILING_IN_LIMITED_API || __PYX_LIMITED_VERSION_HEX >= 0x030E0000)
   #if CYTHON_VECTORCALL_TPNEW
   __pyx_tp_vectorcall_6exogen_7_native__Sampled, /*tp_vectorcall*/
+  #else
+  NULL, /*tp_vectorcall*/
+  #endif
+  #endif
+  #if __PYX_NEED_TP_PRINT_SLOT == 1
+  0, /*tp_print*/
+  #endif
+  #if PY_VERSION_HEX >= 0x030C0000
+  0, /*tp_watched*/
+  #endif
+  #if PY_VERSION_HEX >= 0x030d00A4
+  0, /*tp_versions_used*/
+  #endif
+  #if CYTHON_COMPILING_IN_PYPY && PY_VERSION_HEX < 0x030a0000
+  0, /*tp_pypy_flags*/
+  #endif
+};
+#endif
+
+static PyObject *__pyx_tp_new__initialisation_6exogen_7_native_Controller(PyObject *o, 
+#if CYTHON_VECTORCALL_TPNEW
+    PyObject *const *args, Py_ssize_t nargs, PyObject *kwnames
+#else
+    PyObject *a, PyObject *k
+#endif
+) {
+  {
+    int cinit_result = __pyx_pw_6exogen_7_native_10Controller_1__cinit__(o, 
+#if CYTHON_VECTORCALL_TPNEW
+    args, nargs, kwnames
+#else
+    a, k
+#endif
+);
+    if (unlikely(cinit_result)) goto bad;
+  }
+  return o;
+  bad:
+  Py_DECREF(o); o = 0;
+  return NULL;
+}
+
+static PyObject *__pyx_tp_new_vectorcall_6exogen_7_native_Controller(PyTypeObject *t, 
+#if CYTHON_VECTORCALL_TPNEW
+    PyObject *const *args, Py_ssize_t nargs, PyObject *kwnames
+#else
+    PyObject *a, PyObject *k
+#endif
+) {
+  PyObject *o;
+  o = __Pyx_AllocateExtensionType(t, 0);
+  if (unlikely(!o)) return 0;
+  return __pyx_tp_new__initialisation_6exogen_7_native_Controller(o, 
+#if CYTHON_VECTORCALL_TPNEW
+    args, nargs, kwnames
+#else
+    a, k
+#endif
+);
+}
+
+#if CYTHON_VECTORCALL_TPNEW
+static PyObject *__pyx_tp_new_6exogen_7_native_Controller(PyTypeObject *t, PyObject *a, PyObject *k) {
+  return __Pyx_CallTpnewAsVectorcall(__pyx_tp_new_vectorcall_6exogen_7_native_Controller, t, a, k);
+}
+#endif
+
+#if CYTHON_VECTORCALL_TPNEW
+static PyObject *__pyx_tp_vectorcall_6exogen_7_native_Controller(PyObject *t, PyObject *const *args, size_t nargsf, PyObject *kwnames) {
+  if (unlikely((PyTypeObject*)t != __pyx_mstate_global->__pyx_ptype_6exogen_7_native_Controller || __Pyx_PyType_HasFeature((PyTypeObject*)t, Py_TPFLAGS_IS_ABSTRACT))) {
+    return __Pyx_CallNewInitFromVectorcall((PyTypeObject*)t, args, nargsf, kwnames);
+  }
+  Py_ssize_t nargs = PyVectorcall_NARGS(nargsf);
+  PyObject *o = __pyx_tp_new_vectorcall_6exogen_7_native_Controller((PyTypeObject*)t, args, nargs, kwnames);
+  return o;
+}
+#endif
+
+static void __pyx_tp_dealloc_6exogen_7_native_Controller(PyObject *o) {
+  #if CYTHON_USE_TP_FINALIZE
+  if (unlikely(__Pyx_PyObject_GetSlot(o, tp_finalize, destructor)) && (!PyType_IS_GC(Py_TYPE(o)) || !__Pyx_PyObject_GC_IsFinalized(o))) {
+    if (__Pyx_PyObject_GetSlot(o, tp_dealloc, destructor) == __pyx_tp_dealloc_6exogen_7_native_Controller) {
+      if (PyObject_CallFinalizerFromDealloc(o)) return;
+    }
+  }
+  #endif
+  {
+    PyObject *etype, *eval, *etb;
+    __Pyx_PyErr_FetchException(&etype, &eval, &etb);
+    __Pyx_DeallocKeepAliveBegin(o);
+    __pyx_pw_6exogen_7_native_10Controller_3__dealloc__(o);
+    __Pyx_DeallocKeepAliveEnd(o);
+    __Pyx_PyErr_RestoreException(etype, eval, etb);
+  }
+  PyTypeObject *tp = Py_TYPE(o);
+  #if CYTHON_USE_TYPE_SLOTS
+  (*tp->tp_free)(o);
+  #else
+  {
+    freefunc tp_free = (freefunc)PyType_GetSlot(tp, Py_tp_free);
+    if (tp_free) tp_free(o);
+  }
+  #endif
+  #if CYTHON_USE_TYPE_SPECS
+  Py_DECREF(tp);
+  #endif
+}
+
+static PyObject *__pyx_getprop_6exogen_7_native_10Controller_joints(PyObject *o, CYTHON_UNUSED void *x) {
+  return __pyx_pw_6exogen_7_native_10Controller_6joints_1__get__(o);
+}
+
+static PyObject *__pyx_getprop_6exogen_7_native_10Controller_n_log(PyObject *o, CYTHON_UNUSED void *x) {
+  return __pyx_pw_6exogen_7_native_10Controller_5n_log_1__get__(o);
+}
+
+static PyObject *__pyx_getprop_6exogen_7_native_10Controller_status(PyObject *o, CYTHON_UNUSED void *x) {
+  return __pyx_pw_6exogen_7_native_10Controller_6status_1__get__(o);
+}
+
+static PyMethodDef __pyx_methods_6exogen_7_native_Controller[] = {
+  {"step", (PyCFunction)(void(*)(void))(__Pyx_PyCFunction_FastCallWithKeywords)__pyx_pw_6exogen_7_native_10Controller_5step, __Pyx_METH_FASTCALL|METH_KEYWORDS, __pyx_doc_6exogen_7_native_10Controller_4step},
+  {"reset", (PyCFunction)(void(*)(void))(__Pyx_PyCFunction_FastCallWithKeywords)__pyx_pw_6exogen_7_native_10Controller_7reset, __Pyx_METH_FASTCALL|METH_KEYWORDS, __pyx_doc_6exogen_7_native_10Controller_6reset},
+  {"set_observer", (PyCFunction)(void(*)(void))(__Pyx_PyCFunction_FastCallWithKeywords)__pyx_pw_6exogen_7_native_10Controller_9set_observer, __Pyx_METH_FASTCALL|METH_KEYWORDS, __pyx_doc_6exogen_7_native_10Controller_8set_observer},
+  {"log", (PyCFunction)(void(*)(void))(__Pyx_PyCFunction_FastCallWithKeywords)__pyx_pw_6exogen_7_native_10Controller_11log, __Pyx_METH_FASTCALL|METH_KEYWORDS, __pyx_doc_6exogen_7_native_10Controller_10log},
+  {"sampler", (PyCFunction)(void(*)(void))(__Pyx_PyCFunction_FastCallWithKeywords)__pyx_pw_6exogen_7_native_10Controller_13sampler, __Pyx_METH_FASTCALL|METH_KEYWORDS, __pyx_doc_6exogen_7_native_10Controller_12sampler},
+  {"__reduce_cython__", (PyCFunction)(void(*)(void))(__Pyx_PyCFunction_FastCallWithKeywords)__pyx_pw_6exogen_7_native_10Controller_15__reduce_cython__, __Pyx_METH_FASTCALL|METH_KEYWORDS, 0},
+  {"__setstate_cython__", (PyCFunction)(void(*)(void))(__Pyx_PyCFunction_FastCallWithKeywords)__pyx_pw_6exogen_7_native_10Controller_17__setstate_cython__, __Pyx_METH_FASTCALL|METH_KEYWORDS, 0},
+  {0, 0, 0, 0}
+};
+
+static struct PyGetSetDef __pyx_getsets_6exogen_7_native_Controller[] = {
+  {"joints", __pyx_getprop_6exogen_7_native_10Controller_joints, 0, 0, 0},
+  {"n_log", __pyx_getprop_6exogen_7_native_10Controller_n_log, 0, 0, 0},
+  {"status", __pyx_getprop_6exogen_7_native_10Controller_status, 0, 0, 0},
+  {0, 0, 0, 0, 0}
+};
+#if CYTHON_USE_TYPE_SPECS
+static PyType_Slot __pyx_type_6exogen_7_native_Controller_slots[] = {
+  {Py_tp_dealloc, (void *)__pyx_tp_dealloc_6exogen_7_native_Controller},
+  {Py_tp_doc, (void *)PyDoc_STR("One model\047s embedded controller in one precision, one board sample per step() (exogen.Controller).\n\n    values: the parameters in the shim\047s order (generated meta \"controller\"/\"param_values\"); config,\n    method, observer: the enums\047 numbers; q0: the first measured angles.\n    ")},
+  {Py_tp_methods, (void *)__pyx_methods_6exogen_7_native_Controller},
+  {Py_tp_getset, (void *)__pyx_getsets_6exogen_7_native_Controller},
+  {Py_tp_new, (void *)__pyx_tp_new_6exogen_7_native_Controller},
+  #if (!CYTHON_COMPILING_IN_PYPY || PYPY_VERSION_NUM >= 0x07030800) && (!CYTHON_COMPILING_IN_LIMITED_API || __PYX_LIMITED_VERSION_HEX >= 0x030E0000)
+  #if CYTHON_VECTORCALL_TPNEW
+  {Py_tp_vectorcall, (void *)__pyx_tp_vectorcall_6exogen_7_native_Controller},
+  #endif
+  #endif
+  {0, 0},
+};
+static PyType_Spec __pyx_type_6exogen_7_native_Controller_spec = {
+  "exogen._native.Controller",
+  sizeof(struct __pyx_obj_6exogen_7_native_Controller),
+  0,
+  Py_TPFLAGS_DEFAULT|Py_TPFLAGS_HAVE_VERSION_TAG|Py_TPFLAGS_BASETYPE,
+  __pyx_type_6exogen_7_native_Controller_slots,
+};
+#else
+
+static PyTypeObject __pyx_type_6exogen_7_native_Controller = {
+  PyVarObject_HEAD_INIT(0, 0)
+  "exogen._native.""Controller", /*tp_name*/
+  sizeof(struct __pyx_obj_6exogen_7_native_Controller), /*tp_basicsize*/
+  0, /*tp_itemsize*/
+  __pyx_tp_dealloc_6exogen_7_native_Controller, /*tp_dealloc*/
+  0, /*tp_vectorcall_offset*/
+  0, /*tp_getattr*/
+  0, /*tp_setattr*/
+  0, /*tp_as_async*/
+  0, /*tp_repr*/
+  0, /*tp_as_number*/
+  0, /*tp_as_sequence*/
+  0, /*tp_as_mapping*/
+  0, /*tp_hash*/
+  0, /*tp_call*/
+  0, /*tp_str*/
+  0, /*tp_getattro*/
+  0, /*tp_setattro*/
+  0, /*tp_as_buffer*/
+  Py_TPFLAGS_DEFAULT|Py_TPFLAGS_HAVE_VERSION_TAG|Py_TPFLAGS_BASETYPE, /*tp_flags*/
+  PyDoc_STR("One model\047s embedded controller in one precision, one board sample per step() (exogen.Controller).\n\n    values: the parameters in the shim\047s order (generated meta \"controller\"/\"param_values\"); config,\n    method, observer: the enums\047 numbers; q0: the first measured angles.\n    "), /*tp_doc*/
+  0, /*tp_traverse*/
+  0, /*tp_clear*/
+  0, /*tp_richcompare*/
+  0, /*tp_weaklistoffset*/
+  0, /*tp_iter*/
+  0, /*tp_iternext*/
+  __pyx_methods_6exogen_7_native_Controller, /*tp_methods*/
+  0, /*tp_members*/
+  __pyx_getsets_6exogen_7_native_Controller, /*tp_getset*/
+  0, /*tp_base*/
+  0, /*tp_dict*/
+  0, /*tp_descr_get*/
+  0, /*tp_descr_set*/
+  #if !CYTHON_USE_TYPE_SPECS
+  0, /*tp_dictoffset*/
+  #endif
+  0, /*tp_init*/
+  0, /*tp_alloc*/
+  __pyx_tp_new_6exogen_7_native_Controller, /*tp_new*/
+  0, /*tp_free*/
+  0, /*tp_is_gc*/
+  0, /*tp_bases*/
+  0, /*tp_mro*/
+  0, /*tp_cache*/
+  0, /*tp_subclasses*/
+  0, /*tp_weaklist*/
+  0, /*tp_del*/
+  0, /*tp_version_tag*/
+  #if CYTHON_USE_TP_FINALIZE
+  0, /*tp_finalize*/
+  #else
+  NULL, /*tp_finalize*/
+  #endif
+  #if (!CYTHON_COMPILING_IN_PYPY || PYPY_VERSION_NUM >= 0x07030800) && (!CYTHON_COMPILING_IN_LIMITED_API || __PYX_LIMITED_VERSION_HEX >= 0x030E0000)
+  #if CYTHON_VECTORCALL_TPNEW
+  __pyx_tp_vectorcall_6exogen_7_native_Controller, /*tp_vectorcall*/
   #else
   NULL, /*tp_vectorcall*/
   #endif
@@ -30957,6 +38195,7 @@ static CYTHON_SMALL_CODE int __Pyx_modinit_Global_init_code(__pyx_mstatetype *__
 static CYTHON_SMALL_CODE int __Pyx_modinit_Variable_export_code(__pyx_mstatetype *__pyx_mstate); /*proto*/
 static CYTHON_SMALL_CODE int __Pyx_modinit_Function_export_code(__pyx_mstatetype *__pyx_mstate); /*proto*/
 static CYTHON_SMALL_CODE int __Pyx_modinit_Exttype___pyx_obj_6exogen_7_native__Sampled(__pyx_mstatetype *__pyx_mstate); /*proto*/
+static CYTHON_SMALL_CODE int __Pyx_modinit_Exttype___pyx_obj_6exogen_7_native_Controller(__pyx_mstatetype *__pyx_mstate); /*proto*/
 static CYTHON_SMALL_CODE int __Pyx_modinit_Exttype___pyx_obj_6exogen_7_native__Delay(__pyx_mstatetype *__pyx_mstate); /*proto*/
 static CYTHON_SMALL_CODE int __Pyx_modinit_Exttype___pyx_obj_6exogen_7_native_Stepper(__pyx_mstatetype *__pyx_mstate); /*proto*/
 static CYTHON_SMALL_CODE int __Pyx_modinit_Exttype___pyx_array_obj(__pyx_mstatetype *__pyx_mstate); /*proto*/
@@ -31011,14 +38250,14 @@ static int __Pyx_modinit_Exttype___pyx_obj_6exogen_7_native__Sampled(__pyx_mstat
   __Pyx_RefNannySetupContext("__Pyx_modinit_Exttype___pyx_obj_6exogen_7_native__Sampled", 0);
   /*--- Exttype __pyx_obj_6exogen_7_native__Sampled ---*/
   #if CYTHON_USE_TYPE_SPECS
-  __pyx_mstate->__pyx_ptype_6exogen_7_native__Sampled = (PyTypeObject *) __Pyx_PyType_FromModuleAndSpec(__pyx_m, &__pyx_type_6exogen_7_native__Sampled_spec, NULL); if (unlikely(!__pyx_mstate->__pyx_ptype_6exogen_7_native__Sampled)) __PYX_ERR(2, 55, __pyx_L1_error)
+  __pyx_mstate->__pyx_ptype_6exogen_7_native__Sampled = (PyTypeObject *) __Pyx_PyType_FromModuleAndSpec(__pyx_m, &__pyx_type_6exogen_7_native__Sampled_spec, NULL); if (unlikely(!__pyx_mstate->__pyx_ptype_6exogen_7_native__Sampled)) __PYX_ERR(2, 50, __pyx_L1_error)
   #else
   __pyx_mstate->__pyx_ptype_6exogen_7_native__Sampled = &__pyx_type_6exogen_7_native__Sampled;
   #endif
   #if !CYTHON_COMPILING_IN_LIMITED_API
   #endif
   #if !CYTHON_USE_TYPE_SPECS
-  if (__Pyx_PyType_Ready(__pyx_mstate->__pyx_ptype_6exogen_7_native__Sampled) < (0)) __PYX_ERR(2, 55, __pyx_L1_error)
+  if (__Pyx_PyType_Ready(__pyx_mstate->__pyx_ptype_6exogen_7_native__Sampled) < (0)) __PYX_ERR(2, 50, __pyx_L1_error)
   #endif
   #if CYTHON_COMPILING_IN_CPYTHON && PY_VERSION_HEX >= 0x030E0000
   PyUnstable_Object_EnableDeferredRefcount((PyObject*)__pyx_mstate->__pyx_ptype_6exogen_7_native__Sampled);
@@ -31028,8 +38267,43 @@ static int __Pyx_modinit_Exttype___pyx_obj_6exogen_7_native__Sampled(__pyx_mstat
     __pyx_mstate->__pyx_ptype_6exogen_7_native__Sampled->tp_getattro = PyObject_GenericGetAttr;
   }
   #endif
-  if (PyObject_SetAttr(__pyx_m, __pyx_mstate_global->__pyx_n_u_Sampled, (PyObject *) __pyx_mstate->__pyx_ptype_6exogen_7_native__Sampled) < (0)) __PYX_ERR(2, 55, __pyx_L1_error)
-  if (__Pyx_setup_reduce((PyObject *) __pyx_mstate->__pyx_ptype_6exogen_7_native__Sampled) < (0)) __PYX_ERR(2, 55, __pyx_L1_error)
+  if (PyObject_SetAttr(__pyx_m, __pyx_mstate_global->__pyx_n_u_Sampled, (PyObject *) __pyx_mstate->__pyx_ptype_6exogen_7_native__Sampled) < (0)) __PYX_ERR(2, 50, __pyx_L1_error)
+  if (__Pyx_setup_reduce((PyObject *) __pyx_mstate->__pyx_ptype_6exogen_7_native__Sampled) < (0)) __PYX_ERR(2, 50, __pyx_L1_error)
+  __Pyx_RefNannyFinishContext();
+  return 0;
+  __pyx_L1_error:;
+  __Pyx_RefNannyFinishContext();
+  return -1;
+}
+
+static int __Pyx_modinit_Exttype___pyx_obj_6exogen_7_native_Controller(__pyx_mstatetype *__pyx_mstate) {
+  __Pyx_RefNannyDeclarations
+  int __pyx_lineno = 0;
+  const char *__pyx_filename = NULL;
+  int __pyx_clineno = 0;
+  CYTHON_UNUSED_VAR(__pyx_mstate);
+  __Pyx_RefNannySetupContext("__Pyx_modinit_Exttype___pyx_obj_6exogen_7_native_Controller", 0);
+  /*--- Exttype __pyx_obj_6exogen_7_native_Controller ---*/
+  #if CYTHON_USE_TYPE_SPECS
+  __pyx_mstate->__pyx_ptype_6exogen_7_native_Controller = (PyTypeObject *) __Pyx_PyType_FromModuleAndSpec(__pyx_m, &__pyx_type_6exogen_7_native_Controller_spec, NULL); if (unlikely(!__pyx_mstate->__pyx_ptype_6exogen_7_native_Controller)) __PYX_ERR(3, 5, __pyx_L1_error)
+  #else
+  __pyx_mstate->__pyx_ptype_6exogen_7_native_Controller = &__pyx_type_6exogen_7_native_Controller;
+  #endif
+  #if !CYTHON_COMPILING_IN_LIMITED_API
+  #endif
+  #if !CYTHON_USE_TYPE_SPECS
+  if (__Pyx_PyType_Ready(__pyx_mstate->__pyx_ptype_6exogen_7_native_Controller) < (0)) __PYX_ERR(3, 5, __pyx_L1_error)
+  #endif
+  #if CYTHON_COMPILING_IN_CPYTHON && PY_VERSION_HEX >= 0x030E0000
+  PyUnstable_Object_EnableDeferredRefcount((PyObject*)__pyx_mstate->__pyx_ptype_6exogen_7_native_Controller);
+  #endif
+  #if !CYTHON_COMPILING_IN_LIMITED_API
+  if ((CYTHON_USE_TYPE_SLOTS && CYTHON_USE_PYTYPE_LOOKUP) && likely(!__pyx_mstate->__pyx_ptype_6exogen_7_native_Controller->tp_dictoffset && __pyx_mstate->__pyx_ptype_6exogen_7_native_Controller->tp_getattro == PyObject_GenericGetAttr)) {
+    __pyx_mstate->__pyx_ptype_6exogen_7_native_Controller->tp_getattro = PyObject_GenericGetAttr;
+  }
+  #endif
+  if (PyObject_SetAttr(__pyx_m, __pyx_mstate_global->__pyx_n_u_Controller, (PyObject *) __pyx_mstate->__pyx_ptype_6exogen_7_native_Controller) < (0)) __PYX_ERR(3, 5, __pyx_L1_error)
+  if (__Pyx_setup_reduce((PyObject *) __pyx_mstate->__pyx_ptype_6exogen_7_native_Controller) < (0)) __PYX_ERR(3, 5, __pyx_L1_error)
   __Pyx_RefNannyFinishContext();
   return 0;
   __pyx_L1_error:;
@@ -31046,14 +38320,14 @@ static int __Pyx_modinit_Exttype___pyx_obj_6exogen_7_native__Delay(__pyx_mstatet
   __Pyx_RefNannySetupContext("__Pyx_modinit_Exttype___pyx_obj_6exogen_7_native__Delay", 0);
   /*--- Exttype __pyx_obj_6exogen_7_native__Delay ---*/
   #if CYTHON_USE_TYPE_SPECS
-  __pyx_mstate->__pyx_ptype_6exogen_7_native__Delay = (PyTypeObject *) __Pyx_PyType_FromModuleAndSpec(__pyx_m, &__pyx_type_6exogen_7_native__Delay_spec, NULL); if (unlikely(!__pyx_mstate->__pyx_ptype_6exogen_7_native__Delay)) __PYX_ERR(0, 104, __pyx_L1_error)
+  __pyx_mstate->__pyx_ptype_6exogen_7_native__Delay = (PyTypeObject *) __Pyx_PyType_FromModuleAndSpec(__pyx_m, &__pyx_type_6exogen_7_native__Delay_spec, NULL); if (unlikely(!__pyx_mstate->__pyx_ptype_6exogen_7_native__Delay)) __PYX_ERR(0, 105, __pyx_L1_error)
   #else
   __pyx_mstate->__pyx_ptype_6exogen_7_native__Delay = &__pyx_type_6exogen_7_native__Delay;
   #endif
   #if !CYTHON_COMPILING_IN_LIMITED_API
   #endif
   #if !CYTHON_USE_TYPE_SPECS
-  if (__Pyx_PyType_Ready(__pyx_mstate->__pyx_ptype_6exogen_7_native__Delay) < (0)) __PYX_ERR(0, 104, __pyx_L1_error)
+  if (__Pyx_PyType_Ready(__pyx_mstate->__pyx_ptype_6exogen_7_native__Delay) < (0)) __PYX_ERR(0, 105, __pyx_L1_error)
   #endif
   #if CYTHON_COMPILING_IN_CPYTHON && PY_VERSION_HEX >= 0x030E0000
   PyUnstable_Object_EnableDeferredRefcount((PyObject*)__pyx_mstate->__pyx_ptype_6exogen_7_native__Delay);
@@ -31063,8 +38337,8 @@ static int __Pyx_modinit_Exttype___pyx_obj_6exogen_7_native__Delay(__pyx_mstatet
     __pyx_mstate->__pyx_ptype_6exogen_7_native__Delay->tp_getattro = PyObject_GenericGetAttr;
   }
   #endif
-  if (PyObject_SetAttr(__pyx_m, __pyx_mstate_global->__pyx_n_u_Delay, (PyObject *) __pyx_mstate->__pyx_ptype_6exogen_7_native__Delay) < (0)) __PYX_ERR(0, 104, __pyx_L1_error)
-  if (__Pyx_setup_reduce((PyObject *) __pyx_mstate->__pyx_ptype_6exogen_7_native__Delay) < (0)) __PYX_ERR(0, 104, __pyx_L1_error)
+  if (PyObject_SetAttr(__pyx_m, __pyx_mstate_global->__pyx_n_u_Delay, (PyObject *) __pyx_mstate->__pyx_ptype_6exogen_7_native__Delay) < (0)) __PYX_ERR(0, 105, __pyx_L1_error)
+  if (__Pyx_setup_reduce((PyObject *) __pyx_mstate->__pyx_ptype_6exogen_7_native__Delay) < (0)) __PYX_ERR(0, 105, __pyx_L1_error)
   __Pyx_RefNannyFinishContext();
   return 0;
   __pyx_L1_error:;
@@ -31081,14 +38355,14 @@ static int __Pyx_modinit_Exttype___pyx_obj_6exogen_7_native_Stepper(__pyx_mstate
   __Pyx_RefNannySetupContext("__Pyx_modinit_Exttype___pyx_obj_6exogen_7_native_Stepper", 0);
   /*--- Exttype __pyx_obj_6exogen_7_native_Stepper ---*/
   #if CYTHON_USE_TYPE_SPECS
-  __pyx_mstate->__pyx_ptype_6exogen_7_native_Stepper = (PyTypeObject *) __Pyx_PyType_FromModuleAndSpec(__pyx_m, &__pyx_type_6exogen_7_native_Stepper_spec, NULL); if (unlikely(!__pyx_mstate->__pyx_ptype_6exogen_7_native_Stepper)) __PYX_ERR(0, 129, __pyx_L1_error)
+  __pyx_mstate->__pyx_ptype_6exogen_7_native_Stepper = (PyTypeObject *) __Pyx_PyType_FromModuleAndSpec(__pyx_m, &__pyx_type_6exogen_7_native_Stepper_spec, NULL); if (unlikely(!__pyx_mstate->__pyx_ptype_6exogen_7_native_Stepper)) __PYX_ERR(0, 130, __pyx_L1_error)
   #else
   __pyx_mstate->__pyx_ptype_6exogen_7_native_Stepper = &__pyx_type_6exogen_7_native_Stepper;
   #endif
   #if !CYTHON_COMPILING_IN_LIMITED_API
   #endif
   #if !CYTHON_USE_TYPE_SPECS
-  if (__Pyx_PyType_Ready(__pyx_mstate->__pyx_ptype_6exogen_7_native_Stepper) < (0)) __PYX_ERR(0, 129, __pyx_L1_error)
+  if (__Pyx_PyType_Ready(__pyx_mstate->__pyx_ptype_6exogen_7_native_Stepper) < (0)) __PYX_ERR(0, 130, __pyx_L1_error)
   #endif
   #if CYTHON_COMPILING_IN_CPYTHON && PY_VERSION_HEX >= 0x030E0000
   PyUnstable_Object_EnableDeferredRefcount((PyObject*)__pyx_mstate->__pyx_ptype_6exogen_7_native_Stepper);
@@ -31098,8 +38372,8 @@ static int __Pyx_modinit_Exttype___pyx_obj_6exogen_7_native_Stepper(__pyx_mstate
     __pyx_mstate->__pyx_ptype_6exogen_7_native_Stepper->tp_getattro = PyObject_GenericGetAttr;
   }
   #endif
-  if (PyObject_SetAttr(__pyx_m, __pyx_mstate_global->__pyx_n_u_Stepper, (PyObject *) __pyx_mstate->__pyx_ptype_6exogen_7_native_Stepper) < (0)) __PYX_ERR(0, 129, __pyx_L1_error)
-  if (__Pyx_setup_reduce((PyObject *) __pyx_mstate->__pyx_ptype_6exogen_7_native_Stepper) < (0)) __PYX_ERR(0, 129, __pyx_L1_error)
+  if (PyObject_SetAttr(__pyx_m, __pyx_mstate_global->__pyx_n_u_Stepper, (PyObject *) __pyx_mstate->__pyx_ptype_6exogen_7_native_Stepper) < (0)) __PYX_ERR(0, 130, __pyx_L1_error)
+  if (__Pyx_setup_reduce((PyObject *) __pyx_mstate->__pyx_ptype_6exogen_7_native_Stepper) < (0)) __PYX_ERR(0, 130, __pyx_L1_error)
   __Pyx_RefNannyFinishContext();
   return 0;
   __pyx_L1_error:;
@@ -31599,6 +38873,7 @@ __Pyx_RefNannySetupContext("PyInit__native", 0);
   (void)__Pyx_modinit_Function_export_code(__pyx_mstate);
   /*--- Type init code ---*/
   if (unlikely((__Pyx_modinit_Exttype___pyx_obj_6exogen_7_native__Sampled(__pyx_mstate) < 0))) __PYX_ERR(0, 1, __pyx_L1_error)
+  if (unlikely((__Pyx_modinit_Exttype___pyx_obj_6exogen_7_native_Controller(__pyx_mstate) < 0))) __PYX_ERR(0, 1, __pyx_L1_error)
   if (unlikely((__Pyx_modinit_Exttype___pyx_obj_6exogen_7_native__Delay(__pyx_mstate) < 0))) __PYX_ERR(0, 1, __pyx_L1_error)
   if (unlikely((__Pyx_modinit_Exttype___pyx_obj_6exogen_7_native_Stepper(__pyx_mstate) < 0))) __PYX_ERR(0, 1, __pyx_L1_error)
   if (unlikely((__Pyx_modinit_Exttype___pyx_array_obj(__pyx_mstate) < 0))) __PYX_ERR(0, 1, __pyx_L1_error)
@@ -32116,14 +39391,14 @@ __Pyx_RefNannySetupContext("PyInit__native", 0);
   if (PyDict_SetItem(__pyx_mstate_global->__pyx_d, __pyx_mstate_global->__pyx_n_u_np, __pyx_t_4) < (0)) __PYX_ERR(0, 14, __pyx_L1_error)
   __Pyx_DECREF(__pyx_t_4); __pyx_t_4 = 0;
 
-  /* "generated/exo_models.pxi":84
- * 
+  /* "generated/exo_models.pxi":497
+ *     return 0
  * 
  * N_MODELS = 2             # <<<<<<<<<<<<<<
  * 
  * cdef size_t params_size(int model) noexcept nogil:
 */
-  if (PyDict_SetItem(__pyx_mstate_global->__pyx_d, __pyx_mstate_global->__pyx_n_u_N_MODELS, __pyx_mstate_global->__pyx_int_2) < (0)) __PYX_ERR(3, 84, __pyx_L1_error)
+  if (PyDict_SetItem(__pyx_mstate_global->__pyx_d, __pyx_mstate_global->__pyx_n_u_N_MODELS, __pyx_mstate_global->__pyx_int_2) < (0)) __PYX_ERR(4, 497, __pyx_L1_error)
 
   /* "(tree fragment)":1
  * def __reduce_cython__(self):             # <<<<<<<<<<<<<<
@@ -32152,50 +39427,152 @@ __Pyx_RefNannySetupContext("PyInit__native", 0);
   if (PyDict_SetItem(__pyx_mstate_global->__pyx_d, __pyx_mstate_global->__pyx_n_u_setstate_cython, __pyx_t_4) < (0)) __PYX_ERR(1, 3, __pyx_L1_error)
   __Pyx_DECREF(__pyx_t_4); __pyx_t_4 = 0;
 
-  /* "exogen/_native.pyx":29
+  /* "src/exogen/native/controller.pxi":42
+ *         free(self.p)
+ * 
+ *     def step(self, double[::1] q, w, double[::1] qd, double[::1] qdd, double[::1] qddd):             # <<<<<<<<<<<<<<
+ *         """One sample: (torque to hold, status) from the measured q (and qdot, w) and the reference."""
+ *         cdef double[::1] wv
+*/
+  __pyx_t_4 = __Pyx_CyFunction_New(&__pyx_mdef_6exogen_7_native_10Controller_5step, __Pyx_CYFUNCTION_CCLASS, __pyx_mstate_global->__pyx_n_u_Controller_step, NULL, __pyx_mstate_global->__pyx_n_u_exogen__native, __pyx_mstate_global->__pyx_d, ((PyObject *)__pyx_mstate_global->__pyx_codeobj_tab[2])); if (unlikely(!__pyx_t_4)) __PYX_ERR(3, 42, __pyx_L1_error)
+  __Pyx_GOTREF(__pyx_t_4);
+  #if CYTHON_COMPILING_IN_CPYTHON && PY_VERSION_HEX >= 0x030E0000
+  PyUnstable_Object_EnableDeferredRefcount(__pyx_t_4);
+  #endif
+  if (__Pyx_SetItemOnTypeDict(__pyx_mstate_global->__pyx_ptype_6exogen_7_native_Controller, __pyx_mstate_global->__pyx_n_u_step, __pyx_t_4) < (0)) __PYX_ERR(3, 42, __pyx_L1_error)
+  __Pyx_DECREF(__pyx_t_4); __pyx_t_4 = 0;
+
+  /* "src/exogen/native/controller.pxi":54
+ *         return tau, self.status
+ * 
+ *     def reset(self, double[::1] q):             # <<<<<<<<<<<<<<
+ *         """Restart the observers from the measured angles q."""
+ *         self.reset_(self.c, self.p, &q[0])
+*/
+  __pyx_t_4 = __Pyx_CyFunction_New(&__pyx_mdef_6exogen_7_native_10Controller_7reset, __Pyx_CYFUNCTION_CCLASS, __pyx_mstate_global->__pyx_n_u_Controller_reset, NULL, __pyx_mstate_global->__pyx_n_u_exogen__native, __pyx_mstate_global->__pyx_d, ((PyObject *)__pyx_mstate_global->__pyx_codeobj_tab[3])); if (unlikely(!__pyx_t_4)) __PYX_ERR(3, 54, __pyx_L1_error)
+  __Pyx_GOTREF(__pyx_t_4);
+  #if CYTHON_COMPILING_IN_CPYTHON && PY_VERSION_HEX >= 0x030E0000
+  PyUnstable_Object_EnableDeferredRefcount(__pyx_t_4);
+  #endif
+  if (__Pyx_SetItemOnTypeDict(__pyx_mstate_global->__pyx_ptype_6exogen_7_native_Controller, __pyx_mstate_global->__pyx_n_u_reset, __pyx_t_4) < (0)) __PYX_ERR(3, 54, __pyx_L1_error)
+  __Pyx_DECREF(__pyx_t_4); __pyx_t_4 = 0;
+
+  /* "src/exogen/native/controller.pxi":58
+ *         self.reset_(self.c, self.p, &q[0])
+ * 
+ *     def set_observer(self, double[::1] s):             # <<<<<<<<<<<<<<
+ *         """Overwrite the observer state s (4 joints: qhat, what per joint, then z, then eta)."""
+ *         self.set_(self.c, &s[0])
+*/
+  __pyx_t_4 = __Pyx_CyFunction_New(&__pyx_mdef_6exogen_7_native_10Controller_9set_observer, __Pyx_CYFUNCTION_CCLASS, __pyx_mstate_global->__pyx_n_u_Controller_set_observer, NULL, __pyx_mstate_global->__pyx_n_u_exogen__native, __pyx_mstate_global->__pyx_d, ((PyObject *)__pyx_mstate_global->__pyx_codeobj_tab[4])); if (unlikely(!__pyx_t_4)) __PYX_ERR(3, 58, __pyx_L1_error)
+  __Pyx_GOTREF(__pyx_t_4);
+  #if CYTHON_COMPILING_IN_CPYTHON && PY_VERSION_HEX >= 0x030E0000
+  PyUnstable_Object_EnableDeferredRefcount(__pyx_t_4);
+  #endif
+  if (__Pyx_SetItemOnTypeDict(__pyx_mstate_global->__pyx_ptype_6exogen_7_native_Controller, __pyx_mstate_global->__pyx_n_u_set_observer, __pyx_t_4) < (0)) __PYX_ERR(3, 58, __pyx_L1_error)
+  __Pyx_DECREF(__pyx_t_4); __pyx_t_4 = 0;
+
+  /* "src/exogen/native/controller.pxi":62
+ *         self.set_(self.c, &s[0])
+ * 
+ *     def log(self):             # <<<<<<<<<<<<<<
+ *         """[observer state (4 joints), tauhat, tauhat_d, the torque held], as the sampled runs log it."""
+ *         out = np.empty(self.n_log)
+*/
+  __pyx_t_4 = __Pyx_CyFunction_New(&__pyx_mdef_6exogen_7_native_10Controller_11log, __Pyx_CYFUNCTION_CCLASS, __pyx_mstate_global->__pyx_n_u_Controller_log, NULL, __pyx_mstate_global->__pyx_n_u_exogen__native, __pyx_mstate_global->__pyx_d, ((PyObject *)__pyx_mstate_global->__pyx_codeobj_tab[5])); if (unlikely(!__pyx_t_4)) __PYX_ERR(3, 62, __pyx_L1_error)
+  __Pyx_GOTREF(__pyx_t_4);
+  #if CYTHON_COMPILING_IN_CPYTHON && PY_VERSION_HEX >= 0x030E0000
+  PyUnstable_Object_EnableDeferredRefcount(__pyx_t_4);
+  #endif
+  if (__Pyx_SetItemOnTypeDict(__pyx_mstate_global->__pyx_ptype_6exogen_7_native_Controller, __pyx_mstate_global->__pyx_n_u_log, __pyx_t_4) < (0)) __PYX_ERR(3, 62, __pyx_L1_error)
+  __Pyx_DECREF(__pyx_t_4); __pyx_t_4 = 0;
+
+  /* "src/exogen/native/controller.pxi":69
+ *         return out
+ * 
+ *     def sampler(self, long n_sub, double[:, ::1] noise, double quantum, double[::1] amp, double[::1] freq,             # <<<<<<<<<<<<<<
+ *                 double[::1] offset):
+ *         """The run loop's sampled-data hook (Sampler) around this controller, for one run."""
+*/
+  __pyx_t_4 = __Pyx_CyFunction_New(&__pyx_mdef_6exogen_7_native_10Controller_13sampler, __Pyx_CYFUNCTION_CCLASS, __pyx_mstate_global->__pyx_n_u_Controller_sampler, NULL, __pyx_mstate_global->__pyx_n_u_exogen__native, __pyx_mstate_global->__pyx_d, ((PyObject *)__pyx_mstate_global->__pyx_codeobj_tab[6])); if (unlikely(!__pyx_t_4)) __PYX_ERR(3, 69, __pyx_L1_error)
+  __Pyx_GOTREF(__pyx_t_4);
+  #if CYTHON_COMPILING_IN_CPYTHON && PY_VERSION_HEX >= 0x030E0000
+  PyUnstable_Object_EnableDeferredRefcount(__pyx_t_4);
+  #endif
+  if (__Pyx_SetItemOnTypeDict(__pyx_mstate_global->__pyx_ptype_6exogen_7_native_Controller, __pyx_mstate_global->__pyx_n_u_sampler, __pyx_t_4) < (0)) __PYX_ERR(3, 69, __pyx_L1_error)
+  __Pyx_DECREF(__pyx_t_4); __pyx_t_4 = 0;
+
+  /* "(tree fragment)":1
+ * def __reduce_cython__(self):             # <<<<<<<<<<<<<<
+ *     raise TypeError, "no default __reduce__ due to non-trivial __cinit__"
+ * def __setstate_cython__(self, __pyx_state):
+*/
+  __pyx_t_4 = __Pyx_CyFunction_New(&__pyx_mdef_6exogen_7_native_10Controller_15__reduce_cython__, __Pyx_CYFUNCTION_CCLASS, __pyx_mstate_global->__pyx_n_u_Controller___reduce_cython, NULL, __pyx_mstate_global->__pyx_n_u_exogen__native, __pyx_mstate_global->__pyx_d, ((PyObject *)__pyx_mstate_global->__pyx_codeobj_tab[7])); if (unlikely(!__pyx_t_4)) __PYX_ERR(1, 1, __pyx_L1_error)
+  __Pyx_GOTREF(__pyx_t_4);
+  #if CYTHON_COMPILING_IN_CPYTHON && PY_VERSION_HEX >= 0x030E0000
+  PyUnstable_Object_EnableDeferredRefcount(__pyx_t_4);
+  #endif
+  if (PyDict_SetItem(__pyx_mstate_global->__pyx_d, __pyx_mstate_global->__pyx_n_u_reduce_cython, __pyx_t_4) < (0)) __PYX_ERR(1, 1, __pyx_L1_error)
+  __Pyx_DECREF(__pyx_t_4); __pyx_t_4 = 0;
+
+  /* "(tree fragment)":3
+ * def __reduce_cython__(self):
+ *     raise TypeError, "no default __reduce__ due to non-trivial __cinit__"
+ * def __setstate_cython__(self, __pyx_state):             # <<<<<<<<<<<<<<
+ *     raise TypeError, "no default __reduce__ due to non-trivial __cinit__"
+*/
+  __pyx_t_4 = __Pyx_CyFunction_New(&__pyx_mdef_6exogen_7_native_10Controller_17__setstate_cython__, __Pyx_CYFUNCTION_CCLASS, __pyx_mstate_global->__pyx_n_u_Controller___setstate_cython, NULL, __pyx_mstate_global->__pyx_n_u_exogen__native, __pyx_mstate_global->__pyx_d, ((PyObject *)__pyx_mstate_global->__pyx_codeobj_tab[8])); if (unlikely(!__pyx_t_4)) __PYX_ERR(1, 3, __pyx_L1_error)
+  __Pyx_GOTREF(__pyx_t_4);
+  #if CYTHON_COMPILING_IN_CPYTHON && PY_VERSION_HEX >= 0x030E0000
+  PyUnstable_Object_EnableDeferredRefcount(__pyx_t_4);
+  #endif
+  if (PyDict_SetItem(__pyx_mstate_global->__pyx_d, __pyx_mstate_global->__pyx_n_u_setstate_cython, __pyx_t_4) < (0)) __PYX_ERR(1, 3, __pyx_L1_error)
+  __Pyx_DECREF(__pyx_t_4); __pyx_t_4 = 0;
+
+  /* "exogen/_native.pyx":30
  * 
  * 
  * def indices(double[::1] t, double[:, ::1] e):             # <<<<<<<<<<<<<<
  *     """IAE = int |e| dt (30), ISE = int e^2 dt (31), RMSE = sqrt(mean e^2) (32) per column of e (samples, J).
  * 
 */
-  __pyx_t_4 = __Pyx_CyFunction_New(&__pyx_mdef_6exogen_7_native_1indices, 0, __pyx_mstate_global->__pyx_n_u_indices, NULL, __pyx_mstate_global->__pyx_n_u_exogen__native, __pyx_mstate_global->__pyx_d, ((PyObject *)__pyx_mstate_global->__pyx_codeobj_tab[2])); if (unlikely(!__pyx_t_4)) __PYX_ERR(0, 29, __pyx_L1_error)
+  __pyx_t_4 = __Pyx_CyFunction_New(&__pyx_mdef_6exogen_7_native_1indices, 0, __pyx_mstate_global->__pyx_n_u_indices, NULL, __pyx_mstate_global->__pyx_n_u_exogen__native, __pyx_mstate_global->__pyx_d, ((PyObject *)__pyx_mstate_global->__pyx_codeobj_tab[9])); if (unlikely(!__pyx_t_4)) __PYX_ERR(0, 30, __pyx_L1_error)
   __Pyx_GOTREF(__pyx_t_4);
   #if CYTHON_COMPILING_IN_CPYTHON && PY_VERSION_HEX >= 0x030E0000
   PyUnstable_Object_EnableDeferredRefcount(__pyx_t_4);
   #endif
-  if (PyDict_SetItem(__pyx_mstate_global->__pyx_d, __pyx_mstate_global->__pyx_n_u_indices, __pyx_t_4) < (0)) __PYX_ERR(0, 29, __pyx_L1_error)
+  if (PyDict_SetItem(__pyx_mstate_global->__pyx_d, __pyx_mstate_global->__pyx_n_u_indices, __pyx_t_4) < (0)) __PYX_ERR(0, 30, __pyx_L1_error)
   __Pyx_DECREF(__pyx_t_4); __pyx_t_4 = 0;
 
-  /* "exogen/_native.pyx":57
+  /* "exogen/_native.pyx":58
  * 
  * 
  * def block(int model, int index, double[::1] inp, raw, int n_out):             # <<<<<<<<<<<<<<
  *     """Evaluate model kernel `index` of `model` at one input vector; a new array of n_out values."""
  *     cdef block_fn f = block_pointer(model, index)
 */
-  __pyx_t_4 = __Pyx_CyFunction_New(&__pyx_mdef_6exogen_7_native_3block, 0, __pyx_mstate_global->__pyx_n_u_block, NULL, __pyx_mstate_global->__pyx_n_u_exogen__native, __pyx_mstate_global->__pyx_d, ((PyObject *)__pyx_mstate_global->__pyx_codeobj_tab[3])); if (unlikely(!__pyx_t_4)) __PYX_ERR(0, 57, __pyx_L1_error)
+  __pyx_t_4 = __Pyx_CyFunction_New(&__pyx_mdef_6exogen_7_native_3block, 0, __pyx_mstate_global->__pyx_n_u_block, NULL, __pyx_mstate_global->__pyx_n_u_exogen__native, __pyx_mstate_global->__pyx_d, ((PyObject *)__pyx_mstate_global->__pyx_codeobj_tab[10])); if (unlikely(!__pyx_t_4)) __PYX_ERR(0, 58, __pyx_L1_error)
   __Pyx_GOTREF(__pyx_t_4);
   #if CYTHON_COMPILING_IN_CPYTHON && PY_VERSION_HEX >= 0x030E0000
   PyUnstable_Object_EnableDeferredRefcount(__pyx_t_4);
   #endif
-  if (PyDict_SetItem(__pyx_mstate_global->__pyx_d, __pyx_mstate_global->__pyx_n_u_block, __pyx_t_4) < (0)) __PYX_ERR(0, 57, __pyx_L1_error)
+  if (PyDict_SetItem(__pyx_mstate_global->__pyx_d, __pyx_mstate_global->__pyx_n_u_block, __pyx_t_4) < (0)) __PYX_ERR(0, 58, __pyx_L1_error)
   __Pyx_DECREF(__pyx_t_4); __pyx_t_4 = 0;
 
-  /* "exogen/_native.pyx":70
+  /* "exogen/_native.pyx":71
  * 
  * 
  * def closed_loop(int model, int index, double t, double[::1] state, raw, int dist_on, int n_out, qdel=None):             # <<<<<<<<<<<<<<
  *     """(dx, outputs) of closed loop `index` at one state; qdel: the delayed angles (None: Taylor)."""
  *     cdef loop_fn f = loop_pointer(model, index)
 */
-  __pyx_t_4 = __Pyx_CyFunction_New(&__pyx_mdef_6exogen_7_native_5closed_loop, 0, __pyx_mstate_global->__pyx_n_u_closed_loop, NULL, __pyx_mstate_global->__pyx_n_u_exogen__native, __pyx_mstate_global->__pyx_d, ((PyObject *)__pyx_mstate_global->__pyx_codeobj_tab[4])); if (unlikely(!__pyx_t_4)) __PYX_ERR(0, 70, __pyx_L1_error)
+  __pyx_t_4 = __Pyx_CyFunction_New(&__pyx_mdef_6exogen_7_native_5closed_loop, 0, __pyx_mstate_global->__pyx_n_u_closed_loop, NULL, __pyx_mstate_global->__pyx_n_u_exogen__native, __pyx_mstate_global->__pyx_d, ((PyObject *)__pyx_mstate_global->__pyx_codeobj_tab[11])); if (unlikely(!__pyx_t_4)) __PYX_ERR(0, 71, __pyx_L1_error)
   __Pyx_GOTREF(__pyx_t_4);
   #if CYTHON_COMPILING_IN_CPYTHON && PY_VERSION_HEX >= 0x030E0000
   PyUnstable_Object_EnableDeferredRefcount(__pyx_t_4);
   #endif
   __Pyx_CyFunction_SetDefaultsTuple(__pyx_t_4, __pyx_mstate_global->__pyx_tuple[3]);
-  if (PyDict_SetItem(__pyx_mstate_global->__pyx_d, __pyx_mstate_global->__pyx_n_u_closed_loop, __pyx_t_4) < (0)) __PYX_ERR(0, 70, __pyx_L1_error)
+  if (PyDict_SetItem(__pyx_mstate_global->__pyx_d, __pyx_mstate_global->__pyx_n_u_closed_loop, __pyx_t_4) < (0)) __PYX_ERR(0, 71, __pyx_L1_error)
   __Pyx_DECREF(__pyx_t_4); __pyx_t_4 = 0;
 
   /* "(tree fragment)":1
@@ -32203,7 +39580,7 @@ __Pyx_RefNannySetupContext("PyInit__native", 0);
  *     raise TypeError, "no default __reduce__ due to non-trivial __cinit__"
  * def __setstate_cython__(self, __pyx_state):
 */
-  __pyx_t_4 = __Pyx_CyFunction_New(&__pyx_mdef_6exogen_7_native_6_Delay_5__reduce_cython__, __Pyx_CYFUNCTION_CCLASS, __pyx_mstate_global->__pyx_n_u_Delay___reduce_cython, NULL, __pyx_mstate_global->__pyx_n_u_exogen__native, __pyx_mstate_global->__pyx_d, ((PyObject *)__pyx_mstate_global->__pyx_codeobj_tab[5])); if (unlikely(!__pyx_t_4)) __PYX_ERR(1, 1, __pyx_L1_error)
+  __pyx_t_4 = __Pyx_CyFunction_New(&__pyx_mdef_6exogen_7_native_6_Delay_5__reduce_cython__, __Pyx_CYFUNCTION_CCLASS, __pyx_mstate_global->__pyx_n_u_Delay___reduce_cython, NULL, __pyx_mstate_global->__pyx_n_u_exogen__native, __pyx_mstate_global->__pyx_d, ((PyObject *)__pyx_mstate_global->__pyx_codeobj_tab[12])); if (unlikely(!__pyx_t_4)) __PYX_ERR(1, 1, __pyx_L1_error)
   __Pyx_GOTREF(__pyx_t_4);
   #if CYTHON_COMPILING_IN_CPYTHON && PY_VERSION_HEX >= 0x030E0000
   PyUnstable_Object_EnableDeferredRefcount(__pyx_t_4);
@@ -32217,7 +39594,7 @@ __Pyx_RefNannySetupContext("PyInit__native", 0);
  * def __setstate_cython__(self, __pyx_state):             # <<<<<<<<<<<<<<
  *     raise TypeError, "no default __reduce__ due to non-trivial __cinit__"
 */
-  __pyx_t_4 = __Pyx_CyFunction_New(&__pyx_mdef_6exogen_7_native_6_Delay_7__setstate_cython__, __Pyx_CYFUNCTION_CCLASS, __pyx_mstate_global->__pyx_n_u_Delay___setstate_cython, NULL, __pyx_mstate_global->__pyx_n_u_exogen__native, __pyx_mstate_global->__pyx_d, ((PyObject *)__pyx_mstate_global->__pyx_codeobj_tab[6])); if (unlikely(!__pyx_t_4)) __PYX_ERR(1, 3, __pyx_L1_error)
+  __pyx_t_4 = __Pyx_CyFunction_New(&__pyx_mdef_6exogen_7_native_6_Delay_7__setstate_cython__, __Pyx_CYFUNCTION_CCLASS, __pyx_mstate_global->__pyx_n_u_Delay___setstate_cython, NULL, __pyx_mstate_global->__pyx_n_u_exogen__native, __pyx_mstate_global->__pyx_d, ((PyObject *)__pyx_mstate_global->__pyx_codeobj_tab[13])); if (unlikely(!__pyx_t_4)) __PYX_ERR(1, 3, __pyx_L1_error)
   __Pyx_GOTREF(__pyx_t_4);
   #if CYTHON_COMPILING_IN_CPYTHON && PY_VERSION_HEX >= 0x030E0000
   PyUnstable_Object_EnableDeferredRefcount(__pyx_t_4);
@@ -32225,34 +39602,34 @@ __Pyx_RefNannySetupContext("PyInit__native", 0);
   if (PyDict_SetItem(__pyx_mstate_global->__pyx_d, __pyx_mstate_global->__pyx_n_u_setstate_cython, __pyx_t_4) < (0)) __PYX_ERR(1, 3, __pyx_L1_error)
   __Pyx_DECREF(__pyx_t_4); __pyx_t_4 = 0;
 
-  /* "exogen/_native.pyx":170
+  /* "exogen/_native.pyx":173
  *         free(self.buf)
  * 
  *     def advance(self, long steps):             # <<<<<<<<<<<<<<
  *         """Up to `steps` RK4 steps (never past n_steps); returns (steps taken, finite)."""
  *         if steps < 0:
 */
-  __pyx_t_4 = __Pyx_CyFunction_New(&__pyx_mdef_6exogen_7_native_7Stepper_5advance, __Pyx_CYFUNCTION_CCLASS, __pyx_mstate_global->__pyx_n_u_Stepper_advance, NULL, __pyx_mstate_global->__pyx_n_u_exogen__native, __pyx_mstate_global->__pyx_d, ((PyObject *)__pyx_mstate_global->__pyx_codeobj_tab[7])); if (unlikely(!__pyx_t_4)) __PYX_ERR(0, 170, __pyx_L1_error)
+  __pyx_t_4 = __Pyx_CyFunction_New(&__pyx_mdef_6exogen_7_native_7Stepper_5advance, __Pyx_CYFUNCTION_CCLASS, __pyx_mstate_global->__pyx_n_u_Stepper_advance, NULL, __pyx_mstate_global->__pyx_n_u_exogen__native, __pyx_mstate_global->__pyx_d, ((PyObject *)__pyx_mstate_global->__pyx_codeobj_tab[14])); if (unlikely(!__pyx_t_4)) __PYX_ERR(0, 173, __pyx_L1_error)
   __Pyx_GOTREF(__pyx_t_4);
   #if CYTHON_COMPILING_IN_CPYTHON && PY_VERSION_HEX >= 0x030E0000
   PyUnstable_Object_EnableDeferredRefcount(__pyx_t_4);
   #endif
-  if (__Pyx_SetItemOnTypeDict(__pyx_mstate_global->__pyx_ptype_6exogen_7_native_Stepper, __pyx_mstate_global->__pyx_n_u_advance, __pyx_t_4) < (0)) __PYX_ERR(0, 170, __pyx_L1_error)
+  if (__Pyx_SetItemOnTypeDict(__pyx_mstate_global->__pyx_ptype_6exogen_7_native_Stepper, __pyx_mstate_global->__pyx_n_u_advance, __pyx_t_4) < (0)) __PYX_ERR(0, 173, __pyx_L1_error)
   __Pyx_DECREF(__pyx_t_4); __pyx_t_4 = 0;
 
-  /* "exogen/_native.pyx":185
+  /* "exogen/_native.pyx":188
  *         return np.array(<double[:self.n]>self.x)
  * 
  *     def outputs(self):             # <<<<<<<<<<<<<<
  *         """The recorded outputs at the current state, as `run` stores them."""
  *         with nogil:
 */
-  __pyx_t_4 = __Pyx_CyFunction_New(&__pyx_mdef_6exogen_7_native_7Stepper_7outputs, __Pyx_CYFUNCTION_CCLASS, __pyx_mstate_global->__pyx_n_u_Stepper_outputs, NULL, __pyx_mstate_global->__pyx_n_u_exogen__native, __pyx_mstate_global->__pyx_d, ((PyObject *)__pyx_mstate_global->__pyx_codeobj_tab[8])); if (unlikely(!__pyx_t_4)) __PYX_ERR(0, 185, __pyx_L1_error)
+  __pyx_t_4 = __Pyx_CyFunction_New(&__pyx_mdef_6exogen_7_native_7Stepper_7outputs, __Pyx_CYFUNCTION_CCLASS, __pyx_mstate_global->__pyx_n_u_Stepper_outputs, NULL, __pyx_mstate_global->__pyx_n_u_exogen__native, __pyx_mstate_global->__pyx_d, ((PyObject *)__pyx_mstate_global->__pyx_codeobj_tab[15])); if (unlikely(!__pyx_t_4)) __PYX_ERR(0, 188, __pyx_L1_error)
   __Pyx_GOTREF(__pyx_t_4);
   #if CYTHON_COMPILING_IN_CPYTHON && PY_VERSION_HEX >= 0x030E0000
   PyUnstable_Object_EnableDeferredRefcount(__pyx_t_4);
   #endif
-  if (__Pyx_SetItemOnTypeDict(__pyx_mstate_global->__pyx_ptype_6exogen_7_native_Stepper, __pyx_mstate_global->__pyx_n_u_outputs, __pyx_t_4) < (0)) __PYX_ERR(0, 185, __pyx_L1_error)
+  if (__Pyx_SetItemOnTypeDict(__pyx_mstate_global->__pyx_ptype_6exogen_7_native_Stepper, __pyx_mstate_global->__pyx_n_u_outputs, __pyx_t_4) < (0)) __PYX_ERR(0, 188, __pyx_L1_error)
   __Pyx_DECREF(__pyx_t_4); __pyx_t_4 = 0;
 
   /* "(tree fragment)":1
@@ -32260,7 +39637,7 @@ __Pyx_RefNannySetupContext("PyInit__native", 0);
  *     raise TypeError, "no default __reduce__ due to non-trivial __cinit__"
  * def __setstate_cython__(self, __pyx_state):
 */
-  __pyx_t_4 = __Pyx_CyFunction_New(&__pyx_mdef_6exogen_7_native_7Stepper_9__reduce_cython__, __Pyx_CYFUNCTION_CCLASS, __pyx_mstate_global->__pyx_n_u_Stepper___reduce_cython, NULL, __pyx_mstate_global->__pyx_n_u_exogen__native, __pyx_mstate_global->__pyx_d, ((PyObject *)__pyx_mstate_global->__pyx_codeobj_tab[9])); if (unlikely(!__pyx_t_4)) __PYX_ERR(1, 1, __pyx_L1_error)
+  __pyx_t_4 = __Pyx_CyFunction_New(&__pyx_mdef_6exogen_7_native_7Stepper_9__reduce_cython__, __Pyx_CYFUNCTION_CCLASS, __pyx_mstate_global->__pyx_n_u_Stepper___reduce_cython, NULL, __pyx_mstate_global->__pyx_n_u_exogen__native, __pyx_mstate_global->__pyx_d, ((PyObject *)__pyx_mstate_global->__pyx_codeobj_tab[16])); if (unlikely(!__pyx_t_4)) __PYX_ERR(1, 1, __pyx_L1_error)
   __Pyx_GOTREF(__pyx_t_4);
   #if CYTHON_COMPILING_IN_CPYTHON && PY_VERSION_HEX >= 0x030E0000
   PyUnstable_Object_EnableDeferredRefcount(__pyx_t_4);
@@ -32274,7 +39651,7 @@ __Pyx_RefNannySetupContext("PyInit__native", 0);
  * def __setstate_cython__(self, __pyx_state):             # <<<<<<<<<<<<<<
  *     raise TypeError, "no default __reduce__ due to non-trivial __cinit__"
 */
-  __pyx_t_4 = __Pyx_CyFunction_New(&__pyx_mdef_6exogen_7_native_7Stepper_11__setstate_cython__, __Pyx_CYFUNCTION_CCLASS, __pyx_mstate_global->__pyx_n_u_Stepper___setstate_cython, NULL, __pyx_mstate_global->__pyx_n_u_exogen__native, __pyx_mstate_global->__pyx_d, ((PyObject *)__pyx_mstate_global->__pyx_codeobj_tab[10])); if (unlikely(!__pyx_t_4)) __PYX_ERR(1, 3, __pyx_L1_error)
+  __pyx_t_4 = __Pyx_CyFunction_New(&__pyx_mdef_6exogen_7_native_7Stepper_11__setstate_cython__, __Pyx_CYFUNCTION_CCLASS, __pyx_mstate_global->__pyx_n_u_Stepper___setstate_cython, NULL, __pyx_mstate_global->__pyx_n_u_exogen__native, __pyx_mstate_global->__pyx_d, ((PyObject *)__pyx_mstate_global->__pyx_codeobj_tab[17])); if (unlikely(!__pyx_t_4)) __PYX_ERR(1, 3, __pyx_L1_error)
   __Pyx_GOTREF(__pyx_t_4);
   #if CYTHON_COMPILING_IN_CPYTHON && PY_VERSION_HEX >= 0x030E0000
   PyUnstable_Object_EnableDeferredRefcount(__pyx_t_4);
@@ -32282,35 +39659,35 @@ __Pyx_RefNannySetupContext("PyInit__native", 0);
   if (PyDict_SetItem(__pyx_mstate_global->__pyx_d, __pyx_mstate_global->__pyx_n_u_setstate_cython, __pyx_t_4) < (0)) __PYX_ERR(1, 3, __pyx_L1_error)
   __Pyx_DECREF(__pyx_t_4); __pyx_t_4 = 0;
 
-  /* "exogen/_native.pyx":192
+  /* "exogen/_native.pyx":195
  * 
  * 
  * def run(int model, int index, raw, double[::1] x0, int n_out, int joints, double h, long n_steps, long decimate,             # <<<<<<<<<<<<<<
  *         long k_on, _Delay delay=None, _Sampled sampler=None):
  *     """Integrate n_steps of RK4 from x0, storing every decimate-th step (the one run loop, `advance`).
 */
-  __pyx_t_4 = __Pyx_CyFunction_New(&__pyx_mdef_6exogen_7_native_7run, 0, __pyx_mstate_global->__pyx_n_u_run, NULL, __pyx_mstate_global->__pyx_n_u_exogen__native, __pyx_mstate_global->__pyx_d, ((PyObject *)__pyx_mstate_global->__pyx_codeobj_tab[11])); if (unlikely(!__pyx_t_4)) __PYX_ERR(0, 192, __pyx_L1_error)
+  __pyx_t_4 = __Pyx_CyFunction_New(&__pyx_mdef_6exogen_7_native_7run, 0, __pyx_mstate_global->__pyx_n_u_run, NULL, __pyx_mstate_global->__pyx_n_u_exogen__native, __pyx_mstate_global->__pyx_d, ((PyObject *)__pyx_mstate_global->__pyx_codeobj_tab[18])); if (unlikely(!__pyx_t_4)) __PYX_ERR(0, 195, __pyx_L1_error)
   __Pyx_GOTREF(__pyx_t_4);
   #if CYTHON_COMPILING_IN_CPYTHON && PY_VERSION_HEX >= 0x030E0000
   PyUnstable_Object_EnableDeferredRefcount(__pyx_t_4);
   #endif
   __Pyx_CyFunction_SetDefaultsTuple(__pyx_t_4, __pyx_mstate_global->__pyx_tuple[4]);
-  if (PyDict_SetItem(__pyx_mstate_global->__pyx_d, __pyx_mstate_global->__pyx_n_u_run, __pyx_t_4) < (0)) __PYX_ERR(0, 192, __pyx_L1_error)
+  if (PyDict_SetItem(__pyx_mstate_global->__pyx_d, __pyx_mstate_global->__pyx_n_u_run, __pyx_t_4) < (0)) __PYX_ERR(0, 195, __pyx_L1_error)
   __Pyx_DECREF(__pyx_t_4); __pyx_t_4 = 0;
 
-  /* "exogen/_native.pyx":235
+  /* "exogen/_native.pyx":240
  * 
  * 
  * def run_batch_chunk(int model, int ideal, int extended, raw, unsigned char[::1] use_extended, double[:, ::1] x,             # <<<<<<<<<<<<<<
  *                     double h, long n_steps, long[::1] k_on, long decimate, traj, double[:, ::1] met,
  *                     double[::1] t_bad, int n_out, int[::1] q_index, int[::1] qd_index, Py_ssize_t start,
 */
-  __pyx_t_4 = __Pyx_CyFunction_New(&__pyx_mdef_6exogen_7_native_9run_batch_chunk, 0, __pyx_mstate_global->__pyx_n_u_run_batch_chunk, NULL, __pyx_mstate_global->__pyx_n_u_exogen__native, __pyx_mstate_global->__pyx_d, ((PyObject *)__pyx_mstate_global->__pyx_codeobj_tab[12])); if (unlikely(!__pyx_t_4)) __PYX_ERR(0, 235, __pyx_L1_error)
+  __pyx_t_4 = __Pyx_CyFunction_New(&__pyx_mdef_6exogen_7_native_9run_batch_chunk, 0, __pyx_mstate_global->__pyx_n_u_run_batch_chunk, NULL, __pyx_mstate_global->__pyx_n_u_exogen__native, __pyx_mstate_global->__pyx_d, ((PyObject *)__pyx_mstate_global->__pyx_codeobj_tab[19])); if (unlikely(!__pyx_t_4)) __PYX_ERR(0, 240, __pyx_L1_error)
   __Pyx_GOTREF(__pyx_t_4);
   #if CYTHON_COMPILING_IN_CPYTHON && PY_VERSION_HEX >= 0x030E0000
   PyUnstable_Object_EnableDeferredRefcount(__pyx_t_4);
   #endif
-  if (PyDict_SetItem(__pyx_mstate_global->__pyx_d, __pyx_mstate_global->__pyx_n_u_run_batch_chunk, __pyx_t_4) < (0)) __PYX_ERR(0, 235, __pyx_L1_error)
+  if (PyDict_SetItem(__pyx_mstate_global->__pyx_d, __pyx_mstate_global->__pyx_n_u_run_batch_chunk, __pyx_t_4) < (0)) __PYX_ERR(0, 240, __pyx_L1_error)
   __Pyx_DECREF(__pyx_t_4); __pyx_t_4 = 0;
 
   /* "exogen/_native.pyx":1
@@ -32428,7 +39805,7 @@ static int __Pyx_InitCachedConstants(__pyx_mstatetype *__pyx_mstate) {
   if (__Pyx_PyTuple_SET_ITEM(__pyx_mstate_global->__pyx_tuple[1], 0, __pyx_mstate_global->__pyx_slice[0]) != (0)) __PYX_ERR(1, 763, __pyx_L1_error);
   __Pyx_GIVEREF(__pyx_mstate_global->__pyx_tuple[1]);
 
-  /* "exogen/_native.pyx":150
+  /* "exogen/_native.pyx":151
  *                   long n_steps, _Delay delay=None, _Sampled sampler=None):
  *         cdef const unsigned char *p = _record(model, raw)
  *         self.keep = (np.frombuffer(bytes(raw), dtype=np.uint8).copy(), delay, sampler)             # <<<<<<<<<<<<<<
@@ -32437,12 +39814,12 @@ static int __Pyx_InitCachedConstants(__pyx_mstatetype *__pyx_mstate) {
 */
   {
     PyObject* __pyx_temp[1] = {__pyx_mstate_global->__pyx_n_u_dtype};
-    __pyx_mstate_global->__pyx_tuple[2] = __Pyx_PyTuple_FromArray(__pyx_temp, 1); if (unlikely(!__pyx_mstate_global->__pyx_tuple[2])) __PYX_ERR(0, 150, __pyx_L1_error)
+    __pyx_mstate_global->__pyx_tuple[2] = __Pyx_PyTuple_FromArray(__pyx_temp, 1); if (unlikely(!__pyx_mstate_global->__pyx_tuple[2])) __PYX_ERR(0, 151, __pyx_L1_error)
     __Pyx_GOTREF(__pyx_mstate_global->__pyx_tuple[2]);
   }
   __Pyx_GIVEREF(__pyx_mstate_global->__pyx_tuple[2]);
 
-  /* "exogen/_native.pyx":70
+  /* "exogen/_native.pyx":71
  * 
  * 
  * def closed_loop(int model, int index, double t, double[::1] state, raw, int dist_on, int n_out, qdel=None):             # <<<<<<<<<<<<<<
@@ -32451,12 +39828,12 @@ static int __Pyx_InitCachedConstants(__pyx_mstatetype *__pyx_mstate) {
 */
   {
     PyObject* __pyx_temp[1] = {Py_None};
-    __pyx_mstate_global->__pyx_tuple[3] = __Pyx_PyTuple_FromArray(__pyx_temp, 1); if (unlikely(!__pyx_mstate_global->__pyx_tuple[3])) __PYX_ERR(0, 70, __pyx_L1_error)
+    __pyx_mstate_global->__pyx_tuple[3] = __Pyx_PyTuple_FromArray(__pyx_temp, 1); if (unlikely(!__pyx_mstate_global->__pyx_tuple[3])) __PYX_ERR(0, 71, __pyx_L1_error)
     __Pyx_GOTREF(__pyx_mstate_global->__pyx_tuple[3]);
   }
   __Pyx_GIVEREF(__pyx_mstate_global->__pyx_tuple[3]);
 
-  /* "exogen/_native.pyx":192
+  /* "exogen/_native.pyx":195
  * 
  * 
  * def run(int model, int index, raw, double[::1] x0, int n_out, int joints, double h, long n_steps, long decimate,             # <<<<<<<<<<<<<<
@@ -32465,7 +39842,7 @@ static int __Pyx_InitCachedConstants(__pyx_mstatetype *__pyx_mstate) {
 */
   {
     PyObject* __pyx_temp[2] = {Py_None, Py_None};
-    __pyx_mstate_global->__pyx_tuple[4] = __Pyx_PyTuple_FromArray(__pyx_temp, 2); if (unlikely(!__pyx_mstate_global->__pyx_tuple[4])) __PYX_ERR(0, 192, __pyx_L1_error)
+    __pyx_mstate_global->__pyx_tuple[4] = __Pyx_PyTuple_FromArray(__pyx_temp, 2); if (unlikely(!__pyx_mstate_global->__pyx_tuple[4])) __PYX_ERR(0, 195, __pyx_L1_error)
     __Pyx_GOTREF(__pyx_mstate_global->__pyx_tuple[4]);
   }
   __Pyx_GIVEREF(__pyx_mstate_global->__pyx_tuple[4]);
@@ -32529,41 +39906,50 @@ static int __Pyx_InitConstants(__pyx_mstatetype *__pyx_mstate) {
   int __pyx_clineno = 0;
   CYTHON_UNUSED_VAR(__pyx_mstate);
   {
-    const struct { const unsigned int length: 8; } str_length_index[] = {{6},{12},{20},{21},{7},{9},{8},{17},{3},{1},{15},{1},{1},{8},{1},{2},{11},{15},{23},{25},{32},{20},{22},{1},{1},{37},{45},{22},{179},{8},{46},{15},{7},{6},{41},{2},{37},{9},{6},{33},{50},{27},{58},{22},{24},{37},{30},{37},{5},{8},{1},{1},{8},{8},{7},{25},{27},{15},{15},{15},{6},{24},{26},{8},{26},{28},{20},{12},{9},{17},{8},{8},{12},{10},{8},{10},{8},{7},{14},{11},{10},{19},{14},{12},{10},{17},{13},{12},{12},{19},{8},{13},{3},{7},{15},{5},{7},{18},{3},{4},{5},{1},{18},{11},{4},{5},{1},{8},{5},{7},{2},{5},{15},{2},{2},{1},{5},{6},{3},{9},{5},{14},{8},{1},{5},{7},{5},{6},{7},{10},{1},{1},{2},{5},{5},{7},{3},{5},{8},{4},{6},{1},{2},{4},{2},{3},{1},{3},{7},{3},{4},{5},{2},{1},{5},{7},{4},{4},{2},{5},{3},{3},{7},{2},{1},{4},{3},{2},{4},{2},{7},{8},{4},{1},{3},{3},{8},{6},{3},{15},{1},{7},{7},{4},{10},{5},{4},{3},{4},{2},{5},{5},{6},{4},{5},{4},{3},{6},{1},{5},{5},{4},{2},{4},{4},{2},{5},{6},{6},{12},{6},{4},{1},{2},{5},{2},{2},{4},{5}};
-    const struct { const unsigned int length: 10; } bytes_length_index[] = {{0},{1},{1},{2},{1},{1},{9},{550},{98},{284},{770},{130},{59},{193}};
+    const struct { const unsigned int length: 8; } str_length_index[] = {{6},{12},{20},{22},{21},{7},{9},{27},{31},{8},{17},{3},{1},{15},{1},{1},{8},{1},{2},{11},{15},{23},{25},{32},{20},{22},{1},{1},{37},{45},{22},{179},{8},{46},{15},{65},{7},{6},{41},{2},{37},{9},{6},{33},{50},{27},{50},{58},{22},{32},{24},{16},{37},{30},{37},{5},{10},{28},{30},{14},{16},{18},{23},{15},{8},{1},{1},{8},{8},{7},{25},{27},{15},{15},{15},{6},{24},{26},{8},{26},{28},{20},{12},{9},{17},{8},{8},{12},{10},{8},{10},{8},{7},{14},{11},{10},{19},{14},{12},{10},{17},{13},{12},{12},{19},{8},{13},{3},{7},{15},{3},{5},{7},{18},{3},{4},{5},{1},{18},{11},{6},{4},{5},{1},{8},{5},{7},{2},{5},{15},{2},{2},{1},{5},{6},{3},{9},{5},{14},{8},{1},{5},{7},{5},{6},{7},{4},{10},{1},{1},{2},{5},{5},{7},{3},{5},{8},{4},{6},{1},{2},{4},{2},{3},{1},{3},{7},{3},{6},{4},{5},{2},{1},{5},{7},{5},{4},{4},{5},{2},{5},{3},{8},{6},{3},{7},{2},{1},{4},{3},{2},{4},{2},{1},{2},{7},{2},{8},{3},{4},{4},{7},{1},{3},{3},{8},{5},{6},{3},{15},{1},{7},{7},{4},{12},{10},{5},{6},{4},{3},{4},{2},{5},{5},{6},{4},{5},{4},{3},{6},{1},{5},{5},{3},{4},{2},{4},{4},{2},{5},{6},{6},{12},{6},{1},{4},{2},{2},{1},{2},{5},{2},{2},{4},{5}};
+    const struct { const unsigned int length: 10; } bytes_length_index[] = {{0},{1},{1},{2},{1},{1},{9},{622},{98},{284},{770},{130},{21},{25},{44},{59},{327},{128},{193}};
     #ifndef CYTHON_COMPRESS_STRINGS
       #define CYTHON_COMPRESS_STRINGS 90
     #endif
-    #if (CYTHON_COMPRESS_STRINGS) == 1 /* compression: zlib (2604 bytes) */
-static const char cstring[] = "x\332\205U\317w\323V\032\305\301\220\020\002S\207\000M[\346\310\001\222\320\322\024\047\341\3070\224\031\307\201\2269S\032\333!\375E\253>K\317\216bY\262\365$\307\356\314\234\223\245\226Zj\251\245\226Zj\351\245\227Zz\231?\201?a\356{\262\023:p\246>\211%\353\275\367}\367\273\337\375\256$bK\367zR\255oSvWj\230\266$\355\023&\031\246\244\350&\243\252\244\233f\373\344Y\313T\251.5\251e\340\"\035\230\232a\263\361\345\256$\231\265\003\252\330O%f\023D{,!t\313d\210\330\223VWm\213R\251n\221F\213\032\366\235;w\357JTD]{,=\226h\257\215\223\310\366\344\033\3322\255\376\236F\017%\263.=QL\303\326\032\216\3510\211\030\252\244j\026\317\360\277\2175c\262\300lKS\021\347t\263dZ\377w\375\367\317Nv>\375[\211\030\006\350 \214i\rC\262M\311\242D\375\3344\364\276\324\022 \273\000\371\302\350\022]S\0051wO\313XQVx\336\225\272i\331\0261VRf\047\233\331>iS\244\222HOc\322K\323\246\222\275\017\262J}{\3374$<\003\313Z\215Z\240\021\3318>D\265\370&C\332y\266\363\371\346\243M\201\326\242\234p&1\247\246\350\000J\031\047\255\346h\272\215\350v\277M\331\232\364\242.\365MG2(p\241\2126\366\275}\300\336\247\206\304\250\315o\244\025Q3\2615\323\220q\\3\032+c\232\264.\345\247\237\023\235\3215\242\2522\366\321\032\261\225}\344\253\327\251\005\320\032#\r\336\345C\315\336\027\341\014\247\205*8&\3131\230b\352:\217d\032l\215\324\024\276\275\246Sj\210\357\036A\253P6\351C8\226@\313\244u\tZ\2614\240l#\214\320YC\341-R\360H\024\324\342\010\000Sb\244\325\326\271\350l\241*\215\245q\325T\261\206\314l\332\036k\210*\032\216Q\251\345@\2335*=\375R*@\333*\255\023G\267%Y\266\250\352(T\226%\325\021E\033\246\3619`t5\242c\025\0004[\226\333\304\"-\312\333\002zLK\025\324\247\331\030\325\353kLRR\001!\003\344\332\245\226\2356\200H;i\237\323q\221\240\021\251\255)M\035e0K\371\202\366\314\0065\276\220\r\302I_k\367{)\366\267\340\336K\365\004i\361\010\220\342\270\007\242tN\374\241erN\270\316\034\301\203H\254\353\246\302\013\047\226E\372\222Jl\262\366\236\325T\235\234\251t0\330Z\261Zz\361\342\231\256km\246\261\177\274|)\177\363\355\366\263\177V\253""\264\343PC\241U\300C\177\306\227\265\023\376\024Q\246,\237.@f\302\033\336Y\"j\227\234FZ3\035\273\355\330\214\273\300\332\251!\310\333\\\036\351\367\273YN\236\277\223D\256\nm\250\223\353{\316\236\256\274{Z\336\351\367\360\277\215\031\224_\322\236]\241uY\036\317\t\345\353b\222No\032\324\326l\332\342\017T~\006\237\272c(\374\332\230\004\307Gk\265a\016\374\256E4\221\007\342qt\261f@Y\342\212\242\361\201\004de\237*M\346\264\322_\343(\374\226Oyz\347\030BFT~fL\366um\336^\036\243\343\020}\022v\242\357wy\230<\240=\376\003\\\234@aoA\177\017G\360{^\213\306d\314\002\332\247\031\024#>n\353DZr\252R!?\302\306\227\276\241h\346\332\311)V#j\2150Z\303\221\246\242`(\250\014z u\005v\203G\342\255$\363\267\222b\266\373\212\351\030\266:\031i\341\037\360\025[6\r\265\255rj\304\027\307\225N\233\332U{\224\266\332v\037\312\305\260RC\245`KX-\265,\323J\247om<}h7\337\241\326\353\240\304\256\313\030\007\242\327u\322`\230Zd\034\373{\3352[im\373\232\246\212Mp)\332\033[\225\206\306@\021,\375\372\215r#K_\232\315\346\275&\260\352\r\335l\264Z\244\207\027\013\177\253\300W\270\223\0107iu\rC\0067c\013\343\375@\324\226\321\006\354v\037Uam</f\267\335\006Em\263\215\217E\273\355nG\0268:\352\344Ju\260~h\321\272E\033\340\t%S\006\323\203=\343O\026~\016\2519F\223\245\206j\215}\225[\032\332>\366Ha\021\274\022\326j\263\216\0055@\017V*\212\364K`\345\377\3146q\203?\313Ql\333\226\321u\033yT\033|\331\234\274\003\230L\303\356:\240\343\021\024\014\374N\033\326D\035\306e\230\322\217\327\246C\331\241i5{\275{=\036\243\307\372\3547j\231\374\237=\376v\367_\277\374\347(3\312\316\272\237ye\334\\Y\016\310\233\2713\347f\216z\256\345\315{\033\236\346[An4s\331=\3603~\3568{\321-\270E\267\352M{\207~#(\007\215p/Z\217\366\342B\274=\230\036\364\206,\251TG\331\351\243\256\373\235W\034\315\\p\027\275\274w\337G\216\234\227\363\362\243\354\234\273\345\326\275\242W\036e\027\375\334({\331\335\367\024\1771X\n\212#D\177\344=\366+~\027\221\017\242\251h9\236\212\357\014\356\017\247\206\313\311N%\251\374\224\374\364\232\243]\365V\375\233\376\217\201""\025^\013\255h1^\031 \322G>\302\337\360\313\342\353\315\3713\347\246\217\232\250\341\221\277\356\357\006\363\301&v/\204\225\260\033U\242\376`vxsX\036\326\222\235rR~\225\274\332K\366\276O\276\377!\371\341u\362\372\327\344W\222\020%Q\324Dm$\215f\322\354$\035k\224\375\220W1\rf\016=2\232\271\344\226G3\263\356\2627\005,\313A\006\031\nA)\260\303\207\321j\234\217\037\016\362\374\304l\260\034N\205K\341VX\033\227\263\024o\305\215Ae`\r\347\207\217\222*\317\315\243:n\311\355\200/~\350\034\030\260\020o=\250\004] \266\242\371\250p|a\226\323\271\340\226]\352\025\274m\200\231\231s\277\302m\321\253\362\336\370y\177\323g\301*\262\225\302~\234\211\027\342=Pw~HF\331\0317\343\346\370e\312\315\247\374-y%\257\347w\202)\020_\n\234\360Y\224\343\364\337G9\267\274\272\277\345\253\301J8\037n\206\275\310\2167\342\203\341\331\341\372p7)W\2162\307\331k^\013\305~\025\0268r\313\275\342\026\047\n\3710\310%K_\306\345\030I\227\020!\027\256\360\300\227\334\212\333\365\312\340-\373\261_\030\245\245\344\334\274\273\341\022\327\206\314\210\307\200\277\300!\024\2162of\317\234[D\264k\0008\023f\320\344N$\270\357\270\347q\200y7\275\n\016,\371%\360t%\330\n\224p\242\321d\361\357\203\314 7X\036f\206\037\047\273\240\367\307\344\307T6\027\334\353\250n\031q\347\307\222x\000|\371\261p\304\327u\257#\300\315\271\317\274\253\000\325\031\315}\342\027\375jp.\250\212>\2268\222\350J\264\025\221\250#\272\371|\2604\330\0324\206\257 \374\244\272+RBJ\320\321\317\311\317r\"CM\320\021Mh}t\343\317~=(\242\251\2350\303+\335pk\000t\333\263\375\r\237\234t\334\t\267!\225\333\010\177\026S\265\025\327\006S\"\205\002\301pn\026N\271\271\030\376\225\343\030eo\006\017\303<\224w\233\377\340\203\306\253\274!\206\263\020\025\047\372\342\035P\374+\242\2717\203\275\260\200rX\264\204b\032\361\356\340\352\240>,\016\253\311NU\250\022\263\200\002N\246\340 9h\216\346>\360\346\374\347A>\330\000\343\2518\272\350\2652\2702\370j\2709\264\2222\352\307)Q\355\373=\203g\376.\374:*q\244\320\202/\246~\262\376[\260\000\242\247\021\227\305ya\020~\236O\362u\256""\034^\004\364>\036\275\213\356\272\273\007\365\227N\204p\r\274\236\r7\302\375H\211\027O({\000\315&\225\264)?\214\346\346\275O\321\3202GG\334\316q\366\374\321\201\227\341\223q\316}\005\247*\360\231^\305\315\246g\301\224\362\301}\240\351D\331\350\353\270\030\227\377x\242\037&\025P\200\346\243\363\373\311\276`\355\316g\351\240\374\341\210\277\275P@\331\263\027O\225x\350\223\321\334%w\027\275\345\326\227nz\000C+\207b\341\225w\307\177\002\002f0(s\177Jgj\364\301\274\367\031\266\366\306\316g\303\251w\343yx\323\247\303\322\260\373{\327\003`4[K\264\003NR^0\333\361\317\nOY\302\2105\020\240\223.\255{\337\201\360\303\240\006\031\317]v\033BV9\240*\217\346\270\370n\363\271I\261\342\326\317\242\307P\3164n3P\037\330\207\332Yp\013\032\372\020eoDZ\354\014\212\203\335\3415\201\211\303\347\357\236\302\350\203\253\210L\241\221-\277\026d\306.vT<F\357\037\210\ri7\223\033\0171,\260\303\353\230\244\247\250\264\212\306\254\300\376\312\243K\227O3/`\344\027\202]\254\357FW#5\376t\360\234\277U\320.8\304/\311/\020\255\250^P\316\221[\360\211\207A~4\223\322YC![\276\022p\004<\356G\334\260\374\355 \033l\207Y\314l6\332\216\247c{P\340\007,\357\032\222^@\302J\320\307\322s\250d{\220I\316\360\227\313q\366\252\367:\310q{|\277\201>I\305\366\226\201^\367\376\235:\356q\366\023\277\370\326,\314\361\243\030\010\256\346T\310\347\341*\347\241\030GL\352}\210u\031\226\225;\2659\361&\3413W\202\223\346S\047\276y\362Z9\353\377%x\036\336\n\t4\231\213n\301_\2548\307\207\361\242\273\351v\376\013F\320\310@";
-    PyObject *data = __Pyx_DecompressString(cstring, 2604, 1);
+    #if (CYTHON_COMPRESS_STRINGS) == 2 /* compression: bz2 (3123 bytes) */
+static const char cstring[] = "BZh91AY&SYw\026\"\341\000\0017\177\377\377\377\377\377\177\377\377\377\377\367\377\377\377\377\377\376@@@@@@@@@@@@@\000@\000`\013\235\367\224o\031\273t\265\273\267Y\222\266\240kw\034\204n\303\334\250\000\025\317\rLE\021OQ\241\264A\233T\374S\325?\r2\047\223I\346BI\251\372S\320zi\251\241\250\3644!\221\246F\232\032\017P\332\214\310\203\324\032&\201O#@@L)\372\215&4\304$\000\000h\320\000\365\000\000\000\001\240\000\000\002Q\032i\244\002\"bh\206\215\250\031=&\203@2\000\000\000\000\000\000\001\246\200h\000\030\2214L\232\220\323\322z\2154\031\032\003\3122h\032\032\000\r\006\206\232\003\322\000i\232\232h\017Q\223C\3204\202\014\000\023\000\00410L\000\001\030\0012`\2310\000##\023\021\200\206\000\000\022\232@\232@\206\214\0257\264\232\247\224i\241\352yC\324\365\r\003@\000\000\000\000\000\003@\000\0324B\212\232\223\034{H\223\230\200\324\376\r\002F\210\322\323\032\206\026\200\201z\205\241jG\2754\212r\n\320&Ra6(\025\254\311F\035\036\213\014!\014!0\t1D\201\341*F\302\027\324+\377!\270\306)\030\234\032\"\014\204`\217~ \031(*\240\252\202\250\004B\030U\350\342\342p\222\253r\2314\206F+\303\t\204@L\231+m\313[Y\202S@a\205\3704s3\262w\032\341\020I\022$\232\357Q\346*\302\006IL\023`\327\240\303Z\203\251A\366\032\265\211\226C\243\232\023J\001B\311\020\030^T\253\271y\243\273\241a\034\265\370\340_~\266k\213\256-~\315tVQ*=\373\204@\343\224\313S \312Zr\273U\323\035\215\376~\357\331\235\313\263\025\213\026t\342\306\306\215\007b\3075\001\367Q\331\303i,\346\313\255\2123\t\222K\023\2737mG\241-\027\001\375~u[<\240f\331#\330\205\342+\233\0279\311\320B5u\013 H(\351\2021J\276\266\t\034\251t\014A\363\047\361\025\024\302\020|\306\337\351\301UL\247-\251\025\252\2100\t\034\277Y\321\211\232\244\230L\341\027\316\333\363\204xc\014\215\310h*\226\255\2047\210m\332[v\r\2167;\221$\3525dq\311\222N8\301D,T!-\020\221\003\362(\223\265\246\nD\210;\247\035\320\270\203w\237\257R@A\030\267\227\222d\225}\256O\231MWI\027KM\274\047\334\271\3315\346\365\316\021|\266\227\017\244\257v\342\362\014\031\241\025\010\257Qev\215X>""\3504\303J\243TC.\264\031\206\314\027\006\353j4\216F\022H\323\006r1\235lf\2216\213H\245w\252TJ\325-\027z\376\224D$A\021}\344EF&Hh\224\034\253X~N\365\210\255P\351n\n\261\250\234\311\3306\000\234\352#H\22024Y\364a\022\274L!QP\005c6\324\245\035j\223\237p\2119\203\031\216Y,\226\373}\315\216Q\277\256g\315\263\230j\r\023D\321\r4\317\353\311:{\005\213X\261c_\307\306\355\257\311\010\317\014\0140\303\010\006\031\232\034\032\351\370a\254\363F?\024\275\374\2777Uw\272\275\253\323\204\203\025\341 \030-\221(\005\t\001n\001\224cy\315\350<\021\005`\027s\3479\rk\026\215\236\246\202\313\307\317\317\300\033-\277\322\271\327\024\225 SIS*\376\252\014NB\376\230\210\304\242\"-\264O=R\225\264\020\023\2109nh\346\311jt\274E\261\236w\231\347\367\005\202\251\252\272\261\371kQ*9\316\033\357U\242S\360\031\\E\263\255\337o\034\010\317\211\314\034\005\2643\343_\242\"?\267=\332\262mI\"\232\337\355\267\233\236G>\0004\273q\331\010\030@\372\272\024\347E\344\345\251\236\256<{\256]\260\254\305\036 5;\331m\023\361i\213\010UK\3479O.\345\347;\271\270N\314\235\3360\"c$\025T\375\261\211\020>l\256\305di\242`\207#\344\347\354\3054^]\343<n\275\344cA0\376o\177`\350\007\317\3736\240\204\344&\002t3\241a\ts3\332\361\360\200\332!nsJ\"qx\017\262\020\313Et\315\314\tT\022a\361\016\322\204!\264\332\307\205\222{\314\204p\0070n\003\207\214\343nN\204\335rPx98J\231\256\317\237n\017\342\2226\203kw\306\t\rI\301\247J>\342\026\001!L\212\221X\2576\001\213$h-I\2440\253\000\035\267\305b\323;\343\246\246\274E\357\006\343\342\021\031\345(d\271}\3406\354U3S\303\246\205\200)\006F`Z\320C(\031r\266\276W4\353/Y\275y\214\203#\003\211\016I7\n\337\307\226D\256R\323R\220v\251\030\315\332\260\036\212SMt\320\345\321z\010I%\222t\215\226\221\325}\360 +c\254O\305\204\260\226\r\3333\016\035\322\224\021&\223\030\312\035pBX\227\000\317\006X\340\320\360\343x~ZPP/($\220\204\224\362E_\251\"s\201l\277\304\223\n\302\330@\240\351\\&\256\223\233M\253P\031K\223}\332\262\307\262b\247@*\257\371fN\375\024\3042\200>\230\256\205\205U\300Ndm\320\360\267\264\360E""\204A\374\274\226\340\007\214\332\r\014\301\232\201\265*\\\362:\252p\010\312\222\265\014\222\246\354\270\252\370g(\333\320\2446*\351M\213\tIZj\n0W\232\331\200\211\357\325&q\213\341\007^\306\216Q\244k\324\357\363\210\207S\0047+PP3\016\302\003\267m\017\253\0074R-\326\351\243\262\3135\355\343\210\211U-\305\026(\266\302u\033\\\372\311\003\020\n%\214\266\362\n\261_=\353\014\361\201\"%\000\020\364*\264 J\237\245\203\243~#tkTV\032\210\005\247\334\007\231\323J\344\023]#=B9l~J)0\356F\222\332#e\013vT\235D\021\304\311\310\241\007\304,<\226jg\006k\323^\354\220\013\020]\237?B\255e}0\200\212\254\t3\301\320\n\027W\216eg\033<\245\211\242+@\207L\224,\242\311\272\301\\L\264<\016\306\331\212\347\273C;\047\030I5\252uXS\265kM \336\004\232j-o%\354}\010\207\276\3320\230J\031Y\254]\007\014\034\254\256\004\333\225C\024:\027.\024<n\234\225$B;\010?\r\257\024\242.\327\013\\F\210\360b\324\245\021@\232\224\330\273E\301\335\312\230\317qM_(Bt\260\031\201\010\312BF\224\314\0474\332w\210\334\310\212\014/^\004g\246\203:\306\030t\324\267\013\336O\007P \231\207\013t\326Wp\224\277\2240\002kl0cY\326P\262\344\306\362\243\031%\251\225\203_\013$\re\345\0240\366\310\223\371Q\210sY&\025LF\316\304p\233\317\261\177\244\214J9I\264\352>\243`H\343[p\306\036+\206\223\271\354)U\215K}t\033c\275\224P2\003h\201\005,Ah\253\304\001\346StNAS(c6\030J\220\303qX\306t+\001|\\\3346\213L\347\233\017\004r\263TG\021\363\030\342h\267\013p1\301\241\332\205\t\047\311h\221\2453\246`\317\276\215D\034F\356\260\333(X\\\315\312\334@\212\357\313V\007\276\367_\245\227\247\000\034q\331\211\3318\310\260}X\231\304 \214\236\310\021\325\n\032\335\346\324\240h1\266\333h\003Cec6\203\210\354\3660l\353\321\275\244\321\014s\334\263\235c\305\225T\256\214\024\037@\214\365~\231g\277J\272E\220I\024\370\276\016+\251dD`\321\312J\021\206\211\364H\326\273\200;\234\"w\232-\270)\206\2126\357\322[\315Q\033*\254\222\273\305#!:\325R\330o\222\032\235\332\021\251\315@o\233}S\313\016\221\244\264\201\247H\032wFl6\314\024\206\204|\"\266*\205\350\010\t)P\316\374X\035""\002\372\033\271\203\246D\205yu\003<\224\\`\201\t\204\2564L\342\\\022\021\022F\315\267S\210\245V\373d!Z\2021\253\"\245\356\262IN\250\227\321\232jp\251\222y\356\344!\311\265DCJ\347I\216cCR\336E\001\201\315\336\272\214\"\225h-\000g\3163\352\032\263\352\026\0010\002\263K\374 \256^W\031\332\006\013\305\207\203\047\047>\026\212r\016\023P\275\250\244\200\262\216-\2043f\3147/\337\030\000\337\002\242Eo\320%M\026b\327UC\216\241u\334c~b\032NQ\334\310\305\212p\310c*\003v\352\301:(\202\262\034\3215\021/\"\200\335\300SM|\016\215\367\303|\020\351\2405{\005\314\345&\212(-v\242\316x(g\236xUNEJ\334\335\003\321\204\246\343\311\254\321\367\204\204d\257w\274\021\351A\000\344\3778[\000\306J\353(\214\260\016j\000Nr=a_\207&%\005_/9\215b\205u\2248(\212\177\035\2168`\316\026\234\000\310\371\212\265\002l\024\347\003UdX\351V\341\207\177\316j\362\216\242\212\270\353\210\014\310\313\212\331\026\273\001\357\370\013\255\343\316\302Hf E\004\034\320\200\032\265<} \347 \362\334\303\023\273\217\014\330\271\227\331!$\327\354u4\352\367\327\233\000\214\274#\007\0010G\032\216\334{\214Q\370\313{\210yR\222R\032\032\342?Jh\034\244\326$\246al1L,\222)\006\031\005\360\201<\006<\355Jb\231\223M\212Z-\006\306\177T\234\212\221fD\240fG\331\3644\332\212\004\203\310nS\0340\360\270\303B\034\222\257\205t\226\205\346f\247O\324=$I\350\"^*\006%\263.\2533\234\033\375\030\234\362\250\3705\231Hf\245JGz\201M\231DHyg\033\263\314J\230Q:\315k3\230IjF\206\230\324\375\334%\224\200h!\271\276\265\346c\205\037\331P\342\230\027\312 \030\226\275\247}\274f\007\305G5\010\020~Wq\362\ns\230\0236\320&\244\233{h\3255\3165{!\206\333\32288\2621\0476\024\230]\371\316\336\t\205\"%v\332\351\371 \362.\203b\326{\277\302\265H\216Q\3050\235\030\351\032\2516\247E\206\354\301\272E\226A.^\354j\302DY%$\313\014\262\203\035\202Q \301\271\014c\014\021d\277\031\r\225\243\030A\212<\001!\274\"\213Lu\242O%-;\373\321\210\220m\033\020A\n\212\374[\313@\022\027\340\200\211\r {\035\355t\276\020\240\306-\377\317\366w\226\377%\356\325\316y\274\260\212~\350\263d\301""\021Z U\354X/\206\311\317=\273V\204\345\313\352\036i\236\273=\327\336\307p]\272\037##\377 \350\n\013\242T$\360w\014\305\353\201\371\257\320\367\034\360!\337\202\353\367\204\013\271n\343\317\205\333\266Y\236\263\216\312\254\366\213\234,\007W\022\025qV\264x\271\347\322\326\347\035o\200U\007T\207^\265\\\030j\325Em\3644\241\207KJ\244\"\244\"\244\364E\361\257\335V\203\343\225\247\334\257`\252l\325\366\2661j\304\267\306Z\310K\216\217&\200H\214\001vnp\301\362\234B4H\254\005\223\355\260l\221\270\341\001M[\212\274\362\263l\006\201\335\374~n\215lp?\262*^\0326+\323\tL\30731\036~q\255\210f\023\327I\365/\354\234j\n\245\005{\244\322Y\363\031n\230\320\322\225\320^\242\325\255\263\036l3\253\330\340\335B\222W|/\2342`8\332\226\336\376\335\366l\355\275\316\302\315\\\032\374\360|\007\243\340\013\023\325\334\204d\277\361w$S\205\t\007qb.\020";
+    PyObject *data = __Pyx_DecompressString(cstring, 3123, 2);
     #define __Pyx_DecompressString_LZSS_UNUSED
     if (unlikely(!data)) __PYX_ERR(0, 1, __pyx_L1_error)
     const char* const bytes = __Pyx_PyBytes_AsString(data);
     #if !CYTHON_ASSUME_SAFE_MACROS
     if (likely(bytes)); else { Py_DECREF(data); __PYX_ERR(0, 1, __pyx_L1_error) }
     #endif
-    #elif (CYTHON_COMPRESS_STRINGS) > 0 && (CYTHON_COMPRESS_STRINGS) <= 90 /* compression: lzss (3452 bytes) */
-static const char cstring[] = "\377 at 0x b\377ytes, go\377t  has n\377o closed\337 loop\013\006mo\377del kern\376\004\000 joints\376\000\004,  obje\177ct> staK\000\335:W\001mosO\000x \377((tree f\377ragment)\337),, ee\002.:? : exp7\000k\000\377<MemoryV\377iew of <\377contiguo\377us and d\263ir^\001\007\rin\021\005s\317trid\263\000#\007 o\233r \004\031><(\tA\006>\337?Cann\214 as\377sign to \377read-onl\327y m\240\002v\242\000In\277valid \225!,\356\275\007\047c\047t\001\047fo?rtran\047\324#%\005\337shape\222\000 a\377xis Note\367 th\205@Cyth\347on \021\000\343 ibe\361r\304 k\000\320\001cter\376!\001n PEP-4\33384\212\"re\355!s \337subcl\246\000es~\261!builti\260\000\377ypes. If\177 you ne\312@\362\303\000p\316\000%\tthen\357 set\200\000e \047\376\357\002ation_t\277yping\047\355$i\375v\242\000o Fals\277e.add_\231 e\377batch bu\337ffers\232@sa\275g\342AwithJ\002n\363um\303\000\305Aruns\317coll\235`Y\000s.\377abcdisab\357leen\001\002xac\373t \332`ays: \275r\251\002s 2 \251`rei\324\000p\374\000\352bgc\351A\311c\347\000\314\002m~\001\244\000 s_ample9\000t\273\204\002\353isR\003d\254\204\003n_swtep\275deci4\000\377e must b\377e >= 1no\376z\000fault _\377_reduce_\357_ du\360\002non=-\325`vial\033\000~\000\377it__para\373me\223Arecor\371d\366\"\232\205\003self.\347s c\273c_\000con\357vert\373#a P\364\342C\251\205\003 \241` pic\373kl\353 src/e\377xogen/_n~\204@ve.pyx\266\003\342\244\0100\244\206\003\330`\355\205\001ory\370\375$\266\206\002\316@ wron\313g \343bu\333\"\274\204\001al\357loca\352`arr\377ay data.\360\013\020\230\204\003\352\205\001\307\205\003s.AS\377CIIEllip\377sisJNN_M\377ODELSSeq?uenceS\330 \235@j\000\004.\267&c\312\204\002__\017\007\364\344`\227\207\002_\013\radva\376@\007.output\365s\202\207\001.\207\207\007_Del\303ay\000\003T\017\017\006T\016_S\202\227bd\000\005)\020\033\004\271\000,\017_\367Pyx\001\000Dict\377_NextRef\263__\241\205\004\242`__\366\205\002_\375_\001\005getite\345m\r\001d0\001\027\000fun\341c\035\001\030\000\372\003+\000imp\373or\305`__mai}n;\001modulM\0029n\327`M\001newT""\001\200`\377_checksu\360T\000\n\001?\004\025\001type\333__\037\001un\302be_\233En \005vt\337\205\001\230\001q\207ualO\005\330\204\005\231N\362\204\006e=x\314\001set_\203\005\262F\334\346\000\2210tes\310\001is\357_cor\274@ine\047abc\320D\361e_\244\207\003\372b\373as\000\004yncio\375.-\006sbadba\377seblockc\353clF\000_\234 traOceba\020\000\221\214\002_\222\214\001\377copycoungtdd\314\206\004\273\207\002di\210\000\237ondpd\227!\000\002_\374\225\000\227\214\003dvdxee\377mptyenco\377deendenu}m\346\211\002error\370\205\003\361.\367\205\004\354@\036\001dff_\376\367@f_ideal\377flagsfor\367mat\331\212\004from^\200\211\003hiid \002iV\000\245x\244\210\004i\226@\217`s\223as\347ize\264\215\001\266\215\003kk0\377k_onlglo\377gmmaxmem\316\322\213\001met\346\215\001\351\215\002mv?nn_out\274\210\004\227a\377ndimnpnu\377mpyobjou\275t\251\205\004ovpp\240 p\377opppprevopvq_\203\002qd\000\005\377elrrawre\317freg\245 \360\000es\377ultrunru\363n_\313\212\002\350`unks\362\313\211\003r\321\211\004\317\210\001setd\361e\237\211\002\274\214\002\306\001smps\377qrtststa\340\003\001\364\216\001\370\216\002\352\211\002\357\211\001sto\367pst\000\000ruct\177tt_arrte\000\277dtbuft\231\215\001j\377trigtvui\337nt8un\274\001up\377dateuse_\376\367%valuesw\177orkxx0x@\001\377xsyszero\376\000\001s:OT{^}\377\200\001\330\004\n\210+\220\375Q\006\000\023&\240a\360\014\377\000\005\010\200x\210r\220\377\022\2203\220i\230r\240\377\021\330\010\016\210j\230\001\377\230\021\340\004\013\2101\210\377A\210S\220\007\220w\230\377g\240Q\240g\250V\260\3772\260V\2701\270D\300\377\007\300x\310s\320RS\377\330\004\007\200v\210W\220\377A\330\010\t\210\031\220!\367\2205\230a\000\021\220\021\220\377!\330\004\014\210B\210f\377\220A\220Q\330\004\031\230\377\021\330\004\016\210h\220c\177\230\031\240\"\240A\330[\000\1778\220:\230R\230vW\000\377j\260\002\260&\270\002\270\377)\3005\310\002\310&\320\377PR\320R[\320[\\\376\252\001(\220(\230#\230Z\377\240r\250\026\250r\260\031\267\270\047\300G\000\032\230\\\000\035\371\230V\000\002\000""\360\006\000\005\007\373\200k\301\0008\2302\230T\357\240\022\2404+\000\024\250R\377\250v\260R\260y\300\n\377\310#\310Q\310b\320P\377Q\320QU\320UV\320\377VX\320XY\320Y\\\377\320\\`\320`a\320a\377c\320cd\320dg\320\377gk\320kq\320qr\327\330\004\030\302\001\007\227 w\220\377a\330\010\r\210Q\330\010\337\n\210&\220\002\211\000&\240\375\001_\0001\240C\240t\250\3777\260(\270!\2707\300\376\351\000\030\230\n\240&\250\002\277\250\"\250B\250b\310\004\"\377\270B\270g\300R\300r?\310\022\3108\320Sx\001\254!\237u\210C\210q\255 c\001\005\372\377\000r\257\0002\240R\240v\376\257\000r\260\022\2601\340\t\375\n\313!\024\210Q\210e\220\3671\220D\320 \010\014\210G\356\010\000A\220S\230A\230!\230\3374\230s\240(k\000C\250\177y\270\001\270\024\270V\270 \377\006\310a\330\004\010\210\001}\210\351 \010\210\002\210!\272#\377\"\220C\220x\230q\240\375\002\366 C\240u\250E\260\356\211@\013\2105\314\000$\220f\377\230B\230d\240\047\250\022\377\2504\250x\260t\2703\377\270j\310\003\3102\310T\377\320QR\200\001\340\004\026\377\220m\2401\240G\2501\276\346Ar\210\023\210A\232e\030\377\240\021\320\"=\270Q\270\272r\000\"?\000\021\250\047U\001\r\277\210R\210v\220Q\265 \004\357\033\2301\330\305\003\021\210!\277\2103\210a\210t\344`a\343\220s\275\000M\000\335`\200\001\360\257\n\000\005\031\355`\026\236\000\010\273\250\001\342@q\260\001\322aq\373\210\006.\000s\220#\220R\376.\000\"\230C\230r\240\023\337\240B\240c\250\234\204\005\320\031\377@\300\001\300\021\300&\310\337\001\310\033\320T\330@Z\320\335Z\261c\t\210\027\252@&\230\367\001\230\022\214d6\250\021\250\347!\330\004\264b\271b\027\220q\376\230\002\014\210E\220\025\220a\376\013\000\014\034\230A\230S\240\267\005\240S\303BC\250\207\000\260\377\023\260B\260a\260q\270\377\002\270\"\270F\300\"\300\377B\300g\310U\320RS\307\320STn\002\310`\305`]\320\317]_\320_\313`\305`e\320\377ef\330\035\036\230f\240\335A\322@q\250\001\350\204\0013\210\375b\273`%\220t\2303\230\373a\230\352Eu\250D\260\002\273\260%\\\000\003\2701\252`b\253\300\002^\002c\256`1\231 \024\356\222\047\013\250;""\204\001\330\004#\317\2407\250!\367`3\000\330\004t\345\205\001\342\001\035\230\206\0021\260A\330e\356\376!c\230\023\330B#\240V\377\2501\250C\250s\260\"\376\312\000g\270T\300\025\300f\177\310A\310S\320PS\221\204\002\347Y\320Y\276\000\375\204\006j\320j\377k\330\014\020\220\014\230FO\240!\2403\357 \227cv\351@\377c\300\023\300G\3104\310\207r\320Q\375\000\364\000\351\002\236\207\023d\377\240#\240W\250H\260C\227\260q\330\210a\230\361\206\002\314\207\005z\353\240\024\346 \007\362`s\270!\326\234\207\002\230!\306\206\001\027\266a\007\200\371u\354\204\001\364\205\004\013\2102\210V\357\2201\220C\200f\026\240q\377\250\003\2503\250h\260c\373\270\031\252&6\320QR\320\357RU\320U\334\206\001\330\014\022\353\220*\316@Q\316\210\001a\210q\177\340\004\006\200j\220\001\235\205\001\177\005\210U\220!\2201\320\206\001\377(\220!\2204\220r\230\335\031\347\0005\250\007\360@\004\260\237H\270A\270Q\200\207\001\264\206\0337\273\320R\200`\\\320\\\367@h\033\320h\261\")+\243\205\003\302\206\036\360\206\t\3771\360\006\000\n\013\330\010\376\202\204\005w\230a\330\014\r\210\327T\220\021\366\210\002R\252b6\250\357\024\250Q\250\024\002U\220)\373\230<\376\000\010\260\001\330\014\375\017\316\205\003\330\020\022\220+\230\367R\230x\363\210\004t\2602\260\377T\270\022\2707\300*\310\367C\310v\350\210\013_\320_c\277\320ci\320ij\241!!\356\325\"q\230\003\317\207\002\"\240B\277\240g\250R\250q\025\0032\377\220W\230C\230w\240b\375\250i\000\016\210g\220Q\220\377c\230\021\230#\230Q\330\305\014\342\212\001%\264\205\001\246\003\010\000\230\004|\341@\267`\007\220q\230\001\373`\377A\230Q\230a\230s\240\377$\240c\250\030\260\022\260\3773\260i\270u\300A\300\307T\310\026\217\002\273\001\370\213\0011\330\377\020\025\220Q\220e\2301\277\230B\230b\240\001\277\210\004\200\377A\340\010\013\2106\220\022\374\251@\310C\320\0357\260q\270\377\001\330\010\027\220t\230>\376\220 S\260\002\260\047\270\024\356\255@\r\016\330q\006\024\230T\372\333`T\260 T\260\025\260d\357\270*\300F\322\213\001T\320T\377Z\320Z^\320^e\320\271e\371\002\356\"\021""\220%\376@\022\277\2307\240!\330\010\311#b>\306\000B\230c\240\021\177\000T\001\375\032\255\210\001\230D\240\004\240D\377\250\004\250D\260\004\260D\337\270\007\270t\300\300`\017\210\367r\220\026\354\000\t\240\024\240\367R\240y\030\000F\270\"\270\337D\300\001\320\000\331\213\001\340\004\237\025\220\\\240\021\233\211\001\253\211\023<\334\347c\266\211\010\027\220|\354\211\003\340\004\253\034\230\312\206\004G\252\204\001\014\370\211\001\r\277\210Q\210a\210q\303\204\003\006\377\210b\220\006\220a\220u\376\245\206\0025\250\002\250&\260\001\343\260\021\335\210\007\305\213\002\304\216\001C\210s}\220\334\000\t\210\021\210#\316\213\006\377\003\2309\240F\250$\250\377a\250r\260\021\260$\260\337a\260r\270\021\211\206\001\013\210\0074\210q";
-    PyObject *data = __Pyx_DecompressString_LZSS(cstring, 3452, 4343);
+    #elif (CYTHON_COMPRESS_STRINGS) == 1 /* compression: zlib (3126 bytes) */
+static const char cstring[] = "x\332\205VMw\323V\032\306\301\220\000\201\326!|\265e\216\034 \201BS\234\204\2172\224\031\307\001J\317\224b;$\320\322\252\262t\355(\266%\373^\311\261;3\347d\251\245\226Zj\251\245\227Zz\351\245\226^\362\023\372\023\346\271Wr\034\206\234\326\047\221e\335{\337\217\347}\336\347\225\244X\322\335\256T\351Y\204\335\221j\246%I;\n\223\014SR\033&#\232\3240\315\326\344\231iX\324l4\010\225\314\352\301\323\246\251\221\206T\047\324\300\227\264k\352\206\305\222\257;\0226\350\214H\324\334\303\017k\007w\266!YJ\235\260?[j\232\224Hfe\227\250\326\023\211Y\n\242{$!\324\246\311\020aW\272y\323\242\204HU\252\324\232\304\260n\335\272sG\"\"\236\345G\322#\211t[8\211\350\037\377@`\252\267\245\223=\036\361c\236\200^\263M\233I\212\241I\232N\271\207\377\177\254\033\343\005fQ]\203\235\311f\311\244\177\272\376\341\263\203\235O\376QP\014\003\360*\214\3515\244iJ\224(\332W\246\321\350IM\021d\007A\2760:JC\327\004\244w&i,\251K\334\357R\325\244\026U\214\245\270R\343\315lGi\021\270\222\224\256\316\244\227\246E\200&\300*\364\254\035\323\220\360\014\365\321+\204\002Fx\343\361\301*\345\233\014\351\325\323W_\255=\\\023\321R\302\001g\022\263+j\003\201\242\020\000\255b\353\r\013\326\255^\213\260e\351EU\352\231\266d\020\304\205,Z\330w\370\000\352hH\214X\242\240K\"g\305\322MC\306q\335\250-%0\351\035\302O?S\032\214,+\232&c\037\251(\226\272\003\177\325*\241\010ZgJ\215WyO\267v\2049\303nVb\352\201)L\345DT\271m\266\254T\324C\334l)Ti\022\244\010\322l\202L6HS!\322\023\351\256H\223\233\302\356**NElR\3350\367\014\356\257\322 \304\020\327\256\202Z\0037\245\007#T\244\313\244\025\td\243:\322l\301\215\240xM\3455V\361H \322\344) O\211)\315V\203\263\326\022\264\004\321\205]-n\026Cf\026i%$$\252\216cd\022\347\267R\016m\245\221\252b7,I\226)\321l\225\310\262\244\331\0025\3034\276B\030\035]i`\025\001\350\226,\037$\2152\252&\325D\355boq,\364\021wkW\204}\341Y\364\337\035\354\007\336\304P\311$+F\032\325e&\2511g+\002\257\016\241V\\sEz\025S+\356P\t\264\224Z\272Zo qF\325\257I\327\254\021\343k\331Px\235\227[\275\356\241\247\361\303\257\047""\345Zn\201\266\002\215C\000\334\215)\316K\225D/`\004\373\271GtKB\223\370)v\355Q\223\243\316[\301\026H\213@\033\rS\345\320*\224*=IS,e\371\210\325\270\2018\"q\357\262\345|\271\360\342E\341 \304\311\335\362A5T\001\201,\177\260\006\342\013\265:j\265a\326\016\375\242\004{\017\375N\262<\374\204X\262Ya\204v>|\014\250\2366\032z\213\351\354\373\227/\345\037~\334x\372\257r\231\264m^\3022VQ\305\344\353\343h\047\013\037\205:^R\264\2162\261\264l\332V\313\266\030\227\320\345\211\232\312\033\2745\342\353\307^\016\236\177\344D.\213<\265\361\367\021g\047+\037\237\226_\365\272\370\337\200\200\311/I\327*\221\252,\047\"C\370\272\220\241\311M\215X\272E\232\374\201\306\317\340S\265\r\225\177\327\306\306\361\321\233-(+\277k*\272\360\203\306\261\033b\315@W\211o$\215\017\310,\253;D\2553\273\031\377J\254\360[.\221\361\235m\210\206 \362Sc\274\257cq\342q\033m[i\214\315\216{\373c\034\306\017H\227\377\340l\030\237a\207B?\002#\014K\236\213\316d\350\000\312\247\033\004\372\230\224uLz9\356\037`-zCa\311W\317Pus\371\340 \253(ZEa\244\202SuUE\207\023\031\010\241\017U\3105\036\211\267\004\231\277%\304\222\252\232\255\236j\332\206\245\215uM\210(\304\025l6\264\226\3061\022\027\036`, ZG\353\022\322lY=P\030\212E\014\215\00061\260\010\245x\027\020\322\261\234\010\n\352\316wh\325*\260\261\2522:ViT\033J\215A\210\3401\231\222UJ\332Uj6\343Dwt]\023\033!\327\244\233h\266\216*\201\036,\276\374N\270\366\305\372W\257\337\255#\336F\r]\333l*]\214h>\237!\260\370\3331\205\214\013qmv\014C\006V\211\242\013\205\345u\202\203\246\320W\243\205TZ=d:nf\263ZE\325p&i-\263\323j\001\312\226\331\302\207\222N\253\323n\337m\313\"\320\266\326\326\306w\270\345\377\244\001\376\030\226\335D\301\366\240\335\224\324\270~R\241(\270`f`<\342O\026\363\024l\265\215:K\364%\031K\\\337\017\353\013\356\223q#\264\020\300\324\260\013\210\260f\213\265)(\006\222\321\230i\361Ed\313\377\231e\342\006\177\324V-\313\222\301#\013\2365K\261-@o\361Z\354BVkV\307\006\262\017\321\031H\326nA\214\211\3158\275\343j\342]\306&lo\317\244\365\275\326^\247\333\275\333\345""\266\272\254\307~\007f\374\237=\372q\363\337\277\376w?5J\237vn\273E\334\234_\364\225?f\217\235\230\331\357:\324\235sW]\335\243~f4s\316\331\365R^\346}\372\214\223s\362N\331\235v\367\274\232_\364k\301V\177\245\277\025\346\302\215\301\364\240;dQ\251<JO\357w\234m7?\2329\345\\q\263\356=\017>2n\306\315\216\322\263\316\272Su\363nq\224\276\342eF\351s\316\216\253zW\374\005\077\077\202\365\207\356#\257\344u`y\267?\325_\014\247\302[\203{\303\251\341b\364\252\024\225~\216~~\307\243\275\351\336\364\256y?\3714\270\030\320\376\225pi\000K\237y0\177\325+\212\313\037\047\217\235\230\336\257#\207\207\336\212\267\351\317\371k\330=\037\224\202N\277\324\357\rN\017\257\r\213\303J\364\252\030\025_G\257\267\242\2557\321\233\267\321\333w\321\273\337\242\337\224HQ#U\213\264ZT\253G\365v\324\246\243\364e\236\3054\220\331s\211\267\346\355\371:|_\016\317\207\317\007+\203\355\341\372PIp\212\256\334\016r\301\363hu;\332\206U\330\203\261\335h\267\0215X\304\354\310\356\214\355\340\304Y\2478\2329\355,\272S\310i\321O!\322\234_\360\255\340A\377f\230\r\037\014\262\334\363i\1771\230\n\026\202\365\240\222\300\262\020\256\207\265Ai@\207s\303\207Q\231\347\300\255\332N\301i\003w~\350\004\220\244\260\267\342\227\374\0162\247\375\271~\356\375\251\323\274,\363N\321!n\316\335@R3\263\316s\334\346\3352\257\261\227Er\314\277\to\205\240\027\246\302\371p\013%8\211\364\3223N\312\311\360\257)\047\033\327a\301-\270]\257\355O\241\200\005\337\016\236\3663\274\214\367\220\316u\267\352\255{\232\277\024\314\005kA\267o\205\253\341\356\360\370pe\270\031\025K\373\251\367\351\213n\023\311>\017r<r\352\234w\362c\246]\3663\321\302\267a1\204\323\005X\310\004K\334\360Y\247\344t\334\"pK\177\356\345Fq*\031\047\353\254:\212c\201\256\212\313\020\177\216\207\220\333O\375q\372\330\211+\260v\021\001\316\004)\220\245\335\0275l;\047q\200\271\327\334\022\016,x\005\340t\336_\367\325 sP\303\177\016R\203\314`q\230\032~\036m\002\336\237\242\237b\372\235r.!\273E\330\235K\250u\037\361e\023\002\212\313%\267-\202\233u\236\272\027\020T{4\373\205\227\367""\312\376\t\277,\352X\340\221\364\317\367\327\373J\277-\252\371l\2600X\037\324\206\257\321@QyS\270\004y\300\307_\242_\344H\006\213\300G\022\221\352\350\352\337\274\252\237GQ\333A\212g\272\352T\020\320\r\327\362V=\345\240\342v\260\001\252\334\200\371\343\350\316\365\2602\230\022.T\020\206c3?\301\346L\360w\036\307(}\315\177\020d\301\274\033\374\007oX\236\345U\321\344\271~~\314/^\001\325;/\212{\315\337\002\327\013\001\353/ \231Z\2709\2700\250\016\363\303r\364\252,X\211\236B\002\007\335\2046\250\217f?ug\275g~\326_\005\34219:\250\265:8?x>\\\033\322\250\210\374qJd{\264\366p\317\333\301w\375\002\217\024\\\360\204z\214\327\177\367\347\001\3644\354\2620+\204\306\313rE\270\304\231\303\223\000\337\223\326;\343\2548[`\177\341\200\010\027\201\353\361`5\330\351\253\341\225\003\310\356\203\263Q).\312\333\321\354\234\373%\nZ\344\321)N\373}\372\344\376\256\233\342\235q\302y\r\305\313\361\236\276\211\2335\227B\334\262\376=D\323\356\247\373\337\205\371\260\370\327\035\375 *\001\002\024\037\225\337\211v\004j\267n\307\215\362\227-~x!\207\264O\237\2310q\317SF\263g\235M\324\226Kh\274\351>\204\261\030\210\205\327\356-\3571\000\230A\243\314~\022\367\324\350\3239\3676\266v\023\005\265\240\370\233\341\034\264\351\313aa\330\371P=\0210\212\255G\372.\007)+\220m{\307\205\246,\240\305j0\320\216\227V\334m\000\276\347W@\343\331sNM\320*\203\250\212\243YN\276\033\274o\342Xq\353\245Qc0g\032\267)\260\017\350\203\355\314\277\016\016]F\332\253}=\264\007\371\301\346\360\242\210\211\207\317gXn\364\351\005X&\340\310\272W\361S\211\212\355\347\337\243\366\367\305\206\270\232\321\325\007h\026\310\341%t\322\023dZFa\226 \177\305\321\331s\023\317\363h\371y\177\023\353\233\375\013}-\374r\360\214O\047\224\013\n\361k\364+H+\262\027\220\363\310)t\342\201\237\035\315\304pV\220\310\272\247\372\"\202x\317uW\343\252\305S\212\037>\027\312\234\3666\3744\032\275\350+~\233/\234C\243\237D\021-(\334\314\337P\311\017\316\257p@\270\027\276\227G\374\2310\312ml\004i\250A\272\277\021N\207\326 \3077Q\367\"\3229\205TJ~\017K\317\300""\277\215Aj?\017\302\234\272\350nb6\047\370\254`.\234\360\266\304XbB\273\030\370\232\302\340+\204\024-\273\301g\003\037\374h\016L<\240\000\255\252F\325\270\333\233Q\3238\324._x\337a\320\303\3627\3563\364\033~\370o\300\210.\220?\t\211\232\201\334^\022\243~,\2673\374\235`\325\255#\3207\301k\3418\023w\355\033\3045\345\335\202\210T\2023\375\007\341\265\260\204x\222\305m\320\216z\237\211\305i\241N\317\3035\344\2766\260\2400\335h{l|l\3476`&B\312,tP\"\013\274Z\323\202\270\337\007\n\254d\373k\0104\215\036\336LfC\342\356-\230;\347=\202\350\244\222\np\030\263`[\022M^P:\346\365\202x\3759\262\232\337\243\222\374%`L\260\014\\\346P6\356\262\024\266\007i\020\274\014\267\363xy\321\304\244\210\3371\016\320\372\304\261\371L\217\216\361\267\230\367\351\013\356;?\303\347\347\321\023\366q\254F\207&\354%\367?\361H~\237\376\302\313\037\022\313Y~\024\212\311\345.V\272\223I\374\266\220\362{P\263E\314\264\314d\016\212W\r.\312\005\214\332l<\252\257\035\274w\034\367\276\361\237\005\327\201+E\232\3271\200h\230\341j}\306Ys\332\377\003ZU\215\374";
+    PyObject *data = __Pyx_DecompressString(cstring, 3126, 1);
+    #define __Pyx_DecompressString_LZSS_UNUSED
+    if (unlikely(!data)) __PYX_ERR(0, 1, __pyx_L1_error)
+    const char* const bytes = __Pyx_PyBytes_AsString(data);
+    #if !CYTHON_ASSUME_SAFE_MACROS
+    if (likely(bytes)); else { Py_DECREF(data); __PYX_ERR(0, 1, __pyx_L1_error) }
+    #endif
+    #elif (CYTHON_COMPRESS_STRINGS) > 0 && (CYTHON_COMPRESS_STRINGS) <= 90 /* compression: lzss (4200 bytes) */
+static const char cstring[] = "\377 at 0x b\377ytes, go\377t  has n\377o closed\337 loop\n\007on\377troller \373of!\006model\337 kern\004\000 j\337oints\000\004, \376H\000ise row\366]\000th\007\000un t\357akes\000\030 mo\377re objec\277t> sta\233\000:\356\247\001mos\237\000x (\377(tree fr\377agment))\357,, e\265\002.: \237: exp7\000\273\000<\373MeH\000yView\366\256\001<c\276\000iguo\377us and d\263ir^\001\007\rin\021\005s\317trid\203 #\007 o\233r \004\031><(\tA\006>\337?Cann\334 as\367sig\377\000o re\377ad-only \365m\240\002v\242\000Invawlid\375\000de,\275\007\367\047c\047t\001\047for\237tran\047\244C%\005s\357hape\222\000 ax\377is Note \373th\325@Cytho\363n \021\000\235@iber\230\304 k\000\320\001ct\300@\"\000n\377 PEP-484\366\212\"re\355!s su\307bcl\246\000\241@\344@bu\357ilti\262@ype\377s. If yo\357u ne\232`to \361p\316\000%\t\340@n se\335t\200\000e \047\357\002at\377ion_typi\267ng\047\355$iv\242\000o\377 False.a\367dd_\231 ebat\377ch buffe\273rs\232@sag\342Aw\367ithJ\002numb\276\365crunsc\205\204\001c~X\001s.abcc\222\204\007\277parame\340\000s\177: Ts mu\262`?be > 0\361B\202\204\001\352\206`f\206`r\227\002 kn\373ow\361@sable\373en\001\002xact _delayB\000r\352\002\357s 2 \352`rie\337s per\344\204\003gc.\252aces\214#m\277\001\345\000\177 sample~\000\255t\314\205\002isR\003d\247\205\003n\337_step\376dec\365i4\000e\236\007= 1n\375oz\000fault \377__reduce\337__ du\261\"no\377n-triviayl\033\000~\000it__\354\006>\326`cords\237\206\001\225\206\003\356\206\003r: t\000ub y>]\000\372\204\002nois\344`{re\355 ence\314\007\377self.s c\374\256\204\003\271 conver\235t\356Ca P\325c\234\206\003 \377for pick\375l\336@src/ex\177ogen/_n\367@?ve.pyx\013\010\017\003=/\245G.pxi\210#\240F\207= 0\207\210\003\255\207\001\267\004\223\210\002t;ra\220\207\001ory\240d\020\003\377he wrong\365 \206\205\002u\275B to \377allocate\377 array d\017ata.\013\020\273\205\003\215\207\001\352\206\003\377s.ASCIIC\324\345\210\006\000\007.\205Fc\331\205\002__\256\017\nset\251\210\002_\013\020l\373og=\010reset\370M\010\235D\006\tet_ob\307s""er\366 \035\t\266`El\377lipsisJN\377N_MODELS\257Sequ\277AS\324`p\203er\000\004\234\017\017\007\232\016,\005a\347dva\212`;\005out\257puts\277\211\001.\304\211\007_\301D\227\205\001\000\003\202/\017\006\377\016_S\202\223\205\002d\000\005)\020\033\004\347 ,\017_\367Pyx\001\000Dict\377_NextRef\373__\336\207\004e____\374\263\210\002\000\006_getit\313em\026\001d0\001 \000fu\313nc&\001g\243E4\000im\357port<\001mai\275n\003\002odulM\002n[am\002\003ew]\001p~\000\177checksuT\000\364\n\001\353C_\025\001type\355_\005\002un\214\205\002e_E\315n \005vt\333\207\001\241\001qu\303alO\005\324\206\005\307n\356\206\006ex\222\325\001s\213`\203\005s\260\010\2210t\373es\310\001is_co\375r\274@ineabct\320D\213\205\005_\341\211\003amp\227\205\002\373as\000\004yncio\375.0\006sbadba\377seblockc\353clI\000_\237 traOceba\020\000\241\217\002_\242\217\001\376\315\211\003copycou\317ntdd\321\210\004\300\211\002di>\221\000ondpd\240!\000\002\371_\236\000\335\216\003dvdxe\377emptyenc\377odeenden\373um\254\214\002error\342\313\207\003.\312\207\004\365@\036\001dff\375_\200`f_idea\377lflagsfo\357rmat\237\215\004fre\337qfrom\312\213\003hi\253id$\002iZ\000x\255\212\004i\364\243@\234`s\240asize\374\270\220\001\272\220\003kk0k_o\377nlglogmm\337axmem\234\216\001me?tmetho\302\212\002\363\220\002\377mvnn_outx\313\212\004\335\211\002\257andim\333\211\002\377npnumpyo\373bj\305\206\005offse\357tout\324\205\004ovp\375p\310 popppp\377revpvqq0{q_\244\002qdqd\002\005\332\010\000d\014\000el\275`nt\377umrrawre\352\344\000g\274\211\001r\315\207\002res\377ultrunru\373n_\313\215\002_chun\243ks\375\212\004\220\214\004\334\212\001s\325\207\010s\317etde\352\213\002\310\217\002si\357ngle\216!smp_sqrts\323\210\001r\326\210\003\370\211\222\003\273\214\002\300\214\001stops\375t\000\000ructtt\337_arrtw\000dt\177autbuft\256\220\001\377jtrigtvu\277int8un\351\001u\377pdateuse\375_\306Evalues\377wworkwpw\337vxx0xH\001xs\277yszero\000\001s\377:OT{^}\200\001\177\330\004\n\210+\220Q\006\000\377\023&\240a\360\014\000\005\377\010\200x\210r""\220\022\220\3773\220i\230r\240\021\330\377\010\016\210j\230\001\230\021\377\340\004\013\2101\210A\210\377S\220\007\220w\230g\240\377Q\240g\250V\2602\260\377V\2701\270D\300\007\300\377x\310s\320RS\330\004\377\007\200v\210W\220A\330\377\010\t\210\031\220!\2205\375\230a\000\021\220\021\220!\330\377\004\014\210B\210f\220A\377\220Q\330\004\031\230\021\330\377\004\016\210h\220c\230\031\337\240\"\240A\330[\0008\220\337:\230R\230vW\000j\260\377\002\260&\270\002\270)\300\3775\310\002\310&\320PR\277\320R[\320[\\\252\001(\377\220(\230#\230Z\240r\377\250\026\250r\260\031\270\047m\300G\000\032\230\\\000\035\230V\000\376\002\000\360\006\000\005\007\200k\376\301\0008\2302\230T\240\022\373\2404+\000\024\250R\250v\377\260R\260y\300\n\310#\377\310Q\310b\320PQ\320\377QU\320UV\320VX\377\320XY\320Y\\\320\\\377`\320`a\320ac\320\377cd\320dg\320gk\377\320kq\320qr\330\004\365\030\302\001\007\227 w\220e\230\3374\230w\240iy\000\030\270\377\023\270G\3002\300W\310\367B\310a\241$\320\031+\250\3771\250G\3203W\320W\370S\000M\000J\000j\320jl\320\377ls\320su\320uv\336\236!x\210w\220/\000\r\210\377Q\330\010\n\210&\220\002\356\321\000&\240\001\247\0001\240C\377\240t\2507\260(\270!\367\2707\300\261 \030\230\n\240\377&\250\002\250\"\250B\250\375b\220$\"\270B\270g\300\377R\300r\310\022\3108\320\371S\300\001\364!u\210C\210q\324\365 \253\001\005\307 r\367\0002\240\367R\240v\367\000r\260\022\260\3571\340\t\n\223A\024\210Q\277\210e\2201\220D\230@\010w\014\210G\010\000A\220S\340A\273\230!\332\000s\240(k\000C\377\250y\270\001\270\024\270V\372\200@\006\334\000\004\010\210\001\210\276\261@\010\210\002\210!\202C\"\377\220C\220x\230q\240\002~\276@C\240u\250E\260\321@\367\013\2105\314\000$\220f\230\377B\230d\240\047\250\022\250\3774\250x\260t\2703\270\377j\310\003\3102\310T\320\377QR\200\001\340\004\026\220\177m\2401\240G\2501\256a\337r\210\023\210A\342e\030\240\377\021\320\"=\270Q\270aw\330\004\"?\000\021\250\047U\001\177\r\210R\210v\220Q\265 \337\004\033\2301\330\305\003\021\210\377!\2103\210a\210t\220\2373\220a""\220s\275\000M\000\013\377\2101\200\001\360\n\000\005\337\031\230\001\230\026\236\000\010\250\335\001\252`q\260\001\232\204\001q\210}\006.\000s\220#\220R.\000\377\"\230C\230r\240\023\240\357B\240c\250\344\204\005\320\031@\377\300\001\300\021\300&\310\001\357\310\033\320T\240`Z\320Z\356\371c\t\210\027\252@&\230\001\373\230\022\324d6\250\021\250!s\330\004\374b\201\204\002\027\220q\230\002\337\014\210E\220\025\222\000q\330\377\014\034\230A\230S\240\005\333\240S\303BC\250\207\000\260\023\377\260B\260a\260q\270\002\377\270\"\270F\300\"\300B\377\300g\310U\320RS\320\373STn\002X\320X\\\320\377\\]\320]_\320_`\377\320`d\320de\320e\377f\330\035\036\230f\240A\356\322@q\250\001\260\205\0013\210b\376\273`%\220t\2303\230a\375\230\352Eu\250D\260\002\260\335%\\\000\003\2701\252`b\300\245\002^\002c\256`\230!\024\222\047\013\373\250;\204\001\330\004#\24073\250!\367`3\000\330\004\255\206\001\342\001\235\035\340\206\0021\260A\330e\376!c\373\230\023\330B#\240V\2501\277\250C\250s\260\"\312\000g\377\270T\300\025\300f\310A\337\310S\320PS\221\204\002Y\320\371Y\276\000\305\205\006j\320jk\330\377\014\020\220\014\230F\240!\323\2403\357 \227cv\351@c\300\377\023\300G\3104\310r\320\341Q\375\000\364\000\351\002\346\207\023d\240#\377\240W\250H\260C\260q\345\330\210a\230\271\207\002\224\210\005z\240\024\272\346 \007\362`s\270!\344\207\002\230u!\216\207\001\027\266a\007\200u\354\204\001\373\330\010\366\205\002\013\2102\210V\357\2201\220C\200f\026\240q\377\250\003\2503\250h\260c\373\270\031\252&6\320QR\320\357RU\320U\244\207\001\330\014\022\353\220*\316@Q\226\211\001a\210q\377\340\004\006\200j\220\001\330\377\004\010\210\005\210U\220!\373\2201\320\206\001(\220!\2204\357\220r\230\031\347\0005\250\007\376\360@\004\260H\270A\270Q\334\310\207\001\264\206\0337\320R\200`\\\320\335\\\367@h\320h\261\")+\370\243\205\003\302\206\036\360\206\t1\360\006\000\n\367\013\330\010\202\204\005w\230a\330\277\014\r\210T\220\021\276\211\002R~\252b6\250\024\250Q\250\024\002\337U\220)\230<\376\000\010\260\357\001\330\014\017""\316\205\003\330\020\022\277\220+\230R\230x\273\211\004t\377\2602\260T\270\022\2707\277\300*\310C\310v\260\211\013_\377\320_c\320ci\320iuj\241!!\325\"q\230\003\317\207\002\377\"\240B\240g\250R\250\375q\025\0032\220W\230C\230\357w\240b\250i\000\016\210g\377\220Q\220c\230\021\230#\357\230Q\330\014\252\213\001%\220q\314\244\005\010\000\230\004\341@\267`\007\220\367q\230\001\373`A\230Q\230\377a\230s\240$\240c\250\377\030\260\022\2603\260i\270\177u\300A\300T\310\026\217\002\374\273\001\300\214\0011\330\020\025\220Q\377\220e\2301\230B\230b\375\240\240B\001\210\021\200A\340?\010\013\2106\220\022\251@\310C\377\320\0357\260q\270\001\330\277\010\027\220t\230>\220 S\277\260\002\260\047\270\024\255@\r\273\016\330q\006\024\230T\333`T\376\260 T\260\025\260d\270*\373\300F\232\214\001T\320TZ\320\177Z^\320^e\320e\371\002\356\356\"\021\220%\376@\022\2307\257\240!\330\010\311#b\306\000B\347\230c\240}\002\235\207\001\021\220$C\220d\262\210\001\315a\223\001\211\212\003D\356\000\377D\240\004\240A\240Q\240\367a\240q\254\001\016\210b\220\277\006\220a\220t\230\335`\036\n\307@\0104\t2\215!b\001(\001\256\001\371\032P\002@\001D\250\004\250D\377\260\004\260D\270\007\270t\273\3001\207\001r\220\026\306 \t\277\240\024\240R\240y\030\000F\377\270\"\270D\300\001\200A\377\360\006\000\t\026\220T\230\373\021\330\231$2\220S\230\005\327\230V\240\223\214\001s\221\213\002s\260\377&\270\001\270\023\270C\270\377r\300\023\300D\310\006\310\375a\365\216\001U\320UW\320W\377Z\320Z`\320`f\320\377fg\320gj\320jm\367\320mn\244\205\010\034\230H\240}AV\0019\220F\230\"\t\001\377\240X\250R\250x\260q\377\270\006\270b\300\010\310\001\343\310\027\346\216\002\347\211\005\242@8\2203/\220k\240\024&\000Ut\002\225\002\3772\210X\220S\230\002\230\367)\2403\276`\013\2607\270\347#\270R\215\000\026\004W\220C\257\220r\230\032\030\002\007\231\210\002G\373\2704\371\0004\300t\3104\217\310x\320W\306\217\002\377@@\005+\357\240Q\240e\306\210\002t\2601|\367\001\223\207\0013\220b\230\007\341`\377\"\240J\250a\250s\260\377!\2604\260q\270\004""\270\347A\270T\225\213\004\205\004Y\220c\377\230\022\230:\240S\250\001\004\373$\303!!\353`^\002\210\221\001\317\204\001\322\204\003\225\"\372\220\002\010\272QJ\207`\201\217\001\024\225\240\333c\021p\0001\264@o\001R\377\270q\300\004\300A\300S\377\310\001\310\024\310Q\310d\270\245\213\002\336\217\003\245&\017\210u\320\216\001\320\375\000\302\220\001\340\004\025\220\\\240\311\021\274\215\001\314\215\023<\210\210\003\327\215\010\027\220\275|\215\216\003\340\004\034\230\353\212\004G\372\313\210\001\014\231\216\001\r\210Q\210a\253\210q\344\210\003\006\207\204\004u\306\212\0025\377\250\002\250&\260\001\260\021\370\376\214\007\346\217\002\255\223\001C\210s\220!\356\211\223\001\021\210#\357\217\006\003\2309\357\240F\250$\325 r\260\021\377\260$\260a\260r\270\021>\252\212\001\013\2104\210q";
+    PyObject *data = __Pyx_DecompressString_LZSS(cstring, 4200, 5450);
     #define __Pyx_DecompressString_UNUSED
     if (unlikely(!data)) __PYX_ERR(0, 1, __pyx_L1_error)
     const char* const bytes = __Pyx_PyBytes_AsString(data);
     #if !CYTHON_ASSUME_SAFE_MACROS
     if (likely(bytes)); else { Py_DECREF(data); __PYX_ERR(0, 1, __pyx_L1_error) }
     #endif
-    #else /* compression: none (4343 bytes) */
-static const char bytes[] = " at 0x bytes, got  has no closed loop  has no model kernel  joints joints,  object> states: at most  x ((tree fragment)),, e has .: : expected <MemoryView of <contiguous and direct><contiguous and indirect><strided and direct or indirect><strided and direct><strided and indirect>>?Cannot assign to read-only memoryviewInvalid mode, expected \047c\047 or \047fortran\047, got Invalid shape in axis Note that Cython is deliberately stricter than PEP-484 and rejects subclasses of builtin types. If you need to pass subclasses then set the \047annotation_typing\047 directive to False.add_notebatch buffers disagree with the number of runscollections.abcdisableenableexact delays: r needs 2 entries per jointgcindices need matching samples: t has isenabledmodel n_steps and decimate must be >= 1no default __reduce__ due to non-trivial __cinit__parameter records of model self.s cannot be converted to a Python object for picklingsrc/exogen/_native.pyxsteps must be >= 0, got trajectory buffer has the wrong shapeunable to allocate array data.unable to allocate shape and strides.ASCIIEllipsisJNN_MODELSSequenceStepperStepper.__reduce_cython__Stepper.__setstate_cython__Stepper.advanceStepper.outputsView.MemoryView_Delay_Delay.__reduce_cython___Delay.__setstate_cython___Sampled_Sampled.__reduce_cython___Sampled.__setstate_cython____Pyx_PyDict_NextRef__annotate____class____class_getitem____dict____func____getstate____import____main____module____name____new____pyx_checksum__pyx_state__pyx_type__pyx_unpickle_Enum__pyx_vtable____qualname____reduce____reduce_cython____reduce_ex____set_name____setstate____setstate_cython____test___is_coroutineabcadvanceallocate_bufferarrayasarrayasyncio.coroutinesbadbaseblockccline_in_tracebackclosed_loopcopycountddecimatedelaydist_ondpdtypedtype_is_objectdvdxeemptyencodeendenumerateerrorexogen._nativeextendedff_extf_idealflagsformatfortranfrombufferhiididealindexindicesinpitemsitemsizejoinjointskk0k_onlglogmmaxmemviewmetmodemodelmvnn_outn_stepsnamendimnpnump""yobjoutoutputsovppackpopppprevpvq_indexqd_indexqdelrrawrefregisterresultrunrun_batch_chunkssamplersamplesselfsetdefaultshapesizesmpsqrtststartstatestatesstepstepsstopstpstructtt_arrt_badtbuftrtrajtrigtvuint8unpackupdateuse_extendedvaluesworkxx0x_arrxsyszerozeros:OT{^}\200\001\330\004\n\210+\220Q\200\001\330\023&\240a\360\014\000\005\010\200x\210r\220\022\2203\220i\230r\240\021\330\010\016\210j\230\001\230\021\340\004\013\2101\210A\210S\220\007\220w\230g\240Q\240g\250V\2602\260V\2701\270D\300\007\300x\310s\320RS\330\004\007\200v\210W\220A\330\010\t\210\031\220!\2205\230\001\330\004\021\220\021\220!\330\004\014\210B\210f\220A\220Q\330\004\031\230\021\330\004\016\210h\220c\230\031\240\"\240A\330\004\013\2108\220:\230R\230v\240Q\240j\260\002\260&\270\002\270)\3005\310\002\310&\320PR\320R[\320[\\\330\004\n\210(\220(\230#\230Z\240r\250\026\250r\260\031\270\047\300\021\330\004\032\230!\330\004\035\230Q\330\004\035\230Q\360\006\000\005\007\200k\220\022\2208\2302\230T\240\022\2404\240r\250\024\250R\250v\260R\260y\300\n\310#\310Q\310b\320PQ\320QU\320UV\320VX\320XY\320Y\\\320\\`\320`a\320ac\320cd\320dg\320gk\320kq\320qr\330\004\030\230\001\330\004\007\200x\210w\220a\330\010\r\210Q\330\010\n\210&\220\002\220(\230&\240\001\240\022\2401\240C\240t\2507\260(\270!\2707\300!\330\004\030\230\n\240&\250\002\250\"\250B\250b\260\002\260&\270\002\270\"\270B\270g\300R\300r\310\022\3108\320SU\320UV\330\004\007\200u\210C\210q\330\010\t\330\004\030\230\005\230R\230r\240\022\2402\240R\240v\250R\250r\260\022\2601\340\t\n\330\010\t\210\024\210Q\210e\2201\220D\230\001\330\010\014\210G\2201\220A\220S\230\001\230\021\230!\2304\230s\240(\250\"\250C\250y\270\001\270\024\270V\3005\310\006\310a\330\004\010\210\001\210\021\330\004\010\210\002\210!\330\004\n\210(\220\"\220C\220x\230q\240\002\240\"\240C\240u\250E\260\021\330\004\013\2105\220\002\220$\220f\230B\230d\240\047\250\022\2504\250x\260t\2703\270j\310\003\3102\310T\320QR\200\001\340\004\026\220m\2401\240G\2501\330\004\007\200r\210\023\210A\330""\010\016\210j\230\001\230\030\240\021\320\"=\270Q\270a\330\004\"\240\047\250\021\250\047\260\021\330\004\r\210R\210v\220Q\220a\330\004\033\2301\330\t\n\330\010\t\210\021\210!\2103\210a\210t\2203\220a\220s\230!\2301\330\004\013\2101\200\001\360\n\000\005\031\230\001\230\026\230q\240\010\250\001\250\026\250q\260\001\330\004\007\200q\210\006\210a\210s\220#\220R\220s\230\"\230C\230r\240\023\240B\240c\250\021\330\010\016\210j\230\001\320\031@\300\001\300\021\300&\310\001\310\033\320TU\320UZ\320Z[\320[\\\330\004\t\210\027\220\002\220&\230\001\230\022\2302\230T\240\022\2406\250\021\250!\330\004\032\230!\330\004\032\230!\330\004\027\220q\330\t\n\330\010\014\210E\220\025\220a\220q\330\014\034\230A\230S\240\005\240S\250\002\250\"\250C\250q\260\001\260\023\260B\260a\260q\270\002\270\"\270F\300\"\300B\300g\310U\320RS\320ST\320TU\320UX\320X\\\320\\]\320]_\320_`\320`d\320de\320ef\330\035\036\230f\240A\240R\240q\250\001\330\004\013\2103\210b\220\002\220%\220t\2303\230a\230r\240\022\2402\240R\240u\250D\260\002\260%\260q\270\003\2701\270B\270b\300\002\300\"\300B\300c\310\022\3101\200\001\360\024\000\005\031\230\001\230\026\230q\240\013\250;\260a\260q\330\004#\2407\250!\2507\260%\260q\330\004\021\220\021\220&\230\001\230\035\240g\250V\2601\260A\330\004\007\200u\210C\210v\220Q\220c\230\023\230B\230d\240#\240V\2501\250C\250s\260\"\260B\260g\270T\300\025\300f\310A\310S\320PS\320SU\320UY\320Y]\320]c\320cd\320dg\320gj\320jk\330\014\020\220\014\230F\240!\2403\240c\250\022\2504\250x\260v\270Q\270c\300\023\300G\3104\310r\320QT\320T]\320]e\320ef\330\010\016\210j\230\001\230\021\340\004\013\2101\210A\210S\220\007\220w\230d\240#\240W\250H\260C\260q\330\004\033\2301\230A\330\004\013\2101\210A\210S\220\007\220z\240\024\240S\250\007\250x\260s\270!\330\004\031\230\021\230!\360\006\000\005\027\220a\330\004\007\200u\210G\2201\330\010\r\210Q\330\010\013\2102\210V\2201\220C\220s\230\"\230C\230r\240\026\240q\250\003\2503\250h\260c\270\031\300\"\300B\300c\310\022\3106\320QR\320RU\320UX\320XY\330\014\022""\220*\230A\230Q\330\010\016\210a\210q\340\004\006\200j\220\001\330\004\010\210\005\210U\220!\2201\330\010\n\210(\220!\2204\220r\230\031\240!\2405\250\007\250q\260\004\260H\270A\270Q\330\004\030\230\n\240&\250\002\250\"\250B\250b\260\002\260&\270\002\270\"\270B\270g\300R\300r\310\022\3107\320RT\320T\\\320\\_\320_h\320hj\320jk\330)+\2501\330\004\007\200u\210C\210q\330\010\t\330\004\030\230\005\230R\230r\240\022\2402\240R\240v\250R\250r\260\022\2601\330\004\030\230\005\230R\230r\240\022\2401\360\006\000\n\013\330\010\014\210E\220\025\220a\220w\230a\330\014\r\210T\220\021\220(\230#\230R\230r\240\022\2406\250\024\250Q\250a\330\014\r\210U\220)\230<\240q\250\010\260\001\330\014\017\210t\2203\220a\330\020\022\220+\230R\230x\240r\250\024\250R\250t\2602\260T\270\022\2707\300*\310C\310v\320UV\320VX\320XY\320Y\\\320\\_\320_c\320ci\320ij\330\014\022\220!\2201\220C\220q\230\003\2304\230s\240\"\240B\240g\250R\250q\330\014\022\220!\2202\220W\230C\230w\240b\250\001\330\014\016\210g\220Q\220c\230\021\230#\230Q\330\014\021\220\021\220%\220q\330\014\r\210T\220\021\220%\220q\230\004\230A\330\014\020\220\007\220q\230\001\230\023\230A\230Q\230a\230s\240$\240c\250\030\260\022\2603\260i\270u\300A\300T\310\026\310v\320UV\330\014\017\210r\220\022\2201\330\020\025\220Q\220e\2301\230B\230b\240\001\330\004\010\210\001\210\021\200A\340\010\013\2106\220\022\2201\330\014\022\220*\230A\320\0357\260q\270\001\330\010\027\220t\230>\250\024\250S\260\002\260\047\270\024\270Q\330\r\016\330\014\020\220\007\220q\230\001\230\024\230T\240\024\240T\250\024\250T\260\025\260d\270*\300F\310&\320PT\320TZ\320Z^\320^e\320ei\320ij\330\010\014\210E\220\021\220%\220r\230\022\2307\240!\330\010\017\210t\2203\220b\230\004\230B\230c\240\021\200A\340\r\016\330\014\032\230!\2301\230D\240\004\240D\250\004\250D\260\004\260D\270\007\270t\3001\330\010\017\210r\220\026\220q\230\t\240\024\240R\240y\260\004\260F\270\"\270D\300\001\320\000`\320`a\340\004\025\220\\\240\021\240\047\250\021\330\004\007\200r\210\023\210A\330\010\016""\210j\230\001\230\030\240\021\320\"<\270A\270Q\330\004\"\240\047\250\021\250\047\260\021\330\004\027\220|\2401\240G\2501\340\004\034\230A\330\004\007\200u\210G\2201\330\010\014\210A\330\010\r\210Q\210a\210q\220\001\330\004\010\210\006\210b\220\006\220a\220u\230F\240!\2405\250\002\250&\260\001\260\021\330\004\032\230!\330\004\032\230!\340\t\n\330\010\013\2101\210C\210s\220!\330\010\t\210\021\210#\210Q\210e\2201\220D\230\003\2309\240F\250$\250a\250r\260\021\260$\260a\260r\270\021\270!\330\004\013\2104\210q";
+    #else /* compression: none (5450 bytes) */
+static const char bytes[] = " at 0x bytes, got  has no closed loop  has no controller of  has no model kernel  joints joints,  noise rows, the run takes  noise rows, the run takes more object> states: at most  x ((tree fragment)),, e has .: : expected <MemoryView of <contiguous and direct><contiguous and indirect><strided and direct or indirect><strided and direct><strided and indirect>>?Cannot assign to read-only memoryviewInvalid mode, expected \047c\047 or \047fortran\047, got Invalid shape in axis Note that Cython is deliberately stricter than PEP-484 and rejects subclasses of builtin types. If you need to pass subclasses then set the \047annotation_typing\047 directive to False.add_notebatch buffers disagree with the number of runscollections.abccontroller parameters: Ts must be > 0 and the configuration knowndisableenableexact delays: r needs 2 entries per jointgcindices need matching samples: t has isenabledmodel n_steps and decimate must be >= 1no default __reduce__ due to non-trivial __cinit__parameter records of model sampler: n_sub >= 1 and noise, reference per jointself.s cannot be converted to a Python object for picklingsrc/exogen/_native.pyxsrc/exogen/native/controller.pxisteps must be >= 0, got the sampler has trajectory buffer has the wrong shapeunable to allocate array data.unable to allocate shape and strides.ASCIIControllerController.__reduce_cython__Controller.__setstate_cython__Controller.logController.resetController.samplerController.set_observerController.stepEllipsisJNN_MODELSSequenceStepperStepper.__reduce_cython__Stepper.__setstate_cython__Stepper.advanceStepper.outputsView.MemoryView_Delay_Delay.__reduce_cython___Delay.__setstate_cython___Sampled_Sampled.__reduce_cython___Sampled.__setstate_cython____Pyx_PyDict_NextRef__annotate____class____class_getitem____dict____func____getstate____import____main____module____name____new____pyx_checksum__pyx_state__pyx_type__pyx_unpickle_Enum__pyx_vtable____qualname____reduce____reduce_cython____reduce_ex____set_name____setstate_""___setstate_cython____test___is_coroutineabcadvanceallocate_bufferamparrayasarrayasyncio.coroutinesbadbaseblockccline_in_tracebackclosed_loopconfigcopycountddecimatedelaydist_ondpdtypedtype_is_objectdvdxeemptyencodeendenumerateerrorexogen._nativeextendedff_extf_idealflagsformatfortranfreqfrombufferhiididealindexindicesinpitemsitemsizejoinjointskk0k_onlglogmmaxmemviewmetmethodmodemodelmvnn_outn_stepsn_subnamendimnoisenpnumpyobjobserveroffsetoutoutputsovppackpopppprevpvqq0q_indexqdqd_indexqddqdddqdelquantumrrawrefregisterresetresultrunrun_batch_chunkssamplersamplesselfset_observersetdefaultshapesinglesizesmpsqrtststartstatestatesstepstepsstopstpstructtt_arrt_badtautbuftrtrajtrigtvuint8unpackupdateuse_extendedvalueswworkwpwvxx0x_arrxsyszerozeros:OT{^}\200\001\330\004\n\210+\220Q\200\001\330\023&\240a\360\014\000\005\010\200x\210r\220\022\2203\220i\230r\240\021\330\010\016\210j\230\001\230\021\340\004\013\2101\210A\210S\220\007\220w\230g\240Q\240g\250V\2602\260V\2701\270D\300\007\300x\310s\320RS\330\004\007\200v\210W\220A\330\010\t\210\031\220!\2205\230\001\330\004\021\220\021\220!\330\004\014\210B\210f\220A\220Q\330\004\031\230\021\330\004\016\210h\220c\230\031\240\"\240A\330\004\013\2108\220:\230R\230v\240Q\240j\260\002\260&\270\002\270)\3005\310\002\310&\320PR\320R[\320[\\\330\004\n\210(\220(\230#\230Z\240r\250\026\250r\260\031\270\047\300\021\330\004\032\230!\330\004\035\230Q\330\004\035\230Q\360\006\000\005\007\200k\220\022\2208\2302\230T\240\022\2404\240r\250\024\250R\250v\260R\260y\300\n\310#\310Q\310b\320PQ\320QU\320UV\320VX\320XY\320Y\\\320\\`\320`a\320ac\320cd\320dg\320gk\320kq\320qr\330\004\030\230\001\330\004\007\200x\210w\220e\2304\230w\240i\250r\260\030\270\023\270G\3002\300W\310B\310a\330\010\016\210j\230\001\320\031+\2501\250G\3203W\320WX\320X`\320`c\320cj\320jl\320ls\320su\320uv\330\004\007\200x\210w\220a\330\010\r\210Q\330\010\n\210&\220\002\220(\230&\240\001\240\022\2401\240C\240t\2507\260(\270!\2707\300!\330\004\030\230\n\240&\250\002\250\"\250B\250b""\260\002\260&\270\002\270\"\270B\270g\300R\300r\310\022\3108\320SU\320UV\330\004\007\200u\210C\210q\330\010\t\330\004\030\230\005\230R\230r\240\022\2402\240R\240v\250R\250r\260\022\2601\340\t\n\330\010\t\210\024\210Q\210e\2201\220D\230\001\330\010\014\210G\2201\220A\220S\230\001\230\021\230!\2304\230s\240(\250\"\250C\250y\270\001\270\024\270V\3005\310\006\310a\330\004\010\210\001\210\021\330\004\010\210\002\210!\330\004\n\210(\220\"\220C\220x\230q\240\002\240\"\240C\240u\250E\260\021\330\004\013\2105\220\002\220$\220f\230B\230d\240\047\250\022\2504\250x\260t\2703\270j\310\003\3102\310T\320QR\200\001\340\004\026\220m\2401\240G\2501\330\004\007\200r\210\023\210A\330\010\016\210j\230\001\230\030\240\021\320\"=\270Q\270a\330\004\"\240\047\250\021\250\047\260\021\330\004\r\210R\210v\220Q\220a\330\004\033\2301\330\t\n\330\010\t\210\021\210!\2103\210a\210t\2203\220a\220s\230!\2301\330\004\013\2101\200\001\360\n\000\005\031\230\001\230\026\230q\240\010\250\001\250\026\250q\260\001\330\004\007\200q\210\006\210a\210s\220#\220R\220s\230\"\230C\230r\240\023\240B\240c\250\021\330\010\016\210j\230\001\320\031@\300\001\300\021\300&\310\001\310\033\320TU\320UZ\320Z[\320[\\\330\004\t\210\027\220\002\220&\230\001\230\022\2302\230T\240\022\2406\250\021\250!\330\004\032\230!\330\004\032\230!\330\004\027\220q\330\t\n\330\010\014\210E\220\025\220a\220q\330\014\034\230A\230S\240\005\240S\250\002\250\"\250C\250q\260\001\260\023\260B\260a\260q\270\002\270\"\270F\300\"\300B\300g\310U\320RS\320ST\320TU\320UX\320X\\\320\\]\320]_\320_`\320`d\320de\320ef\330\035\036\230f\240A\240R\240q\250\001\330\004\013\2103\210b\220\002\220%\220t\2303\230a\230r\240\022\2402\240R\240u\250D\260\002\260%\260q\270\003\2701\270B\270b\300\002\300\"\300B\300c\310\022\3101\200\001\360\024\000\005\031\230\001\230\026\230q\240\013\250;\260a\260q\330\004#\2407\250!\2507\260%\260q\330\004\021\220\021\220&\230\001\230\035\240g\250V\2601\260A\330\004\007\200u\210C\210v\220Q\220c\230\023\230B\230d\240#\240V\2501\250C\250s""\260\"\260B\260g\270T\300\025\300f\310A\310S\320PS\320SU\320UY\320Y]\320]c\320cd\320dg\320gj\320jk\330\014\020\220\014\230F\240!\2403\240c\250\022\2504\250x\260v\270Q\270c\300\023\300G\3104\310r\320QT\320T]\320]e\320ef\330\010\016\210j\230\001\230\021\340\004\013\2101\210A\210S\220\007\220w\230d\240#\240W\250H\260C\260q\330\004\033\2301\230A\330\004\013\2101\210A\210S\220\007\220z\240\024\240S\250\007\250x\260s\270!\330\004\031\230\021\230!\360\006\000\005\027\220a\330\004\007\200u\210G\2201\330\010\r\210Q\330\010\013\2102\210V\2201\220C\220s\230\"\230C\230r\240\026\240q\250\003\2503\250h\260c\270\031\300\"\300B\300c\310\022\3106\320QR\320RU\320UX\320XY\330\014\022\220*\230A\230Q\330\010\016\210a\210q\340\004\006\200j\220\001\330\004\010\210\005\210U\220!\2201\330\010\n\210(\220!\2204\220r\230\031\240!\2405\250\007\250q\260\004\260H\270A\270Q\330\004\030\230\n\240&\250\002\250\"\250B\250b\260\002\260&\270\002\270\"\270B\270g\300R\300r\310\022\3107\320RT\320T\\\320\\_\320_h\320hj\320jk\330)+\2501\330\004\007\200u\210C\210q\330\010\t\330\004\030\230\005\230R\230r\240\022\2402\240R\240v\250R\250r\260\022\2601\330\004\030\230\005\230R\230r\240\022\2401\360\006\000\n\013\330\010\014\210E\220\025\220a\220w\230a\330\014\r\210T\220\021\220(\230#\230R\230r\240\022\2406\250\024\250Q\250a\330\014\r\210U\220)\230<\240q\250\010\260\001\330\014\017\210t\2203\220a\330\020\022\220+\230R\230x\240r\250\024\250R\250t\2602\260T\270\022\2707\300*\310C\310v\320UV\320VX\320XY\320Y\\\320\\_\320_c\320ci\320ij\330\014\022\220!\2201\220C\220q\230\003\2304\230s\240\"\240B\240g\250R\250q\330\014\022\220!\2202\220W\230C\230w\240b\250\001\330\014\016\210g\220Q\220c\230\021\230#\230Q\330\014\021\220\021\220%\220q\330\014\r\210T\220\021\220%\220q\230\004\230A\330\014\020\220\007\220q\230\001\230\023\230A\230Q\230a\230s\240$\240c\250\030\260\022\2603\260i\270u\300A\300T\310\026\310v\320UV\330\014\017\210r\220\022\2201\330\020\025\220Q\220e\2301\230B\230b\240\001\330\004\010\210\001\210\021\200A\340""\010\013\2106\220\022\2201\330\014\022\220*\230A\320\0357\260q\270\001\330\010\027\220t\230>\250\024\250S\260\002\260\047\270\024\270Q\330\r\016\330\014\020\220\007\220q\230\001\230\024\230T\240\024\240T\250\024\250T\260\025\260d\270*\300F\310&\320PT\320TZ\320Z^\320^e\320ei\320ij\330\010\014\210E\220\021\220%\220r\230\022\2307\240!\330\010\017\210t\2203\220b\230\004\230B\230c\240\021\200A\340\010\014\210E\220\021\220$\220d\230!\2301\230A\230Q\200A\340\010\014\210G\2201\220D\230\004\230D\240\004\240A\240Q\240a\240q\200A\340\010\016\210b\220\006\220a\220t\2301\330\010\036\230a\330\010\014\210E\220\021\220$\220d\230!\2302\230Q\230a\330\010\017\210q\200A\340\r\016\330\014\032\230!\2301\230D\240\004\240D\250\004\250D\260\004\260D\270\007\270t\3001\330\010\017\210r\220\026\220q\230\t\240\024\240R\240y\260\004\260F\270\"\270D\300\001\200A\360\006\000\t\026\220T\230\021\330\010\013\2106\220\022\2202\220S\230\005\230V\2401\240C\240s\250\"\250C\250s\260&\270\001\270\023\270C\270r\300\023\300D\310\006\310a\310s\320RU\320UW\320WZ\320Z`\320`f\320fg\320gj\320jm\320mn\330\014\022\220*\230A\230Q\330\010\034\230H\240A\330\010\013\2109\220F\230\"\230H\240A\240X\250R\250x\260q\270\006\270b\300\010\310\001\310\027\320PR\320RZ\320Z[\320[\\\330\010\013\2108\2203\220k\240\024\240X\250U\260&\270\001\270\021\330\010\013\2102\210X\220S\230\002\230)\2403\240b\250\013\2607\270#\270R\270r\300\021\330\010\013\2102\210W\220C\220r\230\032\2403\240b\250\007\250s\260\"\260G\2704\270t\3004\300t\3104\310x\320W[\320[\\\330\010\013\2102\210X\220S\230\002\230+\240Q\240e\2501\250C\250t\2601\330\010\013\2102\210V\2203\220b\230\007\230s\240\"\240J\250a\250s\260!\2604\260q\270\004\270A\270T\300\021\300&\310\001\310\021\330\010\013\2102\210Y\220c\230\022\230:\240S\250\001\330\010\017\210q\200A\360\006\000\t!\240\001\330\010\013\2102\210W\220A\330\014\021\220\021\330\014\021\220\021\220\"\220A\220Q\330\010\016\210b\220\006\220a\220t\2301\330\010\036\230a\330\010\014\210J\220d\230&\240\001\240\024\240T\250\024""\250T\260\021\260!\2601\260D\270\004\270A\270R\270q\300\004\300A\300S\310\001\310\024\310Q\310d\320RS\320SW\320WX\320XZ\320Z[\320[\\\330\010\017\210u\220D\230\001\320\000`\320`a\340\004\025\220\\\240\021\240\047\250\021\330\004\007\200r\210\023\210A\330\010\016\210j\230\001\230\030\240\021\320\"<\270A\270Q\330\004\"\240\047\250\021\250\047\260\021\330\004\027\220|\2401\240G\2501\340\004\034\230A\330\004\007\200u\210G\2201\330\010\014\210A\330\010\r\210Q\210a\210q\220\001\330\004\010\210\006\210b\220\006\220a\220u\230F\240!\2405\250\002\250&\260\001\260\021\330\004\032\230!\330\004\032\230!\340\t\n\330\010\013\2101\210C\210s\220!\330\010\t\210\021\210#\210Q\210e\2201\220D\230\003\2309\240F\250$\250a\250r\260\021\260$\260a\260r\270\021\270!\330\004\013\2104\210q";
     PyObject *data = NULL;
     #define __Pyx_DecompressString_UNUSED
     #define __Pyx_DecompressString_LZSS_UNUSED
     #endif
     PyObject **stringtab = __pyx_mstate->__pyx_string_tab;
     Py_ssize_t pos = 0;
-    for (int i = 0; i < 219; i++) {
+    for (int i = 0; i < 255; i++) {
       Py_ssize_t bytes_length = str_length_index[i].length;
       PyObject *string = PyUnicode_DecodeUTF8(bytes + pos, bytes_length, NULL);
-      if (likely(string) && i >= 48) PyUnicode_InternInPlace(&string);
+      if (likely(string) && i >= 55) PyUnicode_InternInPlace(&string);
       if (unlikely(!string)) {
         Py_XDECREF(data);
         __PYX_ERR(0, 1, __pyx_L1_error)
@@ -32571,8 +39957,8 @@ static const char bytes[] = " at 0x bytes, got  has no closed loop  has no model
       stringtab[i] = string;
       pos += bytes_length;
     }
-    for (int i = 219; i < 233; i++) {
-      Py_ssize_t bytes_length = bytes_length_index[i-219].length;
+    for (int i = 255; i < 274; i++) {
+      Py_ssize_t bytes_length = bytes_length_index[i-255].length;
       PyObject *string = PyBytes_FromStringAndSize(bytes + pos, bytes_length);
       stringtab[i] = string;
       pos += bytes_length;
@@ -32582,15 +39968,15 @@ static const char bytes[] = " at 0x bytes, got  has no closed loop  has no model
       }
     }
     Py_XDECREF(data);
-    for (Py_ssize_t i = 0; i < 233; i++) {
+    for (Py_ssize_t i = 0; i < 274; i++) {
       if (unlikely(PyObject_Hash(stringtab[i]) == -1)) {
         __PYX_ERR(0, 1, __pyx_L1_error)
       }
     }
     #if CYTHON_IMMORTAL_CONSTANTS
     {
-      PyObject **table = stringtab + 219;
-      for (Py_ssize_t i=0; i<14; ++i) {
+      PyObject **table = stringtab + 255;
+      for (Py_ssize_t i=0; i<19; ++i) {
         #if PY_VERSION_HEX >= 0x030F0000
         PyUnstable_SetImmortal(table[i]);
         #elif CYTHON_COMPILING_IN_CPYTHON_FREETHREADING
@@ -32687,59 +40073,94 @@ static int __Pyx_CreateCodeObjects(__pyx_mstatetype *__pyx_mstate) {
     __pyx_mstate_global->__pyx_codeobj_tab[1] = __Pyx_PyCode_New(descr, varnames, __pyx_mstate->__pyx_kp_u_tree_fragment, __pyx_mstate->__pyx_n_u_setstate_cython, __pyx_mstate->__pyx_kp_b_iso88591_Q, tuple_dedup_map); if (unlikely(!__pyx_mstate_global->__pyx_codeobj_tab[1])) goto bad;
   }
   {
-    const __Pyx_PyCode_New_function_description descr = {2, 0, 0, 10, (unsigned int)(CO_OPTIMIZED|CO_NEWLOCALS), 29};
+    const __Pyx_PyCode_New_function_description descr = {6, 0, 0, 10, (unsigned int)(CO_OPTIMIZED|CO_NEWLOCALS), 42};
+    PyObject* const varnames[] = {__pyx_mstate->__pyx_n_u_self, __pyx_mstate->__pyx_n_u_q, __pyx_mstate->__pyx_n_u_w, __pyx_mstate->__pyx_n_u_qd, __pyx_mstate->__pyx_n_u_qdd, __pyx_mstate->__pyx_n_u_qddd, __pyx_mstate->__pyx_n_u_wv, __pyx_mstate->__pyx_n_u_wp, __pyx_mstate->__pyx_n_u_tau, __pyx_mstate->__pyx_n_u_tv};
+    __pyx_mstate_global->__pyx_codeobj_tab[2] = __Pyx_PyCode_New(descr, varnames, __pyx_mstate->__pyx_kp_u_src_exogen_native_controller_pxi, __pyx_mstate->__pyx_n_u_step, __pyx_mstate->__pyx_kp_b_iso88591_A_2WA_AQ_b_at1_a_Jd_T_T_1D_ARq_A, tuple_dedup_map); if (unlikely(!__pyx_mstate_global->__pyx_codeobj_tab[2])) goto bad;
+  }
+  {
+    const __Pyx_PyCode_New_function_description descr = {2, 0, 0, 2, (unsigned int)(CO_OPTIMIZED|CO_NEWLOCALS), 54};
+    PyObject* const varnames[] = {__pyx_mstate->__pyx_n_u_self, __pyx_mstate->__pyx_n_u_q};
+    __pyx_mstate_global->__pyx_codeobj_tab[3] = __Pyx_PyCode_New(descr, varnames, __pyx_mstate->__pyx_kp_u_src_exogen_native_controller_pxi, __pyx_mstate->__pyx_n_u_reset, __pyx_mstate->__pyx_kp_b_iso88591_A_G1D_D_AQaq, tuple_dedup_map); if (unlikely(!__pyx_mstate_global->__pyx_codeobj_tab[3])) goto bad;
+  }
+  {
+    const __Pyx_PyCode_New_function_description descr = {2, 0, 0, 2, (unsigned int)(CO_OPTIMIZED|CO_NEWLOCALS), 58};
+    PyObject* const varnames[] = {__pyx_mstate->__pyx_n_u_self, __pyx_mstate->__pyx_n_u_s};
+    __pyx_mstate_global->__pyx_codeobj_tab[4] = __Pyx_PyCode_New(descr, varnames, __pyx_mstate->__pyx_kp_u_src_exogen_native_controller_pxi, __pyx_mstate->__pyx_n_u_set_observer, __pyx_mstate->__pyx_kp_b_iso88591_A_E_d_1AQ, tuple_dedup_map); if (unlikely(!__pyx_mstate_global->__pyx_codeobj_tab[4])) goto bad;
+  }
+  {
+    const __Pyx_PyCode_New_function_description descr = {1, 0, 0, 3, (unsigned int)(CO_OPTIMIZED|CO_NEWLOCALS), 62};
+    PyObject* const varnames[] = {__pyx_mstate->__pyx_n_u_self, __pyx_mstate->__pyx_n_u_out, __pyx_mstate->__pyx_n_u_ov};
+    __pyx_mstate_global->__pyx_codeobj_tab[5] = __Pyx_PyCode_New(descr, varnames, __pyx_mstate->__pyx_kp_u_src_exogen_native_controller_pxi, __pyx_mstate->__pyx_n_u_log, __pyx_mstate->__pyx_kp_b_iso88591_A_b_at1_a_E_d_2Qa_q, tuple_dedup_map); if (unlikely(!__pyx_mstate_global->__pyx_codeobj_tab[5])) goto bad;
+  }
+  {
+    const __Pyx_PyCode_New_function_description descr = {7, 0, 0, 9, (unsigned int)(CO_OPTIMIZED|CO_NEWLOCALS), 69};
+    PyObject* const varnames[] = {__pyx_mstate->__pyx_n_u_self, __pyx_mstate->__pyx_n_u_n_sub, __pyx_mstate->__pyx_n_u_noise, __pyx_mstate->__pyx_n_u_quantum, __pyx_mstate->__pyx_n_u_amp, __pyx_mstate->__pyx_n_u_freq, __pyx_mstate->__pyx_n_u_offset, __pyx_mstate->__pyx_n_u_J, __pyx_mstate->__pyx_n_u_out};
+    __pyx_mstate_global->__pyx_codeobj_tab[6] = __Pyx_PyCode_New(descr, varnames, __pyx_mstate->__pyx_kp_u_src_exogen_native_controller_pxi, __pyx_mstate->__pyx_n_u_sampler, __pyx_mstate->__pyx_kp_b_iso88591_A_T_6_2S_V1Cs_Cs_Cr_D_asRUUWWZZ, tuple_dedup_map); if (unlikely(!__pyx_mstate_global->__pyx_codeobj_tab[6])) goto bad;
+  }
+  {
+    const __Pyx_PyCode_New_function_description descr = {1, 0, 0, 1, (unsigned int)(CO_OPTIMIZED|CO_NEWLOCALS), 1};
+    PyObject* const varnames[] = {__pyx_mstate->__pyx_n_u_self};
+    __pyx_mstate_global->__pyx_codeobj_tab[7] = __Pyx_PyCode_New(descr, varnames, __pyx_mstate->__pyx_kp_u_tree_fragment, __pyx_mstate->__pyx_n_u_reduce_cython, __pyx_mstate->__pyx_kp_b_iso88591_Q, tuple_dedup_map); if (unlikely(!__pyx_mstate_global->__pyx_codeobj_tab[7])) goto bad;
+  }
+  {
+    const __Pyx_PyCode_New_function_description descr = {2, 0, 0, 2, (unsigned int)(CO_OPTIMIZED|CO_NEWLOCALS), 3};
+    PyObject* const varnames[] = {__pyx_mstate->__pyx_n_u_self, __pyx_mstate->__pyx_n_u_pyx_state};
+    __pyx_mstate_global->__pyx_codeobj_tab[8] = __Pyx_PyCode_New(descr, varnames, __pyx_mstate->__pyx_kp_u_tree_fragment, __pyx_mstate->__pyx_n_u_setstate_cython, __pyx_mstate->__pyx_kp_b_iso88591_Q, tuple_dedup_map); if (unlikely(!__pyx_mstate_global->__pyx_codeobj_tab[8])) goto bad;
+  }
+  {
+    const __Pyx_PyCode_New_function_description descr = {2, 0, 0, 10, (unsigned int)(CO_OPTIMIZED|CO_NEWLOCALS), 30};
     PyObject* const varnames[] = {__pyx_mstate->__pyx_n_u_t, __pyx_mstate->__pyx_n_u_e, __pyx_mstate->__pyx_n_u_m, __pyx_mstate->__pyx_n_u_J, __pyx_mstate->__pyx_n_u_k, __pyx_mstate->__pyx_n_u_met, __pyx_mstate->__pyx_n_u_prev, __pyx_mstate->__pyx_n_u_mv, __pyx_mstate->__pyx_n_u_pv, __pyx_mstate->__pyx_n_u_zero};
-    __pyx_mstate_global->__pyx_codeobj_tab[2] = __Pyx_PyCode_New(descr, varnames, __pyx_mstate->__pyx_kp_u_src_exogen__native_pyx, __pyx_mstate->__pyx_n_u_indices, __pyx_mstate->__pyx_kp_b_iso88591_q_q_q_as_Rs_Cr_Bc_j_TUUZZ_2T_6, tuple_dedup_map); if (unlikely(!__pyx_mstate_global->__pyx_codeobj_tab[2])) goto bad;
+    __pyx_mstate_global->__pyx_codeobj_tab[9] = __Pyx_PyCode_New(descr, varnames, __pyx_mstate->__pyx_kp_u_src_exogen__native_pyx, __pyx_mstate->__pyx_n_u_indices, __pyx_mstate->__pyx_kp_b_iso88591_q_q_q_as_Rs_Cr_Bc_j_TUUZZ_2T_6, tuple_dedup_map); if (unlikely(!__pyx_mstate_global->__pyx_codeobj_tab[9])) goto bad;
   }
   {
-    const __Pyx_PyCode_New_function_description descr = {5, 0, 0, 9, (unsigned int)(CO_OPTIMIZED|CO_NEWLOCALS), 57};
+    const __Pyx_PyCode_New_function_description descr = {5, 0, 0, 9, (unsigned int)(CO_OPTIMIZED|CO_NEWLOCALS), 58};
     PyObject* const varnames[] = {__pyx_mstate->__pyx_n_u_model, __pyx_mstate->__pyx_n_u_index, __pyx_mstate->__pyx_n_u_inp, __pyx_mstate->__pyx_n_u_raw, __pyx_mstate->__pyx_n_u_n_out, __pyx_mstate->__pyx_n_u_f, __pyx_mstate->__pyx_n_u_p, __pyx_mstate->__pyx_n_u_result, __pyx_mstate->__pyx_n_u_out};
-    __pyx_mstate_global->__pyx_codeobj_tab[3] = __Pyx_PyCode_New(descr, varnames, __pyx_mstate->__pyx_kp_u_src_exogen__native_pyx, __pyx_mstate->__pyx_n_u_block, __pyx_mstate->__pyx_kp_b_iso88591_m1G1_r_A_j_Qa_RvQa_1_3at3as_1_1, tuple_dedup_map); if (unlikely(!__pyx_mstate_global->__pyx_codeobj_tab[3])) goto bad;
+    __pyx_mstate_global->__pyx_codeobj_tab[10] = __Pyx_PyCode_New(descr, varnames, __pyx_mstate->__pyx_kp_u_src_exogen__native_pyx, __pyx_mstate->__pyx_n_u_block, __pyx_mstate->__pyx_kp_b_iso88591_m1G1_r_A_j_Qa_RvQa_1_3at3as_1_1, tuple_dedup_map); if (unlikely(!__pyx_mstate_global->__pyx_codeobj_tab[10])) goto bad;
   }
   {
-    const __Pyx_PyCode_New_function_description descr = {8, 0, 0, 18, (unsigned int)(CO_OPTIMIZED|CO_NEWLOCALS), 70};
+    const __Pyx_PyCode_New_function_description descr = {8, 0, 0, 18, (unsigned int)(CO_OPTIMIZED|CO_NEWLOCALS), 71};
     PyObject* const varnames[] = {__pyx_mstate->__pyx_n_u_model, __pyx_mstate->__pyx_n_u_index, __pyx_mstate->__pyx_n_u_t, __pyx_mstate->__pyx_n_u_state, __pyx_mstate->__pyx_n_u_raw, __pyx_mstate->__pyx_n_u_dist_on, __pyx_mstate->__pyx_n_u_n_out, __pyx_mstate->__pyx_n_u_qdel, __pyx_mstate->__pyx_n_u_f, __pyx_mstate->__pyx_n_u_p, __pyx_mstate->__pyx_n_u_ref, __pyx_mstate->__pyx_n_u_d, __pyx_mstate->__pyx_n_u_dp, __pyx_mstate->__pyx_n_u_dx, __pyx_mstate->__pyx_n_u_out, __pyx_mstate->__pyx_n_u_dv, __pyx_mstate->__pyx_n_u_ov, __pyx_mstate->__pyx_n_u_trig};
-    __pyx_mstate_global->__pyx_codeobj_tab[4] = __Pyx_PyCode_New(descr, varnames, __pyx_mstate->__pyx_kp_u_src_exogen__native_pyx, __pyx_mstate->__pyx_n_u_closed_loop, __pyx_mstate->__pyx_kp_b_iso88591_a_r_A_j_AQ_1G1_A_uG1_A_Qaq_b_au, tuple_dedup_map); if (unlikely(!__pyx_mstate_global->__pyx_codeobj_tab[4])) goto bad;
+    __pyx_mstate_global->__pyx_codeobj_tab[11] = __Pyx_PyCode_New(descr, varnames, __pyx_mstate->__pyx_kp_u_src_exogen__native_pyx, __pyx_mstate->__pyx_n_u_closed_loop, __pyx_mstate->__pyx_kp_b_iso88591_a_r_A_j_AQ_1G1_A_uG1_A_Qaq_b_au, tuple_dedup_map); if (unlikely(!__pyx_mstate_global->__pyx_codeobj_tab[11])) goto bad;
   }
   {
     const __Pyx_PyCode_New_function_description descr = {1, 0, 0, 1, (unsigned int)(CO_OPTIMIZED|CO_NEWLOCALS), 1};
     PyObject* const varnames[] = {__pyx_mstate->__pyx_n_u_self};
-    __pyx_mstate_global->__pyx_codeobj_tab[5] = __Pyx_PyCode_New(descr, varnames, __pyx_mstate->__pyx_kp_u_tree_fragment, __pyx_mstate->__pyx_n_u_reduce_cython, __pyx_mstate->__pyx_kp_b_iso88591_Q, tuple_dedup_map); if (unlikely(!__pyx_mstate_global->__pyx_codeobj_tab[5])) goto bad;
+    __pyx_mstate_global->__pyx_codeobj_tab[12] = __Pyx_PyCode_New(descr, varnames, __pyx_mstate->__pyx_kp_u_tree_fragment, __pyx_mstate->__pyx_n_u_reduce_cython, __pyx_mstate->__pyx_kp_b_iso88591_Q, tuple_dedup_map); if (unlikely(!__pyx_mstate_global->__pyx_codeobj_tab[12])) goto bad;
   }
   {
     const __Pyx_PyCode_New_function_description descr = {2, 0, 0, 2, (unsigned int)(CO_OPTIMIZED|CO_NEWLOCALS), 3};
     PyObject* const varnames[] = {__pyx_mstate->__pyx_n_u_self, __pyx_mstate->__pyx_n_u_pyx_state};
-    __pyx_mstate_global->__pyx_codeobj_tab[6] = __Pyx_PyCode_New(descr, varnames, __pyx_mstate->__pyx_kp_u_tree_fragment, __pyx_mstate->__pyx_n_u_setstate_cython, __pyx_mstate->__pyx_kp_b_iso88591_Q, tuple_dedup_map); if (unlikely(!__pyx_mstate_global->__pyx_codeobj_tab[6])) goto bad;
+    __pyx_mstate_global->__pyx_codeobj_tab[13] = __Pyx_PyCode_New(descr, varnames, __pyx_mstate->__pyx_kp_u_tree_fragment, __pyx_mstate->__pyx_n_u_setstate_cython, __pyx_mstate->__pyx_kp_b_iso88591_Q, tuple_dedup_map); if (unlikely(!__pyx_mstate_global->__pyx_codeobj_tab[13])) goto bad;
   }
   {
-    const __Pyx_PyCode_New_function_description descr = {2, 0, 0, 5, (unsigned int)(CO_OPTIMIZED|CO_NEWLOCALS), 170};
+    const __Pyx_PyCode_New_function_description descr = {2, 0, 0, 5, (unsigned int)(CO_OPTIMIZED|CO_NEWLOCALS), 173};
     PyObject* const varnames[] = {__pyx_mstate->__pyx_n_u_self, __pyx_mstate->__pyx_n_u_steps, __pyx_mstate->__pyx_n_u_k0, __pyx_mstate->__pyx_n_u_end, __pyx_mstate->__pyx_n_u_k};
-    __pyx_mstate_global->__pyx_codeobj_tab[7] = __Pyx_PyCode_New(descr, varnames, __pyx_mstate->__pyx_kp_u_src_exogen__native_pyx, __pyx_mstate->__pyx_n_u_advance, __pyx_mstate->__pyx_kp_b_iso88591_A_6_1_A_7q_t_S_Q_q_T_T_T_d_F_PTT, tuple_dedup_map); if (unlikely(!__pyx_mstate_global->__pyx_codeobj_tab[7])) goto bad;
+    __pyx_mstate_global->__pyx_codeobj_tab[14] = __Pyx_PyCode_New(descr, varnames, __pyx_mstate->__pyx_kp_u_src_exogen__native_pyx, __pyx_mstate->__pyx_n_u_advance, __pyx_mstate->__pyx_kp_b_iso88591_A_6_1_A_7q_t_S_Q_q_T_T_T_d_F_PTT, tuple_dedup_map); if (unlikely(!__pyx_mstate_global->__pyx_codeobj_tab[14])) goto bad;
   }
   {
-    const __Pyx_PyCode_New_function_description descr = {1, 0, 0, 1, (unsigned int)(CO_OPTIMIZED|CO_NEWLOCALS), 185};
+    const __Pyx_PyCode_New_function_description descr = {1, 0, 0, 1, (unsigned int)(CO_OPTIMIZED|CO_NEWLOCALS), 188};
     PyObject* const varnames[] = {__pyx_mstate->__pyx_n_u_self};
-    __pyx_mstate_global->__pyx_codeobj_tab[8] = __Pyx_PyCode_New(descr, varnames, __pyx_mstate->__pyx_kp_u_src_exogen__native_pyx, __pyx_mstate->__pyx_n_u_outputs, __pyx_mstate->__pyx_kp_b_iso88591_A_1D_D_D_D_t1_r_q_Ry_F_D, tuple_dedup_map); if (unlikely(!__pyx_mstate_global->__pyx_codeobj_tab[8])) goto bad;
+    __pyx_mstate_global->__pyx_codeobj_tab[15] = __Pyx_PyCode_New(descr, varnames, __pyx_mstate->__pyx_kp_u_src_exogen__native_pyx, __pyx_mstate->__pyx_n_u_outputs, __pyx_mstate->__pyx_kp_b_iso88591_A_1D_D_D_D_t1_r_q_Ry_F_D, tuple_dedup_map); if (unlikely(!__pyx_mstate_global->__pyx_codeobj_tab[15])) goto bad;
   }
   {
     const __Pyx_PyCode_New_function_description descr = {1, 0, 0, 1, (unsigned int)(CO_OPTIMIZED|CO_NEWLOCALS), 1};
     PyObject* const varnames[] = {__pyx_mstate->__pyx_n_u_self};
-    __pyx_mstate_global->__pyx_codeobj_tab[9] = __Pyx_PyCode_New(descr, varnames, __pyx_mstate->__pyx_kp_u_tree_fragment, __pyx_mstate->__pyx_n_u_reduce_cython, __pyx_mstate->__pyx_kp_b_iso88591_Q, tuple_dedup_map); if (unlikely(!__pyx_mstate_global->__pyx_codeobj_tab[9])) goto bad;
+    __pyx_mstate_global->__pyx_codeobj_tab[16] = __Pyx_PyCode_New(descr, varnames, __pyx_mstate->__pyx_kp_u_tree_fragment, __pyx_mstate->__pyx_n_u_reduce_cython, __pyx_mstate->__pyx_kp_b_iso88591_Q, tuple_dedup_map); if (unlikely(!__pyx_mstate_global->__pyx_codeobj_tab[16])) goto bad;
   }
   {
     const __Pyx_PyCode_New_function_description descr = {2, 0, 0, 2, (unsigned int)(CO_OPTIMIZED|CO_NEWLOCALS), 3};
     PyObject* const varnames[] = {__pyx_mstate->__pyx_n_u_self, __pyx_mstate->__pyx_n_u_pyx_state};
-    __pyx_mstate_global->__pyx_codeobj_tab[10] = __Pyx_PyCode_New(descr, varnames, __pyx_mstate->__pyx_kp_u_tree_fragment, __pyx_mstate->__pyx_n_u_setstate_cython, __pyx_mstate->__pyx_kp_b_iso88591_Q, tuple_dedup_map); if (unlikely(!__pyx_mstate_global->__pyx_codeobj_tab[10])) goto bad;
+    __pyx_mstate_global->__pyx_codeobj_tab[17] = __Pyx_PyCode_New(descr, varnames, __pyx_mstate->__pyx_kp_u_tree_fragment, __pyx_mstate->__pyx_n_u_setstate_cython, __pyx_mstate->__pyx_kp_b_iso88591_Q, tuple_dedup_map); if (unlikely(!__pyx_mstate_global->__pyx_codeobj_tab[17])) goto bad;
   }
   {
-    const __Pyx_PyCode_New_function_description descr = {12, 0, 0, 32, (unsigned int)(CO_OPTIMIZED|CO_NEWLOCALS), 192};
-    PyObject* const varnames[] = {__pyx_mstate->__pyx_n_u_model, __pyx_mstate->__pyx_n_u_index, __pyx_mstate->__pyx_n_u_raw, __pyx_mstate->__pyx_n_u_x0, __pyx_mstate->__pyx_n_u_n_out, __pyx_mstate->__pyx_n_u_joints_3, __pyx_mstate->__pyx_n_u_h, __pyx_mstate->__pyx_n_u_n_steps, __pyx_mstate->__pyx_n_u_decimate, __pyx_mstate->__pyx_n_u_k_on, __pyx_mstate->__pyx_n_u_delay, __pyx_mstate->__pyx_n_u_sampler, __pyx_mstate->__pyx_n_u_s, __pyx_mstate->__pyx_n_u_n, __pyx_mstate->__pyx_n_u_x_arr, __pyx_mstate->__pyx_n_u_x, __pyx_mstate->__pyx_n_u_samples, __pyx_mstate->__pyx_n_u_t_arr, __pyx_mstate->__pyx_n_u_states, __pyx_mstate->__pyx_n_u_outputs, __pyx_mstate->__pyx_n_u_log, __pyx_mstate->__pyx_n_u_tv, __pyx_mstate->__pyx_n_u_xs, __pyx_mstate->__pyx_n_u_ys, __pyx_mstate->__pyx_n_u_lg, __pyx_mstate->__pyx_n_u_st, __pyx_mstate->__pyx_n_u_smp, __pyx_mstate->__pyx_n_u_work, __pyx_mstate->__pyx_n_u_trig, __pyx_mstate->__pyx_n_u_k, __pyx_mstate->__pyx_n_u_m, __pyx_mstate->__pyx_n_u_bad};
-    __pyx_mstate_global->__pyx_codeobj_tab[11] = __Pyx_PyCode_New(descr, varnames, __pyx_mstate->__pyx_kp_u_src_exogen__native_pyx, __pyx_mstate->__pyx_n_u_run, __pyx_mstate->__pyx_kp_b_iso88591_a_xr_3ir_j_1AS_wgQgV2V1D_xsRS_v, tuple_dedup_map); if (unlikely(!__pyx_mstate_global->__pyx_codeobj_tab[11])) goto bad;
+    const __Pyx_PyCode_New_function_description descr = {12, 0, 0, 32, (unsigned int)(CO_OPTIMIZED|CO_NEWLOCALS), 195};
+    PyObject* const varnames[] = {__pyx_mstate->__pyx_n_u_model, __pyx_mstate->__pyx_n_u_index, __pyx_mstate->__pyx_n_u_raw, __pyx_mstate->__pyx_n_u_x0, __pyx_mstate->__pyx_n_u_n_out, __pyx_mstate->__pyx_n_u_joints, __pyx_mstate->__pyx_n_u_h, __pyx_mstate->__pyx_n_u_n_steps, __pyx_mstate->__pyx_n_u_decimate, __pyx_mstate->__pyx_n_u_k_on, __pyx_mstate->__pyx_n_u_delay, __pyx_mstate->__pyx_n_u_sampler, __pyx_mstate->__pyx_n_u_s, __pyx_mstate->__pyx_n_u_n, __pyx_mstate->__pyx_n_u_x_arr, __pyx_mstate->__pyx_n_u_x, __pyx_mstate->__pyx_n_u_samples, __pyx_mstate->__pyx_n_u_t_arr, __pyx_mstate->__pyx_n_u_states, __pyx_mstate->__pyx_n_u_outputs, __pyx_mstate->__pyx_n_u_log, __pyx_mstate->__pyx_n_u_tv, __pyx_mstate->__pyx_n_u_xs, __pyx_mstate->__pyx_n_u_ys, __pyx_mstate->__pyx_n_u_lg, __pyx_mstate->__pyx_n_u_st, __pyx_mstate->__pyx_n_u_smp, __pyx_mstate->__pyx_n_u_work, __pyx_mstate->__pyx_n_u_trig, __pyx_mstate->__pyx_n_u_k, __pyx_mstate->__pyx_n_u_m, __pyx_mstate->__pyx_n_u_bad};
+    __pyx_mstate_global->__pyx_codeobj_tab[18] = __Pyx_PyCode_New(descr, varnames, __pyx_mstate->__pyx_kp_u_src_exogen__native_pyx, __pyx_mstate->__pyx_n_u_run, __pyx_mstate->__pyx_kp_b_iso88591_a_xr_3ir_j_1AS_wgQgV2V1D_xsRS_v, tuple_dedup_map); if (unlikely(!__pyx_mstate_global->__pyx_codeobj_tab[18])) goto bad;
   }
   {
-    const __Pyx_PyCode_New_function_description descr = {18, 0, 0, 36, (unsigned int)(CO_OPTIMIZED|CO_NEWLOCALS), 235};
-    PyObject* const varnames[] = {__pyx_mstate->__pyx_n_u_model, __pyx_mstate->__pyx_n_u_ideal, __pyx_mstate->__pyx_n_u_extended, __pyx_mstate->__pyx_n_u_raw, __pyx_mstate->__pyx_n_u_use_extended, __pyx_mstate->__pyx_n_u_x, __pyx_mstate->__pyx_n_u_h, __pyx_mstate->__pyx_n_u_n_steps, __pyx_mstate->__pyx_n_u_k_on, __pyx_mstate->__pyx_n_u_decimate, __pyx_mstate->__pyx_n_u_traj, __pyx_mstate->__pyx_n_u_met, __pyx_mstate->__pyx_n_u_t_bad, __pyx_mstate->__pyx_n_u_n_out, __pyx_mstate->__pyx_n_u_q_index, __pyx_mstate->__pyx_n_u_qd_index, __pyx_mstate->__pyx_n_u_start, __pyx_mstate->__pyx_n_u_stop, __pyx_mstate->__pyx_n_u_N, __pyx_mstate->__pyx_n_u_size, __pyx_mstate->__pyx_n_u_pp, __pyx_mstate->__pyx_n_u_n, __pyx_mstate->__pyx_n_u_joints_3, __pyx_mstate->__pyx_n_u_i, __pyx_mstate->__pyx_n_u_s, __pyx_mstate->__pyx_n_u_f_ideal, __pyx_mstate->__pyx_n_u_f_ext, __pyx_mstate->__pyx_n_u_tv, __pyx_mstate->__pyx_n_u_st, __pyx_mstate->__pyx_n_u_stp, __pyx_mstate->__pyx_n_u_tr, __pyx_mstate->__pyx_n_u_work, __pyx_mstate->__pyx_n_u_trig, __pyx_mstate->__pyx_n_u_tbuf, __pyx_mstate->__pyx_n_u_r, __pyx_mstate->__pyx_n_u_k};
-    __pyx_mstate_global->__pyx_codeobj_tab[12] = __Pyx_PyCode_New(descr, varnames, __pyx_mstate->__pyx_kp_u_src_exogen__native_pyx, __pyx_mstate->__pyx_n_u_run_batch_chunk, __pyx_mstate->__pyx_kp_b_iso88591_q_aq_7_7_q_gV1A_uCvQc_Bd_V1Cs_B, tuple_dedup_map); if (unlikely(!__pyx_mstate_global->__pyx_codeobj_tab[12])) goto bad;
+    const __Pyx_PyCode_New_function_description descr = {18, 0, 0, 36, (unsigned int)(CO_OPTIMIZED|CO_NEWLOCALS), 240};
+    PyObject* const varnames[] = {__pyx_mstate->__pyx_n_u_model, __pyx_mstate->__pyx_n_u_ideal, __pyx_mstate->__pyx_n_u_extended, __pyx_mstate->__pyx_n_u_raw, __pyx_mstate->__pyx_n_u_use_extended, __pyx_mstate->__pyx_n_u_x, __pyx_mstate->__pyx_n_u_h, __pyx_mstate->__pyx_n_u_n_steps, __pyx_mstate->__pyx_n_u_k_on, __pyx_mstate->__pyx_n_u_decimate, __pyx_mstate->__pyx_n_u_traj, __pyx_mstate->__pyx_n_u_met, __pyx_mstate->__pyx_n_u_t_bad, __pyx_mstate->__pyx_n_u_n_out, __pyx_mstate->__pyx_n_u_q_index, __pyx_mstate->__pyx_n_u_qd_index, __pyx_mstate->__pyx_n_u_start, __pyx_mstate->__pyx_n_u_stop, __pyx_mstate->__pyx_n_u_N, __pyx_mstate->__pyx_n_u_size, __pyx_mstate->__pyx_n_u_pp, __pyx_mstate->__pyx_n_u_n, __pyx_mstate->__pyx_n_u_joints, __pyx_mstate->__pyx_n_u_i, __pyx_mstate->__pyx_n_u_s, __pyx_mstate->__pyx_n_u_f_ideal, __pyx_mstate->__pyx_n_u_f_ext, __pyx_mstate->__pyx_n_u_tv, __pyx_mstate->__pyx_n_u_st, __pyx_mstate->__pyx_n_u_stp, __pyx_mstate->__pyx_n_u_tr, __pyx_mstate->__pyx_n_u_work, __pyx_mstate->__pyx_n_u_trig, __pyx_mstate->__pyx_n_u_tbuf, __pyx_mstate->__pyx_n_u_r, __pyx_mstate->__pyx_n_u_k};
+    __pyx_mstate_global->__pyx_codeobj_tab[19] = __Pyx_PyCode_New(descr, varnames, __pyx_mstate->__pyx_kp_u_src_exogen__native_pyx, __pyx_mstate->__pyx_n_u_run_batch_chunk, __pyx_mstate->__pyx_kp_b_iso88591_q_aq_7_7_q_gV1A_uCvQc_Bd_V1Cs_B, tuple_dedup_map); if (unlikely(!__pyx_mstate_global->__pyx_codeobj_tab[19])) goto bad;
   }
   Py_DECREF(tuple_dedup_map);
   return 0;
@@ -39456,6 +46877,28 @@ static CYTHON_INLINE int __pyx_memoryview_slice_memviewslice(
     return 0;
 }
 
+/* CIntFromPyVerify */
+#define __PYX_VERIFY_RETURN_INT(target_type, func_type, func_value)\
+    __PYX__VERIFY_RETURN_INT(target_type, func_type, func_value, 0)
+#define __PYX_VERIFY_RETURN_INT_EXC(target_type, func_type, func_value)\
+    __PYX__VERIFY_RETURN_INT(target_type, func_type, func_value, 1)
+#define __PYX__VERIFY_RETURN_INT(target_type, func_type, func_value, exc)\
+    {\
+        func_type value = func_value;\
+        if (sizeof(target_type) < sizeof(func_type)) {\
+            if (unlikely(value != (func_type) (target_type) value)) {\
+                func_type zero = 0;\
+                if (exc && unlikely(value == (func_type)-1 && PyErr_Occurred()))\
+                    return (target_type) -1;\
+                if (is_unsigned && unlikely(value < zero))\
+                    goto raise_neg_overflow;\
+                else\
+                    goto raise_overflow;\
+            }\
+        }\
+        return (target_type) value;\
+    }
+
 /* IsLittleEndian (used by BufferFormatCheck) */
 static CYTHON_INLINE int __Pyx_Is_Little_Endian(void)
 {
@@ -40236,28 +47679,6 @@ __pyx_fail:
     return result;
 }
 
-/* CIntFromPyVerify */
-#define __PYX_VERIFY_RETURN_INT(target_type, func_type, func_value)\
-    __PYX__VERIFY_RETURN_INT(target_type, func_type, func_value, 0)
-#define __PYX_VERIFY_RETURN_INT_EXC(target_type, func_type, func_value)\
-    __PYX__VERIFY_RETURN_INT(target_type, func_type, func_value, 1)
-#define __PYX__VERIFY_RETURN_INT(target_type, func_type, func_value, exc)\
-    {\
-        func_type value = func_value;\
-        if (sizeof(target_type) < sizeof(func_type)) {\
-            if (unlikely(value != (func_type) (target_type) value)) {\
-                func_type zero = 0;\
-                if (exc && unlikely(value == (func_type)-1 && PyErr_Occurred()))\
-                    return (target_type) -1;\
-                if (is_unsigned && unlikely(value < zero))\
-                    goto raise_neg_overflow;\
-                else\
-                    goto raise_overflow;\
-            }\
-        }\
-        return (target_type) value;\
-    }
-
 /* ObjectToMemviewSlice */
 static CYTHON_INLINE __Pyx_memviewslice __Pyx_PyObject_to_MemoryviewSlice_dc_unsigned_char(PyObject *obj, int writable_flag) {
     __Pyx_memviewslice result = __Pyx_MEMSLICE_INIT;
@@ -40327,6 +47748,18 @@ __pyx_fail:
     return result;
 }
 
+/* MemviewDtypeToObject */
+static CYTHON_INLINE PyObject *__pyx_memview_get_double(const char *itemp) {
+    return (PyObject *) PyFloat_FromDouble(*(double const *) itemp);
+}
+static CYTHON_INLINE int __pyx_memview_set_double(char *itemp, PyObject *obj) {
+    double value = __Pyx_PyFloat_AsDouble(obj);
+    if (unlikely((value == (double)-1) && PyErr_Occurred()))
+        return 0;
+    *(double *) itemp = value;
+    return 1;
+}
+
 /* ObjectToMemviewSlice */
 static CYTHON_INLINE __Pyx_memviewslice __Pyx_PyObject_to_MemoryviewSlice_dc_unsigned_char__const__(PyObject *obj, int writable_flag) {
     __Pyx_memviewslice result = __Pyx_MEMSLICE_INIT;
@@ -40348,18 +47781,6 @@ __pyx_fail:
     result.memview = NULL;
     result.data = NULL;
     return result;
-}
-
-/* MemviewDtypeToObject */
-static CYTHON_INLINE PyObject *__pyx_memview_get_double(const char *itemp) {
-    return (PyObject *) PyFloat_FromDouble(*(double const *) itemp);
-}
-static CYTHON_INLINE int __pyx_memview_set_double(char *itemp, PyObject *obj) {
-    double value = __Pyx_PyFloat_AsDouble(obj);
-    if (unlikely((value == (double)-1) && PyErr_Occurred()))
-        return 0;
-    *(double *) itemp = value;
-    return 1;
 }
 
 /* ObjectToMemviewSlice */
@@ -41149,50 +48570,6 @@ static CYTHON_INLINE PyObject* __Pyx_PyLong_From_int(int value) {
     }
 }
 
-/* TypeInfoToFormat */
-static struct __pyx_typeinfo_string __Pyx_TypeInfoToFormat(const __Pyx_TypeInfo *type) {
-    struct __pyx_typeinfo_string result = { {0} };
-    char *buf = (char *) result.string;
-    size_t size = type->size;
-    switch (type->typegroup) {
-        case 'H':
-            *buf = 'c';
-            break;
-        case 'I':
-        case 'U':
-            if (size == 1)
-                *buf = (type->is_unsigned) ? 'B' : 'b';
-            else if (size == 2)
-                *buf = (type->is_unsigned) ? 'H' : 'h';
-            else if (size == 4)
-                *buf = (type->is_unsigned) ? 'I' : 'i';
-            else if (size == 8)
-                *buf = (type->is_unsigned) ? 'Q' : 'q';
-            break;
-        case 'P':
-            *buf = 'P';
-            break;
-        case 'C':
-         {
-            __Pyx_TypeInfo complex_type = *type;
-            complex_type.typegroup = 'R';
-            complex_type.size /= 2;
-            *buf++ = 'Z';
-            *buf = __Pyx_TypeInfoToFormat(&complex_type).string[0];
-            break;
-         }
-        case 'R':
-            if (size == 4)
-                *buf = 'f';
-            else if (size == 8)
-                *buf = 'd';
-            else
-                *buf = 'g';
-            break;
-    }
-    return result;
-}
-
 /* CIntToPy */
 static CYTHON_INLINE PyObject* __Pyx_PyLong_From_long(long value) {
 #ifdef __Pyx_HAS_GCC_DIAGNOSTIC
@@ -41270,6 +48647,50 @@ static CYTHON_INLINE PyObject* __Pyx_PyLong_From_long(long value) {
         return result;
 #endif
     }
+}
+
+/* TypeInfoToFormat */
+static struct __pyx_typeinfo_string __Pyx_TypeInfoToFormat(const __Pyx_TypeInfo *type) {
+    struct __pyx_typeinfo_string result = { {0} };
+    char *buf = (char *) result.string;
+    size_t size = type->size;
+    switch (type->typegroup) {
+        case 'H':
+            *buf = 'c';
+            break;
+        case 'I':
+        case 'U':
+            if (size == 1)
+                *buf = (type->is_unsigned) ? 'B' : 'b';
+            else if (size == 2)
+                *buf = (type->is_unsigned) ? 'H' : 'h';
+            else if (size == 4)
+                *buf = (type->is_unsigned) ? 'I' : 'i';
+            else if (size == 8)
+                *buf = (type->is_unsigned) ? 'Q' : 'q';
+            break;
+        case 'P':
+            *buf = 'P';
+            break;
+        case 'C':
+         {
+            __Pyx_TypeInfo complex_type = *type;
+            complex_type.typegroup = 'R';
+            complex_type.size /= 2;
+            *buf++ = 'Z';
+            *buf = __Pyx_TypeInfoToFormat(&complex_type).string[0];
+            break;
+         }
+        case 'R':
+            if (size == 4)
+                *buf = 'f';
+            else if (size == 8)
+                *buf = 'd';
+            else
+                *buf = 'g';
+            break;
+    }
+    return result;
 }
 
 /* UpdateUnpickledDict */

@@ -24,6 +24,7 @@ include "exo_models.pxi"
 include "native/metrics.pxi"
 include "native/sampled.pxi"
 include "native/loop.pxi"
+include "native/controller.pxi"
 
 
 def indices(double[::1] t, double[:, ::1] e):
@@ -152,6 +153,8 @@ cdef class Stepper:
         _system(&self.s, model, index, &own[0], x0.shape[0], n_out, joints, h, k_on)
         if delay is not None:
             self.s.delay = &delay.d
+        if sampler is not None and sampler.samples < n_steps // sampler.s.n_sub + 1:
+            raise ValueError(f"the sampler has {sampler.samples} noise rows, the run takes more")
         self.smp = NULL if sampler is None else &sampler.s
         self.n, self.k, self.n_steps = x0.shape[0], 0, n_steps
         cdef int n = self.n
@@ -215,6 +218,8 @@ def run(int model, int index, raw, double[::1] x0, int n_out, int joints, double
     cdef Store st
     st.decimate, st.count, st.t, st.x, st.y, st.log, st.n_log = decimate, 0, &tv[0], &xs[0, 0], &ys[0, 0], NULL, 0
     cdef Sampler *smp = NULL
+    if sampler is not None and sampler.samples < n_steps // sampler.s.n_sub + 1:
+        raise ValueError(f"the sampler has {sampler.samples} noise rows, the run takes {n_steps // sampler.s.n_sub + 1}")
     if sampler is not None:
         lg = log
         st.log, st.n_log, smp = &lg[0, 0], sampler.n_log, &sampler.s

@@ -6,7 +6,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from . import _lanes, _native, models
-from .scenario import Scenario, extended, validate_records
+from .params import extended, validate_records
+from .scenario import Scenario
 
 
 @dataclass

@@ -1,15 +1,163 @@
-"""Sampled-data simulation: the plant by RK4 at h, the generated embedded controller at controller.rate_hz.
+"""The embedded controller (generated NAME_controller.c, _f32.c) from Python, and sampled-data runs.
 
-(Being rewritten for every model: see issue 14.)
+`Controller` is one board: one sample per step() call, the reference an
+input, the torque clipped to tau_max with the observers driven by the
+applied torque, a status per sample. A scenario with controller.rate_hz
+runs the plant by RK4 at h and the controller every 1/rate_hz on measured
+angles (encoder quantization and Gaussian noise, [sensor]), its torque held.
 """
+import numpy as np
+
+from . import _native, models
+from .models import as_vector
+
+CONFIGS = ("NOMINAL", "DO", "HGO_DO", "HGO_DO_FB")
+METHODS = ("rk4", "euler")
+OBSERVERS = ("hgo", "filtered-hgo")
+STATUS = ("OK", "SATURATED", "BAD_MEASUREMENT", "BAD_STATE")
+
+
+def _choice(what, value, allowed):
+    if value not in allowed:
+        raise ValueError(f"{what}: {value!r} is not allowed; allowed: {', '.join(map(repr, allowed))}")
+    return allowed.index(value)
 
 
 class Controller:
-    """The generated embedded controller of a model (NAME_controller.c)."""
+    """A model's generated embedded controller (NAME_controller_step), one sample per step() call.
 
-    def __init__(self, *args, **kwargs):
-        raise NotImplementedError("the per-model embedded controller is being integrated")
+    model: a model name; q0: the first measured angles; kp, kd, alpha, theta:
+    gains per joint (eq. 12, 18, 27); Ts: the sample period [s]; tau_max: the
+    actuator limit per joint (default none); config: NOMINAL, DO (measured
+    qdot), HGO_DO (as printed) or HGO_DO_FB (the HGO fed the DO estimate);
+    method: rk4 or euler over one sample; observer: hgo or filtered-hgo;
+    single=True runs the float build. m, l, d, I, g: the controller's model
+    (default: the model file's numbers).
+    """
+
+    def __init__(self, model, q0, *, kp, kd, alpha, theta, Ts, tau_max=np.inf, config="HGO_DO_FB",
+                 method="rk4", observer="hgo", single=False, **links):
+        m = models.model(model)
+        self.model, self.n = m, m.n
+        p = m.params(**links)["ctrl"]
+        gains = [as_vector(v, m.n, k) for k, v in (("kp", kp), ("kd", kd), ("alpha", alpha), ("theta", theta))]
+        limit = np.array(np.broadcast_to(np.asarray(tau_max, dtype=float), (m.n,)))
+        if np.isnan(limit).any() or np.any(limit <= 0):
+            raise ValueError(f"tau_max: must be > 0 per joint (inf: none), got {limit.tolist()}")
+        Ts = float(as_vector(Ts, 1, "Ts")[0])
+        if Ts <= 0:
+            raise ValueError(f"Ts: must be > 0, got {Ts!r}")
+        values = np.concatenate([*(np.atleast_1d(p[k]) for k in ("m", "l", "d", "I", "g")), *gains, limit, [Ts]])
+        self.config = _choice("config", config, CONFIGS)
+        self._c = _native.Controller(m.index, int(bool(single)), m.n, values, self.config,
+                                     _choice("method", method, METHODS), _choice("observer", observer, OBSERVERS),
+                                     as_vector(q0, m.n, "q0"))
+
+    @classmethod
+    def from_scenario(cls, scenario, q0=None, single=None):
+        """The controller a scenario with controller.rate_hz runs (its gains, model and actuator limit)."""
+        p, c = scenario.params(), scenario.data["controller"]
+        rate = scenario.rate_hz
+        if rate is None:
+            raise ValueError("the scenario has no controller.rate_hz (the continuous-time controller)")
+        if single is None:
+            single = c["precision"] == "float"
+        q0 = np.array(scenario.data["initial"]["x"])[0::2] if q0 is None else q0
+        return cls(scenario.model_file, q0, kp=p["kp"], kd=p["kd"], alpha=p["alpha"], theta=p["theta"],
+                   Ts=1.0 / rate, tau_max=p["tau_max"], config=config(scenario), method=c["discretization"],
+                   observer=c["observer"], single=single, **{k: p["ctrl"][k] for k in models.LINK_KEYS})
+
+    def step(self, q, qdot=None, q_d=None, qdot_d=None, qddot_d=None):
+        """One sample: the torque to hold until the next; .status says what the step did (STATUS)."""
+        n = self.n
+        ref = [as_vector(0.0 if v is None else v, n, k) for k, v in (("q_d", q_d), ("qdot_d", qdot_d),
+                                                                    ("qddot_d", qddot_d))]
+        q = np.array(q, dtype=float) if np.ndim(q) else np.full(n, float(q))
+        if q.shape != (n,):
+            raise ValueError(f"q: expected shape ({n},), got {q.shape}")
+        w = None if qdot is None else np.ascontiguousarray(np.broadcast_to(np.asarray(qdot, dtype=float), (n,)))
+        tau, _ = self._c.step(np.ascontiguousarray(q), w, *ref)
+        return tau
+
+    @property
+    def status(self):
+        """The last step's status: 'OK', 'SATURATED', 'BAD_MEASUREMENT' or 'BAD_STATE'."""
+        return STATUS[self._c.status]
+
+    def reset(self, q):
+        """Restart the observers from the measured angles q."""
+        self._c.reset(as_vector(q, self.n, "q"))
+
+    def set_observer(self, s):
+        """Overwrite the observer state [qhat1, what1, ..., z1.., eta1..] (4 n entries)."""
+        self._c.set_observer(as_vector(s, 4 * self.n, "s"))
+
+    @property
+    def observer(self):
+        """The observer state, 4 n entries: qhat, what per joint, then z, then eta (filtered HGO)."""
+        return self._c.log()[:4 * self.n]
+
+    @property
+    def tauhat(self):
+        """The DO estimate (acceleration units) and its torque form M tauhat, (2, n)."""
+        return self._c.log()[4 * self.n:6 * self.n].reshape(2, self.n)
+
+
+def config(scenario):
+    """The embedded configuration of a scenario: NOMINAL, DO, HGO_DO or HGO_DO_FB."""
+    if scenario.mode == "nominal":
+        return "NOMINAL"
+    if scenario.mode == "do-full-state":
+        return "DO"
+    return "HGO_DO_FB" if scenario.data["controller"]["hgo_uses_tauhat"] else "HGO_DO"
+
+
+def measurement_noise(scenario, n_samples):
+    """Angle noise per sample, reproducible from sensor.seed."""
+    sensor = scenario.data.get("sensor", {})
+    std = sensor.get("noise_std_rad", 0.0)
+    n = scenario.n_joints
+    if std == 0.0:
+        return np.zeros((n_samples, n))
+    return np.random.default_rng(int(sensor.get("seed", 0))).normal(0.0, std, (n_samples, n))
+
+
+class Sampling:
+    """A scenario's sampled-data hook: fresh() gives a new controller and its sampler for one run."""
+
+    def __init__(self, scenario):
+        self.scenario = sc = scenario
+        self.n_sub = int(round(1.0 / (sc.rate_hz * sc.h)))
+        self.noise = measurement_noise(sc, sc.n_steps // self.n_sub + 1)
+        p = sc.params()
+        self.reference = [np.ascontiguousarray(p[k], dtype=float) for k in ("ref_amp", "ref_freq", "ref_offset")]
+        xhat0 = np.array(sc.data["initial"].get("xhat", [0.0] * 2 * sc.n_joints))
+        # the observer state: the scenario's initial estimate, z = -alpha what (tauhat(0) = 0), eta = 0
+        self.s0 = np.concatenate([xhat0, -p["alpha"] * xhat0[1::2], np.zeros(sc.n_joints)])
+
+    def fresh(self):
+        ctrl = Controller.from_scenario(self.scenario)
+        ctrl.set_observer(self.s0)
+        return ctrl._c.sampler(self.n_sub, self.noise, self.scenario.data.get("sensor", {}).get(
+            "quantization_rad", 0.0), *self.reference)
 
 
 def sampler(scenario):
-    raise NotImplementedError("controller.rate_hz: the per-model embedded controller is being integrated")
+    return Sampling(scenario)
+
+
+def driven_state(scenario):
+    """The driven plant's initial state: x(0), then the held torque (zero before the first sample)."""
+    return np.concatenate([np.array(scenario.data["initial"]["x"], dtype=float), np.zeros(scenario.n_joints)])
+
+
+def result(loop, t, states, outputs, log):
+    """The Result of a sampled-data run: estimates are the board's, held between samples."""
+    from .simulate import Result, _columns
+    sc, n = loop.scenario, loop.model.n
+    tau, tau_d, _, _, x_ref = _columns(n)
+    return Result(t=t, x=states[:, :2 * n], x_ref=outputs[:, x_ref], xhat=log[:, :2 * n] if sc.has_hgo else None,
+                  tauhat=log[:, 4 * n:5 * n] if sc.has_do else None,
+                  tauhat_d=log[:, 5 * n:6 * n] if sc.has_do else None,
+                  tau=outputs[:, tau], tau_d=outputs[:, tau_d], state=np.hstack([states[:, :2 * n], log]),
+                  scenario=sc)

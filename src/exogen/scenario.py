@@ -7,8 +7,6 @@ against SCHEMA: unknown keys, wrong types and out-of-range values raise
 ScenarioError with a one-line message naming the key and what is allowed.
 """
 import copy
-import difflib
-import math
 import tomllib
 from dataclasses import dataclass, field
 from importlib import resources
@@ -16,167 +14,10 @@ from pathlib import Path
 
 import numpy as np
 
-from . import models
 from .errors import ScenarioError
-
-#: the model file a scenario runs unless it names one (the paper's leg)
-DEFAULT_MODEL = "exo2"
-#: generated models (models/*.toml): name -> joints, defaults and layouts (plain data)
-MODEL_FILES = {name: models.meta(name) for name in models.names()}
-#: RK4's stability bound on the negative real axis: |h lambda| <= 2.785...
-RK4_REAL_BOUND = 2.785293563405282
-MODES = {"nominal": "nominal", "do-full-state": "do_full_state", "hgo-do": "hgo_do"}
-GAIN_SETS = ("chen", "paper-literal", "custom")
-MAX_STEPS = 10**9
-
-
-@dataclass(frozen=True)
-class Field:
-    """One scenario key: its kind, its allowed range and its meaning."""
-
-    kind: str            # "str", "choice", "bool", "number", "joints", "vector", "matrix"
-    doc: str
-    low: float = None    # numbers: inclusive lower bound unless strict
-    strict: bool = False
-    choices: tuple = ()
-    size: int = 1        # joints, vector, matrix rows: this many per joint of the scenario's model
-    optional: bool = False
-
-
-def _pos(doc, kind="joints"):
-    return Field(kind, doc, 0.0, True)
-
-
-LINK = {"m": _pos("link masses [kg]"), "l": _pos("link lengths [m]"),
-        "d": _pos("centre-of-mass distance from the proximal joint [m]"),
-        "I": _pos("link inertias about the centre of mass [kg m^2]"), "g": _pos("gravity [m/s^2]", "number")}
-
-SCHEMA = {
-    "name": Field("str", "scenario name"),
-    "description": Field("str", "what the scenario shows"),
-    "mode": Field("choice", "closed loop", choices=tuple(MODES)),
-    "model": Field("choice", "model variant (docs/design.md section 2)", choices=("lagrangian", "paper")),
-    "model_file": Field("choice", "the chain (models/NAME.toml): its joints and the defaults of [parameters] "
-                                  "and interaction.k", choices=tuple(MODEL_FILES)),
-    "gains": Field("choice", "gain set (docs/design.md section 5)", choices=GAIN_SETS),
-    "parameters": LINK,
-    "plant": {**LINK, "friction_b": Field("joints", "unmodelled viscous friction b [N m s/rad]", 0.0),
-              "friction_fc": Field("joints", "unmodelled Coulomb friction Fc [N m], as Fc tanh(qdot/eps)", 0.0),
-              "friction_eps": _pos("velocity scale eps of the smooth Coulomb term [rad/s]", "number")},
-    "actuator": {"tau_max": _pos("actuator limit |tau| <= tau_max [N m]; absent: none")},
-    "reference": {"amp": Field("joints", "reference amplitude [rad]"),
-                  "freq": Field("joints", "reference frequency [rad/s]"),
-                  "offset": Field("joints", "reference offset [rad]")},
-    "controller": {"Tp": _pos("prediction horizon of the gain sets [s]", "number"),
-                   "kp": _pos("position gains, gains = 'custom' only [1/s^2]"),
-                   "kd": _pos("velocity gains, gains = 'custom' only [1/s]"),
-                   "alpha": _pos("disturbance observer gains [1/s]"),
-                   "theta": _pos("high-gain observer gains [1/s]"),
-                   "hgo_uses_tauhat": Field("bool", "feed the DO estimate into the HGO (docs/design.md section 6)"),
-                   "rate_hz": Field("number", "sample rate of the embedded controller [Hz]; absent: continuous",
-                                    0.0, True, optional=True),
-                   "discretization": Field("choice", "the embedded observers' integration over one sample",
-                                           choices=("rk4", "euler")),
-                   "precision": Field("choice", "the embedded controller's floating type", choices=("double", "float")),
-                   "observer": Field("choice", "state observer: the HGO of eq. (27), or the filtered HGO "
-                                               "(embedded controller, controller.rate_hz)", choices=("hgo", "filtered-hgo")),
-                   "do": Field("choice", "disturbance observer: eq. (12) in acceleration units, or the "
-                                         "generalized-momentum observer in torque units", choices=("acceleration", "momentum"))},
-    "initial": {"x": Field("vector", "plant state [q1, q1dot, q2, q2dot, ...]", size=2),
-                "xhat": Field("vector", "HGO estimate [qhat1, what1, qhat2, what2, ...]", size=2, optional=True)},
-    "interaction": {"delay": Field("choice", "delay model of the foot force: first-order Taylor (eq. 7-8), "
-                                             "the exact delayed angles from the history, or none (r = 0)",
-                                   choices=("taylor", "exact", "none")),
-                    "k": Field("matrix", "k[i][j]: stiffness of joint i's angle in force j (x, y) [N/rad]"),
-                    "r": Field("matrix", "r[i][j]: delay of joint i's angle in force j [s]", 0.0)},
-    "disturbance": {"tau_load": Field("joints", "load torque step [N m]"),
-                    "t_on": Field("number", "onset of interaction and load [s]", 0.0)},
-    "simulation": {"h": _pos("RK4 step [s]", "number"), "duration": _pos("simulated time [s]", "number")},
-    "sensor": {"quantization_rad": Field("number", "encoder resolution [rad] (0: ideal)", 0.0),
-               "noise_std_rad": Field("number", "standard deviation of the angle noise [rad]", 0.0),
-               "seed": Field("number", "seed of the angle noise", 0.0)},
-}
-
-OPTIONAL_SECTIONS = ("plant", "sensor", "actuator")
-
-
-def friction_defaults(n):
-    """[plant] friction when a scenario gives none: no viscous, no Coulomb friction."""
-    return {"friction_b": [0.0] * n, "friction_fc": [0.0] * n, "friction_eps": 0.01}
-
-
-def extended(params):
-    """Does a record need the extended closed loops (plant friction or a finite actuator limit)?"""
-    p = np.asarray(params)
-    return bool(np.any(p["friction_b"] != 0) or np.any(p["friction_fc"] != 0) or np.any(np.isfinite(p["tau_max"])))
-
-
-class Where:
-    """Where a value came from, for messages: a file, or an override."""
-
-    def __init__(self, source):
-        self.source = source
-
-    def fail(self, key, message):
-        raise ScenarioError(f"{self.source}: {key}: {message}")
-
-
-def _is_number(v):
-    return isinstance(v, (int, float)) and not isinstance(v, bool)
-
-
-def _check_number(where, key, f, v):
-    if not _is_number(v):
-        where.fail(key, f"expected a number ({f.doc}), got {type(v).__name__} {v!r}")
-    if not math.isfinite(v):
-        where.fail(key, f"must be finite, got {v!r}")
-    if f.low is not None and (v <= f.low if f.strict else v < f.low):
-        where.fail(key, f"must be {'>' if f.strict else '>='} {f.low:g} ({f.doc}), got {v!r}")
-    return float(v)
-
-
-def _check(where, key, f, v, n=None):
-    """The validated, normalised value of one key; n: the joints of the scenario's model."""
-    if f.kind == "str":
-        if not isinstance(v, str):
-            where.fail(key, f"expected a string, got {type(v).__name__} {v!r}")
-        return v
-    if f.kind == "choice":
-        if v not in f.choices:
-            where.fail(key, f"{v!r} is not allowed; allowed: {', '.join(map(repr, f.choices))}")
-        return v
-    if f.kind == "bool":
-        if not isinstance(v, bool):
-            where.fail(key, f"expected true or false, got {v!r}")
-        return v
-    if f.kind == "number":
-        return _check_number(where, key, f, v)
-    size = f.size * n
-    if f.kind == "joints" and _is_number(v):
-        v = [v] * size
-    if f.kind in ("joints", "vector"):
-        if not isinstance(v, list) or len(v) != size:
-            extra = " (or one number for all joints)" if f.kind == "joints" else ""
-            where.fail(key, f"expected a list of {size} numbers{extra} ({f.doc}), got {v!r}")
-        return [_check_number(where, f"{key}[{i}]", f, e) for i, e in enumerate(v)]
-    if f.kind == "matrix":
-        if not (isinstance(v, list) and len(v) == n and all(isinstance(r, list) and len(r) == 2 for r in v)):
-            where.fail(key, f"expected {n} rows of 2 numbers ({f.doc}), got {v!r}")
-        return [[_check_number(where, f"{key}[{i}][{j}]", f, e) for j, e in enumerate(r)] for i, r in enumerate(v)]
-    raise AssertionError(f.kind)
-
-
-def _unknown(where, key, valid):
-    near = difflib.get_close_matches(key.rsplit(".", 1)[-1], [k.rsplit(".", 1)[-1] for k in valid], n=3, cutoff=0.5)
-    near = [k for k in valid if k.rsplit(".", 1)[-1] in near] or sorted(valid)[:6]
-    where.fail(key, f"unknown key; nearest valid: {', '.join(near)}")
-
-
-def _all_keys():
-    keys = []
-    for k, f in SCHEMA.items():
-        keys += [f"{k}.{s}" for s in f] if isinstance(f, dict) else [k]
-    return keys
+from .params import build_params, initial_state
+from .schema import (DEFAULT_MODEL, LINK, MAX_STEPS, MODEL_FILES, MODES, OPTIONAL_SECTIONS, RK4_REAL_BOUND, SCHEMA,
+                     Where, _all_keys, _check, _unknown)
 
 
 def _merge(where, base, doc):
@@ -296,13 +137,6 @@ def _apply_overrides(data, overrides):
     return _merge(Where("--set"), data, ov)
 
 
-def gains(kind, Tp):
-    """(kp, kd) of a gain set: Chen's kp = 10/(3 Tp^2), kd = 5/(2 Tp), or the paper's print."""
-    if kind == "chen":
-        return 10.0 / (3.0 * Tp**2), 5.0 / (2.0 * Tp)
-    return 2.5 / Tp, 3.3 / Tp**2
-
-
 @dataclass(frozen=True)
 class Scenario:
     """A validated scenario: `data` is the fully resolved document."""
@@ -313,7 +147,7 @@ class Scenario:
 
     def __post_init__(self):
         self._require()
-        object.__setattr__(self, "_params", self._build_params())
+        object.__setattr__(self, "_params", build_params(self))
         self._validate()
 
     # names -----------------------------------------------------------------
@@ -455,75 +289,14 @@ class Scenario:
                                                    f"at h = {h:g} s")
 
     # what the kernels take -------------------------------------------------
-    @property
-    def kp_kd(self):
-        c = self.data["controller"]
-        if self.data["gains"] == "custom":
-            return np.array(c["kp"]), np.array(c["kd"])
-        kp, kd = gains(self.data["gains"], c["Tp"])
-        return np.full(self.n_joints, kp), np.full(self.n_joints, kd)
-
-    def _build_params(self):
-        n = self.n_joints
-        p = np.zeros((), dtype=models.params_dtype(self.model_file))
-        base = self.parameters
-        plant = {**base, **self.data.get("plant", {})}
-        for where, link in (("plant", plant), ("ctrl", base)):
-            for k in ("m", "l", "d", "I", "g"):
-                p[where][k] = link[k]
-        c = self.data["controller"]
-        p["kp"], p["kd"] = self.kp_kd
-        p["alpha"], p["theta"] = c["alpha"], c["theta"]
-        r = self.data["reference"]
-        p["ref_amp"], p["ref_freq"], p["ref_offset"] = r["amp"], r["freq"], r["offset"]
-        ia = self.data["interaction"]
-        p["k"] = ia.get("k", MODEL_FILES[self.model_file]["defaults"]["k"])
-        p["r"] = np.zeros((n, 2)) if ia["delay"] == "none" else ia["r"]
-        p["tau_load"] = self.data["disturbance"]["tau_load"]
-        p["t_on"] = self.t_on
-        p["hgo_uses_tauhat"] = 1.0 if c["hgo_uses_tauhat"] else 0.0
-        for k, default in friction_defaults(n).items():
-            p[k] = plant.get(k, default)
-        p["tau_max"] = self.data.get("actuator", {}).get("tau_max", [np.inf] * n)
-        return p
-
     def params(self):
         """The kernels' parameter record, a fresh copy (dtype exogen.model(model_file).dtype)."""
         return self._params.copy()
 
     def initial_state(self, params=None):
-        """Closed-loop initial state: x, then xhat (hgo-do), then the DO's state with a zero estimate.
-
-        That is z = -alpha w for the DO of eq. (12), xi = M(q) w for the
-        momentum observer, at the controller's (q, w) and model. params: a
-        record to take alpha and the model from (default: the scenario's), or
-        a record array (N,) for one state per record, (N, states).
-        """
-        p = self._params if params is None else np.asarray(params)
-        if p.ndim == 1:
-            if self.momentum:
-                return np.stack([self.initial_state(r) for r in p])
-            x = self.initial_state()
-            out = np.repeat(x[None], len(p), axis=0)
-            if self.has_do:
-                out[:, -self.n_joints:] = self._do_state(p, x)
-            return out
-        x = np.array(self.data["initial"]["x"])
-        xhat = np.array(self.data["initial"].get("xhat", [0.0] * 2 * self.n_joints))
-        if self.mode == "nominal":
-            return x
-        obs = self._do_state(p, np.concatenate([x, xhat]))
-        return np.concatenate([x, obs] if self.mode == "do-full-state" else [x, xhat, obs])
-
-    def _do_state(self, p, x):
-        """The DO's initial state with a zero estimate, from record(s) p and x = [x, xhat, ...]."""
-        n = self.n_joints
-        xc = x[:2 * n] if self.mode == "do-full-state" else x[2 * n:4 * n]
-        if self.momentum:
-            own = p.copy()
-            own["plant"] = p["ctrl"]
-            return models.model(self.model_file).M(xc[0::2], self.model, own) @ xc[1::2]
-        return -p["alpha"] * xc[1::2]
+        """Closed-loop initial state: x, then xhat (hgo-do), then the DO's state with a zero estimate
+        (params.initial_state); params: a record, or a record array (N,) for one state per record."""
+        return initial_state(self, self._params if params is None else np.asarray(params))
 
     def replace(self, overrides):
         """A new Scenario with overrides ('section.key=value' strings or a dict) applied."""
@@ -544,34 +317,6 @@ class Scenario:
                 lines.append(f"\n[{key}]")
                 lines += [f"{k} = {_toml_value(v)}" for k, v in value.items()]
         return "\n".join(lines) + "\n"
-
-
-def validate_records(scenario, params):
-    """Check batch records as a scenario's own record is checked: finite, positive links, d <= l, the
-    gains inside RK4's stability bound, t_on on [0, duration]; ScenarioError naming the run and field."""
-    p = np.atleast_1d(params)
-    h = scenario.h
-    for i, rec in enumerate(p):
-        where = f"params[{i}]"
-        for name in rec.dtype.names:
-            for sub in (rec.dtype[name].names or (None,)):
-                v = np.asarray(rec[name] if sub is None else rec[name][sub])
-                bad = ~np.isfinite(v) if name != "tau_max" else np.isnan(v) | (v <= 0)
-                if np.any(bad):
-                    raise ScenarioError(f"{where}: {name}{'.' + sub if sub else ''}: must be finite"
-                                        f"{' and > 0' if name == 'tau_max' else ''}, got {v.tolist()}")
-        for where_m in ("plant", "ctrl"):
-            m = rec[where_m]
-            if np.any(np.concatenate([m[k] for k in ("m", "l", "d", "I")]) <= 0) or m["g"] <= 0:
-                raise ScenarioError(f"{where}: {where_m}: link parameters and g must be > 0")
-            if np.any(m["d"] > m["l"]):
-                raise ScenarioError(f"{where}: {where_m}.d: centre of mass beyond the link (d > l)")
-        for key in ("alpha", "theta"):
-            if np.any(h * rec[key] > RK4_REAL_BOUND) or np.any(rec[key] <= 0):
-                raise ScenarioError(f"{where}: {key}: must be in (0, {RK4_REAL_BOUND / h:.4g}] at h = {h:g} s "
-                                    f"(RK4's stability bound), got {rec[key].tolist()}")
-        if not 0 <= rec["t_on"] <= scenario.duration:
-            raise ScenarioError(f"{where}: t_on: must be in [0, {scenario.duration:g}] s, got {float(rec['t_on'])!r}")
 
 
 def _toml_value(v):

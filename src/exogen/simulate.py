@@ -5,7 +5,8 @@ import numpy as np
 
 from . import _native, models, sampled
 from .errors import SimulationDiverged
-from .scenario import Scenario, extended
+from .params import extended
+from .scenario import Scenario
 
 
 def _columns(n):

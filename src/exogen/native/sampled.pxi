@@ -1,11 +1,6 @@
 # The sampled-data hook of the run loop: the generated embedded controller (NAME_controller.c) every
 # n_sub steps on measured angles, its torque held in the driven plant's state. Included by _native.pyx.
 
-ctypedef int (*ctrl_step_fn)(void *c, const void *p, const double *q, const double *w, const double *qd,
-                             const double *qdd, const double *qddd, double *tau) noexcept nogil
-ctypedef int (*ctrl_log_fn)(const void *c, double *out) noexcept nogil
-
-
 cdef struct Sampler:
     long n_sub               # plant steps per controller sample
     int joints
@@ -30,7 +25,7 @@ cdef inline void sample(Sampler *smp, long k, double h, double *x) noexcept nogi
     cdef double qd[3 * MAX_JOINTS]
     cdef double tau[MAX_JOINTS]
     cdef int i, J = smp.joints
-    cdef long j = k // smp.n_sub
+    cdef long j = k // smp.n_sub     # the noise has a row per sample (Controller.sampler checks the count)
     cdef double t = k * h, s, c
     for i in range(J):
         q[i] = x[2 * i] + smp.noise[j * J + i]
@@ -53,7 +48,13 @@ cdef inline void sampler_log(const Sampler *smp, double *out) noexcept nogil:
 
 
 cdef class _Sampled:
-    """A run's sampler: the controller (exogen.Controller) it calls, the noise and the reference it reads."""
+    """A run's sampler: the controller it calls, the noise and the reference it reads (Controller.sampler)."""
     cdef Sampler s
     cdef readonly int n_log
+    cdef readonly long samples
     cdef object keep
+
+    @property
+    def faults(self):
+        """Samples whose status was not OK."""
+        return self.s.faults

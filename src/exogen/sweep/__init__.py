@@ -39,7 +39,9 @@ from ..errors import ScenarioError, SimulationDiverged
 from ..metrics import indices
 from ..simulate import simulate
 from ..output import atomic_dir
-from ..scenario import SCHEMA, friction_defaults, load_scenario
+from ..params import friction_defaults
+from ..scenario import load_scenario
+from ..schema import SCHEMA
 
 SPEC_KEYS = {"base", "set", "samples", "seed", "threshold", "vary", "name", "description"}
 VARY_KEYS = {"key", "dist", "scale", "low", "high", "mean", "std", "values"}

@@ -1,0 +1,404 @@
+/* Embedded sampled-data controller of model exo2 (hip and knee, the paper's leg (Table 1)), single precision: HGO (27), DO (12), flatness law (18-19, 28-29); models/exo2.toml.
+ *
+ * GENERATED FILE: written by exogen's derive/ (python -m derive, `make derive`) from the
+ * Euler-Lagrange model of docs/design.md. Do not edit by hand:
+ * change derive/ or models/ and run `make derive`.
+ */
+#include <math.h>
+
+#include "exo2_controller_f32.h"
+
+/* HGO (27) and DO (12) on the estimate, torque u held; beta: HGO fed tauhat
+ *   reads: qhat1=s[0], qhat2=s[2], what1=s[1], what2=s[3], z1=s[4], z2=s[5], eta1=s[6], eta2=s[7], qm1=qm[0],
+ *          qm2=qm[1], u1=u[0], u2=u[1], beta=(p->config == 3)
+ *   out[8]: qhat_dot1, what_dot1, qhat_dot2, what_dot2, zdot1, zdot2, eta_dot1, eta_dot2
+ */
+static void exo2_f32_ctrl_obs_hgo(const exo2_f32_real * s, const exo2_f32_real * qm, const exo2_f32_real * wm, const exo2_f32_real * u, const exo2_f32_controller_params * p, exo2_f32_real * out)
+{
+   (void)wm;
+   const exo2_f32_real ctrl_m1 = p->model.m[0], ctrl_m2 = p->model.m[1];
+   const exo2_f32_real ctrl_l1 = p->model.l[0];
+   const exo2_f32_real ctrl_d1 = p->model.d[0], ctrl_d2 = p->model.d[1];
+   const exo2_f32_real ctrl_I1 = p->model.I[0], ctrl_I2 = p->model.I[1];
+   const exo2_f32_real alpha1 = p->alpha[0], alpha2 = p->alpha[1];
+   const exo2_f32_real theta1 = p->theta[0], theta2 = p->theta[1];
+   const exo2_f32_real ctrl_g = p->model.g;
+   const exo2_f32_real qhat1 = s[0], qhat2 = s[2], what1 = s[1], what2 = s[3], z1 = s[4], z2 = s[5];
+   const exo2_f32_real qm1 = qm[0], qm2 = qm[1];
+   const exo2_f32_real u1 = u[0], u2 = u[1];
+   const exo2_f32_real beta = (p->config == 3);
+   const exo2_f32_real sin_qhat1 = sinf(qhat1);
+   const exo2_f32_real cos_qhat1 = cosf(qhat1);
+   const exo2_f32_real sin_qhat2 = sinf(qhat2);
+   const exo2_f32_real cos_qhat2 = cosf(qhat2);
+   const exo2_f32_real sin_qhat1_m_qhat2 = -cos_qhat1*sin_qhat2 + cos_qhat2*sin_qhat1;
+   const exo2_f32_real x0 = qhat1 - qm1;
+   const exo2_f32_real x1 = alpha1*what1 + z1;
+   const exo2_f32_real x2 = ctrl_l1*ctrl_m2;
+   const exo2_f32_real x3 = ctrl_d2*x2;
+   const exo2_f32_real x4 = cos_qhat2*x3;
+   const exo2_f32_real x5 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
+   const exo2_f32_real x6 = -x4 - x5;
+   const exo2_f32_real x7 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + 2*x4 + x5;
+   const exo2_f32_real x8 = 1.0F/(x5*x7 - (x6*x6));
+   const exo2_f32_real x9 = ctrl_d2*ctrl_g*ctrl_m2*sin_qhat1_m_qhat2;
+   const exo2_f32_real x10 = sin_qhat2*x3;
+   const exo2_f32_real x11 = u2 - x10*what1*what1 + x9;
+   const exo2_f32_real x12 = ctrl_g*sin_qhat1;
+   const exo2_f32_real x13 = -ctrl_d1*ctrl_m1*x12 + 2*ctrl_d2*ctrl_l1*ctrl_m2*sin_qhat2*what1*what2 + u1 - x10*what2*what2 - x12*x2 - x9;
+   const exo2_f32_real x14 = x8*(-x11*x6 + x13*x5);
+   const exo2_f32_real x15 = qhat2 - qm2;
+   const exo2_f32_real x16 = alpha2*what2 + z2;
+   const exo2_f32_real x17 = x8*(x11*x7 - x13*x6);
+   out[0] = -2*theta1*x0 + what1;
+   out[1] = beta*x1 - x0*theta1*theta1 + x14;
+   out[2] = -2*theta2*x15 + what2;
+   out[3] = beta*x16 - x15*theta2*theta2 + x17;
+   out[4] = -alpha1*x1 - alpha1*x14;
+   out[5] = -alpha2*x16 - alpha2*x17;
+   out[6] = 0;
+   out[7] = 0;
+}
+
+/* filtered HGO (innovation low-pass, triple pole at -theta) and DO (12), torque u held
+ *   reads: qhat1=s[0], qhat2=s[2], what1=s[1], what2=s[3], z1=s[4], z2=s[5], eta1=s[6], eta2=s[7], qm1=qm[0],
+ *          qm2=qm[1], u1=u[0], u2=u[1], beta=(p->config == 3)
+ *   out[8]: qhat_dot1, what_dot1, qhat_dot2, what_dot2, zdot1, zdot2, eta_dot1, eta_dot2
+ */
+static void exo2_f32_ctrl_obs_fhgo(const exo2_f32_real * s, const exo2_f32_real * qm, const exo2_f32_real * wm, const exo2_f32_real * u, const exo2_f32_controller_params * p, exo2_f32_real * out)
+{
+   (void)wm;
+   const exo2_f32_real ctrl_m1 = p->model.m[0], ctrl_m2 = p->model.m[1];
+   const exo2_f32_real ctrl_l1 = p->model.l[0];
+   const exo2_f32_real ctrl_d1 = p->model.d[0], ctrl_d2 = p->model.d[1];
+   const exo2_f32_real ctrl_I1 = p->model.I[0], ctrl_I2 = p->model.I[1];
+   const exo2_f32_real alpha1 = p->alpha[0], alpha2 = p->alpha[1];
+   const exo2_f32_real theta1 = p->theta[0], theta2 = p->theta[1];
+   const exo2_f32_real ctrl_g = p->model.g;
+   const exo2_f32_real qhat1 = s[0], qhat2 = s[2], what1 = s[1], what2 = s[3], z1 = s[4], z2 = s[5], eta1 = s[6];
+   const exo2_f32_real eta2 = s[7];
+   const exo2_f32_real qm1 = qm[0], qm2 = qm[1];
+   const exo2_f32_real u1 = u[0], u2 = u[1];
+   const exo2_f32_real beta = (p->config == 3);
+   const exo2_f32_real sin_qhat1 = sinf(qhat1);
+   const exo2_f32_real cos_qhat1 = cosf(qhat1);
+   const exo2_f32_real sin_qhat2 = sinf(qhat2);
+   const exo2_f32_real cos_qhat2 = cosf(qhat2);
+   const exo2_f32_real sin_qhat1_m_qhat2 = -cos_qhat1*sin_qhat2 + cos_qhat2*sin_qhat1;
+   const exo2_f32_real x0 = alpha1*what1 + z1;
+   const exo2_f32_real x1 = ctrl_l1*ctrl_m2;
+   const exo2_f32_real x2 = ctrl_d2*x1;
+   const exo2_f32_real x3 = cos_qhat2*x2;
+   const exo2_f32_real x4 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
+   const exo2_f32_real x5 = -x3 - x4;
+   const exo2_f32_real x6 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + 2*x3 + x4;
+   const exo2_f32_real x7 = 1.0F/(x4*x6 - (x5*x5));
+   const exo2_f32_real x8 = ctrl_d2*ctrl_g*ctrl_m2*sin_qhat1_m_qhat2;
+   const exo2_f32_real x9 = sin_qhat2*x2;
+   const exo2_f32_real x10 = u2 + x8 - x9*what1*what1;
+   const exo2_f32_real x11 = ctrl_g*sin_qhat1;
+   const exo2_f32_real x12 = -ctrl_d1*ctrl_m1*x11 + 2*ctrl_d2*ctrl_l1*ctrl_m2*sin_qhat2*what1*what2 + u1 - x1*x11 - x8 - x9*what2*what2;
+   const exo2_f32_real x13 = x7*(-x10*x5 + x12*x4);
+   const exo2_f32_real x14 = alpha2*what2 + z2;
+   const exo2_f32_real x15 = x7*(x10*x6 - x12*x5);
+   out[0] = -eta1*theta1 + what1;
+   out[1] = beta*x0 - 1.0F/3.0F*eta1*theta1*theta1 + x13;
+   out[2] = -eta2*theta2 + what2;
+   out[3] = beta*x14 - 1.0F/3.0F*eta2*theta2*theta2 + x15;
+   out[4] = -alpha1*x0 - alpha1*x13;
+   out[5] = -alpha2*x14 - alpha2*x15;
+   out[6] = 3*theta1*(-eta1 + qhat1 - qm1);
+   out[7] = 3*theta2*(-eta2 + qhat2 - qm2);
+}
+
+/* DO (12) on the measured q, qdot, torque u held
+ *   reads: z1=s[4], z2=s[5], qm1=qm[0], qm2=qm[1], w1=wm[0], w2=wm[1], u1=u[0], u2=u[1]
+ *   out[8]: qhat_dot1, what_dot1, qhat_dot2, what_dot2, zdot1, zdot2, eta_dot1, eta_dot2
+ */
+static void exo2_f32_ctrl_obs_do(const exo2_f32_real * s, const exo2_f32_real * qm, const exo2_f32_real * wm, const exo2_f32_real * u, const exo2_f32_controller_params * p, exo2_f32_real * out)
+{
+   const exo2_f32_real ctrl_m1 = p->model.m[0], ctrl_m2 = p->model.m[1];
+   const exo2_f32_real ctrl_l1 = p->model.l[0];
+   const exo2_f32_real ctrl_d1 = p->model.d[0], ctrl_d2 = p->model.d[1];
+   const exo2_f32_real ctrl_I1 = p->model.I[0], ctrl_I2 = p->model.I[1];
+   const exo2_f32_real alpha1 = p->alpha[0], alpha2 = p->alpha[1];
+   const exo2_f32_real ctrl_g = p->model.g;
+   const exo2_f32_real z1 = s[4], z2 = s[5];
+   const exo2_f32_real qm1 = qm[0], qm2 = qm[1];
+   const exo2_f32_real w1 = wm[0], w2 = wm[1];
+   const exo2_f32_real u1 = u[0], u2 = u[1];
+   const exo2_f32_real sin_qm1 = sinf(qm1);
+   const exo2_f32_real cos_qm1 = cosf(qm1);
+   const exo2_f32_real sin_qm2 = sinf(qm2);
+   const exo2_f32_real cos_qm2 = cosf(qm2);
+   const exo2_f32_real sin_qm1_m_qm2 = -cos_qm1*sin_qm2 + cos_qm2*sin_qm1;
+   const exo2_f32_real x0 = ctrl_l1*ctrl_m2;
+   const exo2_f32_real x1 = ctrl_d2*x0;
+   const exo2_f32_real x2 = cos_qm2*x1;
+   const exo2_f32_real x3 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
+   const exo2_f32_real x4 = -x2 - x3;
+   const exo2_f32_real x5 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + 2*x2 + x3;
+   const exo2_f32_real x6 = 1.0F/(x3*x5 - (x4*x4));
+   const exo2_f32_real x7 = ctrl_d2*ctrl_g*ctrl_m2*sin_qm1_m_qm2;
+   const exo2_f32_real x8 = sin_qm2*x1;
+   const exo2_f32_real x9 = u2 + x7 - x8*w1*w1;
+   const exo2_f32_real x10 = ctrl_g*sin_qm1;
+   const exo2_f32_real x11 = -ctrl_d1*ctrl_m1*x10 + 2*ctrl_d2*ctrl_l1*ctrl_m2*sin_qm2*w1*w2 + u1 - x0*x10 - x7 - x8*w2*w2;
+   out[0] = 0;
+   out[1] = 0;
+   out[2] = 0;
+   out[3] = 0;
+   out[4] = -alpha1*x6*(x11*x3 - x4*x9) - alpha1*(alpha1*w1 + z1);
+   out[5] = -alpha2*x6*(-x11*x4 + x5*x9) - alpha2*(alpha2*w2 + z2);
+   out[6] = 0;
+   out[7] = 0;
+}
+
+/* tauhat = z + alpha w (12) and its torque form M(q) tauhat (17)
+ *   reads: q1=x[0], q2=x[2], w1=x[1], w2=x[3], z1=z[0], z2=z[1]
+ *   out[4]: tauhat1, tauhat2, tauhat_d1, tauhat_d2
+ */
+static void exo2_f32_ctrl_estimates(const exo2_f32_real * x, const exo2_f32_real * z, const exo2_f32_controller_params * p, exo2_f32_real * out)
+{
+   const exo2_f32_real ctrl_m1 = p->model.m[0], ctrl_m2 = p->model.m[1];
+   const exo2_f32_real ctrl_l1 = p->model.l[0];
+   const exo2_f32_real ctrl_d1 = p->model.d[0], ctrl_d2 = p->model.d[1];
+   const exo2_f32_real ctrl_I1 = p->model.I[0], ctrl_I2 = p->model.I[1];
+   const exo2_f32_real alpha1 = p->alpha[0], alpha2 = p->alpha[1];
+   const exo2_f32_real q2 = x[2], w1 = x[1], w2 = x[3];
+   const exo2_f32_real z1 = z[0], z2 = z[1];
+   const exo2_f32_real cos_q2 = cosf(q2);
+   const exo2_f32_real x0 = alpha1*w1 + z1;
+   const exo2_f32_real x1 = alpha2*w2 + z2;
+   const exo2_f32_real x2 = cos_q2*ctrl_d2*ctrl_l1*ctrl_m2;
+   const exo2_f32_real x3 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
+   const exo2_f32_real x4 = -x2 - x3;
+   out[0] = x0;
+   out[1] = x1;
+   out[2] = x0*(ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + 2*x2 + x3) + x1*x4;
+   out[3] = x0*x4 + x1*x3;
+}
+
+/* flatness torque (18-19, 28-29) from (q, w), tauhat and the reference q_d, qdot_d, qddot_d
+ *   reads: q1=x[0], q2=x[2], w1=x[1], w2=x[3], tauhat1=tauhat[0], tauhat2=tauhat[1], qd1=qd[0], qd2=qd[1],
+ *          qd_dot1=qd_dot[0], qd_dot2=qd_dot[1], qd_ddot1=qd_ddot[0], qd_ddot2=qd_ddot[1]
+ *   out[2]: tau1, tau2
+ */
+static void exo2_f32_ctrl_flatness(const exo2_f32_real * x, const exo2_f32_real * tauhat, const exo2_f32_real * qd, const exo2_f32_real * qd_dot, const exo2_f32_real * qd_ddot, const exo2_f32_controller_params * p, exo2_f32_real * out)
+{
+   const exo2_f32_real ctrl_m1 = p->model.m[0], ctrl_m2 = p->model.m[1];
+   const exo2_f32_real ctrl_l1 = p->model.l[0];
+   const exo2_f32_real ctrl_d1 = p->model.d[0], ctrl_d2 = p->model.d[1];
+   const exo2_f32_real ctrl_I1 = p->model.I[0], ctrl_I2 = p->model.I[1];
+   const exo2_f32_real kp1 = p->kp[0], kp2 = p->kp[1];
+   const exo2_f32_real kd1 = p->kd[0], kd2 = p->kd[1];
+   const exo2_f32_real ctrl_g = p->model.g;
+   const exo2_f32_real q1 = x[0], q2 = x[2], w1 = x[1], w2 = x[3];
+   const exo2_f32_real tauhat1 = tauhat[0], tauhat2 = tauhat[1];
+   const exo2_f32_real qd1 = qd[0], qd2 = qd[1];
+   const exo2_f32_real qd_dot1 = qd_dot[0], qd_dot2 = qd_dot[1];
+   const exo2_f32_real qd_ddot1 = qd_ddot[0], qd_ddot2 = qd_ddot[1];
+   const exo2_f32_real sin_q1 = sinf(q1);
+   const exo2_f32_real cos_q1 = cosf(q1);
+   const exo2_f32_real sin_q2 = sinf(q2);
+   const exo2_f32_real cos_q2 = cosf(q2);
+   const exo2_f32_real sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
+   const exo2_f32_real x0 = ctrl_g*sin_q1;
+   const exo2_f32_real x1 = ctrl_d2*ctrl_g*ctrl_m2*sin_q1_m_q2;
+   const exo2_f32_real x2 = ctrl_l1*ctrl_m2;
+   const exo2_f32_real x3 = ctrl_d2*x2;
+   const exo2_f32_real x4 = sin_q2*x3;
+   const exo2_f32_real x5 = cos_q2*x3;
+   const exo2_f32_real x6 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
+   const exo2_f32_real x7 = -x5 - x6;
+   const exo2_f32_real x8 = -kd2*(-qd_dot2 + w2) - kp2*(q2 - qd2) + qd_ddot2 - tauhat2;
+   const exo2_f32_real x9 = -kd1*(-qd_dot1 + w1) - kp1*(q1 - qd1) + qd_ddot1 - tauhat1;
+   out[0] = ctrl_d1*ctrl_m1*x0 - 2*w1*w2*x4 + x0*x2 + x1 + x4*(w2*w2) + x7*x8 + x9*(ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + 2*x5 + x6);
+   out[1] = -x1 + x4*(w1*w1) + x6*x8 + x7*x9;
+}
+
+/* dst = src, the observer state (straight-line: no library copy) */
+static void exo2_f32_ctrl_copy_obs(exo2_f32_real *dst, const exo2_f32_real *src)
+{
+    dst[0] = src[0];
+    dst[1] = src[1];
+    dst[2] = src[2];
+    dst[3] = src[3];
+    dst[4] = src[4];
+    dst[5] = src[5];
+    dst[6] = src[6];
+    dst[7] = src[7];
+}
+
+/* dst = src, one value per joint (straight-line: no library copy) */
+static void exo2_f32_ctrl_copy_joints(exo2_f32_real *dst, const exo2_f32_real *src)
+{
+    dst[0] = src[0];
+    dst[1] = src[1];
+}
+
+/* Observer state derivative ds[8] at s: HGO (27) or filtered HGO with the DO (12), or the DO alone on
+ * the measurements (qm, wm); the torque held at u. */
+static void exo2_f32_ctrl_observe(const exo2_f32_controller_params *p, const exo2_f32_real *s, const exo2_f32_real *qm,
+                               const exo2_f32_real *wm, const exo2_f32_real *u, exo2_f32_real *ds)
+{
+    if (p->config == EXO2_F32_CTRL_DO) {
+        exo2_f32_ctrl_obs_do(s, qm, wm, u, p, ds);
+    } else if (p->observer == EXO2_F32_FILTERED_HGO) {
+        exo2_f32_ctrl_obs_fhgo(s, qm, wm, u, p, ds);
+    } else {
+        exo2_f32_ctrl_obs_hgo(s, qm, wm, u, p, ds);
+    }
+}
+
+/* The observers over one sample period Ts from src into dst, torque u held: RK4 or forward Euler. */
+static void exo2_f32_ctrl_advance(const exo2_f32_controller_params *p, const exo2_f32_real *qm, const exo2_f32_real *wm,
+                               const exo2_f32_real *u, const exo2_f32_real *src, exo2_f32_real *dst)
+{
+    exo2_f32_real k1[8], k2[8], k3[8], k4[8], xs[8];
+    const exo2_f32_real h = p->Ts;
+    const exo2_f32_real half = h / 2;
+    int i;
+    exo2_f32_ctrl_observe(p, src, qm, wm, u, k1);
+    if (p->method == EXO2_F32_EULER) {
+        for (i = 0; i < 8; ++i) {
+            dst[i] = src[i] + h * k1[i];
+        }
+        return;
+    }
+    for (i = 0; i < 8; ++i) {
+        xs[i] = src[i] + half * k1[i];
+    }
+    exo2_f32_ctrl_observe(p, xs, qm, wm, u, k2);
+    for (i = 0; i < 8; ++i) {
+        xs[i] = src[i] + half * k2[i];
+    }
+    exo2_f32_ctrl_observe(p, xs, qm, wm, u, k3);
+    for (i = 0; i < 8; ++i) {
+        xs[i] = src[i] + h * k3[i];
+    }
+    exo2_f32_ctrl_observe(p, xs, qm, wm, u, k4);
+    for (i = 0; i < 8; ++i) {
+        dst[i] = src[i] + (h / 6) * (k1[i] + 2 * k2[i] + 2 * k3[i] + k4[i]);
+    }
+}
+
+/* Estimates (12, 17) and the flatness torque (18-19, 28-29) at the controller's view of the state
+ * (the estimates with an HGO, the measurements otherwise), clipped to the limit: 1 if any joint clipped. */
+static int exo2_f32_ctrl_law(const exo2_f32_controller_params *p, const exo2_f32_real *s, const exo2_f32_real *qm,
+                          const exo2_f32_real *wm, const exo2_f32_real *const ref[3], exo2_f32_real *tauhat,
+                          exo2_f32_real *tauhat_d, exo2_f32_real *tau)
+{
+    exo2_f32_real xm[2 * 2], out[2 * 2];
+    const exo2_f32_real *x = s;
+    const int nominal = p->config == EXO2_F32_CTRL_NOMINAL;
+    int i, sat = 0;
+    if (nominal || p->config == EXO2_F32_CTRL_DO) {
+        for (i = 0; i < 2; ++i) {
+            xm[2 * i] = qm[i];
+            xm[2 * i + 1] = wm[i];
+        }
+        x = xm;
+    }
+    exo2_f32_ctrl_estimates(x, s + 2 * 2, p, out);
+    for (i = 0; i < 2; ++i) {
+        tauhat[i] = nominal ? 0 : out[i];
+        tauhat_d[i] = nominal ? 0 : out[2 + i];
+    }
+    exo2_f32_ctrl_flatness(x, tauhat, ref[0], ref[1], ref[2], p, out);
+    for (i = 0; i < 2; ++i) {
+        const exo2_f32_real lim = p->tau_max[i];
+        const exo2_f32_real t = out[i];
+        sat |= (t > lim) | (t < -lim);
+        tau[i] = t > lim ? lim : (t < -lim ? -lim : t);
+    }
+    return sat;
+}
+
+/* 1 if x[0..m-1] are all finite. */
+static int exo2_f32_ctrl_finite(const exo2_f32_real *x, int m)
+{
+    int i, ok = 1;
+    for (i = 0; i < m; ++i) {
+        ok &= isfinite(x[i]) != 0;
+    }
+    return ok;
+}
+
+void exo2_f32_controller_reset(exo2_f32_controller *c, const exo2_f32_controller_params *p, const exo2_f32_real q[2])
+{
+    /* qhat = q, what = 0, z = -alpha what = 0 (tauhat(0) = 0), eta = 0; no torque applied yet */
+    (void)p;
+    c->s[0] = q[0];
+    c->s[1] = 0;
+    c->s[2] = q[1];
+    c->s[3] = 0;
+    c->s[4] = 0;
+    c->s[5] = 0;
+    c->s[6] = 0;
+    c->s[7] = 0;
+    c->tau[0] = 0;
+    c->tau[1] = 0;
+    c->tauhat[0] = 0;
+    c->tauhat[1] = 0;
+    c->tauhat_d[0] = 0;
+    c->tauhat_d[1] = 0;
+    c->k = 0;
+}
+
+void exo2_f32_controller_init(exo2_f32_controller *c, const exo2_f32_controller_params *p, const exo2_f32_real q0[2])
+{
+    exo2_f32_controller_reset(c, p, q0);
+}
+
+exo2_f32_status exo2_f32_controller_step(exo2_f32_controller *c, const exo2_f32_controller_params *p,
+    const exo2_f32_real q_meas[2], const exo2_f32_real qdot_meas[2], const exo2_f32_real q_d[2],
+    const exo2_f32_real qdot_d[2], const exo2_f32_real qddot_d[2], exo2_f32_real tau_out[2])
+{
+    exo2_f32_real s[8], tau[2], tauhat[2], tauhat_d[2];
+    const exo2_f32_real *const ref[3] = {q_d, qdot_d, qddot_d};
+    const int full = p->config == EXO2_F32_CTRL_NOMINAL || p->config == EXO2_F32_CTRL_DO;   /* reads qdot_meas */
+    int i, sat, ok;
+    ok = exo2_f32_ctrl_finite(q_meas, 2) && (!full || exo2_f32_ctrl_finite(qdot_meas, 2));
+    if (!ok) {
+        exo2_f32_ctrl_copy_joints(tau_out, c->tau);   /* hold the last good torque */
+        return EXO2_F32_BAD_MEASUREMENT;
+    }
+    if (c->k > 0 && p->config != EXO2_F32_CTRL_NOMINAL) {
+        exo2_f32_ctrl_advance(p, q_meas, qdot_meas, c->tau, c->s, s);
+    } else {
+        exo2_f32_ctrl_copy_obs(s, c->s);
+        if (p->config == EXO2_F32_CTRL_DO) {
+            for (i = 0; i < 2; ++i) {
+                s[2 * 2 + i] = -p->alpha[i] * qdot_meas[i];   /* tauhat(0) = 0 at the measured qdot */
+            }
+        }
+    }
+    sat = exo2_f32_ctrl_law(p, s, q_meas, qdot_meas, ref, tauhat, tauhat_d, tau);
+    ok = exo2_f32_ctrl_finite(s, 8) & exo2_f32_ctrl_finite(tau, 2) & exo2_f32_ctrl_finite(tauhat, 2) &
+         exo2_f32_ctrl_finite(tauhat_d, 2);
+    if (!ok) {
+        exo2_f32_ctrl_copy_joints(tau_out, c->tau);   /* c untouched: the state as before this step */
+        return EXO2_F32_BAD_STATE;
+    }
+    exo2_f32_ctrl_copy_obs(c->s, s);
+    exo2_f32_ctrl_copy_joints(c->tau, tau);
+    exo2_f32_ctrl_copy_joints(c->tauhat, tauhat);
+    exo2_f32_ctrl_copy_joints(c->tauhat_d, tauhat_d);
+    exo2_f32_ctrl_copy_joints(tau_out, tau);
+    c->k += 1;
+    return sat ? EXO2_F32_SATURATED : EXO2_F32_OK;
+}
+
+void exo2_f32_controller_sine_reference(exo2_f32_real t, const exo2_f32_real amp[2], const exo2_f32_real freq[2],
+    const exo2_f32_real offset[2], exo2_f32_real q_d[2], exo2_f32_real qdot_d[2], exo2_f32_real qddot_d[2])
+{
+    int i;
+    for (i = 0; i < 2; ++i) {
+        const exo2_f32_real sn = sinf(freq[i] * t);
+        const exo2_f32_real cs = cosf(freq[i] * t);
+        q_d[i] = amp[i] * sn + offset[i];
+        qdot_d[i] = amp[i] * freq[i] * cs;
+        qddot_d[i] = -amp[i] * freq[i] * freq[i] * sn;
+    }
+}

@@ -1,0 +1,615 @@
+/* Embedded sampled-data controller of model exo3 (hip, knee and ankle: the paper's leg with a Winter-scaled foot), single precision: HGO (27), DO (12), flatness law (18-19, 28-29); models/exo3.toml.
+ *
+ * GENERATED FILE: written by exogen's derive/ (python -m derive, `make derive`) from the
+ * Euler-Lagrange model of docs/design.md. Do not edit by hand:
+ * change derive/ or models/ and run `make derive`.
+ */
+#include <math.h>
+
+#include "exo3_controller_f32.h"
+
+/* HGO (27) and DO (12) on the estimate, torque u held; beta: HGO fed tauhat
+ *   reads: qhat1=s[0], qhat2=s[2], qhat3=s[4], what1=s[1], what2=s[3], what3=s[5], z1=s[6], z2=s[7], z3=s[8],
+ *          eta1=s[9], eta2=s[10], eta3=s[11], qm1=qm[0], qm2=qm[1], qm3=qm[2], u1=u[0], u2=u[1], u3=u[2],
+ *          beta=(p->config == 3)
+ *   out[12]: qhat_dot1, what_dot1, qhat_dot2, what_dot2, qhat_dot3, what_dot3, zdot1, zdot2, zdot3, eta_dot1,
+ *          eta_dot2, eta_dot3
+ */
+static void exo3_f32_ctrl_obs_hgo(const exo3_f32_real * s, const exo3_f32_real * qm, const exo3_f32_real * wm, const exo3_f32_real * u, const exo3_f32_controller_params * p, exo3_f32_real * out)
+{
+   (void)wm;
+   const exo3_f32_real ctrl_m1 = p->model.m[0], ctrl_m2 = p->model.m[1], ctrl_m3 = p->model.m[2];
+   const exo3_f32_real ctrl_l1 = p->model.l[0], ctrl_l2 = p->model.l[1];
+   const exo3_f32_real ctrl_d1 = p->model.d[0], ctrl_d2 = p->model.d[1], ctrl_d3 = p->model.d[2];
+   const exo3_f32_real ctrl_I1 = p->model.I[0], ctrl_I2 = p->model.I[1], ctrl_I3 = p->model.I[2];
+   const exo3_f32_real alpha1 = p->alpha[0], alpha2 = p->alpha[1], alpha3 = p->alpha[2];
+   const exo3_f32_real theta1 = p->theta[0], theta2 = p->theta[1], theta3 = p->theta[2];
+   const exo3_f32_real ctrl_g = p->model.g;
+   const exo3_f32_real qhat1 = s[0], qhat2 = s[2], qhat3 = s[4], what1 = s[1], what2 = s[3], what3 = s[5];
+   const exo3_f32_real z1 = s[6], z2 = s[7], z3 = s[8];
+   const exo3_f32_real qm1 = qm[0], qm2 = qm[1], qm3 = qm[2];
+   const exo3_f32_real u1 = u[0], u2 = u[1], u3 = u[2];
+   const exo3_f32_real beta = (p->config == 3);
+   const exo3_f32_real sin_qhat1 = sinf(qhat1);
+   const exo3_f32_real cos_qhat1 = cosf(qhat1);
+   const exo3_f32_real sin_qhat2 = sinf(qhat2);
+   const exo3_f32_real cos_qhat2 = cosf(qhat2);
+   const exo3_f32_real sin_qhat3 = sinf(qhat3);
+   const exo3_f32_real cos_qhat3 = cosf(qhat3);
+   const exo3_f32_real sin_qhat1_m_qhat2 = -cos_qhat1*sin_qhat2 + cos_qhat2*sin_qhat1;
+   const exo3_f32_real cos_qhat1_m_qhat2 = cos_qhat1*cos_qhat2 + sin_qhat1*sin_qhat2;
+   const exo3_f32_real sin_qhat2_m_qhat3 = -cos_qhat2*sin_qhat3 + cos_qhat3*sin_qhat2;
+   const exo3_f32_real cos_qhat2_m_qhat3 = cos_qhat2*cos_qhat3 + sin_qhat2*sin_qhat3;
+   const exo3_f32_real cos_qhat1_m_qhat2_p_qhat3 = cos_qhat1_m_qhat2*cos_qhat3 - sin_qhat1_m_qhat2*sin_qhat3;
+   const exo3_f32_real x0 = qhat1 - qm1;
+   const exo3_f32_real x1 = alpha1*what1 + z1;
+   const exo3_f32_real x2 = ctrl_d3*ctrl_m3;
+   const exo3_f32_real x3 = ctrl_l1*x2;
+   const exo3_f32_real x4 = sin_qhat2_m_qhat3*x3;
+   const exo3_f32_real x5 = ctrl_l2*x2;
+   const exo3_f32_real x6 = sin_qhat3*x5;
+   const exo3_f32_real x7 = ctrl_I3 + ctrl_m3*(ctrl_d3*ctrl_d3);
+   const exo3_f32_real x8 = -x6 + x7;
+   const exo3_f32_real x9 = x4 + x8;
+   const exo3_f32_real x10 = x9*x9;
+   const exo3_f32_real x11 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2) + ctrl_m3*(ctrl_l2*ctrl_l2) - 2*x6 + x7;
+   const exo3_f32_real x12 = cos_qhat2*ctrl_l1;
+   const exo3_f32_real x13 = ctrl_d2*ctrl_m2;
+   const exo3_f32_real x14 = x12*x13;
+   const exo3_f32_real x15 = ctrl_l2*ctrl_m3;
+   const exo3_f32_real x16 = x12*x15;
+   const exo3_f32_real x17 = -x11 - x14 - x16 - x4;
+   const exo3_f32_real x18 = x17*x17;
+   const exo3_f32_real x19 = -x8;
+   const exo3_f32_real x20 = x19*x19;
+   const exo3_f32_real x21 = ctrl_l1*ctrl_l1;
+   const exo3_f32_real x22 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*x21 + ctrl_m3*x21 + x11 + 2*x14 + 2*x16 + 2*x4;
+   const exo3_f32_real x23 = 1.0F/(-x10*x11 + x11*x22*x7 + 2*x17*x19*x9 - x18*x7 - x20*x22);
+   const exo3_f32_real x24 = what1*what1;
+   const exo3_f32_real x25 = cos_qhat3*x5;
+   const exo3_f32_real x26 = what2*what2;
+   const exo3_f32_real x27 = cos_qhat1_m_qhat2_p_qhat3*ctrl_g*x2;
+   const exo3_f32_real x28 = cos_qhat2_m_qhat3*x3;
+   const exo3_f32_real x29 = x24*x28 + x27;
+   const exo3_f32_real x30 = 2*cos_qhat3*ctrl_d3*ctrl_l2*ctrl_m3*what1*what2 + u3 - x24*x25 - x25*x26 - x29;
+   const exo3_f32_real x31 = -x11*x9 + x17*x19;
+   const exo3_f32_real x32 = ctrl_l1*sin_qhat2;
+   const exo3_f32_real x33 = x24*x32;
+   const exo3_f32_real x34 = ctrl_g*sin_qhat1_m_qhat2;
+   const exo3_f32_real x35 = what3*what3;
+   const exo3_f32_real x36 = what3*x25;
+   const exo3_f32_real x37 = 2*what2;
+   const exo3_f32_real x38 = -2*what1*x36 + x13*x34 + x15*x34 - x25*x35 + x36*x37;
+   const exo3_f32_real x39 = u2 - x13*x33 - x15*x33 + x29 + x38;
+   const exo3_f32_real x40 = -x17*x7 + x19*x9;
+   const exo3_f32_real x41 = ctrl_g*sin_qhat1;
+   const exo3_f32_real x42 = ctrl_l1*x41;
+   const exo3_f32_real x43 = x26*x32;
+   const exo3_f32_real x44 = x28*x37;
+   const exo3_f32_real x45 = 2*cos_qhat2_m_qhat3*ctrl_d3*ctrl_l1*ctrl_m3*what1*what3 + cos_qhat2_m_qhat3*ctrl_d3*ctrl_l1*ctrl_m3*x26 + cos_qhat2_m_qhat3*ctrl_d3*ctrl_l1*ctrl_m3*x35 - ctrl_d1*ctrl_m1*x41 + 2*ctrl_d2*ctrl_l1*ctrl_m2*sin_qhat2*what1*what2 + 2*ctrl_l1*ctrl_l2*ctrl_m3*sin_qhat2*what1*what2 - ctrl_m2*x42 - ctrl_m3*x42 + u1 - what1*x44 - what3*x44 - x13*x43 - x15*x43 - x27 - x38;
+   const exo3_f32_real x46 = x23*(x30*x31 + x39*x40 + x45*(x11*x7 - x20));
+   const exo3_f32_real x47 = qhat2 - qm2;
+   const exo3_f32_real x48 = alpha2*what2 + z2;
+   const exo3_f32_real x49 = x17*x9 - x19*x22;
+   const exo3_f32_real x50 = x23*(x30*x49 + x39*(-x10 + x22*x7) + x40*x45);
+   const exo3_f32_real x51 = qhat3 - qm3;
+   const exo3_f32_real x52 = alpha3*what3 + z3;
+   const exo3_f32_real x53 = x23*(x30*(x11*x22 - x18) + x31*x45 + x39*x49);
+   out[0] = -2*theta1*x0 + what1;
+   out[1] = beta*x1 - x0*theta1*theta1 + x46;
+   out[2] = -2*theta2*x47 + what2;
+   out[3] = beta*x48 - x47*theta2*theta2 + x50;
+   out[4] = -2*theta3*x51 + what3;
+   out[5] = beta*x52 - x51*theta3*theta3 + x53;
+   out[6] = -alpha1*x1 - alpha1*x46;
+   out[7] = -alpha2*x48 - alpha2*x50;
+   out[8] = -alpha3*x52 - alpha3*x53;
+   out[9] = 0;
+   out[10] = 0;
+   out[11] = 0;
+}
+
+/* filtered HGO (innovation low-pass, triple pole at -theta) and DO (12), torque u held
+ *   reads: qhat1=s[0], qhat2=s[2], qhat3=s[4], what1=s[1], what2=s[3], what3=s[5], z1=s[6], z2=s[7], z3=s[8],
+ *          eta1=s[9], eta2=s[10], eta3=s[11], qm1=qm[0], qm2=qm[1], qm3=qm[2], u1=u[0], u2=u[1], u3=u[2],
+ *          beta=(p->config == 3)
+ *   out[12]: qhat_dot1, what_dot1, qhat_dot2, what_dot2, qhat_dot3, what_dot3, zdot1, zdot2, zdot3, eta_dot1,
+ *          eta_dot2, eta_dot3
+ */
+static void exo3_f32_ctrl_obs_fhgo(const exo3_f32_real * s, const exo3_f32_real * qm, const exo3_f32_real * wm, const exo3_f32_real * u, const exo3_f32_controller_params * p, exo3_f32_real * out)
+{
+   (void)wm;
+   const exo3_f32_real ctrl_m1 = p->model.m[0], ctrl_m2 = p->model.m[1], ctrl_m3 = p->model.m[2];
+   const exo3_f32_real ctrl_l1 = p->model.l[0], ctrl_l2 = p->model.l[1];
+   const exo3_f32_real ctrl_d1 = p->model.d[0], ctrl_d2 = p->model.d[1], ctrl_d3 = p->model.d[2];
+   const exo3_f32_real ctrl_I1 = p->model.I[0], ctrl_I2 = p->model.I[1], ctrl_I3 = p->model.I[2];
+   const exo3_f32_real alpha1 = p->alpha[0], alpha2 = p->alpha[1], alpha3 = p->alpha[2];
+   const exo3_f32_real theta1 = p->theta[0], theta2 = p->theta[1], theta3 = p->theta[2];
+   const exo3_f32_real ctrl_g = p->model.g;
+   const exo3_f32_real qhat1 = s[0], qhat2 = s[2], qhat3 = s[4], what1 = s[1], what2 = s[3], what3 = s[5];
+   const exo3_f32_real z1 = s[6], z2 = s[7], z3 = s[8], eta1 = s[9], eta2 = s[10], eta3 = s[11];
+   const exo3_f32_real qm1 = qm[0], qm2 = qm[1], qm3 = qm[2];
+   const exo3_f32_real u1 = u[0], u2 = u[1], u3 = u[2];
+   const exo3_f32_real beta = (p->config == 3);
+   const exo3_f32_real sin_qhat1 = sinf(qhat1);
+   const exo3_f32_real cos_qhat1 = cosf(qhat1);
+   const exo3_f32_real sin_qhat2 = sinf(qhat2);
+   const exo3_f32_real cos_qhat2 = cosf(qhat2);
+   const exo3_f32_real sin_qhat3 = sinf(qhat3);
+   const exo3_f32_real cos_qhat3 = cosf(qhat3);
+   const exo3_f32_real sin_qhat1_m_qhat2 = -cos_qhat1*sin_qhat2 + cos_qhat2*sin_qhat1;
+   const exo3_f32_real cos_qhat1_m_qhat2 = cos_qhat1*cos_qhat2 + sin_qhat1*sin_qhat2;
+   const exo3_f32_real sin_qhat2_m_qhat3 = -cos_qhat2*sin_qhat3 + cos_qhat3*sin_qhat2;
+   const exo3_f32_real cos_qhat2_m_qhat3 = cos_qhat2*cos_qhat3 + sin_qhat2*sin_qhat3;
+   const exo3_f32_real cos_qhat1_m_qhat2_p_qhat3 = cos_qhat1_m_qhat2*cos_qhat3 - sin_qhat1_m_qhat2*sin_qhat3;
+   const exo3_f32_real x0 = alpha1*what1 + z1;
+   const exo3_f32_real x1 = ctrl_d3*ctrl_m3;
+   const exo3_f32_real x2 = ctrl_l1*x1;
+   const exo3_f32_real x3 = sin_qhat2_m_qhat3*x2;
+   const exo3_f32_real x4 = ctrl_l2*x1;
+   const exo3_f32_real x5 = sin_qhat3*x4;
+   const exo3_f32_real x6 = ctrl_I3 + ctrl_m3*(ctrl_d3*ctrl_d3);
+   const exo3_f32_real x7 = -x5 + x6;
+   const exo3_f32_real x8 = x3 + x7;
+   const exo3_f32_real x9 = x8*x8;
+   const exo3_f32_real x10 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2) + ctrl_m3*(ctrl_l2*ctrl_l2) - 2*x5 + x6;
+   const exo3_f32_real x11 = cos_qhat2*ctrl_l1;
+   const exo3_f32_real x12 = ctrl_d2*ctrl_m2;
+   const exo3_f32_real x13 = x11*x12;
+   const exo3_f32_real x14 = ctrl_l2*ctrl_m3;
+   const exo3_f32_real x15 = x11*x14;
+   const exo3_f32_real x16 = -x10 - x13 - x15 - x3;
+   const exo3_f32_real x17 = x16*x16;
+   const exo3_f32_real x18 = -x7;
+   const exo3_f32_real x19 = x18*x18;
+   const exo3_f32_real x20 = ctrl_l1*ctrl_l1;
+   const exo3_f32_real x21 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*x20 + ctrl_m3*x20 + x10 + 2*x13 + 2*x15 + 2*x3;
+   const exo3_f32_real x22 = 1.0F/(x10*x21*x6 - x10*x9 + 2*x16*x18*x8 - x17*x6 - x19*x21);
+   const exo3_f32_real x23 = what1*what1;
+   const exo3_f32_real x24 = cos_qhat3*x4;
+   const exo3_f32_real x25 = what2*what2;
+   const exo3_f32_real x26 = cos_qhat1_m_qhat2_p_qhat3*ctrl_g*x1;
+   const exo3_f32_real x27 = cos_qhat2_m_qhat3*x2;
+   const exo3_f32_real x28 = x23*x27 + x26;
+   const exo3_f32_real x29 = 2*cos_qhat3*ctrl_d3*ctrl_l2*ctrl_m3*what1*what2 + u3 - x23*x24 - x24*x25 - x28;
+   const exo3_f32_real x30 = -x10*x8 + x16*x18;
+   const exo3_f32_real x31 = ctrl_l1*sin_qhat2;
+   const exo3_f32_real x32 = x23*x31;
+   const exo3_f32_real x33 = ctrl_g*sin_qhat1_m_qhat2;
+   const exo3_f32_real x34 = what3*what3;
+   const exo3_f32_real x35 = what3*x24;
+   const exo3_f32_real x36 = 2*what2;
+   const exo3_f32_real x37 = -2*what1*x35 + x12*x33 + x14*x33 - x24*x34 + x35*x36;
+   const exo3_f32_real x38 = u2 - x12*x32 - x14*x32 + x28 + x37;
+   const exo3_f32_real x39 = -x16*x6 + x18*x8;
+   const exo3_f32_real x40 = ctrl_g*sin_qhat1;
+   const exo3_f32_real x41 = ctrl_l1*x40;
+   const exo3_f32_real x42 = x25*x31;
+   const exo3_f32_real x43 = x27*x36;
+   const exo3_f32_real x44 = 2*cos_qhat2_m_qhat3*ctrl_d3*ctrl_l1*ctrl_m3*what1*what3 + cos_qhat2_m_qhat3*ctrl_d3*ctrl_l1*ctrl_m3*x25 + cos_qhat2_m_qhat3*ctrl_d3*ctrl_l1*ctrl_m3*x34 - ctrl_d1*ctrl_m1*x40 + 2*ctrl_d2*ctrl_l1*ctrl_m2*sin_qhat2*what1*what2 + 2*ctrl_l1*ctrl_l2*ctrl_m3*sin_qhat2*what1*what2 - ctrl_m2*x41 - ctrl_m3*x41 + u1 - what1*x43 - what3*x43 - x12*x42 - x14*x42 - x26 - x37;
+   const exo3_f32_real x45 = x22*(x29*x30 + x38*x39 + x44*(x10*x6 - x19));
+   const exo3_f32_real x46 = alpha2*what2 + z2;
+   const exo3_f32_real x47 = x16*x8 - x18*x21;
+   const exo3_f32_real x48 = x22*(x29*x47 + x38*(x21*x6 - x9) + x39*x44);
+   const exo3_f32_real x49 = alpha3*what3 + z3;
+   const exo3_f32_real x50 = x22*(x29*(x10*x21 - x17) + x30*x44 + x38*x47);
+   out[0] = -eta1*theta1 + what1;
+   out[1] = beta*x0 - 1.0F/3.0F*eta1*theta1*theta1 + x45;
+   out[2] = -eta2*theta2 + what2;
+   out[3] = beta*x46 - 1.0F/3.0F*eta2*theta2*theta2 + x48;
+   out[4] = -eta3*theta3 + what3;
+   out[5] = beta*x49 - 1.0F/3.0F*eta3*theta3*theta3 + x50;
+   out[6] = -alpha1*x0 - alpha1*x45;
+   out[7] = -alpha2*x46 - alpha2*x48;
+   out[8] = -alpha3*x49 - alpha3*x50;
+   out[9] = 3*theta1*(-eta1 + qhat1 - qm1);
+   out[10] = 3*theta2*(-eta2 + qhat2 - qm2);
+   out[11] = 3*theta3*(-eta3 + qhat3 - qm3);
+}
+
+/* DO (12) on the measured q, qdot, torque u held
+ *   reads: z1=s[6], z2=s[7], z3=s[8], qm1=qm[0], qm2=qm[1], qm3=qm[2], w1=wm[0], w2=wm[1], w3=wm[2], u1=u[0],
+ *          u2=u[1], u3=u[2]
+ *   out[12]: qhat_dot1, what_dot1, qhat_dot2, what_dot2, qhat_dot3, what_dot3, zdot1, zdot2, zdot3, eta_dot1,
+ *          eta_dot2, eta_dot3
+ */
+static void exo3_f32_ctrl_obs_do(const exo3_f32_real * s, const exo3_f32_real * qm, const exo3_f32_real * wm, const exo3_f32_real * u, const exo3_f32_controller_params * p, exo3_f32_real * out)
+{
+   const exo3_f32_real ctrl_m1 = p->model.m[0], ctrl_m2 = p->model.m[1], ctrl_m3 = p->model.m[2];
+   const exo3_f32_real ctrl_l1 = p->model.l[0], ctrl_l2 = p->model.l[1];
+   const exo3_f32_real ctrl_d1 = p->model.d[0], ctrl_d2 = p->model.d[1], ctrl_d3 = p->model.d[2];
+   const exo3_f32_real ctrl_I1 = p->model.I[0], ctrl_I2 = p->model.I[1], ctrl_I3 = p->model.I[2];
+   const exo3_f32_real alpha1 = p->alpha[0], alpha2 = p->alpha[1], alpha3 = p->alpha[2];
+   const exo3_f32_real ctrl_g = p->model.g;
+   const exo3_f32_real z1 = s[6], z2 = s[7], z3 = s[8];
+   const exo3_f32_real qm1 = qm[0], qm2 = qm[1], qm3 = qm[2];
+   const exo3_f32_real w1 = wm[0], w2 = wm[1], w3 = wm[2];
+   const exo3_f32_real u1 = u[0], u2 = u[1], u3 = u[2];
+   const exo3_f32_real sin_qm1 = sinf(qm1);
+   const exo3_f32_real cos_qm1 = cosf(qm1);
+   const exo3_f32_real sin_qm2 = sinf(qm2);
+   const exo3_f32_real cos_qm2 = cosf(qm2);
+   const exo3_f32_real sin_qm3 = sinf(qm3);
+   const exo3_f32_real cos_qm3 = cosf(qm3);
+   const exo3_f32_real sin_qm1_m_qm2 = -cos_qm1*sin_qm2 + cos_qm2*sin_qm1;
+   const exo3_f32_real cos_qm1_m_qm2 = cos_qm1*cos_qm2 + sin_qm1*sin_qm2;
+   const exo3_f32_real sin_qm2_m_qm3 = -cos_qm2*sin_qm3 + cos_qm3*sin_qm2;
+   const exo3_f32_real cos_qm2_m_qm3 = cos_qm2*cos_qm3 + sin_qm2*sin_qm3;
+   const exo3_f32_real cos_qm1_m_qm2_p_qm3 = cos_qm1_m_qm2*cos_qm3 - sin_qm1_m_qm2*sin_qm3;
+   const exo3_f32_real x0 = ctrl_d3*ctrl_m3;
+   const exo3_f32_real x1 = ctrl_l1*x0;
+   const exo3_f32_real x2 = sin_qm2_m_qm3*x1;
+   const exo3_f32_real x3 = ctrl_l2*x0;
+   const exo3_f32_real x4 = sin_qm3*x3;
+   const exo3_f32_real x5 = ctrl_I3 + ctrl_m3*(ctrl_d3*ctrl_d3);
+   const exo3_f32_real x6 = -x4 + x5;
+   const exo3_f32_real x7 = x2 + x6;
+   const exo3_f32_real x8 = x7*x7;
+   const exo3_f32_real x9 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2) + ctrl_m3*(ctrl_l2*ctrl_l2) - 2*x4 + x5;
+   const exo3_f32_real x10 = cos_qm2*ctrl_l1;
+   const exo3_f32_real x11 = ctrl_d2*ctrl_m2;
+   const exo3_f32_real x12 = x10*x11;
+   const exo3_f32_real x13 = ctrl_l2*ctrl_m3;
+   const exo3_f32_real x14 = x10*x13;
+   const exo3_f32_real x15 = -x12 - x14 - x2 - x9;
+   const exo3_f32_real x16 = x15*x15;
+   const exo3_f32_real x17 = -x6;
+   const exo3_f32_real x18 = x17*x17;
+   const exo3_f32_real x19 = ctrl_l1*ctrl_l1;
+   const exo3_f32_real x20 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*x19 + ctrl_m3*x19 + 2*x12 + 2*x14 + 2*x2 + x9;
+   const exo3_f32_real x21 = 1.0F/(2*x15*x17*x7 - x16*x5 - x18*x20 + x20*x5*x9 - x8*x9);
+   const exo3_f32_real x22 = w1*w1;
+   const exo3_f32_real x23 = cos_qm3*x3;
+   const exo3_f32_real x24 = w2*w2;
+   const exo3_f32_real x25 = cos_qm1_m_qm2_p_qm3*ctrl_g*x0;
+   const exo3_f32_real x26 = cos_qm2_m_qm3*x1;
+   const exo3_f32_real x27 = x22*x26 + x25;
+   const exo3_f32_real x28 = 2*cos_qm3*ctrl_d3*ctrl_l2*ctrl_m3*w1*w2 + u3 - x22*x23 - x23*x24 - x27;
+   const exo3_f32_real x29 = x15*x17 - x7*x9;
+   const exo3_f32_real x30 = ctrl_l1*sin_qm2;
+   const exo3_f32_real x31 = x22*x30;
+   const exo3_f32_real x32 = ctrl_g*sin_qm1_m_qm2;
+   const exo3_f32_real x33 = w3*w3;
+   const exo3_f32_real x34 = w3*x23;
+   const exo3_f32_real x35 = 2*w2;
+   const exo3_f32_real x36 = -2*w1*x34 + x11*x32 + x13*x32 - x23*x33 + x34*x35;
+   const exo3_f32_real x37 = u2 - x11*x31 - x13*x31 + x27 + x36;
+   const exo3_f32_real x38 = -x15*x5 + x17*x7;
+   const exo3_f32_real x39 = ctrl_g*sin_qm1;
+   const exo3_f32_real x40 = ctrl_l1*x39;
+   const exo3_f32_real x41 = x24*x30;
+   const exo3_f32_real x42 = x26*x35;
+   const exo3_f32_real x43 = 2*cos_qm2_m_qm3*ctrl_d3*ctrl_l1*ctrl_m3*w1*w3 + cos_qm2_m_qm3*ctrl_d3*ctrl_l1*ctrl_m3*x24 + cos_qm2_m_qm3*ctrl_d3*ctrl_l1*ctrl_m3*x33 - ctrl_d1*ctrl_m1*x39 + 2*ctrl_d2*ctrl_l1*ctrl_m2*sin_qm2*w1*w2 + 2*ctrl_l1*ctrl_l2*ctrl_m3*sin_qm2*w1*w2 - ctrl_m2*x40 - ctrl_m3*x40 + u1 - w1*x42 - w3*x42 - x11*x41 - x13*x41 - x25 - x36;
+   const exo3_f32_real x44 = x15*x7 - x17*x20;
+   out[0] = 0;
+   out[1] = 0;
+   out[2] = 0;
+   out[3] = 0;
+   out[4] = 0;
+   out[5] = 0;
+   out[6] = -alpha1*x21*(x28*x29 + x37*x38 + x43*(-x18 + x5*x9)) - alpha1*(alpha1*w1 + z1);
+   out[7] = -alpha2*x21*(x28*x44 + x37*(x20*x5 - x8) + x38*x43) - alpha2*(alpha2*w2 + z2);
+   out[8] = -alpha3*x21*(x28*(-x16 + x20*x9) + x29*x43 + x37*x44) - alpha3*(alpha3*w3 + z3);
+   out[9] = 0;
+   out[10] = 0;
+   out[11] = 0;
+}
+
+/* tauhat = z + alpha w (12) and its torque form M(q) tauhat (17)
+ *   reads: q1=x[0], q2=x[2], q3=x[4], w1=x[1], w2=x[3], w3=x[5], z1=z[0], z2=z[1], z3=z[2]
+ *   out[6]: tauhat1, tauhat2, tauhat3, tauhat_d1, tauhat_d2, tauhat_d3
+ */
+static void exo3_f32_ctrl_estimates(const exo3_f32_real * x, const exo3_f32_real * z, const exo3_f32_controller_params * p, exo3_f32_real * out)
+{
+   const exo3_f32_real ctrl_m1 = p->model.m[0], ctrl_m2 = p->model.m[1], ctrl_m3 = p->model.m[2];
+   const exo3_f32_real ctrl_l1 = p->model.l[0], ctrl_l2 = p->model.l[1];
+   const exo3_f32_real ctrl_d1 = p->model.d[0], ctrl_d2 = p->model.d[1], ctrl_d3 = p->model.d[2];
+   const exo3_f32_real ctrl_I1 = p->model.I[0], ctrl_I2 = p->model.I[1], ctrl_I3 = p->model.I[2];
+   const exo3_f32_real alpha1 = p->alpha[0], alpha2 = p->alpha[1], alpha3 = p->alpha[2];
+   const exo3_f32_real q2 = x[2], q3 = x[4], w1 = x[1], w2 = x[3], w3 = x[5];
+   const exo3_f32_real z1 = z[0], z2 = z[1], z3 = z[2];
+   const exo3_f32_real sin_q2 = sinf(q2);
+   const exo3_f32_real cos_q2 = cosf(q2);
+   const exo3_f32_real sin_q3 = sinf(q3);
+   const exo3_f32_real cos_q3 = cosf(q3);
+   const exo3_f32_real sin_q2_m_q3 = -cos_q2*sin_q3 + cos_q3*sin_q2;
+   const exo3_f32_real x0 = alpha1*w1 + z1;
+   const exo3_f32_real x1 = alpha2*w2 + z2;
+   const exo3_f32_real x2 = alpha3*w3 + z3;
+   const exo3_f32_real x3 = ctrl_d3*ctrl_l1*ctrl_m3*sin_q2_m_q3;
+   const exo3_f32_real x4 = ctrl_l2*ctrl_m3;
+   const exo3_f32_real x5 = ctrl_d3*sin_q3*x4;
+   const exo3_f32_real x6 = ctrl_I3 + ctrl_m3*(ctrl_d3*ctrl_d3);
+   const exo3_f32_real x7 = -x5 + x6;
+   const exo3_f32_real x8 = x3 + x7;
+   const exo3_f32_real x9 = cos_q2*ctrl_l1;
+   const exo3_f32_real x10 = ctrl_d2*ctrl_m2*x9;
+   const exo3_f32_real x11 = x4*x9;
+   const exo3_f32_real x12 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2) + ctrl_m3*(ctrl_l2*ctrl_l2) - 2*x5 + x6;
+   const exo3_f32_real x13 = -x10 - x11 - x12 - x3;
+   const exo3_f32_real x14 = ctrl_l1*ctrl_l1;
+   const exo3_f32_real x15 = -x7;
+   out[0] = x0;
+   out[1] = x1;
+   out[2] = x2;
+   out[3] = x0*(ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*x14 + ctrl_m3*x14 + 2*x10 + 2*x11 + x12 + 2*x3) + x1*x13 + x2*x8;
+   out[4] = x0*x13 + x1*x12 + x15*x2;
+   out[5] = x0*x8 + x1*x15 + x2*x6;
+}
+
+/* flatness torque (18-19, 28-29) from (q, w), tauhat and the reference q_d, qdot_d, qddot_d
+ *   reads: q1=x[0], q2=x[2], q3=x[4], w1=x[1], w2=x[3], w3=x[5], tauhat1=tauhat[0], tauhat2=tauhat[1],
+ *          tauhat3=tauhat[2], qd1=qd[0], qd2=qd[1], qd3=qd[2], qd_dot1=qd_dot[0], qd_dot2=qd_dot[1],
+ *          qd_dot3=qd_dot[2], qd_ddot1=qd_ddot[0], qd_ddot2=qd_ddot[1], qd_ddot3=qd_ddot[2]
+ *   out[3]: tau1, tau2, tau3
+ */
+static void exo3_f32_ctrl_flatness(const exo3_f32_real * x, const exo3_f32_real * tauhat, const exo3_f32_real * qd, const exo3_f32_real * qd_dot, const exo3_f32_real * qd_ddot, const exo3_f32_controller_params * p, exo3_f32_real * out)
+{
+   const exo3_f32_real ctrl_m1 = p->model.m[0], ctrl_m2 = p->model.m[1], ctrl_m3 = p->model.m[2];
+   const exo3_f32_real ctrl_l1 = p->model.l[0], ctrl_l2 = p->model.l[1];
+   const exo3_f32_real ctrl_d1 = p->model.d[0], ctrl_d2 = p->model.d[1], ctrl_d3 = p->model.d[2];
+   const exo3_f32_real ctrl_I1 = p->model.I[0], ctrl_I2 = p->model.I[1], ctrl_I3 = p->model.I[2];
+   const exo3_f32_real kp1 = p->kp[0], kp2 = p->kp[1], kp3 = p->kp[2];
+   const exo3_f32_real kd1 = p->kd[0], kd2 = p->kd[1], kd3 = p->kd[2];
+   const exo3_f32_real ctrl_g = p->model.g;
+   const exo3_f32_real q1 = x[0], q2 = x[2], q3 = x[4], w1 = x[1], w2 = x[3], w3 = x[5];
+   const exo3_f32_real tauhat1 = tauhat[0], tauhat2 = tauhat[1], tauhat3 = tauhat[2];
+   const exo3_f32_real qd1 = qd[0], qd2 = qd[1], qd3 = qd[2];
+   const exo3_f32_real qd_dot1 = qd_dot[0], qd_dot2 = qd_dot[1], qd_dot3 = qd_dot[2];
+   const exo3_f32_real qd_ddot1 = qd_ddot[0], qd_ddot2 = qd_ddot[1], qd_ddot3 = qd_ddot[2];
+   const exo3_f32_real sin_q1 = sinf(q1);
+   const exo3_f32_real cos_q1 = cosf(q1);
+   const exo3_f32_real sin_q2 = sinf(q2);
+   const exo3_f32_real cos_q2 = cosf(q2);
+   const exo3_f32_real sin_q3 = sinf(q3);
+   const exo3_f32_real cos_q3 = cosf(q3);
+   const exo3_f32_real sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
+   const exo3_f32_real cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
+   const exo3_f32_real sin_q2_m_q3 = -cos_q2*sin_q3 + cos_q3*sin_q2;
+   const exo3_f32_real cos_q2_m_q3 = cos_q2*cos_q3 + sin_q2*sin_q3;
+   const exo3_f32_real cos_q1_m_q2_p_q3 = cos_q1_m_q2*cos_q3 - sin_q1_m_q2*sin_q3;
+   const exo3_f32_real x0 = ctrl_d3*ctrl_m3;
+   const exo3_f32_real x1 = cos_q1_m_q2_p_q3*ctrl_g*x0;
+   const exo3_f32_real x2 = ctrl_g*sin_q1;
+   const exo3_f32_real x3 = ctrl_d2*ctrl_m2;
+   const exo3_f32_real x4 = ctrl_g*sin_q1_m_q2;
+   const exo3_f32_real x5 = x3*x4;
+   const exo3_f32_real x6 = ctrl_l1*x2;
+   const exo3_f32_real x7 = ctrl_l2*ctrl_m3;
+   const exo3_f32_real x8 = x4*x7;
+   const exo3_f32_real x9 = w2*w2;
+   const exo3_f32_real x10 = ctrl_l1*sin_q2;
+   const exo3_f32_real x11 = x10*x9;
+   const exo3_f32_real x12 = ctrl_l1*x0;
+   const exo3_f32_real x13 = cos_q2_m_q3*x12;
+   const exo3_f32_real x14 = 2*w1;
+   const exo3_f32_real x15 = w2*x14;
+   const exo3_f32_real x16 = w3*x14;
+   const exo3_f32_real x17 = 2*w2*w3;
+   const exo3_f32_real x18 = ctrl_d3*x7;
+   const exo3_f32_real x19 = cos_q3*x18;
+   const exo3_f32_real x20 = x16*x19;
+   const exo3_f32_real x21 = x17*x19;
+   const exo3_f32_real x22 = x10*x15;
+   const exo3_f32_real x23 = w3*w3;
+   const exo3_f32_real x24 = x19*x23;
+   const exo3_f32_real x25 = sin_q2_m_q3*x12;
+   const exo3_f32_real x26 = sin_q3*x18;
+   const exo3_f32_real x27 = ctrl_I3 + ctrl_m3*(ctrl_d3*ctrl_d3);
+   const exo3_f32_real x28 = -x26 + x27;
+   const exo3_f32_real x29 = x25 + x28;
+   const exo3_f32_real x30 = -kd3*(-qd_dot3 + w3) - kp3*(q3 - qd3) + qd_ddot3 - tauhat3;
+   const exo3_f32_real x31 = -kd2*(-qd_dot2 + w2) - kp2*(q2 - qd2) + qd_ddot2 - tauhat2;
+   const exo3_f32_real x32 = cos_q2*ctrl_l1;
+   const exo3_f32_real x33 = x3*x32;
+   const exo3_f32_real x34 = x32*x7;
+   const exo3_f32_real x35 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2) + ctrl_m3*(ctrl_l2*ctrl_l2) - 2*x26 + x27;
+   const exo3_f32_real x36 = -x25 - x33 - x34 - x35;
+   const exo3_f32_real x37 = -kd1*(-qd_dot1 + w1) - kp1*(q1 - qd1) + qd_ddot1 - tauhat1;
+   const exo3_f32_real x38 = ctrl_l1*ctrl_l1;
+   const exo3_f32_real x39 = w1*w1;
+   const exo3_f32_real x40 = x10*x39;
+   const exo3_f32_real x41 = x13*x39;
+   const exo3_f32_real x42 = -x28;
+   out[0] = ctrl_d1*ctrl_m1*x2 + ctrl_m2*x6 + ctrl_m3*x6 + x1 + x11*x3 + x11*x7 + x13*x15 - x13*x16 + x13*x17 - x13*x23 - x13*x9 - x20 + x21 - x22*x3 - x22*x7 - x24 + x29*x30 + x31*x36 + x37*(ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*x38 + ctrl_m3*x38 + 2*x25 + 2*x33 + 2*x34 + x35) + x5 + x8;
+   out[1] = -x1 + x20 - x21 + x24 + x3*x40 + x30*x42 + x31*x35 + x36*x37 + x40*x7 - x41 - x5 - x8;
+   out[2] = x1 - x15*x19 + x19*x39 + x19*x9 + x27*x30 + x29*x37 + x31*x42 + x41;
+}
+
+/* dst = src, the observer state (straight-line: no library copy) */
+static void exo3_f32_ctrl_copy_obs(exo3_f32_real *dst, const exo3_f32_real *src)
+{
+    dst[0] = src[0];
+    dst[1] = src[1];
+    dst[2] = src[2];
+    dst[3] = src[3];
+    dst[4] = src[4];
+    dst[5] = src[5];
+    dst[6] = src[6];
+    dst[7] = src[7];
+    dst[8] = src[8];
+    dst[9] = src[9];
+    dst[10] = src[10];
+    dst[11] = src[11];
+}
+
+/* dst = src, one value per joint (straight-line: no library copy) */
+static void exo3_f32_ctrl_copy_joints(exo3_f32_real *dst, const exo3_f32_real *src)
+{
+    dst[0] = src[0];
+    dst[1] = src[1];
+    dst[2] = src[2];
+}
+
+/* Observer state derivative ds[12] at s: HGO (27) or filtered HGO with the DO (12), or the DO alone on
+ * the measurements (qm, wm); the torque held at u. */
+static void exo3_f32_ctrl_observe(const exo3_f32_controller_params *p, const exo3_f32_real *s, const exo3_f32_real *qm,
+                               const exo3_f32_real *wm, const exo3_f32_real *u, exo3_f32_real *ds)
+{
+    if (p->config == EXO3_F32_CTRL_DO) {
+        exo3_f32_ctrl_obs_do(s, qm, wm, u, p, ds);
+    } else if (p->observer == EXO3_F32_FILTERED_HGO) {
+        exo3_f32_ctrl_obs_fhgo(s, qm, wm, u, p, ds);
+    } else {
+        exo3_f32_ctrl_obs_hgo(s, qm, wm, u, p, ds);
+    }
+}
+
+/* The observers over one sample period Ts from src into dst, torque u held: RK4 or forward Euler. */
+static void exo3_f32_ctrl_advance(const exo3_f32_controller_params *p, const exo3_f32_real *qm, const exo3_f32_real *wm,
+                               const exo3_f32_real *u, const exo3_f32_real *src, exo3_f32_real *dst)
+{
+    exo3_f32_real k1[12], k2[12], k3[12], k4[12], xs[12];
+    const exo3_f32_real h = p->Ts;
+    const exo3_f32_real half = h / 2;
+    int i;
+    exo3_f32_ctrl_observe(p, src, qm, wm, u, k1);
+    if (p->method == EXO3_F32_EULER) {
+        for (i = 0; i < 12; ++i) {
+            dst[i] = src[i] + h * k1[i];
+        }
+        return;
+    }
+    for (i = 0; i < 12; ++i) {
+        xs[i] = src[i] + half * k1[i];
+    }
+    exo3_f32_ctrl_observe(p, xs, qm, wm, u, k2);
+    for (i = 0; i < 12; ++i) {
+        xs[i] = src[i] + half * k2[i];
+    }
+    exo3_f32_ctrl_observe(p, xs, qm, wm, u, k3);
+    for (i = 0; i < 12; ++i) {
+        xs[i] = src[i] + h * k3[i];
+    }
+    exo3_f32_ctrl_observe(p, xs, qm, wm, u, k4);
+    for (i = 0; i < 12; ++i) {
+        dst[i] = src[i] + (h / 6) * (k1[i] + 2 * k2[i] + 2 * k3[i] + k4[i]);
+    }
+}
+
+/* Estimates (12, 17) and the flatness torque (18-19, 28-29) at the controller's view of the state
+ * (the estimates with an HGO, the measurements otherwise), clipped to the limit: 1 if any joint clipped. */
+static int exo3_f32_ctrl_law(const exo3_f32_controller_params *p, const exo3_f32_real *s, const exo3_f32_real *qm,
+                          const exo3_f32_real *wm, const exo3_f32_real *const ref[3], exo3_f32_real *tauhat,
+                          exo3_f32_real *tauhat_d, exo3_f32_real *tau)
+{
+    exo3_f32_real xm[2 * 3], out[2 * 3];
+    const exo3_f32_real *x = s;
+    const int nominal = p->config == EXO3_F32_CTRL_NOMINAL;
+    int i, sat = 0;
+    if (nominal || p->config == EXO3_F32_CTRL_DO) {
+        for (i = 0; i < 3; ++i) {
+            xm[2 * i] = qm[i];
+            xm[2 * i + 1] = wm[i];
+        }
+        x = xm;
+    }
+    exo3_f32_ctrl_estimates(x, s + 2 * 3, p, out);
+    for (i = 0; i < 3; ++i) {
+        tauhat[i] = nominal ? 0 : out[i];
+        tauhat_d[i] = nominal ? 0 : out[3 + i];
+    }
+    exo3_f32_ctrl_flatness(x, tauhat, ref[0], ref[1], ref[2], p, out);
+    for (i = 0; i < 3; ++i) {
+        const exo3_f32_real lim = p->tau_max[i];
+        const exo3_f32_real t = out[i];
+        sat |= (t > lim) | (t < -lim);
+        tau[i] = t > lim ? lim : (t < -lim ? -lim : t);
+    }
+    return sat;
+}
+
+/* 1 if x[0..m-1] are all finite. */
+static int exo3_f32_ctrl_finite(const exo3_f32_real *x, int m)
+{
+    int i, ok = 1;
+    for (i = 0; i < m; ++i) {
+        ok &= isfinite(x[i]) != 0;
+    }
+    return ok;
+}
+
+void exo3_f32_controller_reset(exo3_f32_controller *c, const exo3_f32_controller_params *p, const exo3_f32_real q[3])
+{
+    /* qhat = q, what = 0, z = -alpha what = 0 (tauhat(0) = 0), eta = 0; no torque applied yet */
+    (void)p;
+    c->s[0] = q[0];
+    c->s[1] = 0;
+    c->s[2] = q[1];
+    c->s[3] = 0;
+    c->s[4] = q[2];
+    c->s[5] = 0;
+    c->s[6] = 0;
+    c->s[7] = 0;
+    c->s[8] = 0;
+    c->s[9] = 0;
+    c->s[10] = 0;
+    c->s[11] = 0;
+    c->tau[0] = 0;
+    c->tau[1] = 0;
+    c->tau[2] = 0;
+    c->tauhat[0] = 0;
+    c->tauhat[1] = 0;
+    c->tauhat[2] = 0;
+    c->tauhat_d[0] = 0;
+    c->tauhat_d[1] = 0;
+    c->tauhat_d[2] = 0;
+    c->k = 0;
+}
+
+void exo3_f32_controller_init(exo3_f32_controller *c, const exo3_f32_controller_params *p, const exo3_f32_real q0[3])
+{
+    exo3_f32_controller_reset(c, p, q0);
+}
+
+exo3_f32_status exo3_f32_controller_step(exo3_f32_controller *c, const exo3_f32_controller_params *p,
+    const exo3_f32_real q_meas[3], const exo3_f32_real qdot_meas[3], const exo3_f32_real q_d[3],
+    const exo3_f32_real qdot_d[3], const exo3_f32_real qddot_d[3], exo3_f32_real tau_out[3])
+{
+    exo3_f32_real s[12], tau[3], tauhat[3], tauhat_d[3];
+    const exo3_f32_real *const ref[3] = {q_d, qdot_d, qddot_d};
+    const int full = p->config == EXO3_F32_CTRL_NOMINAL || p->config == EXO3_F32_CTRL_DO;   /* reads qdot_meas */
+    int i, sat, ok;
+    ok = exo3_f32_ctrl_finite(q_meas, 3) && (!full || exo3_f32_ctrl_finite(qdot_meas, 3));
+    if (!ok) {
+        exo3_f32_ctrl_copy_joints(tau_out, c->tau);   /* hold the last good torque */
+        return EXO3_F32_BAD_MEASUREMENT;
+    }
+    if (c->k > 0 && p->config != EXO3_F32_CTRL_NOMINAL) {
+        exo3_f32_ctrl_advance(p, q_meas, qdot_meas, c->tau, c->s, s);
+    } else {
+        exo3_f32_ctrl_copy_obs(s, c->s);
+        if (p->config == EXO3_F32_CTRL_DO) {
+            for (i = 0; i < 3; ++i) {
+                s[2 * 3 + i] = -p->alpha[i] * qdot_meas[i];   /* tauhat(0) = 0 at the measured qdot */
+            }
+        }
+    }
+    sat = exo3_f32_ctrl_law(p, s, q_meas, qdot_meas, ref, tauhat, tauhat_d, tau);
+    ok = exo3_f32_ctrl_finite(s, 12) & exo3_f32_ctrl_finite(tau, 3) & exo3_f32_ctrl_finite(tauhat, 3) &
+         exo3_f32_ctrl_finite(tauhat_d, 3);
+    if (!ok) {
+        exo3_f32_ctrl_copy_joints(tau_out, c->tau);   /* c untouched: the state as before this step */
+        return EXO3_F32_BAD_STATE;
+    }
+    exo3_f32_ctrl_copy_obs(c->s, s);
+    exo3_f32_ctrl_copy_joints(c->tau, tau);
+    exo3_f32_ctrl_copy_joints(c->tauhat, tauhat);
+    exo3_f32_ctrl_copy_joints(c->tauhat_d, tauhat_d);
+    exo3_f32_ctrl_copy_joints(tau_out, tau);
+    c->k += 1;
+    return sat ? EXO3_F32_SATURATED : EXO3_F32_OK;
+}
+
+void exo3_f32_controller_sine_reference(exo3_f32_real t, const exo3_f32_real amp[3], const exo3_f32_real freq[3],
+    const exo3_f32_real offset[3], exo3_f32_real q_d[3], exo3_f32_real qdot_d[3], exo3_f32_real qddot_d[3])
+{
+    int i;
+    for (i = 0; i < 3; ++i) {
+        const exo3_f32_real sn = sinf(freq[i] * t);
+        const exo3_f32_real cs = cosf(freq[i] * t);
+        q_d[i] = amp[i] * sn + offset[i];
+        qdot_d[i] = amp[i] * freq[i] * cs;
+        qddot_d[i] = -amp[i] * freq[i] * freq[i] * sn;
+    }
+}

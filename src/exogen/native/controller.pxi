@@ -1,0 +1,83 @@
+# The generated embedded controllers (NAME_controller.c, _f32.c) of every model, one class over all
+# of them through the generated shims (exo_models.pxi ctrl_*_pointer). Included by _native.pyx.
+
+
+cdef class Controller:
+    """One model's embedded controller in one precision, one board sample per step() (exogen.Controller).
+
+    values: the parameters in the shim's order (generated meta "controller"/"param_values"); config,
+    method, observer: the enums' numbers; q0: the first measured angles.
+    """
+    cdef void *c
+    cdef void *p
+    cdef ctrl_init_fn reset_
+    cdef ctrl_step_fn step_
+    cdef ctrl_log_fn log_
+    cdef ctrl_set_fn set_
+    cdef readonly int joints
+    cdef readonly int n_log
+    cdef readonly int status
+
+    def __cinit__(self, int model, int single, int joints, double[::1] values, int config, int method,
+                  int observer, double[::1] q0):
+        cdef ctrl_params_fn fill = ctrl_params_pointer(model, single)
+        cdef ctrl_init_fn init = ctrl_init_pointer(model, single)
+        self.reset_, self.step_ = ctrl_reset_pointer(model, single), ctrl_step_pointer(model, single)
+        self.log_, self.set_ = ctrl_log_pointer(model, single), ctrl_set_observer_pointer(model, single)
+        if fill == NULL or init == NULL or self.step_ == NULL or joints > MAX_JOINTS or q0.shape[0] != joints:
+            raise ValueError(f"model {model} has no controller of {joints} joints")
+        self.joints, self.n_log = joints, 7 * joints
+        self.p = malloc(ctrl_size(model, 2 * single))
+        self.c = malloc(ctrl_size(model, 2 * single + 1))
+        if self.p == NULL or self.c == NULL:
+            raise MemoryError()
+        if fill(self.p, &values[0], config, method, observer) != 0:
+            raise ValueError("controller parameters: Ts must be > 0 and the configuration known")
+        init(self.c, self.p, &q0[0])
+
+    def __dealloc__(self):
+        free(self.c)
+        free(self.p)
+
+    def step(self, double[::1] q, w, double[::1] qd, double[::1] qdd, double[::1] qddd):
+        """One sample: (torque to hold, status) from the measured q (and qdot, w) and the reference."""
+        cdef double[::1] wv
+        cdef const double *wp = NULL
+        if w is not None:
+            wv = w
+            wp = &wv[0]
+        tau = np.empty(self.joints)
+        cdef double[::1] tv = tau
+        self.status = self.step_(self.c, self.p, &q[0], wp, &qd[0], &qdd[0], &qddd[0], &tv[0])
+        return tau, self.status
+
+    def reset(self, double[::1] q):
+        """Restart the observers from the measured angles q."""
+        self.reset_(self.c, self.p, &q[0])
+
+    def set_observer(self, double[::1] s):
+        """Overwrite the observer state s (4 joints: qhat, what per joint, then z, then eta)."""
+        self.set_(self.c, &s[0])
+
+    def log(self):
+        """[observer state (4 joints), tauhat, tauhat_d, the torque held], as the sampled runs log it."""
+        out = np.empty(self.n_log)
+        cdef double[::1] ov = out
+        self.log_(self.c, &ov[0])
+        return out
+
+    def sampler(self, long n_sub, double[:, ::1] noise, double quantum, double[::1] amp, double[::1] freq,
+                double[::1] offset):
+        """The run loop's sampled-data hook (Sampler) around this controller, for one run."""
+        cdef int J = self.joints
+        if n_sub < 1 or noise.shape[1] != J or amp.shape[0] != J or freq.shape[0] != J or offset.shape[0] != J:
+            raise ValueError("sampler: n_sub >= 1 and noise, reference per joint")
+        cdef _Sampled out = _Sampled()
+        out.keep = (self, np.asarray(noise), np.asarray(amp), np.asarray(freq), np.asarray(offset))
+        out.n_log, out.samples = self.n_log, noise.shape[0]
+        out.s.n_sub, out.s.joints, out.s.u_index = n_sub, J, 2 * J
+        out.s.ctrl, out.s.cparams, out.s.step, out.s.log = self.c, self.p, self.step_, self.log_
+        out.s.noise, out.s.quantum = &noise[0, 0], quantum
+        out.s.amp, out.s.freq, out.s.offset = &amp[0], &freq[0], &offset[0]
+        out.s.status, out.s.faults = 0, 0
+        return out

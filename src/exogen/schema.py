@@ -1,0 +1,158 @@
+"""The scenario schema: every key of a scenario document, its kind, range and meaning (docs/design.md 7).
+
+Checked by exogen.scenario; the key reference in docs/ is written from it.
+"""
+import difflib
+import math
+from dataclasses import dataclass
+
+from . import models
+from .errors import ScenarioError
+
+#: the model file a scenario runs unless it names one (the paper's leg)
+DEFAULT_MODEL = "exo2"
+#: generated models (models/*.toml): name -> joints, defaults and layouts (plain data)
+MODEL_FILES = {name: models.meta(name) for name in models.names()}
+#: RK4's stability bound on the negative real axis: |h lambda| <= 2.785...
+RK4_REAL_BOUND = 2.785293563405282
+MODES = {"nominal": "nominal", "do-full-state": "do_full_state", "hgo-do": "hgo_do"}
+GAIN_SETS = ("chen", "paper-literal", "custom")
+MAX_STEPS = 10**9
+
+
+@dataclass(frozen=True)
+class Field:
+    """One scenario key: its kind, its allowed range and its meaning."""
+
+    kind: str            # "str", "choice", "bool", "number", "joints", "vector", "matrix"
+    doc: str
+    low: float = None    # numbers: inclusive lower bound unless strict
+    strict: bool = False
+    choices: tuple = ()
+    size: int = 1        # joints, vector, matrix rows: this many per joint of the scenario's model
+    optional: bool = False
+
+
+def _pos(doc, kind="joints"):
+    return Field(kind, doc, 0.0, True)
+
+
+LINK = {"m": _pos("link masses [kg]"), "l": _pos("link lengths [m]"),
+        "d": _pos("centre-of-mass distance from the proximal joint [m]"),
+        "I": _pos("link inertias about the centre of mass [kg m^2]"), "g": _pos("gravity [m/s^2]", "number")}
+
+SCHEMA = {
+    "name": Field("str", "scenario name"),
+    "description": Field("str", "what the scenario shows"),
+    "mode": Field("choice", "closed loop", choices=tuple(MODES)),
+    "model": Field("choice", "model variant (docs/design.md section 2)", choices=("lagrangian", "paper")),
+    "model_file": Field("choice", "the chain (models/NAME.toml): its joints and the defaults of [parameters] "
+                                  "and interaction.k", choices=tuple(MODEL_FILES)),
+    "gains": Field("choice", "gain set (docs/design.md section 5)", choices=GAIN_SETS),
+    "parameters": LINK,
+    "plant": {**LINK, "friction_b": Field("joints", "unmodelled viscous friction b [N m s/rad]", 0.0),
+              "friction_fc": Field("joints", "unmodelled Coulomb friction Fc [N m], as Fc tanh(qdot/eps)", 0.0),
+              "friction_eps": _pos("velocity scale eps of the smooth Coulomb term [rad/s]", "number")},
+    "actuator": {"tau_max": _pos("actuator limit |tau| <= tau_max [N m]; absent: none")},
+    "reference": {"amp": Field("joints", "reference amplitude [rad]"),
+                  "freq": Field("joints", "reference frequency [rad/s]"),
+                  "offset": Field("joints", "reference offset [rad]")},
+    "controller": {"Tp": _pos("prediction horizon of the gain sets [s]", "number"),
+                   "kp": _pos("position gains, gains = 'custom' only [1/s^2]"),
+                   "kd": _pos("velocity gains, gains = 'custom' only [1/s]"),
+                   "alpha": _pos("disturbance observer gains [1/s]"),
+                   "theta": _pos("high-gain observer gains [1/s]"),
+                   "hgo_uses_tauhat": Field("bool", "feed the DO estimate into the HGO (docs/design.md section 6)"),
+                   "rate_hz": Field("number", "sample rate of the embedded controller [Hz]; absent: continuous",
+                                    0.0, True, optional=True),
+                   "discretization": Field("choice", "the embedded observers' integration over one sample",
+                                           choices=("rk4", "euler")),
+                   "precision": Field("choice", "the embedded controller's floating type", choices=("double", "float")),
+                   "observer": Field("choice", "state observer: the HGO of eq. (27), or the filtered HGO "
+                                               "(embedded controller, controller.rate_hz)", choices=("hgo", "filtered-hgo")),
+                   "do": Field("choice", "disturbance observer: eq. (12) in acceleration units, or the "
+                                         "generalized-momentum observer in torque units", choices=("acceleration", "momentum"))},
+    "initial": {"x": Field("vector", "plant state [q1, q1dot, q2, q2dot, ...]", size=2),
+                "xhat": Field("vector", "HGO estimate [qhat1, what1, qhat2, what2, ...]", size=2, optional=True)},
+    "interaction": {"delay": Field("choice", "delay model of the foot force: first-order Taylor (eq. 7-8), "
+                                             "the exact delayed angles from the history, or none (r = 0)",
+                                   choices=("taylor", "exact", "none")),
+                    "k": Field("matrix", "k[i][j]: stiffness of joint i's angle in force j (x, y) [N/rad]"),
+                    "r": Field("matrix", "r[i][j]: delay of joint i's angle in force j [s]", 0.0)},
+    "disturbance": {"tau_load": Field("joints", "load torque step [N m]"),
+                    "t_on": Field("number", "onset of interaction and load [s]", 0.0)},
+    "simulation": {"h": _pos("RK4 step [s]", "number"), "duration": _pos("simulated time [s]", "number")},
+    "sensor": {"quantization_rad": Field("number", "encoder resolution [rad] (0: ideal)", 0.0),
+               "noise_std_rad": Field("number", "standard deviation of the angle noise [rad]", 0.0),
+               "seed": Field("number", "seed of the angle noise", 0.0)},
+}
+
+OPTIONAL_SECTIONS = ("plant", "sensor", "actuator")
+
+
+class Where:
+    """Where a value came from, for messages: a file, or an override."""
+
+    def __init__(self, source):
+        self.source = source
+
+    def fail(self, key, message):
+        raise ScenarioError(f"{self.source}: {key}: {message}")
+
+
+def _is_number(v):
+    return isinstance(v, (int, float)) and not isinstance(v, bool)
+
+
+def _check_number(where, key, f, v):
+    if not _is_number(v):
+        where.fail(key, f"expected a number ({f.doc}), got {type(v).__name__} {v!r}")
+    if not math.isfinite(v):
+        where.fail(key, f"must be finite, got {v!r}")
+    if f.low is not None and (v <= f.low if f.strict else v < f.low):
+        where.fail(key, f"must be {'>' if f.strict else '>='} {f.low:g} ({f.doc}), got {v!r}")
+    return float(v)
+
+
+def _check(where, key, f, v, n=None):
+    """The validated, normalised value of one key; n: the joints of the scenario's model."""
+    if f.kind == "str":
+        if not isinstance(v, str):
+            where.fail(key, f"expected a string, got {type(v).__name__} {v!r}")
+        return v
+    if f.kind == "choice":
+        if v not in f.choices:
+            where.fail(key, f"{v!r} is not allowed; allowed: {', '.join(map(repr, f.choices))}")
+        return v
+    if f.kind == "bool":
+        if not isinstance(v, bool):
+            where.fail(key, f"expected true or false, got {v!r}")
+        return v
+    if f.kind == "number":
+        return _check_number(where, key, f, v)
+    size = f.size * n
+    if f.kind == "joints" and _is_number(v):
+        v = [v] * size
+    if f.kind in ("joints", "vector"):
+        if not isinstance(v, list) or len(v) != size:
+            extra = " (or one number for all joints)" if f.kind == "joints" else ""
+            where.fail(key, f"expected a list of {size} numbers{extra} ({f.doc}), got {v!r}")
+        return [_check_number(where, f"{key}[{i}]", f, e) for i, e in enumerate(v)]
+    if f.kind == "matrix":
+        if not (isinstance(v, list) and len(v) == n and all(isinstance(r, list) and len(r) == 2 for r in v)):
+            where.fail(key, f"expected {n} rows of 2 numbers ({f.doc}), got {v!r}")
+        return [[_check_number(where, f"{key}[{i}][{j}]", f, e) for j, e in enumerate(r)] for i, r in enumerate(v)]
+    raise AssertionError(f.kind)
+
+
+def _unknown(where, key, valid):
+    near = difflib.get_close_matches(key.rsplit(".", 1)[-1], [k.rsplit(".", 1)[-1] for k in valid], n=3, cutoff=0.5)
+    near = [k for k in valid if k.rsplit(".", 1)[-1] in near] or sorted(valid)[:6]
+    where.fail(key, f"unknown key; nearest valid: {', '.join(near)}")
+
+
+def _all_keys():
+    keys = []
+    for k, f in SCHEMA.items():
+        keys += [f"{k}.{s}" for s in f] if isinstance(f, dict) else [k]
+    return keys
