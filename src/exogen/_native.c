@@ -3828,13 +3828,13 @@ static PyObject *__pyx_pf_6exogen_7_native_8_Sampled_5n_log___get__(struct __pyx
 static PyObject *__pyx_pf_6exogen_7_native_8_Sampled_7samples___get__(struct __pyx_obj_6exogen_7_native__Sampled *__pyx_v_self); /* proto */
 static PyObject *__pyx_pf_6exogen_7_native_8_Sampled___reduce_cython__(CYTHON_UNUSED struct __pyx_obj_6exogen_7_native__Sampled *__pyx_v_self); /* proto */
 static PyObject *__pyx_pf_6exogen_7_native_8_Sampled_2__setstate_cython__(CYTHON_UNUSED struct __pyx_obj_6exogen_7_native__Sampled *__pyx_v_self, CYTHON_UNUSED PyObject *__pyx_v___pyx_state); /* proto */
-static int __pyx_pf_6exogen_7_native_10Controller___cinit__(struct __pyx_obj_6exogen_7_native_Controller *__pyx_v_self, int __pyx_v_model, int __pyx_v_single, int __pyx_v_joints, __Pyx_memviewslice __pyx_v_values, int __pyx_v_config, int __pyx_v_method, int __pyx_v_observer, __Pyx_memviewslice __pyx_v_q0); /* proto */
+static int __pyx_pf_6exogen_7_native_10Controller___cinit__(struct __pyx_obj_6exogen_7_native_Controller *__pyx_v_self, int __pyx_v_model, int __pyx_v_single, int __pyx_v_joints, int __pyx_v_n_log, __Pyx_memviewslice __pyx_v_values, int __pyx_v_config, int __pyx_v_method, int __pyx_v_observer, __Pyx_memviewslice __pyx_v_q0); /* proto */
 static void __pyx_pf_6exogen_7_native_10Controller_2__dealloc__(struct __pyx_obj_6exogen_7_native_Controller *__pyx_v_self); /* proto */
 static PyObject *__pyx_pf_6exogen_7_native_10Controller_4step(struct __pyx_obj_6exogen_7_native_Controller *__pyx_v_self, __Pyx_memviewslice __pyx_v_q, PyObject *__pyx_v_w, __Pyx_memviewslice __pyx_v_qd, __Pyx_memviewslice __pyx_v_qdd, __Pyx_memviewslice __pyx_v_qddd); /* proto */
 static PyObject *__pyx_pf_6exogen_7_native_10Controller_6reset(struct __pyx_obj_6exogen_7_native_Controller *__pyx_v_self, __Pyx_memviewslice __pyx_v_q); /* proto */
 static PyObject *__pyx_pf_6exogen_7_native_10Controller_8set_observer(struct __pyx_obj_6exogen_7_native_Controller *__pyx_v_self, __Pyx_memviewslice __pyx_v_s); /* proto */
 static PyObject *__pyx_pf_6exogen_7_native_10Controller_10log(struct __pyx_obj_6exogen_7_native_Controller *__pyx_v_self); /* proto */
-static PyObject *__pyx_pf_6exogen_7_native_10Controller_12sampler(struct __pyx_obj_6exogen_7_native_Controller *__pyx_v_self, long __pyx_v_n_sub, __Pyx_memviewslice __pyx_v_noise, double __pyx_v_quantum, __Pyx_memviewslice __pyx_v_amp, __Pyx_memviewslice __pyx_v_freq, __Pyx_memviewslice __pyx_v_offset); /* proto */
+static PyObject *__pyx_pf_6exogen_7_native_10Controller_12sampler(struct __pyx_obj_6exogen_7_native_Controller *__pyx_v_self, long __pyx_v_n_sub, __Pyx_memviewslice __pyx_v_noise, double __pyx_v_quantum, __Pyx_memviewslice __pyx_v_amp, __Pyx_memviewslice __pyx_v_freq, __Pyx_memviewslice __pyx_v_offset, int __pyx_v_u_index); /* proto */
 static PyObject *__pyx_pf_6exogen_7_native_10Controller_6joints___get__(struct __pyx_obj_6exogen_7_native_Controller *__pyx_v_self); /* proto */
 static PyObject *__pyx_pf_6exogen_7_native_10Controller_5n_log___get__(struct __pyx_obj_6exogen_7_native_Controller *__pyx_v_self); /* proto */
 static PyObject *__pyx_pf_6exogen_7_native_10Controller_6status___get__(struct __pyx_obj_6exogen_7_native_Controller *__pyx_v_self); /* proto */
@@ -4094,7 +4094,7 @@ namespace {
     PyObject *__pyx_slice[1];
     PyObject *__pyx_tuple[5];
     PyObject *__pyx_codeobj_tab[20];
-    PyObject *__pyx_string_tab[274];
+    PyObject *__pyx_string_tab[276];
     PyObject *__pyx_number_tab[4];
 /* #### Code section: module_state_contents ### */
 /* PyFrozenDict.module_state_decls */
@@ -4317,107 +4317,109 @@ static __pyx_mstatetype * const __pyx_mstate_global = &__pyx_mstate_global_stati
 #define __pyx_n_u_model __pyx_string_tab[170]
 #define __pyx_n_u_mv __pyx_string_tab[171]
 #define __pyx_n_u_n __pyx_string_tab[172]
-#define __pyx_n_u_n_out __pyx_string_tab[173]
-#define __pyx_n_u_n_steps __pyx_string_tab[174]
-#define __pyx_n_u_n_sub __pyx_string_tab[175]
-#define __pyx_n_u_name __pyx_string_tab[176]
-#define __pyx_n_u_ndim __pyx_string_tab[177]
-#define __pyx_n_u_noise __pyx_string_tab[178]
-#define __pyx_n_u_np __pyx_string_tab[179]
-#define __pyx_n_u_numpy __pyx_string_tab[180]
-#define __pyx_n_u_obj __pyx_string_tab[181]
-#define __pyx_n_u_observer __pyx_string_tab[182]
-#define __pyx_n_u_offset __pyx_string_tab[183]
-#define __pyx_n_u_out __pyx_string_tab[184]
-#define __pyx_n_u_outputs __pyx_string_tab[185]
-#define __pyx_n_u_ov __pyx_string_tab[186]
-#define __pyx_n_u_p __pyx_string_tab[187]
-#define __pyx_n_u_pack __pyx_string_tab[188]
-#define __pyx_n_u_pop __pyx_string_tab[189]
-#define __pyx_n_u_pp __pyx_string_tab[190]
-#define __pyx_n_u_prev __pyx_string_tab[191]
-#define __pyx_n_u_pv __pyx_string_tab[192]
-#define __pyx_n_u_q __pyx_string_tab[193]
-#define __pyx_n_u_q0 __pyx_string_tab[194]
-#define __pyx_n_u_q_index __pyx_string_tab[195]
-#define __pyx_n_u_qd __pyx_string_tab[196]
-#define __pyx_n_u_qd_index __pyx_string_tab[197]
-#define __pyx_n_u_qdd __pyx_string_tab[198]
-#define __pyx_n_u_qddd __pyx_string_tab[199]
-#define __pyx_n_u_qdel __pyx_string_tab[200]
-#define __pyx_n_u_quantum __pyx_string_tab[201]
-#define __pyx_n_u_r __pyx_string_tab[202]
-#define __pyx_n_u_raw __pyx_string_tab[203]
-#define __pyx_n_u_ref __pyx_string_tab[204]
-#define __pyx_n_u_register __pyx_string_tab[205]
-#define __pyx_n_u_reset __pyx_string_tab[206]
-#define __pyx_n_u_result __pyx_string_tab[207]
-#define __pyx_n_u_run __pyx_string_tab[208]
-#define __pyx_n_u_run_batch_chunk __pyx_string_tab[209]
-#define __pyx_n_u_s __pyx_string_tab[210]
-#define __pyx_n_u_sampler __pyx_string_tab[211]
-#define __pyx_n_u_samples __pyx_string_tab[212]
-#define __pyx_n_u_self __pyx_string_tab[213]
-#define __pyx_n_u_set_observer __pyx_string_tab[214]
-#define __pyx_n_u_setdefault __pyx_string_tab[215]
-#define __pyx_n_u_shape __pyx_string_tab[216]
-#define __pyx_n_u_single __pyx_string_tab[217]
-#define __pyx_n_u_size __pyx_string_tab[218]
-#define __pyx_n_u_smp __pyx_string_tab[219]
-#define __pyx_n_u_sqrt __pyx_string_tab[220]
-#define __pyx_n_u_st __pyx_string_tab[221]
-#define __pyx_n_u_start __pyx_string_tab[222]
-#define __pyx_n_u_state __pyx_string_tab[223]
-#define __pyx_n_u_states __pyx_string_tab[224]
-#define __pyx_n_u_step __pyx_string_tab[225]
-#define __pyx_n_u_steps __pyx_string_tab[226]
-#define __pyx_n_u_stop __pyx_string_tab[227]
-#define __pyx_n_u_stp __pyx_string_tab[228]
-#define __pyx_n_u_struct __pyx_string_tab[229]
-#define __pyx_n_u_t __pyx_string_tab[230]
-#define __pyx_n_u_t_arr __pyx_string_tab[231]
-#define __pyx_n_u_t_bad __pyx_string_tab[232]
-#define __pyx_n_u_tau __pyx_string_tab[233]
-#define __pyx_n_u_tbuf __pyx_string_tab[234]
-#define __pyx_n_u_tr __pyx_string_tab[235]
-#define __pyx_n_u_traj __pyx_string_tab[236]
-#define __pyx_n_u_trig __pyx_string_tab[237]
-#define __pyx_n_u_tv __pyx_string_tab[238]
-#define __pyx_n_u_uint8 __pyx_string_tab[239]
-#define __pyx_n_u_unpack __pyx_string_tab[240]
-#define __pyx_n_u_update __pyx_string_tab[241]
-#define __pyx_n_u_use_extended __pyx_string_tab[242]
-#define __pyx_n_u_values __pyx_string_tab[243]
-#define __pyx_n_u_w __pyx_string_tab[244]
-#define __pyx_n_u_work __pyx_string_tab[245]
-#define __pyx_n_u_wp __pyx_string_tab[246]
-#define __pyx_n_u_wv __pyx_string_tab[247]
-#define __pyx_n_u_x __pyx_string_tab[248]
-#define __pyx_n_u_x0 __pyx_string_tab[249]
-#define __pyx_n_u_x_arr __pyx_string_tab[250]
-#define __pyx_n_u_xs __pyx_string_tab[251]
-#define __pyx_n_u_ys __pyx_string_tab[252]
-#define __pyx_n_u_zero __pyx_string_tab[253]
-#define __pyx_n_u_zeros __pyx_string_tab[254]
-#define __pyx_kp_b__6 __pyx_string_tab[255]
-#define __pyx_kp_b__7 __pyx_string_tab[256]
-#define __pyx_n_b_O __pyx_string_tab[257]
-#define __pyx_kp_b_T __pyx_string_tab[258]
-#define __pyx_kp_b__5 __pyx_string_tab[259]
-#define __pyx_kp_b__8 __pyx_string_tab[260]
-#define __pyx_kp_b_iso88591_Q __pyx_string_tab[261]
-#define __pyx_kp_b_iso88591_a_xr_3ir_j_1AS_wgQgV2V1D_xsRS_v __pyx_string_tab[262]
-#define __pyx_kp_b_iso88591_m1G1_r_A_j_Qa_RvQa_1_3at3as_1_1 __pyx_string_tab[263]
-#define __pyx_kp_b_iso88591_q_q_q_as_Rs_Cr_Bc_j_TUUZZ_2T_6 __pyx_string_tab[264]
-#define __pyx_kp_b_iso88591_q_aq_7_7_q_gV1A_uCvQc_Bd_V1Cs_B __pyx_string_tab[265]
-#define __pyx_kp_b_iso88591_A_6_1_A_7q_t_S_Q_q_T_T_T_d_F_PTT __pyx_string_tab[266]
-#define __pyx_kp_b_iso88591_A_E_d_1AQ __pyx_string_tab[267]
-#define __pyx_kp_b_iso88591_A_G1D_D_AQaq __pyx_string_tab[268]
-#define __pyx_kp_b_iso88591_A_b_at1_a_E_d_2Qa_q __pyx_string_tab[269]
-#define __pyx_kp_b_iso88591_A_1D_D_D_D_t1_r_q_Ry_F_D __pyx_string_tab[270]
-#define __pyx_kp_b_iso88591_A_T_6_2S_V1Cs_Cs_Cr_D_asRUUWWZZ __pyx_string_tab[271]
-#define __pyx_kp_b_iso88591_A_2WA_AQ_b_at1_a_Jd_T_T_1D_ARq_A __pyx_string_tab[272]
-#define __pyx_kp_b_iso88591_a_r_A_j_AQ_1G1_A_uG1_A_Qaq_b_au __pyx_string_tab[273]
+#define __pyx_n_u_n_log __pyx_string_tab[173]
+#define __pyx_n_u_n_out __pyx_string_tab[174]
+#define __pyx_n_u_n_steps __pyx_string_tab[175]
+#define __pyx_n_u_n_sub __pyx_string_tab[176]
+#define __pyx_n_u_name __pyx_string_tab[177]
+#define __pyx_n_u_ndim __pyx_string_tab[178]
+#define __pyx_n_u_noise __pyx_string_tab[179]
+#define __pyx_n_u_np __pyx_string_tab[180]
+#define __pyx_n_u_numpy __pyx_string_tab[181]
+#define __pyx_n_u_obj __pyx_string_tab[182]
+#define __pyx_n_u_observer __pyx_string_tab[183]
+#define __pyx_n_u_offset __pyx_string_tab[184]
+#define __pyx_n_u_out __pyx_string_tab[185]
+#define __pyx_n_u_outputs __pyx_string_tab[186]
+#define __pyx_n_u_ov __pyx_string_tab[187]
+#define __pyx_n_u_p __pyx_string_tab[188]
+#define __pyx_n_u_pack __pyx_string_tab[189]
+#define __pyx_n_u_pop __pyx_string_tab[190]
+#define __pyx_n_u_pp __pyx_string_tab[191]
+#define __pyx_n_u_prev __pyx_string_tab[192]
+#define __pyx_n_u_pv __pyx_string_tab[193]
+#define __pyx_n_u_q __pyx_string_tab[194]
+#define __pyx_n_u_q0 __pyx_string_tab[195]
+#define __pyx_n_u_q_index __pyx_string_tab[196]
+#define __pyx_n_u_qd __pyx_string_tab[197]
+#define __pyx_n_u_qd_index __pyx_string_tab[198]
+#define __pyx_n_u_qdd __pyx_string_tab[199]
+#define __pyx_n_u_qddd __pyx_string_tab[200]
+#define __pyx_n_u_qdel __pyx_string_tab[201]
+#define __pyx_n_u_quantum __pyx_string_tab[202]
+#define __pyx_n_u_r __pyx_string_tab[203]
+#define __pyx_n_u_raw __pyx_string_tab[204]
+#define __pyx_n_u_ref __pyx_string_tab[205]
+#define __pyx_n_u_register __pyx_string_tab[206]
+#define __pyx_n_u_reset __pyx_string_tab[207]
+#define __pyx_n_u_result __pyx_string_tab[208]
+#define __pyx_n_u_run __pyx_string_tab[209]
+#define __pyx_n_u_run_batch_chunk __pyx_string_tab[210]
+#define __pyx_n_u_s __pyx_string_tab[211]
+#define __pyx_n_u_sampler __pyx_string_tab[212]
+#define __pyx_n_u_samples __pyx_string_tab[213]
+#define __pyx_n_u_self __pyx_string_tab[214]
+#define __pyx_n_u_set_observer __pyx_string_tab[215]
+#define __pyx_n_u_setdefault __pyx_string_tab[216]
+#define __pyx_n_u_shape __pyx_string_tab[217]
+#define __pyx_n_u_single __pyx_string_tab[218]
+#define __pyx_n_u_size __pyx_string_tab[219]
+#define __pyx_n_u_smp __pyx_string_tab[220]
+#define __pyx_n_u_sqrt __pyx_string_tab[221]
+#define __pyx_n_u_st __pyx_string_tab[222]
+#define __pyx_n_u_start __pyx_string_tab[223]
+#define __pyx_n_u_state __pyx_string_tab[224]
+#define __pyx_n_u_states __pyx_string_tab[225]
+#define __pyx_n_u_step __pyx_string_tab[226]
+#define __pyx_n_u_steps __pyx_string_tab[227]
+#define __pyx_n_u_stop __pyx_string_tab[228]
+#define __pyx_n_u_stp __pyx_string_tab[229]
+#define __pyx_n_u_struct __pyx_string_tab[230]
+#define __pyx_n_u_t __pyx_string_tab[231]
+#define __pyx_n_u_t_arr __pyx_string_tab[232]
+#define __pyx_n_u_t_bad __pyx_string_tab[233]
+#define __pyx_n_u_tau __pyx_string_tab[234]
+#define __pyx_n_u_tbuf __pyx_string_tab[235]
+#define __pyx_n_u_tr __pyx_string_tab[236]
+#define __pyx_n_u_traj __pyx_string_tab[237]
+#define __pyx_n_u_trig __pyx_string_tab[238]
+#define __pyx_n_u_tv __pyx_string_tab[239]
+#define __pyx_n_u_u_index __pyx_string_tab[240]
+#define __pyx_n_u_uint8 __pyx_string_tab[241]
+#define __pyx_n_u_unpack __pyx_string_tab[242]
+#define __pyx_n_u_update __pyx_string_tab[243]
+#define __pyx_n_u_use_extended __pyx_string_tab[244]
+#define __pyx_n_u_values __pyx_string_tab[245]
+#define __pyx_n_u_w __pyx_string_tab[246]
+#define __pyx_n_u_work __pyx_string_tab[247]
+#define __pyx_n_u_wp __pyx_string_tab[248]
+#define __pyx_n_u_wv __pyx_string_tab[249]
+#define __pyx_n_u_x __pyx_string_tab[250]
+#define __pyx_n_u_x0 __pyx_string_tab[251]
+#define __pyx_n_u_x_arr __pyx_string_tab[252]
+#define __pyx_n_u_xs __pyx_string_tab[253]
+#define __pyx_n_u_ys __pyx_string_tab[254]
+#define __pyx_n_u_zero __pyx_string_tab[255]
+#define __pyx_n_u_zeros __pyx_string_tab[256]
+#define __pyx_kp_b__6 __pyx_string_tab[257]
+#define __pyx_kp_b__7 __pyx_string_tab[258]
+#define __pyx_n_b_O __pyx_string_tab[259]
+#define __pyx_kp_b_T __pyx_string_tab[260]
+#define __pyx_kp_b__5 __pyx_string_tab[261]
+#define __pyx_kp_b__8 __pyx_string_tab[262]
+#define __pyx_kp_b_iso88591_Q __pyx_string_tab[263]
+#define __pyx_kp_b_iso88591_a_xr_3ir_j_1AS_wgQgV2V1D_xsRS_v __pyx_string_tab[264]
+#define __pyx_kp_b_iso88591_m1G1_r_A_j_Qa_RvQa_1_3at3as_1_1 __pyx_string_tab[265]
+#define __pyx_kp_b_iso88591_q_q_q_as_Rs_Cr_Bc_j_TUUZZ_2T_6 __pyx_string_tab[266]
+#define __pyx_kp_b_iso88591_q_aq_7_7_q_gV1A_uCvQc_Bd_V1Cs_B __pyx_string_tab[267]
+#define __pyx_kp_b_iso88591_A_6_1_A_7q_t_S_Q_q_T_T_T_d_F_PTT __pyx_string_tab[268]
+#define __pyx_kp_b_iso88591_A_E_d_1AQ __pyx_string_tab[269]
+#define __pyx_kp_b_iso88591_A_G1D_D_AQaq __pyx_string_tab[270]
+#define __pyx_kp_b_iso88591_A_b_at1_a_E_d_2Qa_q __pyx_string_tab[271]
+#define __pyx_kp_b_iso88591_A_1D_D_D_D_t1_r_q_Ry_F_D __pyx_string_tab[272]
+#define __pyx_kp_b_iso88591_A_T_6_2S_V1Cs_Cs_Cr_D_asRUUWWZZ __pyx_string_tab[273]
+#define __pyx_kp_b_iso88591_A_2WA_AQ_b_at1_a_Jd_T_T_1D_ARq_A __pyx_string_tab[274]
+#define __pyx_kp_b_iso88591_a_r_A_j_AQ_1G1_A_uG1_A_Qaq_b_au __pyx_string_tab[275]
 #define __pyx_int_0 __pyx_number_tab[0]
 #define __pyx_int_neg_1 __pyx_number_tab[1]
 #define __pyx_int_2 __pyx_number_tab[2]
@@ -4458,7 +4460,7 @@ static CYTHON_SMALL_CODE int __pyx_m_clear(PyObject *m) {
   for (int i=0; i<1; ++i) { Py_CLEAR(clear_module_state->__pyx_slice[i]); }
   for (int i=0; i<5; ++i) { Py_CLEAR(clear_module_state->__pyx_tuple[i]); }
   for (int i=0; i<20; ++i) { Py_CLEAR(clear_module_state->__pyx_codeobj_tab[i]); }
-  for (int i=0; i<274; ++i) { Py_CLEAR(clear_module_state->__pyx_string_tab[i]); }
+  for (int i=0; i<276; ++i) { Py_CLEAR(clear_module_state->__pyx_string_tab[i]); }
   for (int i=0; i<4; ++i) { Py_CLEAR(clear_module_state->__pyx_number_tab[i]); }
 /* #### Code section: module_state_clear_contents ### */
 /* CommonTypesMetaclass.module_state_clear */
@@ -4504,7 +4506,7 @@ static CYTHON_SMALL_CODE int __pyx_m_traverse(PyObject *m, visitproc visit, void
   for (int i=0; i<1; ++i) { __Pyx_VISIT_CONST(traverse_module_state->__pyx_slice[i]); }
   for (int i=0; i<5; ++i) { __Pyx_VISIT_CONST(traverse_module_state->__pyx_tuple[i]); }
   for (int i=0; i<20; ++i) { __Pyx_VISIT_CONST(traverse_module_state->__pyx_codeobj_tab[i]); }
-  for (int i=0; i<274; ++i) { __Pyx_VISIT_CONST(traverse_module_state->__pyx_string_tab[i]); }
+  for (int i=0; i<276; ++i) { __Pyx_VISIT_CONST(traverse_module_state->__pyx_string_tab[i]); }
   for (int i=0; i<4; ++i) { __Pyx_VISIT_CONST(traverse_module_state->__pyx_number_tab[i]); }
 /* #### Code section: module_state_traverse_contents ### */
 /* CommonTypesMetaclass.module_state_traverse */
@@ -27240,7 +27242,7 @@ static CYTHON_INLINE void __pyx_f_6exogen_7_native_track(struct __pyx_t_6exogen_
 /* "src/exogen/native/controller.pxi":21
  *     cdef readonly int status
  * 
- *     def __cinit__(self, int model, int single, int joints, double[::1] values, int config, int method,             # <<<<<<<<<<<<<<
+ *     def __cinit__(self, int model, int single, int joints, int n_log, double[::1] values, int config, int method,             # <<<<<<<<<<<<<<
  *                   int observer, double[::1] q0):
  *         cdef ctrl_params_fn fill = ctrl_params_pointer(model, single)
 */
@@ -27263,6 +27265,7 @@ PyObject *__pyx_args, PyObject *__pyx_kwds
   int __pyx_v_model;
   int __pyx_v_single;
   int __pyx_v_joints;
+  int __pyx_v_n_log;
   __Pyx_memviewslice __pyx_v_values = { 0, 0, { 0 }, { 0 }, { 0 } };
   int __pyx_v_config;
   int __pyx_v_method;
@@ -27272,7 +27275,7 @@ PyObject *__pyx_args, PyObject *__pyx_kwds
   CYTHON_UNUSED Py_ssize_t __pyx_nargs;
   #endif
   CYTHON_UNUSED PyObject *const *__pyx_kwvalues;
-  PyObject* values[8] = {0,0,0,0,0,0,0,0};
+  PyObject* values[9] = {0,0,0,0,0,0,0,0,0};
   int __pyx_lineno = 0;
   const char *__pyx_filename = NULL;
   int __pyx_clineno = 0;
@@ -27288,11 +27291,15 @@ PyObject *__pyx_args, PyObject *__pyx_kwds
   #endif
   __pyx_kwvalues = __Pyx_KwValues_FASTCALL_TPNEW(__pyx_args, __pyx_nargs);
   {
-    PyObject ** const __pyx_pyargnames[] = {&__pyx_mstate_global->__pyx_n_u_model,&__pyx_mstate_global->__pyx_n_u_single,&__pyx_mstate_global->__pyx_n_u_joints,&__pyx_mstate_global->__pyx_n_u_values,&__pyx_mstate_global->__pyx_n_u_config,&__pyx_mstate_global->__pyx_n_u_method,&__pyx_mstate_global->__pyx_n_u_observer,&__pyx_mstate_global->__pyx_n_u_q0,0};
+    PyObject ** const __pyx_pyargnames[] = {&__pyx_mstate_global->__pyx_n_u_model,&__pyx_mstate_global->__pyx_n_u_single,&__pyx_mstate_global->__pyx_n_u_joints,&__pyx_mstate_global->__pyx_n_u_n_log,&__pyx_mstate_global->__pyx_n_u_values,&__pyx_mstate_global->__pyx_n_u_config,&__pyx_mstate_global->__pyx_n_u_method,&__pyx_mstate_global->__pyx_n_u_observer,&__pyx_mstate_global->__pyx_n_u_q0,0};
     const Py_ssize_t __pyx_kwds_len = (__pyx_kwds) ? __Pyx_NumKwargs_FASTCALL_TPNEW(__pyx_kwds) : 0;
     if (unlikely(__pyx_kwds_len < 0)) __PYX_ERR(3, 21, __pyx_L3_error)
     if (__pyx_kwds_len > 0) {
       switch (__pyx_nargs) {
+        case  9:
+        values[8] = __Pyx_ArgRef_FASTCALL_TPNEW(__pyx_args, 8);
+        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[8])) __PYX_ERR(3, 21, __pyx_L3_error)
+        CYTHON_FALLTHROUGH;
         case  8:
         values[7] = __Pyx_ArgRef_FASTCALL_TPNEW(__pyx_args, 7);
         if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[7])) __PYX_ERR(3, 21, __pyx_L3_error)
@@ -27330,10 +27337,10 @@ PyObject *__pyx_args, PyObject *__pyx_kwds
       }
       const Py_ssize_t kwd_pos_args = __pyx_nargs;
       if (__Pyx_ParseKeywords(__pyx_kwds, __pyx_kwvalues, __pyx_pyargnames, 0, values, kwd_pos_args, __pyx_kwds_len, "__cinit__", 0) < (0)) __PYX_ERR(3, 21, __pyx_L3_error)
-      for (Py_ssize_t i = __pyx_nargs; i < 8; i++) {
-        if (unlikely(!values[i])) { __Pyx_RaiseArgtupleInvalid("__cinit__", 1, 8, 8, i); __PYX_ERR(3, 21, __pyx_L3_error) }
+      for (Py_ssize_t i = __pyx_nargs; i < 9; i++) {
+        if (unlikely(!values[i])) { __Pyx_RaiseArgtupleInvalid("__cinit__", 1, 9, 9, i); __PYX_ERR(3, 21, __pyx_L3_error) }
       }
-    } else if (unlikely(__pyx_nargs != 8)) {
+    } else if (unlikely(__pyx_nargs != 9)) {
       goto __pyx_L5_argtuple_error;
     } else {
       values[0] = __Pyx_ArgRef_FASTCALL_TPNEW(__pyx_args, 0);
@@ -27352,19 +27359,22 @@ PyObject *__pyx_args, PyObject *__pyx_kwds
       if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[6])) __PYX_ERR(3, 21, __pyx_L3_error)
       values[7] = __Pyx_ArgRef_FASTCALL_TPNEW(__pyx_args, 7);
       if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[7])) __PYX_ERR(3, 21, __pyx_L3_error)
+      values[8] = __Pyx_ArgRef_FASTCALL_TPNEW(__pyx_args, 8);
+      if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[8])) __PYX_ERR(3, 21, __pyx_L3_error)
     }
     __pyx_v_model = __Pyx_PyLong_As_int(values[0]); if (unlikely((__pyx_v_model == (int)-1) && PyErr_Occurred())) __PYX_ERR(3, 21, __pyx_L3_error)
     __pyx_v_single = __Pyx_PyLong_As_int(values[1]); if (unlikely((__pyx_v_single == (int)-1) && PyErr_Occurred())) __PYX_ERR(3, 21, __pyx_L3_error)
     __pyx_v_joints = __Pyx_PyLong_As_int(values[2]); if (unlikely((__pyx_v_joints == (int)-1) && PyErr_Occurred())) __PYX_ERR(3, 21, __pyx_L3_error)
-    __pyx_v_values = __Pyx_PyObject_to_MemoryviewSlice_dc_double(values[3], PyBUF_WRITABLE); if (unlikely(!__pyx_v_values.memview)) __PYX_ERR(3, 21, __pyx_L3_error)
-    __pyx_v_config = __Pyx_PyLong_As_int(values[4]); if (unlikely((__pyx_v_config == (int)-1) && PyErr_Occurred())) __PYX_ERR(3, 21, __pyx_L3_error)
-    __pyx_v_method = __Pyx_PyLong_As_int(values[5]); if (unlikely((__pyx_v_method == (int)-1) && PyErr_Occurred())) __PYX_ERR(3, 21, __pyx_L3_error)
-    __pyx_v_observer = __Pyx_PyLong_As_int(values[6]); if (unlikely((__pyx_v_observer == (int)-1) && PyErr_Occurred())) __PYX_ERR(3, 22, __pyx_L3_error)
-    __pyx_v_q0 = __Pyx_PyObject_to_MemoryviewSlice_dc_double(values[7], PyBUF_WRITABLE); if (unlikely(!__pyx_v_q0.memview)) __PYX_ERR(3, 22, __pyx_L3_error)
+    __pyx_v_n_log = __Pyx_PyLong_As_int(values[3]); if (unlikely((__pyx_v_n_log == (int)-1) && PyErr_Occurred())) __PYX_ERR(3, 21, __pyx_L3_error)
+    __pyx_v_values = __Pyx_PyObject_to_MemoryviewSlice_dc_double(values[4], PyBUF_WRITABLE); if (unlikely(!__pyx_v_values.memview)) __PYX_ERR(3, 21, __pyx_L3_error)
+    __pyx_v_config = __Pyx_PyLong_As_int(values[5]); if (unlikely((__pyx_v_config == (int)-1) && PyErr_Occurred())) __PYX_ERR(3, 21, __pyx_L3_error)
+    __pyx_v_method = __Pyx_PyLong_As_int(values[6]); if (unlikely((__pyx_v_method == (int)-1) && PyErr_Occurred())) __PYX_ERR(3, 21, __pyx_L3_error)
+    __pyx_v_observer = __Pyx_PyLong_As_int(values[7]); if (unlikely((__pyx_v_observer == (int)-1) && PyErr_Occurred())) __PYX_ERR(3, 22, __pyx_L3_error)
+    __pyx_v_q0 = __Pyx_PyObject_to_MemoryviewSlice_dc_double(values[8], PyBUF_WRITABLE); if (unlikely(!__pyx_v_q0.memview)) __PYX_ERR(3, 22, __pyx_L3_error)
   }
   goto __pyx_L6_skip;
   __pyx_L5_argtuple_error:;
-  __Pyx_RaiseArgtupleInvalid("__cinit__", 1, 8, 8, __pyx_nargs); __PYX_ERR(3, 21, __pyx_L3_error)
+  __Pyx_RaiseArgtupleInvalid("__cinit__", 1, 9, 9, __pyx_nargs); __PYX_ERR(3, 21, __pyx_L3_error)
   __pyx_L6_skip:;
   goto __pyx_L4_argument_unpacking_done;
   __pyx_L3_error:;
@@ -27377,12 +27387,13 @@ PyObject *__pyx_args, PyObject *__pyx_kwds
   __Pyx_RefNannyFinishContext();
   return -1;
   __pyx_L4_argument_unpacking_done:;
-  __pyx_r = __pyx_pf_6exogen_7_native_10Controller___cinit__(((struct __pyx_obj_6exogen_7_native_Controller *)__pyx_v_self), __pyx_v_model, __pyx_v_single, __pyx_v_joints, __pyx_v_values, __pyx_v_config, __pyx_v_method, __pyx_v_observer, __pyx_v_q0);
+  __pyx_r = __pyx_pf_6exogen_7_native_10Controller___cinit__(((struct __pyx_obj_6exogen_7_native_Controller *)__pyx_v_self), __pyx_v_model, __pyx_v_single, __pyx_v_joints, __pyx_v_n_log, __pyx_v_values, __pyx_v_config, __pyx_v_method, __pyx_v_observer, __pyx_v_q0);
 
   /* function exit code */
   for (Py_ssize_t __pyx_temp=0; __pyx_temp < (Py_ssize_t)(sizeof(values)/sizeof(values[0])); ++__pyx_temp) {
     Py_XDECREF(values[__pyx_temp]);
   }
+
 
 
 
@@ -27395,7 +27406,7 @@ PyObject *__pyx_args, PyObject *__pyx_kwds
   return __pyx_r;
 }
 
-static int __pyx_pf_6exogen_7_native_10Controller___cinit__(struct __pyx_obj_6exogen_7_native_Controller *__pyx_v_self, int __pyx_v_model, int __pyx_v_single, int __pyx_v_joints, __Pyx_memviewslice __pyx_v_values, int __pyx_v_config, int __pyx_v_method, int __pyx_v_observer, __Pyx_memviewslice __pyx_v_q0) {
+static int __pyx_pf_6exogen_7_native_10Controller___cinit__(struct __pyx_obj_6exogen_7_native_Controller *__pyx_v_self, int __pyx_v_model, int __pyx_v_single, int __pyx_v_joints, int __pyx_v_n_log, __Pyx_memviewslice __pyx_v_values, int __pyx_v_config, int __pyx_v_method, int __pyx_v_observer, __Pyx_memviewslice __pyx_v_q0) {
   __pyx_t_6exogen_7_native_ctrl_params_fn __pyx_v_fill;
   __pyx_t_6exogen_7_native_ctrl_init_fn __pyx_v_init;
   int __pyx_r;
@@ -27415,7 +27426,7 @@ static int __pyx_pf_6exogen_7_native_10Controller___cinit__(struct __pyx_obj_6ex
   int __pyx_t_13;
   PyObject *__pyx_t_14 = NULL;
   size_t __pyx_t_15;
-  long __pyx_t_16;
+  int __pyx_t_16;
   Py_ssize_t __pyx_t_17;
   int __pyx_lineno = 0;
   const char *__pyx_filename = NULL;
@@ -27423,7 +27434,7 @@ static int __pyx_pf_6exogen_7_native_10Controller___cinit__(struct __pyx_obj_6ex
   __Pyx_RefNannySetupContext("__cinit__", 0);
 
   /* "src/exogen/native/controller.pxi":23
- *     def __cinit__(self, int model, int single, int joints, double[::1] values, int config, int method,
+ *     def __cinit__(self, int model, int single, int joints, int n_log, double[::1] values, int config, int method,
  *                   int observer, double[::1] q0):
  *         cdef ctrl_params_fn fill = ctrl_params_pointer(model, single)             # <<<<<<<<<<<<<<
  *         cdef ctrl_init_fn init = ctrl_init_pointer(model, single)
@@ -27473,7 +27484,7 @@ static int __pyx_pf_6exogen_7_native_10Controller___cinit__(struct __pyx_obj_6ex
  *         self.log_, self.set_ = ctrl_log_pointer(model, single), ctrl_set_observer_pointer(model, single)
  *         if fill == NULL or init == NULL or self.step_ == NULL or joints > MAX_JOINTS or q0.shape[0] != joints:             # <<<<<<<<<<<<<<
  *             raise ValueError(f"model {model} has no controller of {joints} joints")
- *         self.joints, self.n_log = joints, 7 * joints
+ *         self.joints, self.n_log = joints, n_log
 */
   __pyx_t_6 = (__pyx_v_fill == NULL);
 
@@ -27528,7 +27539,7 @@ static int __pyx_pf_6exogen_7_native_10Controller___cinit__(struct __pyx_obj_6ex
  *         self.log_, self.set_ = ctrl_log_pointer(model, single), ctrl_set_observer_pointer(model, single)
  *         if fill == NULL or init == NULL or self.step_ == NULL or joints > MAX_JOINTS or q0.shape[0] != joints:
  *             raise ValueError(f"model {model} has no controller of {joints} joints")             # <<<<<<<<<<<<<<
- *         self.joints, self.n_log = joints, 7 * joints
+ *         self.joints, self.n_log = joints, n_log
  *         self.p = malloc(ctrl_size(model, 2 * single))
 */
     __pyx_t_8 = NULL;
@@ -27569,27 +27580,27 @@ static int __pyx_pf_6exogen_7_native_10Controller___cinit__(struct __pyx_obj_6ex
  *         self.log_, self.set_ = ctrl_log_pointer(model, single), ctrl_set_observer_pointer(model, single)
  *         if fill == NULL or init == NULL or self.step_ == NULL or joints > MAX_JOINTS or q0.shape[0] != joints:             # <<<<<<<<<<<<<<
  *             raise ValueError(f"model {model} has no controller of {joints} joints")
- *         self.joints, self.n_log = joints, 7 * joints
+ *         self.joints, self.n_log = joints, n_log
 */
   }
 
   /* "src/exogen/native/controller.pxi":29
  *         if fill == NULL or init == NULL or self.step_ == NULL or joints > MAX_JOINTS or q0.shape[0] != joints:
  *             raise ValueError(f"model {model} has no controller of {joints} joints")
- *         self.joints, self.n_log = joints, 7 * joints             # <<<<<<<<<<<<<<
+ *         self.joints, self.n_log = joints, n_log             # <<<<<<<<<<<<<<
  *         self.p = malloc(ctrl_size(model, 2 * single))
  *         self.c = malloc(ctrl_size(model, 2 * single + 1))
 */
   __pyx_t_13 = __pyx_v_joints;
 
-  __pyx_t_16 = (7 * __pyx_v_joints);
+  __pyx_t_16 = __pyx_v_n_log;
 
   __pyx_v_self->joints = __pyx_t_13;
   __pyx_v_self->n_log = __pyx_t_16;
 
   /* "src/exogen/native/controller.pxi":30
  *             raise ValueError(f"model {model} has no controller of {joints} joints")
- *         self.joints, self.n_log = joints, 7 * joints
+ *         self.joints, self.n_log = joints, n_log
  *         self.p = malloc(ctrl_size(model, 2 * single))             # <<<<<<<<<<<<<<
  *         self.c = malloc(ctrl_size(model, 2 * single + 1))
  *         if self.p == NULL or self.c == NULL:
@@ -27597,7 +27608,7 @@ static int __pyx_pf_6exogen_7_native_10Controller___cinit__(struct __pyx_obj_6ex
   __pyx_v_self->p = malloc(__pyx_f_6exogen_7_native_ctrl_size(__pyx_v_model, (2 * __pyx_v_single)));
 
   /* "src/exogen/native/controller.pxi":31
- *         self.joints, self.n_log = joints, 7 * joints
+ *         self.joints, self.n_log = joints, n_log
  *         self.p = malloc(ctrl_size(model, 2 * single))
  *         self.c = malloc(ctrl_size(model, 2 * single + 1))             # <<<<<<<<<<<<<<
  *         if self.p == NULL or self.c == NULL:
@@ -27704,7 +27715,7 @@ static int __pyx_pf_6exogen_7_native_10Controller___cinit__(struct __pyx_obj_6ex
   /* "src/exogen/native/controller.pxi":21
  *     cdef readonly int status
  * 
- *     def __cinit__(self, int model, int single, int joints, double[::1] values, int config, int method,             # <<<<<<<<<<<<<<
+ *     def __cinit__(self, int model, int single, int joints, int n_log, double[::1] values, int config, int method,             # <<<<<<<<<<<<<<
  *                   int observer, double[::1] q0):
  *         cdef ctrl_params_fn fill = ctrl_params_pointer(model, single)
 */
@@ -28540,7 +28551,7 @@ static PyObject *__pyx_pf_6exogen_7_native_10Controller_10log(struct __pyx_obj_6
  *         return out
  * 
  *     def sampler(self, long n_sub, double[:, ::1] noise, double quantum, double[::1] amp, double[::1] freq,             # <<<<<<<<<<<<<<
- *                 double[::1] offset):
+ *                 double[::1] offset, int u_index):
  *         """The run loop's sampled-data hook (Sampler) around this controller, for one run."""
 */
 
@@ -28567,11 +28578,12 @@ PyObject *__pyx_args, PyObject *__pyx_kwds
   __Pyx_memviewslice __pyx_v_amp = { 0, 0, { 0 }, { 0 }, { 0 } };
   __Pyx_memviewslice __pyx_v_freq = { 0, 0, { 0 }, { 0 }, { 0 } };
   __Pyx_memviewslice __pyx_v_offset = { 0, 0, { 0 }, { 0 }, { 0 } };
+  int __pyx_v_u_index;
   #if !CYTHON_VECTORCALL
   CYTHON_UNUSED Py_ssize_t __pyx_nargs;
   #endif
   CYTHON_UNUSED PyObject *const *__pyx_kwvalues;
-  PyObject* values[6] = {0,0,0,0,0,0};
+  PyObject* values[7] = {0,0,0,0,0,0,0};
   int __pyx_lineno = 0;
   const char *__pyx_filename = NULL;
   int __pyx_clineno = 0;
@@ -28587,11 +28599,15 @@ PyObject *__pyx_args, PyObject *__pyx_kwds
   #endif
   __pyx_kwvalues = __Pyx_KwValues_FASTCALL(__pyx_args, __pyx_nargs);
   {
-    PyObject ** const __pyx_pyargnames[] = {&__pyx_mstate_global->__pyx_n_u_n_sub,&__pyx_mstate_global->__pyx_n_u_noise,&__pyx_mstate_global->__pyx_n_u_quantum,&__pyx_mstate_global->__pyx_n_u_amp,&__pyx_mstate_global->__pyx_n_u_freq,&__pyx_mstate_global->__pyx_n_u_offset,0};
+    PyObject ** const __pyx_pyargnames[] = {&__pyx_mstate_global->__pyx_n_u_n_sub,&__pyx_mstate_global->__pyx_n_u_noise,&__pyx_mstate_global->__pyx_n_u_quantum,&__pyx_mstate_global->__pyx_n_u_amp,&__pyx_mstate_global->__pyx_n_u_freq,&__pyx_mstate_global->__pyx_n_u_offset,&__pyx_mstate_global->__pyx_n_u_u_index,0};
     const Py_ssize_t __pyx_kwds_len = (__pyx_kwds) ? __Pyx_NumKwargs_FASTCALL(__pyx_kwds) : 0;
     if (unlikely(__pyx_kwds_len < 0)) __PYX_ERR(3, 69, __pyx_L3_error)
     if (__pyx_kwds_len > 0) {
       switch (__pyx_nargs) {
+        case  7:
+        values[6] = __Pyx_ArgRef_FASTCALL(__pyx_args, 6);
+        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[6])) __PYX_ERR(3, 69, __pyx_L3_error)
+        CYTHON_FALLTHROUGH;
         case  6:
         values[5] = __Pyx_ArgRef_FASTCALL(__pyx_args, 5);
         if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[5])) __PYX_ERR(3, 69, __pyx_L3_error)
@@ -28621,10 +28637,10 @@ PyObject *__pyx_args, PyObject *__pyx_kwds
       }
       const Py_ssize_t kwd_pos_args = __pyx_nargs;
       if (__Pyx_ParseKeywords(__pyx_kwds, __pyx_kwvalues, __pyx_pyargnames, 0, values, kwd_pos_args, __pyx_kwds_len, "sampler", 0) < (0)) __PYX_ERR(3, 69, __pyx_L3_error)
-      for (Py_ssize_t i = __pyx_nargs; i < 6; i++) {
-        if (unlikely(!values[i])) { __Pyx_RaiseArgtupleInvalid("sampler", 1, 6, 6, i); __PYX_ERR(3, 69, __pyx_L3_error) }
+      for (Py_ssize_t i = __pyx_nargs; i < 7; i++) {
+        if (unlikely(!values[i])) { __Pyx_RaiseArgtupleInvalid("sampler", 1, 7, 7, i); __PYX_ERR(3, 69, __pyx_L3_error) }
       }
-    } else if (unlikely(__pyx_nargs != 6)) {
+    } else if (unlikely(__pyx_nargs != 7)) {
       goto __pyx_L5_argtuple_error;
     } else {
       values[0] = __Pyx_ArgRef_FASTCALL(__pyx_args, 0);
@@ -28639,6 +28655,8 @@ PyObject *__pyx_args, PyObject *__pyx_kwds
       if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[4])) __PYX_ERR(3, 69, __pyx_L3_error)
       values[5] = __Pyx_ArgRef_FASTCALL(__pyx_args, 5);
       if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[5])) __PYX_ERR(3, 69, __pyx_L3_error)
+      values[6] = __Pyx_ArgRef_FASTCALL(__pyx_args, 6);
+      if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[6])) __PYX_ERR(3, 69, __pyx_L3_error)
     }
     __pyx_v_n_sub = __Pyx_PyLong_As_long(values[0]); if (unlikely((__pyx_v_n_sub == (long)-1) && PyErr_Occurred())) __PYX_ERR(3, 69, __pyx_L3_error)
     __pyx_v_noise = __Pyx_PyObject_to_MemoryviewSlice_d_dc_double(values[1], PyBUF_WRITABLE); if (unlikely(!__pyx_v_noise.memview)) __PYX_ERR(3, 69, __pyx_L3_error)
@@ -28646,10 +28664,11 @@ PyObject *__pyx_args, PyObject *__pyx_kwds
     __pyx_v_amp = __Pyx_PyObject_to_MemoryviewSlice_dc_double(values[3], PyBUF_WRITABLE); if (unlikely(!__pyx_v_amp.memview)) __PYX_ERR(3, 69, __pyx_L3_error)
     __pyx_v_freq = __Pyx_PyObject_to_MemoryviewSlice_dc_double(values[4], PyBUF_WRITABLE); if (unlikely(!__pyx_v_freq.memview)) __PYX_ERR(3, 69, __pyx_L3_error)
     __pyx_v_offset = __Pyx_PyObject_to_MemoryviewSlice_dc_double(values[5], PyBUF_WRITABLE); if (unlikely(!__pyx_v_offset.memview)) __PYX_ERR(3, 70, __pyx_L3_error)
+    __pyx_v_u_index = __Pyx_PyLong_As_int(values[6]); if (unlikely((__pyx_v_u_index == (int)-1) && PyErr_Occurred())) __PYX_ERR(3, 70, __pyx_L3_error)
   }
   goto __pyx_L6_skip;
   __pyx_L5_argtuple_error:;
-  __Pyx_RaiseArgtupleInvalid("sampler", 1, 6, 6, __pyx_nargs); __PYX_ERR(3, 69, __pyx_L3_error)
+  __Pyx_RaiseArgtupleInvalid("sampler", 1, 7, 7, __pyx_nargs); __PYX_ERR(3, 69, __pyx_L3_error)
   __pyx_L6_skip:;
   goto __pyx_L4_argument_unpacking_done;
   __pyx_L3_error:;
@@ -28664,7 +28683,7 @@ PyObject *__pyx_args, PyObject *__pyx_kwds
   __Pyx_RefNannyFinishContext();
   return NULL;
   __pyx_L4_argument_unpacking_done:;
-  __pyx_r = __pyx_pf_6exogen_7_native_10Controller_12sampler(((struct __pyx_obj_6exogen_7_native_Controller *)__pyx_v_self), __pyx_v_n_sub, __pyx_v_noise, __pyx_v_quantum, __pyx_v_amp, __pyx_v_freq, __pyx_v_offset);
+  __pyx_r = __pyx_pf_6exogen_7_native_10Controller_12sampler(((struct __pyx_obj_6exogen_7_native_Controller *)__pyx_v_self), __pyx_v_n_sub, __pyx_v_noise, __pyx_v_quantum, __pyx_v_amp, __pyx_v_freq, __pyx_v_offset, __pyx_v_u_index);
 
   /* function exit code */
   for (Py_ssize_t __pyx_temp=0; __pyx_temp < (Py_ssize_t)(sizeof(values)/sizeof(values[0])); ++__pyx_temp) {
@@ -28676,11 +28695,12 @@ PyObject *__pyx_args, PyObject *__pyx_kwds
   __PYX_XCLEAR_MEMVIEW(&__pyx_v_amp, 1);
   __PYX_XCLEAR_MEMVIEW(&__pyx_v_freq, 1);
   __PYX_XCLEAR_MEMVIEW(&__pyx_v_offset, 1);
+
   __Pyx_RefNannyFinishContext();
   return __pyx_r;
 }
 
-static PyObject *__pyx_pf_6exogen_7_native_10Controller_12sampler(struct __pyx_obj_6exogen_7_native_Controller *__pyx_v_self, long __pyx_v_n_sub, __Pyx_memviewslice __pyx_v_noise, double __pyx_v_quantum, __Pyx_memviewslice __pyx_v_amp, __Pyx_memviewslice __pyx_v_freq, __Pyx_memviewslice __pyx_v_offset) {
+static PyObject *__pyx_pf_6exogen_7_native_10Controller_12sampler(struct __pyx_obj_6exogen_7_native_Controller *__pyx_v_self, long __pyx_v_n_sub, __Pyx_memviewslice __pyx_v_noise, double __pyx_v_quantum, __Pyx_memviewslice __pyx_v_amp, __Pyx_memviewslice __pyx_v_freq, __Pyx_memviewslice __pyx_v_offset, int __pyx_v_u_index) {
   int __pyx_v_J;
   struct __pyx_obj_6exogen_7_native__Sampled *__pyx_v_out = 0;
   PyObject *__pyx_r = NULL;
@@ -28698,7 +28718,7 @@ static PyObject *__pyx_pf_6exogen_7_native_10Controller_12sampler(struct __pyx_o
   PyObject *__pyx_t_11 = NULL;
   Py_ssize_t __pyx_t_12;
   long __pyx_t_13;
-  long __pyx_t_14;
+  int __pyx_t_14;
   void *__pyx_t_15;
   void *__pyx_t_16;
   __pyx_t_6exogen_7_native_ctrl_step_fn __pyx_t_17;
@@ -28715,7 +28735,7 @@ static PyObject *__pyx_pf_6exogen_7_native_10Controller_12sampler(struct __pyx_o
   __Pyx_RefNannySetupContext("sampler", 0);
 
   /* "src/exogen/native/controller.pxi":72
- *                 double[::1] offset):
+ *                 double[::1] offset, int u_index):
  *         """The run loop's sampled-data hook (Sampler) around this controller, for one run."""
  *         cdef int J = self.joints             # <<<<<<<<<<<<<<
  *         if n_sub < 1 or noise.shape[1] != J or amp.shape[0] != J or freq.shape[0] != J or offset.shape[0] != J:
@@ -28834,7 +28854,7 @@ static PyObject *__pyx_pf_6exogen_7_native_10Controller_12sampler(struct __pyx_o
  *         cdef _Sampled out = _Sampled()
  *         out.keep = (self, np.asarray(noise), np.asarray(amp), np.asarray(freq), np.asarray(offset))             # <<<<<<<<<<<<<<
  *         out.n_log, out.samples = self.n_log, noise.shape[0]
- *         out.s.n_sub, out.s.joints, out.s.u_index = n_sub, J, 2 * J
+ *         out.s.n_sub, out.s.joints, out.s.u_index = n_sub, J, u_index
 */
   __pyx_t_5 = NULL;
   __Pyx_GetModuleGlobalName(__pyx_t_7, __pyx_mstate_global->__pyx_n_u_np); if (unlikely(!__pyx_t_7)) __PYX_ERR(3, 76, __pyx_L1_error)
@@ -28978,7 +28998,7 @@ static PyObject *__pyx_pf_6exogen_7_native_10Controller_12sampler(struct __pyx_o
  *         cdef _Sampled out = _Sampled()
  *         out.keep = (self, np.asarray(noise), np.asarray(amp), np.asarray(freq), np.asarray(offset))
  *         out.n_log, out.samples = self.n_log, noise.shape[0]             # <<<<<<<<<<<<<<
- *         out.s.n_sub, out.s.joints, out.s.u_index = n_sub, J, 2 * J
+ *         out.s.n_sub, out.s.joints, out.s.u_index = n_sub, J, u_index
  *         out.s.ctrl, out.s.cparams, out.s.step, out.s.log = self.c, self.p, self.step_, self.log_
 */
   __pyx_t_1 = __pyx_v_self->n_log;
@@ -28991,7 +29011,7 @@ static PyObject *__pyx_pf_6exogen_7_native_10Controller_12sampler(struct __pyx_o
   /* "src/exogen/native/controller.pxi":78
  *         out.keep = (self, np.asarray(noise), np.asarray(amp), np.asarray(freq), np.asarray(offset))
  *         out.n_log, out.samples = self.n_log, noise.shape[0]
- *         out.s.n_sub, out.s.joints, out.s.u_index = n_sub, J, 2 * J             # <<<<<<<<<<<<<<
+ *         out.s.n_sub, out.s.joints, out.s.u_index = n_sub, J, u_index             # <<<<<<<<<<<<<<
  *         out.s.ctrl, out.s.cparams, out.s.step, out.s.log = self.c, self.p, self.step_, self.log_
  *         out.s.noise, out.s.quantum = &noise[0, 0], quantum
 */
@@ -28999,7 +29019,7 @@ static PyObject *__pyx_pf_6exogen_7_native_10Controller_12sampler(struct __pyx_o
 
   __pyx_t_1 = __pyx_v_J;
 
-  __pyx_t_14 = (2 * __pyx_v_J);
+  __pyx_t_14 = __pyx_v_u_index;
 
   __pyx_v_out->s.n_sub = __pyx_t_13;
   __pyx_v_out->s.joints = __pyx_t_1;
@@ -29007,7 +29027,7 @@ static PyObject *__pyx_pf_6exogen_7_native_10Controller_12sampler(struct __pyx_o
 
   /* "src/exogen/native/controller.pxi":79
  *         out.n_log, out.samples = self.n_log, noise.shape[0]
- *         out.s.n_sub, out.s.joints, out.s.u_index = n_sub, J, 2 * J
+ *         out.s.n_sub, out.s.joints, out.s.u_index = n_sub, J, u_index
  *         out.s.ctrl, out.s.cparams, out.s.step, out.s.log = self.c, self.p, self.step_, self.log_             # <<<<<<<<<<<<<<
  *         out.s.noise, out.s.quantum = &noise[0, 0], quantum
  *         out.s.amp, out.s.freq, out.s.offset = &amp[0], &freq[0], &offset[0]
@@ -29026,7 +29046,7 @@ static PyObject *__pyx_pf_6exogen_7_native_10Controller_12sampler(struct __pyx_o
   __pyx_v_out->s.log = __pyx_t_18;
 
   /* "src/exogen/native/controller.pxi":80
- *         out.s.n_sub, out.s.joints, out.s.u_index = n_sub, J, 2 * J
+ *         out.s.n_sub, out.s.joints, out.s.u_index = n_sub, J, u_index
  *         out.s.ctrl, out.s.cparams, out.s.step, out.s.log = self.c, self.p, self.step_, self.log_
  *         out.s.noise, out.s.quantum = &noise[0, 0], quantum             # <<<<<<<<<<<<<<
  *         out.s.amp, out.s.freq, out.s.offset = &amp[0], &freq[0], &offset[0]
@@ -29067,12 +29087,12 @@ static PyObject *__pyx_pf_6exogen_7_native_10Controller_12sampler(struct __pyx_o
  *         out.s.status, out.s.faults = 0, 0             # <<<<<<<<<<<<<<
  *         return out
 */
-  __pyx_t_1 = 0;
-
   __pyx_t_14 = 0;
 
-  __pyx_v_out->s.status = __pyx_t_1;
-  __pyx_v_out->s.faults = __pyx_t_14;
+  __pyx_t_13 = 0;
+
+  __pyx_v_out->s.status = __pyx_t_14;
+  __pyx_v_out->s.faults = __pyx_t_13;
 
   /* "src/exogen/native/controller.pxi":83
  *         out.s.amp, out.s.freq, out.s.offset = &amp[0], &freq[0], &offset[0]
@@ -29094,7 +29114,7 @@ static PyObject *__pyx_pf_6exogen_7_native_10Controller_12sampler(struct __pyx_o
  *         return out
  * 
  *     def sampler(self, long n_sub, double[:, ::1] noise, double quantum, double[::1] amp, double[::1] freq,             # <<<<<<<<<<<<<<
- *                 double[::1] offset):
+ *                 double[::1] offset, int u_index):
  *         """The run loop's sampled-data hook (Sampler) around this controller, for one run."""
 */
 
@@ -29286,7 +29306,7 @@ static PyObject *__pyx_pf_6exogen_7_native_10Controller_5n_log___get__(struct __
  *     cdef readonly int n_log
  *     cdef readonly int status             # <<<<<<<<<<<<<<
  * 
- *     def __cinit__(self, int model, int single, int joints, double[::1] values, int config, int method,
+ *     def __cinit__(self, int model, int single, int joints, int n_log, double[::1] values, int config, int method,
 */
 
 /* Python wrapper */
@@ -39491,7 +39511,7 @@ __Pyx_RefNannySetupContext("PyInit__native", 0);
  *         return out
  * 
  *     def sampler(self, long n_sub, double[:, ::1] noise, double quantum, double[::1] amp, double[::1] freq,             # <<<<<<<<<<<<<<
- *                 double[::1] offset):
+ *                 double[::1] offset, int u_index):
  *         """The run loop's sampled-data hook (Sampler) around this controller, for one run."""
 */
   __pyx_t_4 = __Pyx_CyFunction_New(&__pyx_mdef_6exogen_7_native_10Controller_13sampler, __Pyx_CYFUNCTION_CCLASS, __pyx_mstate_global->__pyx_n_u_Controller_sampler, NULL, __pyx_mstate_global->__pyx_n_u_exogen__native, __pyx_mstate_global->__pyx_d, ((PyObject *)__pyx_mstate_global->__pyx_codeobj_tab[6])); if (unlikely(!__pyx_t_4)) __PYX_ERR(3, 69, __pyx_L1_error)
@@ -39906,47 +39926,47 @@ static int __Pyx_InitConstants(__pyx_mstatetype *__pyx_mstate) {
   int __pyx_clineno = 0;
   CYTHON_UNUSED_VAR(__pyx_mstate);
   {
-    const struct { const unsigned int length: 8; } str_length_index[] = {{6},{12},{20},{22},{21},{7},{9},{27},{31},{8},{17},{3},{1},{15},{1},{1},{8},{1},{2},{11},{15},{23},{25},{32},{20},{22},{1},{1},{37},{45},{22},{179},{8},{46},{15},{65},{7},{6},{41},{2},{37},{9},{6},{33},{50},{27},{50},{58},{22},{32},{24},{16},{37},{30},{37},{5},{10},{28},{30},{14},{16},{18},{23},{15},{8},{1},{1},{8},{8},{7},{25},{27},{15},{15},{15},{6},{24},{26},{8},{26},{28},{20},{12},{9},{17},{8},{8},{12},{10},{8},{10},{8},{7},{14},{11},{10},{19},{14},{12},{10},{17},{13},{12},{12},{19},{8},{13},{3},{7},{15},{3},{5},{7},{18},{3},{4},{5},{1},{18},{11},{6},{4},{5},{1},{8},{5},{7},{2},{5},{15},{2},{2},{1},{5},{6},{3},{9},{5},{14},{8},{1},{5},{7},{5},{6},{7},{4},{10},{1},{1},{2},{5},{5},{7},{3},{5},{8},{4},{6},{1},{2},{4},{2},{3},{1},{3},{7},{3},{6},{4},{5},{2},{1},{5},{7},{5},{4},{4},{5},{2},{5},{3},{8},{6},{3},{7},{2},{1},{4},{3},{2},{4},{2},{1},{2},{7},{2},{8},{3},{4},{4},{7},{1},{3},{3},{8},{5},{6},{3},{15},{1},{7},{7},{4},{12},{10},{5},{6},{4},{3},{4},{2},{5},{5},{6},{4},{5},{4},{3},{6},{1},{5},{5},{3},{4},{2},{4},{4},{2},{5},{6},{6},{12},{6},{1},{4},{2},{2},{1},{2},{5},{2},{2},{4},{5}};
-    const struct { const unsigned int length: 10; } bytes_length_index[] = {{0},{1},{1},{2},{1},{1},{9},{622},{98},{284},{770},{130},{21},{25},{44},{59},{327},{128},{193}};
+    const struct { const unsigned int length: 8; } str_length_index[] = {{6},{12},{20},{22},{21},{7},{9},{27},{31},{8},{17},{3},{1},{15},{1},{1},{8},{1},{2},{11},{15},{23},{25},{32},{20},{22},{1},{1},{37},{45},{22},{179},{8},{46},{15},{65},{7},{6},{41},{2},{37},{9},{6},{33},{50},{27},{50},{58},{22},{32},{24},{16},{37},{30},{37},{5},{10},{28},{30},{14},{16},{18},{23},{15},{8},{1},{1},{8},{8},{7},{25},{27},{15},{15},{15},{6},{24},{26},{8},{26},{28},{20},{12},{9},{17},{8},{8},{12},{10},{8},{10},{8},{7},{14},{11},{10},{19},{14},{12},{10},{17},{13},{12},{12},{19},{8},{13},{3},{7},{15},{3},{5},{7},{18},{3},{4},{5},{1},{18},{11},{6},{4},{5},{1},{8},{5},{7},{2},{5},{15},{2},{2},{1},{5},{6},{3},{9},{5},{14},{8},{1},{5},{7},{5},{6},{7},{4},{10},{1},{1},{2},{5},{5},{7},{3},{5},{8},{4},{6},{1},{2},{4},{2},{3},{1},{3},{7},{3},{6},{4},{5},{2},{1},{5},{5},{7},{5},{4},{4},{5},{2},{5},{3},{8},{6},{3},{7},{2},{1},{4},{3},{2},{4},{2},{1},{2},{7},{2},{8},{3},{4},{4},{7},{1},{3},{3},{8},{5},{6},{3},{15},{1},{7},{7},{4},{12},{10},{5},{6},{4},{3},{4},{2},{5},{5},{6},{4},{5},{4},{3},{6},{1},{5},{5},{3},{4},{2},{4},{4},{2},{7},{5},{6},{6},{12},{6},{1},{4},{2},{2},{1},{2},{5},{2},{2},{4},{5}};
+    const struct { const unsigned int length: 10; } bytes_length_index[] = {{0},{1},{1},{2},{1},{1},{9},{622},{98},{284},{770},{130},{21},{25},{44},{59},{323},{128},{193}};
     #ifndef CYTHON_COMPRESS_STRINGS
       #define CYTHON_COMPRESS_STRINGS 90
     #endif
-    #if (CYTHON_COMPRESS_STRINGS) == 2 /* compression: bz2 (3123 bytes) */
-static const char cstring[] = "BZh91AY&SYw\026\"\341\000\0017\177\377\377\377\377\377\177\377\377\377\377\367\377\377\377\377\377\376@@@@@@@@@@@@@\000@\000`\013\235\367\224o\031\273t\265\273\267Y\222\266\240kw\034\204n\303\334\250\000\025\317\rLE\021OQ\241\264A\233T\374S\325?\r2\047\223I\346BI\251\372S\320zi\251\241\250\3644!\221\246F\232\032\017P\332\214\310\203\324\032&\201O#@@L)\372\215&4\304$\000\000h\320\000\365\000\000\000\001\240\000\000\002Q\032i\244\002\"bh\206\215\250\031=&\203@2\000\000\000\000\000\000\001\246\200h\000\030\2214L\232\220\323\322z\2154\031\032\003\3122h\032\032\000\r\006\206\232\003\322\000i\232\232h\017Q\223C\3204\202\014\000\023\000\00410L\000\001\030\0012`\2310\000##\023\021\200\206\000\000\022\232@\232@\206\214\0257\264\232\247\224i\241\352yC\324\365\r\003@\000\000\000\000\000\003@\000\0324B\212\232\223\034{H\223\230\200\324\376\r\002F\210\322\323\032\206\026\200\201z\205\241jG\2754\212r\n\320&Ra6(\025\254\311F\035\036\213\014!\014!0\t1D\201\341*F\302\027\324+\377!\270\306)\030\234\032\"\014\204`\217~ \031(*\240\252\202\250\004B\030U\350\342\342p\222\253r\2314\206F+\303\t\204@L\231+m\313[Y\202S@a\205\3704s3\262w\032\341\020I\022$\232\357Q\346*\302\006IL\023`\327\240\303Z\203\251A\366\032\265\211\226C\243\232\023J\001B\311\020\030^T\253\271y\243\273\241a\034\265\370\340_~\266k\213\256-~\315tVQ*=\373\204@\343\224\313S \312Zr\273U\323\035\215\376~\357\331\235\313\263\025\213\026t\342\306\306\215\007b\3075\001\367Q\331\303i,\346\313\255\2123\t\222K\023\2737mG\241-\027\001\375~u[<\240f\331#\330\205\342+\233\0279\311\320B5u\013 H(\351\2021J\276\266\t\034\251t\014A\363\047\361\025\024\302\020|\306\337\351\301UL\247-\251\025\252\2100\t\034\277Y\321\211\232\244\230L\341\027\316\333\363\204xc\014\215\310h*\226\255\2047\210m\332[v\r\2167;\221$\3525dq\311\222N8\301D,T!-\020\221\003\362(\223\265\246\nD\210;\247\035\320\270\203w\237\257R@A\030\267\227\222d\225}\256O\231MWI\027KM\274\047\334\271\3315\346\365\316\021|\266\227\017\244\257v\342\362\014\031\241\025\010\257Qev\215X>""\3504\303J\243TC.\264\031\206\314\027\006\353j4\216F\022H\323\006r1\235lf\2216\213H\245w\252TJ\325-\027z\376\224D$A\021}\344EF&Hh\224\034\253X~N\365\210\255P\351n\n\261\250\234\311\3306\000\234\352#H\22024Y\364a\022\274L!QP\005c6\324\245\035j\223\237p\2119\203\031\216Y,\226\373}\315\216Q\277\256g\315\263\230j\r\023D\321\r4\317\353\311:{\005\213X\261c_\307\306\355\257\311\010\317\014\0140\303\010\006\031\232\034\032\351\370a\254\363F?\024\275\374\2777Uw\272\275\253\323\204\203\025\341 \030-\221(\005\t\001n\001\224cy\315\350<\021\005`\027s\3479\rk\026\215\236\246\202\313\307\317\317\300\033-\277\322\271\327\024\225 SIS*\376\252\014NB\376\230\210\304\242\"-\264O=R\225\264\020\023\2109nh\346\311jt\274E\261\236w\231\347\367\005\202\251\252\272\261\371kQ*9\316\033\357U\242S\360\031\\E\263\255\337o\034\010\317\211\314\034\005\2643\343_\242\"?\267=\332\262mI\"\232\337\355\267\233\236G>\0004\273q\331\010\030@\372\272\024\347E\344\345\251\236\256<{\256]\260\254\305\036 5;\331m\023\361i\213\010UK\3479O.\345\347;\271\270N\314\235\3360\"c$\025T\375\261\211\020>l\256\305di\242`\207#\344\347\354\3054^]\343<n\275\344cA0\376o\177`\350\007\317\3736\240\204\344&\002t3\241a\ts3\332\361\360\200\332!nsJ\"qx\017\262\020\313Et\315\314\tT\022a\361\016\322\204!\264\332\307\205\222{\314\204p\0070n\003\207\214\343nN\204\335rPx98J\231\256\317\237n\017\342\2226\203kw\306\t\rI\301\247J>\342\026\001!L\212\221X\2576\001\213$h-I\2440\253\000\035\267\305b\323;\343\246\246\274E\357\006\343\342\021\031\345(d\271}\3406\354U3S\303\246\205\200)\006F`Z\320C(\031r\266\276W4\353/Y\275y\214\203#\003\211\016I7\n\337\307\226D\256R\323R\220v\251\030\315\332\260\036\212SMt\320\345\321z\010I%\222t\215\226\221\325}\360 +c\254O\305\204\260\226\r\3333\016\035\322\224\021&\223\030\312\035pBX\227\000\317\006X\340\320\360\343x~ZPP/($\220\204\224\362E_\251\"s\201l\277\304\223\n\302\330@\240\351\\&\256\223\233M\253P\031K\223}\332\262\307\262b\247@*\257\371fN\375\024\3042\200>\230\256\205\205U\300Ndm\320\360\267\264\360E""\204A\374\274\226\340\007\214\332\r\014\301\232\201\265*\\\362:\252p\010\312\222\265\014\222\246\354\270\252\370g(\333\320\2446*\351M\213\tIZj\n0W\232\331\200\211\357\325&q\213\341\007^\306\216Q\244k\324\357\363\210\207S\0047+PP3\016\302\003\267m\017\253\0074R-\326\351\243\262\3135\355\343\210\211U-\305\026(\266\302u\033\\\372\311\003\020\n%\214\266\362\n\261_=\353\014\361\201\"%\000\020\364*\264 J\237\245\203\243~#tkTV\032\210\005\247\334\007\231\323J\344\023]#=B9l~J)0\356F\222\332#e\013vT\235D\021\304\311\310\241\007\304,<\226jg\006k\323^\354\220\013\020]\237?B\255e}0\200\212\254\t3\301\320\n\027W\216eg\033<\245\211\242+@\207L\224,\242\311\272\301\\L\264<\016\306\331\212\347\273C;\047\030I5\252uXS\265kM \336\004\232j-o%\354}\010\207\276\3320\230J\031Y\254]\007\014\034\254\256\004\333\225C\024:\027.\024<n\234\225$B;\010?\r\257\024\242.\327\013\\F\210\360b\324\245\021@\232\224\330\273E\301\335\312\230\317qM_(Bt\260\031\201\010\312BF\224\314\0474\332w\210\334\310\212\014/^\004g\246\203:\306\030t\324\267\013\336O\007P \231\207\013t\326Wp\224\277\2240\002kl0cY\326P\262\344\306\362\243\031%\251\225\203_\013$\re\345\0240\366\310\223\371Q\210sY&\025LF\316\304p\233\317\261\177\244\214J9I\264\352>\243`H\343[p\306\036+\206\223\271\354)U\215K}t\033c\275\224P2\003h\201\005,Ah\253\304\001\346StNAS(c6\030J\220\303qX\306t+\001|\\\3346\213L\347\233\017\004r\263TG\021\363\030\342h\267\013p1\301\241\332\205\t\047\311h\221\2453\246`\317\276\215D\034F\356\260\333(X\\\315\312\334@\212\357\313V\007\276\367_\245\227\247\000\034q\331\211\3318\310\260}X\231\304 \214\236\310\021\325\n\032\335\346\324\240h1\266\333h\003Cec6\203\210\354\3660l\353\321\275\244\321\014s\334\263\235c\305\225T\256\214\024\037@\214\365~\231g\277J\272E\220I\024\370\276\016+\251dD`\321\312J\021\206\211\364H\326\273\200;\234\"w\232-\270)\206\2126\357\322[\315Q\033*\254\222\273\305#!:\325R\330o\222\032\235\332\021\251\315@o\233}S\313\016\221\244\264\201\247H\032wFl6\314\024\206\204|\"\266*\205\350\010\t)P\316\374X\035""\002\372\033\271\203\246D\205yu\003<\224\\`\201\t\204\2564L\342\\\022\021\022F\315\267S\210\245V\373d!Z\2021\253\"\245\356\262IN\250\227\321\232jp\251\222y\356\344!\311\265DCJ\347I\216cCR\336E\001\201\315\336\272\214\"\225h-\000g\3163\352\032\263\352\026\0010\002\263K\374 \256^W\031\332\006\013\305\207\203\047\047>\026\212r\016\023P\275\250\244\200\262\216-\2043f\3147/\337\030\000\337\002\242Eo\320%M\026b\327UC\216\241u\334c~b\032NQ\334\310\305\212p\310c*\003v\352\301:(\202\262\034\3215\021/\"\200\335\300SM|\016\215\367\303|\020\351\2405{\005\314\345&\212(-v\242\316x(g\236xUNEJ\334\335\003\321\204\246\343\311\254\321\367\204\204d\257w\274\021\351A\000\344\3778[\000\306J\353(\214\260\016j\000Nr=a_\207&%\005_/9\215b\205u\2248(\212\177\035\2168`\316\026\234\000\310\371\212\265\002l\024\347\003UdX\351V\341\207\177\316j\362\216\242\212\270\353\210\014\310\313\212\331\026\273\001\357\370\013\255\343\316\302Hf E\004\034\320\200\032\265<} \347 \362\334\303\023\273\217\014\330\271\227\331!$\327\354u4\352\367\327\233\000\214\274#\007\0010G\032\216\334{\214Q\370\313{\210yR\222R\032\032\342?Jh\034\244\326$\246al1L,\222)\006\031\005\360\201<\006<\355Jb\231\223M\212Z-\006\306\177T\234\212\221fD\240fG\331\3644\332\212\004\203\310nS\0340\360\270\303B\034\222\257\205t\226\205\346f\247O\324=$I\350\"^*\006%\263.\2533\234\033\375\030\234\362\250\3705\231Hf\245JGz\201M\231DHyg\033\263\314J\230Q:\315k3\230IjF\206\230\324\375\334%\224\200h!\271\276\265\346c\205\037\331P\342\230\027\312 \030\226\275\247}\274f\007\305G5\010\020~Wq\362\ns\230\0236\320&\244\233{h\3255\3165{!\206\333\32288\2621\0476\024\230]\371\316\336\t\205\"%v\332\351\371 \362.\203b\326{\277\302\265H\216Q\3050\235\030\351\032\2516\247E\206\354\301\272E\226A.^\354j\302DY%$\313\014\262\203\035\202Q \301\271\014c\014\021d\277\031\r\225\243\030A\212<\001!\274\"\213Lu\242O%-;\373\321\210\220m\033\020A\n\212\374[\313@\022\027\340\200\211\r {\035\355t\276\020\240\306-\377\317\366w\226\377%\356\325\316y\274\260\212~\350\263d\301""\021Z U\354X/\206\311\317=\273V\204\345\313\352\036i\236\273=\327\336\307p]\272\037##\377 \350\n\013\242T$\360w\014\305\353\201\371\257\320\367\034\360!\337\202\353\367\204\013\271n\343\317\205\333\266Y\236\263\216\312\254\366\213\234,\007W\022\025qV\264x\271\347\322\326\347\035o\200U\007T\207^\265\\\030j\325Em\3644\241\207KJ\244\"\244\"\244\364E\361\257\335V\203\343\225\247\334\257`\252l\325\366\2661j\304\267\306Z\310K\216\217&\200H\214\001vnp\301\362\234B4H\254\005\223\355\260l\221\270\341\001M[\212\274\362\263l\006\201\335\374~n\215lp?\262*^\0326+\323\tL\30731\036~q\255\210f\023\327I\365/\354\234j\n\245\005{\244\322Y\363\031n\230\320\322\225\320^\242\325\255\263\036l3\253\330\340\335B\222W|/\2342`8\332\226\336\376\335\366l\355\275\316\302\315\\\032\374\360|\007\243\340\013\023\325\334\204d\277\361w$S\205\t\007qb.\020";
-    PyObject *data = __Pyx_DecompressString(cstring, 3123, 2);
+    #if (CYTHON_COMPRESS_STRINGS) == 2 /* compression: bz2 (3120 bytes) */
+static const char cstring[] = "BZh91AY&SY\047\2379w\000\0016\377\377\377\377\377\377\177\377\377\377\377\367\377\377\377\377\377\376@@@@@@@@@@@@@\000@\000`\013\237q\320\364-\251\027v\342\212\333\000\002\200\323A\335\352\240\001\255\340\324\364E)\250\365\001\240\320{T\374S\325?L\323\"z4\2364E\t\372Q\211\346\232\232\231\251\2653S \001\211\246 \365\r\244l\232C\324\022\204\023F\201\r\t\2234\2324LL\021\023G\244\000h\323@\017P\000\000\000\031\000\006\200\002Q\032dM&\202A\2210\214\201\223\312h2\000\000\0324\321\223@\000\000\000\030 z\203F\201\246HA#\3256\223\322d\001\221\352i\243\3226\243M4\031\001\240\001\240\000\000\006\200\000\000\031\002\014\000\023\000\00410L\000\001\030\0012`\2310\000##\023\021\200\206\000\000\031)\244\3655444\000\000\000\000\000h\000\000\000\014\200\000\032\000\r\r4m@\270\304\213\222`\277m\t0\020\010\237\003\344\221\014}}\210\205m\200\262\312-\260\333L\262\2144\217@\264\003\220\340\350@Z\316Q\247\325\352\240\202\212 \242\240\n\250Q*=R\n\353!x\010\377\220\327c2W1\261DA\220\256(\367\314\001\222\202\252\n\250*\200V\250c\017G\0271\275H\\\024\311\24421\035`L\036\002\242\242\255Ui\246\244@\204T\013][\221\374H\310\254\302b(\345U I5]G\230\253T\014\222\230\246\261\253@\303Z\203\251G\326h\212\314\262\035l\320\232P\n\026J\3241\271\004;\2274;\272\026\021\313_6%\357\251\233\003\014\013_q\032\025\224H\036\372\345j8\3452\322\3102\226\234\260\323\204\307cgoy\370\364\374\035\272s\371\373\177\3359\334\350R|\330\275\216\202\306\337&U\333\351a\242\220\217uU^_2\376\202\307\361\2063\006o\326\275\213\232\251&U<\361v\343+w\334\303T\324\273\025\301m\020zQ\272\245\342\225\344\"*9h\214\024\302\270\317\372\274\223\023\014+\212\277R\ti\306P\317;\264\263\341@\311r\333\315:O}\246x\230\301z\346}\316bu)EE\211\254\3159q6P\341!\265\264\233[&\314,Gk9:\215\0228\244\311\047\024`\242\026 *\226\255R\265\037j\211;Z`\245dT\361\\wC\002\246\363oV\224\250T\256f\346\344\231$>\353\215\351SN\022E\321i\267%\365\367\232\025\201\204\356#\350\322\336B\301\263\250\030\022A)F\210\331,\215\371l9CH\025a\372\264\255\021{\275C\210N ""\3049\023q\264a\356\202\251\265\310\303\337\032d\211\002(\364\201E< \201\"\022\325\303\334\365\353Z\245jV\267\271Z\300\304\311\rYT\343\332\303\361\270v.\366\253\313\306d\324\311D,\201\332\016\363\262+\246\202\242\271\353\321T\322\224\202\031\022\340\312\\\332T\243\254$\347\341\242N`\306q\313%\222\337\227\303\255\3076uL\372\367\031\303HhM\t\241\r\0323\376\031\047c`\261k\026,j\3728\235\375\362B\271\361\304\307\034q\2500\314\325q_\177\343\253\261v\316\177\222\337\303\263\364z\357\247\327\367\022wJ\020o\210\340\321\205\250\300\305\241\206\203a\251\243\026\240Vr\214\262\003\037b1\200\225!P\232\251\326Jg\347\366,\014\211\303\225\217)z^\027\336\227\333\227\365\334\245\210g\3412sI\2230\300\262\314\226\333\205\310\026\025P\372\"~\311,\035\177\005lg\317s>~\200X!4\306\234\337T@\2209\321\033\244\253D\247Le\231\016\324\361\227\216VD\027\n`(\007k\202\345=\210p}\324\312\277\032\234$\211T\251\235\246\242\270\277X\001\243\222\023\020@`@Z|\331\267PQB\222\312\204\0247\2304\275\022\006\030\200\r.\366[V|\252fa\010R\363\234\247\227\211\313\206\302\227\347\346\235\331<w\250\211\224\220US\331\326\\\202\371v\321\253\t\337uc\226\325\360\363\373r\373\251}*\272\350\247\345\353qY\376i\377b\334.\257e\371\002I\334\225\211\213\240R \336\352\355\037\"\271\006\202KTK\340\211\315\2368\004\236\260\\bg\261V\220UA\256\031 \347;*o\031\322\203M\024S\264:\204\355;\375\023\271NGQ\344\274\210%9\017:F\276\377ccq9r\212\032\203W\007\317\n\t\0174x\211nT\314\026\227\332\227\231L\273t\034Z\347ru\273\201\004\312\002\341\234\312`\253\234\365\0322\047)\013B\365\0231\266\332\265\357\177\277\026=\255}w\364\360\271\340^**\206\021\020\330\0336&\375\236\231\3359sM\r\002)c\n\243\020T\357^\031\264\300\206+\r\264\2249\222\221\354\362KL\224-\035C~\352H\337\264\240QUUwO\r\\\006\340c,\312\005\244\317,\352\322\232SG.m\247O*[S\235]\260\204.\243x\344yo\210\306\250f\240\211\"\205\234,\022\\\270\254\\\222A\004\231h n(\021\022\223\212c\234I`g\024\273\220:F3WI\315\246\321\0002\230&\313\264K7v\304\033\341U\177\3332yH\245\202\245B\372""\206[\2366O\022Q\t\341\272C\345\025\3218\"\022\360\357\303@\272\226\"\271TUP44*\213\035\220\316J\33050-J\rm\314\261\256\346\226\233\310I\366,R\031\251\022\364\301Xe\022\230\306\260\232\363\344\266\03638\343\322\204Gx\034\016\316\267\377\316\244=]\025q\345a\205R\215!G.\004\262h\362M\323\217e\025\317\2676n\316\357\034\311\246Kx\3318\247\034\311E\335\324Ir\243\210<.\267Rww\2318\263\2576e]Aj#\000\345\334\331\\\2025\236]\035\031\346r\235\2157\221s\203\005\367d\225o\275\366\216\354\274\307!=\231\245\256\353\325(\357\212>$\363\\\3726:\306A\324$,D\252\251Ly$z\264<[i\256\2373\2033\215\370\343\311\223\2613\273H9\262\205\260\365\267\tV\374\272\253lN\337\230\362\271\231\\9o\265\214\327f\257\3202\315St\201\220\300\273\026\307Z2+\010*\252T\261\245mVJi\243h\047\253\004\212\275*\364\247\311\202\314\224\260\273J\216\272\031U\346\372\2504xC-I\035\355t\030\344\336\372\256\221\312\266\265\256r-\"\021\330\371\212A\027G\036YJ\364\214\213\037\010A\024\007)\014\321\252\365\256\212($Yf}+\340\261\215\252\276\2030\202\245B*\246\023b\304\322\326<\241\314\250R\307;\302\203\351\250j\\\002\335\264\225Z\323Vs+\207* \301V\332a\217yEzB\300T\252E\231\227R\351\tb\250s-\010h\206\344RBV\022\200$\246\257Q\taB\222\3463\007z\212\250-\214\346\235\r\221\302\226\214w\254\304H\207G\261.\001\240U=\025\302\255D\214\265p]\362\202[\223S>YnX\317\233aq\254X\225 \317*{\232\224\005\332\321\335b\r[\032\226\n;#\224\217\026hC\223(?\253\311\323\201\202\255\225\351\361Od:\346u/R\036\010\364\357N\324;u\262PPA[EB\251\265Q\225\0205pSp\346\024\344\336\030\024\0221D\331\235AJxCu\215[c]\022\234\\\003\0142!\031E\360$6\353\221\205\024\037\006\223\207\356u\006\366h\245\024\006\2632`\232\300\326\232P\342\327\340y\257\263&\375|\333Mn\315\034\362\367\222g\242\322\260\305\356W6\261MT\267:\352\256\212YU5\226\271\2459UBo\276\023\047TO\004bun\263u\252\367\357\005\337A5\246B\305\370Q.\214\254\3356\246I\214k\335\263\335\320\325\026\0270U\341\023=NT\333v*h\270YW\316\326[\247\201\3018\007\016\001\303\224\333\247\n\306r\271\027\244\313\006""\271\373\207\010\353\330\306\\Z\035\024}>)\216\232\242\013\313\262)d\253rED\025\212\234\225\245\205^d\025\n\304\245\273\203\202\244-\355\220\204@#\032r \273\254\222S\204K\321\232joaj|\370\305\n\273\373\231\020\340\373\035Z\326\256V|\221*4Q\036m\367i/m\311\2701\304\307\254\353\307wY\200X\006ev\216\2217?m\n\271\303M)\305\342\343\357\363\361D\311\306t\253\024\365\245\256\023i\325\332\2068\342l\317\234\320\035\001\221\034\335\027\026\337vn.\314\231\017\036C\227\227\306tV\207:\333>=py~\233MIq\036\355\372,s \332\326\271\253\"?[!\317\241+\2578tg\225\\\342\237\r\303%\213\257\007fr\017\177G\222]B\024\265\"m\267o\047\034\3337\202\372\177\373\326\275\266\020\002\253\207\"q\363\2027P \nFv\302J\006\013\\\311\312G@\007\315\000\021\247\213|\033a\312f \346y>)\272\214Fa\361\r\201a{\347\276\352\204\023\214\347\000w\375#\016\320(\362\252\021\225\325\243\243_\202=\357\355\031\340\035&\033\003\250\"D(xm\223\254\340\233\337i\351\36741K\244-\026 \207R\220\037\313],\240\356D\031nZ/\227\000\227/\315\211\341\004\225m\031\345\342\275\325>\034\"C\367\214;\345\302I\030\226\344\333s\023\270wxG\201j-A\243\254$\362.\212Lq\342\373D\204\"\204\302\005\355\343\014\\a\257\016\037\274\207\333\035\346\023#\216\242\320x8\312\243,\275Y+P\226\004B\235o\034\351:\260\025\035\324{\034\361\213\201\350\047\n\222\314\336\006\324j\237\013\265~\036!\344%|d\267&1\221\256\315\314v\203\304\377\322\nS3\023\177\234\352\203=J\222\277\210\0323\260\225L\324\215\312h,\240c\245\250\326\242P%\323\226q:\r_\341\342i\210\023\2026\367\232\334\356x\307\3458\336h\007\252\"\031\032\335\227\366\370\320\017{\037\266\244\021\014\317\343\364\r)@.\332P\272\262\355m,\354\235\357Fz!\311=\351^\036u\334\264\243\214\270\237\372S>\375\002\241,\371g}<\220\232\355\306\216kSs\371g0\224\230p\320)W>Y\331.\315*\321>\304[\204\346\224M\233\263#1\022u\346+\2329\246\010>B\302\243\016\334r\014Q`\327\277!\033\rW8\20710\205\216\360\301\203Pt\360/v\246\245\375\331\006\005\033(\345\021F\303\177\006\353T\005\216\030\242%Qb\203-\355e\276\024\305\224[\377\241""\353n\266\036L\035{\234\324\201\241Y\r\321j\322\002N\231\006\305\233\047\335\264\224\323oOLR}n\222g\242\013\264\335\206\014\267\005\333\242\022\205?\310\271\343\241\221\0064\246.\302 \275r\032/\343\203\216\230\225/\305v\033\3216\345\273\220B\033n\331\317\005\254\266\231k\256yb\310}\201)\260+W\223\0475:<\356ZW\367\005`\225\210\352W\255\207\025j\312\315\256~\224q\351iU\214U\214U\247\036\017}\274\246h\302=]N\305\213&\256\305h\374\047\267u\351P]>@\351\372\033\230\240\210E\210\2373\030\340\354\234\302!\220\370\010G\207\300\302\"\316\0209L\333e\350\031\237\340\023\201\331\357\374\335\n\371b\207`U\274=K69\001y\010=\254\345<\315\004k\225\020{\207|)vF\266 \221\020eJ\202/\223\003K\210O\004\251S\326 \315\032,O\315\263:\275\215\214(RJ\357\215\347VLG\033J\333\344\335\336\315\236\334>\2166h\305\257\237\027\304z> \271\345iH\233Q\177\361w$S\205\t\002y\363\227p";
+    PyObject *data = __Pyx_DecompressString(cstring, 3120, 2);
     #define __Pyx_DecompressString_LZSS_UNUSED
     if (unlikely(!data)) __PYX_ERR(0, 1, __pyx_L1_error)
     const char* const bytes = __Pyx_PyBytes_AsString(data);
     #if !CYTHON_ASSUME_SAFE_MACROS
     if (likely(bytes)); else { Py_DECREF(data); __PYX_ERR(0, 1, __pyx_L1_error) }
     #endif
-    #elif (CYTHON_COMPRESS_STRINGS) == 1 /* compression: zlib (3126 bytes) */
-static const char cstring[] = "x\332\205VMw\323V\032\306\301\220\000\201\326!|\265e\216\034 \201BS\234\204\2172\224\031\307\001J\317\224b;$\320\322\252\262t\355(\266%\373^\311\261;3\347d\251\245\226Zj\251\245\227Zz\351\245\226^\362\023\372\023\346\271Wr\034\206\234\326\047\221e\335{\337\217\347}\336\347\225\244X\322\335\256T\351Y\204\335\221j\246%I;\n\223\014SR\033&#\232\3240\315\326\344\231iX\324l4\010\225\314\352\301\323\246\251\221\206T\047\324\300\227\264k\352\206\305\222\257;\0226\350\214H\324\334\303\017k\007w\266!YJ\235\260?[j\232\224Hfe\227\250\326\023\211Y\n\242{$!\324\246\311\020aW\272y\323\242\204HU\252\324\232\304\260n\335\272sG\"\"\236\345G\322#\211t[8\211\350\037\377@`\252\267\245\223=\036\361c\236\200^\263M\233I\212\241I\232N\271\207\377\177\254\033\343\005fQ]\203\235\311f\311\244\177\272\376\341\263\203\235O\376QP\014\003\360*\214\3515\244iJ\224(\332W\246\321\350IM\021d\007A\2760:JC\327\004\244w&i,\251K\334\357R\325\244\026U\214\245\270R\343\315lGi\021\270\222\224\256\316\244\227\246E\200&\300*\364\254\035\323\220\360\014\365\321+\204\002Fx\343\361\301*\345\233\014\351\325\323W_\255=\\\023\321R\302\001g\022\263+j\003\201\242\020\000\255b\353\r\013\326\255^\213\260e\351EU\352\231\266d\020\304\205,Z\330w\370\000\352hH\214X\242\240K\"g\305\322MC\306q\335\250-%0\351\035\302O?S\032\214,+\232&c\037\251(\226\272\003\177\325*\241\010ZgJ\215WyO\267v\2049\303nVb\352\201)L\345DT\271m\266\254T\324C\334l)Ti\022\244\010\322l\202L6HS!\322\023\351\256H\223\233\302\356**NElR\3350\367\014\356\257\322 \304\020\327\256\202Z\0037\245\007#T\244\313\244\025\td\243:\322l\301\215\240xM\3455V\361H \322\344) O\211)\315V\203\263\326\022\264\004\321\205]-n\026Cf\026i%$$\252\216cd\022\347\267R\016m\245\221\252b7,I\226)\321l\225\310\262\244\331\0025\3034\276B\030\035]i`\025\001\350\226,\037$\2152\252&\325D\355boq,\364\021wkW\204}\341Y\364\337\035\354\007\336\304P\311$+F\032\325e&\2511g+\002\257\016\241V\\sEz\025S+\356P\t\264\224Z\272Zo qF\325\257I\327\254\021\343k\331Px\235\227[\275\356\241\247\361\303\257\047""\345Zn\201\266\002\215C\000\334\215)\316K\225D/`\004\373\271GtKB\223\370)v\355Q\223\243\316[\301\026H\213@\033\rS\345\320*\224*=IS,e\371\210\325\270\2018\"q\357\262\345|\271\360\342E\341 \304\311\335\362A5T\001\201,\177\260\006\342\013\265:j\265a\326\016\375\242\004{\017\375N\262<\374\204X\262Ya\204v>|\014\250\2366\032z\213\351\354\373\227/\345\037~\334x\372\257r\231\264m^\3022VQ\305\344\353\343h\047\013\037\205:^R\264\2162\261\264l\332V\313\266\030\227\320\345\211\232\312\033\2745\342\353\307^\016\236\177\344D.\213<\265\361\367\021g\047+\037\237\226_\365\272\370\337\200\200\311/I\327*\221\252,\047\"C\370\272\220\241\311M\215X\272E\232\374\201\306\317\340S\265\r\225\177\327\306\306\361\321\233-(+\277k*\272\360\203\306\261\033b\315@W\211o$\215\017\310,\253;D\2553\273\031\377J\254\360[.\221\361\235m\210\206 \362Sc\274\257cq\342q\033m[i\214\315\216{\373c\034\306\017H\227\377\340l\030\237a\207B?\002#\014K\236\213\316d\350\000\312\247\033\004\372\230\224uLz9\356\037`-zCa\311W\317Pus\371\340 \253(ZEa\244\202SuUE\207\023\031\010\241\017U\3105\036\211\267\004\231\277%\304\222\252\232\255\236j\332\206\245\215uM\210(\304\025l6\264\226\3061\022\027\036`, ZG\353\022\322lY=P\030\212E\014\215\00061\260\010\245x\027\020\322\261\234\010\n\352\316wh\325*\260\261\2522:ViT\033J\215A\210\3401\231\222UJ\332Uj6\343Dwt]\023\033!\327\244\233h\266\216*\201\036,\276\374N\270\366\305\372W\257\337\255#\336F\r]\333l*]\214h>\237!\260\370\3331\205\214\013qmv\014C\006V\211\242\013\205\345u\202\203\246\320W\243\205TZ=d:nf\263ZE\325p&i-\263\323j\001\312\226\331\302\207\222N\253\323n\337m\313\"\320\266\326\326\306w\270\345\377\244\001\376\030\226\335D\301\366\240\335\224\324\270~R\241(\270`f`<\342O\026\363\024l\265\215:K\364%\031K\\\337\017\353\013\356\223q#\264\020\300\324\260\013\210\260f\213\265)(\006\222\321\230i\361Ed\313\377\231e\342\006\177\324V-\313\222\301#\013\2365K\261-@o\361Z\354BVkV\307\006\262\017\321\031H\326nA\214\211\3158\275\343j\342]\306&lo\317\244\365\275\326^\247\333\275\333\345""\266\272\254\307~\007f\374\237=\372q\363\337\277\376w?5J\237vn\273E\334\234_\364\225?f\217\235\230\331\357:\324\235sW]\335\243~f4s\316\331\365R^\346}\372\214\223s\362N\331\235v\367\274\232_\364k\301V\177\245\277\025\346\302\215\301\364\240;dQ\251<JO\357w\234m7?\2329\345\\q\263\356=\017>2n\306\315\216\322\263\316\272Su\363nq\224\276\342eF\351s\316\216\253zW\374\005\077\077\202\365\207\356#\257\344u`y\267?\325_\014\247\302[\203{\303\251\341b\364\252\024\225~\216~~\307\243\275\351\336\364\256y?\3714\270\030\320\376\225pi\000K\237y0\177\325+\212\313\037\047\217\235\230\336\257#\207\207\336\212\267\351\317\371k\330=\037\224\202N\277\324\357\rN\017\257\r\213\303J\364\252\030\025_G\257\267\242\2557\321\233\267\321\333w\321\273\337\242\337\224HQ#U\213\264ZT\253G\365v\324\246\243\364e\236\3054\220\331s\211\267\346\355\371:|_\016\317\207\317\007+\203\355\341\372PIp\212\256\334\016r\301\363hu;\332\206U\330\203\261\335h\267\0215X\304\354\310\356\214\355\340\304Y\2478\2329\355,\272S\310i\321O!\322\234_\360\255\340A\377f\230\r\037\014\262\334\363i\1771\230\n\026\202\365\240\222\300\262\020\256\207\265Ai@\207s\303\207Q\231\347\300\255\332N\301i\003w~\350\004\220\244\260\267\342\227\374\0162\247\375\271~\356\375\251\323\274,\363N\321!n\316\335@R3\263\316s\334\346\3352\257\261\227Er\314\277\to\205\240\027\246\302\371p\013%8\211\364\3223N\312\311\360\257)\047\033\327a\301-\270]\257\355O\241\200\005\337\016\236\3663\274\214\367\220\316u\267\352\255{\232\277\024\314\005kA\267o\205\253\341\356\360\370pe\270\031\025K\373\251\367\351\213n\023\311>\017r<r\352\234w\362c\246]\3663\321\302\267a1\204\323\005X\310\004K\334\360Y\247\344t\334\"pK\177\356\345Fq*\031\047\353\254:\212c\201\256\212\313\020\177\216\207\220\333O\375q\372\330\211+\260v\021\001\316\004)\220\245\335\0275l;\047q\200\271\327\334\022\016,x\005\340t\336_\367\325 sP\303\177\016R\203\314`q\230\032~\036m\002\336\237\242\237b\372\235r.!\273E\330\235K\250u\037\361e\023\002\212\313%\267-\202\233u\236\272\027\020T{4\373\205\227\367""\312\376\t\277,\352X\340\221\364\317\367\327\373J\277-\252\371l\2600X\037\324\206\257\321@QyS\270\004y\300\307_\242_\344H\006\213\300G\022\221\352\350\352\337\274\252\237GQ\333A\212g\272\352T\020\320\r\327\362V=\345\240\342v\260\001\252\334\200\371\343\350\316\365\2602\230\022.T\020\206c3?\301\346L\360w\036\307(}\315\177\020d\301\274\033\374\007oX\236\345U\321\344\271~~\314/^\001\325;/\212{\315\337\002\327\013\001\353/ \231Z\2709\2700\250\016\363\303r\364\252,X\211\236B\002\007\335\2046\250\217f?ug\275g~\326_\005\34219:\250\265:8?x>\\\033\322\250\210\374qJd{\264\366p\317\333\301w\375\002\217\024\\\360\204z\214\327\177\367\347\001\3644\354\2620+\204\306\313rE\270\304\231\303\223\000\337\223\326;\343\2548[`\177\341\200\010\027\201\353\361`5\330\351\253\341\225\003\310\356\203\263Q).\312\333\321\354\234\373%\nZ\344\321)N\373}\372\344\376\256\233\342\235q\302y\r\305\313\361\236\276\211\2335\227B\334\262\376=D\323\356\247\373\337\205\371\260\370\327\035\375 *\001\002\024\037\225\337\211v\004j\267n\307\215\362\227-~x!\207\264O\237\2310q\317SF\263g\235M\324\226Kh\274\351>\204\261\030\210\205\327\356-\3571\000\230A\243\314~\022\367\324\350\3239\3676\266v\023\005\265\240\370\233\341\034\264\351\313aa\330\371P=\0210\212\255G\372.\007)+\220m{\307\205\246,\240\305j0\320\216\227V\334m\000\276\347W@\343\331sNM\320*\203\250\212\243YN\276\033\274o\342Xq\353\245Qc0g\032\267)\260\017\350\203\355\314\277\016\016]F\332\253}=\264\007\371\301\346\360\242\210\211\207\317gXn\364\351\005X&\340\310\272W\361S\211\212\355\347\337\243\366\367\305\206\270\232\321\325\007h\026\310\341%t\322\023dZFa\226 \177\305\321\331s\023\317\363h\371y\177\023\353\233\375\013}-\374r\360\214O\047\224\013\n\361k\364+H+\262\027\220\363\310)t\342\201\237\035\315\304pV\220\310\272\247\372\"\202x\317uW\343\252\305S\212\037>\027\312\234\3666\3744\032\275\350+~\233/\234C\243\237D\021-(\334\314\337P\311\017\316\257p@\270\027\276\227G\374\2310\312ml\004i\250A\272\277\021N\207\326 \3077Q\367\"\3229\205TJ~\017K\317\300""\277\215Aj?\017\302\234\272\350nb6\047\370\254`.\234\360\266\304XbB\273\030\370\232\302\340+\204\024-\273\301g\003\037\374h\016L<\240\000\255\252F\325\270\333\233Q\3238\324._x\337a\320\303\3627\3563\364\033~\370o\300\210.\220?\t\211\232\201\334^\022\243~,\2673\374\235`\325\255#\3207\301k\3418\023w\355\033\3045\345\335\202\210T\2023\375\007\341\265\260\204x\222\305m\320\216z\237\211\305i\241N\317\3035\344\2766\260\2400\335h{l|l\3476`&B\312,tP\"\013\274Z\323\202\270\337\007\n\254d\373k\0104\215\036\336LfC\342\356-\230;\347=\202\350\244\222\np\030\263`[\022M^P:\346\365\202x\3759\262\232\337\243\222\374%`L\260\014\\\346P6\356\262\024\266\007i\020\274\014\267\363xy\321\304\244\210\3371\016\320\372\304\261\371L\217\216\361\267\230\367\351\013\356;?\303\347\347\321\023\366q\254F\207&\354%\367?\361H~\237\376\302\313\037\022\313Y~\024\212\311\345.V\272\223I\374\266\220\362{P\263E\314\264\314d\016\212W\r.\312\005\214\332l<\252\257\035\274w\034\367\276\361\237\005\327\201+E\232\3271\200h\230\341j}\306Ys\332\377\003ZU\215\374";
-    PyObject *data = __Pyx_DecompressString(cstring, 3126, 1);
+    #elif (CYTHON_COMPRESS_STRINGS) == 1 /* compression: zlib (3130 bytes) */
+static const char cstring[] = "x\332\205V\317w\323V\026\306\301\220\000\201\326!\374j\313\0349@\002\205\2468\t?\312Pf\034\007(=S\212\355\220@K\253\312\322\263\243\330\226\354\367$\307\356\314\234\223\245\226Zj\251\245\226^j\351\245\227Zz\311\237\320?a\276\367$\307a\310i}lI~?\356\273\367\273\337\375\256$\305\222\356v\245J\317\"\354\216T3-I\332Q\230d\230\222\3320\031\321\244\206i\266&c\246aQ\263\321 T2\253\007\243MS#\r\251N\250\201\233\264k\352\206\305\222\333\035\t\013tF$j\356\341\217\265\203\047\333\220,\245N\330\237M5MJ$\263\262KT\353\211\304,\005\336=\222\340j\323d\360\260+\335\274iQB\244*UjMbX\267n\335\271#\021\341\317\362#\351\221D\272-\354\204\367\217\177 0\325\333\322\311\036\367\3701\017@\257\331\246\315$\305\320$M\247\374\204\377\037\326\215\361\004\263\250\256\301\316d\261d\322?\235\377p\354`\345\223\177\024\024\303\000\274\ncz\ra\232\022%\212\366\225i4zRS8\331\201\223/\214\216\322\3205\001\351\235I\030K\352\022?w\251jR\213*\306R\234\251\361b\266\243\264\010\216\222\224\256\316\244\227\246E\200&\300*\364\254\035\323\2200\206\374\350\025B\001#N\343\376\301*\345\213\014\351\325\323W_\255=\\\023\336R\302\001g\022\263+j\003\216\"\021\000\255b\353\r\013\326\255^\213\260e\351EU\352\231\266d\020\370\205(ZXwx\003\362hH\214X\"\241K\"f\305\322MC\306v\335\250-%0\351\035\302w?S\032\214,+\232&c\035\251(\226\272\203\363\252UB\341\264\316\224\032\317\362\236n\355\010s\206\335\254\304\324\003S\230\312\211\250r\333lY\251\250\207\270\331R\250\322$\010\021\244\331\004\231l\220\246B\244\047\322]\021&7\205\325Ud\234\n\337\244\272a\356\031\374\274J\203\020C\\\273\nr\r\334\224\036\214P\021.\223V$\220\215\352\010\263\205c\004\305k*\317\261\212!\201H\223\207\2008%\2464[\r\316ZK\320\022D\027v\265\270X\014\231Y\244\225\220\220\250:\266\221\211\237\337J9\224\225F\252\212\335\260$Y\246D\263U\"\313\222f\013\324\014\323\370\nntt\245\201Y8\240[\262|\0204\322\250\232T\023\271\213O\213}\241\217\370\261vE\330\027\047\213\372\273\203\365\300\233\030*\231D\305H\243\272\314$5\346lE\340\325!\324\212s\256H\257bj\305\025*\201""\226RKW\353\r\004\316\250\3725\351\2325b|-\033\n\317\363r\253\327=4\032\017~=I\327r\013\264\025h\034\002\340nLq\236\252\304{\001#\330\317OD\265$4\211G\261j\217\232\034u^\n\266@Z8\332h\230*\207V\241T\351I\232b)\313G\314\306\005\304\021\211k\227-\347\313\205\027/\n\007.N\236\226\017\262\241\n\010d\371\2039\020_\250\325Q\263\r\263v\350\037%X{\350\177\022\345\341\021b\311f\205\021\332\371p\030P=m4\364\026\323\331\367/_\312?\374\270\361\364_\3452i\333<\205e\314\"\213\311\355co\047\023\037\271:\236R\264\2162\261\264l\332V\313\266\030\227\320\345\211\232\312\033\2744\342\353\307\247\034\214\177t\210\\\026qj\343\373\021{\0473\037\357\226_\365\272\370m@\300\344\227\244k\225HU\226\023\221!|^\310\320\344\241F,\335\"M>\240\361=\370TmC\345\367\332\3308>z\263\005e\345OME\027\347\240p\354\206\2303PU\342\216\240\361\001\231eu\207\250uf7\343\177\211\025\376\310%2~\262\rQ\020D~j\214\327u,N<n\243m+\215\261\331qm\177\214\303x\200t\371\037\316\206\361\036v\310\365#0B\263\344\261\350L\206\016 }\272A\240\217IZ\307\244\227\343\372\001\326\2426\024\226\334z\206\252\233\313\007\033YE\321*\n#\025\354\252\253**\234\310@\010u\250B\2561$\336\022d\376\226\020K\252j\266z\252i\033\2266\3265!\242\020W\260\331\320Z\032\307H\\\270\203\261\200h\035\255KH\263e\365@a(\02614\002\330D\303\"\224\342]@H\307r\"(\310;_\241U\253\300\306\252\312\250X\245Qm(5\006!\302\211I\227\254R\322\256R\263\031\007\272\243\353\232X\010\271&\335D\263ud\t\364`\361\345w\302\265/\326\277z\375n\035\3766j\250\332fS\351\242E\363\376\014\201\305w\307\0242.\304\265\3311\014\204_3d\000\226\310\272\220Y\236,\234\322\024\"k\264\020O\253\207p\307\025mV\253H\035\366$\365evZ-\340\3312[\370P\322iu\332\355\273mYx\333\326\332\332\370\t\217\374G\032 \221a\331Mdm\017\002NI\215\213(\025\262\202\013\032\007z$\276\262h\252\240\254m\324Y\"2Io\342\"\177Xd\360\234\364\034!\210@\247\206U\200\2055[\254M\30130\215\306t\213/\"Z\376c\226\211\007|\251\255Z\226%\203L\026N\326,\305\266\200\277\305\023\262\013m\255Y\035;\216\304\006\312\017Q%\210\331nA\230""\211\3158\325\343\314\342\275\306&lo\317\244\365\275\326^\247\333\275\333\345&\273\254\307~\007t\374\307\036\375\270\371\357_\377\273\237\032\245O;\267\335\"\036\316/\372\312\037\263\307N\314\354w\035\352\316\271\253\256\356Q?3\2329\347\354z)/\363>}\306\3119y\247\354N\273{^\315/\372\265`\253\277\322\337\ns\341\306`z\320\035\262\250T\036\245\247\367;\316\266\233\037\315\234r\256\270Y\367\236\20732n\306\315\216\322\263\316\272Su\363nq\224\276\342eF\351s\316\216\253zW\374\005\077\077\202\365\207\356#\257\344u`y\267?\325_\014\247\302[\203{\303\251\341b\364\252\024\225~\216~~\307\275\275\351\336\364\256y?\3714\270\030\320\376\225pi\000K\237y0\177\325+\212\313\037\047\217\235\230\336\257#\206\207\336\212\267\351\317\371kX=\037\224\202N\277\324\357\rN\017\257\r\213\303J\364\252\030\025_G\257\267\242\2557\321\233\267\321\333w\321\273\337\242\337\224HQ#U\213\264ZT\253G\365v\324\246\243\364e\036\3054\220\331s\211\267\346\355\371:\316\276\034\236\017\237\017V\006\333\303\365\241\222\340\024]\271\035\344\202\347\321\352v\264\r\253\260\007c\273\321n#j\260\210\331\221\335\031\333\301\216\263Nq4s\332Yt\247\020\323\242\237\202\2479\277\340[\301\203\376\3150\033>\030d\371\311\247\375\305`*X\010\326\203J\002\313B\270\036\326\006\245\001\035\316\r\037Fe\036\003\267j;\005\247\r\334\371\246\023@\222\302\336\212_\362;\210\234\366\347\372\271\367\247N\363\264\314;E\207\2709w\003A\315\314:\317\361\230w\313<\307^\026\3011\377&N+\004\2750\025\316\207[H\301I\204\227\236qRN\206\337\246\234l\234\207\005\267\340v\275\266?\205\004\026|;x\332\317\3604\336C8\327\335\252\267\356i\376R0\027\254\005\335\276\025\256\206\273\303\343\303\225\341fT,\355\247\336\247/\272M\004\373<\310q\317\251s\336\311\217\231v\331\317D\013\337\206\305\020\207.\300B&X\342\206\317:%\247\343\026\201[\372s/7\212C\3118Yg\325Q\034\013tU\\\006\377s\334\205\334~\352\217\323\307N\\\201\265\213pp&H\201,\355\276\310a\3339\211\r\314\275\346\226\260a\301+\000\247\363\376\272\257\006\231\203\034\376s\220\032d\006\213\303\324\360\363h""\023\360\376\024\375\024\323\357\224s\t\321-\302\356\\B\255\373\360/\233\020P\\.\271m\341\334\254\363\324\275\000\247\332\243\331/\274\274W\366O\370e\221\307\002\367\244\177\276\277\336W\372m\221\315g\203\205\301\372\2406|\215\002\212\312\233\342H\220\007|\374%\372E\216d\260\010|$\021\251\216\256\376\315\253\372y$\265\035\244x\244\253N\005\016\335p-o\325S\0162n\007\033\240\312\r\230?\216\352\\\017+\203)q\204\n\302pl\346\047\330\234\t\376\316\375\030\245\257\371\017\202,\230w\203\377\341\005\313\243\274*\212<\327\317\217\371\3053\240z\347Er\257\371[\340z!`\375\005\004S\0137\007\027\006\325a~X\216^\225\005+QS\010\340\240\232P\006\365\321\354\247\356\254\367\314\317\372\253@<&G\007\271V\007\347\007\317\207kC\032\025\021?v\211h\217\326\036~\362v\360]\277\300=\005\027<\241\036\343\371\337\375y\000=\r\273,\314\n\241\361\262\\\021.q\346\360 \300\367\244\364\3168+\316\026\330_8 \302E\340z<X\rv\372jx\345\000\262\373\340lT\212\223\362v4;\347~\211\204\026\271w\212\323~\237>\271\277\353\246xe\234p^C\361r\274\246o\342a\315\245\020\267\254\177\017\336\264\373\351\376wa>,\376uE?\210J\200\000\311G\346w\242\035\201\332\255\333q\241\374e\211\037\236\310!\354\323g&L\334\363\224\321\354Yg\023\271\345\022\032/\272\017a,\006b\342\265{\313{\014\000fP(\263\237\30455\372t\316\275\215\245\335DA-(\376f8\007m\372rX\030v>TO8\214d\353\221\276\313A\312\nd\333\336q\241)\013(\261\032\014\264\343\251\025w\033\200\357\371\025\320x\366\234S\023\264\312\300\253\342h\226\223\357\006\257\233\330W<zi\344\030\314\231\306c\n\354\003\372`;\363\257\203C\227\021\366j_\017\355A~\2609\274(|\342\356\363\036\226\033}z\001\226\t8\262\356U\374T\242b\373\371\367\310\375}\261 \316ft\365\001\212\005rx\t\225\364\004\221\226\221\230%\310_qt\366\334\344\344y\224\374\274\277\211\371\315\376\205\276\026~9x\306\273\023\322\005\205\3705\372\025\244\025\321\013\310\271\347\024:\361\300\317\216fb8+\010d\335S}\341A\274\346\272\253q\325\342!\305\203\317\2052\247\275\r?\215B/\372\212\337\346\023\347P\350\047\221D\013\n7\3637d\362""\203\375+\034\020~\n_\313=\376L\030\34566\2024\324 \335\337\010\247Ck\220\343\213\250{\021\341\234B(%\277\207\251g\340\337\306 \265\237\007aN]t7\321\233\023|V\320\027Nx[\242-1\241]\014|M\241\361\025B\212\222\335\340\275\2017~\024\007:\036P\200VU\243j\\\355\315\250i\034*\227/\274\357\320\350a\371\033\367\031\352\r\177\3747`D\027\310\237\204D\315@n/\211V?\226\333\031\376N\260\352\326\341\350\233\340\26588\023W\355\033\3705\345\335\202\210T\2023\375\007\341\2650)\347mP\216z\237\211\211i\241L\317\3035\304\2756\260\240.\335h{lxl\3436 &B\306,TO\"\t<S\323\202\264\337\007\n\254d\373kp2\215\372\335L\372B\342\307[\260v\316{\004\301I%\350s\010\263`Z\342M^\3209\346\364\202x\36592\223\337#\213\374\005`L\256\014\216\314!e\374\310R\330\036\244A\3562\216\235\307\213\213&\272D\374~q\200\324\047\216\315\373yt\214\277\301\274O_p\337\371\031\336;\217\356\256\217c%:\324]/\271\377\211\333\361\373\364\027^\376\220P\316\362\255PK.u\261\312\235L\374\267\205\214\337\203\222-\242\237e&=P\274fpA.\240\315f\3436}\355\340\235\343\270\367\215\377,\270\016\\)\302\274\216\346C\303\014W\3523\316\232\323\376\037\363\320\220\373";
+    PyObject *data = __Pyx_DecompressString(cstring, 3130, 1);
     #define __Pyx_DecompressString_LZSS_UNUSED
     if (unlikely(!data)) __PYX_ERR(0, 1, __pyx_L1_error)
     const char* const bytes = __Pyx_PyBytes_AsString(data);
     #if !CYTHON_ASSUME_SAFE_MACROS
     if (likely(bytes)); else { Py_DECREF(data); __PYX_ERR(0, 1, __pyx_L1_error) }
     #endif
-    #elif (CYTHON_COMPRESS_STRINGS) > 0 && (CYTHON_COMPRESS_STRINGS) <= 90 /* compression: lzss (4200 bytes) */
-static const char cstring[] = "\377 at 0x b\377ytes, go\377t  has n\377o closed\337 loop\n\007on\377troller \373of!\006model\337 kern\004\000 j\337oints\000\004, \376H\000ise row\366]\000th\007\000un t\357akes\000\030 mo\377re objec\277t> sta\233\000:\356\247\001mos\237\000x (\377(tree fr\377agment))\357,, e\265\002.: \237: exp7\000\273\000<\373MeH\000yView\366\256\001<c\276\000iguo\377us and d\263ir^\001\007\rin\021\005s\317trid\203 #\007 o\233r \004\031><(\tA\006>\337?Cann\334 as\367sig\377\000o re\377ad-only \365m\240\002v\242\000Invawlid\375\000de,\275\007\367\047c\047t\001\047for\237tran\047\244C%\005s\357hape\222\000 ax\377is Note \373th\325@Cytho\363n \021\000\235@iber\230\304 k\000\320\001ct\300@\"\000n\377 PEP-484\366\212\"re\355!s su\307bcl\246\000\241@\344@bu\357ilti\262@ype\377s. If yo\357u ne\232`to \361p\316\000%\t\340@n se\335t\200\000e \047\357\002at\377ion_typi\267ng\047\355$iv\242\000o\377 False.a\367dd_\231 ebat\377ch buffe\273rs\232@sag\342Aw\367ithJ\002numb\276\365crunsc\205\204\001c~X\001s.abcc\222\204\007\277parame\340\000s\177: Ts mu\262`?be > 0\361B\202\204\001\352\206`f\206`r\227\002 kn\373ow\361@sable\373en\001\002xact _delayB\000r\352\002\357s 2 \352`rie\337s per\344\204\003gc.\252aces\214#m\277\001\345\000\177 sample~\000\255t\314\205\002isR\003d\247\205\003n\337_step\376dec\365i4\000e\236\007= 1n\375oz\000fault \377__reduce\337__ du\261\"no\377n-triviayl\033\000~\000it__\354\006>\326`cords\237\206\001\225\206\003\356\206\003r: t\000ub y>]\000\372\204\002nois\344`{re\355 ence\314\007\377self.s c\374\256\204\003\271 conver\235t\356Ca P\325c\234\206\003 \377for pick\375l\336@src/ex\177ogen/_n\367@?ve.pyx\013\010\017\003=/\245G.pxi\210#\240F\207= 0\207\210\003\255\207\001\267\004\223\210\002t;ra\220\207\001ory\240d\020\003\377he wrong\365 \206\205\002u\275B to \377allocate\377 array d\017ata.\013\020\273\205\003\215\207\001\352\206\003\377s.ASCIIC\324\345\210\006\000\007.\205Fc\331\205\002__\256\017\nset\251\210\002_\013\020l\373og=\010reset\370M\010\235D\006\tet_ob\307s""er\366 \035\t\266`El\377lipsisJN\377N_MODELS\257Sequ\277AS\324`p\203er\000\004\234\017\017\007\232\016,\005a\347dva\212`;\005out\257puts\277\211\001.\304\211\007_\301D\227\205\001\000\003\202/\017\006\377\016_S\202\223\205\002d\000\005)\020\033\004\347 ,\017_\367Pyx\001\000Dict\377_NextRef\373__\336\207\004e____\374\263\210\002\000\006_getit\313em\026\001d0\001 \000fu\313nc&\001g\243E4\000im\357port<\001mai\275n\003\002odulM\002n[am\002\003ew]\001p~\000\177checksuT\000\364\n\001\353C_\025\001type\355_\005\002un\214\205\002e_E\315n \005vt\333\207\001\241\001qu\303alO\005\324\206\005\307n\356\206\006ex\222\325\001s\213`\203\005s\260\010\2210t\373es\310\001is_co\375r\274@ineabct\320D\213\205\005_\341\211\003amp\227\205\002\373as\000\004yncio\375.0\006sbadba\377seblockc\353clI\000_\237 traOceba\020\000\241\217\002_\242\217\001\376\315\211\003copycou\317ntdd\321\210\004\300\211\002di>\221\000ondpd\240!\000\002\371_\236\000\335\216\003dvdxe\377emptyenc\377odeenden\373um\254\214\002error\342\313\207\003.\312\207\004\365@\036\001dff\375_\200`f_idea\377lflagsfo\357rmat\237\215\004fre\337qfrom\312\213\003hi\253id$\002iZ\000x\255\212\004i\364\243@\234`s\240asize\374\270\220\001\272\220\003kk0k_o\377nlglogmm\337axmem\234\216\001me?tmetho\302\212\002\363\220\002\377mvnn_outx\313\212\004\335\211\002\257andim\333\211\002\377npnumpyo\373bj\305\206\005offse\357tout\324\205\004ovp\375p\310 popppp\377revpvqq0{q_\244\002qdqd\002\005\332\010\000d\014\000el\275`nt\377umrrawre\352\344\000g\274\211\001r\315\207\002res\377ultrunru\373n_\313\215\002_chun\243ks\375\212\004\220\214\004\334\212\001s\325\207\010s\317etde\352\213\002\310\217\002si\357ngle\216!smp_sqrts\323\210\001r\326\210\003\370\211\222\003\273\214\002\300\214\001stops\375t\000\000ructtt\337_arrtw\000dt\177autbuft\256\220\001\377jtrigtvu\277int8un\351\001u\377pdateuse\375_\306Evalues\377wworkwpw\337vxx0xH\001xs\277yszero\000\001s\377:OT{^}\200\001\177\330\004\n\210+\220Q\006\000\377\023&\240a\360\014\000\005\377\010\200x\210r""\220\022\220\3773\220i\230r\240\021\330\377\010\016\210j\230\001\230\021\377\340\004\013\2101\210A\210\377S\220\007\220w\230g\240\377Q\240g\250V\2602\260\377V\2701\270D\300\007\300\377x\310s\320RS\330\004\377\007\200v\210W\220A\330\377\010\t\210\031\220!\2205\375\230a\000\021\220\021\220!\330\377\004\014\210B\210f\220A\377\220Q\330\004\031\230\021\330\377\004\016\210h\220c\230\031\337\240\"\240A\330[\0008\220\337:\230R\230vW\000j\260\377\002\260&\270\002\270)\300\3775\310\002\310&\320PR\277\320R[\320[\\\252\001(\377\220(\230#\230Z\240r\377\250\026\250r\260\031\270\047m\300G\000\032\230\\\000\035\230V\000\376\002\000\360\006\000\005\007\200k\376\301\0008\2302\230T\240\022\373\2404+\000\024\250R\250v\377\260R\260y\300\n\310#\377\310Q\310b\320PQ\320\377QU\320UV\320VX\377\320XY\320Y\\\320\\\377`\320`a\320ac\320\377cd\320dg\320gk\377\320kq\320qr\330\004\365\030\302\001\007\227 w\220e\230\3374\230w\240iy\000\030\270\377\023\270G\3002\300W\310\367B\310a\241$\320\031+\250\3771\250G\3203W\320W\370S\000M\000J\000j\320jl\320\377ls\320su\320uv\336\236!x\210w\220/\000\r\210\377Q\330\010\n\210&\220\002\356\321\000&\240\001\247\0001\240C\377\240t\2507\260(\270!\367\2707\300\261 \030\230\n\240\377&\250\002\250\"\250B\250\375b\220$\"\270B\270g\300\377R\300r\310\022\3108\320\371S\300\001\364!u\210C\210q\324\365 \253\001\005\307 r\367\0002\240\367R\240v\367\000r\260\022\260\3571\340\t\n\223A\024\210Q\277\210e\2201\220D\230@\010w\014\210G\010\000A\220S\340A\273\230!\332\000s\240(k\000C\377\250y\270\001\270\024\270V\372\200@\006\334\000\004\010\210\001\210\276\261@\010\210\002\210!\202C\"\377\220C\220x\230q\240\002~\276@C\240u\250E\260\321@\367\013\2105\314\000$\220f\230\377B\230d\240\047\250\022\250\3774\250x\260t\2703\270\377j\310\003\3102\310T\320\377QR\200\001\340\004\026\220\177m\2401\240G\2501\256a\337r\210\023\210A\342e\030\240\377\021\320\"=\270Q\270aw\330\004\"?\000\021\250\047U\001\177\r\210R\210v\220Q\265 \337\004\033\2301\330\305\003\021\210\377!\2103\210a\210t\220\2373\220a""\220s\275\000M\000\013\377\2101\200\001\360\n\000\005\337\031\230\001\230\026\236\000\010\250\335\001\252`q\260\001\232\204\001q\210}\006.\000s\220#\220R.\000\377\"\230C\230r\240\023\240\357B\240c\250\344\204\005\320\031@\377\300\001\300\021\300&\310\001\357\310\033\320T\240`Z\320Z\356\371c\t\210\027\252@&\230\001\373\230\022\324d6\250\021\250!s\330\004\374b\201\204\002\027\220q\230\002\337\014\210E\220\025\222\000q\330\377\014\034\230A\230S\240\005\333\240S\303BC\250\207\000\260\023\377\260B\260a\260q\270\002\377\270\"\270F\300\"\300B\377\300g\310U\320RS\320\373STn\002X\320X\\\320\377\\]\320]_\320_`\377\320`d\320de\320e\377f\330\035\036\230f\240A\356\322@q\250\001\260\205\0013\210b\376\273`%\220t\2303\230a\375\230\352Eu\250D\260\002\260\335%\\\000\003\2701\252`b\300\245\002^\002c\256`\230!\024\222\047\013\373\250;\204\001\330\004#\24073\250!\367`3\000\330\004\255\206\001\342\001\235\035\340\206\0021\260A\330e\376!c\373\230\023\330B#\240V\2501\277\250C\250s\260\"\312\000g\377\270T\300\025\300f\310A\337\310S\320PS\221\204\002Y\320\371Y\276\000\305\205\006j\320jk\330\377\014\020\220\014\230F\240!\323\2403\357 \227cv\351@c\300\377\023\300G\3104\310r\320\341Q\375\000\364\000\351\002\346\207\023d\240#\377\240W\250H\260C\260q\345\330\210a\230\271\207\002\224\210\005z\240\024\272\346 \007\362`s\270!\344\207\002\230u!\216\207\001\027\266a\007\200u\354\204\001\373\330\010\366\205\002\013\2102\210V\357\2201\220C\200f\026\240q\377\250\003\2503\250h\260c\373\270\031\252&6\320QR\320\357RU\320U\244\207\001\330\014\022\353\220*\316@Q\226\211\001a\210q\377\340\004\006\200j\220\001\330\377\004\010\210\005\210U\220!\373\2201\320\206\001(\220!\2204\357\220r\230\031\347\0005\250\007\376\360@\004\260H\270A\270Q\334\310\207\001\264\206\0337\320R\200`\\\320\335\\\367@h\320h\261\")+\370\243\205\003\302\206\036\360\206\t1\360\006\000\n\367\013\330\010\202\204\005w\230a\330\277\014\r\210T\220\021\276\211\002R~\252b6\250\024\250Q\250\024\002\337U\220)\230<\376\000\010\260\357\001\330\014\017""\316\205\003\330\020\022\277\220+\230R\230x\273\211\004t\377\2602\260T\270\022\2707\277\300*\310C\310v\260\211\013_\377\320_c\320ci\320iuj\241!!\325\"q\230\003\317\207\002\377\"\240B\240g\250R\250\375q\025\0032\220W\230C\230\357w\240b\250i\000\016\210g\377\220Q\220c\230\021\230#\357\230Q\330\014\252\213\001%\220q\314\244\005\010\000\230\004\341@\267`\007\220\367q\230\001\373`A\230Q\230\377a\230s\240$\240c\250\377\030\260\022\2603\260i\270\177u\300A\300T\310\026\217\002\374\273\001\300\214\0011\330\020\025\220Q\377\220e\2301\230B\230b\375\240\240B\001\210\021\200A\340?\010\013\2106\220\022\251@\310C\377\320\0357\260q\270\001\330\277\010\027\220t\230>\220 S\277\260\002\260\047\270\024\255@\r\273\016\330q\006\024\230T\333`T\376\260 T\260\025\260d\270*\373\300F\232\214\001T\320TZ\320\177Z^\320^e\320e\371\002\356\356\"\021\220%\376@\022\2307\257\240!\330\010\311#b\306\000B\347\230c\240}\002\235\207\001\021\220$C\220d\262\210\001\315a\223\001\211\212\003D\356\000\377D\240\004\240A\240Q\240\367a\240q\254\001\016\210b\220\277\006\220a\220t\230\335`\036\n\307@\0104\t2\215!b\001(\001\256\001\371\032P\002@\001D\250\004\250D\377\260\004\260D\270\007\270t\273\3001\207\001r\220\026\306 \t\277\240\024\240R\240y\030\000F\377\270\"\270D\300\001\200A\377\360\006\000\t\026\220T\230\373\021\330\231$2\220S\230\005\327\230V\240\223\214\001s\221\213\002s\260\377&\270\001\270\023\270C\270\377r\300\023\300D\310\006\310\375a\365\216\001U\320UW\320W\377Z\320Z`\320`f\320\377fg\320gj\320jm\367\320mn\244\205\010\034\230H\240}AV\0019\220F\230\"\t\001\377\240X\250R\250x\260q\377\270\006\270b\300\010\310\001\343\310\027\346\216\002\347\211\005\242@8\2203/\220k\240\024&\000Ut\002\225\002\3772\210X\220S\230\002\230\367)\2403\276`\013\2607\270\347#\270R\215\000\026\004W\220C\257\220r\230\032\030\002\007\231\210\002G\373\2704\371\0004\300t\3104\217\310x\320W\306\217\002\377@@\005+\357\240Q\240e\306\210\002t\2601|\367\001\223\207\0013\220b\230\007\341`\377\"\240J\250a\250s\260\377!\2604\260q\270\004""\270\347A\270T\225\213\004\205\004Y\220c\377\230\022\230:\240S\250\001\004\373$\303!!\353`^\002\210\221\001\317\204\001\322\204\003\225\"\372\220\002\010\272QJ\207`\201\217\001\024\225\240\333c\021p\0001\264@o\001R\377\270q\300\004\300A\300S\377\310\001\310\024\310Q\310d\270\245\213\002\336\217\003\245&\017\210u\320\216\001\320\375\000\302\220\001\340\004\025\220\\\240\311\021\274\215\001\314\215\023<\210\210\003\327\215\010\027\220\275|\215\216\003\340\004\034\230\353\212\004G\372\313\210\001\014\231\216\001\r\210Q\210a\253\210q\344\210\003\006\207\204\004u\306\212\0025\377\250\002\250&\260\001\260\021\370\376\214\007\346\217\002\255\223\001C\210s\220!\356\211\223\001\021\210#\357\217\006\003\2309\357\240F\250$\325 r\260\021\377\260$\260a\260r\270\021>\252\212\001\013\2104\210q";
-    PyObject *data = __Pyx_DecompressString_LZSS(cstring, 4200, 5450);
+    #elif (CYTHON_COMPRESS_STRINGS) > 0 && (CYTHON_COMPRESS_STRINGS) <= 90 /* compression: lzss (4207 bytes) */
+static const char cstring[] = "\377 at 0x b\377ytes, go\377t  has n\377o closed\337 loop\n\007on\377troller \373of!\006model\337 kern\004\000 j\337oints\000\004, \376H\000ise row\366]\000th\007\000un t\357akes\000\030 mo\377re objec\277t> sta\233\000:\356\247\001mos\237\000x (\377(tree fr\377agment))\357,, e\265\002.: \237: exp7\000\273\000<\373MeH\000yView\366\256\001<c\276\000iguo\377us and d\263ir^\001\007\rin\021\005s\317trid\203 #\007 o\233r \004\031><(\tA\006>\337?Cann\334 as\367sig\377\000o re\377ad-only \365m\240\002v\242\000Invawlid\375\000de,\275\007\367\047c\047t\001\047for\237tran\047\244C%\005s\357hape\222\000 ax\377is Note \373th\325@Cytho\363n \021\000\235@iber\230\304 k\000\320\001ct\300@\"\000n\377 PEP-484\366\212\"re\355!s su\307bcl\246\000\241@\344@bu\357ilti\262@ype\377s. If yo\357u ne\232`to \361p\316\000%\t\340@n se\335t\200\000e \047\357\002at\377ion_typi\267ng\047\355$iv\242\000o\377 False.a\367dd_\231 ebat\377ch buffe\273rs\232@sag\342Aw\367ithJ\002numb\276\365crunsc\205\204\001c~X\001s.abcc\222\204\007\277parame\340\000s\177: Ts mu\262`?be > 0\361B\202\204\001\352\206`f\206`r\227\002 kn\373ow\361@sable\373en\001\002xact _delayB\000r\352\002\357s 2 \352`rie\337s per\344\204\003gc.\252aces\214#m\277\001\345\000\177 sample~\000\255t\314\205\002isR\003d\247\205\003n\337_step\376dec\365i4\000e\236\007= 1n\375oz\000fault \377__reduce\337__ du\261\"no\377n-triviayl\033\000~\000it__\354\006>\326`cords\237\206\001\225\206\003\356\206\003r: t\000ub y>]\000\372\204\002nois\344`{re\355 ence\314\007\377self.s c\374\256\204\003\271 conver\235t\356Ca P\325c\234\206\003 \377for pick\375l\336@src/ex\177ogen/_n\367@?ve.pyx\013\010\017\003=/\245G.pxi\210#\240F\207= 0\207\210\003\255\207\001\267\004\223\210\002t;ra\220\207\001ory\240d\020\003\377he wrong\365 \206\205\002u\275B to \377allocate\377 array d\017ata.\013\020\273\205\003\215\207\001\352\206\003\377s.ASCIIC\324\345\210\006\000\007.\205Fc\331\205\002__\256\017\nset\251\210\002_\013\020l\373og=\010reset\370M\010\235D\006\tet_ob\307s""er\366 \035\t\266`El\377lipsisJN\377N_MODELS\257Sequ\277AS\324`p\203er\000\004\234\017\017\007\232\016,\005a\347dva\212`;\005out\257puts\277\211\001.\304\211\007_\301D\227\205\001\000\003\202/\017\006\377\016_S\202\223\205\002d\000\005)\020\033\004\347 ,\017_\367Pyx\001\000Dict\377_NextRef\373__\336\207\004e____\374\263\210\002\000\006_getit\313em\026\001d0\001 \000fu\313nc&\001g\243E4\000im\357port<\001mai\275n\003\002odulM\002n[am\002\003ew]\001p~\000\177checksuT\000\364\n\001\353C_\025\001type\355_\005\002un\214\205\002e_E\315n \005vt\333\207\001\241\001qu\303alO\005\324\206\005\307n\356\206\006ex\222\325\001s\213`\203\005s\260\010\2210t\373es\310\001is_co\375r\274@ineabct\320D\213\205\005_\341\211\003amp\227\205\002\373as\000\004yncio\375.0\006sbadba\377seblockc\353clI\000_\237 traOceba\020\000\241\217\002_\242\217\001\376\315\211\003copycou\317ntdd\321\210\004\300\211\002di>\221\000ondpd\240!\000\002\371_\236\000\335\216\003dvdxe\377emptyenc\377odeenden\373um\254\214\002error\342\313\207\003.\312\207\004\365@\036\001dff\375_\200`f_idea\377lflagsfo\357rmat\237\215\004fre\337qfrom\312\213\003hi\253id$\002iZ\000x\255\212\004i\364\243@\234`s\240asize\374\270\220\001\272\220\003kk0k_o\377nlglogmm\337axmem\234\216\001me?tmetho\302\212\002\363\220\002\357mvnn\374\000gn_\307out\320\212\004\342\211\002\264and\373im\340\211\002npnum\337pyobj\312\206\005of\177fsetout\331\205\004\357ovpp\315 pop\377ppprevpv\337qq0q_\251\002qd\323qd\002\005\010\000d\014\000el\376\302`ntumrraWwre\351\000g\301\211\001r\322\207\002\377resultru\337nrun_\320\215\002_c\037hunks\202\213\004\225\214\004\341\212\001}s\332\207\010setde\357\213\002~\315\217\002single\223!\377smpsqrts\302\330\210\001r\333\210\003\216\222\003\300\214\002\305\214\001st\357opst\000\000ruc\377ttt_arrt\376w\000dtautbu\373ft\263\220\001jtrig\367tvu\316\003uint\3678un\360\001upda\277teuse_\322Ev\377alueswwo\377rkwpwvxx\3730xO\001xsysz\367ero\000\001s:OT\377{^}\200\001\330\004\n\357\210+\220Q\006\000\023&\240\377a\360\014\000""\005\010\200x\377\210r\220\022\2203\220i\377\230r\240\021\330\010\016\210\377j\230\001\230\021\340\004\013\377\2101\210A\210S\220\007\377\220w\230g\240Q\240g\377\250V\2602\260V\2701\377\270D\300\007\300x\310s\377\320RS\330\004\007\200v\377\210W\220A\330\010\t\210\277\031\220!\2205\230a\000\021\377\220\021\220!\330\004\014\210\377B\210f\220A\220Q\330\377\004\031\230\021\330\004\016\210\377h\220c\230\031\240\"\240\373A\330[\0008\220:\230R\373\230vW\000j\260\002\260&\377\270\002\270)\3005\310\002\377\310&\320PR\320R[\367\320[\\\252\001(\220(\230\377#\230Z\240r\250\026\250\277r\260\031\270\047\300G\000\032\315\230\\\000\035\230V\000\002\000\360\006\337\000\005\007\200k\301\0008\230\1772\230T\240\022\2404+\000\377\024\250R\250v\260R\260\377y\300\n\310#\310Q\310\377b\320PQ\320QU\320\377UV\320VX\320XY\377\320Y\\\320\\`\320`\377a\320ac\320cd\320\377dg\320gk\320kq\277\320qr\330\004\030\302\001\007\376\227 w\220e\2304\230w\373\240iy\000\030\270\023\270G\377\3002\300W\310B\310a\376\241$\320\031+\2501\250G\037\3203W\320WS\000M\000J\000\377j\320jl\320ls\320\337su\320uv\236!x\210\373w\220/\000\r\210Q\330\010\337\n\210&\220\002\321\000&\240\375\001\247\0001\240C\240t\250\3777\260(\270!\2707\300\376\261 \030\230\n\240&\250\002\277\250\"\250B\250b\220$\"\377\270B\270g\300R\300r?\310\022\3108\320S\300\001\364!\237u\210C\210q\365 \253\001\005\372\307 r\367\0002\240R\240v\376\367\000r\260\022\2601\340\t\375\n\223A\024\210Q\210e\220\3671\220D\230@\010\014\210Gn\010\000A\220S\340A\230!\332\000\367s\240(k\000C\250y\270_\001\270\024\270V\200@\006\334\000\337\004\010\210\001\210\261@\010\210\367\002\210!\202C\"\220C\220\337x\230q\240\002\276@C\240\357u\250E\260\321@\013\2105\376\314\000$\220f\230B\230d\377\240\047\250\022\2504\250x\377\260t\2703\270j\310\003\377\3102\310T\320QR\200\377\001\340\004\026\220m\2401\357\240G\2501\256ar\210\023\373\210A\342e\030\240\021\320\"\377=\270Q\270a\330\004\"\356?\000\021\250\047U\001\r\210R\357\210v\220Q\265 \004\033\230\3731\330\305\003\021\210!\2103""\377\210a\210t\2203\220a\363\220s\275\000M\000\013\2101\200\377\001\360\n\000\005\031\230\001\273\230\026\236\000\010\250\001\252`q\273\260\001\232\204\001q\210\006.\000s\357\220#\220R.\000\"\230C\377\230r\240\023\240B\240c\375\250\344\204\005\320\031@\300\001\300\377\021\300&\310\001\310\033\320\335T\240`Z\320Z\371c\t\210}\027\252@&\230\001\230\022\324d\1776\250\021\250!\330\004\374b\356\201\204\002\027\220q\230\002\014\210E\373\220\025\222\000q\330\014\034\230\177A\230S\240\005\240S\303B\373C\250\207\000\260\023\260B\260\377a\260q\270\002\270\"\270\377F\300\"\300B\300g\310\177U\320RS\320STn\002\377X\320X\\\320\\]\320\377]_\320_`\320`d\377\320de\320ef\330\035\337\036\230f\240A\322@q\250\335\001\260\205\0013\210b\273`%\220\277t\2303\230a\230\352Eu\277\250D\260\002\260%\\\000\003\273\2701\252`b\300\002^\002ct\256`\230!\024\222\047\013\250;\204\001\177\330\004#\2407\250!\367`\2463\000\330\004\255\206\001\342\001\035\340\206\0021s\260A\330e\376!c\230\023\330B\377#\240V\2501\250C\250\367s\260\"\312\000g\270T\300\377\025\300f\310A\310S\320;PS\221\204\002Y\320Y\276\000\305\205\006\377j\320jk\330\014\020\220\177\014\230F\240!\2403\357 \372\227cv\351@c\300\023\300G?\3104\310r\320Q\375\000\364\000\374\351\002\346\207\023d\240#\240W\250\277H\260C\260q\330\210a\230\\\271\207\002\224\210\005z\240\024\346 \007\362`\267s\270!\344\207\002\230!\216\207\001\027n\266a\007\200u\354\204\001\330\010\366\205\002\377\013\2102\210V\2201\220\375C\200f\026\240q\250\003\250\1773\250h\260c\270\031\252&\3776\320QR\320RU\320}U\244\207\001\330\014\022\220*\316@\375Q\226\211\001a\210q\340\004\006\377\200j\220\001\330\004\010\210\177\005\210U\220!\2201\320\206\001\377(\220!\2204\220r\230\335\031\347\0005\250\007\360@\004\260\237H\270A\270Q\310\207\001\264\206\0337\273\320R\200`\\\320\\\367@h\033\320h\261\")+\243\205\003\302\206\036\360\206\t\3771\360\006\000\n\013\330\010\376\202\204\005w\230a\330\014\r\210\327T\220\021\276\211\002R\252b6\250\357\024\250Q\250\024\002U\220)\373\230<\376\000\010\260""\001\330\014\375\017\316\205\003\330\020\022\220+\230\367R\230x\273\211\004t\2602\260\377T\270\022\2707\300*\310\367C\310v\260\211\013_\320_c\277\320ci\320ij\241!!\356\325\"q\230\003\317\207\002\"\240B\277\240g\250R\250q\025\0032\377\220W\230C\230w\240b\375\250i\000\016\210g\220Q\220\377c\230\021\230#\230Q\330\235\014\252\213\001%\220q\244\005\010\000\230\371\004\341@\267`\007\220q\230\001\376\373`A\230Q\230a\230s\377\240$\240c\250\030\260\022\377\2603\260i\270u\300A\217\300T\310\026\217\002\273\001\300\214\0011\377\330\020\025\220Q\220e\230\2771\230B\230b\240\240B\001\377\210\021\200A\340\010\013\210\3476\220\022\251@\310C\320\0357\377\260q\270\001\330\010\027\220\367t\230>\220 S\260\002\260w\047\270\024\255@\r\016\330q\006\327\024\230T\333`T\260 T\260\177\025\260d\270*\300F\232\214\001\377T\320TZ\320Z^\320\317^e\320e\371\002\356\"\021\220\375%\376@\022\2307\240!\330\365\010\311#b\306\000B\230c\240|}\002\235\207\001\021\220$\220d\262\210\001\350\315a\223\001\211\212\003D\356\000D\240\004\377\240A\240Q\240a\240q\376\254\001\016\210b\220\006\220aW\220t\230\335`\036\307@\0104\t!2\215!b\001(\001\256\001\032P\002@\001\377D\250\004\250D\260\004\260\177D\270\007\270t\3001\207\001\367r\220\026\306 \t\240\024\240\367R\240y\030\000F\270\"\270\377D\300\001\200A\360\006\000\177\t\026\220T\230\021\330\231$\3772\220S\230\005\230V\240\372\223\214\001s\221\213\002s\260&\270\001\377\270\023\270C\270r\300\023\277\300D\310\006\310a\365\216\001U\377\320UW\320WZ\320Z\377`\320`f\320fg\320\377gj\320jm\320mn\276\244\205\010\034\230H\240AV\0019\357\220F\230\"\t\001\240X\250\377R\250x\260q\270\006\270\177b\300\010\310\001\310\027\346\216\002\374\347\211\005\242@8\2203\220k\240\345\024&\000Ut\002\225\0022\210X\377\220S\230\002\230)\2403\376\276`\013\2607\270#\270Q\376\257\0012\210W\220C\220r\353\230\032\024\002\007\225\210\002G\2704\376\365\0004\300t\3104\310x\343\320W\302\217\002\373@<\005+\240Q\273\240e\302\210\002t\2601>\003V\277\2203\220b\230\007\335`\"\377\240J\250a\250s\260!\377\2604""\260q\270\004\270A\363\270T\221\213\004\201\004Y\220c\230\177\022\230:\240S\250\001\367$\202\277!!\347`^\002\204\221\001\313\204\001\316\204\003\"\312\366\220\002\010\266QJ\203`\375\216\001\024\240\312\327c\021p\0001\260@o\001R\270\377q\300\004\300A\300S\310\177\001\310\024\310Q\310d\241\213\002\334\332\217\003\241&\017\210u\314\216\001\320\000\376\276\220\001\340\004\025\220\\\240\021\344\270\215\001\310\215\023<\204\210\003\323\215\010\027\220|^\211\216\003\340\004\034\230\347\212\004G\307\210\001\375\014\225\216\001\r\210Q\210a\210\325q\340\210\003\006\203\204\004u\302\212\0025\250\177\002\250&\260\001\260\021\372\214\007|\342\217\002\251\223\001C\210s\220!\205\223\001\367\021\210#\353\217\006\003\2309\240\367F\250$\325 r\260\021\260\177$\260a\260r\270\021\246\212\001\037\013\2104\210q";
+    PyObject *data = __Pyx_DecompressString_LZSS(cstring, 4207, 5458);
     #define __Pyx_DecompressString_UNUSED
     if (unlikely(!data)) __PYX_ERR(0, 1, __pyx_L1_error)
     const char* const bytes = __Pyx_PyBytes_AsString(data);
     #if !CYTHON_ASSUME_SAFE_MACROS
     if (likely(bytes)); else { Py_DECREF(data); __PYX_ERR(0, 1, __pyx_L1_error) }
     #endif
-    #else /* compression: none (5450 bytes) */
-static const char bytes[] = " at 0x bytes, got  has no closed loop  has no controller of  has no model kernel  joints joints,  noise rows, the run takes  noise rows, the run takes more object> states: at most  x ((tree fragment)),, e has .: : expected <MemoryView of <contiguous and direct><contiguous and indirect><strided and direct or indirect><strided and direct><strided and indirect>>?Cannot assign to read-only memoryviewInvalid mode, expected \047c\047 or \047fortran\047, got Invalid shape in axis Note that Cython is deliberately stricter than PEP-484 and rejects subclasses of builtin types. If you need to pass subclasses then set the \047annotation_typing\047 directive to False.add_notebatch buffers disagree with the number of runscollections.abccontroller parameters: Ts must be > 0 and the configuration knowndisableenableexact delays: r needs 2 entries per jointgcindices need matching samples: t has isenabledmodel n_steps and decimate must be >= 1no default __reduce__ due to non-trivial __cinit__parameter records of model sampler: n_sub >= 1 and noise, reference per jointself.s cannot be converted to a Python object for picklingsrc/exogen/_native.pyxsrc/exogen/native/controller.pxisteps must be >= 0, got the sampler has trajectory buffer has the wrong shapeunable to allocate array data.unable to allocate shape and strides.ASCIIControllerController.__reduce_cython__Controller.__setstate_cython__Controller.logController.resetController.samplerController.set_observerController.stepEllipsisJNN_MODELSSequenceStepperStepper.__reduce_cython__Stepper.__setstate_cython__Stepper.advanceStepper.outputsView.MemoryView_Delay_Delay.__reduce_cython___Delay.__setstate_cython___Sampled_Sampled.__reduce_cython___Sampled.__setstate_cython____Pyx_PyDict_NextRef__annotate____class____class_getitem____dict____func____getstate____import____main____module____name____new____pyx_checksum__pyx_state__pyx_type__pyx_unpickle_Enum__pyx_vtable____qualname____reduce____reduce_cython____reduce_ex____set_name____setstate_""___setstate_cython____test___is_coroutineabcadvanceallocate_bufferamparrayasarrayasyncio.coroutinesbadbaseblockccline_in_tracebackclosed_loopconfigcopycountddecimatedelaydist_ondpdtypedtype_is_objectdvdxeemptyencodeendenumerateerrorexogen._nativeextendedff_extf_idealflagsformatfortranfreqfrombufferhiididealindexindicesinpitemsitemsizejoinjointskk0k_onlglogmmaxmemviewmetmethodmodemodelmvnn_outn_stepsn_subnamendimnoisenpnumpyobjobserveroffsetoutoutputsovppackpopppprevpvqq0q_indexqdqd_indexqddqdddqdelquantumrrawrefregisterresetresultrunrun_batch_chunkssamplersamplesselfset_observersetdefaultshapesinglesizesmpsqrtststartstatestatesstepstepsstopstpstructtt_arrt_badtautbuftrtrajtrigtvuint8unpackupdateuse_extendedvalueswworkwpwvxx0x_arrxsyszerozeros:OT{^}\200\001\330\004\n\210+\220Q\200\001\330\023&\240a\360\014\000\005\010\200x\210r\220\022\2203\220i\230r\240\021\330\010\016\210j\230\001\230\021\340\004\013\2101\210A\210S\220\007\220w\230g\240Q\240g\250V\2602\260V\2701\270D\300\007\300x\310s\320RS\330\004\007\200v\210W\220A\330\010\t\210\031\220!\2205\230\001\330\004\021\220\021\220!\330\004\014\210B\210f\220A\220Q\330\004\031\230\021\330\004\016\210h\220c\230\031\240\"\240A\330\004\013\2108\220:\230R\230v\240Q\240j\260\002\260&\270\002\270)\3005\310\002\310&\320PR\320R[\320[\\\330\004\n\210(\220(\230#\230Z\240r\250\026\250r\260\031\270\047\300\021\330\004\032\230!\330\004\035\230Q\330\004\035\230Q\360\006\000\005\007\200k\220\022\2208\2302\230T\240\022\2404\240r\250\024\250R\250v\260R\260y\300\n\310#\310Q\310b\320PQ\320QU\320UV\320VX\320XY\320Y\\\320\\`\320`a\320ac\320cd\320dg\320gk\320kq\320qr\330\004\030\230\001\330\004\007\200x\210w\220e\2304\230w\240i\250r\260\030\270\023\270G\3002\300W\310B\310a\330\010\016\210j\230\001\320\031+\2501\250G\3203W\320WX\320X`\320`c\320cj\320jl\320ls\320su\320uv\330\004\007\200x\210w\220a\330\010\r\210Q\330\010\n\210&\220\002\220(\230&\240\001\240\022\2401\240C\240t\2507\260(\270!\2707\300!\330\004\030\230\n\240&\250\002\250\"\250B\250b""\260\002\260&\270\002\270\"\270B\270g\300R\300r\310\022\3108\320SU\320UV\330\004\007\200u\210C\210q\330\010\t\330\004\030\230\005\230R\230r\240\022\2402\240R\240v\250R\250r\260\022\2601\340\t\n\330\010\t\210\024\210Q\210e\2201\220D\230\001\330\010\014\210G\2201\220A\220S\230\001\230\021\230!\2304\230s\240(\250\"\250C\250y\270\001\270\024\270V\3005\310\006\310a\330\004\010\210\001\210\021\330\004\010\210\002\210!\330\004\n\210(\220\"\220C\220x\230q\240\002\240\"\240C\240u\250E\260\021\330\004\013\2105\220\002\220$\220f\230B\230d\240\047\250\022\2504\250x\260t\2703\270j\310\003\3102\310T\320QR\200\001\340\004\026\220m\2401\240G\2501\330\004\007\200r\210\023\210A\330\010\016\210j\230\001\230\030\240\021\320\"=\270Q\270a\330\004\"\240\047\250\021\250\047\260\021\330\004\r\210R\210v\220Q\220a\330\004\033\2301\330\t\n\330\010\t\210\021\210!\2103\210a\210t\2203\220a\220s\230!\2301\330\004\013\2101\200\001\360\n\000\005\031\230\001\230\026\230q\240\010\250\001\250\026\250q\260\001\330\004\007\200q\210\006\210a\210s\220#\220R\220s\230\"\230C\230r\240\023\240B\240c\250\021\330\010\016\210j\230\001\320\031@\300\001\300\021\300&\310\001\310\033\320TU\320UZ\320Z[\320[\\\330\004\t\210\027\220\002\220&\230\001\230\022\2302\230T\240\022\2406\250\021\250!\330\004\032\230!\330\004\032\230!\330\004\027\220q\330\t\n\330\010\014\210E\220\025\220a\220q\330\014\034\230A\230S\240\005\240S\250\002\250\"\250C\250q\260\001\260\023\260B\260a\260q\270\002\270\"\270F\300\"\300B\300g\310U\320RS\320ST\320TU\320UX\320X\\\320\\]\320]_\320_`\320`d\320de\320ef\330\035\036\230f\240A\240R\240q\250\001\330\004\013\2103\210b\220\002\220%\220t\2303\230a\230r\240\022\2402\240R\240u\250D\260\002\260%\260q\270\003\2701\270B\270b\300\002\300\"\300B\300c\310\022\3101\200\001\360\024\000\005\031\230\001\230\026\230q\240\013\250;\260a\260q\330\004#\2407\250!\2507\260%\260q\330\004\021\220\021\220&\230\001\230\035\240g\250V\2601\260A\330\004\007\200u\210C\210v\220Q\220c\230\023\230B\230d\240#\240V\2501\250C\250s""\260\"\260B\260g\270T\300\025\300f\310A\310S\320PS\320SU\320UY\320Y]\320]c\320cd\320dg\320gj\320jk\330\014\020\220\014\230F\240!\2403\240c\250\022\2504\250x\260v\270Q\270c\300\023\300G\3104\310r\320QT\320T]\320]e\320ef\330\010\016\210j\230\001\230\021\340\004\013\2101\210A\210S\220\007\220w\230d\240#\240W\250H\260C\260q\330\004\033\2301\230A\330\004\013\2101\210A\210S\220\007\220z\240\024\240S\250\007\250x\260s\270!\330\004\031\230\021\230!\360\006\000\005\027\220a\330\004\007\200u\210G\2201\330\010\r\210Q\330\010\013\2102\210V\2201\220C\220s\230\"\230C\230r\240\026\240q\250\003\2503\250h\260c\270\031\300\"\300B\300c\310\022\3106\320QR\320RU\320UX\320XY\330\014\022\220*\230A\230Q\330\010\016\210a\210q\340\004\006\200j\220\001\330\004\010\210\005\210U\220!\2201\330\010\n\210(\220!\2204\220r\230\031\240!\2405\250\007\250q\260\004\260H\270A\270Q\330\004\030\230\n\240&\250\002\250\"\250B\250b\260\002\260&\270\002\270\"\270B\270g\300R\300r\310\022\3107\320RT\320T\\\320\\_\320_h\320hj\320jk\330)+\2501\330\004\007\200u\210C\210q\330\010\t\330\004\030\230\005\230R\230r\240\022\2402\240R\240v\250R\250r\260\022\2601\330\004\030\230\005\230R\230r\240\022\2401\360\006\000\n\013\330\010\014\210E\220\025\220a\220w\230a\330\014\r\210T\220\021\220(\230#\230R\230r\240\022\2406\250\024\250Q\250a\330\014\r\210U\220)\230<\240q\250\010\260\001\330\014\017\210t\2203\220a\330\020\022\220+\230R\230x\240r\250\024\250R\250t\2602\260T\270\022\2707\300*\310C\310v\320UV\320VX\320XY\320Y\\\320\\_\320_c\320ci\320ij\330\014\022\220!\2201\220C\220q\230\003\2304\230s\240\"\240B\240g\250R\250q\330\014\022\220!\2202\220W\230C\230w\240b\250\001\330\014\016\210g\220Q\220c\230\021\230#\230Q\330\014\021\220\021\220%\220q\330\014\r\210T\220\021\220%\220q\230\004\230A\330\014\020\220\007\220q\230\001\230\023\230A\230Q\230a\230s\240$\240c\250\030\260\022\2603\260i\270u\300A\300T\310\026\310v\320UV\330\014\017\210r\220\022\2201\330\020\025\220Q\220e\2301\230B\230b\240\001\330\004\010\210\001\210\021\200A\340""\010\013\2106\220\022\2201\330\014\022\220*\230A\320\0357\260q\270\001\330\010\027\220t\230>\250\024\250S\260\002\260\047\270\024\270Q\330\r\016\330\014\020\220\007\220q\230\001\230\024\230T\240\024\240T\250\024\250T\260\025\260d\270*\300F\310&\320PT\320TZ\320Z^\320^e\320ei\320ij\330\010\014\210E\220\021\220%\220r\230\022\2307\240!\330\010\017\210t\2203\220b\230\004\230B\230c\240\021\200A\340\010\014\210E\220\021\220$\220d\230!\2301\230A\230Q\200A\340\010\014\210G\2201\220D\230\004\230D\240\004\240A\240Q\240a\240q\200A\340\010\016\210b\220\006\220a\220t\2301\330\010\036\230a\330\010\014\210E\220\021\220$\220d\230!\2302\230Q\230a\330\010\017\210q\200A\340\r\016\330\014\032\230!\2301\230D\240\004\240D\250\004\250D\260\004\260D\270\007\270t\3001\330\010\017\210r\220\026\220q\230\t\240\024\240R\240y\260\004\260F\270\"\270D\300\001\200A\360\006\000\t\026\220T\230\021\330\010\013\2106\220\022\2202\220S\230\005\230V\2401\240C\240s\250\"\250C\250s\260&\270\001\270\023\270C\270r\300\023\300D\310\006\310a\310s\320RU\320UW\320WZ\320Z`\320`f\320fg\320gj\320jm\320mn\330\014\022\220*\230A\230Q\330\010\034\230H\240A\330\010\013\2109\220F\230\"\230H\240A\240X\250R\250x\260q\270\006\270b\300\010\310\001\310\027\320PR\320RZ\320Z[\320[\\\330\010\013\2108\2203\220k\240\024\240X\250U\260&\270\001\270\021\330\010\013\2102\210X\220S\230\002\230)\2403\240b\250\013\2607\270#\270R\270r\300\021\330\010\013\2102\210W\220C\220r\230\032\2403\240b\250\007\250s\260\"\260G\2704\270t\3004\300t\3104\310x\320W[\320[\\\330\010\013\2102\210X\220S\230\002\230+\240Q\240e\2501\250C\250t\2601\330\010\013\2102\210V\2203\220b\230\007\230s\240\"\240J\250a\250s\260!\2604\260q\270\004\270A\270T\300\021\300&\310\001\310\021\330\010\013\2102\210Y\220c\230\022\230:\240S\250\001\330\010\017\210q\200A\360\006\000\t!\240\001\330\010\013\2102\210W\220A\330\014\021\220\021\330\014\021\220\021\220\"\220A\220Q\330\010\016\210b\220\006\220a\220t\2301\330\010\036\230a\330\010\014\210J\220d\230&\240\001\240\024\240T\250\024""\250T\260\021\260!\2601\260D\270\004\270A\270R\270q\300\004\300A\300S\310\001\310\024\310Q\310d\320RS\320SW\320WX\320XZ\320Z[\320[\\\330\010\017\210u\220D\230\001\320\000`\320`a\340\004\025\220\\\240\021\240\047\250\021\330\004\007\200r\210\023\210A\330\010\016\210j\230\001\230\030\240\021\320\"<\270A\270Q\330\004\"\240\047\250\021\250\047\260\021\330\004\027\220|\2401\240G\2501\340\004\034\230A\330\004\007\200u\210G\2201\330\010\014\210A\330\010\r\210Q\210a\210q\220\001\330\004\010\210\006\210b\220\006\220a\220u\230F\240!\2405\250\002\250&\260\001\260\021\330\004\032\230!\330\004\032\230!\340\t\n\330\010\013\2101\210C\210s\220!\330\010\t\210\021\210#\210Q\210e\2201\220D\230\003\2309\240F\250$\250a\250r\260\021\260$\260a\260r\270\021\270!\330\004\013\2104\210q";
+    #else /* compression: none (5458 bytes) */
+static const char bytes[] = " at 0x bytes, got  has no closed loop  has no controller of  has no model kernel  joints joints,  noise rows, the run takes  noise rows, the run takes more object> states: at most  x ((tree fragment)),, e has .: : expected <MemoryView of <contiguous and direct><contiguous and indirect><strided and direct or indirect><strided and direct><strided and indirect>>?Cannot assign to read-only memoryviewInvalid mode, expected \047c\047 or \047fortran\047, got Invalid shape in axis Note that Cython is deliberately stricter than PEP-484 and rejects subclasses of builtin types. If you need to pass subclasses then set the \047annotation_typing\047 directive to False.add_notebatch buffers disagree with the number of runscollections.abccontroller parameters: Ts must be > 0 and the configuration knowndisableenableexact delays: r needs 2 entries per jointgcindices need matching samples: t has isenabledmodel n_steps and decimate must be >= 1no default __reduce__ due to non-trivial __cinit__parameter records of model sampler: n_sub >= 1 and noise, reference per jointself.s cannot be converted to a Python object for picklingsrc/exogen/_native.pyxsrc/exogen/native/controller.pxisteps must be >= 0, got the sampler has trajectory buffer has the wrong shapeunable to allocate array data.unable to allocate shape and strides.ASCIIControllerController.__reduce_cython__Controller.__setstate_cython__Controller.logController.resetController.samplerController.set_observerController.stepEllipsisJNN_MODELSSequenceStepperStepper.__reduce_cython__Stepper.__setstate_cython__Stepper.advanceStepper.outputsView.MemoryView_Delay_Delay.__reduce_cython___Delay.__setstate_cython___Sampled_Sampled.__reduce_cython___Sampled.__setstate_cython____Pyx_PyDict_NextRef__annotate____class____class_getitem____dict____func____getstate____import____main____module____name____new____pyx_checksum__pyx_state__pyx_type__pyx_unpickle_Enum__pyx_vtable____qualname____reduce____reduce_cython____reduce_ex____set_name____setstate_""___setstate_cython____test___is_coroutineabcadvanceallocate_bufferamparrayasarrayasyncio.coroutinesbadbaseblockccline_in_tracebackclosed_loopconfigcopycountddecimatedelaydist_ondpdtypedtype_is_objectdvdxeemptyencodeendenumerateerrorexogen._nativeextendedff_extf_idealflagsformatfortranfreqfrombufferhiididealindexindicesinpitemsitemsizejoinjointskk0k_onlglogmmaxmemviewmetmethodmodemodelmvnn_logn_outn_stepsn_subnamendimnoisenpnumpyobjobserveroffsetoutoutputsovppackpopppprevpvqq0q_indexqdqd_indexqddqdddqdelquantumrrawrefregisterresetresultrunrun_batch_chunkssamplersamplesselfset_observersetdefaultshapesinglesizesmpsqrtststartstatestatesstepstepsstopstpstructtt_arrt_badtautbuftrtrajtrigtvu_indexuint8unpackupdateuse_extendedvalueswworkwpwvxx0x_arrxsyszerozeros:OT{^}\200\001\330\004\n\210+\220Q\200\001\330\023&\240a\360\014\000\005\010\200x\210r\220\022\2203\220i\230r\240\021\330\010\016\210j\230\001\230\021\340\004\013\2101\210A\210S\220\007\220w\230g\240Q\240g\250V\2602\260V\2701\270D\300\007\300x\310s\320RS\330\004\007\200v\210W\220A\330\010\t\210\031\220!\2205\230\001\330\004\021\220\021\220!\330\004\014\210B\210f\220A\220Q\330\004\031\230\021\330\004\016\210h\220c\230\031\240\"\240A\330\004\013\2108\220:\230R\230v\240Q\240j\260\002\260&\270\002\270)\3005\310\002\310&\320PR\320R[\320[\\\330\004\n\210(\220(\230#\230Z\240r\250\026\250r\260\031\270\047\300\021\330\004\032\230!\330\004\035\230Q\330\004\035\230Q\360\006\000\005\007\200k\220\022\2208\2302\230T\240\022\2404\240r\250\024\250R\250v\260R\260y\300\n\310#\310Q\310b\320PQ\320QU\320UV\320VX\320XY\320Y\\\320\\`\320`a\320ac\320cd\320dg\320gk\320kq\320qr\330\004\030\230\001\330\004\007\200x\210w\220e\2304\230w\240i\250r\260\030\270\023\270G\3002\300W\310B\310a\330\010\016\210j\230\001\320\031+\2501\250G\3203W\320WX\320X`\320`c\320cj\320jl\320ls\320su\320uv\330\004\007\200x\210w\220a\330\010\r\210Q\330\010\n\210&\220\002\220(\230&\240\001\240\022\2401\240C\240t\2507\260(\270!\2707\300!\330\004\030\230\n\240&\250\002""\250\"\250B\250b\260\002\260&\270\002\270\"\270B\270g\300R\300r\310\022\3108\320SU\320UV\330\004\007\200u\210C\210q\330\010\t\330\004\030\230\005\230R\230r\240\022\2402\240R\240v\250R\250r\260\022\2601\340\t\n\330\010\t\210\024\210Q\210e\2201\220D\230\001\330\010\014\210G\2201\220A\220S\230\001\230\021\230!\2304\230s\240(\250\"\250C\250y\270\001\270\024\270V\3005\310\006\310a\330\004\010\210\001\210\021\330\004\010\210\002\210!\330\004\n\210(\220\"\220C\220x\230q\240\002\240\"\240C\240u\250E\260\021\330\004\013\2105\220\002\220$\220f\230B\230d\240\047\250\022\2504\250x\260t\2703\270j\310\003\3102\310T\320QR\200\001\340\004\026\220m\2401\240G\2501\330\004\007\200r\210\023\210A\330\010\016\210j\230\001\230\030\240\021\320\"=\270Q\270a\330\004\"\240\047\250\021\250\047\260\021\330\004\r\210R\210v\220Q\220a\330\004\033\2301\330\t\n\330\010\t\210\021\210!\2103\210a\210t\2203\220a\220s\230!\2301\330\004\013\2101\200\001\360\n\000\005\031\230\001\230\026\230q\240\010\250\001\250\026\250q\260\001\330\004\007\200q\210\006\210a\210s\220#\220R\220s\230\"\230C\230r\240\023\240B\240c\250\021\330\010\016\210j\230\001\320\031@\300\001\300\021\300&\310\001\310\033\320TU\320UZ\320Z[\320[\\\330\004\t\210\027\220\002\220&\230\001\230\022\2302\230T\240\022\2406\250\021\250!\330\004\032\230!\330\004\032\230!\330\004\027\220q\330\t\n\330\010\014\210E\220\025\220a\220q\330\014\034\230A\230S\240\005\240S\250\002\250\"\250C\250q\260\001\260\023\260B\260a\260q\270\002\270\"\270F\300\"\300B\300g\310U\320RS\320ST\320TU\320UX\320X\\\320\\]\320]_\320_`\320`d\320de\320ef\330\035\036\230f\240A\240R\240q\250\001\330\004\013\2103\210b\220\002\220%\220t\2303\230a\230r\240\022\2402\240R\240u\250D\260\002\260%\260q\270\003\2701\270B\270b\300\002\300\"\300B\300c\310\022\3101\200\001\360\024\000\005\031\230\001\230\026\230q\240\013\250;\260a\260q\330\004#\2407\250!\2507\260%\260q\330\004\021\220\021\220&\230\001\230\035\240g\250V\2601\260A\330\004\007\200u\210C\210v\220Q\220c\230\023\230B\230d\240#\240V""\2501\250C\250s\260\"\260B\260g\270T\300\025\300f\310A\310S\320PS\320SU\320UY\320Y]\320]c\320cd\320dg\320gj\320jk\330\014\020\220\014\230F\240!\2403\240c\250\022\2504\250x\260v\270Q\270c\300\023\300G\3104\310r\320QT\320T]\320]e\320ef\330\010\016\210j\230\001\230\021\340\004\013\2101\210A\210S\220\007\220w\230d\240#\240W\250H\260C\260q\330\004\033\2301\230A\330\004\013\2101\210A\210S\220\007\220z\240\024\240S\250\007\250x\260s\270!\330\004\031\230\021\230!\360\006\000\005\027\220a\330\004\007\200u\210G\2201\330\010\r\210Q\330\010\013\2102\210V\2201\220C\220s\230\"\230C\230r\240\026\240q\250\003\2503\250h\260c\270\031\300\"\300B\300c\310\022\3106\320QR\320RU\320UX\320XY\330\014\022\220*\230A\230Q\330\010\016\210a\210q\340\004\006\200j\220\001\330\004\010\210\005\210U\220!\2201\330\010\n\210(\220!\2204\220r\230\031\240!\2405\250\007\250q\260\004\260H\270A\270Q\330\004\030\230\n\240&\250\002\250\"\250B\250b\260\002\260&\270\002\270\"\270B\270g\300R\300r\310\022\3107\320RT\320T\\\320\\_\320_h\320hj\320jk\330)+\2501\330\004\007\200u\210C\210q\330\010\t\330\004\030\230\005\230R\230r\240\022\2402\240R\240v\250R\250r\260\022\2601\330\004\030\230\005\230R\230r\240\022\2401\360\006\000\n\013\330\010\014\210E\220\025\220a\220w\230a\330\014\r\210T\220\021\220(\230#\230R\230r\240\022\2406\250\024\250Q\250a\330\014\r\210U\220)\230<\240q\250\010\260\001\330\014\017\210t\2203\220a\330\020\022\220+\230R\230x\240r\250\024\250R\250t\2602\260T\270\022\2707\300*\310C\310v\320UV\320VX\320XY\320Y\\\320\\_\320_c\320ci\320ij\330\014\022\220!\2201\220C\220q\230\003\2304\230s\240\"\240B\240g\250R\250q\330\014\022\220!\2202\220W\230C\230w\240b\250\001\330\014\016\210g\220Q\220c\230\021\230#\230Q\330\014\021\220\021\220%\220q\330\014\r\210T\220\021\220%\220q\230\004\230A\330\014\020\220\007\220q\230\001\230\023\230A\230Q\230a\230s\240$\240c\250\030\260\022\2603\260i\270u\300A\300T\310\026\310v\320UV\330\014\017\210r\220\022\2201\330\020\025\220Q\220e\2301\230B\230b\240\001\330\004\010\210\001""\210\021\200A\340\010\013\2106\220\022\2201\330\014\022\220*\230A\320\0357\260q\270\001\330\010\027\220t\230>\250\024\250S\260\002\260\047\270\024\270Q\330\r\016\330\014\020\220\007\220q\230\001\230\024\230T\240\024\240T\250\024\250T\260\025\260d\270*\300F\310&\320PT\320TZ\320Z^\320^e\320ei\320ij\330\010\014\210E\220\021\220%\220r\230\022\2307\240!\330\010\017\210t\2203\220b\230\004\230B\230c\240\021\200A\340\010\014\210E\220\021\220$\220d\230!\2301\230A\230Q\200A\340\010\014\210G\2201\220D\230\004\230D\240\004\240A\240Q\240a\240q\200A\340\010\016\210b\220\006\220a\220t\2301\330\010\036\230a\330\010\014\210E\220\021\220$\220d\230!\2302\230Q\230a\330\010\017\210q\200A\340\r\016\330\014\032\230!\2301\230D\240\004\240D\250\004\250D\260\004\260D\270\007\270t\3001\330\010\017\210r\220\026\220q\230\t\240\024\240R\240y\260\004\260F\270\"\270D\300\001\200A\360\006\000\t\026\220T\230\021\330\010\013\2106\220\022\2202\220S\230\005\230V\2401\240C\240s\250\"\250C\250s\260&\270\001\270\023\270C\270r\300\023\300D\310\006\310a\310s\320RU\320UW\320WZ\320Z`\320`f\320fg\320gj\320jm\320mn\330\014\022\220*\230A\230Q\330\010\034\230H\240A\330\010\013\2109\220F\230\"\230H\240A\240X\250R\250x\260q\270\006\270b\300\010\310\001\310\027\320PR\320RZ\320Z[\320[\\\330\010\013\2108\2203\220k\240\024\240X\250U\260&\270\001\270\021\330\010\013\2102\210X\220S\230\002\230)\2403\240b\250\013\2607\270#\270Q\330\010\013\2102\210W\220C\220r\230\032\2403\240b\250\007\250s\260\"\260G\2704\270t\3004\300t\3104\310x\320W[\320[\\\330\010\013\2102\210X\220S\230\002\230+\240Q\240e\2501\250C\250t\2601\330\010\013\2102\210V\2203\220b\230\007\230s\240\"\240J\250a\250s\260!\2604\260q\270\004\270A\270T\300\021\300&\310\001\310\021\330\010\013\2102\210Y\220c\230\022\230:\240S\250\001\330\010\017\210q\200A\360\006\000\t!\240\001\330\010\013\2102\210W\220A\330\014\021\220\021\330\014\021\220\021\220\"\220A\220Q\330\010\016\210b\220\006\220a\220t\2301\330\010\036\230a\330\010\014\210J\220d\230&\240\001\240\024\240T\250""\024\250T\260\021\260!\2601\260D\270\004\270A\270R\270q\300\004\300A\300S\310\001\310\024\310Q\310d\320RS\320SW\320WX\320XZ\320Z[\320[\\\330\010\017\210u\220D\230\001\320\000`\320`a\340\004\025\220\\\240\021\240\047\250\021\330\004\007\200r\210\023\210A\330\010\016\210j\230\001\230\030\240\021\320\"<\270A\270Q\330\004\"\240\047\250\021\250\047\260\021\330\004\027\220|\2401\240G\2501\340\004\034\230A\330\004\007\200u\210G\2201\330\010\014\210A\330\010\r\210Q\210a\210q\220\001\330\004\010\210\006\210b\220\006\220a\220u\230F\240!\2405\250\002\250&\260\001\260\021\330\004\032\230!\330\004\032\230!\340\t\n\330\010\013\2101\210C\210s\220!\330\010\t\210\021\210#\210Q\210e\2201\220D\230\003\2309\240F\250$\250a\250r\260\021\260$\260a\260r\270\021\270!\330\004\013\2104\210q";
     PyObject *data = NULL;
     #define __Pyx_DecompressString_UNUSED
     #define __Pyx_DecompressString_LZSS_UNUSED
     #endif
     PyObject **stringtab = __pyx_mstate->__pyx_string_tab;
     Py_ssize_t pos = 0;
-    for (int i = 0; i < 255; i++) {
+    for (int i = 0; i < 257; i++) {
       Py_ssize_t bytes_length = str_length_index[i].length;
       PyObject *string = PyUnicode_DecodeUTF8(bytes + pos, bytes_length, NULL);
       if (likely(string) && i >= 55) PyUnicode_InternInPlace(&string);
@@ -39957,8 +39977,8 @@ static const char bytes[] = " at 0x bytes, got  has no closed loop  has no contr
       stringtab[i] = string;
       pos += bytes_length;
     }
-    for (int i = 255; i < 274; i++) {
-      Py_ssize_t bytes_length = bytes_length_index[i-255].length;
+    for (int i = 257; i < 276; i++) {
+      Py_ssize_t bytes_length = bytes_length_index[i-257].length;
       PyObject *string = PyBytes_FromStringAndSize(bytes + pos, bytes_length);
       stringtab[i] = string;
       pos += bytes_length;
@@ -39968,14 +39988,14 @@ static const char bytes[] = " at 0x bytes, got  has no closed loop  has no contr
       }
     }
     Py_XDECREF(data);
-    for (Py_ssize_t i = 0; i < 274; i++) {
+    for (Py_ssize_t i = 0; i < 276; i++) {
       if (unlikely(PyObject_Hash(stringtab[i]) == -1)) {
         __PYX_ERR(0, 1, __pyx_L1_error)
       }
     }
     #if CYTHON_IMMORTAL_CONSTANTS
     {
-      PyObject **table = stringtab + 255;
+      PyObject **table = stringtab + 257;
       for (Py_ssize_t i=0; i<19; ++i) {
         #if PY_VERSION_HEX >= 0x030F0000
         PyUnstable_SetImmortal(table[i]);
@@ -40093,8 +40113,8 @@ static int __Pyx_CreateCodeObjects(__pyx_mstatetype *__pyx_mstate) {
     __pyx_mstate_global->__pyx_codeobj_tab[5] = __Pyx_PyCode_New(descr, varnames, __pyx_mstate->__pyx_kp_u_src_exogen_native_controller_pxi, __pyx_mstate->__pyx_n_u_log, __pyx_mstate->__pyx_kp_b_iso88591_A_b_at1_a_E_d_2Qa_q, tuple_dedup_map); if (unlikely(!__pyx_mstate_global->__pyx_codeobj_tab[5])) goto bad;
   }
   {
-    const __Pyx_PyCode_New_function_description descr = {7, 0, 0, 9, (unsigned int)(CO_OPTIMIZED|CO_NEWLOCALS), 69};
-    PyObject* const varnames[] = {__pyx_mstate->__pyx_n_u_self, __pyx_mstate->__pyx_n_u_n_sub, __pyx_mstate->__pyx_n_u_noise, __pyx_mstate->__pyx_n_u_quantum, __pyx_mstate->__pyx_n_u_amp, __pyx_mstate->__pyx_n_u_freq, __pyx_mstate->__pyx_n_u_offset, __pyx_mstate->__pyx_n_u_J, __pyx_mstate->__pyx_n_u_out};
+    const __Pyx_PyCode_New_function_description descr = {8, 0, 0, 10, (unsigned int)(CO_OPTIMIZED|CO_NEWLOCALS), 69};
+    PyObject* const varnames[] = {__pyx_mstate->__pyx_n_u_self, __pyx_mstate->__pyx_n_u_n_sub, __pyx_mstate->__pyx_n_u_noise, __pyx_mstate->__pyx_n_u_quantum, __pyx_mstate->__pyx_n_u_amp, __pyx_mstate->__pyx_n_u_freq, __pyx_mstate->__pyx_n_u_offset, __pyx_mstate->__pyx_n_u_u_index, __pyx_mstate->__pyx_n_u_J, __pyx_mstate->__pyx_n_u_out};
     __pyx_mstate_global->__pyx_codeobj_tab[6] = __Pyx_PyCode_New(descr, varnames, __pyx_mstate->__pyx_kp_u_src_exogen_native_controller_pxi, __pyx_mstate->__pyx_n_u_sampler, __pyx_mstate->__pyx_kp_b_iso88591_A_T_6_2S_V1Cs_Cs_Cr_D_asRUUWWZZ, tuple_dedup_map); if (unlikely(!__pyx_mstate_global->__pyx_codeobj_tab[6])) goto bad;
   }
   {

@@ -181,6 +181,17 @@ class Model:
         """Names of the closed loops' recorded outputs."""
         return list(self.meta["outputs"])
 
+    def columns(self, names, *patterns):
+        """Indices into `names` of pattern.format(i=joint) per joint and pattern, e.g. ("q{i}", "q{i}dot")."""
+        return [names.index(p.format(i=i + 1)) for i in range(self.n) for p in patterns]
+
+    def log_slices(self):
+        """{name: slice} of a sampled run's controller log (generated controller meta "log")."""
+        out, at = {}, 0
+        for name, size in self.meta["controller"]["log"]:
+            out[name], at = slice(at, at + size), at + size
+        return out
+
     def closed_loop(self, mode, t, state, params, dist_on=False, variant="lagrangian", extended=False, qdel=None):
         """(dx, outputs) of one closed loop at one state (eq. 1-29); qdel: q_i(t - r_ij), (n, 2), or the
         Taylor delay (eq. 7-8) when None."""

@@ -49,7 +49,8 @@ class Controller:
             raise ValueError(f"Ts: must be > 0, got {Ts!r}")
         values = np.concatenate([*(np.atleast_1d(p[k]) for k in ("m", "l", "d", "I", "g")), *gains, limit, [Ts]])
         self.config = _choice("config", config, CONFIGS)
-        self._c = _native.Controller(m.index, int(bool(single)), m.n, values, self.config,
+        n_log = sum(size for _, size in m.meta["controller"]["log"])
+        self._c = _native.Controller(m.index, int(bool(single)), m.n, n_log, values, self.config,
                                      _choice("method", method, METHODS), _choice("observer", observer, OBSERVERS),
                                      as_vector(q0, m.n, "q0"))
 
@@ -95,12 +96,13 @@ class Controller:
     @property
     def observer(self):
         """The observer state, 4 n entries: qhat, what per joint, then z, then eta (filtered HGO)."""
-        return self._c.log()[:4 * self.n]
+        return self._c.log()[self.model.log_slices()["s"]]
 
     @property
     def tauhat(self):
         """The DO estimate (acceleration units) and its torque form M tauhat, (2, n)."""
-        return self._c.log()[4 * self.n:6 * self.n].reshape(2, self.n)
+        log, part = self._c.log(), self.model.log_slices()
+        return np.stack([log[part["tauhat"]], log[part["tauhat_d"]]])
 
 
 def config(scenario):
@@ -138,8 +140,9 @@ class Sampling:
     def fresh(self):
         ctrl = Controller.from_scenario(self.scenario)
         ctrl.set_observer(self.s0)
+        u = models.model(self.scenario.model_file).states("driven").index("u1")
         return ctrl._c.sampler(self.n_sub, self.noise, self.scenario.data.get("sensor", {}).get(
-            "quantization_rad", 0.0), *self.reference)
+            "quantization_rad", 0.0), *self.reference, u)
 
 
 def sampler(scenario):
@@ -149,15 +152,3 @@ def sampler(scenario):
 def driven_state(scenario):
     """The driven plant's initial state: x(0), then the held torque (zero before the first sample)."""
     return np.concatenate([np.array(scenario.data["initial"]["x"], dtype=float), np.zeros(scenario.n_joints)])
-
-
-def result(loop, t, states, outputs, log):
-    """The Result of a sampled-data run: estimates are the board's, held between samples."""
-    from .simulate import Result, _columns
-    sc, n = loop.scenario, loop.model.n
-    tau, tau_d, _, _, x_ref = _columns(n)
-    return Result(t=t, x=states[:, :2 * n], x_ref=outputs[:, x_ref], xhat=log[:, :2 * n] if sc.has_hgo else None,
-                  tauhat=log[:, 4 * n:5 * n] if sc.has_do else None,
-                  tauhat_d=log[:, 5 * n:6 * n] if sc.has_do else None,
-                  tau=outputs[:, tau], tau_d=outputs[:, tau_d], state=np.hstack([states[:, :2 * n], log]),
-                  scenario=sc)

@@ -9,11 +9,6 @@ from .params import extended
 from .scenario import Scenario
 
 
-def _columns(n):
-    """Columns of the recorded outputs (generated outputs): tau, tau_d, tauhat, tauhat_d, x_ref."""
-    return slice(0, n), slice(n, 2 * n), slice(2 * n, 3 * n), slice(3 * n, 4 * n), slice(4 * n, 6 * n)
-
-
 @dataclass
 class Result:
     """A simulated run: numpy arrays over n stored samples, and the scenario it ran.
@@ -68,15 +63,21 @@ class Loop:
                               np.ascontiguousarray(self.x0, dtype=float), sc.h)
 
     def result(self, t, states, outputs, log):
-        sc, n = self.scenario, self.model.n
-        tau, tau_d, tauhat, tauhat_d, x_ref = _columns(n)
-        if log is not None:
-            return sampled.result(self, t, states, outputs, log)
-        return Result(t=t, x=states[:, :2 * n], x_ref=outputs[:, x_ref],
-                      xhat=states[:, 2 * n:4 * n] if sc.has_hgo else None,
-                      tauhat=outputs[:, tauhat] if sc.has_do else None,
-                      tauhat_d=outputs[:, tauhat_d] if sc.has_do else None,
-                      tau=outputs[:, tau], tau_d=outputs[:, tau_d], state=states, scenario=sc)
+        """The Result of a run: its columns by name from the generated layouts (exogen.models)."""
+        sc, m = self.scenario, self.model
+        out = {k: outputs[:, m.columns(m.outputs, k + "{i}")] for k in ("tau", "tau_d", "tauhat", "tauhat_d")}
+        names = m.states("driven" if log is not None else sc.kernel_mode)
+        x = states[:, m.columns(names, "q{i}", "q{i}dot")]
+        common = dict(t=t, x=x, x_ref=outputs[:, m.columns(m.outputs, "q{i}d", "q{i}d_dot")], tau=out["tau"],
+                      tau_d=out["tau_d"], scenario=sc)
+        if log is not None:            # the board's estimates, held between samples
+            part = m.log_slices()
+            return Result(**common, xhat=log[:, part["s"]][:, :2 * m.n] if sc.has_hgo else None,
+                          tauhat=log[:, part["tauhat"]] if sc.has_do else None,
+                          tauhat_d=log[:, part["tauhat_d"]] if sc.has_do else None, state=np.hstack([x, log]))
+        return Result(**common, xhat=states[:, m.columns(names, "qhat{i}", "what{i}")] if sc.has_hgo else None,
+                      tauhat=out["tauhat"] if sc.has_do else None, tauhat_d=out["tauhat_d"] if sc.has_do else None,
+                      state=states)
 
 
 def simulate(scenario, decimate=1):

@@ -18,7 +18,7 @@ cdef class Controller:
     cdef readonly int n_log
     cdef readonly int status
 
-    def __cinit__(self, int model, int single, int joints, double[::1] values, int config, int method,
+    def __cinit__(self, int model, int single, int joints, int n_log, double[::1] values, int config, int method,
                   int observer, double[::1] q0):
         cdef ctrl_params_fn fill = ctrl_params_pointer(model, single)
         cdef ctrl_init_fn init = ctrl_init_pointer(model, single)
@@ -26,7 +26,7 @@ cdef class Controller:
         self.log_, self.set_ = ctrl_log_pointer(model, single), ctrl_set_observer_pointer(model, single)
         if fill == NULL or init == NULL or self.step_ == NULL or joints > MAX_JOINTS or q0.shape[0] != joints:
             raise ValueError(f"model {model} has no controller of {joints} joints")
-        self.joints, self.n_log = joints, 7 * joints
+        self.joints, self.n_log = joints, n_log
         self.p = malloc(ctrl_size(model, 2 * single))
         self.c = malloc(ctrl_size(model, 2 * single + 1))
         if self.p == NULL or self.c == NULL:
@@ -67,7 +67,7 @@ cdef class Controller:
         return out
 
     def sampler(self, long n_sub, double[:, ::1] noise, double quantum, double[::1] amp, double[::1] freq,
-                double[::1] offset):
+                double[::1] offset, int u_index):
         """The run loop's sampled-data hook (Sampler) around this controller, for one run."""
         cdef int J = self.joints
         if n_sub < 1 or noise.shape[1] != J or amp.shape[0] != J or freq.shape[0] != J or offset.shape[0] != J:
@@ -75,7 +75,7 @@ cdef class Controller:
         cdef _Sampled out = _Sampled()
         out.keep = (self, np.asarray(noise), np.asarray(amp), np.asarray(freq), np.asarray(offset))
         out.n_log, out.samples = self.n_log, noise.shape[0]
-        out.s.n_sub, out.s.joints, out.s.u_index = n_sub, J, 2 * J
+        out.s.n_sub, out.s.joints, out.s.u_index = n_sub, J, u_index
         out.s.ctrl, out.s.cparams, out.s.step, out.s.log = self.c, self.p, self.step_, self.log_
         out.s.noise, out.s.quantum = &noise[0, 0], quantum
         out.s.amp, out.s.freq, out.s.offset = &amp[0], &freq[0], &offset[0]
