@@ -25,8 +25,8 @@
             "-fno-math-errno"
         ],
         "include_dirs": [
-            "src/exogen",
             "generated",
+            "src/exogen",
             "/root/.pyenv/versions/3.11.7/lib/python3.11/site-packages/numpy/_core/include"
         ],
         "libraries": [
@@ -3070,6 +3070,16 @@ static CYTHON_INLINE PyObject* __Pyx_PyBytes_Join(PyObject* sep, PyObject* value
 static CYTHON_INLINE PyObject* __Pyx_uchar___Pyx_PyUnicode_From_size_t(size_t value, Py_ssize_t width, char padding_char);
 static CYTHON_INLINE PyObject* __Pyx____Pyx_PyUnicode_From_size_t(size_t value, Py_ssize_t width, char padding_char, char format_char);
 
+/* PyNumberBinop.proto */
+#if CYTHON_COMPILING_IN_PYPY || CYTHON_COMPILING_IN_GRAAL || CYTHON_COMPILING_IN_LIMITED_API
+#define __Pyx_PyNumber_Subtract_object_object(op1, op2)  PyNumber_Subtract(op1, op2)
+#define __Pyx_PyNumber_InPlaceSubtract_object_object(op1, op2)  PyNumber_InPlaceSubtract(op1, op2)
+#else
+#define __Pyx_PyNumber_Subtract_object_object(op1, op2)  __Pyx__PyNumber_Subtract_object_object(op1, op2, 0)
+#define __Pyx_PyNumber_InPlaceSubtract_object_object(op1, op2)  __Pyx__PyNumber_Subtract_object_object(op1, op2, 1)
+static CYTHON_INLINE PyObject* __Pyx__PyNumber_Subtract_object_object(PyObject *op1, PyObject *op2, int inplace);
+#endif
+
 /* SliceObject.proto */
 static CYTHON_INLINE PyObject* __Pyx_PyObject_GetSlice(
         PyObject* obj, Py_ssize_t cstart, Py_ssize_t cstop,
@@ -3835,11 +3845,12 @@ static PyObject *__pyx_pf_6exogen_7_native_10Controller_6reset(struct __pyx_obj_
 static PyObject *__pyx_pf_6exogen_7_native_10Controller_8set_observer(struct __pyx_obj_6exogen_7_native_Controller *__pyx_v_self, __Pyx_memviewslice __pyx_v_s); /* proto */
 static PyObject *__pyx_pf_6exogen_7_native_10Controller_10log(struct __pyx_obj_6exogen_7_native_Controller *__pyx_v_self); /* proto */
 static PyObject *__pyx_pf_6exogen_7_native_10Controller_12sampler(struct __pyx_obj_6exogen_7_native_Controller *__pyx_v_self, long __pyx_v_n_sub, __Pyx_memviewslice __pyx_v_noise, double __pyx_v_quantum, __Pyx_memviewslice __pyx_v_amp, __Pyx_memviewslice __pyx_v_freq, __Pyx_memviewslice __pyx_v_offset, int __pyx_v_u_index); /* proto */
+static PyObject *__pyx_pf_6exogen_7_native_10Controller_14time_steps(struct __pyx_obj_6exogen_7_native_Controller *__pyx_v_self, long __pyx_v_calls, __Pyx_memviewslice __pyx_v_q, __Pyx_memviewslice __pyx_v_qd, __Pyx_memviewslice __pyx_v_qdd, __Pyx_memviewslice __pyx_v_qddd); /* proto */
 static PyObject *__pyx_pf_6exogen_7_native_10Controller_6joints___get__(struct __pyx_obj_6exogen_7_native_Controller *__pyx_v_self); /* proto */
 static PyObject *__pyx_pf_6exogen_7_native_10Controller_5n_log___get__(struct __pyx_obj_6exogen_7_native_Controller *__pyx_v_self); /* proto */
 static PyObject *__pyx_pf_6exogen_7_native_10Controller_6status___get__(struct __pyx_obj_6exogen_7_native_Controller *__pyx_v_self); /* proto */
-static PyObject *__pyx_pf_6exogen_7_native_10Controller_14__reduce_cython__(CYTHON_UNUSED struct __pyx_obj_6exogen_7_native_Controller *__pyx_v_self); /* proto */
-static PyObject *__pyx_pf_6exogen_7_native_10Controller_16__setstate_cython__(CYTHON_UNUSED struct __pyx_obj_6exogen_7_native_Controller *__pyx_v_self, CYTHON_UNUSED PyObject *__pyx_v___pyx_state); /* proto */
+static PyObject *__pyx_pf_6exogen_7_native_10Controller_16__reduce_cython__(CYTHON_UNUSED struct __pyx_obj_6exogen_7_native_Controller *__pyx_v_self); /* proto */
+static PyObject *__pyx_pf_6exogen_7_native_10Controller_18__setstate_cython__(CYTHON_UNUSED struct __pyx_obj_6exogen_7_native_Controller *__pyx_v_self, CYTHON_UNUSED PyObject *__pyx_v___pyx_state); /* proto */
 static PyObject *__pyx_pf_6exogen_7_native_indices(CYTHON_UNUSED PyObject *__pyx_self, __Pyx_memviewslice __pyx_v_t, __Pyx_memviewslice __pyx_v_e); /* proto */
 static PyObject *__pyx_pf_6exogen_7_native_2block(CYTHON_UNUSED PyObject *__pyx_self, int __pyx_v_model, int __pyx_v_index, __Pyx_memviewslice __pyx_v_inp, PyObject *__pyx_v_raw, int __pyx_v_n_out); /* proto */
 static PyObject *__pyx_pf_6exogen_7_native_4closed_loop(CYTHON_UNUSED PyObject *__pyx_self, int __pyx_v_model, int __pyx_v_index, double __pyx_v_t, __Pyx_memviewslice __pyx_v_state, PyObject *__pyx_v_raw, int __pyx_v_dist_on, int __pyx_v_n_out, PyObject *__pyx_v_qdel); /* proto */
@@ -4093,8 +4104,8 @@ namespace {
     __Pyx_CachedCFunction __pyx_umethod_PyDict_Type_values;
     PyObject *__pyx_slice[1];
     PyObject *__pyx_tuple[5];
-    PyObject *__pyx_codeobj_tab[20];
-    PyObject *__pyx_string_tab[276];
+    PyObject *__pyx_codeobj_tab[21];
+    PyObject *__pyx_string_tab[286];
     PyObject *__pyx_number_tab[4];
 /* #### Code section: module_state_contents ### */
 /* PyFrozenDict.module_state_decls */
@@ -4146,280 +4157,290 @@ static __pyx_mstatetype * const __pyx_mstate_global = &__pyx_mstate_global_stati
 /* #### Code section: constant_name_defines ### */
 #define __pyx_kp_u_at_0x __pyx_string_tab[0]
 #define __pyx_kp_u_bytes_got __pyx_string_tab[1]
-#define __pyx_kp_u_has_no_closed_loop __pyx_string_tab[2]
-#define __pyx_kp_u_has_no_controller_of __pyx_string_tab[3]
-#define __pyx_kp_u_has_no_model_kernel __pyx_string_tab[4]
-#define __pyx_kp_u_joints_2 __pyx_string_tab[5]
-#define __pyx_kp_u_joints_3 __pyx_string_tab[6]
-#define __pyx_kp_u_noise_rows_the_run_takes __pyx_string_tab[7]
-#define __pyx_kp_u_noise_rows_the_run_takes_more __pyx_string_tab[8]
-#define __pyx_kp_u_object __pyx_string_tab[9]
-#define __pyx_kp_u_states_at_most __pyx_string_tab[10]
-#define __pyx_kp_u_x_2 __pyx_string_tab[11]
-#define __pyx_kp_u__9 __pyx_string_tab[12]
-#define __pyx_kp_u_tree_fragment __pyx_string_tab[13]
-#define __pyx_kp_u__11 __pyx_string_tab[14]
-#define __pyx_kp_u__10 __pyx_string_tab[15]
-#define __pyx_kp_u_e_has __pyx_string_tab[16]
-#define __pyx_kp_u__3 __pyx_string_tab[17]
-#define __pyx_kp_u__2 __pyx_string_tab[18]
-#define __pyx_kp_u_expected __pyx_string_tab[19]
-#define __pyx_kp_u_MemoryView_of __pyx_string_tab[20]
-#define __pyx_kp_u_contiguous_and_direct __pyx_string_tab[21]
-#define __pyx_kp_u_contiguous_and_indirect __pyx_string_tab[22]
-#define __pyx_kp_u_strided_and_direct_or_indirect __pyx_string_tab[23]
-#define __pyx_kp_u_strided_and_direct __pyx_string_tab[24]
-#define __pyx_kp_u_strided_and_indirect __pyx_string_tab[25]
-#define __pyx_kp_u__4 __pyx_string_tab[26]
-#define __pyx_kp_u_ __pyx_string_tab[27]
-#define __pyx_kp_u_Cannot_assign_to_read_only_memor __pyx_string_tab[28]
-#define __pyx_kp_u_Invalid_mode_expected_c_or_fortr __pyx_string_tab[29]
-#define __pyx_kp_u_Invalid_shape_in_axis __pyx_string_tab[30]
-#define __pyx_kp_u_Note_that_Cython_is_deliberately __pyx_string_tab[31]
-#define __pyx_kp_u_add_note __pyx_string_tab[32]
-#define __pyx_kp_u_batch_buffers_disagree_with_the __pyx_string_tab[33]
-#define __pyx_kp_u_collections_abc __pyx_string_tab[34]
-#define __pyx_kp_u_controller_parameters_Ts_must_be __pyx_string_tab[35]
-#define __pyx_kp_u_disable __pyx_string_tab[36]
-#define __pyx_kp_u_enable __pyx_string_tab[37]
-#define __pyx_kp_u_exact_delays_r_needs_2_entries_p __pyx_string_tab[38]
-#define __pyx_kp_u_gc __pyx_string_tab[39]
-#define __pyx_kp_u_indices_need_matching_samples_t __pyx_string_tab[40]
-#define __pyx_kp_u_isenabled __pyx_string_tab[41]
-#define __pyx_kp_u_model_2 __pyx_string_tab[42]
-#define __pyx_kp_u_n_steps_and_decimate_must_be_1 __pyx_string_tab[43]
-#define __pyx_kp_u_no_default___reduce___due_to_non __pyx_string_tab[44]
-#define __pyx_kp_u_parameter_records_of_model __pyx_string_tab[45]
-#define __pyx_kp_u_sampler_n_sub_1_and_noise_refere __pyx_string_tab[46]
-#define __pyx_kp_u_self_s_cannot_be_converted_to_a __pyx_string_tab[47]
-#define __pyx_kp_u_src_exogen__native_pyx __pyx_string_tab[48]
-#define __pyx_kp_u_src_exogen_native_controller_pxi __pyx_string_tab[49]
-#define __pyx_kp_u_steps_must_be_0_got __pyx_string_tab[50]
-#define __pyx_kp_u_the_sampler_has __pyx_string_tab[51]
-#define __pyx_kp_u_trajectory_buffer_has_the_wrong __pyx_string_tab[52]
-#define __pyx_kp_u_unable_to_allocate_array_data __pyx_string_tab[53]
-#define __pyx_kp_u_unable_to_allocate_shape_and_str __pyx_string_tab[54]
-#define __pyx_n_u_ASCII __pyx_string_tab[55]
-#define __pyx_n_u_Controller __pyx_string_tab[56]
-#define __pyx_n_u_Controller___reduce_cython __pyx_string_tab[57]
-#define __pyx_n_u_Controller___setstate_cython __pyx_string_tab[58]
-#define __pyx_n_u_Controller_log __pyx_string_tab[59]
-#define __pyx_n_u_Controller_reset __pyx_string_tab[60]
-#define __pyx_n_u_Controller_sampler __pyx_string_tab[61]
-#define __pyx_n_u_Controller_set_observer __pyx_string_tab[62]
-#define __pyx_n_u_Controller_step __pyx_string_tab[63]
-#define __pyx_n_u_Ellipsis __pyx_string_tab[64]
-#define __pyx_n_u_J __pyx_string_tab[65]
-#define __pyx_n_u_N __pyx_string_tab[66]
-#define __pyx_n_u_N_MODELS __pyx_string_tab[67]
-#define __pyx_n_u_Sequence __pyx_string_tab[68]
-#define __pyx_n_u_Stepper __pyx_string_tab[69]
-#define __pyx_n_u_Stepper___reduce_cython __pyx_string_tab[70]
-#define __pyx_n_u_Stepper___setstate_cython __pyx_string_tab[71]
-#define __pyx_n_u_Stepper_advance __pyx_string_tab[72]
-#define __pyx_n_u_Stepper_outputs __pyx_string_tab[73]
-#define __pyx_n_u_View_MemoryView __pyx_string_tab[74]
-#define __pyx_n_u_Delay __pyx_string_tab[75]
-#define __pyx_n_u_Delay___reduce_cython __pyx_string_tab[76]
-#define __pyx_n_u_Delay___setstate_cython __pyx_string_tab[77]
-#define __pyx_n_u_Sampled __pyx_string_tab[78]
-#define __pyx_n_u_Sampled___reduce_cython __pyx_string_tab[79]
-#define __pyx_n_u_Sampled___setstate_cython __pyx_string_tab[80]
-#define __pyx_n_u_Pyx_PyDict_NextRef __pyx_string_tab[81]
-#define __pyx_n_u_annotate __pyx_string_tab[82]
-#define __pyx_n_u_class __pyx_string_tab[83]
-#define __pyx_n_u_class_getitem __pyx_string_tab[84]
-#define __pyx_n_u_dict __pyx_string_tab[85]
-#define __pyx_n_u_func __pyx_string_tab[86]
-#define __pyx_n_u_getstate __pyx_string_tab[87]
-#define __pyx_n_u_import __pyx_string_tab[88]
-#define __pyx_n_u_main __pyx_string_tab[89]
-#define __pyx_n_u_module __pyx_string_tab[90]
-#define __pyx_n_u_name_2 __pyx_string_tab[91]
-#define __pyx_n_u_new __pyx_string_tab[92]
-#define __pyx_n_u_pyx_checksum __pyx_string_tab[93]
-#define __pyx_n_u_pyx_state __pyx_string_tab[94]
-#define __pyx_n_u_pyx_type __pyx_string_tab[95]
-#define __pyx_n_u_pyx_unpickle_Enum __pyx_string_tab[96]
-#define __pyx_n_u_pyx_vtable __pyx_string_tab[97]
-#define __pyx_n_u_qualname __pyx_string_tab[98]
-#define __pyx_n_u_reduce __pyx_string_tab[99]
-#define __pyx_n_u_reduce_cython __pyx_string_tab[100]
-#define __pyx_n_u_reduce_ex __pyx_string_tab[101]
-#define __pyx_n_u_set_name __pyx_string_tab[102]
-#define __pyx_n_u_setstate __pyx_string_tab[103]
-#define __pyx_n_u_setstate_cython __pyx_string_tab[104]
-#define __pyx_n_u_test __pyx_string_tab[105]
-#define __pyx_n_u_is_coroutine __pyx_string_tab[106]
-#define __pyx_n_u_abc __pyx_string_tab[107]
-#define __pyx_n_u_advance __pyx_string_tab[108]
-#define __pyx_n_u_allocate_buffer __pyx_string_tab[109]
-#define __pyx_n_u_amp __pyx_string_tab[110]
-#define __pyx_n_u_array __pyx_string_tab[111]
-#define __pyx_n_u_asarray __pyx_string_tab[112]
-#define __pyx_n_u_asyncio_coroutines __pyx_string_tab[113]
-#define __pyx_n_u_bad __pyx_string_tab[114]
-#define __pyx_n_u_base __pyx_string_tab[115]
-#define __pyx_n_u_block __pyx_string_tab[116]
-#define __pyx_n_u_c __pyx_string_tab[117]
-#define __pyx_n_u_cline_in_traceback __pyx_string_tab[118]
-#define __pyx_n_u_closed_loop __pyx_string_tab[119]
-#define __pyx_n_u_config __pyx_string_tab[120]
-#define __pyx_n_u_copy __pyx_string_tab[121]
-#define __pyx_n_u_count __pyx_string_tab[122]
-#define __pyx_n_u_d __pyx_string_tab[123]
-#define __pyx_n_u_decimate __pyx_string_tab[124]
-#define __pyx_n_u_delay __pyx_string_tab[125]
-#define __pyx_n_u_dist_on __pyx_string_tab[126]
-#define __pyx_n_u_dp __pyx_string_tab[127]
-#define __pyx_n_u_dtype __pyx_string_tab[128]
-#define __pyx_n_u_dtype_is_object __pyx_string_tab[129]
-#define __pyx_n_u_dv __pyx_string_tab[130]
-#define __pyx_n_u_dx __pyx_string_tab[131]
-#define __pyx_n_u_e __pyx_string_tab[132]
-#define __pyx_n_u_empty __pyx_string_tab[133]
-#define __pyx_n_u_encode __pyx_string_tab[134]
-#define __pyx_n_u_end __pyx_string_tab[135]
-#define __pyx_n_u_enumerate __pyx_string_tab[136]
-#define __pyx_n_u_error __pyx_string_tab[137]
-#define __pyx_n_u_exogen__native __pyx_string_tab[138]
-#define __pyx_n_u_extended __pyx_string_tab[139]
-#define __pyx_n_u_f __pyx_string_tab[140]
-#define __pyx_n_u_f_ext __pyx_string_tab[141]
-#define __pyx_n_u_f_ideal __pyx_string_tab[142]
-#define __pyx_n_u_flags __pyx_string_tab[143]
-#define __pyx_n_u_format __pyx_string_tab[144]
-#define __pyx_n_u_fortran __pyx_string_tab[145]
-#define __pyx_n_u_freq __pyx_string_tab[146]
-#define __pyx_n_u_frombuffer __pyx_string_tab[147]
-#define __pyx_n_u_h __pyx_string_tab[148]
-#define __pyx_n_u_i __pyx_string_tab[149]
-#define __pyx_n_u_id __pyx_string_tab[150]
-#define __pyx_n_u_ideal __pyx_string_tab[151]
-#define __pyx_n_u_index __pyx_string_tab[152]
-#define __pyx_n_u_indices __pyx_string_tab[153]
-#define __pyx_n_u_inp __pyx_string_tab[154]
-#define __pyx_n_u_items __pyx_string_tab[155]
-#define __pyx_n_u_itemsize __pyx_string_tab[156]
-#define __pyx_n_u_join __pyx_string_tab[157]
-#define __pyx_n_u_joints __pyx_string_tab[158]
-#define __pyx_n_u_k __pyx_string_tab[159]
-#define __pyx_n_u_k0 __pyx_string_tab[160]
-#define __pyx_n_u_k_on __pyx_string_tab[161]
-#define __pyx_n_u_lg __pyx_string_tab[162]
-#define __pyx_n_u_log __pyx_string_tab[163]
-#define __pyx_n_u_m __pyx_string_tab[164]
-#define __pyx_n_u_max __pyx_string_tab[165]
-#define __pyx_n_u_memview __pyx_string_tab[166]
-#define __pyx_n_u_met __pyx_string_tab[167]
-#define __pyx_n_u_method __pyx_string_tab[168]
-#define __pyx_n_u_mode __pyx_string_tab[169]
-#define __pyx_n_u_model __pyx_string_tab[170]
-#define __pyx_n_u_mv __pyx_string_tab[171]
-#define __pyx_n_u_n __pyx_string_tab[172]
-#define __pyx_n_u_n_log __pyx_string_tab[173]
-#define __pyx_n_u_n_out __pyx_string_tab[174]
-#define __pyx_n_u_n_steps __pyx_string_tab[175]
-#define __pyx_n_u_n_sub __pyx_string_tab[176]
-#define __pyx_n_u_name __pyx_string_tab[177]
-#define __pyx_n_u_ndim __pyx_string_tab[178]
-#define __pyx_n_u_noise __pyx_string_tab[179]
-#define __pyx_n_u_np __pyx_string_tab[180]
-#define __pyx_n_u_numpy __pyx_string_tab[181]
-#define __pyx_n_u_obj __pyx_string_tab[182]
-#define __pyx_n_u_observer __pyx_string_tab[183]
-#define __pyx_n_u_offset __pyx_string_tab[184]
-#define __pyx_n_u_out __pyx_string_tab[185]
-#define __pyx_n_u_outputs __pyx_string_tab[186]
-#define __pyx_n_u_ov __pyx_string_tab[187]
-#define __pyx_n_u_p __pyx_string_tab[188]
-#define __pyx_n_u_pack __pyx_string_tab[189]
-#define __pyx_n_u_pop __pyx_string_tab[190]
-#define __pyx_n_u_pp __pyx_string_tab[191]
-#define __pyx_n_u_prev __pyx_string_tab[192]
-#define __pyx_n_u_pv __pyx_string_tab[193]
-#define __pyx_n_u_q __pyx_string_tab[194]
-#define __pyx_n_u_q0 __pyx_string_tab[195]
-#define __pyx_n_u_q_index __pyx_string_tab[196]
-#define __pyx_n_u_qd __pyx_string_tab[197]
-#define __pyx_n_u_qd_index __pyx_string_tab[198]
-#define __pyx_n_u_qdd __pyx_string_tab[199]
-#define __pyx_n_u_qddd __pyx_string_tab[200]
-#define __pyx_n_u_qdel __pyx_string_tab[201]
-#define __pyx_n_u_quantum __pyx_string_tab[202]
-#define __pyx_n_u_r __pyx_string_tab[203]
-#define __pyx_n_u_raw __pyx_string_tab[204]
-#define __pyx_n_u_ref __pyx_string_tab[205]
-#define __pyx_n_u_register __pyx_string_tab[206]
-#define __pyx_n_u_reset __pyx_string_tab[207]
-#define __pyx_n_u_result __pyx_string_tab[208]
-#define __pyx_n_u_run __pyx_string_tab[209]
-#define __pyx_n_u_run_batch_chunk __pyx_string_tab[210]
-#define __pyx_n_u_s __pyx_string_tab[211]
-#define __pyx_n_u_sampler __pyx_string_tab[212]
-#define __pyx_n_u_samples __pyx_string_tab[213]
-#define __pyx_n_u_self __pyx_string_tab[214]
-#define __pyx_n_u_set_observer __pyx_string_tab[215]
-#define __pyx_n_u_setdefault __pyx_string_tab[216]
-#define __pyx_n_u_shape __pyx_string_tab[217]
-#define __pyx_n_u_single __pyx_string_tab[218]
-#define __pyx_n_u_size __pyx_string_tab[219]
-#define __pyx_n_u_smp __pyx_string_tab[220]
-#define __pyx_n_u_sqrt __pyx_string_tab[221]
-#define __pyx_n_u_st __pyx_string_tab[222]
-#define __pyx_n_u_start __pyx_string_tab[223]
-#define __pyx_n_u_state __pyx_string_tab[224]
-#define __pyx_n_u_states __pyx_string_tab[225]
-#define __pyx_n_u_step __pyx_string_tab[226]
-#define __pyx_n_u_steps __pyx_string_tab[227]
-#define __pyx_n_u_stop __pyx_string_tab[228]
-#define __pyx_n_u_stp __pyx_string_tab[229]
-#define __pyx_n_u_struct __pyx_string_tab[230]
-#define __pyx_n_u_t __pyx_string_tab[231]
-#define __pyx_n_u_t_arr __pyx_string_tab[232]
-#define __pyx_n_u_t_bad __pyx_string_tab[233]
-#define __pyx_n_u_tau __pyx_string_tab[234]
-#define __pyx_n_u_tbuf __pyx_string_tab[235]
-#define __pyx_n_u_tr __pyx_string_tab[236]
-#define __pyx_n_u_traj __pyx_string_tab[237]
-#define __pyx_n_u_trig __pyx_string_tab[238]
-#define __pyx_n_u_tv __pyx_string_tab[239]
-#define __pyx_n_u_u_index __pyx_string_tab[240]
-#define __pyx_n_u_uint8 __pyx_string_tab[241]
-#define __pyx_n_u_unpack __pyx_string_tab[242]
-#define __pyx_n_u_update __pyx_string_tab[243]
-#define __pyx_n_u_use_extended __pyx_string_tab[244]
-#define __pyx_n_u_values __pyx_string_tab[245]
-#define __pyx_n_u_w __pyx_string_tab[246]
-#define __pyx_n_u_work __pyx_string_tab[247]
-#define __pyx_n_u_wp __pyx_string_tab[248]
-#define __pyx_n_u_wv __pyx_string_tab[249]
-#define __pyx_n_u_x __pyx_string_tab[250]
-#define __pyx_n_u_x0 __pyx_string_tab[251]
-#define __pyx_n_u_x_arr __pyx_string_tab[252]
-#define __pyx_n_u_xs __pyx_string_tab[253]
-#define __pyx_n_u_ys __pyx_string_tab[254]
-#define __pyx_n_u_zero __pyx_string_tab[255]
-#define __pyx_n_u_zeros __pyx_string_tab[256]
-#define __pyx_kp_b__6 __pyx_string_tab[257]
-#define __pyx_kp_b__7 __pyx_string_tab[258]
-#define __pyx_n_b_O __pyx_string_tab[259]
-#define __pyx_kp_b_T __pyx_string_tab[260]
-#define __pyx_kp_b__5 __pyx_string_tab[261]
-#define __pyx_kp_b__8 __pyx_string_tab[262]
-#define __pyx_kp_b_iso88591_Q __pyx_string_tab[263]
-#define __pyx_kp_b_iso88591_a_xr_3ir_j_1AS_wgQgV2V1D_xsRS_v __pyx_string_tab[264]
-#define __pyx_kp_b_iso88591_m1G1_r_A_j_Qa_RvQa_1_3at3as_1_1 __pyx_string_tab[265]
-#define __pyx_kp_b_iso88591_q_q_q_as_Rs_Cr_Bc_j_TUUZZ_2T_6 __pyx_string_tab[266]
-#define __pyx_kp_b_iso88591_q_aq_7_7_q_gV1A_uCvQc_Bd_V1Cs_B __pyx_string_tab[267]
-#define __pyx_kp_b_iso88591_A_6_1_A_7q_t_S_Q_q_T_T_T_d_F_PTT __pyx_string_tab[268]
-#define __pyx_kp_b_iso88591_A_E_d_1AQ __pyx_string_tab[269]
-#define __pyx_kp_b_iso88591_A_G1D_D_AQaq __pyx_string_tab[270]
-#define __pyx_kp_b_iso88591_A_b_at1_a_E_d_2Qa_q __pyx_string_tab[271]
-#define __pyx_kp_b_iso88591_A_1D_D_D_D_t1_r_q_Ry_F_D __pyx_string_tab[272]
-#define __pyx_kp_b_iso88591_A_T_6_2S_V1Cs_Cs_Cr_D_asRUUWWZZ __pyx_string_tab[273]
-#define __pyx_kp_b_iso88591_A_2WA_AQ_b_at1_a_Jd_T_T_1D_ARq_A __pyx_string_tab[274]
-#define __pyx_kp_b_iso88591_a_r_A_j_AQ_1G1_A_uG1_A_Qaq_b_au __pyx_string_tab[275]
+#define __pyx_kp_u_entries __pyx_string_tab[2]
+#define __pyx_kp_u_has_no_closed_loop __pyx_string_tab[3]
+#define __pyx_kp_u_has_no_controller_of __pyx_string_tab[4]
+#define __pyx_kp_u_has_no_model_kernel __pyx_string_tab[5]
+#define __pyx_kp_u_joints_2 __pyx_string_tab[6]
+#define __pyx_kp_u_joints_3 __pyx_string_tab[7]
+#define __pyx_kp_u_noise_rows_the_run_takes __pyx_string_tab[8]
+#define __pyx_kp_u_noise_rows_the_run_takes_more __pyx_string_tab[9]
+#define __pyx_kp_u_object __pyx_string_tab[10]
+#define __pyx_kp_u_states_at_most __pyx_string_tab[11]
+#define __pyx_kp_u_x_2 __pyx_string_tab[12]
+#define __pyx_kp_u__9 __pyx_string_tab[13]
+#define __pyx_kp_u_tree_fragment __pyx_string_tab[14]
+#define __pyx_kp_u__11 __pyx_string_tab[15]
+#define __pyx_kp_u__10 __pyx_string_tab[16]
+#define __pyx_kp_u_e_has __pyx_string_tab[17]
+#define __pyx_kp_u__3 __pyx_string_tab[18]
+#define __pyx_kp_u__2 __pyx_string_tab[19]
+#define __pyx_kp_u_expected __pyx_string_tab[20]
+#define __pyx_kp_u_MemoryView_of __pyx_string_tab[21]
+#define __pyx_kp_u_contiguous_and_direct __pyx_string_tab[22]
+#define __pyx_kp_u_contiguous_and_indirect __pyx_string_tab[23]
+#define __pyx_kp_u_strided_and_direct_or_indirect __pyx_string_tab[24]
+#define __pyx_kp_u_strided_and_direct __pyx_string_tab[25]
+#define __pyx_kp_u_strided_and_indirect __pyx_string_tab[26]
+#define __pyx_kp_u__4 __pyx_string_tab[27]
+#define __pyx_kp_u_ __pyx_string_tab[28]
+#define __pyx_kp_u_Cannot_assign_to_read_only_memor __pyx_string_tab[29]
+#define __pyx_kp_u_Invalid_mode_expected_c_or_fortr __pyx_string_tab[30]
+#define __pyx_kp_u_Invalid_shape_in_axis __pyx_string_tab[31]
+#define __pyx_kp_u_Note_that_Cython_is_deliberately __pyx_string_tab[32]
+#define __pyx_kp_u_add_note __pyx_string_tab[33]
+#define __pyx_kp_u_batch_buffers_disagree_with_the __pyx_string_tab[34]
+#define __pyx_kp_u_collections_abc __pyx_string_tab[35]
+#define __pyx_kp_u_controller_parameters_Ts_must_be __pyx_string_tab[36]
+#define __pyx_kp_u_disable __pyx_string_tab[37]
+#define __pyx_kp_u_enable __pyx_string_tab[38]
+#define __pyx_kp_u_exact_delays_r_needs_2_entries_p __pyx_string_tab[39]
+#define __pyx_kp_u_gc __pyx_string_tab[40]
+#define __pyx_kp_u_indices_need_matching_samples_t __pyx_string_tab[41]
+#define __pyx_kp_u_isenabled __pyx_string_tab[42]
+#define __pyx_kp_u_model_2 __pyx_string_tab[43]
+#define __pyx_kp_u_n_steps_and_decimate_must_be_1 __pyx_string_tab[44]
+#define __pyx_kp_u_no_default___reduce___due_to_non __pyx_string_tab[45]
+#define __pyx_kp_u_parameter_records_of_model __pyx_string_tab[46]
+#define __pyx_kp_u_q_and_the_reference_take __pyx_string_tab[47]
+#define __pyx_kp_u_sampler_n_sub_1_and_noise_refere __pyx_string_tab[48]
+#define __pyx_kp_u_self_s_cannot_be_converted_to_a __pyx_string_tab[49]
+#define __pyx_kp_u_src_exogen__native_pyx __pyx_string_tab[50]
+#define __pyx_kp_u_src_exogen_native_controller_pxi __pyx_string_tab[51]
+#define __pyx_kp_u_steps_must_be_0_got __pyx_string_tab[52]
+#define __pyx_kp_u_the_sampler_has __pyx_string_tab[53]
+#define __pyx_kp_u_trajectory_buffer_has_the_wrong __pyx_string_tab[54]
+#define __pyx_kp_u_unable_to_allocate_array_data __pyx_string_tab[55]
+#define __pyx_kp_u_unable_to_allocate_shape_and_str __pyx_string_tab[56]
+#define __pyx_n_u_ASCII __pyx_string_tab[57]
+#define __pyx_n_u_Controller __pyx_string_tab[58]
+#define __pyx_n_u_Controller___reduce_cython __pyx_string_tab[59]
+#define __pyx_n_u_Controller___setstate_cython __pyx_string_tab[60]
+#define __pyx_n_u_Controller_log __pyx_string_tab[61]
+#define __pyx_n_u_Controller_reset __pyx_string_tab[62]
+#define __pyx_n_u_Controller_sampler __pyx_string_tab[63]
+#define __pyx_n_u_Controller_set_observer __pyx_string_tab[64]
+#define __pyx_n_u_Controller_step __pyx_string_tab[65]
+#define __pyx_n_u_Controller_time_steps __pyx_string_tab[66]
+#define __pyx_n_u_Ellipsis __pyx_string_tab[67]
+#define __pyx_n_u_J __pyx_string_tab[68]
+#define __pyx_n_u_N __pyx_string_tab[69]
+#define __pyx_n_u_N_MODELS __pyx_string_tab[70]
+#define __pyx_n_u_Sequence __pyx_string_tab[71]
+#define __pyx_n_u_Stepper __pyx_string_tab[72]
+#define __pyx_n_u_Stepper___reduce_cython __pyx_string_tab[73]
+#define __pyx_n_u_Stepper___setstate_cython __pyx_string_tab[74]
+#define __pyx_n_u_Stepper_advance __pyx_string_tab[75]
+#define __pyx_n_u_Stepper_outputs __pyx_string_tab[76]
+#define __pyx_n_u_View_MemoryView __pyx_string_tab[77]
+#define __pyx_n_u_Delay __pyx_string_tab[78]
+#define __pyx_n_u_Delay___reduce_cython __pyx_string_tab[79]
+#define __pyx_n_u_Delay___setstate_cython __pyx_string_tab[80]
+#define __pyx_n_u_Sampled __pyx_string_tab[81]
+#define __pyx_n_u_Sampled___reduce_cython __pyx_string_tab[82]
+#define __pyx_n_u_Sampled___setstate_cython __pyx_string_tab[83]
+#define __pyx_n_u_Pyx_PyDict_NextRef __pyx_string_tab[84]
+#define __pyx_n_u_annotate __pyx_string_tab[85]
+#define __pyx_n_u_class __pyx_string_tab[86]
+#define __pyx_n_u_class_getitem __pyx_string_tab[87]
+#define __pyx_n_u_dict __pyx_string_tab[88]
+#define __pyx_n_u_func __pyx_string_tab[89]
+#define __pyx_n_u_getstate __pyx_string_tab[90]
+#define __pyx_n_u_import __pyx_string_tab[91]
+#define __pyx_n_u_main __pyx_string_tab[92]
+#define __pyx_n_u_module __pyx_string_tab[93]
+#define __pyx_n_u_name_2 __pyx_string_tab[94]
+#define __pyx_n_u_new __pyx_string_tab[95]
+#define __pyx_n_u_pyx_checksum __pyx_string_tab[96]
+#define __pyx_n_u_pyx_state __pyx_string_tab[97]
+#define __pyx_n_u_pyx_type __pyx_string_tab[98]
+#define __pyx_n_u_pyx_unpickle_Enum __pyx_string_tab[99]
+#define __pyx_n_u_pyx_vtable __pyx_string_tab[100]
+#define __pyx_n_u_qualname __pyx_string_tab[101]
+#define __pyx_n_u_reduce __pyx_string_tab[102]
+#define __pyx_n_u_reduce_cython __pyx_string_tab[103]
+#define __pyx_n_u_reduce_ex __pyx_string_tab[104]
+#define __pyx_n_u_set_name __pyx_string_tab[105]
+#define __pyx_n_u_setstate __pyx_string_tab[106]
+#define __pyx_n_u_setstate_cython __pyx_string_tab[107]
+#define __pyx_n_u_test __pyx_string_tab[108]
+#define __pyx_n_u_is_coroutine __pyx_string_tab[109]
+#define __pyx_n_u_abc __pyx_string_tab[110]
+#define __pyx_n_u_advance __pyx_string_tab[111]
+#define __pyx_n_u_allocate_buffer __pyx_string_tab[112]
+#define __pyx_n_u_amp __pyx_string_tab[113]
+#define __pyx_n_u_array __pyx_string_tab[114]
+#define __pyx_n_u_asarray __pyx_string_tab[115]
+#define __pyx_n_u_asyncio_coroutines __pyx_string_tab[116]
+#define __pyx_n_u_bad __pyx_string_tab[117]
+#define __pyx_n_u_base __pyx_string_tab[118]
+#define __pyx_n_u_block __pyx_string_tab[119]
+#define __pyx_n_u_c __pyx_string_tab[120]
+#define __pyx_n_u_calls __pyx_string_tab[121]
+#define __pyx_n_u_cline_in_traceback __pyx_string_tab[122]
+#define __pyx_n_u_closed_loop __pyx_string_tab[123]
+#define __pyx_n_u_config __pyx_string_tab[124]
+#define __pyx_n_u_copy __pyx_string_tab[125]
+#define __pyx_n_u_count __pyx_string_tab[126]
+#define __pyx_n_u_d __pyx_string_tab[127]
+#define __pyx_n_u_decimate __pyx_string_tab[128]
+#define __pyx_n_u_delay __pyx_string_tab[129]
+#define __pyx_n_u_dist_on __pyx_string_tab[130]
+#define __pyx_n_u_dp __pyx_string_tab[131]
+#define __pyx_n_u_dtype __pyx_string_tab[132]
+#define __pyx_n_u_dtype_is_object __pyx_string_tab[133]
+#define __pyx_n_u_dv __pyx_string_tab[134]
+#define __pyx_n_u_dx __pyx_string_tab[135]
+#define __pyx_n_u_e __pyx_string_tab[136]
+#define __pyx_n_u_empty __pyx_string_tab[137]
+#define __pyx_n_u_encode __pyx_string_tab[138]
+#define __pyx_n_u_end __pyx_string_tab[139]
+#define __pyx_n_u_enumerate __pyx_string_tab[140]
+#define __pyx_n_u_error __pyx_string_tab[141]
+#define __pyx_n_u_exogen__native __pyx_string_tab[142]
+#define __pyx_n_u_extended __pyx_string_tab[143]
+#define __pyx_n_u_f __pyx_string_tab[144]
+#define __pyx_n_u_f_ext __pyx_string_tab[145]
+#define __pyx_n_u_f_ideal __pyx_string_tab[146]
+#define __pyx_n_u_flags __pyx_string_tab[147]
+#define __pyx_n_u_format __pyx_string_tab[148]
+#define __pyx_n_u_fortran __pyx_string_tab[149]
+#define __pyx_n_u_freq __pyx_string_tab[150]
+#define __pyx_n_u_frombuffer __pyx_string_tab[151]
+#define __pyx_n_u_h __pyx_string_tab[152]
+#define __pyx_n_u_i __pyx_string_tab[153]
+#define __pyx_n_u_id __pyx_string_tab[154]
+#define __pyx_n_u_ideal __pyx_string_tab[155]
+#define __pyx_n_u_index __pyx_string_tab[156]
+#define __pyx_n_u_indices __pyx_string_tab[157]
+#define __pyx_n_u_inp __pyx_string_tab[158]
+#define __pyx_n_u_items __pyx_string_tab[159]
+#define __pyx_n_u_itemsize __pyx_string_tab[160]
+#define __pyx_n_u_join __pyx_string_tab[161]
+#define __pyx_n_u_joints __pyx_string_tab[162]
+#define __pyx_n_u_k __pyx_string_tab[163]
+#define __pyx_n_u_k0 __pyx_string_tab[164]
+#define __pyx_n_u_k_on __pyx_string_tab[165]
+#define __pyx_n_u_lg __pyx_string_tab[166]
+#define __pyx_n_u_log __pyx_string_tab[167]
+#define __pyx_n_u_m __pyx_string_tab[168]
+#define __pyx_n_u_max __pyx_string_tab[169]
+#define __pyx_n_u_memview __pyx_string_tab[170]
+#define __pyx_n_u_met __pyx_string_tab[171]
+#define __pyx_n_u_method __pyx_string_tab[172]
+#define __pyx_n_u_mode __pyx_string_tab[173]
+#define __pyx_n_u_model __pyx_string_tab[174]
+#define __pyx_n_u_mv __pyx_string_tab[175]
+#define __pyx_n_u_n __pyx_string_tab[176]
+#define __pyx_n_u_n_log __pyx_string_tab[177]
+#define __pyx_n_u_n_out __pyx_string_tab[178]
+#define __pyx_n_u_n_steps __pyx_string_tab[179]
+#define __pyx_n_u_n_sub __pyx_string_tab[180]
+#define __pyx_n_u_name __pyx_string_tab[181]
+#define __pyx_n_u_ndim __pyx_string_tab[182]
+#define __pyx_n_u_noise __pyx_string_tab[183]
+#define __pyx_n_u_np __pyx_string_tab[184]
+#define __pyx_n_u_numpy __pyx_string_tab[185]
+#define __pyx_n_u_obj __pyx_string_tab[186]
+#define __pyx_n_u_observer __pyx_string_tab[187]
+#define __pyx_n_u_offset __pyx_string_tab[188]
+#define __pyx_n_u_out __pyx_string_tab[189]
+#define __pyx_n_u_outputs __pyx_string_tab[190]
+#define __pyx_n_u_ov __pyx_string_tab[191]
+#define __pyx_n_u_p __pyx_string_tab[192]
+#define __pyx_n_u_pack __pyx_string_tab[193]
+#define __pyx_n_u_perf_counter __pyx_string_tab[194]
+#define __pyx_n_u_pop __pyx_string_tab[195]
+#define __pyx_n_u_pp __pyx_string_tab[196]
+#define __pyx_n_u_prev __pyx_string_tab[197]
+#define __pyx_n_u_pv __pyx_string_tab[198]
+#define __pyx_n_u_q __pyx_string_tab[199]
+#define __pyx_n_u_q0 __pyx_string_tab[200]
+#define __pyx_n_u_q_index __pyx_string_tab[201]
+#define __pyx_n_u_qd __pyx_string_tab[202]
+#define __pyx_n_u_qd_index __pyx_string_tab[203]
+#define __pyx_n_u_qdd __pyx_string_tab[204]
+#define __pyx_n_u_qddd __pyx_string_tab[205]
+#define __pyx_n_u_qdel __pyx_string_tab[206]
+#define __pyx_n_u_qm __pyx_string_tab[207]
+#define __pyx_n_u_quantum __pyx_string_tab[208]
+#define __pyx_n_u_r __pyx_string_tab[209]
+#define __pyx_n_u_raw __pyx_string_tab[210]
+#define __pyx_n_u_ref __pyx_string_tab[211]
+#define __pyx_n_u_register __pyx_string_tab[212]
+#define __pyx_n_u_reset __pyx_string_tab[213]
+#define __pyx_n_u_result __pyx_string_tab[214]
+#define __pyx_n_u_run __pyx_string_tab[215]
+#define __pyx_n_u_run_batch_chunk __pyx_string_tab[216]
+#define __pyx_n_u_s __pyx_string_tab[217]
+#define __pyx_n_u_sampler __pyx_string_tab[218]
+#define __pyx_n_u_samples __pyx_string_tab[219]
+#define __pyx_n_u_self __pyx_string_tab[220]
+#define __pyx_n_u_set_observer __pyx_string_tab[221]
+#define __pyx_n_u_setdefault __pyx_string_tab[222]
+#define __pyx_n_u_shape __pyx_string_tab[223]
+#define __pyx_n_u_single __pyx_string_tab[224]
+#define __pyx_n_u_size __pyx_string_tab[225]
+#define __pyx_n_u_smp __pyx_string_tab[226]
+#define __pyx_n_u_sqrt __pyx_string_tab[227]
+#define __pyx_n_u_st __pyx_string_tab[228]
+#define __pyx_n_u_start __pyx_string_tab[229]
+#define __pyx_n_u_state __pyx_string_tab[230]
+#define __pyx_n_u_states __pyx_string_tab[231]
+#define __pyx_n_u_step __pyx_string_tab[232]
+#define __pyx_n_u_steps __pyx_string_tab[233]
+#define __pyx_n_u_stop __pyx_string_tab[234]
+#define __pyx_n_u_stp __pyx_string_tab[235]
+#define __pyx_n_u_struct __pyx_string_tab[236]
+#define __pyx_n_u_t __pyx_string_tab[237]
+#define __pyx_n_u_t0 __pyx_string_tab[238]
+#define __pyx_n_u_t_arr __pyx_string_tab[239]
+#define __pyx_n_u_t_bad __pyx_string_tab[240]
+#define __pyx_n_u_tau __pyx_string_tab[241]
+#define __pyx_n_u_tbuf __pyx_string_tab[242]
+#define __pyx_n_u_time __pyx_string_tab[243]
+#define __pyx_n_u_time_steps __pyx_string_tab[244]
+#define __pyx_n_u_tr __pyx_string_tab[245]
+#define __pyx_n_u_traj __pyx_string_tab[246]
+#define __pyx_n_u_trig __pyx_string_tab[247]
+#define __pyx_n_u_tv __pyx_string_tab[248]
+#define __pyx_n_u_u_index __pyx_string_tab[249]
+#define __pyx_n_u_uint8 __pyx_string_tab[250]
+#define __pyx_n_u_unpack __pyx_string_tab[251]
+#define __pyx_n_u_update __pyx_string_tab[252]
+#define __pyx_n_u_use_extended __pyx_string_tab[253]
+#define __pyx_n_u_values __pyx_string_tab[254]
+#define __pyx_n_u_w __pyx_string_tab[255]
+#define __pyx_n_u_work __pyx_string_tab[256]
+#define __pyx_n_u_wp __pyx_string_tab[257]
+#define __pyx_n_u_wv __pyx_string_tab[258]
+#define __pyx_n_u_x __pyx_string_tab[259]
+#define __pyx_n_u_x0 __pyx_string_tab[260]
+#define __pyx_n_u_x_arr __pyx_string_tab[261]
+#define __pyx_n_u_xs __pyx_string_tab[262]
+#define __pyx_n_u_ys __pyx_string_tab[263]
+#define __pyx_n_u_zero __pyx_string_tab[264]
+#define __pyx_n_u_zeros __pyx_string_tab[265]
+#define __pyx_kp_b__6 __pyx_string_tab[266]
+#define __pyx_kp_b__7 __pyx_string_tab[267]
+#define __pyx_n_b_O __pyx_string_tab[268]
+#define __pyx_kp_b_T __pyx_string_tab[269]
+#define __pyx_kp_b__5 __pyx_string_tab[270]
+#define __pyx_kp_b__8 __pyx_string_tab[271]
+#define __pyx_kp_b_iso88591_Q __pyx_string_tab[272]
+#define __pyx_kp_b_iso88591_a_xr_3ir_j_1AS_wgQgV2V1D_xsRS_v __pyx_string_tab[273]
+#define __pyx_kp_b_iso88591_m1G1_r_A_j_Qa_RvQa_1_3at3as_1_1 __pyx_string_tab[274]
+#define __pyx_kp_b_iso88591_q_q_q_as_Rs_Cr_Bc_j_TUUZZ_2T_6 __pyx_string_tab[275]
+#define __pyx_kp_b_iso88591_q_aq_7_7_q_gV1A_uCvQc_Bd_V1Cs_B __pyx_string_tab[276]
+#define __pyx_kp_b_iso88591_A_6_1_A_7q_t_S_Q_q_T_T_T_d_F_PTT __pyx_string_tab[277]
+#define __pyx_kp_b_iso88591_A_E_d_1AQ __pyx_string_tab[278]
+#define __pyx_kp_b_iso88591_A_G1D_D_AQaq __pyx_string_tab[279]
+#define __pyx_kp_b_iso88591_A_b_at1_a_E_d_2Qa_q __pyx_string_tab[280]
+#define __pyx_kp_b_iso88591_A_1D_D_D_D_t1_r_q_Ry_F_D __pyx_string_tab[281]
+#define __pyx_kp_b_iso88591_A_1F_3c_XS_Ct1_A_8_Q_E_at1_auAQa __pyx_string_tab[282]
+#define __pyx_kp_b_iso88591_A_T_6_2S_V1Cs_Cs_Cr_D_asRUUWWZZ __pyx_string_tab[283]
+#define __pyx_kp_b_iso88591_A_2WA_AQ_b_at1_a_Jd_T_T_1D_ARq_A __pyx_string_tab[284]
+#define __pyx_kp_b_iso88591_a_r_A_j_AQ_1G1_A_uG1_A_Qaq_b_au __pyx_string_tab[285]
 #define __pyx_int_0 __pyx_number_tab[0]
 #define __pyx_int_neg_1 __pyx_number_tab[1]
 #define __pyx_int_2 __pyx_number_tab[2]
@@ -4459,8 +4480,8 @@ static CYTHON_SMALL_CODE int __pyx_m_clear(PyObject *m) {
   Py_CLEAR(clear_module_state->__pyx_umethod_PyDict_Type_values.method);
   for (int i=0; i<1; ++i) { Py_CLEAR(clear_module_state->__pyx_slice[i]); }
   for (int i=0; i<5; ++i) { Py_CLEAR(clear_module_state->__pyx_tuple[i]); }
-  for (int i=0; i<20; ++i) { Py_CLEAR(clear_module_state->__pyx_codeobj_tab[i]); }
-  for (int i=0; i<276; ++i) { Py_CLEAR(clear_module_state->__pyx_string_tab[i]); }
+  for (int i=0; i<21; ++i) { Py_CLEAR(clear_module_state->__pyx_codeobj_tab[i]); }
+  for (int i=0; i<286; ++i) { Py_CLEAR(clear_module_state->__pyx_string_tab[i]); }
   for (int i=0; i<4; ++i) { Py_CLEAR(clear_module_state->__pyx_number_tab[i]); }
 /* #### Code section: module_state_clear_contents ### */
 /* CommonTypesMetaclass.module_state_clear */
@@ -4505,8 +4526,8 @@ static CYTHON_SMALL_CODE int __pyx_m_traverse(PyObject *m, visitproc visit, void
   Py_VISIT(traverse_module_state->__pyx_umethod_PyDict_Type_values.method);
   for (int i=0; i<1; ++i) { __Pyx_VISIT_CONST(traverse_module_state->__pyx_slice[i]); }
   for (int i=0; i<5; ++i) { __Pyx_VISIT_CONST(traverse_module_state->__pyx_tuple[i]); }
-  for (int i=0; i<20; ++i) { __Pyx_VISIT_CONST(traverse_module_state->__pyx_codeobj_tab[i]); }
-  for (int i=0; i<276; ++i) { __Pyx_VISIT_CONST(traverse_module_state->__pyx_string_tab[i]); }
+  for (int i=0; i<21; ++i) { __Pyx_VISIT_CONST(traverse_module_state->__pyx_codeobj_tab[i]); }
+  for (int i=0; i<286; ++i) { __Pyx_VISIT_CONST(traverse_module_state->__pyx_string_tab[i]); }
   for (int i=0; i<4; ++i) { __Pyx_VISIT_CONST(traverse_module_state->__pyx_number_tab[i]); }
 /* #### Code section: module_state_traverse_contents ### */
 /* CommonTypesMetaclass.module_state_traverse */
@@ -29086,6 +29107,7 @@ static PyObject *__pyx_pf_6exogen_7_native_10Controller_12sampler(struct __pyx_o
  *         out.s.amp, out.s.freq, out.s.offset = &amp[0], &freq[0], &offset[0]
  *         out.s.status, out.s.faults = 0, 0             # <<<<<<<<<<<<<<
  *         return out
+ * 
 */
   __pyx_t_14 = 0;
 
@@ -29098,6 +29120,8 @@ static PyObject *__pyx_pf_6exogen_7_native_10Controller_12sampler(struct __pyx_o
  *         out.s.amp, out.s.freq, out.s.offset = &amp[0], &freq[0], &offset[0]
  *         out.s.status, out.s.faults = 0, 0
  *         return out             # <<<<<<<<<<<<<<
+ * 
+ *     def time_steps(self, long calls, double[::1] q, double[::1] qd, double[::1] qdd, double[::1] qddd):
 */
   {
     PyObject *__pyx_temp;
@@ -29132,6 +29156,428 @@ static PyObject *__pyx_pf_6exogen_7_native_10Controller_12sampler(struct __pyx_o
   __pyx_L0:;
 
   __Pyx_XDECREF((PyObject *)__pyx_v_out);
+  __Pyx_XGIVEREF(__pyx_r);
+  __Pyx_RefNannyFinishContext();
+  return __pyx_r;
+}
+
+/* "src/exogen/native/controller.pxi":85
+ *         return out
+ * 
+ *     def time_steps(self, long calls, double[::1] q, double[::1] qd, double[::1] qdd, double[::1] qddd):             # <<<<<<<<<<<<<<
+ *         """Seconds for `calls` steps in a C loop, the first angle moving by 1e-6 rad a call (make bench)."""
+ *         import time
+*/
+
+/* Python wrapper */
+static PyObject *__pyx_pw_6exogen_7_native_10Controller_15time_steps(PyObject *__pyx_v_self, 
+#if CYTHON_VECTORCALL
+PyObject *const *__pyx_args, Py_ssize_t __pyx_nargs, PyObject *__pyx_kwds
+#else
+PyObject *__pyx_args, PyObject *__pyx_kwds
+#endif
+); /*proto*/
+PyDoc_STRVAR(__pyx_doc_6exogen_7_native_10Controller_14time_steps, "Seconds for `calls` steps in a C loop, the first angle moving by 1e-6 rad a call (make bench).");
+static PyMethodDef __pyx_mdef_6exogen_7_native_10Controller_15time_steps = {"time_steps", (PyCFunction)(void(*)(void))(__Pyx_PyCFunction_FastCallWithKeywords)__pyx_pw_6exogen_7_native_10Controller_15time_steps, __Pyx_METH_FASTCALL|METH_KEYWORDS, __pyx_doc_6exogen_7_native_10Controller_14time_steps};
+static PyObject *__pyx_pw_6exogen_7_native_10Controller_15time_steps(PyObject *__pyx_v_self, 
+#if CYTHON_VECTORCALL
+PyObject *const *__pyx_args, Py_ssize_t __pyx_nargs, PyObject *__pyx_kwds
+#else
+PyObject *__pyx_args, PyObject *__pyx_kwds
+#endif
+) {
+  long __pyx_v_calls;
+  __Pyx_memviewslice __pyx_v_q = { 0, 0, { 0 }, { 0 }, { 0 } };
+  __Pyx_memviewslice __pyx_v_qd = { 0, 0, { 0 }, { 0 }, { 0 } };
+  __Pyx_memviewslice __pyx_v_qdd = { 0, 0, { 0 }, { 0 }, { 0 } };
+  __Pyx_memviewslice __pyx_v_qddd = { 0, 0, { 0 }, { 0 }, { 0 } };
+  #if !CYTHON_VECTORCALL
+  CYTHON_UNUSED Py_ssize_t __pyx_nargs;
+  #endif
+  CYTHON_UNUSED PyObject *const *__pyx_kwvalues;
+  PyObject* values[5] = {0,0,0,0,0};
+  int __pyx_lineno = 0;
+  const char *__pyx_filename = NULL;
+  int __pyx_clineno = 0;
+  PyObject *__pyx_r = 0;
+  __Pyx_RefNannyDeclarations
+  __Pyx_RefNannySetupContext("time_steps (wrapper)", 0);
+  #if !CYTHON_VECTORCALL
+  #if CYTHON_ASSUME_SAFE_SIZE
+  __pyx_nargs = PyTuple_GET_SIZE(__pyx_args);
+  #else
+  __pyx_nargs = PyTuple_Size(__pyx_args); if (unlikely(__pyx_nargs < 0)) return NULL;
+  #endif
+  #endif
+  __pyx_kwvalues = __Pyx_KwValues_FASTCALL(__pyx_args, __pyx_nargs);
+  {
+    PyObject ** const __pyx_pyargnames[] = {&__pyx_mstate_global->__pyx_n_u_calls,&__pyx_mstate_global->__pyx_n_u_q,&__pyx_mstate_global->__pyx_n_u_qd,&__pyx_mstate_global->__pyx_n_u_qdd,&__pyx_mstate_global->__pyx_n_u_qddd,0};
+    const Py_ssize_t __pyx_kwds_len = (__pyx_kwds) ? __Pyx_NumKwargs_FASTCALL(__pyx_kwds) : 0;
+    if (unlikely(__pyx_kwds_len < 0)) __PYX_ERR(3, 85, __pyx_L3_error)
+    if (__pyx_kwds_len > 0) {
+      switch (__pyx_nargs) {
+        case  5:
+        values[4] = __Pyx_ArgRef_FASTCALL(__pyx_args, 4);
+        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[4])) __PYX_ERR(3, 85, __pyx_L3_error)
+        CYTHON_FALLTHROUGH;
+        case  4:
+        values[3] = __Pyx_ArgRef_FASTCALL(__pyx_args, 3);
+        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[3])) __PYX_ERR(3, 85, __pyx_L3_error)
+        CYTHON_FALLTHROUGH;
+        case  3:
+        values[2] = __Pyx_ArgRef_FASTCALL(__pyx_args, 2);
+        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[2])) __PYX_ERR(3, 85, __pyx_L3_error)
+        CYTHON_FALLTHROUGH;
+        case  2:
+        values[1] = __Pyx_ArgRef_FASTCALL(__pyx_args, 1);
+        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[1])) __PYX_ERR(3, 85, __pyx_L3_error)
+        CYTHON_FALLTHROUGH;
+        case  1:
+        values[0] = __Pyx_ArgRef_FASTCALL(__pyx_args, 0);
+        if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[0])) __PYX_ERR(3, 85, __pyx_L3_error)
+        CYTHON_FALLTHROUGH;
+        case  0: break;
+        default: goto __pyx_L5_argtuple_error;
+      }
+      const Py_ssize_t kwd_pos_args = __pyx_nargs;
+      if (__Pyx_ParseKeywords(__pyx_kwds, __pyx_kwvalues, __pyx_pyargnames, 0, values, kwd_pos_args, __pyx_kwds_len, "time_steps", 0) < (0)) __PYX_ERR(3, 85, __pyx_L3_error)
+      for (Py_ssize_t i = __pyx_nargs; i < 5; i++) {
+        if (unlikely(!values[i])) { __Pyx_RaiseArgtupleInvalid("time_steps", 1, 5, 5, i); __PYX_ERR(3, 85, __pyx_L3_error) }
+      }
+    } else if (unlikely(__pyx_nargs != 5)) {
+      goto __pyx_L5_argtuple_error;
+    } else {
+      values[0] = __Pyx_ArgRef_FASTCALL(__pyx_args, 0);
+      if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[0])) __PYX_ERR(3, 85, __pyx_L3_error)
+      values[1] = __Pyx_ArgRef_FASTCALL(__pyx_args, 1);
+      if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[1])) __PYX_ERR(3, 85, __pyx_L3_error)
+      values[2] = __Pyx_ArgRef_FASTCALL(__pyx_args, 2);
+      if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[2])) __PYX_ERR(3, 85, __pyx_L3_error)
+      values[3] = __Pyx_ArgRef_FASTCALL(__pyx_args, 3);
+      if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[3])) __PYX_ERR(3, 85, __pyx_L3_error)
+      values[4] = __Pyx_ArgRef_FASTCALL(__pyx_args, 4);
+      if (!CYTHON_ASSUME_SAFE_MACROS && unlikely(!values[4])) __PYX_ERR(3, 85, __pyx_L3_error)
+    }
+    __pyx_v_calls = __Pyx_PyLong_As_long(values[0]); if (unlikely((__pyx_v_calls == (long)-1) && PyErr_Occurred())) __PYX_ERR(3, 85, __pyx_L3_error)
+    __pyx_v_q = __Pyx_PyObject_to_MemoryviewSlice_dc_double(values[1], PyBUF_WRITABLE); if (unlikely(!__pyx_v_q.memview)) __PYX_ERR(3, 85, __pyx_L3_error)
+    __pyx_v_qd = __Pyx_PyObject_to_MemoryviewSlice_dc_double(values[2], PyBUF_WRITABLE); if (unlikely(!__pyx_v_qd.memview)) __PYX_ERR(3, 85, __pyx_L3_error)
+    __pyx_v_qdd = __Pyx_PyObject_to_MemoryviewSlice_dc_double(values[3], PyBUF_WRITABLE); if (unlikely(!__pyx_v_qdd.memview)) __PYX_ERR(3, 85, __pyx_L3_error)
+    __pyx_v_qddd = __Pyx_PyObject_to_MemoryviewSlice_dc_double(values[4], PyBUF_WRITABLE); if (unlikely(!__pyx_v_qddd.memview)) __PYX_ERR(3, 85, __pyx_L3_error)
+  }
+  goto __pyx_L6_skip;
+  __pyx_L5_argtuple_error:;
+  __Pyx_RaiseArgtupleInvalid("time_steps", 1, 5, 5, __pyx_nargs); __PYX_ERR(3, 85, __pyx_L3_error)
+  __pyx_L6_skip:;
+  goto __pyx_L4_argument_unpacking_done;
+  __pyx_L3_error:;
+  for (Py_ssize_t __pyx_temp=0; __pyx_temp < (Py_ssize_t)(sizeof(values)/sizeof(values[0])); ++__pyx_temp) {
+    Py_XDECREF(values[__pyx_temp]);
+  }
+  __PYX_XCLEAR_MEMVIEW(&__pyx_v_q, 1);
+  __PYX_XCLEAR_MEMVIEW(&__pyx_v_qd, 1);
+  __PYX_XCLEAR_MEMVIEW(&__pyx_v_qdd, 1);
+  __PYX_XCLEAR_MEMVIEW(&__pyx_v_qddd, 1);
+  __Pyx_AddTraceback("exogen._native.Controller.time_steps", __pyx_clineno, __pyx_lineno, __pyx_filename);
+  __Pyx_RefNannyFinishContext();
+  return NULL;
+  __pyx_L4_argument_unpacking_done:;
+  __pyx_r = __pyx_pf_6exogen_7_native_10Controller_14time_steps(((struct __pyx_obj_6exogen_7_native_Controller *)__pyx_v_self), __pyx_v_calls, __pyx_v_q, __pyx_v_qd, __pyx_v_qdd, __pyx_v_qddd);
+
+  /* function exit code */
+  for (Py_ssize_t __pyx_temp=0; __pyx_temp < (Py_ssize_t)(sizeof(values)/sizeof(values[0])); ++__pyx_temp) {
+    Py_XDECREF(values[__pyx_temp]);
+  }
+
+  __PYX_XCLEAR_MEMVIEW(&__pyx_v_q, 1);
+  __PYX_XCLEAR_MEMVIEW(&__pyx_v_qd, 1);
+  __PYX_XCLEAR_MEMVIEW(&__pyx_v_qdd, 1);
+  __PYX_XCLEAR_MEMVIEW(&__pyx_v_qddd, 1);
+  __Pyx_RefNannyFinishContext();
+  return __pyx_r;
+}
+
+static PyObject *__pyx_pf_6exogen_7_native_10Controller_14time_steps(struct __pyx_obj_6exogen_7_native_Controller *__pyx_v_self, long __pyx_v_calls, __Pyx_memviewslice __pyx_v_q, __Pyx_memviewslice __pyx_v_qd, __Pyx_memviewslice __pyx_v_qdd, __Pyx_memviewslice __pyx_v_qddd) {
+  PyObject *__pyx_v_time = NULL;
+  double __pyx_v_qm[__pyx_e_6exogen_7_native_MAX_JOINTS];
+  double __pyx_v_tau[__pyx_e_6exogen_7_native_MAX_JOINTS];
+  long __pyx_v_k;
+  int __pyx_v_i;
+  PyObject *__pyx_v_t0 = NULL;
+  PyObject *__pyx_r = NULL;
+  __Pyx_RefNannyDeclarations
+  PyObject *__pyx_t_1 = NULL;
+  PyObject *__pyx_t_2 = NULL;
+  int __pyx_t_3;
+  int __pyx_t_4;
+  PyObject *__pyx_t_5 = NULL;
+  PyObject *__pyx_t_6 = NULL;
+  PyObject *__pyx_t_7[3];
+  Py_ssize_t __pyx_t_8;
+  int __pyx_t_9;
+  PyObject *__pyx_t_10 = NULL;
+  size_t __pyx_t_11;
+  int __pyx_t_12;
+  int __pyx_t_13;
+  Py_ssize_t __pyx_t_14;
+  long __pyx_t_15;
+  long __pyx_t_16;
+  long __pyx_t_17;
+  Py_ssize_t __pyx_t_18;
+  Py_ssize_t __pyx_t_19;
+  int __pyx_lineno = 0;
+  const char *__pyx_filename = NULL;
+  int __pyx_clineno = 0;
+  __Pyx_RefNannySetupContext("time_steps", 0);
+
+  /* "src/exogen/native/controller.pxi":87
+ *     def time_steps(self, long calls, double[::1] q, double[::1] qd, double[::1] qdd, double[::1] qddd):
+ *         """Seconds for `calls` steps in a C loop, the first angle moving by 1e-6 rad a call (make bench)."""
+ *         import time             # <<<<<<<<<<<<<<
+ *         cdef double qm[MAX_JOINTS]
+ *         cdef double tau[MAX_JOINTS]
+*/
+  __pyx_t_2 = __Pyx_Import(__pyx_mstate_global->__pyx_n_u_time, 0, 0, NULL, 0); if (unlikely(!__pyx_t_2)) __PYX_ERR(3, 87, __pyx_L1_error)
+  __pyx_t_1 = __pyx_t_2;
+  __Pyx_GOTREF(__pyx_t_1);
+  __pyx_v_time = __pyx_t_1;
+  __pyx_t_1 = 0;
+
+  /* "src/exogen/native/controller.pxi":92
+ *         cdef long k
+ *         cdef int i
+ *         if q.shape[0] != self.joints or qd.shape[0] != self.joints:             # <<<<<<<<<<<<<<
+ *             raise ValueError(f"q and the reference take {self.joints} entries")
+ *         for i in range(self.joints):
+*/
+  __pyx_t_4 = ((__pyx_v_q.shape[0]) != __pyx_v_self->joints);
+
+  if (!__pyx_t_4) {
+
+  } else {
+
+    __pyx_t_3 = __pyx_t_4;
+
+    goto __pyx_L4_bool_binop_done;
+  }
+  __pyx_t_4 = ((__pyx_v_qd.shape[0]) != __pyx_v_self->joints);
+
+
+  __pyx_t_3 = __pyx_t_4;
+
+  __pyx_L4_bool_binop_done:;
+  if (unlikely(__pyx_t_3)) {
+
+
+    /* "src/exogen/native/controller.pxi":93
+ *         cdef int i
+ *         if q.shape[0] != self.joints or qd.shape[0] != self.joints:
+ *             raise ValueError(f"q and the reference take {self.joints} entries")             # <<<<<<<<<<<<<<
+ *         for i in range(self.joints):
+ *             qm[i] = q[i]
+*/
+    __pyx_t_5 = NULL;
+    __pyx_t_6 = __Pyx_PyUnicode_From_int(__pyx_v_self->joints, 0, ' ', 'd'); if (unlikely(!__pyx_t_6)) __PYX_ERR(3, 93, __pyx_L1_error)
+    __Pyx_GOTREF(__pyx_t_6);
+    __pyx_t_7[0] = __pyx_mstate_global->__pyx_kp_u_q_and_the_reference_take;
+    __pyx_t_7[1] = __pyx_t_6;
+    __pyx_t_7[2] = __pyx_mstate_global->__pyx_kp_u_entries;
+    __pyx_t_8 = 33;
+    #if __Pyx_PyUnicode_Join_CAN_USE_KIND_AND_LENGTH
+    __pyx_t_8 += __Pyx_PyUnicode_GET_LENGTH(__pyx_t_7[1]);
+    #endif
+    __pyx_t_9 = 0;
+    __pyx_t_10 = __Pyx_PyUnicode_Join(__pyx_t_7, 3, __pyx_t_8, __pyx_t_9);
+    if (unlikely(!__pyx_t_10)) __PYX_ERR(3, 93, __pyx_L1_error)
+    __Pyx_GOTREF(__pyx_t_10);
+    __Pyx_DECREF(__pyx_t_6); __pyx_t_6 = 0;
+    __pyx_t_11 = 1;
+    {
+      PyObject *__pyx_callargs[2] = {__pyx_t_5, __pyx_t_10};
+      __pyx_t_1 = __Pyx_PyObject_FastCall((PyObject*)(((PyTypeObject*)PyExc_ValueError)), __pyx_callargs+__pyx_t_11, (2-__pyx_t_11) | (__pyx_t_11*__Pyx_PY_VECTORCALL_ARGUMENTS_OFFSET));
+      __Pyx_XDECREF(__pyx_t_5); __pyx_t_5 = 0;
+      __Pyx_DECREF(__pyx_t_10); __pyx_t_10 = 0;
+      if (unlikely(!__pyx_t_1)) __PYX_ERR(3, 93, __pyx_L1_error)
+      __Pyx_GOTREF(__pyx_t_1);
+    }
+    __Pyx_Raise(__pyx_t_1, 0, 0, 0);
+    __Pyx_DECREF(__pyx_t_1); __pyx_t_1 = 0;
+    __PYX_ERR(3, 93, __pyx_L1_error)
+
+    /* "src/exogen/native/controller.pxi":92
+ *         cdef long k
+ *         cdef int i
+ *         if q.shape[0] != self.joints or qd.shape[0] != self.joints:             # <<<<<<<<<<<<<<
+ *             raise ValueError(f"q and the reference take {self.joints} entries")
+ *         for i in range(self.joints):
+*/
+  }
+
+  /* "src/exogen/native/controller.pxi":94
+ *         if q.shape[0] != self.joints or qd.shape[0] != self.joints:
+ *             raise ValueError(f"q and the reference take {self.joints} entries")
+ *         for i in range(self.joints):             # <<<<<<<<<<<<<<
+ *             qm[i] = q[i]
+ *         t0 = time.perf_counter()
+*/
+
+  __pyx_t_9 = __pyx_v_self->joints;
+  __pyx_t_12 = __pyx_t_9;
+
+  for (__pyx_t_13 = 0; __pyx_t_13 < __pyx_t_12; __pyx_t_13+=1) {
+    __pyx_v_i = __pyx_t_13;
+
+    /* "src/exogen/native/controller.pxi":95
+ *             raise ValueError(f"q and the reference take {self.joints} entries")
+ *         for i in range(self.joints):
+ *             qm[i] = q[i]             # <<<<<<<<<<<<<<
+ *         t0 = time.perf_counter()
+ *         with nogil:
+*/
+    __pyx_t_14 = __pyx_v_i;
+    (__pyx_v_qm[__pyx_v_i]) = (*((double *) ( /* dim=0 */ ((char *) (((double *) __pyx_v_q.data) + __pyx_t_14)) )));
+  }
+
+
+  /* "src/exogen/native/controller.pxi":96
+ *         for i in range(self.joints):
+ *             qm[i] = q[i]
+ *         t0 = time.perf_counter()             # <<<<<<<<<<<<<<
+ *         with nogil:
+ *             for k in range(calls):
+*/
+  __pyx_t_10 = __pyx_v_time;
+  __Pyx_INCREF(__pyx_t_10);
+  __pyx_t_11 = 0;
+  {
+    PyObject *__pyx_callargs[2] = {__pyx_t_10, NULL};
+    __pyx_t_1 = __Pyx_PyObject_FastCallMethod((PyObject*)__pyx_mstate_global->__pyx_n_u_perf_counter, __pyx_callargs+__pyx_t_11, (1-__pyx_t_11) | (1*__Pyx_PY_VECTORCALL_ARGUMENTS_OFFSET));
+    __Pyx_XDECREF(__pyx_t_10); __pyx_t_10 = 0;
+    if (unlikely(!__pyx_t_1)) __PYX_ERR(3, 96, __pyx_L1_error)
+    __Pyx_GOTREF(__pyx_t_1);
+  }
+  __pyx_v_t0 = __pyx_t_1;
+  __pyx_t_1 = 0;
+
+  /* "src/exogen/native/controller.pxi":97
+ *             qm[i] = q[i]
+ *         t0 = time.perf_counter()
+ *         with nogil:             # <<<<<<<<<<<<<<
+ *             for k in range(calls):
+ *                 qm[0] = q[0] + 1e-6 * (k % 100)
+*/
+  {
+      PyThreadState * _save;
+      _save = PyEval_SaveThread();
+      __Pyx_FastGIL_Remember();
+      /*try:*/ {
+
+        /* "src/exogen/native/controller.pxi":98
+ *         t0 = time.perf_counter()
+ *         with nogil:
+ *             for k in range(calls):             # <<<<<<<<<<<<<<
+ *                 qm[0] = q[0] + 1e-6 * (k % 100)
+ *                 self.step_(self.c, self.p, qm, qm, &qd[0], &qdd[0], &qddd[0], tau)
+*/
+
+        __pyx_t_15 = __pyx_v_calls;
+        __pyx_t_16 = __pyx_t_15;
+
+        for (__pyx_t_17 = 0; __pyx_t_17 < __pyx_t_16; __pyx_t_17+=1) {
+          __pyx_v_k = __pyx_t_17;
+
+          /* "src/exogen/native/controller.pxi":99
+ *         with nogil:
+ *             for k in range(calls):
+ *                 qm[0] = q[0] + 1e-6 * (k % 100)             # <<<<<<<<<<<<<<
+ *                 self.step_(self.c, self.p, qm, qm, &qd[0], &qdd[0], &qddd[0], tau)
+ *         return time.perf_counter() - t0
+*/
+          __pyx_t_14 = 0;
+          (__pyx_v_qm[0]) = ((*((double *) ( /* dim=0 */ ((char *) (((double *) __pyx_v_q.data) + __pyx_t_14)) ))) + (1e-6 * (__pyx_v_k % 0x64)));
+
+          /* "src/exogen/native/controller.pxi":100
+ *             for k in range(calls):
+ *                 qm[0] = q[0] + 1e-6 * (k % 100)
+ *                 self.step_(self.c, self.p, qm, qm, &qd[0], &qdd[0], &qddd[0], tau)             # <<<<<<<<<<<<<<
+ *         return time.perf_counter() - t0
+*/
+          __pyx_t_14 = 0;
+          __pyx_t_18 = 0;
+          __pyx_t_19 = 0;
+          (void)(__pyx_v_self->step_(__pyx_v_self->c, __pyx_v_self->p, __pyx_v_qm, __pyx_v_qm, (&(*((double *) ( /* dim=0 */ ((char *) (((double *) __pyx_v_qd.data) + __pyx_t_14)) )))), (&(*((double *) ( /* dim=0 */ ((char *) (((double *) __pyx_v_qdd.data) + __pyx_t_18)) )))), (&(*((double *) ( /* dim=0 */ ((char *) (((double *) __pyx_v_qddd.data) + __pyx_t_19)) )))), __pyx_v_tau));
+        }
+
+      }
+
+      /* "src/exogen/native/controller.pxi":97
+ *             qm[i] = q[i]
+ *         t0 = time.perf_counter()
+ *         with nogil:             # <<<<<<<<<<<<<<
+ *             for k in range(calls):
+ *                 qm[0] = q[0] + 1e-6 * (k % 100)
+*/
+      /*finally:*/ {
+        /*normal exit:*/{
+          __Pyx_FastGIL_Forget();
+          PyEval_RestoreThread(_save);
+          goto __pyx_L10;
+        }
+        __pyx_L10:;
+      }
+  }
+
+  /* "src/exogen/native/controller.pxi":101
+ *                 qm[0] = q[0] + 1e-6 * (k % 100)
+ *                 self.step_(self.c, self.p, qm, qm, &qd[0], &qdd[0], &qddd[0], tau)
+ *         return time.perf_counter() - t0             # <<<<<<<<<<<<<<
+*/
+  __pyx_t_10 = __pyx_v_time;
+  __Pyx_INCREF(__pyx_t_10);
+  __pyx_t_11 = 0;
+  {
+    PyObject *__pyx_callargs[2] = {__pyx_t_10, NULL};
+    __pyx_t_1 = __Pyx_PyObject_FastCallMethod((PyObject*)__pyx_mstate_global->__pyx_n_u_perf_counter, __pyx_callargs+__pyx_t_11, (1-__pyx_t_11) | (1*__Pyx_PY_VECTORCALL_ARGUMENTS_OFFSET));
+    __Pyx_XDECREF(__pyx_t_10); __pyx_t_10 = 0;
+    if (unlikely(!__pyx_t_1)) __PYX_ERR(3, 101, __pyx_L1_error)
+    __Pyx_GOTREF(__pyx_t_1);
+  }
+  __pyx_t_10 = __Pyx_PyNumber_Subtract_object_object(__pyx_t_1, __pyx_v_t0); if (unlikely(!__pyx_t_10)) __PYX_ERR(3, 101, __pyx_L1_error)
+  __Pyx_GOTREF(__pyx_t_10);
+  __Pyx_DECREF(__pyx_t_1); __pyx_t_1 = 0;
+  {
+    PyObject *__pyx_temp;
+    {
+      __pyx_temp = __pyx_r;
+      __pyx_r = __pyx_t_10;
+    }
+    __Pyx_XDECREF(__pyx_temp);
+  }
+  __pyx_t_10 = 0;
+  goto __pyx_L0;
+
+  /* "src/exogen/native/controller.pxi":85
+ *         return out
+ * 
+ *     def time_steps(self, long calls, double[::1] q, double[::1] qd, double[::1] qdd, double[::1] qddd):             # <<<<<<<<<<<<<<
+ *         """Seconds for `calls` steps in a C loop, the first angle moving by 1e-6 rad a call (make bench)."""
+ *         import time
+*/
+
+  /* function exit code */
+  __pyx_L1_error:;
+  __Pyx_XDECREF(__pyx_t_1);
+  __Pyx_XDECREF(__pyx_t_5);
+  __Pyx_XDECREF(__pyx_t_6);
+  __Pyx_XDECREF(__pyx_t_10);
+  __Pyx_AddTraceback("exogen._native.Controller.time_steps", __pyx_clineno, __pyx_lineno, __pyx_filename);
+  __pyx_r = NULL;
+  __pyx_L0:;
+  __Pyx_XDECREF(__pyx_v_time);
+
+
+
+
+  __Pyx_XDECREF(__pyx_v_t0);
   __Pyx_XGIVEREF(__pyx_r);
   __Pyx_RefNannyFinishContext();
   return __pyx_r;
@@ -29390,15 +29836,15 @@ static PyObject *__pyx_pf_6exogen_7_native_10Controller_6status___get__(struct _
 */
 
 /* Python wrapper */
-static PyObject *__pyx_pw_6exogen_7_native_10Controller_15__reduce_cython__(PyObject *__pyx_v_self, 
+static PyObject *__pyx_pw_6exogen_7_native_10Controller_17__reduce_cython__(PyObject *__pyx_v_self, 
 #if CYTHON_VECTORCALL
 PyObject *const *__pyx_args, Py_ssize_t __pyx_nargs, PyObject *__pyx_kwds
 #else
 PyObject *__pyx_args, PyObject *__pyx_kwds
 #endif
 ); /*proto*/
-static PyMethodDef __pyx_mdef_6exogen_7_native_10Controller_15__reduce_cython__ = {"__reduce_cython__", (PyCFunction)(void(*)(void))(__Pyx_PyCFunction_FastCallWithKeywords)__pyx_pw_6exogen_7_native_10Controller_15__reduce_cython__, __Pyx_METH_FASTCALL|METH_KEYWORDS, 0};
-static PyObject *__pyx_pw_6exogen_7_native_10Controller_15__reduce_cython__(PyObject *__pyx_v_self, 
+static PyMethodDef __pyx_mdef_6exogen_7_native_10Controller_17__reduce_cython__ = {"__reduce_cython__", (PyCFunction)(void(*)(void))(__Pyx_PyCFunction_FastCallWithKeywords)__pyx_pw_6exogen_7_native_10Controller_17__reduce_cython__, __Pyx_METH_FASTCALL|METH_KEYWORDS, 0};
+static PyObject *__pyx_pw_6exogen_7_native_10Controller_17__reduce_cython__(PyObject *__pyx_v_self, 
 #if CYTHON_VECTORCALL
 PyObject *const *__pyx_args, Py_ssize_t __pyx_nargs, PyObject *__pyx_kwds
 #else
@@ -29424,14 +29870,14 @@ PyObject *__pyx_args, PyObject *__pyx_kwds
   const Py_ssize_t __pyx_kwds_len = unlikely(__pyx_kwds) ? __Pyx_NumKwargs_FASTCALL(__pyx_kwds) : 0;
   if (unlikely(__pyx_kwds_len < 0)) return NULL;
   if (unlikely(__pyx_kwds_len > 0)) {__Pyx_RejectKeywords("__reduce_cython__", __pyx_kwds); return NULL;}
-  __pyx_r = __pyx_pf_6exogen_7_native_10Controller_14__reduce_cython__(((struct __pyx_obj_6exogen_7_native_Controller *)__pyx_v_self));
+  __pyx_r = __pyx_pf_6exogen_7_native_10Controller_16__reduce_cython__(((struct __pyx_obj_6exogen_7_native_Controller *)__pyx_v_self));
 
   /* function exit code */
   __Pyx_RefNannyFinishContext();
   return __pyx_r;
 }
 
-static PyObject *__pyx_pf_6exogen_7_native_10Controller_14__reduce_cython__(CYTHON_UNUSED struct __pyx_obj_6exogen_7_native_Controller *__pyx_v_self) {
+static PyObject *__pyx_pf_6exogen_7_native_10Controller_16__reduce_cython__(CYTHON_UNUSED struct __pyx_obj_6exogen_7_native_Controller *__pyx_v_self) {
   PyObject *__pyx_r = NULL;
   __Pyx_RefNannyDeclarations
   int __pyx_lineno = 0;
@@ -29471,15 +29917,15 @@ static PyObject *__pyx_pf_6exogen_7_native_10Controller_14__reduce_cython__(CYTH
 */
 
 /* Python wrapper */
-static PyObject *__pyx_pw_6exogen_7_native_10Controller_17__setstate_cython__(PyObject *__pyx_v_self, 
+static PyObject *__pyx_pw_6exogen_7_native_10Controller_19__setstate_cython__(PyObject *__pyx_v_self, 
 #if CYTHON_VECTORCALL
 PyObject *const *__pyx_args, Py_ssize_t __pyx_nargs, PyObject *__pyx_kwds
 #else
 PyObject *__pyx_args, PyObject *__pyx_kwds
 #endif
 ); /*proto*/
-static PyMethodDef __pyx_mdef_6exogen_7_native_10Controller_17__setstate_cython__ = {"__setstate_cython__", (PyCFunction)(void(*)(void))(__Pyx_PyCFunction_FastCallWithKeywords)__pyx_pw_6exogen_7_native_10Controller_17__setstate_cython__, __Pyx_METH_FASTCALL|METH_KEYWORDS, 0};
-static PyObject *__pyx_pw_6exogen_7_native_10Controller_17__setstate_cython__(PyObject *__pyx_v_self, 
+static PyMethodDef __pyx_mdef_6exogen_7_native_10Controller_19__setstate_cython__ = {"__setstate_cython__", (PyCFunction)(void(*)(void))(__Pyx_PyCFunction_FastCallWithKeywords)__pyx_pw_6exogen_7_native_10Controller_19__setstate_cython__, __Pyx_METH_FASTCALL|METH_KEYWORDS, 0};
+static PyObject *__pyx_pw_6exogen_7_native_10Controller_19__setstate_cython__(PyObject *__pyx_v_self, 
 #if CYTHON_VECTORCALL
 PyObject *const *__pyx_args, Py_ssize_t __pyx_nargs, PyObject *__pyx_kwds
 #else
@@ -29545,7 +29991,7 @@ PyObject *__pyx_args, PyObject *__pyx_kwds
   __Pyx_RefNannyFinishContext();
   return NULL;
   __pyx_L4_argument_unpacking_done:;
-  __pyx_r = __pyx_pf_6exogen_7_native_10Controller_16__setstate_cython__(((struct __pyx_obj_6exogen_7_native_Controller *)__pyx_v_self), __pyx_v___pyx_state);
+  __pyx_r = __pyx_pf_6exogen_7_native_10Controller_18__setstate_cython__(((struct __pyx_obj_6exogen_7_native_Controller *)__pyx_v_self), __pyx_v___pyx_state);
 
   /* function exit code */
   for (Py_ssize_t __pyx_temp=0; __pyx_temp < (Py_ssize_t)(sizeof(values)/sizeof(values[0])); ++__pyx_temp) {
@@ -29555,7 +30001,7 @@ PyObject *__pyx_args, PyObject *__pyx_kwds
   return __pyx_r;
 }
 
-static PyObject *__pyx_pf_6exogen_7_native_10Controller_16__setstate_cython__(CYTHON_UNUSED struct __pyx_obj_6exogen_7_native_Controller *__pyx_v_self, CYTHON_UNUSED PyObject *__pyx_v___pyx_state) {
+static PyObject *__pyx_pf_6exogen_7_native_10Controller_18__setstate_cython__(CYTHON_UNUSED struct __pyx_obj_6exogen_7_native_Controller *__pyx_v_self, CYTHON_UNUSED PyObject *__pyx_v___pyx_state) {
   PyObject *__pyx_r = NULL;
   __Pyx_RefNannyDeclarations
   int __pyx_lineno = 0;
@@ -36522,8 +36968,9 @@ static PyMethodDef __pyx_methods_6exogen_7_native_Controller[] = {
   {"set_observer", (PyCFunction)(void(*)(void))(__Pyx_PyCFunction_FastCallWithKeywords)__pyx_pw_6exogen_7_native_10Controller_9set_observer, __Pyx_METH_FASTCALL|METH_KEYWORDS, __pyx_doc_6exogen_7_native_10Controller_8set_observer},
   {"log", (PyCFunction)(void(*)(void))(__Pyx_PyCFunction_FastCallWithKeywords)__pyx_pw_6exogen_7_native_10Controller_11log, __Pyx_METH_FASTCALL|METH_KEYWORDS, __pyx_doc_6exogen_7_native_10Controller_10log},
   {"sampler", (PyCFunction)(void(*)(void))(__Pyx_PyCFunction_FastCallWithKeywords)__pyx_pw_6exogen_7_native_10Controller_13sampler, __Pyx_METH_FASTCALL|METH_KEYWORDS, __pyx_doc_6exogen_7_native_10Controller_12sampler},
-  {"__reduce_cython__", (PyCFunction)(void(*)(void))(__Pyx_PyCFunction_FastCallWithKeywords)__pyx_pw_6exogen_7_native_10Controller_15__reduce_cython__, __Pyx_METH_FASTCALL|METH_KEYWORDS, 0},
-  {"__setstate_cython__", (PyCFunction)(void(*)(void))(__Pyx_PyCFunction_FastCallWithKeywords)__pyx_pw_6exogen_7_native_10Controller_17__setstate_cython__, __Pyx_METH_FASTCALL|METH_KEYWORDS, 0},
+  {"time_steps", (PyCFunction)(void(*)(void))(__Pyx_PyCFunction_FastCallWithKeywords)__pyx_pw_6exogen_7_native_10Controller_15time_steps, __Pyx_METH_FASTCALL|METH_KEYWORDS, __pyx_doc_6exogen_7_native_10Controller_14time_steps},
+  {"__reduce_cython__", (PyCFunction)(void(*)(void))(__Pyx_PyCFunction_FastCallWithKeywords)__pyx_pw_6exogen_7_native_10Controller_17__reduce_cython__, __Pyx_METH_FASTCALL|METH_KEYWORDS, 0},
+  {"__setstate_cython__", (PyCFunction)(void(*)(void))(__Pyx_PyCFunction_FastCallWithKeywords)__pyx_pw_6exogen_7_native_10Controller_19__setstate_cython__, __Pyx_METH_FASTCALL|METH_KEYWORDS, 0},
   {0, 0, 0, 0}
 };
 
@@ -39522,12 +39969,27 @@ __Pyx_RefNannySetupContext("PyInit__native", 0);
   if (__Pyx_SetItemOnTypeDict(__pyx_mstate_global->__pyx_ptype_6exogen_7_native_Controller, __pyx_mstate_global->__pyx_n_u_sampler, __pyx_t_4) < (0)) __PYX_ERR(3, 69, __pyx_L1_error)
   __Pyx_DECREF(__pyx_t_4); __pyx_t_4 = 0;
 
+  /* "src/exogen/native/controller.pxi":85
+ *         return out
+ * 
+ *     def time_steps(self, long calls, double[::1] q, double[::1] qd, double[::1] qdd, double[::1] qddd):             # <<<<<<<<<<<<<<
+ *         """Seconds for `calls` steps in a C loop, the first angle moving by 1e-6 rad a call (make bench)."""
+ *         import time
+*/
+  __pyx_t_4 = __Pyx_CyFunction_New(&__pyx_mdef_6exogen_7_native_10Controller_15time_steps, __Pyx_CYFUNCTION_CCLASS, __pyx_mstate_global->__pyx_n_u_Controller_time_steps, NULL, __pyx_mstate_global->__pyx_n_u_exogen__native, __pyx_mstate_global->__pyx_d, ((PyObject *)__pyx_mstate_global->__pyx_codeobj_tab[7])); if (unlikely(!__pyx_t_4)) __PYX_ERR(3, 85, __pyx_L1_error)
+  __Pyx_GOTREF(__pyx_t_4);
+  #if CYTHON_COMPILING_IN_CPYTHON && PY_VERSION_HEX >= 0x030E0000
+  PyUnstable_Object_EnableDeferredRefcount(__pyx_t_4);
+  #endif
+  if (__Pyx_SetItemOnTypeDict(__pyx_mstate_global->__pyx_ptype_6exogen_7_native_Controller, __pyx_mstate_global->__pyx_n_u_time_steps, __pyx_t_4) < (0)) __PYX_ERR(3, 85, __pyx_L1_error)
+  __Pyx_DECREF(__pyx_t_4); __pyx_t_4 = 0;
+
   /* "(tree fragment)":1
  * def __reduce_cython__(self):             # <<<<<<<<<<<<<<
  *     raise TypeError, "no default __reduce__ due to non-trivial __cinit__"
  * def __setstate_cython__(self, __pyx_state):
 */
-  __pyx_t_4 = __Pyx_CyFunction_New(&__pyx_mdef_6exogen_7_native_10Controller_15__reduce_cython__, __Pyx_CYFUNCTION_CCLASS, __pyx_mstate_global->__pyx_n_u_Controller___reduce_cython, NULL, __pyx_mstate_global->__pyx_n_u_exogen__native, __pyx_mstate_global->__pyx_d, ((PyObject *)__pyx_mstate_global->__pyx_codeobj_tab[7])); if (unlikely(!__pyx_t_4)) __PYX_ERR(1, 1, __pyx_L1_error)
+  __pyx_t_4 = __Pyx_CyFunction_New(&__pyx_mdef_6exogen_7_native_10Controller_17__reduce_cython__, __Pyx_CYFUNCTION_CCLASS, __pyx_mstate_global->__pyx_n_u_Controller___reduce_cython, NULL, __pyx_mstate_global->__pyx_n_u_exogen__native, __pyx_mstate_global->__pyx_d, ((PyObject *)__pyx_mstate_global->__pyx_codeobj_tab[8])); if (unlikely(!__pyx_t_4)) __PYX_ERR(1, 1, __pyx_L1_error)
   __Pyx_GOTREF(__pyx_t_4);
   #if CYTHON_COMPILING_IN_CPYTHON && PY_VERSION_HEX >= 0x030E0000
   PyUnstable_Object_EnableDeferredRefcount(__pyx_t_4);
@@ -39541,7 +40003,7 @@ __Pyx_RefNannySetupContext("PyInit__native", 0);
  * def __setstate_cython__(self, __pyx_state):             # <<<<<<<<<<<<<<
  *     raise TypeError, "no default __reduce__ due to non-trivial __cinit__"
 */
-  __pyx_t_4 = __Pyx_CyFunction_New(&__pyx_mdef_6exogen_7_native_10Controller_17__setstate_cython__, __Pyx_CYFUNCTION_CCLASS, __pyx_mstate_global->__pyx_n_u_Controller___setstate_cython, NULL, __pyx_mstate_global->__pyx_n_u_exogen__native, __pyx_mstate_global->__pyx_d, ((PyObject *)__pyx_mstate_global->__pyx_codeobj_tab[8])); if (unlikely(!__pyx_t_4)) __PYX_ERR(1, 3, __pyx_L1_error)
+  __pyx_t_4 = __Pyx_CyFunction_New(&__pyx_mdef_6exogen_7_native_10Controller_19__setstate_cython__, __Pyx_CYFUNCTION_CCLASS, __pyx_mstate_global->__pyx_n_u_Controller___setstate_cython, NULL, __pyx_mstate_global->__pyx_n_u_exogen__native, __pyx_mstate_global->__pyx_d, ((PyObject *)__pyx_mstate_global->__pyx_codeobj_tab[9])); if (unlikely(!__pyx_t_4)) __PYX_ERR(1, 3, __pyx_L1_error)
   __Pyx_GOTREF(__pyx_t_4);
   #if CYTHON_COMPILING_IN_CPYTHON && PY_VERSION_HEX >= 0x030E0000
   PyUnstable_Object_EnableDeferredRefcount(__pyx_t_4);
@@ -39556,7 +40018,7 @@ __Pyx_RefNannySetupContext("PyInit__native", 0);
  *     """IAE = int |e| dt (30), ISE = int e^2 dt (31), RMSE = sqrt(mean e^2) (32) per column of e (samples, J).
  * 
 */
-  __pyx_t_4 = __Pyx_CyFunction_New(&__pyx_mdef_6exogen_7_native_1indices, 0, __pyx_mstate_global->__pyx_n_u_indices, NULL, __pyx_mstate_global->__pyx_n_u_exogen__native, __pyx_mstate_global->__pyx_d, ((PyObject *)__pyx_mstate_global->__pyx_codeobj_tab[9])); if (unlikely(!__pyx_t_4)) __PYX_ERR(0, 30, __pyx_L1_error)
+  __pyx_t_4 = __Pyx_CyFunction_New(&__pyx_mdef_6exogen_7_native_1indices, 0, __pyx_mstate_global->__pyx_n_u_indices, NULL, __pyx_mstate_global->__pyx_n_u_exogen__native, __pyx_mstate_global->__pyx_d, ((PyObject *)__pyx_mstate_global->__pyx_codeobj_tab[10])); if (unlikely(!__pyx_t_4)) __PYX_ERR(0, 30, __pyx_L1_error)
   __Pyx_GOTREF(__pyx_t_4);
   #if CYTHON_COMPILING_IN_CPYTHON && PY_VERSION_HEX >= 0x030E0000
   PyUnstable_Object_EnableDeferredRefcount(__pyx_t_4);
@@ -39571,7 +40033,7 @@ __Pyx_RefNannySetupContext("PyInit__native", 0);
  *     """Evaluate model kernel `index` of `model` at one input vector; a new array of n_out values."""
  *     cdef block_fn f = block_pointer(model, index)
 */
-  __pyx_t_4 = __Pyx_CyFunction_New(&__pyx_mdef_6exogen_7_native_3block, 0, __pyx_mstate_global->__pyx_n_u_block, NULL, __pyx_mstate_global->__pyx_n_u_exogen__native, __pyx_mstate_global->__pyx_d, ((PyObject *)__pyx_mstate_global->__pyx_codeobj_tab[10])); if (unlikely(!__pyx_t_4)) __PYX_ERR(0, 58, __pyx_L1_error)
+  __pyx_t_4 = __Pyx_CyFunction_New(&__pyx_mdef_6exogen_7_native_3block, 0, __pyx_mstate_global->__pyx_n_u_block, NULL, __pyx_mstate_global->__pyx_n_u_exogen__native, __pyx_mstate_global->__pyx_d, ((PyObject *)__pyx_mstate_global->__pyx_codeobj_tab[11])); if (unlikely(!__pyx_t_4)) __PYX_ERR(0, 58, __pyx_L1_error)
   __Pyx_GOTREF(__pyx_t_4);
   #if CYTHON_COMPILING_IN_CPYTHON && PY_VERSION_HEX >= 0x030E0000
   PyUnstable_Object_EnableDeferredRefcount(__pyx_t_4);
@@ -39586,7 +40048,7 @@ __Pyx_RefNannySetupContext("PyInit__native", 0);
  *     """(dx, outputs) of closed loop `index` at one state; qdel: the delayed angles (None: Taylor)."""
  *     cdef loop_fn f = loop_pointer(model, index)
 */
-  __pyx_t_4 = __Pyx_CyFunction_New(&__pyx_mdef_6exogen_7_native_5closed_loop, 0, __pyx_mstate_global->__pyx_n_u_closed_loop, NULL, __pyx_mstate_global->__pyx_n_u_exogen__native, __pyx_mstate_global->__pyx_d, ((PyObject *)__pyx_mstate_global->__pyx_codeobj_tab[11])); if (unlikely(!__pyx_t_4)) __PYX_ERR(0, 71, __pyx_L1_error)
+  __pyx_t_4 = __Pyx_CyFunction_New(&__pyx_mdef_6exogen_7_native_5closed_loop, 0, __pyx_mstate_global->__pyx_n_u_closed_loop, NULL, __pyx_mstate_global->__pyx_n_u_exogen__native, __pyx_mstate_global->__pyx_d, ((PyObject *)__pyx_mstate_global->__pyx_codeobj_tab[12])); if (unlikely(!__pyx_t_4)) __PYX_ERR(0, 71, __pyx_L1_error)
   __Pyx_GOTREF(__pyx_t_4);
   #if CYTHON_COMPILING_IN_CPYTHON && PY_VERSION_HEX >= 0x030E0000
   PyUnstable_Object_EnableDeferredRefcount(__pyx_t_4);
@@ -39600,7 +40062,7 @@ __Pyx_RefNannySetupContext("PyInit__native", 0);
  *     raise TypeError, "no default __reduce__ due to non-trivial __cinit__"
  * def __setstate_cython__(self, __pyx_state):
 */
-  __pyx_t_4 = __Pyx_CyFunction_New(&__pyx_mdef_6exogen_7_native_6_Delay_5__reduce_cython__, __Pyx_CYFUNCTION_CCLASS, __pyx_mstate_global->__pyx_n_u_Delay___reduce_cython, NULL, __pyx_mstate_global->__pyx_n_u_exogen__native, __pyx_mstate_global->__pyx_d, ((PyObject *)__pyx_mstate_global->__pyx_codeobj_tab[12])); if (unlikely(!__pyx_t_4)) __PYX_ERR(1, 1, __pyx_L1_error)
+  __pyx_t_4 = __Pyx_CyFunction_New(&__pyx_mdef_6exogen_7_native_6_Delay_5__reduce_cython__, __Pyx_CYFUNCTION_CCLASS, __pyx_mstate_global->__pyx_n_u_Delay___reduce_cython, NULL, __pyx_mstate_global->__pyx_n_u_exogen__native, __pyx_mstate_global->__pyx_d, ((PyObject *)__pyx_mstate_global->__pyx_codeobj_tab[13])); if (unlikely(!__pyx_t_4)) __PYX_ERR(1, 1, __pyx_L1_error)
   __Pyx_GOTREF(__pyx_t_4);
   #if CYTHON_COMPILING_IN_CPYTHON && PY_VERSION_HEX >= 0x030E0000
   PyUnstable_Object_EnableDeferredRefcount(__pyx_t_4);
@@ -39614,7 +40076,7 @@ __Pyx_RefNannySetupContext("PyInit__native", 0);
  * def __setstate_cython__(self, __pyx_state):             # <<<<<<<<<<<<<<
  *     raise TypeError, "no default __reduce__ due to non-trivial __cinit__"
 */
-  __pyx_t_4 = __Pyx_CyFunction_New(&__pyx_mdef_6exogen_7_native_6_Delay_7__setstate_cython__, __Pyx_CYFUNCTION_CCLASS, __pyx_mstate_global->__pyx_n_u_Delay___setstate_cython, NULL, __pyx_mstate_global->__pyx_n_u_exogen__native, __pyx_mstate_global->__pyx_d, ((PyObject *)__pyx_mstate_global->__pyx_codeobj_tab[13])); if (unlikely(!__pyx_t_4)) __PYX_ERR(1, 3, __pyx_L1_error)
+  __pyx_t_4 = __Pyx_CyFunction_New(&__pyx_mdef_6exogen_7_native_6_Delay_7__setstate_cython__, __Pyx_CYFUNCTION_CCLASS, __pyx_mstate_global->__pyx_n_u_Delay___setstate_cython, NULL, __pyx_mstate_global->__pyx_n_u_exogen__native, __pyx_mstate_global->__pyx_d, ((PyObject *)__pyx_mstate_global->__pyx_codeobj_tab[14])); if (unlikely(!__pyx_t_4)) __PYX_ERR(1, 3, __pyx_L1_error)
   __Pyx_GOTREF(__pyx_t_4);
   #if CYTHON_COMPILING_IN_CPYTHON && PY_VERSION_HEX >= 0x030E0000
   PyUnstable_Object_EnableDeferredRefcount(__pyx_t_4);
@@ -39629,7 +40091,7 @@ __Pyx_RefNannySetupContext("PyInit__native", 0);
  *         """Up to `steps` RK4 steps (never past n_steps); returns (steps taken, finite)."""
  *         if steps < 0:
 */
-  __pyx_t_4 = __Pyx_CyFunction_New(&__pyx_mdef_6exogen_7_native_7Stepper_5advance, __Pyx_CYFUNCTION_CCLASS, __pyx_mstate_global->__pyx_n_u_Stepper_advance, NULL, __pyx_mstate_global->__pyx_n_u_exogen__native, __pyx_mstate_global->__pyx_d, ((PyObject *)__pyx_mstate_global->__pyx_codeobj_tab[14])); if (unlikely(!__pyx_t_4)) __PYX_ERR(0, 173, __pyx_L1_error)
+  __pyx_t_4 = __Pyx_CyFunction_New(&__pyx_mdef_6exogen_7_native_7Stepper_5advance, __Pyx_CYFUNCTION_CCLASS, __pyx_mstate_global->__pyx_n_u_Stepper_advance, NULL, __pyx_mstate_global->__pyx_n_u_exogen__native, __pyx_mstate_global->__pyx_d, ((PyObject *)__pyx_mstate_global->__pyx_codeobj_tab[15])); if (unlikely(!__pyx_t_4)) __PYX_ERR(0, 173, __pyx_L1_error)
   __Pyx_GOTREF(__pyx_t_4);
   #if CYTHON_COMPILING_IN_CPYTHON && PY_VERSION_HEX >= 0x030E0000
   PyUnstable_Object_EnableDeferredRefcount(__pyx_t_4);
@@ -39644,7 +40106,7 @@ __Pyx_RefNannySetupContext("PyInit__native", 0);
  *         """The recorded outputs at the current state, as `run` stores them."""
  *         with nogil:
 */
-  __pyx_t_4 = __Pyx_CyFunction_New(&__pyx_mdef_6exogen_7_native_7Stepper_7outputs, __Pyx_CYFUNCTION_CCLASS, __pyx_mstate_global->__pyx_n_u_Stepper_outputs, NULL, __pyx_mstate_global->__pyx_n_u_exogen__native, __pyx_mstate_global->__pyx_d, ((PyObject *)__pyx_mstate_global->__pyx_codeobj_tab[15])); if (unlikely(!__pyx_t_4)) __PYX_ERR(0, 188, __pyx_L1_error)
+  __pyx_t_4 = __Pyx_CyFunction_New(&__pyx_mdef_6exogen_7_native_7Stepper_7outputs, __Pyx_CYFUNCTION_CCLASS, __pyx_mstate_global->__pyx_n_u_Stepper_outputs, NULL, __pyx_mstate_global->__pyx_n_u_exogen__native, __pyx_mstate_global->__pyx_d, ((PyObject *)__pyx_mstate_global->__pyx_codeobj_tab[16])); if (unlikely(!__pyx_t_4)) __PYX_ERR(0, 188, __pyx_L1_error)
   __Pyx_GOTREF(__pyx_t_4);
   #if CYTHON_COMPILING_IN_CPYTHON && PY_VERSION_HEX >= 0x030E0000
   PyUnstable_Object_EnableDeferredRefcount(__pyx_t_4);
@@ -39657,7 +40119,7 @@ __Pyx_RefNannySetupContext("PyInit__native", 0);
  *     raise TypeError, "no default __reduce__ due to non-trivial __cinit__"
  * def __setstate_cython__(self, __pyx_state):
 */
-  __pyx_t_4 = __Pyx_CyFunction_New(&__pyx_mdef_6exogen_7_native_7Stepper_9__reduce_cython__, __Pyx_CYFUNCTION_CCLASS, __pyx_mstate_global->__pyx_n_u_Stepper___reduce_cython, NULL, __pyx_mstate_global->__pyx_n_u_exogen__native, __pyx_mstate_global->__pyx_d, ((PyObject *)__pyx_mstate_global->__pyx_codeobj_tab[16])); if (unlikely(!__pyx_t_4)) __PYX_ERR(1, 1, __pyx_L1_error)
+  __pyx_t_4 = __Pyx_CyFunction_New(&__pyx_mdef_6exogen_7_native_7Stepper_9__reduce_cython__, __Pyx_CYFUNCTION_CCLASS, __pyx_mstate_global->__pyx_n_u_Stepper___reduce_cython, NULL, __pyx_mstate_global->__pyx_n_u_exogen__native, __pyx_mstate_global->__pyx_d, ((PyObject *)__pyx_mstate_global->__pyx_codeobj_tab[17])); if (unlikely(!__pyx_t_4)) __PYX_ERR(1, 1, __pyx_L1_error)
   __Pyx_GOTREF(__pyx_t_4);
   #if CYTHON_COMPILING_IN_CPYTHON && PY_VERSION_HEX >= 0x030E0000
   PyUnstable_Object_EnableDeferredRefcount(__pyx_t_4);
@@ -39671,7 +40133,7 @@ __Pyx_RefNannySetupContext("PyInit__native", 0);
  * def __setstate_cython__(self, __pyx_state):             # <<<<<<<<<<<<<<
  *     raise TypeError, "no default __reduce__ due to non-trivial __cinit__"
 */
-  __pyx_t_4 = __Pyx_CyFunction_New(&__pyx_mdef_6exogen_7_native_7Stepper_11__setstate_cython__, __Pyx_CYFUNCTION_CCLASS, __pyx_mstate_global->__pyx_n_u_Stepper___setstate_cython, NULL, __pyx_mstate_global->__pyx_n_u_exogen__native, __pyx_mstate_global->__pyx_d, ((PyObject *)__pyx_mstate_global->__pyx_codeobj_tab[17])); if (unlikely(!__pyx_t_4)) __PYX_ERR(1, 3, __pyx_L1_error)
+  __pyx_t_4 = __Pyx_CyFunction_New(&__pyx_mdef_6exogen_7_native_7Stepper_11__setstate_cython__, __Pyx_CYFUNCTION_CCLASS, __pyx_mstate_global->__pyx_n_u_Stepper___setstate_cython, NULL, __pyx_mstate_global->__pyx_n_u_exogen__native, __pyx_mstate_global->__pyx_d, ((PyObject *)__pyx_mstate_global->__pyx_codeobj_tab[18])); if (unlikely(!__pyx_t_4)) __PYX_ERR(1, 3, __pyx_L1_error)
   __Pyx_GOTREF(__pyx_t_4);
   #if CYTHON_COMPILING_IN_CPYTHON && PY_VERSION_HEX >= 0x030E0000
   PyUnstable_Object_EnableDeferredRefcount(__pyx_t_4);
@@ -39686,7 +40148,7 @@ __Pyx_RefNannySetupContext("PyInit__native", 0);
  *         long k_on, _Delay delay=None, _Sampled sampler=None):
  *     """Integrate n_steps of RK4 from x0, storing every decimate-th step (the one run loop, `advance`).
 */
-  __pyx_t_4 = __Pyx_CyFunction_New(&__pyx_mdef_6exogen_7_native_7run, 0, __pyx_mstate_global->__pyx_n_u_run, NULL, __pyx_mstate_global->__pyx_n_u_exogen__native, __pyx_mstate_global->__pyx_d, ((PyObject *)__pyx_mstate_global->__pyx_codeobj_tab[18])); if (unlikely(!__pyx_t_4)) __PYX_ERR(0, 195, __pyx_L1_error)
+  __pyx_t_4 = __Pyx_CyFunction_New(&__pyx_mdef_6exogen_7_native_7run, 0, __pyx_mstate_global->__pyx_n_u_run, NULL, __pyx_mstate_global->__pyx_n_u_exogen__native, __pyx_mstate_global->__pyx_d, ((PyObject *)__pyx_mstate_global->__pyx_codeobj_tab[19])); if (unlikely(!__pyx_t_4)) __PYX_ERR(0, 195, __pyx_L1_error)
   __Pyx_GOTREF(__pyx_t_4);
   #if CYTHON_COMPILING_IN_CPYTHON && PY_VERSION_HEX >= 0x030E0000
   PyUnstable_Object_EnableDeferredRefcount(__pyx_t_4);
@@ -39702,7 +40164,7 @@ __Pyx_RefNannySetupContext("PyInit__native", 0);
  *                     double h, long n_steps, long[::1] k_on, long decimate, traj, double[:, ::1] met,
  *                     double[::1] t_bad, int n_out, int[::1] q_index, int[::1] qd_index, Py_ssize_t start,
 */
-  __pyx_t_4 = __Pyx_CyFunction_New(&__pyx_mdef_6exogen_7_native_9run_batch_chunk, 0, __pyx_mstate_global->__pyx_n_u_run_batch_chunk, NULL, __pyx_mstate_global->__pyx_n_u_exogen__native, __pyx_mstate_global->__pyx_d, ((PyObject *)__pyx_mstate_global->__pyx_codeobj_tab[19])); if (unlikely(!__pyx_t_4)) __PYX_ERR(0, 240, __pyx_L1_error)
+  __pyx_t_4 = __Pyx_CyFunction_New(&__pyx_mdef_6exogen_7_native_9run_batch_chunk, 0, __pyx_mstate_global->__pyx_n_u_run_batch_chunk, NULL, __pyx_mstate_global->__pyx_n_u_exogen__native, __pyx_mstate_global->__pyx_d, ((PyObject *)__pyx_mstate_global->__pyx_codeobj_tab[20])); if (unlikely(!__pyx_t_4)) __PYX_ERR(0, 240, __pyx_L1_error)
   __Pyx_GOTREF(__pyx_t_4);
   #if CYTHON_COMPILING_IN_CPYTHON && PY_VERSION_HEX >= 0x030E0000
   PyUnstable_Object_EnableDeferredRefcount(__pyx_t_4);
@@ -39926,50 +40388,50 @@ static int __Pyx_InitConstants(__pyx_mstatetype *__pyx_mstate) {
   int __pyx_clineno = 0;
   CYTHON_UNUSED_VAR(__pyx_mstate);
   {
-    const struct { const unsigned int length: 8; } str_length_index[] = {{6},{12},{20},{22},{21},{7},{9},{27},{31},{8},{17},{3},{1},{15},{1},{1},{8},{1},{2},{11},{15},{23},{25},{32},{20},{22},{1},{1},{37},{45},{22},{179},{8},{46},{15},{65},{7},{6},{41},{2},{37},{9},{6},{33},{50},{27},{50},{58},{22},{32},{24},{16},{37},{30},{37},{5},{10},{28},{30},{14},{16},{18},{23},{15},{8},{1},{1},{8},{8},{7},{25},{27},{15},{15},{15},{6},{24},{26},{8},{26},{28},{20},{12},{9},{17},{8},{8},{12},{10},{8},{10},{8},{7},{14},{11},{10},{19},{14},{12},{10},{17},{13},{12},{12},{19},{8},{13},{3},{7},{15},{3},{5},{7},{18},{3},{4},{5},{1},{18},{11},{6},{4},{5},{1},{8},{5},{7},{2},{5},{15},{2},{2},{1},{5},{6},{3},{9},{5},{14},{8},{1},{5},{7},{5},{6},{7},{4},{10},{1},{1},{2},{5},{5},{7},{3},{5},{8},{4},{6},{1},{2},{4},{2},{3},{1},{3},{7},{3},{6},{4},{5},{2},{1},{5},{5},{7},{5},{4},{4},{5},{2},{5},{3},{8},{6},{3},{7},{2},{1},{4},{3},{2},{4},{2},{1},{2},{7},{2},{8},{3},{4},{4},{7},{1},{3},{3},{8},{5},{6},{3},{15},{1},{7},{7},{4},{12},{10},{5},{6},{4},{3},{4},{2},{5},{5},{6},{4},{5},{4},{3},{6},{1},{5},{5},{3},{4},{2},{4},{4},{2},{7},{5},{6},{6},{12},{6},{1},{4},{2},{2},{1},{2},{5},{2},{2},{4},{5}};
-    const struct { const unsigned int length: 10; } bytes_length_index[] = {{0},{1},{1},{2},{1},{1},{9},{622},{98},{284},{770},{130},{21},{25},{44},{59},{323},{128},{193}};
+    const struct { const unsigned int length: 8; } str_length_index[] = {{6},{12},{8},{20},{22},{21},{7},{9},{27},{31},{8},{17},{3},{1},{15},{1},{1},{8},{1},{2},{11},{15},{23},{25},{32},{20},{22},{1},{1},{37},{45},{22},{179},{8},{46},{15},{65},{7},{6},{41},{2},{37},{9},{6},{33},{50},{27},{25},{50},{58},{22},{32},{24},{16},{37},{30},{37},{5},{10},{28},{30},{14},{16},{18},{23},{15},{21},{8},{1},{1},{8},{8},{7},{25},{27},{15},{15},{15},{6},{24},{26},{8},{26},{28},{20},{12},{9},{17},{8},{8},{12},{10},{8},{10},{8},{7},{14},{11},{10},{19},{14},{12},{10},{17},{13},{12},{12},{19},{8},{13},{3},{7},{15},{3},{5},{7},{18},{3},{4},{5},{1},{5},{18},{11},{6},{4},{5},{1},{8},{5},{7},{2},{5},{15},{2},{2},{1},{5},{6},{3},{9},{5},{14},{8},{1},{5},{7},{5},{6},{7},{4},{10},{1},{1},{2},{5},{5},{7},{3},{5},{8},{4},{6},{1},{2},{4},{2},{3},{1},{3},{7},{3},{6},{4},{5},{2},{1},{5},{5},{7},{5},{4},{4},{5},{2},{5},{3},{8},{6},{3},{7},{2},{1},{4},{12},{3},{2},{4},{2},{1},{2},{7},{2},{8},{3},{4},{4},{2},{7},{1},{3},{3},{8},{5},{6},{3},{15},{1},{7},{7},{4},{12},{10},{5},{6},{4},{3},{4},{2},{5},{5},{6},{4},{5},{4},{3},{6},{1},{2},{5},{5},{3},{4},{4},{10},{2},{4},{4},{2},{7},{5},{6},{6},{12},{6},{1},{4},{2},{2},{1},{2},{5},{2},{2},{4},{5}};
+    const struct { const unsigned int length: 10; } bytes_length_index[] = {{0},{1},{1},{2},{1},{1},{9},{622},{98},{284},{770},{130},{21},{25},{44},{59},{188},{323},{128},{193}};
     #ifndef CYTHON_COMPRESS_STRINGS
       #define CYTHON_COMPRESS_STRINGS 90
     #endif
-    #if (CYTHON_COMPRESS_STRINGS) == 2 /* compression: bz2 (3120 bytes) */
-static const char cstring[] = "BZh91AY&SY\047\2379w\000\0016\377\377\377\377\377\377\177\377\377\377\377\367\377\377\377\377\377\376@@@@@@@@@@@@@\000@\000`\013\237q\320\364-\251\027v\342\212\333\000\002\200\323A\335\352\240\001\255\340\324\364E)\250\365\001\240\320{T\374S\325?L\323\"z4\2364E\t\372Q\211\346\232\232\231\251\2653S \001\211\246 \365\r\244l\232C\324\022\204\023F\201\r\t\2234\2324LL\021\023G\244\000h\323@\017P\000\000\000\031\000\006\200\002Q\032dM&\202A\2210\214\201\223\312h2\000\000\0324\321\223@\000\000\000\030 z\203F\201\246HA#\3256\223\322d\001\221\352i\243\3226\243M4\031\001\240\001\240\000\000\006\200\000\000\031\002\014\000\023\000\00410L\000\001\030\0012`\2310\000##\023\021\200\206\000\000\031)\244\3655444\000\000\000\000\000h\000\000\000\014\200\000\032\000\r\r4m@\270\304\213\222`\277m\t0\020\010\237\003\344\221\014}}\210\205m\200\262\312-\260\333L\262\2144\217@\264\003\220\340\350@Z\316Q\247\325\352\240\202\212 \242\240\n\250Q*=R\n\353!x\010\377\220\327c2W1\261DA\220\256(\367\314\001\222\202\252\n\250*\200V\250c\017G\0271\275H\\\024\311\24421\035`L\036\002\242\242\255Ui\246\244@\204T\013][\221\374H\310\254\302b(\345U I5]G\230\253T\014\222\230\246\261\253@\303Z\203\251G\326h\212\314\262\035l\320\232P\n\026J\3241\271\004;\2274;\272\026\021\313_6%\357\251\233\003\014\013_q\032\025\224H\036\372\345j8\3452\322\3102\226\234\260\323\204\307cgoy\370\364\374\035\272s\371\373\177\3359\334\350R|\330\275\216\202\306\337&U\333\351a\242\220\217uU^_2\376\202\307\361\2063\006o\326\275\213\232\251&U<\361v\343+w\334\303T\324\273\025\301m\020zQ\272\245\342\225\344\"*9h\214\024\302\270\317\372\274\223\023\014+\212\277R\ti\306P\317;\264\263\341@\311r\333\315:O}\246x\230\301z\346}\316bu)EE\211\254\3159q6P\341!\265\264\233[&\314,Gk9:\215\0228\244\311\047\024`\242\026 *\226\255R\265\037j\211;Z`\245dT\361\\wC\002\246\363oV\224\250T\256f\346\344\231$>\353\215\351SN\022E\321i\267%\365\367\232\025\201\204\356#\350\322\336B\301\263\250\030\022A)F\210\331,\215\371l9CH\025a\372\264\255\021{\275C\210N ""\3049\023q\264a\356\202\251\265\310\303\337\032d\211\002(\364\201E< \201\"\022\325\303\334\365\353Z\245jV\267\271Z\300\304\311\rYT\343\332\303\361\270v.\366\253\313\306d\324\311D,\201\332\016\363\262+\246\202\242\271\353\321T\322\224\202\031\022\340\312\\\332T\243\254$\347\341\242N`\306q\313%\222\337\227\303\255\3076uL\372\367\031\303HhM\t\241\r\0323\376\031\047c`\261k\026,j\3728\235\375\362B\271\361\304\307\034q\2500\314\325q_\177\343\253\261v\316\177\222\337\303\263\364z\357\247\327\367\022wJ\020o\210\340\321\205\250\300\305\241\206\203a\251\243\026\240Vr\214\262\003\037b1\200\225!P\232\251\326Jg\347\366,\014\211\303\225\217)z^\027\336\227\333\227\365\334\245\210g\3412sI\2230\300\262\314\226\333\205\310\026\025P\372\"~\311,\035\177\005lg\317s>~\200X!4\306\234\337T@\2209\321\033\244\253D\247Le\231\016\324\361\227\216VD\027\n`(\007k\202\345=\210p}\324\312\277\032\234$\211T\251\235\246\242\270\277X\001\243\222\023\020@`@Z|\331\267PQB\222\312\204\0247\2304\275\022\006\030\200\r.\366[V|\252fa\010R\363\234\247\227\211\313\206\302\227\347\346\235\331<w\250\211\224\220US\331\326\\\202\371v\321\253\t\337uc\226\325\360\363\373r\373\251}*\272\350\247\345\353qY\376i\377b\334.\257e\371\002I\334\225\211\213\240R \336\352\355\037\"\271\006\202KTK\340\211\315\2368\004\236\260\\bg\261V\220UA\256\031 \347;*o\031\322\203M\024S\264:\204\355;\375\023\271NGQ\344\274\210%9\017:F\276\377ccq9r\212\032\203W\007\317\n\t\0174x\211nT\314\026\227\332\227\231L\273t\034Z\347ru\273\201\004\312\002\341\234\312`\253\234\365\0322\047)\013B\365\0231\266\332\265\357\177\277\026=\255}w\364\360\271\340^**\206\021\020\330\0336&\375\236\231\3359sM\r\002)c\n\243\020T\357^\031\264\300\206+\r\264\2249\222\221\354\362KL\224-\035C~\352H\337\264\240QUUwO\r\\\006\340c,\312\005\244\317,\352\322\232SG.m\247O*[S\235]\260\204.\243x\344yo\210\306\250f\240\211\"\205\234,\022\\\270\254\\\222A\004\231h n(\021\022\223\212c\234I`g\024\273\220:F3WI\315\246\321\0002\230&\313\264K7v\304\033\341U\177\3332yH\245\202\245B\372""\206[\2366O\022Q\t\341\272C\345\025\3218\"\022\360\357\303@\272\226\"\271TUP44*\213\035\220\316J\33050-J\rm\314\261\256\346\226\233\310I\366,R\031\251\022\364\301Xe\022\230\306\260\232\363\344\266\03638\343\322\204Gx\034\016\316\267\377\316\244=]\025q\345a\205R\215!G.\004\262h\362M\323\217e\025\317\2676n\316\357\034\311\246Kx\3318\247\034\311E\335\324Ir\243\210<.\267Rww\2318\263\2576e]Aj#\000\345\334\331\\\2025\236]\035\031\346r\235\2157\221s\203\005\367d\225o\275\366\216\354\274\307!=\231\245\256\353\325(\357\212>$\363\\\3726:\306A\324$,D\252\251Ly$z\264<[i\256\2373\2033\215\370\343\311\223\2613\273H9\262\205\260\365\267\tV\374\272\253lN\337\230\362\271\231\\9o\265\214\327f\257\3202\315St\201\220\300\273\026\307Z2+\010*\252T\261\245mVJi\243h\047\253\004\212\275*\364\247\311\202\314\224\260\273J\216\272\031U\346\372\2504xC-I\035\355t\030\344\336\372\256\221\312\266\265\256r-\"\021\330\371\212A\027G\036YJ\364\214\213\037\010A\024\007)\014\321\252\365\256\212($Yf}+\340\261\215\252\276\2030\202\245B*\246\023b\304\322\326<\241\314\250R\307;\302\203\351\250j\\\002\335\264\225Z\323Vs+\207* \301V\332a\217yEzB\300T\252E\231\227R\351\tb\250s-\010h\206\344RBV\022\200$\246\257Q\taB\222\3463\007z\212\250-\214\346\235\r\221\302\226\214w\254\304H\207G\261.\001\240U=\025\302\255D\214\265p]\362\202[\223S>YnX\317\233aq\254X\225 \317*{\232\224\005\332\321\335b\r[\032\226\n;#\224\217\026hC\223(?\253\311\323\201\202\255\225\351\361Od:\346u/R\036\010\364\357N\324;u\262PPA[EB\251\265Q\225\0205pSp\346\024\344\336\030\024\0221D\331\235AJxCu\215[c]\022\234\\\003\0142!\031E\360$6\353\221\205\024\037\006\223\207\356u\006\366h\245\024\006\2632`\232\300\326\232P\342\327\340y\257\263&\375|\333Mn\315\034\362\367\222g\242\322\260\305\356W6\261MT\267:\352\256\212YU5\226\271\2459UBo\276\023\047TO\004bun\263u\252\367\357\005\337A5\246B\305\370Q.\214\254\3356\246I\214k\335\263\335\320\325\026\0270U\341\023=NT\333v*h\270YW\316\326[\247\201\3018\007\016\001\303\224\333\247\n\306r\271\027\244\313\006""\271\373\207\010\353\330\306\\Z\035\024}>)\216\232\242\013\313\262)d\253rED\025\212\234\225\245\205^d\025\n\304\245\273\203\202\244-\355\220\204@#\032r \273\254\222S\204K\321\232joaj|\370\305\n\273\373\231\020\340\373\035Z\326\256V|\221*4Q\036m\367i/m\311\2701\304\307\254\353\307wY\200X\006ev\216\2217?m\n\271\303M)\305\342\343\357\363\361D\311\306t\253\024\365\245\256\023i\325\332\2068\342l\317\234\320\035\001\221\034\335\027\026\337vn.\314\231\017\036C\227\227\306tV\207:\333>=py~\233MIq\036\355\372,s \332\326\271\253\"?[!\317\241+\2578tg\225\\\342\237\r\303%\213\257\007fr\017\177G\222]B\024\265\"m\267o\047\034\3337\202\372\177\373\326\275\266\020\002\253\207\"q\363\2027P \nFv\302J\006\013\\\311\312G@\007\315\000\021\247\213|\033a\312f \346y>)\272\214Fa\361\r\201a{\347\276\352\204\023\214\347\000w\375#\016\320(\362\252\021\225\325\243\243_\202=\357\355\031\340\035&\033\003\250\"D(xm\223\254\340\233\337i\351\36741K\244-\026 \207R\220\037\313],\240\356D\031nZ/\227\000\227/\315\211\341\004\225m\031\345\342\275\325>\034\"C\367\214;\345\302I\030\226\344\333s\023\270wxG\201j-A\243\254$\362.\212Lq\342\373D\204\"\204\302\005\355\343\014\\a\257\016\037\274\207\333\035\346\023#\216\242\320x8\312\243,\275Y+P\226\004B\235o\034\351:\260\025\035\324{\034\361\213\201\350\047\n\222\314\336\006\324j\237\013\265~\036!\344%|d\267&1\221\256\315\314v\203\304\377\322\nS3\023\177\234\352\203=J\222\277\210\0323\260\225L\324\215\312h,\240c\245\250\326\242P%\323\226q:\r_\341\342i\210\023\2026\367\232\334\356x\307\3458\336h\007\252\"\031\032\335\227\366\370\320\017{\037\266\244\021\014\317\343\364\r)@.\332P\272\262\355m,\354\235\357Fz!\311=\351^\036u\334\264\243\214\270\237\372S>\375\002\241,\371g}<\220\232\355\306\216kSs\371g0\224\230p\320)W>Y\331.\315*\321>\304[\204\346\224M\233\263#1\022u\346+\2329\246\010>B\302\243\016\334r\014Q`\327\277!\033\rW8\20710\205\216\360\301\203Pt\360/v\246\245\375\331\006\005\033(\345\021F\303\177\006\353T\005\216\030\242%Qb\203-\355e\276\024\305\224[\377\241""\353n\266\036L\035{\234\324\201\241Y\r\321j\322\002N\231\006\305\233\047\335\264\224\323oOLR}n\222g\242\013\264\335\206\014\267\005\333\242\022\205?\310\271\343\241\221\0064\246.\302 \275r\032/\343\203\216\230\225/\305v\033\3216\345\273\220B\033n\331\317\005\254\266\231k\256yb\310}\201)\260+W\223\0475:<\356ZW\367\005`\225\210\352W\255\207\025j\312\315\256~\224q\351iU\214U\214U\247\036\017}\274\246h\302=]N\305\213&\256\305h\374\047\267u\351P]>@\351\372\033\230\240\210E\210\2373\030\340\354\234\302!\220\370\010G\207\300\302\"\316\0209L\333e\350\031\237\340\023\201\331\357\374\335\n\371b\207`U\274=K69\001y\010=\254\345<\315\004k\225\020{\207|)vF\266 \221\020eJ\202/\223\003K\210O\004\251S\326 \315\032,O\315\263:\275\215\214(RJ\357\215\347VLG\033J\333\344\335\336\315\236\334>\2166h\305\257\237\027\304z> \271\345iH\233Q\177\361w$S\205\t\002y\363\227p";
-    PyObject *data = __Pyx_DecompressString(cstring, 3120, 2);
+    #if (CYTHON_COMPRESS_STRINGS) == 2 /* compression: bz2 (3252 bytes) */
+static const char cstring[] = "BZh91AY&SY\273\003m\037\000\001K\177\377\377\377\377\377\177\377\377\377\377\367\377\377\377\377\377\376@@@@@@@@@@@@@\000@\000`\014\037q\350\336;\262R\3535\216\235\267;\000\353\267g\033`\240\367\225P\000\027\006\232$TdCM\250\r\037\243@i\247\220\3214c\004F\250\364\321?I\352\217\324\311\251\214\232\200\320=F\215\006\207\242<M!\352\r\004&\214\232\t\210\3121=&Q\206\202\247\352\200\321\240\000h4g\252\000\000\000\003@\032\036SM\000J \304\232 $\236\232\236\223\302\217Q\240\r\006\206\200d\000\000\000\000\032\000\003M\r\000\r\003L\220S$\312\006\231\2446\240\3204\323\3054i\35214\000\000\000\000\000\r\032\000\000\000\004\030\000&\000\010b`\230\000\0020\002d\3012`\000FF&#\001\014\000\000%\nh\320M#Q\372\246\214j~T\321\352\036\240\320\000h\310\000\000\r\000\000\0004\036\246\200\036\241\262\202*\3135\n\311\331\276\250\211\230\241{\360~A?G\3579/\004W\302$r\305|\277\033\234\255\n\325\01380\354\203 \341k0\315Zs\371\350 \242\210(\250\002\252\014\2144#\220kB\367\200\217\371\016\035J\244dmU\020\242\021\2125\362\000\314\240\252\"\250\212\250\004B\030\273U\205\3116\321\327\0053\024\221D\240\372 \034\010\000\013\026&\232o\250\2443\t\312e\200\257\001x\355\013\001\022H)\t\270\224\221EUJ\204\203{^JE\005[ g\n\346M\203^\223b\245pa\324gz;\304\313\033\352\0134&\225\002\251d\210\014\2568\3541sS]\307C\001\0350\256X\245\357\252\224\300\303\002\327\341>\225\242\210\343_h\210\030b\265\3549\007)$\r-\211H\t\337\t\217w\026\347\317*\3549\271\267s\241\313\313z\220t\0374\207\301_w\216\217\363\177:+l\304\350\031\231\372~\244>w\235\036\224E@\366\177\275\227S*\014\335%{T\276bxj\370\376)S\340\244i3\206A\224!\326\325j%\354h\221\312\271\2501C\342\276\304\020\242(\241\3617{3\004\262)3\034\261\213V\246\300\300\221\2175(\305\327b\304A\323\n\022\227^q\n\361\030\0263r\3439[\023\t\233\t\232\335\266\267hZ\231\234\356:\221\020\232\030\201\302lA\000U\013\016\020\226\210\010\201\272\332\244\355jP$D\2109N8\310`A\320\371\255\260\236\003\303\351g\253\"\221L\354;\374[e\010\001\327:\263\322v\254\261M\335*\241\277\263]\354\270""\370s\r\316@\210\346\316\335\346Hy\230\035\216g(H\017c\216K\304\306\254\314\206 \261\003`o&\352n$\212N\252\246\344\302U\225f\265kB%FJ\005H\267\003\216\210\356\226\214=\237R\"\002\010H\213\334\210\034\2412E\"Pq\355a\270\332,]\353:<9\005\230\241=\264\264v\000\276(MFD\201\221\261\247\344\242\004\360\032B\302\254\013J\252\032\224\253+\244\347\311\002s\n\031\306K%\222\337w\275\257\216u\232\246r>~\026\200\324\032SHiCI\244\321\366gN\236\301b\326,X\327\362u[w\314$g\226&&8\343\213\003\003\030\307\270\033+\374\324q:a\017\317/\311\313\372\375fO\353z/^\202\rO\226\240au2% \241B\214#\024\3214Q3\305\032\005\031c\002\233\221E\n$\250J&\034\230\204s\031\227\047\005\205\277r\017\001YV\005u\201\\\255\375\365\030\244\205\374\360(@\240 .\270R)\262R\272\244\014\214\257\025\2079\222X87\227\003F\213\2324}\341`t\316\372r\371\235\304r\356sJ\376\n\254\215\370\224Y\240\363\325MN\310s\2539\023\014\315\316u\374\320\252~\223\244\377\330\334DCB\272\312\255\332\310\337\304\002C\2242(\240\202\203Uy\373\3274,J\250\3220\324\345qp\235\230Zq\200\322\315e\264O\307\256W\250\204))\316S\315\311\362^\230V\374\314\247v\027\304s\301\024\222s3$3\036|\205D\017\303[\361\2720\252!NG\337\343\350\212\352\235\223\231\3454\376\246J\"_\352\177\366\016\240s\343\347m\200N]\245H-\212\321A\020O}F\036\234^\006\001\347C\205m\"\347\275\327\000\366\033Oc\205\364\231\316\001\231\004\250!5Um,\302-H\252\254A\026\230a\263Z\0271\2060\027\177RF\354\302\016\211\221x\316\305\234\014\013\327\\@\321h\026\363|\320\032\ng):i\222\363\032\000\220\252EX\264[\257\001\253,\243Yu3xp\032\000\007~\003@\274\317\001\361Q\317\020{\301\314}\"\003)J\205\315\237\014\035\235\211\\pm\332l\007\001\202**\205\016\020\262\205\233)\215g \327M\036\232d0\204Rv\025Q\010\226\270t\371\353\370\210\3311\301\240M\323P!\t&\241\302\231\214\210\026dB\026`\246\006\014\314\317\007L\307\320\031\266)I\200\047z0S\323\244\264\226\033\264k\035\033\212T*\306U\255s\274\267\305N\216\264\\\374Sv\357\261a\210\035`\227\025Vk3\025\232\252\250\242\252\266\315*K+\014;\314\302\277\342""\252\240\2660\234\307\031\037\031\253$\347I\321\334\007)*c\304\347\264\373\207\017JEU\376H\344\342\"\223\212\222\213\3023\330\016\032\305\264|0\027s<1\356=\"\r O\357\356\273\000y\033\201\251\23032\003\004m\016@\247\223o\017\022jN\321\"\233\234\371\025M\324T\217\323Xk\331I\270\233\242pU\201q\240C\005;\235\020 |,\223z\305\341G\270k\202\367\215\343\217S?\347I\017\221\205\022\344\265B\003\006\037\244\007\356\270On\036\322\013\007q\2320\354\272\356=\275p\020+%\310\205\214\035\240\246\253\266g\235\244\241\254\002\251d]\275\302\315W\237>\203<@\221\022\020\ny%\252@\222\237\014<\227\300n\034R\014\016U\002\343\036\374<\316\272\331 \274k\033,\r(r\350\\\252\254\312n\347\023\034!\242\246M\312\264\241\005\230\233I\025\024>\001\201\344\303F\371u\317\031\375\005\003B\214\366l\346\263\211^\272@T\264\t7\322\332\n\214\355\306)\260vz\254\024D\305\252\024\353\222\r\025h\217\265\026\300\313k\300F\027\2435eY\3202b\231\201%\2512\240\327)\250\242x,\033\177\020$`\324\335\253\244\2758\007\314\373\252\322aju\246\301\234&\030w\266\332\t\241\331\255nA\314\354\332\225<n9$\2474[\0107\022\227\352VC\"\353\342k\265\264\243A\232\225\255Q@\232\225\330l4\256O9\212\202\275k\353\007\\e!\\\235\202L\300\265!\211l\375T+5\205Z\002n\213\n\030\3248\036u\3241\026\200\257L\204\265\332eh\030X\010\005\004`\226\231!\253^?\035\220\310\0250\203-k\264\273!\033\252\207\002\272\035\005w\221H\023\020\212\240\221u\242\210K\n\225\227\231J\007l\212\242-\214\346\235\024\314pKF;t\240\362\035\221\254Kh\254\031\217lwP1\017\026\321\300\363{JVb\214}\265\033\241\277\224T2\006\341A\rj\321\006\252P@\035)6\331\020JP\2616\230S\261L;V\2077\233@\014\227W\016\213\305\346r\344\226\257-2wTGI\364\220\357&\027qv\020\354\033P\246\023\006\232i\240\031\213\314\220\301\014;Ji\010\030S\032\240\240y\031J&\217@\240\244\226\241*\235\253\rUg\3073\023@\221\"@\215\rJ\220H\341\347I\n(R\262\211\224\335\233\233\362\223$\323\001\220\320W\026@\014\200\322CV]\343\320\256\2333\313\237X\311tM5\351\360\036\214#\234\333\261\212j\231\003\030\316\234\017\032\"\372""\020\314\262\022T\2363\363\305\344\225\266\"\0248w\222\010Q\266\235\262630\0179\204\016w\0133\010\323T7p\254\271\334\204m\262\322[g)\031\nX\2261\246\037$TY\275\341\032\t\234\240\337\036\tL\264\357\033\313x\033\367\201\277p\327\246\350\204SR>\201kR\246m\270\330\t\226 \331>\256\205q2\216\210\222\304\310\201\363\353qR\370\2522\210,\214&\230\246F\034\204\025\022\036\323\237\016\r\365!Z\331\221\007pJ\033\253\272\352\304\342\226\232\022,\344T\265\214S\033\033Y}\0478\204Gwj\000J\"\2208\032\2322b)\306\251\235\277\236Z\205I\230\031\220\3171\231f]c\257\233>\261x\022\000\\k\247\244\026l\3271\236\000j\234\261\333\267\273\307\027\013\007(\3514\023\365\224\224\026\301\325\332Ch\333\267h\327\206\003H\036P-%O-b\253+\273\036\313m\026X7n\342<\221!\300\345\016L\232\301^\231\014J\240\3569\341J\241\004\310\343\003B&d\2048`Q\215\340y/}\034\001\217\222\241\n\223\313\326l\206@\347hW\350\323\0101\227\030%\017N\205\037s\244\271\021\030\371\3737\255\217\020h\207\332\253\366}\341\007\314A\001\314z\340\337\004\325<G-\206c\016\351f\367\020\005v~\3308\241\312\014\210@\370\363=\351\272l[,\370E\302\302\377\315c\250\211\t\307\355\300\035\377(\265\255\005c\227p\230\232,\341\263G\222/\047\367\343d#\n\034\261\333\020\252\225<\264\211\276\362+\336O\t\340\355\257\016>\241rB\321b\010u90\376Z\351oC\271\020e\267h\247\344\246J\026\371~L_\000$\250*W\364sV\261\272\274L5\017\326,\371m+\343WT):Z\273\205\344<%w\271G\215\317\263\303\247\357\013\277\207\252\262\016L_!&\204P\230\201|m\2268\331\343\214P\341\373\310}$\363\023G%E\234\316a\261\215\211V\332\245\307)$\200\252W\275\307\035\246\216G\220+\301\226BC\322\013|\222\250\266\030\250\271\033r8>\346<O[\354s\0179\005\270\311u\353\242\363\236\301\254\367FAs\372Q2\312\212<\272\317>/\276_\265\03702t\273H\245\313\202Q\273,\205$\023J\345\016\016U\220Z\320\265\313\030\215\205\257\346Ar\341\0020F\347\356\347az1?\240\315\031\220\035\321PN\347a\217\207\235f)\257=\006\235B\212\321\313\317\3243\254\223\005\177\023\006\271\034\230\2613\222Y\347\304\311\352\207\326{\022]\023\235""\247\232\362\274d\271?\3535\351\374\314\245\362S~Y\257uB\355\027^g\234\345\370\370\223^EVa\347\234]g\246\216T\217\r\326\016\022\355T\356\233K,l#^\013)\250I\267l\267j+v\302\215B\205\205\216\344Zb\3145\376\n\272d`s<\361\256_F`\321T&\275z\303n\273x\237\255W{LWa\264\241\346\020\304\206\255~\343\230\006\213J\010T\226V\206\236\271\251}\232\250q\207\\R\377\240^\366\362\301\325\247\337\321\272\264\334\030\252\2104\207wCA\201&\221\0073;8\347\235\003,\2724\251\tO\261\360\256\031 \200\211`\206\013\364\304\020\003\n\251]\312\235q\2638Q2\313S}TU\247\000\222\264\324\371\345\2042\325\207J\n\220\273F\226\2158\003\251R8i\347\213\371\351\237\3379\2035#\313\026\216X\312\243\247=\345\354kf/\273G$e\005b6\350Q\312\261f\215\026O\213\257B(\250P\311\210d\336\2562\246\236\307\276\357m:c\332\036\274[\371\231\307\047\005\036\246\304\367l\030\023\037\\\214}\362\222\343\002PY\031\211\326\354\204\360&\024\034\2507\200\343O\017\354\234h3t\300\366Sm*\351&\035\201p\017\007\345\301\263F\3740`\024*\014\214\334\276\200n\202\216\267\030\252*(E\322\017x\357\207.\300\326D\022\"\014\251PE\366\3204\270\205H%J\251u\025\353m\210\177>\325uu\251\265\205JIY\261\235\351\025LJ\222\246\225\345\340\2737\2653\341\301\315\271jc\024\222\227\317\213b5[\020\\\362-)\023\247-\245\377\213\271\"\234(H]\201\266\217\200";
+    PyObject *data = __Pyx_DecompressString(cstring, 3252, 2);
     #define __Pyx_DecompressString_LZSS_UNUSED
     if (unlikely(!data)) __PYX_ERR(0, 1, __pyx_L1_error)
     const char* const bytes = __Pyx_PyBytes_AsString(data);
     #if !CYTHON_ASSUME_SAFE_MACROS
     if (likely(bytes)); else { Py_DECREF(data); __PYX_ERR(0, 1, __pyx_L1_error) }
     #endif
-    #elif (CYTHON_COMPRESS_STRINGS) == 1 /* compression: zlib (3130 bytes) */
-static const char cstring[] = "x\332\205V\317w\323V\026\306\301\220\000\201\326!\374j\313\0349@\002\205\2468\t?\312Pf\034\007(=S\212\355\220@K\253\312\322\263\243\330\226\354\367$\307\356\314\234\223\245\226Zj\251\245\226^j\351\245\227Zz\311\237\320?a\276\367$\307a\310i}lI~?\356\273\367\273\337\375\256$\305\222\356v\245J\317\"\354\216T3-I\332Q\230d\230\222\3320\031\321\244\206i\266&c\246aQ\263\321 T2\253\007\243MS#\r\251N\250\201\233\264k\352\206\305\222\333\035\t\013tF$j\356\341\217\265\203\047\333\220,\245N\330\237M5MJ$\263\262KT\353\211\304,\005\336=\222\340j\323d\360\260+\335\274iQB\244*UjMbX\267n\335\271#\021\341\317\362#\351\221D\272-\354\204\367\217\177 0\325\333\322\311\036\367\3701\017@\257\331\246\315$\305\320$M\247\374\204\377\037\326\215\361\004\263\250\256\301\316d\261d\322?\235\377p\354`\345\223\177\024\024\303\000\274\ncz\ra\232\022%\212\366\225i4zRS8\331\201\223/\214\216\322\3205\001\351\235I\030K\352\022?w\251jR\213*\306R\234\251\361b\266\243\264\010\216\222\224\256\316\244\227\246E\200&\300*\364\254\035\323\2200\206\374\350\025B\001#N\343\376\301*\345\213\014\351\325\323W_\255=\\\023\336R\302\001g\022\263+j\003\216\"\021\000\255b\353\r\013\326\255^\213\260e\351EU\352\231\266d\020\370\205(ZXwx\003\362hH\214X\"\241K\"f\305\322MC\306v\335\250-%0\351\035\302w?S\032\214,+\232&c\035\251(\226\272\203\363\252UB\341\264\316\224\032\317\362\236n\355\010s\206\335\254\304\324\003S\230\312\211\250r\333lY\251\250\207\270\331R\250\322$\010\021\244\331\004\231l\220\246B\244\047\322]\021&7\205\325Ud\234\n\337\244\272a\356\031\374\274J\203\020C\\\273\nr\r\334\224\036\214P\021.\223V$\220\215\352\010\263\205c\004\305k*\317\261\212!\201H\223\207\2008%\2464[\r\316ZK\320\022D\027v\265\270X\014\231Y\244\225\220\220\250:\266\221\211\237\337J9\224\225F\252\212\335\260$Y\246D\263U\"\313\222f\013\324\014\323\370\nntt\245\201Y8\240[\262|\0204\322\250\232T\023\271\213O\213}\241\217\370\261vE\330\027\047\213\372\273\203\365\300\233\030*\231D\305H\243\272\314$5\346lE\340\325!\324\212s\256H\257bj\305\025*\201""\226RKW\353\r\004\316\250\3725\351\2325b|-\033\n\317\363r\253\327=4\032\017~=I\327r\013\264\025h\034\002\340nLq\236\252\304{\001#\330\317OD\265$4\211G\261j\217\232\034u^\n\266@Z8\332h\230*\207V\241T\351I\232b)\313G\314\306\005\304\021\211k\227-\347\313\205\027/\n\007.N\236\226\017\262\241\n\010d\371\2039\020_\250\325Q\263\r\263v\350\037%X{\350\177\022\345\341\021b\311f\205\021\332\371p\030P=m4\364\026\323\331\367/_\312?\374\270\361\364_\3452i\333<\205e\314\"\213\311\355co\047\023\037\271:\236R\264\2162\261\264l\332V\313\266\030\227\320\345\211\232\312\033\2744\342\353\307\247\034\214\177t\210\\\026qj\343\373\021{\0473\037\357\226_\365\272\370m@\300\344\227\244k\225HU\226\023\221!|^\310\320\344\241F,\335\"M>\240\361=\370TmC\345\367\332\3308>z\263\005e\345OME\027\347\240p\354\206\2303PU\342\216\240\361\001\231eu\207\250uf7\343\177\211\025\376\310%2~\262\rQ\020D~j\214\327u,N<n\243m+\215\261\331qm\177\214\303x\200t\371\037\316\206\361\036v\310\365#0B\263\344\261\350L\206\016 }\272A\240\217IZ\307\244\227\343\372\001\326\2426\024\226\334z\206\252\233\313\007\033YE\321*\n#\025\354\252\253**\234\310@\010u\250B\2561$\336\022d\376\226\020K\252j\266z\252i\033\2266\3265!\242\020W\260\331\320Z\032\307H\\\270\203\261\200h\035\255KH\263e\365@a(\02614\002\330D\303\"\224\342]@H\307r\"(\310;_\241U\253\300\306\252\312\250X\245Qm(5\006!\302\211I\227\254R\322\256R\263\031\007\272\243\353\232X\010\271&\335D\263ud\t\364`\361\345w\302\265/\326\277z\375n\035\3766j\250\332fS\351\242E\363\376\014\201\305w\307\0242.\304\265\3311\014\204_3d\000\226\310\272\220Y\236,\234\322\024\"k\264\020O\253\207p\307\025mV\253H\035\366$\365evZ-\340\3312[\370P\322iu\332\355\273mYx\333\326\332\332\370\t\217\374G\032 \221a\331Mdm\017\002NI\215\213(\025\262\202\013\032\007z$\276\262h\252\240\254m\324Y\"2Io\342\"\177Xd\360\234\364\034!\210@\247\206U\200\2055[\254M\30130\215\306t\213/\"Z\376c\226\211\007|\251\255Z\226%\203L\026N\326,\305\266\200\277\305\023\262\013m\255Y\035;\216\304\006\312\017Q%\210\331nA\230""\211\3158\325\343\314\342\275\306&lo\317\244\365\275\326^\247\333\275\333\345&\273\254\307~\007t\374\307\036\375\270\371\357_\377\273\237\032\245O;\267\335\"\036\316/\372\312\037\263\307N\314\354w\035\352\316\271\253\256\356Q?3\2329\347\354z)/\363>}\306\3119y\247\354N\273{^\315/\372\265`\253\277\322\337\ns\341\306`z\320\035\262\250T\036\245\247\367;\316\266\233\037\315\234r\256\270Y\367\236\20732n\306\315\216\322\263\316\272Su\363nq\224\276\342eF\351s\316\216\253zW\374\005\077\077\202\365\207\356#\257\344u`y\267?\325_\014\247\302[\203{\303\251\341b\364\252\024\225~\216~~\307\275\275\351\336\364\256y?\3714\270\030\320\376\225pi\000K\237y0\177\325+\212\313\037\047\217\235\230\336\257#\206\207\336\212\267\351\317\371kX=\037\224\202N\277\324\357\rN\017\257\r\213\303J\364\252\030\025_G\257\267\242\2557\321\233\267\321\333w\321\273\337\242\337\224HQ#U\213\264ZT\253G\365v\324\246\243\364e\036\3054\220\331s\211\267\346\355\371:\316\276\034\236\017\237\017V\006\333\303\365\241\222\340\024]\271\035\344\202\347\321\352v\264\r\253\260\007c\273\321n#j\260\210\331\221\335\031\333\301\216\263Nq4s\332Yt\247\020\323\242\237\202\2479\277\340[\301\203\376\3150\033>\030d\371\311\247\375\305`*X\010\326\203J\002\313B\270\036\326\006\245\001\035\316\r\037Fe\036\003\267j;\005\247\r\334\371\246\023@\222\302\336\212_\362;\210\234\366\347\372\271\367\247N\363\264\314;E\207\2709w\003A\315\314:\317\361\230w\313<\307^\026\3011\377&N+\004\2750\025\316\207[H\301I\204\227\236qRN\206\337\246\234l\234\207\005\267\340v\275\266?\205\004\026|;x\332\317\3604\336C8\327\335\252\267\356i\376R0\027\254\005\335\276\025\256\206\273\303\343\303\225\341fT,\355\247\336\247/\272M\004\373<\310q\317\251s\336\311\217\231v\331\317D\013\337\206\305\020\207.\300B&X\342\206\317:%\247\343\026\201[\372s/7\212C\3118Yg\325Q\034\013tU\\\006\377s\334\205\334~\352\217\323\307N\\\201\265\213pp&H\201,\355\276\310a\3339\211\r\314\275\346\226\260a\301+\000\247\363\376\272\257\006\231\203\034\376s\220\032d\006\213\303\324\360\363h""\023\360\376\024\375\024\323\357\224s\t\321-\302\356\\B\255\373\360/\233\020P\\.\271m\341\334\254\363\324\275\000\247\332\243\331/\274\274W\366O\370e\221\307\002\367\244\177\276\277\336W\372m\221\315g\203\205\301\372\2406|\215\002\212\312\233\342H\220\007|\374%\372E\216d\260\010|$\021\251\216\256\376\315\253\372y$\265\035\244x\244\253N\005\016\335p-o\325S\0162n\007\033\240\312\r\230?\216\352\\\017+\203)q\204\n\302pl\346\047\330\234\t\376\316\375\030\245\257\371\017\202,\230w\203\377\341\005\313\243\274*\212<\327\317\217\371\3053\240z\347Er\257\371[\340z!`\375\005\004S\0137\007\027\006\325a~X\216^\225\005+QS\010\340\240\232P\006\365\321\354\247\356\254\367\314\317\372\253@<&G\007\271V\007\347\007\317\207kC\032\025\021?v\211h\217\326\036~\362v\360]\277\300=\005\027<\241\036\343\371\337\375y\000=\r\273,\314\n\241\361\262\\\021.q\346\360 \300\367\244\364\3168+\316\026\330_8 \302E\340z<X\rv\372jx\345\000\262\373\340lT\212\223\362v4;\347~\211\204\026\271w\212\323~\237>\271\277\353\246xe\234p^C\361r\274\246o\342a\315\245\020\267\254\177\017\336\264\373\351\376wa>,\376uE?\210J\200\000\311G\346w\242\035\201\332\255\333q\241\374e\211\037\236\310!\354\323g&L\334\363\224\321\354Yg\023\271\345\022\032/\272\017a,\006b\342\265{\313{\014\000fP(\263\237\30455\372t\316\275\215\245\335DA-(\376f8\007m\372rX\030v>TO8\214d\353\221\276\313A\312\nd\333\336q\241)\013(\261\032\014\264\343\251\025w\033\200\357\371\025\320x\366\234S\023\264\312\300\253\342h\226\223\357\006\257\233\330W<zi\344\030\314\231\306c\n\354\003\372`;\363\257\203C\227\021\366j_\017\355A~\2609\274(|\342\356\363\036\226\033}z\001\226\t8\262\356U\374T\242b\373\371\367\310\375}\261 \316ft\365\001\212\005rx\t\225\364\004\221\226\221\230%\310_qt\366\334\344\344y\224\374\274\277\211\371\315\376\205\276\026~9x\306\273\023\322\005\205\3705\372\025\244\025\321\013\310\271\347\024:\361\300\317\216fb8+\010d\335S}\341A\274\346\272\253q\325\342!\305\203\317\2052\247\275\r?\215B/\372\212\337\346\023\347P\350\047\221D\013\n7\3637d\362""\203\375+\034\020~\n_\313=\376L\030\34566\2024\324 \335\337\010\247Ck\220\343\213\250{\021\341\234B(%\277\207\251g\340\337\306 \265\237\007aN]t7\321\233\023|V\320\027Nx[\242-1\241]\014|M\241\361\025B\212\222\335\340\275\2017~\024\007:\036P\200VU\243j\\\355\315\250i\034*\227/\274\357\320\350a\371\033\367\031\352\r\177\3747`D\027\310\237\204D\315@n/\211V?\226\333\031\376N\260\352\326\341\350\233\340\26588\023W\355\033\3705\345\335\202\210T\2023\375\007\341\2650)\347mP\216z\237\211\211i\241L\317\3035\304\2756\260\240.\335h{lxl\3436 &B\306,TO\"\t<S\323\202\264\337\007\n\254d\373kp2\215\372\335L\372B\342\307[\260v\316{\004\301I%\350s\010\263`Z\342M^\3209\346\364\202x\36592\223\337#\213\374\005`L\256\014\216\314!e\374\310R\330\036\244A\3562\216\235\307\213\213&\272D\374~q\200\324\047\216\315\373yt\214\277\301\274O_p\337\371\031\336;\217\356\256\217c%:\324]/\271\377\211\333\361\373\364\027^\376\220P\316\362\255PK.u\261\312\235L\374\267\205\214\337\203\222-\242\237e&=P\274fpA.\240\315f\3436}\355\340\235\343\270\367\215\377,\270\016\\)\302\274\216\346C\303\014W\3523\316\232\323\376\037\363\320\220\373";
-    PyObject *data = __Pyx_DecompressString(cstring, 3130, 1);
+    #elif (CYTHON_COMPRESS_STRINGS) == 1 /* compression: zlib (3269 bytes) */
+static const char cstring[] = "x\332\205VKw\323\326\026\306\301!\001\014\305!\274\332\322%\007H\240\320\024\047\341Q.\345\326q\010\245\353\226b;$\320\322\252\262t\354(\266%[G\362\243\367\336\2652\324PC\r5\324\320C\r=\364PC\017\371\t\375\t\367;G\262\035.\254\326+\321\353\234\263\317\336\337\376\366\267\217 \231\302\335\256P\356\231\204\336\021\252\272)\010D3\r\225Pa_\242\202\246\013r]\247D\021\352\272\336\024&\337t\314\321\353ub\010ze\362\265\241+\244.\324\210\241\341&\034\350\252f\322\370vG\300\004\225\022\301\320;x1\367\361di\202)\325\260\321_\0145t\203\010z\371\200\310\346\023\201\232\022\274|$\300\345\206N\341iW\270y\3234\010\021*\206Tm\300\357[\267\356\334\021\010\367g\365\221\360H \335&V\302\373\307?\022\230\352\355\252\244\303<~\314\002P\253\226nQA\322\024AQ\r\266\303\377\177V\265\361\000\005$\n\354L\047\013\272\361\227\343\357\177\233\314|\362\317\274\244i\200Y\242T\255\"L]0\210\244|\245k\365\236\320\340N\266\341\344s\255-\325U\205Czg\032\306\212\274\302\366]\251\350\206iH\332J\224\261\361d\272/5\t\266\022\244\256J\205\027\272I\200&\300\312\367\314}]\023\360\r\371Q\313\304\000\214\330\215\371\007\253\006\233\244\t/\237\276\374j\343\341\006\367\326 \014p*P\253,\327\341(\022\001\320\312\226Z7a\335\3545\t]\025\236W\204\236n\t\032\201_\210\242\211yG\027 \217\232@\211\311\023\272\302c\226LU\327D,W\265\352J\014\223\332&l\365\266T\247dUR\024\021\363HY2\345}\354W\251\020\003N\253T\252\262,wTs\237\233\323\254F9\242\036\230BeFD\231\331\246\253RY>\302\315\246dH\r\202\020A\232\035\220\311\002i\312Dx\"\334\345a2S\230]A\306\r\356\233P\323\364\216\306\366+\327\t\321\370\265+!\327\300M\352\301\210\301\303\245\302\332\244H\232\330\206S\274*\263\034\313\370\304\021i\260\020\020\247@\245F\263\316XkrZ\202\350\334\256\022\025\213&R\2234c\022\022Y\30522\365\363[!\213\262RHE\262\352\246 \212\006Q,\231\210\242\240X\0345M\327\276\202\033mU\252c\024\016\250\246(N\202F\032e\335Px\356\242\335Z\223\260\r\002h\211&\023^g\261\223\306#\346\217U\346\033\363\251\2740\357\034\231=\t\227\222ze\225\nrD\3462\007\262M\0143\"""\203$\274\2148\027\225\256\000\276\nMU\256\325\201\0105\344\257IW\257\022\355kQ\223\030\001V\233\275\356\221\257\321\307\257\247y\\m\202\317\034\246#\310\334\215\270\317\202\211\275\347\370\242,\330\216(\243\230?\321W\314\352\030:K\007\253\021\213\247\200;Z\257\3532\303\\2\014\251\047(\222)\255~d4\252,\206HT\324t5W\312?\177\236\237\2708}Z\235\244I\346\020\210\342{c\250\010.c\037\033\255\353\325#o\006\301\334#\357q\224G\277\020S\324\313\224\030\355\367?\003\252#\257\246\332 \021\313\236\326\353j\223\252\364\207\027/\304\037\177\332z\372\257R\211\264,\226\327\022\206\221\332\370\366a\010\323\201\017\374\037\017IJ[\232ZZ\325-\263i\231\224\t\356\352T{\305-VH\321\365\303]&\337?\330D,\361\340\225\361\375#k\247#\037\256\026_\366\272\370\337\202\334\211/H\327,\222\212(\306\222D\3308\027\255\351C\225\230\252I\032\354\203\302\326\340W\2614\231\335\253c\343\370\251\215&t\230=5$\225\357\2032\263\352|LC\r\362;\202\306\017\014\027\345}\"\327\250\325\210\336b+\354\221\tj\364di\274J\210\370T\033\317k\233\214\215\314F\313\222\352c\263c%\370\020\207\361\007\322e/\214\"\3435\364\210\353\037\301\010\255\225\305\242R\021\252\201\364\251\032\201\232\306i\035W\202\030\025\025\260\346\005#\321\370\326\323dU_\235,\244eI)K\224\224\261\252&\313XMe\324>\021\001\023*T\206\302\343;?X\210\354`\021\251\260\2547{\262ni\2462\226B\256\273\320c\360\\S\232\n\003\212_\230\227\221\264(m\245KH\243i\366\300c\210\034\321\024\002\354x\217#\206\201\343\003\027\225\325Xj\220|6C\251T\000\220Y\021Q\313R\275R\227\252\024\022\205\035\343\306Z1H\253b\350\215(\332}UU\370D(<\351\3062\257\"U\340\010\215.\177\020\246\212\2212\326jwk\360\267^E=7\032R\027]\235\265th2\376\366u\256\374\\\217\033mMC\370UM\004jq\047\340\002\3142\206]\032\\~\265&\342i\366\020\356\270\326\365J\005\371\303\232\270\310\364v\263\t<Qv\025\221\343G\214\246\336\304\317 \355f\273\325\272\333\022\271\347-\245\245\214\237\360\310\376I\275\325\000\2574\323j \221\035\010\275A\252Ll\r.?\270\240\363\240\311\342O\344]\031,\266\264\032\215\305(nn\254\031""\034\025#<\307M\213\013\047\260\252b\026@\242\215&m\031\240\036\310gD\014\214.<v\366OM\035\017\3703,\3314\315\273\246\010\206\231\330[1%\313D>\230\234M%\315d\351:\200&W\315\266\025\305f!\007\017QH@\304jB\320\211EY5Dy\307A\311\"\264\323\321\215Z\247\331iw\273w\273l\203.\355\321?\000,\373\247\217~\332\371\367o\377=L\214\222\247\354\333N\001\017\347\227=\351\317\324\261\331\371\303\256m8\013\316\272\243\272\206\227\036\315\237\265\017\334\204\233~\227<mg\355\234]r\346\234\216[\365\n^\325\337\355\257\365w\203l\2605\230\033t\2074,\226F\311\271\303\266\275\347\344F\363\047\355+N\306\271\347b\217\264\223v2\243d\312\336\264+N\316)\214\222W\334\364(y\326\336wd\367\212\267\344\345F\260\376\320y\344\026\3356,\037\364g\372\313\301Lpkpo83\\\016_\026\303\342/\341/o\231\2677\235\233\3565\367g\317\360/\372F\377J\2602\200\245O]\230\277\352\026\370\345\317\023\307f\347\016k\210\341\241\273\346\356x\013\336\006f/\372E\277\335/\366{\203S\303k\303\302\260\034\276,\204\205W\341\253\335p\367u\370\372M\370\346m\370\366\367\360w)\224\344PVB\245\032Vka\255\025\266\214Q\3622\213b\016\310t\034\342n\270\035O\305\336\227\203\363\301\263\301\332`o\2709\224b\234\302+\267\375\254\377,\\\337\013\367`\025\366`\354 <\250\207u\032R+\264\332c;Xq\306.\214\346O\331\313\316\014bZ\366\022\3604\353\345=\323\177\320\277\031d\202\007\203\014\333\371\224\267\354\317\370K\376\246_\216aY\n6\203\352\24080\206\013\303\207a\211\305\300\254Zv\336n\001w\266h\026H\032\260\267\346\025\2756\"7\372\013\375\354\273\223\247XZ\026\355\202M\234\254\263\205\240\346S\3663<\346\234\022\313\261\233Ap\324\273\211\335\362~/H\004\213\301.Rp\002\341%\347\355\204\235f\267\031;\023\345a\311\311;]\267\345\315 \201y\317\362\237\366\323,\215\367\020\316u\247\342n\272\212\267\342/\370\033~\267o\006\353\301\301\360\370pm\270\023\026\212\207\211w\311\213N\003\301>\363\263\314s\303>o\347\306L\273\354\245\303\245o\203B\200M\227`!\355\2570\303g\354\242\335v\n\300-\371\231\233\035E\241\244\355\214\275nK\266\t\272J\016\205\377Y\346B\3660\361\347""\251c\263W`\355\"\034\234\367\023 K\253\317s\330\262O`\001u\2569E,Xr\363\300\351\274\267\351\311~z\222\303\357\006\211Az\260<L\014?\013w\000\357\317\341\317\021\375N\332\227\020\3352\354.\304\324\272\017\37721\001\371\345\222\323\342\316\245\354\247\316\0058\325\032\245>wsn\311\233\365J<\217y\346I\377|\177\263/\365[<\233\333\203\245\301\346\240:|\205\002\nK;|K\220\007|\3745\374U\014E\260\010|$!\251\214\256~\341V\274\034\222\332\362\023,\322u\273\014\207n8\246\273\356J\223\214[\376\026\250r\003\346\217\243:7\203\362`\206o!\2030\014\233\305)6\247\375\1770?F\311k\336\003?\003\346\335`/\254`Y\224Wy\221g\373\2711\277X\006d\367<O\3565o\027\\\317\373\264\277\204`\252\301\316\340\302\2402\314\rK\341\313\022g%j\n\001L\252\teP\033\245\3169)w\333\313x\353@<\"G\033\271\226\007\347\007\317\206\033C#, ~\254\342\321~\\{\330\316{\376\367\375<\363\024\\p\271z\214\307\377\360\026\001\364\034\354\322 \303\205\306\3150E\270\304\230\303\202\000\337\343\322;m\257\331\273`\177~B\204\213\300\365\270\277\356\357\367\345\340\312\004\262\373\340lX\214\222\362f\224Zp\276DB\013\314;\311n\275K\2368<p\022\2542f\355WP\274,\253\351\233x\330p\014\210[\306\273\007oZ\375d\377\373 \027\024\376\276\242\037\204E@\200\344#\363\373\341>G\355\326\355\250P\376\266\304\217\016d\021\366\251\323S&v\\i\224:c\357 \267LB\243I\367!\214\005\237\017\274rn\271\217\001\300<\n%\365ITS\243s\013\316mL\355\306\njB\361w\202\005h\323\227\303\374\260\375\276z\302a$[\r\325\003\006R\206#\333r\217sMYB\211Ua\240\025\r\2559{\000\274\343\225A\343\324Y\273\312i\225\206W\205Q\212\221\357\006\253\233\310W<\272I\344\030\314\231\303c\002\354\003\372`;\365\256\203C\227\021\366z_\r\254An\2603\274\310}b\356\263\036\226\035\235\273\000\313\004\034\331t\313^\"V\261\303\334;\344\376>\237\020e3\274\372\000\305\0029\274\204Jz\202HKH\314\n\344\2570:sv\272\363\"J~\321\333\301\370N\377B_\t\276\034l\263\356\204tA!~\013\177\003iy\364\034r\346\271\001\235x\340eF\363\021\234e\004\262\351\312\036\367 \232s\335Q\230j\261\220\242\217\317\2702\047\335-/""\211B/x\222\327b\003gQ\350\047\220D\023\n7\377\0052\371\336\3725\006\010\333\205\315e\036\177\312\2152\033[~\022j\220\354o\005s\2019\310\262I\206s\021\341\234D(E\257\207\241m\360ok\220\300\322O\316A7O\246PL\333H\322:r\262\350\276\346\272\265\3145+\017%\237b\366\220w\210\302\224a\314\271\024\253\n\213u\371\250\305\3558W\341Z\204\342\254\363\212K\364\271\205\350d\3003^t-\264\017\003b\200\201Eg\2337!\023=\333\204:\230\020\037&\224\3306\310\007\255A\222g9=\274>\224\"P\277\365\216\243\002\200\035\310~\362\242\263\203sE\234\3335\364\264Yw\227\267T\312u\227\242\326\022h\332\371\300\200\334l\261\276\306\016-(ltkd\020:[\t+\221R5\302\206v\244\324?w\277\307!\005\226\277\201\203K\354\305{\r6w\301\232\023\220\327y\264\212K\374\2302n\025\363\354<\263\356\324\000\362k\377\025\3378\035)\316k\3705\343\336\202\000\226\375\323\375\007\301\265 \226\242=\224\213\341~\312\007\346\270\252>\0136\220\263\215\201\te\354\206{c\303c\033\267A\017\302%\0300\215\345\214\261l\216\027\334\017\276\004+\231\376\006\234LB{v\342\236\026\373\361\006\331]p\037!\273\211\2309\014\302\014\252$\366&\307K1\252\307%~l\373(\013\177\000\003\331\341e\\\030il\231\005\335\330\226\3058e%l\273\210C\227\302;\\t6\232 \365\t\350\202\263Hx\214\235\276\336%/8o\2754\353\373\037?\031<\216T\364\310\311\340\222\363\237\350(\361.\371\271\233;\"\362)\266\024J\317d:R\350\023\261\377\026oA\367b^\247\247\375\233\037\221X3\311\343\210\220\211\216\030\327&\347\245\343\3567\336\266\177\035\270\032\010\363:xi\004i\326eN\333\033v\353\177u\026\000\233";
+    PyObject *data = __Pyx_DecompressString(cstring, 3269, 1);
     #define __Pyx_DecompressString_LZSS_UNUSED
     if (unlikely(!data)) __PYX_ERR(0, 1, __pyx_L1_error)
     const char* const bytes = __Pyx_PyBytes_AsString(data);
     #if !CYTHON_ASSUME_SAFE_MACROS
     if (likely(bytes)); else { Py_DECREF(data); __PYX_ERR(0, 1, __pyx_L1_error) }
     #endif
-    #elif (CYTHON_COMPRESS_STRINGS) > 0 && (CYTHON_COMPRESS_STRINGS) <= 90 /* compression: lzss (4207 bytes) */
-static const char cstring[] = "\377 at 0x b\377ytes, go\377t  has n\377o closed\337 loop\n\007on\377troller \373of!\006model\337 kern\004\000 j\337oints\000\004, \376H\000ise row\366]\000th\007\000un t\357akes\000\030 mo\377re objec\277t> sta\233\000:\356\247\001mos\237\000x (\377(tree fr\377agment))\357,, e\265\002.: \237: exp7\000\273\000<\373MeH\000yView\366\256\001<c\276\000iguo\377us and d\263ir^\001\007\rin\021\005s\317trid\203 #\007 o\233r \004\031><(\tA\006>\337?Cann\334 as\367sig\377\000o re\377ad-only \365m\240\002v\242\000Invawlid\375\000de,\275\007\367\047c\047t\001\047for\237tran\047\244C%\005s\357hape\222\000 ax\377is Note \373th\325@Cytho\363n \021\000\235@iber\230\304 k\000\320\001ct\300@\"\000n\377 PEP-484\366\212\"re\355!s su\307bcl\246\000\241@\344@bu\357ilti\262@ype\377s. If yo\357u ne\232`to \361p\316\000%\t\340@n se\335t\200\000e \047\357\002at\377ion_typi\267ng\047\355$iv\242\000o\377 False.a\367dd_\231 ebat\377ch buffe\273rs\232@sag\342Aw\367ithJ\002numb\276\365crunsc\205\204\001c~X\001s.abcc\222\204\007\277parame\340\000s\177: Ts mu\262`?be > 0\361B\202\204\001\352\206`f\206`r\227\002 kn\373ow\361@sable\373en\001\002xact _delayB\000r\352\002\357s 2 \352`rie\337s per\344\204\003gc.\252aces\214#m\277\001\345\000\177 sample~\000\255t\314\205\002isR\003d\247\205\003n\337_step\376dec\365i4\000e\236\007= 1n\375oz\000fault \377__reduce\337__ du\261\"no\377n-triviayl\033\000~\000it__\354\006>\326`cords\237\206\001\225\206\003\356\206\003r: t\000ub y>]\000\372\204\002nois\344`{re\355 ence\314\007\377self.s c\374\256\204\003\271 conver\235t\356Ca P\325c\234\206\003 \377for pick\375l\336@src/ex\177ogen/_n\367@?ve.pyx\013\010\017\003=/\245G.pxi\210#\240F\207= 0\207\210\003\255\207\001\267\004\223\210\002t;ra\220\207\001ory\240d\020\003\377he wrong\365 \206\205\002u\275B to \377allocate\377 array d\017ata.\013\020\273\205\003\215\207\001\352\206\003\377s.ASCIIC\324\345\210\006\000\007.\205Fc\331\205\002__\256\017\nset\251\210\002_\013\020l\373og=\010reset\370M\010\235D\006\tet_ob\307s""er\366 \035\t\266`El\377lipsisJN\377N_MODELS\257Sequ\277AS\324`p\203er\000\004\234\017\017\007\232\016,\005a\347dva\212`;\005out\257puts\277\211\001.\304\211\007_\301D\227\205\001\000\003\202/\017\006\377\016_S\202\223\205\002d\000\005)\020\033\004\347 ,\017_\367Pyx\001\000Dict\377_NextRef\373__\336\207\004e____\374\263\210\002\000\006_getit\313em\026\001d0\001 \000fu\313nc&\001g\243E4\000im\357port<\001mai\275n\003\002odulM\002n[am\002\003ew]\001p~\000\177checksuT\000\364\n\001\353C_\025\001type\355_\005\002un\214\205\002e_E\315n \005vt\333\207\001\241\001qu\303alO\005\324\206\005\307n\356\206\006ex\222\325\001s\213`\203\005s\260\010\2210t\373es\310\001is_co\375r\274@ineabct\320D\213\205\005_\341\211\003amp\227\205\002\373as\000\004yncio\375.0\006sbadba\377seblockc\353clI\000_\237 traOceba\020\000\241\217\002_\242\217\001\376\315\211\003copycou\317ntdd\321\210\004\300\211\002di>\221\000ondpd\240!\000\002\371_\236\000\335\216\003dvdxe\377emptyenc\377odeenden\373um\254\214\002error\342\313\207\003.\312\207\004\365@\036\001dff\375_\200`f_idea\377lflagsfo\357rmat\237\215\004fre\337qfrom\312\213\003hi\253id$\002iZ\000x\255\212\004i\364\243@\234`s\240asize\374\270\220\001\272\220\003kk0k_o\377nlglogmm\337axmem\234\216\001me?tmetho\302\212\002\363\220\002\357mvnn\374\000gn_\307out\320\212\004\342\211\002\264and\373im\340\211\002npnum\337pyobj\312\206\005of\177fsetout\331\205\004\357ovpp\315 pop\377ppprevpv\337qq0q_\251\002qd\323qd\002\005\010\000d\014\000el\376\302`ntumrraWwre\351\000g\301\211\001r\322\207\002\377resultru\337nrun_\320\215\002_c\037hunks\202\213\004\225\214\004\341\212\001}s\332\207\010setde\357\213\002~\315\217\002single\223!\377smpsqrts\302\330\210\001r\333\210\003\216\222\003\300\214\002\305\214\001st\357opst\000\000ruc\377ttt_arrt\376w\000dtautbu\373ft\263\220\001jtrig\367tvu\316\003uint\3678un\360\001upda\277teuse_\322Ev\377alueswwo\377rkwpwvxx\3730xO\001xsysz\367ero\000\001s:OT\377{^}\200\001\330\004\n\357\210+\220Q\006\000\023&\240\377a\360\014\000""\005\010\200x\377\210r\220\022\2203\220i\377\230r\240\021\330\010\016\210\377j\230\001\230\021\340\004\013\377\2101\210A\210S\220\007\377\220w\230g\240Q\240g\377\250V\2602\260V\2701\377\270D\300\007\300x\310s\377\320RS\330\004\007\200v\377\210W\220A\330\010\t\210\277\031\220!\2205\230a\000\021\377\220\021\220!\330\004\014\210\377B\210f\220A\220Q\330\377\004\031\230\021\330\004\016\210\377h\220c\230\031\240\"\240\373A\330[\0008\220:\230R\373\230vW\000j\260\002\260&\377\270\002\270)\3005\310\002\377\310&\320PR\320R[\367\320[\\\252\001(\220(\230\377#\230Z\240r\250\026\250\277r\260\031\270\047\300G\000\032\315\230\\\000\035\230V\000\002\000\360\006\337\000\005\007\200k\301\0008\230\1772\230T\240\022\2404+\000\377\024\250R\250v\260R\260\377y\300\n\310#\310Q\310\377b\320PQ\320QU\320\377UV\320VX\320XY\377\320Y\\\320\\`\320`\377a\320ac\320cd\320\377dg\320gk\320kq\277\320qr\330\004\030\302\001\007\376\227 w\220e\2304\230w\373\240iy\000\030\270\023\270G\377\3002\300W\310B\310a\376\241$\320\031+\2501\250G\037\3203W\320WS\000M\000J\000\377j\320jl\320ls\320\337su\320uv\236!x\210\373w\220/\000\r\210Q\330\010\337\n\210&\220\002\321\000&\240\375\001\247\0001\240C\240t\250\3777\260(\270!\2707\300\376\261 \030\230\n\240&\250\002\277\250\"\250B\250b\220$\"\377\270B\270g\300R\300r?\310\022\3108\320S\300\001\364!\237u\210C\210q\365 \253\001\005\372\307 r\367\0002\240R\240v\376\367\000r\260\022\2601\340\t\375\n\223A\024\210Q\210e\220\3671\220D\230@\010\014\210Gn\010\000A\220S\340A\230!\332\000\367s\240(k\000C\250y\270_\001\270\024\270V\200@\006\334\000\337\004\010\210\001\210\261@\010\210\367\002\210!\202C\"\220C\220\337x\230q\240\002\276@C\240\357u\250E\260\321@\013\2105\376\314\000$\220f\230B\230d\377\240\047\250\022\2504\250x\377\260t\2703\270j\310\003\377\3102\310T\320QR\200\377\001\340\004\026\220m\2401\357\240G\2501\256ar\210\023\373\210A\342e\030\240\021\320\"\377=\270Q\270a\330\004\"\356?\000\021\250\047U\001\r\210R\357\210v\220Q\265 \004\033\230\3731\330\305\003\021\210!\2103""\377\210a\210t\2203\220a\363\220s\275\000M\000\013\2101\200\377\001\360\n\000\005\031\230\001\273\230\026\236\000\010\250\001\252`q\273\260\001\232\204\001q\210\006.\000s\357\220#\220R.\000\"\230C\377\230r\240\023\240B\240c\375\250\344\204\005\320\031@\300\001\300\377\021\300&\310\001\310\033\320\335T\240`Z\320Z\371c\t\210}\027\252@&\230\001\230\022\324d\1776\250\021\250!\330\004\374b\356\201\204\002\027\220q\230\002\014\210E\373\220\025\222\000q\330\014\034\230\177A\230S\240\005\240S\303B\373C\250\207\000\260\023\260B\260\377a\260q\270\002\270\"\270\377F\300\"\300B\300g\310\177U\320RS\320STn\002\377X\320X\\\320\\]\320\377]_\320_`\320`d\377\320de\320ef\330\035\337\036\230f\240A\322@q\250\335\001\260\205\0013\210b\273`%\220\277t\2303\230a\230\352Eu\277\250D\260\002\260%\\\000\003\273\2701\252`b\300\002^\002ct\256`\230!\024\222\047\013\250;\204\001\177\330\004#\2407\250!\367`\2463\000\330\004\255\206\001\342\001\035\340\206\0021s\260A\330e\376!c\230\023\330B\377#\240V\2501\250C\250\367s\260\"\312\000g\270T\300\377\025\300f\310A\310S\320;PS\221\204\002Y\320Y\276\000\305\205\006\377j\320jk\330\014\020\220\177\014\230F\240!\2403\357 \372\227cv\351@c\300\023\300G?\3104\310r\320Q\375\000\364\000\374\351\002\346\207\023d\240#\240W\250\277H\260C\260q\330\210a\230\\\271\207\002\224\210\005z\240\024\346 \007\362`\267s\270!\344\207\002\230!\216\207\001\027n\266a\007\200u\354\204\001\330\010\366\205\002\377\013\2102\210V\2201\220\375C\200f\026\240q\250\003\250\1773\250h\260c\270\031\252&\3776\320QR\320RU\320}U\244\207\001\330\014\022\220*\316@\375Q\226\211\001a\210q\340\004\006\377\200j\220\001\330\004\010\210\177\005\210U\220!\2201\320\206\001\377(\220!\2204\220r\230\335\031\347\0005\250\007\360@\004\260\237H\270A\270Q\310\207\001\264\206\0337\273\320R\200`\\\320\\\367@h\033\320h\261\")+\243\205\003\302\206\036\360\206\t\3771\360\006\000\n\013\330\010\376\202\204\005w\230a\330\014\r\210\327T\220\021\276\211\002R\252b6\250\357\024\250Q\250\024\002U\220)\373\230<\376\000\010\260""\001\330\014\375\017\316\205\003\330\020\022\220+\230\367R\230x\273\211\004t\2602\260\377T\270\022\2707\300*\310\367C\310v\260\211\013_\320_c\277\320ci\320ij\241!!\356\325\"q\230\003\317\207\002\"\240B\277\240g\250R\250q\025\0032\377\220W\230C\230w\240b\375\250i\000\016\210g\220Q\220\377c\230\021\230#\230Q\330\235\014\252\213\001%\220q\244\005\010\000\230\371\004\341@\267`\007\220q\230\001\376\373`A\230Q\230a\230s\377\240$\240c\250\030\260\022\377\2603\260i\270u\300A\217\300T\310\026\217\002\273\001\300\214\0011\377\330\020\025\220Q\220e\230\2771\230B\230b\240\240B\001\377\210\021\200A\340\010\013\210\3476\220\022\251@\310C\320\0357\377\260q\270\001\330\010\027\220\367t\230>\220 S\260\002\260w\047\270\024\255@\r\016\330q\006\327\024\230T\333`T\260 T\260\177\025\260d\270*\300F\232\214\001\377T\320TZ\320Z^\320\317^e\320e\371\002\356\"\021\220\375%\376@\022\2307\240!\330\365\010\311#b\306\000B\230c\240|}\002\235\207\001\021\220$\220d\262\210\001\350\315a\223\001\211\212\003D\356\000D\240\004\377\240A\240Q\240a\240q\376\254\001\016\210b\220\006\220aW\220t\230\335`\036\307@\0104\t!2\215!b\001(\001\256\001\032P\002@\001\377D\250\004\250D\260\004\260\177D\270\007\270t\3001\207\001\367r\220\026\306 \t\240\024\240\367R\240y\030\000F\270\"\270\377D\300\001\200A\360\006\000\177\t\026\220T\230\021\330\231$\3772\220S\230\005\230V\240\372\223\214\001s\221\213\002s\260&\270\001\377\270\023\270C\270r\300\023\277\300D\310\006\310a\365\216\001U\377\320UW\320WZ\320Z\377`\320`f\320fg\320\377gj\320jm\320mn\276\244\205\010\034\230H\240AV\0019\357\220F\230\"\t\001\240X\250\377R\250x\260q\270\006\270\177b\300\010\310\001\310\027\346\216\002\374\347\211\005\242@8\2203\220k\240\345\024&\000Ut\002\225\0022\210X\377\220S\230\002\230)\2403\376\276`\013\2607\270#\270Q\376\257\0012\210W\220C\220r\353\230\032\024\002\007\225\210\002G\2704\376\365\0004\300t\3104\310x\343\320W\302\217\002\373@<\005+\240Q\273\240e\302\210\002t\2601>\003V\277\2203\220b\230\007\335`\"\377\240J\250a\250s\260!\377\2604""\260q\270\004\270A\363\270T\221\213\004\201\004Y\220c\230\177\022\230:\240S\250\001\367$\202\277!!\347`^\002\204\221\001\313\204\001\316\204\003\"\312\366\220\002\010\266QJ\203`\375\216\001\024\240\312\327c\021p\0001\260@o\001R\270\377q\300\004\300A\300S\310\177\001\310\024\310Q\310d\241\213\002\334\332\217\003\241&\017\210u\314\216\001\320\000\376\276\220\001\340\004\025\220\\\240\021\344\270\215\001\310\215\023<\204\210\003\323\215\010\027\220|^\211\216\003\340\004\034\230\347\212\004G\307\210\001\375\014\225\216\001\r\210Q\210a\210\325q\340\210\003\006\203\204\004u\302\212\0025\250\177\002\250&\260\001\260\021\372\214\007|\342\217\002\251\223\001C\210s\220!\205\223\001\367\021\210#\353\217\006\003\2309\240\367F\250$\325 r\260\021\260\177$\260a\260r\270\021\246\212\001\037\013\2104\210q";
-    PyObject *data = __Pyx_DecompressString_LZSS(cstring, 4207, 5458);
+    #elif (CYTHON_COMPRESS_STRINGS) > 0 && (CYTHON_COMPRESS_STRINGS) <= 90 /* compression: lzss (4401 bytes) */
+static const char cstring[] = "\377 at 0x b\377ytes, go\377t  entri\377es has n\377o closed\277 loop \013\006o\376!\000oller o\375f\r\006model \357kern\004\000 jooints\000\004, H\000\177ise rowe\000\373th\007\000un ta\371kf\000\000\030more \377object> \327sta\243\000:\257\001mo\375s\247\000x ((tr\377ee fragm~\265\000)),, e\265\002\377.: : exp\3347\000\273\000<MeH\000yV\267iew\256\001<c\276\000i\377guous an\237d dir^\001\007\ri\225n\021\005s\220 d\203 #\007 7or \004\031><(\tA\006\277>?Cann\344 a\357ssig\377\000o r\377ead-only\353 m\240\002v\242\000Inv_alid \317!,\275\007\367\047c\047t\001\047for\237tran\047\254C%\005s\357hape\222\000 ax\377is Note \373th\335@Cytho\363n \021\000\235@iber\230\304 k\000\320\001ct\300@\"\000n\377 PEP-484\366\212\"re\355!s su\307bcl\246\000\212`\344@bu\357ilti\262@ype\377s. If yo\357u ne\232`to \361p\316\000%\t\340@n se\335t\200\000e \047\357\002at\377ion_typi\267ng\047\355$iv\242\000o\377 False.a\367dd_\231 ebat\377ch buffe\273rs\232@sag\342Aw\367ithJ\002numb\276\365crunsc\205\204\001c~X\001s.abcc\222\204\007\277parame\340\000s\177: Ts mu\262`?be > 0\361B\202\204\001\352\206`f\206`r\227\002 kn\373ow\361@sable\373en\001\002xact _delayB\000r\352\002ws 2\234\205\006per\344\204\003\273gc\252aces\214#m\374\277\001\345\000 sampl\265e~\000t\314\205\002isR\003d~\247\205\003n_step\376d\327eci4\000e\236\007= \3671noz\000faul\377t __redu\177ce__ du\261\"\377non-triv\347ial\033\000~\000it_\371_\354\006\326`cords\264\237\206\001\225\206\003q\356\006re\330 e\347nce\376\205\002\236\004r: \236\215\000ub >v\000\223\205\002n?oise, $\007\346\006\377self.s c\374\307\204\003\322 conver\235t\207ca P\356c\265\206\003 \377for pick\375l\367@src/ex\177ogen/_n\220`?ve.pyx\013\010\017\003=/\276G.pxi\241#\271FG= 0\250\210\003\306\207\001\335#r\254\210\002wtra\251\207\001ory\271d\376\020\003he wron\353g \237\205\002u\326B to\377 allocat\377e array \037data.\013\020\324\205\003\246\207\001\376\203\207\003s.ASCII\251C\376\210\006\000\007.\236Fc\362\205\002_]_\017\nset\302\210\002_\013\020\367log=""\010rese\361tM\010\337\004\006\tet_o\017bser\366 \035\t\317`\205\010\357time\340cEll\377ipsisJNN\377_MODELSS\367equ\202aStep\007per\000\004\261\017\017\007\257\016,\005\317adva\315`;\005ou_tputs\355\211\001.\362\211\007\203_D\305\205\001\000\003\227/\017\006\224._\005S\301\205\002d\000\005)\020\033\004\374 ,\017\357_Pyx\001\000Dic\377t_NextRe\367f__\214\210\004e___\371_\341\210\002\000\006_geti\227tem\026\001d0\001 \000f\227unc&\001g\270E4\000i\337mport<\001ma{in\003\002odulM\002\267nam\002\003ew]\001p\376~\000checksu\350T\000\n\001\200c_\025\001typ\333e_\005\002un\241\205\002e_\233En \005vt\211\210\001\241\001q\207ualO\005\202\207\005\334n\234\207\006e%x\325\001s\240`\203\005s\260\010\2210\367tes\310\001is_c\373or\274@ineab\351c\320D\240\205\005_\217\212\003amp\366\254\205\002as\000\004ynci\373o.0\006sbadb\377aseblock\377ccallscl\372N\000_\244 trace\223ba\025\000\324\217\002_\325\217\001\200\212\003c\377opycount\263dd\204\211\004\363\211\002di\226\000oOndpd\245!\000\002_\243\000\376\220\217\003dvdxeem\377ptyencod\377eendenum\276\337\214\002error\345\207\003.x\344\207\004\372@\036\001dff_\205`\377f_idealf\377lagsform\373at\322\215\004freqf\367rom\375\213\003hiid*$\002iZ\000x\340\212\004i\250@\241`=s\245asize\353\220\001\355\220\003\377kk0k_onl\377glogmmax\367mem\317\216\001metm\317etho\365\212\002\246\221\002mv\373nn\374\000gn_ou\361t\203\213\004\374\211\002\271andim\376\372\211\002npnumpy\367obj\344\206\005offs\337etout\336\205\004ov\373pp\315 perf_\376\273\"erpoppp\377prevpvqq\3670q_\265\002qdqd\364\002\005\010\000d\014\000elqm\376\325`ntumrraWwre\367\000g\351\211\001r\372\207\002\377resultru\337nrun_\221\216\002_c\037hunks\354\211\004\326\214\004\211\213\001}s\202\210\010setde\260\214\002~\216\220\002single\241!\377smpsqrts\302\200\211\001r\203\211\003\317\222\003\201\215\002\206\215\001st\357opst\000\000ruc\377ttt0t_ar\373rty\000dtaut\247buf\313\210\001\311\210\007t\204\221\001j\177trigtvu\340\003\177uint8un\216!\377updateus\373e_\360Evalue\377swworkwp\277wvxx0x""]\001x\177syszero\000\001\377s:OT{^}\200\377\001\330\004\n\210+\220Q\376\006\000\023&\240a\360\014\000\377\005\010\200x\210r\220\022\377\2203\220i\230r\240\021\377\330\010\016\210j\230\001\230\377\021\340\004\013\2101\210A\377\210S\220\007\220w\230g\377\240Q\240g\250V\2602\377\260V\2701\270D\300\007\377\300x\310s\320RS\330\377\004\007\200v\210W\220A\377\330\010\t\210\031\220!\220\3735\230a\000\021\220\021\220!\377\330\004\014\210B\210f\220\377A\220Q\330\004\031\230\021\377\330\004\016\210h\220c\230\277\031\240\"\240A\330[\0008\277\220:\230R\230vW\000j\377\260\002\260&\270\002\270)\377\3005\310\002\310&\320P\177R\320R[\320[\\\252\001\377(\220(\230#\230Z\240\377r\250\026\250r\260\031\270\333\047\300G\000\032\230\\\000\035\230\374V\000\002\000\360\006\000\005\007\200\375k\301\0008\2302\230T\240\367\022\2404+\000\024\250R\250\377v\260R\260y\300\n\310\377#\310Q\310b\320PQ\377\320QU\320UV\320V\377X\320XY\320Y\\\320\377\\`\320`a\320ac\377\320cd\320dg\320g\377k\320kq\320qr\330\353\004\030\302\001\007\227 w\220e\277\2304\230w\240iy\000\030\377\270\023\270G\3002\300W\357\310B\310a\241$\320\031+\377\2501\250G\3203W\320\361WS\000M\000J\000j\320jl\377\320ls\320su\320u\275v\236!x\210w\220/\000\r\377\210Q\330\010\n\210&\220\335\002\321\000&\240\001\247\0001\240\377C\240t\2507\260(\270\357!\2707\300\261 \030\230\n\377\240&\250\002\250\"\250B\373\250b\220$\"\270B\270g\377\300R\300r\310\022\3108\363\320S\300\001\364!u\210C\210\251q\365 \253\001\005\307 r\367\0002\357\240R\240v\367\000r\260\022\337\2601\340\t\n\223A\024\210\177Q\210e\2201\220D\230@\357\010\014\210G\010\000A\220Sv\340A\230!\332\000s\240(k\000\377C\250y\270\001\270\024\270\365V\200@\006\334\000\004\010\210\001}\210\261@\010\210\002\210!\202C\377\"\220C\220x\230q\240\375\002\276@C\240u\250E\260\356\321@\013\2105\314\000$\220f\377\230B\230d\240\047\250\022\377\2504\250x\260t\2703\377\270j\310\003\3102\310T\377\320QR\200\001\340\004\026\377\220m\2401\240G\2501\276\256ar\210\023\210A\342e\030\377\240\021\320\"=\270Q\270""\357a\330\004\"?\000\021\250\047\376U\001\r\210R\210v\220Q\276\265 \004\033\2301\330\305\003\021\377\210!\2103\210a\210t?\2203\220a\220s\275\000M\000\377\013\2101\200\001\360\n\000\277\005\031\230\001\230\026\236\000\010\273\250\001\252`q\260\001\232\204\001q\373\210\006.\000s\220#\220R\376.\000\"\230C\230r\240\023\337\240B\240c\250\344\204\005\320\031\377@\300\001\300\021\300&\310\337\001\310\033\320T\240`Z\320\335Z\371c\t\210\027\252@&\230\367\001\230\022\324d6\250\021\250\347!\330\004\374b\201\204\002\027\220q\276\230\002\014\210E\220\025\222\000q\377\330\014\034\230A\230S\240\267\005\240S\303BC\250\207\000\260\377\023\260B\260a\260q\270\377\002\270\"\270F\300\"\300\377B\300g\310U\320RS\367\320STn\002X\320X\\\377\320\\]\320]_\320_\377`\320`d\320de\320\377ef\330\035\036\230f\240\335A\322@q\250\001\260\205\0013\210\375b\273`%\220t\2303\230\373a\230\352Eu\250D\260\002\273\260%\\\000\003\2701\252`bK\300\002^\002c\256`\230!\024\222\047\367\013\250;\204\001\330\004#\240g7\250!\367`3\000\330\004\255\206\001:\342\001\035\340\206\0021\260A\330e\376!\367c\230\023\330B#\240V\250\1771\250C\250s\260\"\312\000\377g\270T\300\025\300f\310\277A\310S\320PS\221\204\002Y\363\320Y\276\000\305\205\006j\320jk\377\330\014\020\220\014\230F\240\247!\2403\357 \227cv\351@c\377\300\023\300G\3104\310r\303\320Q\375\000\364\000\351\002\346\207\023d\240\377#\240W\250H\260C\260\313q\330\210a\230\271\207\002\224\210\005z\240u\024\346 \007\362`s\270!\344\207\002\353\230!\216\207\001\027\266a\007\200u\366\354\204\001\330\010\366\205\002\013\2102\210\337V\2201\220C\200f\026\240\377q\250\003\2503\250h\260\367c\270\031\252&6\320QR\337\320RU\320U\244\207\001\330\014\327\022\220*\316@Q\226\211\001a\210\377q\340\004\006\200j\220\001\377\330\004\010\210\005\210U\220\367!\2201\320\206\001(\220!\220\3374\220r\230\031\347\0005\250\375\007\360@\004\260H\270A\270\271Q\310\207\001\264\206\0337\320R\200`\\\273\320\\\367@h\320h\261\")\361+\243\205\003\302\206\036\360\206\t1\360\006\000\357\n\013\330\010\202\204""\005w\230a\177\330\014\r\210T\220\021\276\211\002\375R\252b6\250\024\250Q\250\276\024\002U\220)\230<\376\000\010\337\260\001\330\014\017\316\205\003\330\020\177\022\220+\230R\230x\273\211\004\377t\2602\260T\270\022\270\1777\300*\310C\310v\260\211\013\377_\320_c\320ci\320\353ij\241!!\325\"q\230\003\376\317\207\002\"\240B\240g\250R\373\250q\025\0032\220W\230C\337\230w\240b\250i\000\016\210\377g\220Q\220c\230\021\230\337#\230Q\330\014\252\213\001%\220\231q\244\005\010\000\230\004\341@\267`\007\357\220q\230\001\373`A\230Q\377\230a\230s\240$\240c\377\250\030\260\022\2603\260i\377\270u\300A\300T\310\026\370\217\002\273\001\300\214\0011\330\020\025\220\377Q\220e\2301\230B\230\373b\240\240B\001\210\021\200A\177\340\010\013\2106\220\022\251@\376\310C\320\0357\260q\270\001\177\330\010\027\220t\230>\220 \177S\260\002\260\047\270\024\255@w\r\016\330q\006\024\230T\333`\375T\260 T\260\025\260d\270\367*\300F\232\214\001T\320TZ\377\320Z^\320^e\320e\334\371\002\356\"\021\220%\376@\022\230_7\240!\330\010\311#b\306\000\317B\230c\240}\002\235\207\001\021\220\207$\220d\262\210\001\315a\223\001\211\212\003D\376\356\000D\240\004\240A\240Q\357\240a\240q\254\001\016\210b\177\220\006\220a\220t\230\335`\025\036\307@\0104\t2\215!b\001(\001\362\256\001\032P\002@\001D\250\004\250\377D\260\004\260D\270\007\270wt\3001\207\001r\220\026\306 \177\t\240\024\240R\240y\030\000\177F\270\"\270D\300\001\224 \377\017\020\360\n\000\t\014\210\3771\210F\220!\2203\220\337c\230\024\230X\263\210\002&\260\377\001\260\023\260C\260t\270]1\373\204\004\320\0358\235\213\002Q\330g~\231\001\014\016\210a\210u\342\216\001\316\335\214\003T\220\035\365`\300#\005\220\341U\236\212\002\322`\225\217\002\355BR\230u\177\240C\240r\250\022\250\254@\367\024\220F\200\214\002t\2404\240\177t\2504\250t\2601\244\211\002~t\000\270C\270q\300\004\341B\347\021\310$\356\215\001\240\204\001=\240\003\377\2402\240Q\200A\360\006\377\000\t\026\220T\230\021\330\376\325D2\220S\230\005\230V\365\240\317\215\001s\315\214\002s\260&\270\367\001\270\023F""\000r\300\023\300\337D\310\006\310a\261\220\001U\320\377UW\320WZ\320Z`\377\320`f\320fg\320g\177j\320jm\320mn\340\206\010_\034\230H\240AV\0019\236\000\375\"\t\001\240X\250R\250x\377\260q\270\006\270b\300\010\217\310\001\310\027\242\220\002\243\213\005\336`8\277\2203\220k\240\024&\000U\374t\002\225\0022\210X\220S\230\377\002\230)\2403\240b\250\177\013\2607\270#\270Q\257\001\3772\210W\220C\220r\230u\032\024\002\007\321\211\002G\2704\261@\3774\300t\3104\310x\320\345W\376\220\002\010\262\210\001>\003+\240Q\343\240e\376\211\002\244 >\003V\2203\377\220b\230\007\230s\240\"\377\240J\250a\250s\260!\377\2604\260q\270\004\270A\363\270T\315\214\004\201\004Y\220c\230\177\022\230:\240S\250\001\263d.\277!!\240\001\206\005A\206\206\002\212\206\003\365\"\262\222\002\010\362qJ\220d\230V\271\220\001\024\240\223\205\003\021p\0001\354`\372o\001R\254DS\310\001\310\024\217\310Q\310d\335\214\002\226\221\003\241&\017\276\254`D\230\001\320\000\372\221\001\340?\004\025\220\\\240\021\364\216\001\204\217\023\271<\300\211\003\217\217\010\027\220|\305\217\003\340W\004\034\230\243\214\004G\203\212\001\014\321\217\001\177\r\210Q\210a\210q\234\212\003\365\006\277\205\004u\376\213\0025\250\002\250\342\324\204\001\021\266\216\007\236\221\002\345\224\001C\210s\273\220!\301\224\001\021\210#\247\221\006\003\277\2309\240F\250$\325 r\377\260\021\260$\260a\260r\373\270\021\342\213\001\013\2104\210q";
+    PyObject *data = __Pyx_DecompressString_LZSS(cstring, 4401, 5735);
     #define __Pyx_DecompressString_UNUSED
     if (unlikely(!data)) __PYX_ERR(0, 1, __pyx_L1_error)
     const char* const bytes = __Pyx_PyBytes_AsString(data);
     #if !CYTHON_ASSUME_SAFE_MACROS
     if (likely(bytes)); else { Py_DECREF(data); __PYX_ERR(0, 1, __pyx_L1_error) }
     #endif
-    #else /* compression: none (5458 bytes) */
-static const char bytes[] = " at 0x bytes, got  has no closed loop  has no controller of  has no model kernel  joints joints,  noise rows, the run takes  noise rows, the run takes more object> states: at most  x ((tree fragment)),, e has .: : expected <MemoryView of <contiguous and direct><contiguous and indirect><strided and direct or indirect><strided and direct><strided and indirect>>?Cannot assign to read-only memoryviewInvalid mode, expected \047c\047 or \047fortran\047, got Invalid shape in axis Note that Cython is deliberately stricter than PEP-484 and rejects subclasses of builtin types. If you need to pass subclasses then set the \047annotation_typing\047 directive to False.add_notebatch buffers disagree with the number of runscollections.abccontroller parameters: Ts must be > 0 and the configuration knowndisableenableexact delays: r needs 2 entries per jointgcindices need matching samples: t has isenabledmodel n_steps and decimate must be >= 1no default __reduce__ due to non-trivial __cinit__parameter records of model sampler: n_sub >= 1 and noise, reference per jointself.s cannot be converted to a Python object for picklingsrc/exogen/_native.pyxsrc/exogen/native/controller.pxisteps must be >= 0, got the sampler has trajectory buffer has the wrong shapeunable to allocate array data.unable to allocate shape and strides.ASCIIControllerController.__reduce_cython__Controller.__setstate_cython__Controller.logController.resetController.samplerController.set_observerController.stepEllipsisJNN_MODELSSequenceStepperStepper.__reduce_cython__Stepper.__setstate_cython__Stepper.advanceStepper.outputsView.MemoryView_Delay_Delay.__reduce_cython___Delay.__setstate_cython___Sampled_Sampled.__reduce_cython___Sampled.__setstate_cython____Pyx_PyDict_NextRef__annotate____class____class_getitem____dict____func____getstate____import____main____module____name____new____pyx_checksum__pyx_state__pyx_type__pyx_unpickle_Enum__pyx_vtable____qualname____reduce____reduce_cython____reduce_ex____set_name____setstate_""___setstate_cython____test___is_coroutineabcadvanceallocate_bufferamparrayasarrayasyncio.coroutinesbadbaseblockccline_in_tracebackclosed_loopconfigcopycountddecimatedelaydist_ondpdtypedtype_is_objectdvdxeemptyencodeendenumerateerrorexogen._nativeextendedff_extf_idealflagsformatfortranfreqfrombufferhiididealindexindicesinpitemsitemsizejoinjointskk0k_onlglogmmaxmemviewmetmethodmodemodelmvnn_logn_outn_stepsn_subnamendimnoisenpnumpyobjobserveroffsetoutoutputsovppackpopppprevpvqq0q_indexqdqd_indexqddqdddqdelquantumrrawrefregisterresetresultrunrun_batch_chunkssamplersamplesselfset_observersetdefaultshapesinglesizesmpsqrtststartstatestatesstepstepsstopstpstructtt_arrt_badtautbuftrtrajtrigtvu_indexuint8unpackupdateuse_extendedvalueswworkwpwvxx0x_arrxsyszerozeros:OT{^}\200\001\330\004\n\210+\220Q\200\001\330\023&\240a\360\014\000\005\010\200x\210r\220\022\2203\220i\230r\240\021\330\010\016\210j\230\001\230\021\340\004\013\2101\210A\210S\220\007\220w\230g\240Q\240g\250V\2602\260V\2701\270D\300\007\300x\310s\320RS\330\004\007\200v\210W\220A\330\010\t\210\031\220!\2205\230\001\330\004\021\220\021\220!\330\004\014\210B\210f\220A\220Q\330\004\031\230\021\330\004\016\210h\220c\230\031\240\"\240A\330\004\013\2108\220:\230R\230v\240Q\240j\260\002\260&\270\002\270)\3005\310\002\310&\320PR\320R[\320[\\\330\004\n\210(\220(\230#\230Z\240r\250\026\250r\260\031\270\047\300\021\330\004\032\230!\330\004\035\230Q\330\004\035\230Q\360\006\000\005\007\200k\220\022\2208\2302\230T\240\022\2404\240r\250\024\250R\250v\260R\260y\300\n\310#\310Q\310b\320PQ\320QU\320UV\320VX\320XY\320Y\\\320\\`\320`a\320ac\320cd\320dg\320gk\320kq\320qr\330\004\030\230\001\330\004\007\200x\210w\220e\2304\230w\240i\250r\260\030\270\023\270G\3002\300W\310B\310a\330\010\016\210j\230\001\320\031+\2501\250G\3203W\320WX\320X`\320`c\320cj\320jl\320ls\320su\320uv\330\004\007\200x\210w\220a\330\010\r\210Q\330\010\n\210&\220\002\220(\230&\240\001\240\022\2401\240C\240t\2507\260(\270!\2707\300!\330\004\030\230\n\240&\250\002""\250\"\250B\250b\260\002\260&\270\002\270\"\270B\270g\300R\300r\310\022\3108\320SU\320UV\330\004\007\200u\210C\210q\330\010\t\330\004\030\230\005\230R\230r\240\022\2402\240R\240v\250R\250r\260\022\2601\340\t\n\330\010\t\210\024\210Q\210e\2201\220D\230\001\330\010\014\210G\2201\220A\220S\230\001\230\021\230!\2304\230s\240(\250\"\250C\250y\270\001\270\024\270V\3005\310\006\310a\330\004\010\210\001\210\021\330\004\010\210\002\210!\330\004\n\210(\220\"\220C\220x\230q\240\002\240\"\240C\240u\250E\260\021\330\004\013\2105\220\002\220$\220f\230B\230d\240\047\250\022\2504\250x\260t\2703\270j\310\003\3102\310T\320QR\200\001\340\004\026\220m\2401\240G\2501\330\004\007\200r\210\023\210A\330\010\016\210j\230\001\230\030\240\021\320\"=\270Q\270a\330\004\"\240\047\250\021\250\047\260\021\330\004\r\210R\210v\220Q\220a\330\004\033\2301\330\t\n\330\010\t\210\021\210!\2103\210a\210t\2203\220a\220s\230!\2301\330\004\013\2101\200\001\360\n\000\005\031\230\001\230\026\230q\240\010\250\001\250\026\250q\260\001\330\004\007\200q\210\006\210a\210s\220#\220R\220s\230\"\230C\230r\240\023\240B\240c\250\021\330\010\016\210j\230\001\320\031@\300\001\300\021\300&\310\001\310\033\320TU\320UZ\320Z[\320[\\\330\004\t\210\027\220\002\220&\230\001\230\022\2302\230T\240\022\2406\250\021\250!\330\004\032\230!\330\004\032\230!\330\004\027\220q\330\t\n\330\010\014\210E\220\025\220a\220q\330\014\034\230A\230S\240\005\240S\250\002\250\"\250C\250q\260\001\260\023\260B\260a\260q\270\002\270\"\270F\300\"\300B\300g\310U\320RS\320ST\320TU\320UX\320X\\\320\\]\320]_\320_`\320`d\320de\320ef\330\035\036\230f\240A\240R\240q\250\001\330\004\013\2103\210b\220\002\220%\220t\2303\230a\230r\240\022\2402\240R\240u\250D\260\002\260%\260q\270\003\2701\270B\270b\300\002\300\"\300B\300c\310\022\3101\200\001\360\024\000\005\031\230\001\230\026\230q\240\013\250;\260a\260q\330\004#\2407\250!\2507\260%\260q\330\004\021\220\021\220&\230\001\230\035\240g\250V\2601\260A\330\004\007\200u\210C\210v\220Q\220c\230\023\230B\230d\240#\240V""\2501\250C\250s\260\"\260B\260g\270T\300\025\300f\310A\310S\320PS\320SU\320UY\320Y]\320]c\320cd\320dg\320gj\320jk\330\014\020\220\014\230F\240!\2403\240c\250\022\2504\250x\260v\270Q\270c\300\023\300G\3104\310r\320QT\320T]\320]e\320ef\330\010\016\210j\230\001\230\021\340\004\013\2101\210A\210S\220\007\220w\230d\240#\240W\250H\260C\260q\330\004\033\2301\230A\330\004\013\2101\210A\210S\220\007\220z\240\024\240S\250\007\250x\260s\270!\330\004\031\230\021\230!\360\006\000\005\027\220a\330\004\007\200u\210G\2201\330\010\r\210Q\330\010\013\2102\210V\2201\220C\220s\230\"\230C\230r\240\026\240q\250\003\2503\250h\260c\270\031\300\"\300B\300c\310\022\3106\320QR\320RU\320UX\320XY\330\014\022\220*\230A\230Q\330\010\016\210a\210q\340\004\006\200j\220\001\330\004\010\210\005\210U\220!\2201\330\010\n\210(\220!\2204\220r\230\031\240!\2405\250\007\250q\260\004\260H\270A\270Q\330\004\030\230\n\240&\250\002\250\"\250B\250b\260\002\260&\270\002\270\"\270B\270g\300R\300r\310\022\3107\320RT\320T\\\320\\_\320_h\320hj\320jk\330)+\2501\330\004\007\200u\210C\210q\330\010\t\330\004\030\230\005\230R\230r\240\022\2402\240R\240v\250R\250r\260\022\2601\330\004\030\230\005\230R\230r\240\022\2401\360\006\000\n\013\330\010\014\210E\220\025\220a\220w\230a\330\014\r\210T\220\021\220(\230#\230R\230r\240\022\2406\250\024\250Q\250a\330\014\r\210U\220)\230<\240q\250\010\260\001\330\014\017\210t\2203\220a\330\020\022\220+\230R\230x\240r\250\024\250R\250t\2602\260T\270\022\2707\300*\310C\310v\320UV\320VX\320XY\320Y\\\320\\_\320_c\320ci\320ij\330\014\022\220!\2201\220C\220q\230\003\2304\230s\240\"\240B\240g\250R\250q\330\014\022\220!\2202\220W\230C\230w\240b\250\001\330\014\016\210g\220Q\220c\230\021\230#\230Q\330\014\021\220\021\220%\220q\330\014\r\210T\220\021\220%\220q\230\004\230A\330\014\020\220\007\220q\230\001\230\023\230A\230Q\230a\230s\240$\240c\250\030\260\022\2603\260i\270u\300A\300T\310\026\310v\320UV\330\014\017\210r\220\022\2201\330\020\025\220Q\220e\2301\230B\230b\240\001\330\004\010\210\001""\210\021\200A\340\010\013\2106\220\022\2201\330\014\022\220*\230A\320\0357\260q\270\001\330\010\027\220t\230>\250\024\250S\260\002\260\047\270\024\270Q\330\r\016\330\014\020\220\007\220q\230\001\230\024\230T\240\024\240T\250\024\250T\260\025\260d\270*\300F\310&\320PT\320TZ\320Z^\320^e\320ei\320ij\330\010\014\210E\220\021\220%\220r\230\022\2307\240!\330\010\017\210t\2203\220b\230\004\230B\230c\240\021\200A\340\010\014\210E\220\021\220$\220d\230!\2301\230A\230Q\200A\340\010\014\210G\2201\220D\230\004\230D\240\004\240A\240Q\240a\240q\200A\340\010\016\210b\220\006\220a\220t\2301\330\010\036\230a\330\010\014\210E\220\021\220$\220d\230!\2302\230Q\230a\330\010\017\210q\200A\340\r\016\330\014\032\230!\2301\230D\240\004\240D\250\004\250D\260\004\260D\270\007\270t\3001\330\010\017\210r\220\026\220q\230\t\240\024\240R\240y\260\004\260F\270\"\270D\300\001\200A\360\006\000\t\026\220T\230\021\330\010\013\2106\220\022\2202\220S\230\005\230V\2401\240C\240s\250\"\250C\250s\260&\270\001\270\023\270C\270r\300\023\300D\310\006\310a\310s\320RU\320UW\320WZ\320Z`\320`f\320fg\320gj\320jm\320mn\330\014\022\220*\230A\230Q\330\010\034\230H\240A\330\010\013\2109\220F\230\"\230H\240A\240X\250R\250x\260q\270\006\270b\300\010\310\001\310\027\320PR\320RZ\320Z[\320[\\\330\010\013\2108\2203\220k\240\024\240X\250U\260&\270\001\270\021\330\010\013\2102\210X\220S\230\002\230)\2403\240b\250\013\2607\270#\270Q\330\010\013\2102\210W\220C\220r\230\032\2403\240b\250\007\250s\260\"\260G\2704\270t\3004\300t\3104\310x\320W[\320[\\\330\010\013\2102\210X\220S\230\002\230+\240Q\240e\2501\250C\250t\2601\330\010\013\2102\210V\2203\220b\230\007\230s\240\"\240J\250a\250s\260!\2604\260q\270\004\270A\270T\300\021\300&\310\001\310\021\330\010\013\2102\210Y\220c\230\022\230:\240S\250\001\330\010\017\210q\200A\360\006\000\t!\240\001\330\010\013\2102\210W\220A\330\014\021\220\021\330\014\021\220\021\220\"\220A\220Q\330\010\016\210b\220\006\220a\220t\2301\330\010\036\230a\330\010\014\210J\220d\230&\240\001\240\024\240T\250""\024\250T\260\021\260!\2601\260D\270\004\270A\270R\270q\300\004\300A\300S\310\001\310\024\310Q\310d\320RS\320SW\320WX\320XZ\320Z[\320[\\\330\010\017\210u\220D\230\001\320\000`\320`a\340\004\025\220\\\240\021\240\047\250\021\330\004\007\200r\210\023\210A\330\010\016\210j\230\001\230\030\240\021\320\"<\270A\270Q\330\004\"\240\047\250\021\250\047\260\021\330\004\027\220|\2401\240G\2501\340\004\034\230A\330\004\007\200u\210G\2201\330\010\014\210A\330\010\r\210Q\210a\210q\220\001\330\004\010\210\006\210b\220\006\220a\220u\230F\240!\2405\250\002\250&\260\001\260\021\330\004\032\230!\330\004\032\230!\340\t\n\330\010\013\2101\210C\210s\220!\330\010\t\210\021\210#\210Q\210e\2201\220D\230\003\2309\240F\250$\250a\250r\260\021\260$\260a\260r\270\021\270!\330\004\013\2104\210q";
+    #else /* compression: none (5735 bytes) */
+static const char bytes[] = " at 0x bytes, got  entries has no closed loop  has no controller of  has no model kernel  joints joints,  noise rows, the run takes  noise rows, the run takes more object> states: at most  x ((tree fragment)),, e has .: : expected <MemoryView of <contiguous and direct><contiguous and indirect><strided and direct or indirect><strided and direct><strided and indirect>>?Cannot assign to read-only memoryviewInvalid mode, expected \047c\047 or \047fortran\047, got Invalid shape in axis Note that Cython is deliberately stricter than PEP-484 and rejects subclasses of builtin types. If you need to pass subclasses then set the \047annotation_typing\047 directive to False.add_notebatch buffers disagree with the number of runscollections.abccontroller parameters: Ts must be > 0 and the configuration knowndisableenableexact delays: r needs 2 entries per jointgcindices need matching samples: t has isenabledmodel n_steps and decimate must be >= 1no default __reduce__ due to non-trivial __cinit__parameter records of model q and the reference take sampler: n_sub >= 1 and noise, reference per jointself.s cannot be converted to a Python object for picklingsrc/exogen/_native.pyxsrc/exogen/native/controller.pxisteps must be >= 0, got the sampler has trajectory buffer has the wrong shapeunable to allocate array data.unable to allocate shape and strides.ASCIIControllerController.__reduce_cython__Controller.__setstate_cython__Controller.logController.resetController.samplerController.set_observerController.stepController.time_stepsEllipsisJNN_MODELSSequenceStepperStepper.__reduce_cython__Stepper.__setstate_cython__Stepper.advanceStepper.outputsView.MemoryView_Delay_Delay.__reduce_cython___Delay.__setstate_cython___Sampled_Sampled.__reduce_cython___Sampled.__setstate_cython____Pyx_PyDict_NextRef__annotate____class____class_getitem____dict____func____getstate____import____main____module____name____new____pyx_checksum__pyx_state__pyx_type__pyx_unpickle_Enum__pyx_vtable____qualname____reduce_""___reduce_cython____reduce_ex____set_name____setstate____setstate_cython____test___is_coroutineabcadvanceallocate_bufferamparrayasarrayasyncio.coroutinesbadbaseblockccallscline_in_tracebackclosed_loopconfigcopycountddecimatedelaydist_ondpdtypedtype_is_objectdvdxeemptyencodeendenumerateerrorexogen._nativeextendedff_extf_idealflagsformatfortranfreqfrombufferhiididealindexindicesinpitemsitemsizejoinjointskk0k_onlglogmmaxmemviewmetmethodmodemodelmvnn_logn_outn_stepsn_subnamendimnoisenpnumpyobjobserveroffsetoutoutputsovppackperf_counterpopppprevpvqq0q_indexqdqd_indexqddqdddqdelqmquantumrrawrefregisterresetresultrunrun_batch_chunkssamplersamplesselfset_observersetdefaultshapesinglesizesmpsqrtststartstatestatesstepstepsstopstpstructtt0t_arrt_badtautbuftimetime_stepstrtrajtrigtvu_indexuint8unpackupdateuse_extendedvalueswworkwpwvxx0x_arrxsyszerozeros:OT{^}\200\001\330\004\n\210+\220Q\200\001\330\023&\240a\360\014\000\005\010\200x\210r\220\022\2203\220i\230r\240\021\330\010\016\210j\230\001\230\021\340\004\013\2101\210A\210S\220\007\220w\230g\240Q\240g\250V\2602\260V\2701\270D\300\007\300x\310s\320RS\330\004\007\200v\210W\220A\330\010\t\210\031\220!\2205\230\001\330\004\021\220\021\220!\330\004\014\210B\210f\220A\220Q\330\004\031\230\021\330\004\016\210h\220c\230\031\240\"\240A\330\004\013\2108\220:\230R\230v\240Q\240j\260\002\260&\270\002\270)\3005\310\002\310&\320PR\320R[\320[\\\330\004\n\210(\220(\230#\230Z\240r\250\026\250r\260\031\270\047\300\021\330\004\032\230!\330\004\035\230Q\330\004\035\230Q\360\006\000\005\007\200k\220\022\2208\2302\230T\240\022\2404\240r\250\024\250R\250v\260R\260y\300\n\310#\310Q\310b\320PQ\320QU\320UV\320VX\320XY\320Y\\\320\\`\320`a\320ac\320cd\320dg\320gk\320kq\320qr\330\004\030\230\001\330\004\007\200x\210w\220e\2304\230w\240i\250r\260\030\270\023\270G\3002\300W\310B\310a\330\010\016\210j\230\001\320\031+\2501\250G\3203W\320WX\320X`\320`c\320cj\320jl\320ls\320su\320uv\330\004\007\200x\210w\220a\330\010\r\210Q\330\010\n\210&\220\002\220(\230&""\240\001\240\022\2401\240C\240t\2507\260(\270!\2707\300!\330\004\030\230\n\240&\250\002\250\"\250B\250b\260\002\260&\270\002\270\"\270B\270g\300R\300r\310\022\3108\320SU\320UV\330\004\007\200u\210C\210q\330\010\t\330\004\030\230\005\230R\230r\240\022\2402\240R\240v\250R\250r\260\022\2601\340\t\n\330\010\t\210\024\210Q\210e\2201\220D\230\001\330\010\014\210G\2201\220A\220S\230\001\230\021\230!\2304\230s\240(\250\"\250C\250y\270\001\270\024\270V\3005\310\006\310a\330\004\010\210\001\210\021\330\004\010\210\002\210!\330\004\n\210(\220\"\220C\220x\230q\240\002\240\"\240C\240u\250E\260\021\330\004\013\2105\220\002\220$\220f\230B\230d\240\047\250\022\2504\250x\260t\2703\270j\310\003\3102\310T\320QR\200\001\340\004\026\220m\2401\240G\2501\330\004\007\200r\210\023\210A\330\010\016\210j\230\001\230\030\240\021\320\"=\270Q\270a\330\004\"\240\047\250\021\250\047\260\021\330\004\r\210R\210v\220Q\220a\330\004\033\2301\330\t\n\330\010\t\210\021\210!\2103\210a\210t\2203\220a\220s\230!\2301\330\004\013\2101\200\001\360\n\000\005\031\230\001\230\026\230q\240\010\250\001\250\026\250q\260\001\330\004\007\200q\210\006\210a\210s\220#\220R\220s\230\"\230C\230r\240\023\240B\240c\250\021\330\010\016\210j\230\001\320\031@\300\001\300\021\300&\310\001\310\033\320TU\320UZ\320Z[\320[\\\330\004\t\210\027\220\002\220&\230\001\230\022\2302\230T\240\022\2406\250\021\250!\330\004\032\230!\330\004\032\230!\330\004\027\220q\330\t\n\330\010\014\210E\220\025\220a\220q\330\014\034\230A\230S\240\005\240S\250\002\250\"\250C\250q\260\001\260\023\260B\260a\260q\270\002\270\"\270F\300\"\300B\300g\310U\320RS\320ST\320TU\320UX\320X\\\320\\]\320]_\320_`\320`d\320de\320ef\330\035\036\230f\240A\240R\240q\250\001\330\004\013\2103\210b\220\002\220%\220t\2303\230a\230r\240\022\2402\240R\240u\250D\260\002\260%\260q\270\003\2701\270B\270b\300\002\300\"\300B\300c\310\022\3101\200\001\360\024\000\005\031\230\001\230\026\230q\240\013\250;\260a\260q\330\004#\2407\250!\2507\260%\260q\330\004\021\220\021\220&\230\001\230""\035\240g\250V\2601\260A\330\004\007\200u\210C\210v\220Q\220c\230\023\230B\230d\240#\240V\2501\250C\250s\260\"\260B\260g\270T\300\025\300f\310A\310S\320PS\320SU\320UY\320Y]\320]c\320cd\320dg\320gj\320jk\330\014\020\220\014\230F\240!\2403\240c\250\022\2504\250x\260v\270Q\270c\300\023\300G\3104\310r\320QT\320T]\320]e\320ef\330\010\016\210j\230\001\230\021\340\004\013\2101\210A\210S\220\007\220w\230d\240#\240W\250H\260C\260q\330\004\033\2301\230A\330\004\013\2101\210A\210S\220\007\220z\240\024\240S\250\007\250x\260s\270!\330\004\031\230\021\230!\360\006\000\005\027\220a\330\004\007\200u\210G\2201\330\010\r\210Q\330\010\013\2102\210V\2201\220C\220s\230\"\230C\230r\240\026\240q\250\003\2503\250h\260c\270\031\300\"\300B\300c\310\022\3106\320QR\320RU\320UX\320XY\330\014\022\220*\230A\230Q\330\010\016\210a\210q\340\004\006\200j\220\001\330\004\010\210\005\210U\220!\2201\330\010\n\210(\220!\2204\220r\230\031\240!\2405\250\007\250q\260\004\260H\270A\270Q\330\004\030\230\n\240&\250\002\250\"\250B\250b\260\002\260&\270\002\270\"\270B\270g\300R\300r\310\022\3107\320RT\320T\\\320\\_\320_h\320hj\320jk\330)+\2501\330\004\007\200u\210C\210q\330\010\t\330\004\030\230\005\230R\230r\240\022\2402\240R\240v\250R\250r\260\022\2601\330\004\030\230\005\230R\230r\240\022\2401\360\006\000\n\013\330\010\014\210E\220\025\220a\220w\230a\330\014\r\210T\220\021\220(\230#\230R\230r\240\022\2406\250\024\250Q\250a\330\014\r\210U\220)\230<\240q\250\010\260\001\330\014\017\210t\2203\220a\330\020\022\220+\230R\230x\240r\250\024\250R\250t\2602\260T\270\022\2707\300*\310C\310v\320UV\320VX\320XY\320Y\\\320\\_\320_c\320ci\320ij\330\014\022\220!\2201\220C\220q\230\003\2304\230s\240\"\240B\240g\250R\250q\330\014\022\220!\2202\220W\230C\230w\240b\250\001\330\014\016\210g\220Q\220c\230\021\230#\230Q\330\014\021\220\021\220%\220q\330\014\r\210T\220\021\220%\220q\230\004\230A\330\014\020\220\007\220q\230\001\230\023\230A\230Q\230a\230s\240$\240c\250\030\260\022\2603\260i\270u\300A\300T\310\026\310v\320UV\330\014""\017\210r\220\022\2201\330\020\025\220Q\220e\2301\230B\230b\240\001\330\004\010\210\001\210\021\200A\340\010\013\2106\220\022\2201\330\014\022\220*\230A\320\0357\260q\270\001\330\010\027\220t\230>\250\024\250S\260\002\260\047\270\024\270Q\330\r\016\330\014\020\220\007\220q\230\001\230\024\230T\240\024\240T\250\024\250T\260\025\260d\270*\300F\310&\320PT\320TZ\320Z^\320^e\320ei\320ij\330\010\014\210E\220\021\220%\220r\230\022\2307\240!\330\010\017\210t\2203\220b\230\004\230B\230c\240\021\200A\340\010\014\210E\220\021\220$\220d\230!\2301\230A\230Q\200A\340\010\014\210G\2201\220D\230\004\230D\240\004\240A\240Q\240a\240q\200A\340\010\016\210b\220\006\220a\220t\2301\330\010\036\230a\330\010\014\210E\220\021\220$\220d\230!\2302\230Q\230a\330\010\017\210q\200A\340\r\016\330\014\032\230!\2301\230D\240\004\240D\250\004\250D\260\004\260D\270\007\270t\3001\330\010\017\210r\220\026\220q\230\t\240\024\240R\240y\260\004\260F\270\"\270D\300\001\200A\340\017\020\360\n\000\t\014\2101\210F\220!\2203\220c\230\024\230X\240S\250\002\250&\260\001\260\023\260C\260t\2701\330\014\022\220*\230A\320\0358\270\001\270\024\270Q\330\010\014\210E\220\025\220a\220t\2301\330\014\016\210a\210u\220A\220Q\220a\330\010\r\210T\220\035\230a\330\r\016\330\014\020\220\005\220U\230!\2301\330\020\022\220!\2205\230\001\230\021\230#\230R\230u\240C\240r\250\022\2501\330\020\024\220F\230!\2304\230t\2404\240t\2504\250t\2601\260B\260a\260t\2701\270C\270q\300\004\300A\300T\310\021\310$\310a\330\010\017\210t\220=\240\003\2402\240Q\200A\360\006\000\t\026\220T\230\021\330\010\013\2106\220\022\2202\220S\230\005\230V\2401\240C\240s\250\"\250C\250s\260&\270\001\270\023\270C\270r\300\023\300D\310\006\310a\310s\320RU\320UW\320WZ\320Z`\320`f\320fg\320gj\320jm\320mn\330\014\022\220*\230A\230Q\330\010\034\230H\240A\330\010\013\2109\220F\230\"\230H\240A\240X\250R\250x\260q\270\006\270b\300\010\310\001\310\027\320PR\320RZ\320Z[\320[\\\330\010\013\2108\2203\220k\240\024\240X\250U\260&\270\001\270\021\330\010\013\2102\210X\220S""\230\002\230)\2403\240b\250\013\2607\270#\270Q\330\010\013\2102\210W\220C\220r\230\032\2403\240b\250\007\250s\260\"\260G\2704\270t\3004\300t\3104\310x\320W[\320[\\\330\010\013\2102\210X\220S\230\002\230+\240Q\240e\2501\250C\250t\2601\330\010\013\2102\210V\2203\220b\230\007\230s\240\"\240J\250a\250s\260!\2604\260q\270\004\270A\270T\300\021\300&\310\001\310\021\330\010\013\2102\210Y\220c\230\022\230:\240S\250\001\330\010\017\210q\200A\360\006\000\t!\240\001\330\010\013\2102\210W\220A\330\014\021\220\021\330\014\021\220\021\220\"\220A\220Q\330\010\016\210b\220\006\220a\220t\2301\330\010\036\230a\330\010\014\210J\220d\230&\240\001\240\024\240T\250\024\250T\260\021\260!\2601\260D\270\004\270A\270R\270q\300\004\300A\300S\310\001\310\024\310Q\310d\320RS\320SW\320WX\320XZ\320Z[\320[\\\330\010\017\210u\220D\230\001\320\000`\320`a\340\004\025\220\\\240\021\240\047\250\021\330\004\007\200r\210\023\210A\330\010\016\210j\230\001\230\030\240\021\320\"<\270A\270Q\330\004\"\240\047\250\021\250\047\260\021\330\004\027\220|\2401\240G\2501\340\004\034\230A\330\004\007\200u\210G\2201\330\010\014\210A\330\010\r\210Q\210a\210q\220\001\330\004\010\210\006\210b\220\006\220a\220u\230F\240!\2405\250\002\250&\260\001\260\021\330\004\032\230!\330\004\032\230!\340\t\n\330\010\013\2101\210C\210s\220!\330\010\t\210\021\210#\210Q\210e\2201\220D\230\003\2309\240F\250$\250a\250r\260\021\260$\260a\260r\270\021\270!\330\004\013\2104\210q";
     PyObject *data = NULL;
     #define __Pyx_DecompressString_UNUSED
     #define __Pyx_DecompressString_LZSS_UNUSED
     #endif
     PyObject **stringtab = __pyx_mstate->__pyx_string_tab;
     Py_ssize_t pos = 0;
-    for (int i = 0; i < 257; i++) {
+    for (int i = 0; i < 266; i++) {
       Py_ssize_t bytes_length = str_length_index[i].length;
       PyObject *string = PyUnicode_DecodeUTF8(bytes + pos, bytes_length, NULL);
-      if (likely(string) && i >= 55) PyUnicode_InternInPlace(&string);
+      if (likely(string) && i >= 57) PyUnicode_InternInPlace(&string);
       if (unlikely(!string)) {
         Py_XDECREF(data);
         __PYX_ERR(0, 1, __pyx_L1_error)
@@ -39977,8 +40439,8 @@ static const char bytes[] = " at 0x bytes, got  has no closed loop  has no contr
       stringtab[i] = string;
       pos += bytes_length;
     }
-    for (int i = 257; i < 276; i++) {
-      Py_ssize_t bytes_length = bytes_length_index[i-257].length;
+    for (int i = 266; i < 286; i++) {
+      Py_ssize_t bytes_length = bytes_length_index[i-266].length;
       PyObject *string = PyBytes_FromStringAndSize(bytes + pos, bytes_length);
       stringtab[i] = string;
       pos += bytes_length;
@@ -39988,15 +40450,15 @@ static const char bytes[] = " at 0x bytes, got  has no closed loop  has no contr
       }
     }
     Py_XDECREF(data);
-    for (Py_ssize_t i = 0; i < 276; i++) {
+    for (Py_ssize_t i = 0; i < 286; i++) {
       if (unlikely(PyObject_Hash(stringtab[i]) == -1)) {
         __PYX_ERR(0, 1, __pyx_L1_error)
       }
     }
     #if CYTHON_IMMORTAL_CONSTANTS
     {
-      PyObject **table = stringtab + 257;
-      for (Py_ssize_t i=0; i<19; ++i) {
+      PyObject **table = stringtab + 266;
+      for (Py_ssize_t i=0; i<20; ++i) {
         #if PY_VERSION_HEX >= 0x030F0000
         PyUnstable_SetImmortal(table[i]);
         #elif CYTHON_COMPILING_IN_CPYTHON_FREETHREADING
@@ -40118,69 +40580,74 @@ static int __Pyx_CreateCodeObjects(__pyx_mstatetype *__pyx_mstate) {
     __pyx_mstate_global->__pyx_codeobj_tab[6] = __Pyx_PyCode_New(descr, varnames, __pyx_mstate->__pyx_kp_u_src_exogen_native_controller_pxi, __pyx_mstate->__pyx_n_u_sampler, __pyx_mstate->__pyx_kp_b_iso88591_A_T_6_2S_V1Cs_Cs_Cr_D_asRUUWWZZ, tuple_dedup_map); if (unlikely(!__pyx_mstate_global->__pyx_codeobj_tab[6])) goto bad;
   }
   {
+    const __Pyx_PyCode_New_function_description descr = {6, 0, 0, 12, (unsigned int)(CO_OPTIMIZED|CO_NEWLOCALS), 85};
+    PyObject* const varnames[] = {__pyx_mstate->__pyx_n_u_self, __pyx_mstate->__pyx_n_u_calls, __pyx_mstate->__pyx_n_u_q, __pyx_mstate->__pyx_n_u_qd, __pyx_mstate->__pyx_n_u_qdd, __pyx_mstate->__pyx_n_u_qddd, __pyx_mstate->__pyx_n_u_time, __pyx_mstate->__pyx_n_u_qm, __pyx_mstate->__pyx_n_u_tau, __pyx_mstate->__pyx_n_u_k, __pyx_mstate->__pyx_n_u_i, __pyx_mstate->__pyx_n_u_t0};
+    __pyx_mstate_global->__pyx_codeobj_tab[7] = __Pyx_PyCode_New(descr, varnames, __pyx_mstate->__pyx_kp_u_src_exogen_native_controller_pxi, __pyx_mstate->__pyx_n_u_time_steps, __pyx_mstate->__pyx_kp_b_iso88591_A_1F_3c_XS_Ct1_A_8_Q_E_at1_auAQa, tuple_dedup_map); if (unlikely(!__pyx_mstate_global->__pyx_codeobj_tab[7])) goto bad;
+  }
+  {
     const __Pyx_PyCode_New_function_description descr = {1, 0, 0, 1, (unsigned int)(CO_OPTIMIZED|CO_NEWLOCALS), 1};
     PyObject* const varnames[] = {__pyx_mstate->__pyx_n_u_self};
-    __pyx_mstate_global->__pyx_codeobj_tab[7] = __Pyx_PyCode_New(descr, varnames, __pyx_mstate->__pyx_kp_u_tree_fragment, __pyx_mstate->__pyx_n_u_reduce_cython, __pyx_mstate->__pyx_kp_b_iso88591_Q, tuple_dedup_map); if (unlikely(!__pyx_mstate_global->__pyx_codeobj_tab[7])) goto bad;
+    __pyx_mstate_global->__pyx_codeobj_tab[8] = __Pyx_PyCode_New(descr, varnames, __pyx_mstate->__pyx_kp_u_tree_fragment, __pyx_mstate->__pyx_n_u_reduce_cython, __pyx_mstate->__pyx_kp_b_iso88591_Q, tuple_dedup_map); if (unlikely(!__pyx_mstate_global->__pyx_codeobj_tab[8])) goto bad;
   }
   {
     const __Pyx_PyCode_New_function_description descr = {2, 0, 0, 2, (unsigned int)(CO_OPTIMIZED|CO_NEWLOCALS), 3};
     PyObject* const varnames[] = {__pyx_mstate->__pyx_n_u_self, __pyx_mstate->__pyx_n_u_pyx_state};
-    __pyx_mstate_global->__pyx_codeobj_tab[8] = __Pyx_PyCode_New(descr, varnames, __pyx_mstate->__pyx_kp_u_tree_fragment, __pyx_mstate->__pyx_n_u_setstate_cython, __pyx_mstate->__pyx_kp_b_iso88591_Q, tuple_dedup_map); if (unlikely(!__pyx_mstate_global->__pyx_codeobj_tab[8])) goto bad;
+    __pyx_mstate_global->__pyx_codeobj_tab[9] = __Pyx_PyCode_New(descr, varnames, __pyx_mstate->__pyx_kp_u_tree_fragment, __pyx_mstate->__pyx_n_u_setstate_cython, __pyx_mstate->__pyx_kp_b_iso88591_Q, tuple_dedup_map); if (unlikely(!__pyx_mstate_global->__pyx_codeobj_tab[9])) goto bad;
   }
   {
     const __Pyx_PyCode_New_function_description descr = {2, 0, 0, 10, (unsigned int)(CO_OPTIMIZED|CO_NEWLOCALS), 30};
     PyObject* const varnames[] = {__pyx_mstate->__pyx_n_u_t, __pyx_mstate->__pyx_n_u_e, __pyx_mstate->__pyx_n_u_m, __pyx_mstate->__pyx_n_u_J, __pyx_mstate->__pyx_n_u_k, __pyx_mstate->__pyx_n_u_met, __pyx_mstate->__pyx_n_u_prev, __pyx_mstate->__pyx_n_u_mv, __pyx_mstate->__pyx_n_u_pv, __pyx_mstate->__pyx_n_u_zero};
-    __pyx_mstate_global->__pyx_codeobj_tab[9] = __Pyx_PyCode_New(descr, varnames, __pyx_mstate->__pyx_kp_u_src_exogen__native_pyx, __pyx_mstate->__pyx_n_u_indices, __pyx_mstate->__pyx_kp_b_iso88591_q_q_q_as_Rs_Cr_Bc_j_TUUZZ_2T_6, tuple_dedup_map); if (unlikely(!__pyx_mstate_global->__pyx_codeobj_tab[9])) goto bad;
+    __pyx_mstate_global->__pyx_codeobj_tab[10] = __Pyx_PyCode_New(descr, varnames, __pyx_mstate->__pyx_kp_u_src_exogen__native_pyx, __pyx_mstate->__pyx_n_u_indices, __pyx_mstate->__pyx_kp_b_iso88591_q_q_q_as_Rs_Cr_Bc_j_TUUZZ_2T_6, tuple_dedup_map); if (unlikely(!__pyx_mstate_global->__pyx_codeobj_tab[10])) goto bad;
   }
   {
     const __Pyx_PyCode_New_function_description descr = {5, 0, 0, 9, (unsigned int)(CO_OPTIMIZED|CO_NEWLOCALS), 58};
     PyObject* const varnames[] = {__pyx_mstate->__pyx_n_u_model, __pyx_mstate->__pyx_n_u_index, __pyx_mstate->__pyx_n_u_inp, __pyx_mstate->__pyx_n_u_raw, __pyx_mstate->__pyx_n_u_n_out, __pyx_mstate->__pyx_n_u_f, __pyx_mstate->__pyx_n_u_p, __pyx_mstate->__pyx_n_u_result, __pyx_mstate->__pyx_n_u_out};
-    __pyx_mstate_global->__pyx_codeobj_tab[10] = __Pyx_PyCode_New(descr, varnames, __pyx_mstate->__pyx_kp_u_src_exogen__native_pyx, __pyx_mstate->__pyx_n_u_block, __pyx_mstate->__pyx_kp_b_iso88591_m1G1_r_A_j_Qa_RvQa_1_3at3as_1_1, tuple_dedup_map); if (unlikely(!__pyx_mstate_global->__pyx_codeobj_tab[10])) goto bad;
+    __pyx_mstate_global->__pyx_codeobj_tab[11] = __Pyx_PyCode_New(descr, varnames, __pyx_mstate->__pyx_kp_u_src_exogen__native_pyx, __pyx_mstate->__pyx_n_u_block, __pyx_mstate->__pyx_kp_b_iso88591_m1G1_r_A_j_Qa_RvQa_1_3at3as_1_1, tuple_dedup_map); if (unlikely(!__pyx_mstate_global->__pyx_codeobj_tab[11])) goto bad;
   }
   {
     const __Pyx_PyCode_New_function_description descr = {8, 0, 0, 18, (unsigned int)(CO_OPTIMIZED|CO_NEWLOCALS), 71};
     PyObject* const varnames[] = {__pyx_mstate->__pyx_n_u_model, __pyx_mstate->__pyx_n_u_index, __pyx_mstate->__pyx_n_u_t, __pyx_mstate->__pyx_n_u_state, __pyx_mstate->__pyx_n_u_raw, __pyx_mstate->__pyx_n_u_dist_on, __pyx_mstate->__pyx_n_u_n_out, __pyx_mstate->__pyx_n_u_qdel, __pyx_mstate->__pyx_n_u_f, __pyx_mstate->__pyx_n_u_p, __pyx_mstate->__pyx_n_u_ref, __pyx_mstate->__pyx_n_u_d, __pyx_mstate->__pyx_n_u_dp, __pyx_mstate->__pyx_n_u_dx, __pyx_mstate->__pyx_n_u_out, __pyx_mstate->__pyx_n_u_dv, __pyx_mstate->__pyx_n_u_ov, __pyx_mstate->__pyx_n_u_trig};
-    __pyx_mstate_global->__pyx_codeobj_tab[11] = __Pyx_PyCode_New(descr, varnames, __pyx_mstate->__pyx_kp_u_src_exogen__native_pyx, __pyx_mstate->__pyx_n_u_closed_loop, __pyx_mstate->__pyx_kp_b_iso88591_a_r_A_j_AQ_1G1_A_uG1_A_Qaq_b_au, tuple_dedup_map); if (unlikely(!__pyx_mstate_global->__pyx_codeobj_tab[11])) goto bad;
+    __pyx_mstate_global->__pyx_codeobj_tab[12] = __Pyx_PyCode_New(descr, varnames, __pyx_mstate->__pyx_kp_u_src_exogen__native_pyx, __pyx_mstate->__pyx_n_u_closed_loop, __pyx_mstate->__pyx_kp_b_iso88591_a_r_A_j_AQ_1G1_A_uG1_A_Qaq_b_au, tuple_dedup_map); if (unlikely(!__pyx_mstate_global->__pyx_codeobj_tab[12])) goto bad;
   }
   {
     const __Pyx_PyCode_New_function_description descr = {1, 0, 0, 1, (unsigned int)(CO_OPTIMIZED|CO_NEWLOCALS), 1};
     PyObject* const varnames[] = {__pyx_mstate->__pyx_n_u_self};
-    __pyx_mstate_global->__pyx_codeobj_tab[12] = __Pyx_PyCode_New(descr, varnames, __pyx_mstate->__pyx_kp_u_tree_fragment, __pyx_mstate->__pyx_n_u_reduce_cython, __pyx_mstate->__pyx_kp_b_iso88591_Q, tuple_dedup_map); if (unlikely(!__pyx_mstate_global->__pyx_codeobj_tab[12])) goto bad;
+    __pyx_mstate_global->__pyx_codeobj_tab[13] = __Pyx_PyCode_New(descr, varnames, __pyx_mstate->__pyx_kp_u_tree_fragment, __pyx_mstate->__pyx_n_u_reduce_cython, __pyx_mstate->__pyx_kp_b_iso88591_Q, tuple_dedup_map); if (unlikely(!__pyx_mstate_global->__pyx_codeobj_tab[13])) goto bad;
   }
   {
     const __Pyx_PyCode_New_function_description descr = {2, 0, 0, 2, (unsigned int)(CO_OPTIMIZED|CO_NEWLOCALS), 3};
     PyObject* const varnames[] = {__pyx_mstate->__pyx_n_u_self, __pyx_mstate->__pyx_n_u_pyx_state};
-    __pyx_mstate_global->__pyx_codeobj_tab[13] = __Pyx_PyCode_New(descr, varnames, __pyx_mstate->__pyx_kp_u_tree_fragment, __pyx_mstate->__pyx_n_u_setstate_cython, __pyx_mstate->__pyx_kp_b_iso88591_Q, tuple_dedup_map); if (unlikely(!__pyx_mstate_global->__pyx_codeobj_tab[13])) goto bad;
+    __pyx_mstate_global->__pyx_codeobj_tab[14] = __Pyx_PyCode_New(descr, varnames, __pyx_mstate->__pyx_kp_u_tree_fragment, __pyx_mstate->__pyx_n_u_setstate_cython, __pyx_mstate->__pyx_kp_b_iso88591_Q, tuple_dedup_map); if (unlikely(!__pyx_mstate_global->__pyx_codeobj_tab[14])) goto bad;
   }
   {
     const __Pyx_PyCode_New_function_description descr = {2, 0, 0, 5, (unsigned int)(CO_OPTIMIZED|CO_NEWLOCALS), 173};
     PyObject* const varnames[] = {__pyx_mstate->__pyx_n_u_self, __pyx_mstate->__pyx_n_u_steps, __pyx_mstate->__pyx_n_u_k0, __pyx_mstate->__pyx_n_u_end, __pyx_mstate->__pyx_n_u_k};
-    __pyx_mstate_global->__pyx_codeobj_tab[14] = __Pyx_PyCode_New(descr, varnames, __pyx_mstate->__pyx_kp_u_src_exogen__native_pyx, __pyx_mstate->__pyx_n_u_advance, __pyx_mstate->__pyx_kp_b_iso88591_A_6_1_A_7q_t_S_Q_q_T_T_T_d_F_PTT, tuple_dedup_map); if (unlikely(!__pyx_mstate_global->__pyx_codeobj_tab[14])) goto bad;
+    __pyx_mstate_global->__pyx_codeobj_tab[15] = __Pyx_PyCode_New(descr, varnames, __pyx_mstate->__pyx_kp_u_src_exogen__native_pyx, __pyx_mstate->__pyx_n_u_advance, __pyx_mstate->__pyx_kp_b_iso88591_A_6_1_A_7q_t_S_Q_q_T_T_T_d_F_PTT, tuple_dedup_map); if (unlikely(!__pyx_mstate_global->__pyx_codeobj_tab[15])) goto bad;
   }
   {
     const __Pyx_PyCode_New_function_description descr = {1, 0, 0, 1, (unsigned int)(CO_OPTIMIZED|CO_NEWLOCALS), 188};
     PyObject* const varnames[] = {__pyx_mstate->__pyx_n_u_self};
-    __pyx_mstate_global->__pyx_codeobj_tab[15] = __Pyx_PyCode_New(descr, varnames, __pyx_mstate->__pyx_kp_u_src_exogen__native_pyx, __pyx_mstate->__pyx_n_u_outputs, __pyx_mstate->__pyx_kp_b_iso88591_A_1D_D_D_D_t1_r_q_Ry_F_D, tuple_dedup_map); if (unlikely(!__pyx_mstate_global->__pyx_codeobj_tab[15])) goto bad;
+    __pyx_mstate_global->__pyx_codeobj_tab[16] = __Pyx_PyCode_New(descr, varnames, __pyx_mstate->__pyx_kp_u_src_exogen__native_pyx, __pyx_mstate->__pyx_n_u_outputs, __pyx_mstate->__pyx_kp_b_iso88591_A_1D_D_D_D_t1_r_q_Ry_F_D, tuple_dedup_map); if (unlikely(!__pyx_mstate_global->__pyx_codeobj_tab[16])) goto bad;
   }
   {
     const __Pyx_PyCode_New_function_description descr = {1, 0, 0, 1, (unsigned int)(CO_OPTIMIZED|CO_NEWLOCALS), 1};
     PyObject* const varnames[] = {__pyx_mstate->__pyx_n_u_self};
-    __pyx_mstate_global->__pyx_codeobj_tab[16] = __Pyx_PyCode_New(descr, varnames, __pyx_mstate->__pyx_kp_u_tree_fragment, __pyx_mstate->__pyx_n_u_reduce_cython, __pyx_mstate->__pyx_kp_b_iso88591_Q, tuple_dedup_map); if (unlikely(!__pyx_mstate_global->__pyx_codeobj_tab[16])) goto bad;
+    __pyx_mstate_global->__pyx_codeobj_tab[17] = __Pyx_PyCode_New(descr, varnames, __pyx_mstate->__pyx_kp_u_tree_fragment, __pyx_mstate->__pyx_n_u_reduce_cython, __pyx_mstate->__pyx_kp_b_iso88591_Q, tuple_dedup_map); if (unlikely(!__pyx_mstate_global->__pyx_codeobj_tab[17])) goto bad;
   }
   {
     const __Pyx_PyCode_New_function_description descr = {2, 0, 0, 2, (unsigned int)(CO_OPTIMIZED|CO_NEWLOCALS), 3};
     PyObject* const varnames[] = {__pyx_mstate->__pyx_n_u_self, __pyx_mstate->__pyx_n_u_pyx_state};
-    __pyx_mstate_global->__pyx_codeobj_tab[17] = __Pyx_PyCode_New(descr, varnames, __pyx_mstate->__pyx_kp_u_tree_fragment, __pyx_mstate->__pyx_n_u_setstate_cython, __pyx_mstate->__pyx_kp_b_iso88591_Q, tuple_dedup_map); if (unlikely(!__pyx_mstate_global->__pyx_codeobj_tab[17])) goto bad;
+    __pyx_mstate_global->__pyx_codeobj_tab[18] = __Pyx_PyCode_New(descr, varnames, __pyx_mstate->__pyx_kp_u_tree_fragment, __pyx_mstate->__pyx_n_u_setstate_cython, __pyx_mstate->__pyx_kp_b_iso88591_Q, tuple_dedup_map); if (unlikely(!__pyx_mstate_global->__pyx_codeobj_tab[18])) goto bad;
   }
   {
     const __Pyx_PyCode_New_function_description descr = {12, 0, 0, 32, (unsigned int)(CO_OPTIMIZED|CO_NEWLOCALS), 195};
     PyObject* const varnames[] = {__pyx_mstate->__pyx_n_u_model, __pyx_mstate->__pyx_n_u_index, __pyx_mstate->__pyx_n_u_raw, __pyx_mstate->__pyx_n_u_x0, __pyx_mstate->__pyx_n_u_n_out, __pyx_mstate->__pyx_n_u_joints, __pyx_mstate->__pyx_n_u_h, __pyx_mstate->__pyx_n_u_n_steps, __pyx_mstate->__pyx_n_u_decimate, __pyx_mstate->__pyx_n_u_k_on, __pyx_mstate->__pyx_n_u_delay, __pyx_mstate->__pyx_n_u_sampler, __pyx_mstate->__pyx_n_u_s, __pyx_mstate->__pyx_n_u_n, __pyx_mstate->__pyx_n_u_x_arr, __pyx_mstate->__pyx_n_u_x, __pyx_mstate->__pyx_n_u_samples, __pyx_mstate->__pyx_n_u_t_arr, __pyx_mstate->__pyx_n_u_states, __pyx_mstate->__pyx_n_u_outputs, __pyx_mstate->__pyx_n_u_log, __pyx_mstate->__pyx_n_u_tv, __pyx_mstate->__pyx_n_u_xs, __pyx_mstate->__pyx_n_u_ys, __pyx_mstate->__pyx_n_u_lg, __pyx_mstate->__pyx_n_u_st, __pyx_mstate->__pyx_n_u_smp, __pyx_mstate->__pyx_n_u_work, __pyx_mstate->__pyx_n_u_trig, __pyx_mstate->__pyx_n_u_k, __pyx_mstate->__pyx_n_u_m, __pyx_mstate->__pyx_n_u_bad};
-    __pyx_mstate_global->__pyx_codeobj_tab[18] = __Pyx_PyCode_New(descr, varnames, __pyx_mstate->__pyx_kp_u_src_exogen__native_pyx, __pyx_mstate->__pyx_n_u_run, __pyx_mstate->__pyx_kp_b_iso88591_a_xr_3ir_j_1AS_wgQgV2V1D_xsRS_v, tuple_dedup_map); if (unlikely(!__pyx_mstate_global->__pyx_codeobj_tab[18])) goto bad;
+    __pyx_mstate_global->__pyx_codeobj_tab[19] = __Pyx_PyCode_New(descr, varnames, __pyx_mstate->__pyx_kp_u_src_exogen__native_pyx, __pyx_mstate->__pyx_n_u_run, __pyx_mstate->__pyx_kp_b_iso88591_a_xr_3ir_j_1AS_wgQgV2V1D_xsRS_v, tuple_dedup_map); if (unlikely(!__pyx_mstate_global->__pyx_codeobj_tab[19])) goto bad;
   }
   {
     const __Pyx_PyCode_New_function_description descr = {18, 0, 0, 36, (unsigned int)(CO_OPTIMIZED|CO_NEWLOCALS), 240};
     PyObject* const varnames[] = {__pyx_mstate->__pyx_n_u_model, __pyx_mstate->__pyx_n_u_ideal, __pyx_mstate->__pyx_n_u_extended, __pyx_mstate->__pyx_n_u_raw, __pyx_mstate->__pyx_n_u_use_extended, __pyx_mstate->__pyx_n_u_x, __pyx_mstate->__pyx_n_u_h, __pyx_mstate->__pyx_n_u_n_steps, __pyx_mstate->__pyx_n_u_k_on, __pyx_mstate->__pyx_n_u_decimate, __pyx_mstate->__pyx_n_u_traj, __pyx_mstate->__pyx_n_u_met, __pyx_mstate->__pyx_n_u_t_bad, __pyx_mstate->__pyx_n_u_n_out, __pyx_mstate->__pyx_n_u_q_index, __pyx_mstate->__pyx_n_u_qd_index, __pyx_mstate->__pyx_n_u_start, __pyx_mstate->__pyx_n_u_stop, __pyx_mstate->__pyx_n_u_N, __pyx_mstate->__pyx_n_u_size, __pyx_mstate->__pyx_n_u_pp, __pyx_mstate->__pyx_n_u_n, __pyx_mstate->__pyx_n_u_joints, __pyx_mstate->__pyx_n_u_i, __pyx_mstate->__pyx_n_u_s, __pyx_mstate->__pyx_n_u_f_ideal, __pyx_mstate->__pyx_n_u_f_ext, __pyx_mstate->__pyx_n_u_tv, __pyx_mstate->__pyx_n_u_st, __pyx_mstate->__pyx_n_u_stp, __pyx_mstate->__pyx_n_u_tr, __pyx_mstate->__pyx_n_u_work, __pyx_mstate->__pyx_n_u_trig, __pyx_mstate->__pyx_n_u_tbuf, __pyx_mstate->__pyx_n_u_r, __pyx_mstate->__pyx_n_u_k};
-    __pyx_mstate_global->__pyx_codeobj_tab[19] = __Pyx_PyCode_New(descr, varnames, __pyx_mstate->__pyx_kp_u_src_exogen__native_pyx, __pyx_mstate->__pyx_n_u_run_batch_chunk, __pyx_mstate->__pyx_kp_b_iso88591_q_aq_7_7_q_gV1A_uCvQc_Bd_V1Cs_B, tuple_dedup_map); if (unlikely(!__pyx_mstate_global->__pyx_codeobj_tab[19])) goto bad;
+    __pyx_mstate_global->__pyx_codeobj_tab[20] = __Pyx_PyCode_New(descr, varnames, __pyx_mstate->__pyx_kp_u_src_exogen__native_pyx, __pyx_mstate->__pyx_n_u_run_batch_chunk, __pyx_mstate->__pyx_kp_b_iso88591_q_aq_7_7_q_gV1A_uCvQc_Bd_V1Cs_B, tuple_dedup_map); if (unlikely(!__pyx_mstate_global->__pyx_codeobj_tab[20])) goto bad;
   }
   Py_DECREF(tuple_dedup_map);
   return 0;
@@ -43599,6 +44066,152 @@ static CYTHON_INLINE PyObject* __Pyx____Pyx_PyUnicode_From_size_t(size_t value, 
     }
     return __Pyx_PyUnicode_BuildFromAscii(ulength, dpos, (int) length, prepend_sign, padding_char);
 }
+
+/* PyNumberBinop */
+#if !(CYTHON_COMPILING_IN_PYPY || CYTHON_COMPILING_IN_GRAAL || CYTHON_COMPILING_IN_LIMITED_API)
+#if CYTHON_USE_TYPE_SLOTS || __PYX_LIMITED_VERSION_HEX >= 0x030A0000
+#ifndef __Pyx_DEFINED_BinopTypeError
+#define __Pyx_DEFINED_BinopTypeError
+static void __Pyx_BinopTypeError(PyObject *op1, PyObject *op2, const char* op, int inplace) {
+    char opname[4] = {op[0], op[1], 0, 0};
+    if (inplace) {
+        opname[op[1] ? 2 : 1] = '=';
+    }
+    __Pyx_RaiseErrorWithObjectTypes1(
+        PyExc_TypeError,
+        "unsupported operand type(s) for %.3s: '" __Pyx_FMT_TYPENAME "' and '" __Pyx_FMT_TYPENAME "'",
+        opname, op1, op2);
+}
+#endif
+#endif
+#ifndef __Pyx_DEFINED_PyNumber_Subtract_xfloat_object
+#define __Pyx_DEFINED_PyNumber_Subtract_xfloat_object
+static PyObject* __Pyx_PyNumber_Subtract_xfloat_object(PyObject *op1, PyObject *op2, int inplace) {
+    if (PyLong_CheckExact(op2)) {
+        double int_op2;
+        #if CYTHON_USE_PYLONG_INTERNALS
+        if (__Pyx_PyLong_IsCompact(op2)) {
+            Py_ssize_t compact_op2 = __Pyx_PyLong_CompactValue(op2);
+            if (compact_op2 == 0) return __Pyx_NewRef(op1);
+            int_op2 = (double) compact_op2;
+        } else
+        #endif
+        {
+            int_op2 = PyLong_AsDouble(op2);
+            if (unlikely((int_op2 == -1.) && PyErr_Occurred())) return NULL;
+            #if !CYTHON_USE_PYLONG_INTERNALS
+            if (int_op2 == 0.) return __Pyx_NewRef(op1);
+            #endif
+        }
+        double float_op1 = __Pyx_PyFloat_AS_DOUBLE(op1);
+        #if !CYTHON_ASSUME_SAFE_MACROS
+        if (unlikely((float_op1 == -1.) && PyErr_Occurred())) return NULL;
+        #endif
+        return PyFloat_FromDouble(float_op1 - int_op2);
+    }
+    if (PyLong_Check(op2)) {
+        binaryfunc slot_func = __Pyx_PyType_GetSubSlot(&PyFloat_Type, tp_as_number, nb_subtract, binaryfunc);
+        if (likely(slot_func)) {
+            return slot_func(op1, op2);
+        }
+    }
+    #if CYTHON_USE_TYPE_SLOTS || __PYX_LIMITED_VERSION_HEX >= 0x030A0000
+    {
+        PyTypeObject *type_op2 = Py_TYPE(op2);
+        binaryfunc slot_func = __Pyx_PyType_GetSubSlot(type_op2, tp_as_number, nb_subtract, binaryfunc);
+        if (likely(slot_func)) {
+            PyObject *result = slot_func(op1, op2);
+            if (likely(result != Py_NotImplemented)) {
+                return result;
+            }
+            Py_DECREF(result);
+        }
+        __Pyx_BinopTypeError(op1, op2, "-", inplace);
+        return NULL;
+    }
+    #else
+    return (inplace) ? PyNumber_InPlaceSubtract(op1, op2) : PyNumber_Subtract(op1, op2);
+    #endif
+}
+#endif
+#ifndef __Pyx_DEFINED_PyNumber_Subtract_xint_object
+#define __Pyx_DEFINED_PyNumber_Subtract_xint_object
+static PyObject* __Pyx_PyNumber_Subtract_xint_object(PyObject *op1, PyObject *op2, int inplace) {
+    if (PyFloat_CheckExact(op2)) {
+        double int_op1;
+        #if CYTHON_USE_PYLONG_INTERNALS
+        if (__Pyx_PyLong_IsCompact(op1)) {
+            Py_ssize_t compact_op1 = __Pyx_PyLong_CompactValue(op1);
+            int_op1 = (double) compact_op1;
+        } else
+        #endif
+        {
+            int_op1 = PyLong_AsDouble(op1);
+            if (unlikely((int_op1 == -1.) && PyErr_Occurred())) return NULL;
+        }
+        double float_op2 = __Pyx_PyFloat_AS_DOUBLE(op2);
+        #if !CYTHON_ASSUME_SAFE_MACROS
+        if (unlikely((float_op2 == -1.) && PyErr_Occurred())) return NULL;
+        #endif
+        return PyFloat_FromDouble(int_op1 - float_op2);
+    }
+    #if CYTHON_USE_TYPE_SLOTS || __PYX_LIMITED_VERSION_HEX >= 0x030A0000
+    {
+        PyTypeObject *type_op2 = Py_TYPE(op2);
+        binaryfunc slot_func = __Pyx_PyType_GetSubSlot(type_op2, tp_as_number, nb_subtract, binaryfunc);
+        if (likely(slot_func)) {
+            PyObject *result = slot_func(op1, op2);
+            if (likely(result != Py_NotImplemented)) {
+                return result;
+            }
+            Py_DECREF(result);
+        }
+        __Pyx_BinopTypeError(op1, op2, "-", inplace);
+        return NULL;
+    }
+    #else
+    return (inplace) ? PyNumber_InPlaceSubtract(op1, op2) : PyNumber_Subtract(op1, op2);
+    #endif
+}
+#endif
+static CYTHON_INLINE PyObject* __Pyx__PyNumber_Subtract_object_object(PyObject *op1, PyObject *op2, int inplace) {
+    if (PyFloat_CheckExact(op1)) {
+        if (PyFloat_CheckExact(op2)) {
+            double float_op2 = __Pyx_PyFloat_AS_DOUBLE(op2);
+            #if !CYTHON_ASSUME_SAFE_MACROS
+            if (unlikely((float_op2 == -1.) && PyErr_Occurred())) return NULL;
+            #endif
+            double float_op1 = __Pyx_PyFloat_AS_DOUBLE(op1);
+            #if !CYTHON_ASSUME_SAFE_MACROS
+            if (unlikely((float_op1 == -1.) && PyErr_Occurred())) return NULL;
+            #endif
+            return PyFloat_FromDouble(float_op1 - float_op2);
+        }
+        return __Pyx_PyNumber_Subtract_xfloat_object(op1, op2, inplace);
+    }
+    if (PyLong_CheckExact(op1)) {
+        if (PyLong_CheckExact(op2)) {
+            #if CYTHON_USE_PYLONG_INTERNALS
+            if (__Pyx_PyLong_IsCompact(op1)) {
+                Py_ssize_t int_op1 = __Pyx_PyLong_CompactValue(op1);
+                if (__Pyx_PyLong_IsCompact(op2)) {
+                    Py_ssize_t int_op2 = __Pyx_PyLong_CompactValue(op2);
+                    if (int_op2 == 0) return __Pyx_NewRef(op1);
+                    return PyLong_FromSsize_t(int_op1 - int_op2);
+                }
+            }
+            else if (__Pyx_PyLong_IsZero(op2)) return __Pyx_NewRef(op1);
+            #endif
+            binaryfunc slot_func = __Pyx_PyType_GetSubSlot(&PyLong_Type, tp_as_number, nb_subtract, binaryfunc);
+            if (likely(slot_func)) {
+                return slot_func(op1, op2);
+            }
+        }
+        return __Pyx_PyNumber_Subtract_xint_object(op1, op2, inplace);
+    }
+    return (inplace) ? PyNumber_InPlaceSubtract(op1, op2) : PyNumber_Subtract(op1, op2);
+}
+#endif
 
 /* SliceObject */
 static CYTHON_INLINE PyObject* __Pyx_PyObject_GetSlice(PyObject* obj,

@@ -81,3 +81,21 @@ cdef class Controller:
         out.s.amp, out.s.freq, out.s.offset = &amp[0], &freq[0], &offset[0]
         out.s.status, out.s.faults = 0, 0
         return out
+
+    def time_steps(self, long calls, double[::1] q, double[::1] qd, double[::1] qdd, double[::1] qddd):
+        """Seconds for `calls` steps in a C loop, the first angle moving by 1e-6 rad a call (make bench)."""
+        import time
+        cdef double qm[MAX_JOINTS]
+        cdef double tau[MAX_JOINTS]
+        cdef long k
+        cdef int i
+        if q.shape[0] != self.joints or qd.shape[0] != self.joints:
+            raise ValueError(f"q and the reference take {self.joints} entries")
+        for i in range(self.joints):
+            qm[i] = q[i]
+        t0 = time.perf_counter()
+        with nogil:
+            for k in range(calls):
+                qm[0] = q[0] + 1e-6 * (k % 100)
+                self.step_(self.c, self.p, qm, qm, &qd[0], &qdd[0], &qddd[0], tau)
+        return time.perf_counter() - t0
