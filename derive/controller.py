@@ -1,4 +1,4 @@
-"""Reference trajectory and flatness control law (eq. 18-19, 28-29), DESIGN.md section 5."""
+"""Reference trajectory and flatness control law (eq. 18-19, 28-29), docs/design.md section 5."""
 import sympy as sp
 
 

@@ -1,4 +1,4 @@
-"""Interaction torque from the wearer's delayed foot force (DESIGN.md section 3, eq. 5-9)."""
+"""Interaction torque from the wearer's delayed foot force (docs/design.md section 3, eq. 5-9)."""
 from dataclasses import dataclass
 
 import sympy as sp
@@ -21,7 +21,7 @@ class InteractionParams:
 
 
 def jacobian(model):
-    """J = d(x_foot, y_foot) / dq, differentiated (eq. 6; erratum 4 in DESIGN.md section 8)."""
+    """J = d(x_foot, y_foot) / dq, differentiated (eq. 6; erratum 4 in docs/design.md section 8)."""
     return model.foot.jacobian(model.q).applyfunc(sp.expand)
 
 
@@ -39,7 +39,7 @@ def force_taylor(ip, q, qdot):
 
 
 def tau_d(J, F, ip, on):
-    """tau_d = on * (J^T F + tau_load)  (eq. 6, 9 and the load step of DESIGN.md section 3)."""
+    """tau_d = on * (J^T F + tau_load)  (eq. 6, 9 and the load step of docs/design.md section 3)."""
     return on * (J.T * F + ip.tau_load)
 
 

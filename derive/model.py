@@ -1,4 +1,4 @@
-"""Euler-Lagrange model of a planar serial chain (DESIGN.md sections 1-2, eq. 1-4).
+"""Euler-Lagrange model of a planar serial chain (docs/design.md sections 1-2, eq. 1-4).
 
 The chain is described by its links (mass, length, centre-of-mass distance,
 inertia) and by the sign with which each joint angle adds to the previous
@@ -36,7 +36,7 @@ class Chain:
         return len(self.signs)
 
 
-#: The paper's exoskeleton: hip (+1) and knee (-1), phi2 = q1 - q2, force at the foot (DESIGN.md section 1).
+#: The paper's exoskeleton: hip (+1) and knee (-1), phi2 = q1 - q2, force at the foot (docs/design.md section 1).
 EXO2 = Chain(signs=(1, -1))
 
 
@@ -91,7 +91,7 @@ def state_symbols(n):
 
 
 def link_angles(chain, q):
-    """phi_i = sum_{j <= i} (sign_j q_j + rest_j)  (DESIGN.md section 1)."""
+    """phi_i = sum_{j <= i} (sign_j q_j + rest_j)  (docs/design.md section 1)."""
     phi, acc = [], sp.Integer(0)
     for sign, rest, qi in zip(chain.signs, chain.rest, q):
         acc = acc + sign * qi + rest
@@ -127,7 +127,7 @@ def christoffel_C(M, q, qdot):
 
 
 def lagrangian_model(chain=EXO2, par=None):
-    """Derive M, C, G from T and V (DESIGN.md section 2): M = d^2 T / dqdot^2, G = dV/dq.
+    """Derive M, C, G from T and V (docs/design.md section 2): M = d^2 T / dqdot^2, G = dV/dq.
 
     For a planar chain the centre-of-mass speeds are written with the
     identity |sum_a L_a e(phi_a) phidot_a|^2 = sum_ab L_a L_b cos(phi_a - phi_b)

@@ -1,4 +1,4 @@
-"""Disturbance observer (eq. 10-17) and high-gain observer (eq. 24-27), DESIGN.md sections 4 and 6."""
+"""Disturbance observer (eq. 10-17) and high-gain observer (eq. 24-27), docs/design.md sections 4 and 6."""
 import sympy as sp
 
 
@@ -34,7 +34,7 @@ def do_rhs(z, w, Phi, alpha):
 
 
 def hgo_rhs(qhat, what, q, Phi_hat, theta, tauhat, uses_tauhat):
-    """HGO (eq. 27), optionally fed by the DO estimate (DESIGN.md section 6).
+    """HGO (eq. 27), optionally fed by the DO estimate (docs/design.md section 6).
 
     qhat_dot = what - 2 theta (qhat - q)
     what_dot = Phi(xhat, u) + uses_tauhat * tauhat - theta^2 (qhat - q)
@@ -51,7 +51,7 @@ def momentum_rhs(xi, M, C, G, w, u, K):
     r = K (M(q) w - xi),   xi_dot = u + C(q, w)^T w - G(q) + r,
 
     so that with Mdot = C + C^T, r_dot = K (tau_d - r): first-order tracking of
-    tau_d itself, not of Minv tau_d (DESIGN.md section 7: that one moves with
+    tau_d itself, not of Minv tau_d (docs/design.md section 7: that one moves with
     q). Returns (xi_dot, r).
     """
     r = sp.Matrix([K[i] * e for i, e in enumerate(M * w - xi)])

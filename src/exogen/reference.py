@@ -1,4 +1,4 @@
-"""numpy reference of the closed loops and RK4, written by hand from DESIGN.md sections 2-6.
+"""numpy reference of the closed loops and RK4, written by hand from docs/design.md sections 2-6.
 
 Not lambdified from derive/: it is the independent check of the generator.
 The equations are written once over state components, so that the same code
@@ -38,7 +38,7 @@ def prepare(params):
 
 
 def model_terms(P, m, variant, q1, q1dot, q2, q2dot):
-    """(M11, M12, M22, c1, c2, G1, G2): DESIGN.md section 2, or eq. (2) as printed (variant 'paper')."""
+    """(M11, M12, M22, c1, c2, G1, G2): docs/design.md section 2, or eq. (2) as printed (variant 'paper')."""
     sign = -1.0 if variant == "lagrangian" else 1.0          # erratum 1: M12 and G2
     b = m.m2 * m.l1 * m.d2
     c2_, s2_ = P.cos(q2), P.sin(q2)
@@ -122,7 +122,7 @@ def closed_loop(mode, variant, t, s, P, on):
     if has_do:
         Phi1, Phi2 = solve(Mc11, Mc12, Mc22, tau1 - cc1 - Gc1, tau2 - cc2 - Gc2)  # eq. 10
         if mode == "hgo_do":
-            e1, e2 = qc1 - q1, qc2 - q2                                        # eq. 27, DESIGN.md 6
+            e1, e2 = qc1 - q1, qc2 - q2                                        # eq. 27, docs/design.md 6
             d += [wc1 - 2 * P.theta1 * e1, Phi1 + P.beta * th1 - P.theta1**2 * e1,
                   wc2 - 2 * P.theta2 * e2, Phi2 + P.beta * th2 - P.theta2**2 * e2]
         if momentum:
