@@ -12,3 +12,7 @@ class SimulationDiverged(RuntimeError):
         self.t, self.state, self.result = t, state, result
         super().__init__(f"simulation diverged at t = {t:.6g} s: state = {[float(v) for v in state]}; "
                          f"{0 if result is None else len(result.t)} samples kept")
+
+
+class UsageError(ValueError):
+    """A request exogen cannot honour: the output folder, the memory, the cluster; the message says why."""

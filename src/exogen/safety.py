@@ -1,0 +1,136 @@
+"""Guards for hostile input: safe names, memory estimates, strict JSON, and the CLIs' one-line errors."""
+import argparse
+import math
+import os
+import re
+import sys
+
+from .errors import UsageError
+
+NAME_RE = re.compile(r"[A-Za-z0-9._-]+")
+#: exit status of an interrupted command (128 + SIGINT) and of one whose output pipe closed (128 + SIGPIPE)
+EXIT_INTERRUPTED, EXIT_PIPE = 130, 141
+
+
+def name_problem(name):
+    """Why `name` is not a safe file name (letters, digits, -, _, .; not . or ..), or None."""
+    if not isinstance(name, str):
+        return f"expected a string, got {type(name).__name__} {name!r}"
+    if name in ("", ".", "..") or not NAME_RE.fullmatch(name) or len(name) > 200:
+        return (f"{name!r} is not a safe file name; allowed: 1 to 200 letters, digits, '-', '_', '.' "
+                f"(not '.' or '..')")
+    return None
+
+
+def huge_int(value, key=""):
+    """The key path of the first integer in value too large for a float, or None."""
+    if isinstance(value, bool):
+        return None
+    if isinstance(value, int):
+        try:
+            float(value)
+        except OverflowError:
+            return key or "(value)"
+        return None
+    items = value.items() if isinstance(value, dict) else enumerate(value) if isinstance(value, list) else ()
+    for k, v in items:
+        sub = f"{key}[{k}]" if isinstance(k, int) else (f"{key}.{k}" if key else str(k))
+        found = huge_int(v, sub)
+        if found:
+            return found
+    return None
+
+
+def available_memory():
+    """Bytes of memory available now (MemAvailable, a cgroup limit if lower), or None if unknown."""
+    avail = None
+    try:
+        with open("/proc/meminfo", encoding="ascii") as f:
+            for line in f:
+                if line.startswith("MemAvailable:"):
+                    avail = int(line.split()[1]) * 1024
+    except (OSError, ValueError):
+        pass
+    if avail is None:
+        try:
+            avail = os.sysconf("SC_AVPHYS_PAGES") * os.sysconf("SC_PAGE_SIZE")
+        except (OSError, ValueError, AttributeError):
+            return None
+    try:
+        with open("/sys/fs/cgroup/memory.max", encoding="ascii") as f:
+            limit = f.read().strip()
+        with open("/sys/fs/cgroup/memory.current", encoding="ascii") as f:
+            used = int(f.read().strip())
+        if limit != "max":
+            avail = min(avail, max(int(limit) - used, 0))
+    except (OSError, ValueError):
+        pass
+    return avail
+
+
+def size_text(n):
+    """Bytes in words: 1.5 GB."""
+    for unit in ("B", "kB", "MB", "GB", "TB", "PB"):
+        if n < 1000 or unit == "PB":
+            return f"{n:.3g} {unit}"
+        n /= 1000
+
+
+def check_memory(need, what):
+    """UsageError if `need` bytes for `what` do not fit in the available memory."""
+    avail = available_memory()
+    if avail is not None and need > avail:
+        raise UsageError(f"{what} needs about {size_text(need)} of memory; {size_text(avail)} is available")
+
+
+def finite_or_none(obj):
+    """A copy of obj (dicts, lists, numbers) with NaN and infinities as None, numpy scalars as Python's."""
+    if isinstance(obj, dict):
+        return {k: finite_or_none(v) for k, v in obj.items()}
+    if isinstance(obj, (list, tuple)):
+        return [finite_or_none(v) for v in obj]
+    if hasattr(obj, "item") and not isinstance(obj, (str, bytes)):
+        obj = obj.item()
+    if isinstance(obj, float) and not math.isfinite(obj):
+        return None
+    return obj
+
+
+def strict_json(obj):
+    """JSON text that any parser reads: non-finite numbers written as null."""
+    import json
+    return json.dumps(finite_or_none(obj), indent=2, allow_nan=False) + "\n"
+
+
+def one_line(message):
+    return " ".join(str(message).split("\n")).strip() or "failed"
+
+
+def fail(message):
+    """Print `error: message` on one line; return the bad-input status 2."""
+    print(f"error: {one_line(message)}", file=sys.stderr)
+    return 2
+
+
+class Parser(argparse.ArgumentParser):
+    """argparse with one-line errors: `error: ...`, exit 2."""
+
+    def error(self, message):
+        print(f"error: {one_line(message)} (see {self.prog} --help)", file=sys.stderr)
+        sys.exit(2)
+
+
+def guard(main, argv):
+    """Run a CLI main(argv): Ctrl-C is one line and exit 130; a closed output pipe ends it quietly."""
+    try:
+        status = main(argv)
+        sys.stdout.flush()
+        return status
+    except KeyboardInterrupt:
+        print("error: interrupted", file=sys.stderr)
+        return EXIT_INTERRUPTED
+    except BrokenPipeError:
+        # the reader (e.g. `| head`) is gone: flush nothing more into the closed pipe
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+        return EXIT_PIPE
