@@ -1,12 +1,10 @@
 """Writing a run's results atomically: DIR/NAME/ appears complete or not at all."""
-import contextlib
-import json
-import os
-import shutil
-import tempfile
 from pathlib import Path
 
 import numpy as np
+
+from .folders import atomic_dir, check_target  # noqa: F401  (check_target: the CLIs' check before a run)
+from .safety import strict_json
 
 
 def columns(result):
@@ -37,43 +35,23 @@ def npz_arrays(result):
     return out
 
 
-@contextlib.contextmanager
-def atomic_dir(directory, force=False):
-    """Yield a temporary sibling folder; on success it replaces `directory` whole.
-
-    An existing directory is kept unless force=True; on any error the
-    temporary folder is removed and nothing changes.
-    """
-    directory = Path(directory)
-    if directory.exists() and not force:
-        raise FileExistsError(f"{directory} exists; pass --force to replace it")
-    directory.parent.mkdir(parents=True, exist_ok=True)
-    tmp = Path(tempfile.mkdtemp(dir=directory.parent, prefix=f".{directory.name}.tmp-"))
-    try:
-        os.chmod(tmp, 0o755)
-        yield tmp
-        if directory.exists():
-            old = Path(tempfile.mkdtemp(dir=directory.parent, prefix=f".{directory.name}.old-"))
-            os.replace(directory, old / directory.name)
-            os.replace(tmp, directory)
-            shutil.rmtree(old)
-        else:
-            os.replace(tmp, directory)
-    except BaseException:
-        shutil.rmtree(tmp, ignore_errors=True)
-        raise
-
-
 def write_results(directory, result, metrics, force=False, figures=None, extra=None):
     """Write trajectory.csv, trajectory.npz, metrics.json, scenario.toml (and figures) into directory, atomically."""
-    with atomic_dir(directory, force) as tmp:
+    with atomic_dir(directory, force, kind="run") as tmp:
         cols = columns(result)
         data = np.column_stack([c for _, c in cols])
         np.savetxt(tmp / "trajectory.csv", data, delimiter=",", fmt="%.17g",
                    header=",".join(n for n, _ in cols), comments="")
         np.savez(tmp / "trajectory.npz", **npz_arrays(result))
-        (tmp / "metrics.json").write_text(json.dumps({**metrics, **(extra or {})}, indent=2) + "\n")
+        (tmp / "metrics.json").write_text(strict_json({**metrics, **(extra or {})}))
         (tmp / "scenario.toml").write_text(result.scenario.to_toml())
         for name, fig in (figures or {}).items():
             fig.savefig(tmp / name)
     return Path(directory)
+
+
+def run_bytes(scenario):
+    """Memory a run takes about: the stored trajectory (samples x (t, states, outputs) x 8 B), twice
+    (the simulation's arrays and the table written to trajectory.csv)."""
+    n = scenario.n_joints
+    return 2 * 8 * (scenario.n_steps + 1) * (1 + len(scenario.initial_state()) + 6 * n + 8)
