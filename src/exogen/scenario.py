@@ -9,6 +9,7 @@ ScenarioError with a one-line message naming the key and what is allowed.
 import copy
 import difflib
 import math
+import os
 import tomllib
 from dataclasses import dataclass, field
 from importlib import resources
@@ -19,6 +20,7 @@ import numpy as np
 from . import _chain
 from ._core import PARAMS_DTYPE, extended, kernel
 from .errors import ScenarioError
+from .safety import huge_int, name_problem
 
 #: joints of the full 2-DoF build (model_file = "exo2", prefix exo_): every mode, variant and extension
 N_JOINTS = 2
@@ -220,6 +222,7 @@ def parse_override(text):
     parts = key.split(".")
     if len(parts) > 2 or not all(parts):
         raise ScenarioError(f"--set {text!r}: key must be NAME or SECTION.NAME")
+    _check_safe("--set", {parts[-1]: value} if parts == ["name"] else {"v": value}, key)
     return parts, value
 
 
@@ -248,15 +251,25 @@ def available():
 
 
 def _read(name_or_path):
-    p = Path(str(name_or_path))
-    if p.suffix == ".toml" or p.exists() or "/" in str(name_or_path):
-        if not p.is_file():
-            raise ScenarioError(f"{p}: no such scenario file")
-        return str(p), p.read_text(encoding="utf-8")
-    res = scenario_dir() / f"{name_or_path}.toml"
+    """(source, text) of a scenario: a path (a .toml suffix or a path separator) or a bundled name."""
+    s = str(name_or_path)
+    if isinstance(name_or_path, os.PathLike) or s.endswith(".toml") or "/" in s or os.sep in s:
+        p = Path(s)
+        try:
+            return str(p), p.read_text(encoding="utf-8")
+        except (FileNotFoundError, NotADirectoryError):
+            raise ScenarioError(f"{p}: no such scenario file") from None
+        except IsADirectoryError:
+            raise ScenarioError(f"{p}: is a folder, not a scenario file") from None
+        except UnicodeDecodeError as e:
+            raise ScenarioError(f"{p}: not UTF-8 text ({e.reason} at byte {e.start})") from None
+        except (OSError, ValueError) as e:
+            raise ScenarioError(f"{p}: cannot read it ({getattr(e, 'strerror', None) or e})") from None
+    res = scenario_dir() / f"{s}.toml"
     if not res.is_file():
-        raise ScenarioError(f"unknown scenario {name_or_path!r}; available: {', '.join(available())}")
-    return f"scenarios/{name_or_path}.toml", res.read_text(encoding="utf-8")
+        raise ScenarioError(f"unknown scenario {s!r}; available: {', '.join(available())} "
+                            f"(a file needs a .toml suffix or a path separator)")
+    return f"scenarios/{s}.toml", res.read_text(encoding="utf-8")
 
 
 def _defaults():
@@ -277,7 +290,34 @@ def load_scenario(name_or_path, overrides=None):
         doc = tomllib.loads(text)
     except tomllib.TOMLDecodeError as e:
         raise ScenarioError(f"{source}: not valid TOML: {e}") from None
+    _check_safe(source, doc)
     return from_document(doc, source, overrides)
+
+
+def _check_safe(source, doc, key=None):
+    """Integers too large for a float, and an unsafe scenario name (it becomes a folder name)."""
+    huge = huge_int(doc)
+    if huge:
+        raise ScenarioError(f"{source}: {key or huge}: integer too large for a float; allowed: finite numbers")
+    name = doc.get("name") if isinstance(doc, dict) else None
+    if isinstance(name, str) and name_problem(name):
+        raise ScenarioError(f"{source}: name: {name_problem(name)}")
+
+
+def _touches(overrides, sections):
+    """Do the overrides set a key of one of these sections?"""
+    if isinstance(overrides, dict):
+        return any(k in sections for k in overrides)
+    return any(isinstance(o, str) and o.strip().split(".")[0] in sections for o in overrides or ())
+
+
+def check_t_on(sc, overrides=None):
+    """ScenarioError if disturbance.t_on is after the end of the run (the CLIs' check: a shorter run
+    through the API is fine); it blames --set when the overrides set either key's section."""
+    if sc.t_on > sc.duration:
+        source = "--set" if _touches(overrides, ("disturbance", "simulation")) else sc.source
+        raise ScenarioError(f"{source}: disturbance.t_on: {sc.t_on:g} s is after the end of the run "
+                            f"(simulation.duration = {sc.duration:g} s); allowed 0 <= t_on <= duration")
 
 
 def from_document(doc, source="<document>", overrides=None):
