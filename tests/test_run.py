@@ -25,7 +25,7 @@ def test_run_writes_all_outputs(tmp_path, capsys):
     assert "paper Table 2: IAE 1.49, ISE 0.84, RMSE 0.2" in out
     assert "velocity estimate error" in out and "t >= t_on" in out
     d = tmp_path / "hgo-do"
-    assert sorted(p.name for p in d.iterdir()) == ["metrics.json", "scenario.toml", "trajectory.csv",
+    assert sorted(p.name for p in d.iterdir()) == [".exogen-result.json", "metrics.json", "scenario.toml", "trajectory.csv",
                                                      "trajectory.npz"]
     m = json.loads((d / "metrics.json").read_text())
     assert set(m) == {"tracking error q - q_d [rad]", "velocity estimate error what - qdot [rad/s]",

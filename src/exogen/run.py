@@ -1,22 +1,24 @@
 """python -m exogen.run SCENARIO: simulate a scenario, print its metrics, write its results.
 
 Exit status: 0 done, 1 the simulation diverged (what it computed is written),
-2 bad input (nothing written).
+2 bad input (nothing written), 130 interrupted (nothing written).
 """
 import argparse
 import sys
 from pathlib import Path
 
 from . import output, plot
-from .errors import ScenarioError, SimulationDiverged
+from .errors import ScenarioError, SimulationDiverged, UsageError
 from .metrics import metrics, table
-from .scenario import available, load_scenario
+from .safety import Parser, check_memory, guard
+from .safety import fail as _fail
+from .scenario import available, check_t_on, load_scenario
 from .simulate import simulate
 
 
 def parser():
-    ap = argparse.ArgumentParser(prog="python -m exogen.run", description=__doc__,
-                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap = Parser(prog="python -m exogen.run", description=__doc__,
+                formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("scenario", nargs="?", help="a name from scenarios/ (see --list) or a path to a .toml file")
     ap.add_argument("--list", action="store_true", help="list the bundled scenarios and exit")
     ap.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
@@ -30,11 +32,15 @@ def parser():
 
 
 def fail(message):
-    print(f"error: {message}", file=sys.stderr)
-    return 2
+    return _fail(message)
 
 
 def main(argv=None):
+    """The command line; exit status as the module says."""
+    return guard(_main, argv)
+
+
+def _main(argv):
     args = parser().parse_args(argv)
     if args.list:
         for name in available():
@@ -44,15 +50,16 @@ def main(argv=None):
     if not args.scenario:
         return fail("no scenario given; choose one of: " + ", ".join(available()) + " (or a .toml path)")
     overrides = list(args.set) + ([f"model={args.model}"] if args.model else [])
-    try:
-        sc = load_scenario(args.scenario, overrides)
-    except ScenarioError as e:
-        return fail(str(e))
-    target = Path(args.out) / sc.name
-    if target.exists() and not args.force:
-        return fail(f"{target} exists; pass --force to replace it")
     if args.plot and not plot.available():
         return fail(plot.INSTALL_HINT)
+    try:
+        sc = load_scenario(args.scenario, overrides)
+        check_t_on(sc, overrides)
+        check_memory(output.run_bytes(sc), f"{sc.name}: a run of {sc.n_steps + 1:.4g} samples")
+        target = Path(args.out) / sc.name
+        output.check_target(target, "run", args.force)
+    except (ScenarioError, UsageError) as e:
+        return fail(str(e))
 
     status, extra = 0, {}
     try:
@@ -63,7 +70,10 @@ def main(argv=None):
         extra = {"diverged": {"t": e.t, "state": [float(v) for v in e.state]}}
     m = metrics(result)
     figs = plot.figures(result) if args.plot else None
-    output.write_results(target, result, m, force=args.force, figures=figs, extra=extra)
+    try:
+        output.write_results(target, result, m, force=args.force, figures=figs, extra=extra)
+    except UsageError as e:
+        return fail(str(e))
     if not args.quiet:
         print(f"{sc.name}: {sc.mode}, {sc.model_file} ({sc.n_joints} joints), model {sc.model}, "
               f"gains {sc.data['gains']}, {len(result.t)} samples to t = {result.t[-1]:g} s")
