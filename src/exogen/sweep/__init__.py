@@ -23,6 +23,8 @@ controller, controller.rate_hz, or exact delays) runs sample by sample through
 simulate(), and then any numeric key may vary, the sensor's included.
 """
 import csv
+import dataclasses
+import hashlib
 import itertools
 import json
 import math
@@ -39,7 +41,8 @@ from ..errors import ScenarioError, SimulationDiverged
 from ..metrics import indices
 from ..simulate import simulate
 from ..output import atomic_dir
-from ..scenario import FRICTION_DEFAULTS, SCHEMA, load_scenario
+from ..safety import huge_int, name_problem, strict_json
+from ..scenario import FRICTION_DEFAULTS, SCHEMA, check_t_on, load_scenario
 
 SPEC_KEYS = {"base", "set", "samples", "seed", "threshold", "vary", "name", "description"}
 VARY_KEYS = {"key", "dist", "scale", "low", "high", "mean", "std", "values"}
@@ -109,6 +112,11 @@ def _number(source, key, v, positive=False):
 
 def parse_spec(doc, source="<spec>"):
     """Validate a sweep document (as tomllib gives) into a Spec; ScenarioError on anything wrong."""
+    if not isinstance(doc, dict):
+        _fail(source, "(document)", "expected a table of keys")
+    huge = huge_int(doc)
+    if huge:
+        _fail(source, huge, "integer too large for a float; allowed: finite numbers")
     for key in doc:
         if key not in SPEC_KEYS:
             _fail(source, key, f"unknown key; allowed: {', '.join(sorted(SPEC_KEYS))}")
@@ -174,19 +182,63 @@ def parse_spec(doc, source="<spec>"):
             if v.key in FIXED:
                 _fail(source, "vary", f"{v.key} cannot vary within a batch (all runs share it); "
                                       f"a sampled-data base (controller.rate_hz) runs sample by sample")
-    return Spec(name=doc.get("name", Path(source).stem), base=base, vary=vary, samples=samples, seed=seed,
-                threshold=threshold, overrides=overrides)
+    name = doc.get("name", "sweep" if source.startswith("<") else Path(source).stem)
+    if name_problem(name):
+        _fail(source, "name", name_problem(name) + ("" if "name" in doc else " (from the spec's file name; set name)"))
+    try:
+        check_t_on(base, overrides)
+    except ScenarioError as e:
+        _fail(source, "base", str(e))
+    spec = Spec(name=name, base=base, vary=vary, samples=samples, seed=seed, threshold=threshold,
+                overrides=overrides)
+    for i, v in enumerate(vary):
+        try:
+            _base_value(spec, v)
+        except ScenarioError:
+            _fail(source, f"vary[{i}].scale", f"'relative' needs the base's value of {v.key}, and the base has "
+                                              f"none; use scale = \"absolute\"")
+    return spec
 
 
 def load_spec(path):
+    """Read and validate a sweep spec file; ScenarioError (one line) on anything wrong."""
     p = Path(path)
-    if not p.is_file():
-        raise ScenarioError(f"{p}: no such sweep spec")
     try:
-        doc = tomllib.loads(p.read_text(encoding="utf-8"))
+        text = p.read_text(encoding="utf-8")
+    except (FileNotFoundError, NotADirectoryError):
+        raise ScenarioError(f"{p}: no such sweep spec") from None
+    except IsADirectoryError:
+        raise ScenarioError(f"{p}: is a folder, not a sweep spec") from None
+    except UnicodeDecodeError as e:
+        raise ScenarioError(f"{p}: not UTF-8 text ({e.reason} at byte {e.start})") from None
+    except (OSError, ValueError) as e:
+        raise ScenarioError(f"{p}: cannot read it ({getattr(e, 'strerror', None) or e})") from None
+    try:
+        doc = tomllib.loads(text)
     except tomllib.TOMLDecodeError as e:
         raise ScenarioError(f"{p}: not valid TOML: {e}") from None
     return parse_spec(doc, str(p))
+
+
+def n_samples(spec):
+    """How many samples the spec draws: samples x the grid points."""
+    return spec.samples * math.prod(len(v.values) for v in spec.vary if v.dist == "grid")
+
+
+def sweep_bytes(spec):
+    """Memory a sweep takes about: per sample its drawn inputs and its row (measured: ~3 kB with 17
+    columns), and one stored trajectory when the base runs sample by sample."""
+    inputs = sum(int(np.size(_base_value(spec, v))) for v in spec.vary)
+    per_sample = 1300 + 250 * inputs + 150 * (len(METRICS) * 2 + 2)
+    one_run = 0 if batchable(spec.base) else 2 * 8 * (spec.base.n_steps + 1) * 40
+    return n_samples(spec) * per_sample + one_run
+
+
+def spec_hash(spec):
+    """SHA-256 of what decides the samples: the resolved base, the distributions, samples and seed."""
+    doc = {"base": spec.base.to_toml(), "vary": [dataclasses.asdict(v) for v in spec.vary],
+           "samples": spec.samples, "seed": spec.seed}
+    return hashlib.sha256(json.dumps(doc, sort_keys=True).encode()).hexdigest()
 
 
 def _base_value(spec, v):
@@ -285,6 +337,7 @@ def run_chunk(base, ids, inputs, threads=1, simd=True):
             row.update(_flat(key, value))
         try:
             scs[i] = base.replace(_nest(sample))
+            check_t_on(scs[i], _nest(sample))
             row["status"] = "ok"
         except ScenarioError as e:
             row.update(status="invalid", error=str(e))
@@ -309,9 +362,9 @@ def run_chunk(base, ids, inputs, threads=1, simd=True):
     return [rows[i] for i in ids]
 
 
-def chunks(n, todo):
-    """Fixed blocks of sample indices (their size depends on n only), restricted to todo."""
-    size = max(64, min(4096, n // 20 + 1))
+def chunks(n, todo, size=None):
+    """Fixed blocks of sample indices (their size depends on n only, or is given), restricted to todo."""
+    size = size or max(64, min(4096, n // 20 + 1))
     todo = set(todo)
     out = []
     for lo in range(0, n, size):
@@ -334,7 +387,7 @@ def sweep(spec, threads=None, done=None, progress=False, simd=True, dask=None):
         spec = load_spec(spec)
     inputs = draws(spec)
     rows = {r["sample"]: r for r in (done or [])}
-    blocks = chunks(len(inputs), [i for i in range(len(inputs)) if i not in rows])
+    todo = [i for i in range(len(inputs)) if i not in rows]
     threads = os.cpu_count() if threads is None else threads
     bar = None
     if progress:
@@ -342,28 +395,19 @@ def sweep(spec, threads=None, done=None, progress=False, simd=True, dask=None):
         bar = tqdm(total=len(inputs), initial=len(rows), unit="run", desc=spec.name)
     start = time.perf_counter()
     complete = True
-    client = futures = None
+    client = None
     try:
         if dask is None:
-            for ids in blocks:
+            for ids in chunks(len(inputs), todo):
                 rows.update((r["sample"], r) for r in run_chunk(spec.base, ids, [inputs[i] for i in ids], threads,
                                                                   simd))
                 if bar is not None:
                     bar.update(len(ids))
         else:
-            from distributed import Client, as_completed
-            client = dask if isinstance(dask, Client) else Client(dask)
-            futures = [client.submit(run_chunk, spec.base, ids, [inputs[i] for i in ids], 1, simd, pure=False)
-                       for ids in blocks]
-            for fut in as_completed(futures):
-                done_rows = fut.result()
-                rows.update((r["sample"], r) for r in done_rows)
-                if bar is not None:
-                    bar.update(len(done_rows))
+            client = _client(dask)
+            _run_on(client, spec, inputs, todo, simd, rows, bar)
     except KeyboardInterrupt:
         complete = False
-        if futures:
-            client.cancel(futures)
     finally:
         if bar is not None:
             bar.close()
@@ -372,6 +416,35 @@ def sweep(spec, threads=None, done=None, progress=False, simd=True, dask=None):
     ordered = [rows[i] for i in sorted(rows)]
     return SweepResult(ordered, _summary(spec, ordered, time.perf_counter() - start),
                        complete and len(ordered) == len(inputs))
+
+
+def _client(dask):
+    """A checked Client: the given one, or one connected to an address (cluster.connect)."""
+    from . import cluster
+    if isinstance(dask, str):
+        return cluster.connect(dask)
+    cluster.check_workers(dask)
+    return dask
+
+
+def _run_on(client, spec, inputs, todo, simd, rows, bar):
+    """Run the todo samples on a dask cluster in chunks sized by its worker threads, into rows."""
+    from distributed import as_completed
+
+    from .._lanes import LANES
+    from . import cluster
+    size = cluster.chunk_size(len(inputs), cluster.cores(client), LANES)
+    futures = [client.submit(run_chunk, spec.base, ids, [inputs[i] for i in ids], 1, simd, pure=False)
+               for ids in chunks(len(inputs), todo, size)]
+    try:
+        for fut in as_completed(futures):
+            done_rows = fut.result()
+            rows.update((r["sample"], r) for r in done_rows)
+            if bar is not None:
+                bar.update(len(done_rows))
+    except KeyboardInterrupt:
+        client.cancel(futures)
+        raise
 
 
 def _nest(sample):
@@ -392,8 +465,12 @@ def columns(rows):
 
 
 def write(directory, spec, result, force=False, figures=None):
-    """samples.csv (and samples.parquet with pyarrow), summary.json, spec inputs; atomically."""
-    with atomic_dir(directory, force) as tmp:
+    """samples.csv (and samples.parquet with pyarrow), summary.json, spec inputs; atomically.
+
+    The folder's manifest and summary.json carry spec_hash(spec), which --resume checks.
+    """
+    digest = spec_hash(spec)
+    with atomic_dir(directory, force, kind="sweep", info={"spec_sha256": digest}) as tmp:
         cols = columns(result.rows)
         with open(tmp / "samples.csv", "w", newline="") as f:
             w = csv.DictWriter(f, fieldnames=cols, restval="")
@@ -407,27 +484,54 @@ def write(directory, spec, result, force=False, figures=None):
             pass
         else:
             pq.write_table(pa.Table.from_pylist(result.rows), tmp / "samples.parquet")
-        (tmp / "summary.json").write_text(json.dumps({**result.summary, "complete": result.complete},
-                                                     indent=2) + "\n")
+        (tmp / "summary.json").write_text(strict_json({**result.summary, "complete": result.complete,
+                                                       "spec_sha256": digest}))
         (tmp / "base_scenario.toml").write_text(spec.base.to_toml())
         for name, fig in (figures or {}).items():
             fig.savefig(tmp / name)
 
 
+STATUSES = ("ok", "invalid", "diverged")
+
+
 def read_rows(path):
-    """Rows of an earlier samples.csv, to resume a sweep."""
+    """Rows of an earlier samples.csv, to resume a sweep; ScenarioError naming the line if it is damaged."""
+    try:
+        with open(path, newline="", encoding="utf-8") as f:
+            text = f.read()
+    except UnicodeDecodeError as e:
+        raise ScenarioError(f"{path}: not UTF-8 text ({e.reason} at byte {e.start}); cannot resume") from None
+    except OSError as e:
+        raise ScenarioError(f"{path}: cannot read it ({e.strerror or e}); cannot resume") from None
+    if not text.endswith("\n"):
+        raise ScenarioError(f"{path}: truncated (no line end at the end of the file); cannot resume")
+    reader = csv.DictReader(text.splitlines(keepends=True))
     rows = []
-    with open(path, newline="") as f:
-        for r in csv.DictReader(f):
-            row = {}
-            for k, v in r.items():
-                if v == "":
-                    continue
-                if k == "sample":
-                    row[k] = int(v)
-                elif k in ("status", "error"):
-                    row[k] = v
-                else:
-                    row[k] = float(v)
-            rows.append(row)
+    try:
+        if not reader.fieldnames or not {"sample", "status"} <= set(reader.fieldnames):
+            raise ValueError("the header lacks the sample and status columns")
+        for r in reader:
+            rows.append(_parse_row(r))
+    except (ValueError, csv.Error) as e:
+        raise ScenarioError(f"{path}: line {reader.line_num}: {e}; cannot resume") from None
     return rows
+
+
+def _parse_row(r):
+    if None in r or None in r.values():
+        raise ValueError("wrong number of fields")
+    row = {}
+    for k, v in r.items():
+        if v == "":
+            continue
+        if k == "sample":
+            row[k] = int(v)
+        elif k in ("status", "error"):
+            row[k] = v
+        else:
+            row[k] = float(v)
+    if row.get("status") not in STATUSES:
+        raise ValueError(f"status {row.get('status')!r}; allowed: {', '.join(STATUSES)}")
+    if "sample" not in row:
+        raise ValueError("no sample number")
+    return row
