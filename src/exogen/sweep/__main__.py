@@ -1,60 +1,88 @@
 """python -m exogen.sweep SPEC.toml: run a sweep, print its summary, write DIR/NAME/.
 
 Exit status: 0 done, 1 interrupted (the samples finished so far are written;
-rerun with --resume), 2 bad input (nothing written).
+rerun with --resume), 2 bad input (nothing written), 130 interrupted outside
+the sweep's loop (nothing written).
 """
 import argparse
 import sys
 from pathlib import Path
 
 from .. import plot
-from ..errors import ScenarioError
-from . import METRICS, load_spec, read_rows, sweep, write
+from ..errors import ScenarioError, UsageError
+from ..folders import check_target
+from ..safety import Parser, check_memory, fail, guard
+from . import METRICS, load_spec, n_samples, sweep, sweep_bytes, write
 
 METRIC_PREFIXES = tuple(METRICS)
 
 
-def main(argv=None):
-    ap = argparse.ArgumentParser(prog="python -m exogen.sweep", description=__doc__,
-                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+def parser():
+    ap = Parser(prog="python -m exogen.sweep", description=__doc__,
+                formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("spec", help="a sweep spec (.toml), e.g. scenarios/sweeps/mass-inertia-mc.toml")
     ap.add_argument("--out", default="results/sweeps", metavar="DIR", help="results folder (default results/sweeps)")
     ap.add_argument("--threads", type=int, default=None, help="batch threads (default: all cores)")
-    ap.add_argument("--force", action="store_true", help="replace an existing DIR/NAME")
+    ap.add_argument("--force", action="store_true", help="replace an existing DIR/NAME (one exogen wrote)")
     ap.add_argument("--resume", action="store_true", help="keep the finished samples of DIR/NAME, run the rest")
     ap.add_argument("--plot", action="store_true", help="also write histograms (and a heatmap for 2-D grids)")
     ap.add_argument("--dask", metavar="ADDRESS", help="run chunks on a dask.distributed scheduler (exogen[dask])")
+    ap.add_argument("--dask-timeout", type=float, default=10.0, metavar="SECONDS",
+                    help="give up on the scheduler and its workers after this long (default 10)")
     ap.add_argument("--quiet", action="store_true", help="no progress bar or summary")
-    args = ap.parse_args(argv)
+    return ap
 
-    def fail(message):
-        print(f"error: {message}", file=sys.stderr)
-        return 2
 
-    try:
-        spec = load_spec(args.spec)
-    except ScenarioError as e:
-        return fail(str(e))
+def main(argv=None):
+    """The command line; exit status as the module says."""
+    return guard(_main, argv)
+
+
+def _prepare(args):
+    """(spec, target, done rows, client): everything checked before the first sample runs."""
+    from .resume import load_done
+    spec = load_spec(args.spec)
     if args.threads is not None and args.threads < 1:
-        return fail(f"--threads must be >= 1, got {args.threads}")
+        raise UsageError(f"--threads must be >= 1, got {args.threads}")
+    if not args.dask_timeout > 0:
+        raise UsageError(f"--dask-timeout must be > 0, got {args.dask_timeout}")
+    if args.plot and not plot.available():
+        raise UsageError(plot.INSTALL_HINT)
+    check_memory(sweep_bytes(spec), f"{spec.name}: a sweep of {n_samples(spec):.4g} samples")
     target = Path(args.out) / spec.name
+    check_target(target, "sweep", args.force, keep=args.resume)
     done = None
     if args.resume:
-        if not (target / "samples.csv").exists():
-            return fail(f"--resume: no {target / 'samples.csv'} to resume from")
-        done = read_rows(target / "samples.csv")
-    elif target.exists() and not args.force:
-        return fail(f"{target} exists; pass --force to replace it or --resume to continue it")
-    if args.plot and not plot.available():
-        return fail(plot.INSTALL_HINT)
+        if not target.exists():
+            raise UsageError(f"--resume: no {target} to resume from")
+        done = load_done(target, spec)
+    client = None
     if args.dask:
-        try:
-            import distributed  # noqa: F401
-        except ImportError:
-            return fail("--dask needs dask.distributed: pip install 'exogen[dask]'")
-    result = sweep(spec, threads=args.threads, done=done, progress=not args.quiet, dask=args.dask)
+        from .cluster import connect
+        client = connect(args.dask, args.dask_timeout)
+    return spec, target, done, client
+
+
+def _main(argv):
+    args = parser().parse_args(argv)
+    try:
+        spec, target, done, client = _prepare(args)
+    except (ScenarioError, UsageError) as e:
+        return fail(str(e))
+    try:
+        result = sweep(spec, threads=args.threads, done=done, progress=not args.quiet, dask=client)
+    finally:
+        if client is not None:
+            client.close()
     figs = plot.sweep_figures(result, spec) if args.plot else None
-    write(target, spec, result, force=True, figures=figs)
+    try:
+        write(target, spec, result, force=args.force or args.resume, figures=figs)
+    except UsageError as e:
+        return fail(str(e))
+    return _report(args, spec, target, result)
+
+
+def _report(args, spec, target, result):
     s = result.summary
     if not args.quiet:
         print(f"{spec.name}: {s['samples']} samples ({s['valid']} valid, {s['invalid']} invalid, "
