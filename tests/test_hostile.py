@@ -1,0 +1,513 @@
+"""Hostile input (issue 13): every bad input is one `error:` line, exit 2, nothing written, nothing lost.
+
+Each CLI case runs `python -m exogen.run` or `python -m exogen.sweep` in a
+subprocess with its working directory in tmp_path, beside a user's folder and
+file in --out; the whole tmp_path must be byte for byte as it was.
+"""
+import errno
+import json
+import os
+import shutil
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import exogen
+from exogen import folders, output, safety, scenario
+from exogen.errors import ScenarioError, UsageError
+
+SWEEP = sys.modules["exogen.sweep"]
+NOMINAL = (scenario.scenario_dir() / "nominal.toml").read_text()
+FAST = ["--set", "simulation.h=0.01", "--set", "simulation.duration=11.0"]
+HUGE = "1" + "0" * 400
+ROOT = os.geteuid() == 0
+SPEC = ('name = "sw"\nbase = "nominal"\nset = ["simulation.h=0.01", "simulation.duration=11.0"]\nsamples = 4\n'
+        '[[vary]]\nkey = "plant.m"\ndist = "uniform"\nlow = 0.8\nhigh = 1.2\n')
+
+
+def spec_text(**changes):
+    """SPEC with top-level keys replaced (TOML values as text)."""
+    lines = [ln for ln in SPEC.splitlines() if ln.split(" = ")[0] not in changes]
+    return "\n".join([f"{k} = {v}" for k, v in changes.items()] + lines) + "\n"
+
+
+def cli(module, *args, cwd, timeout=60):
+    return subprocess.run([sys.executable, "-m", f"exogen.{module}", *map(str, args)], cwd=cwd,
+                          capture_output=True, text=True, timeout=timeout)
+
+
+def snapshot(root):
+    """{relative path: file bytes, link target or None for folders} of everything under root."""
+    out = {}
+    for d, dirs, files in os.walk(root):
+        for n in dirs + files:
+            p = Path(d) / n
+            rel = str(p.relative_to(root))
+            if p.is_symlink():
+                out[rel] = ("link", os.readlink(p))
+            elif p.is_dir():
+                out[rel] = None
+            else:
+                try:
+                    out[rel] = p.read_bytes()
+                except PermissionError:
+                    out[rel] = ("unreadable", p.stat().st_size)
+    return out
+
+
+def assert_one_error(res, words=(), status=2):
+    assert res.returncode == status, (res.returncode, res.stderr)
+    assert "Traceback" not in res.stderr, res.stderr
+    lines = [ln for ln in res.stderr.splitlines() if ln.strip()]
+    assert len(lines) == 1 and lines[0].startswith("error: "), res.stderr
+    for w in words:
+        assert w in lines[0], (w, lines[0])
+
+
+@pytest.fixture(scope="module")
+def made(tmp_path_factory):
+    """A run result and a sweep result exogen wrote, to copy into cases."""
+    root = tmp_path_factory.mktemp("made")
+    (root / "sw.toml").write_text(SPEC)
+    assert cli("run", "nominal", "--out", root / "runs", "--quiet", *FAST, cwd=root).returncode == 0
+    assert cli("sweep", "sw.toml", "--out", root / "sweeps", "--quiet", cwd=root).returncode == 0
+    return root
+
+
+# --- case set-ups: each writes into the case's folder `w` (the working directory; w/out is --out) --------
+
+def _file(name, text):
+    return lambda w, made: (w / name).write_text(text)
+
+
+def _bytes(name, data):
+    return lambda w, made: (w / name).write_bytes(data)
+
+
+def _scn(**keys):
+    """A scenario file bad.toml: nominal with keys replaced; section__key for a key of [section]."""
+    def make(w, made):
+        lines, section = [], ""
+        todo = {tuple(k.split("__")) if "__" in k else ("", k): v for k, v in keys.items()}
+        for ln in NOMINAL.splitlines():
+            if ln.startswith("["):
+                section = ln.split("]")[0][1:]
+            key = (section, ln.split("=")[0].strip())
+            lines.append(f"{key[1]} = {todo.pop(key)}" if "=" in ln and key in todo else ln)
+        assert not todo, todo
+        (w / "bad.toml").write_text("\n".join(lines) + "\n")
+    return make
+
+
+def _copy(what, dest):
+    return lambda w, made: shutil.copytree(made / what, w / dest, symlinks=True)
+
+
+def _edit_csv(fn):
+    """Copy the made sweep into out/ and rewrite its samples.csv with fn(text)."""
+    def make(w, made):
+        shutil.copytree(made / "sweeps" / "sw", w / "out" / "sw")
+        p = w / "out" / "sw" / "samples.csv"
+        p.write_bytes(fn(p.read_bytes()))
+        (w / "sw.toml").write_text(SPEC)
+    return make
+
+
+def _both(*fns):
+    def make(w, made):
+        for f in fns:
+            f(w, made)
+    return make
+
+
+def _user_folder(name):
+    def make(w, made):
+        (w / "out" / name).mkdir()
+        (w / "out" / name / "thesis.tex").write_text("years of work")
+        (w / "out" / name / "samples.csv").write_text("sample,status\n")
+    return make
+
+
+def _symlink(name):
+    return lambda w, made: (w / "out" / name).symlink_to(w / "out" / "mine", target_is_directory=True)
+
+
+def _readonly(name):
+    def make(w, made):
+        (w / name).mkdir()
+        os.chmod(w / name, 0o555)
+    return make
+
+
+def _unreadable(name, text):
+    def make(w, made):
+        (w / name).write_text(text)
+        os.chmod(w / name, 0)
+    return make
+
+
+def _grid(n, samples):
+    values = ", ".join(f"{1 + i / 1e5:.5f}" for i in range(n))
+    return (f'name = "g"\nbase = "nominal"\nsamples = {samples}\n'
+            f'[[vary]]\nkey = "controller.Tp"\ndist = "grid"\nvalues = [{values}]\n'
+            f'[[vary]]\nkey = "controller.alpha"\ndist = "grid"\nscale = "absolute"\nvalues = [{values}]\n')
+
+
+#: absolute names the cases give: nothing may appear there
+OUTSIDE = ("/tmp/exogen-abs", "/tmp/sw")
+SKIP_ROOT = pytest.mark.skipif(ROOT, reason="root ignores file permissions")
+
+RUN_CASES = [
+    # data loss and writes outside --out: names
+    ("name-dotdot", ["nominal", "--set", 'name=".."', "--force"], None, ["--set", "name", "'..'", "safe file name"]),
+    ("name-dot", ["nominal", "--set", 'name="."', "--force"], None, ["--set", "name", "'.'"]),
+    ("name-empty", ["nominal", "--set", 'name=""', "--force"], None, ["--set", "name", "''"]),
+    ("name-up", ["nominal", "--set", 'name="../../x"'], None, ["--set", "name", "../../x"]),
+    ("name-absolute", ["nominal", "--set", 'name="/tmp/exogen-abs"'], None, ["--set", "name", "/tmp/exogen-abs"]),
+    ("name-separator", ["nominal", "--set", 'name="a/b"'], None, ["--set", "name"]),
+    ("name-space", ["nominal", "--set", 'name="a b"'], None, ["--set", "name", "allowed"]),
+    ("name-long", ["nominal", "--set", f'name="{"x" * 300}"'], None, ["--set", "name"]),
+    ("name-int", ["nominal", "--set", "name=7"], None, ["--set", "name", "expected a string"]),
+    ("name-bare-dotdot", ["nominal", "--set", "name=.."], None, ["--set", "cannot parse"]),
+    ("file-name-up", ["bad.toml"], _scn(name='"../escape"'), ["bad.toml", "name", "../escape"]),
+    ("file-name-empty", ["bad.toml", "--force"], _scn(name='""'), ["bad.toml", "name"]),
+    # existing results
+    ("exists-no-force", ["nominal", *FAST], _copy("runs/nominal", "out/nominal"), ["exists", "--force"]),
+    ("force-user-folder", ["nominal", "--force"], _user_folder("nominal"), ["not written by exogen", "refusing"]),
+    ("force-symlink", ["nominal", "--force"], _symlink("nominal"), ["not written by exogen"]),
+    ("force-sweep-folder", ["nominal", "--force"], _copy("sweeps/sw", "out/nominal"), ["not written by exogen run"]),
+    # the output folder
+    ("out-is-file", ["nominal", "--out", "out/notes.txt"], None, ["--out", "not a folder"]),
+    ("out-under-file", ["nominal", "--out", "out/notes.txt/sub"], None, ["--out", "not a folder"]),
+    ("out-dev-null", ["nominal", "--out", "/dev/null"], None, ["--out /dev/null", "not a folder"]),
+    ("out-proc", ["nominal", "--out", "/proc/exogen-results"], None, ["--out /proc/exogen-results", "cannot write"]),
+    ("out-proc-self", ["nominal", "--out", "/proc/self"], None, ["--out /proc/self", "cannot write"]),
+    ("out-sysfs", ["nominal", "--out", "/sys/exogen-results"], None, ["--out /sys/exogen-results"]),
+    pytest.param("out-read-only", ["nominal", "--out", "ro"], _readonly("ro"), ["--out ro", "cannot write"],
+                 marks=SKIP_ROOT),
+    pytest.param("out-no-permission", ["nominal", "--out", "ro/sub"], _readonly("ro"), ["--out ro/sub"],
+                 marks=SKIP_ROOT),
+    # unreadable input
+    ("not-utf8", ["bad.toml"], _bytes("bad.toml", b'name = "\xff\xfe"\n'), ["bad.toml", "not UTF-8"]),
+    ("folder-toml", ["dir.toml"], lambda w, m: (w / "dir.toml").mkdir(), ["dir.toml", "is a folder"]),
+    ("missing-file", ["nope/x.toml"], None, ["no such scenario file"]),
+    ("bad-toml", ["bad.toml"], _file("bad.toml", "mode = ["), ["not valid TOML"]),
+    pytest.param("unreadable", ["bad.toml"], _unreadable("bad.toml", NOMINAL), ["bad.toml", "cannot read"],
+                 marks=SKIP_ROOT),
+    # numbers
+    ("huge-int-file", ["bad.toml"], _scn(**{"controller__Tp": HUGE}), ["bad.toml", "controller.Tp", "too large"]),
+    ("huge-int-list", ["bad.toml"], _scn(**{"reference__amp": f"[0.5, {HUGE}]"}), ["reference.amp[1]", "too large"]),
+    ("huge-int-top", ["bad.toml"], _scn(description=HUGE), ["bad.toml", "description", "too large"]),
+    ("huge-int-set", ["nominal", "--set", f"controller.alpha={HUGE}"], None, ["--set", "controller.alpha", "too large"]),
+    ("huge-int-set-list", ["nominal", "--set", f"initial.x=[0, 0, 0, {HUGE}]"], None, ["--set", "initial.x"]),
+    ("t-on-after-end-set", ["nominal", "--set", "disturbance.t_on=40"], None,
+     ["--set", "disturbance.t_on", "simulation.duration = 30"]),
+    ("t-on-after-end-file", ["bad.toml"], _scn(**{"simulation__duration": "5.0"}),
+     ["bad.toml", "disturbance.t_on", "duration = 5"]),
+    ("memory-1e9-steps", ["nominal", "--set", "simulation.h=1e-8", "--set", "simulation.duration=10.0"], None,
+     ["memory", "available"]),
+    # the command line itself
+    ("argparse-unknown", ["nominal", "--bogus"], None, ["unrecognized arguments: --bogus"]),
+    ("argparse-choice", ["nominal", "--model", "quantum"], None, ["--model", "invalid choice"]),
+    ("argparse-missing-value", ["nominal", "--set"], None, ["--set", "expected one argument"]),
+    ("no-scenario", [], None, ["no scenario given"]),
+    ("unknown-bare-name", ["nominal2"], None, ["unknown scenario", "'nominal2'"]),
+]
+
+SWEEP_CASES = [
+    ("sweep-name-int", ["s.toml"], _file("s.toml", spec_text(name="5")), ["s.toml", "name", "expected a string"]),
+    ("sweep-name-up", ["s.toml"], _file("s.toml", spec_text(name='"../../x"')), ["s.toml", "name", "../../x"]),
+    ("sweep-name-dot", ["s.toml", "--force"], _file("s.toml", spec_text(name='"."')), ["name", "'.'"]),
+    ("sweep-name-empty", ["s.toml", "--force"], _file("s.toml", spec_text(name='""')), ["name", "''"]),
+    ("sweep-name-absolute", ["s.toml"], _file("s.toml", spec_text(name='"/tmp/sw"')), ["name", "/tmp/sw"]),
+    ("sweep-name-from-file", ["my sweep.toml"], _file("my sweep.toml", SPEC.replace('name = "sw"\n', "")),
+     ["name", "set name"]),
+    ("sweep-not-utf8", ["s.toml"], _bytes("s.toml", b'base = "nominal\xff"\n'), ["s.toml", "not UTF-8"]),
+    pytest.param("sweep-unreadable", ["s.toml"], _unreadable("s.toml", SPEC), ["s.toml", "cannot read"],
+                 marks=SKIP_ROOT),
+    ("sweep-folder", ["dir.toml"], lambda w, m: (w / "dir.toml").mkdir(), ["dir.toml", "is a folder"]),
+    ("sweep-missing", ["nope.toml"], None, ["no such sweep spec"]),
+    ("sweep-huge-int", ["s.toml"], _file("s.toml", SPEC.replace("low = 0.8", f"low = {HUGE}")),
+     ["vary[0].low", "too large"]),
+    ("sweep-huge-samples", ["s.toml"], _file("s.toml", spec_text(samples=HUGE)), ["samples", "too large"]),
+    ("sweep-relative-missing", ["s.toml"], _file("s.toml", SPEC.replace('"plant.m"', '"actuator.tau_max"')),
+     ["vary[0].scale", "actuator.tau_max", "absolute"]),
+    ("sweep-1e9-samples", ["s.toml"], _file("s.toml", spec_text(samples="1_000_000_000")), ["memory", "available"]),
+    ("sweep-3000-grid", ["g.toml"], _file("g.toml", _grid(3000, 10)), ["9e+07 samples", "memory"]),
+    ("sweep-t-on-after-end", ["s.toml"], _file("s.toml", SPEC.replace("simulation.duration=11.0",
+                                                                        "simulation.duration=5.0")),
+     ["base", "disturbance.t_on"]),
+    ("sweep-out-file", ["s.toml", "--out", "out/notes.txt"], _file("s.toml", SPEC), ["not a folder"]),
+    ("sweep-out-dev-null", ["s.toml", "--out", "/dev/null"], _file("s.toml", SPEC), ["--out /dev/null"]),
+    ("sweep-out-proc", ["s.toml", "--out", "/proc/sweeps"], _file("s.toml", SPEC), ["--out /proc/sweeps"]),
+    ("sweep-exists-no-force", ["sw.toml"], _both(_file("sw.toml", SPEC), _copy("sweeps/sw", "out/sw")),
+     ["exists", "--force"]),
+    ("sweep-force-user-folder", ["sw.toml", "--force"], _both(_file("sw.toml", SPEC), _user_folder("sw")),
+     ["not written by exogen"]),
+    ("sweep-resume-user-folder", ["sw.toml", "--resume"], _both(_file("sw.toml", SPEC), _user_folder("sw")),
+     ["not written by exogen"]),
+    ("sweep-resume-nothing", ["sw.toml", "--resume"], _file("sw.toml", SPEC), ["--resume", "no"]),
+    ("sweep-resume-other-spec", ["sw.toml", "--resume"],
+     _both(_copy("sweeps/sw", "out/sw"), _file("sw.toml", SPEC.replace("high = 1.2", "high = 1.3"))),
+     ["--resume", "different spec"]),
+    ("sweep-resume-truncated", ["sw.toml", "--resume"], _edit_csv(lambda b: b[:-7]), ["samples.csv", "truncated"]),
+    ("sweep-resume-bad-number", ["sw.toml", "--resume"],
+     _edit_csv(lambda b: b.replace(b",ok,", b",ok,abc", 1)), ["samples.csv", "line"]),
+    ("sweep-resume-edited-input", ["sw.toml", "--resume"],
+     _edit_csv(lambda b: b.replace(b"\n0,", b"\n0,9", 1)), ["samples.csv", "sample 0", "differ"]),
+    ("sweep-resume-bad-status", ["sw.toml", "--resume"],
+     _edit_csv(lambda b: b.replace(b",ok,", b",fine,", 1)), ["samples.csv", "status 'fine'"]),
+    ("sweep-resume-extra-field", ["sw.toml", "--resume"],
+     _edit_csv(lambda b: b.replace(b"\r\n1,", b",7\r\n1,", 1)), ["samples.csv", "number of fields"]),
+    ("sweep-resume-repeated", ["sw.toml", "--resume"],
+     _edit_csv(lambda b: b + b.split(b"\r\n")[1] + b"\r\n"), ["samples.csv", "repeated"]),
+    ("sweep-resume-no-header", ["sw.toml", "--resume"], _edit_csv(lambda b: b"\r\n"), ["samples.csv", "header"]),
+    ("sweep-resume-not-utf8", ["sw.toml", "--resume"], _edit_csv(lambda b: b"\xff" + b), ["not UTF-8"]),
+    ("sweep-dask-refused", ["sw.toml", "--dask", "tcp://127.0.0.1:9", "--dask-timeout", "1"],
+     _file("sw.toml", SPEC), ["--dask tcp://127.0.0.1:9", "cannot reach"]),
+    ("sweep-dask-garbage", ["sw.toml", "--dask", "no address at all", "--dask-timeout", "1"],
+     _file("sw.toml", SPEC), ["--dask", "cannot reach"]),
+    ("sweep-dask-timeout-0", ["sw.toml", "--dask", "tcp://x:1", "--dask-timeout", "0"], _file("sw.toml", SPEC),
+     ["--dask-timeout"]),
+    ("sweep-threads-0", ["sw.toml", "--threads", "0"], _file("sw.toml", SPEC), ["--threads must be >= 1"]),
+    ("sweep-threads-word", ["sw.toml", "--threads", "many"], _file("sw.toml", SPEC), ["--threads", "invalid int"]),
+    ("sweep-no-spec", [], None, ["required", "spec"]),
+]
+
+
+def _prepare(tmp_path, made, setup):
+    w = tmp_path / "w"
+    (w / "out" / "mine").mkdir(parents=True)
+    (w / "out" / "mine" / "data.csv").write_text("1,2,3\n")
+    (w / "out" / "notes.txt").write_text("my notes")
+    if setup is not None:
+        setup(w, made)
+    return w
+
+
+@pytest.mark.parametrize("case, args, setup, words", RUN_CASES + SWEEP_CASES,
+                         ids=[c.values[0] if hasattr(c, "marks") else c[0] for c in RUN_CASES + SWEEP_CASES])
+def test_hostile_cli_input_is_one_line_exit_2_nothing_written(tmp_path, made, case, args, setup, words):
+    module = "sweep" if case.startswith("sweep") else "run"
+    w = _prepare(tmp_path, made, setup)
+    before, outside = snapshot(tmp_path), [os.path.lexists(p) for p in OUTSIDE]
+    res = cli(module, *args, *([] if "--out" in args else ["--out", "out"]), cwd=w)
+    assert_one_error(res, words)
+    assert snapshot(tmp_path) == before
+    assert [os.path.lexists(p) for p in OUTSIDE] == outside
+
+
+def test_enough_cases():
+    assert len(RUN_CASES) + len(SWEEP_CASES) >= 60
+
+
+# --- the rules that let things through, each checked for what it keeps ------------------------------
+
+def test_a_folder_named_like_a_bundled_scenario_does_not_shadow_it(tmp_path):
+    (tmp_path / "nominal").mkdir()
+    (tmp_path / "nominal" / "x").write_text("not a scenario")
+    (tmp_path / "hgo-do").write_text("not a scenario either")
+    res = cli("run", "nominal", "--out", ".", "--quiet", *FAST, cwd=tmp_path)
+    assert res.returncode == 2 and "not written by exogen" in res.stderr        # ./nominal is the user's
+    res = cli("run", "hgo-do", "--out", "r", "--quiet", *FAST, cwd=tmp_path)
+    assert res.returncode == 0, res.stderr
+    assert 'name = "hgo-do"' in (tmp_path / "r" / "hgo-do" / "scenario.toml").read_text()
+    # after --out . the result folder does not shadow the scenario either
+    res = cli("run", "do-full-state", "--out", ".", "--quiet", *FAST, cwd=tmp_path)
+    assert res.returncode == 0 and (tmp_path / "do-full-state").is_dir()
+    res = cli("run", "do-full-state", "--out", ".", "--quiet", "--force", *FAST, cwd=tmp_path)
+    assert res.returncode == 0, res.stderr
+    assert (tmp_path / "nominal" / "x").read_text() == "not a scenario"
+
+
+def test_force_replaces_only_exogen_results_and_leaves_no_temporaries(tmp_path, made):
+    out = tmp_path / "out"
+    shutil.copytree(made / "runs", out)
+    (out / "mine").mkdir()
+    res = cli("run", "nominal", "--out", out, "--quiet", "--force", *FAST, cwd=tmp_path)
+    assert res.returncode == 0, res.stderr
+    manifest = json.loads((out / "nominal" / folders.MANIFEST).read_text())
+    assert manifest["written_by"] == "exogen" and manifest["kind"] == "run"
+    assert sorted(p.name for p in out.iterdir()) == ["mine", "nominal"]
+
+
+@pytest.mark.parametrize("theirs", [["theirs.txt"], []])
+def test_a_result_appearing_during_the_write_is_never_replaced(tmp_path, theirs):
+    target = tmp_path / "r"
+    with pytest.raises(UsageError, match="appeared"):
+        with folders.atomic_dir(target) as tmp:
+            (tmp / "a").write_text("mine")
+            target.mkdir()                          # another run (or the user) wins the race
+            for n in theirs:
+                (target / n).write_text("theirs")
+    assert sorted(p.name for p in target.iterdir()) == theirs
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["r"]          # no temporary left
+
+
+def test_rename_noreplace_refuses_an_existing_empty_folder(tmp_path):
+    (tmp_path / "a").mkdir()
+    (tmp_path / "b").mkdir()
+    with pytest.raises(FileExistsError):
+        folders.rename_noreplace(tmp_path / "a", tmp_path / "b")
+    folders.rename_noreplace(tmp_path / "a", tmp_path / "c")
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["b", "c"]
+
+
+def test_a_full_disk_is_one_line_and_leaves_nothing(tmp_path, monkeypatch, capsys):
+    def full(*a, **k):
+        raise OSError(errno.ENOSPC, os.strerror(errno.ENOSPC))
+    monkeypatch.setattr(output.np, "savez", full)
+    from exogen.run import main
+    assert main(["nominal", "--out", str(tmp_path), "--quiet", *FAST]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "No space left on device" in err[0] and err[0].startswith("error: ")
+    assert list(tmp_path.iterdir()) == []
+
+
+def _dead_pid():
+    p = subprocess.Popen([sys.executable, "-c", "pass"])
+    p.wait()
+    return p.pid
+
+
+def test_stale_temporaries_of_dead_runs_are_cleaned_and_nothing_else(tmp_path):
+    host = __import__("socket").gethostname()
+    dead, me = _dead_pid(), os.getpid()
+
+    def tmp(name, owner):
+        d = tmp_path / name
+        d.mkdir()
+        (d / "trajectory.csv").write_text("partial")
+        if owner is not None:
+            (d / folders.PID_FILE).write_text(json.dumps(owner))
+        return d
+
+    stale = tmp(".nominal.tmp-aaaa", {"pid": dead, "start": None, "host": host, "name": "nominal"})
+    alive = tmp(".nominal.tmp-bbbb", {"pid": me, "start": folders._start_time(me), "host": host, "name": "nominal"})
+    unmarked = tmp(".nominal.tmp-cccc", None)
+    other_host = tmp(".nominal.tmp-dddd", {"pid": dead, "host": "elsewhere", "name": "nominal"})
+    other_name = tmp(".nominal.tmp-x.tmp-eeee", {"pid": dead, "host": host, "name": "nominal.tmp-x"})
+    reused = tmp(".nominal.tmp-ffff", {"pid": me, "start": -1, "host": host, "name": "nominal"})
+    users = tmp(".nominal.tmp-notes", None)
+    old = tmp(".nominal.old-gggg", {"pid": dead, "host": host, "name": "nominal"})
+    (old / "nominal").mkdir()
+    (old / "nominal" / "metrics.json").write_text("{}")
+    (old / "nominal" / folders.MANIFEST).write_text(json.dumps({"written_by": "exogen", "kind": "run"}))
+    with pytest.raises(UsageError, match="exists; pass --force"):
+        folders.check_target(tmp_path / "nominal", "run")
+    assert not stale.exists() and not reused.exists() and not old.exists()
+    assert alive.exists() and unmarked.exists() and other_host.exists() and other_name.exists() and users.exists()
+    # a --force killed between moving the old result aside and putting the new one in: the old one is back
+    assert (tmp_path / "nominal" / "metrics.json").read_text() == "{}"
+
+
+def test_metrics_and_summary_of_diverged_runs_are_strict_json(tmp_path):
+    res = cli("run", "nominal", "--out", tmp_path, "--set", "gains=custom", "--set", "controller.kp=1e5",
+              "--set", "controller.kd=1e3", "--set", "simulation.h=0.01", cwd=tmp_path)
+    assert res.returncode == 1 and "diverged" in res.stderr and "Traceback" not in res.stderr
+    text = (tmp_path / "nominal" / "metrics.json").read_text()
+
+    def reject(c):
+        raise AssertionError(f"non-strict JSON constant {c}")
+    m = json.loads(text, parse_constant=reject)
+    assert m["diverged"]["t"] > 0 and "null" in text
+    assert safety.strict_json({"a": [float("nan"), float("inf"), 1.0]}) == \
+        '{\n  "a": [\n    null,\n    null,\n    1.0\n  ]\n}\n'
+
+
+def test_list_into_a_closed_pipe_ends_quietly(tmp_path):
+    p = subprocess.Popen([sys.executable, "-m", "exogen.run", "--list"], cwd=tmp_path, stdout=subprocess.PIPE,
+                         stderr=subprocess.PIPE)
+    p.stdout.close()                                 # `| head` that has already gone
+    err = p.stderr.read().decode()
+    assert p.wait(timeout=60) == 141 and err == ""
+
+
+def test_ctrl_c_is_one_line_exit_130_and_writes_nothing(tmp_path):
+    out = tmp_path / "out"
+    p = subprocess.Popen([sys.executable, "-m", "exogen.run", "hgo-do", "--out", str(out), "--quiet",
+                          "--set", "simulation.duration=1000.0"], cwd=tmp_path, stderr=subprocess.PIPE, text=True)
+    deadline = time.monotonic() + 30
+    while not out.exists() and time.monotonic() < deadline:   # --out appears once the run is checked
+        time.sleep(0.02)
+    p.send_signal(signal.SIGINT)
+    err = p.stderr.read()
+    assert p.wait(timeout=60) == 130
+    assert err.strip() == "error: interrupted"
+    assert list(out.iterdir()) == []
+
+
+# --- the Python API -----------------------------------------------------------------------------------
+
+@pytest.mark.parametrize("make, call, words", [
+    (lambda p: p.write_bytes(b"\xffname = 1"), lambda p: exogen.load_scenario(p), ["not UTF-8"]),
+    (lambda p: p.write_text(NOMINAL.replace("Tp = 0.5", f"Tp = {HUGE}")), lambda p: exogen.load_scenario(p),
+     ["controller.Tp", "too large"]),
+    (lambda p: p.mkdir(), lambda p: exogen.load_scenario(p), ["is a folder"]),
+    (None, lambda p: exogen.load_scenario("nominal", ['name="../x"']), ["--set", "name"]),
+    (None, lambda p: exogen.load_scenario("nominal", [f"controller.Tp={HUGE}"]), ["--set", "controller.Tp"]),
+    (None, lambda p: SWEEP.parse_spec({"base": "nominal", "name": 3, "vary": [
+        {"key": "plant.m", "dist": "grid", "values": [1]}]}), ["name", "expected a string"]),
+    (None, lambda p: SWEEP.parse_spec({"base": "nominal", "vary": [
+        {"key": "actuator.tau_max", "dist": "grid", "values": [1]}]}), ["vary[0].scale", "absolute"]),
+    (None, lambda p: SWEEP.parse_spec({"base": "nominal", "threshold": 10**400, "vary": []}), ["threshold"]),
+    (lambda p: p.write_text("sample,status\n0,ok"), lambda p: SWEEP.read_rows(p), ["truncated"]),
+    (lambda p: p.write_text("sample,status\nx,ok\n"), lambda p: SWEEP.read_rows(p), ["line 2"]),
+    (lambda p: p.write_text("x"), lambda p: folders.check_target(p / "r", "run"), ["not a folder"]),
+])
+def test_api_hostile_input_raises_one_line(tmp_path, make, call, words):
+    p = tmp_path / "in.toml"
+    if make is not None:
+        make(p)
+    with pytest.raises((ScenarioError, UsageError)) as info:
+        call(p)
+    msg = str(info.value)
+    assert "\n" not in msg and all(w in msg for w in words), msg
+
+
+def test_bare_name_is_bundled_even_with_a_folder_of_that_name(tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "nominal").mkdir()
+    assert exogen.load_scenario("nominal").source == "scenarios/nominal.toml"
+    (tmp_path / "nominal.toml").write_text(NOMINAL.replace('name = "nominal"', 'name = "local"'))
+    assert exogen.load_scenario("nominal.toml").name == "local"
+
+
+def test_a_sample_with_t_on_after_the_end_is_invalid_not_run():
+    sp = SWEEP.parse_spec({"base": "nominal", "set": ["simulation.duration=11.0", "simulation.h=0.01"],
+                           "vary": [{"key": "disturbance.t_on", "dist": "grid", "scale": "absolute",
+                                     "values": [5.0, 20.0]}]})
+    rows = exogen.sweep(sp, threads=1).rows
+    assert rows[0]["status"] == "ok" and rows[1]["status"] == "invalid" and "t_on" in rows[1]["error"]
+
+
+def test_memory_estimate_reads_the_machine():
+    avail = safety.available_memory()
+    assert avail is None or avail > 0
+    sp = SWEEP.parse_spec({"base": "nominal", "samples": 1000, "vary": [
+        {"key": "plant.m", "dist": "uniform", "low": 0.8, "high": 1.2}]})
+    assert 1e6 < SWEEP.sweep_bytes(sp) < 1e7                  # ~3 kB a sample, measured
+    assert output.run_bytes(exogen.load_scenario("nominal")) == 2 * 8 * 30001 * (1 + 4 + 12 + 8)
+    with pytest.raises(UsageError, match="needs about 1e\\+03 PB"):
+        safety.check_memory(10**18, "this")
+
+
+def test_a_worker_without_exogen_fails_in_one_line(tmp_path):
+    distributed = pytest.importorskip("distributed")
+    block = tmp_path / "block.py"
+    block.write_text("import sys\nsys.modules['exogen'] = None\n")
+    sp = SWEEP.parse_spec({"base": "nominal", "vary": [{"key": "plant.m", "dist": "grid", "values": [1.0]}]})
+    with distributed.LocalCluster(n_workers=1, threads_per_worker=1, processes=True, dashboard_address=None,
+                                  preload=[str(block)]) as cluster:
+        with pytest.raises(UsageError) as info:
+            exogen.sweep(sp, dask=cluster.scheduler_address)
+    assert "cannot import exogen" in str(info.value) and "\n" not in str(info.value)
+
+
+def test_strict_json_keeps_finite_numbers():
+    assert json.loads(safety.strict_json({"x": np.float64(2.5), "y": [np.int64(3)]})) == {"x": 2.5, "y": [3]}
