@@ -70,11 +70,22 @@ def test_summary_percentiles_worst_and_threshold():
     assert s["fraction_meeting_threshold"] == np.mean([max(r["rmse_on1"], r["rmse_on2"]) <= 0.012 for r in res.rows])
 
 
-def test_resume_gives_the_uninterrupted_result():
+def test_resume_gives_the_uninterrupted_result(monkeypatch):
     sp = spec()
     full = sweep(sp, threads=1)
-    part = sweep(sp, threads=1, done=full.rows[:64] if len(full.rows) > 64 else [])
-    assert part.rows == full.rows
+    engine = sys.modules["exogen.sweep"]
+    ran, real = [], batch.simulate_batch
+
+    def counting(scenario, params, *a, **k):
+        ran.append(len(params))
+        return real(scenario, params, *a, **k)
+
+    monkeypatch.setattr(engine, "simulate_batch", counting)
+    kept = [dict(r, kept=True) for r in full.rows[:8]]      # marked: a kept row must come back as it was
+    part = sweep(sp, threads=1, done=kept)
+    assert ran == [16]                                     # the resume ran only the 16 unfinished samples
+    assert part.complete and part.rows[:8] == kept
+    assert part.rows[8:] == full.rows[8:]
 
 
 def test_interrupt_keeps_finished_samples_and_cli_resumes(tmp_path, monkeypatch, capsys):
@@ -147,11 +158,16 @@ def test_dask_local_cluster_gives_the_local_result():
     sp = spec(samples=150, vary=[{"key": "plant.m", "dist": "uniform", "low": 0.8, "high": 1.2},
                                  {"key": "plant.friction_b", "dist": "uniform", "scale": "absolute",
                                   "low": 0.0, "high": 0.3}])
-    local = sweep(sp, threads=1)
+    local, small = sweep(sp, threads=1), spec()
     with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
                                   dashboard_address=None) as cluster:
         remote = sweep(sp, dask=cluster.scheduler_address)
+        with distributed.Client(cluster) as client, distributed.get_task_stream(client) as ts:
+            remote_small = sweep(small, dask=client)
     assert remote.complete and remote.rows == local.rows
+    # a small sweep (24 samples, below the local 64-sample chunk) still splits across both workers
+    assert remote_small.complete and remote_small.rows == sweep(small, threads=1).rows
+    assert len(ts.data) >= 2 and len({t["worker"] for t in ts.data}) == 2
 
 
 def test_sampled_data_base_runs_sample_by_sample():
