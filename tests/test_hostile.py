@@ -209,6 +209,8 @@ RUN_CASES = [
      ["--set", "disturbance.t_on", "simulation.duration = 30"]),
     ("t-on-after-end-file", ["bad.toml"], _scn(**{"simulation__duration": "5.0"}),
      ["bad.toml", "disturbance.t_on", "duration = 5"]),
+    ("set-blamed-not-file", ["nominal", "--set", "simulation.h=50"], None, ["error: --set: simulation.h"]),
+    ("set-blamed-missing", ["nominal", "--set", "gains=custom"], None, ["error: --set: controller.kp"]),
     ("memory-1e9-steps", ["nominal", "--set", "simulation.h=1e-8", "--set", "simulation.duration=10.0"], None,
      ["memory", "available"]),
     # the command line itself

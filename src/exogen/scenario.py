@@ -291,7 +291,18 @@ def load_scenario(name_or_path, overrides=None):
     except tomllib.TOMLDecodeError as e:
         raise ScenarioError(f"{source}: not valid TOML: {e}") from None
     _check_safe(source, doc)
-    return from_document(doc, source, overrides)
+    if not overrides:
+        return from_document(doc, source)
+    try:
+        from_document(doc, source)
+    except ScenarioError:
+        return from_document(doc, source, overrides)     # the overrides may complete the file
+    try:
+        return from_document(doc, source, overrides)
+    except ScenarioError as e:
+        # the file alone is valid: what fails is the overrides', so blame them
+        msg = str(e)
+        raise ScenarioError("--set: " + msg[len(source) + 2:] if msg.startswith(f"{source}: ") else msg) from None
 
 
 def _check_safe(source, doc, key=None):
