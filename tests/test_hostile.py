@@ -513,3 +513,13 @@ def test_a_worker_without_exogen_fails_in_one_line(tmp_path):
 
 def test_strict_json_keeps_finite_numbers():
     assert json.loads(safety.strict_json({"x": np.float64(2.5), "y": [np.int64(3)]})) == {"x": 2.5, "y": [3]}
+
+
+def test_two_runs_racing_to_one_folder_keep_one_result(tmp_path):
+    args = [sys.executable, "-m", "exogen.run", "nominal", "--out", "out", "--quiet", *FAST]
+    procs = [subprocess.Popen(args, cwd=tmp_path, stderr=subprocess.PIPE, text=True) for _ in range(2)]
+    results = sorted((p.wait(timeout=120), p.stderr.read()) for p in procs)
+    assert [r[0] for r in results] == [0, 2], results
+    assert results[1][1].startswith("error: ") and ("exists" in results[1][1] or "appeared" in results[1][1])
+    assert sorted(p.name for p in (tmp_path / "out").iterdir()) == ["nominal"]
+    assert folders.owned(tmp_path / "out" / "nominal", "run")

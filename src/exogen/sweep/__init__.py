@@ -114,9 +114,8 @@ def parse_spec(doc, source="<spec>"):
     """Validate a sweep document (as tomllib gives) into a Spec; ScenarioError on anything wrong."""
     if not isinstance(doc, dict):
         _fail(source, "(document)", "expected a table of keys")
-    huge = huge_int(doc)
-    if huge:
-        _fail(source, huge, "integer too large for a float; allowed: finite numbers")
+    if huge_int(doc):
+        _fail(source, huge_int(doc), "integer too large for a float; allowed: finite numbers")
     for key in doc:
         if key not in SPEC_KEYS:
             _fail(source, key, f"unknown key; allowed: {', '.join(sorted(SPEC_KEYS))}")
@@ -182,22 +181,32 @@ def parse_spec(doc, source="<spec>"):
             if v.key in FIXED:
                 _fail(source, "vary", f"{v.key} cannot vary within a batch (all runs share it); "
                                       f"a sampled-data base (controller.rate_hz) runs sample by sample")
+    spec = Spec(name=_spec_name(doc, source), base=base, vary=vary, samples=samples, seed=seed,
+                threshold=threshold, overrides=overrides)
+    _check_base(spec, source)
+    return spec
+
+
+def _spec_name(doc, source):
+    """The sweep's name (its folder): `name`, else the spec file's stem; a safe file name."""
     name = doc.get("name", "sweep" if source.startswith("<") else Path(source).stem)
     if name_problem(name):
         _fail(source, "name", name_problem(name) + ("" if "name" in doc else " (from the spec's file name; set name)"))
+    return name
+
+
+def _check_base(spec, source):
+    """The base's disturbance starts within the run, and every relative key has a base value to scale."""
     try:
-        check_t_on(base, overrides)
+        check_t_on(spec.base, spec.overrides)
     except ScenarioError as e:
         _fail(source, "base", str(e))
-    spec = Spec(name=name, base=base, vary=vary, samples=samples, seed=seed, threshold=threshold,
-                overrides=overrides)
-    for i, v in enumerate(vary):
+    for i, v in enumerate(spec.vary):
         try:
             _base_value(spec, v)
         except ScenarioError:
             _fail(source, f"vary[{i}].scale", f"'relative' needs the base's value of {v.key}, and the base has "
                                               f"none; use scale = \"absolute\"")
-    return spec
 
 
 def load_spec(path):
