@@ -5,7 +5,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from . import _lanes, _native, models
+from . import _lanes, _native, models, stability
 from .params import extended, validate_records
 from .scenario import Scenario
 
@@ -63,6 +63,7 @@ def _check(scenario, params, threads, decimate, x0):
         raise ValueError(f"params must be a non-empty 1-d record array of exogen.model({scenario.model_file!r})"
                          f".dtype, got {params.dtype} with shape {params.shape}")
     validate_records(scenario, params)
+    stability.check(scenario)
     threads = os.cpu_count() if threads is None else threads
     if isinstance(threads, bool) or not isinstance(threads, (int, np.integer)) or threads < 1:
         raise ValueError(f"threads must be a whole number >= 1, got {threads!r}")

@@ -3,7 +3,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from . import _native, models, sampled
+from . import _native, models, sampled, stability
 from .errors import SimulationDiverged
 from .params import extended
 from .scenario import Scenario
@@ -45,6 +45,7 @@ class Loop:
         if not isinstance(scenario, Scenario):
             raise TypeError(f"expected a Scenario (exogen.load_scenario), got {type(scenario).__name__}")
         self.scenario = sc = scenario
+        stability.check(sc)
         self.model = models.model(sc.model_file)
         self.params = sc.params()
         mode = "driven" if sc.rate_hz is not None else sc.kernel_mode
