@@ -17,13 +17,13 @@ from libc.math cimport NAN, cos, floor, isfinite, sin
 from libc.stdlib cimport free, malloc
 from libc.string cimport memcpy, memset
 
-cdef enum:
-    MAX_JOINTS = 16
-
 include "exo_models.pxi"
 include "native/metrics.pxi"
-include "native/sampled.pxi"
 include "native/loop.pxi"
+include "native/sampled.pxi"
+
+cdef enum:
+    MAX_JOINTS = EXO_MAX_JOINTS
 include "native/controller.pxi"
 
 
@@ -158,11 +158,11 @@ cdef class Stepper:
         self.smp = NULL if sampler is None else &sampler.s
         self.n, self.k, self.n_steps = x0.shape[0], 0, n_steps
         cdef int n = self.n
-        self.buf = <double *>malloc((7 * n + n_out + 2 * joints + 3 * 2 * joints) * sizeof(double))
+        self.buf = <double *>malloc((n + work_size(n, n_out, joints) + 6 * joints) * sizeof(double))
         if self.buf == NULL:
             raise MemoryError()
         self.x, self.work = self.buf, self.buf + n
-        self.trig = self.work + 5 * n + n_out + 2 * joints
+        self.trig = self.work + work_size(n, n_out, joints)
         for i in range(n):
             self.x[i] = x0[i]
         self.s.ref(0.0, self.s.p, self.trig)
@@ -223,10 +223,10 @@ def run(int model, int index, raw, double[::1] x0, int n_out, int joints, double
     if sampler is not None:
         lg = log
         st.log, st.n_log, smp = &lg[0, 0], sampler.n_log, &sampler.s
-    cdef double *work = <double *>malloc((6 * n + n_out + 2 * joints + 6 * joints) * sizeof(double))
+    cdef double *work = <double *>malloc((work_size(n, n_out, joints) + 6 * joints) * sizeof(double))
     if work == NULL:
         raise MemoryError()
-    cdef double *trig = work + 5 * n + n_out + 2 * joints
+    cdef double *trig = work + work_size(n, n_out, joints)
     cdef long k
     with nogil:
         s.ref(0.0, s.p, trig)
@@ -270,11 +270,11 @@ def run_batch_chunk(int model, int ideal, int extended, raw, unsigned char[::1] 
     tr.joints = joints
     for i in range(joints):
         tr.q_index[i], tr.qd_index[i] = q_index[i], qd_index[i]
-    cdef double *work = <double *>malloc((6 * n + n_out + 2 * joints + 6 * joints + n_steps // decimate + 1)
+    cdef double *work = <double *>malloc((work_size(n, n_out, joints) + 6 * joints + n_steps // decimate + 1)
                                          * sizeof(double))
     if work == NULL:
         raise MemoryError()
-    cdef double *trig = work + 5 * n + n_out + 2 * joints
+    cdef double *trig = work + work_size(n, n_out, joints)
     cdef double *tbuf = trig + 6 * joints
     cdef Py_ssize_t r
     cdef long k

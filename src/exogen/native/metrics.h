@@ -15,14 +15,15 @@ static inline void exo_metrics_step(int lanes, int joints, int trapezoid, double
                                     double *restrict prev, const double *restrict on,
                                     const double *restrict after, double *restrict met)
 {
-    for (int j = 0; j < joints; ++j) {
-        const double *restrict now = e + (size_t)j * lanes;
-        double *restrict pv = prev + (size_t)j * lanes;
-        double *restrict iae = met + (size_t)j * lanes, *restrict ise = met + (size_t)(joints + j) * lanes;
-        double *restrict sse = met + (size_t)(2 * joints + j) * lanes;
-        double *restrict iae_on = met + (size_t)(3 * joints + j) * lanes;
-        double *restrict ise_on = met + (size_t)(4 * joints + j) * lanes;
-        double *restrict sse_on = met + (size_t)(5 * joints + j) * lanes;
+    const ptrdiff_t L = lanes, J = joints;
+    for (ptrdiff_t j = 0; j < J; ++j) {
+        const double *restrict now = e + j * L;
+        double *restrict pv = prev + j * L;
+        double *restrict iae = met + j * L, *restrict ise = met + (J + j) * L;
+        double *restrict sse = met + (2 * J + j) * L;
+        double *restrict iae_on = met + (3 * J + j) * L;
+        double *restrict ise_on = met + (4 * J + j) * L;
+        double *restrict sse_on = met + (5 * J + j) * L;
 #ifdef EXO_OMP_SIMD
 #pragma omp simd
 #endif

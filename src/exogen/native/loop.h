@@ -1,0 +1,232 @@
+/* The one RK4 step and the one run loop (docs/design.md section 7) over any model's closed-loop kernel.
+ *
+ * Plain C99, header only: exogen._native (src/exogen/native/loop.pxi) and the FMUs (exogen.fmu) compile
+ * it. Hooks: the exact-delay history (exo_delay), the sampled-data controller (exo_sampler), stored
+ * samples (exo_store) and the tracking metrics (exo_track); each NULL when unused. No allocation, no
+ * globals: all state is in the arguments. */
+#ifndef EXOGEN_LOOP_H
+#define EXOGEN_LOOP_H
+
+#include <math.h>
+#include <string.h>
+
+#include "metrics.h"
+
+#define EXO_MAX_JOINTS 16
+
+/* The kernel ABI of generated/NAME_kernels.h and the controllers' shims (generated/exo_models.pxi). */
+typedef void (*exo_loop_fn)(double t, const double *state, const void *params, int dist_on, const double *trig,
+                            const double *qdel, double *dx, double *out);
+typedef void (*exo_trig_fn)(double t, const void *params, double *out);
+typedef int (*exo_ctrl_step_fn)(void *c, const void *p, const double *q, const double *w, const double *qd,
+                                const double *qdd, const double *qddd, double *tau);
+typedef int (*exo_ctrl_log_fn)(const void *c, double *out);
+
+/* Exact delays: a ring of the plant's q_i, qdot_i at the step starts, for q_i(t - r_ij). */
+typedef struct {
+    int joints;
+    long size;                   /* rows of the ring: max r / h + 3 */
+    double *q, *w;               /* (size, joints) */
+    const double *r;             /* r[i][j], (joints, 2): the record's delays */
+    double q0[EXO_MAX_JOINTS];   /* q(0), held before t = 0 */
+} exo_delay;
+
+/* The sampled-data hook: the embedded controller every n_sub steps on measured angles, its torque held. */
+typedef struct {
+    long n_sub;                  /* plant steps per controller sample */
+    int joints, u_index;         /* u_index: first entry of the held torque in the driven plant's state */
+    void *ctrl;                  /* the controller's state and parameters (NAME_controller, _params) */
+    const void *cparams;
+    exo_ctrl_step_fn step;
+    exo_ctrl_log_fn log;
+    const double *noise;         /* (samples, joints) angle noise */
+    double quantum;              /* encoder resolution (0: none) */
+    const double *amp, *freq, *offset;   /* the sinusoidal reference (section 6.1), per joint */
+    int status;                  /* the last sample's status (NAME_OK, ...) */
+    long faults;                 /* samples whose status was not OK */
+} exo_sampler;
+
+/* One closed loop of one model: its kernel, its reference's sin and cos, its parameters. */
+typedef struct {
+    exo_loop_fn f;
+    exo_trig_fn ref;
+    const void *p;
+    int n, n_out, n_trig;        /* state entries, recorded outputs, the reference's sin and cos */
+    double h;
+    long k_on;                   /* first step with the disturbance on */
+    exo_delay *delay;            /* NULL: the Taylor (or no) delay, in the kernel */
+} exo_system;
+
+/* Stored samples: every decimate-th step's time, state, outputs (and the sampler's log). */
+typedef struct {
+    long decimate, count;
+    double *t, *x, *y, *log;     /* (samples,), (samples, n), (samples, n_out) or NULL, (samples, n_log) or NULL */
+    int n_log;
+} exo_store;
+
+/* Tracking-error metrics of one run: e = q_i - q_d,i at every step (metrics.h). */
+typedef struct {
+    int joints;
+    int q_index[EXO_MAX_JOINTS], qd_index[EXO_MAX_JOINTS];   /* state entry of q_i, output entry of q_d,i */
+    double e[EXO_MAX_JOINTS], prev[EXO_MAX_JOINTS];
+    double *met;                 /* 6 joints: IAE, ISE, SSE, then the same over t >= t_on */
+} exo_track;
+
+/* The work buffer of exo_advance: k1, outputs, k2, k3, k4, stage state, qdel; then 3 n_trig of trig. */
+static inline long exo_work_size(int n, int n_out, int joints)
+{
+    return 5L * n + n_out + 2L * joints;
+}
+
+/* q_i(s) from the ring (steps up to k): cubic Hermite on q and qdot; q_i(0) before t = 0.
+ * A time past step k (a delay shorter than the stage offset) reads step k. */
+static inline double exo_hermite(const exo_delay *d, int i, long k, double h, double s)
+{
+    if (s <= 0.0)
+        return d->q0[i];
+    const long m = (long)floor(s / h);
+    const int J = d->joints;
+    if (m >= k)
+        return d->q[(k % d->size) * J + i];
+    const long a = (m % d->size) * J + i, b = ((m + 1) % d->size) * J + i;
+    const double th = s / h - (double)m, th2 = th * th, th3 = th2 * th;
+    return (2 * th3 - 3 * th2 + 1) * d->q[a] + (th3 - 2 * th2 + th) * h * d->w[a]
+           + (-2 * th3 + 3 * th2) * d->q[b] + (th3 - th2) * h * d->w[b];
+}
+
+/* qdel[2 i + j] = q_i(t - r_ij) from the history, or NULL without exact delays. */
+static inline const double *exo_qdel(const exo_system *s, long k, double t, double *qdel)
+{
+    const exo_delay *d = s->delay;
+    if (d == NULL)
+        return NULL;
+    for (int i = 0; i < d->joints; ++i)
+        for (int j = 0; j < 2; ++j)
+            qdel[2 * i + j] = exo_hermite(d, i, k, s->h, t - d->r[2 * i + j]);
+    return qdel;
+}
+
+/* Classical RK4 from step k: x <- x + h/6 (k1 + 2 k2 + 2 k3 + k4). 0 if the new state is not finite.
+ * Stage 1 also records the outputs at the step's start when asked (work + n). trig: [at t | at t + h/2 |
+ * at t + h], n_trig each: on entry the first holds the reference's sin and cos at t, on return at t + h.
+ * Stages 2 and 3 share t + h/2. */
+static inline int exo_rk4_step(const exo_system *s, long k, double *x, double *work, double *trig, int outputs)
+{
+    const int n = s->n;
+    double *k1 = work, *k2 = work + n + s->n_out, *k3 = k2 + n, *k4 = k3 + n, *xs = k4 + n, *qdel = xs + n;
+    double *trig_half = trig + s->n_trig, *trig_end = trig_half + s->n_trig;
+    const double h = s->h, half = 0.5 * s->h, t = (double)k * s->h;
+    const int on = k >= s->k_on;
+    int finite = 1;
+    s->f(t, x, s->p, on, trig, exo_qdel(s, k, t, qdel), k1, outputs ? work + n : NULL);
+    s->ref(t + half, s->p, trig_half);
+    s->ref(t + h, s->p, trig_end);
+    for (int i = 0; i < n; ++i)
+        xs[i] = x[i] + half * k1[i];
+    s->f(t + half, xs, s->p, on, trig_half, exo_qdel(s, k, t + half, qdel), k2, NULL);
+    for (int i = 0; i < n; ++i)
+        xs[i] = x[i] + half * k2[i];
+    s->f(t + half, xs, s->p, on, trig_half, exo_qdel(s, k, t + half, qdel), k3, NULL);
+    for (int i = 0; i < n; ++i)
+        xs[i] = x[i] + h * k3[i];
+    s->f(t + h, xs, s->p, on, trig_end, exo_qdel(s, k, t + h, qdel), k4, NULL);
+    for (int i = 0; i < n; ++i) {
+        x[i] = x[i] + (h / 6.0) * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
+        if (!isfinite(x[i]))
+            finite = 0;
+    }
+    memcpy(trig, trig_end, (size_t)s->n_trig * sizeof(double));
+    return finite;
+}
+
+/* The outputs at step k's state without stepping (the last sample; the Stepper's outputs()), at work + n. */
+static inline void exo_record_outputs(const exo_system *s, long k, const double *x, double *work, const double *trig)
+{
+    const double t = (double)k * s->h;
+    s->f(t, x, s->p, k >= s->k_on, trig, exo_qdel(s, k, t, work + 5 * s->n + s->n_out), work, work + s->n);
+}
+
+/* One controller sample at step k: measure, the reference at t = k h, step, hold the torque. */
+static inline void exo_sample(exo_sampler *smp, long k, double h, double *x)
+{
+    double q[EXO_MAX_JOINTS], w[EXO_MAX_JOINTS], qd[3 * EXO_MAX_JOINTS], tau[EXO_MAX_JOINTS];
+    const int J = smp->joints;
+    const long j = k / smp->n_sub;       /* the noise has a row per sample (the caller checks the count) */
+    const double t = (double)k * h;
+    for (int i = 0; i < J; ++i) {
+        q[i] = x[2 * i] + smp->noise[j * J + i];
+        if (smp->quantum > 0)
+            q[i] = smp->quantum * floor(q[i] / smp->quantum + 0.5);
+        w[i] = x[2 * i + 1];
+        const double s = sin(smp->freq[i] * t), c = cos(smp->freq[i] * t);
+        qd[i] = smp->amp[i] * s + smp->offset[i];
+        qd[J + i] = smp->amp[i] * smp->freq[i] * c;
+        qd[2 * J + i] = -smp->amp[i] * smp->freq[i] * smp->freq[i] * s;
+    }
+    smp->status = smp->step(smp->ctrl, smp->cparams, q, w, qd, qd + J, qd + 2 * J, tau);
+    if (smp->status != 0)
+        smp->faults += 1;
+    for (int i = 0; i < J; ++i)
+        x[smp->u_index + i] = tau[i];
+}
+
+/* Add step k to a run's metrics: e = q - q_d from the state at the step's start and its outputs. */
+static inline void exo_track_step(exo_track *tr, const double *out, long k, long k_on, double h)
+{
+    const double on = k >= k_on ? 1.0 : 0.0, after = k > k_on ? 1.0 : 0.0;
+    for (int i = 0; i < tr->joints; ++i)
+        tr->e[i] -= out[tr->qd_index[i]];
+    exo_metrics_step(1, tr->joints, k > 0, h, tr->e, tr->prev, &on, &after, tr->met);
+}
+
+static inline void exo_remember(exo_delay *d, long k, const double *x)
+{
+    for (int i = 0; i < d->joints; ++i) {
+        d->q[(k % d->size) * d->joints + i] = x[2 * i];
+        d->w[(k % d->size) * d->joints + i] = x[2 * i + 1];
+    }
+}
+
+/* Steps k .. k_end - 1 of a run of n_steps (k_end = n_steps + 1 also records the last sample). Per step:
+ * the sampler's hook, the history, the stored sample and the metrics' error at the step's start, then
+ * one exo_rk4_step. Returns the step after the last one taken, or -(k + 1) when step k produced a
+ * non-finite state (nothing is stored after it). */
+static inline long exo_advance(const exo_system *s, double *x, long k, long k_end, long n_steps, exo_store *st,
+                               exo_track *tr, exo_sampler *smp, double *work, double *trig)
+{
+    const int outputs = st != NULL || tr != NULL;
+    while (k < k_end) {
+        if (smp != NULL && k % smp->n_sub == 0)
+            exo_sample(smp, k, s->h, x);
+        if (s->delay != NULL)
+            exo_remember(s->delay, k, x);
+        const int store = st != NULL && k % st->decimate == 0;
+        if (store) {
+            memcpy(st->x + st->count * s->n, x, (size_t)s->n * sizeof(double));
+            st->t[st->count] = (double)k * s->h;
+        }
+        if (tr != NULL)
+            for (int i = 0; i < tr->joints; ++i)
+                tr->e[i] = x[tr->q_index[i]];
+        int finite = 1;
+        if (k == n_steps)
+            exo_record_outputs(s, k, x, work, trig);
+        else
+            finite = exo_rk4_step(s, k, x, work, trig, outputs);
+        if (store) {
+            if (st->y != NULL)
+                memcpy(st->y + st->count * s->n_out, work + s->n, (size_t)s->n_out * sizeof(double));
+            if (st->log != NULL)
+                smp->log(smp->ctrl, st->log + st->count * st->n_log);
+            st->count += 1;
+        }
+        if (tr != NULL)
+            exo_track_step(tr, work + s->n, k, s->k_on, s->h);
+        if (!finite)
+            return -(k + 1);
+        k += 1;
+    }
+    return k;
+}
+
+#endif
