@@ -191,50 +191,40 @@ cdef class Stepper:
             record_outputs(&self.s, self.k, self.x, self.work, self.trig)
         return np.array(<double[:self.s.n_out]>(self.work + self.n))
 
+    def record(self, long decimate):
+        """Run from step 0 to the end, storing every decimate-th step (simulate()): (t, states, outputs, log,
+        bad); log the sampler's per sample (or None); bad None or (t, state) of the first non-finite state,
+        after which nothing is stored."""
+        if self.k != 0 or decimate < 1:
+            raise ValueError("record() runs a fresh Stepper, every decimate >= 1 steps")
+        cdef int n = self.n
+        samples = self.n_steps // decimate + 1
+        t_arr, states, outputs = np.empty(samples), np.empty((samples, n)), np.empty((samples, self.s.n_out))
+        log = None if self.smp == NULL else np.empty((samples, self.keep[2].n_log))
+        cdef double[::1] tv = t_arr
+        cdef double[:, ::1] xs = states
+        cdef double[:, ::1] ys = outputs
+        cdef double[:, ::1] lg
+        cdef Store st
+        st.decimate, st.count, st.t, st.x, st.y, st.log, st.n_log = decimate, 0, &tv[0], &xs[0, 0], &ys[0, 0], NULL, 0
+        if log is not None:
+            lg = log
+            st.log, st.n_log = &lg[0, 0], lg.shape[1]
+        cdef long k
+        with nogil:
+            k = advance(&self.s, self.x, 0, self.n_steps + 1, self.n_steps, &st, NULL, self.smp, self.work, self.trig)
+        self.k = self.n_steps if k >= 0 else -k
+        m = st.count
+        bad = None if k >= 0 else (-k * self.s.h, self.state)
+        return t_arr[:m], states[:m], outputs[:m], None if log is None else log[:m], bad
+
 
 def run(int model, int index, raw, double[::1] x0, int n_out, int joints, double h, long n_steps, long decimate,
         long k_on, _Delay delay=None, _Sampled sampler=None):
-    """Integrate n_steps of RK4 from x0, storing every decimate-th step (the one run loop, `advance`).
-
-    Returns (t, states, outputs, log, bad): log the sampler's per sample (or None); bad None or
-    (t, state) of the first non-finite state, after which nothing is stored.
-    """
-    if n_steps < 1 or decimate < 1:
-        raise ValueError("n_steps and decimate must be >= 1")
-    cdef System s
-    _system(&s, model, index, _record(model, raw), x0.shape[0], n_out, joints, h, k_on)
-    if delay is not None:
-        s.delay = &delay.d
-    cdef int n = s.n
-    x_arr = np.array(x0)
-    cdef double[::1] x = x_arr
-    samples = n_steps // decimate + 1
-    t_arr, states, outputs = np.empty(samples), np.empty((samples, n)), np.empty((samples, n_out))
-    log = None if sampler is None else np.empty((samples, sampler.n_log))
-    cdef double[::1] tv = t_arr
-    cdef double[:, ::1] xs = states
-    cdef double[:, ::1] ys = outputs
-    cdef double[:, ::1] lg
-    cdef Store st
-    st.decimate, st.count, st.t, st.x, st.y, st.log, st.n_log = decimate, 0, &tv[0], &xs[0, 0], &ys[0, 0], NULL, 0
-    cdef Sampler *smp = NULL
-    if sampler is not None and sampler.samples < n_steps // sampler.s.n_sub + 1:
-        raise ValueError(f"the sampler has {sampler.samples} noise rows, the run takes {n_steps // sampler.s.n_sub + 1}")
-    if sampler is not None:
-        lg = log
-        st.log, st.n_log, smp = &lg[0, 0], sampler.n_log, &sampler.s
-    cdef double *work = <double *>malloc((work_size(n, n_out, joints) + 6 * joints) * sizeof(double))
-    if work == NULL:
-        raise MemoryError()
-    cdef double *trig = work + work_size(n, n_out, joints)
-    cdef long k
-    with nogil:
-        s.ref(0.0, s.p, trig)
-        k = advance(&s, &x[0], 0, n_steps + 1, n_steps, &st, NULL, smp, work, trig)
-    free(work)
-    m = st.count
-    bad = None if k >= 0 else (-k * h, x_arr.copy())
-    return t_arr[:m], states[:m], outputs[:m], None if log is None else log[:m], bad
+    """Integrate n_steps of RK4 from x0, storing every decimate-th step: a fresh Stepper's record()."""
+    if n_steps < 1:
+        raise ValueError("n_steps must be >= 1")
+    return Stepper(model, index, raw, x0, n_out, joints, h, k_on, n_steps, delay, sampler).record(decimate)
 
 
 def run_batch_chunk(int model, int ideal, int extended, raw, unsigned char[::1] use_extended, double[:, ::1] x,
