@@ -6,6 +6,7 @@ file in --out; the whole tmp_path must be byte for byte as it was.
 """
 import errno
 import json
+import importlib
 import os
 import shutil
 import signal
@@ -21,7 +22,7 @@ import exogen
 from exogen import folders, output, safety, scenario
 from exogen.errors import ScenarioError, UsageError
 
-SWEEP = sys.modules["exogen.sweep"]
+SWEEP = importlib.import_module("exogen.sweep")
 NOMINAL = (scenario.scenario_dir() / "nominal.toml").read_text()
 FAST = ["--set", "simulation.h=0.01", "--set", "simulation.duration=11.0"]
 HUGE = "1" + "0" * 400
