@@ -437,6 +437,7 @@ def test_ctrl_c_is_one_line_exit_130_and_writes_nothing(tmp_path):
     deadline = time.monotonic() + 30
     while not out.exists() and time.monotonic() < deadline:   # --out appears once the run is checked
         time.sleep(0.02)
+    time.sleep(0.1)                                           # into the simulation (~1 s)
     p.send_signal(signal.SIGINT)
     err = p.stderr.read()
     assert p.wait(timeout=60) == 130
