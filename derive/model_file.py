@@ -93,6 +93,8 @@ def load_model(path):
         doc = tomllib.loads(path.read_text(encoding="utf-8"))
     except OSError as e:
         fail(f"cannot read: {e.strerror}")
+    except UnicodeDecodeError as e:
+        fail(f"not UTF-8 text ({e.reason} at byte {e.start})")
     except tomllib.TOMLDecodeError as e:
         fail(f"not valid TOML: {e}")
     _unknown(fail, "(top level)", doc, TOP_KEYS)

@@ -410,10 +410,11 @@ def test_stale_temporaries_of_dead_runs_are_cleaned_and_nothing_else(tmp_path):
 
 
 def test_metrics_and_summary_of_diverged_runs_are_strict_json(tmp_path):
-    res = cli("run", "nominal", "--out", tmp_path, "--set", "gains=custom", "--set", "controller.kp=1e5",
-              "--set", "controller.kd=1e3", "--set", "simulation.h=0.01", cwd=tmp_path)
+    # a physically unstable loop (the DO outruns the HGO it feeds: alpha = 64, theta = 10), not RK4's doing
+    res = cli("run", "hgo-do-fb", "--out", tmp_path, "--set", "controller.alpha=64", "--set", "controller.theta=10",
+              cwd=tmp_path)
     assert res.returncode == 1 and "diverged" in res.stderr and "Traceback" not in res.stderr
-    text = (tmp_path / "nominal" / "metrics.json").read_text()
+    text = (tmp_path / "hgo-do-fb" / "metrics.json").read_text()
 
     def reject(c):
         raise AssertionError(f"non-strict JSON constant {c}")

@@ -4,6 +4,7 @@ import math
 import os
 import re
 import sys
+from pathlib import Path
 
 from .errors import UsageError
 
@@ -39,6 +40,22 @@ def huge_int(value, key=""):
         if found:
             return found
     return None
+
+
+def read_text(path, what):
+    """The UTF-8 text of a user's file, or a one-line ScenarioError naming it and what is wrong."""
+    from .errors import ScenarioError
+    p = Path(path)
+    try:
+        return p.read_text(encoding="utf-8")
+    except (FileNotFoundError, NotADirectoryError):
+        raise ScenarioError(f"{p}: no such {what}") from None
+    except IsADirectoryError:
+        raise ScenarioError(f"{p}: is a folder, not a {what}") from None
+    except UnicodeDecodeError as e:
+        raise ScenarioError(f"{p}: not UTF-8 text ({e.reason} at byte {e.start})") from None
+    except (OSError, ValueError) as e:
+        raise ScenarioError(f"{p}: cannot read it ({getattr(e, 'strerror', None) or e})") from None
 
 
 def available_memory():

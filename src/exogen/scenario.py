@@ -11,13 +11,12 @@ import os
 import tomllib
 from dataclasses import dataclass, field
 from importlib import resources
-from pathlib import Path
 
 import numpy as np
 
 from .errors import ScenarioError
 from .params import build_params, initial_state
-from .safety import huge_int, name_problem
+from .safety import huge_int, name_problem, read_text
 from .schema import (DEFAULT_MODEL, LINK, MAX_STEPS, MODEL_FILES, MODES, OPTIONAL_SECTIONS, RK4_REAL_BOUND, SCHEMA,
                      Where, _all_keys, _check, _unknown)
 
@@ -100,17 +99,7 @@ def _read(name_or_path):
     """(source, text) of a scenario: a path (a .toml suffix or a path separator) or a bundled name."""
     s = str(name_or_path)
     if isinstance(name_or_path, os.PathLike) or s.endswith(".toml") or "/" in s or os.sep in s:
-        p = Path(s)
-        try:
-            return str(p), p.read_text(encoding="utf-8")
-        except (FileNotFoundError, NotADirectoryError):
-            raise ScenarioError(f"{p}: no such scenario file") from None
-        except IsADirectoryError:
-            raise ScenarioError(f"{p}: is a folder, not a scenario file") from None
-        except UnicodeDecodeError as e:
-            raise ScenarioError(f"{p}: not UTF-8 text ({e.reason} at byte {e.start})") from None
-        except (OSError, ValueError) as e:
-            raise ScenarioError(f"{p}: cannot read it ({getattr(e, 'strerror', None) or e})") from None
+        return s, read_text(s, "scenario file")
     res = scenario_dir() / f"{s}.toml"
     if not res.is_file():
         raise ScenarioError(f"unknown scenario {s!r}; available: {', '.join(available())} "
@@ -179,12 +168,14 @@ def check_t_on(sc, overrides=None):
 
 def from_document(doc, source="<document>", overrides=None):
     """Validate a scenario document (a dict as tomllib gives) and overrides into a Scenario."""
+    _check_safe(source, doc)
     data = _merge(Where(source), _defaults(), doc)
     return Scenario(data=_apply_overrides(data, overrides), source=source)
 
 
 def _apply_overrides(data, overrides):
     ov = overrides if isinstance(overrides, dict) else _overrides_doc(overrides)
+    _check_safe("--set", ov)
     return _merge(Where("--set"), data, ov)
 
 

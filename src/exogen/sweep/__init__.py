@@ -42,7 +42,7 @@ from ..metrics import indices
 from ..simulate import simulate
 from ..output import atomic_dir
 from ..params import friction_defaults
-from ..safety import huge_int, name_problem, strict_json
+from ..safety import huge_int, name_problem, read_text, strict_json
 from ..scenario import check_t_on, load_scenario
 from ..schema import SCHEMA
 
@@ -211,16 +211,7 @@ def _check_base(spec, source):
 def load_spec(path):
     """Read and validate a sweep spec file; ScenarioError (one line) on anything wrong."""
     p = Path(path)
-    try:
-        text = p.read_text(encoding="utf-8")
-    except (FileNotFoundError, NotADirectoryError):
-        raise ScenarioError(f"{p}: no such sweep spec") from None
-    except IsADirectoryError:
-        raise ScenarioError(f"{p}: is a folder, not a sweep spec") from None
-    except UnicodeDecodeError as e:
-        raise ScenarioError(f"{p}: not UTF-8 text ({e.reason} at byte {e.start})") from None
-    except (OSError, ValueError) as e:
-        raise ScenarioError(f"{p}: cannot read it ({getattr(e, 'strerror', None) or e})") from None
+    text = read_text(p, "sweep spec")
     try:
         doc = tomllib.loads(text)
     except tomllib.TOMLDecodeError as e:
