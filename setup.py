@@ -47,8 +47,13 @@ lanes = Extension(
 )
 
 setup(
-    package_dir={"exogen": "src/exogen", "exogen.scenarios": "scenarios", "exogen.generated": "generated"},
-    packages=["exogen", "exogen.sweep", "exogen.scenarios", "exogen.generated"],
-    package_data={"exogen.scenarios": ["*.toml", "sweeps/*.toml"]},
+    package_dir={"exogen": "src/exogen", "exogen.scenarios": "scenarios", "exogen.generated": "generated",
+                 "exogen.model_files": "models"},
+    packages=["exogen", "exogen.sweep", "exogen.scenarios", "exogen.generated", "exogen.model_files"],
+    # the model files, the scenarios and the embedded controllers' sources travel with the wheel
+    # (exogen.controller_sources); the Cython intermediate C does not
+    package_data={"exogen.scenarios": ["*.toml", "sweeps/*.toml"], "exogen.model_files": ["*.toml"],
+                  "exogen.generated": ["*_controller*.c", "*_controller*.h"]},
+    exclude_package_data={"exogen": ["*.c", "*.pyx"]},
     ext_modules=cythonize([native, lanes], include_path=["generated", "src/exogen"], language_level=3),
 )

@@ -11,7 +11,7 @@ compiled runtime on first use.
 import importlib
 
 from .errors import ScenarioError, SimulationDiverged
-from .models import Model, model
+from .models import Model, controller_sources, model
 from .scenario import Scenario, available, load_scenario
 
 __version__ = "0.2.0"
@@ -30,5 +30,5 @@ def __getattr__(name):
     raise AttributeError(f"module 'exogen' has no attribute {name!r}")
 
 
-__all__ = ["BatchResult", "Controller", "Model", "Result", "Scenario", "ScenarioError", "SimulationDiverged",
+__all__ = ["BatchResult", "Controller", "Model", "controller_sources", "Result", "Scenario", "ScenarioError", "SimulationDiverged",
            "Stepper", "available", "load_scenario", "model", "simulate", "simulate_batch", "sweep"]

@@ -12,6 +12,7 @@ Parameters default to the model file's numbers; m=, l=, d=, I=, g=
 override them by keyword (a number for every joint, or one per joint).
 """
 import functools
+from pathlib import Path
 
 import numpy as np
 
@@ -202,6 +203,22 @@ class Model:
         t = float(as_vector(t, 1, "t")[0])
         return _native.closed_loop(self.index, index, t, x, check_record(self.name, params), int(bool(dist_on)),
                                    len(self.outputs), d)
+
+
+def controller_sources(name):
+    """Paths of model `name`'s embedded controller sources, both precisions: NAME_controller{,_f32}.{c,h}.
+
+    Plain C99 for a controller board (docs/design.md section 10.5): copy one precision's pair into the
+    firmware project.
+    """
+    from importlib import resources
+    meta(name)
+    folder = resources.files("exogen.generated")
+    paths = [folder / f"{name}_controller{suffix}.{ext}" for suffix in ("", "_f32") for ext in ("c", "h")]
+    missing = [str(p) for p in paths if not p.is_file()]
+    if missing:
+        raise FileNotFoundError(f"controller sources of {name!r} are not installed: {', '.join(missing)}")
+    return [Path(str(p)) for p in paths]
 
 
 @functools.lru_cache(maxsize=None)

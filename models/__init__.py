@@ -1,0 +1,1 @@
+"""The model files (planar serial chains), as package data: read by derive/, shipped with the wheel."""
