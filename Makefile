@@ -7,7 +7,7 @@ SCENARIO ?= hgo-do
 CORE_SOURCES := $(wildcard generated/*.c generated/*.h generated/*.pxi generated/*.py) \
                 $(wildcard src/exogen/*.pyx src/exogen/native/*) setup.py pyproject.toml
 
-.PHONY: all install install-test derive check-generated build run test bench bench-derive embedded clean
+.PHONY: all install install-test derive check-generated build run test bench bench-derive embedded embedded-size clean
 
 all: test
 
@@ -58,16 +58,32 @@ test: $(VENV)/.installed-test
 bench: $(VENV)/.installed-test
 	$(PY) bench/bench.py
 
+## bench-compare: this build against REF's (default 0057b72), interleaved rounds (writes bench/compare.json)
+REF ?= 0057b72
+.PHONY: bench-compare
+bench-compare: $(VENV)/.installed-test
+	$(PY) bench/compare_builds.py --ref $(REF) $(if $(CALLGRIND),--callgrind)
+
 ## bench-derive: derive time and operation counts of n-link chains, n = 2..5 (writes bench/derive_scaling.json)
 bench-derive: $(VENV)/.derive
 	$(PY) bench/derive_scaling.py
 
-## embedded: build and run the board example against the generated controller (strict C99)
+## embedded: build and run the board examples of exo2 and exo3 against generated/ (strict C99, any warning fails)
+EMBEDDED_CFLAGS := -std=c99 -Wall -Wextra -Werror -pedantic -Wconversion -Wshadow -Wdouble-promotion \
+                   -Wcast-qual -Wstrict-prototypes -O2
+EMBEDDED_EXAMPLES := exo2 exo3
 embedded:
 	mkdir -p build
-	$(CC) -std=c99 -Wall -Wextra -Werror -pedantic -O2 -I generated examples/embedded/main.c \
-	  generated/exo_controller.c -lm -o build/embedded-example
-	./build/embedded-example
+	for m in $(EMBEDDED_EXAMPLES); do \
+	  $(CC) $(EMBEDDED_CFLAGS) -c generated/$${m}_controller.c -o build/$${m}_controller.o && \
+	  $(CC) $(EMBEDDED_CFLAGS) -I generated -I examples/embedded examples/embedded/$${m}_main.c \
+	    examples/embedded/gait.c generated/$${m}_controller_f32.c -lm -o build/$${m}-example && \
+	  ./build/$${m}-example || exit 1; \
+	done
+
+## embedded-size: every model's controller for a Cortex-M4F: code, data and stack into docs/embedded-size.md
+embedded-size:
+	sh examples/embedded/size-table.sh docs/embedded-size.md build/m4
 
 clean:
 	rm -rf build $(VENV) src/exogen/*.so src/exogen/_native.c src/exogen/_lanes.c src/*.egg-info

@@ -54,6 +54,6 @@ setup(
     # (exogen.controller_sources); the Cython intermediate C does not
     package_data={"exogen.scenarios": ["*.toml", "sweeps/*.toml"], "exogen.model_files": ["*.toml"],
                   "exogen.generated": ["*_controller*.c", "*_controller*.h"]},
-    exclude_package_data={"exogen": ["*.c", "*.pyx"]},
+    include_package_data=False,
     ext_modules=cythonize([native, lanes], include_path=["generated", "src/exogen"], language_level=3),
 )

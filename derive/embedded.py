@@ -79,7 +79,7 @@ def observer_kernels(spec):
     names = lambda base: [f"{base}{i + 1}" for i in range(n)]   # noqa: E731
     ds = [*interleave(names("qhat_dot"), names("what_dot")), *names("zdot"), *names("eta_dot")]
     state = (_reads("s", qhat, 2) + _reads("s", what, 2, 1) + _reads("s", z, 1, 2 * n) + _reads("s", eta, 1, 3 * n))
-    common = _reads("qm", qm) + _reads("u", u) + [(beta, "(p->config == 3)")]
+    common = _reads("qm", qm) + _reads("u", u) + [(beta, f"(p->config == {CONFIGS.index('HGO_DO_FB')})")]
     zero = [sp.Integer(0)] * n
     return [
         kernel("obs_hgo", "HGO (27) and DO (12) on the estimate, torque u held; beta: HGO fed tauhat", "obs",

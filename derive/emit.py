@@ -30,9 +30,9 @@ def c_comment(text):
         else:
             out.append(f"\\u{ord(ch):04x}" if ord(ch) <= 0xFFFF else f"\\U{ord(ch):08x}")
     s = "".join(out)
-    while "*/" in s or "/*" in s:
-        s = s.replace("*/", "* /").replace("/*", "/ *")
-    return s
+    while "*/" in s or "/*" in s or "??" in s:          # comment ends and starts, trigraphs (??/ splices lines)
+        s = s.replace("*/", "* /").replace("/*", "/ *").replace("??", "? ?")
+    return s + " " if s.endswith("\\") else s           # a trailing backslash would splice the next line
 
 
 def banner(what):

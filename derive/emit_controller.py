@@ -45,17 +45,19 @@ typedef struct {
 ${model}} ${ns}_controller_model;
 
 typedef struct {
-${params}    int config;   /* ${NS}_CTRL_NOMINAL, _DO (measured qdot), _HGO_DO (as printed), _HGO_DO_FB (HGO fed tauhat) */
+${params}    int config;   /* ${NS}_CTRL_NOMINAL, _DO (measured qdot), _HGO_DO (as printed),
+                     _HGO_DO_FB (HGO fed tauhat) */
     int method;   /* ${NS}_RK4 (default) or ${NS}_EULER: the observers' integration over one sample */
     int observer; /* ${NS}_HGO (27) or ${NS}_FILTERED_HGO (low-pass filtered innovation) */
 } ${ns}_controller_params;
 
 typedef struct {
-    ${ns}_real s[${n_obs}];        /* observer state: qhat1, what1, ..., qhat${n}, what${n}, then z1..z${n}, then eta1..eta${n} */
+    ${ns}_real s[${n_obs}];        /* observer state: qhat1, what1, ..., qhat${n}, what${n}, then z1..z${n},
+                                then eta1..eta${n} (filtered HGO) */
     ${ns}_real tau[${n}];          /* torque applied (after the limit) since the last sample: zero-order hold */
     ${ns}_real tauhat[${n}];       /* DO estimate, acceleration units (12) */
     ${ns}_real tauhat_d[${n}];     /* its torque-unit form M tauhat (17) */
-    long k;                   /* samples taken since init or reset */
+    long k;                   /* samples taken since init or reset (stops at LONG_MAX) */
 } ${ns}_controller;
 
 /* Start the estimates at the first measured angles q0, velocities and disturbance at zero. */
@@ -78,7 +80,8 @@ void ${ns}_controller_sine_reference(${ns}_real t, const ${ns}_real amp[${n}], c
 #endif
 ''')
 
-CTRL_SOURCE = Template('''#include <math.h>
+CTRL_SOURCE = Template('''#include <limits.h>
+#include <math.h>
 
 #include "${stem}.h"
 
@@ -219,7 +222,7 @@ ${ns}_status ${ns}_controller_step(${ns}_controller *c, const ${ns}_controller_p
     ${ns}_ctrl_copy_joints(c->tauhat, tauhat);
     ${ns}_ctrl_copy_joints(c->tauhat_d, tauhat_d);
     ${ns}_ctrl_copy_joints(tau_out, tau);
-    c->k += 1;
+    c->k += c->k < LONG_MAX;   /* stops at LONG_MAX (24 days at 1 kHz with a 32-bit long): no overflow */
     return sat ? ${NS}_SATURATED : ${NS}_OK;
 }
 
@@ -385,17 +388,17 @@ def _pxi_state_shims(spec, ns, real, suffix):
     C, P, V = f"{ns}_controller", f"{ns}_controller_params", f"_{ns}_state_view"
     lines = []
     if real == "double":
-        for verb in ("init", "reset"):
-            lines += [f"cdef int {name}_ctrl_{verb}_d(void *c, const void *p, const double *q0) noexcept nogil:",
-                      f"    {ns}_controller_{verb}(<{C} *> c, <const {P} *> p, q0)", "    return 0", ""]
+        for verb, q in (("init", "q0"), ("reset", "q")):
+            lines += [f"cdef int {name}_ctrl_{verb}_d(void *c, const void *p, const double *{q}) noexcept nogil:",
+                      f"    {ns}_controller_{verb}(<{C} *> c, <const {P} *> p, {q})", "    return 0", ""]
         lines += [f"cdef int {name}_ctrl_step_d(void *c, const void *p, const double *q, const double *w, "
                   f"const double *qd, const double *qdd, const double *qddd, double *tau) noexcept nogil:",
                   f"    return {ns}_controller_step(<{C} *> c, <const {P} *> p, q, w, qd, qdd, qddd, tau)", ""]
     else:
-        for verb in ("init", "reset"):
-            lines += [f"cdef int {name}_ctrl_{verb}_f(void *c, const void *p, const double *q0) noexcept nogil:",
+        for verb, q in (("init", "q0"), ("reset", "q")):
+            lines += [f"cdef int {name}_ctrl_{verb}_f(void *c, const void *p, const double *{q}) noexcept nogil:",
                       f"    cdef float qf[{n}]", "    cdef int i", f"    for i in range({n}):",
-                      "        qf[i] = <float> q0[i]",
+                      f"        qf[i] = <float> {q}[i]",
                       f"    {ns}_controller_{verb}(<{C} *> c, <const {P} *> p, qf)", "    return 0", ""]
         lines += [f"cdef int {name}_ctrl_step_f(void *c, const void *p, const double *q, const double *w, "
                   f"const double *qd, const double *qdd, const double *qddd, double *tau) noexcept nogil:",

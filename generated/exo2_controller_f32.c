@@ -4,6 +4,7 @@
  * Euler-Lagrange model of docs/design.md. Do not edit by hand:
  * change derive/ or models/ and run `make derive`.
  */
+#include <limits.h>
 #include <math.h>
 
 #include "exo2_controller_f32.h"
@@ -386,7 +387,7 @@ exo2_f32_status exo2_f32_controller_step(exo2_f32_controller *c, const exo2_f32_
     exo2_f32_ctrl_copy_joints(c->tauhat, tauhat);
     exo2_f32_ctrl_copy_joints(c->tauhat_d, tauhat_d);
     exo2_f32_ctrl_copy_joints(tau_out, tau);
-    c->k += 1;
+    c->k += c->k < LONG_MAX;   /* stops at LONG_MAX (24 days at 1 kHz with a 32-bit long): no overflow */
     return sat ? EXO2_F32_SATURATED : EXO2_F32_OK;
 }
 

@@ -37,17 +37,19 @@ typedef struct {
     exo2_f32_real theta[2];  /* high-gain observer gains [1/s] */
     exo2_f32_real tau_max[2];  /* actuator limit |tau_i| <= tau_max_i [N m] (INFINITY or a large number: none) */
     exo2_f32_real Ts;  /* sample period [s] */
-    int config;   /* EXO2_F32_CTRL_NOMINAL, _DO (measured qdot), _HGO_DO (as printed), _HGO_DO_FB (HGO fed tauhat) */
+    int config;   /* EXO2_F32_CTRL_NOMINAL, _DO (measured qdot), _HGO_DO (as printed),
+                     _HGO_DO_FB (HGO fed tauhat) */
     int method;   /* EXO2_F32_RK4 (default) or EXO2_F32_EULER: the observers' integration over one sample */
     int observer; /* EXO2_F32_HGO (27) or EXO2_F32_FILTERED_HGO (low-pass filtered innovation) */
 } exo2_f32_controller_params;
 
 typedef struct {
-    exo2_f32_real s[8];        /* observer state: qhat1, what1, ..., qhat2, what2, then z1..z2, then eta1..eta2 */
+    exo2_f32_real s[8];        /* observer state: qhat1, what1, ..., qhat2, what2, then z1..z2,
+                                then eta1..eta2 (filtered HGO) */
     exo2_f32_real tau[2];          /* torque applied (after the limit) since the last sample: zero-order hold */
     exo2_f32_real tauhat[2];       /* DO estimate, acceleration units (12) */
     exo2_f32_real tauhat_d[2];     /* its torque-unit form M tauhat (17) */
-    long k;                   /* samples taken since init or reset */
+    long k;                   /* samples taken since init or reset (stops at LONG_MAX) */
 } exo2_f32_controller;
 
 /* Start the estimates at the first measured angles q0, velocities and disturbance at zero. */

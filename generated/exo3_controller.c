@@ -4,6 +4,7 @@
  * Euler-Lagrange model of docs/design.md. Do not edit by hand:
  * change derive/ or models/ and run `make derive`.
  */
+#include <limits.h>
 #include <math.h>
 
 #include "exo3_controller.h"
@@ -597,7 +598,7 @@ exo3_status exo3_controller_step(exo3_controller *c, const exo3_controller_param
     exo3_ctrl_copy_joints(c->tauhat, tauhat);
     exo3_ctrl_copy_joints(c->tauhat_d, tauhat_d);
     exo3_ctrl_copy_joints(tau_out, tau);
-    c->k += 1;
+    c->k += c->k < LONG_MAX;   /* stops at LONG_MAX (24 days at 1 kHz with a 32-bit long): no overflow */
     return sat ? EXO3_SATURATED : EXO3_OK;
 }
 

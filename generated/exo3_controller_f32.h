@@ -37,17 +37,19 @@ typedef struct {
     exo3_f32_real theta[3];  /* high-gain observer gains [1/s] */
     exo3_f32_real tau_max[3];  /* actuator limit |tau_i| <= tau_max_i [N m] (INFINITY or a large number: none) */
     exo3_f32_real Ts;  /* sample period [s] */
-    int config;   /* EXO3_F32_CTRL_NOMINAL, _DO (measured qdot), _HGO_DO (as printed), _HGO_DO_FB (HGO fed tauhat) */
+    int config;   /* EXO3_F32_CTRL_NOMINAL, _DO (measured qdot), _HGO_DO (as printed),
+                     _HGO_DO_FB (HGO fed tauhat) */
     int method;   /* EXO3_F32_RK4 (default) or EXO3_F32_EULER: the observers' integration over one sample */
     int observer; /* EXO3_F32_HGO (27) or EXO3_F32_FILTERED_HGO (low-pass filtered innovation) */
 } exo3_f32_controller_params;
 
 typedef struct {
-    exo3_f32_real s[12];        /* observer state: qhat1, what1, ..., qhat3, what3, then z1..z3, then eta1..eta3 */
+    exo3_f32_real s[12];        /* observer state: qhat1, what1, ..., qhat3, what3, then z1..z3,
+                                then eta1..eta3 (filtered HGO) */
     exo3_f32_real tau[3];          /* torque applied (after the limit) since the last sample: zero-order hold */
     exo3_f32_real tauhat[3];       /* DO estimate, acceleration units (12) */
     exo3_f32_real tauhat_d[3];     /* its torque-unit form M tauhat (17) */
-    long k;                   /* samples taken since init or reset */
+    long k;                   /* samples taken since init or reset (stops at LONG_MAX) */
 } exo3_f32_controller;
 
 /* Start the estimates at the first measured angles q0, velocities and disturbance at zero. */

@@ -125,8 +125,8 @@ cdef int exo2_ctrl_init_d(void *c, const void *p, const double *q0) noexcept nog
     exo2_controller_init(<exo2_controller *> c, <const exo2_controller_params *> p, q0)
     return 0
 
-cdef int exo2_ctrl_reset_d(void *c, const void *p, const double *q0) noexcept nogil:
-    exo2_controller_reset(<exo2_controller *> c, <const exo2_controller_params *> p, q0)
+cdef int exo2_ctrl_reset_d(void *c, const void *p, const double *q) noexcept nogil:
+    exo2_controller_reset(<exo2_controller *> c, <const exo2_controller_params *> p, q)
     return 0
 
 cdef int exo2_ctrl_step_d(void *c, const void *p, const double *q, const double *w, const double *qd, const double *qdd, const double *qddd, double *tau) noexcept nogil:
@@ -217,11 +217,11 @@ cdef int exo2_ctrl_init_f(void *c, const void *p, const double *q0) noexcept nog
     exo2_f32_controller_init(<exo2_f32_controller *> c, <const exo2_f32_controller_params *> p, qf)
     return 0
 
-cdef int exo2_ctrl_reset_f(void *c, const void *p, const double *q0) noexcept nogil:
+cdef int exo2_ctrl_reset_f(void *c, const void *p, const double *q) noexcept nogil:
     cdef float qf[2]
     cdef int i
     for i in range(2):
-        qf[i] = <float> q0[i]
+        qf[i] = <float> q[i]
     exo2_f32_controller_reset(<exo2_f32_controller *> c, <const exo2_f32_controller_params *> p, qf)
     return 0
 
@@ -357,8 +357,8 @@ cdef int exo3_ctrl_init_d(void *c, const void *p, const double *q0) noexcept nog
     exo3_controller_init(<exo3_controller *> c, <const exo3_controller_params *> p, q0)
     return 0
 
-cdef int exo3_ctrl_reset_d(void *c, const void *p, const double *q0) noexcept nogil:
-    exo3_controller_reset(<exo3_controller *> c, <const exo3_controller_params *> p, q0)
+cdef int exo3_ctrl_reset_d(void *c, const void *p, const double *q) noexcept nogil:
+    exo3_controller_reset(<exo3_controller *> c, <const exo3_controller_params *> p, q)
     return 0
 
 cdef int exo3_ctrl_step_d(void *c, const void *p, const double *q, const double *w, const double *qd, const double *qdd, const double *qddd, double *tau) noexcept nogil:
@@ -449,11 +449,11 @@ cdef int exo3_ctrl_init_f(void *c, const void *p, const double *q0) noexcept nog
     exo3_f32_controller_init(<exo3_f32_controller *> c, <const exo3_f32_controller_params *> p, qf)
     return 0
 
-cdef int exo3_ctrl_reset_f(void *c, const void *p, const double *q0) noexcept nogil:
+cdef int exo3_ctrl_reset_f(void *c, const void *p, const double *q) noexcept nogil:
     cdef float qf[3]
     cdef int i
     for i in range(3):
-        qf[i] = <float> q0[i]
+        qf[i] = <float> q[i]
     exo3_f32_controller_reset(<exo3_f32_controller *> c, <const exo3_f32_controller_params *> p, qf)
     return 0
 

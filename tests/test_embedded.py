@@ -1,4 +1,8 @@
-"""The generated embedded controller and the sampled-data simulation (issue 6)."""
+"""The embedded controller in the sampled-data simulation and from Python, every model (issues 6, 12, 14).
+
+The controller's C itself (strict builds, the board, status, saturation,
+reset against numpy plants) is tested in tests/test_embedded_c.py.
+"""
 import shutil
 import subprocess
 from pathlib import Path
@@ -11,25 +15,7 @@ from exogen import sampled
 
 ROOT = Path(__file__).resolve().parents[1]
 GEN = ROOT / "generated"
-CONTROLLERS = ["exo_controller.c", "exo_controller_f32.c"]
 needs_gcc = pytest.mark.skipif(shutil.which("gcc") is None, reason="gcc not installed")
-
-
-@needs_gcc
-@pytest.mark.parametrize("source", CONTROLLERS)
-def test_controller_uses_nothing_but_sin_cos_and_has_no_globals(source, tmp_path):
-    obj = tmp_path / "c.o"
-    subprocess.run(["gcc", "-std=c99", "-Wall", "-Wextra", "-Werror", "-pedantic", "-Wdouble-promotion", "-O2",
-                    "-c", str(GEN / source), "-o", str(obj)], check=True)
-    syms = subprocess.run(["nm", str(obj)], capture_output=True, text=True, check=True).stdout.split("\n")
-    undefined = sorted(line.split()[-1] for line in syms if line.strip().startswith("U "))
-    allowed = {"sin", "cos", "sqrt", "sinf", "cosf", "sqrtf", "sincos", "sincosf"}
-    assert set(undefined) <= allowed, undefined
-    # mutable data (bss, data, common), global or static: none. Read-only literal pools (r .LC*) are constants.
-    data = [line for line in syms if len(line.split()) == 3 and line.split()[1] in "BbDdC"]
-    assert data == [], data
-    if source.endswith("f32.c"):
-        assert "sinf" in (GEN / source).read_text() and " sin(" not in (GEN / source).read_text()
 
 
 def sampled_run(name, rate, extra=()):
@@ -37,7 +23,7 @@ def sampled_run(name, rate, extra=()):
                                                        *extra]))
 
 
-@pytest.mark.parametrize("name", ["nominal", "do-full-state", "hgo-do", "hgo-do-fb"])
+@pytest.mark.parametrize("name", ["nominal", "do-full-state", "hgo-do", "hgo-do-fb", "exo3-hgo-do-fb"])
 def test_sampled_data_approaches_continuous_at_least_linearly(name):
     ref = exogen.simulate(exogen.load_scenario(name, ["simulation.h=0.0001"]))
     rates = np.array([100.0, 1000.0, 10000.0])
@@ -49,15 +35,16 @@ def test_sampled_data_approaches_continuous_at_least_linearly(name):
     assert errs[-1] < 1e-3
 
 
-def test_float_controller_within_1e4_of_double():
+@pytest.mark.parametrize("name", ["hgo-do", "exo3-hgo-do-fb"])
+def test_float_controller_within_1e4_of_double(name):
     base = ["controller.rate_hz=1000"]
-    d = exogen.simulate(exogen.load_scenario("hgo-do", base))
-    f = exogen.simulate(exogen.load_scenario("hgo-do", base + ["controller.precision=float"]))
+    d = exogen.simulate(exogen.load_scenario(name, base))
+    f = exogen.simulate(exogen.load_scenario(name, base + ["controller.precision=float"]))
     diff = np.abs(f.x[:, 0::2] - d.x[:, 0::2]).max()
     assert 0 < diff < 1e-4
 
 
-@pytest.mark.parametrize("name", ["hgo-do", "hgo-do-fb"])
+@pytest.mark.parametrize("name", ["hgo-do", "hgo-do-fb", "exo3-hgo-do-fb"])
 def test_16_bit_encoder_tracks_within_2x_of_ideal(name):
     base = ["controller.rate_hz=1000"]
     ideal = exogen.simulate(exogen.load_scenario(name, base))
@@ -68,15 +55,15 @@ def test_16_bit_encoder_tracks_within_2x_of_ideal(name):
 
 
 def test_noise_is_reproducible_from_the_seed():
-    base = ["controller.rate_hz=1000", "sensor.noise_std_rad=0.001", "simulation.duration=2.0"]
-    a = exogen.simulate(exogen.load_scenario("hgo-do", base + ["sensor.seed=1"]))
-    b = exogen.simulate(exogen.load_scenario("hgo-do", base + ["sensor.seed=1"]))
-    c = exogen.simulate(exogen.load_scenario("hgo-do", base + ["sensor.seed=2"]))
+    base = ["controller.rate_hz=1000", "sensor.noise_std_rad=0.001", "simulation.duration=2.0", "disturbance.t_on=1.0"]
+    a = exogen.simulate(exogen.load_scenario("exo3-hgo-do-fb", base + ["sensor.seed=1"]))
+    b = exogen.simulate(exogen.load_scenario("exo3-hgo-do-fb", base + ["sensor.seed=1"]))
+    c = exogen.simulate(exogen.load_scenario("exo3-hgo-do-fb", base + ["sensor.seed=2"]))
     assert np.array_equal(a.x, b.x) and not np.array_equal(a.x, c.x)
 
 
 def test_euler_discretization_runs_and_differs_from_rk4():
-    base = ["controller.rate_hz=100", "simulation.duration=5.0"]
+    base = ["controller.rate_hz=100", "simulation.duration=5.0", "disturbance.t_on=4.0"]
     rk4 = exogen.simulate(exogen.load_scenario("hgo-do-fb", base))
     euler = exogen.simulate(exogen.load_scenario("hgo-do-fb", base + ["controller.discretization=euler"]))
     assert not np.array_equal(rk4.x, euler.x)
@@ -97,86 +84,99 @@ def test_sampled_scenario_errors(override, words):
 
 HARNESS = r"""
 #include <stdio.h>
-#include "exo_controller.h"
+#include "NAME_controller.h"
+#define N NJOINTS
 int main(void)
 {
-    exo_controller_params p;
-    exo_controller c;
-    double s[6], q[2], w[2], tau[2], t;
-    int i, cfg, n;
-    for (i = 0; i < 2; ++i) if (scanf("%lf %lf %lf %lf", &p.model.m[i], &p.model.l[i], &p.model.d[i],
-                                      &p.model.I[i]) != 4) return 1;
-    if (scanf("%lf", &p.model.g) != 1) return 1;
-    for (i = 0; i < 2; ++i) if (scanf("%lf %lf %lf %lf %lf %lf %lf", &p.kp[i], &p.kd[i], &p.alpha[i],
-                                      &p.theta[i], &p.ref_amp[i], &p.ref_freq[i], &p.ref_offset[i]) != 7) return 1;
-    if (scanf("%lf %d %d", &p.Ts, &cfg, &p.method) != 3) return 1;
-    p.config = cfg;
-    for (i = 0; i < 6; ++i) if (scanf("%lf", &s[i]) != 1) return 1;
+    NAME_controller_params p;
+    NAME_controller c;
+    double s[4 * N], q[N], w[N], tau[N], amp[N], freq[N], off[N], qd[N], qdd[N], qddd[N], t;
+    double *fields[] = {p.model.m, p.model.l, p.model.d, p.model.I, p.kp, p.kd, p.alpha, p.theta, p.tau_max,
+                        amp, freq, off};
+    int i, j, n;
+    for (j = 0; j < 12; ++j) for (i = 0; i < N; ++i) if (scanf("%lf", &fields[j][i]) != 1) return 1;
+    if (scanf("%lf %lf %d %d %d", &p.model.g, &p.Ts, &p.config, &p.method, &p.observer) != 5) return 1;
+    for (i = 0; i < 4 * N; ++i) if (scanf("%lf", &s[i]) != 1) return 1;
     if (scanf("%d", &n) != 1) return 1;
-    q[0] = q[1] = 0;
-    exo_controller_init(&c, &p, q);
-    for (i = 0; i < 6; ++i) c.s[i] = s[i];
+    for (i = 0; i < N; ++i) q[i] = 0;
+    NAME_controller_init(&c, &p, q);
+    for (i = 0; i < 4 * N; ++i) c.s[i] = s[i];
     while (n-- > 0) {
-        if (scanf("%lf %lf %lf %lf %lf", &t, &q[0], &q[1], &w[0], &w[1]) != 5) return 1;
-        exo_controller_step(&c, &p, t, q, w, tau);
-        printf("%.17g %.17g\n", tau[0], tau[1]);
+        if (scanf("%lf", &t) != 1) return 1;
+        for (i = 0; i < N; ++i) if (scanf("%lf %lf", &q[i], &w[i]) != 2) return 1;
+        NAME_controller_sine_reference(t, amp, freq, off, qd, qdd, qddd);
+        NAME_controller_step(&c, &p, q, w, qd, qdd, qddd, tau);
+        for (i = 0; i < N; ++i) printf("%.17g ", tau[i]);
+        printf("\n");
     }
     return 0;
 }
 """
 
 
+def harness_input(sc, res, idx):
+    """The harness's stdin: the scenario's controller parameters, the initial observer state, the samples."""
+    p, c, n = sc.params(), sc.data["controller"], sc.n_joints
+    rows = [p["ctrl"][k] for k in ("m", "l", "d", "I")] + [p[k] for k in ("kp", "kd", "alpha", "theta")]
+    rows += [np.where(np.isfinite(p["tau_max"]), p["tau_max"], 1e300)] + [p[k] for k in ("ref_amp", "ref_freq",
+                                                                                         "ref_offset")]
+    lines = [" ".join(repr(float(v)) for v in r) for r in rows]
+    lines.append(f"{float(p['ctrl']['g'])!r} {1 / sc.rate_hz!r} {sampled.CONFIGS.index(sampled.config(sc))} "
+                 f"{sampled.METHODS.index(c['discretization'])} {sampled.OBSERVERS.index(c['observer'])}")
+    lines += [" ".join(repr(float(v)) for v in sampled.Sampling(sc).s0), str(len(idx))]
+    lines += [" ".join([repr(float(res.t[k]))] + [repr(float(v)) for v in res.x[k]]) for k in idx]
+    return "\n".join(lines) + "\n"
+
+
 @needs_gcc
-@pytest.mark.parametrize("name", ["nominal", "do-full-state", "hgo-do", "hgo-do-fb"])
-def test_c_harness_gives_the_simulations_torques(name, tmp_path):
+@pytest.mark.parametrize("name", ["nominal", "do-full-state", "hgo-do", "hgo-do-fb", "exo3-do-full-state",
+                                  "exo3-hgo-do-fb"])
+def test_the_c_controller_alone_gives_the_simulations_torques(name, tmp_path):
+    """The generated controller in a C program of its own, fed the simulated measurements: the same torques."""
     sc = exogen.load_scenario(name, ["controller.rate_hz=1000", "simulation.duration=12.0"])
     res = exogen.simulate(sc)
-    n_sub = int(round(1 / (sc.rate_hz * sc.h)))
-    idx = np.arange(0, sc.n_steps + 1, n_sub)
-    cp = sampled.controller_params(sc)
-    xhat0 = np.array(sc.data["initial"]["xhat"])
-    s0 = np.concatenate([xhat0, -np.array(cp["alpha"]) * xhat0[1::2]])
-    lines = [" ".join(repr(float(cp[k][i])) for k in ("m", "l", "d", "I")) for i in range(2)] + [repr(cp["g"])]
-    lines += [" ".join(repr(float(cp[k][i])) for k in ("kp", "kd", "alpha", "theta", "ref_amp", "ref_freq",
-                                                          "ref_offset")) for i in range(2)]
-    lines += [f"{cp['Ts']!r} {exogen._core.CONFIGS[cp['config']]} 0", " ".join(repr(float(v)) for v in s0),
-              str(len(idx))]
-    lines += [" ".join(repr(float(v)) for v in (res.t[k], res.x[k, 0], res.x[k, 2], res.x[k, 1], res.x[k, 3]))
-              for k in idx]
+    idx = np.arange(0, sc.n_steps + 1, int(round(1 / (sc.rate_hz * sc.h))))
+    model = sc.model_file
+    (tmp_path / "harness.c").write_text(HARNESS.replace("NAME", model).replace("NJOINTS", str(sc.n_joints)))
     exe = tmp_path / "harness"
-    (tmp_path / "harness.c").write_text(HARNESS)
     subprocess.run(["gcc", "-std=c99", "-O2", "-I", str(GEN), str(tmp_path / "harness.c"),
-                    str(GEN / "exo_controller.c"), "-lm", "-o", str(exe)], check=True)
-    out = subprocess.run([str(exe)], input="\n".join(lines) + "\n", capture_output=True, text=True, check=True)
+                    str(GEN / f"{model}_controller.c"), "-lm", "-o", str(exe)], check=True)
+    out = subprocess.run([str(exe)], input=harness_input(sc, res, idx), capture_output=True, text=True, check=True)
     tau_c = np.array([[float(v) for v in line.split()] for line in out.stdout.splitlines()])
-    assert tau_c.shape == (len(idx), 2)
+    assert tau_c.shape == (len(idx), sc.n_joints)
     assert np.abs(tau_c - res.tau[idx]).max() <= 1e-12 * max(1.0, np.abs(res.tau).max())
 
 
-def test_controller_class_steps_like_the_board():
-    sc = exogen.load_scenario("hgo-do-fb", ["controller.rate_hz=1000"])
-    c = exogen.Controller(sampled.controller_params(sc), [0.1, 0.1])
-    first = c.step(0.0, [0.1, 0.1])
-    again = c.step(0.001, [0.1, 0.1])
-    assert first.shape == (2,) and np.all(np.isfinite(first)) and not np.array_equal(first, again)
-    f = exogen.Controller(sampled.controller_params(sc), [0.1, 0.1], single=True)
-    assert np.allclose(f.step(0.0, [0.1, 0.1]), first, rtol=1e-5)
+@pytest.mark.parametrize("name", ["hgo-do-fb", "exo3-hgo-do-fb"])
+def test_controller_class_status_saturation_nan_and_reset(name):
+    sc = exogen.load_scenario(name, ["controller.rate_hz=1000"])
+    n, q = sc.n_joints, np.array(sc.data["initial"]["x"])[0::2]
+    ref = dict(q_d=q + 0.3, qdot_d=np.zeros(n), qddot_d=np.zeros(n))
+    c = exogen.Controller.from_scenario(sc)
+    first = c.step(q, **ref)
+    again = c.step(q, **ref)
+    assert first.shape == (n,) and np.all(np.isfinite(first)) and not np.array_equal(first, again)
+    f = exogen.Controller.from_scenario(sc, single=True)
+    assert np.allclose(f.step(q, **ref), first, rtol=1e-5)
+    limit = float(0.5 * np.abs(again).min())
+    lim = exogen.Controller.from_scenario(sc.replace([f"actuator.tau_max={limit!r}"]))
+    lim.step(q, **ref)
+    tau = lim.step(q, **ref)
+    assert lim.status == "SATURATED" and np.all(np.abs(tau) <= limit)
+    held = c.step(np.full(n, np.nan), **ref)
+    assert c.status == "BAD_MEASUREMENT" and np.array_equal(held, again)
+    c.reset(q)
+    assert np.all(np.isfinite(c.step(q, **ref))) and c.status == "OK"
 
 
-ARM = shutil.which("arm-none-eabi-gcc")
-
-
-@pytest.mark.skipif(ARM is None, reason="gcc-arm-none-eabi not installed")
-@pytest.mark.parametrize("source", CONTROLLERS)
-def test_builds_for_cortex_m4f(source, tmp_path):
-    obj = tmp_path / "c.o"
-    subprocess.run([ARM, "-std=c99", "-Wall", "-Wextra", "-Werror", "-pedantic", "-O2", "-mcpu=cortex-m4",
-                    "-mthumb", "-mfpu=fpv4-sp-d16", "-mfloat-abi=hard", "-fstack-usage", "-c", str(GEN / source),
-                    "-o", str(obj)], check=True, cwd=tmp_path)
-    size = subprocess.run(["arm-none-eabi-size", str(obj)], capture_output=True, text=True, check=True).stdout
-    stack = (tmp_path / "c.su").read_text()
-    assert "controller_step" in stack
-    print(f"\n{source}:\n{size}{stack}")
+@pytest.mark.parametrize("bad, words", [
+    (dict(q0=[0.1]), "q0"), (dict(kp=[1.0]), "kp"), (dict(Ts=0.0), "Ts"), (dict(config="FAST"), "config"),
+    (dict(tau_max=-1.0), "tau_max"), (dict(kp=float("nan")), "kp"),
+])
+def test_controller_rejects_bad_arguments(bad, words):
+    args = {**dict(q0=[0.1, 0.1], kp=10.0, kd=5.0, alpha=8.0, theta=30.0, Ts=1e-3), **bad}
+    with pytest.raises((TypeError, ValueError), match=words):
+        exogen.Controller("exo2", args.pop("q0"), **args)
 
 
 def convergence_time(r, tol=0.05):
@@ -199,7 +199,7 @@ def test_filtered_hgo_lowers_velocity_noise_at_equal_convergence_time():
             break
     else:
         pytest.fail("no filtered theta converges as fast as the HGO")
-    # paired runs (the same noise for both): lower on every seed; measured 3 to 7 % lower at theta 45 vs 30
+    # paired runs (the same noise for both): lower on every seed over 2-10 s
     for seed in (1, 2, 3):
         noise = ["sensor.noise_std_rad=0.001", f"sensor.seed={seed}"]
         noisy_hgo = exogen.simulate(exogen.load_scenario("hgo-do-fb", base + hgo + noise))
@@ -211,13 +211,3 @@ def test_filtered_hgo_lowers_velocity_noise_at_equal_convergence_time():
 def test_filtered_hgo_needs_the_embedded_controller():
     with pytest.raises(exogen.ScenarioError, match="controller.rate_hz"):
         exogen.load_scenario("hgo-do", ["controller.observer=filtered-hgo"])
-
-
-@needs_gcc
-def test_the_board_example_builds_strict_and_runs(tmp_path):
-    exe = tmp_path / "example"
-    subprocess.run(["gcc", "-std=c99", "-Wall", "-Wextra", "-Werror", "-pedantic", "-O2", "-I", str(GEN),
-                    str(ROOT / "examples" / "embedded" / "main.c"), str(GEN / "exo_controller.c"), "-lm",
-                    "-o", str(exe)], check=True)
-    out = subprocess.run([str(exe)], capture_output=True, text=True, check=True).stdout
-    assert out.count("tau = [") == 5

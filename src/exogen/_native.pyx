@@ -49,7 +49,7 @@ def indices(double[::1] t, double[:, ::1] e):
 cdef const unsigned char *_record(int model, object raw, Py_ssize_t count=1) except NULL:
     """The bytes of `count` parameter records of `model` (a C-contiguous uint8 array), checked by size."""
     cdef const unsigned char[::1] view = raw
-    if view.shape[0] != count * params_size(model) or view.shape[0] == 0:
+    if view.shape[0] != count * <Py_ssize_t>params_size(model) or view.shape[0] == 0:
         raise ValueError(f"parameter records of model {model}: expected {count} x {params_size(model)} bytes, "
                          f"got {view.shape[0]}")
     return &view[0]

@@ -149,7 +149,8 @@ static inline void exo_record_outputs(const exo_system *s, long k, const double 
 /* One controller sample at step k: measure, the reference at t = k h, step, hold the torque. */
 static inline void exo_sample(exo_sampler *smp, long k, double h, double *x)
 {
-    double q[EXO_MAX_JOINTS], w[EXO_MAX_JOINTS], qd[3 * EXO_MAX_JOINTS], tau[EXO_MAX_JOINTS];
+    double q[EXO_MAX_JOINTS] = {0}, w[EXO_MAX_JOINTS] = {0}, qd[3 * EXO_MAX_JOINTS] = {0};
+    double tau[EXO_MAX_JOINTS];
     const int J = smp->joints;
     const long j = k / smp->n_sub;       /* the noise has a row per sample (the caller checks the count) */
     const double t = (double)k * h;
