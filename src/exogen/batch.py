@@ -5,7 +5,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from . import _lanes, _native, models, stability
+from . import models, stability
+from .models import native
 from .params import extended, validate_records
 from .scenario import Scenario
 
@@ -74,7 +75,7 @@ def _check(scenario, params, threads, decimate, x0):
     if x.shape != (len(params), n_state) or not np.all(np.isfinite(x)):
         raise ValueError(f"x0 must be finite with shape ({len(params)}, {n_state}) (one initial state per run), "
                          f"got {x.shape}")
-    return params, int(threads), int(decimate), np.ascontiguousarray(x)
+    return params, int(min(threads, 1024)), int(min(decimate, scenario.n_steps + 1)), np.ascontiguousarray(x)
 
 
 def simulate_batch(scenario, params, threads=1, trajectories=False, decimate=1, x0=None, simd=False):
@@ -108,7 +109,8 @@ def simulate_batch(scenario, params, threads=1, trajectories=False, decimate=1, 
         rows = np.array([m.meta["reference_outputs"].index(f"q{i + 1}d") for i in range(J)], dtype=np.intc)
         args = (m.index, m.lane_index(scenario.kernel_mode, scenario.model, ext), flat, x, scenario.h,
                 scenario.n_steps, k_on, decimate, traj, met, t_bad, angles, q_index, rows)
-        runner, step = _lanes.run_lanes_chunk, _lanes.LANES
+        lanes = native("_lanes")
+        runner, step = lanes.run_lanes_chunk, lanes.LANES
     else:
         use_ext = np.array([extended(p) for p in params], dtype=np.uint8)
         qd_index = np.array([m.outputs.index(f"q{i + 1}d") for i in range(J)], dtype=np.intc)
@@ -116,7 +118,7 @@ def simulate_batch(scenario, params, threads=1, trajectories=False, decimate=1, 
                 m.loop_index(scenario.kernel_mode, scenario.model, True), models.check_record(
                     scenario.model_file, params, n), use_ext, x, scenario.h, scenario.n_steps, k_on, decimate,
                 traj, met, t_bad, len(m.outputs), q_index, qd_index)
-        runner, step = _native.run_batch_chunk, 1
+        runner, step = native().run_batch_chunk, 1
     # chunk boundaries on whole groups of lanes, so that results do not depend on the thread count
     groups = -(-n // step)
     bounds = np.minimum(np.linspace(0, groups, min(threads, groups) + 1).astype(int) * step, n)

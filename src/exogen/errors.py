@@ -2,7 +2,13 @@
 
 
 class ScenarioError(ValueError):
-    """A scenario file, override or parameter is wrong: the message says what and what is allowed."""
+    """A scenario file, override or parameter is wrong: the message says what and what is allowed.
+
+    Always one line: any line break in the message (a value's repr) becomes a space.
+    """
+
+    def __init__(self, message):
+        super().__init__(" ".join(str(message).split()))
 
 
 class SimulationDiverged(RuntimeError):

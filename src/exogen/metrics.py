@@ -1,6 +1,8 @@
 """Performance indices of eq. (30)-(32): IAE, ISE, RMSE per channel, over a run and after t_on."""
 import numpy as np
 
+from .models import native
+
 #: The paper's Table 2 (disturbance estimation, section 6.3), for magnitudes it does not state.
 PAPER_TABLE_2 = {"IAE": 1.49, "ISE": 0.84, "RMSE": 0.20}
 
@@ -10,10 +12,9 @@ def indices(t, e):
 
     The compiled metrics of the batch (exogen._native.indices), on stored samples.
     """
-    from . import _native
     t = np.ascontiguousarray(t, dtype=float)
     e = np.ascontiguousarray(np.asarray(e, dtype=float).reshape(len(t), -1))
-    iae, ise, rmse = _native.indices(t, e)
+    iae, ise, rmse = native().indices(t, e)
     return {"IAE": iae.tolist(), "ISE": ise.tolist(), "RMSE": rmse.tolist()}
 
 

@@ -12,6 +12,7 @@ Parameters default to the model file's numbers; m=, l=, d=, I=, g=
 override them by keyword (a number for every joint, or one per joint).
 """
 import functools
+import importlib
 from pathlib import Path
 
 import numpy as np
@@ -19,6 +20,12 @@ import numpy as np
 from .generated import MODELS as _META
 
 LINK_KEYS = ("m", "l", "d", "I", "g")
+
+
+def native(name="_native"):
+    """The compiled runtime (exogen._native, or exogen._lanes), imported on first use: reading models and
+    scenarios loads no compiled code."""
+    return importlib.import_module(f"exogen.{name}")
 
 
 def names():
@@ -47,19 +54,22 @@ def params_dtype(name):
     return dt
 
 
-def as_vector(value, size, what):
-    """A finite float64 vector of `size` entries (a number stands for all of them), or ValueError/TypeError."""
+def as_vector(value, size, what, finite=True):
+    """A float64 vector of `size` entries (a number stands for all of them), finite unless finite=False,
+    or ValueError/TypeError naming `what`."""
     if isinstance(value, (bool, np.bool_)) or value is None:
         raise TypeError(f"{what}: expected {size} numbers, got {value!r}")
     try:
         arr = np.array(value, dtype=np.float64)
     except (TypeError, ValueError):
         raise TypeError(f"{what}: expected {size} numbers, got {type(value).__name__}") from None
+    except OverflowError:
+        raise ValueError(f"{what}: a number too large for a float") from None
     if arr.ndim == 0:
         arr = np.full(size, float(arr))
     if arr.shape != (size,):
         raise ValueError(f"{what}: expected shape ({size},), got {arr.shape}")
-    if not np.all(np.isfinite(arr)):
+    if finite and not np.all(np.isfinite(arr)):
         raise ValueError(f"{what}: must be finite, got {arr.tolist()}")
     return np.ascontiguousarray(arr)
 
@@ -129,12 +139,11 @@ class Model:
         return variant
 
     def _block(self, what, variant, inp, params, links):
-        from . import _native
         index, info = self._blocks[(self.variant(variant), what)]
         if params is not None and links:
             raise TypeError("give params or m=, l=, d=, I=, g=, not both")
         raw = check_record(self.name, self.params(**links) if params is None else params)
-        return _native.block(self.index, index, inp, raw, len(info["outputs"]))
+        return native().block(self.index, index, inp, raw, len(info["outputs"]))
 
     def _state(self, q, qdot):
         x = np.empty(2 * self.n)
@@ -196,12 +205,11 @@ class Model:
     def closed_loop(self, mode, t, state, params, dist_on=False, variant="lagrangian", extended=False, qdel=None):
         """(dx, outputs) of one closed loop at one state (eq. 1-29); qdel: q_i(t - r_ij), (n, 2), or the
         Taylor delay (eq. 7-8) when None."""
-        from . import _native
         index = self.loop_index(mode, variant, extended)
         x = as_vector(state, len(self.states(mode)), "state")
         d = None if qdel is None else as_vector(np.asarray(qdel, dtype=float).reshape(-1), 2 * self.n, "qdel")
         t = float(as_vector(t, 1, "t")[0])
-        return _native.closed_loop(self.index, index, t, x, check_record(self.name, params), int(bool(dist_on)),
+        return native().closed_loop(self.index, index, t, x, check_record(self.name, params), int(bool(dist_on)),
                                    len(self.outputs), d)
 
 

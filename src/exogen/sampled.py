@@ -8,7 +8,8 @@ angles (encoder quantization and Gaussian noise, [sensor]), its torque held.
 """
 import numpy as np
 
-from . import _native, models
+from . import models
+from .models import native
 from .models import as_vector
 
 CONFIGS = ("NOMINAL", "DO", "HGO_DO", "HGO_DO_FB")
@@ -41,7 +42,7 @@ class Controller:
         self.model, self.n = m, m.n
         p = m.params(**links)["ctrl"]
         gains = [as_vector(v, m.n, k) for k, v in (("kp", kp), ("kd", kd), ("alpha", alpha), ("theta", theta))]
-        limit = np.array(np.broadcast_to(np.asarray(tau_max, dtype=float), (m.n,)))
+        limit = as_vector(tau_max, m.n, "tau_max", finite=False)
         if np.isnan(limit).any() or np.any(limit <= 0):
             raise ValueError(f"tau_max: must be > 0 per joint (inf: none), got {limit.tolist()}")
         Ts = float(as_vector(Ts, 1, "Ts")[0])
@@ -50,7 +51,7 @@ class Controller:
         values = np.concatenate([*(np.atleast_1d(p[k]) for k in ("m", "l", "d", "I", "g")), *gains, limit, [Ts]])
         self.config = _choice("config", config, CONFIGS)
         n_log = sum(size for _, size in m.meta["controller"]["log"])
-        self._c = _native.Controller(m.index, int(bool(single)), m.n, n_log, values, self.config,
+        self._c = native().Controller(m.index, int(bool(single)), m.n, n_log, values, self.config,
                                      _choice("method", method, METHODS), _choice("observer", observer, OBSERVERS),
                                      as_vector(q0, m.n, "q0"))
 
@@ -73,11 +74,10 @@ class Controller:
         n = self.n
         ref = [as_vector(0.0 if v is None else v, n, k) for k, v in (("q_d", q_d), ("qdot_d", qdot_d),
                                                                     ("qddot_d", qddot_d))]
-        q = np.array(q, dtype=float) if np.ndim(q) else np.full(n, float(q))
-        if q.shape != (n,):
-            raise ValueError(f"q: expected shape ({n},), got {q.shape}")
-        w = None if qdot is None else np.ascontiguousarray(np.broadcast_to(np.asarray(qdot, dtype=float), (n,)))
-        tau, _ = self._c.step(np.ascontiguousarray(q), w, *ref)
+        # measurements may be non-finite: the controller reports it (BAD_MEASUREMENT) and holds its torque
+        q = as_vector(q, n, "q", finite=False)
+        w = None if qdot is None else as_vector(qdot, n, "qdot", finite=False)
+        tau, _ = self._c.step(q, w, *ref)
         return tau
 
     @property

@@ -3,7 +3,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from . import _native, models, sampled, stability
+from . import models, sampled, stability
+from .models import native
 from .errors import SimulationDiverged
 from .params import extended
 from .scenario import Scenario
@@ -60,7 +61,7 @@ class Loop:
         sc = self.scenario
         if sc.data["interaction"]["delay"] != "exact":
             return None
-        return _native._Delay(self.model.n, np.ascontiguousarray(self.params["r"], dtype=float).reshape(-1),
+        return native()._Delay(self.model.n, np.ascontiguousarray(self.params["r"], dtype=float).reshape(-1),
                               np.ascontiguousarray(self.x0, dtype=float), sc.h)
 
     def result(self, t, states, outputs, log):
@@ -94,9 +95,9 @@ def simulate(scenario, decimate=1):
         raise ValueError(f"decimate must be a whole number >= 1, got {decimate!r}")
     sc = loop.scenario
     sampler = None if loop.sampler is None else loop.sampler.fresh()
-    t, states, outputs, log, bad = _native.run(
+    t, states, outputs, log, bad = native().run(
         loop.model.index, loop.index, loop.raw, np.ascontiguousarray(loop.x0, dtype=float), loop.n_out,
-        loop.model.n, sc.h, sc.n_steps, int(decimate), sc.k_on, loop.delay(), sampler)
+        loop.model.n, sc.h, sc.n_steps, int(min(decimate, sc.n_steps + 1)), sc.k_on, loop.delay(), sampler)
     result = loop.result(t, states, outputs, log)
     if bad is not None:
         raise SimulationDiverged(bad[0], bad[1], result)
@@ -116,7 +117,7 @@ class Stepper:
         self._loop = loop = Loop(scenario)
         self.scenario = sc = loop.scenario
         self._sampler = None if loop.sampler is None else loop.sampler.fresh()
-        self._core = _native.Stepper(loop.model.index, loop.index, loop.raw,
+        self._core = native().Stepper(loop.model.index, loop.index, loop.raw,
                                      np.ascontiguousarray(loop.x0, dtype=float), loop.n_out, loop.model.n, sc.h,
                                      sc.k_on, sc.n_steps, loop.delay(), self._sampler)
 
@@ -124,7 +125,7 @@ class Stepper:
         """Advance n steps (default 1); returns the number taken (fewer at the end of the run)."""
         if isinstance(n, bool) or not isinstance(n, (int, np.integer)) or n < 0:
             raise ValueError(f"n must be a whole number >= 0, got {n!r}")
-        taken, finite = self._core.advance(int(n))
+        taken, finite = self._core.advance(int(min(n, self.scenario.n_steps - self.k)))
         if not finite:
             raise SimulationDiverged(self.t, self.state, None)
         return taken

@@ -65,17 +65,26 @@ typedef struct {
 
 static void fmu_log(exo_fmu *m, fmi2Status status, const char *category, const char *fmt, ...)
 {
-    char buf[512];
+    char buf[512], msg[1024];
     va_list ap;
+    size_t n = 0;
     if (m == NULL || m->cb.logger == NULL || (status == fmi2OK && !m->logging))
         return;
     va_start(ap, fmt);
     vsnprintf(buf, sizeof buf, fmt, ap);
     va_end(ap);
-    m->cb.logger(m->cb.componentEnvironment, m->name, status, category, "%s", buf);
+    /* the text itself as the message (loggers that do not format see it whole), any % doubled */
+    for (const char *s = buf; *s != '\0' && n + 2 < sizeof msg; ++s) {
+        msg[n++] = *s;
+        if (*s == '%')
+            msg[n++] = '%';
+    }
+    msg[n] = '\0';
+    m->cb.logger(m->cb.componentEnvironment, m->name, status, category, msg);
 }
 
-#define FAIL(m, ...) (fmu_log((m), fmi2Error, "logStatusError", __VA_ARGS__), fmi2Error)
+#define LOG_ERROR(m, ...) fmu_log((m), fmi2Error, "logStatusError", __VA_ARGS__)
+#define FAIL(m, ...) (LOG_ERROR(m, __VA_ARGS__), fmi2Error)
 
 static void fmu_free(exo_fmu *m, void *p)
 {
@@ -159,17 +168,17 @@ static int fmu_check_params(exo_fmu *m)
     const exo_params *p = &m->r.rec;
 #if EXO_HAS_PLANT
     if (fmu_bad_links(p->plant.m, p->plant.l, p->plant.d, p->plant.I, p->plant.g))
-        return FAIL(m, "plant link parameters: m, l, d, I and g must be finite and > 0 with d <= l"), 1;
+        return LOG_ERROR(m, "plant link parameters: m, l, d, I and g must be finite and > 0 with d <= l"), 1;
 #endif
 #if EXO_HAS_CTRL
     if (fmu_bad_links(p->ctrl.m, p->ctrl.l, p->ctrl.d, p->ctrl.I, p->ctrl.g))
-        return FAIL(m, "controller link parameters: m, l, d, I and g must be finite and > 0 with d <= l"), 1;
+        return LOG_ERROR(m, "controller link parameters: m, l, d, I and g must be finite and > 0 with d <= l"), 1;
     for (int i = 0; i < EXO_J; ++i)
         if (!(p->kp[i] > 0 && p->kd[i] > 0 && p->alpha[i] > 0 && p->theta[i] > 0 && p->tau_max[i] > 0)
             || !isfinite(p->kp[i] + p->kd[i] + p->alpha[i] + p->theta[i]))
-            return FAIL(m, "joint %d: kp, kd, alpha, theta must be finite and > 0, tau_max > 0", i + 1), 1;
-    if (!(m->r.v[EXO_VR_QUANT] >= 0))
-        return FAIL(m, "quantization must be >= 0 rad"), 1;
+            return LOG_ERROR(m, "joint %d: kp, kd, alpha, theta must be finite and > 0, tau_max > 0", i + 1), 1;
+    if (!(m->r.v[EXO_VR_QUANTIZATION] >= 0))
+        return LOG_ERROR(m, "quantization must be >= 0 rad"), 1;
 #endif
     (void)p;
     return 0;
@@ -199,7 +208,7 @@ static int fmu_apply(exo_fmu *m)
 #endif
 #if EXO_HAS_CTRL
     fmu_fill_cparams(&m->cp, &m->r.rec, m->r.v[EXO_VR_TS]);
-    m->smp.quantum = m->r.v[EXO_VR_QUANT];
+    m->smp.quantum = m->r.v[EXO_VR_QUANTIZATION];
 #endif
     m->dirty = 0;
     return 0;
@@ -226,7 +235,7 @@ static int fmu_delay_start(exo_fmu *m)
     for (int i = 0; i < 2 * EXO_J; ++i)
         rmax = r[i] > rmax ? r[i] : rmax;
     if (!(rmax < 1e6 * m->sys.h))
-        return FAIL(m, "exact delays: r must be finite and at most 1e6 h"), 1;
+        return LOG_ERROR(m, "exact delays: r must be finite and at most 1e6 h"), 1;
     fmu_free(m, d->q);
     fmu_free(m, d->w);
     d->joints = EXO_J;
@@ -234,7 +243,7 @@ static int fmu_delay_start(exo_fmu *m)
     d->q = m->cb.allocateMemory((size_t)(d->size * EXO_J), sizeof(double));
     d->w = m->cb.allocateMemory((size_t)(d->size * EXO_J), sizeof(double));
     if (d->q == NULL || d->w == NULL)
-        return FAIL(m, "out of memory for the delay history (%ld rows)", d->size), 1;
+        return LOG_ERROR(m, "out of memory for the delay history (%ld rows)", d->size), 1;
     d->r = r;
     for (long row = 0; row < d->size; ++row)
         for (int i = 0; i < EXO_J; ++i) {
@@ -261,11 +270,11 @@ static int fmu_plant_start(exo_fmu *m)
     s->h = h;
     s->delay = NULL;
     if (!(h > 0) || !isfinite(h))
-        return FAIL(m, "h must be > 0, got %g", h), 1;
+        return LOG_ERROR(m, "h must be > 0, got %g", h), 1;
     s->k_on = (long)floor(m->r.rec.t_on / h + 0.5);
     m->k = fmu_count(m->t_start, h);
     if (m->k < 0)
-        return FAIL(m, "start time %g s: must be >= 0 and a whole number of steps h = %g s", m->t_start, h), 1;
+        return LOG_ERROR(m, "start time %g s: must be >= 0 and a whole number of steps h = %g s", m->t_start, h), 1;
     memset(m->x, 0, sizeof m->x);
     memcpy(m->x, m->r.v + EXO_VR_X0, 2 * EXO_J * sizeof(double));
     if (EXO_EXACT_DELAY && fmu_delay_start(m))
@@ -283,7 +292,7 @@ static void fmu_plant_outputs(exo_fmu *m, int recorded)
         m->r.v[EXO_VR_QDOT + i] = m->x[2 * i + 1];
         if (recorded) {
             m->r.v[EXO_VR_TAU + i] = m->work[EXO_N_STATE + tau[i]];
-            m->r.v[EXO_VR_TAUD + i] = m->work[EXO_N_STATE + tau_d[i]];
+            m->r.v[EXO_VR_TAU_D + i] = m->work[EXO_N_STATE + tau_d[i]];
         }
     }
 }
@@ -320,13 +329,13 @@ static int fmu_noise_rows(exo_fmu *m, long k_end)
     if (need <= m->noise_rows)
         return 0;
     if (m->noise_fixed)
-        return FAIL(m, "the [sensor] noise table ends at sample %ld (t = %g s, the scenario's duration)",
+        return LOG_ERROR(m, "the [sensor] noise table ends at sample %ld (t = %g s, the scenario's duration)",
                     m->noise_rows - 1, (double)((m->noise_rows - 1) * m->n_sub) * m->sys.h), 1;
     long rows = 2 * m->noise_rows > need ? 2 * m->noise_rows : need;
     rows = rows < 1024 ? 1024 : rows;
     double *table = m->cb.allocateMemory((size_t)rows * EXO_J, sizeof(double));
     if (table == NULL)
-        return FAIL(m, "out of memory for %ld samples", rows), 1;
+        return LOG_ERROR(m, "out of memory for %ld samples", rows), 1;
     fmu_free(m, m->noise);
     m->noise = table;
     m->noise_rows = rows;
@@ -350,7 +359,7 @@ static int fmu_closed_start(exo_fmu *m)
     exo_sampler *smp = &m->smp;
     m->n_sub = fmu_count(m->r.v[EXO_VR_TS], m->sys.h);
     if (m->n_sub < 1)
-        return FAIL(m, "Ts = %g s is not a whole number of steps h = %g s", m->r.v[EXO_VR_TS], m->sys.h), 1;
+        return LOG_ERROR(m, "Ts = %g s is not a whole number of steps h = %g s", m->r.v[EXO_VR_TS], m->sys.h), 1;
     fmu_ctrl_start(m);
     smp->n_sub = m->n_sub;
     smp->joints = EXO_J;
@@ -360,7 +369,7 @@ static int fmu_closed_start(exo_fmu *m)
     smp->step = fmu_ctrl_step;
     smp->log = NULL;
     smp->noise = m->noise;
-    smp->quantum = m->r.v[EXO_VR_QUANT];
+    smp->quantum = m->r.v[EXO_VR_QUANTIZATION];
     smp->amp = m->r.rec.ref_amp;
     smp->freq = m->r.rec.ref_freq;
     smp->offset = m->r.rec.ref_offset;
@@ -396,16 +405,16 @@ static fmi2Status fmu_closed_step(exo_fmu *m, long steps)
 static fmi2Status fmu_ctrl_sample(exo_fmu *m)
 {
     double q[EXO_J], qd[3 * EXO_J], tau[EXO_J];
-    const double t = (double)m->k * m->r.v[EXO_VR_TS], quantum = m->r.v[EXO_VR_QUANT];
+    const double t = (double)m->k * m->r.v[EXO_VR_TS], quantum = m->r.v[EXO_VR_QUANTIZATION];
     const exo_params *p = &m->r.rec;
     for (int i = 0; i < EXO_J; ++i) {
         q[i] = m->r.v[EXO_VR_Q + i];
         if (quantum > 0)
             q[i] = quantum * floor(q[i] / quantum + 0.5);
         if (m->ref_inputs) {
-            qd[i] = m->r.v[EXO_VR_QD + i];
-            qd[EXO_J + i] = m->r.v[EXO_VR_QDD + i];
-            qd[2 * EXO_J + i] = m->r.v[EXO_VR_QDDD + i];
+            qd[i] = m->r.v[EXO_VR_Q_D + i];
+            qd[EXO_J + i] = m->r.v[EXO_VR_QDOT_D + i];
+            qd[2 * EXO_J + i] = m->r.v[EXO_VR_QDDOT_D + i];
         } else {
             const double s = sin(p->ref_freq[i] * t), c = cos(p->ref_freq[i] * t);
             qd[i] = p->ref_amp[i] * s + p->ref_offset[i];
@@ -430,7 +439,7 @@ static int fmu_controller_start(exo_fmu *m)
     const double Ts = m->r.v[EXO_VR_TS];
     m->k = fmu_count(m->t_start, Ts);
     if (!(Ts > 0) || m->k < 0)
-        return FAIL(m, "start time %g s: must be >= 0 and a whole number of samples Ts = %g s", m->t_start, Ts), 1;
+        return LOG_ERROR(m, "start time %g s: must be >= 0 and a whole number of samples Ts = %g s", m->t_start, Ts), 1;
     fmu_ctrl_start(m);
     for (int i = 0; i < EXO_J; ++i)
         m->r.v[EXO_VR_TAU + i] = 0.0;
@@ -443,7 +452,11 @@ static int fmu_controller_start(exo_fmu *m)
 #if EXO_KIND == EXO_KIND_CLOSED_LOOP && EXO_NOISE_ROWS > 0
 static int fmu_hex(char c)
 {
-    return c >= '0' && c <= '9' ? c - '0' : c >= 'a' && c <= 'f' ? c - 'a' + 10 : c >= 'A' && c <= 'F' ? c - 'A' + 10 : -1;
+    if (c >= '0' && c <= '9')
+        return c - '0';
+    if (c >= 'a' && c <= 'f')
+        return c - 'a' + 10;
+    return c >= 'A' && c <= 'F' ? c - 'A' + 10 : -1;
 }
 
 /* The file path of a file: URI (file:///dir, file:/dir, file://localhost/dir; %XX decoded) + "/noise.bin". */
@@ -477,15 +490,15 @@ static int fmu_load_noise(exo_fmu *m, const char *uri)
 {
     char path[4096];
     if (fmu_resource_path(uri, path, sizeof path) != 0)
-        return FAIL(m, "fmuResourceLocation %s: expected a file: URI", uri ? uri : "(null)"), 1;
+        return LOG_ERROR(m, "fmuResourceLocation %s: expected a file: URI", uri ? uri : "(null)"), 1;
     FILE *f = fopen(path, "rb");
     if (f == NULL)
-        return FAIL(m, "cannot open the [sensor] noise table %s", path), 1;
+        return LOG_ERROR(m, "cannot open the [sensor] noise table %s", path), 1;
     m->noise = m->cb.allocateMemory((size_t)EXO_NOISE_ROWS * EXO_J, sizeof(double));
     const size_t got = m->noise == NULL ? 0 : fread(m->noise, sizeof(double), (size_t)EXO_NOISE_ROWS * EXO_J, f);
     fclose(f);
     if (got != (size_t)EXO_NOISE_ROWS * EXO_J)
-        return FAIL(m, "%s: expected %ld rows of %d noise values", path, (long)EXO_NOISE_ROWS, EXO_J), 1;
+        return LOG_ERROR(m, "%s: expected %ld rows of %d noise values", path, (long)EXO_NOISE_ROWS, EXO_J), 1;
     m->noise_rows = EXO_NOISE_ROWS;
     m->noise_fixed = 1;
     return 0;
@@ -541,12 +554,13 @@ fmi2Component fmi2Instantiate(fmi2String name, fmi2Type type, fmi2String guid, f
                           : guid == NULL || strcmp(guid, EXO_GUID) != 0 ? "the GUID is not this FMU's" : NULL;
     if (problem != NULL) {
         if (cb->logger != NULL)
-            cb->logger(cb->componentEnvironment, name, fmi2Error, "logStatusError", "%s", problem);
+            cb->logger(cb->componentEnvironment, name, fmi2Error, "logStatusError", problem);
         return NULL;
     }
     exo_fmu *m = cb->allocateMemory(1, sizeof(exo_fmu));
     if (m == NULL)
         return NULL;
+    memset(m, 0, sizeof *m);             /* allocateMemory is calloc's, but a host's may not clear */
     memcpy((void *)&m->cb, cb, sizeof m->cb);
     snprintf(m->name, sizeof m->name, "%s", name != NULL ? name : EXO_MODEL_IDENTIFIER);
     m->logging = loggingOn != fmi2False;
@@ -653,15 +667,15 @@ static int fmu_access(exo_fmu *m, fmi2ValueReference vr, int get)
     const char *causality = EXO_CAUSALITY;
     const char kind = vr < EXO_N_REALS ? causality[vr] : 'x';
     if (kind == 'x')
-        return FAIL(m, "no Real variable has value reference %u", (unsigned)vr), 0;
+        return LOG_ERROR(m, "no Real variable has value reference %u", (unsigned)vr), 0;
     if (get)
         return 1;
     if (m->state == ST_ERROR || m->state == ST_TERMINATED)
-        return FAIL(m, "fmi2SetReal: the instance is terminated or in error"), 0;
+        return LOG_ERROR(m, "fmi2SetReal: the instance is terminated or in error"), 0;
     if (kind == 'o')
-        return FAIL(m, "value reference %u is an output: it cannot be set", (unsigned)vr), 0;
+        return LOG_ERROR(m, "value reference %u is an output: it cannot be set", (unsigned)vr), 0;
     if (kind == 'f' && m->state == ST_STEP)
-        return FAIL(m, "value reference %u is a fixed parameter: set it before fmi2ExitInitializationMode",
+        return LOG_ERROR(m, "value reference %u is a fixed parameter: set it before fmi2ExitInitializationMode",
                     (unsigned)vr), 0;
     return 1;
 }

@@ -1,0 +1,87 @@
+"""FMI 2.0 Co-Simulation FMUs of a scenario, built from the generated C and a small FMI layer.
+
+    python -m exogen.fmu hgo-do-fb --set controller.rate_hz=1000 --kind closed-loop --out hgo.fmu
+
+Three kinds:
+
+- closed-loop: the plant (the scenario's variant, the extended kernel with
+  friction or a finite tau_max), its interaction and load, and its embedded
+  controller sampled every Ts = 1/controller.rate_hz on the measured angles,
+  its torque held: the run loop of exogen.simulate (native/loop.h
+  exo_advance with the sampler), so the numbers agree to rounding. Any
+  communication step that is a whole number of steps h. Outputs q, qdot,
+  tau, tau_d per joint; the output tau at t is the sample taken at t.
+  [sensor] quantization is a parameter; [sensor] noise is the scenario's
+  seeded table (resources/noise.bin), which ends at simulation.duration.
+- controller: the embedded controller alone, one sample per communication
+  step of exactly Ts: inputs q (and qdot for the NOMINAL and DO
+  configurations), optionally the reference q_d, qdot_d, qddot_d
+  (reference_inputs = true; default: the scenario's sine at the FMU's
+  time); output tau, the torque of the sample taken at the step's start,
+  held over the step. No sensor noise (the inputs are the measurement).
+- plant: the plant alone: input tau held over a communication step of a
+  whole number of RK4 steps h; outputs q, qdot.
+
+Parameters: the scenario's record (exogen.Scenario.params(), NAME_params)
+as tunable parameters (the delays r and t_on fixed), the FMU's own h, Ts,
+quantization and initial states. Needs FMPy (its FMI headers) and gcc.
+"""
+import hashlib
+import re
+import tempfile
+import uuid
+from pathlib import Path
+
+from .. import load_scenario, stability
+from ..scenario import Scenario
+from ..errors import ScenarioError
+from ._build import FmuError, compile_binary, config_header, noise_table, write_sources, zip_folder
+from ._layout import KINDS, layout
+from ._xml import model_description
+
+__all__ = ["FmuError", "KINDS", "build", "identifier"]
+
+
+def identifier(sc, kind):
+    """The modelIdentifier (a C identifier): the scenario's name and the kind."""
+    ident = re.sub(r"\W", "_", f"{sc.name}_{kind}")
+    return ident if re.match(r"[A-Za-z_]", ident) else f"exo_{ident}"
+
+
+def check(sc, kind):
+    """ScenarioError unless the scenario can become an FMU of this kind."""
+    if kind not in KINDS:
+        raise ValueError(f"kind: {kind!r}; allowed: {', '.join(KINDS)}")
+    if kind != "plant" and sc.rate_hz is None:
+        raise ScenarioError(f"{sc.source}: controller.rate_hz: missing; the {kind} FMU runs the embedded "
+                            f"controller (e.g. --set controller.rate_hz=1000)")
+    if kind == "closed-loop":
+        stability.check(sc)           # as exogen.simulate
+
+
+def build(scenario, kind="closed-loop", out=None, overrides=None):
+    """Build the FMU of a scenario (a Scenario, a name or a path) as `out` (default IDENTIFIER.fmu).
+
+    Returns the path of the .fmu. Raises ScenarioError for a scenario that
+    does not fit the kind and FmuError when the C cannot be compiled.
+    """
+    if isinstance(scenario, Scenario):
+        sc = scenario.replace(overrides) if overrides else scenario
+    else:
+        sc = load_scenario(scenario, overrides)
+    check(sc, kind)
+    ident = identifier(sc, kind)
+    lay = layout(sc, kind)
+    noise = noise_table(sc, kind)
+    digest = hashlib.sha256((sc.to_toml() + kind + lay.start.tobytes().hex()).encode()).hexdigest()
+    guid = "{" + str(uuid.uuid5(uuid.NAMESPACE_URL, "exogen.fmu:" + digest)) + "}"
+    config = config_header(sc, kind, lay, ident, guid, 0 if noise is None else len(noise))
+    with tempfile.TemporaryDirectory(prefix="exogen-fmu-") as tmp:
+        c_files = write_sources(tmp, sc, kind, config)
+        compile_binary(tmp, ident, c_files)
+        (Path(tmp) / "modelDescription.xml").write_text(
+            model_description(sc, kind, lay, ident, guid, c_files, noise is not None), encoding="utf-8")
+        if noise is not None:
+            (Path(tmp) / "resources").mkdir()
+            (Path(tmp) / "resources" / "noise.bin").write_bytes(noise.tobytes())
+        return zip_folder(tmp, out if out is not None else f"{ident}.fmu")
