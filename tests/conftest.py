@@ -1,17 +1,30 @@
-"""Shared helpers: random parameter records and states for property checks."""
+"""Shared helpers: random parameter records and states for property checks, a direct run of one closed loop,
+and every model file's derived catalogue (derived once per session)."""
+import functools
+import os
+import shutil
+import signal
+import subprocess
+import sys
+import tempfile
+from pathlib import Path
+
 import numpy as np
 import pytest
 
 import exogen
+from exogen import _native, models
+
+ROOT = Path(__file__).resolve().parents[1]
 
 
 def random_params(rng, dtype=None):
-    """A random, physically valid parameter record (positive masses, d <= l) of dtype (default exogen.PARAMS_DTYPE).
+    """A random, physically valid parameter record (positive masses, d <= l) of dtype (default exo2's).
 
-    Any model's record: the joints come from the dtype; fields it lacks (the
-    extended ones, outside the full build) are skipped.
+    Any model's record: the joints come from the dtype. Friction and the
+    actuator limit are random too (the extended closed loops read them).
     """
-    dtype = dtype or exogen.PARAMS_DTYPE
+    dtype = dtype or exogen.model("exo2").dtype
     n = dtype["kp"].shape[0]
     p = np.zeros((), dtype=dtype)
     for where in ("plant", "ctrl"):
@@ -26,13 +39,85 @@ def random_params(rng, dtype=None):
     p["k"], p["r"] = rng.uniform(-1, 1, (n, 2)), rng.uniform(0, 0.2, (n, 2))
     p["tau_load"], p["t_on"] = rng.uniform(-1, 1, n), rng.uniform(0, 20)
     p["hgo_uses_tauhat"] = float(rng.integers(0, 2))
-    if "tau_max" not in dtype.names:
-        return p
     p["friction_b"] = rng.uniform(0, 0.5, n)
     p["friction_fc"] = rng.uniform(0, 0.5, n) * rng.integers(0, 2, n)      # Fc = 0 half the time
     p["friction_eps"] = rng.uniform(0.01, 0.1)
     p["tau_max"] = np.where(rng.integers(0, 2, n) == 1, rng.uniform(1, 50, n), np.inf)
     return p
+
+
+def ideal(p):
+    """A copy of record(s) p without plant friction and actuator limit (what the ideal loops assume)."""
+    q = np.array(p, copy=True)
+    q["friction_b"], q["friction_fc"], q["tau_max"] = 0.0, 0.0, np.inf
+    return q
+
+
+def run_loop(name, mode, params, x0, h, n_steps, decimate=1, k_on=0, variant="lagrangian", extended=False,
+             delay=None):
+    """One closed loop of model `name` through the compiled run loop: (t, states, outputs, log, bad)."""
+    m = exogen.model(name)
+    return _native.run(m.index, m.loop_index(mode, variant, extended), models.check_record(name, params),
+                       np.ascontiguousarray(x0, dtype=float), len(m.outputs), m.n, float(h), int(n_steps),
+                       int(decimate), int(k_on), delay, None)
+
+
+@functools.lru_cache(maxsize=None)
+def model_specs():
+    """Every model file of the repository (models/*.toml), as derive reads them."""
+    from derive.model_file import load_models
+    return tuple(load_models(ROOT / "models"))
+
+
+@functools.lru_cache(maxsize=None)
+def catalogue(name):
+    """derive.systems.catalogue of model `name`: (blocks, keys, loops, lanes)."""
+    from derive.systems import catalogue as derive_catalogue
+    return derive_catalogue(next(s for s in model_specs() if s.name == name))
+
+
+CHAIN4_TEST = "test_a_model_file_the_repository_does_not_ship"
+_chain4 = {}
+
+
+@pytest.hookimpl(trylast=True)                       # after -k and -m deselected what they deselect
+def pytest_collection_modifyitems(session, config, items):
+    """Start the 4-link copy's derive and build (tests/chain4_build.py) as soon as its test is selected,
+    so that it runs beside the other tests on the second core."""
+    if any(item.name == CHAIN4_TEST for item in items):
+        start_chain4_build()
+
+
+def start_chain4_build():
+    """Start tests/chain4_build.py once per session, in its own process group, into a fresh folder."""
+    if not _chain4:
+        dest = Path(tempfile.mkdtemp(prefix="exogen-chain4-"))
+        _chain4["dest"] = dest
+        _chain4["proc"] = subprocess.Popen([sys.executable, str(ROOT / "tests" / "chain4_build.py"), str(dest)],
+                                           stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+                                           start_new_session=True)
+
+
+def pytest_sessionfinish(session, exitstatus):
+    proc = _chain4.get("proc")
+    if proc is not None and proc.poll() is None:
+        os.killpg(proc.pid, signal.SIGTERM)           # the builder this session started, and its derive/cc1
+        proc.wait()
+    if "dest" in _chain4:
+        shutil.rmtree(_chain4["dest"], ignore_errors=True)
+
+
+@pytest.fixture
+def chain4_build():
+    """A function waiting for the copy built by tests/chain4_build.py; returns its repository path."""
+    def wait(timeout=900):
+        start_chain4_build()
+        proc = _chain4["proc"]
+        proc.wait(timeout=timeout)
+        dest = _chain4["dest"]
+        assert (dest / "done").exists(), (dest / "failed").read_text() if (dest / "failed").exists() else proc.returncode
+        return Path((dest / "done").read_text())
+    return wait
 
 
 @pytest.fixture

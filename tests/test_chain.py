@@ -7,7 +7,7 @@ from sympy.physics import mechanics as me
 
 from derive.model import Chain, ModelParams, lagrangian_model
 from derive.model_file import load_model
-from exogen import _chain
+import exogen
 
 from conftest import random_params
 
@@ -99,15 +99,44 @@ def test_compiled_exo3_acceleration_equals_lagranges_method_solved_by_numpy(rng)
     M_ref, forcing = independent(CHAIN3, par)
     q, qd = [sp.Symbol(f"q{i + 1}", real=True) for i in range(3)], [sp.Symbol(f"q{i + 1}dot", real=True) for i in range(3)]
     f = sp.lambdify([*q, *qd, *par.all()], [M_ref, forcing], "numpy")
-    dtype = _chain.params_dtype("exo3")
+    m = exogen.model("exo3")
     worst = 0.0
     for _ in range(1000):
-        p = random_params(rng, dtype)
+        p = random_params(rng, m.dtype)
         x = np.column_stack([rng.uniform(-np.pi, np.pi, 3), rng.uniform(-3, 3, 3)]).ravel()
-        out = _chain.loop_kernel("exo3", "rhs_passive_lagrangian", 0.0, x, p, 0)
+        out, _ = m.closed_loop("passive", 0.0, x, p)
         pl = p["plant"]
         M, F = f(*x[0::2], *x[1::2], *pl["m"], *pl["l"], *pl["d"], *pl["I"], float(pl["g"]))
         qddot = np.linalg.solve(np.array(M, dtype=float), np.array(F, dtype=float).ravel())
         assert np.array_equal(out[0::2], x[1::2])
         worst = max(worst, np.abs(out[1::2] - qddot).max() / max(1.0, np.abs(qddot).max()))
     assert worst <= 1e-10, worst
+
+
+def lagranges_terms(chain):
+    """M, c, G of `chain` from LagrangesMethod (independent), lambdified in (q, qdot, m, l, d, I, g)."""
+    n = chain.n
+    par = ModelParams.symbols(n, "plant_")
+    M_ref, forcing = independent(chain, par)
+    q = [sp.Symbol(f"q{i + 1}", real=True) for i in range(n)]
+    qd = [sp.Symbol(f"q{i + 1}dot", real=True) for i in range(n)]
+    G = -forcing.xreplace({w: 0 for w in qd})                 # forcing = -(c + G): no tau, no friction
+    c = -forcing - G
+    return sp.lambdify([*q, *qd, *par.all()], [M_ref, c, G], "numpy")
+
+
+def test_compiled_exo3_M_c_G_qddot_equal_lagranges_method(rng):
+    """exogen.model("exo3").M, c, G and qddot against sympy.physics.mechanics, 1,000 random states and
+    parameter sets, to 1e-12 of each term's scale."""
+    f = lagranges_terms(CHAIN3)
+    m = exogen.model("exo3")
+    for _ in range(1000):
+        p = random_params(rng, m.dtype)
+        q, w, tau = rng.uniform(-np.pi, np.pi, 3), rng.uniform(-3, 3, 3), rng.uniform(-5, 5, 3)
+        pl = p["plant"]
+        M, c, G = (np.array(a, dtype=float).reshape(-1) for a in f(*q, *w, *pl["m"], *pl["l"], *pl["d"],
+                                                                     *pl["I"], float(pl["g"])))
+        M = M.reshape(3, 3)
+        for got, want in ((m.M(q, params=p), M), (m.c(q, w, params=p), c), (m.G(q, params=p), G),
+                          (m.qddot(q, w, tau, params=p), np.linalg.solve(M, tau - c - G))):
+            assert np.abs(got - want).max() <= 1e-12 * max(np.abs(want).max(), 1e-300), (got, want)

@@ -41,16 +41,24 @@ def test_history_before_zero_is_the_initial_state():
     res = exogen.simulate(sc)
     k = int(round(0.3 / sc.h))                       # t = 0.3 s < r: q(t - r) = q(0)
     q0 = np.array(sc.data["initial"]["x"])[0::2]
-    want = exogen.kernel("tau_d_delayed", [*res.x[k, 0::2], q0[0], q0[0], q0[1], q0[1], 1.0], sc.params())
-    assert np.allclose(res.tau_d[k], want, rtol=1e-14, atol=1e-15)
+    m, p = exogen.model("exo2"), sc.params()
+    _, out = m.closed_loop("nominal", res.t[k], res.state[k], p, True, qdel=np.repeat(q0[:, None], 2, axis=1))
+    assert np.allclose(res.tau_d[k], out[2:4], rtol=1e-14, atol=1e-15)
+    # and by hand: J(q)^T F with F_j = sum_i k_ij q_i(0) (eq. 5-6, erratum 4)
+    (l1, l2), (q1, q2) = p["plant"]["l"], res.x[k, 0::2]
+    J = np.array([[l1 * np.cos(q1) + l2 * np.cos(q1 - q2), -l2 * np.cos(q1 - q2)],
+                  [l1 * np.sin(q1) + l2 * np.sin(q1 - q2), -l2 * np.sin(q1 - q2)]])
+    assert np.allclose(res.tau_d[k], J.T @ (p["k"].T @ q0), rtol=1e-14, atol=1e-15)
 
 
 def test_exact_delay_limits():
+    """Exact delays run in simulate() and the Stepper, with every feature; the batch refuses them."""
     sc = exogen.load_scenario("hgo-do", ["interaction.delay=exact", "simulation.duration=1.0"])
     with pytest.raises(ValueError, match="simulate"):
-        exogen.Stepper(sc)
-    with pytest.raises(ValueError, match="simulate"):
         exogen.simulate_batch(sc, np.repeat(sc.params()[None], 2))
-    for extra in (["controller.do=momentum"], ["plant.friction_b=0.1"], ["controller.rate_hz=1000"]):
-        with pytest.raises(exogen.ScenarioError, match="interaction.delay"):
-            exogen.load_scenario("hgo-do", ["interaction.delay=exact", *extra])
+    st = exogen.Stepper(sc)
+    assert st.step(10) == 10
+    for extra in (["controller.do=momentum"], ["plant.friction_b=0.1"], ["actuator.tau_max=5.0"]):
+        res = exogen.simulate(exogen.load_scenario("hgo-do", ["interaction.delay=exact", "simulation.duration=1.0",
+                                                              *extra]))
+        assert np.all(np.isfinite(res.state))

@@ -1,8 +1,15 @@
-"""The derived model against DESIGN.md section 2 and the paper's eq. (2); its structure (issue 2)."""
-import sympy as sp
+"""The derived model against DESIGN.md section 2 and the paper's eq. (2); its structure (issue 2);
+the interaction point and torque against sympy.physics.mechanics point kinematics (issue 13)."""
+from pathlib import Path
 
+import numpy as np
+import sympy as sp
+from sympy.physics import mechanics as me
+
+import exogen
 from derive import interaction
-from derive.model import ModelParams, lagrangian_model, paper_model
+from derive.model import EXO2, ModelParams, lagrangian_model, paper_model
+from derive.model_file import load_model
 from derive.observers import phi
 from derive.controller import flatness_tau
 
@@ -91,11 +98,72 @@ def test_C_qdot_is_the_coriolis_vector():
     assert all(zero(e) for e in mdl.C * mdl.qdot - mdl.c)
 
 
-def test_J_is_the_derivative_of_the_foot_and_equals_erratum_4():
+def contact_point(chain, par):
+    """The interaction point of `chain` by sympy.physics.mechanics point kinematics (one frame per link,
+    not derive/): its position (x, y) with the hip at (0, sum l), and its velocity in N, both in the
+    plain symbols q_i, q_idot."""
+    n = chain.n
+    q = me.dynamicsymbols(f"q1:{n + 1}")
+    N, hip = me.ReferenceFrame("N"), me.Point("O")
+    hip.set_vel(N, 0)
+    joint, frame = hip, N
+    for i in range(chain.contact[0] + 1):
+        frame = frame.orientnew(f"A{i}", "Axis", (chain.signs[i] * q[i] + chain.rest[i], frame.z))
+        com = joint.locatenew(f"C{i}", par.d[i] * -frame.y)
+        end = joint.locatenew(f"E{i}", par.l[i] * -frame.y)
+        for pt in (com, end):
+            pt.v2pt_theory(joint, N, frame)
+        joint = end
+    point = com if chain.contact[1] == "com" else end
+    sub = {**{qi.diff(me.dynamicsymbols._t): sp.Symbol(f"q{i + 1}dot", real=True) for i, qi in enumerate(q)},
+           **{qi: sp.Symbol(f"q{i + 1}", real=True) for i, qi in enumerate(q)}}
+    pos = point.pos_from(hip).to_matrix(N)[:2, 0] + sp.Matrix([0, sum(par.l)])
+    vel = point.vel(N).to_matrix(N)[:2, 0]
+    return pos.xreplace(sub), vel.xreplace(sub)
+
+
+CHAINS = {"exo2": EXO2, "exo3": load_model(Path(__file__).resolve().parents[1] / "models" / "exo3.toml").chain}
+
+
+def test_foot_and_J_equal_mechanics_point_kinematics():
+    """The derived foot equals the mechanics point; J dq equals the point's velocity for qdot = dq."""
+    for name, chain in CHAINS.items():
+        par = ModelParams.symbols(chain.n)
+        mdl = lagrangian_model(chain, par)
+        pos, vel = contact_point(chain, par)
+        assert all(zero(e) for e in mdl.foot - pos), name
+        assert all(zero(e) for e in interaction.jacobian(mdl) * mdl.qdot - vel), name
+
+
+def independent_foot(m, q):
+    """The interaction point of exogen.model(name) written out here from its model file's chain (numpy)."""
+    chain, l, d = CHAINS[m.name], m.meta["defaults"]["l"], m.meta["defaults"]["d"]
+    phi = np.cumsum([s * qi + float(r) for s, qi, r in zip(chain.signs, q, chain.rest)])
+    joint = np.array([0.0, sum(l)])
+    for i in range(chain.contact[0] + 1):
+        axis = np.array([np.sin(phi[i]), -np.cos(phi[i])])
+        point, joint = joint + d[i] * axis, joint + l[i] * axis
+    return point if chain.contact[1] == "com" else joint
+
+
+def test_compiled_J_is_a_finite_difference_of_an_independent_foot():
+    """exogen.model(...).J against a central difference of the foot written here, and foot against it."""
+    rng = np.random.default_rng(98)
+    for name in CHAINS:
+        m = exogen.model(name)
+        for _ in range(200):
+            q = rng.uniform(-np.pi, np.pi, m.n)
+            assert np.abs(m.foot(q) - independent_foot(m, q)).max() <= 1e-14
+            eps = 1e-6
+            fd = np.column_stack([(independent_foot(m, q + eps * e) - independent_foot(m, q - eps * e)) / (2 * eps)
+                                  for e in np.eye(m.n)])
+            assert np.abs(m.J(q) - fd).max() <= 1e-8, (name, m.J(q), fd)
+
+
+def test_J_equals_erratum_4():
     mdl = lagrangian_model()
     q1, q2 = mdl.q
     J = interaction.jacobian(mdl)
-    assert all(zero(e) for e in J - mdl.foot.jacobian(mdl.q))
     c1, s1, c12, s12 = sp.cos(q1), sp.sin(q1), sp.cos(q1 - q2), sp.sin(q1 - q2)
     expected = sp.Matrix([[l1 * c1 + l2 * c12, -l2 * c12], [l1 * s1 + l2 * s12, -l2 * s12]])
     assert all(zero(e) for e in J - expected)
@@ -106,8 +174,6 @@ def test_J_is_the_derivative_of_the_foot_and_equals_erratum_4():
 def test_tau_d_is_J_transpose_F_with_taylor_delay():
     mdl = lagrangian_model()
     ip = interaction.InteractionParams.symbols(2)
-    J = interaction.jacobian(mdl)
-    on = sp.Symbol("on")
     F = interaction.force_taylor(ip, mdl.q, mdl.qdot)
     q1, q2 = mdl.q
     q1d, q2d = mdl.qdot
@@ -115,8 +181,23 @@ def test_tau_d_is_J_transpose_F_with_taylor_delay():
     Fx = k[0, 0] * q1 - k[0, 0] * r[0, 0] * q1d + k[1, 0] * q2 - k[1, 0] * r[1, 0] * q2d   # eq. 7
     Fy = k[0, 1] * q1 - k[0, 1] * r[0, 1] * q1d + k[1, 1] * q2 - k[1, 1] * r[1, 1] * q2d   # eq. 8
     assert zero(F[0] - Fx) and zero(F[1] - Fy)
-    tau = interaction.tau_d(J, F, ip, on)
-    assert all(zero(e) for e in tau - on * (J.T * sp.Matrix([Fx, Fy]) + ip.tau_load))
+
+
+def test_tau_d_does_the_virtual_work_of_the_foot_force():
+    """Principle of virtual work: tau_d . dq = on (F . d(foot) + tau_load . dq) for every dq, with d(foot)
+    the mechanics point's displacement (its velocity at qdot = dq), for exo2 and exo3."""
+    for name, chain in CHAINS.items():
+        n = chain.n
+        par = ModelParams.symbols(n)
+        mdl = lagrangian_model(chain, par)
+        ip = interaction.InteractionParams.symbols(n)
+        on = sp.Symbol("on")
+        F = sp.Matrix(sp.symbols("Fx Fy", real=True))
+        tau = interaction.tau_d(interaction.jacobian(mdl), F, ip, on)
+        _, vel = contact_point(chain, par)
+        work = on * ((F.T * vel)[0] + (ip.tau_load.T * mdl.qdot)[0])
+        assert zero((tau.T * mdl.qdot)[0] - work), name
+        assert tau.xreplace({on: 0}) == sp.zeros(n, 1)
 
 
 def test_phi_of_the_flatness_torque_is_v():

@@ -1,34 +1,27 @@
-"""Generated C against the SymPy it came from, compiler strictness, and no shared buffers (issue 2)."""
+"""Generated C against the SymPy it came from (a printer check), the compiled closed loops against the
+hand-written numpy reference (an independent check), compiler strictness, no shared buffers (issues 2, 12, 13)."""
 import re
 import shutil
 import subprocess
-from pathlib import Path
 
 import numpy as np
 import pytest
 import sympy as sp
 
 import exogen
-from exogen import _chain, _core
-from derive.kernels import all_kernels, chain_kernels
-from derive.model_file import load_models
+from exogen import reference
 
-from conftest import random_params
+from conftest import ROOT, catalogue, ideal, model_specs, random_params
 
-ROOT = Path(__file__).resolve().parents[1]
-BLOCKS, LOOPS, DELAYED = all_kernels()
 N_POINTS = 1000
+MODELS = [s.name for s in model_specs()]
+BLOCK_CASES = [(name, i) for name in MODELS for i in range(len(exogen.model(name).meta["blocks"]))]
+LOOP_CASES = [(name, i) for name in MODELS for i in range(len(exogen.model(name).meta["loops"]))]
+QDEL = re.compile(r"\(qdel \? qdel\[(\d+)\] : state\[(\d+)\] - p->r\[(\d+)\]\[(\d+)\] \* state\[(\d+)\]\)")
 
 
-def access(path, p, inputs, t, on):
-    """Read what the C expression `path` reads, from Python values."""
-    if path == "t":
-        return t
-    if path == "dist_on":
-        return on
-    m = re.fullmatch(r"(in|state)\[(\d+)\]", path)
-    if m:
-        return inputs[:, int(m.group(2))]
+def record_value(p, path):
+    """The record field a C access string p->field[i][j] / p->plant.m[i] reads, over records p (N,)."""
     m = re.fullmatch(r"p->(\w+)(?:\.(\w+))?((?:\[\d+\])*)", path)
     value = p[m.group(1)]
     if m.group(2):
@@ -37,90 +30,165 @@ def access(path, p, inputs, t, on):
     return value[(Ellipsis, *idx)]
 
 
+def access(path, p, inputs, t=None, on=None, trig=None, qdel=None):
+    """Read what the C expression `path` reads, from Python values (qdel: (N, 2n) or None per point)."""
+    if path == "t":
+        return t
+    if path == "dist_on":
+        return on
+    m = re.fullmatch(r"(in|state|trig)\[(\d+)\]", path)
+    if m:
+        return (trig if m.group(1) == "trig" else inputs)[:, int(m.group(2))]
+    m = QDEL.fullmatch(path)
+    if m:
+        k, a, i, j, b = (int(g) for g in m.groups())
+        taylor = inputs[:, a] - p["r"][:, i, j] * inputs[:, b]
+        return taylor if qdel is None else np.where(np.isnan(qdel[:, k]), taylor, qdel[:, k])
+    return record_value(p, path)
+
+
 def random_inputs(rng, names, size):
     cols = []
     for name in names:
-        if name.startswith("dist_on"):
-            cols.append(rng.integers(0, 2, size).astype(float))
-        elif name == "t":
-            cols.append(rng.uniform(0, 30, size))
-        elif "dot" in name or name.startswith(("what", "u", "tauhat", "z")):
+        if "dot" in name or name.startswith(("what", "u", "tau", "z", "xi")):
             cols.append(rng.uniform(-3, 3, size))
         else:
             cols.append(rng.uniform(-np.pi, np.pi, size))
     return np.column_stack(cols)
 
 
-def evaluate_sympy(kernel, p, inputs, t, on):
-    """The kernel's SymPy outputs, lambdified once and evaluated over all points (p: records (n,))."""
-    syms = sorted(set().union(*(sp.sympify(e).free_symbols for e in kernel.outputs)), key=str)
-    f = sp.lambdify(syms, kernel.outputs, modules="numpy", cse=True)
-    vals = [access(kernel.loads[s], p, inputs, t, on) for s in syms]
-    out = f(*vals)
+def reference_trig(p, t):
+    """sin, cos of ref_freq_i t per joint, in derive.systems.reference_trig's order."""
+    w = p["ref_freq"] * t[:, None]
+    return np.stack([np.sin(w), np.cos(w)], axis=2).reshape(len(t), -1)
+
+
+def evaluate_sympy(exprs, loads, p, inputs, **where):
+    """SymPy expressions lambdified once and evaluated over all points (p: records (N,))."""
+    syms = sorted(set().union(*(sp.sympify(e).free_symbols for e in exprs)), key=str)
+    f = sp.lambdify(syms, exprs, modules="numpy", cse=True)
+    out = f(*[access(loads[s], p, inputs, **where) for s in syms])
     return np.column_stack([np.broadcast_to(np.asarray(o, dtype=float), (inputs.shape[0],)) for o in out])
 
 
-def assert_close(compiled, symbolic, name):
-    scale = np.maximum(np.abs(symbolic).max(axis=1, keepdims=True), 1e-300)
-    rel = np.abs(compiled - symbolic) / scale
-    assert rel.max() <= 1e-12, f"{name}: max relative error {rel.max():.3g}"
+def assert_close(compiled, expected, name, rtol=1e-12):
+    scale = np.maximum(np.abs(expected).max(axis=1, keepdims=True), 1e-300)
+    rel = np.abs(compiled - expected) / scale
+    assert rel.max() <= rtol, f"{name}: max relative error {rel.max():.3g}"
 
 
-@pytest.mark.parametrize("kernel", BLOCKS, ids=lambda k: k.name)
-def test_block_kernel_equals_its_sympy_expression(kernel, rng):
+def call_block(m, what, variant, x, p):
+    """The public Model method of block `what` at its input vector x."""
+    n = m.n
+    if what == "c":
+        return m.c(x[0::2], x[1::2], variant, p)
+    if what == "qddot":
+        return m.qddot(x[0:2 * n:2], x[1:2 * n:2], x[2 * n:], variant, p)
+    return getattr(m, what)(x, variant, p).ravel()
+
+
+@pytest.mark.parametrize("name, index", BLOCK_CASES, ids=[f"{n}-{exogen.model(n).meta['blocks'][i]['variant']}_"
+                                                           f"{exogen.model(n).meta['blocks'][i]['name']}"
+                                                           for n, i in BLOCK_CASES])
+def test_block_kernel_equals_its_sympy_expression(name, index, rng):
     """1,000 random inputs, each with its own random parameter set, to 1e-12 of the output's scale."""
+    m, kernel = exogen.model(name), catalogue(name)[0][index]
+    info = m.meta["blocks"][index]
+    assert kernel.name == f"{info['variant']}_{info['name']}" and kernel.in_names == info["inputs"]
     inputs = random_inputs(rng, kernel.in_names, N_POINTS)
-    params = np.array([random_params(rng) for _ in range(N_POINTS)])
-    compiled = np.array([exogen.kernel(kernel.name, inputs[i], params[i]) for i in range(N_POINTS)])
-    assert_close(compiled, evaluate_sympy(kernel, params, inputs, None, None), kernel.name)
-
-
-@pytest.mark.parametrize("kernel", LOOPS, ids=lambda k: k.name)
-def test_loop_kernel_equals_its_sympy_expression(kernel, rng):
-    states = random_inputs(rng, kernel.in_names, N_POINTS)
-    ts = rng.uniform(0, 30, N_POINTS)
-    ons = rng.integers(0, 2, N_POINTS)
-    params = np.array([random_params(rng) for _ in range(N_POINTS)])
-    compiled = np.array([exogen.loop_kernel(kernel.name, ts[i], states[i], params[i], int(ons[i]))
+    params = np.array([random_params(rng, m.dtype) for _ in range(N_POINTS)])
+    compiled = np.array([call_block(m, info["name"], info["variant"], inputs[i], params[i])
                          for i in range(N_POINTS)])
-    assert_close(compiled, evaluate_sympy(kernel, params, states, ts, ons.astype(float)), kernel.name)
+    assert_close(compiled, evaluate_sympy(kernel.outputs, kernel.loads, params, inputs), f"{name}_{kernel.name}")
 
 
-@pytest.mark.parametrize("kernel", DELAYED, ids=lambda k: k.name)
-def test_delayed_kernel_equals_its_sympy_expression(kernel, rng):
-    n = len(kernel.in_names)
+@pytest.mark.parametrize("name, index", LOOP_CASES, ids=[f"{n}-{'_'.join(map(str, exogen.model(n).meta['loops'][i]))}"
+                                                          for n, i in LOOP_CASES])
+def test_loop_kernel_equals_its_sympy_expression(name, index, rng):
+    """dx and the recorded outputs, with the Taylor delay (qdel NULL) and given delayed angles."""
+    m = exogen.model(name)
+    _, keys, loops, _ = catalogue(name)
+    key, kernel = keys[index], loops[index]
+    assert [key.mode, key.variant, key.extended] == m.meta["loops"][index]
+    assert kernel.in_names == m.states(key.mode) and kernel.extra_names == m.outputs
     states = random_inputs(rng, kernel.in_names, N_POINTS)
-    qdel = rng.uniform(-np.pi, np.pi, (N_POINTS, 4))
     ts, ons = rng.uniform(0, 30, N_POINTS), rng.integers(0, 2, N_POINTS)
-    params = np.array([random_params(rng) for _ in range(N_POINTS)])
-    compiled = np.array([_core.delayed_kernel(kernel.name, ts[i], states[i], qdel[i], params[i], int(ons[i]))
-                         for i in range(N_POINTS)])
-    both = np.hstack([states, qdel])
-    loads = {s: (f"state[{int(a[5:-1]) + n}]" if a.startswith("qdel[") else a) for s, a in kernel.loads.items()}
-    shifted = type(kernel)(kernel.name, kernel.doc, kernel.signature, loads, kernel.outputs, kernel.out_names,
-                           kernel.in_names)
-    assert_close(compiled, evaluate_sympy(shifted, params, both, ts, ons.astype(float)), kernel.name)
+    params = np.array([random_params(rng, m.dtype) for _ in range(N_POINTS)])
+    given = rng.integers(0, 2, N_POINTS).astype(bool)           # half the points with delayed angles
+    qdel = np.where(given[:, None], rng.uniform(-np.pi, np.pi, (N_POINTS, 2 * m.n)), np.nan)
+    dx, out = zip(*[m.closed_loop(key.mode, ts[i], states[i], params[i], bool(ons[i]), key.variant, key.extended,
+                                  qdel[i].reshape(m.n, 2) if given[i] else None) for i in range(N_POINTS)])
+    where = dict(t=ts, on=ons.astype(float), trig=reference_trig(params, ts), qdel=qdel)
+    assert_close(np.array(dx), evaluate_sympy(kernel.outputs, kernel.loads, params, states, **where), kernel.name)
+    assert_close(np.array(out), evaluate_sympy(kernel.extra, kernel.loads, params, states, **where), kernel.name)
 
 
-def test_M_positive_definite_at_random_states(rng):
-    for variant in ("lagrangian", "paper"):
+def reference_state(rng, mode, n_points):
+    """Random closed-loop states of exo2's `mode` (angles, rates, observer states)."""
+    names = exogen.model("exo2").states(mode)
+    return random_inputs(rng, names, n_points)
+
+
+@pytest.mark.parametrize("extended", [False, True], ids=["ideal", "extended"])
+@pytest.mark.parametrize("variant", ["lagrangian", "paper"])
+@pytest.mark.parametrize("mode", exogen.model("exo2").meta["modes"])
+def test_exo2_closed_loop_equals_the_numpy_reference(mode, variant, extended, rng):
+    """The compiled loop against src/exogen/reference.py (written by hand from the equations), at 1,000
+    random states and records, to 1e-12 of each point's scale; with the Taylor delay in the kernel and
+    with the same delayed angles q_i - r_ij qdot_i given as qdel."""
+    m = exogen.model("exo2")
+    states = reference_state(rng, mode, N_POINTS)
+    ts, ons = rng.uniform(0, 30, N_POINTS), rng.integers(0, 2, N_POINTS)
+    dx, out, ref_dx, ref_out = [], [], [], []
+    for i in range(N_POINTS):
+        p = random_params(rng)
+        p = p if extended else ideal(p)
+        qdel = None
+        if i % 2:
+            q, w = states[i, 0:4:2], states[i, 1:4:2]
+            qdel = q[:, None] - p["r"] * w[:, None]
+        a, b = m.closed_loop(mode, ts[i], states[i], p, bool(ons[i]), variant, extended, qdel)
+        c, d = reference.closed_loop(mode, variant, ts[i], list(states[i]), reference.prepare(p), float(ons[i]))
+        dx.append(a), out.append(b), ref_dx.append(c), ref_out.append(d)
+    assert_close(np.array(dx), np.array(ref_dx, dtype=float), f"{mode}_{variant} dx")
+    assert_close(np.array(out), np.array(ref_out, dtype=float), f"{mode}_{variant} outputs")
+
+
+def test_extended_loop_differs_from_the_ideal_one_only_by_friction_and_limit(rng):
+    """With friction and a hit limit the two plants differ; with neither they agree to rounding."""
+    m = exogen.model("exo2")
+    p = random_params(rng)
+    p["friction_b"], p["tau_max"] = [0.3, 0.2], [1e-3, 1e-3]
+    x = rng.uniform(-1, 1, 10)
+    a = m.closed_loop("hgo_do", 1.0, x, p, True, extended=False)[0]
+    b = m.closed_loop("hgo_do", 1.0, x, p, True, extended=True)[0]
+    assert np.abs(a - b).max() > 1e-3
+    q = ideal(p)
+    a = m.closed_loop("hgo_do", 1.0, x, q, True, extended=False)[0]
+    assert np.abs(a - m.closed_loop("hgo_do", 1.0, x, q, True, extended=True)[0]).max() <= 1e-12 * np.abs(a).max()
+
+
+@pytest.mark.parametrize("name", MODELS)
+def test_M_positive_definite_at_random_states(name, rng):
+    m = exogen.model(name)
+    for variant in m.variants:
         for _ in range(N_POINTS):
-            p = random_params(rng)
-            M = exogen.kernel(f"{variant}_M", rng.uniform(-np.pi, np.pi, 2), p).reshape(2, 2)
-            assert M[0, 1] == M[1, 0]
+            M = m.M(rng.uniform(-np.pi, np.pi, m.n), variant, random_params(rng, m.dtype))
+            assert np.array_equal(M, M.T)
             assert np.all(np.linalg.eigvalsh(M) > 0)
 
 
 def test_kernel_results_are_never_a_shared_buffer(rng):
+    m = exogen.model("exo2")
     p = random_params(rng)
-    first = exogen.kernel("lagrangian_M", [0.1, 0.2], p)
+    first = m.M([0.1, 0.2], params=p)
     kept = first.copy()
-    second = exogen.kernel("lagrangian_M", [1.0, -0.5], p)
+    second = m.M([1.0, -0.5], params=p)
     assert second is not first and np.array_equal(first, kept) and not np.array_equal(first, second)
-    s1 = exogen.loop_kernel("rhs_hgo_do_lagrangian", 0.0, np.zeros(10), p, 0)
-    kept = s1.copy()
-    exogen.loop_kernel("rhs_hgo_do_lagrangian", 1.0, np.ones(10), p, 1)
-    assert np.array_equal(s1, kept)
+    s1, o1 = m.closed_loop("hgo_do", 0.0, np.zeros(10), p)
+    kept = s1.copy(), o1.copy()
+    m.closed_loop("hgo_do", 1.0, np.ones(10), p, True)
+    assert np.array_equal(s1, kept[0]) and np.array_equal(o1, kept[1])
 
 
 @pytest.mark.skipif(shutil.which("gcc") is None, reason="gcc not installed")
@@ -132,47 +200,52 @@ def test_generated_c_compiles_strict_c99(source, tmp_path):
     assert res.returncode == 0, res.stderr
 
 
-def test_sin_cos_computed_once_per_angle():
-    """Each function calls sin and cos at most once per distinct argument (DESIGN: once per state vector)."""
-    text = (ROOT / "generated" / "exo_closed_loop.c").read_text()
-    for body in re.findall(r"\{\n(.*?)\n\}", text, re.S):
+@pytest.mark.parametrize("source", sorted((ROOT / "generated").glob("*_kernels.c")), ids=lambda p: p.name)
+def test_sin_cos_computed_once_per_angle(source):
+    """Each function calls sin and cos at most once per distinct argument (docs: once per state vector)."""
+    text = source.read_text()
+    bodies = re.findall(r"\{\n(.*?)\n\}", text, re.S)
+    assert len(bodies) >= 10
+    for body in bodies:
         calls = re.findall(r"\b(sin|cos)\(([^;]*?)\);", body)
         assert len(calls) == len(set(calls)), calls
         assert len(re.findall(r"\b(?:sin|cos)\(", body)) == len(calls)
 
 
+@pytest.mark.parametrize("source", sorted((ROOT / "generated").glob("*_lanes.c")), ids=lambda p: p.name)
+def test_lane_kernels_call_no_sin_or_cos_but_the_references(source):
+    """The SIMD lanes take every angle's sin and cos as an input: only reference_trig calls them."""
+    text = source.read_text()
+    functions = re.findall(r"\n(?:static )?(?:inline )?void (\w+)\([^)]*\)\s*\{(.*?)\n\}", text, re.S)
+    assert len(functions) >= 5
+    for fname, body in functions:
+        if not fname.endswith("reference_trig"):
+            assert not re.search(r"\b(?:sin|cos)\(", body), fname
+
+
 def test_generated_files_say_they_are_generated():
     for f in (ROOT / "generated").iterdir():
-        assert "GENERATED FILE" in f.read_text().splitlines()[0] + f.read_text()[:400], f.name
-        assert "Do not edit" in f.read_text()[:400], f.name
+        if f.is_file():
+            assert "GENERATED FILE" in f.read_text()[:400], f.name
+            assert "Do not edit" in f.read_text()[:400], f.name
 
 
-def test_block_table_matches_generated_catalogue():
-    assert set(_core.BLOCKS) == {k.name for k in BLOCKS}
-    assert set(_core.MODES) == {k.name.split("_", 1)[1].rsplit("_", 1)[0] for k in LOOPS}
+@pytest.mark.parametrize("name", MODELS)
+def test_generated_tables_are_the_catalogue_of_the_model_file(name):
+    """generated/NAME_meta.py lists exactly derive.systems.catalogue's kernels, in its order."""
+    spec = next(s for s in model_specs() if s.name == name)
+    blocks, keys, loops, lanes = catalogue(name)
+    info = exogen.models.meta(name)
+    assert [f"{b['variant']}_{b['name']}" for b in info["blocks"]] == [k.name for k in blocks]
+    assert [tuple(k) for k in info["loops"]] == [(k.mode, k.variant, k.extended) for k in keys]
+    lane_keys = [k for k in keys if k.mode in ("nominal", "do_full_state", "hgo_do", "do_full_state_momentum",
+                                                   "hgo_do_momentum")]
+    assert [tuple(k) for k in info["lanes"]] == [(k.mode, k.variant, k.extended) for k in lane_keys]
+    assert len(lanes) == len(lane_keys)
+    assert info["n"] == spec.n and info["defaults"]["m"] == list(spec.m) and info["variants"] == list(spec.variants)
+    assert info["joints"] == list(spec.joint_names) and info["links"] == list(spec.link_names)
 
 
-CHAIN_SPECS = load_models(ROOT / "models")
-CHAIN_KERNELS = [(spec.name, k) for spec in CHAIN_SPECS for k in chain_kernels(spec.chain) if k.signature == "loop"]
-
-
-@pytest.mark.parametrize("name, kernel", CHAIN_KERNELS, ids=lambda v: v if isinstance(v, str) else v.name)
-def test_model_namespace_kernel_equals_its_sympy_expression(name, kernel, rng):
-    """Every model's own kernels (exo3: qddot by the unrolled LDL^T), 1,000 random points, to 1e-12."""
-    n = CHAIN_SPECS[[s.name for s in CHAIN_SPECS].index(name)].n
-    dtype = _chain.params_dtype(name)
-    states = random_inputs(rng, kernel.in_names, N_POINTS)
-    ts, ons = rng.uniform(0, 30, N_POINTS), rng.integers(0, 2, N_POINTS)
-    params = np.array([random_params(rng, dtype) for _ in range(N_POINTS)])
-    compiled = np.array([_chain.loop_kernel(name, kernel.name, ts[i], states[i], params[i], int(ons[i]))
-                         for i in range(N_POINTS)])
-    assert compiled.shape[1] == len(kernel.outputs) and n >= 2
-    assert_close(compiled, evaluate_sympy(kernel, params, states, ts, ons.astype(float)), f"{name}_{kernel.name}")
-
-
-def test_model_namespace_table_matches_the_model_files():
-    assert _chain.MODELS == tuple(s.name for s in CHAIN_SPECS)
-    for spec in CHAIN_SPECS:
-        info = _chain.CHAIN_MODELS[spec.name]
-        assert info["n"] == spec.n and info["defaults"]["m"] == list(spec.m)
-        assert info["kernels"] == tuple(k.name for k in chain_kernels(spec.chain))
+def test_models_table_is_the_model_files():
+    assert exogen.models.names() == tuple(s.name for s in model_specs())
+    assert {s.name: s.variants for s in model_specs()} == {"exo2": ("lagrangian", "paper"), "exo3": ("lagrangian",)}

@@ -1,4 +1,4 @@
-"""Model files (models/*.toml), every model's own namespace, and the 3-DoF scenarios (issue 8)."""
+"""Model files (models/*.toml), every model's own namespace, and the 3-DoF scenarios (issues 8, 12)."""
 import os
 import subprocess
 import sys
@@ -8,9 +8,11 @@ import numpy as np
 import pytest
 
 import exogen
-from exogen import _chain, _core
+from derive.model_file import load_model
 from exogen.errors import ScenarioError
 from exogen.run import main as run_main
+
+from conftest import run_loop
 
 ROOT = Path(__file__).resolve().parents[1]
 EXO2_TEXT = (ROOT / "models" / "exo2.toml").read_text()
@@ -44,36 +46,62 @@ def test_bad_model_file_is_rejected_by_derive_with_one_line_naming_file_link_and
     assert not out.exists()                       # nothing derived, nothing written
 
 
-def test_model_file_that_is_not_the_papers_chain_cannot_be_the_full_build(tmp_path):
+VARIANT_FILES = [
+    ("paper variant on another chain", EXO2_TEXT.replace("sign = -1 ", "sign = 1 "),
+     "variants: 'paper' is eq. (2)-(3) as printed, for the paper's chain only"),
+    ("unknown variant", EXO2_TEXT.replace('variants = ["lagrangian", "paper"]', 'variants = ["lagrangian", "euler"]'),
+     "variants: expected a list from 'lagrangian', 'paper'"),
+    ("no lagrangian", EXO2_TEXT.replace('variants = ["lagrangian", "paper"]', 'variants = ["paper"]'),
+     "variants: 'lagrangian' (the derived model) is always derived"),
+]
+
+
+@pytest.mark.parametrize("what, text, message", VARIANT_FILES, ids=[v[0] for v in VARIANT_FILES])
+def test_bad_variants_are_rejected_by_derive_with_one_line(what, text, message, tmp_path):
     models = tmp_path / "models"
     models.mkdir()
-    (models / "exo2.toml").write_text(EXO2_TEXT.replace("sign = -1 ", "sign = 1 "))
+    (models / "exo2.toml").write_text(text)
     res = derive_models(models, tmp_path / "out")
-    assert res.returncode == 2 and "full 2-DoF build" in res.stderr and len(res.stderr.strip().splitlines()) == 1
+    assert res.returncode == 2, res.stderr
+    lines = res.stderr.strip().splitlines()
+    assert len(lines) == 1 and message in lines[0], res.stderr
+    assert not (tmp_path / "out").exists()
 
 
-@pytest.mark.parametrize("mode", ["passive", "nominal", "do_full_state", "hgo_do"])
-def test_exo2_model_file_reproduces_the_full_build(mode):
-    """models/exo2.toml's own namespace (exo2_) against the full build (exo_): 30 s, the same numbers."""
-    sc = exogen.load_scenario("hgo-do" if mode == "hgo_do" else "do-full-state" if mode == "do_full_state"
-                              else "nominal")
-    p = sc.params()
-    q = np.zeros((), _chain.params_dtype("exo2"))
-    for name in q.dtype.names:
-        q[name] = p[name]
-    x0 = sc.initial_state()
-    full = _core.run(mode, "lagrangian", p, x0, sc.h, sc.n_steps, 1, sc.k_on)
-    own = _chain.run("exo2", mode, q, x0, sc.h, sc.n_steps, 1, sc.k_on)
-    assert np.abs(full[1] - own[1]).max() <= 1e-14
-    assert np.abs(full[2] - own[2]).max() <= 1e-14 * np.abs(full[2]).max()
+def test_model_files_with_and_without_variants(tmp_path):
+    """exo2 lists both variants; a model file without the key gets the derived model only."""
+    assert load_model(ROOT / "models" / "exo2.toml").variants == ("lagrangian", "paper")
+    assert load_model(ROOT / "models" / "exo3.toml").variants == ("lagrangian",)
+    path = tmp_path / "leg.toml"
+    path.write_text(EXO2_TEXT.replace('variants = ["lagrangian", "paper"]', "").replace('"exo2"', '"leg"'))
+    assert load_model(path).variants == ("lagrangian",)
+    assert exogen.model("exo2").variants == ("lagrangian", "paper") and exogen.model("exo3").variants == ("lagrangian",)
+
+
+def test_paper_variant_outside_exo2_is_an_error():
+    m = exogen.model("exo3")
+    with pytest.raises(ValueError, match="model 'exo3' has variants 'lagrangian', not 'paper'"):
+        m.M([0.1, 0.2, 0.3], "paper")
+    with pytest.raises(ValueError, match="not 'paper'"):
+        m.loop_index("nominal", "paper")
+    with pytest.raises(ScenarioError, match="model: 'paper': model_file 'exo3' has the variants 'lagrangian'"):
+        exogen.load_scenario("exo3-nominal", ["model=paper"])
+    assert exogen.model("exo2").M([0.1, 0.2], "paper")[0, 1] > 0 > exogen.model("exo2").M([0.1, 0.2])[0, 1]
 
 
 def test_exo2_model_file_numbers_are_the_papers_table_1():
-    d = _chain.CHAIN_MODELS["exo2"]["defaults"]
-    nominal = exogen.load_scenario("nominal").data
+    """Table 1 of the paper, as printed, against the model file and the generated defaults."""
+    table_1 = {"m": [3.0, 2.0], "l": [0.5, 0.4], "d": [0.25, 0.2], "I": [0.05, 0.02], "g": 9.81,
+               "k": [[0.1, 0.1], [0.2, 0.2]]}
+    spec = load_model(ROOT / "models" / "exo2.toml")
+    assert {k: list(getattr(spec, k)) if k != "g" else spec.g for k in ("m", "l", "d", "I", "g")} == \
+        {k: v for k, v in table_1.items() if k != "k"}
+    assert [list(r) for r in spec.k] == table_1["k"]
+    assert exogen.models.meta("exo2")["defaults"] == table_1
+    p = exogen.load_scenario("nominal").params()
     for k in ("m", "l", "d", "I", "g"):
-        assert d[k] == nominal["parameters"][k]
-    assert d["k"] == nominal["interaction"]["k"]
+        assert np.array_equal(p["plant"][k], table_1[k]) and np.array_equal(p["ctrl"][k], table_1[k])
+    assert np.array_equal(p["k"], table_1["k"])
 
 
 def energy_chain(x, m, l, d, I, g, signs, rest):
@@ -94,13 +122,11 @@ def energy_chain(x, m, l, d, I, g, signs, rest):
 
 def test_exo3_conserves_energy_with_zero_torque():
     """Passive 3-link chain, 10 s at h = 1 ms from a swing: relative energy drift below 1e-8."""
-    info = _chain.CHAIN_MODELS["exo3"]
-    dflt = info["defaults"]
-    p = np.zeros((), _chain.params_dtype("exo3"))
-    for k in ("m", "l", "d", "I", "g"):
-        p["plant"][k] = dflt[k]
+    dflt = exogen.models.meta("exo3")["defaults"]
+    p = exogen.model("exo3").params()
+    p["k"] = 0.0
     x0 = np.array([0.6, 0.0, 0.4, 1.0, -0.3, 2.0])
-    t, xs, _, _, bad = _chain.run("exo3", "passive", p, x0, 1e-3, 10_000, 10, 10**9)
+    t, xs, _, _, bad = run_loop("exo3", "passive", p, x0, 1e-3, 10_000, 10, 10**9)
     assert bad is None
     E = np.array([energy_chain(x, dflt["m"], dflt["l"], dflt["d"], dflt["I"], dflt["g"], (1, -1, 1),
                                (0, 0, np.pi / 2)) for x in xs])
@@ -152,11 +178,17 @@ def test_exo3_scenario_checks_sizes_against_the_models_joints():
         exogen.load_scenario("nominal", ["model_file=exo9"])
 
 
-@pytest.mark.parametrize("override", ["model=paper", "controller.rate_hz=1000", "controller.do=momentum",
-                                      "actuator.tau_max=20", "plant.friction_b=0.1", "interaction.delay=exact"])
-def test_exo3_rejects_what_only_the_full_build_has(override):
-    with pytest.raises(ScenarioError, match="need model_file = 'exo2'"):
-        exogen.load_scenario("exo3-do-full-state", [override])
+@pytest.mark.parametrize("override, field, value", [
+    ("controller.do=momentum", None, None), ("actuator.tau_max=20", "tau_max", [20.0] * 3),
+    ("plant.friction_b=0.1", "friction_b", [0.1] * 3), ("plant.friction_fc=[0.1, 0.2, 0.3]", "friction_fc",
+                                                         [0.1, 0.2, 0.3]),
+    ("interaction.delay=exact", None, None)])
+def test_exo3_accepts_every_feature(override, field, value):
+    sc = exogen.load_scenario("exo3-do-full-state", [override])
+    assert sc.params().dtype == exogen.model("exo3").dtype
+    if field:
+        assert sc.params()[field].tolist() == value
+    assert sc.kernel_mode == ("do_full_state_momentum" if "momentum" in override else "do_full_state")
 
 
 def test_exo3_plant_mismatch_is_a_parameter_not_a_rebuild():
@@ -170,20 +202,6 @@ def test_run_cli_writes_a_3dof_scenario(tmp_path, capsys):
     assert run_main(["exo3-hgo-do-fb", "--out", str(tmp_path), "--quiet"]) == 0
     header = (tmp_path / "exo3-hgo-do-fb" / "trajectory.csv").read_text().splitlines()[0]
     assert "q3 [rad]" in header and "what3 [rad/s]" in header and "tau_d3 [N m]" in header
-
-
-def test_batches_and_sweeps_say_they_run_the_full_build(tmp_path):
-    sc = exogen.load_scenario("exo3-nominal")
-    with pytest.raises(ValueError, match="simulate_batch runs the full 2-DoF build"):
-        exogen.simulate_batch(sc, np.repeat(sc.params()[None], 2))
-    with pytest.raises(ValueError, match="Stepper runs the full 2-DoF build"):
-        exogen.Stepper(sc)
-    spec = tmp_path / "s.toml"
-    spec.write_text('base = "exo3-nominal"\nsamples = 2\n[[vary]]\nkey = "controller.alpha"\n'
-                    'dist = "uniform"\nlow = 5.0\nhigh = 10.0\n')
-    from exogen.sweep import load_spec
-    with pytest.raises(ScenarioError, match="base: sweeps run the full 2-DoF build"):
-        load_spec(spec)
 
 
 def test_resolved_scenario_writes_the_model_files_numbers_and_reloads_the_same(tmp_path):

@@ -1,10 +1,14 @@
 """The hand-written numpy reference against the generated loop; the compiled batch (issue 5)."""
 import numpy as np
 import pytest
+from scipy.integrate import solve_ivp
 
 import exogen
-from exogen import _core, reference
+import exogen.batch
+from exogen import reference
 from exogen.metrics import indices
+
+from conftest import run_loop
 
 
 @pytest.mark.parametrize("name", ["nominal", "do-full-state", "hgo-do", "hgo-do-fb"])
@@ -34,19 +38,56 @@ def jittered(sc, n, seed=7):
     return p
 
 
-@pytest.mark.parametrize("name", ["nominal", "do-full-state", "hgo-do"])
-def test_batched_reference_equals_single_runs(name):
-    sc = exogen.load_scenario(name, ["simulation.duration=10.5"])
+def leg_energy(p, s):
+    """T + V of the lagrangian 2-link plant from its link kinematics (absolute angles q1, q1 - q2)."""
+    pl = p["plant"]
+    m1, m2 = pl["m"]
+    l1, d1, d2 = pl["l"][0], pl["d"][0], pl["d"][1]
+    I1, I2 = pl["I"]
+    q1, w1, q2, w2 = (np.asarray(c) for c in s[:4])
+    phi2, phi2dot = q1 - q2, w1 - w2
+    v2sq = (l1 * np.cos(q1) * w1 + d2 * np.cos(phi2) * phi2dot) ** 2 + \
+        (l1 * np.sin(q1) * w1 + d2 * np.sin(phi2) * phi2dot) ** 2
+    T = 0.5 * (m1 * (d1 * w1) ** 2 + I1 * w1**2 + m2 * v2sq + I2 * phi2dot**2)
+    return T - pl["g"] * (m1 * d1 * np.cos(q1) + m2 * (l1 * np.cos(q1) + d2 * np.cos(phi2)))
+
+
+def test_batched_reference_conserves_the_passive_legs_energy():
+    """The reference's vectorised RK4 on the passive plant (no interaction): T + V constant to 1e-8."""
+    sc = exogen.load_scenario("nominal")
     p = jittered(sc, 4)
+    p["k"], p["tau_load"] = 0.0, 0.0
+    x0 = np.array([[0.8, 0.0, 0.5, 0.0], [0.3, 1.0, -0.4, 0.5], [-0.6, -1.0, 0.2, 2.0], [1.2, 0.0, 1.0, 0.0]])
+    _, states, _ = reference.run_batch("passive", "lagrangian", p, x0, 1e-3, 5000, 0, store=True)
+    for i in range(len(p)):
+        E = leg_energy(p[i], states[i].T)
+        assert np.ptp(states[i][:, 0]) > 0.1                          # it swings
+        assert np.abs(E - E[0]).max() / np.abs(E).max() < 1e-8
+
+
+@pytest.mark.parametrize("name", ["nominal", "do-full-state", "hgo-do"])
+def test_batched_reference_agrees_with_scipy_solve_ivp(name):
+    """The reference's RK4 (batched, h = 1 ms) against scipy's DOP853 at rtol 1e-12 on the same right-hand
+    side, integrated piecewise around the load step at t_on: the difference is RK4's error, below 1e-8."""
+    sc = exogen.load_scenario(name, ["simulation.duration=2.5", "disturbance.t_on=1.0"])
+    p = jittered(sc, 3)
     x0 = exogen.batch.initial_states(sc, p)
-    final, states, _ = reference.run_batch(sc.kernel_mode, sc.model, p, x0, sc.h, sc.n_steps, sc.k_on, store=True)
+    final = reference.run_batch(sc.kernel_mode, sc.model, p, x0, sc.h, sc.n_steps, sc.k_on)
     for i in range(len(p)):
         P = reference.prepare(p[i])
-        s, single, _ = reference._run(sc.kernel_mode, sc.model, P, [float(v) for v in x0[i]], sc.h, sc.n_steps,
-                                      sc.k_on, True)
-        # numpy's vectorised sin/cos may differ from math.sin in the last bit: 1e-12, not bit for bit
-        assert np.abs(np.array(single) - states[i]).max() <= 1e-12
-        assert np.abs(np.array(s) - final[i]).max() <= 1e-12
+        x = x0[i]
+        for t0, t1, on in ((0.0, sc.t_on, 0.0), (sc.t_on, sc.duration, 1.0)):
+            def f(t, s, on=on):
+                return reference.closed_loop(sc.kernel_mode, sc.model, t, list(s), P, on)[0]
+            x = solve_ivp(f, (t0, t1), x, method="DOP853", rtol=1e-12, atol=1e-12).y[:, -1]
+        assert np.abs(final[i] - x).max() <= 1e-8 * max(1.0, np.abs(x).max()), np.abs(final[i] - x).max()
+
+
+def trapezoid_indices(t, e):
+    """IAE, ISE (trapezoid rule) and RMSE over samples, written out in numpy (eq. 30-32)."""
+    dt = np.diff(t)[:, None]
+    return (np.sum(dt * (np.abs(e[1:]) + np.abs(e[:-1])) / 2, axis=0),
+            np.sum(dt * (e[1:] ** 2 + e[:-1] ** 2) / 2, axis=0), np.sqrt(np.mean(e**2, axis=0)))
 
 
 @pytest.mark.parametrize("name", ["nominal", "do-full-state", "hgo-do", "hgo-do-fb"])
@@ -56,7 +97,8 @@ def test_batch_equals_single_runs_bit_for_bit(name):
     b = exogen.simulate_batch(sc, p, trajectories=True)
     x0 = exogen.batch.initial_states(sc, p)
     for i in range(len(p)):
-        t, states, outputs, _, bad = _core.run(sc.kernel_mode, sc.model, p[i], x0[i], sc.h, sc.n_steps, 1, sc.k_on)
+        t, states, outputs, _, bad = run_loop("exo2", sc.kernel_mode, p[i], x0[i], sc.h, sc.n_steps, 1, sc.k_on,
+                                              sc.model)
         assert bad is None
         assert np.array_equal(b.states[i], states) and np.array_equal(b.final_state[i], states[-1])
         e = states[:, 0:4:2] - outputs[:, 8:12:2]
@@ -64,6 +106,9 @@ def test_batch_equals_single_runs_bit_for_bit(name):
         whole, after = indices(t, e), indices(t[on], e[on])
         for got, want in ((b.iae[i], whole["IAE"]), (b.ise[i], whole["ISE"]), (b.rmse[i], whole["RMSE"]),
                           (b.iae_on[i], after["IAE"]), (b.ise_on[i], after["ISE"]), (b.rmse_on[i], after["RMSE"])):
+            assert np.allclose(got, want, rtol=1e-12, atol=0)
+        mine = trapezoid_indices(t, e) + trapezoid_indices(t[on], e[on])      # independent of _native.indices
+        for got, want in zip((b.iae[i], b.ise[i], b.rmse[i], b.iae_on[i], b.ise_on[i], b.rmse_on[i]), mine):
             assert np.allclose(got, want, rtol=1e-12, atol=0)
     assert np.array_equal(b.t, t)
 
@@ -82,6 +127,7 @@ def test_batch_reports_divergence_per_run():
     p = np.repeat(sc.params()[None], 3)
     p["kp"][1] = 1e5
     p["kd"][1] = 1e3
+    p["plant"]["m"][1] = [6.0, 4.0]        # a mismatch: without it the runaway saturates near 1e30 (rounding)
     b = exogen.simulate_batch(sc, p)
     assert list(b.diverged) == [False, True, False]
     assert 0 < b.t_diverged[1] < sc.duration
@@ -89,7 +135,7 @@ def test_batch_reports_divergence_per_run():
 
 def test_batch_bad_input():
     sc = exogen.load_scenario("nominal")
-    with pytest.raises(ValueError, match="PARAMS_DTYPE"):
+    with pytest.raises(ValueError, match=r"exogen\.model\('exo2'\)\.dtype"):
         exogen.simulate_batch(sc, np.zeros(3))
     with pytest.raises(ValueError, match="threads"):
         exogen.simulate_batch(sc, np.repeat(sc.params()[None], 2), threads=0)
@@ -162,6 +208,7 @@ def test_simd_batch_threads_and_divergence():
     p = np.repeat(sc.params()[None], 19)
     p["kp"][[1, 17]] = 1e5
     p["kd"][[1, 17]] = 1e3
+    p["plant"]["m"][[1, 17]] = [6.0, 4.0]  # a mismatch, so that the runaway overflows (see above)
     one = exogen.simulate_batch(sc, p, simd=True)
     two = exogen.simulate_batch(sc, p, simd=True, threads=2)
     assert list(np.flatnonzero(one.diverged)) == [1, 17]
@@ -214,7 +261,7 @@ def test_mixed_batch_takes_each_runs_kernels():
     p["friction_b"][1] = [0.3, 0.2]
     p["tau_max"][2] = [6.0, 3.0]
     b = exogen.simulate_batch(sc, p, trajectories=True)
-    assert [_core.extended(r) for r in p] == [False, True, True]
+    assert [bool(np.any(r["friction_b"] != 0) or np.isfinite(r["tau_max"]).any()) for r in p] == [False, True, True]
     for i, over in enumerate([[], ["plant.friction_b=[0.3, 0.2]"], ["actuator.tau_max=[6.0, 3.0]"]]):
         assert np.array_equal(b.states[i], exogen.simulate(sc.replace(over)).state)
     s = exogen.simulate_batch(sc, p, trajectories=True, simd=True)
@@ -250,7 +297,7 @@ def test_momentum_batch_and_errors():
     b = exogen.simulate_batch(sc, p, trajectories=True)
     x0 = exogen.batch.initial_states(sc, p)
     for i in range(3):
-        _, states, _, _, _ = _core.run(sc.kernel_mode, sc.model, p[i], x0[i], sc.h, sc.n_steps, 1, sc.k_on)
+        _, states, _, _, _ = run_loop("exo2", sc.kernel_mode, p[i], x0[i], sc.h, sc.n_steps, 1, sc.k_on, sc.model)
         assert np.array_equal(b.states[i], states)
     with pytest.raises(exogen.ScenarioError, match="do = 'acceleration'"):
         exogen.load_scenario("hgo-do", ["controller.do=momentum", "controller.rate_hz=1000"])

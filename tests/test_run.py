@@ -99,12 +99,22 @@ def test_list_and_model_flag(tmp_path, capsys):
 
 
 def test_diverging_run_exits_1_and_keeps_what_it_computed(tmp_path):
-    res = run("nominal", "--out", str(tmp_path), "--set", "gains=custom", "--set", "controller.kp=1e5",
-              "--set", "controller.kd=1e3", "--set", "simulation.h=0.01")
+    # stable at t = 0 (RK4's check passes), then a huge load step on a mismatched plant
+    res = run("nominal", "--out", str(tmp_path), "--set", "simulation.h=0.01", "--set", "plant.m=[6.0, 4.0]",
+              "--set", "disturbance.tau_load=[1e5, 1e5]", "--set", "disturbance.t_on=1.0")
     assert res.returncode == 1 and "diverged at t =" in res.stderr
     m = json.loads((tmp_path / "nominal" / "metrics.json").read_text())
     assert m["diverged"]["t"] > 0
     assert len(np.load(tmp_path / "nominal" / "trajectory.npz")["t"]) > 1
+
+
+def test_step_outside_rk4s_stability_region_exits_2_with_one_line(tmp_path):
+    """RK4's stability check (the closed loop's linearisation) is a scenario error, not a traceback."""
+    res = run("nominal", "--out", str(tmp_path), "--set", "gains=custom", "--set", "controller.kp=1e5",
+              "--set", "controller.kd=1e3", "--set", "simulation.h=0.01")
+    assert res.returncode == 2, res.stderr
+    assert len(res.stderr.strip().splitlines()) == 1 and "simulation.h" in res.stderr
+    assert not (tmp_path / "nominal").exists()
 
 
 def test_plot_without_matplotlib_says_how_and_writes_nothing(tmp_path, monkeypatch, capsys):
@@ -150,7 +160,7 @@ def test_random_documents_give_a_scenario_or_a_scenario_error(entries):
     except exogen.ScenarioError as e:
         assert str(e) and "\n" not in str(e)
     else:
-        assert sc.params().dtype == exogen.PARAMS_DTYPE
+        assert sc.params().dtype == exogen.model(sc.model_file).dtype
 
 
 @settings(max_examples=300, deadline=None)

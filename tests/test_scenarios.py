@@ -20,8 +20,8 @@ def rmse(e):
 
 def tau_bar(r):
     """Minv(q) tau_d: the disturbance in acceleration units the DO estimates (plant model)."""
-    p = r.scenario.params()
-    Minv = np.array([exogen.kernel(f"{r.scenario.model}_Minv", x[0::2], p).reshape(2, 2) for x in r.x])
+    p, m = r.scenario.params(), exogen.model(r.scenario.model_file)
+    Minv = np.linalg.inv(np.array([m.M(x[0::2], r.scenario.model, p) for x in r.x]))
     return np.einsum("nij,nj->ni", Minv, r.tau_d)
 
 
@@ -95,10 +95,10 @@ def test_model_variants_and_gain_sets_run(name, model, gains):
 
 
 def test_gain_sets():
-    sc = exogen.load_scenario("nominal")
-    assert np.allclose(sc.kp_kd, ([40 / 3] * 2, [5.0] * 2))
-    sc = exogen.load_scenario("nominal", ["gains=paper-literal"])
-    assert np.allclose(sc.kp_kd, ([5.0] * 2, [13.2] * 2))
+    p = exogen.load_scenario("nominal").params()
+    assert np.allclose((p["kp"], p["kd"]), ([40 / 3] * 2, [5.0] * 2))
+    p = exogen.load_scenario("nominal", ["gains=paper-literal"]).params()
+    assert np.allclose((p["kp"], p["kd"]), ([5.0] * 2, [13.2] * 2))
 
 
 def test_paper_model_variant_differs_from_lagrangian():

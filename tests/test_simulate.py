@@ -5,7 +5,9 @@ import numpy as np
 import pytest
 
 import exogen
-from exogen import _core
+from exogen import reference
+
+from conftest import run_loop
 
 
 def passive_params(scenario="nominal"):
@@ -18,7 +20,7 @@ def passive_params(scenario="nominal"):
 
 def passive_run(h, duration, x0, variant="lagrangian"):
     n = int(round(duration / h))
-    t, x, _, _, bad = _core.run("passive", variant, passive_params(), x0, h, n, n, 0)
+    t, x, _, _, bad = run_loop("exo2", "passive", passive_params(), x0, h, n, n, 0, variant)
     assert bad is None
     return x[-1]
 
@@ -51,18 +53,29 @@ def test_rk4_is_fourth_order():
 
 def test_energy_conserved_without_torque():
     p = passive_params()
-    t, x, _, _, bad = _core.run("passive", "lagrangian", p, [0.8, 0.0, 0.5, 0.0], 1e-3, 10000, 1, 0)
+    t, x, _, _, bad = run_loop("exo2", "passive", p, [0.8, 0.0, 0.5, 0.0], 1e-3, 10000, 1, 0)
     E = energy(p, x)
     drift = np.abs(E - E[0]).max() / abs(E[0])
     assert drift < 1e-8, drift
 
 
 def test_paper_variant_is_not_energy_consistent():
-    """The paper's printed M12 and G2 do not come from one T and V: the same check fails for it."""
+    """The paper's printed M12 and G2 do not come from one T and V: the same check fails for it.
+
+    The drift is the model's, not RK4's: the run follows the hand-written reference of eq. (2) as
+    printed, and halving h leaves the drift as it is.
+    """
     p = passive_params()
-    _, x, _, _, _ = _core.run("passive", "paper", p, [0.8, 0.0, 0.5, 0.0], 1e-3, 10000, 1, 0)
-    E = energy(p, x)
-    assert np.abs(E - E[0]).max() / abs(E[0]) > 1e-3
+    x0 = [0.8, 0.0, 0.5, 0.0]
+    _, x, _, _, bad = run_loop("exo2", "passive", p, x0, 1e-3, 10000, 1, 0, "paper")
+    assert bad is None and np.all(np.isfinite(x))
+    _, ref, _ = reference._run("passive", "paper", reference.prepare(p), x0, 1e-3, 2000, 0, True)
+    assert np.abs(np.array(ref) - x[:2001]).max() <= 1e-10
+    _, fine, _, _, _ = run_loop("exo2", "passive", p, x0, 5e-4, 20000, 2, 0, "paper")
+    E, E_fine = energy(p, x), energy(p, fine)
+    drift = np.abs(E - E[0]).max() / abs(E[0])
+    assert drift > 1e-3
+    assert abs(np.abs(E_fine - E_fine[0]).max() / abs(E[0]) - drift) <= 1e-3 * drift
 
 
 @pytest.mark.parametrize("name", ["nominal", "do-full-state", "hgo-do", "hgo-do-fb"])
@@ -115,10 +128,24 @@ def test_disturbance_switch_is_per_step():
     assert np.all(np.abs(res.tau_d[on][:, 0] - 0.5) < 0.2)
 
 
+def test_disturbance_switches_exactly_at_the_step_boundary():
+    """Against a run whose t_on is one step later: the states agree bit for bit up to step k_on (so the
+    last stage of step k_on - 1, at t = t_on, had the disturbance off) and differ from k_on + 1 on."""
+    sc = exogen.load_scenario("nominal", ["simulation.duration=10.5"])
+    k = sc.k_on
+    late = exogen.simulate(sc.replace([f"disturbance.t_on={(k + 1) * sc.h!r}"]))
+    res = exogen.simulate(sc)
+    assert late.scenario.k_on == k + 1
+    assert np.array_equal(res.state[:k + 1], late.state[:k + 1])
+    assert np.all(res.state[k + 1] != late.state[k + 1])
+    assert np.all(res.tau_d[k] != 0.0) and np.all(late.tau_d[k] == 0.0) and np.all(late.tau_d[k + 1] != 0.0)
+
+
 def divergent():
-    # position gain far past RK4's stability at h = 0.01: the closed loop blows up
-    return exogen.load_scenario("nominal", ["gains=custom", "controller.kp=1e5", "controller.kd=1e3",
-                                            "simulation.h=0.01"])
+    # stable at t = 0 (RK4's check passes), then a huge load step on a mismatched plant: the loop blows up
+    return exogen.load_scenario("nominal", ["gains=custom", "controller.kp=13.0", "controller.kd=5.0",
+                                            "simulation.h=0.01", "plant.m=[6.0, 4.0]",
+                                            "disturbance.tau_load=[1e5, 1e5]", "disturbance.t_on=1.0"])
 
 
 def test_divergence_raises_with_time_state_and_partial_result():

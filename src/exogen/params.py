@@ -96,7 +96,7 @@ def _do_state(scenario, p, x):
 
 def validate_records(scenario, params):
     """Check batch records as a scenario's own record is checked: finite, positive links, d <= l, the
-    gains inside RK4's stability bound, t_on on [0, duration]; ScenarioError naming the run and field."""
+    gains inside RK4's stability bound, t_on >= 0; ScenarioError naming the run and field."""
     p = np.atleast_1d(params)
     h = scenario.h
     for i, rec in enumerate(p):
@@ -118,5 +118,5 @@ def validate_records(scenario, params):
             if np.any(h * rec[key] > RK4_REAL_BOUND) or np.any(rec[key] <= 0):
                 raise ScenarioError(f"{where}: {key}: must be in (0, {RK4_REAL_BOUND / h:.4g}] at h = {h:g} s "
                                     f"(RK4's stability bound), got {rec[key].tolist()}")
-        if not 0 <= rec["t_on"] <= scenario.duration:
-            raise ScenarioError(f"{where}: t_on: must be in [0, {scenario.duration:g}] s, got {float(rec['t_on'])!r}")
+        if not rec["t_on"] >= 0:
+            raise ScenarioError(f"{where}: t_on: must be >= 0 s, got {float(rec['t_on'])!r}")

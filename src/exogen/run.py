@@ -7,7 +7,7 @@ import argparse
 import sys
 from pathlib import Path
 
-from . import output, plot
+from . import output, plot, stability
 from .errors import ScenarioError, SimulationDiverged, UsageError
 from .metrics import metrics, table
 from .safety import Parser, check_memory, guard
@@ -55,6 +55,7 @@ def _main(argv):
     try:
         sc = load_scenario(args.scenario, overrides)
         check_t_on(sc, overrides)
+        stability.check(sc, overrides)
         check_memory(output.run_bytes(sc), f"{sc.name}: a run of {sc.n_steps + 1:.4g} samples")
         target = Path(args.out) / sc.name
         output.check_target(target, "run", args.force)

@@ -51,9 +51,15 @@ def largest_safe_h(lam, h):
     return lo
 
 
-def check(scenario):
+#: the scenario keys that enter the closed loop's linearisation
+SECTIONS = ("mode", "model", "model_file", "gains", "parameters", "plant", "actuator", "reference", "controller",
+            "initial", "interaction", "disturbance", "simulation")
+
+
+def check(scenario, overrides=None):
     """ScenarioError naming the fastest mode and the largest safe h when RK4 at simulation.h cannot
-    integrate the scenario's closed loop (its linearisation at the initial state)."""
+    integrate the scenario's closed loop (its linearisation at the initial state); it blames --set when
+    the overrides set a key that enters the loop."""
     if scenario.rate_hz is not None:
         return                       # the plant alone between samples: its own modes are slow
     lam = np.linalg.eigvals(jacobian(scenario, 0.0, scenario.initial_state()))
@@ -63,8 +69,10 @@ def check(scenario):
     bad = _unresolved(lam, scenario.h)
     if len(bad):
         fastest = bad[np.argmax(np.abs(bad))]
+        from .scenario import _touches
+        source = "--set" if _touches(overrides, SECTIONS) else scenario.source
         raise ScenarioError(
-            f"{scenario.source}: simulation.h: {scenario.h:g} s is outside RK4's stability region for the closed "
+            f"{source}: simulation.h: {scenario.h:g} s is outside RK4's stability region for the closed "
             f"loop's fastest mode lambda = {fastest.real:.4g}{fastest.imag:+.4g}j 1/s (h lambda = "
             f"{scenario.h * abs(fastest):.3g}); allowed h <= {largest_safe_h(lam, scenario.h):.3g} s, or smaller "
             f"gains")

@@ -41,6 +41,7 @@ from ..errors import ScenarioError, SimulationDiverged
 from ..metrics import indices
 from ..simulate import simulate
 from ..output import atomic_dir
+from .. import stability
 from ..params import friction_defaults
 from ..safety import huge_int, name_problem, read_text, strict_json
 from ..scenario import check_t_on, load_scenario
@@ -198,6 +199,7 @@ def _check_base(spec, source):
     """The base's disturbance starts within the run, and every relative key has a base value to scale."""
     try:
         check_t_on(spec.base, spec.overrides)
+        stability.check(spec.base, spec.overrides)
     except ScenarioError as e:
         _fail(source, "base", str(e))
     for i, v in enumerate(spec.vary):
