@@ -1,13 +1,19 @@
 """Generated kernels against the numpy reference (`make bench`): prints a table, writes bench/results.json.
 
 Per scenario, 30 s at h = 1 ms, median of 5 runs in this one process:
-compiled loop (simulate), Python loop over the compiled step (Stepper), the
-numpy reference loop, and scipy's solve_ivp (RK45, rtol 1e-8, atol 1e-10) on
-the numpy right-hand side. Then the batch: simulate_batch against the batched
-numpy reference with jittered parameters, for N runs of BATCH_DURATION, in
+compiled loop (simulate), Python loop over the compiled step (Stepper.step()
+one step a call), the whole run in one call (Stepper.step(n)), the numpy
+reference loop, and scipy's solve_ivp (RK45, rtol 1e-8, atol 1e-10) on the
+numpy right-hand side; for hgo-do also bench/handwritten_hgo_do.c. Then the
+batch: simulate_batch (scalar and simd=True) against the batched numpy
+reference with jittered parameters, for N runs of BATCH_DURATION, in
 interleaved rounds (each round times all three), the speed-ups the median of
-the rounds' ratios. Single-threaded unless --threads is given. Ratios are
-within one run.
+the rounds' ratios. Then per model (exo2, exo3): ns per RK4 step of simulate
+and simulate_batch(simd=True) run-steps per second; the cost of the extended
+kernel (friction, actuator limit) with zero friction and no limit against
+the ideal kernel, interleaved; and the embedded controller's ns per step
+call per model, configuration and precision. Single-threaded unless
+--threads is given. Ratios are within one run.
 """
 import argparse
 import json
@@ -23,12 +29,42 @@ import numpy as np
 from scipy.integrate import solve_ivp
 
 import exogen
-from exogen import _chain, reference, sampled
+from exogen import _native, batch, reference, sampled
+
+# exogen.simulate is the function (loaded lazily); importing the module exogen.simulate by name first
+# would rebind the package attribute to the module, so its Loop is taken from sys.modules after
+Loop = sys.modules[exogen.simulate.__module__].Loop
 
 SCENARIOS = ["nominal", "do-full-state", "hgo-do", "hgo-do-fb"]
 BATCH_SIZES = [1, 10, 100, 1000, 10000]
 BATCH_DURATION = 1.0
+# a batch record's t_on must lie in the run (simulate_batch validates every record): the load at half time
+BATCH_OVERRIDES = [f"simulation.duration={BATCH_DURATION}", f"disturbance.t_on={BATCH_DURATION / 2}"]
 CONTROLLER_CALLS = 200000
+MODEL_PAIRS = {"exo2": ("nominal", "hgo-do-fb"), "exo3": ("exo3-nominal", "exo3-hgo-do-fb")}
+MODEL_BATCH_N = 1000
+# per model, the scenario (and overrides) of each embedded configuration
+CONTROLLER_SCENARIOS = {
+    "exo2": {"NOMINAL": ("nominal", []), "DO": ("do-full-state", []), "HGO_DO": ("hgo-do", []),
+             "HGO_DO_FB": ("hgo-do-fb", [])},
+    "exo3": {"NOMINAL": ("exo3-nominal", []), "DO": ("exo3-do-full-state", []),
+             "HGO_DO": ("exo3-hgo-do-fb", ["controller.hgo_uses_tauhat=false"]),
+             "HGO_DO_FB": ("exo3-hgo-do-fb", [])}}
+EXTENDED_SCENARIOS = {"exo2": "hgo-do", "exo3": "exo3-hgo-do-fb"}
+HEAD = f"  {'':44s} {'wall [s]':>10s} {'us/RK4 step':>12s} {'RK4 steps/s':>14s} {'vs numpy':>11s}"
+
+
+def machine():
+    cpu = "unknown"
+    try:
+        for line in Path("/proc/cpuinfo").read_text().splitlines():
+            if line.startswith("model name"):
+                cpu = line.split(":", 1)[1].strip()
+                break
+    except OSError:
+        pass
+    return {"cpu": cpu, "python": sys.version.split()[0], "numpy": np.__version__, "platform": platform.platform(),
+            "cpus": os.cpu_count(), "exogen": exogen.__file__}
 
 
 def median_time(fn, repeats):
@@ -47,6 +83,10 @@ def stepper_loop(sc):
         step()
 
 
+def stepper_bulk(sc):
+    assert exogen.Stepper(sc).step(sc.n_steps) == sc.n_steps
+
+
 def solve_ivp_run(sc):
     """RK45 on the numpy right-hand side, in two pieces so that no step straddles the load switch."""
     P = reference.prepare(sc.params())
@@ -63,7 +103,7 @@ def solve_ivp_run(sc):
 
 
 def handwritten(sc):
-    """bench/handwritten_hgo_do.c, built with exogen._core's flags: (final state, median ns per RK4 step)."""
+    """bench/handwritten_hgo_do.c, built with exogen._native's flags: (final state, median ns per RK4 step)."""
     exe = Path(__file__).resolve().parents[1] / "build" / "handwritten_hgo_do"
     exe.parent.mkdir(exist_ok=True)
     src = Path(__file__).with_name("handwritten_hgo_do.c")
@@ -81,10 +121,11 @@ def handwritten(sc):
 
 def jittered(sc, n, rng):
     p = np.repeat(sc.params()[None], n)
+    J = sc.n_joints
     for where in ("plant", "ctrl"):
-        p[where]["m"] *= rng.uniform(0.9, 1.1, (n, 2))
-        p[where]["I"] *= rng.uniform(0.9, 1.1, (n, 2))
-    p["tau_load"] *= rng.uniform(0.5, 1.5, (n, 2))
+        p[where]["m"] *= rng.uniform(0.9, 1.1, (n, J))
+        p[where]["I"] *= rng.uniform(0.9, 1.1, (n, J))
+    p["tau_load"] *= rng.uniform(0.5, 1.5, (n, J))
     return p
 
 
@@ -101,7 +142,7 @@ def interleaved(*fns):
 def row(name, seconds, steps, base=None, ratio=None):
     """A table row; the speed-up over numpy is base / seconds, or ratio when the rounds were interleaved."""
     us = seconds / steps * 1e6
-    out = {"what": name, "wall_s": seconds, "us_per_step": us, "steps_per_s": steps / seconds}
+    out = {"what": name, "wall_s": seconds, "us_per_step": us, "ns_per_step": us * 1e3, "steps_per_s": steps / seconds}
     if base is not None or ratio is not None:
         out["speedup_vs_numpy"] = base / seconds if ratio is None else ratio
     return out
@@ -109,53 +150,50 @@ def row(name, seconds, steps, base=None, ratio=None):
 
 def fmt(r):
     sp = f"{r['speedup_vs_numpy']:10.1f}x" if "speedup_vs_numpy" in r else f"{'':11s}"
-    return f"  {r['what']:38s} {r['wall_s']:10.4f} {r['us_per_step']:12.4f} {r['steps_per_s']:14.4g} {sp}"
+    return f"  {r['what']:44s} {r['wall_s']:10.4f} {r['us_per_step']:12.4f} {r['steps_per_s']:14.4g} {sp}"
 
 
-def main(argv=None):
-    ap = argparse.ArgumentParser(description=__doc__)
-    ap.add_argument("--repeats", type=int, default=5)
-    ap.add_argument("--threads", type=int, default=1, help="simulate_batch threads (default 1)")
-    ap.add_argument("--quick", action="store_true", help="hgo-do only, batch up to N = 1000")
-    ap.add_argument("--out", default=str(Path(__file__).with_name("results.json")))
-    args = ap.parse_args(argv)
-    scenarios = ["hgo-do"] if args.quick else SCENARIOS
-    sizes = [n for n in BATCH_SIZES if not args.quick or n <= 1000]
-    head = f"  {'':38s} {'wall [s]':>10s} {'us/RK4 step':>12s} {'RK4 steps/s':>14s} {'vs numpy':>11s}"
-    results = {"machine": {"python": sys.version.split()[0], "numpy": np.__version__, "platform": platform.platform(),
-                           "cpus": os.cpu_count()}, "repeats": args.repeats, "scenarios": {}, "batch": {}}
-    for name in scenarios:
-        sc = exogen.load_scenario(name)
-        n = sc.n_steps
-        exogen.simulate(sc)                       # warm up
-        t_np = median_time(lambda: reference.simulate(sc, store=False), args.repeats)
-        nfev = solve_ivp_run(sc)
-        rows = [row("simulate (compiled loop)", median_time(lambda: exogen.simulate(sc), args.repeats), n, t_np),
-                row("Stepper.step() from Python", median_time(lambda: stepper_loop(sc), args.repeats), n, t_np),
-                row("numpy reference loop", t_np, n, t_np),
-                row(f"solve_ivp RK45 (numpy rhs, {nfev} rhs evals)",
-                    median_time(lambda: solve_ivp_run(sc), args.repeats), n, t_np)]
-        rows[-1]["rhs_evals"] = nfev
-        if name == "hgo-do":
-            final, ns = handwritten(sc)
-            deviation = float(np.abs(final - exogen.simulate(sc).state[-1]).max())
-            rows.append(row("hand-written C (bench/handwritten_hgo_do.c)", ns * 1e-9 * n, n, t_np))
-            rows[-1]["final_state_vs_simulate"] = deviation
-            rows[-1]["simulate_vs_handwritten"] = rows[0]["us_per_step"] / rows[-1]["us_per_step"]
-        results["scenarios"][name] = rows
-        print(f"{name}: {sc.duration:g} s at h = {sc.h:g} s ({n} RK4 steps), median of {args.repeats}\n{head}")
-        for r in rows:
-            print(fmt(r))
-        if name == "hgo-do":
-            print(f"  simulate / hand-written C: {rows[-1]['simulate_vs_handwritten']:.2f}x; final states agree to "
-                  f"{rows[-1]['final_state_vs_simulate']:.1e}")
-    sc = exogen.load_scenario("hgo-do", [f"simulation.duration={BATCH_DURATION}"])
+def scenario_rows(name, repeats):
+    """The rows of one scenario: compiled loop, Stepper, numpy, solve_ivp (and hand-written C for hgo-do)."""
+    sc = exogen.load_scenario(name)
+    n = sc.n_steps
+    exogen.simulate(sc)                       # warm up
+    t_np = median_time(lambda: reference.simulate(sc, store=False), repeats)
+    nfev = solve_ivp_run(sc)
+    rows = [row("simulate (compiled loop)", median_time(lambda: exogen.simulate(sc), repeats), n, t_np),
+            row("Stepper.step() from Python, one step a call", median_time(lambda: stepper_loop(sc), repeats), n,
+                t_np),
+            row("Stepper.step(n), the whole run in one call", median_time(lambda: stepper_bulk(sc), repeats), n,
+                t_np),
+            row("numpy reference loop", t_np, n, t_np),
+            row(f"solve_ivp RK45 (numpy rhs, {nfev} rhs evals)", median_time(lambda: solve_ivp_run(sc), repeats),
+                n, t_np)]
+    rows[-1]["rhs_evals"] = nfev
+    if name == "hgo-do":
+        final, ns = handwritten(sc)
+        deviation = float(np.abs(final - exogen.simulate(sc).state[-1]).max())
+        rows.append(row("hand-written C (bench/handwritten_hgo_do.c)", ns * 1e-9 * n, n, t_np))
+        rows[-1]["final_state_vs_simulate"] = deviation
+        rows[-1]["simulate_vs_handwritten"] = rows[0]["us_per_step"] / rows[-1]["us_per_step"]
+    print(f"{name}: {sc.duration:g} s at h = {sc.h:g} s ({n} RK4 steps), median of {repeats}\n{HEAD}")
+    for r in rows:
+        print(fmt(r))
+    if name == "hgo-do":
+        print(f"  simulate / hand-written C: {rows[-1]['simulate_vs_handwritten']:.2f}x; final states agree to "
+              f"{rows[-1]['final_state_vs_simulate']:.1e}")
+    return rows
+
+
+def batch_section(args, sizes):
+    sc = exogen.load_scenario("hgo-do", BATCH_OVERRIDES)
     rng = np.random.default_rng(0)
-    print(f"\nbatch, hgo-do, {BATCH_DURATION:g} s per run ({sc.n_steps} steps), jittered mass/inertia/load, "
-          f"threads = {args.threads}; {args.repeats} interleaved rounds (3 at N = 10000), medians\n{head}")
+    print(f"\nbatch, hgo-do, {BATCH_DURATION:g} s per run ({sc.n_steps} steps, load on at {sc.t_on:g} s), "
+          f"jittered mass/inertia/load, "
+          f"threads = {args.threads}; {args.repeats} interleaved rounds (3 at N = 10000), medians\n{HEAD}")
+    out = {}
     for n in sizes:
         p = jittered(sc, n, rng)
-        x0 = exogen.batch.initial_states(sc, p)
+        x0 = batch.initial_states(sc, p)
         reps = args.repeats if n <= 1000 else 3
         # interleaved rounds: each round times all three, so that a slow spell of the machine slows
         # them alike; the speed-ups are medians of the rounds' ratios
@@ -169,38 +207,111 @@ def main(argv=None):
                 row(f"simulate_batch N={n} simd=True", t_s, n * sc.n_steps,
                     ratio=statistics.median(r[0] / r[2] for r in rounds)),
                 row(f"numpy batched reference N={n}", t_np, n * sc.n_steps, ratio=1.0)]
-        results["batch"][str(n)] = rows
+        out[str(n)] = rows
         for r in rows:
             print(fmt(r))
-    print(f"\nper model (models/*.toml): the full 2-DoF build (exo_), the same leg in its own namespace (exo2_, "
-          f"exogen._chain), the 3-DoF leg (exo3_); median of {args.repeats}\n{head}")
-    results["models"] = {}
-    for two, three in (("nominal", "exo3-nominal"), ("hgo-do-fb", "exo3-hgo-do-fb")):
-        sc2, sc3 = exogen.load_scenario(two), exogen.load_scenario(three)
-        p2 = np.zeros((), _chain.params_dtype("exo2"))
-        for field in p2.dtype.names:
-            p2[field] = sc2.params()[field]
-        x2 = sc2.initial_state()
-        own = (lambda: _chain.run("exo2", sc2.kernel_mode, p2, x2, sc2.h, sc2.n_steps, 1, sc2.k_on))
-        rows = [row(f"{two} exo_ (simulate)", median_time(lambda: exogen.simulate(sc2), args.repeats), sc2.n_steps),
-                row(f"{two} exo2_ (_chain.run)", median_time(own, args.repeats), sc2.n_steps),
-                row(f"{three} exo3_ (simulate)", median_time(lambda: exogen.simulate(sc3), args.repeats),
-                    sc3.n_steps)]
-        results["models"][two] = rows
-        for r in rows:
-            print(fmt(r))
-    print(f"\nembedded controller step (generated/exo_controller*.c), {CONTROLLER_CALLS} calls in a C loop, "
-          f"median of {args.repeats}")
-    results["controller_step_ns"] = {}
-    for name in SCENARIOS:
-        sc = exogen.load_scenario(name, ["controller.rate_hz=1000"])
-        cp = sampled.controller_params(sc)
-        for single in (False, True):
-            ns = median_time(lambda: exogen._core.time_controller(cp, single, CONTROLLER_CALLS),
-                             args.repeats) / CONTROLLER_CALLS * 1e9
-            label = f"{cp['config']:10s} {'float' if single else 'double':6s}"
-            results["controller_step_ns"][label.replace("  ", " ").strip()] = ns
-            print(f"  {label} {ns:8.1f} ns per step ({ns / 1e6 * 100:.4f} % of a 1 kHz period)")
+    return out
+
+
+def models_section(args):
+    """Per model: ns per RK4 step of simulate (nominal, hgo-do-fb) and SIMD batch run-steps per second."""
+    print(f"\nper model (models/*.toml): simulate, median of {args.repeats}; simulate_batch(simd=True, "
+          f"threads = {args.threads}) at N = {MODEL_BATCH_N} x {BATCH_DURATION:g} s, median of {args.repeats}")
+    print(f"  {'model':6s} {'scenario':16s} {'simulate ns/step':>17s} {'batch simd run-steps/s':>23s} "
+          f"{'batch ns/run-step':>18s}")
+    out = {}
+    for model, names in MODEL_PAIRS.items():
+        out[model] = {}
+        for name in names:
+            sc = exogen.load_scenario(name)
+            exogen.simulate(sc)
+            t = median_time(lambda: exogen.simulate(sc), args.repeats)
+            sb = exogen.load_scenario(name, BATCH_OVERRIDES)
+            p = jittered(sb, MODEL_BATCH_N, np.random.default_rng(0))
+            exogen.simulate_batch(sb, p, threads=args.threads, simd=True)
+            tb = median_time(lambda: exogen.simulate_batch(sb, p, threads=args.threads, simd=True), args.repeats)
+            steps = MODEL_BATCH_N * sb.n_steps
+            out[model][name] = {"simulate": row(f"{name} simulate", t, sc.n_steps),
+                                "batch_simd": row(f"{name} simulate_batch simd N={MODEL_BATCH_N}", tb, steps)}
+            print(f"  {model:6s} {name:16s} {t / sc.n_steps * 1e9:17.1f} {steps / tb:23.4g} {tb / steps * 1e9:18.2f}")
+    return out
+
+
+def extended_section(args):
+    """The extended closed loop (friction, actuator limit) at zero friction and no limit vs the ideal one."""
+    rounds_n = max(2 * args.repeats, 7)
+    print(f"\nextended kernel (plant friction, actuator limit) with zero friction and tau_max = inf vs the ideal "
+          f"kernel: _native.run, {rounds_n} interleaved rounds (order alternating), medians")
+    print(f"  {'model':6s} {'scenario':16s} {'ideal ns/step':>14s} {'extended ns/step':>17s} {'extended/ideal':>15s} "
+          f"{'max |diff|':>11s}")
+    out = {}
+    for model, name in EXTENDED_SCENARIOS.items():
+        sc = exogen.load_scenario(name)
+        loop = Loop(sc)
+        m = loop.model
+        x0 = np.ascontiguousarray(loop.x0, dtype=float)
+        idx = {ext: m.loop_index(sc.kernel_mode, sc.model, extended=ext) for ext in (False, True)}
+        assert loop.index == idx[False], "the scenario should pick the ideal kernel"
+
+        def run(ext):
+            return _native.run(m.index, idx[ext], loop.raw, x0, loop.n_out, m.n, sc.h, sc.n_steps, 1, sc.k_on)
+
+        diff = float(np.abs(run(True)[1][-1] - run(False)[1][-1]).max())
+        # interleaved rounds, the order alternating (ideal first, then extended first), so that which
+        # runs first in a round (fresh pages, a warm cache) favours neither
+        rounds = [interleaved(lambda: run(False), lambda: run(True)) if i % 2 == 0
+                  else interleaved(lambda: run(True), lambda: run(False))[::-1] for i in range(rounds_n)]
+        ti, te = (statistics.median(r[i] for r in rounds) for i in range(2))
+        ratio = statistics.median(r[1] / r[0] for r in rounds)
+        out[model] = {"scenario": name, "ideal_ns_per_step": ti / sc.n_steps * 1e9,
+                      "extended_ns_per_step": te / sc.n_steps * 1e9, "extended_over_ideal": ratio,
+                      "rounds": rounds_n, "final_state_max_abs_diff": diff}
+        print(f"  {model:6s} {name:16s} {ti / sc.n_steps * 1e9:14.1f} {te / sc.n_steps * 1e9:17.1f} "
+              f"{ratio:14.3f}x {diff:11.1e}")
+    return out
+
+
+def controller_section(args):
+    print(f"\nembedded controller step (generated/NAME_controller*.c), {CONTROLLER_CALLS} calls in a C loop "
+          f"(Controller._c.time_steps), median of {args.repeats}")
+    out = {}
+    for model, configs in CONTROLLER_SCENARIOS.items():
+        for config, (name, overrides) in configs.items():
+            for precision in ("double", "float"):
+                sc = exogen.load_scenario(name, [*overrides, "controller.rate_hz=1000",
+                                                 f"controller.precision={precision}"])
+                c = exogen.Controller.from_scenario(sc)
+                assert sampled.config(sc) == config
+                p, J = sc.params(), sc.n_joints
+                q = np.ascontiguousarray(np.array(sc.data["initial"]["x"], dtype=float)[0::2])
+                ref = [np.ascontiguousarray(v, dtype=float) for v in (p["ref_offset"], np.zeros(J), np.zeros(J))]
+                c._c.time_steps(CONTROLLER_CALLS // 10, q, *ref)
+                ns = median_time(lambda: c._c.time_steps(CONTROLLER_CALLS, q, *ref), args.repeats) \
+                    / CONTROLLER_CALLS * 1e9
+                label = f"{model} {config} {precision}"
+                out[label] = ns
+                print(f"  {model:5s} {config:10s} {precision:6s} {ns:8.1f} ns per step "
+                      f"({ns / 1e6 * 100:.4f} % of a 1 kHz period)")
+    return out
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--repeats", type=int, default=5)
+    ap.add_argument("--threads", type=int, default=1, help="simulate_batch threads (default 1)")
+    ap.add_argument("--quick", action="store_true", help="hgo-do only, batch up to N = 1000")
+    ap.add_argument("--out", default=str(Path(__file__).with_name("results.json")))
+    args = ap.parse_args(argv)
+    scenarios = ["hgo-do"] if args.quick else SCENARIOS
+    sizes = [n for n in BATCH_SIZES if not args.quick or n <= 1000]
+    results = {"machine": machine(), "repeats": args.repeats, "quick": args.quick, "threads": args.threads}
+    print(f"machine: {results['machine']['cpu']}, {results['machine']['cpus']} cpus, "
+          f"{results['machine']['platform']}\n")
+    results["scenarios"] = {name: scenario_rows(name, args.repeats) for name in scenarios}
+    results["batch"] = batch_section(args, sizes)
+    results["models"] = models_section(args)
+    results["extended_kernel"] = extended_section(args)
+    results["controller_step_ns"] = controller_section(args)
     Path(args.out).write_text(json.dumps(results, indent=2) + "\n")
     print(f"\nwrote {args.out}")
 

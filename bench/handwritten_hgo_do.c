@@ -4,7 +4,7 @@
  * formulas (DESIGN.md sections 1-3), sincos once per angle per stage, q1 - q2
  * by the addition formula, the controller's Phi = v (eq. 20), and classical
  * RK4 at h with the load switched per step. bench/bench.py compiles it with
- * the flags of exogen._core and compares its time and its final state with
+ * the flags of exogen._native and compares its time and its final state with
  * exogen.simulate on the same scenario.
  *
  * usage: handwritten_hgo_do P1 ... P46 (bench.py passes the scenario's numbers, in the order of ARGS below)

@@ -170,15 +170,21 @@ cdef class Stepper:
     def __dealloc__(self):
         free(self.buf)
 
-    def advance(self, long steps):
-        """Up to `steps` RK4 steps (never past n_steps); returns (steps taken, finite)."""
-        if steps < 0:
-            raise ValueError(f"steps must be >= 0, got {steps}")
-        cdef long k0 = self.k, end = min(self.k + steps, self.n_steps), k
+    def step(self, n=1):
+        """Advance n steps (default 1, never past the run's end); returns the number taken, or raises
+        exogen.SimulationDiverged when the state stops being finite."""
+        if type(n) is not int and (isinstance(n, bool) or not isinstance(n, np.integer)):
+            raise TypeError(f"n must be a whole number >= 0, got {type(n).__name__}")
+        if n < 0:
+            raise ValueError(f"n must be a whole number >= 0, got {n}")
+        cdef long k0 = self.k, k, end = self.k + n if n < self.n_steps - self.k else self.n_steps
         with nogil:
             k = advance(&self.s, self.x, self.k, end, self.n_steps, NULL, NULL, self.smp, self.work, self.trig)
         self.k = -k if k < 0 else k
-        return self.k - k0, k >= 0
+        if k < 0:
+            from .errors import SimulationDiverged
+            raise SimulationDiverged(self.k * self.s.h, self.state, None)
+        return self.k - k0
 
     @property
     def state(self):

@@ -6,7 +6,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from . import models, stability
-from .models import native
+from .models import native, shown
 from .params import extended, validate_records
 from .scenario import Scenario
 
@@ -67,11 +67,14 @@ def _check(scenario, params, threads, decimate, x0):
     stability.check(scenario)
     threads = os.cpu_count() if threads is None else threads
     if isinstance(threads, bool) or not isinstance(threads, (int, np.integer)) or threads < 1:
-        raise ValueError(f"threads must be a whole number >= 1, got {threads!r}")
+        raise ValueError(f"threads must be a whole number >= 1, got {shown(threads)}")
     if isinstance(decimate, bool) or not isinstance(decimate, (int, np.integer)) or decimate < 1:
-        raise ValueError(f"decimate must be a whole number >= 1, got {decimate!r}")
+        raise ValueError(f"decimate must be a whole number >= 1, got {shown(decimate)}")
     n_state = len(scenario.initial_state())
-    x = initial_states(scenario, params) if x0 is None else np.array(x0, dtype=float)
+    try:
+        x = initial_states(scenario, params) if x0 is None else np.array(x0, dtype=float)
+    except (TypeError, ValueError, OverflowError):
+        raise ValueError(f"x0 must be numbers, shape ({len(params)}, {n_state}) (one initial state per run)") from None
     if x.shape != (len(params), n_state) or not np.all(np.isfinite(x)):
         raise ValueError(f"x0 must be finite with shape ({len(params)}, {n_state}) (one initial state per run), "
                          f"got {x.shape}")
@@ -104,7 +107,7 @@ def simulate_batch(scenario, params, threads=1, trajectories=False, decimate=1, 
     q_index = np.array([states.index(f"q{i + 1}") for i in range(J)], dtype=np.intc)
     if simd:
         flat = np.ascontiguousarray(params.view(np.float64).reshape(n, -1))
-        ext = any(extended(p) for p in params)          # one kernel family for the whole batch
+        ext = bool(extended(params).any())            # one kernel family for the whole batch
         angles = np.array(m.meta["angles"][scenario.kernel_mode], dtype=np.intc)
         rows = np.array([m.meta["reference_outputs"].index(f"q{i + 1}d") for i in range(J)], dtype=np.intc)
         args = (m.index, m.lane_index(scenario.kernel_mode, scenario.model, ext), flat, x, scenario.h,
@@ -112,7 +115,7 @@ def simulate_batch(scenario, params, threads=1, trajectories=False, decimate=1, 
         lanes = native("_lanes")
         runner, step = lanes.run_lanes_chunk, lanes.LANES
     else:
-        use_ext = np.array([extended(p) for p in params], dtype=np.uint8)
+        use_ext = np.ascontiguousarray(extended(params), dtype=np.uint8)
         qd_index = np.array([m.outputs.index(f"q{i + 1}d") for i in range(J)], dtype=np.intc)
         args = (m.index, m.loop_index(scenario.kernel_mode, scenario.model, False),
                 m.loop_index(scenario.kernel_mode, scenario.model, True), models.check_record(

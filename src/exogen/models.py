@@ -28,6 +28,12 @@ def native(name="_native"):
     return importlib.import_module(f"exogen.{name}")
 
 
+def shown(value, width=60):
+    """A user's value for a one-line message: its repr on one line, cut to `width` characters."""
+    text = " ".join(repr(value).split())
+    return text if len(text) <= width else text[:width - 3] + "..."
+
+
 def names():
     """The generated models, in table order."""
     return tuple(_META)
@@ -58,7 +64,7 @@ def as_vector(value, size, what, finite=True):
     """A float64 vector of `size` entries (a number stands for all of them), finite unless finite=False,
     or ValueError/TypeError naming `what`."""
     if isinstance(value, (bool, np.bool_)) or value is None:
-        raise TypeError(f"{what}: expected {size} numbers, got {value!r}")
+        raise TypeError(f"{what}: expected {size} numbers, got {shown(value)}")
     try:
         arr = np.array(value, dtype=np.float64)
     except (TypeError, ValueError):
@@ -125,7 +131,7 @@ class Model:
         p = default_params(self.name)
         for key, value in links.items():
             if key not in LINK_KEYS:
-                raise TypeError(f"unknown parameter {key!r}; allowed: {', '.join(LINK_KEYS)}")
+                raise TypeError(f"unknown parameter {shown(key)}; allowed: {', '.join(LINK_KEYS)}")
             v = as_vector(value, 1, key)[0] if key == "g" else as_vector(value, self.n, key)
             if np.any(v <= 0):
                 raise ValueError(f"{key}: must be > 0, got {np.atleast_1d(v).tolist()}")
@@ -135,7 +141,7 @@ class Model:
     def variant(self, variant):
         if variant not in self.variants:
             raise ValueError(f"model {self.name!r} has variants {', '.join(map(repr, self.variants))}, "
-                             f"not {variant!r}")
+                             f"not {shown(variant)}")
         return variant
 
     def _block(self, what, variant, inp, params, links):
@@ -194,6 +200,14 @@ class Model:
     def columns(self, names, *patterns):
         """Indices into `names` of pattern.format(i=joint) per joint and pattern, e.g. ("q{i}", "q{i}dot")."""
         return [names.index(p.format(i=i + 1)) for i in range(self.n) for p in patterns]
+
+    def view(self, names, *patterns):
+        """columns() as a slice when evenly spaced (numpy then views, not copies), else the index list."""
+        idx = self.columns(names, *patterns)
+        step = idx[1] - idx[0] if len(idx) > 1 else 1
+        if step > 0 and idx == list(range(idx[0], idx[0] + step * len(idx), step)):
+            return slice(idx[0], idx[-1] + 1, step)
+        return idx
 
     def log_slices(self):
         """{name: slice} of a sampled run's controller log (generated controller meta "log")."""

@@ -12,9 +12,13 @@ def friction_defaults(n):
 
 
 def extended(params):
-    """Does a record need the extended closed loops (plant friction or a finite actuator limit)?"""
+    """Does a record need the extended closed loops (plant friction or a finite actuator limit)? For a
+    record array (N,), a bool per record."""
     p = np.asarray(params)
-    return bool(np.any(p["friction_b"] != 0) or np.any(p["friction_fc"] != 0) or np.any(np.isfinite(p["tau_max"])))
+    axes = tuple(range(p.ndim, p["tau_max"].ndim))
+    need = (np.any(p["friction_b"] != 0, axis=axes) | np.any(p["friction_fc"] != 0, axis=axes)
+            | np.any(np.isfinite(p["tau_max"]), axis=axes))
+    return bool(need) if p.ndim == 0 else need
 
 
 def gains(kind, Tp):
@@ -94,29 +98,30 @@ def _do_state(scenario, p, x):
     return -p["alpha"] * xc[1::2]
 
 
+def _first_bad(where, name, bad):
+    """ScenarioError naming the first record whose row of `bad` (N, ...) holds a True."""
+    rows = np.flatnonzero(bad.reshape(len(bad), -1).any(axis=1))
+    if len(rows):
+        raise ScenarioError(f"{where}[{rows[0]}]: {name}")
+
+
 def validate_records(scenario, params):
     """Check batch records as a scenario's own record is checked: finite, positive links, d <= l, the
-    gains inside RK4's stability bound, t_on >= 0; ScenarioError naming the run and field."""
+    gains inside RK4's stability bound, t_on >= 0; ScenarioError naming the first bad run and field."""
     p = np.atleast_1d(params)
     h = scenario.h
-    for i, rec in enumerate(p):
-        where = f"params[{i}]"
-        for name in rec.dtype.names:
-            for sub in (rec.dtype[name].names or (None,)):
-                v = np.asarray(rec[name] if sub is None else rec[name][sub])
-                bad = ~np.isfinite(v) if name != "tau_max" else np.isnan(v) | (v <= 0)
-                if np.any(bad):
-                    raise ScenarioError(f"{where}: {name}{'.' + sub if sub else ''}: must be finite"
-                                        f"{' and > 0' if name == 'tau_max' else ''}, got {v.tolist()}")
-        for where_m in ("plant", "ctrl"):
-            m = rec[where_m]
-            if np.any(np.concatenate([m[k] for k in ("m", "l", "d", "I")]) <= 0) or m["g"] <= 0:
-                raise ScenarioError(f"{where}: {where_m}: link parameters and g must be > 0")
-            if np.any(m["d"] > m["l"]):
-                raise ScenarioError(f"{where}: {where_m}.d: centre of mass beyond the link (d > l)")
-        for key in ("alpha", "theta"):
-            if np.any(h * rec[key] > RK4_REAL_BOUND) or np.any(rec[key] <= 0):
-                raise ScenarioError(f"{where}: {key}: must be in (0, {RK4_REAL_BOUND / h:.4g}] at h = {h:g} s "
-                                    f"(RK4's stability bound), got {rec[key].tolist()}")
-        if not rec["t_on"] >= 0:
-            raise ScenarioError(f"{where}: t_on: must be >= 0 s, got {float(rec['t_on'])!r}")
+    for name in p.dtype.names:
+        for sub in (p.dtype[name].names or (None,)):
+            v = p[name] if sub is None else p[name][sub]
+            bad = (np.isnan(v) | (v <= 0)) if name == "tau_max" else ~np.isfinite(v)
+            _first_bad("params", f"{name}{'.' + sub if sub else ''}: must be finite"
+                                 f"{' and > 0' if name == 'tau_max' else ''}", bad)
+    for where in ("plant", "ctrl"):
+        m = p[where]
+        for k in ("m", "l", "d", "I", "g"):
+            _first_bad("params", f"{where}.{k}: link parameters and g must be > 0", m[k] <= 0)
+        _first_bad("params", f"{where}.d: centre of mass beyond the link (d > l)", m["d"] > m["l"])
+    for key in ("alpha", "theta"):
+        _first_bad("params", f"{key}: must be in (0, {RK4_REAL_BOUND / h:.4g}] at h = {h:g} s (RK4's "
+                             f"stability bound)", (h * p[key] > RK4_REAL_BOUND) | (p[key] <= 0))
+    _first_bad("params", "t_on: must be >= 0 s", ~(p["t_on"] >= 0))

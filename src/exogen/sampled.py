@@ -9,8 +9,7 @@ angles (encoder quantization and Gaussian noise, [sensor]), its torque held.
 import numpy as np
 
 from . import models
-from .models import native
-from .models import as_vector
+from .models import as_vector, native, shown
 
 CONFIGS = ("NOMINAL", "DO", "HGO_DO", "HGO_DO_FB")
 METHODS = ("rk4", "euler")
@@ -20,7 +19,7 @@ STATUS = ("OK", "SATURATED", "BAD_MEASUREMENT", "BAD_STATE")
 
 def _choice(what, value, allowed):
     if value not in allowed:
-        raise ValueError(f"{what}: {value!r} is not allowed; allowed: {', '.join(map(repr, allowed))}")
+        raise ValueError(f"{what}: {shown(value)} is not allowed; allowed: {', '.join(map(repr, allowed))}")
     return allowed.index(value)
 
 
@@ -47,7 +46,7 @@ class Controller:
             raise ValueError(f"tau_max: must be > 0 per joint (inf: none), got {limit.tolist()}")
         Ts = float(as_vector(Ts, 1, "Ts")[0])
         if Ts <= 0:
-            raise ValueError(f"Ts: must be > 0, got {Ts!r}")
+            raise ValueError(f"Ts: must be > 0, got {shown(Ts)}")
         values = np.concatenate([*(np.atleast_1d(p[k]) for k in ("m", "l", "d", "I", "g")), *gains, limit, [Ts]])
         self.config = _choice("config", config, CONFIGS)
         n_log = sum(size for _, size in m.meta["controller"]["log"])

@@ -186,6 +186,8 @@ class Scenario:
     data: dict
     source: str = "<document>"
     _params: np.ndarray = field(default=None, repr=False, compare=False)
+    #: what checks of this (immutable) scenario found, so that they run once (stability.check)
+    cache: dict = field(default_factory=dict, repr=False, compare=False)
 
     def __post_init__(self):
         self._require()

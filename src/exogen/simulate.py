@@ -4,7 +4,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from . import models, sampled, stability
-from .models import native
+from .models import native, shown
 from .errors import SimulationDiverged
 from .params import extended
 from .scenario import Scenario
@@ -67,17 +67,17 @@ class Loop:
     def result(self, t, states, outputs, log):
         """The Result of a run: its columns by name from the generated layouts (exogen.models)."""
         sc, m = self.scenario, self.model
-        out = {k: outputs[:, m.columns(m.outputs, k + "{i}")] for k in ("tau", "tau_d", "tauhat", "tauhat_d")}
+        out = {k: outputs[:, m.view(m.outputs, k + "{i}")] for k in ("tau", "tau_d", "tauhat", "tauhat_d")}
         names = m.states("driven" if log is not None else sc.kernel_mode)
-        x = states[:, m.columns(names, "q{i}", "q{i}dot")]
-        common = dict(t=t, x=x, x_ref=outputs[:, m.columns(m.outputs, "q{i}d", "q{i}d_dot")], tau=out["tau"],
+        x = states[:, m.view(names, "q{i}", "q{i}dot")]
+        common = dict(t=t, x=x, x_ref=outputs[:, m.view(m.outputs, "q{i}d", "q{i}d_dot")], tau=out["tau"],
                       tau_d=out["tau_d"], scenario=sc)
         if log is not None:            # the board's estimates, held between samples
             part = m.log_slices()
             return Result(**common, xhat=log[:, part["s"]][:, :2 * m.n] if sc.has_hgo else None,
                           tauhat=log[:, part["tauhat"]] if sc.has_do else None,
                           tauhat_d=log[:, part["tauhat_d"]] if sc.has_do else None, state=np.hstack([x, log]))
-        return Result(**common, xhat=states[:, m.columns(names, "qhat{i}", "what{i}")] if sc.has_hgo else None,
+        return Result(**common, xhat=states[:, m.view(names, "qhat{i}", "what{i}")] if sc.has_hgo else None,
                       tauhat=out["tauhat"] if sc.has_do else None, tauhat_d=out["tauhat_d"] if sc.has_do else None,
                       state=states)
 
@@ -92,7 +92,7 @@ def simulate(scenario, decimate=1):
     """
     loop = Loop(scenario)
     if isinstance(decimate, bool) or not isinstance(decimate, (int, np.integer)) or decimate < 1:
-        raise ValueError(f"decimate must be a whole number >= 1, got {decimate!r}")
+        raise ValueError(f"decimate must be a whole number >= 1, got {shown(decimate)}")
     sc = loop.scenario
     sampler = None if loop.sampler is None else loop.sampler.fresh()
     t, states, outputs, log, bad = native().run(
@@ -120,15 +120,11 @@ class Stepper:
         self._core = native().Stepper(loop.model.index, loop.index, loop.raw,
                                      np.ascontiguousarray(loop.x0, dtype=float), loop.n_out, loop.model.n, sc.h,
                                      sc.k_on, sc.n_steps, loop.delay(), self._sampler)
+        self.step = self._core.step      # the compiled step itself: no Python frame per call
 
     def step(self, n=1):
         """Advance n steps (default 1); returns the number taken (fewer at the end of the run)."""
-        if isinstance(n, bool) or not isinstance(n, (int, np.integer)) or n < 0:
-            raise ValueError(f"n must be a whole number >= 0, got {n!r}")
-        taken, finite = self._core.advance(int(min(n, self.scenario.n_steps - self.k)))
-        if not finite:
-            raise SimulationDiverged(self.t, self.state, None)
-        return taken
+        return self._core.step(n)
 
     @property
     def k(self):

@@ -23,14 +23,15 @@ def jacobian(scenario, t, x, params=None):
     """d(dx)/dx of the scenario's closed loop at (t, x), by central differences, (k, k)."""
     m = models.model(scenario.model_file)
     p = scenario.params() if params is None else params
-    mode = scenario.kernel_mode
-    on = t >= scenario.t_on
-    x = np.asarray(x, dtype=float)
+    index = m.loop_index(scenario.kernel_mode, scenario.model, extended(p))
+    raw, on, n_out = models.check_record(scenario.model_file, p), int(t >= scenario.t_on), len(m.outputs)
+    run = models.native().closed_loop
+    x = np.array(x, dtype=float)
     A = np.empty((len(x), len(x)))
     for j in range(len(x)):
         e = np.zeros(len(x))
         e[j] = 1e-6 * max(1.0, abs(x[j]))
-        f = [m.closed_loop(mode, t, x + s * e, p, on, scenario.model, extended(p))[0] for s in (1, -1)]
+        f = [run(m.index, index, float(t), x + s * e, raw, on, n_out)[0] for s in (1, -1)]
         A[:, j] = (f[0] - f[1]) / (2 * e[j])
     return A
 
@@ -60,8 +61,8 @@ def check(scenario, overrides=None):
     """ScenarioError naming the fastest mode and the largest safe h when RK4 at simulation.h cannot
     integrate the scenario's closed loop (its linearisation at the initial state); it blames --set when
     the overrides set a key that enters the loop."""
-    if scenario.rate_hz is not None:
-        return                       # the plant alone between samples: its own modes are slow
+    if scenario.rate_hz is not None or scenario.cache.get("rk4_stable"):
+        return                       # sampled: the plant alone between samples, its own modes are slow
     lam = np.linalg.eigvals(jacobian(scenario, 0.0, scenario.initial_state()))
     if not np.all(np.isfinite(lam)):
         raise ScenarioError(f"{scenario.source}: initial: the closed loop's linearisation at the initial state "
@@ -76,3 +77,4 @@ def check(scenario, overrides=None):
             f"loop's fastest mode lambda = {fastest.real:.4g}{fastest.imag:+.4g}j 1/s (h lambda = "
             f"{scenario.h * abs(fastest):.3g}); allowed h <= {largest_safe_h(lam, scenario.h):.3g} s, or smaller "
             f"gains")
+    scenario.cache["rk4_stable"] = True
