@@ -222,7 +222,25 @@ class CGenerator:
         return self._assemble(k, text, lanes), self._stats(k, decls, outs, extra, need_req, need_all)
 
     def _reads(self, reads):
-        """The kernel's input reads as const locals, one declaration per struct member (wrapped)."""
+        """The kernel's input reads as const locals, one declaration per struct member (wrapped).
+
+        Reads of the form "(qdel ? qdel[k] : taylor)" (the delayed angles, systems.closed_loop) become
+        one branch: the given angles, or their Taylor form (eq. 7-8).
+        """
+        delayed = [(name, re.fullmatch(r"\(qdel \? (qdel\[\d+\]) : (.*)\)", access)) for name, access, _ in reads]
+        delayed = [(name, m.group(1), m.group(2)) for name, m in delayed if m]
+        reads = [r for r in reads if not r[1].startswith("(qdel ?")]
+        return self._const_reads(reads) + self._delayed_reads(delayed)
+
+    def _delayed_reads(self, delayed):
+        if not delayed:
+            return ""
+        real = self.printer.doprint(self.real)
+        return (f"{real} {', '.join(n for n, _, _ in delayed)};\nif (qdel) {{\n"
+                + "".join(f"   {n} = {given};\n" for n, given, _ in delayed) + "} else {\n"
+                + "".join(f"   {n} = {taylor};\n" for n, _, taylor in delayed) + "}\n")
+
+    def _const_reads(self, reads):
         groups = {}
         for name, access, scalar in reads:
             groups.setdefault(re.sub(r"\[[^\]]*\]", "", scalar.split("(")[0]) or scalar, []).append(

@@ -318,11 +318,19 @@ void exo2_passive_lagrangian(double t, const double * state, const void * params
    const double tau_load1 = p->tau_load[0], tau_load2 = p->tau_load[1];
    const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
    const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3];
-   const double q1_del1 = (qdel ? qdel[0] : state[0] - p->r[0][0] * state[1]);
-   const double q1_del2 = (qdel ? qdel[1] : state[0] - p->r[0][1] * state[1]);
-   const double q2_del1 = (qdel ? qdel[2] : state[2] - p->r[1][0] * state[3]);
-   const double q2_del2 = (qdel ? qdel[3] : state[2] - p->r[1][1] * state[3]);
    const double trig0 = trig[0], trig1 = trig[1], trig2 = trig[2], trig3 = trig[3];
+   double q1_del1, q1_del2, q2_del1, q2_del2;
+   if (qdel) {
+      q1_del1 = qdel[0];
+      q1_del2 = qdel[1];
+      q2_del1 = qdel[2];
+      q2_del2 = qdel[3];
+   } else {
+      q1_del1 = state[0] - p->r[0][0] * state[1];
+      q1_del2 = state[0] - p->r[0][1] * state[1];
+      q2_del1 = state[2] - p->r[1][0] * state[3];
+      q2_del2 = state[2] - p->r[1][1] * state[3];
+   }
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
@@ -395,11 +403,19 @@ void exo2_passive_lagrangian_x(double t, const double * state, const void * para
    const double friction_fc1 = p->friction_fc[0], friction_fc2 = p->friction_fc[1];
    const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
    const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3];
-   const double q1_del1 = (qdel ? qdel[0] : state[0] - p->r[0][0] * state[1]);
-   const double q1_del2 = (qdel ? qdel[1] : state[0] - p->r[0][1] * state[1]);
-   const double q2_del1 = (qdel ? qdel[2] : state[2] - p->r[1][0] * state[3]);
-   const double q2_del2 = (qdel ? qdel[3] : state[2] - p->r[1][1] * state[3]);
    const double trig0 = trig[0], trig1 = trig[1], trig2 = trig[2], trig3 = trig[3];
+   double q1_del1, q1_del2, q2_del1, q2_del2;
+   if (qdel) {
+      q1_del1 = qdel[0];
+      q1_del2 = qdel[1];
+      q2_del1 = qdel[2];
+      q2_del2 = qdel[3];
+   } else {
+      q1_del1 = state[0] - p->r[0][0] * state[1];
+      q1_del2 = state[0] - p->r[0][1] * state[1];
+      q2_del1 = state[2] - p->r[1][0] * state[3];
+      q2_del2 = state[2] - p->r[1][1] * state[3];
+   }
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
@@ -480,11 +496,19 @@ void exo2_passive_paper(double t, const double * state, const void * params, int
    const double tau_load1 = p->tau_load[0], tau_load2 = p->tau_load[1];
    const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
    const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3];
-   const double q1_del1 = (qdel ? qdel[0] : state[0] - p->r[0][0] * state[1]);
-   const double q1_del2 = (qdel ? qdel[1] : state[0] - p->r[0][1] * state[1]);
-   const double q2_del1 = (qdel ? qdel[2] : state[2] - p->r[1][0] * state[3]);
-   const double q2_del2 = (qdel ? qdel[3] : state[2] - p->r[1][1] * state[3]);
    const double trig0 = trig[0], trig1 = trig[1], trig2 = trig[2], trig3 = trig[3];
+   double q1_del1, q1_del2, q2_del1, q2_del2;
+   if (qdel) {
+      q1_del1 = qdel[0];
+      q1_del2 = qdel[1];
+      q2_del1 = qdel[2];
+      q2_del2 = qdel[3];
+   } else {
+      q1_del1 = state[0] - p->r[0][0] * state[1];
+      q1_del2 = state[0] - p->r[0][1] * state[1];
+      q2_del1 = state[2] - p->r[1][0] * state[3];
+      q2_del2 = state[2] - p->r[1][1] * state[3];
+   }
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
@@ -557,11 +581,19 @@ void exo2_passive_paper_x(double t, const double * state, const void * params, i
    const double friction_fc1 = p->friction_fc[0], friction_fc2 = p->friction_fc[1];
    const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
    const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3];
-   const double q1_del1 = (qdel ? qdel[0] : state[0] - p->r[0][0] * state[1]);
-   const double q1_del2 = (qdel ? qdel[1] : state[0] - p->r[0][1] * state[1]);
-   const double q2_del1 = (qdel ? qdel[2] : state[2] - p->r[1][0] * state[3]);
-   const double q2_del2 = (qdel ? qdel[3] : state[2] - p->r[1][1] * state[3]);
    const double trig0 = trig[0], trig1 = trig[1], trig2 = trig[2], trig3 = trig[3];
+   double q1_del1, q1_del2, q2_del1, q2_del2;
+   if (qdel) {
+      q1_del1 = qdel[0];
+      q1_del2 = qdel[1];
+      q2_del1 = qdel[2];
+      q2_del2 = qdel[3];
+   } else {
+      q1_del1 = state[0] - p->r[0][0] * state[1];
+      q1_del2 = state[0] - p->r[0][1] * state[1];
+      q2_del1 = state[2] - p->r[1][0] * state[3];
+      q2_del2 = state[2] - p->r[1][1] * state[3];
+   }
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
@@ -642,11 +674,19 @@ void exo2_driven_lagrangian(double t, const double * state, const void * params,
    const double tau_load1 = p->tau_load[0], tau_load2 = p->tau_load[1];
    const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
    const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3], u1 = state[4], u2 = state[5];
-   const double q1_del1 = (qdel ? qdel[0] : state[0] - p->r[0][0] * state[1]);
-   const double q1_del2 = (qdel ? qdel[1] : state[0] - p->r[0][1] * state[1]);
-   const double q2_del1 = (qdel ? qdel[2] : state[2] - p->r[1][0] * state[3]);
-   const double q2_del2 = (qdel ? qdel[3] : state[2] - p->r[1][1] * state[3]);
    const double trig0 = trig[0], trig1 = trig[1], trig2 = trig[2], trig3 = trig[3];
+   double q1_del1, q1_del2, q2_del1, q2_del2;
+   if (qdel) {
+      q1_del1 = qdel[0];
+      q1_del2 = qdel[1];
+      q2_del1 = qdel[2];
+      q2_del2 = qdel[3];
+   } else {
+      q1_del1 = state[0] - p->r[0][0] * state[1];
+      q1_del2 = state[0] - p->r[0][1] * state[1];
+      q2_del1 = state[2] - p->r[1][0] * state[3];
+      q2_del2 = state[2] - p->r[1][1] * state[3];
+   }
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
@@ -722,11 +762,19 @@ void exo2_driven_lagrangian_x(double t, const double * state, const void * param
    const double tau_max1 = p->tau_max[0], tau_max2 = p->tau_max[1];
    const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
    const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3], u1 = state[4], u2 = state[5];
-   const double q1_del1 = (qdel ? qdel[0] : state[0] - p->r[0][0] * state[1]);
-   const double q1_del2 = (qdel ? qdel[1] : state[0] - p->r[0][1] * state[1]);
-   const double q2_del1 = (qdel ? qdel[2] : state[2] - p->r[1][0] * state[3]);
-   const double q2_del2 = (qdel ? qdel[3] : state[2] - p->r[1][1] * state[3]);
    const double trig0 = trig[0], trig1 = trig[1], trig2 = trig[2], trig3 = trig[3];
+   double q1_del1, q1_del2, q2_del1, q2_del2;
+   if (qdel) {
+      q1_del1 = qdel[0];
+      q1_del2 = qdel[1];
+      q2_del1 = qdel[2];
+      q2_del2 = qdel[3];
+   } else {
+      q1_del1 = state[0] - p->r[0][0] * state[1];
+      q1_del2 = state[0] - p->r[0][1] * state[1];
+      q2_del1 = state[2] - p->r[1][0] * state[3];
+      q2_del2 = state[2] - p->r[1][1] * state[3];
+   }
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
@@ -811,11 +859,19 @@ void exo2_driven_paper(double t, const double * state, const void * params, int 
    const double tau_load1 = p->tau_load[0], tau_load2 = p->tau_load[1];
    const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
    const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3], u1 = state[4], u2 = state[5];
-   const double q1_del1 = (qdel ? qdel[0] : state[0] - p->r[0][0] * state[1]);
-   const double q1_del2 = (qdel ? qdel[1] : state[0] - p->r[0][1] * state[1]);
-   const double q2_del1 = (qdel ? qdel[2] : state[2] - p->r[1][0] * state[3]);
-   const double q2_del2 = (qdel ? qdel[3] : state[2] - p->r[1][1] * state[3]);
    const double trig0 = trig[0], trig1 = trig[1], trig2 = trig[2], trig3 = trig[3];
+   double q1_del1, q1_del2, q2_del1, q2_del2;
+   if (qdel) {
+      q1_del1 = qdel[0];
+      q1_del2 = qdel[1];
+      q2_del1 = qdel[2];
+      q2_del2 = qdel[3];
+   } else {
+      q1_del1 = state[0] - p->r[0][0] * state[1];
+      q1_del2 = state[0] - p->r[0][1] * state[1];
+      q2_del1 = state[2] - p->r[1][0] * state[3];
+      q2_del2 = state[2] - p->r[1][1] * state[3];
+   }
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
@@ -891,11 +947,19 @@ void exo2_driven_paper_x(double t, const double * state, const void * params, in
    const double tau_max1 = p->tau_max[0], tau_max2 = p->tau_max[1];
    const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
    const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3], u1 = state[4], u2 = state[5];
-   const double q1_del1 = (qdel ? qdel[0] : state[0] - p->r[0][0] * state[1]);
-   const double q1_del2 = (qdel ? qdel[1] : state[0] - p->r[0][1] * state[1]);
-   const double q2_del1 = (qdel ? qdel[2] : state[2] - p->r[1][0] * state[3]);
-   const double q2_del2 = (qdel ? qdel[3] : state[2] - p->r[1][1] * state[3]);
    const double trig0 = trig[0], trig1 = trig[1], trig2 = trig[2], trig3 = trig[3];
+   double q1_del1, q1_del2, q2_del1, q2_del2;
+   if (qdel) {
+      q1_del1 = qdel[0];
+      q1_del2 = qdel[1];
+      q2_del1 = qdel[2];
+      q2_del2 = qdel[3];
+   } else {
+      q1_del1 = state[0] - p->r[0][0] * state[1];
+      q1_del2 = state[0] - p->r[0][1] * state[1];
+      q2_del1 = state[2] - p->r[1][0] * state[3];
+      q2_del2 = state[2] - p->r[1][1] * state[3];
+   }
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
@@ -987,11 +1051,19 @@ void exo2_nominal_lagrangian(double t, const double * state, const void * params
    const double tau_load1 = p->tau_load[0], tau_load2 = p->tau_load[1];
    const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
    const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3];
-   const double q1_del1 = (qdel ? qdel[0] : state[0] - p->r[0][0] * state[1]);
-   const double q1_del2 = (qdel ? qdel[1] : state[0] - p->r[0][1] * state[1]);
-   const double q2_del1 = (qdel ? qdel[2] : state[2] - p->r[1][0] * state[3]);
-   const double q2_del2 = (qdel ? qdel[3] : state[2] - p->r[1][1] * state[3]);
    const double trig0 = trig[0], trig1 = trig[1], trig2 = trig[2], trig3 = trig[3];
+   double q1_del1, q1_del2, q2_del1, q2_del2;
+   if (qdel) {
+      q1_del1 = qdel[0];
+      q1_del2 = qdel[1];
+      q2_del1 = qdel[2];
+      q2_del2 = qdel[3];
+   } else {
+      q1_del1 = state[0] - p->r[0][0] * state[1];
+      q1_del2 = state[0] - p->r[0][1] * state[1];
+      q2_del1 = state[2] - p->r[1][0] * state[3];
+      q2_del2 = state[2] - p->r[1][1] * state[3];
+   }
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
@@ -1091,11 +1163,19 @@ void exo2_nominal_lagrangian_x(double t, const double * state, const void * para
    const double tau_max1 = p->tau_max[0], tau_max2 = p->tau_max[1];
    const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
    const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3];
-   const double q1_del1 = (qdel ? qdel[0] : state[0] - p->r[0][0] * state[1]);
-   const double q1_del2 = (qdel ? qdel[1] : state[0] - p->r[0][1] * state[1]);
-   const double q2_del1 = (qdel ? qdel[2] : state[2] - p->r[1][0] * state[3]);
-   const double q2_del2 = (qdel ? qdel[3] : state[2] - p->r[1][1] * state[3]);
    const double trig0 = trig[0], trig1 = trig[1], trig2 = trig[2], trig3 = trig[3];
+   double q1_del1, q1_del2, q2_del1, q2_del2;
+   if (qdel) {
+      q1_del1 = qdel[0];
+      q1_del2 = qdel[1];
+      q2_del1 = qdel[2];
+      q2_del2 = qdel[3];
+   } else {
+      q1_del1 = state[0] - p->r[0][0] * state[1];
+      q1_del2 = state[0] - p->r[0][1] * state[1];
+      q2_del1 = state[2] - p->r[1][0] * state[3];
+      q2_del2 = state[2] - p->r[1][1] * state[3];
+   }
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
@@ -1201,11 +1281,19 @@ void exo2_nominal_paper(double t, const double * state, const void * params, int
    const double tau_load1 = p->tau_load[0], tau_load2 = p->tau_load[1];
    const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
    const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3];
-   const double q1_del1 = (qdel ? qdel[0] : state[0] - p->r[0][0] * state[1]);
-   const double q1_del2 = (qdel ? qdel[1] : state[0] - p->r[0][1] * state[1]);
-   const double q2_del1 = (qdel ? qdel[2] : state[2] - p->r[1][0] * state[3]);
-   const double q2_del2 = (qdel ? qdel[3] : state[2] - p->r[1][1] * state[3]);
    const double trig0 = trig[0], trig1 = trig[1], trig2 = trig[2], trig3 = trig[3];
+   double q1_del1, q1_del2, q2_del1, q2_del2;
+   if (qdel) {
+      q1_del1 = qdel[0];
+      q1_del2 = qdel[1];
+      q2_del1 = qdel[2];
+      q2_del2 = qdel[3];
+   } else {
+      q1_del1 = state[0] - p->r[0][0] * state[1];
+      q1_del2 = state[0] - p->r[0][1] * state[1];
+      q2_del1 = state[2] - p->r[1][0] * state[3];
+      q2_del2 = state[2] - p->r[1][1] * state[3];
+   }
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
@@ -1305,11 +1393,19 @@ void exo2_nominal_paper_x(double t, const double * state, const void * params, i
    const double tau_max1 = p->tau_max[0], tau_max2 = p->tau_max[1];
    const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
    const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3];
-   const double q1_del1 = (qdel ? qdel[0] : state[0] - p->r[0][0] * state[1]);
-   const double q1_del2 = (qdel ? qdel[1] : state[0] - p->r[0][1] * state[1]);
-   const double q2_del1 = (qdel ? qdel[2] : state[2] - p->r[1][0] * state[3]);
-   const double q2_del2 = (qdel ? qdel[3] : state[2] - p->r[1][1] * state[3]);
    const double trig0 = trig[0], trig1 = trig[1], trig2 = trig[2], trig3 = trig[3];
+   double q1_del1, q1_del2, q2_del1, q2_del2;
+   if (qdel) {
+      q1_del1 = qdel[0];
+      q1_del2 = qdel[1];
+      q2_del1 = qdel[2];
+      q2_del2 = qdel[3];
+   } else {
+      q1_del1 = state[0] - p->r[0][0] * state[1];
+      q1_del2 = state[0] - p->r[0][1] * state[1];
+      q2_del1 = state[2] - p->r[1][0] * state[3];
+      q2_del2 = state[2] - p->r[1][1] * state[3];
+   }
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
@@ -1416,11 +1512,19 @@ void exo2_do_full_state_lagrangian(double t, const double * state, const void * 
    const double tau_load1 = p->tau_load[0], tau_load2 = p->tau_load[1];
    const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
    const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3], z1 = state[4], z2 = state[5];
-   const double q1_del1 = (qdel ? qdel[0] : state[0] - p->r[0][0] * state[1]);
-   const double q1_del2 = (qdel ? qdel[1] : state[0] - p->r[0][1] * state[1]);
-   const double q2_del1 = (qdel ? qdel[2] : state[2] - p->r[1][0] * state[3]);
-   const double q2_del2 = (qdel ? qdel[3] : state[2] - p->r[1][1] * state[3]);
    const double trig0 = trig[0], trig1 = trig[1], trig2 = trig[2], trig3 = trig[3];
+   double q1_del1, q1_del2, q2_del1, q2_del2;
+   if (qdel) {
+      q1_del1 = qdel[0];
+      q1_del2 = qdel[1];
+      q2_del1 = qdel[2];
+      q2_del2 = qdel[3];
+   } else {
+      q1_del1 = state[0] - p->r[0][0] * state[1];
+      q1_del2 = state[0] - p->r[0][1] * state[1];
+      q2_del1 = state[2] - p->r[1][0] * state[3];
+      q2_del2 = state[2] - p->r[1][1] * state[3];
+   }
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
@@ -1528,11 +1632,19 @@ void exo2_do_full_state_lagrangian_x(double t, const double * state, const void 
    const double tau_max1 = p->tau_max[0], tau_max2 = p->tau_max[1];
    const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
    const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3], z1 = state[4], z2 = state[5];
-   const double q1_del1 = (qdel ? qdel[0] : state[0] - p->r[0][0] * state[1]);
-   const double q1_del2 = (qdel ? qdel[1] : state[0] - p->r[0][1] * state[1]);
-   const double q2_del1 = (qdel ? qdel[2] : state[2] - p->r[1][0] * state[3]);
-   const double q2_del2 = (qdel ? qdel[3] : state[2] - p->r[1][1] * state[3]);
    const double trig0 = trig[0], trig1 = trig[1], trig2 = trig[2], trig3 = trig[3];
+   double q1_del1, q1_del2, q2_del1, q2_del2;
+   if (qdel) {
+      q1_del1 = qdel[0];
+      q1_del2 = qdel[1];
+      q2_del1 = qdel[2];
+      q2_del2 = qdel[3];
+   } else {
+      q1_del1 = state[0] - p->r[0][0] * state[1];
+      q1_del2 = state[0] - p->r[0][1] * state[1];
+      q2_del1 = state[2] - p->r[1][0] * state[3];
+      q2_del2 = state[2] - p->r[1][1] * state[3];
+   }
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
@@ -1660,11 +1772,19 @@ void exo2_do_full_state_paper(double t, const double * state, const void * param
    const double tau_load1 = p->tau_load[0], tau_load2 = p->tau_load[1];
    const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
    const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3], z1 = state[4], z2 = state[5];
-   const double q1_del1 = (qdel ? qdel[0] : state[0] - p->r[0][0] * state[1]);
-   const double q1_del2 = (qdel ? qdel[1] : state[0] - p->r[0][1] * state[1]);
-   const double q2_del1 = (qdel ? qdel[2] : state[2] - p->r[1][0] * state[3]);
-   const double q2_del2 = (qdel ? qdel[3] : state[2] - p->r[1][1] * state[3]);
    const double trig0 = trig[0], trig1 = trig[1], trig2 = trig[2], trig3 = trig[3];
+   double q1_del1, q1_del2, q2_del1, q2_del2;
+   if (qdel) {
+      q1_del1 = qdel[0];
+      q1_del2 = qdel[1];
+      q2_del1 = qdel[2];
+      q2_del2 = qdel[3];
+   } else {
+      q1_del1 = state[0] - p->r[0][0] * state[1];
+      q1_del2 = state[0] - p->r[0][1] * state[1];
+      q2_del1 = state[2] - p->r[1][0] * state[3];
+      q2_del2 = state[2] - p->r[1][1] * state[3];
+   }
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
@@ -1772,11 +1892,19 @@ void exo2_do_full_state_paper_x(double t, const double * state, const void * par
    const double tau_max1 = p->tau_max[0], tau_max2 = p->tau_max[1];
    const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
    const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3], z1 = state[4], z2 = state[5];
-   const double q1_del1 = (qdel ? qdel[0] : state[0] - p->r[0][0] * state[1]);
-   const double q1_del2 = (qdel ? qdel[1] : state[0] - p->r[0][1] * state[1]);
-   const double q2_del1 = (qdel ? qdel[2] : state[2] - p->r[1][0] * state[3]);
-   const double q2_del2 = (qdel ? qdel[3] : state[2] - p->r[1][1] * state[3]);
    const double trig0 = trig[0], trig1 = trig[1], trig2 = trig[2], trig3 = trig[3];
+   double q1_del1, q1_del2, q2_del1, q2_del2;
+   if (qdel) {
+      q1_del1 = qdel[0];
+      q1_del2 = qdel[1];
+      q2_del1 = qdel[2];
+      q2_del2 = qdel[3];
+   } else {
+      q1_del1 = state[0] - p->r[0][0] * state[1];
+      q1_del2 = state[0] - p->r[0][1] * state[1];
+      q2_del1 = state[2] - p->r[1][0] * state[3];
+      q2_del2 = state[2] - p->r[1][1] * state[3];
+   }
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
@@ -1908,11 +2036,19 @@ void exo2_hgo_do_lagrangian(double t, const double * state, const void * params,
    const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
    const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3], qhat1 = state[4];
    const double what1 = state[5], qhat2 = state[6], what2 = state[7], z1 = state[8], z2 = state[9];
-   const double q1_del1 = (qdel ? qdel[0] : state[0] - p->r[0][0] * state[1]);
-   const double q1_del2 = (qdel ? qdel[1] : state[0] - p->r[0][1] * state[1]);
-   const double q2_del1 = (qdel ? qdel[2] : state[2] - p->r[1][0] * state[3]);
-   const double q2_del2 = (qdel ? qdel[3] : state[2] - p->r[1][1] * state[3]);
    const double trig0 = trig[0], trig1 = trig[1], trig2 = trig[2], trig3 = trig[3];
+   double q1_del1, q1_del2, q2_del1, q2_del2;
+   if (qdel) {
+      q1_del1 = qdel[0];
+      q1_del2 = qdel[1];
+      q2_del1 = qdel[2];
+      q2_del2 = qdel[3];
+   } else {
+      q1_del1 = state[0] - p->r[0][0] * state[1];
+      q1_del2 = state[0] - p->r[0][1] * state[1];
+      q2_del1 = state[2] - p->r[1][0] * state[3];
+      q2_del2 = state[2] - p->r[1][1] * state[3];
+   }
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
@@ -2039,11 +2175,19 @@ void exo2_hgo_do_lagrangian_x(double t, const double * state, const void * param
    const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
    const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3], qhat1 = state[4];
    const double what1 = state[5], qhat2 = state[6], what2 = state[7], z1 = state[8], z2 = state[9];
-   const double q1_del1 = (qdel ? qdel[0] : state[0] - p->r[0][0] * state[1]);
-   const double q1_del2 = (qdel ? qdel[1] : state[0] - p->r[0][1] * state[1]);
-   const double q2_del1 = (qdel ? qdel[2] : state[2] - p->r[1][0] * state[3]);
-   const double q2_del2 = (qdel ? qdel[3] : state[2] - p->r[1][1] * state[3]);
    const double trig0 = trig[0], trig1 = trig[1], trig2 = trig[2], trig3 = trig[3];
+   double q1_del1, q1_del2, q2_del1, q2_del2;
+   if (qdel) {
+      q1_del1 = qdel[0];
+      q1_del2 = qdel[1];
+      q2_del1 = qdel[2];
+      q2_del2 = qdel[3];
+   } else {
+      q1_del1 = state[0] - p->r[0][0] * state[1];
+      q1_del2 = state[0] - p->r[0][1] * state[1];
+      q2_del1 = state[2] - p->r[1][0] * state[3];
+      q2_del2 = state[2] - p->r[1][1] * state[3];
+   }
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
@@ -2191,11 +2335,19 @@ void exo2_hgo_do_paper(double t, const double * state, const void * params, int 
    const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
    const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3], qhat1 = state[4];
    const double what1 = state[5], qhat2 = state[6], what2 = state[7], z1 = state[8], z2 = state[9];
-   const double q1_del1 = (qdel ? qdel[0] : state[0] - p->r[0][0] * state[1]);
-   const double q1_del2 = (qdel ? qdel[1] : state[0] - p->r[0][1] * state[1]);
-   const double q2_del1 = (qdel ? qdel[2] : state[2] - p->r[1][0] * state[3]);
-   const double q2_del2 = (qdel ? qdel[3] : state[2] - p->r[1][1] * state[3]);
    const double trig0 = trig[0], trig1 = trig[1], trig2 = trig[2], trig3 = trig[3];
+   double q1_del1, q1_del2, q2_del1, q2_del2;
+   if (qdel) {
+      q1_del1 = qdel[0];
+      q1_del2 = qdel[1];
+      q2_del1 = qdel[2];
+      q2_del2 = qdel[3];
+   } else {
+      q1_del1 = state[0] - p->r[0][0] * state[1];
+      q1_del2 = state[0] - p->r[0][1] * state[1];
+      q2_del1 = state[2] - p->r[1][0] * state[3];
+      q2_del2 = state[2] - p->r[1][1] * state[3];
+   }
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
@@ -2322,11 +2474,19 @@ void exo2_hgo_do_paper_x(double t, const double * state, const void * params, in
    const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
    const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3], qhat1 = state[4];
    const double what1 = state[5], qhat2 = state[6], what2 = state[7], z1 = state[8], z2 = state[9];
-   const double q1_del1 = (qdel ? qdel[0] : state[0] - p->r[0][0] * state[1]);
-   const double q1_del2 = (qdel ? qdel[1] : state[0] - p->r[0][1] * state[1]);
-   const double q2_del1 = (qdel ? qdel[2] : state[2] - p->r[1][0] * state[3]);
-   const double q2_del2 = (qdel ? qdel[3] : state[2] - p->r[1][1] * state[3]);
    const double trig0 = trig[0], trig1 = trig[1], trig2 = trig[2], trig3 = trig[3];
+   double q1_del1, q1_del2, q2_del1, q2_del2;
+   if (qdel) {
+      q1_del1 = qdel[0];
+      q1_del2 = qdel[1];
+      q2_del1 = qdel[2];
+      q2_del2 = qdel[3];
+   } else {
+      q1_del1 = state[0] - p->r[0][0] * state[1];
+      q1_del2 = state[0] - p->r[0][1] * state[1];
+      q2_del1 = state[2] - p->r[1][0] * state[3];
+      q2_del2 = state[2] - p->r[1][1] * state[3];
+   }
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
@@ -2472,11 +2632,19 @@ void exo2_do_full_state_momentum_lagrangian(double t, const double * state, cons
    const double tau_load1 = p->tau_load[0], tau_load2 = p->tau_load[1];
    const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
    const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3], xi1 = state[4], xi2 = state[5];
-   const double q1_del1 = (qdel ? qdel[0] : state[0] - p->r[0][0] * state[1]);
-   const double q1_del2 = (qdel ? qdel[1] : state[0] - p->r[0][1] * state[1]);
-   const double q2_del1 = (qdel ? qdel[2] : state[2] - p->r[1][0] * state[3]);
-   const double q2_del2 = (qdel ? qdel[3] : state[2] - p->r[1][1] * state[3]);
    const double trig0 = trig[0], trig1 = trig[1], trig2 = trig[2], trig3 = trig[3];
+   double q1_del1, q1_del2, q2_del1, q2_del2;
+   if (qdel) {
+      q1_del1 = qdel[0];
+      q1_del2 = qdel[1];
+      q2_del1 = qdel[2];
+      q2_del2 = qdel[3];
+   } else {
+      q1_del1 = state[0] - p->r[0][0] * state[1];
+      q1_del2 = state[0] - p->r[0][1] * state[1];
+      q2_del1 = state[2] - p->r[1][0] * state[3];
+      q2_del2 = state[2] - p->r[1][1] * state[3];
+   }
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
@@ -2596,11 +2764,19 @@ void exo2_do_full_state_momentum_lagrangian_x(double t, const double * state, co
    const double tau_max1 = p->tau_max[0], tau_max2 = p->tau_max[1];
    const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
    const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3], xi1 = state[4], xi2 = state[5];
-   const double q1_del1 = (qdel ? qdel[0] : state[0] - p->r[0][0] * state[1]);
-   const double q1_del2 = (qdel ? qdel[1] : state[0] - p->r[0][1] * state[1]);
-   const double q2_del1 = (qdel ? qdel[2] : state[2] - p->r[1][0] * state[3]);
-   const double q2_del2 = (qdel ? qdel[3] : state[2] - p->r[1][1] * state[3]);
    const double trig0 = trig[0], trig1 = trig[1], trig2 = trig[2], trig3 = trig[3];
+   double q1_del1, q1_del2, q2_del1, q2_del2;
+   if (qdel) {
+      q1_del1 = qdel[0];
+      q1_del2 = qdel[1];
+      q2_del1 = qdel[2];
+      q2_del2 = qdel[3];
+   } else {
+      q1_del1 = state[0] - p->r[0][0] * state[1];
+      q1_del2 = state[0] - p->r[0][1] * state[1];
+      q2_del1 = state[2] - p->r[1][0] * state[3];
+      q2_del2 = state[2] - p->r[1][1] * state[3];
+   }
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
@@ -2726,11 +2902,19 @@ void exo2_do_full_state_momentum_paper(double t, const double * state, const voi
    const double tau_load1 = p->tau_load[0], tau_load2 = p->tau_load[1];
    const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
    const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3], xi1 = state[4], xi2 = state[5];
-   const double q1_del1 = (qdel ? qdel[0] : state[0] - p->r[0][0] * state[1]);
-   const double q1_del2 = (qdel ? qdel[1] : state[0] - p->r[0][1] * state[1]);
-   const double q2_del1 = (qdel ? qdel[2] : state[2] - p->r[1][0] * state[3]);
-   const double q2_del2 = (qdel ? qdel[3] : state[2] - p->r[1][1] * state[3]);
    const double trig0 = trig[0], trig1 = trig[1], trig2 = trig[2], trig3 = trig[3];
+   double q1_del1, q1_del2, q2_del1, q2_del2;
+   if (qdel) {
+      q1_del1 = qdel[0];
+      q1_del2 = qdel[1];
+      q2_del1 = qdel[2];
+      q2_del2 = qdel[3];
+   } else {
+      q1_del1 = state[0] - p->r[0][0] * state[1];
+      q1_del2 = state[0] - p->r[0][1] * state[1];
+      q2_del1 = state[2] - p->r[1][0] * state[3];
+      q2_del2 = state[2] - p->r[1][1] * state[3];
+   }
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
@@ -2850,11 +3034,19 @@ void exo2_do_full_state_momentum_paper_x(double t, const double * state, const v
    const double tau_max1 = p->tau_max[0], tau_max2 = p->tau_max[1];
    const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
    const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3], xi1 = state[4], xi2 = state[5];
-   const double q1_del1 = (qdel ? qdel[0] : state[0] - p->r[0][0] * state[1]);
-   const double q1_del2 = (qdel ? qdel[1] : state[0] - p->r[0][1] * state[1]);
-   const double q2_del1 = (qdel ? qdel[2] : state[2] - p->r[1][0] * state[3]);
-   const double q2_del2 = (qdel ? qdel[3] : state[2] - p->r[1][1] * state[3]);
    const double trig0 = trig[0], trig1 = trig[1], trig2 = trig[2], trig3 = trig[3];
+   double q1_del1, q1_del2, q2_del1, q2_del2;
+   if (qdel) {
+      q1_del1 = qdel[0];
+      q1_del2 = qdel[1];
+      q2_del1 = qdel[2];
+      q2_del2 = qdel[3];
+   } else {
+      q1_del1 = state[0] - p->r[0][0] * state[1];
+      q1_del2 = state[0] - p->r[0][1] * state[1];
+      q2_del1 = state[2] - p->r[1][0] * state[3];
+      q2_del2 = state[2] - p->r[1][1] * state[3];
+   }
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
@@ -2983,11 +3175,19 @@ void exo2_hgo_do_momentum_lagrangian(double t, const double * state, const void 
    const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
    const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3], qhat1 = state[4];
    const double what1 = state[5], qhat2 = state[6], what2 = state[7], xi1 = state[8], xi2 = state[9];
-   const double q1_del1 = (qdel ? qdel[0] : state[0] - p->r[0][0] * state[1]);
-   const double q1_del2 = (qdel ? qdel[1] : state[0] - p->r[0][1] * state[1]);
-   const double q2_del1 = (qdel ? qdel[2] : state[2] - p->r[1][0] * state[3]);
-   const double q2_del2 = (qdel ? qdel[3] : state[2] - p->r[1][1] * state[3]);
    const double trig0 = trig[0], trig1 = trig[1], trig2 = trig[2], trig3 = trig[3];
+   double q1_del1, q1_del2, q2_del1, q2_del2;
+   if (qdel) {
+      q1_del1 = qdel[0];
+      q1_del2 = qdel[1];
+      q2_del1 = qdel[2];
+      q2_del2 = qdel[3];
+   } else {
+      q1_del1 = state[0] - p->r[0][0] * state[1];
+      q1_del2 = state[0] - p->r[0][1] * state[1];
+      q2_del1 = state[2] - p->r[1][0] * state[3];
+      q2_del2 = state[2] - p->r[1][1] * state[3];
+   }
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
@@ -3138,11 +3338,19 @@ void exo2_hgo_do_momentum_lagrangian_x(double t, const double * state, const voi
    const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
    const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3], qhat1 = state[4];
    const double what1 = state[5], qhat2 = state[6], what2 = state[7], xi1 = state[8], xi2 = state[9];
-   const double q1_del1 = (qdel ? qdel[0] : state[0] - p->r[0][0] * state[1]);
-   const double q1_del2 = (qdel ? qdel[1] : state[0] - p->r[0][1] * state[1]);
-   const double q2_del1 = (qdel ? qdel[2] : state[2] - p->r[1][0] * state[3]);
-   const double q2_del2 = (qdel ? qdel[3] : state[2] - p->r[1][1] * state[3]);
    const double trig0 = trig[0], trig1 = trig[1], trig2 = trig[2], trig3 = trig[3];
+   double q1_del1, q1_del2, q2_del1, q2_del2;
+   if (qdel) {
+      q1_del1 = qdel[0];
+      q1_del2 = qdel[1];
+      q2_del1 = qdel[2];
+      q2_del2 = qdel[3];
+   } else {
+      q1_del1 = state[0] - p->r[0][0] * state[1];
+      q1_del2 = state[0] - p->r[0][1] * state[1];
+      q2_del1 = state[2] - p->r[1][0] * state[3];
+      q2_del2 = state[2] - p->r[1][1] * state[3];
+   }
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
@@ -3306,11 +3514,19 @@ void exo2_hgo_do_momentum_paper(double t, const double * state, const void * par
    const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
    const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3], qhat1 = state[4];
    const double what1 = state[5], qhat2 = state[6], what2 = state[7], xi1 = state[8], xi2 = state[9];
-   const double q1_del1 = (qdel ? qdel[0] : state[0] - p->r[0][0] * state[1]);
-   const double q1_del2 = (qdel ? qdel[1] : state[0] - p->r[0][1] * state[1]);
-   const double q2_del1 = (qdel ? qdel[2] : state[2] - p->r[1][0] * state[3]);
-   const double q2_del2 = (qdel ? qdel[3] : state[2] - p->r[1][1] * state[3]);
    const double trig0 = trig[0], trig1 = trig[1], trig2 = trig[2], trig3 = trig[3];
+   double q1_del1, q1_del2, q2_del1, q2_del2;
+   if (qdel) {
+      q1_del1 = qdel[0];
+      q1_del2 = qdel[1];
+      q2_del1 = qdel[2];
+      q2_del2 = qdel[3];
+   } else {
+      q1_del1 = state[0] - p->r[0][0] * state[1];
+      q1_del2 = state[0] - p->r[0][1] * state[1];
+      q2_del1 = state[2] - p->r[1][0] * state[3];
+      q2_del2 = state[2] - p->r[1][1] * state[3];
+   }
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
@@ -3460,11 +3676,19 @@ void exo2_hgo_do_momentum_paper_x(double t, const double * state, const void * p
    const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
    const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3], qhat1 = state[4];
    const double what1 = state[5], qhat2 = state[6], what2 = state[7], xi1 = state[8], xi2 = state[9];
-   const double q1_del1 = (qdel ? qdel[0] : state[0] - p->r[0][0] * state[1]);
-   const double q1_del2 = (qdel ? qdel[1] : state[0] - p->r[0][1] * state[1]);
-   const double q2_del1 = (qdel ? qdel[2] : state[2] - p->r[1][0] * state[3]);
-   const double q2_del2 = (qdel ? qdel[3] : state[2] - p->r[1][1] * state[3]);
    const double trig0 = trig[0], trig1 = trig[1], trig2 = trig[2], trig3 = trig[3];
+   double q1_del1, q1_del2, q2_del1, q2_del2;
+   if (qdel) {
+      q1_del1 = qdel[0];
+      q1_del2 = qdel[1];
+      q2_del1 = qdel[2];
+      q2_del2 = qdel[3];
+   } else {
+      q1_del1 = state[0] - p->r[0][0] * state[1];
+      q1_del2 = state[0] - p->r[0][1] * state[1];
+      q2_del1 = state[2] - p->r[1][0] * state[3];
+      q2_del2 = state[2] - p->r[1][1] * state[3];
+   }
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);

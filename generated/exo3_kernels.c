@@ -271,14 +271,24 @@ void exo3_passive_lagrangian(double t, const double * state, const void * params
    const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1], k31 = p->k[2][0];
    const double k32 = p->k[2][1];
    const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3], q3 = state[4], q3dot = state[5];
-   const double q1_del1 = (qdel ? qdel[0] : state[0] - p->r[0][0] * state[1]);
-   const double q1_del2 = (qdel ? qdel[1] : state[0] - p->r[0][1] * state[1]);
-   const double q2_del1 = (qdel ? qdel[2] : state[2] - p->r[1][0] * state[3]);
-   const double q2_del2 = (qdel ? qdel[3] : state[2] - p->r[1][1] * state[3]);
-   const double q3_del1 = (qdel ? qdel[4] : state[4] - p->r[2][0] * state[5]);
-   const double q3_del2 = (qdel ? qdel[5] : state[4] - p->r[2][1] * state[5]);
    const double trig0 = trig[0], trig1 = trig[1], trig2 = trig[2], trig3 = trig[3], trig4 = trig[4];
    const double trig5 = trig[5];
+   double q1_del1, q1_del2, q2_del1, q2_del2, q3_del1, q3_del2;
+   if (qdel) {
+      q1_del1 = qdel[0];
+      q1_del2 = qdel[1];
+      q2_del1 = qdel[2];
+      q2_del2 = qdel[3];
+      q3_del1 = qdel[4];
+      q3_del2 = qdel[5];
+   } else {
+      q1_del1 = state[0] - p->r[0][0] * state[1];
+      q1_del2 = state[0] - p->r[0][1] * state[1];
+      q2_del1 = state[2] - p->r[1][0] * state[3];
+      q2_del2 = state[2] - p->r[1][1] * state[3];
+      q3_del1 = state[4] - p->r[2][0] * state[5];
+      q3_del2 = state[4] - p->r[2][1] * state[5];
+   }
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
@@ -395,14 +405,24 @@ void exo3_passive_lagrangian_x(double t, const double * state, const void * para
    const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1], k31 = p->k[2][0];
    const double k32 = p->k[2][1];
    const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3], q3 = state[4], q3dot = state[5];
-   const double q1_del1 = (qdel ? qdel[0] : state[0] - p->r[0][0] * state[1]);
-   const double q1_del2 = (qdel ? qdel[1] : state[0] - p->r[0][1] * state[1]);
-   const double q2_del1 = (qdel ? qdel[2] : state[2] - p->r[1][0] * state[3]);
-   const double q2_del2 = (qdel ? qdel[3] : state[2] - p->r[1][1] * state[3]);
-   const double q3_del1 = (qdel ? qdel[4] : state[4] - p->r[2][0] * state[5]);
-   const double q3_del2 = (qdel ? qdel[5] : state[4] - p->r[2][1] * state[5]);
    const double trig0 = trig[0], trig1 = trig[1], trig2 = trig[2], trig3 = trig[3], trig4 = trig[4];
    const double trig5 = trig[5];
+   double q1_del1, q1_del2, q2_del1, q2_del2, q3_del1, q3_del2;
+   if (qdel) {
+      q1_del1 = qdel[0];
+      q1_del2 = qdel[1];
+      q2_del1 = qdel[2];
+      q2_del2 = qdel[3];
+      q3_del1 = qdel[4];
+      q3_del2 = qdel[5];
+   } else {
+      q1_del1 = state[0] - p->r[0][0] * state[1];
+      q1_del2 = state[0] - p->r[0][1] * state[1];
+      q2_del1 = state[2] - p->r[1][0] * state[3];
+      q2_del2 = state[2] - p->r[1][1] * state[3];
+      q3_del1 = state[4] - p->r[2][0] * state[5];
+      q3_del2 = state[4] - p->r[2][1] * state[5];
+   }
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
@@ -536,14 +556,24 @@ void exo3_driven_lagrangian(double t, const double * state, const void * params,
    const double k32 = p->k[2][1];
    const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3], q3 = state[4], q3dot = state[5];
    const double u1 = state[6], u2 = state[7], u3 = state[8];
-   const double q1_del1 = (qdel ? qdel[0] : state[0] - p->r[0][0] * state[1]);
-   const double q1_del2 = (qdel ? qdel[1] : state[0] - p->r[0][1] * state[1]);
-   const double q2_del1 = (qdel ? qdel[2] : state[2] - p->r[1][0] * state[3]);
-   const double q2_del2 = (qdel ? qdel[3] : state[2] - p->r[1][1] * state[3]);
-   const double q3_del1 = (qdel ? qdel[4] : state[4] - p->r[2][0] * state[5]);
-   const double q3_del2 = (qdel ? qdel[5] : state[4] - p->r[2][1] * state[5]);
    const double trig0 = trig[0], trig1 = trig[1], trig2 = trig[2], trig3 = trig[3], trig4 = trig[4];
    const double trig5 = trig[5];
+   double q1_del1, q1_del2, q2_del1, q2_del2, q3_del1, q3_del2;
+   if (qdel) {
+      q1_del1 = qdel[0];
+      q1_del2 = qdel[1];
+      q2_del1 = qdel[2];
+      q2_del2 = qdel[3];
+      q3_del1 = qdel[4];
+      q3_del2 = qdel[5];
+   } else {
+      q1_del1 = state[0] - p->r[0][0] * state[1];
+      q1_del2 = state[0] - p->r[0][1] * state[1];
+      q2_del1 = state[2] - p->r[1][0] * state[3];
+      q2_del2 = state[2] - p->r[1][1] * state[3];
+      q3_del1 = state[4] - p->r[2][0] * state[5];
+      q3_del2 = state[4] - p->r[2][1] * state[5];
+   }
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
@@ -665,14 +695,24 @@ void exo3_driven_lagrangian_x(double t, const double * state, const void * param
    const double k32 = p->k[2][1];
    const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3], q3 = state[4], q3dot = state[5];
    const double u1 = state[6], u2 = state[7], u3 = state[8];
-   const double q1_del1 = (qdel ? qdel[0] : state[0] - p->r[0][0] * state[1]);
-   const double q1_del2 = (qdel ? qdel[1] : state[0] - p->r[0][1] * state[1]);
-   const double q2_del1 = (qdel ? qdel[2] : state[2] - p->r[1][0] * state[3]);
-   const double q2_del2 = (qdel ? qdel[3] : state[2] - p->r[1][1] * state[3]);
-   const double q3_del1 = (qdel ? qdel[4] : state[4] - p->r[2][0] * state[5]);
-   const double q3_del2 = (qdel ? qdel[5] : state[4] - p->r[2][1] * state[5]);
    const double trig0 = trig[0], trig1 = trig[1], trig2 = trig[2], trig3 = trig[3], trig4 = trig[4];
    const double trig5 = trig[5];
+   double q1_del1, q1_del2, q2_del1, q2_del2, q3_del1, q3_del2;
+   if (qdel) {
+      q1_del1 = qdel[0];
+      q1_del2 = qdel[1];
+      q2_del1 = qdel[2];
+      q2_del2 = qdel[3];
+      q3_del1 = qdel[4];
+      q3_del2 = qdel[5];
+   } else {
+      q1_del1 = state[0] - p->r[0][0] * state[1];
+      q1_del2 = state[0] - p->r[0][1] * state[1];
+      q2_del1 = state[2] - p->r[1][0] * state[3];
+      q2_del2 = state[2] - p->r[1][1] * state[3];
+      q3_del1 = state[4] - p->r[2][0] * state[5];
+      q3_del2 = state[4] - p->r[2][1] * state[5];
+   }
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
@@ -814,14 +854,24 @@ void exo3_nominal_lagrangian(double t, const double * state, const void * params
    const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1], k31 = p->k[2][0];
    const double k32 = p->k[2][1];
    const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3], q3 = state[4], q3dot = state[5];
-   const double q1_del1 = (qdel ? qdel[0] : state[0] - p->r[0][0] * state[1]);
-   const double q1_del2 = (qdel ? qdel[1] : state[0] - p->r[0][1] * state[1]);
-   const double q2_del1 = (qdel ? qdel[2] : state[2] - p->r[1][0] * state[3]);
-   const double q2_del2 = (qdel ? qdel[3] : state[2] - p->r[1][1] * state[3]);
-   const double q3_del1 = (qdel ? qdel[4] : state[4] - p->r[2][0] * state[5]);
-   const double q3_del2 = (qdel ? qdel[5] : state[4] - p->r[2][1] * state[5]);
    const double trig0 = trig[0], trig1 = trig[1], trig2 = trig[2], trig3 = trig[3], trig4 = trig[4];
    const double trig5 = trig[5];
+   double q1_del1, q1_del2, q2_del1, q2_del2, q3_del1, q3_del2;
+   if (qdel) {
+      q1_del1 = qdel[0];
+      q1_del2 = qdel[1];
+      q2_del1 = qdel[2];
+      q2_del2 = qdel[3];
+      q3_del1 = qdel[4];
+      q3_del2 = qdel[5];
+   } else {
+      q1_del1 = state[0] - p->r[0][0] * state[1];
+      q1_del2 = state[0] - p->r[0][1] * state[1];
+      q2_del1 = state[2] - p->r[1][0] * state[3];
+      q2_del2 = state[2] - p->r[1][1] * state[3];
+      q3_del1 = state[4] - p->r[2][0] * state[5];
+      q3_del2 = state[4] - p->r[2][1] * state[5];
+   }
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
@@ -1005,14 +1055,24 @@ void exo3_nominal_lagrangian_x(double t, const double * state, const void * para
    const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1], k31 = p->k[2][0];
    const double k32 = p->k[2][1];
    const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3], q3 = state[4], q3dot = state[5];
-   const double q1_del1 = (qdel ? qdel[0] : state[0] - p->r[0][0] * state[1]);
-   const double q1_del2 = (qdel ? qdel[1] : state[0] - p->r[0][1] * state[1]);
-   const double q2_del1 = (qdel ? qdel[2] : state[2] - p->r[1][0] * state[3]);
-   const double q2_del2 = (qdel ? qdel[3] : state[2] - p->r[1][1] * state[3]);
-   const double q3_del1 = (qdel ? qdel[4] : state[4] - p->r[2][0] * state[5]);
-   const double q3_del2 = (qdel ? qdel[5] : state[4] - p->r[2][1] * state[5]);
    const double trig0 = trig[0], trig1 = trig[1], trig2 = trig[2], trig3 = trig[3], trig4 = trig[4];
    const double trig5 = trig[5];
+   double q1_del1, q1_del2, q2_del1, q2_del2, q3_del1, q3_del2;
+   if (qdel) {
+      q1_del1 = qdel[0];
+      q1_del2 = qdel[1];
+      q2_del1 = qdel[2];
+      q2_del2 = qdel[3];
+      q3_del1 = qdel[4];
+      q3_del2 = qdel[5];
+   } else {
+      q1_del1 = state[0] - p->r[0][0] * state[1];
+      q1_del2 = state[0] - p->r[0][1] * state[1];
+      q2_del1 = state[2] - p->r[1][0] * state[3];
+      q2_del2 = state[2] - p->r[1][1] * state[3];
+      q3_del1 = state[4] - p->r[2][0] * state[5];
+      q3_del2 = state[4] - p->r[2][1] * state[5];
+   }
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
@@ -1203,14 +1263,24 @@ void exo3_do_full_state_lagrangian(double t, const double * state, const void * 
    const double k32 = p->k[2][1];
    const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3], q3 = state[4], q3dot = state[5];
    const double z1 = state[6], z2 = state[7], z3 = state[8];
-   const double q1_del1 = (qdel ? qdel[0] : state[0] - p->r[0][0] * state[1]);
-   const double q1_del2 = (qdel ? qdel[1] : state[0] - p->r[0][1] * state[1]);
-   const double q2_del1 = (qdel ? qdel[2] : state[2] - p->r[1][0] * state[3]);
-   const double q2_del2 = (qdel ? qdel[3] : state[2] - p->r[1][1] * state[3]);
-   const double q3_del1 = (qdel ? qdel[4] : state[4] - p->r[2][0] * state[5]);
-   const double q3_del2 = (qdel ? qdel[5] : state[4] - p->r[2][1] * state[5]);
    const double trig0 = trig[0], trig1 = trig[1], trig2 = trig[2], trig3 = trig[3], trig4 = trig[4];
    const double trig5 = trig[5];
+   double q1_del1, q1_del2, q2_del1, q2_del2, q3_del1, q3_del2;
+   if (qdel) {
+      q1_del1 = qdel[0];
+      q1_del2 = qdel[1];
+      q2_del1 = qdel[2];
+      q2_del2 = qdel[3];
+      q3_del1 = qdel[4];
+      q3_del2 = qdel[5];
+   } else {
+      q1_del1 = state[0] - p->r[0][0] * state[1];
+      q1_del2 = state[0] - p->r[0][1] * state[1];
+      q2_del1 = state[2] - p->r[1][0] * state[3];
+      q2_del2 = state[2] - p->r[1][1] * state[3];
+      q3_del1 = state[4] - p->r[2][0] * state[5];
+      q3_del2 = state[4] - p->r[2][1] * state[5];
+   }
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
@@ -1406,14 +1476,24 @@ void exo3_do_full_state_lagrangian_x(double t, const double * state, const void 
    const double k32 = p->k[2][1];
    const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3], q3 = state[4], q3dot = state[5];
    const double z1 = state[6], z2 = state[7], z3 = state[8];
-   const double q1_del1 = (qdel ? qdel[0] : state[0] - p->r[0][0] * state[1]);
-   const double q1_del2 = (qdel ? qdel[1] : state[0] - p->r[0][1] * state[1]);
-   const double q2_del1 = (qdel ? qdel[2] : state[2] - p->r[1][0] * state[3]);
-   const double q2_del2 = (qdel ? qdel[3] : state[2] - p->r[1][1] * state[3]);
-   const double q3_del1 = (qdel ? qdel[4] : state[4] - p->r[2][0] * state[5]);
-   const double q3_del2 = (qdel ? qdel[5] : state[4] - p->r[2][1] * state[5]);
    const double trig0 = trig[0], trig1 = trig[1], trig2 = trig[2], trig3 = trig[3], trig4 = trig[4];
    const double trig5 = trig[5];
+   double q1_del1, q1_del2, q2_del1, q2_del2, q3_del1, q3_del2;
+   if (qdel) {
+      q1_del1 = qdel[0];
+      q1_del2 = qdel[1];
+      q2_del1 = qdel[2];
+      q2_del2 = qdel[3];
+      q3_del1 = qdel[4];
+      q3_del2 = qdel[5];
+   } else {
+      q1_del1 = state[0] - p->r[0][0] * state[1];
+      q1_del2 = state[0] - p->r[0][1] * state[1];
+      q2_del1 = state[2] - p->r[1][0] * state[3];
+      q2_del2 = state[2] - p->r[1][1] * state[3];
+      q3_del1 = state[4] - p->r[2][0] * state[5];
+      q3_del2 = state[4] - p->r[2][1] * state[5];
+   }
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
@@ -1632,14 +1712,24 @@ void exo3_hgo_do_lagrangian(double t, const double * state, const void * params,
    const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3], q3 = state[4], q3dot = state[5];
    const double qhat1 = state[6], what1 = state[7], qhat2 = state[8], what2 = state[9], qhat3 = state[10];
    const double what3 = state[11], z1 = state[12], z2 = state[13], z3 = state[14];
-   const double q1_del1 = (qdel ? qdel[0] : state[0] - p->r[0][0] * state[1]);
-   const double q1_del2 = (qdel ? qdel[1] : state[0] - p->r[0][1] * state[1]);
-   const double q2_del1 = (qdel ? qdel[2] : state[2] - p->r[1][0] * state[3]);
-   const double q2_del2 = (qdel ? qdel[3] : state[2] - p->r[1][1] * state[3]);
-   const double q3_del1 = (qdel ? qdel[4] : state[4] - p->r[2][0] * state[5]);
-   const double q3_del2 = (qdel ? qdel[5] : state[4] - p->r[2][1] * state[5]);
    const double trig0 = trig[0], trig1 = trig[1], trig2 = trig[2], trig3 = trig[3], trig4 = trig[4];
    const double trig5 = trig[5];
+   double q1_del1, q1_del2, q2_del1, q2_del2, q3_del1, q3_del2;
+   if (qdel) {
+      q1_del1 = qdel[0];
+      q1_del2 = qdel[1];
+      q2_del1 = qdel[2];
+      q2_del2 = qdel[3];
+      q3_del1 = qdel[4];
+      q3_del2 = qdel[5];
+   } else {
+      q1_del1 = state[0] - p->r[0][0] * state[1];
+      q1_del2 = state[0] - p->r[0][1] * state[1];
+      q2_del1 = state[2] - p->r[1][0] * state[3];
+      q2_del2 = state[2] - p->r[1][1] * state[3];
+      q3_del1 = state[4] - p->r[2][0] * state[5];
+      q3_del2 = state[4] - p->r[2][1] * state[5];
+   }
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
@@ -1871,14 +1961,24 @@ void exo3_hgo_do_lagrangian_x(double t, const double * state, const void * param
    const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3], q3 = state[4], q3dot = state[5];
    const double qhat1 = state[6], what1 = state[7], qhat2 = state[8], what2 = state[9], qhat3 = state[10];
    const double what3 = state[11], z1 = state[12], z2 = state[13], z3 = state[14];
-   const double q1_del1 = (qdel ? qdel[0] : state[0] - p->r[0][0] * state[1]);
-   const double q1_del2 = (qdel ? qdel[1] : state[0] - p->r[0][1] * state[1]);
-   const double q2_del1 = (qdel ? qdel[2] : state[2] - p->r[1][0] * state[3]);
-   const double q2_del2 = (qdel ? qdel[3] : state[2] - p->r[1][1] * state[3]);
-   const double q3_del1 = (qdel ? qdel[4] : state[4] - p->r[2][0] * state[5]);
-   const double q3_del2 = (qdel ? qdel[5] : state[4] - p->r[2][1] * state[5]);
    const double trig0 = trig[0], trig1 = trig[1], trig2 = trig[2], trig3 = trig[3], trig4 = trig[4];
    const double trig5 = trig[5];
+   double q1_del1, q1_del2, q2_del1, q2_del2, q3_del1, q3_del2;
+   if (qdel) {
+      q1_del1 = qdel[0];
+      q1_del2 = qdel[1];
+      q2_del1 = qdel[2];
+      q2_del2 = qdel[3];
+      q3_del1 = qdel[4];
+      q3_del2 = qdel[5];
+   } else {
+      q1_del1 = state[0] - p->r[0][0] * state[1];
+      q1_del2 = state[0] - p->r[0][1] * state[1];
+      q2_del1 = state[2] - p->r[1][0] * state[3];
+      q2_del2 = state[2] - p->r[1][1] * state[3];
+      q3_del1 = state[4] - p->r[2][0] * state[5];
+      q3_del2 = state[4] - p->r[2][1] * state[5];
+   }
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
@@ -2125,14 +2225,24 @@ void exo3_do_full_state_momentum_lagrangian(double t, const double * state, cons
    const double k32 = p->k[2][1];
    const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3], q3 = state[4], q3dot = state[5];
    const double xi1 = state[6], xi2 = state[7], xi3 = state[8];
-   const double q1_del1 = (qdel ? qdel[0] : state[0] - p->r[0][0] * state[1]);
-   const double q1_del2 = (qdel ? qdel[1] : state[0] - p->r[0][1] * state[1]);
-   const double q2_del1 = (qdel ? qdel[2] : state[2] - p->r[1][0] * state[3]);
-   const double q2_del2 = (qdel ? qdel[3] : state[2] - p->r[1][1] * state[3]);
-   const double q3_del1 = (qdel ? qdel[4] : state[4] - p->r[2][0] * state[5]);
-   const double q3_del2 = (qdel ? qdel[5] : state[4] - p->r[2][1] * state[5]);
    const double trig0 = trig[0], trig1 = trig[1], trig2 = trig[2], trig3 = trig[3], trig4 = trig[4];
    const double trig5 = trig[5];
+   double q1_del1, q1_del2, q2_del1, q2_del2, q3_del1, q3_del2;
+   if (qdel) {
+      q1_del1 = qdel[0];
+      q1_del2 = qdel[1];
+      q2_del1 = qdel[2];
+      q2_del2 = qdel[3];
+      q3_del1 = qdel[4];
+      q3_del2 = qdel[5];
+   } else {
+      q1_del1 = state[0] - p->r[0][0] * state[1];
+      q1_del2 = state[0] - p->r[0][1] * state[1];
+      q2_del1 = state[2] - p->r[1][0] * state[3];
+      q2_del2 = state[2] - p->r[1][1] * state[3];
+      q3_del1 = state[4] - p->r[2][0] * state[5];
+      q3_del2 = state[4] - p->r[2][1] * state[5];
+   }
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
@@ -2406,14 +2516,24 @@ void exo3_do_full_state_momentum_lagrangian_x(double t, const double * state, co
    const double k32 = p->k[2][1];
    const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3], q3 = state[4], q3dot = state[5];
    const double xi1 = state[6], xi2 = state[7], xi3 = state[8];
-   const double q1_del1 = (qdel ? qdel[0] : state[0] - p->r[0][0] * state[1]);
-   const double q1_del2 = (qdel ? qdel[1] : state[0] - p->r[0][1] * state[1]);
-   const double q2_del1 = (qdel ? qdel[2] : state[2] - p->r[1][0] * state[3]);
-   const double q2_del2 = (qdel ? qdel[3] : state[2] - p->r[1][1] * state[3]);
-   const double q3_del1 = (qdel ? qdel[4] : state[4] - p->r[2][0] * state[5]);
-   const double q3_del2 = (qdel ? qdel[5] : state[4] - p->r[2][1] * state[5]);
    const double trig0 = trig[0], trig1 = trig[1], trig2 = trig[2], trig3 = trig[3], trig4 = trig[4];
    const double trig5 = trig[5];
+   double q1_del1, q1_del2, q2_del1, q2_del2, q3_del1, q3_del2;
+   if (qdel) {
+      q1_del1 = qdel[0];
+      q1_del2 = qdel[1];
+      q2_del1 = qdel[2];
+      q2_del2 = qdel[3];
+      q3_del1 = qdel[4];
+      q3_del2 = qdel[5];
+   } else {
+      q1_del1 = state[0] - p->r[0][0] * state[1];
+      q1_del2 = state[0] - p->r[0][1] * state[1];
+      q2_del1 = state[2] - p->r[1][0] * state[3];
+      q2_del2 = state[2] - p->r[1][1] * state[3];
+      q3_del1 = state[4] - p->r[2][0] * state[5];
+      q3_del2 = state[4] - p->r[2][1] * state[5];
+   }
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
@@ -2694,14 +2814,24 @@ void exo3_hgo_do_momentum_lagrangian(double t, const double * state, const void 
    const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3], q3 = state[4], q3dot = state[5];
    const double qhat1 = state[6], what1 = state[7], qhat2 = state[8], what2 = state[9], qhat3 = state[10];
    const double what3 = state[11], xi1 = state[12], xi2 = state[13], xi3 = state[14];
-   const double q1_del1 = (qdel ? qdel[0] : state[0] - p->r[0][0] * state[1]);
-   const double q1_del2 = (qdel ? qdel[1] : state[0] - p->r[0][1] * state[1]);
-   const double q2_del1 = (qdel ? qdel[2] : state[2] - p->r[1][0] * state[3]);
-   const double q2_del2 = (qdel ? qdel[3] : state[2] - p->r[1][1] * state[3]);
-   const double q3_del1 = (qdel ? qdel[4] : state[4] - p->r[2][0] * state[5]);
-   const double q3_del2 = (qdel ? qdel[5] : state[4] - p->r[2][1] * state[5]);
    const double trig0 = trig[0], trig1 = trig[1], trig2 = trig[2], trig3 = trig[3], trig4 = trig[4];
    const double trig5 = trig[5];
+   double q1_del1, q1_del2, q2_del1, q2_del2, q3_del1, q3_del2;
+   if (qdel) {
+      q1_del1 = qdel[0];
+      q1_del2 = qdel[1];
+      q2_del1 = qdel[2];
+      q2_del2 = qdel[3];
+      q3_del1 = qdel[4];
+      q3_del2 = qdel[5];
+   } else {
+      q1_del1 = state[0] - p->r[0][0] * state[1];
+      q1_del2 = state[0] - p->r[0][1] * state[1];
+      q2_del1 = state[2] - p->r[1][0] * state[3];
+      q2_del2 = state[2] - p->r[1][1] * state[3];
+      q3_del1 = state[4] - p->r[2][0] * state[5];
+      q3_del2 = state[4] - p->r[2][1] * state[5];
+   }
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);
@@ -3023,14 +3153,24 @@ void exo3_hgo_do_momentum_lagrangian_x(double t, const double * state, const voi
    const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3], q3 = state[4], q3dot = state[5];
    const double qhat1 = state[6], what1 = state[7], qhat2 = state[8], what2 = state[9], qhat3 = state[10];
    const double what3 = state[11], xi1 = state[12], xi2 = state[13], xi3 = state[14];
-   const double q1_del1 = (qdel ? qdel[0] : state[0] - p->r[0][0] * state[1]);
-   const double q1_del2 = (qdel ? qdel[1] : state[0] - p->r[0][1] * state[1]);
-   const double q2_del1 = (qdel ? qdel[2] : state[2] - p->r[1][0] * state[3]);
-   const double q2_del2 = (qdel ? qdel[3] : state[2] - p->r[1][1] * state[3]);
-   const double q3_del1 = (qdel ? qdel[4] : state[4] - p->r[2][0] * state[5]);
-   const double q3_del2 = (qdel ? qdel[5] : state[4] - p->r[2][1] * state[5]);
    const double trig0 = trig[0], trig1 = trig[1], trig2 = trig[2], trig3 = trig[3], trig4 = trig[4];
    const double trig5 = trig[5];
+   double q1_del1, q1_del2, q2_del1, q2_del2, q3_del1, q3_del2;
+   if (qdel) {
+      q1_del1 = qdel[0];
+      q1_del2 = qdel[1];
+      q2_del1 = qdel[2];
+      q2_del2 = qdel[3];
+      q3_del1 = qdel[4];
+      q3_del2 = qdel[5];
+   } else {
+      q1_del1 = state[0] - p->r[0][0] * state[1];
+      q1_del2 = state[0] - p->r[0][1] * state[1];
+      q2_del1 = state[2] - p->r[1][0] * state[3];
+      q2_del2 = state[2] - p->r[1][1] * state[3];
+      q3_del1 = state[4] - p->r[2][0] * state[5];
+      q3_del2 = state[4] - p->r[2][1] * state[5];
+   }
    const double sin_q1 = sin(q1);
    const double cos_q1 = cos(q1);
    const double sin_q2 = sin(q2);

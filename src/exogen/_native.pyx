@@ -173,11 +173,16 @@ cdef class Stepper:
     def step(self, n=1):
         """Advance n steps (default 1, never past the run's end); returns the number taken, or raises
         exogen.SimulationDiverged when the state stops being finite."""
+        cdef long m, k0 = self.k, k, end
         if type(n) is not int and (isinstance(n, bool) or not isinstance(n, np.integer)):
             raise TypeError(f"n must be a whole number >= 0, got {type(n).__name__}")
-        if n < 0:
+        try:
+            m = n
+        except OverflowError:
+            m = self.n_steps if n > 0 else -1
+        if m < 0:
             raise ValueError(f"n must be a whole number >= 0, got {n}")
-        cdef long k0 = self.k, k, end = self.k + n if n < self.n_steps - self.k else self.n_steps
+        end = self.k + m if m < self.n_steps - self.k else self.n_steps
         with nogil:
             k = advance(&self.s, self.x, self.k, end, self.n_steps, NULL, NULL, self.smp, self.work, self.trig)
         self.k = -k if k < 0 else k
