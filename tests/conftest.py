@@ -123,3 +123,14 @@ def chain4_build():
 @pytest.fixture
 def rng():
     return np.random.default_rng(20261214)
+
+
+def assert_lanes_match_scalar(sc, p):
+    """simulate_batch(simd=True) equals the scalar batch to 1e-12 of each state's scale, metrics to 1e-12."""
+    a = exogen.simulate_batch(sc, p, trajectories=True, decimate=10)
+    b = exogen.simulate_batch(sc, p, trajectories=True, decimate=10, simd=True)
+    scale = np.abs(a.states).max(axis=(0, 1))
+    assert np.all(np.abs(a.states - b.states).max(axis=(0, 1)) <= 1e-12 * scale)
+    for field in ("iae", "ise", "rmse", "iae_on", "ise_on", "rmse_on"):
+        assert np.allclose(getattr(a, field), getattr(b, field), rtol=1e-12, atol=0)
+    assert not b.diverged.any()

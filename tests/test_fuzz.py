@@ -132,4 +132,5 @@ fuzz_stepper()
 def test_fuzz_never_crashes_the_interpreter(what, script, examples):
     res = subprocess.run([sys.executable, "-c", textwrap.dedent(script), str(examples)], capture_output=True,
                          text=True, timeout=600)
-    assert res.returncode == 0, f"{what}: exit {res.returncode}\n{res.stderr[-3000:]}"
+    errors = [line for line in res.stderr.splitlines() if "Error" in line][-3:]
+    assert res.returncode == 0, f"{what}: exit {res.returncode}: {errors}\n{res.stderr[-2000:]}"

@@ -21,7 +21,7 @@ from exogen.metrics import indices
 from exogen.sweep import draws, load_spec, sweep
 
 from chain4_build import CHAIN4
-from conftest import ROOT, run_loop
+from conftest import ROOT, run_loop, assert_lanes_match_scalar
 
 BASES = {"exo2": "do-full-state", "exo3": "exo3-do-full-state"}
 NOMINAL = {"exo2": "nominal", "exo3": "exo3-nominal"}
@@ -180,13 +180,7 @@ def test_exo3_simd_batch_equals_the_scalar_batch_to_1e12(mode):
         p = p.copy()
         p["tau_load"] *= rng.uniform(0.5, 2.0, p["tau_load"].shape)
         p["plant"]["m"] *= rng.uniform(0.9, 1.1, p["plant"]["m"].shape)
-        a = exogen.simulate_batch(sc, p, trajectories=True, decimate=10)
-        b = exogen.simulate_batch(sc, p, trajectories=True, decimate=10, simd=True)
-        scale = np.abs(a.states).max(axis=(0, 1))
-        assert np.all(np.abs(a.states - b.states).max(axis=(0, 1)) <= 1e-12 * scale)
-        for field in ("iae", "ise", "rmse", "iae_on", "ise_on", "rmse_on"):
-            assert np.allclose(getattr(a, field), getattr(b, field), rtol=1e-12, atol=0)
-        assert not b.diverged.any()
+        assert_lanes_match_scalar(sc, p)
 
 
 def test_sweep_on_an_exo3_base_equals_its_own_simulations(tmp_path):

@@ -8,7 +8,7 @@ import exogen.batch
 from exogen import reference
 from exogen.metrics import indices
 
-from conftest import run_loop
+from conftest import run_loop, assert_lanes_match_scalar
 
 
 @pytest.mark.parametrize("name", ["nominal", "do-full-state", "hgo-do", "hgo-do-fb"])
@@ -154,13 +154,7 @@ def test_simd_batch_equals_scalar_batch_to_1e12(name, model):
     """
     sc = exogen.load_scenario(name, [f"model={model}"])
     p = jittered(sc, 11)                      # not a multiple of the lane count
-    a = exogen.simulate_batch(sc, p, trajectories=True, decimate=10)
-    b = exogen.simulate_batch(sc, p, trajectories=True, decimate=10, simd=True)
-    scale = np.abs(a.states).max(axis=(0, 1))
-    assert np.all(np.abs(a.states - b.states).max(axis=(0, 1)) <= 1e-12 * scale)
-    for field in ("iae", "ise", "rmse", "iae_on", "ise_on", "rmse_on"):
-        assert np.allclose(getattr(a, field), getattr(b, field), rtol=1e-12, atol=0)
-    assert not b.diverged.any()
+    assert_lanes_match_scalar(sc, p)
 
 
 def test_simd_on_the_printed_hgo_do_stays_within_the_loops_own_rounding_sensitivity():
