@@ -1,7 +1,7 @@
-/* The hgo-do closed loop written by hand from ../shared/DESIGN.md, for `make bench` (issue 5).
+/* The hgo-do closed loop written by hand from docs/design.md, for `make bench` (issue 5).
  *
  * What a careful engineer writes without a generator: M, c, G, J by their
- * formulas (DESIGN.md sections 1-3), sincos once per angle per stage, q1 - q2
+ * formulas (docs/design.md sections 1-3), sincos once per angle per stage, q1 - q2
  * by the addition formula, the controller's Phi = v (eq. 20), and classical
  * RK4 at h with the load switched per step. bench/bench.py compiles it with
  * the flags of exogen._native and compares its time and its final state with
@@ -25,7 +25,7 @@ typedef struct {
 
 #define N_ARGS 46
 
-/* M, c, G of DESIGN.md section 2 at (q, w), with s1 c1 = sin/cos q1, s2 c2 = sin/cos q2 */
+/* M, c, G of docs/design.md section 2 at (q, w), with s1 c1 = sin/cos q1, s2 c2 = sin/cos q2 */
 static void model(const Params *P, double s1, double co1, double s2, double co2, double w1, double w2,
                   double M[3], double c[2], double G[2], double *s12_out, double *c12_out) {
     const double m1 = P->m[0], m2 = P->m[1], l1 = P->l[0], d1 = P->d[0], d2 = P->d[1], g = P->g;

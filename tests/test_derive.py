@@ -1,4 +1,4 @@
-"""The derived model against DESIGN.md section 2 and the paper's eq. (2); its structure (issue 2);
+"""The derived model against docs/design.md section 2 and the paper's eq. (2); its structure (issue 2);
 the interaction point and torque against sympy.physics.mechanics point kinematics (issue 13)."""
 from pathlib import Path
 
@@ -42,7 +42,7 @@ def test_lagrangian_equals_design_section_2():
 
 
 def test_lagrangian_is_euler_lagrange_of_T_and_V():
-    """d/dt dL/dqdot - dL/dq = M qddot + c + G, with L written out from DESIGN.md section 1."""
+    """d/dt dL/dqdot - dL/dq = M qddot + c + G, with L written out from docs/design.md section 1."""
     mdl = lagrangian_model()
     t = sp.Symbol("t")
     q1f, q2f = sp.Function("q1")(t), sp.Function("q2")(t)

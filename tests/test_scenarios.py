@@ -1,4 +1,4 @@
-"""The paper's scenarios end to end: what section 6 shows, and what DESIGN.md section 6-7 adds (issue 4)."""
+"""The paper's scenarios end to end: what section 6 shows, and what docs/design.md section 6-7 adds (issue 4)."""
 import numpy as np
 import pytest
 

@@ -26,7 +26,7 @@ def passive_run(h, duration, x0, variant="lagrangian"):
 
 
 def energy(p, x):
-    """T + V of the lagrangian plant, written from DESIGN.md sections 1-2 (not from derive/)."""
+    """T + V of the lagrangian plant, written from docs/design.md sections 1-2 (not from derive/)."""
     m1, m2 = p["plant"]["m"]
     l1, _ = p["plant"]["l"]
     d1, d2 = p["plant"]["d"]
