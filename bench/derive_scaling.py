@@ -16,7 +16,7 @@ sys.path.insert(0, str(ROOT))
 
 from sympy.core.cache import clear_cache  # noqa: E402
 
-from derive import kernels, linalg  # noqa: E402
+from derive import linalg, systems  # noqa: E402
 from derive.emit import CGenerator  # noqa: E402
 from derive.model import Chain, lagrangian_model, model  # noqa: E402
 
@@ -36,8 +36,8 @@ def measure(n, adjugate_max=linalg.ADJUGATE_MAX_N):
         gen = CGenerator(f"chain{n}_")
         for mode in MODES:
             t0 = time.perf_counter()
-            rhs = kernels.closed_loop(mode, "lagrangian", chain=chain)[0]
-            _, stats = gen.function(rhs)
+            loop = systems.trig_input(systems.closed_loop(systems.LoopKey(mode, "lagrangian", False), chain), n)
+            _, stats = gen.function(loop)
             row[f"{mode}_s"] = round(time.perf_counter() - t0, 3)
             row[f"{mode}_ops"], row[f"{mode}_trig"] = stats.ops, stats.trig
     finally:
