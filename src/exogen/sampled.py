@@ -144,10 +144,6 @@ class Sampling:
             "quantization_rad", 0.0), *self.reference, u)
 
 
-def sampler(scenario):
-    return Sampling(scenario)
-
-
 def driven_state(scenario):
     """The driven plant's initial state: x(0), then the held torque (zero before the first sample)."""
     return np.concatenate([np.array(scenario.data["initial"]["x"], dtype=float), np.zeros(scenario.n_joints)])

@@ -53,7 +53,7 @@ class Loop:
         self.index = self.model.loop_index(mode, sc.model, extended(self.params))
         self.raw = models.check_record(sc.model_file, self.params)
         self.n_out = len(self.model.outputs)
-        self.sampler = sampled.sampler(sc) if sc.rate_hz is not None else None
+        self.sampler = sampled.Sampling(sc) if sc.rate_hz is not None else None
         self.x0 = sampled.driven_state(sc) if self.sampler is not None else sc.initial_state()
 
     def delay(self):
