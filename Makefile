@@ -7,7 +7,7 @@ SCENARIO ?= hgo-do
 CORE_SOURCES := $(wildcard generated/*.c generated/*.h generated/*.pxi generated/*.py) \
                 $(wildcard src/exogen/*.pyx src/exogen/native/*) setup.py pyproject.toml
 
-.PHONY: all install install-test derive check-generated build run test bench bench-derive embedded embedded-size clean
+.PHONY: all install install-test derive check-generated build run test bench bench-pinocchio bench-derive embedded embedded-size clean
 
 all: test
 
@@ -54,9 +54,19 @@ run: $(VENV)/.installed
 test: $(VENV)/.installed-test
 	$(PY) -m pytest -q
 
-## bench: generated kernels vs the numpy reference (writes bench/results.json)
-bench: $(VENV)/.installed-test
+# the bench extra (the peers, Pinocchio); where it does not install, its peers are skipped with a line
+$(VENV)/.installed-bench: $(VENV)/.installed-test
+	$(PIP) install --quiet --no-build-isolation -e ".[test,plot,bench]" || \
+	  echo "the bench extra did not install: make bench skips the peers it lacks"
+	touch $@
+
+## bench: generated kernels vs the numpy reference and the peers (writes bench/results.json, docs/benchmarks.md)
+bench: $(VENV)/.installed-bench
 	$(PY) bench/bench.py
+
+## bench-pinocchio: generated forward dynamics vs Pinocchio's ABA in C++, n = 2..7 (bench/pinocchio.json, docs)
+bench-pinocchio: $(VENV)/.installed-bench
+	$(PY) bench/pinocchio_aba.py
 
 ## bench-compare: this build against REF's (default 0057b72), interleaved rounds (writes bench/compare.json)
 REF ?= 0057b72

@@ -4,7 +4,11 @@ Per scenario, 30 s at h = 1 ms, median of 5 runs in this one process:
 compiled loop (simulate), Python loop over the compiled step (Stepper.step()
 one step a call), the whole run in one call (Stepper.step(n)), the numpy
 reference loop, and scipy's solve_ivp (RK45, rtol 1e-8, atol 1e-10) on the
-numpy right-hand side; for hgo-do also bench/handwritten_hgo_do.c. Then the
+numpy right-hand side. Then the peers on hgo-do (bench/peers/table.py: numba,
+CasADi's and SymForce's generated code in a C/C++ RK4 loop, the hand-written C
+loop, each skipped when not installed; final states checked against
+simulate's, interleaved rounds, callgrind instructions per step), written also
+as a markdown table into docs/benchmarks.md. Then the
 batch: simulate_batch (scalar and simd=True) against the batched numpy
 reference with jittered parameters, for N runs of BATCH_DURATION, in
 interleaved rounds (each round times all three), the speed-ups the median of
@@ -20,7 +24,6 @@ import json
 import os
 import platform
 import statistics
-import subprocess
 import sys
 import time
 from pathlib import Path
@@ -30,6 +33,7 @@ from scipy.integrate import solve_ivp
 
 import exogen
 from exogen import _native, batch, reference, sampled
+from peers import table as peers_table
 
 # exogen.simulate is the function (loaded lazily); importing the module exogen.simulate by name first
 # would rebind the package attribute to the module, so its Loop is taken from sys.modules after
@@ -102,23 +106,6 @@ def solve_ivp_run(sc):
     return nfev
 
 
-def handwritten(sc):
-    """bench/handwritten_hgo_do.c, built with exogen._native's flags: (final state, median ns per RK4 step)."""
-    exe = Path(__file__).resolve().parents[1] / "build" / "handwritten_hgo_do"
-    exe.parent.mkdir(exist_ok=True)
-    src = Path(__file__).with_name("handwritten_hgo_do.c")
-    subprocess.run(["gcc", "-std=c99", "-O3", "-fno-math-errno", str(src), "-o", str(exe), "-lm"], check=True)
-    p = sc.params()
-    c, r = p["ctrl"], sc.data
-    nums = [*c["m"], *c["l"], *c["d"], *c["I"], c["g"], *p["kp"], *p["kd"], *p["alpha"], *p["theta"],
-            *p["ref_amp"], *p["ref_freq"], *p["ref_offset"], *p["k"].ravel(), *p["r"].ravel(), *p["tau_load"],
-            p["t_on"], sc.h, sc.duration, *sc.initial_state()]
-    assert r["controller"]["hgo_uses_tauhat"] is False and sc.mode == "hgo-do" and not r.get("plant")
-    out = subprocess.run([str(exe), *map(repr, map(float, nums))], check=True, capture_output=True, text=True)
-    state, ns = out.stdout.split("\n")[:2]
-    return np.array(state.split(), dtype=float), float(ns)
-
-
 def jittered(sc, n, rng):
     p = np.repeat(sc.params()[None], n)
     J = sc.n_joints
@@ -154,7 +141,7 @@ def fmt(r):
 
 
 def scenario_rows(name, repeats):
-    """The rows of one scenario: compiled loop, Stepper, numpy, solve_ivp (and hand-written C for hgo-do)."""
+    """The rows of one scenario: compiled loop, Stepper, numpy, solve_ivp."""
     sc = exogen.load_scenario(name)
     n = sc.n_steps
     exogen.simulate(sc)                       # warm up
@@ -169,18 +156,9 @@ def scenario_rows(name, repeats):
             row(f"solve_ivp RK45 (numpy rhs, {nfev} rhs evals)", median_time(lambda: solve_ivp_run(sc), repeats),
                 n, t_np)]
     rows[-1]["rhs_evals"] = nfev
-    if name == "hgo-do":
-        final, ns = handwritten(sc)
-        deviation = float(np.abs(final - exogen.simulate(sc).state[-1]).max())
-        rows.append(row("hand-written C (bench/handwritten_hgo_do.c)", ns * 1e-9 * n, n, t_np))
-        rows[-1]["final_state_vs_simulate"] = deviation
-        rows[-1]["simulate_vs_handwritten"] = rows[0]["us_per_step"] / rows[-1]["us_per_step"]
     print(f"{name}: {sc.duration:g} s at h = {sc.h:g} s ({n} RK4 steps), median of {repeats}\n{HEAD}")
     for r in rows:
         print(fmt(r))
-    if name == "hgo-do":
-        print(f"  simulate / hand-written C: {rows[-1]['simulate_vs_handwritten']:.2f}x; final states agree to "
-              f"{rows[-1]['final_state_vs_simulate']:.1e}")
     return rows
 
 
@@ -295,12 +273,30 @@ def controller_section(args):
     return out
 
 
+DOCS = Path(__file__).resolve().parents[1] / "docs" / "benchmarks.md"
+
+
+def write_section(path: Path, name: str, text: str) -> None:
+    """Replace the text between <!-- NAME:begin --> and <!-- NAME:end --> in path, atomically."""
+    begin, end = f"<!-- {name}:begin -->", f"<!-- {name}:end -->"
+    doc = path.read_text()
+    if begin not in doc or end not in doc:
+        raise SystemExit(f"error: {path} has no {begin} ... {end} section")
+    head, rest = doc.split(begin, 1)
+    tmp = path.with_name(f".{path.name}.tmp")
+    tmp.write_text(f"{head}{begin}\n{text}{end}{rest.split(end, 1)[1]}")
+    os.replace(tmp, path)
+    print(f"wrote the {name} section of {path}")
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--repeats", type=int, default=5)
     ap.add_argument("--threads", type=int, default=1, help="simulate_batch threads (default 1)")
     ap.add_argument("--quick", action="store_true", help="hgo-do only, batch up to N = 1000")
+    ap.add_argument("--no-callgrind", action="store_true", help="no instruction counts in the peers table")
     ap.add_argument("--out", default=str(Path(__file__).with_name("results.json")))
+    ap.add_argument("--docs", default=str(DOCS), help="the markdown file whose peers section is rewritten")
     args = ap.parse_args(argv)
     scenarios = ["hgo-do"] if args.quick else SCENARIOS
     sizes = [n for n in BATCH_SIZES if not args.quick or n <= 1000]
@@ -308,6 +304,10 @@ def main(argv=None):
     print(f"machine: {results['machine']['cpu']}, {results['machine']['cpus']} cpus, "
           f"{results['machine']['platform']}\n")
     results["scenarios"] = {name: scenario_rows(name, args.repeats) for name in scenarios}
+    results["peers"] = peers_table.peers_section(args)
+    command = "make bench" if argv is None and sys.argv[1:] == [] else "python bench/bench.py " + " ".join(
+        sys.argv[1:] if argv is None else argv)
+    write_section(Path(args.docs), "peers", peers_table.markdown(results["peers"], results["machine"], command))
     results["batch"] = batch_section(args, sizes)
     results["models"] = models_section(args)
     results["extended_kernel"] = extended_section(args)

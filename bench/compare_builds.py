@@ -231,24 +231,29 @@ def one_round(label, src, inner):
     return data
 
 
-def callgrind_ir(src, spec, where):
-    """Instructions (Ir) of callgrind_target(spec) in one build: in its TOGGLES functions, or all of it."""
+def count_ir(cmd, where, env=None, toggles=()):
+    """Instructions (Ir) of one command under valgrind --tool=callgrind: in the functions named by
+    `toggles` (--toggle-collect), or all of it; None if it failed twice."""
     out_file = Path(where) / f"callgrind.{os.getpid()}.out"
-    toggles = [f"--toggle-collect={t}" for t in TOGGLES[spec.split(":")[0]]]
     for attempt in (1, 2):          # once more if it fails (others may be rebuilding this tree)
-        done = subprocess.run(["valgrind", "--tool=callgrind", f"--callgrind-out-file={out_file}", *toggles,
-                               sys.executable, __file__, "--callgrind-target", spec],
-                              env={**build_env(src), "PYTHONHASHSEED": "0"}, cwd=tempfile.gettempdir(),
-                              capture_output=True, text=True)
+        done = subprocess.run(["valgrind", "--tool=callgrind", f"--callgrind-out-file={out_file}",
+                               *[f"--toggle-collect={t}" for t in toggles], *map(str, cmd)],
+                              env=env, cwd=tempfile.gettempdir(), capture_output=True, text=True)
         if done.returncode == 0:
             break
-        sys.stderr.write(f"callgrind {spec} in {src} failed (attempt {attempt}):\n{done.stderr[-3000:]}")
+        sys.stderr.write(f"callgrind {' '.join(map(str, cmd[:4]))} failed (attempt {attempt}):\n{done.stderr[-3000:]}")
     else:
         return None
     text = out_file.read_text()
     match = re.search(r"^(?:summary|totals):\s+(\d+)", text, re.M)
     out_file.unlink()
     return int(match.group(1))
+
+
+def callgrind_ir(src, spec, where):
+    """Instructions (Ir) of callgrind_target(spec) in one build: in its TOGGLES functions, or all of it."""
+    return count_ir([sys.executable, __file__, "--callgrind-target", spec], where,
+                    {**build_env(src), "PYTHONHASHSEED": "0"}, TOGGLES[spec.split(":")[0]])
 
 
 def callgrind(builds, where, batch=False):
