@@ -74,7 +74,7 @@ REF ?= 0057b72
 bench-compare: $(VENV)/.installed-test
 	$(PY) bench/compare_builds.py --ref $(REF) $(if $(CALLGRIND),--callgrind)
 
-## bench-derive: derive time and operation counts of n-link chains, n = 2..5 (writes bench/derive_scaling.json)
+## bench-derive: derive time and operation counts of n-link chains, n = 2..7 (writes bench/derive_scaling.json)
 bench-derive: $(VENV)/.derive
 	$(PY) bench/derive_scaling.py
 

@@ -33,7 +33,7 @@ from scipy.integrate import solve_ivp
 
 import exogen
 from exogen import _native, batch, reference, sampled
-from peers import table as peers_table
+from peers import table as peers_table, write_section
 
 # exogen.simulate is the function (loaded lazily); importing the module exogen.simulate by name first
 # would rebind the package attribute to the module, so its Loop is taken from sys.modules after
@@ -274,19 +274,6 @@ def controller_section(args):
 
 
 DOCS = Path(__file__).resolve().parents[1] / "docs" / "benchmarks.md"
-
-
-def write_section(path: Path, name: str, text: str) -> None:
-    """Replace the text between <!-- NAME:begin --> and <!-- NAME:end --> in path, atomically."""
-    begin, end = f"<!-- {name}:begin -->", f"<!-- {name}:end -->"
-    doc = path.read_text()
-    if begin not in doc or end not in doc:
-        raise SystemExit(f"error: {path} has no {begin} ... {end} section")
-    head, rest = doc.split(begin, 1)
-    tmp = path.with_name(f".{path.name}.tmp")
-    tmp.write_text(f"{head}{begin}\n{text}{end}{rest.split(end, 1)[1]}")
-    os.replace(tmp, path)
-    print(f"wrote the {name} section of {path}")
 
 
 def main(argv=None):

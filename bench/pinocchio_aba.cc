@@ -1,7 +1,7 @@
 // exogen's generated forward dynamics against Pinocchio's ABA on the same n-link planar chain (issue 16).
 //
-// Built by bench/pinocchio_aba.py once per n, with -DCHAIN_N=n -DCHAIN_HEADER="chainN_params.h"
-// -DCHAIN_PARAMS=chainN_params -DCHAIN_QDDOT=chainN_lagrangian_qddot and the generated kernel's object.
+// Compiled once by bench/pinocchio_aba.py (Pinocchio's headers take minutes), then linked per n with the
+// generated kernel and its glue (bench/pinocchio_chain.c: chain_n, chain_params_size, chain_fill, chain_qddot).
 // The chain (docs/design.md section 1): link i hangs at absolute angle phi_i = sum_{j<=i} sign_j q_j from
 // the downward vertical; its centre of mass d_i along it, inertia I_i about it; gravity g along -y.
 // Pinocchio's model: one revolute-z joint per link at the previous link's end, its variable
@@ -21,19 +21,21 @@
 #include <string>
 #include <vector>
 
+#include <pinocchio/multibody.hpp>
 #include <pinocchio/algorithm/aba.hpp>
-#include <pinocchio/multibody/data.hpp>
-#include <pinocchio/multibody/model.hpp>
 
 extern "C" {
-#include CHAIN_HEADER
-void CHAIN_QDDOT(const double *in, const void *params, double *out);
+int chain_n(void);
+size_t chain_params_size(void);
+void chain_fill(void *P, const double *m, const double *l, const double *d, const double *I, double g);
+void chain_qddot(const double *in, const void *params, double *out);
 }
 
-enum { N = CHAIN_N, K = 64 };
+enum { K = 64, N_MAX = 16 };
+static int N;
 
 struct Inputs {
-    double exo[K][3 * N];                       // q1, qdot1, ..., qn, qdotn, tau1..taun (the kernel's in[])
+    std::vector<double> exo[K];                 // q1, qdot1, ..., qn, qdotn, tau1..taun (the kernel's in[])
     Eigen::VectorXd q[K], v[K], tau[K];        // Pinocchio's: sign q, sign qdot, sign tau
 };
 
@@ -55,7 +57,7 @@ static void make_inputs(Inputs &in, const double *sign)
 {
     srand(12345);
     for (int k = 0; k < K; ++k) {
-        in.q[k].resize(N); in.v[k].resize(N); in.tau[k].resize(N);
+        in.q[k].resize(N); in.v[k].resize(N); in.tau[k].resize(N); in.exo[k].resize(3 * N);
         for (int i = 0; i < N; ++i) {
             const double q = 2.0 * rand() / RAND_MAX - 1.0, w = 4.0 * rand() / RAND_MAX - 2.0,
                          tau = 20.0 * rand() / RAND_MAX - 10.0;
@@ -65,11 +67,11 @@ static void make_inputs(Inputs &in, const double *sign)
     }
 }
 
-__attribute__((noinline)) static double loop_exo(const Inputs &in, const CHAIN_PARAMS *P, long evals)
+__attribute__((noinline)) static double loop_exo(const Inputs &in, const void *P, long evals)
 {
-    double out[N], sum = 0.0;
+    double out[N_MAX], sum = 0.0;
     for (long e = 0; e < evals; ++e) {
-        CHAIN_QDDOT(in.exo[e % K], P, out);
+        chain_qddot(in.exo[e % K].data(), P, out);
         sum += out[0];
     }
     return sum;
@@ -86,13 +88,13 @@ __attribute__((noinline)) static double loop_pin(const Inputs &in, const pinocch
     return sum;
 }
 
-static double agreement(const Inputs &in, const CHAIN_PARAMS *P, const pinocchio::Model &model,
+static double agreement(const Inputs &in, const void *P, const pinocchio::Model &model,
                         pinocchio::Data &data, const double *sign)
 {
     double worst = 0.0;
     for (int k = 0; k < K; ++k) {
-        double out[N], diff = 0.0, size = 0.0;
-        CHAIN_QDDOT(in.exo[k], P, out);
+        double out[N_MAX], diff = 0.0, size = 0.0;
+        chain_qddot(in.exo[k].data(), P, out);
         const Eigen::VectorXd a = pinocchio::aba(model, data, in.q[k], in.v[k], in.tau[k]);
         for (int i = 0; i < N; ++i) {
             diff = std::max(diff, std::fabs(out[i] - sign[i] * a[i]));
@@ -120,35 +122,35 @@ static double median(std::vector<double> v)
 
 int main(int argc, char **argv)
 {
+    N = chain_n();
     const bool timing = argc > 1 && !strcmp(argv[1], "time");
     const int first = 4;                          // time ROUNDS EVALS | count SIDE EVALS, then the numbers
-    if (argc != first + 1 + 5 * N || (!timing && strcmp(argv[1], "count"))) {
+    if (N > N_MAX || argc != first + 1 + 5 * N || (!timing && strcmp(argv[1], "count"))) {
         fprintf(stderr, "usage: %s time ROUNDS EVALS | count exo|pin EVALS, g, then %d x (sign m l d I)\n",
                 argv[0], N);
         return 2;
     }
-    double sign[N], m[N], l[N], d[N], I[N];
+    double sign[N_MAX], m[N_MAX], l[N_MAX], d[N_MAX], I[N_MAX];
     const double g = strtod(argv[first], NULL);
     for (int i = 0; i < N; ++i) {
         const char *const *a = argv + first + 1 + 5 * i;
         sign[i] = strtod(a[0], NULL); m[i] = strtod(a[1], NULL); l[i] = strtod(a[2], NULL);
         d[i] = strtod(a[3], NULL); I[i] = strtod(a[4], NULL);
     }
-    CHAIN_PARAMS P;
-    memset(&P, 0, sizeof P);
-    for (int i = 0; i < N; ++i) { P.plant.m[i] = m[i]; P.plant.l[i] = l[i]; P.plant.d[i] = d[i]; P.plant.I[i] = I[i]; }
-    P.plant.g = g;
+    std::vector<double> params(chain_params_size() / sizeof(double) + 1, 0.0);
+    void *const P = params.data();
+    chain_fill(P, m, l, d, I, g);
     const pinocchio::Model model = chain_model(m, l, d, I, g);
     pinocchio::Data data(model);
     static Inputs in;
     make_inputs(in, sign);
     const long evals = atol(argv[3]);
     if (!timing) {
-        const double s = !strcmp(argv[2], "exo") ? loop_exo(in, &P, evals) : loop_pin(in, model, data, evals);
+        const double s = !strcmp(argv[2], "exo") ? loop_exo(in, P, evals) : loop_pin(in, model, data, evals);
         printf("%g\n", s);
         return 0;
     }
-    const double dev = agreement(in, &P, model, data, sign);
+    const double dev = agreement(in, P, model, data, sign);
     printf("agree %.3e\n", dev);
     if (!(dev <= 1e-10)) {
         fprintf(stderr, "generated qddot and Pinocchio's aba disagree: %.3e relative (> 1e-10)\n", dev);
@@ -157,7 +159,7 @@ int main(int argc, char **argv)
     std::vector<double> exo, pin, ratio;
     for (int r = 0; r < atoi(argv[2]); ++r) {
         double te, tp;
-        auto fe = [&] { return loop_exo(in, &P, evals); };
+        auto fe = [&] { return loop_exo(in, P, evals); };
         auto fp = [&] { return loop_pin(in, model, data, evals); };
         if (r % 2 == 0) { te = ns_per_eval(fe, evals); tp = ns_per_eval(fp, evals); }
         else { tp = ns_per_eval(fp, evals); te = ns_per_eval(fe, evals); }

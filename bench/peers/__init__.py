@@ -8,6 +8,7 @@ for callgrind. A peer whose package is not installed raises Skipped, which
 bench.py prints as one line.
 """
 import importlib
+import os
 import subprocess
 from pathlib import Path
 
@@ -54,3 +55,17 @@ class Compiled:
 def build(name, workdir):
     """The runner of peer `name` (a module of this package), built in workdir; raises Skipped."""
     return importlib.import_module(f"{__name__}.{name}").build(Path(workdir))
+
+
+def write_section(path: Path, name: str, text: str) -> None:
+    """Replace the text between <!-- NAME:begin --> and <!-- NAME:end --> in path (docs/benchmarks.md),
+    atomically."""
+    begin, end = f"<!-- {name}:begin -->", f"<!-- {name}:end -->"
+    doc = path.read_text()
+    if begin not in doc or end not in doc:
+        raise SystemExit(f"error: {path} has no {begin} ... {end} section")
+    head, rest = doc.split(begin, 1)
+    tmp = path.with_name(f".{path.name}.tmp")
+    tmp.write_text(f"{head}{begin}\n{text}{end}{rest.split(end, 1)[1]}")
+    os.replace(tmp, path)
+    print(f"wrote the {name} section of {path}")
