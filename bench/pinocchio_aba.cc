@@ -10,14 +10,14 @@
 // usage: pinocchio_aba time ROUNDS EVALS | count exo|pin EVALS, then g, then per link: sign m l d I
 // time: checks both on K inputs (max |a - b| / max |b| <= 1e-10, else exit 1), then ROUNDS interleaved
 //   rounds of EVALS evaluations each, the order alternating; prints "agree DEV", "exo NS" and "pin NS"
-//   (medians of ns per evaluation). count: EVALS evaluations of one side (callgrind --toggle-collect=
+//   (medians of CPU ns per evaluation). count: EVALS evaluations of one side (callgrind --toggle-collect=
 //   loop_exo / loop_pin).
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <ctime>
 #include <string>
 #include <vector>
 
@@ -105,13 +105,16 @@ static double agreement(const Inputs &in, const void *P, const pinocchio::Model 
     return worst;
 }
 
+// CPU time of this thread: on a loaded machine the wall time of a long round grows with the time the
+// thread waits for a core, that of a short one less, which would favour the faster side
 template <class F> static double ns_per_eval(F f, long evals)
 {
-    const auto a = std::chrono::steady_clock::now();
+    struct timespec a, b;
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &a);
     volatile double sink = f();
     (void)sink;
-    const auto b = std::chrono::steady_clock::now();
-    return std::chrono::duration<double, std::nano>(b - a).count() / (double)evals;
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &b);
+    return ((double)(b.tv_sec - a.tv_sec) * 1e9 + (double)(b.tv_nsec - a.tv_nsec)) / (double)evals;
 }
 
 static double median(std::vector<double> v)

@@ -8,7 +8,7 @@ linked with bench/pinocchio_aba.cc against the pin wheel's Pinocchio (its
 C++ headers and libraries under cmeel.prefix; Eigen from libeigen3-dev). The
 harness builds the same chain as a pinocchio::Model (addJoint,
 appendBodyToJoint), checks both on 64 inputs to 1e-10 relative, and times
-both in interleaved rounds in one process (ns per evaluation: medians;
+both in interleaved rounds in one process (CPU ns per evaluation: medians;
 the ratio: the median of the rounds' ratios); callgrind counts instructions
 per evaluation ((11000 - 1000 evaluations) difference). Skips with a line
 when pin or Eigen is missing. Writes bench/pinocchio.json and the pinocchio
@@ -137,7 +137,8 @@ def markdown(rows, info, command):
                      f"{r['pin_ns']:.0f} | {r['exo_over_pin']:.2f} | {ir[0]} | {ir[1]} |")
     lost = [r["n"] for r in rows if r["exo_over_pin"] >= 1.0]
     lines += ["", "Both sides on the same inputs agree to 1e-10 relative (checked on 64 random states and torques "
-              f"per n; worst here {max(r['agreement'] for r in rows):.1e}). Time: medians of interleaved rounds; "
+              f"per n; worst here {max(r['agreement'] for r in rows):.1e}). Time: CPU time of the thread, medians of "
+              "interleaved rounds; "
               f"instructions: callgrind, ({IR_EVALS[1]} - {IR_EVALS[0]} evaluations) difference per evaluation. "
               "derive qddot: the Lagrangian model and the qddot kernel alone, printed to C, from an empty cache. "
               + ("The generated kernel is faster at every n measured." if not lost else

@@ -7,7 +7,8 @@
  *   static void peer_rhs(const peer_params *P, double t, const double *x, double on, double *dx);
  *
  * usage: EXE REPS N_STEPS K_ON H V1 .. V_NP X1 .. X_N
- * prints: the final state (PEER_N numbers), then the median ns per RK4 step of REPS runs.
+ * prints: the final state (PEER_N numbers), then the median ns per RK4 step of REPS runs (CPU time of the
+ * thread, as bench/peers/table.py times exogen.simulate: on a loaded machine wall time counts the waits).
  * peer_run is never inlined: callgrind counts it alone (--toggle-collect="peer_run*").
  */
 #include <math.h>
@@ -25,7 +26,7 @@ static double peer_run(const peer_params *P, const double *x0, long n_steps, lon
     double k1[PEER_N], k2[PEER_N], k3[PEER_N], k4[PEER_N], xs[PEER_N];
     struct timespec a, b;
     for (int i = 0; i < PEER_N; ++i) x[i] = x0[i];
-    clock_gettime(CLOCK_MONOTONIC, &a);
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &a);
     for (long k = 0; k < n_steps; ++k) {
         const double t = (double)k * h, on = k >= k_on ? 1.0 : 0.0, half = 0.5 * h;
         peer_rhs(P, t, x, on, k1);
@@ -37,7 +38,7 @@ static double peer_run(const peer_params *P, const double *x0, long n_steps, lon
         peer_rhs(P, t + h, xs, on, k4);
         for (int i = 0; i < PEER_N; ++i) x[i] += h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
     }
-    clock_gettime(CLOCK_MONOTONIC, &b);
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &b);
     return ((double)(b.tv_sec - a.tv_sec) * 1e9 + (double)(b.tv_nsec - a.tv_nsec)) / (double)n_steps;
 }
 

@@ -3,7 +3,8 @@
 Each peer is built, its final state at t = 30 s checked against
 exogen.simulate's (relative max-norm deviation <= TOL, else that peer's row
 is an error), then all are timed in interleaved rounds (the order rotating
-each round), ns per RK4 step the median over the rounds and the ratio
+each round), CPU ns per RK4 step of the timing thread (on a loaded machine
+wall time counts the waits for a core) the median over the rounds and the ratio
 simulate / peer the median of the rounds' ratios; then callgrind
 instructions per RK4 step (the long run's less the short run's over the extra
 steps) for exogen.simulate (bench/compare_builds.py's count) and the
@@ -65,9 +66,9 @@ def built_peers(sc, ref, work):
 def rounds_of(sc, runners, n_rounds):
     """n_rounds interleaved rounds: per round, ns per RK4 step of simulate and of every peer."""
     def simulate():
-        t0 = time.perf_counter()
+        t0 = time.thread_time()
         exogen.simulate(sc)
-        return (time.perf_counter() - t0) / sc.n_steps * 1e9
+        return (time.thread_time() - t0) / sc.n_steps * 1e9
 
     fns = {SIMULATE: simulate, **{k: (lambda r=r: r.run(sc, 1)[1]) for k, r in runners.items()}}
     names = list(fns)
@@ -145,7 +146,7 @@ def markdown(result, machine, command):
         ir = f"{r['ir_per_step']:,.0f}" if r.get("ir_per_step") is not None else "-"
         dev = f"{r['final_state_rel_dev']:.1e}" if "final_state_rel_dev" in r else "(reference)"
         lines.append(f"| {r['what']} | {r['ns_per_step']:.0f} | {r['simulate_over_peer']:.2f} | {ir} | {dev} |")
-    lines += ["", f"ns per step: medians of {result['rounds']} interleaved rounds; simulate / peer: the median of the "
+    lines += ["", f"ns per step: CPU time of the running thread, medians of {result['rounds']} interleaved rounds; simulate / peer: the median of the "
               f"rounds' ratios (< 1: exogen faster); instructions: callgrind, ({IR_STEPS[1]}-step run - "
               f"{IR_STEPS[0]}-step run) / {IR_STEPS[1] - IR_STEPS[0]}, in the compiled run function only; "
               f"final state: max |x - x_simulate| / max |x_simulate| at t = 30 s."]
