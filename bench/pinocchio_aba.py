@@ -2,7 +2,7 @@
 
 For each n, the n-link chain of bench/derive_scaling.py: its Lagrangian model
 and the forward-dynamics kernel qddot = M^-1 (tau - c - G) alone derived
-(timed from an empty SymPy cache; derive_scaling.py times the closed loops)
+(CPU time from an empty SymPy cache; derive_scaling.py times the closed loops)
 and printed to C by exogen's generator, compiled with exogen's flags, and
 linked with bench/pinocchio_aba.cc against the pin wheel's Pinocchio (its
 C++ headers and libraries under cmeel.prefix; Eigen from libeigen3-dev). The
@@ -15,6 +15,7 @@ when pin or Eigen is missing. Writes bench/pinocchio.json and the pinocchio
 section of docs/benchmarks.md.
 """
 import argparse
+import hashlib
 import json
 import shutil
 import subprocess
@@ -52,6 +53,24 @@ def cmeel_prefix():
     return prefix if (prefix / "include" / "pinocchio" / "algorithm" / "aba.hpp").exists() else None
 
 
+def derive_tree():
+    """A fingerprint of derive/ (its sources), which a derived kernel in build/ must match to be reused."""
+    return hashlib.sha256(b"".join(p.read_bytes() for p in sorted((ROOT / "derive").glob("*.py")))).hexdigest()
+
+
+def derived(n, work):
+    """(seconds, ops, sin/cos) of the n-chain's qddot kernel: derived now, or by an earlier run (`--derive N`,
+    which can run beside others) of the same derive/, its C and derive time kept in work."""
+    record = work / f"chain{n}_derive.json"
+    if record.exists():
+        got = json.loads(record.read_text())
+        if got["derive_tree"] == derive_tree() and (work / f"chain{n}_kernels.c").exists():
+            return got["seconds"], got["ops"], got["trig"]
+    seconds, ops, trig = derive_qddot(n, work)
+    record.write_text(json.dumps({"derive_tree": derive_tree(), "seconds": seconds, "ops": ops, "trig": trig}))
+    return seconds, ops, trig
+
+
 def derive_qddot(n, work):
     """Derive the n-chain's qddot kernel and write its C (chainN_params.h, chainN_kernels.[ch]); seconds, ops."""
     from sympy.core.cache import clear_cache
@@ -61,12 +80,12 @@ def derive_qddot(n, work):
     from derive.model import model
     model.cache_clear()
     clear_cache()
-    t0 = time.perf_counter()
+    t0 = time.process_time()             # CPU time: on a loaded machine wall time counts the waits
     k = next(k for k in systems.model_kernels("lagrangian", chain(n)) if k.name == "lagrangian_qddot")
     gen = CGenerator(f"chain{n}_", flat=kernels.flat_layout(n))
     header, source, stats = gen.module(f"The {n}-link chain's forward dynamics (bench/pinocchio_aba.py).",
                                        f"chain{n}_kernels", [k])
-    seconds = time.perf_counter() - t0
+    seconds = time.process_time() - t0
     (work / f"chain{n}_params.h").write_text(gen.params_header(kernels.model_fields(n), kernels.param_fields(n)))
     (work / f"chain{n}_kernels.h").write_text(header)
     (work / f"chain{n}_kernels.c").write_text(source)
@@ -110,7 +129,7 @@ def numbers(n):
 
 def measure(n, work, prefix, harness_obj, rounds, evals, callgrind):
     """One row: derive time, agreement, ns per evaluation of both, instructions per evaluation of both."""
-    seconds, ops, trig = derive_qddot(n, work)
+    seconds, ops, trig = derived(n, work)
     exe = build(n, work, prefix, harness_obj)
     out = subprocess.run([str(exe), "time", str(rounds), str(evals), *numbers(n)], capture_output=True, text=True)
     if out.returncode != 0:
@@ -129,7 +148,7 @@ def measure(n, work, prefix, harness_obj, rounds, evals, callgrind):
 
 def markdown(rows, info, command):
     lines = [f"Measured by `{command}` on {info['cpu']} ({info['cpus']} cpus, {info['platform']}), one thread.",
-             "", "| n | derive qddot [s] | ops | exogen qddot [ns] | Pinocchio aba [ns] | exogen / aba (time) "
+             "", "| n | derive qddot [CPU s] | ops | exogen qddot [ns] | Pinocchio aba [ns] | exogen / aba (time) "
              "| exogen instructions | aba instructions |", "|---:|---:|---:|---:|---:|---:|---:|---:|"]
     for r in rows:
         ir = [f"{r[k]:,.0f}" if r.get(k) is not None else "-" for k in ("exo_ir", "pin_ir")]
@@ -140,7 +159,8 @@ def markdown(rows, info, command):
               f"per n; worst here {max(r['agreement'] for r in rows):.1e}). Time: CPU time of the thread, medians of "
               "interleaved rounds; "
               f"instructions: callgrind, ({IR_EVALS[1]} - {IR_EVALS[0]} evaluations) difference per evaluation. "
-              "derive qddot: the Lagrangian model and the qddot kernel alone, printed to C, from an empty cache. "
+              "derive qddot: CPU time of the Lagrangian model and the qddot kernel alone, printed to C, from an empty "
+              "SymPy cache. "
               + ("The generated kernel is faster at every n measured." if not lost else
                  f"The generated kernel stops winning at n = {lost[0]} (slower at n = {', '.join(map(str, lost))}).")]
     return "\n".join(lines) + "\n"
@@ -152,9 +172,16 @@ def main(argv=None):
     ap.add_argument("--rounds", type=int, default=15)
     ap.add_argument("--evals", type=int, default=20000, help="evaluations per round and side")
     ap.add_argument("--no-callgrind", action="store_true")
+    ap.add_argument("--derive", type=int, metavar="N", help="only derive the N-chain's kernel into build/ (for a "
+                    "later run; several can run side by side)")
     ap.add_argument("--out", default=str(ROOT / "bench" / "pinocchio.json"))
     ap.add_argument("--docs", default=str(ROOT / "docs" / "benchmarks.md"))
     args = ap.parse_args(argv)
+    work = ROOT / "build" / "pinocchio"
+    work.mkdir(parents=True, exist_ok=True)
+    if args.derive is not None:
+        print(f"n = {args.derive}: qddot derived in {derived(args.derive, work)[0]:.1f} s")
+        return 0
     prefix = cmeel_prefix()
     if prefix is None:
         print("Pinocchio vs generated forward dynamics: skipped: the pin wheel is not installed "
@@ -166,8 +193,6 @@ def main(argv=None):
         return 0
     sizes, rounds = ((2, 3, 4), 5) if args.quick else ((2, 3, 4, 5, 6, 7), args.rounds)
     callgrind = not args.no_callgrind and shutil.which("valgrind") is not None
-    work = ROOT / "build" / "pinocchio"
-    work.mkdir(parents=True, exist_ok=True)
     print(f"generated qddot vs Pinocchio aba (pin's C++ from {prefix}), {rounds} interleaved rounds of "
           f"{args.evals} evaluations" + ("" if callgrind else "; no callgrind"))
     print(f"  {'n':>2} {'derive [s]':>10} {'ops':>5} {'agree':>8} {'exogen ns':>10} {'aba ns':>8} {'exo/aba':>8} "
