@@ -169,6 +169,7 @@ def markdown(rows, info, command):
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--quick", action="store_true", help="n = 2..4, 5 rounds: a check of the harness")
+    ap.add_argument("--sizes", type=int, nargs="+", default=[2, 3, 4, 5, 6, 7], help="chain sizes (default 2..7)")
     ap.add_argument("--rounds", type=int, default=15)
     ap.add_argument("--evals", type=int, default=20000, help="evaluations per round and side")
     ap.add_argument("--no-callgrind", action="store_true")
@@ -191,7 +192,7 @@ def main(argv=None):
         print(f"Pinocchio vs generated forward dynamics: skipped: no Eigen headers in {EIGEN} "
               "(apt-get install libeigen3-dev)")
         return 0
-    sizes, rounds = ((2, 3, 4), 5) if args.quick else ((2, 3, 4, 5, 6, 7), args.rounds)
+    sizes, rounds = ((2, 3, 4), 5) if args.quick else (args.sizes, args.rounds)
     callgrind = not args.no_callgrind and shutil.which("valgrind") is not None
     print(f"generated qddot vs Pinocchio aba (pin's C++ from {prefix}), {rounds} interleaved rounds of "
           f"{args.evals} evaluations" + ("" if callgrind else "; no callgrind"))
