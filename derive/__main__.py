@@ -51,7 +51,7 @@ def model_files(spec, index):
     files.update(controller_files(spec))
     info = meta(spec, index, blocks, keys, loops, lanes, {"controller": controller_meta(spec)})
     files[f"{spec.name}_meta.py"] = meta_py(info)
-    return files, stats + lane_stats, (spec, blocks, loops, lanes, controller_pxi(spec))
+    return files, stats + lane_stats, (spec, blocks, loops, lanes, controller_pxi(spec), keys)
 
 
 def main(argv=None):

@@ -102,6 +102,19 @@ def _switch(fn, ret, models):
     return out + ["    return NULL", ""]
 
 
+def _angles(models):
+    """`loop_angles(model, index, out)`: the angle states of each closed loop (their sin and cos, trig input)."""
+    out = ["cdef int loop_angles(int model, int index, int *out) noexcept nogil:",
+           "    \"\"\"The closed loop's angle state entries into out (at most EXO_MAX_ANGLES); their count, or -1.\"\"\""]
+    for i, (spec, keys) in enumerate(models):
+        out.append(f"    {'if' if i == 0 else 'elif'} model == {i}:")
+        for j, key in enumerate(keys):
+            rows = angle_states(state_names(key.mode, spec.n))
+            out += [f"        {'if' if j == 0 else 'elif'} index == {j}:"]
+            out += [f"            out[{a}] = {r}" for a, r in enumerate(rows)] + [f"            return {len(rows)}"]
+    return out + ["    return -1", ""]
+
+
 def _head(what, sigs):
     out = [f"# GENERATED FILE: written by exogen's {GENERATED_BY}. Do not edit by hand.",
            f"# {what}: by (model, index), the rows of generated/NAME_meta.py's tables.", ""]
@@ -128,21 +141,24 @@ def _controllers(specs):
 def models_pxi(models):
     """exo_models.pxi (scalar kernels, for exogen._native) and exo_lanes.pxi (lane kernels, exogen._lanes).
 
-    models: [(spec, blocks, loops, lanes, extra_pxi)] in META index order.
+    models: [(spec, blocks, loops, lanes, extra_pxi, keys)] in META index order.
     """
     out = _head("Every model's kernels", ("block", "trig", "loop", "ctrl_params", "ctrl_init", "ctrl_step",
                                           "ctrl_log", "ctrl_set"))
-    for spec, blocks, loops, _, extra_pxi in models:
+    for spec, blocks, loops, _, extra_pxi, _ in models:
         out += _declarations(spec, blocks, loops, extra_pxi)
     out += [f"N_MODELS = {len(models)}", "", "cdef size_t params_size(int model) noexcept nogil:"]
     out += [f"    if model == {i}:\n        return sizeof({m[0].prefix}params)" for i, m in enumerate(models)]
+    out += ["    return 0", "", "cdef int model_joints(int model) noexcept nogil:"]
+    out += [f"    if model == {i}:\n        return {m[0].n}" for i, m in enumerate(models)]
     out += ["    return 0", ""]
     out += _switch("block_pointer", "block_fn", [(m[0], [m[0].prefix + k.name for k in m[1]]) for m in models])
     out += _switch("loop_pointer", "loop_fn", [(m[0], [m[0].prefix + k.name for k in m[2]]) for m in models])
     out += _switch("trig_pointer", "trig_fn", [(m[0], [f"{m[0].prefix}reference_trig"]) for m in models])
+    out += _angles([(m[0], m[5]) for m in models])
     out += _controllers([m[0] for m in models])
     lanes = _head("Every model's lane kernels", ("lanes", "lanes_block"))
-    for spec, _, _, kernels, _ in models:
+    for spec, _, _, kernels, _, _ in models:
         lanes += _lane_declarations(spec, kernels)
     lanes += _switch("lanes_pointer", "lanes_fn", [(m[0], [f"{m[0].prefix}lanes_{k.name}" for k in m[3]])
                                                   for m in models])

@@ -7,11 +7,11 @@ Every model (models/NAME.toml) gets the same catalogue (`catalogue`):
 - closed loops (signature loop) per mode, variant and plant: the state
   derivative dx always, the recorded outputs (OUTPUTS) when asked; the
   interaction force from the delayed angles qdel[i][j] = q_i(t - r_ij) when
-  given, else the first-order Taylor delay of eq. (7-8); the reference's sin
-  and cos an input (reference_trig); extended: with the plant's friction and
-  the actuator limit;
-- the same closed loops for SIMD lanes (signature lanes): every sin and cos
-  an input, the Taylor delay, no recorded outputs.
+  given, else the first-order Taylor delay of eq. (7-8); every sin and cos
+  an input (the reference's, reference_trig, and the state's angles',
+  angle_input); extended: with the plant's friction and the actuator limit;
+- the same closed loops for SIMD lanes (signature lanes): the Taylor delay,
+  no recorded outputs.
 """
 import re
 from dataclasses import dataclass
@@ -251,34 +251,44 @@ def reference_kernel(n):
     return trig_input(k, n)
 
 
-def lane_kernel(k, n):
-    """The loop kernel k as the SIMD lanes take it: every sin and cos an input, the Taylor delay, dx only.
+def angle_input(k, n):
+    """Kernel k with the sin and cos of each angle of the state read from trig (no sin or cos left).
 
     trig holds the reference's sin and cos (reference_trig's order), then sin
     and cos of each angle of the state (angle_states) in turn; sin(q1 - q2)
-    and its kind are expanded by the addition formula. The lane loop
-    supplies them (src/exogen/_native.pyx), so the kernels call no sin or cos.
+    and its kind are expanded by the addition formula. The run loops supply
+    them (src/exogen/native/loop.h, lanes.pxi): libm at a step's start, the
+    addition formula at the later stages.
     """
-    S = syms(n)
-    qdel = interaction.delayed_symbols(n)
-    taylor = {qdel[i, j]: sp.Symbol(k.in_names[2 * i], real=True) - S.ip.r[i, j] * sp.Symbol(
-        k.in_names[2 * i + 1], real=True) for i in range(n) for j in range(2)}
     n_ref = 2 * n
     angles = [sp.Symbol(k.in_names[i], real=True) for i in angle_states(k.in_names)]
-    sub, loads = {}, {s: a for s, a in k.loads.items() if s not in taylor}
+    sub, loads = {}, dict(k.loads)
     for j, a in enumerate(angles):
         for row, f in ((n_ref + 2 * j, sp.sin), (n_ref + 2 * j + 1, sp.cos)):
             sym = sp.Symbol(f"{f.__name__}_{a}", real=True)
             sub[f(a)] = sym
             loads[sym] = f"trig[{row}]"
-    outputs = []
-    for e in k.outputs:
-        e = sp.sympify(e).xreplace(taylor)
+
+    def rewrite(e):
+        e = sp.sympify(e)
         e = e.xreplace({f: sp.expand_trig(f) for f in e.atoms(sp.sin, sp.cos) if not f.args[0].is_Symbol})
         e = e.xreplace(sub)
         assert not e.atoms(sp.sin, sp.cos), (k.name, e.atoms(sp.sin, sp.cos))
-        outputs.append(e)
-    return Kernel(k.name, k.doc, "lanes", loads, outputs, k.out_names, k.in_names)
+        return e
+
+    return Kernel(k.name, k.doc, k.signature, loads, [rewrite(e) for e in k.outputs], k.out_names, k.in_names,
+                  [rewrite(e) for e in k.extra], k.extra_names)
+
+
+def lane_kernel(k, n):
+    """The loop kernel k (angle_input's) as the SIMD lanes take it: the Taylor delay, dx only."""
+    S = syms(n)
+    qdel = interaction.delayed_symbols(n)
+    taylor = {qdel[i, j]: sp.Symbol(k.in_names[2 * i], real=True) - S.ip.r[i, j] * sp.Symbol(
+        k.in_names[2 * i + 1], real=True) for i in range(n) for j in range(2)}
+    loads = {s: a for s, a in k.loads.items() if s not in taylor}
+    return Kernel(k.name, k.doc, "lanes", loads, [sp.sympify(e).xreplace(taylor) for e in k.outputs],
+                  k.out_names, k.in_names)
 
 
 def loop_keys(variants):
@@ -291,6 +301,6 @@ def catalogue(spec):
     n = spec.n
     blocks = [k for v in spec.variants for k in model_kernels(v, spec.chain)]
     keys = loop_keys(spec.variants)
-    loops = [trig_input(closed_loop(key, spec.chain), n) for key in keys]
+    loops = [angle_input(trig_input(closed_loop(key, spec.chain), n), n) for key in keys]
     lanes = [lane_kernel(k, n) for key, k in zip(keys, loops) if key.mode in LANE_MODES]
     return blocks, keys, loops, lanes

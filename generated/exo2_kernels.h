@@ -23,34 +23,34 @@
  *   exo2_paper_J: 8 ops, 4 sin/cos
  *   exo2_paper_foot: 8 ops, 4 sin/cos
  *   exo2_paper_qddot: 70 ops, 4 sin/cos
- *   exo2_passive_lagrangian: 94 ops (+9 with out), 4 sin/cos
- *   exo2_passive_lagrangian_x: 109 ops (+10 with out), 4 sin/cos
- *   exo2_passive_paper: 95 ops (+10 with out), 4 sin/cos
- *   exo2_passive_paper_x: 110 ops (+10 with out), 4 sin/cos
- *   exo2_driven_lagrangian: 96 ops (+9 with out), 4 sin/cos
- *   exo2_driven_lagrangian_x: 117 ops (+9 with out), 4 sin/cos
- *   exo2_driven_paper: 97 ops (+9 with out), 4 sin/cos
- *   exo2_driven_paper_x: 118 ops (+10 with out), 4 sin/cos
- *   exo2_nominal_lagrangian: 161 ops, 4 sin/cos
- *   exo2_nominal_lagrangian_x: 187 ops (+1 with out), 4 sin/cos
- *   exo2_nominal_paper: 162 ops, 4 sin/cos
- *   exo2_nominal_paper_x: 187 ops (+2 with out), 4 sin/cos
- *   exo2_do_full_state_lagrangian: 201 ops (+6 with out), 4 sin/cos
- *   exo2_do_full_state_lagrangian_x: 316 ops (+7 with out), 4 sin/cos
- *   exo2_do_full_state_paper: 202 ops (+6 with out), 4 sin/cos
- *   exo2_do_full_state_paper_x: 317 ops (+8 with out), 4 sin/cos
- *   exo2_hgo_do_lagrangian: 235 ops (+6 with out), 8 sin/cos
- *   exo2_hgo_do_lagrangian_x: 350 ops (+7 with out), 8 sin/cos
- *   exo2_hgo_do_paper: 236 ops (+6 with out), 8 sin/cos
- *   exo2_hgo_do_paper_x: 351 ops (+8 with out), 8 sin/cos
- *   exo2_do_full_state_momentum_lagrangian: 183 ops (+24 with out), 4 sin/cos
- *   exo2_do_full_state_momentum_lagrangian_x: 212 ops (+25 with out), 4 sin/cos
- *   exo2_do_full_state_momentum_paper: 184 ops (+25 with out), 4 sin/cos
- *   exo2_do_full_state_momentum_paper_x: 212 ops (+27 with out), 4 sin/cos
- *   exo2_hgo_do_momentum_lagrangian: 324 ops, 8 sin/cos
- *   exo2_hgo_do_momentum_lagrangian_x: 371 ops (+1 with out), 8 sin/cos
- *   exo2_hgo_do_momentum_paper: 326 ops, 8 sin/cos
- *   exo2_hgo_do_momentum_paper_x: 365 ops (+2 with out), 8 sin/cos
+ *   exo2_passive_lagrangian: 94 ops (+9 with out), 0 sin/cos
+ *   exo2_passive_lagrangian_x: 109 ops (+10 with out), 0 sin/cos
+ *   exo2_passive_paper: 95 ops (+10 with out), 0 sin/cos
+ *   exo2_passive_paper_x: 110 ops (+10 with out), 0 sin/cos
+ *   exo2_driven_lagrangian: 96 ops (+9 with out), 0 sin/cos
+ *   exo2_driven_lagrangian_x: 117 ops (+9 with out), 0 sin/cos
+ *   exo2_driven_paper: 97 ops (+9 with out), 0 sin/cos
+ *   exo2_driven_paper_x: 118 ops (+10 with out), 0 sin/cos
+ *   exo2_nominal_lagrangian: 161 ops, 0 sin/cos
+ *   exo2_nominal_lagrangian_x: 187 ops (+1 with out), 0 sin/cos
+ *   exo2_nominal_paper: 162 ops, 0 sin/cos
+ *   exo2_nominal_paper_x: 187 ops (+2 with out), 0 sin/cos
+ *   exo2_do_full_state_lagrangian: 201 ops (+6 with out), 0 sin/cos
+ *   exo2_do_full_state_lagrangian_x: 316 ops (+7 with out), 0 sin/cos
+ *   exo2_do_full_state_paper: 202 ops (+6 with out), 0 sin/cos
+ *   exo2_do_full_state_paper_x: 317 ops (+8 with out), 0 sin/cos
+ *   exo2_hgo_do_lagrangian: 235 ops (+6 with out), 0 sin/cos
+ *   exo2_hgo_do_lagrangian_x: 350 ops (+7 with out), 0 sin/cos
+ *   exo2_hgo_do_paper: 236 ops (+6 with out), 0 sin/cos
+ *   exo2_hgo_do_paper_x: 351 ops (+8 with out), 0 sin/cos
+ *   exo2_do_full_state_momentum_lagrangian: 183 ops (+24 with out), 0 sin/cos
+ *   exo2_do_full_state_momentum_lagrangian_x: 212 ops (+25 with out), 0 sin/cos
+ *   exo2_do_full_state_momentum_paper: 184 ops (+25 with out), 0 sin/cos
+ *   exo2_do_full_state_momentum_paper_x: 212 ops (+27 with out), 0 sin/cos
+ *   exo2_hgo_do_momentum_lagrangian: 324 ops, 0 sin/cos
+ *   exo2_hgo_do_momentum_lagrangian_x: 371 ops (+1 with out), 0 sin/cos
+ *   exo2_hgo_do_momentum_paper: 326 ops, 0 sin/cos
+ *   exo2_hgo_do_momentum_paper_x: 365 ops (+2 with out), 0 sin/cos
  */
 void exo2_reference_trig(double t, const void * params, double * out);
 void exo2_lagrangian_M(const double * in, const void * params, double * out);

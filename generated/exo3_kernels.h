@@ -17,20 +17,20 @@
  *   exo3_lagrangian_J: 13 ops, 6 sin/cos
  *   exo3_lagrangian_foot: 13 ops, 6 sin/cos
  *   exo3_lagrangian_qddot: 190 ops, 6 sin/cos
- *   exo3_passive_lagrangian: 225 ops (+14 with out), 6 sin/cos
- *   exo3_passive_lagrangian_x: 252 ops (+15 with out), 6 sin/cos
- *   exo3_driven_lagrangian: 228 ops (+14 with out), 6 sin/cos
- *   exo3_driven_lagrangian_x: 259 ops (+14 with out), 6 sin/cos
- *   exo3_nominal_lagrangian: 378 ops, 6 sin/cos
- *   exo3_nominal_lagrangian_x: 429 ops (+2 with out), 6 sin/cos
- *   exo3_do_full_state_lagrangian: 438 ops (+15 with out), 6 sin/cos
- *   exo3_do_full_state_lagrangian_x: 509 ops (+17 with out), 6 sin/cos
- *   exo3_hgo_do_lagrangian: 501 ops (+15 with out), 12 sin/cos
- *   exo3_hgo_do_lagrangian_x: 572 ops (+17 with out), 12 sin/cos
- *   exo3_do_full_state_momentum_lagrangian: 447 ops (+241 with out), 6 sin/cos
- *   exo3_do_full_state_momentum_lagrangian_x: 501 ops (+243 with out), 6 sin/cos
- *   exo3_hgo_do_momentum_lagrangian: 804 ops, 12 sin/cos
- *   exo3_hgo_do_momentum_lagrangian_x: 873 ops (+2 with out), 12 sin/cos
+ *   exo3_passive_lagrangian: 228 ops (+14 with out), 0 sin/cos
+ *   exo3_passive_lagrangian_x: 255 ops (+15 with out), 0 sin/cos
+ *   exo3_driven_lagrangian: 231 ops (+14 with out), 0 sin/cos
+ *   exo3_driven_lagrangian_x: 267 ops (+15 with out), 0 sin/cos
+ *   exo3_nominal_lagrangian: 380 ops, 0 sin/cos
+ *   exo3_nominal_lagrangian_x: 435 ops (+3 with out), 0 sin/cos
+ *   exo3_do_full_state_lagrangian: 439 ops (+15 with out), 0 sin/cos
+ *   exo3_do_full_state_lagrangian_x: 514 ops (+18 with out), 0 sin/cos
+ *   exo3_hgo_do_lagrangian: 500 ops (+15 with out), 0 sin/cos
+ *   exo3_hgo_do_lagrangian_x: 578 ops (+18 with out), 0 sin/cos
+ *   exo3_do_full_state_momentum_lagrangian: 450 ops (+245 with out), 0 sin/cos
+ *   exo3_do_full_state_momentum_lagrangian_x: 510 ops (+249 with out), 0 sin/cos
+ *   exo3_hgo_do_momentum_lagrangian: 808 ops, 0 sin/cos
+ *   exo3_hgo_do_momentum_lagrangian_x: 884 ops (+3 with out), 0 sin/cos
  */
 void exo3_reference_trig(double t, const void * params, double * out);
 void exo3_lagrangian_M(const double * in, const void * params, double * out);

@@ -503,6 +503,13 @@ cdef size_t params_size(int model) noexcept nogil:
         return sizeof(exo3_params)
     return 0
 
+cdef int model_joints(int model) noexcept nogil:
+    if model == 0:
+        return 2
+    if model == 1:
+        return 3
+    return 0
+
 cdef block_fn block_pointer(int model, int index) noexcept nogil:
     if model == 0:
         if index == 0:
@@ -641,6 +648,222 @@ cdef trig_fn trig_pointer(int model, int index) noexcept nogil:
         if index == 0:
             return exo3_reference_trig
     return NULL
+
+cdef int loop_angles(int model, int index, int *out) noexcept nogil:
+    """The closed loop's angle state entries into out (at most EXO_MAX_ANGLES); their count, or -1."""
+    if model == 0:
+        if index == 0:
+            out[0] = 0
+            out[1] = 2
+            return 2
+        elif index == 1:
+            out[0] = 0
+            out[1] = 2
+            return 2
+        elif index == 2:
+            out[0] = 0
+            out[1] = 2
+            return 2
+        elif index == 3:
+            out[0] = 0
+            out[1] = 2
+            return 2
+        elif index == 4:
+            out[0] = 0
+            out[1] = 2
+            return 2
+        elif index == 5:
+            out[0] = 0
+            out[1] = 2
+            return 2
+        elif index == 6:
+            out[0] = 0
+            out[1] = 2
+            return 2
+        elif index == 7:
+            out[0] = 0
+            out[1] = 2
+            return 2
+        elif index == 8:
+            out[0] = 0
+            out[1] = 2
+            return 2
+        elif index == 9:
+            out[0] = 0
+            out[1] = 2
+            return 2
+        elif index == 10:
+            out[0] = 0
+            out[1] = 2
+            return 2
+        elif index == 11:
+            out[0] = 0
+            out[1] = 2
+            return 2
+        elif index == 12:
+            out[0] = 0
+            out[1] = 2
+            return 2
+        elif index == 13:
+            out[0] = 0
+            out[1] = 2
+            return 2
+        elif index == 14:
+            out[0] = 0
+            out[1] = 2
+            return 2
+        elif index == 15:
+            out[0] = 0
+            out[1] = 2
+            return 2
+        elif index == 16:
+            out[0] = 0
+            out[1] = 2
+            out[2] = 4
+            out[3] = 6
+            return 4
+        elif index == 17:
+            out[0] = 0
+            out[1] = 2
+            out[2] = 4
+            out[3] = 6
+            return 4
+        elif index == 18:
+            out[0] = 0
+            out[1] = 2
+            out[2] = 4
+            out[3] = 6
+            return 4
+        elif index == 19:
+            out[0] = 0
+            out[1] = 2
+            out[2] = 4
+            out[3] = 6
+            return 4
+        elif index == 20:
+            out[0] = 0
+            out[1] = 2
+            return 2
+        elif index == 21:
+            out[0] = 0
+            out[1] = 2
+            return 2
+        elif index == 22:
+            out[0] = 0
+            out[1] = 2
+            return 2
+        elif index == 23:
+            out[0] = 0
+            out[1] = 2
+            return 2
+        elif index == 24:
+            out[0] = 0
+            out[1] = 2
+            out[2] = 4
+            out[3] = 6
+            return 4
+        elif index == 25:
+            out[0] = 0
+            out[1] = 2
+            out[2] = 4
+            out[3] = 6
+            return 4
+        elif index == 26:
+            out[0] = 0
+            out[1] = 2
+            out[2] = 4
+            out[3] = 6
+            return 4
+        elif index == 27:
+            out[0] = 0
+            out[1] = 2
+            out[2] = 4
+            out[3] = 6
+            return 4
+    elif model == 1:
+        if index == 0:
+            out[0] = 0
+            out[1] = 2
+            out[2] = 4
+            return 3
+        elif index == 1:
+            out[0] = 0
+            out[1] = 2
+            out[2] = 4
+            return 3
+        elif index == 2:
+            out[0] = 0
+            out[1] = 2
+            out[2] = 4
+            return 3
+        elif index == 3:
+            out[0] = 0
+            out[1] = 2
+            out[2] = 4
+            return 3
+        elif index == 4:
+            out[0] = 0
+            out[1] = 2
+            out[2] = 4
+            return 3
+        elif index == 5:
+            out[0] = 0
+            out[1] = 2
+            out[2] = 4
+            return 3
+        elif index == 6:
+            out[0] = 0
+            out[1] = 2
+            out[2] = 4
+            return 3
+        elif index == 7:
+            out[0] = 0
+            out[1] = 2
+            out[2] = 4
+            return 3
+        elif index == 8:
+            out[0] = 0
+            out[1] = 2
+            out[2] = 4
+            out[3] = 6
+            out[4] = 8
+            out[5] = 10
+            return 6
+        elif index == 9:
+            out[0] = 0
+            out[1] = 2
+            out[2] = 4
+            out[3] = 6
+            out[4] = 8
+            out[5] = 10
+            return 6
+        elif index == 10:
+            out[0] = 0
+            out[1] = 2
+            out[2] = 4
+            return 3
+        elif index == 11:
+            out[0] = 0
+            out[1] = 2
+            out[2] = 4
+            return 3
+        elif index == 12:
+            out[0] = 0
+            out[1] = 2
+            out[2] = 4
+            out[3] = 6
+            out[4] = 8
+            out[5] = 10
+            return 6
+        elif index == 13:
+            out[0] = 0
+            out[1] = 2
+            out[2] = 4
+            out[3] = 6
+            out[4] = 8
+            out[5] = 10
+            return 6
+    return -1
 
 cdef size_t ctrl_size(int model, int index) noexcept nogil:
     """index 0, 1: the double build's params and state structs; 2, 3: the float build's."""

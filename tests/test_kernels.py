@@ -57,9 +57,10 @@ def random_inputs(rng, names, size):
     return np.column_stack(cols)
 
 
-def reference_trig(p, t):
-    """sin, cos of ref_freq_i t per joint, in derive.systems.reference_trig's order."""
-    w = p["ref_freq"] * t[:, None]
+def loop_trig(p, t, states, angles):
+    """A closed loop's trig input: sin, cos of ref_freq_i t per joint (derive.systems.reference_trig's
+    order), then sin, cos of each angle state (the meta's `angles` of the mode)."""
+    w = np.concatenate([p["ref_freq"] * t[:, None], states[:, angles]], axis=1)
     return np.stack([np.sin(w), np.cos(w)], axis=2).reshape(len(t), -1)
 
 
@@ -118,7 +119,8 @@ def test_loop_kernel_equals_its_sympy_expression(name, index, rng):
     qdel = np.where(given[:, None], rng.uniform(-np.pi, np.pi, (N_POINTS, 2 * m.n)), np.nan)
     dx, out = zip(*[m.closed_loop(key.mode, ts[i], states[i], params[i], bool(ons[i]), key.variant, key.extended,
                                   qdel[i].reshape(m.n, 2) if given[i] else None) for i in range(N_POINTS)])
-    where = dict(t=ts, on=ons.astype(float), trig=reference_trig(params, ts), qdel=qdel)
+    where = dict(t=ts, on=ons.astype(float), trig=loop_trig(params, ts, states, m.meta["angles"][key.mode]),
+                 qdel=qdel)
     assert_close(np.array(dx), evaluate_sympy(kernel.outputs, kernel.loads, params, states, **where), kernel.name)
     assert_close(np.array(out), evaluate_sympy(kernel.extra, kernel.loads, params, states, **where), kernel.name)
 

@@ -70,7 +70,14 @@ def test_paper_variant_is_not_energy_consistent():
     _, x, _, _, bad = run_loop("exo2", "passive", p, x0, 1e-3, 10000, 1, 0, "paper")
     assert bad is None and np.all(np.isfinite(x))
     _, ref, _ = reference._run("passive", "paper", reference.prepare(p), x0, 1e-3, 2000, 0, True)
-    assert np.abs(np.array(ref) - x[:2001]).max() <= 1e-10
+    err = np.abs(np.array(ref) - x[:2001]).max(axis=1)
+    assert err[:501].max() <= 1e-12
+    # this spinning-up plant amplifies any rounding difference (about 6e4-fold over 2 s), so over 2 s
+    # the bound is the reference's own spread when its x0 moves by a few ulp (1e-15 relative)
+    _, moved, _ = reference._run("passive", "paper", reference.prepare(p), [v * (1 + 1e-15) for v in x0], 1e-3,
+                                 2000, 0, True)
+    spread = np.abs(np.array(ref) - np.array(moved)).max()
+    assert 1e-12 < spread and err.max() <= 10 * spread
     _, fine, _, _, _ = run_loop("exo2", "passive", p, x0, 5e-4, 20000, 2, 0, "paper")
     E, E_fine = energy(p, x), energy(p, fine)
     drift = np.abs(E - E[0]).max() / abs(E[0])

@@ -70,11 +70,9 @@ def block(int model, int index, double[::1] inp, raw, int n_out):
 
 def closed_loop(int model, int index, double t, double[::1] state, raw, int dist_on, int n_out, qdel=None):
     """(dx, outputs) of closed loop `index` at one state; qdel: the delayed angles (None: Taylor)."""
-    cdef loop_fn f = loop_pointer(model, index)
-    if f == NULL:
-        raise IndexError(f"model {model} has no closed loop {index}")
     cdef const unsigned char *p = _record(model, raw)
-    cdef trig_fn ref = trig_pointer(model, 0)
+    cdef System s
+    _system(&s, model, index, p, state.shape[0], n_out, model_joints(model), 0.0, 0)
     cdef double[::1] d
     cdef const double *dp = NULL
     if qdel is not None:
@@ -83,10 +81,10 @@ def closed_loop(int model, int index, double t, double[::1] state, raw, int dist
     dx, out = np.empty(state.shape[0]), np.empty(n_out)
     cdef double[::1] dv = dx
     cdef double[::1] ov = out
-    cdef double trig[2 * MAX_JOINTS]
+    cdef double trig[2 * MAX_JOINTS + 2 * EXO_MAX_ANGLES]
     with nogil:
-        ref(t, p, trig)
-        f(t, &state[0], p, dist_on, trig, dp, &dv[0], &ov[0])
+        trig_at(&s, t, &state[0], trig)
+        s.f(t, &state[0], p, dist_on, trig, dp, &dv[0], &ov[0])
     return dx, out
 
 
@@ -98,7 +96,10 @@ cdef int _system(System *s, int model, int index, const void *p, int n, int n_ou
         raise IndexError(f"model {model} has no closed loop {index}")
     if joints > MAX_JOINTS or joints < 1 or n < 2 * joints:
         raise ValueError(f"{joints} joints, {n} states: at most {MAX_JOINTS} joints")
-    s.p, s.n, s.n_out, s.n_trig, s.h, s.k_on, s.delay = p, n, n_out, 2 * joints, h, k_on, NULL
+    s.n_angles = loop_angles(model, index, s.angles)
+    if s.n_angles < 0 or any(a >= n for a in s.angles[:s.n_angles]):
+        raise ValueError(f"closed loop {index} of model {model}: its angle states do not fit {n} states")
+    s.p, s.n, s.n_out, s.n_ref, s.h, s.k_on, s.delay = p, n, n_out, 2 * joints, h, k_on, NULL
     return 0
 
 
@@ -158,14 +159,14 @@ cdef class Stepper:
         self.smp = NULL if sampler is None else &sampler.s
         self.n, self.k, self.n_steps = x0.shape[0], 0, n_steps
         cdef int n = self.n
-        self.buf = <double *>malloc((n + work_size(n, n_out, joints) + 6 * joints) * sizeof(double))
+        self.buf = <double *>malloc((n + work_size(n, n_out, joints) + trig_size(&self.s)) * sizeof(double))
         if self.buf == NULL:
             raise MemoryError()
         self.x, self.work = self.buf, self.buf + n
         self.trig = self.work + work_size(n, n_out, joints)
         for i in range(n):
             self.x[i] = x0[i]
-        self.s.ref(0.0, self.s.p, self.trig)
+        trig_start(&self.s, 0, self.x, self.trig)
 
     def __dealloc__(self):
         free(self.buf)
@@ -271,12 +272,12 @@ def run_batch_chunk(int model, int ideal, int extended, raw, unsigned char[::1] 
     tr.joints = joints
     for i in range(joints):
         tr.q_index[i], tr.qd_index[i] = q_index[i], qd_index[i]
-    cdef double *work = <double *>malloc((work_size(n, n_out, joints) + 6 * joints + n_steps // decimate + 1)
+    cdef double *work = <double *>malloc((work_size(n, n_out, joints) + trig_size(&s) + n_steps // decimate + 1)
                                          * sizeof(double))
     if work == NULL:
         raise MemoryError()
     cdef double *trig = work + work_size(n, n_out, joints)
-    cdef double *tbuf = trig + 6 * joints
+    cdef double *tbuf = trig + trig_size(&s)
     cdef Py_ssize_t r
     cdef long k
     with nogil:
@@ -289,7 +290,7 @@ def run_batch_chunk(int model, int ideal, int extended, raw, unsigned char[::1] 
             memset(tr.prev, 0, joints * sizeof(double))
             tr.met = &met[r, 0]
             t_bad[r] = NAN
-            s.ref(0.0, s.p, trig)
+            trig_start(&s, 0, &x[r, 0], trig)
             k = advance(&s, &x[r, 0], 0, n_steps + 1, n_steps, stp, &tr, NULL, work, trig)
             if k < 0:
                 t_bad[r] = -k * h

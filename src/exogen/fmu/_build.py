@@ -93,6 +93,8 @@ def config_header(sc, kind, lay, identifier, guid, noise_rows):
              f'#define EXO_GUID "{guid}"', f'#define EXO_MODEL_IDENTIFIER "{identifier}"', f"#define EXO_J {m.n}",
              f"#define EXO_N_STATE {len(m.states('driven'))}", f"#define EXO_N_OUT {len(m.outputs)}",
              f"#define EXO_U_INDEX {m.states('driven').index('u1')}",
+             f"#define EXO_N_ANGLES {len(m.meta['angles']['driven'])}",
+             "#define EXO_ANGLES {" + ", ".join(str(i) for i in m.meta["angles"]["driven"]) + "}",
              "#define EXO_OUT_TAU {" + ", ".join(str(i) for i in m.columns(m.outputs, "tau{i}")) + "}",
              "#define EXO_OUT_TAUD {" + ", ".join(str(i) for i in m.columns(m.outputs, "tau_d{i}")) + "}",
              f"#define EXO_EXACT_DELAY {int(sc.data['interaction']['delay'] == 'exact')}",
@@ -116,7 +118,7 @@ def noise_table(sc, kind):
 
 
 def write_sources(folder, sc, kind, config):
-    """sources/: the generated C, loop.h and metrics.h, the FMI layer, its config and FMPy's FMI headers."""
+    """sources/: the generated C, loop.h, metrics.h and trig.h, the FMI layer, its config and FMPy's FMI headers."""
     src = Path(folder) / "sources"
     src.mkdir(parents=True)
     headers, c_files = c_sources(sc, kind)
@@ -125,7 +127,7 @@ def write_sources(folder, sc, kind, config):
         if not (gen / f).is_file():
             raise FmuError(f"{gen / f}: missing (run `make derive`)")
         shutil.copy(gen / f, src / f)
-    for f in ("loop.h", "metrics.h"):
+    for f in ("loop.h", "metrics.h", "trig.h"):
         shutil.copy(NATIVE / f, src / f)
     for h in fmi_headers():
         shutil.copy(h, src / h.name)

@@ -46,7 +46,7 @@ typedef struct {
     long n_sub;
     double x[EXO_N_STATE];
     double work[EXO_WORK];
-    double trig[6 * EXO_J];
+    double trig[3 * (2 * EXO_J + 2 * EXO_N_ANGLES) + 4 * EXO_J];
 #if EXO_HAS_PLANT
     exo_system sys;
     exo_delay delay;
@@ -204,7 +204,7 @@ static int fmu_apply(exo_fmu *m)
         return 1;
 #if EXO_HAS_PLANT
     m->sys.f = fmu_kernel(&m->r.rec);
-    EXO_TRIG((double)m->k * m->sys.h, &m->r.rec, m->trig);
+    exo_trig_start(&m->sys, m->k, m->x, m->trig);
 #endif
 #if EXO_HAS_CTRL
     fmu_fill_cparams(&m->cp, &m->r.rec, m->r.v[EXO_VR_TS]);
@@ -266,7 +266,10 @@ static int fmu_plant_start(exo_fmu *m)
     s->p = &m->r.rec;
     s->n = EXO_N_STATE;
     s->n_out = EXO_N_OUT;
-    s->n_trig = 2 * EXO_J;
+    s->n_ref = 2 * EXO_J;
+    s->n_angles = EXO_N_ANGLES;
+    const int angles[EXO_N_ANGLES] = EXO_ANGLES;
+    memcpy(s->angles, angles, sizeof angles);
     s->h = h;
     s->delay = NULL;
     if (!(h > 0) || !isfinite(h))
@@ -279,7 +282,7 @@ static int fmu_plant_start(exo_fmu *m)
     memcpy(m->x, m->r.v + EXO_VR_X0, 2 * EXO_J * sizeof(double));
     if (EXO_EXACT_DELAY && fmu_delay_start(m))
         return 1;
-    EXO_TRIG((double)m->k * h, &m->r.rec, m->trig);
+    exo_trig_start(s, m->k, m->x, m->trig);
     return 0;
 }
 

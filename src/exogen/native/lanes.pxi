@@ -12,76 +12,7 @@ cdef extern from *:
     __attribute__((simd("notinbranch"), const)) double sin(double);
     __attribute__((simd("notinbranch"), const)) double cos(double);
     #endif
-    /* Rows of (sin, cos) pairs advanced by an angle: sc = (sin(a + d), cos(a + d)) from sc0 = (sin a,
-     * cos a) and dsc = (sin d, cos d), by the addition formula. */
-    static inline void exo_lanes_rotate(int lanes, int pairs, const double *restrict sc0,
-                                        const double *restrict dsc, double *restrict sc) {
-        for (int p = 0; p < pairs; ++p) {
-            const double *restrict s0 = sc0 + (size_t)(2 * p) * lanes, *restrict c0 = s0 + lanes;
-            const double *restrict ds = dsc + (size_t)(2 * p) * lanes, *restrict dc = ds + lanes;
-            double *restrict s = sc + (size_t)(2 * p) * lanes, *restrict c = s + lanes;
-    #ifdef EXO_OMP_SIMD
-    #pragma omp simd
-    #endif
-            for (int l = 0; l < lanes; ++l) {
-                s[l] = s0[l] * dc[l] + c0[l] * ds[l];
-                c[l] = c0[l] * dc[l] - s0[l] * ds[l];
-            }
-        }
-    }
-    /* sin and cos of the angle rows idx[j] of x into trig rows first + 2 j and first + 2 j + 1
-     * (kernels.lane_kernels' layout), by libmvec across the lanes. */
-    static inline void exo_lanes_angle_trig(int lanes, int n_angles, const int *idx, const double *restrict x,
-                                            double *restrict trig, int first) {
-        for (int j = 0; j < n_angles; ++j) {
-            const double *restrict a = x + (size_t)idx[j] * lanes;
-            double *restrict s = trig + (size_t)(first + 2 * j) * lanes;
-            double *restrict c = s + lanes;
-    #ifdef EXO_OMP_SIMD
-    #pragma omp simd
-    #endif
-            for (int l = 0; l < lanes; ++l) {
-                s[l] = sin(a[l]);
-                c[l] = cos(a[l]);
-            }
-        }
-    }
-    /* The same at the stage state xs from their values trig0 at the step's start x: with
-     * d = xs - x, sin(x + d) = sin x cos d + cos x sin d, sin d and cos d by their series to
-     * d^9 and d^10 (truncation below 1e-21 for |d| <= 0.05). An angle whose increment
-     * exceeds 0.05 in any lane (or is not finite) takes libmvec instead. */
-    static inline void exo_lanes_angle_trig_from(int lanes, int n_angles, const int *idx,
-                                                 const double *restrict x, const double *restrict xs,
-                                                 const double *restrict trig0, double *restrict trig, int first) {
-        for (int j = 0; j < n_angles; ++j) {
-            const double *restrict a0 = x + (size_t)idx[j] * lanes, *restrict a = xs + (size_t)idx[j] * lanes;
-            const double *restrict s0 = trig0 + (size_t)(first + 2 * j) * lanes, *restrict c0 = s0 + lanes;
-            double *restrict s = trig + (size_t)(first + 2 * j) * lanes;
-            double *restrict c = s + lanes;
-            int big = 0;
-    #ifdef EXO_OMP_SIMD
-    #pragma omp simd reduction(|:big)
-    #endif
-            for (int l = 0; l < lanes; ++l) {
-                const double d = a[l] - a0[l], z = d * d;
-                big |= !(fabs(d) <= 0.05);
-                const double sd = d + d * z * (-1.0 / 6.0 + z * (1.0 / 120.0 + z * (-1.0 / 5040.0 + z * (1.0 / 362880.0))));
-                const double cd = 1.0 + z * (-0.5 + z * (1.0 / 24.0 + z * (-1.0 / 720.0 + z * (1.0 / 40320.0
-                                  + z * (-1.0 / 3628800.0)))));
-                s[l] = s0[l] * cd + c0[l] * sd;
-                c[l] = c0[l] * cd - s0[l] * sd;
-            }
-            if (big) {
-    #ifdef EXO_OMP_SIMD
-    #pragma omp simd
-    #endif
-                for (int l = 0; l < lanes; ++l) {
-                    s[l] = sin(a[l]);
-                    c[l] = cos(a[l]);
-                }
-            }
-        }
-    }
+    #include "native/trig.h"
     /* The lane loop's RK4 arithmetic, vectorised (restrict, omp simd): the same operations in the
      * same order as _core's rk4_step, per entry, so each lane's x equals the scalar loop's to rounding
      * of the kernels alone. */
@@ -115,11 +46,11 @@ cdef extern from *:
         }
     }
     """
-    void exo_lanes_rotate(int lanes, int pairs, const double *sc0, const double *dsc, double *sc) nogil
-    void exo_lanes_angle_trig(int lanes, int n_angles, const int *idx, const double *x, double *trig,
-                              int first) nogil
-    void exo_lanes_angle_trig_from(int lanes, int n_angles, const int *idx, const double *x, const double *xs,
-                                   const double *trig0, double *trig, int first) nogil
+    void exo_rotate(int lanes, int pairs, const double *sc0, const double *rot, double *sc) nogil
+    void exo_rotation(int lanes, int pairs, const double *half, const double *full, double *rot) nogil
+    void exo_sincos_rows(int lanes, int n_angles, const int *idx, const double *x, double *sc) nogil
+    void exo_sincos_from(int lanes, int n_angles, const int *idx, const double *x, const double *xs,
+                         const double *sc0, double *sc) nogil
     void exo_lanes_axpy(int m, double *out, const double *x, double a, const double *k) nogil
     void exo_lanes_rk4_update(int n, int lanes, double *x, double h, const double *k1, const double *k2,
                               const double *k3, const double *k4, double *fin) nogil
@@ -195,17 +126,17 @@ cdef void _lanes_step(Lanes *b, lanes_fn f, int n, int n_ref, int n_angles, cons
     """One RK4 step of every lane from (t, X) with stage 1 already in K1 (rk4_step's stages, per lane)."""
     cdef int L = EXO_LANES
     cdef double half = 0.5 * h
-    exo_lanes_rotate(L, n_ref // 2, b.T1, b.DH, b.T2)
+    exo_rotate(L, n_ref // 2, b.T1, b.DH, b.T2)
     memcpy(b.T3, b.T2, n_ref * L * sizeof(double))
-    exo_lanes_rotate(L, n_ref // 2, b.T1, b.DF, b.T4)
+    exo_rotate(L, n_ref // 2, b.T1, b.DF, b.T4)
     exo_lanes_axpy(n * L, b.XS, b.X, half, b.K1)
-    exo_lanes_angle_trig_from(L, n_angles, angles, b.X, b.XS, b.T1, b.T2, n_ref)
+    exo_sincos_from(L, n_angles, angles, b.X, b.XS, b.T1 + n_ref * L, b.T2 + n_ref * L)
     f(t + half, b.XS, b.P, b.ON, b.T2, b.K2)
     exo_lanes_axpy(n * L, b.XS, b.X, half, b.K2)
-    exo_lanes_angle_trig_from(L, n_angles, angles, b.X, b.XS, b.T1, b.T3, n_ref)
+    exo_sincos_from(L, n_angles, angles, b.X, b.XS, b.T1 + n_ref * L, b.T3 + n_ref * L)
     f(t + half, b.XS, b.P, b.ON, b.T3, b.K3)
     exo_lanes_axpy(n * L, b.XS, b.X, h, b.K3)
-    exo_lanes_angle_trig_from(L, n_angles, angles, b.X, b.XS, b.T1, b.T4, n_ref)
+    exo_sincos_from(L, n_angles, angles, b.X, b.XS, b.T1 + n_ref * L, b.T4 + n_ref * L)
     f(t + h, b.XS, b.P, b.ON, b.T4, b.K4)
     memcpy(b.X0, b.X, n * L * sizeof(double))
     exo_lanes_rk4_update(n, L, b.X, h, b.K1, b.K2, b.K3, b.K4, b.FIN)
@@ -217,10 +148,10 @@ cdef void _lanes_next_trig(Lanes *b, lanes_block_fn ref, int n_ref, int n_angles
     cdef int L = EXO_LANES
     if (k + 1) % REFRESH == 0:
         ref((k + 1) * h, b.P, b.T2, b.T1)
-        exo_lanes_angle_trig(L, n_angles, angles, b.X, b.T1, n_ref)
+        exo_sincos_rows(L, n_angles, angles, b.X, b.T1 + n_ref * L)
     else:
         memcpy(b.T1, b.T4, n_ref * L * sizeof(double))     # the reference at this t + h
-        exo_lanes_angle_trig_from(L, n_angles, angles, b.X0, b.X, b.T1, b.T2, n_ref)
+        exo_sincos_from(L, n_angles, angles, b.X0, b.X, b.T1 + n_ref * L, b.T2 + n_ref * L)
         memcpy(b.T1 + n_ref * L, b.T2 + n_ref * L, 2 * n_angles * L * sizeof(double))
 
 
@@ -340,10 +271,13 @@ cdef void _lanes_group(Lanes *b, const Group *c, Py_ssize_t g, Py_ssize_t width)
     cdef long k = 0
     cdef double h = c.h, t
     _lanes_load(b, c, g, width)
+    c.ref_trig(0.25 * h, b.P, b.T1, b.T2)          # the reference's rotations by h/2 and h (trig.h)
+    c.ref_trig(0.5 * h, b.P, b.T1, b.T3)
+    c.ref_trig(h, b.P, b.T1, b.T4)
+    exo_rotation(L, n_ref // 2, b.T2, b.T3, b.DH)
+    exo_rotation(L, n_ref // 2, b.T3, b.T4, b.DF)
     c.ref_trig(0.0, b.P, b.T2, b.T1)
-    c.ref_trig(0.5 * h, b.P, b.T2, b.DH)
-    c.ref_trig(h, b.P, b.T2, b.DF)
-    exo_lanes_angle_trig(L, c.n_angles, c.angles, b.X, b.T1, n_ref)
+    exo_sincos_rows(L, c.n_angles, c.angles, b.X, b.T1 + n_ref * L)
     while True:
         t = k * h
         for l in range(L):

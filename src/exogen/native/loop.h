@@ -11,8 +11,14 @@
 #include <string.h>
 
 #include "metrics.h"
+#include "trig.h"
 
 #define EXO_MAX_JOINTS 16
+#define EXO_MAX_ANGLES (2 * EXO_MAX_JOINTS)
+/* steps between libm refreshes of the carried sin and cos (the addition formula in between) */
+#ifndef EXO_REFRESH
+#define EXO_REFRESH 8
+#endif
 
 /* The kernel ABI of generated/NAME_kernels.h and the controllers' shims (generated/exo_models.pxi). */
 typedef void (*exo_loop_fn)(double t, const double *state, const void *params, int dist_on, const double *trig,
@@ -46,12 +52,14 @@ typedef struct {
     long faults;                 /* samples whose status was not OK */
 } exo_sampler;
 
-/* One closed loop of one model: its kernel, its reference's sin and cos, its parameters. */
+/* One closed loop of one model: its kernel, its reference's sin and cos, its parameters. The kernel's
+ * trig input: the reference's sin and cos (n_ref), then sin and cos of each angle state angles[j]. */
 typedef struct {
     exo_loop_fn f;
     exo_trig_fn ref;
     const void *p;
-    int n, n_out, n_trig;        /* state entries, recorded outputs, the reference's sin and cos */
+    int n, n_out, n_ref;         /* state entries, recorded outputs, the reference's sin and cos */
+    int n_angles, angles[EXO_MAX_ANGLES];
     double h;
     long k_on;                   /* first step with the disturbance on */
     exo_delay *delay;            /* NULL: the Taylor (or no) delay, in the kernel */
@@ -72,10 +80,38 @@ typedef struct {
     double *met;                 /* 6 joints: IAE, ISE, SSE, then the same over t >= t_on */
 } exo_track;
 
-/* The work buffer of exo_advance: k1, outputs, k2, k3, k4, stage state, qdel; then 3 n_trig of trig. */
+/* The work buffer of exo_advance: k1, outputs, k2, k3, k4, stage state, qdel. */
 static inline long exo_work_size(int n, int n_out, int joints)
 {
     return 5L * n + n_out + 2L * joints;
+}
+
+/* The trig buffer a run carries from step to step: the kernel's trig at t, t + h/2 and t + h (n_ref +
+ * 2 n_angles each), then the reference's sin and cos of ref_freq h/2 and of ref_freq h. */
+static inline long exo_trig_size(const exo_system *s)
+{
+    return 3L * (s->n_ref + 2L * s->n_angles) + 2L * s->n_ref;
+}
+
+/* The kernel's trig at (t, x) by libm. */
+static inline void exo_trig_at(const exo_system *s, double t, const double *x, double *trig)
+{
+    s->ref(t, s->p, trig);
+    exo_sincos_rows(1, s->n_angles, s->angles, x, trig + s->n_ref);
+}
+
+/* A run's trig buffer at step k and state x (before its first step, and after x is changed from outside):
+ * the kernel's trig by libm and the reference's rotations by h/2 and h (exo_rotation). */
+static inline void exo_trig_start(const exo_system *s, long k, const double *x, double *trig)
+{
+    double quarter[2 * EXO_MAX_JOINTS], half[2 * EXO_MAX_JOINTS], full[2 * EXO_MAX_JOINTS];
+    double *rot = trig + 3 * (s->n_ref + 2 * s->n_angles);
+    exo_trig_at(s, (double)k * s->h, x, trig);
+    s->ref(0.25 * s->h, s->p, quarter);
+    s->ref(0.5 * s->h, s->p, half);
+    s->ref(s->h, s->p, full);
+    exo_rotation(1, s->n_ref / 2, quarter, half, rot);
+    exo_rotation(1, s->n_ref / 2, half, full, rot + s->n_ref);
 }
 
 /* q_i(s) from the ring (steps up to k): cubic Hermite on q and qdot; q_i(0) before t = 0.
@@ -107,42 +143,55 @@ static inline const double *exo_qdel(const exo_system *s, long k, double t, doub
 }
 
 /* Classical RK4 from step k: x <- x + h/6 (k1 + 2 k2 + 2 k3 + k4). 0 if the new state is not finite.
- * Stage 1 also records the outputs at the step's start when asked (work + n). trig: [at t | at t + h/2 |
- * at t + h], n_trig each: on entry the first holds the reference's sin and cos at t, on return at t + h.
- * Stages 2 and 3 share t + h/2. */
+ * Stage 1 also records the outputs at the step's start when asked (work + n). trig (exo_trig_size): the
+ * kernel's trig at step k's (t, x) on entry, at step k + 1's on return. Every EXO_REFRESH steps it comes
+ * from libm; otherwise, and at the stages, the reference's by rotation and the angles' by the addition
+ * formula from the step's start. Stages 2 and 3 share t + h/2. */
 static inline int exo_rk4_step(const exo_system *s, long k, double *x, double *work, double *trig, int outputs)
 {
-    const int n = s->n;
+    const int n = s->n, m = s->n_ref + 2 * s->n_angles, pairs = s->n_ref / 2, A = s->n_angles;
     double *k1 = work, *k2 = work + n + s->n_out, *k3 = k2 + n, *k4 = k3 + n, *xs = k4 + n, *qdel = xs + n;
-    double *trig_half = trig + s->n_trig, *trig_end = trig_half + s->n_trig;
+    double *trig_half = trig + m, *trig_end = trig_half + m;
+    const double *rot = trig_end + m, *angles0 = trig + s->n_ref;
     const double h = s->h, half = 0.5 * s->h, t = (double)k * s->h;
     const int on = k >= s->k_on;
     int finite = 1;
+    if (k % EXO_REFRESH == 0)
+        exo_trig_at(s, t, x, trig);
     s->f(t, x, s->p, on, trig, exo_qdel(s, k, t, qdel), k1, outputs ? work + n : NULL);
-    s->ref(t + half, s->p, trig_half);
-    s->ref(t + h, s->p, trig_end);
+    exo_rotate(1, pairs, trig, rot, trig_half);
+    exo_rotate(1, pairs, trig, rot + s->n_ref, trig_end);
     for (int i = 0; i < n; ++i)
         xs[i] = x[i] + half * k1[i];
+    exo_sincos_from(1, A, s->angles, x, xs, angles0, trig_half + s->n_ref);
     s->f(t + half, xs, s->p, on, trig_half, exo_qdel(s, k, t + half, qdel), k2, NULL);
     for (int i = 0; i < n; ++i)
         xs[i] = x[i] + half * k2[i];
+    exo_sincos_from(1, A, s->angles, x, xs, angles0, trig_half + s->n_ref);
     s->f(t + half, xs, s->p, on, trig_half, exo_qdel(s, k, t + half, qdel), k3, NULL);
     for (int i = 0; i < n; ++i)
         xs[i] = x[i] + h * k3[i];
+    exo_sincos_from(1, A, s->angles, x, xs, angles0, trig_end + s->n_ref);
     s->f(t + h, xs, s->p, on, trig_end, exo_qdel(s, k, t + h, qdel), k4, NULL);
+    memcpy(xs, x, (size_t)n * sizeof(double));
     for (int i = 0; i < n; ++i) {
         x[i] = x[i] + (h / 6.0) * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
         if (!isfinite(x[i]))
             finite = 0;
     }
-    memcpy(trig, trig_end, (size_t)s->n_trig * sizeof(double));
+    if ((k + 1) % EXO_REFRESH != 0)
+        exo_sincos_from(1, A, s->angles, xs, x, angles0, trig_end + s->n_ref);
+    memcpy(trig, trig_end, (size_t)m * sizeof(double));
     return finite;
 }
 
-/* The outputs at step k's state without stepping (the last sample; the Stepper's outputs()), at work + n. */
-static inline void exo_record_outputs(const exo_system *s, long k, const double *x, double *work, const double *trig)
+/* The outputs at step k's state without stepping (the last sample; the Stepper's outputs()), at work + n.
+ * At a refresh step the trig comes from libm first, as exo_rk4_step's would. */
+static inline void exo_record_outputs(const exo_system *s, long k, const double *x, double *work, double *trig)
 {
     const double t = (double)k * s->h;
+    if (k % EXO_REFRESH == 0)
+        exo_trig_at(s, t, x, trig);
     s->f(t, x, s->p, k >= s->k_on, trig, exo_qdel(s, k, t, work + 5 * s->n + s->n_out), work, work + s->n);
 }
 

@@ -5,6 +5,7 @@
 cdef extern from "native/loop.h" nogil:
     enum:
         EXO_MAX_JOINTS
+        EXO_MAX_ANGLES
     ctypedef struct Delay "exo_delay":
         int joints
         long size
@@ -33,7 +34,9 @@ cdef extern from "native/loop.h" nogil:
         const void *p
         int n
         int n_out
-        int n_trig
+        int n_ref
+        int n_angles
+        int angles[EXO_MAX_ANGLES]
         double h
         long k_on
         Delay *delay
@@ -53,8 +56,11 @@ cdef extern from "native/loop.h" nogil:
         double prev[EXO_MAX_JOINTS]
         double *met
     long work_size "exo_work_size"(int n, int n_out, int joints)
+    long trig_size "exo_trig_size"(const System *s)
+    void trig_at "exo_trig_at"(const System *s, double t, const double *x, double *trig)
+    void trig_start "exo_trig_start"(const System *s, long k, const double *x, double *trig)
     int rk4_step "exo_rk4_step"(const System *s, long k, double *x, double *work, double *trig, int outputs)
     void record_outputs "exo_record_outputs"(const System *s, long k, const double *x, double *work,
-                                             const double *trig)
+                                             double *trig)
     long advance "exo_advance"(const System *s, double *x, long k, long k_end, long n_steps, Store *st, Track *tr,
                                Sampler *smp, double *work, double *trig)

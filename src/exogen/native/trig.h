@@ -1,0 +1,101 @@
+/* The sin and cos a run loop carries (docs/design.md section 7): rows of (sin, cos) pairs advanced by the
+ * addition formula, for the reference (a fixed rotation per step) and the state's angles (a series in the
+ * increment). Plain C99, header only; shared by the scalar loop (loop.h, lanes = 1) and the SIMD lanes
+ * (lanes.pxi), whose rows hold `lanes` values each (structure of arrays). Written as s0 + (small), with
+ * cos d - 1 rather than cos d, so each value is within about an ulp of libm's. */
+#ifndef EXOGEN_TRIG_H
+#define EXOGEN_TRIG_H
+
+#include <math.h>
+#include <stddef.h>
+
+#if defined(EXO_OMP_SIMD)
+#define EXO_SIMD _Pragma("omp simd")
+#define EXO_SIMD_OR _Pragma("omp simd reduction(|:big)")
+#else
+#define EXO_SIMD
+#define EXO_SIMD_OR
+#endif
+
+/* sin and cos of the pairs' angles by libm: sc[2 p] = sin(a_p), sc[2 p + 1] = cos(a_p). */
+static inline void exo_sincos_rows(int lanes, int n_angles, const int *idx, const double *restrict x,
+                                   double *restrict sc)
+{
+    for (int j = 0; j < n_angles; ++j) {
+        const double *restrict a = x + (size_t)idx[j] * (size_t)lanes;
+        double *restrict s = sc + (size_t)(2 * j) * (size_t)lanes, *restrict c = s + lanes;
+        EXO_SIMD
+        for (int l = 0; l < lanes; ++l) {
+            s[l] = sin(a[l]);
+            c[l] = cos(a[l]);
+        }
+    }
+}
+
+/* The rotation by angles d_p from (sin, cos) of d_p (full) and of d_p / 2 (half): (sin d, cos d - 1),
+ * with cos d - 1 = -2 sin^2(d / 2) to full precision. */
+static inline void exo_rotation(int lanes, int pairs, const double *restrict half, const double *restrict full,
+                                double *restrict rot)
+{
+    for (size_t i = 0; i < (size_t)(2 * pairs) * (size_t)lanes; ++i)
+        rot[i] = full[i];
+    for (int p = 0; p < pairs; ++p) {
+        const double *restrict s = half + (size_t)(2 * p) * (size_t)lanes;
+        double *restrict cm = rot + (size_t)(2 * p + 1) * (size_t)lanes;
+        for (int l = 0; l < lanes; ++l)
+            cm[l] = -2.0 * s[l] * s[l];
+    }
+}
+
+/* Pairs advanced by their rotation rot (exo_rotation): sc = (sin(a + d), cos(a + d)) from sc0. */
+static inline void exo_rotate(int lanes, int pairs, const double *restrict sc0, const double *restrict rot,
+                              double *restrict sc)
+{
+    for (int p = 0; p < pairs; ++p) {
+        const size_t r = (size_t)(2 * p) * (size_t)lanes;
+        const double *restrict s0 = sc0 + r, *restrict c0 = s0 + lanes, *restrict ds = rot + r;
+        const double *restrict dc = ds + lanes;
+        double *restrict s = sc + r, *restrict c = s + lanes;
+        EXO_SIMD
+        for (int l = 0; l < lanes; ++l) {
+            s[l] = s0[l] + (s0[l] * dc[l] + c0[l] * ds[l]);
+            c[l] = c0[l] + (c0[l] * dc[l] - s0[l] * ds[l]);
+        }
+    }
+}
+
+/* The angles' sin and cos at state xs from their values sc0 at state x: with d = xs - x, sin d and
+ * cos d - 1 by their series to d^9 and d^10 (truncation below 1e-21 for |d| <= 0.05). An angle whose
+ * increment exceeds 0.05 in any lane (or is not finite) takes libm instead. */
+static inline void exo_sincos_from(int lanes, int n_angles, const int *idx, const double *restrict x,
+                                   const double *restrict xs, const double *restrict sc0, double *restrict sc)
+{
+    for (int j = 0; j < n_angles; ++j) {
+        const double *restrict a0 = x + (size_t)idx[j] * (size_t)lanes, *restrict a = xs + (size_t)idx[j] * (size_t)lanes;
+        const double *restrict s0 = sc0 + (size_t)(2 * j) * (size_t)lanes, *restrict c0 = s0 + lanes;
+        double *restrict s = sc + (size_t)(2 * j) * (size_t)lanes, *restrict c = s + lanes;
+        int big = 0;
+        EXO_SIMD_OR
+        for (int l = 0; l < lanes; ++l)
+            big |= !(fabs(a[l] - a0[l]) <= 0.05);
+        if (big) {
+            EXO_SIMD
+            for (int l = 0; l < lanes; ++l) {
+                s[l] = sin(a[l]);
+                c[l] = cos(a[l]);
+            }
+            continue;
+        }
+        EXO_SIMD
+        for (int l = 0; l < lanes; ++l) {
+            const double d = a[l] - a0[l], z = d * d;
+            const double sd = d + d * z * (-1.0 / 6.0 + z * (1.0 / 120.0 + z * (-1.0 / 5040.0 + z * (1.0 / 362880.0))));
+            const double cm = z * (-0.5 + z * (1.0 / 24.0 + z * (-1.0 / 720.0 + z * (1.0 / 40320.0
+                              + z * (-1.0 / 3628800.0)))));
+            s[l] = s0[l] + (s0[l] * cm + c0[l] * sd);
+            c[l] = c0[l] + (c0[l] * cm - s0[l] * sd);
+        }
+    }
+}
+
+#endif
