@@ -7,7 +7,7 @@ SCENARIO ?= hgo-do
 CORE_SOURCES := $(wildcard generated/*.c generated/*.h generated/*.pxi generated/*.py) \
                 $(wildcard src/exogen/*.pyx src/exogen/native/*) setup.py pyproject.toml
 
-.PHONY: all install install-test derive check-generated build run test bench bench-derive embedded embedded-size clean
+.PHONY: all install install-test derive check-generated build run test docs bench bench-derive embedded embedded-size clean
 
 all: test
 
@@ -53,6 +53,10 @@ run: $(VENV)/.installed
 ## test: install the test and plot extras and run the suite
 test: $(VENV)/.installed-test
 	$(PY) -m pytest -q
+
+## docs: regenerate docs/scenario-keys.md from the schema (tests/test_docs.py fails when it is stale)
+docs: $(VENV)/.installed
+	$(PY) -m exogen.scenario_keys > docs/scenario-keys.md.tmp && mv docs/scenario-keys.md.tmp docs/scenario-keys.md
 
 ## bench: generated kernels vs the numpy reference (writes bench/results.json)
 bench: $(VENV)/.installed-test
