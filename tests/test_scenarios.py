@@ -1,8 +1,12 @@
 """The paper's scenarios end to end: what section 6 shows, and what docs/design.md section 6-7 adds (issue 4).
 
-Every number the README prints under "Reproducing the paper" and in the "Beyond the paper" bullets checked here
-is asserted at its printed precision, over the window the README states (issue 13).
+Every number README.md prints under "What the runs show" and docs/guide.md under "Reproducing the paper" (the
+metrics table) and "Beyond the paper" checked here is asserted at its printed precision, over the window the
+text states (issue 13); test_printed_where_they_live checks that each stands in the document named.
 """
+import re
+from pathlib import Path
+
 import numpy as np
 import pytest
 
@@ -55,7 +59,7 @@ def assert_printed(value, printed):
         mantissa, _, exp = p.lower().partition("e")
         decimals = len(mantissa.split(".")[1]) if "." in mantissa else 0
         half = 0.5 * 10.0 ** (int(exp or 0) - decimals)
-        assert abs(v - float(p)) <= half * (1 + 1e-9), f"measured {v!r}, README prints {p}"
+        assert abs(v - float(p)) <= half * (1 + 1e-9), f"measured {v!r}, the docs print {p}"
 
 
 @pytest.mark.parametrize("value, printed", [(0.1000291, "0.100"), (0.262566, "0.263"), (2.588e-4, "2.6e-4"),
@@ -76,7 +80,7 @@ def test_bundled_scenarios():
                                   "hgo-do-fb", "nominal"]
 
 
-# The README's metrics table: (scenario, channel, window, IAE, ISE, RMSE), joint 1 / joint 2.
+# docs/guide.md's metrics table: (scenario, channel, window, IAE, ISE, RMSE), joint 1 / joint 2.
 TABLE = [
     ("nominal", "tracking", "whole run", "2.10 / 5.53", "0.230 / 1.64", "0.088 / 0.234"),
     ("do-full-state", "tracking", "whole run", "0.198 / 0.542", "0.031 / 0.168", "0.032 / 0.075"),
@@ -316,3 +320,35 @@ def test_plant_section_makes_a_mismatch():
     p = mism.params()
     assert np.allclose(p["plant"]["m"], [3.6, 2.4]) and np.allclose(p["ctrl"]["m"], [3.0, 2.0])
     assert not np.array_equal(exogen.simulate(base).x, exogen.simulate(mism).x)
+
+
+# Where each number asserted above is printed: the phrase as the document words it (white space and bold folded).
+PRINTED = {
+    "README.md": [
+        "below 1e-9 rad on 8-10 s (max |e| 4.0e-6 rad on 5-10 s)", "mean |e| over 20-30 s: 0.100 / 0.263 rad",
+        "within about 1.5 s of the step (mean |e| over 20-30 s: 0.0020 / 0.0087 rad)",
+        "fails for the first 0.20 / 0.19 s after the step", "0.70-0.76 of the predicted bias over 15-30 s",
+        "mean |e| 0.089 / 0.231 rad over 20-30 s", "(theta = 30): tracking RMSE over 15-30 s is 0.0035 / 0.0155 rad",
+        "within 1.35x of full-state feedback with the DO (0.0026 / 0.0115)",
+        "tau_load = [0.5, 0.1] N m from t = 10 s", "r_ij = 0.1 s",
+        "IAE 1.49, ISE 0.84, RMSE 0.20; exogen measures 2.63 / 0.81, 0.70 / 0.060 and 0.152 / 0.045"],
+    "docs/guide.md": [
+        *(f"| {iae} | {ise} | {rms} |" for *_, iae, ise, rms in TABLE), "| 1.49 | 0.84 | 0.20 |",
+        "tau_load = [0.5, 0.1] N m from t = 10 s and r_ij = 0.1 s",
+        "falls 2.5-3.7x per halving of r from 0.2 to 0.025 s (nominal, do-full-state, hgo-do-fb)",
+        "0.3 % at r = 0.1 s, 2.5 % at 0.4 s, 6 % at 0.8 s and 22 % at 1.6 s",
+        "RMSE over 15-30 s is 0.0035 / 0.0155 rad either way at r = 0.1 s, and at 0.4 s 0.0035 / 0.0156 with the "
+        "Taylor form against 0.0035 / 0.0155 exact",
+        "the filtered HGO at theta = 45 converges from xhat(0) = 0 to within 0.05 rad/s by 0.40 s, the HGO at "
+        "theta = 30 by 0.41 s", "is 3-7 % lower over 2-10 s", "it is up to 2 % higher",
+        "falls by 24-43 % over t >= 11 s, but only by 0.3-7.5 % over t >= t_on = 10 s",
+        "from 0.0026 / 0.0115 to 0.00074 / 0.0033 rad"],
+}
+
+
+@pytest.mark.parametrize("doc", sorted(PRINTED))
+def test_printed_where_they_live(doc):
+    text = re.sub(r"\s+", " ", (Path(__file__).resolve().parents[1] / doc).read_text(encoding="utf-8"))
+    text = text.replace("**", "")
+    missing = [phrase for phrase in PRINTED[doc] if phrase not in text]
+    assert not missing, f"{doc} no longer prints: {missing}"
