@@ -4,6 +4,7 @@ from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from . import models, stability
 from .models import native, shown
@@ -31,20 +32,20 @@ class BatchResult:
     rmse_on: np.ndarray
     t_diverged: np.ndarray
     params: np.ndarray
-    t: np.ndarray = None
-    states: np.ndarray = None
+    t: np.ndarray | None = None
+    states: np.ndarray | None = None
 
     @property
-    def diverged(self):
+    def diverged(self) -> np.ndarray:
         return np.isfinite(self.t_diverged)
 
 
-def initial_states(scenario, params):
+def initial_states(scenario: Scenario, params: np.ndarray) -> np.ndarray:
     """Per-run closed-loop initial states: the DO's state from each run's own alpha and model."""
     return scenario.initial_state(np.asarray(params))
 
 
-def trajectory_bytes(scenario, n_runs, decimate=1):
+def trajectory_bytes(scenario: Scenario, n_runs: int, decimate: int = 1) -> int:
     """Memory the stored trajectories of a batch take: N x samples x states x 8 bytes."""
     return n_runs * (scenario.n_steps // decimate + 1) * len(scenario.initial_state()) * 8
 
@@ -81,7 +82,8 @@ def _check(scenario, params, threads, decimate, x0):
     return params, int(min(threads, 1024)), int(min(decimate, scenario.n_steps + 1)), np.ascontiguousarray(x)
 
 
-def simulate_batch(scenario, params, threads=1, trajectories=False, decimate=1, x0=None, simd=False):
+def simulate_batch(scenario: Scenario, params: np.ndarray, threads: int | None = 1, trajectories: bool = False,
+                   decimate: int = 1, x0: ArrayLike | None = None, simd: bool = False) -> BatchResult:
     """Run the scenario's closed loop once per parameter record, in compiled code.
 
     params: a record array (N,) of exogen.model(model_file).dtype (start from
@@ -110,7 +112,7 @@ def simulate_batch(scenario, params, threads=1, trajectories=False, decimate=1, 
         ext = bool(extended(params).any())            # one kernel family for the whole batch
         angles = np.array(m.meta["angles"][scenario.kernel_mode], dtype=np.intc)
         rows = np.array([m.meta["reference_outputs"].index(f"q{i + 1}d") for i in range(J)], dtype=np.intc)
-        args = (m.index, m.lane_index(scenario.kernel_mode, scenario.model, ext), flat, x, scenario.h,
+        args: tuple = (m.index, m.lane_index(scenario.kernel_mode, scenario.model, ext), flat, x, scenario.h,
                 scenario.n_steps, k_on, decimate, traj, met, t_bad, angles, q_index, rows)
         lanes = native("_lanes")
         runner, step = lanes.run_lanes_chunk, lanes.LANES

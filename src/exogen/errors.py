@@ -1,4 +1,10 @@
 """Errors exogen raises on purpose."""
+from typing import TYPE_CHECKING
+
+if TYPE_CHECKING:
+    import numpy as np
+
+    from .simulate import Result
 
 
 class ScenarioError(ValueError):
@@ -7,14 +13,14 @@ class ScenarioError(ValueError):
     Always one line: any line break in the message (a value's repr) becomes a space.
     """
 
-    def __init__(self, message):
+    def __init__(self, message: object) -> None:
         super().__init__(" ".join(str(message).split()))
 
 
 class SimulationDiverged(RuntimeError):
     """The closed loop left the finite numbers: `t` and `state` where, `result` what was computed before."""
 
-    def __init__(self, t, state, result):
+    def __init__(self, t: float, state: "np.ndarray", result: "Result | None") -> None:
         self.t, self.state, self.result = t, state, result
         super().__init__(f"simulation diverged at t = {t:.6g} s: state = {[float(v) for v in state]}; "
                          f"{0 if result is None else len(result.t)} samples kept")

@@ -16,6 +16,7 @@ import importlib
 from pathlib import Path
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from .generated import MODELS as _META
 
@@ -109,7 +110,7 @@ def check_record(name, params, count=None):
 class Model:
     """One generated model: its chain, its parameter layout, and its model kernels on numpy arrays."""
 
-    def __init__(self, name):
+    def __init__(self, name: str) -> None:
         self.meta = meta(name)
         self.name = name
         self.index = self.meta["index"]
@@ -122,10 +123,10 @@ class Model:
         self._loops = {tuple(k): i for i, k in enumerate(self.meta["loops"])}
         self._lanes = {tuple(k): i for i, k in enumerate(self.meta["lanes"])}
 
-    def __repr__(self):
+    def __repr__(self) -> str:
         return f"exogen.model({self.name!r}): {self.n} joints ({', '.join(self.joints)})"
 
-    def params(self, **links):
+    def params(self, **links: ArrayLike) -> np.ndarray:
         """A parameter record with the model file's numbers, the plant's and the controller's model
         overridden by m=, l=, d=, I=, g= (see default_params)."""
         p = default_params(self.name)
@@ -138,7 +139,7 @@ class Model:
             p["plant"][key] = p["ctrl"][key] = v
         return p
 
-    def variant(self, variant):
+    def variant(self, variant: str) -> str:
         if variant not in self.variants:
             raise ValueError(f"model {self.name!r} has variants {', '.join(map(repr, self.variants))}, "
                              f"not {shown(variant)}")
@@ -156,52 +157,58 @@ class Model:
         x[0::2], x[1::2] = as_vector(q, self.n, "q"), as_vector(qdot, self.n, "qdot")
         return x
 
-    def M(self, q, variant="lagrangian", params=None, **links):
+    def M(self, q: ArrayLike, variant: str = "lagrangian", params: np.ndarray | None = None,
+          **links: ArrayLike) -> np.ndarray:
         """Inertia matrix M(q), (n, n) (eq. 1-2)."""
         return self._block("M", variant, as_vector(q, self.n, "q"), params, links).reshape(self.n, self.n)
 
-    def c(self, q, qdot, variant="lagrangian", params=None, **links):
+    def c(self, q: ArrayLike, qdot: ArrayLike, variant: str = "lagrangian", params: np.ndarray | None = None,
+          **links: ArrayLike) -> np.ndarray:
         """Coriolis and centrifugal vector c(q, qdot) = C(q, qdot) qdot, (n,) (eq. 1-2)."""
         return self._block("c", variant, self._state(q, qdot), params, links)
 
-    def G(self, q, variant="lagrangian", params=None, **links):
+    def G(self, q: ArrayLike, variant: str = "lagrangian", params: np.ndarray | None = None,
+          **links: ArrayLike) -> np.ndarray:
         """Gravity vector G(q), (n,) (eq. 1-2)."""
         return self._block("G", variant, as_vector(q, self.n, "q"), params, links)
 
-    def J(self, q, variant="lagrangian", params=None, **links):
+    def J(self, q: ArrayLike, variant: str = "lagrangian", params: np.ndarray | None = None,
+          **links: ArrayLike) -> np.ndarray:
         """Jacobian of the interaction point d(x, y)/dq, (2, n) (eq. 6)."""
         return self._block("J", variant, as_vector(q, self.n, "q"), params, links).reshape(2, self.n)
 
-    def foot(self, q, variant="lagrangian", params=None, **links):
+    def foot(self, q: ArrayLike, variant: str = "lagrangian", params: np.ndarray | None = None,
+             **links: ArrayLike) -> np.ndarray:
         """Interaction point (x, y), (2,): the hip at (0, sum l) (eq. 5)."""
         return self._block("foot", variant, as_vector(q, self.n, "q"), params, links)
 
-    def qddot(self, q, qdot, tau, variant="lagrangian", params=None, **links):
+    def qddot(self, q: ArrayLike, qdot: ArrayLike, tau: ArrayLike, variant: str = "lagrangian",
+              params: np.ndarray | None = None, **links: ArrayLike) -> np.ndarray:
         """Forward dynamics of the plant without interaction: M^-1 (tau - c - G), (n,) (eq. 1)."""
         inp = np.concatenate([self._state(q, qdot), as_vector(tau, self.n, "tau")])
         return self._block("qddot", variant, inp, params, links)
 
-    def loop_index(self, mode, variant="lagrangian", extended=False):
+    def loop_index(self, mode: str, variant: str = "lagrangian", extended: bool = False) -> int:
         """Row of the closed loop (mode, variant, extended) in the generated kernel table."""
         return self._loops[(mode, self.variant(variant), bool(extended))]
 
-    def lane_index(self, mode, variant="lagrangian", extended=False):
+    def lane_index(self, mode: str, variant: str = "lagrangian", extended: bool = False) -> int:
         return self._lanes[(mode, self.variant(variant), bool(extended))]
 
-    def states(self, mode):
+    def states(self, mode: str) -> list[str]:
         """Names of the closed-loop state entries of `mode`."""
         return list(self.meta["modes"][mode])
 
     @property
-    def outputs(self):
+    def outputs(self) -> list[str]:
         """Names of the closed loops' recorded outputs."""
         return list(self.meta["outputs"])
 
-    def columns(self, names, *patterns):
+    def columns(self, names: list[str], *patterns: str) -> list[int]:
         """Indices into `names` of pattern.format(i=joint) per joint and pattern, e.g. ("q{i}", "q{i}dot")."""
         return [names.index(p.format(i=i + 1)) for i in range(self.n) for p in patterns]
 
-    def view(self, names, *patterns):
+    def view(self, names: list[str], *patterns: str) -> slice | list[int]:
         """columns() as a slice when evenly spaced (numpy then views, not copies), else the index list."""
         idx = self.columns(names, *patterns)
         step = idx[1] - idx[0] if len(idx) > 1 else 1
@@ -209,14 +216,16 @@ class Model:
             return slice(idx[0], idx[-1] + 1, step)
         return idx
 
-    def log_slices(self):
+    def log_slices(self) -> dict[str, slice]:
         """{name: slice} of a sampled run's controller log (generated controller meta "log")."""
         out, at = {}, 0
         for name, size in self.meta["controller"]["log"]:
             out[name], at = slice(at, at + size), at + size
         return out
 
-    def closed_loop(self, mode, t, state, params, dist_on=False, variant="lagrangian", extended=False, qdel=None):
+    def closed_loop(self, mode: str, t: float, state: ArrayLike, params: np.ndarray, dist_on: bool = False,
+                    variant: str = "lagrangian", extended: bool = False,
+                    qdel: ArrayLike | None = None) -> tuple[np.ndarray, np.ndarray]:
         """(dx, outputs) of one closed loop at one state (eq. 1-29); qdel: q_i(t - r_ij), (n, 2), or the
         Taylor delay (eq. 7-8) when None."""
         index = self.loop_index(mode, variant, extended)
@@ -227,7 +236,7 @@ class Model:
                                    len(self.outputs), d)
 
 
-def controller_sources(name):
+def controller_sources(name: str) -> list[Path]:
     """Paths of model `name`'s embedded controller sources, both precisions: NAME_controller{,_f32}.{c,h}.
 
     Plain C99 for a controller board (docs/design.md section 10.5): copy one precision's pair into the
@@ -244,6 +253,6 @@ def controller_sources(name):
 
 
 @functools.lru_cache(maxsize=None)
-def model(name):
+def model(name: str) -> Model:
     """The Model of a generated model file: exogen.model("exo3")."""
     return Model(meta(name)["name"])

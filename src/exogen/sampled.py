@@ -6,10 +6,16 @@ applied torque, a status per sample. A scenario with controller.rate_hz
 runs the plant by RK4 at h and the controller every 1/rate_hz on measured
 angles (encoder quantization and Gaussian noise, [sensor]), its torque held.
 """
+from typing import TYPE_CHECKING
+
 import numpy as np
+from numpy.typing import ArrayLike
 
 from . import models
 from .models import as_vector, native, shown
+
+if TYPE_CHECKING:
+    from .scenario import Scenario
 
 CONFIGS = ("NOMINAL", "DO", "HGO_DO", "HGO_DO_FB")
 METHODS = ("rk4", "euler")
@@ -35,8 +41,9 @@ class Controller:
     (default: the model file's numbers).
     """
 
-    def __init__(self, model, q0, *, kp, kd, alpha, theta, Ts, tau_max=np.inf, config="HGO_DO_FB",
-                 method="rk4", observer="hgo", single=False, **links):
+    def __init__(self, model: str, q0: ArrayLike, *, kp: ArrayLike, kd: ArrayLike, alpha: ArrayLike,
+                 theta: ArrayLike, Ts: float, tau_max: ArrayLike = np.inf, config: str = "HGO_DO_FB",
+                 method: str = "rk4", observer: str = "hgo", single: bool = False, **links: ArrayLike) -> None:
         m = models.model(model)
         self.model, self.n = m, m.n
         p = m.params(**links)["ctrl"]
@@ -55,7 +62,8 @@ class Controller:
                                      as_vector(q0, m.n, "q0"))
 
     @classmethod
-    def from_scenario(cls, scenario, q0=None, single=None):
+    def from_scenario(cls, scenario: "Scenario", q0: ArrayLike | None = None,
+                      single: bool | None = None) -> "Controller":
         """The controller a scenario with controller.rate_hz runs (its gains, model and actuator limit)."""
         p, c = scenario.params(), scenario.data["controller"]
         rate = scenario.rate_hz
@@ -68,7 +76,8 @@ class Controller:
                    Ts=1.0 / rate, tau_max=p["tau_max"], config=config(scenario), method=c["discretization"],
                    observer=c["observer"], single=single, **{k: p["ctrl"][k] for k in models.LINK_KEYS})
 
-    def step(self, q, qdot=None, q_d=None, qdot_d=None, qddot_d=None):
+    def step(self, q: ArrayLike, qdot: ArrayLike | None = None, q_d: ArrayLike | None = None,
+             qdot_d: ArrayLike | None = None, qddot_d: ArrayLike | None = None) -> np.ndarray:
         """One sample: the torque to hold until the next; .status says what the step did (STATUS)."""
         n = self.n
         ref = [as_vector(0.0 if v is None else v, n, k) for k, v in (("q_d", q_d), ("qdot_d", qdot_d),
@@ -80,25 +89,25 @@ class Controller:
         return tau
 
     @property
-    def status(self):
+    def status(self) -> str:
         """The last step's status: 'OK', 'SATURATED', 'BAD_MEASUREMENT' or 'BAD_STATE'."""
         return STATUS[self._c.status]
 
-    def reset(self, q):
+    def reset(self, q: ArrayLike) -> None:
         """Restart the observers from the measured angles q."""
         self._c.reset(as_vector(q, self.n, "q"))
 
-    def set_observer(self, s):
+    def set_observer(self, s: ArrayLike) -> None:
         """Overwrite the observer state [qhat1, what1, ..., z1.., eta1..] (4 n entries)."""
         self._c.set_observer(as_vector(s, 4 * self.n, "s"))
 
     @property
-    def observer(self):
+    def observer(self) -> np.ndarray:
         """The observer state, 4 n entries: qhat, what per joint, then z, then eta (filtered HGO)."""
         return self._c.log()[self.model.log_slices()["s"]]
 
     @property
-    def tauhat(self):
+    def tauhat(self) -> np.ndarray:
         """The DO estimate (acceleration units) and its torque form M tauhat, (2, n)."""
         log, part = self._c.log(), self.model.log_slices()
         return np.stack([log[part["tauhat"]], log[part["tauhat_d"]]])

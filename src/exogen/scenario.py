@@ -11,6 +11,7 @@ import os
 import tomllib
 from dataclasses import dataclass, field
 from importlib import resources
+from typing import Any, Sequence
 
 import numpy as np
 
@@ -19,6 +20,9 @@ from .params import build_params, initial_state
 from .safety import huge_int, name_problem, read_text
 from .schema import (DEFAULT_MODEL, LINK, MAX_STEPS, MODEL_FILES, MODES, OPTIONAL_SECTIONS, RK4_REAL_BOUND, SCHEMA,
                      Where, _all_keys, _check, _unknown)
+
+#: --set strings 'section.key=value', or a {section: {key: value}} document
+Overrides = Sequence[str] | dict[str, Any] | None
 
 
 def _merge(where, base, doc):
@@ -90,7 +94,7 @@ def scenario_dir():
     return resources.files("exogen.scenarios")
 
 
-def available():
+def available() -> list[str]:
     """Names of the bundled scenarios."""
     return sorted(p.name[:-5] for p in scenario_dir().iterdir() if p.name.endswith(".toml"))
 
@@ -115,7 +119,7 @@ def _defaults():
             "initial": {}, "interaction": {"delay": "taylor"}, "disturbance": {}, "simulation": {}}
 
 
-def load_scenario(name_or_path, overrides=None):
+def load_scenario(name_or_path: str | os.PathLike[str], overrides: Overrides = None) -> "Scenario":
     """Read a scenario by name (scenarios/NAME.toml) or path, apply `--set` overrides, validate.
 
     overrides: strings 'section.key=value', or a dict {section: {key: value}}.
@@ -166,7 +170,7 @@ def check_t_on(sc, overrides=None):
                             f"(simulation.duration = {sc.duration:g} s); allowed 0 <= t_on <= duration")
 
 
-def from_document(doc, source="<document>", overrides=None):
+def from_document(doc: dict[str, Any], source: str = "<document>", overrides: Overrides = None) -> "Scenario":
     """Validate a scenario document (a dict as tomllib gives) and overrides into a Scenario."""
     _check_safe(source, doc)
     data = _merge(Where(source), _defaults(), doc)
@@ -185,7 +189,7 @@ class Scenario:
 
     data: dict
     source: str = "<document>"
-    _params: np.ndarray = field(default=None, repr=False, compare=False)
+    _params: np.ndarray = field(default=None, repr=False, compare=False)  # type: ignore[arg-type]  # __post_init__
     #: what checks of this (immutable) scenario found, so that they run once (stability.check)
     cache: dict = field(default_factory=dict, repr=False, compare=False)
 
@@ -196,74 +200,74 @@ class Scenario:
 
     # names -----------------------------------------------------------------
     @property
-    def name(self):
+    def name(self) -> str:
         return self.data["name"]
 
     @property
-    def mode(self):
+    def mode(self) -> str:
         """Closed loop: 'nominal', 'do-full-state' or 'hgo-do'."""
         return self.data["mode"]
 
     @property
-    def momentum(self):
+    def momentum(self) -> bool:
         """Does the DO run as the generalized-momentum observer (controller.do = "momentum")?"""
         return self.has_do and self.data["controller"]["do"] == "momentum"
 
     @property
-    def kernel_mode(self):
+    def kernel_mode(self) -> str:
         return MODES[self.mode] + ("_momentum" if self.momentum else "")
 
     @property
-    def model(self):
+    def model(self) -> str:
         return self.data["model"]
 
     @property
-    def model_file(self):
+    def model_file(self) -> str:
         """The chain: a name from models/ (exogen.scenario.MODEL_FILES)."""
         return self.data["model_file"]
 
     @property
-    def n_joints(self):
+    def n_joints(self) -> int:
         return MODEL_FILES[self.model_file]["n"]
 
     @property
-    def parameters(self):
+    def parameters(self) -> dict[str, Any]:
         """[parameters]: the controller's model (and the plant's, unless [plant] says otherwise), the
         model file's numbers where the scenario gives none."""
         dflt = MODEL_FILES[self.model_file]["defaults"]
         return {**{k: dflt[k] for k in LINK}, **self.data["parameters"]}
 
     @property
-    def has_do(self):
+    def has_do(self) -> bool:
         return self.mode != "nominal"
 
     @property
-    def has_hgo(self):
+    def has_hgo(self) -> bool:
         return self.mode == "hgo-do"
 
     @property
-    def h(self):
+    def h(self) -> float:
         return self.data["simulation"]["h"]
 
     @property
-    def duration(self):
+    def duration(self) -> float:
         return self.data["simulation"]["duration"]
 
     @property
-    def t_on(self):
+    def t_on(self) -> float:
         return self.data["disturbance"]["t_on"]
 
     @property
-    def rate_hz(self):
+    def rate_hz(self) -> float | None:
         """Sample rate of the embedded controller, or None for the continuous-time controller."""
         return self.data["controller"].get("rate_hz")
 
     @property
-    def n_steps(self):
+    def n_steps(self) -> int:
         return int(round(self.duration / self.h))
 
     @property
-    def k_on(self):
+    def k_on(self) -> int:
         return int(round(self.t_on / self.h))
 
     # checks ----------------------------------------------------------------
@@ -333,20 +337,20 @@ class Scenario:
                                                    f"at h = {h:g} s")
 
     # what the kernels take -------------------------------------------------
-    def params(self):
+    def params(self) -> np.ndarray:
         """The kernels' parameter record, a fresh copy (dtype exogen.model(model_file).dtype)."""
         return self._params.copy()
 
-    def initial_state(self, params=None):
+    def initial_state(self, params: np.ndarray | None = None) -> np.ndarray:
         """Closed-loop initial state: x, then xhat (hgo-do), then the DO's state with a zero estimate
         (params.initial_state); params: a record, or a record array (N,) for one state per record."""
         return initial_state(self, self._params if params is None else np.asarray(params))
 
-    def replace(self, overrides):
+    def replace(self, overrides: Overrides) -> "Scenario":
         """A new Scenario with overrides ('section.key=value' strings or a dict) applied."""
         return Scenario(data=_apply_overrides(self.data, overrides), source=self.source)
 
-    def to_toml(self):
+    def to_toml(self) -> str:
         """The fully resolved document as TOML text, the model file's defaults written out."""
         data = copy.deepcopy(self.data)
         data["parameters"] = self.parameters

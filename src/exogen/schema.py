@@ -5,6 +5,7 @@ Checked by exogen.scenario; the key reference in docs/ is written from it.
 import difflib
 import math
 from dataclasses import dataclass
+from typing import Any
 
 from . import models
 from .errors import ScenarioError
@@ -41,7 +42,7 @@ LINK = {"m": _pos("link masses [kg]"), "l": _pos("link lengths [m]"),
         "d": _pos("centre-of-mass distance from the proximal joint [m]"),
         "I": _pos("link inertias about the centre of mass [kg m^2]"), "g": _pos("gravity [m/s^2]", "number")}
 
-SCHEMA = {
+SCHEMA: dict[str, Any] = {
     "name": Field("str", "scenario name"),
     "description": Field("str", "what the scenario shows"),
     "mode": Field("choice", "closed loop", choices=tuple(MODES)),

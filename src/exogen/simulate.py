@@ -25,16 +25,16 @@ class Result:
     t: np.ndarray
     x: np.ndarray
     x_ref: np.ndarray
-    xhat: np.ndarray
-    tauhat: np.ndarray
-    tauhat_d: np.ndarray
+    xhat: np.ndarray | None
+    tauhat: np.ndarray | None
+    tauhat_d: np.ndarray | None
     tau: np.ndarray
     tau_d: np.ndarray
     state: np.ndarray
     scenario: Scenario
 
     @property
-    def error(self):
+    def error(self) -> np.ndarray:
         """Tracking error q - q_d, (n, J)."""
         return self.x[:, 0::2] - self.x_ref[:, 0::2]
 
@@ -82,7 +82,7 @@ class Loop:
                       state=states)
 
 
-def simulate(scenario, decimate=1):
+def simulate(scenario: Scenario, decimate: int = 1) -> Result:
     """Integrate the scenario's closed loop with classical RK4 at step scenario.h.
 
     The loop runs in compiled code with the GIL released. decimate=k stores
@@ -113,34 +113,34 @@ class Stepper:
     scenario's duration.
     """
 
-    def __init__(self, scenario):
+    def __init__(self, scenario: Scenario) -> None:
         self._loop = loop = Loop(scenario)
         self.scenario = sc = loop.scenario
         self._sampler = None if loop.sampler is None else loop.sampler.fresh()
         self._core = native().Stepper(loop.model.index, loop.index, loop.raw,
                                      np.ascontiguousarray(loop.x0, dtype=float), loop.n_out, loop.model.n, sc.h,
                                      sc.k_on, sc.n_steps, loop.delay(), self._sampler)
-        self.step = self._core.step      # the compiled step itself: no Python frame per call
+        self.step = self._core.step  # type: ignore[method-assign]  # the compiled step itself: no Python frame per call
 
-    def step(self, n=1):
+    def step(self, n: int = 1) -> int:
         """Advance n steps (default 1); returns the number taken (fewer at the end of the run)."""
         return self._core.step(n)
 
     @property
-    def k(self):
+    def k(self) -> int:
         """Steps taken."""
         return self._core.k
 
     @property
-    def t(self):
+    def t(self) -> float:
         """Time of the current state: k h."""
         return self._core.k * self.scenario.h
 
     @property
-    def state(self):
+    def state(self) -> np.ndarray:
         """A copy of the current closed-loop state."""
         return self._core.state
 
-    def outputs(self):
+    def outputs(self) -> np.ndarray:
         """Recorded outputs (exogen.model(...).outputs) at the current state, as simulate() stores them."""
         return self._core.outputs()

@@ -33,6 +33,7 @@ import time
 import tomllib
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -83,11 +84,11 @@ class Vary:
     key: str
     dist: str
     scale: str = "relative"
-    low: float = None
-    high: float = None
-    mean: float = None
-    std: float = None
-    values: list = None
+    low: float | None = None
+    high: float | None = None
+    mean: float | None = None
+    std: float | None = None
+    values: list | None = None
 
 
 @dataclass
@@ -97,7 +98,7 @@ class Spec:
     vary: list
     samples: int = 1
     seed: int = 0
-    threshold: float = None
+    threshold: float | None = None
     overrides: list = field(default_factory=list)
 
 
@@ -210,7 +211,7 @@ def _check_base(spec, source):
                                               f"none; use scale = \"absolute\"")
 
 
-def load_spec(path):
+def load_spec(path: str | os.PathLike[str]) -> Spec:
     """Read and validate a sweep spec file; ScenarioError (one line) on anything wrong."""
     p = Path(path)
     text = read_text(p, "sweep spec")
@@ -381,7 +382,8 @@ def chunks(n, todo, size=None):
     return out
 
 
-def sweep(spec, threads=None, done=None, progress=False, simd=True, dask=None):
+def sweep(spec: "Spec | str | os.PathLike[str]", threads: int | None = None, done: list[dict] | None = None,
+          progress: bool = False, simd: bool = True, dask: Any = None) -> SweepResult:
     """Run a Spec (or a path to one): returns a SweepResult.
 
     threads: batch threads (None: all cores). done: rows already finished (to
@@ -455,7 +457,7 @@ def _run_on(client, spec, inputs, todo, simd, rows, bar):
 
 
 def _nest(sample):
-    out = {}
+    out: dict = {}
     for k, v in sample.items():
         section, sub = k.split(".")
         out.setdefault(section, {})[sub] = v
@@ -527,7 +529,7 @@ def read_rows(path):
 def _parse_row(r):
     if None in r or None in r.values():
         raise ValueError("wrong number of fields")
-    row = {}
+    row: dict[str, Any] = {}
     for k, v in r.items():
         if v == "":
             continue
