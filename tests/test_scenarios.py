@@ -322,6 +322,18 @@ def test_plant_section_makes_a_mismatch():
     assert not np.array_equal(exogen.simulate(base).x, exogen.simulate(mism).x)
 
 
+# docs/guide.md's table of the 3-DoF scenarios: tracking RMSE over 15-30 s, hip / knee / ankle.
+EXO3 = [("exo3-nominal", "0.090 / 0.219 / 0.321"), ("exo3-do-full-state", "0.0032 / 0.0111 / 0.0079"),
+        ("exo3-hgo-do-fb", "0.0043 / 0.0150 / 0.0106")]
+
+
+@pytest.mark.parametrize("name, printed", EXO3)
+def test_exo3_tracking_table(name, printed):
+    r = run(name)
+    assert r.scenario.model_file == "exo3" and r.scenario.t_on == 10.0
+    assert_printed(rmse(r.error[window(r, 15, END)]), printed)
+
+
 # Where each number asserted above is printed: the phrase as the document words it (white space and bold folded).
 PRINTED = {
     "README.md": [
@@ -334,6 +346,7 @@ PRINTED = {
         "IAE 1.49, ISE 0.84, RMSE 0.20; exogen measures 2.63 / 0.81, 0.70 / 0.060 and 0.152 / 0.045"],
     "docs/guide.md": [
         *(f"| {iae} | {ise} | {rms} |" for *_, iae, ise, rms in TABLE), "| 1.49 | 0.84 | 0.20 |",
+        *(f"| {printed} |" for _, printed in EXO3),
         "tau_load = [0.5, 0.1] N m from t = 10 s and r_ij = 0.1 s",
         "falls 2.5-3.7x per halving of r from 0.2 to 0.025 s (nominal, do-full-state, hgo-do-fb)",
         "0.3 % at r = 0.1 s, 2.5 % at 0.4 s, 6 % at 0.8 s and 22 % at 1.6 s",
