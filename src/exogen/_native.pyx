@@ -128,6 +128,10 @@ cdef class _Delay:
         free(self.d.w)
 
 
+cdef enum:
+    GIL_STEPS = 16            # Stepper.step(n) releases the GIL only for more steps than this
+
+
 cdef class Stepper:
     """One closed loop advanced step by step from Python: the run loop of `run`, the same numbers bit for bit.
 
@@ -173,24 +177,32 @@ cdef class Stepper:
 
     def step(self, n=1):
         """Advance n steps (default 1, never past the run's end); returns the number taken, or raises
-        exogen.SimulationDiverged when the state stops being finite."""
+        exogen.SimulationDiverged when the state stops being finite. Runs of more than GIL_STEPS steps
+        release the GIL; a shorter one costs less than releasing it would."""
         cdef long m, k0 = self.k, k, end
-        if type(n) is not int and (isinstance(n, bool) or not isinstance(n, np.integer)):
-            raise TypeError(f"n must be a whole number >= 0, got {type(n).__name__}")
-        try:
+        if type(n) is int and 0 <= n <= 1 << 62:
             m = n
-        except OverflowError:
-            m = self.n_steps if n > 0 else -1
-        if m < 0:
-            raise ValueError(f"n must be a whole number >= 0, got {n}")
+        else:
+            m = self._count(n)
         end = self.k + m if m < self.n_steps - self.k else self.n_steps
-        with nogil:
+        if end - self.k > GIL_STEPS:
+            with nogil:
+                k = advance(&self.s, self.x, self.k, end, self.n_steps, NULL, NULL, self.smp, self.work, self.trig)
+        else:
             k = advance(&self.s, self.x, self.k, end, self.n_steps, NULL, NULL, self.smp, self.work, self.trig)
         self.k = -k if k < 0 else k
         if k < 0:
             from .errors import SimulationDiverged
             raise SimulationDiverged(self.k * self.s.h, self.state, None)
         return self.k - k0
+
+    def _count(self, n):
+        """step()'s n when it is not a small int: a whole number >= 0 (huge: the rest of the run)."""
+        if type(n) is not int and (isinstance(n, bool) or not isinstance(n, np.integer)):
+            raise TypeError(f"n must be a whole number >= 0, got {type(n).__name__}")
+        if n < 0:
+            raise ValueError(f"n must be a whole number >= 0, got {n}")
+        return self.n_steps if n > 1 << 62 else int(n)
 
     @property
     def state(self):
