@@ -66,8 +66,9 @@ def derived(n, work):
         got = json.loads(record.read_text())
         if got["derive_tree"] == derive_tree() and (work / f"chain{n}_kernels.c").exists():
             return got["seconds"], got["ops"], got["trig"]
+    tree = derive_tree()                      # before deriving: derive/ may change meanwhile
     seconds, ops, trig = derive_qddot(n, work)
-    record.write_text(json.dumps({"derive_tree": derive_tree(), "seconds": seconds, "ops": ops, "trig": trig}))
+    record.write_text(json.dumps({"derive_tree": tree, "seconds": seconds, "ops": ops, "trig": trig}))
     return seconds, ops, trig
 
 
