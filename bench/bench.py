@@ -282,6 +282,7 @@ def main(argv=None):
     ap.add_argument("--threads", type=int, default=1, help="simulate_batch threads (default 1)")
     ap.add_argument("--quick", action="store_true", help="hgo-do only, batch up to N = 1000")
     ap.add_argument("--no-callgrind", action="store_true", help="no instruction counts in the peers table")
+    ap.add_argument("--peers-only", action="store_true", help="only the peers table (into --out's earlier results)")
     ap.add_argument("--out", default=str(Path(__file__).with_name("results.json")))
     ap.add_argument("--docs", default=str(DOCS), help="the markdown file whose peers section is rewritten")
     args = ap.parse_args(argv)
@@ -290,10 +291,17 @@ def main(argv=None):
     results = {"machine": machine(), "repeats": args.repeats, "quick": args.quick, "threads": args.threads}
     print(f"machine: {results['machine']['cpu']}, {results['machine']['cpus']} cpus, "
           f"{results['machine']['platform']}\n")
-    results["scenarios"] = {name: scenario_rows(name, args.repeats) for name in scenarios}
-    results["peers"] = peers_table.peers_section(args)
     command = "make bench" if argv is None and sys.argv[1:] == [] else "python bench/bench.py " + " ".join(
         sys.argv[1:] if argv is None else argv)
+    if args.peers_only:           # the peers table alone, into the results of an earlier run
+        old = json.loads(Path(args.out).read_text()) if Path(args.out).exists() else {}
+        old["peers"] = peers_table.peers_section(args)
+        old["peers"]["machine"], old["peers"]["command"] = results["machine"], command
+        write_section(Path(args.docs), "peers", peers_table.markdown(old["peers"], results["machine"], command))
+        Path(args.out).write_text(json.dumps(old, indent=2) + "\n")
+        return
+    results["scenarios"] = {name: scenario_rows(name, args.repeats) for name in scenarios}
+    results["peers"] = peers_table.peers_section(args)
     write_section(Path(args.docs), "peers", peers_table.markdown(results["peers"], results["machine"], command))
     results["batch"] = batch_section(args, sizes)
     results["models"] = models_section(args)
