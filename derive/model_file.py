@@ -21,6 +21,8 @@ LINK_FIELDS = {"mass": "link mass [kg]", "length": "link length [m]",
 SIGNS = (1, -1)
 POINTS = ("end", "com")
 RESERVED = ("exo",)
+#: a model's name: a lower-case C identifier without underscores (the kernels' prefix NAME_)
+NAME_RE = re.compile(r"[a-z][a-z0-9]*")
 TOP_KEYS = ("name", "description", "g", "variants", "links", "joints", "interaction")
 #: model variants: the derived model, and eq. (2)-(3) as printed (the paper's chain only)
 VARIANTS = ("lagrangian", "paper")
@@ -99,7 +101,7 @@ def load_model(path):
         fail(f"not valid TOML: {e}")
     _unknown(fail, "(top level)", doc, TOP_KEYS)
     name = doc.get("name")
-    if not isinstance(name, str) or not re.fullmatch(r"[a-z][a-z0-9]*", name):
+    if not isinstance(name, str) or not NAME_RE.fullmatch(name):
         fail(f"name: expected a lower-case C identifier without underscores (the kernels' prefix), got {name!r}")
     if name in RESERVED:
         fail(f"name: {name!r} is reserved (the runtime's own C prefix); choose another")
