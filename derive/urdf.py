@@ -246,7 +246,7 @@ class Plane:
         """p in the plane's (x, y); off the plane along n only with lateral=True."""
         off = float((p - self.o) @ self.n)
         if abs(off) > TOL and not self.lateral:
-            raise URDFError(f"{where}: {off:.6g} m off the chain's plane (along the joint axes); allowed: points "
+            raise URDFError(f"{where}: {abs(off):.6g} m off the chain's plane (along the joint axes); allowed: points "
                             f"in the plane of the first joint, or --allow-lateral (links in parallel planes)")
         return np.array([(p - self.o) @ self.x, (p - self.o) @ self.y])
 
@@ -327,7 +327,7 @@ def _link(links, placed, plane, k, joint, distal, last):
     r = plane.point(com, f"{where}: centre of mass") - start
     along, across = float(r @ u), float(u[0] * r[1] - u[1] * r[0])
     if abs(across) > TOL:
-        raise URDFError(f"{where}: centre of mass {across:.6g} m off the line from its joint to its "
+        raise URDFError(f"{where}: centre of mass {abs(across):.6g} m off the line from its joint to its "
                         f"{'end point' if last else 'next joint'}; allowed: a centre of mass on that line (the "
                         f"model format's com is a distance along it)")
     if not TOL < along <= length + TOL:
@@ -352,6 +352,9 @@ def import_chain(root_el: ET.Element, root: str, tip: str, gravity, lateral: boo
         raise URDFError(f"link {tip!r}: the chain's last link needs an end point; allowed: a TIP link fixed to it "
                         f"(a <joint type=\"fixed\"> to a frame at the link's end, e.g. a toe or tool frame)")
     plane, signs = chain_plane(path, placed, gravity, lateral)
+    for j in moving:
+        plane.point(placed[j.child][1], f"joint {j.name!r}: origin")
+    plane.point(placed[tip][1], f"link {tip!r} (the end point): origin")
     out_links, joints, before = [], [], 0.0
     for k, j in enumerate(moving):
         last = k == len(moving) - 1
