@@ -24,6 +24,8 @@ from pathlib import Path
 
 import numpy as np
 
+from .model_file import NAME_RE, RESERVED, ModelFileError, ModelSpec, load_model
+
 #: largest URDF read [bytes]; real robots' files are well under 1 MB
 MAX_BYTES = 16 * 2 ** 20
 #: geometric tolerance: unit vectors (parallel axes, gravity in the plane) and metres (offsets)
@@ -149,7 +151,7 @@ def _joint(el):
     return Joint(name, kind, ends[0].get("link"), ends[1].get("link"), xyz, R, axis / (norm or 1.0))
 
 
-def read_robot(root: ET.Element):
+def read_robot(root: ET.Element) -> tuple:
     """({link: Inertial or None}, {child link: Joint}, {parent link: [Joint]}), checked to be a tree."""
     links = {}
     for el in root.findall("link"):
@@ -183,7 +185,7 @@ def _some(names, k=8):
 
 # ---------------------------------------------------------------------------- the chain
 
-def chain_path(links, by_child, root: str, tip: str):
+def chain_path(links: dict, by_child: dict, root: str, tip: str) -> list:
     """The joints from link root down to link tip, in order."""
     for end in (root, tip):
         if end not in links:
@@ -206,7 +208,7 @@ def chain_path(links, by_child, root: str, tip: str):
     return path
 
 
-def place_links(children, path, root: str):
+def place_links(children: dict, path: list, root: str) -> dict:
     """{link: (body index, position, rotation)} at q = 0 in root's frame for every link below root.
 
     Body k is what joint k of the chain moves: its child and every link fixed to it. Links before the
@@ -251,7 +253,7 @@ class Plane:
         return np.array([(p - self.o) @ self.x, (p - self.o) @ self.y])
 
 
-def chain_plane(path, placed, gravity, lateral: bool):
+def chain_plane(path: list, placed: dict, gravity: np.ndarray, lateral: bool) -> tuple:
     """The Plane, and each moving joint's sign (+1: axis parallel to the first joint's, -1: antiparallel)."""
     moving = [j for j in path if j.kind in MOVING]
     axes = [placed[j.child][2] @ j.axis for j in moving]
@@ -279,7 +281,7 @@ def _clean(x):
     return float(f"{x:.15g}") + 0.0
 
 
-def body_inertia(links, placed, body, plane, where):
+def body_inertia(links: dict, placed: dict, body: int, plane: Plane, where: str) -> tuple:
     """(mass, centre of mass, inertia about the centre of mass along the axes) of one body."""
     parts = []
     for name, (b, p, R) in placed.items():
@@ -338,7 +340,7 @@ def _link(links, placed, plane, k, joint, distal, last):
             "inertia": _clean(inertia)}, phi
 
 
-def import_chain(root_el: ET.Element, root: str, tip: str, gravity, lateral: bool = False) -> Imported:
+def import_chain(root_el: ET.Element, root: str, tip: str, gravity: np.ndarray, lateral: bool = False) -> Imported:
     """The model numbers of the URDF chain root:tip, joint angles equal to the URDF's positions (docs/urdf.md)."""
     links, by_child, children = read_robot(root_el)
     path = chain_path(links, by_child, root, tip)
@@ -373,7 +375,7 @@ def _toml_str(s):
     return json.dumps(str(s), ensure_ascii=False).replace("\x7f", "\\u007f")
 
 
-def model_toml(name: str, model: Imported, source: str, chain: str, contact) -> str:
+def model_toml(name: str, model: Imported, source: str, chain: str, contact: tuple) -> str:
     """The model file's text (the format of derive/model_file.py)."""
     n = len(model.links)
     lines = [f"# Imported from {source} by `python -m derive.urdf` (docs/urdf.md), chain {chain}:",
@@ -394,9 +396,8 @@ def model_toml(name: str, model: Imported, source: str, chain: str, contact) -> 
     return "\n".join(lines)
 
 
-def check_toml(name: str, text: str):
+def check_toml(name: str, text: str) -> ModelSpec:
     """The written text read back by derive.model_file (a ModelFileError if the two ever disagree)."""
-    from .model_file import load_model
     with tempfile.TemporaryDirectory() as d:
         path = Path(d) / f"{name}.toml"
         path.write_text(text, encoding="utf-8")
@@ -421,6 +422,10 @@ def write_new(path: Path, text: str, force: bool = False) -> None:
                 os.link(tmp, path)                       # fails if path exists: never replaced
             except FileExistsError:
                 raise URDFError(f"{path} exists; pass --force to replace it") from None
+            except OSError:                              # no hard links here: a rename, checked just before
+                if os.path.lexists(path):
+                    raise URDFError(f"{path} exists; pass --force to replace it") from None
+                os.rename(tmp, path)
     finally:
         if os.path.lexists(tmp):
             os.unlink(tmp)
@@ -450,7 +455,6 @@ def _args(argv):
 
 def _options(args):
     """(root, tip, gravity, target path) from the command line, checked."""
-    from .model_file import NAME_RE, RESERVED
     if not NAME_RE.fullmatch(args.name) or args.name in RESERVED:
         raise URDFError(f"--name {args.name!r}; allowed: lower-case letters and digits, starting with a letter, "
                         f"not {', '.join(RESERVED)} (the kernels' C prefix)")
@@ -483,7 +487,6 @@ def _contact(spec, model: Imported):
 
 def run(argv=None) -> None:
     """Import, check and write; URDFError (or ModelFileError) on any problem, before anything is written."""
-    from .model_file import ModelFileError
     args = _args(argv)
     root, tip, gravity, target = _options(args)
     model = import_chain(read_xml(args.urdf), root, tip, gravity, args.allow_lateral)

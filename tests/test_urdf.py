@@ -47,6 +47,12 @@ def robot(parts, name="robot"):
     return '<?xml version="1.0"?>\n<robot name="%s">\n  %s\n</robot>\n' % (name, "\n  ".join(parts))
 
 
+def swap(text, old, new):
+    """text with old (which must be there) replaced by new."""
+    assert old in text, old
+    return text.replace(old, new, 1)
+
+
 def chain_urdf(model):
     """A model file's chain as URDF: link i's frame pitched by its rest angle so that the link runs along its
     own -z; joint axis (0, -sign, 0) (a positive angle about -y swings a hanging link forward, +x); the tip
@@ -137,6 +143,23 @@ def test_exo3_urdf_imports_to_the_shipped_exo3_numbers_and_structure(tmp_path):
     assert load_model(path).chain == load_model(ROOT / "models" / "exo3.toml").chain
 
 
+def mounted(text, rpy_):
+    """The URDF hung from a new root `world` by a fixed joint rotated by rpy_."""
+    return swap(text, '<link name="base"/>', link_xml("world") + link_xml("base")
+                + joint_xml("mount", "fixed", "world", "base", (0.3, -0.1, 0.2), rpy_))
+
+
+def test_gravity_in_a_rotated_root_frame(tmp_path):
+    """A root frame with y up (the chain's base rolled by -90 deg): --gravity 0,-9.81,0 gives exo3 again."""
+    (tmp_path / "a").mkdir(), (tmp_path / "b").mkdir()
+    doc, _ = imported(tmp_path / "a", chain_urdf(EXO3))
+    rolled, _ = imported(tmp_path / "b", mounted(chain_urdf(EXO3), (-math.pi / 2, 0, 0)), "--gravity", "0,-9.81,0",
+                         chain="world:tip")
+    assert links_of(rolled) == pytest.approx(links_of(doc), rel=1e-14)
+    assert [j["sign"] for j in rolled["joints"]] == [1, -1, 1]
+    assert [j["rest_deg"] for j in rolled["joints"]] == [0, 0, 90]
+
+
 def test_a_continuous_joint_imports_as_its_revolute_twin(tmp_path):
     text = chain_urdf(EXO3)
     twin = text.replace('type="revolute"', 'type="continuous"', 1)
@@ -147,13 +170,13 @@ def test_a_continuous_joint_imports_as_its_revolute_twin(tmp_path):
 
 # ---------------------------------------------------------------------------- against Pinocchio
 
-def pinocchio_worst(urdf_text, model, numbers, seed):
+def pinocchio_worst(urdf_text, model, numbers, seed, down=(0.0, 0.0, -1.0)):
     """Worst relative difference (to each quantity's largest entry) of the compiled M, c, G against
     Pinocchio's crba, rnea(q, v, 0) - rnea(q, 0, 0) and computeGeneralizedGravity, at random states."""
     pin = pytest.importorskip("pinocchio")
     pm = pin.buildModelFromXML(urdf_text)
     assert pm.nq == pm.nv == model.n
-    pm.gravity.linear = np.array([0.0, 0.0, -numbers["g"]])
+    pm.gravity.linear = numbers["g"] * np.array(down)                 # the model's gravity, in the root's frame
     data = pm.createData()
     order = [pm.idx_qs[pm.getJointId(j)] for j in model.joints]      # Pinocchio's index of each model joint
     rng = np.random.default_rng(seed)
@@ -200,6 +223,15 @@ def test_a_different_two_link_urdf_matches_exo2_compiled_and_pinocchio(tmp_path,
     assert max(worst.values()) < 1e-12, worst
 
 
+def test_rotated_root_matches_pinocchio_with_its_gravity(tmp_path):
+    pytest.importorskip("pinocchio")
+    text = mounted(chain_urdf(EXO3), (-math.pi / 2, 0, 0))
+    doc, _ = imported(tmp_path, text, "--gravity", "0,-9.81,0", chain="world:tip")
+    worst = pinocchio_worst(text, exogen.model("exo3"), links_of(doc), seed=4, down=(0.0, -1.0, 0.0))
+    print(f"exo3 under a rolled root vs Pinocchio, worst relative difference over {STATES} states: {worst}")
+    assert max(worst.values()) < 1e-12, worst
+
+
 def test_pinocchio_check_can_fail(tmp_path):
     """The comparison is not vacuous: a 1e-9 change of one imported number shows against Pinocchio."""
     pytest.importorskip("pinocchio")
@@ -217,12 +249,6 @@ KNEE = E3[E3.index('<joint name="knee"'):E3.index("</joint>", E3.index('<joint n
 SHANK = E3[E3.index('<link name="shank"'):E3.index("</link>", E3.index('<link name="shank"')) + 7]
 LAUGHS = ('<?xml version="1.0"?>\n<!DOCTYPE robot [<!ENTITY a "aaaaaaaaaa"><!ENTITY b "&a;&a;&a;&a;&a;&a;&a;">]>\n'
           '<robot name="r"><link name="&b;"/></robot>\n')
-
-
-def swap(text, old, new):
-    """text with old (which must be there) replaced by new."""
-    assert old in text, old
-    return text.replace(old, new, 1)
 
 
 BAD = [
