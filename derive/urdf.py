@@ -229,6 +229,8 @@ def place_links(children: dict, path: list, root: str) -> dict:
             else:
                 raise URDFError(f"joint {j.name!r}: {j.kind} joint moving link {j.child!r} off the chain; its "
                                 f"mass would be missing from the model; allowed off the chain: fixed joints")
+            if j.child in placed:
+                raise URDFError(f"joint {j.name!r}: closes a loop at link {j.child!r}; allowed: a tree")
             placed[j.child] = (sub, p + R @ j.xyz, R @ j.R)
             stack.append(j.child)
     return placed

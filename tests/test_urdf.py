@@ -293,6 +293,8 @@ BAD = [
      "base:tip", "link 'shank': child of joints 'knee' and 'again'"),
     ("undefined link", swap(E3, "</robot>", joint_xml("j", "fixed", "base", "ghost") + "</robot>"), (),
      "base:tip", "joint 'j': link 'ghost' is not defined"),
+    ("a loop", swap(E3, "</robot>", joint_xml("back", "fixed", "tip", "base") + "</robot>"), (), "base:tip",
+     "joint 'back': closes a loop at link 'base'"),
     ("no path", E3, (), "thigh:base", "--chain thigh:base: link 'thigh' is not an ancestor of 'base'"),
     ("unknown chain link", E3, (), "base:toe", "--chain: link 'toe' is not in the URDF"),
     ("no revolute joint", E3, (), "foot:tip", "no revolute joint between them"),
