@@ -275,6 +275,8 @@ def lane_kernel(k, n):
     for e in k.outputs:
         e = sp.sympify(e).xreplace(taylor)
         e = e.xreplace({f: sp.expand_trig(f) for f in e.atoms(sp.sin, sp.cos) if not f.args[0].is_Symbol})
+        # a rest angle's sin and cos (a foot at 68.75 deg: sin(191*pi/720)) are constants, as numbers
+        e = e.xreplace({f: f.evalf(20) for f in e.atoms(sp.sin, sp.cos) if not f.free_symbols})
         e = e.xreplace(sub)
         assert not e.atoms(sp.sin, sp.cos), (k.name, e.atoms(sp.sin, sp.cos))
         outputs.append(e)

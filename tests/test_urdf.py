@@ -357,3 +357,31 @@ def test_the_command_line(tmp_path):
     assert first.returncode == 0, first.stderr
     assert load_model(tmp_path / "models" / "leg.toml").chain.signs == (1, -1, 1)
     assert again.returncode == 2 and again.stderr.count("\n") == 1 and "exists" in again.stderr
+
+
+# ---------------------------------------------------------------------------- a general rest angle derives
+
+def test_a_general_rest_angle_derives_into_lane_kernels_equal_to_the_loop():
+    """URDF rest angles are rarely multiples of 30 or 45 deg: sin and cos of such a rest stay constants in
+    the SIMD lane kernels (no call), and the lane kernel equals the scalar loop at a random point."""
+    import sympy as sp
+    from derive.model import Chain
+    from derive.systems import LoopKey, closed_loop, lane_kernel, trig_input
+    chain = Chain(signs=(1, -1), rest=(sp.Integer(0), sp.Rational("68.75") * sp.pi / 180))
+    loop = trig_input(closed_loop(LoopKey("nominal", "lagrangian", False), chain), 2)
+    lanes = lane_kernel(loop, 2)
+    assert not any(sp.sympify(e).atoms(sp.sin, sp.cos) for e in lanes.outputs)
+    rng = np.random.default_rng(5)
+    symbols = set().union(*[sp.sympify(e).free_symbols for e in loop.outputs + lanes.outputs])
+    value = {s.name: rng.uniform(0.2, 2.0) for s in symbols}
+    for name in value:                       # the lanes' inputs: sin and cos of the angles, the Taylor delay
+        kind, _, angle = name.partition("_")
+        if kind in ("sin", "cos"):
+            value[name] = getattr(math, kind)(value[angle])
+        elif "_del" in name:
+            q, _, j = name.partition("_del")
+            value[name] = value[q] - value[f"r{q[1:]}{j}"] * value[f"{q}dot"]
+    value = {s: value[s.name] for s in symbols}
+    for e_loop, e_lanes in zip(loop.outputs, lanes.outputs):
+        a, b = float(sp.sympify(e_loop).evalf(subs=value)), float(sp.sympify(e_lanes).evalf(subs=value))
+        assert b == pytest.approx(a, rel=1e-12, abs=1e-12)
