@@ -70,6 +70,11 @@ def _split(a, avail):
     return None
 
 
+#: pi as a number: a rest angle (docs/design.md section 1) such as 191 pi / 720 prints as a literal, since
+#: C99 has no M_PI
+PI = {sp.pi: sp.Float(sp.pi.evalf(30), 30)}
+
+
 def hoist_trig(exprs):
     """Replace sin(a), cos(a) by locals: one sin and one cos per distinct angle a.
 
@@ -181,6 +186,7 @@ class CGenerator:
         """(decls, outputs, extra) after hoisting sin/cos and CSE: decls [(sym, expr)] in order."""
         required, extra = [sp.sympify(e) for e in k.outputs], [sp.sympify(e) for e in k.extra]
         trig, exprs = hoist_trig(required + extra)
+        trig, exprs = [(s, e.xreplace(PI)) for s, e in trig], [e.xreplace(PI) for e in exprs]
         tmps, exprs = sp.cse(exprs, symbols=sp.numbered_symbols("x", real=True), order="canonical")
         decls = trig + [(s, optimize(e, self.pow)) for s, e in tmps]
         exprs = [optimize(e, self.pow) for e in exprs]

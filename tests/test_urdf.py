@@ -385,3 +385,58 @@ def test_a_general_rest_angle_derives_into_lane_kernels_equal_to_the_loop():
     for e_loop, e_lanes in zip(loop.outputs, lanes.outputs):
         a, b = float(sp.sympify(e_loop).evalf(subs=value)), float(sp.sympify(e_lanes).evalf(subs=value))
         assert b == pytest.approx(a, rel=1e-12, abs=1e-12)
+
+
+def test_a_general_rest_angle_prints_as_plain_c99(tmp_path):
+    """sin(q2 + 191 pi / 720) prints with pi as a number: C99 has no M_PI (the kernels compile with -std=c99)."""
+    import shutil
+    import sympy as sp
+    from derive.emit import CGenerator
+    from derive.kernels import model_fields, param_fields
+    from derive.model import Chain
+    from derive.systems import model_kernels
+    chain = Chain(signs=(1, -1), rest=(sp.Integer(0), sp.Rational("68.75") * sp.pi / 180))
+    c = CGenerator("leg_")
+    (tmp_path / "leg_params.h").write_text(c.params_header(model_fields(2), param_fields(2)))
+    h, src, _ = c.module("a leg with a foot at 68.75 deg", "leg_kernels", model_kernels("lagrangian", chain)[:3])
+    (tmp_path / "leg_kernels.h").write_text(h)
+    (tmp_path / "leg_kernels.c").write_text(src)
+    assert "M_PI" not in src and repr(math.radians(68.75))[:15] in src
+    if shutil.which("gcc") is None:
+        pytest.skip("no gcc")
+    done = subprocess.run(["gcc", "-std=c99", "-pedantic-errors", "-Wall", "-Werror", "-c", "leg_kernels.c"],
+                          cwd=tmp_path, capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr
+
+
+def test_general_rest_angles_and_signs_match_pinocchio_through_the_derived_model(tmp_path):
+    """Rest angles that are no special angles (hip 17.3, knee -41.9, ankle 68.75 deg) and other signs: the
+    imported model file's Lagrangian (derive/model.py, SymPy, evaluated here) equals Pinocchio on the URDF."""
+    pin = pytest.importorskip("pinocchio")
+    import sympy as sp
+    from derive.model import lagrangian_model
+    leg = {"name": "leg", "links": EXO3["links"],
+           "joints": [{"name": "hip", "sign": 1, "rest_deg": 17.3}, {"name": "knee", "sign": 1, "rest_deg": -41.9},
+                      {"name": "ankle", "sign": -1, "rest_deg": 68.75}]}
+    text = chain_urdf(leg)
+    doc, path = imported(tmp_path, text, name="leg")
+    assert [j["sign"] for j in doc["joints"]] == [1, 1, -1]
+    assert [j["rest_deg"] for j in doc["joints"]] == pytest.approx([17.3, -41.9, 68.75], abs=1e-12)
+    spec = load_model(path)
+    lm = lagrangian_model(spec.chain)
+    numbers = dict(zip(lm.params.all(), [*spec.m, *spec.l, *spec.d, *spec.I, spec.g]))
+    q, v = list(lm.q), list(lm.qdot)
+    M, c, G = (sp.lambdify([q, v], e.xreplace(numbers), "numpy") for e in (lm.M, lm.C * lm.qdot, lm.G))
+    pm = pin.buildModelFromXML(text)
+    pm.gravity.linear = np.array([0.0, 0.0, -spec.g])
+    data, zero = pm.createData(), np.zeros(3)
+    rng = np.random.default_rng(7)
+    for _ in range(STATES):
+        qs, vs = rng.uniform(-math.pi, math.pi, 3), rng.uniform(-5, 5, 3)
+        Mp = pin.crba(pm, data, qs).copy()
+        Mp = np.triu(Mp) + np.triu(Mp, 1).T
+        cp = pin.rnea(pm, data, qs, vs, zero) - pin.rnea(pm, data, qs, zero, zero)
+        Gp = pin.computeGeneralizedGravity(pm, data, qs).copy()
+        for ours, theirs in ((M(qs, vs), Mp), (c(qs, vs), cp), (G(qs, vs), Gp)):
+            ours = np.asarray(ours, dtype=float).reshape(theirs.shape)
+            assert np.abs(ours - theirs).max() <= 1e-12 * np.abs(theirs).max()
