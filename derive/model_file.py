@@ -84,15 +84,15 @@ def _unknown(fail, where, table, allowed):
             fail(f"{where}: {key}: unknown field; allowed: {', '.join(allowed)}")
 
 
-def load_model(path):
-    """Read and validate one model file into a ModelSpec."""
+def load_model(path, text=None):
+    """Read and validate one model file into a ModelSpec (text: the file's contents, then path is not read)."""
     path = Path(path)
 
     def fail(message):
         raise ModelFileError(f"{path}: {message}")
 
     try:
-        doc = tomllib.loads(path.read_text(encoding="utf-8"))
+        doc = tomllib.loads(path.read_text(encoding="utf-8") if text is None else text)
     except OSError as e:
         fail(f"cannot read: {e.strerror}")
     except UnicodeDecodeError as e:

@@ -399,11 +399,8 @@ def model_toml(name: str, model: Imported, source: str, chain: str, contact: tup
 
 
 def check_toml(name: str, text: str) -> ModelSpec:
-    """The written text read back by derive.model_file (a ModelFileError if the two ever disagree)."""
-    with tempfile.TemporaryDirectory() as d:
-        path = Path(d) / f"{name}.toml"
-        path.write_text(text, encoding="utf-8")
-        return load_model(path)
+    """The text as derive.model_file reads it (a ModelFileError if the two ever disagree); nothing written."""
+    return load_model(Path(f"{name}.toml"), text)
 
 
 def write_new(path: Path, text: str, force: bool = False) -> None:
