@@ -21,6 +21,7 @@ from derive.urdf import main
 ROOT = Path(__file__).resolve().parents[1]
 EXO3 = tomllib.loads((ROOT / "models" / "exo3.toml").read_text())
 STATES = 50
+EXO3_JOINTS = [j["name"] for j in EXO3["joints"]]
 
 
 def fmt(v):
@@ -170,31 +171,36 @@ def test_a_continuous_joint_imports_as_its_revolute_twin(tmp_path):
 
 # ---------------------------------------------------------------------------- against Pinocchio
 
-def pinocchio_worst(urdf_text, model, numbers, seed, down=(0.0, 0.0, -1.0)):
-    """Worst relative difference (to each quantity's largest entry) of the compiled M, c, G against
+def compiled(model, numbers):
+    """(q, v) -> (M, c, G) of a compiled model with the imported numbers."""
+    return lambda q, v: (model.M(q, **numbers), model.c(q, v, **numbers), model.G(q, **numbers))
+
+
+def pinocchio_worst(urdf_text, ours, joints, g, seed, down=(0.0, 0.0, -1.0)):
+    """Worst relative difference (to each quantity's largest entry) of ours(q, v) = (M, c, G) against
     Pinocchio's crba, rnea(q, v, 0) - rnea(q, 0, 0) and computeGeneralizedGravity, at random states."""
     pin = pytest.importorskip("pinocchio")
     pm = pin.buildModelFromXML(urdf_text)
-    assert pm.nq == pm.nv == model.n
-    pm.gravity.linear = numbers["g"] * np.array(down)                 # the model's gravity, in the root's frame
+    n = len(joints)
+    assert pm.nq == pm.nv == n
+    pm.gravity.linear = g * np.array(down)                            # the model's gravity, in the root's frame
     data = pm.createData()
-    order = [pm.idx_qs[pm.getJointId(j)] for j in model.joints]      # Pinocchio's index of each model joint
+    order = [pm.idx_qs[pm.getJointId(j)] for j in joints]            # Pinocchio's index of each model joint
     rng = np.random.default_rng(seed)
     worst = {"M": 0.0, "c": 0.0, "G": 0.0}
-    zero = np.zeros(model.n)
+    zero = np.zeros(n)
     for _ in range(STATES):
-        q, v = rng.uniform(-math.pi, math.pi, model.n), rng.uniform(-5, 5, model.n)
-        qp, vp = np.empty(model.n), np.empty(model.n)
+        q, v = rng.uniform(-math.pi, math.pi, n), rng.uniform(-5, 5, n)
+        qp, vp = np.empty(n), np.empty(n)
         qp[order], vp[order] = q, v                                   # the same angles: no sign, no offset
         M = pin.crba(pm, data, qp).copy()
         M = np.triu(M) + np.triu(M, 1).T
         c = pin.rnea(pm, data, qp, vp, zero) - pin.rnea(pm, data, qp, zero, zero)
         G = pin.computeGeneralizedGravity(pm, data, qp).copy()
-        ours = {"M": model.M(q, **numbers), "c": model.c(q, v, **numbers), "G": model.G(q, **numbers)}
         theirs = {"M": M[np.ix_(order, order)], "c": c[order], "G": G[order]}
-        for k in worst:
-            scale = np.abs(theirs[k]).max()
-            worst[k] = max(worst[k], float(np.abs(ours[k] - theirs[k]).max() / scale))
+        for k, mine in zip(worst, ours(q, v)):
+            mine = np.asarray(mine, dtype=float).reshape(theirs[k].shape)
+            worst[k] = max(worst[k], float(np.abs(mine - theirs[k]).max() / np.abs(theirs[k]).max()))
     return worst
 
 
@@ -202,7 +208,7 @@ def test_exo3_compiled_model_matches_pinocchio_on_its_urdf(tmp_path):
     pytest.importorskip("pinocchio")
     text = chain_urdf(EXO3)
     doc, _ = imported(tmp_path, text, name="exo3")
-    worst = pinocchio_worst(text, exogen.model("exo3"), links_of(doc), seed=3)
+    worst = pinocchio_worst(text, compiled(exogen.model("exo3"), links_of(doc)), EXO3_JOINTS, 9.81, seed=3)
     print(f"exo3 vs Pinocchio, worst relative difference over {STATES} states: {worst}")
     assert max(worst.values()) < 1e-12, worst
 
@@ -218,7 +224,7 @@ def test_a_different_two_link_urdf_matches_exo2_compiled_and_pinocchio(tmp_path,
         assert numbers[k] == pytest.approx(want, rel=1e-13), k
     assert [j["sign"] for j in doc["joints"]] == [1, -1] and [j["rest_deg"] for j in doc["joints"]] == [0, 0]
     assert load_model(path).chain == load_model(ROOT / "models" / "exo2.toml").chain
-    worst = pinocchio_worst(text, exogen.model("exo2"), numbers, seed=2)
+    worst = pinocchio_worst(text, compiled(exogen.model("exo2"), numbers), ["hip", "knee"], numbers["g"], seed=2)
     print(f"2-link (lateral {lateral} m) vs Pinocchio, worst relative difference over {STATES} states: {worst}")
     assert max(worst.values()) < 1e-12, worst
 
@@ -227,7 +233,8 @@ def test_rotated_root_matches_pinocchio_with_its_gravity(tmp_path):
     pytest.importorskip("pinocchio")
     text = mounted(chain_urdf(EXO3), (-math.pi / 2, 0, 0))
     doc, _ = imported(tmp_path, text, "--gravity", "0,-9.81,0", chain="world:tip")
-    worst = pinocchio_worst(text, exogen.model("exo3"), links_of(doc), seed=4, down=(0.0, -1.0, 0.0))
+    worst = pinocchio_worst(text, compiled(exogen.model("exo3"), links_of(doc)), EXO3_JOINTS, 9.81, seed=4,
+                            down=(0.0, -1.0, 0.0))
     print(f"exo3 under a rolled root vs Pinocchio, worst relative difference over {STATES} states: {worst}")
     assert max(worst.values()) < 1e-12, worst
 
@@ -239,7 +246,8 @@ def test_pinocchio_check_can_fail(tmp_path):
     doc, _ = imported(tmp_path, text, name="exo3")
     numbers = links_of(doc)
     numbers["d"] = [numbers["d"][0], numbers["d"][1] * (1 + 1e-9), numbers["d"][2]]
-    assert max(pinocchio_worst(text, exogen.model("exo3"), numbers, seed=3).values()) > 1e-11
+    worst = pinocchio_worst(text, compiled(exogen.model("exo3"), numbers), EXO3_JOINTS, 9.81, seed=3)
+    assert max(worst.values()) > 1e-11
 
 
 # ---------------------------------------------------------------------------- hostile and unsupported URDFs
@@ -329,7 +337,8 @@ def test_not_utf8_and_missing_file(tmp_path, capsys):
     src = tmp_path / "latin.urdf"
     src.write_bytes(E3.replace("thigh", "th\xefgh").encode("latin-1"))
     assert main([str(src), "--chain", "base:tip", "--name", "x", "--out", str(tmp_path / "out")]) == 2
-    assert main([str(tmp_path / "none.urdf"), "--chain", "base:tip", "--name", "x", "--out", str(tmp_path / "out")]) == 2
+    missing = tmp_path / "none.urdf"
+    assert main([str(missing), "--chain", "base:tip", "--name", "x", "--out", str(tmp_path / "out")]) == 2
     err = capsys.readouterr().err.splitlines()
     assert "not UTF-8 text" in err[0] and "cannot read it" in err[1]
     assert not (tmp_path / "out").exists()
@@ -341,7 +350,8 @@ def test_an_existing_model_file_is_kept_unless_force(tmp_path, capsys):
     (out / "imported.toml").write_text("mine\n")
     status, _ = run_import(tmp_path, E3)
     assert status == 2 and "exists; pass --force to replace it" in capsys.readouterr().err
-    assert (out / "imported.toml").read_text() == "mine\n" and sorted(p.name for p in out.iterdir()) == ["imported.toml"]
+    assert (out / "imported.toml").read_text() == "mine\n"
+    assert sorted(p.name for p in out.iterdir()) == ["imported.toml"]
     status, _ = run_import(tmp_path, E3, "--force")
     assert status == 0 and load_model(out / "imported.toml").n == 3
     assert sorted(p.name for p in out.iterdir()) == ["imported.toml"]          # no temporary left
@@ -409,10 +419,10 @@ def test_a_general_rest_angle_prints_as_plain_c99(tmp_path):
     assert done.returncode == 0, done.stderr
 
 
-def test_general_rest_angles_and_signs_match_pinocchio_through_the_derived_model(tmp_path):
+def test_general_rest_angles_and_signs_matches_pinocchio_through_the_derived_model(tmp_path):
     """Rest angles that are no special angles (hip 17.3, knee -41.9, ankle 68.75 deg) and other signs: the
     imported model file's Lagrangian (derive/model.py, SymPy, evaluated here) equals Pinocchio on the URDF."""
-    pin = pytest.importorskip("pinocchio")
+    pytest.importorskip("pinocchio")
     import sympy as sp
     from derive.model import lagrangian_model
     leg = {"name": "leg", "links": EXO3["links"],
@@ -425,18 +435,8 @@ def test_general_rest_angles_and_signs_match_pinocchio_through_the_derived_model
     spec = load_model(path)
     lm = lagrangian_model(spec.chain)
     numbers = dict(zip(lm.params.all(), [*spec.m, *spec.l, *spec.d, *spec.I, spec.g]))
-    q, v = list(lm.q), list(lm.qdot)
-    M, c, G = (sp.lambdify([q, v], e.xreplace(numbers), "numpy") for e in (lm.M, lm.C * lm.qdot, lm.G))
-    pm = pin.buildModelFromXML(text)
-    pm.gravity.linear = np.array([0.0, 0.0, -spec.g])
-    data, zero = pm.createData(), np.zeros(3)
-    rng = np.random.default_rng(7)
-    for _ in range(STATES):
-        qs, vs = rng.uniform(-math.pi, math.pi, 3), rng.uniform(-5, 5, 3)
-        Mp = pin.crba(pm, data, qs).copy()
-        Mp = np.triu(Mp) + np.triu(Mp, 1).T
-        cp = pin.rnea(pm, data, qs, vs, zero) - pin.rnea(pm, data, qs, zero, zero)
-        Gp = pin.computeGeneralizedGravity(pm, data, qs).copy()
-        for ours, theirs in ((M(qs, vs), Mp), (c(qs, vs), cp), (G(qs, vs), Gp)):
-            ours = np.asarray(ours, dtype=float).reshape(theirs.shape)
-            assert np.abs(ours - theirs).max() <= 1e-12 * np.abs(theirs).max()
+    qs, vs = list(lm.q), list(lm.qdot)
+    M, c, G = (sp.lambdify([qs, vs], e.xreplace(numbers), "numpy") for e in (lm.M, lm.C * lm.qdot, lm.G))
+    worst = pinocchio_worst(text, lambda q, v: (M(q, v), c(q, v), G(q, v)), ["hip", "knee", "ankle"], spec.g, 7)
+    print(f"general rest angles (derived model) vs Pinocchio, worst relative difference over {STATES} states: {worst}")
+    assert max(worst.values()) < 1e-12, worst
