@@ -372,14 +372,15 @@ def test_the_command_line(tmp_path):
 # ---------------------------------------------------------------------------- a general rest angle derives
 
 def test_a_general_rest_angle_derives_into_lane_kernels_equal_to_the_loop():
-    """URDF rest angles are rarely multiples of 30 or 45 deg: sin and cos of such a rest stay constants in
-    the SIMD lane kernels (no call), and the lane kernel equals the scalar loop at a random point."""
+    """URDF rest angles are rarely multiples of 30 or 45 deg: sin and cos of such a rest are numbers in the
+    kernels that read the angles' sin and cos (no call), and the lane kernel equals the loop's expressions
+    (sin and cos of the link angles) at a random point."""
     import sympy as sp
     from derive.model import Chain
-    from derive.systems import LoopKey, closed_loop, lane_kernel, trig_input
+    from derive.systems import LoopKey, angle_input, closed_loop, lane_kernel, trig_input
     chain = Chain(signs=(1, -1), rest=(sp.Integer(0), sp.Rational("68.75") * sp.pi / 180))
     loop = trig_input(closed_loop(LoopKey("nominal", "lagrangian", False), chain), 2)
-    lanes = lane_kernel(loop, 2)
+    lanes = lane_kernel(angle_input(loop, 2), 2)
     assert not any(sp.sympify(e).atoms(sp.sin, sp.cos) for e in lanes.outputs)
     rng = np.random.default_rng(5)
     symbols = set().union(*[sp.sympify(e).free_symbols for e in loop.outputs + lanes.outputs])
