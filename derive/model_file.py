@@ -21,6 +21,8 @@ LINK_FIELDS = {"mass": "link mass [kg]", "length": "link length [m]",
 SIGNS = (1, -1)
 POINTS = ("end", "com")
 RESERVED = ("exo",)
+#: a model's name: a lower-case C identifier without underscores (the kernels' prefix NAME_)
+NAME_RE = re.compile(r"[a-z][a-z0-9]*")
 TOP_KEYS = ("name", "description", "g", "variants", "links", "joints", "interaction")
 #: model variants: the derived model, and eq. (2)-(3) as printed (the paper's chain only)
 VARIANTS = ("lagrangian", "paper")
@@ -82,15 +84,15 @@ def _unknown(fail, where, table, allowed):
             fail(f"{where}: {key}: unknown field; allowed: {', '.join(allowed)}")
 
 
-def load_model(path):
-    """Read and validate one model file into a ModelSpec."""
+def load_model(path, text=None):
+    """Read and validate one model file into a ModelSpec (text: the file's contents, then path is not read)."""
     path = Path(path)
 
     def fail(message):
         raise ModelFileError(f"{path}: {message}")
 
     try:
-        doc = tomllib.loads(path.read_text(encoding="utf-8"))
+        doc = tomllib.loads(path.read_text(encoding="utf-8") if text is None else text)
     except OSError as e:
         fail(f"cannot read: {e.strerror}")
     except UnicodeDecodeError as e:
@@ -99,7 +101,7 @@ def load_model(path):
         fail(f"not valid TOML: {e}")
     _unknown(fail, "(top level)", doc, TOP_KEYS)
     name = doc.get("name")
-    if not isinstance(name, str) or not re.fullmatch(r"[a-z][a-z0-9]*", name):
+    if not isinstance(name, str) or not NAME_RE.fullmatch(name):
         fail(f"name: expected a lower-case C identifier without underscores (the kernels' prefix), got {name!r}")
     if name in RESERVED:
         fail(f"name: {name!r} is reserved (the runtime's own C prefix); choose another")
