@@ -78,9 +78,9 @@ REF ?= 0057b72
 bench-compare: $(VENV)/.installed-test
 	$(PY) bench/compare_builds.py --ref $(REF) $(if $(CALLGRIND),--callgrind)
 
-## bench-derive: derive time and operation counts of n-link chains, n = 2..7 (writes bench/derive_scaling.json)
+## bench-derive: derive time and operation counts of n-link chains, n = 2..5 (SIZES="2 3 4 5 6 7" for more) (writes bench/derive_scaling.json)
 bench-derive: $(VENV)/.derive
-	$(PY) bench/derive_scaling.py
+	$(PY) bench/derive_scaling.py $(if $(SIZES),--sizes $(SIZES))
 
 ## embedded: build and run the board examples of exo2 and exo3 against generated/ (strict C99, any warning fails)
 EMBEDDED_CFLAGS := -std=c99 -Wall -Wextra -Werror -pedantic -Wconversion -Wshadow -Wdouble-promotion \

@@ -54,7 +54,7 @@ def measure(n, adjugate_max=linalg.ADJUGATE_MAX_N):
 
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--sizes", type=int, nargs="+", default=[2, 3, 4, 5, 6, 7], help="chain sizes (default 2..7)")
+    ap.add_argument("--sizes", type=int, nargs="+", default=[2, 3, 4, 5], help="chain sizes (default 2..5; 6 and 7 take tens of minutes to derive today)")
     ap.add_argument("--out", default=str(ROOT / "bench" / "derive_scaling.json"))
     args = ap.parse_args(argv)
     rows = []
