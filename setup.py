@@ -2,13 +2,18 @@
 
 exogen._native: every model's kernels and embedded controllers, the one RK4
 step and run loop, the Stepper and the scalar batch (portable flags).
-exogen._lanes: every model's structure-of-arrays kernels for SIMD batches,
-vectorised for the build machine (EXOGEN_MARCH, default "native"; set it
-empty for a portable build) with glibc's vector sin/cos (libmvec) on x86-64
-Linux.
+exogen._lanes_TARGET: every model's structure-of-arrays kernels for SIMD
+batches (src/exogen/_lanes.pyx), once per target of exogen.lanes.TARGETS on
+x86 (base, avx2, avx512: -m flags of each target's features), the base only
+elsewhere, with glibc's vector sin/cos (libmvec) on x86-64 Linux.
+EXOGEN_MARCH=ARCH (e.g. native) builds one module for -march=ARCH instead.
+exogen._cpu: the CPU probe and the list of targets built (portable flags);
+exogen.lanes picks a target at import.
 """
 import os
 import platform
+import runpy
+import shutil
 import sys
 from pathlib import Path
 
@@ -16,8 +21,10 @@ import numpy
 from Cython.Build import cythonize
 from setuptools import Extension, setup
 
+X86 = platform.machine().lower() in ("x86_64", "amd64", "i386", "i686")
 LIBMVEC = sys.platform.startswith("linux") and platform.machine() in ("x86_64", "AMD64")
-MARCH = os.environ.get("EXOGEN_MARCH", "native")
+MARCH = os.environ.get("EXOGEN_MARCH", "")
+LANES = runpy.run_path("src/exogen/lanes.py")      # TARGETS and MARCH only: it imports no exogen module
 GENERATED = Path("generated")
 MACROS = [("NPY_NO_DEPRECATED_API", "NPY_1_7_API_VERSION")]
 INCLUDE = ["generated", "src/exogen", numpy.get_include()]
@@ -25,6 +32,38 @@ INCLUDE = ["generated", "src/exogen", numpy.get_include()]
 
 def generated(pattern):
     return sorted(str(p) for p in GENERATED.glob(pattern))
+
+
+def targets():
+    """{target: its -m flags}: EXOGEN_MARCH's one, or every exogen.lanes target on x86, or the base."""
+    if MARCH:
+        return {LANES["MARCH"]: [f"-march={MARCH}"]}
+    if not X86:
+        return {"base": []}
+    return {name: [f"-m{f}" for f in features] for name, features in LANES["TARGETS"].items()}
+
+
+def lanes_source(target):
+    """build/lanes/_lanes_TARGET.pyx: a copy of src/exogen/_lanes.pyx, so each target is its own module
+    (rewritten only when it differs, so that an unchanged source is not compiled again)."""
+    src, dst = Path("src/exogen/_lanes.pyx"), Path("build", "lanes", f"_lanes_{target}.pyx")
+    dst.parent.mkdir(parents=True, exist_ok=True)
+    if not dst.exists() or dst.read_bytes() != src.read_bytes():
+        shutil.copyfile(src, dst)
+    return str(dst)
+
+
+def lanes(target, flags):
+    return Extension(
+        f"exogen._lanes_{target}",
+        sources=[lanes_source(target)] + generated("*_lanes.c"),
+        include_dirs=INCLUDE,
+        define_macros=MACROS + [("EXO_OMP_SIMD", "1")] + ([("EXO_LIBMVEC", "1")] if LIBMVEC else []),
+        # no -ffast-math: the arithmetic is the scalar kernels' (no FMA contraction either); only sin/cos differ
+        extra_compile_args=["-O3", "-fno-math-errno", "-fopenmp-simd", "-ffp-contract=off",
+                            "-fno-builtin-sin", "-fno-builtin-cos", "-fno-builtin-tanh"] + flags,
+        libraries=(["mvec"] if LIBMVEC else []) + ["m"],
+    )
 
 
 native = Extension(
@@ -35,16 +74,8 @@ native = Extension(
     libraries=["m"],
 )
 
-lanes = Extension(
-    "exogen._lanes",
-    sources=["src/exogen/_lanes.pyx"] + generated("*_lanes.c"),
-    include_dirs=INCLUDE,
-    define_macros=MACROS + [("EXO_OMP_SIMD", "1")] + ([("EXO_LIBMVEC", "1")] if LIBMVEC else []),
-    # no -ffast-math: the arithmetic is the scalar kernels' (no FMA contraction either); only sin/cos differ
-    extra_compile_args=["-O3", "-fno-math-errno", "-fopenmp-simd", "-ffp-contract=off",
-                        "-fno-builtin-sin", "-fno-builtin-cos", "-fno-builtin-tanh"] + ([f"-march={MARCH}"] if MARCH else []),
-    libraries=(["mvec"] if LIBMVEC else []) + ["m"],
-)
+cpu = Extension("exogen._cpu", sources=["src/exogen/_cpu.pyx"],
+                define_macros=[("EXO_BUILT", '"' + " ".join(targets()) + '"')])
 
 setup(
     package_dir={"exogen": "src/exogen", "exogen.scenarios": "scenarios", "exogen.generated": "generated",
@@ -55,5 +86,6 @@ setup(
     package_data={"exogen.scenarios": ["*.toml", "sweeps/*.toml"], "exogen.model_files": ["*.toml"],
                   "exogen.generated": ["*.c", "*.h"], "exogen.fmu": ["*.c"], "exogen": ["native/*.h"]},
     include_package_data=False,
-    ext_modules=cythonize([native, lanes], include_path=["generated", "src/exogen"], language_level=3),
+    ext_modules=cythonize([native, cpu] + [lanes(t, f) for t, f in targets().items()],
+                          include_path=["generated", "src/exogen"], language_level=3),
 )

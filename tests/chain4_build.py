@@ -74,7 +74,7 @@ def copy_repository(dest):
     """The repository without its virtualenv, build products and compiled extension; exogen.generated and
     exogen.scenarios linked into the package as setup.py's package_dir maps them in an installed copy."""
     shutil.copytree(ROOT, dest, symlinks=True, ignore=shutil.ignore_patterns(
-        ".venv", "build", ".git", "*.so", "_native.c", "_lanes.c", "__pycache__", ".pytest_cache"))
+        ".venv", "build", ".git", "*.so", "_native.c", "_cpu.c", "__pycache__", ".pytest_cache"))
     (dest / "src" / "exogen" / "generated").symlink_to(dest / "generated", target_is_directory=True)
     (dest / "src" / "exogen" / "scenarios").symlink_to(dest / "scenarios", target_is_directory=True)
 

@@ -127,8 +127,13 @@ def rng():
 
 def assert_lanes_match_scalar(sc, p):
     """simulate_batch(simd=True) equals the scalar batch to 1e-12 of each state's scale, metrics to 1e-12."""
-    a = exogen.simulate_batch(sc, p, trajectories=True, decimate=10)
     b = exogen.simulate_batch(sc, p, trajectories=True, decimate=10, simd=True)
+    assert_matches_scalar(sc, p, b)
+
+
+def assert_matches_scalar(sc, p, b):
+    """A SIMD batch b of (sc, p) at decimate=10 (from any process) equals the scalar batch as above."""
+    a = exogen.simulate_batch(sc, p, trajectories=True, decimate=10)
     scale = np.abs(a.states).max(axis=(0, 1))
     assert np.all(np.abs(a.states - b.states).max(axis=(0, 1)) <= 1e-12 * scale)
     for field in ("iae", "ise", "rmse", "iae_on", "ise_on", "rmse_on"):

@@ -6,10 +6,12 @@
     m = exogen.model("exo3")           # m.M(q), m.c(q, qdot), m.G(q), m.J(q), m.foot(q), m.qddot(q, qdot, tau)
 
 Reading models and scenarios imports no compiled code; the compiled runtime
-(exogen._native, exogen._lanes) loads on the first run (exogen.models.native).
+(exogen._native, and the SIMD lanes' target that exogen.lanes picks for this CPU)
+loads on the first run; exogen.native_info() says which target runs.
 """
 from .batch import BatchResult, simulate_batch
 from .errors import ScenarioError, SimulationDiverged
+from .lanes import native_info
 from .models import Model, controller_sources, model
 from .sampled import Controller
 from .scenario import Scenario, available, load_scenario
@@ -19,5 +21,5 @@ from .sweep import sweep  # the function; the package exogen.sweep is also `pyth
 __version__ = "0.2.0"
 
 __all__ = ["BatchResult", "Controller", "Model", "Result", "Scenario", "ScenarioError", "SimulationDiverged",
-           "Stepper", "available", "controller_sources", "load_scenario", "model", "simulate", "simulate_batch",
-           "sweep"]
+           "Stepper", "available", "controller_sources", "load_scenario", "model", "native_info", "simulate",
+           "simulate_batch", "sweep"]

@@ -5,7 +5,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from . import models, stability
+from . import lanes, models, stability
 from .models import native, shown
 from .params import extended, validate_records
 from .scenario import Scenario
@@ -91,9 +91,10 @@ def simulate_batch(scenario, params, threads=1, trajectories=False, decimate=1, 
     results do not depend on the thread count. trajectories: also keep every
     decimate-th state of every run, which costs trajectory_bytes(scenario, N,
     decimate). Each run's numbers equal simulate() with that run's parameters
-    bit for bit. simd=True runs exogen._lanes.LANES runs side by side in SIMD
-    lanes (vector sin/cos): several times faster, and equal to the scalar
-    loop to rounding (the tests hold it to 1e-12), not bit for bit. Each run's
+    bit for bit. simd=True runs LANES runs side by side in SIMD lanes
+    (vector sin/cos), built for the CPU target that exogen.lanes picks:
+    several times faster, and equal to the scalar loop to rounding (the
+    tests hold it to 1e-12), not bit for bit. Each run's
     disturbance starts at its own record's t_on (rounded to the step grid).
     """
     params, threads, decimate, x = _check(scenario, params, threads, decimate, x0)
@@ -112,8 +113,8 @@ def simulate_batch(scenario, params, threads=1, trajectories=False, decimate=1, 
         rows = np.array([m.meta["reference_outputs"].index(f"q{i + 1}d") for i in range(J)], dtype=np.intc)
         args = (m.index, m.lane_index(scenario.kernel_mode, scenario.model, ext), flat, x, scenario.h,
                 scenario.n_steps, k_on, decimate, traj, met, t_bad, angles, q_index, rows)
-        lanes = native("_lanes")
-        runner, step = lanes.run_lanes_chunk, lanes.LANES
+        kernels = lanes.module()
+        runner, step = kernels.run_lanes_chunk, kernels.LANES
     else:
         use_ext = np.ascontiguousarray(extended(params), dtype=np.uint8)
         qd_index = np.array([m.outputs.index(f"q{i + 1}d") for i in range(J)], dtype=np.intc)

@@ -23,8 +23,8 @@ LINK_KEYS = ("m", "l", "d", "I", "g")
 
 
 def native(name="_native"):
-    """The compiled runtime (exogen._native, or exogen._lanes), imported on first use: reading models and
-    scenarios loads no compiled code."""
+    """The compiled runtime (exogen._native), imported on first use: reading models and scenarios loads no
+    compiled code (the SIMD lanes: exogen.lanes.module())."""
     return importlib.import_module(f"exogen.{name}")
 
 

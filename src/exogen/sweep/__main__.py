@@ -8,7 +8,7 @@ import argparse
 import sys
 from pathlib import Path
 
-from .. import plot
+from .. import lanes, plot
 from ..errors import ScenarioError, UsageError
 from ..folders import check_target
 from ..safety import Parser, check_memory, fail, guard
@@ -42,6 +42,7 @@ def _prepare(args):
     """(spec, target, done rows, client): everything checked before the first sample runs."""
     from .resume import load_done
     spec = load_spec(args.spec)
+    lanes.module()                  # the SIMD lanes' target: UsageError if EXOGEN_LANES names one not runnable
     if args.threads is not None and args.threads < 1:
         raise UsageError(f"--threads must be >= 1, got {args.threads}")
     if not args.dask_timeout > 0:
