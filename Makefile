@@ -5,7 +5,7 @@ PY     := $(VENV)/bin/python
 PIP    := $(PY) -m pip
 SCENARIO ?= hgo-do
 CORE_SOURCES := $(wildcard generated/*.c generated/*.h generated/*.pxi generated/*.py) \
-                $(wildcard src/exogen/*.pyx src/exogen/native/*) setup.py pyproject.toml
+                $(wildcard src/exogen/*.pyx src/exogen/native/*) src/exogen/lanes.py setup.py pyproject.toml
 
 .PHONY: all install install-test derive check-generated build run test bench bench-derive embedded embedded-size clean
 

@@ -74,8 +74,19 @@ native = Extension(
     libraries=["m"],
 )
 
-cpu = Extension("exogen._cpu", sources=["src/exogen/_cpu.pyx"],
-                define_macros=[("EXO_BUILT", '"' + " ".join(targets()) + '"')])
+def built_header():
+    """build/lanes/exo_built.h: EXO_BUILT, the targets of this build, for exogen._cpu (a file, not a macro,
+    so that changing EXOGEN_MARCH rebuilds _cpu: build_ext compares files only)."""
+    path = Path("build", "lanes", "exo_built.h")
+    text = f'#define EXO_BUILT "{" ".join(targets())}"\n'
+    path.parent.mkdir(parents=True, exist_ok=True)
+    if not path.exists() or path.read_text() != text:
+        path.write_text(text)
+    return str(path)
+
+
+cpu = Extension("exogen._cpu", sources=["src/exogen/_cpu.pyx"], include_dirs=["build/lanes"],
+                depends=[built_header()])
 
 setup(
     package_dir={"exogen": "src/exogen", "exogen.scenarios": "scenarios", "exogen.generated": "generated",

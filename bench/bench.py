@@ -64,7 +64,7 @@ def machine():
     except OSError:
         pass
     return {"cpu": cpu, "python": sys.version.split()[0], "numpy": np.__version__, "platform": platform.platform(),
-            "cpus": os.cpu_count(), "exogen": exogen.__file__}
+            "cpus": os.cpu_count(), "exogen": exogen.__file__, "lanes": exogen.native_info()}
 
 
 def median_time(fn, repeats):
@@ -306,7 +306,7 @@ def main(argv=None):
     sizes = [n for n in BATCH_SIZES if not args.quick or n <= 1000]
     results = {"machine": machine(), "repeats": args.repeats, "quick": args.quick, "threads": args.threads}
     print(f"machine: {results['machine']['cpu']}, {results['machine']['cpus']} cpus, "
-          f"{results['machine']['platform']}\n")
+          f"{results['machine']['platform']}; SIMD lanes: {results['machine']['lanes']['lanes']}\n")
     results["scenarios"] = {name: scenario_rows(name, args.repeats) for name in scenarios}
     results["batch"] = batch_section(args, sizes)
     results["models"] = models_section(args)

@@ -1,8 +1,9 @@
 """This tree's build against an older revision's, in one run (`make bench-compare REF=<git rev>`).
 
 Checks REF out in a temporary git worktree (git worktree add --detach), builds
-its extensions in place there (setup.py build_ext --inplace, EXOGEN_MARCH as
-this tree's build: default "native"), then times both builds in interleaved
+its extensions in place there (setup.py build_ext --inplace, EXOGEN_MARCH
+--march, default "native": older revisions' default; this tree's build has
+the portable targets of exogen.lanes and picks one at run time), then times both builds in interleaved
 rounds: old, new, old, new, ..., each round a fresh subprocess per build with
 PYTHONPATH at that build's src/ (the subprocess reports exogen.__file__, the
 scenario folder it read and every exogen module it loaded, all checked to be
@@ -23,7 +24,8 @@ disturb): simulate of each scenario from a 1 s and an 11 s run, counted in the
 compiled run function, the difference over the 10000 extra steps, and
 Stepper.step() of hgo-do from a 1 s and a 61 s run, the whole process (the
 SIMD batch from 16 and 80 runs of 1 s with --callgrind-batch, for builds
-without AVX-512: valgrind does not decode it). The worktree is
+without AVX-512: valgrind does not decode it; this tree's build picks its
+avx2 target under valgrind, whose CPU has no AVX-512). The worktree is
 removed at the end, also on error.
 """
 import argparse
@@ -170,10 +172,10 @@ def callgrind_target(spec):
 # interpreter's start-up, which varies by a few million instructions from run to run, stays out;
 # the Stepper's Python loop counts the whole process (PYTHONHASHSEED=0) over 60000 extra steps.
 # The SIMD batch only with --callgrind-batch: valgrind cannot decode the AVX-512 (EVEX) instructions
-# that gcc emits for _lanes at EXOGEN_MARCH=native on an AVX-512 machine.
+# that gcc emits for _lanes at EXOGEN_MARCH=native on an AVX-512 machine (exogen.lanes picks avx2 under it).
 CALLGRIND_RUNS = [("simulate", name, 1, 11, 10000) for name in PAPER + EXO3] + [("stepper", "hgo-do", 1, 61, 60000)]
 CALLGRIND_BATCH = ("batch", "hgo-do", 16, 80, 64000)
-TOGGLES = {"simulate": ["__pyx_pw_6exogen_*run"], "batch": ["__pyx_pw_6exogen_6_lanes_*run_lanes_chunk"],
+TOGGLES = {"simulate": ["__pyx_pw_6exogen_*run"], "batch": ["__pyx_pw_6exogen_*_lanes*run_lanes_chunk"],
            "stepper": []}
 
 
@@ -373,7 +375,7 @@ def main(argv=None):
                     "added to --out")
     ap.add_argument("--inner", type=int, default=3, help="runs per quantity in each subprocess (median)")
     ap.add_argument("--march", default=os.environ.get("EXOGEN_MARCH", "native"),
-                    help="EXOGEN_MARCH for the old build (this tree's build: its default, native)")
+                    help="EXOGEN_MARCH for the old build (default native, older revisions' default)")
     ap.add_argument("--callgrind", action="store_true", help="also count instructions per step (valgrind)")
     ap.add_argument("--callgrind-batch", action="store_true",
                     help="with --callgrind, the SIMD batch too (needs an EXOGEN_MARCH valgrind decodes, not AVX-512)")

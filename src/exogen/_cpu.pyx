@@ -2,16 +2,14 @@
 """What this CPU runs, for exogen.lanes: x86 features by __builtin_cpu_supports, and the lane targets built.
 
 Compiled with portable flags, so it loads on any CPU. BUILT: the lane
-targets this build compiled (setup.py's EXO_BUILT), in exogen.lanes.TARGETS'
+targets this build compiled (exo_built.h, written by setup.py), in exogen.lanes.TARGETS'
 order.
 """
 
 cdef extern from *:
     """
     #include <string.h>
-    #ifndef EXO_BUILT
-    #define EXO_BUILT "base"
-    #endif
+    #include "exo_built.h"
     /* 1 if the CPU, and the OS for the vector registers' state, supports feature `name`; 0 if not (always 0
      * off x86 or without GCC's builtins); -1 for a name this probe does not know. */
     static int exo_cpu_supports(const char *name) {
