@@ -126,7 +126,7 @@ def _controllers(specs):
 
 
 def models_pxi(models):
-    """exo_models.pxi (scalar kernels, for exogen._native) and exo_lanes.pxi (lane kernels, exogen._lanes).
+    """exo_models.pxi (scalar kernels, for exogen._native) and exo_lanes.pxi (lane kernels, exogen._lanes_*).
 
     models: [(spec, blocks, loops, lanes, extra_pxi)] in META index order.
     """

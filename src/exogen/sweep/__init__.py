@@ -438,9 +438,9 @@ def _run_on(client, spec, inputs, todo, simd, rows, bar):
     """Run the todo samples on a dask cluster in chunks sized by its worker threads, into rows."""
     from distributed import as_completed
 
-    from .._lanes import LANES
+    from .. import lanes
     from . import cluster
-    size = cluster.chunk_size(len(inputs), cluster.cores(client), LANES)
+    size = cluster.chunk_size(len(inputs), cluster.cores(client), lanes.module().LANES)
     futures = [client.submit(run_chunk, spec.base, ids, [inputs[i] for i in ids], 1, simd, pure=False)
                for ids in chunks(len(inputs), todo, size)]
     try:
