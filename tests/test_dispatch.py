@@ -104,14 +104,13 @@ def test_the_default_pick_is_the_best_target_the_cpu_lists(monkeypatch):
 
 def test_a_forced_target_the_cpu_lacks_or_the_build_has_not_is_a_one_line_error():
     built = ("base", "avx2", "avx512")
-    only_sse = {"avx2": False, "fma": False}.get                      # an older CPU: no AVX at all
     assert lanes.pick(built, lambda f: False, None) == "base"
     assert lanes.pick(built, lambda f: f in ("avx2", "fma"), None) == "avx2"
     assert lanes.pick(built, lambda f: True, None) == "avx512"
     assert lanes.pick(built, lambda f: True, "avx2") == "avx2"
     assert lanes.pick(("native",), lambda f: False, None) == "native"
     with pytest.raises(UsageError, match=r"^EXOGEN_LANES=avx2: this CPU lacks avx2, fma; it runs base$"):
-        lanes.pick(built, only_sse, "avx2")
+        lanes.pick(built, lambda f: False, "avx2")                   # an older CPU: no AVX at all
     with pytest.raises(UsageError, match=r"this CPU lacks avx512f, avx512dq, avx512cd, avx512bw, avx512vl; "
                                          r"it runs base, avx2$"):
         lanes.pick(built, lambda f: f in ("avx2", "fma"), "avx512")
