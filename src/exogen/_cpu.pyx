@@ -2,8 +2,8 @@
 """What this CPU runs, for exogen.lanes: x86 features by __builtin_cpu_supports, and the lane targets built.
 
 Compiled with portable flags, so it loads on any CPU. BUILT: the lane
-targets this build compiled (exo_built.h, written by setup.py), in exogen.lanes.TARGETS'
-order.
+targets this build compiled (exo_built.h, written by setup.py), in
+exogen.lanes.TARGETS' order (docs/install.md, CPU dispatch).
 """
 
 cdef extern from *:

@@ -16,6 +16,8 @@ TARGETS from it.
 import functools
 import importlib
 import os
+import types
+from collections.abc import Callable
 
 # target: the x86 features it is compiled for (setup.py passes -m<feature>); later ones are preferred
 TARGETS = {
@@ -27,12 +29,12 @@ MARCH = "native"          # the one target of an EXOGEN_MARCH build
 ENV = "EXOGEN_LANES"
 
 
-def runnable(built: tuple, supports) -> list:
+def runnable(built: tuple, supports: Callable[[str], bool]) -> list:
     """The built targets whose features `supports(feature)` all reports, in TARGETS' order."""
     return [t for t in built if t == MARCH or all(supports(f) for f in TARGETS[t])]
 
 
-def pick(built: tuple, supports, forced: str | None) -> str:
+def pick(built: tuple, supports: Callable[[str], bool], forced: str | None) -> str:
     """The target to run: `forced` (EXOGEN_LANES) if built and supported, else the best runnable one.
 
     A forced target that is not built or that the CPU lacks is a UsageError (one line).
@@ -57,8 +59,9 @@ def _chosen(forced: str | None):
     return target, importlib.import_module(f"exogen._lanes_{target}")
 
 
-def module():
-    """The compiled lane kernels for this process (run_lanes_chunk, LANES): EXOGEN_LANES or the best target."""
+def module() -> types.ModuleType:
+    """The compiled lane kernels for this process, exogen._lanes_TARGET (run_lanes_chunk, LANES): the target
+    EXOGEN_LANES names, else the best this CPU runs; UsageError (one line) for one it cannot run."""
     return _chosen(os.environ.get(ENV) or None)[1]
 
 
