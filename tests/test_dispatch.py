@@ -46,12 +46,13 @@ def cpuinfo_flags():
 
 
 def records(sc, n, seed):
-    """n of the scenario's records with the plant's masses, the load and its onset jittered."""
+    """n of the scenario's records with the plant's masses, the load and its onset jittered (the onset at
+    least 1 s before the end: the *_on metrics of a window of a few steps are sums too short for 1e-12)."""
     rng = np.random.default_rng(seed)
     p = np.repeat(sc.params()[None], n)
     p["plant"]["m"] *= rng.uniform(0.9, 1.1, p["plant"]["m"].shape)
     p["tau_load"] *= rng.uniform(0.5, 2.0, p["tau_load"].shape)
-    p["t_on"] = rng.uniform(0.0, sc.duration, n)
+    p["t_on"] = rng.uniform(0.0, max(sc.duration - 1.0, 0.0), n)
     return p
 
 
