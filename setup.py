@@ -52,7 +52,7 @@ setup(
     packages=["exogen", "exogen.sweep", "exogen.fmu", "exogen.scenarios", "exogen.generated", "exogen.model_files"],
     # the model files, the scenarios, the embedded controllers' sources and what the FMUs compile travel
     # with the wheel (exogen.controller_sources, exogen.fmu); the Cython intermediate C does not
-    package_data={"exogen.scenarios": ["*.toml", "sweeps/*.toml"], "exogen.model_files": ["*.toml"],
+    package_data={"exogen.scenarios": ["*.toml", "*.csv", "sweeps/*.toml"], "exogen.model_files": ["*.toml"],
                   "exogen.generated": ["*.c", "*.h"], "exogen.fmu": ["*.c"], "exogen": ["native/*.h"]},
     include_package_data=False,
     ext_modules=cythonize([native, lanes], include_path=["generated", "src/exogen"], language_level=3),

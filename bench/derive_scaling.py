@@ -36,7 +36,7 @@ def measure(n, adjugate_max=linalg.ADJUGATE_MAX_N):
         gen = CGenerator(f"chain{n}_")
         for mode in MODES:
             t0 = time.perf_counter()
-            loop = systems.trig_input(systems.closed_loop(systems.LoopKey(mode, "lagrangian", False), chain), n)
+            loop = systems.closed_loop(systems.LoopKey(mode, "lagrangian", False), chain)
             _, stats = gen.function(loop)
             row[f"{mode}_s"] = round(time.perf_counter() - t0, 3)
             row[f"{mode}_ops"], row[f"{mode}_trig"] = stats.ops, stats.trig

@@ -36,17 +36,17 @@ def model_files(spec, index):
     from .emit_controller import controller_files, controller_meta, controller_pxi
     from .emit_cython import meta, meta_py
     from .kernels import flat_layout, model_fields, param_fields
-    from .systems import catalogue, reference_kernel, reference_trig_kernel
+    from .systems import catalogue
     n, p = spec.n, spec.prefix
     blocks, keys, loops, lanes = catalogue(spec)
     c = CGenerator(p, flat=flat_layout(n))
     files = {f"{p}params.h": c.params_header(model_fields(n), param_fields(n))}
     what = f"Model {spec.name} ({spec.description}) of models/{spec.name}.toml"
     h, src, stats = c.module(f"{what}: model kernels and closed loops.", f"{p}kernels",
-                             [reference_trig_kernel(n)] + blocks + loops)
+                             blocks + loops)
     files[f"{p}kernels.h"], files[f"{p}kernels.c"] = h, src
     h, src, lane_stats = c.module(f"{what}: closed loops, structure of arrays (batches).", f"{p}lanes",
-                                  [reference_trig_kernel(n, "lanes_block"), reference_kernel(n)] + lanes, lanes=8)
+                                  lanes, lanes=8)
     files[f"{p}lanes.h"], files[f"{p}lanes.c"] = h, src
     files.update(controller_files(spec))
     info = meta(spec, index, blocks, keys, loops, lanes, {"controller": controller_meta(spec)})

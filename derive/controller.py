@@ -1,11 +1,7 @@
-"""Reference trajectory and flatness control law (eq. 18-19, 28-29), docs/design.md section 5."""
+"""The flatness control law (eq. 18-19, 28-29), docs/design.md section 5; the reference q_d is an input
+(derive/systems.py reference_input)."""
 import sympy as sp
 
-
-def reference(t, amp, freq, offset):
-    """q_d,i = amp_i sin(freq_i t) + offset_i, and its first two derivatives (section 6.1)."""
-    qd = sp.Matrix([amp[i] * sp.sin(freq[i] * t) + offset[i] for i in range(len(amp))])
-    return qd, qd.diff(t), qd.diff(t, 2)
 
 
 def flatness_v(q, w, ref, kp, kd, tauhat):

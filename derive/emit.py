@@ -103,18 +103,16 @@ def hoist_trig(exprs):
 #: C argument lists of the kernel signatures (the ABI the runtime's tables assume)
 SIGNATURES = {
     "block": [("in", "const double *"), ("params", "const void *"), ("out", "double *")],
-    "trig": [("t", "double"), ("params", "const void *"), ("out", "double *")],
     "loop": [("t", "double"), ("state", "const double *"), ("params", "const void *"), ("dist_on", "int"),
-             ("trig", "const double *"), ("qdel", "const double *"), ("dx", "double *"), ("out", "double *")],
+             ("trig", "const double *"), ("ref", "const double *"), ("qdel", "const double *"), ("dx", "double *"),
+             ("out", "double *")],
     # structure of arrays, EXO_LANES runs side by side: x[i] of lane l at x[i * EXO_LANES + l]
     "lanes": [("t", "double"), ("state", "const double *restrict"), ("p", "const double *restrict"),
               ("dist_on", "const double *restrict"), ("trig", "const double *restrict"),
-              ("dx", "double *restrict")],
-    "lanes_block": [("t", "double"), ("p", "const double *restrict"), ("trig", "const double *restrict"),
-                    ("out", "double *restrict")],
+              ("ref", "const double *restrict"), ("dx", "double *restrict")],
 }
 #: where each signature writes its outputs and (optionally) its extra outputs
-TARGETS = {"block": "out", "trig": "out", "loop": "dx", "lanes": "dx", "lanes_block": "out", "ctrl": "out"}
+TARGETS = {"block": "out", "loop": "dx", "lanes": "dx", "ctrl": "out"}
 
 
 def _needed(decls, roots):
@@ -168,7 +166,7 @@ class CGenerator:
 
     def _lane_access(self, access):
         """The structure-of-arrays read of what `access` reads in the scalar kernel."""
-        m = re.fullmatch(r"(state|trig)\[(\d+)\]", access)
+        m = re.fullmatch(r"(state|trig|ref)\[(\d+)\]", access)
         if m:
             return f"{m.group(1)}[{m.group(2)}*EXO_LANES + l]"
         if access == "dist_on":

@@ -9,16 +9,15 @@ no kernel name is ever built or parsed at run time.
 import pprint
 
 from .emit import GENERATED_BY
-from .kernels import flat_layout, interleave, model_fields, param_fields
-from .systems import LANE_MODES, MODES, angle_states, output_names, state_names
+from .kernels import flat_layout, model_fields, param_fields
+from .systems import LANE_MODES, MODES, angle_states, output_names, reference_layout, state_names
 
 #: the kernel ABI: C signatures as the Cython tables declare them (derive/emit.py SIGNATURES)
 ABI = {"block": ("void", "const double *, const void *, double *"),
-       "trig": ("void", "double, const void *, double *"),
-       "loop": ("void", "double, const double *, const void *, int, const double *, const double *, double *, "
-                        "double *"),
-       "lanes": ("void", "double, const double *, const double *, const double *, const double *, double *"),
-       "lanes_block": ("void", "double, const double *, const double *, double *"),
+       "loop": ("void", "double, const double *, const void *, int, const double *, const double *, "
+                        "const double *, double *, double *"),
+       "lanes": ("void", "double, const double *, const double *, const double *, const double *, "
+                         "const double *, double *"),
        # the embedded controllers' type-erased shims (derive/emit_controller.py controller_pxi)
        "ctrl_params": ("int", "void *, const double *, int, int, int"),
        "ctrl_init": ("int", "void *, const void *, const double *"),
@@ -27,12 +26,10 @@ ABI = {"block": ("void", "const double *, const void *, double *"),
        "ctrl_log": ("int", "const void *, double *"),
        "ctrl_set": ("int", "void *, const double *")}
 ARGS = {"block": "const double *inp, const void *params, double *out",
-        "trig": "double t, const void *params, double *out",
         "loop": "double t, const double *state, const void *params, int dist_on, const double *trig, "
-                "const double *qdel, double *dx, double *out",
+                "const double *ref, const double *qdel, double *dx, double *out",
         "lanes": "double t, const double *state, const double *p, const double *dist_on, const double *trig, "
-                 "double *dx",
-        "lanes_block": "double t, const double *p, const double *trig, double *out"}
+                 "const double *ref, double *dx"}
 
 
 def meta(spec, index, blocks, keys, loops, lanes, extra=None):
@@ -50,12 +47,12 @@ def meta(spec, index, blocks, keys, loops, lanes, extra=None):
         "modes": {m: state_names(m, n) for m in MODES},
         "angles": {m: angle_states(state_names(m, n)) for m in MODES},
         "outputs": output_names(n),
-        "n_ref_trig": 2 * n,
         "blocks": [{"variant": k.name.split("_", 1)[0], "name": k.name.split("_", 1)[1], "inputs": k.in_names,
                     "outputs": k.out_names, "doc": k.doc} for k in blocks],
         "loops": [[k.mode, k.variant, k.extended] for k in keys],
         "lanes": [[k.mode, k.variant, k.extended] for k in lane_keys],
-        "reference_outputs": interleave([f"q{i + 1}d" for i in range(n)], [f"q{i + 1}d_dot" for i in range(n)]),
+        # the closed loops' `ref` input (3n doubles): q_d per joint, then qdot_d, then qddot_d
+        "reference_layout": reference_layout(n),
         **(extra or {}),
     }
 
@@ -79,7 +76,7 @@ def package_init(names):
 def _declarations(spec, blocks, loops, extra_pxi):
     p = spec.prefix
     out = [f'cdef extern from "{p}params.h" nogil:', f"    ctypedef struct {p}params:", "        pass", "",
-           f'cdef extern from "{p}kernels.h" nogil:', f"    void {p}reference_trig({ARGS['trig']})"]
+           f'cdef extern from "{p}kernels.h" nogil:']
     out += [f"    void {p}{k.name}({ARGS['block']})" for k in blocks]
     out += [f"    void {p}{k.name}({ARGS['loop']})" for k in loops]
     return out + ["", extra_pxi or ""]
@@ -87,8 +84,7 @@ def _declarations(spec, blocks, loops, extra_pxi):
 
 def _lane_declarations(spec, lanes):
     p = spec.prefix
-    out = [f'cdef extern from "{p}lanes.h" nogil:', f"    void {p}lanes_reference_trig({ARGS['lanes_block']})",
-           f"    void {p}lanes_reference({ARGS['lanes_block']})"]
+    out = [f'cdef extern from "{p}lanes.h" nogil:']
     return out + [f"    void {p}lanes_{k.name}({ARGS['lanes']})" for k in lanes] + [""]
 
 
@@ -130,7 +126,7 @@ def models_pxi(models):
 
     models: [(spec, blocks, loops, lanes, extra_pxi)] in META index order.
     """
-    out = _head("Every model's kernels", ("block", "trig", "loop", "ctrl_params", "ctrl_init", "ctrl_step",
+    out = _head("Every model's kernels", ("block", "loop", "ctrl_params", "ctrl_init", "ctrl_step",
                                           "ctrl_log", "ctrl_set"))
     for spec, blocks, loops, _, extra_pxi in models:
         out += _declarations(spec, blocks, loops, extra_pxi)
@@ -139,14 +135,10 @@ def models_pxi(models):
     out += ["    return 0", ""]
     out += _switch("block_pointer", "block_fn", [(m[0], [m[0].prefix + k.name for k in m[1]]) for m in models])
     out += _switch("loop_pointer", "loop_fn", [(m[0], [m[0].prefix + k.name for k in m[2]]) for m in models])
-    out += _switch("trig_pointer", "trig_fn", [(m[0], [f"{m[0].prefix}reference_trig"]) for m in models])
     out += _controllers([m[0] for m in models])
-    lanes = _head("Every model's lane kernels", ("lanes", "lanes_block"))
+    lanes = _head("Every model's lane kernels", ("lanes",))
     for spec, _, _, kernels, _ in models:
         lanes += _lane_declarations(spec, kernels)
     lanes += _switch("lanes_pointer", "lanes_fn", [(m[0], [f"{m[0].prefix}lanes_{k.name}" for k in m[3]])
                                                   for m in models])
-    lanes += _switch("lanes_block_pointer", "lanes_block_fn",
-                     [(m[0], [f"{m[0].prefix}lanes_reference_trig", f"{m[0].prefix}lanes_reference"])
-                      for m in models])
     return "\n".join(out), "\n".join(lanes)

@@ -7,9 +7,10 @@ Every model (models/NAME.toml) gets the same catalogue (`catalogue`):
 - closed loops (signature loop) per mode, variant and plant: the state
   derivative dx always, the recorded outputs (OUTPUTS) when asked; the
   interaction force from the delayed angles qdel[i][j] = q_i(t - r_ij) when
-  given, else the first-order Taylor delay of eq. (7-8); the reference's sin
-  and cos an input (reference_trig); extended: with the plant's friction and
-  the actuator limit;
+  given, else the first-order Taylor delay of eq. (7-8); the reference
+  q_d, qdot_d, qddot_d an input (`ref`, reference_input: the runtime's
+  evaluator, src/exogen/native/reference.h); extended: with the plant's
+  friction and the actuator limit;
 - the same closed loops for SIMD lanes (signature lanes): every sin and cos
   an input, the Taylor delay, no recorded outputs.
 """
@@ -150,7 +151,7 @@ def _controller(key, S, s, ctrl, qc, wc, z, later):
         # the torque a sampled-data controller holds; the actuator limits it, the controller does not know
         tau = sp.Matrix(s[2 * n:])
         return tau, (saturate(S, tau) if key.extended else tau), tauhat, r_opaque
-    ref = controller.reference(T, S.ref_amp, S.ref_freq, S.ref_offset)
+    ref = reference_input(n)[0]
     # the momentum DO compensates in torque: M (v - Minv r) + c + G = M v + c + G - r
     v = controller.flatness_v(qc, wc, ref, S.kp, S.kd, zero if momentum else tauhat)
     tau_cmd = controller.flatness_tau(ctrl.M, ctrl.c, ctrl.G, v) - (r_opaque if momentum else zero)
@@ -196,7 +197,7 @@ def closed_loop(key, chain):
     elif z is not None:
         rhs += list(observers.do_rhs(z, wc, observers.phi(ctrl.M, ctrl.c, ctrl.G, tau), S.alpha))
     estimate_d = r_opaque if r_opaque is not None else ctrl.M * tauhat
-    ref = controller.reference(T, S.ref_amp, S.ref_freq, S.ref_offset)
+    ref, ref_loads = reference_input(n)
 
     def resolve(e):
         e = sp.sympify(e)
@@ -205,7 +206,7 @@ def closed_loop(key, chain):
         return e
 
     outputs = [*applied, *tau_d, *tauhat, *estimate_d, *interleave(ref[0], ref[1])]
-    loads = {**S.loads, **in_loads("state", list(s)), T: "t", ON: "dist_on"}
+    loads = {**S.loads, **in_loads("state", list(s)), **ref_loads, T: "t", ON: "dist_on"}
     for i in range(n):
         for j in range(2):
             loads[qdel[i, j]] = f"(qdel ? qdel[{2 * i + j}] : state[{2 * i}] - p->r[{i}][{j}] * state[{2 * i + 1}])"
@@ -214,60 +215,38 @@ def closed_loop(key, chain):
                   [f"d{nm}" for nm in names], names, [resolve(e) for e in outputs], output_names(n))
 
 
-# --- the reference's sin and cos as an input --------------------------------
+# --- the reference as an input -----------------------------------------------
 
-def reference_trig(n):
-    """sin and cos of ref_freq_i t per joint (section 6.1): the reference's only transcendental terms."""
-    S = syms(n)
-    return [f(S.ref_freq[i] * T) for i in range(n) for f in (sp.sin, sp.cos)]
-
-
-def reference_trig_kernel(n, signature="trig"):
-    """sin, cos of ref_freq_i t per joint: what the closed loops read as trig[0 .. 2n - 1]."""
-    trig = reference_trig(n)
-    return Kernel("reference_trig", "sin, cos of ref_freq_i t per joint: the trig input of the closed loops",
-                  signature, {**syms(n).loads, T: "t"}, trig, [str(e) for e in trig], [])
+def reference_layout(n):
+    """Names of the `ref` input's 3n entries: q_d per joint, then qdot_d, then qddot_d."""
+    return ([f"q{i + 1}d" for i in range(n)] + [f"q{i + 1}d_dot" for i in range(n)]
+            + [f"q{i + 1}d_ddot" for i in range(n)])
 
 
-def trig_input(k, n):
-    """Kernel k with the reference's sin and cos read from trig[j] (reference_trig's order)."""
-    trig = reference_trig(n)
-    symbols = [sp.Symbol(f"trig{j}", real=True) for j in range(len(trig))]
-    sub = dict(zip(trig, symbols))
-    outputs = [sp.sympify(e).xreplace(sub) for e in k.outputs]
-    extra = [sp.sympify(e).xreplace(sub) for e in k.extra]
-    assert not any(T in e.free_symbols for e in outputs + extra), k.name
-    return Kernel(k.name, k.doc, k.signature, {**k.loads, **{s: f"trig[{j}]" for j, s in enumerate(symbols)}},
-                  outputs, k.out_names, k.in_names, extra, k.extra_names)
-
-
-def reference_kernel(n):
-    """(q_d, qdot_d) per joint from the reference's sin and cos: what the batch's tracking metrics read."""
-    S = syms(n)
-    ref = controller.reference(T, S.ref_amp, S.ref_freq, S.ref_offset)
-    k = Kernel("reference", "q_d, qdot_d per joint (interleaved) from trig (section 6.1)", "lanes_block",
-               {**S.loads, T: "t"}, interleave(ref[0], ref[1]),
-               interleave([f"q{i + 1}d" for i in range(n)], [f"q{i + 1}d_dot" for i in range(n)]), [])
-    return trig_input(k, n)
+def reference_input(n):
+    """((q_d, qdot_d, qddot_d) as symbols, their loads ref[j]): the reference the runtime evaluates
+    (src/exogen/native/reference.h; sine, fourier or table, section 6.1 and docs/references.md)."""
+    syms_ = [sp.Symbol(nm, real=True) for nm in reference_layout(n)]
+    ref = tuple(sp.Matrix(syms_[k * n:(k + 1) * n]) for k in range(3))
+    return ref, {sym: f"ref[{j}]" for j, sym in enumerate(syms_)}
 
 
 def lane_kernel(k, n):
     """The loop kernel k as the SIMD lanes take it: every sin and cos an input, the Taylor delay, dx only.
 
-    trig holds the reference's sin and cos (reference_trig's order), then sin
-    and cos of each angle of the state (angle_states) in turn; sin(q1 - q2)
-    and its kind are expanded by the addition formula. The lane loop
-    supplies them (src/exogen/_native.pyx), so the kernels call no sin or cos.
+    trig holds sin and cos of each angle of the state (angle_states) in
+    turn; sin(q1 - q2) and its kind are expanded by the addition formula;
+    ref the reference's 3n rows (reference_layout). The lane loop supplies
+    them (src/exogen/native/lanes.pxi), so the kernels call no sin or cos.
     """
     S = syms(n)
     qdel = interaction.delayed_symbols(n)
     taylor = {qdel[i, j]: sp.Symbol(k.in_names[2 * i], real=True) - S.ip.r[i, j] * sp.Symbol(
         k.in_names[2 * i + 1], real=True) for i in range(n) for j in range(2)}
-    n_ref = 2 * n
     angles = [sp.Symbol(k.in_names[i], real=True) for i in angle_states(k.in_names)]
     sub, loads = {}, {s: a for s, a in k.loads.items() if s not in taylor}
     for j, a in enumerate(angles):
-        for row, f in ((n_ref + 2 * j, sp.sin), (n_ref + 2 * j + 1, sp.cos)):
+        for row, f in ((2 * j, sp.sin), (2 * j + 1, sp.cos)):
             sym = sp.Symbol(f"{f.__name__}_{a}", real=True)
             sub[f(a)] = sym
             loads[sym] = f"trig[{row}]"
@@ -291,6 +270,6 @@ def catalogue(spec):
     n = spec.n
     blocks = [k for v in spec.variants for k in model_kernels(v, spec.chain)]
     keys = loop_keys(spec.variants)
-    loops = [trig_input(closed_loop(key, spec.chain), n) for key in keys]
+    loops = [closed_loop(key, spec.chain) for key in keys]
     lanes = [lane_kernel(k, n) for key, k in zip(keys, loops) if key.mode in LANE_MODES]
     return blocks, keys, loops, lanes

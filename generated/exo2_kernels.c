@@ -8,24 +8,6 @@
 
 #include "exo2_kernels.h"
 
-/* sin, cos of ref_freq_i t per joint: the trig input of the closed loops
- *   in[0]: 
- *   out[4]: sin(ref_freq1*t), cos(ref_freq1*t), sin(ref_freq2*t), cos(ref_freq2*t)
- */
-void exo2_reference_trig(double t, const void * params, double * out)
-{
-   const exo2_params *p = (const exo2_params *)params;
-   const double ref_freq1 = p->ref_freq[0], ref_freq2 = p->ref_freq[1];
-   const double sin_ref_freq1t = sin(ref_freq1*t);
-   const double cos_ref_freq1t = cos(ref_freq1*t);
-   const double sin_ref_freq2t = sin(ref_freq2*t);
-   const double cos_ref_freq2t = cos(ref_freq2*t);
-   out[0] = sin_ref_freq1t;
-   out[1] = cos_ref_freq1t;
-   out[2] = sin_ref_freq2t;
-   out[3] = cos_ref_freq2t;
-}
-
 /* inertia matrix M(q), row-major (eq. 1-2)
  *   in[2]: q1, q2
  *   out[4]: M11, M12, M21, M22
@@ -303,22 +285,20 @@ void exo2_paper_qddot(const double * in, const void * params, double * out)
  *   dx[4]: dq1, dq1dot, dq2, dq2dot
  *   out[12] (optional, NULL: not computed): tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo2_passive_lagrangian(double t, const double * state, const void * params, int dist_on, const double * trig, const double * qdel, double * dx, double * out)
+void exo2_passive_lagrangian(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
 {
    (void)t;
+   (void)trig;
    const exo2_params *p = (const exo2_params *)params;
    const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
    const double plant_l1 = p->plant.l[0], plant_l2 = p->plant.l[1];
    const double plant_d1 = p->plant.d[0], plant_d2 = p->plant.d[1];
    const double plant_I1 = p->plant.I[0], plant_I2 = p->plant.I[1];
    const double plant_g = p->plant.g;
-   const double ref_amp1 = p->ref_amp[0], ref_amp2 = p->ref_amp[1];
-   const double ref_freq1 = p->ref_freq[0], ref_freq2 = p->ref_freq[1];
-   const double ref_offset1 = p->ref_offset[0], ref_offset2 = p->ref_offset[1];
    const double tau_load1 = p->tau_load[0], tau_load2 = p->tau_load[1];
    const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
    const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3];
-   const double trig0 = trig[0], trig1 = trig[1], trig2 = trig[2], trig3 = trig[3];
+   const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3];
    double q1_del1, q1_del2, q2_del1, q2_del2;
    if (qdel) {
       q1_del1 = qdel[0];
@@ -373,10 +353,10 @@ void exo2_passive_lagrangian(double t, const double * state, const void * params
       out[5] = 0;
       out[6] = 0;
       out[7] = 0;
-      out[8] = ref_amp1*trig0 + ref_offset1;
-      out[9] = ref_amp1*ref_freq1*trig1;
-      out[10] = ref_amp2*trig2 + ref_offset2;
-      out[11] = ref_amp2*ref_freq2*trig3;
+      out[8] = q1d;
+      out[9] = q1d_dot;
+      out[10] = q2d;
+      out[11] = q2d_dot;
    }
 }
 
@@ -385,9 +365,10 @@ void exo2_passive_lagrangian(double t, const double * state, const void * params
  *   dx[4]: dq1, dq1dot, dq2, dq2dot
  *   out[12] (optional, NULL: not computed): tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo2_passive_lagrangian_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * qdel, double * dx, double * out)
+void exo2_passive_lagrangian_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
 {
    (void)t;
+   (void)trig;
    const exo2_params *p = (const exo2_params *)params;
    const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
    const double plant_l1 = p->plant.l[0], plant_l2 = p->plant.l[1];
@@ -395,15 +376,12 @@ void exo2_passive_lagrangian_x(double t, const double * state, const void * para
    const double plant_I1 = p->plant.I[0], plant_I2 = p->plant.I[1];
    const double plant_g = p->plant.g;
    const double friction_eps = p->friction_eps;
-   const double ref_amp1 = p->ref_amp[0], ref_amp2 = p->ref_amp[1];
-   const double ref_freq1 = p->ref_freq[0], ref_freq2 = p->ref_freq[1];
-   const double ref_offset1 = p->ref_offset[0], ref_offset2 = p->ref_offset[1];
    const double tau_load1 = p->tau_load[0], tau_load2 = p->tau_load[1];
    const double friction_b1 = p->friction_b[0], friction_b2 = p->friction_b[1];
    const double friction_fc1 = p->friction_fc[0], friction_fc2 = p->friction_fc[1];
    const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
    const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3];
-   const double trig0 = trig[0], trig1 = trig[1], trig2 = trig[2], trig3 = trig[3];
+   const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3];
    double q1_del1, q1_del2, q2_del1, q2_del2;
    if (qdel) {
       q1_del1 = qdel[0];
@@ -469,10 +447,10 @@ void exo2_passive_lagrangian_x(double t, const double * state, const void * para
       out[5] = 0;
       out[6] = 0;
       out[7] = 0;
-      out[8] = ref_amp1*trig0 + ref_offset1;
-      out[9] = ref_amp1*ref_freq1*trig1;
-      out[10] = ref_amp2*trig2 + ref_offset2;
-      out[11] = ref_amp2*ref_freq2*trig3;
+      out[8] = q1d;
+      out[9] = q1d_dot;
+      out[10] = q2d;
+      out[11] = q2d_dot;
    }
 }
 
@@ -481,22 +459,20 @@ void exo2_passive_lagrangian_x(double t, const double * state, const void * para
  *   dx[4]: dq1, dq1dot, dq2, dq2dot
  *   out[12] (optional, NULL: not computed): tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo2_passive_paper(double t, const double * state, const void * params, int dist_on, const double * trig, const double * qdel, double * dx, double * out)
+void exo2_passive_paper(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
 {
    (void)t;
+   (void)trig;
    const exo2_params *p = (const exo2_params *)params;
    const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
    const double plant_l1 = p->plant.l[0], plant_l2 = p->plant.l[1];
    const double plant_d1 = p->plant.d[0], plant_d2 = p->plant.d[1];
    const double plant_I1 = p->plant.I[0], plant_I2 = p->plant.I[1];
    const double plant_g = p->plant.g;
-   const double ref_amp1 = p->ref_amp[0], ref_amp2 = p->ref_amp[1];
-   const double ref_freq1 = p->ref_freq[0], ref_freq2 = p->ref_freq[1];
-   const double ref_offset1 = p->ref_offset[0], ref_offset2 = p->ref_offset[1];
    const double tau_load1 = p->tau_load[0], tau_load2 = p->tau_load[1];
    const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
    const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3];
-   const double trig0 = trig[0], trig1 = trig[1], trig2 = trig[2], trig3 = trig[3];
+   const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3];
    double q1_del1, q1_del2, q2_del1, q2_del2;
    if (qdel) {
       q1_del1 = qdel[0];
@@ -551,10 +527,10 @@ void exo2_passive_paper(double t, const double * state, const void * params, int
       out[5] = 0;
       out[6] = 0;
       out[7] = 0;
-      out[8] = ref_amp1*trig0 + ref_offset1;
-      out[9] = ref_amp1*ref_freq1*trig1;
-      out[10] = ref_amp2*trig2 + ref_offset2;
-      out[11] = ref_amp2*ref_freq2*trig3;
+      out[8] = q1d;
+      out[9] = q1d_dot;
+      out[10] = q2d;
+      out[11] = q2d_dot;
    }
 }
 
@@ -563,9 +539,10 @@ void exo2_passive_paper(double t, const double * state, const void * params, int
  *   dx[4]: dq1, dq1dot, dq2, dq2dot
  *   out[12] (optional, NULL: not computed): tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo2_passive_paper_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * qdel, double * dx, double * out)
+void exo2_passive_paper_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
 {
    (void)t;
+   (void)trig;
    const exo2_params *p = (const exo2_params *)params;
    const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
    const double plant_l1 = p->plant.l[0], plant_l2 = p->plant.l[1];
@@ -573,15 +550,12 @@ void exo2_passive_paper_x(double t, const double * state, const void * params, i
    const double plant_I1 = p->plant.I[0], plant_I2 = p->plant.I[1];
    const double plant_g = p->plant.g;
    const double friction_eps = p->friction_eps;
-   const double ref_amp1 = p->ref_amp[0], ref_amp2 = p->ref_amp[1];
-   const double ref_freq1 = p->ref_freq[0], ref_freq2 = p->ref_freq[1];
-   const double ref_offset1 = p->ref_offset[0], ref_offset2 = p->ref_offset[1];
    const double tau_load1 = p->tau_load[0], tau_load2 = p->tau_load[1];
    const double friction_b1 = p->friction_b[0], friction_b2 = p->friction_b[1];
    const double friction_fc1 = p->friction_fc[0], friction_fc2 = p->friction_fc[1];
    const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
    const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3];
-   const double trig0 = trig[0], trig1 = trig[1], trig2 = trig[2], trig3 = trig[3];
+   const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3];
    double q1_del1, q1_del2, q2_del1, q2_del2;
    if (qdel) {
       q1_del1 = qdel[0];
@@ -647,10 +621,10 @@ void exo2_passive_paper_x(double t, const double * state, const void * params, i
       out[5] = 0;
       out[6] = 0;
       out[7] = 0;
-      out[8] = ref_amp1*trig0 + ref_offset1;
-      out[9] = ref_amp1*ref_freq1*trig1;
-      out[10] = ref_amp2*trig2 + ref_offset2;
-      out[11] = ref_amp2*ref_freq2*trig3;
+      out[8] = q1d;
+      out[9] = q1d_dot;
+      out[10] = q2d;
+      out[11] = q2d_dot;
    }
 }
 
@@ -659,22 +633,20 @@ void exo2_passive_paper_x(double t, const double * state, const void * params, i
  *   dx[6]: dq1, dq1dot, dq2, dq2dot, du1, du2
  *   out[12] (optional, NULL: not computed): tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo2_driven_lagrangian(double t, const double * state, const void * params, int dist_on, const double * trig, const double * qdel, double * dx, double * out)
+void exo2_driven_lagrangian(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
 {
    (void)t;
+   (void)trig;
    const exo2_params *p = (const exo2_params *)params;
    const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
    const double plant_l1 = p->plant.l[0], plant_l2 = p->plant.l[1];
    const double plant_d1 = p->plant.d[0], plant_d2 = p->plant.d[1];
    const double plant_I1 = p->plant.I[0], plant_I2 = p->plant.I[1];
    const double plant_g = p->plant.g;
-   const double ref_amp1 = p->ref_amp[0], ref_amp2 = p->ref_amp[1];
-   const double ref_freq1 = p->ref_freq[0], ref_freq2 = p->ref_freq[1];
-   const double ref_offset1 = p->ref_offset[0], ref_offset2 = p->ref_offset[1];
    const double tau_load1 = p->tau_load[0], tau_load2 = p->tau_load[1];
    const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
    const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3], u1 = state[4], u2 = state[5];
-   const double trig0 = trig[0], trig1 = trig[1], trig2 = trig[2], trig3 = trig[3];
+   const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3];
    double q1_del1, q1_del2, q2_del1, q2_del2;
    if (qdel) {
       q1_del1 = qdel[0];
@@ -731,10 +703,10 @@ void exo2_driven_lagrangian(double t, const double * state, const void * params,
       out[5] = 0;
       out[6] = 0;
       out[7] = 0;
-      out[8] = ref_amp1*trig0 + ref_offset1;
-      out[9] = ref_amp1*ref_freq1*trig1;
-      out[10] = ref_amp2*trig2 + ref_offset2;
-      out[11] = ref_amp2*ref_freq2*trig3;
+      out[8] = q1d;
+      out[9] = q1d_dot;
+      out[10] = q2d;
+      out[11] = q2d_dot;
    }
 }
 
@@ -743,9 +715,10 @@ void exo2_driven_lagrangian(double t, const double * state, const void * params,
  *   dx[6]: dq1, dq1dot, dq2, dq2dot, du1, du2
  *   out[12] (optional, NULL: not computed): tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo2_driven_lagrangian_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * qdel, double * dx, double * out)
+void exo2_driven_lagrangian_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
 {
    (void)t;
+   (void)trig;
    const exo2_params *p = (const exo2_params *)params;
    const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
    const double plant_l1 = p->plant.l[0], plant_l2 = p->plant.l[1];
@@ -753,16 +726,13 @@ void exo2_driven_lagrangian_x(double t, const double * state, const void * param
    const double plant_I1 = p->plant.I[0], plant_I2 = p->plant.I[1];
    const double plant_g = p->plant.g;
    const double friction_eps = p->friction_eps;
-   const double ref_amp1 = p->ref_amp[0], ref_amp2 = p->ref_amp[1];
-   const double ref_freq1 = p->ref_freq[0], ref_freq2 = p->ref_freq[1];
-   const double ref_offset1 = p->ref_offset[0], ref_offset2 = p->ref_offset[1];
    const double tau_load1 = p->tau_load[0], tau_load2 = p->tau_load[1];
    const double friction_b1 = p->friction_b[0], friction_b2 = p->friction_b[1];
    const double friction_fc1 = p->friction_fc[0], friction_fc2 = p->friction_fc[1];
    const double tau_max1 = p->tau_max[0], tau_max2 = p->tau_max[1];
    const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
    const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3], u1 = state[4], u2 = state[5];
-   const double trig0 = trig[0], trig1 = trig[1], trig2 = trig[2], trig3 = trig[3];
+   const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3];
    double q1_del1, q1_del2, q2_del1, q2_del2;
    if (qdel) {
       q1_del1 = qdel[0];
@@ -832,10 +802,10 @@ void exo2_driven_lagrangian_x(double t, const double * state, const void * param
       out[5] = 0;
       out[6] = 0;
       out[7] = 0;
-      out[8] = ref_amp1*trig0 + ref_offset1;
-      out[9] = ref_amp1*ref_freq1*trig1;
-      out[10] = ref_amp2*trig2 + ref_offset2;
-      out[11] = ref_amp2*ref_freq2*trig3;
+      out[8] = q1d;
+      out[9] = q1d_dot;
+      out[10] = q2d;
+      out[11] = q2d_dot;
    }
 }
 
@@ -844,22 +814,20 @@ void exo2_driven_lagrangian_x(double t, const double * state, const void * param
  *   dx[6]: dq1, dq1dot, dq2, dq2dot, du1, du2
  *   out[12] (optional, NULL: not computed): tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo2_driven_paper(double t, const double * state, const void * params, int dist_on, const double * trig, const double * qdel, double * dx, double * out)
+void exo2_driven_paper(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
 {
    (void)t;
+   (void)trig;
    const exo2_params *p = (const exo2_params *)params;
    const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
    const double plant_l1 = p->plant.l[0], plant_l2 = p->plant.l[1];
    const double plant_d1 = p->plant.d[0], plant_d2 = p->plant.d[1];
    const double plant_I1 = p->plant.I[0], plant_I2 = p->plant.I[1];
    const double plant_g = p->plant.g;
-   const double ref_amp1 = p->ref_amp[0], ref_amp2 = p->ref_amp[1];
-   const double ref_freq1 = p->ref_freq[0], ref_freq2 = p->ref_freq[1];
-   const double ref_offset1 = p->ref_offset[0], ref_offset2 = p->ref_offset[1];
    const double tau_load1 = p->tau_load[0], tau_load2 = p->tau_load[1];
    const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
    const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3], u1 = state[4], u2 = state[5];
-   const double trig0 = trig[0], trig1 = trig[1], trig2 = trig[2], trig3 = trig[3];
+   const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3];
    double q1_del1, q1_del2, q2_del1, q2_del2;
    if (qdel) {
       q1_del1 = qdel[0];
@@ -916,10 +884,10 @@ void exo2_driven_paper(double t, const double * state, const void * params, int 
       out[5] = 0;
       out[6] = 0;
       out[7] = 0;
-      out[8] = ref_amp1*trig0 + ref_offset1;
-      out[9] = ref_amp1*ref_freq1*trig1;
-      out[10] = ref_amp2*trig2 + ref_offset2;
-      out[11] = ref_amp2*ref_freq2*trig3;
+      out[8] = q1d;
+      out[9] = q1d_dot;
+      out[10] = q2d;
+      out[11] = q2d_dot;
    }
 }
 
@@ -928,9 +896,10 @@ void exo2_driven_paper(double t, const double * state, const void * params, int 
  *   dx[6]: dq1, dq1dot, dq2, dq2dot, du1, du2
  *   out[12] (optional, NULL: not computed): tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo2_driven_paper_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * qdel, double * dx, double * out)
+void exo2_driven_paper_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
 {
    (void)t;
+   (void)trig;
    const exo2_params *p = (const exo2_params *)params;
    const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
    const double plant_l1 = p->plant.l[0], plant_l2 = p->plant.l[1];
@@ -938,16 +907,13 @@ void exo2_driven_paper_x(double t, const double * state, const void * params, in
    const double plant_I1 = p->plant.I[0], plant_I2 = p->plant.I[1];
    const double plant_g = p->plant.g;
    const double friction_eps = p->friction_eps;
-   const double ref_amp1 = p->ref_amp[0], ref_amp2 = p->ref_amp[1];
-   const double ref_freq1 = p->ref_freq[0], ref_freq2 = p->ref_freq[1];
-   const double ref_offset1 = p->ref_offset[0], ref_offset2 = p->ref_offset[1];
    const double tau_load1 = p->tau_load[0], tau_load2 = p->tau_load[1];
    const double friction_b1 = p->friction_b[0], friction_b2 = p->friction_b[1];
    const double friction_fc1 = p->friction_fc[0], friction_fc2 = p->friction_fc[1];
    const double tau_max1 = p->tau_max[0], tau_max2 = p->tau_max[1];
    const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
    const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3], u1 = state[4], u2 = state[5];
-   const double trig0 = trig[0], trig1 = trig[1], trig2 = trig[2], trig3 = trig[3];
+   const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3];
    double q1_del1, q1_del2, q2_del1, q2_del2;
    if (qdel) {
       q1_del1 = qdel[0];
@@ -1017,10 +983,10 @@ void exo2_driven_paper_x(double t, const double * state, const void * params, in
       out[5] = 0;
       out[6] = 0;
       out[7] = 0;
-      out[8] = ref_amp1*trig0 + ref_offset1;
-      out[9] = ref_amp1*ref_freq1*trig1;
-      out[10] = ref_amp2*trig2 + ref_offset2;
-      out[11] = ref_amp2*ref_freq2*trig3;
+      out[8] = q1d;
+      out[9] = q1d_dot;
+      out[10] = q2d;
+      out[11] = q2d_dot;
    }
 }
 
@@ -1029,9 +995,10 @@ void exo2_driven_paper_x(double t, const double * state, const void * params, in
  *   dx[4]: dq1, dq1dot, dq2, dq2dot
  *   out[12] (optional, NULL: not computed): tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo2_nominal_lagrangian(double t, const double * state, const void * params, int dist_on, const double * trig, const double * qdel, double * dx, double * out)
+void exo2_nominal_lagrangian(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
 {
    (void)t;
+   (void)trig;
    const exo2_params *p = (const exo2_params *)params;
    const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
    const double plant_l1 = p->plant.l[0], plant_l2 = p->plant.l[1];
@@ -1045,13 +1012,11 @@ void exo2_nominal_lagrangian(double t, const double * state, const void * params
    const double ctrl_g = p->ctrl.g;
    const double kp1 = p->kp[0], kp2 = p->kp[1];
    const double kd1 = p->kd[0], kd2 = p->kd[1];
-   const double ref_amp1 = p->ref_amp[0], ref_amp2 = p->ref_amp[1];
-   const double ref_freq1 = p->ref_freq[0], ref_freq2 = p->ref_freq[1];
-   const double ref_offset1 = p->ref_offset[0], ref_offset2 = p->ref_offset[1];
    const double tau_load1 = p->tau_load[0], tau_load2 = p->tau_load[1];
    const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
    const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3];
-   const double trig0 = trig[0], trig1 = trig[1], trig2 = trig[2], trig3 = trig[3];
+   const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3], q1d_ddot = ref[4];
+   const double q2d_ddot = ref[5];
    double q1_del1, q1_del2, q2_del1, q2_del2;
    if (qdel) {
       q1_del1 = qdel[0];
@@ -1093,42 +1058,36 @@ void exo2_nominal_lagrangian(double t, const double * state, const void * params
    const double x20 = ctrl_l1*ctrl_m2;
    const double x21 = ctrl_d2*x20;
    const double x22 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
-   const double x23 = ref_amp2*trig2;
-   const double x24 = ref_amp2*ref_freq2*trig3;
-   const double x25 = ref_offset2 + x23;
-   const double x26 = -kd2*(q2dot - x24) - kp2*(q2 - x25) - x23*ref_freq2*ref_freq2;
-   const double x27 = cos_q2*x21;
-   const double x28 = -x22 - x27;
-   const double x29 = ref_amp1*trig0;
-   const double x30 = ref_amp1*ref_freq1*trig1;
-   const double x31 = ref_offset1 + x29;
-   const double x32 = -kd1*(q1dot - x30) - kp1*(q1 - x31) - x29*ref_freq1*ref_freq1;
-   const double x33 = x18*x21 - x19 + x22*x26 + x28*x32;
-   const double x34 = x10*(-x0*x18 + x15 + x17 + x33);
-   const double x35 = plant_l1*sin_q1;
-   const double x36 = dist_on*(tau_load1 + x11*(cos_q1*plant_l1 + x12) + x13*(x14 + x35));
-   const double x37 = sin_q2*(q2dot*q2dot);
-   const double x38 = 2*q1dot*q2dot*sin_q2;
-   const double x39 = ctrl_g*sin_q1;
-   const double x40 = ctrl_d1*ctrl_m1*x39 + x19 + x20*x39 + x21*x37 - x21*x38 + x26*x28 + x32*(ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + x22 + 2*x27);
-   const double x41 = x10*(-plant_d1*plant_g*plant_m1*sin_q1 - x0*x37 + x0*x38 - x16*x35 - x17 + x36 + x40);
+   const double x23 = -kd2*(-q2d_dot + q2dot) - kp2*(q2 - q2d) + q2d_ddot;
+   const double x24 = cos_q2*x21;
+   const double x25 = -x22 - x24;
+   const double x26 = -kd1*(-q1d_dot + q1dot) - kp1*(q1 - q1d) + q1d_ddot;
+   const double x27 = x18*x21 - x19 + x22*x23 + x25*x26;
+   const double x28 = x10*(-x0*x18 + x15 + x17 + x27);
+   const double x29 = plant_l1*sin_q1;
+   const double x30 = dist_on*(tau_load1 + x11*(cos_q1*plant_l1 + x12) + x13*(x14 + x29));
+   const double x31 = sin_q2*(q2dot*q2dot);
+   const double x32 = 2*q1dot*q2dot*sin_q2;
+   const double x33 = ctrl_g*sin_q1;
+   const double x34 = ctrl_d1*ctrl_m1*x33 + x19 + x20*x33 + x21*x31 - x21*x32 + x23*x25 + x26*(ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + x22 + 2*x24);
+   const double x35 = x10*(-plant_d1*plant_g*plant_m1*sin_q1 - x0*x31 + x0*x32 - x16*x29 - x17 + x30 + x34);
    dx[0] = q1dot;
-   dx[1] = x34*x5 + x4*x41;
+   dx[1] = x28*x5 + x35*x4;
    dx[2] = q2dot;
-   dx[3] = x34*(plant_I1 + 2*x1 + x4 + x6 + x8) + x41*x5;
+   dx[3] = x28*(plant_I1 + 2*x1 + x4 + x6 + x8) + x35*x5;
    if (out) {
-      out[0] = x40;
-      out[1] = x33;
-      out[2] = x36;
+      out[0] = x34;
+      out[1] = x27;
+      out[2] = x30;
       out[3] = x15;
       out[4] = 0;
       out[5] = 0;
       out[6] = 0;
       out[7] = 0;
-      out[8] = x31;
-      out[9] = x30;
-      out[10] = x25;
-      out[11] = x24;
+      out[8] = q1d;
+      out[9] = q1d_dot;
+      out[10] = q2d;
+      out[11] = q2d_dot;
    }
 }
 
@@ -1137,9 +1096,10 @@ void exo2_nominal_lagrangian(double t, const double * state, const void * params
  *   dx[4]: dq1, dq1dot, dq2, dq2dot
  *   out[12] (optional, NULL: not computed): tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo2_nominal_lagrangian_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * qdel, double * dx, double * out)
+void exo2_nominal_lagrangian_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
 {
    (void)t;
+   (void)trig;
    const exo2_params *p = (const exo2_params *)params;
    const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
    const double plant_l1 = p->plant.l[0], plant_l2 = p->plant.l[1];
@@ -1154,16 +1114,14 @@ void exo2_nominal_lagrangian_x(double t, const double * state, const void * para
    const double friction_eps = p->friction_eps;
    const double kp1 = p->kp[0], kp2 = p->kp[1];
    const double kd1 = p->kd[0], kd2 = p->kd[1];
-   const double ref_amp1 = p->ref_amp[0], ref_amp2 = p->ref_amp[1];
-   const double ref_freq1 = p->ref_freq[0], ref_freq2 = p->ref_freq[1];
-   const double ref_offset1 = p->ref_offset[0], ref_offset2 = p->ref_offset[1];
    const double tau_load1 = p->tau_load[0], tau_load2 = p->tau_load[1];
    const double friction_b1 = p->friction_b[0], friction_b2 = p->friction_b[1];
    const double friction_fc1 = p->friction_fc[0], friction_fc2 = p->friction_fc[1];
    const double tau_max1 = p->tau_max[0], tau_max2 = p->tau_max[1];
    const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
    const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3];
-   const double trig0 = trig[0], trig1 = trig[1], trig2 = trig[2], trig3 = trig[3];
+   const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3], q1d_ddot = ref[4];
+   const double q2d_ddot = ref[5];
    double q1_del1, q1_del2, q2_del1, q2_del2;
    if (qdel) {
       q1_del1 = qdel[0];
@@ -1206,51 +1164,45 @@ void exo2_nominal_lagrangian_x(double t, const double * state, const void * para
    const double x21 = ctrl_l1*ctrl_m2;
    const double x22 = ctrl_d2*x21;
    const double x23 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
-   const double x24 = ref_amp2*trig2;
-   const double x25 = ref_amp2*ref_freq2*trig3;
-   const double x26 = ref_offset2 + x24;
-   const double x27 = -kd2*(q2dot - x25) - kp2*(q2 - x26) - x24*ref_freq2*ref_freq2;
-   const double x28 = cos_q2*x22;
-   const double x29 = -x23 - x28;
-   const double x30 = ref_amp1*trig0;
-   const double x31 = ref_amp1*ref_freq1*trig1;
-   const double x32 = ref_offset1 + x30;
-   const double x33 = -kd1*(q1dot - x31) - kp1*(q1 - x32) - x30*ref_freq1*ref_freq1;
-   const double x34 = fmin(fmax(x13*x22 - x20 + x23*x27 + x29*x33, -tau_max2), tau_max2);
-   const double x35 = x10*(-friction_b2*q2dot - x0*x13 + x12 + x19 + x34 - ((friction_fc2 == 0) ? (
+   const double x24 = -kd2*(-q2d_dot + q2dot) - kp2*(q2 - q2d) + q2d_ddot;
+   const double x25 = cos_q2*x22;
+   const double x26 = -x23 - x25;
+   const double x27 = -kd1*(-q1d_dot + q1dot) - kp1*(q1 - q1d) + q1d_ddot;
+   const double x28 = fmin(fmax(x13*x22 - x20 + x23*x24 + x26*x27, -tau_max2), tau_max2);
+   const double x29 = x10*(-friction_b2*q2dot - x0*x13 + x12 + x19 + x28 - ((friction_fc2 == 0) ? (
       0
    )
    : (
       friction_fc2*tanh(q2dot*x14)
    )));
-   const double x36 = plant_l1*sin_q1;
-   const double x37 = sin_q2*(q2dot*q2dot);
-   const double x38 = tau_load1 + x15*(cos_q1*plant_l1 + x16) + x17*(x18 + x36);
-   const double x39 = ctrl_g*sin_q1;
-   const double x40 = fmin(fmax(ctrl_d1*ctrl_m1*x39 - 2*q1dot*q2dot*sin_q2*x22 + x20 + x21*x39 + x22*x37 + x27*x29 + x33*(ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + x23 + 2*x28), -tau_max1), tau_max1);
-   const double x41 = x10*(dist_on*x38 - friction_b1*q1dot - plant_d1*plant_g*plant_m1*sin_q1 + 2*plant_d2*plant_l1*plant_m2*q1dot*q2dot*sin_q2 - x0*x37 - x11*x36 - x12 + x40 - ((friction_fc1 == 0) ? (
+   const double x30 = plant_l1*sin_q1;
+   const double x31 = sin_q2*(q2dot*q2dot);
+   const double x32 = tau_load1 + x15*(cos_q1*plant_l1 + x16) + x17*(x18 + x30);
+   const double x33 = ctrl_g*sin_q1;
+   const double x34 = fmin(fmax(ctrl_d1*ctrl_m1*x33 - 2*q1dot*q2dot*sin_q2*x22 + x20 + x21*x33 + x22*x31 + x24*x26 + x27*(ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + x23 + 2*x25), -tau_max1), tau_max1);
+   const double x35 = x10*(dist_on*x32 - friction_b1*q1dot - plant_d1*plant_g*plant_m1*sin_q1 + 2*plant_d2*plant_l1*plant_m2*q1dot*q2dot*sin_q2 - x0*x31 - x11*x30 - x12 + x34 - ((friction_fc1 == 0) ? (
       0
    )
    : (
       friction_fc1*tanh(q1dot*x14)
    )));
    dx[0] = q1dot;
-   dx[1] = x35*x5 + x4*x41;
+   dx[1] = x29*x5 + x35*x4;
    dx[2] = q2dot;
-   dx[3] = x35*(plant_I1 + 2*x1 + x4 + x6 + x8) + x41*x5;
+   dx[3] = x29*(plant_I1 + 2*x1 + x4 + x6 + x8) + x35*x5;
    if (out) {
-      out[0] = x40;
-      out[1] = x34;
-      out[2] = dist_on*x38;
+      out[0] = x34;
+      out[1] = x28;
+      out[2] = dist_on*x32;
       out[3] = x19;
       out[4] = 0;
       out[5] = 0;
       out[6] = 0;
       out[7] = 0;
-      out[8] = x32;
-      out[9] = x31;
-      out[10] = x26;
-      out[11] = x25;
+      out[8] = q1d;
+      out[9] = q1d_dot;
+      out[10] = q2d;
+      out[11] = q2d_dot;
    }
 }
 
@@ -1259,9 +1211,10 @@ void exo2_nominal_lagrangian_x(double t, const double * state, const void * para
  *   dx[4]: dq1, dq1dot, dq2, dq2dot
  *   out[12] (optional, NULL: not computed): tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo2_nominal_paper(double t, const double * state, const void * params, int dist_on, const double * trig, const double * qdel, double * dx, double * out)
+void exo2_nominal_paper(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
 {
    (void)t;
+   (void)trig;
    const exo2_params *p = (const exo2_params *)params;
    const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
    const double plant_l1 = p->plant.l[0], plant_l2 = p->plant.l[1];
@@ -1275,13 +1228,11 @@ void exo2_nominal_paper(double t, const double * state, const void * params, int
    const double ctrl_g = p->ctrl.g;
    const double kp1 = p->kp[0], kp2 = p->kp[1];
    const double kd1 = p->kd[0], kd2 = p->kd[1];
-   const double ref_amp1 = p->ref_amp[0], ref_amp2 = p->ref_amp[1];
-   const double ref_freq1 = p->ref_freq[0], ref_freq2 = p->ref_freq[1];
-   const double ref_offset1 = p->ref_offset[0], ref_offset2 = p->ref_offset[1];
    const double tau_load1 = p->tau_load[0], tau_load2 = p->tau_load[1];
    const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
    const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3];
-   const double trig0 = trig[0], trig1 = trig[1], trig2 = trig[2], trig3 = trig[3];
+   const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3], q1d_ddot = ref[4];
+   const double q2d_ddot = ref[5];
    double q1_del1, q1_del2, q2_del1, q2_del2;
    if (qdel) {
       q1_del1 = qdel[0];
@@ -1323,42 +1274,36 @@ void exo2_nominal_paper(double t, const double * state, const void * params, int
    const double x20 = ctrl_l1*ctrl_m2;
    const double x21 = ctrl_d2*x20;
    const double x22 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
-   const double x23 = ref_amp2*trig2;
-   const double x24 = ref_amp2*ref_freq2*trig3;
-   const double x25 = ref_offset2 + x23;
-   const double x26 = -kd2*(q2dot - x24) - kp2*(q2 - x25) - x23*ref_freq2*ref_freq2;
-   const double x27 = cos_q2*x21;
-   const double x28 = x22 + x27;
-   const double x29 = ref_amp1*trig0;
-   const double x30 = ref_amp1*ref_freq1*trig1;
-   const double x31 = ref_offset1 + x29;
-   const double x32 = -kd1*(q1dot - x30) - kp1*(q1 - x31) - x29*ref_freq1*ref_freq1;
-   const double x33 = x18*x21 + x19 + x22*x26 + x28*x32;
-   const double x34 = x10*(-x0*x18 + x15 + x17 + x33);
-   const double x35 = plant_l1*sin_q1;
-   const double x36 = dist_on*(tau_load1 + x11*(cos_q1*plant_l1 + x12) + x13*(x14 + x35));
-   const double x37 = sin_q2*(q2dot*q2dot);
-   const double x38 = 2*q1dot*q2dot*sin_q2;
-   const double x39 = ctrl_g*sin_q1;
-   const double x40 = ctrl_d1*ctrl_m1*x39 + x19 + x20*x39 + x21*x37 - x21*x38 + x26*x28 + x32*(ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + x22 + 2*x27);
-   const double x41 = x10*(-plant_d1*plant_g*plant_m1*sin_q1 - x0*x37 + x0*x38 - x16*x35 + x17 + x36 + x40);
+   const double x23 = -kd2*(-q2d_dot + q2dot) - kp2*(q2 - q2d) + q2d_ddot;
+   const double x24 = cos_q2*x21;
+   const double x25 = x22 + x24;
+   const double x26 = -kd1*(-q1d_dot + q1dot) - kp1*(q1 - q1d) + q1d_ddot;
+   const double x27 = x18*x21 + x19 + x22*x23 + x25*x26;
+   const double x28 = x10*(-x0*x18 + x15 + x17 + x27);
+   const double x29 = plant_l1*sin_q1;
+   const double x30 = dist_on*(tau_load1 + x11*(cos_q1*plant_l1 + x12) + x13*(x14 + x29));
+   const double x31 = sin_q2*(q2dot*q2dot);
+   const double x32 = 2*q1dot*q2dot*sin_q2;
+   const double x33 = ctrl_g*sin_q1;
+   const double x34 = ctrl_d1*ctrl_m1*x33 + x19 + x20*x33 + x21*x31 - x21*x32 + x23*x25 + x26*(ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + x22 + 2*x24);
+   const double x35 = x10*(-plant_d1*plant_g*plant_m1*sin_q1 - x0*x31 + x0*x32 - x16*x29 + x17 + x30 + x34);
    dx[0] = q1dot;
-   dx[1] = x34*x5 + x4*x41;
+   dx[1] = x28*x5 + x35*x4;
    dx[2] = q2dot;
-   dx[3] = x34*(plant_I1 + 2*x1 + x4 + x6 + x8) + x41*x5;
+   dx[3] = x28*(plant_I1 + 2*x1 + x4 + x6 + x8) + x35*x5;
    if (out) {
-      out[0] = x40;
-      out[1] = x33;
-      out[2] = x36;
+      out[0] = x34;
+      out[1] = x27;
+      out[2] = x30;
       out[3] = x15;
       out[4] = 0;
       out[5] = 0;
       out[6] = 0;
       out[7] = 0;
-      out[8] = x31;
-      out[9] = x30;
-      out[10] = x25;
-      out[11] = x24;
+      out[8] = q1d;
+      out[9] = q1d_dot;
+      out[10] = q2d;
+      out[11] = q2d_dot;
    }
 }
 
@@ -1367,9 +1312,10 @@ void exo2_nominal_paper(double t, const double * state, const void * params, int
  *   dx[4]: dq1, dq1dot, dq2, dq2dot
  *   out[12] (optional, NULL: not computed): tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo2_nominal_paper_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * qdel, double * dx, double * out)
+void exo2_nominal_paper_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
 {
    (void)t;
+   (void)trig;
    const exo2_params *p = (const exo2_params *)params;
    const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
    const double plant_l1 = p->plant.l[0], plant_l2 = p->plant.l[1];
@@ -1384,16 +1330,14 @@ void exo2_nominal_paper_x(double t, const double * state, const void * params, i
    const double friction_eps = p->friction_eps;
    const double kp1 = p->kp[0], kp2 = p->kp[1];
    const double kd1 = p->kd[0], kd2 = p->kd[1];
-   const double ref_amp1 = p->ref_amp[0], ref_amp2 = p->ref_amp[1];
-   const double ref_freq1 = p->ref_freq[0], ref_freq2 = p->ref_freq[1];
-   const double ref_offset1 = p->ref_offset[0], ref_offset2 = p->ref_offset[1];
    const double tau_load1 = p->tau_load[0], tau_load2 = p->tau_load[1];
    const double friction_b1 = p->friction_b[0], friction_b2 = p->friction_b[1];
    const double friction_fc1 = p->friction_fc[0], friction_fc2 = p->friction_fc[1];
    const double tau_max1 = p->tau_max[0], tau_max2 = p->tau_max[1];
    const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
    const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3];
-   const double trig0 = trig[0], trig1 = trig[1], trig2 = trig[2], trig3 = trig[3];
+   const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3], q1d_ddot = ref[4];
+   const double q2d_ddot = ref[5];
    double q1_del1, q1_del2, q2_del1, q2_del2;
    if (qdel) {
       q1_del1 = qdel[0];
@@ -1436,51 +1380,45 @@ void exo2_nominal_paper_x(double t, const double * state, const void * params, i
    const double x21 = ctrl_l1*ctrl_m2;
    const double x22 = ctrl_d2*x21;
    const double x23 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
-   const double x24 = ref_amp2*trig2;
-   const double x25 = ref_amp2*ref_freq2*trig3;
-   const double x26 = ref_offset2 + x24;
-   const double x27 = -kd2*(q2dot - x25) - kp2*(q2 - x26) - x24*ref_freq2*ref_freq2;
-   const double x28 = cos_q2*x22;
-   const double x29 = x23 + x28;
-   const double x30 = ref_amp1*trig0;
-   const double x31 = ref_amp1*ref_freq1*trig1;
-   const double x32 = ref_offset1 + x30;
-   const double x33 = -kd1*(q1dot - x31) - kp1*(q1 - x32) - x30*ref_freq1*ref_freq1;
-   const double x34 = fmin(fmax(x13*x22 + x20 + x23*x27 + x29*x33, -tau_max2), tau_max2);
-   const double x35 = x10*(dist_on*x19 - friction_b2*q2dot - x0*x13 - x12 + x34 - ((friction_fc2 == 0) ? (
+   const double x24 = -kd2*(-q2d_dot + q2dot) - kp2*(q2 - q2d) + q2d_ddot;
+   const double x25 = cos_q2*x22;
+   const double x26 = x23 + x25;
+   const double x27 = -kd1*(-q1d_dot + q1dot) - kp1*(q1 - q1d) + q1d_ddot;
+   const double x28 = fmin(fmax(x13*x22 + x20 + x23*x24 + x26*x27, -tau_max2), tau_max2);
+   const double x29 = x10*(dist_on*x19 - friction_b2*q2dot - x0*x13 - x12 + x28 - ((friction_fc2 == 0) ? (
       0
    )
    : (
       friction_fc2*tanh(q2dot*x14)
    )));
-   const double x36 = plant_l1*sin_q1;
-   const double x37 = sin_q2*(q2dot*q2dot);
-   const double x38 = tau_load1 + x15*(cos_q1*plant_l1 + x16) + x17*(x18 + x36);
-   const double x39 = ctrl_g*sin_q1;
-   const double x40 = fmin(fmax(ctrl_d1*ctrl_m1*x39 - 2*q1dot*q2dot*sin_q2*x22 + x20 + x21*x39 + x22*x37 + x27*x29 + x33*(ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + x23 + 2*x28), -tau_max1), tau_max1);
-   const double x41 = x10*(dist_on*x38 - friction_b1*q1dot - plant_d1*plant_g*plant_m1*sin_q1 + 2*plant_d2*plant_l1*plant_m2*q1dot*q2dot*sin_q2 - x0*x37 - x11*x36 - x12 + x40 - ((friction_fc1 == 0) ? (
+   const double x30 = plant_l1*sin_q1;
+   const double x31 = sin_q2*(q2dot*q2dot);
+   const double x32 = tau_load1 + x15*(cos_q1*plant_l1 + x16) + x17*(x18 + x30);
+   const double x33 = ctrl_g*sin_q1;
+   const double x34 = fmin(fmax(ctrl_d1*ctrl_m1*x33 - 2*q1dot*q2dot*sin_q2*x22 + x20 + x21*x33 + x22*x31 + x24*x26 + x27*(ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + x23 + 2*x25), -tau_max1), tau_max1);
+   const double x35 = x10*(dist_on*x32 - friction_b1*q1dot - plant_d1*plant_g*plant_m1*sin_q1 + 2*plant_d2*plant_l1*plant_m2*q1dot*q2dot*sin_q2 - x0*x31 - x11*x30 - x12 + x34 - ((friction_fc1 == 0) ? (
       0
    )
    : (
       friction_fc1*tanh(q1dot*x14)
    )));
    dx[0] = q1dot;
-   dx[1] = x35*x5 + x4*x41;
+   dx[1] = x29*x5 + x35*x4;
    dx[2] = q2dot;
-   dx[3] = x35*(plant_I1 + 2*x1 + x4 + x6 + x8) + x41*x5;
+   dx[3] = x29*(plant_I1 + 2*x1 + x4 + x6 + x8) + x35*x5;
    if (out) {
-      out[0] = x40;
-      out[1] = x34;
-      out[2] = dist_on*x38;
+      out[0] = x34;
+      out[1] = x28;
+      out[2] = dist_on*x32;
       out[3] = dist_on*x19;
       out[4] = 0;
       out[5] = 0;
       out[6] = 0;
       out[7] = 0;
-      out[8] = x32;
-      out[9] = x31;
-      out[10] = x26;
-      out[11] = x25;
+      out[8] = q1d;
+      out[9] = q1d_dot;
+      out[10] = q2d;
+      out[11] = q2d_dot;
    }
 }
 
@@ -1489,9 +1427,10 @@ void exo2_nominal_paper_x(double t, const double * state, const void * params, i
  *   dx[6]: dq1, dq1dot, dq2, dq2dot, dz1, dz2
  *   out[12] (optional, NULL: not computed): tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo2_do_full_state_lagrangian(double t, const double * state, const void * params, int dist_on, const double * trig, const double * qdel, double * dx, double * out)
+void exo2_do_full_state_lagrangian(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
 {
    (void)t;
+   (void)trig;
    const exo2_params *p = (const exo2_params *)params;
    const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
    const double plant_l1 = p->plant.l[0], plant_l2 = p->plant.l[1];
@@ -1506,13 +1445,11 @@ void exo2_do_full_state_lagrangian(double t, const double * state, const void * 
    const double kp1 = p->kp[0], kp2 = p->kp[1];
    const double kd1 = p->kd[0], kd2 = p->kd[1];
    const double alpha1 = p->alpha[0], alpha2 = p->alpha[1];
-   const double ref_amp1 = p->ref_amp[0], ref_amp2 = p->ref_amp[1];
-   const double ref_freq1 = p->ref_freq[0], ref_freq2 = p->ref_freq[1];
-   const double ref_offset1 = p->ref_offset[0], ref_offset2 = p->ref_offset[1];
    const double tau_load1 = p->tau_load[0], tau_load2 = p->tau_load[1];
    const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
    const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3], z1 = state[4], z2 = state[5];
-   const double trig0 = trig[0], trig1 = trig[1], trig2 = trig[2], trig3 = trig[3];
+   const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3], q1d_ddot = ref[4];
+   const double q2d_ddot = ref[5];
    double q1_del1, q1_del2, q2_del1, q2_del2;
    if (qdel) {
       q1_del1 = qdel[0];
@@ -1554,49 +1491,43 @@ void exo2_do_full_state_lagrangian(double t, const double * state, const void * 
    const double x20 = ctrl_l1*ctrl_m2;
    const double x21 = ctrl_d2*x20;
    const double x22 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
-   const double x23 = ref_amp2*ref_freq2*trig3;
-   const double x24 = ref_amp2*trig2;
-   const double x25 = ref_offset2 + x24;
-   const double x26 = alpha2*q2dot + z2;
-   const double x27 = x24*(ref_freq2*ref_freq2) + x26;
-   const double x28 = -kd2*(q2dot - x23) - kp2*(q2 - x25) - x27;
-   const double x29 = cos_q2*x21;
-   const double x30 = -x22 - x29;
-   const double x31 = ref_amp1*ref_freq1*trig1;
-   const double x32 = ref_amp1*trig0;
-   const double x33 = ref_offset1 + x32;
-   const double x34 = alpha1*q1dot + z1;
-   const double x35 = x32*(ref_freq1*ref_freq1) + x34;
-   const double x36 = -kd1*(q1dot - x31) - kp1*(q1 - x33) - x35;
-   const double x37 = x18*x21 - x19 + x22*x28 + x30*x36;
-   const double x38 = x10*(-x0*x18 + x15 + x17 + x37);
-   const double x39 = plant_l1*sin_q1;
-   const double x40 = dist_on*(tau_load1 + x11*(cos_q1*plant_l1 + x12) + x13*(x14 + x39));
-   const double x41 = sin_q2*(q2dot*q2dot);
-   const double x42 = 2*q1dot*q2dot*sin_q2;
-   const double x43 = ctrl_g*sin_q1;
-   const double x44 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + x22 + 2*x29;
-   const double x45 = ctrl_d1*ctrl_m1*x43 + x19 + x20*x43 + x21*x41 - x21*x42 + x28*x30 + x36*x44;
-   const double x46 = x10*(-plant_d1*plant_g*plant_m1*sin_q1 - x0*x41 + x0*x42 - x16*x39 - x17 + x40 + x45);
+   const double x23 = alpha2*q2dot + z2;
+   const double x24 = -q2d_ddot + x23;
+   const double x25 = -kd2*(-q2d_dot + q2dot) - kp2*(q2 - q2d) - x24;
+   const double x26 = cos_q2*x21;
+   const double x27 = -x22 - x26;
+   const double x28 = alpha1*q1dot + z1;
+   const double x29 = -q1d_ddot + x28;
+   const double x30 = -kd1*(-q1d_dot + q1dot) - kp1*(q1 - q1d) - x29;
+   const double x31 = x18*x21 - x19 + x22*x25 + x27*x30;
+   const double x32 = x10*(-x0*x18 + x15 + x17 + x31);
+   const double x33 = plant_l1*sin_q1;
+   const double x34 = dist_on*(tau_load1 + x11*(cos_q1*plant_l1 + x12) + x13*(x14 + x33));
+   const double x35 = sin_q2*(q2dot*q2dot);
+   const double x36 = 2*q1dot*q2dot*sin_q2;
+   const double x37 = ctrl_g*sin_q1;
+   const double x38 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + x22 + 2*x26;
+   const double x39 = ctrl_d1*ctrl_m1*x37 + x19 + x20*x37 + x21*x35 - x21*x36 + x25*x27 + x30*x38;
+   const double x40 = x10*(-plant_d1*plant_g*plant_m1*sin_q1 - x0*x35 + x0*x36 - x16*x33 - x17 + x34 + x39);
    dx[0] = q1dot;
-   dx[1] = x38*x5 + x4*x46;
+   dx[1] = x32*x5 + x4*x40;
    dx[2] = q2dot;
-   dx[3] = x38*(plant_I1 + 2*x1 + x4 + x6 + x8) + x46*x5;
-   dx[4] = -alpha1*x34 - alpha1*(-kd1*q1dot + kd1*ref_amp1*ref_freq1*trig1 - kp1*q1 + kp1*ref_amp1*trig0 + kp1*ref_offset1 - x35);
-   dx[5] = -alpha2*x26 - alpha2*(-kd2*q2dot + kd2*ref_amp2*ref_freq2*trig3 - kp2*q2 + kp2*ref_amp2*trig2 + kp2*ref_offset2 - x27);
+   dx[3] = x32*(plant_I1 + 2*x1 + x4 + x6 + x8) + x40*x5;
+   dx[4] = -alpha1*x28 - alpha1*(kd1*q1d_dot - kd1*q1dot - kp1*q1 + kp1*q1d - x29);
+   dx[5] = -alpha2*x23 - alpha2*(kd2*q2d_dot - kd2*q2dot - kp2*q2 + kp2*q2d - x24);
    if (out) {
-      out[0] = x45;
-      out[1] = x37;
-      out[2] = x40;
+      out[0] = x39;
+      out[1] = x31;
+      out[2] = x34;
       out[3] = x15;
-      out[4] = x34;
-      out[5] = x26;
-      out[6] = x26*x30 + x34*x44;
-      out[7] = x22*x26 + x30*x34;
-      out[8] = x33;
-      out[9] = x31;
-      out[10] = x25;
-      out[11] = x23;
+      out[4] = x28;
+      out[5] = x23;
+      out[6] = x23*x27 + x28*x38;
+      out[7] = x22*x23 + x27*x28;
+      out[8] = q1d;
+      out[9] = q1d_dot;
+      out[10] = q2d;
+      out[11] = q2d_dot;
    }
 }
 
@@ -1605,9 +1536,10 @@ void exo2_do_full_state_lagrangian(double t, const double * state, const void * 
  *   dx[6]: dq1, dq1dot, dq2, dq2dot, dz1, dz2
  *   out[12] (optional, NULL: not computed): tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo2_do_full_state_lagrangian_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * qdel, double * dx, double * out)
+void exo2_do_full_state_lagrangian_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
 {
    (void)t;
+   (void)trig;
    const exo2_params *p = (const exo2_params *)params;
    const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
    const double plant_l1 = p->plant.l[0], plant_l2 = p->plant.l[1];
@@ -1623,16 +1555,14 @@ void exo2_do_full_state_lagrangian_x(double t, const double * state, const void 
    const double kp1 = p->kp[0], kp2 = p->kp[1];
    const double kd1 = p->kd[0], kd2 = p->kd[1];
    const double alpha1 = p->alpha[0], alpha2 = p->alpha[1];
-   const double ref_amp1 = p->ref_amp[0], ref_amp2 = p->ref_amp[1];
-   const double ref_freq1 = p->ref_freq[0], ref_freq2 = p->ref_freq[1];
-   const double ref_offset1 = p->ref_offset[0], ref_offset2 = p->ref_offset[1];
    const double tau_load1 = p->tau_load[0], tau_load2 = p->tau_load[1];
    const double friction_b1 = p->friction_b[0], friction_b2 = p->friction_b[1];
    const double friction_fc1 = p->friction_fc[0], friction_fc2 = p->friction_fc[1];
    const double tau_max1 = p->tau_max[0], tau_max2 = p->tau_max[1];
    const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
    const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3], z1 = state[4], z2 = state[5];
-   const double trig0 = trig[0], trig1 = trig[1], trig2 = trig[2], trig3 = trig[3];
+   const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3], q1d_ddot = ref[4];
+   const double q2d_ddot = ref[5];
    double q1_del1, q1_del2, q2_del1, q2_del2;
    if (qdel) {
       q1_del1 = qdel[0];
@@ -1674,73 +1604,57 @@ void exo2_do_full_state_lagrangian_x(double t, const double * state, const void 
    const double x20 = ctrl_d2*ctrl_g*ctrl_m2*sin_q1_m_q2;
    const double x21 = ctrl_l1*ctrl_m2;
    const double x22 = ctrl_d2*x21;
-   const double x23 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
-   const double x24 = ref_amp2*ref_freq2*trig3;
-   const double x25 = ref_amp2*trig2;
-   const double x26 = ref_offset2 + x25;
-   const double x27 = ref_freq2*ref_freq2;
-   const double x28 = x25*x27;
-   const double x29 = alpha2*q2dot;
-   const double x30 = x29 + z2;
-   const double x31 = -kd2*(q2dot - x24) - kp2*(q2 - x26) - x28 - x30;
-   const double x32 = cos_q2*x22;
-   const double x33 = -x23 - x32;
-   const double x34 = ref_amp1*ref_freq1*trig1;
-   const double x35 = ref_amp1*trig0;
-   const double x36 = ref_offset1 + x35;
-   const double x37 = ref_freq1*ref_freq1;
-   const double x38 = x35*x37;
-   const double x39 = alpha1*q1dot;
-   const double x40 = x39 + z1;
-   const double x41 = -kd1*(q1dot - x34) - kp1*(q1 - x36) - x38 - x40;
-   const double x42 = x13*x22 - x20 + x23*x31 + x33*x41;
-   const double x43 = fmin(fmax(x42, -tau_max2), tau_max2);
-   const double x44 = x10*(-friction_b2*q2dot - x0*x13 + x12 + x19 + x43 - ((friction_fc2 == 0) ? (
+   const double x23 = x13*x22;
+   const double x24 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
+   const double x25 = alpha2*q2dot + z2;
+   const double x26 = -kd2*(-q2d_dot + q2dot) - kp2*(q2 - q2d) + q2d_ddot - x25;
+   const double x27 = cos_q2*x22;
+   const double x28 = -x24 - x27;
+   const double x29 = alpha1*q1dot + z1;
+   const double x30 = -kd1*(-q1d_dot + q1dot) - kp1*(q1 - q1d) + q1d_ddot - x29;
+   const double x31 = fmin(fmax(-x20 + x23 + x24*x26 + x28*x30, -tau_max2), tau_max2);
+   const double x32 = x10*(-friction_b2*q2dot - x0*x13 + x12 + x19 + x31 - ((friction_fc2 == 0) ? (
       0
    )
    : (
       friction_fc2*tanh(q2dot*x14)
    )));
-   const double x45 = plant_l1*sin_q1;
-   const double x46 = sin_q2*(q2dot*q2dot);
-   const double x47 = tau_load1 + x15*(cos_q1*plant_l1 + x16) + x17*(x18 + x45);
-   const double x48 = ctrl_g*sin_q1;
-   const double x49 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + x23 + 2*x32;
-   const double x50 = ctrl_d1*ctrl_m1*x48 - 2*q1dot*q2dot*sin_q2*x22 + x20 + x21*x48 + x22*x46 + x31*x33 + x41*x49;
-   const double x51 = fmin(fmax(x50, -tau_max1), tau_max1);
-   const double x52 = -x51;
-   const double x53 = x10*(dist_on*x47 - friction_b1*q1dot - plant_d1*plant_g*plant_m1*sin_q1 + 2*plant_d2*plant_l1*plant_m2*q1dot*q2dot*sin_q2 - x0*x46 - x11*x45 - x12 - x52 - ((friction_fc1 == 0) ? (
+   const double x33 = plant_l1*sin_q1;
+   const double x34 = sin_q2*(q2dot*q2dot);
+   const double x35 = tau_load1 + x15*(cos_q1*plant_l1 + x16) + x17*(x18 + x33);
+   const double x36 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + x24 + 2*x27;
+   const double x37 = ctrl_g*sin_q1;
+   const double x38 = ctrl_d1*ctrl_m1*x37 - 2*q1dot*q2dot*sin_q2*x22 + x20 + x21*x37 + x22*x34;
+   const double x39 = fmin(fmax(x26*x28 + x30*x36 + x38, -tau_max1), tau_max1);
+   const double x40 = -x39;
+   const double x41 = x10*(dist_on*x35 - friction_b1*q1dot - plant_d1*plant_g*plant_m1*sin_q1 + 2*plant_d2*plant_l1*plant_m2*q1dot*q2dot*sin_q2 - x0*x34 - x11*x33 - x12 - x40 - ((friction_fc1 == 0) ? (
       0
    )
    : (
       friction_fc1*tanh(q1dot*x14)
    )));
-   const double x54 = x33*x33;
-   const double x55 = x23*x49;
-   const double x56 = 1.0/(-x54 + x55);
-   const double x57 = kp1*x54;
-   const double x58 = x42 - x43;
-   const double x59 = x50 + x52;
-   const double x60 = kp2*x54;
+   const double x42 = 1.0/(x24*x36 - (x28*x28));
+   const double x43 = x20 - x23 + x31;
+   const double x44 = -x38 - x40;
    dx[0] = q1dot;
-   dx[1] = x4*x53 + x44*x5;
+   dx[1] = x32*x5 + x4*x41;
    dx[2] = q2dot;
-   dx[3] = x44*(plant_I1 + 2*x1 + x4 + x6 + x8) + x5*x53;
-   dx[4] = -alpha1*x40 - alpha1*x56*(alpha1*q1dot*x54 + kd1*q1dot*x54 - kd1*q1dot*x55 + kd1*ref_amp1*ref_freq1*trig1*x23*x49 - kd1*x34*x54 + kp1*q1*x54 - kp1*q1*x55 + kp1*ref_amp1*trig0*x23*x49 + kp1*ref_offset1*x23*x49 + ref_amp1*trig0*x37*x54 - ref_offset1*x57 - x23*x59 + x33*x58 - x35*x57 - x38*x55 - x39*x55 + x54*z1 - x55*z1);
-   dx[5] = -alpha2*x30 - alpha2*x56*(alpha2*q2dot*x54 + kd2*q2dot*x54 - kd2*q2dot*x55 + kd2*ref_amp2*ref_freq2*trig3*x23*x49 - kd2*x24*x54 + kp2*q2*x54 - kp2*q2*x55 + kp2*ref_amp2*trig2*x23*x49 + kp2*ref_offset2*x23*x49 + ref_amp2*trig2*x27*x54 - ref_offset2*x60 - x25*x60 - x28*x55 - x29*x55 + x33*x59 - x49*x58 + x54*z2 - x55*z2);
+   dx[3] = x32*(plant_I1 + 2*x1 + x4 + x6 + x8) + x41*x5;
+   dx[4] = -alpha1*x29 - alpha1*x42*(x24*x44 - x28*x43);
+   dx[5] = -alpha2*x25 - alpha2*x42*(-x28*x44 + x36*x43);
    if (out) {
-      out[0] = x51;
-      out[1] = x43;
-      out[2] = dist_on*x47;
+      out[0] = x39;
+      out[1] = x31;
+      out[2] = dist_on*x35;
       out[3] = x19;
-      out[4] = x40;
-      out[5] = x30;
-      out[6] = x30*x33 + x40*x49;
-      out[7] = x23*x30 + x33*x40;
-      out[8] = x36;
-      out[9] = x34;
-      out[10] = x26;
-      out[11] = x24;
+      out[4] = x29;
+      out[5] = x25;
+      out[6] = x25*x28 + x29*x36;
+      out[7] = x24*x25 + x28*x29;
+      out[8] = q1d;
+      out[9] = q1d_dot;
+      out[10] = q2d;
+      out[11] = q2d_dot;
    }
 }
 
@@ -1749,9 +1663,10 @@ void exo2_do_full_state_lagrangian_x(double t, const double * state, const void 
  *   dx[6]: dq1, dq1dot, dq2, dq2dot, dz1, dz2
  *   out[12] (optional, NULL: not computed): tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo2_do_full_state_paper(double t, const double * state, const void * params, int dist_on, const double * trig, const double * qdel, double * dx, double * out)
+void exo2_do_full_state_paper(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
 {
    (void)t;
+   (void)trig;
    const exo2_params *p = (const exo2_params *)params;
    const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
    const double plant_l1 = p->plant.l[0], plant_l2 = p->plant.l[1];
@@ -1766,13 +1681,11 @@ void exo2_do_full_state_paper(double t, const double * state, const void * param
    const double kp1 = p->kp[0], kp2 = p->kp[1];
    const double kd1 = p->kd[0], kd2 = p->kd[1];
    const double alpha1 = p->alpha[0], alpha2 = p->alpha[1];
-   const double ref_amp1 = p->ref_amp[0], ref_amp2 = p->ref_amp[1];
-   const double ref_freq1 = p->ref_freq[0], ref_freq2 = p->ref_freq[1];
-   const double ref_offset1 = p->ref_offset[0], ref_offset2 = p->ref_offset[1];
    const double tau_load1 = p->tau_load[0], tau_load2 = p->tau_load[1];
    const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
    const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3], z1 = state[4], z2 = state[5];
-   const double trig0 = trig[0], trig1 = trig[1], trig2 = trig[2], trig3 = trig[3];
+   const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3], q1d_ddot = ref[4];
+   const double q2d_ddot = ref[5];
    double q1_del1, q1_del2, q2_del1, q2_del2;
    if (qdel) {
       q1_del1 = qdel[0];
@@ -1814,49 +1727,43 @@ void exo2_do_full_state_paper(double t, const double * state, const void * param
    const double x20 = ctrl_l1*ctrl_m2;
    const double x21 = ctrl_d2*x20;
    const double x22 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
-   const double x23 = ref_amp2*ref_freq2*trig3;
-   const double x24 = ref_amp2*trig2;
-   const double x25 = ref_offset2 + x24;
-   const double x26 = alpha2*q2dot + z2;
-   const double x27 = x24*(ref_freq2*ref_freq2) + x26;
-   const double x28 = -kd2*(q2dot - x23) - kp2*(q2 - x25) - x27;
-   const double x29 = cos_q2*x21;
-   const double x30 = x22 + x29;
-   const double x31 = ref_amp1*ref_freq1*trig1;
-   const double x32 = ref_amp1*trig0;
-   const double x33 = ref_offset1 + x32;
-   const double x34 = alpha1*q1dot + z1;
-   const double x35 = x32*(ref_freq1*ref_freq1) + x34;
-   const double x36 = -kd1*(q1dot - x31) - kp1*(q1 - x33) - x35;
-   const double x37 = x18*x21 + x19 + x22*x28 + x30*x36;
-   const double x38 = x10*(-x0*x18 + x15 + x17 + x37);
-   const double x39 = plant_l1*sin_q1;
-   const double x40 = dist_on*(tau_load1 + x11*(cos_q1*plant_l1 + x12) + x13*(x14 + x39));
-   const double x41 = sin_q2*(q2dot*q2dot);
-   const double x42 = 2*q1dot*q2dot*sin_q2;
-   const double x43 = ctrl_g*sin_q1;
-   const double x44 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + x22 + 2*x29;
-   const double x45 = ctrl_d1*ctrl_m1*x43 + x19 + x20*x43 + x21*x41 - x21*x42 + x28*x30 + x36*x44;
-   const double x46 = x10*(-plant_d1*plant_g*plant_m1*sin_q1 - x0*x41 + x0*x42 - x16*x39 + x17 + x40 + x45);
+   const double x23 = alpha2*q2dot + z2;
+   const double x24 = -q2d_ddot + x23;
+   const double x25 = -kd2*(-q2d_dot + q2dot) - kp2*(q2 - q2d) - x24;
+   const double x26 = cos_q2*x21;
+   const double x27 = x22 + x26;
+   const double x28 = alpha1*q1dot + z1;
+   const double x29 = -q1d_ddot + x28;
+   const double x30 = -kd1*(-q1d_dot + q1dot) - kp1*(q1 - q1d) - x29;
+   const double x31 = x18*x21 + x19 + x22*x25 + x27*x30;
+   const double x32 = x10*(-x0*x18 + x15 + x17 + x31);
+   const double x33 = plant_l1*sin_q1;
+   const double x34 = dist_on*(tau_load1 + x11*(cos_q1*plant_l1 + x12) + x13*(x14 + x33));
+   const double x35 = sin_q2*(q2dot*q2dot);
+   const double x36 = 2*q1dot*q2dot*sin_q2;
+   const double x37 = ctrl_g*sin_q1;
+   const double x38 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + x22 + 2*x26;
+   const double x39 = ctrl_d1*ctrl_m1*x37 + x19 + x20*x37 + x21*x35 - x21*x36 + x25*x27 + x30*x38;
+   const double x40 = x10*(-plant_d1*plant_g*plant_m1*sin_q1 - x0*x35 + x0*x36 - x16*x33 + x17 + x34 + x39);
    dx[0] = q1dot;
-   dx[1] = x38*x5 + x4*x46;
+   dx[1] = x32*x5 + x4*x40;
    dx[2] = q2dot;
-   dx[3] = x38*(plant_I1 + 2*x1 + x4 + x6 + x8) + x46*x5;
-   dx[4] = -alpha1*x34 - alpha1*(-kd1*q1dot + kd1*ref_amp1*ref_freq1*trig1 - kp1*q1 + kp1*ref_amp1*trig0 + kp1*ref_offset1 - x35);
-   dx[5] = -alpha2*x26 - alpha2*(-kd2*q2dot + kd2*ref_amp2*ref_freq2*trig3 - kp2*q2 + kp2*ref_amp2*trig2 + kp2*ref_offset2 - x27);
+   dx[3] = x32*(plant_I1 + 2*x1 + x4 + x6 + x8) + x40*x5;
+   dx[4] = -alpha1*x28 - alpha1*(kd1*q1d_dot - kd1*q1dot - kp1*q1 + kp1*q1d - x29);
+   dx[5] = -alpha2*x23 - alpha2*(kd2*q2d_dot - kd2*q2dot - kp2*q2 + kp2*q2d - x24);
    if (out) {
-      out[0] = x45;
-      out[1] = x37;
-      out[2] = x40;
+      out[0] = x39;
+      out[1] = x31;
+      out[2] = x34;
       out[3] = x15;
-      out[4] = x34;
-      out[5] = x26;
-      out[6] = x26*x30 + x34*x44;
-      out[7] = x22*x26 + x30*x34;
-      out[8] = x33;
-      out[9] = x31;
-      out[10] = x25;
-      out[11] = x23;
+      out[4] = x28;
+      out[5] = x23;
+      out[6] = x23*x27 + x28*x38;
+      out[7] = x22*x23 + x27*x28;
+      out[8] = q1d;
+      out[9] = q1d_dot;
+      out[10] = q2d;
+      out[11] = q2d_dot;
    }
 }
 
@@ -1865,9 +1772,10 @@ void exo2_do_full_state_paper(double t, const double * state, const void * param
  *   dx[6]: dq1, dq1dot, dq2, dq2dot, dz1, dz2
  *   out[12] (optional, NULL: not computed): tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo2_do_full_state_paper_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * qdel, double * dx, double * out)
+void exo2_do_full_state_paper_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
 {
    (void)t;
+   (void)trig;
    const exo2_params *p = (const exo2_params *)params;
    const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
    const double plant_l1 = p->plant.l[0], plant_l2 = p->plant.l[1];
@@ -1883,16 +1791,14 @@ void exo2_do_full_state_paper_x(double t, const double * state, const void * par
    const double kp1 = p->kp[0], kp2 = p->kp[1];
    const double kd1 = p->kd[0], kd2 = p->kd[1];
    const double alpha1 = p->alpha[0], alpha2 = p->alpha[1];
-   const double ref_amp1 = p->ref_amp[0], ref_amp2 = p->ref_amp[1];
-   const double ref_freq1 = p->ref_freq[0], ref_freq2 = p->ref_freq[1];
-   const double ref_offset1 = p->ref_offset[0], ref_offset2 = p->ref_offset[1];
    const double tau_load1 = p->tau_load[0], tau_load2 = p->tau_load[1];
    const double friction_b1 = p->friction_b[0], friction_b2 = p->friction_b[1];
    const double friction_fc1 = p->friction_fc[0], friction_fc2 = p->friction_fc[1];
    const double tau_max1 = p->tau_max[0], tau_max2 = p->tau_max[1];
    const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
    const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3], z1 = state[4], z2 = state[5];
-   const double trig0 = trig[0], trig1 = trig[1], trig2 = trig[2], trig3 = trig[3];
+   const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3], q1d_ddot = ref[4];
+   const double q2d_ddot = ref[5];
    double q1_del1, q1_del2, q2_del1, q2_del2;
    if (qdel) {
       q1_del1 = qdel[0];
@@ -1931,376 +1837,336 @@ void exo2_do_full_state_paper_x(double t, const double * state, const void * par
    const double x17 = k12*q1_del2 + k22*q2_del2;
    const double x18 = plant_l2*sin_q1_m_q2;
    const double x19 = tau_load2 - x15*x16 - x17*x18;
-   const double x20 = ctrl_d2*ctrl_g*ctrl_m2*sin_q1_m_q2;
+   const double x20 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
+   const double x21 = alpha2*q2dot + z2;
+   const double x22 = -kd2*(-q2d_dot + q2dot) - kp2*(q2 - q2d) + q2d_ddot - x21;
+   const double x23 = ctrl_l1*ctrl_m2;
+   const double x24 = ctrl_d2*x23;
+   const double x25 = cos_q2*x24;
+   const double x26 = x20 + x25;
+   const double x27 = alpha1*q1dot + z1;
+   const double x28 = -kd1*(-q1d_dot + q1dot) - kp1*(q1 - q1d) + q1d_ddot - x27;
+   const double x29 = ctrl_d2*ctrl_g*ctrl_m2*sin_q1_m_q2;
+   const double x30 = x13*x24 + x29;
+   const double x31 = fmin(fmax(x20*x22 + x26*x28 + x30, -tau_max2), tau_max2);
+   const double x32 = -x31;
+   const double x33 = x10*(dist_on*x19 - friction_b2*q2dot - x0*x13 - x12 - x32 - ((friction_fc2 == 0) ? (
+      0
+   )
+   : (
+      friction_fc2*tanh(q2dot*x14)
+   )));
+   const double x34 = plant_l1*sin_q1;
+   const double x35 = sin_q2*(q2dot*q2dot);
+   const double x36 = tau_load1 + x15*(cos_q1*plant_l1 + x16) + x17*(x18 + x34);
+   const double x37 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + x20 + 2*x25;
+   const double x38 = ctrl_g*sin_q1;
+   const double x39 = ctrl_d1*ctrl_m1*x38 - 2*q1dot*q2dot*sin_q2*x24 + x23*x38 + x24*x35 + x29;
+   const double x40 = fmin(fmax(x22*x26 + x28*x37 + x39, -tau_max1), tau_max1);
+   const double x41 = -x40;
+   const double x42 = x10*(dist_on*x36 - friction_b1*q1dot - plant_d1*plant_g*plant_m1*sin_q1 + 2*plant_d2*plant_l1*plant_m2*q1dot*q2dot*sin_q2 - x0*x35 - x11*x34 - x12 - x41 - ((friction_fc1 == 0) ? (
+      0
+   )
+   : (
+      friction_fc1*tanh(q1dot*x14)
+   )));
+   const double x43 = 1.0/(x20*x37 - (x26*x26));
+   const double x44 = -x30 - x32;
+   const double x45 = -x39 - x41;
+   dx[0] = q1dot;
+   dx[1] = x33*x5 + x4*x42;
+   dx[2] = q2dot;
+   dx[3] = x33*(plant_I1 + 2*x1 + x4 + x6 + x8) + x42*x5;
+   dx[4] = -alpha1*x27 - alpha1*x43*(x20*x45 - x26*x44);
+   dx[5] = -alpha2*x21 - alpha2*x43*(-x26*x45 + x37*x44);
+   if (out) {
+      out[0] = x40;
+      out[1] = x31;
+      out[2] = dist_on*x36;
+      out[3] = dist_on*x19;
+      out[4] = x27;
+      out[5] = x21;
+      out[6] = x21*x26 + x27*x37;
+      out[7] = x20*x21 + x26*x27;
+      out[8] = q1d;
+      out[9] = q1d_dot;
+      out[10] = q2d;
+      out[11] = q2d_dot;
+   }
+}
+
+/* closed loop, section 6.3: HGO (27) -> DO (12) -> flatness law (28-29)
+ *   in[10]: q1, q1dot, q2, q2dot, qhat1, what1, qhat2, what2, z1, z2
+ *   dx[10]: dq1, dq1dot, dq2, dq2dot, dqhat1, dwhat1, dqhat2, dwhat2, dz1, dz2
+ *   out[12] (optional, NULL: not computed): tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
+ */
+void exo2_hgo_do_lagrangian(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
+{
+   (void)t;
+   (void)trig;
+   const exo2_params *p = (const exo2_params *)params;
+   const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
+   const double plant_l1 = p->plant.l[0], plant_l2 = p->plant.l[1];
+   const double plant_d1 = p->plant.d[0], plant_d2 = p->plant.d[1];
+   const double plant_I1 = p->plant.I[0], plant_I2 = p->plant.I[1];
+   const double plant_g = p->plant.g;
+   const double ctrl_m1 = p->ctrl.m[0], ctrl_m2 = p->ctrl.m[1];
+   const double ctrl_l1 = p->ctrl.l[0];
+   const double ctrl_d1 = p->ctrl.d[0], ctrl_d2 = p->ctrl.d[1];
+   const double ctrl_I1 = p->ctrl.I[0], ctrl_I2 = p->ctrl.I[1];
+   const double ctrl_g = p->ctrl.g;
+   const double hgo_uses_tauhat = p->hgo_uses_tauhat;
+   const double kp1 = p->kp[0], kp2 = p->kp[1];
+   const double kd1 = p->kd[0], kd2 = p->kd[1];
+   const double alpha1 = p->alpha[0], alpha2 = p->alpha[1];
+   const double theta1 = p->theta[0], theta2 = p->theta[1];
+   const double tau_load1 = p->tau_load[0], tau_load2 = p->tau_load[1];
+   const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
+   const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3], qhat1 = state[4];
+   const double what1 = state[5], qhat2 = state[6], what2 = state[7], z1 = state[8], z2 = state[9];
+   const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3], q1d_ddot = ref[4];
+   const double q2d_ddot = ref[5];
+   double q1_del1, q1_del2, q2_del1, q2_del2;
+   if (qdel) {
+      q1_del1 = qdel[0];
+      q1_del2 = qdel[1];
+      q2_del1 = qdel[2];
+      q2_del2 = qdel[3];
+   } else {
+      q1_del1 = state[0] - p->r[0][0] * state[1];
+      q1_del2 = state[0] - p->r[0][1] * state[1];
+      q2_del1 = state[2] - p->r[1][0] * state[3];
+      q2_del2 = state[2] - p->r[1][1] * state[3];
+   }
+   const double sin_q1 = sin(q1);
+   const double cos_q1 = cos(q1);
+   const double sin_q2 = sin(q2);
+   const double cos_q2 = cos(q2);
+   const double sin_qhat1 = sin(qhat1);
+   const double cos_qhat1 = cos(qhat1);
+   const double sin_qhat2 = sin(qhat2);
+   const double cos_qhat2 = cos(qhat2);
+   const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
+   const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
+   const double sin_qhat1_m_qhat2 = -cos_qhat1*sin_qhat2 + cos_qhat2*sin_qhat1;
+   const double x0 = plant_d2*plant_l1*plant_m2;
+   const double x1 = cos_q2*x0;
+   const double x2 = plant_d2*plant_d2;
+   const double x3 = plant_m2*x2;
+   const double x4 = plant_I2 + x3;
+   const double x5 = x1 + x4;
+   const double x6 = plant_m1*(plant_d1*plant_d1);
+   const double x7 = plant_l1*plant_l1;
+   const double x8 = plant_m2*x7;
+   const double x9 = x2*x7*(plant_m2*plant_m2);
+   const double x10 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 + x3*x6 + x9 - x9*cos_q2*cos_q2);
+   const double x11 = k11*q1_del1 + k21*q2_del1;
+   const double x12 = cos_q1_m_q2*plant_l2;
+   const double x13 = k12*q1_del2 + k22*q2_del2;
+   const double x14 = plant_l2*sin_q1_m_q2;
+   const double x15 = dist_on*(tau_load2 - x11*x12 - x13*x14);
+   const double x16 = plant_g*plant_m2;
+   const double x17 = plant_d2*sin_q1_m_q2*x16;
+   const double x18 = sin_q2*x0;
+   const double x19 = ctrl_d2*ctrl_g*ctrl_m2*sin_qhat1_m_qhat2;
+   const double x20 = ctrl_l1*ctrl_m2;
+   const double x21 = ctrl_d2*x20;
+   const double x22 = sin_qhat2*x21;
+   const double x23 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
+   const double x24 = -what2;
+   const double x25 = -qhat2;
+   const double x26 = alpha2*what2 + z2;
+   const double x27 = -q2d_ddot + x26;
+   const double x28 = -kd2*(-q2d_dot - x24) - kp2*(-q2d - x25) - x27;
+   const double x29 = cos_qhat2*x21;
+   const double x30 = -x23 - x29;
+   const double x31 = -what1;
+   const double x32 = -qhat1;
+   const double x33 = alpha1*what1 + z1;
+   const double x34 = -q1d_ddot + x33;
+   const double x35 = -kd1*(-q1d_dot - x31) - kp1*(-q1d - x32) - x34;
+   const double x36 = -x19 + x22*(what1*what1) + x23*x28 + x30*x35;
+   const double x37 = x10*(x15 + x17 - x18*q1dot*q1dot + x36);
+   const double x38 = plant_l1*sin_q1;
+   const double x39 = dist_on*(tau_load1 + x11*(cos_q1*plant_l1 + x12) + x13*(x14 + x38));
+   const double x40 = ctrl_g*sin_qhat1;
+   const double x41 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + x23 + 2*x29;
+   const double x42 = ctrl_d1*ctrl_m1*x40 - 2*what1*what2*x22 + x19 + x20*x40 + x22*(what2*what2) + x28*x30 + x35*x41;
+   const double x43 = x10*(-plant_d1*plant_g*plant_m1*sin_q1 + 2*q1dot*q2dot*x18 - x16*x38 - x17 - x18*q2dot*q2dot + x39 + x42);
+   const double x44 = -q1 - x32;
+   const double x45 = -kd1*q1d_dot + kd1*what1 - kp1*q1d + kp1*qhat1 + x34;
+   const double x46 = -q2 - x25;
+   const double x47 = -kd2*q2d_dot + kd2*what2 - kp2*q2d + kp2*qhat2 + x27;
+   dx[0] = q1dot;
+   dx[1] = x37*x5 + x4*x43;
+   dx[2] = q2dot;
+   dx[3] = x37*(plant_I1 + 2*x1 + x4 + x6 + x8) + x43*x5;
+   dx[4] = -2*theta1*x44 - x31;
+   dx[5] = hgo_uses_tauhat*x33 - x44*theta1*theta1 - x45;
+   dx[6] = -2*theta2*x46 - x24;
+   dx[7] = hgo_uses_tauhat*x26 - x46*theta2*theta2 - x47;
+   dx[8] = -alpha1*x33 + alpha1*x45;
+   dx[9] = -alpha2*x26 + alpha2*x47;
+   if (out) {
+      out[0] = x42;
+      out[1] = x36;
+      out[2] = x39;
+      out[3] = x15;
+      out[4] = x33;
+      out[5] = x26;
+      out[6] = x26*x30 + x33*x41;
+      out[7] = x23*x26 + x30*x33;
+      out[8] = q1d;
+      out[9] = q1d_dot;
+      out[10] = q2d;
+      out[11] = q2d_dot;
+   }
+}
+
+/* closed loop, with plant friction and actuator limit, section 6.3: HGO (27) -> DO (12) -> flatness law (28-29)
+ *   in[10]: q1, q1dot, q2, q2dot, qhat1, what1, qhat2, what2, z1, z2
+ *   dx[10]: dq1, dq1dot, dq2, dq2dot, dqhat1, dwhat1, dqhat2, dwhat2, dz1, dz2
+ *   out[12] (optional, NULL: not computed): tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
+ */
+void exo2_hgo_do_lagrangian_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
+{
+   (void)t;
+   (void)trig;
+   const exo2_params *p = (const exo2_params *)params;
+   const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
+   const double plant_l1 = p->plant.l[0], plant_l2 = p->plant.l[1];
+   const double plant_d1 = p->plant.d[0], plant_d2 = p->plant.d[1];
+   const double plant_I1 = p->plant.I[0], plant_I2 = p->plant.I[1];
+   const double plant_g = p->plant.g;
+   const double ctrl_m1 = p->ctrl.m[0], ctrl_m2 = p->ctrl.m[1];
+   const double ctrl_l1 = p->ctrl.l[0];
+   const double ctrl_d1 = p->ctrl.d[0], ctrl_d2 = p->ctrl.d[1];
+   const double ctrl_I1 = p->ctrl.I[0], ctrl_I2 = p->ctrl.I[1];
+   const double ctrl_g = p->ctrl.g;
+   const double hgo_uses_tauhat = p->hgo_uses_tauhat;
+   const double friction_eps = p->friction_eps;
+   const double kp1 = p->kp[0], kp2 = p->kp[1];
+   const double kd1 = p->kd[0], kd2 = p->kd[1];
+   const double alpha1 = p->alpha[0], alpha2 = p->alpha[1];
+   const double theta1 = p->theta[0], theta2 = p->theta[1];
+   const double tau_load1 = p->tau_load[0], tau_load2 = p->tau_load[1];
+   const double friction_b1 = p->friction_b[0], friction_b2 = p->friction_b[1];
+   const double friction_fc1 = p->friction_fc[0], friction_fc2 = p->friction_fc[1];
+   const double tau_max1 = p->tau_max[0], tau_max2 = p->tau_max[1];
+   const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
+   const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3], qhat1 = state[4];
+   const double what1 = state[5], qhat2 = state[6], what2 = state[7], z1 = state[8], z2 = state[9];
+   const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3], q1d_ddot = ref[4];
+   const double q2d_ddot = ref[5];
+   double q1_del1, q1_del2, q2_del1, q2_del2;
+   if (qdel) {
+      q1_del1 = qdel[0];
+      q1_del2 = qdel[1];
+      q2_del1 = qdel[2];
+      q2_del2 = qdel[3];
+   } else {
+      q1_del1 = state[0] - p->r[0][0] * state[1];
+      q1_del2 = state[0] - p->r[0][1] * state[1];
+      q2_del1 = state[2] - p->r[1][0] * state[3];
+      q2_del2 = state[2] - p->r[1][1] * state[3];
+   }
+   const double sin_q1 = sin(q1);
+   const double cos_q1 = cos(q1);
+   const double sin_q2 = sin(q2);
+   const double cos_q2 = cos(q2);
+   const double sin_qhat1 = sin(qhat1);
+   const double cos_qhat1 = cos(qhat1);
+   const double sin_qhat2 = sin(qhat2);
+   const double cos_qhat2 = cos(qhat2);
+   const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
+   const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
+   const double sin_qhat1_m_qhat2 = -cos_qhat1*sin_qhat2 + cos_qhat2*sin_qhat1;
+   const double x0 = plant_d2*plant_l1*plant_m2;
+   const double x1 = cos_q2*x0;
+   const double x2 = plant_d2*plant_d2;
+   const double x3 = plant_m2*x2;
+   const double x4 = plant_I2 + x3;
+   const double x5 = x1 + x4;
+   const double x6 = plant_m1*(plant_d1*plant_d1);
+   const double x7 = plant_l1*plant_l1;
+   const double x8 = plant_m2*x7;
+   const double x9 = x2*x7*(plant_m2*plant_m2);
+   const double x10 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 + x3*x6 + x9 - x9*cos_q2*cos_q2);
+   const double x11 = plant_g*plant_m2;
+   const double x12 = plant_d2*sin_q1_m_q2*x11;
+   const double x13 = sin_q2*x0;
+   const double x14 = 1.0/friction_eps;
+   const double x15 = k11*q1_del1 + k21*q2_del1;
+   const double x16 = cos_q1_m_q2*plant_l2;
+   const double x17 = k12*q1_del2 + k22*q2_del2;
+   const double x18 = plant_l2*sin_q1_m_q2;
+   const double x19 = dist_on*(tau_load2 - x15*x16 - x17*x18);
+   const double x20 = ctrl_d2*ctrl_g*ctrl_m2*sin_qhat1_m_qhat2;
    const double x21 = ctrl_l1*ctrl_m2;
    const double x22 = ctrl_d2*x21;
-   const double x23 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
-   const double x24 = ref_amp2*ref_freq2*trig3;
-   const double x25 = ref_amp2*trig2;
-   const double x26 = ref_offset2 + x25;
-   const double x27 = ref_freq2*ref_freq2;
-   const double x28 = x25*x27;
-   const double x29 = alpha2*q2dot;
-   const double x30 = x29 + z2;
-   const double x31 = -kd2*(q2dot - x24) - kp2*(q2 - x26) - x28 - x30;
-   const double x32 = cos_q2*x22;
-   const double x33 = x23 + x32;
-   const double x34 = ref_amp1*ref_freq1*trig1;
-   const double x35 = ref_amp1*trig0;
-   const double x36 = ref_offset1 + x35;
-   const double x37 = ref_freq1*ref_freq1;
-   const double x38 = x35*x37;
-   const double x39 = alpha1*q1dot;
-   const double x40 = x39 + z1;
-   const double x41 = -kd1*(q1dot - x34) - kp1*(q1 - x36) - x38 - x40;
-   const double x42 = x13*x22 + x20 + x23*x31 + x33*x41;
-   const double x43 = fmin(fmax(x42, -tau_max2), tau_max2);
+   const double x23 = sin_qhat2*x22;
+   const double x24 = x23*(what1*what1);
+   const double x25 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
+   const double x26 = -what2;
+   const double x27 = -qhat2;
+   const double x28 = alpha2*what2 + z2;
+   const double x29 = -kd2*(-q2d_dot - x26) - kp2*(-q2d - x27) + q2d_ddot - x28;
+   const double x30 = cos_qhat2*x22;
+   const double x31 = -x25 - x30;
+   const double x32 = -what1;
+   const double x33 = -qhat1;
+   const double x34 = alpha1*what1 + z1;
+   const double x35 = -kd1*(-q1d_dot - x32) - kp1*(-q1d - x33) + q1d_ddot - x34;
+   const double x36 = fmin(fmax(-x20 + x24 + x25*x29 + x31*x35, -tau_max2), tau_max2);
+   const double x37 = x10*(-friction_b2*q2dot + x12 - x13*q1dot*q1dot + x19 + x36 - ((friction_fc2 == 0) ? (
+      0
+   )
+   : (
+      friction_fc2*tanh(q2dot*x14)
+   )));
+   const double x38 = plant_l1*sin_q1;
+   const double x39 = tau_load1 + x15*(cos_q1*plant_l1 + x16) + x17*(x18 + x38);
+   const double x40 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + x25 + 2*x30;
+   const double x41 = ctrl_g*sin_qhat1;
+   const double x42 = ctrl_d1*ctrl_m1*x41 - 2*what1*what2*x23 + x20 + x21*x41 + x23*(what2*what2);
+   const double x43 = fmin(fmax(x29*x31 + x35*x40 + x42, -tau_max1), tau_max1);
    const double x44 = -x43;
-   const double x45 = x10*(dist_on*x19 - friction_b2*q2dot - x0*x13 - x12 - x44 - ((friction_fc2 == 0) ? (
-      0
-   )
-   : (
-      friction_fc2*tanh(q2dot*x14)
-   )));
-   const double x46 = plant_l1*sin_q1;
-   const double x47 = sin_q2*(q2dot*q2dot);
-   const double x48 = tau_load1 + x15*(cos_q1*plant_l1 + x16) + x17*(x18 + x46);
-   const double x49 = ctrl_g*sin_q1;
-   const double x50 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + x23 + 2*x32;
-   const double x51 = ctrl_d1*ctrl_m1*x49 - 2*q1dot*q2dot*sin_q2*x22 + x20 + x21*x49 + x22*x47 + x31*x33 + x41*x50;
-   const double x52 = fmin(fmax(x51, -tau_max1), tau_max1);
-   const double x53 = -x52;
-   const double x54 = x10*(dist_on*x48 - friction_b1*q1dot - plant_d1*plant_g*plant_m1*sin_q1 + 2*plant_d2*plant_l1*plant_m2*q1dot*q2dot*sin_q2 - x0*x47 - x11*x46 - x12 - x53 - ((friction_fc1 == 0) ? (
+   const double x45 = x10*(dist_on*x39 - friction_b1*q1dot - plant_d1*plant_g*plant_m1*sin_q1 + 2*plant_d2*plant_l1*plant_m2*q1dot*q2dot*sin_q2 - x11*x38 - x12 - x13*q2dot*q2dot - x44 - ((friction_fc1 == 0) ? (
       0
    )
    : (
       friction_fc1*tanh(q1dot*x14)
    )));
-   const double x55 = x33*x33;
-   const double x56 = x23*x50;
-   const double x57 = 1.0/(-x55 + x56);
-   const double x58 = kp1*x55;
-   const double x59 = x42 + x44;
-   const double x60 = x51 + x53;
-   const double x61 = kp2*x55;
+   const double x46 = -q1 - x33;
+   const double x47 = 1.0/(x25*x40 - (x31*x31));
+   const double x48 = x20 - x24 + x36;
+   const double x49 = -x42 - x44;
+   const double x50 = x47*(x25*x49 - x31*x48);
+   const double x51 = -q2 - x27;
+   const double x52 = x47*(-x31*x49 + x40*x48);
    dx[0] = q1dot;
-   dx[1] = x4*x54 + x45*x5;
+   dx[1] = x37*x5 + x4*x45;
    dx[2] = q2dot;
-   dx[3] = x45*(plant_I1 + 2*x1 + x4 + x6 + x8) + x5*x54;
-   dx[4] = -alpha1*x40 - alpha1*x57*(alpha1*q1dot*x55 + kd1*q1dot*x55 - kd1*q1dot*x56 + kd1*ref_amp1*ref_freq1*trig1*x23*x50 - kd1*x34*x55 + kp1*q1*x55 - kp1*q1*x56 + kp1*ref_amp1*trig0*x23*x50 + kp1*ref_offset1*x23*x50 + ref_amp1*trig0*x37*x55 - ref_offset1*x58 - x23*x60 + x33*x59 - x35*x58 - x38*x56 - x39*x56 + x55*z1 - x56*z1);
-   dx[5] = -alpha2*x30 - alpha2*x57*(alpha2*q2dot*x55 + kd2*q2dot*x55 - kd2*q2dot*x56 + kd2*ref_amp2*ref_freq2*trig3*x23*x50 - kd2*x24*x55 + kp2*q2*x55 - kp2*q2*x56 + kp2*ref_amp2*trig2*x23*x50 + kp2*ref_offset2*x23*x50 + ref_amp2*trig2*x27*x55 - ref_offset2*x61 - x25*x61 - x28*x56 - x29*x56 + x33*x60 - x50*x59 + x55*z2 - x56*z2);
+   dx[3] = x37*(plant_I1 + 2*x1 + x4 + x6 + x8) + x45*x5;
+   dx[4] = -2*theta1*x46 - x32;
+   dx[5] = hgo_uses_tauhat*x34 - x46*theta1*theta1 + x50;
+   dx[6] = -2*theta2*x51 - x26;
+   dx[7] = hgo_uses_tauhat*x28 - x51*theta2*theta2 + x52;
+   dx[8] = -alpha1*x34 - alpha1*x50;
+   dx[9] = -alpha2*x28 - alpha2*x52;
    if (out) {
-      out[0] = x52;
-      out[1] = x43;
-      out[2] = dist_on*x48;
-      out[3] = dist_on*x19;
-      out[4] = x40;
-      out[5] = x30;
-      out[6] = x30*x33 + x40*x50;
-      out[7] = x23*x30 + x33*x40;
-      out[8] = x36;
-      out[9] = x34;
-      out[10] = x26;
-      out[11] = x24;
-   }
-}
-
-/* closed loop, section 6.3: HGO (27) -> DO (12) -> flatness law (28-29)
- *   in[10]: q1, q1dot, q2, q2dot, qhat1, what1, qhat2, what2, z1, z2
- *   dx[10]: dq1, dq1dot, dq2, dq2dot, dqhat1, dwhat1, dqhat2, dwhat2, dz1, dz2
- *   out[12] (optional, NULL: not computed): tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
- */
-void exo2_hgo_do_lagrangian(double t, const double * state, const void * params, int dist_on, const double * trig, const double * qdel, double * dx, double * out)
-{
-   (void)t;
-   const exo2_params *p = (const exo2_params *)params;
-   const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
-   const double plant_l1 = p->plant.l[0], plant_l2 = p->plant.l[1];
-   const double plant_d1 = p->plant.d[0], plant_d2 = p->plant.d[1];
-   const double plant_I1 = p->plant.I[0], plant_I2 = p->plant.I[1];
-   const double plant_g = p->plant.g;
-   const double ctrl_m1 = p->ctrl.m[0], ctrl_m2 = p->ctrl.m[1];
-   const double ctrl_l1 = p->ctrl.l[0];
-   const double ctrl_d1 = p->ctrl.d[0], ctrl_d2 = p->ctrl.d[1];
-   const double ctrl_I1 = p->ctrl.I[0], ctrl_I2 = p->ctrl.I[1];
-   const double ctrl_g = p->ctrl.g;
-   const double hgo_uses_tauhat = p->hgo_uses_tauhat;
-   const double kp1 = p->kp[0], kp2 = p->kp[1];
-   const double kd1 = p->kd[0], kd2 = p->kd[1];
-   const double alpha1 = p->alpha[0], alpha2 = p->alpha[1];
-   const double theta1 = p->theta[0], theta2 = p->theta[1];
-   const double ref_amp1 = p->ref_amp[0], ref_amp2 = p->ref_amp[1];
-   const double ref_freq1 = p->ref_freq[0], ref_freq2 = p->ref_freq[1];
-   const double ref_offset1 = p->ref_offset[0], ref_offset2 = p->ref_offset[1];
-   const double tau_load1 = p->tau_load[0], tau_load2 = p->tau_load[1];
-   const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
-   const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3], qhat1 = state[4];
-   const double what1 = state[5], qhat2 = state[6], what2 = state[7], z1 = state[8], z2 = state[9];
-   const double trig0 = trig[0], trig1 = trig[1], trig2 = trig[2], trig3 = trig[3];
-   double q1_del1, q1_del2, q2_del1, q2_del2;
-   if (qdel) {
-      q1_del1 = qdel[0];
-      q1_del2 = qdel[1];
-      q2_del1 = qdel[2];
-      q2_del2 = qdel[3];
-   } else {
-      q1_del1 = state[0] - p->r[0][0] * state[1];
-      q1_del2 = state[0] - p->r[0][1] * state[1];
-      q2_del1 = state[2] - p->r[1][0] * state[3];
-      q2_del2 = state[2] - p->r[1][1] * state[3];
-   }
-   const double sin_q1 = sin(q1);
-   const double cos_q1 = cos(q1);
-   const double sin_q2 = sin(q2);
-   const double cos_q2 = cos(q2);
-   const double sin_qhat1 = sin(qhat1);
-   const double cos_qhat1 = cos(qhat1);
-   const double sin_qhat2 = sin(qhat2);
-   const double cos_qhat2 = cos(qhat2);
-   const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-   const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
-   const double sin_qhat1_m_qhat2 = -cos_qhat1*sin_qhat2 + cos_qhat2*sin_qhat1;
-   const double x0 = plant_d2*plant_l1*plant_m2;
-   const double x1 = cos_q2*x0;
-   const double x2 = plant_d2*plant_d2;
-   const double x3 = plant_m2*x2;
-   const double x4 = plant_I2 + x3;
-   const double x5 = x1 + x4;
-   const double x6 = plant_m1*(plant_d1*plant_d1);
-   const double x7 = plant_l1*plant_l1;
-   const double x8 = plant_m2*x7;
-   const double x9 = x2*x7*(plant_m2*plant_m2);
-   const double x10 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 + x3*x6 + x9 - x9*cos_q2*cos_q2);
-   const double x11 = k11*q1_del1 + k21*q2_del1;
-   const double x12 = cos_q1_m_q2*plant_l2;
-   const double x13 = k12*q1_del2 + k22*q2_del2;
-   const double x14 = plant_l2*sin_q1_m_q2;
-   const double x15 = dist_on*(tau_load2 - x11*x12 - x13*x14);
-   const double x16 = plant_g*plant_m2;
-   const double x17 = plant_d2*sin_q1_m_q2*x16;
-   const double x18 = sin_q2*x0;
-   const double x19 = ctrl_d2*ctrl_g*ctrl_m2*sin_qhat1_m_qhat2;
-   const double x20 = ctrl_l1*ctrl_m2;
-   const double x21 = ctrl_d2*x20;
-   const double x22 = sin_qhat2*x21;
-   const double x23 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
-   const double x24 = -what2;
-   const double x25 = ref_amp2*ref_freq2*trig3;
-   const double x26 = -qhat2;
-   const double x27 = ref_amp2*trig2;
-   const double x28 = ref_offset2 + x27;
-   const double x29 = alpha2*what2 + z2;
-   const double x30 = x27*(ref_freq2*ref_freq2) + x29;
-   const double x31 = -kd2*(-x24 - x25) - kp2*(-x26 - x28) - x30;
-   const double x32 = cos_qhat2*x21;
-   const double x33 = -x23 - x32;
-   const double x34 = -what1;
-   const double x35 = ref_amp1*ref_freq1*trig1;
-   const double x36 = -qhat1;
-   const double x37 = ref_amp1*trig0;
-   const double x38 = ref_offset1 + x37;
-   const double x39 = alpha1*what1 + z1;
-   const double x40 = x37*(ref_freq1*ref_freq1) + x39;
-   const double x41 = -kd1*(-x34 - x35) - kp1*(-x36 - x38) - x40;
-   const double x42 = -x19 + x22*(what1*what1) + x23*x31 + x33*x41;
-   const double x43 = x10*(x15 + x17 - x18*q1dot*q1dot + x42);
-   const double x44 = plant_l1*sin_q1;
-   const double x45 = dist_on*(tau_load1 + x11*(cos_q1*plant_l1 + x12) + x13*(x14 + x44));
-   const double x46 = ctrl_g*sin_qhat1;
-   const double x47 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + x23 + 2*x32;
-   const double x48 = ctrl_d1*ctrl_m1*x46 - 2*what1*what2*x22 + x19 + x20*x46 + x22*(what2*what2) + x31*x33 + x41*x47;
-   const double x49 = x10*(-plant_d1*plant_g*plant_m1*sin_q1 + 2*q1dot*q2dot*x18 - x16*x44 - x17 - x18*q2dot*q2dot + x45 + x48);
-   const double x50 = -q1 - x36;
-   const double x51 = -kd1*ref_amp1*ref_freq1*trig1 + kd1*what1 + kp1*qhat1 - kp1*ref_amp1*trig0 - kp1*ref_offset1 + x40;
-   const double x52 = -q2 - x26;
-   const double x53 = -kd2*ref_amp2*ref_freq2*trig3 + kd2*what2 + kp2*qhat2 - kp2*ref_amp2*trig2 - kp2*ref_offset2 + x30;
-   dx[0] = q1dot;
-   dx[1] = x4*x49 + x43*x5;
-   dx[2] = q2dot;
-   dx[3] = x43*(plant_I1 + 2*x1 + x4 + x6 + x8) + x49*x5;
-   dx[4] = -2*theta1*x50 - x34;
-   dx[5] = hgo_uses_tauhat*x39 - x50*theta1*theta1 - x51;
-   dx[6] = -2*theta2*x52 - x24;
-   dx[7] = hgo_uses_tauhat*x29 - x52*theta2*theta2 - x53;
-   dx[8] = -alpha1*x39 + alpha1*x51;
-   dx[9] = -alpha2*x29 + alpha2*x53;
-   if (out) {
-      out[0] = x48;
-      out[1] = x42;
-      out[2] = x45;
-      out[3] = x15;
-      out[4] = x39;
-      out[5] = x29;
-      out[6] = x29*x33 + x39*x47;
-      out[7] = x23*x29 + x33*x39;
-      out[8] = x38;
-      out[9] = x35;
-      out[10] = x28;
-      out[11] = x25;
-   }
-}
-
-/* closed loop, with plant friction and actuator limit, section 6.3: HGO (27) -> DO (12) -> flatness law (28-29)
- *   in[10]: q1, q1dot, q2, q2dot, qhat1, what1, qhat2, what2, z1, z2
- *   dx[10]: dq1, dq1dot, dq2, dq2dot, dqhat1, dwhat1, dqhat2, dwhat2, dz1, dz2
- *   out[12] (optional, NULL: not computed): tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
- */
-void exo2_hgo_do_lagrangian_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * qdel, double * dx, double * out)
-{
-   (void)t;
-   const exo2_params *p = (const exo2_params *)params;
-   const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
-   const double plant_l1 = p->plant.l[0], plant_l2 = p->plant.l[1];
-   const double plant_d1 = p->plant.d[0], plant_d2 = p->plant.d[1];
-   const double plant_I1 = p->plant.I[0], plant_I2 = p->plant.I[1];
-   const double plant_g = p->plant.g;
-   const double ctrl_m1 = p->ctrl.m[0], ctrl_m2 = p->ctrl.m[1];
-   const double ctrl_l1 = p->ctrl.l[0];
-   const double ctrl_d1 = p->ctrl.d[0], ctrl_d2 = p->ctrl.d[1];
-   const double ctrl_I1 = p->ctrl.I[0], ctrl_I2 = p->ctrl.I[1];
-   const double ctrl_g = p->ctrl.g;
-   const double hgo_uses_tauhat = p->hgo_uses_tauhat;
-   const double friction_eps = p->friction_eps;
-   const double kp1 = p->kp[0], kp2 = p->kp[1];
-   const double kd1 = p->kd[0], kd2 = p->kd[1];
-   const double alpha1 = p->alpha[0], alpha2 = p->alpha[1];
-   const double theta1 = p->theta[0], theta2 = p->theta[1];
-   const double ref_amp1 = p->ref_amp[0], ref_amp2 = p->ref_amp[1];
-   const double ref_freq1 = p->ref_freq[0], ref_freq2 = p->ref_freq[1];
-   const double ref_offset1 = p->ref_offset[0], ref_offset2 = p->ref_offset[1];
-   const double tau_load1 = p->tau_load[0], tau_load2 = p->tau_load[1];
-   const double friction_b1 = p->friction_b[0], friction_b2 = p->friction_b[1];
-   const double friction_fc1 = p->friction_fc[0], friction_fc2 = p->friction_fc[1];
-   const double tau_max1 = p->tau_max[0], tau_max2 = p->tau_max[1];
-   const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
-   const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3], qhat1 = state[4];
-   const double what1 = state[5], qhat2 = state[6], what2 = state[7], z1 = state[8], z2 = state[9];
-   const double trig0 = trig[0], trig1 = trig[1], trig2 = trig[2], trig3 = trig[3];
-   double q1_del1, q1_del2, q2_del1, q2_del2;
-   if (qdel) {
-      q1_del1 = qdel[0];
-      q1_del2 = qdel[1];
-      q2_del1 = qdel[2];
-      q2_del2 = qdel[3];
-   } else {
-      q1_del1 = state[0] - p->r[0][0] * state[1];
-      q1_del2 = state[0] - p->r[0][1] * state[1];
-      q2_del1 = state[2] - p->r[1][0] * state[3];
-      q2_del2 = state[2] - p->r[1][1] * state[3];
-   }
-   const double sin_q1 = sin(q1);
-   const double cos_q1 = cos(q1);
-   const double sin_q2 = sin(q2);
-   const double cos_q2 = cos(q2);
-   const double sin_qhat1 = sin(qhat1);
-   const double cos_qhat1 = cos(qhat1);
-   const double sin_qhat2 = sin(qhat2);
-   const double cos_qhat2 = cos(qhat2);
-   const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-   const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
-   const double sin_qhat1_m_qhat2 = -cos_qhat1*sin_qhat2 + cos_qhat2*sin_qhat1;
-   const double x0 = plant_d2*plant_l1*plant_m2;
-   const double x1 = cos_q2*x0;
-   const double x2 = plant_d2*plant_d2;
-   const double x3 = plant_m2*x2;
-   const double x4 = plant_I2 + x3;
-   const double x5 = x1 + x4;
-   const double x6 = plant_m1*(plant_d1*plant_d1);
-   const double x7 = plant_l1*plant_l1;
-   const double x8 = plant_m2*x7;
-   const double x9 = x2*x7*(plant_m2*plant_m2);
-   const double x10 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 + x3*x6 + x9 - x9*cos_q2*cos_q2);
-   const double x11 = plant_g*plant_m2;
-   const double x12 = plant_d2*sin_q1_m_q2*x11;
-   const double x13 = sin_q2*x0;
-   const double x14 = 1.0/friction_eps;
-   const double x15 = k11*q1_del1 + k21*q2_del1;
-   const double x16 = cos_q1_m_q2*plant_l2;
-   const double x17 = k12*q1_del2 + k22*q2_del2;
-   const double x18 = plant_l2*sin_q1_m_q2;
-   const double x19 = dist_on*(tau_load2 - x15*x16 - x17*x18);
-   const double x20 = ctrl_d2*ctrl_g*ctrl_m2*sin_qhat1_m_qhat2;
-   const double x21 = ctrl_l1*ctrl_m2;
-   const double x22 = ctrl_d2*x21;
-   const double x23 = sin_qhat2*x22;
-   const double x24 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
-   const double x25 = -what2;
-   const double x26 = ref_amp2*ref_freq2*trig3;
-   const double x27 = -qhat2;
-   const double x28 = ref_amp2*trig2;
-   const double x29 = ref_offset2 + x28;
-   const double x30 = ref_freq2*ref_freq2;
-   const double x31 = x28*x30;
-   const double x32 = alpha2*what2;
-   const double x33 = x32 + z2;
-   const double x34 = -kd2*(-x25 - x26) - kp2*(-x27 - x29) - x31 - x33;
-   const double x35 = cos_qhat2*x22;
-   const double x36 = -x24 - x35;
-   const double x37 = -what1;
-   const double x38 = ref_amp1*ref_freq1*trig1;
-   const double x39 = -qhat1;
-   const double x40 = ref_amp1*trig0;
-   const double x41 = ref_offset1 + x40;
-   const double x42 = ref_freq1*ref_freq1;
-   const double x43 = x40*x42;
-   const double x44 = alpha1*what1;
-   const double x45 = x44 + z1;
-   const double x46 = -kd1*(-x37 - x38) - kp1*(-x39 - x41) - x43 - x45;
-   const double x47 = -x20 + x23*(what1*what1) + x24*x34 + x36*x46;
-   const double x48 = fmin(fmax(x47, -tau_max2), tau_max2);
-   const double x49 = x10*(-friction_b2*q2dot + x12 - x13*q1dot*q1dot + x19 + x48 - ((friction_fc2 == 0) ? (
-      0
-   )
-   : (
-      friction_fc2*tanh(q2dot*x14)
-   )));
-   const double x50 = plant_l1*sin_q1;
-   const double x51 = tau_load1 + x15*(cos_q1*plant_l1 + x16) + x17*(x18 + x50);
-   const double x52 = ctrl_g*sin_qhat1;
-   const double x53 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + x24 + 2*x35;
-   const double x54 = ctrl_d1*ctrl_m1*x52 - 2*what1*what2*x23 + x20 + x21*x52 + x23*(what2*what2) + x34*x36 + x46*x53;
-   const double x55 = fmin(fmax(x54, -tau_max1), tau_max1);
-   const double x56 = -x55;
-   const double x57 = x10*(dist_on*x51 - friction_b1*q1dot - plant_d1*plant_g*plant_m1*sin_q1 + 2*plant_d2*plant_l1*plant_m2*q1dot*q2dot*sin_q2 - x11*x50 - x12 - x13*q2dot*q2dot - x56 - ((friction_fc1 == 0) ? (
-      0
-   )
-   : (
-      friction_fc1*tanh(q1dot*x14)
-   )));
-   const double x58 = -q1 - x39;
-   const double x59 = x36*x36;
-   const double x60 = x24*x53;
-   const double x61 = 1.0/(-x59 + x60);
-   const double x62 = kp1*x59;
-   const double x63 = x47 - x48;
-   const double x64 = x54 + x56;
-   const double x65 = x61*(alpha1*what1*x59 + kd1*ref_amp1*ref_freq1*trig1*x24*x53 + kd1*what1*x59 - kd1*what1*x60 - kd1*x38*x59 + kp1*qhat1*x59 - kp1*qhat1*x60 + kp1*ref_amp1*trig0*x24*x53 + kp1*ref_offset1*x24*x53 + ref_amp1*trig0*x42*x59 - ref_offset1*x62 - x24*x64 + x36*x63 - x40*x62 - x43*x60 - x44*x60 + x59*z1 - x60*z1);
-   const double x66 = -q2 - x27;
-   const double x67 = kp2*x59;
-   const double x68 = x61*(alpha2*what2*x59 + kd2*ref_amp2*ref_freq2*trig3*x24*x53 + kd2*what2*x59 - kd2*what2*x60 - kd2*x26*x59 + kp2*qhat2*x59 - kp2*qhat2*x60 + kp2*ref_amp2*trig2*x24*x53 + kp2*ref_offset2*x24*x53 + ref_amp2*trig2*x30*x59 - ref_offset2*x67 - x28*x67 - x31*x60 - x32*x60 + x36*x64 - x53*x63 + x59*z2 - x60*z2);
-   dx[0] = q1dot;
-   dx[1] = x4*x57 + x49*x5;
-   dx[2] = q2dot;
-   dx[3] = x49*(plant_I1 + 2*x1 + x4 + x6 + x8) + x5*x57;
-   dx[4] = -2*theta1*x58 - x37;
-   dx[5] = hgo_uses_tauhat*x45 - x58*theta1*theta1 + x65;
-   dx[6] = -2*theta2*x66 - x25;
-   dx[7] = hgo_uses_tauhat*x33 - x66*theta2*theta2 + x68;
-   dx[8] = -alpha1*x45 - alpha1*x65;
-   dx[9] = -alpha2*x33 - alpha2*x68;
-   if (out) {
-      out[0] = x55;
-      out[1] = x48;
-      out[2] = dist_on*x51;
+      out[0] = x43;
+      out[1] = x36;
+      out[2] = dist_on*x39;
       out[3] = x19;
-      out[4] = x45;
-      out[5] = x33;
-      out[6] = x33*x36 + x45*x53;
-      out[7] = x24*x33 + x36*x45;
-      out[8] = x41;
-      out[9] = x38;
-      out[10] = x29;
-      out[11] = x26;
+      out[4] = x34;
+      out[5] = x28;
+      out[6] = x28*x31 + x34*x40;
+      out[7] = x25*x28 + x31*x34;
+      out[8] = q1d;
+      out[9] = q1d_dot;
+      out[10] = q2d;
+      out[11] = q2d_dot;
    }
 }
 
@@ -2309,9 +2175,10 @@ void exo2_hgo_do_lagrangian_x(double t, const double * state, const void * param
  *   dx[10]: dq1, dq1dot, dq2, dq2dot, dqhat1, dwhat1, dqhat2, dwhat2, dz1, dz2
  *   out[12] (optional, NULL: not computed): tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo2_hgo_do_paper(double t, const double * state, const void * params, int dist_on, const double * trig, const double * qdel, double * dx, double * out)
+void exo2_hgo_do_paper(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
 {
    (void)t;
+   (void)trig;
    const exo2_params *p = (const exo2_params *)params;
    const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
    const double plant_l1 = p->plant.l[0], plant_l2 = p->plant.l[1];
@@ -2328,14 +2195,12 @@ void exo2_hgo_do_paper(double t, const double * state, const void * params, int 
    const double kd1 = p->kd[0], kd2 = p->kd[1];
    const double alpha1 = p->alpha[0], alpha2 = p->alpha[1];
    const double theta1 = p->theta[0], theta2 = p->theta[1];
-   const double ref_amp1 = p->ref_amp[0], ref_amp2 = p->ref_amp[1];
-   const double ref_freq1 = p->ref_freq[0], ref_freq2 = p->ref_freq[1];
-   const double ref_offset1 = p->ref_offset[0], ref_offset2 = p->ref_offset[1];
    const double tau_load1 = p->tau_load[0], tau_load2 = p->tau_load[1];
    const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
    const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3], qhat1 = state[4];
    const double what1 = state[5], qhat2 = state[6], what2 = state[7], z1 = state[8], z2 = state[9];
-   const double trig0 = trig[0], trig1 = trig[1], trig2 = trig[2], trig3 = trig[3];
+   const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3], q1d_ddot = ref[4];
+   const double q2d_ddot = ref[5];
    double q1_del1, q1_del2, q2_del1, q2_del2;
    if (qdel) {
       q1_del1 = qdel[0];
@@ -2384,58 +2249,52 @@ void exo2_hgo_do_paper(double t, const double * state, const void * params, int 
    const double x22 = sin_qhat2*x21;
    const double x23 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
    const double x24 = -what2;
-   const double x25 = ref_amp2*ref_freq2*trig3;
-   const double x26 = -qhat2;
-   const double x27 = ref_amp2*trig2;
-   const double x28 = ref_offset2 + x27;
-   const double x29 = alpha2*what2 + z2;
-   const double x30 = x27*(ref_freq2*ref_freq2) + x29;
-   const double x31 = -kd2*(-x24 - x25) - kp2*(-x26 - x28) - x30;
-   const double x32 = cos_qhat2*x21;
-   const double x33 = x23 + x32;
-   const double x34 = -what1;
-   const double x35 = ref_amp1*ref_freq1*trig1;
-   const double x36 = -qhat1;
-   const double x37 = ref_amp1*trig0;
-   const double x38 = ref_offset1 + x37;
-   const double x39 = alpha1*what1 + z1;
-   const double x40 = x37*(ref_freq1*ref_freq1) + x39;
-   const double x41 = -kd1*(-x34 - x35) - kp1*(-x36 - x38) - x40;
-   const double x42 = x19 + x22*(what1*what1) + x23*x31 + x33*x41;
-   const double x43 = x10*(x15 + x17 - x18*q1dot*q1dot + x42);
-   const double x44 = plant_l1*sin_q1;
-   const double x45 = dist_on*(tau_load1 + x11*(cos_q1*plant_l1 + x12) + x13*(x14 + x44));
-   const double x46 = ctrl_g*sin_qhat1;
-   const double x47 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + x23 + 2*x32;
-   const double x48 = ctrl_d1*ctrl_m1*x46 - 2*what1*what2*x22 + x19 + x20*x46 + x22*(what2*what2) + x31*x33 + x41*x47;
-   const double x49 = x10*(-plant_d1*plant_g*plant_m1*sin_q1 + 2*q1dot*q2dot*x18 - x16*x44 + x17 - x18*q2dot*q2dot + x45 + x48);
-   const double x50 = -q1 - x36;
-   const double x51 = -kd1*ref_amp1*ref_freq1*trig1 + kd1*what1 + kp1*qhat1 - kp1*ref_amp1*trig0 - kp1*ref_offset1 + x40;
-   const double x52 = -q2 - x26;
-   const double x53 = -kd2*ref_amp2*ref_freq2*trig3 + kd2*what2 + kp2*qhat2 - kp2*ref_amp2*trig2 - kp2*ref_offset2 + x30;
+   const double x25 = -qhat2;
+   const double x26 = alpha2*what2 + z2;
+   const double x27 = -q2d_ddot + x26;
+   const double x28 = -kd2*(-q2d_dot - x24) - kp2*(-q2d - x25) - x27;
+   const double x29 = cos_qhat2*x21;
+   const double x30 = x23 + x29;
+   const double x31 = -what1;
+   const double x32 = -qhat1;
+   const double x33 = alpha1*what1 + z1;
+   const double x34 = -q1d_ddot + x33;
+   const double x35 = -kd1*(-q1d_dot - x31) - kp1*(-q1d - x32) - x34;
+   const double x36 = x19 + x22*(what1*what1) + x23*x28 + x30*x35;
+   const double x37 = x10*(x15 + x17 - x18*q1dot*q1dot + x36);
+   const double x38 = plant_l1*sin_q1;
+   const double x39 = dist_on*(tau_load1 + x11*(cos_q1*plant_l1 + x12) + x13*(x14 + x38));
+   const double x40 = ctrl_g*sin_qhat1;
+   const double x41 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + x23 + 2*x29;
+   const double x42 = ctrl_d1*ctrl_m1*x40 - 2*what1*what2*x22 + x19 + x20*x40 + x22*(what2*what2) + x28*x30 + x35*x41;
+   const double x43 = x10*(-plant_d1*plant_g*plant_m1*sin_q1 + 2*q1dot*q2dot*x18 - x16*x38 + x17 - x18*q2dot*q2dot + x39 + x42);
+   const double x44 = -q1 - x32;
+   const double x45 = -kd1*q1d_dot + kd1*what1 - kp1*q1d + kp1*qhat1 + x34;
+   const double x46 = -q2 - x25;
+   const double x47 = -kd2*q2d_dot + kd2*what2 - kp2*q2d + kp2*qhat2 + x27;
    dx[0] = q1dot;
-   dx[1] = x4*x49 + x43*x5;
+   dx[1] = x37*x5 + x4*x43;
    dx[2] = q2dot;
-   dx[3] = x43*(plant_I1 + 2*x1 + x4 + x6 + x8) + x49*x5;
-   dx[4] = -2*theta1*x50 - x34;
-   dx[5] = hgo_uses_tauhat*x39 - x50*theta1*theta1 - x51;
-   dx[6] = -2*theta2*x52 - x24;
-   dx[7] = hgo_uses_tauhat*x29 - x52*theta2*theta2 - x53;
-   dx[8] = -alpha1*x39 + alpha1*x51;
-   dx[9] = -alpha2*x29 + alpha2*x53;
+   dx[3] = x37*(plant_I1 + 2*x1 + x4 + x6 + x8) + x43*x5;
+   dx[4] = -2*theta1*x44 - x31;
+   dx[5] = hgo_uses_tauhat*x33 - x44*theta1*theta1 - x45;
+   dx[6] = -2*theta2*x46 - x24;
+   dx[7] = hgo_uses_tauhat*x26 - x46*theta2*theta2 - x47;
+   dx[8] = -alpha1*x33 + alpha1*x45;
+   dx[9] = -alpha2*x26 + alpha2*x47;
    if (out) {
-      out[0] = x48;
-      out[1] = x42;
-      out[2] = x45;
+      out[0] = x42;
+      out[1] = x36;
+      out[2] = x39;
       out[3] = x15;
-      out[4] = x39;
-      out[5] = x29;
-      out[6] = x29*x33 + x39*x47;
-      out[7] = x23*x29 + x33*x39;
-      out[8] = x38;
-      out[9] = x35;
-      out[10] = x28;
-      out[11] = x25;
+      out[4] = x33;
+      out[5] = x26;
+      out[6] = x26*x30 + x33*x41;
+      out[7] = x23*x26 + x30*x33;
+      out[8] = q1d;
+      out[9] = q1d_dot;
+      out[10] = q2d;
+      out[11] = q2d_dot;
    }
 }
 
@@ -2444,9 +2303,10 @@ void exo2_hgo_do_paper(double t, const double * state, const void * params, int 
  *   dx[10]: dq1, dq1dot, dq2, dq2dot, dqhat1, dwhat1, dqhat2, dwhat2, dz1, dz2
  *   out[12] (optional, NULL: not computed): tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo2_hgo_do_paper_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * qdel, double * dx, double * out)
+void exo2_hgo_do_paper_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
 {
    (void)t;
+   (void)trig;
    const exo2_params *p = (const exo2_params *)params;
    const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
    const double plant_l1 = p->plant.l[0], plant_l2 = p->plant.l[1];
@@ -2464,9 +2324,6 @@ void exo2_hgo_do_paper_x(double t, const double * state, const void * params, in
    const double kd1 = p->kd[0], kd2 = p->kd[1];
    const double alpha1 = p->alpha[0], alpha2 = p->alpha[1];
    const double theta1 = p->theta[0], theta2 = p->theta[1];
-   const double ref_amp1 = p->ref_amp[0], ref_amp2 = p->ref_amp[1];
-   const double ref_freq1 = p->ref_freq[0], ref_freq2 = p->ref_freq[1];
-   const double ref_offset1 = p->ref_offset[0], ref_offset2 = p->ref_offset[1];
    const double tau_load1 = p->tau_load[0], tau_load2 = p->tau_load[1];
    const double friction_b1 = p->friction_b[0], friction_b2 = p->friction_b[1];
    const double friction_fc1 = p->friction_fc[0], friction_fc2 = p->friction_fc[1];
@@ -2474,7 +2331,8 @@ void exo2_hgo_do_paper_x(double t, const double * state, const void * params, in
    const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
    const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3], qhat1 = state[4];
    const double what1 = state[5], qhat2 = state[6], what2 = state[7], z1 = state[8], z2 = state[9];
-   const double trig0 = trig[0], trig1 = trig[1], trig2 = trig[2], trig3 = trig[3];
+   const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3], q1d_ddot = ref[4];
+   const double q2d_ddot = ref[5];
    double q1_del1, q1_del2, q2_del1, q2_del2;
    if (qdel) {
       q1_del1 = qdel[0];
@@ -2518,89 +2376,73 @@ void exo2_hgo_do_paper_x(double t, const double * state, const void * params, in
    const double x17 = k12*q1_del2 + k22*q2_del2;
    const double x18 = plant_l2*sin_q1_m_q2;
    const double x19 = tau_load2 - x15*x16 - x17*x18;
-   const double x20 = ctrl_d2*ctrl_g*ctrl_m2*sin_qhat1_m_qhat2;
-   const double x21 = ctrl_l1*ctrl_m2;
-   const double x22 = ctrl_d2*x21;
-   const double x23 = sin_qhat2*x22;
-   const double x24 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
-   const double x25 = -what2;
-   const double x26 = ref_amp2*ref_freq2*trig3;
-   const double x27 = -qhat2;
-   const double x28 = ref_amp2*trig2;
-   const double x29 = ref_offset2 + x28;
-   const double x30 = ref_freq2*ref_freq2;
-   const double x31 = x28*x30;
-   const double x32 = alpha2*what2;
-   const double x33 = x32 + z2;
-   const double x34 = -kd2*(-x25 - x26) - kp2*(-x27 - x29) - x31 - x33;
-   const double x35 = cos_qhat2*x22;
-   const double x36 = x24 + x35;
-   const double x37 = -what1;
-   const double x38 = ref_amp1*ref_freq1*trig1;
-   const double x39 = -qhat1;
-   const double x40 = ref_amp1*trig0;
-   const double x41 = ref_offset1 + x40;
-   const double x42 = ref_freq1*ref_freq1;
-   const double x43 = x40*x42;
-   const double x44 = alpha1*what1;
-   const double x45 = x44 + z1;
-   const double x46 = -kd1*(-x37 - x38) - kp1*(-x39 - x41) - x43 - x45;
-   const double x47 = x20 + x23*(what1*what1) + x24*x34 + x36*x46;
-   const double x48 = fmin(fmax(x47, -tau_max2), tau_max2);
-   const double x49 = -x48;
-   const double x50 = x10*(dist_on*x19 - friction_b2*q2dot - x12 - x13*q1dot*q1dot - x49 - ((friction_fc2 == 0) ? (
+   const double x20 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
+   const double x21 = -what2;
+   const double x22 = -qhat2;
+   const double x23 = alpha2*what2 + z2;
+   const double x24 = -kd2*(-q2d_dot - x21) - kp2*(-q2d - x22) + q2d_ddot - x23;
+   const double x25 = ctrl_l1*ctrl_m2;
+   const double x26 = ctrl_d2*x25;
+   const double x27 = cos_qhat2*x26;
+   const double x28 = x20 + x27;
+   const double x29 = -what1;
+   const double x30 = -qhat1;
+   const double x31 = alpha1*what1 + z1;
+   const double x32 = -kd1*(-q1d_dot - x29) - kp1*(-q1d - x30) + q1d_ddot - x31;
+   const double x33 = ctrl_d2*ctrl_g*ctrl_m2*sin_qhat1_m_qhat2;
+   const double x34 = sin_qhat2*x26;
+   const double x35 = x33 + x34*(what1*what1);
+   const double x36 = fmin(fmax(x20*x24 + x28*x32 + x35, -tau_max2), tau_max2);
+   const double x37 = -x36;
+   const double x38 = x10*(dist_on*x19 - friction_b2*q2dot - x12 - x13*q1dot*q1dot - x37 - ((friction_fc2 == 0) ? (
       0
    )
    : (
       friction_fc2*tanh(q2dot*x14)
    )));
-   const double x51 = plant_l1*sin_q1;
-   const double x52 = tau_load1 + x15*(cos_q1*plant_l1 + x16) + x17*(x18 + x51);
-   const double x53 = ctrl_g*sin_qhat1;
-   const double x54 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + x24 + 2*x35;
-   const double x55 = ctrl_d1*ctrl_m1*x53 - 2*what1*what2*x23 + x20 + x21*x53 + x23*(what2*what2) + x34*x36 + x46*x54;
-   const double x56 = fmin(fmax(x55, -tau_max1), tau_max1);
-   const double x57 = -x56;
-   const double x58 = x10*(dist_on*x52 - friction_b1*q1dot - plant_d1*plant_g*plant_m1*sin_q1 + 2*plant_d2*plant_l1*plant_m2*q1dot*q2dot*sin_q2 - x11*x51 - x12 - x13*q2dot*q2dot - x57 - ((friction_fc1 == 0) ? (
+   const double x39 = plant_l1*sin_q1;
+   const double x40 = tau_load1 + x15*(cos_q1*plant_l1 + x16) + x17*(x18 + x39);
+   const double x41 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + x20 + 2*x27;
+   const double x42 = ctrl_g*sin_qhat1;
+   const double x43 = ctrl_d1*ctrl_m1*x42 - 2*what1*what2*x34 + x25*x42 + x33 + x34*(what2*what2);
+   const double x44 = fmin(fmax(x24*x28 + x32*x41 + x43, -tau_max1), tau_max1);
+   const double x45 = -x44;
+   const double x46 = x10*(dist_on*x40 - friction_b1*q1dot - plant_d1*plant_g*plant_m1*sin_q1 + 2*plant_d2*plant_l1*plant_m2*q1dot*q2dot*sin_q2 - x11*x39 - x12 - x13*q2dot*q2dot - x45 - ((friction_fc1 == 0) ? (
       0
    )
    : (
       friction_fc1*tanh(q1dot*x14)
    )));
-   const double x59 = -q1 - x39;
-   const double x60 = x36*x36;
-   const double x61 = x24*x54;
-   const double x62 = 1.0/(-x60 + x61);
-   const double x63 = kp1*x60;
-   const double x64 = x47 + x49;
-   const double x65 = x55 + x57;
-   const double x66 = x62*(alpha1*what1*x60 + kd1*ref_amp1*ref_freq1*trig1*x24*x54 + kd1*what1*x60 - kd1*what1*x61 - kd1*x38*x60 + kp1*qhat1*x60 - kp1*qhat1*x61 + kp1*ref_amp1*trig0*x24*x54 + kp1*ref_offset1*x24*x54 + ref_amp1*trig0*x42*x60 - ref_offset1*x63 - x24*x65 + x36*x64 - x40*x63 - x43*x61 - x44*x61 + x60*z1 - x61*z1);
-   const double x67 = -q2 - x27;
-   const double x68 = kp2*x60;
-   const double x69 = x62*(alpha2*what2*x60 + kd2*ref_amp2*ref_freq2*trig3*x24*x54 + kd2*what2*x60 - kd2*what2*x61 - kd2*x26*x60 + kp2*qhat2*x60 - kp2*qhat2*x61 + kp2*ref_amp2*trig2*x24*x54 + kp2*ref_offset2*x24*x54 + ref_amp2*trig2*x30*x60 - ref_offset2*x68 - x28*x68 - x31*x61 - x32*x61 + x36*x65 - x54*x64 + x60*z2 - x61*z2);
+   const double x47 = -q1 - x30;
+   const double x48 = 1.0/(x20*x41 - (x28*x28));
+   const double x49 = -x35 - x37;
+   const double x50 = -x43 - x45;
+   const double x51 = x48*(x20*x50 - x28*x49);
+   const double x52 = -q2 - x22;
+   const double x53 = x48*(-x28*x50 + x41*x49);
    dx[0] = q1dot;
-   dx[1] = x4*x58 + x5*x50;
+   dx[1] = x38*x5 + x4*x46;
    dx[2] = q2dot;
-   dx[3] = x5*x58 + x50*(plant_I1 + 2*x1 + x4 + x6 + x8);
-   dx[4] = -2*theta1*x59 - x37;
-   dx[5] = hgo_uses_tauhat*x45 - x59*theta1*theta1 + x66;
-   dx[6] = -2*theta2*x67 - x25;
-   dx[7] = hgo_uses_tauhat*x33 - x67*theta2*theta2 + x69;
-   dx[8] = -alpha1*x45 - alpha1*x66;
-   dx[9] = -alpha2*x33 - alpha2*x69;
+   dx[3] = x38*(plant_I1 + 2*x1 + x4 + x6 + x8) + x46*x5;
+   dx[4] = -2*theta1*x47 - x29;
+   dx[5] = hgo_uses_tauhat*x31 - x47*theta1*theta1 + x51;
+   dx[6] = -2*theta2*x52 - x21;
+   dx[7] = hgo_uses_tauhat*x23 - x52*theta2*theta2 + x53;
+   dx[8] = -alpha1*x31 - alpha1*x51;
+   dx[9] = -alpha2*x23 - alpha2*x53;
    if (out) {
-      out[0] = x56;
-      out[1] = x48;
-      out[2] = dist_on*x52;
+      out[0] = x44;
+      out[1] = x36;
+      out[2] = dist_on*x40;
       out[3] = dist_on*x19;
-      out[4] = x45;
-      out[5] = x33;
-      out[6] = x33*x36 + x45*x54;
-      out[7] = x24*x33 + x36*x45;
-      out[8] = x41;
-      out[9] = x38;
-      out[10] = x29;
-      out[11] = x26;
+      out[4] = x31;
+      out[5] = x23;
+      out[6] = x23*x28 + x31*x41;
+      out[7] = x20*x23 + x28*x31;
+      out[8] = q1d;
+      out[9] = q1d_dot;
+      out[10] = q2d;
+      out[11] = q2d_dot;
    }
 }
 
@@ -2609,9 +2451,10 @@ void exo2_hgo_do_paper_x(double t, const double * state, const void * params, in
  *   dx[6]: dq1, dq1dot, dq2, dq2dot, dxi1, dxi2
  *   out[12] (optional, NULL: not computed): tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo2_do_full_state_momentum_lagrangian(double t, const double * state, const void * params, int dist_on, const double * trig, const double * qdel, double * dx, double * out)
+void exo2_do_full_state_momentum_lagrangian(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
 {
    (void)t;
+   (void)trig;
    const exo2_params *p = (const exo2_params *)params;
    const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
    const double plant_l1 = p->plant.l[0], plant_l2 = p->plant.l[1];
@@ -2626,13 +2469,11 @@ void exo2_do_full_state_momentum_lagrangian(double t, const double * state, cons
    const double kp1 = p->kp[0], kp2 = p->kp[1];
    const double kd1 = p->kd[0], kd2 = p->kd[1];
    const double alpha1 = p->alpha[0], alpha2 = p->alpha[1];
-   const double ref_amp1 = p->ref_amp[0], ref_amp2 = p->ref_amp[1];
-   const double ref_freq1 = p->ref_freq[0], ref_freq2 = p->ref_freq[1];
-   const double ref_offset1 = p->ref_offset[0], ref_offset2 = p->ref_offset[1];
    const double tau_load1 = p->tau_load[0], tau_load2 = p->tau_load[1];
    const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
    const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3], xi1 = state[4], xi2 = state[5];
-   const double trig0 = trig[0], trig1 = trig[1], trig2 = trig[2], trig3 = trig[3];
+   const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3], q1d_ddot = ref[4];
+   const double q2d_ddot = ref[5];
    double q1_del1, q1_del2, q2_del1, q2_del2;
    if (qdel) {
       q1_del1 = qdel[0];
@@ -2681,54 +2522,48 @@ void exo2_do_full_state_momentum_lagrangian(double t, const double * state, cons
    const double x27 = -x26;
    const double x28 = alpha2*(q1dot*x27 + q2dot*x22 - xi2);
    const double x29 = ctrl_d2*ctrl_g*ctrl_m2*sin_q1_m_q2;
-   const double x30 = ref_amp2*trig2;
-   const double x31 = ref_amp2*ref_freq2*trig3;
-   const double x32 = ref_offset2 + x30;
-   const double x33 = -kd2*(q2dot - x31) - kp2*(q2 - x32) - x30*ref_freq2*ref_freq2;
-   const double x34 = ref_amp1*trig0;
-   const double x35 = ref_amp1*ref_freq1*trig1;
-   const double x36 = ref_offset1 + x34;
-   const double x37 = -kd1*(q1dot - x35) - kp1*(q1 - x36) - x34*ref_freq1*ref_freq1;
-   const double x38 = x19*x24 + x22*x33 + x27*x37;
-   const double x39 = -x28 - x29 + x38;
-   const double x40 = x11*(-x0*x19 + x16 + x18 + x39);
-   const double x41 = plant_l1*sin_q1;
-   const double x42 = dist_on*(tau_load1 + x12*(cos_q1*plant_l1 + x13) + x14*(x15 + x41));
-   const double x43 = sin_q2*(q2dot*q2dot);
-   const double x44 = 2*q1dot;
-   const double x45 = ctrl_m1*(ctrl_d1*ctrl_d1);
-   const double x46 = ctrl_l1*ctrl_l1;
-   const double x47 = ctrl_m2*x46;
-   const double x48 = ctrl_I1 + x22 + 2*x25 + x45 + x47;
-   const double x49 = alpha1*(q1dot*x48 + q2dot*x27 - xi1);
-   const double x50 = ctrl_g*sin_q1;
-   const double x51 = sin_q2*x24;
-   const double x52 = -q2dot*x44*x51 + x24*x43 + x27*x33 + x37*x48;
-   const double x53 = ctrl_d1*ctrl_m1*x50 + x23*x50 + x29 - x49 + x52;
-   const double x54 = x11*(-plant_d1*plant_g*plant_m1*sin_q1 + q2dot*sin_q2*x0*x44 - x0*x43 - x17*x41 - x18 + x42 + x53);
+   const double x30 = -kd2*(-q2d_dot + q2dot) - kp2*(q2 - q2d) + q2d_ddot;
+   const double x31 = -kd1*(-q1d_dot + q1dot) - kp1*(q1 - q1d) + q1d_ddot;
+   const double x32 = x19*x24 + x22*x30 + x27*x31;
+   const double x33 = -x28 - x29 + x32;
+   const double x34 = x11*(-x0*x19 + x16 + x18 + x33);
+   const double x35 = plant_l1*sin_q1;
+   const double x36 = dist_on*(tau_load1 + x12*(cos_q1*plant_l1 + x13) + x14*(x15 + x35));
+   const double x37 = sin_q2*(q2dot*q2dot);
+   const double x38 = 2*q1dot;
+   const double x39 = ctrl_m1*(ctrl_d1*ctrl_d1);
+   const double x40 = ctrl_l1*ctrl_l1;
+   const double x41 = ctrl_m2*x40;
+   const double x42 = ctrl_I1 + x22 + 2*x25 + x39 + x41;
+   const double x43 = alpha1*(q1dot*x42 + q2dot*x27 - xi1);
+   const double x44 = ctrl_g*sin_q1;
+   const double x45 = sin_q2*x24;
+   const double x46 = -q2dot*x38*x45 + x24*x37 + x27*x30 + x31*x42;
+   const double x47 = ctrl_d1*ctrl_m1*x44 + x23*x44 + x29 - x43 + x46;
+   const double x48 = x11*(-plant_d1*plant_g*plant_m1*sin_q1 + q2dot*sin_q2*x0*x38 - x0*x37 - x17*x35 - x18 + x36 + x47);
    dx[0] = q1dot;
-   dx[1] = x4*x54 + x40*x5;
+   dx[1] = x34*x5 + x4*x48;
    dx[2] = q2dot;
-   dx[3] = x40*(plant_I1 + 2*x1 + x4 + x6 + x8) + x5*x54;
-   dx[4] = x52;
-   dx[5] = q1dot*(ctrl_d2*ctrl_l1*ctrl_m2*q2dot*sin_q2 - q1dot*x51) + x38;
+   dx[3] = x34*(plant_I1 + 2*x1 + x4 + x6 + x8) + x48*x5;
+   dx[4] = x46;
+   dx[5] = q1dot*(ctrl_d2*ctrl_l1*ctrl_m2*q2dot*sin_q2 - q1dot*x45) + x32;
    if (out) {
-      const double x55 = x20*x46*(ctrl_m2*ctrl_m2);
-      const double x56 = 1.0/(ctrl_I1*ctrl_I2 + ctrl_I1*x21 + ctrl_I2*x45 + ctrl_I2*x47 - x10*x55 + x21*x45 + x55);
-      const double x57 = x28*x56;
-      const double x58 = x49*x56;
-      out[0] = x53;
-      out[1] = x39;
-      out[2] = x42;
+      const double x49 = x20*x40*(ctrl_m2*ctrl_m2);
+      const double x50 = 1.0/(ctrl_I1*ctrl_I2 + ctrl_I1*x21 + ctrl_I2*x39 + ctrl_I2*x41 - x10*x49 + x21*x39 + x49);
+      const double x51 = x28*x50;
+      const double x52 = x43*x50;
+      out[0] = x47;
+      out[1] = x33;
+      out[2] = x36;
       out[3] = x16;
-      out[4] = x22*x58 + x26*x57;
-      out[5] = x26*x58 + x48*x57;
-      out[6] = x49;
+      out[4] = x22*x52 + x26*x51;
+      out[5] = x26*x52 + x42*x51;
+      out[6] = x43;
       out[7] = x28;
-      out[8] = x36;
-      out[9] = x35;
-      out[10] = x32;
-      out[11] = x31;
+      out[8] = q1d;
+      out[9] = q1d_dot;
+      out[10] = q2d;
+      out[11] = q2d_dot;
    }
 }
 
@@ -2737,9 +2572,10 @@ void exo2_do_full_state_momentum_lagrangian(double t, const double * state, cons
  *   dx[6]: dq1, dq1dot, dq2, dq2dot, dxi1, dxi2
  *   out[12] (optional, NULL: not computed): tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo2_do_full_state_momentum_lagrangian_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * qdel, double * dx, double * out)
+void exo2_do_full_state_momentum_lagrangian_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
 {
    (void)t;
+   (void)trig;
    const exo2_params *p = (const exo2_params *)params;
    const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
    const double plant_l1 = p->plant.l[0], plant_l2 = p->plant.l[1];
@@ -2755,16 +2591,14 @@ void exo2_do_full_state_momentum_lagrangian_x(double t, const double * state, co
    const double kp1 = p->kp[0], kp2 = p->kp[1];
    const double kd1 = p->kd[0], kd2 = p->kd[1];
    const double alpha1 = p->alpha[0], alpha2 = p->alpha[1];
-   const double ref_amp1 = p->ref_amp[0], ref_amp2 = p->ref_amp[1];
-   const double ref_freq1 = p->ref_freq[0], ref_freq2 = p->ref_freq[1];
-   const double ref_offset1 = p->ref_offset[0], ref_offset2 = p->ref_offset[1];
    const double tau_load1 = p->tau_load[0], tau_load2 = p->tau_load[1];
    const double friction_b1 = p->friction_b[0], friction_b2 = p->friction_b[1];
    const double friction_fc1 = p->friction_fc[0], friction_fc2 = p->friction_fc[1];
    const double tau_max1 = p->tau_max[0], tau_max2 = p->tau_max[1];
    const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
    const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3], xi1 = state[4], xi2 = state[5];
-   const double trig0 = trig[0], trig1 = trig[1], trig2 = trig[2], trig3 = trig[3];
+   const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3], q1d_ddot = ref[4];
+   const double q2d_ddot = ref[5];
    double q1_del1, q1_del2, q2_del1, q2_del2;
    if (qdel) {
       q1_del1 = qdel[0];
@@ -2810,67 +2644,61 @@ void exo2_do_full_state_momentum_lagrangian_x(double t, const double * state, co
    const double x24 = ctrl_d2*ctrl_d2;
    const double x25 = ctrl_m2*x24;
    const double x26 = ctrl_I2 + x25;
-   const double x27 = cos_q2*x23;
-   const double x28 = x26 + x27;
-   const double x29 = -x28;
-   const double x30 = alpha2*(q1dot*x29 + q2dot*x26 - xi2);
-   const double x31 = ref_amp2*trig2;
-   const double x32 = ref_amp2*ref_freq2*trig3;
-   const double x33 = ref_offset2 + x31;
-   const double x34 = -kd2*(q2dot - x32) - kp2*(q2 - x33) - x31*ref_freq2*ref_freq2;
-   const double x35 = ref_amp1*trig0;
-   const double x36 = ref_amp1*ref_freq1*trig1;
-   const double x37 = ref_offset1 + x35;
-   const double x38 = -kd1*(q1dot - x36) - kp1*(q1 - x37) - x35*ref_freq1*ref_freq1;
-   const double x39 = fmin(fmax(x14*x23 - x21 + x26*x34 + x29*x38 - x30, -tau_max2), tau_max2);
-   const double x40 = x11*(-friction_b2*q2dot - x0*x14 + x13 + x20 + x39 - ((friction_fc2 == 0) ? (
+   const double x27 = -kd2*(-q2d_dot + q2dot) - kp2*(q2 - q2d) + q2d_ddot;
+   const double x28 = cos_q2*x23;
+   const double x29 = x26 + x28;
+   const double x30 = -x29;
+   const double x31 = alpha2*(q1dot*x30 + q2dot*x26 - xi2);
+   const double x32 = -kd1*(-q1d_dot + q1dot) - kp1*(q1 - q1d) + q1d_ddot;
+   const double x33 = fmin(fmax(x14*x23 - x21 + x26*x27 + x30*x32 - x31, -tau_max2), tau_max2);
+   const double x34 = x11*(-friction_b2*q2dot - x0*x14 + x13 + x20 + x33 - ((friction_fc2 == 0) ? (
       0
    )
    : (
       friction_fc2*tanh(q2dot*x15)
    )));
-   const double x41 = plant_l1*sin_q1;
-   const double x42 = sin_q2*(q2dot*q2dot);
-   const double x43 = tau_load1 + x16*(cos_q1*plant_l1 + x17) + x18*(x19 + x41);
-   const double x44 = ctrl_m1*(ctrl_d1*ctrl_d1);
-   const double x45 = ctrl_l1*ctrl_l1;
-   const double x46 = ctrl_m2*x45;
-   const double x47 = ctrl_I1 + x26 + 2*x27 + x44 + x46;
-   const double x48 = sin_q2*x23;
-   const double x49 = alpha1*(q1dot*x47 + q2dot*x29 - xi1);
-   const double x50 = ctrl_g*sin_q1;
-   const double x51 = ctrl_d1*ctrl_m1*x50 + x21 + x22*x50 - x49;
-   const double x52 = fmin(fmax(-2*q1dot*q2dot*x48 + x23*x42 + x29*x34 + x38*x47 + x51, -tau_max1), tau_max1);
-   const double x53 = -x52;
-   const double x54 = x11*(dist_on*x43 - friction_b1*q1dot - plant_d1*plant_g*plant_m1*sin_q1 + 2*plant_d2*plant_l1*plant_m2*q1dot*q2dot*sin_q2 - x0*x42 - x12*x41 - x13 - x53 - ((friction_fc1 == 0) ? (
+   const double x35 = plant_l1*sin_q1;
+   const double x36 = sin_q2*(q2dot*q2dot);
+   const double x37 = tau_load1 + x16*(cos_q1*plant_l1 + x17) + x18*(x19 + x35);
+   const double x38 = ctrl_m1*(ctrl_d1*ctrl_d1);
+   const double x39 = ctrl_l1*ctrl_l1;
+   const double x40 = ctrl_m2*x39;
+   const double x41 = ctrl_I1 + x26 + 2*x28 + x38 + x40;
+   const double x42 = sin_q2*x23;
+   const double x43 = alpha1*(q1dot*x41 + q2dot*x30 - xi1);
+   const double x44 = ctrl_g*sin_q1;
+   const double x45 = ctrl_d1*ctrl_m1*x44 + x21 + x22*x44 - x43;
+   const double x46 = fmin(fmax(-2*q1dot*q2dot*x42 + x23*x36 + x27*x30 + x32*x41 + x45, -tau_max1), tau_max1);
+   const double x47 = -x46;
+   const double x48 = x11*(dist_on*x37 - friction_b1*q1dot - plant_d1*plant_g*plant_m1*sin_q1 + 2*plant_d2*plant_l1*plant_m2*q1dot*q2dot*sin_q2 - x0*x36 - x12*x35 - x13 - x47 - ((friction_fc1 == 0) ? (
       0
    )
    : (
       friction_fc1*tanh(q1dot*x15)
    )));
    dx[0] = q1dot;
-   dx[1] = x4*x54 + x40*x5;
+   dx[1] = x34*x5 + x4*x48;
    dx[2] = q2dot;
-   dx[3] = x40*(plant_I1 + 2*x1 + x4 + x6 + x8) + x5*x54;
-   dx[4] = -x51 - x53;
-   dx[5] = q1dot*(ctrl_d2*ctrl_l1*ctrl_m2*q2dot*sin_q2 - q1dot*x48) + x21 + x30 + x39;
+   dx[3] = x34*(plant_I1 + 2*x1 + x4 + x6 + x8) + x48*x5;
+   dx[4] = -x45 - x47;
+   dx[5] = q1dot*(ctrl_d2*ctrl_l1*ctrl_m2*q2dot*sin_q2 - q1dot*x42) + x21 + x31 + x33;
    if (out) {
-      const double x55 = x24*x45*(ctrl_m2*ctrl_m2);
-      const double x56 = 1.0/(ctrl_I1*ctrl_I2 + ctrl_I1*x25 + ctrl_I2*x44 + ctrl_I2*x46 - x10*x55 + x25*x44 + x55);
-      const double x57 = x30*x56;
-      const double x58 = x49*x56;
-      out[0] = x52;
-      out[1] = x39;
-      out[2] = dist_on*x43;
+      const double x49 = x24*x39*(ctrl_m2*ctrl_m2);
+      const double x50 = 1.0/(ctrl_I1*ctrl_I2 + ctrl_I1*x25 + ctrl_I2*x38 + ctrl_I2*x40 - x10*x49 + x25*x38 + x49);
+      const double x51 = x31*x50;
+      const double x52 = x43*x50;
+      out[0] = x46;
+      out[1] = x33;
+      out[2] = dist_on*x37;
       out[3] = x20;
-      out[4] = x26*x58 + x28*x57;
-      out[5] = x28*x58 + x47*x57;
-      out[6] = x49;
-      out[7] = x30;
-      out[8] = x37;
-      out[9] = x36;
-      out[10] = x33;
-      out[11] = x32;
+      out[4] = x26*x52 + x29*x51;
+      out[5] = x29*x52 + x41*x51;
+      out[6] = x43;
+      out[7] = x31;
+      out[8] = q1d;
+      out[9] = q1d_dot;
+      out[10] = q2d;
+      out[11] = q2d_dot;
    }
 }
 
@@ -2879,9 +2707,10 @@ void exo2_do_full_state_momentum_lagrangian_x(double t, const double * state, co
  *   dx[6]: dq1, dq1dot, dq2, dq2dot, dxi1, dxi2
  *   out[12] (optional, NULL: not computed): tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo2_do_full_state_momentum_paper(double t, const double * state, const void * params, int dist_on, const double * trig, const double * qdel, double * dx, double * out)
+void exo2_do_full_state_momentum_paper(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
 {
    (void)t;
+   (void)trig;
    const exo2_params *p = (const exo2_params *)params;
    const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
    const double plant_l1 = p->plant.l[0], plant_l2 = p->plant.l[1];
@@ -2896,13 +2725,11 @@ void exo2_do_full_state_momentum_paper(double t, const double * state, const voi
    const double kp1 = p->kp[0], kp2 = p->kp[1];
    const double kd1 = p->kd[0], kd2 = p->kd[1];
    const double alpha1 = p->alpha[0], alpha2 = p->alpha[1];
-   const double ref_amp1 = p->ref_amp[0], ref_amp2 = p->ref_amp[1];
-   const double ref_freq1 = p->ref_freq[0], ref_freq2 = p->ref_freq[1];
-   const double ref_offset1 = p->ref_offset[0], ref_offset2 = p->ref_offset[1];
    const double tau_load1 = p->tau_load[0], tau_load2 = p->tau_load[1];
    const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
    const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3], xi1 = state[4], xi2 = state[5];
-   const double trig0 = trig[0], trig1 = trig[1], trig2 = trig[2], trig3 = trig[3];
+   const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3], q1d_ddot = ref[4];
+   const double q2d_ddot = ref[5];
    double q1_del1, q1_del2, q2_del1, q2_del2;
    if (qdel) {
       q1_del1 = qdel[0];
@@ -2950,55 +2777,49 @@ void exo2_do_full_state_momentum_paper(double t, const double * state, const voi
    const double x26 = x22 + x25;
    const double x27 = alpha2*(q1dot*x26 + q2dot*x22 - xi2);
    const double x28 = ctrl_d2*ctrl_g*ctrl_m2*sin_q1_m_q2;
-   const double x29 = ref_amp2*trig2;
-   const double x30 = ref_amp2*ref_freq2*trig3;
-   const double x31 = ref_offset2 + x29;
-   const double x32 = -kd2*(q2dot - x30) - kp2*(q2 - x31) - x29*ref_freq2*ref_freq2;
-   const double x33 = ref_amp1*trig0;
-   const double x34 = ref_amp1*ref_freq1*trig1;
-   const double x35 = ref_offset1 + x33;
-   const double x36 = -kd1*(q1dot - x34) - kp1*(q1 - x35) - x33*ref_freq1*ref_freq1;
-   const double x37 = x19*x24 + x22*x32 + x26*x36;
-   const double x38 = -x27 + x28 + x37;
-   const double x39 = x11*(-x0*x19 + x16 + x18 + x38);
-   const double x40 = plant_l1*sin_q1;
-   const double x41 = dist_on*(tau_load1 + x12*(cos_q1*plant_l1 + x13) + x14*(x15 + x40));
-   const double x42 = sin_q2*(q2dot*q2dot);
-   const double x43 = 2*q1dot;
-   const double x44 = ctrl_m1*(ctrl_d1*ctrl_d1);
-   const double x45 = ctrl_l1*ctrl_l1;
-   const double x46 = ctrl_m2*x45;
-   const double x47 = ctrl_I1 + x22 + 2*x25 + x44 + x46;
-   const double x48 = alpha1*(q1dot*x47 + q2dot*x26 - xi1);
-   const double x49 = ctrl_g*sin_q1;
-   const double x50 = sin_q2*x24;
-   const double x51 = -q2dot*x43*x50 + x24*x42 + x26*x32 + x36*x47;
-   const double x52 = ctrl_d1*ctrl_m1*x49 + x23*x49 + x28 - x48 + x51;
-   const double x53 = x11*(-plant_d1*plant_g*plant_m1*sin_q1 + q2dot*sin_q2*x0*x43 - x0*x42 - x17*x40 + x18 + x41 + x52);
+   const double x29 = -kd2*(-q2d_dot + q2dot) - kp2*(q2 - q2d) + q2d_ddot;
+   const double x30 = -kd1*(-q1d_dot + q1dot) - kp1*(q1 - q1d) + q1d_ddot;
+   const double x31 = x19*x24 + x22*x29 + x26*x30;
+   const double x32 = -x27 + x28 + x31;
+   const double x33 = x11*(-x0*x19 + x16 + x18 + x32);
+   const double x34 = plant_l1*sin_q1;
+   const double x35 = dist_on*(tau_load1 + x12*(cos_q1*plant_l1 + x13) + x14*(x15 + x34));
+   const double x36 = sin_q2*(q2dot*q2dot);
+   const double x37 = 2*q1dot;
+   const double x38 = ctrl_m1*(ctrl_d1*ctrl_d1);
+   const double x39 = ctrl_l1*ctrl_l1;
+   const double x40 = ctrl_m2*x39;
+   const double x41 = ctrl_I1 + x22 + 2*x25 + x38 + x40;
+   const double x42 = alpha1*(q1dot*x41 + q2dot*x26 - xi1);
+   const double x43 = ctrl_g*sin_q1;
+   const double x44 = sin_q2*x24;
+   const double x45 = -q2dot*x37*x44 + x24*x36 + x26*x29 + x30*x41;
+   const double x46 = ctrl_d1*ctrl_m1*x43 + x23*x43 + x28 - x42 + x45;
+   const double x47 = x11*(-plant_d1*plant_g*plant_m1*sin_q1 + q2dot*sin_q2*x0*x37 - x0*x36 - x17*x34 + x18 + x35 + x46);
    dx[0] = q1dot;
-   dx[1] = x39*x5 + x4*x53;
+   dx[1] = x33*x5 + x4*x47;
    dx[2] = q2dot;
-   dx[3] = x39*(plant_I1 + 2*x1 + x4 + x6 + x8) + x5*x53;
-   dx[4] = x51;
-   dx[5] = q1dot*(ctrl_d2*ctrl_l1*ctrl_m2*q2dot*sin_q2 - q1dot*x50) + x37;
+   dx[3] = x33*(plant_I1 + 2*x1 + x4 + x6 + x8) + x47*x5;
+   dx[4] = x45;
+   dx[5] = q1dot*(ctrl_d2*ctrl_l1*ctrl_m2*q2dot*sin_q2 - q1dot*x44) + x31;
    if (out) {
-      const double x54 = -x26;
-      const double x55 = x20*x45*(ctrl_m2*ctrl_m2);
-      const double x56 = 1.0/(ctrl_I1*ctrl_I2 + ctrl_I1*x21 + ctrl_I2*x44 + ctrl_I2*x46 - x10*x55 + x21*x44 + x55);
-      const double x57 = x27*x56;
-      const double x58 = x48*x56;
-      out[0] = x52;
-      out[1] = x38;
-      out[2] = x41;
+      const double x48 = -x26;
+      const double x49 = x20*x39*(ctrl_m2*ctrl_m2);
+      const double x50 = 1.0/(ctrl_I1*ctrl_I2 + ctrl_I1*x21 + ctrl_I2*x38 + ctrl_I2*x40 - x10*x49 + x21*x38 + x49);
+      const double x51 = x27*x50;
+      const double x52 = x42*x50;
+      out[0] = x46;
+      out[1] = x32;
+      out[2] = x35;
       out[3] = x16;
-      out[4] = x22*x58 + x54*x57;
-      out[5] = x47*x57 + x54*x58;
-      out[6] = x48;
+      out[4] = x22*x52 + x48*x51;
+      out[5] = x41*x51 + x48*x52;
+      out[6] = x42;
       out[7] = x27;
-      out[8] = x35;
-      out[9] = x34;
-      out[10] = x31;
-      out[11] = x30;
+      out[8] = q1d;
+      out[9] = q1d_dot;
+      out[10] = q2d;
+      out[11] = q2d_dot;
    }
 }
 
@@ -3007,9 +2828,10 @@ void exo2_do_full_state_momentum_paper(double t, const double * state, const voi
  *   dx[6]: dq1, dq1dot, dq2, dq2dot, dxi1, dxi2
  *   out[12] (optional, NULL: not computed): tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo2_do_full_state_momentum_paper_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * qdel, double * dx, double * out)
+void exo2_do_full_state_momentum_paper_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
 {
    (void)t;
+   (void)trig;
    const exo2_params *p = (const exo2_params *)params;
    const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
    const double plant_l1 = p->plant.l[0], plant_l2 = p->plant.l[1];
@@ -3025,16 +2847,14 @@ void exo2_do_full_state_momentum_paper_x(double t, const double * state, const v
    const double kp1 = p->kp[0], kp2 = p->kp[1];
    const double kd1 = p->kd[0], kd2 = p->kd[1];
    const double alpha1 = p->alpha[0], alpha2 = p->alpha[1];
-   const double ref_amp1 = p->ref_amp[0], ref_amp2 = p->ref_amp[1];
-   const double ref_freq1 = p->ref_freq[0], ref_freq2 = p->ref_freq[1];
-   const double ref_offset1 = p->ref_offset[0], ref_offset2 = p->ref_offset[1];
    const double tau_load1 = p->tau_load[0], tau_load2 = p->tau_load[1];
    const double friction_b1 = p->friction_b[0], friction_b2 = p->friction_b[1];
    const double friction_fc1 = p->friction_fc[0], friction_fc2 = p->friction_fc[1];
    const double tau_max1 = p->tau_max[0], tau_max2 = p->tau_max[1];
    const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
    const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3], xi1 = state[4], xi2 = state[5];
-   const double trig0 = trig[0], trig1 = trig[1], trig2 = trig[2], trig3 = trig[3];
+   const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3], q1d_ddot = ref[4];
+   const double q2d_ddot = ref[5];
    double q1_del1, q1_del2, q2_del1, q2_del2;
    if (qdel) {
       q1_del1 = qdel[0];
@@ -3080,67 +2900,61 @@ void exo2_do_full_state_momentum_paper_x(double t, const double * state, const v
    const double x24 = ctrl_d2*ctrl_d2;
    const double x25 = ctrl_m2*x24;
    const double x26 = ctrl_I2 + x25;
-   const double x27 = cos_q2*x23;
-   const double x28 = x26 + x27;
-   const double x29 = alpha2*(q1dot*x28 + q2dot*x26 - xi2);
-   const double x30 = ref_amp2*trig2;
-   const double x31 = ref_amp2*ref_freq2*trig3;
-   const double x32 = ref_offset2 + x30;
-   const double x33 = -kd2*(q2dot - x31) - kp2*(q2 - x32) - x30*ref_freq2*ref_freq2;
-   const double x34 = ref_amp1*trig0;
-   const double x35 = ref_amp1*ref_freq1*trig1;
-   const double x36 = ref_offset1 + x34;
-   const double x37 = -kd1*(q1dot - x35) - kp1*(q1 - x36) - x34*ref_freq1*ref_freq1;
-   const double x38 = fmin(fmax(x14*x23 + x21 + x26*x33 + x28*x37 - x29, -tau_max2), tau_max2);
-   const double x39 = x11*(dist_on*x20 - friction_b2*q2dot - x0*x14 - x13 + x38 - ((friction_fc2 == 0) ? (
+   const double x27 = -kd2*(-q2d_dot + q2dot) - kp2*(q2 - q2d) + q2d_ddot;
+   const double x28 = cos_q2*x23;
+   const double x29 = x26 + x28;
+   const double x30 = alpha2*(q1dot*x29 + q2dot*x26 - xi2);
+   const double x31 = -kd1*(-q1d_dot + q1dot) - kp1*(q1 - q1d) + q1d_ddot;
+   const double x32 = fmin(fmax(x14*x23 + x21 + x26*x27 + x29*x31 - x30, -tau_max2), tau_max2);
+   const double x33 = x11*(dist_on*x20 - friction_b2*q2dot - x0*x14 - x13 + x32 - ((friction_fc2 == 0) ? (
       0
    )
    : (
       friction_fc2*tanh(q2dot*x15)
    )));
-   const double x40 = plant_l1*sin_q1;
-   const double x41 = sin_q2*(q2dot*q2dot);
-   const double x42 = tau_load1 + x16*(cos_q1*plant_l1 + x17) + x18*(x19 + x40);
-   const double x43 = ctrl_m1*(ctrl_d1*ctrl_d1);
-   const double x44 = ctrl_l1*ctrl_l1;
-   const double x45 = ctrl_m2*x44;
-   const double x46 = ctrl_I1 + x26 + 2*x27 + x43 + x45;
-   const double x47 = sin_q2*x23;
-   const double x48 = alpha1*(q1dot*x46 + q2dot*x28 - xi1);
-   const double x49 = ctrl_g*sin_q1;
-   const double x50 = ctrl_d1*ctrl_m1*x49 + x21 + x22*x49 - x48;
-   const double x51 = fmin(fmax(-2*q1dot*q2dot*x47 + x23*x41 + x28*x33 + x37*x46 + x50, -tau_max1), tau_max1);
-   const double x52 = -x51;
-   const double x53 = x11*(dist_on*x42 - friction_b1*q1dot - plant_d1*plant_g*plant_m1*sin_q1 + 2*plant_d2*plant_l1*plant_m2*q1dot*q2dot*sin_q2 - x0*x41 - x12*x40 - x13 - x52 - ((friction_fc1 == 0) ? (
+   const double x34 = plant_l1*sin_q1;
+   const double x35 = sin_q2*(q2dot*q2dot);
+   const double x36 = tau_load1 + x16*(cos_q1*plant_l1 + x17) + x18*(x19 + x34);
+   const double x37 = ctrl_m1*(ctrl_d1*ctrl_d1);
+   const double x38 = ctrl_l1*ctrl_l1;
+   const double x39 = ctrl_m2*x38;
+   const double x40 = ctrl_I1 + x26 + 2*x28 + x37 + x39;
+   const double x41 = sin_q2*x23;
+   const double x42 = alpha1*(q1dot*x40 + q2dot*x29 - xi1);
+   const double x43 = ctrl_g*sin_q1;
+   const double x44 = ctrl_d1*ctrl_m1*x43 + x21 + x22*x43 - x42;
+   const double x45 = fmin(fmax(-2*q1dot*q2dot*x41 + x23*x35 + x27*x29 + x31*x40 + x44, -tau_max1), tau_max1);
+   const double x46 = -x45;
+   const double x47 = x11*(dist_on*x36 - friction_b1*q1dot - plant_d1*plant_g*plant_m1*sin_q1 + 2*plant_d2*plant_l1*plant_m2*q1dot*q2dot*sin_q2 - x0*x35 - x12*x34 - x13 - x46 - ((friction_fc1 == 0) ? (
       0
    )
    : (
       friction_fc1*tanh(q1dot*x15)
    )));
    dx[0] = q1dot;
-   dx[1] = x39*x5 + x4*x53;
+   dx[1] = x33*x5 + x4*x47;
    dx[2] = q2dot;
-   dx[3] = x39*(plant_I1 + 2*x1 + x4 + x6 + x8) + x5*x53;
-   dx[4] = -x50 - x52;
-   dx[5] = q1dot*(ctrl_d2*ctrl_l1*ctrl_m2*q2dot*sin_q2 - q1dot*x47) - x21 + x29 + x38;
+   dx[3] = x33*(plant_I1 + 2*x1 + x4 + x6 + x8) + x47*x5;
+   dx[4] = -x44 - x46;
+   dx[5] = q1dot*(ctrl_d2*ctrl_l1*ctrl_m2*q2dot*sin_q2 - q1dot*x41) - x21 + x30 + x32;
    if (out) {
-      const double x54 = -x28;
-      const double x55 = x24*x44*(ctrl_m2*ctrl_m2);
-      const double x56 = 1.0/(ctrl_I1*ctrl_I2 + ctrl_I1*x25 + ctrl_I2*x43 + ctrl_I2*x45 - x10*x55 + x25*x43 + x55);
-      const double x57 = x29*x56;
-      const double x58 = x48*x56;
-      out[0] = x51;
-      out[1] = x38;
-      out[2] = dist_on*x42;
+      const double x48 = -x29;
+      const double x49 = x24*x38*(ctrl_m2*ctrl_m2);
+      const double x50 = 1.0/(ctrl_I1*ctrl_I2 + ctrl_I1*x25 + ctrl_I2*x37 + ctrl_I2*x39 - x10*x49 + x25*x37 + x49);
+      const double x51 = x30*x50;
+      const double x52 = x42*x50;
+      out[0] = x45;
+      out[1] = x32;
+      out[2] = dist_on*x36;
       out[3] = dist_on*x20;
-      out[4] = x26*x58 + x54*x57;
-      out[5] = x46*x57 + x54*x58;
-      out[6] = x48;
-      out[7] = x29;
-      out[8] = x36;
-      out[9] = x35;
-      out[10] = x32;
-      out[11] = x31;
+      out[4] = x26*x52 + x48*x51;
+      out[5] = x40*x51 + x48*x52;
+      out[6] = x42;
+      out[7] = x30;
+      out[8] = q1d;
+      out[9] = q1d_dot;
+      out[10] = q2d;
+      out[11] = q2d_dot;
    }
 }
 
@@ -3149,9 +2963,10 @@ void exo2_do_full_state_momentum_paper_x(double t, const double * state, const v
  *   dx[10]: dq1, dq1dot, dq2, dq2dot, dqhat1, dwhat1, dqhat2, dwhat2, dxi1, dxi2
  *   out[12] (optional, NULL: not computed): tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo2_hgo_do_momentum_lagrangian(double t, const double * state, const void * params, int dist_on, const double * trig, const double * qdel, double * dx, double * out)
+void exo2_hgo_do_momentum_lagrangian(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
 {
    (void)t;
+   (void)trig;
    const exo2_params *p = (const exo2_params *)params;
    const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
    const double plant_l1 = p->plant.l[0], plant_l2 = p->plant.l[1];
@@ -3168,14 +2983,12 @@ void exo2_hgo_do_momentum_lagrangian(double t, const double * state, const void 
    const double kd1 = p->kd[0], kd2 = p->kd[1];
    const double alpha1 = p->alpha[0], alpha2 = p->alpha[1];
    const double theta1 = p->theta[0], theta2 = p->theta[1];
-   const double ref_amp1 = p->ref_amp[0], ref_amp2 = p->ref_amp[1];
-   const double ref_freq1 = p->ref_freq[0], ref_freq2 = p->ref_freq[1];
-   const double ref_offset1 = p->ref_offset[0], ref_offset2 = p->ref_offset[1];
    const double tau_load1 = p->tau_load[0], tau_load2 = p->tau_load[1];
    const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
    const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3], qhat1 = state[4];
    const double what1 = state[5], qhat2 = state[6], what2 = state[7], xi1 = state[8], xi2 = state[9];
-   const double trig0 = trig[0], trig1 = trig[1], trig2 = trig[2], trig3 = trig[3];
+   const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3], q1d_ddot = ref[4];
+   const double q2d_ddot = ref[5];
    double q1_del1, q1_del2, q2_del1, q2_del2;
    if (qdel) {
       q1_del1 = qdel[0];
@@ -3218,88 +3031,73 @@ void exo2_hgo_do_momentum_lagrangian(double t, const double * state, const void 
    const double x16 = plant_g*plant_m2;
    const double x17 = plant_d2*sin_q1_m_q2*x16;
    const double x18 = sin_q2*x0;
-   const double x19 = ctrl_d2*ctrl_d2;
-   const double x20 = ctrl_m2*x19;
-   const double x21 = ctrl_I2 + x20;
-   const double x22 = what2*x21;
-   const double x23 = ctrl_l1*ctrl_m2;
-   const double x24 = ctrl_d2*x23;
-   const double x25 = cos_qhat2*x24;
-   const double x26 = x21 + x25;
-   const double x27 = -x26;
-   const double x28 = what1*x27 + x22 - xi2;
-   const double x29 = alpha2*x28;
-   const double x30 = ctrl_d2*ctrl_g*ctrl_m2*sin_qhat1_m_qhat2;
-   const double x31 = ref_amp2*trig2;
-   const double x32 = x31*(ref_freq2*ref_freq2);
-   const double x33 = -what2;
-   const double x34 = ref_amp2*ref_freq2*trig3;
-   const double x35 = -qhat2;
-   const double x36 = ref_offset2 + x31;
-   const double x37 = -kd2*(-x33 - x34) - kp2*(-x35 - x36) - x32;
-   const double x38 = ref_freq1*ref_freq1;
-   const double x39 = ref_amp1*trig0;
-   const double x40 = x38*x39;
-   const double x41 = -what1;
-   const double x42 = ref_amp1*ref_freq1*trig1;
-   const double x43 = -qhat1;
-   const double x44 = ref_offset1 + x39;
-   const double x45 = -kd1*(-x41 - x42) - kp1*(-x43 - x44) - x40;
-   const double x46 = sin_qhat2*x24;
-   const double x47 = x21*x37 + x27*x45 + x46*(what1*what1);
-   const double x48 = -x29 - x30 + x47;
-   const double x49 = x10*(x15 + x17 - x18*q1dot*q1dot + x48);
-   const double x50 = plant_l1*sin_q1;
-   const double x51 = dist_on*(tau_load1 + x11*(cos_q1*plant_l1 + x12) + x13*(x14 + x50));
-   const double x52 = ctrl_m1*(ctrl_d1*ctrl_d1);
-   const double x53 = ctrl_l1*ctrl_l1;
-   const double x54 = ctrl_m2*x53;
-   const double x55 = ctrl_I1 + x21 + 2*x25 + x52 + x54;
-   const double x56 = what1*x55;
-   const double x57 = alpha1*(what2*x27 + x56 - xi1);
-   const double x58 = ctrl_g*sin_qhat1;
-   const double x59 = -2*what1*what2*x46 + x27*x37 + x45*x55 + x46*(what2*what2);
-   const double x60 = ctrl_d1*ctrl_m1*x58 + x23*x58 + x30 - x57 + x59;
-   const double x61 = x10*(-plant_d1*plant_g*plant_m1*sin_q1 + 2*q1dot*q2dot*x18 - x16*x50 - x17 - x18*q2dot*q2dot + x51 + x60);
-   const double x62 = -q1 - x43;
-   const double x63 = x19*x53*(ctrl_m2*ctrl_m2);
-   const double x64 = 1.0/(ctrl_I1*ctrl_I2 + ctrl_I1*x20 + ctrl_I2*x52 + ctrl_I2*x54 + x20*x52 + x63 - x63*cos_qhat2*cos_qhat2);
-   const double x65 = x26*x64;
-   const double x66 = x21*x57;
-   const double x67 = x29*x65 + x64*x66;
-   const double x68 = x27*x27;
-   const double x69 = x21*x55;
-   const double x70 = 1.0/(-x68 + x69);
-   const double x71 = kp1*x68;
-   const double x72 = -q2 - x35;
-   const double x73 = x29*x55;
-   const double x74 = x57*x65 + x64*x73;
-   const double x75 = kd2*x68;
-   const double x76 = kp2*x68;
-   const double x77 = kp2*x69;
+   const double x19 = ctrl_l1*ctrl_m2;
+   const double x20 = ctrl_d2*x19;
+   const double x21 = sin_qhat2*x20;
+   const double x22 = x21*(what1*what1);
+   const double x23 = ctrl_d2*ctrl_g*ctrl_m2*sin_qhat1_m_qhat2;
+   const double x24 = ctrl_d2*ctrl_d2;
+   const double x25 = ctrl_m2*x24;
+   const double x26 = ctrl_I2 + x25;
+   const double x27 = cos_qhat2*x20;
+   const double x28 = x26 + x27;
+   const double x29 = -x28;
+   const double x30 = alpha2*(what1*x29 + what2*x26 - xi2);
+   const double x31 = -what2;
+   const double x32 = -qhat2;
+   const double x33 = -kd2*(-q2d_dot - x31) - kp2*(-q2d - x32) + q2d_ddot;
+   const double x34 = -what1;
+   const double x35 = -qhat1;
+   const double x36 = -kd1*(-q1d_dot - x34) - kp1*(-q1d - x35) + q1d_ddot;
+   const double x37 = x26*x33 + x29*x36;
+   const double x38 = -x30 + x37;
+   const double x39 = x22 - x23 + x38;
+   const double x40 = x10*(x15 + x17 - x18*q1dot*q1dot + x39);
+   const double x41 = plant_l1*sin_q1;
+   const double x42 = dist_on*(tau_load1 + x11*(cos_q1*plant_l1 + x12) + x13*(x14 + x41));
+   const double x43 = ctrl_g*sin_qhat1;
+   const double x44 = ctrl_m1*(ctrl_d1*ctrl_d1);
+   const double x45 = ctrl_l1*ctrl_l1;
+   const double x46 = ctrl_m2*x45;
+   const double x47 = ctrl_I1 + x26 + 2*x27 + x44 + x46;
+   const double x48 = alpha1*(what1*x47 + what2*x29 - xi1);
+   const double x49 = x29*x33 + x36*x47;
+   const double x50 = -x48 + x49;
+   const double x51 = -2*what1*what2*x21 + x21*(what2*what2);
+   const double x52 = ctrl_d1*ctrl_m1*x43 + x19*x43 + x23 + x50 + x51;
+   const double x53 = x10*(-plant_d1*plant_g*plant_m1*sin_q1 + 2*q1dot*q2dot*x18 - x16*x41 - x17 - x18*q2dot*q2dot + x42 + x52);
+   const double x54 = -q1 - x35;
+   const double x55 = x24*x45*(ctrl_m2*ctrl_m2);
+   const double x56 = 1.0/(ctrl_I1*ctrl_I2 + ctrl_I1*x25 + ctrl_I2*x44 + ctrl_I2*x46 + x25*x44 + x55 - x55*cos_qhat2*cos_qhat2);
+   const double x57 = x30*x56;
+   const double x58 = x48*x56;
+   const double x59 = x26*x58 + x28*x57;
+   const double x60 = 1.0/(x26*x47 - (x29*x29));
+   const double x61 = -q2 - x32;
+   const double x62 = x28*x58 + x47*x57;
    dx[0] = q1dot;
-   dx[1] = x4*x61 + x49*x5;
+   dx[1] = x4*x53 + x40*x5;
    dx[2] = q2dot;
-   dx[3] = x49*(plant_I1 + 2*x1 + x4 + x6 + x8) + x5*x61;
-   dx[4] = -2*theta1*x62 - x41;
-   dx[5] = hgo_uses_tauhat*x67 - x62*theta1*theta1 + x70*(alpha2*x27*x28 + kd1*ref_amp1*ref_freq1*trig1*x21*x55 + kd1*what1*x68 - kd1*x21*x56 - kd1*x42*x68 + kp1*qhat1*x68 - kp1*qhat1*x69 + kp1*ref_amp1*trig0*x21*x55 + kp1*ref_offset1*x21*x55 + ref_amp1*trig0*x38*x68 - ref_offset1*x71 - x39*x71 - x40*x69 - x66);
-   dx[6] = -2*theta2*x72 - x33;
-   dx[7] = hgo_uses_tauhat*x74 + x70*(-kd2*x22*x55 + kd2*x34*x69 + qhat2*x76 - qhat2*x77 - ref_offset2*x76 + ref_offset2*x77 + what2*x75 + x27*x57 - x31*x76 + x31*x77 + x32*x68 - x32*x69 - x34*x75 - x73) - x72*theta2*theta2;
-   dx[8] = x59;
-   dx[9] = what1*(ctrl_d2*ctrl_l1*ctrl_m2*sin_qhat2*what2 - what1*x46) + x47;
+   dx[3] = x40*(plant_I1 + 2*x1 + x4 + x6 + x8) + x5*x53;
+   dx[4] = -2*theta1*x54 - x34;
+   dx[5] = hgo_uses_tauhat*x59 - x54*theta1*theta1 + x60*(x26*x50 - x29*x38);
+   dx[6] = -2*theta2*x61 - x31;
+   dx[7] = hgo_uses_tauhat*x62 + x60*(-x29*x50 + x38*x47) - x61*theta2*theta2;
+   dx[8] = x49 + x51;
+   dx[9] = what1*(ctrl_d2*ctrl_l1*ctrl_m2*sin_qhat2*what2 - what1*x21) + x22 + x37;
    if (out) {
-      out[0] = x60;
-      out[1] = x48;
-      out[2] = x51;
+      out[0] = x52;
+      out[1] = x39;
+      out[2] = x42;
       out[3] = x15;
-      out[4] = x67;
-      out[5] = x74;
-      out[6] = x57;
-      out[7] = x29;
-      out[8] = x44;
-      out[9] = x42;
-      out[10] = x36;
-      out[11] = x34;
+      out[4] = x59;
+      out[5] = x62;
+      out[6] = x48;
+      out[7] = x30;
+      out[8] = q1d;
+      out[9] = q1d_dot;
+      out[10] = q2d;
+      out[11] = q2d_dot;
    }
 }
 
@@ -3308,9 +3106,10 @@ void exo2_hgo_do_momentum_lagrangian(double t, const double * state, const void 
  *   dx[10]: dq1, dq1dot, dq2, dq2dot, dqhat1, dwhat1, dqhat2, dwhat2, dxi1, dxi2
  *   out[12] (optional, NULL: not computed): tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo2_hgo_do_momentum_lagrangian_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * qdel, double * dx, double * out)
+void exo2_hgo_do_momentum_lagrangian_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
 {
    (void)t;
+   (void)trig;
    const exo2_params *p = (const exo2_params *)params;
    const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
    const double plant_l1 = p->plant.l[0], plant_l2 = p->plant.l[1];
@@ -3328,9 +3127,6 @@ void exo2_hgo_do_momentum_lagrangian_x(double t, const double * state, const voi
    const double kd1 = p->kd[0], kd2 = p->kd[1];
    const double alpha1 = p->alpha[0], alpha2 = p->alpha[1];
    const double theta1 = p->theta[0], theta2 = p->theta[1];
-   const double ref_amp1 = p->ref_amp[0], ref_amp2 = p->ref_amp[1];
-   const double ref_freq1 = p->ref_freq[0], ref_freq2 = p->ref_freq[1];
-   const double ref_offset1 = p->ref_offset[0], ref_offset2 = p->ref_offset[1];
    const double tau_load1 = p->tau_load[0], tau_load2 = p->tau_load[1];
    const double friction_b1 = p->friction_b[0], friction_b2 = p->friction_b[1];
    const double friction_fc1 = p->friction_fc[0], friction_fc2 = p->friction_fc[1];
@@ -3338,7 +3134,8 @@ void exo2_hgo_do_momentum_lagrangian_x(double t, const double * state, const voi
    const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
    const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3], qhat1 = state[4];
    const double what1 = state[5], qhat2 = state[6], what2 = state[7], xi1 = state[8], xi2 = state[9];
-   const double trig0 = trig[0], trig1 = trig[1], trig2 = trig[2], trig3 = trig[3];
+   const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3], q1d_ddot = ref[4];
+   const double q2d_ddot = ref[5];
    double q1_del1, q1_del2, q2_del1, q2_del2;
    if (qdel) {
       q1_del1 = qdel[0];
@@ -3383,103 +3180,86 @@ void exo2_hgo_do_momentum_lagrangian_x(double t, const double * state, const voi
    const double x18 = plant_l2*sin_q1_m_q2;
    const double x19 = dist_on*(tau_load2 - x15*x16 - x17*x18);
    const double x20 = ctrl_d2*ctrl_g*ctrl_m2*sin_qhat1_m_qhat2;
-   const double x21 = what1*what1;
-   const double x22 = ctrl_l1*ctrl_m2;
-   const double x23 = ctrl_d2*x22;
-   const double x24 = sin_qhat2*x23;
+   const double x21 = ctrl_l1*ctrl_m2;
+   const double x22 = ctrl_d2*x21;
+   const double x23 = sin_qhat2*x22;
+   const double x24 = x23*(what1*what1);
    const double x25 = ctrl_d2*ctrl_d2;
    const double x26 = ctrl_m2*x25;
    const double x27 = ctrl_I2 + x26;
-   const double x28 = what2*x27;
-   const double x29 = cos_qhat2*x23;
-   const double x30 = x27 + x29;
-   const double x31 = -x30;
-   const double x32 = what1*x31 + x28 - xi2;
-   const double x33 = alpha2*x32;
-   const double x34 = ref_amp2*trig2;
-   const double x35 = x34*(ref_freq2*ref_freq2);
-   const double x36 = -what2;
-   const double x37 = ref_amp2*ref_freq2*trig3;
-   const double x38 = -qhat2;
-   const double x39 = ref_offset2 + x34;
-   const double x40 = -kd2*(-x36 - x37) - kp2*(-x38 - x39) - x35;
-   const double x41 = ref_freq1*ref_freq1;
-   const double x42 = ref_amp1*trig0;
-   const double x43 = x41*x42;
-   const double x44 = -what1;
-   const double x45 = ref_amp1*ref_freq1*trig1;
-   const double x46 = -qhat1;
-   const double x47 = ref_offset1 + x42;
-   const double x48 = -kd1*(-x44 - x45) - kp1*(-x46 - x47) - x43;
-   const double x49 = fmin(fmax(-x20 + x21*x24 + x27*x40 + x31*x48 - x33, -tau_max2), tau_max2);
-   const double x50 = x10*(-friction_b2*q2dot + x12 - x13*q1dot*q1dot + x19 + x49 - ((friction_fc2 == 0) ? (
+   const double x28 = -what2;
+   const double x29 = -qhat2;
+   const double x30 = -kd2*(-q2d_dot - x28) - kp2*(-q2d - x29) + q2d_ddot;
+   const double x31 = cos_qhat2*x22;
+   const double x32 = x27 + x31;
+   const double x33 = -x32;
+   const double x34 = alpha2*(what1*x33 + what2*x27 - xi2);
+   const double x35 = -what1;
+   const double x36 = -qhat1;
+   const double x37 = -kd1*(-q1d_dot - x35) - kp1*(-q1d - x36) + q1d_ddot;
+   const double x38 = fmin(fmax(-x20 + x24 + x27*x30 + x33*x37 - x34, -tau_max2), tau_max2);
+   const double x39 = x10*(-friction_b2*q2dot + x12 - x13*q1dot*q1dot + x19 + x38 - ((friction_fc2 == 0) ? (
       0
    )
    : (
       friction_fc2*tanh(q2dot*x14)
    )));
-   const double x51 = plant_l1*sin_q1;
-   const double x52 = tau_load1 + x15*(cos_q1*plant_l1 + x16) + x17*(x18 + x51);
-   const double x53 = ctrl_m1*(ctrl_d1*ctrl_d1);
-   const double x54 = ctrl_l1*ctrl_l1;
-   const double x55 = ctrl_m2*x54;
-   const double x56 = ctrl_I1 + x27 + 2*x29 + x53 + x55;
-   const double x57 = what1*x56;
-   const double x58 = alpha1*(what2*x31 + x57 - xi1);
-   const double x59 = ctrl_g*sin_qhat1;
-   const double x60 = ctrl_d1*ctrl_m1*x59 + x20 + x22*x59 - x58;
-   const double x61 = -2*what1*what2*x24 + x24*(what2*what2) + x31*x40 + x48*x56;
-   const double x62 = fmin(fmax(x60 + x61, -tau_max1), tau_max1);
-   const double x63 = -x62;
-   const double x64 = x10*(dist_on*x52 - friction_b1*q1dot - plant_d1*plant_g*plant_m1*sin_q1 + 2*plant_d2*plant_l1*plant_m2*q1dot*q2dot*sin_q2 - x11*x51 - x12 - x13*q2dot*q2dot - x63 - ((friction_fc1 == 0) ? (
+   const double x40 = plant_l1*sin_q1;
+   const double x41 = tau_load1 + x15*(cos_q1*plant_l1 + x16) + x17*(x18 + x40);
+   const double x42 = ctrl_m1*(ctrl_d1*ctrl_d1);
+   const double x43 = ctrl_l1*ctrl_l1;
+   const double x44 = ctrl_m2*x43;
+   const double x45 = ctrl_I1 + x27 + 2*x31 + x42 + x44;
+   const double x46 = alpha1*(what1*x45 + what2*x33 - xi1);
+   const double x47 = -x46;
+   const double x48 = ctrl_g*sin_qhat1;
+   const double x49 = ctrl_d1*ctrl_m1*x48;
+   const double x50 = x21*x48;
+   const double x51 = -2*what1*what2*x23 + x23*(what2*what2);
+   const double x52 = fmin(fmax(x20 + x30*x33 + x37*x45 + x47 + x49 + x50 + x51, -tau_max1), tau_max1);
+   const double x53 = -x52;
+   const double x54 = x10*(dist_on*x41 - friction_b1*q1dot - plant_d1*plant_g*plant_m1*sin_q1 + 2*plant_d2*plant_l1*plant_m2*q1dot*q2dot*sin_q2 - x11*x40 - x12 - x13*q2dot*q2dot - x53 - ((friction_fc1 == 0) ? (
       0
    )
    : (
       friction_fc1*tanh(q1dot*x14)
    )));
-   const double x65 = -q1 - x46;
-   const double x66 = x25*x54*(ctrl_m2*ctrl_m2);
-   const double x67 = 1.0/(ctrl_I1*ctrl_I2 + ctrl_I1*x26 + ctrl_I2*x53 + ctrl_I2*x55 + x26*x53 + x66 - x66*cos_qhat2*cos_qhat2);
-   const double x68 = x30*x67;
-   const double x69 = x27*x58;
-   const double x70 = x33*x68 + x67*x69;
-   const double x71 = x31*x31;
-   const double x72 = x27*x56;
-   const double x73 = 1.0/(-x71 + x72);
-   const double x74 = kp1*x71;
-   const double x75 = x20 + x33 + x49;
-   const double x76 = ctrl_d2*ctrl_l1*ctrl_m2*sin_qhat2*x21 + x27*x40 + x31*x48 - x75;
-   const double x77 = x60 + x63;
-   const double x78 = x61 + x77;
-   const double x79 = -q2 - x38;
-   const double x80 = x33*x56;
-   const double x81 = x58*x68 + x67*x80;
-   const double x82 = kd2*x71;
-   const double x83 = kp2*x71;
-   const double x84 = kp2*x72;
+   const double x55 = -q1 - x36;
+   const double x56 = x25*x43*(ctrl_m2*ctrl_m2);
+   const double x57 = 1.0/(ctrl_I1*ctrl_I2 + ctrl_I1*x26 + ctrl_I2*x42 + ctrl_I2*x44 + x26*x42 + x56 - x56*cos_qhat2*cos_qhat2);
+   const double x58 = x34*x57;
+   const double x59 = x46*x57;
+   const double x60 = x27*x59 + x32*x58;
+   const double x61 = 1.0/(x27*x45 - (x33*x33));
+   const double x62 = x20 + x38;
+   const double x63 = -x24 + x62;
+   const double x64 = x20 + x49 + x50 + x53;
+   const double x65 = -x51 - x64;
+   const double x66 = -q2 - x29;
+   const double x67 = x32*x59 + x45*x58;
    dx[0] = q1dot;
-   dx[1] = x4*x64 + x5*x50;
+   dx[1] = x39*x5 + x4*x54;
    dx[2] = q2dot;
-   dx[3] = x5*x64 + x50*(plant_I1 + 2*x1 + x4 + x6 + x8);
-   dx[4] = -2*theta1*x65 - x44;
-   dx[5] = hgo_uses_tauhat*x70 - x65*theta1*theta1 + x73*(alpha2*x31*x32 + kd1*ref_amp1*ref_freq1*trig1*x27*x56 + kd1*what1*x71 - kd1*x27*x57 - kd1*x45*x71 + kp1*qhat1*x71 - kp1*qhat1*x72 + kp1*ref_amp1*trig0*x27*x56 + kp1*ref_offset1*x27*x56 + ref_amp1*trig0*x41*x71 - ref_offset1*x74 - x27*x78 + x31*x76 - x42*x74 - x43*x72 - x69);
-   dx[6] = -2*theta2*x79 - x36;
-   dx[7] = hgo_uses_tauhat*x81 + x73*(-kd2*x28*x56 + kd2*x37*x72 + qhat2*x83 - qhat2*x84 - ref_offset2*x83 + ref_offset2*x84 + what2*x82 + x31*x58 + x31*x78 - x34*x83 + x34*x84 + x35*x71 - x35*x72 - x37*x82 - x56*x76 - x80) - x79*theta2*theta2;
-   dx[8] = -x77;
-   dx[9] = what1*(ctrl_d2*ctrl_l1*ctrl_m2*sin_qhat2*what2 - what1*x24) + x75;
+   dx[3] = x39*(plant_I1 + 2*x1 + x4 + x6 + x8) + x5*x54;
+   dx[4] = -2*theta1*x55 - x35;
+   dx[5] = hgo_uses_tauhat*x60 - x55*theta1*theta1 + x61*(x27*x65 - x33*x63);
+   dx[6] = -2*theta2*x66 - x28;
+   dx[7] = hgo_uses_tauhat*x67 + x61*(-x33*x65 + x45*x63) - x66*theta2*theta2;
+   dx[8] = -x47 - x64;
+   dx[9] = what1*(ctrl_d2*ctrl_l1*ctrl_m2*sin_qhat2*what2 - what1*x23) + x34 + x62;
    if (out) {
-      out[0] = x62;
-      out[1] = x49;
-      out[2] = dist_on*x52;
+      out[0] = x52;
+      out[1] = x38;
+      out[2] = dist_on*x41;
       out[3] = x19;
-      out[4] = x70;
-      out[5] = x81;
-      out[6] = x58;
-      out[7] = x33;
-      out[8] = x47;
-      out[9] = x45;
-      out[10] = x39;
-      out[11] = x37;
+      out[4] = x60;
+      out[5] = x67;
+      out[6] = x46;
+      out[7] = x34;
+      out[8] = q1d;
+      out[9] = q1d_dot;
+      out[10] = q2d;
+      out[11] = q2d_dot;
    }
 }
 
@@ -3488,9 +3268,10 @@ void exo2_hgo_do_momentum_lagrangian_x(double t, const double * state, const voi
  *   dx[10]: dq1, dq1dot, dq2, dq2dot, dqhat1, dwhat1, dqhat2, dwhat2, dxi1, dxi2
  *   out[12] (optional, NULL: not computed): tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo2_hgo_do_momentum_paper(double t, const double * state, const void * params, int dist_on, const double * trig, const double * qdel, double * dx, double * out)
+void exo2_hgo_do_momentum_paper(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
 {
    (void)t;
+   (void)trig;
    const exo2_params *p = (const exo2_params *)params;
    const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
    const double plant_l1 = p->plant.l[0], plant_l2 = p->plant.l[1];
@@ -3507,14 +3288,12 @@ void exo2_hgo_do_momentum_paper(double t, const double * state, const void * par
    const double kd1 = p->kd[0], kd2 = p->kd[1];
    const double alpha1 = p->alpha[0], alpha2 = p->alpha[1];
    const double theta1 = p->theta[0], theta2 = p->theta[1];
-   const double ref_amp1 = p->ref_amp[0], ref_amp2 = p->ref_amp[1];
-   const double ref_freq1 = p->ref_freq[0], ref_freq2 = p->ref_freq[1];
-   const double ref_offset1 = p->ref_offset[0], ref_offset2 = p->ref_offset[1];
    const double tau_load1 = p->tau_load[0], tau_load2 = p->tau_load[1];
    const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
    const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3], qhat1 = state[4];
    const double what1 = state[5], qhat2 = state[6], what2 = state[7], xi1 = state[8], xi2 = state[9];
-   const double trig0 = trig[0], trig1 = trig[1], trig2 = trig[2], trig3 = trig[3];
+   const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3], q1d_ddot = ref[4];
+   const double q2d_ddot = ref[5];
    double q1_del1, q1_del2, q2_del1, q2_del2;
    if (qdel) {
       q1_del1 = qdel[0];
@@ -3557,87 +3336,73 @@ void exo2_hgo_do_momentum_paper(double t, const double * state, const void * par
    const double x16 = plant_g*plant_m2;
    const double x17 = -plant_d2*sin_q1_m_q2*x16;
    const double x18 = sin_q2*x0;
-   const double x19 = ctrl_d2*ctrl_d2;
-   const double x20 = ctrl_m2*x19;
-   const double x21 = ctrl_I2 + x20;
-   const double x22 = what2*x21;
-   const double x23 = ctrl_l1*ctrl_m2;
-   const double x24 = ctrl_d2*x23;
-   const double x25 = cos_qhat2*x24;
-   const double x26 = x21 + x25;
-   const double x27 = what1*x26 + x22 - xi2;
-   const double x28 = alpha2*x27;
-   const double x29 = ctrl_d2*ctrl_g*ctrl_m2*sin_qhat1_m_qhat2;
-   const double x30 = ref_amp2*trig2;
-   const double x31 = x30*(ref_freq2*ref_freq2);
-   const double x32 = -what2;
-   const double x33 = ref_amp2*ref_freq2*trig3;
-   const double x34 = -qhat2;
-   const double x35 = ref_offset2 + x30;
-   const double x36 = -kd2*(-x32 - x33) - kp2*(-x34 - x35) - x31;
-   const double x37 = ref_freq1*ref_freq1;
-   const double x38 = ref_amp1*trig0;
-   const double x39 = x37*x38;
-   const double x40 = -what1;
-   const double x41 = ref_amp1*ref_freq1*trig1;
-   const double x42 = -qhat1;
-   const double x43 = ref_offset1 + x38;
-   const double x44 = -kd1*(-x40 - x41) - kp1*(-x42 - x43) - x39;
-   const double x45 = sin_qhat2*x24;
-   const double x46 = x21*x36 + x26*x44 + x45*(what1*what1);
-   const double x47 = -x28 + x29 + x46;
-   const double x48 = x10*(x15 + x17 - x18*q1dot*q1dot + x47);
-   const double x49 = plant_l1*sin_q1;
-   const double x50 = dist_on*(tau_load1 + x11*(cos_q1*plant_l1 + x12) + x13*(x14 + x49));
-   const double x51 = ctrl_m1*(ctrl_d1*ctrl_d1);
-   const double x52 = ctrl_l1*ctrl_l1;
-   const double x53 = ctrl_m2*x52;
-   const double x54 = ctrl_I1 + x21 + 2*x25 + x51 + x53;
-   const double x55 = what1*x54;
-   const double x56 = alpha1*(what2*x26 + x55 - xi1);
-   const double x57 = ctrl_g*sin_qhat1;
-   const double x58 = -2*what1*what2*x45 + x26*x36 + x44*x54 + x45*(what2*what2);
-   const double x59 = ctrl_d1*ctrl_m1*x57 + x23*x57 + x29 - x56 + x58;
-   const double x60 = x10*(-plant_d1*plant_g*plant_m1*sin_q1 + 2*q1dot*q2dot*x18 - x16*x49 + x17 - x18*q2dot*q2dot + x50 + x59);
-   const double x61 = -q1 - x42;
-   const double x62 = x19*x52*(ctrl_m2*ctrl_m2);
-   const double x63 = 1.0/(ctrl_I1*ctrl_I2 + ctrl_I1*x20 + ctrl_I2*x51 + ctrl_I2*x53 + x20*x51 + x62 - x62*cos_qhat2*cos_qhat2);
-   const double x64 = -x26*x63;
-   const double x65 = x21*x56;
-   const double x66 = x28*x64 + x63*x65;
-   const double x67 = x26*x26;
-   const double x68 = x21*x54;
-   const double x69 = 1.0/(-x67 + x68);
-   const double x70 = kp1*x67;
-   const double x71 = -q2 - x34;
-   const double x72 = x28*x54;
-   const double x73 = x56*x64 + x63*x72;
-   const double x74 = kd2*x67;
-   const double x75 = kp2*x67;
-   const double x76 = kp2*x68;
+   const double x19 = ctrl_l1*ctrl_m2;
+   const double x20 = ctrl_d2*x19;
+   const double x21 = sin_qhat2*x20;
+   const double x22 = x21*(what1*what1);
+   const double x23 = ctrl_d2*ctrl_g*ctrl_m2*sin_qhat1_m_qhat2;
+   const double x24 = ctrl_d2*ctrl_d2;
+   const double x25 = ctrl_m2*x24;
+   const double x26 = ctrl_I2 + x25;
+   const double x27 = cos_qhat2*x20;
+   const double x28 = x26 + x27;
+   const double x29 = alpha2*(what1*x28 + what2*x26 - xi2);
+   const double x30 = -what2;
+   const double x31 = -qhat2;
+   const double x32 = -kd2*(-q2d_dot - x30) - kp2*(-q2d - x31) + q2d_ddot;
+   const double x33 = -what1;
+   const double x34 = -qhat1;
+   const double x35 = -kd1*(-q1d_dot - x33) - kp1*(-q1d - x34) + q1d_ddot;
+   const double x36 = x26*x32 + x28*x35;
+   const double x37 = -x29 + x36;
+   const double x38 = x22 + x23 + x37;
+   const double x39 = x10*(x15 + x17 - x18*q1dot*q1dot + x38);
+   const double x40 = plant_l1*sin_q1;
+   const double x41 = dist_on*(tau_load1 + x11*(cos_q1*plant_l1 + x12) + x13*(x14 + x40));
+   const double x42 = ctrl_g*sin_qhat1;
+   const double x43 = ctrl_m1*(ctrl_d1*ctrl_d1);
+   const double x44 = ctrl_l1*ctrl_l1;
+   const double x45 = ctrl_m2*x44;
+   const double x46 = ctrl_I1 + x26 + 2*x27 + x43 + x45;
+   const double x47 = alpha1*(what1*x46 + what2*x28 - xi1);
+   const double x48 = x28*x32 + x35*x46;
+   const double x49 = -x47 + x48;
+   const double x50 = -2*what1*what2*x21 + x21*(what2*what2);
+   const double x51 = ctrl_d1*ctrl_m1*x42 + x19*x42 + x23 + x49 + x50;
+   const double x52 = x10*(-plant_d1*plant_g*plant_m1*sin_q1 + 2*q1dot*q2dot*x18 - x16*x40 + x17 - x18*q2dot*q2dot + x41 + x51);
+   const double x53 = -q1 - x34;
+   const double x54 = -x28;
+   const double x55 = x24*x44*(ctrl_m2*ctrl_m2);
+   const double x56 = 1.0/(ctrl_I1*ctrl_I2 + ctrl_I1*x25 + ctrl_I2*x43 + ctrl_I2*x45 + x25*x43 + x55 - x55*cos_qhat2*cos_qhat2);
+   const double x57 = x29*x56;
+   const double x58 = x47*x56;
+   const double x59 = x26*x58 + x54*x57;
+   const double x60 = 1.0/(x26*x46 - (x28*x28));
+   const double x61 = -q2 - x31;
+   const double x62 = x46*x57 + x54*x58;
    dx[0] = q1dot;
-   dx[1] = x4*x60 + x48*x5;
+   dx[1] = x39*x5 + x4*x52;
    dx[2] = q2dot;
-   dx[3] = x48*(plant_I1 + 2*x1 + x4 + x6 + x8) + x5*x60;
-   dx[4] = -2*theta1*x61 - x40;
-   dx[5] = hgo_uses_tauhat*x66 - x61*theta1*theta1 + x69*(alpha2*x26*x27 + kd1*ref_amp1*ref_freq1*trig1*x21*x54 + kd1*what1*x67 - kd1*x21*x55 - kd1*x41*x67 + kp1*qhat1*x67 - kp1*qhat1*x68 + kp1*ref_amp1*trig0*x21*x54 + kp1*ref_offset1*x21*x54 + ref_amp1*trig0*x37*x67 - ref_offset1*x70 - x38*x70 - x39*x68 - x65);
-   dx[6] = -2*theta2*x71 - x32;
-   dx[7] = hgo_uses_tauhat*x73 + x69*(-kd2*x22*x54 + kd2*x33*x68 + qhat2*x75 - qhat2*x76 - ref_offset2*x75 + ref_offset2*x76 + what2*x74 + x26*x56 - x30*x75 + x30*x76 + x31*x67 - x31*x68 - x33*x74 - x72) - x71*theta2*theta2;
-   dx[8] = x58;
-   dx[9] = what1*(ctrl_d2*ctrl_l1*ctrl_m2*sin_qhat2*what2 - what1*x45) + x46;
+   dx[3] = x39*(plant_I1 + 2*x1 + x4 + x6 + x8) + x5*x52;
+   dx[4] = -2*theta1*x53 - x33;
+   dx[5] = hgo_uses_tauhat*x59 - x53*theta1*theta1 + x60*(x26*x49 - x28*x37);
+   dx[6] = -2*theta2*x61 - x30;
+   dx[7] = hgo_uses_tauhat*x62 + x60*(-x28*x49 + x37*x46) - x61*theta2*theta2;
+   dx[8] = x48 + x50;
+   dx[9] = what1*(ctrl_d2*ctrl_l1*ctrl_m2*sin_qhat2*what2 - what1*x21) + x22 + x36;
    if (out) {
-      out[0] = x59;
-      out[1] = x47;
-      out[2] = x50;
+      out[0] = x51;
+      out[1] = x38;
+      out[2] = x41;
       out[3] = x15;
-      out[4] = x66;
-      out[5] = x73;
-      out[6] = x56;
-      out[7] = x28;
-      out[8] = x43;
-      out[9] = x41;
-      out[10] = x35;
-      out[11] = x33;
+      out[4] = x59;
+      out[5] = x62;
+      out[6] = x47;
+      out[7] = x29;
+      out[8] = q1d;
+      out[9] = q1d_dot;
+      out[10] = q2d;
+      out[11] = q2d_dot;
    }
 }
 
@@ -3646,9 +3411,10 @@ void exo2_hgo_do_momentum_paper(double t, const double * state, const void * par
  *   dx[10]: dq1, dq1dot, dq2, dq2dot, dqhat1, dwhat1, dqhat2, dwhat2, dxi1, dxi2
  *   out[12] (optional, NULL: not computed): tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo2_hgo_do_momentum_paper_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * qdel, double * dx, double * out)
+void exo2_hgo_do_momentum_paper_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
 {
    (void)t;
+   (void)trig;
    const exo2_params *p = (const exo2_params *)params;
    const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
    const double plant_l1 = p->plant.l[0], plant_l2 = p->plant.l[1];
@@ -3666,9 +3432,6 @@ void exo2_hgo_do_momentum_paper_x(double t, const double * state, const void * p
    const double kd1 = p->kd[0], kd2 = p->kd[1];
    const double alpha1 = p->alpha[0], alpha2 = p->alpha[1];
    const double theta1 = p->theta[0], theta2 = p->theta[1];
-   const double ref_amp1 = p->ref_amp[0], ref_amp2 = p->ref_amp[1];
-   const double ref_freq1 = p->ref_freq[0], ref_freq2 = p->ref_freq[1];
-   const double ref_offset1 = p->ref_offset[0], ref_offset2 = p->ref_offset[1];
    const double tau_load1 = p->tau_load[0], tau_load2 = p->tau_load[1];
    const double friction_b1 = p->friction_b[0], friction_b2 = p->friction_b[1];
    const double friction_fc1 = p->friction_fc[0], friction_fc2 = p->friction_fc[1];
@@ -3676,7 +3439,8 @@ void exo2_hgo_do_momentum_paper_x(double t, const double * state, const void * p
    const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
    const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3], qhat1 = state[4];
    const double what1 = state[5], qhat2 = state[6], what2 = state[7], xi1 = state[8], xi2 = state[9];
-   const double trig0 = trig[0], trig1 = trig[1], trig2 = trig[2], trig3 = trig[3];
+   const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3], q1d_ddot = ref[4];
+   const double q2d_ddot = ref[5];
    double q1_del1, q1_del2, q2_del1, q2_del2;
    if (qdel) {
       q1_del1 = qdel[0];
@@ -3720,102 +3484,86 @@ void exo2_hgo_do_momentum_paper_x(double t, const double * state, const void * p
    const double x17 = k12*q1_del2 + k22*q2_del2;
    const double x18 = plant_l2*sin_q1_m_q2;
    const double x19 = tau_load2 - x15*x16 - x17*x18;
-   const double x20 = ctrl_d2*ctrl_g*ctrl_m2*sin_qhat1_m_qhat2;
-   const double x21 = ctrl_l1*ctrl_m2;
-   const double x22 = ctrl_d2*x21;
-   const double x23 = sin_qhat2*x22;
-   const double x24 = ctrl_d2*ctrl_d2;
-   const double x25 = ctrl_m2*x24;
-   const double x26 = ctrl_I2 + x25;
-   const double x27 = what2*x26;
-   const double x28 = cos_qhat2*x22;
-   const double x29 = x26 + x28;
-   const double x30 = what1*x29 + x27 - xi2;
-   const double x31 = alpha2*x30;
-   const double x32 = ref_amp2*trig2;
-   const double x33 = x32*(ref_freq2*ref_freq2);
-   const double x34 = -what2;
-   const double x35 = ref_amp2*ref_freq2*trig3;
-   const double x36 = -qhat2;
-   const double x37 = ref_offset2 + x32;
-   const double x38 = -kd2*(-x34 - x35) - kp2*(-x36 - x37) - x33;
-   const double x39 = ref_freq1*ref_freq1;
-   const double x40 = ref_amp1*trig0;
-   const double x41 = x39*x40;
-   const double x42 = -what1;
-   const double x43 = ref_amp1*ref_freq1*trig1;
-   const double x44 = -qhat1;
-   const double x45 = ref_offset1 + x40;
-   const double x46 = -kd1*(-x42 - x43) - kp1*(-x44 - x45) - x41;
-   const double x47 = x20 + x23*(what1*what1) + x26*x38 + x29*x46 - x31;
-   const double x48 = fmin(fmax(x47, -tau_max2), tau_max2);
-   const double x49 = -x48;
-   const double x50 = x10*(dist_on*x19 - friction_b2*q2dot - x12 - x13*q1dot*q1dot - x49 - ((friction_fc2 == 0) ? (
+   const double x20 = ctrl_d2*ctrl_d2;
+   const double x21 = ctrl_m2*x20;
+   const double x22 = ctrl_I2 + x21;
+   const double x23 = -what2;
+   const double x24 = -qhat2;
+   const double x25 = -kd2*(-q2d_dot - x23) - kp2*(-q2d - x24) + q2d_ddot;
+   const double x26 = ctrl_l1*ctrl_m2;
+   const double x27 = ctrl_d2*x26;
+   const double x28 = cos_qhat2*x27;
+   const double x29 = x22 + x28;
+   const double x30 = -what1;
+   const double x31 = -qhat1;
+   const double x32 = -kd1*(-q1d_dot - x30) - kp1*(-q1d - x31) + q1d_ddot;
+   const double x33 = alpha2*(what1*x29 + what2*x22 - xi2);
+   const double x34 = ctrl_d2*ctrl_g*ctrl_m2*sin_qhat1_m_qhat2;
+   const double x35 = sin_qhat2*x27;
+   const double x36 = x34 + x35*(what1*what1);
+   const double x37 = fmin(fmax(x22*x25 + x29*x32 - x33 + x36, -tau_max2), tau_max2);
+   const double x38 = -x37;
+   const double x39 = x10*(dist_on*x19 - friction_b2*q2dot - x12 - x13*q1dot*q1dot - x38 - ((friction_fc2 == 0) ? (
       0
    )
    : (
       friction_fc2*tanh(q2dot*x14)
    )));
-   const double x51 = plant_l1*sin_q1;
-   const double x52 = tau_load1 + x15*(cos_q1*plant_l1 + x16) + x17*(x18 + x51);
-   const double x53 = ctrl_m1*(ctrl_d1*ctrl_d1);
-   const double x54 = ctrl_l1*ctrl_l1;
-   const double x55 = ctrl_m2*x54;
-   const double x56 = ctrl_I1 + x26 + 2*x28 + x53 + x55;
-   const double x57 = what1*x56;
-   const double x58 = alpha1*(what2*x29 + x57 - xi1);
-   const double x59 = ctrl_g*sin_qhat1;
-   const double x60 = ctrl_d1*ctrl_m1*x59 + x20 + x21*x59 - x58;
-   const double x61 = -2*what1*what2*x23 + x23*(what2*what2) + x29*x38 + x46*x56;
-   const double x62 = fmin(fmax(x60 + x61, -tau_max1), tau_max1);
-   const double x63 = -x62;
-   const double x64 = x10*(dist_on*x52 - friction_b1*q1dot - plant_d1*plant_g*plant_m1*sin_q1 + 2*plant_d2*plant_l1*plant_m2*q1dot*q2dot*sin_q2 - x11*x51 - x12 - x13*q2dot*q2dot - x63 - ((friction_fc1 == 0) ? (
+   const double x40 = plant_l1*sin_q1;
+   const double x41 = tau_load1 + x15*(cos_q1*plant_l1 + x16) + x17*(x18 + x40);
+   const double x42 = ctrl_m1*(ctrl_d1*ctrl_d1);
+   const double x43 = ctrl_l1*ctrl_l1;
+   const double x44 = ctrl_m2*x43;
+   const double x45 = ctrl_I1 + x22 + 2*x28 + x42 + x44;
+   const double x46 = alpha1*(what1*x45 + what2*x29 - xi1);
+   const double x47 = -x46;
+   const double x48 = ctrl_g*sin_qhat1;
+   const double x49 = ctrl_d1*ctrl_m1*x48;
+   const double x50 = x26*x48;
+   const double x51 = -2*what1*what2*x35 + x35*(what2*what2);
+   const double x52 = fmin(fmax(x25*x29 + x32*x45 + x34 + x47 + x49 + x50 + x51, -tau_max1), tau_max1);
+   const double x53 = -x52;
+   const double x54 = x10*(dist_on*x41 - friction_b1*q1dot - plant_d1*plant_g*plant_m1*sin_q1 + 2*plant_d2*plant_l1*plant_m2*q1dot*q2dot*sin_q2 - x11*x40 - x12 - x13*q2dot*q2dot - x53 - ((friction_fc1 == 0) ? (
       0
    )
    : (
       friction_fc1*tanh(q1dot*x14)
    )));
-   const double x65 = -q1 - x44;
-   const double x66 = x24*x54*(ctrl_m2*ctrl_m2);
-   const double x67 = 1.0/(ctrl_I1*ctrl_I2 + ctrl_I1*x25 + ctrl_I2*x53 + ctrl_I2*x55 + x25*x53 + x66 - x66*cos_qhat2*cos_qhat2);
-   const double x68 = -x29*x67;
-   const double x69 = x26*x58;
-   const double x70 = x31*x68 + x67*x69;
-   const double x71 = x29*x29;
-   const double x72 = x26*x56;
-   const double x73 = 1.0/(-x71 + x72);
-   const double x74 = kp1*x71;
-   const double x75 = x47 + x49;
-   const double x76 = x60 + x63;
-   const double x77 = x61 + x76;
-   const double x78 = -q2 - x36;
-   const double x79 = x31*x56;
-   const double x80 = x58*x68 + x67*x79;
-   const double x81 = kd2*x71;
-   const double x82 = kp2*x71;
-   const double x83 = kp2*x72;
+   const double x55 = -q1 - x31;
+   const double x56 = -x29;
+   const double x57 = x20*x43*(ctrl_m2*ctrl_m2);
+   const double x58 = 1.0/(ctrl_I1*ctrl_I2 + ctrl_I1*x21 + ctrl_I2*x42 + ctrl_I2*x44 + x21*x42 + x57 - x57*cos_qhat2*cos_qhat2);
+   const double x59 = x33*x58;
+   const double x60 = x46*x58;
+   const double x61 = x22*x60 + x56*x59;
+   const double x62 = 1.0/(x22*x45 - (x29*x29));
+   const double x63 = -x36 - x38;
+   const double x64 = x34 + x49 + x50 + x53;
+   const double x65 = -x51 - x64;
+   const double x66 = -q2 - x24;
+   const double x67 = x45*x59 + x56*x60;
    dx[0] = q1dot;
-   dx[1] = x4*x64 + x5*x50;
+   dx[1] = x39*x5 + x4*x54;
    dx[2] = q2dot;
-   dx[3] = x5*x64 + x50*(plant_I1 + 2*x1 + x4 + x6 + x8);
-   dx[4] = -2*theta1*x65 - x42;
-   dx[5] = hgo_uses_tauhat*x70 - x65*theta1*theta1 + x73*(alpha2*x29*x30 + kd1*ref_amp1*ref_freq1*trig1*x26*x56 + kd1*what1*x71 - kd1*x26*x57 - kd1*x43*x71 + kp1*qhat1*x71 - kp1*qhat1*x72 + kp1*ref_amp1*trig0*x26*x56 + kp1*ref_offset1*x26*x56 + ref_amp1*trig0*x39*x71 - ref_offset1*x74 - x26*x77 + x29*x75 - x40*x74 - x41*x72 - x69);
-   dx[6] = -2*theta2*x78 - x34;
-   dx[7] = hgo_uses_tauhat*x80 + x73*(-kd2*x27*x56 + kd2*x35*x72 + qhat2*x82 - qhat2*x83 - ref_offset2*x82 + ref_offset2*x83 + what2*x81 + x29*x58 + x29*x77 - x32*x82 + x32*x83 + x33*x71 - x33*x72 - x35*x81 - x56*x75 - x79) - x78*theta2*theta2;
-   dx[8] = -x76;
-   dx[9] = what1*(ctrl_d2*ctrl_l1*ctrl_m2*sin_qhat2*what2 - what1*x23) - x20 + x31 + x48;
+   dx[3] = x39*(plant_I1 + 2*x1 + x4 + x6 + x8) + x5*x54;
+   dx[4] = -2*theta1*x55 - x30;
+   dx[5] = hgo_uses_tauhat*x61 - x55*theta1*theta1 + x62*(x22*x65 - x29*x63);
+   dx[6] = -2*theta2*x66 - x23;
+   dx[7] = hgo_uses_tauhat*x67 + x62*(-x29*x65 + x45*x63) - x66*theta2*theta2;
+   dx[8] = -x47 - x64;
+   dx[9] = what1*(ctrl_d2*ctrl_l1*ctrl_m2*sin_qhat2*what2 - what1*x35) + x33 - x34 + x37;
    if (out) {
-      out[0] = x62;
-      out[1] = x48;
-      out[2] = dist_on*x52;
+      out[0] = x52;
+      out[1] = x37;
+      out[2] = dist_on*x41;
       out[3] = dist_on*x19;
-      out[4] = x70;
-      out[5] = x80;
-      out[6] = x58;
-      out[7] = x31;
-      out[8] = x45;
-      out[9] = x43;
-      out[10] = x37;
-      out[11] = x35;
+      out[4] = x61;
+      out[5] = x67;
+      out[6] = x46;
+      out[7] = x33;
+      out[8] = q1d;
+      out[9] = q1d_dot;
+      out[10] = q2d;
+      out[11] = q2d_dot;
    }
 }

@@ -10,7 +10,6 @@
 #include "exo2_params.h"
 
 /* Operations after CSE per kernel:
- *   exo2_reference_trig: 0 ops, 4 sin/cos
  *   exo2_lagrangian_M: 17 ops, 1 sin/cos
  *   exo2_lagrangian_c: 14 ops, 1 sin/cos
  *   exo2_lagrangian_G: 11 ops, 2 sin/cos
@@ -23,36 +22,35 @@
  *   exo2_paper_J: 8 ops, 4 sin/cos
  *   exo2_paper_foot: 8 ops, 4 sin/cos
  *   exo2_paper_qddot: 70 ops, 4 sin/cos
- *   exo2_passive_lagrangian: 94 ops (+9 with out), 4 sin/cos
- *   exo2_passive_lagrangian_x: 109 ops (+10 with out), 4 sin/cos
- *   exo2_passive_paper: 95 ops (+10 with out), 4 sin/cos
- *   exo2_passive_paper_x: 110 ops (+10 with out), 4 sin/cos
- *   exo2_driven_lagrangian: 96 ops (+9 with out), 4 sin/cos
- *   exo2_driven_lagrangian_x: 117 ops (+9 with out), 4 sin/cos
- *   exo2_driven_paper: 97 ops (+9 with out), 4 sin/cos
- *   exo2_driven_paper_x: 118 ops (+10 with out), 4 sin/cos
- *   exo2_nominal_lagrangian: 161 ops, 4 sin/cos
- *   exo2_nominal_lagrangian_x: 187 ops (+1 with out), 4 sin/cos
- *   exo2_nominal_paper: 162 ops, 4 sin/cos
- *   exo2_nominal_paper_x: 187 ops (+2 with out), 4 sin/cos
- *   exo2_do_full_state_lagrangian: 201 ops (+6 with out), 4 sin/cos
- *   exo2_do_full_state_lagrangian_x: 316 ops (+7 with out), 4 sin/cos
- *   exo2_do_full_state_paper: 202 ops (+6 with out), 4 sin/cos
- *   exo2_do_full_state_paper_x: 317 ops (+8 with out), 4 sin/cos
- *   exo2_hgo_do_lagrangian: 235 ops (+6 with out), 8 sin/cos
- *   exo2_hgo_do_lagrangian_x: 350 ops (+7 with out), 8 sin/cos
- *   exo2_hgo_do_paper: 236 ops (+6 with out), 8 sin/cos
- *   exo2_hgo_do_paper_x: 351 ops (+8 with out), 8 sin/cos
- *   exo2_do_full_state_momentum_lagrangian: 183 ops (+24 with out), 4 sin/cos
- *   exo2_do_full_state_momentum_lagrangian_x: 212 ops (+25 with out), 4 sin/cos
- *   exo2_do_full_state_momentum_paper: 184 ops (+25 with out), 4 sin/cos
- *   exo2_do_full_state_momentum_paper_x: 212 ops (+27 with out), 4 sin/cos
- *   exo2_hgo_do_momentum_lagrangian: 324 ops, 8 sin/cos
- *   exo2_hgo_do_momentum_lagrangian_x: 371 ops (+1 with out), 8 sin/cos
- *   exo2_hgo_do_momentum_paper: 326 ops, 8 sin/cos
- *   exo2_hgo_do_momentum_paper_x: 365 ops (+2 with out), 8 sin/cos
+ *   exo2_passive_lagrangian: 94 ops (+1 with out), 4 sin/cos
+ *   exo2_passive_lagrangian_x: 109 ops (+2 with out), 4 sin/cos
+ *   exo2_passive_paper: 95 ops (+2 with out), 4 sin/cos
+ *   exo2_passive_paper_x: 110 ops (+2 with out), 4 sin/cos
+ *   exo2_driven_lagrangian: 96 ops (+1 with out), 4 sin/cos
+ *   exo2_driven_lagrangian_x: 117 ops (+1 with out), 4 sin/cos
+ *   exo2_driven_paper: 97 ops (+1 with out), 4 sin/cos
+ *   exo2_driven_paper_x: 118 ops (+2 with out), 4 sin/cos
+ *   exo2_nominal_lagrangian: 147 ops, 4 sin/cos
+ *   exo2_nominal_lagrangian_x: 173 ops (+1 with out), 4 sin/cos
+ *   exo2_nominal_paper: 148 ops, 4 sin/cos
+ *   exo2_nominal_paper_x: 173 ops (+2 with out), 4 sin/cos
+ *   exo2_do_full_state_lagrangian: 179 ops (+6 with out), 4 sin/cos
+ *   exo2_do_full_state_lagrangian_x: 204 ops (+7 with out), 4 sin/cos
+ *   exo2_do_full_state_paper: 180 ops (+6 with out), 4 sin/cos
+ *   exo2_do_full_state_paper_x: 205 ops (+8 with out), 4 sin/cos
+ *   exo2_hgo_do_lagrangian: 213 ops (+6 with out), 8 sin/cos
+ *   exo2_hgo_do_lagrangian_x: 238 ops (+7 with out), 8 sin/cos
+ *   exo2_hgo_do_paper: 214 ops (+6 with out), 8 sin/cos
+ *   exo2_hgo_do_paper_x: 239 ops (+8 with out), 8 sin/cos
+ *   exo2_do_full_state_momentum_lagrangian: 169 ops (+24 with out), 4 sin/cos
+ *   exo2_do_full_state_momentum_lagrangian_x: 198 ops (+25 with out), 4 sin/cos
+ *   exo2_do_full_state_momentum_paper: 170 ops (+25 with out), 4 sin/cos
+ *   exo2_do_full_state_momentum_paper_x: 198 ops (+27 with out), 4 sin/cos
+ *   exo2_hgo_do_momentum_lagrangian: 242 ops, 8 sin/cos
+ *   exo2_hgo_do_momentum_lagrangian_x: 276 ops (+1 with out), 8 sin/cos
+ *   exo2_hgo_do_momentum_paper: 244 ops, 8 sin/cos
+ *   exo2_hgo_do_momentum_paper_x: 279 ops (+2 with out), 8 sin/cos
  */
-void exo2_reference_trig(double t, const void * params, double * out);
 void exo2_lagrangian_M(const double * in, const void * params, double * out);
 void exo2_lagrangian_c(const double * in, const void * params, double * out);
 void exo2_lagrangian_G(const double * in, const void * params, double * out);
@@ -65,33 +63,33 @@ void exo2_paper_G(const double * in, const void * params, double * out);
 void exo2_paper_J(const double * in, const void * params, double * out);
 void exo2_paper_foot(const double * in, const void * params, double * out);
 void exo2_paper_qddot(const double * in, const void * params, double * out);
-void exo2_passive_lagrangian(double t, const double * state, const void * params, int dist_on, const double * trig, const double * qdel, double * dx, double * out);
-void exo2_passive_lagrangian_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * qdel, double * dx, double * out);
-void exo2_passive_paper(double t, const double * state, const void * params, int dist_on, const double * trig, const double * qdel, double * dx, double * out);
-void exo2_passive_paper_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * qdel, double * dx, double * out);
-void exo2_driven_lagrangian(double t, const double * state, const void * params, int dist_on, const double * trig, const double * qdel, double * dx, double * out);
-void exo2_driven_lagrangian_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * qdel, double * dx, double * out);
-void exo2_driven_paper(double t, const double * state, const void * params, int dist_on, const double * trig, const double * qdel, double * dx, double * out);
-void exo2_driven_paper_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * qdel, double * dx, double * out);
-void exo2_nominal_lagrangian(double t, const double * state, const void * params, int dist_on, const double * trig, const double * qdel, double * dx, double * out);
-void exo2_nominal_lagrangian_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * qdel, double * dx, double * out);
-void exo2_nominal_paper(double t, const double * state, const void * params, int dist_on, const double * trig, const double * qdel, double * dx, double * out);
-void exo2_nominal_paper_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * qdel, double * dx, double * out);
-void exo2_do_full_state_lagrangian(double t, const double * state, const void * params, int dist_on, const double * trig, const double * qdel, double * dx, double * out);
-void exo2_do_full_state_lagrangian_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * qdel, double * dx, double * out);
-void exo2_do_full_state_paper(double t, const double * state, const void * params, int dist_on, const double * trig, const double * qdel, double * dx, double * out);
-void exo2_do_full_state_paper_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * qdel, double * dx, double * out);
-void exo2_hgo_do_lagrangian(double t, const double * state, const void * params, int dist_on, const double * trig, const double * qdel, double * dx, double * out);
-void exo2_hgo_do_lagrangian_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * qdel, double * dx, double * out);
-void exo2_hgo_do_paper(double t, const double * state, const void * params, int dist_on, const double * trig, const double * qdel, double * dx, double * out);
-void exo2_hgo_do_paper_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * qdel, double * dx, double * out);
-void exo2_do_full_state_momentum_lagrangian(double t, const double * state, const void * params, int dist_on, const double * trig, const double * qdel, double * dx, double * out);
-void exo2_do_full_state_momentum_lagrangian_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * qdel, double * dx, double * out);
-void exo2_do_full_state_momentum_paper(double t, const double * state, const void * params, int dist_on, const double * trig, const double * qdel, double * dx, double * out);
-void exo2_do_full_state_momentum_paper_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * qdel, double * dx, double * out);
-void exo2_hgo_do_momentum_lagrangian(double t, const double * state, const void * params, int dist_on, const double * trig, const double * qdel, double * dx, double * out);
-void exo2_hgo_do_momentum_lagrangian_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * qdel, double * dx, double * out);
-void exo2_hgo_do_momentum_paper(double t, const double * state, const void * params, int dist_on, const double * trig, const double * qdel, double * dx, double * out);
-void exo2_hgo_do_momentum_paper_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * qdel, double * dx, double * out);
+void exo2_passive_lagrangian(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out);
+void exo2_passive_lagrangian_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out);
+void exo2_passive_paper(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out);
+void exo2_passive_paper_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out);
+void exo2_driven_lagrangian(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out);
+void exo2_driven_lagrangian_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out);
+void exo2_driven_paper(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out);
+void exo2_driven_paper_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out);
+void exo2_nominal_lagrangian(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out);
+void exo2_nominal_lagrangian_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out);
+void exo2_nominal_paper(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out);
+void exo2_nominal_paper_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out);
+void exo2_do_full_state_lagrangian(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out);
+void exo2_do_full_state_lagrangian_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out);
+void exo2_do_full_state_paper(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out);
+void exo2_do_full_state_paper_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out);
+void exo2_hgo_do_lagrangian(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out);
+void exo2_hgo_do_lagrangian_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out);
+void exo2_hgo_do_paper(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out);
+void exo2_hgo_do_paper_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out);
+void exo2_do_full_state_momentum_lagrangian(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out);
+void exo2_do_full_state_momentum_lagrangian_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out);
+void exo2_do_full_state_momentum_paper(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out);
+void exo2_do_full_state_momentum_paper_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out);
+void exo2_hgo_do_momentum_lagrangian(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out);
+void exo2_hgo_do_momentum_lagrangian_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out);
+void exo2_hgo_do_momentum_paper(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out);
+void exo2_hgo_do_momentum_paper_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out);
 
 #endif

@@ -10,48 +10,46 @@
 #include "exo3_params.h"
 
 /* Operations after CSE per kernel:
- *   exo3_reference_trig: 0 ops, 6 sin/cos
  *   exo3_lagrangian_M: 47 ops, 4 sin/cos
  *   exo3_lagrangian_c: 73 ops, 4 sin/cos
  *   exo3_lagrangian_G: 21 ops, 3 sin/cos
  *   exo3_lagrangian_J: 13 ops, 6 sin/cos
  *   exo3_lagrangian_foot: 13 ops, 6 sin/cos
  *   exo3_lagrangian_qddot: 190 ops, 6 sin/cos
- *   exo3_passive_lagrangian: 225 ops (+14 with out), 6 sin/cos
- *   exo3_passive_lagrangian_x: 252 ops (+15 with out), 6 sin/cos
- *   exo3_driven_lagrangian: 228 ops (+14 with out), 6 sin/cos
- *   exo3_driven_lagrangian_x: 259 ops (+14 with out), 6 sin/cos
- *   exo3_nominal_lagrangian: 378 ops, 6 sin/cos
- *   exo3_nominal_lagrangian_x: 429 ops (+2 with out), 6 sin/cos
- *   exo3_do_full_state_lagrangian: 438 ops (+15 with out), 6 sin/cos
- *   exo3_do_full_state_lagrangian_x: 509 ops (+17 with out), 6 sin/cos
- *   exo3_hgo_do_lagrangian: 501 ops (+15 with out), 12 sin/cos
- *   exo3_hgo_do_lagrangian_x: 572 ops (+17 with out), 12 sin/cos
- *   exo3_do_full_state_momentum_lagrangian: 447 ops (+241 with out), 6 sin/cos
- *   exo3_do_full_state_momentum_lagrangian_x: 501 ops (+243 with out), 6 sin/cos
- *   exo3_hgo_do_momentum_lagrangian: 804 ops, 12 sin/cos
- *   exo3_hgo_do_momentum_lagrangian_x: 873 ops (+2 with out), 12 sin/cos
+ *   exo3_passive_lagrangian: 225 ops (+2 with out), 6 sin/cos
+ *   exo3_passive_lagrangian_x: 252 ops (+3 with out), 6 sin/cos
+ *   exo3_driven_lagrangian: 228 ops (+2 with out), 6 sin/cos
+ *   exo3_driven_lagrangian_x: 259 ops (+2 with out), 6 sin/cos
+ *   exo3_nominal_lagrangian: 357 ops, 6 sin/cos
+ *   exo3_nominal_lagrangian_x: 408 ops (+2 with out), 6 sin/cos
+ *   exo3_do_full_state_lagrangian: 405 ops (+15 with out), 6 sin/cos
+ *   exo3_do_full_state_lagrangian_x: 488 ops (+17 with out), 6 sin/cos
+ *   exo3_hgo_do_lagrangian: 468 ops (+15 with out), 12 sin/cos
+ *   exo3_hgo_do_lagrangian_x: 551 ops (+17 with out), 12 sin/cos
+ *   exo3_do_full_state_momentum_lagrangian: 426 ops (+241 with out), 6 sin/cos
+ *   exo3_do_full_state_momentum_lagrangian_x: 480 ops (+243 with out), 6 sin/cos
+ *   exo3_hgo_do_momentum_lagrangian: 783 ops, 12 sin/cos
+ *   exo3_hgo_do_momentum_lagrangian_x: 852 ops (+2 with out), 12 sin/cos
  */
-void exo3_reference_trig(double t, const void * params, double * out);
 void exo3_lagrangian_M(const double * in, const void * params, double * out);
 void exo3_lagrangian_c(const double * in, const void * params, double * out);
 void exo3_lagrangian_G(const double * in, const void * params, double * out);
 void exo3_lagrangian_J(const double * in, const void * params, double * out);
 void exo3_lagrangian_foot(const double * in, const void * params, double * out);
 void exo3_lagrangian_qddot(const double * in, const void * params, double * out);
-void exo3_passive_lagrangian(double t, const double * state, const void * params, int dist_on, const double * trig, const double * qdel, double * dx, double * out);
-void exo3_passive_lagrangian_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * qdel, double * dx, double * out);
-void exo3_driven_lagrangian(double t, const double * state, const void * params, int dist_on, const double * trig, const double * qdel, double * dx, double * out);
-void exo3_driven_lagrangian_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * qdel, double * dx, double * out);
-void exo3_nominal_lagrangian(double t, const double * state, const void * params, int dist_on, const double * trig, const double * qdel, double * dx, double * out);
-void exo3_nominal_lagrangian_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * qdel, double * dx, double * out);
-void exo3_do_full_state_lagrangian(double t, const double * state, const void * params, int dist_on, const double * trig, const double * qdel, double * dx, double * out);
-void exo3_do_full_state_lagrangian_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * qdel, double * dx, double * out);
-void exo3_hgo_do_lagrangian(double t, const double * state, const void * params, int dist_on, const double * trig, const double * qdel, double * dx, double * out);
-void exo3_hgo_do_lagrangian_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * qdel, double * dx, double * out);
-void exo3_do_full_state_momentum_lagrangian(double t, const double * state, const void * params, int dist_on, const double * trig, const double * qdel, double * dx, double * out);
-void exo3_do_full_state_momentum_lagrangian_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * qdel, double * dx, double * out);
-void exo3_hgo_do_momentum_lagrangian(double t, const double * state, const void * params, int dist_on, const double * trig, const double * qdel, double * dx, double * out);
-void exo3_hgo_do_momentum_lagrangian_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * qdel, double * dx, double * out);
+void exo3_passive_lagrangian(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out);
+void exo3_passive_lagrangian_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out);
+void exo3_driven_lagrangian(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out);
+void exo3_driven_lagrangian_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out);
+void exo3_nominal_lagrangian(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out);
+void exo3_nominal_lagrangian_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out);
+void exo3_do_full_state_lagrangian(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out);
+void exo3_do_full_state_lagrangian_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out);
+void exo3_hgo_do_lagrangian(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out);
+void exo3_hgo_do_lagrangian_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out);
+void exo3_do_full_state_momentum_lagrangian(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out);
+void exo3_do_full_state_momentum_lagrangian_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out);
+void exo3_hgo_do_momentum_lagrangian(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out);
+void exo3_hgo_do_momentum_lagrangian_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out);
 
 #endif

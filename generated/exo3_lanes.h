@@ -15,30 +15,26 @@
 #endif
 
 /* Operations after CSE per kernel:
- *   exo3_lanes_reference_trig: 0 ops, 6 sin/cos
- *   exo3_lanes_reference: 12 ops, 0 sin/cos
- *   exo3_lanes_nominal_lagrangian: 390 ops, 0 sin/cos
- *   exo3_lanes_nominal_lagrangian_x: 447 ops, 0 sin/cos
- *   exo3_lanes_do_full_state_lagrangian: 449 ops, 0 sin/cos
- *   exo3_lanes_do_full_state_lagrangian_x: 526 ops, 0 sin/cos
- *   exo3_lanes_hgo_do_lagrangian: 510 ops, 0 sin/cos
- *   exo3_lanes_hgo_do_lagrangian_x: 590 ops, 0 sin/cos
- *   exo3_lanes_do_full_state_momentum_lagrangian: 459 ops, 0 sin/cos
- *   exo3_lanes_do_full_state_momentum_lagrangian_x: 521 ops, 0 sin/cos
- *   exo3_lanes_hgo_do_momentum_lagrangian: 818 ops, 0 sin/cos
- *   exo3_lanes_hgo_do_momentum_lagrangian_x: 896 ops, 0 sin/cos
+ *   exo3_lanes_nominal_lagrangian: 369 ops, 0 sin/cos
+ *   exo3_lanes_nominal_lagrangian_x: 426 ops, 0 sin/cos
+ *   exo3_lanes_do_full_state_lagrangian: 416 ops, 0 sin/cos
+ *   exo3_lanes_do_full_state_lagrangian_x: 505 ops, 0 sin/cos
+ *   exo3_lanes_hgo_do_lagrangian: 477 ops, 0 sin/cos
+ *   exo3_lanes_hgo_do_lagrangian_x: 569 ops, 0 sin/cos
+ *   exo3_lanes_do_full_state_momentum_lagrangian: 438 ops, 0 sin/cos
+ *   exo3_lanes_do_full_state_momentum_lagrangian_x: 500 ops, 0 sin/cos
+ *   exo3_lanes_hgo_do_momentum_lagrangian: 797 ops, 0 sin/cos
+ *   exo3_lanes_hgo_do_momentum_lagrangian_x: 875 ops, 0 sin/cos
  */
-void exo3_lanes_reference_trig(double t, const double * restrict p, const double * restrict trig, double * restrict out);
-void exo3_lanes_reference(double t, const double * restrict p, const double * restrict trig, double * restrict out);
-void exo3_lanes_nominal_lagrangian(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, const double * restrict trig, double * restrict dx);
-void exo3_lanes_nominal_lagrangian_x(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, const double * restrict trig, double * restrict dx);
-void exo3_lanes_do_full_state_lagrangian(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, const double * restrict trig, double * restrict dx);
-void exo3_lanes_do_full_state_lagrangian_x(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, const double * restrict trig, double * restrict dx);
-void exo3_lanes_hgo_do_lagrangian(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, const double * restrict trig, double * restrict dx);
-void exo3_lanes_hgo_do_lagrangian_x(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, const double * restrict trig, double * restrict dx);
-void exo3_lanes_do_full_state_momentum_lagrangian(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, const double * restrict trig, double * restrict dx);
-void exo3_lanes_do_full_state_momentum_lagrangian_x(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, const double * restrict trig, double * restrict dx);
-void exo3_lanes_hgo_do_momentum_lagrangian(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, const double * restrict trig, double * restrict dx);
-void exo3_lanes_hgo_do_momentum_lagrangian_x(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, const double * restrict trig, double * restrict dx);
+void exo3_lanes_nominal_lagrangian(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, const double * restrict trig, const double * restrict ref, double * restrict dx);
+void exo3_lanes_nominal_lagrangian_x(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, const double * restrict trig, const double * restrict ref, double * restrict dx);
+void exo3_lanes_do_full_state_lagrangian(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, const double * restrict trig, const double * restrict ref, double * restrict dx);
+void exo3_lanes_do_full_state_lagrangian_x(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, const double * restrict trig, const double * restrict ref, double * restrict dx);
+void exo3_lanes_hgo_do_lagrangian(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, const double * restrict trig, const double * restrict ref, double * restrict dx);
+void exo3_lanes_hgo_do_lagrangian_x(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, const double * restrict trig, const double * restrict ref, double * restrict dx);
+void exo3_lanes_do_full_state_momentum_lagrangian(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, const double * restrict trig, const double * restrict ref, double * restrict dx);
+void exo3_lanes_do_full_state_momentum_lagrangian_x(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, const double * restrict trig, const double * restrict ref, double * restrict dx);
+void exo3_lanes_hgo_do_momentum_lagrangian(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, const double * restrict trig, const double * restrict ref, double * restrict dx);
+void exo3_lanes_hgo_do_momentum_lagrangian_x(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, const double * restrict trig, const double * restrict ref, double * restrict dx);
 
 #endif

@@ -1,46 +1,41 @@
 # GENERATED FILE: written by exogen's derive/ (python -m derive, `make derive`). Do not edit by hand.
 # Every model's lane kernels: by (model, index), the rows of generated/NAME_meta.py's tables.
 
-ctypedef void (*lanes_fn)(double, const double *, const double *, const double *, const double *, double *) noexcept nogil
-ctypedef void (*lanes_block_fn)(double, const double *, const double *, double *) noexcept nogil
+ctypedef void (*lanes_fn)(double, const double *, const double *, const double *, const double *, const double *, double *) noexcept nogil
 
 cdef extern from "exo2_lanes.h" nogil:
-    void exo2_lanes_reference_trig(double t, const double *p, const double *trig, double *out)
-    void exo2_lanes_reference(double t, const double *p, const double *trig, double *out)
-    void exo2_lanes_nominal_lagrangian(double t, const double *state, const double *p, const double *dist_on, const double *trig, double *dx)
-    void exo2_lanes_nominal_lagrangian_x(double t, const double *state, const double *p, const double *dist_on, const double *trig, double *dx)
-    void exo2_lanes_nominal_paper(double t, const double *state, const double *p, const double *dist_on, const double *trig, double *dx)
-    void exo2_lanes_nominal_paper_x(double t, const double *state, const double *p, const double *dist_on, const double *trig, double *dx)
-    void exo2_lanes_do_full_state_lagrangian(double t, const double *state, const double *p, const double *dist_on, const double *trig, double *dx)
-    void exo2_lanes_do_full_state_lagrangian_x(double t, const double *state, const double *p, const double *dist_on, const double *trig, double *dx)
-    void exo2_lanes_do_full_state_paper(double t, const double *state, const double *p, const double *dist_on, const double *trig, double *dx)
-    void exo2_lanes_do_full_state_paper_x(double t, const double *state, const double *p, const double *dist_on, const double *trig, double *dx)
-    void exo2_lanes_hgo_do_lagrangian(double t, const double *state, const double *p, const double *dist_on, const double *trig, double *dx)
-    void exo2_lanes_hgo_do_lagrangian_x(double t, const double *state, const double *p, const double *dist_on, const double *trig, double *dx)
-    void exo2_lanes_hgo_do_paper(double t, const double *state, const double *p, const double *dist_on, const double *trig, double *dx)
-    void exo2_lanes_hgo_do_paper_x(double t, const double *state, const double *p, const double *dist_on, const double *trig, double *dx)
-    void exo2_lanes_do_full_state_momentum_lagrangian(double t, const double *state, const double *p, const double *dist_on, const double *trig, double *dx)
-    void exo2_lanes_do_full_state_momentum_lagrangian_x(double t, const double *state, const double *p, const double *dist_on, const double *trig, double *dx)
-    void exo2_lanes_do_full_state_momentum_paper(double t, const double *state, const double *p, const double *dist_on, const double *trig, double *dx)
-    void exo2_lanes_do_full_state_momentum_paper_x(double t, const double *state, const double *p, const double *dist_on, const double *trig, double *dx)
-    void exo2_lanes_hgo_do_momentum_lagrangian(double t, const double *state, const double *p, const double *dist_on, const double *trig, double *dx)
-    void exo2_lanes_hgo_do_momentum_lagrangian_x(double t, const double *state, const double *p, const double *dist_on, const double *trig, double *dx)
-    void exo2_lanes_hgo_do_momentum_paper(double t, const double *state, const double *p, const double *dist_on, const double *trig, double *dx)
-    void exo2_lanes_hgo_do_momentum_paper_x(double t, const double *state, const double *p, const double *dist_on, const double *trig, double *dx)
+    void exo2_lanes_nominal_lagrangian(double t, const double *state, const double *p, const double *dist_on, const double *trig, const double *ref, double *dx)
+    void exo2_lanes_nominal_lagrangian_x(double t, const double *state, const double *p, const double *dist_on, const double *trig, const double *ref, double *dx)
+    void exo2_lanes_nominal_paper(double t, const double *state, const double *p, const double *dist_on, const double *trig, const double *ref, double *dx)
+    void exo2_lanes_nominal_paper_x(double t, const double *state, const double *p, const double *dist_on, const double *trig, const double *ref, double *dx)
+    void exo2_lanes_do_full_state_lagrangian(double t, const double *state, const double *p, const double *dist_on, const double *trig, const double *ref, double *dx)
+    void exo2_lanes_do_full_state_lagrangian_x(double t, const double *state, const double *p, const double *dist_on, const double *trig, const double *ref, double *dx)
+    void exo2_lanes_do_full_state_paper(double t, const double *state, const double *p, const double *dist_on, const double *trig, const double *ref, double *dx)
+    void exo2_lanes_do_full_state_paper_x(double t, const double *state, const double *p, const double *dist_on, const double *trig, const double *ref, double *dx)
+    void exo2_lanes_hgo_do_lagrangian(double t, const double *state, const double *p, const double *dist_on, const double *trig, const double *ref, double *dx)
+    void exo2_lanes_hgo_do_lagrangian_x(double t, const double *state, const double *p, const double *dist_on, const double *trig, const double *ref, double *dx)
+    void exo2_lanes_hgo_do_paper(double t, const double *state, const double *p, const double *dist_on, const double *trig, const double *ref, double *dx)
+    void exo2_lanes_hgo_do_paper_x(double t, const double *state, const double *p, const double *dist_on, const double *trig, const double *ref, double *dx)
+    void exo2_lanes_do_full_state_momentum_lagrangian(double t, const double *state, const double *p, const double *dist_on, const double *trig, const double *ref, double *dx)
+    void exo2_lanes_do_full_state_momentum_lagrangian_x(double t, const double *state, const double *p, const double *dist_on, const double *trig, const double *ref, double *dx)
+    void exo2_lanes_do_full_state_momentum_paper(double t, const double *state, const double *p, const double *dist_on, const double *trig, const double *ref, double *dx)
+    void exo2_lanes_do_full_state_momentum_paper_x(double t, const double *state, const double *p, const double *dist_on, const double *trig, const double *ref, double *dx)
+    void exo2_lanes_hgo_do_momentum_lagrangian(double t, const double *state, const double *p, const double *dist_on, const double *trig, const double *ref, double *dx)
+    void exo2_lanes_hgo_do_momentum_lagrangian_x(double t, const double *state, const double *p, const double *dist_on, const double *trig, const double *ref, double *dx)
+    void exo2_lanes_hgo_do_momentum_paper(double t, const double *state, const double *p, const double *dist_on, const double *trig, const double *ref, double *dx)
+    void exo2_lanes_hgo_do_momentum_paper_x(double t, const double *state, const double *p, const double *dist_on, const double *trig, const double *ref, double *dx)
 
 cdef extern from "exo3_lanes.h" nogil:
-    void exo3_lanes_reference_trig(double t, const double *p, const double *trig, double *out)
-    void exo3_lanes_reference(double t, const double *p, const double *trig, double *out)
-    void exo3_lanes_nominal_lagrangian(double t, const double *state, const double *p, const double *dist_on, const double *trig, double *dx)
-    void exo3_lanes_nominal_lagrangian_x(double t, const double *state, const double *p, const double *dist_on, const double *trig, double *dx)
-    void exo3_lanes_do_full_state_lagrangian(double t, const double *state, const double *p, const double *dist_on, const double *trig, double *dx)
-    void exo3_lanes_do_full_state_lagrangian_x(double t, const double *state, const double *p, const double *dist_on, const double *trig, double *dx)
-    void exo3_lanes_hgo_do_lagrangian(double t, const double *state, const double *p, const double *dist_on, const double *trig, double *dx)
-    void exo3_lanes_hgo_do_lagrangian_x(double t, const double *state, const double *p, const double *dist_on, const double *trig, double *dx)
-    void exo3_lanes_do_full_state_momentum_lagrangian(double t, const double *state, const double *p, const double *dist_on, const double *trig, double *dx)
-    void exo3_lanes_do_full_state_momentum_lagrangian_x(double t, const double *state, const double *p, const double *dist_on, const double *trig, double *dx)
-    void exo3_lanes_hgo_do_momentum_lagrangian(double t, const double *state, const double *p, const double *dist_on, const double *trig, double *dx)
-    void exo3_lanes_hgo_do_momentum_lagrangian_x(double t, const double *state, const double *p, const double *dist_on, const double *trig, double *dx)
+    void exo3_lanes_nominal_lagrangian(double t, const double *state, const double *p, const double *dist_on, const double *trig, const double *ref, double *dx)
+    void exo3_lanes_nominal_lagrangian_x(double t, const double *state, const double *p, const double *dist_on, const double *trig, const double *ref, double *dx)
+    void exo3_lanes_do_full_state_lagrangian(double t, const double *state, const double *p, const double *dist_on, const double *trig, const double *ref, double *dx)
+    void exo3_lanes_do_full_state_lagrangian_x(double t, const double *state, const double *p, const double *dist_on, const double *trig, const double *ref, double *dx)
+    void exo3_lanes_hgo_do_lagrangian(double t, const double *state, const double *p, const double *dist_on, const double *trig, const double *ref, double *dx)
+    void exo3_lanes_hgo_do_lagrangian_x(double t, const double *state, const double *p, const double *dist_on, const double *trig, const double *ref, double *dx)
+    void exo3_lanes_do_full_state_momentum_lagrangian(double t, const double *state, const double *p, const double *dist_on, const double *trig, const double *ref, double *dx)
+    void exo3_lanes_do_full_state_momentum_lagrangian_x(double t, const double *state, const double *p, const double *dist_on, const double *trig, const double *ref, double *dx)
+    void exo3_lanes_hgo_do_momentum_lagrangian(double t, const double *state, const double *p, const double *dist_on, const double *trig, const double *ref, double *dx)
+    void exo3_lanes_hgo_do_momentum_lagrangian_x(double t, const double *state, const double *p, const double *dist_on, const double *trig, const double *ref, double *dx)
 
 cdef lanes_fn lanes_pointer(int model, int index) noexcept nogil:
     if model == 0:
@@ -105,17 +100,4 @@ cdef lanes_fn lanes_pointer(int model, int index) noexcept nogil:
             return exo3_lanes_hgo_do_momentum_lagrangian
         elif index == 9:
             return exo3_lanes_hgo_do_momentum_lagrangian_x
-    return NULL
-
-cdef lanes_block_fn lanes_block_pointer(int model, int index) noexcept nogil:
-    if model == 0:
-        if index == 0:
-            return exo2_lanes_reference_trig
-        elif index == 1:
-            return exo2_lanes_reference
-    elif model == 1:
-        if index == 0:
-            return exo3_lanes_reference_trig
-        elif index == 1:
-            return exo3_lanes_reference
     return NULL

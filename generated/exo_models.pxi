@@ -2,8 +2,7 @@
 # Every model's kernels: by (model, index), the rows of generated/NAME_meta.py's tables.
 
 ctypedef void (*block_fn)(const double *, const void *, double *) noexcept nogil
-ctypedef void (*trig_fn)(double, const void *, double *) noexcept nogil
-ctypedef void (*loop_fn)(double, const double *, const void *, int, const double *, const double *, double *, double *) noexcept nogil
+ctypedef void (*loop_fn)(double, const double *, const void *, int, const double *, const double *, const double *, double *, double *) noexcept nogil
 ctypedef int (*ctrl_params_fn)(void *, const double *, int, int, int) noexcept nogil
 ctypedef int (*ctrl_init_fn)(void *, const void *, const double *) noexcept nogil
 ctypedef int (*ctrl_step_fn)(void *, const void *, const double *, const double *, const double *, const double *, const double *, double *) noexcept nogil
@@ -15,7 +14,6 @@ cdef extern from "exo2_params.h" nogil:
         pass
 
 cdef extern from "exo2_kernels.h" nogil:
-    void exo2_reference_trig(double t, const void *params, double *out)
     void exo2_lagrangian_M(const double *inp, const void *params, double *out)
     void exo2_lagrangian_c(const double *inp, const void *params, double *out)
     void exo2_lagrangian_G(const double *inp, const void *params, double *out)
@@ -28,34 +26,34 @@ cdef extern from "exo2_kernels.h" nogil:
     void exo2_paper_J(const double *inp, const void *params, double *out)
     void exo2_paper_foot(const double *inp, const void *params, double *out)
     void exo2_paper_qddot(const double *inp, const void *params, double *out)
-    void exo2_passive_lagrangian(double t, const double *state, const void *params, int dist_on, const double *trig, const double *qdel, double *dx, double *out)
-    void exo2_passive_lagrangian_x(double t, const double *state, const void *params, int dist_on, const double *trig, const double *qdel, double *dx, double *out)
-    void exo2_passive_paper(double t, const double *state, const void *params, int dist_on, const double *trig, const double *qdel, double *dx, double *out)
-    void exo2_passive_paper_x(double t, const double *state, const void *params, int dist_on, const double *trig, const double *qdel, double *dx, double *out)
-    void exo2_driven_lagrangian(double t, const double *state, const void *params, int dist_on, const double *trig, const double *qdel, double *dx, double *out)
-    void exo2_driven_lagrangian_x(double t, const double *state, const void *params, int dist_on, const double *trig, const double *qdel, double *dx, double *out)
-    void exo2_driven_paper(double t, const double *state, const void *params, int dist_on, const double *trig, const double *qdel, double *dx, double *out)
-    void exo2_driven_paper_x(double t, const double *state, const void *params, int dist_on, const double *trig, const double *qdel, double *dx, double *out)
-    void exo2_nominal_lagrangian(double t, const double *state, const void *params, int dist_on, const double *trig, const double *qdel, double *dx, double *out)
-    void exo2_nominal_lagrangian_x(double t, const double *state, const void *params, int dist_on, const double *trig, const double *qdel, double *dx, double *out)
-    void exo2_nominal_paper(double t, const double *state, const void *params, int dist_on, const double *trig, const double *qdel, double *dx, double *out)
-    void exo2_nominal_paper_x(double t, const double *state, const void *params, int dist_on, const double *trig, const double *qdel, double *dx, double *out)
-    void exo2_do_full_state_lagrangian(double t, const double *state, const void *params, int dist_on, const double *trig, const double *qdel, double *dx, double *out)
-    void exo2_do_full_state_lagrangian_x(double t, const double *state, const void *params, int dist_on, const double *trig, const double *qdel, double *dx, double *out)
-    void exo2_do_full_state_paper(double t, const double *state, const void *params, int dist_on, const double *trig, const double *qdel, double *dx, double *out)
-    void exo2_do_full_state_paper_x(double t, const double *state, const void *params, int dist_on, const double *trig, const double *qdel, double *dx, double *out)
-    void exo2_hgo_do_lagrangian(double t, const double *state, const void *params, int dist_on, const double *trig, const double *qdel, double *dx, double *out)
-    void exo2_hgo_do_lagrangian_x(double t, const double *state, const void *params, int dist_on, const double *trig, const double *qdel, double *dx, double *out)
-    void exo2_hgo_do_paper(double t, const double *state, const void *params, int dist_on, const double *trig, const double *qdel, double *dx, double *out)
-    void exo2_hgo_do_paper_x(double t, const double *state, const void *params, int dist_on, const double *trig, const double *qdel, double *dx, double *out)
-    void exo2_do_full_state_momentum_lagrangian(double t, const double *state, const void *params, int dist_on, const double *trig, const double *qdel, double *dx, double *out)
-    void exo2_do_full_state_momentum_lagrangian_x(double t, const double *state, const void *params, int dist_on, const double *trig, const double *qdel, double *dx, double *out)
-    void exo2_do_full_state_momentum_paper(double t, const double *state, const void *params, int dist_on, const double *trig, const double *qdel, double *dx, double *out)
-    void exo2_do_full_state_momentum_paper_x(double t, const double *state, const void *params, int dist_on, const double *trig, const double *qdel, double *dx, double *out)
-    void exo2_hgo_do_momentum_lagrangian(double t, const double *state, const void *params, int dist_on, const double *trig, const double *qdel, double *dx, double *out)
-    void exo2_hgo_do_momentum_lagrangian_x(double t, const double *state, const void *params, int dist_on, const double *trig, const double *qdel, double *dx, double *out)
-    void exo2_hgo_do_momentum_paper(double t, const double *state, const void *params, int dist_on, const double *trig, const double *qdel, double *dx, double *out)
-    void exo2_hgo_do_momentum_paper_x(double t, const double *state, const void *params, int dist_on, const double *trig, const double *qdel, double *dx, double *out)
+    void exo2_passive_lagrangian(double t, const double *state, const void *params, int dist_on, const double *trig, const double *ref, const double *qdel, double *dx, double *out)
+    void exo2_passive_lagrangian_x(double t, const double *state, const void *params, int dist_on, const double *trig, const double *ref, const double *qdel, double *dx, double *out)
+    void exo2_passive_paper(double t, const double *state, const void *params, int dist_on, const double *trig, const double *ref, const double *qdel, double *dx, double *out)
+    void exo2_passive_paper_x(double t, const double *state, const void *params, int dist_on, const double *trig, const double *ref, const double *qdel, double *dx, double *out)
+    void exo2_driven_lagrangian(double t, const double *state, const void *params, int dist_on, const double *trig, const double *ref, const double *qdel, double *dx, double *out)
+    void exo2_driven_lagrangian_x(double t, const double *state, const void *params, int dist_on, const double *trig, const double *ref, const double *qdel, double *dx, double *out)
+    void exo2_driven_paper(double t, const double *state, const void *params, int dist_on, const double *trig, const double *ref, const double *qdel, double *dx, double *out)
+    void exo2_driven_paper_x(double t, const double *state, const void *params, int dist_on, const double *trig, const double *ref, const double *qdel, double *dx, double *out)
+    void exo2_nominal_lagrangian(double t, const double *state, const void *params, int dist_on, const double *trig, const double *ref, const double *qdel, double *dx, double *out)
+    void exo2_nominal_lagrangian_x(double t, const double *state, const void *params, int dist_on, const double *trig, const double *ref, const double *qdel, double *dx, double *out)
+    void exo2_nominal_paper(double t, const double *state, const void *params, int dist_on, const double *trig, const double *ref, const double *qdel, double *dx, double *out)
+    void exo2_nominal_paper_x(double t, const double *state, const void *params, int dist_on, const double *trig, const double *ref, const double *qdel, double *dx, double *out)
+    void exo2_do_full_state_lagrangian(double t, const double *state, const void *params, int dist_on, const double *trig, const double *ref, const double *qdel, double *dx, double *out)
+    void exo2_do_full_state_lagrangian_x(double t, const double *state, const void *params, int dist_on, const double *trig, const double *ref, const double *qdel, double *dx, double *out)
+    void exo2_do_full_state_paper(double t, const double *state, const void *params, int dist_on, const double *trig, const double *ref, const double *qdel, double *dx, double *out)
+    void exo2_do_full_state_paper_x(double t, const double *state, const void *params, int dist_on, const double *trig, const double *ref, const double *qdel, double *dx, double *out)
+    void exo2_hgo_do_lagrangian(double t, const double *state, const void *params, int dist_on, const double *trig, const double *ref, const double *qdel, double *dx, double *out)
+    void exo2_hgo_do_lagrangian_x(double t, const double *state, const void *params, int dist_on, const double *trig, const double *ref, const double *qdel, double *dx, double *out)
+    void exo2_hgo_do_paper(double t, const double *state, const void *params, int dist_on, const double *trig, const double *ref, const double *qdel, double *dx, double *out)
+    void exo2_hgo_do_paper_x(double t, const double *state, const void *params, int dist_on, const double *trig, const double *ref, const double *qdel, double *dx, double *out)
+    void exo2_do_full_state_momentum_lagrangian(double t, const double *state, const void *params, int dist_on, const double *trig, const double *ref, const double *qdel, double *dx, double *out)
+    void exo2_do_full_state_momentum_lagrangian_x(double t, const double *state, const void *params, int dist_on, const double *trig, const double *ref, const double *qdel, double *dx, double *out)
+    void exo2_do_full_state_momentum_paper(double t, const double *state, const void *params, int dist_on, const double *trig, const double *ref, const double *qdel, double *dx, double *out)
+    void exo2_do_full_state_momentum_paper_x(double t, const double *state, const void *params, int dist_on, const double *trig, const double *ref, const double *qdel, double *dx, double *out)
+    void exo2_hgo_do_momentum_lagrangian(double t, const double *state, const void *params, int dist_on, const double *trig, const double *ref, const double *qdel, double *dx, double *out)
+    void exo2_hgo_do_momentum_lagrangian_x(double t, const double *state, const void *params, int dist_on, const double *trig, const double *ref, const double *qdel, double *dx, double *out)
+    void exo2_hgo_do_momentum_paper(double t, const double *state, const void *params, int dist_on, const double *trig, const double *ref, const double *qdel, double *dx, double *out)
+    void exo2_hgo_do_momentum_paper_x(double t, const double *state, const void *params, int dist_on, const double *trig, const double *ref, const double *qdel, double *dx, double *out)
 
 # GENERATED FILE: written by exogen's derive/ (python -m derive, `make derive`). Do not edit by hand.
 # Model exo2: its embedded controller (double: exo2_, float: exo2_f32_).
@@ -267,27 +265,26 @@ cdef extern from "exo3_params.h" nogil:
         pass
 
 cdef extern from "exo3_kernels.h" nogil:
-    void exo3_reference_trig(double t, const void *params, double *out)
     void exo3_lagrangian_M(const double *inp, const void *params, double *out)
     void exo3_lagrangian_c(const double *inp, const void *params, double *out)
     void exo3_lagrangian_G(const double *inp, const void *params, double *out)
     void exo3_lagrangian_J(const double *inp, const void *params, double *out)
     void exo3_lagrangian_foot(const double *inp, const void *params, double *out)
     void exo3_lagrangian_qddot(const double *inp, const void *params, double *out)
-    void exo3_passive_lagrangian(double t, const double *state, const void *params, int dist_on, const double *trig, const double *qdel, double *dx, double *out)
-    void exo3_passive_lagrangian_x(double t, const double *state, const void *params, int dist_on, const double *trig, const double *qdel, double *dx, double *out)
-    void exo3_driven_lagrangian(double t, const double *state, const void *params, int dist_on, const double *trig, const double *qdel, double *dx, double *out)
-    void exo3_driven_lagrangian_x(double t, const double *state, const void *params, int dist_on, const double *trig, const double *qdel, double *dx, double *out)
-    void exo3_nominal_lagrangian(double t, const double *state, const void *params, int dist_on, const double *trig, const double *qdel, double *dx, double *out)
-    void exo3_nominal_lagrangian_x(double t, const double *state, const void *params, int dist_on, const double *trig, const double *qdel, double *dx, double *out)
-    void exo3_do_full_state_lagrangian(double t, const double *state, const void *params, int dist_on, const double *trig, const double *qdel, double *dx, double *out)
-    void exo3_do_full_state_lagrangian_x(double t, const double *state, const void *params, int dist_on, const double *trig, const double *qdel, double *dx, double *out)
-    void exo3_hgo_do_lagrangian(double t, const double *state, const void *params, int dist_on, const double *trig, const double *qdel, double *dx, double *out)
-    void exo3_hgo_do_lagrangian_x(double t, const double *state, const void *params, int dist_on, const double *trig, const double *qdel, double *dx, double *out)
-    void exo3_do_full_state_momentum_lagrangian(double t, const double *state, const void *params, int dist_on, const double *trig, const double *qdel, double *dx, double *out)
-    void exo3_do_full_state_momentum_lagrangian_x(double t, const double *state, const void *params, int dist_on, const double *trig, const double *qdel, double *dx, double *out)
-    void exo3_hgo_do_momentum_lagrangian(double t, const double *state, const void *params, int dist_on, const double *trig, const double *qdel, double *dx, double *out)
-    void exo3_hgo_do_momentum_lagrangian_x(double t, const double *state, const void *params, int dist_on, const double *trig, const double *qdel, double *dx, double *out)
+    void exo3_passive_lagrangian(double t, const double *state, const void *params, int dist_on, const double *trig, const double *ref, const double *qdel, double *dx, double *out)
+    void exo3_passive_lagrangian_x(double t, const double *state, const void *params, int dist_on, const double *trig, const double *ref, const double *qdel, double *dx, double *out)
+    void exo3_driven_lagrangian(double t, const double *state, const void *params, int dist_on, const double *trig, const double *ref, const double *qdel, double *dx, double *out)
+    void exo3_driven_lagrangian_x(double t, const double *state, const void *params, int dist_on, const double *trig, const double *ref, const double *qdel, double *dx, double *out)
+    void exo3_nominal_lagrangian(double t, const double *state, const void *params, int dist_on, const double *trig, const double *ref, const double *qdel, double *dx, double *out)
+    void exo3_nominal_lagrangian_x(double t, const double *state, const void *params, int dist_on, const double *trig, const double *ref, const double *qdel, double *dx, double *out)
+    void exo3_do_full_state_lagrangian(double t, const double *state, const void *params, int dist_on, const double *trig, const double *ref, const double *qdel, double *dx, double *out)
+    void exo3_do_full_state_lagrangian_x(double t, const double *state, const void *params, int dist_on, const double *trig, const double *ref, const double *qdel, double *dx, double *out)
+    void exo3_hgo_do_lagrangian(double t, const double *state, const void *params, int dist_on, const double *trig, const double *ref, const double *qdel, double *dx, double *out)
+    void exo3_hgo_do_lagrangian_x(double t, const double *state, const void *params, int dist_on, const double *trig, const double *ref, const double *qdel, double *dx, double *out)
+    void exo3_do_full_state_momentum_lagrangian(double t, const double *state, const void *params, int dist_on, const double *trig, const double *ref, const double *qdel, double *dx, double *out)
+    void exo3_do_full_state_momentum_lagrangian_x(double t, const double *state, const void *params, int dist_on, const double *trig, const double *ref, const double *qdel, double *dx, double *out)
+    void exo3_hgo_do_momentum_lagrangian(double t, const double *state, const void *params, int dist_on, const double *trig, const double *ref, const double *qdel, double *dx, double *out)
+    void exo3_hgo_do_momentum_lagrangian_x(double t, const double *state, const void *params, int dist_on, const double *trig, const double *ref, const double *qdel, double *dx, double *out)
 
 # GENERATED FILE: written by exogen's derive/ (python -m derive, `make derive`). Do not edit by hand.
 # Model exo3: its embedded controller (double: exo3_, float: exo3_f32_).
@@ -631,15 +628,6 @@ cdef loop_fn loop_pointer(int model, int index) noexcept nogil:
             return exo3_hgo_do_momentum_lagrangian
         elif index == 13:
             return exo3_hgo_do_momentum_lagrangian_x
-    return NULL
-
-cdef trig_fn trig_pointer(int model, int index) noexcept nogil:
-    if model == 0:
-        if index == 0:
-            return exo2_reference_trig
-    elif model == 1:
-        if index == 0:
-            return exo3_reference_trig
     return NULL
 
 cdef size_t ctrl_size(int model, int index) noexcept nogil:

@@ -34,7 +34,8 @@ def modes(base):
     p["k"] = 0.0
     x0 = np.array([0.6, 1.0, 0.4, 0.5, -0.3, -0.5, 0.2, -1.0])
     _, x, _, _, bad = exogen._native.run(m.index, m.loop_index("passive"), exogen.models.check_record("chain4", p),
-                                         x0, len(m.outputs), m.n, 1e-3, 5000, 10, 10**9, None, None)
+                                         x0, len(m.outputs), m.n, 1e-3, 5000, 10, 10**9, None, None,
+                                         exogen.desired.Desired("sine", m.n).native(m.dtype))
     out["passive"] = {"bad": bad is not None, "x": x.tolist()}
     return out
 

@@ -5,9 +5,12 @@ Built apart from exogen._native with vectorising flags and glibc's vector
 sin/cos (setup.py); see native/lanes.pxi.
 """
 from libc.math cimport NAN
+
+import numpy as np
 from libc.stdlib cimport free, malloc
 from libc.string cimport memcpy, memset
 
 include "exo_lanes.pxi"
 include "native/metrics.pxi"
+include "native/reference.pxi"
 include "native/lanes.pxi"

@@ -19,6 +19,7 @@ from libc.string cimport memcpy, memset
 
 include "exo_models.pxi"
 include "native/metrics.pxi"
+include "native/reference.pxi"
 include "native/loop.pxi"
 include "native/sampled.pxi"
 
@@ -68,13 +69,15 @@ def block(int model, int index, double[::1] inp, raw, int n_out):
     return result
 
 
-def closed_loop(int model, int index, double t, double[::1] state, raw, int dist_on, int n_out, qdel=None):
+def closed_loop(int model, int index, double t, double[::1] state, raw, int dist_on, int n_out, qdel,
+                _Reference reference not None):
     """(dx, outputs) of closed loop `index` at one state; qdel: the delayed angles (None: Taylor)."""
     cdef loop_fn f = loop_pointer(model, index)
     if f == NULL:
         raise IndexError(f"model {model} has no closed loop {index}")
     cdef const unsigned char *p = _record(model, raw)
-    cdef trig_fn ref = trig_pointer(model, 0)
+    cdef Reference rr = reference.bound(p)
+    cdef double ref[3 * MAX_JOINTS]
     cdef double[::1] d
     cdef const double *dp = NULL
     if qdel is not None:
@@ -85,20 +88,19 @@ def closed_loop(int model, int index, double t, double[::1] state, raw, int dist
     cdef double[::1] ov = out
     cdef double trig[2 * MAX_JOINTS]
     with nogil:
-        ref(t, p, trig)
-        f(t, &state[0], p, dist_on, trig, dp, &dv[0], &ov[0])
+        reference_eval(&rr, t, ref)
+        f(t, &state[0], p, dist_on, trig, ref, dp, &dv[0], &ov[0])
     return dx, out
 
 
 cdef int _system(System *s, int model, int index, const void *p, int n, int n_out, int joints, double h,
-                 long k_on) except -1:
+                 long k_on, _Reference reference) except -1:
     s.f = loop_pointer(model, index)
-    s.ref = trig_pointer(model, 0)
-    if s.f == NULL or s.ref == NULL:
+    if s.f == NULL:
         raise IndexError(f"model {model} has no closed loop {index}")
-    if joints > MAX_JOINTS or joints < 1 or n < 2 * joints:
-        raise ValueError(f"{joints} joints, {n} states: at most {MAX_JOINTS} joints")
-    s.p, s.n, s.n_out, s.n_trig, s.h, s.k_on, s.delay = p, n, n_out, 2 * joints, h, k_on, NULL
+    if joints > MAX_JOINTS or joints < 1 or n < 2 * joints or reference is None or reference.joints != joints:
+        raise ValueError(f"{joints} joints, {n} states, a reference of as many joints: at most {MAX_JOINTS} joints")
+    s.p, s.n, s.n_out, s.n_trig, s.h, s.k_on, s.delay, s.ref = p, n, n_out, 0, h, k_on, NULL, NULL
     return 0
 
 
@@ -130,10 +132,11 @@ cdef class _Delay:
 cdef class Stepper:
     """One closed loop advanced step by step from Python: the run loop of `run`, the same numbers bit for bit.
 
-    model, index: the closed loop (exogen.models tables); raw: the parameter record's bytes; delay: a
-    _Delay or None; sampler: a _Sampled or None.
+    model, index: the closed loop (exogen.models tables); raw: the parameter record's bytes; reference:
+    the _Reference it tracks; delay: a _Delay or None; sampler: a _Sampled or None.
     """
     cdef System s
+    cdef Reference rr
     cdef Track *tr
     cdef Sampler *smp
     cdef double *buf
@@ -146,16 +149,20 @@ cdef class Stepper:
     cdef readonly int n
 
     def __cinit__(self, int model, int index, raw, double[::1] x0, int n_out, int joints, double h, long k_on,
-                  long n_steps, _Delay delay=None, _Sampled sampler=None):
+                  long n_steps, _Delay delay, _Sampled sampler, _Reference reference not None):
         cdef const unsigned char *p = _record(model, raw)
-        self.keep = (np.frombuffer(bytes(raw), dtype=np.uint8).copy(), delay, sampler)
+        self.keep = (np.frombuffer(bytes(raw), dtype=np.uint8).copy(), delay, sampler, reference)
         cdef const unsigned char[::1] own = self.keep[0]
-        _system(&self.s, model, index, &own[0], x0.shape[0], n_out, joints, h, k_on)
+        _system(&self.s, model, index, &own[0], x0.shape[0], n_out, joints, h, k_on, reference)
+        self.rr = reference.bound(&own[0])
+        self.s.ref = &self.rr
         if delay is not None:
             self.s.delay = &delay.d
         if sampler is not None and sampler.samples < n_steps // sampler.s.n_sub + 1:
             raise ValueError(f"the sampler has {sampler.samples} noise rows, the run takes more")
         self.smp = NULL if sampler is None else &sampler.s
+        if sampler is not None:
+            sampler.s.ref = &self.rr
         self.n, self.k, self.n_steps = x0.shape[0], 0, n_steps
         cdef int n = self.n
         self.buf = <double *>malloc((n + work_size(n, n_out, joints) + 6 * joints) * sizeof(double))
@@ -165,7 +172,7 @@ cdef class Stepper:
         self.trig = self.work + work_size(n, n_out, joints)
         for i in range(n):
             self.x[i] = x0[i]
-        self.s.ref(0.0, self.s.p, self.trig)
+        ref_start(&self.s, 0, self.work)
 
     def __dealloc__(self):
         free(self.buf)
@@ -231,21 +238,23 @@ cdef class Stepper:
 
 
 def run(int model, int index, raw, double[::1] x0, int n_out, int joints, double h, long n_steps, long decimate,
-        long k_on, _Delay delay=None, _Sampled sampler=None):
+        long k_on, _Delay delay, _Sampled sampler, _Reference reference not None):
     """Integrate n_steps of RK4 from x0, storing every decimate-th step: a fresh Stepper's record()."""
     if n_steps < 1:
         raise ValueError("n_steps must be >= 1")
-    return Stepper(model, index, raw, x0, n_out, joints, h, k_on, n_steps, delay, sampler).record(decimate)
+    return Stepper(model, index, raw, x0, n_out, joints, h, k_on, n_steps, delay, sampler,
+                   reference).record(decimate)
 
 
 def run_batch_chunk(int model, int ideal, int extended, raw, unsigned char[::1] use_extended, double[:, ::1] x,
                     double h, long n_steps, long[::1] k_on, long decimate, traj, double[:, ::1] met,
-                    double[::1] t_bad, int n_out, int[::1] q_index, int[::1] qd_index, Py_ssize_t start,
-                    Py_ssize_t stop):
+                    double[::1] t_bad, int n_out, int[::1] q_index, int[::1] qd_index, _Reference reference,
+                    Py_ssize_t start, Py_ssize_t stop):
     """Runs start..stop of a batch, in place on x (N, n), met (N, 6 joints), t_bad (N,), traj or None.
 
     Each run is `run`'s loop with its record (raw: N records' bytes), its kernel (closed loop `ideal`,
-    or `extended` where use_extended[i]) and its k_on, so its numbers equal simulate()'s bit for bit.
+    or `extended` where use_extended[i]), its k_on and the reference (a sine's from its own record), so
+    its numbers equal simulate()'s bit for bit.
     Releases the GIL: call it from several threads on disjoint ranges.
     """
     cdef Py_ssize_t N = x.shape[0], size = params_size(model)
@@ -255,9 +264,10 @@ def run_batch_chunk(int model, int ideal, int extended, raw, unsigned char[::1] 
             and use_extended.shape[0] == N and qd_index.shape[0] == joints and 0 <= start <= stop <= N):
         raise ValueError("batch buffers disagree with the number of runs")
     cdef System s
-    _system(&s, model, ideal, pp, n, n_out, joints, h, 0)
+    cdef Reference rr
+    _system(&s, model, ideal, pp, n, n_out, joints, h, 0, reference)
     cdef loop_fn f_ideal = s.f
-    _system(&s, model, extended, pp, n, n_out, joints, h, 0)
+    _system(&s, model, extended, pp, n, n_out, joints, h, 0, reference)
     cdef loop_fn f_ext = s.f
     cdef double[:, :, ::1] tv
     cdef Store st
@@ -289,7 +299,9 @@ def run_batch_chunk(int model, int ideal, int extended, raw, unsigned char[::1] 
             memset(tr.prev, 0, joints * sizeof(double))
             tr.met = &met[r, 0]
             t_bad[r] = NAN
-            s.ref(0.0, s.p, trig)
+            rr = reference.bound(pp + r * size)
+            s.ref = &rr
+            ref_start(&s, 0, work)
             k = advance(&s, &x[r, 0], 0, n_steps + 1, n_steps, stp, &tr, NULL, work, trig)
             if k < 0:
                 t_bad[r] = -k * h

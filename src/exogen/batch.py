@@ -5,7 +5,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from . import models, stability
+from . import desired, models, stability
 from .models import native, shown
 from .params import extended, validate_records
 from .scenario import Scenario
@@ -109,9 +109,9 @@ def simulate_batch(scenario, params, threads=1, trajectories=False, decimate=1, 
         flat = np.ascontiguousarray(params.view(np.float64).reshape(n, -1))
         ext = bool(extended(params).any())            # one kernel family for the whole batch
         angles = np.array(m.meta["angles"][scenario.kernel_mode], dtype=np.intc)
-        rows = np.array([m.meta["reference_outputs"].index(f"q{i + 1}d") for i in range(J)], dtype=np.intc)
         args = (m.index, m.lane_index(scenario.kernel_mode, scenario.model, ext), flat, x, scenario.h,
-                scenario.n_steps, k_on, decimate, traj, met, t_bad, angles, q_index, rows)
+                scenario.n_steps, k_on, decimate, traj, met, t_bad, angles, q_index,
+                desired.from_scenario(scenario).native(params.dtype, "_lanes"))
         lanes = native("_lanes")
         runner, step = lanes.run_lanes_chunk, lanes.LANES
     else:
@@ -120,7 +120,7 @@ def simulate_batch(scenario, params, threads=1, trajectories=False, decimate=1, 
         args = (m.index, m.loop_index(scenario.kernel_mode, scenario.model, False),
                 m.loop_index(scenario.kernel_mode, scenario.model, True), models.check_record(
                     scenario.model_file, params, n), use_ext, x, scenario.h, scenario.n_steps, k_on, decimate,
-                traj, met, t_bad, len(m.outputs), q_index, qd_index)
+                traj, met, t_bad, len(m.outputs), q_index, qd_index, desired.from_scenario(scenario).native(params.dtype))
         runner, step = native().run_batch_chunk, 1
     # chunk boundaries on whole groups of lanes, so that results do not depend on the thread count
     groups = -(-n // step)

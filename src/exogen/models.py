@@ -216,15 +216,19 @@ class Model:
             out[name], at = slice(at, at + size), at + size
         return out
 
-    def closed_loop(self, mode, t, state, params, dist_on=False, variant="lagrangian", extended=False, qdel=None):
+    def closed_loop(self, mode, t, state, params, dist_on=False, variant="lagrangian", extended=False, qdel=None,
+                    reference=None):
         """(dx, outputs) of one closed loop at one state (eq. 1-29); qdel: q_i(t - r_ij), (n, 2), or the
-        Taylor delay (eq. 7-8) when None."""
+        Taylor delay (eq. 7-8) when None; reference: an exogen.desired.Desired, or None for the record's
+        sine (section 6.1)."""
         index = self.loop_index(mode, variant, extended)
         x = as_vector(state, len(self.states(mode)), "state")
         d = None if qdel is None else as_vector(np.asarray(qdel, dtype=float).reshape(-1), 2 * self.n, "qdel")
         t = float(as_vector(t, 1, "t")[0])
+        from .desired import Desired
+        ref = (reference or Desired("sine", self.n)).native(params_dtype(self.name))
         return native().closed_loop(self.index, index, t, x, check_record(self.name, params), int(bool(dist_on)),
-                                   len(self.outputs), d)
+                                   len(self.outputs), d, ref)
 
 
 def controller_sources(name):

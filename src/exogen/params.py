@@ -50,7 +50,8 @@ def build_params(scenario):
     p["kp"], p["kd"] = kp_kd(scenario)
     p["alpha"], p["theta"] = c["alpha"], c["theta"]
     r = scenario.data["reference"]
-    p["ref_amp"], p["ref_freq"], p["ref_offset"] = r["amp"], r["freq"], r["offset"]
+    if r.get("kind", "sine") == "sine":          # the other kinds are not in the record (exogen.desired)
+        p["ref_amp"], p["ref_freq"], p["ref_offset"] = r["amp"], r["freq"], r["offset"]
     ia = scenario.data["interaction"]
     p["k"] = ia.get("k", MODEL_FILES[scenario.model_file]["defaults"]["k"])
     p["r"] = np.zeros((n, 2)) if ia["delay"] == "none" else ia["r"]

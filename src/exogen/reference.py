@@ -11,12 +11,13 @@ from types import SimpleNamespace
 import numpy as np
 
 
-def prepare(params):
-    """Parameters as plain numbers: floats for one record, (N,) arrays for a record array."""
+def prepare(params, desired=None):
+    """Parameters as plain numbers: floats for one record, (N,) arrays for a record array; desired: the
+    scenario's exogen.desired.Desired (None: the record's sine)."""
     p = np.asarray(params)
     one = p.ndim == 0
     get = (lambda a: float(a)) if one else (lambda a: np.ascontiguousarray(a, dtype=float))
-    P = SimpleNamespace(scalar=one)
+    P = SimpleNamespace(scalar=one, desired=None if desired is None or desired.kind == "sine" else desired)
     for where in ("plant", "ctrl"):
         m = p[where]
         setattr(P, where, SimpleNamespace(**{f"{k}{i + 1}": get(m[k][..., i]) for k in "mldI" for i in range(2)},
@@ -59,8 +60,22 @@ def solve(M11, M12, M22, r1, r2):
     return (M22 * r1 - M12 * r2) / det, (M11 * r2 - M12 * r1) / det
 
 
+def desired_signal(d, t):
+    """(q_d, qdot_d, qddot_d), arrays (J,), of a fourier or table reference at t (docs/references.md):
+    the series and its derivatives written out; the table by scipy's own spline object."""
+    if d.kind == "fourier":
+        kw = d.w * np.arange(1, d.a.shape[1] + 1)
+        c, s = np.cos(kw * t), np.sin(kw * t)
+        return d.a0 + d.a @ c + d.b @ s, d.b @ (kw * c) - d.a @ (kw * s), -(d.a @ (kw**2 * c) + d.b @ (kw**2 * s))
+    ext = "periodic" if d.periodic else True
+    return tuple(np.asarray(d.spline(t, nu, extrapolate=ext)) for nu in range(3))
+
+
 def reference_signal(P, t, i):
-    """q_d,i = amp sin(freq t) + offset, and its first two derivatives (section 6.1)."""
+    """q_d,i = amp sin(freq t) + offset, and its first two derivatives (section 6.1); or the scenario's
+    fourier or table reference (desired_signal)."""
+    if P.desired is not None:
+        return tuple(float(v[i - 1]) for v in desired_signal(P.desired, t))
     A, w, o = getattr(P, f"ref_amp{i}"), getattr(P, f"ref_freq{i}"), getattr(P, f"ref_offset{i}")
     s, c = P.sin(w * t), P.cos(w * t)
     return A * s + o, A * w * c, -A * w**2 * s
@@ -163,7 +178,8 @@ def _run(mode, variant, P, s, h, n_steps, k_on, store):
 
 def simulate(scenario, store=True):
     """One scenario on the reference, in Python floats: (t, states (n+1, k), outputs (n+1, 12))."""
-    P = prepare(scenario.params())
+    from .desired import from_scenario
+    P = prepare(scenario.params(), from_scenario(scenario))
     s = [float(v) for v in scenario.initial_state()]
     final, states, outputs = _run(scenario.kernel_mode, scenario.model, P, s, scenario.h, scenario.n_steps,
                                   scenario.k_on, store)

@@ -131,7 +131,6 @@ class Sampling:
         self.n_sub = int(round(1.0 / (sc.rate_hz * sc.h)))
         self.noise = measurement_noise(sc, sc.n_steps // self.n_sub + 1)
         p = sc.params()
-        self.reference = [np.ascontiguousarray(p[k], dtype=float) for k in ("ref_amp", "ref_freq", "ref_offset")]
         xhat0 = np.array(sc.data["initial"].get("xhat", [0.0] * 2 * sc.n_joints))
         # the observer state: the scenario's initial estimate, z = -alpha what (tauhat(0) = 0), eta = 0
         self.s0 = np.concatenate([xhat0, -p["alpha"] * xhat0[1::2], np.zeros(sc.n_joints)])
@@ -141,7 +140,7 @@ class Sampling:
         ctrl.set_observer(self.s0)
         u = models.model(self.scenario.model_file).states("driven").index("u1")
         return ctrl._c.sampler(self.n_sub, self.noise, self.scenario.data.get("sensor", {}).get(
-            "quantization_rad", 0.0), *self.reference, u)
+            "quantization_rad", 0.0), u)
 
 
 def driven_state(scenario):

@@ -14,6 +14,7 @@ from importlib import resources
 
 import numpy as np
 
+from . import desired
 from .errors import ScenarioError
 from .params import build_params, initial_state
 from .safety import huge_int, name_problem, read_text
@@ -32,7 +33,7 @@ def _merge(where, base, doc):
         # the values the document keeps must fit the new model's joints
         for key, section in base.items():
             for sub, v in (section.items() if isinstance(section, dict) else ()):
-                if SCHEMA[key][sub].kind in ("joints", "vector", "matrix") and sub not in doc.get(key, {}):
+                if SCHEMA[key][sub].kind in ("joints", "vector", "matrix", "harmonics") and sub not in doc.get(key, {}):
                     _check(where, f"{key}.{sub}", SCHEMA[key][sub], v, n)
     for key, value in doc.items():
         spec = SCHEMA.get(key)
@@ -96,15 +97,16 @@ def available():
 
 
 def _read(name_or_path):
-    """(source, text) of a scenario: a path (a .toml suffix or a path separator) or a bundled name."""
+    """(source, text, folder) of a scenario: a path (a .toml suffix or a path separator) or a bundled name;
+    folder: where the files it names (reference.file) are."""
     s = str(name_or_path)
     if isinstance(name_or_path, os.PathLike) or s.endswith(".toml") or "/" in s or os.sep in s:
-        return s, read_text(s, "scenario file")
+        return s, read_text(s, "scenario file"), os.path.dirname(os.path.abspath(s))
     res = scenario_dir() / f"{s}.toml"
     if not res.is_file():
         raise ScenarioError(f"unknown scenario {s!r}; available: {', '.join(available())} "
                             f"(a file needs a .toml suffix or a path separator)")
-    return f"scenarios/{s}.toml", res.read_text(encoding="utf-8")
+    return f"scenarios/{s}.toml", res.read_text(encoding="utf-8"), str(scenario_dir())
 
 
 def _defaults():
@@ -120,20 +122,20 @@ def load_scenario(name_or_path, overrides=None):
 
     overrides: strings 'section.key=value', or a dict {section: {key: value}}.
     """
-    source, text = _read(name_or_path)
+    source, text, folder = _read(name_or_path)
     try:
         doc = tomllib.loads(text)
     except tomllib.TOMLDecodeError as e:
         raise ScenarioError(f"{source}: not valid TOML: {e}") from None
     _check_safe(source, doc)
     if not overrides:
-        return from_document(doc, source)
+        return from_document(doc, source, folder=folder)
     try:
-        from_document(doc, source)
+        from_document(doc, source, folder=folder)
     except ScenarioError:
-        return from_document(doc, source, overrides)     # the overrides may complete the file
+        return from_document(doc, source, overrides, folder)     # the overrides may complete the file
     try:
-        return from_document(doc, source, overrides)
+        return from_document(doc, source, overrides, folder)
     except ScenarioError as e:
         # the file alone is valid: what fails is the overrides', so blame them
         msg = str(e)
@@ -166,11 +168,12 @@ def check_t_on(sc, overrides=None):
                             f"(simulation.duration = {sc.duration:g} s); allowed 0 <= t_on <= duration")
 
 
-def from_document(doc, source="<document>", overrides=None):
-    """Validate a scenario document (a dict as tomllib gives) and overrides into a Scenario."""
+def from_document(doc, source="<document>", overrides=None, folder=None):
+    """Validate a scenario document (a dict as tomllib gives) and overrides into a Scenario; folder: where
+    the files it names are (reference.file; default the current folder)."""
     _check_safe(source, doc)
     data = _merge(Where(source), _defaults(), doc)
-    return Scenario(data=_apply_overrides(data, overrides), source=source)
+    return Scenario(data=_apply_overrides(data, overrides), source=source, folder=folder or os.getcwd())
 
 
 def _apply_overrides(data, overrides):
@@ -185,12 +188,15 @@ class Scenario:
 
     data: dict
     source: str = "<document>"
+    #: the folder the files it names are read from (reference.file)
+    folder: str = "."
     _params: np.ndarray = field(default=None, repr=False, compare=False)
     #: what checks of this (immutable) scenario found, so that they run once (stability.check)
     cache: dict = field(default_factory=dict, repr=False, compare=False)
 
     def __post_init__(self):
         self._require()
+        desired.from_scenario(self)
         object.__setattr__(self, "_params", build_params(self))
         self._validate()
 
@@ -344,7 +350,7 @@ class Scenario:
 
     def replace(self, overrides):
         """A new Scenario with overrides ('section.key=value' strings or a dict) applied."""
-        return Scenario(data=_apply_overrides(self.data, overrides), source=self.source)
+        return Scenario(data=_apply_overrides(self.data, overrides), source=self.source, folder=self.folder)
 
     def to_toml(self):
         """The fully resolved document as TOML text, the model file's defaults written out."""

@@ -24,7 +24,7 @@ MAX_STEPS = 10**9
 class Field:
     """One scenario key: its kind, its allowed range and its meaning."""
 
-    kind: str            # "str", "choice", "bool", "number", "joints", "vector", "matrix"
+    kind: str            # "str", "choice", "bool", "number", "joints", "vector", "matrix", "harmonics"
     doc: str
     low: float = None    # numbers: inclusive lower bound unless strict
     strict: bool = False
@@ -54,9 +54,21 @@ SCHEMA = {
               "friction_fc": Field("joints", "unmodelled Coulomb friction Fc [N m], as Fc tanh(qdot/eps)", 0.0),
               "friction_eps": _pos("velocity scale eps of the smooth Coulomb term [rad/s]", "number")},
     "actuator": {"tau_max": _pos("actuator limit |tau| <= tau_max [N m]; absent: none")},
-    "reference": {"amp": Field("joints", "reference amplitude [rad]"),
-                  "freq": Field("joints", "reference frequency [rad/s]"),
-                  "offset": Field("joints", "reference offset [rad]")},
+    "reference": {"kind": Field("choice", "the reference q_d (docs/references.md): amp sin(freq t) + offset, a "
+                                          "Fourier series, or a recorded table", choices=("sine", "fourier", "table"),
+                                  optional=True),
+                  "amp": Field("joints", "sine: reference amplitude [rad]", optional=True),
+                  "freq": Field("joints", "sine: reference frequency; fourier: the base frequency (one number) "
+                                          "[rad/s]", optional=True),
+                  "offset": Field("joints", "sine: reference offset [rad]", optional=True),
+                  "a0": Field("joints", "fourier: mean angle a0 per joint [rad]", optional=True),
+                  "a": Field("harmonics", "fourier: a[i][k], cosine coefficient of harmonic k + 1 of joint i [rad]",
+                             optional=True),
+                  "b": Field("harmonics", "fourier: b[i][k], sine coefficient of harmonic k + 1 of joint i [rad]",
+                             optional=True),
+                  "file": Field("str", "table: CSV of t [s], then q_d [rad] per joint, relative to the scenario's "
+                                       "folder", optional=True),
+                  "periodic": Field("bool", "table: repeat it with period t_last - t_first", optional=True)},
     "controller": {"Tp": _pos("prediction horizon of the gain sets [s]", "number"),
                    "kp": _pos("position gains, gains = 'custom' only [1/s^2]"),
                    "kd": _pos("velocity gains, gains = 'custom' only [1/s]"),
@@ -138,6 +150,11 @@ def _check(where, key, f, v, n=None):
             extra = " (or one number for all joints)" if f.kind == "joints" else ""
             where.fail(key, f"expected a list of {size} numbers{extra} ({f.doc}), got {v!r}")
         return [_check_number(where, f"{key}[{i}]", f, e) for i, e in enumerate(v)]
+    if f.kind == "harmonics":
+        if not (isinstance(v, list) and len(v) == n and all(isinstance(r, list) and r for r in v)
+                and len({len(r) for r in v}) == 1):
+            where.fail(key, f"expected {n} rows (one per joint) of K >= 1 numbers each ({f.doc}), got {v!r}")
+        return [[_check_number(where, f"{key}[{i}][{j}]", f, e) for j, e in enumerate(r)] for i, r in enumerate(v)]
     if f.kind == "matrix":
         if not (isinstance(v, list) and len(v) == n and all(isinstance(r, list) and len(r) == 2 for r in v)):
             where.fail(key, f"expected {n} rows of 2 numbers ({f.doc}), got {v!r}")

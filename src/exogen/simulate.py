@@ -3,7 +3,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from . import models, sampled, stability
+from . import desired, models, sampled, stability
 from .models import native, shown
 from .errors import SimulationDiverged
 from .params import extended
@@ -52,6 +52,7 @@ class Loop:
         mode = "driven" if sc.rate_hz is not None else sc.kernel_mode
         self.index = self.model.loop_index(mode, sc.model, extended(self.params))
         self.raw = models.check_record(sc.model_file, self.params)
+        self.reference = desired.from_scenario(sc).native(self.params.dtype)
         self.n_out = len(self.model.outputs)
         self.sampler = sampled.Sampling(sc) if sc.rate_hz is not None else None
         self.x0 = sampled.driven_state(sc) if self.sampler is not None else sc.initial_state()
@@ -97,7 +98,8 @@ def simulate(scenario, decimate=1):
     sampler = None if loop.sampler is None else loop.sampler.fresh()
     t, states, outputs, log, bad = native().run(
         loop.model.index, loop.index, loop.raw, np.ascontiguousarray(loop.x0, dtype=float), loop.n_out,
-        loop.model.n, sc.h, sc.n_steps, int(min(decimate, sc.n_steps + 1)), sc.k_on, loop.delay(), sampler)
+        loop.model.n, sc.h, sc.n_steps, int(min(decimate, sc.n_steps + 1)), sc.k_on, loop.delay(), sampler,
+        loop.reference)
     result = loop.result(t, states, outputs, log)
     if bad is not None:
         raise SimulationDiverged(bad[0], bad[1], result)
@@ -119,7 +121,7 @@ class Stepper:
         self._sampler = None if loop.sampler is None else loop.sampler.fresh()
         self._core = native().Stepper(loop.model.index, loop.index, loop.raw,
                                      np.ascontiguousarray(loop.x0, dtype=float), loop.n_out, loop.model.n, sc.h,
-                                     sc.k_on, sc.n_steps, loop.delay(), self._sampler)
+                                     sc.k_on, sc.n_steps, loop.delay(), self._sampler, loop.reference)
         self.step = self._core.step      # the compiled step itself: no Python frame per call
 
     def step(self, n=1):

@@ -9,7 +9,7 @@ theta, the plant and the interaction all enter it.
 """
 import numpy as np
 
-from . import models
+from . import desired, models
 from .errors import ScenarioError
 from .params import extended
 
@@ -25,13 +25,13 @@ def jacobian(scenario, t, x, params=None):
     p = scenario.params() if params is None else params
     index = m.loop_index(scenario.kernel_mode, scenario.model, extended(p))
     raw, on, n_out = models.check_record(scenario.model_file, p), int(t >= scenario.t_on), len(m.outputs)
-    run = models.native().closed_loop
+    run, ref = models.native().closed_loop, desired.from_scenario(scenario).native(p.dtype)
     x = np.array(x, dtype=float)
     A = np.empty((len(x), len(x)))
     for j in range(len(x)):
         e = np.zeros(len(x))
         e[j] = 1e-6 * max(1.0, abs(x[j]))
-        f = [run(m.index, index, float(t), x + s * e, raw, on, n_out)[0] for s in (1, -1)]
+        f = [run(m.index, index, float(t), x + s * e, raw, on, n_out, None, ref)[0] for s in (1, -1)]
         A[:, j] = (f[0] - f[1]) / (2 * e[j])
     return A
 

@@ -55,6 +55,10 @@ def check(sc, kind):
     if kind != "plant" and sc.rate_hz is None:
         raise ScenarioError(f"{sc.source}: controller.rate_hz: missing; the {kind} FMU runs the embedded "
                             f"controller (e.g. --set controller.rate_hz=1000)")
+    ref_kind = sc.data["reference"].get("kind", "sine")
+    if ref_kind != "sine":
+        raise ScenarioError(f"{sc.source}: reference.kind: {ref_kind!r}; the FMUs take kind = 'sine' only (its amp, "
+                            f"freq, offset are FMU parameters; the controller FMU also reads q_d from its inputs)")
     if kind == "closed-loop":
         stability.check(sc)           # as exogen.simulate
 

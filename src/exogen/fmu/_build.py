@@ -102,8 +102,7 @@ def config_header(sc, kind, lay, identifier, guid, noise_rows):
     lines += [f'#define EXO_CAUSALITY "{lay.causality}"',
               "#define EXO_START {" + ", ".join(_c_double(x) for x in lay.start) + "}"]
     if kind != "controller":
-        lines += [f'#include "{name}_kernels.h"', f"#define EXO_LOOP {loop}", f"#define EXO_LOOP_X {loop}_x",
-                  f"#define EXO_TRIG {name}_reference_trig"]
+        lines += [f'#include "{name}_kernels.h"', f"#define EXO_LOOP {loop}", f"#define EXO_LOOP_X {loop}_x"]
     return "\n".join(lines + _config_controller(sc, kind) + ["#endif", ""])
 
 
@@ -125,7 +124,7 @@ def write_sources(folder, sc, kind, config):
         if not (gen / f).is_file():
             raise FmuError(f"{gen / f}: missing (run `make derive`)")
         shutil.copy(gen / f, src / f)
-    for f in ("loop.h", "metrics.h"):
+    for f in ("loop.h", "metrics.h", "reference.h"):
         shutil.copy(NATIVE / f, src / f)
     for h in fmi_headers():
         shutil.copy(h, src / h.name)

@@ -27,7 +27,7 @@
 
 #define EXO_HAS_PLANT (EXO_KIND != EXO_KIND_CONTROLLER)
 #define EXO_HAS_CTRL (EXO_KIND != EXO_KIND_PLANT)
-#define EXO_WORK (5 * EXO_N_STATE + EXO_N_OUT + 2 * EXO_J)
+#define EXO_WORK (5 * EXO_N_STATE + EXO_N_OUT + 11 * EXO_J)
 
 enum { ST_INSTANTIATED, ST_INIT, ST_STEP, ST_TERMINATED, ST_ERROR };
 
@@ -47,6 +47,7 @@ typedef struct {
     double x[EXO_N_STATE];
     double work[EXO_WORK];
     double trig[6 * EXO_J];
+    exo_reference ref;                   /* the sine reference of the record (reference.h): amp, freq, offset */
 #if EXO_HAS_PLANT
     exo_system sys;
     exo_delay delay;
@@ -204,7 +205,7 @@ static int fmu_apply(exo_fmu *m)
         return 1;
 #if EXO_HAS_PLANT
     m->sys.f = fmu_kernel(&m->r.rec);
-    EXO_TRIG((double)m->k * m->sys.h, &m->r.rec, m->trig);
+    exo_ref_start(&m->sys, m->k, m->work);
 #endif
 #if EXO_HAS_CTRL
     fmu_fill_cparams(&m->cp, &m->r.rec, m->r.v[EXO_VR_TS]);
@@ -256,17 +257,17 @@ static int fmu_delay_start(exo_fmu *m)
     return 0;
 }
 
-/* The system of the run loop, the state x(start) with no torque held, the reference's sin and cos. */
+/* The system of the run loop, the state x(start) with no torque held, the reference at the start. */
 static int fmu_plant_start(exo_fmu *m)
 {
     exo_system *s = &m->sys;
     const double h = m->r.v[EXO_VR_H];
     s->f = fmu_kernel(&m->r.rec);
-    s->ref = EXO_TRIG;
+    s->ref = &m->ref;
     s->p = &m->r.rec;
     s->n = EXO_N_STATE;
     s->n_out = EXO_N_OUT;
-    s->n_trig = 2 * EXO_J;
+    s->n_trig = 0;
     s->h = h;
     s->delay = NULL;
     if (!(h > 0) || !isfinite(h))
@@ -279,7 +280,7 @@ static int fmu_plant_start(exo_fmu *m)
     memcpy(m->x, m->r.v + EXO_VR_X0, 2 * EXO_J * sizeof(double));
     if (EXO_EXACT_DELAY && fmu_delay_start(m))
         return 1;
-    EXO_TRIG((double)m->k * h, &m->r.rec, m->trig);
+    exo_ref_start(s, m->k, m->work);
     return 0;
 }
 
@@ -370,9 +371,7 @@ static int fmu_closed_start(exo_fmu *m)
     smp->log = NULL;
     smp->noise = m->noise;
     smp->quantum = m->r.v[EXO_VR_QUANTIZATION];
-    smp->amp = m->r.rec.ref_amp;
-    smp->freq = m->r.rec.ref_freq;
-    smp->offset = m->r.rec.ref_offset;
+    smp->ref = &m->ref;
     smp->status = 0;
     smp->faults = 0;
     if (fmu_noise_rows(m, m->k))
@@ -406,7 +405,6 @@ static fmi2Status fmu_ctrl_sample(exo_fmu *m)
 {
     double q[EXO_J], qd[3 * EXO_J], tau[EXO_J];
     const double t = (double)m->k * m->r.v[EXO_VR_TS], quantum = m->r.v[EXO_VR_QUANTIZATION];
-    const exo_params *p = &m->r.rec;
     for (int i = 0; i < EXO_J; ++i) {
         q[i] = m->r.v[EXO_VR_Q + i];
         if (quantum > 0)
@@ -415,13 +413,10 @@ static fmi2Status fmu_ctrl_sample(exo_fmu *m)
             qd[i] = m->r.v[EXO_VR_Q_D + i];
             qd[EXO_J + i] = m->r.v[EXO_VR_QDOT_D + i];
             qd[2 * EXO_J + i] = m->r.v[EXO_VR_QDDOT_D + i];
-        } else {
-            const double s = sin(p->ref_freq[i] * t), c = cos(p->ref_freq[i] * t);
-            qd[i] = p->ref_amp[i] * s + p->ref_offset[i];
-            qd[EXO_J + i] = p->ref_amp[i] * p->ref_freq[i] * c;
-            qd[2 * EXO_J + i] = -p->ref_amp[i] * p->ref_freq[i] * p->ref_freq[i] * s;
         }
     }
+    if (!m->ref_inputs)
+        exo_reference_eval(&m->ref, t, qd);
     const int status = fmu_ctrl_step(&m->ctrl, &m->cp, q, m->r.v + EXO_VR_QDOT, qd, qd + EXO_J, qd + 2 * EXO_J, tau);
     for (int i = 0; i < EXO_J; ++i)
         m->r.v[EXO_VR_TAU + i] = tau[i];
@@ -561,6 +556,11 @@ fmi2Component fmi2Instantiate(fmi2String name, fmi2Type type, fmi2String guid, f
     if (m == NULL)
         return NULL;
     memset(m, 0, sizeof *m);             /* allocateMemory is calloc's, but a host's may not clear */
+    m->ref.kind = EXO_REF_SINE;          /* the FMUs take the sine reference only (exogen.fmu.check) */
+    m->ref.joints = EXO_J;
+    m->ref.amp = m->r.rec.ref_amp;
+    m->ref.freq = m->r.rec.ref_freq;
+    m->ref.offset = m->r.rec.ref_offset;
     memcpy((void *)&m->cb, cb, sizeof m->cb);
     snprintf(m->name, sizeof m->name, "%s", name != NULL ? name : EXO_MODEL_IDENTIFIER);
     m->logging = loggingOn != fmi2False;

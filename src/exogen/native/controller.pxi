@@ -66,19 +66,19 @@ cdef class Controller:
         self.log_(self.c, &ov[0])
         return out
 
-    def sampler(self, long n_sub, double[:, ::1] noise, double quantum, double[::1] amp, double[::1] freq,
-                double[::1] offset, int u_index):
-        """The run loop's sampled-data hook (Sampler) around this controller, for one run."""
+    def sampler(self, long n_sub, double[:, ::1] noise, double quantum, int u_index):
+        """The run loop's sampled-data hook (Sampler) around this controller, for one run; it tracks the
+        reference of the Stepper it is given to (Stepper sets its ref)."""
         cdef int J = self.joints
-        if n_sub < 1 or noise.shape[1] != J or amp.shape[0] != J or freq.shape[0] != J or offset.shape[0] != J:
-            raise ValueError("sampler: n_sub >= 1 and noise, reference per joint")
+        if n_sub < 1 or noise.shape[1] != J:
+            raise ValueError("sampler: n_sub >= 1 and noise per joint")
         cdef _Sampled out = _Sampled()
-        out.keep = (self, np.asarray(noise), np.asarray(amp), np.asarray(freq), np.asarray(offset))
+        out.keep = (self, np.asarray(noise))
         out.n_log, out.samples = self.n_log, noise.shape[0]
         out.s.n_sub, out.s.joints, out.s.u_index = n_sub, J, u_index
         out.s.ctrl, out.s.cparams, out.s.step, out.s.log = self.c, self.p, self.step_, self.log_
         out.s.noise, out.s.quantum = &noise[0, 0], quantum
-        out.s.amp, out.s.freq, out.s.offset = &amp[0], &freq[0], &offset[0]
+        out.s.ref = NULL
         out.s.status, out.s.faults = 0, 0
         return out
 

@@ -1,8 +1,9 @@
 # Batches in SIMD lanes: EXO_LANES runs side by side through a model's structure-of-arrays kernels.
-# Included by _native.pyx. The same RK4 and metrics as the scalar loop, per lane. The kernels call
-# no sin or cos: the loop computes the reference's once per distinct time, the angles' at each step's
-# start with glibc's vector variants (libmvec), and at the later stages by the addition formula from
-# the step's start, so results agree with the scalar loop to rounding, not bit for bit.
+# Included by _lanes.pyx. The same RK4 and metrics as the scalar loop, per lane. The kernels call
+# no sin or cos: the loop computes the angles' at each step's start with glibc's vector variants
+# (libmvec), and at the later stages by the addition formula from the step's start; the reference
+# (native/reference.h) once per distinct time for the whole group when its runs share it, else a
+# sine per lane (libmvec). Results agree with the scalar loop to rounding, not bit for bit.
 
 cdef extern from *:
     """
@@ -12,20 +13,31 @@ cdef extern from *:
     __attribute__((simd("notinbranch"), const)) double sin(double);
     __attribute__((simd("notinbranch"), const)) double cos(double);
     #endif
-    /* Rows of (sin, cos) pairs advanced by an angle: sc = (sin(a + d), cos(a + d)) from sc0 = (sin a,
-     * cos a) and dsc = (sin d, cos d), by the addition formula. */
-    static inline void exo_lanes_rotate(int lanes, int pairs, const double *restrict sc0,
-                                        const double *restrict dsc, double *restrict sc) {
-        for (int p = 0; p < pairs; ++p) {
-            const double *restrict s0 = sc0 + (size_t)(2 * p) * lanes, *restrict c0 = s0 + lanes;
-            const double *restrict ds = dsc + (size_t)(2 * p) * lanes, *restrict dc = ds + lanes;
-            double *restrict s = sc + (size_t)(2 * p) * lanes, *restrict c = s + lanes;
+    /* Rows v[0 .. rows - 1] copied into every lane: one reference for the whole group. */
+    static inline void exo_lanes_broadcast(int lanes, int rows, const double *restrict v, double *restrict out) {
+        for (int r = 0; r < rows; ++r) {
+            double *restrict o = out + (size_t)r * lanes;
+            for (int l = 0; l < lanes; ++l) o[l] = v[r];
+        }
+    }
+    /* The sine reference (reference.h exo_reference_sine) per lane, from the amp, freq, offset rows of
+     * the lanes' parameters, into the ref rows (q_d per joint, then qdot_d, then qddot_d). */
+    static inline void exo_lanes_sine(int lanes, int joints, const double *restrict amp,
+                                      const double *restrict freq, const double *restrict off, double t,
+                                      double *restrict ref) {
+        for (int j = 0; j < joints; ++j) {
+            const double *restrict A = amp + (size_t)j * lanes, *restrict F = freq + (size_t)j * lanes;
+            const double *restrict O = off + (size_t)j * lanes;
+            double *restrict q = ref + (size_t)j * lanes, *restrict qd = ref + (size_t)(joints + j) * lanes;
+            double *restrict qdd = ref + (size_t)(2 * joints + j) * lanes;
     #ifdef EXO_OMP_SIMD
     #pragma omp simd
     #endif
             for (int l = 0; l < lanes; ++l) {
-                s[l] = s0[l] * dc[l] + c0[l] * ds[l];
-                c[l] = c0[l] * dc[l] - s0[l] * ds[l];
+                const double s = sin(F[l] * t), c = cos(F[l] * t);
+                q[l] = A[l] * s + O[l];
+                qd[l] = A[l] * F[l] * c;
+                qdd[l] = -A[l] * F[l] * F[l] * s;
             }
         }
     }
@@ -115,7 +127,9 @@ cdef extern from *:
         }
     }
     """
-    void exo_lanes_rotate(int lanes, int pairs, const double *sc0, const double *dsc, double *sc) nogil
+    void exo_lanes_broadcast(int lanes, int rows, const double *v, double *out) nogil
+    void exo_lanes_sine(int lanes, int joints, const double *amp, const double *freq, const double *off, double t,
+                        double *ref) nogil
     void exo_lanes_angle_trig(int lanes, int n_angles, const int *idx, const double *x, double *trig,
                               int first) nogil
     void exo_lanes_angle_trig_from(int lanes, int n_angles, const int *idx, const double *x, const double *xs,
@@ -142,7 +156,7 @@ cdef enum:
 
 
 cdef struct Lanes:
-    # The buffers of one group of EXO_LANES runs (rows of EXO_LANES doubles).
+    # The buffers of one group of EXO_LANES runs (rows of EXO_LANES doubles), and its reference.
     double *P
     double *X
     double *K1
@@ -162,15 +176,18 @@ cdef struct Lanes:
     double *T2
     double *T3
     double *T4
-    double *DH
-    double *DF
-    double *REF
+    double *R1
+    double *R2
+    double *R4
+    double *RV
+    Reference rr
+    int shared
 
 
-cdef double *_lanes_alloc(Lanes *b, int npar, int n, int joints, int rows, int n_ref) noexcept nogil:
+cdef double *_lanes_alloc(Lanes *b, int npar, int n, int joints, int rows) noexcept nogil:
     cdef int L = EXO_LANES
-    cdef double *buf = <double *>malloc((npar + 8 * n + 4 + 2 * joints + 6 * joints + 4 * rows + 2 * n_ref
-                                         + 2 * joints) * L * sizeof(double))
+    cdef double *buf = <double *>malloc(((npar + 8 * n + 4 + 2 * joints + 6 * joints + 4 * rows + 9 * joints) * L
+                                         + 3 * joints) * sizeof(double))
     if buf == NULL:
         return NULL
     b.P = buf
@@ -184,66 +201,77 @@ cdef double *_lanes_alloc(Lanes *b, int npar, int n, int joints, int rows, int n
     b.MET = b.PREV + joints * L
     b.T1 = b.MET + 6 * joints * L
     b.T2, b.T3, b.T4 = b.T1 + rows * L, b.T1 + 2 * rows * L, b.T1 + 3 * rows * L
-    b.DH = b.T1 + 4 * rows * L
-    b.DF = b.DH + n_ref * L
-    b.REF = b.DF + n_ref * L
+    b.R1 = b.T1 + 4 * rows * L
+    b.R2, b.R4 = b.R1 + 3 * joints * L, b.R1 + 6 * joints * L
+    b.RV = b.R1 + 9 * joints * L
     return buf
 
 
-cdef void _lanes_step(Lanes *b, lanes_fn f, int n, int n_ref, int n_angles, const int *angles, double t,
-                      double h, long k) noexcept nogil:
-    """One RK4 step of every lane from (t, X) with stage 1 already in K1 (rk4_step's stages, per lane)."""
+cdef void _lanes_ref(Lanes *b, const Group *c, double t, double *out) noexcept nogil:
+    """The reference at t into the ref rows `out`: once for the group when its runs share it, else a sine
+    per lane from the lanes' parameters (native/reference.h)."""
     cdef int L = EXO_LANES
+    if b.shared:
+        reference_eval(&b.rr, t, b.RV)
+        exo_lanes_broadcast(L, 3 * c.joints, b.RV, out)
+    else:
+        exo_lanes_sine(L, c.joints, b.P + c.ref_rows[0] * L, b.P + c.ref_rows[1] * L, b.P + c.ref_rows[2] * L, t,
+                       out)
+
+
+cdef void _lanes_step(Lanes *b, const Group *c, double t, double h) noexcept nogil:
+    """One RK4 step of every lane from (t, X) with stage 1 already in K1 (rk4_step's stages, per lane)."""
+    cdef int L = EXO_LANES, n = c.n
     cdef double half = 0.5 * h
-    exo_lanes_rotate(L, n_ref // 2, b.T1, b.DH, b.T2)
-    memcpy(b.T3, b.T2, n_ref * L * sizeof(double))
-    exo_lanes_rotate(L, n_ref // 2, b.T1, b.DF, b.T4)
+    cdef lanes_fn f = c.f
+    _lanes_ref(b, c, t + half, b.R2)
+    _lanes_ref(b, c, t + h, b.R4)
     exo_lanes_axpy(n * L, b.XS, b.X, half, b.K1)
-    exo_lanes_angle_trig_from(L, n_angles, angles, b.X, b.XS, b.T1, b.T2, n_ref)
-    f(t + half, b.XS, b.P, b.ON, b.T2, b.K2)
+    exo_lanes_angle_trig_from(L, c.n_angles, c.angles, b.X, b.XS, b.T1, b.T2, 0)
+    f(t + half, b.XS, b.P, b.ON, b.T2, b.R2, b.K2)
     exo_lanes_axpy(n * L, b.XS, b.X, half, b.K2)
-    exo_lanes_angle_trig_from(L, n_angles, angles, b.X, b.XS, b.T1, b.T3, n_ref)
-    f(t + half, b.XS, b.P, b.ON, b.T3, b.K3)
+    exo_lanes_angle_trig_from(L, c.n_angles, c.angles, b.X, b.XS, b.T1, b.T3, 0)
+    f(t + half, b.XS, b.P, b.ON, b.T3, b.R2, b.K3)
     exo_lanes_axpy(n * L, b.XS, b.X, h, b.K3)
-    exo_lanes_angle_trig_from(L, n_angles, angles, b.X, b.XS, b.T1, b.T4, n_ref)
-    f(t + h, b.XS, b.P, b.ON, b.T4, b.K4)
+    exo_lanes_angle_trig_from(L, c.n_angles, c.angles, b.X, b.XS, b.T1, b.T4, 0)
+    f(t + h, b.XS, b.P, b.ON, b.T4, b.R4, b.K4)
     memcpy(b.X0, b.X, n * L * sizeof(double))
     exo_lanes_rk4_update(n, L, b.X, h, b.K1, b.K2, b.K3, b.K4, b.FIN)
+    memcpy(b.R1, b.R4, 3 * c.joints * L * sizeof(double))      # the reference at the next step's start
 
 
-cdef void _lanes_next_trig(Lanes *b, lanes_block_fn ref, int n_ref, int n_angles, const int *angles, long k,
-                           double h) noexcept nogil:
+cdef void _lanes_next_trig(Lanes *b, int n_angles, const int *angles, long k) noexcept nogil:
     """The next step's stage-1 sin and cos: libmvec every REFRESH steps, else by the addition formula."""
     cdef int L = EXO_LANES
     if (k + 1) % REFRESH == 0:
-        ref((k + 1) * h, b.P, b.T2, b.T1)
-        exo_lanes_angle_trig(L, n_angles, angles, b.X, b.T1, n_ref)
+        exo_lanes_angle_trig(L, n_angles, angles, b.X, b.T1, 0)
     else:
-        memcpy(b.T1, b.T4, n_ref * L * sizeof(double))     # the reference at this t + h
-        exo_lanes_angle_trig_from(L, n_angles, angles, b.X0, b.X, b.T1, b.T2, n_ref)
-        memcpy(b.T1 + n_ref * L, b.T2 + n_ref * L, 2 * n_angles * L * sizeof(double))
+        exo_lanes_angle_trig_from(L, n_angles, angles, b.X0, b.X, b.T1, b.T2, 0)
+        memcpy(b.T1, b.T2, 2 * n_angles * L * sizeof(double))
 
 
 def run_lanes_chunk(int model, int index, double[:, ::1] flat, double[:, ::1] x, double h, long n_steps,
                     long[::1] k_on, long decimate, traj, double[:, ::1] met, double[::1] t_bad, int[::1] angles,
-                    int[::1] q_index, int[::1] qd_rows, Py_ssize_t start, Py_ssize_t stop):
+                    int[::1] q_index, _Reference reference not None, Py_ssize_t start, Py_ssize_t stop):
     """Runs start..stop in groups of EXO_LANES, in place on x (N, n), met (N, 6 joints), t_bad (N,), traj or None.
 
     flat: (N, n_params) the parameter records as doubles; angles: the state entries that are angles;
-    q_index: the state entry of each q_i; qd_rows: the row of q_d,i in the reference kernel's output.
+    q_index: the state entry of each q_i; reference: the _Reference every run tracks (a sine's from its
+    own record).
     """
     cdef lanes_fn f = lanes_pointer(model, index)
-    cdef lanes_block_fn ref_trig = lanes_block_pointer(model, 0)
-    cdef lanes_block_fn ref = lanes_block_pointer(model, 1)
-    if f == NULL or ref_trig == NULL or ref == NULL:
+    if f == NULL:
         raise IndexError(f"model {model} has no lane kernel {index}")
     cdef Py_ssize_t N = x.shape[0]
     cdef int n = x.shape[1], L = EXO_LANES, npar = flat.shape[1], joints = q_index.shape[0]
-    cdef int n_angles = angles.shape[0], n_ref = 2 * joints, rows = n_ref + 2 * angles.shape[0]
+    cdef int n_angles = angles.shape[0], rows = 2 * angles.shape[0]
     if not (flat.shape[0] == N and met.shape[0] == N and met.shape[1] == 6 * joints and t_bad.shape[0] == N
-            and k_on.shape[0] == N and qd_rows.shape[0] == joints and n_angles <= MAX_ANGLES
+            and k_on.shape[0] == N and reference.joints == joints and n_angles <= MAX_ANGLES
             and joints <= MAX_JOINTS and 0 <= start <= stop <= N):
         raise ValueError("lane buffers disagree with the number of runs")
+    for i in range(3):
+        if reference.fields[i] < 0 or reference.fields[i] % 8 or reference.fields[i] // 8 + joints > npar:
+            raise ValueError("the reference's fields are not in the records")
     cdef double[:, :, ::1] tv
     cdef double *tp = NULL
     cdef Py_ssize_t samples = 0
@@ -254,14 +282,16 @@ def run_lanes_chunk(int model, int index, double[:, ::1] flat, double[:, ::1] x,
             raise ValueError("trajectory buffer has the wrong shape")
         tp = &tv[0, 0, 0]
     cdef Lanes b
-    cdef double *buf = _lanes_alloc(&b, npar, n, joints, rows, n_ref)
+    cdef double *buf = _lanes_alloc(&b, npar, n, joints, rows)
     if buf == NULL:
         raise MemoryError()
     cdef Group grp
-    grp.f, grp.ref_trig, grp.ref, grp.flat, grp.npar, grp.x, grp.n = f, ref_trig, ref, &flat[0, 0], npar, &x[0, 0], n
+    grp.f, grp.flat, grp.npar, grp.x, grp.n = f, &flat[0, 0], npar, &x[0, 0], n
     grp.h, grp.n_steps, grp.k_on, grp.decimate, grp.traj, grp.samples = h, n_steps, &k_on[0], decimate, tp, samples
     grp.met, grp.t_bad, grp.angles, grp.n_angles = &met[0, 0], &t_bad[0], &angles[0] if n_angles else NULL, n_angles
-    grp.q_index, grp.qd_rows, grp.joints = &q_index[0], &qd_rows[0], joints
+    grp.q_index, grp.joints, grp.reference = &q_index[0], joints, reference.r
+    for i in range(3):
+        grp.fields[i], grp.ref_rows[i] = reference.fields[i], reference.fields[i] // 8
     cdef Py_ssize_t g = start
     with nogil:
         while g < stop:
@@ -271,10 +301,8 @@ def run_lanes_chunk(int model, int index, double[:, ::1] flat, double[:, ::1] x,
 
 
 cdef struct Group:
-    # What every group of a lane chunk shares: the kernels, the runs' inputs and outputs.
+    # What every group of a lane chunk shares: the kernels, the runs' inputs and outputs, the reference.
     lanes_fn f
-    lanes_block_fn ref_trig
-    lanes_block_fn ref
     const double *flat
     int npar
     double *x
@@ -290,12 +318,15 @@ cdef struct Group:
     const int *angles
     int n_angles
     const int *q_index
-    const int *qd_rows
     int joints
+    Reference reference
+    Py_ssize_t fields[3]
+    int ref_rows[3]
 
 
 cdef void _lanes_load(Lanes *b, const Group *c, Py_ssize_t g, Py_ssize_t width) noexcept nogil:
-    """Lanes 0..width-1 take runs g.., idle lanes repeat the last run; metrics and t_bad reset."""
+    """Lanes 0..width-1 take runs g.., idle lanes repeat the last run; metrics and t_bad reset; the group's
+    reference shared unless a sine's amp, freq or offset differ between its lanes."""
     cdef int L = EXO_LANES, i, j, l
     cdef Py_ssize_t run
     for l in range(L):
@@ -309,8 +340,14 @@ cdef void _lanes_load(Lanes *b, const Group *c, Py_ssize_t g, Py_ssize_t width) 
             c.t_bad[run] = NAN
     memset(b.MET, 0, 6 * c.joints * L * sizeof(double))
     memset(b.PREV, 0, c.joints * L * sizeof(double))
-
-
+    b.rr = ref_bound(c.reference, c.fields, <const unsigned char *>(c.flat + g * c.npar))
+    b.shared = 1
+    if b.rr.kind == EXO_REF_SINE:
+        for i in range(3):
+            for j in range(c.joints):
+                for l in range(1, L):
+                    if b.P[(c.ref_rows[i] + j) * L + l] != b.P[(c.ref_rows[i] + j) * L]:
+                        b.shared = 0
 cdef void _lanes_save(Lanes *b, const Group *c, Py_ssize_t run, int l) noexcept nogil:
     cdef int L = EXO_LANES, i, j
     for i in range(c.n):
@@ -326,24 +363,21 @@ cdef void _lanes_error(Lanes *b, const Group *c, double t) noexcept nogil:
     for j in range(c.joints):
         for l in range(L):
             b.E[j * L + l] = b.X[c.q_index[j] * L + l]
-    c.f(t, b.X, b.P, b.ON, b.T1, b.K1)
-    c.ref(t, b.P, b.T1, b.REF)
+    c.f(t, b.X, b.P, b.ON, b.T1, b.R1, b.K1)
     for j in range(c.joints):
         for l in range(L):
-            b.E[j * L + l] -= b.REF[c.qd_rows[j] * L + l]
+            b.E[j * L + l] -= b.R1[j * L + l]
 
 
 cdef void _lanes_group(Lanes *b, const Group *c, Py_ssize_t g, Py_ssize_t width) noexcept nogil:
     """One group of runs from their initial states to n_steps: the lane form of the scalar run loop."""
-    cdef int L = EXO_LANES, i, l, n_ref = 2 * c.joints
+    cdef int L = EXO_LANES, i, l
     cdef Py_ssize_t run, s = 0
     cdef long k = 0
     cdef double h = c.h, t
     _lanes_load(b, c, g, width)
-    c.ref_trig(0.0, b.P, b.T2, b.T1)
-    c.ref_trig(0.5 * h, b.P, b.T2, b.DH)
-    c.ref_trig(h, b.P, b.T2, b.DF)
-    exo_lanes_angle_trig(L, c.n_angles, c.angles, b.X, b.T1, n_ref)
+    _lanes_ref(b, c, 0.0, b.R1)
+    exo_lanes_angle_trig(L, c.n_angles, c.angles, b.X, b.T1, 0)
     while True:
         t = k * h
         for l in range(L):
@@ -357,8 +391,8 @@ cdef void _lanes_group(Lanes *b, const Group *c, Py_ssize_t g, Py_ssize_t width)
             s += 1
         _lanes_error(b, c, t)
         if k < c.n_steps:
-            _lanes_step(b, c.f, c.n, n_ref, c.n_angles, c.angles, t, h, k)
-            _lanes_next_trig(b, c.ref_trig, n_ref, c.n_angles, c.angles, k, h)
+            _lanes_step(b, c, t, h)
+            _lanes_next_trig(b, c.n_angles, c.angles, k)
         exo_metrics_step(L, c.joints, k > 0, h, b.E, b.PREV, b.ON, b.AFTER, b.MET)
         if k < c.n_steps:
             for l in range(width):

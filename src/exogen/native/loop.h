@@ -1,9 +1,10 @@
 /* The one RK4 step and the one run loop (docs/design.md section 7) over any model's closed-loop kernel.
  *
  * Plain C99, header only: exogen._native (src/exogen/native/loop.pxi) and the FMUs (exogen.fmu) compile
- * it. Hooks: the exact-delay history (exo_delay), the sampled-data controller (exo_sampler), stored
- * samples (exo_store) and the tracking metrics (exo_track); each NULL when unused. No allocation, no
- * globals: all state is in the arguments. */
+ * it. The reference q_d, qdot_d, qddot_d comes from one evaluator (reference.h) into the kernels'
+ * `ref` input at t, t + h/2 and t + h. Hooks: the exact-delay history (exo_delay), the sampled-data
+ * controller (exo_sampler), stored samples (exo_store) and the tracking metrics (exo_track); each NULL
+ * when unused. No allocation, no globals: all state is in the arguments. */
 #ifndef EXOGEN_LOOP_H
 #define EXOGEN_LOOP_H
 
@@ -11,13 +12,13 @@
 #include <string.h>
 
 #include "metrics.h"
+#include "reference.h"
 
 #define EXO_MAX_JOINTS 16
 
 /* The kernel ABI of generated/NAME_kernels.h and the controllers' shims (generated/exo_models.pxi). */
 typedef void (*exo_loop_fn)(double t, const double *state, const void *params, int dist_on, const double *trig,
-                            const double *qdel, double *dx, double *out);
-typedef void (*exo_trig_fn)(double t, const void *params, double *out);
+                            const double *ref, const double *qdel, double *dx, double *out);
 typedef int (*exo_ctrl_step_fn)(void *c, const void *p, const double *q, const double *w, const double *qd,
                                 const double *qdd, const double *qddd, double *tau);
 typedef int (*exo_ctrl_log_fn)(const void *c, double *out);
@@ -41,17 +42,17 @@ typedef struct {
     exo_ctrl_log_fn log;
     const double *noise;         /* (samples, joints) angle noise */
     double quantum;              /* encoder resolution (0: none) */
-    const double *amp, *freq, *offset;   /* the sinusoidal reference (section 6.1), per joint */
+    const exo_reference *ref;    /* the reference the controller tracks (reference.h) */
     int status;                  /* the last sample's status (NAME_OK, ...) */
     long faults;                 /* samples whose status was not OK */
 } exo_sampler;
 
-/* One closed loop of one model: its kernel, its reference's sin and cos, its parameters. */
+/* One closed loop of one model: its kernel, its reference, its parameters. */
 typedef struct {
     exo_loop_fn f;
-    exo_trig_fn ref;
+    const exo_reference *ref;    /* q_d, qdot_d, qddot_d of the kernels' ref input (reference.h) */
     const void *p;
-    int n, n_out, n_trig;        /* state entries, recorded outputs, the reference's sin and cos */
+    int n, n_out, n_trig;        /* state entries, recorded outputs, rows of the kernels' trig input */
     double h;
     long k_on;                   /* first step with the disturbance on */
     exo_delay *delay;            /* NULL: the Taylor (or no) delay, in the kernel */
@@ -72,10 +73,23 @@ typedef struct {
     double *met;                 /* 6 joints: IAE, ISE, SSE, then the same over t >= t_on */
 } exo_track;
 
-/* The work buffer of exo_advance: k1, outputs, k2, k3, k4, stage state, qdel; then 3 n_trig of trig. */
+/* The work buffer of exo_advance: k1, outputs, k2, k3, k4, stage state, qdel, then the reference
+ * [at t | at t + h/2 | at t + h], 3 joints each (exo_ref_at); then 3 n_trig of trig. */
 static inline long exo_work_size(int n, int n_out, int joints)
 {
-    return 5L * n + n_out + 2L * joints;
+    return 5L * n + n_out + 11L * joints;
+}
+
+/* The reference slots of the work buffer: at t, then t + h/2, then t + h. */
+static inline double *exo_ref_at(const exo_system *s, double *work)
+{
+    return work + 5 * s->n + s->n_out + 2 * s->ref->joints;
+}
+
+/* The reference at step k's start into its slot: call before the first step (and after a jump). */
+static inline void exo_ref_start(const exo_system *s, long k, double *work)
+{
+    exo_reference_eval(s->ref, (double)k * s->h, exo_ref_at(s, work));
 }
 
 /* q_i(s) from the ring (steps up to k): cubic Hermite on q and qdot; q_i(0) before t = 0.
@@ -107,35 +121,38 @@ static inline const double *exo_qdel(const exo_system *s, long k, double t, doub
 }
 
 /* Classical RK4 from step k: x <- x + h/6 (k1 + 2 k2 + 2 k3 + k4). 0 if the new state is not finite.
- * Stage 1 also records the outputs at the step's start when asked (work + n). trig: [at t | at t + h/2 |
- * at t + h], n_trig each: on entry the first holds the reference's sin and cos at t, on return at t + h.
- * Stages 2 and 3 share t + h/2. */
+ * Stage 1 also records the outputs at the step's start when asked (work + n). The reference slots
+ * (exo_ref_at): on entry the first holds the reference at t, on return at t + h; stages 2 and 3 share
+ * t + h/2. trig: [at t | at t + h/2 | at t + h], n_trig each, carried the same way. */
 static inline int exo_rk4_step(const exo_system *s, long k, double *x, double *work, double *trig, int outputs)
 {
     const int n = s->n;
     double *k1 = work, *k2 = work + n + s->n_out, *k3 = k2 + n, *k4 = k3 + n, *xs = k4 + n, *qdel = xs + n;
     double *trig_half = trig + s->n_trig, *trig_end = trig_half + s->n_trig;
+    const int R = 3 * s->ref->joints;
+    double *ref = exo_ref_at(s, work), *ref_half = ref + R, *ref_end = ref_half + R;
     const double h = s->h, half = 0.5 * s->h, t = (double)k * s->h;
     const int on = k >= s->k_on;
     int finite = 1;
-    s->f(t, x, s->p, on, trig, exo_qdel(s, k, t, qdel), k1, outputs ? work + n : NULL);
-    s->ref(t + half, s->p, trig_half);
-    s->ref(t + h, s->p, trig_end);
+    s->f(t, x, s->p, on, trig, ref, exo_qdel(s, k, t, qdel), k1, outputs ? work + n : NULL);
+    exo_reference_eval(s->ref, t + half, ref_half);
+    exo_reference_eval(s->ref, t + h, ref_end);
     for (int i = 0; i < n; ++i)
         xs[i] = x[i] + half * k1[i];
-    s->f(t + half, xs, s->p, on, trig_half, exo_qdel(s, k, t + half, qdel), k2, NULL);
+    s->f(t + half, xs, s->p, on, trig_half, ref_half, exo_qdel(s, k, t + half, qdel), k2, NULL);
     for (int i = 0; i < n; ++i)
         xs[i] = x[i] + half * k2[i];
-    s->f(t + half, xs, s->p, on, trig_half, exo_qdel(s, k, t + half, qdel), k3, NULL);
+    s->f(t + half, xs, s->p, on, trig_half, ref_half, exo_qdel(s, k, t + half, qdel), k3, NULL);
     for (int i = 0; i < n; ++i)
         xs[i] = x[i] + h * k3[i];
-    s->f(t + h, xs, s->p, on, trig_end, exo_qdel(s, k, t + h, qdel), k4, NULL);
+    s->f(t + h, xs, s->p, on, trig_end, ref_end, exo_qdel(s, k, t + h, qdel), k4, NULL);
     for (int i = 0; i < n; ++i) {
         x[i] = x[i] + (h / 6.0) * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
         if (!isfinite(x[i]))
             finite = 0;
     }
     memcpy(trig, trig_end, (size_t)s->n_trig * sizeof(double));
+    memcpy(ref, ref_end, (size_t)R * sizeof(double));
     return finite;
 }
 
@@ -143,7 +160,8 @@ static inline int exo_rk4_step(const exo_system *s, long k, double *x, double *w
 static inline void exo_record_outputs(const exo_system *s, long k, const double *x, double *work, const double *trig)
 {
     const double t = (double)k * s->h;
-    s->f(t, x, s->p, k >= s->k_on, trig, exo_qdel(s, k, t, work + 5 * s->n + s->n_out), work, work + s->n);
+    s->f(t, x, s->p, k >= s->k_on, trig, exo_ref_at(s, work), exo_qdel(s, k, t, work + 5 * s->n + s->n_out), work,
+         work + s->n);
 }
 
 /* One controller sample at step k: measure, the reference at t = k h, step, hold the torque. */
@@ -159,11 +177,8 @@ static inline void exo_sample(exo_sampler *smp, long k, double h, double *x)
         if (smp->quantum > 0)
             q[i] = smp->quantum * floor(q[i] / smp->quantum + 0.5);
         w[i] = x[2 * i + 1];
-        const double s = sin(smp->freq[i] * t), c = cos(smp->freq[i] * t);
-        qd[i] = smp->amp[i] * s + smp->offset[i];
-        qd[J + i] = smp->amp[i] * smp->freq[i] * c;
-        qd[2 * J + i] = -smp->amp[i] * smp->freq[i] * smp->freq[i] * s;
     }
+    exo_reference_eval(smp->ref, t, qd);
     smp->status = smp->step(smp->ctrl, smp->cparams, q, w, qd, qd + J, qd + 2 * J, tau);
     if (smp->status != 0)
         smp->faults += 1;

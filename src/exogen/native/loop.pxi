@@ -22,14 +22,12 @@ cdef extern from "native/loop.h" nogil:
         ctrl_log_fn log
         const double *noise
         double quantum
-        const double *amp
-        const double *freq
-        const double *offset
+        const Reference *ref
         int status
         long faults
     ctypedef struct System "exo_system":
         loop_fn f
-        trig_fn ref
+        const Reference *ref
         const void *p
         int n
         int n_out
@@ -53,6 +51,8 @@ cdef extern from "native/loop.h" nogil:
         double prev[EXO_MAX_JOINTS]
         double *met
     long work_size "exo_work_size"(int n, int n_out, int joints)
+    double *ref_at "exo_ref_at"(const System *s, double *work)
+    void ref_start "exo_ref_start"(const System *s, long k, double *work)
     int rk4_step "exo_rk4_step"(const System *s, long k, double *x, double *work, double *trig, int outputs)
     void record_outputs "exo_record_outputs"(const System *s, long k, const double *x, double *work,
                                              const double *trig)

@@ -1,0 +1,176 @@
+"""The reference trajectory q_d(t) a scenario tracks: [reference] kind = sine, fourier or table (docs/references.md).
+
+sine is section 6.1's q_d = amp sin(freq t) + offset, read from each run's
+parameter record (so batches and sweeps vary it per run); fourier is
+a0 + sum_k a_k cos(k w t) + b_k sin(k w t) over a base frequency w; table is
+a recorded CSV (columns t, then q_d per joint) smoothed by a quintic spline
+(scipy, periodic or not), converted to piecewise polynomials that the
+compiled loop evaluates (src/exogen/native/reference.h), so q_d, qdot_d and
+qddot_d are exact derivatives of one curve. Everything here is checked when
+the scenario loads; a problem is a one-line ScenarioError naming the key.
+"""
+import io
+import os
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from .errors import ScenarioError
+from .safety import read_text
+
+KINDS = ("sine", "fourier", "table")
+#: the spline's degree: quintic, so qddot_d is twice continuously differentiable
+ORDER = 5
+#: which [reference] keys each kind takes (kind itself aside)
+KEYS = {"sine": ("amp", "freq", "offset"), "fourier": ("freq", "a0", "a", "b"), "table": ("file", "periodic")}
+#: a periodic table's last row repeats its first to this relative tolerance
+PERIODIC_TOL = 1e-9
+
+
+@dataclass(frozen=True)
+class Desired:
+    """A scenario's reference: its kind and, for fourier and table, the numbers the C evaluator reads."""
+
+    kind: str
+    joints: int
+    w: float = 0.0                  # fourier: base frequency [rad/s]
+    a0: np.ndarray = None           # fourier: (J,)
+    a: np.ndarray = None            # fourier: (J, K) cosine coefficients of harmonics 1..K
+    b: np.ndarray = None            # fourier: (J, K) sine coefficients
+    table: np.ndarray = None        # table: (rows, 1 + J) the file's t, q_d per joint
+    periodic: bool = False
+    breaks: np.ndarray = None       # table: (m + 1,) the piecewise polynomials' breaks
+    coef: np.ndarray = None         # table: (m, J, ORDER + 1), highest power first
+    spline: object = None           # table: scipy's BSpline of the table, (J,) valued
+
+    def native(self, dtype, module="_native"):
+        """The compiled evaluator's _Reference (exogen._native or exogen._lanes) for records of dtype."""
+        from .models import native
+        fields = [dtype.fields[k][1] for k in ("ref_amp", "ref_freq", "ref_offset")]
+        kind = KINDS.index(self.kind)
+        if self.kind == "fourier":
+            return native(module)._Reference(kind, self.joints, fields, self.w, self.a0, self.a, self.b)
+        if self.kind == "table":
+            return native(module)._Reference(kind, self.joints, fields, breaks=self.breaks, coef=self.coef,
+                                             periodic=self.periodic)
+        return native(module)._Reference(kind, self.joints, fields)
+
+
+def from_scenario(scenario):
+    """The scenario's Desired, checked (ScenarioError: one line naming the key); built once per scenario."""
+    if "desired" not in scenario.cache:
+        scenario.cache["desired"] = _build(scenario)
+    return scenario.cache["desired"]
+
+
+def _build(sc):
+    r, n = sc.data["reference"], sc.n_joints
+    kind = r.get("kind", "sine")
+
+    def fail(key, message):
+        raise ScenarioError(f"{sc.source}: reference.{key}: {message}")
+
+    for key in r:
+        if key != "kind" and key not in KEYS[kind]:
+            fail(key, f"not used with kind = {kind!r}; it takes {', '.join(KEYS[kind])}")
+    for key in KEYS[kind]:
+        if key not in r and key != "periodic":
+            fail(key, f"missing: kind = {kind!r} needs {', '.join(k for k in KEYS[kind] if k != 'periodic')}")
+    if kind == "sine":
+        return Desired("sine", n)
+    if kind == "fourier":
+        return _fourier(r, n, fail)
+    return _table(sc, r, n, fail)
+
+
+def _fourier(r, n, fail):
+    w = r["freq"]
+    if any(v != w[0] for v in w) or not w[0] > 0:
+        fail("freq", f"kind = 'fourier' takes one base frequency > 0 [rad/s] (one number), got {w!r}")
+    a, b = (np.array(r[k], dtype=float) for k in ("a", "b"))
+    if a.shape != b.shape:
+        fail("b", f"a and b need the same number of harmonics per joint; got {a.shape[1]} and {b.shape[1]}")
+    return Desired("fourier", n, w=float(w[0]), a0=np.array(r["a0"], dtype=float), a=a, b=b)
+
+
+def _table_path(sc, name, fail):
+    """The table file's path: relative to the scenario's folder, inside it, a .csv."""
+    p = Path(name)
+    if p.is_absolute() or ".." in p.parts or not name.endswith(".csv"):
+        fail("file", f"{name!r}: allowed: a .csv path relative to the scenario's folder, inside it (no '..')")
+    base = Path(sc.folder)
+    full = (base / p).resolve()
+    if os.path.commonpath([full, base.resolve()]) != str(base.resolve()):
+        fail("file", f"{name!r} leads outside the scenario's folder (a link?); allowed: a file inside it")
+    return full
+
+
+def read_table(text, n, fail):
+    """(rows, 1 + n) numbers of a table's CSV text: '#' comments, one header row (t, then a name per
+    joint), then rows of finite numbers with increasing t."""
+    lines = [ln for ln in text.splitlines() if ln.strip() and not ln.lstrip().startswith("#")]
+    if not lines or len(lines[0].split(",")) != 1 + n:
+        fail("file", f"the header must name {1 + n} columns (t, then q_d of each of the model's {n} joints), "
+                     f"got {lines[0] if lines else 'nothing'!r}")
+    try:
+        data = np.loadtxt(io.StringIO("\n".join(lines[1:])), delimiter=",", ndmin=2)
+    except ValueError as e:
+        fail("file", f"every row needs {1 + n} numbers ({str(e).splitlines()[0]})")
+    if data.shape[1] != 1 + n:
+        fail("file", f"every row needs {1 + n} numbers (t, then q_d per joint), got {data.shape[1]}")
+    if not np.all(np.isfinite(data)):
+        row = int(np.flatnonzero(~np.isfinite(data).all(axis=1))[0])
+        fail("file", f"data row {row + 1}: every value must be finite")
+    if len(data) < ORDER + 1:
+        fail("file", f"{len(data)} rows; the quintic spline needs at least {ORDER + 1}")
+    bad = np.flatnonzero(np.diff(data[:, 0]) <= 0)
+    if len(bad):
+        fail("file", f"data row {bad[0] + 2}: t = {data[bad[0] + 1, 0]:g} s does not increase; allowed: "
+                     f"strictly increasing times")
+    return data
+
+
+def _spline(t, q, periodic):
+    try:
+        from scipy.interpolate import PPoly, BSpline, make_interp_spline
+    except ImportError:
+        raise ScenarioError("reference.kind = 'table' needs scipy: pip install 'exogen[reference]'") from None
+    spl = make_interp_spline(t, q, k=ORDER, bc_type="periodic" if periodic else None)
+    # per joint, scipy's own conversion to piecewise polynomials, kept on [t_first, t_last]
+    pps = [PPoly.from_spline(BSpline(spl.t, spl.c[:, j], ORDER)) for j in range(q.shape[1])]
+    x = pps[0].x
+    keep = np.flatnonzero((x[:-1] >= t[0]) & (x[1:] <= t[-1]) & (x[1:] > x[:-1]))
+    breaks = np.append(x[keep], x[keep[-1] + 1])
+    coef = np.ascontiguousarray(np.stack([pp.c[:, keep].T for pp in pps], axis=1))
+    return spl, breaks, coef
+
+
+def _table(sc, r, n, fail):
+    if not isinstance(r["file"], str):
+        fail("file", f"expected a file name (a string), got {r['file']!r}")
+    periodic = r.get("periodic", False)
+    path = _table_path(sc, r["file"], fail)
+    try:
+        text = read_text(path, "reference table")
+    except ScenarioError as e:
+        fail("file", str(e))
+    data = read_table(text, n, fail)
+    t, q = data[:, 0], data[:, 1:]
+    if periodic and not np.allclose(q[-1], q[0], rtol=PERIODIC_TOL, atol=PERIODIC_TOL):
+        fail("periodic", f"a periodic table's last row must repeat its first (q_d at t = {t[-1]:g} s equals "
+                         f"q_d at t = {t[0]:g} s; the period is t_last - t_first)")
+    if not periodic and (t[0] > 0 or t[-1] < sc.duration * (1 - 1e-12)):
+        fail("file", f"the table covers t = {t[0]:g} .. {t[-1]:g} s, the run 0 .. {sc.duration:g} s; allowed: "
+                     f"a table covering the run, or periodic = true")
+    spl, breaks, coef = _spline(t, q, periodic)
+    return Desired("table", n, table=data, periodic=bool(periodic), breaks=breaks, coef=coef, spline=spl)
+
+
+def evaluate(desired, t, params, model_file):
+    """(len(t), 3 J): q_d per joint, then qdot_d, then qddot_d by the compiled evaluator (reference.h);
+    params: the record a sine reads its amp, freq and offset from."""
+    from .models import check_record
+    p = np.asarray(params)
+    return desired.native(p.dtype).eval(np.ascontiguousarray(np.atleast_1d(t), dtype=float),
+                                        check_record(model_file, p))

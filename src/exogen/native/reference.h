@@ -1,0 +1,115 @@
+/* The reference trajectory q_d(t) and its first two derivatives, per joint (docs/references.md).
+ *
+ * One evaluator for every path (the scalar loop, the Stepper, the batches, the SIMD lanes, the sampled-data
+ * hook, the FMUs): kind sine (section 6.1: q_d = amp sin(freq t) + offset), fourier (a0 + sum_k a_k cos(k w t)
+ * + b_k sin(k w t)) or table (a piecewise polynomial, the quintic spline of a recorded table, optionally
+ * periodic). Plain C99, header only, no allocation, no globals: the arrays belong to the caller.
+ * The output ref[3 J] is the closed loops' `ref` input (generated NAME_meta.py "reference_layout"):
+ * q_d per joint, then qdot_d, then qddot_d. */
+#ifndef EXOGEN_REFERENCE_H
+#define EXOGEN_REFERENCE_H
+
+#include <math.h>
+
+enum { EXO_REF_SINE = 0, EXO_REF_FOURIER = 1, EXO_REF_TABLE = 2 };
+
+typedef struct {
+    int kind, joints;
+    const double *amp, *freq, *offset;  /* sine: (J,) each */
+    double w;                           /* fourier: base frequency [rad/s] */
+    int harmonics;                      /* fourier: K */
+    const double *a0, *a, *b;           /* fourier: a0 (J,), a and b (J, K): harmonic k + 1 of joint i at i K + k */
+    long pieces;                        /* table: intervals of the piecewise polynomial */
+    int order;                          /* table: polynomial degree (5: quintic) */
+    const double *breaks;               /* table: (pieces + 1,) increasing */
+    const double *coef;                 /* table: (pieces, J, order + 1), highest power first in (t - breaks[m]) */
+    int periodic;                       /* table: t wraps into [breaks[0], breaks[pieces]) */
+} exo_reference;
+
+/* q_d = amp sin(freq t) + offset and its derivatives (section 6.1). */
+static inline void exo_reference_sine(const exo_reference *r, double t, double *ref)
+{
+    const int J = r->joints;
+    for (int i = 0; i < J; ++i) {
+        const double s = sin(r->freq[i] * t), c = cos(r->freq[i] * t);
+        ref[i] = r->amp[i] * s + r->offset[i];
+        ref[J + i] = r->amp[i] * r->freq[i] * c;
+        ref[2 * J + i] = -r->amp[i] * r->freq[i] * r->freq[i] * s;
+    }
+}
+
+/* a0 + sum_k (a_k cos(k w t) + b_k sin(k w t)), k = 1..K; sin and cos of k w t by the addition formula. */
+static inline void exo_reference_fourier(const exo_reference *r, double t, double *ref)
+{
+    const int J = r->joints, K = r->harmonics;
+    const double s1 = sin(r->w * t), c1 = cos(r->w * t);
+    for (int i = 0; i < J; ++i) {
+        ref[i] = r->a0[i];
+        ref[J + i] = 0.0;
+        ref[2 * J + i] = 0.0;
+    }
+    double s = s1, c = c1;
+    for (int k = 1; k <= K; ++k) {
+        const double kw = k * r->w;
+        for (int i = 0; i < J; ++i) {
+            const double a = r->a[i * K + k - 1], b = r->b[i * K + k - 1];
+            ref[i] += a * c + b * s;
+            ref[J + i] += kw * (b * c - a * s);
+            ref[2 * J + i] -= kw * kw * (a * c + b * s);
+        }
+        const double sn = s * c1 + c * s1;
+        c = c * c1 - s * s1;
+        s = sn;
+    }
+}
+
+/* The interval m of t: breaks[m] <= t < breaks[m + 1] by bisection, the first or last outside. */
+static inline long exo_reference_interval(const exo_reference *r, double t)
+{
+    long lo = 0, hi = r->pieces;
+    while (hi - lo > 1) {
+        const long mid = lo + (hi - lo) / 2;
+        if (t >= r->breaks[mid])
+            lo = mid;
+        else
+            hi = mid;
+    }
+    return lo;
+}
+
+/* The piecewise polynomial and its two derivatives by Horner's rule; periodic tables wrap t. */
+static inline void exo_reference_table(const exo_reference *r, double t, double *ref)
+{
+    const int J = r->joints, n = r->order;
+    const double t0 = r->breaks[0], period = r->breaks[r->pieces] - t0;
+    if (r->periodic) {
+        t = t0 + (t - t0 - period * floor((t - t0) / period));
+    }
+    const long m = exo_reference_interval(r, t);
+    const double x = t - r->breaks[m];
+    for (int i = 0; i < J; ++i) {
+        const double *c = r->coef + ((size_t)m * J + i) * (n + 1);
+        double p = c[0], dp = 0.0, ddp = 0.0;
+        for (int j = 1; j <= n; ++j) {
+            ddp = ddp * x + 2.0 * dp;
+            dp = dp * x + p;
+            p = p * x + c[j];
+        }
+        ref[i] = p;
+        ref[J + i] = dp;
+        ref[2 * J + i] = ddp;
+    }
+}
+
+/* ref[3 J] = (q_d, qdot_d, qddot_d) at t. */
+static inline void exo_reference_eval(const exo_reference *r, double t, double *ref)
+{
+    if (r->kind == EXO_REF_FOURIER)
+        exo_reference_fourier(r, t, ref);
+    else if (r->kind == EXO_REF_TABLE)
+        exo_reference_table(r, t, ref);
+    else
+        exo_reference_sine(r, t, ref);
+}
+
+#endif
