@@ -30,15 +30,15 @@ def record_value(p, path):
     return value[(Ellipsis, *idx)]
 
 
-def access(path, p, inputs, t=None, on=None, trig=None, qdel=None):
+def access(path, p, inputs, t=None, on=None, trig=None, qdel=None, ref=None):
     """Read what the C expression `path` reads, from Python values (qdel: (N, 2n) or None per point)."""
     if path == "t":
         return t
     if path == "dist_on":
         return on
-    m = re.fullmatch(r"(in|state|trig)\[(\d+)\]", path)
+    m = re.fullmatch(r"(in|state|trig|ref)\[(\d+)\]", path)
     if m:
-        return (trig if m.group(1) == "trig" else inputs)[:, int(m.group(2))]
+        return {"trig": trig, "ref": ref}.get(m.group(1), inputs)[:, int(m.group(2))]
     m = QDEL.fullmatch(path)
     if m:
         k, a, i, j, b = (int(g) for g in m.groups())
@@ -57,10 +57,12 @@ def random_inputs(rng, names, size):
     return np.column_stack(cols)
 
 
-def reference_trig(p, t):
-    """sin, cos of ref_freq_i t per joint, in derive.systems.reference_trig's order."""
-    w = p["ref_freq"] * t[:, None]
-    return np.stack([np.sin(w), np.cos(w)], axis=2).reshape(len(t), -1)
+def reference_values(p, t):
+    """The record's sine reference (section 6.1) at t: q_d per joint, then qdot_d, then qddot_d (the
+    closed loops' ref input, generated meta "reference_layout")."""
+    A, w, o = p["ref_amp"], p["ref_freq"], p["ref_offset"]
+    s, c = np.sin(w * t[:, None]), np.cos(w * t[:, None])
+    return np.hstack([A * s + o, A * w * c, -A * w**2 * s])
 
 
 def evaluate_sympy(exprs, loads, p, inputs, **where):
@@ -118,7 +120,7 @@ def test_loop_kernel_equals_its_sympy_expression(name, index, rng):
     qdel = np.where(given[:, None], rng.uniform(-np.pi, np.pi, (N_POINTS, 2 * m.n)), np.nan)
     dx, out = zip(*[m.closed_loop(key.mode, ts[i], states[i], params[i], bool(ons[i]), key.variant, key.extended,
                                   qdel[i].reshape(m.n, 2) if given[i] else None) for i in range(N_POINTS)])
-    where = dict(t=ts, on=ons.astype(float), trig=reference_trig(params, ts), qdel=qdel)
+    where = dict(t=ts, on=ons.astype(float), ref=reference_values(params, ts), qdel=qdel)
     assert_close(np.array(dx), evaluate_sympy(kernel.outputs, kernel.loads, params, states, **where), kernel.name)
     assert_close(np.array(out), evaluate_sympy(kernel.extra, kernel.loads, params, states, **where), kernel.name)
 
@@ -213,14 +215,13 @@ def test_sin_cos_computed_once_per_angle(source):
 
 
 @pytest.mark.parametrize("source", sorted((ROOT / "generated").glob("*_lanes.c")), ids=lambda p: p.name)
-def test_lane_kernels_call_no_sin_or_cos_but_the_references(source):
-    """The SIMD lanes take every angle's sin and cos as an input: only reference_trig calls them."""
+def test_lane_kernels_call_no_sin_or_cos(source):
+    """The SIMD lanes take every angle's sin and cos as an input, the reference as ref: none calls them."""
     text = source.read_text()
     functions = re.findall(r"\n(?:static )?(?:inline )?void (\w+)\([^)]*\)\s*\{(.*?)\n\}", text, re.S)
     assert len(functions) >= 5
     for fname, body in functions:
-        if not fname.endswith("reference_trig"):
-            assert not re.search(r"\b(?:sin|cos)\(", body), fname
+        assert not re.search(r"\b(?:sin|cos)\(", body), fname
 
 
 def test_generated_files_say_they_are_generated():

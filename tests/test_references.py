@@ -315,3 +315,14 @@ def test_sine_keys_of_other_kinds_and_the_fmu_are_refused(tmp_path):
     sc = exogen.load_scenario("do-full-state-fourier", ["controller.rate_hz=1000"])
     with pytest.raises(ScenarioError, match="reference.kind: 'fourier'; the FMUs take kind = 'sine' only"):
         fmu.check(sc, "closed-loop")
+
+
+def test_a_sweep_cannot_vary_a_shared_reference_within_a_batch(tmp_path):
+    spec = tmp_path / "sweep.toml"
+    spec.write_text('base = "do-full-state-fourier"\nsamples = 4\nset = ["simulation.duration=1.0"]\n'
+                    '[[vary]]\nkey = "reference.a0"\ndist = "uniform"\nlow = 0.9\nhigh = 1.1\n')
+    r = subprocess.run([sys.executable, "-m", "exogen.sweep", str(spec), "--out", str(tmp_path / "out")],
+                       capture_output=True, text=True, cwd=tmp_path)
+    assert r.returncode == 2 and r.stderr.count("\n") == 1, r.stderr
+    assert "reference.a0 cannot vary within a batch: its runs share the fourier reference" in r.stderr
+    assert not (tmp_path / "out").exists()

@@ -181,6 +181,10 @@ def parse_spec(doc, source="<spec>"):
             if v.key in FIXED:
                 _fail(source, "vary", f"{v.key} cannot vary within a batch (all runs share it); "
                                       f"a sampled-data base (controller.rate_hz) runs sample by sample")
+            kind = base.data["reference"].get("kind", "sine")
+            if kind != "sine" and v.key.startswith("reference."):
+                _fail(source, "vary", f"{v.key} cannot vary within a batch: its runs share the {kind} reference "
+                                      f"(docs/references.md); only a sine's amp, freq, offset vary per run")
     spec = Spec(name=_spec_name(doc, source), base=base, vary=vary, samples=samples, seed=seed,
                 threshold=threshold, overrides=overrides)
     _check_base(spec, source)
