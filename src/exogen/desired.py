@@ -44,7 +44,7 @@ class Desired:
     coef: np.ndarray = None         # table: (m, J, ORDER + 1), highest power first
     spline: object = None           # table: scipy's BSpline of the table, (J,) valued
 
-    def native(self, dtype, module="_native"):
+    def native(self, dtype: np.dtype, module: str = "_native"):
         """The compiled evaluator's _Reference (exogen._native or exogen._lanes) for records of dtype."""
         from .models import native
         fields = [dtype.fields[k][1] for k in ("ref_amp", "ref_freq", "ref_offset")]
@@ -57,7 +57,7 @@ class Desired:
         return native(module)._Reference(kind, self.joints, fields)
 
 
-def from_scenario(scenario):
+def from_scenario(scenario) -> Desired:
     """The scenario's Desired, checked (ScenarioError: one line naming the key); built once per scenario."""
     if "desired" not in scenario.cache:
         scenario.cache["desired"] = _build(scenario)
@@ -106,7 +106,7 @@ def _table_path(sc, name, fail):
     return full
 
 
-def read_table(text, n, fail):
+def read_table(text: str, n: int, fail) -> np.ndarray:
     """(rows, 1 + n) numbers of a table's CSV text: '#' comments, one header row (t, then a name per
     joint), then rows of finite numbers with increasing t."""
     lines = [ln for ln in text.splitlines() if ln.strip() and not ln.lstrip().startswith("#")]
@@ -167,7 +167,7 @@ def _table(sc, r, n, fail):
     return Desired("table", n, table=data, periodic=bool(periodic), breaks=breaks, coef=coef, spline=spl)
 
 
-def evaluate(desired, t, params, model_file):
+def evaluate(desired: Desired, t, params, model_file: str) -> np.ndarray:
     """(len(t), 3 J): q_d per joint, then qdot_d, then qddot_d by the compiled evaluator (reference.h);
     params: the record a sine reads its amp, freq and offset from."""
     from .models import check_record

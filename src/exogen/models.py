@@ -121,6 +121,10 @@ class Model:
         self._blocks = {(b["variant"], b["name"]): (i, b) for i, b in enumerate(self.meta["blocks"])}
         self._loops = {tuple(k): i for i, k in enumerate(self.meta["loops"])}
         self._lanes = {tuple(k): i for i, k in enumerate(self.meta["lanes"])}
+        # the closed loops' ref input as native/reference.h writes it: q_d, then qdot_d, then qddot_d
+        layout = [f"q{i + 1}d{s}" for s in ("", "_dot", "_ddot") for i in range(self.n)]
+        if self.meta["reference_layout"] != layout:
+            raise RuntimeError(f"generated/{name}_meta.py: reference_layout is not {layout}; run `make derive`")
 
     def __repr__(self):
         return f"exogen.model({self.name!r}): {self.n} joints ({', '.join(self.joints)})"
