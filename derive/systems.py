@@ -9,10 +9,11 @@ Every model (models/NAME.toml) gets the same catalogue (`catalogue`):
   interaction force from the delayed angles qdel[i][j] = q_i(t - r_ij) when
   given, else the first-order Taylor delay of eq. (7-8); the reference
   q_d, qdot_d, qddot_d an input (`ref`, reference_input: the runtime's
-  evaluator, src/exogen/native/reference.h); extended: with the plant's
-  friction and the actuator limit;
-- the same closed loops for SIMD lanes (signature lanes): every sin and cos
-  an input, the Taylor delay, no recorded outputs.
+  evaluator, src/exogen/native/reference.h); every angle's sin and cos an
+  input (trig, angle_input); extended: with the plant's friction and the
+  actuator limit;
+- the same closed loops for SIMD lanes (signature lanes): the Taylor delay,
+  no recorded outputs.
 """
 import re
 from dataclasses import dataclass
@@ -231,33 +232,42 @@ def reference_input(n):
     return ref, {sym: f"ref[{j}]" for j, sym in enumerate(syms_)}
 
 
-def lane_kernel(k, n):
-    """The loop kernel k as the SIMD lanes take it: every sin and cos an input, the Taylor delay, dx only.
+def angle_input(k, n):
+    """Kernel k with the sin and cos of each angle of the state read from trig (no sin or cos left).
 
-    trig holds sin and cos of each angle of the state (angle_states) in
-    turn; sin(q1 - q2) and its kind are expanded by the addition formula;
-    ref the reference's 3n rows (reference_layout). The lane loop supplies
-    them (src/exogen/native/lanes.pxi), so the kernels call no sin or cos.
+    trig holds sin and cos of each angle of the state (angle_states) in turn;
+    sin(q1 - q2) and its kind are expanded by the addition formula. The run loops supply
+    them (src/exogen/native/loop.h, lanes.pxi): libm at a step's start, the
+    addition formula at the later stages.
     """
-    S = syms(n)
-    qdel = interaction.delayed_symbols(n)
-    taylor = {qdel[i, j]: sp.Symbol(k.in_names[2 * i], real=True) - S.ip.r[i, j] * sp.Symbol(
-        k.in_names[2 * i + 1], real=True) for i in range(n) for j in range(2)}
     angles = [sp.Symbol(k.in_names[i], real=True) for i in angle_states(k.in_names)]
-    sub, loads = {}, {s: a for s, a in k.loads.items() if s not in taylor}
+    sub, loads = {}, dict(k.loads)
     for j, a in enumerate(angles):
         for row, f in ((2 * j, sp.sin), (2 * j + 1, sp.cos)):
             sym = sp.Symbol(f"{f.__name__}_{a}", real=True)
             sub[f(a)] = sym
             loads[sym] = f"trig[{row}]"
-    outputs = []
-    for e in k.outputs:
-        e = sp.sympify(e).xreplace(taylor)
+
+    def rewrite(e):
+        e = sp.sympify(e)
         e = e.xreplace({f: sp.expand_trig(f) for f in e.atoms(sp.sin, sp.cos) if not f.args[0].is_Symbol})
         e = e.xreplace(sub)
         assert not e.atoms(sp.sin, sp.cos), (k.name, e.atoms(sp.sin, sp.cos))
-        outputs.append(e)
-    return Kernel(k.name, k.doc, "lanes", loads, outputs, k.out_names, k.in_names)
+        return e
+
+    return Kernel(k.name, k.doc, k.signature, loads, [rewrite(e) for e in k.outputs], k.out_names, k.in_names,
+                  [rewrite(e) for e in k.extra], k.extra_names)
+
+
+def lane_kernel(k, n):
+    """The loop kernel k (angle_input's) as the SIMD lanes take it: the Taylor delay, dx only."""
+    S = syms(n)
+    qdel = interaction.delayed_symbols(n)
+    taylor = {qdel[i, j]: sp.Symbol(k.in_names[2 * i], real=True) - S.ip.r[i, j] * sp.Symbol(
+        k.in_names[2 * i + 1], real=True) for i in range(n) for j in range(2)}
+    loads = {s: a for s, a in k.loads.items() if s not in taylor}
+    return Kernel(k.name, k.doc, "lanes", loads, [sp.sympify(e).xreplace(taylor) for e in k.outputs],
+                  k.out_names, k.in_names)
 
 
 def loop_keys(variants):
@@ -270,6 +280,6 @@ def catalogue(spec):
     n = spec.n
     blocks = [k for v in spec.variants for k in model_kernels(v, spec.chain)]
     keys = loop_keys(spec.variants)
-    loops = [closed_loop(key, spec.chain) for key in keys]
+    loops = [angle_input(closed_loop(key, spec.chain), n) for key in keys]
     lanes = [lane_kernel(k, n) for key, k in zip(keys, loops) if key.mode in LANE_MODES]
     return blocks, keys, loops, lanes

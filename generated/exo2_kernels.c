@@ -288,7 +288,6 @@ void exo2_paper_qddot(const double * in, const void * params, double * out)
 void exo2_passive_lagrangian(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
 {
    (void)t;
-   (void)trig;
    const exo2_params *p = (const exo2_params *)params;
    const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
    const double plant_l1 = p->plant.l[0], plant_l2 = p->plant.l[1];
@@ -297,8 +296,9 @@ void exo2_passive_lagrangian(double t, const double * state, const void * params
    const double plant_g = p->plant.g;
    const double tau_load1 = p->tau_load[0], tau_load2 = p->tau_load[1];
    const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
-   const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3];
+   const double q1dot = state[1], q2dot = state[3];
    const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3];
+   const double sin_q1 = trig[0], cos_q1 = trig[1], sin_q2 = trig[2], cos_q2 = trig[3];
    double q1_del1, q1_del2, q2_del1, q2_del2;
    if (qdel) {
       q1_del1 = qdel[0];
@@ -311,12 +311,6 @@ void exo2_passive_lagrangian(double t, const double * state, const void * params
       q2_del1 = state[2] - p->r[1][0] * state[3];
       q2_del2 = state[2] - p->r[1][1] * state[3];
    }
-   const double sin_q1 = sin(q1);
-   const double cos_q1 = cos(q1);
-   const double sin_q2 = sin(q2);
-   const double cos_q2 = cos(q2);
-   const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-   const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double x0 = plant_d2*plant_l1*plant_m2;
    const double x1 = cos_q2*x0;
    const double x2 = plant_d2*plant_d2;
@@ -328,27 +322,28 @@ void exo2_passive_lagrangian(double t, const double * state, const void * params
    const double x8 = plant_m2*x7;
    const double x9 = x2*x7*(plant_m2*plant_m2);
    const double x10 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 + x3*x6 + x9 - x9*cos_q2*cos_q2);
-   const double x11 = plant_g*plant_m2;
-   const double x12 = plant_d2*sin_q1_m_q2*x11;
-   const double x13 = sin_q2*x0;
-   const double x14 = k11*q1_del1 + k21*q2_del1;
-   const double x15 = cos_q1_m_q2*plant_l2;
-   const double x16 = k12*q1_del2 + k22*q2_del2;
-   const double x17 = plant_l2*sin_q1_m_q2;
-   const double x18 = dist_on*(tau_load2 - x14*x15 - x16*x17);
-   const double x19 = x10*(x12 - x13*q1dot*q1dot + x18);
-   const double x20 = plant_l1*sin_q1;
-   const double x21 = tau_load1 + x14*(cos_q1*plant_l1 + x15) + x16*(x17 + x20);
-   const double x22 = x10*(dist_on*x21 - plant_d1*plant_g*plant_m1*sin_q1 + 2*plant_d2*plant_l1*plant_m2*q1dot*q2dot*sin_q2 - x11*x20 - x12 - x13*q2dot*q2dot);
+   const double x11 = sin_q2*x0;
+   const double x12 = -cos_q1*sin_q2 + cos_q2*sin_q1;
+   const double x13 = plant_g*plant_m2;
+   const double x14 = plant_d2*x12*x13;
+   const double x15 = k11*q1_del1 + k21*q2_del1;
+   const double x16 = plant_l2*(cos_q1*cos_q2 + sin_q1*sin_q2);
+   const double x17 = k12*q1_del2 + k22*q2_del2;
+   const double x18 = plant_l2*x12;
+   const double x19 = dist_on*(tau_load2 - x15*x16 - x17*x18);
+   const double x20 = x10*(-x11*q1dot*q1dot + x14 + x19);
+   const double x21 = plant_l1*sin_q1;
+   const double x22 = tau_load1 + x15*(cos_q1*plant_l1 + x16) + x17*(x18 + x21);
+   const double x23 = x10*(dist_on*x22 - plant_d1*plant_g*plant_m1*sin_q1 + 2*plant_d2*plant_l1*plant_m2*q1dot*q2dot*sin_q2 - x11*q2dot*q2dot - x13*x21 - x14);
    dx[0] = q1dot;
-   dx[1] = x19*x5 + x22*x4;
+   dx[1] = x20*x5 + x23*x4;
    dx[2] = q2dot;
-   dx[3] = x19*(plant_I1 + 2*x1 + x4 + x6 + x8) + x22*x5;
+   dx[3] = x20*(plant_I1 + 2*x1 + x4 + x6 + x8) + x23*x5;
    if (out) {
       out[0] = 0;
       out[1] = 0;
-      out[2] = dist_on*x21;
-      out[3] = x18;
+      out[2] = dist_on*x22;
+      out[3] = x19;
       out[4] = 0;
       out[5] = 0;
       out[6] = 0;
@@ -368,7 +363,6 @@ void exo2_passive_lagrangian(double t, const double * state, const void * params
 void exo2_passive_lagrangian_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
 {
    (void)t;
-   (void)trig;
    const exo2_params *p = (const exo2_params *)params;
    const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
    const double plant_l1 = p->plant.l[0], plant_l2 = p->plant.l[1];
@@ -380,8 +374,9 @@ void exo2_passive_lagrangian_x(double t, const double * state, const void * para
    const double friction_b1 = p->friction_b[0], friction_b2 = p->friction_b[1];
    const double friction_fc1 = p->friction_fc[0], friction_fc2 = p->friction_fc[1];
    const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
-   const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3];
+   const double q1dot = state[1], q2dot = state[3];
    const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3];
+   const double sin_q1 = trig[0], cos_q1 = trig[1], sin_q2 = trig[2], cos_q2 = trig[3];
    double q1_del1, q1_del2, q2_del1, q2_del2;
    if (qdel) {
       q1_del1 = qdel[0];
@@ -394,12 +389,6 @@ void exo2_passive_lagrangian_x(double t, const double * state, const void * para
       q2_del1 = state[2] - p->r[1][0] * state[3];
       q2_del2 = state[2] - p->r[1][1] * state[3];
    }
-   const double sin_q1 = sin(q1);
-   const double cos_q1 = cos(q1);
-   const double sin_q2 = sin(q2);
-   const double cos_q2 = cos(q2);
-   const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-   const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double x0 = plant_d2*plant_l1*plant_m2;
    const double x1 = cos_q2*x0;
    const double x2 = plant_d2*plant_d2;
@@ -411,38 +400,39 @@ void exo2_passive_lagrangian_x(double t, const double * state, const void * para
    const double x8 = plant_m2*x7;
    const double x9 = x2*x7*(plant_m2*plant_m2);
    const double x10 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 + x3*x6 + x9 - x9*cos_q2*cos_q2);
-   const double x11 = plant_g*plant_m2;
-   const double x12 = plant_d2*sin_q1_m_q2*x11;
-   const double x13 = sin_q2*x0;
-   const double x14 = 1.0/friction_eps;
-   const double x15 = k11*q1_del1 + k21*q2_del1;
-   const double x16 = cos_q1_m_q2*plant_l2;
-   const double x17 = k12*q1_del2 + k22*q2_del2;
-   const double x18 = plant_l2*sin_q1_m_q2;
-   const double x19 = tau_load2 - x15*x16 - x17*x18;
-   const double x20 = x10*(dist_on*x19 - friction_b2*q2dot + x12 - x13*q1dot*q1dot - ((friction_fc2 == 0) ? (
+   const double x11 = sin_q2*x0;
+   const double x12 = -cos_q1*sin_q2 + cos_q2*sin_q1;
+   const double x13 = plant_g*plant_m2;
+   const double x14 = plant_d2*x12*x13;
+   const double x15 = 1.0/friction_eps;
+   const double x16 = k11*q1_del1 + k21*q2_del1;
+   const double x17 = plant_l2*(cos_q1*cos_q2 + sin_q1*sin_q2);
+   const double x18 = k12*q1_del2 + k22*q2_del2;
+   const double x19 = plant_l2*x12;
+   const double x20 = tau_load2 - x16*x17 - x18*x19;
+   const double x21 = x10*(dist_on*x20 - friction_b2*q2dot - x11*q1dot*q1dot + x14 - ((friction_fc2 == 0) ? (
       0
    )
    : (
-      friction_fc2*tanh(q2dot*x14)
+      friction_fc2*tanh(q2dot*x15)
    )));
-   const double x21 = plant_l1*sin_q1;
-   const double x22 = tau_load1 + x15*(cos_q1*plant_l1 + x16) + x17*(x18 + x21);
-   const double x23 = x10*(dist_on*x22 - friction_b1*q1dot - plant_d1*plant_g*plant_m1*sin_q1 + 2*plant_d2*plant_l1*plant_m2*q1dot*q2dot*sin_q2 - x11*x21 - x12 - x13*q2dot*q2dot - ((friction_fc1 == 0) ? (
+   const double x22 = plant_l1*sin_q1;
+   const double x23 = tau_load1 + x16*(cos_q1*plant_l1 + x17) + x18*(x19 + x22);
+   const double x24 = x10*(dist_on*x23 - friction_b1*q1dot - plant_d1*plant_g*plant_m1*sin_q1 + 2*plant_d2*plant_l1*plant_m2*q1dot*q2dot*sin_q2 - x11*q2dot*q2dot - x13*x22 - x14 - ((friction_fc1 == 0) ? (
       0
    )
    : (
-      friction_fc1*tanh(q1dot*x14)
+      friction_fc1*tanh(q1dot*x15)
    )));
    dx[0] = q1dot;
-   dx[1] = x20*x5 + x23*x4;
+   dx[1] = x21*x5 + x24*x4;
    dx[2] = q2dot;
-   dx[3] = x20*(plant_I1 + 2*x1 + x4 + x6 + x8) + x23*x5;
+   dx[3] = x21*(plant_I1 + 2*x1 + x4 + x6 + x8) + x24*x5;
    if (out) {
       out[0] = 0;
       out[1] = 0;
-      out[2] = dist_on*x22;
-      out[3] = dist_on*x19;
+      out[2] = dist_on*x23;
+      out[3] = dist_on*x20;
       out[4] = 0;
       out[5] = 0;
       out[6] = 0;
@@ -462,7 +452,6 @@ void exo2_passive_lagrangian_x(double t, const double * state, const void * para
 void exo2_passive_paper(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
 {
    (void)t;
-   (void)trig;
    const exo2_params *p = (const exo2_params *)params;
    const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
    const double plant_l1 = p->plant.l[0], plant_l2 = p->plant.l[1];
@@ -471,8 +460,9 @@ void exo2_passive_paper(double t, const double * state, const void * params, int
    const double plant_g = p->plant.g;
    const double tau_load1 = p->tau_load[0], tau_load2 = p->tau_load[1];
    const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
-   const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3];
+   const double q1dot = state[1], q2dot = state[3];
    const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3];
+   const double sin_q1 = trig[0], cos_q1 = trig[1], sin_q2 = trig[2], cos_q2 = trig[3];
    double q1_del1, q1_del2, q2_del1, q2_del2;
    if (qdel) {
       q1_del1 = qdel[0];
@@ -485,12 +475,6 @@ void exo2_passive_paper(double t, const double * state, const void * params, int
       q2_del1 = state[2] - p->r[1][0] * state[3];
       q2_del2 = state[2] - p->r[1][1] * state[3];
    }
-   const double sin_q1 = sin(q1);
-   const double cos_q1 = cos(q1);
-   const double sin_q2 = sin(q2);
-   const double cos_q2 = cos(q2);
-   const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-   const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double x0 = plant_d2*plant_l1*plant_m2;
    const double x1 = cos_q2*x0;
    const double x2 = plant_d2*plant_d2;
@@ -502,112 +486,19 @@ void exo2_passive_paper(double t, const double * state, const void * params, int
    const double x8 = plant_m2*x7;
    const double x9 = x2*x7*(plant_m2*plant_m2);
    const double x10 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 + x3*x6 + x9 - x9*cos_q2*cos_q2);
-   const double x11 = plant_g*plant_m2;
-   const double x12 = plant_d2*sin_q1_m_q2*x11;
-   const double x13 = sin_q2*x0;
-   const double x14 = k11*q1_del1 + k21*q2_del1;
-   const double x15 = cos_q1_m_q2*plant_l2;
-   const double x16 = k12*q1_del2 + k22*q2_del2;
-   const double x17 = plant_l2*sin_q1_m_q2;
-   const double x18 = tau_load2 - x14*x15 - x16*x17;
-   const double x19 = x10*(dist_on*x18 - x12 - x13*q1dot*q1dot);
-   const double x20 = plant_l1*sin_q1;
-   const double x21 = tau_load1 + x14*(cos_q1*plant_l1 + x15) + x16*(x17 + x20);
-   const double x22 = x10*(dist_on*x21 - plant_d1*plant_g*plant_m1*sin_q1 + 2*plant_d2*plant_l1*plant_m2*q1dot*q2dot*sin_q2 - x11*x20 - x12 - x13*q2dot*q2dot);
-   dx[0] = q1dot;
-   dx[1] = x19*x5 + x22*x4;
-   dx[2] = q2dot;
-   dx[3] = x19*(plant_I1 + 2*x1 + x4 + x6 + x8) + x22*x5;
-   if (out) {
-      out[0] = 0;
-      out[1] = 0;
-      out[2] = dist_on*x21;
-      out[3] = dist_on*x18;
-      out[4] = 0;
-      out[5] = 0;
-      out[6] = 0;
-      out[7] = 0;
-      out[8] = q1d;
-      out[9] = q1d_dot;
-      out[10] = q2d;
-      out[11] = q2d_dot;
-   }
-}
-
-/* closed loop, with plant friction and actuator limit, the plant alone, tau = 0 (eq. 1)
- *   in[4]: q1, q1dot, q2, q2dot
- *   dx[4]: dq1, dq1dot, dq2, dq2dot
- *   out[12] (optional, NULL: not computed): tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
- */
-void exo2_passive_paper_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
-{
-   (void)t;
-   (void)trig;
-   const exo2_params *p = (const exo2_params *)params;
-   const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
-   const double plant_l1 = p->plant.l[0], plant_l2 = p->plant.l[1];
-   const double plant_d1 = p->plant.d[0], plant_d2 = p->plant.d[1];
-   const double plant_I1 = p->plant.I[0], plant_I2 = p->plant.I[1];
-   const double plant_g = p->plant.g;
-   const double friction_eps = p->friction_eps;
-   const double tau_load1 = p->tau_load[0], tau_load2 = p->tau_load[1];
-   const double friction_b1 = p->friction_b[0], friction_b2 = p->friction_b[1];
-   const double friction_fc1 = p->friction_fc[0], friction_fc2 = p->friction_fc[1];
-   const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
-   const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3];
-   const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3];
-   double q1_del1, q1_del2, q2_del1, q2_del2;
-   if (qdel) {
-      q1_del1 = qdel[0];
-      q1_del2 = qdel[1];
-      q2_del1 = qdel[2];
-      q2_del2 = qdel[3];
-   } else {
-      q1_del1 = state[0] - p->r[0][0] * state[1];
-      q1_del2 = state[0] - p->r[0][1] * state[1];
-      q2_del1 = state[2] - p->r[1][0] * state[3];
-      q2_del2 = state[2] - p->r[1][1] * state[3];
-   }
-   const double sin_q1 = sin(q1);
-   const double cos_q1 = cos(q1);
-   const double sin_q2 = sin(q2);
-   const double cos_q2 = cos(q2);
-   const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-   const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
-   const double x0 = plant_d2*plant_l1*plant_m2;
-   const double x1 = cos_q2*x0;
-   const double x2 = plant_d2*plant_d2;
-   const double x3 = plant_m2*x2;
-   const double x4 = plant_I2 + x3;
-   const double x5 = -x1 - x4;
-   const double x6 = plant_m1*(plant_d1*plant_d1);
-   const double x7 = plant_l1*plant_l1;
-   const double x8 = plant_m2*x7;
-   const double x9 = x2*x7*(plant_m2*plant_m2);
-   const double x10 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 + x3*x6 + x9 - x9*cos_q2*cos_q2);
-   const double x11 = plant_g*plant_m2;
-   const double x12 = plant_d2*sin_q1_m_q2*x11;
-   const double x13 = sin_q2*x0;
-   const double x14 = 1.0/friction_eps;
+   const double x11 = sin_q2*x0;
+   const double x12 = -cos_q1*sin_q2 + cos_q2*sin_q1;
+   const double x13 = plant_g*plant_m2;
+   const double x14 = plant_d2*x12*x13;
    const double x15 = k11*q1_del1 + k21*q2_del1;
-   const double x16 = cos_q1_m_q2*plant_l2;
+   const double x16 = plant_l2*(cos_q1*cos_q2 + sin_q1*sin_q2);
    const double x17 = k12*q1_del2 + k22*q2_del2;
-   const double x18 = plant_l2*sin_q1_m_q2;
+   const double x18 = plant_l2*x12;
    const double x19 = tau_load2 - x15*x16 - x17*x18;
-   const double x20 = x10*(dist_on*x19 - friction_b2*q2dot - x12 - x13*q1dot*q1dot - ((friction_fc2 == 0) ? (
-      0
-   )
-   : (
-      friction_fc2*tanh(q2dot*x14)
-   )));
+   const double x20 = x10*(dist_on*x19 - x11*q1dot*q1dot - x14);
    const double x21 = plant_l1*sin_q1;
    const double x22 = tau_load1 + x15*(cos_q1*plant_l1 + x16) + x17*(x18 + x21);
-   const double x23 = x10*(dist_on*x22 - friction_b1*q1dot - plant_d1*plant_g*plant_m1*sin_q1 + 2*plant_d2*plant_l1*plant_m2*q1dot*q2dot*sin_q2 - x11*x21 - x12 - x13*q2dot*q2dot - ((friction_fc1 == 0) ? (
-      0
-   )
-   : (
-      friction_fc1*tanh(q1dot*x14)
-   )));
+   const double x23 = x10*(dist_on*x22 - plant_d1*plant_g*plant_m1*sin_q1 + 2*plant_d2*plant_l1*plant_m2*q1dot*q2dot*sin_q2 - x11*q2dot*q2dot - x13*x21 - x14);
    dx[0] = q1dot;
    dx[1] = x20*x5 + x23*x4;
    dx[2] = q2dot;
@@ -628,25 +519,28 @@ void exo2_passive_paper_x(double t, const double * state, const void * params, i
    }
 }
 
-/* closed loop, the plant with a held torque u (a sampled-data controller's zero-order hold)
- *   in[6]: q1, q1dot, q2, q2dot, u1, u2
- *   dx[6]: dq1, dq1dot, dq2, dq2dot, du1, du2
+/* closed loop, with plant friction and actuator limit, the plant alone, tau = 0 (eq. 1)
+ *   in[4]: q1, q1dot, q2, q2dot
+ *   dx[4]: dq1, dq1dot, dq2, dq2dot
  *   out[12] (optional, NULL: not computed): tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo2_driven_lagrangian(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
+void exo2_passive_paper_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
 {
    (void)t;
-   (void)trig;
    const exo2_params *p = (const exo2_params *)params;
    const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
    const double plant_l1 = p->plant.l[0], plant_l2 = p->plant.l[1];
    const double plant_d1 = p->plant.d[0], plant_d2 = p->plant.d[1];
    const double plant_I1 = p->plant.I[0], plant_I2 = p->plant.I[1];
    const double plant_g = p->plant.g;
+   const double friction_eps = p->friction_eps;
    const double tau_load1 = p->tau_load[0], tau_load2 = p->tau_load[1];
+   const double friction_b1 = p->friction_b[0], friction_b2 = p->friction_b[1];
+   const double friction_fc1 = p->friction_fc[0], friction_fc2 = p->friction_fc[1];
    const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
-   const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3], u1 = state[4], u2 = state[5];
+   const double q1dot = state[1], q2dot = state[3];
    const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3];
+   const double sin_q1 = trig[0], cos_q1 = trig[1], sin_q2 = trig[2], cos_q2 = trig[3];
    double q1_del1, q1_del2, q2_del1, q2_del2;
    if (qdel) {
       q1_del1 = qdel[0];
@@ -659,12 +553,92 @@ void exo2_driven_lagrangian(double t, const double * state, const void * params,
       q2_del1 = state[2] - p->r[1][0] * state[3];
       q2_del2 = state[2] - p->r[1][1] * state[3];
    }
-   const double sin_q1 = sin(q1);
-   const double cos_q1 = cos(q1);
-   const double sin_q2 = sin(q2);
-   const double cos_q2 = cos(q2);
-   const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-   const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
+   const double x0 = plant_d2*plant_l1*plant_m2;
+   const double x1 = cos_q2*x0;
+   const double x2 = plant_d2*plant_d2;
+   const double x3 = plant_m2*x2;
+   const double x4 = plant_I2 + x3;
+   const double x5 = -x1 - x4;
+   const double x6 = plant_m1*(plant_d1*plant_d1);
+   const double x7 = plant_l1*plant_l1;
+   const double x8 = plant_m2*x7;
+   const double x9 = x2*x7*(plant_m2*plant_m2);
+   const double x10 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 + x3*x6 + x9 - x9*cos_q2*cos_q2);
+   const double x11 = sin_q2*x0;
+   const double x12 = -cos_q1*sin_q2 + cos_q2*sin_q1;
+   const double x13 = plant_g*plant_m2;
+   const double x14 = plant_d2*x12*x13;
+   const double x15 = 1.0/friction_eps;
+   const double x16 = k11*q1_del1 + k21*q2_del1;
+   const double x17 = plant_l2*(cos_q1*cos_q2 + sin_q1*sin_q2);
+   const double x18 = k12*q1_del2 + k22*q2_del2;
+   const double x19 = plant_l2*x12;
+   const double x20 = tau_load2 - x16*x17 - x18*x19;
+   const double x21 = x10*(dist_on*x20 - friction_b2*q2dot - x11*q1dot*q1dot - x14 - ((friction_fc2 == 0) ? (
+      0
+   )
+   : (
+      friction_fc2*tanh(q2dot*x15)
+   )));
+   const double x22 = plant_l1*sin_q1;
+   const double x23 = tau_load1 + x16*(cos_q1*plant_l1 + x17) + x18*(x19 + x22);
+   const double x24 = x10*(dist_on*x23 - friction_b1*q1dot - plant_d1*plant_g*plant_m1*sin_q1 + 2*plant_d2*plant_l1*plant_m2*q1dot*q2dot*sin_q2 - x11*q2dot*q2dot - x13*x22 - x14 - ((friction_fc1 == 0) ? (
+      0
+   )
+   : (
+      friction_fc1*tanh(q1dot*x15)
+   )));
+   dx[0] = q1dot;
+   dx[1] = x21*x5 + x24*x4;
+   dx[2] = q2dot;
+   dx[3] = x21*(plant_I1 + 2*x1 + x4 + x6 + x8) + x24*x5;
+   if (out) {
+      out[0] = 0;
+      out[1] = 0;
+      out[2] = dist_on*x23;
+      out[3] = dist_on*x20;
+      out[4] = 0;
+      out[5] = 0;
+      out[6] = 0;
+      out[7] = 0;
+      out[8] = q1d;
+      out[9] = q1d_dot;
+      out[10] = q2d;
+      out[11] = q2d_dot;
+   }
+}
+
+/* closed loop, the plant with a held torque u (a sampled-data controller's zero-order hold)
+ *   in[6]: q1, q1dot, q2, q2dot, u1, u2
+ *   dx[6]: dq1, dq1dot, dq2, dq2dot, du1, du2
+ *   out[12] (optional, NULL: not computed): tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
+ */
+void exo2_driven_lagrangian(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
+{
+   (void)t;
+   const exo2_params *p = (const exo2_params *)params;
+   const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
+   const double plant_l1 = p->plant.l[0], plant_l2 = p->plant.l[1];
+   const double plant_d1 = p->plant.d[0], plant_d2 = p->plant.d[1];
+   const double plant_I1 = p->plant.I[0], plant_I2 = p->plant.I[1];
+   const double plant_g = p->plant.g;
+   const double tau_load1 = p->tau_load[0], tau_load2 = p->tau_load[1];
+   const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
+   const double q1dot = state[1], q2dot = state[3], u1 = state[4], u2 = state[5];
+   const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3];
+   const double sin_q1 = trig[0], cos_q1 = trig[1], sin_q2 = trig[2], cos_q2 = trig[3];
+   double q1_del1, q1_del2, q2_del1, q2_del2;
+   if (qdel) {
+      q1_del1 = qdel[0];
+      q1_del2 = qdel[1];
+      q2_del1 = qdel[2];
+      q2_del2 = qdel[3];
+   } else {
+      q1_del1 = state[0] - p->r[0][0] * state[1];
+      q1_del2 = state[0] - p->r[0][1] * state[1];
+      q2_del1 = state[2] - p->r[1][0] * state[3];
+      q2_del2 = state[2] - p->r[1][1] * state[3];
+   }
    const double x0 = plant_d2*plant_l1*plant_m2;
    const double x1 = cos_q2*x0;
    const double x2 = plant_d2*plant_d2;
@@ -676,29 +650,30 @@ void exo2_driven_lagrangian(double t, const double * state, const void * params,
    const double x8 = plant_m2*x7;
    const double x9 = x2*x7*(plant_m2*plant_m2);
    const double x10 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 + x3*x6 + x9 - x9*cos_q2*cos_q2);
-   const double x11 = plant_g*plant_m2;
-   const double x12 = plant_d2*sin_q1_m_q2*x11;
-   const double x13 = sin_q2*x0;
-   const double x14 = k11*q1_del1 + k21*q2_del1;
-   const double x15 = cos_q1_m_q2*plant_l2;
-   const double x16 = k12*q1_del2 + k22*q2_del2;
-   const double x17 = plant_l2*sin_q1_m_q2;
-   const double x18 = dist_on*(tau_load2 - x14*x15 - x16*x17);
-   const double x19 = x10*(u2 + x12 - x13*q1dot*q1dot + x18);
-   const double x20 = plant_l1*sin_q1;
-   const double x21 = tau_load1 + x14*(cos_q1*plant_l1 + x15) + x16*(x17 + x20);
-   const double x22 = x10*(dist_on*x21 - plant_d1*plant_g*plant_m1*sin_q1 + 2*plant_d2*plant_l1*plant_m2*q1dot*q2dot*sin_q2 + u1 - x11*x20 - x12 - x13*q2dot*q2dot);
+   const double x11 = sin_q2*x0;
+   const double x12 = -cos_q1*sin_q2 + cos_q2*sin_q1;
+   const double x13 = plant_g*plant_m2;
+   const double x14 = plant_d2*x12*x13;
+   const double x15 = k11*q1_del1 + k21*q2_del1;
+   const double x16 = plant_l2*(cos_q1*cos_q2 + sin_q1*sin_q2);
+   const double x17 = k12*q1_del2 + k22*q2_del2;
+   const double x18 = plant_l2*x12;
+   const double x19 = dist_on*(tau_load2 - x15*x16 - x17*x18);
+   const double x20 = x10*(u2 - x11*q1dot*q1dot + x14 + x19);
+   const double x21 = plant_l1*sin_q1;
+   const double x22 = tau_load1 + x15*(cos_q1*plant_l1 + x16) + x17*(x18 + x21);
+   const double x23 = x10*(dist_on*x22 - plant_d1*plant_g*plant_m1*sin_q1 + 2*plant_d2*plant_l1*plant_m2*q1dot*q2dot*sin_q2 + u1 - x11*q2dot*q2dot - x13*x21 - x14);
    dx[0] = q1dot;
-   dx[1] = x19*x5 + x22*x4;
+   dx[1] = x20*x5 + x23*x4;
    dx[2] = q2dot;
-   dx[3] = x19*(plant_I1 + 2*x1 + x4 + x6 + x8) + x22*x5;
+   dx[3] = x20*(plant_I1 + 2*x1 + x4 + x6 + x8) + x23*x5;
    dx[4] = 0;
    dx[5] = 0;
    if (out) {
       out[0] = u1;
       out[1] = u2;
-      out[2] = dist_on*x21;
-      out[3] = x18;
+      out[2] = dist_on*x22;
+      out[3] = x19;
       out[4] = 0;
       out[5] = 0;
       out[6] = 0;
@@ -718,7 +693,6 @@ void exo2_driven_lagrangian(double t, const double * state, const void * params,
 void exo2_driven_lagrangian_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
 {
    (void)t;
-   (void)trig;
    const exo2_params *p = (const exo2_params *)params;
    const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
    const double plant_l1 = p->plant.l[0], plant_l2 = p->plant.l[1];
@@ -731,8 +705,9 @@ void exo2_driven_lagrangian_x(double t, const double * state, const void * param
    const double friction_fc1 = p->friction_fc[0], friction_fc2 = p->friction_fc[1];
    const double tau_max1 = p->tau_max[0], tau_max2 = p->tau_max[1];
    const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
-   const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3], u1 = state[4], u2 = state[5];
+   const double q1dot = state[1], q2dot = state[3], u1 = state[4], u2 = state[5];
    const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3];
+   const double sin_q1 = trig[0], cos_q1 = trig[1], sin_q2 = trig[2], cos_q2 = trig[3];
    double q1_del1, q1_del2, q2_del1, q2_del2;
    if (qdel) {
       q1_del1 = qdel[0];
@@ -745,12 +720,6 @@ void exo2_driven_lagrangian_x(double t, const double * state, const void * param
       q2_del1 = state[2] - p->r[1][0] * state[3];
       q2_del2 = state[2] - p->r[1][1] * state[3];
    }
-   const double sin_q1 = sin(q1);
-   const double cos_q1 = cos(q1);
-   const double sin_q2 = sin(q2);
-   const double cos_q2 = cos(q2);
-   const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-   const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double x0 = plant_d2*plant_l1*plant_m2;
    const double x1 = cos_q2*x0;
    const double x2 = plant_d2*plant_d2;
@@ -762,42 +731,43 @@ void exo2_driven_lagrangian_x(double t, const double * state, const void * param
    const double x8 = plant_m2*x7;
    const double x9 = x2*x7*(plant_m2*plant_m2);
    const double x10 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 + x3*x6 + x9 - x9*cos_q2*cos_q2);
-   const double x11 = plant_g*plant_m2;
-   const double x12 = plant_d2*sin_q1_m_q2*x11;
-   const double x13 = fmin(fmax(u2, -tau_max2), tau_max2);
-   const double x14 = sin_q2*x0;
-   const double x15 = 1.0/friction_eps;
-   const double x16 = k11*q1_del1 + k21*q2_del1;
-   const double x17 = cos_q1_m_q2*plant_l2;
-   const double x18 = k12*q1_del2 + k22*q2_del2;
-   const double x19 = plant_l2*sin_q1_m_q2;
-   const double x20 = dist_on*(tau_load2 - x16*x17 - x18*x19);
-   const double x21 = x10*(-friction_b2*q2dot + x12 + x13 - x14*q1dot*q1dot + x20 - ((friction_fc2 == 0) ? (
+   const double x11 = fmin(fmax(u2, -tau_max2), tau_max2);
+   const double x12 = sin_q2*x0;
+   const double x13 = -cos_q1*sin_q2 + cos_q2*sin_q1;
+   const double x14 = plant_g*plant_m2;
+   const double x15 = plant_d2*x13*x14;
+   const double x16 = 1.0/friction_eps;
+   const double x17 = k11*q1_del1 + k21*q2_del1;
+   const double x18 = plant_l2*(cos_q1*cos_q2 + sin_q1*sin_q2);
+   const double x19 = k12*q1_del2 + k22*q2_del2;
+   const double x20 = plant_l2*x13;
+   const double x21 = dist_on*(tau_load2 - x17*x18 - x19*x20);
+   const double x22 = x10*(-friction_b2*q2dot + x11 - x12*q1dot*q1dot + x15 + x21 - ((friction_fc2 == 0) ? (
       0
    )
    : (
-      friction_fc2*tanh(q2dot*x15)
+      friction_fc2*tanh(q2dot*x16)
    )));
-   const double x22 = plant_l1*sin_q1;
-   const double x23 = fmin(fmax(u1, -tau_max1), tau_max1);
-   const double x24 = tau_load1 + x16*(cos_q1*plant_l1 + x17) + x18*(x19 + x22);
-   const double x25 = x10*(dist_on*x24 - friction_b1*q1dot - plant_d1*plant_g*plant_m1*sin_q1 + 2*plant_d2*plant_l1*plant_m2*q1dot*q2dot*sin_q2 - x11*x22 - x12 - x14*q2dot*q2dot + x23 - ((friction_fc1 == 0) ? (
+   const double x23 = plant_l1*sin_q1;
+   const double x24 = fmin(fmax(u1, -tau_max1), tau_max1);
+   const double x25 = tau_load1 + x17*(cos_q1*plant_l1 + x18) + x19*(x20 + x23);
+   const double x26 = x10*(dist_on*x25 - friction_b1*q1dot - plant_d1*plant_g*plant_m1*sin_q1 + 2*plant_d2*plant_l1*plant_m2*q1dot*q2dot*sin_q2 - x12*q2dot*q2dot - x14*x23 - x15 + x24 - ((friction_fc1 == 0) ? (
       0
    )
    : (
-      friction_fc1*tanh(q1dot*x15)
+      friction_fc1*tanh(q1dot*x16)
    )));
    dx[0] = q1dot;
-   dx[1] = x21*x5 + x25*x4;
+   dx[1] = x22*x5 + x26*x4;
    dx[2] = q2dot;
-   dx[3] = x21*(plant_I1 + 2*x1 + x4 + x6 + x8) + x25*x5;
+   dx[3] = x22*(plant_I1 + 2*x1 + x4 + x6 + x8) + x26*x5;
    dx[4] = 0;
    dx[5] = 0;
    if (out) {
-      out[0] = x23;
-      out[1] = x13;
-      out[2] = dist_on*x24;
-      out[3] = x20;
+      out[0] = x24;
+      out[1] = x11;
+      out[2] = dist_on*x25;
+      out[3] = x21;
       out[4] = 0;
       out[5] = 0;
       out[6] = 0;
@@ -817,7 +787,6 @@ void exo2_driven_lagrangian_x(double t, const double * state, const void * param
 void exo2_driven_paper(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
 {
    (void)t;
-   (void)trig;
    const exo2_params *p = (const exo2_params *)params;
    const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
    const double plant_l1 = p->plant.l[0], plant_l2 = p->plant.l[1];
@@ -826,8 +795,9 @@ void exo2_driven_paper(double t, const double * state, const void * params, int 
    const double plant_g = p->plant.g;
    const double tau_load1 = p->tau_load[0], tau_load2 = p->tau_load[1];
    const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
-   const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3], u1 = state[4], u2 = state[5];
+   const double q1dot = state[1], q2dot = state[3], u1 = state[4], u2 = state[5];
    const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3];
+   const double sin_q1 = trig[0], cos_q1 = trig[1], sin_q2 = trig[2], cos_q2 = trig[3];
    double q1_del1, q1_del2, q2_del1, q2_del2;
    if (qdel) {
       q1_del1 = qdel[0];
@@ -840,12 +810,6 @@ void exo2_driven_paper(double t, const double * state, const void * params, int 
       q2_del1 = state[2] - p->r[1][0] * state[3];
       q2_del2 = state[2] - p->r[1][1] * state[3];
    }
-   const double sin_q1 = sin(q1);
-   const double cos_q1 = cos(q1);
-   const double sin_q2 = sin(q2);
-   const double cos_q2 = cos(q2);
-   const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-   const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double x0 = plant_d2*plant_l1*plant_m2;
    const double x1 = cos_q2*x0;
    const double x2 = plant_d2*plant_d2;
@@ -857,29 +821,30 @@ void exo2_driven_paper(double t, const double * state, const void * params, int 
    const double x8 = plant_m2*x7;
    const double x9 = x2*x7*(plant_m2*plant_m2);
    const double x10 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 + x3*x6 + x9 - x9*cos_q2*cos_q2);
-   const double x11 = plant_g*plant_m2;
-   const double x12 = plant_d2*sin_q1_m_q2*x11;
-   const double x13 = sin_q2*x0;
-   const double x14 = k11*q1_del1 + k21*q2_del1;
-   const double x15 = cos_q1_m_q2*plant_l2;
-   const double x16 = k12*q1_del2 + k22*q2_del2;
-   const double x17 = plant_l2*sin_q1_m_q2;
-   const double x18 = dist_on*(tau_load2 - x14*x15 - x16*x17);
-   const double x19 = x10*(u2 - x12 - x13*q1dot*q1dot + x18);
-   const double x20 = plant_l1*sin_q1;
-   const double x21 = tau_load1 + x14*(cos_q1*plant_l1 + x15) + x16*(x17 + x20);
-   const double x22 = x10*(dist_on*x21 - plant_d1*plant_g*plant_m1*sin_q1 + 2*plant_d2*plant_l1*plant_m2*q1dot*q2dot*sin_q2 + u1 - x11*x20 - x12 - x13*q2dot*q2dot);
+   const double x11 = sin_q2*x0;
+   const double x12 = -cos_q1*sin_q2 + cos_q2*sin_q1;
+   const double x13 = plant_g*plant_m2;
+   const double x14 = plant_d2*x12*x13;
+   const double x15 = k11*q1_del1 + k21*q2_del1;
+   const double x16 = plant_l2*(cos_q1*cos_q2 + sin_q1*sin_q2);
+   const double x17 = k12*q1_del2 + k22*q2_del2;
+   const double x18 = plant_l2*x12;
+   const double x19 = dist_on*(tau_load2 - x15*x16 - x17*x18);
+   const double x20 = x10*(u2 - x11*q1dot*q1dot - x14 + x19);
+   const double x21 = plant_l1*sin_q1;
+   const double x22 = tau_load1 + x15*(cos_q1*plant_l1 + x16) + x17*(x18 + x21);
+   const double x23 = x10*(dist_on*x22 - plant_d1*plant_g*plant_m1*sin_q1 + 2*plant_d2*plant_l1*plant_m2*q1dot*q2dot*sin_q2 + u1 - x11*q2dot*q2dot - x13*x21 - x14);
    dx[0] = q1dot;
-   dx[1] = x19*x5 + x22*x4;
+   dx[1] = x20*x5 + x23*x4;
    dx[2] = q2dot;
-   dx[3] = x19*(plant_I1 + 2*x1 + x4 + x6 + x8) + x22*x5;
+   dx[3] = x20*(plant_I1 + 2*x1 + x4 + x6 + x8) + x23*x5;
    dx[4] = 0;
    dx[5] = 0;
    if (out) {
       out[0] = u1;
       out[1] = u2;
-      out[2] = dist_on*x21;
-      out[3] = x18;
+      out[2] = dist_on*x22;
+      out[3] = x19;
       out[4] = 0;
       out[5] = 0;
       out[6] = 0;
@@ -899,7 +864,6 @@ void exo2_driven_paper(double t, const double * state, const void * params, int 
 void exo2_driven_paper_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
 {
    (void)t;
-   (void)trig;
    const exo2_params *p = (const exo2_params *)params;
    const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
    const double plant_l1 = p->plant.l[0], plant_l2 = p->plant.l[1];
@@ -912,8 +876,9 @@ void exo2_driven_paper_x(double t, const double * state, const void * params, in
    const double friction_fc1 = p->friction_fc[0], friction_fc2 = p->friction_fc[1];
    const double tau_max1 = p->tau_max[0], tau_max2 = p->tau_max[1];
    const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
-   const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3], u1 = state[4], u2 = state[5];
+   const double q1dot = state[1], q2dot = state[3], u1 = state[4], u2 = state[5];
    const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3];
+   const double sin_q1 = trig[0], cos_q1 = trig[1], sin_q2 = trig[2], cos_q2 = trig[3];
    double q1_del1, q1_del2, q2_del1, q2_del2;
    if (qdel) {
       q1_del1 = qdel[0];
@@ -926,12 +891,6 @@ void exo2_driven_paper_x(double t, const double * state, const void * params, in
       q2_del1 = state[2] - p->r[1][0] * state[3];
       q2_del2 = state[2] - p->r[1][1] * state[3];
    }
-   const double sin_q1 = sin(q1);
-   const double cos_q1 = cos(q1);
-   const double sin_q2 = sin(q2);
-   const double cos_q2 = cos(q2);
-   const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-   const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double x0 = plant_d2*plant_l1*plant_m2;
    const double x1 = cos_q2*x0;
    const double x2 = plant_d2*plant_d2;
@@ -943,42 +902,43 @@ void exo2_driven_paper_x(double t, const double * state, const void * params, in
    const double x8 = plant_m2*x7;
    const double x9 = x2*x7*(plant_m2*plant_m2);
    const double x10 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 + x3*x6 + x9 - x9*cos_q2*cos_q2);
-   const double x11 = plant_g*plant_m2;
-   const double x12 = plant_d2*sin_q1_m_q2*x11;
-   const double x13 = sin_q2*x0;
-   const double x14 = fmin(fmax(u2, -tau_max2), tau_max2);
-   const double x15 = 1.0/friction_eps;
-   const double x16 = k11*q1_del1 + k21*q2_del1;
-   const double x17 = cos_q1_m_q2*plant_l2;
-   const double x18 = k12*q1_del2 + k22*q2_del2;
-   const double x19 = plant_l2*sin_q1_m_q2;
-   const double x20 = tau_load2 - x16*x17 - x18*x19;
-   const double x21 = x10*(dist_on*x20 - friction_b2*q2dot - x12 - x13*q1dot*q1dot + x14 - ((friction_fc2 == 0) ? (
+   const double x11 = sin_q2*x0;
+   const double x12 = fmin(fmax(u2, -tau_max2), tau_max2);
+   const double x13 = -cos_q1*sin_q2 + cos_q2*sin_q1;
+   const double x14 = plant_g*plant_m2;
+   const double x15 = plant_d2*x13*x14;
+   const double x16 = 1.0/friction_eps;
+   const double x17 = k11*q1_del1 + k21*q2_del1;
+   const double x18 = plant_l2*(cos_q1*cos_q2 + sin_q1*sin_q2);
+   const double x19 = k12*q1_del2 + k22*q2_del2;
+   const double x20 = plant_l2*x13;
+   const double x21 = tau_load2 - x17*x18 - x19*x20;
+   const double x22 = x10*(dist_on*x21 - friction_b2*q2dot - x11*q1dot*q1dot + x12 - x15 - ((friction_fc2 == 0) ? (
       0
    )
    : (
-      friction_fc2*tanh(q2dot*x15)
+      friction_fc2*tanh(q2dot*x16)
    )));
-   const double x22 = plant_l1*sin_q1;
-   const double x23 = fmin(fmax(u1, -tau_max1), tau_max1);
-   const double x24 = tau_load1 + x16*(cos_q1*plant_l1 + x17) + x18*(x19 + x22);
-   const double x25 = x10*(dist_on*x24 - friction_b1*q1dot - plant_d1*plant_g*plant_m1*sin_q1 + 2*plant_d2*plant_l1*plant_m2*q1dot*q2dot*sin_q2 - x11*x22 - x12 - x13*q2dot*q2dot + x23 - ((friction_fc1 == 0) ? (
+   const double x23 = plant_l1*sin_q1;
+   const double x24 = fmin(fmax(u1, -tau_max1), tau_max1);
+   const double x25 = tau_load1 + x17*(cos_q1*plant_l1 + x18) + x19*(x20 + x23);
+   const double x26 = x10*(dist_on*x25 - friction_b1*q1dot - plant_d1*plant_g*plant_m1*sin_q1 + 2*plant_d2*plant_l1*plant_m2*q1dot*q2dot*sin_q2 - x11*q2dot*q2dot - x14*x23 - x15 + x24 - ((friction_fc1 == 0) ? (
       0
    )
    : (
-      friction_fc1*tanh(q1dot*x15)
+      friction_fc1*tanh(q1dot*x16)
    )));
    dx[0] = q1dot;
-   dx[1] = x21*x5 + x25*x4;
+   dx[1] = x22*x5 + x26*x4;
    dx[2] = q2dot;
-   dx[3] = x21*(plant_I1 + 2*x1 + x4 + x6 + x8) + x25*x5;
+   dx[3] = x22*(plant_I1 + 2*x1 + x4 + x6 + x8) + x26*x5;
    dx[4] = 0;
    dx[5] = 0;
    if (out) {
-      out[0] = x23;
-      out[1] = x14;
-      out[2] = dist_on*x24;
-      out[3] = dist_on*x20;
+      out[0] = x24;
+      out[1] = x12;
+      out[2] = dist_on*x25;
+      out[3] = dist_on*x21;
       out[4] = 0;
       out[5] = 0;
       out[6] = 0;
@@ -998,7 +958,6 @@ void exo2_driven_paper_x(double t, const double * state, const void * params, in
 void exo2_nominal_lagrangian(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
 {
    (void)t;
-   (void)trig;
    const exo2_params *p = (const exo2_params *)params;
    const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
    const double plant_l1 = p->plant.l[0], plant_l2 = p->plant.l[1];
@@ -1017,6 +976,7 @@ void exo2_nominal_lagrangian(double t, const double * state, const void * params
    const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3];
    const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3], q1d_ddot = ref[4];
    const double q2d_ddot = ref[5];
+   const double sin_q1 = trig[0], cos_q1 = trig[1], sin_q2 = trig[2], cos_q2 = trig[3];
    double q1_del1, q1_del2, q2_del1, q2_del2;
    if (qdel) {
       q1_del1 = qdel[0];
@@ -1029,12 +989,6 @@ void exo2_nominal_lagrangian(double t, const double * state, const void * params
       q2_del1 = state[2] - p->r[1][0] * state[3];
       q2_del2 = state[2] - p->r[1][1] * state[3];
    }
-   const double sin_q1 = sin(q1);
-   const double cos_q1 = cos(q1);
-   const double sin_q2 = sin(q2);
-   const double cos_q2 = cos(q2);
-   const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-   const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double x0 = plant_d2*plant_l1*plant_m2;
    const double x1 = cos_q2*x0;
    const double x2 = plant_d2*plant_d2;
@@ -1047,39 +1001,40 @@ void exo2_nominal_lagrangian(double t, const double * state, const void * params
    const double x9 = x2*x7*(plant_m2*plant_m2);
    const double x10 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 + x3*x6 + x9 - x9*cos_q2*cos_q2);
    const double x11 = k11*q1_del1 + k21*q2_del1;
-   const double x12 = cos_q1_m_q2*plant_l2;
+   const double x12 = plant_l2*(cos_q1*cos_q2 + sin_q1*sin_q2);
    const double x13 = k12*q1_del2 + k22*q2_del2;
-   const double x14 = plant_l2*sin_q1_m_q2;
-   const double x15 = dist_on*(tau_load2 - x11*x12 - x13*x14);
-   const double x16 = plant_g*plant_m2;
-   const double x17 = plant_d2*sin_q1_m_q2*x16;
-   const double x18 = sin_q2*(q1dot*q1dot);
-   const double x19 = ctrl_d2*ctrl_g*ctrl_m2*sin_q1_m_q2;
+   const double x14 = -cos_q1*sin_q2 + cos_q2*sin_q1;
+   const double x15 = plant_l2*x14;
+   const double x16 = dist_on*(tau_load2 - x11*x12 - x13*x15);
+   const double x17 = plant_g*plant_m2;
+   const double x18 = plant_d2*x14*x17;
+   const double x19 = sin_q2*(q1dot*q1dot);
    const double x20 = ctrl_l1*ctrl_m2;
    const double x21 = ctrl_d2*x20;
-   const double x22 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
-   const double x23 = -kd2*(-q2d_dot + q2dot) - kp2*(q2 - q2d) + q2d_ddot;
-   const double x24 = cos_q2*x21;
-   const double x25 = -x22 - x24;
-   const double x26 = -kd1*(-q1d_dot + q1dot) - kp1*(q1 - q1d) + q1d_ddot;
-   const double x27 = x18*x21 - x19 + x22*x23 + x25*x26;
-   const double x28 = x10*(-x0*x18 + x15 + x17 + x27);
-   const double x29 = plant_l1*sin_q1;
-   const double x30 = dist_on*(tau_load1 + x11*(cos_q1*plant_l1 + x12) + x13*(x14 + x29));
-   const double x31 = sin_q2*(q2dot*q2dot);
-   const double x32 = 2*q1dot*q2dot*sin_q2;
-   const double x33 = ctrl_g*sin_q1;
-   const double x34 = ctrl_d1*ctrl_m1*x33 + x19 + x20*x33 + x21*x31 - x21*x32 + x23*x25 + x26*(ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + x22 + 2*x24);
-   const double x35 = x10*(-plant_d1*plant_g*plant_m1*sin_q1 - x0*x31 + x0*x32 - x16*x29 - x17 + x30 + x34);
+   const double x22 = ctrl_d2*ctrl_g*ctrl_m2*x14;
+   const double x23 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
+   const double x24 = -kd2*(-q2d_dot + q2dot) - kp2*(q2 - q2d) + q2d_ddot;
+   const double x25 = cos_q2*x21;
+   const double x26 = -x23 - x25;
+   const double x27 = -kd1*(-q1d_dot + q1dot) - kp1*(q1 - q1d) + q1d_ddot;
+   const double x28 = x19*x21 - x22 + x23*x24 + x26*x27;
+   const double x29 = x10*(-x0*x19 + x16 + x18 + x28);
+   const double x30 = plant_l1*sin_q1;
+   const double x31 = dist_on*(tau_load1 + x11*(cos_q1*plant_l1 + x12) + x13*(x15 + x30));
+   const double x32 = sin_q2*(q2dot*q2dot);
+   const double x33 = 2*q1dot*q2dot*sin_q2;
+   const double x34 = ctrl_g*sin_q1;
+   const double x35 = ctrl_d1*ctrl_m1*x34 + x20*x34 + x21*x32 - x21*x33 + x22 + x24*x26 + x27*(ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + x23 + 2*x25);
+   const double x36 = x10*(-plant_d1*plant_g*plant_m1*sin_q1 - x0*x32 + x0*x33 - x17*x30 - x18 + x31 + x35);
    dx[0] = q1dot;
-   dx[1] = x28*x5 + x35*x4;
+   dx[1] = x29*x5 + x36*x4;
    dx[2] = q2dot;
-   dx[3] = x28*(plant_I1 + 2*x1 + x4 + x6 + x8) + x35*x5;
+   dx[3] = x29*(plant_I1 + 2*x1 + x4 + x6 + x8) + x36*x5;
    if (out) {
-      out[0] = x34;
-      out[1] = x27;
-      out[2] = x30;
-      out[3] = x15;
+      out[0] = x35;
+      out[1] = x28;
+      out[2] = x31;
+      out[3] = x16;
       out[4] = 0;
       out[5] = 0;
       out[6] = 0;
@@ -1099,7 +1054,6 @@ void exo2_nominal_lagrangian(double t, const double * state, const void * params
 void exo2_nominal_lagrangian_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
 {
    (void)t;
-   (void)trig;
    const exo2_params *p = (const exo2_params *)params;
    const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
    const double plant_l1 = p->plant.l[0], plant_l2 = p->plant.l[1];
@@ -1122,6 +1076,7 @@ void exo2_nominal_lagrangian_x(double t, const double * state, const void * para
    const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3];
    const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3], q1d_ddot = ref[4];
    const double q2d_ddot = ref[5];
+   const double sin_q1 = trig[0], cos_q1 = trig[1], sin_q2 = trig[2], cos_q2 = trig[3];
    double q1_del1, q1_del2, q2_del1, q2_del2;
    if (qdel) {
       q1_del1 = qdel[0];
@@ -1134,12 +1089,6 @@ void exo2_nominal_lagrangian_x(double t, const double * state, const void * para
       q2_del1 = state[2] - p->r[1][0] * state[3];
       q2_del2 = state[2] - p->r[1][1] * state[3];
    }
-   const double sin_q1 = sin(q1);
-   const double cos_q1 = cos(q1);
-   const double sin_q2 = sin(q2);
-   const double cos_q2 = cos(q2);
-   const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-   const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double x0 = plant_d2*plant_l1*plant_m2;
    const double x1 = cos_q2*x0;
    const double x2 = plant_d2*plant_d2;
@@ -1151,50 +1100,51 @@ void exo2_nominal_lagrangian_x(double t, const double * state, const void * para
    const double x8 = plant_m2*x7;
    const double x9 = x2*x7*(plant_m2*plant_m2);
    const double x10 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 + x3*x6 + x9 - x9*cos_q2*cos_q2);
-   const double x11 = plant_g*plant_m2;
-   const double x12 = plant_d2*sin_q1_m_q2*x11;
-   const double x13 = sin_q2*(q1dot*q1dot);
-   const double x14 = 1.0/friction_eps;
-   const double x15 = k11*q1_del1 + k21*q2_del1;
-   const double x16 = cos_q1_m_q2*plant_l2;
-   const double x17 = k12*q1_del2 + k22*q2_del2;
-   const double x18 = plant_l2*sin_q1_m_q2;
-   const double x19 = dist_on*(tau_load2 - x15*x16 - x17*x18);
-   const double x20 = ctrl_d2*ctrl_g*ctrl_m2*sin_q1_m_q2;
+   const double x11 = sin_q2*(q1dot*q1dot);
+   const double x12 = -cos_q1*sin_q2 + cos_q2*sin_q1;
+   const double x13 = plant_g*plant_m2;
+   const double x14 = plant_d2*x12*x13;
+   const double x15 = 1.0/friction_eps;
+   const double x16 = k11*q1_del1 + k21*q2_del1;
+   const double x17 = plant_l2*(cos_q1*cos_q2 + sin_q1*sin_q2);
+   const double x18 = k12*q1_del2 + k22*q2_del2;
+   const double x19 = plant_l2*x12;
+   const double x20 = dist_on*(tau_load2 - x16*x17 - x18*x19);
    const double x21 = ctrl_l1*ctrl_m2;
    const double x22 = ctrl_d2*x21;
-   const double x23 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
-   const double x24 = -kd2*(-q2d_dot + q2dot) - kp2*(q2 - q2d) + q2d_ddot;
-   const double x25 = cos_q2*x22;
-   const double x26 = -x23 - x25;
-   const double x27 = -kd1*(-q1d_dot + q1dot) - kp1*(q1 - q1d) + q1d_ddot;
-   const double x28 = fmin(fmax(x13*x22 - x20 + x23*x24 + x26*x27, -tau_max2), tau_max2);
-   const double x29 = x10*(-friction_b2*q2dot - x0*x13 + x12 + x19 + x28 - ((friction_fc2 == 0) ? (
+   const double x23 = ctrl_d2*ctrl_g*ctrl_m2*x12;
+   const double x24 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
+   const double x25 = -kd2*(-q2d_dot + q2dot) - kp2*(q2 - q2d) + q2d_ddot;
+   const double x26 = cos_q2*x22;
+   const double x27 = -x24 - x26;
+   const double x28 = -kd1*(-q1d_dot + q1dot) - kp1*(q1 - q1d) + q1d_ddot;
+   const double x29 = fmin(fmax(x11*x22 - x23 + x24*x25 + x27*x28, -tau_max2), tau_max2);
+   const double x30 = x10*(-friction_b2*q2dot - x0*x11 + x14 + x20 + x29 - ((friction_fc2 == 0) ? (
       0
    )
    : (
-      friction_fc2*tanh(q2dot*x14)
+      friction_fc2*tanh(q2dot*x15)
    )));
-   const double x30 = plant_l1*sin_q1;
-   const double x31 = sin_q2*(q2dot*q2dot);
-   const double x32 = tau_load1 + x15*(cos_q1*plant_l1 + x16) + x17*(x18 + x30);
-   const double x33 = ctrl_g*sin_q1;
-   const double x34 = fmin(fmax(ctrl_d1*ctrl_m1*x33 - 2*q1dot*q2dot*sin_q2*x22 + x20 + x21*x33 + x22*x31 + x24*x26 + x27*(ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + x23 + 2*x25), -tau_max1), tau_max1);
-   const double x35 = x10*(dist_on*x32 - friction_b1*q1dot - plant_d1*plant_g*plant_m1*sin_q1 + 2*plant_d2*plant_l1*plant_m2*q1dot*q2dot*sin_q2 - x0*x31 - x11*x30 - x12 + x34 - ((friction_fc1 == 0) ? (
+   const double x31 = plant_l1*sin_q1;
+   const double x32 = sin_q2*(q2dot*q2dot);
+   const double x33 = tau_load1 + x16*(cos_q1*plant_l1 + x17) + x18*(x19 + x31);
+   const double x34 = ctrl_g*sin_q1;
+   const double x35 = fmin(fmax(ctrl_d1*ctrl_m1*x34 - 2*q1dot*q2dot*sin_q2*x22 + x21*x34 + x22*x32 + x23 + x25*x27 + x28*(ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + x24 + 2*x26), -tau_max1), tau_max1);
+   const double x36 = x10*(dist_on*x33 - friction_b1*q1dot - plant_d1*plant_g*plant_m1*sin_q1 + 2*plant_d2*plant_l1*plant_m2*q1dot*q2dot*sin_q2 - x0*x32 - x13*x31 - x14 + x35 - ((friction_fc1 == 0) ? (
       0
    )
    : (
-      friction_fc1*tanh(q1dot*x14)
+      friction_fc1*tanh(q1dot*x15)
    )));
    dx[0] = q1dot;
-   dx[1] = x29*x5 + x35*x4;
+   dx[1] = x30*x5 + x36*x4;
    dx[2] = q2dot;
-   dx[3] = x29*(plant_I1 + 2*x1 + x4 + x6 + x8) + x35*x5;
+   dx[3] = x30*(plant_I1 + 2*x1 + x4 + x6 + x8) + x36*x5;
    if (out) {
-      out[0] = x34;
-      out[1] = x28;
-      out[2] = dist_on*x32;
-      out[3] = x19;
+      out[0] = x35;
+      out[1] = x29;
+      out[2] = dist_on*x33;
+      out[3] = x20;
       out[4] = 0;
       out[5] = 0;
       out[6] = 0;
@@ -1214,7 +1164,6 @@ void exo2_nominal_lagrangian_x(double t, const double * state, const void * para
 void exo2_nominal_paper(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
 {
    (void)t;
-   (void)trig;
    const exo2_params *p = (const exo2_params *)params;
    const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
    const double plant_l1 = p->plant.l[0], plant_l2 = p->plant.l[1];
@@ -1233,6 +1182,7 @@ void exo2_nominal_paper(double t, const double * state, const void * params, int
    const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3];
    const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3], q1d_ddot = ref[4];
    const double q2d_ddot = ref[5];
+   const double sin_q1 = trig[0], cos_q1 = trig[1], sin_q2 = trig[2], cos_q2 = trig[3];
    double q1_del1, q1_del2, q2_del1, q2_del2;
    if (qdel) {
       q1_del1 = qdel[0];
@@ -1245,12 +1195,6 @@ void exo2_nominal_paper(double t, const double * state, const void * params, int
       q2_del1 = state[2] - p->r[1][0] * state[3];
       q2_del2 = state[2] - p->r[1][1] * state[3];
    }
-   const double sin_q1 = sin(q1);
-   const double cos_q1 = cos(q1);
-   const double sin_q2 = sin(q2);
-   const double cos_q2 = cos(q2);
-   const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-   const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double x0 = plant_d2*plant_l1*plant_m2;
    const double x1 = cos_q2*x0;
    const double x2 = plant_d2*plant_d2;
@@ -1263,39 +1207,40 @@ void exo2_nominal_paper(double t, const double * state, const void * params, int
    const double x9 = x2*x7*(plant_m2*plant_m2);
    const double x10 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 + x3*x6 + x9 - x9*cos_q2*cos_q2);
    const double x11 = k11*q1_del1 + k21*q2_del1;
-   const double x12 = cos_q1_m_q2*plant_l2;
+   const double x12 = plant_l2*(cos_q1*cos_q2 + sin_q1*sin_q2);
    const double x13 = k12*q1_del2 + k22*q2_del2;
-   const double x14 = plant_l2*sin_q1_m_q2;
-   const double x15 = dist_on*(tau_load2 - x11*x12 - x13*x14);
-   const double x16 = plant_g*plant_m2;
-   const double x17 = -plant_d2*sin_q1_m_q2*x16;
-   const double x18 = sin_q2*(q1dot*q1dot);
-   const double x19 = ctrl_d2*ctrl_g*ctrl_m2*sin_q1_m_q2;
+   const double x14 = -cos_q1*sin_q2 + cos_q2*sin_q1;
+   const double x15 = plant_l2*x14;
+   const double x16 = dist_on*(tau_load2 - x11*x12 - x13*x15);
+   const double x17 = plant_g*plant_m2;
+   const double x18 = -plant_d2*x14*x17;
+   const double x19 = sin_q2*(q1dot*q1dot);
    const double x20 = ctrl_l1*ctrl_m2;
    const double x21 = ctrl_d2*x20;
-   const double x22 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
-   const double x23 = -kd2*(-q2d_dot + q2dot) - kp2*(q2 - q2d) + q2d_ddot;
-   const double x24 = cos_q2*x21;
-   const double x25 = x22 + x24;
-   const double x26 = -kd1*(-q1d_dot + q1dot) - kp1*(q1 - q1d) + q1d_ddot;
-   const double x27 = x18*x21 + x19 + x22*x23 + x25*x26;
-   const double x28 = x10*(-x0*x18 + x15 + x17 + x27);
-   const double x29 = plant_l1*sin_q1;
-   const double x30 = dist_on*(tau_load1 + x11*(cos_q1*plant_l1 + x12) + x13*(x14 + x29));
-   const double x31 = sin_q2*(q2dot*q2dot);
-   const double x32 = 2*q1dot*q2dot*sin_q2;
-   const double x33 = ctrl_g*sin_q1;
-   const double x34 = ctrl_d1*ctrl_m1*x33 + x19 + x20*x33 + x21*x31 - x21*x32 + x23*x25 + x26*(ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + x22 + 2*x24);
-   const double x35 = x10*(-plant_d1*plant_g*plant_m1*sin_q1 - x0*x31 + x0*x32 - x16*x29 + x17 + x30 + x34);
+   const double x22 = ctrl_d2*ctrl_g*ctrl_m2*x14;
+   const double x23 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
+   const double x24 = -kd2*(-q2d_dot + q2dot) - kp2*(q2 - q2d) + q2d_ddot;
+   const double x25 = cos_q2*x21;
+   const double x26 = x23 + x25;
+   const double x27 = -kd1*(-q1d_dot + q1dot) - kp1*(q1 - q1d) + q1d_ddot;
+   const double x28 = x19*x21 + x22 + x23*x24 + x26*x27;
+   const double x29 = x10*(-x0*x19 + x16 + x18 + x28);
+   const double x30 = plant_l1*sin_q1;
+   const double x31 = dist_on*(tau_load1 + x11*(cos_q1*plant_l1 + x12) + x13*(x15 + x30));
+   const double x32 = sin_q2*(q2dot*q2dot);
+   const double x33 = 2*q1dot*q2dot*sin_q2;
+   const double x34 = ctrl_g*sin_q1;
+   const double x35 = ctrl_d1*ctrl_m1*x34 + x20*x34 + x21*x32 - x21*x33 + x22 + x24*x26 + x27*(ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + x23 + 2*x25);
+   const double x36 = x10*(-plant_d1*plant_g*plant_m1*sin_q1 - x0*x32 + x0*x33 - x17*x30 + x18 + x31 + x35);
    dx[0] = q1dot;
-   dx[1] = x28*x5 + x35*x4;
+   dx[1] = x29*x5 + x36*x4;
    dx[2] = q2dot;
-   dx[3] = x28*(plant_I1 + 2*x1 + x4 + x6 + x8) + x35*x5;
+   dx[3] = x29*(plant_I1 + 2*x1 + x4 + x6 + x8) + x36*x5;
    if (out) {
-      out[0] = x34;
-      out[1] = x27;
-      out[2] = x30;
-      out[3] = x15;
+      out[0] = x35;
+      out[1] = x28;
+      out[2] = x31;
+      out[3] = x16;
       out[4] = 0;
       out[5] = 0;
       out[6] = 0;
@@ -1315,7 +1260,6 @@ void exo2_nominal_paper(double t, const double * state, const void * params, int
 void exo2_nominal_paper_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
 {
    (void)t;
-   (void)trig;
    const exo2_params *p = (const exo2_params *)params;
    const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
    const double plant_l1 = p->plant.l[0], plant_l2 = p->plant.l[1];
@@ -1338,6 +1282,7 @@ void exo2_nominal_paper_x(double t, const double * state, const void * params, i
    const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3];
    const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3], q1d_ddot = ref[4];
    const double q2d_ddot = ref[5];
+   const double sin_q1 = trig[0], cos_q1 = trig[1], sin_q2 = trig[2], cos_q2 = trig[3];
    double q1_del1, q1_del2, q2_del1, q2_del2;
    if (qdel) {
       q1_del1 = qdel[0];
@@ -1350,12 +1295,6 @@ void exo2_nominal_paper_x(double t, const double * state, const void * params, i
       q2_del1 = state[2] - p->r[1][0] * state[3];
       q2_del2 = state[2] - p->r[1][1] * state[3];
    }
-   const double sin_q1 = sin(q1);
-   const double cos_q1 = cos(q1);
-   const double sin_q2 = sin(q2);
-   const double cos_q2 = cos(q2);
-   const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-   const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double x0 = plant_d2*plant_l1*plant_m2;
    const double x1 = cos_q2*x0;
    const double x2 = plant_d2*plant_d2;
@@ -1367,50 +1306,51 @@ void exo2_nominal_paper_x(double t, const double * state, const void * params, i
    const double x8 = plant_m2*x7;
    const double x9 = x2*x7*(plant_m2*plant_m2);
    const double x10 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 + x3*x6 + x9 - x9*cos_q2*cos_q2);
-   const double x11 = plant_g*plant_m2;
-   const double x12 = plant_d2*sin_q1_m_q2*x11;
-   const double x13 = sin_q2*(q1dot*q1dot);
-   const double x14 = 1.0/friction_eps;
-   const double x15 = k11*q1_del1 + k21*q2_del1;
-   const double x16 = cos_q1_m_q2*plant_l2;
-   const double x17 = k12*q1_del2 + k22*q2_del2;
-   const double x18 = plant_l2*sin_q1_m_q2;
-   const double x19 = tau_load2 - x15*x16 - x17*x18;
-   const double x20 = ctrl_d2*ctrl_g*ctrl_m2*sin_q1_m_q2;
+   const double x11 = sin_q2*(q1dot*q1dot);
+   const double x12 = -cos_q1*sin_q2 + cos_q2*sin_q1;
+   const double x13 = plant_g*plant_m2;
+   const double x14 = plant_d2*x12*x13;
+   const double x15 = 1.0/friction_eps;
+   const double x16 = k11*q1_del1 + k21*q2_del1;
+   const double x17 = plant_l2*(cos_q1*cos_q2 + sin_q1*sin_q2);
+   const double x18 = k12*q1_del2 + k22*q2_del2;
+   const double x19 = plant_l2*x12;
+   const double x20 = tau_load2 - x16*x17 - x18*x19;
    const double x21 = ctrl_l1*ctrl_m2;
    const double x22 = ctrl_d2*x21;
-   const double x23 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
-   const double x24 = -kd2*(-q2d_dot + q2dot) - kp2*(q2 - q2d) + q2d_ddot;
-   const double x25 = cos_q2*x22;
-   const double x26 = x23 + x25;
-   const double x27 = -kd1*(-q1d_dot + q1dot) - kp1*(q1 - q1d) + q1d_ddot;
-   const double x28 = fmin(fmax(x13*x22 + x20 + x23*x24 + x26*x27, -tau_max2), tau_max2);
-   const double x29 = x10*(dist_on*x19 - friction_b2*q2dot - x0*x13 - x12 + x28 - ((friction_fc2 == 0) ? (
+   const double x23 = ctrl_d2*ctrl_g*ctrl_m2*x12;
+   const double x24 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
+   const double x25 = -kd2*(-q2d_dot + q2dot) - kp2*(q2 - q2d) + q2d_ddot;
+   const double x26 = cos_q2*x22;
+   const double x27 = x24 + x26;
+   const double x28 = -kd1*(-q1d_dot + q1dot) - kp1*(q1 - q1d) + q1d_ddot;
+   const double x29 = fmin(fmax(x11*x22 + x23 + x24*x25 + x27*x28, -tau_max2), tau_max2);
+   const double x30 = x10*(dist_on*x20 - friction_b2*q2dot - x0*x11 - x14 + x29 - ((friction_fc2 == 0) ? (
       0
    )
    : (
-      friction_fc2*tanh(q2dot*x14)
+      friction_fc2*tanh(q2dot*x15)
    )));
-   const double x30 = plant_l1*sin_q1;
-   const double x31 = sin_q2*(q2dot*q2dot);
-   const double x32 = tau_load1 + x15*(cos_q1*plant_l1 + x16) + x17*(x18 + x30);
-   const double x33 = ctrl_g*sin_q1;
-   const double x34 = fmin(fmax(ctrl_d1*ctrl_m1*x33 - 2*q1dot*q2dot*sin_q2*x22 + x20 + x21*x33 + x22*x31 + x24*x26 + x27*(ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + x23 + 2*x25), -tau_max1), tau_max1);
-   const double x35 = x10*(dist_on*x32 - friction_b1*q1dot - plant_d1*plant_g*plant_m1*sin_q1 + 2*plant_d2*plant_l1*plant_m2*q1dot*q2dot*sin_q2 - x0*x31 - x11*x30 - x12 + x34 - ((friction_fc1 == 0) ? (
+   const double x31 = plant_l1*sin_q1;
+   const double x32 = sin_q2*(q2dot*q2dot);
+   const double x33 = tau_load1 + x16*(cos_q1*plant_l1 + x17) + x18*(x19 + x31);
+   const double x34 = ctrl_g*sin_q1;
+   const double x35 = fmin(fmax(ctrl_d1*ctrl_m1*x34 - 2*q1dot*q2dot*sin_q2*x22 + x21*x34 + x22*x32 + x23 + x25*x27 + x28*(ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + x24 + 2*x26), -tau_max1), tau_max1);
+   const double x36 = x10*(dist_on*x33 - friction_b1*q1dot - plant_d1*plant_g*plant_m1*sin_q1 + 2*plant_d2*plant_l1*plant_m2*q1dot*q2dot*sin_q2 - x0*x32 - x13*x31 - x14 + x35 - ((friction_fc1 == 0) ? (
       0
    )
    : (
-      friction_fc1*tanh(q1dot*x14)
+      friction_fc1*tanh(q1dot*x15)
    )));
    dx[0] = q1dot;
-   dx[1] = x29*x5 + x35*x4;
+   dx[1] = x30*x5 + x36*x4;
    dx[2] = q2dot;
-   dx[3] = x29*(plant_I1 + 2*x1 + x4 + x6 + x8) + x35*x5;
+   dx[3] = x30*(plant_I1 + 2*x1 + x4 + x6 + x8) + x36*x5;
    if (out) {
-      out[0] = x34;
-      out[1] = x28;
-      out[2] = dist_on*x32;
-      out[3] = dist_on*x19;
+      out[0] = x35;
+      out[1] = x29;
+      out[2] = dist_on*x33;
+      out[3] = dist_on*x20;
       out[4] = 0;
       out[5] = 0;
       out[6] = 0;
@@ -1430,7 +1370,6 @@ void exo2_nominal_paper_x(double t, const double * state, const void * params, i
 void exo2_do_full_state_lagrangian(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
 {
    (void)t;
-   (void)trig;
    const exo2_params *p = (const exo2_params *)params;
    const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
    const double plant_l1 = p->plant.l[0], plant_l2 = p->plant.l[1];
@@ -1450,6 +1389,7 @@ void exo2_do_full_state_lagrangian(double t, const double * state, const void * 
    const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3], z1 = state[4], z2 = state[5];
    const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3], q1d_ddot = ref[4];
    const double q2d_ddot = ref[5];
+   const double sin_q1 = trig[0], cos_q1 = trig[1], sin_q2 = trig[2], cos_q2 = trig[3];
    double q1_del1, q1_del2, q2_del1, q2_del2;
    if (qdel) {
       q1_del1 = qdel[0];
@@ -1462,12 +1402,6 @@ void exo2_do_full_state_lagrangian(double t, const double * state, const void * 
       q2_del1 = state[2] - p->r[1][0] * state[3];
       q2_del2 = state[2] - p->r[1][1] * state[3];
    }
-   const double sin_q1 = sin(q1);
-   const double cos_q1 = cos(q1);
-   const double sin_q2 = sin(q2);
-   const double cos_q2 = cos(q2);
-   const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-   const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double x0 = plant_d2*plant_l1*plant_m2;
    const double x1 = cos_q2*x0;
    const double x2 = plant_d2*plant_d2;
@@ -1480,50 +1414,51 @@ void exo2_do_full_state_lagrangian(double t, const double * state, const void * 
    const double x9 = x2*x7*(plant_m2*plant_m2);
    const double x10 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 + x3*x6 + x9 - x9*cos_q2*cos_q2);
    const double x11 = k11*q1_del1 + k21*q2_del1;
-   const double x12 = cos_q1_m_q2*plant_l2;
+   const double x12 = plant_l2*(cos_q1*cos_q2 + sin_q1*sin_q2);
    const double x13 = k12*q1_del2 + k22*q2_del2;
-   const double x14 = plant_l2*sin_q1_m_q2;
-   const double x15 = dist_on*(tau_load2 - x11*x12 - x13*x14);
-   const double x16 = plant_g*plant_m2;
-   const double x17 = plant_d2*sin_q1_m_q2*x16;
-   const double x18 = sin_q2*(q1dot*q1dot);
-   const double x19 = ctrl_d2*ctrl_g*ctrl_m2*sin_q1_m_q2;
+   const double x14 = -cos_q1*sin_q2 + cos_q2*sin_q1;
+   const double x15 = plant_l2*x14;
+   const double x16 = dist_on*(tau_load2 - x11*x12 - x13*x15);
+   const double x17 = plant_g*plant_m2;
+   const double x18 = plant_d2*x14*x17;
+   const double x19 = sin_q2*(q1dot*q1dot);
    const double x20 = ctrl_l1*ctrl_m2;
    const double x21 = ctrl_d2*x20;
-   const double x22 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
-   const double x23 = alpha2*q2dot + z2;
-   const double x24 = -q2d_ddot + x23;
-   const double x25 = -kd2*(-q2d_dot + q2dot) - kp2*(q2 - q2d) - x24;
-   const double x26 = cos_q2*x21;
-   const double x27 = -x22 - x26;
-   const double x28 = alpha1*q1dot + z1;
-   const double x29 = -q1d_ddot + x28;
-   const double x30 = -kd1*(-q1d_dot + q1dot) - kp1*(q1 - q1d) - x29;
-   const double x31 = x18*x21 - x19 + x22*x25 + x27*x30;
-   const double x32 = x10*(-x0*x18 + x15 + x17 + x31);
-   const double x33 = plant_l1*sin_q1;
-   const double x34 = dist_on*(tau_load1 + x11*(cos_q1*plant_l1 + x12) + x13*(x14 + x33));
-   const double x35 = sin_q2*(q2dot*q2dot);
-   const double x36 = 2*q1dot*q2dot*sin_q2;
-   const double x37 = ctrl_g*sin_q1;
-   const double x38 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + x22 + 2*x26;
-   const double x39 = ctrl_d1*ctrl_m1*x37 + x19 + x20*x37 + x21*x35 - x21*x36 + x25*x27 + x30*x38;
-   const double x40 = x10*(-plant_d1*plant_g*plant_m1*sin_q1 - x0*x35 + x0*x36 - x16*x33 - x17 + x34 + x39);
+   const double x22 = ctrl_d2*ctrl_g*ctrl_m2*x14;
+   const double x23 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
+   const double x24 = alpha2*q2dot + z2;
+   const double x25 = -q2d_ddot + x24;
+   const double x26 = -kd2*(-q2d_dot + q2dot) - kp2*(q2 - q2d) - x25;
+   const double x27 = cos_q2*x21;
+   const double x28 = -x23 - x27;
+   const double x29 = alpha1*q1dot + z1;
+   const double x30 = -q1d_ddot + x29;
+   const double x31 = -kd1*(-q1d_dot + q1dot) - kp1*(q1 - q1d) - x30;
+   const double x32 = x19*x21 - x22 + x23*x26 + x28*x31;
+   const double x33 = x10*(-x0*x19 + x16 + x18 + x32);
+   const double x34 = plant_l1*sin_q1;
+   const double x35 = dist_on*(tau_load1 + x11*(cos_q1*plant_l1 + x12) + x13*(x15 + x34));
+   const double x36 = sin_q2*(q2dot*q2dot);
+   const double x37 = 2*q1dot*q2dot*sin_q2;
+   const double x38 = ctrl_g*sin_q1;
+   const double x39 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + x23 + 2*x27;
+   const double x40 = ctrl_d1*ctrl_m1*x38 + x20*x38 + x21*x36 - x21*x37 + x22 + x26*x28 + x31*x39;
+   const double x41 = x10*(-plant_d1*plant_g*plant_m1*sin_q1 - x0*x36 + x0*x37 - x17*x34 - x18 + x35 + x40);
    dx[0] = q1dot;
-   dx[1] = x32*x5 + x4*x40;
+   dx[1] = x33*x5 + x4*x41;
    dx[2] = q2dot;
-   dx[3] = x32*(plant_I1 + 2*x1 + x4 + x6 + x8) + x40*x5;
-   dx[4] = -alpha1*x28 - alpha1*(kd1*q1d_dot - kd1*q1dot - kp1*q1 + kp1*q1d - x29);
-   dx[5] = -alpha2*x23 - alpha2*(kd2*q2d_dot - kd2*q2dot - kp2*q2 + kp2*q2d - x24);
+   dx[3] = x33*(plant_I1 + 2*x1 + x4 + x6 + x8) + x41*x5;
+   dx[4] = -alpha1*x29 - alpha1*(kd1*q1d_dot - kd1*q1dot - kp1*q1 + kp1*q1d - x30);
+   dx[5] = -alpha2*x24 - alpha2*(kd2*q2d_dot - kd2*q2dot - kp2*q2 + kp2*q2d - x25);
    if (out) {
-      out[0] = x39;
-      out[1] = x31;
-      out[2] = x34;
-      out[3] = x15;
-      out[4] = x28;
-      out[5] = x23;
-      out[6] = x23*x27 + x28*x38;
-      out[7] = x22*x23 + x27*x28;
+      out[0] = x40;
+      out[1] = x32;
+      out[2] = x35;
+      out[3] = x16;
+      out[4] = x29;
+      out[5] = x24;
+      out[6] = x24*x28 + x29*x39;
+      out[7] = x23*x24 + x28*x29;
       out[8] = q1d;
       out[9] = q1d_dot;
       out[10] = q2d;
@@ -1539,7 +1474,6 @@ void exo2_do_full_state_lagrangian(double t, const double * state, const void * 
 void exo2_do_full_state_lagrangian_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
 {
    (void)t;
-   (void)trig;
    const exo2_params *p = (const exo2_params *)params;
    const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
    const double plant_l1 = p->plant.l[0], plant_l2 = p->plant.l[1];
@@ -1563,6 +1497,7 @@ void exo2_do_full_state_lagrangian_x(double t, const double * state, const void 
    const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3], z1 = state[4], z2 = state[5];
    const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3], q1d_ddot = ref[4];
    const double q2d_ddot = ref[5];
+   const double sin_q1 = trig[0], cos_q1 = trig[1], sin_q2 = trig[2], cos_q2 = trig[3];
    double q1_del1, q1_del2, q2_del1, q2_del2;
    if (qdel) {
       q1_del1 = qdel[0];
@@ -1575,12 +1510,6 @@ void exo2_do_full_state_lagrangian_x(double t, const double * state, const void 
       q2_del1 = state[2] - p->r[1][0] * state[3];
       q2_del2 = state[2] - p->r[1][1] * state[3];
    }
-   const double sin_q1 = sin(q1);
-   const double cos_q1 = cos(q1);
-   const double sin_q2 = sin(q2);
-   const double cos_q2 = cos(q2);
-   const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-   const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double x0 = plant_d2*plant_l1*plant_m2;
    const double x1 = cos_q2*x0;
    const double x2 = plant_d2*plant_d2;
@@ -1592,65 +1521,66 @@ void exo2_do_full_state_lagrangian_x(double t, const double * state, const void 
    const double x8 = plant_m2*x7;
    const double x9 = x2*x7*(plant_m2*plant_m2);
    const double x10 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 + x3*x6 + x9 - x9*cos_q2*cos_q2);
-   const double x11 = plant_g*plant_m2;
-   const double x12 = plant_d2*sin_q1_m_q2*x11;
-   const double x13 = sin_q2*(q1dot*q1dot);
-   const double x14 = 1.0/friction_eps;
-   const double x15 = k11*q1_del1 + k21*q2_del1;
-   const double x16 = cos_q1_m_q2*plant_l2;
-   const double x17 = k12*q1_del2 + k22*q2_del2;
-   const double x18 = plant_l2*sin_q1_m_q2;
-   const double x19 = dist_on*(tau_load2 - x15*x16 - x17*x18);
-   const double x20 = ctrl_d2*ctrl_g*ctrl_m2*sin_q1_m_q2;
+   const double x11 = sin_q2*(q1dot*q1dot);
+   const double x12 = -cos_q1*sin_q2 + cos_q2*sin_q1;
+   const double x13 = plant_g*plant_m2;
+   const double x14 = plant_d2*x12*x13;
+   const double x15 = 1.0/friction_eps;
+   const double x16 = k11*q1_del1 + k21*q2_del1;
+   const double x17 = plant_l2*(cos_q1*cos_q2 + sin_q1*sin_q2);
+   const double x18 = k12*q1_del2 + k22*q2_del2;
+   const double x19 = plant_l2*x12;
+   const double x20 = dist_on*(tau_load2 - x16*x17 - x18*x19);
    const double x21 = ctrl_l1*ctrl_m2;
    const double x22 = ctrl_d2*x21;
-   const double x23 = x13*x22;
-   const double x24 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
-   const double x25 = alpha2*q2dot + z2;
-   const double x26 = -kd2*(-q2d_dot + q2dot) - kp2*(q2 - q2d) + q2d_ddot - x25;
-   const double x27 = cos_q2*x22;
-   const double x28 = -x24 - x27;
-   const double x29 = alpha1*q1dot + z1;
-   const double x30 = -kd1*(-q1d_dot + q1dot) - kp1*(q1 - q1d) + q1d_ddot - x29;
-   const double x31 = fmin(fmax(-x20 + x23 + x24*x26 + x28*x30, -tau_max2), tau_max2);
-   const double x32 = x10*(-friction_b2*q2dot - x0*x13 + x12 + x19 + x31 - ((friction_fc2 == 0) ? (
+   const double x23 = x11*x22;
+   const double x24 = ctrl_d2*ctrl_g*ctrl_m2*x12;
+   const double x25 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
+   const double x26 = alpha2*q2dot + z2;
+   const double x27 = -kd2*(-q2d_dot + q2dot) - kp2*(q2 - q2d) + q2d_ddot - x26;
+   const double x28 = cos_q2*x22;
+   const double x29 = -x25 - x28;
+   const double x30 = alpha1*q1dot + z1;
+   const double x31 = -kd1*(-q1d_dot + q1dot) - kp1*(q1 - q1d) + q1d_ddot - x30;
+   const double x32 = fmin(fmax(x23 - x24 + x25*x27 + x29*x31, -tau_max2), tau_max2);
+   const double x33 = x10*(-friction_b2*q2dot - x0*x11 + x14 + x20 + x32 - ((friction_fc2 == 0) ? (
       0
    )
    : (
-      friction_fc2*tanh(q2dot*x14)
+      friction_fc2*tanh(q2dot*x15)
    )));
-   const double x33 = plant_l1*sin_q1;
-   const double x34 = sin_q2*(q2dot*q2dot);
-   const double x35 = tau_load1 + x15*(cos_q1*plant_l1 + x16) + x17*(x18 + x33);
-   const double x36 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + x24 + 2*x27;
-   const double x37 = ctrl_g*sin_q1;
-   const double x38 = ctrl_d1*ctrl_m1*x37 - 2*q1dot*q2dot*sin_q2*x22 + x20 + x21*x37 + x22*x34;
-   const double x39 = fmin(fmax(x26*x28 + x30*x36 + x38, -tau_max1), tau_max1);
-   const double x40 = -x39;
-   const double x41 = x10*(dist_on*x35 - friction_b1*q1dot - plant_d1*plant_g*plant_m1*sin_q1 + 2*plant_d2*plant_l1*plant_m2*q1dot*q2dot*sin_q2 - x0*x34 - x11*x33 - x12 - x40 - ((friction_fc1 == 0) ? (
+   const double x34 = plant_l1*sin_q1;
+   const double x35 = sin_q2*(q2dot*q2dot);
+   const double x36 = tau_load1 + x16*(cos_q1*plant_l1 + x17) + x18*(x19 + x34);
+   const double x37 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + x25 + 2*x28;
+   const double x38 = ctrl_g*sin_q1;
+   const double x39 = ctrl_d1*ctrl_m1*x38 - 2*q1dot*q2dot*sin_q2*x22 + x21*x38 + x22*x35 + x24;
+   const double x40 = fmin(fmax(x27*x29 + x31*x37 + x39, -tau_max1), tau_max1);
+   const double x41 = -x40;
+   const double x42 = x10*(dist_on*x36 - friction_b1*q1dot - plant_d1*plant_g*plant_m1*sin_q1 + 2*plant_d2*plant_l1*plant_m2*q1dot*q2dot*sin_q2 - x0*x35 - x13*x34 - x14 - x41 - ((friction_fc1 == 0) ? (
       0
    )
    : (
-      friction_fc1*tanh(q1dot*x14)
+      friction_fc1*tanh(q1dot*x15)
    )));
-   const double x42 = 1.0/(x24*x36 - (x28*x28));
-   const double x43 = x20 - x23 + x31;
-   const double x44 = -x38 - x40;
+   const double x43 = 1.0/(x25*x37 - (x29*x29));
+   const double x44 = -x23 + x24 + x32;
+   const double x45 = -x39 - x41;
    dx[0] = q1dot;
-   dx[1] = x32*x5 + x4*x41;
+   dx[1] = x33*x5 + x4*x42;
    dx[2] = q2dot;
-   dx[3] = x32*(plant_I1 + 2*x1 + x4 + x6 + x8) + x41*x5;
-   dx[4] = -alpha1*x29 - alpha1*x42*(x24*x44 - x28*x43);
-   dx[5] = -alpha2*x25 - alpha2*x42*(-x28*x44 + x36*x43);
+   dx[3] = x33*(plant_I1 + 2*x1 + x4 + x6 + x8) + x42*x5;
+   dx[4] = -alpha1*x30 - alpha1*x43*(x25*x45 - x29*x44);
+   dx[5] = -alpha2*x26 - alpha2*x43*(-x29*x45 + x37*x44);
    if (out) {
-      out[0] = x39;
-      out[1] = x31;
-      out[2] = dist_on*x35;
-      out[3] = x19;
-      out[4] = x29;
-      out[5] = x25;
-      out[6] = x25*x28 + x29*x36;
-      out[7] = x24*x25 + x28*x29;
+      out[0] = x40;
+      out[1] = x32;
+      out[2] = dist_on*x36;
+      out[3] = x20;
+      out[4] = x30;
+      out[5] = x26;
+      out[6] = x26*x29 + x30*x37;
+      out[7] = x25*x26 + x29*x30;
       out[8] = q1d;
       out[9] = q1d_dot;
       out[10] = q2d;
@@ -1666,7 +1596,6 @@ void exo2_do_full_state_lagrangian_x(double t, const double * state, const void 
 void exo2_do_full_state_paper(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
 {
    (void)t;
-   (void)trig;
    const exo2_params *p = (const exo2_params *)params;
    const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
    const double plant_l1 = p->plant.l[0], plant_l2 = p->plant.l[1];
@@ -1686,6 +1615,7 @@ void exo2_do_full_state_paper(double t, const double * state, const void * param
    const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3], z1 = state[4], z2 = state[5];
    const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3], q1d_ddot = ref[4];
    const double q2d_ddot = ref[5];
+   const double sin_q1 = trig[0], cos_q1 = trig[1], sin_q2 = trig[2], cos_q2 = trig[3];
    double q1_del1, q1_del2, q2_del1, q2_del2;
    if (qdel) {
       q1_del1 = qdel[0];
@@ -1698,12 +1628,6 @@ void exo2_do_full_state_paper(double t, const double * state, const void * param
       q2_del1 = state[2] - p->r[1][0] * state[3];
       q2_del2 = state[2] - p->r[1][1] * state[3];
    }
-   const double sin_q1 = sin(q1);
-   const double cos_q1 = cos(q1);
-   const double sin_q2 = sin(q2);
-   const double cos_q2 = cos(q2);
-   const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-   const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double x0 = plant_d2*plant_l1*plant_m2;
    const double x1 = cos_q2*x0;
    const double x2 = plant_d2*plant_d2;
@@ -1716,50 +1640,51 @@ void exo2_do_full_state_paper(double t, const double * state, const void * param
    const double x9 = x2*x7*(plant_m2*plant_m2);
    const double x10 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 + x3*x6 + x9 - x9*cos_q2*cos_q2);
    const double x11 = k11*q1_del1 + k21*q2_del1;
-   const double x12 = cos_q1_m_q2*plant_l2;
+   const double x12 = plant_l2*(cos_q1*cos_q2 + sin_q1*sin_q2);
    const double x13 = k12*q1_del2 + k22*q2_del2;
-   const double x14 = plant_l2*sin_q1_m_q2;
-   const double x15 = dist_on*(tau_load2 - x11*x12 - x13*x14);
-   const double x16 = plant_g*plant_m2;
-   const double x17 = -plant_d2*sin_q1_m_q2*x16;
-   const double x18 = sin_q2*(q1dot*q1dot);
-   const double x19 = ctrl_d2*ctrl_g*ctrl_m2*sin_q1_m_q2;
+   const double x14 = -cos_q1*sin_q2 + cos_q2*sin_q1;
+   const double x15 = plant_l2*x14;
+   const double x16 = dist_on*(tau_load2 - x11*x12 - x13*x15);
+   const double x17 = plant_g*plant_m2;
+   const double x18 = -plant_d2*x14*x17;
+   const double x19 = sin_q2*(q1dot*q1dot);
    const double x20 = ctrl_l1*ctrl_m2;
    const double x21 = ctrl_d2*x20;
-   const double x22 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
-   const double x23 = alpha2*q2dot + z2;
-   const double x24 = -q2d_ddot + x23;
-   const double x25 = -kd2*(-q2d_dot + q2dot) - kp2*(q2 - q2d) - x24;
-   const double x26 = cos_q2*x21;
-   const double x27 = x22 + x26;
-   const double x28 = alpha1*q1dot + z1;
-   const double x29 = -q1d_ddot + x28;
-   const double x30 = -kd1*(-q1d_dot + q1dot) - kp1*(q1 - q1d) - x29;
-   const double x31 = x18*x21 + x19 + x22*x25 + x27*x30;
-   const double x32 = x10*(-x0*x18 + x15 + x17 + x31);
-   const double x33 = plant_l1*sin_q1;
-   const double x34 = dist_on*(tau_load1 + x11*(cos_q1*plant_l1 + x12) + x13*(x14 + x33));
-   const double x35 = sin_q2*(q2dot*q2dot);
-   const double x36 = 2*q1dot*q2dot*sin_q2;
-   const double x37 = ctrl_g*sin_q1;
-   const double x38 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + x22 + 2*x26;
-   const double x39 = ctrl_d1*ctrl_m1*x37 + x19 + x20*x37 + x21*x35 - x21*x36 + x25*x27 + x30*x38;
-   const double x40 = x10*(-plant_d1*plant_g*plant_m1*sin_q1 - x0*x35 + x0*x36 - x16*x33 + x17 + x34 + x39);
+   const double x22 = ctrl_d2*ctrl_g*ctrl_m2*x14;
+   const double x23 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
+   const double x24 = alpha2*q2dot + z2;
+   const double x25 = -q2d_ddot + x24;
+   const double x26 = -kd2*(-q2d_dot + q2dot) - kp2*(q2 - q2d) - x25;
+   const double x27 = cos_q2*x21;
+   const double x28 = x23 + x27;
+   const double x29 = alpha1*q1dot + z1;
+   const double x30 = -q1d_ddot + x29;
+   const double x31 = -kd1*(-q1d_dot + q1dot) - kp1*(q1 - q1d) - x30;
+   const double x32 = x19*x21 + x22 + x23*x26 + x28*x31;
+   const double x33 = x10*(-x0*x19 + x16 + x18 + x32);
+   const double x34 = plant_l1*sin_q1;
+   const double x35 = dist_on*(tau_load1 + x11*(cos_q1*plant_l1 + x12) + x13*(x15 + x34));
+   const double x36 = sin_q2*(q2dot*q2dot);
+   const double x37 = 2*q1dot*q2dot*sin_q2;
+   const double x38 = ctrl_g*sin_q1;
+   const double x39 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + x23 + 2*x27;
+   const double x40 = ctrl_d1*ctrl_m1*x38 + x20*x38 + x21*x36 - x21*x37 + x22 + x26*x28 + x31*x39;
+   const double x41 = x10*(-plant_d1*plant_g*plant_m1*sin_q1 - x0*x36 + x0*x37 - x17*x34 + x18 + x35 + x40);
    dx[0] = q1dot;
-   dx[1] = x32*x5 + x4*x40;
+   dx[1] = x33*x5 + x4*x41;
    dx[2] = q2dot;
-   dx[3] = x32*(plant_I1 + 2*x1 + x4 + x6 + x8) + x40*x5;
-   dx[4] = -alpha1*x28 - alpha1*(kd1*q1d_dot - kd1*q1dot - kp1*q1 + kp1*q1d - x29);
-   dx[5] = -alpha2*x23 - alpha2*(kd2*q2d_dot - kd2*q2dot - kp2*q2 + kp2*q2d - x24);
+   dx[3] = x33*(plant_I1 + 2*x1 + x4 + x6 + x8) + x41*x5;
+   dx[4] = -alpha1*x29 - alpha1*(kd1*q1d_dot - kd1*q1dot - kp1*q1 + kp1*q1d - x30);
+   dx[5] = -alpha2*x24 - alpha2*(kd2*q2d_dot - kd2*q2dot - kp2*q2 + kp2*q2d - x25);
    if (out) {
-      out[0] = x39;
-      out[1] = x31;
-      out[2] = x34;
-      out[3] = x15;
-      out[4] = x28;
-      out[5] = x23;
-      out[6] = x23*x27 + x28*x38;
-      out[7] = x22*x23 + x27*x28;
+      out[0] = x40;
+      out[1] = x32;
+      out[2] = x35;
+      out[3] = x16;
+      out[4] = x29;
+      out[5] = x24;
+      out[6] = x24*x28 + x29*x39;
+      out[7] = x23*x24 + x28*x29;
       out[8] = q1d;
       out[9] = q1d_dot;
       out[10] = q2d;
@@ -1775,7 +1700,6 @@ void exo2_do_full_state_paper(double t, const double * state, const void * param
 void exo2_do_full_state_paper_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
 {
    (void)t;
-   (void)trig;
    const exo2_params *p = (const exo2_params *)params;
    const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
    const double plant_l1 = p->plant.l[0], plant_l2 = p->plant.l[1];
@@ -1799,6 +1723,7 @@ void exo2_do_full_state_paper_x(double t, const double * state, const void * par
    const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3], z1 = state[4], z2 = state[5];
    const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3], q1d_ddot = ref[4];
    const double q2d_ddot = ref[5];
+   const double sin_q1 = trig[0], cos_q1 = trig[1], sin_q2 = trig[2], cos_q2 = trig[3];
    double q1_del1, q1_del2, q2_del1, q2_del2;
    if (qdel) {
       q1_del1 = qdel[0];
@@ -1811,12 +1736,6 @@ void exo2_do_full_state_paper_x(double t, const double * state, const void * par
       q2_del1 = state[2] - p->r[1][0] * state[3];
       q2_del2 = state[2] - p->r[1][1] * state[3];
    }
-   const double sin_q1 = sin(q1);
-   const double cos_q1 = cos(q1);
-   const double sin_q2 = sin(q2);
-   const double cos_q2 = cos(q2);
-   const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-   const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double x0 = plant_d2*plant_l1*plant_m2;
    const double x1 = cos_q2*x0;
    const double x2 = plant_d2*plant_d2;
@@ -1828,66 +1747,67 @@ void exo2_do_full_state_paper_x(double t, const double * state, const void * par
    const double x8 = plant_m2*x7;
    const double x9 = x2*x7*(plant_m2*plant_m2);
    const double x10 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 + x3*x6 + x9 - x9*cos_q2*cos_q2);
-   const double x11 = plant_g*plant_m2;
-   const double x12 = plant_d2*sin_q1_m_q2*x11;
-   const double x13 = sin_q2*(q1dot*q1dot);
-   const double x14 = 1.0/friction_eps;
-   const double x15 = k11*q1_del1 + k21*q2_del1;
-   const double x16 = cos_q1_m_q2*plant_l2;
-   const double x17 = k12*q1_del2 + k22*q2_del2;
-   const double x18 = plant_l2*sin_q1_m_q2;
-   const double x19 = tau_load2 - x15*x16 - x17*x18;
-   const double x20 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
-   const double x21 = alpha2*q2dot + z2;
-   const double x22 = -kd2*(-q2d_dot + q2dot) - kp2*(q2 - q2d) + q2d_ddot - x21;
-   const double x23 = ctrl_l1*ctrl_m2;
-   const double x24 = ctrl_d2*x23;
-   const double x25 = cos_q2*x24;
-   const double x26 = x20 + x25;
-   const double x27 = alpha1*q1dot + z1;
-   const double x28 = -kd1*(-q1d_dot + q1dot) - kp1*(q1 - q1d) + q1d_ddot - x27;
-   const double x29 = ctrl_d2*ctrl_g*ctrl_m2*sin_q1_m_q2;
-   const double x30 = x13*x24 + x29;
-   const double x31 = fmin(fmax(x20*x22 + x26*x28 + x30, -tau_max2), tau_max2);
-   const double x32 = -x31;
-   const double x33 = x10*(dist_on*x19 - friction_b2*q2dot - x0*x13 - x12 - x32 - ((friction_fc2 == 0) ? (
+   const double x11 = sin_q2*(q1dot*q1dot);
+   const double x12 = -cos_q1*sin_q2 + cos_q2*sin_q1;
+   const double x13 = plant_g*plant_m2;
+   const double x14 = plant_d2*x12*x13;
+   const double x15 = 1.0/friction_eps;
+   const double x16 = k11*q1_del1 + k21*q2_del1;
+   const double x17 = plant_l2*(cos_q1*cos_q2 + sin_q1*sin_q2);
+   const double x18 = k12*q1_del2 + k22*q2_del2;
+   const double x19 = plant_l2*x12;
+   const double x20 = tau_load2 - x16*x17 - x18*x19;
+   const double x21 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
+   const double x22 = alpha2*q2dot + z2;
+   const double x23 = -kd2*(-q2d_dot + q2dot) - kp2*(q2 - q2d) + q2d_ddot - x22;
+   const double x24 = ctrl_l1*ctrl_m2;
+   const double x25 = ctrl_d2*x24;
+   const double x26 = cos_q2*x25;
+   const double x27 = x21 + x26;
+   const double x28 = alpha1*q1dot + z1;
+   const double x29 = -kd1*(-q1d_dot + q1dot) - kp1*(q1 - q1d) + q1d_ddot - x28;
+   const double x30 = ctrl_d2*ctrl_g*ctrl_m2*x12;
+   const double x31 = x11*x25 + x30;
+   const double x32 = fmin(fmax(x21*x23 + x27*x29 + x31, -tau_max2), tau_max2);
+   const double x33 = -x32;
+   const double x34 = x10*(dist_on*x20 - friction_b2*q2dot - x0*x11 - x14 - x33 - ((friction_fc2 == 0) ? (
       0
    )
    : (
-      friction_fc2*tanh(q2dot*x14)
+      friction_fc2*tanh(q2dot*x15)
    )));
-   const double x34 = plant_l1*sin_q1;
-   const double x35 = sin_q2*(q2dot*q2dot);
-   const double x36 = tau_load1 + x15*(cos_q1*plant_l1 + x16) + x17*(x18 + x34);
-   const double x37 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + x20 + 2*x25;
-   const double x38 = ctrl_g*sin_q1;
-   const double x39 = ctrl_d1*ctrl_m1*x38 - 2*q1dot*q2dot*sin_q2*x24 + x23*x38 + x24*x35 + x29;
-   const double x40 = fmin(fmax(x22*x26 + x28*x37 + x39, -tau_max1), tau_max1);
-   const double x41 = -x40;
-   const double x42 = x10*(dist_on*x36 - friction_b1*q1dot - plant_d1*plant_g*plant_m1*sin_q1 + 2*plant_d2*plant_l1*plant_m2*q1dot*q2dot*sin_q2 - x0*x35 - x11*x34 - x12 - x41 - ((friction_fc1 == 0) ? (
+   const double x35 = plant_l1*sin_q1;
+   const double x36 = sin_q2*(q2dot*q2dot);
+   const double x37 = tau_load1 + x16*(cos_q1*plant_l1 + x17) + x18*(x19 + x35);
+   const double x38 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + x21 + 2*x26;
+   const double x39 = ctrl_g*sin_q1;
+   const double x40 = ctrl_d1*ctrl_m1*x39 - 2*q1dot*q2dot*sin_q2*x25 + x24*x39 + x25*x36 + x30;
+   const double x41 = fmin(fmax(x23*x27 + x29*x38 + x40, -tau_max1), tau_max1);
+   const double x42 = -x41;
+   const double x43 = x10*(dist_on*x37 - friction_b1*q1dot - plant_d1*plant_g*plant_m1*sin_q1 + 2*plant_d2*plant_l1*plant_m2*q1dot*q2dot*sin_q2 - x0*x36 - x13*x35 - x14 - x42 - ((friction_fc1 == 0) ? (
       0
    )
    : (
-      friction_fc1*tanh(q1dot*x14)
+      friction_fc1*tanh(q1dot*x15)
    )));
-   const double x43 = 1.0/(x20*x37 - (x26*x26));
-   const double x44 = -x30 - x32;
-   const double x45 = -x39 - x41;
+   const double x44 = 1.0/(x21*x38 - (x27*x27));
+   const double x45 = -x31 - x33;
+   const double x46 = -x40 - x42;
    dx[0] = q1dot;
-   dx[1] = x33*x5 + x4*x42;
+   dx[1] = x34*x5 + x4*x43;
    dx[2] = q2dot;
-   dx[3] = x33*(plant_I1 + 2*x1 + x4 + x6 + x8) + x42*x5;
-   dx[4] = -alpha1*x27 - alpha1*x43*(x20*x45 - x26*x44);
-   dx[5] = -alpha2*x21 - alpha2*x43*(-x26*x45 + x37*x44);
+   dx[3] = x34*(plant_I1 + 2*x1 + x4 + x6 + x8) + x43*x5;
+   dx[4] = -alpha1*x28 - alpha1*x44*(x21*x46 - x27*x45);
+   dx[5] = -alpha2*x22 - alpha2*x44*(-x27*x46 + x38*x45);
    if (out) {
-      out[0] = x40;
-      out[1] = x31;
-      out[2] = dist_on*x36;
-      out[3] = dist_on*x19;
-      out[4] = x27;
-      out[5] = x21;
-      out[6] = x21*x26 + x27*x37;
-      out[7] = x20*x21 + x26*x27;
+      out[0] = x41;
+      out[1] = x32;
+      out[2] = dist_on*x37;
+      out[3] = dist_on*x20;
+      out[4] = x28;
+      out[5] = x22;
+      out[6] = x22*x27 + x28*x38;
+      out[7] = x21*x22 + x27*x28;
       out[8] = q1d;
       out[9] = q1d_dot;
       out[10] = q2d;
@@ -1903,7 +1823,6 @@ void exo2_do_full_state_paper_x(double t, const double * state, const void * par
 void exo2_hgo_do_lagrangian(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
 {
    (void)t;
-   (void)trig;
    const exo2_params *p = (const exo2_params *)params;
    const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
    const double plant_l1 = p->plant.l[0], plant_l2 = p->plant.l[1];
@@ -1926,6 +1845,8 @@ void exo2_hgo_do_lagrangian(double t, const double * state, const void * params,
    const double what1 = state[5], qhat2 = state[6], what2 = state[7], z1 = state[8], z2 = state[9];
    const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3], q1d_ddot = ref[4];
    const double q2d_ddot = ref[5];
+   const double sin_q1 = trig[0], cos_q1 = trig[1], sin_q2 = trig[2], cos_q2 = trig[3], sin_qhat1 = trig[4];
+   const double cos_qhat1 = trig[5], sin_qhat2 = trig[6], cos_qhat2 = trig[7];
    double q1_del1, q1_del2, q2_del1, q2_del2;
    if (qdel) {
       q1_del1 = qdel[0];
@@ -1938,17 +1859,6 @@ void exo2_hgo_do_lagrangian(double t, const double * state, const void * params,
       q2_del1 = state[2] - p->r[1][0] * state[3];
       q2_del2 = state[2] - p->r[1][1] * state[3];
    }
-   const double sin_q1 = sin(q1);
-   const double cos_q1 = cos(q1);
-   const double sin_q2 = sin(q2);
-   const double cos_q2 = cos(q2);
-   const double sin_qhat1 = sin(qhat1);
-   const double cos_qhat1 = cos(qhat1);
-   const double sin_qhat2 = sin(qhat2);
-   const double cos_qhat2 = cos(qhat2);
-   const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-   const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
-   const double sin_qhat1_m_qhat2 = -cos_qhat1*sin_qhat2 + cos_qhat2*sin_qhat1;
    const double x0 = plant_d2*plant_l1*plant_m2;
    const double x1 = cos_q2*x0;
    const double x2 = plant_d2*plant_d2;
@@ -1961,61 +1871,62 @@ void exo2_hgo_do_lagrangian(double t, const double * state, const void * params,
    const double x9 = x2*x7*(plant_m2*plant_m2);
    const double x10 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 + x3*x6 + x9 - x9*cos_q2*cos_q2);
    const double x11 = k11*q1_del1 + k21*q2_del1;
-   const double x12 = cos_q1_m_q2*plant_l2;
+   const double x12 = plant_l2*(cos_q1*cos_q2 + sin_q1*sin_q2);
    const double x13 = k12*q1_del2 + k22*q2_del2;
-   const double x14 = plant_l2*sin_q1_m_q2;
-   const double x15 = dist_on*(tau_load2 - x11*x12 - x13*x14);
-   const double x16 = plant_g*plant_m2;
-   const double x17 = plant_d2*sin_q1_m_q2*x16;
-   const double x18 = sin_q2*x0;
-   const double x19 = ctrl_d2*ctrl_g*ctrl_m2*sin_qhat1_m_qhat2;
+   const double x14 = -cos_q1*sin_q2 + cos_q2*sin_q1;
+   const double x15 = plant_l2*x14;
+   const double x16 = dist_on*(tau_load2 - x11*x12 - x13*x15);
+   const double x17 = plant_g*plant_m2;
+   const double x18 = plant_d2*x14*x17;
+   const double x19 = sin_q2*x0;
    const double x20 = ctrl_l1*ctrl_m2;
    const double x21 = ctrl_d2*x20;
    const double x22 = sin_qhat2*x21;
-   const double x23 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
-   const double x24 = -what2;
-   const double x25 = -qhat2;
-   const double x26 = alpha2*what2 + z2;
-   const double x27 = -q2d_ddot + x26;
-   const double x28 = -kd2*(-q2d_dot - x24) - kp2*(-q2d - x25) - x27;
-   const double x29 = cos_qhat2*x21;
-   const double x30 = -x23 - x29;
-   const double x31 = -what1;
-   const double x32 = -qhat1;
-   const double x33 = alpha1*what1 + z1;
-   const double x34 = -q1d_ddot + x33;
-   const double x35 = -kd1*(-q1d_dot - x31) - kp1*(-q1d - x32) - x34;
-   const double x36 = -x19 + x22*(what1*what1) + x23*x28 + x30*x35;
-   const double x37 = x10*(x15 + x17 - x18*q1dot*q1dot + x36);
-   const double x38 = plant_l1*sin_q1;
-   const double x39 = dist_on*(tau_load1 + x11*(cos_q1*plant_l1 + x12) + x13*(x14 + x38));
-   const double x40 = ctrl_g*sin_qhat1;
-   const double x41 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + x23 + 2*x29;
-   const double x42 = ctrl_d1*ctrl_m1*x40 - 2*what1*what2*x22 + x19 + x20*x40 + x22*(what2*what2) + x28*x30 + x35*x41;
-   const double x43 = x10*(-plant_d1*plant_g*plant_m1*sin_q1 + 2*q1dot*q2dot*x18 - x16*x38 - x17 - x18*q2dot*q2dot + x39 + x42);
-   const double x44 = -q1 - x32;
-   const double x45 = -kd1*q1d_dot + kd1*what1 - kp1*q1d + kp1*qhat1 + x34;
-   const double x46 = -q2 - x25;
-   const double x47 = -kd2*q2d_dot + kd2*what2 - kp2*q2d + kp2*qhat2 + x27;
+   const double x23 = ctrl_d2*ctrl_g*ctrl_m2*(-cos_qhat1*sin_qhat2 + cos_qhat2*sin_qhat1);
+   const double x24 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
+   const double x25 = -what2;
+   const double x26 = -qhat2;
+   const double x27 = alpha2*what2 + z2;
+   const double x28 = -q2d_ddot + x27;
+   const double x29 = -kd2*(-q2d_dot - x25) - kp2*(-q2d - x26) - x28;
+   const double x30 = cos_qhat2*x21;
+   const double x31 = -x24 - x30;
+   const double x32 = -what1;
+   const double x33 = -qhat1;
+   const double x34 = alpha1*what1 + z1;
+   const double x35 = -q1d_ddot + x34;
+   const double x36 = -kd1*(-q1d_dot - x32) - kp1*(-q1d - x33) - x35;
+   const double x37 = x22*(what1*what1) - x23 + x24*x29 + x31*x36;
+   const double x38 = x10*(x16 + x18 - x19*q1dot*q1dot + x37);
+   const double x39 = plant_l1*sin_q1;
+   const double x40 = dist_on*(tau_load1 + x11*(cos_q1*plant_l1 + x12) + x13*(x15 + x39));
+   const double x41 = ctrl_g*sin_qhat1;
+   const double x42 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + x24 + 2*x30;
+   const double x43 = ctrl_d1*ctrl_m1*x41 - 2*what1*what2*x22 + x20*x41 + x22*(what2*what2) + x23 + x29*x31 + x36*x42;
+   const double x44 = x10*(-plant_d1*plant_g*plant_m1*sin_q1 + 2*q1dot*q2dot*x19 - x17*x39 - x18 - x19*q2dot*q2dot + x40 + x43);
+   const double x45 = -q1 - x33;
+   const double x46 = -kd1*q1d_dot + kd1*what1 - kp1*q1d + kp1*qhat1 + x35;
+   const double x47 = -q2 - x26;
+   const double x48 = -kd2*q2d_dot + kd2*what2 - kp2*q2d + kp2*qhat2 + x28;
    dx[0] = q1dot;
-   dx[1] = x37*x5 + x4*x43;
+   dx[1] = x38*x5 + x4*x44;
    dx[2] = q2dot;
-   dx[3] = x37*(plant_I1 + 2*x1 + x4 + x6 + x8) + x43*x5;
-   dx[4] = -2*theta1*x44 - x31;
-   dx[5] = hgo_uses_tauhat*x33 - x44*theta1*theta1 - x45;
-   dx[6] = -2*theta2*x46 - x24;
-   dx[7] = hgo_uses_tauhat*x26 - x46*theta2*theta2 - x47;
-   dx[8] = -alpha1*x33 + alpha1*x45;
-   dx[9] = -alpha2*x26 + alpha2*x47;
+   dx[3] = x38*(plant_I1 + 2*x1 + x4 + x6 + x8) + x44*x5;
+   dx[4] = -2*theta1*x45 - x32;
+   dx[5] = hgo_uses_tauhat*x34 - x45*theta1*theta1 - x46;
+   dx[6] = -2*theta2*x47 - x25;
+   dx[7] = hgo_uses_tauhat*x27 - x47*theta2*theta2 - x48;
+   dx[8] = -alpha1*x34 + alpha1*x46;
+   dx[9] = -alpha2*x27 + alpha2*x48;
    if (out) {
-      out[0] = x42;
-      out[1] = x36;
-      out[2] = x39;
-      out[3] = x15;
-      out[4] = x33;
-      out[5] = x26;
-      out[6] = x26*x30 + x33*x41;
-      out[7] = x23*x26 + x30*x33;
+      out[0] = x43;
+      out[1] = x37;
+      out[2] = x40;
+      out[3] = x16;
+      out[4] = x34;
+      out[5] = x27;
+      out[6] = x27*x31 + x34*x42;
+      out[7] = x24*x27 + x31*x34;
       out[8] = q1d;
       out[9] = q1d_dot;
       out[10] = q2d;
@@ -2031,7 +1942,6 @@ void exo2_hgo_do_lagrangian(double t, const double * state, const void * params,
 void exo2_hgo_do_lagrangian_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
 {
    (void)t;
-   (void)trig;
    const exo2_params *p = (const exo2_params *)params;
    const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
    const double plant_l1 = p->plant.l[0], plant_l2 = p->plant.l[1];
@@ -2058,6 +1968,8 @@ void exo2_hgo_do_lagrangian_x(double t, const double * state, const void * param
    const double what1 = state[5], qhat2 = state[6], what2 = state[7], z1 = state[8], z2 = state[9];
    const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3], q1d_ddot = ref[4];
    const double q2d_ddot = ref[5];
+   const double sin_q1 = trig[0], cos_q1 = trig[1], sin_q2 = trig[2], cos_q2 = trig[3], sin_qhat1 = trig[4];
+   const double cos_qhat1 = trig[5], sin_qhat2 = trig[6], cos_qhat2 = trig[7];
    double q1_del1, q1_del2, q2_del1, q2_del2;
    if (qdel) {
       q1_del1 = qdel[0];
@@ -2070,17 +1982,6 @@ void exo2_hgo_do_lagrangian_x(double t, const double * state, const void * param
       q2_del1 = state[2] - p->r[1][0] * state[3];
       q2_del2 = state[2] - p->r[1][1] * state[3];
    }
-   const double sin_q1 = sin(q1);
-   const double cos_q1 = cos(q1);
-   const double sin_q2 = sin(q2);
-   const double cos_q2 = cos(q2);
-   const double sin_qhat1 = sin(qhat1);
-   const double cos_qhat1 = cos(qhat1);
-   const double sin_qhat2 = sin(qhat2);
-   const double cos_qhat2 = cos(qhat2);
-   const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-   const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
-   const double sin_qhat1_m_qhat2 = -cos_qhat1*sin_qhat2 + cos_qhat2*sin_qhat1;
    const double x0 = plant_d2*plant_l1*plant_m2;
    const double x1 = cos_q2*x0;
    const double x2 = plant_d2*plant_d2;
@@ -2092,77 +1993,78 @@ void exo2_hgo_do_lagrangian_x(double t, const double * state, const void * param
    const double x8 = plant_m2*x7;
    const double x9 = x2*x7*(plant_m2*plant_m2);
    const double x10 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 + x3*x6 + x9 - x9*cos_q2*cos_q2);
-   const double x11 = plant_g*plant_m2;
-   const double x12 = plant_d2*sin_q1_m_q2*x11;
-   const double x13 = sin_q2*x0;
-   const double x14 = 1.0/friction_eps;
-   const double x15 = k11*q1_del1 + k21*q2_del1;
-   const double x16 = cos_q1_m_q2*plant_l2;
-   const double x17 = k12*q1_del2 + k22*q2_del2;
-   const double x18 = plant_l2*sin_q1_m_q2;
-   const double x19 = dist_on*(tau_load2 - x15*x16 - x17*x18);
-   const double x20 = ctrl_d2*ctrl_g*ctrl_m2*sin_qhat1_m_qhat2;
+   const double x11 = sin_q2*x0;
+   const double x12 = -cos_q1*sin_q2 + cos_q2*sin_q1;
+   const double x13 = plant_g*plant_m2;
+   const double x14 = plant_d2*x12*x13;
+   const double x15 = 1.0/friction_eps;
+   const double x16 = k11*q1_del1 + k21*q2_del1;
+   const double x17 = plant_l2*(cos_q1*cos_q2 + sin_q1*sin_q2);
+   const double x18 = k12*q1_del2 + k22*q2_del2;
+   const double x19 = plant_l2*x12;
+   const double x20 = dist_on*(tau_load2 - x16*x17 - x18*x19);
    const double x21 = ctrl_l1*ctrl_m2;
    const double x22 = ctrl_d2*x21;
    const double x23 = sin_qhat2*x22;
    const double x24 = x23*(what1*what1);
-   const double x25 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
-   const double x26 = -what2;
-   const double x27 = -qhat2;
-   const double x28 = alpha2*what2 + z2;
-   const double x29 = -kd2*(-q2d_dot - x26) - kp2*(-q2d - x27) + q2d_ddot - x28;
-   const double x30 = cos_qhat2*x22;
-   const double x31 = -x25 - x30;
-   const double x32 = -what1;
-   const double x33 = -qhat1;
-   const double x34 = alpha1*what1 + z1;
-   const double x35 = -kd1*(-q1d_dot - x32) - kp1*(-q1d - x33) + q1d_ddot - x34;
-   const double x36 = fmin(fmax(-x20 + x24 + x25*x29 + x31*x35, -tau_max2), tau_max2);
-   const double x37 = x10*(-friction_b2*q2dot + x12 - x13*q1dot*q1dot + x19 + x36 - ((friction_fc2 == 0) ? (
+   const double x25 = ctrl_d2*ctrl_g*ctrl_m2*(-cos_qhat1*sin_qhat2 + cos_qhat2*sin_qhat1);
+   const double x26 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
+   const double x27 = -what2;
+   const double x28 = -qhat2;
+   const double x29 = alpha2*what2 + z2;
+   const double x30 = -kd2*(-q2d_dot - x27) - kp2*(-q2d - x28) + q2d_ddot - x29;
+   const double x31 = cos_qhat2*x22;
+   const double x32 = -x26 - x31;
+   const double x33 = -what1;
+   const double x34 = -qhat1;
+   const double x35 = alpha1*what1 + z1;
+   const double x36 = -kd1*(-q1d_dot - x33) - kp1*(-q1d - x34) + q1d_ddot - x35;
+   const double x37 = fmin(fmax(x24 - x25 + x26*x30 + x32*x36, -tau_max2), tau_max2);
+   const double x38 = x10*(-friction_b2*q2dot - x11*q1dot*q1dot + x14 + x20 + x37 - ((friction_fc2 == 0) ? (
       0
    )
    : (
-      friction_fc2*tanh(q2dot*x14)
+      friction_fc2*tanh(q2dot*x15)
    )));
-   const double x38 = plant_l1*sin_q1;
-   const double x39 = tau_load1 + x15*(cos_q1*plant_l1 + x16) + x17*(x18 + x38);
-   const double x40 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + x25 + 2*x30;
-   const double x41 = ctrl_g*sin_qhat1;
-   const double x42 = ctrl_d1*ctrl_m1*x41 - 2*what1*what2*x23 + x20 + x21*x41 + x23*(what2*what2);
-   const double x43 = fmin(fmax(x29*x31 + x35*x40 + x42, -tau_max1), tau_max1);
-   const double x44 = -x43;
-   const double x45 = x10*(dist_on*x39 - friction_b1*q1dot - plant_d1*plant_g*plant_m1*sin_q1 + 2*plant_d2*plant_l1*plant_m2*q1dot*q2dot*sin_q2 - x11*x38 - x12 - x13*q2dot*q2dot - x44 - ((friction_fc1 == 0) ? (
+   const double x39 = plant_l1*sin_q1;
+   const double x40 = tau_load1 + x16*(cos_q1*plant_l1 + x17) + x18*(x19 + x39);
+   const double x41 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + x26 + 2*x31;
+   const double x42 = ctrl_g*sin_qhat1;
+   const double x43 = ctrl_d1*ctrl_m1*x42 - 2*what1*what2*x23 + x21*x42 + x23*(what2*what2) + x25;
+   const double x44 = fmin(fmax(x30*x32 + x36*x41 + x43, -tau_max1), tau_max1);
+   const double x45 = -x44;
+   const double x46 = x10*(dist_on*x40 - friction_b1*q1dot - plant_d1*plant_g*plant_m1*sin_q1 + 2*plant_d2*plant_l1*plant_m2*q1dot*q2dot*sin_q2 - x11*q2dot*q2dot - x13*x39 - x14 - x45 - ((friction_fc1 == 0) ? (
       0
    )
    : (
-      friction_fc1*tanh(q1dot*x14)
+      friction_fc1*tanh(q1dot*x15)
    )));
-   const double x46 = -q1 - x33;
-   const double x47 = 1.0/(x25*x40 - (x31*x31));
-   const double x48 = x20 - x24 + x36;
-   const double x49 = -x42 - x44;
-   const double x50 = x47*(x25*x49 - x31*x48);
-   const double x51 = -q2 - x27;
-   const double x52 = x47*(-x31*x49 + x40*x48);
+   const double x47 = -q1 - x34;
+   const double x48 = 1.0/(x26*x41 - (x32*x32));
+   const double x49 = -x24 + x25 + x37;
+   const double x50 = -x43 - x45;
+   const double x51 = x48*(x26*x50 - x32*x49);
+   const double x52 = -q2 - x28;
+   const double x53 = x48*(-x32*x50 + x41*x49);
    dx[0] = q1dot;
-   dx[1] = x37*x5 + x4*x45;
+   dx[1] = x38*x5 + x4*x46;
    dx[2] = q2dot;
-   dx[3] = x37*(plant_I1 + 2*x1 + x4 + x6 + x8) + x45*x5;
-   dx[4] = -2*theta1*x46 - x32;
-   dx[5] = hgo_uses_tauhat*x34 - x46*theta1*theta1 + x50;
-   dx[6] = -2*theta2*x51 - x26;
-   dx[7] = hgo_uses_tauhat*x28 - x51*theta2*theta2 + x52;
-   dx[8] = -alpha1*x34 - alpha1*x50;
-   dx[9] = -alpha2*x28 - alpha2*x52;
+   dx[3] = x38*(plant_I1 + 2*x1 + x4 + x6 + x8) + x46*x5;
+   dx[4] = -2*theta1*x47 - x33;
+   dx[5] = hgo_uses_tauhat*x35 - x47*theta1*theta1 + x51;
+   dx[6] = -2*theta2*x52 - x27;
+   dx[7] = hgo_uses_tauhat*x29 - x52*theta2*theta2 + x53;
+   dx[8] = -alpha1*x35 - alpha1*x51;
+   dx[9] = -alpha2*x29 - alpha2*x53;
    if (out) {
-      out[0] = x43;
-      out[1] = x36;
-      out[2] = dist_on*x39;
-      out[3] = x19;
-      out[4] = x34;
-      out[5] = x28;
-      out[6] = x28*x31 + x34*x40;
-      out[7] = x25*x28 + x31*x34;
+      out[0] = x44;
+      out[1] = x37;
+      out[2] = dist_on*x40;
+      out[3] = x20;
+      out[4] = x35;
+      out[5] = x29;
+      out[6] = x29*x32 + x35*x41;
+      out[7] = x26*x29 + x32*x35;
       out[8] = q1d;
       out[9] = q1d_dot;
       out[10] = q2d;
@@ -2178,7 +2080,6 @@ void exo2_hgo_do_lagrangian_x(double t, const double * state, const void * param
 void exo2_hgo_do_paper(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
 {
    (void)t;
-   (void)trig;
    const exo2_params *p = (const exo2_params *)params;
    const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
    const double plant_l1 = p->plant.l[0], plant_l2 = p->plant.l[1];
@@ -2201,6 +2102,8 @@ void exo2_hgo_do_paper(double t, const double * state, const void * params, int 
    const double what1 = state[5], qhat2 = state[6], what2 = state[7], z1 = state[8], z2 = state[9];
    const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3], q1d_ddot = ref[4];
    const double q2d_ddot = ref[5];
+   const double sin_q1 = trig[0], cos_q1 = trig[1], sin_q2 = trig[2], cos_q2 = trig[3], sin_qhat1 = trig[4];
+   const double cos_qhat1 = trig[5], sin_qhat2 = trig[6], cos_qhat2 = trig[7];
    double q1_del1, q1_del2, q2_del1, q2_del2;
    if (qdel) {
       q1_del1 = qdel[0];
@@ -2213,17 +2116,6 @@ void exo2_hgo_do_paper(double t, const double * state, const void * params, int 
       q2_del1 = state[2] - p->r[1][0] * state[3];
       q2_del2 = state[2] - p->r[1][1] * state[3];
    }
-   const double sin_q1 = sin(q1);
-   const double cos_q1 = cos(q1);
-   const double sin_q2 = sin(q2);
-   const double cos_q2 = cos(q2);
-   const double sin_qhat1 = sin(qhat1);
-   const double cos_qhat1 = cos(qhat1);
-   const double sin_qhat2 = sin(qhat2);
-   const double cos_qhat2 = cos(qhat2);
-   const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-   const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
-   const double sin_qhat1_m_qhat2 = -cos_qhat1*sin_qhat2 + cos_qhat2*sin_qhat1;
    const double x0 = plant_d2*plant_l1*plant_m2;
    const double x1 = cos_q2*x0;
    const double x2 = plant_d2*plant_d2;
@@ -2236,61 +2128,62 @@ void exo2_hgo_do_paper(double t, const double * state, const void * params, int 
    const double x9 = x2*x7*(plant_m2*plant_m2);
    const double x10 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 + x3*x6 + x9 - x9*cos_q2*cos_q2);
    const double x11 = k11*q1_del1 + k21*q2_del1;
-   const double x12 = cos_q1_m_q2*plant_l2;
+   const double x12 = plant_l2*(cos_q1*cos_q2 + sin_q1*sin_q2);
    const double x13 = k12*q1_del2 + k22*q2_del2;
-   const double x14 = plant_l2*sin_q1_m_q2;
-   const double x15 = dist_on*(tau_load2 - x11*x12 - x13*x14);
-   const double x16 = plant_g*plant_m2;
-   const double x17 = -plant_d2*sin_q1_m_q2*x16;
-   const double x18 = sin_q2*x0;
-   const double x19 = ctrl_d2*ctrl_g*ctrl_m2*sin_qhat1_m_qhat2;
+   const double x14 = -cos_q1*sin_q2 + cos_q2*sin_q1;
+   const double x15 = plant_l2*x14;
+   const double x16 = dist_on*(tau_load2 - x11*x12 - x13*x15);
+   const double x17 = plant_g*plant_m2;
+   const double x18 = -plant_d2*x14*x17;
+   const double x19 = sin_q2*x0;
    const double x20 = ctrl_l1*ctrl_m2;
    const double x21 = ctrl_d2*x20;
    const double x22 = sin_qhat2*x21;
-   const double x23 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
-   const double x24 = -what2;
-   const double x25 = -qhat2;
-   const double x26 = alpha2*what2 + z2;
-   const double x27 = -q2d_ddot + x26;
-   const double x28 = -kd2*(-q2d_dot - x24) - kp2*(-q2d - x25) - x27;
-   const double x29 = cos_qhat2*x21;
-   const double x30 = x23 + x29;
-   const double x31 = -what1;
-   const double x32 = -qhat1;
-   const double x33 = alpha1*what1 + z1;
-   const double x34 = -q1d_ddot + x33;
-   const double x35 = -kd1*(-q1d_dot - x31) - kp1*(-q1d - x32) - x34;
-   const double x36 = x19 + x22*(what1*what1) + x23*x28 + x30*x35;
-   const double x37 = x10*(x15 + x17 - x18*q1dot*q1dot + x36);
-   const double x38 = plant_l1*sin_q1;
-   const double x39 = dist_on*(tau_load1 + x11*(cos_q1*plant_l1 + x12) + x13*(x14 + x38));
-   const double x40 = ctrl_g*sin_qhat1;
-   const double x41 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + x23 + 2*x29;
-   const double x42 = ctrl_d1*ctrl_m1*x40 - 2*what1*what2*x22 + x19 + x20*x40 + x22*(what2*what2) + x28*x30 + x35*x41;
-   const double x43 = x10*(-plant_d1*plant_g*plant_m1*sin_q1 + 2*q1dot*q2dot*x18 - x16*x38 + x17 - x18*q2dot*q2dot + x39 + x42);
-   const double x44 = -q1 - x32;
-   const double x45 = -kd1*q1d_dot + kd1*what1 - kp1*q1d + kp1*qhat1 + x34;
-   const double x46 = -q2 - x25;
-   const double x47 = -kd2*q2d_dot + kd2*what2 - kp2*q2d + kp2*qhat2 + x27;
+   const double x23 = ctrl_d2*ctrl_g*ctrl_m2*(-cos_qhat1*sin_qhat2 + cos_qhat2*sin_qhat1);
+   const double x24 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
+   const double x25 = -what2;
+   const double x26 = -qhat2;
+   const double x27 = alpha2*what2 + z2;
+   const double x28 = -q2d_ddot + x27;
+   const double x29 = -kd2*(-q2d_dot - x25) - kp2*(-q2d - x26) - x28;
+   const double x30 = cos_qhat2*x21;
+   const double x31 = x24 + x30;
+   const double x32 = -what1;
+   const double x33 = -qhat1;
+   const double x34 = alpha1*what1 + z1;
+   const double x35 = -q1d_ddot + x34;
+   const double x36 = -kd1*(-q1d_dot - x32) - kp1*(-q1d - x33) - x35;
+   const double x37 = x22*(what1*what1) + x23 + x24*x29 + x31*x36;
+   const double x38 = x10*(x16 + x18 - x19*q1dot*q1dot + x37);
+   const double x39 = plant_l1*sin_q1;
+   const double x40 = dist_on*(tau_load1 + x11*(cos_q1*plant_l1 + x12) + x13*(x15 + x39));
+   const double x41 = ctrl_g*sin_qhat1;
+   const double x42 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + x24 + 2*x30;
+   const double x43 = ctrl_d1*ctrl_m1*x41 - 2*what1*what2*x22 + x20*x41 + x22*(what2*what2) + x23 + x29*x31 + x36*x42;
+   const double x44 = x10*(-plant_d1*plant_g*plant_m1*sin_q1 + 2*q1dot*q2dot*x19 - x17*x39 + x18 - x19*q2dot*q2dot + x40 + x43);
+   const double x45 = -q1 - x33;
+   const double x46 = -kd1*q1d_dot + kd1*what1 - kp1*q1d + kp1*qhat1 + x35;
+   const double x47 = -q2 - x26;
+   const double x48 = -kd2*q2d_dot + kd2*what2 - kp2*q2d + kp2*qhat2 + x28;
    dx[0] = q1dot;
-   dx[1] = x37*x5 + x4*x43;
+   dx[1] = x38*x5 + x4*x44;
    dx[2] = q2dot;
-   dx[3] = x37*(plant_I1 + 2*x1 + x4 + x6 + x8) + x43*x5;
-   dx[4] = -2*theta1*x44 - x31;
-   dx[5] = hgo_uses_tauhat*x33 - x44*theta1*theta1 - x45;
-   dx[6] = -2*theta2*x46 - x24;
-   dx[7] = hgo_uses_tauhat*x26 - x46*theta2*theta2 - x47;
-   dx[8] = -alpha1*x33 + alpha1*x45;
-   dx[9] = -alpha2*x26 + alpha2*x47;
+   dx[3] = x38*(plant_I1 + 2*x1 + x4 + x6 + x8) + x44*x5;
+   dx[4] = -2*theta1*x45 - x32;
+   dx[5] = hgo_uses_tauhat*x34 - x45*theta1*theta1 - x46;
+   dx[6] = -2*theta2*x47 - x25;
+   dx[7] = hgo_uses_tauhat*x27 - x47*theta2*theta2 - x48;
+   dx[8] = -alpha1*x34 + alpha1*x46;
+   dx[9] = -alpha2*x27 + alpha2*x48;
    if (out) {
-      out[0] = x42;
-      out[1] = x36;
-      out[2] = x39;
-      out[3] = x15;
-      out[4] = x33;
-      out[5] = x26;
-      out[6] = x26*x30 + x33*x41;
-      out[7] = x23*x26 + x30*x33;
+      out[0] = x43;
+      out[1] = x37;
+      out[2] = x40;
+      out[3] = x16;
+      out[4] = x34;
+      out[5] = x27;
+      out[6] = x27*x31 + x34*x42;
+      out[7] = x24*x27 + x31*x34;
       out[8] = q1d;
       out[9] = q1d_dot;
       out[10] = q2d;
@@ -2306,7 +2199,6 @@ void exo2_hgo_do_paper(double t, const double * state, const void * params, int 
 void exo2_hgo_do_paper_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
 {
    (void)t;
-   (void)trig;
    const exo2_params *p = (const exo2_params *)params;
    const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
    const double plant_l1 = p->plant.l[0], plant_l2 = p->plant.l[1];
@@ -2333,6 +2225,8 @@ void exo2_hgo_do_paper_x(double t, const double * state, const void * params, in
    const double what1 = state[5], qhat2 = state[6], what2 = state[7], z1 = state[8], z2 = state[9];
    const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3], q1d_ddot = ref[4];
    const double q2d_ddot = ref[5];
+   const double sin_q1 = trig[0], cos_q1 = trig[1], sin_q2 = trig[2], cos_q2 = trig[3], sin_qhat1 = trig[4];
+   const double cos_qhat1 = trig[5], sin_qhat2 = trig[6], cos_qhat2 = trig[7];
    double q1_del1, q1_del2, q2_del1, q2_del2;
    if (qdel) {
       q1_del1 = qdel[0];
@@ -2345,17 +2239,6 @@ void exo2_hgo_do_paper_x(double t, const double * state, const void * params, in
       q2_del1 = state[2] - p->r[1][0] * state[3];
       q2_del2 = state[2] - p->r[1][1] * state[3];
    }
-   const double sin_q1 = sin(q1);
-   const double cos_q1 = cos(q1);
-   const double sin_q2 = sin(q2);
-   const double cos_q2 = cos(q2);
-   const double sin_qhat1 = sin(qhat1);
-   const double cos_qhat1 = cos(qhat1);
-   const double sin_qhat2 = sin(qhat2);
-   const double cos_qhat2 = cos(qhat2);
-   const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-   const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
-   const double sin_qhat1_m_qhat2 = -cos_qhat1*sin_qhat2 + cos_qhat2*sin_qhat1;
    const double x0 = plant_d2*plant_l1*plant_m2;
    const double x1 = cos_q2*x0;
    const double x2 = plant_d2*plant_d2;
@@ -2367,78 +2250,79 @@ void exo2_hgo_do_paper_x(double t, const double * state, const void * params, in
    const double x8 = plant_m2*x7;
    const double x9 = x2*x7*(plant_m2*plant_m2);
    const double x10 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 + x3*x6 + x9 - x9*cos_q2*cos_q2);
-   const double x11 = plant_g*plant_m2;
-   const double x12 = plant_d2*sin_q1_m_q2*x11;
-   const double x13 = sin_q2*x0;
-   const double x14 = 1.0/friction_eps;
-   const double x15 = k11*q1_del1 + k21*q2_del1;
-   const double x16 = cos_q1_m_q2*plant_l2;
-   const double x17 = k12*q1_del2 + k22*q2_del2;
-   const double x18 = plant_l2*sin_q1_m_q2;
-   const double x19 = tau_load2 - x15*x16 - x17*x18;
-   const double x20 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
-   const double x21 = -what2;
-   const double x22 = -qhat2;
-   const double x23 = alpha2*what2 + z2;
-   const double x24 = -kd2*(-q2d_dot - x21) - kp2*(-q2d - x22) + q2d_ddot - x23;
-   const double x25 = ctrl_l1*ctrl_m2;
-   const double x26 = ctrl_d2*x25;
-   const double x27 = cos_qhat2*x26;
-   const double x28 = x20 + x27;
-   const double x29 = -what1;
-   const double x30 = -qhat1;
-   const double x31 = alpha1*what1 + z1;
-   const double x32 = -kd1*(-q1d_dot - x29) - kp1*(-q1d - x30) + q1d_ddot - x31;
-   const double x33 = ctrl_d2*ctrl_g*ctrl_m2*sin_qhat1_m_qhat2;
-   const double x34 = sin_qhat2*x26;
-   const double x35 = x33 + x34*(what1*what1);
-   const double x36 = fmin(fmax(x20*x24 + x28*x32 + x35, -tau_max2), tau_max2);
-   const double x37 = -x36;
-   const double x38 = x10*(dist_on*x19 - friction_b2*q2dot - x12 - x13*q1dot*q1dot - x37 - ((friction_fc2 == 0) ? (
+   const double x11 = sin_q2*x0;
+   const double x12 = -cos_q1*sin_q2 + cos_q2*sin_q1;
+   const double x13 = plant_g*plant_m2;
+   const double x14 = plant_d2*x12*x13;
+   const double x15 = 1.0/friction_eps;
+   const double x16 = k11*q1_del1 + k21*q2_del1;
+   const double x17 = plant_l2*(cos_q1*cos_q2 + sin_q1*sin_q2);
+   const double x18 = k12*q1_del2 + k22*q2_del2;
+   const double x19 = plant_l2*x12;
+   const double x20 = tau_load2 - x16*x17 - x18*x19;
+   const double x21 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
+   const double x22 = -what2;
+   const double x23 = -qhat2;
+   const double x24 = alpha2*what2 + z2;
+   const double x25 = -kd2*(-q2d_dot - x22) - kp2*(-q2d - x23) + q2d_ddot - x24;
+   const double x26 = ctrl_l1*ctrl_m2;
+   const double x27 = ctrl_d2*x26;
+   const double x28 = cos_qhat2*x27;
+   const double x29 = x21 + x28;
+   const double x30 = -what1;
+   const double x31 = -qhat1;
+   const double x32 = alpha1*what1 + z1;
+   const double x33 = -kd1*(-q1d_dot - x30) - kp1*(-q1d - x31) + q1d_ddot - x32;
+   const double x34 = ctrl_d2*ctrl_g*ctrl_m2*(-cos_qhat1*sin_qhat2 + cos_qhat2*sin_qhat1);
+   const double x35 = sin_qhat2*x27;
+   const double x36 = x34 + x35*(what1*what1);
+   const double x37 = fmin(fmax(x21*x25 + x29*x33 + x36, -tau_max2), tau_max2);
+   const double x38 = -x37;
+   const double x39 = x10*(dist_on*x20 - friction_b2*q2dot - x11*q1dot*q1dot - x14 - x38 - ((friction_fc2 == 0) ? (
       0
    )
    : (
-      friction_fc2*tanh(q2dot*x14)
+      friction_fc2*tanh(q2dot*x15)
    )));
-   const double x39 = plant_l1*sin_q1;
-   const double x40 = tau_load1 + x15*(cos_q1*plant_l1 + x16) + x17*(x18 + x39);
-   const double x41 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + x20 + 2*x27;
-   const double x42 = ctrl_g*sin_qhat1;
-   const double x43 = ctrl_d1*ctrl_m1*x42 - 2*what1*what2*x34 + x25*x42 + x33 + x34*(what2*what2);
-   const double x44 = fmin(fmax(x24*x28 + x32*x41 + x43, -tau_max1), tau_max1);
-   const double x45 = -x44;
-   const double x46 = x10*(dist_on*x40 - friction_b1*q1dot - plant_d1*plant_g*plant_m1*sin_q1 + 2*plant_d2*plant_l1*plant_m2*q1dot*q2dot*sin_q2 - x11*x39 - x12 - x13*q2dot*q2dot - x45 - ((friction_fc1 == 0) ? (
+   const double x40 = plant_l1*sin_q1;
+   const double x41 = tau_load1 + x16*(cos_q1*plant_l1 + x17) + x18*(x19 + x40);
+   const double x42 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + x21 + 2*x28;
+   const double x43 = ctrl_g*sin_qhat1;
+   const double x44 = ctrl_d1*ctrl_m1*x43 - 2*what1*what2*x35 + x26*x43 + x34 + x35*(what2*what2);
+   const double x45 = fmin(fmax(x25*x29 + x33*x42 + x44, -tau_max1), tau_max1);
+   const double x46 = -x45;
+   const double x47 = x10*(dist_on*x41 - friction_b1*q1dot - plant_d1*plant_g*plant_m1*sin_q1 + 2*plant_d2*plant_l1*plant_m2*q1dot*q2dot*sin_q2 - x11*q2dot*q2dot - x13*x40 - x14 - x46 - ((friction_fc1 == 0) ? (
       0
    )
    : (
-      friction_fc1*tanh(q1dot*x14)
+      friction_fc1*tanh(q1dot*x15)
    )));
-   const double x47 = -q1 - x30;
-   const double x48 = 1.0/(x20*x41 - (x28*x28));
-   const double x49 = -x35 - x37;
-   const double x50 = -x43 - x45;
-   const double x51 = x48*(x20*x50 - x28*x49);
-   const double x52 = -q2 - x22;
-   const double x53 = x48*(-x28*x50 + x41*x49);
+   const double x48 = -q1 - x31;
+   const double x49 = 1.0/(x21*x42 - (x29*x29));
+   const double x50 = -x36 - x38;
+   const double x51 = -x44 - x46;
+   const double x52 = x49*(x21*x51 - x29*x50);
+   const double x53 = -q2 - x23;
+   const double x54 = x49*(-x29*x51 + x42*x50);
    dx[0] = q1dot;
-   dx[1] = x38*x5 + x4*x46;
+   dx[1] = x39*x5 + x4*x47;
    dx[2] = q2dot;
-   dx[3] = x38*(plant_I1 + 2*x1 + x4 + x6 + x8) + x46*x5;
-   dx[4] = -2*theta1*x47 - x29;
-   dx[5] = hgo_uses_tauhat*x31 - x47*theta1*theta1 + x51;
-   dx[6] = -2*theta2*x52 - x21;
-   dx[7] = hgo_uses_tauhat*x23 - x52*theta2*theta2 + x53;
-   dx[8] = -alpha1*x31 - alpha1*x51;
-   dx[9] = -alpha2*x23 - alpha2*x53;
+   dx[3] = x39*(plant_I1 + 2*x1 + x4 + x6 + x8) + x47*x5;
+   dx[4] = -2*theta1*x48 - x30;
+   dx[5] = hgo_uses_tauhat*x32 - x48*theta1*theta1 + x52;
+   dx[6] = -2*theta2*x53 - x22;
+   dx[7] = hgo_uses_tauhat*x24 - x53*theta2*theta2 + x54;
+   dx[8] = -alpha1*x32 - alpha1*x52;
+   dx[9] = -alpha2*x24 - alpha2*x54;
    if (out) {
-      out[0] = x44;
-      out[1] = x36;
-      out[2] = dist_on*x40;
-      out[3] = dist_on*x19;
-      out[4] = x31;
-      out[5] = x23;
-      out[6] = x23*x28 + x31*x41;
-      out[7] = x20*x23 + x28*x31;
+      out[0] = x45;
+      out[1] = x37;
+      out[2] = dist_on*x41;
+      out[3] = dist_on*x20;
+      out[4] = x32;
+      out[5] = x24;
+      out[6] = x24*x29 + x32*x42;
+      out[7] = x21*x24 + x29*x32;
       out[8] = q1d;
       out[9] = q1d_dot;
       out[10] = q2d;
@@ -2454,7 +2338,6 @@ void exo2_hgo_do_paper_x(double t, const double * state, const void * params, in
 void exo2_do_full_state_momentum_lagrangian(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
 {
    (void)t;
-   (void)trig;
    const exo2_params *p = (const exo2_params *)params;
    const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
    const double plant_l1 = p->plant.l[0], plant_l2 = p->plant.l[1];
@@ -2474,6 +2357,7 @@ void exo2_do_full_state_momentum_lagrangian(double t, const double * state, cons
    const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3], xi1 = state[4], xi2 = state[5];
    const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3], q1d_ddot = ref[4];
    const double q2d_ddot = ref[5];
+   const double sin_q1 = trig[0], cos_q1 = trig[1], sin_q2 = trig[2], cos_q2 = trig[3];
    double q1_del1, q1_del2, q2_del1, q2_del2;
    if (qdel) {
       q1_del1 = qdel[0];
@@ -2486,12 +2370,6 @@ void exo2_do_full_state_momentum_lagrangian(double t, const double * state, cons
       q2_del1 = state[2] - p->r[1][0] * state[3];
       q2_del2 = state[2] - p->r[1][1] * state[3];
    }
-   const double sin_q1 = sin(q1);
-   const double cos_q1 = cos(q1);
-   const double sin_q2 = sin(q2);
-   const double cos_q2 = cos(q2);
-   const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-   const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double x0 = plant_d2*plant_l1*plant_m2;
    const double x1 = cos_q2*x0;
    const double x2 = plant_d2*plant_d2;
@@ -2505,61 +2383,62 @@ void exo2_do_full_state_momentum_lagrangian(double t, const double * state, cons
    const double x10 = cos_q2*cos_q2;
    const double x11 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 - x10*x9 + x3*x6 + x9);
    const double x12 = k11*q1_del1 + k21*q2_del1;
-   const double x13 = cos_q1_m_q2*plant_l2;
+   const double x13 = plant_l2*(cos_q1*cos_q2 + sin_q1*sin_q2);
    const double x14 = k12*q1_del2 + k22*q2_del2;
-   const double x15 = plant_l2*sin_q1_m_q2;
-   const double x16 = dist_on*(tau_load2 - x12*x13 - x14*x15);
-   const double x17 = plant_g*plant_m2;
-   const double x18 = plant_d2*sin_q1_m_q2*x17;
-   const double x19 = sin_q2*(q1dot*q1dot);
-   const double x20 = ctrl_d2*ctrl_d2;
-   const double x21 = ctrl_m2*x20;
-   const double x22 = ctrl_I2 + x21;
-   const double x23 = ctrl_l1*ctrl_m2;
-   const double x24 = ctrl_d2*x23;
-   const double x25 = cos_q2*x24;
-   const double x26 = x22 + x25;
-   const double x27 = -x26;
-   const double x28 = alpha2*(q1dot*x27 + q2dot*x22 - xi2);
-   const double x29 = ctrl_d2*ctrl_g*ctrl_m2*sin_q1_m_q2;
-   const double x30 = -kd2*(-q2d_dot + q2dot) - kp2*(q2 - q2d) + q2d_ddot;
-   const double x31 = -kd1*(-q1d_dot + q1dot) - kp1*(q1 - q1d) + q1d_ddot;
-   const double x32 = x19*x24 + x22*x30 + x27*x31;
-   const double x33 = -x28 - x29 + x32;
-   const double x34 = x11*(-x0*x19 + x16 + x18 + x33);
-   const double x35 = plant_l1*sin_q1;
-   const double x36 = dist_on*(tau_load1 + x12*(cos_q1*plant_l1 + x13) + x14*(x15 + x35));
-   const double x37 = sin_q2*(q2dot*q2dot);
-   const double x38 = 2*q1dot;
-   const double x39 = ctrl_m1*(ctrl_d1*ctrl_d1);
-   const double x40 = ctrl_l1*ctrl_l1;
-   const double x41 = ctrl_m2*x40;
-   const double x42 = ctrl_I1 + x22 + 2*x25 + x39 + x41;
-   const double x43 = alpha1*(q1dot*x42 + q2dot*x27 - xi1);
-   const double x44 = ctrl_g*sin_q1;
-   const double x45 = sin_q2*x24;
-   const double x46 = -q2dot*x38*x45 + x24*x37 + x27*x30 + x31*x42;
-   const double x47 = ctrl_d1*ctrl_m1*x44 + x23*x44 + x29 - x43 + x46;
-   const double x48 = x11*(-plant_d1*plant_g*plant_m1*sin_q1 + q2dot*sin_q2*x0*x38 - x0*x37 - x17*x35 - x18 + x36 + x47);
+   const double x15 = -cos_q1*sin_q2 + cos_q2*sin_q1;
+   const double x16 = plant_l2*x15;
+   const double x17 = dist_on*(tau_load2 - x12*x13 - x14*x16);
+   const double x18 = plant_g*plant_m2;
+   const double x19 = plant_d2*x15*x18;
+   const double x20 = sin_q2*(q1dot*q1dot);
+   const double x21 = ctrl_d2*ctrl_d2;
+   const double x22 = ctrl_m2*x21;
+   const double x23 = ctrl_I2 + x22;
+   const double x24 = ctrl_l1*ctrl_m2;
+   const double x25 = ctrl_d2*x24;
+   const double x26 = cos_q2*x25;
+   const double x27 = x23 + x26;
+   const double x28 = -x27;
+   const double x29 = alpha2*(q1dot*x28 + q2dot*x23 - xi2);
+   const double x30 = ctrl_d2*ctrl_g*ctrl_m2*x15;
+   const double x31 = -kd2*(-q2d_dot + q2dot) - kp2*(q2 - q2d) + q2d_ddot;
+   const double x32 = -kd1*(-q1d_dot + q1dot) - kp1*(q1 - q1d) + q1d_ddot;
+   const double x33 = x20*x25 + x23*x31 + x28*x32;
+   const double x34 = -x29 - x30 + x33;
+   const double x35 = x11*(-x0*x20 + x17 + x19 + x34);
+   const double x36 = plant_l1*sin_q1;
+   const double x37 = dist_on*(tau_load1 + x12*(cos_q1*plant_l1 + x13) + x14*(x16 + x36));
+   const double x38 = sin_q2*(q2dot*q2dot);
+   const double x39 = 2*q1dot;
+   const double x40 = ctrl_m1*(ctrl_d1*ctrl_d1);
+   const double x41 = ctrl_l1*ctrl_l1;
+   const double x42 = ctrl_m2*x41;
+   const double x43 = ctrl_I1 + x23 + 2*x26 + x40 + x42;
+   const double x44 = alpha1*(q1dot*x43 + q2dot*x28 - xi1);
+   const double x45 = ctrl_g*sin_q1;
+   const double x46 = sin_q2*x25;
+   const double x47 = -q2dot*x39*x46 + x25*x38 + x28*x31 + x32*x43;
+   const double x48 = ctrl_d1*ctrl_m1*x45 + x24*x45 + x30 - x44 + x47;
+   const double x49 = x11*(-plant_d1*plant_g*plant_m1*sin_q1 + q2dot*sin_q2*x0*x39 - x0*x38 - x18*x36 - x19 + x37 + x48);
    dx[0] = q1dot;
-   dx[1] = x34*x5 + x4*x48;
+   dx[1] = x35*x5 + x4*x49;
    dx[2] = q2dot;
-   dx[3] = x34*(plant_I1 + 2*x1 + x4 + x6 + x8) + x48*x5;
-   dx[4] = x46;
-   dx[5] = q1dot*(ctrl_d2*ctrl_l1*ctrl_m2*q2dot*sin_q2 - q1dot*x45) + x32;
+   dx[3] = x35*(plant_I1 + 2*x1 + x4 + x6 + x8) + x49*x5;
+   dx[4] = x47;
+   dx[5] = q1dot*(ctrl_d2*ctrl_l1*ctrl_m2*q2dot*sin_q2 - q1dot*x46) + x33;
    if (out) {
-      const double x49 = x20*x40*(ctrl_m2*ctrl_m2);
-      const double x50 = 1.0/(ctrl_I1*ctrl_I2 + ctrl_I1*x21 + ctrl_I2*x39 + ctrl_I2*x41 - x10*x49 + x21*x39 + x49);
-      const double x51 = x28*x50;
-      const double x52 = x43*x50;
-      out[0] = x47;
-      out[1] = x33;
-      out[2] = x36;
-      out[3] = x16;
-      out[4] = x22*x52 + x26*x51;
-      out[5] = x26*x52 + x42*x51;
-      out[6] = x43;
-      out[7] = x28;
+      const double x50 = x21*x41*(ctrl_m2*ctrl_m2);
+      const double x51 = 1.0/(ctrl_I1*ctrl_I2 + ctrl_I1*x22 + ctrl_I2*x40 + ctrl_I2*x42 - x10*x50 + x22*x40 + x50);
+      const double x52 = x29*x51;
+      const double x53 = x44*x51;
+      out[0] = x48;
+      out[1] = x34;
+      out[2] = x37;
+      out[3] = x17;
+      out[4] = x23*x53 + x27*x52;
+      out[5] = x27*x53 + x43*x52;
+      out[6] = x44;
+      out[7] = x29;
       out[8] = q1d;
       out[9] = q1d_dot;
       out[10] = q2d;
@@ -2575,7 +2454,6 @@ void exo2_do_full_state_momentum_lagrangian(double t, const double * state, cons
 void exo2_do_full_state_momentum_lagrangian_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
 {
    (void)t;
-   (void)trig;
    const exo2_params *p = (const exo2_params *)params;
    const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
    const double plant_l1 = p->plant.l[0], plant_l2 = p->plant.l[1];
@@ -2599,6 +2477,7 @@ void exo2_do_full_state_momentum_lagrangian_x(double t, const double * state, co
    const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3], xi1 = state[4], xi2 = state[5];
    const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3], q1d_ddot = ref[4];
    const double q2d_ddot = ref[5];
+   const double sin_q1 = trig[0], cos_q1 = trig[1], sin_q2 = trig[2], cos_q2 = trig[3];
    double q1_del1, q1_del2, q2_del1, q2_del2;
    if (qdel) {
       q1_del1 = qdel[0];
@@ -2611,12 +2490,6 @@ void exo2_do_full_state_momentum_lagrangian_x(double t, const double * state, co
       q2_del1 = state[2] - p->r[1][0] * state[3];
       q2_del2 = state[2] - p->r[1][1] * state[3];
    }
-   const double sin_q1 = sin(q1);
-   const double cos_q1 = cos(q1);
-   const double sin_q2 = sin(q2);
-   const double cos_q2 = cos(q2);
-   const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-   const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double x0 = plant_d2*plant_l1*plant_m2;
    const double x1 = cos_q2*x0;
    const double x2 = plant_d2*plant_d2;
@@ -2629,72 +2502,73 @@ void exo2_do_full_state_momentum_lagrangian_x(double t, const double * state, co
    const double x9 = x2*x7*(plant_m2*plant_m2);
    const double x10 = cos_q2*cos_q2;
    const double x11 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 - x10*x9 + x3*x6 + x9);
-   const double x12 = plant_g*plant_m2;
-   const double x13 = plant_d2*sin_q1_m_q2*x12;
-   const double x14 = sin_q2*(q1dot*q1dot);
-   const double x15 = 1.0/friction_eps;
-   const double x16 = k11*q1_del1 + k21*q2_del1;
-   const double x17 = cos_q1_m_q2*plant_l2;
-   const double x18 = k12*q1_del2 + k22*q2_del2;
-   const double x19 = plant_l2*sin_q1_m_q2;
-   const double x20 = dist_on*(tau_load2 - x16*x17 - x18*x19);
-   const double x21 = ctrl_d2*ctrl_g*ctrl_m2*sin_q1_m_q2;
+   const double x12 = sin_q2*(q1dot*q1dot);
+   const double x13 = -cos_q1*sin_q2 + cos_q2*sin_q1;
+   const double x14 = plant_g*plant_m2;
+   const double x15 = plant_d2*x13*x14;
+   const double x16 = 1.0/friction_eps;
+   const double x17 = k11*q1_del1 + k21*q2_del1;
+   const double x18 = plant_l2*(cos_q1*cos_q2 + sin_q1*sin_q2);
+   const double x19 = k12*q1_del2 + k22*q2_del2;
+   const double x20 = plant_l2*x13;
+   const double x21 = dist_on*(tau_load2 - x17*x18 - x19*x20);
    const double x22 = ctrl_l1*ctrl_m2;
    const double x23 = ctrl_d2*x22;
-   const double x24 = ctrl_d2*ctrl_d2;
-   const double x25 = ctrl_m2*x24;
-   const double x26 = ctrl_I2 + x25;
-   const double x27 = -kd2*(-q2d_dot + q2dot) - kp2*(q2 - q2d) + q2d_ddot;
-   const double x28 = cos_q2*x23;
-   const double x29 = x26 + x28;
-   const double x30 = -x29;
-   const double x31 = alpha2*(q1dot*x30 + q2dot*x26 - xi2);
-   const double x32 = -kd1*(-q1d_dot + q1dot) - kp1*(q1 - q1d) + q1d_ddot;
-   const double x33 = fmin(fmax(x14*x23 - x21 + x26*x27 + x30*x32 - x31, -tau_max2), tau_max2);
-   const double x34 = x11*(-friction_b2*q2dot - x0*x14 + x13 + x20 + x33 - ((friction_fc2 == 0) ? (
+   const double x24 = ctrl_d2*ctrl_g*ctrl_m2*x13;
+   const double x25 = ctrl_d2*ctrl_d2;
+   const double x26 = ctrl_m2*x25;
+   const double x27 = ctrl_I2 + x26;
+   const double x28 = -kd2*(-q2d_dot + q2dot) - kp2*(q2 - q2d) + q2d_ddot;
+   const double x29 = cos_q2*x23;
+   const double x30 = x27 + x29;
+   const double x31 = -x30;
+   const double x32 = alpha2*(q1dot*x31 + q2dot*x27 - xi2);
+   const double x33 = -kd1*(-q1d_dot + q1dot) - kp1*(q1 - q1d) + q1d_ddot;
+   const double x34 = fmin(fmax(x12*x23 - x24 + x27*x28 + x31*x33 - x32, -tau_max2), tau_max2);
+   const double x35 = x11*(-friction_b2*q2dot - x0*x12 + x15 + x21 + x34 - ((friction_fc2 == 0) ? (
       0
    )
    : (
-      friction_fc2*tanh(q2dot*x15)
+      friction_fc2*tanh(q2dot*x16)
    )));
-   const double x35 = plant_l1*sin_q1;
-   const double x36 = sin_q2*(q2dot*q2dot);
-   const double x37 = tau_load1 + x16*(cos_q1*plant_l1 + x17) + x18*(x19 + x35);
-   const double x38 = ctrl_m1*(ctrl_d1*ctrl_d1);
-   const double x39 = ctrl_l1*ctrl_l1;
-   const double x40 = ctrl_m2*x39;
-   const double x41 = ctrl_I1 + x26 + 2*x28 + x38 + x40;
-   const double x42 = sin_q2*x23;
-   const double x43 = alpha1*(q1dot*x41 + q2dot*x30 - xi1);
-   const double x44 = ctrl_g*sin_q1;
-   const double x45 = ctrl_d1*ctrl_m1*x44 + x21 + x22*x44 - x43;
-   const double x46 = fmin(fmax(-2*q1dot*q2dot*x42 + x23*x36 + x27*x30 + x32*x41 + x45, -tau_max1), tau_max1);
-   const double x47 = -x46;
-   const double x48 = x11*(dist_on*x37 - friction_b1*q1dot - plant_d1*plant_g*plant_m1*sin_q1 + 2*plant_d2*plant_l1*plant_m2*q1dot*q2dot*sin_q2 - x0*x36 - x12*x35 - x13 - x47 - ((friction_fc1 == 0) ? (
+   const double x36 = plant_l1*sin_q1;
+   const double x37 = sin_q2*(q2dot*q2dot);
+   const double x38 = tau_load1 + x17*(cos_q1*plant_l1 + x18) + x19*(x20 + x36);
+   const double x39 = ctrl_m1*(ctrl_d1*ctrl_d1);
+   const double x40 = ctrl_l1*ctrl_l1;
+   const double x41 = ctrl_m2*x40;
+   const double x42 = ctrl_I1 + x27 + 2*x29 + x39 + x41;
+   const double x43 = sin_q2*x23;
+   const double x44 = alpha1*(q1dot*x42 + q2dot*x31 - xi1);
+   const double x45 = ctrl_g*sin_q1;
+   const double x46 = ctrl_d1*ctrl_m1*x45 + x22*x45 + x24 - x44;
+   const double x47 = fmin(fmax(-2*q1dot*q2dot*x43 + x23*x37 + x28*x31 + x33*x42 + x46, -tau_max1), tau_max1);
+   const double x48 = -x47;
+   const double x49 = x11*(dist_on*x38 - friction_b1*q1dot - plant_d1*plant_g*plant_m1*sin_q1 + 2*plant_d2*plant_l1*plant_m2*q1dot*q2dot*sin_q2 - x0*x37 - x14*x36 - x15 - x48 - ((friction_fc1 == 0) ? (
       0
    )
    : (
-      friction_fc1*tanh(q1dot*x15)
+      friction_fc1*tanh(q1dot*x16)
    )));
    dx[0] = q1dot;
-   dx[1] = x34*x5 + x4*x48;
+   dx[1] = x35*x5 + x4*x49;
    dx[2] = q2dot;
-   dx[3] = x34*(plant_I1 + 2*x1 + x4 + x6 + x8) + x48*x5;
-   dx[4] = -x45 - x47;
-   dx[5] = q1dot*(ctrl_d2*ctrl_l1*ctrl_m2*q2dot*sin_q2 - q1dot*x42) + x21 + x31 + x33;
+   dx[3] = x35*(plant_I1 + 2*x1 + x4 + x6 + x8) + x49*x5;
+   dx[4] = -x46 - x48;
+   dx[5] = q1dot*(ctrl_d2*ctrl_l1*ctrl_m2*q2dot*sin_q2 - q1dot*x43) + x24 + x32 + x34;
    if (out) {
-      const double x49 = x24*x39*(ctrl_m2*ctrl_m2);
-      const double x50 = 1.0/(ctrl_I1*ctrl_I2 + ctrl_I1*x25 + ctrl_I2*x38 + ctrl_I2*x40 - x10*x49 + x25*x38 + x49);
-      const double x51 = x31*x50;
-      const double x52 = x43*x50;
-      out[0] = x46;
-      out[1] = x33;
-      out[2] = dist_on*x37;
-      out[3] = x20;
-      out[4] = x26*x52 + x29*x51;
-      out[5] = x29*x52 + x41*x51;
-      out[6] = x43;
-      out[7] = x31;
+      const double x50 = x25*x40*(ctrl_m2*ctrl_m2);
+      const double x51 = 1.0/(ctrl_I1*ctrl_I2 + ctrl_I1*x26 + ctrl_I2*x39 + ctrl_I2*x41 - x10*x50 + x26*x39 + x50);
+      const double x52 = x32*x51;
+      const double x53 = x44*x51;
+      out[0] = x47;
+      out[1] = x34;
+      out[2] = dist_on*x38;
+      out[3] = x21;
+      out[4] = x27*x53 + x30*x52;
+      out[5] = x30*x53 + x42*x52;
+      out[6] = x44;
+      out[7] = x32;
       out[8] = q1d;
       out[9] = q1d_dot;
       out[10] = q2d;
@@ -2710,7 +2584,6 @@ void exo2_do_full_state_momentum_lagrangian_x(double t, const double * state, co
 void exo2_do_full_state_momentum_paper(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
 {
    (void)t;
-   (void)trig;
    const exo2_params *p = (const exo2_params *)params;
    const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
    const double plant_l1 = p->plant.l[0], plant_l2 = p->plant.l[1];
@@ -2730,6 +2603,7 @@ void exo2_do_full_state_momentum_paper(double t, const double * state, const voi
    const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3], xi1 = state[4], xi2 = state[5];
    const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3], q1d_ddot = ref[4];
    const double q2d_ddot = ref[5];
+   const double sin_q1 = trig[0], cos_q1 = trig[1], sin_q2 = trig[2], cos_q2 = trig[3];
    double q1_del1, q1_del2, q2_del1, q2_del2;
    if (qdel) {
       q1_del1 = qdel[0];
@@ -2742,12 +2616,6 @@ void exo2_do_full_state_momentum_paper(double t, const double * state, const voi
       q2_del1 = state[2] - p->r[1][0] * state[3];
       q2_del2 = state[2] - p->r[1][1] * state[3];
    }
-   const double sin_q1 = sin(q1);
-   const double cos_q1 = cos(q1);
-   const double sin_q2 = sin(q2);
-   const double cos_q2 = cos(q2);
-   const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-   const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double x0 = plant_d2*plant_l1*plant_m2;
    const double x1 = cos_q2*x0;
    const double x2 = plant_d2*plant_d2;
@@ -2761,61 +2629,62 @@ void exo2_do_full_state_momentum_paper(double t, const double * state, const voi
    const double x10 = cos_q2*cos_q2;
    const double x11 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 - x10*x9 + x3*x6 + x9);
    const double x12 = k11*q1_del1 + k21*q2_del1;
-   const double x13 = cos_q1_m_q2*plant_l2;
+   const double x13 = plant_l2*(cos_q1*cos_q2 + sin_q1*sin_q2);
    const double x14 = k12*q1_del2 + k22*q2_del2;
-   const double x15 = plant_l2*sin_q1_m_q2;
-   const double x16 = dist_on*(tau_load2 - x12*x13 - x14*x15);
-   const double x17 = plant_g*plant_m2;
-   const double x18 = -plant_d2*sin_q1_m_q2*x17;
-   const double x19 = sin_q2*(q1dot*q1dot);
-   const double x20 = ctrl_d2*ctrl_d2;
-   const double x21 = ctrl_m2*x20;
-   const double x22 = ctrl_I2 + x21;
-   const double x23 = ctrl_l1*ctrl_m2;
-   const double x24 = ctrl_d2*x23;
-   const double x25 = cos_q2*x24;
-   const double x26 = x22 + x25;
-   const double x27 = alpha2*(q1dot*x26 + q2dot*x22 - xi2);
-   const double x28 = ctrl_d2*ctrl_g*ctrl_m2*sin_q1_m_q2;
-   const double x29 = -kd2*(-q2d_dot + q2dot) - kp2*(q2 - q2d) + q2d_ddot;
-   const double x30 = -kd1*(-q1d_dot + q1dot) - kp1*(q1 - q1d) + q1d_ddot;
-   const double x31 = x19*x24 + x22*x29 + x26*x30;
-   const double x32 = -x27 + x28 + x31;
-   const double x33 = x11*(-x0*x19 + x16 + x18 + x32);
-   const double x34 = plant_l1*sin_q1;
-   const double x35 = dist_on*(tau_load1 + x12*(cos_q1*plant_l1 + x13) + x14*(x15 + x34));
-   const double x36 = sin_q2*(q2dot*q2dot);
-   const double x37 = 2*q1dot;
-   const double x38 = ctrl_m1*(ctrl_d1*ctrl_d1);
-   const double x39 = ctrl_l1*ctrl_l1;
-   const double x40 = ctrl_m2*x39;
-   const double x41 = ctrl_I1 + x22 + 2*x25 + x38 + x40;
-   const double x42 = alpha1*(q1dot*x41 + q2dot*x26 - xi1);
-   const double x43 = ctrl_g*sin_q1;
-   const double x44 = sin_q2*x24;
-   const double x45 = -q2dot*x37*x44 + x24*x36 + x26*x29 + x30*x41;
-   const double x46 = ctrl_d1*ctrl_m1*x43 + x23*x43 + x28 - x42 + x45;
-   const double x47 = x11*(-plant_d1*plant_g*plant_m1*sin_q1 + q2dot*sin_q2*x0*x37 - x0*x36 - x17*x34 + x18 + x35 + x46);
+   const double x15 = -cos_q1*sin_q2 + cos_q2*sin_q1;
+   const double x16 = plant_l2*x15;
+   const double x17 = dist_on*(tau_load2 - x12*x13 - x14*x16);
+   const double x18 = plant_g*plant_m2;
+   const double x19 = -plant_d2*x15*x18;
+   const double x20 = sin_q2*(q1dot*q1dot);
+   const double x21 = ctrl_d2*ctrl_d2;
+   const double x22 = ctrl_m2*x21;
+   const double x23 = ctrl_I2 + x22;
+   const double x24 = ctrl_l1*ctrl_m2;
+   const double x25 = ctrl_d2*x24;
+   const double x26 = cos_q2*x25;
+   const double x27 = x23 + x26;
+   const double x28 = alpha2*(q1dot*x27 + q2dot*x23 - xi2);
+   const double x29 = ctrl_d2*ctrl_g*ctrl_m2*x15;
+   const double x30 = -kd2*(-q2d_dot + q2dot) - kp2*(q2 - q2d) + q2d_ddot;
+   const double x31 = -kd1*(-q1d_dot + q1dot) - kp1*(q1 - q1d) + q1d_ddot;
+   const double x32 = x20*x25 + x23*x30 + x27*x31;
+   const double x33 = -x28 + x29 + x32;
+   const double x34 = x11*(-x0*x20 + x17 + x19 + x33);
+   const double x35 = plant_l1*sin_q1;
+   const double x36 = dist_on*(tau_load1 + x12*(cos_q1*plant_l1 + x13) + x14*(x16 + x35));
+   const double x37 = sin_q2*(q2dot*q2dot);
+   const double x38 = 2*q1dot;
+   const double x39 = ctrl_m1*(ctrl_d1*ctrl_d1);
+   const double x40 = ctrl_l1*ctrl_l1;
+   const double x41 = ctrl_m2*x40;
+   const double x42 = ctrl_I1 + x23 + 2*x26 + x39 + x41;
+   const double x43 = alpha1*(q1dot*x42 + q2dot*x27 - xi1);
+   const double x44 = ctrl_g*sin_q1;
+   const double x45 = sin_q2*x25;
+   const double x46 = -q2dot*x38*x45 + x25*x37 + x27*x30 + x31*x42;
+   const double x47 = ctrl_d1*ctrl_m1*x44 + x24*x44 + x29 - x43 + x46;
+   const double x48 = x11*(-plant_d1*plant_g*plant_m1*sin_q1 + q2dot*sin_q2*x0*x38 - x0*x37 - x18*x35 + x19 + x36 + x47);
    dx[0] = q1dot;
-   dx[1] = x33*x5 + x4*x47;
+   dx[1] = x34*x5 + x4*x48;
    dx[2] = q2dot;
-   dx[3] = x33*(plant_I1 + 2*x1 + x4 + x6 + x8) + x47*x5;
-   dx[4] = x45;
-   dx[5] = q1dot*(ctrl_d2*ctrl_l1*ctrl_m2*q2dot*sin_q2 - q1dot*x44) + x31;
+   dx[3] = x34*(plant_I1 + 2*x1 + x4 + x6 + x8) + x48*x5;
+   dx[4] = x46;
+   dx[5] = q1dot*(ctrl_d2*ctrl_l1*ctrl_m2*q2dot*sin_q2 - q1dot*x45) + x32;
    if (out) {
-      const double x48 = -x26;
-      const double x49 = x20*x39*(ctrl_m2*ctrl_m2);
-      const double x50 = 1.0/(ctrl_I1*ctrl_I2 + ctrl_I1*x21 + ctrl_I2*x38 + ctrl_I2*x40 - x10*x49 + x21*x38 + x49);
-      const double x51 = x27*x50;
-      const double x52 = x42*x50;
-      out[0] = x46;
-      out[1] = x32;
-      out[2] = x35;
-      out[3] = x16;
-      out[4] = x22*x52 + x48*x51;
-      out[5] = x41*x51 + x48*x52;
-      out[6] = x42;
-      out[7] = x27;
+      const double x49 = -x27;
+      const double x50 = x21*x40*(ctrl_m2*ctrl_m2);
+      const double x51 = 1.0/(ctrl_I1*ctrl_I2 + ctrl_I1*x22 + ctrl_I2*x39 + ctrl_I2*x41 - x10*x50 + x22*x39 + x50);
+      const double x52 = x28*x51;
+      const double x53 = x43*x51;
+      out[0] = x47;
+      out[1] = x33;
+      out[2] = x36;
+      out[3] = x17;
+      out[4] = x23*x53 + x49*x52;
+      out[5] = x42*x52 + x49*x53;
+      out[6] = x43;
+      out[7] = x28;
       out[8] = q1d;
       out[9] = q1d_dot;
       out[10] = q2d;
@@ -2831,7 +2700,6 @@ void exo2_do_full_state_momentum_paper(double t, const double * state, const voi
 void exo2_do_full_state_momentum_paper_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
 {
    (void)t;
-   (void)trig;
    const exo2_params *p = (const exo2_params *)params;
    const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
    const double plant_l1 = p->plant.l[0], plant_l2 = p->plant.l[1];
@@ -2855,6 +2723,7 @@ void exo2_do_full_state_momentum_paper_x(double t, const double * state, const v
    const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3], xi1 = state[4], xi2 = state[5];
    const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3], q1d_ddot = ref[4];
    const double q2d_ddot = ref[5];
+   const double sin_q1 = trig[0], cos_q1 = trig[1], sin_q2 = trig[2], cos_q2 = trig[3];
    double q1_del1, q1_del2, q2_del1, q2_del2;
    if (qdel) {
       q1_del1 = qdel[0];
@@ -2867,12 +2736,6 @@ void exo2_do_full_state_momentum_paper_x(double t, const double * state, const v
       q2_del1 = state[2] - p->r[1][0] * state[3];
       q2_del2 = state[2] - p->r[1][1] * state[3];
    }
-   const double sin_q1 = sin(q1);
-   const double cos_q1 = cos(q1);
-   const double sin_q2 = sin(q2);
-   const double cos_q2 = cos(q2);
-   const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-   const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double x0 = plant_d2*plant_l1*plant_m2;
    const double x1 = cos_q2*x0;
    const double x2 = plant_d2*plant_d2;
@@ -2885,72 +2748,73 @@ void exo2_do_full_state_momentum_paper_x(double t, const double * state, const v
    const double x9 = x2*x7*(plant_m2*plant_m2);
    const double x10 = cos_q2*cos_q2;
    const double x11 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 - x10*x9 + x3*x6 + x9);
-   const double x12 = plant_g*plant_m2;
-   const double x13 = plant_d2*sin_q1_m_q2*x12;
-   const double x14 = sin_q2*(q1dot*q1dot);
-   const double x15 = 1.0/friction_eps;
-   const double x16 = k11*q1_del1 + k21*q2_del1;
-   const double x17 = cos_q1_m_q2*plant_l2;
-   const double x18 = k12*q1_del2 + k22*q2_del2;
-   const double x19 = plant_l2*sin_q1_m_q2;
-   const double x20 = tau_load2 - x16*x17 - x18*x19;
-   const double x21 = ctrl_d2*ctrl_g*ctrl_m2*sin_q1_m_q2;
+   const double x12 = sin_q2*(q1dot*q1dot);
+   const double x13 = -cos_q1*sin_q2 + cos_q2*sin_q1;
+   const double x14 = plant_g*plant_m2;
+   const double x15 = plant_d2*x13*x14;
+   const double x16 = 1.0/friction_eps;
+   const double x17 = k11*q1_del1 + k21*q2_del1;
+   const double x18 = plant_l2*(cos_q1*cos_q2 + sin_q1*sin_q2);
+   const double x19 = k12*q1_del2 + k22*q2_del2;
+   const double x20 = plant_l2*x13;
+   const double x21 = tau_load2 - x17*x18 - x19*x20;
    const double x22 = ctrl_l1*ctrl_m2;
    const double x23 = ctrl_d2*x22;
-   const double x24 = ctrl_d2*ctrl_d2;
-   const double x25 = ctrl_m2*x24;
-   const double x26 = ctrl_I2 + x25;
-   const double x27 = -kd2*(-q2d_dot + q2dot) - kp2*(q2 - q2d) + q2d_ddot;
-   const double x28 = cos_q2*x23;
-   const double x29 = x26 + x28;
-   const double x30 = alpha2*(q1dot*x29 + q2dot*x26 - xi2);
-   const double x31 = -kd1*(-q1d_dot + q1dot) - kp1*(q1 - q1d) + q1d_ddot;
-   const double x32 = fmin(fmax(x14*x23 + x21 + x26*x27 + x29*x31 - x30, -tau_max2), tau_max2);
-   const double x33 = x11*(dist_on*x20 - friction_b2*q2dot - x0*x14 - x13 + x32 - ((friction_fc2 == 0) ? (
+   const double x24 = ctrl_d2*ctrl_g*ctrl_m2*x13;
+   const double x25 = ctrl_d2*ctrl_d2;
+   const double x26 = ctrl_m2*x25;
+   const double x27 = ctrl_I2 + x26;
+   const double x28 = -kd2*(-q2d_dot + q2dot) - kp2*(q2 - q2d) + q2d_ddot;
+   const double x29 = cos_q2*x23;
+   const double x30 = x27 + x29;
+   const double x31 = alpha2*(q1dot*x30 + q2dot*x27 - xi2);
+   const double x32 = -kd1*(-q1d_dot + q1dot) - kp1*(q1 - q1d) + q1d_ddot;
+   const double x33 = fmin(fmax(x12*x23 + x24 + x27*x28 + x30*x32 - x31, -tau_max2), tau_max2);
+   const double x34 = x11*(dist_on*x21 - friction_b2*q2dot - x0*x12 - x15 + x33 - ((friction_fc2 == 0) ? (
       0
    )
    : (
-      friction_fc2*tanh(q2dot*x15)
+      friction_fc2*tanh(q2dot*x16)
    )));
-   const double x34 = plant_l1*sin_q1;
-   const double x35 = sin_q2*(q2dot*q2dot);
-   const double x36 = tau_load1 + x16*(cos_q1*plant_l1 + x17) + x18*(x19 + x34);
-   const double x37 = ctrl_m1*(ctrl_d1*ctrl_d1);
-   const double x38 = ctrl_l1*ctrl_l1;
-   const double x39 = ctrl_m2*x38;
-   const double x40 = ctrl_I1 + x26 + 2*x28 + x37 + x39;
-   const double x41 = sin_q2*x23;
-   const double x42 = alpha1*(q1dot*x40 + q2dot*x29 - xi1);
-   const double x43 = ctrl_g*sin_q1;
-   const double x44 = ctrl_d1*ctrl_m1*x43 + x21 + x22*x43 - x42;
-   const double x45 = fmin(fmax(-2*q1dot*q2dot*x41 + x23*x35 + x27*x29 + x31*x40 + x44, -tau_max1), tau_max1);
-   const double x46 = -x45;
-   const double x47 = x11*(dist_on*x36 - friction_b1*q1dot - plant_d1*plant_g*plant_m1*sin_q1 + 2*plant_d2*plant_l1*plant_m2*q1dot*q2dot*sin_q2 - x0*x35 - x12*x34 - x13 - x46 - ((friction_fc1 == 0) ? (
+   const double x35 = plant_l1*sin_q1;
+   const double x36 = sin_q2*(q2dot*q2dot);
+   const double x37 = tau_load1 + x17*(cos_q1*plant_l1 + x18) + x19*(x20 + x35);
+   const double x38 = ctrl_m1*(ctrl_d1*ctrl_d1);
+   const double x39 = ctrl_l1*ctrl_l1;
+   const double x40 = ctrl_m2*x39;
+   const double x41 = ctrl_I1 + x27 + 2*x29 + x38 + x40;
+   const double x42 = sin_q2*x23;
+   const double x43 = alpha1*(q1dot*x41 + q2dot*x30 - xi1);
+   const double x44 = ctrl_g*sin_q1;
+   const double x45 = ctrl_d1*ctrl_m1*x44 + x22*x44 + x24 - x43;
+   const double x46 = fmin(fmax(-2*q1dot*q2dot*x42 + x23*x36 + x28*x30 + x32*x41 + x45, -tau_max1), tau_max1);
+   const double x47 = -x46;
+   const double x48 = x11*(dist_on*x37 - friction_b1*q1dot - plant_d1*plant_g*plant_m1*sin_q1 + 2*plant_d2*plant_l1*plant_m2*q1dot*q2dot*sin_q2 - x0*x36 - x14*x35 - x15 - x47 - ((friction_fc1 == 0) ? (
       0
    )
    : (
-      friction_fc1*tanh(q1dot*x15)
+      friction_fc1*tanh(q1dot*x16)
    )));
    dx[0] = q1dot;
-   dx[1] = x33*x5 + x4*x47;
+   dx[1] = x34*x5 + x4*x48;
    dx[2] = q2dot;
-   dx[3] = x33*(plant_I1 + 2*x1 + x4 + x6 + x8) + x47*x5;
-   dx[4] = -x44 - x46;
-   dx[5] = q1dot*(ctrl_d2*ctrl_l1*ctrl_m2*q2dot*sin_q2 - q1dot*x41) - x21 + x30 + x32;
+   dx[3] = x34*(plant_I1 + 2*x1 + x4 + x6 + x8) + x48*x5;
+   dx[4] = -x45 - x47;
+   dx[5] = q1dot*(ctrl_d2*ctrl_l1*ctrl_m2*q2dot*sin_q2 - q1dot*x42) - x24 + x31 + x33;
    if (out) {
-      const double x48 = -x29;
-      const double x49 = x24*x38*(ctrl_m2*ctrl_m2);
-      const double x50 = 1.0/(ctrl_I1*ctrl_I2 + ctrl_I1*x25 + ctrl_I2*x37 + ctrl_I2*x39 - x10*x49 + x25*x37 + x49);
-      const double x51 = x30*x50;
-      const double x52 = x42*x50;
-      out[0] = x45;
-      out[1] = x32;
-      out[2] = dist_on*x36;
-      out[3] = dist_on*x20;
-      out[4] = x26*x52 + x48*x51;
-      out[5] = x40*x51 + x48*x52;
-      out[6] = x42;
-      out[7] = x30;
+      const double x49 = -x30;
+      const double x50 = x25*x39*(ctrl_m2*ctrl_m2);
+      const double x51 = 1.0/(ctrl_I1*ctrl_I2 + ctrl_I1*x26 + ctrl_I2*x38 + ctrl_I2*x40 - x10*x50 + x26*x38 + x50);
+      const double x52 = x31*x51;
+      const double x53 = x43*x51;
+      out[0] = x46;
+      out[1] = x33;
+      out[2] = dist_on*x37;
+      out[3] = dist_on*x21;
+      out[4] = x27*x53 + x49*x52;
+      out[5] = x41*x52 + x49*x53;
+      out[6] = x43;
+      out[7] = x31;
       out[8] = q1d;
       out[9] = q1d_dot;
       out[10] = q2d;
@@ -2966,7 +2830,6 @@ void exo2_do_full_state_momentum_paper_x(double t, const double * state, const v
 void exo2_hgo_do_momentum_lagrangian(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
 {
    (void)t;
-   (void)trig;
    const exo2_params *p = (const exo2_params *)params;
    const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
    const double plant_l1 = p->plant.l[0], plant_l2 = p->plant.l[1];
@@ -2989,6 +2852,8 @@ void exo2_hgo_do_momentum_lagrangian(double t, const double * state, const void 
    const double what1 = state[5], qhat2 = state[6], what2 = state[7], xi1 = state[8], xi2 = state[9];
    const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3], q1d_ddot = ref[4];
    const double q2d_ddot = ref[5];
+   const double sin_q1 = trig[0], cos_q1 = trig[1], sin_q2 = trig[2], cos_q2 = trig[3], sin_qhat1 = trig[4];
+   const double cos_qhat1 = trig[5], sin_qhat2 = trig[6], cos_qhat2 = trig[7];
    double q1_del1, q1_del2, q2_del1, q2_del2;
    if (qdel) {
       q1_del1 = qdel[0];
@@ -3001,17 +2866,6 @@ void exo2_hgo_do_momentum_lagrangian(double t, const double * state, const void 
       q2_del1 = state[2] - p->r[1][0] * state[3];
       q2_del2 = state[2] - p->r[1][1] * state[3];
    }
-   const double sin_q1 = sin(q1);
-   const double cos_q1 = cos(q1);
-   const double sin_q2 = sin(q2);
-   const double cos_q2 = cos(q2);
-   const double sin_qhat1 = sin(qhat1);
-   const double cos_qhat1 = cos(qhat1);
-   const double sin_qhat2 = sin(qhat2);
-   const double cos_qhat2 = cos(qhat2);
-   const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-   const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
-   const double sin_qhat1_m_qhat2 = -cos_qhat1*sin_qhat2 + cos_qhat2*sin_qhat1;
    const double x0 = plant_d2*plant_l1*plant_m2;
    const double x1 = cos_q2*x0;
    const double x2 = plant_d2*plant_d2;
@@ -3024,76 +2878,77 @@ void exo2_hgo_do_momentum_lagrangian(double t, const double * state, const void 
    const double x9 = x2*x7*(plant_m2*plant_m2);
    const double x10 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 + x3*x6 + x9 - x9*cos_q2*cos_q2);
    const double x11 = k11*q1_del1 + k21*q2_del1;
-   const double x12 = cos_q1_m_q2*plant_l2;
+   const double x12 = plant_l2*(cos_q1*cos_q2 + sin_q1*sin_q2);
    const double x13 = k12*q1_del2 + k22*q2_del2;
-   const double x14 = plant_l2*sin_q1_m_q2;
-   const double x15 = dist_on*(tau_load2 - x11*x12 - x13*x14);
-   const double x16 = plant_g*plant_m2;
-   const double x17 = plant_d2*sin_q1_m_q2*x16;
-   const double x18 = sin_q2*x0;
-   const double x19 = ctrl_l1*ctrl_m2;
-   const double x20 = ctrl_d2*x19;
-   const double x21 = sin_qhat2*x20;
-   const double x22 = x21*(what1*what1);
-   const double x23 = ctrl_d2*ctrl_g*ctrl_m2*sin_qhat1_m_qhat2;
-   const double x24 = ctrl_d2*ctrl_d2;
-   const double x25 = ctrl_m2*x24;
-   const double x26 = ctrl_I2 + x25;
-   const double x27 = cos_qhat2*x20;
-   const double x28 = x26 + x27;
-   const double x29 = -x28;
-   const double x30 = alpha2*(what1*x29 + what2*x26 - xi2);
-   const double x31 = -what2;
-   const double x32 = -qhat2;
-   const double x33 = -kd2*(-q2d_dot - x31) - kp2*(-q2d - x32) + q2d_ddot;
-   const double x34 = -what1;
-   const double x35 = -qhat1;
-   const double x36 = -kd1*(-q1d_dot - x34) - kp1*(-q1d - x35) + q1d_ddot;
-   const double x37 = x26*x33 + x29*x36;
-   const double x38 = -x30 + x37;
-   const double x39 = x22 - x23 + x38;
-   const double x40 = x10*(x15 + x17 - x18*q1dot*q1dot + x39);
-   const double x41 = plant_l1*sin_q1;
-   const double x42 = dist_on*(tau_load1 + x11*(cos_q1*plant_l1 + x12) + x13*(x14 + x41));
-   const double x43 = ctrl_g*sin_qhat1;
-   const double x44 = ctrl_m1*(ctrl_d1*ctrl_d1);
-   const double x45 = ctrl_l1*ctrl_l1;
-   const double x46 = ctrl_m2*x45;
-   const double x47 = ctrl_I1 + x26 + 2*x27 + x44 + x46;
-   const double x48 = alpha1*(what1*x47 + what2*x29 - xi1);
-   const double x49 = x29*x33 + x36*x47;
-   const double x50 = -x48 + x49;
-   const double x51 = -2*what1*what2*x21 + x21*(what2*what2);
-   const double x52 = ctrl_d1*ctrl_m1*x43 + x19*x43 + x23 + x50 + x51;
-   const double x53 = x10*(-plant_d1*plant_g*plant_m1*sin_q1 + 2*q1dot*q2dot*x18 - x16*x41 - x17 - x18*q2dot*q2dot + x42 + x52);
-   const double x54 = -q1 - x35;
-   const double x55 = x24*x45*(ctrl_m2*ctrl_m2);
-   const double x56 = 1.0/(ctrl_I1*ctrl_I2 + ctrl_I1*x25 + ctrl_I2*x44 + ctrl_I2*x46 + x25*x44 + x55 - x55*cos_qhat2*cos_qhat2);
-   const double x57 = x30*x56;
-   const double x58 = x48*x56;
-   const double x59 = x26*x58 + x28*x57;
-   const double x60 = 1.0/(x26*x47 - (x29*x29));
-   const double x61 = -q2 - x32;
-   const double x62 = x28*x58 + x47*x57;
+   const double x14 = -cos_q1*sin_q2 + cos_q2*sin_q1;
+   const double x15 = plant_l2*x14;
+   const double x16 = dist_on*(tau_load2 - x11*x12 - x13*x15);
+   const double x17 = plant_g*plant_m2;
+   const double x18 = plant_d2*x14*x17;
+   const double x19 = sin_q2*x0;
+   const double x20 = ctrl_l1*ctrl_m2;
+   const double x21 = ctrl_d2*x20;
+   const double x22 = sin_qhat2*x21;
+   const double x23 = x22*(what1*what1);
+   const double x24 = ctrl_d2*ctrl_g*ctrl_m2*(-cos_qhat1*sin_qhat2 + cos_qhat2*sin_qhat1);
+   const double x25 = ctrl_d2*ctrl_d2;
+   const double x26 = ctrl_m2*x25;
+   const double x27 = ctrl_I2 + x26;
+   const double x28 = cos_qhat2*x21;
+   const double x29 = x27 + x28;
+   const double x30 = -x29;
+   const double x31 = alpha2*(what1*x30 + what2*x27 - xi2);
+   const double x32 = -what2;
+   const double x33 = -qhat2;
+   const double x34 = -kd2*(-q2d_dot - x32) - kp2*(-q2d - x33) + q2d_ddot;
+   const double x35 = -what1;
+   const double x36 = -qhat1;
+   const double x37 = -kd1*(-q1d_dot - x35) - kp1*(-q1d - x36) + q1d_ddot;
+   const double x38 = x27*x34 + x30*x37;
+   const double x39 = -x31 + x38;
+   const double x40 = x23 - x24 + x39;
+   const double x41 = x10*(x16 + x18 - x19*q1dot*q1dot + x40);
+   const double x42 = plant_l1*sin_q1;
+   const double x43 = dist_on*(tau_load1 + x11*(cos_q1*plant_l1 + x12) + x13*(x15 + x42));
+   const double x44 = ctrl_g*sin_qhat1;
+   const double x45 = ctrl_m1*(ctrl_d1*ctrl_d1);
+   const double x46 = ctrl_l1*ctrl_l1;
+   const double x47 = ctrl_m2*x46;
+   const double x48 = ctrl_I1 + x27 + 2*x28 + x45 + x47;
+   const double x49 = alpha1*(what1*x48 + what2*x30 - xi1);
+   const double x50 = x30*x34 + x37*x48;
+   const double x51 = -x49 + x50;
+   const double x52 = -2*what1*what2*x22 + x22*(what2*what2);
+   const double x53 = ctrl_d1*ctrl_m1*x44 + x20*x44 + x24 + x51 + x52;
+   const double x54 = x10*(-plant_d1*plant_g*plant_m1*sin_q1 + 2*q1dot*q2dot*x19 - x17*x42 - x18 - x19*q2dot*q2dot + x43 + x53);
+   const double x55 = -q1 - x36;
+   const double x56 = x25*x46*(ctrl_m2*ctrl_m2);
+   const double x57 = 1.0/(ctrl_I1*ctrl_I2 + ctrl_I1*x26 + ctrl_I2*x45 + ctrl_I2*x47 + x26*x45 + x56 - x56*cos_qhat2*cos_qhat2);
+   const double x58 = x31*x57;
+   const double x59 = x49*x57;
+   const double x60 = x27*x59 + x29*x58;
+   const double x61 = 1.0/(x27*x48 - (x30*x30));
+   const double x62 = -q2 - x33;
+   const double x63 = x29*x59 + x48*x58;
    dx[0] = q1dot;
-   dx[1] = x4*x53 + x40*x5;
+   dx[1] = x4*x54 + x41*x5;
    dx[2] = q2dot;
-   dx[3] = x40*(plant_I1 + 2*x1 + x4 + x6 + x8) + x5*x53;
-   dx[4] = -2*theta1*x54 - x34;
-   dx[5] = hgo_uses_tauhat*x59 - x54*theta1*theta1 + x60*(x26*x50 - x29*x38);
-   dx[6] = -2*theta2*x61 - x31;
-   dx[7] = hgo_uses_tauhat*x62 + x60*(-x29*x50 + x38*x47) - x61*theta2*theta2;
-   dx[8] = x49 + x51;
-   dx[9] = what1*(ctrl_d2*ctrl_l1*ctrl_m2*sin_qhat2*what2 - what1*x21) + x22 + x37;
+   dx[3] = x41*(plant_I1 + 2*x1 + x4 + x6 + x8) + x5*x54;
+   dx[4] = -2*theta1*x55 - x35;
+   dx[5] = hgo_uses_tauhat*x60 - x55*theta1*theta1 + x61*(x27*x51 - x30*x39);
+   dx[6] = -2*theta2*x62 - x32;
+   dx[7] = hgo_uses_tauhat*x63 + x61*(-x30*x51 + x39*x48) - x62*theta2*theta2;
+   dx[8] = x50 + x52;
+   dx[9] = what1*(ctrl_d2*ctrl_l1*ctrl_m2*sin_qhat2*what2 - what1*x22) + x23 + x38;
    if (out) {
-      out[0] = x52;
-      out[1] = x39;
-      out[2] = x42;
-      out[3] = x15;
-      out[4] = x59;
-      out[5] = x62;
-      out[6] = x48;
-      out[7] = x30;
+      out[0] = x53;
+      out[1] = x40;
+      out[2] = x43;
+      out[3] = x16;
+      out[4] = x60;
+      out[5] = x63;
+      out[6] = x49;
+      out[7] = x31;
       out[8] = q1d;
       out[9] = q1d_dot;
       out[10] = q2d;
@@ -3109,7 +2964,6 @@ void exo2_hgo_do_momentum_lagrangian(double t, const double * state, const void 
 void exo2_hgo_do_momentum_lagrangian_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
 {
    (void)t;
-   (void)trig;
    const exo2_params *p = (const exo2_params *)params;
    const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
    const double plant_l1 = p->plant.l[0], plant_l2 = p->plant.l[1];
@@ -3136,6 +2990,8 @@ void exo2_hgo_do_momentum_lagrangian_x(double t, const double * state, const voi
    const double what1 = state[5], qhat2 = state[6], what2 = state[7], xi1 = state[8], xi2 = state[9];
    const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3], q1d_ddot = ref[4];
    const double q2d_ddot = ref[5];
+   const double sin_q1 = trig[0], cos_q1 = trig[1], sin_q2 = trig[2], cos_q2 = trig[3], sin_qhat1 = trig[4];
+   const double cos_qhat1 = trig[5], sin_qhat2 = trig[6], cos_qhat2 = trig[7];
    double q1_del1, q1_del2, q2_del1, q2_del2;
    if (qdel) {
       q1_del1 = qdel[0];
@@ -3148,17 +3004,6 @@ void exo2_hgo_do_momentum_lagrangian_x(double t, const double * state, const voi
       q2_del1 = state[2] - p->r[1][0] * state[3];
       q2_del2 = state[2] - p->r[1][1] * state[3];
    }
-   const double sin_q1 = sin(q1);
-   const double cos_q1 = cos(q1);
-   const double sin_q2 = sin(q2);
-   const double cos_q2 = cos(q2);
-   const double sin_qhat1 = sin(qhat1);
-   const double cos_qhat1 = cos(qhat1);
-   const double sin_qhat2 = sin(qhat2);
-   const double cos_qhat2 = cos(qhat2);
-   const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-   const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
-   const double sin_qhat1_m_qhat2 = -cos_qhat1*sin_qhat2 + cos_qhat2*sin_qhat1;
    const double x0 = plant_d2*plant_l1*plant_m2;
    const double x1 = cos_q2*x0;
    const double x2 = plant_d2*plant_d2;
@@ -3170,92 +3015,93 @@ void exo2_hgo_do_momentum_lagrangian_x(double t, const double * state, const voi
    const double x8 = plant_m2*x7;
    const double x9 = x2*x7*(plant_m2*plant_m2);
    const double x10 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 + x3*x6 + x9 - x9*cos_q2*cos_q2);
-   const double x11 = plant_g*plant_m2;
-   const double x12 = plant_d2*sin_q1_m_q2*x11;
-   const double x13 = sin_q2*x0;
-   const double x14 = 1.0/friction_eps;
-   const double x15 = k11*q1_del1 + k21*q2_del1;
-   const double x16 = cos_q1_m_q2*plant_l2;
-   const double x17 = k12*q1_del2 + k22*q2_del2;
-   const double x18 = plant_l2*sin_q1_m_q2;
-   const double x19 = dist_on*(tau_load2 - x15*x16 - x17*x18);
-   const double x20 = ctrl_d2*ctrl_g*ctrl_m2*sin_qhat1_m_qhat2;
+   const double x11 = sin_q2*x0;
+   const double x12 = -cos_q1*sin_q2 + cos_q2*sin_q1;
+   const double x13 = plant_g*plant_m2;
+   const double x14 = plant_d2*x12*x13;
+   const double x15 = 1.0/friction_eps;
+   const double x16 = k11*q1_del1 + k21*q2_del1;
+   const double x17 = plant_l2*(cos_q1*cos_q2 + sin_q1*sin_q2);
+   const double x18 = k12*q1_del2 + k22*q2_del2;
+   const double x19 = plant_l2*x12;
+   const double x20 = dist_on*(tau_load2 - x16*x17 - x18*x19);
    const double x21 = ctrl_l1*ctrl_m2;
    const double x22 = ctrl_d2*x21;
    const double x23 = sin_qhat2*x22;
    const double x24 = x23*(what1*what1);
-   const double x25 = ctrl_d2*ctrl_d2;
-   const double x26 = ctrl_m2*x25;
-   const double x27 = ctrl_I2 + x26;
-   const double x28 = -what2;
-   const double x29 = -qhat2;
-   const double x30 = -kd2*(-q2d_dot - x28) - kp2*(-q2d - x29) + q2d_ddot;
-   const double x31 = cos_qhat2*x22;
-   const double x32 = x27 + x31;
-   const double x33 = -x32;
-   const double x34 = alpha2*(what1*x33 + what2*x27 - xi2);
-   const double x35 = -what1;
-   const double x36 = -qhat1;
-   const double x37 = -kd1*(-q1d_dot - x35) - kp1*(-q1d - x36) + q1d_ddot;
-   const double x38 = fmin(fmax(-x20 + x24 + x27*x30 + x33*x37 - x34, -tau_max2), tau_max2);
-   const double x39 = x10*(-friction_b2*q2dot + x12 - x13*q1dot*q1dot + x19 + x38 - ((friction_fc2 == 0) ? (
+   const double x25 = ctrl_d2*ctrl_g*ctrl_m2*(-cos_qhat1*sin_qhat2 + cos_qhat2*sin_qhat1);
+   const double x26 = ctrl_d2*ctrl_d2;
+   const double x27 = ctrl_m2*x26;
+   const double x28 = ctrl_I2 + x27;
+   const double x29 = -what2;
+   const double x30 = -qhat2;
+   const double x31 = -kd2*(-q2d_dot - x29) - kp2*(-q2d - x30) + q2d_ddot;
+   const double x32 = cos_qhat2*x22;
+   const double x33 = x28 + x32;
+   const double x34 = -x33;
+   const double x35 = alpha2*(what1*x34 + what2*x28 - xi2);
+   const double x36 = -what1;
+   const double x37 = -qhat1;
+   const double x38 = -kd1*(-q1d_dot - x36) - kp1*(-q1d - x37) + q1d_ddot;
+   const double x39 = fmin(fmax(x24 - x25 + x28*x31 + x34*x38 - x35, -tau_max2), tau_max2);
+   const double x40 = x10*(-friction_b2*q2dot - x11*q1dot*q1dot + x14 + x20 + x39 - ((friction_fc2 == 0) ? (
       0
    )
    : (
-      friction_fc2*tanh(q2dot*x14)
+      friction_fc2*tanh(q2dot*x15)
    )));
-   const double x40 = plant_l1*sin_q1;
-   const double x41 = tau_load1 + x15*(cos_q1*plant_l1 + x16) + x17*(x18 + x40);
-   const double x42 = ctrl_m1*(ctrl_d1*ctrl_d1);
-   const double x43 = ctrl_l1*ctrl_l1;
-   const double x44 = ctrl_m2*x43;
-   const double x45 = ctrl_I1 + x27 + 2*x31 + x42 + x44;
-   const double x46 = alpha1*(what1*x45 + what2*x33 - xi1);
-   const double x47 = -x46;
-   const double x48 = ctrl_g*sin_qhat1;
-   const double x49 = ctrl_d1*ctrl_m1*x48;
-   const double x50 = x21*x48;
-   const double x51 = -2*what1*what2*x23 + x23*(what2*what2);
-   const double x52 = fmin(fmax(x20 + x30*x33 + x37*x45 + x47 + x49 + x50 + x51, -tau_max1), tau_max1);
-   const double x53 = -x52;
-   const double x54 = x10*(dist_on*x41 - friction_b1*q1dot - plant_d1*plant_g*plant_m1*sin_q1 + 2*plant_d2*plant_l1*plant_m2*q1dot*q2dot*sin_q2 - x11*x40 - x12 - x13*q2dot*q2dot - x53 - ((friction_fc1 == 0) ? (
+   const double x41 = plant_l1*sin_q1;
+   const double x42 = tau_load1 + x16*(cos_q1*plant_l1 + x17) + x18*(x19 + x41);
+   const double x43 = ctrl_m1*(ctrl_d1*ctrl_d1);
+   const double x44 = ctrl_l1*ctrl_l1;
+   const double x45 = ctrl_m2*x44;
+   const double x46 = ctrl_I1 + x28 + 2*x32 + x43 + x45;
+   const double x47 = alpha1*(what1*x46 + what2*x34 - xi1);
+   const double x48 = -x47;
+   const double x49 = ctrl_g*sin_qhat1;
+   const double x50 = ctrl_d1*ctrl_m1*x49;
+   const double x51 = x21*x49;
+   const double x52 = -2*what1*what2*x23 + x23*(what2*what2);
+   const double x53 = fmin(fmax(x25 + x31*x34 + x38*x46 + x48 + x50 + x51 + x52, -tau_max1), tau_max1);
+   const double x54 = -x53;
+   const double x55 = x10*(dist_on*x42 - friction_b1*q1dot - plant_d1*plant_g*plant_m1*sin_q1 + 2*plant_d2*plant_l1*plant_m2*q1dot*q2dot*sin_q2 - x11*q2dot*q2dot - x13*x41 - x14 - x54 - ((friction_fc1 == 0) ? (
       0
    )
    : (
-      friction_fc1*tanh(q1dot*x14)
+      friction_fc1*tanh(q1dot*x15)
    )));
-   const double x55 = -q1 - x36;
-   const double x56 = x25*x43*(ctrl_m2*ctrl_m2);
-   const double x57 = 1.0/(ctrl_I1*ctrl_I2 + ctrl_I1*x26 + ctrl_I2*x42 + ctrl_I2*x44 + x26*x42 + x56 - x56*cos_qhat2*cos_qhat2);
-   const double x58 = x34*x57;
-   const double x59 = x46*x57;
-   const double x60 = x27*x59 + x32*x58;
-   const double x61 = 1.0/(x27*x45 - (x33*x33));
-   const double x62 = x20 + x38;
-   const double x63 = -x24 + x62;
-   const double x64 = x20 + x49 + x50 + x53;
-   const double x65 = -x51 - x64;
-   const double x66 = -q2 - x29;
-   const double x67 = x32*x59 + x45*x58;
+   const double x56 = -q1 - x37;
+   const double x57 = x26*x44*(ctrl_m2*ctrl_m2);
+   const double x58 = 1.0/(ctrl_I1*ctrl_I2 + ctrl_I1*x27 + ctrl_I2*x43 + ctrl_I2*x45 + x27*x43 + x57 - x57*cos_qhat2*cos_qhat2);
+   const double x59 = x35*x58;
+   const double x60 = x47*x58;
+   const double x61 = x28*x60 + x33*x59;
+   const double x62 = 1.0/(x28*x46 - (x34*x34));
+   const double x63 = x25 + x39;
+   const double x64 = -x24 + x63;
+   const double x65 = x25 + x50 + x51 + x54;
+   const double x66 = -x52 - x65;
+   const double x67 = -q2 - x30;
+   const double x68 = x33*x60 + x46*x59;
    dx[0] = q1dot;
-   dx[1] = x39*x5 + x4*x54;
+   dx[1] = x4*x55 + x40*x5;
    dx[2] = q2dot;
-   dx[3] = x39*(plant_I1 + 2*x1 + x4 + x6 + x8) + x5*x54;
-   dx[4] = -2*theta1*x55 - x35;
-   dx[5] = hgo_uses_tauhat*x60 - x55*theta1*theta1 + x61*(x27*x65 - x33*x63);
-   dx[6] = -2*theta2*x66 - x28;
-   dx[7] = hgo_uses_tauhat*x67 + x61*(-x33*x65 + x45*x63) - x66*theta2*theta2;
-   dx[8] = -x47 - x64;
-   dx[9] = what1*(ctrl_d2*ctrl_l1*ctrl_m2*sin_qhat2*what2 - what1*x23) + x34 + x62;
+   dx[3] = x40*(plant_I1 + 2*x1 + x4 + x6 + x8) + x5*x55;
+   dx[4] = -2*theta1*x56 - x36;
+   dx[5] = hgo_uses_tauhat*x61 - x56*theta1*theta1 + x62*(x28*x66 - x34*x64);
+   dx[6] = -2*theta2*x67 - x29;
+   dx[7] = hgo_uses_tauhat*x68 + x62*(-x34*x66 + x46*x64) - x67*theta2*theta2;
+   dx[8] = -x48 - x65;
+   dx[9] = what1*(ctrl_d2*ctrl_l1*ctrl_m2*sin_qhat2*what2 - what1*x23) + x35 + x63;
    if (out) {
-      out[0] = x52;
-      out[1] = x38;
-      out[2] = dist_on*x41;
-      out[3] = x19;
-      out[4] = x60;
-      out[5] = x67;
-      out[6] = x46;
-      out[7] = x34;
+      out[0] = x53;
+      out[1] = x39;
+      out[2] = dist_on*x42;
+      out[3] = x20;
+      out[4] = x61;
+      out[5] = x68;
+      out[6] = x47;
+      out[7] = x35;
       out[8] = q1d;
       out[9] = q1d_dot;
       out[10] = q2d;
@@ -3271,7 +3117,6 @@ void exo2_hgo_do_momentum_lagrangian_x(double t, const double * state, const voi
 void exo2_hgo_do_momentum_paper(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
 {
    (void)t;
-   (void)trig;
    const exo2_params *p = (const exo2_params *)params;
    const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
    const double plant_l1 = p->plant.l[0], plant_l2 = p->plant.l[1];
@@ -3294,6 +3139,8 @@ void exo2_hgo_do_momentum_paper(double t, const double * state, const void * par
    const double what1 = state[5], qhat2 = state[6], what2 = state[7], xi1 = state[8], xi2 = state[9];
    const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3], q1d_ddot = ref[4];
    const double q2d_ddot = ref[5];
+   const double sin_q1 = trig[0], cos_q1 = trig[1], sin_q2 = trig[2], cos_q2 = trig[3], sin_qhat1 = trig[4];
+   const double cos_qhat1 = trig[5], sin_qhat2 = trig[6], cos_qhat2 = trig[7];
    double q1_del1, q1_del2, q2_del1, q2_del2;
    if (qdel) {
       q1_del1 = qdel[0];
@@ -3306,17 +3153,6 @@ void exo2_hgo_do_momentum_paper(double t, const double * state, const void * par
       q2_del1 = state[2] - p->r[1][0] * state[3];
       q2_del2 = state[2] - p->r[1][1] * state[3];
    }
-   const double sin_q1 = sin(q1);
-   const double cos_q1 = cos(q1);
-   const double sin_q2 = sin(q2);
-   const double cos_q2 = cos(q2);
-   const double sin_qhat1 = sin(qhat1);
-   const double cos_qhat1 = cos(qhat1);
-   const double sin_qhat2 = sin(qhat2);
-   const double cos_qhat2 = cos(qhat2);
-   const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-   const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
-   const double sin_qhat1_m_qhat2 = -cos_qhat1*sin_qhat2 + cos_qhat2*sin_qhat1;
    const double x0 = plant_d2*plant_l1*plant_m2;
    const double x1 = cos_q2*x0;
    const double x2 = plant_d2*plant_d2;
@@ -3329,76 +3165,77 @@ void exo2_hgo_do_momentum_paper(double t, const double * state, const void * par
    const double x9 = x2*x7*(plant_m2*plant_m2);
    const double x10 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 + x3*x6 + x9 - x9*cos_q2*cos_q2);
    const double x11 = k11*q1_del1 + k21*q2_del1;
-   const double x12 = cos_q1_m_q2*plant_l2;
+   const double x12 = plant_l2*(cos_q1*cos_q2 + sin_q1*sin_q2);
    const double x13 = k12*q1_del2 + k22*q2_del2;
-   const double x14 = plant_l2*sin_q1_m_q2;
-   const double x15 = dist_on*(tau_load2 - x11*x12 - x13*x14);
-   const double x16 = plant_g*plant_m2;
-   const double x17 = -plant_d2*sin_q1_m_q2*x16;
-   const double x18 = sin_q2*x0;
-   const double x19 = ctrl_l1*ctrl_m2;
-   const double x20 = ctrl_d2*x19;
-   const double x21 = sin_qhat2*x20;
-   const double x22 = x21*(what1*what1);
-   const double x23 = ctrl_d2*ctrl_g*ctrl_m2*sin_qhat1_m_qhat2;
-   const double x24 = ctrl_d2*ctrl_d2;
-   const double x25 = ctrl_m2*x24;
-   const double x26 = ctrl_I2 + x25;
-   const double x27 = cos_qhat2*x20;
-   const double x28 = x26 + x27;
-   const double x29 = alpha2*(what1*x28 + what2*x26 - xi2);
-   const double x30 = -what2;
-   const double x31 = -qhat2;
-   const double x32 = -kd2*(-q2d_dot - x30) - kp2*(-q2d - x31) + q2d_ddot;
-   const double x33 = -what1;
-   const double x34 = -qhat1;
-   const double x35 = -kd1*(-q1d_dot - x33) - kp1*(-q1d - x34) + q1d_ddot;
-   const double x36 = x26*x32 + x28*x35;
-   const double x37 = -x29 + x36;
-   const double x38 = x22 + x23 + x37;
-   const double x39 = x10*(x15 + x17 - x18*q1dot*q1dot + x38);
-   const double x40 = plant_l1*sin_q1;
-   const double x41 = dist_on*(tau_load1 + x11*(cos_q1*plant_l1 + x12) + x13*(x14 + x40));
-   const double x42 = ctrl_g*sin_qhat1;
-   const double x43 = ctrl_m1*(ctrl_d1*ctrl_d1);
-   const double x44 = ctrl_l1*ctrl_l1;
-   const double x45 = ctrl_m2*x44;
-   const double x46 = ctrl_I1 + x26 + 2*x27 + x43 + x45;
-   const double x47 = alpha1*(what1*x46 + what2*x28 - xi1);
-   const double x48 = x28*x32 + x35*x46;
-   const double x49 = -x47 + x48;
-   const double x50 = -2*what1*what2*x21 + x21*(what2*what2);
-   const double x51 = ctrl_d1*ctrl_m1*x42 + x19*x42 + x23 + x49 + x50;
-   const double x52 = x10*(-plant_d1*plant_g*plant_m1*sin_q1 + 2*q1dot*q2dot*x18 - x16*x40 + x17 - x18*q2dot*q2dot + x41 + x51);
-   const double x53 = -q1 - x34;
-   const double x54 = -x28;
-   const double x55 = x24*x44*(ctrl_m2*ctrl_m2);
-   const double x56 = 1.0/(ctrl_I1*ctrl_I2 + ctrl_I1*x25 + ctrl_I2*x43 + ctrl_I2*x45 + x25*x43 + x55 - x55*cos_qhat2*cos_qhat2);
-   const double x57 = x29*x56;
-   const double x58 = x47*x56;
-   const double x59 = x26*x58 + x54*x57;
-   const double x60 = 1.0/(x26*x46 - (x28*x28));
-   const double x61 = -q2 - x31;
-   const double x62 = x46*x57 + x54*x58;
+   const double x14 = -cos_q1*sin_q2 + cos_q2*sin_q1;
+   const double x15 = plant_l2*x14;
+   const double x16 = dist_on*(tau_load2 - x11*x12 - x13*x15);
+   const double x17 = plant_g*plant_m2;
+   const double x18 = -plant_d2*x14*x17;
+   const double x19 = sin_q2*x0;
+   const double x20 = ctrl_l1*ctrl_m2;
+   const double x21 = ctrl_d2*x20;
+   const double x22 = sin_qhat2*x21;
+   const double x23 = x22*(what1*what1);
+   const double x24 = ctrl_d2*ctrl_g*ctrl_m2*(-cos_qhat1*sin_qhat2 + cos_qhat2*sin_qhat1);
+   const double x25 = ctrl_d2*ctrl_d2;
+   const double x26 = ctrl_m2*x25;
+   const double x27 = ctrl_I2 + x26;
+   const double x28 = cos_qhat2*x21;
+   const double x29 = x27 + x28;
+   const double x30 = alpha2*(what1*x29 + what2*x27 - xi2);
+   const double x31 = -what2;
+   const double x32 = -qhat2;
+   const double x33 = -kd2*(-q2d_dot - x31) - kp2*(-q2d - x32) + q2d_ddot;
+   const double x34 = -what1;
+   const double x35 = -qhat1;
+   const double x36 = -kd1*(-q1d_dot - x34) - kp1*(-q1d - x35) + q1d_ddot;
+   const double x37 = x27*x33 + x29*x36;
+   const double x38 = -x30 + x37;
+   const double x39 = x23 + x24 + x38;
+   const double x40 = x10*(x16 + x18 - x19*q1dot*q1dot + x39);
+   const double x41 = plant_l1*sin_q1;
+   const double x42 = dist_on*(tau_load1 + x11*(cos_q1*plant_l1 + x12) + x13*(x15 + x41));
+   const double x43 = ctrl_g*sin_qhat1;
+   const double x44 = ctrl_m1*(ctrl_d1*ctrl_d1);
+   const double x45 = ctrl_l1*ctrl_l1;
+   const double x46 = ctrl_m2*x45;
+   const double x47 = ctrl_I1 + x27 + 2*x28 + x44 + x46;
+   const double x48 = alpha1*(what1*x47 + what2*x29 - xi1);
+   const double x49 = x29*x33 + x36*x47;
+   const double x50 = -x48 + x49;
+   const double x51 = -2*what1*what2*x22 + x22*(what2*what2);
+   const double x52 = ctrl_d1*ctrl_m1*x43 + x20*x43 + x24 + x50 + x51;
+   const double x53 = x10*(-plant_d1*plant_g*plant_m1*sin_q1 + 2*q1dot*q2dot*x19 - x17*x41 + x18 - x19*q2dot*q2dot + x42 + x52);
+   const double x54 = -q1 - x35;
+   const double x55 = -x29;
+   const double x56 = x25*x45*(ctrl_m2*ctrl_m2);
+   const double x57 = 1.0/(ctrl_I1*ctrl_I2 + ctrl_I1*x26 + ctrl_I2*x44 + ctrl_I2*x46 + x26*x44 + x56 - x56*cos_qhat2*cos_qhat2);
+   const double x58 = x30*x57;
+   const double x59 = x48*x57;
+   const double x60 = x27*x59 + x55*x58;
+   const double x61 = 1.0/(x27*x47 - (x29*x29));
+   const double x62 = -q2 - x32;
+   const double x63 = x47*x58 + x55*x59;
    dx[0] = q1dot;
-   dx[1] = x39*x5 + x4*x52;
+   dx[1] = x4*x53 + x40*x5;
    dx[2] = q2dot;
-   dx[3] = x39*(plant_I1 + 2*x1 + x4 + x6 + x8) + x5*x52;
-   dx[4] = -2*theta1*x53 - x33;
-   dx[5] = hgo_uses_tauhat*x59 - x53*theta1*theta1 + x60*(x26*x49 - x28*x37);
-   dx[6] = -2*theta2*x61 - x30;
-   dx[7] = hgo_uses_tauhat*x62 + x60*(-x28*x49 + x37*x46) - x61*theta2*theta2;
-   dx[8] = x48 + x50;
-   dx[9] = what1*(ctrl_d2*ctrl_l1*ctrl_m2*sin_qhat2*what2 - what1*x21) + x22 + x36;
+   dx[3] = x40*(plant_I1 + 2*x1 + x4 + x6 + x8) + x5*x53;
+   dx[4] = -2*theta1*x54 - x34;
+   dx[5] = hgo_uses_tauhat*x60 - x54*theta1*theta1 + x61*(x27*x50 - x29*x38);
+   dx[6] = -2*theta2*x62 - x31;
+   dx[7] = hgo_uses_tauhat*x63 + x61*(-x29*x50 + x38*x47) - x62*theta2*theta2;
+   dx[8] = x49 + x51;
+   dx[9] = what1*(ctrl_d2*ctrl_l1*ctrl_m2*sin_qhat2*what2 - what1*x22) + x23 + x37;
    if (out) {
-      out[0] = x51;
-      out[1] = x38;
-      out[2] = x41;
-      out[3] = x15;
-      out[4] = x59;
-      out[5] = x62;
-      out[6] = x47;
-      out[7] = x29;
+      out[0] = x52;
+      out[1] = x39;
+      out[2] = x42;
+      out[3] = x16;
+      out[4] = x60;
+      out[5] = x63;
+      out[6] = x48;
+      out[7] = x30;
       out[8] = q1d;
       out[9] = q1d_dot;
       out[10] = q2d;
@@ -3414,7 +3251,6 @@ void exo2_hgo_do_momentum_paper(double t, const double * state, const void * par
 void exo2_hgo_do_momentum_paper_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
 {
    (void)t;
-   (void)trig;
    const exo2_params *p = (const exo2_params *)params;
    const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
    const double plant_l1 = p->plant.l[0], plant_l2 = p->plant.l[1];
@@ -3441,6 +3277,8 @@ void exo2_hgo_do_momentum_paper_x(double t, const double * state, const void * p
    const double what1 = state[5], qhat2 = state[6], what2 = state[7], xi1 = state[8], xi2 = state[9];
    const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3], q1d_ddot = ref[4];
    const double q2d_ddot = ref[5];
+   const double sin_q1 = trig[0], cos_q1 = trig[1], sin_q2 = trig[2], cos_q2 = trig[3], sin_qhat1 = trig[4];
+   const double cos_qhat1 = trig[5], sin_qhat2 = trig[6], cos_qhat2 = trig[7];
    double q1_del1, q1_del2, q2_del1, q2_del2;
    if (qdel) {
       q1_del1 = qdel[0];
@@ -3453,17 +3291,6 @@ void exo2_hgo_do_momentum_paper_x(double t, const double * state, const void * p
       q2_del1 = state[2] - p->r[1][0] * state[3];
       q2_del2 = state[2] - p->r[1][1] * state[3];
    }
-   const double sin_q1 = sin(q1);
-   const double cos_q1 = cos(q1);
-   const double sin_q2 = sin(q2);
-   const double cos_q2 = cos(q2);
-   const double sin_qhat1 = sin(qhat1);
-   const double cos_qhat1 = cos(qhat1);
-   const double sin_qhat2 = sin(qhat2);
-   const double cos_qhat2 = cos(qhat2);
-   const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-   const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
-   const double sin_qhat1_m_qhat2 = -cos_qhat1*sin_qhat2 + cos_qhat2*sin_qhat1;
    const double x0 = plant_d2*plant_l1*plant_m2;
    const double x1 = cos_q2*x0;
    const double x2 = plant_d2*plant_d2;
@@ -3475,92 +3302,93 @@ void exo2_hgo_do_momentum_paper_x(double t, const double * state, const void * p
    const double x8 = plant_m2*x7;
    const double x9 = x2*x7*(plant_m2*plant_m2);
    const double x10 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 + x3*x6 + x9 - x9*cos_q2*cos_q2);
-   const double x11 = plant_g*plant_m2;
-   const double x12 = plant_d2*sin_q1_m_q2*x11;
-   const double x13 = sin_q2*x0;
-   const double x14 = 1.0/friction_eps;
-   const double x15 = k11*q1_del1 + k21*q2_del1;
-   const double x16 = cos_q1_m_q2*plant_l2;
-   const double x17 = k12*q1_del2 + k22*q2_del2;
-   const double x18 = plant_l2*sin_q1_m_q2;
-   const double x19 = tau_load2 - x15*x16 - x17*x18;
-   const double x20 = ctrl_d2*ctrl_d2;
-   const double x21 = ctrl_m2*x20;
-   const double x22 = ctrl_I2 + x21;
-   const double x23 = -what2;
-   const double x24 = -qhat2;
-   const double x25 = -kd2*(-q2d_dot - x23) - kp2*(-q2d - x24) + q2d_ddot;
-   const double x26 = ctrl_l1*ctrl_m2;
-   const double x27 = ctrl_d2*x26;
-   const double x28 = cos_qhat2*x27;
-   const double x29 = x22 + x28;
-   const double x30 = -what1;
-   const double x31 = -qhat1;
-   const double x32 = -kd1*(-q1d_dot - x30) - kp1*(-q1d - x31) + q1d_ddot;
-   const double x33 = alpha2*(what1*x29 + what2*x22 - xi2);
-   const double x34 = ctrl_d2*ctrl_g*ctrl_m2*sin_qhat1_m_qhat2;
-   const double x35 = sin_qhat2*x27;
-   const double x36 = x34 + x35*(what1*what1);
-   const double x37 = fmin(fmax(x22*x25 + x29*x32 - x33 + x36, -tau_max2), tau_max2);
-   const double x38 = -x37;
-   const double x39 = x10*(dist_on*x19 - friction_b2*q2dot - x12 - x13*q1dot*q1dot - x38 - ((friction_fc2 == 0) ? (
+   const double x11 = sin_q2*x0;
+   const double x12 = -cos_q1*sin_q2 + cos_q2*sin_q1;
+   const double x13 = plant_g*plant_m2;
+   const double x14 = plant_d2*x12*x13;
+   const double x15 = 1.0/friction_eps;
+   const double x16 = k11*q1_del1 + k21*q2_del1;
+   const double x17 = plant_l2*(cos_q1*cos_q2 + sin_q1*sin_q2);
+   const double x18 = k12*q1_del2 + k22*q2_del2;
+   const double x19 = plant_l2*x12;
+   const double x20 = tau_load2 - x16*x17 - x18*x19;
+   const double x21 = ctrl_d2*ctrl_d2;
+   const double x22 = ctrl_m2*x21;
+   const double x23 = ctrl_I2 + x22;
+   const double x24 = -what2;
+   const double x25 = -qhat2;
+   const double x26 = -kd2*(-q2d_dot - x24) - kp2*(-q2d - x25) + q2d_ddot;
+   const double x27 = ctrl_l1*ctrl_m2;
+   const double x28 = ctrl_d2*x27;
+   const double x29 = cos_qhat2*x28;
+   const double x30 = x23 + x29;
+   const double x31 = -what1;
+   const double x32 = -qhat1;
+   const double x33 = -kd1*(-q1d_dot - x31) - kp1*(-q1d - x32) + q1d_ddot;
+   const double x34 = alpha2*(what1*x30 + what2*x23 - xi2);
+   const double x35 = ctrl_d2*ctrl_g*ctrl_m2*(-cos_qhat1*sin_qhat2 + cos_qhat2*sin_qhat1);
+   const double x36 = sin_qhat2*x28;
+   const double x37 = x35 + x36*(what1*what1);
+   const double x38 = fmin(fmax(x23*x26 + x30*x33 - x34 + x37, -tau_max2), tau_max2);
+   const double x39 = -x38;
+   const double x40 = x10*(dist_on*x20 - friction_b2*q2dot - x11*q1dot*q1dot - x14 - x39 - ((friction_fc2 == 0) ? (
       0
    )
    : (
-      friction_fc2*tanh(q2dot*x14)
+      friction_fc2*tanh(q2dot*x15)
    )));
-   const double x40 = plant_l1*sin_q1;
-   const double x41 = tau_load1 + x15*(cos_q1*plant_l1 + x16) + x17*(x18 + x40);
-   const double x42 = ctrl_m1*(ctrl_d1*ctrl_d1);
-   const double x43 = ctrl_l1*ctrl_l1;
-   const double x44 = ctrl_m2*x43;
-   const double x45 = ctrl_I1 + x22 + 2*x28 + x42 + x44;
-   const double x46 = alpha1*(what1*x45 + what2*x29 - xi1);
-   const double x47 = -x46;
-   const double x48 = ctrl_g*sin_qhat1;
-   const double x49 = ctrl_d1*ctrl_m1*x48;
-   const double x50 = x26*x48;
-   const double x51 = -2*what1*what2*x35 + x35*(what2*what2);
-   const double x52 = fmin(fmax(x25*x29 + x32*x45 + x34 + x47 + x49 + x50 + x51, -tau_max1), tau_max1);
-   const double x53 = -x52;
-   const double x54 = x10*(dist_on*x41 - friction_b1*q1dot - plant_d1*plant_g*plant_m1*sin_q1 + 2*plant_d2*plant_l1*plant_m2*q1dot*q2dot*sin_q2 - x11*x40 - x12 - x13*q2dot*q2dot - x53 - ((friction_fc1 == 0) ? (
+   const double x41 = plant_l1*sin_q1;
+   const double x42 = tau_load1 + x16*(cos_q1*plant_l1 + x17) + x18*(x19 + x41);
+   const double x43 = ctrl_m1*(ctrl_d1*ctrl_d1);
+   const double x44 = ctrl_l1*ctrl_l1;
+   const double x45 = ctrl_m2*x44;
+   const double x46 = ctrl_I1 + x23 + 2*x29 + x43 + x45;
+   const double x47 = alpha1*(what1*x46 + what2*x30 - xi1);
+   const double x48 = -x47;
+   const double x49 = ctrl_g*sin_qhat1;
+   const double x50 = ctrl_d1*ctrl_m1*x49;
+   const double x51 = x27*x49;
+   const double x52 = -2*what1*what2*x36 + x36*(what2*what2);
+   const double x53 = fmin(fmax(x26*x30 + x33*x46 + x35 + x48 + x50 + x51 + x52, -tau_max1), tau_max1);
+   const double x54 = -x53;
+   const double x55 = x10*(dist_on*x42 - friction_b1*q1dot - plant_d1*plant_g*plant_m1*sin_q1 + 2*plant_d2*plant_l1*plant_m2*q1dot*q2dot*sin_q2 - x11*q2dot*q2dot - x13*x41 - x14 - x54 - ((friction_fc1 == 0) ? (
       0
    )
    : (
-      friction_fc1*tanh(q1dot*x14)
+      friction_fc1*tanh(q1dot*x15)
    )));
-   const double x55 = -q1 - x31;
-   const double x56 = -x29;
-   const double x57 = x20*x43*(ctrl_m2*ctrl_m2);
-   const double x58 = 1.0/(ctrl_I1*ctrl_I2 + ctrl_I1*x21 + ctrl_I2*x42 + ctrl_I2*x44 + x21*x42 + x57 - x57*cos_qhat2*cos_qhat2);
-   const double x59 = x33*x58;
-   const double x60 = x46*x58;
-   const double x61 = x22*x60 + x56*x59;
-   const double x62 = 1.0/(x22*x45 - (x29*x29));
-   const double x63 = -x36 - x38;
-   const double x64 = x34 + x49 + x50 + x53;
-   const double x65 = -x51 - x64;
-   const double x66 = -q2 - x24;
-   const double x67 = x45*x59 + x56*x60;
+   const double x56 = -q1 - x32;
+   const double x57 = -x30;
+   const double x58 = x21*x44*(ctrl_m2*ctrl_m2);
+   const double x59 = 1.0/(ctrl_I1*ctrl_I2 + ctrl_I1*x22 + ctrl_I2*x43 + ctrl_I2*x45 + x22*x43 + x58 - x58*cos_qhat2*cos_qhat2);
+   const double x60 = x34*x59;
+   const double x61 = x47*x59;
+   const double x62 = x23*x61 + x57*x60;
+   const double x63 = 1.0/(x23*x46 - (x30*x30));
+   const double x64 = -x37 - x39;
+   const double x65 = x35 + x50 + x51 + x54;
+   const double x66 = -x52 - x65;
+   const double x67 = -q2 - x25;
+   const double x68 = x46*x60 + x57*x61;
    dx[0] = q1dot;
-   dx[1] = x39*x5 + x4*x54;
+   dx[1] = x4*x55 + x40*x5;
    dx[2] = q2dot;
-   dx[3] = x39*(plant_I1 + 2*x1 + x4 + x6 + x8) + x5*x54;
-   dx[4] = -2*theta1*x55 - x30;
-   dx[5] = hgo_uses_tauhat*x61 - x55*theta1*theta1 + x62*(x22*x65 - x29*x63);
-   dx[6] = -2*theta2*x66 - x23;
-   dx[7] = hgo_uses_tauhat*x67 + x62*(-x29*x65 + x45*x63) - x66*theta2*theta2;
-   dx[8] = -x47 - x64;
-   dx[9] = what1*(ctrl_d2*ctrl_l1*ctrl_m2*sin_qhat2*what2 - what1*x35) + x33 - x34 + x37;
+   dx[3] = x40*(plant_I1 + 2*x1 + x4 + x6 + x8) + x5*x55;
+   dx[4] = -2*theta1*x56 - x31;
+   dx[5] = hgo_uses_tauhat*x62 - x56*theta1*theta1 + x63*(x23*x66 - x30*x64);
+   dx[6] = -2*theta2*x67 - x24;
+   dx[7] = hgo_uses_tauhat*x68 + x63*(-x30*x66 + x46*x64) - x67*theta2*theta2;
+   dx[8] = -x48 - x65;
+   dx[9] = what1*(ctrl_d2*ctrl_l1*ctrl_m2*sin_qhat2*what2 - what1*x36) + x34 - x35 + x38;
    if (out) {
-      out[0] = x52;
-      out[1] = x37;
-      out[2] = dist_on*x41;
-      out[3] = dist_on*x19;
-      out[4] = x61;
-      out[5] = x67;
-      out[6] = x46;
-      out[7] = x33;
+      out[0] = x53;
+      out[1] = x38;
+      out[2] = dist_on*x42;
+      out[3] = dist_on*x20;
+      out[4] = x62;
+      out[5] = x68;
+      out[6] = x47;
+      out[7] = x34;
       out[8] = q1d;
       out[9] = q1d_dot;
       out[10] = q2d;

@@ -22,34 +22,34 @@
  *   exo2_paper_J: 8 ops, 4 sin/cos
  *   exo2_paper_foot: 8 ops, 4 sin/cos
  *   exo2_paper_qddot: 70 ops, 4 sin/cos
- *   exo2_passive_lagrangian: 94 ops (+1 with out), 4 sin/cos
- *   exo2_passive_lagrangian_x: 109 ops (+2 with out), 4 sin/cos
- *   exo2_passive_paper: 95 ops (+2 with out), 4 sin/cos
- *   exo2_passive_paper_x: 110 ops (+2 with out), 4 sin/cos
- *   exo2_driven_lagrangian: 96 ops (+1 with out), 4 sin/cos
- *   exo2_driven_lagrangian_x: 117 ops (+1 with out), 4 sin/cos
- *   exo2_driven_paper: 97 ops (+1 with out), 4 sin/cos
- *   exo2_driven_paper_x: 118 ops (+2 with out), 4 sin/cos
- *   exo2_nominal_lagrangian: 147 ops, 4 sin/cos
- *   exo2_nominal_lagrangian_x: 173 ops (+1 with out), 4 sin/cos
- *   exo2_nominal_paper: 148 ops, 4 sin/cos
- *   exo2_nominal_paper_x: 173 ops (+2 with out), 4 sin/cos
- *   exo2_do_full_state_lagrangian: 179 ops (+6 with out), 4 sin/cos
- *   exo2_do_full_state_lagrangian_x: 204 ops (+7 with out), 4 sin/cos
- *   exo2_do_full_state_paper: 180 ops (+6 with out), 4 sin/cos
- *   exo2_do_full_state_paper_x: 205 ops (+8 with out), 4 sin/cos
- *   exo2_hgo_do_lagrangian: 213 ops (+6 with out), 8 sin/cos
- *   exo2_hgo_do_lagrangian_x: 238 ops (+7 with out), 8 sin/cos
- *   exo2_hgo_do_paper: 214 ops (+6 with out), 8 sin/cos
- *   exo2_hgo_do_paper_x: 239 ops (+8 with out), 8 sin/cos
- *   exo2_do_full_state_momentum_lagrangian: 169 ops (+24 with out), 4 sin/cos
- *   exo2_do_full_state_momentum_lagrangian_x: 198 ops (+25 with out), 4 sin/cos
- *   exo2_do_full_state_momentum_paper: 170 ops (+25 with out), 4 sin/cos
- *   exo2_do_full_state_momentum_paper_x: 198 ops (+27 with out), 4 sin/cos
- *   exo2_hgo_do_momentum_lagrangian: 242 ops, 8 sin/cos
- *   exo2_hgo_do_momentum_lagrangian_x: 276 ops (+1 with out), 8 sin/cos
- *   exo2_hgo_do_momentum_paper: 244 ops, 8 sin/cos
- *   exo2_hgo_do_momentum_paper_x: 279 ops (+2 with out), 8 sin/cos
+ *   exo2_passive_lagrangian: 94 ops (+1 with out), 0 sin/cos
+ *   exo2_passive_lagrangian_x: 109 ops (+2 with out), 0 sin/cos
+ *   exo2_passive_paper: 95 ops (+2 with out), 0 sin/cos
+ *   exo2_passive_paper_x: 110 ops (+2 with out), 0 sin/cos
+ *   exo2_driven_lagrangian: 96 ops (+1 with out), 0 sin/cos
+ *   exo2_driven_lagrangian_x: 117 ops (+1 with out), 0 sin/cos
+ *   exo2_driven_paper: 97 ops (+1 with out), 0 sin/cos
+ *   exo2_driven_paper_x: 118 ops (+2 with out), 0 sin/cos
+ *   exo2_nominal_lagrangian: 147 ops, 0 sin/cos
+ *   exo2_nominal_lagrangian_x: 173 ops (+1 with out), 0 sin/cos
+ *   exo2_nominal_paper: 148 ops, 0 sin/cos
+ *   exo2_nominal_paper_x: 173 ops (+2 with out), 0 sin/cos
+ *   exo2_do_full_state_lagrangian: 179 ops (+6 with out), 0 sin/cos
+ *   exo2_do_full_state_lagrangian_x: 204 ops (+7 with out), 0 sin/cos
+ *   exo2_do_full_state_paper: 180 ops (+6 with out), 0 sin/cos
+ *   exo2_do_full_state_paper_x: 205 ops (+8 with out), 0 sin/cos
+ *   exo2_hgo_do_lagrangian: 213 ops (+6 with out), 0 sin/cos
+ *   exo2_hgo_do_lagrangian_x: 238 ops (+7 with out), 0 sin/cos
+ *   exo2_hgo_do_paper: 214 ops (+6 with out), 0 sin/cos
+ *   exo2_hgo_do_paper_x: 239 ops (+8 with out), 0 sin/cos
+ *   exo2_do_full_state_momentum_lagrangian: 169 ops (+24 with out), 0 sin/cos
+ *   exo2_do_full_state_momentum_lagrangian_x: 198 ops (+25 with out), 0 sin/cos
+ *   exo2_do_full_state_momentum_paper: 170 ops (+25 with out), 0 sin/cos
+ *   exo2_do_full_state_momentum_paper_x: 198 ops (+27 with out), 0 sin/cos
+ *   exo2_hgo_do_momentum_lagrangian: 242 ops, 0 sin/cos
+ *   exo2_hgo_do_momentum_lagrangian_x: 276 ops (+1 with out), 0 sin/cos
+ *   exo2_hgo_do_momentum_paper: 244 ops, 0 sin/cos
+ *   exo2_hgo_do_momentum_paper_x: 279 ops (+2 with out), 0 sin/cos
  */
 void exo2_lagrangian_M(const double * in, const void * params, double * out);
 void exo2_lagrangian_c(const double * in, const void * params, double * out);

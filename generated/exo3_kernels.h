@@ -16,20 +16,20 @@
  *   exo3_lagrangian_J: 13 ops, 6 sin/cos
  *   exo3_lagrangian_foot: 13 ops, 6 sin/cos
  *   exo3_lagrangian_qddot: 190 ops, 6 sin/cos
- *   exo3_passive_lagrangian: 225 ops (+2 with out), 6 sin/cos
- *   exo3_passive_lagrangian_x: 252 ops (+3 with out), 6 sin/cos
- *   exo3_driven_lagrangian: 228 ops (+2 with out), 6 sin/cos
- *   exo3_driven_lagrangian_x: 259 ops (+2 with out), 6 sin/cos
- *   exo3_nominal_lagrangian: 357 ops, 6 sin/cos
- *   exo3_nominal_lagrangian_x: 408 ops (+2 with out), 6 sin/cos
- *   exo3_do_full_state_lagrangian: 405 ops (+15 with out), 6 sin/cos
- *   exo3_do_full_state_lagrangian_x: 488 ops (+17 with out), 6 sin/cos
- *   exo3_hgo_do_lagrangian: 468 ops (+15 with out), 12 sin/cos
- *   exo3_hgo_do_lagrangian_x: 551 ops (+17 with out), 12 sin/cos
- *   exo3_do_full_state_momentum_lagrangian: 426 ops (+241 with out), 6 sin/cos
- *   exo3_do_full_state_momentum_lagrangian_x: 480 ops (+243 with out), 6 sin/cos
- *   exo3_hgo_do_momentum_lagrangian: 783 ops, 12 sin/cos
- *   exo3_hgo_do_momentum_lagrangian_x: 852 ops (+2 with out), 12 sin/cos
+ *   exo3_passive_lagrangian: 228 ops (+2 with out), 0 sin/cos
+ *   exo3_passive_lagrangian_x: 255 ops (+3 with out), 0 sin/cos
+ *   exo3_driven_lagrangian: 231 ops (+2 with out), 0 sin/cos
+ *   exo3_driven_lagrangian_x: 267 ops (+3 with out), 0 sin/cos
+ *   exo3_nominal_lagrangian: 359 ops, 0 sin/cos
+ *   exo3_nominal_lagrangian_x: 414 ops (+3 with out), 0 sin/cos
+ *   exo3_do_full_state_lagrangian: 406 ops (+15 with out), 0 sin/cos
+ *   exo3_do_full_state_lagrangian_x: 493 ops (+18 with out), 0 sin/cos
+ *   exo3_hgo_do_lagrangian: 467 ops (+15 with out), 0 sin/cos
+ *   exo3_hgo_do_lagrangian_x: 557 ops (+18 with out), 0 sin/cos
+ *   exo3_do_full_state_momentum_lagrangian: 429 ops (+245 with out), 0 sin/cos
+ *   exo3_do_full_state_momentum_lagrangian_x: 489 ops (+249 with out), 0 sin/cos
+ *   exo3_hgo_do_momentum_lagrangian: 787 ops, 0 sin/cos
+ *   exo3_hgo_do_momentum_lagrangian_x: 863 ops (+3 with out), 0 sin/cos
  */
 void exo3_lagrangian_M(const double * in, const void * params, double * out);
 void exo3_lagrangian_c(const double * in, const void * params, double * out);

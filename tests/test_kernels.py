@@ -65,6 +65,12 @@ def reference_values(p, t):
     return np.hstack([A * s + o, A * w * c, -A * w**2 * s])
 
 
+def loop_trig(states, angles):
+    """A closed loop's trig input: sin, cos of each angle state (the meta's `angles` of the mode)."""
+    w = states[:, angles]
+    return np.stack([np.sin(w), np.cos(w)], axis=2).reshape(len(states), -1)
+
+
 def evaluate_sympy(exprs, loads, p, inputs, **where):
     """SymPy expressions lambdified once and evaluated over all points (p: records (N,))."""
     syms = sorted(set().union(*(sp.sympify(e).free_symbols for e in exprs)), key=str)
@@ -120,7 +126,8 @@ def test_loop_kernel_equals_its_sympy_expression(name, index, rng):
     qdel = np.where(given[:, None], rng.uniform(-np.pi, np.pi, (N_POINTS, 2 * m.n)), np.nan)
     dx, out = zip(*[m.closed_loop(key.mode, ts[i], states[i], params[i], bool(ons[i]), key.variant, key.extended,
                                   qdel[i].reshape(m.n, 2) if given[i] else None) for i in range(N_POINTS)])
-    where = dict(t=ts, on=ons.astype(float), ref=reference_values(params, ts), qdel=qdel)
+    where = dict(t=ts, on=ons.astype(float), trig=loop_trig(states, m.meta["angles"][key.mode]),
+                 ref=reference_values(params, ts), qdel=qdel)
     assert_close(np.array(dx), evaluate_sympy(kernel.outputs, kernel.loads, params, states, **where), kernel.name)
     assert_close(np.array(out), evaluate_sympy(kernel.extra, kernel.loads, params, states, **where), kernel.name)
 

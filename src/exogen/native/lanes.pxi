@@ -13,6 +13,7 @@ cdef extern from *:
     __attribute__((simd("notinbranch"), const)) double sin(double);
     __attribute__((simd("notinbranch"), const)) double cos(double);
     #endif
+    #include "native/trig.h"
     /* Rows v[0 .. rows - 1] copied into every lane: one reference for the whole group. */
     static inline void exo_lanes_broadcast(int lanes, int rows, const double *restrict v, double *restrict out) {
         for (int r = 0; r < rows; ++r) {
@@ -38,59 +39,6 @@ cdef extern from *:
                 q[l] = A[l] * s + O[l];
                 qd[l] = A[l] * F[l] * c;
                 qdd[l] = -A[l] * F[l] * F[l] * s;
-            }
-        }
-    }
-    /* sin and cos of the angle rows idx[j] of x into trig rows first + 2 j and first + 2 j + 1
-     * (kernels.lane_kernels' layout), by libmvec across the lanes. */
-    static inline void exo_lanes_angle_trig(int lanes, int n_angles, const int *idx, const double *restrict x,
-                                            double *restrict trig, int first) {
-        for (int j = 0; j < n_angles; ++j) {
-            const double *restrict a = x + (size_t)idx[j] * lanes;
-            double *restrict s = trig + (size_t)(first + 2 * j) * lanes;
-            double *restrict c = s + lanes;
-    #ifdef EXO_OMP_SIMD
-    #pragma omp simd
-    #endif
-            for (int l = 0; l < lanes; ++l) {
-                s[l] = sin(a[l]);
-                c[l] = cos(a[l]);
-            }
-        }
-    }
-    /* The same at the stage state xs from their values trig0 at the step's start x: with
-     * d = xs - x, sin(x + d) = sin x cos d + cos x sin d, sin d and cos d by their series to
-     * d^9 and d^10 (truncation below 1e-21 for |d| <= 0.05). An angle whose increment
-     * exceeds 0.05 in any lane (or is not finite) takes libmvec instead. */
-    static inline void exo_lanes_angle_trig_from(int lanes, int n_angles, const int *idx,
-                                                 const double *restrict x, const double *restrict xs,
-                                                 const double *restrict trig0, double *restrict trig, int first) {
-        for (int j = 0; j < n_angles; ++j) {
-            const double *restrict a0 = x + (size_t)idx[j] * lanes, *restrict a = xs + (size_t)idx[j] * lanes;
-            const double *restrict s0 = trig0 + (size_t)(first + 2 * j) * lanes, *restrict c0 = s0 + lanes;
-            double *restrict s = trig + (size_t)(first + 2 * j) * lanes;
-            double *restrict c = s + lanes;
-            int big = 0;
-    #ifdef EXO_OMP_SIMD
-    #pragma omp simd reduction(|:big)
-    #endif
-            for (int l = 0; l < lanes; ++l) {
-                const double d = a[l] - a0[l], z = d * d;
-                big |= !(fabs(d) <= 0.05);
-                const double sd = d + d * z * (-1.0 / 6.0 + z * (1.0 / 120.0 + z * (-1.0 / 5040.0 + z * (1.0 / 362880.0))));
-                const double cd = 1.0 + z * (-0.5 + z * (1.0 / 24.0 + z * (-1.0 / 720.0 + z * (1.0 / 40320.0
-                                  + z * (-1.0 / 3628800.0)))));
-                s[l] = s0[l] * cd + c0[l] * sd;
-                c[l] = c0[l] * cd - s0[l] * sd;
-            }
-            if (big) {
-    #ifdef EXO_OMP_SIMD
-    #pragma omp simd
-    #endif
-                for (int l = 0; l < lanes; ++l) {
-                    s[l] = sin(a[l]);
-                    c[l] = cos(a[l]);
-                }
             }
         }
     }
@@ -130,10 +78,9 @@ cdef extern from *:
     void exo_lanes_broadcast(int lanes, int rows, const double *v, double *out) nogil
     void exo_lanes_sine(int lanes, int joints, const double *amp, const double *freq, const double *off, double t,
                         double *ref) nogil
-    void exo_lanes_angle_trig(int lanes, int n_angles, const int *idx, const double *x, double *trig,
-                              int first) nogil
-    void exo_lanes_angle_trig_from(int lanes, int n_angles, const int *idx, const double *x, const double *xs,
-                                   const double *trig0, double *trig, int first) nogil
+    void exo_sincos_rows(int lanes, int n_angles, const int *idx, const double *x, double *sc) nogil
+    void exo_sincos_from(int lanes, int n_angles, const int *idx, const double *x, const double *xs,
+                         const double *sc0, double *sc) nogil
     void exo_lanes_axpy(int m, double *out, const double *x, double a, const double *k) nogil
     void exo_lanes_rk4_update(int n, int lanes, double *x, double h, const double *k1, const double *k2,
                               const double *k3, const double *k4, double *fin) nogil
@@ -227,13 +174,13 @@ cdef void _lanes_step(Lanes *b, const Group *c, double t, double h) noexcept nog
     _lanes_ref(b, c, t + half, b.R2)
     _lanes_ref(b, c, t + h, b.R4)
     exo_lanes_axpy(n * L, b.XS, b.X, half, b.K1)
-    exo_lanes_angle_trig_from(L, c.n_angles, c.angles, b.X, b.XS, b.T1, b.T2, 0)
+    exo_sincos_from(L, c.n_angles, c.angles, b.X, b.XS, b.T1, b.T2)
     f(t + half, b.XS, b.P, b.ON, b.T2, b.R2, b.K2)
     exo_lanes_axpy(n * L, b.XS, b.X, half, b.K2)
-    exo_lanes_angle_trig_from(L, c.n_angles, c.angles, b.X, b.XS, b.T1, b.T3, 0)
+    exo_sincos_from(L, c.n_angles, c.angles, b.X, b.XS, b.T1, b.T3)
     f(t + half, b.XS, b.P, b.ON, b.T3, b.R2, b.K3)
     exo_lanes_axpy(n * L, b.XS, b.X, h, b.K3)
-    exo_lanes_angle_trig_from(L, c.n_angles, c.angles, b.X, b.XS, b.T1, b.T4, 0)
+    exo_sincos_from(L, c.n_angles, c.angles, b.X, b.XS, b.T1, b.T4)
     f(t + h, b.XS, b.P, b.ON, b.T4, b.R4, b.K4)
     memcpy(b.X0, b.X, n * L * sizeof(double))
     exo_lanes_rk4_update(n, L, b.X, h, b.K1, b.K2, b.K3, b.K4, b.FIN)
@@ -244,9 +191,9 @@ cdef void _lanes_next_trig(Lanes *b, int n_angles, const int *angles, long k) no
     """The next step's stage-1 sin and cos: libmvec every REFRESH steps, else by the addition formula."""
     cdef int L = EXO_LANES
     if (k + 1) % REFRESH == 0:
-        exo_lanes_angle_trig(L, n_angles, angles, b.X, b.T1, 0)
+        exo_sincos_rows(L, n_angles, angles, b.X, b.T1)
     else:
-        exo_lanes_angle_trig_from(L, n_angles, angles, b.X0, b.X, b.T1, b.T2, 0)
+        exo_sincos_from(L, n_angles, angles, b.X0, b.X, b.T1, b.T2)
         memcpy(b.T1, b.T2, 2 * n_angles * L * sizeof(double))
 
 
@@ -377,7 +324,7 @@ cdef void _lanes_group(Lanes *b, const Group *c, Py_ssize_t g, Py_ssize_t width)
     cdef double h = c.h, t
     _lanes_load(b, c, g, width)
     _lanes_ref(b, c, 0.0, b.R1)
-    exo_lanes_angle_trig(L, c.n_angles, c.angles, b.X, b.T1, 0)
+    exo_sincos_rows(L, c.n_angles, c.angles, b.X, b.T1)
     while True:
         t = k * h
         for l in range(L):

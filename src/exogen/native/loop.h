@@ -13,8 +13,14 @@
 
 #include "metrics.h"
 #include "reference.h"
+#include "trig.h"
 
 #define EXO_MAX_JOINTS 16
+#define EXO_MAX_ANGLES (2 * EXO_MAX_JOINTS)
+/* steps between libm refreshes of the carried sin and cos (the addition formula in between) */
+#ifndef EXO_REFRESH
+#define EXO_REFRESH 8
+#endif
 
 /* The kernel ABI of generated/NAME_kernels.h and the controllers' shims (generated/exo_models.pxi). */
 typedef void (*exo_loop_fn)(double t, const double *state, const void *params, int dist_on, const double *trig,
@@ -47,12 +53,14 @@ typedef struct {
     long faults;                 /* samples whose status was not OK */
 } exo_sampler;
 
-/* One closed loop of one model: its kernel, its reference, its parameters. */
+/* One closed loop of one model: its kernel, its reference, its parameters. The kernel's trig input: sin
+ * and cos of each angle state angles[j]; its ref input: the reference (reference.h). */
 typedef struct {
     exo_loop_fn f;
-    const exo_reference *ref;    /* q_d, qdot_d, qddot_d of the kernels' ref input (reference.h) */
+    const exo_reference *ref;    /* q_d, qdot_d, qddot_d of the kernels' ref input */
     const void *p;
-    int n, n_out, n_trig;        /* state entries, recorded outputs, rows of the kernels' trig input */
+    int n, n_out;                /* state entries, recorded outputs */
+    int n_angles, angles[EXO_MAX_ANGLES];
     double h;
     long k_on;                   /* first step with the disturbance on */
     exo_delay *delay;            /* NULL: the Taylor (or no) delay, in the kernel */
@@ -74,7 +82,7 @@ typedef struct {
 } exo_track;
 
 /* The work buffer of exo_advance: k1, outputs, k2, k3, k4, stage state, qdel, then the reference
- * [at t | at t + h/2 | at t + h], 3 joints each (exo_ref_at); then 3 n_trig of trig. */
+ * [at t | at t + h/2 | at t + h], 3 joints each (exo_ref_at). */
 static inline long exo_work_size(int n, int n_out, int joints)
 {
     return 5L * n + n_out + 11L * joints;
@@ -86,9 +94,23 @@ static inline double *exo_ref_at(const exo_system *s, double *work)
     return work + 5 * s->n + s->n_out + 2 * s->ref->joints;
 }
 
-/* The reference at step k's start into its slot: call before the first step (and after a jump). */
-static inline void exo_ref_start(const exo_system *s, long k, double *work)
+/* The trig buffer a run carries from step to step: the kernel's trig at t, t + h/2 and t + h. */
+static inline long exo_trig_size(const exo_system *s)
 {
+    return 3L * 2L * s->n_angles;
+}
+
+/* The kernel's trig at (t, x) by libm. */
+static inline void exo_trig_at(const exo_system *s, const double *x, double *trig)
+{
+    exo_sincos_rows(1, s->n_angles, s->angles, x, trig);
+}
+
+/* A run's trig buffer and reference at step k and state x (before its first step, and after x is
+ * changed from outside): the kernel's trig by libm, the reference by its evaluator. */
+static inline void exo_trig_start(const exo_system *s, long k, const double *x, double *trig, double *work)
+{
+    exo_trig_at(s, x, trig);
     exo_reference_eval(s->ref, (double)k * s->h, exo_ref_at(s, work));
 }
 
@@ -121,45 +143,57 @@ static inline const double *exo_qdel(const exo_system *s, long k, double t, doub
 }
 
 /* Classical RK4 from step k: x <- x + h/6 (k1 + 2 k2 + 2 k3 + k4). 0 if the new state is not finite.
- * Stage 1 also records the outputs at the step's start when asked (work + n). The reference slots
- * (exo_ref_at): on entry the first holds the reference at t, on return at t + h; stages 2 and 3 share
- * t + h/2. trig: [at t | at t + h/2 | at t + h], n_trig each, carried the same way. */
+ * Stage 1 also records the outputs at the step's start when asked (work + n). trig (exo_trig_size): the
+ * kernel's trig at step k's (t, x) on entry, at step k + 1's on return. Every EXO_REFRESH steps it comes
+ * from libm; otherwise, and at the stages, by the addition formula from the step's start. The reference
+ * slots (exo_ref_at): at t on entry, at t + h on return. Stages 2 and 3 share t + h/2. */
 static inline int exo_rk4_step(const exo_system *s, long k, double *x, double *work, double *trig, int outputs)
 {
-    const int n = s->n;
+    const int n = s->n, m = 2 * s->n_angles, A = s->n_angles, R = 3 * s->ref->joints;
     double *k1 = work, *k2 = work + n + s->n_out, *k3 = k2 + n, *k4 = k3 + n, *xs = k4 + n, *qdel = xs + n;
-    double *trig_half = trig + s->n_trig, *trig_end = trig_half + s->n_trig;
-    const int R = 3 * s->ref->joints;
+    double *trig_half = trig + m, *trig_end = trig_half + m;
     double *ref = exo_ref_at(s, work), *ref_half = ref + R, *ref_end = ref_half + R;
+    const double *angles0 = trig;
     const double h = s->h, half = 0.5 * s->h, t = (double)k * s->h;
     const int on = k >= s->k_on;
     int finite = 1;
+    if (k % EXO_REFRESH == 0)
+        exo_trig_at(s, x, trig);
     s->f(t, x, s->p, on, trig, ref, exo_qdel(s, k, t, qdel), k1, outputs ? work + n : NULL);
     exo_reference_eval(s->ref, t + half, ref_half);
     exo_reference_eval(s->ref, t + h, ref_end);
     for (int i = 0; i < n; ++i)
         xs[i] = x[i] + half * k1[i];
+    exo_sincos_from(1, A, s->angles, x, xs, angles0, trig_half);
     s->f(t + half, xs, s->p, on, trig_half, ref_half, exo_qdel(s, k, t + half, qdel), k2, NULL);
     for (int i = 0; i < n; ++i)
         xs[i] = x[i] + half * k2[i];
+    exo_sincos_from(1, A, s->angles, x, xs, angles0, trig_half);
     s->f(t + half, xs, s->p, on, trig_half, ref_half, exo_qdel(s, k, t + half, qdel), k3, NULL);
     for (int i = 0; i < n; ++i)
         xs[i] = x[i] + h * k3[i];
+    exo_sincos_from(1, A, s->angles, x, xs, angles0, trig_end);
     s->f(t + h, xs, s->p, on, trig_end, ref_end, exo_qdel(s, k, t + h, qdel), k4, NULL);
+    memcpy(xs, x, (size_t)n * sizeof(double));
     for (int i = 0; i < n; ++i) {
         x[i] = x[i] + (h / 6.0) * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
         if (!isfinite(x[i]))
             finite = 0;
     }
-    memcpy(trig, trig_end, (size_t)s->n_trig * sizeof(double));
+    if ((k + 1) % EXO_REFRESH != 0)
+        exo_sincos_from(1, A, s->angles, xs, x, angles0, trig_end);
+    memcpy(trig, trig_end, (size_t)m * sizeof(double));
     memcpy(ref, ref_end, (size_t)R * sizeof(double));
     return finite;
 }
 
-/* The outputs at step k's state without stepping (the last sample; the Stepper's outputs()), at work + n. */
-static inline void exo_record_outputs(const exo_system *s, long k, const double *x, double *work, const double *trig)
+/* The outputs at step k's state without stepping (the last sample; the Stepper's outputs()), at work + n.
+ * At a refresh step the trig comes from libm first, as exo_rk4_step's would. */
+static inline void exo_record_outputs(const exo_system *s, long k, const double *x, double *work, double *trig)
 {
     const double t = (double)k * s->h;
+    if (k % EXO_REFRESH == 0)
+        exo_trig_at(s, x, trig);
     s->f(t, x, s->p, k >= s->k_on, trig, exo_ref_at(s, work), exo_qdel(s, k, t, work + 5 * s->n + s->n_out), work,
          work + s->n);
 }
