@@ -1,8 +1,8 @@
 """The run loops' carried sin and cos (src/exogen/native/trig.h) against libm, in ulps (issue 16).
 
-The stage values come from the step's start by the addition formula with a series in the increment,
-the reference's by a fixed rotation; both must stay within a few ulp of libm's sin and cos at the same
-argument, or the trajectories would drift from the ones pinned before the change (tests/test_pinned.py).
+The stage values come from the step's start by the addition formula with a series in the increment
+(the reference is no longer carried: native/reference.h evaluates it); they must stay within a few ulp
+of libm's sin and cos at the same argument, or the trajectories would drift from the ones pinned before the change (tests/test_pinned.py).
 """
 import shutil
 import subprocess
@@ -16,25 +16,20 @@ HARNESS = r"""
 #include <stdio.h>
 #include <stdlib.h>
 #include "trig.h"
-/* argv: N; stdin: N lines "a d"; stdout: sin, cos of a + d from (sin a, cos a) by exo_sincos_from, and
-   by exo_rotate with the rotation of d (exo_rotation from sin, cos of d / 2 and d). */
+/* argv: N; stdin: N lines "a d"; stdout: sin, cos of a + d from (sin a, cos a) by exo_sincos_from. */
 int main(int argc, char **argv)
 {
     const long n = atol(argv[1]);
     const int idx[1] = {0};
     for (long i = 0; i < n; ++i) {
-        double a, d, x[1], xs[1], sc0[2], sc[2], half[2], full[2], rot[2], sr[2];
+        double a, d, x[1], xs[1], sc0[2], sc[2];
         if (scanf("%lf %lf", &a, &d) != 2)
             return 1;
         x[0] = a;
         xs[0] = a + d;
         exo_sincos_rows(1, 1, idx, x, sc0);
         exo_sincos_from(1, 1, idx, x, xs, sc0, sc);
-        half[0] = sin(0.5 * (xs[0] - a)); half[1] = cos(0.5 * (xs[0] - a));
-        full[0] = sin(xs[0] - a); full[1] = cos(xs[0] - a);
-        exo_rotation(1, 1, half, full, rot);
-        exo_rotate(1, 1, sc0, rot, sr);
-        printf("%.17g %.17g %.17g %.17g %.17g\n", xs[0], sc[0], sc[1], sr[0], sr[1]);
+        printf("%.17g %.17g %.17g\n", xs[0], sc[0], sc[1]);
     }
     return 0;
 }
@@ -65,9 +60,9 @@ def test_addition_formula_is_within_two_ulp_of_libm(harness, rng, scale):
     a, d = rng.uniform(-20, 20, n), rng.uniform(-scale, scale, n)
     text = "\n".join(f"{float(x)!r} {float(y)!r}" for x, y in zip(a, d))
     out = subprocess.run([str(harness), str(n)], input=text, capture_output=True, text=True, check=True).stdout
-    xs, s, c, sr, cr = np.loadtxt(out.splitlines()).T
+    xs, s, c = np.loadtxt(out.splitlines()).T
     # against |sin| and |cos| of order one: an ulp of 1 (not of a value near zero) bounds the absolute error
-    for got, want in ((s, np.sin(xs)), (c, np.cos(xs)), (sr, np.sin(xs)), (cr, np.cos(xs))):
+    for got, want in ((s, np.sin(xs)), (c, np.cos(xs))):
         err = np.abs(got - want) / np.spacing(1.0)
         assert err.max() <= 2.0, err.max()
     assert ulps(s, np.sin(xs))[np.abs(np.sin(xs)) > 0.1].max() <= 4.0

@@ -40,7 +40,8 @@ def _kind(f: Field) -> str:
     shapes = {"str": "string", "bool": "true or false", "number": f"number{low}",
               "choice": "one of " + ", ".join(f"`{c}`" for c in f.choices),
               "joints": f"n numbers{low}, or one for all joints",
-              "vector": f"{f.size}n numbers{low}", "matrix": f"n rows of 2 numbers{low}"}
+              "vector": f"{f.size}n numbers{low}", "matrix": f"n rows of 2 numbers{low}",
+              "harmonics": "n rows of K >= 1 numbers each"}
     return shapes.get(f.kind, f.kind)
 
 
