@@ -14,11 +14,15 @@ override them by keyword (a number for every joint, or one per joint).
 import functools
 import importlib
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 from numpy.typing import ArrayLike
 
 from .generated import MODELS as _META
+
+if TYPE_CHECKING:
+    from .desired import Desired
 
 LINK_KEYS = ("m", "l", "d", "I", "g")
 
@@ -229,7 +233,8 @@ class Model:
 
     def closed_loop(self, mode: str, t: float, state: ArrayLike, params: np.ndarray, dist_on: bool = False,
                     variant: str = "lagrangian", extended: bool = False,
-                    qdel: ArrayLike | None = None, reference=None) -> tuple[np.ndarray, np.ndarray]:
+                    qdel: ArrayLike | None = None,
+                    reference: "Desired | None" = None) -> tuple[np.ndarray, np.ndarray]:
         """(dx, outputs) of one closed loop at one state (eq. 1-29); qdel: q_i(t - r_ij), (n, 2), or the
         Taylor delay (eq. 7-8) when None; reference: an exogen.desired.Desired, or None for the record's
         sine (section 6.1)."""
