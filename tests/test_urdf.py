@@ -377,9 +377,9 @@ def test_a_general_rest_angle_derives_into_lane_kernels_equal_to_the_loop():
     (sin and cos of the link angles) at a random point."""
     import sympy as sp
     from derive.model import Chain
-    from derive.systems import LoopKey, angle_input, closed_loop, lane_kernel, trig_input
+    from derive.systems import LoopKey, angle_input, closed_loop, lane_kernel
     chain = Chain(signs=(1, -1), rest=(sp.Integer(0), sp.Rational("68.75") * sp.pi / 180))
-    loop = trig_input(closed_loop(LoopKey("nominal", "lagrangian", False), chain), 2)
+    loop = closed_loop(LoopKey("nominal", "lagrangian", False), chain)       # the reference: the ref input
     lanes = lane_kernel(angle_input(loop, 2), 2)
     assert not any(sp.sympify(e).atoms(sp.sin, sp.cos) for e in lanes.outputs)
     rng = np.random.default_rng(5)
