@@ -8,24 +8,6 @@
 
 #include "exo2_kernels.h"
 
-/* sin, cos of ref_freq_i t per joint: the trig input of the closed loops
- *   in[0]: 
- *   out[4]: sin(ref_freq1*t), cos(ref_freq1*t), sin(ref_freq2*t), cos(ref_freq2*t)
- */
-void exo2_reference_trig(double t, const void * params, double * out)
-{
-   const exo2_params *p = (const exo2_params *)params;
-   const double ref_freq1 = p->ref_freq[0], ref_freq2 = p->ref_freq[1];
-   const double sin_ref_freq1t = sin(ref_freq1*t);
-   const double cos_ref_freq1t = cos(ref_freq1*t);
-   const double sin_ref_freq2t = sin(ref_freq2*t);
-   const double cos_ref_freq2t = cos(ref_freq2*t);
-   out[0] = sin_ref_freq1t;
-   out[1] = cos_ref_freq1t;
-   out[2] = sin_ref_freq2t;
-   out[3] = cos_ref_freq2t;
-}
-
 /* inertia matrix M(q), row-major (eq. 1-2)
  *   in[2]: q1, q2
  *   out[4]: M11, M12, M21, M22
@@ -303,7 +285,7 @@ void exo2_paper_qddot(const double * in, const void * params, double * out)
  *   dx[4]: dq1, dq1dot, dq2, dq2dot
  *   out[12] (optional, NULL: not computed): tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo2_passive_lagrangian(double t, const double * state, const void * params, int dist_on, const double * trig, const double * qdel, double * dx, double * out)
+void exo2_passive_lagrangian(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
 {
    (void)t;
    const exo2_params *p = (const exo2_params *)params;
@@ -312,14 +294,11 @@ void exo2_passive_lagrangian(double t, const double * state, const void * params
    const double plant_d1 = p->plant.d[0], plant_d2 = p->plant.d[1];
    const double plant_I1 = p->plant.I[0], plant_I2 = p->plant.I[1];
    const double plant_g = p->plant.g;
-   const double ref_amp1 = p->ref_amp[0], ref_amp2 = p->ref_amp[1];
-   const double ref_freq1 = p->ref_freq[0], ref_freq2 = p->ref_freq[1];
-   const double ref_offset1 = p->ref_offset[0], ref_offset2 = p->ref_offset[1];
    const double tau_load1 = p->tau_load[0], tau_load2 = p->tau_load[1];
    const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
    const double q1dot = state[1], q2dot = state[3];
-   const double trig0 = trig[0], trig1 = trig[1], trig2 = trig[2], trig3 = trig[3], sin_q1 = trig[4];
-   const double cos_q1 = trig[5], sin_q2 = trig[6], cos_q2 = trig[7];
+   const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3];
+   const double sin_q1 = trig[0], cos_q1 = trig[1], sin_q2 = trig[2], cos_q2 = trig[3];
    double q1_del1, q1_del2, q2_del1, q2_del2;
    if (qdel) {
       q1_del1 = qdel[0];
@@ -369,10 +348,10 @@ void exo2_passive_lagrangian(double t, const double * state, const void * params
       out[5] = 0;
       out[6] = 0;
       out[7] = 0;
-      out[8] = ref_amp1*trig0 + ref_offset1;
-      out[9] = ref_amp1*ref_freq1*trig1;
-      out[10] = ref_amp2*trig2 + ref_offset2;
-      out[11] = ref_amp2*ref_freq2*trig3;
+      out[8] = q1d;
+      out[9] = q1d_dot;
+      out[10] = q2d;
+      out[11] = q2d_dot;
    }
 }
 
@@ -381,7 +360,7 @@ void exo2_passive_lagrangian(double t, const double * state, const void * params
  *   dx[4]: dq1, dq1dot, dq2, dq2dot
  *   out[12] (optional, NULL: not computed): tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo2_passive_lagrangian_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * qdel, double * dx, double * out)
+void exo2_passive_lagrangian_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
 {
    (void)t;
    const exo2_params *p = (const exo2_params *)params;
@@ -391,16 +370,13 @@ void exo2_passive_lagrangian_x(double t, const double * state, const void * para
    const double plant_I1 = p->plant.I[0], plant_I2 = p->plant.I[1];
    const double plant_g = p->plant.g;
    const double friction_eps = p->friction_eps;
-   const double ref_amp1 = p->ref_amp[0], ref_amp2 = p->ref_amp[1];
-   const double ref_freq1 = p->ref_freq[0], ref_freq2 = p->ref_freq[1];
-   const double ref_offset1 = p->ref_offset[0], ref_offset2 = p->ref_offset[1];
    const double tau_load1 = p->tau_load[0], tau_load2 = p->tau_load[1];
    const double friction_b1 = p->friction_b[0], friction_b2 = p->friction_b[1];
    const double friction_fc1 = p->friction_fc[0], friction_fc2 = p->friction_fc[1];
    const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
    const double q1dot = state[1], q2dot = state[3];
-   const double trig0 = trig[0], trig1 = trig[1], trig2 = trig[2], trig3 = trig[3], sin_q1 = trig[4];
-   const double cos_q1 = trig[5], sin_q2 = trig[6], cos_q2 = trig[7];
+   const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3];
+   const double sin_q1 = trig[0], cos_q1 = trig[1], sin_q2 = trig[2], cos_q2 = trig[3];
    double q1_del1, q1_del2, q2_del1, q2_del2;
    if (qdel) {
       q1_del1 = qdel[0];
@@ -461,10 +437,10 @@ void exo2_passive_lagrangian_x(double t, const double * state, const void * para
       out[5] = 0;
       out[6] = 0;
       out[7] = 0;
-      out[8] = ref_amp1*trig0 + ref_offset1;
-      out[9] = ref_amp1*ref_freq1*trig1;
-      out[10] = ref_amp2*trig2 + ref_offset2;
-      out[11] = ref_amp2*ref_freq2*trig3;
+      out[8] = q1d;
+      out[9] = q1d_dot;
+      out[10] = q2d;
+      out[11] = q2d_dot;
    }
 }
 
@@ -473,7 +449,7 @@ void exo2_passive_lagrangian_x(double t, const double * state, const void * para
  *   dx[4]: dq1, dq1dot, dq2, dq2dot
  *   out[12] (optional, NULL: not computed): tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo2_passive_paper(double t, const double * state, const void * params, int dist_on, const double * trig, const double * qdel, double * dx, double * out)
+void exo2_passive_paper(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
 {
    (void)t;
    const exo2_params *p = (const exo2_params *)params;
@@ -482,14 +458,11 @@ void exo2_passive_paper(double t, const double * state, const void * params, int
    const double plant_d1 = p->plant.d[0], plant_d2 = p->plant.d[1];
    const double plant_I1 = p->plant.I[0], plant_I2 = p->plant.I[1];
    const double plant_g = p->plant.g;
-   const double ref_amp1 = p->ref_amp[0], ref_amp2 = p->ref_amp[1];
-   const double ref_freq1 = p->ref_freq[0], ref_freq2 = p->ref_freq[1];
-   const double ref_offset1 = p->ref_offset[0], ref_offset2 = p->ref_offset[1];
    const double tau_load1 = p->tau_load[0], tau_load2 = p->tau_load[1];
    const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
    const double q1dot = state[1], q2dot = state[3];
-   const double trig0 = trig[0], trig1 = trig[1], trig2 = trig[2], trig3 = trig[3], sin_q1 = trig[4];
-   const double cos_q1 = trig[5], sin_q2 = trig[6], cos_q2 = trig[7];
+   const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3];
+   const double sin_q1 = trig[0], cos_q1 = trig[1], sin_q2 = trig[2], cos_q2 = trig[3];
    double q1_del1, q1_del2, q2_del1, q2_del2;
    if (qdel) {
       q1_del1 = qdel[0];
@@ -539,10 +512,10 @@ void exo2_passive_paper(double t, const double * state, const void * params, int
       out[5] = 0;
       out[6] = 0;
       out[7] = 0;
-      out[8] = ref_amp1*trig0 + ref_offset1;
-      out[9] = ref_amp1*ref_freq1*trig1;
-      out[10] = ref_amp2*trig2 + ref_offset2;
-      out[11] = ref_amp2*ref_freq2*trig3;
+      out[8] = q1d;
+      out[9] = q1d_dot;
+      out[10] = q2d;
+      out[11] = q2d_dot;
    }
 }
 
@@ -551,7 +524,7 @@ void exo2_passive_paper(double t, const double * state, const void * params, int
  *   dx[4]: dq1, dq1dot, dq2, dq2dot
  *   out[12] (optional, NULL: not computed): tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo2_passive_paper_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * qdel, double * dx, double * out)
+void exo2_passive_paper_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
 {
    (void)t;
    const exo2_params *p = (const exo2_params *)params;
@@ -561,16 +534,13 @@ void exo2_passive_paper_x(double t, const double * state, const void * params, i
    const double plant_I1 = p->plant.I[0], plant_I2 = p->plant.I[1];
    const double plant_g = p->plant.g;
    const double friction_eps = p->friction_eps;
-   const double ref_amp1 = p->ref_amp[0], ref_amp2 = p->ref_amp[1];
-   const double ref_freq1 = p->ref_freq[0], ref_freq2 = p->ref_freq[1];
-   const double ref_offset1 = p->ref_offset[0], ref_offset2 = p->ref_offset[1];
    const double tau_load1 = p->tau_load[0], tau_load2 = p->tau_load[1];
    const double friction_b1 = p->friction_b[0], friction_b2 = p->friction_b[1];
    const double friction_fc1 = p->friction_fc[0], friction_fc2 = p->friction_fc[1];
    const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
    const double q1dot = state[1], q2dot = state[3];
-   const double trig0 = trig[0], trig1 = trig[1], trig2 = trig[2], trig3 = trig[3], sin_q1 = trig[4];
-   const double cos_q1 = trig[5], sin_q2 = trig[6], cos_q2 = trig[7];
+   const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3];
+   const double sin_q1 = trig[0], cos_q1 = trig[1], sin_q2 = trig[2], cos_q2 = trig[3];
    double q1_del1, q1_del2, q2_del1, q2_del2;
    if (qdel) {
       q1_del1 = qdel[0];
@@ -631,10 +601,10 @@ void exo2_passive_paper_x(double t, const double * state, const void * params, i
       out[5] = 0;
       out[6] = 0;
       out[7] = 0;
-      out[8] = ref_amp1*trig0 + ref_offset1;
-      out[9] = ref_amp1*ref_freq1*trig1;
-      out[10] = ref_amp2*trig2 + ref_offset2;
-      out[11] = ref_amp2*ref_freq2*trig3;
+      out[8] = q1d;
+      out[9] = q1d_dot;
+      out[10] = q2d;
+      out[11] = q2d_dot;
    }
 }
 
@@ -643,7 +613,7 @@ void exo2_passive_paper_x(double t, const double * state, const void * params, i
  *   dx[6]: dq1, dq1dot, dq2, dq2dot, du1, du2
  *   out[12] (optional, NULL: not computed): tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo2_driven_lagrangian(double t, const double * state, const void * params, int dist_on, const double * trig, const double * qdel, double * dx, double * out)
+void exo2_driven_lagrangian(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
 {
    (void)t;
    const exo2_params *p = (const exo2_params *)params;
@@ -652,14 +622,11 @@ void exo2_driven_lagrangian(double t, const double * state, const void * params,
    const double plant_d1 = p->plant.d[0], plant_d2 = p->plant.d[1];
    const double plant_I1 = p->plant.I[0], plant_I2 = p->plant.I[1];
    const double plant_g = p->plant.g;
-   const double ref_amp1 = p->ref_amp[0], ref_amp2 = p->ref_amp[1];
-   const double ref_freq1 = p->ref_freq[0], ref_freq2 = p->ref_freq[1];
-   const double ref_offset1 = p->ref_offset[0], ref_offset2 = p->ref_offset[1];
    const double tau_load1 = p->tau_load[0], tau_load2 = p->tau_load[1];
    const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
    const double q1dot = state[1], q2dot = state[3], u1 = state[4], u2 = state[5];
-   const double trig0 = trig[0], trig1 = trig[1], trig2 = trig[2], trig3 = trig[3], sin_q1 = trig[4];
-   const double cos_q1 = trig[5], sin_q2 = trig[6], cos_q2 = trig[7];
+   const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3];
+   const double sin_q1 = trig[0], cos_q1 = trig[1], sin_q2 = trig[2], cos_q2 = trig[3];
    double q1_del1, q1_del2, q2_del1, q2_del2;
    if (qdel) {
       q1_del1 = qdel[0];
@@ -711,10 +678,10 @@ void exo2_driven_lagrangian(double t, const double * state, const void * params,
       out[5] = 0;
       out[6] = 0;
       out[7] = 0;
-      out[8] = ref_amp1*trig0 + ref_offset1;
-      out[9] = ref_amp1*ref_freq1*trig1;
-      out[10] = ref_amp2*trig2 + ref_offset2;
-      out[11] = ref_amp2*ref_freq2*trig3;
+      out[8] = q1d;
+      out[9] = q1d_dot;
+      out[10] = q2d;
+      out[11] = q2d_dot;
    }
 }
 
@@ -723,7 +690,7 @@ void exo2_driven_lagrangian(double t, const double * state, const void * params,
  *   dx[6]: dq1, dq1dot, dq2, dq2dot, du1, du2
  *   out[12] (optional, NULL: not computed): tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo2_driven_lagrangian_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * qdel, double * dx, double * out)
+void exo2_driven_lagrangian_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
 {
    (void)t;
    const exo2_params *p = (const exo2_params *)params;
@@ -733,17 +700,14 @@ void exo2_driven_lagrangian_x(double t, const double * state, const void * param
    const double plant_I1 = p->plant.I[0], plant_I2 = p->plant.I[1];
    const double plant_g = p->plant.g;
    const double friction_eps = p->friction_eps;
-   const double ref_amp1 = p->ref_amp[0], ref_amp2 = p->ref_amp[1];
-   const double ref_freq1 = p->ref_freq[0], ref_freq2 = p->ref_freq[1];
-   const double ref_offset1 = p->ref_offset[0], ref_offset2 = p->ref_offset[1];
    const double tau_load1 = p->tau_load[0], tau_load2 = p->tau_load[1];
    const double friction_b1 = p->friction_b[0], friction_b2 = p->friction_b[1];
    const double friction_fc1 = p->friction_fc[0], friction_fc2 = p->friction_fc[1];
    const double tau_max1 = p->tau_max[0], tau_max2 = p->tau_max[1];
    const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
    const double q1dot = state[1], q2dot = state[3], u1 = state[4], u2 = state[5];
-   const double trig0 = trig[0], trig1 = trig[1], trig2 = trig[2], trig3 = trig[3], sin_q1 = trig[4];
-   const double cos_q1 = trig[5], sin_q2 = trig[6], cos_q2 = trig[7];
+   const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3];
+   const double sin_q1 = trig[0], cos_q1 = trig[1], sin_q2 = trig[2], cos_q2 = trig[3];
    double q1_del1, q1_del2, q2_del1, q2_del2;
    if (qdel) {
       q1_del1 = qdel[0];
@@ -808,10 +772,10 @@ void exo2_driven_lagrangian_x(double t, const double * state, const void * param
       out[5] = 0;
       out[6] = 0;
       out[7] = 0;
-      out[8] = ref_amp1*trig0 + ref_offset1;
-      out[9] = ref_amp1*ref_freq1*trig1;
-      out[10] = ref_amp2*trig2 + ref_offset2;
-      out[11] = ref_amp2*ref_freq2*trig3;
+      out[8] = q1d;
+      out[9] = q1d_dot;
+      out[10] = q2d;
+      out[11] = q2d_dot;
    }
 }
 
@@ -820,7 +784,7 @@ void exo2_driven_lagrangian_x(double t, const double * state, const void * param
  *   dx[6]: dq1, dq1dot, dq2, dq2dot, du1, du2
  *   out[12] (optional, NULL: not computed): tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo2_driven_paper(double t, const double * state, const void * params, int dist_on, const double * trig, const double * qdel, double * dx, double * out)
+void exo2_driven_paper(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
 {
    (void)t;
    const exo2_params *p = (const exo2_params *)params;
@@ -829,14 +793,11 @@ void exo2_driven_paper(double t, const double * state, const void * params, int 
    const double plant_d1 = p->plant.d[0], plant_d2 = p->plant.d[1];
    const double plant_I1 = p->plant.I[0], plant_I2 = p->plant.I[1];
    const double plant_g = p->plant.g;
-   const double ref_amp1 = p->ref_amp[0], ref_amp2 = p->ref_amp[1];
-   const double ref_freq1 = p->ref_freq[0], ref_freq2 = p->ref_freq[1];
-   const double ref_offset1 = p->ref_offset[0], ref_offset2 = p->ref_offset[1];
    const double tau_load1 = p->tau_load[0], tau_load2 = p->tau_load[1];
    const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
    const double q1dot = state[1], q2dot = state[3], u1 = state[4], u2 = state[5];
-   const double trig0 = trig[0], trig1 = trig[1], trig2 = trig[2], trig3 = trig[3], sin_q1 = trig[4];
-   const double cos_q1 = trig[5], sin_q2 = trig[6], cos_q2 = trig[7];
+   const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3];
+   const double sin_q1 = trig[0], cos_q1 = trig[1], sin_q2 = trig[2], cos_q2 = trig[3];
    double q1_del1, q1_del2, q2_del1, q2_del2;
    if (qdel) {
       q1_del1 = qdel[0];
@@ -888,10 +849,10 @@ void exo2_driven_paper(double t, const double * state, const void * params, int 
       out[5] = 0;
       out[6] = 0;
       out[7] = 0;
-      out[8] = ref_amp1*trig0 + ref_offset1;
-      out[9] = ref_amp1*ref_freq1*trig1;
-      out[10] = ref_amp2*trig2 + ref_offset2;
-      out[11] = ref_amp2*ref_freq2*trig3;
+      out[8] = q1d;
+      out[9] = q1d_dot;
+      out[10] = q2d;
+      out[11] = q2d_dot;
    }
 }
 
@@ -900,7 +861,7 @@ void exo2_driven_paper(double t, const double * state, const void * params, int 
  *   dx[6]: dq1, dq1dot, dq2, dq2dot, du1, du2
  *   out[12] (optional, NULL: not computed): tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo2_driven_paper_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * qdel, double * dx, double * out)
+void exo2_driven_paper_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
 {
    (void)t;
    const exo2_params *p = (const exo2_params *)params;
@@ -910,17 +871,14 @@ void exo2_driven_paper_x(double t, const double * state, const void * params, in
    const double plant_I1 = p->plant.I[0], plant_I2 = p->plant.I[1];
    const double plant_g = p->plant.g;
    const double friction_eps = p->friction_eps;
-   const double ref_amp1 = p->ref_amp[0], ref_amp2 = p->ref_amp[1];
-   const double ref_freq1 = p->ref_freq[0], ref_freq2 = p->ref_freq[1];
-   const double ref_offset1 = p->ref_offset[0], ref_offset2 = p->ref_offset[1];
    const double tau_load1 = p->tau_load[0], tau_load2 = p->tau_load[1];
    const double friction_b1 = p->friction_b[0], friction_b2 = p->friction_b[1];
    const double friction_fc1 = p->friction_fc[0], friction_fc2 = p->friction_fc[1];
    const double tau_max1 = p->tau_max[0], tau_max2 = p->tau_max[1];
    const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
    const double q1dot = state[1], q2dot = state[3], u1 = state[4], u2 = state[5];
-   const double trig0 = trig[0], trig1 = trig[1], trig2 = trig[2], trig3 = trig[3], sin_q1 = trig[4];
-   const double cos_q1 = trig[5], sin_q2 = trig[6], cos_q2 = trig[7];
+   const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3];
+   const double sin_q1 = trig[0], cos_q1 = trig[1], sin_q2 = trig[2], cos_q2 = trig[3];
    double q1_del1, q1_del2, q2_del1, q2_del2;
    if (qdel) {
       q1_del1 = qdel[0];
@@ -985,10 +943,10 @@ void exo2_driven_paper_x(double t, const double * state, const void * params, in
       out[5] = 0;
       out[6] = 0;
       out[7] = 0;
-      out[8] = ref_amp1*trig0 + ref_offset1;
-      out[9] = ref_amp1*ref_freq1*trig1;
-      out[10] = ref_amp2*trig2 + ref_offset2;
-      out[11] = ref_amp2*ref_freq2*trig3;
+      out[8] = q1d;
+      out[9] = q1d_dot;
+      out[10] = q2d;
+      out[11] = q2d_dot;
    }
 }
 
@@ -997,7 +955,7 @@ void exo2_driven_paper_x(double t, const double * state, const void * params, in
  *   dx[4]: dq1, dq1dot, dq2, dq2dot
  *   out[12] (optional, NULL: not computed): tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo2_nominal_lagrangian(double t, const double * state, const void * params, int dist_on, const double * trig, const double * qdel, double * dx, double * out)
+void exo2_nominal_lagrangian(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
 {
    (void)t;
    const exo2_params *p = (const exo2_params *)params;
@@ -1013,14 +971,12 @@ void exo2_nominal_lagrangian(double t, const double * state, const void * params
    const double ctrl_g = p->ctrl.g;
    const double kp1 = p->kp[0], kp2 = p->kp[1];
    const double kd1 = p->kd[0], kd2 = p->kd[1];
-   const double ref_amp1 = p->ref_amp[0], ref_amp2 = p->ref_amp[1];
-   const double ref_freq1 = p->ref_freq[0], ref_freq2 = p->ref_freq[1];
-   const double ref_offset1 = p->ref_offset[0], ref_offset2 = p->ref_offset[1];
    const double tau_load1 = p->tau_load[0], tau_load2 = p->tau_load[1];
    const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
    const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3];
-   const double trig0 = trig[0], trig1 = trig[1], trig2 = trig[2], trig3 = trig[3], sin_q1 = trig[4];
-   const double cos_q1 = trig[5], sin_q2 = trig[6], cos_q2 = trig[7];
+   const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3], q1d_ddot = ref[4];
+   const double q2d_ddot = ref[5];
+   const double sin_q1 = trig[0], cos_q1 = trig[1], sin_q2 = trig[2], cos_q2 = trig[3];
    double q1_del1, q1_del2, q2_del1, q2_del2;
    if (qdel) {
       q1_del1 = qdel[0];
@@ -1057,42 +1013,36 @@ void exo2_nominal_lagrangian(double t, const double * state, const void * params
    const double x21 = ctrl_d2*x20;
    const double x22 = ctrl_d2*ctrl_g*ctrl_m2*x14;
    const double x23 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
-   const double x24 = ref_amp2*trig2;
-   const double x25 = ref_amp2*ref_freq2*trig3;
-   const double x26 = ref_offset2 + x24;
-   const double x27 = -kd2*(q2dot - x25) - kp2*(q2 - x26) - x24*ref_freq2*ref_freq2;
-   const double x28 = cos_q2*x21;
-   const double x29 = -x23 - x28;
-   const double x30 = ref_amp1*trig0;
-   const double x31 = ref_amp1*ref_freq1*trig1;
-   const double x32 = ref_offset1 + x30;
-   const double x33 = -kd1*(q1dot - x31) - kp1*(q1 - x32) - x30*ref_freq1*ref_freq1;
-   const double x34 = x19*x21 - x22 + x23*x27 + x29*x33;
-   const double x35 = x10*(-x0*x19 + x16 + x18 + x34);
-   const double x36 = plant_l1*sin_q1;
-   const double x37 = dist_on*(tau_load1 + x11*(cos_q1*plant_l1 + x12) + x13*(x15 + x36));
-   const double x38 = sin_q2*(q2dot*q2dot);
-   const double x39 = 2*q1dot*q2dot*sin_q2;
-   const double x40 = ctrl_g*sin_q1;
-   const double x41 = ctrl_d1*ctrl_m1*x40 + x20*x40 + x21*x38 - x21*x39 + x22 + x27*x29 + x33*(ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + x23 + 2*x28);
-   const double x42 = x10*(-plant_d1*plant_g*plant_m1*sin_q1 - x0*x38 + x0*x39 - x17*x36 - x18 + x37 + x41);
+   const double x24 = -kd2*(-q2d_dot + q2dot) - kp2*(q2 - q2d) + q2d_ddot;
+   const double x25 = cos_q2*x21;
+   const double x26 = -x23 - x25;
+   const double x27 = -kd1*(-q1d_dot + q1dot) - kp1*(q1 - q1d) + q1d_ddot;
+   const double x28 = x19*x21 - x22 + x23*x24 + x26*x27;
+   const double x29 = x10*(-x0*x19 + x16 + x18 + x28);
+   const double x30 = plant_l1*sin_q1;
+   const double x31 = dist_on*(tau_load1 + x11*(cos_q1*plant_l1 + x12) + x13*(x15 + x30));
+   const double x32 = sin_q2*(q2dot*q2dot);
+   const double x33 = 2*q1dot*q2dot*sin_q2;
+   const double x34 = ctrl_g*sin_q1;
+   const double x35 = ctrl_d1*ctrl_m1*x34 + x20*x34 + x21*x32 - x21*x33 + x22 + x24*x26 + x27*(ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + x23 + 2*x25);
+   const double x36 = x10*(-plant_d1*plant_g*plant_m1*sin_q1 - x0*x32 + x0*x33 - x17*x30 - x18 + x31 + x35);
    dx[0] = q1dot;
-   dx[1] = x35*x5 + x4*x42;
+   dx[1] = x29*x5 + x36*x4;
    dx[2] = q2dot;
-   dx[3] = x35*(plant_I1 + 2*x1 + x4 + x6 + x8) + x42*x5;
+   dx[3] = x29*(plant_I1 + 2*x1 + x4 + x6 + x8) + x36*x5;
    if (out) {
-      out[0] = x41;
-      out[1] = x34;
-      out[2] = x37;
+      out[0] = x35;
+      out[1] = x28;
+      out[2] = x31;
       out[3] = x16;
       out[4] = 0;
       out[5] = 0;
       out[6] = 0;
       out[7] = 0;
-      out[8] = x32;
-      out[9] = x31;
-      out[10] = x26;
-      out[11] = x25;
+      out[8] = q1d;
+      out[9] = q1d_dot;
+      out[10] = q2d;
+      out[11] = q2d_dot;
    }
 }
 
@@ -1101,7 +1051,7 @@ void exo2_nominal_lagrangian(double t, const double * state, const void * params
  *   dx[4]: dq1, dq1dot, dq2, dq2dot
  *   out[12] (optional, NULL: not computed): tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo2_nominal_lagrangian_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * qdel, double * dx, double * out)
+void exo2_nominal_lagrangian_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
 {
    (void)t;
    const exo2_params *p = (const exo2_params *)params;
@@ -1118,17 +1068,15 @@ void exo2_nominal_lagrangian_x(double t, const double * state, const void * para
    const double friction_eps = p->friction_eps;
    const double kp1 = p->kp[0], kp2 = p->kp[1];
    const double kd1 = p->kd[0], kd2 = p->kd[1];
-   const double ref_amp1 = p->ref_amp[0], ref_amp2 = p->ref_amp[1];
-   const double ref_freq1 = p->ref_freq[0], ref_freq2 = p->ref_freq[1];
-   const double ref_offset1 = p->ref_offset[0], ref_offset2 = p->ref_offset[1];
    const double tau_load1 = p->tau_load[0], tau_load2 = p->tau_load[1];
    const double friction_b1 = p->friction_b[0], friction_b2 = p->friction_b[1];
    const double friction_fc1 = p->friction_fc[0], friction_fc2 = p->friction_fc[1];
    const double tau_max1 = p->tau_max[0], tau_max2 = p->tau_max[1];
    const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
    const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3];
-   const double trig0 = trig[0], trig1 = trig[1], trig2 = trig[2], trig3 = trig[3], sin_q1 = trig[4];
-   const double cos_q1 = trig[5], sin_q2 = trig[6], cos_q2 = trig[7];
+   const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3], q1d_ddot = ref[4];
+   const double q2d_ddot = ref[5];
+   const double sin_q1 = trig[0], cos_q1 = trig[1], sin_q2 = trig[2], cos_q2 = trig[3];
    double q1_del1, q1_del2, q2_del1, q2_del2;
    if (qdel) {
       q1_del1 = qdel[0];
@@ -1166,51 +1114,45 @@ void exo2_nominal_lagrangian_x(double t, const double * state, const void * para
    const double x22 = ctrl_d2*x21;
    const double x23 = ctrl_d2*ctrl_g*ctrl_m2*x12;
    const double x24 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
-   const double x25 = ref_amp2*trig2;
-   const double x26 = ref_amp2*ref_freq2*trig3;
-   const double x27 = ref_offset2 + x25;
-   const double x28 = -kd2*(q2dot - x26) - kp2*(q2 - x27) - x25*ref_freq2*ref_freq2;
-   const double x29 = cos_q2*x22;
-   const double x30 = -x24 - x29;
-   const double x31 = ref_amp1*trig0;
-   const double x32 = ref_amp1*ref_freq1*trig1;
-   const double x33 = ref_offset1 + x31;
-   const double x34 = -kd1*(q1dot - x32) - kp1*(q1 - x33) - x31*ref_freq1*ref_freq1;
-   const double x35 = fmin(fmax(x11*x22 - x23 + x24*x28 + x30*x34, -tau_max2), tau_max2);
-   const double x36 = x10*(-friction_b2*q2dot - x0*x11 + x14 + x20 + x35 - ((friction_fc2 == 0) ? (
+   const double x25 = -kd2*(-q2d_dot + q2dot) - kp2*(q2 - q2d) + q2d_ddot;
+   const double x26 = cos_q2*x22;
+   const double x27 = -x24 - x26;
+   const double x28 = -kd1*(-q1d_dot + q1dot) - kp1*(q1 - q1d) + q1d_ddot;
+   const double x29 = fmin(fmax(x11*x22 - x23 + x24*x25 + x27*x28, -tau_max2), tau_max2);
+   const double x30 = x10*(-friction_b2*q2dot - x0*x11 + x14 + x20 + x29 - ((friction_fc2 == 0) ? (
       0
    )
    : (
       friction_fc2*tanh(q2dot*x15)
    )));
-   const double x37 = plant_l1*sin_q1;
-   const double x38 = sin_q2*(q2dot*q2dot);
-   const double x39 = tau_load1 + x16*(cos_q1*plant_l1 + x17) + x18*(x19 + x37);
-   const double x40 = ctrl_g*sin_q1;
-   const double x41 = fmin(fmax(ctrl_d1*ctrl_m1*x40 - 2*q1dot*q2dot*sin_q2*x22 + x21*x40 + x22*x38 + x23 + x28*x30 + x34*(ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + x24 + 2*x29), -tau_max1), tau_max1);
-   const double x42 = x10*(dist_on*x39 - friction_b1*q1dot - plant_d1*plant_g*plant_m1*sin_q1 + 2*plant_d2*plant_l1*plant_m2*q1dot*q2dot*sin_q2 - x0*x38 - x13*x37 - x14 + x41 - ((friction_fc1 == 0) ? (
+   const double x31 = plant_l1*sin_q1;
+   const double x32 = sin_q2*(q2dot*q2dot);
+   const double x33 = tau_load1 + x16*(cos_q1*plant_l1 + x17) + x18*(x19 + x31);
+   const double x34 = ctrl_g*sin_q1;
+   const double x35 = fmin(fmax(ctrl_d1*ctrl_m1*x34 - 2*q1dot*q2dot*sin_q2*x22 + x21*x34 + x22*x32 + x23 + x25*x27 + x28*(ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + x24 + 2*x26), -tau_max1), tau_max1);
+   const double x36 = x10*(dist_on*x33 - friction_b1*q1dot - plant_d1*plant_g*plant_m1*sin_q1 + 2*plant_d2*plant_l1*plant_m2*q1dot*q2dot*sin_q2 - x0*x32 - x13*x31 - x14 + x35 - ((friction_fc1 == 0) ? (
       0
    )
    : (
       friction_fc1*tanh(q1dot*x15)
    )));
    dx[0] = q1dot;
-   dx[1] = x36*x5 + x4*x42;
+   dx[1] = x30*x5 + x36*x4;
    dx[2] = q2dot;
-   dx[3] = x36*(plant_I1 + 2*x1 + x4 + x6 + x8) + x42*x5;
+   dx[3] = x30*(plant_I1 + 2*x1 + x4 + x6 + x8) + x36*x5;
    if (out) {
-      out[0] = x41;
-      out[1] = x35;
-      out[2] = dist_on*x39;
+      out[0] = x35;
+      out[1] = x29;
+      out[2] = dist_on*x33;
       out[3] = x20;
       out[4] = 0;
       out[5] = 0;
       out[6] = 0;
       out[7] = 0;
-      out[8] = x33;
-      out[9] = x32;
-      out[10] = x27;
-      out[11] = x26;
+      out[8] = q1d;
+      out[9] = q1d_dot;
+      out[10] = q2d;
+      out[11] = q2d_dot;
    }
 }
 
@@ -1219,7 +1161,7 @@ void exo2_nominal_lagrangian_x(double t, const double * state, const void * para
  *   dx[4]: dq1, dq1dot, dq2, dq2dot
  *   out[12] (optional, NULL: not computed): tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo2_nominal_paper(double t, const double * state, const void * params, int dist_on, const double * trig, const double * qdel, double * dx, double * out)
+void exo2_nominal_paper(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
 {
    (void)t;
    const exo2_params *p = (const exo2_params *)params;
@@ -1235,14 +1177,12 @@ void exo2_nominal_paper(double t, const double * state, const void * params, int
    const double ctrl_g = p->ctrl.g;
    const double kp1 = p->kp[0], kp2 = p->kp[1];
    const double kd1 = p->kd[0], kd2 = p->kd[1];
-   const double ref_amp1 = p->ref_amp[0], ref_amp2 = p->ref_amp[1];
-   const double ref_freq1 = p->ref_freq[0], ref_freq2 = p->ref_freq[1];
-   const double ref_offset1 = p->ref_offset[0], ref_offset2 = p->ref_offset[1];
    const double tau_load1 = p->tau_load[0], tau_load2 = p->tau_load[1];
    const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
    const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3];
-   const double trig0 = trig[0], trig1 = trig[1], trig2 = trig[2], trig3 = trig[3], sin_q1 = trig[4];
-   const double cos_q1 = trig[5], sin_q2 = trig[6], cos_q2 = trig[7];
+   const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3], q1d_ddot = ref[4];
+   const double q2d_ddot = ref[5];
+   const double sin_q1 = trig[0], cos_q1 = trig[1], sin_q2 = trig[2], cos_q2 = trig[3];
    double q1_del1, q1_del2, q2_del1, q2_del2;
    if (qdel) {
       q1_del1 = qdel[0];
@@ -1279,42 +1219,36 @@ void exo2_nominal_paper(double t, const double * state, const void * params, int
    const double x21 = ctrl_d2*x20;
    const double x22 = ctrl_d2*ctrl_g*ctrl_m2*x14;
    const double x23 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
-   const double x24 = ref_amp2*trig2;
-   const double x25 = ref_amp2*ref_freq2*trig3;
-   const double x26 = ref_offset2 + x24;
-   const double x27 = -kd2*(q2dot - x25) - kp2*(q2 - x26) - x24*ref_freq2*ref_freq2;
-   const double x28 = cos_q2*x21;
-   const double x29 = x23 + x28;
-   const double x30 = ref_amp1*trig0;
-   const double x31 = ref_amp1*ref_freq1*trig1;
-   const double x32 = ref_offset1 + x30;
-   const double x33 = -kd1*(q1dot - x31) - kp1*(q1 - x32) - x30*ref_freq1*ref_freq1;
-   const double x34 = x19*x21 + x22 + x23*x27 + x29*x33;
-   const double x35 = x10*(-x0*x19 + x16 + x18 + x34);
-   const double x36 = plant_l1*sin_q1;
-   const double x37 = dist_on*(tau_load1 + x11*(cos_q1*plant_l1 + x12) + x13*(x15 + x36));
-   const double x38 = sin_q2*(q2dot*q2dot);
-   const double x39 = 2*q1dot*q2dot*sin_q2;
-   const double x40 = ctrl_g*sin_q1;
-   const double x41 = ctrl_d1*ctrl_m1*x40 + x20*x40 + x21*x38 - x21*x39 + x22 + x27*x29 + x33*(ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + x23 + 2*x28);
-   const double x42 = x10*(-plant_d1*plant_g*plant_m1*sin_q1 - x0*x38 + x0*x39 - x17*x36 + x18 + x37 + x41);
+   const double x24 = -kd2*(-q2d_dot + q2dot) - kp2*(q2 - q2d) + q2d_ddot;
+   const double x25 = cos_q2*x21;
+   const double x26 = x23 + x25;
+   const double x27 = -kd1*(-q1d_dot + q1dot) - kp1*(q1 - q1d) + q1d_ddot;
+   const double x28 = x19*x21 + x22 + x23*x24 + x26*x27;
+   const double x29 = x10*(-x0*x19 + x16 + x18 + x28);
+   const double x30 = plant_l1*sin_q1;
+   const double x31 = dist_on*(tau_load1 + x11*(cos_q1*plant_l1 + x12) + x13*(x15 + x30));
+   const double x32 = sin_q2*(q2dot*q2dot);
+   const double x33 = 2*q1dot*q2dot*sin_q2;
+   const double x34 = ctrl_g*sin_q1;
+   const double x35 = ctrl_d1*ctrl_m1*x34 + x20*x34 + x21*x32 - x21*x33 + x22 + x24*x26 + x27*(ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + x23 + 2*x25);
+   const double x36 = x10*(-plant_d1*plant_g*plant_m1*sin_q1 - x0*x32 + x0*x33 - x17*x30 + x18 + x31 + x35);
    dx[0] = q1dot;
-   dx[1] = x35*x5 + x4*x42;
+   dx[1] = x29*x5 + x36*x4;
    dx[2] = q2dot;
-   dx[3] = x35*(plant_I1 + 2*x1 + x4 + x6 + x8) + x42*x5;
+   dx[3] = x29*(plant_I1 + 2*x1 + x4 + x6 + x8) + x36*x5;
    if (out) {
-      out[0] = x41;
-      out[1] = x34;
-      out[2] = x37;
+      out[0] = x35;
+      out[1] = x28;
+      out[2] = x31;
       out[3] = x16;
       out[4] = 0;
       out[5] = 0;
       out[6] = 0;
       out[7] = 0;
-      out[8] = x32;
-      out[9] = x31;
-      out[10] = x26;
-      out[11] = x25;
+      out[8] = q1d;
+      out[9] = q1d_dot;
+      out[10] = q2d;
+      out[11] = q2d_dot;
    }
 }
 
@@ -1323,7 +1257,7 @@ void exo2_nominal_paper(double t, const double * state, const void * params, int
  *   dx[4]: dq1, dq1dot, dq2, dq2dot
  *   out[12] (optional, NULL: not computed): tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo2_nominal_paper_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * qdel, double * dx, double * out)
+void exo2_nominal_paper_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
 {
    (void)t;
    const exo2_params *p = (const exo2_params *)params;
@@ -1340,17 +1274,15 @@ void exo2_nominal_paper_x(double t, const double * state, const void * params, i
    const double friction_eps = p->friction_eps;
    const double kp1 = p->kp[0], kp2 = p->kp[1];
    const double kd1 = p->kd[0], kd2 = p->kd[1];
-   const double ref_amp1 = p->ref_amp[0], ref_amp2 = p->ref_amp[1];
-   const double ref_freq1 = p->ref_freq[0], ref_freq2 = p->ref_freq[1];
-   const double ref_offset1 = p->ref_offset[0], ref_offset2 = p->ref_offset[1];
    const double tau_load1 = p->tau_load[0], tau_load2 = p->tau_load[1];
    const double friction_b1 = p->friction_b[0], friction_b2 = p->friction_b[1];
    const double friction_fc1 = p->friction_fc[0], friction_fc2 = p->friction_fc[1];
    const double tau_max1 = p->tau_max[0], tau_max2 = p->tau_max[1];
    const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
    const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3];
-   const double trig0 = trig[0], trig1 = trig[1], trig2 = trig[2], trig3 = trig[3], sin_q1 = trig[4];
-   const double cos_q1 = trig[5], sin_q2 = trig[6], cos_q2 = trig[7];
+   const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3], q1d_ddot = ref[4];
+   const double q2d_ddot = ref[5];
+   const double sin_q1 = trig[0], cos_q1 = trig[1], sin_q2 = trig[2], cos_q2 = trig[3];
    double q1_del1, q1_del2, q2_del1, q2_del2;
    if (qdel) {
       q1_del1 = qdel[0];
@@ -1388,51 +1320,45 @@ void exo2_nominal_paper_x(double t, const double * state, const void * params, i
    const double x22 = ctrl_d2*x21;
    const double x23 = ctrl_d2*ctrl_g*ctrl_m2*x12;
    const double x24 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
-   const double x25 = ref_amp2*trig2;
-   const double x26 = ref_amp2*ref_freq2*trig3;
-   const double x27 = ref_offset2 + x25;
-   const double x28 = -kd2*(q2dot - x26) - kp2*(q2 - x27) - x25*ref_freq2*ref_freq2;
-   const double x29 = cos_q2*x22;
-   const double x30 = x24 + x29;
-   const double x31 = ref_amp1*trig0;
-   const double x32 = ref_amp1*ref_freq1*trig1;
-   const double x33 = ref_offset1 + x31;
-   const double x34 = -kd1*(q1dot - x32) - kp1*(q1 - x33) - x31*ref_freq1*ref_freq1;
-   const double x35 = fmin(fmax(x11*x22 + x23 + x24*x28 + x30*x34, -tau_max2), tau_max2);
-   const double x36 = x10*(dist_on*x20 - friction_b2*q2dot - x0*x11 - x14 + x35 - ((friction_fc2 == 0) ? (
+   const double x25 = -kd2*(-q2d_dot + q2dot) - kp2*(q2 - q2d) + q2d_ddot;
+   const double x26 = cos_q2*x22;
+   const double x27 = x24 + x26;
+   const double x28 = -kd1*(-q1d_dot + q1dot) - kp1*(q1 - q1d) + q1d_ddot;
+   const double x29 = fmin(fmax(x11*x22 + x23 + x24*x25 + x27*x28, -tau_max2), tau_max2);
+   const double x30 = x10*(dist_on*x20 - friction_b2*q2dot - x0*x11 - x14 + x29 - ((friction_fc2 == 0) ? (
       0
    )
    : (
       friction_fc2*tanh(q2dot*x15)
    )));
-   const double x37 = plant_l1*sin_q1;
-   const double x38 = sin_q2*(q2dot*q2dot);
-   const double x39 = tau_load1 + x16*(cos_q1*plant_l1 + x17) + x18*(x19 + x37);
-   const double x40 = ctrl_g*sin_q1;
-   const double x41 = fmin(fmax(ctrl_d1*ctrl_m1*x40 - 2*q1dot*q2dot*sin_q2*x22 + x21*x40 + x22*x38 + x23 + x28*x30 + x34*(ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + x24 + 2*x29), -tau_max1), tau_max1);
-   const double x42 = x10*(dist_on*x39 - friction_b1*q1dot - plant_d1*plant_g*plant_m1*sin_q1 + 2*plant_d2*plant_l1*plant_m2*q1dot*q2dot*sin_q2 - x0*x38 - x13*x37 - x14 + x41 - ((friction_fc1 == 0) ? (
+   const double x31 = plant_l1*sin_q1;
+   const double x32 = sin_q2*(q2dot*q2dot);
+   const double x33 = tau_load1 + x16*(cos_q1*plant_l1 + x17) + x18*(x19 + x31);
+   const double x34 = ctrl_g*sin_q1;
+   const double x35 = fmin(fmax(ctrl_d1*ctrl_m1*x34 - 2*q1dot*q2dot*sin_q2*x22 + x21*x34 + x22*x32 + x23 + x25*x27 + x28*(ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + x24 + 2*x26), -tau_max1), tau_max1);
+   const double x36 = x10*(dist_on*x33 - friction_b1*q1dot - plant_d1*plant_g*plant_m1*sin_q1 + 2*plant_d2*plant_l1*plant_m2*q1dot*q2dot*sin_q2 - x0*x32 - x13*x31 - x14 + x35 - ((friction_fc1 == 0) ? (
       0
    )
    : (
       friction_fc1*tanh(q1dot*x15)
    )));
    dx[0] = q1dot;
-   dx[1] = x36*x5 + x4*x42;
+   dx[1] = x30*x5 + x36*x4;
    dx[2] = q2dot;
-   dx[3] = x36*(plant_I1 + 2*x1 + x4 + x6 + x8) + x42*x5;
+   dx[3] = x30*(plant_I1 + 2*x1 + x4 + x6 + x8) + x36*x5;
    if (out) {
-      out[0] = x41;
-      out[1] = x35;
-      out[2] = dist_on*x39;
+      out[0] = x35;
+      out[1] = x29;
+      out[2] = dist_on*x33;
       out[3] = dist_on*x20;
       out[4] = 0;
       out[5] = 0;
       out[6] = 0;
       out[7] = 0;
-      out[8] = x33;
-      out[9] = x32;
-      out[10] = x27;
-      out[11] = x26;
+      out[8] = q1d;
+      out[9] = q1d_dot;
+      out[10] = q2d;
+      out[11] = q2d_dot;
    }
 }
 
@@ -1441,7 +1367,7 @@ void exo2_nominal_paper_x(double t, const double * state, const void * params, i
  *   dx[6]: dq1, dq1dot, dq2, dq2dot, dz1, dz2
  *   out[12] (optional, NULL: not computed): tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo2_do_full_state_lagrangian(double t, const double * state, const void * params, int dist_on, const double * trig, const double * qdel, double * dx, double * out)
+void exo2_do_full_state_lagrangian(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
 {
    (void)t;
    const exo2_params *p = (const exo2_params *)params;
@@ -1458,14 +1384,12 @@ void exo2_do_full_state_lagrangian(double t, const double * state, const void * 
    const double kp1 = p->kp[0], kp2 = p->kp[1];
    const double kd1 = p->kd[0], kd2 = p->kd[1];
    const double alpha1 = p->alpha[0], alpha2 = p->alpha[1];
-   const double ref_amp1 = p->ref_amp[0], ref_amp2 = p->ref_amp[1];
-   const double ref_freq1 = p->ref_freq[0], ref_freq2 = p->ref_freq[1];
-   const double ref_offset1 = p->ref_offset[0], ref_offset2 = p->ref_offset[1];
    const double tau_load1 = p->tau_load[0], tau_load2 = p->tau_load[1];
    const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
    const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3], z1 = state[4], z2 = state[5];
-   const double trig0 = trig[0], trig1 = trig[1], trig2 = trig[2], trig3 = trig[3], sin_q1 = trig[4];
-   const double cos_q1 = trig[5], sin_q2 = trig[6], cos_q2 = trig[7];
+   const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3], q1d_ddot = ref[4];
+   const double q2d_ddot = ref[5];
+   const double sin_q1 = trig[0], cos_q1 = trig[1], sin_q2 = trig[2], cos_q2 = trig[3];
    double q1_del1, q1_del2, q2_del1, q2_del2;
    if (qdel) {
       q1_del1 = qdel[0];
@@ -1502,49 +1426,43 @@ void exo2_do_full_state_lagrangian(double t, const double * state, const void * 
    const double x21 = ctrl_d2*x20;
    const double x22 = ctrl_d2*ctrl_g*ctrl_m2*x14;
    const double x23 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
-   const double x24 = ref_amp2*ref_freq2*trig3;
-   const double x25 = ref_amp2*trig2;
-   const double x26 = ref_offset2 + x25;
-   const double x27 = alpha2*q2dot + z2;
-   const double x28 = x25*(ref_freq2*ref_freq2) + x27;
-   const double x29 = -kd2*(q2dot - x24) - kp2*(q2 - x26) - x28;
-   const double x30 = cos_q2*x21;
-   const double x31 = -x23 - x30;
-   const double x32 = ref_amp1*ref_freq1*trig1;
-   const double x33 = ref_amp1*trig0;
-   const double x34 = ref_offset1 + x33;
-   const double x35 = alpha1*q1dot + z1;
-   const double x36 = x33*(ref_freq1*ref_freq1) + x35;
-   const double x37 = -kd1*(q1dot - x32) - kp1*(q1 - x34) - x36;
-   const double x38 = x19*x21 - x22 + x23*x29 + x31*x37;
-   const double x39 = x10*(-x0*x19 + x16 + x18 + x38);
-   const double x40 = plant_l1*sin_q1;
-   const double x41 = dist_on*(tau_load1 + x11*(cos_q1*plant_l1 + x12) + x13*(x15 + x40));
-   const double x42 = sin_q2*(q2dot*q2dot);
-   const double x43 = 2*q1dot*q2dot*sin_q2;
-   const double x44 = ctrl_g*sin_q1;
-   const double x45 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + x23 + 2*x30;
-   const double x46 = ctrl_d1*ctrl_m1*x44 + x20*x44 + x21*x42 - x21*x43 + x22 + x29*x31 + x37*x45;
-   const double x47 = x10*(-plant_d1*plant_g*plant_m1*sin_q1 - x0*x42 + x0*x43 - x17*x40 - x18 + x41 + x46);
+   const double x24 = alpha2*q2dot + z2;
+   const double x25 = -q2d_ddot + x24;
+   const double x26 = -kd2*(-q2d_dot + q2dot) - kp2*(q2 - q2d) - x25;
+   const double x27 = cos_q2*x21;
+   const double x28 = -x23 - x27;
+   const double x29 = alpha1*q1dot + z1;
+   const double x30 = -q1d_ddot + x29;
+   const double x31 = -kd1*(-q1d_dot + q1dot) - kp1*(q1 - q1d) - x30;
+   const double x32 = x19*x21 - x22 + x23*x26 + x28*x31;
+   const double x33 = x10*(-x0*x19 + x16 + x18 + x32);
+   const double x34 = plant_l1*sin_q1;
+   const double x35 = dist_on*(tau_load1 + x11*(cos_q1*plant_l1 + x12) + x13*(x15 + x34));
+   const double x36 = sin_q2*(q2dot*q2dot);
+   const double x37 = 2*q1dot*q2dot*sin_q2;
+   const double x38 = ctrl_g*sin_q1;
+   const double x39 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + x23 + 2*x27;
+   const double x40 = ctrl_d1*ctrl_m1*x38 + x20*x38 + x21*x36 - x21*x37 + x22 + x26*x28 + x31*x39;
+   const double x41 = x10*(-plant_d1*plant_g*plant_m1*sin_q1 - x0*x36 + x0*x37 - x17*x34 - x18 + x35 + x40);
    dx[0] = q1dot;
-   dx[1] = x39*x5 + x4*x47;
+   dx[1] = x33*x5 + x4*x41;
    dx[2] = q2dot;
-   dx[3] = x39*(plant_I1 + 2*x1 + x4 + x6 + x8) + x47*x5;
-   dx[4] = -alpha1*x35 - alpha1*(-kd1*q1dot + kd1*ref_amp1*ref_freq1*trig1 - kp1*q1 + kp1*ref_amp1*trig0 + kp1*ref_offset1 - x36);
-   dx[5] = -alpha2*x27 - alpha2*(-kd2*q2dot + kd2*ref_amp2*ref_freq2*trig3 - kp2*q2 + kp2*ref_amp2*trig2 + kp2*ref_offset2 - x28);
+   dx[3] = x33*(plant_I1 + 2*x1 + x4 + x6 + x8) + x41*x5;
+   dx[4] = -alpha1*x29 - alpha1*(kd1*q1d_dot - kd1*q1dot - kp1*q1 + kp1*q1d - x30);
+   dx[5] = -alpha2*x24 - alpha2*(kd2*q2d_dot - kd2*q2dot - kp2*q2 + kp2*q2d - x25);
    if (out) {
-      out[0] = x46;
-      out[1] = x38;
-      out[2] = x41;
+      out[0] = x40;
+      out[1] = x32;
+      out[2] = x35;
       out[3] = x16;
-      out[4] = x35;
-      out[5] = x27;
-      out[6] = x27*x31 + x35*x45;
-      out[7] = x23*x27 + x31*x35;
-      out[8] = x34;
-      out[9] = x32;
-      out[10] = x26;
-      out[11] = x24;
+      out[4] = x29;
+      out[5] = x24;
+      out[6] = x24*x28 + x29*x39;
+      out[7] = x23*x24 + x28*x29;
+      out[8] = q1d;
+      out[9] = q1d_dot;
+      out[10] = q2d;
+      out[11] = q2d_dot;
    }
 }
 
@@ -1553,7 +1471,7 @@ void exo2_do_full_state_lagrangian(double t, const double * state, const void * 
  *   dx[6]: dq1, dq1dot, dq2, dq2dot, dz1, dz2
  *   out[12] (optional, NULL: not computed): tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo2_do_full_state_lagrangian_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * qdel, double * dx, double * out)
+void exo2_do_full_state_lagrangian_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
 {
    (void)t;
    const exo2_params *p = (const exo2_params *)params;
@@ -1571,17 +1489,15 @@ void exo2_do_full_state_lagrangian_x(double t, const double * state, const void 
    const double kp1 = p->kp[0], kp2 = p->kp[1];
    const double kd1 = p->kd[0], kd2 = p->kd[1];
    const double alpha1 = p->alpha[0], alpha2 = p->alpha[1];
-   const double ref_amp1 = p->ref_amp[0], ref_amp2 = p->ref_amp[1];
-   const double ref_freq1 = p->ref_freq[0], ref_freq2 = p->ref_freq[1];
-   const double ref_offset1 = p->ref_offset[0], ref_offset2 = p->ref_offset[1];
    const double tau_load1 = p->tau_load[0], tau_load2 = p->tau_load[1];
    const double friction_b1 = p->friction_b[0], friction_b2 = p->friction_b[1];
    const double friction_fc1 = p->friction_fc[0], friction_fc2 = p->friction_fc[1];
    const double tau_max1 = p->tau_max[0], tau_max2 = p->tau_max[1];
    const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
    const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3], z1 = state[4], z2 = state[5];
-   const double trig0 = trig[0], trig1 = trig[1], trig2 = trig[2], trig3 = trig[3], sin_q1 = trig[4];
-   const double cos_q1 = trig[5], sin_q2 = trig[6], cos_q2 = trig[7];
+   const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3], q1d_ddot = ref[4];
+   const double q2d_ddot = ref[5];
+   const double sin_q1 = trig[0], cos_q1 = trig[1], sin_q2 = trig[2], cos_q2 = trig[3];
    double q1_del1, q1_del2, q2_del1, q2_del2;
    if (qdel) {
       q1_del1 = qdel[0];
@@ -1617,74 +1533,58 @@ void exo2_do_full_state_lagrangian_x(double t, const double * state, const void 
    const double x20 = dist_on*(tau_load2 - x16*x17 - x18*x19);
    const double x21 = ctrl_l1*ctrl_m2;
    const double x22 = ctrl_d2*x21;
-   const double x23 = ctrl_d2*ctrl_g*ctrl_m2*x12;
-   const double x24 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
-   const double x25 = ref_amp2*ref_freq2*trig3;
-   const double x26 = ref_amp2*trig2;
-   const double x27 = ref_offset2 + x26;
-   const double x28 = ref_freq2*ref_freq2;
-   const double x29 = x26*x28;
-   const double x30 = alpha2*q2dot;
-   const double x31 = x30 + z2;
-   const double x32 = -kd2*(q2dot - x25) - kp2*(q2 - x27) - x29 - x31;
-   const double x33 = cos_q2*x22;
-   const double x34 = -x24 - x33;
-   const double x35 = ref_amp1*ref_freq1*trig1;
-   const double x36 = ref_amp1*trig0;
-   const double x37 = ref_offset1 + x36;
-   const double x38 = ref_freq1*ref_freq1;
-   const double x39 = x36*x38;
-   const double x40 = alpha1*q1dot;
-   const double x41 = x40 + z1;
-   const double x42 = -kd1*(q1dot - x35) - kp1*(q1 - x37) - x39 - x41;
-   const double x43 = x11*x22 - x23 + x24*x32 + x34*x42;
-   const double x44 = fmin(fmax(x43, -tau_max2), tau_max2);
-   const double x45 = x10*(-friction_b2*q2dot - x0*x11 + x14 + x20 + x44 - ((friction_fc2 == 0) ? (
+   const double x23 = x11*x22;
+   const double x24 = ctrl_d2*ctrl_g*ctrl_m2*x12;
+   const double x25 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
+   const double x26 = alpha2*q2dot + z2;
+   const double x27 = -kd2*(-q2d_dot + q2dot) - kp2*(q2 - q2d) + q2d_ddot - x26;
+   const double x28 = cos_q2*x22;
+   const double x29 = -x25 - x28;
+   const double x30 = alpha1*q1dot + z1;
+   const double x31 = -kd1*(-q1d_dot + q1dot) - kp1*(q1 - q1d) + q1d_ddot - x30;
+   const double x32 = fmin(fmax(x23 - x24 + x25*x27 + x29*x31, -tau_max2), tau_max2);
+   const double x33 = x10*(-friction_b2*q2dot - x0*x11 + x14 + x20 + x32 - ((friction_fc2 == 0) ? (
       0
    )
    : (
       friction_fc2*tanh(q2dot*x15)
    )));
-   const double x46 = plant_l1*sin_q1;
-   const double x47 = sin_q2*(q2dot*q2dot);
-   const double x48 = tau_load1 + x16*(cos_q1*plant_l1 + x17) + x18*(x19 + x46);
-   const double x49 = ctrl_g*sin_q1;
-   const double x50 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + x24 + 2*x33;
-   const double x51 = ctrl_d1*ctrl_m1*x49 - 2*q1dot*q2dot*sin_q2*x22 + x21*x49 + x22*x47 + x23 + x32*x34 + x42*x50;
-   const double x52 = fmin(fmax(x51, -tau_max1), tau_max1);
-   const double x53 = -x52;
-   const double x54 = x10*(dist_on*x48 - friction_b1*q1dot - plant_d1*plant_g*plant_m1*sin_q1 + 2*plant_d2*plant_l1*plant_m2*q1dot*q2dot*sin_q2 - x0*x47 - x13*x46 - x14 - x53 - ((friction_fc1 == 0) ? (
+   const double x34 = plant_l1*sin_q1;
+   const double x35 = sin_q2*(q2dot*q2dot);
+   const double x36 = tau_load1 + x16*(cos_q1*plant_l1 + x17) + x18*(x19 + x34);
+   const double x37 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + x25 + 2*x28;
+   const double x38 = ctrl_g*sin_q1;
+   const double x39 = ctrl_d1*ctrl_m1*x38 - 2*q1dot*q2dot*sin_q2*x22 + x21*x38 + x22*x35 + x24;
+   const double x40 = fmin(fmax(x27*x29 + x31*x37 + x39, -tau_max1), tau_max1);
+   const double x41 = -x40;
+   const double x42 = x10*(dist_on*x36 - friction_b1*q1dot - plant_d1*plant_g*plant_m1*sin_q1 + 2*plant_d2*plant_l1*plant_m2*q1dot*q2dot*sin_q2 - x0*x35 - x13*x34 - x14 - x41 - ((friction_fc1 == 0) ? (
       0
    )
    : (
       friction_fc1*tanh(q1dot*x15)
    )));
-   const double x55 = x34*x34;
-   const double x56 = x24*x50;
-   const double x57 = 1.0/(-x55 + x56);
-   const double x58 = kp1*x55;
-   const double x59 = x43 - x44;
-   const double x60 = x51 + x53;
-   const double x61 = kp2*x55;
+   const double x43 = 1.0/(x25*x37 - (x29*x29));
+   const double x44 = -x23 + x24 + x32;
+   const double x45 = -x39 - x41;
    dx[0] = q1dot;
-   dx[1] = x4*x54 + x45*x5;
+   dx[1] = x33*x5 + x4*x42;
    dx[2] = q2dot;
-   dx[3] = x45*(plant_I1 + 2*x1 + x4 + x6 + x8) + x5*x54;
-   dx[4] = -alpha1*x41 - alpha1*x57*(alpha1*q1dot*x55 + kd1*q1dot*x55 - kd1*q1dot*x56 + kd1*ref_amp1*ref_freq1*trig1*x24*x50 - kd1*x35*x55 + kp1*q1*x55 - kp1*q1*x56 + kp1*ref_amp1*trig0*x24*x50 + kp1*ref_offset1*x24*x50 + ref_amp1*trig0*x38*x55 - ref_offset1*x58 - x24*x60 + x34*x59 - x36*x58 - x39*x56 - x40*x56 + x55*z1 - x56*z1);
-   dx[5] = -alpha2*x31 - alpha2*x57*(alpha2*q2dot*x55 + kd2*q2dot*x55 - kd2*q2dot*x56 + kd2*ref_amp2*ref_freq2*trig3*x24*x50 - kd2*x25*x55 + kp2*q2*x55 - kp2*q2*x56 + kp2*ref_amp2*trig2*x24*x50 + kp2*ref_offset2*x24*x50 + ref_amp2*trig2*x28*x55 - ref_offset2*x61 - x26*x61 - x29*x56 - x30*x56 + x34*x60 - x50*x59 + x55*z2 - x56*z2);
+   dx[3] = x33*(plant_I1 + 2*x1 + x4 + x6 + x8) + x42*x5;
+   dx[4] = -alpha1*x30 - alpha1*x43*(x25*x45 - x29*x44);
+   dx[5] = -alpha2*x26 - alpha2*x43*(-x29*x45 + x37*x44);
    if (out) {
-      out[0] = x52;
-      out[1] = x44;
-      out[2] = dist_on*x48;
+      out[0] = x40;
+      out[1] = x32;
+      out[2] = dist_on*x36;
       out[3] = x20;
-      out[4] = x41;
-      out[5] = x31;
-      out[6] = x31*x34 + x41*x50;
-      out[7] = x24*x31 + x34*x41;
-      out[8] = x37;
-      out[9] = x35;
-      out[10] = x27;
-      out[11] = x25;
+      out[4] = x30;
+      out[5] = x26;
+      out[6] = x26*x29 + x30*x37;
+      out[7] = x25*x26 + x29*x30;
+      out[8] = q1d;
+      out[9] = q1d_dot;
+      out[10] = q2d;
+      out[11] = q2d_dot;
    }
 }
 
@@ -1693,7 +1593,7 @@ void exo2_do_full_state_lagrangian_x(double t, const double * state, const void 
  *   dx[6]: dq1, dq1dot, dq2, dq2dot, dz1, dz2
  *   out[12] (optional, NULL: not computed): tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo2_do_full_state_paper(double t, const double * state, const void * params, int dist_on, const double * trig, const double * qdel, double * dx, double * out)
+void exo2_do_full_state_paper(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
 {
    (void)t;
    const exo2_params *p = (const exo2_params *)params;
@@ -1710,14 +1610,12 @@ void exo2_do_full_state_paper(double t, const double * state, const void * param
    const double kp1 = p->kp[0], kp2 = p->kp[1];
    const double kd1 = p->kd[0], kd2 = p->kd[1];
    const double alpha1 = p->alpha[0], alpha2 = p->alpha[1];
-   const double ref_amp1 = p->ref_amp[0], ref_amp2 = p->ref_amp[1];
-   const double ref_freq1 = p->ref_freq[0], ref_freq2 = p->ref_freq[1];
-   const double ref_offset1 = p->ref_offset[0], ref_offset2 = p->ref_offset[1];
    const double tau_load1 = p->tau_load[0], tau_load2 = p->tau_load[1];
    const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
    const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3], z1 = state[4], z2 = state[5];
-   const double trig0 = trig[0], trig1 = trig[1], trig2 = trig[2], trig3 = trig[3], sin_q1 = trig[4];
-   const double cos_q1 = trig[5], sin_q2 = trig[6], cos_q2 = trig[7];
+   const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3], q1d_ddot = ref[4];
+   const double q2d_ddot = ref[5];
+   const double sin_q1 = trig[0], cos_q1 = trig[1], sin_q2 = trig[2], cos_q2 = trig[3];
    double q1_del1, q1_del2, q2_del1, q2_del2;
    if (qdel) {
       q1_del1 = qdel[0];
@@ -1754,49 +1652,43 @@ void exo2_do_full_state_paper(double t, const double * state, const void * param
    const double x21 = ctrl_d2*x20;
    const double x22 = ctrl_d2*ctrl_g*ctrl_m2*x14;
    const double x23 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
-   const double x24 = ref_amp2*ref_freq2*trig3;
-   const double x25 = ref_amp2*trig2;
-   const double x26 = ref_offset2 + x25;
-   const double x27 = alpha2*q2dot + z2;
-   const double x28 = x25*(ref_freq2*ref_freq2) + x27;
-   const double x29 = -kd2*(q2dot - x24) - kp2*(q2 - x26) - x28;
-   const double x30 = cos_q2*x21;
-   const double x31 = x23 + x30;
-   const double x32 = ref_amp1*ref_freq1*trig1;
-   const double x33 = ref_amp1*trig0;
-   const double x34 = ref_offset1 + x33;
-   const double x35 = alpha1*q1dot + z1;
-   const double x36 = x33*(ref_freq1*ref_freq1) + x35;
-   const double x37 = -kd1*(q1dot - x32) - kp1*(q1 - x34) - x36;
-   const double x38 = x19*x21 + x22 + x23*x29 + x31*x37;
-   const double x39 = x10*(-x0*x19 + x16 + x18 + x38);
-   const double x40 = plant_l1*sin_q1;
-   const double x41 = dist_on*(tau_load1 + x11*(cos_q1*plant_l1 + x12) + x13*(x15 + x40));
-   const double x42 = sin_q2*(q2dot*q2dot);
-   const double x43 = 2*q1dot*q2dot*sin_q2;
-   const double x44 = ctrl_g*sin_q1;
-   const double x45 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + x23 + 2*x30;
-   const double x46 = ctrl_d1*ctrl_m1*x44 + x20*x44 + x21*x42 - x21*x43 + x22 + x29*x31 + x37*x45;
-   const double x47 = x10*(-plant_d1*plant_g*plant_m1*sin_q1 - x0*x42 + x0*x43 - x17*x40 + x18 + x41 + x46);
+   const double x24 = alpha2*q2dot + z2;
+   const double x25 = -q2d_ddot + x24;
+   const double x26 = -kd2*(-q2d_dot + q2dot) - kp2*(q2 - q2d) - x25;
+   const double x27 = cos_q2*x21;
+   const double x28 = x23 + x27;
+   const double x29 = alpha1*q1dot + z1;
+   const double x30 = -q1d_ddot + x29;
+   const double x31 = -kd1*(-q1d_dot + q1dot) - kp1*(q1 - q1d) - x30;
+   const double x32 = x19*x21 + x22 + x23*x26 + x28*x31;
+   const double x33 = x10*(-x0*x19 + x16 + x18 + x32);
+   const double x34 = plant_l1*sin_q1;
+   const double x35 = dist_on*(tau_load1 + x11*(cos_q1*plant_l1 + x12) + x13*(x15 + x34));
+   const double x36 = sin_q2*(q2dot*q2dot);
+   const double x37 = 2*q1dot*q2dot*sin_q2;
+   const double x38 = ctrl_g*sin_q1;
+   const double x39 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + x23 + 2*x27;
+   const double x40 = ctrl_d1*ctrl_m1*x38 + x20*x38 + x21*x36 - x21*x37 + x22 + x26*x28 + x31*x39;
+   const double x41 = x10*(-plant_d1*plant_g*plant_m1*sin_q1 - x0*x36 + x0*x37 - x17*x34 + x18 + x35 + x40);
    dx[0] = q1dot;
-   dx[1] = x39*x5 + x4*x47;
+   dx[1] = x33*x5 + x4*x41;
    dx[2] = q2dot;
-   dx[3] = x39*(plant_I1 + 2*x1 + x4 + x6 + x8) + x47*x5;
-   dx[4] = -alpha1*x35 - alpha1*(-kd1*q1dot + kd1*ref_amp1*ref_freq1*trig1 - kp1*q1 + kp1*ref_amp1*trig0 + kp1*ref_offset1 - x36);
-   dx[5] = -alpha2*x27 - alpha2*(-kd2*q2dot + kd2*ref_amp2*ref_freq2*trig3 - kp2*q2 + kp2*ref_amp2*trig2 + kp2*ref_offset2 - x28);
+   dx[3] = x33*(plant_I1 + 2*x1 + x4 + x6 + x8) + x41*x5;
+   dx[4] = -alpha1*x29 - alpha1*(kd1*q1d_dot - kd1*q1dot - kp1*q1 + kp1*q1d - x30);
+   dx[5] = -alpha2*x24 - alpha2*(kd2*q2d_dot - kd2*q2dot - kp2*q2 + kp2*q2d - x25);
    if (out) {
-      out[0] = x46;
-      out[1] = x38;
-      out[2] = x41;
+      out[0] = x40;
+      out[1] = x32;
+      out[2] = x35;
       out[3] = x16;
-      out[4] = x35;
-      out[5] = x27;
-      out[6] = x27*x31 + x35*x45;
-      out[7] = x23*x27 + x31*x35;
-      out[8] = x34;
-      out[9] = x32;
-      out[10] = x26;
-      out[11] = x24;
+      out[4] = x29;
+      out[5] = x24;
+      out[6] = x24*x28 + x29*x39;
+      out[7] = x23*x24 + x28*x29;
+      out[8] = q1d;
+      out[9] = q1d_dot;
+      out[10] = q2d;
+      out[11] = q2d_dot;
    }
 }
 
@@ -1805,7 +1697,7 @@ void exo2_do_full_state_paper(double t, const double * state, const void * param
  *   dx[6]: dq1, dq1dot, dq2, dq2dot, dz1, dz2
  *   out[12] (optional, NULL: not computed): tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo2_do_full_state_paper_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * qdel, double * dx, double * out)
+void exo2_do_full_state_paper_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
 {
    (void)t;
    const exo2_params *p = (const exo2_params *)params;
@@ -1823,17 +1715,15 @@ void exo2_do_full_state_paper_x(double t, const double * state, const void * par
    const double kp1 = p->kp[0], kp2 = p->kp[1];
    const double kd1 = p->kd[0], kd2 = p->kd[1];
    const double alpha1 = p->alpha[0], alpha2 = p->alpha[1];
-   const double ref_amp1 = p->ref_amp[0], ref_amp2 = p->ref_amp[1];
-   const double ref_freq1 = p->ref_freq[0], ref_freq2 = p->ref_freq[1];
-   const double ref_offset1 = p->ref_offset[0], ref_offset2 = p->ref_offset[1];
    const double tau_load1 = p->tau_load[0], tau_load2 = p->tau_load[1];
    const double friction_b1 = p->friction_b[0], friction_b2 = p->friction_b[1];
    const double friction_fc1 = p->friction_fc[0], friction_fc2 = p->friction_fc[1];
    const double tau_max1 = p->tau_max[0], tau_max2 = p->tau_max[1];
    const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
    const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3], z1 = state[4], z2 = state[5];
-   const double trig0 = trig[0], trig1 = trig[1], trig2 = trig[2], trig3 = trig[3], sin_q1 = trig[4];
-   const double cos_q1 = trig[5], sin_q2 = trig[6], cos_q2 = trig[7];
+   const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3], q1d_ddot = ref[4];
+   const double q2d_ddot = ref[5];
+   const double sin_q1 = trig[0], cos_q1 = trig[1], sin_q2 = trig[2], cos_q2 = trig[3];
    double q1_del1, q1_del2, q2_del1, q2_del2;
    if (qdel) {
       q1_del1 = qdel[0];
@@ -1867,360 +1757,318 @@ void exo2_do_full_state_paper_x(double t, const double * state, const void * par
    const double x18 = k12*q1_del2 + k22*q2_del2;
    const double x19 = plant_l2*x12;
    const double x20 = tau_load2 - x16*x17 - x18*x19;
+   const double x21 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
+   const double x22 = alpha2*q2dot + z2;
+   const double x23 = -kd2*(-q2d_dot + q2dot) - kp2*(q2 - q2d) + q2d_ddot - x22;
+   const double x24 = ctrl_l1*ctrl_m2;
+   const double x25 = ctrl_d2*x24;
+   const double x26 = cos_q2*x25;
+   const double x27 = x21 + x26;
+   const double x28 = alpha1*q1dot + z1;
+   const double x29 = -kd1*(-q1d_dot + q1dot) - kp1*(q1 - q1d) + q1d_ddot - x28;
+   const double x30 = ctrl_d2*ctrl_g*ctrl_m2*x12;
+   const double x31 = x11*x25 + x30;
+   const double x32 = fmin(fmax(x21*x23 + x27*x29 + x31, -tau_max2), tau_max2);
+   const double x33 = -x32;
+   const double x34 = x10*(dist_on*x20 - friction_b2*q2dot - x0*x11 - x14 - x33 - ((friction_fc2 == 0) ? (
+      0
+   )
+   : (
+      friction_fc2*tanh(q2dot*x15)
+   )));
+   const double x35 = plant_l1*sin_q1;
+   const double x36 = sin_q2*(q2dot*q2dot);
+   const double x37 = tau_load1 + x16*(cos_q1*plant_l1 + x17) + x18*(x19 + x35);
+   const double x38 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + x21 + 2*x26;
+   const double x39 = ctrl_g*sin_q1;
+   const double x40 = ctrl_d1*ctrl_m1*x39 - 2*q1dot*q2dot*sin_q2*x25 + x24*x39 + x25*x36 + x30;
+   const double x41 = fmin(fmax(x23*x27 + x29*x38 + x40, -tau_max1), tau_max1);
+   const double x42 = -x41;
+   const double x43 = x10*(dist_on*x37 - friction_b1*q1dot - plant_d1*plant_g*plant_m1*sin_q1 + 2*plant_d2*plant_l1*plant_m2*q1dot*q2dot*sin_q2 - x0*x36 - x13*x35 - x14 - x42 - ((friction_fc1 == 0) ? (
+      0
+   )
+   : (
+      friction_fc1*tanh(q1dot*x15)
+   )));
+   const double x44 = 1.0/(x21*x38 - (x27*x27));
+   const double x45 = -x31 - x33;
+   const double x46 = -x40 - x42;
+   dx[0] = q1dot;
+   dx[1] = x34*x5 + x4*x43;
+   dx[2] = q2dot;
+   dx[3] = x34*(plant_I1 + 2*x1 + x4 + x6 + x8) + x43*x5;
+   dx[4] = -alpha1*x28 - alpha1*x44*(x21*x46 - x27*x45);
+   dx[5] = -alpha2*x22 - alpha2*x44*(-x27*x46 + x38*x45);
+   if (out) {
+      out[0] = x41;
+      out[1] = x32;
+      out[2] = dist_on*x37;
+      out[3] = dist_on*x20;
+      out[4] = x28;
+      out[5] = x22;
+      out[6] = x22*x27 + x28*x38;
+      out[7] = x21*x22 + x27*x28;
+      out[8] = q1d;
+      out[9] = q1d_dot;
+      out[10] = q2d;
+      out[11] = q2d_dot;
+   }
+}
+
+/* closed loop, section 6.3: HGO (27) -> DO (12) -> flatness law (28-29)
+ *   in[10]: q1, q1dot, q2, q2dot, qhat1, what1, qhat2, what2, z1, z2
+ *   dx[10]: dq1, dq1dot, dq2, dq2dot, dqhat1, dwhat1, dqhat2, dwhat2, dz1, dz2
+ *   out[12] (optional, NULL: not computed): tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
+ */
+void exo2_hgo_do_lagrangian(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
+{
+   (void)t;
+   const exo2_params *p = (const exo2_params *)params;
+   const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
+   const double plant_l1 = p->plant.l[0], plant_l2 = p->plant.l[1];
+   const double plant_d1 = p->plant.d[0], plant_d2 = p->plant.d[1];
+   const double plant_I1 = p->plant.I[0], plant_I2 = p->plant.I[1];
+   const double plant_g = p->plant.g;
+   const double ctrl_m1 = p->ctrl.m[0], ctrl_m2 = p->ctrl.m[1];
+   const double ctrl_l1 = p->ctrl.l[0];
+   const double ctrl_d1 = p->ctrl.d[0], ctrl_d2 = p->ctrl.d[1];
+   const double ctrl_I1 = p->ctrl.I[0], ctrl_I2 = p->ctrl.I[1];
+   const double ctrl_g = p->ctrl.g;
+   const double hgo_uses_tauhat = p->hgo_uses_tauhat;
+   const double kp1 = p->kp[0], kp2 = p->kp[1];
+   const double kd1 = p->kd[0], kd2 = p->kd[1];
+   const double alpha1 = p->alpha[0], alpha2 = p->alpha[1];
+   const double theta1 = p->theta[0], theta2 = p->theta[1];
+   const double tau_load1 = p->tau_load[0], tau_load2 = p->tau_load[1];
+   const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
+   const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3], qhat1 = state[4];
+   const double what1 = state[5], qhat2 = state[6], what2 = state[7], z1 = state[8], z2 = state[9];
+   const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3], q1d_ddot = ref[4];
+   const double q2d_ddot = ref[5];
+   const double sin_q1 = trig[0], cos_q1 = trig[1], sin_q2 = trig[2], cos_q2 = trig[3], sin_qhat1 = trig[4];
+   const double cos_qhat1 = trig[5], sin_qhat2 = trig[6], cos_qhat2 = trig[7];
+   double q1_del1, q1_del2, q2_del1, q2_del2;
+   if (qdel) {
+      q1_del1 = qdel[0];
+      q1_del2 = qdel[1];
+      q2_del1 = qdel[2];
+      q2_del2 = qdel[3];
+   } else {
+      q1_del1 = state[0] - p->r[0][0] * state[1];
+      q1_del2 = state[0] - p->r[0][1] * state[1];
+      q2_del1 = state[2] - p->r[1][0] * state[3];
+      q2_del2 = state[2] - p->r[1][1] * state[3];
+   }
+   const double x0 = plant_d2*plant_l1*plant_m2;
+   const double x1 = cos_q2*x0;
+   const double x2 = plant_d2*plant_d2;
+   const double x3 = plant_m2*x2;
+   const double x4 = plant_I2 + x3;
+   const double x5 = x1 + x4;
+   const double x6 = plant_m1*(plant_d1*plant_d1);
+   const double x7 = plant_l1*plant_l1;
+   const double x8 = plant_m2*x7;
+   const double x9 = x2*x7*(plant_m2*plant_m2);
+   const double x10 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 + x3*x6 + x9 - x9*cos_q2*cos_q2);
+   const double x11 = k11*q1_del1 + k21*q2_del1;
+   const double x12 = plant_l2*(cos_q1*cos_q2 + sin_q1*sin_q2);
+   const double x13 = k12*q1_del2 + k22*q2_del2;
+   const double x14 = -cos_q1*sin_q2 + cos_q2*sin_q1;
+   const double x15 = plant_l2*x14;
+   const double x16 = dist_on*(tau_load2 - x11*x12 - x13*x15);
+   const double x17 = plant_g*plant_m2;
+   const double x18 = plant_d2*x14*x17;
+   const double x19 = sin_q2*x0;
+   const double x20 = ctrl_l1*ctrl_m2;
+   const double x21 = ctrl_d2*x20;
+   const double x22 = sin_qhat2*x21;
+   const double x23 = ctrl_d2*ctrl_g*ctrl_m2*(-cos_qhat1*sin_qhat2 + cos_qhat2*sin_qhat1);
+   const double x24 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
+   const double x25 = -what2;
+   const double x26 = -qhat2;
+   const double x27 = alpha2*what2 + z2;
+   const double x28 = -q2d_ddot + x27;
+   const double x29 = -kd2*(-q2d_dot - x25) - kp2*(-q2d - x26) - x28;
+   const double x30 = cos_qhat2*x21;
+   const double x31 = -x24 - x30;
+   const double x32 = -what1;
+   const double x33 = -qhat1;
+   const double x34 = alpha1*what1 + z1;
+   const double x35 = -q1d_ddot + x34;
+   const double x36 = -kd1*(-q1d_dot - x32) - kp1*(-q1d - x33) - x35;
+   const double x37 = x22*(what1*what1) - x23 + x24*x29 + x31*x36;
+   const double x38 = x10*(x16 + x18 - x19*q1dot*q1dot + x37);
+   const double x39 = plant_l1*sin_q1;
+   const double x40 = dist_on*(tau_load1 + x11*(cos_q1*plant_l1 + x12) + x13*(x15 + x39));
+   const double x41 = ctrl_g*sin_qhat1;
+   const double x42 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + x24 + 2*x30;
+   const double x43 = ctrl_d1*ctrl_m1*x41 - 2*what1*what2*x22 + x20*x41 + x22*(what2*what2) + x23 + x29*x31 + x36*x42;
+   const double x44 = x10*(-plant_d1*plant_g*plant_m1*sin_q1 + 2*q1dot*q2dot*x19 - x17*x39 - x18 - x19*q2dot*q2dot + x40 + x43);
+   const double x45 = -q1 - x33;
+   const double x46 = -kd1*q1d_dot + kd1*what1 - kp1*q1d + kp1*qhat1 + x35;
+   const double x47 = -q2 - x26;
+   const double x48 = -kd2*q2d_dot + kd2*what2 - kp2*q2d + kp2*qhat2 + x28;
+   dx[0] = q1dot;
+   dx[1] = x38*x5 + x4*x44;
+   dx[2] = q2dot;
+   dx[3] = x38*(plant_I1 + 2*x1 + x4 + x6 + x8) + x44*x5;
+   dx[4] = -2*theta1*x45 - x32;
+   dx[5] = hgo_uses_tauhat*x34 - x45*theta1*theta1 - x46;
+   dx[6] = -2*theta2*x47 - x25;
+   dx[7] = hgo_uses_tauhat*x27 - x47*theta2*theta2 - x48;
+   dx[8] = -alpha1*x34 + alpha1*x46;
+   dx[9] = -alpha2*x27 + alpha2*x48;
+   if (out) {
+      out[0] = x43;
+      out[1] = x37;
+      out[2] = x40;
+      out[3] = x16;
+      out[4] = x34;
+      out[5] = x27;
+      out[6] = x27*x31 + x34*x42;
+      out[7] = x24*x27 + x31*x34;
+      out[8] = q1d;
+      out[9] = q1d_dot;
+      out[10] = q2d;
+      out[11] = q2d_dot;
+   }
+}
+
+/* closed loop, with plant friction and actuator limit, section 6.3: HGO (27) -> DO (12) -> flatness law (28-29)
+ *   in[10]: q1, q1dot, q2, q2dot, qhat1, what1, qhat2, what2, z1, z2
+ *   dx[10]: dq1, dq1dot, dq2, dq2dot, dqhat1, dwhat1, dqhat2, dwhat2, dz1, dz2
+ *   out[12] (optional, NULL: not computed): tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
+ */
+void exo2_hgo_do_lagrangian_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
+{
+   (void)t;
+   const exo2_params *p = (const exo2_params *)params;
+   const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
+   const double plant_l1 = p->plant.l[0], plant_l2 = p->plant.l[1];
+   const double plant_d1 = p->plant.d[0], plant_d2 = p->plant.d[1];
+   const double plant_I1 = p->plant.I[0], plant_I2 = p->plant.I[1];
+   const double plant_g = p->plant.g;
+   const double ctrl_m1 = p->ctrl.m[0], ctrl_m2 = p->ctrl.m[1];
+   const double ctrl_l1 = p->ctrl.l[0];
+   const double ctrl_d1 = p->ctrl.d[0], ctrl_d2 = p->ctrl.d[1];
+   const double ctrl_I1 = p->ctrl.I[0], ctrl_I2 = p->ctrl.I[1];
+   const double ctrl_g = p->ctrl.g;
+   const double hgo_uses_tauhat = p->hgo_uses_tauhat;
+   const double friction_eps = p->friction_eps;
+   const double kp1 = p->kp[0], kp2 = p->kp[1];
+   const double kd1 = p->kd[0], kd2 = p->kd[1];
+   const double alpha1 = p->alpha[0], alpha2 = p->alpha[1];
+   const double theta1 = p->theta[0], theta2 = p->theta[1];
+   const double tau_load1 = p->tau_load[0], tau_load2 = p->tau_load[1];
+   const double friction_b1 = p->friction_b[0], friction_b2 = p->friction_b[1];
+   const double friction_fc1 = p->friction_fc[0], friction_fc2 = p->friction_fc[1];
+   const double tau_max1 = p->tau_max[0], tau_max2 = p->tau_max[1];
+   const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
+   const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3], qhat1 = state[4];
+   const double what1 = state[5], qhat2 = state[6], what2 = state[7], z1 = state[8], z2 = state[9];
+   const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3], q1d_ddot = ref[4];
+   const double q2d_ddot = ref[5];
+   const double sin_q1 = trig[0], cos_q1 = trig[1], sin_q2 = trig[2], cos_q2 = trig[3], sin_qhat1 = trig[4];
+   const double cos_qhat1 = trig[5], sin_qhat2 = trig[6], cos_qhat2 = trig[7];
+   double q1_del1, q1_del2, q2_del1, q2_del2;
+   if (qdel) {
+      q1_del1 = qdel[0];
+      q1_del2 = qdel[1];
+      q2_del1 = qdel[2];
+      q2_del2 = qdel[3];
+   } else {
+      q1_del1 = state[0] - p->r[0][0] * state[1];
+      q1_del2 = state[0] - p->r[0][1] * state[1];
+      q2_del1 = state[2] - p->r[1][0] * state[3];
+      q2_del2 = state[2] - p->r[1][1] * state[3];
+   }
+   const double x0 = plant_d2*plant_l1*plant_m2;
+   const double x1 = cos_q2*x0;
+   const double x2 = plant_d2*plant_d2;
+   const double x3 = plant_m2*x2;
+   const double x4 = plant_I2 + x3;
+   const double x5 = x1 + x4;
+   const double x6 = plant_m1*(plant_d1*plant_d1);
+   const double x7 = plant_l1*plant_l1;
+   const double x8 = plant_m2*x7;
+   const double x9 = x2*x7*(plant_m2*plant_m2);
+   const double x10 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 + x3*x6 + x9 - x9*cos_q2*cos_q2);
+   const double x11 = sin_q2*x0;
+   const double x12 = -cos_q1*sin_q2 + cos_q2*sin_q1;
+   const double x13 = plant_g*plant_m2;
+   const double x14 = plant_d2*x12*x13;
+   const double x15 = 1.0/friction_eps;
+   const double x16 = k11*q1_del1 + k21*q2_del1;
+   const double x17 = plant_l2*(cos_q1*cos_q2 + sin_q1*sin_q2);
+   const double x18 = k12*q1_del2 + k22*q2_del2;
+   const double x19 = plant_l2*x12;
+   const double x20 = dist_on*(tau_load2 - x16*x17 - x18*x19);
    const double x21 = ctrl_l1*ctrl_m2;
    const double x22 = ctrl_d2*x21;
-   const double x23 = ctrl_d2*ctrl_g*ctrl_m2*x12;
-   const double x24 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
-   const double x25 = ref_amp2*ref_freq2*trig3;
-   const double x26 = ref_amp2*trig2;
-   const double x27 = ref_offset2 + x26;
-   const double x28 = ref_freq2*ref_freq2;
-   const double x29 = x26*x28;
-   const double x30 = alpha2*q2dot;
-   const double x31 = x30 + z2;
-   const double x32 = -kd2*(q2dot - x25) - kp2*(q2 - x27) - x29 - x31;
-   const double x33 = cos_q2*x22;
-   const double x34 = x24 + x33;
-   const double x35 = ref_amp1*ref_freq1*trig1;
-   const double x36 = ref_amp1*trig0;
-   const double x37 = ref_offset1 + x36;
-   const double x38 = ref_freq1*ref_freq1;
-   const double x39 = x36*x38;
-   const double x40 = alpha1*q1dot;
-   const double x41 = x40 + z1;
-   const double x42 = -kd1*(q1dot - x35) - kp1*(q1 - x37) - x39 - x41;
-   const double x43 = x11*x22 + x23 + x24*x32 + x34*x42;
-   const double x44 = fmin(fmax(x43, -tau_max2), tau_max2);
+   const double x23 = sin_qhat2*x22;
+   const double x24 = x23*(what1*what1);
+   const double x25 = ctrl_d2*ctrl_g*ctrl_m2*(-cos_qhat1*sin_qhat2 + cos_qhat2*sin_qhat1);
+   const double x26 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
+   const double x27 = -what2;
+   const double x28 = -qhat2;
+   const double x29 = alpha2*what2 + z2;
+   const double x30 = -kd2*(-q2d_dot - x27) - kp2*(-q2d - x28) + q2d_ddot - x29;
+   const double x31 = cos_qhat2*x22;
+   const double x32 = -x26 - x31;
+   const double x33 = -what1;
+   const double x34 = -qhat1;
+   const double x35 = alpha1*what1 + z1;
+   const double x36 = -kd1*(-q1d_dot - x33) - kp1*(-q1d - x34) + q1d_ddot - x35;
+   const double x37 = fmin(fmax(x24 - x25 + x26*x30 + x32*x36, -tau_max2), tau_max2);
+   const double x38 = x10*(-friction_b2*q2dot - x11*q1dot*q1dot + x14 + x20 + x37 - ((friction_fc2 == 0) ? (
+      0
+   )
+   : (
+      friction_fc2*tanh(q2dot*x15)
+   )));
+   const double x39 = plant_l1*sin_q1;
+   const double x40 = tau_load1 + x16*(cos_q1*plant_l1 + x17) + x18*(x19 + x39);
+   const double x41 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + x26 + 2*x31;
+   const double x42 = ctrl_g*sin_qhat1;
+   const double x43 = ctrl_d1*ctrl_m1*x42 - 2*what1*what2*x23 + x21*x42 + x23*(what2*what2) + x25;
+   const double x44 = fmin(fmax(x30*x32 + x36*x41 + x43, -tau_max1), tau_max1);
    const double x45 = -x44;
-   const double x46 = x10*(dist_on*x20 - friction_b2*q2dot - x0*x11 - x14 - x45 - ((friction_fc2 == 0) ? (
-      0
-   )
-   : (
-      friction_fc2*tanh(q2dot*x15)
-   )));
-   const double x47 = plant_l1*sin_q1;
-   const double x48 = sin_q2*(q2dot*q2dot);
-   const double x49 = tau_load1 + x16*(cos_q1*plant_l1 + x17) + x18*(x19 + x47);
-   const double x50 = ctrl_g*sin_q1;
-   const double x51 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + x24 + 2*x33;
-   const double x52 = ctrl_d1*ctrl_m1*x50 - 2*q1dot*q2dot*sin_q2*x22 + x21*x50 + x22*x48 + x23 + x32*x34 + x42*x51;
-   const double x53 = fmin(fmax(x52, -tau_max1), tau_max1);
-   const double x54 = -x53;
-   const double x55 = x10*(dist_on*x49 - friction_b1*q1dot - plant_d1*plant_g*plant_m1*sin_q1 + 2*plant_d2*plant_l1*plant_m2*q1dot*q2dot*sin_q2 - x0*x48 - x13*x47 - x14 - x54 - ((friction_fc1 == 0) ? (
+   const double x46 = x10*(dist_on*x40 - friction_b1*q1dot - plant_d1*plant_g*plant_m1*sin_q1 + 2*plant_d2*plant_l1*plant_m2*q1dot*q2dot*sin_q2 - x11*q2dot*q2dot - x13*x39 - x14 - x45 - ((friction_fc1 == 0) ? (
       0
    )
    : (
       friction_fc1*tanh(q1dot*x15)
    )));
-   const double x56 = x34*x34;
-   const double x57 = x24*x51;
-   const double x58 = 1.0/(-x56 + x57);
-   const double x59 = kp1*x56;
-   const double x60 = x43 + x45;
-   const double x61 = x52 + x54;
-   const double x62 = kp2*x56;
+   const double x47 = -q1 - x34;
+   const double x48 = 1.0/(x26*x41 - (x32*x32));
+   const double x49 = -x24 + x25 + x37;
+   const double x50 = -x43 - x45;
+   const double x51 = x48*(x26*x50 - x32*x49);
+   const double x52 = -q2 - x28;
+   const double x53 = x48*(-x32*x50 + x41*x49);
    dx[0] = q1dot;
-   dx[1] = x4*x55 + x46*x5;
+   dx[1] = x38*x5 + x4*x46;
    dx[2] = q2dot;
-   dx[3] = x46*(plant_I1 + 2*x1 + x4 + x6 + x8) + x5*x55;
-   dx[4] = -alpha1*x41 - alpha1*x58*(alpha1*q1dot*x56 + kd1*q1dot*x56 - kd1*q1dot*x57 + kd1*ref_amp1*ref_freq1*trig1*x24*x51 - kd1*x35*x56 + kp1*q1*x56 - kp1*q1*x57 + kp1*ref_amp1*trig0*x24*x51 + kp1*ref_offset1*x24*x51 + ref_amp1*trig0*x38*x56 - ref_offset1*x59 - x24*x61 + x34*x60 - x36*x59 - x39*x57 - x40*x57 + x56*z1 - x57*z1);
-   dx[5] = -alpha2*x31 - alpha2*x58*(alpha2*q2dot*x56 + kd2*q2dot*x56 - kd2*q2dot*x57 + kd2*ref_amp2*ref_freq2*trig3*x24*x51 - kd2*x25*x56 + kp2*q2*x56 - kp2*q2*x57 + kp2*ref_amp2*trig2*x24*x51 + kp2*ref_offset2*x24*x51 + ref_amp2*trig2*x28*x56 - ref_offset2*x62 - x26*x62 - x29*x57 - x30*x57 + x34*x61 - x51*x60 + x56*z2 - x57*z2);
+   dx[3] = x38*(plant_I1 + 2*x1 + x4 + x6 + x8) + x46*x5;
+   dx[4] = -2*theta1*x47 - x33;
+   dx[5] = hgo_uses_tauhat*x35 - x47*theta1*theta1 + x51;
+   dx[6] = -2*theta2*x52 - x27;
+   dx[7] = hgo_uses_tauhat*x29 - x52*theta2*theta2 + x53;
+   dx[8] = -alpha1*x35 - alpha1*x51;
+   dx[9] = -alpha2*x29 - alpha2*x53;
    if (out) {
-      out[0] = x53;
-      out[1] = x44;
-      out[2] = dist_on*x49;
-      out[3] = dist_on*x20;
-      out[4] = x41;
-      out[5] = x31;
-      out[6] = x31*x34 + x41*x51;
-      out[7] = x24*x31 + x34*x41;
-      out[8] = x37;
-      out[9] = x35;
-      out[10] = x27;
-      out[11] = x25;
-   }
-}
-
-/* closed loop, section 6.3: HGO (27) -> DO (12) -> flatness law (28-29)
- *   in[10]: q1, q1dot, q2, q2dot, qhat1, what1, qhat2, what2, z1, z2
- *   dx[10]: dq1, dq1dot, dq2, dq2dot, dqhat1, dwhat1, dqhat2, dwhat2, dz1, dz2
- *   out[12] (optional, NULL: not computed): tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
- */
-void exo2_hgo_do_lagrangian(double t, const double * state, const void * params, int dist_on, const double * trig, const double * qdel, double * dx, double * out)
-{
-   (void)t;
-   const exo2_params *p = (const exo2_params *)params;
-   const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
-   const double plant_l1 = p->plant.l[0], plant_l2 = p->plant.l[1];
-   const double plant_d1 = p->plant.d[0], plant_d2 = p->plant.d[1];
-   const double plant_I1 = p->plant.I[0], plant_I2 = p->plant.I[1];
-   const double plant_g = p->plant.g;
-   const double ctrl_m1 = p->ctrl.m[0], ctrl_m2 = p->ctrl.m[1];
-   const double ctrl_l1 = p->ctrl.l[0];
-   const double ctrl_d1 = p->ctrl.d[0], ctrl_d2 = p->ctrl.d[1];
-   const double ctrl_I1 = p->ctrl.I[0], ctrl_I2 = p->ctrl.I[1];
-   const double ctrl_g = p->ctrl.g;
-   const double hgo_uses_tauhat = p->hgo_uses_tauhat;
-   const double kp1 = p->kp[0], kp2 = p->kp[1];
-   const double kd1 = p->kd[0], kd2 = p->kd[1];
-   const double alpha1 = p->alpha[0], alpha2 = p->alpha[1];
-   const double theta1 = p->theta[0], theta2 = p->theta[1];
-   const double ref_amp1 = p->ref_amp[0], ref_amp2 = p->ref_amp[1];
-   const double ref_freq1 = p->ref_freq[0], ref_freq2 = p->ref_freq[1];
-   const double ref_offset1 = p->ref_offset[0], ref_offset2 = p->ref_offset[1];
-   const double tau_load1 = p->tau_load[0], tau_load2 = p->tau_load[1];
-   const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
-   const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3], qhat1 = state[4];
-   const double what1 = state[5], qhat2 = state[6], what2 = state[7], z1 = state[8], z2 = state[9];
-   const double trig0 = trig[0], trig1 = trig[1], trig2 = trig[2], trig3 = trig[3], sin_q1 = trig[4];
-   const double cos_q1 = trig[5], sin_q2 = trig[6], cos_q2 = trig[7], sin_qhat1 = trig[8], cos_qhat1 = trig[9];
-   const double sin_qhat2 = trig[10], cos_qhat2 = trig[11];
-   double q1_del1, q1_del2, q2_del1, q2_del2;
-   if (qdel) {
-      q1_del1 = qdel[0];
-      q1_del2 = qdel[1];
-      q2_del1 = qdel[2];
-      q2_del2 = qdel[3];
-   } else {
-      q1_del1 = state[0] - p->r[0][0] * state[1];
-      q1_del2 = state[0] - p->r[0][1] * state[1];
-      q2_del1 = state[2] - p->r[1][0] * state[3];
-      q2_del2 = state[2] - p->r[1][1] * state[3];
-   }
-   const double x0 = plant_d2*plant_l1*plant_m2;
-   const double x1 = cos_q2*x0;
-   const double x2 = plant_d2*plant_d2;
-   const double x3 = plant_m2*x2;
-   const double x4 = plant_I2 + x3;
-   const double x5 = x1 + x4;
-   const double x6 = plant_m1*(plant_d1*plant_d1);
-   const double x7 = plant_l1*plant_l1;
-   const double x8 = plant_m2*x7;
-   const double x9 = x2*x7*(plant_m2*plant_m2);
-   const double x10 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 + x3*x6 + x9 - x9*cos_q2*cos_q2);
-   const double x11 = k11*q1_del1 + k21*q2_del1;
-   const double x12 = plant_l2*(cos_q1*cos_q2 + sin_q1*sin_q2);
-   const double x13 = k12*q1_del2 + k22*q2_del2;
-   const double x14 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-   const double x15 = plant_l2*x14;
-   const double x16 = dist_on*(tau_load2 - x11*x12 - x13*x15);
-   const double x17 = plant_g*plant_m2;
-   const double x18 = plant_d2*x14*x17;
-   const double x19 = sin_q2*x0;
-   const double x20 = ctrl_l1*ctrl_m2;
-   const double x21 = ctrl_d2*x20;
-   const double x22 = sin_qhat2*x21;
-   const double x23 = ctrl_d2*ctrl_g*ctrl_m2*(-cos_qhat1*sin_qhat2 + cos_qhat2*sin_qhat1);
-   const double x24 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
-   const double x25 = -what2;
-   const double x26 = ref_amp2*ref_freq2*trig3;
-   const double x27 = -qhat2;
-   const double x28 = ref_amp2*trig2;
-   const double x29 = ref_offset2 + x28;
-   const double x30 = alpha2*what2 + z2;
-   const double x31 = x28*(ref_freq2*ref_freq2) + x30;
-   const double x32 = -kd2*(-x25 - x26) - kp2*(-x27 - x29) - x31;
-   const double x33 = cos_qhat2*x21;
-   const double x34 = -x24 - x33;
-   const double x35 = -what1;
-   const double x36 = ref_amp1*ref_freq1*trig1;
-   const double x37 = -qhat1;
-   const double x38 = ref_amp1*trig0;
-   const double x39 = ref_offset1 + x38;
-   const double x40 = alpha1*what1 + z1;
-   const double x41 = x38*(ref_freq1*ref_freq1) + x40;
-   const double x42 = -kd1*(-x35 - x36) - kp1*(-x37 - x39) - x41;
-   const double x43 = x22*(what1*what1) - x23 + x24*x32 + x34*x42;
-   const double x44 = x10*(x16 + x18 - x19*q1dot*q1dot + x43);
-   const double x45 = plant_l1*sin_q1;
-   const double x46 = dist_on*(tau_load1 + x11*(cos_q1*plant_l1 + x12) + x13*(x15 + x45));
-   const double x47 = ctrl_g*sin_qhat1;
-   const double x48 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + x24 + 2*x33;
-   const double x49 = ctrl_d1*ctrl_m1*x47 - 2*what1*what2*x22 + x20*x47 + x22*(what2*what2) + x23 + x32*x34 + x42*x48;
-   const double x50 = x10*(-plant_d1*plant_g*plant_m1*sin_q1 + 2*q1dot*q2dot*x19 - x17*x45 - x18 - x19*q2dot*q2dot + x46 + x49);
-   const double x51 = -q1 - x37;
-   const double x52 = -kd1*ref_amp1*ref_freq1*trig1 + kd1*what1 + kp1*qhat1 - kp1*ref_amp1*trig0 - kp1*ref_offset1 + x41;
-   const double x53 = -q2 - x27;
-   const double x54 = -kd2*ref_amp2*ref_freq2*trig3 + kd2*what2 + kp2*qhat2 - kp2*ref_amp2*trig2 - kp2*ref_offset2 + x31;
-   dx[0] = q1dot;
-   dx[1] = x4*x50 + x44*x5;
-   dx[2] = q2dot;
-   dx[3] = x44*(plant_I1 + 2*x1 + x4 + x6 + x8) + x5*x50;
-   dx[4] = -2*theta1*x51 - x35;
-   dx[5] = hgo_uses_tauhat*x40 - x51*theta1*theta1 - x52;
-   dx[6] = -2*theta2*x53 - x25;
-   dx[7] = hgo_uses_tauhat*x30 - x53*theta2*theta2 - x54;
-   dx[8] = -alpha1*x40 + alpha1*x52;
-   dx[9] = -alpha2*x30 + alpha2*x54;
-   if (out) {
-      out[0] = x49;
-      out[1] = x43;
-      out[2] = x46;
-      out[3] = x16;
-      out[4] = x40;
-      out[5] = x30;
-      out[6] = x30*x34 + x40*x48;
-      out[7] = x24*x30 + x34*x40;
-      out[8] = x39;
-      out[9] = x36;
-      out[10] = x29;
-      out[11] = x26;
-   }
-}
-
-/* closed loop, with plant friction and actuator limit, section 6.3: HGO (27) -> DO (12) -> flatness law (28-29)
- *   in[10]: q1, q1dot, q2, q2dot, qhat1, what1, qhat2, what2, z1, z2
- *   dx[10]: dq1, dq1dot, dq2, dq2dot, dqhat1, dwhat1, dqhat2, dwhat2, dz1, dz2
- *   out[12] (optional, NULL: not computed): tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
- */
-void exo2_hgo_do_lagrangian_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * qdel, double * dx, double * out)
-{
-   (void)t;
-   const exo2_params *p = (const exo2_params *)params;
-   const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
-   const double plant_l1 = p->plant.l[0], plant_l2 = p->plant.l[1];
-   const double plant_d1 = p->plant.d[0], plant_d2 = p->plant.d[1];
-   const double plant_I1 = p->plant.I[0], plant_I2 = p->plant.I[1];
-   const double plant_g = p->plant.g;
-   const double ctrl_m1 = p->ctrl.m[0], ctrl_m2 = p->ctrl.m[1];
-   const double ctrl_l1 = p->ctrl.l[0];
-   const double ctrl_d1 = p->ctrl.d[0], ctrl_d2 = p->ctrl.d[1];
-   const double ctrl_I1 = p->ctrl.I[0], ctrl_I2 = p->ctrl.I[1];
-   const double ctrl_g = p->ctrl.g;
-   const double hgo_uses_tauhat = p->hgo_uses_tauhat;
-   const double friction_eps = p->friction_eps;
-   const double kp1 = p->kp[0], kp2 = p->kp[1];
-   const double kd1 = p->kd[0], kd2 = p->kd[1];
-   const double alpha1 = p->alpha[0], alpha2 = p->alpha[1];
-   const double theta1 = p->theta[0], theta2 = p->theta[1];
-   const double ref_amp1 = p->ref_amp[0], ref_amp2 = p->ref_amp[1];
-   const double ref_freq1 = p->ref_freq[0], ref_freq2 = p->ref_freq[1];
-   const double ref_offset1 = p->ref_offset[0], ref_offset2 = p->ref_offset[1];
-   const double tau_load1 = p->tau_load[0], tau_load2 = p->tau_load[1];
-   const double friction_b1 = p->friction_b[0], friction_b2 = p->friction_b[1];
-   const double friction_fc1 = p->friction_fc[0], friction_fc2 = p->friction_fc[1];
-   const double tau_max1 = p->tau_max[0], tau_max2 = p->tau_max[1];
-   const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
-   const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3], qhat1 = state[4];
-   const double what1 = state[5], qhat2 = state[6], what2 = state[7], z1 = state[8], z2 = state[9];
-   const double trig0 = trig[0], trig1 = trig[1], trig2 = trig[2], trig3 = trig[3], sin_q1 = trig[4];
-   const double cos_q1 = trig[5], sin_q2 = trig[6], cos_q2 = trig[7], sin_qhat1 = trig[8], cos_qhat1 = trig[9];
-   const double sin_qhat2 = trig[10], cos_qhat2 = trig[11];
-   double q1_del1, q1_del2, q2_del1, q2_del2;
-   if (qdel) {
-      q1_del1 = qdel[0];
-      q1_del2 = qdel[1];
-      q2_del1 = qdel[2];
-      q2_del2 = qdel[3];
-   } else {
-      q1_del1 = state[0] - p->r[0][0] * state[1];
-      q1_del2 = state[0] - p->r[0][1] * state[1];
-      q2_del1 = state[2] - p->r[1][0] * state[3];
-      q2_del2 = state[2] - p->r[1][1] * state[3];
-   }
-   const double x0 = plant_d2*plant_l1*plant_m2;
-   const double x1 = cos_q2*x0;
-   const double x2 = plant_d2*plant_d2;
-   const double x3 = plant_m2*x2;
-   const double x4 = plant_I2 + x3;
-   const double x5 = x1 + x4;
-   const double x6 = plant_m1*(plant_d1*plant_d1);
-   const double x7 = plant_l1*plant_l1;
-   const double x8 = plant_m2*x7;
-   const double x9 = x2*x7*(plant_m2*plant_m2);
-   const double x10 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 + x3*x6 + x9 - x9*cos_q2*cos_q2);
-   const double x11 = sin_q2*x0;
-   const double x12 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-   const double x13 = plant_g*plant_m2;
-   const double x14 = plant_d2*x12*x13;
-   const double x15 = 1.0/friction_eps;
-   const double x16 = k11*q1_del1 + k21*q2_del1;
-   const double x17 = plant_l2*(cos_q1*cos_q2 + sin_q1*sin_q2);
-   const double x18 = k12*q1_del2 + k22*q2_del2;
-   const double x19 = plant_l2*x12;
-   const double x20 = dist_on*(tau_load2 - x16*x17 - x18*x19);
-   const double x21 = ctrl_l1*ctrl_m2;
-   const double x22 = ctrl_d2*x21;
-   const double x23 = sin_qhat2*x22;
-   const double x24 = ctrl_d2*ctrl_g*ctrl_m2*(-cos_qhat1*sin_qhat2 + cos_qhat2*sin_qhat1);
-   const double x25 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
-   const double x26 = -what2;
-   const double x27 = ref_amp2*ref_freq2*trig3;
-   const double x28 = -qhat2;
-   const double x29 = ref_amp2*trig2;
-   const double x30 = ref_offset2 + x29;
-   const double x31 = ref_freq2*ref_freq2;
-   const double x32 = x29*x31;
-   const double x33 = alpha2*what2;
-   const double x34 = x33 + z2;
-   const double x35 = -kd2*(-x26 - x27) - kp2*(-x28 - x30) - x32 - x34;
-   const double x36 = cos_qhat2*x22;
-   const double x37 = -x25 - x36;
-   const double x38 = -what1;
-   const double x39 = ref_amp1*ref_freq1*trig1;
-   const double x40 = -qhat1;
-   const double x41 = ref_amp1*trig0;
-   const double x42 = ref_offset1 + x41;
-   const double x43 = ref_freq1*ref_freq1;
-   const double x44 = x41*x43;
-   const double x45 = alpha1*what1;
-   const double x46 = x45 + z1;
-   const double x47 = -kd1*(-x38 - x39) - kp1*(-x40 - x42) - x44 - x46;
-   const double x48 = x23*(what1*what1) - x24 + x25*x35 + x37*x47;
-   const double x49 = fmin(fmax(x48, -tau_max2), tau_max2);
-   const double x50 = x10*(-friction_b2*q2dot - x11*q1dot*q1dot + x14 + x20 + x49 - ((friction_fc2 == 0) ? (
-      0
-   )
-   : (
-      friction_fc2*tanh(q2dot*x15)
-   )));
-   const double x51 = plant_l1*sin_q1;
-   const double x52 = tau_load1 + x16*(cos_q1*plant_l1 + x17) + x18*(x19 + x51);
-   const double x53 = ctrl_g*sin_qhat1;
-   const double x54 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + x25 + 2*x36;
-   const double x55 = ctrl_d1*ctrl_m1*x53 - 2*what1*what2*x23 + x21*x53 + x23*(what2*what2) + x24 + x35*x37 + x47*x54;
-   const double x56 = fmin(fmax(x55, -tau_max1), tau_max1);
-   const double x57 = -x56;
-   const double x58 = x10*(dist_on*x52 - friction_b1*q1dot - plant_d1*plant_g*plant_m1*sin_q1 + 2*plant_d2*plant_l1*plant_m2*q1dot*q2dot*sin_q2 - x11*q2dot*q2dot - x13*x51 - x14 - x57 - ((friction_fc1 == 0) ? (
-      0
-   )
-   : (
-      friction_fc1*tanh(q1dot*x15)
-   )));
-   const double x59 = -q1 - x40;
-   const double x60 = x37*x37;
-   const double x61 = x25*x54;
-   const double x62 = 1.0/(-x60 + x61);
-   const double x63 = kp1*x60;
-   const double x64 = x48 - x49;
-   const double x65 = x55 + x57;
-   const double x66 = x62*(alpha1*what1*x60 + kd1*ref_amp1*ref_freq1*trig1*x25*x54 + kd1*what1*x60 - kd1*what1*x61 - kd1*x39*x60 + kp1*qhat1*x60 - kp1*qhat1*x61 + kp1*ref_amp1*trig0*x25*x54 + kp1*ref_offset1*x25*x54 + ref_amp1*trig0*x43*x60 - ref_offset1*x63 - x25*x65 + x37*x64 - x41*x63 - x44*x61 - x45*x61 + x60*z1 - x61*z1);
-   const double x67 = -q2 - x28;
-   const double x68 = kp2*x60;
-   const double x69 = x62*(alpha2*what2*x60 + kd2*ref_amp2*ref_freq2*trig3*x25*x54 + kd2*what2*x60 - kd2*what2*x61 - kd2*x27*x60 + kp2*qhat2*x60 - kp2*qhat2*x61 + kp2*ref_amp2*trig2*x25*x54 + kp2*ref_offset2*x25*x54 + ref_amp2*trig2*x31*x60 - ref_offset2*x68 - x29*x68 - x32*x61 - x33*x61 + x37*x65 - x54*x64 + x60*z2 - x61*z2);
-   dx[0] = q1dot;
-   dx[1] = x4*x58 + x5*x50;
-   dx[2] = q2dot;
-   dx[3] = x5*x58 + x50*(plant_I1 + 2*x1 + x4 + x6 + x8);
-   dx[4] = -2*theta1*x59 - x38;
-   dx[5] = hgo_uses_tauhat*x46 - x59*theta1*theta1 + x66;
-   dx[6] = -2*theta2*x67 - x26;
-   dx[7] = hgo_uses_tauhat*x34 - x67*theta2*theta2 + x69;
-   dx[8] = -alpha1*x46 - alpha1*x66;
-   dx[9] = -alpha2*x34 - alpha2*x69;
-   if (out) {
-      out[0] = x56;
-      out[1] = x49;
-      out[2] = dist_on*x52;
+      out[0] = x44;
+      out[1] = x37;
+      out[2] = dist_on*x40;
       out[3] = x20;
-      out[4] = x46;
-      out[5] = x34;
-      out[6] = x34*x37 + x46*x54;
-      out[7] = x25*x34 + x37*x46;
-      out[8] = x42;
-      out[9] = x39;
-      out[10] = x30;
-      out[11] = x27;
+      out[4] = x35;
+      out[5] = x29;
+      out[6] = x29*x32 + x35*x41;
+      out[7] = x26*x29 + x32*x35;
+      out[8] = q1d;
+      out[9] = q1d_dot;
+      out[10] = q2d;
+      out[11] = q2d_dot;
    }
 }
 
@@ -2229,7 +2077,7 @@ void exo2_hgo_do_lagrangian_x(double t, const double * state, const void * param
  *   dx[10]: dq1, dq1dot, dq2, dq2dot, dqhat1, dwhat1, dqhat2, dwhat2, dz1, dz2
  *   out[12] (optional, NULL: not computed): tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo2_hgo_do_paper(double t, const double * state, const void * params, int dist_on, const double * trig, const double * qdel, double * dx, double * out)
+void exo2_hgo_do_paper(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
 {
    (void)t;
    const exo2_params *p = (const exo2_params *)params;
@@ -2248,16 +2096,14 @@ void exo2_hgo_do_paper(double t, const double * state, const void * params, int 
    const double kd1 = p->kd[0], kd2 = p->kd[1];
    const double alpha1 = p->alpha[0], alpha2 = p->alpha[1];
    const double theta1 = p->theta[0], theta2 = p->theta[1];
-   const double ref_amp1 = p->ref_amp[0], ref_amp2 = p->ref_amp[1];
-   const double ref_freq1 = p->ref_freq[0], ref_freq2 = p->ref_freq[1];
-   const double ref_offset1 = p->ref_offset[0], ref_offset2 = p->ref_offset[1];
    const double tau_load1 = p->tau_load[0], tau_load2 = p->tau_load[1];
    const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
    const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3], qhat1 = state[4];
    const double what1 = state[5], qhat2 = state[6], what2 = state[7], z1 = state[8], z2 = state[9];
-   const double trig0 = trig[0], trig1 = trig[1], trig2 = trig[2], trig3 = trig[3], sin_q1 = trig[4];
-   const double cos_q1 = trig[5], sin_q2 = trig[6], cos_q2 = trig[7], sin_qhat1 = trig[8], cos_qhat1 = trig[9];
-   const double sin_qhat2 = trig[10], cos_qhat2 = trig[11];
+   const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3], q1d_ddot = ref[4];
+   const double q2d_ddot = ref[5];
+   const double sin_q1 = trig[0], cos_q1 = trig[1], sin_q2 = trig[2], cos_q2 = trig[3], sin_qhat1 = trig[4];
+   const double cos_qhat1 = trig[5], sin_qhat2 = trig[6], cos_qhat2 = trig[7];
    double q1_del1, q1_del2, q2_del1, q2_del2;
    if (qdel) {
       q1_del1 = qdel[0];
@@ -2296,58 +2142,52 @@ void exo2_hgo_do_paper(double t, const double * state, const void * params, int 
    const double x23 = ctrl_d2*ctrl_g*ctrl_m2*(-cos_qhat1*sin_qhat2 + cos_qhat2*sin_qhat1);
    const double x24 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
    const double x25 = -what2;
-   const double x26 = ref_amp2*ref_freq2*trig3;
-   const double x27 = -qhat2;
-   const double x28 = ref_amp2*trig2;
-   const double x29 = ref_offset2 + x28;
-   const double x30 = alpha2*what2 + z2;
-   const double x31 = x28*(ref_freq2*ref_freq2) + x30;
-   const double x32 = -kd2*(-x25 - x26) - kp2*(-x27 - x29) - x31;
-   const double x33 = cos_qhat2*x21;
-   const double x34 = x24 + x33;
-   const double x35 = -what1;
-   const double x36 = ref_amp1*ref_freq1*trig1;
-   const double x37 = -qhat1;
-   const double x38 = ref_amp1*trig0;
-   const double x39 = ref_offset1 + x38;
-   const double x40 = alpha1*what1 + z1;
-   const double x41 = x38*(ref_freq1*ref_freq1) + x40;
-   const double x42 = -kd1*(-x35 - x36) - kp1*(-x37 - x39) - x41;
-   const double x43 = x22*(what1*what1) + x23 + x24*x32 + x34*x42;
-   const double x44 = x10*(x16 + x18 - x19*q1dot*q1dot + x43);
-   const double x45 = plant_l1*sin_q1;
-   const double x46 = dist_on*(tau_load1 + x11*(cos_q1*plant_l1 + x12) + x13*(x15 + x45));
-   const double x47 = ctrl_g*sin_qhat1;
-   const double x48 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + x24 + 2*x33;
-   const double x49 = ctrl_d1*ctrl_m1*x47 - 2*what1*what2*x22 + x20*x47 + x22*(what2*what2) + x23 + x32*x34 + x42*x48;
-   const double x50 = x10*(-plant_d1*plant_g*plant_m1*sin_q1 + 2*q1dot*q2dot*x19 - x17*x45 + x18 - x19*q2dot*q2dot + x46 + x49);
-   const double x51 = -q1 - x37;
-   const double x52 = -kd1*ref_amp1*ref_freq1*trig1 + kd1*what1 + kp1*qhat1 - kp1*ref_amp1*trig0 - kp1*ref_offset1 + x41;
-   const double x53 = -q2 - x27;
-   const double x54 = -kd2*ref_amp2*ref_freq2*trig3 + kd2*what2 + kp2*qhat2 - kp2*ref_amp2*trig2 - kp2*ref_offset2 + x31;
+   const double x26 = -qhat2;
+   const double x27 = alpha2*what2 + z2;
+   const double x28 = -q2d_ddot + x27;
+   const double x29 = -kd2*(-q2d_dot - x25) - kp2*(-q2d - x26) - x28;
+   const double x30 = cos_qhat2*x21;
+   const double x31 = x24 + x30;
+   const double x32 = -what1;
+   const double x33 = -qhat1;
+   const double x34 = alpha1*what1 + z1;
+   const double x35 = -q1d_ddot + x34;
+   const double x36 = -kd1*(-q1d_dot - x32) - kp1*(-q1d - x33) - x35;
+   const double x37 = x22*(what1*what1) + x23 + x24*x29 + x31*x36;
+   const double x38 = x10*(x16 + x18 - x19*q1dot*q1dot + x37);
+   const double x39 = plant_l1*sin_q1;
+   const double x40 = dist_on*(tau_load1 + x11*(cos_q1*plant_l1 + x12) + x13*(x15 + x39));
+   const double x41 = ctrl_g*sin_qhat1;
+   const double x42 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + x24 + 2*x30;
+   const double x43 = ctrl_d1*ctrl_m1*x41 - 2*what1*what2*x22 + x20*x41 + x22*(what2*what2) + x23 + x29*x31 + x36*x42;
+   const double x44 = x10*(-plant_d1*plant_g*plant_m1*sin_q1 + 2*q1dot*q2dot*x19 - x17*x39 + x18 - x19*q2dot*q2dot + x40 + x43);
+   const double x45 = -q1 - x33;
+   const double x46 = -kd1*q1d_dot + kd1*what1 - kp1*q1d + kp1*qhat1 + x35;
+   const double x47 = -q2 - x26;
+   const double x48 = -kd2*q2d_dot + kd2*what2 - kp2*q2d + kp2*qhat2 + x28;
    dx[0] = q1dot;
-   dx[1] = x4*x50 + x44*x5;
+   dx[1] = x38*x5 + x4*x44;
    dx[2] = q2dot;
-   dx[3] = x44*(plant_I1 + 2*x1 + x4 + x6 + x8) + x5*x50;
-   dx[4] = -2*theta1*x51 - x35;
-   dx[5] = hgo_uses_tauhat*x40 - x51*theta1*theta1 - x52;
-   dx[6] = -2*theta2*x53 - x25;
-   dx[7] = hgo_uses_tauhat*x30 - x53*theta2*theta2 - x54;
-   dx[8] = -alpha1*x40 + alpha1*x52;
-   dx[9] = -alpha2*x30 + alpha2*x54;
+   dx[3] = x38*(plant_I1 + 2*x1 + x4 + x6 + x8) + x44*x5;
+   dx[4] = -2*theta1*x45 - x32;
+   dx[5] = hgo_uses_tauhat*x34 - x45*theta1*theta1 - x46;
+   dx[6] = -2*theta2*x47 - x25;
+   dx[7] = hgo_uses_tauhat*x27 - x47*theta2*theta2 - x48;
+   dx[8] = -alpha1*x34 + alpha1*x46;
+   dx[9] = -alpha2*x27 + alpha2*x48;
    if (out) {
-      out[0] = x49;
-      out[1] = x43;
-      out[2] = x46;
+      out[0] = x43;
+      out[1] = x37;
+      out[2] = x40;
       out[3] = x16;
-      out[4] = x40;
-      out[5] = x30;
-      out[6] = x30*x34 + x40*x48;
-      out[7] = x24*x30 + x34*x40;
-      out[8] = x39;
-      out[9] = x36;
-      out[10] = x29;
-      out[11] = x26;
+      out[4] = x34;
+      out[5] = x27;
+      out[6] = x27*x31 + x34*x42;
+      out[7] = x24*x27 + x31*x34;
+      out[8] = q1d;
+      out[9] = q1d_dot;
+      out[10] = q2d;
+      out[11] = q2d_dot;
    }
 }
 
@@ -2356,7 +2196,7 @@ void exo2_hgo_do_paper(double t, const double * state, const void * params, int 
  *   dx[10]: dq1, dq1dot, dq2, dq2dot, dqhat1, dwhat1, dqhat2, dwhat2, dz1, dz2
  *   out[12] (optional, NULL: not computed): tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo2_hgo_do_paper_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * qdel, double * dx, double * out)
+void exo2_hgo_do_paper_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
 {
    (void)t;
    const exo2_params *p = (const exo2_params *)params;
@@ -2376,9 +2216,6 @@ void exo2_hgo_do_paper_x(double t, const double * state, const void * params, in
    const double kd1 = p->kd[0], kd2 = p->kd[1];
    const double alpha1 = p->alpha[0], alpha2 = p->alpha[1];
    const double theta1 = p->theta[0], theta2 = p->theta[1];
-   const double ref_amp1 = p->ref_amp[0], ref_amp2 = p->ref_amp[1];
-   const double ref_freq1 = p->ref_freq[0], ref_freq2 = p->ref_freq[1];
-   const double ref_offset1 = p->ref_offset[0], ref_offset2 = p->ref_offset[1];
    const double tau_load1 = p->tau_load[0], tau_load2 = p->tau_load[1];
    const double friction_b1 = p->friction_b[0], friction_b2 = p->friction_b[1];
    const double friction_fc1 = p->friction_fc[0], friction_fc2 = p->friction_fc[1];
@@ -2386,9 +2223,10 @@ void exo2_hgo_do_paper_x(double t, const double * state, const void * params, in
    const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
    const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3], qhat1 = state[4];
    const double what1 = state[5], qhat2 = state[6], what2 = state[7], z1 = state[8], z2 = state[9];
-   const double trig0 = trig[0], trig1 = trig[1], trig2 = trig[2], trig3 = trig[3], sin_q1 = trig[4];
-   const double cos_q1 = trig[5], sin_q2 = trig[6], cos_q2 = trig[7], sin_qhat1 = trig[8], cos_qhat1 = trig[9];
-   const double sin_qhat2 = trig[10], cos_qhat2 = trig[11];
+   const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3], q1d_ddot = ref[4];
+   const double q2d_ddot = ref[5];
+   const double sin_q1 = trig[0], cos_q1 = trig[1], sin_q2 = trig[2], cos_q2 = trig[3], sin_qhat1 = trig[4];
+   const double cos_qhat1 = trig[5], sin_qhat2 = trig[6], cos_qhat2 = trig[7];
    double q1_del1, q1_del2, q2_del1, q2_del2;
    if (qdel) {
       q1_del1 = qdel[0];
@@ -2422,89 +2260,73 @@ void exo2_hgo_do_paper_x(double t, const double * state, const void * params, in
    const double x18 = k12*q1_del2 + k22*q2_del2;
    const double x19 = plant_l2*x12;
    const double x20 = tau_load2 - x16*x17 - x18*x19;
-   const double x21 = ctrl_l1*ctrl_m2;
-   const double x22 = ctrl_d2*x21;
-   const double x23 = sin_qhat2*x22;
-   const double x24 = ctrl_d2*ctrl_g*ctrl_m2*(-cos_qhat1*sin_qhat2 + cos_qhat2*sin_qhat1);
-   const double x25 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
-   const double x26 = -what2;
-   const double x27 = ref_amp2*ref_freq2*trig3;
-   const double x28 = -qhat2;
-   const double x29 = ref_amp2*trig2;
-   const double x30 = ref_offset2 + x29;
-   const double x31 = ref_freq2*ref_freq2;
-   const double x32 = x29*x31;
-   const double x33 = alpha2*what2;
-   const double x34 = x33 + z2;
-   const double x35 = -kd2*(-x26 - x27) - kp2*(-x28 - x30) - x32 - x34;
-   const double x36 = cos_qhat2*x22;
-   const double x37 = x25 + x36;
-   const double x38 = -what1;
-   const double x39 = ref_amp1*ref_freq1*trig1;
-   const double x40 = -qhat1;
-   const double x41 = ref_amp1*trig0;
-   const double x42 = ref_offset1 + x41;
-   const double x43 = ref_freq1*ref_freq1;
-   const double x44 = x41*x43;
-   const double x45 = alpha1*what1;
-   const double x46 = x45 + z1;
-   const double x47 = -kd1*(-x38 - x39) - kp1*(-x40 - x42) - x44 - x46;
-   const double x48 = x23*(what1*what1) + x24 + x25*x35 + x37*x47;
-   const double x49 = fmin(fmax(x48, -tau_max2), tau_max2);
-   const double x50 = -x49;
-   const double x51 = x10*(dist_on*x20 - friction_b2*q2dot - x11*q1dot*q1dot - x14 - x50 - ((friction_fc2 == 0) ? (
+   const double x21 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
+   const double x22 = -what2;
+   const double x23 = -qhat2;
+   const double x24 = alpha2*what2 + z2;
+   const double x25 = -kd2*(-q2d_dot - x22) - kp2*(-q2d - x23) + q2d_ddot - x24;
+   const double x26 = ctrl_l1*ctrl_m2;
+   const double x27 = ctrl_d2*x26;
+   const double x28 = cos_qhat2*x27;
+   const double x29 = x21 + x28;
+   const double x30 = -what1;
+   const double x31 = -qhat1;
+   const double x32 = alpha1*what1 + z1;
+   const double x33 = -kd1*(-q1d_dot - x30) - kp1*(-q1d - x31) + q1d_ddot - x32;
+   const double x34 = ctrl_d2*ctrl_g*ctrl_m2*(-cos_qhat1*sin_qhat2 + cos_qhat2*sin_qhat1);
+   const double x35 = sin_qhat2*x27;
+   const double x36 = x34 + x35*(what1*what1);
+   const double x37 = fmin(fmax(x21*x25 + x29*x33 + x36, -tau_max2), tau_max2);
+   const double x38 = -x37;
+   const double x39 = x10*(dist_on*x20 - friction_b2*q2dot - x11*q1dot*q1dot - x14 - x38 - ((friction_fc2 == 0) ? (
       0
    )
    : (
       friction_fc2*tanh(q2dot*x15)
    )));
-   const double x52 = plant_l1*sin_q1;
-   const double x53 = tau_load1 + x16*(cos_q1*plant_l1 + x17) + x18*(x19 + x52);
-   const double x54 = ctrl_g*sin_qhat1;
-   const double x55 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + x25 + 2*x36;
-   const double x56 = ctrl_d1*ctrl_m1*x54 - 2*what1*what2*x23 + x21*x54 + x23*(what2*what2) + x24 + x35*x37 + x47*x55;
-   const double x57 = fmin(fmax(x56, -tau_max1), tau_max1);
-   const double x58 = -x57;
-   const double x59 = x10*(dist_on*x53 - friction_b1*q1dot - plant_d1*plant_g*plant_m1*sin_q1 + 2*plant_d2*plant_l1*plant_m2*q1dot*q2dot*sin_q2 - x11*q2dot*q2dot - x13*x52 - x14 - x58 - ((friction_fc1 == 0) ? (
+   const double x40 = plant_l1*sin_q1;
+   const double x41 = tau_load1 + x16*(cos_q1*plant_l1 + x17) + x18*(x19 + x40);
+   const double x42 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + x21 + 2*x28;
+   const double x43 = ctrl_g*sin_qhat1;
+   const double x44 = ctrl_d1*ctrl_m1*x43 - 2*what1*what2*x35 + x26*x43 + x34 + x35*(what2*what2);
+   const double x45 = fmin(fmax(x25*x29 + x33*x42 + x44, -tau_max1), tau_max1);
+   const double x46 = -x45;
+   const double x47 = x10*(dist_on*x41 - friction_b1*q1dot - plant_d1*plant_g*plant_m1*sin_q1 + 2*plant_d2*plant_l1*plant_m2*q1dot*q2dot*sin_q2 - x11*q2dot*q2dot - x13*x40 - x14 - x46 - ((friction_fc1 == 0) ? (
       0
    )
    : (
       friction_fc1*tanh(q1dot*x15)
    )));
-   const double x60 = -q1 - x40;
-   const double x61 = x37*x37;
-   const double x62 = x25*x55;
-   const double x63 = 1.0/(-x61 + x62);
-   const double x64 = kp1*x61;
-   const double x65 = x48 + x50;
-   const double x66 = x56 + x58;
-   const double x67 = x63*(alpha1*what1*x61 + kd1*ref_amp1*ref_freq1*trig1*x25*x55 + kd1*what1*x61 - kd1*what1*x62 - kd1*x39*x61 + kp1*qhat1*x61 - kp1*qhat1*x62 + kp1*ref_amp1*trig0*x25*x55 + kp1*ref_offset1*x25*x55 + ref_amp1*trig0*x43*x61 - ref_offset1*x64 - x25*x66 + x37*x65 - x41*x64 - x44*x62 - x45*x62 + x61*z1 - x62*z1);
-   const double x68 = -q2 - x28;
-   const double x69 = kp2*x61;
-   const double x70 = x63*(alpha2*what2*x61 + kd2*ref_amp2*ref_freq2*trig3*x25*x55 + kd2*what2*x61 - kd2*what2*x62 - kd2*x27*x61 + kp2*qhat2*x61 - kp2*qhat2*x62 + kp2*ref_amp2*trig2*x25*x55 + kp2*ref_offset2*x25*x55 + ref_amp2*trig2*x31*x61 - ref_offset2*x69 - x29*x69 - x32*x62 - x33*x62 + x37*x66 - x55*x65 + x61*z2 - x62*z2);
+   const double x48 = -q1 - x31;
+   const double x49 = 1.0/(x21*x42 - (x29*x29));
+   const double x50 = -x36 - x38;
+   const double x51 = -x44 - x46;
+   const double x52 = x49*(x21*x51 - x29*x50);
+   const double x53 = -q2 - x23;
+   const double x54 = x49*(-x29*x51 + x42*x50);
    dx[0] = q1dot;
-   dx[1] = x4*x59 + x5*x51;
+   dx[1] = x39*x5 + x4*x47;
    dx[2] = q2dot;
-   dx[3] = x5*x59 + x51*(plant_I1 + 2*x1 + x4 + x6 + x8);
-   dx[4] = -2*theta1*x60 - x38;
-   dx[5] = hgo_uses_tauhat*x46 - x60*theta1*theta1 + x67;
-   dx[6] = -2*theta2*x68 - x26;
-   dx[7] = hgo_uses_tauhat*x34 - x68*theta2*theta2 + x70;
-   dx[8] = -alpha1*x46 - alpha1*x67;
-   dx[9] = -alpha2*x34 - alpha2*x70;
+   dx[3] = x39*(plant_I1 + 2*x1 + x4 + x6 + x8) + x47*x5;
+   dx[4] = -2*theta1*x48 - x30;
+   dx[5] = hgo_uses_tauhat*x32 - x48*theta1*theta1 + x52;
+   dx[6] = -2*theta2*x53 - x22;
+   dx[7] = hgo_uses_tauhat*x24 - x53*theta2*theta2 + x54;
+   dx[8] = -alpha1*x32 - alpha1*x52;
+   dx[9] = -alpha2*x24 - alpha2*x54;
    if (out) {
-      out[0] = x57;
-      out[1] = x49;
-      out[2] = dist_on*x53;
+      out[0] = x45;
+      out[1] = x37;
+      out[2] = dist_on*x41;
       out[3] = dist_on*x20;
-      out[4] = x46;
-      out[5] = x34;
-      out[6] = x34*x37 + x46*x55;
-      out[7] = x25*x34 + x37*x46;
-      out[8] = x42;
-      out[9] = x39;
-      out[10] = x30;
-      out[11] = x27;
+      out[4] = x32;
+      out[5] = x24;
+      out[6] = x24*x29 + x32*x42;
+      out[7] = x21*x24 + x29*x32;
+      out[8] = q1d;
+      out[9] = q1d_dot;
+      out[10] = q2d;
+      out[11] = q2d_dot;
    }
 }
 
@@ -2513,7 +2335,7 @@ void exo2_hgo_do_paper_x(double t, const double * state, const void * params, in
  *   dx[6]: dq1, dq1dot, dq2, dq2dot, dxi1, dxi2
  *   out[12] (optional, NULL: not computed): tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo2_do_full_state_momentum_lagrangian(double t, const double * state, const void * params, int dist_on, const double * trig, const double * qdel, double * dx, double * out)
+void exo2_do_full_state_momentum_lagrangian(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
 {
    (void)t;
    const exo2_params *p = (const exo2_params *)params;
@@ -2530,14 +2352,12 @@ void exo2_do_full_state_momentum_lagrangian(double t, const double * state, cons
    const double kp1 = p->kp[0], kp2 = p->kp[1];
    const double kd1 = p->kd[0], kd2 = p->kd[1];
    const double alpha1 = p->alpha[0], alpha2 = p->alpha[1];
-   const double ref_amp1 = p->ref_amp[0], ref_amp2 = p->ref_amp[1];
-   const double ref_freq1 = p->ref_freq[0], ref_freq2 = p->ref_freq[1];
-   const double ref_offset1 = p->ref_offset[0], ref_offset2 = p->ref_offset[1];
    const double tau_load1 = p->tau_load[0], tau_load2 = p->tau_load[1];
    const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
    const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3], xi1 = state[4], xi2 = state[5];
-   const double trig0 = trig[0], trig1 = trig[1], trig2 = trig[2], trig3 = trig[3], sin_q1 = trig[4];
-   const double cos_q1 = trig[5], sin_q2 = trig[6], cos_q2 = trig[7];
+   const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3], q1d_ddot = ref[4];
+   const double q2d_ddot = ref[5];
+   const double sin_q1 = trig[0], cos_q1 = trig[1], sin_q2 = trig[2], cos_q2 = trig[3];
    double q1_del1, q1_del2, q2_del1, q2_del2;
    if (qdel) {
       q1_del1 = qdel[0];
@@ -2581,54 +2401,48 @@ void exo2_do_full_state_momentum_lagrangian(double t, const double * state, cons
    const double x28 = -x27;
    const double x29 = alpha2*(q1dot*x28 + q2dot*x23 - xi2);
    const double x30 = ctrl_d2*ctrl_g*ctrl_m2*x15;
-   const double x31 = ref_amp2*trig2;
-   const double x32 = ref_amp2*ref_freq2*trig3;
-   const double x33 = ref_offset2 + x31;
-   const double x34 = -kd2*(q2dot - x32) - kp2*(q2 - x33) - x31*ref_freq2*ref_freq2;
-   const double x35 = ref_amp1*trig0;
-   const double x36 = ref_amp1*ref_freq1*trig1;
-   const double x37 = ref_offset1 + x35;
-   const double x38 = -kd1*(q1dot - x36) - kp1*(q1 - x37) - x35*ref_freq1*ref_freq1;
-   const double x39 = x20*x25 + x23*x34 + x28*x38;
-   const double x40 = -x29 - x30 + x39;
-   const double x41 = x11*(-x0*x20 + x17 + x19 + x40);
-   const double x42 = plant_l1*sin_q1;
-   const double x43 = dist_on*(tau_load1 + x12*(cos_q1*plant_l1 + x13) + x14*(x16 + x42));
-   const double x44 = sin_q2*(q2dot*q2dot);
-   const double x45 = 2*q1dot;
-   const double x46 = ctrl_m1*(ctrl_d1*ctrl_d1);
-   const double x47 = ctrl_l1*ctrl_l1;
-   const double x48 = ctrl_m2*x47;
-   const double x49 = ctrl_I1 + x23 + 2*x26 + x46 + x48;
-   const double x50 = alpha1*(q1dot*x49 + q2dot*x28 - xi1);
-   const double x51 = ctrl_g*sin_q1;
-   const double x52 = sin_q2*x25;
-   const double x53 = -q2dot*x45*x52 + x25*x44 + x28*x34 + x38*x49;
-   const double x54 = ctrl_d1*ctrl_m1*x51 + x24*x51 + x30 - x50 + x53;
-   const double x55 = x11*(-plant_d1*plant_g*plant_m1*sin_q1 + q2dot*sin_q2*x0*x45 - x0*x44 - x18*x42 - x19 + x43 + x54);
+   const double x31 = -kd2*(-q2d_dot + q2dot) - kp2*(q2 - q2d) + q2d_ddot;
+   const double x32 = -kd1*(-q1d_dot + q1dot) - kp1*(q1 - q1d) + q1d_ddot;
+   const double x33 = x20*x25 + x23*x31 + x28*x32;
+   const double x34 = -x29 - x30 + x33;
+   const double x35 = x11*(-x0*x20 + x17 + x19 + x34);
+   const double x36 = plant_l1*sin_q1;
+   const double x37 = dist_on*(tau_load1 + x12*(cos_q1*plant_l1 + x13) + x14*(x16 + x36));
+   const double x38 = sin_q2*(q2dot*q2dot);
+   const double x39 = 2*q1dot;
+   const double x40 = ctrl_m1*(ctrl_d1*ctrl_d1);
+   const double x41 = ctrl_l1*ctrl_l1;
+   const double x42 = ctrl_m2*x41;
+   const double x43 = ctrl_I1 + x23 + 2*x26 + x40 + x42;
+   const double x44 = alpha1*(q1dot*x43 + q2dot*x28 - xi1);
+   const double x45 = ctrl_g*sin_q1;
+   const double x46 = sin_q2*x25;
+   const double x47 = -q2dot*x39*x46 + x25*x38 + x28*x31 + x32*x43;
+   const double x48 = ctrl_d1*ctrl_m1*x45 + x24*x45 + x30 - x44 + x47;
+   const double x49 = x11*(-plant_d1*plant_g*plant_m1*sin_q1 + q2dot*sin_q2*x0*x39 - x0*x38 - x18*x36 - x19 + x37 + x48);
    dx[0] = q1dot;
-   dx[1] = x4*x55 + x41*x5;
+   dx[1] = x35*x5 + x4*x49;
    dx[2] = q2dot;
-   dx[3] = x41*(plant_I1 + 2*x1 + x4 + x6 + x8) + x5*x55;
-   dx[4] = x53;
-   dx[5] = q1dot*(ctrl_d2*ctrl_l1*ctrl_m2*q2dot*sin_q2 - q1dot*x52) + x39;
+   dx[3] = x35*(plant_I1 + 2*x1 + x4 + x6 + x8) + x49*x5;
+   dx[4] = x47;
+   dx[5] = q1dot*(ctrl_d2*ctrl_l1*ctrl_m2*q2dot*sin_q2 - q1dot*x46) + x33;
    if (out) {
-      const double x56 = x21*x47*(ctrl_m2*ctrl_m2);
-      const double x57 = 1.0/(ctrl_I1*ctrl_I2 + ctrl_I1*x22 + ctrl_I2*x46 + ctrl_I2*x48 - x10*x56 + x22*x46 + x56);
-      const double x58 = x29*x57;
-      const double x59 = x50*x57;
-      out[0] = x54;
-      out[1] = x40;
-      out[2] = x43;
+      const double x50 = x21*x41*(ctrl_m2*ctrl_m2);
+      const double x51 = 1.0/(ctrl_I1*ctrl_I2 + ctrl_I1*x22 + ctrl_I2*x40 + ctrl_I2*x42 - x10*x50 + x22*x40 + x50);
+      const double x52 = x29*x51;
+      const double x53 = x44*x51;
+      out[0] = x48;
+      out[1] = x34;
+      out[2] = x37;
       out[3] = x17;
-      out[4] = x23*x59 + x27*x58;
-      out[5] = x27*x59 + x49*x58;
-      out[6] = x50;
+      out[4] = x23*x53 + x27*x52;
+      out[5] = x27*x53 + x43*x52;
+      out[6] = x44;
       out[7] = x29;
-      out[8] = x37;
-      out[9] = x36;
-      out[10] = x33;
-      out[11] = x32;
+      out[8] = q1d;
+      out[9] = q1d_dot;
+      out[10] = q2d;
+      out[11] = q2d_dot;
    }
 }
 
@@ -2637,7 +2451,7 @@ void exo2_do_full_state_momentum_lagrangian(double t, const double * state, cons
  *   dx[6]: dq1, dq1dot, dq2, dq2dot, dxi1, dxi2
  *   out[12] (optional, NULL: not computed): tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo2_do_full_state_momentum_lagrangian_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * qdel, double * dx, double * out)
+void exo2_do_full_state_momentum_lagrangian_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
 {
    (void)t;
    const exo2_params *p = (const exo2_params *)params;
@@ -2655,17 +2469,15 @@ void exo2_do_full_state_momentum_lagrangian_x(double t, const double * state, co
    const double kp1 = p->kp[0], kp2 = p->kp[1];
    const double kd1 = p->kd[0], kd2 = p->kd[1];
    const double alpha1 = p->alpha[0], alpha2 = p->alpha[1];
-   const double ref_amp1 = p->ref_amp[0], ref_amp2 = p->ref_amp[1];
-   const double ref_freq1 = p->ref_freq[0], ref_freq2 = p->ref_freq[1];
-   const double ref_offset1 = p->ref_offset[0], ref_offset2 = p->ref_offset[1];
    const double tau_load1 = p->tau_load[0], tau_load2 = p->tau_load[1];
    const double friction_b1 = p->friction_b[0], friction_b2 = p->friction_b[1];
    const double friction_fc1 = p->friction_fc[0], friction_fc2 = p->friction_fc[1];
    const double tau_max1 = p->tau_max[0], tau_max2 = p->tau_max[1];
    const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
    const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3], xi1 = state[4], xi2 = state[5];
-   const double trig0 = trig[0], trig1 = trig[1], trig2 = trig[2], trig3 = trig[3], sin_q1 = trig[4];
-   const double cos_q1 = trig[5], sin_q2 = trig[6], cos_q2 = trig[7];
+   const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3], q1d_ddot = ref[4];
+   const double q2d_ddot = ref[5];
+   const double sin_q1 = trig[0], cos_q1 = trig[1], sin_q2 = trig[2], cos_q2 = trig[3];
    double q1_del1, q1_del2, q2_del1, q2_del2;
    if (qdel) {
       q1_del1 = qdel[0];
@@ -2706,67 +2518,61 @@ void exo2_do_full_state_momentum_lagrangian_x(double t, const double * state, co
    const double x25 = ctrl_d2*ctrl_d2;
    const double x26 = ctrl_m2*x25;
    const double x27 = ctrl_I2 + x26;
-   const double x28 = cos_q2*x23;
-   const double x29 = x27 + x28;
-   const double x30 = -x29;
-   const double x31 = alpha2*(q1dot*x30 + q2dot*x27 - xi2);
-   const double x32 = ref_amp2*trig2;
-   const double x33 = ref_amp2*ref_freq2*trig3;
-   const double x34 = ref_offset2 + x32;
-   const double x35 = -kd2*(q2dot - x33) - kp2*(q2 - x34) - x32*ref_freq2*ref_freq2;
-   const double x36 = ref_amp1*trig0;
-   const double x37 = ref_amp1*ref_freq1*trig1;
-   const double x38 = ref_offset1 + x36;
-   const double x39 = -kd1*(q1dot - x37) - kp1*(q1 - x38) - x36*ref_freq1*ref_freq1;
-   const double x40 = fmin(fmax(x12*x23 - x24 + x27*x35 + x30*x39 - x31, -tau_max2), tau_max2);
-   const double x41 = x11*(-friction_b2*q2dot - x0*x12 + x15 + x21 + x40 - ((friction_fc2 == 0) ? (
+   const double x28 = -kd2*(-q2d_dot + q2dot) - kp2*(q2 - q2d) + q2d_ddot;
+   const double x29 = cos_q2*x23;
+   const double x30 = x27 + x29;
+   const double x31 = -x30;
+   const double x32 = alpha2*(q1dot*x31 + q2dot*x27 - xi2);
+   const double x33 = -kd1*(-q1d_dot + q1dot) - kp1*(q1 - q1d) + q1d_ddot;
+   const double x34 = fmin(fmax(x12*x23 - x24 + x27*x28 + x31*x33 - x32, -tau_max2), tau_max2);
+   const double x35 = x11*(-friction_b2*q2dot - x0*x12 + x15 + x21 + x34 - ((friction_fc2 == 0) ? (
       0
    )
    : (
       friction_fc2*tanh(q2dot*x16)
    )));
-   const double x42 = plant_l1*sin_q1;
-   const double x43 = sin_q2*(q2dot*q2dot);
-   const double x44 = tau_load1 + x17*(cos_q1*plant_l1 + x18) + x19*(x20 + x42);
-   const double x45 = ctrl_m1*(ctrl_d1*ctrl_d1);
-   const double x46 = ctrl_l1*ctrl_l1;
-   const double x47 = ctrl_m2*x46;
-   const double x48 = ctrl_I1 + x27 + 2*x28 + x45 + x47;
-   const double x49 = sin_q2*x23;
-   const double x50 = alpha1*(q1dot*x48 + q2dot*x30 - xi1);
-   const double x51 = ctrl_g*sin_q1;
-   const double x52 = ctrl_d1*ctrl_m1*x51 + x22*x51 + x24 - x50;
-   const double x53 = fmin(fmax(-2*q1dot*q2dot*x49 + x23*x43 + x30*x35 + x39*x48 + x52, -tau_max1), tau_max1);
-   const double x54 = -x53;
-   const double x55 = x11*(dist_on*x44 - friction_b1*q1dot - plant_d1*plant_g*plant_m1*sin_q1 + 2*plant_d2*plant_l1*plant_m2*q1dot*q2dot*sin_q2 - x0*x43 - x14*x42 - x15 - x54 - ((friction_fc1 == 0) ? (
+   const double x36 = plant_l1*sin_q1;
+   const double x37 = sin_q2*(q2dot*q2dot);
+   const double x38 = tau_load1 + x17*(cos_q1*plant_l1 + x18) + x19*(x20 + x36);
+   const double x39 = ctrl_m1*(ctrl_d1*ctrl_d1);
+   const double x40 = ctrl_l1*ctrl_l1;
+   const double x41 = ctrl_m2*x40;
+   const double x42 = ctrl_I1 + x27 + 2*x29 + x39 + x41;
+   const double x43 = sin_q2*x23;
+   const double x44 = alpha1*(q1dot*x42 + q2dot*x31 - xi1);
+   const double x45 = ctrl_g*sin_q1;
+   const double x46 = ctrl_d1*ctrl_m1*x45 + x22*x45 + x24 - x44;
+   const double x47 = fmin(fmax(-2*q1dot*q2dot*x43 + x23*x37 + x28*x31 + x33*x42 + x46, -tau_max1), tau_max1);
+   const double x48 = -x47;
+   const double x49 = x11*(dist_on*x38 - friction_b1*q1dot - plant_d1*plant_g*plant_m1*sin_q1 + 2*plant_d2*plant_l1*plant_m2*q1dot*q2dot*sin_q2 - x0*x37 - x14*x36 - x15 - x48 - ((friction_fc1 == 0) ? (
       0
    )
    : (
       friction_fc1*tanh(q1dot*x16)
    )));
    dx[0] = q1dot;
-   dx[1] = x4*x55 + x41*x5;
+   dx[1] = x35*x5 + x4*x49;
    dx[2] = q2dot;
-   dx[3] = x41*(plant_I1 + 2*x1 + x4 + x6 + x8) + x5*x55;
-   dx[4] = -x52 - x54;
-   dx[5] = q1dot*(ctrl_d2*ctrl_l1*ctrl_m2*q2dot*sin_q2 - q1dot*x49) + x24 + x31 + x40;
+   dx[3] = x35*(plant_I1 + 2*x1 + x4 + x6 + x8) + x49*x5;
+   dx[4] = -x46 - x48;
+   dx[5] = q1dot*(ctrl_d2*ctrl_l1*ctrl_m2*q2dot*sin_q2 - q1dot*x43) + x24 + x32 + x34;
    if (out) {
-      const double x56 = x25*x46*(ctrl_m2*ctrl_m2);
-      const double x57 = 1.0/(ctrl_I1*ctrl_I2 + ctrl_I1*x26 + ctrl_I2*x45 + ctrl_I2*x47 - x10*x56 + x26*x45 + x56);
-      const double x58 = x31*x57;
-      const double x59 = x50*x57;
-      out[0] = x53;
-      out[1] = x40;
-      out[2] = dist_on*x44;
+      const double x50 = x25*x40*(ctrl_m2*ctrl_m2);
+      const double x51 = 1.0/(ctrl_I1*ctrl_I2 + ctrl_I1*x26 + ctrl_I2*x39 + ctrl_I2*x41 - x10*x50 + x26*x39 + x50);
+      const double x52 = x32*x51;
+      const double x53 = x44*x51;
+      out[0] = x47;
+      out[1] = x34;
+      out[2] = dist_on*x38;
       out[3] = x21;
-      out[4] = x27*x59 + x29*x58;
-      out[5] = x29*x59 + x48*x58;
-      out[6] = x50;
-      out[7] = x31;
-      out[8] = x38;
-      out[9] = x37;
-      out[10] = x34;
-      out[11] = x33;
+      out[4] = x27*x53 + x30*x52;
+      out[5] = x30*x53 + x42*x52;
+      out[6] = x44;
+      out[7] = x32;
+      out[8] = q1d;
+      out[9] = q1d_dot;
+      out[10] = q2d;
+      out[11] = q2d_dot;
    }
 }
 
@@ -2775,7 +2581,7 @@ void exo2_do_full_state_momentum_lagrangian_x(double t, const double * state, co
  *   dx[6]: dq1, dq1dot, dq2, dq2dot, dxi1, dxi2
  *   out[12] (optional, NULL: not computed): tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo2_do_full_state_momentum_paper(double t, const double * state, const void * params, int dist_on, const double * trig, const double * qdel, double * dx, double * out)
+void exo2_do_full_state_momentum_paper(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
 {
    (void)t;
    const exo2_params *p = (const exo2_params *)params;
@@ -2792,14 +2598,12 @@ void exo2_do_full_state_momentum_paper(double t, const double * state, const voi
    const double kp1 = p->kp[0], kp2 = p->kp[1];
    const double kd1 = p->kd[0], kd2 = p->kd[1];
    const double alpha1 = p->alpha[0], alpha2 = p->alpha[1];
-   const double ref_amp1 = p->ref_amp[0], ref_amp2 = p->ref_amp[1];
-   const double ref_freq1 = p->ref_freq[0], ref_freq2 = p->ref_freq[1];
-   const double ref_offset1 = p->ref_offset[0], ref_offset2 = p->ref_offset[1];
    const double tau_load1 = p->tau_load[0], tau_load2 = p->tau_load[1];
    const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
    const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3], xi1 = state[4], xi2 = state[5];
-   const double trig0 = trig[0], trig1 = trig[1], trig2 = trig[2], trig3 = trig[3], sin_q1 = trig[4];
-   const double cos_q1 = trig[5], sin_q2 = trig[6], cos_q2 = trig[7];
+   const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3], q1d_ddot = ref[4];
+   const double q2d_ddot = ref[5];
+   const double sin_q1 = trig[0], cos_q1 = trig[1], sin_q2 = trig[2], cos_q2 = trig[3];
    double q1_del1, q1_del2, q2_del1, q2_del2;
    if (qdel) {
       q1_del1 = qdel[0];
@@ -2842,55 +2646,49 @@ void exo2_do_full_state_momentum_paper(double t, const double * state, const voi
    const double x27 = x23 + x26;
    const double x28 = alpha2*(q1dot*x27 + q2dot*x23 - xi2);
    const double x29 = ctrl_d2*ctrl_g*ctrl_m2*x15;
-   const double x30 = ref_amp2*trig2;
-   const double x31 = ref_amp2*ref_freq2*trig3;
-   const double x32 = ref_offset2 + x30;
-   const double x33 = -kd2*(q2dot - x31) - kp2*(q2 - x32) - x30*ref_freq2*ref_freq2;
-   const double x34 = ref_amp1*trig0;
-   const double x35 = ref_amp1*ref_freq1*trig1;
-   const double x36 = ref_offset1 + x34;
-   const double x37 = -kd1*(q1dot - x35) - kp1*(q1 - x36) - x34*ref_freq1*ref_freq1;
-   const double x38 = x20*x25 + x23*x33 + x27*x37;
-   const double x39 = -x28 + x29 + x38;
-   const double x40 = x11*(-x0*x20 + x17 + x19 + x39);
-   const double x41 = plant_l1*sin_q1;
-   const double x42 = dist_on*(tau_load1 + x12*(cos_q1*plant_l1 + x13) + x14*(x16 + x41));
-   const double x43 = sin_q2*(q2dot*q2dot);
-   const double x44 = 2*q1dot;
-   const double x45 = ctrl_m1*(ctrl_d1*ctrl_d1);
-   const double x46 = ctrl_l1*ctrl_l1;
-   const double x47 = ctrl_m2*x46;
-   const double x48 = ctrl_I1 + x23 + 2*x26 + x45 + x47;
-   const double x49 = alpha1*(q1dot*x48 + q2dot*x27 - xi1);
-   const double x50 = ctrl_g*sin_q1;
-   const double x51 = sin_q2*x25;
-   const double x52 = -q2dot*x44*x51 + x25*x43 + x27*x33 + x37*x48;
-   const double x53 = ctrl_d1*ctrl_m1*x50 + x24*x50 + x29 - x49 + x52;
-   const double x54 = x11*(-plant_d1*plant_g*plant_m1*sin_q1 + q2dot*sin_q2*x0*x44 - x0*x43 - x18*x41 + x19 + x42 + x53);
+   const double x30 = -kd2*(-q2d_dot + q2dot) - kp2*(q2 - q2d) + q2d_ddot;
+   const double x31 = -kd1*(-q1d_dot + q1dot) - kp1*(q1 - q1d) + q1d_ddot;
+   const double x32 = x20*x25 + x23*x30 + x27*x31;
+   const double x33 = -x28 + x29 + x32;
+   const double x34 = x11*(-x0*x20 + x17 + x19 + x33);
+   const double x35 = plant_l1*sin_q1;
+   const double x36 = dist_on*(tau_load1 + x12*(cos_q1*plant_l1 + x13) + x14*(x16 + x35));
+   const double x37 = sin_q2*(q2dot*q2dot);
+   const double x38 = 2*q1dot;
+   const double x39 = ctrl_m1*(ctrl_d1*ctrl_d1);
+   const double x40 = ctrl_l1*ctrl_l1;
+   const double x41 = ctrl_m2*x40;
+   const double x42 = ctrl_I1 + x23 + 2*x26 + x39 + x41;
+   const double x43 = alpha1*(q1dot*x42 + q2dot*x27 - xi1);
+   const double x44 = ctrl_g*sin_q1;
+   const double x45 = sin_q2*x25;
+   const double x46 = -q2dot*x38*x45 + x25*x37 + x27*x30 + x31*x42;
+   const double x47 = ctrl_d1*ctrl_m1*x44 + x24*x44 + x29 - x43 + x46;
+   const double x48 = x11*(-plant_d1*plant_g*plant_m1*sin_q1 + q2dot*sin_q2*x0*x38 - x0*x37 - x18*x35 + x19 + x36 + x47);
    dx[0] = q1dot;
-   dx[1] = x4*x54 + x40*x5;
+   dx[1] = x34*x5 + x4*x48;
    dx[2] = q2dot;
-   dx[3] = x40*(plant_I1 + 2*x1 + x4 + x6 + x8) + x5*x54;
-   dx[4] = x52;
-   dx[5] = q1dot*(ctrl_d2*ctrl_l1*ctrl_m2*q2dot*sin_q2 - q1dot*x51) + x38;
+   dx[3] = x34*(plant_I1 + 2*x1 + x4 + x6 + x8) + x48*x5;
+   dx[4] = x46;
+   dx[5] = q1dot*(ctrl_d2*ctrl_l1*ctrl_m2*q2dot*sin_q2 - q1dot*x45) + x32;
    if (out) {
-      const double x55 = -x27;
-      const double x56 = x21*x46*(ctrl_m2*ctrl_m2);
-      const double x57 = 1.0/(ctrl_I1*ctrl_I2 + ctrl_I1*x22 + ctrl_I2*x45 + ctrl_I2*x47 - x10*x56 + x22*x45 + x56);
-      const double x58 = x28*x57;
-      const double x59 = x49*x57;
-      out[0] = x53;
-      out[1] = x39;
-      out[2] = x42;
+      const double x49 = -x27;
+      const double x50 = x21*x40*(ctrl_m2*ctrl_m2);
+      const double x51 = 1.0/(ctrl_I1*ctrl_I2 + ctrl_I1*x22 + ctrl_I2*x39 + ctrl_I2*x41 - x10*x50 + x22*x39 + x50);
+      const double x52 = x28*x51;
+      const double x53 = x43*x51;
+      out[0] = x47;
+      out[1] = x33;
+      out[2] = x36;
       out[3] = x17;
-      out[4] = x23*x59 + x55*x58;
-      out[5] = x48*x58 + x55*x59;
-      out[6] = x49;
+      out[4] = x23*x53 + x49*x52;
+      out[5] = x42*x52 + x49*x53;
+      out[6] = x43;
       out[7] = x28;
-      out[8] = x36;
-      out[9] = x35;
-      out[10] = x32;
-      out[11] = x31;
+      out[8] = q1d;
+      out[9] = q1d_dot;
+      out[10] = q2d;
+      out[11] = q2d_dot;
    }
 }
 
@@ -2899,7 +2697,7 @@ void exo2_do_full_state_momentum_paper(double t, const double * state, const voi
  *   dx[6]: dq1, dq1dot, dq2, dq2dot, dxi1, dxi2
  *   out[12] (optional, NULL: not computed): tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo2_do_full_state_momentum_paper_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * qdel, double * dx, double * out)
+void exo2_do_full_state_momentum_paper_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
 {
    (void)t;
    const exo2_params *p = (const exo2_params *)params;
@@ -2917,17 +2715,15 @@ void exo2_do_full_state_momentum_paper_x(double t, const double * state, const v
    const double kp1 = p->kp[0], kp2 = p->kp[1];
    const double kd1 = p->kd[0], kd2 = p->kd[1];
    const double alpha1 = p->alpha[0], alpha2 = p->alpha[1];
-   const double ref_amp1 = p->ref_amp[0], ref_amp2 = p->ref_amp[1];
-   const double ref_freq1 = p->ref_freq[0], ref_freq2 = p->ref_freq[1];
-   const double ref_offset1 = p->ref_offset[0], ref_offset2 = p->ref_offset[1];
    const double tau_load1 = p->tau_load[0], tau_load2 = p->tau_load[1];
    const double friction_b1 = p->friction_b[0], friction_b2 = p->friction_b[1];
    const double friction_fc1 = p->friction_fc[0], friction_fc2 = p->friction_fc[1];
    const double tau_max1 = p->tau_max[0], tau_max2 = p->tau_max[1];
    const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
    const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3], xi1 = state[4], xi2 = state[5];
-   const double trig0 = trig[0], trig1 = trig[1], trig2 = trig[2], trig3 = trig[3], sin_q1 = trig[4];
-   const double cos_q1 = trig[5], sin_q2 = trig[6], cos_q2 = trig[7];
+   const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3], q1d_ddot = ref[4];
+   const double q2d_ddot = ref[5];
+   const double sin_q1 = trig[0], cos_q1 = trig[1], sin_q2 = trig[2], cos_q2 = trig[3];
    double q1_del1, q1_del2, q2_del1, q2_del2;
    if (qdel) {
       q1_del1 = qdel[0];
@@ -2968,67 +2764,61 @@ void exo2_do_full_state_momentum_paper_x(double t, const double * state, const v
    const double x25 = ctrl_d2*ctrl_d2;
    const double x26 = ctrl_m2*x25;
    const double x27 = ctrl_I2 + x26;
-   const double x28 = cos_q2*x23;
-   const double x29 = x27 + x28;
-   const double x30 = alpha2*(q1dot*x29 + q2dot*x27 - xi2);
-   const double x31 = ref_amp2*trig2;
-   const double x32 = ref_amp2*ref_freq2*trig3;
-   const double x33 = ref_offset2 + x31;
-   const double x34 = -kd2*(q2dot - x32) - kp2*(q2 - x33) - x31*ref_freq2*ref_freq2;
-   const double x35 = ref_amp1*trig0;
-   const double x36 = ref_amp1*ref_freq1*trig1;
-   const double x37 = ref_offset1 + x35;
-   const double x38 = -kd1*(q1dot - x36) - kp1*(q1 - x37) - x35*ref_freq1*ref_freq1;
-   const double x39 = fmin(fmax(x12*x23 + x24 + x27*x34 + x29*x38 - x30, -tau_max2), tau_max2);
-   const double x40 = x11*(dist_on*x21 - friction_b2*q2dot - x0*x12 - x15 + x39 - ((friction_fc2 == 0) ? (
+   const double x28 = -kd2*(-q2d_dot + q2dot) - kp2*(q2 - q2d) + q2d_ddot;
+   const double x29 = cos_q2*x23;
+   const double x30 = x27 + x29;
+   const double x31 = alpha2*(q1dot*x30 + q2dot*x27 - xi2);
+   const double x32 = -kd1*(-q1d_dot + q1dot) - kp1*(q1 - q1d) + q1d_ddot;
+   const double x33 = fmin(fmax(x12*x23 + x24 + x27*x28 + x30*x32 - x31, -tau_max2), tau_max2);
+   const double x34 = x11*(dist_on*x21 - friction_b2*q2dot - x0*x12 - x15 + x33 - ((friction_fc2 == 0) ? (
       0
    )
    : (
       friction_fc2*tanh(q2dot*x16)
    )));
-   const double x41 = plant_l1*sin_q1;
-   const double x42 = sin_q2*(q2dot*q2dot);
-   const double x43 = tau_load1 + x17*(cos_q1*plant_l1 + x18) + x19*(x20 + x41);
-   const double x44 = ctrl_m1*(ctrl_d1*ctrl_d1);
-   const double x45 = ctrl_l1*ctrl_l1;
-   const double x46 = ctrl_m2*x45;
-   const double x47 = ctrl_I1 + x27 + 2*x28 + x44 + x46;
-   const double x48 = sin_q2*x23;
-   const double x49 = alpha1*(q1dot*x47 + q2dot*x29 - xi1);
-   const double x50 = ctrl_g*sin_q1;
-   const double x51 = ctrl_d1*ctrl_m1*x50 + x22*x50 + x24 - x49;
-   const double x52 = fmin(fmax(-2*q1dot*q2dot*x48 + x23*x42 + x29*x34 + x38*x47 + x51, -tau_max1), tau_max1);
-   const double x53 = -x52;
-   const double x54 = x11*(dist_on*x43 - friction_b1*q1dot - plant_d1*plant_g*plant_m1*sin_q1 + 2*plant_d2*plant_l1*plant_m2*q1dot*q2dot*sin_q2 - x0*x42 - x14*x41 - x15 - x53 - ((friction_fc1 == 0) ? (
+   const double x35 = plant_l1*sin_q1;
+   const double x36 = sin_q2*(q2dot*q2dot);
+   const double x37 = tau_load1 + x17*(cos_q1*plant_l1 + x18) + x19*(x20 + x35);
+   const double x38 = ctrl_m1*(ctrl_d1*ctrl_d1);
+   const double x39 = ctrl_l1*ctrl_l1;
+   const double x40 = ctrl_m2*x39;
+   const double x41 = ctrl_I1 + x27 + 2*x29 + x38 + x40;
+   const double x42 = sin_q2*x23;
+   const double x43 = alpha1*(q1dot*x41 + q2dot*x30 - xi1);
+   const double x44 = ctrl_g*sin_q1;
+   const double x45 = ctrl_d1*ctrl_m1*x44 + x22*x44 + x24 - x43;
+   const double x46 = fmin(fmax(-2*q1dot*q2dot*x42 + x23*x36 + x28*x30 + x32*x41 + x45, -tau_max1), tau_max1);
+   const double x47 = -x46;
+   const double x48 = x11*(dist_on*x37 - friction_b1*q1dot - plant_d1*plant_g*plant_m1*sin_q1 + 2*plant_d2*plant_l1*plant_m2*q1dot*q2dot*sin_q2 - x0*x36 - x14*x35 - x15 - x47 - ((friction_fc1 == 0) ? (
       0
    )
    : (
       friction_fc1*tanh(q1dot*x16)
    )));
    dx[0] = q1dot;
-   dx[1] = x4*x54 + x40*x5;
+   dx[1] = x34*x5 + x4*x48;
    dx[2] = q2dot;
-   dx[3] = x40*(plant_I1 + 2*x1 + x4 + x6 + x8) + x5*x54;
-   dx[4] = -x51 - x53;
-   dx[5] = q1dot*(ctrl_d2*ctrl_l1*ctrl_m2*q2dot*sin_q2 - q1dot*x48) - x24 + x30 + x39;
+   dx[3] = x34*(plant_I1 + 2*x1 + x4 + x6 + x8) + x48*x5;
+   dx[4] = -x45 - x47;
+   dx[5] = q1dot*(ctrl_d2*ctrl_l1*ctrl_m2*q2dot*sin_q2 - q1dot*x42) - x24 + x31 + x33;
    if (out) {
-      const double x55 = -x29;
-      const double x56 = x25*x45*(ctrl_m2*ctrl_m2);
-      const double x57 = 1.0/(ctrl_I1*ctrl_I2 + ctrl_I1*x26 + ctrl_I2*x44 + ctrl_I2*x46 - x10*x56 + x26*x44 + x56);
-      const double x58 = x30*x57;
-      const double x59 = x49*x57;
-      out[0] = x52;
-      out[1] = x39;
-      out[2] = dist_on*x43;
+      const double x49 = -x30;
+      const double x50 = x25*x39*(ctrl_m2*ctrl_m2);
+      const double x51 = 1.0/(ctrl_I1*ctrl_I2 + ctrl_I1*x26 + ctrl_I2*x38 + ctrl_I2*x40 - x10*x50 + x26*x38 + x50);
+      const double x52 = x31*x51;
+      const double x53 = x43*x51;
+      out[0] = x46;
+      out[1] = x33;
+      out[2] = dist_on*x37;
       out[3] = dist_on*x21;
-      out[4] = x27*x59 + x55*x58;
-      out[5] = x47*x58 + x55*x59;
-      out[6] = x49;
-      out[7] = x30;
-      out[8] = x37;
-      out[9] = x36;
-      out[10] = x33;
-      out[11] = x32;
+      out[4] = x27*x53 + x49*x52;
+      out[5] = x41*x52 + x49*x53;
+      out[6] = x43;
+      out[7] = x31;
+      out[8] = q1d;
+      out[9] = q1d_dot;
+      out[10] = q2d;
+      out[11] = q2d_dot;
    }
 }
 
@@ -3037,7 +2827,7 @@ void exo2_do_full_state_momentum_paper_x(double t, const double * state, const v
  *   dx[10]: dq1, dq1dot, dq2, dq2dot, dqhat1, dwhat1, dqhat2, dwhat2, dxi1, dxi2
  *   out[12] (optional, NULL: not computed): tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo2_hgo_do_momentum_lagrangian(double t, const double * state, const void * params, int dist_on, const double * trig, const double * qdel, double * dx, double * out)
+void exo2_hgo_do_momentum_lagrangian(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
 {
    (void)t;
    const exo2_params *p = (const exo2_params *)params;
@@ -3056,16 +2846,14 @@ void exo2_hgo_do_momentum_lagrangian(double t, const double * state, const void 
    const double kd1 = p->kd[0], kd2 = p->kd[1];
    const double alpha1 = p->alpha[0], alpha2 = p->alpha[1];
    const double theta1 = p->theta[0], theta2 = p->theta[1];
-   const double ref_amp1 = p->ref_amp[0], ref_amp2 = p->ref_amp[1];
-   const double ref_freq1 = p->ref_freq[0], ref_freq2 = p->ref_freq[1];
-   const double ref_offset1 = p->ref_offset[0], ref_offset2 = p->ref_offset[1];
    const double tau_load1 = p->tau_load[0], tau_load2 = p->tau_load[1];
    const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
    const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3], qhat1 = state[4];
    const double what1 = state[5], qhat2 = state[6], what2 = state[7], xi1 = state[8], xi2 = state[9];
-   const double trig0 = trig[0], trig1 = trig[1], trig2 = trig[2], trig3 = trig[3], sin_q1 = trig[4];
-   const double cos_q1 = trig[5], sin_q2 = trig[6], cos_q2 = trig[7], sin_qhat1 = trig[8], cos_qhat1 = trig[9];
-   const double sin_qhat2 = trig[10], cos_qhat2 = trig[11];
+   const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3], q1d_ddot = ref[4];
+   const double q2d_ddot = ref[5];
+   const double sin_q1 = trig[0], cos_q1 = trig[1], sin_q2 = trig[2], cos_q2 = trig[3], sin_qhat1 = trig[4];
+   const double cos_qhat1 = trig[5], sin_qhat2 = trig[6], cos_qhat2 = trig[7];
    double q1_del1, q1_del2, q2_del1, q2_del2;
    if (qdel) {
       q1_del1 = qdel[0];
@@ -3098,88 +2886,73 @@ void exo2_hgo_do_momentum_lagrangian(double t, const double * state, const void 
    const double x17 = plant_g*plant_m2;
    const double x18 = plant_d2*x14*x17;
    const double x19 = sin_q2*x0;
-   const double x20 = ctrl_d2*ctrl_d2;
-   const double x21 = ctrl_m2*x20;
-   const double x22 = ctrl_I2 + x21;
-   const double x23 = what2*x22;
-   const double x24 = ctrl_l1*ctrl_m2;
-   const double x25 = ctrl_d2*x24;
-   const double x26 = cos_qhat2*x25;
-   const double x27 = x22 + x26;
-   const double x28 = -x27;
-   const double x29 = what1*x28 + x23 - xi2;
-   const double x30 = alpha2*x29;
-   const double x31 = ctrl_d2*ctrl_g*ctrl_m2*(-cos_qhat1*sin_qhat2 + cos_qhat2*sin_qhat1);
-   const double x32 = ref_amp2*trig2;
-   const double x33 = x32*(ref_freq2*ref_freq2);
-   const double x34 = -what2;
-   const double x35 = ref_amp2*ref_freq2*trig3;
-   const double x36 = -qhat2;
-   const double x37 = ref_offset2 + x32;
-   const double x38 = -kd2*(-x34 - x35) - kp2*(-x36 - x37) - x33;
-   const double x39 = ref_freq1*ref_freq1;
-   const double x40 = ref_amp1*trig0;
-   const double x41 = x39*x40;
-   const double x42 = -what1;
-   const double x43 = ref_amp1*ref_freq1*trig1;
-   const double x44 = -qhat1;
-   const double x45 = ref_offset1 + x40;
-   const double x46 = -kd1*(-x42 - x43) - kp1*(-x44 - x45) - x41;
-   const double x47 = sin_qhat2*x25;
-   const double x48 = x22*x38 + x28*x46 + x47*(what1*what1);
-   const double x49 = -x30 - x31 + x48;
-   const double x50 = x10*(x16 + x18 - x19*q1dot*q1dot + x49);
-   const double x51 = plant_l1*sin_q1;
-   const double x52 = dist_on*(tau_load1 + x11*(cos_q1*plant_l1 + x12) + x13*(x15 + x51));
-   const double x53 = ctrl_m1*(ctrl_d1*ctrl_d1);
-   const double x54 = ctrl_l1*ctrl_l1;
-   const double x55 = ctrl_m2*x54;
-   const double x56 = ctrl_I1 + x22 + 2*x26 + x53 + x55;
-   const double x57 = what1*x56;
-   const double x58 = alpha1*(what2*x28 + x57 - xi1);
-   const double x59 = ctrl_g*sin_qhat1;
-   const double x60 = -2*what1*what2*x47 + x28*x38 + x46*x56 + x47*(what2*what2);
-   const double x61 = ctrl_d1*ctrl_m1*x59 + x24*x59 + x31 - x58 + x60;
-   const double x62 = x10*(-plant_d1*plant_g*plant_m1*sin_q1 + 2*q1dot*q2dot*x19 - x17*x51 - x18 - x19*q2dot*q2dot + x52 + x61);
-   const double x63 = -q1 - x44;
-   const double x64 = x20*x54*(ctrl_m2*ctrl_m2);
-   const double x65 = 1.0/(ctrl_I1*ctrl_I2 + ctrl_I1*x21 + ctrl_I2*x53 + ctrl_I2*x55 + x21*x53 + x64 - x64*cos_qhat2*cos_qhat2);
-   const double x66 = x27*x65;
-   const double x67 = x22*x58;
-   const double x68 = x30*x66 + x65*x67;
-   const double x69 = x28*x28;
-   const double x70 = x22*x56;
-   const double x71 = 1.0/(-x69 + x70);
-   const double x72 = kp1*x69;
-   const double x73 = -q2 - x36;
-   const double x74 = x30*x56;
-   const double x75 = x58*x66 + x65*x74;
-   const double x76 = kd2*x69;
-   const double x77 = kp2*x69;
-   const double x78 = kp2*x70;
+   const double x20 = ctrl_l1*ctrl_m2;
+   const double x21 = ctrl_d2*x20;
+   const double x22 = sin_qhat2*x21;
+   const double x23 = x22*(what1*what1);
+   const double x24 = ctrl_d2*ctrl_g*ctrl_m2*(-cos_qhat1*sin_qhat2 + cos_qhat2*sin_qhat1);
+   const double x25 = ctrl_d2*ctrl_d2;
+   const double x26 = ctrl_m2*x25;
+   const double x27 = ctrl_I2 + x26;
+   const double x28 = cos_qhat2*x21;
+   const double x29 = x27 + x28;
+   const double x30 = -x29;
+   const double x31 = alpha2*(what1*x30 + what2*x27 - xi2);
+   const double x32 = -what2;
+   const double x33 = -qhat2;
+   const double x34 = -kd2*(-q2d_dot - x32) - kp2*(-q2d - x33) + q2d_ddot;
+   const double x35 = -what1;
+   const double x36 = -qhat1;
+   const double x37 = -kd1*(-q1d_dot - x35) - kp1*(-q1d - x36) + q1d_ddot;
+   const double x38 = x27*x34 + x30*x37;
+   const double x39 = -x31 + x38;
+   const double x40 = x23 - x24 + x39;
+   const double x41 = x10*(x16 + x18 - x19*q1dot*q1dot + x40);
+   const double x42 = plant_l1*sin_q1;
+   const double x43 = dist_on*(tau_load1 + x11*(cos_q1*plant_l1 + x12) + x13*(x15 + x42));
+   const double x44 = ctrl_g*sin_qhat1;
+   const double x45 = ctrl_m1*(ctrl_d1*ctrl_d1);
+   const double x46 = ctrl_l1*ctrl_l1;
+   const double x47 = ctrl_m2*x46;
+   const double x48 = ctrl_I1 + x27 + 2*x28 + x45 + x47;
+   const double x49 = alpha1*(what1*x48 + what2*x30 - xi1);
+   const double x50 = x30*x34 + x37*x48;
+   const double x51 = -x49 + x50;
+   const double x52 = -2*what1*what2*x22 + x22*(what2*what2);
+   const double x53 = ctrl_d1*ctrl_m1*x44 + x20*x44 + x24 + x51 + x52;
+   const double x54 = x10*(-plant_d1*plant_g*plant_m1*sin_q1 + 2*q1dot*q2dot*x19 - x17*x42 - x18 - x19*q2dot*q2dot + x43 + x53);
+   const double x55 = -q1 - x36;
+   const double x56 = x25*x46*(ctrl_m2*ctrl_m2);
+   const double x57 = 1.0/(ctrl_I1*ctrl_I2 + ctrl_I1*x26 + ctrl_I2*x45 + ctrl_I2*x47 + x26*x45 + x56 - x56*cos_qhat2*cos_qhat2);
+   const double x58 = x31*x57;
+   const double x59 = x49*x57;
+   const double x60 = x27*x59 + x29*x58;
+   const double x61 = 1.0/(x27*x48 - (x30*x30));
+   const double x62 = -q2 - x33;
+   const double x63 = x29*x59 + x48*x58;
    dx[0] = q1dot;
-   dx[1] = x4*x62 + x5*x50;
+   dx[1] = x4*x54 + x41*x5;
    dx[2] = q2dot;
-   dx[3] = x5*x62 + x50*(plant_I1 + 2*x1 + x4 + x6 + x8);
-   dx[4] = -2*theta1*x63 - x42;
-   dx[5] = hgo_uses_tauhat*x68 - x63*theta1*theta1 + x71*(alpha2*x28*x29 + kd1*ref_amp1*ref_freq1*trig1*x22*x56 + kd1*what1*x69 - kd1*x22*x57 - kd1*x43*x69 + kp1*qhat1*x69 - kp1*qhat1*x70 + kp1*ref_amp1*trig0*x22*x56 + kp1*ref_offset1*x22*x56 + ref_amp1*trig0*x39*x69 - ref_offset1*x72 - x40*x72 - x41*x70 - x67);
-   dx[6] = -2*theta2*x73 - x34;
-   dx[7] = hgo_uses_tauhat*x75 + x71*(-kd2*x23*x56 + kd2*x35*x70 + qhat2*x77 - qhat2*x78 - ref_offset2*x77 + ref_offset2*x78 + what2*x76 + x28*x58 - x32*x77 + x32*x78 + x33*x69 - x33*x70 - x35*x76 - x74) - x73*theta2*theta2;
-   dx[8] = x60;
-   dx[9] = what1*(ctrl_d2*ctrl_l1*ctrl_m2*sin_qhat2*what2 - what1*x47) + x48;
+   dx[3] = x41*(plant_I1 + 2*x1 + x4 + x6 + x8) + x5*x54;
+   dx[4] = -2*theta1*x55 - x35;
+   dx[5] = hgo_uses_tauhat*x60 - x55*theta1*theta1 + x61*(x27*x51 - x30*x39);
+   dx[6] = -2*theta2*x62 - x32;
+   dx[7] = hgo_uses_tauhat*x63 + x61*(-x30*x51 + x39*x48) - x62*theta2*theta2;
+   dx[8] = x50 + x52;
+   dx[9] = what1*(ctrl_d2*ctrl_l1*ctrl_m2*sin_qhat2*what2 - what1*x22) + x23 + x38;
    if (out) {
-      out[0] = x61;
-      out[1] = x49;
-      out[2] = x52;
+      out[0] = x53;
+      out[1] = x40;
+      out[2] = x43;
       out[3] = x16;
-      out[4] = x68;
-      out[5] = x75;
-      out[6] = x58;
-      out[7] = x30;
-      out[8] = x45;
-      out[9] = x43;
-      out[10] = x37;
-      out[11] = x35;
+      out[4] = x60;
+      out[5] = x63;
+      out[6] = x49;
+      out[7] = x31;
+      out[8] = q1d;
+      out[9] = q1d_dot;
+      out[10] = q2d;
+      out[11] = q2d_dot;
    }
 }
 
@@ -3188,7 +2961,7 @@ void exo2_hgo_do_momentum_lagrangian(double t, const double * state, const void 
  *   dx[10]: dq1, dq1dot, dq2, dq2dot, dqhat1, dwhat1, dqhat2, dwhat2, dxi1, dxi2
  *   out[12] (optional, NULL: not computed): tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo2_hgo_do_momentum_lagrangian_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * qdel, double * dx, double * out)
+void exo2_hgo_do_momentum_lagrangian_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
 {
    (void)t;
    const exo2_params *p = (const exo2_params *)params;
@@ -3208,9 +2981,6 @@ void exo2_hgo_do_momentum_lagrangian_x(double t, const double * state, const voi
    const double kd1 = p->kd[0], kd2 = p->kd[1];
    const double alpha1 = p->alpha[0], alpha2 = p->alpha[1];
    const double theta1 = p->theta[0], theta2 = p->theta[1];
-   const double ref_amp1 = p->ref_amp[0], ref_amp2 = p->ref_amp[1];
-   const double ref_freq1 = p->ref_freq[0], ref_freq2 = p->ref_freq[1];
-   const double ref_offset1 = p->ref_offset[0], ref_offset2 = p->ref_offset[1];
    const double tau_load1 = p->tau_load[0], tau_load2 = p->tau_load[1];
    const double friction_b1 = p->friction_b[0], friction_b2 = p->friction_b[1];
    const double friction_fc1 = p->friction_fc[0], friction_fc2 = p->friction_fc[1];
@@ -3218,9 +2988,10 @@ void exo2_hgo_do_momentum_lagrangian_x(double t, const double * state, const voi
    const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
    const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3], qhat1 = state[4];
    const double what1 = state[5], qhat2 = state[6], what2 = state[7], xi1 = state[8], xi2 = state[9];
-   const double trig0 = trig[0], trig1 = trig[1], trig2 = trig[2], trig3 = trig[3], sin_q1 = trig[4];
-   const double cos_q1 = trig[5], sin_q2 = trig[6], cos_q2 = trig[7], sin_qhat1 = trig[8], cos_qhat1 = trig[9];
-   const double sin_qhat2 = trig[10], cos_qhat2 = trig[11];
+   const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3], q1d_ddot = ref[4];
+   const double q2d_ddot = ref[5];
+   const double sin_q1 = trig[0], cos_q1 = trig[1], sin_q2 = trig[2], cos_q2 = trig[3], sin_qhat1 = trig[4];
+   const double cos_qhat1 = trig[5], sin_qhat2 = trig[6], cos_qhat2 = trig[7];
    double q1_del1, q1_del2, q2_del1, q2_del2;
    if (qdel) {
       q1_del1 = qdel[0];
@@ -3254,104 +3025,87 @@ void exo2_hgo_do_momentum_lagrangian_x(double t, const double * state, const voi
    const double x18 = k12*q1_del2 + k22*q2_del2;
    const double x19 = plant_l2*x12;
    const double x20 = dist_on*(tau_load2 - x16*x17 - x18*x19);
-   const double x21 = what1*what1;
-   const double x22 = ctrl_l1*ctrl_m2;
-   const double x23 = ctrl_d2*x22;
-   const double x24 = sin_qhat2*x23;
+   const double x21 = ctrl_l1*ctrl_m2;
+   const double x22 = ctrl_d2*x21;
+   const double x23 = sin_qhat2*x22;
+   const double x24 = x23*(what1*what1);
    const double x25 = ctrl_d2*ctrl_g*ctrl_m2*(-cos_qhat1*sin_qhat2 + cos_qhat2*sin_qhat1);
    const double x26 = ctrl_d2*ctrl_d2;
    const double x27 = ctrl_m2*x26;
    const double x28 = ctrl_I2 + x27;
-   const double x29 = what2*x28;
-   const double x30 = cos_qhat2*x23;
-   const double x31 = x28 + x30;
-   const double x32 = -x31;
-   const double x33 = what1*x32 + x29 - xi2;
-   const double x34 = alpha2*x33;
-   const double x35 = ref_amp2*trig2;
-   const double x36 = x35*(ref_freq2*ref_freq2);
-   const double x37 = -what2;
-   const double x38 = ref_amp2*ref_freq2*trig3;
-   const double x39 = -qhat2;
-   const double x40 = ref_offset2 + x35;
-   const double x41 = -kd2*(-x37 - x38) - kp2*(-x39 - x40) - x36;
-   const double x42 = ref_freq1*ref_freq1;
-   const double x43 = ref_amp1*trig0;
-   const double x44 = x42*x43;
-   const double x45 = -what1;
-   const double x46 = ref_amp1*ref_freq1*trig1;
-   const double x47 = -qhat1;
-   const double x48 = ref_offset1 + x43;
-   const double x49 = -kd1*(-x45 - x46) - kp1*(-x47 - x48) - x44;
-   const double x50 = fmin(fmax(x21*x24 - x25 + x28*x41 + x32*x49 - x34, -tau_max2), tau_max2);
-   const double x51 = x10*(-friction_b2*q2dot - x11*q1dot*q1dot + x14 + x20 + x50 - ((friction_fc2 == 0) ? (
+   const double x29 = -what2;
+   const double x30 = -qhat2;
+   const double x31 = -kd2*(-q2d_dot - x29) - kp2*(-q2d - x30) + q2d_ddot;
+   const double x32 = cos_qhat2*x22;
+   const double x33 = x28 + x32;
+   const double x34 = -x33;
+   const double x35 = alpha2*(what1*x34 + what2*x28 - xi2);
+   const double x36 = -what1;
+   const double x37 = -qhat1;
+   const double x38 = -kd1*(-q1d_dot - x36) - kp1*(-q1d - x37) + q1d_ddot;
+   const double x39 = fmin(fmax(x24 - x25 + x28*x31 + x34*x38 - x35, -tau_max2), tau_max2);
+   const double x40 = x10*(-friction_b2*q2dot - x11*q1dot*q1dot + x14 + x20 + x39 - ((friction_fc2 == 0) ? (
       0
    )
    : (
       friction_fc2*tanh(q2dot*x15)
    )));
-   const double x52 = plant_l1*sin_q1;
-   const double x53 = tau_load1 + x16*(cos_q1*plant_l1 + x17) + x18*(x19 + x52);
-   const double x54 = ctrl_m1*(ctrl_d1*ctrl_d1);
-   const double x55 = ctrl_l1*ctrl_l1;
-   const double x56 = ctrl_m2*x55;
-   const double x57 = ctrl_I1 + x28 + 2*x30 + x54 + x56;
-   const double x58 = what1*x57;
-   const double x59 = alpha1*(what2*x32 + x58 - xi1);
-   const double x60 = ctrl_g*sin_qhat1;
-   const double x61 = ctrl_d1*ctrl_m1*x60 + x22*x60 + x25 - x59;
-   const double x62 = -2*what1*what2*x24 + x24*(what2*what2) + x32*x41 + x49*x57;
-   const double x63 = fmin(fmax(x61 + x62, -tau_max1), tau_max1);
-   const double x64 = -x63;
-   const double x65 = x10*(dist_on*x53 - friction_b1*q1dot - plant_d1*plant_g*plant_m1*sin_q1 + 2*plant_d2*plant_l1*plant_m2*q1dot*q2dot*sin_q2 - x11*q2dot*q2dot - x13*x52 - x14 - x64 - ((friction_fc1 == 0) ? (
+   const double x41 = plant_l1*sin_q1;
+   const double x42 = tau_load1 + x16*(cos_q1*plant_l1 + x17) + x18*(x19 + x41);
+   const double x43 = ctrl_m1*(ctrl_d1*ctrl_d1);
+   const double x44 = ctrl_l1*ctrl_l1;
+   const double x45 = ctrl_m2*x44;
+   const double x46 = ctrl_I1 + x28 + 2*x32 + x43 + x45;
+   const double x47 = alpha1*(what1*x46 + what2*x34 - xi1);
+   const double x48 = -x47;
+   const double x49 = ctrl_g*sin_qhat1;
+   const double x50 = ctrl_d1*ctrl_m1*x49;
+   const double x51 = x21*x49;
+   const double x52 = -2*what1*what2*x23 + x23*(what2*what2);
+   const double x53 = fmin(fmax(x25 + x31*x34 + x38*x46 + x48 + x50 + x51 + x52, -tau_max1), tau_max1);
+   const double x54 = -x53;
+   const double x55 = x10*(dist_on*x42 - friction_b1*q1dot - plant_d1*plant_g*plant_m1*sin_q1 + 2*plant_d2*plant_l1*plant_m2*q1dot*q2dot*sin_q2 - x11*q2dot*q2dot - x13*x41 - x14 - x54 - ((friction_fc1 == 0) ? (
       0
    )
    : (
       friction_fc1*tanh(q1dot*x15)
    )));
-   const double x66 = -q1 - x47;
-   const double x67 = x26*x55*(ctrl_m2*ctrl_m2);
-   const double x68 = 1.0/(ctrl_I1*ctrl_I2 + ctrl_I1*x27 + ctrl_I2*x54 + ctrl_I2*x56 + x27*x54 + x67 - x67*cos_qhat2*cos_qhat2);
-   const double x69 = x31*x68;
-   const double x70 = x28*x59;
-   const double x71 = x34*x69 + x68*x70;
-   const double x72 = x32*x32;
-   const double x73 = x28*x57;
-   const double x74 = 1.0/(-x72 + x73);
-   const double x75 = kp1*x72;
-   const double x76 = x25 + x34 + x50;
-   const double x77 = ctrl_d2*ctrl_l1*ctrl_m2*sin_qhat2*x21 + x28*x41 + x32*x49 - x76;
-   const double x78 = x61 + x64;
-   const double x79 = x62 + x78;
-   const double x80 = -q2 - x39;
-   const double x81 = x34*x57;
-   const double x82 = x59*x69 + x68*x81;
-   const double x83 = kd2*x72;
-   const double x84 = kp2*x72;
-   const double x85 = kp2*x73;
+   const double x56 = -q1 - x37;
+   const double x57 = x26*x44*(ctrl_m2*ctrl_m2);
+   const double x58 = 1.0/(ctrl_I1*ctrl_I2 + ctrl_I1*x27 + ctrl_I2*x43 + ctrl_I2*x45 + x27*x43 + x57 - x57*cos_qhat2*cos_qhat2);
+   const double x59 = x35*x58;
+   const double x60 = x47*x58;
+   const double x61 = x28*x60 + x33*x59;
+   const double x62 = 1.0/(x28*x46 - (x34*x34));
+   const double x63 = x25 + x39;
+   const double x64 = -x24 + x63;
+   const double x65 = x25 + x50 + x51 + x54;
+   const double x66 = -x52 - x65;
+   const double x67 = -q2 - x30;
+   const double x68 = x33*x60 + x46*x59;
    dx[0] = q1dot;
-   dx[1] = x4*x65 + x5*x51;
+   dx[1] = x4*x55 + x40*x5;
    dx[2] = q2dot;
-   dx[3] = x5*x65 + x51*(plant_I1 + 2*x1 + x4 + x6 + x8);
-   dx[4] = -2*theta1*x66 - x45;
-   dx[5] = hgo_uses_tauhat*x71 - x66*theta1*theta1 + x74*(alpha2*x32*x33 + kd1*ref_amp1*ref_freq1*trig1*x28*x57 + kd1*what1*x72 - kd1*x28*x58 - kd1*x46*x72 + kp1*qhat1*x72 - kp1*qhat1*x73 + kp1*ref_amp1*trig0*x28*x57 + kp1*ref_offset1*x28*x57 + ref_amp1*trig0*x42*x72 - ref_offset1*x75 - x28*x79 + x32*x77 - x43*x75 - x44*x73 - x70);
-   dx[6] = -2*theta2*x80 - x37;
-   dx[7] = hgo_uses_tauhat*x82 + x74*(-kd2*x29*x57 + kd2*x38*x73 + qhat2*x84 - qhat2*x85 - ref_offset2*x84 + ref_offset2*x85 + what2*x83 + x32*x59 + x32*x79 - x35*x84 + x35*x85 + x36*x72 - x36*x73 - x38*x83 - x57*x77 - x81) - x80*theta2*theta2;
-   dx[8] = -x78;
-   dx[9] = what1*(ctrl_d2*ctrl_l1*ctrl_m2*sin_qhat2*what2 - what1*x24) + x76;
+   dx[3] = x40*(plant_I1 + 2*x1 + x4 + x6 + x8) + x5*x55;
+   dx[4] = -2*theta1*x56 - x36;
+   dx[5] = hgo_uses_tauhat*x61 - x56*theta1*theta1 + x62*(x28*x66 - x34*x64);
+   dx[6] = -2*theta2*x67 - x29;
+   dx[7] = hgo_uses_tauhat*x68 + x62*(-x34*x66 + x46*x64) - x67*theta2*theta2;
+   dx[8] = -x48 - x65;
+   dx[9] = what1*(ctrl_d2*ctrl_l1*ctrl_m2*sin_qhat2*what2 - what1*x23) + x35 + x63;
    if (out) {
-      out[0] = x63;
-      out[1] = x50;
-      out[2] = dist_on*x53;
+      out[0] = x53;
+      out[1] = x39;
+      out[2] = dist_on*x42;
       out[3] = x20;
-      out[4] = x71;
-      out[5] = x82;
-      out[6] = x59;
-      out[7] = x34;
-      out[8] = x48;
-      out[9] = x46;
-      out[10] = x40;
-      out[11] = x38;
+      out[4] = x61;
+      out[5] = x68;
+      out[6] = x47;
+      out[7] = x35;
+      out[8] = q1d;
+      out[9] = q1d_dot;
+      out[10] = q2d;
+      out[11] = q2d_dot;
    }
 }
 
@@ -3360,7 +3114,7 @@ void exo2_hgo_do_momentum_lagrangian_x(double t, const double * state, const voi
  *   dx[10]: dq1, dq1dot, dq2, dq2dot, dqhat1, dwhat1, dqhat2, dwhat2, dxi1, dxi2
  *   out[12] (optional, NULL: not computed): tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo2_hgo_do_momentum_paper(double t, const double * state, const void * params, int dist_on, const double * trig, const double * qdel, double * dx, double * out)
+void exo2_hgo_do_momentum_paper(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
 {
    (void)t;
    const exo2_params *p = (const exo2_params *)params;
@@ -3379,16 +3133,14 @@ void exo2_hgo_do_momentum_paper(double t, const double * state, const void * par
    const double kd1 = p->kd[0], kd2 = p->kd[1];
    const double alpha1 = p->alpha[0], alpha2 = p->alpha[1];
    const double theta1 = p->theta[0], theta2 = p->theta[1];
-   const double ref_amp1 = p->ref_amp[0], ref_amp2 = p->ref_amp[1];
-   const double ref_freq1 = p->ref_freq[0], ref_freq2 = p->ref_freq[1];
-   const double ref_offset1 = p->ref_offset[0], ref_offset2 = p->ref_offset[1];
    const double tau_load1 = p->tau_load[0], tau_load2 = p->tau_load[1];
    const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
    const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3], qhat1 = state[4];
    const double what1 = state[5], qhat2 = state[6], what2 = state[7], xi1 = state[8], xi2 = state[9];
-   const double trig0 = trig[0], trig1 = trig[1], trig2 = trig[2], trig3 = trig[3], sin_q1 = trig[4];
-   const double cos_q1 = trig[5], sin_q2 = trig[6], cos_q2 = trig[7], sin_qhat1 = trig[8], cos_qhat1 = trig[9];
-   const double sin_qhat2 = trig[10], cos_qhat2 = trig[11];
+   const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3], q1d_ddot = ref[4];
+   const double q2d_ddot = ref[5];
+   const double sin_q1 = trig[0], cos_q1 = trig[1], sin_q2 = trig[2], cos_q2 = trig[3], sin_qhat1 = trig[4];
+   const double cos_qhat1 = trig[5], sin_qhat2 = trig[6], cos_qhat2 = trig[7];
    double q1_del1, q1_del2, q2_del1, q2_del2;
    if (qdel) {
       q1_del1 = qdel[0];
@@ -3421,87 +3173,73 @@ void exo2_hgo_do_momentum_paper(double t, const double * state, const void * par
    const double x17 = plant_g*plant_m2;
    const double x18 = -plant_d2*x14*x17;
    const double x19 = sin_q2*x0;
-   const double x20 = ctrl_d2*ctrl_d2;
-   const double x21 = ctrl_m2*x20;
-   const double x22 = ctrl_I2 + x21;
-   const double x23 = what2*x22;
-   const double x24 = ctrl_l1*ctrl_m2;
-   const double x25 = ctrl_d2*x24;
-   const double x26 = cos_qhat2*x25;
-   const double x27 = x22 + x26;
-   const double x28 = what1*x27 + x23 - xi2;
-   const double x29 = alpha2*x28;
-   const double x30 = ctrl_d2*ctrl_g*ctrl_m2*(-cos_qhat1*sin_qhat2 + cos_qhat2*sin_qhat1);
-   const double x31 = ref_amp2*trig2;
-   const double x32 = x31*(ref_freq2*ref_freq2);
-   const double x33 = -what2;
-   const double x34 = ref_amp2*ref_freq2*trig3;
-   const double x35 = -qhat2;
-   const double x36 = ref_offset2 + x31;
-   const double x37 = -kd2*(-x33 - x34) - kp2*(-x35 - x36) - x32;
-   const double x38 = ref_freq1*ref_freq1;
-   const double x39 = ref_amp1*trig0;
-   const double x40 = x38*x39;
-   const double x41 = -what1;
-   const double x42 = ref_amp1*ref_freq1*trig1;
-   const double x43 = -qhat1;
-   const double x44 = ref_offset1 + x39;
-   const double x45 = -kd1*(-x41 - x42) - kp1*(-x43 - x44) - x40;
-   const double x46 = sin_qhat2*x25;
-   const double x47 = x22*x37 + x27*x45 + x46*(what1*what1);
-   const double x48 = -x29 + x30 + x47;
-   const double x49 = x10*(x16 + x18 - x19*q1dot*q1dot + x48);
-   const double x50 = plant_l1*sin_q1;
-   const double x51 = dist_on*(tau_load1 + x11*(cos_q1*plant_l1 + x12) + x13*(x15 + x50));
-   const double x52 = ctrl_m1*(ctrl_d1*ctrl_d1);
-   const double x53 = ctrl_l1*ctrl_l1;
-   const double x54 = ctrl_m2*x53;
-   const double x55 = ctrl_I1 + x22 + 2*x26 + x52 + x54;
-   const double x56 = what1*x55;
-   const double x57 = alpha1*(what2*x27 + x56 - xi1);
-   const double x58 = ctrl_g*sin_qhat1;
-   const double x59 = -2*what1*what2*x46 + x27*x37 + x45*x55 + x46*(what2*what2);
-   const double x60 = ctrl_d1*ctrl_m1*x58 + x24*x58 + x30 - x57 + x59;
-   const double x61 = x10*(-plant_d1*plant_g*plant_m1*sin_q1 + 2*q1dot*q2dot*x19 - x17*x50 + x18 - x19*q2dot*q2dot + x51 + x60);
-   const double x62 = -q1 - x43;
-   const double x63 = x20*x53*(ctrl_m2*ctrl_m2);
-   const double x64 = 1.0/(ctrl_I1*ctrl_I2 + ctrl_I1*x21 + ctrl_I2*x52 + ctrl_I2*x54 + x21*x52 + x63 - x63*cos_qhat2*cos_qhat2);
-   const double x65 = -x27*x64;
-   const double x66 = x22*x57;
-   const double x67 = x29*x65 + x64*x66;
-   const double x68 = x27*x27;
-   const double x69 = x22*x55;
-   const double x70 = 1.0/(-x68 + x69);
-   const double x71 = kp1*x68;
-   const double x72 = -q2 - x35;
-   const double x73 = x29*x55;
-   const double x74 = x57*x65 + x64*x73;
-   const double x75 = kd2*x68;
-   const double x76 = kp2*x68;
-   const double x77 = kp2*x69;
+   const double x20 = ctrl_l1*ctrl_m2;
+   const double x21 = ctrl_d2*x20;
+   const double x22 = sin_qhat2*x21;
+   const double x23 = x22*(what1*what1);
+   const double x24 = ctrl_d2*ctrl_g*ctrl_m2*(-cos_qhat1*sin_qhat2 + cos_qhat2*sin_qhat1);
+   const double x25 = ctrl_d2*ctrl_d2;
+   const double x26 = ctrl_m2*x25;
+   const double x27 = ctrl_I2 + x26;
+   const double x28 = cos_qhat2*x21;
+   const double x29 = x27 + x28;
+   const double x30 = alpha2*(what1*x29 + what2*x27 - xi2);
+   const double x31 = -what2;
+   const double x32 = -qhat2;
+   const double x33 = -kd2*(-q2d_dot - x31) - kp2*(-q2d - x32) + q2d_ddot;
+   const double x34 = -what1;
+   const double x35 = -qhat1;
+   const double x36 = -kd1*(-q1d_dot - x34) - kp1*(-q1d - x35) + q1d_ddot;
+   const double x37 = x27*x33 + x29*x36;
+   const double x38 = -x30 + x37;
+   const double x39 = x23 + x24 + x38;
+   const double x40 = x10*(x16 + x18 - x19*q1dot*q1dot + x39);
+   const double x41 = plant_l1*sin_q1;
+   const double x42 = dist_on*(tau_load1 + x11*(cos_q1*plant_l1 + x12) + x13*(x15 + x41));
+   const double x43 = ctrl_g*sin_qhat1;
+   const double x44 = ctrl_m1*(ctrl_d1*ctrl_d1);
+   const double x45 = ctrl_l1*ctrl_l1;
+   const double x46 = ctrl_m2*x45;
+   const double x47 = ctrl_I1 + x27 + 2*x28 + x44 + x46;
+   const double x48 = alpha1*(what1*x47 + what2*x29 - xi1);
+   const double x49 = x29*x33 + x36*x47;
+   const double x50 = -x48 + x49;
+   const double x51 = -2*what1*what2*x22 + x22*(what2*what2);
+   const double x52 = ctrl_d1*ctrl_m1*x43 + x20*x43 + x24 + x50 + x51;
+   const double x53 = x10*(-plant_d1*plant_g*plant_m1*sin_q1 + 2*q1dot*q2dot*x19 - x17*x41 + x18 - x19*q2dot*q2dot + x42 + x52);
+   const double x54 = -q1 - x35;
+   const double x55 = -x29;
+   const double x56 = x25*x45*(ctrl_m2*ctrl_m2);
+   const double x57 = 1.0/(ctrl_I1*ctrl_I2 + ctrl_I1*x26 + ctrl_I2*x44 + ctrl_I2*x46 + x26*x44 + x56 - x56*cos_qhat2*cos_qhat2);
+   const double x58 = x30*x57;
+   const double x59 = x48*x57;
+   const double x60 = x27*x59 + x55*x58;
+   const double x61 = 1.0/(x27*x47 - (x29*x29));
+   const double x62 = -q2 - x32;
+   const double x63 = x47*x58 + x55*x59;
    dx[0] = q1dot;
-   dx[1] = x4*x61 + x49*x5;
+   dx[1] = x4*x53 + x40*x5;
    dx[2] = q2dot;
-   dx[3] = x49*(plant_I1 + 2*x1 + x4 + x6 + x8) + x5*x61;
-   dx[4] = -2*theta1*x62 - x41;
-   dx[5] = hgo_uses_tauhat*x67 - x62*theta1*theta1 + x70*(alpha2*x27*x28 + kd1*ref_amp1*ref_freq1*trig1*x22*x55 + kd1*what1*x68 - kd1*x22*x56 - kd1*x42*x68 + kp1*qhat1*x68 - kp1*qhat1*x69 + kp1*ref_amp1*trig0*x22*x55 + kp1*ref_offset1*x22*x55 + ref_amp1*trig0*x38*x68 - ref_offset1*x71 - x39*x71 - x40*x69 - x66);
-   dx[6] = -2*theta2*x72 - x33;
-   dx[7] = hgo_uses_tauhat*x74 + x70*(-kd2*x23*x55 + kd2*x34*x69 + qhat2*x76 - qhat2*x77 - ref_offset2*x76 + ref_offset2*x77 + what2*x75 + x27*x57 - x31*x76 + x31*x77 + x32*x68 - x32*x69 - x34*x75 - x73) - x72*theta2*theta2;
-   dx[8] = x59;
-   dx[9] = what1*(ctrl_d2*ctrl_l1*ctrl_m2*sin_qhat2*what2 - what1*x46) + x47;
+   dx[3] = x40*(plant_I1 + 2*x1 + x4 + x6 + x8) + x5*x53;
+   dx[4] = -2*theta1*x54 - x34;
+   dx[5] = hgo_uses_tauhat*x60 - x54*theta1*theta1 + x61*(x27*x50 - x29*x38);
+   dx[6] = -2*theta2*x62 - x31;
+   dx[7] = hgo_uses_tauhat*x63 + x61*(-x29*x50 + x38*x47) - x62*theta2*theta2;
+   dx[8] = x49 + x51;
+   dx[9] = what1*(ctrl_d2*ctrl_l1*ctrl_m2*sin_qhat2*what2 - what1*x22) + x23 + x37;
    if (out) {
-      out[0] = x60;
-      out[1] = x48;
-      out[2] = x51;
+      out[0] = x52;
+      out[1] = x39;
+      out[2] = x42;
       out[3] = x16;
-      out[4] = x67;
-      out[5] = x74;
-      out[6] = x57;
-      out[7] = x29;
-      out[8] = x44;
-      out[9] = x42;
-      out[10] = x36;
-      out[11] = x34;
+      out[4] = x60;
+      out[5] = x63;
+      out[6] = x48;
+      out[7] = x30;
+      out[8] = q1d;
+      out[9] = q1d_dot;
+      out[10] = q2d;
+      out[11] = q2d_dot;
    }
 }
 
@@ -3510,7 +3248,7 @@ void exo2_hgo_do_momentum_paper(double t, const double * state, const void * par
  *   dx[10]: dq1, dq1dot, dq2, dq2dot, dqhat1, dwhat1, dqhat2, dwhat2, dxi1, dxi2
  *   out[12] (optional, NULL: not computed): tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo2_hgo_do_momentum_paper_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * qdel, double * dx, double * out)
+void exo2_hgo_do_momentum_paper_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
 {
    (void)t;
    const exo2_params *p = (const exo2_params *)params;
@@ -3530,9 +3268,6 @@ void exo2_hgo_do_momentum_paper_x(double t, const double * state, const void * p
    const double kd1 = p->kd[0], kd2 = p->kd[1];
    const double alpha1 = p->alpha[0], alpha2 = p->alpha[1];
    const double theta1 = p->theta[0], theta2 = p->theta[1];
-   const double ref_amp1 = p->ref_amp[0], ref_amp2 = p->ref_amp[1];
-   const double ref_freq1 = p->ref_freq[0], ref_freq2 = p->ref_freq[1];
-   const double ref_offset1 = p->ref_offset[0], ref_offset2 = p->ref_offset[1];
    const double tau_load1 = p->tau_load[0], tau_load2 = p->tau_load[1];
    const double friction_b1 = p->friction_b[0], friction_b2 = p->friction_b[1];
    const double friction_fc1 = p->friction_fc[0], friction_fc2 = p->friction_fc[1];
@@ -3540,9 +3275,10 @@ void exo2_hgo_do_momentum_paper_x(double t, const double * state, const void * p
    const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
    const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3], qhat1 = state[4];
    const double what1 = state[5], qhat2 = state[6], what2 = state[7], xi1 = state[8], xi2 = state[9];
-   const double trig0 = trig[0], trig1 = trig[1], trig2 = trig[2], trig3 = trig[3], sin_q1 = trig[4];
-   const double cos_q1 = trig[5], sin_q2 = trig[6], cos_q2 = trig[7], sin_qhat1 = trig[8], cos_qhat1 = trig[9];
-   const double sin_qhat2 = trig[10], cos_qhat2 = trig[11];
+   const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3], q1d_ddot = ref[4];
+   const double q2d_ddot = ref[5];
+   const double sin_q1 = trig[0], cos_q1 = trig[1], sin_q2 = trig[2], cos_q2 = trig[3], sin_qhat1 = trig[4];
+   const double cos_qhat1 = trig[5], sin_qhat2 = trig[6], cos_qhat2 = trig[7];
    double q1_del1, q1_del2, q2_del1, q2_del2;
    if (qdel) {
       q1_del1 = qdel[0];
@@ -3576,102 +3312,86 @@ void exo2_hgo_do_momentum_paper_x(double t, const double * state, const void * p
    const double x18 = k12*q1_del2 + k22*q2_del2;
    const double x19 = plant_l2*x12;
    const double x20 = tau_load2 - x16*x17 - x18*x19;
-   const double x21 = ctrl_l1*ctrl_m2;
-   const double x22 = ctrl_d2*x21;
-   const double x23 = sin_qhat2*x22;
-   const double x24 = ctrl_d2*ctrl_g*ctrl_m2*(-cos_qhat1*sin_qhat2 + cos_qhat2*sin_qhat1);
-   const double x25 = ctrl_d2*ctrl_d2;
-   const double x26 = ctrl_m2*x25;
-   const double x27 = ctrl_I2 + x26;
-   const double x28 = what2*x27;
-   const double x29 = cos_qhat2*x22;
-   const double x30 = x27 + x29;
-   const double x31 = what1*x30 + x28 - xi2;
-   const double x32 = alpha2*x31;
-   const double x33 = ref_amp2*trig2;
-   const double x34 = x33*(ref_freq2*ref_freq2);
-   const double x35 = -what2;
-   const double x36 = ref_amp2*ref_freq2*trig3;
-   const double x37 = -qhat2;
-   const double x38 = ref_offset2 + x33;
-   const double x39 = -kd2*(-x35 - x36) - kp2*(-x37 - x38) - x34;
-   const double x40 = ref_freq1*ref_freq1;
-   const double x41 = ref_amp1*trig0;
-   const double x42 = x40*x41;
-   const double x43 = -what1;
-   const double x44 = ref_amp1*ref_freq1*trig1;
-   const double x45 = -qhat1;
-   const double x46 = ref_offset1 + x41;
-   const double x47 = -kd1*(-x43 - x44) - kp1*(-x45 - x46) - x42;
-   const double x48 = x23*(what1*what1) + x24 + x27*x39 + x30*x47 - x32;
-   const double x49 = fmin(fmax(x48, -tau_max2), tau_max2);
-   const double x50 = -x49;
-   const double x51 = x10*(dist_on*x20 - friction_b2*q2dot - x11*q1dot*q1dot - x14 - x50 - ((friction_fc2 == 0) ? (
+   const double x21 = ctrl_d2*ctrl_d2;
+   const double x22 = ctrl_m2*x21;
+   const double x23 = ctrl_I2 + x22;
+   const double x24 = -what2;
+   const double x25 = -qhat2;
+   const double x26 = -kd2*(-q2d_dot - x24) - kp2*(-q2d - x25) + q2d_ddot;
+   const double x27 = ctrl_l1*ctrl_m2;
+   const double x28 = ctrl_d2*x27;
+   const double x29 = cos_qhat2*x28;
+   const double x30 = x23 + x29;
+   const double x31 = -what1;
+   const double x32 = -qhat1;
+   const double x33 = -kd1*(-q1d_dot - x31) - kp1*(-q1d - x32) + q1d_ddot;
+   const double x34 = alpha2*(what1*x30 + what2*x23 - xi2);
+   const double x35 = ctrl_d2*ctrl_g*ctrl_m2*(-cos_qhat1*sin_qhat2 + cos_qhat2*sin_qhat1);
+   const double x36 = sin_qhat2*x28;
+   const double x37 = x35 + x36*(what1*what1);
+   const double x38 = fmin(fmax(x23*x26 + x30*x33 - x34 + x37, -tau_max2), tau_max2);
+   const double x39 = -x38;
+   const double x40 = x10*(dist_on*x20 - friction_b2*q2dot - x11*q1dot*q1dot - x14 - x39 - ((friction_fc2 == 0) ? (
       0
    )
    : (
       friction_fc2*tanh(q2dot*x15)
    )));
-   const double x52 = plant_l1*sin_q1;
-   const double x53 = tau_load1 + x16*(cos_q1*plant_l1 + x17) + x18*(x19 + x52);
-   const double x54 = ctrl_m1*(ctrl_d1*ctrl_d1);
-   const double x55 = ctrl_l1*ctrl_l1;
-   const double x56 = ctrl_m2*x55;
-   const double x57 = ctrl_I1 + x27 + 2*x29 + x54 + x56;
-   const double x58 = what1*x57;
-   const double x59 = alpha1*(what2*x30 + x58 - xi1);
-   const double x60 = ctrl_g*sin_qhat1;
-   const double x61 = ctrl_d1*ctrl_m1*x60 + x21*x60 + x24 - x59;
-   const double x62 = -2*what1*what2*x23 + x23*(what2*what2) + x30*x39 + x47*x57;
-   const double x63 = fmin(fmax(x61 + x62, -tau_max1), tau_max1);
-   const double x64 = -x63;
-   const double x65 = x10*(dist_on*x53 - friction_b1*q1dot - plant_d1*plant_g*plant_m1*sin_q1 + 2*plant_d2*plant_l1*plant_m2*q1dot*q2dot*sin_q2 - x11*q2dot*q2dot - x13*x52 - x14 - x64 - ((friction_fc1 == 0) ? (
+   const double x41 = plant_l1*sin_q1;
+   const double x42 = tau_load1 + x16*(cos_q1*plant_l1 + x17) + x18*(x19 + x41);
+   const double x43 = ctrl_m1*(ctrl_d1*ctrl_d1);
+   const double x44 = ctrl_l1*ctrl_l1;
+   const double x45 = ctrl_m2*x44;
+   const double x46 = ctrl_I1 + x23 + 2*x29 + x43 + x45;
+   const double x47 = alpha1*(what1*x46 + what2*x30 - xi1);
+   const double x48 = -x47;
+   const double x49 = ctrl_g*sin_qhat1;
+   const double x50 = ctrl_d1*ctrl_m1*x49;
+   const double x51 = x27*x49;
+   const double x52 = -2*what1*what2*x36 + x36*(what2*what2);
+   const double x53 = fmin(fmax(x26*x30 + x33*x46 + x35 + x48 + x50 + x51 + x52, -tau_max1), tau_max1);
+   const double x54 = -x53;
+   const double x55 = x10*(dist_on*x42 - friction_b1*q1dot - plant_d1*plant_g*plant_m1*sin_q1 + 2*plant_d2*plant_l1*plant_m2*q1dot*q2dot*sin_q2 - x11*q2dot*q2dot - x13*x41 - x14 - x54 - ((friction_fc1 == 0) ? (
       0
    )
    : (
       friction_fc1*tanh(q1dot*x15)
    )));
-   const double x66 = -q1 - x45;
-   const double x67 = x25*x55*(ctrl_m2*ctrl_m2);
-   const double x68 = 1.0/(ctrl_I1*ctrl_I2 + ctrl_I1*x26 + ctrl_I2*x54 + ctrl_I2*x56 + x26*x54 + x67 - x67*cos_qhat2*cos_qhat2);
-   const double x69 = -x30*x68;
-   const double x70 = x27*x59;
-   const double x71 = x32*x69 + x68*x70;
-   const double x72 = x30*x30;
-   const double x73 = x27*x57;
-   const double x74 = 1.0/(-x72 + x73);
-   const double x75 = kp1*x72;
-   const double x76 = x48 + x50;
-   const double x77 = x61 + x64;
-   const double x78 = x62 + x77;
-   const double x79 = -q2 - x37;
-   const double x80 = x32*x57;
-   const double x81 = x59*x69 + x68*x80;
-   const double x82 = kd2*x72;
-   const double x83 = kp2*x72;
-   const double x84 = kp2*x73;
+   const double x56 = -q1 - x32;
+   const double x57 = -x30;
+   const double x58 = x21*x44*(ctrl_m2*ctrl_m2);
+   const double x59 = 1.0/(ctrl_I1*ctrl_I2 + ctrl_I1*x22 + ctrl_I2*x43 + ctrl_I2*x45 + x22*x43 + x58 - x58*cos_qhat2*cos_qhat2);
+   const double x60 = x34*x59;
+   const double x61 = x47*x59;
+   const double x62 = x23*x61 + x57*x60;
+   const double x63 = 1.0/(x23*x46 - (x30*x30));
+   const double x64 = -x37 - x39;
+   const double x65 = x35 + x50 + x51 + x54;
+   const double x66 = -x52 - x65;
+   const double x67 = -q2 - x25;
+   const double x68 = x46*x60 + x57*x61;
    dx[0] = q1dot;
-   dx[1] = x4*x65 + x5*x51;
+   dx[1] = x4*x55 + x40*x5;
    dx[2] = q2dot;
-   dx[3] = x5*x65 + x51*(plant_I1 + 2*x1 + x4 + x6 + x8);
-   dx[4] = -2*theta1*x66 - x43;
-   dx[5] = hgo_uses_tauhat*x71 - x66*theta1*theta1 + x74*(alpha2*x30*x31 + kd1*ref_amp1*ref_freq1*trig1*x27*x57 + kd1*what1*x72 - kd1*x27*x58 - kd1*x44*x72 + kp1*qhat1*x72 - kp1*qhat1*x73 + kp1*ref_amp1*trig0*x27*x57 + kp1*ref_offset1*x27*x57 + ref_amp1*trig0*x40*x72 - ref_offset1*x75 - x27*x78 + x30*x76 - x41*x75 - x42*x73 - x70);
-   dx[6] = -2*theta2*x79 - x35;
-   dx[7] = hgo_uses_tauhat*x81 + x74*(-kd2*x28*x57 + kd2*x36*x73 + qhat2*x83 - qhat2*x84 - ref_offset2*x83 + ref_offset2*x84 + what2*x82 + x30*x59 + x30*x78 - x33*x83 + x33*x84 + x34*x72 - x34*x73 - x36*x82 - x57*x76 - x80) - x79*theta2*theta2;
-   dx[8] = -x77;
-   dx[9] = what1*(ctrl_d2*ctrl_l1*ctrl_m2*sin_qhat2*what2 - what1*x23) - x24 + x32 + x49;
+   dx[3] = x40*(plant_I1 + 2*x1 + x4 + x6 + x8) + x5*x55;
+   dx[4] = -2*theta1*x56 - x31;
+   dx[5] = hgo_uses_tauhat*x62 - x56*theta1*theta1 + x63*(x23*x66 - x30*x64);
+   dx[6] = -2*theta2*x67 - x24;
+   dx[7] = hgo_uses_tauhat*x68 + x63*(-x30*x66 + x46*x64) - x67*theta2*theta2;
+   dx[8] = -x48 - x65;
+   dx[9] = what1*(ctrl_d2*ctrl_l1*ctrl_m2*sin_qhat2*what2 - what1*x36) + x34 - x35 + x38;
    if (out) {
-      out[0] = x63;
-      out[1] = x49;
-      out[2] = dist_on*x53;
+      out[0] = x53;
+      out[1] = x38;
+      out[2] = dist_on*x42;
       out[3] = dist_on*x20;
-      out[4] = x71;
-      out[5] = x81;
-      out[6] = x59;
-      out[7] = x32;
-      out[8] = x46;
-      out[9] = x44;
-      out[10] = x38;
-      out[11] = x36;
+      out[4] = x62;
+      out[5] = x68;
+      out[6] = x47;
+      out[7] = x34;
+      out[8] = q1d;
+      out[9] = q1d_dot;
+      out[10] = q2d;
+      out[11] = q2d_dot;
    }
 }
