@@ -173,7 +173,7 @@ cdef class Stepper:
             sampler.s.ref = &self.rr
         self.n, self.k, self.n_steps = x0.shape[0], 0, n_steps
         cdef int n = self.n
-        self.buf = <double *>malloc((n + work_size(n, n_out, joints) + trig_size(&self.s)) * sizeof(double))
+        self.buf = <double *>malloc((n + work_size(n, n_out, joints) + trig_size(self.s.n_angles, joints)) * sizeof(double))
         if self.buf == NULL:
             raise MemoryError()
         self.x, self.work = self.buf, self.buf + n
@@ -297,12 +297,12 @@ def run_batch_chunk(int model, int ideal, int extended, raw, unsigned char[::1] 
     tr.joints = joints
     for i in range(joints):
         tr.q_index[i], tr.qd_index[i] = q_index[i], qd_index[i]
-    cdef double *work = <double *>malloc((work_size(n, n_out, joints) + trig_size(&s) + n_steps // decimate + 1)
+    cdef double *work = <double *>malloc((work_size(n, n_out, joints) + trig_size(s.n_angles, joints) + n_steps // decimate + 1)
                                          * sizeof(double))
     if work == NULL:
         raise MemoryError()
     cdef double *trig = work + work_size(n, n_out, joints)
-    cdef double *tbuf = trig + trig_size(&s)
+    cdef double *tbuf = trig + trig_size(s.n_angles, joints)
     cdef Py_ssize_t r
     cdef long k
     with nogil:

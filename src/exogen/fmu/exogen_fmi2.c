@@ -46,7 +46,7 @@ typedef struct {
     long n_sub;
     double x[EXO_N_STATE];
     double work[EXO_WORK];
-    double trig[3 * 2 * EXO_N_ANGLES + 1];
+    double trig[3 * 2 * EXO_N_ANGLES + 6 * EXO_J];
     exo_reference ref;                   /* the sine reference of the record (reference.h): amp, freq, offset */
 #if EXO_HAS_PLANT
     exo_system sys;

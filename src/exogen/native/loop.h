@@ -94,10 +94,38 @@ static inline double *exo_ref_at(const exo_system *s, double *work)
     return work + 5 * s->n + s->n_out + 2 * s->ref->joints;
 }
 
-/* The trig buffer a run carries from step to step: the kernel's trig at t, t + h/2 and t + h. */
-static inline long exo_trig_size(const exo_system *s)
+/* The trig buffer a run carries from step to step: the kernel's trig at t, t + h/2 and t + h; then, for a
+ * sine reference, sin and cos of freq_i t and their rotations by h/2 and h (trig.h exo_rotation). */
+static inline long exo_trig_size(int n_angles, int joints)
 {
-    return 3L * 2L * s->n_angles;
+    return 3L * 2L * n_angles + 6L * joints;
+}
+
+/* The sine reference's carried sin and cos, at t, by libm, and its ref slot from them. */
+static inline void exo_sine_at(const exo_system *s, double t, double *trig, double *ref)
+{
+    double *sc = trig + 6 * s->n_angles;
+    exo_reference_sincos(s->ref, t, sc);
+    exo_reference_sine_sc(s->ref, sc, ref);
+}
+
+/* The reference at t + h/2 and t + h from the slot at t: a sine's by rotating its carried sin and cos
+ * (exactly as the SIMD lanes do), any other kind by its evaluator. */
+static inline void exo_reference_stages(const exo_system *s, double t, double *trig, double *ref_half,
+                                        double *ref_end)
+{
+    if (s->ref->kind != EXO_REF_SINE) {
+        exo_reference_eval(s->ref, t + 0.5 * s->h, ref_half);
+        exo_reference_eval(s->ref, t + s->h, ref_end);
+        return;
+    }
+    const int J = s->ref->joints;
+    double *sc = trig + 6 * s->n_angles, *rot = sc + 2 * J, sc_half[2 * EXO_MAX_JOINTS], sc_end[2 * EXO_MAX_JOINTS];
+    exo_rotate(1, J, sc, rot, sc_half);
+    exo_rotate(1, J, sc, rot + 2 * J, sc_end);
+    exo_reference_sine_sc(s->ref, sc_half, ref_half);
+    exo_reference_sine_sc(s->ref, sc_end, ref_end);
+    memcpy(sc, sc_end, (size_t)(2 * J) * sizeof(double));
 }
 
 /* The kernel's trig at (t, x) by libm. */
@@ -112,6 +140,16 @@ static inline void exo_trig_start(const exo_system *s, long k, const double *x, 
 {
     exo_trig_at(s, x, trig);
     exo_reference_eval(s->ref, (double)k * s->h, exo_ref_at(s, work));
+    if (s->ref->kind == EXO_REF_SINE) {
+        double quarter[2 * EXO_MAX_JOINTS], half[2 * EXO_MAX_JOINTS], full[2 * EXO_MAX_JOINTS];
+        double *rot = trig + 6 * s->n_angles + 2 * s->ref->joints;
+        exo_sine_at(s, (double)k * s->h, trig, exo_ref_at(s, work));
+        exo_reference_sincos(s->ref, 0.25 * s->h, quarter);
+        exo_reference_sincos(s->ref, 0.5 * s->h, half);
+        exo_reference_sincos(s->ref, s->h, full);
+        exo_rotation(1, s->ref->joints, quarter, half, rot);
+        exo_rotation(1, s->ref->joints, half, full, rot + 2 * s->ref->joints);
+    }
 }
 
 /* q_i(s) from the ring (steps up to k): cubic Hermite on q and qdot; q_i(0) before t = 0.
@@ -157,11 +195,13 @@ static inline int exo_rk4_step(const exo_system *s, long k, double *x, double *w
     const double h = s->h, half = 0.5 * s->h, t = (double)k * s->h;
     const int on = k >= s->k_on;
     int finite = 1;
-    if (k % EXO_REFRESH == 0)
+    if (k % EXO_REFRESH == 0) {
         exo_trig_at(s, x, trig);
+        if (s->ref->kind == EXO_REF_SINE)
+            exo_sine_at(s, t, trig, ref);
+    }
     s->f(t, x, s->p, on, trig, ref, exo_qdel(s, k, t, qdel), k1, outputs ? work + n : NULL);
-    exo_reference_eval(s->ref, t + half, ref_half);
-    exo_reference_eval(s->ref, t + h, ref_end);
+    exo_reference_stages(s, t, trig, ref_half, ref_end);
     for (int i = 0; i < n; ++i)
         xs[i] = x[i] + half * k1[i];
     exo_sincos_from(1, A, s->angles, x, xs, angles0, trig_half);
@@ -192,8 +232,11 @@ static inline int exo_rk4_step(const exo_system *s, long k, double *x, double *w
 static inline void exo_record_outputs(const exo_system *s, long k, const double *x, double *work, double *trig)
 {
     const double t = (double)k * s->h;
-    if (k % EXO_REFRESH == 0)
+    if (k % EXO_REFRESH == 0) {
         exo_trig_at(s, x, trig);
+        if (s->ref->kind == EXO_REF_SINE)
+            exo_sine_at(s, t, trig, exo_ref_at(s, work));
+    }
     s->f(t, x, s->p, k >= s->k_on, trig, exo_ref_at(s, work), exo_qdel(s, k, t, work + 5 * s->n + s->n_out), work,
          work + s->n);
 }

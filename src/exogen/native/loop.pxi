@@ -53,7 +53,7 @@ cdef extern from "native/loop.h" nogil:
         double prev[EXO_MAX_JOINTS]
         double *met
     long work_size "exo_work_size"(int n, int n_out, int joints)
-    long trig_size "exo_trig_size"(const System *s)
+    long trig_size "exo_trig_size"(int n_angles, int joints)
     void trig_at "exo_trig_at"(const System *s, const double *x, double *trig)
     void trig_start "exo_trig_start"(const System *s, long k, const double *x, double *trig, double *work)
     int rk4_step "exo_rk4_step"(const System *s, long k, double *x, double *work, double *trig, int outputs)

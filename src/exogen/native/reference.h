@@ -26,16 +26,33 @@ typedef struct {
     int periodic;                       /* table: t wraps into [breaks[0], breaks[pieces]) */
 } exo_reference;
 
-/* q_d = amp sin(freq t) + offset and its derivatives (section 6.1). */
-static inline void exo_reference_sine(const exo_reference *r, double t, double *ref)
+/* sc[2 i], sc[2 i + 1] = sin, cos of freq_i t: what a sine reference needs (libm). */
+static inline void exo_reference_sincos(const exo_reference *r, double t, double *sc)
+{
+    for (int i = 0; i < r->joints; ++i) {
+        sc[2 * i] = sin(r->freq[i] * t);
+        sc[2 * i + 1] = cos(r->freq[i] * t);
+    }
+}
+
+/* q_d = amp sin(freq t) + offset and its derivatives (section 6.1) from sc = sin, cos of freq_i t. */
+static inline void exo_reference_sine_sc(const exo_reference *r, const double *sc, double *ref)
 {
     const int J = r->joints;
     for (int i = 0; i < J; ++i) {
-        const double s = sin(r->freq[i] * t), c = cos(r->freq[i] * t);
+        const double s = sc[2 * i], c = sc[2 * i + 1];
         ref[i] = r->amp[i] * s + r->offset[i];
         ref[J + i] = r->amp[i] * r->freq[i] * c;
         ref[2 * J + i] = -r->amp[i] * r->freq[i] * r->freq[i] * s;
     }
+}
+
+/* q_d = amp sin(freq t) + offset and its derivatives (section 6.1). */
+static inline void exo_reference_sine(const exo_reference *r, double t, double *ref)
+{
+    double sc[2 * 16];          /* EXO_MAX_JOINTS (loop.h) */
+    exo_reference_sincos(r, t, sc);
+    exo_reference_sine_sc(r, sc, ref);
 }
 
 /* a0 + sum_k (a_k cos(k w t) + b_k sin(k w t)), k = 1..K; sin and cos of k w t by the addition formula. */

@@ -1,7 +1,8 @@
-/* The sin and cos a run loop carries (docs/design.md section 7): rows of (sin, cos) pairs of the state's
- * angles advanced by the addition formula (a series in the increment). Plain C99, header only; shared by the scalar loop (loop.h, lanes = 1) and the SIMD lanes
- * (lanes.pxi), whose rows hold `lanes` values each (structure of arrays). Written as s0 + (small), with
- * cos d - 1 rather than cos d, so each value is within about an ulp of libm's. */
+/* The sin and cos a run loop carries (docs/design.md section 7): rows of (sin, cos) pairs advanced by the
+ * addition formula, for the state's angles (a series in the increment) and a sine reference (a fixed
+ * rotation per step). Plain C99, header only; shared by the scalar loop (loop.h, lanes = 1) and the SIMD
+ * lanes (lanes.pxi), whose rows hold `lanes` values each (structure of arrays). Written as s0 + (small),
+ * with cos d - 1 rather than cos d, so each value is within about an ulp of libm's. */
 #ifndef EXOGEN_TRIG_H
 #define EXOGEN_TRIG_H
 
@@ -27,6 +28,38 @@ static inline void exo_sincos_rows(int lanes, int n_angles, const int *idx, cons
         for (int l = 0; l < lanes; ++l) {
             s[l] = sin(a[l]);
             c[l] = cos(a[l]);
+        }
+    }
+}
+
+/* The rotation by angles d_p from (sin, cos) of d_p (full) and of d_p / 2 (half): (sin d, cos d - 1),
+ * with cos d - 1 = -2 sin^2(d / 2) to full precision. */
+static inline void exo_rotation(int lanes, int pairs, const double *restrict half, const double *restrict full,
+                                double *restrict rot)
+{
+    for (size_t i = 0; i < (size_t)(2 * pairs) * (size_t)lanes; ++i)
+        rot[i] = full[i];
+    for (int p = 0; p < pairs; ++p) {
+        const double *restrict s = half + (size_t)(2 * p) * (size_t)lanes;
+        double *restrict cm = rot + (size_t)(2 * p + 1) * (size_t)lanes;
+        for (int l = 0; l < lanes; ++l)
+            cm[l] = -2.0 * s[l] * s[l];
+    }
+}
+
+/* Pairs advanced by their rotation rot (exo_rotation): sc = (sin(a + d), cos(a + d)) from sc0. */
+static inline void exo_rotate(int lanes, int pairs, const double *restrict sc0, const double *restrict rot,
+                              double *restrict sc)
+{
+    for (int p = 0; p < pairs; ++p) {
+        const size_t r = (size_t)(2 * p) * (size_t)lanes;
+        const double *restrict s0 = sc0 + r, *restrict c0 = s0 + lanes, *restrict ds = rot + r;
+        const double *restrict dc = ds + lanes;
+        double *restrict s = sc + r, *restrict c = s + lanes;
+        EXO_SIMD
+        for (int l = 0; l < lanes; ++l) {
+            s[l] = s0[l] + (s0[l] * dc[l] + c0[l] * ds[l]);
+            c[l] = c0[l] + (c0[l] * dc[l] - s0[l] * ds[l]);
         }
     }
 }
