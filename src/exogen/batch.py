@@ -10,6 +10,9 @@ from .models import native, shown
 from .params import extended, validate_records
 from .scenario import Scenario
 
+#: the batch's metrics of the tracking error (eq. 30-32), after t_on and over the whole run
+METRICS = ("rmse_on", "iae_on", "ise_on", "rmse", "iae", "ise")
+
 
 @dataclass
 class BatchResult:
@@ -19,7 +22,8 @@ class BatchResult:
     t >= t_on: iae, ise, rmse (N, J) and iae_on, ise_on, rmse_on (N, J);
     diverged (N,) and t_diverged (N,) (NaN where finite; a diverged run's
     metrics cover what it computed); t (samples,) and states (N, samples, k)
-    when trajectories were asked for; params (N,) the records that ran.
+    when trajectories were asked for; params (N,) the records that ran;
+    scenario the base Scenario.
     """
 
     final_state: np.ndarray
@@ -33,10 +37,22 @@ class BatchResult:
     params: np.ndarray
     t: np.ndarray = None
     states: np.ndarray = None
+    scenario: Scenario = None
 
     @property
-    def diverged(self):
+    def diverged(self) -> np.ndarray:
         return np.isfinite(self.t_diverged)
+
+    def metric_columns(self) -> dict:
+        """{rmse_on1: (N,), ...}: each metric of METRICS per joint (1-based), as the sweep's rows name them."""
+        return {f"{m}{j + 1}": getattr(self, m)[:, j] for m in METRICS for j in range(self.iae.shape[1])}
+
+    def to_pandas(self, params: str = "varied") -> "pandas.DataFrame":  # noqa: F821
+        """A pandas DataFrame, one row per run (index "run"): the parameter record's entries that differ
+        between runs (params="all": every entry), the metrics (metric_columns), diverged, t_diverged and
+        the final state (final_q1, ...); units in df.attrs["units"] (docs/results.md). Needs exogen[pandas]."""
+        from .tables import batch_frame
+        return batch_frame(self, params)
 
 
 def initial_states(scenario, params):
@@ -135,4 +151,5 @@ def simulate_batch(scenario, params, threads=1, trajectories=False, decimate=1, 
     return BatchResult(final_state=x, iae=met[:, 0:J], ise=met[:, J:2 * J], rmse=np.sqrt(met[:, 2 * J:3 * J] / n_all),
                        iae_on=met[:, 3 * J:4 * J], ise_on=met[:, 4 * J:5 * J],
                        rmse_on=np.sqrt(met[:, 5 * J:6 * J] / n_on), t_diverged=t_bad, params=params,
-                       t=np.arange(samples) * decimate * scenario.h if trajectories else None, states=traj)
+                       t=np.arange(samples) * decimate * scenario.h if trajectories else None, states=traj,
+                       scenario=scenario)

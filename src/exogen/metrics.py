@@ -60,21 +60,23 @@ def metrics(result):
     return out
 
 
+WIDTH = 100
+
+
 def table(m):
-    """The metrics as a text table, the paper's Table 2 beside the disturbance rows."""
-    rows = [f"{'signal':52s} {'window':10s} {'joint':>5s} {'IAE':>11s} {'ISE':>11s} {'RMSE':>11s}"]
+    """The metrics as a text table of at most WIDTH columns: a heading per channel (the paper's Table 2 beside
+    the disturbance's), a row per window and joint."""
+    rows = [f"{'signal, window':24s} {'joint':>5s} {'IAE':>12s} {'ISE':>12s} {'RMSE':>12s}"]
     for name, windows in m.items():
         if name == SATURATION:
             continue
+        paper = "  (paper Table 2: IAE {IAE}, ISE {ISE}, RMSE {RMSE})".format(**PAPER_TABLE_2)
+        rows.append(name + (paper if name.startswith("disturbance") else ""))
         for window, ix in windows.items():
-            for j in range(len(ix["IAE"])):
-                row = (f"{name:52s} {window:10s} {j + 1:5d} {ix['IAE'][j]:11.4g} {ix['ISE'][j]:11.4g} "
-                       f"{ix['RMSE'][j]:11.4g}")
-                if name.startswith("disturbance") and window == "whole run" and j == 0:
-                    row += "   paper Table 2: IAE {IAE}, ISE {ISE}, RMSE {RMSE}".format(**PAPER_TABLE_2)
-                rows.append(row)
+            rows += [f"  {window:22s} {j + 1:5d} {ix['IAE'][j]:12.4g} {ix['ISE'][j]:12.4g} {ix['RMSE'][j]:12.4g}"
+                     for j in range(len(ix["IAE"]))]
     if SATURATION in m:
         frac = m[SATURATION]["fraction of samples at the limit"]
-        rows.append(f"{SATURATION}: torque at its limit in " + ", ".join(
-            f"{100 * f:.1f} % of samples (joint {j + 1})" for j, f in enumerate(frac)))
+        rows.append(f"{SATURATION}: share of the samples with the torque at its limit")
+        rows += [f"  {'':22s} {j + 1:5d} {100 * f:10.1f} %" for j, f in enumerate(frac)]
     return "\n".join(rows)

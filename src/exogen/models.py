@@ -216,6 +216,19 @@ class Model:
             out[name], at = slice(at, at + size), at + size
         return out
 
+    def log_names(self):
+        """Names of the log's entries: s = qhat, what per joint, then z, then eta (docs/design.md 10.2, 10.5);
+        then tauhat, tauhat_d and tau per joint."""
+        joints = range(1, self.n + 1)
+        s = [f"{p}{i}" for i in joints for p in ("qhat", "what")] + [f"{p}{i}" for p in ("z", "eta") for i in joints]
+        names = []
+        for name, size in self.meta["controller"]["log"]:
+            part = s if name == "s" else [f"{name}{i}" for i in joints]
+            if len(part) != size:
+                raise ImportError(f"{self.name}: the controller log's {name} has {size} entries, not {len(part)}")
+            names += part
+        return names
+
     def closed_loop(self, mode, t, state, params, dist_on=False, variant="lagrangian", extended=False, qdel=None):
         """(dx, outputs) of one closed loop at one state (eq. 1-29); qdel: q_i(t - r_ij), (n, 2), or the
         Taylor delay (eq. 7-8) when None."""

@@ -4,26 +4,14 @@ from pathlib import Path
 import numpy as np
 
 from .folders import atomic_dir, check_target  # noqa: F401  (check_target: the CLIs' check before a run)
+from .plot import save
 from .safety import strict_json
+from .tables import named, unit
 
 
 def columns(result):
-    """[(column name with unit, array)] of the trajectory, in CSV order."""
-    joints = range(1, result.tau.shape[1] + 1)
-    cols = [("t [s]", result.t)]
-    for i in joints:
-        cols += [(f"q{i} [rad]", result.x[:, 2 * i - 2]), (f"q{i}dot [rad/s]", result.x[:, 2 * i - 1])]
-    for i in joints:
-        cols += [(f"q{i}d [rad]", result.x_ref[:, 2 * i - 2]), (f"q{i}d_dot [rad/s]", result.x_ref[:, 2 * i - 1])]
-    if result.xhat is not None:
-        for i in joints:
-            cols += [(f"qhat{i} [rad]", result.xhat[:, 2 * i - 2]), (f"what{i} [rad/s]", result.xhat[:, 2 * i - 1])]
-    if result.tauhat is not None:
-        cols += [(f"tauhat{i} [rad/s^2]", result.tauhat[:, i - 1]) for i in joints]
-        cols += [(f"tauhat_d{i} [N m]", result.tauhat_d[:, i - 1]) for i in joints]
-    cols += [(f"tau{i} [N m]", result.tau[:, i - 1]) for i in joints]
-    cols += [(f"tau_d{i} [N m]", result.tau_d[:, i - 1]) for i in joints]
-    return cols
+    """[(column name with unit, array)] of the trajectory, in CSV order (exogen.tables.named, UNITS)."""
+    return [(f"{name} [{unit(name)}]", arr) for name, arr in named(result)]
 
 
 def npz_arrays(result):
@@ -35,8 +23,9 @@ def npz_arrays(result):
     return out
 
 
-def write_results(directory, result, metrics, force=False, figures=None, extra=None):
-    """Write trajectory.csv, trajectory.npz, metrics.json, scenario.toml (and figures) into directory, atomically."""
+def write_results(directory, result, metrics, force=False, figures=None, extra=None, fig_format="png"):
+    """Write trajectory.csv, trajectory.npz, metrics.json, scenario.toml (and figures, as fig_format) into
+    directory, atomically."""
     with atomic_dir(directory, force, kind="run") as tmp:
         cols = columns(result)
         data = np.column_stack([c for _, c in cols])
@@ -45,8 +34,7 @@ def write_results(directory, result, metrics, force=False, figures=None, extra=N
         np.savez(tmp / "trajectory.npz", **npz_arrays(result))
         (tmp / "metrics.json").write_text(strict_json({**metrics, **(extra or {})}))
         (tmp / "scenario.toml").write_text(result.scenario.to_toml())
-        for name, fig in (figures or {}).items():
-            fig.savefig(tmp / name)
+        save(figures, tmp, fig_format)
     return Path(directory)
 
 

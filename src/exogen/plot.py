@@ -1,5 +1,18 @@
-"""Figures in the paper's layout (Figs 3-11). Needs the optional extra exogen[plot] (matplotlib)."""
+"""Figures in the paper's layout (Figs 3-11) and of sweeps. Needs the optional extra exogen[plot] (matplotlib).
+
+figures() and sweep_figures() return {file stem: Figure}; save() writes them at DPI as png, svg or pdf.
+"""
+from pathlib import Path
+
+import numpy as np
+
+from . import models
+
 INSTALL_HINT = "plots need matplotlib: pip install 'exogen[plot]' (or pip install matplotlib)"
+DPI = 150
+FORMATS = ("png", "svg", "pdf")
+T_ON = r"load onset $t_{\mathrm{on}}$"
+RMSE_ON = r"tracking RMSE after $t_{\mathrm{on}}$"
 
 
 def available():
@@ -10,106 +23,170 @@ def available():
     return True
 
 
-def figures(result):
-    """{file name: matplotlib Figure}: angles vs reference, torques, disturbance vs estimate, velocities."""
+def save(figures, folder, fmt: str = "png") -> None:
+    """Write {stem: Figure} as folder/STEM.FMT at DPI dots per inch (fmt one of FORMATS)."""
+    if fmt not in FORMATS:
+        raise ValueError(f"figure format {models.shown(fmt)} is not allowed; allowed: {', '.join(FORMATS)}")
+    for stem, fig in (figures or {}).items():
+        fig.savefig(Path(folder) / f"{stem}.{fmt}", dpi=DPI, format=fmt)
+
+
+def _figure(**kw):
     import matplotlib
     matplotlib.use("Agg")
     from matplotlib.figure import Figure
+    return Figure(dpi=DPI, layout="constrained", **kw)
 
-    t, name = result.t, result.scenario.name
+
+def _joint(m, i):
+    return f"joint {i + 1} ({m.joints[i]})"
+
+
+def figures(result):
+    """{file stem: Figure}: angles vs reference, torques, disturbance vs estimate, velocities (Figs 3-11),
+    the load onset t_on marked on each panel."""
+    t, sc = result.t, result.scenario
+    m = models.model(sc.model_file)
     figs = {}
 
-    joints = result.tau.shape[1]
-
-    def pair(title, ylabel):
-        """One panel per joint (a pair on the paper's leg)."""
-        fig = Figure(figsize=(8, 2.75 * joints), dpi=80, layout="constrained")
-        axes = fig.subplots(joints, 1, sharex=True)
-        fig.suptitle(f"{name}: {title}")
+    def panels(title, ylabel):
+        """One panel per joint, each with the load onset marked."""
+        fig = _figure(figsize=(8, 2.75 * m.n))
+        axes = fig.subplots(m.n, 1, sharex=True, squeeze=False)[:, 0]
+        fig.suptitle(f"{sc.name}: {title}")
         for i, ax in enumerate(axes):
-            ax.set_ylabel(ylabel.format(i + 1))
+            ax.set_ylabel(ylabel.format(i=i + 1))
+            ax.set_title(_joint(m, i), fontsize=9, loc="left")
             ax.grid(alpha=0.3)
-        axes[-1].set_xlabel("t [s]")
+            if t[0] <= sc.t_on <= t[-1]:
+                ax.axvline(sc.t_on, color="0.45", ls="-.", lw=1, label=T_ON)
+        axes[-1].set_xlabel(r"$t$ [s]")
         return fig, axes
 
-    fig, axes = pair("joint angles and references", "q{} [rad]")
+    fig, axes = panels("joint angles and references", r"$q_{{{i}}}$ [rad]")
     for i, ax in enumerate(axes):
-        ax.plot(t, result.x_ref[:, 2 * i], "k--", lw=1, label="reference")
-        ax.plot(t, result.x[:, 2 * i], lw=1.2, label="q")
+        ax.plot(t, result.x_ref[:, 2 * i], "k--", lw=1, label=rf"reference $q_{{d,{i + 1}}}$")
+        ax.plot(t, result.x[:, 2 * i], lw=1.2, label=rf"$q_{{{i + 1}}}$")
         if result.xhat is not None:
-            ax.plot(t, result.xhat[:, 2 * i], ":", lw=1, label="HGO estimate")
+            ax.plot(t, result.xhat[:, 2 * i], ":", lw=1, label=rf"HGO estimate $\hat{{q}}_{{{i + 1}}}$")
         ax.legend(loc="upper right", fontsize=8)
-    figs["angles.png"] = fig
+    figs["angles"] = fig
 
-    fig, axes = pair("control torques", "tau{} [N m]")
+    fig, axes = panels("control torques", r"$\tau_{{{i}}}$ [N m]")
     for i, ax in enumerate(axes):
-        ax.plot(t, result.tau[:, i], lw=1.2)
-    figs["torques.png"] = fig
+        ax.plot(t, result.tau[:, i], lw=1.2, label=rf"$\tau_{{{i + 1}}}$")
+        ax.legend(loc="upper right", fontsize=8)
+    figs["torques"] = fig
 
     if result.tauhat_d is not None:
-        fig, axes = pair("disturbance torque and its estimate", "tau_d{} [N m]")
+        fig, axes = panels("disturbance torque and its estimate", r"$\tau_{{d,{i}}}$ [N m]")
         for i, ax in enumerate(axes):
-            ax.plot(t, result.tau_d[:, i], "k", lw=1.2, label="tau_d")
-            ax.plot(t, result.tauhat_d[:, i], "--", lw=1.2, label="DO estimate M tauhat")
+            ax.plot(t, result.tau_d[:, i], "k", lw=1.2, label=rf"$\tau_{{d,{i + 1}}}$")
+            ax.plot(t, result.tauhat_d[:, i], "--", lw=1.2,
+                    label=rf"DO estimate $\hat{{\tau}}_{{d,{i + 1}}} = (M \hat{{\tau}})_{{{i + 1}}}$")
             ax.legend(loc="upper left", fontsize=8)
-        figs["disturbance.png"] = fig
+        figs["disturbance"] = fig
 
     if result.xhat is not None:
-        fig, axes = pair("joint velocities and HGO estimates", "q{}dot [rad/s]")
+        fig, axes = panels("joint velocities and HGO estimates", r"$\dot{{q}}_{{{i}}}$ [rad/s]")
         for i, ax in enumerate(axes):
-            ax.plot(t, result.x[:, 2 * i + 1], "k", lw=1.2, label="velocity")
-            ax.plot(t, result.xhat[:, 2 * i + 1], "--", lw=1.2, label="HGO estimate")
+            ax.plot(t, result.x[:, 2 * i + 1], "k", lw=1.2, label=rf"$\dot{{q}}_{{{i + 1}}}$")
+            ax.plot(t, result.xhat[:, 2 * i + 1], "--", lw=1.2, label=rf"HGO estimate $\hat{{w}}_{{{i + 1}}}$")
             ax.legend(loc="upper right", fontsize=8)
-        figs["velocity.png"] = fig
+        figs["velocity"] = fig
     return figs
+
+
+def _column(rows, key):
+    """The first sample column of a varied key: the key itself, or its first entry key[0]..."""
+    return next(k for k in rows[0] if k == key or k.startswith(key + "["))
+
+
+def _worst(row, n):
+    return max(row[f"rmse_on{j}"] for j in range(1, n + 1))
 
 
 def sweep_figures(result, spec):
-    """{file name: Figure}: histograms of the tracking RMSE after t_on; a heatmap for a 2-D grid."""
-    import matplotlib
-    matplotlib.use("Agg")
-    import numpy as np
-    from matplotlib.figure import Figure
-
-    ok = [r for r in result.rows if r["status"] == "ok"]
-    figs = {}
-    fig = Figure(figsize=(8, 3.5), dpi=80, layout="constrained")
-    axes = fig.subplots(1, 2)
-    for j, ax in enumerate(axes, start=1):
-        ax.hist([r[f"rmse_on{j}"] for r in ok], bins=40)
-        ax.set_xlabel(f"tracking RMSE after t_on, joint {j} [rad]")
+    """{file stem: Figure}: histograms of the tracking RMSE after t_on per joint; a line for a 1-D grid, a
+    heatmap for a 2-D grid, diverged runs marked (docs/results.md)."""
+    rows, n = result.rows, spec.base.n_joints
+    m = models.model(spec.base.model_file)
+    ok = [r for r in rows if r["status"] == "ok"]
+    diverged = [r for r in rows if r["status"] == "diverged"]
+    fig = _figure(figsize=(4 * n, 3.5))
+    for j, ax in enumerate(fig.subplots(1, n, squeeze=False)[0]):
+        ax.hist([r[f"rmse_on{j + 1}"] for r in ok], bins=40)
+        ax.set_xlabel(f"{RMSE_ON}, {_joint(m, j)} [rad]")
         ax.set_ylabel("runs")
-    fig.suptitle(f"{spec.name}: {len(ok)} runs")
-    figs["histograms.png"] = fig
+    fig.suptitle(f"{spec.name}: {len(ok)} runs" + (f"; {len(diverged)} diverged, not shown" if diverged else ""))
+    figs = {"histograms": fig}
     grids = [v for v in spec.vary if v.dist == "grid"]
-    if len(grids) == 1 and len(spec.vary) == 1 and spec.samples == 1 and ok:
-        col = [k for k in ok[0] if k.startswith(grids[0].key)][0]
-        xs = [r[col] for r in ok]
-        fig = Figure(figsize=(6, 3.8), dpi=80, layout="constrained")
-        ax = fig.subplots()
-        for j in (1, 2):
-            ax.plot(xs, [r[f"rmse_on{j}"] for r in ok], "o-", label=f"joint {j}")
-        ax.set_xlabel(grids[0].key + (" (factor on the base)" if grids[0].scale == "relative" else ""))
-        ax.set_ylabel("tracking RMSE after t_on [rad]")
-        ax.grid(alpha=0.3)
-        ax.legend()
-        fig.suptitle(spec.name)
-        figs["sweep.png"] = fig
-    if len(grids) == 2 and spec.samples == 1:
-        a, b = grids
-        cols = [k for k in ok[0] if k.startswith(a.key)][:1] + [k for k in ok[0] if k.startswith(b.key)][:1]
-        xs, ys = sorted({r[cols[0]] for r in ok}), sorted({r[cols[1]] for r in ok})
-        grid = np.full((len(ys), len(xs)), np.nan)
-        for r in ok:
-            grid[ys.index(r[cols[1]]), xs.index(r[cols[0]])] = max(r["rmse_on1"], r["rmse_on2"])
-        fig = Figure(figsize=(6, 4.5), dpi=80, layout="constrained")
-        ax = fig.subplots()
-        im = ax.imshow(grid, origin="lower", aspect="auto", cmap="viridis",
-                       extent=(-0.5, len(xs) - 0.5, -0.5, len(ys) - 0.5))
-        ax.set_xticks(range(len(xs)), [f"{x:g}" for x in xs])
-        ax.set_yticks(range(len(ys)), [f"{y:g}" for y in ys])
-        ax.set_xlabel(cols[0])
-        ax.set_ylabel(cols[1])
-        fig.colorbar(im, label="max tracking RMSE after t_on [rad]")
-        figs["heatmap.png"] = fig
+    if rows and len(grids) == 1 and len(spec.vary) == 1 and spec.samples == 1:
+        figs["sweep"] = _line(spec, rows, grids[0], m)
+    if rows and len(grids) == 2 and spec.samples == 1:
+        figs["heatmap"] = _heatmap(spec, rows, grids, n)
     return figs
+
+
+def _axis_label(key, col):
+    """A varied key's sample column with the unit its schema text states: interaction.r[0][0] [s]."""
+    from .schema import SCHEMA
+    from .tables import doc_unit
+    section, sub = key.split(".")
+    u = doc_unit(SCHEMA[section][sub].doc)
+    return f"{col} [{u}]" if u else col
+
+
+def _line(spec, rows, grid, m):
+    """Tracking RMSE after t_on per joint over a 1-D grid of the varied key's values (what ran, in its unit);
+    a diverged run is an x on the top edge."""
+    col = _column(rows, grid.key)
+    fig = _figure(figsize=(6, 3.8))
+    ax = fig.subplots()
+    ok = [r for r in rows if r["status"] == "ok"]
+    for j in range(m.n):
+        ax.plot([r[col] for r in ok], [r[f"rmse_on{j + 1}"] for r in ok], "o-", label=_joint(m, j))
+    bad = [r[col] for r in rows if r["status"] == "diverged"]
+    if bad:
+        ax.plot(bad, np.ones(len(bad)), "x", color="tab:red", ms=10, mew=2, clip_on=False,
+                transform=ax.get_xaxis_transform(), label="diverged")
+    ax.set_xlabel(_axis_label(grid.key, col) + (" (the base's value x the grid's factor)"
+                                                if grid.scale == "relative" else ""))
+    ax.set_ylabel(f"{RMSE_ON} [rad]")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8)
+    fig.suptitle(spec.name)
+    return fig
+
+
+def _heatmap(spec, rows, grids, n):
+    """The largest tracking RMSE after t_on over the joints on a 2-D grid; diverged cells hatched (xx) and
+    invalid ones (//), both left out of the colour scale."""
+    from matplotlib.patches import Patch, Rectangle
+    a, b = (_column(rows, g.key) for g in grids)
+    xs, ys = sorted({r[a] for r in rows}), sorted({r[b] for r in rows})
+    grid = np.full((len(ys), len(xs)), np.nan)
+    marks = {"diverged": ("xx", "diverged"), "invalid": ("//", "invalid (not run)")}
+    fig = _figure(figsize=(6, 4.8))
+    ax = fig.subplots()
+    used = set()
+    for r in rows:
+        cell = (xs.index(r[a]), ys.index(r[b]))
+        if r["status"] == "ok":
+            grid[cell[1], cell[0]] = _worst(r, n)
+        else:
+            used.add(r["status"])
+            ax.add_patch(Rectangle((cell[0] - 0.5, cell[1] - 0.5), 1, 1, facecolor="white", edgecolor="0.2",
+                                   hatch=marks[r["status"]][0], lw=0, label=marks[r["status"]][1]))
+    im = ax.imshow(grid, origin="lower", aspect="auto", cmap="viridis", zorder=0,
+                   extent=(-0.5, len(xs) - 0.5, -0.5, len(ys) - 0.5))
+    ax.set_xticks(range(len(xs)), [f"{x:g}" for x in xs])
+    ax.set_yticks(range(len(ys)), [f"{y:g}" for y in ys])
+    ax.set_xlabel(_axis_label(grids[0].key, a))
+    ax.set_ylabel(_axis_label(grids[1].key, b))
+    fig.colorbar(im, label=f"max {RMSE_ON} [rad]")
+    if used:
+        ax.legend(handles=[Patch(facecolor="white", edgecolor="0.2", hatch=marks[s][0], label=marks[s][1])
+                           for s in marks if s in used], loc="upper center", bbox_to_anchor=(0.5, -0.14),
+                  ncol=2, fontsize=8)
+    return fig

@@ -5,11 +5,12 @@ Exit status: 0 done, 1 the simulation diverged (what it computed is written),
 """
 import argparse
 import sys
+import textwrap
 from pathlib import Path
 
 from . import output, plot, stability
 from .errors import ScenarioError, SimulationDiverged, UsageError
-from .metrics import metrics, table
+from .metrics import WIDTH, metrics, table
 from .safety import Parser, check_memory, guard
 from .safety import fail as _fail
 from .scenario import available, check_t_on, load_scenario
@@ -25,7 +26,9 @@ def parser():
                     help="override a scenario value, e.g. --set controller.alpha=20 (repeatable)")
     ap.add_argument("--model", choices=("lagrangian", "paper"), help="model variant (overrides the scenario's)")
     ap.add_argument("--out", default="results", metavar="DIR", help="results folder (default: results/)")
-    ap.add_argument("--plot", action="store_true", help="also write PNG figures (needs exogen[plot])")
+    ap.add_argument("--plot", action="store_true", help="also write the figures (needs exogen[plot])")
+    ap.add_argument("--format", choices=plot.FORMATS, default="png",
+                    help="file format of the figures with --plot: png, svg or pdf (default png), at 150 dpi")
     ap.add_argument("--force", action="store_true", help="replace an existing DIR/SCENARIO")
     ap.add_argument("--quiet", action="store_true", help="print nothing but errors")
     return ap
@@ -72,12 +75,14 @@ def _main(argv):
     m = metrics(result)
     figs = plot.figures(result) if args.plot else None
     try:
-        output.write_results(target, result, m, force=args.force, figures=figs, extra=extra)
+        output.write_results(target, result, m, force=args.force, figures=figs, extra=extra,
+                             fig_format=args.format)
     except UsageError as e:
         return fail(str(e))
     if not args.quiet:
-        print(f"{sc.name}: {sc.mode}, {sc.model_file} ({sc.n_joints} joints), model {sc.model}, "
-              f"gains {sc.data['gains']}, {len(result.t)} samples to t = {result.t[-1]:g} s")
+        print(textwrap.fill(f"{sc.name}: {sc.mode}, {sc.model_file} ({sc.n_joints} joints), model {sc.model}, "
+                            f"gains {sc.data['gains']}, {len(result.t)} samples to t = {result.t[-1]:g} s",
+                            WIDTH, subsequent_indent="  "))
         print(table(m))
         print(f"wrote {target}/")
     return status

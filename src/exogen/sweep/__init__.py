@@ -36,11 +36,12 @@ from pathlib import Path
 
 import numpy as np
 
-from ..batch import simulate_batch
+from ..batch import METRICS, simulate_batch
 from ..errors import ScenarioError, SimulationDiverged
 from ..metrics import indices
 from ..simulate import simulate
 from ..output import atomic_dir
+from ..plot import save
 from .. import stability
 from ..params import friction_defaults
 from ..safety import huge_int, name_problem, read_text, strict_json
@@ -53,7 +54,6 @@ VARY_KEYS = {"key", "dist", "scale", "low", "high", "mean", "std", "values"}
 FIXED = {"mode", "model", "gains", "name", "description", "simulation.h", "simulation.duration",
          "controller.rate_hz", "controller.discretization", "controller.precision", "interaction.delay",
          "sensor.quantization_rad", "sensor.noise_std_rad", "sensor.seed"}
-METRICS = ("rmse_on", "iae_on", "ise_on", "rmse", "iae", "ise")
 #: numeric keys a batch cannot vary but a sample-by-sample sweep can
 PER_SAMPLE_OK = {"simulation.h", "simulation.duration", "controller.rate_hz", "sensor.quantization_rad",
                  "sensor.noise_std_rad", "sensor.seed"}
@@ -311,19 +311,29 @@ def _worst_rmse_on(spec, row):
 
 
 def _summary(spec, rows, elapsed):
+    """Counts, percentiles over the runs that finished, the worst case and the threshold's share.
+
+    A diverged run is worse than any that finished: "worst" is then the run that diverged first (its
+    status and t_diverged say so), and "worst_finished" the worst of those that finished.
+    """
     ok = [r for r in rows if r["status"] == "ok"]
+    diverged = [r for r in rows if r["status"] == "diverged"]
     out = {"name": spec.name, "base": spec.base.name, "samples": len(rows), "valid": len(ok),
-           "invalid": sum(r["status"] == "invalid" for r in rows),
-           "diverged": sum(r["status"] == "diverged" for r in rows), "seconds": elapsed, "percentiles": {}}
+           "invalid": sum(r["status"] == "invalid" for r in rows), "diverged": len(diverged), "seconds": elapsed,
+           "percentiles": {}}
     for m in METRICS:
         for j in range(1, spec.base.n_joints + 1):
             col = np.array([r[f"{m}{j}"] for r in ok])
             if len(col):
                 out["percentiles"][f"{m}{j}"] = dict(zip(("p5", "p50", "p95", "max"),
                                                          np.percentile(col, [5, 50, 95, 100]).tolist()))
-    if ok:
-        worst = max(ok, key=lambda r: _worst_rmse_on(spec, r))
-        out["worst"] = {k: v for k, v in worst.items() if k != "status"}
+    finished = max(ok, key=lambda r: _worst_rmse_on(spec, r)) if ok else None
+    if diverged:
+        out["worst"] = dict(min(diverged, key=lambda r: (r["t_diverged"], r["sample"])))
+        if finished is not None:
+            out["worst_finished"] = dict(finished)
+    elif finished is not None:
+        out["worst"] = dict(finished)
     if spec.threshold is not None and rows:
         meets = [r for r in ok if _worst_rmse_on(spec, r) <= spec.threshold]
         out["threshold"] = spec.threshold
@@ -360,10 +370,10 @@ def run_chunk(base, ids, inputs, threads=1, simd=True):
         params = np.concatenate([scs[i].params()[None] for i in run_ids])
         x0 = np.stack([scs[i].initial_state() for i in run_ids])
         b = simulate_batch(base, params, threads=threads, x0=x0, simd=simd)
+        metrics = b.metric_columns()
         for k, i in enumerate(run_ids):
             r = rows[i]
-            for m in METRICS:
-                r.update({f"{m}{j + 1}": float(v) for j, v in enumerate(getattr(b, m)[k])})
+            r.update({name: float(v[k]) for name, v in metrics.items()})
             if b.diverged[k]:
                 r.update(status="diverged", t_diverged=float(b.t_diverged[k]))
     return [rows[i] for i in ids]
@@ -471,7 +481,7 @@ def columns(rows):
     return cols
 
 
-def write(directory, spec, result, force=False, figures=None):
+def write(directory, spec, result, force=False, figures=None, fig_format="png"):
     """samples.csv (and samples.parquet with pyarrow), summary.json, spec inputs; atomically.
 
     The folder's manifest and summary.json carry spec_hash(spec), which --resume checks.
@@ -494,8 +504,7 @@ def write(directory, spec, result, force=False, figures=None):
         (tmp / "summary.json").write_text(strict_json({**result.summary, "complete": result.complete,
                                                        "spec_sha256": digest}))
         (tmp / "base_scenario.toml").write_text(spec.base.to_toml())
-        for name, fig in (figures or {}).items():
-            fig.savefig(tmp / name)
+        save(figures, tmp, fig_format)
 
 
 STATUSES = ("ok", "invalid", "diverged")

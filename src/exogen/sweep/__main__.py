@@ -26,6 +26,8 @@ def parser():
     ap.add_argument("--force", action="store_true", help="replace an existing DIR/NAME (one exogen wrote)")
     ap.add_argument("--resume", action="store_true", help="keep the finished samples of DIR/NAME, run the rest")
     ap.add_argument("--plot", action="store_true", help="also write histograms (and a heatmap for 2-D grids)")
+    ap.add_argument("--format", choices=plot.FORMATS, default="png",
+                    help="file format of the figures with --plot: png, svg or pdf (default png), at 150 dpi")
     ap.add_argument("--dask", metavar="ADDRESS", help="run chunks on a dask.distributed scheduler (exogen[dask])")
     ap.add_argument("--dask-timeout", type=float, default=10.0, metavar="SECONDS",
                     help="give up on the scheduler and its workers after this long (default 10)")
@@ -76,10 +78,20 @@ def _main(argv):
             client.close()
     figs = plot.sweep_figures(result, spec) if args.plot else None
     try:
-        write(target, spec, result, force=args.force or args.resume, figures=figs)
+        write(target, spec, result, force=args.force or args.resume, figures=figs, fig_format=args.format)
     except UsageError as e:
         return fail(str(e))
     return _report(args, spec, target, result)
+
+
+def _inputs(row):
+    """A sample's drawn inputs, for one line: parameters.m[0] = 3.1, ..."""
+    return ", ".join(f"{k} = {v:.4g}" for k, v in row.items()
+                     if k not in ("sample", "status", "error", "t_diverged") and not k.startswith(METRIC_PREFIXES))
+
+
+def _rmse_on(spec, row):
+    return " / ".join(f"{row[f'rmse_on{j}']:.4g}" for j in range(1, spec.base.n_joints + 1)) + " rad"
 
 
 def _report(args, spec, target, result):
@@ -87,19 +99,23 @@ def _report(args, spec, target, result):
     if not args.quiet:
         print(f"{spec.name}: {s['samples']} samples ({s['valid']} valid, {s['invalid']} invalid, "
               f"{s['diverged']} diverged) in {s['seconds']:.2f} s")
-        for key in ("rmse_on1", "rmse_on2"):
-            if key in s["percentiles"]:
-                p = s["percentiles"][key]
-                print(f"  tracking RMSE after t_on, joint {key[-1]}: p5 {p['p5']:.4g}  p50 {p['p50']:.4g}  "
-                      f"p95 {p['p95']:.4g}  max {p['max']:.4g} rad")
+        for j in range(1, spec.base.n_joints + 1):
+            if f"rmse_on{j}" in s["percentiles"]:
+                p = s["percentiles"][f"rmse_on{j}"]
+                print(f"  tracking RMSE after t_on, joint {j} ({s['valid']} finished runs): p5 {p['p5']:.4g}  "
+                      f"p50 {p['p50']:.4g}  p95 {p['p95']:.4g}  max {p['max']:.4g} rad")
         if "fraction_meeting_threshold" in s:
-            print(f"  meeting RMSE <= {s['threshold']:g} rad on both joints: {100 * s['fraction_meeting_threshold']:.1f} %")
-        if "worst" in s:
-            w = s["worst"]
-            inputs = ", ".join(f"{k} = {v:.4g}" for k, v in w.items()
-                               if k not in ("sample", "error", "t_diverged") and not k.startswith(METRIC_PREFIXES))
-            print(f"  worst case (sample {w['sample']}): {inputs}; RMSE after t_on "
-                  f"{w['rmse_on1']:.4g} / {w['rmse_on2']:.4g} rad")
+            print(f"  meeting RMSE <= {s['threshold']:g} rad on every joint (a diverged run does not): "
+                  f"{100 * s['fraction_meeting_threshold']:.1f} %")
+        w = s.get("worst")
+        if w is not None and w["status"] == "diverged":
+            print(f"  worst case: {s['diverged']} of {s['samples']} runs diverged, the first at t = "
+                  f"{w['t_diverged']:.4g} s (sample {w['sample']}): {_inputs(w)}")
+        if "worst_finished" in s:
+            w = s["worst_finished"]
+            print(f"  worst finished run (sample {w['sample']}): {_inputs(w)}; RMSE after t_on {_rmse_on(spec, w)}")
+        elif w is not None and w["status"] == "ok":
+            print(f"  worst case (sample {w['sample']}): {_inputs(w)}; RMSE after t_on {_rmse_on(spec, w)}")
         print(f"wrote {target}/")
     if not result.complete:
         print(f"interrupted: {len(result.rows)} samples kept in {target}/; continue with "
