@@ -136,6 +136,9 @@ def test_batch_to_pandas_one_row_per_run():
     assert len(every) == 3 and {"ctrl.m[0]", "alpha[1]", "k[1][0]", "plant.g"} <= set(every.columns)
     with pytest.raises(ValueError, match="allowed: 'varied', 'all'"):
         b.to_pandas(params="some")
+    with pytest.raises(ValueError, match="simulate_batch"):
+        exogen.BatchResult(*(getattr(b, f) for f in ("final_state", "iae", "ise", "rmse", "iae_on", "ise_on",
+                                                     "rmse_on", "t_diverged", "params"))).to_pandas()
 
 
 @pytest.mark.parametrize("module, call", [("pandas", lambda r, b: r.to_pandas()), ("xarray", lambda r, b: r.to_xarray()),

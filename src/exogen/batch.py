@@ -2,6 +2,7 @@
 import os
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -9,6 +10,9 @@ from . import models, stability
 from .models import native, shown
 from .params import extended, validate_records
 from .scenario import Scenario
+
+if TYPE_CHECKING:                  # the optional extras, for type checkers only
+    import pandas
 
 #: the batch's metrics of the tracking error (eq. 30-32), after t_on and over the whole run
 METRICS = ("rmse_on", "iae_on", "ise_on", "rmse", "iae", "ise")
@@ -47,7 +51,7 @@ class BatchResult:
         """{rmse_on1: (N,), ...}: each metric of METRICS per joint (1-based), as the sweep's rows name them."""
         return {f"{m}{j + 1}": getattr(self, m)[:, j] for m in METRICS for j in range(self.iae.shape[1])}
 
-    def to_pandas(self, params: str = "varied") -> "pandas.DataFrame":  # noqa: F821
+    def to_pandas(self, params: str = "varied") -> "pandas.DataFrame":
         """A pandas DataFrame, one row per run (index "run"): the parameter record's entries that differ
         between runs (params="all": every entry), the metrics (metric_columns), diverged, t_diverged and
         the final state (final_q1, ...); units in df.attrs["units"] (docs/results.md). Needs exogen[pandas]."""

@@ -1,5 +1,6 @@
 """Fixed-step RK4 simulation of a scenario's closed loop (compiled: exogen._native), and its Result."""
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -8,6 +9,10 @@ from .models import native, shown
 from .errors import SimulationDiverged
 from .params import extended
 from .scenario import Scenario
+
+if TYPE_CHECKING:                  # the optional extras, for type checkers only
+    import pandas
+    import xarray
 
 
 @dataclass
@@ -38,14 +43,14 @@ class Result:
         """Tracking error q - q_d, (n, J)."""
         return self.x[:, 0::2] - self.x_ref[:, 0::2]
 
-    def to_pandas(self) -> "pandas.DataFrame":  # noqa: F821
+    def to_pandas(self) -> "pandas.DataFrame":
         """A pandas DataFrame indexed by t [s], one column per signal (q1, q1dot, q1d, ..., tau_d1, then the
         rest of the closed-loop state: z1 or xi1, a sampled run's eta1); units in df.attrs["units"], the
         scenario's name, model_file, model and mode in df.attrs (docs/results.md). Needs exogen[pandas]."""
         from .tables import result_frame
         return result_frame(self)
 
-    def to_xarray(self) -> "xarray.Dataset":  # noqa: F821
+    def to_xarray(self) -> "xarray.Dataset":
         """An xarray Dataset over dimension t with the columns of to_pandas() as variables, each with
         attrs["units"] (docs/results.md). Needs exogen[xarray]."""
         from .tables import result_dataset

@@ -117,6 +117,8 @@ def batch_frame(batch, params: str = "varied"):
     if params not in ("varied", "all"):
         raise ValueError(f"params: {models.shown(params)} is not allowed; allowed: 'varied', 'all'")
     sc = batch.scenario
+    if sc is None:
+        raise ValueError("BatchResult.to_pandas() needs the batch's scenario: a BatchResult of simulate_batch()")
     cols = [c for c in record_columns(batch.params, sc.model_file)
             if params == "all" or not np.all(c[2] == c[2][:1])]
     cols += [(name, unit(name), arr) for name, arr in batch.metric_columns().items()]
