@@ -102,10 +102,6 @@ def _column(rows, key):
     return next(k for k in rows[0] if k == key or k.startswith(key + "["))
 
 
-def _worst(row, n):
-    return max(row[f"rmse_on{j}"] for j in range(1, n + 1))
-
-
 def sweep_figures(result, spec):
     """{file stem: Figure}: histograms of the tracking RMSE after t_on per joint; a line for a 1-D grid, a
     heatmap for a 2-D grid, diverged runs marked (docs/results.md)."""
@@ -124,7 +120,7 @@ def sweep_figures(result, spec):
     if rows and len(grids) == 1 and len(spec.vary) == 1 and spec.samples == 1:
         figs["sweep"] = _line(spec, rows, grids[0], m)
     if rows and len(grids) == 2 and spec.samples == 1:
-        figs["heatmap"] = _heatmap(spec, rows, grids, n)
+        figs["heatmap"] = _heatmap(spec, rows, grids)
     return figs
 
 
@@ -159,10 +155,12 @@ def _line(spec, rows, grid, m):
     return fig
 
 
-def _heatmap(spec, rows, grids, n):
+def _heatmap(spec, rows, grids):
     """The largest tracking RMSE after t_on over the joints on a 2-D grid; diverged cells hatched (xx) and
     invalid ones (//), both left out of the colour scale."""
     from matplotlib.patches import Patch, Rectangle
+
+    from .sweep import worst_rmse_on
     a, b = (_column(rows, g.key) for g in grids)
     xs, ys = sorted({r[a] for r in rows}), sorted({r[b] for r in rows})
     grid = np.full((len(ys), len(xs)), np.nan)
@@ -173,7 +171,7 @@ def _heatmap(spec, rows, grids, n):
     for r in rows:
         cell = (xs.index(r[a]), ys.index(r[b]))
         if r["status"] == "ok":
-            grid[cell[1], cell[0]] = _worst(r, n)
+            grid[cell[1], cell[0]] = worst_rmse_on(spec, r)
         else:
             used.add(r["status"])
             ax.add_patch(Rectangle((cell[0] - 0.5, cell[1] - 0.5), 1, 1, facecolor="white", edgecolor="0.2",

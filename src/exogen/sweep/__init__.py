@@ -305,7 +305,7 @@ class SweepResult:
     complete: bool
 
 
-def _worst_rmse_on(spec, row):
+def worst_rmse_on(spec, row):
     """The largest tracking RMSE after t_on over the joints of one row."""
     return max(row[f"rmse_on{j + 1}"] for j in range(spec.base.n_joints))
 
@@ -327,7 +327,7 @@ def _summary(spec, rows, elapsed):
             if len(col):
                 out["percentiles"][f"{m}{j}"] = dict(zip(("p5", "p50", "p95", "max"),
                                                          np.percentile(col, [5, 50, 95, 100]).tolist()))
-    finished = max(ok, key=lambda r: _worst_rmse_on(spec, r)) if ok else None
+    finished = max(ok, key=lambda r: worst_rmse_on(spec, r)) if ok else None
     if diverged:
         out["worst"] = dict(min(diverged, key=lambda r: (r["t_diverged"], r["sample"])))
         if finished is not None:
@@ -335,7 +335,7 @@ def _summary(spec, rows, elapsed):
     elif finished is not None:
         out["worst"] = dict(finished)
     if spec.threshold is not None and rows:
-        meets = [r for r in ok if _worst_rmse_on(spec, r) <= spec.threshold]
+        meets = [r for r in ok if worst_rmse_on(spec, r) <= spec.threshold]
         out["threshold"] = spec.threshold
         out["fraction_meeting_threshold"] = len(meets) / len(rows)
     return out
