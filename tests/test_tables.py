@@ -141,7 +141,8 @@ def test_batch_to_pandas_one_row_per_run():
                                                      "rmse_on", "t_diverged", "params"))).to_pandas()
 
 
-@pytest.mark.parametrize("module, call", [("pandas", lambda r, b: r.to_pandas()), ("xarray", lambda r, b: r.to_xarray()),
+@pytest.mark.parametrize("module, call", [("pandas", lambda r, b: r.to_pandas()),
+                                          ("xarray", lambda r, b: r.to_xarray()),
                                           ("pandas", lambda r, b: b.to_pandas())])
 def test_missing_extra_is_one_line_naming_it(monkeypatch, module, call):
     sc = exogen.load_scenario("nominal", ["simulation.duration=1.0", "disturbance.t_on=0.5"])
