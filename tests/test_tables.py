@@ -224,7 +224,7 @@ def test_time_plots_mark_t_on_and_use_symbols(name):
 def gain_spec(**more):
     return parse_spec({"base": "hgo-do-fb", "set": SHORT, "threshold": 0.02, **more,
                        "vary": [{"key": "controller.alpha", "dist": "grid", "scale": "absolute", "values": [8, 64]},
-                                {"key": "controller.theta", "dist": "grid", "scale": "absolute", "values": [10, 30]}]},
+                                {"key": "controller.theta", "dist": "grid", "scale": "absolute", "values": [10, 50]}]},
                       "gains.toml")
 
 
@@ -238,7 +238,7 @@ def gain_sweep():
 def test_sweep_worst_case_counts_the_diverged_run(gain_sweep, capsys):
     sp, res = gain_sweep
     status = {(r["controller.alpha[0]"], r["controller.theta[0]"]): r["status"] for r in res.rows}
-    assert status == {(8.0, 10.0): "ok", (8.0, 30.0): "ok", (64.0, 10.0): "diverged", (64.0, 30.0): "ok"}
+    assert status == {(8.0, 10.0): "ok", (8.0, 50.0): "ok", (64.0, 10.0): "diverged", (64.0, 50.0): "ok"}
     s = res.summary
     assert s["diverged"] == 1 and s["valid"] == 3
     assert s["worst"]["status"] == "diverged" and s["worst"]["controller.alpha[0]"] == 64.0
