@@ -5,9 +5,9 @@ PY     := $(VENV)/bin/python
 PIP    := $(PY) -m pip
 SCENARIO ?= hgo-do
 CORE_SOURCES := $(wildcard generated/*.c generated/*.h generated/*.pxi generated/*.py) \
-                $(wildcard src/exogen/*.pyx src/exogen/native/*) setup.py pyproject.toml
+                $(wildcard src/exogen/*.pyx src/exogen/native/*) src/exogen/lanes.py setup.py pyproject.toml
 
-.PHONY: all install install-test derive check-generated build run test docs bench bench-derive embedded embedded-size clean
+.PHONY: all install install-test derive check-generated build run test docs bench bench-pinocchio bench-derive embedded embedded-size clean
 
 all: test
 
@@ -58,9 +58,19 @@ test: $(VENV)/.installed-test
 docs: $(VENV)/.installed
 	$(PY) -m exogen.scenario_keys > docs/scenario-keys.md.tmp && mv docs/scenario-keys.md.tmp docs/scenario-keys.md
 
-## bench: generated kernels vs the numpy reference (writes bench/results.json)
-bench: $(VENV)/.installed-test
+# the bench extra (the peers, Pinocchio); where it does not install, its peers are skipped with a line
+$(VENV)/.installed-bench: $(VENV)/.installed-test
+	$(PIP) install --quiet --no-build-isolation -e ".[test,plot,bench]" || \
+	  echo "the bench extra did not install: make bench skips the peers it lacks"
+	touch $@
+
+## bench: generated kernels vs the numpy reference and the peers (writes bench/results.json, docs/benchmarks.md)
+bench: $(VENV)/.installed-bench
 	$(PY) bench/bench.py
+
+## bench-pinocchio: generated forward dynamics vs Pinocchio's ABA in C++, n = 2..7 (bench/pinocchio.json, docs)
+bench-pinocchio: $(VENV)/.installed-bench
+	$(PY) bench/pinocchio_aba.py
 
 ## bench-compare: this build against REF's (default 0057b72), interleaved rounds (writes bench/compare.json)
 REF ?= 0057b72
@@ -68,9 +78,9 @@ REF ?= 0057b72
 bench-compare: $(VENV)/.installed-test
 	$(PY) bench/compare_builds.py --ref $(REF) $(if $(CALLGRIND),--callgrind)
 
-## bench-derive: derive time and operation counts of n-link chains, n = 2..5 (writes bench/derive_scaling.json)
+## bench-derive: derive time and operation counts of n-link chains, n = 2..5 (SIZES="2 3 4 5 6 7" for more) (writes bench/derive_scaling.json)
 bench-derive: $(VENV)/.derive
-	$(PY) bench/derive_scaling.py
+	$(PY) bench/derive_scaling.py $(if $(SIZES),--sizes $(SIZES))
 
 ## embedded: build and run the board examples of exo2 and exo3 against generated/ (strict C99, any warning fails)
 EMBEDDED_CFLAGS := -std=c99 -Wall -Wextra -Werror -pedantic -Wconversion -Wshadow -Wdouble-promotion \

@@ -70,6 +70,11 @@ def _split(a, avail):
     return None
 
 
+#: pi as a number: a rest angle (docs/design.md section 1) such as 191 pi / 720 prints as a literal, since
+#: C99 has no M_PI
+PI = {sp.pi: sp.Float(sp.pi.evalf(30), 30)}
+
+
 def hoist_trig(exprs):
     """Replace sin(a), cos(a) by locals: one sin and one cos per distinct angle a.
 
@@ -103,18 +108,16 @@ def hoist_trig(exprs):
 #: C argument lists of the kernel signatures (the ABI the runtime's tables assume)
 SIGNATURES = {
     "block": [("in", "const double *"), ("params", "const void *"), ("out", "double *")],
-    "trig": [("t", "double"), ("params", "const void *"), ("out", "double *")],
     "loop": [("t", "double"), ("state", "const double *"), ("params", "const void *"), ("dist_on", "int"),
-             ("trig", "const double *"), ("qdel", "const double *"), ("dx", "double *"), ("out", "double *")],
+             ("trig", "const double *"), ("ref", "const double *"), ("qdel", "const double *"), ("dx", "double *"),
+             ("out", "double *")],
     # structure of arrays, EXO_LANES runs side by side: x[i] of lane l at x[i * EXO_LANES + l]
     "lanes": [("t", "double"), ("state", "const double *restrict"), ("p", "const double *restrict"),
               ("dist_on", "const double *restrict"), ("trig", "const double *restrict"),
-              ("dx", "double *restrict")],
-    "lanes_block": [("t", "double"), ("p", "const double *restrict"), ("trig", "const double *restrict"),
-                    ("out", "double *restrict")],
+              ("ref", "const double *restrict"), ("dx", "double *restrict")],
 }
 #: where each signature writes its outputs and (optionally) its extra outputs
-TARGETS = {"block": "out", "trig": "out", "loop": "dx", "lanes": "dx", "lanes_block": "out", "ctrl": "out"}
+TARGETS = {"block": "out", "loop": "dx", "lanes": "dx", "ctrl": "out"}
 
 
 def _needed(decls, roots):
@@ -168,7 +171,7 @@ class CGenerator:
 
     def _lane_access(self, access):
         """The structure-of-arrays read of what `access` reads in the scalar kernel."""
-        m = re.fullmatch(r"(state|trig)\[(\d+)\]", access)
+        m = re.fullmatch(r"(state|trig|ref)\[(\d+)\]", access)
         if m:
             return f"{m.group(1)}[{m.group(2)}*EXO_LANES + l]"
         if access == "dist_on":
@@ -181,6 +184,7 @@ class CGenerator:
         """(decls, outputs, extra) after hoisting sin/cos and CSE: decls [(sym, expr)] in order."""
         required, extra = [sp.sympify(e) for e in k.outputs], [sp.sympify(e) for e in k.extra]
         trig, exprs = hoist_trig(required + extra)
+        trig, exprs = [(s, e.xreplace(PI)) for s, e in trig], [e.xreplace(PI) for e in exprs]
         tmps, exprs = sp.cse(exprs, symbols=sp.numbered_symbols("x", real=True), order="canonical")
         decls = trig + [(s, optimize(e, self.pow)) for s, e in tmps]
         exprs = [optimize(e, self.pow) for e in exprs]

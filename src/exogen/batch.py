@@ -7,7 +7,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 from numpy.typing import ArrayLike
 
-from . import models, stability
+from . import desired, lanes, models, stability
 from .models import native, shown
 from .params import extended, validate_records
 from .scenario import Scenario
@@ -113,9 +113,10 @@ def simulate_batch(scenario: Scenario, params: np.ndarray, threads: int | None =
     results do not depend on the thread count. trajectories: also keep every
     decimate-th state of every run, which costs trajectory_bytes(scenario, N,
     decimate). Each run's numbers equal simulate() with that run's parameters
-    bit for bit. simd=True runs exogen._lanes.LANES runs side by side in SIMD
-    lanes (vector sin/cos): several times faster, and equal to the scalar
-    loop to rounding (the tests hold it to 1e-12), not bit for bit. Each run's
+    bit for bit. simd=True runs LANES runs side by side in SIMD lanes
+    (vector sin/cos), built for the CPU target that exogen.lanes picks:
+    several times faster, and equal to the scalar loop to rounding (the
+    tests hold it to 1e-12), not bit for bit. Each run's
     disturbance starts at its own record's t_on (rounded to the step grid).
     """
     params, threads, decimate, x = _check(scenario, params, threads, decimate, x0)
@@ -131,18 +132,18 @@ def simulate_batch(scenario: Scenario, params: np.ndarray, threads: int | None =
         flat = np.ascontiguousarray(params.view(np.float64).reshape(n, -1))
         ext = bool(extended(params).any())            # one kernel family for the whole batch
         angles = np.array(m.meta["angles"][scenario.kernel_mode], dtype=np.intc)
-        rows = np.array([m.meta["reference_outputs"].index(f"q{i + 1}d") for i in range(J)], dtype=np.intc)
+        kernels = lanes.module()
         args: tuple = (m.index, m.lane_index(scenario.kernel_mode, scenario.model, ext), flat, x, scenario.h,
-                scenario.n_steps, k_on, decimate, traj, met, t_bad, angles, q_index, rows)
-        lanes = native("_lanes")
-        runner, step = lanes.run_lanes_chunk, lanes.LANES
+                       scenario.n_steps, k_on, decimate, traj, met, t_bad, angles, q_index,
+                       desired.from_scenario(scenario).native(params.dtype, kernels))
+        runner, step = kernels.run_lanes_chunk, kernels.LANES
     else:
         use_ext = np.ascontiguousarray(extended(params), dtype=np.uint8)
         qd_index = np.array([m.outputs.index(f"q{i + 1}d") for i in range(J)], dtype=np.intc)
         args = (m.index, m.loop_index(scenario.kernel_mode, scenario.model, False),
                 m.loop_index(scenario.kernel_mode, scenario.model, True), models.check_record(
                     scenario.model_file, params, n), use_ext, x, scenario.h, scenario.n_steps, k_on, decimate,
-                traj, met, t_bad, len(m.outputs), q_index, qd_index)
+                traj, met, t_bad, len(m.outputs), q_index, qd_index, desired.from_scenario(scenario).native(params.dtype))
         runner, step = native().run_batch_chunk, 1
     # chunk boundaries on whole groups of lanes, so that results do not depend on the thread count
     groups = -(-n // step)

@@ -14,18 +14,22 @@ override them by keyword (a number for every joint, or one per joint).
 import functools
 import importlib
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 from numpy.typing import ArrayLike
 
 from .generated import MODELS as _META
 
+if TYPE_CHECKING:
+    from .desired import Desired
+
 LINK_KEYS = ("m", "l", "d", "I", "g")
 
 
 def native(name="_native"):
-    """The compiled runtime (exogen._native, or exogen._lanes), imported on first use: reading models and
-    scenarios loads no compiled code."""
+    """The compiled runtime (exogen._native), imported on first use: reading models and scenarios loads no
+    compiled code (the SIMD lanes: exogen.lanes.module())."""
     return importlib.import_module(f"exogen.{name}")
 
 
@@ -122,6 +126,10 @@ class Model:
         self._blocks = {(b["variant"], b["name"]): (i, b) for i, b in enumerate(self.meta["blocks"])}
         self._loops = {tuple(k): i for i, k in enumerate(self.meta["loops"])}
         self._lanes = {tuple(k): i for i, k in enumerate(self.meta["lanes"])}
+        # the closed loops' ref input as native/reference.h writes it: q_d, then qdot_d, then qddot_d
+        layout = [f"q{i + 1}d{s}" for s in ("", "_dot", "_ddot") for i in range(self.n)]
+        if self.meta["reference_layout"] != layout:
+            raise RuntimeError(f"generated/{name}_meta.py: reference_layout is not {layout}; run `make derive`")
 
     def __repr__(self) -> str:
         return f"exogen.model({self.name!r}): {self.n} joints ({', '.join(self.joints)})"
@@ -238,15 +246,19 @@ class Model:
 
     def closed_loop(self, mode: str, t: float, state: ArrayLike, params: np.ndarray, dist_on: bool = False,
                     variant: str = "lagrangian", extended: bool = False,
-                    qdel: ArrayLike | None = None) -> tuple[np.ndarray, np.ndarray]:
+                    qdel: ArrayLike | None = None,
+                    reference: "Desired | None" = None) -> tuple[np.ndarray, np.ndarray]:
         """(dx, outputs) of one closed loop at one state (eq. 1-29); qdel: q_i(t - r_ij), (n, 2), or the
-        Taylor delay (eq. 7-8) when None."""
+        Taylor delay (eq. 7-8) when None; reference: an exogen.desired.Desired, or None for the record's
+        sine (section 6.1)."""
         index = self.loop_index(mode, variant, extended)
         x = as_vector(state, len(self.states(mode)), "state")
         d = None if qdel is None else as_vector(np.asarray(qdel, dtype=float).reshape(-1), 2 * self.n, "qdel")
         t = float(as_vector(t, 1, "t")[0])
+        from .desired import Desired
+        ref = (reference or Desired("sine", self.n)).native(params_dtype(self.name))
         return native().closed_loop(self.index, index, t, x, check_record(self.name, params), int(bool(dist_on)),
-                                   len(self.outputs), d)
+                                   len(self.outputs), d, ref)
 
 
 def controller_sources(name: str) -> list[Path]:

@@ -1,9 +1,10 @@
 /* The one RK4 step and the one run loop (docs/design.md section 7) over any model's closed-loop kernel.
  *
  * Plain C99, header only: exogen._native (src/exogen/native/loop.pxi) and the FMUs (exogen.fmu) compile
- * it. Hooks: the exact-delay history (exo_delay), the sampled-data controller (exo_sampler), stored
- * samples (exo_store) and the tracking metrics (exo_track); each NULL when unused. No allocation, no
- * globals: all state is in the arguments. */
+ * it. The reference q_d, qdot_d, qddot_d comes from one evaluator (reference.h) into the kernels'
+ * `ref` input at t, t + h/2 and t + h. Hooks: the exact-delay history (exo_delay), the sampled-data
+ * controller (exo_sampler), stored samples (exo_store) and the tracking metrics (exo_track); each NULL
+ * when unused. No allocation, no globals: all state is in the arguments. */
 #ifndef EXOGEN_LOOP_H
 #define EXOGEN_LOOP_H
 
@@ -11,6 +12,7 @@
 #include <string.h>
 
 #include "metrics.h"
+#include "reference.h"
 #include "trig.h"
 
 #define EXO_MAX_JOINTS 16
@@ -22,8 +24,7 @@
 
 /* The kernel ABI of generated/NAME_kernels.h and the controllers' shims (generated/exo_models.pxi). */
 typedef void (*exo_loop_fn)(double t, const double *state, const void *params, int dist_on, const double *trig,
-                            const double *qdel, double *dx, double *out);
-typedef void (*exo_trig_fn)(double t, const void *params, double *out);
+                            const double *ref, const double *qdel, double *dx, double *out);
 typedef int (*exo_ctrl_step_fn)(void *c, const void *p, const double *q, const double *w, const double *qd,
                                 const double *qdd, const double *qddd, double *tau);
 typedef int (*exo_ctrl_log_fn)(const void *c, double *out);
@@ -47,18 +48,18 @@ typedef struct {
     exo_ctrl_log_fn log;
     const double *noise;         /* (samples, joints) angle noise */
     double quantum;              /* encoder resolution (0: none) */
-    const double *amp, *freq, *offset;   /* the sinusoidal reference (section 6.1), per joint */
+    const exo_reference *ref;    /* the reference the controller tracks (reference.h) */
     int status;                  /* the last sample's status (NAME_OK, ...) */
     long faults;                 /* samples whose status was not OK */
 } exo_sampler;
 
-/* One closed loop of one model: its kernel, its reference's sin and cos, its parameters. The kernel's
- * trig input: the reference's sin and cos (n_ref), then sin and cos of each angle state angles[j]. */
+/* One closed loop of one model: its kernel, its reference, its parameters. The kernel's trig input: sin
+ * and cos of each angle state angles[j]; its ref input: the reference (reference.h). */
 typedef struct {
     exo_loop_fn f;
-    exo_trig_fn ref;
+    const exo_reference *ref;    /* q_d, qdot_d, qddot_d of the kernels' ref input */
     const void *p;
-    int n, n_out, n_ref;         /* state entries, recorded outputs, the reference's sin and cos */
+    int n, n_out;                /* state entries, recorded outputs */
     int n_angles, angles[EXO_MAX_ANGLES];
     double h;
     long k_on;                   /* first step with the disturbance on */
@@ -80,38 +81,37 @@ typedef struct {
     double *met;                 /* 6 joints: IAE, ISE, SSE, then the same over t >= t_on */
 } exo_track;
 
-/* The work buffer of exo_advance: k1, outputs, k2, k3, k4, stage state, qdel. */
+/* The work buffer of exo_advance: k1, outputs, k2, k3, k4, stage state, qdel, then the reference
+ * [at t | at t + h/2 | at t + h], 3 joints each (exo_ref_at). */
 static inline long exo_work_size(int n, int n_out, int joints)
 {
-    return 5L * n + n_out + 2L * joints;
+    return 5L * n + n_out + 11L * joints;
 }
 
-/* The trig buffer a run carries from step to step: the kernel's trig at t, t + h/2 and t + h (n_ref +
- * 2 n_angles each), then the reference's sin and cos of ref_freq h/2 and of ref_freq h. */
+/* The reference slots of the work buffer: at t, then t + h/2, then t + h. */
+static inline double *exo_ref_at(const exo_system *s, double *work)
+{
+    return work + 5 * s->n + s->n_out + 2 * s->ref->joints;
+}
+
+/* The trig buffer a run carries from step to step: the kernel's trig at t, t + h/2 and t + h. */
 static inline long exo_trig_size(const exo_system *s)
 {
-    return 3L * (s->n_ref + 2L * s->n_angles) + 2L * s->n_ref;
+    return 3L * 2L * s->n_angles;
 }
 
 /* The kernel's trig at (t, x) by libm. */
-static inline void exo_trig_at(const exo_system *s, double t, const double *x, double *trig)
+static inline void exo_trig_at(const exo_system *s, const double *x, double *trig)
 {
-    s->ref(t, s->p, trig);
-    exo_sincos_rows(1, s->n_angles, s->angles, x, trig + s->n_ref);
+    exo_sincos_rows(1, s->n_angles, s->angles, x, trig);
 }
 
-/* A run's trig buffer at step k and state x (before its first step, and after x is changed from outside):
- * the kernel's trig by libm and the reference's rotations by h/2 and h (exo_rotation). */
-static inline void exo_trig_start(const exo_system *s, long k, const double *x, double *trig)
+/* A run's trig buffer and reference at step k and state x (before its first step, and after x is
+ * changed from outside): the kernel's trig by libm, the reference by its evaluator. */
+static inline void exo_trig_start(const exo_system *s, long k, const double *x, double *trig, double *work)
 {
-    double quarter[2 * EXO_MAX_JOINTS], half[2 * EXO_MAX_JOINTS], full[2 * EXO_MAX_JOINTS];
-    double *rot = trig + 3 * (s->n_ref + 2 * s->n_angles);
-    exo_trig_at(s, (double)k * s->h, x, trig);
-    s->ref(0.25 * s->h, s->p, quarter);
-    s->ref(0.5 * s->h, s->p, half);
-    s->ref(s->h, s->p, full);
-    exo_rotation(1, s->n_ref / 2, quarter, half, rot);
-    exo_rotation(1, s->n_ref / 2, half, full, rot + s->n_ref);
+    exo_trig_at(s, x, trig);
+    exo_reference_eval(s->ref, (double)k * s->h, exo_ref_at(s, work));
 }
 
 /* q_i(s) from the ring (steps up to k): cubic Hermite on q and qdot; q_i(0) before t = 0.
@@ -145,34 +145,35 @@ static inline const double *exo_qdel(const exo_system *s, long k, double t, doub
 /* Classical RK4 from step k: x <- x + h/6 (k1 + 2 k2 + 2 k3 + k4). 0 if the new state is not finite.
  * Stage 1 also records the outputs at the step's start when asked (work + n). trig (exo_trig_size): the
  * kernel's trig at step k's (t, x) on entry, at step k + 1's on return. Every EXO_REFRESH steps it comes
- * from libm; otherwise, and at the stages, the reference's by rotation and the angles' by the addition
- * formula from the step's start. Stages 2 and 3 share t + h/2. */
+ * from libm; otherwise, and at the stages, by the addition formula from the step's start. The reference
+ * slots (exo_ref_at): at t on entry, at t + h on return. Stages 2 and 3 share t + h/2. */
 static inline int exo_rk4_step(const exo_system *s, long k, double *x, double *work, double *trig, int outputs)
 {
-    const int n = s->n, m = s->n_ref + 2 * s->n_angles, pairs = s->n_ref / 2, A = s->n_angles;
+    const int n = s->n, m = 2 * s->n_angles, A = s->n_angles, R = 3 * s->ref->joints;
     double *k1 = work, *k2 = work + n + s->n_out, *k3 = k2 + n, *k4 = k3 + n, *xs = k4 + n, *qdel = xs + n;
     double *trig_half = trig + m, *trig_end = trig_half + m;
-    const double *rot = trig_end + m, *angles0 = trig + s->n_ref;
+    double *ref = exo_ref_at(s, work), *ref_half = ref + R, *ref_end = ref_half + R;
+    const double *angles0 = trig;
     const double h = s->h, half = 0.5 * s->h, t = (double)k * s->h;
     const int on = k >= s->k_on;
     int finite = 1;
     if (k % EXO_REFRESH == 0)
-        exo_trig_at(s, t, x, trig);
-    s->f(t, x, s->p, on, trig, exo_qdel(s, k, t, qdel), k1, outputs ? work + n : NULL);
-    exo_rotate(1, pairs, trig, rot, trig_half);
-    exo_rotate(1, pairs, trig, rot + s->n_ref, trig_end);
+        exo_trig_at(s, x, trig);
+    s->f(t, x, s->p, on, trig, ref, exo_qdel(s, k, t, qdel), k1, outputs ? work + n : NULL);
+    exo_reference_eval(s->ref, t + half, ref_half);
+    exo_reference_eval(s->ref, t + h, ref_end);
     for (int i = 0; i < n; ++i)
         xs[i] = x[i] + half * k1[i];
-    exo_sincos_from(1, A, s->angles, x, xs, angles0, trig_half + s->n_ref);
-    s->f(t + half, xs, s->p, on, trig_half, exo_qdel(s, k, t + half, qdel), k2, NULL);
+    exo_sincos_from(1, A, s->angles, x, xs, angles0, trig_half);
+    s->f(t + half, xs, s->p, on, trig_half, ref_half, exo_qdel(s, k, t + half, qdel), k2, NULL);
     for (int i = 0; i < n; ++i)
         xs[i] = x[i] + half * k2[i];
-    exo_sincos_from(1, A, s->angles, x, xs, angles0, trig_half + s->n_ref);
-    s->f(t + half, xs, s->p, on, trig_half, exo_qdel(s, k, t + half, qdel), k3, NULL);
+    exo_sincos_from(1, A, s->angles, x, xs, angles0, trig_half);
+    s->f(t + half, xs, s->p, on, trig_half, ref_half, exo_qdel(s, k, t + half, qdel), k3, NULL);
     for (int i = 0; i < n; ++i)
         xs[i] = x[i] + h * k3[i];
-    exo_sincos_from(1, A, s->angles, x, xs, angles0, trig_end + s->n_ref);
-    s->f(t + h, xs, s->p, on, trig_end, exo_qdel(s, k, t + h, qdel), k4, NULL);
+    exo_sincos_from(1, A, s->angles, x, xs, angles0, trig_end);
+    s->f(t + h, xs, s->p, on, trig_end, ref_end, exo_qdel(s, k, t + h, qdel), k4, NULL);
     memcpy(xs, x, (size_t)n * sizeof(double));
     for (int i = 0; i < n; ++i) {
         x[i] = x[i] + (h / 6.0) * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
@@ -180,8 +181,9 @@ static inline int exo_rk4_step(const exo_system *s, long k, double *x, double *w
             finite = 0;
     }
     if ((k + 1) % EXO_REFRESH != 0)
-        exo_sincos_from(1, A, s->angles, xs, x, angles0, trig_end + s->n_ref);
+        exo_sincos_from(1, A, s->angles, xs, x, angles0, trig_end);
     memcpy(trig, trig_end, (size_t)m * sizeof(double));
+    memcpy(ref, ref_end, (size_t)R * sizeof(double));
     return finite;
 }
 
@@ -191,8 +193,9 @@ static inline void exo_record_outputs(const exo_system *s, long k, const double 
 {
     const double t = (double)k * s->h;
     if (k % EXO_REFRESH == 0)
-        exo_trig_at(s, t, x, trig);
-    s->f(t, x, s->p, k >= s->k_on, trig, exo_qdel(s, k, t, work + 5 * s->n + s->n_out), work, work + s->n);
+        exo_trig_at(s, x, trig);
+    s->f(t, x, s->p, k >= s->k_on, trig, exo_ref_at(s, work), exo_qdel(s, k, t, work + 5 * s->n + s->n_out), work,
+         work + s->n);
 }
 
 /* One controller sample at step k: measure, the reference at t = k h, step, hold the torque. */
@@ -208,11 +211,8 @@ static inline void exo_sample(exo_sampler *smp, long k, double h, double *x)
         if (smp->quantum > 0)
             q[i] = smp->quantum * floor(q[i] / smp->quantum + 0.5);
         w[i] = x[2 * i + 1];
-        const double s = sin(smp->freq[i] * t), c = cos(smp->freq[i] * t);
-        qd[i] = smp->amp[i] * s + smp->offset[i];
-        qd[J + i] = smp->amp[i] * smp->freq[i] * c;
-        qd[2 * J + i] = -smp->amp[i] * smp->freq[i] * smp->freq[i] * s;
     }
+    exo_reference_eval(smp->ref, t, qd);
     smp->status = smp->step(smp->ctrl, smp->cparams, q, w, qd, qd + J, qd + 2 * J, tau);
     if (smp->status != 0)
         smp->faults += 1;

@@ -23,18 +23,15 @@ cdef extern from "native/loop.h" nogil:
         ctrl_log_fn log
         const double *noise
         double quantum
-        const double *amp
-        const double *freq
-        const double *offset
+        const Reference *ref
         int status
         long faults
     ctypedef struct System "exo_system":
         loop_fn f
-        trig_fn ref
+        const Reference *ref
         const void *p
         int n
         int n_out
-        int n_ref
         int n_angles
         int angles[EXO_MAX_ANGLES]
         double h
@@ -57,8 +54,8 @@ cdef extern from "native/loop.h" nogil:
         double *met
     long work_size "exo_work_size"(int n, int n_out, int joints)
     long trig_size "exo_trig_size"(const System *s)
-    void trig_at "exo_trig_at"(const System *s, double t, const double *x, double *trig)
-    void trig_start "exo_trig_start"(const System *s, long k, const double *x, double *trig)
+    void trig_at "exo_trig_at"(const System *s, const double *x, double *trig)
+    void trig_start "exo_trig_start"(const System *s, long k, const double *x, double *trig, double *work)
     int rk4_step "exo_rk4_step"(const System *s, long k, double *x, double *work, double *trig, int outputs)
     void record_outputs "exo_record_outputs"(const System *s, long k, const double *x, double *work,
                                              double *trig)

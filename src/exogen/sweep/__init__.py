@@ -182,6 +182,10 @@ def parse_spec(doc, source="<spec>"):
             if v.key in FIXED:
                 _fail(source, "vary", f"{v.key} cannot vary within a batch (all runs share it); "
                                       f"a sampled-data base (controller.rate_hz) runs sample by sample")
+            kind = base.data["reference"].get("kind", "sine")
+            if kind != "sine" and v.key.startswith("reference."):
+                _fail(source, "vary", f"{v.key} cannot vary within a batch: its runs share the {kind} reference "
+                                      f"(docs/references.md); only a sine's amp, freq, offset vary per run")
     spec = Spec(name=_spec_name(doc, source), base=base, vary=vary, samples=samples, seed=seed,
                 threshold=threshold, overrides=overrides)
     _check_base(spec, source)
@@ -450,9 +454,9 @@ def _run_on(client, spec, inputs, todo, simd, rows, bar):
     """Run the todo samples on a dask cluster in chunks sized by its worker threads, into rows."""
     from distributed import as_completed
 
-    from .._lanes import LANES
+    from .. import lanes
     from . import cluster
-    size = cluster.chunk_size(len(inputs), cluster.cores(client), LANES)
+    size = cluster.chunk_size(len(inputs), cluster.cores(client), lanes.module().LANES)
     futures = [client.submit(run_chunk, spec.base, ids, [inputs[i] for i in ids], 1, simd, pure=False)
                for ids in chunks(len(inputs), todo, size)]
     try:
