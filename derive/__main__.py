@@ -35,6 +35,7 @@ def model_files(spec, index):
     from .emit import CGenerator
     from .emit_controller import controller_files, controller_meta, controller_pxi
     from .emit_cython import meta, meta_py
+    from .symbolic import symbolic_py
     from .kernels import flat_layout, model_fields, param_fields
     from .systems import catalogue, reference_kernel, reference_trig_kernel
     n, p = spec.n, spec.prefix
@@ -51,6 +52,7 @@ def model_files(spec, index):
     files.update(controller_files(spec))
     info = meta(spec, index, blocks, keys, loops, lanes, {"controller": controller_meta(spec)})
     files[f"{spec.name}_meta.py"] = meta_py(info)
+    files[f"{spec.name}_symbolic.py"] = symbolic_py(spec)
     return files, stats + lane_stats, (spec, blocks, loops, lanes, controller_pxi(spec))
 
 

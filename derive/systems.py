@@ -77,7 +77,7 @@ def model_kernels(variant, chain):
     """M, c, G, J, foot and the forward dynamics qddot of one variant, on the plant's parameters (eq. 1-6)."""
     n = chain.n
     S = syms(n)
-    q, qdot, tau = vec("q", n), vec("qdot", n), vec("tau", n)
+    q, qdot, tau, y = vec("q", n), vec("qdot", n), vec("tau", n), vec("y", n)
     e = evaluate(variant, q, qdot, S.plant, chain)
 
     def block(name, doc, inputs, outputs, out_names):
@@ -96,7 +96,43 @@ def model_kernels(variant, chain):
               ["x", "y"]),
         block("qddot", "forward dynamics qddot = M^-1 (tau - c - G), no interaction (eq. 1, 4)", [*x, *tau],
               list(solve(e.M, tau - e.c - e.G)), [f"q{i + 1}ddot" for i in range(n)]),
+        block("linearize", "plant Jacobians A = df/dx + dg/dx tau (2n x 2n) and B = g (2n x n), row-major, of "
+              "xdot = f(x) + g(x) tau with the plant's friction (eq. 1-4, section 10.4)", [*x, *tau],
+              plant_jacobians(e, S, q, qdot, tau), [*matrix_names("A", 2 * n, 2 * n), *matrix_names("B", 2 * n, n)]),
+        # the pieces exogen.linearize composes a closed loop's A from by the chain rule (docs/linearize.md)
+        block("tau_d_jacobian", "d tau_d/dx, n x 2n row-major, of J^T F + tau_load, F with the Taylor delay "
+              "(eq. 6-9); the loops scale it by dist_on", x,
+              flat(interaction.tau_d(e.J, interaction.force_taylor(S.ip, q, qdot), S.ip, 1).jacobian(x)),
+              matrix_names("Dtau_d", n, 2 * n)),
+        block("momentum_jacobian", "d(M(q) y)/dq (n x n), then d(C(q, qdot)^T qdot - G(q))/dx (n x 2n), row-major: "
+              "the momentum DO's terms (section 10.1)", [*x, *y], [*flat((e.M * y).jacobian(q)),
+                                                                    *flat((e.C.T * qdot - e.G).jacobian(x))],
+              [*matrix_names("DMy", n, n), *matrix_names("Dp", n, 2 * n)]),
     ]
+
+
+def plant_jacobians(e, S, q, qdot, tau):
+    """A (2n x 2n) then B (2n x n), row-major, of x = [q1, q1dot, ...] (docs/design.md section 1), exactly.
+
+    qddot = M^-1 (tau - c - G - F(qdot)), F the plant's friction (section 10.4); by implicit
+    differentiation of M qddot = rhs, d qddot/dx_k = M^-1 (d rhs/dx_k - dM/dx_k qddot) and
+    d qddot/dtau = M^-1, so every column is one solve with M (CSE shares the factorisation).
+    """
+    n = len(q)
+    rhs = tau - e.c - e.G - friction(S, qdot)
+    qddot = solve(e.M, rhs)
+    x = interleave(q, qdot)
+    A, B = sp.zeros(2 * n, 2 * n), sp.zeros(2 * n, n)
+    for k, xk in enumerate(x):
+        col = solve(e.M, rhs.diff(xk) - e.M.diff(xk) * qddot)
+        for i in range(n):
+            A[2 * i, k] = 1 if k == 2 * i + 1 else 0
+            A[2 * i + 1, k] = col[i]
+    for k in range(n):
+        col = solve(e.M, sp.eye(n)[:, k])
+        for i in range(n):
+            B[2 * i + 1, k] = col[i]
+    return [*flat(A), *flat(B)]
 
 
 # --- closed loops -----------------------------------------------------------

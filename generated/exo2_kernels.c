@@ -162,6 +162,196 @@ void exo2_lagrangian_qddot(const double * in, const void * params, double * out)
    out[1] = x14*(plant_I1 + 2*x2 + x5 + x7 + x9) + x16*x6;
 }
 
+/* plant Jacobians A = df/dx + dg/dx tau (2n x 2n) and B = g (2n x n), row-major, of xdot = f(x) + g(x) tau with the plant's friction (eq. 1-4, section 10.4)
+ *   in[6]: q1, qdot1, q2, qdot2, tau1, tau2
+ *   out[24]: A11, A12, A13, A14, A21, A22, A23, A24, A31, A32, A33, A34, A41, A42, A43, A44, B11, B12, B21, B22, B31, B32, B41, B42
+ */
+void exo2_lagrangian_linearize(const double * in, const void * params, double * out)
+{
+   const exo2_params *p = (const exo2_params *)params;
+   const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
+   const double plant_l1 = p->plant.l[0];
+   const double plant_d1 = p->plant.d[0], plant_d2 = p->plant.d[1];
+   const double plant_I1 = p->plant.I[0], plant_I2 = p->plant.I[1];
+   const double plant_g = p->plant.g;
+   const double friction_eps = p->friction_eps;
+   const double friction_b1 = p->friction_b[0], friction_b2 = p->friction_b[1];
+   const double friction_fc1 = p->friction_fc[0], friction_fc2 = p->friction_fc[1];
+   const double q1 = in[0], qdot1 = in[1], q2 = in[2], qdot2 = in[3], tau1 = in[4], tau2 = in[5];
+   const double sin_q1 = sin(q1);
+   const double cos_q1 = cos(q1);
+   const double sin_q2 = sin(q2);
+   const double cos_q2 = cos(q2);
+   const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
+   const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
+   const double x0 = plant_l1*plant_m2;
+   const double x1 = plant_d2*x0;
+   const double x2 = cos_q2*x1;
+   const double x3 = plant_d2*plant_d2;
+   const double x4 = plant_m2*x3;
+   const double x5 = plant_I2 + x4;
+   const double x6 = x2 + x5;
+   const double x7 = plant_m1*(plant_d1*plant_d1);
+   const double x8 = plant_l1*plant_l1;
+   const double x9 = plant_m2*x8;
+   const double x10 = x3*x8*(plant_m2*plant_m2);
+   const double x11 = 1.0/(plant_I1*plant_I2 + plant_I1*x4 + plant_I2*x7 + plant_I2*x9 + x10 - x10*cos_q2*cos_q2 + x4*x7);
+   const double x12 = x11*x6;
+   const double x13 = plant_d2*plant_g*plant_m2;
+   const double x14 = cos_q1_m_q2*x13;
+   const double x15 = cos_q1*plant_g;
+   const double x16 = plant_d1*plant_m1;
+   const double x17 = -x0*x15 - x14 - x15*x16;
+   const double x18 = x11*x5;
+   const double x19 = sin_q2*x1;
+   const double x20 = 2*x19;
+   const double x21 = qdot1*x20;
+   const double x22 = -qdot2*x20;
+   const double x23 = friction_fc1 == 0;
+   const double x24 = 1.0/friction_eps;
+   const double x25 = tanh(qdot1*x24);
+   const double x26 = -friction_b1 - x22 - ((x23) ? (
+      0
+   )
+   : (
+      friction_fc1*x24*(1 - (x25*x25))
+   ));
+   const double x27 = qdot1*qdot1;
+   const double x28 = sin_q1_m_q2*x13;
+   const double x29 = friction_fc2 == 0;
+   const double x30 = tanh(qdot2*x24);
+   const double x31 = -friction_b2*qdot2 + tau2 - x19*x27 + x28 - ((x29) ? (
+      0
+   )
+   : (
+      friction_fc2*x30
+   ));
+   const double x32 = plant_g*sin_q1;
+   const double x33 = qdot2*qdot2;
+   const double x34 = -friction_b1*qdot1 + 2*plant_d2*plant_l1*plant_m2*qdot1*qdot2*sin_q2 + tau1 - x0*x32 - x16*x32 - x19*x33 - x28 - ((x23) ? (
+      0
+   )
+   : (
+      friction_fc1*x25
+   ));
+   const double x35 = x19*(x12*x31 + x18*x34);
+   const double x36 = -x14 - x2*x27 - x35;
+   const double x37 = 2*x2;
+   const double x38 = x11*(plant_I1 + x37 + x5 + x7 + x9);
+   const double x39 = qdot1*qdot2*x37 + x14 - x19*(x12*x34 + x31*x38) - x2*x33 + 2*x35;
+   const double x40 = x21 + x22;
+   const double x41 = -friction_b2 - ((x29) ? (
+      0
+   )
+   : (
+      friction_fc2*x24*(1 - (x30*x30))
+   ));
+   out[0] = 0;
+   out[1] = 1;
+   out[2] = 0;
+   out[3] = 0;
+   out[4] = x12*x14 + x17*x18;
+   out[5] = x11*x26*x5 - x12*x21;
+   out[6] = x12*x36 + x18*x39;
+   out[7] = x12*x41 + x18*x40;
+   out[8] = 0;
+   out[9] = 0;
+   out[10] = 0;
+   out[11] = 1;
+   out[12] = x12*x17 + x14*x38;
+   out[13] = x11*x26*x6 - x21*x38;
+   out[14] = x12*x39 + x36*x38;
+   out[15] = x12*x40 + x38*x41;
+   out[16] = 0;
+   out[17] = 0;
+   out[18] = x18;
+   out[19] = x12;
+   out[20] = 0;
+   out[21] = 0;
+   out[22] = x12;
+   out[23] = x38;
+}
+
+/* d tau_d/dx, n x 2n row-major, of J^T F + tau_load, F with the Taylor delay (eq. 6-9); the loops scale it by dist_on
+ *   in[4]: q1, qdot1, q2, qdot2
+ *   out[8]: Dtau_d11, Dtau_d12, Dtau_d13, Dtau_d14, Dtau_d21, Dtau_d22, Dtau_d23, Dtau_d24
+ */
+void exo2_lagrangian_tau_d_jacobian(const double * in, const void * params, double * out)
+{
+   const exo2_params *p = (const exo2_params *)params;
+   const double plant_l1 = p->plant.l[0], plant_l2 = p->plant.l[1];
+   const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
+   const double r11 = p->r[0][0], r12 = p->r[0][1], r21 = p->r[1][0], r22 = p->r[1][1];
+   const double q1 = in[0], qdot1 = in[1], q2 = in[2], qdot2 = in[3];
+   const double sin_q1 = sin(q1);
+   const double cos_q1 = cos(q1);
+   const double sin_q1_m_q2 = sin(q1 - q2);
+   const double cos_q1_m_q2 = cos(q1 - q2);
+   const double x0 = cos_q1_m_q2*plant_l2;
+   const double x1 = cos_q1*plant_l1 + x0;
+   const double x2 = k11*x1;
+   const double x3 = plant_l2*sin_q1_m_q2;
+   const double x4 = plant_l1*sin_q1 + x3;
+   const double x5 = k12*x4;
+   const double x6 = k12*(q1 - qdot1*r12) + k22*(q2 - qdot2*r22);
+   const double x7 = k11*(q1 - qdot1*r11) + k21*(q2 - qdot2*r21);
+   const double x8 = k21*x1;
+   const double x9 = k22*x4;
+   const double x10 = x3*x7;
+   const double x11 = x0*x6;
+   const double x12 = x10 - x11;
+   const double x13 = k11*x0;
+   const double x14 = k12*x3;
+   const double x15 = k21*x0;
+   const double x16 = k22*x3;
+   out[0] = x1*x6 + x2 - x4*x7 + x5;
+   out[1] = -r11*x2 - r12*x5;
+   out[2] = x12 + x8 + x9;
+   out[3] = -r21*x8 - r22*x9;
+   out[4] = x10 - x11 - x13 - x14;
+   out[5] = r11*x13 + r12*x14;
+   out[6] = -x12 - x15 - x16;
+   out[7] = r21*x15 + r22*x16;
+}
+
+/* d(M(q) y)/dq (n x n), then d(C(q, qdot)^T qdot - G(q))/dx (n x 2n), row-major: the momentum DO's terms (section 10.1)
+ *   in[6]: q1, qdot1, q2, qdot2, y1, y2
+ *   out[12]: DMy11, DMy12, DMy21, DMy22, Dp11, Dp12, Dp13, Dp14, Dp21, Dp22, Dp23, Dp24
+ */
+void exo2_lagrangian_momentum_jacobian(const double * in, const void * params, double * out)
+{
+   const exo2_params *p = (const exo2_params *)params;
+   const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
+   const double plant_l1 = p->plant.l[0];
+   const double plant_d1 = p->plant.d[0], plant_d2 = p->plant.d[1];
+   const double plant_g = p->plant.g;
+   const double q1 = in[0], qdot1 = in[1], q2 = in[2], qdot2 = in[3], y1 = in[4], y2 = in[5];
+   const double sin_q1 = sin(q1);
+   const double cos_q1 = cos(q1);
+   const double sin_q2 = sin(q2);
+   const double cos_q2 = cos(q2);
+   const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
+   const double x0 = plant_l1*plant_m2;
+   const double x1 = plant_d2*x0;
+   const double x2 = sin_q2*x1;
+   const double x3 = x2*y1;
+   const double x4 = cos_q1*plant_g;
+   const double x5 = cos_q1_m_q2*plant_d2*plant_g*plant_m2;
+   const double x6 = qdot1*x2;
+   out[0] = 0;
+   out[1] = plant_d2*plant_l1*plant_m2*sin_q2*y2 - 2*x3;
+   out[2] = 0;
+   out[3] = x3;
+   out[4] = -plant_d1*plant_m1*x4 - x0*x4 - x5;
+   out[5] = 0;
+   out[6] = x5;
+   out[7] = 0;
+   out[8] = x5;
+   out[9] = plant_d2*plant_l1*plant_m2*qdot2*sin_q2 - 2*x6;
+   out[10] = qdot1*(cos_q2*plant_d2*plant_l1*plant_m2*qdot2 - cos_q2*qdot1*x1) - x5;
+   out[11] = x6;
+}
+
 /* inertia matrix M(q), row-major (eq. 1-2)
  *   in[2]: q1, q2
  *   out[4]: M11, M12, M21, M22
@@ -296,6 +486,196 @@ void exo2_paper_qddot(const double * in, const void * params, double * out)
    const double x16 = x11*(-plant_d1*plant_m1*x15 + 2*plant_d2*plant_l1*plant_m2*qdot1*qdot2*sin_q2 + tau1 - x0*x15 - x12 - x13*qdot2*qdot2);
    out[0] = x14*x6 + x16*x5;
    out[1] = x14*(plant_I1 + 2*x2 + x5 + x7 + x9) + x16*x6;
+}
+
+/* plant Jacobians A = df/dx + dg/dx tau (2n x 2n) and B = g (2n x n), row-major, of xdot = f(x) + g(x) tau with the plant's friction (eq. 1-4, section 10.4)
+ *   in[6]: q1, qdot1, q2, qdot2, tau1, tau2
+ *   out[24]: A11, A12, A13, A14, A21, A22, A23, A24, A31, A32, A33, A34, A41, A42, A43, A44, B11, B12, B21, B22, B31, B32, B41, B42
+ */
+void exo2_paper_linearize(const double * in, const void * params, double * out)
+{
+   const exo2_params *p = (const exo2_params *)params;
+   const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
+   const double plant_l1 = p->plant.l[0];
+   const double plant_d1 = p->plant.d[0], plant_d2 = p->plant.d[1];
+   const double plant_I1 = p->plant.I[0], plant_I2 = p->plant.I[1];
+   const double plant_g = p->plant.g;
+   const double friction_eps = p->friction_eps;
+   const double friction_b1 = p->friction_b[0], friction_b2 = p->friction_b[1];
+   const double friction_fc1 = p->friction_fc[0], friction_fc2 = p->friction_fc[1];
+   const double q1 = in[0], qdot1 = in[1], q2 = in[2], qdot2 = in[3], tau1 = in[4], tau2 = in[5];
+   const double sin_q1 = sin(q1);
+   const double cos_q1 = cos(q1);
+   const double sin_q2 = sin(q2);
+   const double cos_q2 = cos(q2);
+   const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
+   const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
+   const double x0 = plant_l1*plant_m2;
+   const double x1 = plant_d2*x0;
+   const double x2 = cos_q2*x1;
+   const double x3 = plant_d2*plant_d2;
+   const double x4 = plant_m2*x3;
+   const double x5 = plant_I2 + x4;
+   const double x6 = -x2 - x5;
+   const double x7 = plant_m1*(plant_d1*plant_d1);
+   const double x8 = plant_l1*plant_l1;
+   const double x9 = plant_m2*x8;
+   const double x10 = x3*x8*(plant_m2*plant_m2);
+   const double x11 = 1.0/(plant_I1*plant_I2 + plant_I1*x4 + plant_I2*x7 + plant_I2*x9 + x10 - x10*cos_q2*cos_q2 + x4*x7);
+   const double x12 = x11*x6;
+   const double x13 = plant_d2*plant_g*plant_m2;
+   const double x14 = cos_q1_m_q2*x13;
+   const double x15 = cos_q1*plant_g;
+   const double x16 = plant_d1*plant_m1;
+   const double x17 = -x0*x15 - x14 - x15*x16;
+   const double x18 = sin_q2*x1;
+   const double x19 = 2*x18;
+   const double x20 = qdot1*x19;
+   const double x21 = -qdot2*x19;
+   const double x22 = friction_fc1 == 0;
+   const double x23 = 1.0/friction_eps;
+   const double x24 = tanh(qdot1*x23);
+   const double x25 = -friction_b1 - x21 - ((x22) ? (
+      0
+   )
+   : (
+      friction_fc1*x23*(1 - (x24*x24))
+   ));
+   const double x26 = qdot1*qdot1;
+   const double x27 = sin_q1_m_q2*x13;
+   const double x28 = friction_fc2 == 0;
+   const double x29 = tanh(qdot2*x23);
+   const double x30 = -friction_b2*qdot2 + tau2 - x18*x26 - x27 - ((x28) ? (
+      0
+   )
+   : (
+      friction_fc2*x29
+   ));
+   const double x31 = plant_g*sin_q1;
+   const double x32 = qdot2*qdot2;
+   const double x33 = -friction_b1*qdot1 + 2*plant_d2*plant_l1*plant_m2*qdot1*qdot2*sin_q2 + tau1 - x0*x31 - x16*x31 - x18*x32 - x27 - ((x22) ? (
+      0
+   )
+   : (
+      friction_fc1*x24
+   ));
+   const double x34 = x11*x5;
+   const double x35 = x18*(x12*x30 + x33*x34);
+   const double x36 = x14 - x2*x26 + x35;
+   const double x37 = 2*x2;
+   const double x38 = x11*(plant_I1 + x37 + x5 + x7 + x9);
+   const double x39 = qdot1*qdot2*x37 + x14 + x18*(x12*x33 + x30*x38) - x2*x32 + 2*x35;
+   const double x40 = x20 + x21;
+   const double x41 = -friction_b2 - ((x28) ? (
+      0
+   )
+   : (
+      friction_fc2*x23*(1 - (x29*x29))
+   ));
+   out[0] = 0;
+   out[1] = 1;
+   out[2] = 0;
+   out[3] = 0;
+   out[4] = x11*x17*x5 - x12*x14;
+   out[5] = x11*x25*x5 - x12*x20;
+   out[6] = x12*x36 + x34*x39;
+   out[7] = x12*x41 + x34*x40;
+   out[8] = 0;
+   out[9] = 0;
+   out[10] = 0;
+   out[11] = 1;
+   out[12] = x11*x17*x6 - x14*x38;
+   out[13] = x11*x25*x6 - x20*x38;
+   out[14] = x12*x39 + x36*x38;
+   out[15] = x12*x40 + x38*x41;
+   out[16] = 0;
+   out[17] = 0;
+   out[18] = x34;
+   out[19] = x12;
+   out[20] = 0;
+   out[21] = 0;
+   out[22] = x12;
+   out[23] = x38;
+}
+
+/* d tau_d/dx, n x 2n row-major, of J^T F + tau_load, F with the Taylor delay (eq. 6-9); the loops scale it by dist_on
+ *   in[4]: q1, qdot1, q2, qdot2
+ *   out[8]: Dtau_d11, Dtau_d12, Dtau_d13, Dtau_d14, Dtau_d21, Dtau_d22, Dtau_d23, Dtau_d24
+ */
+void exo2_paper_tau_d_jacobian(const double * in, const void * params, double * out)
+{
+   const exo2_params *p = (const exo2_params *)params;
+   const double plant_l1 = p->plant.l[0], plant_l2 = p->plant.l[1];
+   const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
+   const double r11 = p->r[0][0], r12 = p->r[0][1], r21 = p->r[1][0], r22 = p->r[1][1];
+   const double q1 = in[0], qdot1 = in[1], q2 = in[2], qdot2 = in[3];
+   const double sin_q1 = sin(q1);
+   const double cos_q1 = cos(q1);
+   const double sin_q1_m_q2 = sin(q1 - q2);
+   const double cos_q1_m_q2 = cos(q1 - q2);
+   const double x0 = cos_q1_m_q2*plant_l2;
+   const double x1 = cos_q1*plant_l1 + x0;
+   const double x2 = k11*x1;
+   const double x3 = plant_l2*sin_q1_m_q2;
+   const double x4 = plant_l1*sin_q1 + x3;
+   const double x5 = k12*x4;
+   const double x6 = k12*(q1 - qdot1*r12) + k22*(q2 - qdot2*r22);
+   const double x7 = k11*(q1 - qdot1*r11) + k21*(q2 - qdot2*r21);
+   const double x8 = k21*x1;
+   const double x9 = k22*x4;
+   const double x10 = x3*x7;
+   const double x11 = x0*x6;
+   const double x12 = x10 - x11;
+   const double x13 = k11*x0;
+   const double x14 = k12*x3;
+   const double x15 = k21*x0;
+   const double x16 = k22*x3;
+   out[0] = x1*x6 + x2 - x4*x7 + x5;
+   out[1] = -r11*x2 - r12*x5;
+   out[2] = x12 + x8 + x9;
+   out[3] = -r21*x8 - r22*x9;
+   out[4] = x10 - x11 - x13 - x14;
+   out[5] = r11*x13 + r12*x14;
+   out[6] = -x12 - x15 - x16;
+   out[7] = r21*x15 + r22*x16;
+}
+
+/* d(M(q) y)/dq (n x n), then d(C(q, qdot)^T qdot - G(q))/dx (n x 2n), row-major: the momentum DO's terms (section 10.1)
+ *   in[6]: q1, qdot1, q2, qdot2, y1, y2
+ *   out[12]: DMy11, DMy12, DMy21, DMy22, Dp11, Dp12, Dp13, Dp14, Dp21, Dp22, Dp23, Dp24
+ */
+void exo2_paper_momentum_jacobian(const double * in, const void * params, double * out)
+{
+   const exo2_params *p = (const exo2_params *)params;
+   const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
+   const double plant_l1 = p->plant.l[0];
+   const double plant_d1 = p->plant.d[0], plant_d2 = p->plant.d[1];
+   const double plant_g = p->plant.g;
+   const double q1 = in[0], qdot1 = in[1], q2 = in[2], qdot2 = in[3], y1 = in[4], y2 = in[5];
+   const double sin_q1 = sin(q1);
+   const double cos_q1 = cos(q1);
+   const double sin_q2 = sin(q2);
+   const double cos_q2 = cos(q2);
+   const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
+   const double x0 = plant_l1*plant_m2;
+   const double x1 = plant_d2*x0;
+   const double x2 = sin_q2*x1;
+   const double x3 = x2*y1;
+   const double x4 = cos_q1*plant_g;
+   const double x5 = cos_q1_m_q2*plant_d2*plant_g*plant_m2;
+   const double x6 = qdot1*x2;
+   out[0] = 0;
+   out[1] = -x2*y2 - 2*x3;
+   out[2] = 0;
+   out[3] = -x3;
+   out[4] = -plant_d1*plant_m1*x4 - x0*x4 - x5;
+   out[5] = 0;
+   out[6] = x5;
+   out[7] = 0;
+   out[8] = -x5;
+   out[9] = plant_d2*plant_l1*plant_m2*qdot2*sin_q2 - 2*x6;
+   out[10] = qdot1*(cos_q2*plant_d2*plant_l1*plant_m2*qdot2 - cos_q2*qdot1*x1) + x5;
+   out[11] = x6;
 }
 
 /* closed loop, the plant alone, tau = 0 (eq. 1)

@@ -17,12 +17,18 @@
  *   exo2_lagrangian_J: 8 ops, 4 sin/cos
  *   exo2_lagrangian_foot: 8 ops, 4 sin/cos
  *   exo2_lagrangian_qddot: 69 ops, 4 sin/cos
+ *   exo2_lagrangian_linearize: 157 ops, 4 sin/cos
+ *   exo2_lagrangian_tau_d_jacobian: 58 ops, 4 sin/cos
+ *   exo2_lagrangian_momentum_jacobian: 39 ops, 4 sin/cos
  *   exo2_paper_M: 16 ops, 1 sin/cos
  *   exo2_paper_c: 14 ops, 1 sin/cos
  *   exo2_paper_G: 10 ops, 2 sin/cos
  *   exo2_paper_J: 8 ops, 4 sin/cos
  *   exo2_paper_foot: 8 ops, 4 sin/cos
  *   exo2_paper_qddot: 70 ops, 4 sin/cos
+ *   exo2_paper_linearize: 159 ops, 4 sin/cos
+ *   exo2_paper_tau_d_jacobian: 58 ops, 4 sin/cos
+ *   exo2_paper_momentum_jacobian: 39 ops, 4 sin/cos
  *   exo2_passive_lagrangian: 94 ops (+9 with out), 4 sin/cos
  *   exo2_passive_lagrangian_x: 109 ops (+10 with out), 4 sin/cos
  *   exo2_passive_paper: 95 ops (+10 with out), 4 sin/cos
@@ -59,12 +65,18 @@ void exo2_lagrangian_G(const double * in, const void * params, double * out);
 void exo2_lagrangian_J(const double * in, const void * params, double * out);
 void exo2_lagrangian_foot(const double * in, const void * params, double * out);
 void exo2_lagrangian_qddot(const double * in, const void * params, double * out);
+void exo2_lagrangian_linearize(const double * in, const void * params, double * out);
+void exo2_lagrangian_tau_d_jacobian(const double * in, const void * params, double * out);
+void exo2_lagrangian_momentum_jacobian(const double * in, const void * params, double * out);
 void exo2_paper_M(const double * in, const void * params, double * out);
 void exo2_paper_c(const double * in, const void * params, double * out);
 void exo2_paper_G(const double * in, const void * params, double * out);
 void exo2_paper_J(const double * in, const void * params, double * out);
 void exo2_paper_foot(const double * in, const void * params, double * out);
 void exo2_paper_qddot(const double * in, const void * params, double * out);
+void exo2_paper_linearize(const double * in, const void * params, double * out);
+void exo2_paper_tau_d_jacobian(const double * in, const void * params, double * out);
+void exo2_paper_momentum_jacobian(const double * in, const void * params, double * out);
 void exo2_passive_lagrangian(double t, const double * state, const void * params, int dist_on, const double * trig, const double * qdel, double * dx, double * out);
 void exo2_passive_lagrangian_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * qdel, double * dx, double * out);
 void exo2_passive_paper(double t, const double * state, const void * params, int dist_on, const double * trig, const double * qdel, double * dx, double * out);

@@ -250,6 +250,425 @@ void exo3_lagrangian_qddot(const double * in, const void * params, double * out)
    out[2] = x38;
 }
 
+/* plant Jacobians A = df/dx + dg/dx tau (2n x 2n) and B = g (2n x n), row-major, of xdot = f(x) + g(x) tau with the plant's friction (eq. 1-4, section 10.4)
+ *   in[9]: q1, qdot1, q2, qdot2, q3, qdot3, tau1, tau2, tau3
+ *   out[54]: A11, A12, A13, A14, A15, A16, A21, A22, A23, A24, A25, A26, A31, A32, A33, A34, A35, A36, A41, A42, A43, A44, A45, A46, A51, A52, A53, A54, A55, A56, A61, A62, A63, A64, A65, A66, B11, B12, B13, B21, B22, B23, B31, B32, B33, B41, B42, B43, B51, B52, B53, B61, B62, B63
+ */
+void exo3_lagrangian_linearize(const double * in, const void * params, double * out)
+{
+   const exo3_params *p = (const exo3_params *)params;
+   const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1], plant_m3 = p->plant.m[2];
+   const double plant_l1 = p->plant.l[0], plant_l2 = p->plant.l[1];
+   const double plant_d1 = p->plant.d[0], plant_d2 = p->plant.d[1], plant_d3 = p->plant.d[2];
+   const double plant_I1 = p->plant.I[0], plant_I2 = p->plant.I[1], plant_I3 = p->plant.I[2];
+   const double plant_g = p->plant.g;
+   const double friction_eps = p->friction_eps;
+   const double friction_b1 = p->friction_b[0], friction_b2 = p->friction_b[1], friction_b3 = p->friction_b[2];
+   const double friction_fc1 = p->friction_fc[0], friction_fc2 = p->friction_fc[1];
+   const double friction_fc3 = p->friction_fc[2];
+   const double q1 = in[0], qdot1 = in[1], q2 = in[2], qdot2 = in[3], q3 = in[4], qdot3 = in[5], tau1 = in[6];
+   const double tau2 = in[7], tau3 = in[8];
+   const double sin_q1 = sin(q1);
+   const double cos_q1 = cos(q1);
+   const double sin_q2 = sin(q2);
+   const double cos_q2 = cos(q2);
+   const double sin_q3 = sin(q3);
+   const double cos_q3 = cos(q3);
+   const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
+   const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
+   const double sin_q2_m_q3 = -cos_q2*sin_q3 + cos_q3*sin_q2;
+   const double cos_q2_m_q3 = cos_q2*cos_q3 + sin_q2*sin_q3;
+   const double sin_q1_m_q2_p_q3 = cos_q1_m_q2*sin_q3 + cos_q3*sin_q1_m_q2;
+   const double cos_q1_m_q2_p_q3 = cos_q1_m_q2*cos_q3 - sin_q1_m_q2*sin_q3;
+   const double x0 = cos_q1*plant_g;
+   const double x1 = plant_d1*plant_m1;
+   const double x2 = plant_l1*plant_m2;
+   const double x3 = plant_g*plant_m3;
+   const double x4 = plant_l1*x3;
+   const double x5 = plant_d3*x3;
+   const double x6 = sin_q1_m_q2_p_q3*x5;
+   const double x7 = -x6;
+   const double x8 = plant_d2*plant_g*plant_m2;
+   const double x9 = cos_q1_m_q2*x8;
+   const double x10 = plant_l2*x3;
+   const double x11 = cos_q1_m_q2*x10;
+   const double x12 = x11 + x7 + x9;
+   const double x13 = -cos_q1*x4 - x0*x1 - x0*x2 - x12;
+   const double x14 = plant_l1*plant_l1;
+   const double x15 = plant_d2*x2;
+   const double x16 = cos_q2*x15;
+   const double x17 = plant_l1*plant_m3;
+   const double x18 = plant_l2*x17;
+   const double x19 = cos_q2*x18;
+   const double x20 = plant_d3*x17;
+   const double x21 = sin_q2_m_q3*x20;
+   const double x22 = 2*x21;
+   const double x23 = plant_d3*plant_l2*plant_m3;
+   const double x24 = sin_q3*x23;
+   const double x25 = 2*x24;
+   const double x26 = plant_I3 + plant_m3*(plant_d3*plant_d3);
+   const double x27 = plant_I2 + plant_m2*(plant_d2*plant_d2) + plant_m3*(plant_l2*plant_l2) - x25 + x26;
+   const double x28 = 1.0/(plant_I1 + plant_m1*(plant_d1*plant_d1) + plant_m2*x14 + plant_m3*x14 + 2*x16 + 2*x19 + x22 + x27);
+   const double x29 = -x24 + x26;
+   const double x30 = x21 + x29;
+   const double x31 = -x16 - x19 - x21 - x27;
+   const double x32 = x27 - x28*x31*x31;
+   const double x33 = 1.0/x32;
+   const double x34 = x28*x30;
+   const double x35 = -x29 - x31*x34;
+   const double x36 = x35*x35;
+   const double x37 = 1.0/(x26 - x28*x30*x30 - x33*x36);
+   const double x38 = x13*x28;
+   const double x39 = x12 - x31*x38;
+   const double x40 = x37*(-x30*x38 - x33*x35*x39 - x7);
+   const double x41 = x33*x35;
+   const double x42 = x33*x39 - x40*x41;
+   const double x43 = x28*x31;
+   const double x44 = friction_fc1 == 0;
+   const double x45 = 1.0/friction_eps;
+   const double x46 = tanh(qdot1*x45);
+   const double x47 = cos_q2_m_q3*x20;
+   const double x48 = 2*x47;
+   const double x49 = qdot2*x48;
+   const double x50 = qdot3*x48 - x49;
+   const double x51 = cos_q3*x23;
+   const double x52 = 2*x51;
+   const double x53 = qdot3*x52;
+   const double x54 = sin_q2*x15;
+   const double x55 = 2*x54;
+   const double x56 = sin_q2*x18;
+   const double x57 = 2*x56;
+   const double x58 = qdot2*x55 + qdot2*x57 + x53;
+   const double x59 = -friction_b1 + x50 + x58 - ((x44) ? (
+      0
+   )
+   : (
+      friction_fc1*x45*(1 - (x46*x46))
+   ));
+   const double x60 = qdot1*x48;
+   const double x61 = qdot1*x55;
+   const double x62 = qdot1*x57;
+   const double x63 = x28*x59;
+   const double x64 = -x31*x63 - x53 + x60 - x61 - x62;
+   const double x65 = qdot2*x52;
+   const double x66 = qdot1*x52;
+   const double x67 = -x65 + x66;
+   const double x68 = x37*(-x30*x63 - x33*x35*x64 - x60 - x67);
+   const double x69 = x33*x64 - x41*x68;
+   const double x70 = qdot2*qdot2;
+   const double x71 = x21*x70;
+   const double x72 = qdot3*qdot3;
+   const double x73 = x21*x72;
+   const double x74 = qdot1*x22;
+   const double x75 = qdot2*x74;
+   const double x76 = qdot3*x74;
+   const double x77 = qdot2*qdot3;
+   const double x78 = x22*x77;
+   const double x79 = cos_q1_m_q2_p_q3*x5;
+   const double x80 = qdot1*qdot1;
+   const double x81 = x47*x80;
+   const double x82 = friction_fc3 == 0;
+   const double x83 = tanh(qdot3*x45);
+   const double x84 = plant_g*sin_q1;
+   const double x85 = sin_q1_m_q2*x8;
+   const double x86 = sin_q1_m_q2*x10;
+   const double x87 = qdot1*x53;
+   const double x88 = qdot2*x53;
+   const double x89 = x51*x72;
+   const double x90 = 2*cos_q2_m_q3*plant_d3*plant_l1*plant_m3*qdot1*qdot3 + cos_q2_m_q3*plant_d3*plant_l1*plant_m3*x70 + cos_q2_m_q3*plant_d3*plant_l1*plant_m3*x72 - friction_b1*qdot1 + 2*plant_d2*plant_l1*plant_m2*qdot1*qdot2*sin_q2 + 2*plant_l1*plant_l2*plant_m3*qdot1*qdot2*sin_q2 - qdot1*x49 - qdot3*x49 - sin_q1*x4 + tau1 - x1*x84 - x2*x84 - x54*x70 - x56*x70 - x79 - x85 - x86 + x87 - x88 + x89 - ((x44) ? (
+      0
+   )
+   : (
+      friction_fc1*x46
+   ));
+   const double x91 = x28*x90;
+   const double x92 = friction_fc2 == 0;
+   const double x93 = tanh(qdot2*x45);
+   const double x94 = -friction_b2*qdot2 + tau2 - x31*x91 - x54*x80 - x56*x80 + x79 + x81 + x85 + x86 - x87 + x88 - x89 - ((x92) ? (
+      0
+   )
+   : (
+      friction_fc2*x93
+   ));
+   const double x95 = x37*(2*cos_q3*plant_d3*plant_l2*plant_m3*qdot1*qdot2 - friction_b3*qdot3 + tau3 - x30*x91 - x33*x35*x94 - x51*x70 - x51*x80 - x79 - x81 - ((x82) ? (
+      0
+   )
+   : (
+      friction_fc3*x83
+   )));
+   const double x96 = -x47 + x54 + x56;
+   const double x97 = x33*x94 - x41*x95;
+   const double x98 = x28*x90 - x34*x95 - x43*x97;
+   const double x99 = 2*cos_q2*plant_d2*plant_l1*plant_m2*qdot1*qdot2 + 2*cos_q2*plant_l1*plant_l2*plant_m3*qdot1*qdot2 + x11 - x16*x70 - x19*x70 - x47*x95 - x6 - x71 - x73 + x75 - x76 + x78 + x9 - x96*x97 - x98*(x48 - x55 - x57);
+   const double x100 = x28*x99;
+   const double x101 = x21*x80;
+   const double x102 = -x100*x31 - x101 - x12 - x16*x80 - x19*x80 - x96*x98;
+   const double x103 = -x101 + x6;
+   const double x104 = x37*(-x100*x30 - x102*x33*x35 - x103 - x47*x98);
+   const double x105 = x102*x33 - x104*x41;
+   const double x106 = x50 + x60;
+   const double x107 = -x106 - x58 + x61 + x62;
+   const double x108 = x107*x28;
+   const double x109 = -friction_b2 - x108*x31 + x53 - ((x92) ? (
+      0
+   )
+   : (
+      friction_fc2*x45*(1 - (x93*x93))
+   ));
+   const double x110 = x37*(-x108*x30 - x109*x33*x35 - x65 + x66);
+   const double x111 = x109*x33 - x110*x41;
+   const double x112 = x24*x72;
+   const double x113 = qdot1*qdot3*x25;
+   const double x114 = x25*x77;
+   const double x115 = -x47 - x51;
+   const double x116 = x47 + x52;
+   const double x117 = -x112 - x113 + x114 - x115*x95 - x116*x97 - x7 + x71 + x73 - x75 + x76 - x78 - x98*(-x48 - x52);
+   const double x118 = x117*x28;
+   const double x119 = 2*cos_q3*plant_d3*plant_l2*plant_m3*x97 - x103 + x112 + x113 - x114 - x116*x98 - x118*x31 - x51*x95;
+   const double x120 = x37*(plant_d3*plant_l2*plant_m3*sin_q3*x70 + plant_d3*plant_l2*plant_m3*sin_q3*x80 - qdot1*qdot2*x25 - x101 - x115*x98 - x118*x30 - x119*x33*x35 - x51*x97 - x7);
+   const double x121 = x119*x33 - x120*x41;
+   const double x122 = x53 + x67;
+   const double x123 = x106 + x122;
+   const double x124 = x123*x28;
+   const double x125 = -x122 - x124*x31;
+   const double x126 = x37*(-friction_b3 - x124*x30 - x125*x33*x35 - ((x82) ? (
+      0
+   )
+   : (
+      friction_fc3*x45*(1 - (x83*x83))
+   )));
+   const double x127 = x125*x33 - x126*x41;
+   const double x128 = x33*x43;
+   const double x129 = x128*x35;
+   const double x130 = x37*(x129 - x34);
+   const double x131 = -x128 - x130*x41;
+   const double x132 = x33 + x36*x37*1.0/(x32*x32);
+   const double x133 = -x37*x41;
+   out[0] = 0;
+   out[1] = 1;
+   out[2] = 0;
+   out[3] = 0;
+   out[4] = 0;
+   out[5] = 0;
+   out[6] = x13*x28 - x34*x40 - x42*x43;
+   out[7] = x28*x59 - x34*x68 - x43*x69;
+   out[8] = -x104*x34 - x105*x43 + x28*x99;
+   out[9] = x107*x28 - x110*x34 - x111*x43;
+   out[10] = x117*x28 - x120*x34 - x121*x43;
+   out[11] = x123*x28 - x126*x34 - x127*x43;
+   out[12] = 0;
+   out[13] = 0;
+   out[14] = 0;
+   out[15] = 1;
+   out[16] = 0;
+   out[17] = 0;
+   out[18] = x42;
+   out[19] = x69;
+   out[20] = x105;
+   out[21] = x111;
+   out[22] = x121;
+   out[23] = x127;
+   out[24] = 0;
+   out[25] = 0;
+   out[26] = 0;
+   out[27] = 0;
+   out[28] = 0;
+   out[29] = 1;
+   out[30] = x40;
+   out[31] = x68;
+   out[32] = x104;
+   out[33] = x110;
+   out[34] = x120;
+   out[35] = x126;
+   out[36] = 0;
+   out[37] = 0;
+   out[38] = 0;
+   out[39] = -x130*x34 - x131*x43 + x28;
+   out[40] = -x132*x43 + x28*x30*x33*x35*x37;
+   out[41] = x129*x37 - x34*x37;
+   out[42] = 0;
+   out[43] = 0;
+   out[44] = 0;
+   out[45] = x131;
+   out[46] = x132;
+   out[47] = x133;
+   out[48] = 0;
+   out[49] = 0;
+   out[50] = 0;
+   out[51] = x130;
+   out[52] = x133;
+   out[53] = x37;
+}
+
+/* d tau_d/dx, n x 2n row-major, of J^T F + tau_load, F with the Taylor delay (eq. 6-9); the loops scale it by dist_on
+ *   in[6]: q1, qdot1, q2, qdot2, q3, qdot3
+ *   out[18]: Dtau_d11, Dtau_d12, Dtau_d13, Dtau_d14, Dtau_d15, Dtau_d16, Dtau_d21, Dtau_d22, Dtau_d23, Dtau_d24, Dtau_d25, Dtau_d26, Dtau_d31, Dtau_d32, Dtau_d33, Dtau_d34, Dtau_d35, Dtau_d36
+ */
+void exo3_lagrangian_tau_d_jacobian(const double * in, const void * params, double * out)
+{
+   const exo3_params *p = (const exo3_params *)params;
+   const double plant_l1 = p->plant.l[0], plant_l2 = p->plant.l[1];
+   const double plant_d3 = p->plant.d[2];
+   const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1], k31 = p->k[2][0];
+   const double k32 = p->k[2][1];
+   const double r11 = p->r[0][0], r12 = p->r[0][1], r21 = p->r[1][0], r22 = p->r[1][1], r31 = p->r[2][0];
+   const double r32 = p->r[2][1];
+   const double q1 = in[0], qdot1 = in[1], q2 = in[2], qdot2 = in[3], q3 = in[4], qdot3 = in[5];
+   const double sin_q1 = sin(q1);
+   const double cos_q1 = cos(q1);
+   const double sin_q1_m_q2 = sin(q1 - q2);
+   const double cos_q1_m_q2 = cos(q1 - q2);
+   const double sin_q1_m_q2_p_q3 = sin(q1 - q2 + q3);
+   const double cos_q1_m_q2_p_q3 = cos(q1 - q2 + q3);
+   const double x0 = cos_q1_m_q2_p_q3*plant_d3;
+   const double x1 = plant_l2*sin_q1_m_q2 + x0;
+   const double x2 = plant_l1*sin_q1 + x1;
+   const double x3 = k12*x2;
+   const double x4 = plant_d3*sin_q1_m_q2_p_q3;
+   const double x5 = cos_q1_m_q2*plant_l2 - x4;
+   const double x6 = cos_q1*plant_l1 + x5;
+   const double x7 = k11*x6;
+   const double x8 = k12*(q1 - qdot1*r12) + k22*(q2 - qdot2*r22) + k32*(q3 - qdot3*r32);
+   const double x9 = k11*(q1 - qdot1*r11) + k21*(q2 - qdot2*r21) + k31*(q3 - qdot3*r31);
+   const double x10 = k21*x6;
+   const double x11 = k22*x2;
+   const double x12 = -x5;
+   const double x13 = x1*x9 + x12*x8;
+   const double x14 = x0*x9 + x4*x8;
+   const double x15 = k11*x12;
+   const double x16 = -x1;
+   const double x17 = k12*x16;
+   const double x18 = k21*x12;
+   const double x19 = k22*x16;
+   const double x20 = k31*x12;
+   const double x21 = k32*x16;
+   const double x22 = k22*x0;
+   out[0] = -x2*x9 + x3 + x6*x8 + x7;
+   out[1] = -r11*x7 - r12*x3;
+   out[2] = x10 + x11 + x13;
+   out[3] = -r21*x10 - r22*x11;
+   out[4] = k31*x6 + k32*x2 - x14;
+   out[5] = -k31*r31*x6 - k32*r32*x2;
+   out[6] = x13 + x15 + x17;
+   out[7] = -r11*x15 - r12*x17;
+   out[8] = x16*x9 + x18 + x19 + x5*x8;
+   out[9] = -r21*x18 - r22*x19;
+   out[10] = x14 + x20 + x21;
+   out[11] = -r31*x20 - r32*x21;
+   out[12] = cos_q1_m_q2_p_q3*k12*plant_d3 - k11*x4 - x14;
+   out[13] = k11*plant_d3*r11*sin_q1_m_q2_p_q3 - k12*r12*x0;
+   out[14] = -k21*x4 + x14 + x22;
+   out[15] = k21*plant_d3*r21*sin_q1_m_q2_p_q3 - r22*x22;
+   out[16] = cos_q1_m_q2_p_q3*k32*plant_d3 - k31*x4 - x14;
+   out[17] = k31*plant_d3*r31*sin_q1_m_q2_p_q3 - k32*r32*x0;
+}
+
+/* d(M(q) y)/dq (n x n), then d(C(q, qdot)^T qdot - G(q))/dx (n x 2n), row-major: the momentum DO's terms (section 10.1)
+ *   in[9]: q1, qdot1, q2, qdot2, q3, qdot3, y1, y2, y3
+ *   out[27]: DMy11, DMy12, DMy13, DMy21, DMy22, DMy23, DMy31, DMy32, DMy33, Dp11, Dp12, Dp13, Dp14, Dp15, Dp16, Dp21, Dp22, Dp23, Dp24, Dp25, Dp26, Dp31, Dp32, Dp33, Dp34, Dp35, Dp36
+ */
+void exo3_lagrangian_momentum_jacobian(const double * in, const void * params, double * out)
+{
+   const exo3_params *p = (const exo3_params *)params;
+   const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1], plant_m3 = p->plant.m[2];
+   const double plant_l1 = p->plant.l[0], plant_l2 = p->plant.l[1];
+   const double plant_d1 = p->plant.d[0], plant_d2 = p->plant.d[1], plant_d3 = p->plant.d[2];
+   const double plant_g = p->plant.g;
+   const double q1 = in[0], qdot1 = in[1], q2 = in[2], qdot2 = in[3], q3 = in[4], qdot3 = in[5], y1 = in[6];
+   const double y2 = in[7], y3 = in[8];
+   const double sin_q1 = sin(q1);
+   const double cos_q1 = cos(q1);
+   const double sin_q2 = sin(q2);
+   const double cos_q2 = cos(q2);
+   const double sin_q3 = sin(q3);
+   const double cos_q3 = cos(q3);
+   const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
+   const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
+   const double sin_q2_m_q3 = -cos_q2*sin_q3 + cos_q3*sin_q2;
+   const double cos_q2_m_q3 = cos_q2*cos_q3 + sin_q2*sin_q3;
+   const double sin_q1_m_q2_p_q3 = cos_q1_m_q2*sin_q3 + cos_q3*sin_q1_m_q2;
+   const double x0 = plant_d3*plant_m3;
+   const double x1 = plant_l1*x0;
+   const double x2 = cos_q2_m_q3*x1;
+   const double x3 = plant_l1*sin_q2;
+   const double x4 = plant_d2*plant_m2;
+   const double x5 = x3*x4;
+   const double x6 = plant_l2*plant_m3;
+   const double x7 = x3*x6;
+   const double x8 = -x2 + x5 + x7;
+   const double x9 = 2*x2;
+   const double x10 = plant_d3*x6;
+   const double x11 = cos_q3*x10;
+   const double x12 = 2*x11;
+   const double x13 = x12 + x2;
+   const double x14 = x11 + x2;
+   const double x15 = -x14;
+   const double x16 = cos_q1*plant_g;
+   const double x17 = plant_l1*x16;
+   const double x18 = cos_q1_m_q2*plant_g;
+   const double x19 = plant_g*sin_q1_m_q2_p_q3*x0;
+   const double x20 = -x19;
+   const double x21 = x18*x4 + x18*x6 + x20;
+   const double x22 = qdot3*x11;
+   const double x23 = -qdot2*x2 + qdot3*x2;
+   const double x24 = qdot2*x5 + qdot2*x7 + x23;
+   const double x25 = cos_q2*plant_l1;
+   const double x26 = qdot2*x25;
+   const double x27 = x26*x4;
+   const double x28 = x26*x6;
+   const double x29 = sin_q2_m_q3*x1;
+   const double x30 = qdot2*x29;
+   const double x31 = qdot3*x29;
+   const double x32 = x30 - x31;
+   const double x33 = qdot1*x25;
+   const double x34 = qdot1*x29;
+   const double x35 = x33*x4 + x33*x6 + x34;
+   const double x36 = qdot1*x5;
+   const double x37 = qdot1*x7;
+   const double x38 = qdot1*x2;
+   const double x39 = -qdot1*x8;
+   const double x40 = sin_q3*x10;
+   const double x41 = qdot3*x40;
+   const double x42 = qdot2*x40;
+   const double x43 = qdot1*x40;
+   const double x44 = x34 + x42 - x43;
+   const double x45 = qdot1*x15;
+   const double x46 = qdot1*x11;
+   const double x47 = x38 + x46;
+   const double x48 = -x30 + x31;
+   const double x49 = -x42 + x43;
+   const double x50 = -x41;
+   const double x51 = x34 + x48;
+   const double x52 = -qdot2*x12 + x22;
+   out[0] = 0;
+   out[1] = x2*y3 + x8*y2 + y1*(-2*x5 - 2*x7 + x9);
+   out[2] = x13*y2 + x15*y3 + y1*(-x12 - x9);
+   out[3] = 0;
+   out[4] = x8*y1;
+   out[5] = x11*y3 - x12*y2 + x13*y1;
+   out[6] = 0;
+   out[7] = x2*y1;
+   out[8] = x11*y2 + x15*y1;
+   out[9] = -plant_d1*plant_m1*x16 - plant_m2*x17 - plant_m3*x17 - x21;
+   out[10] = qdot2*x8 + qdot3*x14 - x22 - x24;
+   out[11] = -qdot1*x31 + qdot1*(-x27 - x28 - x32) + qdot2*x35 + x21;
+   out[12] = x36 + x37 - x38 + x39;
+   out[13] = qdot1*(x32 + x41) + qdot2*(-x34 - x41) + qdot3*x44 + x19;
+   out[14] = x45 + x47;
+   out[15] = x21;
+   out[16] = x24 - x36 - x37 + x38 + x39;
+   out[17] = qdot1*(x27 + x28 - x35 - x48) - x21;
+   out[18] = qdot1*x8;
+   out[19] = qdot1*(x50 + x51) + qdot2*x41 + qdot3*x49 + x20;
+   out[20] = qdot1*x14 - x46;
+   out[21] = x19;
+   out[22] = qdot1*x15 - x23 - x47 - x52;
+   out[23] = qdot1*x51 - x19;
+   out[24] = qdot1*x14 + x46 + x52;
+   out[25] = qdot1*(-x44 - x48 - x50) + qdot2*(-x41 - x49) + x19;
+   out[26] = qdot2*x11 + x45;
+}
+
 /* closed loop, the plant alone, tau = 0 (eq. 1)
  *   in[6]: q1, q1dot, q2, q2dot, q3, q3dot
  *   dx[6]: dq1, dq1dot, dq2, dq2dot, dq3, dq3dot

@@ -17,6 +17,9 @@
  *   exo3_lagrangian_J: 13 ops, 6 sin/cos
  *   exo3_lagrangian_foot: 13 ops, 6 sin/cos
  *   exo3_lagrangian_qddot: 190 ops, 6 sin/cos
+ *   exo3_lagrangian_linearize: 525 ops, 6 sin/cos
+ *   exo3_lagrangian_tau_d_jacobian: 127 ops, 6 sin/cos
+ *   exo3_lagrangian_momentum_jacobian: 184 ops, 6 sin/cos
  *   exo3_passive_lagrangian: 225 ops (+14 with out), 6 sin/cos
  *   exo3_passive_lagrangian_x: 252 ops (+15 with out), 6 sin/cos
  *   exo3_driven_lagrangian: 228 ops (+14 with out), 6 sin/cos
@@ -39,6 +42,9 @@ void exo3_lagrangian_G(const double * in, const void * params, double * out);
 void exo3_lagrangian_J(const double * in, const void * params, double * out);
 void exo3_lagrangian_foot(const double * in, const void * params, double * out);
 void exo3_lagrangian_qddot(const double * in, const void * params, double * out);
+void exo3_lagrangian_linearize(const double * in, const void * params, double * out);
+void exo3_lagrangian_tau_d_jacobian(const double * in, const void * params, double * out);
+void exo3_lagrangian_momentum_jacobian(const double * in, const void * params, double * out);
 void exo3_passive_lagrangian(double t, const double * state, const void * params, int dist_on, const double * trig, const double * qdel, double * dx, double * out);
 void exo3_passive_lagrangian_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * qdel, double * dx, double * out);
 void exo3_driven_lagrangian(double t, const double * state, const void * params, int dist_on, const double * trig, const double * qdel, double * dx, double * out);

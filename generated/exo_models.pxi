@@ -22,12 +22,18 @@ cdef extern from "exo2_kernels.h" nogil:
     void exo2_lagrangian_J(const double *inp, const void *params, double *out)
     void exo2_lagrangian_foot(const double *inp, const void *params, double *out)
     void exo2_lagrangian_qddot(const double *inp, const void *params, double *out)
+    void exo2_lagrangian_linearize(const double *inp, const void *params, double *out)
+    void exo2_lagrangian_tau_d_jacobian(const double *inp, const void *params, double *out)
+    void exo2_lagrangian_momentum_jacobian(const double *inp, const void *params, double *out)
     void exo2_paper_M(const double *inp, const void *params, double *out)
     void exo2_paper_c(const double *inp, const void *params, double *out)
     void exo2_paper_G(const double *inp, const void *params, double *out)
     void exo2_paper_J(const double *inp, const void *params, double *out)
     void exo2_paper_foot(const double *inp, const void *params, double *out)
     void exo2_paper_qddot(const double *inp, const void *params, double *out)
+    void exo2_paper_linearize(const double *inp, const void *params, double *out)
+    void exo2_paper_tau_d_jacobian(const double *inp, const void *params, double *out)
+    void exo2_paper_momentum_jacobian(const double *inp, const void *params, double *out)
     void exo2_passive_lagrangian(double t, const double *state, const void *params, int dist_on, const double *trig, const double *qdel, double *dx, double *out)
     void exo2_passive_lagrangian_x(double t, const double *state, const void *params, int dist_on, const double *trig, const double *qdel, double *dx, double *out)
     void exo2_passive_paper(double t, const double *state, const void *params, int dist_on, const double *trig, const double *qdel, double *dx, double *out)
@@ -274,6 +280,9 @@ cdef extern from "exo3_kernels.h" nogil:
     void exo3_lagrangian_J(const double *inp, const void *params, double *out)
     void exo3_lagrangian_foot(const double *inp, const void *params, double *out)
     void exo3_lagrangian_qddot(const double *inp, const void *params, double *out)
+    void exo3_lagrangian_linearize(const double *inp, const void *params, double *out)
+    void exo3_lagrangian_tau_d_jacobian(const double *inp, const void *params, double *out)
+    void exo3_lagrangian_momentum_jacobian(const double *inp, const void *params, double *out)
     void exo3_passive_lagrangian(double t, const double *state, const void *params, int dist_on, const double *trig, const double *qdel, double *dx, double *out)
     void exo3_passive_lagrangian_x(double t, const double *state, const void *params, int dist_on, const double *trig, const double *qdel, double *dx, double *out)
     void exo3_driven_lagrangian(double t, const double *state, const void *params, int dist_on, const double *trig, const double *qdel, double *dx, double *out)
@@ -518,17 +527,29 @@ cdef block_fn block_pointer(int model, int index) noexcept nogil:
         elif index == 5:
             return exo2_lagrangian_qddot
         elif index == 6:
-            return exo2_paper_M
+            return exo2_lagrangian_linearize
         elif index == 7:
-            return exo2_paper_c
+            return exo2_lagrangian_tau_d_jacobian
         elif index == 8:
-            return exo2_paper_G
+            return exo2_lagrangian_momentum_jacobian
         elif index == 9:
-            return exo2_paper_J
+            return exo2_paper_M
         elif index == 10:
-            return exo2_paper_foot
+            return exo2_paper_c
         elif index == 11:
+            return exo2_paper_G
+        elif index == 12:
+            return exo2_paper_J
+        elif index == 13:
+            return exo2_paper_foot
+        elif index == 14:
             return exo2_paper_qddot
+        elif index == 15:
+            return exo2_paper_linearize
+        elif index == 16:
+            return exo2_paper_tau_d_jacobian
+        elif index == 17:
+            return exo2_paper_momentum_jacobian
     elif model == 1:
         if index == 0:
             return exo3_lagrangian_M
@@ -542,6 +563,12 @@ cdef block_fn block_pointer(int model, int index) noexcept nogil:
             return exo3_lagrangian_foot
         elif index == 5:
             return exo3_lagrangian_qddot
+        elif index == 6:
+            return exo3_lagrangian_linearize
+        elif index == 7:
+            return exo3_lagrangian_tau_d_jacobian
+        elif index == 8:
+            return exo3_lagrangian_momentum_jacobian
     return NULL
 
 cdef loop_fn loop_pointer(int model, int index) noexcept nogil:

@@ -4,20 +4,24 @@
     sc = exogen.load_scenario("hgo-do")
     res = exogen.simulate(sc)          # res.t, res.x, res.xhat, res.tauhat_d, ...
     m = exogen.model("exo3")           # m.M(q), m.c(q, qdot), m.G(q), m.J(q), m.foot(q), m.qddot(q, qdot, tau)
+    A, B = m.linearize(q, qdot, tau)   # the plant's Jacobians; exogen.linearize(sc, t, state): the closed loop's
+    s = exogen.symbolic("exo3")        # SymPy: s.M, s.C, s.G, s.f, s.g (docs/linearize.md)
 
 Reading models and scenarios imports no compiled code; the compiled runtime
 (exogen._native, exogen._lanes) loads on the first run (exogen.models.native).
 """
 from .batch import BatchResult, simulate_batch
 from .errors import ScenarioError, SimulationDiverged
+from .expressions import symbolic
 from .models import Model, controller_sources, model
 from .sampled import Controller
 from .scenario import Scenario, available, load_scenario
 from .simulate import Result, Stepper, simulate
+from .stability import linearize
 from .sweep import sweep  # the function; the package exogen.sweep is also `python -m exogen.sweep`
 
 __version__ = "0.2.0"
 
 __all__ = ["BatchResult", "Controller", "Model", "Result", "Scenario", "ScenarioError", "SimulationDiverged",
-           "Stepper", "available", "controller_sources", "load_scenario", "model", "simulate", "simulate_batch",
-           "sweep"]
+           "Stepper", "available", "controller_sources", "linearize", "load_scenario", "model", "simulate",
+           "simulate_batch", "sweep", "symbolic"]

@@ -7,6 +7,7 @@ generated C (exogen._native) on numpy arrays:
     m = exogen.model("exo3")
     m.n, m.joints, m.links
     m.M(q), m.c(q, qdot), m.G(q), m.J(q), m.foot(q), m.qddot(q, qdot, tau)
+    m.linearize(q, qdot, tau) -> (A, B), m.to_control(q, qdot, tau) (python-control)
 
 Parameters default to the model file's numbers; m=, l=, d=, I=, g=
 override them by keyword (a number for every joint, or one per joint).
@@ -26,6 +27,14 @@ def native(name="_native"):
     """The compiled runtime (exogen._native, or exogen._lanes), imported on first use: reading models and
     scenarios loads no compiled code."""
     return importlib.import_module(f"exogen.{name}")
+
+
+def optional(module, extra):
+    """An optional dependency, imported on first use, or ImportError naming the extra that installs it."""
+    try:
+        return importlib.import_module(module)
+    except ImportError:
+        raise ImportError(f"{module} is not installed: pip install 'exogen[{extra}]'") from None
 
 
 def shown(value, width=60):
@@ -180,6 +189,22 @@ class Model:
         """Forward dynamics of the plant without interaction: M^-1 (tau - c - G), (n,) (eq. 1)."""
         inp = np.concatenate([self._state(q, qdot), as_vector(tau, self.n, "tau")])
         return self._block("qddot", variant, inp, params, links)
+
+    def linearize(self, q, qdot, tau, variant: str = "lagrangian", params=None, **links) -> tuple[np.ndarray, np.ndarray]:
+        """(A, B) of the plant xdot = f(x) + g(x) tau at (q, qdot, tau), x = [q1, q1dot, ...]: A (2n, 2n),
+        B (2n, n), exact (the Jacobians derive/ emits; docs/linearize.md), with the record's plant friction
+        (section 10.4; none by default) and without interaction."""
+        inp = np.concatenate([self._state(q, qdot), as_vector(tau, self.n, "tau")])
+        out, k = self._block("linearize", variant, inp, params, links), 2 * self.n
+        return out[:k * k].reshape(k, k), out[k * k:].reshape(k, self.n)
+
+    def to_control(self, q, qdot, tau, variant: str = "lagrangian", params=None, **links):
+        """linearize() as a python-control StateSpace: full state out (C = I, D = 0), named states and inputs."""
+        control = optional("control", "control")
+        A, B = self.linearize(q, qdot, tau, variant, params, **links)
+        names = self.states("passive")
+        return control.ss(A, B, np.eye(len(names)), np.zeros(B.shape), states=names, outputs=names,
+                          inputs=[f"tau{i + 1}" for i in range(self.n)], name=f"{self.name}_{variant}_plant")
 
     def loop_index(self, mode, variant="lagrangian", extended=False):
         """Row of the closed loop (mode, variant, extended) in the generated kernel table."""

@@ -214,6 +214,11 @@ class Scenario:
         return MODES[self.mode] + ("_momentum" if self.momentum else "")
 
     @property
+    def loop_mode(self):
+        """The closed loop the run integrates: the plant with the held torque (driven) for sampled-data runs."""
+        return "driven" if self.rate_hz is not None else self.kernel_mode
+
+    @property
     def model(self):
         return self.data["model"]
 

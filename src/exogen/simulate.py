@@ -49,7 +49,7 @@ class Loop:
         stability.check(sc)
         self.model = models.model(sc.model_file)
         self.params = sc.params()
-        mode = "driven" if sc.rate_hz is not None else sc.kernel_mode
+        mode = sc.loop_mode
         self.index = self.model.loop_index(mode, sc.model, extended(self.params))
         self.raw = models.check_record(sc.model_file, self.params)
         self.n_out = len(self.model.outputs)

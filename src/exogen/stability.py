@@ -4,14 +4,14 @@ RK4 multiplies a mode exp(lambda t) by R(h lambda) = 1 + z + z^2/2 + z^3/6 +
 z^4/24 per step. A mode the loop damps (Re lambda <= 0) needs |R| <= 1, or
 RK4 makes it grow where the physics does not; a mode that grows must still
 be resolved (|h lambda| <= 1). The closed loop is linearised at the initial
-state (central differences of the compiled right-hand side); kp, kd, alpha,
-theta, the plant and the interaction all enter it.
+state (`linearize`, exact: src/exogen/jacobian.py); kp, kd, alpha, theta,
+the plant and the interaction all enter it.
 """
 import numpy as np
 
 from . import models
 from .errors import ScenarioError
-from .params import extended
+from .jacobian import closed_loop_jacobian
 
 
 def amplification(z):
@@ -19,21 +19,21 @@ def amplification(z):
     return np.abs(1 + z + z**2 / 2 + z**3 / 6 + z**4 / 24)
 
 
-def jacobian(scenario, t, x, params=None):
-    """d(dx)/dx of the scenario's closed loop at (t, x), by central differences, (k, k)."""
+def linearize(scenario, t: float, state, params=None) -> np.ndarray:
+    """A = d(dx)/dx of the scenario's closed loop at time t and closed-loop state `state`, (k, k), exact
+    (docs/linearize.md: the chain rule over pieces derive/ emits): the loop the run integrates (for
+    sampled-data runs the driven plant), the disturbance on from t_on (section 3), the Taylor delay
+    (eq. 7-8), the ideal or extended loop as the record needs (section 10.4); params: a record of the
+    scenario's model file (default: the scenario's)."""
+    from .scenario import Scenario
+    if not isinstance(scenario, Scenario):
+        raise TypeError(f"scenario: expected an exogen.Scenario (exogen.load_scenario), got {type(scenario).__name__}")
     m = models.model(scenario.model_file)
     p = scenario.params() if params is None else params
-    index = m.loop_index(scenario.kernel_mode, scenario.model, extended(p))
-    raw, on, n_out = models.check_record(scenario.model_file, p), int(t >= scenario.t_on), len(m.outputs)
-    run = models.native().closed_loop
-    x = np.array(x, dtype=float)
-    A = np.empty((len(x), len(x)))
-    for j in range(len(x)):
-        e = np.zeros(len(x))
-        e[j] = 1e-6 * max(1.0, abs(x[j]))
-        f = [run(m.index, index, float(t), x + s * e, raw, on, n_out)[0] for s in (1, -1)]
-        A[:, j] = (f[0] - f[1]) / (2 * e[j])
-    return A
+    models.check_record(scenario.model_file, p)
+    t = float(models.as_vector(t, 1, "t")[0])
+    x = models.as_vector(state, len(m.states(scenario.loop_mode)), "state")
+    return closed_loop_jacobian(m, scenario.loop_mode, scenario.model, t, x, p, int(t >= scenario.t_on))
 
 
 def _unresolved(lam, h):
@@ -63,7 +63,7 @@ def check(scenario, overrides=None):
     the overrides set a key that enters the loop."""
     if scenario.rate_hz is not None or scenario.cache.get("rk4_stable"):
         return                       # sampled: the plant alone between samples, its own modes are slow
-    lam = np.linalg.eigvals(jacobian(scenario, 0.0, scenario.initial_state()))
+    lam = np.linalg.eigvals(linearize(scenario, 0.0, scenario.initial_state()))
     if not np.all(np.isfinite(lam)):
         raise ScenarioError(f"{scenario.source}: initial: the closed loop's linearisation at the initial state "
                             f"is not finite")
