@@ -92,7 +92,13 @@ def scenarios():
             out.append((name, extra))
             out.append((name, extra + ["plant.friction_b=0.3", "plant.friction_fc=0.2", "actuator.tau_max=40"]))
     out.append(("hgo-do-fb", ["controller.rate_hz=1000"]))
+    out.append(("hgo-do-fb", ["controller.rate_hz=1000", "plant.friction_b=0.3", f"actuator.tau_max={CLIP}"]))
+    out += [(name, [f"actuator.tau_max={CLIP}"]) for name in exogen.available()]
     return out
+
+
+#: an actuator limit that clips some joints at the test's states
+CLIP = 3.0
 
 
 @pytest.mark.parametrize("name,overrides", scenarios())
@@ -111,6 +117,19 @@ def test_closed_loop_linearization(name, overrides):
         f = lambda s: m.closed_loop(sc.loop_mode, t, s, p, dist_on=t >= sc.t_on, variant=sc.model,  # noqa: E731
                                     extended=extended(p))[0]
         close(A, central(f, state, h=1e-5))
+
+
+def test_the_limit_clips_in_the_closed_loop_cases():
+    """The cases with tau_max = CLIP do exercise the limit's derivative: some joint is clipped."""
+    clipped = 0
+    for name, overrides in scenarios():
+        if f"actuator.tau_max={CLIP}" in overrides and "controller.rate_hz=1000" not in overrides:
+            sc = exogen.load_scenario(name, overrides)
+            m, rng = exogen.model(sc.model_file), np.random.default_rng(17)
+            state = rng.uniform(-0.5, 0.5, len(m.states(sc.loop_mode)))
+            out = m.closed_loop(sc.loop_mode, 0.5 * sc.t_on, state, sc.params(), variant=sc.model, extended=True)[1]
+            clipped += int(np.any(np.abs(out[m.columns(m.outputs, "tau{i}")]) == CLIP))
+    assert clipped >= 3
 
 
 def test_closed_loop_linearization_is_exact_where_the_loop_is_linear():

@@ -190,7 +190,8 @@ class Model:
         inp = np.concatenate([self._state(q, qdot), as_vector(tau, self.n, "tau")])
         return self._block("qddot", variant, inp, params, links)
 
-    def linearize(self, q, qdot, tau, variant: str = "lagrangian", params=None, **links) -> tuple[np.ndarray, np.ndarray]:
+    def linearize(self, q, qdot, tau, variant: str = "lagrangian", params=None,
+                  **links) -> tuple[np.ndarray, np.ndarray]:
         """(A, B) of the plant xdot = f(x) + g(x) tau at (q, qdot, tau), x = [q1, q1dot, ...]: A (2n, 2n),
         B (2n, n), exact (the Jacobians derive/ emits; docs/linearize.md), with the record's plant friction
         (section 10.4; none by default) and without interaction."""
@@ -198,7 +199,8 @@ class Model:
         out, k = self._block("linearize", variant, inp, params, links), 2 * self.n
         return out[:k * k].reshape(k, k), out[k * k:].reshape(k, self.n)
 
-    def to_control(self, q, qdot, tau, variant: str = "lagrangian", params=None, **links):
+    def to_control(self, q, qdot, tau, variant: str = "lagrangian", params=None,
+                   **links) -> "control.StateSpace":  # noqa: F821 (imported lazily)
         """linearize() as a python-control StateSpace: full state out (C = I, D = 0), named states and inputs."""
         control = optional("control", "control")
         A, B = self.linearize(q, qdot, tau, variant, params, **links)

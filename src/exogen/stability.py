@@ -31,6 +31,7 @@ def linearize(scenario, t: float, state, params=None) -> np.ndarray:
     m = models.model(scenario.model_file)
     p = scenario.params() if params is None else params
     models.check_record(scenario.model_file, p)
+    p = np.asarray(p).reshape(())
     t = float(models.as_vector(t, 1, "t")[0])
     x = models.as_vector(state, len(m.states(scenario.loop_mode)), "state")
     return closed_loop_jacobian(m, scenario.loop_mode, scenario.model, t, x, p, int(t >= scenario.t_on))
