@@ -182,16 +182,13 @@ def test_hanging_leg_has_a_pure_imaginary_pair_per_joint(name):
     np.testing.assert_allclose(np.sort(lam.imag[lam.imag > 0]), omega, rtol=1e-7)
 
 
-def test_print_hanging_poles(capsys):
-    """The poles docs/linearize.md quotes: pytest -s -k print_hanging tests/test_linearize.py."""
+def test_print_hanging_poles():
+    """The poles docs/linearize.md quotes: python -m pytest -q -s -k print_hanging tests/test_linearize.py."""
     for name in ("exo2", "exo3"):
         lam = hanging_poles(name)
         lam = lam[np.argsort(lam.imag)]
-        print(f"{name} hanging at q = {HANGING[name]}: " + ", ".join(f"{z.real:+.2e}{z.imag:+.4f}j" for z in lam))
-    out = capsys.readouterr().out
-    with capsys.disabled():
-        print("\n" + out)
-    assert out.count("hanging") == 2
+        assert len(lam) == 2 * exogen.model(name).n
+        print(f"\n{name} hanging at q = {HANGING[name]}: " + ", ".join(f"{z.real:+.2e}{z.imag:+.4f}j" for z in lam))
 
 
 @pytest.mark.parametrize("name,variant", PLANTS)
