@@ -84,6 +84,10 @@ def call_block(m, what, variant, x, p):
         return m.c(x[0::2], x[1::2], variant, p)
     if what == "qddot":
         return m.qddot(x[0:2 * n:2], x[1:2 * n:2], x[2 * n:], variant, p)
+    if what == "linearize":
+        return np.concatenate([a.ravel() for a in m.linearize(x[0:2 * n:2], x[1:2 * n:2], x[2 * n:], variant, p)])
+    if what.endswith("_jacobian"):             # exogen.linearize's pieces (src/exogen/jacobian.py)
+        return m._block(what, variant, x, p, {})
     return getattr(m, what)(x, variant, p).ravel()
 
 
