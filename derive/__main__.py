@@ -53,7 +53,7 @@ def model_files(spec, index):
     info = meta(spec, index, blocks, keys, loops, lanes, {"controller": controller_meta(spec)})
     files[f"{spec.name}_meta.py"] = meta_py(info)
     files[f"{spec.name}_symbolic.py"] = symbolic_py(spec)
-    return files, stats + lane_stats, (spec, blocks, loops, lanes, controller_pxi(spec))
+    return files, stats + lane_stats, (spec, blocks, loops, lanes, controller_pxi(spec), keys)
 
 
 def main(argv=None):

@@ -7,11 +7,17 @@ be resolved (|h lambda| <= 1). The closed loop is linearised at the initial
 state (`linearize`, exact: src/exogen/jacobian.py); kp, kd, alpha, theta,
 the plant and the interaction all enter it.
 """
+from typing import TYPE_CHECKING
+
 import numpy as np
+from numpy.typing import ArrayLike
 
 from . import models
 from .errors import ScenarioError
 from .jacobian import closed_loop_jacobian
+
+if TYPE_CHECKING:
+    from .scenario import Scenario
 
 
 def amplification(z):
@@ -19,7 +25,7 @@ def amplification(z):
     return np.abs(1 + z + z**2 / 2 + z**3 / 6 + z**4 / 24)
 
 
-def linearize(scenario, t: float, state, params=None) -> np.ndarray:
+def linearize(scenario: "Scenario", t: float, state: ArrayLike, params: np.ndarray | None = None) -> np.ndarray:
     """A = d(dx)/dx of the scenario's closed loop at time t and closed-loop state `state`, (k, k), exact
     (docs/linearize.md: the chain rule over pieces derive/ emits): the loop the run integrates (for
     sampled-data runs the driven plant), the disturbance on from t_on (section 3), the Taylor delay
