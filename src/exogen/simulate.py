@@ -67,7 +67,7 @@ class Loop:
         stability.check(sc)
         self.model = models.model(sc.model_file)
         self.params = sc.params()
-        mode = "driven" if sc.rate_hz is not None else sc.kernel_mode
+        mode = sc.loop_mode
         self.index = self.model.loop_index(mode, sc.model, extended(self.params))
         self.raw = models.check_record(sc.model_file, self.params)
         self.reference = desired.from_scenario(sc).native(self.params.dtype)
