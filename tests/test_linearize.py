@@ -7,6 +7,7 @@ import numpy as np
 import pytest
 
 import exogen
+from exogen import desired
 from exogen.params import extended
 
 PLANTS = [("exo2", "lagrangian"), ("exo2", "paper"), ("exo3", "lagrangian")]
@@ -115,7 +116,7 @@ def test_closed_loop_linearization(name, overrides):
         A = exogen.linearize(sc, t, state)
         assert A.shape == (size, size)
         f = lambda s: m.closed_loop(sc.loop_mode, t, s, p, dist_on=t >= sc.t_on, variant=sc.model,  # noqa: E731
-                                    extended=extended(p))[0]
+                                    extended=extended(p), reference=desired.from_scenario(sc))[0]
         close(A, central(f, state, h=1e-5))
 
 
