@@ -170,3 +170,16 @@ def test_random_set_values_give_a_scenario_or_a_scenario_error(pairs):
         exogen.load_scenario("do-full-state", [f"{k}={v}" for k, v in pairs])
     except exogen.ScenarioError as e:
         assert str(e) and "\n" not in str(e)
+
+
+def test_list_names_every_bundled_scenario_even_without_scipy():
+    """--list loads each scenario; one it cannot load here (a table reference needs scipy) is listed with
+    the one-line reason, and the listing still exits 0 (a fresh `pip install exogen` has no scipy)."""
+    code = ("import sys; sys.modules['scipy'] = None; sys.modules['scipy.interpolate'] = None\n"
+            "from exogen.run import main; sys.exit(main(['--list']))")
+    proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=300)
+    assert proc.returncode == 0, proc.stderr
+    lines = proc.stdout.splitlines()
+    assert [ln.split()[0] for ln in lines] == exogen.available()
+    table = [ln for ln in lines if ln.startswith("exo3-gait-table")]
+    assert len(table) == 1 and "cannot load here" in table[0] and "scipy" in table[0]

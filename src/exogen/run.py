@@ -47,8 +47,11 @@ def _main(argv):
     args = parser().parse_args(argv)
     if args.list:
         for name in available():
-            sc = load_scenario(name)
-            print(f"{name:16s} {sc.data['description']}")
+            try:
+                what = load_scenario(name).data["description"]
+            except ScenarioError as e:          # e.g. a table reference without scipy: say why, list the rest
+                what = f"(cannot load here: {e})"
+            print(f"{name:16s} {what}")
         return 0
     if not args.scenario:
         return fail("no scenario given; choose one of: " + ", ".join(available()) + " (or a .toml path)")
