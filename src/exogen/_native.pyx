@@ -86,7 +86,7 @@ def closed_loop(int model, int index, double t, double[::1] state, raw, int dist
     dx, out = np.empty(state.shape[0]), np.empty(n_out)
     cdef double[::1] dv = dx
     cdef double[::1] ov = out
-    cdef double trig[2 * MAX_JOINTS + 2 * EXO_MAX_ANGLES]
+    cdef double trig[2 * EXO_MAX_ANGLES]
     with nogil:
         reference_eval(&rr, t, ref)
         trig_at(&s, &state[0], trig)
@@ -173,7 +173,8 @@ cdef class Stepper:
             sampler.s.ref = &self.rr
         self.n, self.k, self.n_steps = x0.shape[0], 0, n_steps
         cdef int n = self.n
-        self.buf = <double *>malloc((n + work_size(n, n_out, joints) + trig_size(self.s.n_angles, joints)) * sizeof(double))
+        self.buf = <double *>malloc((n + work_size(n, n_out, joints) + trig_size(self.s.n_angles, joints))
+                                    * sizeof(double))
         if self.buf == NULL:
             raise MemoryError()
         self.x, self.work = self.buf, self.buf + n

@@ -134,22 +134,32 @@ static inline void exo_trig_at(const exo_system *s, const double *x, double *tri
     exo_sincos_rows(1, s->n_angles, s->angles, x, trig);
 }
 
-/* A run's trig buffer and reference at step k and state x (before its first step, and after x is
- * changed from outside): the kernel's trig by libm, the reference by its evaluator. */
-static inline void exo_trig_start(const exo_system *s, long k, const double *x, double *trig, double *work)
+/* The carried values at (t, x) by libm: the angles' sin and cos, and a sine reference's sin and cos of
+ * freq_i t with its ref slot (every EXO_REFRESH steps; the addition formula in between). */
+static inline void exo_refresh(const exo_system *s, double t, const double *x, double *trig, double *ref)
 {
     exo_trig_at(s, x, trig);
-    exo_reference_eval(s->ref, (double)k * s->h, exo_ref_at(s, work));
-    if (s->ref->kind == EXO_REF_SINE) {
-        double quarter[2 * EXO_MAX_JOINTS], half[2 * EXO_MAX_JOINTS], full[2 * EXO_MAX_JOINTS];
-        double *rot = trig + 6 * s->n_angles + 2 * s->ref->joints;
-        exo_sine_at(s, (double)k * s->h, trig, exo_ref_at(s, work));
-        exo_reference_sincos(s->ref, 0.25 * s->h, quarter);
-        exo_reference_sincos(s->ref, 0.5 * s->h, half);
-        exo_reference_sincos(s->ref, s->h, full);
-        exo_rotation(1, s->ref->joints, quarter, half, rot);
-        exo_rotation(1, s->ref->joints, half, full, rot + 2 * s->ref->joints);
+    if (s->ref->kind == EXO_REF_SINE)
+        exo_sine_at(s, t, trig, ref);
+}
+
+/* A run's trig buffer and reference at step k and state x (before its first step, and after x is
+ * changed from outside): exo_refresh, a sine's rotations by h/2 and h, any other kind by its evaluator. */
+static inline void exo_trig_start(const exo_system *s, long k, const double *x, double *trig, double *work)
+{
+    const double t = (double)k * s->h;
+    exo_refresh(s, t, x, trig, exo_ref_at(s, work));
+    if (s->ref->kind != EXO_REF_SINE) {
+        exo_reference_eval(s->ref, t, exo_ref_at(s, work));
+        return;
     }
+    double quarter[2 * EXO_MAX_JOINTS], half[2 * EXO_MAX_JOINTS], full[2 * EXO_MAX_JOINTS];
+    double *rot = trig + 6 * s->n_angles + 2 * s->ref->joints;
+    exo_reference_sincos(s->ref, 0.25 * s->h, quarter);
+    exo_reference_sincos(s->ref, 0.5 * s->h, half);
+    exo_reference_sincos(s->ref, s->h, full);
+    exo_rotation(1, s->ref->joints, quarter, half, rot);
+    exo_rotation(1, s->ref->joints, half, full, rot + 2 * s->ref->joints);
 }
 
 /* q_i(s) from the ring (steps up to k): cubic Hermite on q and qdot; q_i(0) before t = 0.
@@ -195,11 +205,8 @@ static inline int exo_rk4_step(const exo_system *s, long k, double *x, double *w
     const double h = s->h, half = 0.5 * s->h, t = (double)k * s->h;
     const int on = k >= s->k_on;
     int finite = 1;
-    if (k % EXO_REFRESH == 0) {
-        exo_trig_at(s, x, trig);
-        if (s->ref->kind == EXO_REF_SINE)
-            exo_sine_at(s, t, trig, ref);
-    }
+    if (k % EXO_REFRESH == 0)
+        exo_refresh(s, t, x, trig, ref);
     s->f(t, x, s->p, on, trig, ref, exo_qdel(s, k, t, qdel), k1, outputs ? work + n : NULL);
     exo_reference_stages(s, t, trig, ref_half, ref_end);
     for (int i = 0; i < n; ++i)
@@ -232,11 +239,8 @@ static inline int exo_rk4_step(const exo_system *s, long k, double *x, double *w
 static inline void exo_record_outputs(const exo_system *s, long k, const double *x, double *work, double *trig)
 {
     const double t = (double)k * s->h;
-    if (k % EXO_REFRESH == 0) {
-        exo_trig_at(s, x, trig);
-        if (s->ref->kind == EXO_REF_SINE)
-            exo_sine_at(s, t, trig, exo_ref_at(s, work));
-    }
+    if (k % EXO_REFRESH == 0)
+        exo_refresh(s, t, x, trig, exo_ref_at(s, work));
     s->f(t, x, s->p, k >= s->k_on, trig, exo_ref_at(s, work), exo_qdel(s, k, t, work + 5 * s->n + s->n_out), work,
          work + s->n);
 }

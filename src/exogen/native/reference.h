@@ -35,24 +35,27 @@ static inline void exo_reference_sincos(const exo_reference *r, double t, double
     }
 }
 
-/* q_d = amp sin(freq t) + offset and its derivatives (section 6.1) from sc = sin, cos of freq_i t. */
-static inline void exo_reference_sine_sc(const exo_reference *r, const double *sc, double *ref)
+/* Joint i's q_d = amp sin(freq t) + offset and its derivatives (section 6.1) from s, c = sin, cos of freq t. */
+static inline void exo_reference_sine_joint(const exo_reference *r, int i, double s, double c, double *ref)
 {
     const int J = r->joints;
-    for (int i = 0; i < J; ++i) {
-        const double s = sc[2 * i], c = sc[2 * i + 1];
-        ref[i] = r->amp[i] * s + r->offset[i];
-        ref[J + i] = r->amp[i] * r->freq[i] * c;
-        ref[2 * J + i] = -r->amp[i] * r->freq[i] * r->freq[i] * s;
-    }
+    ref[i] = r->amp[i] * s + r->offset[i];
+    ref[J + i] = r->amp[i] * r->freq[i] * c;
+    ref[2 * J + i] = -r->amp[i] * r->freq[i] * r->freq[i] * s;
+}
+
+/* The sine reference from sc = sin, cos of freq_i t per joint (exo_reference_sincos's order). */
+static inline void exo_reference_sine_sc(const exo_reference *r, const double *sc, double *ref)
+{
+    for (int i = 0; i < r->joints; ++i)
+        exo_reference_sine_joint(r, i, sc[2 * i], sc[2 * i + 1], ref);
 }
 
 /* q_d = amp sin(freq t) + offset and its derivatives (section 6.1). */
 static inline void exo_reference_sine(const exo_reference *r, double t, double *ref)
 {
-    double sc[2 * 16];          /* EXO_MAX_JOINTS (loop.h) */
-    exo_reference_sincos(r, t, sc);
-    exo_reference_sine_sc(r, sc, ref);
+    for (int i = 0; i < r->joints; ++i)
+        exo_reference_sine_joint(r, i, sin(r->freq[i] * t), cos(r->freq[i] * t), ref);
 }
 
 /* a0 + sum_k (a_k cos(k w t) + b_k sin(k w t)), k = 1..K; sin and cos of k w t by the addition formula. */
