@@ -37,17 +37,21 @@ def model_files(spec, index):
     from .emit_cython import meta, meta_py
     from .symbolic import symbolic_py
     from .kernels import flat_layout, model_fields, param_fields
-    from .systems import catalogue
+    from .linalg import ADJUGATE_MAX_N
+    from .systems import catalogue, solve_form
     n, p = spec.n, spec.prefix
-    blocks, keys, loops, lanes = catalogue(spec)
+    form, ops = solve_form(spec.chain, spec.variants)
+    note = (f"M x = b by {form}: ops of qddot + hgo_do after CSE " + ", ".join(f"{f} {o}" for f, o in ops.items())
+            if ops else f"M x = b by {form}: the adjugate is a candidate for n <= {ADJUGATE_MAX_N} only")
+    blocks, keys, loops, lanes = catalogue(spec, form)
     c = CGenerator(p, flat=flat_layout(n))
     files = {f"{p}params.h": c.params_header(model_fields(n), param_fields(n))}
     what = f"Model {spec.name} ({spec.description}) of models/{spec.name}.toml"
     h, src, stats = c.module(f"{what}: model kernels and closed loops.", f"{p}kernels",
-                             blocks + loops)
+                             blocks + loops, note=note)
     files[f"{p}kernels.h"], files[f"{p}kernels.c"] = h, src
     h, src, lane_stats = c.module(f"{what}: closed loops, structure of arrays (batches).", f"{p}lanes",
-                                  lanes, lanes=8)
+                                  lanes, lanes=8, note=note)
     files[f"{p}lanes.h"], files[f"{p}lanes.c"] = h, src
     files.update(controller_files(spec))
     info = meta(spec, index, blocks, keys, loops, lanes, {"controller": controller_meta(spec)})

@@ -14,6 +14,8 @@ import sympy as sp
 
 from . import controller, observers
 from .kernels import Kernel, evaluate, interleave, syms, vec
+from .linalg import Factor
+from .systems import solve_form
 
 CONFIGS = ["NOMINAL", "DO", "HGO_DO", "HGO_DO_FB"]     # the scenarios' four controller configurations
 STATUS = {"OK": 0, "SATURATED": 1, "BAD_MEASUREMENT": 2, "BAD_STATE": 3}
@@ -47,10 +49,12 @@ def loads(n):
     return out
 
 
-def kernel(name, doc, signature, inputs, outputs, out_names, n):
-    """A controller kernel; inputs: [(symbol, C read)] (the arrays of the signature, derive/emit_controller.py)."""
+def kernel(name, doc, signature, inputs, outputs, out_names, n, defs=()):
+    """A controller kernel; inputs: [(symbol, C read)] (the arrays of the signature, derive/emit_controller.py);
+    defs: its intermediate assignments (linalg.Factor)."""
     ld = {**loads(n), **dict(inputs)}
-    return Kernel(name, doc, signature, ld, list(outputs), out_names, [f"{s}={a}" for s, a in inputs])
+    return Kernel(name, doc, signature, ld, list(outputs), out_names, [f"{s}={a}" for s, a in inputs],
+                  defs=list(defs))
 
 
 def _reads(array, symbols, stride=1, offset=0):
@@ -65,17 +69,19 @@ def observer_kernels(spec):
     """
     n, chain = spec.n, spec.chain
     S = syms(n)
+    form = solve_form(chain, spec.variants)[0]
     qhat, what, z, qm, u, eta = (vec(s, n) for s in ("qhat", "what", "z", "qm", "u", "eta"))
     w = vec("w", n)
     beta = sp.Symbol("beta", real=True)
     eh = evaluate("lagrangian", qhat, what, S.ctrl, chain)
-    Phi_hat = observers.phi(eh.M, eh.c, eh.G, u)
+    hat_defs, m_defs = [], []
+    Phi_hat = observers.phi(Factor(eh.M, hat_defs, "M", form), eh.c, eh.G, u)
     th_hat = observers.do_estimate(z, what, S.alpha)
     qhat_dot, what_dot = observers.hgo_rhs(qhat, what, qm, Phi_hat, S.theta, th_hat, beta)
     zdot_hat = observers.do_rhs(z, what, Phi_hat, S.alpha)
     fq_dot, fw_dot, eta_dot = observers.filtered_hgo_rhs(qhat, what, eta, qm, Phi_hat, S.theta, th_hat, beta)
     em = evaluate("lagrangian", qm, w, S.ctrl, chain)
-    Phi_m = observers.phi(em.M, em.c, em.G, u)
+    Phi_m = observers.phi(Factor(em.M, m_defs, "M", form), em.c, em.G, u)
     names = lambda base: [f"{base}{i + 1}" for i in range(n)]   # noqa: E731
     ds = [*interleave(names("qhat_dot"), names("what_dot")), *names("zdot"), *names("eta_dot")]
     state = (_reads("s", qhat, 2) + _reads("s", what, 2, 1) + _reads("s", z, 1, 2 * n) + _reads("s", eta, 1, 3 * n))
@@ -83,12 +89,12 @@ def observer_kernels(spec):
     zero = [sp.Integer(0)] * n
     return [
         kernel("obs_hgo", "HGO (27) and DO (12) on the estimate, torque u held; beta: HGO fed tauhat", "obs",
-               state + common, [*interleave(qhat_dot, what_dot), *zdot_hat, *zero], ds, n),
+               state + common, [*interleave(qhat_dot, what_dot), *zdot_hat, *zero], ds, n, hat_defs),
         kernel("obs_fhgo", "filtered HGO (innovation low-pass, triple pole at -theta) and DO (12), torque u held",
-               "obs", state + common, [*interleave(fq_dot, fw_dot), *zdot_hat, *eta_dot], ds, n),
+               "obs", state + common, [*interleave(fq_dot, fw_dot), *zdot_hat, *eta_dot], ds, n, hat_defs),
         kernel("obs_do", "DO (12) on the measured q, qdot, torque u held", "obs",
                _reads("s", z, 1, 2 * n) + _reads("qm", qm) + _reads("wm", w) + _reads("u", u),
-               [*zero, *zero, *observers.do_rhs(z, w, Phi_m, S.alpha), *zero], ds, n),
+               [*zero, *zero, *observers.do_rhs(z, w, Phi_m, S.alpha), *zero], ds, n, m_defs),
     ]
 
 

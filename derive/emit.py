@@ -16,6 +16,8 @@ from sympy.codegen.cnodes import restrict
 from sympy.codegen.rewriting import create_expand_pow_optimization, optimize
 from sympy.printing.c import C99CodePrinter
 
+from .linalg import ordered
+
 GENERATED_BY = "derive/ (python -m derive, `make derive`)"
 
 
@@ -181,13 +183,19 @@ class CGenerator:
         return access
 
     def _optimized(self, k):
-        """(decls, outputs, extra) after hoisting sin/cos and CSE: decls [(sym, expr)] in order."""
+        """(decls, outputs, extra) after hoisting sin/cos and CSE: decls [(sym, expr)] in order.
+
+        The kernel's defs (derive/linalg.py) go through CSE with the outputs, each kept as its own
+        assignment; temporaries and defs are then put in dependency order (linalg.ordered).
+        """
         required, extra = [sp.sympify(e) for e in k.outputs], [sp.sympify(e) for e in k.extra]
-        trig, exprs = hoist_trig(required + extra)
+        names, values = [s for s, _ in k.defs], [e for _, e in k.defs]
+        trig, exprs = hoist_trig(values + required + extra)
         trig, exprs = [(s, e.xreplace(PI)) for s, e in trig], [e.xreplace(PI) for e in exprs]
         tmps, exprs = sp.cse(exprs, symbols=sp.numbered_symbols("x", real=True), order="canonical")
-        decls = trig + [(s, optimize(e, self.pow)) for s, e in tmps]
-        exprs = [optimize(e, self.pow) for e in exprs]
+        decls = trig + ordered(tmps + list(zip(names, exprs[:len(names)])))
+        decls = [(s, optimize(e, self.pow)) for s, e in decls]
+        exprs = [optimize(e, self.pow) for e in exprs[len(names):]]
         return decls, exprs[:len(required)], exprs[len(required):]
 
     def function(self, k):
@@ -312,8 +320,9 @@ class CGenerator:
                 f"typedef struct {{\n{model}}} {self.prefix}model;\n\n"
                 f"typedef struct {{\n{params}}} {self.prefix}params;\n\n#endif\n")
 
-    def module(self, what, stem, kernels, lanes=None):
-        """Header and source text of one C module, and the kernels' costs (lanes: runs per call)."""
+    def module(self, what, stem, kernels, lanes=None, note=""):
+        """Header and source text of one C module, and the kernels' costs (lanes: runs per call; note: a
+        line for the ops comment, the solve form of M x = b)."""
         guard = f"{stem.upper()}_H"
         stats, parts = [], []
         for k in kernels:
@@ -324,10 +333,11 @@ class CGenerator:
                           + (f" (+{st.ops_out} with out)" if st.ops_out else "") + f", {st.trig} sin/cos"
                           for st in stats)
         protos = "\n".join(self.prototype(k) for k in kernels)
+        note_text = f" ({c_comment(note)})" if note else ""
         extra = (f"/* Runs side by side per call; arrays are [entry][lane]. */\n#ifndef EXO_LANES\n"
                  f"#define EXO_LANES {lanes}\n#endif\n\n" if lanes else "")
         header = (banner(what) + f"#ifndef {guard}\n#define {guard}\n\n#include \"{self.prefix}params.h\"\n\n"
-                  f"{extra}/* Operations after CSE per kernel:\n{costs}\n */\n{protos}\n\n#endif\n")
+                  f"{extra}/* Operations after CSE per kernel{note_text}:\n{costs}\n */\n{protos}\n\n#endif\n")
         prelude = ""
         if lanes:
             prelude = ("/* Built with -DEXO_OMP_SIMD -fopenmp-simd the lane loops are vectorised; with\n"

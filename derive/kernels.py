@@ -4,7 +4,9 @@ A Kernel is what a backend prints (derive/emit.py for C99, scalar and
 lanes). Its signature names the C argument list (emit.SIGNATURES); `loads`
 maps each input symbol to the C expression that reads it; `outputs` are
 always written, `extra` (the recorded outputs of a closed loop) only when the
-caller passes an output buffer.
+caller passes an output buffer; `defs` are intermediate symbols (M's entries,
+its factorisation, the solutions of M x = b: derive/linalg.py), each assigned
+once, that outputs and each other refer to.
 
 The parameter struct NAME_params is the same for every model (n joints):
 the simulated plant's link parameters, the controller's model of them, the
@@ -18,7 +20,6 @@ from dataclasses import dataclass, field
 import sympy as sp
 
 from . import interaction
-from .linalg import inverse
 from .model import ModelParams, model
 
 
@@ -35,6 +36,7 @@ class Kernel:
     in_names: list = field(default_factory=list)
     extra: list = field(default_factory=list)          # optional outputs (written when out != NULL)
     extra_names: list = field(default_factory=list)
+    defs: list = field(default_factory=list)           # [(symbol, expr)]: intermediate assignments (linalg.Factor)
 
     @property
     def n_in(self):
@@ -156,7 +158,7 @@ T, ON = sp.Symbol("t", real=True), sp.Symbol("dist_on", real=True)
 # --- evaluating a model at a state with a parameter set ---------------------
 
 class Evaluated:
-    """A model's terms at one state vector (q, qdot) with one parameter set; Minv and det on demand."""
+    """A model's terms at one state vector (q, qdot) with one parameter set."""
 
     def __init__(self, mdl, q, qdot, par):
         sub = {mdl.q[i]: q[i] for i in range(mdl.n)}
@@ -164,18 +166,6 @@ class Evaluated:
         sub.update(dict(zip(mdl.params.all(), par.all())))
         self.M, self.C, self.c, self.G = (e.xreplace(sub) for e in (mdl.M, mdl.C, mdl.c, mdl.G))
         self.foot, self.J = mdl.foot.xreplace(sub), interaction.jacobian(mdl).xreplace(sub)
-
-    @functools.cached_property
-    def _inverse(self):
-        return inverse(self.M)
-
-    @property
-    def Minv(self):
-        return self._inverse[0]
-
-    @property
-    def det(self):
-        return self._inverse[1]
 
 
 def evaluate(variant, q, qdot, par, chain):

@@ -1,26 +1,24 @@
 """Disturbance observer (eq. 10-17) and high-gain observer (eq. 24-27), docs/design.md sections 4 and 6."""
 import sympy as sp
 
+from .linalg import split_M_v
 
-def phi(M, c, G, u):
-    """Phi(x, u) = Minv (u - c - G)  (eq. 10), cancelled over opaque entries of M.
+
+def phi(F, c, G, u):
+    """Phi(x, u) = Minv (u - c - G)  (eq. 10), with F the linalg.Factor of the same model's M.
 
     u - c - G is formed first, so that where u is the flatness torque
-    M v + c + G of the same model at the same state, c and G cancel term by
-    term; with M's entries opaque, Minv M v then cancels to v exactly (eq. 20)
-    instead of being evaluated in floating point. Where nothing cancels, the
-    smaller of the two forms is kept.
+    Ms v + c + G of the same model at the same state (Ms: M's opaque
+    entries), c and G cancel term by term and what is left is Ms v plus a
+    remainder; Minv Ms v is then v exactly (eq. 20), not a solve in floating
+    point, and only the remainder is solved. Otherwise Phi is one solve.
     """
-    n = M.shape[0]
-    opaque = {}
-    for i in range(n):
-        for j in range(i, n):
-            opaque.setdefault(M[i, j], sp.Dummy(f"M{i}{j}"))
-    Ms = M.xreplace(opaque)
-    r = (u - c - G).xreplace(opaque)
-    out = Ms.adjugate() * r / Ms.det(method="berkowitz")
-    back = {d: e for e, d in opaque.items()}
-    return out.applyfunc(lambda e: min(sp.cancel(e), e, key=sp.count_ops).xreplace(back))
+    r = u - c - G
+    split = split_M_v(F.Ms, r)
+    if split is None:
+        return F.solve(r)
+    v, rest = split
+    return v + F.solve(rest)
 
 
 def do_estimate(z, w, alpha):

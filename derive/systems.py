@@ -15,6 +15,7 @@ Every model (models/NAME.toml) gets the same catalogue (`catalogue`):
 - the same closed loops for SIMD lanes (signature lanes): the Taylor delay,
   no recorded outputs.
 """
+import functools
 import re
 from dataclasses import dataclass
 
@@ -22,7 +23,7 @@ import sympy as sp
 
 from . import controller, interaction, observers
 from .kernels import (ON, T, Kernel, evaluate, flat, in_loads, interleave, matrix_names, syms, vec)
-from .linalg import solve
+from .linalg import ADJUGATE_MAX_N, FORMS, Factor, ordered
 
 #: every closed loop; the SIMD batch runs the controlled ones (LANE_MODES)
 MODES = ("passive", "driven", "nominal", "do_full_state", "hgo_do", "do_full_state_momentum", "hgo_do_momentum")
@@ -75,18 +76,22 @@ def angle_states(names):
 
 # --- model kernels ----------------------------------------------------------
 
-def model_kernels(variant, chain):
-    """M, c, G, J, foot and the forward dynamics qddot of one variant, on the plant's parameters (eq. 1-6)."""
+def model_kernels(variant, chain, form):
+    """M, c, G, J, foot and the forward dynamics qddot of one variant, on the plant's parameters (eq. 1-6);
+    form: how M x = b is solved (linalg.FORMS)."""
     n = chain.n
     S = syms(n)
     q, qdot, tau, y = vec("q", n), vec("qdot", n), vec("tau", n), vec("y", n)
     e = evaluate(variant, q, qdot, S.plant, chain)
 
-    def block(name, doc, inputs, outputs, out_names):
+    def block(name, doc, inputs, outputs, out_names, defs=()):
         return Kernel(f"{variant}_{name}", doc, "block", {**S.loads, **in_loads("in", inputs)}, list(outputs),
-                      out_names, [str(s) for s in inputs])
+                      out_names, [str(s) for s in inputs], defs=list(defs))
 
     x = interleave(q, qdot)
+    qddot_defs, lin_defs = [], []
+    qddot = Factor(e.M, qddot_defs, "M", form).solve(tau - e.c - e.G)
+    lin = plant_jacobians(e, S, q, qdot, tau, Factor(e.M, lin_defs, "M", form))
     return [
         block("M", "inertia matrix M(q), row-major (eq. 1-2)", list(q), flat(e.M), matrix_names("M", n, n)),
         block("c", "Coriolis and centrifugal vector c(q, qdot) = C(q, qdot) qdot (eq. 1-2)", x, list(e.c),
@@ -97,10 +102,10 @@ def model_kernels(variant, chain):
         block("foot", "interaction point (x, y), the hip at (0, sum l) (eq. 5, erratum 3)", list(q), list(e.foot),
               ["x", "y"]),
         block("qddot", "forward dynamics qddot = M^-1 (tau - c - G), no interaction (eq. 1, 4)", [*x, *tau],
-              list(solve(e.M, tau - e.c - e.G)), [f"q{i + 1}ddot" for i in range(n)]),
+              list(qddot), [f"q{i + 1}ddot" for i in range(n)], qddot_defs),
         block("linearize", "plant Jacobians A = df/dx + dg/dx tau (2n x 2n) and B = g (2n x n), row-major, of "
               "xdot = f(x) + g(x) tau with the plant's friction (eq. 1-4, section 10.4)", [*x, *tau],
-              plant_jacobians(e, S, q, qdot, tau), [*matrix_names("A", 2 * n, 2 * n), *matrix_names("B", 2 * n, n)]),
+              lin, [*matrix_names("A", 2 * n, 2 * n), *matrix_names("B", 2 * n, n)], lin_defs),
         # the pieces exogen.linearize composes a closed loop's A from by the chain rule (docs/linearize.md)
         block("tau_d_jacobian", "d tau_d/dx, n x 2n row-major, of J^T F + tau_load, F with the Taylor delay "
               "(eq. 6-9); the loops scale it by dist_on", x,
@@ -113,25 +118,26 @@ def model_kernels(variant, chain):
     ]
 
 
-def plant_jacobians(e, S, q, qdot, tau):
+def plant_jacobians(e, S, q, qdot, tau, F):
     """A (2n x 2n) then B (2n x n), row-major, of x = [q1, q1dot, ...] (docs/design.md section 1), exactly.
 
     qddot = M^-1 (tau - c - G - F(qdot)), F the plant's friction (section 10.4); by implicit
     differentiation of M qddot = rhs, d qddot/dx_k = M^-1 (d rhs/dx_k - dM/dx_k qddot) and
-    d qddot/dtau = M^-1, so every column is one solve with M (CSE shares the factorisation).
+    d qddot/dtau = M^-1, so every column is one solve with the one factorisation F of M
+    (linalg.Factor; qddot an opaque symbol, never differentiated itself).
     """
     n = len(q)
     rhs = tau - e.c - e.G - friction(S, qdot)
-    qddot = solve(e.M, rhs)
+    qddot = F.solve(rhs)
     x = interleave(q, qdot)
     A, B = sp.zeros(2 * n, 2 * n), sp.zeros(2 * n, n)
     for k, xk in enumerate(x):
-        col = solve(e.M, rhs.diff(xk) - e.M.diff(xk) * qddot)
+        col = F.solve(rhs.diff(xk) - e.M.diff(xk) * qddot)
         for i in range(n):
             A[2 * i, k] = 1 if k == 2 * i + 1 else 0
             A[2 * i + 1, k] = col[i]
     for k in range(n):
-        col = solve(e.M, sp.eye(n)[:, k])
+        col = F.solve(sp.eye(n)[:, k])
         for i in range(n):
             B[2 * i + 1, k] = col[i]
     return [*flat(A), *flat(B)]
@@ -175,39 +181,43 @@ def _split_state(mode, s, n):
     return q, qdot, q, qdot, z
 
 
-def _controller(key, S, s, ctrl, qc, wc, z, later):
-    """(tau seen by the observers, applied torque, tauhat, r_opaque) of the mode's control law (eq. 12, 18-19)."""
+def _controller(key, S, s, ctrl, Fc, qc, wc, z, defs):
+    """(tau seen by the observers, applied torque, tauhat, r) of the mode's control law (eq. 12, 18-19).
+
+    Fc: the linalg.Factor of the controller's M; its opaque entries Fc.Ms enter the flatness torque, so that
+    Phi of it cancels to v (observers.phi). r: the momentum DO's estimate, symbols assigned in the caller.
+    """
     n, momentum = S.n, key.mode.endswith("_momentum")
     zero = sp.zeros(n, 1)
-    r_opaque = sp.Matrix([sp.Dummy(f"r{i}") for i in range(n)]) if momentum else None
+    r = sp.Matrix([sp.Symbol(f"r_do{i + 1}", real=True) for i in range(n)]) if momentum else None
     # the momentum DO's estimate r is in torque units, tauhat = Minv r
-    tauhat = ctrl.Minv * r_opaque if momentum else (zero if z is None else observers.do_estimate(z, wc, S.alpha))
+    tauhat = Fc.solve(r) if momentum else (zero if z is None else observers.do_estimate(z, wc, S.alpha))
     if key.mode == "passive":
-        return zero, zero, tauhat, r_opaque
+        return zero, zero, tauhat, r
     if key.mode == "driven":
         # the torque a sampled-data controller holds; the actuator limits it, the controller does not know
         tau = sp.Matrix(s[2 * n:])
-        return tau, (saturate(S, tau) if key.extended else tau), tauhat, r_opaque
+        return tau, (saturate(S, tau) if key.extended else tau), tauhat, r
     ref = reference_input(n)[0]
     # the momentum DO compensates in torque: M (v - Minv r) + c + G = M v + c + G - r
     v = controller.flatness_v(qc, wc, ref, S.kp, S.kd, zero if momentum else tauhat)
-    tau_cmd = controller.flatness_tau(ctrl.M, ctrl.c, ctrl.G, v) - (r_opaque if momentum else zero)
+    tau_cmd = controller.flatness_tau(Fc.Ms, ctrl.c, ctrl.G, v) - (r if momentum else zero)
     if not key.extended:
-        return tau_cmd, tau_cmd, tauhat, r_opaque
-    # the observers see the applied torque tau_cmd - excess; with the excess opaque,
-    # Phi cancels to v - Minv excess instead of a full inverse
-    excess = sp.Matrix([sp.Dummy(f"excess{i}") for i in range(n)])
+        return tau_cmd, tau_cmd, tauhat, r
+    # the observers see the applied torque tau_cmd - excess; with the excess a symbol of its own,
+    # Phi cancels to v - Minv excess instead of a full solve
     applied = saturate(S, tau_cmd)
-    later.append({excess[i]: tau_cmd[i] - applied[i] for i in range(n)})
-    return tau_cmd - excess, applied, tauhat, r_opaque
+    excess = sp.Matrix([sp.Symbol(f"excess{i + 1}", real=True) for i in range(n)])
+    defs += [(excess[i], tau_cmd[i] - applied[i]) for i in range(n)]
+    return tau_cmd - excess, applied, tauhat, r
 
 
-def closed_loop(key, chain):
+def closed_loop(key, chain, form):
     """The closed loop of `key` on `chain`: dx always, the recorded outputs optional (docs/design.md 3-6).
 
-    qddot = M^-1 (...) is solved as linalg.solve chooses by n; the delayed
-    angles qdel are opaque symbols, read from qdel or, without it, the Taylor
-    form q_i - r_ij qdot_i (eq. 7-8).
+    qddot = M^-1 (...) and the observers' Phi are solved in `form` (linalg.Factor, one factorisation of
+    the plant's M and one of the controller's, shared by every solve); the delayed angles qdel are opaque
+    symbols, read from qdel or, without it, the Taylor form q_i - r_ij qdot_i (eq. 7-8).
     """
     n = chain.n
     S = syms(n)
@@ -216,40 +226,34 @@ def closed_loop(key, chain):
     q, qdot, qc, wc, z = _split_state(key.mode, s, n)
     plant = evaluate(key.variant, q, qdot, S.plant, chain)
     ctrl = evaluate(key.variant, qc, wc, S.ctrl, chain)
-    later = []                      # opaque symbols, resolved in order once Phi is cancelled over them
-    tau, applied, tauhat, r_opaque = _controller(key, S, s, ctrl, qc, wc, z, later)
+    defs = []
+    Fp, Fc = Factor(plant.M, defs, "M", form), Factor(ctrl.M, defs, "Mc", form)
+    tau, applied, tauhat, r = _controller(key, S, s, ctrl, Fc, qc, wc, z, defs)
     qdel = interaction.delayed_symbols(n)
     tau_d = interaction.tau_d(plant.J, interaction.force_delayed(S.ip, qdel), S.ip, ON)
     drag = friction(S, qdot) if key.extended else sp.zeros(n, 1)
-    rhs = interleave(qdot, solve(plant.M, applied + tau_d - plant.c - plant.G - drag))
+    rhs = interleave(qdot, Fp.solve(applied + tau_d - plant.c - plant.G - drag))
     if key.mode == "driven":
         rhs += [sp.Integer(0)] * n
     if key.mode.startswith("hgo_do"):
-        Phi_hat = observers.phi(ctrl.M, ctrl.c, ctrl.G, tau)
+        Phi_hat = observers.phi(Fc, ctrl.c, ctrl.G, tau)
         rhs += interleave(*observers.hgo_rhs(qc, wc, q, Phi_hat, S.theta, tauhat, S.uses_tauhat))
-    if r_opaque is not None:
-        xi_dot, r = observers.momentum_rhs(z, ctrl.M, ctrl.C, ctrl.G, wc, tau, S.alpha)
+    if r is not None:
+        xi_dot, r_value = observers.momentum_rhs(z, Fc.Ms, ctrl.C, ctrl.G, wc, tau, S.alpha)
         rhs += list(xi_dot)
-        later.append({r_opaque[i]: r[i] for i in range(n)})
+        defs += [(r[i], r_value[i]) for i in range(n)]
     elif z is not None:
-        rhs += list(observers.do_rhs(z, wc, observers.phi(ctrl.M, ctrl.c, ctrl.G, tau), S.alpha))
-    estimate_d = r_opaque if r_opaque is not None else ctrl.M * tauhat
+        rhs += list(observers.do_rhs(z, wc, observers.phi(Fc, ctrl.c, ctrl.G, tau), S.alpha))
+    estimate_d = r if r is not None else (Fc.Ms * tauhat if z is not None else sp.zeros(n, 1))
     ref, ref_loads = reference_input(n)
-
-    def resolve(e):
-        e = sp.sympify(e)
-        for sub in later:
-            e = e.xreplace(sub)
-        return e
-
     outputs = [*applied, *tau_d, *tauhat, *estimate_d, *interleave(ref[0], ref[1])]
     loads = {**S.loads, **in_loads("state", list(s)), **ref_loads, T: "t", ON: "dist_on"}
     for i in range(n):
         for j in range(2):
             loads[qdel[i, j]] = f"(qdel ? qdel[{2 * i + j}] : state[{2 * i}] - p->r[{i}][{j}] * state[{2 * i + 1}])"
     what = ", with plant friction and actuator limit" if key.extended else ""
-    return Kernel(key.name, f"closed loop{what}, {CITE[key.mode]}", "loop", loads, [resolve(e) for e in rhs],
-                  [f"d{nm}" for nm in names], names, [resolve(e) for e in outputs], output_names(n))
+    return Kernel(key.name, f"closed loop{what}, {CITE[key.mode]}", "loop", loads, [sp.sympify(e) for e in rhs],
+                  [f"d{nm}" for nm in names], names, [sp.sympify(e) for e in outputs], output_names(n), ordered(defs))
 
 
 # --- the reference as an input -----------------------------------------------
@@ -294,7 +298,7 @@ def angle_input(k, n):
         return e
 
     return Kernel(k.name, k.doc, k.signature, loads, [rewrite(e) for e in k.outputs], k.out_names, k.in_names,
-                  [rewrite(e) for e in k.extra], k.extra_names)
+                  [rewrite(e) for e in k.extra], k.extra_names, [(s, rewrite(e)) for s, e in k.defs])
 
 
 def lane_kernel(k, n):
@@ -305,7 +309,7 @@ def lane_kernel(k, n):
         k.in_names[2 * i + 1], real=True) for i in range(n) for j in range(2)}
     loads = {s: a for s, a in k.loads.items() if s not in taylor}
     return Kernel(k.name, k.doc, "lanes", loads, [sp.sympify(e).xreplace(taylor) for e in k.outputs],
-                  k.out_names, k.in_names)
+                  k.out_names, k.in_names, defs=[(s, e.xreplace(taylor)) for s, e in k.defs])
 
 
 def loop_keys(variants):
@@ -313,11 +317,31 @@ def loop_keys(variants):
     return [LoopKey(mode, v, ext) for mode in MODES for v in variants for ext in (False, True)]
 
 
-def catalogue(spec):
-    """Every kernel of one model: (model kernels, closed loops, lane kernels), each in table order."""
+def catalogue(spec, form=None):
+    """Every kernel of one model: (model kernels, closed loops, lane kernels), each in table order;
+    form: how M x = b is solved (default: solve_form's choice for the model)."""
     n = spec.n
-    blocks = [k for v in spec.variants for k in model_kernels(v, spec.chain)]
+    form = form or solve_form(spec.chain, spec.variants)[0]
+    blocks = [k for v in spec.variants for k in model_kernels(v, spec.chain, form)]
     keys = loop_keys(spec.variants)
-    loops = [angle_input(closed_loop(key, spec.chain), n) for key in keys]
+    loops = [angle_input(closed_loop(key, spec.chain, form), n) for key in keys]
     lanes = [lane_kernel(k, n) for key, k in zip(keys, loops) if key.mode in LANE_MODES]
     return blocks, keys, loops, lanes
+
+
+@functools.lru_cache(maxsize=None)
+def solve_form(chain, variants):
+    """(form, {form: ops}) for a model: the form of M x = b with fewer operations after CSE (linalg.FORMS).
+
+    Both forms are printed (derive/emit.py) for the forward dynamics and the hgo_do loop of the model's
+    first variant, and their operations counted; the adjugate is a candidate for n <= ADJUGATE_MAX_N only.
+    """
+    from .emit import CGenerator
+    if chain.n > ADJUGATE_MAX_N:
+        return FORMS[1], {}
+    n, variant, gen, ops = chain.n, variants[0], CGenerator(), {}
+    for form in FORMS:
+        qddot = next(k for k in model_kernels(variant, chain, form) if k.name.endswith("_qddot"))
+        loop = angle_input(closed_loop(LoopKey("hgo_do", variant, False), chain, form), n)
+        ops[form] = sum(gen.function(k)[1].ops for k in (qddot, loop))
+    return min(FORMS, key=lambda f: (ops[f], FORMS.index(f))), ops

@@ -9,14 +9,14 @@
 
 #include "exo2_params.h"
 
-/* Operations after CSE per kernel:
+/* Operations after CSE per kernel (M x = b by LDL^T: ops of qddot + hgo_do after CSE adjugate 244, LDL^T 242):
  *   exo2_lagrangian_M: 17 ops, 1 sin/cos
  *   exo2_lagrangian_c: 14 ops, 1 sin/cos
  *   exo2_lagrangian_G: 11 ops, 2 sin/cos
  *   exo2_lagrangian_J: 8 ops, 4 sin/cos
  *   exo2_lagrangian_foot: 8 ops, 4 sin/cos
- *   exo2_lagrangian_qddot: 69 ops, 4 sin/cos
- *   exo2_lagrangian_linearize: 157 ops, 4 sin/cos
+ *   exo2_lagrangian_qddot: 56 ops, 4 sin/cos
+ *   exo2_lagrangian_linearize: 151 ops, 4 sin/cos
  *   exo2_lagrangian_tau_d_jacobian: 58 ops, 4 sin/cos
  *   exo2_lagrangian_momentum_jacobian: 39 ops, 4 sin/cos
  *   exo2_paper_M: 16 ops, 1 sin/cos
@@ -24,38 +24,38 @@
  *   exo2_paper_G: 10 ops, 2 sin/cos
  *   exo2_paper_J: 8 ops, 4 sin/cos
  *   exo2_paper_foot: 8 ops, 4 sin/cos
- *   exo2_paper_qddot: 70 ops, 4 sin/cos
- *   exo2_paper_linearize: 159 ops, 4 sin/cos
+ *   exo2_paper_qddot: 55 ops, 4 sin/cos
+ *   exo2_paper_linearize: 154 ops, 4 sin/cos
  *   exo2_paper_tau_d_jacobian: 58 ops, 4 sin/cos
  *   exo2_paper_momentum_jacobian: 39 ops, 4 sin/cos
- *   exo2_passive_lagrangian: 94 ops (+1 with out), 0 sin/cos
- *   exo2_passive_lagrangian_x: 109 ops (+2 with out), 0 sin/cos
- *   exo2_passive_paper: 95 ops (+2 with out), 0 sin/cos
- *   exo2_passive_paper_x: 110 ops (+2 with out), 0 sin/cos
- *   exo2_driven_lagrangian: 96 ops (+1 with out), 0 sin/cos
- *   exo2_driven_lagrangian_x: 117 ops (+1 with out), 0 sin/cos
- *   exo2_driven_paper: 97 ops (+1 with out), 0 sin/cos
- *   exo2_driven_paper_x: 118 ops (+2 with out), 0 sin/cos
- *   exo2_nominal_lagrangian: 147 ops, 0 sin/cos
- *   exo2_nominal_lagrangian_x: 173 ops (+1 with out), 0 sin/cos
- *   exo2_nominal_paper: 148 ops, 0 sin/cos
- *   exo2_nominal_paper_x: 173 ops (+2 with out), 0 sin/cos
- *   exo2_do_full_state_lagrangian: 179 ops (+6 with out), 0 sin/cos
- *   exo2_do_full_state_lagrangian_x: 204 ops (+7 with out), 0 sin/cos
- *   exo2_do_full_state_paper: 180 ops (+6 with out), 0 sin/cos
- *   exo2_do_full_state_paper_x: 205 ops (+8 with out), 0 sin/cos
- *   exo2_hgo_do_lagrangian: 213 ops (+6 with out), 0 sin/cos
- *   exo2_hgo_do_lagrangian_x: 238 ops (+7 with out), 0 sin/cos
- *   exo2_hgo_do_paper: 214 ops (+6 with out), 0 sin/cos
- *   exo2_hgo_do_paper_x: 239 ops (+8 with out), 0 sin/cos
- *   exo2_do_full_state_momentum_lagrangian: 169 ops (+24 with out), 0 sin/cos
- *   exo2_do_full_state_momentum_lagrangian_x: 198 ops (+25 with out), 0 sin/cos
- *   exo2_do_full_state_momentum_paper: 170 ops (+25 with out), 0 sin/cos
- *   exo2_do_full_state_momentum_paper_x: 198 ops (+27 with out), 0 sin/cos
- *   exo2_hgo_do_momentum_lagrangian: 242 ops, 0 sin/cos
- *   exo2_hgo_do_momentum_lagrangian_x: 276 ops (+1 with out), 0 sin/cos
- *   exo2_hgo_do_momentum_paper: 244 ops, 0 sin/cos
- *   exo2_hgo_do_momentum_paper_x: 279 ops (+2 with out), 0 sin/cos
+ *   exo2_passive_lagrangian: 81 ops (+2 with out), 0 sin/cos
+ *   exo2_passive_lagrangian_x: 96 ops (+2 with out), 0 sin/cos
+ *   exo2_passive_paper: 80 ops (+2 with out), 0 sin/cos
+ *   exo2_passive_paper_x: 95 ops (+2 with out), 0 sin/cos
+ *   exo2_driven_lagrangian: 83 ops (+1 with out), 0 sin/cos
+ *   exo2_driven_lagrangian_x: 104 ops (+2 with out), 0 sin/cos
+ *   exo2_driven_paper: 82 ops (+2 with out), 0 sin/cos
+ *   exo2_driven_paper_x: 103 ops (+2 with out), 0 sin/cos
+ *   exo2_nominal_lagrangian: 134 ops, 0 sin/cos
+ *   exo2_nominal_lagrangian_x: 161 ops (+2 with out), 0 sin/cos
+ *   exo2_nominal_paper: 133 ops, 0 sin/cos
+ *   exo2_nominal_paper_x: 159 ops (+2 with out), 0 sin/cos
+ *   exo2_do_full_state_lagrangian: 148 ops (+6 with out), 0 sin/cos
+ *   exo2_do_full_state_lagrangian_x: 194 ops (+8 with out), 0 sin/cos
+ *   exo2_do_full_state_paper: 147 ops (+6 with out), 0 sin/cos
+ *   exo2_do_full_state_paper_x: 192 ops (+8 with out), 0 sin/cos
+ *   exo2_hgo_do_lagrangian: 186 ops (+6 with out), 0 sin/cos
+ *   exo2_hgo_do_lagrangian_x: 238 ops (+8 with out), 0 sin/cos
+ *   exo2_hgo_do_paper: 185 ops (+6 with out), 0 sin/cos
+ *   exo2_hgo_do_paper_x: 236 ops (+8 with out), 0 sin/cos
+ *   exo2_do_full_state_momentum_lagrangian: 159 ops (+12 with out), 0 sin/cos
+ *   exo2_do_full_state_momentum_lagrangian_x: 189 ops (+14 with out), 0 sin/cos
+ *   exo2_do_full_state_momentum_paper: 158 ops (+12 with out), 0 sin/cos
+ *   exo2_do_full_state_momentum_paper_x: 187 ops (+14 with out), 0 sin/cos
+ *   exo2_hgo_do_momentum_lagrangian: 219 ops, 0 sin/cos
+ *   exo2_hgo_do_momentum_lagrangian_x: 251 ops (+2 with out), 0 sin/cos
+ *   exo2_hgo_do_momentum_paper: 218 ops, 0 sin/cos
+ *   exo2_hgo_do_momentum_paper_x: 249 ops (+2 with out), 0 sin/cos
  */
 void exo2_lagrangian_M(const double * in, const void * params, double * out);
 void exo2_lagrangian_c(const double * in, const void * params, double * out);

@@ -14,27 +14,27 @@
 #define EXO_LANES 8
 #endif
 
-/* Operations after CSE per kernel:
- *   exo2_lanes_nominal_lagrangian: 155 ops, 0 sin/cos
- *   exo2_lanes_nominal_lagrangian_x: 181 ops, 0 sin/cos
- *   exo2_lanes_nominal_paper: 154 ops, 0 sin/cos
- *   exo2_lanes_nominal_paper_x: 181 ops, 0 sin/cos
- *   exo2_lanes_do_full_state_lagrangian: 187 ops, 0 sin/cos
- *   exo2_lanes_do_full_state_lagrangian_x: 212 ops, 0 sin/cos
- *   exo2_lanes_do_full_state_paper: 186 ops, 0 sin/cos
- *   exo2_lanes_do_full_state_paper_x: 213 ops, 0 sin/cos
- *   exo2_lanes_hgo_do_lagrangian: 221 ops, 0 sin/cos
+/* Operations after CSE per kernel (M x = b by LDL^T: ops of qddot + hgo_do after CSE adjugate 244, LDL^T 242):
+ *   exo2_lanes_nominal_lagrangian: 142 ops, 0 sin/cos
+ *   exo2_lanes_nominal_lagrangian_x: 169 ops, 0 sin/cos
+ *   exo2_lanes_nominal_paper: 139 ops, 0 sin/cos
+ *   exo2_lanes_nominal_paper_x: 167 ops, 0 sin/cos
+ *   exo2_lanes_do_full_state_lagrangian: 156 ops, 0 sin/cos
+ *   exo2_lanes_do_full_state_lagrangian_x: 202 ops, 0 sin/cos
+ *   exo2_lanes_do_full_state_paper: 153 ops, 0 sin/cos
+ *   exo2_lanes_do_full_state_paper_x: 200 ops, 0 sin/cos
+ *   exo2_lanes_hgo_do_lagrangian: 194 ops, 0 sin/cos
  *   exo2_lanes_hgo_do_lagrangian_x: 246 ops, 0 sin/cos
- *   exo2_lanes_hgo_do_paper: 220 ops, 0 sin/cos
- *   exo2_lanes_hgo_do_paper_x: 247 ops, 0 sin/cos
- *   exo2_lanes_do_full_state_momentum_lagrangian: 177 ops, 0 sin/cos
- *   exo2_lanes_do_full_state_momentum_lagrangian_x: 206 ops, 0 sin/cos
- *   exo2_lanes_do_full_state_momentum_paper: 176 ops, 0 sin/cos
- *   exo2_lanes_do_full_state_momentum_paper_x: 206 ops, 0 sin/cos
- *   exo2_lanes_hgo_do_momentum_lagrangian: 250 ops, 0 sin/cos
- *   exo2_lanes_hgo_do_momentum_lagrangian_x: 284 ops, 0 sin/cos
- *   exo2_lanes_hgo_do_momentum_paper: 250 ops, 0 sin/cos
- *   exo2_lanes_hgo_do_momentum_paper_x: 287 ops, 0 sin/cos
+ *   exo2_lanes_hgo_do_paper: 191 ops, 0 sin/cos
+ *   exo2_lanes_hgo_do_paper_x: 244 ops, 0 sin/cos
+ *   exo2_lanes_do_full_state_momentum_lagrangian: 167 ops, 0 sin/cos
+ *   exo2_lanes_do_full_state_momentum_lagrangian_x: 197 ops, 0 sin/cos
+ *   exo2_lanes_do_full_state_momentum_paper: 164 ops, 0 sin/cos
+ *   exo2_lanes_do_full_state_momentum_paper_x: 195 ops, 0 sin/cos
+ *   exo2_lanes_hgo_do_momentum_lagrangian: 227 ops, 0 sin/cos
+ *   exo2_lanes_hgo_do_momentum_lagrangian_x: 259 ops, 0 sin/cos
+ *   exo2_lanes_hgo_do_momentum_paper: 224 ops, 0 sin/cos
+ *   exo2_lanes_hgo_do_momentum_paper_x: 257 ops, 0 sin/cos
  */
 void exo2_lanes_nominal_lagrangian(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, const double * restrict trig, const double * restrict ref, double * restrict dx);
 void exo2_lanes_nominal_lagrangian_x(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, const double * restrict trig, const double * restrict ref, double * restrict dx);

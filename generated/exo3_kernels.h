@@ -9,30 +9,30 @@
 
 #include "exo3_params.h"
 
-/* Operations after CSE per kernel:
+/* Operations after CSE per kernel (M x = b by LDL^T: ops of qddot + hgo_do after CSE adjugate 664, LDL^T 624):
  *   exo3_lagrangian_M: 47 ops, 4 sin/cos
  *   exo3_lagrangian_c: 73 ops, 4 sin/cos
  *   exo3_lagrangian_G: 21 ops, 3 sin/cos
  *   exo3_lagrangian_J: 13 ops, 6 sin/cos
  *   exo3_lagrangian_foot: 13 ops, 6 sin/cos
- *   exo3_lagrangian_qddot: 190 ops, 6 sin/cos
- *   exo3_lagrangian_linearize: 525 ops, 6 sin/cos
+ *   exo3_lagrangian_qddot: 182 ops, 6 sin/cos
+ *   exo3_lagrangian_linearize: 513 ops, 6 sin/cos
  *   exo3_lagrangian_tau_d_jacobian: 127 ops, 6 sin/cos
  *   exo3_lagrangian_momentum_jacobian: 184 ops, 6 sin/cos
- *   exo3_passive_lagrangian: 228 ops (+2 with out), 0 sin/cos
- *   exo3_passive_lagrangian_x: 255 ops (+3 with out), 0 sin/cos
- *   exo3_driven_lagrangian: 231 ops (+2 with out), 0 sin/cos
- *   exo3_driven_lagrangian_x: 267 ops (+3 with out), 0 sin/cos
- *   exo3_nominal_lagrangian: 359 ops, 0 sin/cos
- *   exo3_nominal_lagrangian_x: 414 ops (+3 with out), 0 sin/cos
- *   exo3_do_full_state_lagrangian: 406 ops (+15 with out), 0 sin/cos
- *   exo3_do_full_state_lagrangian_x: 493 ops (+18 with out), 0 sin/cos
- *   exo3_hgo_do_lagrangian: 467 ops (+15 with out), 0 sin/cos
- *   exo3_hgo_do_lagrangian_x: 557 ops (+18 with out), 0 sin/cos
- *   exo3_do_full_state_momentum_lagrangian: 429 ops (+245 with out), 0 sin/cos
- *   exo3_do_full_state_momentum_lagrangian_x: 489 ops (+249 with out), 0 sin/cos
- *   exo3_hgo_do_momentum_lagrangian: 787 ops, 0 sin/cos
- *   exo3_hgo_do_momentum_lagrangian_x: 863 ops (+3 with out), 0 sin/cos
+ *   exo3_passive_lagrangian: 223 ops (+2 with out), 0 sin/cos
+ *   exo3_passive_lagrangian_x: 250 ops (+3 with out), 0 sin/cos
+ *   exo3_driven_lagrangian: 226 ops (+2 with out), 0 sin/cos
+ *   exo3_driven_lagrangian_x: 262 ops (+3 with out), 0 sin/cos
+ *   exo3_nominal_lagrangian: 354 ops, 0 sin/cos
+ *   exo3_nominal_lagrangian_x: 410 ops (+3 with out), 0 sin/cos
+ *   exo3_do_full_state_lagrangian: 375 ops (+15 with out), 0 sin/cos
+ *   exo3_do_full_state_lagrangian_x: 472 ops (+18 with out), 0 sin/cos
+ *   exo3_hgo_do_lagrangian: 442 ops (+15 with out), 0 sin/cos
+ *   exo3_hgo_do_lagrangian_x: 558 ops (+18 with out), 0 sin/cos
+ *   exo3_do_full_state_momentum_lagrangian: 428 ops (+31 with out), 0 sin/cos
+ *   exo3_do_full_state_momentum_lagrangian_x: 491 ops (+34 with out), 0 sin/cos
+ *   exo3_hgo_do_momentum_lagrangian: 546 ops, 0 sin/cos
+ *   exo3_hgo_do_momentum_lagrangian_x: 613 ops (+3 with out), 0 sin/cos
  */
 void exo3_lagrangian_M(const double * in, const void * params, double * out);
 void exo3_lagrangian_c(const double * in, const void * params, double * out);

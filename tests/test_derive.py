@@ -10,6 +10,7 @@ import exogen
 from derive import interaction
 from derive.model import EXO2, ModelParams, lagrangian_model, paper_model
 from derive.model_file import load_model
+from derive.linalg import FORMS, Factor
 from derive.observers import phi
 from derive.controller import flatness_tau
 
@@ -201,12 +202,17 @@ def test_tau_d_does_the_virtual_work_of_the_foot_force():
 
 
 def test_phi_of_the_flatness_torque_is_v():
-    """eq. (20): with u = M v + c + G, Phi = Minv (u - c - G) = v exactly, for both variants."""
+    """eq. (20): with u = M v + c + G (M's entries opaque), Phi = Minv (u - c - G) = v exactly, with no solve,
+    for both variants and both solve forms; for a general u, Phi is Minv (u - c - G) (M.inv() by SymPy)."""
     for mdl in (lagrangian_model(), paper_model()):
-        v = sp.Matrix(sp.symbols("v1 v2"))
-        u = flatness_tau(mdl.M, mdl.c, mdl.G, v)
-        assert phi(mdl.M, mdl.c, mdl.G, u) == v
-        # and for a general u it is Minv (u - c - G)
-        w = sp.Matrix(sp.symbols("u1 u2"))
-        diff = phi(mdl.M, mdl.c, mdl.G, w) - mdl.M.inv() * (w - mdl.c - mdl.G)
-        assert all(zero(e) for e in diff)
+        for form in FORMS:
+            defs = []
+            F = Factor(mdl.M, defs, "M", form)
+            v = sp.Matrix(sp.symbols("v1 v2"))
+            assert phi(F, mdl.c, mdl.G, flatness_tau(F.Ms, mdl.c, mdl.G, v)) == v and not F.factored
+            w = sp.Matrix(sp.symbols("u1 u2"))
+            Phi = phi(F, mdl.c, mdl.G, w)
+            for sym, value in reversed(defs):           # each definition reads earlier ones only
+                Phi = Phi.xreplace({sym: value})
+            diff = Phi - mdl.M.inv() * (w - mdl.c - mdl.G)
+            assert all(zero(e) for e in diff), form

@@ -71,11 +71,19 @@ def loop_trig(states, angles):
     return np.stack([np.sin(w), np.cos(w)], axis=2).reshape(len(states), -1)
 
 
-def evaluate_sympy(exprs, loads, p, inputs, **where):
-    """SymPy expressions lambdified once and evaluated over all points (p: records (N,))."""
-    syms = sorted(set().union(*(sp.sympify(e).free_symbols for e in exprs)), key=str)
-    f = sp.lambdify(syms, exprs, modules="numpy", cse=True)
-    out = f(*[access(loads[s], p, inputs, **where) for s in syms])
+def evaluate_sympy(exprs, loads, p, inputs, defs=(), **where):
+    """SymPy expressions lambdified once and evaluated over all points (p: records (N,)); defs: the
+    kernel's intermediate assignments [(symbol, expr)], each evaluated in turn (each reads earlier ones)."""
+    values = {}
+
+    def lambdified(es):
+        syms = sorted(set().union(*(sp.sympify(e).free_symbols for e in es)), key=str)
+        f = sp.lambdify(syms, es, modules="numpy", cse=True)
+        return f(*[values[s] if s in values else access(loads[s], p, inputs, **where) for s in syms])
+
+    for sym, e in defs:
+        values[sym] = np.broadcast_to(np.asarray(lambdified([e])[0], dtype=float), (inputs.shape[0],))
+    out = lambdified(exprs)
     return np.column_stack([np.broadcast_to(np.asarray(o, dtype=float), (inputs.shape[0],)) for o in out])
 
 
@@ -111,7 +119,8 @@ def test_block_kernel_equals_its_sympy_expression(name, index, rng):
     params = np.array([random_params(rng, m.dtype) for _ in range(N_POINTS)])
     compiled = np.array([call_block(m, info["name"], info["variant"], inputs[i], params[i])
                          for i in range(N_POINTS)])
-    assert_close(compiled, evaluate_sympy(kernel.outputs, kernel.loads, params, inputs), f"{name}_{kernel.name}")
+    expected = evaluate_sympy(kernel.outputs, kernel.loads, params, inputs, kernel.defs)
+    assert_close(compiled, expected, f"{name}_{kernel.name}")
 
 
 @pytest.mark.parametrize("name, index", LOOP_CASES, ids=[f"{n}-{'_'.join(map(str, exogen.model(n).meta['loops'][i]))}"
@@ -132,8 +141,8 @@ def test_loop_kernel_equals_its_sympy_expression(name, index, rng):
                                   qdel[i].reshape(m.n, 2) if given[i] else None) for i in range(N_POINTS)])
     where = dict(t=ts, on=ons.astype(float), trig=loop_trig(states, m.meta["angles"][key.mode]),
                  ref=reference_values(params, ts), qdel=qdel)
-    assert_close(np.array(dx), evaluate_sympy(kernel.outputs, kernel.loads, params, states, **where), kernel.name)
-    assert_close(np.array(out), evaluate_sympy(kernel.extra, kernel.loads, params, states, **where), kernel.name)
+    assert_close(np.array(dx), evaluate_sympy(kernel.outputs, kernel.loads, params, states, kernel.defs, **where), kernel.name)
+    assert_close(np.array(out), evaluate_sympy(kernel.extra, kernel.loads, params, states, kernel.defs, **where), kernel.name)
 
 
 def reference_state(rng, mode, n_points):
