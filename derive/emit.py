@@ -16,7 +16,7 @@ from sympy.codegen.cnodes import restrict
 from sympy.codegen.rewriting import create_expand_pow_optimization, optimize
 from sympy.printing.c import C99CodePrinter
 
-from .linalg import ordered
+from .linalg import needed as _needed, ordered
 
 GENERATED_BY = "derive/ (python -m derive, `make derive`)"
 
@@ -122,13 +122,8 @@ SIGNATURES = {
 TARGETS = {"block": "out", "loop": "dx", "lanes": "dx", "ctrl": "out"}
 
 
-def _needed(decls, roots):
-    """The symbols of decls [(sym, expr)] that roots (a set of symbols) need, transitively."""
-    needed = set(roots)
-    for sym, e in reversed(decls):
-        if sym in needed:
-            needed |= e.free_symbols
-    return needed
+#: id(kernel) -> (kernel, _optimized's result)
+_OPTIMIZED = {}
 
 
 class CGenerator:
@@ -186,17 +181,33 @@ class CGenerator:
         """(decls, outputs, extra) after hoisting sin/cos and CSE: decls [(sym, expr)] in order.
 
         The kernel's defs (derive/linalg.py) go through CSE with the outputs, each kept as its own
-        assignment; temporaries and defs are then put in dependency order (linalg.ordered).
+        assignment; temporaries and defs are then put in dependency order (linalg.ordered). Each kernel
+        is optimised once (_OPTIMIZED: both precisions of the controller); a kernel with a source (a
+        lane kernel) takes its source's, with the substitution applied.
         """
-        required, extra = [sp.sympify(e) for e in k.outputs], [sp.sympify(e) for e in k.extra]
-        names, values = [s for s, _ in k.defs], [e for _, e in k.defs]
-        trig, exprs = hoist_trig(values + required + extra)
-        trig, exprs = [(s, e.xreplace(PI)) for s, e in trig], [e.xreplace(PI) for e in exprs]
-        tmps, exprs = sp.cse(exprs, symbols=sp.numbered_symbols("x", real=True), order="canonical")
-        decls = trig + ordered(tmps + list(zip(names, exprs[:len(names)])))
-        decls = [(s, optimize(e, self.pow)) for s, e in decls]
-        exprs = [optimize(e, self.pow) for e in exprs[len(names):]]
-        return decls, exprs[:len(required)], exprs[len(required):]
+        decls, outs, extra = self._cse(k)
+        return ([(s, optimize(e, self.pow)) for s, e in decls], [optimize(e, self.pow) for e in outs],
+                [optimize(e, self.pow) for e in extra])
+
+    def _cse(self, k):
+        """(decls, outputs, extra) after hoisting sin/cos and CSE, before the power expansion; memoised."""
+        if id(k) in _OPTIMIZED:
+            return _OPTIMIZED[id(k)][1]
+        if k.source is not None:
+            base, sub = k.source
+            decls, outs, _ = self._cse(base)
+            out = [(s, e.xreplace(sub)) for s, e in decls], [e.xreplace(sub) for e in outs], []
+        else:
+            required, extra = [sp.sympify(e) for e in k.outputs], [sp.sympify(e) for e in k.extra]
+            names, values = [s for s, _ in k.defs], [e for _, e in k.defs]
+            trig, exprs = hoist_trig(values + required + extra)
+            trig, exprs = [(s, e.xreplace(PI)) for s, e in trig], [e.xreplace(PI) for e in exprs]
+            tmps, exprs = sp.cse(exprs, symbols=sp.numbered_symbols("x", real=True), order="canonical")
+            decls = trig + ordered(tmps + list(zip(names, exprs[:len(names)])))
+            exprs = exprs[len(names):]
+            out = decls, exprs[:len(required)], exprs[len(required):]
+        _OPTIMIZED[id(k)] = (k, out)            # the kernel kept alive: its id is not reused
+        return out
 
     def function(self, k):
         """The C definition of kernel k, and its cost.

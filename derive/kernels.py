@@ -37,6 +37,7 @@ class Kernel:
     extra: list = field(default_factory=list)          # optional outputs (written when out != NULL)
     extra_names: list = field(default_factory=list)
     defs: list = field(default_factory=list)           # [(symbol, expr)]: intermediate assignments (linalg.Factor)
+    source: tuple = None        # (kernel, substitution): printed as that kernel's CSE with the substitution applied
 
     @property
     def n_in(self):
@@ -155,20 +156,83 @@ def syms(n):
 T, ON = sp.Symbol("t", real=True), sp.Symbol("dist_on", real=True)
 
 
+# --- derivatives ------------------------------------------------------------
+
+def diff(e, x):
+    """de/dx by the sum, product, power and sin/cos rules, SymPy's diff for anything else.
+
+    The same derivative as e.diff(x), without SymPy's Derivative machinery per node: the model's
+    expanded trigonometric polynomials (c, C^T qdot) have thousands of terms at n = 7, where
+    e.diff takes seconds per column (docs/design.md section 10.6).
+    """
+    if x not in e.free_symbols:
+        return sp.Integer(0)
+    if e == x:
+        return sp.Integer(1)
+    if e.is_Add:
+        return sp.Add(*[diff(t, x) for t in e.args])
+    if e.is_Mul:
+        args = e.args
+        return sp.Add(*[sp.Mul(*args[:i], diff(f, x), *args[i + 1:]) for i, f in enumerate(args)
+                        if x in f.free_symbols])
+    if e.is_Pow and e.exp.is_Number:
+        return e.exp * e.base ** (e.exp - 1) * diff(e.base, x)
+    if isinstance(e, sp.sin):
+        return sp.cos(e.args[0]) * diff(e.args[0], x)
+    if isinstance(e, sp.cos):
+        return -sp.sin(e.args[0]) * diff(e.args[0], x)
+    return e.diff(x)
+
+
+def jacobian(exprs, xs):
+    """d exprs / d xs as a Matrix (len(exprs) x len(xs)), by diff."""
+    exprs = list(exprs)
+    return sp.Matrix(len(exprs), len(xs), lambda i, j: diff(sp.sympify(exprs[i]), xs[j]))
+
+
 # --- evaluating a model at a state with a parameter set ---------------------
 
 class Evaluated:
-    """A model's terms at one state vector (q, qdot) with one parameter set."""
+    """A model's terms at one state vector (q, qdot) with one parameter set, each substituted when first read."""
 
     def __init__(self, mdl, q, qdot, par):
-        sub = {mdl.q[i]: q[i] for i in range(mdl.n)}
-        sub.update({mdl.qdot[i]: qdot[i] for i in range(mdl.n)})
-        sub.update(dict(zip(mdl.params.all(), par.all())))
-        self.M, self.C, self.c, self.G = (e.xreplace(sub) for e in (mdl.M, mdl.C, mdl.c, mdl.G))
-        self.foot, self.J = mdl.foot.xreplace(sub), interaction.jacobian(mdl).xreplace(sub)
+        self.mdl = mdl
+        self.sub = {mdl.q[i]: q[i] for i in range(mdl.n)}
+        self.sub.update({mdl.qdot[i]: qdot[i] for i in range(mdl.n)})
+        self.sub.update(dict(zip(mdl.params.all(), par.all())))
+
+    @functools.cached_property
+    def M(self):
+        return self.mdl.M.xreplace(self.sub)
+
+    @functools.cached_property
+    def C(self):
+        return self.mdl.C.xreplace(self.sub)
+
+    @functools.cached_property
+    def c(self):
+        return self.mdl.c.xreplace(self.sub)
+
+    @functools.cached_property
+    def G(self):
+        return self.mdl.G.xreplace(self.sub)
+
+    @functools.cached_property
+    def foot(self):
+        return self.mdl.foot.xreplace(self.sub)
+
+    @functools.cached_property
+    def J(self):
+        return interaction.jacobian(self.mdl).xreplace(self.sub)
 
 
 def evaluate(variant, q, qdot, par, chain):
+    """The model of `variant` on `chain` at (q, qdot) with parameters par (the same object for the same call)."""
+    return _evaluate(variant, tuple(q), tuple(qdot), par, chain)
+
+
+@functools.lru_cache(maxsize=None)
+def _evaluate(variant, q, qdot, par, chain):
     return Evaluated(model(variant, chain), q, qdot, par)
 
 

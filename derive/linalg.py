@@ -100,6 +100,17 @@ class Factor:
         return sp.Matrix(x)
 
 
+def opaque(defs, name, exprs):
+    """A column of symbols name1, name2, ... each defined in defs as the entry of exprs (c, G of a loop):
+    shared by every expression that reads it, rewritten and printed once."""
+    out = []
+    for i, e in enumerate(exprs):
+        sym = sp.Symbol(f"{name}{i + 1}", real=True)
+        defs.append((sym, sp.sympify(e)))
+        out.append(sym)
+    return sp.Matrix(out)
+
+
 def split_M_v(Ms, r):
     """(v, rest) with r = Ms v + rest, v read off the terms linear in Ms's symbols; None if r is not of that form.
 
@@ -156,3 +167,19 @@ def ordered(decls):
                 heapq.heappush(ready, u)
     assert len(out) == len(decls), "cyclic definitions"
     return out
+
+
+def needed(decls, roots):
+    """The symbols of decls [(sym, expr)] that roots (a set of symbols) need, transitively."""
+    needed = set(roots)
+    for sym, e in reversed(decls):
+        if sym in needed:
+            needed |= e.free_symbols
+    return needed
+
+
+def used(defs, exprs):
+    """The defs [(sym, expr)] that exprs need, transitively, in dependency order (ordered)."""
+    defs = ordered(defs)
+    keep = needed(defs, set().union(*(sp.sympify(e).free_symbols for e in exprs)))
+    return [(s, e) for s, e in defs if s in keep]

@@ -79,7 +79,7 @@ class Model:
     def n(self):
         return self.q.shape[0]
 
-    @property
+    @functools.cached_property
     def c(self):
         return (self.C * self.qdot).applyfunc(sp.expand)
 

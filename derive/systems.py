@@ -22,8 +22,9 @@ from dataclasses import dataclass
 import sympy as sp
 
 from . import controller, interaction, observers
-from .kernels import (ON, T, Kernel, evaluate, flat, in_loads, interleave, matrix_names, syms, vec)
-from .linalg import ADJUGATE_MAX_N, FORMS, Factor, ordered
+from .kernels import (ON, T, Kernel, evaluate, flat, in_loads, interleave, jacobian, matrix_names, syms, vec, diff)
+from .emit import CGenerator, _ident
+from .linalg import ADJUGATE_MAX_N, FORMS, Factor, opaque, ordered, used
 
 #: every closed loop; the SIMD batch runs the controlled ones (LANE_MODES)
 MODES = ("passive", "driven", "nominal", "do_full_state", "hgo_do", "do_full_state_momentum", "hgo_do_momentum")
@@ -109,11 +110,11 @@ def model_kernels(variant, chain, form):
         # the pieces exogen.linearize composes a closed loop's A from by the chain rule (docs/linearize.md)
         block("tau_d_jacobian", "d tau_d/dx, n x 2n row-major, of J^T F + tau_load, F with the Taylor delay "
               "(eq. 6-9); the loops scale it by dist_on", x,
-              flat(interaction.tau_d(e.J, interaction.force_taylor(S.ip, q, qdot), S.ip, 1).jacobian(x)),
+              flat(jacobian(interaction.tau_d(e.J, interaction.force_taylor(S.ip, q, qdot), S.ip, 1), x)),
               matrix_names("Dtau_d", n, 2 * n)),
         block("momentum_jacobian", "d(M(q) y)/dq (n x n), then d(C(q, qdot)^T qdot - G(q))/dx (n x 2n), row-major: "
-              "the momentum DO's terms (section 10.1)", [*x, *y], [*flat((e.M * y).jacobian(q)),
-                                                                    *flat((e.C.T * qdot - e.G).jacobian(x))],
+              "the momentum DO's terms (section 10.1)", [*x, *y], [*flat(jacobian(e.M * y, q)),
+                                                                    *flat(jacobian(e.C.T * qdot - e.G, x))],
               [*matrix_names("DMy", n, n), *matrix_names("Dp", n, 2 * n)]),
     ]
 
@@ -132,7 +133,8 @@ def plant_jacobians(e, S, q, qdot, tau, F):
     x = interleave(q, qdot)
     A, B = sp.zeros(2 * n, 2 * n), sp.zeros(2 * n, n)
     for k, xk in enumerate(x):
-        col = F.solve(rhs.diff(xk) - e.M.diff(xk) * qddot)
+        dM = e.M.applyfunc(lambda m: diff(m, xk))
+        col = F.solve(rhs.applyfunc(lambda r: diff(r, xk)) - dM * qddot)
         for i in range(n):
             A[2 * i, k] = 1 if k == 2 * i + 1 else 0
             A[2 * i + 1, k] = col[i]
@@ -181,11 +183,11 @@ def _split_state(mode, s, n):
     return q, qdot, q, qdot, z
 
 
-def _controller(key, S, s, ctrl, Fc, qc, wc, z, defs):
+def _controller(key, S, s, cc, Gc, Fc, qc, wc, z, defs):
     """(tau seen by the observers, applied torque, tauhat, r) of the mode's control law (eq. 12, 18-19).
 
-    Fc: the linalg.Factor of the controller's M; its opaque entries Fc.Ms enter the flatness torque, so that
-    Phi of it cancels to v (observers.phi). r: the momentum DO's estimate, symbols assigned in the caller.
+    Fc: the linalg.Factor of the controller's M, cc and Gc its c and G as symbols; they and the opaque
+    entries Fc.Ms enter the flatness torque, so that Phi of it cancels to v (observers.phi). r: the momentum DO's estimate, symbols assigned in the caller.
     """
     n, momentum = S.n, key.mode.endswith("_momentum")
     zero = sp.zeros(n, 1)
@@ -201,7 +203,7 @@ def _controller(key, S, s, ctrl, Fc, qc, wc, z, defs):
     ref = reference_input(n)[0]
     # the momentum DO compensates in torque: M (v - Minv r) + c + G = M v + c + G - r
     v = controller.flatness_v(qc, wc, ref, S.kp, S.kd, zero if momentum else tauhat)
-    tau_cmd = controller.flatness_tau(Fc.Ms, ctrl.c, ctrl.G, v) - (r if momentum else zero)
+    tau_cmd = controller.flatness_tau(Fc.Ms, cc, Gc, v) - (r if momentum else zero)
     if not key.extended:
         return tau_cmd, tau_cmd, tauhat, r
     # the observers see the applied torque tau_cmd - excess; with the excess a symbol of its own,
@@ -228,22 +230,25 @@ def closed_loop(key, chain, form):
     ctrl = evaluate(key.variant, qc, wc, S.ctrl, chain)
     defs = []
     Fp, Fc = Factor(plant.M, defs, "M", form), Factor(ctrl.M, defs, "Mc", form)
-    tau, applied, tauhat, r = _controller(key, S, s, ctrl, Fc, qc, wc, z, defs)
+    # c and G as symbols of their own: flatness torque and Phi cancel them symbol by symbol (eq. 20)
+    c, G, cc, Gc = (opaque(defs, nm, v) for nm, v in (("c_", plant.c), ("G_", plant.G), ("cc_", ctrl.c),
+                                                      ("Gc_", ctrl.G)))
+    tau, applied, tauhat, r = _controller(key, S, s, cc, Gc, Fc, qc, wc, z, defs)
     qdel = interaction.delayed_symbols(n)
     tau_d = interaction.tau_d(plant.J, interaction.force_delayed(S.ip, qdel), S.ip, ON)
     drag = friction(S, qdot) if key.extended else sp.zeros(n, 1)
-    rhs = interleave(qdot, Fp.solve(applied + tau_d - plant.c - plant.G - drag))
+    rhs = interleave(qdot, Fp.solve(applied + tau_d - c - G - drag))
     if key.mode == "driven":
         rhs += [sp.Integer(0)] * n
     if key.mode.startswith("hgo_do"):
-        Phi_hat = observers.phi(Fc, ctrl.c, ctrl.G, tau)
+        Phi_hat = observers.phi(Fc, cc, Gc, tau)
         rhs += interleave(*observers.hgo_rhs(qc, wc, q, Phi_hat, S.theta, tauhat, S.uses_tauhat))
     if r is not None:
-        xi_dot, r_value = observers.momentum_rhs(z, Fc.Ms, ctrl.C, ctrl.G, wc, tau, S.alpha)
+        xi_dot, r_value = observers.momentum_rhs(z, Fc.Ms, ctrl.C, Gc, wc, tau, S.alpha)
         rhs += list(xi_dot)
         defs += [(r[i], r_value[i]) for i in range(n)]
     elif z is not None:
-        rhs += list(observers.do_rhs(z, wc, observers.phi(Fc, ctrl.c, ctrl.G, tau), S.alpha))
+        rhs += list(observers.do_rhs(z, wc, observers.phi(Fc, cc, Gc, tau), S.alpha))
     estimate_d = r if r is not None else (Fc.Ms * tauhat if z is not None else sp.zeros(n, 1))
     ref, ref_loads = reference_input(n)
     outputs = [*applied, *tau_d, *tauhat, *estimate_d, *interleave(ref[0], ref[1])]
@@ -252,8 +257,9 @@ def closed_loop(key, chain, form):
         for j in range(2):
             loads[qdel[i, j]] = f"(qdel ? qdel[{2 * i + j}] : state[{2 * i}] - p->r[{i}][{j}] * state[{2 * i + 1}])"
     what = ", with plant friction and actuator limit" if key.extended else ""
-    return Kernel(key.name, f"closed loop{what}, {CITE[key.mode]}", "loop", loads, [sp.sympify(e) for e in rhs],
-                  [f"d{nm}" for nm in names], names, [sp.sympify(e) for e in outputs], output_names(n), ordered(defs))
+    rhs, outputs = [sp.sympify(e) for e in rhs], [sp.sympify(e) for e in outputs]
+    return Kernel(key.name, f"closed loop{what}, {CITE[key.mode]}", "loop", loads, rhs, [f"d{nm}" for nm in names],
+                  names, outputs, output_names(n), used(defs, rhs + outputs))
 
 
 # --- the reference as an input -----------------------------------------------
@@ -275,30 +281,93 @@ def reference_input(n):
 def angle_input(k, n):
     """Kernel k with the sin and cos of each angle of the state read from trig (no sin or cos left).
 
-    trig holds sin and cos of each angle of the state (angle_states) in turn;
-    sin(q1 - q2) and its kind are expanded by the addition formula. The run loops supply
-    them (src/exogen/native/loop.h, lanes.pxi): libm at a step's start, the
-    addition formula at the later stages.
+    trig holds sin and cos of each angle of the state (angle_states) in turn. A sum of angles
+    (a link angle q1 - q2 + q3, a rest angle) gets its sin and cos as defs by the addition formula,
+    one term at a time from the sum without its last term, so a chain's O(n^2) contiguous sums
+    cost O(n^2) products and are never expanded into products of n factors. The run loops supply
+    trig (src/exogen/native/loop.h, lanes.pxi): libm at a step's start, the addition formula at
+    the later stages.
     """
-    angles = [sp.Symbol(k.in_names[i], real=True) for i in angle_states(k.in_names)]
-    sub, loads = {}, dict(k.loads)
+    angles = tuple(sp.Symbol(k.in_names[i], real=True) for i in angle_states(k.in_names))
+    loads = dict(k.loads)
     for j, a in enumerate(angles):
         for row, f in ((2 * j, sp.sin), (2 * j + 1, sp.cos)):
-            sym = sp.Symbol(f"{f.__name__}_{a}", real=True)
-            sub[f(a)] = sym
-            loads[sym] = f"trig[{row}]"
+            loads[sp.Symbol(f"{f.__name__}_{a}", real=True)] = f"trig[{row}]"
+    sums = {}
 
     def rewrite(e):
-        e = sp.sympify(e)
-        e = e.xreplace({f: sp.expand_trig(f) for f in e.atoms(sp.sin, sp.cos) if not f.args[0].is_Symbol})
-        # a rest angle's sin and cos (a foot at 68.75 deg: sin(191*pi/720)) are constants, as numbers
-        e = e.xreplace({f: f.evalf(20) for f in e.atoms(sp.sin, sp.cos) if not f.free_symbols})
-        e = e.xreplace(sub)
+        e, used = _trig_input(angles, sp.sympify(e))
+        sums.update(used)
         assert not e.atoms(sp.sin, sp.cos), (k.name, e.atoms(sp.sin, sp.cos))
         return e
 
-    return Kernel(k.name, k.doc, k.signature, loads, [rewrite(e) for e in k.outputs], k.out_names, k.in_names,
-                  [rewrite(e) for e in k.extra], k.extra_names, [(s, rewrite(e)) for s, e in k.defs])
+    outputs, extra = [rewrite(e) for e in k.outputs], [rewrite(e) for e in k.extra]
+    defs = [(s, rewrite(e)) for s, e in k.defs]
+    trig, done = [], set()
+    for a in sorted(sums, key=lambda a: (len(sp.Add.make_args(a)), sp.default_sort_key(a))):
+        _sum_trig(a, set(angles), trig, done)
+    return Kernel(k.name, k.doc, k.signature, loads, outputs, k.out_names, k.in_names, extra, k.extra_names,
+                  ordered(trig + defs))
+
+
+@functools.lru_cache(maxsize=None)
+def _trig_pair(a):
+    """(sin_a, cos_a): the symbols of a sum of angles a (sign-normalised: a, not -a)."""
+    return (sp.Symbol(f"sin_{_ident(a)}", real=True), sp.Symbol(f"cos_{_ident(a)}", real=True))
+
+
+def _signed_pair(a):
+    """(sin a, cos a) for any sum a, through the symbols of a or of -a."""
+    if a.could_extract_minus_sign():
+        s, c = _trig_pair(-a)
+        return -s, c
+    return _trig_pair(a)
+
+
+def _sum_trig(a, base, defs, done):
+    """Append to defs sin and cos of the sum a by the addition formula: a = b + t, t its last term
+    (a constant, a rest angle, first), b defined first; base: the angles read from trig; done: the sums
+    defined already."""
+    if a in base or a in done:
+        return
+    done.add(a)
+    const, lin = a.as_coeff_Add()
+    if const != 0 and lin != 0:
+        b, t_sin, t_cos = lin, sp.sin(const), sp.cos(const)
+        t_sin, t_cos = (v if v.is_Rational else v.evalf(20) for v in (t_sin, t_cos))
+    else:
+        terms = sorted(sp.Add.make_args(a), key=sp.default_sort_key)
+        if len(terms) < 2:
+            raise ValueError(f"angle {a}: the kernels take sums of the state's angles and constants only")
+        b = a - terms[-1]
+        t_sin, t_cos = _signed_pair(terms[-1])
+    for part in (b, -b):
+        if part in base or not part.could_extract_minus_sign():
+            _sum_trig(part, base, defs, done)
+            break
+    b_sin, b_cos = _signed_pair(b)
+    s, c = _trig_pair(a)
+    defs += [(s, b_sin * t_cos + b_cos * t_sin), (c, b_cos * t_cos - b_sin * t_sin)]
+
+
+@functools.lru_cache(maxsize=None)
+def _trig_input(angles, e):
+    """(e with sin(a), cos(a) replaced by symbols, {sum a: True} of the sums of angles it needs) (angle_input);
+    the same expression (an entry of M, shared by the loops of a model) is rewritten once."""
+    sub, used = {}, {}
+    for f in e.atoms(sp.sin, sp.cos):
+        a = f.args[0]
+        if not a.free_symbols:          # a rest angle's sin and cos (sin(191*pi/720)) are constants, as numbers
+            sub[f] = f.evalf(20)
+            continue
+        if not a.free_symbols <= set(angles):
+            continue
+        s, c = _signed_pair(a)
+        sub[f] = s if f.func is sp.sin else c
+        norm = -a if a.could_extract_minus_sign() else a
+        if norm not in angles:
+            used[norm] = True
+    return e.xreplace(sub), used
 
 
 def lane_kernel(k, n):
@@ -309,7 +378,7 @@ def lane_kernel(k, n):
         k.in_names[2 * i + 1], real=True) for i in range(n) for j in range(2)}
     loads = {s: a for s, a in k.loads.items() if s not in taylor}
     return Kernel(k.name, k.doc, "lanes", loads, [sp.sympify(e).xreplace(taylor) for e in k.outputs],
-                  k.out_names, k.in_names, defs=[(s, e.xreplace(taylor)) for s, e in k.defs])
+                  k.out_names, k.in_names, defs=[(s, e.xreplace(taylor)) for s, e in k.defs], source=(k, taylor))
 
 
 def loop_keys(variants):
@@ -336,7 +405,6 @@ def solve_form(chain, variants):
     Both forms are printed (derive/emit.py) for the forward dynamics and the hgo_do loop of the model's
     first variant, and their operations counted; the adjugate is a candidate for n <= ADJUGATE_MAX_N only.
     """
-    from .emit import CGenerator
     if chain.n > ADJUGATE_MAX_N:
         return FORMS[1], {}
     n, variant, gen, ops = chain.n, variants[0], CGenerator(), {}

@@ -9,7 +9,7 @@
 
 #include "exo2_params.h"
 
-/* Operations after CSE per kernel (M x = b by LDL^T: ops of qddot + hgo_do after CSE adjugate 244, LDL^T 242):
+/* Operations after CSE per kernel (M x = b by LDL^T: ops of qddot + hgo_do after CSE adjugate 252, LDL^T 250):
  *   exo2_lagrangian_M: 17 ops, 1 sin/cos
  *   exo2_lagrangian_c: 14 ops, 1 sin/cos
  *   exo2_lagrangian_G: 11 ops, 2 sin/cos
@@ -28,34 +28,34 @@
  *   exo2_paper_linearize: 154 ops, 4 sin/cos
  *   exo2_paper_tau_d_jacobian: 58 ops, 4 sin/cos
  *   exo2_paper_momentum_jacobian: 39 ops, 4 sin/cos
- *   exo2_passive_lagrangian: 81 ops (+2 with out), 0 sin/cos
- *   exo2_passive_lagrangian_x: 96 ops (+2 with out), 0 sin/cos
+ *   exo2_passive_lagrangian: 82 ops (+2 with out), 0 sin/cos
+ *   exo2_passive_lagrangian_x: 97 ops (+2 with out), 0 sin/cos
  *   exo2_passive_paper: 80 ops (+2 with out), 0 sin/cos
  *   exo2_passive_paper_x: 95 ops (+2 with out), 0 sin/cos
- *   exo2_driven_lagrangian: 83 ops (+1 with out), 0 sin/cos
- *   exo2_driven_lagrangian_x: 104 ops (+2 with out), 0 sin/cos
+ *   exo2_driven_lagrangian: 84 ops (+2 with out), 0 sin/cos
+ *   exo2_driven_lagrangian_x: 105 ops (+2 with out), 0 sin/cos
  *   exo2_driven_paper: 82 ops (+2 with out), 0 sin/cos
  *   exo2_driven_paper_x: 103 ops (+2 with out), 0 sin/cos
- *   exo2_nominal_lagrangian: 134 ops, 0 sin/cos
- *   exo2_nominal_lagrangian_x: 161 ops (+2 with out), 0 sin/cos
- *   exo2_nominal_paper: 133 ops, 0 sin/cos
- *   exo2_nominal_paper_x: 159 ops (+2 with out), 0 sin/cos
- *   exo2_do_full_state_lagrangian: 148 ops (+6 with out), 0 sin/cos
- *   exo2_do_full_state_lagrangian_x: 194 ops (+8 with out), 0 sin/cos
- *   exo2_do_full_state_paper: 147 ops (+6 with out), 0 sin/cos
- *   exo2_do_full_state_paper_x: 192 ops (+8 with out), 0 sin/cos
- *   exo2_hgo_do_lagrangian: 186 ops (+6 with out), 0 sin/cos
- *   exo2_hgo_do_lagrangian_x: 238 ops (+8 with out), 0 sin/cos
- *   exo2_hgo_do_paper: 185 ops (+6 with out), 0 sin/cos
- *   exo2_hgo_do_paper_x: 236 ops (+8 with out), 0 sin/cos
- *   exo2_do_full_state_momentum_lagrangian: 159 ops (+12 with out), 0 sin/cos
- *   exo2_do_full_state_momentum_lagrangian_x: 189 ops (+14 with out), 0 sin/cos
- *   exo2_do_full_state_momentum_paper: 158 ops (+12 with out), 0 sin/cos
- *   exo2_do_full_state_momentum_paper_x: 187 ops (+14 with out), 0 sin/cos
- *   exo2_hgo_do_momentum_lagrangian: 219 ops, 0 sin/cos
- *   exo2_hgo_do_momentum_lagrangian_x: 251 ops (+2 with out), 0 sin/cos
- *   exo2_hgo_do_momentum_paper: 218 ops, 0 sin/cos
- *   exo2_hgo_do_momentum_paper_x: 249 ops (+2 with out), 0 sin/cos
+ *   exo2_nominal_lagrangian: 141 ops, 0 sin/cos
+ *   exo2_nominal_lagrangian_x: 162 ops (+2 with out), 0 sin/cos
+ *   exo2_nominal_paper: 137 ops, 0 sin/cos
+ *   exo2_nominal_paper_x: 158 ops (+2 with out), 0 sin/cos
+ *   exo2_do_full_state_lagrangian: 155 ops (+6 with out), 0 sin/cos
+ *   exo2_do_full_state_lagrangian_x: 197 ops (+8 with out), 0 sin/cos
+ *   exo2_do_full_state_paper: 151 ops (+6 with out), 0 sin/cos
+ *   exo2_do_full_state_paper_x: 193 ops (+8 with out), 0 sin/cos
+ *   exo2_hgo_do_lagrangian: 194 ops (+6 with out), 0 sin/cos
+ *   exo2_hgo_do_lagrangian_x: 243 ops (+8 with out), 0 sin/cos
+ *   exo2_hgo_do_paper: 190 ops (+6 with out), 0 sin/cos
+ *   exo2_hgo_do_paper_x: 239 ops (+8 with out), 0 sin/cos
+ *   exo2_do_full_state_momentum_lagrangian: 165 ops (+12 with out), 0 sin/cos
+ *   exo2_do_full_state_momentum_lagrangian_x: 192 ops (+14 with out), 0 sin/cos
+ *   exo2_do_full_state_momentum_paper: 161 ops (+12 with out), 0 sin/cos
+ *   exo2_do_full_state_momentum_paper_x: 188 ops (+14 with out), 0 sin/cos
+ *   exo2_hgo_do_momentum_lagrangian: 227 ops, 0 sin/cos
+ *   exo2_hgo_do_momentum_lagrangian_x: 256 ops (+2 with out), 0 sin/cos
+ *   exo2_hgo_do_momentum_paper: 223 ops, 0 sin/cos
+ *   exo2_hgo_do_momentum_paper_x: 252 ops (+2 with out), 0 sin/cos
  */
 void exo2_lagrangian_M(const double * in, const void * params, double * out);
 void exo2_lagrangian_c(const double * in, const void * params, double * out);

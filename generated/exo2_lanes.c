@@ -61,34 +61,49 @@ void exo2_lanes_nominal_lagrangian(double t, const double * restrict state, cons
       const double x5 = ctrl_d2*x4;
       const double x6 = cos_q2*x5;
       const double x7 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
-      const double x8 = ctrl_g*sin_q1;
-      const double x9 = plant_l1*sin_q1;
-      const double x10 = sin_q2*(q2dot*q2dot);
-      const double x11 = 2*q1dot*q2dot*sin_q2;
-      const double x12 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-      const double x13 = ctrl_d2*ctrl_g*ctrl_m2*x12;
-      const double x14 = plant_g*x0*x12;
-      const double x15 = -kd1*(-q1d_dot + q1dot) - kp1*(q1 - q1d) + q1d_ddot;
-      const double x16 = -kd2*(-q2d_dot + q2dot) - kp2*(q2 - q2d) + q2d_ddot;
-      const double x17 = plant_l2*(cos_q1*cos_q2 + sin_q1*sin_q2);
+      const double x8 = sin_q2*x1;
+      const double x9 = 2*q1dot*q2dot;
+      const double x10 = q2dot*q2dot;
+      const double x11 = q1dot*q1dot;
+      const double x13 = plant_l1*sin_q1;
+      const double x14 = sin_q2*x5;
+      const double x15 = ctrl_g*sin_q1;
       const double x18 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
-      const double x19 = plant_l2*x12;
-      const double x20 = k12*(q1 - q1dot*r12) + k22*(q2 - q2dot*r22);
-      const double x21 = sin_q2*(q1dot*q1dot);
+      const double x19 = k12*(q1 - q1dot*r12) + k22*(q2 - q2dot*r22);
+      const double x22 = -kd1*(-q1d_dot + q1dot) - kp1*(q1 - q1d) + q1d_ddot;
+      const double x23 = -kd2*(-q2d_dot + q2dot) - kp2*(q2 - q2d) + q2d_ddot;
+      const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
+      const double x12 = plant_g*sin_q1_m_q2*x0;
+      const double x16 = ctrl_d2*ctrl_g*ctrl_m2*sin_q1_m_q2;
+      const double x20 = plant_l2*sin_q1_m_q2;
+      const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
+      const double x17 = cos_q1_m_q2*plant_l2;
+      const double x21 = on*(tau_load1 + x18*(cos_q1*plant_l1 + x17) + x19*(x13 + x20));
+      const double x25 = on*(tau_load2 - x17*x18 - x19*x20);
       const double M1_1 = plant_I1 + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + 2*x2 + x3;
       const double M1_2 = -x2 - x3;
       const double M2_2 = x3;
       const double Mc1_1 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + 2*x6 + x7;
       const double Mc1_2 = -x6 - x7;
       const double Mc2_2 = x7;
+      const double c_1 = plant_d2*plant_l1*plant_m2*sin_q2*x10 - x8*x9;
+      const double c_2 = x11*x8;
+      const double G_1 = plant_d1*plant_g*plant_m1*sin_q1 + plant_g*plant_m2*x13 + x12;
+      const double G_2 = -x12;
+      const double cc_1 = ctrl_d2*ctrl_l1*ctrl_m2*sin_q2*x10 - x14*x9;
+      const double cc_2 = x11*x14;
+      const double Gc_1 = ctrl_d1*ctrl_m1*x15 + x15*x4 + x16;
+      const double x24 = Gc_1 + Mc1_1*x22 + Mc1_2*x23 + cc_1;
+      const double Gc_2 = -x16;
+      const double x26 = Gc_2 + Mc1_2*x22 + Mc2_2*x23 + cc_2;
       const double M_D1 = M1_1;
       const double M_iD1 = 1.0/M_D1;
       const double M_U2_1 = M1_2;
       const double M_L2_1 = M_U2_1*M_iD1;
       const double M_D2 = M2_2 - M_L2_1*M_U2_1;
       const double M_iD2 = 1.0/M_D2;
-      const double M_y0_1 = Mc1_1*x15 + Mc1_2*x16 + ctrl_d1*ctrl_m1*x8 + on*(tau_load1 + x18*(cos_q1*plant_l1 + x17) + x20*(x19 + x9)) - plant_d1*plant_g*plant_m1*sin_q1 - plant_g*plant_m2*x9 - x1*x10 + x1*x11 + x10*x5 - x11*x5 + x13 - x14 + x4*x8;
-      const double M_y0_2 = -M_L2_1*M_y0_1 + Mc1_2*x15 + Mc2_2*x16 + on*(tau_load2 - x17*x18 - x19*x20) - x1*x21 - x13 + x14 + x21*x5;
+      const double M_y0_1 = -G_1 - c_1 + x21 + x24;
+      const double M_y0_2 = -G_2 - M_L2_1*M_y0_1 - c_2 + x25 + x26;
       const double M_x0_2 = M_iD2*M_y0_2;
       const double M_x0_1 = -M_L2_1*M_x0_2 + M_iD1*M_y0_1;
       dx[l] = q1dot;
@@ -143,49 +158,59 @@ void exo2_lanes_nominal_lagrangian_x(double t, const double * restrict state, co
       const double x5 = ctrl_d2*x4;
       const double x6 = cos_q2*x5;
       const double x7 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
-      const double x8 = ctrl_g*sin_q1;
-      const double x9 = q2dot*q2dot;
-      const double x10 = sin_q2*x5;
-      const double x11 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-      const double x12 = ctrl_d2*ctrl_g*ctrl_m2*x11;
-      const double x13 = -kd1*(-q1d_dot + q1dot) - kp1*(q1 - q1d) + q1d_ddot;
-      const double x14 = -kd2*(-q2d_dot + q2dot) - kp2*(q2 - q2d) + q2d_ddot;
-      const double x17 = q1dot*q1dot;
-      const double x20 = plant_l1*sin_q1;
-      const double x21 = sin_q2*x1;
-      const double x22 = plant_g*x0*x11;
-      const double x23 = 1.0/friction_eps;
-      const double x24 = plant_l2*(cos_q1*cos_q2 + sin_q1*sin_q2);
-      const double x25 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
-      const double x26 = plant_l2*x11;
-      const double x27 = k12*(q1 - q1dot*r12) + k22*(q2 - q2dot*r22);
+      const double x8 = sin_q2*x1;
+      const double x9 = 2*q1dot*q2dot;
+      const double x10 = q2dot*q2dot;
+      const double x11 = q1dot*q1dot;
+      const double x13 = plant_l1*sin_q1;
+      const double x14 = sin_q2*x5;
+      const double x15 = ctrl_g*sin_q1;
+      const double x17 = 1.0/friction_eps;
+      const double x19 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
+      const double x20 = k12*(q1 - q1dot*r12) + k22*(q2 - q2dot*r22);
+      const double x23 = -kd1*(-q1d_dot + q1dot) - kp1*(q1 - q1d) + q1d_ddot;
+      const double x24 = -kd2*(-q2d_dot + q2dot) - kp2*(q2 - q2d) + q2d_ddot;
+      const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
+      const double x12 = plant_g*sin_q1_m_q2*x0;
+      const double x16 = ctrl_d2*ctrl_g*ctrl_m2*sin_q1_m_q2;
+      const double x21 = plant_l2*sin_q1_m_q2;
+      const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
+      const double x18 = cos_q1_m_q2*plant_l2;
+      const double x22 = tau_load1 + x19*(cos_q1*plant_l1 + x18) + x20*(x13 + x21);
+      const double x26 = tau_load2 - x18*x19 - x20*x21;
       const double M1_1 = plant_I1 + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + 2*x2 + x3;
       const double M1_2 = -x2 - x3;
       const double M2_2 = x3;
       const double Mc1_1 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + 2*x6 + x7;
       const double Mc1_2 = -x6 - x7;
-      const double x15 = Mc1_1*x13 + Mc1_2*x14 + ctrl_d1*ctrl_m1*x8 - 2*q1dot*q2dot*x10 + x10*x9 + x12 + x4*x8;
-      const double x16 = -fmin(fmax(x15, -tau_max1), tau_max1);
       const double Mc2_2 = x7;
-      const double x18 = Mc1_2*x13 + Mc2_2*x14 + x10*x17 - x12;
-      const double x19 = -fmin(fmax(x18, -tau_max2), tau_max2);
+      const double c_1 = plant_d2*plant_l1*plant_m2*sin_q2*x10 - x8*x9;
+      const double c_2 = x11*x8;
+      const double G_1 = plant_d1*plant_g*plant_m1*sin_q1 + plant_g*plant_m2*x13 + x12;
+      const double G_2 = -x12;
+      const double cc_1 = ctrl_d2*ctrl_l1*ctrl_m2*sin_q2*x10 - x14*x9;
+      const double cc_2 = x11*x14;
+      const double Gc_1 = ctrl_d1*ctrl_m1*x15 + x15*x4 + x16;
+      const double x25 = fmin(fmax(Gc_1 + Mc1_1*x23 + Mc1_2*x24 + cc_1, -tau_max1), tau_max1);
+      const double Gc_2 = -x16;
+      const double x27 = fmin(fmax(Gc_2 + Mc1_2*x23 + Mc2_2*x24 + cc_2, -tau_max2), tau_max2);
       const double M_D1 = M1_1;
       const double M_iD1 = 1.0/M_D1;
       const double M_U2_1 = M1_2;
       const double M_L2_1 = M_U2_1*M_iD1;
       const double M_D2 = M2_2 - M_L2_1*M_U2_1;
       const double M_iD2 = 1.0/M_D2;
-      const double M_y0_1 = -friction_b1*q1dot + on*(tau_load1 + x25*(cos_q1*plant_l1 + x24) + x27*(x20 + x26)) - plant_d1*plant_g*plant_m1*sin_q1 + 2*plant_d2*plant_l1*plant_m2*q1dot*q2dot*sin_q2 - plant_g*plant_m2*x20 - x16 - x21*x9 - x22 - ((friction_fc1 == 0) ? (
+      const double M_y0_1 = -G_1 - c_1 - friction_b1*q1dot + on*x22 + x25 - ((friction_fc1 == 0) ? (
          0
       )
       : (
-         friction_fc1*tanh(q1dot*x23)
+         friction_fc1*tanh(q1dot*x17)
       ));
-      const double M_y0_2 = -M_L2_1*M_y0_1 - friction_b2*q2dot + on*(tau_load2 - x24*x25 - x26*x27) - x17*x21 - x19 + x22 - ((friction_fc2 == 0) ? (
+      const double M_y0_2 = -G_2 - M_L2_1*M_y0_1 - c_2 - friction_b2*q2dot + on*x26 + x27 - ((friction_fc2 == 0) ? (
          0
       )
       : (
-         friction_fc2*tanh(q2dot*x23)
+         friction_fc2*tanh(q2dot*x17)
       ));
       const double M_x0_2 = M_iD2*M_y0_2;
       const double M_x0_1 = -M_L2_1*M_x0_2 + M_iD1*M_y0_1;
@@ -237,33 +262,49 @@ void exo2_lanes_nominal_paper(double t, const double * restrict state, const dou
       const double x5 = ctrl_d2*x4;
       const double x6 = cos_q2*x5;
       const double x7 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
-      const double x8 = -kd1*(-q1d_dot + q1dot) - kp1*(q1 - q1d) + q1d_ddot;
-      const double x9 = -kd2*(-q2d_dot + q2dot) - kp2*(q2 - q2d) + q2d_ddot;
-      const double x10 = plant_l2*(cos_q1*cos_q2 + sin_q1*sin_q2);
-      const double x11 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
-      const double x12 = plant_l1*sin_q1;
-      const double x13 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-      const double x14 = plant_l2*x13;
-      const double x15 = k12*(q1 - q1dot*r12) + k22*(q2 - q2dot*r22);
-      const double x16 = ctrl_g*sin_q1;
-      const double x17 = sin_q2*(q2dot*q2dot);
-      const double x18 = 2*q1dot*q2dot*sin_q2;
-      const double x19 = ctrl_d2*ctrl_g*ctrl_m2*x13 - plant_g*x0*x13;
-      const double x20 = sin_q2*(q1dot*q1dot);
+      const double x8 = sin_q2*x1;
+      const double x9 = 2*q1dot*q2dot;
+      const double x10 = q2dot*q2dot;
+      const double x11 = q1dot*q1dot;
+      const double x13 = plant_l1*sin_q1;
+      const double x14 = sin_q2*x5;
+      const double x15 = ctrl_g*sin_q1;
+      const double x18 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
+      const double x19 = k12*(q1 - q1dot*r12) + k22*(q2 - q2dot*r22);
+      const double x22 = -kd1*(-q1d_dot + q1dot) - kp1*(q1 - q1d) + q1d_ddot;
+      const double x23 = -kd2*(-q2d_dot + q2dot) - kp2*(q2 - q2d) + q2d_ddot;
+      const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
+      const double x12 = plant_g*sin_q1_m_q2*x0;
+      const double x16 = ctrl_d2*ctrl_g*ctrl_m2*sin_q1_m_q2;
+      const double x20 = plant_l2*sin_q1_m_q2;
+      const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
+      const double x17 = cos_q1_m_q2*plant_l2;
+      const double x21 = on*(tau_load1 + x18*(cos_q1*plant_l1 + x17) + x19*(x13 + x20));
+      const double x25 = on*(tau_load2 - x17*x18 - x19*x20);
       const double M1_1 = plant_I1 + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + 2*x2 + x3;
       const double M1_2 = x2 + x3;
       const double M2_2 = x3;
       const double Mc1_1 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + 2*x6 + x7;
       const double Mc1_2 = x6 + x7;
       const double Mc2_2 = x7;
+      const double c_1 = plant_d2*plant_l1*plant_m2*sin_q2*x10 - x8*x9;
+      const double c_2 = x11*x8;
+      const double G_1 = plant_d1*plant_g*plant_m1*sin_q1 + plant_g*plant_m2*x13 + x12;
+      const double G_2 = x12;
+      const double cc_1 = ctrl_d2*ctrl_l1*ctrl_m2*sin_q2*x10 - x14*x9;
+      const double cc_2 = x11*x14;
+      const double Gc_1 = ctrl_d1*ctrl_m1*x15 + x15*x4 + x16;
+      const double x24 = Gc_1 + Mc1_1*x22 + Mc1_2*x23 + cc_1;
+      const double Gc_2 = x16;
+      const double x26 = Gc_2 + Mc1_2*x22 + Mc2_2*x23 + cc_2;
       const double M_D1 = M1_1;
       const double M_iD1 = 1.0/M_D1;
       const double M_U2_1 = M1_2;
       const double M_L2_1 = M_U2_1*M_iD1;
       const double M_D2 = M2_2 - M_L2_1*M_U2_1;
       const double M_iD2 = 1.0/M_D2;
-      const double M_y0_1 = Mc1_1*x8 + Mc1_2*x9 + ctrl_d1*ctrl_m1*x16 + on*(tau_load1 + x11*(cos_q1*plant_l1 + x10) + x15*(x12 + x14)) - plant_d1*plant_g*plant_m1*sin_q1 - plant_g*plant_m2*x12 - x1*x17 + x1*x18 + x16*x4 + x17*x5 - x18*x5 + x19;
-      const double M_y0_2 = -M_L2_1*M_y0_1 + Mc1_2*x8 + Mc2_2*x9 + on*(tau_load2 - x10*x11 - x14*x15) - x1*x20 + x19 + x20*x5;
+      const double M_y0_1 = -G_1 - c_1 + x21 + x24;
+      const double M_y0_2 = -G_2 - M_L2_1*M_y0_1 - c_2 + x25 + x26;
       const double M_x0_2 = M_iD2*M_y0_2;
       const double M_x0_1 = -M_L2_1*M_x0_2 + M_iD1*M_y0_1;
       dx[l] = q1dot;
@@ -318,49 +359,59 @@ void exo2_lanes_nominal_paper_x(double t, const double * restrict state, const d
       const double x5 = ctrl_d2*x4;
       const double x6 = cos_q2*x5;
       const double x7 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
-      const double x8 = ctrl_g*sin_q1;
-      const double x9 = q2dot*q2dot;
-      const double x10 = sin_q2*x5;
-      const double x11 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-      const double x12 = ctrl_d2*ctrl_g*ctrl_m2*x11;
-      const double x13 = -kd1*(-q1d_dot + q1dot) - kp1*(q1 - q1d) + q1d_ddot;
-      const double x14 = -kd2*(-q2d_dot + q2dot) - kp2*(q2 - q2d) + q2d_ddot;
-      const double x17 = q1dot*q1dot;
-      const double x20 = plant_l1*sin_q1;
-      const double x21 = sin_q2*x1;
-      const double x22 = plant_g*x0*x11;
-      const double x23 = 1.0/friction_eps;
-      const double x24 = plant_l2*(cos_q1*cos_q2 + sin_q1*sin_q2);
-      const double x25 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
-      const double x26 = plant_l2*x11;
-      const double x27 = k12*(q1 - q1dot*r12) + k22*(q2 - q2dot*r22);
+      const double x8 = sin_q2*x1;
+      const double x9 = 2*q1dot*q2dot;
+      const double x10 = q2dot*q2dot;
+      const double x11 = q1dot*q1dot;
+      const double x13 = plant_l1*sin_q1;
+      const double x14 = sin_q2*x5;
+      const double x15 = ctrl_g*sin_q1;
+      const double x17 = 1.0/friction_eps;
+      const double x19 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
+      const double x20 = k12*(q1 - q1dot*r12) + k22*(q2 - q2dot*r22);
+      const double x23 = -kd1*(-q1d_dot + q1dot) - kp1*(q1 - q1d) + q1d_ddot;
+      const double x24 = -kd2*(-q2d_dot + q2dot) - kp2*(q2 - q2d) + q2d_ddot;
+      const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
+      const double x12 = plant_g*sin_q1_m_q2*x0;
+      const double x16 = ctrl_d2*ctrl_g*ctrl_m2*sin_q1_m_q2;
+      const double x21 = plant_l2*sin_q1_m_q2;
+      const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
+      const double x18 = cos_q1_m_q2*plant_l2;
+      const double x22 = tau_load1 + x19*(cos_q1*plant_l1 + x18) + x20*(x13 + x21);
+      const double x26 = tau_load2 - x18*x19 - x20*x21;
       const double M1_1 = plant_I1 + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + 2*x2 + x3;
       const double M1_2 = x2 + x3;
       const double M2_2 = x3;
       const double Mc1_1 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + 2*x6 + x7;
       const double Mc1_2 = x6 + x7;
-      const double x15 = Mc1_1*x13 + Mc1_2*x14 + ctrl_d1*ctrl_m1*x8 - 2*q1dot*q2dot*x10 + x10*x9 + x12 + x4*x8;
-      const double x16 = -fmin(fmax(x15, -tau_max1), tau_max1);
       const double Mc2_2 = x7;
-      const double x18 = Mc1_2*x13 + Mc2_2*x14 + x10*x17 + x12;
-      const double x19 = -fmin(fmax(x18, -tau_max2), tau_max2);
+      const double c_1 = plant_d2*plant_l1*plant_m2*sin_q2*x10 - x8*x9;
+      const double c_2 = x11*x8;
+      const double G_1 = plant_d1*plant_g*plant_m1*sin_q1 + plant_g*plant_m2*x13 + x12;
+      const double G_2 = x12;
+      const double cc_1 = ctrl_d2*ctrl_l1*ctrl_m2*sin_q2*x10 - x14*x9;
+      const double cc_2 = x11*x14;
+      const double Gc_1 = ctrl_d1*ctrl_m1*x15 + x15*x4 + x16;
+      const double x25 = fmin(fmax(Gc_1 + Mc1_1*x23 + Mc1_2*x24 + cc_1, -tau_max1), tau_max1);
+      const double Gc_2 = x16;
+      const double x27 = fmin(fmax(Gc_2 + Mc1_2*x23 + Mc2_2*x24 + cc_2, -tau_max2), tau_max2);
       const double M_D1 = M1_1;
       const double M_iD1 = 1.0/M_D1;
       const double M_U2_1 = M1_2;
       const double M_L2_1 = M_U2_1*M_iD1;
       const double M_D2 = M2_2 - M_L2_1*M_U2_1;
       const double M_iD2 = 1.0/M_D2;
-      const double M_y0_1 = -friction_b1*q1dot + on*(tau_load1 + x25*(cos_q1*plant_l1 + x24) + x27*(x20 + x26)) - plant_d1*plant_g*plant_m1*sin_q1 + 2*plant_d2*plant_l1*plant_m2*q1dot*q2dot*sin_q2 - plant_g*plant_m2*x20 - x16 - x21*x9 - x22 - ((friction_fc1 == 0) ? (
+      const double M_y0_1 = -G_1 - c_1 - friction_b1*q1dot + on*x22 + x25 - ((friction_fc1 == 0) ? (
          0
       )
       : (
-         friction_fc1*tanh(q1dot*x23)
+         friction_fc1*tanh(q1dot*x17)
       ));
-      const double M_y0_2 = -M_L2_1*M_y0_1 - friction_b2*q2dot + on*(tau_load2 - x24*x25 - x26*x27) - x17*x21 - x19 - x22 - ((friction_fc2 == 0) ? (
+      const double M_y0_2 = -G_2 - M_L2_1*M_y0_1 - c_2 - friction_b2*q2dot + on*x26 + x27 - ((friction_fc2 == 0) ? (
          0
       )
       : (
-         friction_fc2*tanh(q2dot*x23)
+         friction_fc2*tanh(q2dot*x17)
       ));
       const double M_x0_2 = M_iD2*M_y0_2;
       const double M_x0_1 = -M_L2_1*M_x0_2 + M_iD1*M_y0_1;
@@ -413,44 +464,59 @@ void exo2_lanes_do_full_state_lagrangian(double t, const double * restrict state
       const double x5 = ctrl_d2*x4;
       const double x6 = cos_q2*x5;
       const double x7 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
-      const double x8 = ctrl_g*sin_q1;
-      const double x9 = plant_l1*sin_q1;
-      const double x10 = sin_q2*(q2dot*q2dot);
-      const double x11 = 2*q1dot*q2dot*sin_q2;
-      const double x12 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-      const double x13 = ctrl_d2*ctrl_g*ctrl_m2*x12;
-      const double x14 = plant_g*x0*x12;
-      const double x15 = alpha1*q1dot + z1;
-      const double x16 = -kd1*(-q1d_dot + q1dot) - kp1*(q1 - q1d) + q1d_ddot - x15;
-      const double x17 = alpha2*q2dot + z2;
-      const double x18 = -kd2*(-q2d_dot + q2dot) - kp2*(q2 - q2d) + q2d_ddot - x17;
-      const double x19 = plant_l2*(cos_q1*cos_q2 + sin_q1*sin_q2);
-      const double x20 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
-      const double x21 = plant_l2*x12;
-      const double x22 = k12*(q1 - q1dot*r12) + k22*(q2 - q2dot*r22);
-      const double x23 = sin_q2*(q1dot*q1dot);
+      const double x8 = sin_q2*x1;
+      const double x9 = 2*q1dot*q2dot;
+      const double x10 = q2dot*q2dot;
+      const double x11 = q1dot*q1dot;
+      const double x13 = plant_l1*sin_q1;
+      const double x14 = sin_q2*x5;
+      const double x15 = ctrl_g*sin_q1;
+      const double x18 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
+      const double x19 = k12*(q1 - q1dot*r12) + k22*(q2 - q2dot*r22);
+      const double x22 = alpha1*q1dot + z1;
+      const double x23 = -kd1*(-q1d_dot + q1dot) - kp1*(q1 - q1d) + q1d_ddot - x22;
+      const double x24 = alpha2*q2dot + z2;
+      const double x25 = -kd2*(-q2d_dot + q2dot) - kp2*(q2 - q2d) + q2d_ddot - x24;
+      const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
+      const double x12 = plant_g*sin_q1_m_q2*x0;
+      const double x16 = ctrl_d2*ctrl_g*ctrl_m2*sin_q1_m_q2;
+      const double x20 = plant_l2*sin_q1_m_q2;
+      const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
+      const double x17 = cos_q1_m_q2*plant_l2;
+      const double x21 = on*(tau_load1 + x18*(cos_q1*plant_l1 + x17) + x19*(x13 + x20));
+      const double x27 = on*(tau_load2 - x17*x18 - x19*x20);
       const double M1_1 = plant_I1 + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + 2*x2 + x3;
       const double M1_2 = -x2 - x3;
       const double M2_2 = x3;
       const double Mc1_1 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + 2*x6 + x7;
       const double Mc1_2 = -x6 - x7;
       const double Mc2_2 = x7;
+      const double c_1 = plant_d2*plant_l1*plant_m2*sin_q2*x10 - x8*x9;
+      const double c_2 = x11*x8;
+      const double G_1 = plant_d1*plant_g*plant_m1*sin_q1 + plant_g*plant_m2*x13 + x12;
+      const double G_2 = -x12;
+      const double cc_1 = ctrl_d2*ctrl_l1*ctrl_m2*sin_q2*x10 - x14*x9;
+      const double cc_2 = x11*x14;
+      const double Gc_1 = ctrl_d1*ctrl_m1*x15 + x15*x4 + x16;
+      const double x26 = Gc_1 + Mc1_1*x23 + Mc1_2*x25 + cc_1;
+      const double Gc_2 = -x16;
+      const double x28 = Gc_2 + Mc1_2*x23 + Mc2_2*x25 + cc_2;
       const double M_D1 = M1_1;
       const double M_iD1 = 1.0/M_D1;
       const double M_U2_1 = M1_2;
       const double M_L2_1 = M_U2_1*M_iD1;
       const double M_D2 = M2_2 - M_L2_1*M_U2_1;
       const double M_iD2 = 1.0/M_D2;
-      const double M_y0_1 = Mc1_1*x16 + Mc1_2*x18 + ctrl_d1*ctrl_m1*x8 + on*(tau_load1 + x20*(cos_q1*plant_l1 + x19) + x22*(x21 + x9)) - plant_d1*plant_g*plant_m1*sin_q1 - plant_g*plant_m2*x9 - x1*x10 + x1*x11 + x10*x5 - x11*x5 + x13 - x14 + x4*x8;
-      const double M_y0_2 = -M_L2_1*M_y0_1 + Mc1_2*x16 + Mc2_2*x18 + on*(tau_load2 - x19*x20 - x21*x22) - x1*x23 - x13 + x14 + x23*x5;
+      const double M_y0_1 = -G_1 - c_1 + x21 + x26;
+      const double M_y0_2 = -G_2 - M_L2_1*M_y0_1 - c_2 + x27 + x28;
       const double M_x0_2 = M_iD2*M_y0_2;
       const double M_x0_1 = -M_L2_1*M_x0_2 + M_iD1*M_y0_1;
       dx[l] = q1dot;
       dx[EXO_LANES + l] = M_x0_1;
       dx[2*EXO_LANES + l] = q2dot;
       dx[3*EXO_LANES + l] = M_x0_2;
-      dx[4*EXO_LANES + l] = -alpha1*x15 - alpha1*x16;
-      dx[5*EXO_LANES + l] = -alpha2*x17 - alpha2*x18;
+      dx[4*EXO_LANES + l] = -alpha1*x22 - alpha1*x23;
+      dx[5*EXO_LANES + l] = -alpha2*x24 - alpha2*x25;
    }
 }
 
@@ -500,55 +566,69 @@ void exo2_lanes_do_full_state_lagrangian_x(double t, const double * restrict sta
       const double x5 = ctrl_d2*x4;
       const double x6 = cos_q2*x5;
       const double x7 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
-      const double x8 = ctrl_g*sin_q1;
-      const double x9 = q2dot*q2dot;
-      const double x10 = sin_q2*x5;
-      const double x11 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-      const double x12 = ctrl_d2*ctrl_g*ctrl_m2*x11;
-      const double x13 = alpha1*q1dot + z1;
-      const double x14 = kd1*(-q1d_dot + q1dot) + kp1*(q1 - q1d) - q1d_ddot + x13;
-      const double x15 = -x14;
-      const double x16 = alpha2*q2dot + z2;
-      const double x17 = kd2*(-q2d_dot + q2dot) + kp2*(q2 - q2d) - q2d_ddot + x16;
-      const double x18 = -x17;
-      const double x21 = q1dot*q1dot;
-      const double x24 = plant_l1*sin_q1;
-      const double x25 = sin_q2*x1;
-      const double x26 = plant_g*x0*x11;
-      const double x27 = 1.0/friction_eps;
-      const double x28 = plant_l2*(cos_q1*cos_q2 + sin_q1*sin_q2);
-      const double x29 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
-      const double x30 = plant_l2*x11;
-      const double x31 = k12*(q1 - q1dot*r12) + k22*(q2 - q2dot*r22);
+      const double x8 = sin_q2*x1;
+      const double x9 = 2*q1dot*q2dot;
+      const double x10 = q2dot*q2dot;
+      const double x11 = q1dot*q1dot;
+      const double x13 = plant_l1*sin_q1;
+      const double x14 = sin_q2*x5;
+      const double x15 = ctrl_g*sin_q1;
+      const double x17 = alpha1*q1dot + z1;
+      const double x18 = kd1*(-q1d_dot + q1dot) + kp1*(q1 - q1d) - q1d_ddot + x17;
+      const double x19 = -x18;
+      const double x20 = alpha2*q2dot + z2;
+      const double x21 = kd2*(-q2d_dot + q2dot) + kp2*(q2 - q2d) - q2d_ddot + x20;
+      const double x22 = -x21;
+      const double x29 = 1.0/friction_eps;
+      const double x31 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
+      const double x32 = k12*(q1 - q1dot*r12) + k22*(q2 - q2dot*r22);
+      const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
+      const double x12 = plant_g*sin_q1_m_q2*x0;
+      const double x16 = ctrl_d2*ctrl_g*ctrl_m2*sin_q1_m_q2;
+      const double x33 = plant_l2*sin_q1_m_q2;
+      const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
+      const double x30 = cos_q1_m_q2*plant_l2;
+      const double x34 = tau_load1 + x31*(cos_q1*plant_l1 + x30) + x32*(x13 + x33);
+      const double x35 = tau_load2 - x30*x31 - x32*x33;
       const double M1_1 = plant_I1 + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + 2*x2 + x3;
       const double M1_2 = -x2 - x3;
       const double M2_2 = x3;
       const double Mc1_1 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + 2*x6 + x7;
       const double Mc1_2 = -x6 - x7;
-      const double x19 = Mc1_1*x15 + Mc1_2*x18 + ctrl_d1*ctrl_m1*x8 - 2*q1dot*q2dot*x10 + x10*x9 + x12 + x4*x8;
-      const double x20 = -fmin(fmax(x19, -tau_max1), tau_max1);
       const double Mc2_2 = x7;
-      const double x22 = Mc1_2*x15 + Mc2_2*x18 + x10*x21 - x12;
-      const double x23 = -fmin(fmax(x22, -tau_max2), tau_max2);
-      const double excess1 = x19 + x20;
-      const double excess2 = x22 + x23;
+      const double c_1 = plant_d2*plant_l1*plant_m2*sin_q2*x10 - x8*x9;
+      const double c_2 = x11*x8;
+      const double G_1 = plant_d1*plant_g*plant_m1*sin_q1 + plant_g*plant_m2*x13 + x12;
+      const double G_2 = -x12;
+      const double cc_1 = ctrl_d2*ctrl_l1*ctrl_m2*sin_q2*x10 - x14*x9;
+      const double cc_2 = x11*x14;
+      const double Gc_1 = ctrl_d1*ctrl_m1*x15 + x15*x4 + x16;
+      const double x23 = Gc_1 + Mc1_1*x19 + Mc1_2*x22 + cc_1;
+      const double x24 = fmin(fmax(x23, -tau_max1), tau_max1);
+      const double x25 = -x24;
+      const double Gc_2 = -x16;
+      const double x26 = Gc_2 + Mc1_2*x19 + Mc2_2*x22 + cc_2;
+      const double x27 = fmin(fmax(x26, -tau_max2), tau_max2);
+      const double x28 = -x27;
+      const double excess1 = x23 + x25;
+      const double excess2 = x26 + x28;
       const double M_D1 = M1_1;
       const double M_iD1 = 1.0/M_D1;
       const double M_U2_1 = M1_2;
       const double M_L2_1 = M_U2_1*M_iD1;
       const double M_D2 = M2_2 - M_L2_1*M_U2_1;
       const double M_iD2 = 1.0/M_D2;
-      const double M_y0_1 = -friction_b1*q1dot + on*(tau_load1 + x29*(cos_q1*plant_l1 + x28) + x31*(x24 + x30)) - plant_d1*plant_g*plant_m1*sin_q1 + 2*plant_d2*plant_l1*plant_m2*q1dot*q2dot*sin_q2 - plant_g*plant_m2*x24 - x20 - x25*x9 - x26 - ((friction_fc1 == 0) ? (
+      const double M_y0_1 = -G_1 - c_1 - friction_b1*q1dot + on*x34 - x25 - ((friction_fc1 == 0) ? (
          0
       )
       : (
-         friction_fc1*tanh(q1dot*x27)
+         friction_fc1*tanh(q1dot*x29)
       ));
-      const double M_y0_2 = -M_L2_1*M_y0_1 - friction_b2*q2dot + on*(tau_load2 - x28*x29 - x30*x31) - x21*x25 - x23 + x26 - ((friction_fc2 == 0) ? (
+      const double M_y0_2 = -G_2 - M_L2_1*M_y0_1 - c_2 - friction_b2*q2dot + on*x35 - x28 - ((friction_fc2 == 0) ? (
          0
       )
       : (
-         friction_fc2*tanh(q2dot*x27)
+         friction_fc2*tanh(q2dot*x29)
       ));
       const double M_x0_2 = M_iD2*M_y0_2;
       const double M_x0_1 = -M_L2_1*M_x0_2 + M_iD1*M_y0_1;
@@ -566,8 +646,8 @@ void exo2_lanes_do_full_state_lagrangian_x(double t, const double * restrict sta
       dx[EXO_LANES + l] = M_x0_1;
       dx[2*EXO_LANES + l] = q2dot;
       dx[3*EXO_LANES + l] = M_x0_2;
-      dx[4*EXO_LANES + l] = -alpha1*x13 - alpha1*(Mc_x0_1 - x14);
-      dx[5*EXO_LANES + l] = -alpha2*x16 - alpha2*(Mc_x0_2 - x17);
+      dx[4*EXO_LANES + l] = -alpha1*x17 - alpha1*(Mc_x0_1 - x18);
+      dx[5*EXO_LANES + l] = -alpha2*x20 - alpha2*(Mc_x0_2 - x21);
    }
 }
 
@@ -613,43 +693,59 @@ void exo2_lanes_do_full_state_paper(double t, const double * restrict state, con
       const double x5 = ctrl_d2*x4;
       const double x6 = cos_q2*x5;
       const double x7 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
-      const double x8 = alpha1*q1dot + z1;
-      const double x9 = -kd1*(-q1d_dot + q1dot) - kp1*(q1 - q1d) + q1d_ddot - x8;
-      const double x10 = alpha2*q2dot + z2;
-      const double x11 = -kd2*(-q2d_dot + q2dot) - kp2*(q2 - q2d) + q2d_ddot - x10;
-      const double x12 = plant_l2*(cos_q1*cos_q2 + sin_q1*sin_q2);
-      const double x13 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
-      const double x14 = plant_l1*sin_q1;
-      const double x15 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-      const double x16 = plant_l2*x15;
-      const double x17 = k12*(q1 - q1dot*r12) + k22*(q2 - q2dot*r22);
-      const double x18 = ctrl_g*sin_q1;
-      const double x19 = sin_q2*(q2dot*q2dot);
-      const double x20 = 2*q1dot*q2dot*sin_q2;
-      const double x21 = ctrl_d2*ctrl_g*ctrl_m2*x15 - plant_g*x0*x15;
-      const double x22 = sin_q2*(q1dot*q1dot);
+      const double x8 = sin_q2*x1;
+      const double x9 = 2*q1dot*q2dot;
+      const double x10 = q2dot*q2dot;
+      const double x11 = q1dot*q1dot;
+      const double x13 = plant_l1*sin_q1;
+      const double x14 = sin_q2*x5;
+      const double x15 = ctrl_g*sin_q1;
+      const double x18 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
+      const double x19 = k12*(q1 - q1dot*r12) + k22*(q2 - q2dot*r22);
+      const double x22 = alpha1*q1dot + z1;
+      const double x23 = -kd1*(-q1d_dot + q1dot) - kp1*(q1 - q1d) + q1d_ddot - x22;
+      const double x24 = alpha2*q2dot + z2;
+      const double x25 = -kd2*(-q2d_dot + q2dot) - kp2*(q2 - q2d) + q2d_ddot - x24;
+      const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
+      const double x12 = plant_g*sin_q1_m_q2*x0;
+      const double x16 = ctrl_d2*ctrl_g*ctrl_m2*sin_q1_m_q2;
+      const double x20 = plant_l2*sin_q1_m_q2;
+      const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
+      const double x17 = cos_q1_m_q2*plant_l2;
+      const double x21 = on*(tau_load1 + x18*(cos_q1*plant_l1 + x17) + x19*(x13 + x20));
+      const double x27 = on*(tau_load2 - x17*x18 - x19*x20);
       const double M1_1 = plant_I1 + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + 2*x2 + x3;
       const double M1_2 = x2 + x3;
       const double M2_2 = x3;
       const double Mc1_1 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + 2*x6 + x7;
       const double Mc1_2 = x6 + x7;
       const double Mc2_2 = x7;
+      const double c_1 = plant_d2*plant_l1*plant_m2*sin_q2*x10 - x8*x9;
+      const double c_2 = x11*x8;
+      const double G_1 = plant_d1*plant_g*plant_m1*sin_q1 + plant_g*plant_m2*x13 + x12;
+      const double G_2 = x12;
+      const double cc_1 = ctrl_d2*ctrl_l1*ctrl_m2*sin_q2*x10 - x14*x9;
+      const double cc_2 = x11*x14;
+      const double Gc_1 = ctrl_d1*ctrl_m1*x15 + x15*x4 + x16;
+      const double x26 = Gc_1 + Mc1_1*x23 + Mc1_2*x25 + cc_1;
+      const double Gc_2 = x16;
+      const double x28 = Gc_2 + Mc1_2*x23 + Mc2_2*x25 + cc_2;
       const double M_D1 = M1_1;
       const double M_iD1 = 1.0/M_D1;
       const double M_U2_1 = M1_2;
       const double M_L2_1 = M_U2_1*M_iD1;
       const double M_D2 = M2_2 - M_L2_1*M_U2_1;
       const double M_iD2 = 1.0/M_D2;
-      const double M_y0_1 = Mc1_1*x9 + Mc1_2*x11 + ctrl_d1*ctrl_m1*x18 + on*(tau_load1 + x13*(cos_q1*plant_l1 + x12) + x17*(x14 + x16)) - plant_d1*plant_g*plant_m1*sin_q1 - plant_g*plant_m2*x14 - x1*x19 + x1*x20 + x18*x4 + x19*x5 - x20*x5 + x21;
-      const double M_y0_2 = -M_L2_1*M_y0_1 + Mc1_2*x9 + Mc2_2*x11 + on*(tau_load2 - x12*x13 - x16*x17) - x1*x22 + x21 + x22*x5;
+      const double M_y0_1 = -G_1 - c_1 + x21 + x26;
+      const double M_y0_2 = -G_2 - M_L2_1*M_y0_1 - c_2 + x27 + x28;
       const double M_x0_2 = M_iD2*M_y0_2;
       const double M_x0_1 = -M_L2_1*M_x0_2 + M_iD1*M_y0_1;
       dx[l] = q1dot;
       dx[EXO_LANES + l] = M_x0_1;
       dx[2*EXO_LANES + l] = q2dot;
       dx[3*EXO_LANES + l] = M_x0_2;
-      dx[4*EXO_LANES + l] = -alpha1*x8 - alpha1*x9;
-      dx[5*EXO_LANES + l] = -alpha2*x10 - alpha2*x11;
+      dx[4*EXO_LANES + l] = -alpha1*x22 - alpha1*x23;
+      dx[5*EXO_LANES + l] = -alpha2*x24 - alpha2*x25;
    }
 }
 
@@ -699,55 +795,69 @@ void exo2_lanes_do_full_state_paper_x(double t, const double * restrict state, c
       const double x5 = ctrl_d2*x4;
       const double x6 = cos_q2*x5;
       const double x7 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
-      const double x8 = ctrl_g*sin_q1;
-      const double x9 = q2dot*q2dot;
-      const double x10 = sin_q2*x5;
-      const double x11 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-      const double x12 = ctrl_d2*ctrl_g*ctrl_m2*x11;
-      const double x13 = alpha1*q1dot + z1;
-      const double x14 = kd1*(-q1d_dot + q1dot) + kp1*(q1 - q1d) - q1d_ddot + x13;
-      const double x15 = -x14;
-      const double x16 = alpha2*q2dot + z2;
-      const double x17 = kd2*(-q2d_dot + q2dot) + kp2*(q2 - q2d) - q2d_ddot + x16;
-      const double x18 = -x17;
-      const double x21 = q1dot*q1dot;
-      const double x24 = plant_l1*sin_q1;
-      const double x25 = sin_q2*x1;
-      const double x26 = plant_g*x0*x11;
-      const double x27 = 1.0/friction_eps;
-      const double x28 = plant_l2*(cos_q1*cos_q2 + sin_q1*sin_q2);
-      const double x29 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
-      const double x30 = plant_l2*x11;
-      const double x31 = k12*(q1 - q1dot*r12) + k22*(q2 - q2dot*r22);
+      const double x8 = sin_q2*x1;
+      const double x9 = 2*q1dot*q2dot;
+      const double x10 = q2dot*q2dot;
+      const double x11 = q1dot*q1dot;
+      const double x13 = plant_l1*sin_q1;
+      const double x14 = sin_q2*x5;
+      const double x15 = ctrl_g*sin_q1;
+      const double x17 = alpha1*q1dot + z1;
+      const double x18 = kd1*(-q1d_dot + q1dot) + kp1*(q1 - q1d) - q1d_ddot + x17;
+      const double x19 = -x18;
+      const double x20 = alpha2*q2dot + z2;
+      const double x21 = kd2*(-q2d_dot + q2dot) + kp2*(q2 - q2d) - q2d_ddot + x20;
+      const double x22 = -x21;
+      const double x29 = 1.0/friction_eps;
+      const double x31 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
+      const double x32 = k12*(q1 - q1dot*r12) + k22*(q2 - q2dot*r22);
+      const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
+      const double x12 = plant_g*sin_q1_m_q2*x0;
+      const double x16 = ctrl_d2*ctrl_g*ctrl_m2*sin_q1_m_q2;
+      const double x33 = plant_l2*sin_q1_m_q2;
+      const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
+      const double x30 = cos_q1_m_q2*plant_l2;
+      const double x34 = tau_load1 + x31*(cos_q1*plant_l1 + x30) + x32*(x13 + x33);
+      const double x35 = tau_load2 - x30*x31 - x32*x33;
       const double M1_1 = plant_I1 + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + 2*x2 + x3;
       const double M1_2 = x2 + x3;
       const double M2_2 = x3;
       const double Mc1_1 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + 2*x6 + x7;
       const double Mc1_2 = x6 + x7;
-      const double x19 = Mc1_1*x15 + Mc1_2*x18 + ctrl_d1*ctrl_m1*x8 - 2*q1dot*q2dot*x10 + x10*x9 + x12 + x4*x8;
-      const double x20 = -fmin(fmax(x19, -tau_max1), tau_max1);
       const double Mc2_2 = x7;
-      const double x22 = Mc1_2*x15 + Mc2_2*x18 + x10*x21 + x12;
-      const double x23 = -fmin(fmax(x22, -tau_max2), tau_max2);
-      const double excess1 = x19 + x20;
-      const double excess2 = x22 + x23;
+      const double c_1 = plant_d2*plant_l1*plant_m2*sin_q2*x10 - x8*x9;
+      const double c_2 = x11*x8;
+      const double G_1 = plant_d1*plant_g*plant_m1*sin_q1 + plant_g*plant_m2*x13 + x12;
+      const double G_2 = x12;
+      const double cc_1 = ctrl_d2*ctrl_l1*ctrl_m2*sin_q2*x10 - x14*x9;
+      const double cc_2 = x11*x14;
+      const double Gc_1 = ctrl_d1*ctrl_m1*x15 + x15*x4 + x16;
+      const double x23 = Gc_1 + Mc1_1*x19 + Mc1_2*x22 + cc_1;
+      const double x24 = fmin(fmax(x23, -tau_max1), tau_max1);
+      const double x25 = -x24;
+      const double Gc_2 = x16;
+      const double x26 = Gc_2 + Mc1_2*x19 + Mc2_2*x22 + cc_2;
+      const double x27 = fmin(fmax(x26, -tau_max2), tau_max2);
+      const double x28 = -x27;
+      const double excess1 = x23 + x25;
+      const double excess2 = x26 + x28;
       const double M_D1 = M1_1;
       const double M_iD1 = 1.0/M_D1;
       const double M_U2_1 = M1_2;
       const double M_L2_1 = M_U2_1*M_iD1;
       const double M_D2 = M2_2 - M_L2_1*M_U2_1;
       const double M_iD2 = 1.0/M_D2;
-      const double M_y0_1 = -friction_b1*q1dot + on*(tau_load1 + x29*(cos_q1*plant_l1 + x28) + x31*(x24 + x30)) - plant_d1*plant_g*plant_m1*sin_q1 + 2*plant_d2*plant_l1*plant_m2*q1dot*q2dot*sin_q2 - plant_g*plant_m2*x24 - x20 - x25*x9 - x26 - ((friction_fc1 == 0) ? (
+      const double M_y0_1 = -G_1 - c_1 - friction_b1*q1dot + on*x34 - x25 - ((friction_fc1 == 0) ? (
          0
       )
       : (
-         friction_fc1*tanh(q1dot*x27)
+         friction_fc1*tanh(q1dot*x29)
       ));
-      const double M_y0_2 = -M_L2_1*M_y0_1 - friction_b2*q2dot + on*(tau_load2 - x28*x29 - x30*x31) - x21*x25 - x23 - x26 - ((friction_fc2 == 0) ? (
+      const double M_y0_2 = -G_2 - M_L2_1*M_y0_1 - c_2 - friction_b2*q2dot + on*x35 - x28 - ((friction_fc2 == 0) ? (
          0
       )
       : (
-         friction_fc2*tanh(q2dot*x27)
+         friction_fc2*tanh(q2dot*x29)
       ));
       const double M_x0_2 = M_iD2*M_y0_2;
       const double M_x0_1 = -M_L2_1*M_x0_2 + M_iD1*M_y0_1;
@@ -765,8 +875,8 @@ void exo2_lanes_do_full_state_paper_x(double t, const double * restrict state, c
       dx[EXO_LANES + l] = M_x0_1;
       dx[2*EXO_LANES + l] = q2dot;
       dx[3*EXO_LANES + l] = M_x0_2;
-      dx[4*EXO_LANES + l] = -alpha1*x13 - alpha1*(Mc_x0_1 - x14);
-      dx[5*EXO_LANES + l] = -alpha2*x16 - alpha2*(Mc_x0_2 - x17);
+      dx[4*EXO_LANES + l] = -alpha1*x17 - alpha1*(Mc_x0_1 - x18);
+      dx[5*EXO_LANES + l] = -alpha2*x20 - alpha2*(Mc_x0_2 - x21);
    }
 }
 
@@ -818,55 +928,69 @@ void exo2_lanes_hgo_do_lagrangian(double t, const double * restrict state, const
       const double x5 = ctrl_d2*x4;
       const double x6 = cos_qhat2*x5;
       const double x7 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
-      const double x8 = ctrl_g*sin_qhat1;
-      const double x9 = plant_l1*sin_q1;
-      const double x10 = sin_qhat2*x5;
-      const double x11 = sin_q2*x1;
-      const double x12 = ctrl_d2*ctrl_g*ctrl_m2*(-cos_qhat1*sin_qhat2 + cos_qhat2*sin_qhat1);
-      const double x13 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-      const double x14 = plant_g*x0*x13;
-      const double x15 = -what1;
-      const double x16 = -qhat1;
-      const double x17 = alpha1*what1 + z1;
-      const double x18 = kd1*(-q1d_dot - x15) + kp1*(-q1d - x16) - q1d_ddot + x17;
-      const double x19 = -x18;
-      const double x20 = -what2;
-      const double x21 = -qhat2;
-      const double x22 = alpha2*what2 + z2;
-      const double x23 = kd2*(-q2d_dot - x20) + kp2*(-q2d - x21) - q2d_ddot + x22;
-      const double x24 = -x23;
-      const double x25 = plant_l2*(cos_q1*cos_q2 + sin_q1*sin_q2);
-      const double x26 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
-      const double x27 = plant_l2*x13;
-      const double x28 = k12*(q1 - q1dot*r12) + k22*(q2 - q2dot*r22);
-      const double x29 = -q1 - x16;
-      const double x30 = -q2 - x21;
+      const double x8 = sin_q2*x1;
+      const double x10 = plant_l1*sin_q1;
+      const double x11 = sin_qhat2*x5;
+      const double x12 = ctrl_g*sin_qhat1;
+      const double x15 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
+      const double x16 = k12*(q1 - q1dot*r12) + k22*(q2 - q2dot*r22);
+      const double x19 = -what1;
+      const double x20 = -qhat1;
+      const double x21 = alpha1*what1 + z1;
+      const double x22 = kd1*(-q1d_dot - x19) + kp1*(-q1d - x20) - q1d_ddot + x21;
+      const double x23 = -x22;
+      const double x24 = -what2;
+      const double x25 = -qhat2;
+      const double x26 = alpha2*what2 + z2;
+      const double x27 = kd2*(-q2d_dot - x24) + kp2*(-q2d - x25) - q2d_ddot + x26;
+      const double x28 = -x27;
+      const double x32 = -q1 - x20;
+      const double x33 = -q2 - x25;
+      const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
+      const double x9 = plant_g*sin_q1_m_q2*x0;
+      const double x17 = plant_l2*sin_q1_m_q2;
+      const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
+      const double x14 = cos_q1_m_q2*plant_l2;
+      const double x18 = on*(tau_load1 + x15*(cos_q1*plant_l1 + x14) + x16*(x10 + x17));
+      const double x30 = on*(tau_load2 - x14*x15 - x16*x17);
+      const double sin_qhat1_m_qhat2 = -cos_qhat1*sin_qhat2 + cos_qhat2*sin_qhat1;
+      const double x13 = ctrl_d2*ctrl_g*ctrl_m2*sin_qhat1_m_qhat2;
       const double M1_1 = plant_I1 + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + 2*x2 + x3;
       const double M1_2 = -x2 - x3;
       const double M2_2 = x3;
       const double Mc1_1 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + 2*x6 + x7;
       const double Mc1_2 = -x6 - x7;
       const double Mc2_2 = x7;
+      const double c_1 = plant_d2*plant_l1*plant_m2*sin_q2*(q2dot*q2dot) - 2*q1dot*q2dot*x8;
+      const double c_2 = x8*(q1dot*q1dot);
+      const double G_1 = plant_d1*plant_g*plant_m1*sin_q1 + plant_g*plant_m2*x10 + x9;
+      const double G_2 = -x9;
+      const double cc_1 = ctrl_d2*ctrl_l1*ctrl_m2*sin_qhat2*(what2*what2) - 2*what1*what2*x11;
+      const double cc_2 = x11*(what1*what1);
+      const double Gc_1 = ctrl_d1*ctrl_m1*x12 + x12*x4 + x13;
+      const double x29 = Gc_1 + Mc1_1*x23 + Mc1_2*x28 + cc_1;
+      const double Gc_2 = -x13;
+      const double x31 = Gc_2 + Mc1_2*x23 + Mc2_2*x28 + cc_2;
       const double M_D1 = M1_1;
       const double M_iD1 = 1.0/M_D1;
       const double M_U2_1 = M1_2;
       const double M_L2_1 = M_U2_1*M_iD1;
       const double M_D2 = M2_2 - M_L2_1*M_U2_1;
       const double M_iD2 = 1.0/M_D2;
-      const double M_y0_1 = Mc1_1*x19 + Mc1_2*x24 + ctrl_d1*ctrl_m1*x8 + on*(tau_load1 + x26*(cos_q1*plant_l1 + x25) + x28*(x27 + x9)) - plant_d1*plant_g*plant_m1*sin_q1 - plant_g*plant_m2*x9 + 2*q1dot*q2dot*x11 - 2*what1*what2*x10 + x10*(what2*what2) - x11*q2dot*q2dot + x12 - x14 + x4*x8;
-      const double M_y0_2 = -M_L2_1*M_y0_1 + Mc1_2*x19 + Mc2_2*x24 + on*(tau_load2 - x25*x26 - x27*x28) + x10*(what1*what1) - x11*q1dot*q1dot - x12 + x14;
+      const double M_y0_1 = -G_1 - c_1 + x18 + x29;
+      const double M_y0_2 = -G_2 - M_L2_1*M_y0_1 - c_2 + x30 + x31;
       const double M_x0_2 = M_iD2*M_y0_2;
       const double M_x0_1 = -M_L2_1*M_x0_2 + M_iD1*M_y0_1;
       dx[l] = q1dot;
       dx[EXO_LANES + l] = M_x0_1;
       dx[2*EXO_LANES + l] = q2dot;
       dx[3*EXO_LANES + l] = M_x0_2;
-      dx[4*EXO_LANES + l] = -2*theta1*x29 - x15;
-      dx[5*EXO_LANES + l] = hgo_uses_tauhat*x17 - x18 - x29*theta1*theta1;
-      dx[6*EXO_LANES + l] = -2*theta2*x30 - x20;
-      dx[7*EXO_LANES + l] = hgo_uses_tauhat*x22 - x23 - x30*theta2*theta2;
-      dx[8*EXO_LANES + l] = -alpha1*x17 - alpha1*x19;
-      dx[9*EXO_LANES + l] = -alpha2*x22 - alpha2*x24;
+      dx[4*EXO_LANES + l] = -2*theta1*x32 - x19;
+      dx[5*EXO_LANES + l] = hgo_uses_tauhat*x21 - x22 - x32*theta1*theta1;
+      dx[6*EXO_LANES + l] = -2*theta2*x33 - x24;
+      dx[7*EXO_LANES + l] = hgo_uses_tauhat*x26 - x27 - x33*theta2*theta2;
+      dx[8*EXO_LANES + l] = -alpha1*x21 - alpha1*x23;
+      dx[9*EXO_LANES + l] = -alpha2*x26 - alpha2*x28;
    }
 }
 
@@ -922,60 +1046,74 @@ void exo2_lanes_hgo_do_lagrangian_x(double t, const double * restrict state, con
       const double x5 = ctrl_d2*x4;
       const double x6 = cos_qhat2*x5;
       const double x7 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
-      const double x8 = ctrl_g*sin_qhat1;
-      const double x9 = sin_qhat2*x5;
-      const double x10 = ctrl_d2*ctrl_g*ctrl_m2*(-cos_qhat1*sin_qhat2 + cos_qhat2*sin_qhat1);
-      const double x11 = -what1;
-      const double x12 = -qhat1;
-      const double x13 = alpha1*what1 + z1;
-      const double x14 = kd1*(-q1d_dot - x11) + kp1*(-q1d - x12) - q1d_ddot + x13;
-      const double x15 = -x14;
-      const double x16 = -what2;
-      const double x17 = -qhat2;
-      const double x18 = alpha2*what2 + z2;
-      const double x19 = kd2*(-q2d_dot - x16) + kp2*(-q2d - x17) - q2d_ddot + x18;
-      const double x20 = -x19;
-      const double x25 = plant_l1*sin_q1;
-      const double x26 = sin_q2*x1;
-      const double x27 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-      const double x28 = plant_g*x0*x27;
-      const double x29 = 1.0/friction_eps;
-      const double x30 = plant_l2*(cos_q1*cos_q2 + sin_q1*sin_q2);
-      const double x31 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
-      const double x32 = plant_l2*x27;
+      const double x8 = sin_q2*x1;
+      const double x10 = plant_l1*sin_q1;
+      const double x11 = sin_qhat2*x5;
+      const double x12 = ctrl_g*sin_qhat1;
+      const double x14 = -what1;
+      const double x15 = -qhat1;
+      const double x16 = alpha1*what1 + z1;
+      const double x17 = kd1*(-q1d_dot - x14) + kp1*(-q1d - x15) - q1d_ddot + x16;
+      const double x18 = -x17;
+      const double x19 = -what2;
+      const double x20 = -qhat2;
+      const double x21 = alpha2*what2 + z2;
+      const double x22 = kd2*(-q2d_dot - x19) + kp2*(-q2d - x20) - q2d_ddot + x21;
+      const double x23 = -x22;
+      const double x30 = 1.0/friction_eps;
+      const double x32 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
       const double x33 = k12*(q1 - q1dot*r12) + k22*(q2 - q2dot*r22);
-      const double x35 = -q1 - x12;
-      const double x36 = -q2 - x17;
+      const double x38 = -q1 - x15;
+      const double x39 = -q2 - x20;
+      const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
+      const double x9 = plant_g*sin_q1_m_q2*x0;
+      const double x34 = plant_l2*sin_q1_m_q2;
+      const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
+      const double x31 = cos_q1_m_q2*plant_l2;
+      const double x35 = tau_load1 + x32*(cos_q1*plant_l1 + x31) + x33*(x10 + x34);
+      const double x36 = tau_load2 - x31*x32 - x33*x34;
+      const double sin_qhat1_m_qhat2 = -cos_qhat1*sin_qhat2 + cos_qhat2*sin_qhat1;
+      const double x13 = ctrl_d2*ctrl_g*ctrl_m2*sin_qhat1_m_qhat2;
       const double M1_1 = plant_I1 + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + 2*x2 + x3;
       const double M1_2 = -x2 - x3;
       const double M2_2 = x3;
       const double Mc1_1 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + 2*x6 + x7;
       const double Mc1_2 = -x6 - x7;
-      const double x21 = Mc1_1*x15 + Mc1_2*x20 + ctrl_d1*ctrl_m1*x8 - 2*what1*what2*x9 + x10 + x4*x8 + x9*(what2*what2);
-      const double x22 = -fmin(fmax(x21, -tau_max1), tau_max1);
       const double Mc2_2 = x7;
-      const double x23 = Mc1_2*x15 + Mc2_2*x20 - x10 + x9*(what1*what1);
-      const double x24 = -fmin(fmax(x23, -tau_max2), tau_max2);
-      const double excess1 = x21 + x22;
-      const double x34 = -excess1;
-      const double excess2 = x23 + x24;
+      const double c_1 = plant_d2*plant_l1*plant_m2*sin_q2*(q2dot*q2dot) - 2*q1dot*q2dot*x8;
+      const double c_2 = x8*(q1dot*q1dot);
+      const double G_1 = plant_d1*plant_g*plant_m1*sin_q1 + plant_g*plant_m2*x10 + x9;
+      const double G_2 = -x9;
+      const double cc_1 = ctrl_d2*ctrl_l1*ctrl_m2*sin_qhat2*(what2*what2) - 2*what1*what2*x11;
+      const double cc_2 = x11*(what1*what1);
+      const double Gc_1 = ctrl_d1*ctrl_m1*x12 + x12*x4 + x13;
+      const double x24 = Gc_1 + Mc1_1*x18 + Mc1_2*x23 + cc_1;
+      const double x25 = fmin(fmax(x24, -tau_max1), tau_max1);
+      const double x26 = -x25;
+      const double Gc_2 = -x13;
+      const double x27 = Gc_2 + Mc1_2*x18 + Mc2_2*x23 + cc_2;
+      const double x28 = fmin(fmax(x27, -tau_max2), tau_max2);
+      const double x29 = -x28;
+      const double excess1 = x24 + x26;
+      const double x37 = -excess1;
+      const double excess2 = x27 + x29;
       const double M_D1 = M1_1;
       const double M_iD1 = 1.0/M_D1;
       const double M_U2_1 = M1_2;
       const double M_L2_1 = M_U2_1*M_iD1;
       const double M_D2 = M2_2 - M_L2_1*M_U2_1;
       const double M_iD2 = 1.0/M_D2;
-      const double M_y0_1 = -friction_b1*q1dot + on*(tau_load1 + x31*(cos_q1*plant_l1 + x30) + x33*(x25 + x32)) - plant_d1*plant_g*plant_m1*sin_q1 + 2*plant_d2*plant_l1*plant_m2*q1dot*q2dot*sin_q2 - plant_g*plant_m2*x25 - x22 - x26*q2dot*q2dot - x28 - ((friction_fc1 == 0) ? (
+      const double M_y0_1 = -G_1 - c_1 - friction_b1*q1dot + on*x35 - x26 - ((friction_fc1 == 0) ? (
          0
       )
       : (
-         friction_fc1*tanh(q1dot*x29)
+         friction_fc1*tanh(q1dot*x30)
       ));
-      const double M_y0_2 = -M_L2_1*M_y0_1 - friction_b2*q2dot + on*(tau_load2 - x30*x31 - x32*x33) - x24 - x26*q1dot*q1dot + x28 - ((friction_fc2 == 0) ? (
+      const double M_y0_2 = -G_2 - M_L2_1*M_y0_1 - c_2 - friction_b2*q2dot + on*x36 - x29 - ((friction_fc2 == 0) ? (
          0
       )
       : (
-         friction_fc2*tanh(q2dot*x29)
+         friction_fc2*tanh(q2dot*x30)
       ));
       const double M_x0_2 = M_iD2*M_y0_2;
       const double M_x0_1 = -M_L2_1*M_x0_2 + M_iD1*M_y0_1;
@@ -985,11 +1123,11 @@ void exo2_lanes_hgo_do_lagrangian_x(double t, const double * restrict state, con
       const double Mc_L2_1 = Mc_U2_1*Mc_iD1;
       const double Mc_D2 = Mc2_2 - Mc_L2_1*Mc_U2_1;
       const double Mc_iD2 = 1.0/Mc_D2;
-      const double Mc_y0_1 = x34;
+      const double Mc_y0_1 = x37;
       const double Mc_y0_2 = -Mc_L2_1*Mc_y0_1 - excess2;
       const double Mc_x0_2 = Mc_iD2*Mc_y0_2;
       const double Mc_x0_1 = -Mc_L2_1*Mc_x0_2 + Mc_iD1*Mc_y0_1;
-      const double Mc_y1_1 = x34;
+      const double Mc_y1_1 = x37;
       const double Mc_y1_2 = -Mc_L2_1*Mc_y1_1 - excess2;
       const double Mc_x1_2 = Mc_iD2*Mc_y1_2;
       const double Mc_x1_1 = -Mc_L2_1*Mc_x1_2 + Mc_iD1*Mc_y1_1;
@@ -997,12 +1135,12 @@ void exo2_lanes_hgo_do_lagrangian_x(double t, const double * restrict state, con
       dx[EXO_LANES + l] = M_x0_1;
       dx[2*EXO_LANES + l] = q2dot;
       dx[3*EXO_LANES + l] = M_x0_2;
-      dx[4*EXO_LANES + l] = -2*theta1*x35 - x11;
-      dx[5*EXO_LANES + l] = Mc_x0_1 + hgo_uses_tauhat*x13 - x14 - x35*theta1*theta1;
-      dx[6*EXO_LANES + l] = -2*theta2*x36 - x16;
-      dx[7*EXO_LANES + l] = Mc_x0_2 + hgo_uses_tauhat*x18 - x19 - x36*theta2*theta2;
-      dx[8*EXO_LANES + l] = -alpha1*x13 - alpha1*(Mc_x1_1 - x14);
-      dx[9*EXO_LANES + l] = -alpha2*x18 - alpha2*(Mc_x1_2 - x19);
+      dx[4*EXO_LANES + l] = -2*theta1*x38 - x14;
+      dx[5*EXO_LANES + l] = Mc_x0_1 + hgo_uses_tauhat*x16 - x17 - x38*theta1*theta1;
+      dx[6*EXO_LANES + l] = -2*theta2*x39 - x19;
+      dx[7*EXO_LANES + l] = Mc_x0_2 + hgo_uses_tauhat*x21 - x22 - x39*theta2*theta2;
+      dx[8*EXO_LANES + l] = -alpha1*x16 - alpha1*(Mc_x1_1 - x17);
+      dx[9*EXO_LANES + l] = -alpha2*x21 - alpha2*(Mc_x1_2 - x22);
    }
 }
 
@@ -1054,54 +1192,69 @@ void exo2_lanes_hgo_do_paper(double t, const double * restrict state, const doub
       const double x5 = ctrl_d2*x4;
       const double x6 = cos_qhat2*x5;
       const double x7 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
-      const double x8 = -what1;
-      const double x9 = -qhat1;
-      const double x10 = alpha1*what1 + z1;
-      const double x11 = kd1*(-q1d_dot - x8) + kp1*(-q1d - x9) - q1d_ddot + x10;
-      const double x12 = -x11;
-      const double x13 = -what2;
-      const double x14 = -qhat2;
-      const double x15 = alpha2*what2 + z2;
-      const double x16 = kd2*(-q2d_dot - x13) + kp2*(-q2d - x14) - q2d_ddot + x15;
-      const double x17 = -x16;
-      const double x18 = plant_l2*(cos_q1*cos_q2 + sin_q1*sin_q2);
-      const double x19 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
-      const double x20 = plant_l1*sin_q1;
-      const double x21 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-      const double x22 = plant_l2*x21;
-      const double x23 = k12*(q1 - q1dot*r12) + k22*(q2 - q2dot*r22);
-      const double x24 = ctrl_g*sin_qhat1;
-      const double x25 = sin_qhat2*x5;
-      const double x26 = sin_q2*x1;
-      const double x27 = ctrl_d2*ctrl_g*ctrl_m2*(-cos_qhat1*sin_qhat2 + cos_qhat2*sin_qhat1) - plant_g*x0*x21;
-      const double x28 = -q1 - x9;
-      const double x29 = -q2 - x14;
+      const double x8 = sin_q2*x1;
+      const double x10 = plant_l1*sin_q1;
+      const double x11 = sin_qhat2*x5;
+      const double x12 = ctrl_g*sin_qhat1;
+      const double x15 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
+      const double x16 = k12*(q1 - q1dot*r12) + k22*(q2 - q2dot*r22);
+      const double x19 = -what1;
+      const double x20 = -qhat1;
+      const double x21 = alpha1*what1 + z1;
+      const double x22 = kd1*(-q1d_dot - x19) + kp1*(-q1d - x20) - q1d_ddot + x21;
+      const double x23 = -x22;
+      const double x24 = -what2;
+      const double x25 = -qhat2;
+      const double x26 = alpha2*what2 + z2;
+      const double x27 = kd2*(-q2d_dot - x24) + kp2*(-q2d - x25) - q2d_ddot + x26;
+      const double x28 = -x27;
+      const double x32 = -q1 - x20;
+      const double x33 = -q2 - x25;
+      const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
+      const double x9 = plant_g*sin_q1_m_q2*x0;
+      const double x17 = plant_l2*sin_q1_m_q2;
+      const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
+      const double x14 = cos_q1_m_q2*plant_l2;
+      const double x18 = on*(tau_load1 + x15*(cos_q1*plant_l1 + x14) + x16*(x10 + x17));
+      const double x30 = on*(tau_load2 - x14*x15 - x16*x17);
+      const double sin_qhat1_m_qhat2 = -cos_qhat1*sin_qhat2 + cos_qhat2*sin_qhat1;
+      const double x13 = ctrl_d2*ctrl_g*ctrl_m2*sin_qhat1_m_qhat2;
       const double M1_1 = plant_I1 + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + 2*x2 + x3;
       const double M1_2 = x2 + x3;
       const double M2_2 = x3;
       const double Mc1_1 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + 2*x6 + x7;
       const double Mc1_2 = x6 + x7;
       const double Mc2_2 = x7;
+      const double c_1 = plant_d2*plant_l1*plant_m2*sin_q2*(q2dot*q2dot) - 2*q1dot*q2dot*x8;
+      const double c_2 = x8*(q1dot*q1dot);
+      const double G_1 = plant_d1*plant_g*plant_m1*sin_q1 + plant_g*plant_m2*x10 + x9;
+      const double G_2 = x9;
+      const double cc_1 = ctrl_d2*ctrl_l1*ctrl_m2*sin_qhat2*(what2*what2) - 2*what1*what2*x11;
+      const double cc_2 = x11*(what1*what1);
+      const double Gc_1 = ctrl_d1*ctrl_m1*x12 + x12*x4 + x13;
+      const double x29 = Gc_1 + Mc1_1*x23 + Mc1_2*x28 + cc_1;
+      const double Gc_2 = x13;
+      const double x31 = Gc_2 + Mc1_2*x23 + Mc2_2*x28 + cc_2;
       const double M_D1 = M1_1;
       const double M_iD1 = 1.0/M_D1;
       const double M_U2_1 = M1_2;
       const double M_L2_1 = M_U2_1*M_iD1;
       const double M_D2 = M2_2 - M_L2_1*M_U2_1;
       const double M_iD2 = 1.0/M_D2;
-      const double M_y0_1 = Mc1_1*x12 + Mc1_2*x17 + ctrl_d1*ctrl_m1*x24 + on*(tau_load1 + x19*(cos_q1*plant_l1 + x18) + x23*(x20 + x22)) - plant_d1*plant_g*plant_m1*sin_q1 - plant_g*plant_m2*x20 + 2*q1dot*q2dot*x26 - 2*what1*what2*x25 + x24*x4 + x25*(what2*what2) - x26*q2dot*q2dot + x27;
-      const double M_y0_2 = -M_L2_1*M_y0_1 + Mc1_2*x12 + Mc2_2*x17 + on*(tau_load2 - x18*x19 - x22*x23) + x25*(what1*what1) - x26*q1dot*q1dot + x27;
+      const double M_y0_1 = -G_1 - c_1 + x18 + x29;
+      const double M_y0_2 = -G_2 - M_L2_1*M_y0_1 - c_2 + x30 + x31;
       const double M_x0_2 = M_iD2*M_y0_2;
       const double M_x0_1 = -M_L2_1*M_x0_2 + M_iD1*M_y0_1;
       dx[l] = q1dot;
       dx[EXO_LANES + l] = M_x0_1;
       dx[2*EXO_LANES + l] = q2dot;
       dx[3*EXO_LANES + l] = M_x0_2;
-      dx[4*EXO_LANES + l] = -2*theta1*x28 - x8;
-      dx[5*EXO_LANES + l] = hgo_uses_tauhat*x10 - x11 - x28*theta1*theta1;
-      dx[6*EXO_LANES + l] = -2*theta2*x29 - x13;
-      dx[7*EXO_LANES + l] = hgo_uses_tauhat*x15 - x16 - x29*theta2*theta2;
-      dx[8*EXO_LANES + l] = -alpha1*x10 - alpha1*x12;
-      dx[9*EXO_LANES + l] = -alpha2*x15 - alpha2*x17;
+      dx[4*EXO_LANES + l] = -2*theta1*x32 - x19;
+      dx[5*EXO_LANES + l] = hgo_uses_tauhat*x21 - x22 - x32*theta1*theta1;
+      dx[6*EXO_LANES + l] = -2*theta2*x33 - x24;
+      dx[7*EXO_LANES + l] = hgo_uses_tauhat*x26 - x27 - x33*theta2*theta2;
+      dx[8*EXO_LANES + l] = -alpha1*x21 - alpha1*x23;
+      dx[9*EXO_LANES + l] = -alpha2*x26 - alpha2*x28;
    }
 }
 
@@ -1157,60 +1310,74 @@ void exo2_lanes_hgo_do_paper_x(double t, const double * restrict state, const do
       const double x5 = ctrl_d2*x4;
       const double x6 = cos_qhat2*x5;
       const double x7 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
-      const double x8 = ctrl_g*sin_qhat1;
-      const double x9 = sin_qhat2*x5;
-      const double x10 = ctrl_d2*ctrl_g*ctrl_m2*(-cos_qhat1*sin_qhat2 + cos_qhat2*sin_qhat1);
-      const double x11 = -what1;
-      const double x12 = -qhat1;
-      const double x13 = alpha1*what1 + z1;
-      const double x14 = kd1*(-q1d_dot - x11) + kp1*(-q1d - x12) - q1d_ddot + x13;
-      const double x15 = -x14;
-      const double x16 = -what2;
-      const double x17 = -qhat2;
-      const double x18 = alpha2*what2 + z2;
-      const double x19 = kd2*(-q2d_dot - x16) + kp2*(-q2d - x17) - q2d_ddot + x18;
-      const double x20 = -x19;
-      const double x25 = plant_l1*sin_q1;
-      const double x26 = sin_q2*x1;
-      const double x27 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-      const double x28 = plant_g*x0*x27;
-      const double x29 = 1.0/friction_eps;
-      const double x30 = plant_l2*(cos_q1*cos_q2 + sin_q1*sin_q2);
-      const double x31 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
-      const double x32 = plant_l2*x27;
+      const double x8 = sin_q2*x1;
+      const double x10 = plant_l1*sin_q1;
+      const double x11 = sin_qhat2*x5;
+      const double x12 = ctrl_g*sin_qhat1;
+      const double x14 = -what1;
+      const double x15 = -qhat1;
+      const double x16 = alpha1*what1 + z1;
+      const double x17 = kd1*(-q1d_dot - x14) + kp1*(-q1d - x15) - q1d_ddot + x16;
+      const double x18 = -x17;
+      const double x19 = -what2;
+      const double x20 = -qhat2;
+      const double x21 = alpha2*what2 + z2;
+      const double x22 = kd2*(-q2d_dot - x19) + kp2*(-q2d - x20) - q2d_ddot + x21;
+      const double x23 = -x22;
+      const double x30 = 1.0/friction_eps;
+      const double x32 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
       const double x33 = k12*(q1 - q1dot*r12) + k22*(q2 - q2dot*r22);
-      const double x35 = -q1 - x12;
-      const double x36 = -q2 - x17;
+      const double x38 = -q1 - x15;
+      const double x39 = -q2 - x20;
+      const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
+      const double x9 = plant_g*sin_q1_m_q2*x0;
+      const double x34 = plant_l2*sin_q1_m_q2;
+      const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
+      const double x31 = cos_q1_m_q2*plant_l2;
+      const double x35 = tau_load1 + x32*(cos_q1*plant_l1 + x31) + x33*(x10 + x34);
+      const double x36 = tau_load2 - x31*x32 - x33*x34;
+      const double sin_qhat1_m_qhat2 = -cos_qhat1*sin_qhat2 + cos_qhat2*sin_qhat1;
+      const double x13 = ctrl_d2*ctrl_g*ctrl_m2*sin_qhat1_m_qhat2;
       const double M1_1 = plant_I1 + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + 2*x2 + x3;
       const double M1_2 = x2 + x3;
       const double M2_2 = x3;
       const double Mc1_1 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + 2*x6 + x7;
       const double Mc1_2 = x6 + x7;
-      const double x21 = Mc1_1*x15 + Mc1_2*x20 + ctrl_d1*ctrl_m1*x8 - 2*what1*what2*x9 + x10 + x4*x8 + x9*(what2*what2);
-      const double x22 = -fmin(fmax(x21, -tau_max1), tau_max1);
       const double Mc2_2 = x7;
-      const double x23 = Mc1_2*x15 + Mc2_2*x20 + x10 + x9*(what1*what1);
-      const double x24 = -fmin(fmax(x23, -tau_max2), tau_max2);
-      const double excess1 = x21 + x22;
-      const double x34 = -excess1;
-      const double excess2 = x23 + x24;
+      const double c_1 = plant_d2*plant_l1*plant_m2*sin_q2*(q2dot*q2dot) - 2*q1dot*q2dot*x8;
+      const double c_2 = x8*(q1dot*q1dot);
+      const double G_1 = plant_d1*plant_g*plant_m1*sin_q1 + plant_g*plant_m2*x10 + x9;
+      const double G_2 = x9;
+      const double cc_1 = ctrl_d2*ctrl_l1*ctrl_m2*sin_qhat2*(what2*what2) - 2*what1*what2*x11;
+      const double cc_2 = x11*(what1*what1);
+      const double Gc_1 = ctrl_d1*ctrl_m1*x12 + x12*x4 + x13;
+      const double x24 = Gc_1 + Mc1_1*x18 + Mc1_2*x23 + cc_1;
+      const double x25 = fmin(fmax(x24, -tau_max1), tau_max1);
+      const double x26 = -x25;
+      const double Gc_2 = x13;
+      const double x27 = Gc_2 + Mc1_2*x18 + Mc2_2*x23 + cc_2;
+      const double x28 = fmin(fmax(x27, -tau_max2), tau_max2);
+      const double x29 = -x28;
+      const double excess1 = x24 + x26;
+      const double x37 = -excess1;
+      const double excess2 = x27 + x29;
       const double M_D1 = M1_1;
       const double M_iD1 = 1.0/M_D1;
       const double M_U2_1 = M1_2;
       const double M_L2_1 = M_U2_1*M_iD1;
       const double M_D2 = M2_2 - M_L2_1*M_U2_1;
       const double M_iD2 = 1.0/M_D2;
-      const double M_y0_1 = -friction_b1*q1dot + on*(tau_load1 + x31*(cos_q1*plant_l1 + x30) + x33*(x25 + x32)) - plant_d1*plant_g*plant_m1*sin_q1 + 2*plant_d2*plant_l1*plant_m2*q1dot*q2dot*sin_q2 - plant_g*plant_m2*x25 - x22 - x26*q2dot*q2dot - x28 - ((friction_fc1 == 0) ? (
+      const double M_y0_1 = -G_1 - c_1 - friction_b1*q1dot + on*x35 - x26 - ((friction_fc1 == 0) ? (
          0
       )
       : (
-         friction_fc1*tanh(q1dot*x29)
+         friction_fc1*tanh(q1dot*x30)
       ));
-      const double M_y0_2 = -M_L2_1*M_y0_1 - friction_b2*q2dot + on*(tau_load2 - x30*x31 - x32*x33) - x24 - x26*q1dot*q1dot - x28 - ((friction_fc2 == 0) ? (
+      const double M_y0_2 = -G_2 - M_L2_1*M_y0_1 - c_2 - friction_b2*q2dot + on*x36 - x29 - ((friction_fc2 == 0) ? (
          0
       )
       : (
-         friction_fc2*tanh(q2dot*x29)
+         friction_fc2*tanh(q2dot*x30)
       ));
       const double M_x0_2 = M_iD2*M_y0_2;
       const double M_x0_1 = -M_L2_1*M_x0_2 + M_iD1*M_y0_1;
@@ -1220,11 +1387,11 @@ void exo2_lanes_hgo_do_paper_x(double t, const double * restrict state, const do
       const double Mc_L2_1 = Mc_U2_1*Mc_iD1;
       const double Mc_D2 = Mc2_2 - Mc_L2_1*Mc_U2_1;
       const double Mc_iD2 = 1.0/Mc_D2;
-      const double Mc_y0_1 = x34;
+      const double Mc_y0_1 = x37;
       const double Mc_y0_2 = -Mc_L2_1*Mc_y0_1 - excess2;
       const double Mc_x0_2 = Mc_iD2*Mc_y0_2;
       const double Mc_x0_1 = -Mc_L2_1*Mc_x0_2 + Mc_iD1*Mc_y0_1;
-      const double Mc_y1_1 = x34;
+      const double Mc_y1_1 = x37;
       const double Mc_y1_2 = -Mc_L2_1*Mc_y1_1 - excess2;
       const double Mc_x1_2 = Mc_iD2*Mc_y1_2;
       const double Mc_x1_1 = -Mc_L2_1*Mc_x1_2 + Mc_iD1*Mc_y1_1;
@@ -1232,12 +1399,12 @@ void exo2_lanes_hgo_do_paper_x(double t, const double * restrict state, const do
       dx[EXO_LANES + l] = M_x0_1;
       dx[2*EXO_LANES + l] = q2dot;
       dx[3*EXO_LANES + l] = M_x0_2;
-      dx[4*EXO_LANES + l] = -2*theta1*x35 - x11;
-      dx[5*EXO_LANES + l] = Mc_x0_1 + hgo_uses_tauhat*x13 - x14 - x35*theta1*theta1;
-      dx[6*EXO_LANES + l] = -2*theta2*x36 - x16;
-      dx[7*EXO_LANES + l] = Mc_x0_2 + hgo_uses_tauhat*x18 - x19 - x36*theta2*theta2;
-      dx[8*EXO_LANES + l] = -alpha1*x13 - alpha1*(Mc_x1_1 - x14);
-      dx[9*EXO_LANES + l] = -alpha2*x18 - alpha2*(Mc_x1_2 - x19);
+      dx[4*EXO_LANES + l] = -2*theta1*x38 - x14;
+      dx[5*EXO_LANES + l] = Mc_x0_1 + hgo_uses_tauhat*x16 - x17 - x38*theta1*theta1;
+      dx[6*EXO_LANES + l] = -2*theta2*x39 - x19;
+      dx[7*EXO_LANES + l] = Mc_x0_2 + hgo_uses_tauhat*x21 - x22 - x39*theta2*theta2;
+      dx[8*EXO_LANES + l] = -alpha1*x16 - alpha1*(Mc_x1_1 - x17);
+      dx[9*EXO_LANES + l] = -alpha2*x21 - alpha2*(Mc_x1_2 - x22);
    }
 }
 
@@ -1283,50 +1450,64 @@ void exo2_lanes_do_full_state_momentum_lagrangian(double t, const double * restr
       const double x5 = ctrl_d2*x4;
       const double x6 = cos_q2*x5;
       const double x7 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
-      const double x9 = plant_l2*(cos_q1*cos_q2 + sin_q1*sin_q2);
-      const double x10 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
-      const double x11 = plant_l1*sin_q1;
-      const double x12 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-      const double x13 = plant_l2*x12;
-      const double x14 = k12*(q1 - q1dot*r12) + k22*(q2 - q2dot*r22);
+      const double x8 = sin_q2*x1;
+      const double x9 = 2*q1dot;
+      const double x10 = q2dot*q2dot;
+      const double x11 = q1dot*q1dot;
+      const double x13 = plant_l1*sin_q1;
+      const double x14 = sin_q2*x5;
       const double x15 = ctrl_g*sin_q1;
-      const double x16 = ctrl_d2*ctrl_g*ctrl_m2*x12;
-      const double x17 = plant_g*x0*x12;
-      const double x18 = sin_q2*(q2dot*q2dot);
-      const double x19 = 2*q1dot;
-      const double x20 = -kd1*(-q1d_dot + q1dot) - kp1*(q1 - q1d) + q1d_ddot;
-      const double x21 = -kd2*(-q2d_dot + q2dot) - kp2*(q2 - q2d) + q2d_ddot;
-      const double x22 = sin_q2*x5;
-      const double x26 = sin_q2*(q1dot*q1dot);
+      const double x19 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
+      const double x20 = k12*(q1 - q1dot*r12) + k22*(q2 - q2dot*r22);
+      const double x23 = -kd1*(-q1d_dot + q1dot) - kp1*(q1 - q1d) + q1d_ddot;
+      const double x24 = -kd2*(-q2d_dot + q2dot) - kp2*(q2 - q2d) + q2d_ddot;
+      const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
+      const double x12 = plant_g*sin_q1_m_q2*x0;
+      const double x16 = ctrl_d2*ctrl_g*ctrl_m2*sin_q1_m_q2;
+      const double x21 = plant_l2*sin_q1_m_q2;
+      const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
+      const double x18 = cos_q1_m_q2*plant_l2;
+      const double x22 = on*(tau_load1 + x19*(cos_q1*plant_l1 + x18) + x20*(x13 + x21));
+      const double x29 = on*(tau_load2 - x18*x19 - x20*x21);
       const double M1_1 = plant_I1 + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + 2*x2 + x3;
       const double M1_2 = -x2 - x3;
       const double M2_2 = x3;
       const double Mc1_1 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + 2*x6 + x7;
       const double Mc1_2 = -x6 - x7;
-      const double x8 = alpha1*(Mc1_1*q1dot + Mc1_2*q2dot - xi1);
+      const double x17 = alpha1*(Mc1_1*q1dot + Mc1_2*q2dot - xi1);
       const double Mc2_2 = x7;
-      const double x24 = alpha2*(Mc1_2*q1dot + Mc2_2*q2dot - xi2);
+      const double x27 = alpha2*(Mc1_2*q1dot + Mc2_2*q2dot - xi2);
+      const double c_1 = plant_d2*plant_l1*plant_m2*sin_q2*x10 - q2dot*x8*x9;
+      const double c_2 = x11*x8;
+      const double G_1 = plant_d1*plant_g*plant_m1*sin_q1 + plant_g*plant_m2*x13 + x12;
+      const double G_2 = -x12;
+      const double cc_1 = ctrl_d2*ctrl_l1*ctrl_m2*sin_q2*x10 - q2dot*x14*x9;
+      const double cc_2 = x11*x14;
+      const double Gc_1 = ctrl_d1*ctrl_m1*x15 + x15*x4 + x16;
+      const double Gc_2 = -x16;
       const double M_D1 = M1_1;
       const double M_iD1 = 1.0/M_D1;
       const double M_U2_1 = M1_2;
       const double M_L2_1 = M_U2_1*M_iD1;
       const double M_D2 = M2_2 - M_L2_1*M_U2_1;
       const double M_iD2 = 1.0/M_D2;
-      const double r_do1 = x8;
-      const double x23 = Mc1_1*x20 + Mc1_2*x21 - q2dot*x19*x22 - r_do1 + x18*x5;
-      const double M_y0_1 = ctrl_d1*ctrl_m1*x15 + on*(tau_load1 + x10*(cos_q1*plant_l1 + x9) + x14*(x11 + x13)) - plant_d1*plant_g*plant_m1*sin_q1 - plant_g*plant_m2*x11 + q2dot*sin_q2*x1*x19 - x1*x18 + x15*x4 + x16 - x17 + x23;
-      const double r_do2 = x24;
-      const double x25 = -r_do2;
-      const double x27 = Mc1_2*x20 + Mc2_2*x21 + x25 + x26*x5;
-      const double M_y0_2 = -M_L2_1*M_y0_1 + on*(tau_load2 - x10*x9 - x13*x14) - x1*x26 - x16 + x17 + x27;
+      const double r_do1 = x17;
+      const double x25 = Mc1_1*x23 + Mc1_2*x24 + cc_1 - r_do1;
+      const double x26 = Gc_1 + x25;
+      const double M_y0_1 = -G_1 - c_1 + x22 + x26;
+      const double r_do2 = x27;
+      const double x28 = -r_do2;
+      const double x30 = Mc1_2*x23 + Mc2_2*x24 + cc_2 + x28;
+      const double x31 = Gc_2 + x30;
+      const double M_y0_2 = -G_2 - M_L2_1*M_y0_1 - c_2 + x29 + x31;
       const double M_x0_2 = M_iD2*M_y0_2;
       const double M_x0_1 = -M_L2_1*M_x0_2 + M_iD1*M_y0_1;
       dx[l] = q1dot;
       dx[EXO_LANES + l] = M_x0_1;
       dx[2*EXO_LANES + l] = q2dot;
       dx[3*EXO_LANES + l] = M_x0_2;
-      dx[4*EXO_LANES + l] = x23 + x8;
-      dx[5*EXO_LANES + l] = q1dot*(ctrl_d2*ctrl_l1*ctrl_m2*q2dot*sin_q2 - q1dot*x22) + x24 + x27;
+      dx[4*EXO_LANES + l] = x17 + x25;
+      dx[5*EXO_LANES + l] = q1dot*(ctrl_d2*ctrl_l1*ctrl_m2*q2dot*sin_q2 - q1dot*x14) + x27 + x30;
    }
 }
 
@@ -1376,57 +1557,72 @@ void exo2_lanes_do_full_state_momentum_lagrangian_x(double t, const double * res
       const double x5 = ctrl_d2*x4;
       const double x6 = cos_q2*x5;
       const double x7 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
-      const double x9 = ctrl_g*sin_q1;
-      const double x10 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-      const double x11 = ctrl_d2*ctrl_g*ctrl_m2*x10;
-      const double x12 = -kd1*(-q1d_dot + q1dot) - kp1*(q1 - q1d) + q1d_ddot;
-      const double x13 = -kd2*(-q2d_dot + q2dot) - kp2*(q2 - q2d) + q2d_ddot;
-      const double x14 = sin_q2*(q2dot*q2dot);
-      const double x15 = sin_q2*x5;
-      const double x19 = plant_l1*sin_q1;
-      const double x20 = plant_g*x0*x10;
-      const double x21 = 1.0/friction_eps;
-      const double x22 = plant_l2*(cos_q1*cos_q2 + sin_q1*sin_q2);
-      const double x23 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
-      const double x24 = plant_l2*x10;
-      const double x25 = k12*(q1 - q1dot*r12) + k22*(q2 - q2dot*r22);
-      const double x28 = sin_q2*(q1dot*q1dot);
+      const double x8 = sin_q2*x1;
+      const double x9 = 2*q1dot;
+      const double x10 = q2dot*q2dot;
+      const double x11 = q1dot*q1dot;
+      const double x13 = plant_l1*sin_q1;
+      const double x14 = sin_q2*x5;
+      const double x15 = ctrl_g*sin_q1;
+      const double x18 = -kd1*(-q1d_dot + q1dot) - kp1*(q1 - q1d) + q1d_ddot;
+      const double x19 = -kd2*(-q2d_dot + q2dot) - kp2*(q2 - q2d) + q2d_ddot;
+      const double x24 = 1.0/friction_eps;
+      const double x26 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
+      const double x27 = k12*(q1 - q1dot*r12) + k22*(q2 - q2dot*r22);
+      const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
+      const double x12 = plant_g*sin_q1_m_q2*x0;
+      const double x16 = ctrl_d2*ctrl_g*ctrl_m2*sin_q1_m_q2;
+      const double x28 = plant_l2*sin_q1_m_q2;
+      const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
+      const double x25 = cos_q1_m_q2*plant_l2;
+      const double x29 = tau_load1 + x26*(cos_q1*plant_l1 + x25) + x27*(x13 + x28);
+      const double x36 = tau_load2 - x25*x26 - x27*x28;
       const double M1_1 = plant_I1 + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + 2*x2 + x3;
       const double M1_2 = -x2 - x3;
       const double M2_2 = x3;
       const double Mc1_1 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + 2*x6 + x7;
       const double Mc1_2 = -x6 - x7;
-      const double x8 = alpha1*(Mc1_1*q1dot + Mc1_2*q2dot - xi1);
+      const double x17 = alpha1*(Mc1_1*q1dot + Mc1_2*q2dot - xi1);
       const double Mc2_2 = x7;
-      const double x26 = alpha2*(Mc1_2*q1dot + Mc2_2*q2dot - xi2);
+      const double x30 = alpha2*(Mc1_2*q1dot + Mc2_2*q2dot - xi2);
+      const double c_1 = plant_d2*plant_l1*plant_m2*sin_q2*x10 - q2dot*x8*x9;
+      const double c_2 = x11*x8;
+      const double G_1 = plant_d1*plant_g*plant_m1*sin_q1 + plant_g*plant_m2*x13 + x12;
+      const double G_2 = -x12;
+      const double cc_1 = ctrl_d2*ctrl_l1*ctrl_m2*sin_q2*x10 - q2dot*x14*x9;
+      const double cc_2 = x11*x14;
+      const double Gc_1 = ctrl_d1*ctrl_m1*x15 + x15*x4 + x16;
+      const double Gc_2 = -x16;
       const double M_D1 = M1_1;
       const double M_iD1 = 1.0/M_D1;
       const double M_U2_1 = M1_2;
       const double M_L2_1 = M_U2_1*M_iD1;
       const double M_D2 = M2_2 - M_L2_1*M_U2_1;
       const double M_iD2 = 1.0/M_D2;
-      const double r_do1 = x8;
-      const double x16 = Mc1_1*x12 + Mc1_2*x13 - 2*q1dot*q2dot*x15 - r_do1 + x14*x5;
-      const double x17 = ctrl_d1*ctrl_m1*x9 + x11 + x16 + x4*x9;
-      const double x18 = -fmin(fmax(x17, -tau_max1), tau_max1);
-      const double excess1 = x17 + x18;
-      const double M_y0_1 = -friction_b1*q1dot + on*(tau_load1 + x23*(cos_q1*plant_l1 + x22) + x25*(x19 + x24)) - plant_d1*plant_g*plant_m1*sin_q1 + 2*plant_d2*plant_l1*plant_m2*q1dot*q2dot*sin_q2 - plant_g*plant_m2*x19 - x1*x14 - x18 - x20 - ((friction_fc1 == 0) ? (
+      const double r_do1 = x17;
+      const double x20 = Mc1_1*x18 + Mc1_2*x19 + cc_1 - r_do1;
+      const double x21 = Gc_1 + x20;
+      const double x22 = fmin(fmax(x21, -tau_max1), tau_max1);
+      const double x23 = -x22;
+      const double excess1 = x21 + x23;
+      const double M_y0_1 = -G_1 - c_1 - friction_b1*q1dot + on*x29 - x23 - ((friction_fc1 == 0) ? (
          0
       )
       : (
-         friction_fc1*tanh(q1dot*x21)
+         friction_fc1*tanh(q1dot*x24)
       ));
-      const double r_do2 = x26;
-      const double x27 = -r_do2;
-      const double x29 = Mc1_2*x12 + Mc2_2*x13 + x27 + x28*x5;
-      const double x30 = -x11 + x29;
-      const double x31 = -fmin(fmax(x30, -tau_max2), tau_max2);
-      const double excess2 = x30 + x31;
-      const double M_y0_2 = -M_L2_1*M_y0_1 - friction_b2*q2dot + on*(tau_load2 - x22*x23 - x24*x25) - x1*x28 + x20 - x31 - ((friction_fc2 == 0) ? (
+      const double r_do2 = x30;
+      const double x31 = -r_do2;
+      const double x32 = Mc1_2*x18 + Mc2_2*x19 + cc_2 + x31;
+      const double x33 = Gc_2 + x32;
+      const double x34 = fmin(fmax(x33, -tau_max2), tau_max2);
+      const double x35 = -x34;
+      const double excess2 = x33 + x35;
+      const double M_y0_2 = -G_2 - M_L2_1*M_y0_1 - c_2 - friction_b2*q2dot + on*x36 - x35 - ((friction_fc2 == 0) ? (
          0
       )
       : (
-         friction_fc2*tanh(q2dot*x21)
+         friction_fc2*tanh(q2dot*x24)
       ));
       const double M_x0_2 = M_iD2*M_y0_2;
       const double M_x0_1 = -M_L2_1*M_x0_2 + M_iD1*M_y0_1;
@@ -1434,8 +1630,8 @@ void exo2_lanes_do_full_state_momentum_lagrangian_x(double t, const double * res
       dx[EXO_LANES + l] = M_x0_1;
       dx[2*EXO_LANES + l] = q2dot;
       dx[3*EXO_LANES + l] = M_x0_2;
-      dx[4*EXO_LANES + l] = -excess1 + x16 + x8;
-      dx[5*EXO_LANES + l] = -excess2 + q1dot*(ctrl_d2*ctrl_l1*ctrl_m2*q2dot*sin_q2 - q1dot*x15) + x26 + x29;
+      dx[4*EXO_LANES + l] = -excess1 + x17 + x20;
+      dx[5*EXO_LANES + l] = -excess2 + q1dot*(ctrl_d2*ctrl_l1*ctrl_m2*q2dot*sin_q2 - q1dot*x14) + x30 + x32;
    }
 }
 
@@ -1481,49 +1677,64 @@ void exo2_lanes_do_full_state_momentum_paper(double t, const double * restrict s
       const double x5 = ctrl_d2*x4;
       const double x6 = cos_q2*x5;
       const double x7 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
-      const double x9 = plant_l2*(cos_q1*cos_q2 + sin_q1*sin_q2);
-      const double x10 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
-      const double x11 = plant_l1*sin_q1;
-      const double x12 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-      const double x13 = plant_l2*x12;
-      const double x14 = k12*(q1 - q1dot*r12) + k22*(q2 - q2dot*r22);
+      const double x8 = sin_q2*x1;
+      const double x9 = 2*q1dot;
+      const double x10 = q2dot*q2dot;
+      const double x11 = q1dot*q1dot;
+      const double x13 = plant_l1*sin_q1;
+      const double x14 = sin_q2*x5;
       const double x15 = ctrl_g*sin_q1;
-      const double x16 = sin_q2*(q2dot*q2dot);
-      const double x17 = 2*q1dot;
-      const double x18 = -kd1*(-q1d_dot + q1dot) - kp1*(q1 - q1d) + q1d_ddot;
-      const double x19 = -kd2*(-q2d_dot + q2dot) - kp2*(q2 - q2d) + q2d_ddot;
-      const double x20 = sin_q2*x5;
-      const double x22 = ctrl_d2*ctrl_g*ctrl_m2*x12 - plant_g*x0*x12;
-      const double x25 = sin_q2*(q1dot*q1dot);
+      const double x19 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
+      const double x20 = k12*(q1 - q1dot*r12) + k22*(q2 - q2dot*r22);
+      const double x23 = -kd1*(-q1d_dot + q1dot) - kp1*(q1 - q1d) + q1d_ddot;
+      const double x24 = -kd2*(-q2d_dot + q2dot) - kp2*(q2 - q2d) + q2d_ddot;
+      const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
+      const double x12 = plant_g*sin_q1_m_q2*x0;
+      const double x16 = ctrl_d2*ctrl_g*ctrl_m2*sin_q1_m_q2;
+      const double x21 = plant_l2*sin_q1_m_q2;
+      const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
+      const double x18 = cos_q1_m_q2*plant_l2;
+      const double x22 = on*(tau_load1 + x19*(cos_q1*plant_l1 + x18) + x20*(x13 + x21));
+      const double x29 = on*(tau_load2 - x18*x19 - x20*x21);
       const double M1_1 = plant_I1 + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + 2*x2 + x3;
       const double M1_2 = x2 + x3;
       const double M2_2 = x3;
       const double Mc1_1 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + 2*x6 + x7;
       const double Mc1_2 = x6 + x7;
-      const double x8 = alpha1*(Mc1_1*q1dot + Mc1_2*q2dot - xi1);
+      const double x17 = alpha1*(Mc1_1*q1dot + Mc1_2*q2dot - xi1);
       const double Mc2_2 = x7;
-      const double x23 = alpha2*(Mc1_2*q1dot + Mc2_2*q2dot - xi2);
+      const double x27 = alpha2*(Mc1_2*q1dot + Mc2_2*q2dot - xi2);
+      const double c_1 = plant_d2*plant_l1*plant_m2*sin_q2*x10 - q2dot*x8*x9;
+      const double c_2 = x11*x8;
+      const double G_1 = plant_d1*plant_g*plant_m1*sin_q1 + plant_g*plant_m2*x13 + x12;
+      const double G_2 = x12;
+      const double cc_1 = ctrl_d2*ctrl_l1*ctrl_m2*sin_q2*x10 - q2dot*x14*x9;
+      const double cc_2 = x11*x14;
+      const double Gc_1 = ctrl_d1*ctrl_m1*x15 + x15*x4 + x16;
+      const double Gc_2 = x16;
       const double M_D1 = M1_1;
       const double M_iD1 = 1.0/M_D1;
       const double M_U2_1 = M1_2;
       const double M_L2_1 = M_U2_1*M_iD1;
       const double M_D2 = M2_2 - M_L2_1*M_U2_1;
       const double M_iD2 = 1.0/M_D2;
-      const double r_do1 = x8;
-      const double x21 = Mc1_1*x18 + Mc1_2*x19 - q2dot*x17*x20 - r_do1 + x16*x5;
-      const double M_y0_1 = ctrl_d1*ctrl_m1*x15 + on*(tau_load1 + x10*(cos_q1*plant_l1 + x9) + x14*(x11 + x13)) - plant_d1*plant_g*plant_m1*sin_q1 - plant_g*plant_m2*x11 + q2dot*sin_q2*x1*x17 - x1*x16 + x15*x4 + x21 + x22;
-      const double r_do2 = x23;
-      const double x24 = -r_do2;
-      const double x26 = Mc1_2*x18 + Mc2_2*x19 + x24 + x25*x5;
-      const double M_y0_2 = -M_L2_1*M_y0_1 + on*(tau_load2 - x10*x9 - x13*x14) - x1*x25 + x22 + x26;
+      const double r_do1 = x17;
+      const double x25 = Mc1_1*x23 + Mc1_2*x24 + cc_1 - r_do1;
+      const double x26 = Gc_1 + x25;
+      const double M_y0_1 = -G_1 - c_1 + x22 + x26;
+      const double r_do2 = x27;
+      const double x28 = -r_do2;
+      const double x30 = Mc1_2*x23 + Mc2_2*x24 + cc_2 + x28;
+      const double x31 = Gc_2 + x30;
+      const double M_y0_2 = -G_2 - M_L2_1*M_y0_1 - c_2 + x29 + x31;
       const double M_x0_2 = M_iD2*M_y0_2;
       const double M_x0_1 = -M_L2_1*M_x0_2 + M_iD1*M_y0_1;
       dx[l] = q1dot;
       dx[EXO_LANES + l] = M_x0_1;
       dx[2*EXO_LANES + l] = q2dot;
       dx[3*EXO_LANES + l] = M_x0_2;
-      dx[4*EXO_LANES + l] = x21 + x8;
-      dx[5*EXO_LANES + l] = q1dot*(ctrl_d2*ctrl_l1*ctrl_m2*q2dot*sin_q2 - q1dot*x20) + x23 + x26;
+      dx[4*EXO_LANES + l] = x17 + x25;
+      dx[5*EXO_LANES + l] = q1dot*(ctrl_d2*ctrl_l1*ctrl_m2*q2dot*sin_q2 - q1dot*x14) + x27 + x30;
    }
 }
 
@@ -1573,57 +1784,72 @@ void exo2_lanes_do_full_state_momentum_paper_x(double t, const double * restrict
       const double x5 = ctrl_d2*x4;
       const double x6 = cos_q2*x5;
       const double x7 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
-      const double x9 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-      const double x10 = ctrl_d2*ctrl_g*ctrl_m2*x9;
-      const double x11 = ctrl_g*sin_q1;
-      const double x12 = -kd1*(-q1d_dot + q1dot) - kp1*(q1 - q1d) + q1d_ddot;
-      const double x13 = -kd2*(-q2d_dot + q2dot) - kp2*(q2 - q2d) + q2d_ddot;
-      const double x14 = sin_q2*(q2dot*q2dot);
-      const double x15 = sin_q2*x5;
-      const double x19 = plant_l1*sin_q1;
-      const double x20 = plant_g*x0*x9;
-      const double x21 = 1.0/friction_eps;
-      const double x22 = plant_l2*(cos_q1*cos_q2 + sin_q1*sin_q2);
-      const double x23 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
-      const double x24 = plant_l2*x9;
-      const double x25 = k12*(q1 - q1dot*r12) + k22*(q2 - q2dot*r22);
-      const double x28 = sin_q2*(q1dot*q1dot);
+      const double x8 = sin_q2*x1;
+      const double x9 = 2*q1dot;
+      const double x10 = q2dot*q2dot;
+      const double x11 = q1dot*q1dot;
+      const double x13 = plant_l1*sin_q1;
+      const double x14 = sin_q2*x5;
+      const double x15 = ctrl_g*sin_q1;
+      const double x18 = -kd1*(-q1d_dot + q1dot) - kp1*(q1 - q1d) + q1d_ddot;
+      const double x19 = -kd2*(-q2d_dot + q2dot) - kp2*(q2 - q2d) + q2d_ddot;
+      const double x24 = 1.0/friction_eps;
+      const double x26 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
+      const double x27 = k12*(q1 - q1dot*r12) + k22*(q2 - q2dot*r22);
+      const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
+      const double x12 = plant_g*sin_q1_m_q2*x0;
+      const double x16 = ctrl_d2*ctrl_g*ctrl_m2*sin_q1_m_q2;
+      const double x28 = plant_l2*sin_q1_m_q2;
+      const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
+      const double x25 = cos_q1_m_q2*plant_l2;
+      const double x29 = tau_load1 + x26*(cos_q1*plant_l1 + x25) + x27*(x13 + x28);
+      const double x36 = tau_load2 - x25*x26 - x27*x28;
       const double M1_1 = plant_I1 + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + 2*x2 + x3;
       const double M1_2 = x2 + x3;
       const double M2_2 = x3;
       const double Mc1_1 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + 2*x6 + x7;
       const double Mc1_2 = x6 + x7;
-      const double x8 = alpha1*(Mc1_1*q1dot + Mc1_2*q2dot - xi1);
+      const double x17 = alpha1*(Mc1_1*q1dot + Mc1_2*q2dot - xi1);
       const double Mc2_2 = x7;
-      const double x26 = alpha2*(Mc1_2*q1dot + Mc2_2*q2dot - xi2);
+      const double x30 = alpha2*(Mc1_2*q1dot + Mc2_2*q2dot - xi2);
+      const double c_1 = plant_d2*plant_l1*plant_m2*sin_q2*x10 - q2dot*x8*x9;
+      const double c_2 = x11*x8;
+      const double G_1 = plant_d1*plant_g*plant_m1*sin_q1 + plant_g*plant_m2*x13 + x12;
+      const double G_2 = x12;
+      const double cc_1 = ctrl_d2*ctrl_l1*ctrl_m2*sin_q2*x10 - q2dot*x14*x9;
+      const double cc_2 = x11*x14;
+      const double Gc_1 = ctrl_d1*ctrl_m1*x15 + x15*x4 + x16;
+      const double Gc_2 = x16;
       const double M_D1 = M1_1;
       const double M_iD1 = 1.0/M_D1;
       const double M_U2_1 = M1_2;
       const double M_L2_1 = M_U2_1*M_iD1;
       const double M_D2 = M2_2 - M_L2_1*M_U2_1;
       const double M_iD2 = 1.0/M_D2;
-      const double r_do1 = x8;
-      const double x16 = Mc1_1*x12 + Mc1_2*x13 - 2*q1dot*q2dot*x15 - r_do1 + x14*x5;
-      const double x17 = ctrl_d1*ctrl_m1*x11 + x10 + x11*x4 + x16;
-      const double x18 = -fmin(fmax(x17, -tau_max1), tau_max1);
-      const double excess1 = x17 + x18;
-      const double M_y0_1 = -friction_b1*q1dot + on*(tau_load1 + x23*(cos_q1*plant_l1 + x22) + x25*(x19 + x24)) - plant_d1*plant_g*plant_m1*sin_q1 + 2*plant_d2*plant_l1*plant_m2*q1dot*q2dot*sin_q2 - plant_g*plant_m2*x19 - x1*x14 - x18 - x20 - ((friction_fc1 == 0) ? (
+      const double r_do1 = x17;
+      const double x20 = Mc1_1*x18 + Mc1_2*x19 + cc_1 - r_do1;
+      const double x21 = Gc_1 + x20;
+      const double x22 = fmin(fmax(x21, -tau_max1), tau_max1);
+      const double x23 = -x22;
+      const double excess1 = x21 + x23;
+      const double M_y0_1 = -G_1 - c_1 - friction_b1*q1dot + on*x29 - x23 - ((friction_fc1 == 0) ? (
          0
       )
       : (
-         friction_fc1*tanh(q1dot*x21)
+         friction_fc1*tanh(q1dot*x24)
       ));
-      const double r_do2 = x26;
-      const double x27 = -r_do2;
-      const double x29 = Mc1_2*x12 + Mc2_2*x13 + x27 + x28*x5;
-      const double x30 = x10 + x29;
-      const double x31 = -fmin(fmax(x30, -tau_max2), tau_max2);
-      const double excess2 = x30 + x31;
-      const double M_y0_2 = -M_L2_1*M_y0_1 - friction_b2*q2dot + on*(tau_load2 - x22*x23 - x24*x25) - x1*x28 - x20 - x31 - ((friction_fc2 == 0) ? (
+      const double r_do2 = x30;
+      const double x31 = -r_do2;
+      const double x32 = Mc1_2*x18 + Mc2_2*x19 + cc_2 + x31;
+      const double x33 = Gc_2 + x32;
+      const double x34 = fmin(fmax(x33, -tau_max2), tau_max2);
+      const double x35 = -x34;
+      const double excess2 = x33 + x35;
+      const double M_y0_2 = -G_2 - M_L2_1*M_y0_1 - c_2 - friction_b2*q2dot + on*x36 - x35 - ((friction_fc2 == 0) ? (
          0
       )
       : (
-         friction_fc2*tanh(q2dot*x21)
+         friction_fc2*tanh(q2dot*x24)
       ));
       const double M_x0_2 = M_iD2*M_y0_2;
       const double M_x0_1 = -M_L2_1*M_x0_2 + M_iD1*M_y0_1;
@@ -1631,8 +1857,8 @@ void exo2_lanes_do_full_state_momentum_paper_x(double t, const double * restrict
       dx[EXO_LANES + l] = M_x0_1;
       dx[2*EXO_LANES + l] = q2dot;
       dx[3*EXO_LANES + l] = M_x0_2;
-      dx[4*EXO_LANES + l] = -excess1 + x16 + x8;
-      dx[5*EXO_LANES + l] = -excess2 + q1dot*(ctrl_d2*ctrl_l1*ctrl_m2*q2dot*sin_q2 - q1dot*x15) + x26 + x29;
+      dx[4*EXO_LANES + l] = -excess1 + x17 + x20;
+      dx[5*EXO_LANES + l] = -excess2 + q1dot*(ctrl_d2*ctrl_l1*ctrl_m2*q2dot*sin_q2 - q1dot*x14) + x30 + x32;
    }
 }
 
@@ -1684,37 +1910,49 @@ void exo2_lanes_hgo_do_momentum_lagrangian(double t, const double * restrict sta
       const double x5 = ctrl_d2*x4;
       const double x6 = cos_qhat2*x5;
       const double x7 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
-      const double x9 = plant_l2*(cos_q1*cos_q2 + sin_q1*sin_q2);
-      const double x10 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
-      const double x11 = plant_l1*sin_q1;
-      const double x12 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-      const double x13 = plant_l2*x12;
-      const double x14 = k12*(q1 - q1dot*r12) + k22*(q2 - q2dot*r22);
-      const double x15 = ctrl_g*sin_qhat1;
-      const double x16 = ctrl_d2*ctrl_g*ctrl_m2*(-cos_qhat1*sin_qhat2 + cos_qhat2*sin_qhat1);
-      const double x17 = plant_g*x0*x12;
-      const double x18 = sin_q2*x1;
-      const double x20 = -what1;
-      const double x21 = kd1*(-q1d_dot - x20);
-      const double x22 = -qhat1;
-      const double x23 = kp1*(-q1d - x22);
-      const double x24 = q1d_ddot - x21 - x23;
-      const double x25 = -what2;
-      const double x26 = kd2*(-q2d_dot - x25);
-      const double x27 = -qhat2;
-      const double x28 = kp2*(-q2d - x27);
-      const double x29 = q2d_ddot - x26 - x28;
-      const double x30 = sin_qhat2*x5;
-      const double x35 = -q1 - x22;
-      const double x36 = -q2 - x27;
+      const double x8 = sin_q2*x1;
+      const double x10 = plant_l1*sin_q1;
+      const double x11 = sin_qhat2*x5;
+      const double x12 = ctrl_g*sin_qhat1;
+      const double x16 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
+      const double x17 = k12*(q1 - q1dot*r12) + k22*(q2 - q2dot*r22);
+      const double x21 = -what1;
+      const double x22 = kd1*(-q1d_dot - x21);
+      const double x23 = -qhat1;
+      const double x24 = kp1*(-q1d - x23);
+      const double x25 = q1d_ddot - x22 - x24;
+      const double x26 = -what2;
+      const double x27 = kd2*(-q2d_dot - x26);
+      const double x28 = -qhat2;
+      const double x29 = kp2*(-q2d - x28);
+      const double x30 = q2d_ddot - x27 - x29;
+      const double x38 = -q1 - x23;
+      const double x39 = -q2 - x28;
+      const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
+      const double x9 = plant_g*sin_q1_m_q2*x0;
+      const double x18 = plant_l2*sin_q1_m_q2;
+      const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
+      const double x15 = cos_q1_m_q2*plant_l2;
+      const double x19 = on*(tau_load1 + x16*(cos_q1*plant_l1 + x15) + x17*(x10 + x18));
+      const double x35 = on*(tau_load2 - x15*x16 - x17*x18);
+      const double sin_qhat1_m_qhat2 = -cos_qhat1*sin_qhat2 + cos_qhat2*sin_qhat1;
+      const double x13 = ctrl_d2*ctrl_g*ctrl_m2*sin_qhat1_m_qhat2;
       const double M1_1 = plant_I1 + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + 2*x2 + x3;
       const double M1_2 = -x2 - x3;
       const double M2_2 = x3;
       const double Mc1_1 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + 2*x6 + x7;
       const double Mc1_2 = -x6 - x7;
-      const double x8 = alpha1*(Mc1_1*what1 + Mc1_2*what2 - xi1);
+      const double x14 = alpha1*(Mc1_1*what1 + Mc1_2*what2 - xi1);
       const double Mc2_2 = x7;
-      const double x32 = alpha2*(Mc1_2*what1 + Mc2_2*what2 - xi2);
+      const double x33 = alpha2*(Mc1_2*what1 + Mc2_2*what2 - xi2);
+      const double c_1 = plant_d2*plant_l1*plant_m2*sin_q2*(q2dot*q2dot) - 2*q1dot*q2dot*x8;
+      const double c_2 = x8*(q1dot*q1dot);
+      const double G_1 = plant_d1*plant_g*plant_m1*sin_q1 + plant_g*plant_m2*x10 + x9;
+      const double G_2 = -x9;
+      const double cc_1 = ctrl_d2*ctrl_l1*ctrl_m2*sin_qhat2*(what2*what2) - 2*what1*what2*x11;
+      const double cc_2 = x11*(what1*what1);
+      const double Gc_1 = ctrl_d1*ctrl_m1*x12 + x12*x4 + x13;
+      const double Gc_2 = -x13;
       const double Mc_D1 = Mc1_1;
       const double Mc_iD1 = 1.0/Mc_D1;
       const double Mc_U2_1 = Mc1_2;
@@ -1727,18 +1965,20 @@ void exo2_lanes_hgo_do_momentum_lagrangian(double t, const double * restrict sta
       const double M_L2_1 = M_U2_1*M_iD1;
       const double M_D2 = M2_2 - M_L2_1*M_U2_1;
       const double M_iD2 = 1.0/M_D2;
-      const double r_do1 = x8;
-      const double x19 = -r_do1;
-      const double x31 = Mc1_1*x24 + Mc1_2*x29 - 2*what1*what2*x30 + x19 + x30*(what2*what2);
-      const double M_y0_1 = ctrl_d1*ctrl_m1*x15 + on*(tau_load1 + x10*(cos_q1*plant_l1 + x9) + x14*(x11 + x13)) - plant_d1*plant_g*plant_m1*sin_q1 - plant_g*plant_m2*x11 + 2*q1dot*q2dot*x18 + x15*x4 + x16 - x17 - x18*q2dot*q2dot + x31;
-      const double Mc_y1_1 = x19;
-      const double r_do2 = x32;
-      const double x33 = -r_do2;
-      const double x34 = Mc1_2*x24 + Mc2_2*x29 + x30*(what1*what1) + x33;
-      const double Mc_y0_2 = -Mc_L2_1*r_do1 - x33;
+      const double r_do1 = x14;
+      const double x20 = -r_do1;
+      const double x31 = Mc1_1*x25 + Mc1_2*x30 + cc_1 + x20;
+      const double x32 = Gc_1 + x31;
+      const double M_y0_1 = -G_1 - c_1 + x19 + x32;
+      const double Mc_y1_1 = x20;
+      const double r_do2 = x33;
+      const double x34 = -r_do2;
+      const double x36 = Mc1_2*x25 + Mc2_2*x30 + cc_2 + x34;
+      const double x37 = Gc_2 + x36;
+      const double Mc_y0_2 = -Mc_L2_1*r_do1 - x34;
       const double Mc_x0_2 = Mc_iD2*Mc_y0_2;
       const double Mc_x0_1 = -Mc_L2_1*Mc_x0_2 + Mc_iD1*r_do1;
-      const double M_y0_2 = -M_L2_1*M_y0_1 + on*(tau_load2 - x10*x9 - x13*x14) - x16 + x17 - x18*q1dot*q1dot + x34;
+      const double M_y0_2 = -G_2 - M_L2_1*M_y0_1 - c_2 + x35 + x37;
       const double M_x0_2 = M_iD2*M_y0_2;
       const double M_x0_1 = -M_L2_1*M_x0_2 + M_iD1*M_y0_1;
       const double Mc_y1_2 = -Mc_L2_1*Mc_y1_1 - r_do2;
@@ -1748,12 +1988,12 @@ void exo2_lanes_hgo_do_momentum_lagrangian(double t, const double * restrict sta
       dx[EXO_LANES + l] = M_x0_1;
       dx[2*EXO_LANES + l] = q2dot;
       dx[3*EXO_LANES + l] = M_x0_2;
-      dx[4*EXO_LANES + l] = -2*theta1*x35 - x20;
-      dx[5*EXO_LANES + l] = Mc_x0_1*hgo_uses_tauhat + Mc_x1_1 + q1d_ddot - x21 - x23 - x35*theta1*theta1;
-      dx[6*EXO_LANES + l] = -2*theta2*x36 - x25;
-      dx[7*EXO_LANES + l] = Mc_x0_2*hgo_uses_tauhat + Mc_x1_2 + q2d_ddot - x26 - x28 - x36*theta2*theta2;
-      dx[8*EXO_LANES + l] = x31 + x8;
-      dx[9*EXO_LANES + l] = what1*(ctrl_d2*ctrl_l1*ctrl_m2*sin_qhat2*what2 - what1*x30) + x32 + x34;
+      dx[4*EXO_LANES + l] = -2*theta1*x38 - x21;
+      dx[5*EXO_LANES + l] = Mc_x0_1*hgo_uses_tauhat + Mc_x1_1 + q1d_ddot - x22 - x24 - x38*theta1*theta1;
+      dx[6*EXO_LANES + l] = -2*theta2*x39 - x26;
+      dx[7*EXO_LANES + l] = Mc_x0_2*hgo_uses_tauhat + Mc_x1_2 + q2d_ddot - x27 - x29 - x39*theta2*theta2;
+      dx[8*EXO_LANES + l] = x14 + x31;
+      dx[9*EXO_LANES + l] = what1*(ctrl_d2*ctrl_l1*ctrl_m2*sin_qhat2*what2 - what1*x11) + x33 + x36;
    }
 }
 
@@ -1809,38 +2049,50 @@ void exo2_lanes_hgo_do_momentum_lagrangian_x(double t, const double * restrict s
       const double x5 = ctrl_d2*x4;
       const double x6 = cos_qhat2*x5;
       const double x7 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
-      const double x9 = ctrl_g*sin_qhat1;
-      const double x10 = ctrl_d2*ctrl_g*ctrl_m2*(-cos_qhat1*sin_qhat2 + cos_qhat2*sin_qhat1);
-      const double x11 = -what1;
-      const double x12 = kd1*(-q1d_dot - x11);
-      const double x13 = -qhat1;
-      const double x14 = kp1*(-q1d - x13);
-      const double x15 = q1d_ddot - x12 - x14;
-      const double x16 = -what2;
-      const double x17 = kd2*(-q2d_dot - x16);
-      const double x18 = -qhat2;
-      const double x19 = kp2*(-q2d - x18);
-      const double x20 = q2d_ddot - x17 - x19;
-      const double x21 = sin_qhat2*x5;
-      const double x25 = plant_l1*sin_q1;
-      const double x26 = sin_q2*x1;
-      const double x27 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-      const double x28 = plant_g*x0*x27;
+      const double x8 = sin_q2*x1;
+      const double x10 = plant_l1*sin_q1;
+      const double x11 = sin_qhat2*x5;
+      const double x12 = ctrl_g*sin_qhat1;
+      const double x15 = -what1;
+      const double x16 = kd1*(-q1d_dot - x15);
+      const double x17 = -qhat1;
+      const double x18 = kp1*(-q1d - x17);
+      const double x19 = q1d_ddot - x16 - x18;
+      const double x20 = -what2;
+      const double x21 = kd2*(-q2d_dot - x20);
+      const double x22 = -qhat2;
+      const double x23 = kp2*(-q2d - x22);
+      const double x24 = q2d_ddot - x21 - x23;
       const double x29 = 1.0/friction_eps;
-      const double x30 = plant_l2*(cos_q1*cos_q2 + sin_q1*sin_q2);
       const double x31 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
-      const double x32 = plant_l2*x27;
-      const double x33 = k12*(q1 - q1dot*r12) + k22*(q2 - q2dot*r22);
-      const double x39 = -q1 - x13;
-      const double x40 = -q2 - x18;
+      const double x32 = k12*(q1 - q1dot*r12) + k22*(q2 - q2dot*r22);
+      const double x42 = -q1 - x17;
+      const double x43 = -q2 - x22;
+      const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
+      const double x9 = plant_g*sin_q1_m_q2*x0;
+      const double x33 = plant_l2*sin_q1_m_q2;
+      const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
+      const double x30 = cos_q1_m_q2*plant_l2;
+      const double x34 = tau_load1 + x31*(cos_q1*plant_l1 + x30) + x32*(x10 + x33);
+      const double x41 = tau_load2 - x30*x31 - x32*x33;
+      const double sin_qhat1_m_qhat2 = -cos_qhat1*sin_qhat2 + cos_qhat2*sin_qhat1;
+      const double x13 = ctrl_d2*ctrl_g*ctrl_m2*sin_qhat1_m_qhat2;
       const double M1_1 = plant_I1 + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + 2*x2 + x3;
       const double M1_2 = -x2 - x3;
       const double M2_2 = x3;
       const double Mc1_1 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + 2*x6 + x7;
       const double Mc1_2 = -x6 - x7;
-      const double x8 = alpha1*(Mc1_1*what1 + Mc1_2*what2 - xi1);
+      const double x14 = alpha1*(Mc1_1*what1 + Mc1_2*what2 - xi1);
       const double Mc2_2 = x7;
-      const double x34 = alpha2*(Mc1_2*what1 + Mc2_2*what2 - xi2);
+      const double x35 = alpha2*(Mc1_2*what1 + Mc2_2*what2 - xi2);
+      const double c_1 = plant_d2*plant_l1*plant_m2*sin_q2*(q2dot*q2dot) - 2*q1dot*q2dot*x8;
+      const double c_2 = x8*(q1dot*q1dot);
+      const double G_1 = plant_d1*plant_g*plant_m1*sin_q1 + plant_g*plant_m2*x10 + x9;
+      const double G_2 = -x9;
+      const double cc_1 = ctrl_d2*ctrl_l1*ctrl_m2*sin_qhat2*(what2*what2) - 2*what1*what2*x11;
+      const double cc_2 = x11*(what1*what1);
+      const double Gc_1 = ctrl_d1*ctrl_m1*x12 + x12*x4 + x13;
+      const double Gc_2 = -x13;
       const double Mc_D1 = Mc1_1;
       const double Mc_iD1 = 1.0/Mc_D1;
       const double Mc_U2_1 = Mc1_2;
@@ -1853,28 +2105,30 @@ void exo2_lanes_hgo_do_momentum_lagrangian_x(double t, const double * restrict s
       const double M_L2_1 = M_U2_1*M_iD1;
       const double M_D2 = M2_2 - M_L2_1*M_U2_1;
       const double M_iD2 = 1.0/M_D2;
-      const double r_do1 = x8;
-      const double x22 = Mc1_1*x15 + Mc1_2*x20 - r_do1 - 2*what1*what2*x21 + x21*(what2*what2);
-      const double x23 = ctrl_d1*ctrl_m1*x9 + x10 + x22 + x4*x9;
-      const double x24 = -fmin(fmax(x23, -tau_max1), tau_max1);
-      const double excess1 = x23 + x24;
-      const double M_y0_1 = -friction_b1*q1dot + on*(tau_load1 + x31*(cos_q1*plant_l1 + x30) + x33*(x25 + x32)) - plant_d1*plant_g*plant_m1*sin_q1 + 2*plant_d2*plant_l1*plant_m2*q1dot*q2dot*sin_q2 - plant_g*plant_m2*x25 - x24 - x26*q2dot*q2dot - x28 - ((friction_fc1 == 0) ? (
+      const double r_do1 = x14;
+      const double x25 = Mc1_1*x19 + Mc1_2*x24 + cc_1 - r_do1;
+      const double x26 = Gc_1 + x25;
+      const double x27 = fmin(fmax(x26, -tau_max1), tau_max1);
+      const double x28 = -x27;
+      const double excess1 = x26 + x28;
+      const double M_y0_1 = -G_1 - c_1 - friction_b1*q1dot + on*x34 - x28 - ((friction_fc1 == 0) ? (
          0
       )
       : (
          friction_fc1*tanh(q1dot*x29)
       ));
       const double Mc_y1_1 = -excess1 - r_do1;
-      const double r_do2 = x34;
-      const double x35 = -r_do2;
-      const double x36 = Mc1_2*x15 + Mc2_2*x20 + x21*(what1*what1) + x35;
-      const double x37 = -x10 + x36;
-      const double x38 = -fmin(fmax(x37, -tau_max2), tau_max2);
-      const double Mc_y0_2 = -Mc_L2_1*r_do1 - x35;
+      const double r_do2 = x35;
+      const double x36 = -r_do2;
+      const double x37 = Mc1_2*x19 + Mc2_2*x24 + cc_2 + x36;
+      const double x38 = Gc_2 + x37;
+      const double x39 = fmin(fmax(x38, -tau_max2), tau_max2);
+      const double x40 = -x39;
+      const double Mc_y0_2 = -Mc_L2_1*r_do1 - x36;
       const double Mc_x0_2 = Mc_iD2*Mc_y0_2;
       const double Mc_x0_1 = -Mc_L2_1*Mc_x0_2 + Mc_iD1*r_do1;
-      const double excess2 = x37 + x38;
-      const double M_y0_2 = -M_L2_1*M_y0_1 - friction_b2*q2dot + on*(tau_load2 - x30*x31 - x32*x33) - x26*q1dot*q1dot + x28 - x38 - ((friction_fc2 == 0) ? (
+      const double excess2 = x38 + x40;
+      const double M_y0_2 = -G_2 - M_L2_1*M_y0_1 - c_2 - friction_b2*q2dot + on*x41 - x40 - ((friction_fc2 == 0) ? (
          0
       )
       : (
@@ -1889,12 +2143,12 @@ void exo2_lanes_hgo_do_momentum_lagrangian_x(double t, const double * restrict s
       dx[EXO_LANES + l] = M_x0_1;
       dx[2*EXO_LANES + l] = q2dot;
       dx[3*EXO_LANES + l] = M_x0_2;
-      dx[4*EXO_LANES + l] = -2*theta1*x39 - x11;
-      dx[5*EXO_LANES + l] = Mc_x0_1*hgo_uses_tauhat + Mc_x1_1 + q1d_ddot - x12 - x14 - x39*theta1*theta1;
-      dx[6*EXO_LANES + l] = -2*theta2*x40 - x16;
-      dx[7*EXO_LANES + l] = Mc_x0_2*hgo_uses_tauhat + Mc_x1_2 + q2d_ddot - x17 - x19 - x40*theta2*theta2;
-      dx[8*EXO_LANES + l] = -excess1 + x22 + x8;
-      dx[9*EXO_LANES + l] = -excess2 + what1*(ctrl_d2*ctrl_l1*ctrl_m2*sin_qhat2*what2 - what1*x21) + x34 + x36;
+      dx[4*EXO_LANES + l] = -2*theta1*x42 - x15;
+      dx[5*EXO_LANES + l] = Mc_x0_1*hgo_uses_tauhat + Mc_x1_1 + q1d_ddot - x16 - x18 - x42*theta1*theta1;
+      dx[6*EXO_LANES + l] = -2*theta2*x43 - x20;
+      dx[7*EXO_LANES + l] = Mc_x0_2*hgo_uses_tauhat + Mc_x1_2 + q2d_ddot - x21 - x23 - x43*theta2*theta2;
+      dx[8*EXO_LANES + l] = -excess1 + x14 + x25;
+      dx[9*EXO_LANES + l] = -excess2 + what1*(ctrl_d2*ctrl_l1*ctrl_m2*sin_qhat2*what2 - what1*x11) + x35 + x37;
    }
 }
 
@@ -1946,36 +2200,49 @@ void exo2_lanes_hgo_do_momentum_paper(double t, const double * restrict state, c
       const double x5 = ctrl_d2*x4;
       const double x6 = cos_qhat2*x5;
       const double x7 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
-      const double x9 = plant_l2*(cos_q1*cos_q2 + sin_q1*sin_q2);
-      const double x10 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
-      const double x11 = plant_l1*sin_q1;
-      const double x12 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-      const double x13 = plant_l2*x12;
-      const double x14 = k12*(q1 - q1dot*r12) + k22*(q2 - q2dot*r22);
-      const double x15 = ctrl_g*sin_qhat1;
-      const double x16 = sin_q2*x1;
-      const double x18 = -what1;
-      const double x19 = kd1*(-q1d_dot - x18);
-      const double x20 = -qhat1;
-      const double x21 = kp1*(-q1d - x20);
-      const double x22 = q1d_ddot - x19 - x21;
-      const double x23 = -what2;
-      const double x24 = kd2*(-q2d_dot - x23);
-      const double x25 = -qhat2;
-      const double x26 = kp2*(-q2d - x25);
-      const double x27 = q2d_ddot - x24 - x26;
-      const double x28 = sin_qhat2*x5;
-      const double x30 = ctrl_d2*ctrl_g*ctrl_m2*(-cos_qhat1*sin_qhat2 + cos_qhat2*sin_qhat1) - plant_g*x0*x12;
-      const double x34 = -q1 - x20;
-      const double x35 = -q2 - x25;
+      const double x8 = sin_q2*x1;
+      const double x10 = plant_l1*sin_q1;
+      const double x11 = sin_qhat2*x5;
+      const double x12 = ctrl_g*sin_qhat1;
+      const double x16 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
+      const double x17 = k12*(q1 - q1dot*r12) + k22*(q2 - q2dot*r22);
+      const double x21 = -what1;
+      const double x22 = kd1*(-q1d_dot - x21);
+      const double x23 = -qhat1;
+      const double x24 = kp1*(-q1d - x23);
+      const double x25 = q1d_ddot - x22 - x24;
+      const double x26 = -what2;
+      const double x27 = kd2*(-q2d_dot - x26);
+      const double x28 = -qhat2;
+      const double x29 = kp2*(-q2d - x28);
+      const double x30 = q2d_ddot - x27 - x29;
+      const double x38 = -q1 - x23;
+      const double x39 = -q2 - x28;
+      const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
+      const double x9 = plant_g*sin_q1_m_q2*x0;
+      const double x18 = plant_l2*sin_q1_m_q2;
+      const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
+      const double x15 = cos_q1_m_q2*plant_l2;
+      const double x19 = on*(tau_load1 + x16*(cos_q1*plant_l1 + x15) + x17*(x10 + x18));
+      const double x35 = on*(tau_load2 - x15*x16 - x17*x18);
+      const double sin_qhat1_m_qhat2 = -cos_qhat1*sin_qhat2 + cos_qhat2*sin_qhat1;
+      const double x13 = ctrl_d2*ctrl_g*ctrl_m2*sin_qhat1_m_qhat2;
       const double M1_1 = plant_I1 + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + 2*x2 + x3;
       const double M1_2 = x2 + x3;
       const double M2_2 = x3;
       const double Mc1_1 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + 2*x6 + x7;
       const double Mc1_2 = x6 + x7;
-      const double x8 = alpha1*(Mc1_1*what1 + Mc1_2*what2 - xi1);
+      const double x14 = alpha1*(Mc1_1*what1 + Mc1_2*what2 - xi1);
       const double Mc2_2 = x7;
-      const double x31 = alpha2*(Mc1_2*what1 + Mc2_2*what2 - xi2);
+      const double x33 = alpha2*(Mc1_2*what1 + Mc2_2*what2 - xi2);
+      const double c_1 = plant_d2*plant_l1*plant_m2*sin_q2*(q2dot*q2dot) - 2*q1dot*q2dot*x8;
+      const double c_2 = x8*(q1dot*q1dot);
+      const double G_1 = plant_d1*plant_g*plant_m1*sin_q1 + plant_g*plant_m2*x10 + x9;
+      const double G_2 = x9;
+      const double cc_1 = ctrl_d2*ctrl_l1*ctrl_m2*sin_qhat2*(what2*what2) - 2*what1*what2*x11;
+      const double cc_2 = x11*(what1*what1);
+      const double Gc_1 = ctrl_d1*ctrl_m1*x12 + x12*x4 + x13;
+      const double Gc_2 = x13;
       const double Mc_D1 = Mc1_1;
       const double Mc_iD1 = 1.0/Mc_D1;
       const double Mc_U2_1 = Mc1_2;
@@ -1988,18 +2255,20 @@ void exo2_lanes_hgo_do_momentum_paper(double t, const double * restrict state, c
       const double M_L2_1 = M_U2_1*M_iD1;
       const double M_D2 = M2_2 - M_L2_1*M_U2_1;
       const double M_iD2 = 1.0/M_D2;
-      const double r_do1 = x8;
-      const double x17 = -r_do1;
-      const double x29 = Mc1_1*x22 + Mc1_2*x27 - 2*what1*what2*x28 + x17 + x28*(what2*what2);
-      const double M_y0_1 = ctrl_d1*ctrl_m1*x15 + on*(tau_load1 + x10*(cos_q1*plant_l1 + x9) + x14*(x11 + x13)) - plant_d1*plant_g*plant_m1*sin_q1 - plant_g*plant_m2*x11 + 2*q1dot*q2dot*x16 + x15*x4 - x16*q2dot*q2dot + x29 + x30;
-      const double Mc_y1_1 = x17;
-      const double r_do2 = x31;
-      const double x32 = -r_do2;
-      const double x33 = Mc1_2*x22 + Mc2_2*x27 + x28*(what1*what1) + x32;
-      const double Mc_y0_2 = -Mc_L2_1*r_do1 - x32;
+      const double r_do1 = x14;
+      const double x20 = -r_do1;
+      const double x31 = Mc1_1*x25 + Mc1_2*x30 + cc_1 + x20;
+      const double x32 = Gc_1 + x31;
+      const double M_y0_1 = -G_1 - c_1 + x19 + x32;
+      const double Mc_y1_1 = x20;
+      const double r_do2 = x33;
+      const double x34 = -r_do2;
+      const double x36 = Mc1_2*x25 + Mc2_2*x30 + cc_2 + x34;
+      const double x37 = Gc_2 + x36;
+      const double Mc_y0_2 = -Mc_L2_1*r_do1 - x34;
       const double Mc_x0_2 = Mc_iD2*Mc_y0_2;
       const double Mc_x0_1 = -Mc_L2_1*Mc_x0_2 + Mc_iD1*r_do1;
-      const double M_y0_2 = -M_L2_1*M_y0_1 + on*(tau_load2 - x10*x9 - x13*x14) - x16*q1dot*q1dot + x30 + x33;
+      const double M_y0_2 = -G_2 - M_L2_1*M_y0_1 - c_2 + x35 + x37;
       const double M_x0_2 = M_iD2*M_y0_2;
       const double M_x0_1 = -M_L2_1*M_x0_2 + M_iD1*M_y0_1;
       const double Mc_y1_2 = -Mc_L2_1*Mc_y1_1 - r_do2;
@@ -2009,12 +2278,12 @@ void exo2_lanes_hgo_do_momentum_paper(double t, const double * restrict state, c
       dx[EXO_LANES + l] = M_x0_1;
       dx[2*EXO_LANES + l] = q2dot;
       dx[3*EXO_LANES + l] = M_x0_2;
-      dx[4*EXO_LANES + l] = -2*theta1*x34 - x18;
-      dx[5*EXO_LANES + l] = Mc_x0_1*hgo_uses_tauhat + Mc_x1_1 + q1d_ddot - x19 - x21 - x34*theta1*theta1;
-      dx[6*EXO_LANES + l] = -2*theta2*x35 - x23;
-      dx[7*EXO_LANES + l] = Mc_x0_2*hgo_uses_tauhat + Mc_x1_2 + q2d_ddot - x24 - x26 - x35*theta2*theta2;
-      dx[8*EXO_LANES + l] = x29 + x8;
-      dx[9*EXO_LANES + l] = what1*(ctrl_d2*ctrl_l1*ctrl_m2*sin_qhat2*what2 - what1*x28) + x31 + x33;
+      dx[4*EXO_LANES + l] = -2*theta1*x38 - x21;
+      dx[5*EXO_LANES + l] = Mc_x0_1*hgo_uses_tauhat + Mc_x1_1 + q1d_ddot - x22 - x24 - x38*theta1*theta1;
+      dx[6*EXO_LANES + l] = -2*theta2*x39 - x26;
+      dx[7*EXO_LANES + l] = Mc_x0_2*hgo_uses_tauhat + Mc_x1_2 + q2d_ddot - x27 - x29 - x39*theta2*theta2;
+      dx[8*EXO_LANES + l] = x14 + x31;
+      dx[9*EXO_LANES + l] = what1*(ctrl_d2*ctrl_l1*ctrl_m2*sin_qhat2*what2 - what1*x11) + x33 + x36;
    }
 }
 
@@ -2070,38 +2339,50 @@ void exo2_lanes_hgo_do_momentum_paper_x(double t, const double * restrict state,
       const double x5 = ctrl_d2*x4;
       const double x6 = cos_qhat2*x5;
       const double x7 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
-      const double x9 = ctrl_d2*ctrl_g*ctrl_m2*(-cos_qhat1*sin_qhat2 + cos_qhat2*sin_qhat1);
-      const double x10 = ctrl_g*sin_qhat1;
-      const double x11 = -what1;
-      const double x12 = kd1*(-q1d_dot - x11);
-      const double x13 = -qhat1;
-      const double x14 = kp1*(-q1d - x13);
-      const double x15 = q1d_ddot - x12 - x14;
-      const double x16 = -what2;
-      const double x17 = kd2*(-q2d_dot - x16);
-      const double x18 = -qhat2;
-      const double x19 = kp2*(-q2d - x18);
-      const double x20 = q2d_ddot - x17 - x19;
-      const double x21 = sin_qhat2*x5;
-      const double x25 = plant_l1*sin_q1;
-      const double x26 = sin_q2*x1;
-      const double x27 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-      const double x28 = plant_g*x0*x27;
+      const double x8 = sin_q2*x1;
+      const double x10 = plant_l1*sin_q1;
+      const double x11 = sin_qhat2*x5;
+      const double x12 = ctrl_g*sin_qhat1;
+      const double x15 = -what1;
+      const double x16 = kd1*(-q1d_dot - x15);
+      const double x17 = -qhat1;
+      const double x18 = kp1*(-q1d - x17);
+      const double x19 = q1d_ddot - x16 - x18;
+      const double x20 = -what2;
+      const double x21 = kd2*(-q2d_dot - x20);
+      const double x22 = -qhat2;
+      const double x23 = kp2*(-q2d - x22);
+      const double x24 = q2d_ddot - x21 - x23;
       const double x29 = 1.0/friction_eps;
-      const double x30 = plant_l2*(cos_q1*cos_q2 + sin_q1*sin_q2);
       const double x31 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
-      const double x32 = plant_l2*x27;
-      const double x33 = k12*(q1 - q1dot*r12) + k22*(q2 - q2dot*r22);
-      const double x39 = -q1 - x13;
-      const double x40 = -q2 - x18;
+      const double x32 = k12*(q1 - q1dot*r12) + k22*(q2 - q2dot*r22);
+      const double x42 = -q1 - x17;
+      const double x43 = -q2 - x22;
+      const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
+      const double x9 = plant_g*sin_q1_m_q2*x0;
+      const double x33 = plant_l2*sin_q1_m_q2;
+      const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
+      const double x30 = cos_q1_m_q2*plant_l2;
+      const double x34 = tau_load1 + x31*(cos_q1*plant_l1 + x30) + x32*(x10 + x33);
+      const double x41 = tau_load2 - x30*x31 - x32*x33;
+      const double sin_qhat1_m_qhat2 = -cos_qhat1*sin_qhat2 + cos_qhat2*sin_qhat1;
+      const double x13 = ctrl_d2*ctrl_g*ctrl_m2*sin_qhat1_m_qhat2;
       const double M1_1 = plant_I1 + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + 2*x2 + x3;
       const double M1_2 = x2 + x3;
       const double M2_2 = x3;
       const double Mc1_1 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + 2*x6 + x7;
       const double Mc1_2 = x6 + x7;
-      const double x8 = alpha1*(Mc1_1*what1 + Mc1_2*what2 - xi1);
+      const double x14 = alpha1*(Mc1_1*what1 + Mc1_2*what2 - xi1);
       const double Mc2_2 = x7;
-      const double x34 = alpha2*(Mc1_2*what1 + Mc2_2*what2 - xi2);
+      const double x35 = alpha2*(Mc1_2*what1 + Mc2_2*what2 - xi2);
+      const double c_1 = plant_d2*plant_l1*plant_m2*sin_q2*(q2dot*q2dot) - 2*q1dot*q2dot*x8;
+      const double c_2 = x8*(q1dot*q1dot);
+      const double G_1 = plant_d1*plant_g*plant_m1*sin_q1 + plant_g*plant_m2*x10 + x9;
+      const double G_2 = x9;
+      const double cc_1 = ctrl_d2*ctrl_l1*ctrl_m2*sin_qhat2*(what2*what2) - 2*what1*what2*x11;
+      const double cc_2 = x11*(what1*what1);
+      const double Gc_1 = ctrl_d1*ctrl_m1*x12 + x12*x4 + x13;
+      const double Gc_2 = x13;
       const double Mc_D1 = Mc1_1;
       const double Mc_iD1 = 1.0/Mc_D1;
       const double Mc_U2_1 = Mc1_2;
@@ -2114,28 +2395,30 @@ void exo2_lanes_hgo_do_momentum_paper_x(double t, const double * restrict state,
       const double M_L2_1 = M_U2_1*M_iD1;
       const double M_D2 = M2_2 - M_L2_1*M_U2_1;
       const double M_iD2 = 1.0/M_D2;
-      const double r_do1 = x8;
-      const double x22 = Mc1_1*x15 + Mc1_2*x20 - r_do1 - 2*what1*what2*x21 + x21*(what2*what2);
-      const double x23 = ctrl_d1*ctrl_m1*x10 + x10*x4 + x22 + x9;
-      const double x24 = -fmin(fmax(x23, -tau_max1), tau_max1);
-      const double excess1 = x23 + x24;
-      const double M_y0_1 = -friction_b1*q1dot + on*(tau_load1 + x31*(cos_q1*plant_l1 + x30) + x33*(x25 + x32)) - plant_d1*plant_g*plant_m1*sin_q1 + 2*plant_d2*plant_l1*plant_m2*q1dot*q2dot*sin_q2 - plant_g*plant_m2*x25 - x24 - x26*q2dot*q2dot - x28 - ((friction_fc1 == 0) ? (
+      const double r_do1 = x14;
+      const double x25 = Mc1_1*x19 + Mc1_2*x24 + cc_1 - r_do1;
+      const double x26 = Gc_1 + x25;
+      const double x27 = fmin(fmax(x26, -tau_max1), tau_max1);
+      const double x28 = -x27;
+      const double excess1 = x26 + x28;
+      const double M_y0_1 = -G_1 - c_1 - friction_b1*q1dot + on*x34 - x28 - ((friction_fc1 == 0) ? (
          0
       )
       : (
          friction_fc1*tanh(q1dot*x29)
       ));
       const double Mc_y1_1 = -excess1 - r_do1;
-      const double r_do2 = x34;
-      const double x35 = -r_do2;
-      const double x36 = Mc1_2*x15 + Mc2_2*x20 + x21*(what1*what1) + x35;
-      const double x37 = x36 + x9;
-      const double x38 = -fmin(fmax(x37, -tau_max2), tau_max2);
-      const double Mc_y0_2 = -Mc_L2_1*r_do1 - x35;
+      const double r_do2 = x35;
+      const double x36 = -r_do2;
+      const double x37 = Mc1_2*x19 + Mc2_2*x24 + cc_2 + x36;
+      const double x38 = Gc_2 + x37;
+      const double x39 = fmin(fmax(x38, -tau_max2), tau_max2);
+      const double x40 = -x39;
+      const double Mc_y0_2 = -Mc_L2_1*r_do1 - x36;
       const double Mc_x0_2 = Mc_iD2*Mc_y0_2;
       const double Mc_x0_1 = -Mc_L2_1*Mc_x0_2 + Mc_iD1*r_do1;
-      const double excess2 = x37 + x38;
-      const double M_y0_2 = -M_L2_1*M_y0_1 - friction_b2*q2dot + on*(tau_load2 - x30*x31 - x32*x33) - x26*q1dot*q1dot - x28 - x38 - ((friction_fc2 == 0) ? (
+      const double excess2 = x38 + x40;
+      const double M_y0_2 = -G_2 - M_L2_1*M_y0_1 - c_2 - friction_b2*q2dot + on*x41 - x40 - ((friction_fc2 == 0) ? (
          0
       )
       : (
@@ -2150,11 +2433,11 @@ void exo2_lanes_hgo_do_momentum_paper_x(double t, const double * restrict state,
       dx[EXO_LANES + l] = M_x0_1;
       dx[2*EXO_LANES + l] = q2dot;
       dx[3*EXO_LANES + l] = M_x0_2;
-      dx[4*EXO_LANES + l] = -2*theta1*x39 - x11;
-      dx[5*EXO_LANES + l] = Mc_x0_1*hgo_uses_tauhat + Mc_x1_1 + q1d_ddot - x12 - x14 - x39*theta1*theta1;
-      dx[6*EXO_LANES + l] = -2*theta2*x40 - x16;
-      dx[7*EXO_LANES + l] = Mc_x0_2*hgo_uses_tauhat + Mc_x1_2 + q2d_ddot - x17 - x19 - x40*theta2*theta2;
-      dx[8*EXO_LANES + l] = -excess1 + x22 + x8;
-      dx[9*EXO_LANES + l] = -excess2 + what1*(ctrl_d2*ctrl_l1*ctrl_m2*sin_qhat2*what2 - what1*x21) + x34 + x36;
+      dx[4*EXO_LANES + l] = -2*theta1*x42 - x15;
+      dx[5*EXO_LANES + l] = Mc_x0_1*hgo_uses_tauhat + Mc_x1_1 + q1d_ddot - x16 - x18 - x42*theta1*theta1;
+      dx[6*EXO_LANES + l] = -2*theta2*x43 - x20;
+      dx[7*EXO_LANES + l] = Mc_x0_2*hgo_uses_tauhat + Mc_x1_2 + q2d_ddot - x21 - x23 - x43*theta2*theta2;
+      dx[8*EXO_LANES + l] = -excess1 + x14 + x25;
+      dx[9*EXO_LANES + l] = -excess2 + what1*(ctrl_d2*ctrl_l1*ctrl_m2*sin_qhat2*what2 - what1*x11) + x35 + x37;
    }
 }

@@ -9,7 +9,7 @@
 
 #include "exo3_params.h"
 
-/* Operations after CSE per kernel (M x = b by LDL^T: ops of qddot + hgo_do after CSE adjugate 664, LDL^T 624):
+/* Operations after CSE per kernel (M x = b by LDL^T: ops of qddot + hgo_do after CSE adjugate 686, LDL^T 646):
  *   exo3_lagrangian_M: 47 ops, 4 sin/cos
  *   exo3_lagrangian_c: 73 ops, 4 sin/cos
  *   exo3_lagrangian_G: 21 ops, 3 sin/cos
@@ -19,20 +19,20 @@
  *   exo3_lagrangian_linearize: 513 ops, 6 sin/cos
  *   exo3_lagrangian_tau_d_jacobian: 127 ops, 6 sin/cos
  *   exo3_lagrangian_momentum_jacobian: 184 ops, 6 sin/cos
- *   exo3_passive_lagrangian: 223 ops (+2 with out), 0 sin/cos
- *   exo3_passive_lagrangian_x: 250 ops (+3 with out), 0 sin/cos
- *   exo3_driven_lagrangian: 226 ops (+2 with out), 0 sin/cos
- *   exo3_driven_lagrangian_x: 262 ops (+3 with out), 0 sin/cos
- *   exo3_nominal_lagrangian: 354 ops, 0 sin/cos
- *   exo3_nominal_lagrangian_x: 410 ops (+3 with out), 0 sin/cos
- *   exo3_do_full_state_lagrangian: 375 ops (+15 with out), 0 sin/cos
- *   exo3_do_full_state_lagrangian_x: 472 ops (+18 with out), 0 sin/cos
- *   exo3_hgo_do_lagrangian: 442 ops (+15 with out), 0 sin/cos
- *   exo3_hgo_do_lagrangian_x: 558 ops (+18 with out), 0 sin/cos
- *   exo3_do_full_state_momentum_lagrangian: 428 ops (+31 with out), 0 sin/cos
- *   exo3_do_full_state_momentum_lagrangian_x: 491 ops (+34 with out), 0 sin/cos
- *   exo3_hgo_do_momentum_lagrangian: 546 ops, 0 sin/cos
- *   exo3_hgo_do_momentum_lagrangian_x: 613 ops (+3 with out), 0 sin/cos
+ *   exo3_passive_lagrangian: 213 ops (+3 with out), 0 sin/cos
+ *   exo3_passive_lagrangian_x: 235 ops (+3 with out), 0 sin/cos
+ *   exo3_driven_lagrangian: 216 ops (+3 with out), 0 sin/cos
+ *   exo3_driven_lagrangian_x: 247 ops (+3 with out), 0 sin/cos
+ *   exo3_nominal_lagrangian: 372 ops, 0 sin/cos
+ *   exo3_nominal_lagrangian_x: 403 ops (+3 with out), 0 sin/cos
+ *   exo3_do_full_state_lagrangian: 393 ops (+15 with out), 0 sin/cos
+ *   exo3_do_full_state_lagrangian_x: 468 ops (+18 with out), 0 sin/cos
+ *   exo3_hgo_do_lagrangian: 464 ops (+15 with out), 0 sin/cos
+ *   exo3_hgo_do_lagrangian_x: 556 ops (+18 with out), 0 sin/cos
+ *   exo3_do_full_state_momentum_lagrangian: 444 ops (+31 with out), 0 sin/cos
+ *   exo3_do_full_state_momentum_lagrangian_x: 484 ops (+34 with out), 0 sin/cos
+ *   exo3_hgo_do_momentum_lagrangian: 566 ops, 0 sin/cos
+ *   exo3_hgo_do_momentum_lagrangian_x: 609 ops (+3 with out), 0 sin/cos
  */
 void exo3_lagrangian_M(const double * in, const void * params, double * out);
 void exo3_lagrangian_c(const double * in, const void * params, double * out);
