@@ -1,10 +1,13 @@
 """Derive time and operation counts of n-link chains, n = 2..7 (issues 8, 16): `make bench-derive`.
 
-For each n: the Lagrangian (M, C, G), then the closed loops passive and
-hgo_do built and printed to C (CSE included), timed; the operations after
-CSE and the sin/cos calls of each; and at n = 3, the same with the symbolic
-inverse in place of the unrolled LDL^T, the choice derive/linalg.py makes by
-size. Writes bench/derive_scaling.json (--sizes, --out: other chains, another file).
+For each n (CPU seconds, from an empty SymPy cache): the Lagrangian (M, C, G),
+then the closed loops passive and hgo_do built and printed to C (CSE
+included), with the operations after CSE and the sin/cos calls of each; the
+form of M x = b the generator chooses (derive/systems.py solve_form: both
+forms' operations for n <= 3); and the whole derive of the chain as a model
+file (`python -m derive`'s model_files: every model kernel, closed loop, lane
+kernel, the embedded controller in both precisions and the symbolic file).
+Writes bench/derive_scaling.json (--sizes, --out: other chains, another file).
 """
 import argparse
 import json
@@ -17,9 +20,11 @@ sys.path.insert(0, str(ROOT))
 
 from sympy.core.cache import clear_cache  # noqa: E402
 
-from derive import linalg, systems  # noqa: E402
+from derive import systems  # noqa: E402
+from derive.__main__ import model_files  # noqa: E402
 from derive.emit import CGenerator  # noqa: E402
 from derive.model import Chain, lagrangian_model, model  # noqa: E402
+from derive.model_file import ModelSpec  # noqa: E402
 
 MODES = ("passive", "hgo_do")
 
@@ -29,48 +34,60 @@ def chain(n):
     return Chain(signs=tuple((1, -1)[i % 2] for i in range(n)))
 
 
-def measure(n, adjugate_max=linalg.ADJUGATE_MAX_N):
-    chain_n = chain(n)
+def spec(n):
+    """chain(n) as a model file would give it (made-up numbers; the derivation is symbolic in them)."""
+    return ModelSpec(f"chain{n}", f"an {n}-link chain", chain(n), tuple(f"link{i + 1}" for i in range(n)),
+                     tuple(f"joint{i + 1}" for i in range(n)), (1.0,) * n, (0.4,) * n, (0.2,) * n, (0.02,) * n,
+                     9.81, ((0.1, 0.1),) * n)
+
+
+def fresh():
+    """Empty the caches, so that every row derives from scratch."""
     model.cache_clear()
-    clear_cache()                               # SymPy's own cache: every row derives from scratch
-    linalg.ADJUGATE_MAX_N, saved = adjugate_max, linalg.ADJUGATE_MAX_N
-    try:
-        t0 = time.perf_counter()
-        lagrangian_model(chain_n)
-        t_model = time.perf_counter() - t0
-        row = {"n": n, "solve": "adjugate" if n <= adjugate_max else "LDL^T", "lagrangian_s": round(t_model, 3)}
-        gen = CGenerator(f"chain{n}_")
-        for mode in MODES:
-            t0 = time.perf_counter()
-            loop = systems.angle_input(systems.closed_loop(systems.LoopKey(mode, "lagrangian", False), chain_n), n)
-            _, stats = gen.function(loop)
-            row[f"{mode}_s"] = round(time.perf_counter() - t0, 3)
-            row[f"{mode}_ops"], row[f"{mode}_trig"] = stats.ops, stats.trig
-    finally:
-        linalg.ADJUGATE_MAX_N = saved
-        model.cache_clear()
+    systems.solve_form.cache_clear()
+    clear_cache()
+
+
+def measure(n):
+    fresh()
+    t0 = time.process_time()
+    lagrangian_model(chain(n))
+    row = {"n": n, "lagrangian_s": round(time.process_time() - t0, 3)}
+    form, ops = systems.solve_form(chain(n), ("lagrangian",))
+    row.update(solve=form, **{f"{f}_ops" if f == "adjugate" else "ldl_ops": o for f, o in ops.items()})
+    gen = CGenerator(f"chain{n}_")
+    for mode in MODES:
+        t0 = time.process_time()
+        loop = systems.angle_input(systems.closed_loop(systems.LoopKey(mode, "lagrangian", False), chain(n), form),
+                                   n)
+        _, stats = gen.function(loop)
+        row[f"{mode}_s"] = round(time.process_time() - t0, 3)
+        row[f"{mode}_ops"], row[f"{mode}_trig"] = stats.ops, stats.trig
+    fresh()
+    t0 = time.process_time()
+    files, stats, _ = model_files(spec(n), 0)
+    row["derive_all_s"], row["kernels"] = round(time.process_time() - t0, 3), len(stats)
     return row
 
 
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--sizes", type=int, nargs="+", default=[2, 3, 4, 5], help="chain sizes (default 2..5; 6 and 7 take tens of minutes to derive today)")
+    ap.add_argument("--sizes", type=int, nargs="+", default=[2, 3, 4, 5, 6, 7], help="chain sizes (default 2..7)")
     ap.add_argument("--out", default=str(ROOT / "bench" / "derive_scaling.json"))
     args = ap.parse_args(argv)
     rows = []
     for n in args.sizes:
         rows.append(measure(n))
         print(rows[-1], flush=True)
-    if 3 in args.sizes:
-        rows.append(measure(3, adjugate_max=3))
     head = f"{'n':>2} {'solve':>8} {'Lagrangian':>11} " + " ".join(
-        f"{m + ' derive':>16} {'ops':>6} {'sin/cos':>7}" for m in MODES)
+        f"{m + ' derive':>16} {'ops':>6} {'sin/cos':>7}" for m in MODES) + f" {'whole derive':>13} {'kernels':>7}"
     print(head)
     for r in rows:
         print(f"{r['n']:>2} {r['solve']:>8} {r['lagrangian_s']:>10.2f}s " + " ".join(
-            f"{r[m + '_s']:>15.2f}s {r[m + '_ops']:>6} {r[m + '_trig']:>7}" for m in MODES))
+            f"{r[m + '_s']:>15.2f}s {r[m + '_ops']:>6} {r[m + '_trig']:>7}" for m in MODES)
+            + f" {r['derive_all_s']:>12.1f}s {r['kernels']:>7}")
     Path(args.out).write_text(json.dumps(rows, indent=1) + "\n")
-    print(f"wrote {args.out}")
+    print(f"wrote {args.out} (CPU seconds)")
 
 
 if __name__ == "__main__":

@@ -82,7 +82,8 @@ def derive_qddot(n, work):
     model.cache_clear()
     clear_cache()
     t0 = time.process_time()             # CPU time: on a loaded machine wall time counts the waits
-    k = next(k for k in systems.model_kernels("lagrangian", chain(n)) if k.name == "lagrangian_qddot")
+    form = systems.solve_form(chain(n), ("lagrangian",))[0]      # the generator's choice for this model
+    k = next(k for k in systems.model_kernels("lagrangian", chain(n), form) if k.name == "lagrangian_qddot")
     gen = CGenerator(f"chain{n}_", flat=kernels.flat_layout(n))
     header, source, stats = gen.module(f"The {n}-link chain's forward dynamics (bench/pinocchio_aba.py).",
                                        f"chain{n}_kernels", [k])

@@ -201,25 +201,9 @@ class Evaluated:
         self.sub.update({mdl.qdot[i]: qdot[i] for i in range(mdl.n)})
         self.sub.update(dict(zip(mdl.params.all(), par.all())))
 
-    @functools.cached_property
-    def M(self):
-        return self.mdl.M.xreplace(self.sub)
-
-    @functools.cached_property
-    def C(self):
-        return self.mdl.C.xreplace(self.sub)
-
-    @functools.cached_property
-    def c(self):
-        return self.mdl.c.xreplace(self.sub)
-
-    @functools.cached_property
-    def G(self):
-        return self.mdl.G.xreplace(self.sub)
-
-    @functools.cached_property
-    def foot(self):
-        return self.mdl.foot.xreplace(self.sub)
+    # M, C, c, G and the interaction point, substituted when first read
+    M, C, c, G, foot = (functools.cached_property(lambda self, name=name: getattr(self.mdl, name).xreplace(self.sub))
+                        for name in ("M", "C", "c", "G", "foot"))
 
     @functools.cached_property
     def J(self):

@@ -17,7 +17,8 @@ class Symbolic:
 
     C is the Coriolis matrix (Christoffel symbols, c = C qdot); x = [q1, q1dot, ...] (section 1) and
     xdot = f(x) + g(x) tau with f = [qdot_i; -(M^-1 (c + G))_i], g = [0; M^-1] interleaved (eq. 2-4),
-    M^-1 = adj(M) / det(M). q, qdot, params: the Symbols (params: m1.., l1.., d1.., I1.., g).
+    M^-1 = adj(M) / det(M); for n > 3 f and g are None (the closed-form M^-1 grows as n!: solve with M).
+    q, qdot, params: the Symbols (params: m1.., l1.., d1.., I1.., g).
     """
 
     M: object
@@ -45,12 +46,14 @@ def symbolic(name: str, variant: str = "lagrangian") -> Symbolic:
     q, qdot = (sp.Matrix([by_name.get(nm, sp.Symbol(nm, real=True)) for nm in data[k]]) for k in ("q", "qdot"))
     params = tuple(by_name.get(nm, sp.Symbol(nm, positive=True)) for nm in data["params"])
     n = len(q)
-    Minv = ex["adjM"] / ex["detM"]
     c = ex["C"] * qdot
+    x = sp.Matrix([v for i in range(n) for v in (q[i], qdot[i])])
+    if "adjM" not in ex:            # n > 3: no closed-form M^-1 is written (derive/symbolic.py)
+        return Symbolic(ex["M"], ex["C"], ex["G"], c, None, None, x, q, qdot, params)
+    Minv = ex["adjM"] / ex["detM"]
     acc = -Minv * (c + ex["G"])
-    f, g, x = sp.zeros(2 * n, 1), sp.zeros(2 * n, n), sp.zeros(2 * n, 1)
+    f, g = sp.zeros(2 * n, 1), sp.zeros(2 * n, n)
     for i in range(n):
-        x[2 * i], x[2 * i + 1] = q[i], qdot[i]
         f[2 * i], f[2 * i + 1] = qdot[i], acc[i]
         g[2 * i + 1, :] = Minv[i, :]
     return Symbolic(ex["M"], ex["C"], ex["G"], c, f, g, x, q, qdot, params)
