@@ -78,7 +78,7 @@ REF ?= 0057b72
 bench-compare: $(VENV)/.installed-test
 	$(PY) bench/compare_builds.py --ref $(REF) $(if $(CALLGRIND),--callgrind)
 
-## bench-derive: derive time and operation counts of n-link chains, n = 2..5 (SIZES="2 3 4 5 6 7" for more) (writes bench/derive_scaling.json)
+## bench-derive: derive time (CPU s), solve form and operation counts of n-link chains, n = 2..7 (SIZES= for others) (writes bench/derive_scaling.json)
 bench-derive: $(VENV)/.derive
 	$(PY) bench/derive_scaling.py $(if $(SIZES),--sizes $(SIZES))
 

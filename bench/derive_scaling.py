@@ -7,7 +7,7 @@ form of M x = b the generator chooses (derive/systems.py solve_form: both
 forms' operations for n <= 3); and the whole derive of the chain as a model
 file (`python -m derive`'s model_files: every model kernel, closed loop, lane
 kernel, the embedded controller in both precisions and the symbolic file).
-Writes bench/derive_scaling.json (--sizes, --out: other chains, another file).
+Writes bench/derive_scaling.json and the derive section of docs/benchmarks.md (--sizes, --out, --docs).
 """
 import argparse
 import json
@@ -20,11 +20,13 @@ sys.path.insert(0, str(ROOT))
 
 from sympy.core.cache import clear_cache  # noqa: E402
 
-from derive import systems  # noqa: E402
+from derive import emit, kernels, systems  # noqa: E402
 from derive.__main__ import model_files  # noqa: E402
 from derive.emit import CGenerator  # noqa: E402
 from derive.model import Chain, lagrangian_model, model  # noqa: E402
 from derive.model_file import ModelSpec  # noqa: E402
+from compare_builds import machine  # noqa: E402
+from peers import write_section  # noqa: E402
 
 MODES = ("passive", "hgo_do")
 
@@ -42,9 +44,10 @@ def spec(n):
 
 
 def fresh():
-    """Empty the caches, so that every row derives from scratch."""
-    model.cache_clear()
-    systems.solve_form.cache_clear()
+    """Empty the caches (SymPy's and derive/'s), so that every row derives from scratch."""
+    for cached in (model, systems.solve_form, systems._trig_input, systems._trig_pair, kernels._evaluate):
+        cached.cache_clear()
+    emit._OPTIMIZED.clear()
     clear_cache()
 
 
@@ -70,10 +73,25 @@ def measure(n):
     return row
 
 
+def markdown(rows, command):
+    """The derive section of docs/benchmarks.md: one row per n."""
+    info = machine()
+    lines = [f"Measured by `{command}` on {info['cpu']} ({info['cpus']} cpus), CPU seconds (the machine is shared: "
+             "wall time is longer).", "",
+             "| n | solve (ops adjugate / LDL^T) | Lagrangian [s] | passive [s] | ops | hgo_do [s] | ops "
+             "| whole derive [s] | kernels |", "|---:|---|---:|---:|---:|---:|---:|---:|---:|"]
+    for r in rows:
+        forms = f"{r['solve']} ({r['adjugate_ops']} / {r['ldl_ops']})" if "adjugate_ops" in r else r["solve"]
+        lines.append(f"| {r['n']} | {forms} | {r['lagrangian_s']:.2f} | {r['passive_s']:.2f} | {r['passive_ops']} "
+                     f"| {r['hgo_do_s']:.2f} | {r['hgo_do_ops']} | {r['derive_all_s']:.1f} | {r['kernels']} |")
+    return "\n".join(lines) + "\n"
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--sizes", type=int, nargs="+", default=[2, 3, 4, 5, 6, 7], help="chain sizes (default 2..7)")
     ap.add_argument("--out", default=str(ROOT / "bench" / "derive_scaling.json"))
+    ap.add_argument("--docs", default=str(ROOT / "docs" / "benchmarks.md"))
     args = ap.parse_args(argv)
     rows = []
     for n in args.sizes:
@@ -88,6 +106,8 @@ def main(argv=None):
             + f" {r['derive_all_s']:>12.1f}s {r['kernels']:>7}")
     Path(args.out).write_text(json.dumps(rows, indent=1) + "\n")
     print(f"wrote {args.out} (CPU seconds)")
+    command = "python bench/derive_scaling.py " + " ".join(sys.argv[1:] if argv is None else argv)
+    write_section(Path(args.docs), "derive", markdown(rows, command.strip()))
 
 
 if __name__ == "__main__":
