@@ -22,7 +22,7 @@ from Cython.Build import cythonize
 from setuptools import Extension, setup
 
 X86 = platform.machine().lower() in ("x86_64", "amd64", "i386", "i686")
-LIBMVEC = sys.platform.startswith("linux") and platform.machine() in ("x86_64", "AMD64")
+LIBMVEC = IFUNC = sys.platform.startswith("linux") and platform.machine() in ("x86_64", "AMD64")
 MARCH = os.environ.get("EXOGEN_MARCH", "")
 LANES = runpy.run_path("src/exogen/lanes.py")      # TARGETS and MARCH only: it imports no exogen module
 GENERATED = Path("generated")
@@ -66,11 +66,23 @@ def lanes(target, flags):
     )
 
 
+def hot():
+    """(macros, flags) of the scalar core's closed loops and loop entry points (EXO_HOT): with EXOGEN_MARCH,
+    -march=MARCH; on x86-64 Linux (ifuncs), GCC's target_clones, one copy per x86-64 level (v3, v4: FMA
+    contraction), the CPU's picked at load; elsewhere the portable build only."""
+    if MARCH:
+        return [], [f"-march={MARCH}"]
+    if IFUNC:
+        return [("EXO_HOT", '__attribute__((target_clones("arch=x86-64-v4","arch=x86-64-v3","default"), flatten))')], []
+    return [], []
+
+
+HOT_MACROS, HOT_FLAGS = hot()
 native = Extension(
     "exogen._native",
     sources=["src/exogen/_native.pyx"] + generated("*_kernels.c") + generated("*_controller*.c"),
-    include_dirs=INCLUDE, define_macros=MACROS,
-    extra_compile_args=["-O3", "-fno-math-errno"],
+    include_dirs=INCLUDE, define_macros=MACROS + HOT_MACROS,
+    extra_compile_args=["-O3", "-fno-math-errno"] + HOT_FLAGS,
     libraries=["m"],
 )
 

@@ -116,6 +116,10 @@ SIGNATURES = {
               ("dist_on", "const double *restrict"), ("trig", "const double *restrict"),
               ("ref", "const double *restrict"), ("dx", "double *restrict")],
 }
+#: the closed loops' mark: empty, plain C99; exogen._native defines it (setup.py) as GCC's target_clones
+HOT = ("/* EXO_HOT marks the closed loops. Empty by default (plain C99); exogen._native's build defines it\n"
+       " * as GCC's target_clones, one copy per x86-64 level, the CPU's picked at load. */\n"
+       "#ifndef EXO_HOT\n#define EXO_HOT\n#endif\n\n")
 #: where each signature writes its outputs and (optionally) its extra outputs
 TARGETS = {"block": "out", "loop": "dx", "lanes": "dx", "ctrl": "out"}
 
@@ -127,6 +131,62 @@ def _needed(decls, roots):
         if sym in needed:
             needed |= e.free_symbols
     return needed
+
+
+class _Order:
+    """A kernel body in use order: each read and temporary just before the first statement that needs it,
+    depth first from each output in turn, so that values live briefly and few are spilled to the stack
+    (the arithmetic is CSE's, unchanged). Statements already printed (the required outputs' part) are
+    not printed again for the extra outputs."""
+
+    def __init__(self, decls, reads):
+        """decls [(sym, expr)] in CSE order; reads {sym: (name, access, scalar)} (CGenerator._reads)."""
+        self.expr, self.rank, self.reads = dict(decls), {s: i for i, (s, _) in enumerate(decls)}, reads
+        self.done, self.printed = set(), set()
+
+    def _deps(self, e):
+        syms = [s for s in e.free_symbols if s in self.expr or s in self.reads]
+        return sorted(syms, key=lambda s: (s in self.expr, self.rank.get(s, 0), str(s)))
+
+    def _needed(self, root):
+        """The undefined symbols root needs, each after what it needs (iterative depth-first post-order)."""
+        order, stack = [], [(None, iter(self._deps(root)))]
+        while stack:
+            sym, it = stack[-1]
+            child = next(it, None)
+            if child is None:
+                stack.pop()
+                if sym is not None:
+                    order.append(sym)
+            elif child not in self.done:
+                self.done.add(child)
+                stack.append((child, iter(self._deps(self.expr[child]) if child in self.expr else ())))
+        return order
+
+    def _delayed(self):
+        """The delayed angles' reads not yet printed: printed together, as one branch (CGenerator._reads)."""
+        rest = [s for s, r in self.reads.items() if r[1].startswith("(qdel ?") and s not in self.printed]
+        self.printed.update(rest)
+        return [self.reads[s] for s in sorted(rest, key=str)]
+
+    def text(self, gen, assignments):
+        """The statements of assignments [(target, expr)] and of what they need, as C."""
+        lines, reads = [], []
+        for target, e in assignments:
+            for sym in self._needed(e):
+                if sym in self.reads:
+                    delayed = self.reads[sym][1].startswith("(qdel ?")
+                    reads += self._delayed() if delayed else [self.reads[sym]]
+                    continue
+                if reads:
+                    lines.append(gen._reads(reads).rstrip("\n"))
+                    reads = []
+                lines.append(gen.printer.doprint(CodeBlock(gen._const(sym, self.expr[sym]))))
+            if reads:
+                lines.append(gen._reads(reads).rstrip("\n"))
+                reads = []
+            lines.append(gen.printer.doprint(CodeBlock(Assignment(target, e))))
+        return "\n".join(lines)
 
 
 class CGenerator:
@@ -163,8 +223,9 @@ class CGenerator:
         return out
 
     def prototype(self, k):
+        """The C prototype; a closed loop's carries EXO_HOT (HOT's note)."""
         proto = FunctionPrototype(Type("void"), self.prefix + self._cname(k), self._args(k.signature))
-        return self.printer.doprint(proto) + ";"
+        return ("EXO_HOT " if k.signature == "loop" else "") + self.printer.doprint(proto) + ";"
 
     def _cname(self, k):
         return f"lanes_{k.name}" if k.signature.startswith("lanes") else k.name
@@ -202,26 +263,22 @@ class CGenerator:
         need_req = _needed(decls, set().union(*(e.free_symbols for e in outs)))
         need_all = _needed(decls, need_req.union(*(e.free_symbols for e in extra)))
         params = {name for name, _ in self.SIGNATURES[k.signature]}
-        reads = []
+        reads = {}
         for sym, access in k.loads.items():
             if sym in need_all and access not in params:
-                reads.append((str(sym), self._lane_access(access) if lanes else access, access))
+                reads[sym] = (str(sym), self._lane_access(access) if lanes else access, access)
             elif sym in need_all and lanes and access == "dist_on":
-                reads.append(("on", "dist_on[l]", access))
-        body = []
+                reads[sp.Symbol("on")] = ("on", "dist_on[l]", access)
         if lanes:
             on = {sp.Symbol("dist_on", real=True): sp.Symbol("on")}
             decls = [(s, e.xreplace(on)) for s, e in decls]
             outs = [e.xreplace(on) for e in outs]
         index = (lambda i: i * self.LANES + self.LANE) if lanes else (lambda i: i)
         target = TARGETS.get(k.signature, "out")
-        body += [self._const(s, e) for s, e in decls if s in need_req]
-        body += [Assignment(Element(target, [index(i)]), e) for i, e in enumerate(outs)]
-        text = self._reads(reads) + (self.printer.doprint(CodeBlock(*body)) if body else "")
+        order = _Order(decls, reads)
+        text = order.text(self, [(Element(target, [index(i)]), e) for i, e in enumerate(outs)])
         if extra:
-            guarded = [self._const(s, e) for s, e in decls if s in need_all and s not in need_req]
-            guarded += [Assignment(Element("out", [i]), e) for i, e in enumerate(extra)]
-            inner = self.printer.doprint(CodeBlock(*guarded))
+            inner = order.text(self, [(Element("out", [i]), e) for i, e in enumerate(extra)])
             text += "\nif (out) {\n" + "\n".join("   " + line for line in inner.splitlines()) + "\n}"
         return self._assemble(k, text, lanes), self._stats(k, decls, outs, extra, need_req, need_all)
 
@@ -326,6 +383,8 @@ class CGenerator:
         protos = "\n".join(self.prototype(k) for k in kernels)
         extra = (f"/* Runs side by side per call; arrays are [entry][lane]. */\n#ifndef EXO_LANES\n"
                  f"#define EXO_LANES {lanes}\n#endif\n\n" if lanes else "")
+        if any(k.signature == "loop" for k in kernels):
+            extra += HOT
         header = (banner(what) + f"#ifndef {guard}\n#define {guard}\n\n#include \"{self.prefix}params.h\"\n\n"
                   f"{extra}/* Operations after CSE per kernel:\n{costs}\n */\n{protos}\n\n#endif\n")
         prelude = ""

@@ -15,16 +15,17 @@
 void exo2_lagrangian_M(const double * in, const void * params, double * out)
 {
    const exo2_params *p = (const exo2_params *)params;
-   const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
-   const double plant_l1 = p->plant.l[0];
+   const double plant_I1 = p->plant.I[0];
    const double plant_d1 = p->plant.d[0], plant_d2 = p->plant.d[1];
-   const double plant_I1 = p->plant.I[0], plant_I2 = p->plant.I[1];
+   const double plant_l1 = p->plant.l[0];
+   const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
    const double q2 = in[1];
    const double cos_q2 = cos(q2);
    const double x0 = cos_q2*plant_d2*plant_l1*plant_m2;
+   const double plant_I2 = p->plant.I[1];
    const double x1 = plant_I2 + plant_m2*(plant_d2*plant_d2);
-   const double x2 = -x0 - x1;
    out[0] = plant_I1 + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + 2*x0 + x1;
+   const double x2 = -x0 - x1;
    out[1] = x2;
    out[2] = x2;
    out[3] = x1;
@@ -37,10 +38,10 @@ void exo2_lagrangian_M(const double * in, const void * params, double * out)
 void exo2_lagrangian_c(const double * in, const void * params, double * out)
 {
    const exo2_params *p = (const exo2_params *)params;
+   const double plant_d2 = p->plant.d[1];
    const double plant_l1 = p->plant.l[0];
    const double plant_m2 = p->plant.m[1];
-   const double plant_d2 = p->plant.d[1];
-   const double qdot1 = in[1], q2 = in[2], qdot2 = in[3];
+   const double qdot1 = in[1], qdot2 = in[3], q2 = in[2];
    const double sin_q2 = sin(q2);
    const double x0 = plant_d2*plant_l1*plant_m2*sin_q2;
    out[0] = plant_d2*plant_l1*plant_m2*sin_q2*(qdot2*qdot2) - 2*qdot1*qdot2*x0;
@@ -54,14 +55,16 @@ void exo2_lagrangian_c(const double * in, const void * params, double * out)
 void exo2_lagrangian_G(const double * in, const void * params, double * out)
 {
    const exo2_params *p = (const exo2_params *)params;
-   const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
+   const double plant_d1 = p->plant.d[0];
    const double plant_l1 = p->plant.l[0];
-   const double plant_d1 = p->plant.d[0], plant_d2 = p->plant.d[1];
+   const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
    const double plant_g = p->plant.g;
-   const double q1 = in[0], q2 = in[1];
+   const double q1 = in[0];
    const double sin_q1 = sin(q1);
-   const double sin_q1_m_q2 = sin(q1 - q2);
    const double x0 = plant_g*sin_q1;
+   const double plant_d2 = p->plant.d[1];
+   const double q2 = in[1];
+   const double sin_q1_m_q2 = sin(q1 - q2);
    const double x1 = plant_d2*plant_g*plant_m2*sin_q1_m_q2;
    out[0] = plant_d1*plant_m1*x0 + plant_l1*plant_m2*x0 + x1;
    out[1] = -x1;
@@ -74,16 +77,18 @@ void exo2_lagrangian_G(const double * in, const void * params, double * out)
 void exo2_lagrangian_J(const double * in, const void * params, double * out)
 {
    const exo2_params *p = (const exo2_params *)params;
-   const double plant_l1 = p->plant.l[0], plant_l2 = p->plant.l[1];
-   const double q1 = in[0], q2 = in[1];
-   const double sin_q1 = sin(q1);
+   const double plant_l1 = p->plant.l[0];
+   const double q1 = in[0];
    const double cos_q1 = cos(q1);
-   const double sin_q1_m_q2 = sin(q1 - q2);
+   const double plant_l2 = p->plant.l[1];
+   const double q2 = in[1];
    const double cos_q1_m_q2 = cos(q1 - q2);
    const double x0 = cos_q1_m_q2*plant_l2;
-   const double x1 = plant_l2*sin_q1_m_q2;
    out[0] = cos_q1*plant_l1 + x0;
    out[1] = -x0;
+   const double sin_q1 = sin(q1);
+   const double sin_q1_m_q2 = sin(q1 - q2);
+   const double x1 = plant_l2*sin_q1_m_q2;
    out[2] = plant_l1*sin_q1 + x1;
    out[3] = -x1;
 }
@@ -96,12 +101,13 @@ void exo2_lagrangian_foot(const double * in, const void * params, double * out)
 {
    const exo2_params *p = (const exo2_params *)params;
    const double plant_l1 = p->plant.l[0], plant_l2 = p->plant.l[1];
-   const double q1 = in[0], q2 = in[1];
+   const double q1 = in[0];
    const double sin_q1 = sin(q1);
-   const double cos_q1 = cos(q1);
+   const double q2 = in[1];
    const double sin_q1_m_q2 = sin(q1 - q2);
-   const double cos_q1_m_q2 = cos(q1 - q2);
    out[0] = plant_l1*sin_q1 + plant_l2*sin_q1_m_q2;
+   const double cos_q1 = cos(q1);
+   const double cos_q1_m_q2 = cos(q1 - q2);
    out[1] = -cos_q1*plant_l1 - cos_q1_m_q2*plant_l2 + plant_l1 + plant_l2;
 }
 
@@ -112,32 +118,38 @@ void exo2_lagrangian_foot(const double * in, const void * params, double * out)
 void exo2_lagrangian_qddot(const double * in, const void * params, double * out)
 {
    const exo2_params *p = (const exo2_params *)params;
-   const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
-   const double plant_l1 = p->plant.l[0];
-   const double plant_d1 = p->plant.d[0], plant_d2 = p->plant.d[1];
-   const double plant_I1 = p->plant.I[0], plant_I2 = p->plant.I[1];
-   const double plant_g = p->plant.g;
-   const double q1 = in[0], qdot1 = in[1], q2 = in[2], qdot2 = in[3], tau1 = in[4], tau2 = in[5];
-   const double sin_q1 = sin(q1);
-   const double cos_q1 = cos(q1);
-   const double sin_q2 = sin(q2);
-   const double cos_q2 = cos(q2);
-   const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-   const double x0 = plant_l1*plant_m2;
-   const double x1 = plant_d2*x0;
-   const double x2 = cos_q2*x1;
+   const double plant_I2 = p->plant.I[1];
+   const double plant_m2 = p->plant.m[1];
+   const double plant_d2 = p->plant.d[1];
    const double x3 = plant_d2*plant_d2;
    const double x4 = plant_m2*x3;
    const double x5 = plant_I2 + x4;
+   const double q2 = in[2];
+   const double cos_q2 = cos(q2);
+   const double plant_l1 = p->plant.l[0];
+   const double x0 = plant_l1*plant_m2;
+   const double x1 = plant_d2*x0;
+   const double x2 = cos_q2*x1;
    const double x6 = x2 + x5;
+   const double qdot1 = in[1], tau2 = in[5];
+   const double plant_I1 = p->plant.I[0];
+   const double plant_d1 = p->plant.d[0];
+   const double plant_m1 = p->plant.m[0];
    const double x7 = plant_m1*(plant_d1*plant_d1);
    const double x8 = plant_l1*plant_l1;
    const double x9 = plant_m2*x8;
    const double x10 = x3*x8*(plant_m2*plant_m2);
    const double x11 = 1.0/(plant_I1*plant_I2 + plant_I1*x4 + plant_I2*x7 + plant_I2*x9 + x10 - x10*cos_q2*cos_q2 + x4*x7);
+   const double plant_g = p->plant.g;
+   const double q1 = in[0];
+   const double sin_q1 = sin(q1);
+   const double cos_q1 = cos(q1);
+   const double sin_q2 = sin(q2);
+   const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double x12 = plant_d2*plant_g*plant_m2*sin_q1_m_q2;
    const double x13 = sin_q2*x1;
    const double x14 = x11*(tau2 + x12 - x13*qdot1*qdot1);
+   const double qdot2 = in[3], tau1 = in[4];
    const double x15 = plant_g*sin_q1;
    const double x16 = x11*(-plant_d1*plant_m1*x15 + 2*plant_d2*plant_l1*plant_m2*qdot1*qdot2*sin_q2 + tau1 - x0*x15 - x12 - x13*qdot2*qdot2);
    out[0] = x14*x6 + x16*x5;
@@ -151,45 +163,55 @@ void exo2_lagrangian_qddot(const double * in, const void * params, double * out)
 void exo2_lagrangian_linearize(const double * in, const void * params, double * out)
 {
    const exo2_params *p = (const exo2_params *)params;
-   const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
-   const double plant_l1 = p->plant.l[0];
-   const double plant_d1 = p->plant.d[0], plant_d2 = p->plant.d[1];
-   const double plant_I1 = p->plant.I[0], plant_I2 = p->plant.I[1];
-   const double plant_g = p->plant.g;
-   const double friction_eps = p->friction_eps;
-   const double friction_b1 = p->friction_b[0], friction_b2 = p->friction_b[1];
-   const double friction_fc1 = p->friction_fc[0], friction_fc2 = p->friction_fc[1];
-   const double q1 = in[0], qdot1 = in[1], q2 = in[2], qdot2 = in[3], tau1 = in[4], tau2 = in[5];
-   const double sin_q1 = sin(q1);
-   const double cos_q1 = cos(q1);
-   const double sin_q2 = sin(q2);
+   out[0] = 0;
+   out[1] = 1;
+   out[2] = 0;
+   out[3] = 0;
+   const double q2 = in[2];
    const double cos_q2 = cos(q2);
-   const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-   const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
+   const double plant_d2 = p->plant.d[1];
+   const double plant_l1 = p->plant.l[0];
+   const double plant_m2 = p->plant.m[1];
    const double x0 = plant_l1*plant_m2;
    const double x1 = plant_d2*x0;
    const double x2 = cos_q2*x1;
+   const double plant_I2 = p->plant.I[1];
    const double x3 = plant_d2*plant_d2;
    const double x4 = plant_m2*x3;
    const double x5 = plant_I2 + x4;
    const double x6 = x2 + x5;
+   const double plant_I1 = p->plant.I[0];
+   const double plant_d1 = p->plant.d[0];
+   const double plant_m1 = p->plant.m[0];
    const double x7 = plant_m1*(plant_d1*plant_d1);
    const double x8 = plant_l1*plant_l1;
    const double x9 = plant_m2*x8;
    const double x10 = x3*x8*(plant_m2*plant_m2);
    const double x11 = 1.0/(plant_I1*plant_I2 + plant_I1*x4 + plant_I2*x7 + plant_I2*x9 + x10 - x10*cos_q2*cos_q2 + x4*x7);
    const double x12 = x11*x6;
+   const double q1 = in[0];
+   const double sin_q1 = sin(q1);
+   const double cos_q1 = cos(q1);
+   const double sin_q2 = sin(q2);
+   const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
+   const double plant_g = p->plant.g;
    const double x13 = plant_d2*plant_g*plant_m2;
    const double x14 = cos_q1_m_q2*x13;
    const double x15 = cos_q1*plant_g;
    const double x16 = plant_d1*plant_m1;
    const double x17 = -x0*x15 - x14 - x15*x16;
    const double x18 = x11*x5;
+   out[4] = x12*x14 + x17*x18;
+   const double qdot1 = in[1];
    const double x19 = sin_q2*x1;
    const double x20 = 2*x19;
    const double x21 = qdot1*x20;
+   const double friction_b1 = p->friction_b[0];
+   const double friction_fc1 = p->friction_fc[0];
+   const double qdot2 = in[3];
    const double x22 = -qdot2*x20;
    const double x23 = friction_fc1 == 0;
+   const double friction_eps = p->friction_eps;
    const double x24 = 1.0/friction_eps;
    const double x25 = tanh(qdot1*x24);
    const double x26 = -friction_b1 - x22 - ((x23) ? (
@@ -198,7 +220,12 @@ void exo2_lagrangian_linearize(const double * in, const void * params, double * 
    : (
       friction_fc1*x24*(1 - (x25*x25))
    ));
+   out[5] = x11*x26*x5 - x12*x21;
    const double x27 = qdot1*qdot1;
+   const double friction_b2 = p->friction_b[1];
+   const double friction_fc2 = p->friction_fc[1];
+   const double tau2 = in[5];
+   const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double x28 = sin_q1_m_q2*x13;
    const double x29 = friction_fc2 == 0;
    const double x30 = tanh(qdot2*x24);
@@ -208,6 +235,7 @@ void exo2_lagrangian_linearize(const double * in, const void * params, double * 
    : (
       friction_fc2*x30
    ));
+   const double tau1 = in[4];
    const double x32 = plant_g*sin_q1;
    const double x33 = qdot2*qdot2;
    const double x34 = -friction_b1*qdot1 + 2*plant_d2*plant_l1*plant_m2*qdot1*qdot2*sin_q2 + tau1 - x0*x32 - x16*x32 - x19*x33 - x28 - ((x23) ? (
@@ -221,6 +249,7 @@ void exo2_lagrangian_linearize(const double * in, const void * params, double * 
    const double x37 = 2*x2;
    const double x38 = x11*(plant_I1 + x37 + x5 + x7 + x9);
    const double x39 = qdot1*qdot2*x37 + x14 - x19*(x12*x34 + x31*x38) - x2*x33 + 2*x35;
+   out[6] = x12*x36 + x18*x39;
    const double x40 = x21 + x22;
    const double x41 = -friction_b2 - ((x29) ? (
       0
@@ -228,13 +257,6 @@ void exo2_lagrangian_linearize(const double * in, const void * params, double * 
    : (
       friction_fc2*x24*(1 - (x30*x30))
    ));
-   out[0] = 0;
-   out[1] = 1;
-   out[2] = 0;
-   out[3] = 0;
-   out[4] = x12*x14 + x17*x18;
-   out[5] = x11*x26*x5 - x12*x21;
-   out[6] = x12*x36 + x18*x39;
    out[7] = x12*x41 + x18*x40;
    out[8] = 0;
    out[9] = 0;
@@ -261,37 +283,44 @@ void exo2_lagrangian_linearize(const double * in, const void * params, double * 
 void exo2_lagrangian_tau_d_jacobian(const double * in, const void * params, double * out)
 {
    const exo2_params *p = (const exo2_params *)params;
-   const double plant_l1 = p->plant.l[0], plant_l2 = p->plant.l[1];
-   const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
-   const double r11 = p->r[0][0], r12 = p->r[0][1], r21 = p->r[1][0], r22 = p->r[1][1];
-   const double q1 = in[0], qdot1 = in[1], q2 = in[2], qdot2 = in[3];
-   const double sin_q1 = sin(q1);
+   const double plant_l1 = p->plant.l[0];
+   const double q1 = in[0];
    const double cos_q1 = cos(q1);
-   const double sin_q1_m_q2 = sin(q1 - q2);
+   const double plant_l2 = p->plant.l[1];
+   const double q2 = in[2];
    const double cos_q1_m_q2 = cos(q1 - q2);
    const double x0 = cos_q1_m_q2*plant_l2;
    const double x1 = cos_q1*plant_l1 + x0;
+   const double k11 = p->k[0][0];
    const double x2 = k11*x1;
+   const double sin_q1 = sin(q1);
+   const double sin_q1_m_q2 = sin(q1 - q2);
    const double x3 = plant_l2*sin_q1_m_q2;
    const double x4 = plant_l1*sin_q1 + x3;
+   const double k12 = p->k[0][1];
    const double x5 = k12*x4;
+   const double k22 = p->k[1][1];
+   const double qdot1 = in[1], qdot2 = in[3];
+   const double r12 = p->r[0][1], r22 = p->r[1][1];
    const double x6 = k12*(q1 - qdot1*r12) + k22*(q2 - qdot2*r22);
+   const double k21 = p->k[1][0];
+   const double r11 = p->r[0][0], r21 = p->r[1][0];
    const double x7 = k11*(q1 - qdot1*r11) + k21*(q2 - qdot2*r21);
+   out[0] = x1*x6 + x2 - x4*x7 + x5;
+   out[1] = -r11*x2 - r12*x5;
    const double x8 = k21*x1;
    const double x9 = k22*x4;
    const double x10 = x3*x7;
    const double x11 = x0*x6;
    const double x12 = x10 - x11;
-   const double x13 = k11*x0;
-   const double x14 = k12*x3;
-   const double x15 = k21*x0;
-   const double x16 = k22*x3;
-   out[0] = x1*x6 + x2 - x4*x7 + x5;
-   out[1] = -r11*x2 - r12*x5;
    out[2] = x12 + x8 + x9;
    out[3] = -r21*x8 - r22*x9;
+   const double x13 = k11*x0;
+   const double x14 = k12*x3;
    out[4] = x10 - x11 - x13 - x14;
    out[5] = r11*x13 + r12*x14;
+   const double x15 = k21*x0;
+   const double x16 = k22*x3;
    out[6] = -x12 - x15 - x16;
    out[7] = r21*x15 + r22*x16;
 }
@@ -303,32 +332,37 @@ void exo2_lagrangian_tau_d_jacobian(const double * in, const void * params, doub
 void exo2_lagrangian_momentum_jacobian(const double * in, const void * params, double * out)
 {
    const exo2_params *p = (const exo2_params *)params;
-   const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
+   out[0] = 0;
+   const double plant_d2 = p->plant.d[1];
    const double plant_l1 = p->plant.l[0];
-   const double plant_d1 = p->plant.d[0], plant_d2 = p->plant.d[1];
-   const double plant_g = p->plant.g;
-   const double q1 = in[0], qdot1 = in[1], q2 = in[2], qdot2 = in[3], y1 = in[4], y2 = in[5];
-   const double sin_q1 = sin(q1);
-   const double cos_q1 = cos(q1);
+   const double plant_m2 = p->plant.m[1];
+   const double y2 = in[5], q2 = in[2];
    const double sin_q2 = sin(q2);
-   const double cos_q2 = cos(q2);
-   const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
+   const double y1 = in[4];
    const double x0 = plant_l1*plant_m2;
    const double x1 = plant_d2*x0;
    const double x2 = sin_q2*x1;
    const double x3 = x2*y1;
-   const double x4 = cos_q1*plant_g;
-   const double x5 = cos_q1_m_q2*plant_d2*plant_g*plant_m2;
-   const double x6 = qdot1*x2;
-   out[0] = 0;
    out[1] = plant_d2*plant_l1*plant_m2*sin_q2*y2 - 2*x3;
    out[2] = 0;
    out[3] = x3;
+   const double plant_d1 = p->plant.d[0];
+   const double plant_m1 = p->plant.m[0];
+   const double plant_g = p->plant.g;
+   const double q1 = in[0];
+   const double cos_q1 = cos(q1);
+   const double x4 = cos_q1*plant_g;
+   const double sin_q1 = sin(q1);
+   const double cos_q2 = cos(q2);
+   const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
+   const double x5 = cos_q1_m_q2*plant_d2*plant_g*plant_m2;
    out[4] = -plant_d1*plant_m1*x4 - x0*x4 - x5;
    out[5] = 0;
    out[6] = x5;
    out[7] = 0;
    out[8] = x5;
+   const double qdot2 = in[3], qdot1 = in[1];
+   const double x6 = qdot1*x2;
    out[9] = plant_d2*plant_l1*plant_m2*qdot2*sin_q2 - 2*x6;
    out[10] = qdot1*(cos_q2*plant_d2*plant_l1*plant_m2*qdot2 - cos_q2*qdot1*x1) - x5;
    out[11] = x6;
@@ -341,16 +375,17 @@ void exo2_lagrangian_momentum_jacobian(const double * in, const void * params, d
 void exo2_paper_M(const double * in, const void * params, double * out)
 {
    const exo2_params *p = (const exo2_params *)params;
-   const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
-   const double plant_l1 = p->plant.l[0];
+   const double plant_I1 = p->plant.I[0];
    const double plant_d1 = p->plant.d[0], plant_d2 = p->plant.d[1];
-   const double plant_I1 = p->plant.I[0], plant_I2 = p->plant.I[1];
+   const double plant_l1 = p->plant.l[0];
+   const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
    const double q2 = in[1];
    const double cos_q2 = cos(q2);
    const double x0 = cos_q2*plant_d2*plant_l1*plant_m2;
+   const double plant_I2 = p->plant.I[1];
    const double x1 = plant_I2 + plant_m2*(plant_d2*plant_d2);
-   const double x2 = x0 + x1;
    out[0] = plant_I1 + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + 2*x0 + x1;
+   const double x2 = x0 + x1;
    out[1] = x2;
    out[2] = x2;
    out[3] = x1;
@@ -363,10 +398,10 @@ void exo2_paper_M(const double * in, const void * params, double * out)
 void exo2_paper_c(const double * in, const void * params, double * out)
 {
    const exo2_params *p = (const exo2_params *)params;
+   const double plant_d2 = p->plant.d[1];
    const double plant_l1 = p->plant.l[0];
    const double plant_m2 = p->plant.m[1];
-   const double plant_d2 = p->plant.d[1];
-   const double qdot1 = in[1], q2 = in[2], qdot2 = in[3];
+   const double qdot1 = in[1], qdot2 = in[3], q2 = in[2];
    const double sin_q2 = sin(q2);
    const double x0 = plant_d2*plant_l1*plant_m2*sin_q2;
    out[0] = plant_d2*plant_l1*plant_m2*sin_q2*(qdot2*qdot2) - 2*qdot1*qdot2*x0;
@@ -380,14 +415,16 @@ void exo2_paper_c(const double * in, const void * params, double * out)
 void exo2_paper_G(const double * in, const void * params, double * out)
 {
    const exo2_params *p = (const exo2_params *)params;
-   const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
+   const double plant_d1 = p->plant.d[0];
    const double plant_l1 = p->plant.l[0];
-   const double plant_d1 = p->plant.d[0], plant_d2 = p->plant.d[1];
+   const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
    const double plant_g = p->plant.g;
-   const double q1 = in[0], q2 = in[1];
+   const double q1 = in[0];
    const double sin_q1 = sin(q1);
-   const double sin_q1_m_q2 = sin(q1 - q2);
    const double x0 = plant_g*sin_q1;
+   const double plant_d2 = p->plant.d[1];
+   const double q2 = in[1];
+   const double sin_q1_m_q2 = sin(q1 - q2);
    const double x1 = plant_d2*plant_g*plant_m2*sin_q1_m_q2;
    out[0] = plant_d1*plant_m1*x0 + plant_l1*plant_m2*x0 + x1;
    out[1] = x1;
@@ -400,16 +437,18 @@ void exo2_paper_G(const double * in, const void * params, double * out)
 void exo2_paper_J(const double * in, const void * params, double * out)
 {
    const exo2_params *p = (const exo2_params *)params;
-   const double plant_l1 = p->plant.l[0], plant_l2 = p->plant.l[1];
-   const double q1 = in[0], q2 = in[1];
-   const double sin_q1 = sin(q1);
+   const double plant_l1 = p->plant.l[0];
+   const double q1 = in[0];
    const double cos_q1 = cos(q1);
-   const double sin_q1_m_q2 = sin(q1 - q2);
+   const double plant_l2 = p->plant.l[1];
+   const double q2 = in[1];
    const double cos_q1_m_q2 = cos(q1 - q2);
    const double x0 = cos_q1_m_q2*plant_l2;
-   const double x1 = plant_l2*sin_q1_m_q2;
    out[0] = cos_q1*plant_l1 + x0;
    out[1] = -x0;
+   const double sin_q1 = sin(q1);
+   const double sin_q1_m_q2 = sin(q1 - q2);
+   const double x1 = plant_l2*sin_q1_m_q2;
    out[2] = plant_l1*sin_q1 + x1;
    out[3] = -x1;
 }
@@ -422,12 +461,13 @@ void exo2_paper_foot(const double * in, const void * params, double * out)
 {
    const exo2_params *p = (const exo2_params *)params;
    const double plant_l1 = p->plant.l[0], plant_l2 = p->plant.l[1];
-   const double q1 = in[0], q2 = in[1];
+   const double q1 = in[0];
    const double sin_q1 = sin(q1);
-   const double cos_q1 = cos(q1);
+   const double q2 = in[1];
    const double sin_q1_m_q2 = sin(q1 - q2);
-   const double cos_q1_m_q2 = cos(q1 - q2);
    out[0] = plant_l1*sin_q1 + plant_l2*sin_q1_m_q2;
+   const double cos_q1 = cos(q1);
+   const double cos_q1_m_q2 = cos(q1 - q2);
    out[1] = -cos_q1*plant_l1 - cos_q1_m_q2*plant_l2 + plant_l1 + plant_l2;
 }
 
@@ -438,32 +478,38 @@ void exo2_paper_foot(const double * in, const void * params, double * out)
 void exo2_paper_qddot(const double * in, const void * params, double * out)
 {
    const exo2_params *p = (const exo2_params *)params;
-   const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
-   const double plant_l1 = p->plant.l[0];
-   const double plant_d1 = p->plant.d[0], plant_d2 = p->plant.d[1];
-   const double plant_I1 = p->plant.I[0], plant_I2 = p->plant.I[1];
-   const double plant_g = p->plant.g;
-   const double q1 = in[0], qdot1 = in[1], q2 = in[2], qdot2 = in[3], tau1 = in[4], tau2 = in[5];
-   const double sin_q1 = sin(q1);
-   const double cos_q1 = cos(q1);
-   const double sin_q2 = sin(q2);
-   const double cos_q2 = cos(q2);
-   const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-   const double x0 = plant_l1*plant_m2;
-   const double x1 = plant_d2*x0;
-   const double x2 = cos_q2*x1;
+   const double plant_I2 = p->plant.I[1];
+   const double plant_m2 = p->plant.m[1];
+   const double plant_d2 = p->plant.d[1];
    const double x3 = plant_d2*plant_d2;
    const double x4 = plant_m2*x3;
    const double x5 = plant_I2 + x4;
+   const double q2 = in[2];
+   const double cos_q2 = cos(q2);
+   const double plant_l1 = p->plant.l[0];
+   const double x0 = plant_l1*plant_m2;
+   const double x1 = plant_d2*x0;
+   const double x2 = cos_q2*x1;
    const double x6 = -x2 - x5;
+   const double qdot1 = in[1], tau2 = in[5];
+   const double plant_I1 = p->plant.I[0];
+   const double plant_d1 = p->plant.d[0];
+   const double plant_m1 = p->plant.m[0];
    const double x7 = plant_m1*(plant_d1*plant_d1);
    const double x8 = plant_l1*plant_l1;
    const double x9 = plant_m2*x8;
    const double x10 = x3*x8*(plant_m2*plant_m2);
    const double x11 = 1.0/(plant_I1*plant_I2 + plant_I1*x4 + plant_I2*x7 + plant_I2*x9 + x10 - x10*cos_q2*cos_q2 + x4*x7);
+   const double plant_g = p->plant.g;
+   const double q1 = in[0];
+   const double sin_q1 = sin(q1);
+   const double cos_q1 = cos(q1);
+   const double sin_q2 = sin(q2);
+   const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double x12 = plant_d2*plant_g*plant_m2*sin_q1_m_q2;
    const double x13 = sin_q2*x1;
    const double x14 = x11*(tau2 - x12 - x13*qdot1*qdot1);
+   const double qdot2 = in[3], tau1 = in[4];
    const double x15 = plant_g*sin_q1;
    const double x16 = x11*(-plant_d1*plant_m1*x15 + 2*plant_d2*plant_l1*plant_m2*qdot1*qdot2*sin_q2 + tau1 - x0*x15 - x12 - x13*qdot2*qdot2);
    out[0] = x14*x6 + x16*x5;
@@ -477,44 +523,54 @@ void exo2_paper_qddot(const double * in, const void * params, double * out)
 void exo2_paper_linearize(const double * in, const void * params, double * out)
 {
    const exo2_params *p = (const exo2_params *)params;
-   const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
-   const double plant_l1 = p->plant.l[0];
-   const double plant_d1 = p->plant.d[0], plant_d2 = p->plant.d[1];
-   const double plant_I1 = p->plant.I[0], plant_I2 = p->plant.I[1];
-   const double plant_g = p->plant.g;
-   const double friction_eps = p->friction_eps;
-   const double friction_b1 = p->friction_b[0], friction_b2 = p->friction_b[1];
-   const double friction_fc1 = p->friction_fc[0], friction_fc2 = p->friction_fc[1];
-   const double q1 = in[0], qdot1 = in[1], q2 = in[2], qdot2 = in[3], tau1 = in[4], tau2 = in[5];
-   const double sin_q1 = sin(q1);
-   const double cos_q1 = cos(q1);
-   const double sin_q2 = sin(q2);
-   const double cos_q2 = cos(q2);
-   const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-   const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
-   const double x0 = plant_l1*plant_m2;
-   const double x1 = plant_d2*x0;
-   const double x2 = cos_q2*x1;
+   out[0] = 0;
+   out[1] = 1;
+   out[2] = 0;
+   out[3] = 0;
+   const double plant_I2 = p->plant.I[1];
+   const double plant_m2 = p->plant.m[1];
+   const double plant_d2 = p->plant.d[1];
    const double x3 = plant_d2*plant_d2;
    const double x4 = plant_m2*x3;
    const double x5 = plant_I2 + x4;
-   const double x6 = -x2 - x5;
+   const double plant_I1 = p->plant.I[0];
+   const double q2 = in[2];
+   const double cos_q2 = cos(q2);
+   const double plant_d1 = p->plant.d[0];
+   const double plant_m1 = p->plant.m[0];
    const double x7 = plant_m1*(plant_d1*plant_d1);
+   const double plant_l1 = p->plant.l[0];
    const double x8 = plant_l1*plant_l1;
    const double x9 = plant_m2*x8;
    const double x10 = x3*x8*(plant_m2*plant_m2);
    const double x11 = 1.0/(plant_I1*plant_I2 + plant_I1*x4 + plant_I2*x7 + plant_I2*x9 + x10 - x10*cos_q2*cos_q2 + x4*x7);
+   const double x0 = plant_l1*plant_m2;
+   const double x1 = plant_d2*x0;
+   const double x2 = cos_q2*x1;
+   const double x6 = -x2 - x5;
    const double x12 = x11*x6;
+   const double q1 = in[0];
+   const double sin_q1 = sin(q1);
+   const double cos_q1 = cos(q1);
+   const double sin_q2 = sin(q2);
+   const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
+   const double plant_g = p->plant.g;
    const double x13 = plant_d2*plant_g*plant_m2;
    const double x14 = cos_q1_m_q2*x13;
    const double x15 = cos_q1*plant_g;
    const double x16 = plant_d1*plant_m1;
    const double x17 = -x0*x15 - x14 - x15*x16;
+   out[4] = x11*x17*x5 - x12*x14;
+   const double qdot1 = in[1];
    const double x18 = sin_q2*x1;
    const double x19 = 2*x18;
    const double x20 = qdot1*x19;
+   const double friction_b1 = p->friction_b[0];
+   const double friction_fc1 = p->friction_fc[0];
+   const double qdot2 = in[3];
    const double x21 = -qdot2*x19;
    const double x22 = friction_fc1 == 0;
+   const double friction_eps = p->friction_eps;
    const double x23 = 1.0/friction_eps;
    const double x24 = tanh(qdot1*x23);
    const double x25 = -friction_b1 - x21 - ((x22) ? (
@@ -523,7 +579,13 @@ void exo2_paper_linearize(const double * in, const void * params, double * out)
    : (
       friction_fc1*x23*(1 - (x24*x24))
    ));
+   out[5] = x11*x25*x5 - x12*x20;
+   const double x34 = x11*x5;
    const double x26 = qdot1*qdot1;
+   const double friction_b2 = p->friction_b[1];
+   const double friction_fc2 = p->friction_fc[1];
+   const double tau2 = in[5];
+   const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double x27 = sin_q1_m_q2*x13;
    const double x28 = friction_fc2 == 0;
    const double x29 = tanh(qdot2*x23);
@@ -533,6 +595,7 @@ void exo2_paper_linearize(const double * in, const void * params, double * out)
    : (
       friction_fc2*x29
    ));
+   const double tau1 = in[4];
    const double x31 = plant_g*sin_q1;
    const double x32 = qdot2*qdot2;
    const double x33 = -friction_b1*qdot1 + 2*plant_d2*plant_l1*plant_m2*qdot1*qdot2*sin_q2 + tau1 - x0*x31 - x16*x31 - x18*x32 - x27 - ((x22) ? (
@@ -541,12 +604,12 @@ void exo2_paper_linearize(const double * in, const void * params, double * out)
    : (
       friction_fc1*x24
    ));
-   const double x34 = x11*x5;
    const double x35 = x18*(x12*x30 + x33*x34);
    const double x36 = x14 - x2*x26 + x35;
    const double x37 = 2*x2;
    const double x38 = x11*(plant_I1 + x37 + x5 + x7 + x9);
    const double x39 = qdot1*qdot2*x37 + x14 + x18*(x12*x33 + x30*x38) - x2*x32 + 2*x35;
+   out[6] = x12*x36 + x34*x39;
    const double x40 = x20 + x21;
    const double x41 = -friction_b2 - ((x28) ? (
       0
@@ -554,13 +617,6 @@ void exo2_paper_linearize(const double * in, const void * params, double * out)
    : (
       friction_fc2*x23*(1 - (x29*x29))
    ));
-   out[0] = 0;
-   out[1] = 1;
-   out[2] = 0;
-   out[3] = 0;
-   out[4] = x11*x17*x5 - x12*x14;
-   out[5] = x11*x25*x5 - x12*x20;
-   out[6] = x12*x36 + x34*x39;
    out[7] = x12*x41 + x34*x40;
    out[8] = 0;
    out[9] = 0;
@@ -587,37 +643,44 @@ void exo2_paper_linearize(const double * in, const void * params, double * out)
 void exo2_paper_tau_d_jacobian(const double * in, const void * params, double * out)
 {
    const exo2_params *p = (const exo2_params *)params;
-   const double plant_l1 = p->plant.l[0], plant_l2 = p->plant.l[1];
-   const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
-   const double r11 = p->r[0][0], r12 = p->r[0][1], r21 = p->r[1][0], r22 = p->r[1][1];
-   const double q1 = in[0], qdot1 = in[1], q2 = in[2], qdot2 = in[3];
-   const double sin_q1 = sin(q1);
+   const double plant_l1 = p->plant.l[0];
+   const double q1 = in[0];
    const double cos_q1 = cos(q1);
-   const double sin_q1_m_q2 = sin(q1 - q2);
+   const double plant_l2 = p->plant.l[1];
+   const double q2 = in[2];
    const double cos_q1_m_q2 = cos(q1 - q2);
    const double x0 = cos_q1_m_q2*plant_l2;
    const double x1 = cos_q1*plant_l1 + x0;
+   const double k11 = p->k[0][0];
    const double x2 = k11*x1;
+   const double sin_q1 = sin(q1);
+   const double sin_q1_m_q2 = sin(q1 - q2);
    const double x3 = plant_l2*sin_q1_m_q2;
    const double x4 = plant_l1*sin_q1 + x3;
+   const double k12 = p->k[0][1];
    const double x5 = k12*x4;
+   const double k22 = p->k[1][1];
+   const double qdot1 = in[1], qdot2 = in[3];
+   const double r12 = p->r[0][1], r22 = p->r[1][1];
    const double x6 = k12*(q1 - qdot1*r12) + k22*(q2 - qdot2*r22);
+   const double k21 = p->k[1][0];
+   const double r11 = p->r[0][0], r21 = p->r[1][0];
    const double x7 = k11*(q1 - qdot1*r11) + k21*(q2 - qdot2*r21);
+   out[0] = x1*x6 + x2 - x4*x7 + x5;
+   out[1] = -r11*x2 - r12*x5;
    const double x8 = k21*x1;
    const double x9 = k22*x4;
    const double x10 = x3*x7;
    const double x11 = x0*x6;
    const double x12 = x10 - x11;
-   const double x13 = k11*x0;
-   const double x14 = k12*x3;
-   const double x15 = k21*x0;
-   const double x16 = k22*x3;
-   out[0] = x1*x6 + x2 - x4*x7 + x5;
-   out[1] = -r11*x2 - r12*x5;
    out[2] = x12 + x8 + x9;
    out[3] = -r21*x8 - r22*x9;
+   const double x13 = k11*x0;
+   const double x14 = k12*x3;
    out[4] = x10 - x11 - x13 - x14;
    out[5] = r11*x13 + r12*x14;
+   const double x15 = k21*x0;
+   const double x16 = k22*x3;
    out[6] = -x12 - x15 - x16;
    out[7] = r21*x15 + r22*x16;
 }
@@ -629,32 +692,37 @@ void exo2_paper_tau_d_jacobian(const double * in, const void * params, double * 
 void exo2_paper_momentum_jacobian(const double * in, const void * params, double * out)
 {
    const exo2_params *p = (const exo2_params *)params;
-   const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
-   const double plant_l1 = p->plant.l[0];
-   const double plant_d1 = p->plant.d[0], plant_d2 = p->plant.d[1];
-   const double plant_g = p->plant.g;
-   const double q1 = in[0], qdot1 = in[1], q2 = in[2], qdot2 = in[3], y1 = in[4], y2 = in[5];
-   const double sin_q1 = sin(q1);
-   const double cos_q1 = cos(q1);
+   out[0] = 0;
+   const double y2 = in[5], q2 = in[2];
    const double sin_q2 = sin(q2);
-   const double cos_q2 = cos(q2);
-   const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
+   const double plant_d2 = p->plant.d[1];
+   const double plant_l1 = p->plant.l[0];
+   const double plant_m2 = p->plant.m[1];
    const double x0 = plant_l1*plant_m2;
    const double x1 = plant_d2*x0;
    const double x2 = sin_q2*x1;
+   const double y1 = in[4];
    const double x3 = x2*y1;
-   const double x4 = cos_q1*plant_g;
-   const double x5 = cos_q1_m_q2*plant_d2*plant_g*plant_m2;
-   const double x6 = qdot1*x2;
-   out[0] = 0;
    out[1] = -x2*y2 - 2*x3;
    out[2] = 0;
    out[3] = -x3;
+   const double plant_d1 = p->plant.d[0];
+   const double plant_m1 = p->plant.m[0];
+   const double plant_g = p->plant.g;
+   const double q1 = in[0];
+   const double cos_q1 = cos(q1);
+   const double x4 = cos_q1*plant_g;
+   const double sin_q1 = sin(q1);
+   const double cos_q2 = cos(q2);
+   const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
+   const double x5 = cos_q1_m_q2*plant_d2*plant_g*plant_m2;
    out[4] = -plant_d1*plant_m1*x4 - x0*x4 - x5;
    out[5] = 0;
    out[6] = x5;
    out[7] = 0;
    out[8] = -x5;
+   const double qdot2 = in[3], qdot1 = in[1];
+   const double x6 = qdot1*x2;
    out[9] = plant_d2*plant_l1*plant_m2*qdot2*sin_q2 - 2*x6;
    out[10] = qdot1*(cos_q2*plant_d2*plant_l1*plant_m2*qdot2 - cos_q2*qdot1*x1) + x5;
    out[11] = x6;
@@ -665,20 +733,40 @@ void exo2_paper_momentum_jacobian(const double * in, const void * params, double
  *   dx[4]: dq1, dq1dot, dq2, dq2dot
  *   out[12] (optional, NULL: not computed): tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo2_passive_lagrangian(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
+EXO_HOT void exo2_passive_lagrangian(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
 {
    (void)t;
    const exo2_params *p = (const exo2_params *)params;
-   const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
-   const double plant_l1 = p->plant.l[0], plant_l2 = p->plant.l[1];
-   const double plant_d1 = p->plant.d[0], plant_d2 = p->plant.d[1];
-   const double plant_I1 = p->plant.I[0], plant_I2 = p->plant.I[1];
+   const double q1dot = state[1];
+   dx[0] = q1dot;
+   const double plant_I2 = p->plant.I[1];
+   const double plant_m2 = p->plant.m[1];
+   const double plant_d2 = p->plant.d[1];
+   const double x2 = plant_d2*plant_d2;
+   const double x3 = plant_m2*x2;
+   const double x4 = plant_I2 + x3;
+   const double cos_q2 = trig[3];
+   const double plant_l1 = p->plant.l[0];
+   const double x0 = plant_d2*plant_l1*plant_m2;
+   const double x1 = cos_q2*x0;
+   const double x5 = x1 + x4;
+   const double plant_I1 = p->plant.I[0];
+   const double plant_d1 = p->plant.d[0];
+   const double plant_m1 = p->plant.m[0];
+   const double x6 = plant_m1*(plant_d1*plant_d1);
+   const double x7 = plant_l1*plant_l1;
+   const double x8 = plant_m2*x7;
+   const double x9 = x2*x7*(plant_m2*plant_m2);
+   const double x10 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 + x3*x6 + x9 - x9*cos_q2*cos_q2);
+   const double sin_q2 = trig[2];
+   const double x11 = sin_q2*x0;
+   const double cos_q1 = trig[1], sin_q1 = trig[0];
+   const double x12 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double plant_g = p->plant.g;
-   const double tau_load1 = p->tau_load[0], tau_load2 = p->tau_load[1];
-   const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
-   const double q1dot = state[1], q2dot = state[3];
-   const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3];
-   const double sin_q1 = trig[0], cos_q1 = trig[1], sin_q2 = trig[2], cos_q2 = trig[3];
+   const double x13 = plant_g*plant_m2;
+   const double x14 = plant_d2*x12*x13;
+   const double tau_load2 = p->tau_load[1];
+   const double k11 = p->k[0][0], k21 = p->k[1][0];
    double q1_del1, q1_del2, q2_del1, q2_del2;
    if (qdel) {
       q1_del1 = qdel[0];
@@ -691,31 +779,19 @@ void exo2_passive_lagrangian(double t, const double * state, const void * params
       q2_del1 = state[2] - p->r[1][0] * state[3];
       q2_del2 = state[2] - p->r[1][1] * state[3];
    }
-   const double x0 = plant_d2*plant_l1*plant_m2;
-   const double x1 = cos_q2*x0;
-   const double x2 = plant_d2*plant_d2;
-   const double x3 = plant_m2*x2;
-   const double x4 = plant_I2 + x3;
-   const double x5 = x1 + x4;
-   const double x6 = plant_m1*(plant_d1*plant_d1);
-   const double x7 = plant_l1*plant_l1;
-   const double x8 = plant_m2*x7;
-   const double x9 = x2*x7*(plant_m2*plant_m2);
-   const double x10 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 + x3*x6 + x9 - x9*cos_q2*cos_q2);
-   const double x11 = sin_q2*x0;
-   const double x12 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-   const double x13 = plant_g*plant_m2;
-   const double x14 = plant_d2*x12*x13;
    const double x15 = k11*q1_del1 + k21*q2_del1;
+   const double plant_l2 = p->plant.l[1];
    const double x16 = plant_l2*(cos_q1*cos_q2 + sin_q1*sin_q2);
+   const double k12 = p->k[0][1], k22 = p->k[1][1];
    const double x17 = k12*q1_del2 + k22*q2_del2;
    const double x18 = plant_l2*x12;
    const double x19 = dist_on*(tau_load2 - x15*x16 - x17*x18);
    const double x20 = x10*(-x11*q1dot*q1dot + x14 + x19);
+   const double q2dot = state[3];
    const double x21 = plant_l1*sin_q1;
+   const double tau_load1 = p->tau_load[0];
    const double x22 = tau_load1 + x15*(cos_q1*plant_l1 + x16) + x17*(x18 + x21);
    const double x23 = x10*(dist_on*x22 - plant_d1*plant_g*plant_m1*sin_q1 + 2*plant_d2*plant_l1*plant_m2*q1dot*q2dot*sin_q2 - x11*q2dot*q2dot - x13*x21 - x14);
-   dx[0] = q1dot;
    dx[1] = x20*x5 + x23*x4;
    dx[2] = q2dot;
    dx[3] = x20*(plant_I1 + 2*x1 + x4 + x6 + x8) + x23*x5;
@@ -728,9 +804,13 @@ void exo2_passive_lagrangian(double t, const double * state, const void * params
       out[5] = 0;
       out[6] = 0;
       out[7] = 0;
+      const double q1d = ref[0];
       out[8] = q1d;
+      const double q1d_dot = ref[2];
       out[9] = q1d_dot;
+      const double q2d = ref[1];
       out[10] = q2d;
+      const double q2d_dot = ref[3];
       out[11] = q2d_dot;
    }
 }
@@ -740,23 +820,45 @@ void exo2_passive_lagrangian(double t, const double * state, const void * params
  *   dx[4]: dq1, dq1dot, dq2, dq2dot
  *   out[12] (optional, NULL: not computed): tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo2_passive_lagrangian_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
+EXO_HOT void exo2_passive_lagrangian_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
 {
    (void)t;
    const exo2_params *p = (const exo2_params *)params;
-   const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
-   const double plant_l1 = p->plant.l[0], plant_l2 = p->plant.l[1];
-   const double plant_d1 = p->plant.d[0], plant_d2 = p->plant.d[1];
-   const double plant_I1 = p->plant.I[0], plant_I2 = p->plant.I[1];
+   const double q1dot = state[1];
+   dx[0] = q1dot;
+   const double plant_I2 = p->plant.I[1];
+   const double plant_m2 = p->plant.m[1];
+   const double plant_d2 = p->plant.d[1];
+   const double x2 = plant_d2*plant_d2;
+   const double x3 = plant_m2*x2;
+   const double x4 = plant_I2 + x3;
+   const double cos_q2 = trig[3];
+   const double plant_l1 = p->plant.l[0];
+   const double x0 = plant_d2*plant_l1*plant_m2;
+   const double x1 = cos_q2*x0;
+   const double x5 = x1 + x4;
+   const double friction_b2 = p->friction_b[1];
+   const double friction_fc2 = p->friction_fc[1];
+   const double q2dot = state[3];
+   const double plant_I1 = p->plant.I[0];
+   const double plant_d1 = p->plant.d[0];
+   const double plant_m1 = p->plant.m[0];
+   const double x6 = plant_m1*(plant_d1*plant_d1);
+   const double x7 = plant_l1*plant_l1;
+   const double x8 = plant_m2*x7;
+   const double x9 = x2*x7*(plant_m2*plant_m2);
+   const double x10 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 + x3*x6 + x9 - x9*cos_q2*cos_q2);
+   const double sin_q2 = trig[2];
+   const double x11 = sin_q2*x0;
+   const double cos_q1 = trig[1], sin_q1 = trig[0];
+   const double x12 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double plant_g = p->plant.g;
+   const double x13 = plant_g*plant_m2;
+   const double x14 = plant_d2*x12*x13;
    const double friction_eps = p->friction_eps;
-   const double tau_load1 = p->tau_load[0], tau_load2 = p->tau_load[1];
-   const double friction_b1 = p->friction_b[0], friction_b2 = p->friction_b[1];
-   const double friction_fc1 = p->friction_fc[0], friction_fc2 = p->friction_fc[1];
-   const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
-   const double q1dot = state[1], q2dot = state[3];
-   const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3];
-   const double sin_q1 = trig[0], cos_q1 = trig[1], sin_q2 = trig[2], cos_q2 = trig[3];
+   const double x15 = 1.0/friction_eps;
+   const double tau_load2 = p->tau_load[1];
+   const double k11 = p->k[0][0], k21 = p->k[1][0];
    double q1_del1, q1_del2, q2_del1, q2_del2;
    if (qdel) {
       q1_del1 = qdel[0];
@@ -769,24 +871,10 @@ void exo2_passive_lagrangian_x(double t, const double * state, const void * para
       q2_del1 = state[2] - p->r[1][0] * state[3];
       q2_del2 = state[2] - p->r[1][1] * state[3];
    }
-   const double x0 = plant_d2*plant_l1*plant_m2;
-   const double x1 = cos_q2*x0;
-   const double x2 = plant_d2*plant_d2;
-   const double x3 = plant_m2*x2;
-   const double x4 = plant_I2 + x3;
-   const double x5 = x1 + x4;
-   const double x6 = plant_m1*(plant_d1*plant_d1);
-   const double x7 = plant_l1*plant_l1;
-   const double x8 = plant_m2*x7;
-   const double x9 = x2*x7*(plant_m2*plant_m2);
-   const double x10 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 + x3*x6 + x9 - x9*cos_q2*cos_q2);
-   const double x11 = sin_q2*x0;
-   const double x12 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-   const double x13 = plant_g*plant_m2;
-   const double x14 = plant_d2*x12*x13;
-   const double x15 = 1.0/friction_eps;
    const double x16 = k11*q1_del1 + k21*q2_del1;
+   const double plant_l2 = p->plant.l[1];
    const double x17 = plant_l2*(cos_q1*cos_q2 + sin_q1*sin_q2);
+   const double k12 = p->k[0][1], k22 = p->k[1][1];
    const double x18 = k12*q1_del2 + k22*q2_del2;
    const double x19 = plant_l2*x12;
    const double x20 = tau_load2 - x16*x17 - x18*x19;
@@ -796,7 +884,10 @@ void exo2_passive_lagrangian_x(double t, const double * state, const void * para
    : (
       friction_fc2*tanh(q2dot*x15)
    )));
+   const double friction_b1 = p->friction_b[0];
+   const double friction_fc1 = p->friction_fc[0];
    const double x22 = plant_l1*sin_q1;
+   const double tau_load1 = p->tau_load[0];
    const double x23 = tau_load1 + x16*(cos_q1*plant_l1 + x17) + x18*(x19 + x22);
    const double x24 = x10*(dist_on*x23 - friction_b1*q1dot - plant_d1*plant_g*plant_m1*sin_q1 + 2*plant_d2*plant_l1*plant_m2*q1dot*q2dot*sin_q2 - x11*q2dot*q2dot - x13*x22 - x14 - ((friction_fc1 == 0) ? (
       0
@@ -804,7 +895,6 @@ void exo2_passive_lagrangian_x(double t, const double * state, const void * para
    : (
       friction_fc1*tanh(q1dot*x15)
    )));
-   dx[0] = q1dot;
    dx[1] = x21*x5 + x24*x4;
    dx[2] = q2dot;
    dx[3] = x21*(plant_I1 + 2*x1 + x4 + x6 + x8) + x24*x5;
@@ -817,9 +907,13 @@ void exo2_passive_lagrangian_x(double t, const double * state, const void * para
       out[5] = 0;
       out[6] = 0;
       out[7] = 0;
+      const double q1d = ref[0];
       out[8] = q1d;
+      const double q1d_dot = ref[2];
       out[9] = q1d_dot;
+      const double q2d = ref[1];
       out[10] = q2d;
+      const double q2d_dot = ref[3];
       out[11] = q2d_dot;
    }
 }
@@ -829,20 +923,40 @@ void exo2_passive_lagrangian_x(double t, const double * state, const void * para
  *   dx[4]: dq1, dq1dot, dq2, dq2dot
  *   out[12] (optional, NULL: not computed): tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo2_passive_paper(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
+EXO_HOT void exo2_passive_paper(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
 {
    (void)t;
    const exo2_params *p = (const exo2_params *)params;
-   const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
-   const double plant_l1 = p->plant.l[0], plant_l2 = p->plant.l[1];
-   const double plant_d1 = p->plant.d[0], plant_d2 = p->plant.d[1];
-   const double plant_I1 = p->plant.I[0], plant_I2 = p->plant.I[1];
+   const double q1dot = state[1];
+   dx[0] = q1dot;
+   const double plant_I2 = p->plant.I[1];
+   const double plant_m2 = p->plant.m[1];
+   const double plant_d2 = p->plant.d[1];
+   const double x2 = plant_d2*plant_d2;
+   const double x3 = plant_m2*x2;
+   const double x4 = plant_I2 + x3;
+   const double cos_q2 = trig[3];
+   const double plant_l1 = p->plant.l[0];
+   const double x0 = plant_d2*plant_l1*plant_m2;
+   const double x1 = cos_q2*x0;
+   const double x5 = -x1 - x4;
+   const double plant_I1 = p->plant.I[0];
+   const double plant_d1 = p->plant.d[0];
+   const double plant_m1 = p->plant.m[0];
+   const double x6 = plant_m1*(plant_d1*plant_d1);
+   const double x7 = plant_l1*plant_l1;
+   const double x8 = plant_m2*x7;
+   const double x9 = x2*x7*(plant_m2*plant_m2);
+   const double x10 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 + x3*x6 + x9 - x9*cos_q2*cos_q2);
+   const double sin_q2 = trig[2];
+   const double x11 = sin_q2*x0;
+   const double cos_q1 = trig[1], sin_q1 = trig[0];
+   const double x12 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double plant_g = p->plant.g;
-   const double tau_load1 = p->tau_load[0], tau_load2 = p->tau_load[1];
-   const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
-   const double q1dot = state[1], q2dot = state[3];
-   const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3];
-   const double sin_q1 = trig[0], cos_q1 = trig[1], sin_q2 = trig[2], cos_q2 = trig[3];
+   const double x13 = plant_g*plant_m2;
+   const double x14 = plant_d2*x12*x13;
+   const double tau_load2 = p->tau_load[1];
+   const double k11 = p->k[0][0], k21 = p->k[1][0];
    double q1_del1, q1_del2, q2_del1, q2_del2;
    if (qdel) {
       q1_del1 = qdel[0];
@@ -855,31 +969,19 @@ void exo2_passive_paper(double t, const double * state, const void * params, int
       q2_del1 = state[2] - p->r[1][0] * state[3];
       q2_del2 = state[2] - p->r[1][1] * state[3];
    }
-   const double x0 = plant_d2*plant_l1*plant_m2;
-   const double x1 = cos_q2*x0;
-   const double x2 = plant_d2*plant_d2;
-   const double x3 = plant_m2*x2;
-   const double x4 = plant_I2 + x3;
-   const double x5 = -x1 - x4;
-   const double x6 = plant_m1*(plant_d1*plant_d1);
-   const double x7 = plant_l1*plant_l1;
-   const double x8 = plant_m2*x7;
-   const double x9 = x2*x7*(plant_m2*plant_m2);
-   const double x10 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 + x3*x6 + x9 - x9*cos_q2*cos_q2);
-   const double x11 = sin_q2*x0;
-   const double x12 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-   const double x13 = plant_g*plant_m2;
-   const double x14 = plant_d2*x12*x13;
    const double x15 = k11*q1_del1 + k21*q2_del1;
+   const double plant_l2 = p->plant.l[1];
    const double x16 = plant_l2*(cos_q1*cos_q2 + sin_q1*sin_q2);
+   const double k12 = p->k[0][1], k22 = p->k[1][1];
    const double x17 = k12*q1_del2 + k22*q2_del2;
    const double x18 = plant_l2*x12;
    const double x19 = tau_load2 - x15*x16 - x17*x18;
    const double x20 = x10*(dist_on*x19 - x11*q1dot*q1dot - x14);
+   const double q2dot = state[3];
    const double x21 = plant_l1*sin_q1;
+   const double tau_load1 = p->tau_load[0];
    const double x22 = tau_load1 + x15*(cos_q1*plant_l1 + x16) + x17*(x18 + x21);
    const double x23 = x10*(dist_on*x22 - plant_d1*plant_g*plant_m1*sin_q1 + 2*plant_d2*plant_l1*plant_m2*q1dot*q2dot*sin_q2 - x11*q2dot*q2dot - x13*x21 - x14);
-   dx[0] = q1dot;
    dx[1] = x20*x5 + x23*x4;
    dx[2] = q2dot;
    dx[3] = x20*(plant_I1 + 2*x1 + x4 + x6 + x8) + x23*x5;
@@ -892,9 +994,13 @@ void exo2_passive_paper(double t, const double * state, const void * params, int
       out[5] = 0;
       out[6] = 0;
       out[7] = 0;
+      const double q1d = ref[0];
       out[8] = q1d;
+      const double q1d_dot = ref[2];
       out[9] = q1d_dot;
+      const double q2d = ref[1];
       out[10] = q2d;
+      const double q2d_dot = ref[3];
       out[11] = q2d_dot;
    }
 }
@@ -904,23 +1010,45 @@ void exo2_passive_paper(double t, const double * state, const void * params, int
  *   dx[4]: dq1, dq1dot, dq2, dq2dot
  *   out[12] (optional, NULL: not computed): tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo2_passive_paper_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
+EXO_HOT void exo2_passive_paper_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
 {
    (void)t;
    const exo2_params *p = (const exo2_params *)params;
-   const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
-   const double plant_l1 = p->plant.l[0], plant_l2 = p->plant.l[1];
-   const double plant_d1 = p->plant.d[0], plant_d2 = p->plant.d[1];
-   const double plant_I1 = p->plant.I[0], plant_I2 = p->plant.I[1];
+   const double q1dot = state[1];
+   dx[0] = q1dot;
+   const double plant_I2 = p->plant.I[1];
+   const double plant_m2 = p->plant.m[1];
+   const double plant_d2 = p->plant.d[1];
+   const double x2 = plant_d2*plant_d2;
+   const double x3 = plant_m2*x2;
+   const double x4 = plant_I2 + x3;
+   const double cos_q2 = trig[3];
+   const double plant_l1 = p->plant.l[0];
+   const double x0 = plant_d2*plant_l1*plant_m2;
+   const double x1 = cos_q2*x0;
+   const double x5 = -x1 - x4;
+   const double friction_b2 = p->friction_b[1];
+   const double friction_fc2 = p->friction_fc[1];
+   const double q2dot = state[3];
+   const double plant_I1 = p->plant.I[0];
+   const double plant_d1 = p->plant.d[0];
+   const double plant_m1 = p->plant.m[0];
+   const double x6 = plant_m1*(plant_d1*plant_d1);
+   const double x7 = plant_l1*plant_l1;
+   const double x8 = plant_m2*x7;
+   const double x9 = x2*x7*(plant_m2*plant_m2);
+   const double x10 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 + x3*x6 + x9 - x9*cos_q2*cos_q2);
+   const double sin_q2 = trig[2];
+   const double x11 = sin_q2*x0;
+   const double cos_q1 = trig[1], sin_q1 = trig[0];
+   const double x12 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double plant_g = p->plant.g;
+   const double x13 = plant_g*plant_m2;
+   const double x14 = plant_d2*x12*x13;
    const double friction_eps = p->friction_eps;
-   const double tau_load1 = p->tau_load[0], tau_load2 = p->tau_load[1];
-   const double friction_b1 = p->friction_b[0], friction_b2 = p->friction_b[1];
-   const double friction_fc1 = p->friction_fc[0], friction_fc2 = p->friction_fc[1];
-   const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
-   const double q1dot = state[1], q2dot = state[3];
-   const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3];
-   const double sin_q1 = trig[0], cos_q1 = trig[1], sin_q2 = trig[2], cos_q2 = trig[3];
+   const double x15 = 1.0/friction_eps;
+   const double tau_load2 = p->tau_load[1];
+   const double k11 = p->k[0][0], k21 = p->k[1][0];
    double q1_del1, q1_del2, q2_del1, q2_del2;
    if (qdel) {
       q1_del1 = qdel[0];
@@ -933,24 +1061,10 @@ void exo2_passive_paper_x(double t, const double * state, const void * params, i
       q2_del1 = state[2] - p->r[1][0] * state[3];
       q2_del2 = state[2] - p->r[1][1] * state[3];
    }
-   const double x0 = plant_d2*plant_l1*plant_m2;
-   const double x1 = cos_q2*x0;
-   const double x2 = plant_d2*plant_d2;
-   const double x3 = plant_m2*x2;
-   const double x4 = plant_I2 + x3;
-   const double x5 = -x1 - x4;
-   const double x6 = plant_m1*(plant_d1*plant_d1);
-   const double x7 = plant_l1*plant_l1;
-   const double x8 = plant_m2*x7;
-   const double x9 = x2*x7*(plant_m2*plant_m2);
-   const double x10 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 + x3*x6 + x9 - x9*cos_q2*cos_q2);
-   const double x11 = sin_q2*x0;
-   const double x12 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-   const double x13 = plant_g*plant_m2;
-   const double x14 = plant_d2*x12*x13;
-   const double x15 = 1.0/friction_eps;
    const double x16 = k11*q1_del1 + k21*q2_del1;
+   const double plant_l2 = p->plant.l[1];
    const double x17 = plant_l2*(cos_q1*cos_q2 + sin_q1*sin_q2);
+   const double k12 = p->k[0][1], k22 = p->k[1][1];
    const double x18 = k12*q1_del2 + k22*q2_del2;
    const double x19 = plant_l2*x12;
    const double x20 = tau_load2 - x16*x17 - x18*x19;
@@ -960,7 +1074,10 @@ void exo2_passive_paper_x(double t, const double * state, const void * params, i
    : (
       friction_fc2*tanh(q2dot*x15)
    )));
+   const double friction_b1 = p->friction_b[0];
+   const double friction_fc1 = p->friction_fc[0];
    const double x22 = plant_l1*sin_q1;
+   const double tau_load1 = p->tau_load[0];
    const double x23 = tau_load1 + x16*(cos_q1*plant_l1 + x17) + x18*(x19 + x22);
    const double x24 = x10*(dist_on*x23 - friction_b1*q1dot - plant_d1*plant_g*plant_m1*sin_q1 + 2*plant_d2*plant_l1*plant_m2*q1dot*q2dot*sin_q2 - x11*q2dot*q2dot - x13*x22 - x14 - ((friction_fc1 == 0) ? (
       0
@@ -968,7 +1085,6 @@ void exo2_passive_paper_x(double t, const double * state, const void * params, i
    : (
       friction_fc1*tanh(q1dot*x15)
    )));
-   dx[0] = q1dot;
    dx[1] = x21*x5 + x24*x4;
    dx[2] = q2dot;
    dx[3] = x21*(plant_I1 + 2*x1 + x4 + x6 + x8) + x24*x5;
@@ -981,9 +1097,13 @@ void exo2_passive_paper_x(double t, const double * state, const void * params, i
       out[5] = 0;
       out[6] = 0;
       out[7] = 0;
+      const double q1d = ref[0];
       out[8] = q1d;
+      const double q1d_dot = ref[2];
       out[9] = q1d_dot;
+      const double q2d = ref[1];
       out[10] = q2d;
+      const double q2d_dot = ref[3];
       out[11] = q2d_dot;
    }
 }
@@ -993,20 +1113,41 @@ void exo2_passive_paper_x(double t, const double * state, const void * params, i
  *   dx[6]: dq1, dq1dot, dq2, dq2dot, du1, du2
  *   out[12] (optional, NULL: not computed): tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo2_driven_lagrangian(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
+EXO_HOT void exo2_driven_lagrangian(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
 {
    (void)t;
    const exo2_params *p = (const exo2_params *)params;
-   const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
-   const double plant_l1 = p->plant.l[0], plant_l2 = p->plant.l[1];
-   const double plant_d1 = p->plant.d[0], plant_d2 = p->plant.d[1];
-   const double plant_I1 = p->plant.I[0], plant_I2 = p->plant.I[1];
+   const double q1dot = state[1];
+   dx[0] = q1dot;
+   const double plant_I2 = p->plant.I[1];
+   const double plant_m2 = p->plant.m[1];
+   const double plant_d2 = p->plant.d[1];
+   const double x2 = plant_d2*plant_d2;
+   const double x3 = plant_m2*x2;
+   const double x4 = plant_I2 + x3;
+   const double cos_q2 = trig[3];
+   const double plant_l1 = p->plant.l[0];
+   const double x0 = plant_d2*plant_l1*plant_m2;
+   const double x1 = cos_q2*x0;
+   const double x5 = x1 + x4;
+   const double u2 = state[5];
+   const double plant_I1 = p->plant.I[0];
+   const double plant_d1 = p->plant.d[0];
+   const double plant_m1 = p->plant.m[0];
+   const double x6 = plant_m1*(plant_d1*plant_d1);
+   const double x7 = plant_l1*plant_l1;
+   const double x8 = plant_m2*x7;
+   const double x9 = x2*x7*(plant_m2*plant_m2);
+   const double x10 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 + x3*x6 + x9 - x9*cos_q2*cos_q2);
+   const double sin_q2 = trig[2];
+   const double x11 = sin_q2*x0;
+   const double cos_q1 = trig[1], sin_q1 = trig[0];
+   const double x12 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double plant_g = p->plant.g;
-   const double tau_load1 = p->tau_load[0], tau_load2 = p->tau_load[1];
-   const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
-   const double q1dot = state[1], q2dot = state[3], u1 = state[4], u2 = state[5];
-   const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3];
-   const double sin_q1 = trig[0], cos_q1 = trig[1], sin_q2 = trig[2], cos_q2 = trig[3];
+   const double x13 = plant_g*plant_m2;
+   const double x14 = plant_d2*x12*x13;
+   const double tau_load2 = p->tau_load[1];
+   const double k11 = p->k[0][0], k21 = p->k[1][0];
    double q1_del1, q1_del2, q2_del1, q2_del2;
    if (qdel) {
       q1_del1 = qdel[0];
@@ -1019,31 +1160,19 @@ void exo2_driven_lagrangian(double t, const double * state, const void * params,
       q2_del1 = state[2] - p->r[1][0] * state[3];
       q2_del2 = state[2] - p->r[1][1] * state[3];
    }
-   const double x0 = plant_d2*plant_l1*plant_m2;
-   const double x1 = cos_q2*x0;
-   const double x2 = plant_d2*plant_d2;
-   const double x3 = plant_m2*x2;
-   const double x4 = plant_I2 + x3;
-   const double x5 = x1 + x4;
-   const double x6 = plant_m1*(plant_d1*plant_d1);
-   const double x7 = plant_l1*plant_l1;
-   const double x8 = plant_m2*x7;
-   const double x9 = x2*x7*(plant_m2*plant_m2);
-   const double x10 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 + x3*x6 + x9 - x9*cos_q2*cos_q2);
-   const double x11 = sin_q2*x0;
-   const double x12 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-   const double x13 = plant_g*plant_m2;
-   const double x14 = plant_d2*x12*x13;
    const double x15 = k11*q1_del1 + k21*q2_del1;
+   const double plant_l2 = p->plant.l[1];
    const double x16 = plant_l2*(cos_q1*cos_q2 + sin_q1*sin_q2);
+   const double k12 = p->k[0][1], k22 = p->k[1][1];
    const double x17 = k12*q1_del2 + k22*q2_del2;
    const double x18 = plant_l2*x12;
    const double x19 = dist_on*(tau_load2 - x15*x16 - x17*x18);
    const double x20 = x10*(u2 - x11*q1dot*q1dot + x14 + x19);
+   const double q2dot = state[3], u1 = state[4];
    const double x21 = plant_l1*sin_q1;
+   const double tau_load1 = p->tau_load[0];
    const double x22 = tau_load1 + x15*(cos_q1*plant_l1 + x16) + x17*(x18 + x21);
    const double x23 = x10*(dist_on*x22 - plant_d1*plant_g*plant_m1*sin_q1 + 2*plant_d2*plant_l1*plant_m2*q1dot*q2dot*sin_q2 + u1 - x11*q2dot*q2dot - x13*x21 - x14);
-   dx[0] = q1dot;
    dx[1] = x20*x5 + x23*x4;
    dx[2] = q2dot;
    dx[3] = x20*(plant_I1 + 2*x1 + x4 + x6 + x8) + x23*x5;
@@ -1058,9 +1187,13 @@ void exo2_driven_lagrangian(double t, const double * state, const void * params,
       out[5] = 0;
       out[6] = 0;
       out[7] = 0;
+      const double q1d = ref[0];
       out[8] = q1d;
+      const double q1d_dot = ref[2];
       out[9] = q1d_dot;
+      const double q2d = ref[1];
       out[10] = q2d;
+      const double q2d_dot = ref[3];
       out[11] = q2d_dot;
    }
 }
@@ -1070,24 +1203,48 @@ void exo2_driven_lagrangian(double t, const double * state, const void * params,
  *   dx[6]: dq1, dq1dot, dq2, dq2dot, du1, du2
  *   out[12] (optional, NULL: not computed): tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo2_driven_lagrangian_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
+EXO_HOT void exo2_driven_lagrangian_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
 {
    (void)t;
    const exo2_params *p = (const exo2_params *)params;
-   const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
-   const double plant_l1 = p->plant.l[0], plant_l2 = p->plant.l[1];
-   const double plant_d1 = p->plant.d[0], plant_d2 = p->plant.d[1];
-   const double plant_I1 = p->plant.I[0], plant_I2 = p->plant.I[1];
+   const double q1dot = state[1];
+   dx[0] = q1dot;
+   const double plant_I2 = p->plant.I[1];
+   const double plant_m2 = p->plant.m[1];
+   const double plant_d2 = p->plant.d[1];
+   const double x2 = plant_d2*plant_d2;
+   const double x3 = plant_m2*x2;
+   const double x4 = plant_I2 + x3;
+   const double cos_q2 = trig[3];
+   const double plant_l1 = p->plant.l[0];
+   const double x0 = plant_d2*plant_l1*plant_m2;
+   const double x1 = cos_q2*x0;
+   const double x5 = x1 + x4;
+   const double friction_b2 = p->friction_b[1];
+   const double friction_fc2 = p->friction_fc[1];
+   const double q2dot = state[3];
+   const double plant_I1 = p->plant.I[0];
+   const double plant_d1 = p->plant.d[0];
+   const double plant_m1 = p->plant.m[0];
+   const double x6 = plant_m1*(plant_d1*plant_d1);
+   const double x7 = plant_l1*plant_l1;
+   const double x8 = plant_m2*x7;
+   const double x9 = x2*x7*(plant_m2*plant_m2);
+   const double x10 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 + x3*x6 + x9 - x9*cos_q2*cos_q2);
+   const double tau_max2 = p->tau_max[1];
+   const double u2 = state[5];
+   const double x11 = fmin(fmax(u2, -tau_max2), tau_max2);
+   const double sin_q2 = trig[2];
+   const double x12 = sin_q2*x0;
+   const double cos_q1 = trig[1], sin_q1 = trig[0];
+   const double x13 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double plant_g = p->plant.g;
+   const double x14 = plant_g*plant_m2;
+   const double x15 = plant_d2*x13*x14;
    const double friction_eps = p->friction_eps;
-   const double tau_load1 = p->tau_load[0], tau_load2 = p->tau_load[1];
-   const double friction_b1 = p->friction_b[0], friction_b2 = p->friction_b[1];
-   const double friction_fc1 = p->friction_fc[0], friction_fc2 = p->friction_fc[1];
-   const double tau_max1 = p->tau_max[0], tau_max2 = p->tau_max[1];
-   const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
-   const double q1dot = state[1], q2dot = state[3], u1 = state[4], u2 = state[5];
-   const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3];
-   const double sin_q1 = trig[0], cos_q1 = trig[1], sin_q2 = trig[2], cos_q2 = trig[3];
+   const double x16 = 1.0/friction_eps;
+   const double tau_load2 = p->tau_load[1];
+   const double k11 = p->k[0][0], k21 = p->k[1][0];
    double q1_del1, q1_del2, q2_del1, q2_del2;
    if (qdel) {
       q1_del1 = qdel[0];
@@ -1100,25 +1257,10 @@ void exo2_driven_lagrangian_x(double t, const double * state, const void * param
       q2_del1 = state[2] - p->r[1][0] * state[3];
       q2_del2 = state[2] - p->r[1][1] * state[3];
    }
-   const double x0 = plant_d2*plant_l1*plant_m2;
-   const double x1 = cos_q2*x0;
-   const double x2 = plant_d2*plant_d2;
-   const double x3 = plant_m2*x2;
-   const double x4 = plant_I2 + x3;
-   const double x5 = x1 + x4;
-   const double x6 = plant_m1*(plant_d1*plant_d1);
-   const double x7 = plant_l1*plant_l1;
-   const double x8 = plant_m2*x7;
-   const double x9 = x2*x7*(plant_m2*plant_m2);
-   const double x10 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 + x3*x6 + x9 - x9*cos_q2*cos_q2);
-   const double x11 = fmin(fmax(u2, -tau_max2), tau_max2);
-   const double x12 = sin_q2*x0;
-   const double x13 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-   const double x14 = plant_g*plant_m2;
-   const double x15 = plant_d2*x13*x14;
-   const double x16 = 1.0/friction_eps;
    const double x17 = k11*q1_del1 + k21*q2_del1;
+   const double plant_l2 = p->plant.l[1];
    const double x18 = plant_l2*(cos_q1*cos_q2 + sin_q1*sin_q2);
+   const double k12 = p->k[0][1], k22 = p->k[1][1];
    const double x19 = k12*q1_del2 + k22*q2_del2;
    const double x20 = plant_l2*x13;
    const double x21 = dist_on*(tau_load2 - x17*x18 - x19*x20);
@@ -1128,8 +1270,13 @@ void exo2_driven_lagrangian_x(double t, const double * state, const void * param
    : (
       friction_fc2*tanh(q2dot*x16)
    )));
+   const double friction_b1 = p->friction_b[0];
+   const double friction_fc1 = p->friction_fc[0];
    const double x23 = plant_l1*sin_q1;
+   const double tau_max1 = p->tau_max[0];
+   const double u1 = state[4];
    const double x24 = fmin(fmax(u1, -tau_max1), tau_max1);
+   const double tau_load1 = p->tau_load[0];
    const double x25 = tau_load1 + x17*(cos_q1*plant_l1 + x18) + x19*(x20 + x23);
    const double x26 = x10*(dist_on*x25 - friction_b1*q1dot - plant_d1*plant_g*plant_m1*sin_q1 + 2*plant_d2*plant_l1*plant_m2*q1dot*q2dot*sin_q2 - x12*q2dot*q2dot - x14*x23 - x15 + x24 - ((friction_fc1 == 0) ? (
       0
@@ -1137,7 +1284,6 @@ void exo2_driven_lagrangian_x(double t, const double * state, const void * param
    : (
       friction_fc1*tanh(q1dot*x16)
    )));
-   dx[0] = q1dot;
    dx[1] = x22*x5 + x26*x4;
    dx[2] = q2dot;
    dx[3] = x22*(plant_I1 + 2*x1 + x4 + x6 + x8) + x26*x5;
@@ -1152,9 +1298,13 @@ void exo2_driven_lagrangian_x(double t, const double * state, const void * param
       out[5] = 0;
       out[6] = 0;
       out[7] = 0;
+      const double q1d = ref[0];
       out[8] = q1d;
+      const double q1d_dot = ref[2];
       out[9] = q1d_dot;
+      const double q2d = ref[1];
       out[10] = q2d;
+      const double q2d_dot = ref[3];
       out[11] = q2d_dot;
    }
 }
@@ -1164,20 +1314,41 @@ void exo2_driven_lagrangian_x(double t, const double * state, const void * param
  *   dx[6]: dq1, dq1dot, dq2, dq2dot, du1, du2
  *   out[12] (optional, NULL: not computed): tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo2_driven_paper(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
+EXO_HOT void exo2_driven_paper(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
 {
    (void)t;
    const exo2_params *p = (const exo2_params *)params;
-   const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
-   const double plant_l1 = p->plant.l[0], plant_l2 = p->plant.l[1];
-   const double plant_d1 = p->plant.d[0], plant_d2 = p->plant.d[1];
-   const double plant_I1 = p->plant.I[0], plant_I2 = p->plant.I[1];
+   const double q1dot = state[1];
+   dx[0] = q1dot;
+   const double plant_I2 = p->plant.I[1];
+   const double plant_m2 = p->plant.m[1];
+   const double plant_d2 = p->plant.d[1];
+   const double x2 = plant_d2*plant_d2;
+   const double x3 = plant_m2*x2;
+   const double x4 = plant_I2 + x3;
+   const double cos_q2 = trig[3];
+   const double plant_l1 = p->plant.l[0];
+   const double x0 = plant_d2*plant_l1*plant_m2;
+   const double x1 = cos_q2*x0;
+   const double x5 = -x1 - x4;
+   const double u2 = state[5];
+   const double plant_I1 = p->plant.I[0];
+   const double plant_d1 = p->plant.d[0];
+   const double plant_m1 = p->plant.m[0];
+   const double x6 = plant_m1*(plant_d1*plant_d1);
+   const double x7 = plant_l1*plant_l1;
+   const double x8 = plant_m2*x7;
+   const double x9 = x2*x7*(plant_m2*plant_m2);
+   const double x10 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 + x3*x6 + x9 - x9*cos_q2*cos_q2);
+   const double sin_q2 = trig[2];
+   const double x11 = sin_q2*x0;
+   const double cos_q1 = trig[1], sin_q1 = trig[0];
+   const double x12 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double plant_g = p->plant.g;
-   const double tau_load1 = p->tau_load[0], tau_load2 = p->tau_load[1];
-   const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
-   const double q1dot = state[1], q2dot = state[3], u1 = state[4], u2 = state[5];
-   const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3];
-   const double sin_q1 = trig[0], cos_q1 = trig[1], sin_q2 = trig[2], cos_q2 = trig[3];
+   const double x13 = plant_g*plant_m2;
+   const double x14 = plant_d2*x12*x13;
+   const double tau_load2 = p->tau_load[1];
+   const double k11 = p->k[0][0], k21 = p->k[1][0];
    double q1_del1, q1_del2, q2_del1, q2_del2;
    if (qdel) {
       q1_del1 = qdel[0];
@@ -1190,31 +1361,19 @@ void exo2_driven_paper(double t, const double * state, const void * params, int 
       q2_del1 = state[2] - p->r[1][0] * state[3];
       q2_del2 = state[2] - p->r[1][1] * state[3];
    }
-   const double x0 = plant_d2*plant_l1*plant_m2;
-   const double x1 = cos_q2*x0;
-   const double x2 = plant_d2*plant_d2;
-   const double x3 = plant_m2*x2;
-   const double x4 = plant_I2 + x3;
-   const double x5 = -x1 - x4;
-   const double x6 = plant_m1*(plant_d1*plant_d1);
-   const double x7 = plant_l1*plant_l1;
-   const double x8 = plant_m2*x7;
-   const double x9 = x2*x7*(plant_m2*plant_m2);
-   const double x10 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 + x3*x6 + x9 - x9*cos_q2*cos_q2);
-   const double x11 = sin_q2*x0;
-   const double x12 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-   const double x13 = plant_g*plant_m2;
-   const double x14 = plant_d2*x12*x13;
    const double x15 = k11*q1_del1 + k21*q2_del1;
+   const double plant_l2 = p->plant.l[1];
    const double x16 = plant_l2*(cos_q1*cos_q2 + sin_q1*sin_q2);
+   const double k12 = p->k[0][1], k22 = p->k[1][1];
    const double x17 = k12*q1_del2 + k22*q2_del2;
    const double x18 = plant_l2*x12;
    const double x19 = dist_on*(tau_load2 - x15*x16 - x17*x18);
    const double x20 = x10*(u2 - x11*q1dot*q1dot - x14 + x19);
+   const double q2dot = state[3], u1 = state[4];
    const double x21 = plant_l1*sin_q1;
+   const double tau_load1 = p->tau_load[0];
    const double x22 = tau_load1 + x15*(cos_q1*plant_l1 + x16) + x17*(x18 + x21);
    const double x23 = x10*(dist_on*x22 - plant_d1*plant_g*plant_m1*sin_q1 + 2*plant_d2*plant_l1*plant_m2*q1dot*q2dot*sin_q2 + u1 - x11*q2dot*q2dot - x13*x21 - x14);
-   dx[0] = q1dot;
    dx[1] = x20*x5 + x23*x4;
    dx[2] = q2dot;
    dx[3] = x20*(plant_I1 + 2*x1 + x4 + x6 + x8) + x23*x5;
@@ -1229,9 +1388,13 @@ void exo2_driven_paper(double t, const double * state, const void * params, int 
       out[5] = 0;
       out[6] = 0;
       out[7] = 0;
+      const double q1d = ref[0];
       out[8] = q1d;
+      const double q1d_dot = ref[2];
       out[9] = q1d_dot;
+      const double q2d = ref[1];
       out[10] = q2d;
+      const double q2d_dot = ref[3];
       out[11] = q2d_dot;
    }
 }
@@ -1241,24 +1404,48 @@ void exo2_driven_paper(double t, const double * state, const void * params, int 
  *   dx[6]: dq1, dq1dot, dq2, dq2dot, du1, du2
  *   out[12] (optional, NULL: not computed): tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo2_driven_paper_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
+EXO_HOT void exo2_driven_paper_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
 {
    (void)t;
    const exo2_params *p = (const exo2_params *)params;
-   const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
-   const double plant_l1 = p->plant.l[0], plant_l2 = p->plant.l[1];
-   const double plant_d1 = p->plant.d[0], plant_d2 = p->plant.d[1];
-   const double plant_I1 = p->plant.I[0], plant_I2 = p->plant.I[1];
+   const double q1dot = state[1];
+   dx[0] = q1dot;
+   const double plant_I2 = p->plant.I[1];
+   const double plant_m2 = p->plant.m[1];
+   const double plant_d2 = p->plant.d[1];
+   const double x2 = plant_d2*plant_d2;
+   const double x3 = plant_m2*x2;
+   const double x4 = plant_I2 + x3;
+   const double cos_q2 = trig[3];
+   const double plant_l1 = p->plant.l[0];
+   const double x0 = plant_d2*plant_l1*plant_m2;
+   const double x1 = cos_q2*x0;
+   const double x5 = -x1 - x4;
+   const double friction_b2 = p->friction_b[1];
+   const double friction_fc2 = p->friction_fc[1];
+   const double q2dot = state[3];
+   const double plant_I1 = p->plant.I[0];
+   const double plant_d1 = p->plant.d[0];
+   const double plant_m1 = p->plant.m[0];
+   const double x6 = plant_m1*(plant_d1*plant_d1);
+   const double x7 = plant_l1*plant_l1;
+   const double x8 = plant_m2*x7;
+   const double x9 = x2*x7*(plant_m2*plant_m2);
+   const double x10 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 + x3*x6 + x9 - x9*cos_q2*cos_q2);
+   const double sin_q2 = trig[2];
+   const double x11 = sin_q2*x0;
+   const double tau_max2 = p->tau_max[1];
+   const double u2 = state[5];
+   const double x12 = fmin(fmax(u2, -tau_max2), tau_max2);
+   const double cos_q1 = trig[1], sin_q1 = trig[0];
+   const double x13 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double plant_g = p->plant.g;
+   const double x14 = plant_g*plant_m2;
+   const double x15 = plant_d2*x13*x14;
    const double friction_eps = p->friction_eps;
-   const double tau_load1 = p->tau_load[0], tau_load2 = p->tau_load[1];
-   const double friction_b1 = p->friction_b[0], friction_b2 = p->friction_b[1];
-   const double friction_fc1 = p->friction_fc[0], friction_fc2 = p->friction_fc[1];
-   const double tau_max1 = p->tau_max[0], tau_max2 = p->tau_max[1];
-   const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
-   const double q1dot = state[1], q2dot = state[3], u1 = state[4], u2 = state[5];
-   const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3];
-   const double sin_q1 = trig[0], cos_q1 = trig[1], sin_q2 = trig[2], cos_q2 = trig[3];
+   const double x16 = 1.0/friction_eps;
+   const double tau_load2 = p->tau_load[1];
+   const double k11 = p->k[0][0], k21 = p->k[1][0];
    double q1_del1, q1_del2, q2_del1, q2_del2;
    if (qdel) {
       q1_del1 = qdel[0];
@@ -1271,25 +1458,10 @@ void exo2_driven_paper_x(double t, const double * state, const void * params, in
       q2_del1 = state[2] - p->r[1][0] * state[3];
       q2_del2 = state[2] - p->r[1][1] * state[3];
    }
-   const double x0 = plant_d2*plant_l1*plant_m2;
-   const double x1 = cos_q2*x0;
-   const double x2 = plant_d2*plant_d2;
-   const double x3 = plant_m2*x2;
-   const double x4 = plant_I2 + x3;
-   const double x5 = -x1 - x4;
-   const double x6 = plant_m1*(plant_d1*plant_d1);
-   const double x7 = plant_l1*plant_l1;
-   const double x8 = plant_m2*x7;
-   const double x9 = x2*x7*(plant_m2*plant_m2);
-   const double x10 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 + x3*x6 + x9 - x9*cos_q2*cos_q2);
-   const double x11 = sin_q2*x0;
-   const double x12 = fmin(fmax(u2, -tau_max2), tau_max2);
-   const double x13 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-   const double x14 = plant_g*plant_m2;
-   const double x15 = plant_d2*x13*x14;
-   const double x16 = 1.0/friction_eps;
    const double x17 = k11*q1_del1 + k21*q2_del1;
+   const double plant_l2 = p->plant.l[1];
    const double x18 = plant_l2*(cos_q1*cos_q2 + sin_q1*sin_q2);
+   const double k12 = p->k[0][1], k22 = p->k[1][1];
    const double x19 = k12*q1_del2 + k22*q2_del2;
    const double x20 = plant_l2*x13;
    const double x21 = tau_load2 - x17*x18 - x19*x20;
@@ -1299,8 +1471,13 @@ void exo2_driven_paper_x(double t, const double * state, const void * params, in
    : (
       friction_fc2*tanh(q2dot*x16)
    )));
+   const double friction_b1 = p->friction_b[0];
+   const double friction_fc1 = p->friction_fc[0];
    const double x23 = plant_l1*sin_q1;
+   const double tau_max1 = p->tau_max[0];
+   const double u1 = state[4];
    const double x24 = fmin(fmax(u1, -tau_max1), tau_max1);
+   const double tau_load1 = p->tau_load[0];
    const double x25 = tau_load1 + x17*(cos_q1*plant_l1 + x18) + x19*(x20 + x23);
    const double x26 = x10*(dist_on*x25 - friction_b1*q1dot - plant_d1*plant_g*plant_m1*sin_q1 + 2*plant_d2*plant_l1*plant_m2*q1dot*q2dot*sin_q2 - x11*q2dot*q2dot - x14*x23 - x15 + x24 - ((friction_fc1 == 0) ? (
       0
@@ -1308,7 +1485,6 @@ void exo2_driven_paper_x(double t, const double * state, const void * params, in
    : (
       friction_fc1*tanh(q1dot*x16)
    )));
-   dx[0] = q1dot;
    dx[1] = x22*x5 + x26*x4;
    dx[2] = q2dot;
    dx[3] = x22*(plant_I1 + 2*x1 + x4 + x6 + x8) + x26*x5;
@@ -1323,9 +1499,13 @@ void exo2_driven_paper_x(double t, const double * state, const void * params, in
       out[5] = 0;
       out[6] = 0;
       out[7] = 0;
+      const double q1d = ref[0];
       out[8] = q1d;
+      const double q1d_dot = ref[2];
       out[9] = q1d_dot;
+      const double q2d = ref[1];
       out[10] = q2d;
+      const double q2d_dot = ref[3];
       out[11] = q2d_dot;
    }
 }
@@ -1335,28 +1515,33 @@ void exo2_driven_paper_x(double t, const double * state, const void * params, in
  *   dx[4]: dq1, dq1dot, dq2, dq2dot
  *   out[12] (optional, NULL: not computed): tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo2_nominal_lagrangian(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
+EXO_HOT void exo2_nominal_lagrangian(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
 {
    (void)t;
    const exo2_params *p = (const exo2_params *)params;
-   const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
-   const double plant_l1 = p->plant.l[0], plant_l2 = p->plant.l[1];
-   const double plant_d1 = p->plant.d[0], plant_d2 = p->plant.d[1];
-   const double plant_I1 = p->plant.I[0], plant_I2 = p->plant.I[1];
-   const double plant_g = p->plant.g;
-   const double ctrl_m1 = p->ctrl.m[0], ctrl_m2 = p->ctrl.m[1];
-   const double ctrl_l1 = p->ctrl.l[0];
-   const double ctrl_d1 = p->ctrl.d[0], ctrl_d2 = p->ctrl.d[1];
-   const double ctrl_I1 = p->ctrl.I[0], ctrl_I2 = p->ctrl.I[1];
-   const double ctrl_g = p->ctrl.g;
-   const double kp1 = p->kp[0], kp2 = p->kp[1];
-   const double kd1 = p->kd[0], kd2 = p->kd[1];
-   const double tau_load1 = p->tau_load[0], tau_load2 = p->tau_load[1];
-   const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
-   const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3];
-   const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3], q1d_ddot = ref[4];
-   const double q2d_ddot = ref[5];
-   const double sin_q1 = trig[0], cos_q1 = trig[1], sin_q2 = trig[2], cos_q2 = trig[3];
+   const double q1dot = state[1];
+   dx[0] = q1dot;
+   const double plant_I2 = p->plant.I[1];
+   const double plant_m2 = p->plant.m[1];
+   const double plant_d2 = p->plant.d[1];
+   const double x2 = plant_d2*plant_d2;
+   const double x3 = plant_m2*x2;
+   const double x4 = plant_I2 + x3;
+   const double cos_q2 = trig[3];
+   const double plant_l1 = p->plant.l[0];
+   const double x0 = plant_d2*plant_l1*plant_m2;
+   const double x1 = cos_q2*x0;
+   const double x5 = x1 + x4;
+   const double plant_I1 = p->plant.I[0];
+   const double plant_d1 = p->plant.d[0];
+   const double plant_m1 = p->plant.m[0];
+   const double x6 = plant_m1*(plant_d1*plant_d1);
+   const double x7 = plant_l1*plant_l1;
+   const double x8 = plant_m2*x7;
+   const double x9 = x2*x7*(plant_m2*plant_m2);
+   const double x10 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 + x3*x6 + x9 - x9*cos_q2*cos_q2);
+   const double tau_load2 = p->tau_load[1];
+   const double k11 = p->k[0][0], k21 = p->k[1][0];
    double q1_del1, q1_del2, q2_del1, q2_del2;
    if (qdel) {
       q1_del1 = qdel[0];
@@ -1369,44 +1554,53 @@ void exo2_nominal_lagrangian(double t, const double * state, const void * params
       q2_del1 = state[2] - p->r[1][0] * state[3];
       q2_del2 = state[2] - p->r[1][1] * state[3];
    }
-   const double x0 = plant_d2*plant_l1*plant_m2;
-   const double x1 = cos_q2*x0;
-   const double x2 = plant_d2*plant_d2;
-   const double x3 = plant_m2*x2;
-   const double x4 = plant_I2 + x3;
-   const double x5 = x1 + x4;
-   const double x6 = plant_m1*(plant_d1*plant_d1);
-   const double x7 = plant_l1*plant_l1;
-   const double x8 = plant_m2*x7;
-   const double x9 = x2*x7*(plant_m2*plant_m2);
-   const double x10 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 + x3*x6 + x9 - x9*cos_q2*cos_q2);
    const double x11 = k11*q1_del1 + k21*q2_del1;
+   const double cos_q1 = trig[1], sin_q1 = trig[0], sin_q2 = trig[2];
+   const double plant_l2 = p->plant.l[1];
    const double x12 = plant_l2*(cos_q1*cos_q2 + sin_q1*sin_q2);
+   const double k12 = p->k[0][1], k22 = p->k[1][1];
    const double x13 = k12*q1_del2 + k22*q2_del2;
    const double x14 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double x15 = plant_l2*x14;
    const double x16 = dist_on*(tau_load2 - x11*x12 - x13*x15);
+   const double plant_g = p->plant.g;
    const double x17 = plant_g*plant_m2;
    const double x18 = plant_d2*x14*x17;
    const double x19 = sin_q2*(q1dot*q1dot);
+   const double ctrl_d2 = p->ctrl.d[1];
+   const double ctrl_l1 = p->ctrl.l[0];
+   const double ctrl_m2 = p->ctrl.m[1];
    const double x20 = ctrl_l1*ctrl_m2;
    const double x21 = ctrl_d2*x20;
+   const double ctrl_g = p->ctrl.g;
    const double x22 = ctrl_d2*ctrl_g*ctrl_m2*x14;
+   const double ctrl_I2 = p->ctrl.I[1];
    const double x23 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
+   const double kd2 = p->kd[1];
+   const double kp2 = p->kp[1];
+   const double q2 = state[2], q2dot = state[3];
+   const double q2d = ref[1], q2d_ddot = ref[5], q2d_dot = ref[3];
    const double x24 = -kd2*(-q2d_dot + q2dot) - kp2*(q2 - q2d) + q2d_ddot;
    const double x25 = cos_q2*x21;
    const double x26 = -x23 - x25;
+   const double kd1 = p->kd[0];
+   const double kp1 = p->kp[0];
+   const double q1 = state[0];
+   const double q1d = ref[0], q1d_ddot = ref[4], q1d_dot = ref[2];
    const double x27 = -kd1*(-q1d_dot + q1dot) - kp1*(q1 - q1d) + q1d_ddot;
    const double x28 = x19*x21 - x22 + x23*x24 + x26*x27;
    const double x29 = x10*(-x0*x19 + x16 + x18 + x28);
    const double x30 = plant_l1*sin_q1;
+   const double tau_load1 = p->tau_load[0];
    const double x31 = dist_on*(tau_load1 + x11*(cos_q1*plant_l1 + x12) + x13*(x15 + x30));
    const double x32 = sin_q2*(q2dot*q2dot);
    const double x33 = 2*q1dot*q2dot*sin_q2;
+   const double ctrl_I1 = p->ctrl.I[0];
+   const double ctrl_d1 = p->ctrl.d[0];
+   const double ctrl_m1 = p->ctrl.m[0];
    const double x34 = ctrl_g*sin_q1;
    const double x35 = ctrl_d1*ctrl_m1*x34 + x20*x34 + x21*x32 - x21*x33 + x22 + x24*x26 + x27*(ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + x23 + 2*x25);
    const double x36 = x10*(-plant_d1*plant_g*plant_m1*sin_q1 - x0*x32 + x0*x33 - x17*x30 - x18 + x31 + x35);
-   dx[0] = q1dot;
    dx[1] = x29*x5 + x36*x4;
    dx[2] = q2dot;
    dx[3] = x29*(plant_I1 + 2*x1 + x4 + x6 + x8) + x36*x5;
@@ -1431,32 +1625,45 @@ void exo2_nominal_lagrangian(double t, const double * state, const void * params
  *   dx[4]: dq1, dq1dot, dq2, dq2dot
  *   out[12] (optional, NULL: not computed): tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo2_nominal_lagrangian_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
+EXO_HOT void exo2_nominal_lagrangian_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
 {
    (void)t;
    const exo2_params *p = (const exo2_params *)params;
-   const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
-   const double plant_l1 = p->plant.l[0], plant_l2 = p->plant.l[1];
-   const double plant_d1 = p->plant.d[0], plant_d2 = p->plant.d[1];
-   const double plant_I1 = p->plant.I[0], plant_I2 = p->plant.I[1];
+   const double q1dot = state[1];
+   dx[0] = q1dot;
+   const double plant_I2 = p->plant.I[1];
+   const double plant_m2 = p->plant.m[1];
+   const double plant_d2 = p->plant.d[1];
+   const double x2 = plant_d2*plant_d2;
+   const double x3 = plant_m2*x2;
+   const double x4 = plant_I2 + x3;
+   const double cos_q2 = trig[3];
+   const double plant_l1 = p->plant.l[0];
+   const double x0 = plant_d2*plant_l1*plant_m2;
+   const double x1 = cos_q2*x0;
+   const double x5 = x1 + x4;
+   const double friction_b2 = p->friction_b[1];
+   const double friction_fc2 = p->friction_fc[1];
+   const double q2dot = state[3];
+   const double plant_I1 = p->plant.I[0];
+   const double plant_d1 = p->plant.d[0];
+   const double plant_m1 = p->plant.m[0];
+   const double x6 = plant_m1*(plant_d1*plant_d1);
+   const double x7 = plant_l1*plant_l1;
+   const double x8 = plant_m2*x7;
+   const double x9 = x2*x7*(plant_m2*plant_m2);
+   const double x10 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 + x3*x6 + x9 - x9*cos_q2*cos_q2);
+   const double sin_q2 = trig[2];
+   const double x11 = sin_q2*(q1dot*q1dot);
+   const double cos_q1 = trig[1], sin_q1 = trig[0];
+   const double x12 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double plant_g = p->plant.g;
-   const double ctrl_m1 = p->ctrl.m[0], ctrl_m2 = p->ctrl.m[1];
-   const double ctrl_l1 = p->ctrl.l[0];
-   const double ctrl_d1 = p->ctrl.d[0], ctrl_d2 = p->ctrl.d[1];
-   const double ctrl_I1 = p->ctrl.I[0], ctrl_I2 = p->ctrl.I[1];
-   const double ctrl_g = p->ctrl.g;
+   const double x13 = plant_g*plant_m2;
+   const double x14 = plant_d2*x12*x13;
    const double friction_eps = p->friction_eps;
-   const double kp1 = p->kp[0], kp2 = p->kp[1];
-   const double kd1 = p->kd[0], kd2 = p->kd[1];
-   const double tau_load1 = p->tau_load[0], tau_load2 = p->tau_load[1];
-   const double friction_b1 = p->friction_b[0], friction_b2 = p->friction_b[1];
-   const double friction_fc1 = p->friction_fc[0], friction_fc2 = p->friction_fc[1];
-   const double tau_max1 = p->tau_max[0], tau_max2 = p->tau_max[1];
-   const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
-   const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3];
-   const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3], q1d_ddot = ref[4];
-   const double q2d_ddot = ref[5];
-   const double sin_q1 = trig[0], cos_q1 = trig[1], sin_q2 = trig[2], cos_q2 = trig[3];
+   const double x15 = 1.0/friction_eps;
+   const double tau_load2 = p->tau_load[1];
+   const double k11 = p->k[0][0], k21 = p->k[1][0];
    double q1_del1, q1_del2, q2_del1, q2_del2;
    if (qdel) {
       q1_del1 = qdel[0];
@@ -1469,34 +1676,34 @@ void exo2_nominal_lagrangian_x(double t, const double * state, const void * para
       q2_del1 = state[2] - p->r[1][0] * state[3];
       q2_del2 = state[2] - p->r[1][1] * state[3];
    }
-   const double x0 = plant_d2*plant_l1*plant_m2;
-   const double x1 = cos_q2*x0;
-   const double x2 = plant_d2*plant_d2;
-   const double x3 = plant_m2*x2;
-   const double x4 = plant_I2 + x3;
-   const double x5 = x1 + x4;
-   const double x6 = plant_m1*(plant_d1*plant_d1);
-   const double x7 = plant_l1*plant_l1;
-   const double x8 = plant_m2*x7;
-   const double x9 = x2*x7*(plant_m2*plant_m2);
-   const double x10 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 + x3*x6 + x9 - x9*cos_q2*cos_q2);
-   const double x11 = sin_q2*(q1dot*q1dot);
-   const double x12 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-   const double x13 = plant_g*plant_m2;
-   const double x14 = plant_d2*x12*x13;
-   const double x15 = 1.0/friction_eps;
    const double x16 = k11*q1_del1 + k21*q2_del1;
+   const double plant_l2 = p->plant.l[1];
    const double x17 = plant_l2*(cos_q1*cos_q2 + sin_q1*sin_q2);
+   const double k12 = p->k[0][1], k22 = p->k[1][1];
    const double x18 = k12*q1_del2 + k22*q2_del2;
    const double x19 = plant_l2*x12;
    const double x20 = dist_on*(tau_load2 - x16*x17 - x18*x19);
+   const double tau_max2 = p->tau_max[1];
+   const double ctrl_d2 = p->ctrl.d[1];
+   const double ctrl_l1 = p->ctrl.l[0];
+   const double ctrl_m2 = p->ctrl.m[1];
    const double x21 = ctrl_l1*ctrl_m2;
    const double x22 = ctrl_d2*x21;
+   const double ctrl_g = p->ctrl.g;
    const double x23 = ctrl_d2*ctrl_g*ctrl_m2*x12;
+   const double ctrl_I2 = p->ctrl.I[1];
    const double x24 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
+   const double kd2 = p->kd[1];
+   const double kp2 = p->kp[1];
+   const double q2 = state[2];
+   const double q2d = ref[1], q2d_ddot = ref[5], q2d_dot = ref[3];
    const double x25 = -kd2*(-q2d_dot + q2dot) - kp2*(q2 - q2d) + q2d_ddot;
    const double x26 = cos_q2*x22;
    const double x27 = -x24 - x26;
+   const double kd1 = p->kd[0];
+   const double kp1 = p->kp[0];
+   const double q1 = state[0];
+   const double q1d = ref[0], q1d_ddot = ref[4], q1d_dot = ref[2];
    const double x28 = -kd1*(-q1d_dot + q1dot) - kp1*(q1 - q1d) + q1d_ddot;
    const double x29 = fmin(fmax(x11*x22 - x23 + x24*x25 + x27*x28, -tau_max2), tau_max2);
    const double x30 = x10*(-friction_b2*q2dot - x0*x11 + x14 + x20 + x29 - ((friction_fc2 == 0) ? (
@@ -1505,9 +1712,16 @@ void exo2_nominal_lagrangian_x(double t, const double * state, const void * para
    : (
       friction_fc2*tanh(q2dot*x15)
    )));
+   const double friction_b1 = p->friction_b[0];
+   const double friction_fc1 = p->friction_fc[0];
    const double x31 = plant_l1*sin_q1;
    const double x32 = sin_q2*(q2dot*q2dot);
+   const double tau_load1 = p->tau_load[0];
    const double x33 = tau_load1 + x16*(cos_q1*plant_l1 + x17) + x18*(x19 + x31);
+   const double ctrl_I1 = p->ctrl.I[0];
+   const double ctrl_d1 = p->ctrl.d[0];
+   const double ctrl_m1 = p->ctrl.m[0];
+   const double tau_max1 = p->tau_max[0];
    const double x34 = ctrl_g*sin_q1;
    const double x35 = fmin(fmax(ctrl_d1*ctrl_m1*x34 - 2*q1dot*q2dot*sin_q2*x22 + x21*x34 + x22*x32 + x23 + x25*x27 + x28*(ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + x24 + 2*x26), -tau_max1), tau_max1);
    const double x36 = x10*(dist_on*x33 - friction_b1*q1dot - plant_d1*plant_g*plant_m1*sin_q1 + 2*plant_d2*plant_l1*plant_m2*q1dot*q2dot*sin_q2 - x0*x32 - x13*x31 - x14 + x35 - ((friction_fc1 == 0) ? (
@@ -1516,7 +1730,6 @@ void exo2_nominal_lagrangian_x(double t, const double * state, const void * para
    : (
       friction_fc1*tanh(q1dot*x15)
    )));
-   dx[0] = q1dot;
    dx[1] = x30*x5 + x36*x4;
    dx[2] = q2dot;
    dx[3] = x30*(plant_I1 + 2*x1 + x4 + x6 + x8) + x36*x5;
@@ -1541,28 +1754,33 @@ void exo2_nominal_lagrangian_x(double t, const double * state, const void * para
  *   dx[4]: dq1, dq1dot, dq2, dq2dot
  *   out[12] (optional, NULL: not computed): tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo2_nominal_paper(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
+EXO_HOT void exo2_nominal_paper(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
 {
    (void)t;
    const exo2_params *p = (const exo2_params *)params;
-   const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
-   const double plant_l1 = p->plant.l[0], plant_l2 = p->plant.l[1];
-   const double plant_d1 = p->plant.d[0], plant_d2 = p->plant.d[1];
-   const double plant_I1 = p->plant.I[0], plant_I2 = p->plant.I[1];
-   const double plant_g = p->plant.g;
-   const double ctrl_m1 = p->ctrl.m[0], ctrl_m2 = p->ctrl.m[1];
-   const double ctrl_l1 = p->ctrl.l[0];
-   const double ctrl_d1 = p->ctrl.d[0], ctrl_d2 = p->ctrl.d[1];
-   const double ctrl_I1 = p->ctrl.I[0], ctrl_I2 = p->ctrl.I[1];
-   const double ctrl_g = p->ctrl.g;
-   const double kp1 = p->kp[0], kp2 = p->kp[1];
-   const double kd1 = p->kd[0], kd2 = p->kd[1];
-   const double tau_load1 = p->tau_load[0], tau_load2 = p->tau_load[1];
-   const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
-   const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3];
-   const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3], q1d_ddot = ref[4];
-   const double q2d_ddot = ref[5];
-   const double sin_q1 = trig[0], cos_q1 = trig[1], sin_q2 = trig[2], cos_q2 = trig[3];
+   const double q1dot = state[1];
+   dx[0] = q1dot;
+   const double plant_I2 = p->plant.I[1];
+   const double plant_m2 = p->plant.m[1];
+   const double plant_d2 = p->plant.d[1];
+   const double x2 = plant_d2*plant_d2;
+   const double x3 = plant_m2*x2;
+   const double x4 = plant_I2 + x3;
+   const double cos_q2 = trig[3];
+   const double plant_l1 = p->plant.l[0];
+   const double x0 = plant_d2*plant_l1*plant_m2;
+   const double x1 = cos_q2*x0;
+   const double x5 = -x1 - x4;
+   const double plant_I1 = p->plant.I[0];
+   const double plant_d1 = p->plant.d[0];
+   const double plant_m1 = p->plant.m[0];
+   const double x6 = plant_m1*(plant_d1*plant_d1);
+   const double x7 = plant_l1*plant_l1;
+   const double x8 = plant_m2*x7;
+   const double x9 = x2*x7*(plant_m2*plant_m2);
+   const double x10 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 + x3*x6 + x9 - x9*cos_q2*cos_q2);
+   const double tau_load2 = p->tau_load[1];
+   const double k11 = p->k[0][0], k21 = p->k[1][0];
    double q1_del1, q1_del2, q2_del1, q2_del2;
    if (qdel) {
       q1_del1 = qdel[0];
@@ -1575,44 +1793,53 @@ void exo2_nominal_paper(double t, const double * state, const void * params, int
       q2_del1 = state[2] - p->r[1][0] * state[3];
       q2_del2 = state[2] - p->r[1][1] * state[3];
    }
-   const double x0 = plant_d2*plant_l1*plant_m2;
-   const double x1 = cos_q2*x0;
-   const double x2 = plant_d2*plant_d2;
-   const double x3 = plant_m2*x2;
-   const double x4 = plant_I2 + x3;
-   const double x5 = -x1 - x4;
-   const double x6 = plant_m1*(plant_d1*plant_d1);
-   const double x7 = plant_l1*plant_l1;
-   const double x8 = plant_m2*x7;
-   const double x9 = x2*x7*(plant_m2*plant_m2);
-   const double x10 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 + x3*x6 + x9 - x9*cos_q2*cos_q2);
    const double x11 = k11*q1_del1 + k21*q2_del1;
+   const double cos_q1 = trig[1], sin_q1 = trig[0], sin_q2 = trig[2];
+   const double plant_l2 = p->plant.l[1];
    const double x12 = plant_l2*(cos_q1*cos_q2 + sin_q1*sin_q2);
+   const double k12 = p->k[0][1], k22 = p->k[1][1];
    const double x13 = k12*q1_del2 + k22*q2_del2;
    const double x14 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double x15 = plant_l2*x14;
    const double x16 = dist_on*(tau_load2 - x11*x12 - x13*x15);
+   const double plant_g = p->plant.g;
    const double x17 = plant_g*plant_m2;
    const double x18 = -plant_d2*x14*x17;
    const double x19 = sin_q2*(q1dot*q1dot);
+   const double ctrl_d2 = p->ctrl.d[1];
+   const double ctrl_l1 = p->ctrl.l[0];
+   const double ctrl_m2 = p->ctrl.m[1];
    const double x20 = ctrl_l1*ctrl_m2;
    const double x21 = ctrl_d2*x20;
+   const double ctrl_g = p->ctrl.g;
    const double x22 = ctrl_d2*ctrl_g*ctrl_m2*x14;
+   const double ctrl_I2 = p->ctrl.I[1];
    const double x23 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
+   const double kd2 = p->kd[1];
+   const double kp2 = p->kp[1];
+   const double q2 = state[2], q2dot = state[3];
+   const double q2d = ref[1], q2d_ddot = ref[5], q2d_dot = ref[3];
    const double x24 = -kd2*(-q2d_dot + q2dot) - kp2*(q2 - q2d) + q2d_ddot;
    const double x25 = cos_q2*x21;
    const double x26 = x23 + x25;
+   const double kd1 = p->kd[0];
+   const double kp1 = p->kp[0];
+   const double q1 = state[0];
+   const double q1d = ref[0], q1d_ddot = ref[4], q1d_dot = ref[2];
    const double x27 = -kd1*(-q1d_dot + q1dot) - kp1*(q1 - q1d) + q1d_ddot;
    const double x28 = x19*x21 + x22 + x23*x24 + x26*x27;
    const double x29 = x10*(-x0*x19 + x16 + x18 + x28);
    const double x30 = plant_l1*sin_q1;
+   const double tau_load1 = p->tau_load[0];
    const double x31 = dist_on*(tau_load1 + x11*(cos_q1*plant_l1 + x12) + x13*(x15 + x30));
    const double x32 = sin_q2*(q2dot*q2dot);
    const double x33 = 2*q1dot*q2dot*sin_q2;
+   const double ctrl_I1 = p->ctrl.I[0];
+   const double ctrl_d1 = p->ctrl.d[0];
+   const double ctrl_m1 = p->ctrl.m[0];
    const double x34 = ctrl_g*sin_q1;
    const double x35 = ctrl_d1*ctrl_m1*x34 + x20*x34 + x21*x32 - x21*x33 + x22 + x24*x26 + x27*(ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + x23 + 2*x25);
    const double x36 = x10*(-plant_d1*plant_g*plant_m1*sin_q1 - x0*x32 + x0*x33 - x17*x30 + x18 + x31 + x35);
-   dx[0] = q1dot;
    dx[1] = x29*x5 + x36*x4;
    dx[2] = q2dot;
    dx[3] = x29*(plant_I1 + 2*x1 + x4 + x6 + x8) + x36*x5;
@@ -1637,32 +1864,45 @@ void exo2_nominal_paper(double t, const double * state, const void * params, int
  *   dx[4]: dq1, dq1dot, dq2, dq2dot
  *   out[12] (optional, NULL: not computed): tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo2_nominal_paper_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
+EXO_HOT void exo2_nominal_paper_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
 {
    (void)t;
    const exo2_params *p = (const exo2_params *)params;
-   const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
-   const double plant_l1 = p->plant.l[0], plant_l2 = p->plant.l[1];
-   const double plant_d1 = p->plant.d[0], plant_d2 = p->plant.d[1];
-   const double plant_I1 = p->plant.I[0], plant_I2 = p->plant.I[1];
+   const double q1dot = state[1];
+   dx[0] = q1dot;
+   const double plant_I2 = p->plant.I[1];
+   const double plant_m2 = p->plant.m[1];
+   const double plant_d2 = p->plant.d[1];
+   const double x2 = plant_d2*plant_d2;
+   const double x3 = plant_m2*x2;
+   const double x4 = plant_I2 + x3;
+   const double cos_q2 = trig[3];
+   const double plant_l1 = p->plant.l[0];
+   const double x0 = plant_d2*plant_l1*plant_m2;
+   const double x1 = cos_q2*x0;
+   const double x5 = -x1 - x4;
+   const double friction_b2 = p->friction_b[1];
+   const double friction_fc2 = p->friction_fc[1];
+   const double q2dot = state[3];
+   const double plant_I1 = p->plant.I[0];
+   const double plant_d1 = p->plant.d[0];
+   const double plant_m1 = p->plant.m[0];
+   const double x6 = plant_m1*(plant_d1*plant_d1);
+   const double x7 = plant_l1*plant_l1;
+   const double x8 = plant_m2*x7;
+   const double x9 = x2*x7*(plant_m2*plant_m2);
+   const double x10 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 + x3*x6 + x9 - x9*cos_q2*cos_q2);
+   const double sin_q2 = trig[2];
+   const double x11 = sin_q2*(q1dot*q1dot);
+   const double cos_q1 = trig[1], sin_q1 = trig[0];
+   const double x12 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double plant_g = p->plant.g;
-   const double ctrl_m1 = p->ctrl.m[0], ctrl_m2 = p->ctrl.m[1];
-   const double ctrl_l1 = p->ctrl.l[0];
-   const double ctrl_d1 = p->ctrl.d[0], ctrl_d2 = p->ctrl.d[1];
-   const double ctrl_I1 = p->ctrl.I[0], ctrl_I2 = p->ctrl.I[1];
-   const double ctrl_g = p->ctrl.g;
+   const double x13 = plant_g*plant_m2;
+   const double x14 = plant_d2*x12*x13;
    const double friction_eps = p->friction_eps;
-   const double kp1 = p->kp[0], kp2 = p->kp[1];
-   const double kd1 = p->kd[0], kd2 = p->kd[1];
-   const double tau_load1 = p->tau_load[0], tau_load2 = p->tau_load[1];
-   const double friction_b1 = p->friction_b[0], friction_b2 = p->friction_b[1];
-   const double friction_fc1 = p->friction_fc[0], friction_fc2 = p->friction_fc[1];
-   const double tau_max1 = p->tau_max[0], tau_max2 = p->tau_max[1];
-   const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
-   const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3];
-   const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3], q1d_ddot = ref[4];
-   const double q2d_ddot = ref[5];
-   const double sin_q1 = trig[0], cos_q1 = trig[1], sin_q2 = trig[2], cos_q2 = trig[3];
+   const double x15 = 1.0/friction_eps;
+   const double tau_load2 = p->tau_load[1];
+   const double k11 = p->k[0][0], k21 = p->k[1][0];
    double q1_del1, q1_del2, q2_del1, q2_del2;
    if (qdel) {
       q1_del1 = qdel[0];
@@ -1675,34 +1915,34 @@ void exo2_nominal_paper_x(double t, const double * state, const void * params, i
       q2_del1 = state[2] - p->r[1][0] * state[3];
       q2_del2 = state[2] - p->r[1][1] * state[3];
    }
-   const double x0 = plant_d2*plant_l1*plant_m2;
-   const double x1 = cos_q2*x0;
-   const double x2 = plant_d2*plant_d2;
-   const double x3 = plant_m2*x2;
-   const double x4 = plant_I2 + x3;
-   const double x5 = -x1 - x4;
-   const double x6 = plant_m1*(plant_d1*plant_d1);
-   const double x7 = plant_l1*plant_l1;
-   const double x8 = plant_m2*x7;
-   const double x9 = x2*x7*(plant_m2*plant_m2);
-   const double x10 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 + x3*x6 + x9 - x9*cos_q2*cos_q2);
-   const double x11 = sin_q2*(q1dot*q1dot);
-   const double x12 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-   const double x13 = plant_g*plant_m2;
-   const double x14 = plant_d2*x12*x13;
-   const double x15 = 1.0/friction_eps;
    const double x16 = k11*q1_del1 + k21*q2_del1;
+   const double plant_l2 = p->plant.l[1];
    const double x17 = plant_l2*(cos_q1*cos_q2 + sin_q1*sin_q2);
+   const double k12 = p->k[0][1], k22 = p->k[1][1];
    const double x18 = k12*q1_del2 + k22*q2_del2;
    const double x19 = plant_l2*x12;
    const double x20 = tau_load2 - x16*x17 - x18*x19;
+   const double tau_max2 = p->tau_max[1];
+   const double ctrl_d2 = p->ctrl.d[1];
+   const double ctrl_l1 = p->ctrl.l[0];
+   const double ctrl_m2 = p->ctrl.m[1];
    const double x21 = ctrl_l1*ctrl_m2;
    const double x22 = ctrl_d2*x21;
+   const double ctrl_g = p->ctrl.g;
    const double x23 = ctrl_d2*ctrl_g*ctrl_m2*x12;
+   const double ctrl_I2 = p->ctrl.I[1];
    const double x24 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
+   const double kd2 = p->kd[1];
+   const double kp2 = p->kp[1];
+   const double q2 = state[2];
+   const double q2d = ref[1], q2d_ddot = ref[5], q2d_dot = ref[3];
    const double x25 = -kd2*(-q2d_dot + q2dot) - kp2*(q2 - q2d) + q2d_ddot;
    const double x26 = cos_q2*x22;
    const double x27 = x24 + x26;
+   const double kd1 = p->kd[0];
+   const double kp1 = p->kp[0];
+   const double q1 = state[0];
+   const double q1d = ref[0], q1d_ddot = ref[4], q1d_dot = ref[2];
    const double x28 = -kd1*(-q1d_dot + q1dot) - kp1*(q1 - q1d) + q1d_ddot;
    const double x29 = fmin(fmax(x11*x22 + x23 + x24*x25 + x27*x28, -tau_max2), tau_max2);
    const double x30 = x10*(dist_on*x20 - friction_b2*q2dot - x0*x11 - x14 + x29 - ((friction_fc2 == 0) ? (
@@ -1711,9 +1951,16 @@ void exo2_nominal_paper_x(double t, const double * state, const void * params, i
    : (
       friction_fc2*tanh(q2dot*x15)
    )));
+   const double friction_b1 = p->friction_b[0];
+   const double friction_fc1 = p->friction_fc[0];
    const double x31 = plant_l1*sin_q1;
    const double x32 = sin_q2*(q2dot*q2dot);
+   const double tau_load1 = p->tau_load[0];
    const double x33 = tau_load1 + x16*(cos_q1*plant_l1 + x17) + x18*(x19 + x31);
+   const double ctrl_I1 = p->ctrl.I[0];
+   const double ctrl_d1 = p->ctrl.d[0];
+   const double ctrl_m1 = p->ctrl.m[0];
+   const double tau_max1 = p->tau_max[0];
    const double x34 = ctrl_g*sin_q1;
    const double x35 = fmin(fmax(ctrl_d1*ctrl_m1*x34 - 2*q1dot*q2dot*sin_q2*x22 + x21*x34 + x22*x32 + x23 + x25*x27 + x28*(ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + x24 + 2*x26), -tau_max1), tau_max1);
    const double x36 = x10*(dist_on*x33 - friction_b1*q1dot - plant_d1*plant_g*plant_m1*sin_q1 + 2*plant_d2*plant_l1*plant_m2*q1dot*q2dot*sin_q2 - x0*x32 - x13*x31 - x14 + x35 - ((friction_fc1 == 0) ? (
@@ -1722,7 +1969,6 @@ void exo2_nominal_paper_x(double t, const double * state, const void * params, i
    : (
       friction_fc1*tanh(q1dot*x15)
    )));
-   dx[0] = q1dot;
    dx[1] = x30*x5 + x36*x4;
    dx[2] = q2dot;
    dx[3] = x30*(plant_I1 + 2*x1 + x4 + x6 + x8) + x36*x5;
@@ -1747,29 +1993,33 @@ void exo2_nominal_paper_x(double t, const double * state, const void * params, i
  *   dx[6]: dq1, dq1dot, dq2, dq2dot, dz1, dz2
  *   out[12] (optional, NULL: not computed): tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo2_do_full_state_lagrangian(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
+EXO_HOT void exo2_do_full_state_lagrangian(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
 {
    (void)t;
    const exo2_params *p = (const exo2_params *)params;
-   const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
-   const double plant_l1 = p->plant.l[0], plant_l2 = p->plant.l[1];
-   const double plant_d1 = p->plant.d[0], plant_d2 = p->plant.d[1];
-   const double plant_I1 = p->plant.I[0], plant_I2 = p->plant.I[1];
-   const double plant_g = p->plant.g;
-   const double ctrl_m1 = p->ctrl.m[0], ctrl_m2 = p->ctrl.m[1];
-   const double ctrl_l1 = p->ctrl.l[0];
-   const double ctrl_d1 = p->ctrl.d[0], ctrl_d2 = p->ctrl.d[1];
-   const double ctrl_I1 = p->ctrl.I[0], ctrl_I2 = p->ctrl.I[1];
-   const double ctrl_g = p->ctrl.g;
-   const double kp1 = p->kp[0], kp2 = p->kp[1];
-   const double kd1 = p->kd[0], kd2 = p->kd[1];
-   const double alpha1 = p->alpha[0], alpha2 = p->alpha[1];
-   const double tau_load1 = p->tau_load[0], tau_load2 = p->tau_load[1];
-   const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
-   const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3], z1 = state[4], z2 = state[5];
-   const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3], q1d_ddot = ref[4];
-   const double q2d_ddot = ref[5];
-   const double sin_q1 = trig[0], cos_q1 = trig[1], sin_q2 = trig[2], cos_q2 = trig[3];
+   const double q1dot = state[1];
+   dx[0] = q1dot;
+   const double plant_I2 = p->plant.I[1];
+   const double plant_m2 = p->plant.m[1];
+   const double plant_d2 = p->plant.d[1];
+   const double x2 = plant_d2*plant_d2;
+   const double x3 = plant_m2*x2;
+   const double x4 = plant_I2 + x3;
+   const double cos_q2 = trig[3];
+   const double plant_l1 = p->plant.l[0];
+   const double x0 = plant_d2*plant_l1*plant_m2;
+   const double x1 = cos_q2*x0;
+   const double x5 = x1 + x4;
+   const double plant_I1 = p->plant.I[0];
+   const double plant_d1 = p->plant.d[0];
+   const double plant_m1 = p->plant.m[0];
+   const double x6 = plant_m1*(plant_d1*plant_d1);
+   const double x7 = plant_l1*plant_l1;
+   const double x8 = plant_m2*x7;
+   const double x9 = x2*x7*(plant_m2*plant_m2);
+   const double x10 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 + x3*x6 + x9 - x9*cos_q2*cos_q2);
+   const double tau_load2 = p->tau_load[1];
+   const double k11 = p->k[0][0], k21 = p->k[1][0];
    double q1_del1, q1_del2, q2_del1, q2_del2;
    if (qdel) {
       q1_del1 = qdel[0];
@@ -1782,49 +2032,60 @@ void exo2_do_full_state_lagrangian(double t, const double * state, const void * 
       q2_del1 = state[2] - p->r[1][0] * state[3];
       q2_del2 = state[2] - p->r[1][1] * state[3];
    }
-   const double x0 = plant_d2*plant_l1*plant_m2;
-   const double x1 = cos_q2*x0;
-   const double x2 = plant_d2*plant_d2;
-   const double x3 = plant_m2*x2;
-   const double x4 = plant_I2 + x3;
-   const double x5 = x1 + x4;
-   const double x6 = plant_m1*(plant_d1*plant_d1);
-   const double x7 = plant_l1*plant_l1;
-   const double x8 = plant_m2*x7;
-   const double x9 = x2*x7*(plant_m2*plant_m2);
-   const double x10 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 + x3*x6 + x9 - x9*cos_q2*cos_q2);
    const double x11 = k11*q1_del1 + k21*q2_del1;
+   const double cos_q1 = trig[1], sin_q1 = trig[0], sin_q2 = trig[2];
+   const double plant_l2 = p->plant.l[1];
    const double x12 = plant_l2*(cos_q1*cos_q2 + sin_q1*sin_q2);
+   const double k12 = p->k[0][1], k22 = p->k[1][1];
    const double x13 = k12*q1_del2 + k22*q2_del2;
    const double x14 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double x15 = plant_l2*x14;
    const double x16 = dist_on*(tau_load2 - x11*x12 - x13*x15);
+   const double plant_g = p->plant.g;
    const double x17 = plant_g*plant_m2;
    const double x18 = plant_d2*x14*x17;
    const double x19 = sin_q2*(q1dot*q1dot);
+   const double ctrl_d2 = p->ctrl.d[1];
+   const double ctrl_l1 = p->ctrl.l[0];
+   const double ctrl_m2 = p->ctrl.m[1];
    const double x20 = ctrl_l1*ctrl_m2;
    const double x21 = ctrl_d2*x20;
+   const double ctrl_g = p->ctrl.g;
    const double x22 = ctrl_d2*ctrl_g*ctrl_m2*x14;
+   const double ctrl_I2 = p->ctrl.I[1];
    const double x23 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
+   const double kd2 = p->kd[1];
+   const double kp2 = p->kp[1];
+   const double q2 = state[2], q2dot = state[3], z2 = state[5];
+   const double q2d = ref[1], q2d_dot = ref[3], q2d_ddot = ref[5];
+   const double alpha2 = p->alpha[1];
    const double x24 = alpha2*q2dot + z2;
    const double x25 = -q2d_ddot + x24;
    const double x26 = -kd2*(-q2d_dot + q2dot) - kp2*(q2 - q2d) - x25;
    const double x27 = cos_q2*x21;
    const double x28 = -x23 - x27;
+   const double kd1 = p->kd[0];
+   const double kp1 = p->kp[0];
+   const double q1 = state[0], z1 = state[4];
+   const double q1d = ref[0], q1d_dot = ref[2], q1d_ddot = ref[4];
+   const double alpha1 = p->alpha[0];
    const double x29 = alpha1*q1dot + z1;
    const double x30 = -q1d_ddot + x29;
    const double x31 = -kd1*(-q1d_dot + q1dot) - kp1*(q1 - q1d) - x30;
    const double x32 = x19*x21 - x22 + x23*x26 + x28*x31;
    const double x33 = x10*(-x0*x19 + x16 + x18 + x32);
    const double x34 = plant_l1*sin_q1;
+   const double tau_load1 = p->tau_load[0];
    const double x35 = dist_on*(tau_load1 + x11*(cos_q1*plant_l1 + x12) + x13*(x15 + x34));
    const double x36 = sin_q2*(q2dot*q2dot);
    const double x37 = 2*q1dot*q2dot*sin_q2;
+   const double ctrl_d1 = p->ctrl.d[0];
+   const double ctrl_m1 = p->ctrl.m[0];
    const double x38 = ctrl_g*sin_q1;
+   const double ctrl_I1 = p->ctrl.I[0];
    const double x39 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + x23 + 2*x27;
    const double x40 = ctrl_d1*ctrl_m1*x38 + x20*x38 + x21*x36 - x21*x37 + x22 + x26*x28 + x31*x39;
    const double x41 = x10*(-plant_d1*plant_g*plant_m1*sin_q1 - x0*x36 + x0*x37 - x17*x34 - x18 + x35 + x40);
-   dx[0] = q1dot;
    dx[1] = x33*x5 + x4*x41;
    dx[2] = q2dot;
    dx[3] = x33*(plant_I1 + 2*x1 + x4 + x6 + x8) + x41*x5;
@@ -1851,33 +2112,45 @@ void exo2_do_full_state_lagrangian(double t, const double * state, const void * 
  *   dx[6]: dq1, dq1dot, dq2, dq2dot, dz1, dz2
  *   out[12] (optional, NULL: not computed): tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo2_do_full_state_lagrangian_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
+EXO_HOT void exo2_do_full_state_lagrangian_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
 {
    (void)t;
    const exo2_params *p = (const exo2_params *)params;
-   const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
-   const double plant_l1 = p->plant.l[0], plant_l2 = p->plant.l[1];
-   const double plant_d1 = p->plant.d[0], plant_d2 = p->plant.d[1];
-   const double plant_I1 = p->plant.I[0], plant_I2 = p->plant.I[1];
+   const double q1dot = state[1];
+   dx[0] = q1dot;
+   const double plant_I2 = p->plant.I[1];
+   const double plant_m2 = p->plant.m[1];
+   const double plant_d2 = p->plant.d[1];
+   const double x2 = plant_d2*plant_d2;
+   const double x3 = plant_m2*x2;
+   const double x4 = plant_I2 + x3;
+   const double cos_q2 = trig[3];
+   const double plant_l1 = p->plant.l[0];
+   const double x0 = plant_d2*plant_l1*plant_m2;
+   const double x1 = cos_q2*x0;
+   const double x5 = x1 + x4;
+   const double friction_b2 = p->friction_b[1];
+   const double friction_fc2 = p->friction_fc[1];
+   const double q2dot = state[3];
+   const double plant_I1 = p->plant.I[0];
+   const double plant_d1 = p->plant.d[0];
+   const double plant_m1 = p->plant.m[0];
+   const double x6 = plant_m1*(plant_d1*plant_d1);
+   const double x7 = plant_l1*plant_l1;
+   const double x8 = plant_m2*x7;
+   const double x9 = x2*x7*(plant_m2*plant_m2);
+   const double x10 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 + x3*x6 + x9 - x9*cos_q2*cos_q2);
+   const double sin_q2 = trig[2];
+   const double x11 = sin_q2*(q1dot*q1dot);
+   const double cos_q1 = trig[1], sin_q1 = trig[0];
+   const double x12 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double plant_g = p->plant.g;
-   const double ctrl_m1 = p->ctrl.m[0], ctrl_m2 = p->ctrl.m[1];
-   const double ctrl_l1 = p->ctrl.l[0];
-   const double ctrl_d1 = p->ctrl.d[0], ctrl_d2 = p->ctrl.d[1];
-   const double ctrl_I1 = p->ctrl.I[0], ctrl_I2 = p->ctrl.I[1];
-   const double ctrl_g = p->ctrl.g;
+   const double x13 = plant_g*plant_m2;
+   const double x14 = plant_d2*x12*x13;
    const double friction_eps = p->friction_eps;
-   const double kp1 = p->kp[0], kp2 = p->kp[1];
-   const double kd1 = p->kd[0], kd2 = p->kd[1];
-   const double alpha1 = p->alpha[0], alpha2 = p->alpha[1];
-   const double tau_load1 = p->tau_load[0], tau_load2 = p->tau_load[1];
-   const double friction_b1 = p->friction_b[0], friction_b2 = p->friction_b[1];
-   const double friction_fc1 = p->friction_fc[0], friction_fc2 = p->friction_fc[1];
-   const double tau_max1 = p->tau_max[0], tau_max2 = p->tau_max[1];
-   const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
-   const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3], z1 = state[4], z2 = state[5];
-   const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3], q1d_ddot = ref[4];
-   const double q2d_ddot = ref[5];
-   const double sin_q1 = trig[0], cos_q1 = trig[1], sin_q2 = trig[2], cos_q2 = trig[3];
+   const double x15 = 1.0/friction_eps;
+   const double tau_load2 = p->tau_load[1];
+   const double k11 = p->k[0][0], k21 = p->k[1][0];
    double q1_del1, q1_del2, q2_del1, q2_del2;
    if (qdel) {
       q1_del1 = qdel[0];
@@ -1890,36 +2163,38 @@ void exo2_do_full_state_lagrangian_x(double t, const double * state, const void 
       q2_del1 = state[2] - p->r[1][0] * state[3];
       q2_del2 = state[2] - p->r[1][1] * state[3];
    }
-   const double x0 = plant_d2*plant_l1*plant_m2;
-   const double x1 = cos_q2*x0;
-   const double x2 = plant_d2*plant_d2;
-   const double x3 = plant_m2*x2;
-   const double x4 = plant_I2 + x3;
-   const double x5 = x1 + x4;
-   const double x6 = plant_m1*(plant_d1*plant_d1);
-   const double x7 = plant_l1*plant_l1;
-   const double x8 = plant_m2*x7;
-   const double x9 = x2*x7*(plant_m2*plant_m2);
-   const double x10 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 + x3*x6 + x9 - x9*cos_q2*cos_q2);
-   const double x11 = sin_q2*(q1dot*q1dot);
-   const double x12 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-   const double x13 = plant_g*plant_m2;
-   const double x14 = plant_d2*x12*x13;
-   const double x15 = 1.0/friction_eps;
    const double x16 = k11*q1_del1 + k21*q2_del1;
+   const double plant_l2 = p->plant.l[1];
    const double x17 = plant_l2*(cos_q1*cos_q2 + sin_q1*sin_q2);
+   const double k12 = p->k[0][1], k22 = p->k[1][1];
    const double x18 = k12*q1_del2 + k22*q2_del2;
    const double x19 = plant_l2*x12;
    const double x20 = dist_on*(tau_load2 - x16*x17 - x18*x19);
+   const double tau_max2 = p->tau_max[1];
+   const double ctrl_d2 = p->ctrl.d[1];
+   const double ctrl_l1 = p->ctrl.l[0];
+   const double ctrl_m2 = p->ctrl.m[1];
    const double x21 = ctrl_l1*ctrl_m2;
    const double x22 = ctrl_d2*x21;
    const double x23 = x11*x22;
+   const double ctrl_g = p->ctrl.g;
    const double x24 = ctrl_d2*ctrl_g*ctrl_m2*x12;
+   const double ctrl_I2 = p->ctrl.I[1];
    const double x25 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
+   const double kd2 = p->kd[1];
+   const double kp2 = p->kp[1];
+   const double q2 = state[2], z2 = state[5];
+   const double q2d = ref[1], q2d_ddot = ref[5], q2d_dot = ref[3];
+   const double alpha2 = p->alpha[1];
    const double x26 = alpha2*q2dot + z2;
    const double x27 = -kd2*(-q2d_dot + q2dot) - kp2*(q2 - q2d) + q2d_ddot - x26;
    const double x28 = cos_q2*x22;
    const double x29 = -x25 - x28;
+   const double kd1 = p->kd[0];
+   const double kp1 = p->kp[0];
+   const double q1 = state[0], z1 = state[4];
+   const double q1d = ref[0], q1d_ddot = ref[4], q1d_dot = ref[2];
+   const double alpha1 = p->alpha[0];
    const double x30 = alpha1*q1dot + z1;
    const double x31 = -kd1*(-q1d_dot + q1dot) - kp1*(q1 - q1d) + q1d_ddot - x30;
    const double x32 = fmin(fmax(x23 - x24 + x25*x27 + x29*x31, -tau_max2), tau_max2);
@@ -1929,9 +2204,16 @@ void exo2_do_full_state_lagrangian_x(double t, const double * state, const void 
    : (
       friction_fc2*tanh(q2dot*x15)
    )));
+   const double friction_b1 = p->friction_b[0];
+   const double friction_fc1 = p->friction_fc[0];
    const double x34 = plant_l1*sin_q1;
    const double x35 = sin_q2*(q2dot*q2dot);
+   const double tau_load1 = p->tau_load[0];
    const double x36 = tau_load1 + x16*(cos_q1*plant_l1 + x17) + x18*(x19 + x34);
+   const double tau_max1 = p->tau_max[0];
+   const double ctrl_I1 = p->ctrl.I[0];
+   const double ctrl_d1 = p->ctrl.d[0];
+   const double ctrl_m1 = p->ctrl.m[0];
    const double x37 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + x25 + 2*x28;
    const double x38 = ctrl_g*sin_q1;
    const double x39 = ctrl_d1*ctrl_m1*x38 - 2*q1dot*q2dot*sin_q2*x22 + x21*x38 + x22*x35 + x24;
@@ -1943,13 +2225,12 @@ void exo2_do_full_state_lagrangian_x(double t, const double * state, const void 
    : (
       friction_fc1*tanh(q1dot*x15)
    )));
-   const double x43 = 1.0/(x25*x37 - (x29*x29));
-   const double x44 = -x23 + x24 + x32;
-   const double x45 = -x39 - x41;
-   dx[0] = q1dot;
    dx[1] = x33*x5 + x4*x42;
    dx[2] = q2dot;
    dx[3] = x33*(plant_I1 + 2*x1 + x4 + x6 + x8) + x42*x5;
+   const double x43 = 1.0/(x25*x37 - (x29*x29));
+   const double x44 = -x23 + x24 + x32;
+   const double x45 = -x39 - x41;
    dx[4] = -alpha1*x30 - alpha1*x43*(x25*x45 - x29*x44);
    dx[5] = -alpha2*x26 - alpha2*x43*(-x29*x45 + x37*x44);
    if (out) {
@@ -1973,29 +2254,33 @@ void exo2_do_full_state_lagrangian_x(double t, const double * state, const void 
  *   dx[6]: dq1, dq1dot, dq2, dq2dot, dz1, dz2
  *   out[12] (optional, NULL: not computed): tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo2_do_full_state_paper(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
+EXO_HOT void exo2_do_full_state_paper(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
 {
    (void)t;
    const exo2_params *p = (const exo2_params *)params;
-   const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
-   const double plant_l1 = p->plant.l[0], plant_l2 = p->plant.l[1];
-   const double plant_d1 = p->plant.d[0], plant_d2 = p->plant.d[1];
-   const double plant_I1 = p->plant.I[0], plant_I2 = p->plant.I[1];
-   const double plant_g = p->plant.g;
-   const double ctrl_m1 = p->ctrl.m[0], ctrl_m2 = p->ctrl.m[1];
-   const double ctrl_l1 = p->ctrl.l[0];
-   const double ctrl_d1 = p->ctrl.d[0], ctrl_d2 = p->ctrl.d[1];
-   const double ctrl_I1 = p->ctrl.I[0], ctrl_I2 = p->ctrl.I[1];
-   const double ctrl_g = p->ctrl.g;
-   const double kp1 = p->kp[0], kp2 = p->kp[1];
-   const double kd1 = p->kd[0], kd2 = p->kd[1];
-   const double alpha1 = p->alpha[0], alpha2 = p->alpha[1];
-   const double tau_load1 = p->tau_load[0], tau_load2 = p->tau_load[1];
-   const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
-   const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3], z1 = state[4], z2 = state[5];
-   const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3], q1d_ddot = ref[4];
-   const double q2d_ddot = ref[5];
-   const double sin_q1 = trig[0], cos_q1 = trig[1], sin_q2 = trig[2], cos_q2 = trig[3];
+   const double q1dot = state[1];
+   dx[0] = q1dot;
+   const double plant_I2 = p->plant.I[1];
+   const double plant_m2 = p->plant.m[1];
+   const double plant_d2 = p->plant.d[1];
+   const double x2 = plant_d2*plant_d2;
+   const double x3 = plant_m2*x2;
+   const double x4 = plant_I2 + x3;
+   const double cos_q2 = trig[3];
+   const double plant_l1 = p->plant.l[0];
+   const double x0 = plant_d2*plant_l1*plant_m2;
+   const double x1 = cos_q2*x0;
+   const double x5 = -x1 - x4;
+   const double plant_I1 = p->plant.I[0];
+   const double plant_d1 = p->plant.d[0];
+   const double plant_m1 = p->plant.m[0];
+   const double x6 = plant_m1*(plant_d1*plant_d1);
+   const double x7 = plant_l1*plant_l1;
+   const double x8 = plant_m2*x7;
+   const double x9 = x2*x7*(plant_m2*plant_m2);
+   const double x10 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 + x3*x6 + x9 - x9*cos_q2*cos_q2);
+   const double tau_load2 = p->tau_load[1];
+   const double k11 = p->k[0][0], k21 = p->k[1][0];
    double q1_del1, q1_del2, q2_del1, q2_del2;
    if (qdel) {
       q1_del1 = qdel[0];
@@ -2008,49 +2293,60 @@ void exo2_do_full_state_paper(double t, const double * state, const void * param
       q2_del1 = state[2] - p->r[1][0] * state[3];
       q2_del2 = state[2] - p->r[1][1] * state[3];
    }
-   const double x0 = plant_d2*plant_l1*plant_m2;
-   const double x1 = cos_q2*x0;
-   const double x2 = plant_d2*plant_d2;
-   const double x3 = plant_m2*x2;
-   const double x4 = plant_I2 + x3;
-   const double x5 = -x1 - x4;
-   const double x6 = plant_m1*(plant_d1*plant_d1);
-   const double x7 = plant_l1*plant_l1;
-   const double x8 = plant_m2*x7;
-   const double x9 = x2*x7*(plant_m2*plant_m2);
-   const double x10 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 + x3*x6 + x9 - x9*cos_q2*cos_q2);
    const double x11 = k11*q1_del1 + k21*q2_del1;
+   const double cos_q1 = trig[1], sin_q1 = trig[0], sin_q2 = trig[2];
+   const double plant_l2 = p->plant.l[1];
    const double x12 = plant_l2*(cos_q1*cos_q2 + sin_q1*sin_q2);
+   const double k12 = p->k[0][1], k22 = p->k[1][1];
    const double x13 = k12*q1_del2 + k22*q2_del2;
    const double x14 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double x15 = plant_l2*x14;
    const double x16 = dist_on*(tau_load2 - x11*x12 - x13*x15);
+   const double plant_g = p->plant.g;
    const double x17 = plant_g*plant_m2;
    const double x18 = -plant_d2*x14*x17;
    const double x19 = sin_q2*(q1dot*q1dot);
+   const double ctrl_d2 = p->ctrl.d[1];
+   const double ctrl_l1 = p->ctrl.l[0];
+   const double ctrl_m2 = p->ctrl.m[1];
    const double x20 = ctrl_l1*ctrl_m2;
    const double x21 = ctrl_d2*x20;
+   const double ctrl_g = p->ctrl.g;
    const double x22 = ctrl_d2*ctrl_g*ctrl_m2*x14;
+   const double ctrl_I2 = p->ctrl.I[1];
    const double x23 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
+   const double kd2 = p->kd[1];
+   const double kp2 = p->kp[1];
+   const double q2 = state[2], q2dot = state[3], z2 = state[5];
+   const double q2d = ref[1], q2d_dot = ref[3], q2d_ddot = ref[5];
+   const double alpha2 = p->alpha[1];
    const double x24 = alpha2*q2dot + z2;
    const double x25 = -q2d_ddot + x24;
    const double x26 = -kd2*(-q2d_dot + q2dot) - kp2*(q2 - q2d) - x25;
    const double x27 = cos_q2*x21;
    const double x28 = x23 + x27;
+   const double kd1 = p->kd[0];
+   const double kp1 = p->kp[0];
+   const double q1 = state[0], z1 = state[4];
+   const double q1d = ref[0], q1d_dot = ref[2], q1d_ddot = ref[4];
+   const double alpha1 = p->alpha[0];
    const double x29 = alpha1*q1dot + z1;
    const double x30 = -q1d_ddot + x29;
    const double x31 = -kd1*(-q1d_dot + q1dot) - kp1*(q1 - q1d) - x30;
    const double x32 = x19*x21 + x22 + x23*x26 + x28*x31;
    const double x33 = x10*(-x0*x19 + x16 + x18 + x32);
    const double x34 = plant_l1*sin_q1;
+   const double tau_load1 = p->tau_load[0];
    const double x35 = dist_on*(tau_load1 + x11*(cos_q1*plant_l1 + x12) + x13*(x15 + x34));
    const double x36 = sin_q2*(q2dot*q2dot);
    const double x37 = 2*q1dot*q2dot*sin_q2;
+   const double ctrl_d1 = p->ctrl.d[0];
+   const double ctrl_m1 = p->ctrl.m[0];
    const double x38 = ctrl_g*sin_q1;
+   const double ctrl_I1 = p->ctrl.I[0];
    const double x39 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + x23 + 2*x27;
    const double x40 = ctrl_d1*ctrl_m1*x38 + x20*x38 + x21*x36 - x21*x37 + x22 + x26*x28 + x31*x39;
    const double x41 = x10*(-plant_d1*plant_g*plant_m1*sin_q1 - x0*x36 + x0*x37 - x17*x34 + x18 + x35 + x40);
-   dx[0] = q1dot;
    dx[1] = x33*x5 + x4*x41;
    dx[2] = q2dot;
    dx[3] = x33*(plant_I1 + 2*x1 + x4 + x6 + x8) + x41*x5;
@@ -2077,33 +2373,45 @@ void exo2_do_full_state_paper(double t, const double * state, const void * param
  *   dx[6]: dq1, dq1dot, dq2, dq2dot, dz1, dz2
  *   out[12] (optional, NULL: not computed): tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo2_do_full_state_paper_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
+EXO_HOT void exo2_do_full_state_paper_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
 {
    (void)t;
    const exo2_params *p = (const exo2_params *)params;
-   const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
-   const double plant_l1 = p->plant.l[0], plant_l2 = p->plant.l[1];
-   const double plant_d1 = p->plant.d[0], plant_d2 = p->plant.d[1];
-   const double plant_I1 = p->plant.I[0], plant_I2 = p->plant.I[1];
+   const double q1dot = state[1];
+   dx[0] = q1dot;
+   const double plant_I2 = p->plant.I[1];
+   const double plant_m2 = p->plant.m[1];
+   const double plant_d2 = p->plant.d[1];
+   const double x2 = plant_d2*plant_d2;
+   const double x3 = plant_m2*x2;
+   const double x4 = plant_I2 + x3;
+   const double cos_q2 = trig[3];
+   const double plant_l1 = p->plant.l[0];
+   const double x0 = plant_d2*plant_l1*plant_m2;
+   const double x1 = cos_q2*x0;
+   const double x5 = -x1 - x4;
+   const double friction_b2 = p->friction_b[1];
+   const double friction_fc2 = p->friction_fc[1];
+   const double q2dot = state[3];
+   const double plant_I1 = p->plant.I[0];
+   const double plant_d1 = p->plant.d[0];
+   const double plant_m1 = p->plant.m[0];
+   const double x6 = plant_m1*(plant_d1*plant_d1);
+   const double x7 = plant_l1*plant_l1;
+   const double x8 = plant_m2*x7;
+   const double x9 = x2*x7*(plant_m2*plant_m2);
+   const double x10 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 + x3*x6 + x9 - x9*cos_q2*cos_q2);
+   const double sin_q2 = trig[2];
+   const double x11 = sin_q2*(q1dot*q1dot);
+   const double cos_q1 = trig[1], sin_q1 = trig[0];
+   const double x12 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double plant_g = p->plant.g;
-   const double ctrl_m1 = p->ctrl.m[0], ctrl_m2 = p->ctrl.m[1];
-   const double ctrl_l1 = p->ctrl.l[0];
-   const double ctrl_d1 = p->ctrl.d[0], ctrl_d2 = p->ctrl.d[1];
-   const double ctrl_I1 = p->ctrl.I[0], ctrl_I2 = p->ctrl.I[1];
-   const double ctrl_g = p->ctrl.g;
+   const double x13 = plant_g*plant_m2;
+   const double x14 = plant_d2*x12*x13;
    const double friction_eps = p->friction_eps;
-   const double kp1 = p->kp[0], kp2 = p->kp[1];
-   const double kd1 = p->kd[0], kd2 = p->kd[1];
-   const double alpha1 = p->alpha[0], alpha2 = p->alpha[1];
-   const double tau_load1 = p->tau_load[0], tau_load2 = p->tau_load[1];
-   const double friction_b1 = p->friction_b[0], friction_b2 = p->friction_b[1];
-   const double friction_fc1 = p->friction_fc[0], friction_fc2 = p->friction_fc[1];
-   const double tau_max1 = p->tau_max[0], tau_max2 = p->tau_max[1];
-   const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
-   const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3], z1 = state[4], z2 = state[5];
-   const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3], q1d_ddot = ref[4];
-   const double q2d_ddot = ref[5];
-   const double sin_q1 = trig[0], cos_q1 = trig[1], sin_q2 = trig[2], cos_q2 = trig[3];
+   const double x15 = 1.0/friction_eps;
+   const double tau_load2 = p->tau_load[1];
+   const double k11 = p->k[0][0], k21 = p->k[1][0];
    double q1_del1, q1_del2, q2_del1, q2_del2;
    if (qdel) {
       q1_del1 = qdel[0];
@@ -2116,36 +2424,38 @@ void exo2_do_full_state_paper_x(double t, const double * state, const void * par
       q2_del1 = state[2] - p->r[1][0] * state[3];
       q2_del2 = state[2] - p->r[1][1] * state[3];
    }
-   const double x0 = plant_d2*plant_l1*plant_m2;
-   const double x1 = cos_q2*x0;
-   const double x2 = plant_d2*plant_d2;
-   const double x3 = plant_m2*x2;
-   const double x4 = plant_I2 + x3;
-   const double x5 = -x1 - x4;
-   const double x6 = plant_m1*(plant_d1*plant_d1);
-   const double x7 = plant_l1*plant_l1;
-   const double x8 = plant_m2*x7;
-   const double x9 = x2*x7*(plant_m2*plant_m2);
-   const double x10 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 + x3*x6 + x9 - x9*cos_q2*cos_q2);
-   const double x11 = sin_q2*(q1dot*q1dot);
-   const double x12 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-   const double x13 = plant_g*plant_m2;
-   const double x14 = plant_d2*x12*x13;
-   const double x15 = 1.0/friction_eps;
    const double x16 = k11*q1_del1 + k21*q2_del1;
+   const double plant_l2 = p->plant.l[1];
    const double x17 = plant_l2*(cos_q1*cos_q2 + sin_q1*sin_q2);
+   const double k12 = p->k[0][1], k22 = p->k[1][1];
    const double x18 = k12*q1_del2 + k22*q2_del2;
    const double x19 = plant_l2*x12;
    const double x20 = tau_load2 - x16*x17 - x18*x19;
+   const double tau_max2 = p->tau_max[1];
+   const double ctrl_I2 = p->ctrl.I[1];
+   const double ctrl_d2 = p->ctrl.d[1];
+   const double ctrl_m2 = p->ctrl.m[1];
    const double x21 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
+   const double kd2 = p->kd[1];
+   const double kp2 = p->kp[1];
+   const double q2 = state[2], z2 = state[5];
+   const double q2d = ref[1], q2d_ddot = ref[5], q2d_dot = ref[3];
+   const double alpha2 = p->alpha[1];
    const double x22 = alpha2*q2dot + z2;
    const double x23 = -kd2*(-q2d_dot + q2dot) - kp2*(q2 - q2d) + q2d_ddot - x22;
+   const double ctrl_l1 = p->ctrl.l[0];
    const double x24 = ctrl_l1*ctrl_m2;
    const double x25 = ctrl_d2*x24;
    const double x26 = cos_q2*x25;
    const double x27 = x21 + x26;
+   const double kd1 = p->kd[0];
+   const double kp1 = p->kp[0];
+   const double q1 = state[0], z1 = state[4];
+   const double q1d = ref[0], q1d_ddot = ref[4], q1d_dot = ref[2];
+   const double alpha1 = p->alpha[0];
    const double x28 = alpha1*q1dot + z1;
    const double x29 = -kd1*(-q1d_dot + q1dot) - kp1*(q1 - q1d) + q1d_ddot - x28;
+   const double ctrl_g = p->ctrl.g;
    const double x30 = ctrl_d2*ctrl_g*ctrl_m2*x12;
    const double x31 = x11*x25 + x30;
    const double x32 = fmin(fmax(x21*x23 + x27*x29 + x31, -tau_max2), tau_max2);
@@ -2156,9 +2466,16 @@ void exo2_do_full_state_paper_x(double t, const double * state, const void * par
    : (
       friction_fc2*tanh(q2dot*x15)
    )));
+   const double friction_b1 = p->friction_b[0];
+   const double friction_fc1 = p->friction_fc[0];
    const double x35 = plant_l1*sin_q1;
    const double x36 = sin_q2*(q2dot*q2dot);
+   const double tau_load1 = p->tau_load[0];
    const double x37 = tau_load1 + x16*(cos_q1*plant_l1 + x17) + x18*(x19 + x35);
+   const double tau_max1 = p->tau_max[0];
+   const double ctrl_I1 = p->ctrl.I[0];
+   const double ctrl_d1 = p->ctrl.d[0];
+   const double ctrl_m1 = p->ctrl.m[0];
    const double x38 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + x21 + 2*x26;
    const double x39 = ctrl_g*sin_q1;
    const double x40 = ctrl_d1*ctrl_m1*x39 - 2*q1dot*q2dot*sin_q2*x25 + x24*x39 + x25*x36 + x30;
@@ -2170,13 +2487,12 @@ void exo2_do_full_state_paper_x(double t, const double * state, const void * par
    : (
       friction_fc1*tanh(q1dot*x15)
    )));
-   const double x44 = 1.0/(x21*x38 - (x27*x27));
-   const double x45 = -x31 - x33;
-   const double x46 = -x40 - x42;
-   dx[0] = q1dot;
    dx[1] = x34*x5 + x4*x43;
    dx[2] = q2dot;
    dx[3] = x34*(plant_I1 + 2*x1 + x4 + x6 + x8) + x43*x5;
+   const double x44 = 1.0/(x21*x38 - (x27*x27));
+   const double x45 = -x31 - x33;
+   const double x46 = -x40 - x42;
    dx[4] = -alpha1*x28 - alpha1*x44*(x21*x46 - x27*x45);
    dx[5] = -alpha2*x22 - alpha2*x44*(-x27*x46 + x38*x45);
    if (out) {
@@ -2200,33 +2516,33 @@ void exo2_do_full_state_paper_x(double t, const double * state, const void * par
  *   dx[10]: dq1, dq1dot, dq2, dq2dot, dqhat1, dwhat1, dqhat2, dwhat2, dz1, dz2
  *   out[12] (optional, NULL: not computed): tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo2_hgo_do_lagrangian(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
+EXO_HOT void exo2_hgo_do_lagrangian(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
 {
    (void)t;
    const exo2_params *p = (const exo2_params *)params;
-   const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
-   const double plant_l1 = p->plant.l[0], plant_l2 = p->plant.l[1];
-   const double plant_d1 = p->plant.d[0], plant_d2 = p->plant.d[1];
-   const double plant_I1 = p->plant.I[0], plant_I2 = p->plant.I[1];
-   const double plant_g = p->plant.g;
-   const double ctrl_m1 = p->ctrl.m[0], ctrl_m2 = p->ctrl.m[1];
-   const double ctrl_l1 = p->ctrl.l[0];
-   const double ctrl_d1 = p->ctrl.d[0], ctrl_d2 = p->ctrl.d[1];
-   const double ctrl_I1 = p->ctrl.I[0], ctrl_I2 = p->ctrl.I[1];
-   const double ctrl_g = p->ctrl.g;
-   const double hgo_uses_tauhat = p->hgo_uses_tauhat;
-   const double kp1 = p->kp[0], kp2 = p->kp[1];
-   const double kd1 = p->kd[0], kd2 = p->kd[1];
-   const double alpha1 = p->alpha[0], alpha2 = p->alpha[1];
-   const double theta1 = p->theta[0], theta2 = p->theta[1];
-   const double tau_load1 = p->tau_load[0], tau_load2 = p->tau_load[1];
-   const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
-   const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3], qhat1 = state[4];
-   const double what1 = state[5], qhat2 = state[6], what2 = state[7], z1 = state[8], z2 = state[9];
-   const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3], q1d_ddot = ref[4];
-   const double q2d_ddot = ref[5];
-   const double sin_q1 = trig[0], cos_q1 = trig[1], sin_q2 = trig[2], cos_q2 = trig[3], sin_qhat1 = trig[4];
-   const double cos_qhat1 = trig[5], sin_qhat2 = trig[6], cos_qhat2 = trig[7];
+   const double q1dot = state[1];
+   dx[0] = q1dot;
+   const double plant_I2 = p->plant.I[1];
+   const double plant_m2 = p->plant.m[1];
+   const double plant_d2 = p->plant.d[1];
+   const double x2 = plant_d2*plant_d2;
+   const double x3 = plant_m2*x2;
+   const double x4 = plant_I2 + x3;
+   const double cos_q2 = trig[3];
+   const double plant_l1 = p->plant.l[0];
+   const double x0 = plant_d2*plant_l1*plant_m2;
+   const double x1 = cos_q2*x0;
+   const double x5 = x1 + x4;
+   const double plant_I1 = p->plant.I[0];
+   const double plant_d1 = p->plant.d[0];
+   const double plant_m1 = p->plant.m[0];
+   const double x6 = plant_m1*(plant_d1*plant_d1);
+   const double x7 = plant_l1*plant_l1;
+   const double x8 = plant_m2*x7;
+   const double x9 = x2*x7*(plant_m2*plant_m2);
+   const double x10 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 + x3*x6 + x9 - x9*cos_q2*cos_q2);
+   const double tau_load2 = p->tau_load[1];
+   const double k11 = p->k[0][0], k21 = p->k[1][0];
    double q1_del1, q1_del2, q2_del1, q2_del2;
    if (qdel) {
       q1_del1 = qdel[0];
@@ -2239,62 +2555,87 @@ void exo2_hgo_do_lagrangian(double t, const double * state, const void * params,
       q2_del1 = state[2] - p->r[1][0] * state[3];
       q2_del2 = state[2] - p->r[1][1] * state[3];
    }
-   const double x0 = plant_d2*plant_l1*plant_m2;
-   const double x1 = cos_q2*x0;
-   const double x2 = plant_d2*plant_d2;
-   const double x3 = plant_m2*x2;
-   const double x4 = plant_I2 + x3;
-   const double x5 = x1 + x4;
-   const double x6 = plant_m1*(plant_d1*plant_d1);
-   const double x7 = plant_l1*plant_l1;
-   const double x8 = plant_m2*x7;
-   const double x9 = x2*x7*(plant_m2*plant_m2);
-   const double x10 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 + x3*x6 + x9 - x9*cos_q2*cos_q2);
    const double x11 = k11*q1_del1 + k21*q2_del1;
+   const double cos_q1 = trig[1], sin_q1 = trig[0], sin_q2 = trig[2];
+   const double plant_l2 = p->plant.l[1];
    const double x12 = plant_l2*(cos_q1*cos_q2 + sin_q1*sin_q2);
+   const double k12 = p->k[0][1], k22 = p->k[1][1];
    const double x13 = k12*q1_del2 + k22*q2_del2;
    const double x14 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double x15 = plant_l2*x14;
    const double x16 = dist_on*(tau_load2 - x11*x12 - x13*x15);
+   const double plant_g = p->plant.g;
    const double x17 = plant_g*plant_m2;
    const double x18 = plant_d2*x14*x17;
    const double x19 = sin_q2*x0;
+   const double what1 = state[5];
+   const double sin_qhat2 = trig[6];
+   const double ctrl_d2 = p->ctrl.d[1];
+   const double ctrl_l1 = p->ctrl.l[0];
+   const double ctrl_m2 = p->ctrl.m[1];
    const double x20 = ctrl_l1*ctrl_m2;
    const double x21 = ctrl_d2*x20;
    const double x22 = sin_qhat2*x21;
+   const double cos_qhat1 = trig[5], cos_qhat2 = trig[7], sin_qhat1 = trig[4];
+   const double ctrl_g = p->ctrl.g;
    const double x23 = ctrl_d2*ctrl_g*ctrl_m2*(-cos_qhat1*sin_qhat2 + cos_qhat2*sin_qhat1);
+   const double ctrl_I2 = p->ctrl.I[1];
    const double x24 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
+   const double kd2 = p->kd[1];
+   const double kp2 = p->kp[1];
+   const double q2d = ref[1], q2d_dot = ref[3];
+   const double what2 = state[7];
    const double x25 = -what2;
+   const double qhat2 = state[6];
    const double x26 = -qhat2;
+   const double q2d_ddot = ref[5];
+   const double alpha2 = p->alpha[1];
+   const double z2 = state[9];
    const double x27 = alpha2*what2 + z2;
    const double x28 = -q2d_ddot + x27;
    const double x29 = -kd2*(-q2d_dot - x25) - kp2*(-q2d - x26) - x28;
    const double x30 = cos_qhat2*x21;
    const double x31 = -x24 - x30;
+   const double kd1 = p->kd[0];
+   const double kp1 = p->kp[0];
+   const double q1d = ref[0], q1d_dot = ref[2];
    const double x32 = -what1;
+   const double qhat1 = state[4];
    const double x33 = -qhat1;
+   const double q1d_ddot = ref[4];
+   const double alpha1 = p->alpha[0];
+   const double z1 = state[8];
    const double x34 = alpha1*what1 + z1;
    const double x35 = -q1d_ddot + x34;
    const double x36 = -kd1*(-q1d_dot - x32) - kp1*(-q1d - x33) - x35;
    const double x37 = x22*(what1*what1) - x23 + x24*x29 + x31*x36;
    const double x38 = x10*(x16 + x18 - x19*q1dot*q1dot + x37);
+   const double q2dot = state[3];
    const double x39 = plant_l1*sin_q1;
+   const double tau_load1 = p->tau_load[0];
    const double x40 = dist_on*(tau_load1 + x11*(cos_q1*plant_l1 + x12) + x13*(x15 + x39));
+   const double ctrl_d1 = p->ctrl.d[0];
+   const double ctrl_m1 = p->ctrl.m[0];
    const double x41 = ctrl_g*sin_qhat1;
+   const double ctrl_I1 = p->ctrl.I[0];
    const double x42 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + x24 + 2*x30;
    const double x43 = ctrl_d1*ctrl_m1*x41 - 2*what1*what2*x22 + x20*x41 + x22*(what2*what2) + x23 + x29*x31 + x36*x42;
    const double x44 = x10*(-plant_d1*plant_g*plant_m1*sin_q1 + 2*q1dot*q2dot*x19 - x17*x39 - x18 - x19*q2dot*q2dot + x40 + x43);
-   const double x45 = -q1 - x33;
-   const double x46 = -kd1*q1d_dot + kd1*what1 - kp1*q1d + kp1*qhat1 + x35;
-   const double x47 = -q2 - x26;
-   const double x48 = -kd2*q2d_dot + kd2*what2 - kp2*q2d + kp2*qhat2 + x28;
-   dx[0] = q1dot;
    dx[1] = x38*x5 + x4*x44;
    dx[2] = q2dot;
    dx[3] = x38*(plant_I1 + 2*x1 + x4 + x6 + x8) + x44*x5;
+   const double theta1 = p->theta[0];
+   const double q1 = state[0];
+   const double x45 = -q1 - x33;
    dx[4] = -2*theta1*x45 - x32;
+   const double hgo_uses_tauhat = p->hgo_uses_tauhat;
+   const double x46 = -kd1*q1d_dot + kd1*what1 - kp1*q1d + kp1*qhat1 + x35;
    dx[5] = hgo_uses_tauhat*x34 - x45*theta1*theta1 - x46;
+   const double theta2 = p->theta[1];
+   const double q2 = state[2];
+   const double x47 = -q2 - x26;
    dx[6] = -2*theta2*x47 - x25;
+   const double x48 = -kd2*q2d_dot + kd2*what2 - kp2*q2d + kp2*qhat2 + x28;
    dx[7] = hgo_uses_tauhat*x27 - x47*theta2*theta2 - x48;
    dx[8] = -alpha1*x34 + alpha1*x46;
    dx[9] = -alpha2*x27 + alpha2*x48;
@@ -2319,37 +2660,45 @@ void exo2_hgo_do_lagrangian(double t, const double * state, const void * params,
  *   dx[10]: dq1, dq1dot, dq2, dq2dot, dqhat1, dwhat1, dqhat2, dwhat2, dz1, dz2
  *   out[12] (optional, NULL: not computed): tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo2_hgo_do_lagrangian_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
+EXO_HOT void exo2_hgo_do_lagrangian_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
 {
    (void)t;
    const exo2_params *p = (const exo2_params *)params;
-   const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
-   const double plant_l1 = p->plant.l[0], plant_l2 = p->plant.l[1];
-   const double plant_d1 = p->plant.d[0], plant_d2 = p->plant.d[1];
-   const double plant_I1 = p->plant.I[0], plant_I2 = p->plant.I[1];
+   const double q1dot = state[1];
+   dx[0] = q1dot;
+   const double plant_I2 = p->plant.I[1];
+   const double plant_m2 = p->plant.m[1];
+   const double plant_d2 = p->plant.d[1];
+   const double x2 = plant_d2*plant_d2;
+   const double x3 = plant_m2*x2;
+   const double x4 = plant_I2 + x3;
+   const double cos_q2 = trig[3];
+   const double plant_l1 = p->plant.l[0];
+   const double x0 = plant_d2*plant_l1*plant_m2;
+   const double x1 = cos_q2*x0;
+   const double x5 = x1 + x4;
+   const double friction_b2 = p->friction_b[1];
+   const double friction_fc2 = p->friction_fc[1];
+   const double q2dot = state[3];
+   const double plant_I1 = p->plant.I[0];
+   const double plant_d1 = p->plant.d[0];
+   const double plant_m1 = p->plant.m[0];
+   const double x6 = plant_m1*(plant_d1*plant_d1);
+   const double x7 = plant_l1*plant_l1;
+   const double x8 = plant_m2*x7;
+   const double x9 = x2*x7*(plant_m2*plant_m2);
+   const double x10 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 + x3*x6 + x9 - x9*cos_q2*cos_q2);
+   const double sin_q2 = trig[2];
+   const double x11 = sin_q2*x0;
+   const double cos_q1 = trig[1], sin_q1 = trig[0];
+   const double x12 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double plant_g = p->plant.g;
-   const double ctrl_m1 = p->ctrl.m[0], ctrl_m2 = p->ctrl.m[1];
-   const double ctrl_l1 = p->ctrl.l[0];
-   const double ctrl_d1 = p->ctrl.d[0], ctrl_d2 = p->ctrl.d[1];
-   const double ctrl_I1 = p->ctrl.I[0], ctrl_I2 = p->ctrl.I[1];
-   const double ctrl_g = p->ctrl.g;
-   const double hgo_uses_tauhat = p->hgo_uses_tauhat;
+   const double x13 = plant_g*plant_m2;
+   const double x14 = plant_d2*x12*x13;
    const double friction_eps = p->friction_eps;
-   const double kp1 = p->kp[0], kp2 = p->kp[1];
-   const double kd1 = p->kd[0], kd2 = p->kd[1];
-   const double alpha1 = p->alpha[0], alpha2 = p->alpha[1];
-   const double theta1 = p->theta[0], theta2 = p->theta[1];
-   const double tau_load1 = p->tau_load[0], tau_load2 = p->tau_load[1];
-   const double friction_b1 = p->friction_b[0], friction_b2 = p->friction_b[1];
-   const double friction_fc1 = p->friction_fc[0], friction_fc2 = p->friction_fc[1];
-   const double tau_max1 = p->tau_max[0], tau_max2 = p->tau_max[1];
-   const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
-   const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3], qhat1 = state[4];
-   const double what1 = state[5], qhat2 = state[6], what2 = state[7], z1 = state[8], z2 = state[9];
-   const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3], q1d_ddot = ref[4];
-   const double q2d_ddot = ref[5];
-   const double sin_q1 = trig[0], cos_q1 = trig[1], sin_q2 = trig[2], cos_q2 = trig[3], sin_qhat1 = trig[4];
-   const double cos_qhat1 = trig[5], sin_qhat2 = trig[6], cos_qhat2 = trig[7];
+   const double x15 = 1.0/friction_eps;
+   const double tau_load2 = p->tau_load[1];
+   const double k11 = p->k[0][0], k21 = p->k[1][0];
    double q1_del1, q1_del2, q2_del1, q2_del2;
    if (qdel) {
       q1_del1 = qdel[0];
@@ -2362,41 +2711,49 @@ void exo2_hgo_do_lagrangian_x(double t, const double * state, const void * param
       q2_del1 = state[2] - p->r[1][0] * state[3];
       q2_del2 = state[2] - p->r[1][1] * state[3];
    }
-   const double x0 = plant_d2*plant_l1*plant_m2;
-   const double x1 = cos_q2*x0;
-   const double x2 = plant_d2*plant_d2;
-   const double x3 = plant_m2*x2;
-   const double x4 = plant_I2 + x3;
-   const double x5 = x1 + x4;
-   const double x6 = plant_m1*(plant_d1*plant_d1);
-   const double x7 = plant_l1*plant_l1;
-   const double x8 = plant_m2*x7;
-   const double x9 = x2*x7*(plant_m2*plant_m2);
-   const double x10 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 + x3*x6 + x9 - x9*cos_q2*cos_q2);
-   const double x11 = sin_q2*x0;
-   const double x12 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-   const double x13 = plant_g*plant_m2;
-   const double x14 = plant_d2*x12*x13;
-   const double x15 = 1.0/friction_eps;
    const double x16 = k11*q1_del1 + k21*q2_del1;
+   const double plant_l2 = p->plant.l[1];
    const double x17 = plant_l2*(cos_q1*cos_q2 + sin_q1*sin_q2);
+   const double k12 = p->k[0][1], k22 = p->k[1][1];
    const double x18 = k12*q1_del2 + k22*q2_del2;
    const double x19 = plant_l2*x12;
    const double x20 = dist_on*(tau_load2 - x16*x17 - x18*x19);
+   const double tau_max2 = p->tau_max[1];
+   const double what1 = state[5];
+   const double sin_qhat2 = trig[6];
+   const double ctrl_d2 = p->ctrl.d[1];
+   const double ctrl_l1 = p->ctrl.l[0];
+   const double ctrl_m2 = p->ctrl.m[1];
    const double x21 = ctrl_l1*ctrl_m2;
    const double x22 = ctrl_d2*x21;
    const double x23 = sin_qhat2*x22;
    const double x24 = x23*(what1*what1);
+   const double cos_qhat1 = trig[5], cos_qhat2 = trig[7], sin_qhat1 = trig[4];
+   const double ctrl_g = p->ctrl.g;
    const double x25 = ctrl_d2*ctrl_g*ctrl_m2*(-cos_qhat1*sin_qhat2 + cos_qhat2*sin_qhat1);
+   const double ctrl_I2 = p->ctrl.I[1];
    const double x26 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
+   const double kd2 = p->kd[1];
+   const double kp2 = p->kp[1];
+   const double q2d = ref[1], q2d_ddot = ref[5], q2d_dot = ref[3];
+   const double what2 = state[7];
    const double x27 = -what2;
+   const double qhat2 = state[6];
    const double x28 = -qhat2;
+   const double alpha2 = p->alpha[1];
+   const double z2 = state[9];
    const double x29 = alpha2*what2 + z2;
    const double x30 = -kd2*(-q2d_dot - x27) - kp2*(-q2d - x28) + q2d_ddot - x29;
    const double x31 = cos_qhat2*x22;
    const double x32 = -x26 - x31;
+   const double kd1 = p->kd[0];
+   const double kp1 = p->kp[0];
+   const double q1d = ref[0], q1d_ddot = ref[4], q1d_dot = ref[2];
    const double x33 = -what1;
+   const double qhat1 = state[4];
    const double x34 = -qhat1;
+   const double alpha1 = p->alpha[0];
+   const double z1 = state[8];
    const double x35 = alpha1*what1 + z1;
    const double x36 = -kd1*(-q1d_dot - x33) - kp1*(-q1d - x34) + q1d_ddot - x35;
    const double x37 = fmin(fmax(x24 - x25 + x26*x30 + x32*x36, -tau_max2), tau_max2);
@@ -2406,8 +2763,15 @@ void exo2_hgo_do_lagrangian_x(double t, const double * state, const void * param
    : (
       friction_fc2*tanh(q2dot*x15)
    )));
+   const double friction_b1 = p->friction_b[0];
+   const double friction_fc1 = p->friction_fc[0];
    const double x39 = plant_l1*sin_q1;
+   const double tau_load1 = p->tau_load[0];
    const double x40 = tau_load1 + x16*(cos_q1*plant_l1 + x17) + x18*(x19 + x39);
+   const double tau_max1 = p->tau_max[0];
+   const double ctrl_I1 = p->ctrl.I[0];
+   const double ctrl_d1 = p->ctrl.d[0];
+   const double ctrl_m1 = p->ctrl.m[0];
    const double x41 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + x26 + 2*x31;
    const double x42 = ctrl_g*sin_qhat1;
    const double x43 = ctrl_d1*ctrl_m1*x42 - 2*what1*what2*x23 + x21*x42 + x23*(what2*what2) + x25;
@@ -2419,20 +2783,24 @@ void exo2_hgo_do_lagrangian_x(double t, const double * state, const void * param
    : (
       friction_fc1*tanh(q1dot*x15)
    )));
+   dx[1] = x38*x5 + x4*x46;
+   dx[2] = q2dot;
+   dx[3] = x38*(plant_I1 + 2*x1 + x4 + x6 + x8) + x46*x5;
+   const double theta1 = p->theta[0];
+   const double q1 = state[0];
    const double x47 = -q1 - x34;
+   dx[4] = -2*theta1*x47 - x33;
+   const double hgo_uses_tauhat = p->hgo_uses_tauhat;
    const double x48 = 1.0/(x26*x41 - (x32*x32));
    const double x49 = -x24 + x25 + x37;
    const double x50 = -x43 - x45;
    const double x51 = x48*(x26*x50 - x32*x49);
-   const double x52 = -q2 - x28;
-   const double x53 = x48*(-x32*x50 + x41*x49);
-   dx[0] = q1dot;
-   dx[1] = x38*x5 + x4*x46;
-   dx[2] = q2dot;
-   dx[3] = x38*(plant_I1 + 2*x1 + x4 + x6 + x8) + x46*x5;
-   dx[4] = -2*theta1*x47 - x33;
    dx[5] = hgo_uses_tauhat*x35 - x47*theta1*theta1 + x51;
+   const double theta2 = p->theta[1];
+   const double q2 = state[2];
+   const double x52 = -q2 - x28;
    dx[6] = -2*theta2*x52 - x27;
+   const double x53 = x48*(-x32*x50 + x41*x49);
    dx[7] = hgo_uses_tauhat*x29 - x52*theta2*theta2 + x53;
    dx[8] = -alpha1*x35 - alpha1*x51;
    dx[9] = -alpha2*x29 - alpha2*x53;
@@ -2457,33 +2825,33 @@ void exo2_hgo_do_lagrangian_x(double t, const double * state, const void * param
  *   dx[10]: dq1, dq1dot, dq2, dq2dot, dqhat1, dwhat1, dqhat2, dwhat2, dz1, dz2
  *   out[12] (optional, NULL: not computed): tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo2_hgo_do_paper(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
+EXO_HOT void exo2_hgo_do_paper(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
 {
    (void)t;
    const exo2_params *p = (const exo2_params *)params;
-   const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
-   const double plant_l1 = p->plant.l[0], plant_l2 = p->plant.l[1];
-   const double plant_d1 = p->plant.d[0], plant_d2 = p->plant.d[1];
-   const double plant_I1 = p->plant.I[0], plant_I2 = p->plant.I[1];
-   const double plant_g = p->plant.g;
-   const double ctrl_m1 = p->ctrl.m[0], ctrl_m2 = p->ctrl.m[1];
-   const double ctrl_l1 = p->ctrl.l[0];
-   const double ctrl_d1 = p->ctrl.d[0], ctrl_d2 = p->ctrl.d[1];
-   const double ctrl_I1 = p->ctrl.I[0], ctrl_I2 = p->ctrl.I[1];
-   const double ctrl_g = p->ctrl.g;
-   const double hgo_uses_tauhat = p->hgo_uses_tauhat;
-   const double kp1 = p->kp[0], kp2 = p->kp[1];
-   const double kd1 = p->kd[0], kd2 = p->kd[1];
-   const double alpha1 = p->alpha[0], alpha2 = p->alpha[1];
-   const double theta1 = p->theta[0], theta2 = p->theta[1];
-   const double tau_load1 = p->tau_load[0], tau_load2 = p->tau_load[1];
-   const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
-   const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3], qhat1 = state[4];
-   const double what1 = state[5], qhat2 = state[6], what2 = state[7], z1 = state[8], z2 = state[9];
-   const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3], q1d_ddot = ref[4];
-   const double q2d_ddot = ref[5];
-   const double sin_q1 = trig[0], cos_q1 = trig[1], sin_q2 = trig[2], cos_q2 = trig[3], sin_qhat1 = trig[4];
-   const double cos_qhat1 = trig[5], sin_qhat2 = trig[6], cos_qhat2 = trig[7];
+   const double q1dot = state[1];
+   dx[0] = q1dot;
+   const double plant_I2 = p->plant.I[1];
+   const double plant_m2 = p->plant.m[1];
+   const double plant_d2 = p->plant.d[1];
+   const double x2 = plant_d2*plant_d2;
+   const double x3 = plant_m2*x2;
+   const double x4 = plant_I2 + x3;
+   const double cos_q2 = trig[3];
+   const double plant_l1 = p->plant.l[0];
+   const double x0 = plant_d2*plant_l1*plant_m2;
+   const double x1 = cos_q2*x0;
+   const double x5 = -x1 - x4;
+   const double plant_I1 = p->plant.I[0];
+   const double plant_d1 = p->plant.d[0];
+   const double plant_m1 = p->plant.m[0];
+   const double x6 = plant_m1*(plant_d1*plant_d1);
+   const double x7 = plant_l1*plant_l1;
+   const double x8 = plant_m2*x7;
+   const double x9 = x2*x7*(plant_m2*plant_m2);
+   const double x10 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 + x3*x6 + x9 - x9*cos_q2*cos_q2);
+   const double tau_load2 = p->tau_load[1];
+   const double k11 = p->k[0][0], k21 = p->k[1][0];
    double q1_del1, q1_del2, q2_del1, q2_del2;
    if (qdel) {
       q1_del1 = qdel[0];
@@ -2496,62 +2864,87 @@ void exo2_hgo_do_paper(double t, const double * state, const void * params, int 
       q2_del1 = state[2] - p->r[1][0] * state[3];
       q2_del2 = state[2] - p->r[1][1] * state[3];
    }
-   const double x0 = plant_d2*plant_l1*plant_m2;
-   const double x1 = cos_q2*x0;
-   const double x2 = plant_d2*plant_d2;
-   const double x3 = plant_m2*x2;
-   const double x4 = plant_I2 + x3;
-   const double x5 = -x1 - x4;
-   const double x6 = plant_m1*(plant_d1*plant_d1);
-   const double x7 = plant_l1*plant_l1;
-   const double x8 = plant_m2*x7;
-   const double x9 = x2*x7*(plant_m2*plant_m2);
-   const double x10 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 + x3*x6 + x9 - x9*cos_q2*cos_q2);
    const double x11 = k11*q1_del1 + k21*q2_del1;
+   const double cos_q1 = trig[1], sin_q1 = trig[0], sin_q2 = trig[2];
+   const double plant_l2 = p->plant.l[1];
    const double x12 = plant_l2*(cos_q1*cos_q2 + sin_q1*sin_q2);
+   const double k12 = p->k[0][1], k22 = p->k[1][1];
    const double x13 = k12*q1_del2 + k22*q2_del2;
    const double x14 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double x15 = plant_l2*x14;
    const double x16 = dist_on*(tau_load2 - x11*x12 - x13*x15);
+   const double plant_g = p->plant.g;
    const double x17 = plant_g*plant_m2;
    const double x18 = -plant_d2*x14*x17;
    const double x19 = sin_q2*x0;
+   const double what1 = state[5];
+   const double sin_qhat2 = trig[6];
+   const double ctrl_d2 = p->ctrl.d[1];
+   const double ctrl_l1 = p->ctrl.l[0];
+   const double ctrl_m2 = p->ctrl.m[1];
    const double x20 = ctrl_l1*ctrl_m2;
    const double x21 = ctrl_d2*x20;
    const double x22 = sin_qhat2*x21;
+   const double cos_qhat1 = trig[5], cos_qhat2 = trig[7], sin_qhat1 = trig[4];
+   const double ctrl_g = p->ctrl.g;
    const double x23 = ctrl_d2*ctrl_g*ctrl_m2*(-cos_qhat1*sin_qhat2 + cos_qhat2*sin_qhat1);
+   const double ctrl_I2 = p->ctrl.I[1];
    const double x24 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
+   const double kd2 = p->kd[1];
+   const double kp2 = p->kp[1];
+   const double q2d = ref[1], q2d_dot = ref[3];
+   const double what2 = state[7];
    const double x25 = -what2;
+   const double qhat2 = state[6];
    const double x26 = -qhat2;
+   const double q2d_ddot = ref[5];
+   const double alpha2 = p->alpha[1];
+   const double z2 = state[9];
    const double x27 = alpha2*what2 + z2;
    const double x28 = -q2d_ddot + x27;
    const double x29 = -kd2*(-q2d_dot - x25) - kp2*(-q2d - x26) - x28;
    const double x30 = cos_qhat2*x21;
    const double x31 = x24 + x30;
+   const double kd1 = p->kd[0];
+   const double kp1 = p->kp[0];
+   const double q1d = ref[0], q1d_dot = ref[2];
    const double x32 = -what1;
+   const double qhat1 = state[4];
    const double x33 = -qhat1;
+   const double q1d_ddot = ref[4];
+   const double alpha1 = p->alpha[0];
+   const double z1 = state[8];
    const double x34 = alpha1*what1 + z1;
    const double x35 = -q1d_ddot + x34;
    const double x36 = -kd1*(-q1d_dot - x32) - kp1*(-q1d - x33) - x35;
    const double x37 = x22*(what1*what1) + x23 + x24*x29 + x31*x36;
    const double x38 = x10*(x16 + x18 - x19*q1dot*q1dot + x37);
+   const double q2dot = state[3];
    const double x39 = plant_l1*sin_q1;
+   const double tau_load1 = p->tau_load[0];
    const double x40 = dist_on*(tau_load1 + x11*(cos_q1*plant_l1 + x12) + x13*(x15 + x39));
+   const double ctrl_d1 = p->ctrl.d[0];
+   const double ctrl_m1 = p->ctrl.m[0];
    const double x41 = ctrl_g*sin_qhat1;
+   const double ctrl_I1 = p->ctrl.I[0];
    const double x42 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + x24 + 2*x30;
    const double x43 = ctrl_d1*ctrl_m1*x41 - 2*what1*what2*x22 + x20*x41 + x22*(what2*what2) + x23 + x29*x31 + x36*x42;
    const double x44 = x10*(-plant_d1*plant_g*plant_m1*sin_q1 + 2*q1dot*q2dot*x19 - x17*x39 + x18 - x19*q2dot*q2dot + x40 + x43);
-   const double x45 = -q1 - x33;
-   const double x46 = -kd1*q1d_dot + kd1*what1 - kp1*q1d + kp1*qhat1 + x35;
-   const double x47 = -q2 - x26;
-   const double x48 = -kd2*q2d_dot + kd2*what2 - kp2*q2d + kp2*qhat2 + x28;
-   dx[0] = q1dot;
    dx[1] = x38*x5 + x4*x44;
    dx[2] = q2dot;
    dx[3] = x38*(plant_I1 + 2*x1 + x4 + x6 + x8) + x44*x5;
+   const double theta1 = p->theta[0];
+   const double q1 = state[0];
+   const double x45 = -q1 - x33;
    dx[4] = -2*theta1*x45 - x32;
+   const double hgo_uses_tauhat = p->hgo_uses_tauhat;
+   const double x46 = -kd1*q1d_dot + kd1*what1 - kp1*q1d + kp1*qhat1 + x35;
    dx[5] = hgo_uses_tauhat*x34 - x45*theta1*theta1 - x46;
+   const double theta2 = p->theta[1];
+   const double q2 = state[2];
+   const double x47 = -q2 - x26;
    dx[6] = -2*theta2*x47 - x25;
+   const double x48 = -kd2*q2d_dot + kd2*what2 - kp2*q2d + kp2*qhat2 + x28;
    dx[7] = hgo_uses_tauhat*x27 - x47*theta2*theta2 - x48;
    dx[8] = -alpha1*x34 + alpha1*x46;
    dx[9] = -alpha2*x27 + alpha2*x48;
@@ -2576,37 +2969,45 @@ void exo2_hgo_do_paper(double t, const double * state, const void * params, int 
  *   dx[10]: dq1, dq1dot, dq2, dq2dot, dqhat1, dwhat1, dqhat2, dwhat2, dz1, dz2
  *   out[12] (optional, NULL: not computed): tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo2_hgo_do_paper_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
+EXO_HOT void exo2_hgo_do_paper_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
 {
    (void)t;
    const exo2_params *p = (const exo2_params *)params;
-   const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
-   const double plant_l1 = p->plant.l[0], plant_l2 = p->plant.l[1];
-   const double plant_d1 = p->plant.d[0], plant_d2 = p->plant.d[1];
-   const double plant_I1 = p->plant.I[0], plant_I2 = p->plant.I[1];
+   const double q1dot = state[1];
+   dx[0] = q1dot;
+   const double plant_I2 = p->plant.I[1];
+   const double plant_m2 = p->plant.m[1];
+   const double plant_d2 = p->plant.d[1];
+   const double x2 = plant_d2*plant_d2;
+   const double x3 = plant_m2*x2;
+   const double x4 = plant_I2 + x3;
+   const double cos_q2 = trig[3];
+   const double plant_l1 = p->plant.l[0];
+   const double x0 = plant_d2*plant_l1*plant_m2;
+   const double x1 = cos_q2*x0;
+   const double x5 = -x1 - x4;
+   const double friction_b2 = p->friction_b[1];
+   const double friction_fc2 = p->friction_fc[1];
+   const double q2dot = state[3];
+   const double plant_I1 = p->plant.I[0];
+   const double plant_d1 = p->plant.d[0];
+   const double plant_m1 = p->plant.m[0];
+   const double x6 = plant_m1*(plant_d1*plant_d1);
+   const double x7 = plant_l1*plant_l1;
+   const double x8 = plant_m2*x7;
+   const double x9 = x2*x7*(plant_m2*plant_m2);
+   const double x10 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 + x3*x6 + x9 - x9*cos_q2*cos_q2);
+   const double sin_q2 = trig[2];
+   const double x11 = sin_q2*x0;
+   const double cos_q1 = trig[1], sin_q1 = trig[0];
+   const double x12 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double plant_g = p->plant.g;
-   const double ctrl_m1 = p->ctrl.m[0], ctrl_m2 = p->ctrl.m[1];
-   const double ctrl_l1 = p->ctrl.l[0];
-   const double ctrl_d1 = p->ctrl.d[0], ctrl_d2 = p->ctrl.d[1];
-   const double ctrl_I1 = p->ctrl.I[0], ctrl_I2 = p->ctrl.I[1];
-   const double ctrl_g = p->ctrl.g;
-   const double hgo_uses_tauhat = p->hgo_uses_tauhat;
+   const double x13 = plant_g*plant_m2;
+   const double x14 = plant_d2*x12*x13;
    const double friction_eps = p->friction_eps;
-   const double kp1 = p->kp[0], kp2 = p->kp[1];
-   const double kd1 = p->kd[0], kd2 = p->kd[1];
-   const double alpha1 = p->alpha[0], alpha2 = p->alpha[1];
-   const double theta1 = p->theta[0], theta2 = p->theta[1];
-   const double tau_load1 = p->tau_load[0], tau_load2 = p->tau_load[1];
-   const double friction_b1 = p->friction_b[0], friction_b2 = p->friction_b[1];
-   const double friction_fc1 = p->friction_fc[0], friction_fc2 = p->friction_fc[1];
-   const double tau_max1 = p->tau_max[0], tau_max2 = p->tau_max[1];
-   const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
-   const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3], qhat1 = state[4];
-   const double what1 = state[5], qhat2 = state[6], what2 = state[7], z1 = state[8], z2 = state[9];
-   const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3], q1d_ddot = ref[4];
-   const double q2d_ddot = ref[5];
-   const double sin_q1 = trig[0], cos_q1 = trig[1], sin_q2 = trig[2], cos_q2 = trig[3], sin_qhat1 = trig[4];
-   const double cos_qhat1 = trig[5], sin_qhat2 = trig[6], cos_qhat2 = trig[7];
+   const double x15 = 1.0/friction_eps;
+   const double tau_load2 = p->tau_load[1];
+   const double k11 = p->k[0][0], k21 = p->k[1][0];
    double q1_del1, q1_del2, q2_del1, q2_del2;
    if (qdel) {
       q1_del1 = qdel[0];
@@ -2619,40 +3020,48 @@ void exo2_hgo_do_paper_x(double t, const double * state, const void * params, in
       q2_del1 = state[2] - p->r[1][0] * state[3];
       q2_del2 = state[2] - p->r[1][1] * state[3];
    }
-   const double x0 = plant_d2*plant_l1*plant_m2;
-   const double x1 = cos_q2*x0;
-   const double x2 = plant_d2*plant_d2;
-   const double x3 = plant_m2*x2;
-   const double x4 = plant_I2 + x3;
-   const double x5 = -x1 - x4;
-   const double x6 = plant_m1*(plant_d1*plant_d1);
-   const double x7 = plant_l1*plant_l1;
-   const double x8 = plant_m2*x7;
-   const double x9 = x2*x7*(plant_m2*plant_m2);
-   const double x10 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 + x3*x6 + x9 - x9*cos_q2*cos_q2);
-   const double x11 = sin_q2*x0;
-   const double x12 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-   const double x13 = plant_g*plant_m2;
-   const double x14 = plant_d2*x12*x13;
-   const double x15 = 1.0/friction_eps;
    const double x16 = k11*q1_del1 + k21*q2_del1;
+   const double plant_l2 = p->plant.l[1];
    const double x17 = plant_l2*(cos_q1*cos_q2 + sin_q1*sin_q2);
+   const double k12 = p->k[0][1], k22 = p->k[1][1];
    const double x18 = k12*q1_del2 + k22*q2_del2;
    const double x19 = plant_l2*x12;
    const double x20 = tau_load2 - x16*x17 - x18*x19;
+   const double tau_max2 = p->tau_max[1];
+   const double ctrl_I2 = p->ctrl.I[1];
+   const double ctrl_d2 = p->ctrl.d[1];
+   const double ctrl_m2 = p->ctrl.m[1];
    const double x21 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
+   const double kd2 = p->kd[1];
+   const double kp2 = p->kp[1];
+   const double q2d = ref[1], q2d_ddot = ref[5], q2d_dot = ref[3];
+   const double what2 = state[7];
    const double x22 = -what2;
+   const double qhat2 = state[6];
    const double x23 = -qhat2;
+   const double alpha2 = p->alpha[1];
+   const double z2 = state[9];
    const double x24 = alpha2*what2 + z2;
    const double x25 = -kd2*(-q2d_dot - x22) - kp2*(-q2d - x23) + q2d_ddot - x24;
+   const double cos_qhat2 = trig[7];
+   const double ctrl_l1 = p->ctrl.l[0];
    const double x26 = ctrl_l1*ctrl_m2;
    const double x27 = ctrl_d2*x26;
    const double x28 = cos_qhat2*x27;
    const double x29 = x21 + x28;
+   const double kd1 = p->kd[0];
+   const double kp1 = p->kp[0];
+   const double q1d = ref[0], q1d_ddot = ref[4], q1d_dot = ref[2];
+   const double what1 = state[5];
    const double x30 = -what1;
+   const double qhat1 = state[4];
    const double x31 = -qhat1;
+   const double alpha1 = p->alpha[0];
+   const double z1 = state[8];
    const double x32 = alpha1*what1 + z1;
    const double x33 = -kd1*(-q1d_dot - x30) - kp1*(-q1d - x31) + q1d_ddot - x32;
+   const double cos_qhat1 = trig[5], sin_qhat1 = trig[4], sin_qhat2 = trig[6];
+   const double ctrl_g = p->ctrl.g;
    const double x34 = ctrl_d2*ctrl_g*ctrl_m2*(-cos_qhat1*sin_qhat2 + cos_qhat2*sin_qhat1);
    const double x35 = sin_qhat2*x27;
    const double x36 = x34 + x35*(what1*what1);
@@ -2664,8 +3073,15 @@ void exo2_hgo_do_paper_x(double t, const double * state, const void * params, in
    : (
       friction_fc2*tanh(q2dot*x15)
    )));
+   const double friction_b1 = p->friction_b[0];
+   const double friction_fc1 = p->friction_fc[0];
    const double x40 = plant_l1*sin_q1;
+   const double tau_load1 = p->tau_load[0];
    const double x41 = tau_load1 + x16*(cos_q1*plant_l1 + x17) + x18*(x19 + x40);
+   const double tau_max1 = p->tau_max[0];
+   const double ctrl_I1 = p->ctrl.I[0];
+   const double ctrl_d1 = p->ctrl.d[0];
+   const double ctrl_m1 = p->ctrl.m[0];
    const double x42 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + x21 + 2*x28;
    const double x43 = ctrl_g*sin_qhat1;
    const double x44 = ctrl_d1*ctrl_m1*x43 - 2*what1*what2*x35 + x26*x43 + x34 + x35*(what2*what2);
@@ -2677,20 +3093,24 @@ void exo2_hgo_do_paper_x(double t, const double * state, const void * params, in
    : (
       friction_fc1*tanh(q1dot*x15)
    )));
+   dx[1] = x39*x5 + x4*x47;
+   dx[2] = q2dot;
+   dx[3] = x39*(plant_I1 + 2*x1 + x4 + x6 + x8) + x47*x5;
+   const double theta1 = p->theta[0];
+   const double q1 = state[0];
    const double x48 = -q1 - x31;
+   dx[4] = -2*theta1*x48 - x30;
+   const double hgo_uses_tauhat = p->hgo_uses_tauhat;
    const double x49 = 1.0/(x21*x42 - (x29*x29));
    const double x50 = -x36 - x38;
    const double x51 = -x44 - x46;
    const double x52 = x49*(x21*x51 - x29*x50);
-   const double x53 = -q2 - x23;
-   const double x54 = x49*(-x29*x51 + x42*x50);
-   dx[0] = q1dot;
-   dx[1] = x39*x5 + x4*x47;
-   dx[2] = q2dot;
-   dx[3] = x39*(plant_I1 + 2*x1 + x4 + x6 + x8) + x47*x5;
-   dx[4] = -2*theta1*x48 - x30;
    dx[5] = hgo_uses_tauhat*x32 - x48*theta1*theta1 + x52;
+   const double theta2 = p->theta[1];
+   const double q2 = state[2];
+   const double x53 = -q2 - x23;
    dx[6] = -2*theta2*x53 - x22;
+   const double x54 = x49*(-x29*x51 + x42*x50);
    dx[7] = hgo_uses_tauhat*x24 - x53*theta2*theta2 + x54;
    dx[8] = -alpha1*x32 - alpha1*x52;
    dx[9] = -alpha2*x24 - alpha2*x54;
@@ -2715,29 +3135,34 @@ void exo2_hgo_do_paper_x(double t, const double * state, const void * params, in
  *   dx[6]: dq1, dq1dot, dq2, dq2dot, dxi1, dxi2
  *   out[12] (optional, NULL: not computed): tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo2_do_full_state_momentum_lagrangian(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
+EXO_HOT void exo2_do_full_state_momentum_lagrangian(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
 {
    (void)t;
    const exo2_params *p = (const exo2_params *)params;
-   const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
-   const double plant_l1 = p->plant.l[0], plant_l2 = p->plant.l[1];
-   const double plant_d1 = p->plant.d[0], plant_d2 = p->plant.d[1];
-   const double plant_I1 = p->plant.I[0], plant_I2 = p->plant.I[1];
-   const double plant_g = p->plant.g;
-   const double ctrl_m1 = p->ctrl.m[0], ctrl_m2 = p->ctrl.m[1];
-   const double ctrl_l1 = p->ctrl.l[0];
-   const double ctrl_d1 = p->ctrl.d[0], ctrl_d2 = p->ctrl.d[1];
-   const double ctrl_I1 = p->ctrl.I[0], ctrl_I2 = p->ctrl.I[1];
-   const double ctrl_g = p->ctrl.g;
-   const double kp1 = p->kp[0], kp2 = p->kp[1];
-   const double kd1 = p->kd[0], kd2 = p->kd[1];
-   const double alpha1 = p->alpha[0], alpha2 = p->alpha[1];
-   const double tau_load1 = p->tau_load[0], tau_load2 = p->tau_load[1];
-   const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
-   const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3], xi1 = state[4], xi2 = state[5];
-   const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3], q1d_ddot = ref[4];
-   const double q2d_ddot = ref[5];
-   const double sin_q1 = trig[0], cos_q1 = trig[1], sin_q2 = trig[2], cos_q2 = trig[3];
+   const double q1dot = state[1];
+   dx[0] = q1dot;
+   const double plant_I2 = p->plant.I[1];
+   const double plant_m2 = p->plant.m[1];
+   const double plant_d2 = p->plant.d[1];
+   const double x2 = plant_d2*plant_d2;
+   const double x3 = plant_m2*x2;
+   const double x4 = plant_I2 + x3;
+   const double cos_q2 = trig[3];
+   const double plant_l1 = p->plant.l[0];
+   const double x0 = plant_d2*plant_l1*plant_m2;
+   const double x1 = cos_q2*x0;
+   const double x5 = x1 + x4;
+   const double plant_I1 = p->plant.I[0];
+   const double plant_d1 = p->plant.d[0];
+   const double plant_m1 = p->plant.m[0];
+   const double x6 = plant_m1*(plant_d1*plant_d1);
+   const double x7 = plant_l1*plant_l1;
+   const double x8 = plant_m2*x7;
+   const double x9 = x2*x7*(plant_m2*plant_m2);
+   const double x10 = cos_q2*cos_q2;
+   const double x11 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 - x10*x9 + x3*x6 + x9);
+   const double tau_load2 = p->tau_load[1];
+   const double k11 = p->k[0][0], k21 = p->k[1][0];
    double q1_del1, q1_del2, q2_del1, q2_del2;
    if (qdel) {
       q1_del1 = qdel[0];
@@ -2750,46 +3175,59 @@ void exo2_do_full_state_momentum_lagrangian(double t, const double * state, cons
       q2_del1 = state[2] - p->r[1][0] * state[3];
       q2_del2 = state[2] - p->r[1][1] * state[3];
    }
-   const double x0 = plant_d2*plant_l1*plant_m2;
-   const double x1 = cos_q2*x0;
-   const double x2 = plant_d2*plant_d2;
-   const double x3 = plant_m2*x2;
-   const double x4 = plant_I2 + x3;
-   const double x5 = x1 + x4;
-   const double x6 = plant_m1*(plant_d1*plant_d1);
-   const double x7 = plant_l1*plant_l1;
-   const double x8 = plant_m2*x7;
-   const double x9 = x2*x7*(plant_m2*plant_m2);
-   const double x10 = cos_q2*cos_q2;
-   const double x11 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 - x10*x9 + x3*x6 + x9);
    const double x12 = k11*q1_del1 + k21*q2_del1;
+   const double cos_q1 = trig[1], sin_q1 = trig[0], sin_q2 = trig[2];
+   const double plant_l2 = p->plant.l[1];
    const double x13 = plant_l2*(cos_q1*cos_q2 + sin_q1*sin_q2);
+   const double k12 = p->k[0][1], k22 = p->k[1][1];
    const double x14 = k12*q1_del2 + k22*q2_del2;
    const double x15 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double x16 = plant_l2*x15;
    const double x17 = dist_on*(tau_load2 - x12*x13 - x14*x16);
+   const double plant_g = p->plant.g;
    const double x18 = plant_g*plant_m2;
    const double x19 = plant_d2*x15*x18;
    const double x20 = sin_q2*(q1dot*q1dot);
+   const double alpha2 = p->alpha[1];
+   const double q2dot = state[3], xi2 = state[5];
+   const double ctrl_I2 = p->ctrl.I[1];
+   const double ctrl_m2 = p->ctrl.m[1];
+   const double ctrl_d2 = p->ctrl.d[1];
    const double x21 = ctrl_d2*ctrl_d2;
    const double x22 = ctrl_m2*x21;
    const double x23 = ctrl_I2 + x22;
+   const double ctrl_l1 = p->ctrl.l[0];
    const double x24 = ctrl_l1*ctrl_m2;
    const double x25 = ctrl_d2*x24;
    const double x26 = cos_q2*x25;
    const double x27 = x23 + x26;
    const double x28 = -x27;
    const double x29 = alpha2*(q1dot*x28 + q2dot*x23 - xi2);
+   const double ctrl_g = p->ctrl.g;
    const double x30 = ctrl_d2*ctrl_g*ctrl_m2*x15;
+   const double kd2 = p->kd[1];
+   const double kp2 = p->kp[1];
+   const double q2 = state[2];
+   const double q2d = ref[1], q2d_ddot = ref[5], q2d_dot = ref[3];
    const double x31 = -kd2*(-q2d_dot + q2dot) - kp2*(q2 - q2d) + q2d_ddot;
+   const double kd1 = p->kd[0];
+   const double kp1 = p->kp[0];
+   const double q1 = state[0];
+   const double q1d = ref[0], q1d_ddot = ref[4], q1d_dot = ref[2];
    const double x32 = -kd1*(-q1d_dot + q1dot) - kp1*(q1 - q1d) + q1d_ddot;
    const double x33 = x20*x25 + x23*x31 + x28*x32;
    const double x34 = -x29 - x30 + x33;
    const double x35 = x11*(-x0*x20 + x17 + x19 + x34);
    const double x36 = plant_l1*sin_q1;
+   const double tau_load1 = p->tau_load[0];
    const double x37 = dist_on*(tau_load1 + x12*(cos_q1*plant_l1 + x13) + x14*(x16 + x36));
    const double x38 = sin_q2*(q2dot*q2dot);
    const double x39 = 2*q1dot;
+   const double ctrl_d1 = p->ctrl.d[0];
+   const double ctrl_m1 = p->ctrl.m[0];
+   const double alpha1 = p->alpha[0];
+   const double xi1 = state[4];
+   const double ctrl_I1 = p->ctrl.I[0];
    const double x40 = ctrl_m1*(ctrl_d1*ctrl_d1);
    const double x41 = ctrl_l1*ctrl_l1;
    const double x42 = ctrl_m2*x41;
@@ -2800,21 +3238,20 @@ void exo2_do_full_state_momentum_lagrangian(double t, const double * state, cons
    const double x47 = -q2dot*x39*x46 + x25*x38 + x28*x31 + x32*x43;
    const double x48 = ctrl_d1*ctrl_m1*x45 + x24*x45 + x30 - x44 + x47;
    const double x49 = x11*(-plant_d1*plant_g*plant_m1*sin_q1 + q2dot*sin_q2*x0*x39 - x0*x38 - x18*x36 - x19 + x37 + x48);
-   dx[0] = q1dot;
    dx[1] = x35*x5 + x4*x49;
    dx[2] = q2dot;
    dx[3] = x35*(plant_I1 + 2*x1 + x4 + x6 + x8) + x49*x5;
    dx[4] = x47;
    dx[5] = q1dot*(ctrl_d2*ctrl_l1*ctrl_m2*q2dot*sin_q2 - q1dot*x46) + x33;
    if (out) {
-      const double x50 = x21*x41*(ctrl_m2*ctrl_m2);
-      const double x51 = 1.0/(ctrl_I1*ctrl_I2 + ctrl_I1*x22 + ctrl_I2*x40 + ctrl_I2*x42 - x10*x50 + x22*x40 + x50);
-      const double x52 = x29*x51;
-      const double x53 = x44*x51;
       out[0] = x48;
       out[1] = x34;
       out[2] = x37;
       out[3] = x17;
+      const double x50 = x21*x41*(ctrl_m2*ctrl_m2);
+      const double x51 = 1.0/(ctrl_I1*ctrl_I2 + ctrl_I1*x22 + ctrl_I2*x40 + ctrl_I2*x42 - x10*x50 + x22*x40 + x50);
+      const double x52 = x29*x51;
+      const double x53 = x44*x51;
       out[4] = x23*x53 + x27*x52;
       out[5] = x27*x53 + x43*x52;
       out[6] = x44;
@@ -2831,33 +3268,46 @@ void exo2_do_full_state_momentum_lagrangian(double t, const double * state, cons
  *   dx[6]: dq1, dq1dot, dq2, dq2dot, dxi1, dxi2
  *   out[12] (optional, NULL: not computed): tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo2_do_full_state_momentum_lagrangian_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
+EXO_HOT void exo2_do_full_state_momentum_lagrangian_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
 {
    (void)t;
    const exo2_params *p = (const exo2_params *)params;
-   const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
-   const double plant_l1 = p->plant.l[0], plant_l2 = p->plant.l[1];
-   const double plant_d1 = p->plant.d[0], plant_d2 = p->plant.d[1];
-   const double plant_I1 = p->plant.I[0], plant_I2 = p->plant.I[1];
+   const double q1dot = state[1];
+   dx[0] = q1dot;
+   const double plant_I2 = p->plant.I[1];
+   const double plant_m2 = p->plant.m[1];
+   const double plant_d2 = p->plant.d[1];
+   const double x2 = plant_d2*plant_d2;
+   const double x3 = plant_m2*x2;
+   const double x4 = plant_I2 + x3;
+   const double cos_q2 = trig[3];
+   const double plant_l1 = p->plant.l[0];
+   const double x0 = plant_d2*plant_l1*plant_m2;
+   const double x1 = cos_q2*x0;
+   const double x5 = x1 + x4;
+   const double friction_b2 = p->friction_b[1];
+   const double friction_fc2 = p->friction_fc[1];
+   const double q2dot = state[3];
+   const double plant_I1 = p->plant.I[0];
+   const double plant_d1 = p->plant.d[0];
+   const double plant_m1 = p->plant.m[0];
+   const double x6 = plant_m1*(plant_d1*plant_d1);
+   const double x7 = plant_l1*plant_l1;
+   const double x8 = plant_m2*x7;
+   const double x9 = x2*x7*(plant_m2*plant_m2);
+   const double x10 = cos_q2*cos_q2;
+   const double x11 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 - x10*x9 + x3*x6 + x9);
+   const double sin_q2 = trig[2];
+   const double x12 = sin_q2*(q1dot*q1dot);
+   const double cos_q1 = trig[1], sin_q1 = trig[0];
+   const double x13 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double plant_g = p->plant.g;
-   const double ctrl_m1 = p->ctrl.m[0], ctrl_m2 = p->ctrl.m[1];
-   const double ctrl_l1 = p->ctrl.l[0];
-   const double ctrl_d1 = p->ctrl.d[0], ctrl_d2 = p->ctrl.d[1];
-   const double ctrl_I1 = p->ctrl.I[0], ctrl_I2 = p->ctrl.I[1];
-   const double ctrl_g = p->ctrl.g;
+   const double x14 = plant_g*plant_m2;
+   const double x15 = plant_d2*x13*x14;
    const double friction_eps = p->friction_eps;
-   const double kp1 = p->kp[0], kp2 = p->kp[1];
-   const double kd1 = p->kd[0], kd2 = p->kd[1];
-   const double alpha1 = p->alpha[0], alpha2 = p->alpha[1];
-   const double tau_load1 = p->tau_load[0], tau_load2 = p->tau_load[1];
-   const double friction_b1 = p->friction_b[0], friction_b2 = p->friction_b[1];
-   const double friction_fc1 = p->friction_fc[0], friction_fc2 = p->friction_fc[1];
-   const double tau_max1 = p->tau_max[0], tau_max2 = p->tau_max[1];
-   const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
-   const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3], xi1 = state[4], xi2 = state[5];
-   const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3], q1d_ddot = ref[4];
-   const double q2d_ddot = ref[5];
-   const double sin_q1 = trig[0], cos_q1 = trig[1], sin_q2 = trig[2], cos_q2 = trig[3];
+   const double x16 = 1.0/friction_eps;
+   const double tau_load2 = p->tau_load[1];
+   const double k11 = p->k[0][0], k21 = p->k[1][0];
    double q1_del1, q1_del2, q2_del1, q2_del2;
    if (qdel) {
       q1_del1 = qdel[0];
@@ -2870,39 +3320,40 @@ void exo2_do_full_state_momentum_lagrangian_x(double t, const double * state, co
       q2_del1 = state[2] - p->r[1][0] * state[3];
       q2_del2 = state[2] - p->r[1][1] * state[3];
    }
-   const double x0 = plant_d2*plant_l1*plant_m2;
-   const double x1 = cos_q2*x0;
-   const double x2 = plant_d2*plant_d2;
-   const double x3 = plant_m2*x2;
-   const double x4 = plant_I2 + x3;
-   const double x5 = x1 + x4;
-   const double x6 = plant_m1*(plant_d1*plant_d1);
-   const double x7 = plant_l1*plant_l1;
-   const double x8 = plant_m2*x7;
-   const double x9 = x2*x7*(plant_m2*plant_m2);
-   const double x10 = cos_q2*cos_q2;
-   const double x11 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 - x10*x9 + x3*x6 + x9);
-   const double x12 = sin_q2*(q1dot*q1dot);
-   const double x13 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-   const double x14 = plant_g*plant_m2;
-   const double x15 = plant_d2*x13*x14;
-   const double x16 = 1.0/friction_eps;
    const double x17 = k11*q1_del1 + k21*q2_del1;
+   const double plant_l2 = p->plant.l[1];
    const double x18 = plant_l2*(cos_q1*cos_q2 + sin_q1*sin_q2);
+   const double k12 = p->k[0][1], k22 = p->k[1][1];
    const double x19 = k12*q1_del2 + k22*q2_del2;
    const double x20 = plant_l2*x13;
    const double x21 = dist_on*(tau_load2 - x17*x18 - x19*x20);
+   const double tau_max2 = p->tau_max[1];
+   const double ctrl_d2 = p->ctrl.d[1];
+   const double ctrl_l1 = p->ctrl.l[0];
+   const double ctrl_m2 = p->ctrl.m[1];
    const double x22 = ctrl_l1*ctrl_m2;
    const double x23 = ctrl_d2*x22;
+   const double ctrl_g = p->ctrl.g;
    const double x24 = ctrl_d2*ctrl_g*ctrl_m2*x13;
+   const double ctrl_I2 = p->ctrl.I[1];
    const double x25 = ctrl_d2*ctrl_d2;
    const double x26 = ctrl_m2*x25;
    const double x27 = ctrl_I2 + x26;
+   const double kd2 = p->kd[1];
+   const double kp2 = p->kp[1];
+   const double q2 = state[2];
+   const double q2d = ref[1], q2d_ddot = ref[5], q2d_dot = ref[3];
    const double x28 = -kd2*(-q2d_dot + q2dot) - kp2*(q2 - q2d) + q2d_ddot;
    const double x29 = cos_q2*x23;
    const double x30 = x27 + x29;
    const double x31 = -x30;
+   const double alpha2 = p->alpha[1];
+   const double xi2 = state[5];
    const double x32 = alpha2*(q1dot*x31 + q2dot*x27 - xi2);
+   const double kd1 = p->kd[0];
+   const double kp1 = p->kp[0];
+   const double q1 = state[0];
+   const double q1d = ref[0], q1d_ddot = ref[4], q1d_dot = ref[2];
    const double x33 = -kd1*(-q1d_dot + q1dot) - kp1*(q1 - q1d) + q1d_ddot;
    const double x34 = fmin(fmax(x12*x23 - x24 + x27*x28 + x31*x33 - x32, -tau_max2), tau_max2);
    const double x35 = x11*(-friction_b2*q2dot - x0*x12 + x15 + x21 + x34 - ((friction_fc2 == 0) ? (
@@ -2911,14 +3362,23 @@ void exo2_do_full_state_momentum_lagrangian_x(double t, const double * state, co
    : (
       friction_fc2*tanh(q2dot*x16)
    )));
+   const double friction_b1 = p->friction_b[0];
+   const double friction_fc1 = p->friction_fc[0];
    const double x36 = plant_l1*sin_q1;
    const double x37 = sin_q2*(q2dot*q2dot);
+   const double tau_load1 = p->tau_load[0];
    const double x38 = tau_load1 + x17*(cos_q1*plant_l1 + x18) + x19*(x20 + x36);
+   const double tau_max1 = p->tau_max[0];
+   const double ctrl_I1 = p->ctrl.I[0];
+   const double ctrl_d1 = p->ctrl.d[0];
+   const double ctrl_m1 = p->ctrl.m[0];
    const double x39 = ctrl_m1*(ctrl_d1*ctrl_d1);
    const double x40 = ctrl_l1*ctrl_l1;
    const double x41 = ctrl_m2*x40;
    const double x42 = ctrl_I1 + x27 + 2*x29 + x39 + x41;
    const double x43 = sin_q2*x23;
+   const double alpha1 = p->alpha[0];
+   const double xi1 = state[4];
    const double x44 = alpha1*(q1dot*x42 + q2dot*x31 - xi1);
    const double x45 = ctrl_g*sin_q1;
    const double x46 = ctrl_d1*ctrl_m1*x45 + x22*x45 + x24 - x44;
@@ -2930,21 +3390,20 @@ void exo2_do_full_state_momentum_lagrangian_x(double t, const double * state, co
    : (
       friction_fc1*tanh(q1dot*x16)
    )));
-   dx[0] = q1dot;
    dx[1] = x35*x5 + x4*x49;
    dx[2] = q2dot;
    dx[3] = x35*(plant_I1 + 2*x1 + x4 + x6 + x8) + x49*x5;
    dx[4] = -x46 - x48;
    dx[5] = q1dot*(ctrl_d2*ctrl_l1*ctrl_m2*q2dot*sin_q2 - q1dot*x43) + x24 + x32 + x34;
    if (out) {
-      const double x50 = x25*x40*(ctrl_m2*ctrl_m2);
-      const double x51 = 1.0/(ctrl_I1*ctrl_I2 + ctrl_I1*x26 + ctrl_I2*x39 + ctrl_I2*x41 - x10*x50 + x26*x39 + x50);
-      const double x52 = x32*x51;
-      const double x53 = x44*x51;
       out[0] = x47;
       out[1] = x34;
       out[2] = dist_on*x38;
       out[3] = x21;
+      const double x50 = x25*x40*(ctrl_m2*ctrl_m2);
+      const double x51 = 1.0/(ctrl_I1*ctrl_I2 + ctrl_I1*x26 + ctrl_I2*x39 + ctrl_I2*x41 - x10*x50 + x26*x39 + x50);
+      const double x52 = x32*x51;
+      const double x53 = x44*x51;
       out[4] = x27*x53 + x30*x52;
       out[5] = x30*x53 + x42*x52;
       out[6] = x44;
@@ -2961,29 +3420,34 @@ void exo2_do_full_state_momentum_lagrangian_x(double t, const double * state, co
  *   dx[6]: dq1, dq1dot, dq2, dq2dot, dxi1, dxi2
  *   out[12] (optional, NULL: not computed): tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo2_do_full_state_momentum_paper(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
+EXO_HOT void exo2_do_full_state_momentum_paper(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
 {
    (void)t;
    const exo2_params *p = (const exo2_params *)params;
-   const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
-   const double plant_l1 = p->plant.l[0], plant_l2 = p->plant.l[1];
-   const double plant_d1 = p->plant.d[0], plant_d2 = p->plant.d[1];
-   const double plant_I1 = p->plant.I[0], plant_I2 = p->plant.I[1];
-   const double plant_g = p->plant.g;
-   const double ctrl_m1 = p->ctrl.m[0], ctrl_m2 = p->ctrl.m[1];
-   const double ctrl_l1 = p->ctrl.l[0];
-   const double ctrl_d1 = p->ctrl.d[0], ctrl_d2 = p->ctrl.d[1];
-   const double ctrl_I1 = p->ctrl.I[0], ctrl_I2 = p->ctrl.I[1];
-   const double ctrl_g = p->ctrl.g;
-   const double kp1 = p->kp[0], kp2 = p->kp[1];
-   const double kd1 = p->kd[0], kd2 = p->kd[1];
-   const double alpha1 = p->alpha[0], alpha2 = p->alpha[1];
-   const double tau_load1 = p->tau_load[0], tau_load2 = p->tau_load[1];
-   const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
-   const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3], xi1 = state[4], xi2 = state[5];
-   const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3], q1d_ddot = ref[4];
-   const double q2d_ddot = ref[5];
-   const double sin_q1 = trig[0], cos_q1 = trig[1], sin_q2 = trig[2], cos_q2 = trig[3];
+   const double q1dot = state[1];
+   dx[0] = q1dot;
+   const double plant_I2 = p->plant.I[1];
+   const double plant_m2 = p->plant.m[1];
+   const double plant_d2 = p->plant.d[1];
+   const double x2 = plant_d2*plant_d2;
+   const double x3 = plant_m2*x2;
+   const double x4 = plant_I2 + x3;
+   const double cos_q2 = trig[3];
+   const double plant_l1 = p->plant.l[0];
+   const double x0 = plant_d2*plant_l1*plant_m2;
+   const double x1 = cos_q2*x0;
+   const double x5 = -x1 - x4;
+   const double plant_I1 = p->plant.I[0];
+   const double plant_d1 = p->plant.d[0];
+   const double plant_m1 = p->plant.m[0];
+   const double x6 = plant_m1*(plant_d1*plant_d1);
+   const double x7 = plant_l1*plant_l1;
+   const double x8 = plant_m2*x7;
+   const double x9 = x2*x7*(plant_m2*plant_m2);
+   const double x10 = cos_q2*cos_q2;
+   const double x11 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 - x10*x9 + x3*x6 + x9);
+   const double tau_load2 = p->tau_load[1];
+   const double k11 = p->k[0][0], k21 = p->k[1][0];
    double q1_del1, q1_del2, q2_del1, q2_del2;
    if (qdel) {
       q1_del1 = qdel[0];
@@ -2996,45 +3460,58 @@ void exo2_do_full_state_momentum_paper(double t, const double * state, const voi
       q2_del1 = state[2] - p->r[1][0] * state[3];
       q2_del2 = state[2] - p->r[1][1] * state[3];
    }
-   const double x0 = plant_d2*plant_l1*plant_m2;
-   const double x1 = cos_q2*x0;
-   const double x2 = plant_d2*plant_d2;
-   const double x3 = plant_m2*x2;
-   const double x4 = plant_I2 + x3;
-   const double x5 = -x1 - x4;
-   const double x6 = plant_m1*(plant_d1*plant_d1);
-   const double x7 = plant_l1*plant_l1;
-   const double x8 = plant_m2*x7;
-   const double x9 = x2*x7*(plant_m2*plant_m2);
-   const double x10 = cos_q2*cos_q2;
-   const double x11 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 - x10*x9 + x3*x6 + x9);
    const double x12 = k11*q1_del1 + k21*q2_del1;
+   const double cos_q1 = trig[1], sin_q1 = trig[0], sin_q2 = trig[2];
+   const double plant_l2 = p->plant.l[1];
    const double x13 = plant_l2*(cos_q1*cos_q2 + sin_q1*sin_q2);
+   const double k12 = p->k[0][1], k22 = p->k[1][1];
    const double x14 = k12*q1_del2 + k22*q2_del2;
    const double x15 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double x16 = plant_l2*x15;
    const double x17 = dist_on*(tau_load2 - x12*x13 - x14*x16);
+   const double plant_g = p->plant.g;
    const double x18 = plant_g*plant_m2;
    const double x19 = -plant_d2*x15*x18;
    const double x20 = sin_q2*(q1dot*q1dot);
+   const double alpha2 = p->alpha[1];
+   const double q2dot = state[3], xi2 = state[5];
+   const double ctrl_I2 = p->ctrl.I[1];
+   const double ctrl_m2 = p->ctrl.m[1];
+   const double ctrl_d2 = p->ctrl.d[1];
    const double x21 = ctrl_d2*ctrl_d2;
    const double x22 = ctrl_m2*x21;
    const double x23 = ctrl_I2 + x22;
+   const double ctrl_l1 = p->ctrl.l[0];
    const double x24 = ctrl_l1*ctrl_m2;
    const double x25 = ctrl_d2*x24;
    const double x26 = cos_q2*x25;
    const double x27 = x23 + x26;
    const double x28 = alpha2*(q1dot*x27 + q2dot*x23 - xi2);
+   const double ctrl_g = p->ctrl.g;
    const double x29 = ctrl_d2*ctrl_g*ctrl_m2*x15;
+   const double kd2 = p->kd[1];
+   const double kp2 = p->kp[1];
+   const double q2 = state[2];
+   const double q2d = ref[1], q2d_ddot = ref[5], q2d_dot = ref[3];
    const double x30 = -kd2*(-q2d_dot + q2dot) - kp2*(q2 - q2d) + q2d_ddot;
+   const double kd1 = p->kd[0];
+   const double kp1 = p->kp[0];
+   const double q1 = state[0];
+   const double q1d = ref[0], q1d_ddot = ref[4], q1d_dot = ref[2];
    const double x31 = -kd1*(-q1d_dot + q1dot) - kp1*(q1 - q1d) + q1d_ddot;
    const double x32 = x20*x25 + x23*x30 + x27*x31;
    const double x33 = -x28 + x29 + x32;
    const double x34 = x11*(-x0*x20 + x17 + x19 + x33);
    const double x35 = plant_l1*sin_q1;
+   const double tau_load1 = p->tau_load[0];
    const double x36 = dist_on*(tau_load1 + x12*(cos_q1*plant_l1 + x13) + x14*(x16 + x35));
    const double x37 = sin_q2*(q2dot*q2dot);
    const double x38 = 2*q1dot;
+   const double ctrl_d1 = p->ctrl.d[0];
+   const double ctrl_m1 = p->ctrl.m[0];
+   const double alpha1 = p->alpha[0];
+   const double xi1 = state[4];
+   const double ctrl_I1 = p->ctrl.I[0];
    const double x39 = ctrl_m1*(ctrl_d1*ctrl_d1);
    const double x40 = ctrl_l1*ctrl_l1;
    const double x41 = ctrl_m2*x40;
@@ -3045,22 +3522,21 @@ void exo2_do_full_state_momentum_paper(double t, const double * state, const voi
    const double x46 = -q2dot*x38*x45 + x25*x37 + x27*x30 + x31*x42;
    const double x47 = ctrl_d1*ctrl_m1*x44 + x24*x44 + x29 - x43 + x46;
    const double x48 = x11*(-plant_d1*plant_g*plant_m1*sin_q1 + q2dot*sin_q2*x0*x38 - x0*x37 - x18*x35 + x19 + x36 + x47);
-   dx[0] = q1dot;
    dx[1] = x34*x5 + x4*x48;
    dx[2] = q2dot;
    dx[3] = x34*(plant_I1 + 2*x1 + x4 + x6 + x8) + x48*x5;
    dx[4] = x46;
    dx[5] = q1dot*(ctrl_d2*ctrl_l1*ctrl_m2*q2dot*sin_q2 - q1dot*x45) + x32;
    if (out) {
+      out[0] = x47;
+      out[1] = x33;
+      out[2] = x36;
+      out[3] = x17;
       const double x49 = -x27;
       const double x50 = x21*x40*(ctrl_m2*ctrl_m2);
       const double x51 = 1.0/(ctrl_I1*ctrl_I2 + ctrl_I1*x22 + ctrl_I2*x39 + ctrl_I2*x41 - x10*x50 + x22*x39 + x50);
       const double x52 = x28*x51;
       const double x53 = x43*x51;
-      out[0] = x47;
-      out[1] = x33;
-      out[2] = x36;
-      out[3] = x17;
       out[4] = x23*x53 + x49*x52;
       out[5] = x42*x52 + x49*x53;
       out[6] = x43;
@@ -3077,33 +3553,46 @@ void exo2_do_full_state_momentum_paper(double t, const double * state, const voi
  *   dx[6]: dq1, dq1dot, dq2, dq2dot, dxi1, dxi2
  *   out[12] (optional, NULL: not computed): tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo2_do_full_state_momentum_paper_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
+EXO_HOT void exo2_do_full_state_momentum_paper_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
 {
    (void)t;
    const exo2_params *p = (const exo2_params *)params;
-   const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
-   const double plant_l1 = p->plant.l[0], plant_l2 = p->plant.l[1];
-   const double plant_d1 = p->plant.d[0], plant_d2 = p->plant.d[1];
-   const double plant_I1 = p->plant.I[0], plant_I2 = p->plant.I[1];
+   const double q1dot = state[1];
+   dx[0] = q1dot;
+   const double plant_I2 = p->plant.I[1];
+   const double plant_m2 = p->plant.m[1];
+   const double plant_d2 = p->plant.d[1];
+   const double x2 = plant_d2*plant_d2;
+   const double x3 = plant_m2*x2;
+   const double x4 = plant_I2 + x3;
+   const double cos_q2 = trig[3];
+   const double plant_l1 = p->plant.l[0];
+   const double x0 = plant_d2*plant_l1*plant_m2;
+   const double x1 = cos_q2*x0;
+   const double x5 = -x1 - x4;
+   const double friction_b2 = p->friction_b[1];
+   const double friction_fc2 = p->friction_fc[1];
+   const double q2dot = state[3];
+   const double plant_I1 = p->plant.I[0];
+   const double plant_d1 = p->plant.d[0];
+   const double plant_m1 = p->plant.m[0];
+   const double x6 = plant_m1*(plant_d1*plant_d1);
+   const double x7 = plant_l1*plant_l1;
+   const double x8 = plant_m2*x7;
+   const double x9 = x2*x7*(plant_m2*plant_m2);
+   const double x10 = cos_q2*cos_q2;
+   const double x11 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 - x10*x9 + x3*x6 + x9);
+   const double sin_q2 = trig[2];
+   const double x12 = sin_q2*(q1dot*q1dot);
+   const double cos_q1 = trig[1], sin_q1 = trig[0];
+   const double x13 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double plant_g = p->plant.g;
-   const double ctrl_m1 = p->ctrl.m[0], ctrl_m2 = p->ctrl.m[1];
-   const double ctrl_l1 = p->ctrl.l[0];
-   const double ctrl_d1 = p->ctrl.d[0], ctrl_d2 = p->ctrl.d[1];
-   const double ctrl_I1 = p->ctrl.I[0], ctrl_I2 = p->ctrl.I[1];
-   const double ctrl_g = p->ctrl.g;
+   const double x14 = plant_g*plant_m2;
+   const double x15 = plant_d2*x13*x14;
    const double friction_eps = p->friction_eps;
-   const double kp1 = p->kp[0], kp2 = p->kp[1];
-   const double kd1 = p->kd[0], kd2 = p->kd[1];
-   const double alpha1 = p->alpha[0], alpha2 = p->alpha[1];
-   const double tau_load1 = p->tau_load[0], tau_load2 = p->tau_load[1];
-   const double friction_b1 = p->friction_b[0], friction_b2 = p->friction_b[1];
-   const double friction_fc1 = p->friction_fc[0], friction_fc2 = p->friction_fc[1];
-   const double tau_max1 = p->tau_max[0], tau_max2 = p->tau_max[1];
-   const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
-   const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3], xi1 = state[4], xi2 = state[5];
-   const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3], q1d_ddot = ref[4];
-   const double q2d_ddot = ref[5];
-   const double sin_q1 = trig[0], cos_q1 = trig[1], sin_q2 = trig[2], cos_q2 = trig[3];
+   const double x16 = 1.0/friction_eps;
+   const double tau_load2 = p->tau_load[1];
+   const double k11 = p->k[0][0], k21 = p->k[1][0];
    double q1_del1, q1_del2, q2_del1, q2_del2;
    if (qdel) {
       q1_del1 = qdel[0];
@@ -3116,38 +3605,39 @@ void exo2_do_full_state_momentum_paper_x(double t, const double * state, const v
       q2_del1 = state[2] - p->r[1][0] * state[3];
       q2_del2 = state[2] - p->r[1][1] * state[3];
    }
-   const double x0 = plant_d2*plant_l1*plant_m2;
-   const double x1 = cos_q2*x0;
-   const double x2 = plant_d2*plant_d2;
-   const double x3 = plant_m2*x2;
-   const double x4 = plant_I2 + x3;
-   const double x5 = -x1 - x4;
-   const double x6 = plant_m1*(plant_d1*plant_d1);
-   const double x7 = plant_l1*plant_l1;
-   const double x8 = plant_m2*x7;
-   const double x9 = x2*x7*(plant_m2*plant_m2);
-   const double x10 = cos_q2*cos_q2;
-   const double x11 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 - x10*x9 + x3*x6 + x9);
-   const double x12 = sin_q2*(q1dot*q1dot);
-   const double x13 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-   const double x14 = plant_g*plant_m2;
-   const double x15 = plant_d2*x13*x14;
-   const double x16 = 1.0/friction_eps;
    const double x17 = k11*q1_del1 + k21*q2_del1;
+   const double plant_l2 = p->plant.l[1];
    const double x18 = plant_l2*(cos_q1*cos_q2 + sin_q1*sin_q2);
+   const double k12 = p->k[0][1], k22 = p->k[1][1];
    const double x19 = k12*q1_del2 + k22*q2_del2;
    const double x20 = plant_l2*x13;
    const double x21 = tau_load2 - x17*x18 - x19*x20;
+   const double tau_max2 = p->tau_max[1];
+   const double ctrl_d2 = p->ctrl.d[1];
+   const double ctrl_l1 = p->ctrl.l[0];
+   const double ctrl_m2 = p->ctrl.m[1];
    const double x22 = ctrl_l1*ctrl_m2;
    const double x23 = ctrl_d2*x22;
+   const double ctrl_g = p->ctrl.g;
    const double x24 = ctrl_d2*ctrl_g*ctrl_m2*x13;
+   const double ctrl_I2 = p->ctrl.I[1];
    const double x25 = ctrl_d2*ctrl_d2;
    const double x26 = ctrl_m2*x25;
    const double x27 = ctrl_I2 + x26;
+   const double kd2 = p->kd[1];
+   const double kp2 = p->kp[1];
+   const double q2 = state[2];
+   const double q2d = ref[1], q2d_ddot = ref[5], q2d_dot = ref[3];
    const double x28 = -kd2*(-q2d_dot + q2dot) - kp2*(q2 - q2d) + q2d_ddot;
    const double x29 = cos_q2*x23;
    const double x30 = x27 + x29;
+   const double alpha2 = p->alpha[1];
+   const double xi2 = state[5];
    const double x31 = alpha2*(q1dot*x30 + q2dot*x27 - xi2);
+   const double kd1 = p->kd[0];
+   const double kp1 = p->kp[0];
+   const double q1 = state[0];
+   const double q1d = ref[0], q1d_ddot = ref[4], q1d_dot = ref[2];
    const double x32 = -kd1*(-q1d_dot + q1dot) - kp1*(q1 - q1d) + q1d_ddot;
    const double x33 = fmin(fmax(x12*x23 + x24 + x27*x28 + x30*x32 - x31, -tau_max2), tau_max2);
    const double x34 = x11*(dist_on*x21 - friction_b2*q2dot - x0*x12 - x15 + x33 - ((friction_fc2 == 0) ? (
@@ -3156,14 +3646,23 @@ void exo2_do_full_state_momentum_paper_x(double t, const double * state, const v
    : (
       friction_fc2*tanh(q2dot*x16)
    )));
+   const double friction_b1 = p->friction_b[0];
+   const double friction_fc1 = p->friction_fc[0];
    const double x35 = plant_l1*sin_q1;
    const double x36 = sin_q2*(q2dot*q2dot);
+   const double tau_load1 = p->tau_load[0];
    const double x37 = tau_load1 + x17*(cos_q1*plant_l1 + x18) + x19*(x20 + x35);
+   const double tau_max1 = p->tau_max[0];
+   const double ctrl_I1 = p->ctrl.I[0];
+   const double ctrl_d1 = p->ctrl.d[0];
+   const double ctrl_m1 = p->ctrl.m[0];
    const double x38 = ctrl_m1*(ctrl_d1*ctrl_d1);
    const double x39 = ctrl_l1*ctrl_l1;
    const double x40 = ctrl_m2*x39;
    const double x41 = ctrl_I1 + x27 + 2*x29 + x38 + x40;
    const double x42 = sin_q2*x23;
+   const double alpha1 = p->alpha[0];
+   const double xi1 = state[4];
    const double x43 = alpha1*(q1dot*x41 + q2dot*x30 - xi1);
    const double x44 = ctrl_g*sin_q1;
    const double x45 = ctrl_d1*ctrl_m1*x44 + x22*x44 + x24 - x43;
@@ -3175,22 +3674,21 @@ void exo2_do_full_state_momentum_paper_x(double t, const double * state, const v
    : (
       friction_fc1*tanh(q1dot*x16)
    )));
-   dx[0] = q1dot;
    dx[1] = x34*x5 + x4*x48;
    dx[2] = q2dot;
    dx[3] = x34*(plant_I1 + 2*x1 + x4 + x6 + x8) + x48*x5;
    dx[4] = -x45 - x47;
    dx[5] = q1dot*(ctrl_d2*ctrl_l1*ctrl_m2*q2dot*sin_q2 - q1dot*x42) - x24 + x31 + x33;
    if (out) {
+      out[0] = x46;
+      out[1] = x33;
+      out[2] = dist_on*x37;
+      out[3] = dist_on*x21;
       const double x49 = -x30;
       const double x50 = x25*x39*(ctrl_m2*ctrl_m2);
       const double x51 = 1.0/(ctrl_I1*ctrl_I2 + ctrl_I1*x26 + ctrl_I2*x38 + ctrl_I2*x40 - x10*x50 + x26*x38 + x50);
       const double x52 = x31*x51;
       const double x53 = x43*x51;
-      out[0] = x46;
-      out[1] = x33;
-      out[2] = dist_on*x37;
-      out[3] = dist_on*x21;
       out[4] = x27*x53 + x49*x52;
       out[5] = x41*x52 + x49*x53;
       out[6] = x43;
@@ -3207,33 +3705,33 @@ void exo2_do_full_state_momentum_paper_x(double t, const double * state, const v
  *   dx[10]: dq1, dq1dot, dq2, dq2dot, dqhat1, dwhat1, dqhat2, dwhat2, dxi1, dxi2
  *   out[12] (optional, NULL: not computed): tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo2_hgo_do_momentum_lagrangian(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
+EXO_HOT void exo2_hgo_do_momentum_lagrangian(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
 {
    (void)t;
    const exo2_params *p = (const exo2_params *)params;
-   const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
-   const double plant_l1 = p->plant.l[0], plant_l2 = p->plant.l[1];
-   const double plant_d1 = p->plant.d[0], plant_d2 = p->plant.d[1];
-   const double plant_I1 = p->plant.I[0], plant_I2 = p->plant.I[1];
-   const double plant_g = p->plant.g;
-   const double ctrl_m1 = p->ctrl.m[0], ctrl_m2 = p->ctrl.m[1];
-   const double ctrl_l1 = p->ctrl.l[0];
-   const double ctrl_d1 = p->ctrl.d[0], ctrl_d2 = p->ctrl.d[1];
-   const double ctrl_I1 = p->ctrl.I[0], ctrl_I2 = p->ctrl.I[1];
-   const double ctrl_g = p->ctrl.g;
-   const double hgo_uses_tauhat = p->hgo_uses_tauhat;
-   const double kp1 = p->kp[0], kp2 = p->kp[1];
-   const double kd1 = p->kd[0], kd2 = p->kd[1];
-   const double alpha1 = p->alpha[0], alpha2 = p->alpha[1];
-   const double theta1 = p->theta[0], theta2 = p->theta[1];
-   const double tau_load1 = p->tau_load[0], tau_load2 = p->tau_load[1];
-   const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
-   const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3], qhat1 = state[4];
-   const double what1 = state[5], qhat2 = state[6], what2 = state[7], xi1 = state[8], xi2 = state[9];
-   const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3], q1d_ddot = ref[4];
-   const double q2d_ddot = ref[5];
-   const double sin_q1 = trig[0], cos_q1 = trig[1], sin_q2 = trig[2], cos_q2 = trig[3], sin_qhat1 = trig[4];
-   const double cos_qhat1 = trig[5], sin_qhat2 = trig[6], cos_qhat2 = trig[7];
+   const double q1dot = state[1];
+   dx[0] = q1dot;
+   const double plant_I2 = p->plant.I[1];
+   const double plant_m2 = p->plant.m[1];
+   const double plant_d2 = p->plant.d[1];
+   const double x2 = plant_d2*plant_d2;
+   const double x3 = plant_m2*x2;
+   const double x4 = plant_I2 + x3;
+   const double cos_q2 = trig[3];
+   const double plant_l1 = p->plant.l[0];
+   const double x0 = plant_d2*plant_l1*plant_m2;
+   const double x1 = cos_q2*x0;
+   const double x5 = x1 + x4;
+   const double plant_I1 = p->plant.I[0];
+   const double plant_d1 = p->plant.d[0];
+   const double plant_m1 = p->plant.m[0];
+   const double x6 = plant_m1*(plant_d1*plant_d1);
+   const double x7 = plant_l1*plant_l1;
+   const double x8 = plant_m2*x7;
+   const double x9 = x2*x7*(plant_m2*plant_m2);
+   const double x10 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 + x3*x6 + x9 - x9*cos_q2*cos_q2);
+   const double tau_load2 = p->tau_load[1];
+   const double k11 = p->k[0][0], k21 = p->k[1][0];
    double q1_del1, q1_del2, q2_del1, q2_del2;
    if (qdel) {
       q1_del1 = qdel[0];
@@ -3246,31 +3744,34 @@ void exo2_hgo_do_momentum_lagrangian(double t, const double * state, const void 
       q2_del1 = state[2] - p->r[1][0] * state[3];
       q2_del2 = state[2] - p->r[1][1] * state[3];
    }
-   const double x0 = plant_d2*plant_l1*plant_m2;
-   const double x1 = cos_q2*x0;
-   const double x2 = plant_d2*plant_d2;
-   const double x3 = plant_m2*x2;
-   const double x4 = plant_I2 + x3;
-   const double x5 = x1 + x4;
-   const double x6 = plant_m1*(plant_d1*plant_d1);
-   const double x7 = plant_l1*plant_l1;
-   const double x8 = plant_m2*x7;
-   const double x9 = x2*x7*(plant_m2*plant_m2);
-   const double x10 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 + x3*x6 + x9 - x9*cos_q2*cos_q2);
    const double x11 = k11*q1_del1 + k21*q2_del1;
+   const double cos_q1 = trig[1], sin_q1 = trig[0], sin_q2 = trig[2];
+   const double plant_l2 = p->plant.l[1];
    const double x12 = plant_l2*(cos_q1*cos_q2 + sin_q1*sin_q2);
+   const double k12 = p->k[0][1], k22 = p->k[1][1];
    const double x13 = k12*q1_del2 + k22*q2_del2;
    const double x14 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double x15 = plant_l2*x14;
    const double x16 = dist_on*(tau_load2 - x11*x12 - x13*x15);
+   const double plant_g = p->plant.g;
    const double x17 = plant_g*plant_m2;
    const double x18 = plant_d2*x14*x17;
    const double x19 = sin_q2*x0;
+   const double what1 = state[5];
+   const double sin_qhat2 = trig[6];
+   const double ctrl_d2 = p->ctrl.d[1];
+   const double ctrl_l1 = p->ctrl.l[0];
+   const double ctrl_m2 = p->ctrl.m[1];
    const double x20 = ctrl_l1*ctrl_m2;
    const double x21 = ctrl_d2*x20;
    const double x22 = sin_qhat2*x21;
    const double x23 = x22*(what1*what1);
+   const double cos_qhat1 = trig[5], cos_qhat2 = trig[7], sin_qhat1 = trig[4];
+   const double ctrl_g = p->ctrl.g;
    const double x24 = ctrl_d2*ctrl_g*ctrl_m2*(-cos_qhat1*sin_qhat2 + cos_qhat2*sin_qhat1);
+   const double alpha2 = p->alpha[1];
+   const double what2 = state[7], xi2 = state[9];
+   const double ctrl_I2 = p->ctrl.I[1];
    const double x25 = ctrl_d2*ctrl_d2;
    const double x26 = ctrl_m2*x25;
    const double x27 = ctrl_I2 + x26;
@@ -3278,19 +3779,34 @@ void exo2_hgo_do_momentum_lagrangian(double t, const double * state, const void 
    const double x29 = x27 + x28;
    const double x30 = -x29;
    const double x31 = alpha2*(what1*x30 + what2*x27 - xi2);
+   const double kd2 = p->kd[1];
+   const double kp2 = p->kp[1];
+   const double q2d = ref[1], q2d_ddot = ref[5], q2d_dot = ref[3];
    const double x32 = -what2;
+   const double qhat2 = state[6];
    const double x33 = -qhat2;
    const double x34 = -kd2*(-q2d_dot - x32) - kp2*(-q2d - x33) + q2d_ddot;
+   const double kd1 = p->kd[0];
+   const double kp1 = p->kp[0];
+   const double q1d = ref[0], q1d_ddot = ref[4], q1d_dot = ref[2];
    const double x35 = -what1;
+   const double qhat1 = state[4];
    const double x36 = -qhat1;
    const double x37 = -kd1*(-q1d_dot - x35) - kp1*(-q1d - x36) + q1d_ddot;
    const double x38 = x27*x34 + x30*x37;
    const double x39 = -x31 + x38;
    const double x40 = x23 - x24 + x39;
    const double x41 = x10*(x16 + x18 - x19*q1dot*q1dot + x40);
+   const double q2dot = state[3];
    const double x42 = plant_l1*sin_q1;
+   const double tau_load1 = p->tau_load[0];
    const double x43 = dist_on*(tau_load1 + x11*(cos_q1*plant_l1 + x12) + x13*(x15 + x42));
+   const double ctrl_d1 = p->ctrl.d[0];
+   const double ctrl_m1 = p->ctrl.m[0];
    const double x44 = ctrl_g*sin_qhat1;
+   const double alpha1 = p->alpha[0];
+   const double xi1 = state[8];
+   const double ctrl_I1 = p->ctrl.I[0];
    const double x45 = ctrl_m1*(ctrl_d1*ctrl_d1);
    const double x46 = ctrl_l1*ctrl_l1;
    const double x47 = ctrl_m2*x46;
@@ -3301,22 +3817,26 @@ void exo2_hgo_do_momentum_lagrangian(double t, const double * state, const void 
    const double x52 = -2*what1*what2*x22 + x22*(what2*what2);
    const double x53 = ctrl_d1*ctrl_m1*x44 + x20*x44 + x24 + x51 + x52;
    const double x54 = x10*(-plant_d1*plant_g*plant_m1*sin_q1 + 2*q1dot*q2dot*x19 - x17*x42 - x18 - x19*q2dot*q2dot + x43 + x53);
+   dx[1] = x4*x54 + x41*x5;
+   dx[2] = q2dot;
+   dx[3] = x41*(plant_I1 + 2*x1 + x4 + x6 + x8) + x5*x54;
+   const double theta1 = p->theta[0];
+   const double q1 = state[0];
    const double x55 = -q1 - x36;
+   dx[4] = -2*theta1*x55 - x35;
+   const double hgo_uses_tauhat = p->hgo_uses_tauhat;
    const double x56 = x25*x46*(ctrl_m2*ctrl_m2);
    const double x57 = 1.0/(ctrl_I1*ctrl_I2 + ctrl_I1*x26 + ctrl_I2*x45 + ctrl_I2*x47 + x26*x45 + x56 - x56*cos_qhat2*cos_qhat2);
    const double x58 = x31*x57;
    const double x59 = x49*x57;
    const double x60 = x27*x59 + x29*x58;
    const double x61 = 1.0/(x27*x48 - (x30*x30));
-   const double x62 = -q2 - x33;
-   const double x63 = x29*x59 + x48*x58;
-   dx[0] = q1dot;
-   dx[1] = x4*x54 + x41*x5;
-   dx[2] = q2dot;
-   dx[3] = x41*(plant_I1 + 2*x1 + x4 + x6 + x8) + x5*x54;
-   dx[4] = -2*theta1*x55 - x35;
    dx[5] = hgo_uses_tauhat*x60 - x55*theta1*theta1 + x61*(x27*x51 - x30*x39);
+   const double theta2 = p->theta[1];
+   const double q2 = state[2];
+   const double x62 = -q2 - x33;
    dx[6] = -2*theta2*x62 - x32;
+   const double x63 = x29*x59 + x48*x58;
    dx[7] = hgo_uses_tauhat*x63 + x61*(-x30*x51 + x39*x48) - x62*theta2*theta2;
    dx[8] = x50 + x52;
    dx[9] = what1*(ctrl_d2*ctrl_l1*ctrl_m2*sin_qhat2*what2 - what1*x22) + x23 + x38;
@@ -3341,37 +3861,45 @@ void exo2_hgo_do_momentum_lagrangian(double t, const double * state, const void 
  *   dx[10]: dq1, dq1dot, dq2, dq2dot, dqhat1, dwhat1, dqhat2, dwhat2, dxi1, dxi2
  *   out[12] (optional, NULL: not computed): tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo2_hgo_do_momentum_lagrangian_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
+EXO_HOT void exo2_hgo_do_momentum_lagrangian_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
 {
    (void)t;
    const exo2_params *p = (const exo2_params *)params;
-   const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
-   const double plant_l1 = p->plant.l[0], plant_l2 = p->plant.l[1];
-   const double plant_d1 = p->plant.d[0], plant_d2 = p->plant.d[1];
-   const double plant_I1 = p->plant.I[0], plant_I2 = p->plant.I[1];
+   const double q1dot = state[1];
+   dx[0] = q1dot;
+   const double plant_I2 = p->plant.I[1];
+   const double plant_m2 = p->plant.m[1];
+   const double plant_d2 = p->plant.d[1];
+   const double x2 = plant_d2*plant_d2;
+   const double x3 = plant_m2*x2;
+   const double x4 = plant_I2 + x3;
+   const double cos_q2 = trig[3];
+   const double plant_l1 = p->plant.l[0];
+   const double x0 = plant_d2*plant_l1*plant_m2;
+   const double x1 = cos_q2*x0;
+   const double x5 = x1 + x4;
+   const double friction_b2 = p->friction_b[1];
+   const double friction_fc2 = p->friction_fc[1];
+   const double q2dot = state[3];
+   const double plant_I1 = p->plant.I[0];
+   const double plant_d1 = p->plant.d[0];
+   const double plant_m1 = p->plant.m[0];
+   const double x6 = plant_m1*(plant_d1*plant_d1);
+   const double x7 = plant_l1*plant_l1;
+   const double x8 = plant_m2*x7;
+   const double x9 = x2*x7*(plant_m2*plant_m2);
+   const double x10 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 + x3*x6 + x9 - x9*cos_q2*cos_q2);
+   const double sin_q2 = trig[2];
+   const double x11 = sin_q2*x0;
+   const double cos_q1 = trig[1], sin_q1 = trig[0];
+   const double x12 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double plant_g = p->plant.g;
-   const double ctrl_m1 = p->ctrl.m[0], ctrl_m2 = p->ctrl.m[1];
-   const double ctrl_l1 = p->ctrl.l[0];
-   const double ctrl_d1 = p->ctrl.d[0], ctrl_d2 = p->ctrl.d[1];
-   const double ctrl_I1 = p->ctrl.I[0], ctrl_I2 = p->ctrl.I[1];
-   const double ctrl_g = p->ctrl.g;
-   const double hgo_uses_tauhat = p->hgo_uses_tauhat;
+   const double x13 = plant_g*plant_m2;
+   const double x14 = plant_d2*x12*x13;
    const double friction_eps = p->friction_eps;
-   const double kp1 = p->kp[0], kp2 = p->kp[1];
-   const double kd1 = p->kd[0], kd2 = p->kd[1];
-   const double alpha1 = p->alpha[0], alpha2 = p->alpha[1];
-   const double theta1 = p->theta[0], theta2 = p->theta[1];
-   const double tau_load1 = p->tau_load[0], tau_load2 = p->tau_load[1];
-   const double friction_b1 = p->friction_b[0], friction_b2 = p->friction_b[1];
-   const double friction_fc1 = p->friction_fc[0], friction_fc2 = p->friction_fc[1];
-   const double tau_max1 = p->tau_max[0], tau_max2 = p->tau_max[1];
-   const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
-   const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3], qhat1 = state[4];
-   const double what1 = state[5], qhat2 = state[6], what2 = state[7], xi1 = state[8], xi2 = state[9];
-   const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3], q1d_ddot = ref[4];
-   const double q2d_ddot = ref[5];
-   const double sin_q1 = trig[0], cos_q1 = trig[1], sin_q2 = trig[2], cos_q2 = trig[3], sin_qhat1 = trig[4];
-   const double cos_qhat1 = trig[5], sin_qhat2 = trig[6], cos_qhat2 = trig[7];
+   const double x15 = 1.0/friction_eps;
+   const double tau_load2 = p->tau_load[1];
+   const double k11 = p->k[0][0], k21 = p->k[1][0];
    double q1_del1, q1_del2, q2_del1, q2_del2;
    if (qdel) {
       q1_del1 = qdel[0];
@@ -3384,43 +3912,49 @@ void exo2_hgo_do_momentum_lagrangian_x(double t, const double * state, const voi
       q2_del1 = state[2] - p->r[1][0] * state[3];
       q2_del2 = state[2] - p->r[1][1] * state[3];
    }
-   const double x0 = plant_d2*plant_l1*plant_m2;
-   const double x1 = cos_q2*x0;
-   const double x2 = plant_d2*plant_d2;
-   const double x3 = plant_m2*x2;
-   const double x4 = plant_I2 + x3;
-   const double x5 = x1 + x4;
-   const double x6 = plant_m1*(plant_d1*plant_d1);
-   const double x7 = plant_l1*plant_l1;
-   const double x8 = plant_m2*x7;
-   const double x9 = x2*x7*(plant_m2*plant_m2);
-   const double x10 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 + x3*x6 + x9 - x9*cos_q2*cos_q2);
-   const double x11 = sin_q2*x0;
-   const double x12 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-   const double x13 = plant_g*plant_m2;
-   const double x14 = plant_d2*x12*x13;
-   const double x15 = 1.0/friction_eps;
    const double x16 = k11*q1_del1 + k21*q2_del1;
+   const double plant_l2 = p->plant.l[1];
    const double x17 = plant_l2*(cos_q1*cos_q2 + sin_q1*sin_q2);
+   const double k12 = p->k[0][1], k22 = p->k[1][1];
    const double x18 = k12*q1_del2 + k22*q2_del2;
    const double x19 = plant_l2*x12;
    const double x20 = dist_on*(tau_load2 - x16*x17 - x18*x19);
+   const double tau_max2 = p->tau_max[1];
+   const double what1 = state[5];
+   const double sin_qhat2 = trig[6];
+   const double ctrl_d2 = p->ctrl.d[1];
+   const double ctrl_l1 = p->ctrl.l[0];
+   const double ctrl_m2 = p->ctrl.m[1];
    const double x21 = ctrl_l1*ctrl_m2;
    const double x22 = ctrl_d2*x21;
    const double x23 = sin_qhat2*x22;
    const double x24 = x23*(what1*what1);
+   const double cos_qhat1 = trig[5], cos_qhat2 = trig[7], sin_qhat1 = trig[4];
+   const double ctrl_g = p->ctrl.g;
    const double x25 = ctrl_d2*ctrl_g*ctrl_m2*(-cos_qhat1*sin_qhat2 + cos_qhat2*sin_qhat1);
+   const double ctrl_I2 = p->ctrl.I[1];
    const double x26 = ctrl_d2*ctrl_d2;
    const double x27 = ctrl_m2*x26;
    const double x28 = ctrl_I2 + x27;
+   const double kd2 = p->kd[1];
+   const double kp2 = p->kp[1];
+   const double q2d = ref[1], q2d_ddot = ref[5], q2d_dot = ref[3];
+   const double what2 = state[7];
    const double x29 = -what2;
+   const double qhat2 = state[6];
    const double x30 = -qhat2;
    const double x31 = -kd2*(-q2d_dot - x29) - kp2*(-q2d - x30) + q2d_ddot;
    const double x32 = cos_qhat2*x22;
    const double x33 = x28 + x32;
    const double x34 = -x33;
+   const double alpha2 = p->alpha[1];
+   const double xi2 = state[9];
    const double x35 = alpha2*(what1*x34 + what2*x28 - xi2);
+   const double kd1 = p->kd[0];
+   const double kp1 = p->kp[0];
+   const double q1d = ref[0], q1d_ddot = ref[4], q1d_dot = ref[2];
    const double x36 = -what1;
+   const double qhat1 = state[4];
    const double x37 = -qhat1;
    const double x38 = -kd1*(-q1d_dot - x36) - kp1*(-q1d - x37) + q1d_ddot;
    const double x39 = fmin(fmax(x24 - x25 + x28*x31 + x34*x38 - x35, -tau_max2), tau_max2);
@@ -3430,12 +3964,21 @@ void exo2_hgo_do_momentum_lagrangian_x(double t, const double * state, const voi
    : (
       friction_fc2*tanh(q2dot*x15)
    )));
+   const double friction_b1 = p->friction_b[0];
+   const double friction_fc1 = p->friction_fc[0];
    const double x41 = plant_l1*sin_q1;
+   const double tau_load1 = p->tau_load[0];
    const double x42 = tau_load1 + x16*(cos_q1*plant_l1 + x17) + x18*(x19 + x41);
+   const double tau_max1 = p->tau_max[0];
+   const double ctrl_I1 = p->ctrl.I[0];
+   const double ctrl_d1 = p->ctrl.d[0];
+   const double ctrl_m1 = p->ctrl.m[0];
    const double x43 = ctrl_m1*(ctrl_d1*ctrl_d1);
    const double x44 = ctrl_l1*ctrl_l1;
    const double x45 = ctrl_m2*x44;
    const double x46 = ctrl_I1 + x28 + 2*x32 + x43 + x45;
+   const double alpha1 = p->alpha[0];
+   const double xi1 = state[8];
    const double x47 = alpha1*(what1*x46 + what2*x34 - xi1);
    const double x48 = -x47;
    const double x49 = ctrl_g*sin_qhat1;
@@ -3450,7 +3993,14 @@ void exo2_hgo_do_momentum_lagrangian_x(double t, const double * state, const voi
    : (
       friction_fc1*tanh(q1dot*x15)
    )));
+   dx[1] = x4*x55 + x40*x5;
+   dx[2] = q2dot;
+   dx[3] = x40*(plant_I1 + 2*x1 + x4 + x6 + x8) + x5*x55;
+   const double theta1 = p->theta[0];
+   const double q1 = state[0];
    const double x56 = -q1 - x37;
+   dx[4] = -2*theta1*x56 - x36;
+   const double hgo_uses_tauhat = p->hgo_uses_tauhat;
    const double x57 = x26*x44*(ctrl_m2*ctrl_m2);
    const double x58 = 1.0/(ctrl_I1*ctrl_I2 + ctrl_I1*x27 + ctrl_I2*x43 + ctrl_I2*x45 + x27*x43 + x57 - x57*cos_qhat2*cos_qhat2);
    const double x59 = x35*x58;
@@ -3461,15 +4011,12 @@ void exo2_hgo_do_momentum_lagrangian_x(double t, const double * state, const voi
    const double x64 = -x24 + x63;
    const double x65 = x25 + x50 + x51 + x54;
    const double x66 = -x52 - x65;
-   const double x67 = -q2 - x30;
-   const double x68 = x33*x60 + x46*x59;
-   dx[0] = q1dot;
-   dx[1] = x4*x55 + x40*x5;
-   dx[2] = q2dot;
-   dx[3] = x40*(plant_I1 + 2*x1 + x4 + x6 + x8) + x5*x55;
-   dx[4] = -2*theta1*x56 - x36;
    dx[5] = hgo_uses_tauhat*x61 - x56*theta1*theta1 + x62*(x28*x66 - x34*x64);
+   const double theta2 = p->theta[1];
+   const double q2 = state[2];
+   const double x67 = -q2 - x30;
    dx[6] = -2*theta2*x67 - x29;
+   const double x68 = x33*x60 + x46*x59;
    dx[7] = hgo_uses_tauhat*x68 + x62*(-x34*x66 + x46*x64) - x67*theta2*theta2;
    dx[8] = -x48 - x65;
    dx[9] = what1*(ctrl_d2*ctrl_l1*ctrl_m2*sin_qhat2*what2 - what1*x23) + x35 + x63;
@@ -3494,33 +4041,33 @@ void exo2_hgo_do_momentum_lagrangian_x(double t, const double * state, const voi
  *   dx[10]: dq1, dq1dot, dq2, dq2dot, dqhat1, dwhat1, dqhat2, dwhat2, dxi1, dxi2
  *   out[12] (optional, NULL: not computed): tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo2_hgo_do_momentum_paper(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
+EXO_HOT void exo2_hgo_do_momentum_paper(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
 {
    (void)t;
    const exo2_params *p = (const exo2_params *)params;
-   const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
-   const double plant_l1 = p->plant.l[0], plant_l2 = p->plant.l[1];
-   const double plant_d1 = p->plant.d[0], plant_d2 = p->plant.d[1];
-   const double plant_I1 = p->plant.I[0], plant_I2 = p->plant.I[1];
-   const double plant_g = p->plant.g;
-   const double ctrl_m1 = p->ctrl.m[0], ctrl_m2 = p->ctrl.m[1];
-   const double ctrl_l1 = p->ctrl.l[0];
-   const double ctrl_d1 = p->ctrl.d[0], ctrl_d2 = p->ctrl.d[1];
-   const double ctrl_I1 = p->ctrl.I[0], ctrl_I2 = p->ctrl.I[1];
-   const double ctrl_g = p->ctrl.g;
-   const double hgo_uses_tauhat = p->hgo_uses_tauhat;
-   const double kp1 = p->kp[0], kp2 = p->kp[1];
-   const double kd1 = p->kd[0], kd2 = p->kd[1];
-   const double alpha1 = p->alpha[0], alpha2 = p->alpha[1];
-   const double theta1 = p->theta[0], theta2 = p->theta[1];
-   const double tau_load1 = p->tau_load[0], tau_load2 = p->tau_load[1];
-   const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
-   const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3], qhat1 = state[4];
-   const double what1 = state[5], qhat2 = state[6], what2 = state[7], xi1 = state[8], xi2 = state[9];
-   const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3], q1d_ddot = ref[4];
-   const double q2d_ddot = ref[5];
-   const double sin_q1 = trig[0], cos_q1 = trig[1], sin_q2 = trig[2], cos_q2 = trig[3], sin_qhat1 = trig[4];
-   const double cos_qhat1 = trig[5], sin_qhat2 = trig[6], cos_qhat2 = trig[7];
+   const double q1dot = state[1];
+   dx[0] = q1dot;
+   const double plant_I2 = p->plant.I[1];
+   const double plant_m2 = p->plant.m[1];
+   const double plant_d2 = p->plant.d[1];
+   const double x2 = plant_d2*plant_d2;
+   const double x3 = plant_m2*x2;
+   const double x4 = plant_I2 + x3;
+   const double cos_q2 = trig[3];
+   const double plant_l1 = p->plant.l[0];
+   const double x0 = plant_d2*plant_l1*plant_m2;
+   const double x1 = cos_q2*x0;
+   const double x5 = -x1 - x4;
+   const double plant_I1 = p->plant.I[0];
+   const double plant_d1 = p->plant.d[0];
+   const double plant_m1 = p->plant.m[0];
+   const double x6 = plant_m1*(plant_d1*plant_d1);
+   const double x7 = plant_l1*plant_l1;
+   const double x8 = plant_m2*x7;
+   const double x9 = x2*x7*(plant_m2*plant_m2);
+   const double x10 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 + x3*x6 + x9 - x9*cos_q2*cos_q2);
+   const double tau_load2 = p->tau_load[1];
+   const double k11 = p->k[0][0], k21 = p->k[1][0];
    double q1_del1, q1_del2, q2_del1, q2_del2;
    if (qdel) {
       q1_del1 = qdel[0];
@@ -3533,50 +4080,68 @@ void exo2_hgo_do_momentum_paper(double t, const double * state, const void * par
       q2_del1 = state[2] - p->r[1][0] * state[3];
       q2_del2 = state[2] - p->r[1][1] * state[3];
    }
-   const double x0 = plant_d2*plant_l1*plant_m2;
-   const double x1 = cos_q2*x0;
-   const double x2 = plant_d2*plant_d2;
-   const double x3 = plant_m2*x2;
-   const double x4 = plant_I2 + x3;
-   const double x5 = -x1 - x4;
-   const double x6 = plant_m1*(plant_d1*plant_d1);
-   const double x7 = plant_l1*plant_l1;
-   const double x8 = plant_m2*x7;
-   const double x9 = x2*x7*(plant_m2*plant_m2);
-   const double x10 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 + x3*x6 + x9 - x9*cos_q2*cos_q2);
    const double x11 = k11*q1_del1 + k21*q2_del1;
+   const double cos_q1 = trig[1], sin_q1 = trig[0], sin_q2 = trig[2];
+   const double plant_l2 = p->plant.l[1];
    const double x12 = plant_l2*(cos_q1*cos_q2 + sin_q1*sin_q2);
+   const double k12 = p->k[0][1], k22 = p->k[1][1];
    const double x13 = k12*q1_del2 + k22*q2_del2;
    const double x14 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double x15 = plant_l2*x14;
    const double x16 = dist_on*(tau_load2 - x11*x12 - x13*x15);
+   const double plant_g = p->plant.g;
    const double x17 = plant_g*plant_m2;
    const double x18 = -plant_d2*x14*x17;
    const double x19 = sin_q2*x0;
+   const double what1 = state[5];
+   const double sin_qhat2 = trig[6];
+   const double ctrl_d2 = p->ctrl.d[1];
+   const double ctrl_l1 = p->ctrl.l[0];
+   const double ctrl_m2 = p->ctrl.m[1];
    const double x20 = ctrl_l1*ctrl_m2;
    const double x21 = ctrl_d2*x20;
    const double x22 = sin_qhat2*x21;
    const double x23 = x22*(what1*what1);
+   const double cos_qhat1 = trig[5], cos_qhat2 = trig[7], sin_qhat1 = trig[4];
+   const double ctrl_g = p->ctrl.g;
    const double x24 = ctrl_d2*ctrl_g*ctrl_m2*(-cos_qhat1*sin_qhat2 + cos_qhat2*sin_qhat1);
+   const double alpha2 = p->alpha[1];
+   const double what2 = state[7], xi2 = state[9];
+   const double ctrl_I2 = p->ctrl.I[1];
    const double x25 = ctrl_d2*ctrl_d2;
    const double x26 = ctrl_m2*x25;
    const double x27 = ctrl_I2 + x26;
    const double x28 = cos_qhat2*x21;
    const double x29 = x27 + x28;
    const double x30 = alpha2*(what1*x29 + what2*x27 - xi2);
+   const double kd2 = p->kd[1];
+   const double kp2 = p->kp[1];
+   const double q2d = ref[1], q2d_ddot = ref[5], q2d_dot = ref[3];
    const double x31 = -what2;
+   const double qhat2 = state[6];
    const double x32 = -qhat2;
    const double x33 = -kd2*(-q2d_dot - x31) - kp2*(-q2d - x32) + q2d_ddot;
+   const double kd1 = p->kd[0];
+   const double kp1 = p->kp[0];
+   const double q1d = ref[0], q1d_ddot = ref[4], q1d_dot = ref[2];
    const double x34 = -what1;
+   const double qhat1 = state[4];
    const double x35 = -qhat1;
    const double x36 = -kd1*(-q1d_dot - x34) - kp1*(-q1d - x35) + q1d_ddot;
    const double x37 = x27*x33 + x29*x36;
    const double x38 = -x30 + x37;
    const double x39 = x23 + x24 + x38;
    const double x40 = x10*(x16 + x18 - x19*q1dot*q1dot + x39);
+   const double q2dot = state[3];
    const double x41 = plant_l1*sin_q1;
+   const double tau_load1 = p->tau_load[0];
    const double x42 = dist_on*(tau_load1 + x11*(cos_q1*plant_l1 + x12) + x13*(x15 + x41));
+   const double ctrl_d1 = p->ctrl.d[0];
+   const double ctrl_m1 = p->ctrl.m[0];
    const double x43 = ctrl_g*sin_qhat1;
+   const double alpha1 = p->alpha[0];
+   const double xi1 = state[8];
+   const double ctrl_I1 = p->ctrl.I[0];
    const double x44 = ctrl_m1*(ctrl_d1*ctrl_d1);
    const double x45 = ctrl_l1*ctrl_l1;
    const double x46 = ctrl_m2*x45;
@@ -3587,7 +4152,14 @@ void exo2_hgo_do_momentum_paper(double t, const double * state, const void * par
    const double x51 = -2*what1*what2*x22 + x22*(what2*what2);
    const double x52 = ctrl_d1*ctrl_m1*x43 + x20*x43 + x24 + x50 + x51;
    const double x53 = x10*(-plant_d1*plant_g*plant_m1*sin_q1 + 2*q1dot*q2dot*x19 - x17*x41 + x18 - x19*q2dot*q2dot + x42 + x52);
+   dx[1] = x4*x53 + x40*x5;
+   dx[2] = q2dot;
+   dx[3] = x40*(plant_I1 + 2*x1 + x4 + x6 + x8) + x5*x53;
+   const double theta1 = p->theta[0];
+   const double q1 = state[0];
    const double x54 = -q1 - x35;
+   dx[4] = -2*theta1*x54 - x34;
+   const double hgo_uses_tauhat = p->hgo_uses_tauhat;
    const double x55 = -x29;
    const double x56 = x25*x45*(ctrl_m2*ctrl_m2);
    const double x57 = 1.0/(ctrl_I1*ctrl_I2 + ctrl_I1*x26 + ctrl_I2*x44 + ctrl_I2*x46 + x26*x44 + x56 - x56*cos_qhat2*cos_qhat2);
@@ -3595,15 +4167,12 @@ void exo2_hgo_do_momentum_paper(double t, const double * state, const void * par
    const double x59 = x48*x57;
    const double x60 = x27*x59 + x55*x58;
    const double x61 = 1.0/(x27*x47 - (x29*x29));
-   const double x62 = -q2 - x32;
-   const double x63 = x47*x58 + x55*x59;
-   dx[0] = q1dot;
-   dx[1] = x4*x53 + x40*x5;
-   dx[2] = q2dot;
-   dx[3] = x40*(plant_I1 + 2*x1 + x4 + x6 + x8) + x5*x53;
-   dx[4] = -2*theta1*x54 - x34;
    dx[5] = hgo_uses_tauhat*x60 - x54*theta1*theta1 + x61*(x27*x50 - x29*x38);
+   const double theta2 = p->theta[1];
+   const double q2 = state[2];
+   const double x62 = -q2 - x32;
    dx[6] = -2*theta2*x62 - x31;
+   const double x63 = x47*x58 + x55*x59;
    dx[7] = hgo_uses_tauhat*x63 + x61*(-x29*x50 + x38*x47) - x62*theta2*theta2;
    dx[8] = x49 + x51;
    dx[9] = what1*(ctrl_d2*ctrl_l1*ctrl_m2*sin_qhat2*what2 - what1*x22) + x23 + x37;
@@ -3628,37 +4197,45 @@ void exo2_hgo_do_momentum_paper(double t, const double * state, const void * par
  *   dx[10]: dq1, dq1dot, dq2, dq2dot, dqhat1, dwhat1, dqhat2, dwhat2, dxi1, dxi2
  *   out[12] (optional, NULL: not computed): tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo2_hgo_do_momentum_paper_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
+EXO_HOT void exo2_hgo_do_momentum_paper_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
 {
    (void)t;
    const exo2_params *p = (const exo2_params *)params;
-   const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
-   const double plant_l1 = p->plant.l[0], plant_l2 = p->plant.l[1];
-   const double plant_d1 = p->plant.d[0], plant_d2 = p->plant.d[1];
-   const double plant_I1 = p->plant.I[0], plant_I2 = p->plant.I[1];
+   const double q1dot = state[1];
+   dx[0] = q1dot;
+   const double plant_I2 = p->plant.I[1];
+   const double plant_m2 = p->plant.m[1];
+   const double plant_d2 = p->plant.d[1];
+   const double x2 = plant_d2*plant_d2;
+   const double x3 = plant_m2*x2;
+   const double x4 = plant_I2 + x3;
+   const double cos_q2 = trig[3];
+   const double plant_l1 = p->plant.l[0];
+   const double x0 = plant_d2*plant_l1*plant_m2;
+   const double x1 = cos_q2*x0;
+   const double x5 = -x1 - x4;
+   const double friction_b2 = p->friction_b[1];
+   const double friction_fc2 = p->friction_fc[1];
+   const double q2dot = state[3];
+   const double plant_I1 = p->plant.I[0];
+   const double plant_d1 = p->plant.d[0];
+   const double plant_m1 = p->plant.m[0];
+   const double x6 = plant_m1*(plant_d1*plant_d1);
+   const double x7 = plant_l1*plant_l1;
+   const double x8 = plant_m2*x7;
+   const double x9 = x2*x7*(plant_m2*plant_m2);
+   const double x10 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 + x3*x6 + x9 - x9*cos_q2*cos_q2);
+   const double sin_q2 = trig[2];
+   const double x11 = sin_q2*x0;
+   const double cos_q1 = trig[1], sin_q1 = trig[0];
+   const double x12 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double plant_g = p->plant.g;
-   const double ctrl_m1 = p->ctrl.m[0], ctrl_m2 = p->ctrl.m[1];
-   const double ctrl_l1 = p->ctrl.l[0];
-   const double ctrl_d1 = p->ctrl.d[0], ctrl_d2 = p->ctrl.d[1];
-   const double ctrl_I1 = p->ctrl.I[0], ctrl_I2 = p->ctrl.I[1];
-   const double ctrl_g = p->ctrl.g;
-   const double hgo_uses_tauhat = p->hgo_uses_tauhat;
+   const double x13 = plant_g*plant_m2;
+   const double x14 = plant_d2*x12*x13;
    const double friction_eps = p->friction_eps;
-   const double kp1 = p->kp[0], kp2 = p->kp[1];
-   const double kd1 = p->kd[0], kd2 = p->kd[1];
-   const double alpha1 = p->alpha[0], alpha2 = p->alpha[1];
-   const double theta1 = p->theta[0], theta2 = p->theta[1];
-   const double tau_load1 = p->tau_load[0], tau_load2 = p->tau_load[1];
-   const double friction_b1 = p->friction_b[0], friction_b2 = p->friction_b[1];
-   const double friction_fc1 = p->friction_fc[0], friction_fc2 = p->friction_fc[1];
-   const double tau_max1 = p->tau_max[0], tau_max2 = p->tau_max[1];
-   const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
-   const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3], qhat1 = state[4];
-   const double what1 = state[5], qhat2 = state[6], what2 = state[7], xi1 = state[8], xi2 = state[9];
-   const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3], q1d_ddot = ref[4];
-   const double q2d_ddot = ref[5];
-   const double sin_q1 = trig[0], cos_q1 = trig[1], sin_q2 = trig[2], cos_q2 = trig[3], sin_qhat1 = trig[4];
-   const double cos_qhat1 = trig[5], sin_qhat2 = trig[6], cos_qhat2 = trig[7];
+   const double x15 = 1.0/friction_eps;
+   const double tau_load2 = p->tau_load[1];
+   const double k11 = p->k[0][0], k21 = p->k[1][0];
    double q1_del1, q1_del2, q2_del1, q2_del2;
    if (qdel) {
       q1_del1 = qdel[0];
@@ -3671,41 +4248,47 @@ void exo2_hgo_do_momentum_paper_x(double t, const double * state, const void * p
       q2_del1 = state[2] - p->r[1][0] * state[3];
       q2_del2 = state[2] - p->r[1][1] * state[3];
    }
-   const double x0 = plant_d2*plant_l1*plant_m2;
-   const double x1 = cos_q2*x0;
-   const double x2 = plant_d2*plant_d2;
-   const double x3 = plant_m2*x2;
-   const double x4 = plant_I2 + x3;
-   const double x5 = -x1 - x4;
-   const double x6 = plant_m1*(plant_d1*plant_d1);
-   const double x7 = plant_l1*plant_l1;
-   const double x8 = plant_m2*x7;
-   const double x9 = x2*x7*(plant_m2*plant_m2);
-   const double x10 = 1.0/(plant_I1*plant_I2 + plant_I1*x3 + plant_I2*x6 + plant_I2*x8 + x3*x6 + x9 - x9*cos_q2*cos_q2);
-   const double x11 = sin_q2*x0;
-   const double x12 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-   const double x13 = plant_g*plant_m2;
-   const double x14 = plant_d2*x12*x13;
-   const double x15 = 1.0/friction_eps;
    const double x16 = k11*q1_del1 + k21*q2_del1;
+   const double plant_l2 = p->plant.l[1];
    const double x17 = plant_l2*(cos_q1*cos_q2 + sin_q1*sin_q2);
+   const double k12 = p->k[0][1], k22 = p->k[1][1];
    const double x18 = k12*q1_del2 + k22*q2_del2;
    const double x19 = plant_l2*x12;
    const double x20 = tau_load2 - x16*x17 - x18*x19;
+   const double tau_max2 = p->tau_max[1];
+   const double ctrl_I2 = p->ctrl.I[1];
+   const double ctrl_m2 = p->ctrl.m[1];
+   const double ctrl_d2 = p->ctrl.d[1];
    const double x21 = ctrl_d2*ctrl_d2;
    const double x22 = ctrl_m2*x21;
    const double x23 = ctrl_I2 + x22;
+   const double kd2 = p->kd[1];
+   const double kp2 = p->kp[1];
+   const double q2d = ref[1], q2d_ddot = ref[5], q2d_dot = ref[3];
+   const double what2 = state[7];
    const double x24 = -what2;
+   const double qhat2 = state[6];
    const double x25 = -qhat2;
    const double x26 = -kd2*(-q2d_dot - x24) - kp2*(-q2d - x25) + q2d_ddot;
+   const double cos_qhat2 = trig[7];
+   const double ctrl_l1 = p->ctrl.l[0];
    const double x27 = ctrl_l1*ctrl_m2;
    const double x28 = ctrl_d2*x27;
    const double x29 = cos_qhat2*x28;
    const double x30 = x23 + x29;
+   const double kd1 = p->kd[0];
+   const double kp1 = p->kp[0];
+   const double q1d = ref[0], q1d_ddot = ref[4], q1d_dot = ref[2];
+   const double what1 = state[5];
    const double x31 = -what1;
+   const double qhat1 = state[4];
    const double x32 = -qhat1;
    const double x33 = -kd1*(-q1d_dot - x31) - kp1*(-q1d - x32) + q1d_ddot;
+   const double alpha2 = p->alpha[1];
+   const double xi2 = state[9];
    const double x34 = alpha2*(what1*x30 + what2*x23 - xi2);
+   const double cos_qhat1 = trig[5], sin_qhat1 = trig[4], sin_qhat2 = trig[6];
+   const double ctrl_g = p->ctrl.g;
    const double x35 = ctrl_d2*ctrl_g*ctrl_m2*(-cos_qhat1*sin_qhat2 + cos_qhat2*sin_qhat1);
    const double x36 = sin_qhat2*x28;
    const double x37 = x35 + x36*(what1*what1);
@@ -3717,12 +4300,21 @@ void exo2_hgo_do_momentum_paper_x(double t, const double * state, const void * p
    : (
       friction_fc2*tanh(q2dot*x15)
    )));
+   const double friction_b1 = p->friction_b[0];
+   const double friction_fc1 = p->friction_fc[0];
    const double x41 = plant_l1*sin_q1;
+   const double tau_load1 = p->tau_load[0];
    const double x42 = tau_load1 + x16*(cos_q1*plant_l1 + x17) + x18*(x19 + x41);
+   const double tau_max1 = p->tau_max[0];
+   const double ctrl_I1 = p->ctrl.I[0];
+   const double ctrl_d1 = p->ctrl.d[0];
+   const double ctrl_m1 = p->ctrl.m[0];
    const double x43 = ctrl_m1*(ctrl_d1*ctrl_d1);
    const double x44 = ctrl_l1*ctrl_l1;
    const double x45 = ctrl_m2*x44;
    const double x46 = ctrl_I1 + x23 + 2*x29 + x43 + x45;
+   const double alpha1 = p->alpha[0];
+   const double xi1 = state[8];
    const double x47 = alpha1*(what1*x46 + what2*x30 - xi1);
    const double x48 = -x47;
    const double x49 = ctrl_g*sin_qhat1;
@@ -3737,7 +4329,14 @@ void exo2_hgo_do_momentum_paper_x(double t, const double * state, const void * p
    : (
       friction_fc1*tanh(q1dot*x15)
    )));
+   dx[1] = x4*x55 + x40*x5;
+   dx[2] = q2dot;
+   dx[3] = x40*(plant_I1 + 2*x1 + x4 + x6 + x8) + x5*x55;
+   const double theta1 = p->theta[0];
+   const double q1 = state[0];
    const double x56 = -q1 - x32;
+   dx[4] = -2*theta1*x56 - x31;
+   const double hgo_uses_tauhat = p->hgo_uses_tauhat;
    const double x57 = -x30;
    const double x58 = x21*x44*(ctrl_m2*ctrl_m2);
    const double x59 = 1.0/(ctrl_I1*ctrl_I2 + ctrl_I1*x22 + ctrl_I2*x43 + ctrl_I2*x45 + x22*x43 + x58 - x58*cos_qhat2*cos_qhat2);
@@ -3748,15 +4347,12 @@ void exo2_hgo_do_momentum_paper_x(double t, const double * state, const void * p
    const double x64 = -x37 - x39;
    const double x65 = x35 + x50 + x51 + x54;
    const double x66 = -x52 - x65;
-   const double x67 = -q2 - x25;
-   const double x68 = x46*x60 + x57*x61;
-   dx[0] = q1dot;
-   dx[1] = x4*x55 + x40*x5;
-   dx[2] = q2dot;
-   dx[3] = x40*(plant_I1 + 2*x1 + x4 + x6 + x8) + x5*x55;
-   dx[4] = -2*theta1*x56 - x31;
    dx[5] = hgo_uses_tauhat*x62 - x56*theta1*theta1 + x63*(x23*x66 - x30*x64);
+   const double theta2 = p->theta[1];
+   const double q2 = state[2];
+   const double x67 = -q2 - x25;
    dx[6] = -2*theta2*x67 - x24;
+   const double x68 = x46*x60 + x57*x61;
    dx[7] = hgo_uses_tauhat*x68 + x63*(-x30*x66 + x46*x64) - x67*theta2*theta2;
    dx[8] = -x48 - x65;
    dx[9] = what1*(ctrl_d2*ctrl_l1*ctrl_m2*sin_qhat2*what2 - what1*x36) + x34 - x35 + x38;

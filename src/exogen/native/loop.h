@@ -8,12 +8,20 @@
 #ifndef EXOGEN_LOOP_H
 #define EXOGEN_LOOP_H
 
+#include <float.h>
 #include <math.h>
 #include <string.h>
 
 #include "metrics.h"
 #include "reference.h"
 #include "trig.h"
+
+/* The runtime's entry points (exo_trig_start, exo_advance, exo_record_outputs), like the closed
+ * loops: exogen._native's build defines EXO_HOT as GCC's target_clones, one copy per x86-64 level, the
+ * CPU's picked at load (so every path of a process runs the same arithmetic); empty, plain C99. */
+#ifndef EXO_HOT
+#define EXO_HOT
+#endif
 
 #define EXO_MAX_JOINTS 16
 #define EXO_MAX_ANGLES (2 * EXO_MAX_JOINTS)
@@ -145,7 +153,7 @@ static inline void exo_refresh(const exo_system *s, double t, const double *x, d
 
 /* A run's trig buffer and reference at step k and state x (before its first step, and after x is
  * changed from outside): exo_refresh, a sine's rotations by h/2 and h, any other kind by its evaluator. */
-static inline void exo_trig_start(const exo_system *s, long k, const double *x, double *trig, double *work)
+EXO_HOT static inline void exo_trig_start(const exo_system *s, long k, const double *x, double *trig, double *work)
 {
     const double t = (double)k * s->h;
     exo_refresh(s, t, x, trig, exo_ref_at(s, work));
@@ -190,6 +198,27 @@ static inline const double *exo_qdel(const exo_system *s, long k, double t, doub
     return qdel;
 }
 
+/* A stage's state: xs = x + a k (restrict: the loop vectorises). */
+static inline void exo_stage(int n, const double *restrict x, double a, const double *restrict k, double *restrict xs)
+{
+    for (int i = 0; i < n; ++i)
+        xs[i] = x[i] + a * k[i];
+}
+
+/* RK4's update x <- x + h/6 (k1 + 2 k2 + 2 k3 + k4), the old x kept in x0; 1 if every new entry is finite. */
+static inline int exo_combine(int n, double h, const double *restrict k1, const double *restrict k2,
+                              const double *restrict k3, const double *restrict k4, double *restrict x,
+                              double *restrict x0)
+{
+    int finite = 1;
+    for (int i = 0; i < n; ++i) {
+        x0[i] = x[i];
+        x[i] = x[i] + (h / 6.0) * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
+        finite &= fabs(x[i]) <= DBL_MAX;
+    }
+    return finite;
+}
+
 /* Classical RK4 from step k: x <- x + h/6 (k1 + 2 k2 + 2 k3 + k4). 0 if the new state is not finite.
  * Stage 1 also records the outputs at the step's start when asked (work + n). trig (exo_trig_size): the
  * kernel's trig at step k's (t, x) on entry, at step k + 1's on return. Every EXO_REFRESH steps it comes
@@ -204,29 +233,20 @@ static inline int exo_rk4_step(const exo_system *s, long k, double *x, double *w
     const double *angles0 = trig;
     const double h = s->h, half = 0.5 * s->h, t = (double)k * s->h;
     const int on = k >= s->k_on;
-    int finite = 1;
     if (k % EXO_REFRESH == 0)
         exo_refresh(s, t, x, trig, ref);
     s->f(t, x, s->p, on, trig, ref, exo_qdel(s, k, t, qdel), k1, outputs ? work + n : NULL);
     exo_reference_stages(s, t, trig, ref_half, ref_end);
-    for (int i = 0; i < n; ++i)
-        xs[i] = x[i] + half * k1[i];
+    exo_stage(n, x, half, k1, xs);
     exo_sincos_from(1, A, s->angles, x, xs, angles0, trig_half);
     s->f(t + half, xs, s->p, on, trig_half, ref_half, exo_qdel(s, k, t + half, qdel), k2, NULL);
-    for (int i = 0; i < n; ++i)
-        xs[i] = x[i] + half * k2[i];
+    exo_stage(n, x, half, k2, xs);
     exo_sincos_from(1, A, s->angles, x, xs, angles0, trig_half);
     s->f(t + half, xs, s->p, on, trig_half, ref_half, exo_qdel(s, k, t + half, qdel), k3, NULL);
-    for (int i = 0; i < n; ++i)
-        xs[i] = x[i] + h * k3[i];
+    exo_stage(n, x, h, k3, xs);
     exo_sincos_from(1, A, s->angles, x, xs, angles0, trig_end);
     s->f(t + h, xs, s->p, on, trig_end, ref_end, exo_qdel(s, k, t + h, qdel), k4, NULL);
-    memcpy(xs, x, (size_t)n * sizeof(double));
-    for (int i = 0; i < n; ++i) {
-        x[i] = x[i] + (h / 6.0) * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
-        if (!isfinite(x[i]))
-            finite = 0;
-    }
+    const int finite = exo_combine(n, h, k1, k2, k3, k4, x, xs);
     if ((k + 1) % EXO_REFRESH != 0)
         exo_sincos_from(1, A, s->angles, xs, x, angles0, trig_end);
     memcpy(trig, trig_end, (size_t)m * sizeof(double));
@@ -236,7 +256,7 @@ static inline int exo_rk4_step(const exo_system *s, long k, double *x, double *w
 
 /* The outputs at step k's state without stepping (the last sample; the Stepper's outputs()), at work + n.
  * At a refresh step the trig comes from libm first, as exo_rk4_step's would. */
-static inline void exo_record_outputs(const exo_system *s, long k, const double *x, double *work, double *trig)
+EXO_HOT static inline void exo_record_outputs(const exo_system *s, long k, const double *x, double *work, double *trig)
 {
     const double t = (double)k * s->h;
     if (k % EXO_REFRESH == 0)
@@ -288,7 +308,7 @@ static inline void exo_remember(exo_delay *d, long k, const double *x)
  * the sampler's hook, the history, the stored sample and the metrics' error at the step's start, then
  * one exo_rk4_step. Returns the step after the last one taken, or -(k + 1) when step k produced a
  * non-finite state (nothing is stored after it). */
-static inline long exo_advance(const exo_system *s, double *x, long k, long k_end, long n_steps, exo_store *st,
+EXO_HOT static inline long exo_advance(const exo_system *s, double *x, long k, long k_end, long n_steps, exo_store *st,
                                exo_track *tr, exo_sampler *smp, double *work, double *trig)
 {
     const int outputs = st != NULL || tr != NULL;

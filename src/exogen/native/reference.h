@@ -39,9 +39,10 @@ static inline void exo_reference_sincos(const exo_reference *r, double t, double
 static inline void exo_reference_sine_joint(const exo_reference *r, int i, double s, double c, double *ref)
 {
     const int J = r->joints;
-    ref[i] = r->amp[i] * s + r->offset[i];
-    ref[J + i] = r->amp[i] * r->freq[i] * c;
-    ref[2 * J + i] = -r->amp[i] * r->freq[i] * r->freq[i] * s;
+    const double amp = r->amp[i], freq = r->freq[i], offset = r->offset[i];
+    ref[i] = amp * s + offset;
+    ref[J + i] = amp * freq * c;
+    ref[2 * J + i] = -amp * freq * freq * s;
 }
 
 /* The sine reference from sc = sin, cos of freq_i t per joint (exo_reference_sincos's order). */
