@@ -1,7 +1,8 @@
 """Build exogen's compiled runtime from the generated C (generated/) and its Cython wrappers (src/exogen).
 
 exogen._native: every model's kernels and embedded controllers, the one RK4
-step and run loop, the Stepper and the scalar batch (portable flags).
+step and run loop, the Stepper and the scalar batch (portable flags; on x86-64
+Linux the closed loops and the loop once per x86-64 level: hot()).
 exogen._lanes_TARGET: every model's structure-of-arrays kernels for SIMD
 batches (src/exogen/_lanes.pyx), once per target of exogen.lanes.TARGETS on
 x86 (base, avx2, avx512: -m flags of each target's features), the base only
@@ -73,7 +74,8 @@ def hot():
     if MARCH:
         return [], [f"-march={MARCH}"]
     if IFUNC:
-        return [("EXO_HOT", '__attribute__((target_clones("arch=x86-64-v4","arch=x86-64-v3","default"), flatten))')], []
+        return [("EXO_HOT", '__attribute__((target_clones("arch=x86-64-v4","arch=x86-64-v3","default"), flatten))'),
+                ("EXO_CLONES", "1")], []
     return [], []
 
 
@@ -82,7 +84,8 @@ native = Extension(
     "exogen._native",
     sources=["src/exogen/_native.pyx"] + generated("*_kernels.c") + generated("*_controller*.c"),
     include_dirs=INCLUDE, define_macros=MACROS + HOT_MACROS,
-    extra_compile_args=["-O3", "-fno-math-errno"] + HOT_FLAGS,
+    # no loop distribution: the loops' short copies stay loops, not calls of memcpy
+    extra_compile_args=["-O3", "-fno-math-errno", "-fno-tree-loop-distribute-patterns"] + HOT_FLAGS,
     libraries=["m"],
 )
 

@@ -16,6 +16,8 @@ from sympy.codegen.cnodes import restrict
 from sympy.codegen.rewriting import create_expand_pow_optimization, optimize
 from sympy.printing.c import C99CodePrinter
 
+from . import constants
+
 GENERATED_BY = "derive/ (python -m derive, `make derive`)"
 
 
@@ -51,6 +53,8 @@ class Stats:
     name: str
     ops: int
     trig: int
+    consts: int | None = None      # a closed loop's constants (derive/constants.py), their operations
+    const_ops: int = 0
 
 
 def _ident(expr):
@@ -242,14 +246,20 @@ class CGenerator:
         return access
 
     def _optimized(self, k):
-        """(decls, outputs, extra) after hoisting sin/cos and CSE: decls [(sym, expr)] in order."""
+        """(decls, outputs, extra, consts) after hoisting sin/cos and CSE: decls [(sym, expr)] in order;
+        consts: a closed loop's parameter-only values (derive/constants.py), None for other kernels."""
         required, extra = [sp.sympify(e) for e in k.outputs], [sp.sympify(e) for e in k.extra]
         trig, exprs = hoist_trig(required + extra)
         trig, exprs = [(s, e.xreplace(PI)) for s, e in trig], [e.xreplace(PI) for e in exprs]
         tmps, exprs = sp.cse(exprs, symbols=sp.numbered_symbols("x", real=True), order="canonical")
+        consts = None
+        if k.signature == "loop":
+            params = [s for s, access in k.loads.items() if access.startswith("p->")]
+            consts, tmps, exprs = constants.split(tmps, exprs, params)
+            consts = [(s, optimize(e, self.pow)) for s, e in consts]
         decls = trig + [(s, optimize(e, self.pow)) for s, e in tmps]
         exprs = [optimize(e, self.pow) for e in exprs]
-        return decls, exprs[:len(required)], exprs[len(required):]
+        return decls, exprs[:len(required)], exprs[len(required):], consts
 
     def function(self, k):
         """The C definition of kernel k, and its cost.
@@ -258,7 +268,7 @@ class CGenerator:
         kernel's extra outputs go to out, computed only when out != NULL
         (the temporaries only they need inside the guard).
         """
-        decls, outs, extra = self._optimized(k)
+        decls, outs, extra, consts = self._optimized(k)
         lanes = k.signature.startswith("lanes")
         need_req = _needed(decls, set().union(*(e.free_symbols for e in outs)))
         need_all = _needed(decls, need_req.union(*(e.free_symbols for e in extra)))
@@ -269,6 +279,9 @@ class CGenerator:
                 reads[sym] = (str(sym), self._lane_access(access) if lanes else access, access)
             elif sym in need_all and lanes and access == "dist_on":
                 reads[sp.Symbol("on")] = ("on", "dist_on[l]", access)
+        head = ""
+        if consts is not None:
+            reads, head, n_consts = self._constants(k, consts, reads, need_all)
         if lanes:
             on = {sp.Symbol("dist_on", real=True): sp.Symbol("on")}
             decls = [(s, e.xreplace(on)) for s, e in decls]
@@ -280,7 +293,41 @@ class CGenerator:
         if extra:
             inner = order.text(self, [(Element("out", [i]), e) for i, e in enumerate(extra)])
             text += "\nif (out) {\n" + "\n".join("   " + line for line in inner.splitlines()) + "\n}"
-        return self._assemble(k, text, lanes), self._stats(k, decls, outs, extra, need_req, need_all)
+        st = self._stats(k, decls, outs, extra, need_req, need_all)
+        if consts is not None:
+            st.consts, st.const_ops = n_consts, sum(sp.count_ops(e) for _, e in consts)
+        return head + self._assemble(k, text, lanes), st
+
+    def _constants(self, k, consts, reads, need):
+        """A closed loop's reads of its constants (pc[i]), and the C of NAME_LOOP_constants: the values the
+        kernel needs (need) among consts, the parameters it reads as they are, and the record members of
+        its delayed angles' Taylor form (eq. 7-8). Returns (reads, C text, number of constants)."""
+        raw = [s for s, r in reads.items() if r[1].startswith("p->")]
+        slots = raw + [s for s, _ in consts if s in need]
+        out = {s: r for s, r in reads.items() if s not in raw}
+        out.update({s: (str(s), f"pc[{i}]", "pc") for i, s in enumerate(slots)})
+        members = []
+
+        def slot(m):
+            members.extend([m.group(0)] if m.group(0) not in members else [])
+            return f"pc[{len(slots) + members.index(m.group(0))}]"
+        for s, (name, access, scalar) in list(out.items()):
+            if access.startswith("(qdel ?"):
+                out[s] = (name, re.sub(r"p->[A-Za-z_][\w.]*(\[\d+\])*", slot, access), scalar)
+        params = {s: (str(s), a, a) for s, a in k.loads.items() if a.startswith("p->")}
+        body = _Order(consts, params).text(self, [(Element("c", [i]), s) for i, s in enumerate(slots)])
+        body += "".join(f"\nc[{len(slots) + j}] = {m};" for j, m in enumerate(members))
+        n = len(slots) + len(members)
+        cast = f"const {self.prefix}params *p = (const {self.prefix}params *)params;\n" if "p->" in body else "(void)params;\n"
+        text = (f"/* The parameter-only values of {self.prefix}{k.name} (derive/constants.py), once per parameter\n"
+                f" * set into c[{n}], which the closed loop reads as its params. c NULL: the count only. */\n"
+                f"{self.constants_prototype(k)[:-1]}\n{{\n   if (!c)\n      return {n};\n"
+                + "".join(f"   {line}\n" for line in (cast + body).splitlines()) + f"   return {n};\n}}\n\n")
+        return out, text, n
+
+    def constants_prototype(self, k):
+        """The prototype of a closed loop's constants function (_constants)."""
+        return f"int {self.prefix}{k.name}_constants(const void * params, double * c);"
 
     def _reads(self, reads):
         """The kernel's input reads as const locals, one declaration per struct member (wrapped).
@@ -322,10 +369,12 @@ class CGenerator:
         """Head, (void) casts of unused arguments, the params cast, and the body."""
         sig = k.signature
         unused = [nm for nm, _ in self.SIGNATURES[sig] if not re.search(rf"\b{nm}\b", text)
-                  and nm != TARGETS.get(sig, "out") and not (nm == "params" and re.search(r"\bp->", text))]
+                  and nm != TARGETS.get(sig, "out") and not (nm == "params" and re.search(r"\bp->|\bpc\[", text))]
         pre = "".join(f"   (void){nm};\n" for nm in unused)
         if any(t == "const void *" and nm == "params" for nm, t in self.SIGNATURES[sig]) and "p->" in text:
             pre += f"   const {self.prefix}params *p = (const {self.prefix}params *)params;\n"
+        if re.search(r"\bpc\[", text):
+            pre += "   const double *pc = (const double *)params;\n"
         head = self.prototype(k)[:-1]
         if lanes:
             inner = "\n".join("      " + line for line in text.splitlines())
@@ -379,14 +428,21 @@ class CGenerator:
             stats.append(st)
         costs = "\n".join(f" *   {self.prefix}{st.name}: {st.ops} ops"
                           + (f" (+{st.ops_out} with out)" if st.ops_out else "") + f", {st.trig} sin/cos"
+                          + (f"; {st.consts} constants ({st.const_ops} ops per parameter set)"
+                             if st.consts is not None else "")
                           for st in stats)
-        protos = "\n".join(self.prototype(k) for k in kernels)
+        protos = "\n".join(self.prototype(k) + (f"\n{self.constants_prototype(k)}" if k.signature == "loop" else "")
+                           for k in kernels)
+        counts = "".join(f"#define {(self.prefix + st.name).upper()}_CONSTANTS {st.consts}\n"
+                         for st in stats if st.consts is not None)
         extra = (f"/* Runs side by side per call; arrays are [entry][lane]. */\n#ifndef EXO_LANES\n"
                  f"#define EXO_LANES {lanes}\n#endif\n\n" if lanes else "")
         if any(k.signature == "loop" for k in kernels):
             extra += HOT
         header = (banner(what) + f"#ifndef {guard}\n#define {guard}\n\n#include \"{self.prefix}params.h\"\n\n"
-                  f"{extra}/* Operations after CSE per kernel:\n{costs}\n */\n{protos}\n\n#endif\n")
+                  f"{extra}/* Operations after CSE per kernel:\n{costs}\n */\n{protos}\n\n"
+                  + (f"/* The closed loops' constants (NAME_LOOP_constants): doubles per parameter set. */\n{counts}\n"
+                     if counts else "") + "#endif\n")
         prelude = ""
         if lanes:
             prelude = ("/* Built with -DEXO_OMP_SIMD -fopenmp-simd the lane loops are vectorised; with\n"

@@ -16,6 +16,7 @@ from .systems import LANE_MODES, MODES, angle_states, output_names, reference_la
 ABI = {"block": ("void", "const double *, const void *, double *"),
        "loop": ("void", "double, const double *, const void *, int, const double *, const double *, "
                         "const double *, double *, double *"),
+       "consts": ("int", "const void *, double *"),
        "lanes": ("void", "double, const double *, const double *, const double *, const double *, "
                          "const double *, double *"),
        # the embedded controllers' type-erased shims (derive/emit_controller.py controller_pxi)
@@ -79,6 +80,7 @@ def _declarations(spec, blocks, loops, extra_pxi):
            f'cdef extern from "{p}kernels.h" nogil:']
     out += [f"    void {p}{k.name}({ARGS['block']})" for k in blocks]
     out += [f"    void {p}{k.name}({ARGS['loop']})" for k in loops]
+    out += [f"    int {p}{k.name}_constants(const void *params, double *c)" for k in loops]
     return out + ["", extra_pxi or ""]
 
 
@@ -139,7 +141,7 @@ def models_pxi(models):
 
     models: [(spec, blocks, loops, lanes, extra_pxi, keys)] in META index order.
     """
-    out = _head("Every model's kernels", ("block", "loop", "ctrl_params", "ctrl_init", "ctrl_step",
+    out = _head("Every model's kernels", ("block", "loop", "consts", "ctrl_params", "ctrl_init", "ctrl_step",
                                           "ctrl_log", "ctrl_set"))
     for spec, blocks, loops, _, extra_pxi, _ in models:
         out += _declarations(spec, blocks, loops, extra_pxi)
@@ -150,6 +152,8 @@ def models_pxi(models):
     out += ["    return 0", ""]
     out += _switch("block_pointer", "block_fn", [(m[0], [m[0].prefix + k.name for k in m[1]]) for m in models])
     out += _switch("loop_pointer", "loop_fn", [(m[0], [m[0].prefix + k.name for k in m[2]]) for m in models])
+    out += _switch("consts_pointer", "consts_fn", [(m[0], [f"{m[0].prefix}{k.name}_constants" for k in m[2]])
+                                                   for m in models])
     out += _angles([(m[0], m[5]) for m in models])
     out += _controllers([m[0] for m in models])
     lanes = _head("Every model's lane kernels", ("lanes",))

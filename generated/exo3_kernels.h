@@ -25,20 +25,20 @@
  *   exo3_lagrangian_linearize: 525 ops, 6 sin/cos
  *   exo3_lagrangian_tau_d_jacobian: 127 ops, 6 sin/cos
  *   exo3_lagrangian_momentum_jacobian: 184 ops, 6 sin/cos
- *   exo3_passive_lagrangian: 228 ops (+2 with out), 0 sin/cos
- *   exo3_passive_lagrangian_x: 255 ops (+3 with out), 0 sin/cos
- *   exo3_driven_lagrangian: 231 ops (+2 with out), 0 sin/cos
- *   exo3_driven_lagrangian_x: 267 ops (+3 with out), 0 sin/cos
- *   exo3_nominal_lagrangian: 359 ops, 0 sin/cos
- *   exo3_nominal_lagrangian_x: 414 ops (+3 with out), 0 sin/cos
- *   exo3_do_full_state_lagrangian: 406 ops (+15 with out), 0 sin/cos
- *   exo3_do_full_state_lagrangian_x: 493 ops (+18 with out), 0 sin/cos
- *   exo3_hgo_do_lagrangian: 467 ops (+15 with out), 0 sin/cos
- *   exo3_hgo_do_lagrangian_x: 557 ops (+18 with out), 0 sin/cos
- *   exo3_do_full_state_momentum_lagrangian: 429 ops (+245 with out), 0 sin/cos
- *   exo3_do_full_state_momentum_lagrangian_x: 489 ops (+249 with out), 0 sin/cos
- *   exo3_hgo_do_momentum_lagrangian: 787 ops, 0 sin/cos
- *   exo3_hgo_do_momentum_lagrangian_x: 863 ops (+3 with out), 0 sin/cos
+ *   exo3_passive_lagrangian: 184 ops (+2 with out), 0 sin/cos; 39 constants (47 ops per parameter set)
+ *   exo3_passive_lagrangian_x: 210 ops (+3 with out), 0 sin/cos; 46 constants (51 ops per parameter set)
+ *   exo3_driven_lagrangian: 187 ops (+2 with out), 0 sin/cos; 39 constants (47 ops per parameter set)
+ *   exo3_driven_lagrangian_x: 219 ops (+3 with out), 0 sin/cos; 52 constants (54 ops per parameter set)
+ *   exo3_nominal_lagrangian: 305 ops, 0 sin/cos; 54 constants (67 ops per parameter set)
+ *   exo3_nominal_lagrangian_x: 340 ops (+3 with out), 0 sin/cos; 72 constants (88 ops per parameter set)
+ *   exo3_do_full_state_lagrangian: 348 ops (+15 with out), 0 sin/cos; 66 constants (68 ops per parameter set)
+ *   exo3_do_full_state_lagrangian_x: 418 ops (+18 with out), 0 sin/cos; 79 constants (90 ops per parameter set)
+ *   exo3_hgo_do_lagrangian: 401 ops (+15 with out), 0 sin/cos; 75 constants (82 ops per parameter set)
+ *   exo3_hgo_do_lagrangian_x: 471 ops (+18 with out), 0 sin/cos; 88 constants (104 ops per parameter set)
+ *   exo3_do_full_state_momentum_lagrangian: 373 ops (+127 with out), 0 sin/cos; 91 constants (204 ops per parameter set)
+ *   exo3_do_full_state_momentum_lagrangian_x: 415 ops (+130 with out), 0 sin/cos; 107 constants (224 ops per parameter set)
+ *   exo3_hgo_do_momentum_lagrangian: 604 ops, 0 sin/cos; 98 constants (217 ops per parameter set)
+ *   exo3_hgo_do_momentum_lagrangian_x: 660 ops (+3 with out), 0 sin/cos; 116 constants (238 ops per parameter set)
  */
 void exo3_lagrangian_M(const double * in, const void * params, double * out);
 void exo3_lagrangian_c(const double * in, const void * params, double * out);
@@ -50,18 +50,48 @@ void exo3_lagrangian_linearize(const double * in, const void * params, double * 
 void exo3_lagrangian_tau_d_jacobian(const double * in, const void * params, double * out);
 void exo3_lagrangian_momentum_jacobian(const double * in, const void * params, double * out);
 EXO_HOT void exo3_passive_lagrangian(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out);
+int exo3_passive_lagrangian_constants(const void * params, double * c);
 EXO_HOT void exo3_passive_lagrangian_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out);
+int exo3_passive_lagrangian_x_constants(const void * params, double * c);
 EXO_HOT void exo3_driven_lagrangian(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out);
+int exo3_driven_lagrangian_constants(const void * params, double * c);
 EXO_HOT void exo3_driven_lagrangian_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out);
+int exo3_driven_lagrangian_x_constants(const void * params, double * c);
 EXO_HOT void exo3_nominal_lagrangian(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out);
+int exo3_nominal_lagrangian_constants(const void * params, double * c);
 EXO_HOT void exo3_nominal_lagrangian_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out);
+int exo3_nominal_lagrangian_x_constants(const void * params, double * c);
 EXO_HOT void exo3_do_full_state_lagrangian(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out);
+int exo3_do_full_state_lagrangian_constants(const void * params, double * c);
 EXO_HOT void exo3_do_full_state_lagrangian_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out);
+int exo3_do_full_state_lagrangian_x_constants(const void * params, double * c);
 EXO_HOT void exo3_hgo_do_lagrangian(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out);
+int exo3_hgo_do_lagrangian_constants(const void * params, double * c);
 EXO_HOT void exo3_hgo_do_lagrangian_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out);
+int exo3_hgo_do_lagrangian_x_constants(const void * params, double * c);
 EXO_HOT void exo3_do_full_state_momentum_lagrangian(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out);
+int exo3_do_full_state_momentum_lagrangian_constants(const void * params, double * c);
 EXO_HOT void exo3_do_full_state_momentum_lagrangian_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out);
+int exo3_do_full_state_momentum_lagrangian_x_constants(const void * params, double * c);
 EXO_HOT void exo3_hgo_do_momentum_lagrangian(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out);
+int exo3_hgo_do_momentum_lagrangian_constants(const void * params, double * c);
 EXO_HOT void exo3_hgo_do_momentum_lagrangian_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out);
+int exo3_hgo_do_momentum_lagrangian_x_constants(const void * params, double * c);
+
+/* The closed loops' constants (NAME_LOOP_constants): doubles per parameter set. */
+#define EXO3_PASSIVE_LAGRANGIAN_CONSTANTS 39
+#define EXO3_PASSIVE_LAGRANGIAN_X_CONSTANTS 46
+#define EXO3_DRIVEN_LAGRANGIAN_CONSTANTS 39
+#define EXO3_DRIVEN_LAGRANGIAN_X_CONSTANTS 52
+#define EXO3_NOMINAL_LAGRANGIAN_CONSTANTS 54
+#define EXO3_NOMINAL_LAGRANGIAN_X_CONSTANTS 72
+#define EXO3_DO_FULL_STATE_LAGRANGIAN_CONSTANTS 66
+#define EXO3_DO_FULL_STATE_LAGRANGIAN_X_CONSTANTS 79
+#define EXO3_HGO_DO_LAGRANGIAN_CONSTANTS 75
+#define EXO3_HGO_DO_LAGRANGIAN_X_CONSTANTS 88
+#define EXO3_DO_FULL_STATE_MOMENTUM_LAGRANGIAN_CONSTANTS 91
+#define EXO3_DO_FULL_STATE_MOMENTUM_LAGRANGIAN_X_CONSTANTS 107
+#define EXO3_HGO_DO_MOMENTUM_LAGRANGIAN_CONSTANTS 98
+#define EXO3_HGO_DO_MOMENTUM_LAGRANGIAN_X_CONSTANTS 116
 
 #endif

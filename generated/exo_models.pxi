@@ -3,6 +3,7 @@
 
 ctypedef void (*block_fn)(const double *, const void *, double *) noexcept nogil
 ctypedef void (*loop_fn)(double, const double *, const void *, int, const double *, const double *, const double *, double *, double *) noexcept nogil
+ctypedef int (*consts_fn)(const void *, double *) noexcept nogil
 ctypedef int (*ctrl_params_fn)(void *, const double *, int, int, int) noexcept nogil
 ctypedef int (*ctrl_init_fn)(void *, const void *, const double *) noexcept nogil
 ctypedef int (*ctrl_step_fn)(void *, const void *, const double *, const double *, const double *, const double *, const double *, double *) noexcept nogil
@@ -60,6 +61,34 @@ cdef extern from "exo2_kernels.h" nogil:
     void exo2_hgo_do_momentum_lagrangian_x(double t, const double *state, const void *params, int dist_on, const double *trig, const double *ref, const double *qdel, double *dx, double *out)
     void exo2_hgo_do_momentum_paper(double t, const double *state, const void *params, int dist_on, const double *trig, const double *ref, const double *qdel, double *dx, double *out)
     void exo2_hgo_do_momentum_paper_x(double t, const double *state, const void *params, int dist_on, const double *trig, const double *ref, const double *qdel, double *dx, double *out)
+    int exo2_passive_lagrangian_constants(const void *params, double *c)
+    int exo2_passive_lagrangian_x_constants(const void *params, double *c)
+    int exo2_passive_paper_constants(const void *params, double *c)
+    int exo2_passive_paper_x_constants(const void *params, double *c)
+    int exo2_driven_lagrangian_constants(const void *params, double *c)
+    int exo2_driven_lagrangian_x_constants(const void *params, double *c)
+    int exo2_driven_paper_constants(const void *params, double *c)
+    int exo2_driven_paper_x_constants(const void *params, double *c)
+    int exo2_nominal_lagrangian_constants(const void *params, double *c)
+    int exo2_nominal_lagrangian_x_constants(const void *params, double *c)
+    int exo2_nominal_paper_constants(const void *params, double *c)
+    int exo2_nominal_paper_x_constants(const void *params, double *c)
+    int exo2_do_full_state_lagrangian_constants(const void *params, double *c)
+    int exo2_do_full_state_lagrangian_x_constants(const void *params, double *c)
+    int exo2_do_full_state_paper_constants(const void *params, double *c)
+    int exo2_do_full_state_paper_x_constants(const void *params, double *c)
+    int exo2_hgo_do_lagrangian_constants(const void *params, double *c)
+    int exo2_hgo_do_lagrangian_x_constants(const void *params, double *c)
+    int exo2_hgo_do_paper_constants(const void *params, double *c)
+    int exo2_hgo_do_paper_x_constants(const void *params, double *c)
+    int exo2_do_full_state_momentum_lagrangian_constants(const void *params, double *c)
+    int exo2_do_full_state_momentum_lagrangian_x_constants(const void *params, double *c)
+    int exo2_do_full_state_momentum_paper_constants(const void *params, double *c)
+    int exo2_do_full_state_momentum_paper_x_constants(const void *params, double *c)
+    int exo2_hgo_do_momentum_lagrangian_constants(const void *params, double *c)
+    int exo2_hgo_do_momentum_lagrangian_x_constants(const void *params, double *c)
+    int exo2_hgo_do_momentum_paper_constants(const void *params, double *c)
+    int exo2_hgo_do_momentum_paper_x_constants(const void *params, double *c)
 
 # GENERATED FILE: written by exogen's derive/ (python -m derive, `make derive`). Do not edit by hand.
 # Model exo2: its embedded controller (double: exo2_, float: exo2_f32_).
@@ -294,6 +323,20 @@ cdef extern from "exo3_kernels.h" nogil:
     void exo3_do_full_state_momentum_lagrangian_x(double t, const double *state, const void *params, int dist_on, const double *trig, const double *ref, const double *qdel, double *dx, double *out)
     void exo3_hgo_do_momentum_lagrangian(double t, const double *state, const void *params, int dist_on, const double *trig, const double *ref, const double *qdel, double *dx, double *out)
     void exo3_hgo_do_momentum_lagrangian_x(double t, const double *state, const void *params, int dist_on, const double *trig, const double *ref, const double *qdel, double *dx, double *out)
+    int exo3_passive_lagrangian_constants(const void *params, double *c)
+    int exo3_passive_lagrangian_x_constants(const void *params, double *c)
+    int exo3_driven_lagrangian_constants(const void *params, double *c)
+    int exo3_driven_lagrangian_x_constants(const void *params, double *c)
+    int exo3_nominal_lagrangian_constants(const void *params, double *c)
+    int exo3_nominal_lagrangian_x_constants(const void *params, double *c)
+    int exo3_do_full_state_lagrangian_constants(const void *params, double *c)
+    int exo3_do_full_state_lagrangian_x_constants(const void *params, double *c)
+    int exo3_hgo_do_lagrangian_constants(const void *params, double *c)
+    int exo3_hgo_do_lagrangian_x_constants(const void *params, double *c)
+    int exo3_do_full_state_momentum_lagrangian_constants(const void *params, double *c)
+    int exo3_do_full_state_momentum_lagrangian_x_constants(const void *params, double *c)
+    int exo3_hgo_do_momentum_lagrangian_constants(const void *params, double *c)
+    int exo3_hgo_do_momentum_lagrangian_x_constants(const void *params, double *c)
 
 # GENERATED FILE: written by exogen's derive/ (python -m derive, `make derive`). Do not edit by hand.
 # Model exo3: its embedded controller (double: exo3_, float: exo3_f32_).
@@ -662,6 +705,95 @@ cdef loop_fn loop_pointer(int model, int index) noexcept nogil:
             return exo3_hgo_do_momentum_lagrangian
         elif index == 13:
             return exo3_hgo_do_momentum_lagrangian_x
+    return NULL
+
+cdef consts_fn consts_pointer(int model, int index) noexcept nogil:
+    if model == 0:
+        if index == 0:
+            return exo2_passive_lagrangian_constants
+        elif index == 1:
+            return exo2_passive_lagrangian_x_constants
+        elif index == 2:
+            return exo2_passive_paper_constants
+        elif index == 3:
+            return exo2_passive_paper_x_constants
+        elif index == 4:
+            return exo2_driven_lagrangian_constants
+        elif index == 5:
+            return exo2_driven_lagrangian_x_constants
+        elif index == 6:
+            return exo2_driven_paper_constants
+        elif index == 7:
+            return exo2_driven_paper_x_constants
+        elif index == 8:
+            return exo2_nominal_lagrangian_constants
+        elif index == 9:
+            return exo2_nominal_lagrangian_x_constants
+        elif index == 10:
+            return exo2_nominal_paper_constants
+        elif index == 11:
+            return exo2_nominal_paper_x_constants
+        elif index == 12:
+            return exo2_do_full_state_lagrangian_constants
+        elif index == 13:
+            return exo2_do_full_state_lagrangian_x_constants
+        elif index == 14:
+            return exo2_do_full_state_paper_constants
+        elif index == 15:
+            return exo2_do_full_state_paper_x_constants
+        elif index == 16:
+            return exo2_hgo_do_lagrangian_constants
+        elif index == 17:
+            return exo2_hgo_do_lagrangian_x_constants
+        elif index == 18:
+            return exo2_hgo_do_paper_constants
+        elif index == 19:
+            return exo2_hgo_do_paper_x_constants
+        elif index == 20:
+            return exo2_do_full_state_momentum_lagrangian_constants
+        elif index == 21:
+            return exo2_do_full_state_momentum_lagrangian_x_constants
+        elif index == 22:
+            return exo2_do_full_state_momentum_paper_constants
+        elif index == 23:
+            return exo2_do_full_state_momentum_paper_x_constants
+        elif index == 24:
+            return exo2_hgo_do_momentum_lagrangian_constants
+        elif index == 25:
+            return exo2_hgo_do_momentum_lagrangian_x_constants
+        elif index == 26:
+            return exo2_hgo_do_momentum_paper_constants
+        elif index == 27:
+            return exo2_hgo_do_momentum_paper_x_constants
+    elif model == 1:
+        if index == 0:
+            return exo3_passive_lagrangian_constants
+        elif index == 1:
+            return exo3_passive_lagrangian_x_constants
+        elif index == 2:
+            return exo3_driven_lagrangian_constants
+        elif index == 3:
+            return exo3_driven_lagrangian_x_constants
+        elif index == 4:
+            return exo3_nominal_lagrangian_constants
+        elif index == 5:
+            return exo3_nominal_lagrangian_x_constants
+        elif index == 6:
+            return exo3_do_full_state_lagrangian_constants
+        elif index == 7:
+            return exo3_do_full_state_lagrangian_x_constants
+        elif index == 8:
+            return exo3_hgo_do_lagrangian_constants
+        elif index == 9:
+            return exo3_hgo_do_lagrangian_x_constants
+        elif index == 10:
+            return exo3_do_full_state_momentum_lagrangian_constants
+        elif index == 11:
+            return exo3_do_full_state_momentum_lagrangian_x_constants
+        elif index == 12:
+            return exo3_hgo_do_momentum_lagrangian_constants
+        elif index == 13:
+            return exo3_hgo_do_momentum_lagrangian_x_constants
     return NULL
 
 cdef int loop_angles(int model, int index, int *out) noexcept nogil:

@@ -1,14 +1,17 @@
 """The run loops' carried sin and cos (src/exogen/native/trig.h) against libm, in ulps (issue 16).
 
-The stage values come from the step's start by the addition formula with a series in the increment
-(the reference is no longer carried: native/reference.h evaluates it); they must stay within a few ulp
-of libm's sin and cos at the same argument, or the trajectories would drift from the ones pinned before the change (tests/test_pinned.py).
+The stage values come from the step's start by the addition formula with a series in the increment;
+they must stay within a few ulp of libm's sin and cos at the same argument, or the trajectories would
+drift from the ones pinned before the change (tests/test_pinned.py). Both builds of the scalar core:
+portable, and x86-64-v3 with FMA contraction (setup.py's target_clones).
 """
 import shutil
 import subprocess
 
 import numpy as np
 import pytest
+
+from exogen import _cpu
 
 from conftest import ROOT
 
@@ -36,15 +39,21 @@ int main(int argc, char **argv)
 """
 
 
-@pytest.fixture(scope="module")
-def harness(tmp_path_factory):
+#: the portable build, and the x86-64-v3 copy of the scalar core (setup.py: FMA contraction)
+FLAGS = {"portable": [], "v3-fma": ["-march=x86-64-v3", "-ffp-contract=fast"]}
+
+
+@pytest.fixture(scope="module", params=sorted(FLAGS))
+def harness(request, tmp_path_factory):
     if shutil.which("gcc") is None:
         pytest.skip("no gcc")
+    if request.param != "portable" and not (_cpu.supports("avx2") and _cpu.supports("fma")):
+        pytest.skip("this CPU does not run x86-64-v3")
     d = tmp_path_factory.mktemp("trig")
     (d / "t.c").write_text(HARNESS)
     exe = d / "t"
-    subprocess.run(["gcc", "-std=c99", "-O3", "-fno-math-errno", "-I", str(ROOT / "src/exogen/native"),
-                    str(d / "t.c"), "-o", str(exe), "-lm"], check=True)
+    subprocess.run(["gcc", "-std=c99", "-O3", "-fno-math-errno", *FLAGS[request.param], "-I",
+                    str(ROOT / "src/exogen/native"), str(d / "t.c"), "-o", str(exe), "-lm"], check=True)
     return exe
 
 
@@ -53,9 +62,9 @@ def ulps(got, want):
     return np.abs(got - want) / np.maximum(np.spacing(np.abs(want)), np.spacing(2.0 ** -1022))
 
 
-@pytest.mark.parametrize("scale", [1e-6, 1e-3, 0.05])
+@pytest.mark.parametrize("scale", [1e-6, 1e-3, 0.03125])
 def test_addition_formula_is_within_two_ulp_of_libm(harness, rng, scale):
-    """20,000 angles in [-20, 20] rad, increments up to `scale` (0.05: the series' limit)."""
+    """20,000 angles in [-20, 20] rad, increments up to `scale` (0.03125: the series' limit, EXO_SERIES_MAX)."""
     n = 20000
     a, d = rng.uniform(-20, 20, n), rng.uniform(-scale, scale, n)
     text = "\n".join(f"{float(x)!r} {float(y)!r}" for x, y in zip(a, d))

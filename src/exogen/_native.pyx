@@ -25,6 +25,28 @@ include "native/sampled.pxi"
 
 cdef enum:
     MAX_JOINTS = EXO_MAX_JOINTS
+
+cdef extern from *:
+    """
+    /* The copy of the closed loops and the loop (EXO_HOT) this CPU runs: GCC's target_clones resolver tests
+     * the same x86-64 levels in this order; "portable" when the build made one copy only (setup.py). */
+    static const char *exo_scalar_copy(void) {
+    #if defined(EXO_CLONES) && defined(__GNUC__) && defined(__x86_64__)
+        __builtin_cpu_init();
+        if (__builtin_cpu_supports("x86-64-v4")) return "x86-64-v4";
+        if (__builtin_cpu_supports("x86-64-v3")) return "x86-64-v3";
+        return "default";
+    #else
+        return "portable";
+    #endif
+    }
+    """
+    const char *exo_scalar_copy()
+
+
+def scalar_copy():
+    """Which copy of the scalar core this CPU runs: x86-64-v4, x86-64-v3, default, or portable (one copy)."""
+    return exo_scalar_copy().decode()
 include "native/controller.pxi"
 
 
@@ -83,22 +105,25 @@ def closed_loop(int model, int index, double t, double[::1] state, raw, int dist
     if qdel is not None:
         d = qdel
         dp = &d[0]
-    dx, out = np.empty(state.shape[0]), np.empty(n_out)
+    dx, out, consts = np.empty(state.shape[0]), np.empty(n_out), np.empty(max(s.n_consts, 1))
     cdef double[::1] dv = dx
     cdef double[::1] ov = out
+    cdef double[::1] cv = consts
     cdef double trig[2 * EXO_MAX_ANGLES]
     with nogil:
         reference_eval(&rr, t, ref)
         trig_at(&s, &state[0], trig)
-        s.f(t, &state[0], p, dist_on, trig, ref, dp, &dv[0], &ov[0])
+        s.consts(p, &cv[0])
+        s.f(t, &state[0], &cv[0], dist_on, trig, ref, dp, &dv[0], &ov[0])
     return dx, out
 
 
 cdef int _system(System *s, int model, int index, const void *p, int n, int n_out, int joints, double h,
                  long k_on, _Reference reference) except -1:
-    s.f = loop_pointer(model, index)
-    if s.f == NULL:
+    s.f, s.consts = loop_pointer(model, index), consts_pointer(model, index)
+    if s.f == NULL or s.consts == NULL:
         raise IndexError(f"model {model} has no closed loop {index}")
+    s.n_consts = s.consts(NULL, NULL)
     if joints > MAX_JOINTS or joints < 1 or n < 2 * joints or reference is None or reference.joints != joints:
         raise ValueError(f"{joints} joints, {n} states, a reference of as many joints: at most {MAX_JOINTS} joints")
     s.n_angles = loop_angles(model, index, s.angles)
@@ -173,12 +198,12 @@ cdef class Stepper:
             sampler.s.ref = &self.rr
         self.n, self.k, self.n_steps = x0.shape[0], 0, n_steps
         cdef int n = self.n
-        self.buf = <double *>malloc((n + work_size(n, n_out, joints) + trig_size(self.s.n_angles, joints))
-                                    * sizeof(double))
+        cdef long size = work_size(n, n_out, joints, self.s.n_consts)
+        self.buf = <double *>malloc((n + size + trig_size(self.s.n_angles, joints)) * sizeof(double))
         if self.buf == NULL:
             raise MemoryError()
         self.x, self.work = self.buf, self.buf + n
-        self.trig = self.work + work_size(n, n_out, joints)
+        self.trig = self.work + size
         for i in range(n):
             self.x[i] = x0[i]
         trig_start(&self.s, 0, self.x, self.trig, self.work)
@@ -284,8 +309,12 @@ def run_batch_chunk(int model, int ideal, int extended, raw, unsigned char[::1] 
     cdef Reference rr
     _system(&s, model, ideal, pp, n, n_out, joints, h, 0, reference)
     cdef loop_fn f_ideal = s.f
+    cdef consts_fn c_ideal = s.consts
+    cdef int n_consts = s.n_consts
     _system(&s, model, extended, pp, n, n_out, joints, h, 0, reference)
     cdef loop_fn f_ext = s.f
+    cdef consts_fn c_ext = s.consts
+    n_consts = max(n_consts, s.n_consts)
     cdef double[:, :, ::1] tv
     cdef Store st
     cdef Store *stp = NULL
@@ -298,11 +327,12 @@ def run_batch_chunk(int model, int ideal, int extended, raw, unsigned char[::1] 
     tr.joints = joints
     for i in range(joints):
         tr.q_index[i], tr.qd_index[i] = q_index[i], qd_index[i]
-    cdef double *work = <double *>malloc((work_size(n, n_out, joints) + trig_size(s.n_angles, joints) + n_steps // decimate + 1)
+    cdef long wsize = work_size(n, n_out, joints, n_consts)
+    cdef double *work = <double *>malloc((wsize + trig_size(s.n_angles, joints) + n_steps // decimate + 1)
                                          * sizeof(double))
     if work == NULL:
         raise MemoryError()
-    cdef double *trig = work + work_size(n, n_out, joints)
+    cdef double *trig = work + wsize
     cdef double *tbuf = trig + trig_size(s.n_angles, joints)
     cdef Py_ssize_t r
     cdef long k
@@ -310,6 +340,7 @@ def run_batch_chunk(int model, int ideal, int extended, raw, unsigned char[::1] 
         for r in range(start, stop):
             s.p, s.k_on = pp + r * size, k_on[r]
             s.f = f_ext if use_extended[r] else f_ideal
+            s.consts = c_ext if use_extended[r] else c_ideal
             if stp != NULL:
                 st.decimate, st.count, st.t, st.x, st.y, st.log = decimate, 0, tbuf, &tv[r, 0, 0], NULL, NULL
             memset(&met[r, 0], 0, 6 * joints * sizeof(double))

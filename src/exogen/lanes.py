@@ -66,15 +66,16 @@ def module() -> types.ModuleType:
 
 
 def native_info() -> dict:
-    """Which lane target this process runs: {"lanes", "width", "built", "runnable", "forced", "cpu"}.
+    """Which lane target this process runs: {"lanes", "width", "built", "runnable", "forced", "cpu", "scalar"}.
 
     built: the targets this build compiled; runnable: those the CPU supports; cpu: its x86 features
-    that the targets use, as __builtin_cpu_supports reports them.
+    that the targets use, as __builtin_cpu_supports reports them; scalar: the copy of the scalar core
+    (simulate, Stepper, the scalar batch) this CPU runs (exogen._native.scalar_copy).
     """
-    from . import _cpu
+    from . import _cpu, _native
     forced = os.environ.get(ENV) or None
     target, mod = _chosen(forced)
     features = sorted({f for t in TARGETS.values() for f in t})
     return {"lanes": target, "width": int(mod.LANES), "built": list(_cpu.BUILT),
             "runnable": runnable(_cpu.BUILT, _cpu.supports), "forced": forced,
-            "cpu": [f for f in features if _cpu.supports(f)]}
+            "cpu": [f for f in features if _cpu.supports(f)], "scalar": _native.scalar_copy()}

@@ -104,7 +104,10 @@ def config_header(sc, kind, lay, identifier, guid, noise_rows):
     lines += [f'#define EXO_CAUSALITY "{lay.causality}"',
               "#define EXO_START {" + ", ".join(_c_double(x) for x in lay.start) + "}"]
     if kind != "controller":
-        lines += [f'#include "{name}_kernels.h"', f"#define EXO_LOOP {loop}", f"#define EXO_LOOP_X {loop}_x"]
+        lines += [f'#include "{name}_kernels.h"', f"#define EXO_LOOP {loop}", f"#define EXO_LOOP_X {loop}_x",
+                  f"#define EXO_LOOP_CONSTS_FN {loop}_constants", f"#define EXO_LOOP_X_CONSTS_FN {loop}_x_constants",
+                  f"#define EXO_LOOP_CONSTANTS {loop.upper()}_CONSTANTS",
+                  f"#define EXO_LOOP_X_CONSTANTS {loop.upper()}_X_CONSTANTS"]
     return "\n".join(lines + _config_controller(sc, kind) + ["#endif", ""])
 
 

@@ -27,7 +27,13 @@
 
 #define EXO_HAS_PLANT (EXO_KIND != EXO_KIND_CONTROLLER)
 #define EXO_HAS_CTRL (EXO_KIND != EXO_KIND_PLANT)
-#define EXO_WORK (5 * EXO_N_STATE + EXO_N_OUT + 11 * EXO_J)
+#if EXO_HAS_PLANT
+/* the closed loops' constants (generated NAME_LOOP_CONSTANTS), the larger of the two kernels' */
+#define EXO_N_CONSTS (EXO_LOOP_CONSTANTS > EXO_LOOP_X_CONSTANTS ? EXO_LOOP_CONSTANTS : EXO_LOOP_X_CONSTANTS)
+#else
+#define EXO_N_CONSTS 0
+#endif
+#define EXO_WORK (5 * EXO_N_STATE + EXO_N_OUT + 11 * EXO_J + EXO_N_CONSTS)
 
 enum { ST_INSTANTIATED, ST_INIT, ST_STEP, ST_TERMINATED, ST_ERROR };
 
@@ -186,13 +192,16 @@ static int fmu_check_params(exo_fmu *m)
 }
 
 #if EXO_HAS_PLANT
-/* The extended closed loop when the record has friction or a finite actuator limit (exogen.params.extended). */
-static exo_loop_fn fmu_kernel(const exo_params *p)
+/* The extended closed loop when the record has friction or a finite actuator limit (exogen.params.extended),
+ * and its constants. */
+static void fmu_kernel(exo_system *s, const exo_params *p)
 {
     int ext = 0;
     for (int i = 0; i < EXO_J; ++i)
         ext |= p->friction_b[i] != 0 || p->friction_fc[i] != 0 || isfinite(p->tau_max[i]);
-    return ext ? EXO_LOOP_X : EXO_LOOP;
+    s->f = ext ? EXO_LOOP_X : EXO_LOOP;
+    s->consts = ext ? EXO_LOOP_X_CONSTS_FN : EXO_LOOP_CONSTS_FN;
+    s->n_consts = s->consts(NULL, NULL);
 }
 #endif
 
@@ -204,7 +213,7 @@ static int fmu_apply(exo_fmu *m)
     if (fmu_check_params(m))
         return 1;
 #if EXO_HAS_PLANT
-    m->sys.f = fmu_kernel(&m->r.rec);
+    fmu_kernel(&m->sys, &m->r.rec);
     exo_trig_start(&m->sys, m->k, m->x, m->trig, m->work);
 #endif
 #if EXO_HAS_CTRL
@@ -262,7 +271,7 @@ static int fmu_plant_start(exo_fmu *m)
 {
     exo_system *s = &m->sys;
     const double h = m->r.v[EXO_VR_H];
-    s->f = fmu_kernel(&m->r.rec);
+    fmu_kernel(s, &m->r.rec);
     s->ref = &m->ref;
     s->p = &m->r.rec;
     s->n = EXO_N_STATE;

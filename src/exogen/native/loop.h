@@ -33,6 +33,9 @@
 /* The kernel ABI of generated/NAME_kernels.h and the controllers' shims (generated/exo_models.pxi). */
 typedef void (*exo_loop_fn)(double t, const double *state, const void *params, int dist_on, const double *trig,
                             const double *ref, const double *qdel, double *dx, double *out);
+/* A closed loop's constants (generated NAME_LOOP_constants): its parameter-only values from the record into
+ * c, which the kernel reads as its params; returns their count (c NULL: the count only). */
+typedef int (*exo_consts_fn)(const void *params, double *c);
 typedef int (*exo_ctrl_step_fn)(void *c, const void *p, const double *q, const double *w, const double *qd,
                                 const double *qdd, const double *qddd, double *tau);
 typedef int (*exo_ctrl_log_fn)(const void *c, double *out);
@@ -62,11 +65,14 @@ typedef struct {
 } exo_sampler;
 
 /* One closed loop of one model: its kernel, its reference, its parameters. The kernel's trig input: sin
- * and cos of each angle state angles[j]; its ref input: the reference (reference.h). */
+ * and cos of each angle state angles[j]; its ref input: the reference (reference.h); its params: the
+ * constants of the record p (consts, into the work buffer by exo_trig_start: exo_consts_at). */
 typedef struct {
     exo_loop_fn f;
+    exo_consts_fn consts;
     const exo_reference *ref;    /* q_d, qdot_d, qddot_d of the kernels' ref input */
-    const void *p;
+    const void *p;               /* the parameter record */
+    int n_consts;                /* consts(NULL, NULL) */
     int n, n_out;                /* state entries, recorded outputs */
     int n_angles, angles[EXO_MAX_ANGLES];
     double h;
@@ -90,10 +96,16 @@ typedef struct {
 } exo_track;
 
 /* The work buffer of exo_advance: k1, outputs, k2, k3, k4, stage state, qdel, then the reference
- * [at t | at t + h/2 | at t + h], 3 joints each (exo_ref_at). */
-static inline long exo_work_size(int n, int n_out, int joints)
+ * [at t | at t + h/2 | at t + h], 3 joints each (exo_ref_at), then the kernel's constants (exo_consts_at). */
+static inline long exo_work_size(int n, int n_out, int joints, int n_consts)
 {
-    return 5L * n + n_out + 11L * joints;
+    return 5L * n + n_out + 11L * joints + n_consts;
+}
+
+/* The kernel's constants in the work buffer (exo_trig_start computes them from the record). */
+static inline double *exo_consts_at(const exo_system *s, double *work)
+{
+    return work + 5 * s->n + s->n_out + 11 * s->ref->joints;
 }
 
 /* The reference slots of the work buffer: at t, then t + h/2, then t + h. */
@@ -151,11 +163,13 @@ static inline void exo_refresh(const exo_system *s, double t, const double *x, d
         exo_sine_at(s, t, trig, ref);
 }
 
-/* A run's trig buffer and reference at step k and state x (before its first step, and after x is
- * changed from outside): exo_refresh, a sine's rotations by h/2 and h, any other kind by its evaluator. */
+/* A run's constants, trig buffer and reference at step k and state x (before its first step, and after x
+ * or the record is changed from outside): the kernel's constants, exo_refresh, a sine's rotations by h/2
+ * and h, any other kind by its evaluator. */
 EXO_HOT static inline void exo_trig_start(const exo_system *s, long k, const double *x, double *trig, double *work)
 {
     const double t = (double)k * s->h;
+    s->consts(s->p, exo_consts_at(s, work));
     exo_refresh(s, t, x, trig, exo_ref_at(s, work));
     if (s->ref->kind != EXO_REF_SINE) {
         exo_reference_eval(s->ref, t, exo_ref_at(s, work));
@@ -230,22 +244,22 @@ static inline int exo_rk4_step(const exo_system *s, long k, double *x, double *w
     double *k1 = work, *k2 = work + n + s->n_out, *k3 = k2 + n, *k4 = k3 + n, *xs = k4 + n, *qdel = xs + n;
     double *trig_half = trig + m, *trig_end = trig_half + m;
     double *ref = exo_ref_at(s, work), *ref_half = ref + R, *ref_end = ref_half + R;
-    const double *angles0 = trig;
+    const double *angles0 = trig, *c = exo_consts_at(s, work);
     const double h = s->h, half = 0.5 * s->h, t = (double)k * s->h;
     const int on = k >= s->k_on;
     if (k % EXO_REFRESH == 0)
         exo_refresh(s, t, x, trig, ref);
-    s->f(t, x, s->p, on, trig, ref, exo_qdel(s, k, t, qdel), k1, outputs ? work + n : NULL);
+    s->f(t, x, c, on, trig, ref, exo_qdel(s, k, t, qdel), k1, outputs ? work + n : NULL);
     exo_reference_stages(s, t, trig, ref_half, ref_end);
     exo_stage(n, x, half, k1, xs);
     exo_sincos_from(1, A, s->angles, x, xs, angles0, trig_half);
-    s->f(t + half, xs, s->p, on, trig_half, ref_half, exo_qdel(s, k, t + half, qdel), k2, NULL);
+    s->f(t + half, xs, c, on, trig_half, ref_half, exo_qdel(s, k, t + half, qdel), k2, NULL);
     exo_stage(n, x, half, k2, xs);
     exo_sincos_from(1, A, s->angles, x, xs, angles0, trig_half);
-    s->f(t + half, xs, s->p, on, trig_half, ref_half, exo_qdel(s, k, t + half, qdel), k3, NULL);
+    s->f(t + half, xs, c, on, trig_half, ref_half, exo_qdel(s, k, t + half, qdel), k3, NULL);
     exo_stage(n, x, h, k3, xs);
     exo_sincos_from(1, A, s->angles, x, xs, angles0, trig_end);
-    s->f(t + h, xs, s->p, on, trig_end, ref_end, exo_qdel(s, k, t + h, qdel), k4, NULL);
+    s->f(t + h, xs, c, on, trig_end, ref_end, exo_qdel(s, k, t + h, qdel), k4, NULL);
     const int finite = exo_combine(n, h, k1, k2, k3, k4, x, xs);
     if ((k + 1) % EXO_REFRESH != 0)
         exo_sincos_from(1, A, s->angles, xs, x, angles0, trig_end);
@@ -261,7 +275,7 @@ EXO_HOT static inline void exo_record_outputs(const exo_system *s, long k, const
     const double t = (double)k * s->h;
     if (k % EXO_REFRESH == 0)
         exo_refresh(s, t, x, trig, exo_ref_at(s, work));
-    s->f(t, x, s->p, k >= s->k_on, trig, exo_ref_at(s, work), exo_qdel(s, k, t, work + 5 * s->n + s->n_out), work,
+    s->f(t, x, exo_consts_at(s, work), k >= s->k_on, trig, exo_ref_at(s, work), exo_qdel(s, k, t, work + 5 * s->n + s->n_out), work,
          work + s->n);
 }
 

@@ -28,8 +28,10 @@ cdef extern from "native/loop.h" nogil:
         long faults
     ctypedef struct System "exo_system":
         loop_fn f
+        consts_fn consts
         const Reference *ref
         const void *p
+        int n_consts
         int n
         int n_out
         int n_angles
@@ -52,7 +54,7 @@ cdef extern from "native/loop.h" nogil:
         double e[EXO_MAX_JOINTS]
         double prev[EXO_MAX_JOINTS]
         double *met
-    long work_size "exo_work_size"(int n, int n_out, int joints)
+    long work_size "exo_work_size"(int n, int n_out, int joints, int n_consts)
     long trig_size "exo_trig_size"(int n_angles, int joints)
     void trig_at "exo_trig_at"(const System *s, const double *x, double *trig)
     void trig_start "exo_trig_start"(const System *s, long k, const double *x, double *trig, double *work)
