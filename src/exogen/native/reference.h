@@ -11,6 +11,11 @@
 
 #include <math.h>
 
+/* exogen._native compiles EXO_HOT functions once per x86-64 level (loop.h); empty, plain C99. */
+#ifndef EXO_HOT
+#define EXO_HOT
+#endif
+
 enum { EXO_REF_SINE = 0, EXO_REF_FOURIER = 1, EXO_REF_TABLE = 2 };
 
 typedef struct {
@@ -131,6 +136,14 @@ static inline void exo_reference_eval(const exo_reference *r, double t, double *
         exo_reference_table(r, t, ref);
     else
         exo_reference_sine(r, t, ref);
+}
+
+/* ref[3 J i ..] at t[i], i < n: the evaluator in the copy of the run loop (EXO_HOT), so that its values
+ * equal the loop's bit for bit. */
+EXO_HOT static inline void exo_reference_eval_at(const exo_reference *r, long n, const double *t, double *ref)
+{
+    for (long i = 0; i < n; ++i)
+        exo_reference_eval(r, t[i], ref + 3 * r->joints * i);
 }
 
 #endif

@@ -23,6 +23,7 @@ cdef extern from "native/reference.h" nogil:
         const double *coef
         int periodic
     void reference_eval "exo_reference_eval"(const Reference *r, double t, double *ref)
+    void reference_eval_at "exo_reference_eval_at"(const Reference *r, long n, const double *t, double *ref)
 
 
 cdef inline Reference ref_bound(Reference r, const Py_ssize_t *fields, const unsigned char *record) noexcept nogil:
@@ -84,9 +85,9 @@ cdef class _Reference:
             raise ValueError("reference: the record is too short")
         out = np.empty((t.shape[0], 3 * self.joints))
         cdef double[:, ::1] ov = out
-        cdef Py_ssize_t i
         cdef Reference r = self.bound(&rec[0])
+        if t.shape[0] == 0:
+            return out
         with nogil:
-            for i in range(t.shape[0]):
-                reference_eval(&r, t[i], &ov[i, 0])
+            reference_eval_at(&r, t.shape[0], &t[0], &ov[0, 0])
         return out
