@@ -15,16 +15,17 @@
 void exo2_lagrangian_M(const double * in, const void * params, double * out)
 {
    const exo2_params *p = (const exo2_params *)params;
-   const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
-   const double plant_l1 = p->plant.l[0];
+   const double plant_I1 = p->plant.I[0];
    const double plant_d1 = p->plant.d[0], plant_d2 = p->plant.d[1];
-   const double plant_I1 = p->plant.I[0], plant_I2 = p->plant.I[1];
+   const double plant_l1 = p->plant.l[0];
+   const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
    const double q2 = in[1];
    const double cos_q2 = cos(q2);
    const double x0 = cos_q2*plant_d2*plant_l1*plant_m2;
+   const double plant_I2 = p->plant.I[1];
    const double x1 = plant_I2 + plant_m2*(plant_d2*plant_d2);
-   const double x2 = -x0 - x1;
    out[0] = plant_I1 + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + 2*x0 + x1;
+   const double x2 = -x0 - x1;
    out[1] = x2;
    out[2] = x2;
    out[3] = x1;
@@ -37,10 +38,10 @@ void exo2_lagrangian_M(const double * in, const void * params, double * out)
 void exo2_lagrangian_c(const double * in, const void * params, double * out)
 {
    const exo2_params *p = (const exo2_params *)params;
+   const double plant_d2 = p->plant.d[1];
    const double plant_l1 = p->plant.l[0];
    const double plant_m2 = p->plant.m[1];
-   const double plant_d2 = p->plant.d[1];
-   const double qdot1 = in[1], q2 = in[2], qdot2 = in[3];
+   const double qdot1 = in[1], qdot2 = in[3], q2 = in[2];
    const double sin_q2 = sin(q2);
    const double x0 = plant_d2*plant_l1*plant_m2*sin_q2;
    out[0] = plant_d2*plant_l1*plant_m2*sin_q2*(qdot2*qdot2) - 2*qdot1*qdot2*x0;
@@ -54,14 +55,16 @@ void exo2_lagrangian_c(const double * in, const void * params, double * out)
 void exo2_lagrangian_G(const double * in, const void * params, double * out)
 {
    const exo2_params *p = (const exo2_params *)params;
-   const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
+   const double plant_d1 = p->plant.d[0];
    const double plant_l1 = p->plant.l[0];
-   const double plant_d1 = p->plant.d[0], plant_d2 = p->plant.d[1];
+   const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
    const double plant_g = p->plant.g;
-   const double q1 = in[0], q2 = in[1];
+   const double q1 = in[0];
    const double sin_q1 = sin(q1);
-   const double sin_q1_m_q2 = sin(q1 - q2);
    const double x0 = plant_g*sin_q1;
+   const double plant_d2 = p->plant.d[1];
+   const double q2 = in[1];
+   const double sin_q1_m_q2 = sin(q1 - q2);
    const double x1 = plant_d2*plant_g*plant_m2*sin_q1_m_q2;
    out[0] = plant_d1*plant_m1*x0 + plant_l1*plant_m2*x0 + x1;
    out[1] = -x1;
@@ -74,16 +77,18 @@ void exo2_lagrangian_G(const double * in, const void * params, double * out)
 void exo2_lagrangian_J(const double * in, const void * params, double * out)
 {
    const exo2_params *p = (const exo2_params *)params;
-   const double plant_l1 = p->plant.l[0], plant_l2 = p->plant.l[1];
-   const double q1 = in[0], q2 = in[1];
-   const double sin_q1 = sin(q1);
+   const double plant_l1 = p->plant.l[0];
+   const double q1 = in[0];
    const double cos_q1 = cos(q1);
-   const double sin_q1_m_q2 = sin(q1 - q2);
+   const double plant_l2 = p->plant.l[1];
+   const double q2 = in[1];
    const double cos_q1_m_q2 = cos(q1 - q2);
    const double x0 = cos_q1_m_q2*plant_l2;
-   const double x1 = plant_l2*sin_q1_m_q2;
    out[0] = cos_q1*plant_l1 + x0;
    out[1] = -x0;
+   const double sin_q1 = sin(q1);
+   const double sin_q1_m_q2 = sin(q1 - q2);
+   const double x1 = plant_l2*sin_q1_m_q2;
    out[2] = plant_l1*sin_q1 + x1;
    out[3] = -x1;
 }
@@ -96,12 +101,13 @@ void exo2_lagrangian_foot(const double * in, const void * params, double * out)
 {
    const exo2_params *p = (const exo2_params *)params;
    const double plant_l1 = p->plant.l[0], plant_l2 = p->plant.l[1];
-   const double q1 = in[0], q2 = in[1];
+   const double q1 = in[0];
    const double sin_q1 = sin(q1);
-   const double cos_q1 = cos(q1);
+   const double q2 = in[1];
    const double sin_q1_m_q2 = sin(q1 - q2);
-   const double cos_q1_m_q2 = cos(q1 - q2);
    out[0] = plant_l1*sin_q1 + plant_l2*sin_q1_m_q2;
+   const double cos_q1 = cos(q1);
+   const double cos_q1_m_q2 = cos(q1 - q2);
    out[1] = -cos_q1*plant_l1 - cos_q1_m_q2*plant_l2 + plant_l1 + plant_l2;
 }
 
@@ -112,34 +118,39 @@ void exo2_lagrangian_foot(const double * in, const void * params, double * out)
 void exo2_lagrangian_qddot(const double * in, const void * params, double * out)
 {
    const exo2_params *p = (const exo2_params *)params;
-   const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
+   const double plant_I1 = p->plant.I[0];
+   const double plant_d1 = p->plant.d[0];
    const double plant_l1 = p->plant.l[0];
-   const double plant_d1 = p->plant.d[0], plant_d2 = p->plant.d[1];
-   const double plant_I1 = p->plant.I[0], plant_I2 = p->plant.I[1];
-   const double plant_g = p->plant.g;
-   const double q1 = in[0], qdot1 = in[1], q2 = in[2], qdot2 = in[3], tau1 = in[4], tau2 = in[5];
-   const double sin_q1 = sin(q1);
-   const double cos_q1 = cos(q1);
-   const double sin_q2 = sin(q2);
+   const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
+   const double q2 = in[2];
    const double cos_q2 = cos(q2);
-   const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
+   const double plant_d2 = p->plant.d[1];
    const double x0 = plant_l1*plant_m2;
    const double x1 = plant_d2*x0;
    const double x2 = cos_q2*x1;
+   const double plant_I2 = p->plant.I[1];
    const double x3 = plant_I2 + plant_m2*(plant_d2*plant_d2);
-   const double x4 = plant_g*sin_q1;
-   const double x5 = plant_d2*plant_g*plant_m2*sin_q1_m_q2;
-   const double x6 = sin_q2*x1;
    const double M1_1 = plant_I1 + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + 2*x2 + x3;
-   const double M1_2 = -x2 - x3;
-   const double M2_2 = x3;
    const double M_D1 = M1_1;
    const double M_iD1 = 1.0/M_D1;
+   const double M1_2 = -x2 - x3;
    const double M_U2_1 = M1_2;
    const double M_L2_1 = M_U2_1*M_iD1;
+   const double qdot1 = in[1], qdot2 = in[3], tau1 = in[4];
+   const double sin_q2 = sin(q2);
+   const double plant_g = p->plant.g;
+   const double q1 = in[0];
+   const double sin_q1 = sin(q1);
+   const double x4 = plant_g*sin_q1;
+   const double cos_q1 = cos(q1);
+   const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
+   const double x5 = plant_d2*plant_g*plant_m2*sin_q1_m_q2;
+   const double x6 = sin_q2*x1;
+   const double M_y0_1 = -plant_d1*plant_m1*x4 + 2*plant_d2*plant_l1*plant_m2*qdot1*qdot2*sin_q2 + tau1 - x0*x4 - x5 - x6*qdot2*qdot2;
+   const double M2_2 = x3;
    const double M_D2 = M2_2 - M_L2_1*M_U2_1;
    const double M_iD2 = 1.0/M_D2;
-   const double M_y0_1 = -plant_d1*plant_m1*x4 + 2*plant_d2*plant_l1*plant_m2*qdot1*qdot2*sin_q2 + tau1 - x0*x4 - x5 - x6*qdot2*qdot2;
+   const double tau2 = in[5];
    const double M_y0_2 = -M_L2_1*M_y0_1 + tau2 + x5 - x6*qdot1*qdot1;
    const double M_x0_2 = M_iD2*M_y0_2;
    const double M_x0_1 = -M_L2_1*M_x0_2 + M_iD1*M_y0_1;
@@ -154,52 +165,80 @@ void exo2_lagrangian_qddot(const double * in, const void * params, double * out)
 void exo2_lagrangian_linearize(const double * in, const void * params, double * out)
 {
    const exo2_params *p = (const exo2_params *)params;
-   const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
+   out[0] = 0;
+   out[1] = 1;
+   out[2] = 0;
+   out[3] = 0;
+   const double plant_I1 = p->plant.I[0];
+   const double plant_d1 = p->plant.d[0];
    const double plant_l1 = p->plant.l[0];
-   const double plant_d1 = p->plant.d[0], plant_d2 = p->plant.d[1];
-   const double plant_I1 = p->plant.I[0], plant_I2 = p->plant.I[1];
-   const double plant_g = p->plant.g;
-   const double friction_eps = p->friction_eps;
-   const double friction_b1 = p->friction_b[0], friction_b2 = p->friction_b[1];
-   const double friction_fc1 = p->friction_fc[0], friction_fc2 = p->friction_fc[1];
-   const double q1 = in[0], qdot1 = in[1], q2 = in[2], qdot2 = in[3], tau1 = in[4], tau2 = in[5];
-   const double sin_q1 = sin(q1);
-   const double cos_q1 = cos(q1);
-   const double sin_q2 = sin(q2);
+   const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
+   const double q2 = in[2];
    const double cos_q2 = cos(q2);
-   const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-   const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
+   const double plant_d2 = p->plant.d[1];
    const double x0 = plant_l1*plant_m2;
    const double x1 = plant_d2*x0;
    const double x2 = cos_q2*x1;
    const double x3 = 2*x2;
+   const double plant_I2 = p->plant.I[1];
    const double x4 = plant_I2 + plant_m2*(plant_d2*plant_d2);
-   const double x5 = plant_g*sin_q1;
+   const double M1_1 = plant_I1 + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + x3 + x4;
+   const double M_D1 = M1_1;
+   const double M_iD1 = 1.0/M_D1;
+   const double M1_2 = -x2 - x4;
+   const double M_U2_1 = M1_2;
+   const double M_L2_1 = M_U2_1*M_iD1;
    const double x6 = plant_d1*plant_m1;
+   const double plant_g = p->plant.g;
+   const double q1 = in[0];
+   const double cos_q1 = cos(q1);
+   const double x17 = cos_q1*plant_g;
+   const double sin_q1 = sin(q1);
+   const double sin_q2 = sin(q2);
+   const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double x7 = plant_d2*plant_g*plant_m2;
-   const double x8 = sin_q1_m_q2*x7;
-   const double x9 = qdot2*qdot2;
-   const double x10 = sin_q2*x1;
+   const double x18 = cos_q1_m_q2*x7;
+   const double M_y1_1 = -x0*x17 - x17*x6 - x18;
+   const double M2_2 = x4;
+   const double M_D2 = M2_2 - M_L2_1*M_U2_1;
+   const double M_iD2 = 1.0/M_D2;
+   const double M_y1_2 = -M_L2_1*M_y1_1 + x18;
+   const double M_x1_2 = M_iD2*M_y1_2;
+   const double M_x1_1 = -M_L2_1*M_x1_2 + M_iD1*M_y1_1;
+   out[4] = M_x1_1;
+   const double friction_b1 = p->friction_b[0];
+   const double friction_fc1 = p->friction_fc[0];
    const double x11 = friction_fc1 == 0;
+   const double friction_eps = p->friction_eps;
    const double x12 = 1.0/friction_eps;
+   const double qdot1 = in[1];
    const double x13 = tanh(qdot1*x12);
+   const double qdot2 = in[3];
+   const double x10 = sin_q2*x1;
+   const double x19 = 2*x10;
+   const double x20 = -qdot2*x19;
+   const double M_y2_1 = -friction_b1 - x20 - ((x11) ? (
+      0
+   )
+   : (
+      friction_fc1*x12*(1 - (x13*x13))
+   ));
+   const double x21 = qdot1*x19;
+   const double M_y2_2 = -M_L2_1*M_y2_1 - x21;
+   const double M_x2_2 = M_iD2*M_y2_2;
+   const double M_x2_1 = -M_L2_1*M_x2_2 + M_iD1*M_y2_1;
+   out[5] = M_x2_1;
+   const double x9 = qdot2*qdot2;
+   const double friction_b2 = p->friction_b[1];
+   const double friction_fc2 = p->friction_fc[1];
+   const double tau2 = in[5];
+   const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
+   const double x8 = sin_q1_m_q2*x7;
    const double x14 = qdot1*qdot1;
    const double x15 = friction_fc2 == 0;
    const double x16 = tanh(qdot2*x12);
-   const double x17 = cos_q1*plant_g;
-   const double x18 = cos_q1_m_q2*x7;
-   const double x19 = 2*x10;
-   const double x20 = -qdot2*x19;
-   const double x21 = qdot1*x19;
-   const double M1_1 = plant_I1 + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + x3 + x4;
-   const double M1_2 = -x2 - x4;
-   const double M2_2 = x4;
-   const double M_D1 = M1_1;
-   const double M_iD1 = 1.0/M_D1;
-   const double M_U2_1 = M1_2;
-   const double M_L2_1 = M_U2_1*M_iD1;
-   const double M_D2 = M2_2 - M_L2_1*M_U2_1;
-   const double M_iD2 = 1.0/M_D2;
+   const double tau1 = in[4];
+   const double x5 = plant_g*sin_q1;
    const double M_y0_1 = -friction_b1*qdot1 + 2*plant_d2*plant_l1*plant_m2*qdot1*qdot2*sin_q2 + tau1 - x0*x5 - x10*x9 - x5*x6 - x8 - ((x11) ? (
       0
    )
@@ -215,23 +254,11 @@ void exo2_lagrangian_linearize(const double * in, const void * params, double * 
    const double M_x0_2 = M_iD2*M_y0_2;
    const double M_x0_1 = -M_L2_1*M_x0_2 + M_iD1*M_y0_1;
    const double x22 = M_x0_1*x10;
-   const double M_y1_1 = -x0*x17 - x17*x6 - x18;
-   const double M_y1_2 = -M_L2_1*M_y1_1 + x18;
-   const double M_x1_2 = M_iD2*M_y1_2;
-   const double M_x1_1 = -M_L2_1*M_x1_2 + M_iD1*M_y1_1;
-   const double M_y2_1 = -friction_b1 - x20 - ((x11) ? (
-      0
-   )
-   : (
-      friction_fc1*x12*(1 - (x13*x13))
-   ));
-   const double M_y2_2 = -M_L2_1*M_y2_1 - x21;
-   const double M_x2_2 = M_iD2*M_y2_2;
-   const double M_x2_1 = -M_L2_1*M_x2_2 + M_iD1*M_y2_1;
    const double M_y3_1 = -M_x0_2*x10 + qdot1*qdot2*x3 + x18 - x2*x9 + 2*x22;
    const double M_y3_2 = -M_L2_1*M_y3_1 - x14*x2 - x18 - x22;
    const double M_x3_2 = M_iD2*M_y3_2;
    const double M_x3_1 = -M_L2_1*M_x3_2 + M_iD1*M_y3_1;
+   out[6] = M_x3_1;
    const double M_y4_1 = x20 + x21;
    const double M_y4_2 = -M_L2_1*M_y4_1 - friction_b2 - ((x15) ? (
       0
@@ -241,20 +268,6 @@ void exo2_lagrangian_linearize(const double * in, const void * params, double * 
    ));
    const double M_x4_2 = M_iD2*M_y4_2;
    const double M_x4_1 = -M_L2_1*M_x4_2 + M_iD1*M_y4_1;
-   const double M_y5_1 = 1;
-   const double M_y5_2 = -M_L2_1*M_y5_1;
-   const double M_x5_2 = M_iD2*M_y5_2;
-   const double M_x5_1 = -M_L2_1*M_x5_2 + M_iD1*M_y5_1;
-   const double M_y6_2 = 1;
-   const double M_x6_2 = M_iD2*M_y6_2;
-   const double M_x6_1 = -M_L2_1*M_x6_2;
-   out[0] = 0;
-   out[1] = 1;
-   out[2] = 0;
-   out[3] = 0;
-   out[4] = M_x1_1;
-   out[5] = M_x2_1;
-   out[6] = M_x3_1;
    out[7] = M_x4_1;
    out[8] = 0;
    out[9] = 0;
@@ -266,7 +279,14 @@ void exo2_lagrangian_linearize(const double * in, const void * params, double * 
    out[15] = M_x4_2;
    out[16] = 0;
    out[17] = 0;
+   const double M_y5_1 = 1;
+   const double M_y5_2 = -M_L2_1*M_y5_1;
+   const double M_x5_2 = M_iD2*M_y5_2;
+   const double M_x5_1 = -M_L2_1*M_x5_2 + M_iD1*M_y5_1;
    out[18] = M_x5_1;
+   const double M_y6_2 = 1;
+   const double M_x6_2 = M_iD2*M_y6_2;
+   const double M_x6_1 = -M_L2_1*M_x6_2;
    out[19] = M_x6_1;
    out[20] = 0;
    out[21] = 0;
@@ -281,37 +301,44 @@ void exo2_lagrangian_linearize(const double * in, const void * params, double * 
 void exo2_lagrangian_tau_d_jacobian(const double * in, const void * params, double * out)
 {
    const exo2_params *p = (const exo2_params *)params;
-   const double plant_l1 = p->plant.l[0], plant_l2 = p->plant.l[1];
-   const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
-   const double r11 = p->r[0][0], r12 = p->r[0][1], r21 = p->r[1][0], r22 = p->r[1][1];
-   const double q1 = in[0], qdot1 = in[1], q2 = in[2], qdot2 = in[3];
-   const double sin_q1 = sin(q1);
+   const double plant_l1 = p->plant.l[0];
+   const double q1 = in[0];
    const double cos_q1 = cos(q1);
-   const double sin_q1_m_q2 = sin(q1 - q2);
+   const double plant_l2 = p->plant.l[1];
+   const double q2 = in[2];
    const double cos_q1_m_q2 = cos(q1 - q2);
    const double x0 = cos_q1_m_q2*plant_l2;
    const double x1 = cos_q1*plant_l1 + x0;
+   const double k11 = p->k[0][0];
    const double x2 = k11*x1;
+   const double sin_q1 = sin(q1);
+   const double sin_q1_m_q2 = sin(q1 - q2);
    const double x3 = plant_l2*sin_q1_m_q2;
    const double x4 = plant_l1*sin_q1 + x3;
+   const double k12 = p->k[0][1];
    const double x5 = k12*x4;
+   const double k22 = p->k[1][1];
+   const double qdot1 = in[1], qdot2 = in[3];
+   const double r12 = p->r[0][1], r22 = p->r[1][1];
    const double x6 = k12*(q1 - qdot1*r12) + k22*(q2 - qdot2*r22);
+   const double k21 = p->k[1][0];
+   const double r11 = p->r[0][0], r21 = p->r[1][0];
    const double x7 = k11*(q1 - qdot1*r11) + k21*(q2 - qdot2*r21);
+   out[0] = x1*x6 + x2 - x4*x7 + x5;
+   out[1] = -r11*x2 - r12*x5;
    const double x8 = k21*x1;
    const double x9 = k22*x4;
    const double x10 = x3*x7;
    const double x11 = x0*x6;
    const double x12 = x10 - x11;
-   const double x13 = k11*x0;
-   const double x14 = k12*x3;
-   const double x15 = k21*x0;
-   const double x16 = k22*x3;
-   out[0] = x1*x6 + x2 - x4*x7 + x5;
-   out[1] = -r11*x2 - r12*x5;
    out[2] = x12 + x8 + x9;
    out[3] = -r21*x8 - r22*x9;
+   const double x13 = k11*x0;
+   const double x14 = k12*x3;
    out[4] = x10 - x11 - x13 - x14;
    out[5] = r11*x13 + r12*x14;
+   const double x15 = k21*x0;
+   const double x16 = k22*x3;
    out[6] = -x12 - x15 - x16;
    out[7] = r21*x15 + r22*x16;
 }
@@ -323,32 +350,37 @@ void exo2_lagrangian_tau_d_jacobian(const double * in, const void * params, doub
 void exo2_lagrangian_momentum_jacobian(const double * in, const void * params, double * out)
 {
    const exo2_params *p = (const exo2_params *)params;
-   const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
+   out[0] = 0;
+   const double plant_d2 = p->plant.d[1];
    const double plant_l1 = p->plant.l[0];
-   const double plant_d1 = p->plant.d[0], plant_d2 = p->plant.d[1];
-   const double plant_g = p->plant.g;
-   const double q1 = in[0], qdot1 = in[1], q2 = in[2], qdot2 = in[3], y1 = in[4], y2 = in[5];
-   const double sin_q1 = sin(q1);
-   const double cos_q1 = cos(q1);
+   const double plant_m2 = p->plant.m[1];
+   const double y2 = in[5], q2 = in[2];
    const double sin_q2 = sin(q2);
-   const double cos_q2 = cos(q2);
-   const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
+   const double y1 = in[4];
    const double x0 = plant_l1*plant_m2;
    const double x1 = plant_d2*x0;
    const double x2 = sin_q2*x1;
    const double x3 = x2*y1;
-   const double x4 = cos_q1*plant_g;
-   const double x5 = cos_q1_m_q2*plant_d2*plant_g*plant_m2;
-   const double x6 = qdot1*x2;
-   out[0] = 0;
    out[1] = plant_d2*plant_l1*plant_m2*sin_q2*y2 - 2*x3;
    out[2] = 0;
    out[3] = x3;
+   const double plant_d1 = p->plant.d[0];
+   const double plant_m1 = p->plant.m[0];
+   const double plant_g = p->plant.g;
+   const double q1 = in[0];
+   const double cos_q1 = cos(q1);
+   const double x4 = cos_q1*plant_g;
+   const double sin_q1 = sin(q1);
+   const double cos_q2 = cos(q2);
+   const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
+   const double x5 = cos_q1_m_q2*plant_d2*plant_g*plant_m2;
    out[4] = -plant_d1*plant_m1*x4 - x0*x4 - x5;
    out[5] = 0;
    out[6] = x5;
    out[7] = 0;
    out[8] = x5;
+   const double qdot2 = in[3], qdot1 = in[1];
+   const double x6 = qdot1*x2;
    out[9] = plant_d2*plant_l1*plant_m2*qdot2*sin_q2 - 2*x6;
    out[10] = qdot1*(cos_q2*plant_d2*plant_l1*plant_m2*qdot2 - cos_q2*qdot1*x1) - x5;
    out[11] = x6;
@@ -361,16 +393,17 @@ void exo2_lagrangian_momentum_jacobian(const double * in, const void * params, d
 void exo2_paper_M(const double * in, const void * params, double * out)
 {
    const exo2_params *p = (const exo2_params *)params;
-   const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
-   const double plant_l1 = p->plant.l[0];
+   const double plant_I1 = p->plant.I[0];
    const double plant_d1 = p->plant.d[0], plant_d2 = p->plant.d[1];
-   const double plant_I1 = p->plant.I[0], plant_I2 = p->plant.I[1];
+   const double plant_l1 = p->plant.l[0];
+   const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
    const double q2 = in[1];
    const double cos_q2 = cos(q2);
    const double x0 = cos_q2*plant_d2*plant_l1*plant_m2;
+   const double plant_I2 = p->plant.I[1];
    const double x1 = plant_I2 + plant_m2*(plant_d2*plant_d2);
-   const double x2 = x0 + x1;
    out[0] = plant_I1 + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + 2*x0 + x1;
+   const double x2 = x0 + x1;
    out[1] = x2;
    out[2] = x2;
    out[3] = x1;
@@ -383,10 +416,10 @@ void exo2_paper_M(const double * in, const void * params, double * out)
 void exo2_paper_c(const double * in, const void * params, double * out)
 {
    const exo2_params *p = (const exo2_params *)params;
+   const double plant_d2 = p->plant.d[1];
    const double plant_l1 = p->plant.l[0];
    const double plant_m2 = p->plant.m[1];
-   const double plant_d2 = p->plant.d[1];
-   const double qdot1 = in[1], q2 = in[2], qdot2 = in[3];
+   const double qdot1 = in[1], qdot2 = in[3], q2 = in[2];
    const double sin_q2 = sin(q2);
    const double x0 = plant_d2*plant_l1*plant_m2*sin_q2;
    out[0] = plant_d2*plant_l1*plant_m2*sin_q2*(qdot2*qdot2) - 2*qdot1*qdot2*x0;
@@ -400,14 +433,16 @@ void exo2_paper_c(const double * in, const void * params, double * out)
 void exo2_paper_G(const double * in, const void * params, double * out)
 {
    const exo2_params *p = (const exo2_params *)params;
-   const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
+   const double plant_d1 = p->plant.d[0];
    const double plant_l1 = p->plant.l[0];
-   const double plant_d1 = p->plant.d[0], plant_d2 = p->plant.d[1];
+   const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
    const double plant_g = p->plant.g;
-   const double q1 = in[0], q2 = in[1];
+   const double q1 = in[0];
    const double sin_q1 = sin(q1);
-   const double sin_q1_m_q2 = sin(q1 - q2);
    const double x0 = plant_g*sin_q1;
+   const double plant_d2 = p->plant.d[1];
+   const double q2 = in[1];
+   const double sin_q1_m_q2 = sin(q1 - q2);
    const double x1 = plant_d2*plant_g*plant_m2*sin_q1_m_q2;
    out[0] = plant_d1*plant_m1*x0 + plant_l1*plant_m2*x0 + x1;
    out[1] = x1;
@@ -420,16 +455,18 @@ void exo2_paper_G(const double * in, const void * params, double * out)
 void exo2_paper_J(const double * in, const void * params, double * out)
 {
    const exo2_params *p = (const exo2_params *)params;
-   const double plant_l1 = p->plant.l[0], plant_l2 = p->plant.l[1];
-   const double q1 = in[0], q2 = in[1];
-   const double sin_q1 = sin(q1);
+   const double plant_l1 = p->plant.l[0];
+   const double q1 = in[0];
    const double cos_q1 = cos(q1);
-   const double sin_q1_m_q2 = sin(q1 - q2);
+   const double plant_l2 = p->plant.l[1];
+   const double q2 = in[1];
    const double cos_q1_m_q2 = cos(q1 - q2);
    const double x0 = cos_q1_m_q2*plant_l2;
-   const double x1 = plant_l2*sin_q1_m_q2;
    out[0] = cos_q1*plant_l1 + x0;
    out[1] = -x0;
+   const double sin_q1 = sin(q1);
+   const double sin_q1_m_q2 = sin(q1 - q2);
+   const double x1 = plant_l2*sin_q1_m_q2;
    out[2] = plant_l1*sin_q1 + x1;
    out[3] = -x1;
 }
@@ -442,12 +479,13 @@ void exo2_paper_foot(const double * in, const void * params, double * out)
 {
    const exo2_params *p = (const exo2_params *)params;
    const double plant_l1 = p->plant.l[0], plant_l2 = p->plant.l[1];
-   const double q1 = in[0], q2 = in[1];
+   const double q1 = in[0];
    const double sin_q1 = sin(q1);
-   const double cos_q1 = cos(q1);
+   const double q2 = in[1];
    const double sin_q1_m_q2 = sin(q1 - q2);
-   const double cos_q1_m_q2 = cos(q1 - q2);
    out[0] = plant_l1*sin_q1 + plant_l2*sin_q1_m_q2;
+   const double cos_q1 = cos(q1);
+   const double cos_q1_m_q2 = cos(q1 - q2);
    out[1] = -cos_q1*plant_l1 - cos_q1_m_q2*plant_l2 + plant_l1 + plant_l2;
 }
 
@@ -458,34 +496,39 @@ void exo2_paper_foot(const double * in, const void * params, double * out)
 void exo2_paper_qddot(const double * in, const void * params, double * out)
 {
    const exo2_params *p = (const exo2_params *)params;
-   const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
+   const double plant_I1 = p->plant.I[0];
+   const double plant_d1 = p->plant.d[0];
    const double plant_l1 = p->plant.l[0];
-   const double plant_d1 = p->plant.d[0], plant_d2 = p->plant.d[1];
-   const double plant_I1 = p->plant.I[0], plant_I2 = p->plant.I[1];
-   const double plant_g = p->plant.g;
-   const double q1 = in[0], qdot1 = in[1], q2 = in[2], qdot2 = in[3], tau1 = in[4], tau2 = in[5];
-   const double sin_q1 = sin(q1);
-   const double cos_q1 = cos(q1);
-   const double sin_q2 = sin(q2);
+   const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
+   const double q2 = in[2];
    const double cos_q2 = cos(q2);
-   const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
+   const double plant_d2 = p->plant.d[1];
    const double x0 = plant_l1*plant_m2;
    const double x1 = plant_d2*x0;
    const double x2 = cos_q2*x1;
+   const double plant_I2 = p->plant.I[1];
    const double x3 = plant_I2 + plant_m2*(plant_d2*plant_d2);
-   const double x4 = plant_g*sin_q1;
-   const double x5 = plant_d2*plant_g*plant_m2*sin_q1_m_q2;
-   const double x6 = sin_q2*x1;
    const double M1_1 = plant_I1 + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + 2*x2 + x3;
-   const double M1_2 = x2 + x3;
-   const double M2_2 = x3;
    const double M_D1 = M1_1;
    const double M_iD1 = 1.0/M_D1;
+   const double M1_2 = x2 + x3;
    const double M_U2_1 = M1_2;
    const double M_L2_1 = M_U2_1*M_iD1;
+   const double qdot1 = in[1], qdot2 = in[3], tau1 = in[4];
+   const double sin_q2 = sin(q2);
+   const double plant_g = p->plant.g;
+   const double q1 = in[0];
+   const double sin_q1 = sin(q1);
+   const double x4 = plant_g*sin_q1;
+   const double cos_q1 = cos(q1);
+   const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
+   const double x5 = plant_d2*plant_g*plant_m2*sin_q1_m_q2;
+   const double x6 = sin_q2*x1;
+   const double M_y0_1 = -plant_d1*plant_m1*x4 + 2*plant_d2*plant_l1*plant_m2*qdot1*qdot2*sin_q2 + tau1 - x0*x4 - x5 - x6*qdot2*qdot2;
+   const double M2_2 = x3;
    const double M_D2 = M2_2 - M_L2_1*M_U2_1;
    const double M_iD2 = 1.0/M_D2;
-   const double M_y0_1 = -plant_d1*plant_m1*x4 + 2*plant_d2*plant_l1*plant_m2*qdot1*qdot2*sin_q2 + tau1 - x0*x4 - x5 - x6*qdot2*qdot2;
+   const double tau2 = in[5];
    const double M_y0_2 = -M_L2_1*M_y0_1 + tau2 - x5 - x6*qdot1*qdot1;
    const double M_x0_2 = M_iD2*M_y0_2;
    const double M_x0_1 = -M_L2_1*M_x0_2 + M_iD1*M_y0_1;
@@ -500,52 +543,80 @@ void exo2_paper_qddot(const double * in, const void * params, double * out)
 void exo2_paper_linearize(const double * in, const void * params, double * out)
 {
    const exo2_params *p = (const exo2_params *)params;
-   const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
+   out[0] = 0;
+   out[1] = 1;
+   out[2] = 0;
+   out[3] = 0;
+   const double plant_I1 = p->plant.I[0];
+   const double plant_d1 = p->plant.d[0];
    const double plant_l1 = p->plant.l[0];
-   const double plant_d1 = p->plant.d[0], plant_d2 = p->plant.d[1];
-   const double plant_I1 = p->plant.I[0], plant_I2 = p->plant.I[1];
-   const double plant_g = p->plant.g;
-   const double friction_eps = p->friction_eps;
-   const double friction_b1 = p->friction_b[0], friction_b2 = p->friction_b[1];
-   const double friction_fc1 = p->friction_fc[0], friction_fc2 = p->friction_fc[1];
-   const double q1 = in[0], qdot1 = in[1], q2 = in[2], qdot2 = in[3], tau1 = in[4], tau2 = in[5];
-   const double sin_q1 = sin(q1);
-   const double cos_q1 = cos(q1);
-   const double sin_q2 = sin(q2);
+   const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
+   const double q2 = in[2];
    const double cos_q2 = cos(q2);
-   const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-   const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
+   const double plant_d2 = p->plant.d[1];
    const double x0 = plant_l1*plant_m2;
    const double x1 = plant_d2*x0;
    const double x2 = cos_q2*x1;
    const double x3 = 2*x2;
+   const double plant_I2 = p->plant.I[1];
    const double x4 = plant_I2 + plant_m2*(plant_d2*plant_d2);
-   const double x5 = plant_g*sin_q1;
+   const double M1_1 = plant_I1 + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + x3 + x4;
+   const double M_D1 = M1_1;
+   const double M_iD1 = 1.0/M_D1;
+   const double M1_2 = x2 + x4;
+   const double M_U2_1 = M1_2;
+   const double M_L2_1 = M_U2_1*M_iD1;
    const double x6 = plant_d1*plant_m1;
+   const double plant_g = p->plant.g;
+   const double q1 = in[0];
+   const double cos_q1 = cos(q1);
+   const double x17 = cos_q1*plant_g;
+   const double sin_q1 = sin(q1);
+   const double sin_q2 = sin(q2);
+   const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double x7 = plant_d2*plant_g*plant_m2;
-   const double x8 = sin_q1_m_q2*x7;
-   const double x9 = qdot2*qdot2;
-   const double x10 = sin_q2*x1;
+   const double x18 = cos_q1_m_q2*x7;
+   const double M_y1_1 = -x0*x17 - x17*x6 - x18;
+   const double M2_2 = x4;
+   const double M_D2 = M2_2 - M_L2_1*M_U2_1;
+   const double M_iD2 = 1.0/M_D2;
+   const double M_y1_2 = -M_L2_1*M_y1_1 - x18;
+   const double M_x1_2 = M_iD2*M_y1_2;
+   const double M_x1_1 = -M_L2_1*M_x1_2 + M_iD1*M_y1_1;
+   out[4] = M_x1_1;
+   const double friction_b1 = p->friction_b[0];
+   const double friction_fc1 = p->friction_fc[0];
    const double x11 = friction_fc1 == 0;
+   const double friction_eps = p->friction_eps;
    const double x12 = 1.0/friction_eps;
+   const double qdot1 = in[1];
    const double x13 = tanh(qdot1*x12);
+   const double qdot2 = in[3];
+   const double x10 = sin_q2*x1;
+   const double x19 = 2*x10;
+   const double x20 = -qdot2*x19;
+   const double M_y2_1 = -friction_b1 - x20 - ((x11) ? (
+      0
+   )
+   : (
+      friction_fc1*x12*(1 - (x13*x13))
+   ));
+   const double x21 = qdot1*x19;
+   const double M_y2_2 = -M_L2_1*M_y2_1 - x21;
+   const double M_x2_2 = M_iD2*M_y2_2;
+   const double M_x2_1 = -M_L2_1*M_x2_2 + M_iD1*M_y2_1;
+   out[5] = M_x2_1;
+   const double x9 = qdot2*qdot2;
+   const double friction_b2 = p->friction_b[1];
+   const double friction_fc2 = p->friction_fc[1];
+   const double tau2 = in[5];
+   const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
+   const double x8 = sin_q1_m_q2*x7;
    const double x14 = qdot1*qdot1;
    const double x15 = friction_fc2 == 0;
    const double x16 = tanh(qdot2*x12);
-   const double x17 = cos_q1*plant_g;
-   const double x18 = cos_q1_m_q2*x7;
-   const double x19 = 2*x10;
-   const double x20 = -qdot2*x19;
-   const double x21 = qdot1*x19;
-   const double M1_1 = plant_I1 + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + x3 + x4;
-   const double M1_2 = x2 + x4;
-   const double M2_2 = x4;
-   const double M_D1 = M1_1;
-   const double M_iD1 = 1.0/M_D1;
-   const double M_U2_1 = M1_2;
-   const double M_L2_1 = M_U2_1*M_iD1;
-   const double M_D2 = M2_2 - M_L2_1*M_U2_1;
-   const double M_iD2 = 1.0/M_D2;
+   const double tau1 = in[4];
+   const double x5 = plant_g*sin_q1;
    const double M_y0_1 = -friction_b1*qdot1 + 2*plant_d2*plant_l1*plant_m2*qdot1*qdot2*sin_q2 + tau1 - x0*x5 - x10*x9 - x5*x6 - x8 - ((x11) ? (
       0
    )
@@ -560,23 +631,11 @@ void exo2_paper_linearize(const double * in, const void * params, double * out)
    ));
    const double M_x0_2 = M_iD2*M_y0_2;
    const double M_x0_1 = -M_L2_1*M_x0_2 + M_iD1*M_y0_1;
-   const double M_y1_1 = -x0*x17 - x17*x6 - x18;
-   const double M_y1_2 = -M_L2_1*M_y1_1 - x18;
-   const double M_x1_2 = M_iD2*M_y1_2;
-   const double M_x1_1 = -M_L2_1*M_x1_2 + M_iD1*M_y1_1;
-   const double M_y2_1 = -friction_b1 - x20 - ((x11) ? (
-      0
-   )
-   : (
-      friction_fc1*x12*(1 - (x13*x13))
-   ));
-   const double M_y2_2 = -M_L2_1*M_y2_1 - x21;
-   const double M_x2_2 = M_iD2*M_y2_2;
-   const double M_x2_1 = -M_L2_1*M_x2_2 + M_iD1*M_y2_1;
    const double M_y3_1 = 2*M_x0_1*x10 + M_x0_2*x10 + qdot1*qdot2*x3 + x18 - x2*x9;
    const double M_y3_2 = -M_L2_1*M_y3_1 + M_x0_1*plant_d2*plant_l1*plant_m2*sin_q2 - x14*x2 + x18;
    const double M_x3_2 = M_iD2*M_y3_2;
    const double M_x3_1 = -M_L2_1*M_x3_2 + M_iD1*M_y3_1;
+   out[6] = M_x3_1;
    const double M_y4_1 = x20 + x21;
    const double M_y4_2 = -M_L2_1*M_y4_1 - friction_b2 - ((x15) ? (
       0
@@ -586,20 +645,6 @@ void exo2_paper_linearize(const double * in, const void * params, double * out)
    ));
    const double M_x4_2 = M_iD2*M_y4_2;
    const double M_x4_1 = -M_L2_1*M_x4_2 + M_iD1*M_y4_1;
-   const double M_y5_1 = 1;
-   const double M_y5_2 = -M_L2_1*M_y5_1;
-   const double M_x5_2 = M_iD2*M_y5_2;
-   const double M_x5_1 = -M_L2_1*M_x5_2 + M_iD1*M_y5_1;
-   const double M_y6_2 = 1;
-   const double M_x6_2 = M_iD2*M_y6_2;
-   const double M_x6_1 = -M_L2_1*M_x6_2;
-   out[0] = 0;
-   out[1] = 1;
-   out[2] = 0;
-   out[3] = 0;
-   out[4] = M_x1_1;
-   out[5] = M_x2_1;
-   out[6] = M_x3_1;
    out[7] = M_x4_1;
    out[8] = 0;
    out[9] = 0;
@@ -611,7 +656,14 @@ void exo2_paper_linearize(const double * in, const void * params, double * out)
    out[15] = M_x4_2;
    out[16] = 0;
    out[17] = 0;
+   const double M_y5_1 = 1;
+   const double M_y5_2 = -M_L2_1*M_y5_1;
+   const double M_x5_2 = M_iD2*M_y5_2;
+   const double M_x5_1 = -M_L2_1*M_x5_2 + M_iD1*M_y5_1;
    out[18] = M_x5_1;
+   const double M_y6_2 = 1;
+   const double M_x6_2 = M_iD2*M_y6_2;
+   const double M_x6_1 = -M_L2_1*M_x6_2;
    out[19] = M_x6_1;
    out[20] = 0;
    out[21] = 0;
@@ -626,37 +678,44 @@ void exo2_paper_linearize(const double * in, const void * params, double * out)
 void exo2_paper_tau_d_jacobian(const double * in, const void * params, double * out)
 {
    const exo2_params *p = (const exo2_params *)params;
-   const double plant_l1 = p->plant.l[0], plant_l2 = p->plant.l[1];
-   const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
-   const double r11 = p->r[0][0], r12 = p->r[0][1], r21 = p->r[1][0], r22 = p->r[1][1];
-   const double q1 = in[0], qdot1 = in[1], q2 = in[2], qdot2 = in[3];
-   const double sin_q1 = sin(q1);
+   const double plant_l1 = p->plant.l[0];
+   const double q1 = in[0];
    const double cos_q1 = cos(q1);
-   const double sin_q1_m_q2 = sin(q1 - q2);
+   const double plant_l2 = p->plant.l[1];
+   const double q2 = in[2];
    const double cos_q1_m_q2 = cos(q1 - q2);
    const double x0 = cos_q1_m_q2*plant_l2;
    const double x1 = cos_q1*plant_l1 + x0;
+   const double k11 = p->k[0][0];
    const double x2 = k11*x1;
+   const double sin_q1 = sin(q1);
+   const double sin_q1_m_q2 = sin(q1 - q2);
    const double x3 = plant_l2*sin_q1_m_q2;
    const double x4 = plant_l1*sin_q1 + x3;
+   const double k12 = p->k[0][1];
    const double x5 = k12*x4;
+   const double k22 = p->k[1][1];
+   const double qdot1 = in[1], qdot2 = in[3];
+   const double r12 = p->r[0][1], r22 = p->r[1][1];
    const double x6 = k12*(q1 - qdot1*r12) + k22*(q2 - qdot2*r22);
+   const double k21 = p->k[1][0];
+   const double r11 = p->r[0][0], r21 = p->r[1][0];
    const double x7 = k11*(q1 - qdot1*r11) + k21*(q2 - qdot2*r21);
+   out[0] = x1*x6 + x2 - x4*x7 + x5;
+   out[1] = -r11*x2 - r12*x5;
    const double x8 = k21*x1;
    const double x9 = k22*x4;
    const double x10 = x3*x7;
    const double x11 = x0*x6;
    const double x12 = x10 - x11;
-   const double x13 = k11*x0;
-   const double x14 = k12*x3;
-   const double x15 = k21*x0;
-   const double x16 = k22*x3;
-   out[0] = x1*x6 + x2 - x4*x7 + x5;
-   out[1] = -r11*x2 - r12*x5;
    out[2] = x12 + x8 + x9;
    out[3] = -r21*x8 - r22*x9;
+   const double x13 = k11*x0;
+   const double x14 = k12*x3;
    out[4] = x10 - x11 - x13 - x14;
    out[5] = r11*x13 + r12*x14;
+   const double x15 = k21*x0;
+   const double x16 = k22*x3;
    out[6] = -x12 - x15 - x16;
    out[7] = r21*x15 + r22*x16;
 }
@@ -668,56 +727,121 @@ void exo2_paper_tau_d_jacobian(const double * in, const void * params, double * 
 void exo2_paper_momentum_jacobian(const double * in, const void * params, double * out)
 {
    const exo2_params *p = (const exo2_params *)params;
-   const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
-   const double plant_l1 = p->plant.l[0];
-   const double plant_d1 = p->plant.d[0], plant_d2 = p->plant.d[1];
-   const double plant_g = p->plant.g;
-   const double q1 = in[0], qdot1 = in[1], q2 = in[2], qdot2 = in[3], y1 = in[4], y2 = in[5];
-   const double sin_q1 = sin(q1);
-   const double cos_q1 = cos(q1);
+   out[0] = 0;
+   const double y2 = in[5], q2 = in[2];
    const double sin_q2 = sin(q2);
-   const double cos_q2 = cos(q2);
-   const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
+   const double plant_d2 = p->plant.d[1];
+   const double plant_l1 = p->plant.l[0];
+   const double plant_m2 = p->plant.m[1];
    const double x0 = plant_l1*plant_m2;
    const double x1 = plant_d2*x0;
    const double x2 = sin_q2*x1;
+   const double y1 = in[4];
    const double x3 = x2*y1;
-   const double x4 = cos_q1*plant_g;
-   const double x5 = cos_q1_m_q2*plant_d2*plant_g*plant_m2;
-   const double x6 = qdot1*x2;
-   out[0] = 0;
    out[1] = -x2*y2 - 2*x3;
    out[2] = 0;
    out[3] = -x3;
+   const double plant_d1 = p->plant.d[0];
+   const double plant_m1 = p->plant.m[0];
+   const double plant_g = p->plant.g;
+   const double q1 = in[0];
+   const double cos_q1 = cos(q1);
+   const double x4 = cos_q1*plant_g;
+   const double sin_q1 = sin(q1);
+   const double cos_q2 = cos(q2);
+   const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
+   const double x5 = cos_q1_m_q2*plant_d2*plant_g*plant_m2;
    out[4] = -plant_d1*plant_m1*x4 - x0*x4 - x5;
    out[5] = 0;
    out[6] = x5;
    out[7] = 0;
    out[8] = -x5;
+   const double qdot2 = in[3], qdot1 = in[1];
+   const double x6 = qdot1*x2;
    out[9] = plant_d2*plant_l1*plant_m2*qdot2*sin_q2 - 2*x6;
    out[10] = qdot1*(cos_q2*plant_d2*plant_l1*plant_m2*qdot2 - cos_q2*qdot1*x1) + x5;
    out[11] = x6;
 }
 
+/* The parameter-only values of exo2_passive_lagrangian (derive/constants.py), once per parameter
+ * set into c[20], which the closed loop reads as its params. c NULL: the count only. */
+int exo2_passive_lagrangian_constants(const void * params, double * c)
+{
+   if (!c)
+      return 20;
+   const exo2_params *p = (const exo2_params *)params;
+   const double plant_l1 = p->plant.l[0];
+   c[0] = plant_l1;
+   const double plant_l2 = p->plant.l[1];
+   c[1] = plant_l2;
+   const double tau_load1 = p->tau_load[0];
+   c[2] = tau_load1;
+   const double k11 = p->k[0][0];
+   c[3] = k11;
+   const double k12 = p->k[0][1];
+   c[4] = k12;
+   const double tau_load2 = p->tau_load[1];
+   c[5] = tau_load2;
+   const double k21 = p->k[1][0];
+   c[6] = k21;
+   const double k22 = p->k[1][1];
+   c[7] = k22;
+   const double plant_d2 = p->plant.d[1];
+   const double plant_m2 = p->plant.m[1];
+   const double x0 = plant_d2*plant_m2;
+   const double x1 = plant_l1*x0;
+   c[8] = x1;
+   const double plant_g = p->plant.g;
+   const double par0 = plant_g*x0;
+   c[9] = par0;
+   const double plant_I1 = p->plant.I[0], plant_I2 = p->plant.I[1];
+   const double plant_d1 = p->plant.d[0];
+   const double plant_m1 = p->plant.m[0];
+   const double x3 = plant_I2 + plant_m2*(plant_d2*plant_d2);
+   const double par1 = plant_I1 + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + x3;
+   c[10] = par1;
+   const double par2 = -x3;
+   c[11] = par2;
+   const double M2_2 = x3;
+   c[12] = M2_2;
+   const double par3 = plant_d2*plant_l1*plant_m2;
+   c[13] = par3;
+   const double par4 = plant_g*plant_m2;
+   c[14] = par4;
+   const double par5 = plant_d1*plant_g*plant_m1;
+   c[15] = par5;
+   c[16] = p->r[0][0];
+   c[17] = p->r[0][1];
+   c[18] = p->r[1][0];
+   c[19] = p->r[1][1];
+   return 20;
+}
+
 /* closed loop, the plant alone, tau = 0 (eq. 1)
  *   in[4]: q1, q1dot, q2, q2dot
  *   dx[4]: dq1, dq1dot, dq2, dq2dot
  *   out[12] (optional, NULL: not computed): tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo2_passive_lagrangian(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
+EXO_HOT void exo2_passive_lagrangian(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
 {
    (void)t;
-   const exo2_params *p = (const exo2_params *)params;
-   const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
-   const double plant_l1 = p->plant.l[0], plant_l2 = p->plant.l[1];
-   const double plant_d1 = p->plant.d[0], plant_d2 = p->plant.d[1];
-   const double plant_I1 = p->plant.I[0], plant_I2 = p->plant.I[1];
-   const double plant_g = p->plant.g;
-   const double tau_load1 = p->tau_load[0], tau_load2 = p->tau_load[1];
-   const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
-   const double q1dot = state[1], q2dot = state[3];
-   const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3];
-   const double sin_q1 = trig[0], cos_q1 = trig[1], sin_q2 = trig[2], cos_q2 = trig[3];
+   const double *pc = (const double *)params;
+   const double q1dot = state[1];
+   dx[0] = q1dot;
+   const double par1 = pc[10], x1 = pc[8];
+   const double cos_q2 = trig[3];
+   const double x2 = cos_q2*x1;
+   const double M1_1 = par1 + 2*x2;
+   const double M_D1 = M1_1;
+   const double M_iD1 = 1.0/M_D1;
+   const double par2 = pc[11];
+   const double M1_2 = par2 - x2;
+   const double M_U2_1 = M1_2;
+   const double M_L2_1 = M_U2_1*M_iD1;
+   const double cos_q1 = trig[1], sin_q1 = trig[0];
+   const double plant_l1 = pc[0], tau_load1 = pc[2];
+   const double x6 = plant_l1*sin_q1;
+   const double k11 = pc[3], k21 = pc[6];
    double q1_del1, q1_del2, q2_del1, q2_del2;
    if (qdel) {
       q1_del1 = qdel[0];
@@ -725,44 +849,39 @@ void exo2_passive_lagrangian(double t, const double * state, const void * params
       q2_del1 = qdel[2];
       q2_del2 = qdel[3];
    } else {
-      q1_del1 = state[0] - p->r[0][0] * state[1];
-      q1_del2 = state[0] - p->r[0][1] * state[1];
-      q2_del1 = state[2] - p->r[1][0] * state[3];
-      q2_del2 = state[2] - p->r[1][1] * state[3];
+      q1_del1 = state[0] - pc[16] * state[1];
+      q1_del2 = state[0] - pc[17] * state[1];
+      q2_del1 = state[2] - pc[18] * state[3];
+      q2_del2 = state[2] - pc[19] * state[3];
    }
-   const double x0 = plant_d2*plant_m2;
-   const double x1 = plant_l1*x0;
-   const double x2 = cos_q2*x1;
-   const double x3 = plant_I2 + plant_m2*(plant_d2*plant_d2);
-   const double x4 = sin_q2*x1;
-   const double x6 = plant_l1*sin_q1;
    const double x8 = k11*q1_del1 + k21*q2_del1;
+   const double k12 = pc[4], k22 = pc[7];
    const double x9 = k12*q1_del2 + k22*q2_del2;
+   const double plant_l2 = pc[1];
+   const double sin_q2 = trig[2];
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-   const double x5 = plant_g*sin_q1_m_q2*x0;
    const double x10 = plant_l2*sin_q1_m_q2;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double x7 = cos_q1_m_q2*plant_l2;
    const double x11 = tau_load1 + x8*(cos_q1*plant_l1 + x7) + x9*(x10 + x6);
-   const double x12 = tau_load2 - x10*x9 - x7*x8;
-   const double M1_1 = plant_I1 + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + 2*x2 + x3;
-   const double M1_2 = -x2 - x3;
-   const double M2_2 = x3;
-   const double c_1 = plant_d2*plant_l1*plant_m2*sin_q2*(q2dot*q2dot) - 2*q1dot*q2dot*x4;
-   const double c_2 = x4*(q1dot*q1dot);
-   const double G_1 = plant_d1*plant_g*plant_m1*sin_q1 + plant_g*plant_m2*x6 + x5;
-   const double G_2 = -x5;
-   const double M_D1 = M1_1;
-   const double M_iD1 = 1.0/M_D1;
-   const double M_U2_1 = M1_2;
-   const double M_L2_1 = M_U2_1*M_iD1;
+   const double par3 = pc[13];
+   const double q2dot = state[3];
+   const double x4 = sin_q2*x1;
+   const double c_1 = par3*sin_q2*(q2dot*q2dot) - 2*q1dot*q2dot*x4;
+   const double par4 = pc[14], par5 = pc[15], par0 = pc[9];
+   const double x5 = par0*sin_q1_m_q2;
+   const double G_1 = par4*x6 + par5*sin_q1 + x5;
+   const double M_y0_1 = -G_1 - c_1 + dist_on*x11;
+   const double M2_2 = pc[12];
    const double M_D2 = M2_2 - M_L2_1*M_U2_1;
    const double M_iD2 = 1.0/M_D2;
-   const double M_y0_1 = -G_1 - c_1 + dist_on*x11;
+   const double tau_load2 = pc[5];
+   const double x12 = tau_load2 - x10*x9 - x7*x8;
+   const double c_2 = x4*(q1dot*q1dot);
+   const double G_2 = -x5;
    const double M_y0_2 = -G_2 - M_L2_1*M_y0_1 - c_2 + dist_on*x12;
    const double M_x0_2 = M_iD2*M_y0_2;
    const double M_x0_1 = -M_L2_1*M_x0_2 + M_iD1*M_y0_1;
-   dx[0] = q1dot;
    dx[1] = M_x0_1;
    dx[2] = q2dot;
    dx[3] = M_x0_2;
@@ -775,11 +894,82 @@ void exo2_passive_lagrangian(double t, const double * state, const void * params
       out[5] = 0;
       out[6] = 0;
       out[7] = 0;
+      const double q1d = ref[0];
       out[8] = q1d;
+      const double q1d_dot = ref[2];
       out[9] = q1d_dot;
+      const double q2d = ref[1];
       out[10] = q2d;
+      const double q2d_dot = ref[3];
       out[11] = q2d_dot;
    }
+}
+
+/* The parameter-only values of exo2_passive_lagrangian_x (derive/constants.py), once per parameter
+ * set into c[25], which the closed loop reads as its params. c NULL: the count only. */
+int exo2_passive_lagrangian_x_constants(const void * params, double * c)
+{
+   if (!c)
+      return 25;
+   const exo2_params *p = (const exo2_params *)params;
+   const double plant_l1 = p->plant.l[0];
+   c[0] = plant_l1;
+   const double plant_l2 = p->plant.l[1];
+   c[1] = plant_l2;
+   const double tau_load1 = p->tau_load[0];
+   c[2] = tau_load1;
+   const double friction_fc1 = p->friction_fc[0];
+   c[3] = friction_fc1;
+   const double k11 = p->k[0][0];
+   c[4] = k11;
+   const double k12 = p->k[0][1];
+   c[5] = k12;
+   const double tau_load2 = p->tau_load[1];
+   c[6] = tau_load2;
+   const double friction_fc2 = p->friction_fc[1];
+   c[7] = friction_fc2;
+   const double k21 = p->k[1][0];
+   c[8] = k21;
+   const double k22 = p->k[1][1];
+   c[9] = k22;
+   const double plant_d2 = p->plant.d[1];
+   const double plant_m2 = p->plant.m[1];
+   const double x0 = plant_d2*plant_m2;
+   const double x1 = plant_l1*x0;
+   c[10] = x1;
+   const double friction_eps = p->friction_eps;
+   const double x7 = 1.0/friction_eps;
+   c[11] = x7;
+   const double plant_g = p->plant.g;
+   const double par0 = plant_g*x0;
+   c[12] = par0;
+   const double plant_I1 = p->plant.I[0], plant_I2 = p->plant.I[1];
+   const double plant_d1 = p->plant.d[0];
+   const double plant_m1 = p->plant.m[0];
+   const double x3 = plant_I2 + plant_m2*(plant_d2*plant_d2);
+   const double par1 = plant_I1 + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + x3;
+   c[13] = par1;
+   const double par2 = -x3;
+   c[14] = par2;
+   const double M2_2 = x3;
+   c[15] = M2_2;
+   const double par3 = plant_d2*plant_l1*plant_m2;
+   c[16] = par3;
+   const double par4 = plant_g*plant_m2;
+   c[17] = par4;
+   const double par5 = plant_d1*plant_g*plant_m1;
+   c[18] = par5;
+   const double friction_b1 = p->friction_b[0];
+   const double par6 = -friction_b1;
+   c[19] = par6;
+   const double friction_b2 = p->friction_b[1];
+   const double par7 = -friction_b2;
+   c[20] = par7;
+   c[21] = p->r[0][0];
+   c[22] = p->r[0][1];
+   c[23] = p->r[1][0];
+   c[24] = p->r[1][1];
+   return 25;
 }
 
 /* closed loop, with plant friction and actuator limit, the plant alone, tau = 0 (eq. 1)
@@ -787,23 +977,26 @@ void exo2_passive_lagrangian(double t, const double * state, const void * params
  *   dx[4]: dq1, dq1dot, dq2, dq2dot
  *   out[12] (optional, NULL: not computed): tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo2_passive_lagrangian_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
+EXO_HOT void exo2_passive_lagrangian_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
 {
    (void)t;
-   const exo2_params *p = (const exo2_params *)params;
-   const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
-   const double plant_l1 = p->plant.l[0], plant_l2 = p->plant.l[1];
-   const double plant_d1 = p->plant.d[0], plant_d2 = p->plant.d[1];
-   const double plant_I1 = p->plant.I[0], plant_I2 = p->plant.I[1];
-   const double plant_g = p->plant.g;
-   const double friction_eps = p->friction_eps;
-   const double tau_load1 = p->tau_load[0], tau_load2 = p->tau_load[1];
-   const double friction_b1 = p->friction_b[0], friction_b2 = p->friction_b[1];
-   const double friction_fc1 = p->friction_fc[0], friction_fc2 = p->friction_fc[1];
-   const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
-   const double q1dot = state[1], q2dot = state[3];
-   const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3];
-   const double sin_q1 = trig[0], cos_q1 = trig[1], sin_q2 = trig[2], cos_q2 = trig[3];
+   const double *pc = (const double *)params;
+   const double q1dot = state[1];
+   dx[0] = q1dot;
+   const double par1 = pc[13], x1 = pc[10];
+   const double cos_q2 = trig[3];
+   const double x2 = cos_q2*x1;
+   const double M1_1 = par1 + 2*x2;
+   const double M_D1 = M1_1;
+   const double M_iD1 = 1.0/M_D1;
+   const double par2 = pc[14];
+   const double M1_2 = par2 - x2;
+   const double M_U2_1 = M1_2;
+   const double M_L2_1 = M_U2_1*M_iD1;
+   const double friction_fc1 = pc[3], par6 = pc[19], x7 = pc[11], plant_l1 = pc[0], tau_load1 = pc[2];
+   const double cos_q1 = trig[1], sin_q1 = trig[0];
+   const double x6 = plant_l1*sin_q1;
+   const double k11 = pc[4], k21 = pc[8];
    double q1_del1, q1_del2, q2_del1, q2_del2;
    if (qdel) {
       q1_del1 = qdel[0];
@@ -811,47 +1004,42 @@ void exo2_passive_lagrangian_x(double t, const double * state, const void * para
       q2_del1 = qdel[2];
       q2_del2 = qdel[3];
    } else {
-      q1_del1 = state[0] - p->r[0][0] * state[1];
-      q1_del2 = state[0] - p->r[0][1] * state[1];
-      q2_del1 = state[2] - p->r[1][0] * state[3];
-      q2_del2 = state[2] - p->r[1][1] * state[3];
+      q1_del1 = state[0] - pc[21] * state[1];
+      q1_del2 = state[0] - pc[22] * state[1];
+      q2_del1 = state[2] - pc[23] * state[3];
+      q2_del2 = state[2] - pc[24] * state[3];
    }
-   const double x0 = plant_d2*plant_m2;
-   const double x1 = plant_l1*x0;
-   const double x2 = cos_q2*x1;
-   const double x3 = plant_I2 + plant_m2*(plant_d2*plant_d2);
-   const double x4 = sin_q2*x1;
-   const double x6 = plant_l1*sin_q1;
-   const double x7 = 1.0/friction_eps;
    const double x9 = k11*q1_del1 + k21*q2_del1;
+   const double k12 = pc[5], k22 = pc[9];
    const double x10 = k12*q1_del2 + k22*q2_del2;
+   const double plant_l2 = pc[1];
+   const double sin_q2 = trig[2];
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-   const double x5 = plant_g*sin_q1_m_q2*x0;
    const double x11 = plant_l2*sin_q1_m_q2;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double x8 = cos_q1_m_q2*plant_l2;
    const double x12 = tau_load1 + x10*(x11 + x6) + x9*(cos_q1*plant_l1 + x8);
-   const double x13 = tau_load2 - x10*x11 - x8*x9;
-   const double M1_1 = plant_I1 + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + 2*x2 + x3;
-   const double M1_2 = -x2 - x3;
-   const double M2_2 = x3;
-   const double c_1 = plant_d2*plant_l1*plant_m2*sin_q2*(q2dot*q2dot) - 2*q1dot*q2dot*x4;
-   const double c_2 = x4*(q1dot*q1dot);
-   const double G_1 = plant_d1*plant_g*plant_m1*sin_q1 + plant_g*plant_m2*x6 + x5;
-   const double G_2 = -x5;
-   const double M_D1 = M1_1;
-   const double M_iD1 = 1.0/M_D1;
-   const double M_U2_1 = M1_2;
-   const double M_L2_1 = M_U2_1*M_iD1;
-   const double M_D2 = M2_2 - M_L2_1*M_U2_1;
-   const double M_iD2 = 1.0/M_D2;
-   const double M_y0_1 = -G_1 - c_1 + dist_on*x12 - friction_b1*q1dot - ((friction_fc1 == 0) ? (
+   const double par3 = pc[16];
+   const double q2dot = state[3];
+   const double x4 = sin_q2*x1;
+   const double c_1 = par3*sin_q2*(q2dot*q2dot) - 2*q1dot*q2dot*x4;
+   const double par4 = pc[17], par5 = pc[18], par0 = pc[12];
+   const double x5 = par0*sin_q1_m_q2;
+   const double G_1 = par4*x6 + par5*sin_q1 + x5;
+   const double M_y0_1 = -G_1 - c_1 + dist_on*x12 + par6*q1dot - ((friction_fc1 == 0) ? (
       0
    )
    : (
       friction_fc1*tanh(q1dot*x7)
    ));
-   const double M_y0_2 = -G_2 - M_L2_1*M_y0_1 - c_2 + dist_on*x13 - friction_b2*q2dot - ((friction_fc2 == 0) ? (
+   const double M2_2 = pc[15];
+   const double M_D2 = M2_2 - M_L2_1*M_U2_1;
+   const double M_iD2 = 1.0/M_D2;
+   const double friction_fc2 = pc[7], par7 = pc[20], tau_load2 = pc[6];
+   const double x13 = tau_load2 - x10*x11 - x8*x9;
+   const double c_2 = x4*(q1dot*q1dot);
+   const double G_2 = -x5;
+   const double M_y0_2 = -G_2 - M_L2_1*M_y0_1 - c_2 + dist_on*x13 + par7*q2dot - ((friction_fc2 == 0) ? (
       0
    )
    : (
@@ -859,7 +1047,6 @@ void exo2_passive_lagrangian_x(double t, const double * state, const void * para
    ));
    const double M_x0_2 = M_iD2*M_y0_2;
    const double M_x0_1 = -M_L2_1*M_x0_2 + M_iD1*M_y0_1;
-   dx[0] = q1dot;
    dx[1] = M_x0_1;
    dx[2] = q2dot;
    dx[3] = M_x0_2;
@@ -872,11 +1059,69 @@ void exo2_passive_lagrangian_x(double t, const double * state, const void * para
       out[5] = 0;
       out[6] = 0;
       out[7] = 0;
+      const double q1d = ref[0];
       out[8] = q1d;
+      const double q1d_dot = ref[2];
       out[9] = q1d_dot;
+      const double q2d = ref[1];
       out[10] = q2d;
+      const double q2d_dot = ref[3];
       out[11] = q2d_dot;
    }
+}
+
+/* The parameter-only values of exo2_passive_paper (derive/constants.py), once per parameter
+ * set into c[20], which the closed loop reads as its params. c NULL: the count only. */
+int exo2_passive_paper_constants(const void * params, double * c)
+{
+   if (!c)
+      return 20;
+   const exo2_params *p = (const exo2_params *)params;
+   const double plant_l1 = p->plant.l[0];
+   c[0] = plant_l1;
+   const double plant_l2 = p->plant.l[1];
+   c[1] = plant_l2;
+   const double tau_load1 = p->tau_load[0];
+   c[2] = tau_load1;
+   const double k11 = p->k[0][0];
+   c[3] = k11;
+   const double k12 = p->k[0][1];
+   c[4] = k12;
+   const double tau_load2 = p->tau_load[1];
+   c[5] = tau_load2;
+   const double k21 = p->k[1][0];
+   c[6] = k21;
+   const double k22 = p->k[1][1];
+   c[7] = k22;
+   const double plant_d2 = p->plant.d[1];
+   const double plant_m2 = p->plant.m[1];
+   const double x0 = plant_d2*plant_m2;
+   const double x1 = plant_l1*x0;
+   c[8] = x1;
+   const double plant_I2 = p->plant.I[1];
+   const double x3 = plant_I2 + plant_m2*(plant_d2*plant_d2);
+   c[9] = x3;
+   const double plant_g = p->plant.g;
+   const double par0 = plant_g*x0;
+   c[10] = par0;
+   const double plant_I1 = p->plant.I[0];
+   const double plant_d1 = p->plant.d[0];
+   const double plant_m1 = p->plant.m[0];
+   const double par1 = plant_I1 + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + x3;
+   c[11] = par1;
+   const double M2_2 = x3;
+   c[12] = M2_2;
+   const double par2 = plant_d2*plant_l1*plant_m2;
+   c[13] = par2;
+   const double par3 = plant_g*plant_m2;
+   c[14] = par3;
+   const double par4 = plant_d1*plant_g*plant_m1;
+   c[15] = par4;
+   c[16] = p->r[0][0];
+   c[17] = p->r[0][1];
+   c[18] = p->r[1][0];
+   c[19] = p->r[1][1];
+   return 20;
 }
 
 /* closed loop, the plant alone, tau = 0 (eq. 1)
@@ -884,20 +1129,26 @@ void exo2_passive_lagrangian_x(double t, const double * state, const void * para
  *   dx[4]: dq1, dq1dot, dq2, dq2dot
  *   out[12] (optional, NULL: not computed): tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo2_passive_paper(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
+EXO_HOT void exo2_passive_paper(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
 {
    (void)t;
-   const exo2_params *p = (const exo2_params *)params;
-   const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
-   const double plant_l1 = p->plant.l[0], plant_l2 = p->plant.l[1];
-   const double plant_d1 = p->plant.d[0], plant_d2 = p->plant.d[1];
-   const double plant_I1 = p->plant.I[0], plant_I2 = p->plant.I[1];
-   const double plant_g = p->plant.g;
-   const double tau_load1 = p->tau_load[0], tau_load2 = p->tau_load[1];
-   const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
-   const double q1dot = state[1], q2dot = state[3];
-   const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3];
-   const double sin_q1 = trig[0], cos_q1 = trig[1], sin_q2 = trig[2], cos_q2 = trig[3];
+   const double *pc = (const double *)params;
+   const double q1dot = state[1];
+   dx[0] = q1dot;
+   const double par1 = pc[11], x1 = pc[8];
+   const double cos_q2 = trig[3];
+   const double x2 = cos_q2*x1;
+   const double M1_1 = par1 + 2*x2;
+   const double M_D1 = M1_1;
+   const double M_iD1 = 1.0/M_D1;
+   const double x3 = pc[9];
+   const double M1_2 = x2 + x3;
+   const double M_U2_1 = M1_2;
+   const double M_L2_1 = M_U2_1*M_iD1;
+   const double cos_q1 = trig[1], sin_q1 = trig[0];
+   const double plant_l1 = pc[0], tau_load1 = pc[2];
+   const double x6 = plant_l1*sin_q1;
+   const double k11 = pc[3], k21 = pc[6];
    double q1_del1, q1_del2, q2_del1, q2_del2;
    if (qdel) {
       q1_del1 = qdel[0];
@@ -905,44 +1156,39 @@ void exo2_passive_paper(double t, const double * state, const void * params, int
       q2_del1 = qdel[2];
       q2_del2 = qdel[3];
    } else {
-      q1_del1 = state[0] - p->r[0][0] * state[1];
-      q1_del2 = state[0] - p->r[0][1] * state[1];
-      q2_del1 = state[2] - p->r[1][0] * state[3];
-      q2_del2 = state[2] - p->r[1][1] * state[3];
+      q1_del1 = state[0] - pc[16] * state[1];
+      q1_del2 = state[0] - pc[17] * state[1];
+      q2_del1 = state[2] - pc[18] * state[3];
+      q2_del2 = state[2] - pc[19] * state[3];
    }
-   const double x0 = plant_d2*plant_m2;
-   const double x1 = plant_l1*x0;
-   const double x2 = cos_q2*x1;
-   const double x3 = plant_I2 + plant_m2*(plant_d2*plant_d2);
-   const double x4 = sin_q2*x1;
-   const double x6 = plant_l1*sin_q1;
    const double x8 = k11*q1_del1 + k21*q2_del1;
+   const double k12 = pc[4], k22 = pc[7];
    const double x9 = k12*q1_del2 + k22*q2_del2;
+   const double plant_l2 = pc[1];
+   const double sin_q2 = trig[2];
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-   const double x5 = plant_g*sin_q1_m_q2*x0;
    const double x10 = plant_l2*sin_q1_m_q2;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double x7 = cos_q1_m_q2*plant_l2;
    const double x11 = tau_load1 + x8*(cos_q1*plant_l1 + x7) + x9*(x10 + x6);
-   const double x12 = tau_load2 - x10*x9 - x7*x8;
-   const double M1_1 = plant_I1 + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + 2*x2 + x3;
-   const double M1_2 = x2 + x3;
-   const double M2_2 = x3;
-   const double c_1 = plant_d2*plant_l1*plant_m2*sin_q2*(q2dot*q2dot) - 2*q1dot*q2dot*x4;
-   const double c_2 = x4*(q1dot*q1dot);
-   const double G_1 = plant_d1*plant_g*plant_m1*sin_q1 + plant_g*plant_m2*x6 + x5;
-   const double G_2 = x5;
-   const double M_D1 = M1_1;
-   const double M_iD1 = 1.0/M_D1;
-   const double M_U2_1 = M1_2;
-   const double M_L2_1 = M_U2_1*M_iD1;
+   const double par2 = pc[13];
+   const double q2dot = state[3];
+   const double x4 = sin_q2*x1;
+   const double c_1 = par2*sin_q2*(q2dot*q2dot) - 2*q1dot*q2dot*x4;
+   const double par3 = pc[14], par4 = pc[15], par0 = pc[10];
+   const double x5 = par0*sin_q1_m_q2;
+   const double G_1 = par3*x6 + par4*sin_q1 + x5;
+   const double M_y0_1 = -G_1 - c_1 + dist_on*x11;
+   const double M2_2 = pc[12];
    const double M_D2 = M2_2 - M_L2_1*M_U2_1;
    const double M_iD2 = 1.0/M_D2;
-   const double M_y0_1 = -G_1 - c_1 + dist_on*x11;
+   const double tau_load2 = pc[5];
+   const double x12 = tau_load2 - x10*x9 - x7*x8;
+   const double c_2 = x4*(q1dot*q1dot);
+   const double G_2 = x5;
    const double M_y0_2 = -G_2 - M_L2_1*M_y0_1 - c_2 + dist_on*x12;
    const double M_x0_2 = M_iD2*M_y0_2;
    const double M_x0_1 = -M_L2_1*M_x0_2 + M_iD1*M_y0_1;
-   dx[0] = q1dot;
    dx[1] = M_x0_1;
    dx[2] = q2dot;
    dx[3] = M_x0_2;
@@ -955,11 +1201,82 @@ void exo2_passive_paper(double t, const double * state, const void * params, int
       out[5] = 0;
       out[6] = 0;
       out[7] = 0;
+      const double q1d = ref[0];
       out[8] = q1d;
+      const double q1d_dot = ref[2];
       out[9] = q1d_dot;
+      const double q2d = ref[1];
       out[10] = q2d;
+      const double q2d_dot = ref[3];
       out[11] = q2d_dot;
    }
+}
+
+/* The parameter-only values of exo2_passive_paper_x (derive/constants.py), once per parameter
+ * set into c[25], which the closed loop reads as its params. c NULL: the count only. */
+int exo2_passive_paper_x_constants(const void * params, double * c)
+{
+   if (!c)
+      return 25;
+   const exo2_params *p = (const exo2_params *)params;
+   const double plant_l1 = p->plant.l[0];
+   c[0] = plant_l1;
+   const double plant_l2 = p->plant.l[1];
+   c[1] = plant_l2;
+   const double tau_load1 = p->tau_load[0];
+   c[2] = tau_load1;
+   const double friction_fc1 = p->friction_fc[0];
+   c[3] = friction_fc1;
+   const double k11 = p->k[0][0];
+   c[4] = k11;
+   const double k12 = p->k[0][1];
+   c[5] = k12;
+   const double tau_load2 = p->tau_load[1];
+   c[6] = tau_load2;
+   const double friction_fc2 = p->friction_fc[1];
+   c[7] = friction_fc2;
+   const double k21 = p->k[1][0];
+   c[8] = k21;
+   const double k22 = p->k[1][1];
+   c[9] = k22;
+   const double plant_d2 = p->plant.d[1];
+   const double plant_m2 = p->plant.m[1];
+   const double x0 = plant_d2*plant_m2;
+   const double x1 = plant_l1*x0;
+   c[10] = x1;
+   const double plant_I2 = p->plant.I[1];
+   const double x3 = plant_I2 + plant_m2*(plant_d2*plant_d2);
+   c[11] = x3;
+   const double friction_eps = p->friction_eps;
+   const double x7 = 1.0/friction_eps;
+   c[12] = x7;
+   const double plant_g = p->plant.g;
+   const double par0 = plant_g*x0;
+   c[13] = par0;
+   const double plant_I1 = p->plant.I[0];
+   const double plant_d1 = p->plant.d[0];
+   const double plant_m1 = p->plant.m[0];
+   const double par1 = plant_I1 + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + x3;
+   c[14] = par1;
+   const double M2_2 = x3;
+   c[15] = M2_2;
+   const double par2 = plant_d2*plant_l1*plant_m2;
+   c[16] = par2;
+   const double par3 = plant_g*plant_m2;
+   c[17] = par3;
+   const double par4 = plant_d1*plant_g*plant_m1;
+   c[18] = par4;
+   const double friction_b1 = p->friction_b[0];
+   const double par5 = -friction_b1;
+   c[19] = par5;
+   const double friction_b2 = p->friction_b[1];
+   const double par6 = -friction_b2;
+   c[20] = par6;
+   c[21] = p->r[0][0];
+   c[22] = p->r[0][1];
+   c[23] = p->r[1][0];
+   c[24] = p->r[1][1];
+   return 25;
 }
 
 /* closed loop, with plant friction and actuator limit, the plant alone, tau = 0 (eq. 1)
@@ -967,23 +1284,26 @@ void exo2_passive_paper(double t, const double * state, const void * params, int
  *   dx[4]: dq1, dq1dot, dq2, dq2dot
  *   out[12] (optional, NULL: not computed): tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo2_passive_paper_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
+EXO_HOT void exo2_passive_paper_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
 {
    (void)t;
-   const exo2_params *p = (const exo2_params *)params;
-   const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
-   const double plant_l1 = p->plant.l[0], plant_l2 = p->plant.l[1];
-   const double plant_d1 = p->plant.d[0], plant_d2 = p->plant.d[1];
-   const double plant_I1 = p->plant.I[0], plant_I2 = p->plant.I[1];
-   const double plant_g = p->plant.g;
-   const double friction_eps = p->friction_eps;
-   const double tau_load1 = p->tau_load[0], tau_load2 = p->tau_load[1];
-   const double friction_b1 = p->friction_b[0], friction_b2 = p->friction_b[1];
-   const double friction_fc1 = p->friction_fc[0], friction_fc2 = p->friction_fc[1];
-   const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
-   const double q1dot = state[1], q2dot = state[3];
-   const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3];
-   const double sin_q1 = trig[0], cos_q1 = trig[1], sin_q2 = trig[2], cos_q2 = trig[3];
+   const double *pc = (const double *)params;
+   const double q1dot = state[1];
+   dx[0] = q1dot;
+   const double par1 = pc[14], x1 = pc[10];
+   const double cos_q2 = trig[3];
+   const double x2 = cos_q2*x1;
+   const double M1_1 = par1 + 2*x2;
+   const double M_D1 = M1_1;
+   const double M_iD1 = 1.0/M_D1;
+   const double x3 = pc[11];
+   const double M1_2 = x2 + x3;
+   const double M_U2_1 = M1_2;
+   const double M_L2_1 = M_U2_1*M_iD1;
+   const double friction_fc1 = pc[3], par5 = pc[19], x7 = pc[12], plant_l1 = pc[0], tau_load1 = pc[2];
+   const double cos_q1 = trig[1], sin_q1 = trig[0];
+   const double x6 = plant_l1*sin_q1;
+   const double k11 = pc[4], k21 = pc[8];
    double q1_del1, q1_del2, q2_del1, q2_del2;
    if (qdel) {
       q1_del1 = qdel[0];
@@ -991,47 +1311,42 @@ void exo2_passive_paper_x(double t, const double * state, const void * params, i
       q2_del1 = qdel[2];
       q2_del2 = qdel[3];
    } else {
-      q1_del1 = state[0] - p->r[0][0] * state[1];
-      q1_del2 = state[0] - p->r[0][1] * state[1];
-      q2_del1 = state[2] - p->r[1][0] * state[3];
-      q2_del2 = state[2] - p->r[1][1] * state[3];
+      q1_del1 = state[0] - pc[21] * state[1];
+      q1_del2 = state[0] - pc[22] * state[1];
+      q2_del1 = state[2] - pc[23] * state[3];
+      q2_del2 = state[2] - pc[24] * state[3];
    }
-   const double x0 = plant_d2*plant_m2;
-   const double x1 = plant_l1*x0;
-   const double x2 = cos_q2*x1;
-   const double x3 = plant_I2 + plant_m2*(plant_d2*plant_d2);
-   const double x4 = sin_q2*x1;
-   const double x6 = plant_l1*sin_q1;
-   const double x7 = 1.0/friction_eps;
    const double x9 = k11*q1_del1 + k21*q2_del1;
+   const double k12 = pc[5], k22 = pc[9];
    const double x10 = k12*q1_del2 + k22*q2_del2;
+   const double plant_l2 = pc[1];
+   const double sin_q2 = trig[2];
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-   const double x5 = plant_g*sin_q1_m_q2*x0;
    const double x11 = plant_l2*sin_q1_m_q2;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double x8 = cos_q1_m_q2*plant_l2;
    const double x12 = tau_load1 + x10*(x11 + x6) + x9*(cos_q1*plant_l1 + x8);
-   const double x13 = tau_load2 - x10*x11 - x8*x9;
-   const double M1_1 = plant_I1 + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + 2*x2 + x3;
-   const double M1_2 = x2 + x3;
-   const double M2_2 = x3;
-   const double c_1 = plant_d2*plant_l1*plant_m2*sin_q2*(q2dot*q2dot) - 2*q1dot*q2dot*x4;
-   const double c_2 = x4*(q1dot*q1dot);
-   const double G_1 = plant_d1*plant_g*plant_m1*sin_q1 + plant_g*plant_m2*x6 + x5;
-   const double G_2 = x5;
-   const double M_D1 = M1_1;
-   const double M_iD1 = 1.0/M_D1;
-   const double M_U2_1 = M1_2;
-   const double M_L2_1 = M_U2_1*M_iD1;
-   const double M_D2 = M2_2 - M_L2_1*M_U2_1;
-   const double M_iD2 = 1.0/M_D2;
-   const double M_y0_1 = -G_1 - c_1 + dist_on*x12 - friction_b1*q1dot - ((friction_fc1 == 0) ? (
+   const double par2 = pc[16];
+   const double q2dot = state[3];
+   const double x4 = sin_q2*x1;
+   const double c_1 = par2*sin_q2*(q2dot*q2dot) - 2*q1dot*q2dot*x4;
+   const double par3 = pc[17], par4 = pc[18], par0 = pc[13];
+   const double x5 = par0*sin_q1_m_q2;
+   const double G_1 = par3*x6 + par4*sin_q1 + x5;
+   const double M_y0_1 = -G_1 - c_1 + dist_on*x12 + par5*q1dot - ((friction_fc1 == 0) ? (
       0
    )
    : (
       friction_fc1*tanh(q1dot*x7)
    ));
-   const double M_y0_2 = -G_2 - M_L2_1*M_y0_1 - c_2 + dist_on*x13 - friction_b2*q2dot - ((friction_fc2 == 0) ? (
+   const double M2_2 = pc[15];
+   const double M_D2 = M2_2 - M_L2_1*M_U2_1;
+   const double M_iD2 = 1.0/M_D2;
+   const double friction_fc2 = pc[7], par6 = pc[20], tau_load2 = pc[6];
+   const double x13 = tau_load2 - x10*x11 - x8*x9;
+   const double c_2 = x4*(q1dot*q1dot);
+   const double G_2 = x5;
+   const double M_y0_2 = -G_2 - M_L2_1*M_y0_1 - c_2 + dist_on*x13 + par6*q2dot - ((friction_fc2 == 0) ? (
       0
    )
    : (
@@ -1039,7 +1354,6 @@ void exo2_passive_paper_x(double t, const double * state, const void * params, i
    ));
    const double M_x0_2 = M_iD2*M_y0_2;
    const double M_x0_1 = -M_L2_1*M_x0_2 + M_iD1*M_y0_1;
-   dx[0] = q1dot;
    dx[1] = M_x0_1;
    dx[2] = q2dot;
    dx[3] = M_x0_2;
@@ -1052,11 +1366,69 @@ void exo2_passive_paper_x(double t, const double * state, const void * params, i
       out[5] = 0;
       out[6] = 0;
       out[7] = 0;
+      const double q1d = ref[0];
       out[8] = q1d;
+      const double q1d_dot = ref[2];
       out[9] = q1d_dot;
+      const double q2d = ref[1];
       out[10] = q2d;
+      const double q2d_dot = ref[3];
       out[11] = q2d_dot;
    }
+}
+
+/* The parameter-only values of exo2_driven_lagrangian (derive/constants.py), once per parameter
+ * set into c[20], which the closed loop reads as its params. c NULL: the count only. */
+int exo2_driven_lagrangian_constants(const void * params, double * c)
+{
+   if (!c)
+      return 20;
+   const exo2_params *p = (const exo2_params *)params;
+   const double plant_l1 = p->plant.l[0];
+   c[0] = plant_l1;
+   const double plant_l2 = p->plant.l[1];
+   c[1] = plant_l2;
+   const double tau_load1 = p->tau_load[0];
+   c[2] = tau_load1;
+   const double k11 = p->k[0][0];
+   c[3] = k11;
+   const double k12 = p->k[0][1];
+   c[4] = k12;
+   const double tau_load2 = p->tau_load[1];
+   c[5] = tau_load2;
+   const double k21 = p->k[1][0];
+   c[6] = k21;
+   const double k22 = p->k[1][1];
+   c[7] = k22;
+   const double plant_d2 = p->plant.d[1];
+   const double plant_m2 = p->plant.m[1];
+   const double x0 = plant_d2*plant_m2;
+   const double x1 = plant_l1*x0;
+   c[8] = x1;
+   const double plant_g = p->plant.g;
+   const double par0 = plant_g*x0;
+   c[9] = par0;
+   const double plant_I1 = p->plant.I[0], plant_I2 = p->plant.I[1];
+   const double plant_d1 = p->plant.d[0];
+   const double plant_m1 = p->plant.m[0];
+   const double x3 = plant_I2 + plant_m2*(plant_d2*plant_d2);
+   const double par1 = plant_I1 + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + x3;
+   c[10] = par1;
+   const double par2 = -x3;
+   c[11] = par2;
+   const double M2_2 = x3;
+   c[12] = M2_2;
+   const double par3 = plant_d2*plant_l1*plant_m2;
+   c[13] = par3;
+   const double par4 = plant_g*plant_m2;
+   c[14] = par4;
+   const double par5 = plant_d1*plant_g*plant_m1;
+   c[15] = par5;
+   c[16] = p->r[0][0];
+   c[17] = p->r[0][1];
+   c[18] = p->r[1][0];
+   c[19] = p->r[1][1];
+   return 20;
 }
 
 /* closed loop, the plant with a held torque u (a sampled-data controller's zero-order hold)
@@ -1064,20 +1436,27 @@ void exo2_passive_paper_x(double t, const double * state, const void * params, i
  *   dx[6]: dq1, dq1dot, dq2, dq2dot, du1, du2
  *   out[12] (optional, NULL: not computed): tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo2_driven_lagrangian(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
+EXO_HOT void exo2_driven_lagrangian(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
 {
    (void)t;
-   const exo2_params *p = (const exo2_params *)params;
-   const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
-   const double plant_l1 = p->plant.l[0], plant_l2 = p->plant.l[1];
-   const double plant_d1 = p->plant.d[0], plant_d2 = p->plant.d[1];
-   const double plant_I1 = p->plant.I[0], plant_I2 = p->plant.I[1];
-   const double plant_g = p->plant.g;
-   const double tau_load1 = p->tau_load[0], tau_load2 = p->tau_load[1];
-   const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
-   const double q1dot = state[1], q2dot = state[3], u1 = state[4], u2 = state[5];
-   const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3];
-   const double sin_q1 = trig[0], cos_q1 = trig[1], sin_q2 = trig[2], cos_q2 = trig[3];
+   const double *pc = (const double *)params;
+   const double q1dot = state[1];
+   dx[0] = q1dot;
+   const double par1 = pc[10], x1 = pc[8];
+   const double cos_q2 = trig[3];
+   const double x2 = cos_q2*x1;
+   const double M1_1 = par1 + 2*x2;
+   const double M_D1 = M1_1;
+   const double M_iD1 = 1.0/M_D1;
+   const double par2 = pc[11];
+   const double M1_2 = par2 - x2;
+   const double M_U2_1 = M1_2;
+   const double M_L2_1 = M_U2_1*M_iD1;
+   const double u1 = state[4];
+   const double cos_q1 = trig[1], sin_q1 = trig[0];
+   const double plant_l1 = pc[0], tau_load1 = pc[2];
+   const double x6 = plant_l1*sin_q1;
+   const double k11 = pc[3], k21 = pc[6];
    double q1_del1, q1_del2, q2_del1, q2_del2;
    if (qdel) {
       q1_del1 = qdel[0];
@@ -1085,44 +1464,40 @@ void exo2_driven_lagrangian(double t, const double * state, const void * params,
       q2_del1 = qdel[2];
       q2_del2 = qdel[3];
    } else {
-      q1_del1 = state[0] - p->r[0][0] * state[1];
-      q1_del2 = state[0] - p->r[0][1] * state[1];
-      q2_del1 = state[2] - p->r[1][0] * state[3];
-      q2_del2 = state[2] - p->r[1][1] * state[3];
+      q1_del1 = state[0] - pc[16] * state[1];
+      q1_del2 = state[0] - pc[17] * state[1];
+      q2_del1 = state[2] - pc[18] * state[3];
+      q2_del2 = state[2] - pc[19] * state[3];
    }
-   const double x0 = plant_d2*plant_m2;
-   const double x1 = plant_l1*x0;
-   const double x2 = cos_q2*x1;
-   const double x3 = plant_I2 + plant_m2*(plant_d2*plant_d2);
-   const double x4 = sin_q2*x1;
-   const double x6 = plant_l1*sin_q1;
    const double x8 = k11*q1_del1 + k21*q2_del1;
+   const double k12 = pc[4], k22 = pc[7];
    const double x9 = k12*q1_del2 + k22*q2_del2;
+   const double plant_l2 = pc[1];
+   const double sin_q2 = trig[2];
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-   const double x5 = plant_g*sin_q1_m_q2*x0;
    const double x10 = plant_l2*sin_q1_m_q2;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double x7 = cos_q1_m_q2*plant_l2;
    const double x11 = tau_load1 + x8*(cos_q1*plant_l1 + x7) + x9*(x10 + x6);
-   const double x12 = tau_load2 - x10*x9 - x7*x8;
-   const double M1_1 = plant_I1 + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + 2*x2 + x3;
-   const double M1_2 = -x2 - x3;
-   const double M2_2 = x3;
-   const double c_1 = plant_d2*plant_l1*plant_m2*sin_q2*(q2dot*q2dot) - 2*q1dot*q2dot*x4;
-   const double c_2 = x4*(q1dot*q1dot);
-   const double G_1 = plant_d1*plant_g*plant_m1*sin_q1 + plant_g*plant_m2*x6 + x5;
-   const double G_2 = -x5;
-   const double M_D1 = M1_1;
-   const double M_iD1 = 1.0/M_D1;
-   const double M_U2_1 = M1_2;
-   const double M_L2_1 = M_U2_1*M_iD1;
+   const double par3 = pc[13];
+   const double q2dot = state[3];
+   const double x4 = sin_q2*x1;
+   const double c_1 = par3*sin_q2*(q2dot*q2dot) - 2*q1dot*q2dot*x4;
+   const double par4 = pc[14], par5 = pc[15], par0 = pc[9];
+   const double x5 = par0*sin_q1_m_q2;
+   const double G_1 = par4*x6 + par5*sin_q1 + x5;
+   const double M_y0_1 = -G_1 - c_1 + dist_on*x11 + u1;
+   const double M2_2 = pc[12];
    const double M_D2 = M2_2 - M_L2_1*M_U2_1;
    const double M_iD2 = 1.0/M_D2;
-   const double M_y0_1 = -G_1 - c_1 + dist_on*x11 + u1;
+   const double u2 = state[5];
+   const double tau_load2 = pc[5];
+   const double x12 = tau_load2 - x10*x9 - x7*x8;
+   const double c_2 = x4*(q1dot*q1dot);
+   const double G_2 = -x5;
    const double M_y0_2 = -G_2 - M_L2_1*M_y0_1 - c_2 + dist_on*x12 + u2;
    const double M_x0_2 = M_iD2*M_y0_2;
    const double M_x0_1 = -M_L2_1*M_x0_2 + M_iD1*M_y0_1;
-   dx[0] = q1dot;
    dx[1] = M_x0_1;
    dx[2] = q2dot;
    dx[3] = M_x0_2;
@@ -1137,11 +1512,90 @@ void exo2_driven_lagrangian(double t, const double * state, const void * params,
       out[5] = 0;
       out[6] = 0;
       out[7] = 0;
+      const double q1d = ref[0];
       out[8] = q1d;
+      const double q1d_dot = ref[2];
       out[9] = q1d_dot;
+      const double q2d = ref[1];
       out[10] = q2d;
+      const double q2d_dot = ref[3];
       out[11] = q2d_dot;
    }
+}
+
+/* The parameter-only values of exo2_driven_lagrangian_x (derive/constants.py), once per parameter
+ * set into c[29], which the closed loop reads as its params. c NULL: the count only. */
+int exo2_driven_lagrangian_x_constants(const void * params, double * c)
+{
+   if (!c)
+      return 29;
+   const exo2_params *p = (const exo2_params *)params;
+   const double plant_l1 = p->plant.l[0];
+   c[0] = plant_l1;
+   const double plant_l2 = p->plant.l[1];
+   c[1] = plant_l2;
+   const double tau_load1 = p->tau_load[0];
+   c[2] = tau_load1;
+   const double friction_fc1 = p->friction_fc[0];
+   c[3] = friction_fc1;
+   const double tau_max1 = p->tau_max[0];
+   c[4] = tau_max1;
+   const double k11 = p->k[0][0];
+   c[5] = k11;
+   const double k12 = p->k[0][1];
+   c[6] = k12;
+   const double tau_load2 = p->tau_load[1];
+   c[7] = tau_load2;
+   const double friction_fc2 = p->friction_fc[1];
+   c[8] = friction_fc2;
+   const double tau_max2 = p->tau_max[1];
+   c[9] = tau_max2;
+   const double k21 = p->k[1][0];
+   c[10] = k21;
+   const double k22 = p->k[1][1];
+   c[11] = k22;
+   const double plant_d2 = p->plant.d[1];
+   const double plant_m2 = p->plant.m[1];
+   const double x0 = plant_d2*plant_m2;
+   const double x1 = plant_l1*x0;
+   c[12] = x1;
+   const double par0 = -tau_max1;
+   c[13] = par0;
+   const double friction_eps = p->friction_eps;
+   const double x8 = 1.0/friction_eps;
+   c[14] = x8;
+   const double par1 = -tau_max2;
+   c[15] = par1;
+   const double plant_g = p->plant.g;
+   const double par2 = plant_g*x0;
+   c[16] = par2;
+   const double plant_I1 = p->plant.I[0], plant_I2 = p->plant.I[1];
+   const double plant_d1 = p->plant.d[0];
+   const double plant_m1 = p->plant.m[0];
+   const double x3 = plant_I2 + plant_m2*(plant_d2*plant_d2);
+   const double par3 = plant_I1 + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + x3;
+   c[17] = par3;
+   const double par4 = -x3;
+   c[18] = par4;
+   const double M2_2 = x3;
+   c[19] = M2_2;
+   const double par5 = plant_d2*plant_l1*plant_m2;
+   c[20] = par5;
+   const double par6 = plant_g*plant_m2;
+   c[21] = par6;
+   const double par7 = plant_d1*plant_g*plant_m1;
+   c[22] = par7;
+   const double friction_b1 = p->friction_b[0];
+   const double par8 = -friction_b1;
+   c[23] = par8;
+   const double friction_b2 = p->friction_b[1];
+   const double par9 = -friction_b2;
+   c[24] = par9;
+   c[25] = p->r[0][0];
+   c[26] = p->r[0][1];
+   c[27] = p->r[1][0];
+   c[28] = p->r[1][1];
+   return 29;
 }
 
 /* closed loop, with plant friction and actuator limit, the plant with a held torque u (a sampled-data controller's zero-order hold)
@@ -1149,24 +1603,29 @@ void exo2_driven_lagrangian(double t, const double * state, const void * params,
  *   dx[6]: dq1, dq1dot, dq2, dq2dot, du1, du2
  *   out[12] (optional, NULL: not computed): tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo2_driven_lagrangian_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
+EXO_HOT void exo2_driven_lagrangian_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
 {
    (void)t;
-   const exo2_params *p = (const exo2_params *)params;
-   const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
-   const double plant_l1 = p->plant.l[0], plant_l2 = p->plant.l[1];
-   const double plant_d1 = p->plant.d[0], plant_d2 = p->plant.d[1];
-   const double plant_I1 = p->plant.I[0], plant_I2 = p->plant.I[1];
-   const double plant_g = p->plant.g;
-   const double friction_eps = p->friction_eps;
-   const double tau_load1 = p->tau_load[0], tau_load2 = p->tau_load[1];
-   const double friction_b1 = p->friction_b[0], friction_b2 = p->friction_b[1];
-   const double friction_fc1 = p->friction_fc[0], friction_fc2 = p->friction_fc[1];
-   const double tau_max1 = p->tau_max[0], tau_max2 = p->tau_max[1];
-   const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
-   const double q1dot = state[1], q2dot = state[3], u1 = state[4], u2 = state[5];
-   const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3];
-   const double sin_q1 = trig[0], cos_q1 = trig[1], sin_q2 = trig[2], cos_q2 = trig[3];
+   const double *pc = (const double *)params;
+   const double q1dot = state[1];
+   dx[0] = q1dot;
+   const double par3 = pc[17], x1 = pc[12];
+   const double cos_q2 = trig[3];
+   const double x2 = cos_q2*x1;
+   const double M1_1 = par3 + 2*x2;
+   const double M_D1 = M1_1;
+   const double M_iD1 = 1.0/M_D1;
+   const double par4 = pc[18];
+   const double M1_2 = par4 - x2;
+   const double M_U2_1 = M1_2;
+   const double M_L2_1 = M_U2_1*M_iD1;
+   const double friction_fc1 = pc[3], par8 = pc[23], x8 = pc[14], par0 = pc[13], tau_max1 = pc[4];
+   const double u1 = state[4];
+   const double x7 = fmin(fmax(u1, par0), tau_max1);
+   const double cos_q1 = trig[1], sin_q1 = trig[0];
+   const double plant_l1 = pc[0], tau_load1 = pc[2];
+   const double x6 = plant_l1*sin_q1;
+   const double k11 = pc[5], k21 = pc[10];
    double q1_del1, q1_del2, q2_del1, q2_del2;
    if (qdel) {
       q1_del1 = qdel[0];
@@ -1174,49 +1633,45 @@ void exo2_driven_lagrangian_x(double t, const double * state, const void * param
       q2_del1 = qdel[2];
       q2_del2 = qdel[3];
    } else {
-      q1_del1 = state[0] - p->r[0][0] * state[1];
-      q1_del2 = state[0] - p->r[0][1] * state[1];
-      q2_del1 = state[2] - p->r[1][0] * state[3];
-      q2_del2 = state[2] - p->r[1][1] * state[3];
+      q1_del1 = state[0] - pc[25] * state[1];
+      q1_del2 = state[0] - pc[26] * state[1];
+      q2_del1 = state[2] - pc[27] * state[3];
+      q2_del2 = state[2] - pc[28] * state[3];
    }
-   const double x0 = plant_d2*plant_m2;
-   const double x1 = plant_l1*x0;
-   const double x2 = cos_q2*x1;
-   const double x3 = plant_I2 + plant_m2*(plant_d2*plant_d2);
-   const double x4 = sin_q2*x1;
-   const double x6 = plant_l1*sin_q1;
-   const double x7 = fmin(fmax(u1, -tau_max1), tau_max1);
-   const double x8 = 1.0/friction_eps;
    const double x10 = k11*q1_del1 + k21*q2_del1;
+   const double k12 = pc[6], k22 = pc[11];
    const double x11 = k12*q1_del2 + k22*q2_del2;
-   const double x14 = fmin(fmax(u2, -tau_max2), tau_max2);
+   const double plant_l2 = pc[1];
+   const double sin_q2 = trig[2];
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-   const double x5 = plant_g*sin_q1_m_q2*x0;
    const double x12 = plant_l2*sin_q1_m_q2;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double x9 = cos_q1_m_q2*plant_l2;
    const double x13 = tau_load1 + x10*(cos_q1*plant_l1 + x9) + x11*(x12 + x6);
-   const double x15 = tau_load2 - x10*x9 - x11*x12;
-   const double M1_1 = plant_I1 + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + 2*x2 + x3;
-   const double M1_2 = -x2 - x3;
-   const double M2_2 = x3;
-   const double c_1 = plant_d2*plant_l1*plant_m2*sin_q2*(q2dot*q2dot) - 2*q1dot*q2dot*x4;
-   const double c_2 = x4*(q1dot*q1dot);
-   const double G_1 = plant_d1*plant_g*plant_m1*sin_q1 + plant_g*plant_m2*x6 + x5;
-   const double G_2 = -x5;
-   const double M_D1 = M1_1;
-   const double M_iD1 = 1.0/M_D1;
-   const double M_U2_1 = M1_2;
-   const double M_L2_1 = M_U2_1*M_iD1;
-   const double M_D2 = M2_2 - M_L2_1*M_U2_1;
-   const double M_iD2 = 1.0/M_D2;
-   const double M_y0_1 = -G_1 - c_1 + dist_on*x13 - friction_b1*q1dot + x7 - ((friction_fc1 == 0) ? (
+   const double par5 = pc[20];
+   const double q2dot = state[3];
+   const double x4 = sin_q2*x1;
+   const double c_1 = par5*sin_q2*(q2dot*q2dot) - 2*q1dot*q2dot*x4;
+   const double par6 = pc[21], par7 = pc[22], par2 = pc[16];
+   const double x5 = par2*sin_q1_m_q2;
+   const double G_1 = par6*x6 + par7*sin_q1 + x5;
+   const double M_y0_1 = -G_1 - c_1 + dist_on*x13 + par8*q1dot + x7 - ((friction_fc1 == 0) ? (
       0
    )
    : (
       friction_fc1*tanh(q1dot*x8)
    ));
-   const double M_y0_2 = -G_2 - M_L2_1*M_y0_1 - c_2 + dist_on*x15 - friction_b2*q2dot + x14 - ((friction_fc2 == 0) ? (
+   const double M2_2 = pc[19];
+   const double M_D2 = M2_2 - M_L2_1*M_U2_1;
+   const double M_iD2 = 1.0/M_D2;
+   const double friction_fc2 = pc[8], par9 = pc[24], par1 = pc[15], tau_max2 = pc[9];
+   const double u2 = state[5];
+   const double x14 = fmin(fmax(u2, par1), tau_max2);
+   const double tau_load2 = pc[7];
+   const double x15 = tau_load2 - x10*x9 - x11*x12;
+   const double c_2 = x4*(q1dot*q1dot);
+   const double G_2 = -x5;
+   const double M_y0_2 = -G_2 - M_L2_1*M_y0_1 - c_2 + dist_on*x15 + par9*q2dot + x14 - ((friction_fc2 == 0) ? (
       0
    )
    : (
@@ -1224,7 +1679,6 @@ void exo2_driven_lagrangian_x(double t, const double * state, const void * param
    ));
    const double M_x0_2 = M_iD2*M_y0_2;
    const double M_x0_1 = -M_L2_1*M_x0_2 + M_iD1*M_y0_1;
-   dx[0] = q1dot;
    dx[1] = M_x0_1;
    dx[2] = q2dot;
    dx[3] = M_x0_2;
@@ -1239,11 +1693,69 @@ void exo2_driven_lagrangian_x(double t, const double * state, const void * param
       out[5] = 0;
       out[6] = 0;
       out[7] = 0;
+      const double q1d = ref[0];
       out[8] = q1d;
+      const double q1d_dot = ref[2];
       out[9] = q1d_dot;
+      const double q2d = ref[1];
       out[10] = q2d;
+      const double q2d_dot = ref[3];
       out[11] = q2d_dot;
    }
+}
+
+/* The parameter-only values of exo2_driven_paper (derive/constants.py), once per parameter
+ * set into c[20], which the closed loop reads as its params. c NULL: the count only. */
+int exo2_driven_paper_constants(const void * params, double * c)
+{
+   if (!c)
+      return 20;
+   const exo2_params *p = (const exo2_params *)params;
+   const double plant_l1 = p->plant.l[0];
+   c[0] = plant_l1;
+   const double plant_l2 = p->plant.l[1];
+   c[1] = plant_l2;
+   const double tau_load1 = p->tau_load[0];
+   c[2] = tau_load1;
+   const double k11 = p->k[0][0];
+   c[3] = k11;
+   const double k12 = p->k[0][1];
+   c[4] = k12;
+   const double tau_load2 = p->tau_load[1];
+   c[5] = tau_load2;
+   const double k21 = p->k[1][0];
+   c[6] = k21;
+   const double k22 = p->k[1][1];
+   c[7] = k22;
+   const double plant_d2 = p->plant.d[1];
+   const double plant_m2 = p->plant.m[1];
+   const double x0 = plant_d2*plant_m2;
+   const double x1 = plant_l1*x0;
+   c[8] = x1;
+   const double plant_I2 = p->plant.I[1];
+   const double x3 = plant_I2 + plant_m2*(plant_d2*plant_d2);
+   c[9] = x3;
+   const double plant_g = p->plant.g;
+   const double par0 = plant_g*x0;
+   c[10] = par0;
+   const double plant_I1 = p->plant.I[0];
+   const double plant_d1 = p->plant.d[0];
+   const double plant_m1 = p->plant.m[0];
+   const double par1 = plant_I1 + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + x3;
+   c[11] = par1;
+   const double M2_2 = x3;
+   c[12] = M2_2;
+   const double par2 = plant_d2*plant_l1*plant_m2;
+   c[13] = par2;
+   const double par3 = plant_g*plant_m2;
+   c[14] = par3;
+   const double par4 = plant_d1*plant_g*plant_m1;
+   c[15] = par4;
+   c[16] = p->r[0][0];
+   c[17] = p->r[0][1];
+   c[18] = p->r[1][0];
+   c[19] = p->r[1][1];
+   return 20;
 }
 
 /* closed loop, the plant with a held torque u (a sampled-data controller's zero-order hold)
@@ -1251,20 +1763,27 @@ void exo2_driven_lagrangian_x(double t, const double * state, const void * param
  *   dx[6]: dq1, dq1dot, dq2, dq2dot, du1, du2
  *   out[12] (optional, NULL: not computed): tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo2_driven_paper(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
+EXO_HOT void exo2_driven_paper(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
 {
    (void)t;
-   const exo2_params *p = (const exo2_params *)params;
-   const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
-   const double plant_l1 = p->plant.l[0], plant_l2 = p->plant.l[1];
-   const double plant_d1 = p->plant.d[0], plant_d2 = p->plant.d[1];
-   const double plant_I1 = p->plant.I[0], plant_I2 = p->plant.I[1];
-   const double plant_g = p->plant.g;
-   const double tau_load1 = p->tau_load[0], tau_load2 = p->tau_load[1];
-   const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
-   const double q1dot = state[1], q2dot = state[3], u1 = state[4], u2 = state[5];
-   const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3];
-   const double sin_q1 = trig[0], cos_q1 = trig[1], sin_q2 = trig[2], cos_q2 = trig[3];
+   const double *pc = (const double *)params;
+   const double q1dot = state[1];
+   dx[0] = q1dot;
+   const double par1 = pc[11], x1 = pc[8];
+   const double cos_q2 = trig[3];
+   const double x2 = cos_q2*x1;
+   const double M1_1 = par1 + 2*x2;
+   const double M_D1 = M1_1;
+   const double M_iD1 = 1.0/M_D1;
+   const double x3 = pc[9];
+   const double M1_2 = x2 + x3;
+   const double M_U2_1 = M1_2;
+   const double M_L2_1 = M_U2_1*M_iD1;
+   const double u1 = state[4];
+   const double cos_q1 = trig[1], sin_q1 = trig[0];
+   const double plant_l1 = pc[0], tau_load1 = pc[2];
+   const double x6 = plant_l1*sin_q1;
+   const double k11 = pc[3], k21 = pc[6];
    double q1_del1, q1_del2, q2_del1, q2_del2;
    if (qdel) {
       q1_del1 = qdel[0];
@@ -1272,44 +1791,40 @@ void exo2_driven_paper(double t, const double * state, const void * params, int 
       q2_del1 = qdel[2];
       q2_del2 = qdel[3];
    } else {
-      q1_del1 = state[0] - p->r[0][0] * state[1];
-      q1_del2 = state[0] - p->r[0][1] * state[1];
-      q2_del1 = state[2] - p->r[1][0] * state[3];
-      q2_del2 = state[2] - p->r[1][1] * state[3];
+      q1_del1 = state[0] - pc[16] * state[1];
+      q1_del2 = state[0] - pc[17] * state[1];
+      q2_del1 = state[2] - pc[18] * state[3];
+      q2_del2 = state[2] - pc[19] * state[3];
    }
-   const double x0 = plant_d2*plant_m2;
-   const double x1 = plant_l1*x0;
-   const double x2 = cos_q2*x1;
-   const double x3 = plant_I2 + plant_m2*(plant_d2*plant_d2);
-   const double x4 = sin_q2*x1;
-   const double x6 = plant_l1*sin_q1;
    const double x8 = k11*q1_del1 + k21*q2_del1;
+   const double k12 = pc[4], k22 = pc[7];
    const double x9 = k12*q1_del2 + k22*q2_del2;
+   const double plant_l2 = pc[1];
+   const double sin_q2 = trig[2];
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-   const double x5 = plant_g*sin_q1_m_q2*x0;
    const double x10 = plant_l2*sin_q1_m_q2;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double x7 = cos_q1_m_q2*plant_l2;
    const double x11 = tau_load1 + x8*(cos_q1*plant_l1 + x7) + x9*(x10 + x6);
-   const double x12 = tau_load2 - x10*x9 - x7*x8;
-   const double M1_1 = plant_I1 + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + 2*x2 + x3;
-   const double M1_2 = x2 + x3;
-   const double M2_2 = x3;
-   const double c_1 = plant_d2*plant_l1*plant_m2*sin_q2*(q2dot*q2dot) - 2*q1dot*q2dot*x4;
-   const double c_2 = x4*(q1dot*q1dot);
-   const double G_1 = plant_d1*plant_g*plant_m1*sin_q1 + plant_g*plant_m2*x6 + x5;
-   const double G_2 = x5;
-   const double M_D1 = M1_1;
-   const double M_iD1 = 1.0/M_D1;
-   const double M_U2_1 = M1_2;
-   const double M_L2_1 = M_U2_1*M_iD1;
+   const double par2 = pc[13];
+   const double q2dot = state[3];
+   const double x4 = sin_q2*x1;
+   const double c_1 = par2*sin_q2*(q2dot*q2dot) - 2*q1dot*q2dot*x4;
+   const double par3 = pc[14], par4 = pc[15], par0 = pc[10];
+   const double x5 = par0*sin_q1_m_q2;
+   const double G_1 = par3*x6 + par4*sin_q1 + x5;
+   const double M_y0_1 = -G_1 - c_1 + dist_on*x11 + u1;
+   const double M2_2 = pc[12];
    const double M_D2 = M2_2 - M_L2_1*M_U2_1;
    const double M_iD2 = 1.0/M_D2;
-   const double M_y0_1 = -G_1 - c_1 + dist_on*x11 + u1;
+   const double u2 = state[5];
+   const double tau_load2 = pc[5];
+   const double x12 = tau_load2 - x10*x9 - x7*x8;
+   const double c_2 = x4*(q1dot*q1dot);
+   const double G_2 = x5;
    const double M_y0_2 = -G_2 - M_L2_1*M_y0_1 - c_2 + dist_on*x12 + u2;
    const double M_x0_2 = M_iD2*M_y0_2;
    const double M_x0_1 = -M_L2_1*M_x0_2 + M_iD1*M_y0_1;
-   dx[0] = q1dot;
    dx[1] = M_x0_1;
    dx[2] = q2dot;
    dx[3] = M_x0_2;
@@ -1324,11 +1839,90 @@ void exo2_driven_paper(double t, const double * state, const void * params, int 
       out[5] = 0;
       out[6] = 0;
       out[7] = 0;
+      const double q1d = ref[0];
       out[8] = q1d;
+      const double q1d_dot = ref[2];
       out[9] = q1d_dot;
+      const double q2d = ref[1];
       out[10] = q2d;
+      const double q2d_dot = ref[3];
       out[11] = q2d_dot;
    }
+}
+
+/* The parameter-only values of exo2_driven_paper_x (derive/constants.py), once per parameter
+ * set into c[29], which the closed loop reads as its params. c NULL: the count only. */
+int exo2_driven_paper_x_constants(const void * params, double * c)
+{
+   if (!c)
+      return 29;
+   const exo2_params *p = (const exo2_params *)params;
+   const double plant_l1 = p->plant.l[0];
+   c[0] = plant_l1;
+   const double plant_l2 = p->plant.l[1];
+   c[1] = plant_l2;
+   const double tau_load1 = p->tau_load[0];
+   c[2] = tau_load1;
+   const double friction_fc1 = p->friction_fc[0];
+   c[3] = friction_fc1;
+   const double tau_max1 = p->tau_max[0];
+   c[4] = tau_max1;
+   const double k11 = p->k[0][0];
+   c[5] = k11;
+   const double k12 = p->k[0][1];
+   c[6] = k12;
+   const double tau_load2 = p->tau_load[1];
+   c[7] = tau_load2;
+   const double friction_fc2 = p->friction_fc[1];
+   c[8] = friction_fc2;
+   const double tau_max2 = p->tau_max[1];
+   c[9] = tau_max2;
+   const double k21 = p->k[1][0];
+   c[10] = k21;
+   const double k22 = p->k[1][1];
+   c[11] = k22;
+   const double plant_d2 = p->plant.d[1];
+   const double plant_m2 = p->plant.m[1];
+   const double x0 = plant_d2*plant_m2;
+   const double x1 = plant_l1*x0;
+   c[12] = x1;
+   const double plant_I2 = p->plant.I[1];
+   const double x3 = plant_I2 + plant_m2*(plant_d2*plant_d2);
+   c[13] = x3;
+   const double par0 = -tau_max1;
+   c[14] = par0;
+   const double friction_eps = p->friction_eps;
+   const double x8 = 1.0/friction_eps;
+   c[15] = x8;
+   const double par1 = -tau_max2;
+   c[16] = par1;
+   const double plant_g = p->plant.g;
+   const double par2 = plant_g*x0;
+   c[17] = par2;
+   const double plant_I1 = p->plant.I[0];
+   const double plant_d1 = p->plant.d[0];
+   const double plant_m1 = p->plant.m[0];
+   const double par3 = plant_I1 + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + x3;
+   c[18] = par3;
+   const double M2_2 = x3;
+   c[19] = M2_2;
+   const double par4 = plant_d2*plant_l1*plant_m2;
+   c[20] = par4;
+   const double par5 = plant_g*plant_m2;
+   c[21] = par5;
+   const double par6 = plant_d1*plant_g*plant_m1;
+   c[22] = par6;
+   const double friction_b1 = p->friction_b[0];
+   const double par7 = -friction_b1;
+   c[23] = par7;
+   const double friction_b2 = p->friction_b[1];
+   const double par8 = -friction_b2;
+   c[24] = par8;
+   c[25] = p->r[0][0];
+   c[26] = p->r[0][1];
+   c[27] = p->r[1][0];
+   c[28] = p->r[1][1];
+   return 29;
 }
 
 /* closed loop, with plant friction and actuator limit, the plant with a held torque u (a sampled-data controller's zero-order hold)
@@ -1336,24 +1930,29 @@ void exo2_driven_paper(double t, const double * state, const void * params, int 
  *   dx[6]: dq1, dq1dot, dq2, dq2dot, du1, du2
  *   out[12] (optional, NULL: not computed): tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo2_driven_paper_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
+EXO_HOT void exo2_driven_paper_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
 {
    (void)t;
-   const exo2_params *p = (const exo2_params *)params;
-   const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
-   const double plant_l1 = p->plant.l[0], plant_l2 = p->plant.l[1];
-   const double plant_d1 = p->plant.d[0], plant_d2 = p->plant.d[1];
-   const double plant_I1 = p->plant.I[0], plant_I2 = p->plant.I[1];
-   const double plant_g = p->plant.g;
-   const double friction_eps = p->friction_eps;
-   const double tau_load1 = p->tau_load[0], tau_load2 = p->tau_load[1];
-   const double friction_b1 = p->friction_b[0], friction_b2 = p->friction_b[1];
-   const double friction_fc1 = p->friction_fc[0], friction_fc2 = p->friction_fc[1];
-   const double tau_max1 = p->tau_max[0], tau_max2 = p->tau_max[1];
-   const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
-   const double q1dot = state[1], q2dot = state[3], u1 = state[4], u2 = state[5];
-   const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3];
-   const double sin_q1 = trig[0], cos_q1 = trig[1], sin_q2 = trig[2], cos_q2 = trig[3];
+   const double *pc = (const double *)params;
+   const double q1dot = state[1];
+   dx[0] = q1dot;
+   const double par3 = pc[18], x1 = pc[12];
+   const double cos_q2 = trig[3];
+   const double x2 = cos_q2*x1;
+   const double M1_1 = par3 + 2*x2;
+   const double M_D1 = M1_1;
+   const double M_iD1 = 1.0/M_D1;
+   const double x3 = pc[13];
+   const double M1_2 = x2 + x3;
+   const double M_U2_1 = M1_2;
+   const double M_L2_1 = M_U2_1*M_iD1;
+   const double friction_fc1 = pc[3], par7 = pc[23], x8 = pc[15], par0 = pc[14], tau_max1 = pc[4];
+   const double u1 = state[4];
+   const double x7 = fmin(fmax(u1, par0), tau_max1);
+   const double cos_q1 = trig[1], sin_q1 = trig[0];
+   const double plant_l1 = pc[0], tau_load1 = pc[2];
+   const double x6 = plant_l1*sin_q1;
+   const double k11 = pc[5], k21 = pc[10];
    double q1_del1, q1_del2, q2_del1, q2_del2;
    if (qdel) {
       q1_del1 = qdel[0];
@@ -1361,49 +1960,45 @@ void exo2_driven_paper_x(double t, const double * state, const void * params, in
       q2_del1 = qdel[2];
       q2_del2 = qdel[3];
    } else {
-      q1_del1 = state[0] - p->r[0][0] * state[1];
-      q1_del2 = state[0] - p->r[0][1] * state[1];
-      q2_del1 = state[2] - p->r[1][0] * state[3];
-      q2_del2 = state[2] - p->r[1][1] * state[3];
+      q1_del1 = state[0] - pc[25] * state[1];
+      q1_del2 = state[0] - pc[26] * state[1];
+      q2_del1 = state[2] - pc[27] * state[3];
+      q2_del2 = state[2] - pc[28] * state[3];
    }
-   const double x0 = plant_d2*plant_m2;
-   const double x1 = plant_l1*x0;
-   const double x2 = cos_q2*x1;
-   const double x3 = plant_I2 + plant_m2*(plant_d2*plant_d2);
-   const double x4 = sin_q2*x1;
-   const double x6 = plant_l1*sin_q1;
-   const double x7 = fmin(fmax(u1, -tau_max1), tau_max1);
-   const double x8 = 1.0/friction_eps;
    const double x10 = k11*q1_del1 + k21*q2_del1;
+   const double k12 = pc[6], k22 = pc[11];
    const double x11 = k12*q1_del2 + k22*q2_del2;
-   const double x14 = fmin(fmax(u2, -tau_max2), tau_max2);
+   const double plant_l2 = pc[1];
+   const double sin_q2 = trig[2];
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-   const double x5 = plant_g*sin_q1_m_q2*x0;
    const double x12 = plant_l2*sin_q1_m_q2;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double x9 = cos_q1_m_q2*plant_l2;
    const double x13 = tau_load1 + x10*(cos_q1*plant_l1 + x9) + x11*(x12 + x6);
-   const double x15 = tau_load2 - x10*x9 - x11*x12;
-   const double M1_1 = plant_I1 + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + 2*x2 + x3;
-   const double M1_2 = x2 + x3;
-   const double M2_2 = x3;
-   const double c_1 = plant_d2*plant_l1*plant_m2*sin_q2*(q2dot*q2dot) - 2*q1dot*q2dot*x4;
-   const double c_2 = x4*(q1dot*q1dot);
-   const double G_1 = plant_d1*plant_g*plant_m1*sin_q1 + plant_g*plant_m2*x6 + x5;
-   const double G_2 = x5;
-   const double M_D1 = M1_1;
-   const double M_iD1 = 1.0/M_D1;
-   const double M_U2_1 = M1_2;
-   const double M_L2_1 = M_U2_1*M_iD1;
-   const double M_D2 = M2_2 - M_L2_1*M_U2_1;
-   const double M_iD2 = 1.0/M_D2;
-   const double M_y0_1 = -G_1 - c_1 + dist_on*x13 - friction_b1*q1dot + x7 - ((friction_fc1 == 0) ? (
+   const double par4 = pc[20];
+   const double q2dot = state[3];
+   const double x4 = sin_q2*x1;
+   const double c_1 = par4*sin_q2*(q2dot*q2dot) - 2*q1dot*q2dot*x4;
+   const double par5 = pc[21], par6 = pc[22], par2 = pc[17];
+   const double x5 = par2*sin_q1_m_q2;
+   const double G_1 = par5*x6 + par6*sin_q1 + x5;
+   const double M_y0_1 = -G_1 - c_1 + dist_on*x13 + par7*q1dot + x7 - ((friction_fc1 == 0) ? (
       0
    )
    : (
       friction_fc1*tanh(q1dot*x8)
    ));
-   const double M_y0_2 = -G_2 - M_L2_1*M_y0_1 - c_2 + dist_on*x15 - friction_b2*q2dot + x14 - ((friction_fc2 == 0) ? (
+   const double M2_2 = pc[19];
+   const double M_D2 = M2_2 - M_L2_1*M_U2_1;
+   const double M_iD2 = 1.0/M_D2;
+   const double friction_fc2 = pc[8], par8 = pc[24], par1 = pc[16], tau_max2 = pc[9];
+   const double u2 = state[5];
+   const double x14 = fmin(fmax(u2, par1), tau_max2);
+   const double tau_load2 = pc[7];
+   const double x15 = tau_load2 - x10*x9 - x11*x12;
+   const double c_2 = x4*(q1dot*q1dot);
+   const double G_2 = x5;
+   const double M_y0_2 = -G_2 - M_L2_1*M_y0_1 - c_2 + dist_on*x15 + par8*q2dot + x14 - ((friction_fc2 == 0) ? (
       0
    )
    : (
@@ -1411,7 +2006,6 @@ void exo2_driven_paper_x(double t, const double * state, const void * params, in
    ));
    const double M_x0_2 = M_iD2*M_y0_2;
    const double M_x0_1 = -M_L2_1*M_x0_2 + M_iD1*M_y0_1;
-   dx[0] = q1dot;
    dx[1] = M_x0_1;
    dx[2] = q2dot;
    dx[3] = M_x0_2;
@@ -1426,11 +2020,106 @@ void exo2_driven_paper_x(double t, const double * state, const void * params, in
       out[5] = 0;
       out[6] = 0;
       out[7] = 0;
+      const double q1d = ref[0];
       out[8] = q1d;
+      const double q1d_dot = ref[2];
       out[9] = q1d_dot;
+      const double q2d = ref[1];
       out[10] = q2d;
+      const double q2d_dot = ref[3];
       out[11] = q2d_dot;
    }
+}
+
+/* The parameter-only values of exo2_nominal_lagrangian (derive/constants.py), once per parameter
+ * set into c[33], which the closed loop reads as its params. c NULL: the count only. */
+int exo2_nominal_lagrangian_constants(const void * params, double * c)
+{
+   if (!c)
+      return 33;
+   const exo2_params *p = (const exo2_params *)params;
+   const double plant_l1 = p->plant.l[0];
+   c[0] = plant_l1;
+   const double plant_l2 = p->plant.l[1];
+   c[1] = plant_l2;
+   const double ctrl_g = p->ctrl.g;
+   c[2] = ctrl_g;
+   const double tau_load1 = p->tau_load[0];
+   c[3] = tau_load1;
+   const double k11 = p->k[0][0];
+   c[4] = k11;
+   const double k12 = p->k[0][1];
+   c[5] = k12;
+   const double tau_load2 = p->tau_load[1];
+   c[6] = tau_load2;
+   const double k21 = p->k[1][0];
+   c[7] = k21;
+   const double k22 = p->k[1][1];
+   c[8] = k22;
+   const double plant_d2 = p->plant.d[1];
+   const double plant_m2 = p->plant.m[1];
+   const double x0 = plant_d2*plant_m2;
+   const double x1 = plant_l1*x0;
+   c[9] = x1;
+   const double ctrl_l1 = p->ctrl.l[0];
+   const double ctrl_m2 = p->ctrl.m[1];
+   const double x4 = ctrl_l1*ctrl_m2;
+   c[10] = x4;
+   const double ctrl_d2 = p->ctrl.d[1];
+   const double x5 = ctrl_d2*x4;
+   c[11] = x5;
+   const double kd1 = p->kd[0];
+   const double par0 = -kd1;
+   c[12] = par0;
+   const double kp1 = p->kp[0];
+   const double par1 = -kp1;
+   c[13] = par1;
+   const double kd2 = p->kd[1];
+   const double par2 = -kd2;
+   c[14] = par2;
+   const double kp2 = p->kp[1];
+   const double par3 = -kp2;
+   c[15] = par3;
+   const double plant_g = p->plant.g;
+   const double par4 = plant_g*x0;
+   c[16] = par4;
+   const double par5 = ctrl_d2*ctrl_g*ctrl_m2;
+   c[17] = par5;
+   const double plant_I1 = p->plant.I[0], plant_I2 = p->plant.I[1];
+   const double plant_d1 = p->plant.d[0];
+   const double plant_m1 = p->plant.m[0];
+   const double x3 = plant_I2 + plant_m2*(plant_d2*plant_d2);
+   const double par6 = plant_I1 + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + x3;
+   c[18] = par6;
+   const double par7 = -x3;
+   c[19] = par7;
+   const double M2_2 = x3;
+   c[20] = M2_2;
+   const double ctrl_I1 = p->ctrl.I[0], ctrl_I2 = p->ctrl.I[1];
+   const double ctrl_d1 = p->ctrl.d[0];
+   const double ctrl_m1 = p->ctrl.m[0];
+   const double x7 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
+   const double par8 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + x7;
+   c[21] = par8;
+   const double par9 = -x7;
+   c[22] = par9;
+   const double Mc2_2 = x7;
+   c[23] = Mc2_2;
+   const double par10 = plant_d2*plant_l1*plant_m2;
+   c[24] = par10;
+   const double par11 = plant_g*plant_m2;
+   c[25] = par11;
+   const double par12 = plant_d1*plant_g*plant_m1;
+   c[26] = par12;
+   const double par13 = ctrl_d2*ctrl_l1*ctrl_m2;
+   c[27] = par13;
+   const double par14 = ctrl_d1*ctrl_m1;
+   c[28] = par14;
+   c[29] = p->r[0][0];
+   c[30] = p->r[0][1];
+   c[31] = p->r[1][0];
+   c[32] = p->r[1][1];
+   return 33;
 }
 
 /* closed loop, section 6.1: flatness law (18-19) without DO
@@ -1438,28 +2127,26 @@ void exo2_driven_paper_x(double t, const double * state, const void * params, in
  *   dx[4]: dq1, dq1dot, dq2, dq2dot
  *   out[12] (optional, NULL: not computed): tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo2_nominal_lagrangian(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
+EXO_HOT void exo2_nominal_lagrangian(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
 {
    (void)t;
-   const exo2_params *p = (const exo2_params *)params;
-   const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
-   const double plant_l1 = p->plant.l[0], plant_l2 = p->plant.l[1];
-   const double plant_d1 = p->plant.d[0], plant_d2 = p->plant.d[1];
-   const double plant_I1 = p->plant.I[0], plant_I2 = p->plant.I[1];
-   const double plant_g = p->plant.g;
-   const double ctrl_m1 = p->ctrl.m[0], ctrl_m2 = p->ctrl.m[1];
-   const double ctrl_l1 = p->ctrl.l[0];
-   const double ctrl_d1 = p->ctrl.d[0], ctrl_d2 = p->ctrl.d[1];
-   const double ctrl_I1 = p->ctrl.I[0], ctrl_I2 = p->ctrl.I[1];
-   const double ctrl_g = p->ctrl.g;
-   const double kp1 = p->kp[0], kp2 = p->kp[1];
-   const double kd1 = p->kd[0], kd2 = p->kd[1];
-   const double tau_load1 = p->tau_load[0], tau_load2 = p->tau_load[1];
-   const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
-   const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3];
-   const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3], q1d_ddot = ref[4];
-   const double q2d_ddot = ref[5];
-   const double sin_q1 = trig[0], cos_q1 = trig[1], sin_q2 = trig[2], cos_q2 = trig[3];
+   const double *pc = (const double *)params;
+   const double q1dot = state[1];
+   dx[0] = q1dot;
+   const double par6 = pc[18], x1 = pc[9];
+   const double cos_q2 = trig[3];
+   const double x2 = cos_q2*x1;
+   const double M1_1 = par6 + 2*x2;
+   const double M_D1 = M1_1;
+   const double M_iD1 = 1.0/M_D1;
+   const double par7 = pc[19];
+   const double M1_2 = par7 - x2;
+   const double M_U2_1 = M1_2;
+   const double M_L2_1 = M_U2_1*M_iD1;
+   const double cos_q1 = trig[1], sin_q1 = trig[0];
+   const double plant_l1 = pc[0], tau_load1 = pc[3];
+   const double x13 = plant_l1*sin_q1;
+   const double k11 = pc[4], k21 = pc[7];
    double q1_del1, q1_del2, q2_del1, q2_del2;
    if (qdel) {
       q1_del1 = qdel[0];
@@ -1467,65 +2154,68 @@ void exo2_nominal_lagrangian(double t, const double * state, const void * params
       q2_del1 = qdel[2];
       q2_del2 = qdel[3];
    } else {
-      q1_del1 = state[0] - p->r[0][0] * state[1];
-      q1_del2 = state[0] - p->r[0][1] * state[1];
-      q2_del1 = state[2] - p->r[1][0] * state[3];
-      q2_del2 = state[2] - p->r[1][1] * state[3];
+      q1_del1 = state[0] - pc[29] * state[1];
+      q1_del2 = state[0] - pc[30] * state[1];
+      q2_del1 = state[2] - pc[31] * state[3];
+      q2_del2 = state[2] - pc[32] * state[3];
    }
-   const double x0 = plant_d2*plant_m2;
-   const double x1 = plant_l1*x0;
-   const double x2 = cos_q2*x1;
-   const double x3 = plant_I2 + plant_m2*(plant_d2*plant_d2);
-   const double x4 = ctrl_l1*ctrl_m2;
-   const double x5 = ctrl_d2*x4;
-   const double x6 = cos_q2*x5;
-   const double x7 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
-   const double x8 = sin_q2*x1;
-   const double x9 = 2*q1dot*q2dot;
-   const double x10 = q2dot*q2dot;
-   const double x11 = q1dot*q1dot;
-   const double x13 = plant_l1*sin_q1;
-   const double x14 = sin_q2*x5;
-   const double x15 = ctrl_g*sin_q1;
    const double x18 = k11*q1_del1 + k21*q2_del1;
+   const double k12 = pc[5], k22 = pc[8];
    const double x19 = k12*q1_del2 + k22*q2_del2;
-   const double x22 = -kd1*(-q1d_dot + q1dot) - kp1*(q1 - q1d) + q1d_ddot;
-   const double x23 = -kd2*(-q2d_dot + q2dot) - kp2*(q2 - q2d) + q2d_ddot;
+   const double plant_l2 = pc[1];
+   const double sin_q2 = trig[2];
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-   const double x12 = plant_g*sin_q1_m_q2*x0;
-   const double x16 = ctrl_d2*ctrl_g*ctrl_m2*sin_q1_m_q2;
    const double x20 = plant_l2*sin_q1_m_q2;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double x17 = cos_q1_m_q2*plant_l2;
    const double x21 = dist_on*(tau_load1 + x18*(cos_q1*plant_l1 + x17) + x19*(x13 + x20));
-   const double x25 = dist_on*(tau_load2 - x17*x18 - x19*x20);
-   const double M1_1 = plant_I1 + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + 2*x2 + x3;
-   const double M1_2 = -x2 - x3;
-   const double M2_2 = x3;
-   const double Mc1_1 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + 2*x6 + x7;
-   const double Mc1_2 = -x6 - x7;
-   const double Mc2_2 = x7;
-   const double c_1 = plant_d2*plant_l1*plant_m2*sin_q2*x10 - x8*x9;
-   const double c_2 = x11*x8;
-   const double G_1 = plant_d1*plant_g*plant_m1*sin_q1 + plant_g*plant_m2*x13 + x12;
-   const double G_2 = -x12;
-   const double cc_1 = ctrl_d2*ctrl_l1*ctrl_m2*sin_q2*x10 - x14*x9;
-   const double cc_2 = x11*x14;
-   const double Gc_1 = ctrl_d1*ctrl_m1*x15 + x15*x4 + x16;
+   const double par10 = pc[24];
+   const double x8 = sin_q2*x1;
+   const double q2dot = state[3];
+   const double x9 = 2*q1dot*q2dot;
+   const double x10 = q2dot*q2dot;
+   const double c_1 = par10*sin_q2*x10 - x8*x9;
+   const double par11 = pc[25], par12 = pc[26], par4 = pc[16];
+   const double x12 = par4*sin_q1_m_q2;
+   const double G_1 = par11*x13 + par12*sin_q1 + x12;
+   const double par0 = pc[12], par1 = pc[13];
+   const double q1 = state[0];
+   const double q1d = ref[0], q1d_ddot = ref[4], q1d_dot = ref[2];
+   const double x22 = par0*(-q1d_dot + q1dot) + par1*(q1 - q1d) + q1d_ddot;
+   const double par2 = pc[14], par3 = pc[15];
+   const double q2 = state[2];
+   const double q2d = ref[1], q2d_ddot = ref[5], q2d_dot = ref[3];
+   const double x23 = par2*(-q2d_dot + q2dot) + par3*(q2 - q2d) + q2d_ddot;
+   const double par8 = pc[21], x5 = pc[11];
+   const double x6 = cos_q2*x5;
+   const double Mc1_1 = par8 + 2*x6;
+   const double par9 = pc[22];
+   const double Mc1_2 = par9 - x6;
+   const double par13 = pc[27];
+   const double x14 = sin_q2*x5;
+   const double cc_1 = par13*sin_q2*x10 - x14*x9;
+   const double par14 = pc[28], x4 = pc[10], ctrl_g = pc[2];
+   const double x15 = ctrl_g*sin_q1;
+   const double par5 = pc[17];
+   const double x16 = par5*sin_q1_m_q2;
+   const double Gc_1 = par14*x15 + x15*x4 + x16;
    const double x24 = Gc_1 + Mc1_1*x22 + Mc1_2*x23 + cc_1;
-   const double Gc_2 = -x16;
-   const double x26 = Gc_2 + Mc1_2*x22 + Mc2_2*x23 + cc_2;
-   const double M_D1 = M1_1;
-   const double M_iD1 = 1.0/M_D1;
-   const double M_U2_1 = M1_2;
-   const double M_L2_1 = M_U2_1*M_iD1;
+   const double M_y0_1 = -G_1 - c_1 + x21 + x24;
+   const double M2_2 = pc[20];
    const double M_D2 = M2_2 - M_L2_1*M_U2_1;
    const double M_iD2 = 1.0/M_D2;
-   const double M_y0_1 = -G_1 - c_1 + x21 + x24;
+   const double tau_load2 = pc[6];
+   const double x25 = dist_on*(tau_load2 - x17*x18 - x19*x20);
+   const double x11 = q1dot*q1dot;
+   const double c_2 = x11*x8;
+   const double G_2 = -x12;
+   const double Mc2_2 = pc[23];
+   const double cc_2 = x11*x14;
+   const double Gc_2 = -x16;
+   const double x26 = Gc_2 + Mc1_2*x22 + Mc2_2*x23 + cc_2;
    const double M_y0_2 = -G_2 - M_L2_1*M_y0_1 - c_2 + x25 + x26;
    const double M_x0_2 = M_iD2*M_y0_2;
    const double M_x0_1 = -M_L2_1*M_x0_2 + M_iD1*M_y0_1;
-   dx[0] = q1dot;
    dx[1] = M_x0_1;
    dx[2] = q2dot;
    dx[3] = M_x0_2;
@@ -1545,37 +2235,143 @@ void exo2_nominal_lagrangian(double t, const double * state, const void * params
    }
 }
 
+/* The parameter-only values of exo2_nominal_lagrangian_x (derive/constants.py), once per parameter
+ * set into c[42], which the closed loop reads as its params. c NULL: the count only. */
+int exo2_nominal_lagrangian_x_constants(const void * params, double * c)
+{
+   if (!c)
+      return 42;
+   const exo2_params *p = (const exo2_params *)params;
+   const double plant_l1 = p->plant.l[0];
+   c[0] = plant_l1;
+   const double plant_l2 = p->plant.l[1];
+   c[1] = plant_l2;
+   const double ctrl_g = p->ctrl.g;
+   c[2] = ctrl_g;
+   const double tau_load1 = p->tau_load[0];
+   c[3] = tau_load1;
+   const double friction_fc1 = p->friction_fc[0];
+   c[4] = friction_fc1;
+   const double tau_max1 = p->tau_max[0];
+   c[5] = tau_max1;
+   const double k11 = p->k[0][0];
+   c[6] = k11;
+   const double k12 = p->k[0][1];
+   c[7] = k12;
+   const double tau_load2 = p->tau_load[1];
+   c[8] = tau_load2;
+   const double friction_fc2 = p->friction_fc[1];
+   c[9] = friction_fc2;
+   const double tau_max2 = p->tau_max[1];
+   c[10] = tau_max2;
+   const double k21 = p->k[1][0];
+   c[11] = k21;
+   const double k22 = p->k[1][1];
+   c[12] = k22;
+   const double plant_d2 = p->plant.d[1];
+   const double plant_m2 = p->plant.m[1];
+   const double x0 = plant_d2*plant_m2;
+   const double x1 = plant_l1*x0;
+   c[13] = x1;
+   const double ctrl_l1 = p->ctrl.l[0];
+   const double ctrl_m2 = p->ctrl.m[1];
+   const double x4 = ctrl_l1*ctrl_m2;
+   c[14] = x4;
+   const double ctrl_d2 = p->ctrl.d[1];
+   const double x5 = ctrl_d2*x4;
+   c[15] = x5;
+   const double friction_eps = p->friction_eps;
+   const double x17 = 1.0/friction_eps;
+   c[16] = x17;
+   const double kd1 = p->kd[0];
+   const double par0 = -kd1;
+   c[17] = par0;
+   const double kp1 = p->kp[0];
+   const double par1 = -kp1;
+   c[18] = par1;
+   const double kd2 = p->kd[1];
+   const double par2 = -kd2;
+   c[19] = par2;
+   const double kp2 = p->kp[1];
+   const double par3 = -kp2;
+   c[20] = par3;
+   const double plant_g = p->plant.g;
+   const double par4 = plant_g*x0;
+   c[21] = par4;
+   const double par5 = ctrl_d2*ctrl_g*ctrl_m2;
+   c[22] = par5;
+   const double plant_I1 = p->plant.I[0], plant_I2 = p->plant.I[1];
+   const double plant_d1 = p->plant.d[0];
+   const double plant_m1 = p->plant.m[0];
+   const double x3 = plant_I2 + plant_m2*(plant_d2*plant_d2);
+   const double par6 = plant_I1 + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + x3;
+   c[23] = par6;
+   const double par7 = -x3;
+   c[24] = par7;
+   const double M2_2 = x3;
+   c[25] = M2_2;
+   const double ctrl_I1 = p->ctrl.I[0], ctrl_I2 = p->ctrl.I[1];
+   const double ctrl_d1 = p->ctrl.d[0];
+   const double ctrl_m1 = p->ctrl.m[0];
+   const double x7 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
+   const double par8 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + x7;
+   c[26] = par8;
+   const double par9 = -x7;
+   c[27] = par9;
+   const double Mc2_2 = x7;
+   c[28] = Mc2_2;
+   const double par10 = plant_d2*plant_l1*plant_m2;
+   c[29] = par10;
+   const double par11 = plant_g*plant_m2;
+   c[30] = par11;
+   const double par12 = plant_d1*plant_g*plant_m1;
+   c[31] = par12;
+   const double par13 = ctrl_d2*ctrl_l1*ctrl_m2;
+   c[32] = par13;
+   const double par14 = ctrl_d1*ctrl_m1;
+   c[33] = par14;
+   const double par15 = -tau_max1;
+   c[34] = par15;
+   const double par16 = -tau_max2;
+   c[35] = par16;
+   const double friction_b1 = p->friction_b[0];
+   const double par17 = -friction_b1;
+   c[36] = par17;
+   const double friction_b2 = p->friction_b[1];
+   const double par18 = -friction_b2;
+   c[37] = par18;
+   c[38] = p->r[0][0];
+   c[39] = p->r[0][1];
+   c[40] = p->r[1][0];
+   c[41] = p->r[1][1];
+   return 42;
+}
+
 /* closed loop, with plant friction and actuator limit, section 6.1: flatness law (18-19) without DO
  *   in[4]: q1, q1dot, q2, q2dot
  *   dx[4]: dq1, dq1dot, dq2, dq2dot
  *   out[12] (optional, NULL: not computed): tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo2_nominal_lagrangian_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
+EXO_HOT void exo2_nominal_lagrangian_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
 {
    (void)t;
-   const exo2_params *p = (const exo2_params *)params;
-   const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
-   const double plant_l1 = p->plant.l[0], plant_l2 = p->plant.l[1];
-   const double plant_d1 = p->plant.d[0], plant_d2 = p->plant.d[1];
-   const double plant_I1 = p->plant.I[0], plant_I2 = p->plant.I[1];
-   const double plant_g = p->plant.g;
-   const double ctrl_m1 = p->ctrl.m[0], ctrl_m2 = p->ctrl.m[1];
-   const double ctrl_l1 = p->ctrl.l[0];
-   const double ctrl_d1 = p->ctrl.d[0], ctrl_d2 = p->ctrl.d[1];
-   const double ctrl_I1 = p->ctrl.I[0], ctrl_I2 = p->ctrl.I[1];
-   const double ctrl_g = p->ctrl.g;
-   const double friction_eps = p->friction_eps;
-   const double kp1 = p->kp[0], kp2 = p->kp[1];
-   const double kd1 = p->kd[0], kd2 = p->kd[1];
-   const double tau_load1 = p->tau_load[0], tau_load2 = p->tau_load[1];
-   const double friction_b1 = p->friction_b[0], friction_b2 = p->friction_b[1];
-   const double friction_fc1 = p->friction_fc[0], friction_fc2 = p->friction_fc[1];
-   const double tau_max1 = p->tau_max[0], tau_max2 = p->tau_max[1];
-   const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
-   const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3];
-   const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3], q1d_ddot = ref[4];
-   const double q2d_ddot = ref[5];
-   const double sin_q1 = trig[0], cos_q1 = trig[1], sin_q2 = trig[2], cos_q2 = trig[3];
+   const double *pc = (const double *)params;
+   const double q1dot = state[1];
+   dx[0] = q1dot;
+   const double par6 = pc[23], x1 = pc[13];
+   const double cos_q2 = trig[3];
+   const double x2 = cos_q2*x1;
+   const double M1_1 = par6 + 2*x2;
+   const double M_D1 = M1_1;
+   const double M_iD1 = 1.0/M_D1;
+   const double par7 = pc[24];
+   const double M1_2 = par7 - x2;
+   const double M_U2_1 = M1_2;
+   const double M_L2_1 = M_U2_1*M_iD1;
+   const double friction_fc1 = pc[4], par17 = pc[36], x17 = pc[16], plant_l1 = pc[0], tau_load1 = pc[3];
+   const double cos_q1 = trig[1], sin_q1 = trig[0];
+   const double x13 = plant_l1*sin_q1;
+   const double k11 = pc[6], k21 = pc[11];
    double q1_del1, q1_del2, q2_del1, q2_del2;
    if (qdel) {
       q1_del1 = qdel[0];
@@ -1583,68 +2379,71 @@ void exo2_nominal_lagrangian_x(double t, const double * state, const void * para
       q2_del1 = qdel[2];
       q2_del2 = qdel[3];
    } else {
-      q1_del1 = state[0] - p->r[0][0] * state[1];
-      q1_del2 = state[0] - p->r[0][1] * state[1];
-      q2_del1 = state[2] - p->r[1][0] * state[3];
-      q2_del2 = state[2] - p->r[1][1] * state[3];
+      q1_del1 = state[0] - pc[38] * state[1];
+      q1_del2 = state[0] - pc[39] * state[1];
+      q2_del1 = state[2] - pc[40] * state[3];
+      q2_del2 = state[2] - pc[41] * state[3];
    }
-   const double x0 = plant_d2*plant_m2;
-   const double x1 = plant_l1*x0;
-   const double x2 = cos_q2*x1;
-   const double x3 = plant_I2 + plant_m2*(plant_d2*plant_d2);
-   const double x4 = ctrl_l1*ctrl_m2;
-   const double x5 = ctrl_d2*x4;
-   const double x6 = cos_q2*x5;
-   const double x7 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
-   const double x8 = sin_q2*x1;
-   const double x9 = 2*q1dot*q2dot;
-   const double x10 = q2dot*q2dot;
-   const double x11 = q1dot*q1dot;
-   const double x13 = plant_l1*sin_q1;
-   const double x14 = sin_q2*x5;
-   const double x15 = ctrl_g*sin_q1;
-   const double x17 = 1.0/friction_eps;
    const double x19 = k11*q1_del1 + k21*q2_del1;
+   const double k12 = pc[7], k22 = pc[12];
    const double x20 = k12*q1_del2 + k22*q2_del2;
-   const double x23 = -kd1*(-q1d_dot + q1dot) - kp1*(q1 - q1d) + q1d_ddot;
-   const double x24 = -kd2*(-q2d_dot + q2dot) - kp2*(q2 - q2d) + q2d_ddot;
+   const double plant_l2 = pc[1];
+   const double sin_q2 = trig[2];
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-   const double x12 = plant_g*sin_q1_m_q2*x0;
-   const double x16 = ctrl_d2*ctrl_g*ctrl_m2*sin_q1_m_q2;
    const double x21 = plant_l2*sin_q1_m_q2;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double x18 = cos_q1_m_q2*plant_l2;
    const double x22 = tau_load1 + x19*(cos_q1*plant_l1 + x18) + x20*(x13 + x21);
-   const double x26 = tau_load2 - x18*x19 - x20*x21;
-   const double M1_1 = plant_I1 + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + 2*x2 + x3;
-   const double M1_2 = -x2 - x3;
-   const double M2_2 = x3;
-   const double Mc1_1 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + 2*x6 + x7;
-   const double Mc1_2 = -x6 - x7;
-   const double Mc2_2 = x7;
-   const double c_1 = plant_d2*plant_l1*plant_m2*sin_q2*x10 - x8*x9;
-   const double c_2 = x11*x8;
-   const double G_1 = plant_d1*plant_g*plant_m1*sin_q1 + plant_g*plant_m2*x13 + x12;
-   const double G_2 = -x12;
-   const double cc_1 = ctrl_d2*ctrl_l1*ctrl_m2*sin_q2*x10 - x14*x9;
-   const double cc_2 = x11*x14;
-   const double Gc_1 = ctrl_d1*ctrl_m1*x15 + x15*x4 + x16;
-   const double x25 = fmin(fmax(Gc_1 + Mc1_1*x23 + Mc1_2*x24 + cc_1, -tau_max1), tau_max1);
-   const double Gc_2 = -x16;
-   const double x27 = fmin(fmax(Gc_2 + Mc1_2*x23 + Mc2_2*x24 + cc_2, -tau_max2), tau_max2);
-   const double M_D1 = M1_1;
-   const double M_iD1 = 1.0/M_D1;
-   const double M_U2_1 = M1_2;
-   const double M_L2_1 = M_U2_1*M_iD1;
-   const double M_D2 = M2_2 - M_L2_1*M_U2_1;
-   const double M_iD2 = 1.0/M_D2;
-   const double M_y0_1 = -G_1 - c_1 + dist_on*x22 - friction_b1*q1dot + x25 - ((friction_fc1 == 0) ? (
+   const double par10 = pc[29];
+   const double x8 = sin_q2*x1;
+   const double q2dot = state[3];
+   const double x9 = 2*q1dot*q2dot;
+   const double x10 = q2dot*q2dot;
+   const double c_1 = par10*sin_q2*x10 - x8*x9;
+   const double par11 = pc[30], par12 = pc[31], par4 = pc[21];
+   const double x12 = par4*sin_q1_m_q2;
+   const double G_1 = par11*x13 + par12*sin_q1 + x12;
+   const double par15 = pc[34], tau_max1 = pc[5], par0 = pc[17], par1 = pc[18];
+   const double q1 = state[0];
+   const double q1d = ref[0], q1d_ddot = ref[4], q1d_dot = ref[2];
+   const double x23 = par0*(-q1d_dot + q1dot) + par1*(q1 - q1d) + q1d_ddot;
+   const double par2 = pc[19], par3 = pc[20];
+   const double q2 = state[2];
+   const double q2d = ref[1], q2d_ddot = ref[5], q2d_dot = ref[3];
+   const double x24 = par2*(-q2d_dot + q2dot) + par3*(q2 - q2d) + q2d_ddot;
+   const double par8 = pc[26], x5 = pc[15];
+   const double x6 = cos_q2*x5;
+   const double Mc1_1 = par8 + 2*x6;
+   const double par9 = pc[27];
+   const double Mc1_2 = par9 - x6;
+   const double par13 = pc[32];
+   const double x14 = sin_q2*x5;
+   const double cc_1 = par13*sin_q2*x10 - x14*x9;
+   const double par14 = pc[33], x4 = pc[14], ctrl_g = pc[2];
+   const double x15 = ctrl_g*sin_q1;
+   const double par5 = pc[22];
+   const double x16 = par5*sin_q1_m_q2;
+   const double Gc_1 = par14*x15 + x15*x4 + x16;
+   const double x25 = fmin(fmax(Gc_1 + Mc1_1*x23 + Mc1_2*x24 + cc_1, par15), tau_max1);
+   const double M_y0_1 = -G_1 - c_1 + dist_on*x22 + par17*q1dot + x25 - ((friction_fc1 == 0) ? (
       0
    )
    : (
       friction_fc1*tanh(q1dot*x17)
    ));
-   const double M_y0_2 = -G_2 - M_L2_1*M_y0_1 - c_2 + dist_on*x26 - friction_b2*q2dot + x27 - ((friction_fc2 == 0) ? (
+   const double M2_2 = pc[25];
+   const double M_D2 = M2_2 - M_L2_1*M_U2_1;
+   const double M_iD2 = 1.0/M_D2;
+   const double friction_fc2 = pc[9], par18 = pc[37], tau_load2 = pc[8];
+   const double x26 = tau_load2 - x18*x19 - x20*x21;
+   const double x11 = q1dot*q1dot;
+   const double c_2 = x11*x8;
+   const double G_2 = -x12;
+   const double Mc2_2 = pc[28], par16 = pc[35], tau_max2 = pc[10];
+   const double cc_2 = x11*x14;
+   const double Gc_2 = -x16;
+   const double x27 = fmin(fmax(Gc_2 + Mc1_2*x23 + Mc2_2*x24 + cc_2, par16), tau_max2);
+   const double M_y0_2 = -G_2 - M_L2_1*M_y0_1 - c_2 + dist_on*x26 + par18*q2dot + x27 - ((friction_fc2 == 0) ? (
       0
    )
    : (
@@ -1652,7 +2451,6 @@ void exo2_nominal_lagrangian_x(double t, const double * state, const void * para
    ));
    const double M_x0_2 = M_iD2*M_y0_2;
    const double M_x0_1 = -M_L2_1*M_x0_2 + M_iD1*M_y0_1;
-   dx[0] = q1dot;
    dx[1] = M_x0_1;
    dx[2] = q2dot;
    dx[3] = M_x0_2;
@@ -1672,33 +2470,122 @@ void exo2_nominal_lagrangian_x(double t, const double * state, const void * para
    }
 }
 
+/* The parameter-only values of exo2_nominal_paper (derive/constants.py), once per parameter
+ * set into c[33], which the closed loop reads as its params. c NULL: the count only. */
+int exo2_nominal_paper_constants(const void * params, double * c)
+{
+   if (!c)
+      return 33;
+   const exo2_params *p = (const exo2_params *)params;
+   const double plant_l1 = p->plant.l[0];
+   c[0] = plant_l1;
+   const double plant_l2 = p->plant.l[1];
+   c[1] = plant_l2;
+   const double ctrl_g = p->ctrl.g;
+   c[2] = ctrl_g;
+   const double tau_load1 = p->tau_load[0];
+   c[3] = tau_load1;
+   const double k11 = p->k[0][0];
+   c[4] = k11;
+   const double k12 = p->k[0][1];
+   c[5] = k12;
+   const double tau_load2 = p->tau_load[1];
+   c[6] = tau_load2;
+   const double k21 = p->k[1][0];
+   c[7] = k21;
+   const double k22 = p->k[1][1];
+   c[8] = k22;
+   const double plant_d2 = p->plant.d[1];
+   const double plant_m2 = p->plant.m[1];
+   const double x0 = plant_d2*plant_m2;
+   const double x1 = plant_l1*x0;
+   c[9] = x1;
+   const double plant_I2 = p->plant.I[1];
+   const double x3 = plant_I2 + plant_m2*(plant_d2*plant_d2);
+   c[10] = x3;
+   const double ctrl_l1 = p->ctrl.l[0];
+   const double ctrl_m2 = p->ctrl.m[1];
+   const double x4 = ctrl_l1*ctrl_m2;
+   c[11] = x4;
+   const double ctrl_d2 = p->ctrl.d[1];
+   const double x5 = ctrl_d2*x4;
+   c[12] = x5;
+   const double ctrl_I2 = p->ctrl.I[1];
+   const double x7 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
+   c[13] = x7;
+   const double kd1 = p->kd[0];
+   const double par0 = -kd1;
+   c[14] = par0;
+   const double kp1 = p->kp[0];
+   const double par1 = -kp1;
+   c[15] = par1;
+   const double kd2 = p->kd[1];
+   const double par2 = -kd2;
+   c[16] = par2;
+   const double kp2 = p->kp[1];
+   const double par3 = -kp2;
+   c[17] = par3;
+   const double plant_g = p->plant.g;
+   const double par4 = plant_g*x0;
+   c[18] = par4;
+   const double par5 = ctrl_d2*ctrl_g*ctrl_m2;
+   c[19] = par5;
+   const double plant_I1 = p->plant.I[0];
+   const double plant_d1 = p->plant.d[0];
+   const double plant_m1 = p->plant.m[0];
+   const double par6 = plant_I1 + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + x3;
+   c[20] = par6;
+   const double M2_2 = x3;
+   c[21] = M2_2;
+   const double ctrl_I1 = p->ctrl.I[0];
+   const double ctrl_d1 = p->ctrl.d[0];
+   const double ctrl_m1 = p->ctrl.m[0];
+   const double par7 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + x7;
+   c[22] = par7;
+   const double Mc2_2 = x7;
+   c[23] = Mc2_2;
+   const double par8 = plant_d2*plant_l1*plant_m2;
+   c[24] = par8;
+   const double par9 = plant_g*plant_m2;
+   c[25] = par9;
+   const double par10 = plant_d1*plant_g*plant_m1;
+   c[26] = par10;
+   const double par11 = ctrl_d2*ctrl_l1*ctrl_m2;
+   c[27] = par11;
+   const double par12 = ctrl_d1*ctrl_m1;
+   c[28] = par12;
+   c[29] = p->r[0][0];
+   c[30] = p->r[0][1];
+   c[31] = p->r[1][0];
+   c[32] = p->r[1][1];
+   return 33;
+}
+
 /* closed loop, section 6.1: flatness law (18-19) without DO
  *   in[4]: q1, q1dot, q2, q2dot
  *   dx[4]: dq1, dq1dot, dq2, dq2dot
  *   out[12] (optional, NULL: not computed): tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo2_nominal_paper(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
+EXO_HOT void exo2_nominal_paper(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
 {
    (void)t;
-   const exo2_params *p = (const exo2_params *)params;
-   const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
-   const double plant_l1 = p->plant.l[0], plant_l2 = p->plant.l[1];
-   const double plant_d1 = p->plant.d[0], plant_d2 = p->plant.d[1];
-   const double plant_I1 = p->plant.I[0], plant_I2 = p->plant.I[1];
-   const double plant_g = p->plant.g;
-   const double ctrl_m1 = p->ctrl.m[0], ctrl_m2 = p->ctrl.m[1];
-   const double ctrl_l1 = p->ctrl.l[0];
-   const double ctrl_d1 = p->ctrl.d[0], ctrl_d2 = p->ctrl.d[1];
-   const double ctrl_I1 = p->ctrl.I[0], ctrl_I2 = p->ctrl.I[1];
-   const double ctrl_g = p->ctrl.g;
-   const double kp1 = p->kp[0], kp2 = p->kp[1];
-   const double kd1 = p->kd[0], kd2 = p->kd[1];
-   const double tau_load1 = p->tau_load[0], tau_load2 = p->tau_load[1];
-   const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
-   const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3];
-   const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3], q1d_ddot = ref[4];
-   const double q2d_ddot = ref[5];
-   const double sin_q1 = trig[0], cos_q1 = trig[1], sin_q2 = trig[2], cos_q2 = trig[3];
+   const double *pc = (const double *)params;
+   const double q1dot = state[1];
+   dx[0] = q1dot;
+   const double par6 = pc[20], x1 = pc[9];
+   const double cos_q2 = trig[3];
+   const double x2 = cos_q2*x1;
+   const double M1_1 = par6 + 2*x2;
+   const double M_D1 = M1_1;
+   const double M_iD1 = 1.0/M_D1;
+   const double x3 = pc[10];
+   const double M1_2 = x2 + x3;
+   const double M_U2_1 = M1_2;
+   const double M_L2_1 = M_U2_1*M_iD1;
+   const double cos_q1 = trig[1], sin_q1 = trig[0];
+   const double plant_l1 = pc[0], tau_load1 = pc[3];
+   const double x13 = plant_l1*sin_q1;
+   const double k11 = pc[4], k21 = pc[7];
    double q1_del1, q1_del2, q2_del1, q2_del2;
    if (qdel) {
       q1_del1 = qdel[0];
@@ -1706,65 +2593,68 @@ void exo2_nominal_paper(double t, const double * state, const void * params, int
       q2_del1 = qdel[2];
       q2_del2 = qdel[3];
    } else {
-      q1_del1 = state[0] - p->r[0][0] * state[1];
-      q1_del2 = state[0] - p->r[0][1] * state[1];
-      q2_del1 = state[2] - p->r[1][0] * state[3];
-      q2_del2 = state[2] - p->r[1][1] * state[3];
+      q1_del1 = state[0] - pc[29] * state[1];
+      q1_del2 = state[0] - pc[30] * state[1];
+      q2_del1 = state[2] - pc[31] * state[3];
+      q2_del2 = state[2] - pc[32] * state[3];
    }
-   const double x0 = plant_d2*plant_m2;
-   const double x1 = plant_l1*x0;
-   const double x2 = cos_q2*x1;
-   const double x3 = plant_I2 + plant_m2*(plant_d2*plant_d2);
-   const double x4 = ctrl_l1*ctrl_m2;
-   const double x5 = ctrl_d2*x4;
-   const double x6 = cos_q2*x5;
-   const double x7 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
-   const double x8 = sin_q2*x1;
-   const double x9 = 2*q1dot*q2dot;
-   const double x10 = q2dot*q2dot;
-   const double x11 = q1dot*q1dot;
-   const double x13 = plant_l1*sin_q1;
-   const double x14 = sin_q2*x5;
-   const double x15 = ctrl_g*sin_q1;
    const double x18 = k11*q1_del1 + k21*q2_del1;
+   const double k12 = pc[5], k22 = pc[8];
    const double x19 = k12*q1_del2 + k22*q2_del2;
-   const double x22 = -kd1*(-q1d_dot + q1dot) - kp1*(q1 - q1d) + q1d_ddot;
-   const double x23 = -kd2*(-q2d_dot + q2dot) - kp2*(q2 - q2d) + q2d_ddot;
+   const double plant_l2 = pc[1];
+   const double sin_q2 = trig[2];
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-   const double x12 = plant_g*sin_q1_m_q2*x0;
-   const double x16 = ctrl_d2*ctrl_g*ctrl_m2*sin_q1_m_q2;
    const double x20 = plant_l2*sin_q1_m_q2;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double x17 = cos_q1_m_q2*plant_l2;
    const double x21 = dist_on*(tau_load1 + x18*(cos_q1*plant_l1 + x17) + x19*(x13 + x20));
-   const double x25 = dist_on*(tau_load2 - x17*x18 - x19*x20);
-   const double M1_1 = plant_I1 + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + 2*x2 + x3;
-   const double M1_2 = x2 + x3;
-   const double M2_2 = x3;
-   const double Mc1_1 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + 2*x6 + x7;
+   const double par8 = pc[24];
+   const double x8 = sin_q2*x1;
+   const double q2dot = state[3];
+   const double x9 = 2*q1dot*q2dot;
+   const double x10 = q2dot*q2dot;
+   const double c_1 = par8*sin_q2*x10 - x8*x9;
+   const double par10 = pc[26], par9 = pc[25], par4 = pc[18];
+   const double x12 = par4*sin_q1_m_q2;
+   const double G_1 = par10*sin_q1 + par9*x13 + x12;
+   const double par0 = pc[14], par1 = pc[15];
+   const double q1 = state[0];
+   const double q1d = ref[0], q1d_ddot = ref[4], q1d_dot = ref[2];
+   const double x22 = par0*(-q1d_dot + q1dot) + par1*(q1 - q1d) + q1d_ddot;
+   const double par2 = pc[16], par3 = pc[17];
+   const double q2 = state[2];
+   const double q2d = ref[1], q2d_ddot = ref[5], q2d_dot = ref[3];
+   const double x23 = par2*(-q2d_dot + q2dot) + par3*(q2 - q2d) + q2d_ddot;
+   const double par7 = pc[22], x5 = pc[12];
+   const double x6 = cos_q2*x5;
+   const double Mc1_1 = par7 + 2*x6;
+   const double x7 = pc[13];
    const double Mc1_2 = x6 + x7;
-   const double Mc2_2 = x7;
-   const double c_1 = plant_d2*plant_l1*plant_m2*sin_q2*x10 - x8*x9;
-   const double c_2 = x11*x8;
-   const double G_1 = plant_d1*plant_g*plant_m1*sin_q1 + plant_g*plant_m2*x13 + x12;
-   const double G_2 = x12;
-   const double cc_1 = ctrl_d2*ctrl_l1*ctrl_m2*sin_q2*x10 - x14*x9;
-   const double cc_2 = x11*x14;
-   const double Gc_1 = ctrl_d1*ctrl_m1*x15 + x15*x4 + x16;
+   const double par11 = pc[27];
+   const double x14 = sin_q2*x5;
+   const double cc_1 = par11*sin_q2*x10 - x14*x9;
+   const double par12 = pc[28], x4 = pc[11], ctrl_g = pc[2];
+   const double x15 = ctrl_g*sin_q1;
+   const double par5 = pc[19];
+   const double x16 = par5*sin_q1_m_q2;
+   const double Gc_1 = par12*x15 + x15*x4 + x16;
    const double x24 = Gc_1 + Mc1_1*x22 + Mc1_2*x23 + cc_1;
-   const double Gc_2 = x16;
-   const double x26 = Gc_2 + Mc1_2*x22 + Mc2_2*x23 + cc_2;
-   const double M_D1 = M1_1;
-   const double M_iD1 = 1.0/M_D1;
-   const double M_U2_1 = M1_2;
-   const double M_L2_1 = M_U2_1*M_iD1;
+   const double M_y0_1 = -G_1 - c_1 + x21 + x24;
+   const double M2_2 = pc[21];
    const double M_D2 = M2_2 - M_L2_1*M_U2_1;
    const double M_iD2 = 1.0/M_D2;
-   const double M_y0_1 = -G_1 - c_1 + x21 + x24;
+   const double tau_load2 = pc[6];
+   const double x25 = dist_on*(tau_load2 - x17*x18 - x19*x20);
+   const double x11 = q1dot*q1dot;
+   const double c_2 = x11*x8;
+   const double G_2 = x12;
+   const double Mc2_2 = pc[23];
+   const double cc_2 = x11*x14;
+   const double Gc_2 = x16;
+   const double x26 = Gc_2 + Mc1_2*x22 + Mc2_2*x23 + cc_2;
    const double M_y0_2 = -G_2 - M_L2_1*M_y0_1 - c_2 + x25 + x26;
    const double M_x0_2 = M_iD2*M_y0_2;
    const double M_x0_1 = -M_L2_1*M_x0_2 + M_iD1*M_y0_1;
-   dx[0] = q1dot;
    dx[1] = M_x0_1;
    dx[2] = q2dot;
    dx[3] = M_x0_2;
@@ -1784,37 +2674,143 @@ void exo2_nominal_paper(double t, const double * state, const void * params, int
    }
 }
 
+/* The parameter-only values of exo2_nominal_paper_x (derive/constants.py), once per parameter
+ * set into c[42], which the closed loop reads as its params. c NULL: the count only. */
+int exo2_nominal_paper_x_constants(const void * params, double * c)
+{
+   if (!c)
+      return 42;
+   const exo2_params *p = (const exo2_params *)params;
+   const double plant_l1 = p->plant.l[0];
+   c[0] = plant_l1;
+   const double plant_l2 = p->plant.l[1];
+   c[1] = plant_l2;
+   const double ctrl_g = p->ctrl.g;
+   c[2] = ctrl_g;
+   const double tau_load1 = p->tau_load[0];
+   c[3] = tau_load1;
+   const double friction_fc1 = p->friction_fc[0];
+   c[4] = friction_fc1;
+   const double tau_max1 = p->tau_max[0];
+   c[5] = tau_max1;
+   const double k11 = p->k[0][0];
+   c[6] = k11;
+   const double k12 = p->k[0][1];
+   c[7] = k12;
+   const double tau_load2 = p->tau_load[1];
+   c[8] = tau_load2;
+   const double friction_fc2 = p->friction_fc[1];
+   c[9] = friction_fc2;
+   const double tau_max2 = p->tau_max[1];
+   c[10] = tau_max2;
+   const double k21 = p->k[1][0];
+   c[11] = k21;
+   const double k22 = p->k[1][1];
+   c[12] = k22;
+   const double plant_d2 = p->plant.d[1];
+   const double plant_m2 = p->plant.m[1];
+   const double x0 = plant_d2*plant_m2;
+   const double x1 = plant_l1*x0;
+   c[13] = x1;
+   const double plant_I2 = p->plant.I[1];
+   const double x3 = plant_I2 + plant_m2*(plant_d2*plant_d2);
+   c[14] = x3;
+   const double ctrl_l1 = p->ctrl.l[0];
+   const double ctrl_m2 = p->ctrl.m[1];
+   const double x4 = ctrl_l1*ctrl_m2;
+   c[15] = x4;
+   const double ctrl_d2 = p->ctrl.d[1];
+   const double x5 = ctrl_d2*x4;
+   c[16] = x5;
+   const double ctrl_I2 = p->ctrl.I[1];
+   const double x7 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
+   c[17] = x7;
+   const double friction_eps = p->friction_eps;
+   const double x17 = 1.0/friction_eps;
+   c[18] = x17;
+   const double kd1 = p->kd[0];
+   const double par0 = -kd1;
+   c[19] = par0;
+   const double kp1 = p->kp[0];
+   const double par1 = -kp1;
+   c[20] = par1;
+   const double kd2 = p->kd[1];
+   const double par2 = -kd2;
+   c[21] = par2;
+   const double kp2 = p->kp[1];
+   const double par3 = -kp2;
+   c[22] = par3;
+   const double plant_g = p->plant.g;
+   const double par4 = plant_g*x0;
+   c[23] = par4;
+   const double par5 = ctrl_d2*ctrl_g*ctrl_m2;
+   c[24] = par5;
+   const double plant_I1 = p->plant.I[0];
+   const double plant_d1 = p->plant.d[0];
+   const double plant_m1 = p->plant.m[0];
+   const double par6 = plant_I1 + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + x3;
+   c[25] = par6;
+   const double M2_2 = x3;
+   c[26] = M2_2;
+   const double ctrl_I1 = p->ctrl.I[0];
+   const double ctrl_d1 = p->ctrl.d[0];
+   const double ctrl_m1 = p->ctrl.m[0];
+   const double par7 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + x7;
+   c[27] = par7;
+   const double Mc2_2 = x7;
+   c[28] = Mc2_2;
+   const double par8 = plant_d2*plant_l1*plant_m2;
+   c[29] = par8;
+   const double par9 = plant_g*plant_m2;
+   c[30] = par9;
+   const double par10 = plant_d1*plant_g*plant_m1;
+   c[31] = par10;
+   const double par11 = ctrl_d2*ctrl_l1*ctrl_m2;
+   c[32] = par11;
+   const double par12 = ctrl_d1*ctrl_m1;
+   c[33] = par12;
+   const double par13 = -tau_max1;
+   c[34] = par13;
+   const double par14 = -tau_max2;
+   c[35] = par14;
+   const double friction_b1 = p->friction_b[0];
+   const double par15 = -friction_b1;
+   c[36] = par15;
+   const double friction_b2 = p->friction_b[1];
+   const double par16 = -friction_b2;
+   c[37] = par16;
+   c[38] = p->r[0][0];
+   c[39] = p->r[0][1];
+   c[40] = p->r[1][0];
+   c[41] = p->r[1][1];
+   return 42;
+}
+
 /* closed loop, with plant friction and actuator limit, section 6.1: flatness law (18-19) without DO
  *   in[4]: q1, q1dot, q2, q2dot
  *   dx[4]: dq1, dq1dot, dq2, dq2dot
  *   out[12] (optional, NULL: not computed): tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo2_nominal_paper_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
+EXO_HOT void exo2_nominal_paper_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
 {
    (void)t;
-   const exo2_params *p = (const exo2_params *)params;
-   const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
-   const double plant_l1 = p->plant.l[0], plant_l2 = p->plant.l[1];
-   const double plant_d1 = p->plant.d[0], plant_d2 = p->plant.d[1];
-   const double plant_I1 = p->plant.I[0], plant_I2 = p->plant.I[1];
-   const double plant_g = p->plant.g;
-   const double ctrl_m1 = p->ctrl.m[0], ctrl_m2 = p->ctrl.m[1];
-   const double ctrl_l1 = p->ctrl.l[0];
-   const double ctrl_d1 = p->ctrl.d[0], ctrl_d2 = p->ctrl.d[1];
-   const double ctrl_I1 = p->ctrl.I[0], ctrl_I2 = p->ctrl.I[1];
-   const double ctrl_g = p->ctrl.g;
-   const double friction_eps = p->friction_eps;
-   const double kp1 = p->kp[0], kp2 = p->kp[1];
-   const double kd1 = p->kd[0], kd2 = p->kd[1];
-   const double tau_load1 = p->tau_load[0], tau_load2 = p->tau_load[1];
-   const double friction_b1 = p->friction_b[0], friction_b2 = p->friction_b[1];
-   const double friction_fc1 = p->friction_fc[0], friction_fc2 = p->friction_fc[1];
-   const double tau_max1 = p->tau_max[0], tau_max2 = p->tau_max[1];
-   const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
-   const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3];
-   const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3], q1d_ddot = ref[4];
-   const double q2d_ddot = ref[5];
-   const double sin_q1 = trig[0], cos_q1 = trig[1], sin_q2 = trig[2], cos_q2 = trig[3];
+   const double *pc = (const double *)params;
+   const double q1dot = state[1];
+   dx[0] = q1dot;
+   const double par6 = pc[25], x1 = pc[13];
+   const double cos_q2 = trig[3];
+   const double x2 = cos_q2*x1;
+   const double M1_1 = par6 + 2*x2;
+   const double M_D1 = M1_1;
+   const double M_iD1 = 1.0/M_D1;
+   const double x3 = pc[14];
+   const double M1_2 = x2 + x3;
+   const double M_U2_1 = M1_2;
+   const double M_L2_1 = M_U2_1*M_iD1;
+   const double friction_fc1 = pc[4], par15 = pc[36], x17 = pc[18], plant_l1 = pc[0], tau_load1 = pc[3];
+   const double cos_q1 = trig[1], sin_q1 = trig[0];
+   const double x13 = plant_l1*sin_q1;
+   const double k11 = pc[6], k21 = pc[11];
    double q1_del1, q1_del2, q2_del1, q2_del2;
    if (qdel) {
       q1_del1 = qdel[0];
@@ -1822,68 +2818,71 @@ void exo2_nominal_paper_x(double t, const double * state, const void * params, i
       q2_del1 = qdel[2];
       q2_del2 = qdel[3];
    } else {
-      q1_del1 = state[0] - p->r[0][0] * state[1];
-      q1_del2 = state[0] - p->r[0][1] * state[1];
-      q2_del1 = state[2] - p->r[1][0] * state[3];
-      q2_del2 = state[2] - p->r[1][1] * state[3];
+      q1_del1 = state[0] - pc[38] * state[1];
+      q1_del2 = state[0] - pc[39] * state[1];
+      q2_del1 = state[2] - pc[40] * state[3];
+      q2_del2 = state[2] - pc[41] * state[3];
    }
-   const double x0 = plant_d2*plant_m2;
-   const double x1 = plant_l1*x0;
-   const double x2 = cos_q2*x1;
-   const double x3 = plant_I2 + plant_m2*(plant_d2*plant_d2);
-   const double x4 = ctrl_l1*ctrl_m2;
-   const double x5 = ctrl_d2*x4;
-   const double x6 = cos_q2*x5;
-   const double x7 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
-   const double x8 = sin_q2*x1;
-   const double x9 = 2*q1dot*q2dot;
-   const double x10 = q2dot*q2dot;
-   const double x11 = q1dot*q1dot;
-   const double x13 = plant_l1*sin_q1;
-   const double x14 = sin_q2*x5;
-   const double x15 = ctrl_g*sin_q1;
-   const double x17 = 1.0/friction_eps;
    const double x19 = k11*q1_del1 + k21*q2_del1;
+   const double k12 = pc[7], k22 = pc[12];
    const double x20 = k12*q1_del2 + k22*q2_del2;
-   const double x23 = -kd1*(-q1d_dot + q1dot) - kp1*(q1 - q1d) + q1d_ddot;
-   const double x24 = -kd2*(-q2d_dot + q2dot) - kp2*(q2 - q2d) + q2d_ddot;
+   const double plant_l2 = pc[1];
+   const double sin_q2 = trig[2];
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-   const double x12 = plant_g*sin_q1_m_q2*x0;
-   const double x16 = ctrl_d2*ctrl_g*ctrl_m2*sin_q1_m_q2;
    const double x21 = plant_l2*sin_q1_m_q2;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double x18 = cos_q1_m_q2*plant_l2;
    const double x22 = tau_load1 + x19*(cos_q1*plant_l1 + x18) + x20*(x13 + x21);
-   const double x26 = tau_load2 - x18*x19 - x20*x21;
-   const double M1_1 = plant_I1 + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + 2*x2 + x3;
-   const double M1_2 = x2 + x3;
-   const double M2_2 = x3;
-   const double Mc1_1 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + 2*x6 + x7;
+   const double par8 = pc[29];
+   const double x8 = sin_q2*x1;
+   const double q2dot = state[3];
+   const double x9 = 2*q1dot*q2dot;
+   const double x10 = q2dot*q2dot;
+   const double c_1 = par8*sin_q2*x10 - x8*x9;
+   const double par10 = pc[31], par9 = pc[30], par4 = pc[23];
+   const double x12 = par4*sin_q1_m_q2;
+   const double G_1 = par10*sin_q1 + par9*x13 + x12;
+   const double par13 = pc[34], tau_max1 = pc[5], par0 = pc[19], par1 = pc[20];
+   const double q1 = state[0];
+   const double q1d = ref[0], q1d_ddot = ref[4], q1d_dot = ref[2];
+   const double x23 = par0*(-q1d_dot + q1dot) + par1*(q1 - q1d) + q1d_ddot;
+   const double par2 = pc[21], par3 = pc[22];
+   const double q2 = state[2];
+   const double q2d = ref[1], q2d_ddot = ref[5], q2d_dot = ref[3];
+   const double x24 = par2*(-q2d_dot + q2dot) + par3*(q2 - q2d) + q2d_ddot;
+   const double par7 = pc[27], x5 = pc[16];
+   const double x6 = cos_q2*x5;
+   const double Mc1_1 = par7 + 2*x6;
+   const double x7 = pc[17];
    const double Mc1_2 = x6 + x7;
-   const double Mc2_2 = x7;
-   const double c_1 = plant_d2*plant_l1*plant_m2*sin_q2*x10 - x8*x9;
-   const double c_2 = x11*x8;
-   const double G_1 = plant_d1*plant_g*plant_m1*sin_q1 + plant_g*plant_m2*x13 + x12;
-   const double G_2 = x12;
-   const double cc_1 = ctrl_d2*ctrl_l1*ctrl_m2*sin_q2*x10 - x14*x9;
-   const double cc_2 = x11*x14;
-   const double Gc_1 = ctrl_d1*ctrl_m1*x15 + x15*x4 + x16;
-   const double x25 = fmin(fmax(Gc_1 + Mc1_1*x23 + Mc1_2*x24 + cc_1, -tau_max1), tau_max1);
-   const double Gc_2 = x16;
-   const double x27 = fmin(fmax(Gc_2 + Mc1_2*x23 + Mc2_2*x24 + cc_2, -tau_max2), tau_max2);
-   const double M_D1 = M1_1;
-   const double M_iD1 = 1.0/M_D1;
-   const double M_U2_1 = M1_2;
-   const double M_L2_1 = M_U2_1*M_iD1;
-   const double M_D2 = M2_2 - M_L2_1*M_U2_1;
-   const double M_iD2 = 1.0/M_D2;
-   const double M_y0_1 = -G_1 - c_1 + dist_on*x22 - friction_b1*q1dot + x25 - ((friction_fc1 == 0) ? (
+   const double par11 = pc[32];
+   const double x14 = sin_q2*x5;
+   const double cc_1 = par11*sin_q2*x10 - x14*x9;
+   const double par12 = pc[33], x4 = pc[15], ctrl_g = pc[2];
+   const double x15 = ctrl_g*sin_q1;
+   const double par5 = pc[24];
+   const double x16 = par5*sin_q1_m_q2;
+   const double Gc_1 = par12*x15 + x15*x4 + x16;
+   const double x25 = fmin(fmax(Gc_1 + Mc1_1*x23 + Mc1_2*x24 + cc_1, par13), tau_max1);
+   const double M_y0_1 = -G_1 - c_1 + dist_on*x22 + par15*q1dot + x25 - ((friction_fc1 == 0) ? (
       0
    )
    : (
       friction_fc1*tanh(q1dot*x17)
    ));
-   const double M_y0_2 = -G_2 - M_L2_1*M_y0_1 - c_2 + dist_on*x26 - friction_b2*q2dot + x27 - ((friction_fc2 == 0) ? (
+   const double M2_2 = pc[26];
+   const double M_D2 = M2_2 - M_L2_1*M_U2_1;
+   const double M_iD2 = 1.0/M_D2;
+   const double friction_fc2 = pc[9], par16 = pc[37], tau_load2 = pc[8];
+   const double x26 = tau_load2 - x18*x19 - x20*x21;
+   const double x11 = q1dot*q1dot;
+   const double c_2 = x11*x8;
+   const double G_2 = x12;
+   const double Mc2_2 = pc[28], par14 = pc[35], tau_max2 = pc[10];
+   const double cc_2 = x11*x14;
+   const double Gc_2 = x16;
+   const double x27 = fmin(fmax(Gc_2 + Mc1_2*x23 + Mc2_2*x24 + cc_2, par14), tau_max2);
+   const double M_y0_2 = -G_2 - M_L2_1*M_y0_1 - c_2 + dist_on*x26 + par16*q2dot + x27 - ((friction_fc2 == 0) ? (
       0
    )
    : (
@@ -1891,7 +2890,6 @@ void exo2_nominal_paper_x(double t, const double * state, const void * params, i
    ));
    const double M_x0_2 = M_iD2*M_y0_2;
    const double M_x0_1 = -M_L2_1*M_x0_2 + M_iD1*M_y0_1;
-   dx[0] = q1dot;
    dx[1] = M_x0_1;
    dx[2] = q2dot;
    dx[3] = M_x0_2;
@@ -1911,34 +2909,130 @@ void exo2_nominal_paper_x(double t, const double * state, const void * params, i
    }
 }
 
+/* The parameter-only values of exo2_do_full_state_lagrangian (derive/constants.py), once per parameter
+ * set into c[37], which the closed loop reads as its params. c NULL: the count only. */
+int exo2_do_full_state_lagrangian_constants(const void * params, double * c)
+{
+   if (!c)
+      return 37;
+   const exo2_params *p = (const exo2_params *)params;
+   const double plant_l1 = p->plant.l[0];
+   c[0] = plant_l1;
+   const double plant_l2 = p->plant.l[1];
+   c[1] = plant_l2;
+   const double ctrl_g = p->ctrl.g;
+   c[2] = ctrl_g;
+   const double alpha1 = p->alpha[0];
+   c[3] = alpha1;
+   const double tau_load1 = p->tau_load[0];
+   c[4] = tau_load1;
+   const double k11 = p->k[0][0];
+   c[5] = k11;
+   const double k12 = p->k[0][1];
+   c[6] = k12;
+   const double alpha2 = p->alpha[1];
+   c[7] = alpha2;
+   const double tau_load2 = p->tau_load[1];
+   c[8] = tau_load2;
+   const double k21 = p->k[1][0];
+   c[9] = k21;
+   const double k22 = p->k[1][1];
+   c[10] = k22;
+   const double plant_d2 = p->plant.d[1];
+   const double plant_m2 = p->plant.m[1];
+   const double x0 = plant_d2*plant_m2;
+   const double x1 = plant_l1*x0;
+   c[11] = x1;
+   const double ctrl_l1 = p->ctrl.l[0];
+   const double ctrl_m2 = p->ctrl.m[1];
+   const double x4 = ctrl_l1*ctrl_m2;
+   c[12] = x4;
+   const double ctrl_d2 = p->ctrl.d[1];
+   const double x5 = ctrl_d2*x4;
+   c[13] = x5;
+   const double kd1 = p->kd[0];
+   const double par0 = -kd1;
+   c[14] = par0;
+   const double kp1 = p->kp[0];
+   const double par1 = -kp1;
+   c[15] = par1;
+   const double kd2 = p->kd[1];
+   const double par2 = -kd2;
+   c[16] = par2;
+   const double kp2 = p->kp[1];
+   const double par3 = -kp2;
+   c[17] = par3;
+   const double plant_g = p->plant.g;
+   const double par4 = plant_g*x0;
+   c[18] = par4;
+   const double par5 = ctrl_d2*ctrl_g*ctrl_m2;
+   c[19] = par5;
+   const double plant_I1 = p->plant.I[0], plant_I2 = p->plant.I[1];
+   const double plant_d1 = p->plant.d[0];
+   const double plant_m1 = p->plant.m[0];
+   const double x3 = plant_I2 + plant_m2*(plant_d2*plant_d2);
+   const double par6 = plant_I1 + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + x3;
+   c[20] = par6;
+   const double par7 = -x3;
+   c[21] = par7;
+   const double M2_2 = x3;
+   c[22] = M2_2;
+   const double ctrl_I1 = p->ctrl.I[0], ctrl_I2 = p->ctrl.I[1];
+   const double ctrl_d1 = p->ctrl.d[0];
+   const double ctrl_m1 = p->ctrl.m[0];
+   const double x7 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
+   const double par8 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + x7;
+   c[23] = par8;
+   const double par9 = -x7;
+   c[24] = par9;
+   const double Mc2_2 = x7;
+   c[25] = Mc2_2;
+   const double par10 = plant_d2*plant_l1*plant_m2;
+   c[26] = par10;
+   const double par11 = plant_g*plant_m2;
+   c[27] = par11;
+   const double par12 = plant_d1*plant_g*plant_m1;
+   c[28] = par12;
+   const double par13 = ctrl_d2*ctrl_l1*ctrl_m2;
+   c[29] = par13;
+   const double par14 = ctrl_d1*ctrl_m1;
+   c[30] = par14;
+   const double par15 = -alpha1;
+   c[31] = par15;
+   const double par16 = -alpha2;
+   c[32] = par16;
+   c[33] = p->r[0][0];
+   c[34] = p->r[0][1];
+   c[35] = p->r[1][0];
+   c[36] = p->r[1][1];
+   return 37;
+}
+
 /* closed loop, section 6.2: flatness law with DO (12), full state
  *   in[6]: q1, q1dot, q2, q2dot, z1, z2
  *   dx[6]: dq1, dq1dot, dq2, dq2dot, dz1, dz2
  *   out[12] (optional, NULL: not computed): tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo2_do_full_state_lagrangian(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
+EXO_HOT void exo2_do_full_state_lagrangian(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
 {
    (void)t;
-   const exo2_params *p = (const exo2_params *)params;
-   const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
-   const double plant_l1 = p->plant.l[0], plant_l2 = p->plant.l[1];
-   const double plant_d1 = p->plant.d[0], plant_d2 = p->plant.d[1];
-   const double plant_I1 = p->plant.I[0], plant_I2 = p->plant.I[1];
-   const double plant_g = p->plant.g;
-   const double ctrl_m1 = p->ctrl.m[0], ctrl_m2 = p->ctrl.m[1];
-   const double ctrl_l1 = p->ctrl.l[0];
-   const double ctrl_d1 = p->ctrl.d[0], ctrl_d2 = p->ctrl.d[1];
-   const double ctrl_I1 = p->ctrl.I[0], ctrl_I2 = p->ctrl.I[1];
-   const double ctrl_g = p->ctrl.g;
-   const double kp1 = p->kp[0], kp2 = p->kp[1];
-   const double kd1 = p->kd[0], kd2 = p->kd[1];
-   const double alpha1 = p->alpha[0], alpha2 = p->alpha[1];
-   const double tau_load1 = p->tau_load[0], tau_load2 = p->tau_load[1];
-   const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
-   const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3], z1 = state[4], z2 = state[5];
-   const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3], q1d_ddot = ref[4];
-   const double q2d_ddot = ref[5];
-   const double sin_q1 = trig[0], cos_q1 = trig[1], sin_q2 = trig[2], cos_q2 = trig[3];
+   const double *pc = (const double *)params;
+   const double q1dot = state[1];
+   dx[0] = q1dot;
+   const double par6 = pc[20], x1 = pc[11];
+   const double cos_q2 = trig[3];
+   const double x2 = cos_q2*x1;
+   const double M1_1 = par6 + 2*x2;
+   const double M_D1 = M1_1;
+   const double M_iD1 = 1.0/M_D1;
+   const double par7 = pc[21];
+   const double M1_2 = par7 - x2;
+   const double M_U2_1 = M1_2;
+   const double M_L2_1 = M_U2_1*M_iD1;
+   const double cos_q1 = trig[1], sin_q1 = trig[0];
+   const double plant_l1 = pc[0], tau_load1 = pc[4];
+   const double x13 = plant_l1*sin_q1;
+   const double k11 = pc[5], k21 = pc[9];
    double q1_del1, q1_del2, q2_del1, q2_del2;
    if (qdel) {
       q1_del1 = qdel[0];
@@ -1946,72 +3040,77 @@ void exo2_do_full_state_lagrangian(double t, const double * state, const void * 
       q2_del1 = qdel[2];
       q2_del2 = qdel[3];
    } else {
-      q1_del1 = state[0] - p->r[0][0] * state[1];
-      q1_del2 = state[0] - p->r[0][1] * state[1];
-      q2_del1 = state[2] - p->r[1][0] * state[3];
-      q2_del2 = state[2] - p->r[1][1] * state[3];
+      q1_del1 = state[0] - pc[33] * state[1];
+      q1_del2 = state[0] - pc[34] * state[1];
+      q2_del1 = state[2] - pc[35] * state[3];
+      q2_del2 = state[2] - pc[36] * state[3];
    }
-   const double x0 = plant_d2*plant_m2;
-   const double x1 = plant_l1*x0;
-   const double x2 = cos_q2*x1;
-   const double x3 = plant_I2 + plant_m2*(plant_d2*plant_d2);
-   const double x4 = ctrl_l1*ctrl_m2;
-   const double x5 = ctrl_d2*x4;
-   const double x6 = cos_q2*x5;
-   const double x7 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
-   const double x8 = sin_q2*x1;
-   const double x9 = 2*q1dot*q2dot;
-   const double x10 = q2dot*q2dot;
-   const double x11 = q1dot*q1dot;
-   const double x13 = plant_l1*sin_q1;
-   const double x14 = sin_q2*x5;
-   const double x15 = ctrl_g*sin_q1;
    const double x18 = k11*q1_del1 + k21*q2_del1;
+   const double k12 = pc[6], k22 = pc[10];
    const double x19 = k12*q1_del2 + k22*q2_del2;
-   const double x22 = alpha1*q1dot + z1;
-   const double x23 = -kd1*(-q1d_dot + q1dot) - kp1*(q1 - q1d) + q1d_ddot - x22;
-   const double x24 = alpha2*q2dot + z2;
-   const double x25 = -kd2*(-q2d_dot + q2dot) - kp2*(q2 - q2d) + q2d_ddot - x24;
+   const double plant_l2 = pc[1];
+   const double sin_q2 = trig[2];
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-   const double x12 = plant_g*sin_q1_m_q2*x0;
-   const double x16 = ctrl_d2*ctrl_g*ctrl_m2*sin_q1_m_q2;
    const double x20 = plant_l2*sin_q1_m_q2;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double x17 = cos_q1_m_q2*plant_l2;
    const double x21 = dist_on*(tau_load1 + x18*(cos_q1*plant_l1 + x17) + x19*(x13 + x20));
-   const double x27 = dist_on*(tau_load2 - x17*x18 - x19*x20);
-   const double M1_1 = plant_I1 + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + 2*x2 + x3;
-   const double M1_2 = -x2 - x3;
-   const double M2_2 = x3;
-   const double Mc1_1 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + 2*x6 + x7;
-   const double Mc1_2 = -x6 - x7;
-   const double Mc2_2 = x7;
-   const double c_1 = plant_d2*plant_l1*plant_m2*sin_q2*x10 - x8*x9;
-   const double c_2 = x11*x8;
-   const double G_1 = plant_d1*plant_g*plant_m1*sin_q1 + plant_g*plant_m2*x13 + x12;
-   const double G_2 = -x12;
-   const double cc_1 = ctrl_d2*ctrl_l1*ctrl_m2*sin_q2*x10 - x14*x9;
-   const double cc_2 = x11*x14;
-   const double Gc_1 = ctrl_d1*ctrl_m1*x15 + x15*x4 + x16;
+   const double par10 = pc[26];
+   const double x8 = sin_q2*x1;
+   const double q2dot = state[3];
+   const double x9 = 2*q1dot*q2dot;
+   const double x10 = q2dot*q2dot;
+   const double c_1 = par10*sin_q2*x10 - x8*x9;
+   const double par11 = pc[27], par12 = pc[28], par4 = pc[18];
+   const double x12 = par4*sin_q1_m_q2;
+   const double G_1 = par11*x13 + par12*sin_q1 + x12;
+   const double par0 = pc[14], par1 = pc[15], alpha1 = pc[3];
+   const double q1 = state[0], z1 = state[4];
+   const double q1d = ref[0], q1d_ddot = ref[4], q1d_dot = ref[2];
+   const double x22 = alpha1*q1dot + z1;
+   const double x23 = par0*(-q1d_dot + q1dot) + par1*(q1 - q1d) + q1d_ddot - x22;
+   const double par2 = pc[16], par3 = pc[17], alpha2 = pc[7];
+   const double q2 = state[2], z2 = state[5];
+   const double q2d = ref[1], q2d_ddot = ref[5], q2d_dot = ref[3];
+   const double x24 = alpha2*q2dot + z2;
+   const double x25 = par2*(-q2d_dot + q2dot) + par3*(q2 - q2d) + q2d_ddot - x24;
+   const double par8 = pc[23], x5 = pc[13];
+   const double x6 = cos_q2*x5;
+   const double Mc1_1 = par8 + 2*x6;
+   const double par9 = pc[24];
+   const double Mc1_2 = par9 - x6;
+   const double par13 = pc[29];
+   const double x14 = sin_q2*x5;
+   const double cc_1 = par13*sin_q2*x10 - x14*x9;
+   const double par14 = pc[30], x4 = pc[12], ctrl_g = pc[2];
+   const double x15 = ctrl_g*sin_q1;
+   const double par5 = pc[19];
+   const double x16 = par5*sin_q1_m_q2;
+   const double Gc_1 = par14*x15 + x15*x4 + x16;
    const double x26 = Gc_1 + Mc1_1*x23 + Mc1_2*x25 + cc_1;
-   const double Gc_2 = -x16;
-   const double x28 = Gc_2 + Mc1_2*x23 + Mc2_2*x25 + cc_2;
-   const double M_D1 = M1_1;
-   const double M_iD1 = 1.0/M_D1;
-   const double M_U2_1 = M1_2;
-   const double M_L2_1 = M_U2_1*M_iD1;
+   const double M_y0_1 = -G_1 - c_1 + x21 + x26;
+   const double M2_2 = pc[22];
    const double M_D2 = M2_2 - M_L2_1*M_U2_1;
    const double M_iD2 = 1.0/M_D2;
-   const double M_y0_1 = -G_1 - c_1 + x21 + x26;
+   const double tau_load2 = pc[8];
+   const double x27 = dist_on*(tau_load2 - x17*x18 - x19*x20);
+   const double x11 = q1dot*q1dot;
+   const double c_2 = x11*x8;
+   const double G_2 = -x12;
+   const double Mc2_2 = pc[25];
+   const double cc_2 = x11*x14;
+   const double Gc_2 = -x16;
+   const double x28 = Gc_2 + Mc1_2*x23 + Mc2_2*x25 + cc_2;
    const double M_y0_2 = -G_2 - M_L2_1*M_y0_1 - c_2 + x27 + x28;
    const double M_x0_2 = M_iD2*M_y0_2;
    const double M_x0_1 = -M_L2_1*M_x0_2 + M_iD1*M_y0_1;
-   dx[0] = q1dot;
    dx[1] = M_x0_1;
    dx[2] = q2dot;
    dx[3] = M_x0_2;
-   dx[4] = -alpha1*x22 - alpha1*x23;
-   dx[5] = -alpha2*x24 - alpha2*x25;
+   const double par15 = pc[31];
+   dx[4] = par15*x22 + par15*x23;
+   const double par16 = pc[32];
+   dx[5] = par16*x24 + par16*x25;
    if (out) {
       out[0] = x26;
       out[1] = x28;
@@ -2028,38 +3127,147 @@ void exo2_do_full_state_lagrangian(double t, const double * state, const void * 
    }
 }
 
+/* The parameter-only values of exo2_do_full_state_lagrangian_x (derive/constants.py), once per parameter
+ * set into c[46], which the closed loop reads as its params. c NULL: the count only. */
+int exo2_do_full_state_lagrangian_x_constants(const void * params, double * c)
+{
+   if (!c)
+      return 46;
+   const exo2_params *p = (const exo2_params *)params;
+   const double plant_l1 = p->plant.l[0];
+   c[0] = plant_l1;
+   const double plant_l2 = p->plant.l[1];
+   c[1] = plant_l2;
+   const double ctrl_g = p->ctrl.g;
+   c[2] = ctrl_g;
+   const double kp1 = p->kp[0];
+   c[3] = kp1;
+   const double kd1 = p->kd[0];
+   c[4] = kd1;
+   const double alpha1 = p->alpha[0];
+   c[5] = alpha1;
+   const double tau_load1 = p->tau_load[0];
+   c[6] = tau_load1;
+   const double friction_fc1 = p->friction_fc[0];
+   c[7] = friction_fc1;
+   const double tau_max1 = p->tau_max[0];
+   c[8] = tau_max1;
+   const double k11 = p->k[0][0];
+   c[9] = k11;
+   const double k12 = p->k[0][1];
+   c[10] = k12;
+   const double kp2 = p->kp[1];
+   c[11] = kp2;
+   const double kd2 = p->kd[1];
+   c[12] = kd2;
+   const double alpha2 = p->alpha[1];
+   c[13] = alpha2;
+   const double tau_load2 = p->tau_load[1];
+   c[14] = tau_load2;
+   const double friction_fc2 = p->friction_fc[1];
+   c[15] = friction_fc2;
+   const double tau_max2 = p->tau_max[1];
+   c[16] = tau_max2;
+   const double k21 = p->k[1][0];
+   c[17] = k21;
+   const double k22 = p->k[1][1];
+   c[18] = k22;
+   const double plant_d2 = p->plant.d[1];
+   const double plant_m2 = p->plant.m[1];
+   const double x0 = plant_d2*plant_m2;
+   const double x1 = plant_l1*x0;
+   c[19] = x1;
+   const double ctrl_l1 = p->ctrl.l[0];
+   const double ctrl_m2 = p->ctrl.m[1];
+   const double x4 = ctrl_l1*ctrl_m2;
+   c[20] = x4;
+   const double ctrl_d2 = p->ctrl.d[1];
+   const double x5 = ctrl_d2*x4;
+   c[21] = x5;
+   const double friction_eps = p->friction_eps;
+   const double x29 = 1.0/friction_eps;
+   c[22] = x29;
+   const double plant_g = p->plant.g;
+   const double par0 = plant_g*x0;
+   c[23] = par0;
+   const double par1 = ctrl_d2*ctrl_g*ctrl_m2;
+   c[24] = par1;
+   const double plant_I1 = p->plant.I[0], plant_I2 = p->plant.I[1];
+   const double plant_d1 = p->plant.d[0];
+   const double plant_m1 = p->plant.m[0];
+   const double x3 = plant_I2 + plant_m2*(plant_d2*plant_d2);
+   const double par2 = plant_I1 + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + x3;
+   c[25] = par2;
+   const double par3 = -x3;
+   c[26] = par3;
+   const double M2_2 = x3;
+   c[27] = M2_2;
+   const double ctrl_I1 = p->ctrl.I[0], ctrl_I2 = p->ctrl.I[1];
+   const double ctrl_d1 = p->ctrl.d[0];
+   const double ctrl_m1 = p->ctrl.m[0];
+   const double x7 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
+   const double par4 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + x7;
+   c[28] = par4;
+   const double par5 = -x7;
+   c[29] = par5;
+   const double Mc2_2 = x7;
+   c[30] = Mc2_2;
+   const double par6 = plant_d2*plant_l1*plant_m2;
+   c[31] = par6;
+   const double par7 = plant_g*plant_m2;
+   c[32] = par7;
+   const double par8 = plant_d1*plant_g*plant_m1;
+   c[33] = par8;
+   const double par9 = ctrl_d2*ctrl_l1*ctrl_m2;
+   c[34] = par9;
+   const double par10 = ctrl_d1*ctrl_m1;
+   c[35] = par10;
+   const double par11 = -tau_max1;
+   c[36] = par11;
+   const double par12 = -tau_max2;
+   c[37] = par12;
+   const double friction_b1 = p->friction_b[0];
+   const double par13 = -friction_b1;
+   c[38] = par13;
+   const double friction_b2 = p->friction_b[1];
+   const double par14 = -friction_b2;
+   c[39] = par14;
+   const double par15 = -alpha1;
+   c[40] = par15;
+   const double par16 = -alpha2;
+   c[41] = par16;
+   c[42] = p->r[0][0];
+   c[43] = p->r[0][1];
+   c[44] = p->r[1][0];
+   c[45] = p->r[1][1];
+   return 46;
+}
+
 /* closed loop, with plant friction and actuator limit, section 6.2: flatness law with DO (12), full state
  *   in[6]: q1, q1dot, q2, q2dot, z1, z2
  *   dx[6]: dq1, dq1dot, dq2, dq2dot, dz1, dz2
  *   out[12] (optional, NULL: not computed): tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo2_do_full_state_lagrangian_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
+EXO_HOT void exo2_do_full_state_lagrangian_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
 {
    (void)t;
-   const exo2_params *p = (const exo2_params *)params;
-   const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
-   const double plant_l1 = p->plant.l[0], plant_l2 = p->plant.l[1];
-   const double plant_d1 = p->plant.d[0], plant_d2 = p->plant.d[1];
-   const double plant_I1 = p->plant.I[0], plant_I2 = p->plant.I[1];
-   const double plant_g = p->plant.g;
-   const double ctrl_m1 = p->ctrl.m[0], ctrl_m2 = p->ctrl.m[1];
-   const double ctrl_l1 = p->ctrl.l[0];
-   const double ctrl_d1 = p->ctrl.d[0], ctrl_d2 = p->ctrl.d[1];
-   const double ctrl_I1 = p->ctrl.I[0], ctrl_I2 = p->ctrl.I[1];
-   const double ctrl_g = p->ctrl.g;
-   const double friction_eps = p->friction_eps;
-   const double kp1 = p->kp[0], kp2 = p->kp[1];
-   const double kd1 = p->kd[0], kd2 = p->kd[1];
-   const double alpha1 = p->alpha[0], alpha2 = p->alpha[1];
-   const double tau_load1 = p->tau_load[0], tau_load2 = p->tau_load[1];
-   const double friction_b1 = p->friction_b[0], friction_b2 = p->friction_b[1];
-   const double friction_fc1 = p->friction_fc[0], friction_fc2 = p->friction_fc[1];
-   const double tau_max1 = p->tau_max[0], tau_max2 = p->tau_max[1];
-   const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
-   const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3], z1 = state[4], z2 = state[5];
-   const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3], q1d_ddot = ref[4];
-   const double q2d_ddot = ref[5];
-   const double sin_q1 = trig[0], cos_q1 = trig[1], sin_q2 = trig[2], cos_q2 = trig[3];
+   const double *pc = (const double *)params;
+   const double q1dot = state[1];
+   dx[0] = q1dot;
+   const double par2 = pc[25], x1 = pc[19];
+   const double cos_q2 = trig[3];
+   const double x2 = cos_q2*x1;
+   const double M1_1 = par2 + 2*x2;
+   const double M_D1 = M1_1;
+   const double M_iD1 = 1.0/M_D1;
+   const double par3 = pc[26];
+   const double M1_2 = par3 - x2;
+   const double M_U2_1 = M1_2;
+   const double M_L2_1 = M_U2_1*M_iD1;
+   const double friction_fc1 = pc[7], par13 = pc[38], x29 = pc[22], plant_l1 = pc[0], tau_load1 = pc[6];
+   const double cos_q1 = trig[1], sin_q1 = trig[0];
+   const double x13 = plant_l1*sin_q1;
+   const double k11 = pc[9], k21 = pc[17];
    double q1_del1, q1_del2, q2_del1, q2_del2;
    if (qdel) {
       q1_del1 = qdel[0];
@@ -2067,78 +3275,79 @@ void exo2_do_full_state_lagrangian_x(double t, const double * state, const void 
       q2_del1 = qdel[2];
       q2_del2 = qdel[3];
    } else {
-      q1_del1 = state[0] - p->r[0][0] * state[1];
-      q1_del2 = state[0] - p->r[0][1] * state[1];
-      q2_del1 = state[2] - p->r[1][0] * state[3];
-      q2_del2 = state[2] - p->r[1][1] * state[3];
+      q1_del1 = state[0] - pc[42] * state[1];
+      q1_del2 = state[0] - pc[43] * state[1];
+      q2_del1 = state[2] - pc[44] * state[3];
+      q2_del2 = state[2] - pc[45] * state[3];
    }
-   const double x0 = plant_d2*plant_m2;
-   const double x1 = plant_l1*x0;
-   const double x2 = cos_q2*x1;
-   const double x3 = plant_I2 + plant_m2*(plant_d2*plant_d2);
-   const double x4 = ctrl_l1*ctrl_m2;
-   const double x5 = ctrl_d2*x4;
-   const double x6 = cos_q2*x5;
-   const double x7 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
-   const double x8 = sin_q2*x1;
-   const double x9 = 2*q1dot*q2dot;
-   const double x10 = q2dot*q2dot;
-   const double x11 = q1dot*q1dot;
-   const double x13 = plant_l1*sin_q1;
-   const double x14 = sin_q2*x5;
-   const double x15 = ctrl_g*sin_q1;
-   const double x17 = alpha1*q1dot + z1;
-   const double x18 = kd1*(-q1d_dot + q1dot) + kp1*(q1 - q1d) - q1d_ddot + x17;
-   const double x19 = -x18;
-   const double x20 = alpha2*q2dot + z2;
-   const double x21 = kd2*(-q2d_dot + q2dot) + kp2*(q2 - q2d) - q2d_ddot + x20;
-   const double x22 = -x21;
-   const double x29 = 1.0/friction_eps;
    const double x31 = k11*q1_del1 + k21*q2_del1;
+   const double k12 = pc[10], k22 = pc[18];
    const double x32 = k12*q1_del2 + k22*q2_del2;
+   const double plant_l2 = pc[1];
+   const double sin_q2 = trig[2];
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-   const double x12 = plant_g*sin_q1_m_q2*x0;
-   const double x16 = ctrl_d2*ctrl_g*ctrl_m2*sin_q1_m_q2;
    const double x33 = plant_l2*sin_q1_m_q2;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double x30 = cos_q1_m_q2*plant_l2;
    const double x34 = tau_load1 + x31*(cos_q1*plant_l1 + x30) + x32*(x13 + x33);
-   const double x35 = tau_load2 - x30*x31 - x32*x33;
-   const double M1_1 = plant_I1 + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + 2*x2 + x3;
-   const double M1_2 = -x2 - x3;
-   const double M2_2 = x3;
-   const double Mc1_1 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + 2*x6 + x7;
-   const double Mc1_2 = -x6 - x7;
-   const double Mc2_2 = x7;
-   const double c_1 = plant_d2*plant_l1*plant_m2*sin_q2*x10 - x8*x9;
-   const double c_2 = x11*x8;
-   const double G_1 = plant_d1*plant_g*plant_m1*sin_q1 + plant_g*plant_m2*x13 + x12;
-   const double G_2 = -x12;
-   const double cc_1 = ctrl_d2*ctrl_l1*ctrl_m2*sin_q2*x10 - x14*x9;
-   const double cc_2 = x11*x14;
-   const double Gc_1 = ctrl_d1*ctrl_m1*x15 + x15*x4 + x16;
+   const double par6 = pc[31];
+   const double x8 = sin_q2*x1;
+   const double q2dot = state[3];
+   const double x9 = 2*q1dot*q2dot;
+   const double x10 = q2dot*q2dot;
+   const double c_1 = par6*sin_q2*x10 - x8*x9;
+   const double par7 = pc[32], par8 = pc[33], par0 = pc[23];
+   const double x12 = par0*sin_q1_m_q2;
+   const double G_1 = par7*x13 + par8*sin_q1 + x12;
+   const double par11 = pc[36], tau_max1 = pc[8], kd1 = pc[4], kp1 = pc[3], alpha1 = pc[5];
+   const double q1 = state[0], z1 = state[4];
+   const double q1d = ref[0], q1d_ddot = ref[4], q1d_dot = ref[2];
+   const double x17 = alpha1*q1dot + z1;
+   const double x18 = kd1*(-q1d_dot + q1dot) + kp1*(q1 - q1d) - q1d_ddot + x17;
+   const double x19 = -x18;
+   const double kd2 = pc[12], kp2 = pc[11], alpha2 = pc[13];
+   const double q2 = state[2], z2 = state[5];
+   const double q2d = ref[1], q2d_ddot = ref[5], q2d_dot = ref[3];
+   const double x20 = alpha2*q2dot + z2;
+   const double x21 = kd2*(-q2d_dot + q2dot) + kp2*(q2 - q2d) - q2d_ddot + x20;
+   const double x22 = -x21;
+   const double par4 = pc[28], x5 = pc[21];
+   const double x6 = cos_q2*x5;
+   const double Mc1_1 = par4 + 2*x6;
+   const double par5 = pc[29];
+   const double Mc1_2 = par5 - x6;
+   const double par9 = pc[34];
+   const double x14 = sin_q2*x5;
+   const double cc_1 = par9*sin_q2*x10 - x14*x9;
+   const double par10 = pc[35], x4 = pc[20], ctrl_g = pc[2];
+   const double x15 = ctrl_g*sin_q1;
+   const double par1 = pc[24];
+   const double x16 = par1*sin_q1_m_q2;
+   const double Gc_1 = par10*x15 + x15*x4 + x16;
    const double x23 = Gc_1 + Mc1_1*x19 + Mc1_2*x22 + cc_1;
-   const double x24 = fmin(fmax(x23, -tau_max1), tau_max1);
+   const double x24 = fmin(fmax(x23, par11), tau_max1);
    const double x25 = -x24;
-   const double Gc_2 = -x16;
-   const double x26 = Gc_2 + Mc1_2*x19 + Mc2_2*x22 + cc_2;
-   const double x27 = fmin(fmax(x26, -tau_max2), tau_max2);
-   const double x28 = -x27;
-   const double excess1 = x23 + x25;
-   const double excess2 = x26 + x28;
-   const double M_D1 = M1_1;
-   const double M_iD1 = 1.0/M_D1;
-   const double M_U2_1 = M1_2;
-   const double M_L2_1 = M_U2_1*M_iD1;
-   const double M_D2 = M2_2 - M_L2_1*M_U2_1;
-   const double M_iD2 = 1.0/M_D2;
-   const double M_y0_1 = -G_1 - c_1 + dist_on*x34 - friction_b1*q1dot - x25 - ((friction_fc1 == 0) ? (
+   const double M_y0_1 = -G_1 - c_1 + dist_on*x34 + par13*q1dot - x25 - ((friction_fc1 == 0) ? (
       0
    )
    : (
       friction_fc1*tanh(q1dot*x29)
    ));
-   const double M_y0_2 = -G_2 - M_L2_1*M_y0_1 - c_2 + dist_on*x35 - friction_b2*q2dot - x28 - ((friction_fc2 == 0) ? (
+   const double M2_2 = pc[27];
+   const double M_D2 = M2_2 - M_L2_1*M_U2_1;
+   const double M_iD2 = 1.0/M_D2;
+   const double friction_fc2 = pc[15], par14 = pc[39], tau_load2 = pc[14];
+   const double x35 = tau_load2 - x30*x31 - x32*x33;
+   const double x11 = q1dot*q1dot;
+   const double c_2 = x11*x8;
+   const double G_2 = -x12;
+   const double par12 = pc[37], tau_max2 = pc[16], Mc2_2 = pc[30];
+   const double cc_2 = x11*x14;
+   const double Gc_2 = -x16;
+   const double x26 = Gc_2 + Mc1_2*x19 + Mc2_2*x22 + cc_2;
+   const double x27 = fmin(fmax(x26, par12), tau_max2);
+   const double x28 = -x27;
+   const double M_y0_2 = -G_2 - M_L2_1*M_y0_1 - c_2 + dist_on*x35 + par14*q2dot - x28 - ((friction_fc2 == 0) ? (
       0
    )
    : (
@@ -2146,22 +3355,25 @@ void exo2_do_full_state_lagrangian_x(double t, const double * state, const void 
    ));
    const double M_x0_2 = M_iD2*M_y0_2;
    const double M_x0_1 = -M_L2_1*M_x0_2 + M_iD1*M_y0_1;
+   dx[1] = M_x0_1;
+   dx[2] = q2dot;
+   dx[3] = M_x0_2;
+   const double par15 = pc[40];
    const double Mc_D1 = Mc1_1;
    const double Mc_iD1 = 1.0/Mc_D1;
    const double Mc_U2_1 = Mc1_2;
    const double Mc_L2_1 = Mc_U2_1*Mc_iD1;
+   const double excess1 = x23 + x25;
+   const double Mc_y0_1 = -excess1;
    const double Mc_D2 = Mc2_2 - Mc_L2_1*Mc_U2_1;
    const double Mc_iD2 = 1.0/Mc_D2;
-   const double Mc_y0_1 = -excess1;
+   const double excess2 = x26 + x28;
    const double Mc_y0_2 = -Mc_L2_1*Mc_y0_1 - excess2;
    const double Mc_x0_2 = Mc_iD2*Mc_y0_2;
    const double Mc_x0_1 = -Mc_L2_1*Mc_x0_2 + Mc_iD1*Mc_y0_1;
-   dx[0] = q1dot;
-   dx[1] = M_x0_1;
-   dx[2] = q2dot;
-   dx[3] = M_x0_2;
-   dx[4] = -alpha1*x17 - alpha1*(Mc_x0_1 - x18);
-   dx[5] = -alpha2*x20 - alpha2*(Mc_x0_2 - x21);
+   dx[4] = par15*x17 + par15*(Mc_x0_1 - x18);
+   const double par16 = pc[41];
+   dx[5] = par16*x20 + par16*(Mc_x0_2 - x21);
    if (out) {
       out[0] = x24;
       out[1] = x27;
@@ -2178,34 +3390,130 @@ void exo2_do_full_state_lagrangian_x(double t, const double * state, const void 
    }
 }
 
+/* The parameter-only values of exo2_do_full_state_paper (derive/constants.py), once per parameter
+ * set into c[37], which the closed loop reads as its params. c NULL: the count only. */
+int exo2_do_full_state_paper_constants(const void * params, double * c)
+{
+   if (!c)
+      return 37;
+   const exo2_params *p = (const exo2_params *)params;
+   const double plant_l1 = p->plant.l[0];
+   c[0] = plant_l1;
+   const double plant_l2 = p->plant.l[1];
+   c[1] = plant_l2;
+   const double ctrl_g = p->ctrl.g;
+   c[2] = ctrl_g;
+   const double alpha1 = p->alpha[0];
+   c[3] = alpha1;
+   const double tau_load1 = p->tau_load[0];
+   c[4] = tau_load1;
+   const double k11 = p->k[0][0];
+   c[5] = k11;
+   const double k12 = p->k[0][1];
+   c[6] = k12;
+   const double alpha2 = p->alpha[1];
+   c[7] = alpha2;
+   const double tau_load2 = p->tau_load[1];
+   c[8] = tau_load2;
+   const double k21 = p->k[1][0];
+   c[9] = k21;
+   const double k22 = p->k[1][1];
+   c[10] = k22;
+   const double plant_d2 = p->plant.d[1];
+   const double plant_m2 = p->plant.m[1];
+   const double x0 = plant_d2*plant_m2;
+   const double x1 = plant_l1*x0;
+   c[11] = x1;
+   const double plant_I2 = p->plant.I[1];
+   const double x3 = plant_I2 + plant_m2*(plant_d2*plant_d2);
+   c[12] = x3;
+   const double ctrl_l1 = p->ctrl.l[0];
+   const double ctrl_m2 = p->ctrl.m[1];
+   const double x4 = ctrl_l1*ctrl_m2;
+   c[13] = x4;
+   const double ctrl_d2 = p->ctrl.d[1];
+   const double x5 = ctrl_d2*x4;
+   c[14] = x5;
+   const double ctrl_I2 = p->ctrl.I[1];
+   const double x7 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
+   c[15] = x7;
+   const double kd1 = p->kd[0];
+   const double par0 = -kd1;
+   c[16] = par0;
+   const double kp1 = p->kp[0];
+   const double par1 = -kp1;
+   c[17] = par1;
+   const double kd2 = p->kd[1];
+   const double par2 = -kd2;
+   c[18] = par2;
+   const double kp2 = p->kp[1];
+   const double par3 = -kp2;
+   c[19] = par3;
+   const double plant_g = p->plant.g;
+   const double par4 = plant_g*x0;
+   c[20] = par4;
+   const double par5 = ctrl_d2*ctrl_g*ctrl_m2;
+   c[21] = par5;
+   const double plant_I1 = p->plant.I[0];
+   const double plant_d1 = p->plant.d[0];
+   const double plant_m1 = p->plant.m[0];
+   const double par6 = plant_I1 + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + x3;
+   c[22] = par6;
+   const double M2_2 = x3;
+   c[23] = M2_2;
+   const double ctrl_I1 = p->ctrl.I[0];
+   const double ctrl_d1 = p->ctrl.d[0];
+   const double ctrl_m1 = p->ctrl.m[0];
+   const double par7 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + x7;
+   c[24] = par7;
+   const double Mc2_2 = x7;
+   c[25] = Mc2_2;
+   const double par8 = plant_d2*plant_l1*plant_m2;
+   c[26] = par8;
+   const double par9 = plant_g*plant_m2;
+   c[27] = par9;
+   const double par10 = plant_d1*plant_g*plant_m1;
+   c[28] = par10;
+   const double par11 = ctrl_d2*ctrl_l1*ctrl_m2;
+   c[29] = par11;
+   const double par12 = ctrl_d1*ctrl_m1;
+   c[30] = par12;
+   const double par13 = -alpha1;
+   c[31] = par13;
+   const double par14 = -alpha2;
+   c[32] = par14;
+   c[33] = p->r[0][0];
+   c[34] = p->r[0][1];
+   c[35] = p->r[1][0];
+   c[36] = p->r[1][1];
+   return 37;
+}
+
 /* closed loop, section 6.2: flatness law with DO (12), full state
  *   in[6]: q1, q1dot, q2, q2dot, z1, z2
  *   dx[6]: dq1, dq1dot, dq2, dq2dot, dz1, dz2
  *   out[12] (optional, NULL: not computed): tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo2_do_full_state_paper(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
+EXO_HOT void exo2_do_full_state_paper(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
 {
    (void)t;
-   const exo2_params *p = (const exo2_params *)params;
-   const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
-   const double plant_l1 = p->plant.l[0], plant_l2 = p->plant.l[1];
-   const double plant_d1 = p->plant.d[0], plant_d2 = p->plant.d[1];
-   const double plant_I1 = p->plant.I[0], plant_I2 = p->plant.I[1];
-   const double plant_g = p->plant.g;
-   const double ctrl_m1 = p->ctrl.m[0], ctrl_m2 = p->ctrl.m[1];
-   const double ctrl_l1 = p->ctrl.l[0];
-   const double ctrl_d1 = p->ctrl.d[0], ctrl_d2 = p->ctrl.d[1];
-   const double ctrl_I1 = p->ctrl.I[0], ctrl_I2 = p->ctrl.I[1];
-   const double ctrl_g = p->ctrl.g;
-   const double kp1 = p->kp[0], kp2 = p->kp[1];
-   const double kd1 = p->kd[0], kd2 = p->kd[1];
-   const double alpha1 = p->alpha[0], alpha2 = p->alpha[1];
-   const double tau_load1 = p->tau_load[0], tau_load2 = p->tau_load[1];
-   const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
-   const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3], z1 = state[4], z2 = state[5];
-   const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3], q1d_ddot = ref[4];
-   const double q2d_ddot = ref[5];
-   const double sin_q1 = trig[0], cos_q1 = trig[1], sin_q2 = trig[2], cos_q2 = trig[3];
+   const double *pc = (const double *)params;
+   const double q1dot = state[1];
+   dx[0] = q1dot;
+   const double par6 = pc[22], x1 = pc[11];
+   const double cos_q2 = trig[3];
+   const double x2 = cos_q2*x1;
+   const double M1_1 = par6 + 2*x2;
+   const double M_D1 = M1_1;
+   const double M_iD1 = 1.0/M_D1;
+   const double x3 = pc[12];
+   const double M1_2 = x2 + x3;
+   const double M_U2_1 = M1_2;
+   const double M_L2_1 = M_U2_1*M_iD1;
+   const double cos_q1 = trig[1], sin_q1 = trig[0];
+   const double plant_l1 = pc[0], tau_load1 = pc[4];
+   const double x13 = plant_l1*sin_q1;
+   const double k11 = pc[5], k21 = pc[9];
    double q1_del1, q1_del2, q2_del1, q2_del2;
    if (qdel) {
       q1_del1 = qdel[0];
@@ -2213,72 +3521,77 @@ void exo2_do_full_state_paper(double t, const double * state, const void * param
       q2_del1 = qdel[2];
       q2_del2 = qdel[3];
    } else {
-      q1_del1 = state[0] - p->r[0][0] * state[1];
-      q1_del2 = state[0] - p->r[0][1] * state[1];
-      q2_del1 = state[2] - p->r[1][0] * state[3];
-      q2_del2 = state[2] - p->r[1][1] * state[3];
+      q1_del1 = state[0] - pc[33] * state[1];
+      q1_del2 = state[0] - pc[34] * state[1];
+      q2_del1 = state[2] - pc[35] * state[3];
+      q2_del2 = state[2] - pc[36] * state[3];
    }
-   const double x0 = plant_d2*plant_m2;
-   const double x1 = plant_l1*x0;
-   const double x2 = cos_q2*x1;
-   const double x3 = plant_I2 + plant_m2*(plant_d2*plant_d2);
-   const double x4 = ctrl_l1*ctrl_m2;
-   const double x5 = ctrl_d2*x4;
-   const double x6 = cos_q2*x5;
-   const double x7 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
-   const double x8 = sin_q2*x1;
-   const double x9 = 2*q1dot*q2dot;
-   const double x10 = q2dot*q2dot;
-   const double x11 = q1dot*q1dot;
-   const double x13 = plant_l1*sin_q1;
-   const double x14 = sin_q2*x5;
-   const double x15 = ctrl_g*sin_q1;
    const double x18 = k11*q1_del1 + k21*q2_del1;
+   const double k12 = pc[6], k22 = pc[10];
    const double x19 = k12*q1_del2 + k22*q2_del2;
-   const double x22 = alpha1*q1dot + z1;
-   const double x23 = -kd1*(-q1d_dot + q1dot) - kp1*(q1 - q1d) + q1d_ddot - x22;
-   const double x24 = alpha2*q2dot + z2;
-   const double x25 = -kd2*(-q2d_dot + q2dot) - kp2*(q2 - q2d) + q2d_ddot - x24;
+   const double plant_l2 = pc[1];
+   const double sin_q2 = trig[2];
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-   const double x12 = plant_g*sin_q1_m_q2*x0;
-   const double x16 = ctrl_d2*ctrl_g*ctrl_m2*sin_q1_m_q2;
    const double x20 = plant_l2*sin_q1_m_q2;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double x17 = cos_q1_m_q2*plant_l2;
    const double x21 = dist_on*(tau_load1 + x18*(cos_q1*plant_l1 + x17) + x19*(x13 + x20));
-   const double x27 = dist_on*(tau_load2 - x17*x18 - x19*x20);
-   const double M1_1 = plant_I1 + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + 2*x2 + x3;
-   const double M1_2 = x2 + x3;
-   const double M2_2 = x3;
-   const double Mc1_1 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + 2*x6 + x7;
+   const double par8 = pc[26];
+   const double x8 = sin_q2*x1;
+   const double q2dot = state[3];
+   const double x9 = 2*q1dot*q2dot;
+   const double x10 = q2dot*q2dot;
+   const double c_1 = par8*sin_q2*x10 - x8*x9;
+   const double par10 = pc[28], par9 = pc[27], par4 = pc[20];
+   const double x12 = par4*sin_q1_m_q2;
+   const double G_1 = par10*sin_q1 + par9*x13 + x12;
+   const double par0 = pc[16], par1 = pc[17], alpha1 = pc[3];
+   const double q1 = state[0], z1 = state[4];
+   const double q1d = ref[0], q1d_ddot = ref[4], q1d_dot = ref[2];
+   const double x22 = alpha1*q1dot + z1;
+   const double x23 = par0*(-q1d_dot + q1dot) + par1*(q1 - q1d) + q1d_ddot - x22;
+   const double par2 = pc[18], par3 = pc[19], alpha2 = pc[7];
+   const double q2 = state[2], z2 = state[5];
+   const double q2d = ref[1], q2d_ddot = ref[5], q2d_dot = ref[3];
+   const double x24 = alpha2*q2dot + z2;
+   const double x25 = par2*(-q2d_dot + q2dot) + par3*(q2 - q2d) + q2d_ddot - x24;
+   const double par7 = pc[24], x5 = pc[14];
+   const double x6 = cos_q2*x5;
+   const double Mc1_1 = par7 + 2*x6;
+   const double x7 = pc[15];
    const double Mc1_2 = x6 + x7;
-   const double Mc2_2 = x7;
-   const double c_1 = plant_d2*plant_l1*plant_m2*sin_q2*x10 - x8*x9;
-   const double c_2 = x11*x8;
-   const double G_1 = plant_d1*plant_g*plant_m1*sin_q1 + plant_g*plant_m2*x13 + x12;
-   const double G_2 = x12;
-   const double cc_1 = ctrl_d2*ctrl_l1*ctrl_m2*sin_q2*x10 - x14*x9;
-   const double cc_2 = x11*x14;
-   const double Gc_1 = ctrl_d1*ctrl_m1*x15 + x15*x4 + x16;
+   const double par11 = pc[29];
+   const double x14 = sin_q2*x5;
+   const double cc_1 = par11*sin_q2*x10 - x14*x9;
+   const double par12 = pc[30], x4 = pc[13], ctrl_g = pc[2];
+   const double x15 = ctrl_g*sin_q1;
+   const double par5 = pc[21];
+   const double x16 = par5*sin_q1_m_q2;
+   const double Gc_1 = par12*x15 + x15*x4 + x16;
    const double x26 = Gc_1 + Mc1_1*x23 + Mc1_2*x25 + cc_1;
-   const double Gc_2 = x16;
-   const double x28 = Gc_2 + Mc1_2*x23 + Mc2_2*x25 + cc_2;
-   const double M_D1 = M1_1;
-   const double M_iD1 = 1.0/M_D1;
-   const double M_U2_1 = M1_2;
-   const double M_L2_1 = M_U2_1*M_iD1;
+   const double M_y0_1 = -G_1 - c_1 + x21 + x26;
+   const double M2_2 = pc[23];
    const double M_D2 = M2_2 - M_L2_1*M_U2_1;
    const double M_iD2 = 1.0/M_D2;
-   const double M_y0_1 = -G_1 - c_1 + x21 + x26;
+   const double tau_load2 = pc[8];
+   const double x27 = dist_on*(tau_load2 - x17*x18 - x19*x20);
+   const double x11 = q1dot*q1dot;
+   const double c_2 = x11*x8;
+   const double G_2 = x12;
+   const double Mc2_2 = pc[25];
+   const double cc_2 = x11*x14;
+   const double Gc_2 = x16;
+   const double x28 = Gc_2 + Mc1_2*x23 + Mc2_2*x25 + cc_2;
    const double M_y0_2 = -G_2 - M_L2_1*M_y0_1 - c_2 + x27 + x28;
    const double M_x0_2 = M_iD2*M_y0_2;
    const double M_x0_1 = -M_L2_1*M_x0_2 + M_iD1*M_y0_1;
-   dx[0] = q1dot;
    dx[1] = M_x0_1;
    dx[2] = q2dot;
    dx[3] = M_x0_2;
-   dx[4] = -alpha1*x22 - alpha1*x23;
-   dx[5] = -alpha2*x24 - alpha2*x25;
+   const double par13 = pc[31];
+   dx[4] = par13*x22 + par13*x23;
+   const double par14 = pc[32];
+   dx[5] = par14*x24 + par14*x25;
    if (out) {
       out[0] = x26;
       out[1] = x28;
@@ -2295,38 +3608,147 @@ void exo2_do_full_state_paper(double t, const double * state, const void * param
    }
 }
 
+/* The parameter-only values of exo2_do_full_state_paper_x (derive/constants.py), once per parameter
+ * set into c[46], which the closed loop reads as its params. c NULL: the count only. */
+int exo2_do_full_state_paper_x_constants(const void * params, double * c)
+{
+   if (!c)
+      return 46;
+   const exo2_params *p = (const exo2_params *)params;
+   const double plant_l1 = p->plant.l[0];
+   c[0] = plant_l1;
+   const double plant_l2 = p->plant.l[1];
+   c[1] = plant_l2;
+   const double ctrl_g = p->ctrl.g;
+   c[2] = ctrl_g;
+   const double kp1 = p->kp[0];
+   c[3] = kp1;
+   const double kd1 = p->kd[0];
+   c[4] = kd1;
+   const double alpha1 = p->alpha[0];
+   c[5] = alpha1;
+   const double tau_load1 = p->tau_load[0];
+   c[6] = tau_load1;
+   const double friction_fc1 = p->friction_fc[0];
+   c[7] = friction_fc1;
+   const double tau_max1 = p->tau_max[0];
+   c[8] = tau_max1;
+   const double k11 = p->k[0][0];
+   c[9] = k11;
+   const double k12 = p->k[0][1];
+   c[10] = k12;
+   const double kp2 = p->kp[1];
+   c[11] = kp2;
+   const double kd2 = p->kd[1];
+   c[12] = kd2;
+   const double alpha2 = p->alpha[1];
+   c[13] = alpha2;
+   const double tau_load2 = p->tau_load[1];
+   c[14] = tau_load2;
+   const double friction_fc2 = p->friction_fc[1];
+   c[15] = friction_fc2;
+   const double tau_max2 = p->tau_max[1];
+   c[16] = tau_max2;
+   const double k21 = p->k[1][0];
+   c[17] = k21;
+   const double k22 = p->k[1][1];
+   c[18] = k22;
+   const double plant_d2 = p->plant.d[1];
+   const double plant_m2 = p->plant.m[1];
+   const double x0 = plant_d2*plant_m2;
+   const double x1 = plant_l1*x0;
+   c[19] = x1;
+   const double plant_I2 = p->plant.I[1];
+   const double x3 = plant_I2 + plant_m2*(plant_d2*plant_d2);
+   c[20] = x3;
+   const double ctrl_l1 = p->ctrl.l[0];
+   const double ctrl_m2 = p->ctrl.m[1];
+   const double x4 = ctrl_l1*ctrl_m2;
+   c[21] = x4;
+   const double ctrl_d2 = p->ctrl.d[1];
+   const double x5 = ctrl_d2*x4;
+   c[22] = x5;
+   const double ctrl_I2 = p->ctrl.I[1];
+   const double x7 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
+   c[23] = x7;
+   const double friction_eps = p->friction_eps;
+   const double x29 = 1.0/friction_eps;
+   c[24] = x29;
+   const double plant_g = p->plant.g;
+   const double par0 = plant_g*x0;
+   c[25] = par0;
+   const double par1 = ctrl_d2*ctrl_g*ctrl_m2;
+   c[26] = par1;
+   const double plant_I1 = p->plant.I[0];
+   const double plant_d1 = p->plant.d[0];
+   const double plant_m1 = p->plant.m[0];
+   const double par2 = plant_I1 + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + x3;
+   c[27] = par2;
+   const double M2_2 = x3;
+   c[28] = M2_2;
+   const double ctrl_I1 = p->ctrl.I[0];
+   const double ctrl_d1 = p->ctrl.d[0];
+   const double ctrl_m1 = p->ctrl.m[0];
+   const double par3 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + x7;
+   c[29] = par3;
+   const double Mc2_2 = x7;
+   c[30] = Mc2_2;
+   const double par4 = plant_d2*plant_l1*plant_m2;
+   c[31] = par4;
+   const double par5 = plant_g*plant_m2;
+   c[32] = par5;
+   const double par6 = plant_d1*plant_g*plant_m1;
+   c[33] = par6;
+   const double par7 = ctrl_d2*ctrl_l1*ctrl_m2;
+   c[34] = par7;
+   const double par8 = ctrl_d1*ctrl_m1;
+   c[35] = par8;
+   const double par9 = -tau_max1;
+   c[36] = par9;
+   const double par10 = -tau_max2;
+   c[37] = par10;
+   const double friction_b1 = p->friction_b[0];
+   const double par11 = -friction_b1;
+   c[38] = par11;
+   const double friction_b2 = p->friction_b[1];
+   const double par12 = -friction_b2;
+   c[39] = par12;
+   const double par13 = -alpha1;
+   c[40] = par13;
+   const double par14 = -alpha2;
+   c[41] = par14;
+   c[42] = p->r[0][0];
+   c[43] = p->r[0][1];
+   c[44] = p->r[1][0];
+   c[45] = p->r[1][1];
+   return 46;
+}
+
 /* closed loop, with plant friction and actuator limit, section 6.2: flatness law with DO (12), full state
  *   in[6]: q1, q1dot, q2, q2dot, z1, z2
  *   dx[6]: dq1, dq1dot, dq2, dq2dot, dz1, dz2
  *   out[12] (optional, NULL: not computed): tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo2_do_full_state_paper_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
+EXO_HOT void exo2_do_full_state_paper_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
 {
    (void)t;
-   const exo2_params *p = (const exo2_params *)params;
-   const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
-   const double plant_l1 = p->plant.l[0], plant_l2 = p->plant.l[1];
-   const double plant_d1 = p->plant.d[0], plant_d2 = p->plant.d[1];
-   const double plant_I1 = p->plant.I[0], plant_I2 = p->plant.I[1];
-   const double plant_g = p->plant.g;
-   const double ctrl_m1 = p->ctrl.m[0], ctrl_m2 = p->ctrl.m[1];
-   const double ctrl_l1 = p->ctrl.l[0];
-   const double ctrl_d1 = p->ctrl.d[0], ctrl_d2 = p->ctrl.d[1];
-   const double ctrl_I1 = p->ctrl.I[0], ctrl_I2 = p->ctrl.I[1];
-   const double ctrl_g = p->ctrl.g;
-   const double friction_eps = p->friction_eps;
-   const double kp1 = p->kp[0], kp2 = p->kp[1];
-   const double kd1 = p->kd[0], kd2 = p->kd[1];
-   const double alpha1 = p->alpha[0], alpha2 = p->alpha[1];
-   const double tau_load1 = p->tau_load[0], tau_load2 = p->tau_load[1];
-   const double friction_b1 = p->friction_b[0], friction_b2 = p->friction_b[1];
-   const double friction_fc1 = p->friction_fc[0], friction_fc2 = p->friction_fc[1];
-   const double tau_max1 = p->tau_max[0], tau_max2 = p->tau_max[1];
-   const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
-   const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3], z1 = state[4], z2 = state[5];
-   const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3], q1d_ddot = ref[4];
-   const double q2d_ddot = ref[5];
-   const double sin_q1 = trig[0], cos_q1 = trig[1], sin_q2 = trig[2], cos_q2 = trig[3];
+   const double *pc = (const double *)params;
+   const double q1dot = state[1];
+   dx[0] = q1dot;
+   const double par2 = pc[27], x1 = pc[19];
+   const double cos_q2 = trig[3];
+   const double x2 = cos_q2*x1;
+   const double M1_1 = par2 + 2*x2;
+   const double M_D1 = M1_1;
+   const double M_iD1 = 1.0/M_D1;
+   const double x3 = pc[20];
+   const double M1_2 = x2 + x3;
+   const double M_U2_1 = M1_2;
+   const double M_L2_1 = M_U2_1*M_iD1;
+   const double friction_fc1 = pc[7], par11 = pc[38], x29 = pc[24], plant_l1 = pc[0], tau_load1 = pc[6];
+   const double cos_q1 = trig[1], sin_q1 = trig[0];
+   const double x13 = plant_l1*sin_q1;
+   const double k11 = pc[9], k21 = pc[17];
    double q1_del1, q1_del2, q2_del1, q2_del2;
    if (qdel) {
       q1_del1 = qdel[0];
@@ -2334,78 +3756,79 @@ void exo2_do_full_state_paper_x(double t, const double * state, const void * par
       q2_del1 = qdel[2];
       q2_del2 = qdel[3];
    } else {
-      q1_del1 = state[0] - p->r[0][0] * state[1];
-      q1_del2 = state[0] - p->r[0][1] * state[1];
-      q2_del1 = state[2] - p->r[1][0] * state[3];
-      q2_del2 = state[2] - p->r[1][1] * state[3];
+      q1_del1 = state[0] - pc[42] * state[1];
+      q1_del2 = state[0] - pc[43] * state[1];
+      q2_del1 = state[2] - pc[44] * state[3];
+      q2_del2 = state[2] - pc[45] * state[3];
    }
-   const double x0 = plant_d2*plant_m2;
-   const double x1 = plant_l1*x0;
-   const double x2 = cos_q2*x1;
-   const double x3 = plant_I2 + plant_m2*(plant_d2*plant_d2);
-   const double x4 = ctrl_l1*ctrl_m2;
-   const double x5 = ctrl_d2*x4;
-   const double x6 = cos_q2*x5;
-   const double x7 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
-   const double x8 = sin_q2*x1;
-   const double x9 = 2*q1dot*q2dot;
-   const double x10 = q2dot*q2dot;
-   const double x11 = q1dot*q1dot;
-   const double x13 = plant_l1*sin_q1;
-   const double x14 = sin_q2*x5;
-   const double x15 = ctrl_g*sin_q1;
-   const double x17 = alpha1*q1dot + z1;
-   const double x18 = kd1*(-q1d_dot + q1dot) + kp1*(q1 - q1d) - q1d_ddot + x17;
-   const double x19 = -x18;
-   const double x20 = alpha2*q2dot + z2;
-   const double x21 = kd2*(-q2d_dot + q2dot) + kp2*(q2 - q2d) - q2d_ddot + x20;
-   const double x22 = -x21;
-   const double x29 = 1.0/friction_eps;
    const double x31 = k11*q1_del1 + k21*q2_del1;
+   const double k12 = pc[10], k22 = pc[18];
    const double x32 = k12*q1_del2 + k22*q2_del2;
+   const double plant_l2 = pc[1];
+   const double sin_q2 = trig[2];
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-   const double x12 = plant_g*sin_q1_m_q2*x0;
-   const double x16 = ctrl_d2*ctrl_g*ctrl_m2*sin_q1_m_q2;
    const double x33 = plant_l2*sin_q1_m_q2;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double x30 = cos_q1_m_q2*plant_l2;
    const double x34 = tau_load1 + x31*(cos_q1*plant_l1 + x30) + x32*(x13 + x33);
-   const double x35 = tau_load2 - x30*x31 - x32*x33;
-   const double M1_1 = plant_I1 + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + 2*x2 + x3;
-   const double M1_2 = x2 + x3;
-   const double M2_2 = x3;
-   const double Mc1_1 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + 2*x6 + x7;
+   const double par4 = pc[31];
+   const double x8 = sin_q2*x1;
+   const double q2dot = state[3];
+   const double x9 = 2*q1dot*q2dot;
+   const double x10 = q2dot*q2dot;
+   const double c_1 = par4*sin_q2*x10 - x8*x9;
+   const double par5 = pc[32], par6 = pc[33], par0 = pc[25];
+   const double x12 = par0*sin_q1_m_q2;
+   const double G_1 = par5*x13 + par6*sin_q1 + x12;
+   const double par9 = pc[36], tau_max1 = pc[8], kd1 = pc[4], kp1 = pc[3], alpha1 = pc[5];
+   const double q1 = state[0], z1 = state[4];
+   const double q1d = ref[0], q1d_ddot = ref[4], q1d_dot = ref[2];
+   const double x17 = alpha1*q1dot + z1;
+   const double x18 = kd1*(-q1d_dot + q1dot) + kp1*(q1 - q1d) - q1d_ddot + x17;
+   const double x19 = -x18;
+   const double kd2 = pc[12], kp2 = pc[11], alpha2 = pc[13];
+   const double q2 = state[2], z2 = state[5];
+   const double q2d = ref[1], q2d_ddot = ref[5], q2d_dot = ref[3];
+   const double x20 = alpha2*q2dot + z2;
+   const double x21 = kd2*(-q2d_dot + q2dot) + kp2*(q2 - q2d) - q2d_ddot + x20;
+   const double x22 = -x21;
+   const double par3 = pc[29], x5 = pc[22];
+   const double x6 = cos_q2*x5;
+   const double Mc1_1 = par3 + 2*x6;
+   const double x7 = pc[23];
    const double Mc1_2 = x6 + x7;
-   const double Mc2_2 = x7;
-   const double c_1 = plant_d2*plant_l1*plant_m2*sin_q2*x10 - x8*x9;
-   const double c_2 = x11*x8;
-   const double G_1 = plant_d1*plant_g*plant_m1*sin_q1 + plant_g*plant_m2*x13 + x12;
-   const double G_2 = x12;
-   const double cc_1 = ctrl_d2*ctrl_l1*ctrl_m2*sin_q2*x10 - x14*x9;
-   const double cc_2 = x11*x14;
-   const double Gc_1 = ctrl_d1*ctrl_m1*x15 + x15*x4 + x16;
+   const double par7 = pc[34];
+   const double x14 = sin_q2*x5;
+   const double cc_1 = par7*sin_q2*x10 - x14*x9;
+   const double par8 = pc[35], x4 = pc[21], ctrl_g = pc[2];
+   const double x15 = ctrl_g*sin_q1;
+   const double par1 = pc[26];
+   const double x16 = par1*sin_q1_m_q2;
+   const double Gc_1 = par8*x15 + x15*x4 + x16;
    const double x23 = Gc_1 + Mc1_1*x19 + Mc1_2*x22 + cc_1;
-   const double x24 = fmin(fmax(x23, -tau_max1), tau_max1);
+   const double x24 = fmin(fmax(x23, par9), tau_max1);
    const double x25 = -x24;
-   const double Gc_2 = x16;
-   const double x26 = Gc_2 + Mc1_2*x19 + Mc2_2*x22 + cc_2;
-   const double x27 = fmin(fmax(x26, -tau_max2), tau_max2);
-   const double x28 = -x27;
-   const double excess1 = x23 + x25;
-   const double excess2 = x26 + x28;
-   const double M_D1 = M1_1;
-   const double M_iD1 = 1.0/M_D1;
-   const double M_U2_1 = M1_2;
-   const double M_L2_1 = M_U2_1*M_iD1;
-   const double M_D2 = M2_2 - M_L2_1*M_U2_1;
-   const double M_iD2 = 1.0/M_D2;
-   const double M_y0_1 = -G_1 - c_1 + dist_on*x34 - friction_b1*q1dot - x25 - ((friction_fc1 == 0) ? (
+   const double M_y0_1 = -G_1 - c_1 + dist_on*x34 + par11*q1dot - x25 - ((friction_fc1 == 0) ? (
       0
    )
    : (
       friction_fc1*tanh(q1dot*x29)
    ));
-   const double M_y0_2 = -G_2 - M_L2_1*M_y0_1 - c_2 + dist_on*x35 - friction_b2*q2dot - x28 - ((friction_fc2 == 0) ? (
+   const double M2_2 = pc[28];
+   const double M_D2 = M2_2 - M_L2_1*M_U2_1;
+   const double M_iD2 = 1.0/M_D2;
+   const double friction_fc2 = pc[15], par12 = pc[39], tau_load2 = pc[14];
+   const double x35 = tau_load2 - x30*x31 - x32*x33;
+   const double x11 = q1dot*q1dot;
+   const double c_2 = x11*x8;
+   const double G_2 = x12;
+   const double par10 = pc[37], tau_max2 = pc[16], Mc2_2 = pc[30];
+   const double cc_2 = x11*x14;
+   const double Gc_2 = x16;
+   const double x26 = Gc_2 + Mc1_2*x19 + Mc2_2*x22 + cc_2;
+   const double x27 = fmin(fmax(x26, par10), tau_max2);
+   const double x28 = -x27;
+   const double M_y0_2 = -G_2 - M_L2_1*M_y0_1 - c_2 + dist_on*x35 + par12*q2dot - x28 - ((friction_fc2 == 0) ? (
       0
    )
    : (
@@ -2413,22 +3836,25 @@ void exo2_do_full_state_paper_x(double t, const double * state, const void * par
    ));
    const double M_x0_2 = M_iD2*M_y0_2;
    const double M_x0_1 = -M_L2_1*M_x0_2 + M_iD1*M_y0_1;
+   dx[1] = M_x0_1;
+   dx[2] = q2dot;
+   dx[3] = M_x0_2;
+   const double par13 = pc[40];
    const double Mc_D1 = Mc1_1;
    const double Mc_iD1 = 1.0/Mc_D1;
    const double Mc_U2_1 = Mc1_2;
    const double Mc_L2_1 = Mc_U2_1*Mc_iD1;
+   const double excess1 = x23 + x25;
+   const double Mc_y0_1 = -excess1;
    const double Mc_D2 = Mc2_2 - Mc_L2_1*Mc_U2_1;
    const double Mc_iD2 = 1.0/Mc_D2;
-   const double Mc_y0_1 = -excess1;
+   const double excess2 = x26 + x28;
    const double Mc_y0_2 = -Mc_L2_1*Mc_y0_1 - excess2;
    const double Mc_x0_2 = Mc_iD2*Mc_y0_2;
    const double Mc_x0_1 = -Mc_L2_1*Mc_x0_2 + Mc_iD1*Mc_y0_1;
-   dx[0] = q1dot;
-   dx[1] = M_x0_1;
-   dx[2] = q2dot;
-   dx[3] = M_x0_2;
-   dx[4] = -alpha1*x17 - alpha1*(Mc_x0_1 - x18);
-   dx[5] = -alpha2*x20 - alpha2*(Mc_x0_2 - x21);
+   dx[4] = par13*x17 + par13*(Mc_x0_1 - x18);
+   const double par14 = pc[41];
+   dx[5] = par14*x20 + par14*(Mc_x0_2 - x21);
    if (out) {
       out[0] = x24;
       out[1] = x27;
@@ -2445,38 +3871,138 @@ void exo2_do_full_state_paper_x(double t, const double * state, const void * par
    }
 }
 
+/* The parameter-only values of exo2_hgo_do_lagrangian (derive/constants.py), once per parameter
+ * set into c[42], which the closed loop reads as its params. c NULL: the count only. */
+int exo2_hgo_do_lagrangian_constants(const void * params, double * c)
+{
+   if (!c)
+      return 42;
+   const exo2_params *p = (const exo2_params *)params;
+   const double plant_l1 = p->plant.l[0];
+   c[0] = plant_l1;
+   const double plant_l2 = p->plant.l[1];
+   c[1] = plant_l2;
+   const double ctrl_g = p->ctrl.g;
+   c[2] = ctrl_g;
+   const double hgo_uses_tauhat = p->hgo_uses_tauhat;
+   c[3] = hgo_uses_tauhat;
+   const double kp1 = p->kp[0];
+   c[4] = kp1;
+   const double kd1 = p->kd[0];
+   c[5] = kd1;
+   const double alpha1 = p->alpha[0];
+   c[6] = alpha1;
+   const double tau_load1 = p->tau_load[0];
+   c[7] = tau_load1;
+   const double k11 = p->k[0][0];
+   c[8] = k11;
+   const double k12 = p->k[0][1];
+   c[9] = k12;
+   const double kp2 = p->kp[1];
+   c[10] = kp2;
+   const double kd2 = p->kd[1];
+   c[11] = kd2;
+   const double alpha2 = p->alpha[1];
+   c[12] = alpha2;
+   const double tau_load2 = p->tau_load[1];
+   c[13] = tau_load2;
+   const double k21 = p->k[1][0];
+   c[14] = k21;
+   const double k22 = p->k[1][1];
+   c[15] = k22;
+   const double plant_d2 = p->plant.d[1];
+   const double plant_m2 = p->plant.m[1];
+   const double x0 = plant_d2*plant_m2;
+   const double x1 = plant_l1*x0;
+   c[16] = x1;
+   const double ctrl_l1 = p->ctrl.l[0];
+   const double ctrl_m2 = p->ctrl.m[1];
+   const double x4 = ctrl_l1*ctrl_m2;
+   c[17] = x4;
+   const double ctrl_d2 = p->ctrl.d[1];
+   const double x5 = ctrl_d2*x4;
+   c[18] = x5;
+   const double plant_g = p->plant.g;
+   const double par0 = plant_g*x0;
+   c[19] = par0;
+   const double par1 = ctrl_d2*ctrl_g*ctrl_m2;
+   c[20] = par1;
+   const double plant_I1 = p->plant.I[0], plant_I2 = p->plant.I[1];
+   const double plant_d1 = p->plant.d[0];
+   const double plant_m1 = p->plant.m[0];
+   const double x3 = plant_I2 + plant_m2*(plant_d2*plant_d2);
+   const double par2 = plant_I1 + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + x3;
+   c[21] = par2;
+   const double par3 = -x3;
+   c[22] = par3;
+   const double M2_2 = x3;
+   c[23] = M2_2;
+   const double ctrl_I1 = p->ctrl.I[0], ctrl_I2 = p->ctrl.I[1];
+   const double ctrl_d1 = p->ctrl.d[0];
+   const double ctrl_m1 = p->ctrl.m[0];
+   const double x7 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
+   const double par4 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + x7;
+   c[24] = par4;
+   const double par5 = -x7;
+   c[25] = par5;
+   const double Mc2_2 = x7;
+   c[26] = Mc2_2;
+   const double par6 = plant_d2*plant_l1*plant_m2;
+   c[27] = par6;
+   const double par7 = plant_g*plant_m2;
+   c[28] = par7;
+   const double par8 = plant_d1*plant_g*plant_m1;
+   c[29] = par8;
+   const double par9 = ctrl_d2*ctrl_l1*ctrl_m2;
+   c[30] = par9;
+   const double par10 = ctrl_d1*ctrl_m1;
+   c[31] = par10;
+   const double theta1 = p->theta[0];
+   const double par11 = -2*theta1;
+   c[32] = par11;
+   const double par12 = -(theta1*theta1);
+   c[33] = par12;
+   const double theta2 = p->theta[1];
+   const double par13 = -2*theta2;
+   c[34] = par13;
+   const double par14 = -(theta2*theta2);
+   c[35] = par14;
+   const double par15 = -alpha1;
+   c[36] = par15;
+   const double par16 = -alpha2;
+   c[37] = par16;
+   c[38] = p->r[0][0];
+   c[39] = p->r[0][1];
+   c[40] = p->r[1][0];
+   c[41] = p->r[1][1];
+   return 42;
+}
+
 /* closed loop, section 6.3: HGO (27) -> DO (12) -> flatness law (28-29)
  *   in[10]: q1, q1dot, q2, q2dot, qhat1, what1, qhat2, what2, z1, z2
  *   dx[10]: dq1, dq1dot, dq2, dq2dot, dqhat1, dwhat1, dqhat2, dwhat2, dz1, dz2
  *   out[12] (optional, NULL: not computed): tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo2_hgo_do_lagrangian(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
+EXO_HOT void exo2_hgo_do_lagrangian(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
 {
    (void)t;
-   const exo2_params *p = (const exo2_params *)params;
-   const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
-   const double plant_l1 = p->plant.l[0], plant_l2 = p->plant.l[1];
-   const double plant_d1 = p->plant.d[0], plant_d2 = p->plant.d[1];
-   const double plant_I1 = p->plant.I[0], plant_I2 = p->plant.I[1];
-   const double plant_g = p->plant.g;
-   const double ctrl_m1 = p->ctrl.m[0], ctrl_m2 = p->ctrl.m[1];
-   const double ctrl_l1 = p->ctrl.l[0];
-   const double ctrl_d1 = p->ctrl.d[0], ctrl_d2 = p->ctrl.d[1];
-   const double ctrl_I1 = p->ctrl.I[0], ctrl_I2 = p->ctrl.I[1];
-   const double ctrl_g = p->ctrl.g;
-   const double hgo_uses_tauhat = p->hgo_uses_tauhat;
-   const double kp1 = p->kp[0], kp2 = p->kp[1];
-   const double kd1 = p->kd[0], kd2 = p->kd[1];
-   const double alpha1 = p->alpha[0], alpha2 = p->alpha[1];
-   const double theta1 = p->theta[0], theta2 = p->theta[1];
-   const double tau_load1 = p->tau_load[0], tau_load2 = p->tau_load[1];
-   const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
-   const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3], qhat1 = state[4];
-   const double what1 = state[5], qhat2 = state[6], what2 = state[7], z1 = state[8], z2 = state[9];
-   const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3], q1d_ddot = ref[4];
-   const double q2d_ddot = ref[5];
-   const double sin_q1 = trig[0], cos_q1 = trig[1], sin_q2 = trig[2], cos_q2 = trig[3], sin_qhat1 = trig[4];
-   const double cos_qhat1 = trig[5], sin_qhat2 = trig[6], cos_qhat2 = trig[7];
+   const double *pc = (const double *)params;
+   const double q1dot = state[1];
+   dx[0] = q1dot;
+   const double par2 = pc[21], x1 = pc[16];
+   const double cos_q2 = trig[3];
+   const double x2 = cos_q2*x1;
+   const double M1_1 = par2 + 2*x2;
+   const double M_D1 = M1_1;
+   const double M_iD1 = 1.0/M_D1;
+   const double par3 = pc[22];
+   const double M1_2 = par3 - x2;
+   const double M_U2_1 = M1_2;
+   const double M_L2_1 = M_U2_1*M_iD1;
+   const double cos_q1 = trig[1], sin_q1 = trig[0];
+   const double plant_l1 = pc[0], tau_load1 = pc[7];
+   const double x10 = plant_l1*sin_q1;
+   const double k11 = pc[8], k21 = pc[14];
    double q1_del1, q1_del2, q2_del1, q2_del2;
    if (qdel) {
       q1_del1 = qdel[0];
@@ -2484,82 +4010,103 @@ void exo2_hgo_do_lagrangian(double t, const double * state, const void * params,
       q2_del1 = qdel[2];
       q2_del2 = qdel[3];
    } else {
-      q1_del1 = state[0] - p->r[0][0] * state[1];
-      q1_del2 = state[0] - p->r[0][1] * state[1];
-      q2_del1 = state[2] - p->r[1][0] * state[3];
-      q2_del2 = state[2] - p->r[1][1] * state[3];
+      q1_del1 = state[0] - pc[38] * state[1];
+      q1_del2 = state[0] - pc[39] * state[1];
+      q2_del1 = state[2] - pc[40] * state[3];
+      q2_del2 = state[2] - pc[41] * state[3];
    }
-   const double x0 = plant_d2*plant_m2;
-   const double x1 = plant_l1*x0;
-   const double x2 = cos_q2*x1;
-   const double x3 = plant_I2 + plant_m2*(plant_d2*plant_d2);
-   const double x4 = ctrl_l1*ctrl_m2;
-   const double x5 = ctrl_d2*x4;
-   const double x6 = cos_qhat2*x5;
-   const double x7 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
-   const double x8 = sin_q2*x1;
-   const double x10 = plant_l1*sin_q1;
-   const double x11 = sin_qhat2*x5;
-   const double x12 = ctrl_g*sin_qhat1;
    const double x15 = k11*q1_del1 + k21*q2_del1;
+   const double k12 = pc[9], k22 = pc[15];
    const double x16 = k12*q1_del2 + k22*q2_del2;
-   const double x19 = -what1;
-   const double x20 = -qhat1;
-   const double x21 = alpha1*what1 + z1;
-   const double x22 = kd1*(-q1d_dot - x19) + kp1*(-q1d - x20) - q1d_ddot + x21;
-   const double x23 = -x22;
-   const double x24 = -what2;
-   const double x25 = -qhat2;
-   const double x26 = alpha2*what2 + z2;
-   const double x27 = kd2*(-q2d_dot - x24) + kp2*(-q2d - x25) - q2d_ddot + x26;
-   const double x28 = -x27;
-   const double x32 = -q1 - x20;
-   const double x33 = -q2 - x25;
+   const double plant_l2 = pc[1];
+   const double sin_q2 = trig[2];
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-   const double x9 = plant_g*sin_q1_m_q2*x0;
    const double x17 = plant_l2*sin_q1_m_q2;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double x14 = cos_q1_m_q2*plant_l2;
    const double x18 = dist_on*(tau_load1 + x15*(cos_q1*plant_l1 + x14) + x16*(x10 + x17));
-   const double x30 = dist_on*(tau_load2 - x14*x15 - x16*x17);
+   const double par6 = pc[27];
+   const double q2dot = state[3];
+   const double x8 = sin_q2*x1;
+   const double c_1 = par6*sin_q2*(q2dot*q2dot) - 2*q1dot*q2dot*x8;
+   const double par7 = pc[28], par8 = pc[29], par0 = pc[19];
+   const double x9 = par0*sin_q1_m_q2;
+   const double G_1 = par7*x10 + par8*sin_q1 + x9;
+   const double kd1 = pc[5], kp1 = pc[4];
+   const double q1d = ref[0], q1d_ddot = ref[4], q1d_dot = ref[2];
+   const double what1 = state[5];
+   const double x19 = -what1;
+   const double qhat1 = state[4];
+   const double x20 = -qhat1;
+   const double alpha1 = pc[6];
+   const double z1 = state[8];
+   const double x21 = alpha1*what1 + z1;
+   const double x22 = kd1*(-q1d_dot - x19) + kp1*(-q1d - x20) - q1d_ddot + x21;
+   const double x23 = -x22;
+   const double kd2 = pc[11], kp2 = pc[10];
+   const double q2d = ref[1], q2d_ddot = ref[5], q2d_dot = ref[3];
+   const double what2 = state[7];
+   const double x24 = -what2;
+   const double qhat2 = state[6];
+   const double x25 = -qhat2;
+   const double alpha2 = pc[12];
+   const double z2 = state[9];
+   const double x26 = alpha2*what2 + z2;
+   const double x27 = kd2*(-q2d_dot - x24) + kp2*(-q2d - x25) - q2d_ddot + x26;
+   const double x28 = -x27;
+   const double par4 = pc[24], x5 = pc[18];
+   const double cos_qhat2 = trig[7];
+   const double x6 = cos_qhat2*x5;
+   const double Mc1_1 = par4 + 2*x6;
+   const double par5 = pc[25];
+   const double Mc1_2 = par5 - x6;
+   const double par9 = pc[30];
+   const double sin_qhat2 = trig[6];
+   const double x11 = sin_qhat2*x5;
+   const double cc_1 = par9*sin_qhat2*(what2*what2) - 2*what1*what2*x11;
+   const double par10 = pc[31], x4 = pc[17], ctrl_g = pc[2];
+   const double sin_qhat1 = trig[4];
+   const double x12 = ctrl_g*sin_qhat1;
+   const double par1 = pc[20];
+   const double cos_qhat1 = trig[5];
    const double sin_qhat1_m_qhat2 = -cos_qhat1*sin_qhat2 + cos_qhat2*sin_qhat1;
-   const double x13 = ctrl_d2*ctrl_g*ctrl_m2*sin_qhat1_m_qhat2;
-   const double M1_1 = plant_I1 + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + 2*x2 + x3;
-   const double M1_2 = -x2 - x3;
-   const double M2_2 = x3;
-   const double Mc1_1 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + 2*x6 + x7;
-   const double Mc1_2 = -x6 - x7;
-   const double Mc2_2 = x7;
-   const double c_1 = plant_d2*plant_l1*plant_m2*sin_q2*(q2dot*q2dot) - 2*q1dot*q2dot*x8;
-   const double c_2 = x8*(q1dot*q1dot);
-   const double G_1 = plant_d1*plant_g*plant_m1*sin_q1 + plant_g*plant_m2*x10 + x9;
-   const double G_2 = -x9;
-   const double cc_1 = ctrl_d2*ctrl_l1*ctrl_m2*sin_qhat2*(what2*what2) - 2*what1*what2*x11;
-   const double cc_2 = x11*(what1*what1);
-   const double Gc_1 = ctrl_d1*ctrl_m1*x12 + x12*x4 + x13;
+   const double x13 = par1*sin_qhat1_m_qhat2;
+   const double Gc_1 = par10*x12 + x12*x4 + x13;
    const double x29 = Gc_1 + Mc1_1*x23 + Mc1_2*x28 + cc_1;
-   const double Gc_2 = -x13;
-   const double x31 = Gc_2 + Mc1_2*x23 + Mc2_2*x28 + cc_2;
-   const double M_D1 = M1_1;
-   const double M_iD1 = 1.0/M_D1;
-   const double M_U2_1 = M1_2;
-   const double M_L2_1 = M_U2_1*M_iD1;
+   const double M_y0_1 = -G_1 - c_1 + x18 + x29;
+   const double M2_2 = pc[23];
    const double M_D2 = M2_2 - M_L2_1*M_U2_1;
    const double M_iD2 = 1.0/M_D2;
-   const double M_y0_1 = -G_1 - c_1 + x18 + x29;
+   const double tau_load2 = pc[13];
+   const double x30 = dist_on*(tau_load2 - x14*x15 - x16*x17);
+   const double c_2 = x8*(q1dot*q1dot);
+   const double G_2 = -x9;
+   const double Mc2_2 = pc[26];
+   const double cc_2 = x11*(what1*what1);
+   const double Gc_2 = -x13;
+   const double x31 = Gc_2 + Mc1_2*x23 + Mc2_2*x28 + cc_2;
    const double M_y0_2 = -G_2 - M_L2_1*M_y0_1 - c_2 + x30 + x31;
    const double M_x0_2 = M_iD2*M_y0_2;
    const double M_x0_1 = -M_L2_1*M_x0_2 + M_iD1*M_y0_1;
-   dx[0] = q1dot;
    dx[1] = M_x0_1;
    dx[2] = q2dot;
    dx[3] = M_x0_2;
-   dx[4] = -2*theta1*x32 - x19;
-   dx[5] = hgo_uses_tauhat*x21 - x22 - x32*theta1*theta1;
-   dx[6] = -2*theta2*x33 - x24;
-   dx[7] = hgo_uses_tauhat*x26 - x27 - x33*theta2*theta2;
-   dx[8] = -alpha1*x21 - alpha1*x23;
-   dx[9] = -alpha2*x26 - alpha2*x28;
+   const double par11 = pc[32];
+   const double q1 = state[0];
+   const double x32 = -q1 - x20;
+   dx[4] = par11*x32 - x19;
+   const double hgo_uses_tauhat = pc[3], par12 = pc[33];
+   dx[5] = hgo_uses_tauhat*x21 + par12*x32 - x22;
+   const double par13 = pc[34];
+   const double q2 = state[2];
+   const double x33 = -q2 - x25;
+   dx[6] = par13*x33 - x24;
+   const double par14 = pc[35];
+   dx[7] = hgo_uses_tauhat*x26 + par14*x33 - x27;
+   const double par15 = pc[36];
+   dx[8] = par15*x21 + par15*x23;
+   const double par16 = pc[37];
+   dx[9] = par16*x26 + par16*x28;
    if (out) {
       out[0] = x29;
       out[1] = x31;
@@ -2576,42 +4123,159 @@ void exo2_hgo_do_lagrangian(double t, const double * state, const void * params,
    }
 }
 
+/* The parameter-only values of exo2_hgo_do_lagrangian_x (derive/constants.py), once per parameter
+ * set into c[51], which the closed loop reads as its params. c NULL: the count only. */
+int exo2_hgo_do_lagrangian_x_constants(const void * params, double * c)
+{
+   if (!c)
+      return 51;
+   const exo2_params *p = (const exo2_params *)params;
+   const double plant_l1 = p->plant.l[0];
+   c[0] = plant_l1;
+   const double plant_l2 = p->plant.l[1];
+   c[1] = plant_l2;
+   const double ctrl_g = p->ctrl.g;
+   c[2] = ctrl_g;
+   const double hgo_uses_tauhat = p->hgo_uses_tauhat;
+   c[3] = hgo_uses_tauhat;
+   const double kp1 = p->kp[0];
+   c[4] = kp1;
+   const double kd1 = p->kd[0];
+   c[5] = kd1;
+   const double alpha1 = p->alpha[0];
+   c[6] = alpha1;
+   const double tau_load1 = p->tau_load[0];
+   c[7] = tau_load1;
+   const double friction_fc1 = p->friction_fc[0];
+   c[8] = friction_fc1;
+   const double tau_max1 = p->tau_max[0];
+   c[9] = tau_max1;
+   const double k11 = p->k[0][0];
+   c[10] = k11;
+   const double k12 = p->k[0][1];
+   c[11] = k12;
+   const double kp2 = p->kp[1];
+   c[12] = kp2;
+   const double kd2 = p->kd[1];
+   c[13] = kd2;
+   const double alpha2 = p->alpha[1];
+   c[14] = alpha2;
+   const double tau_load2 = p->tau_load[1];
+   c[15] = tau_load2;
+   const double friction_fc2 = p->friction_fc[1];
+   c[16] = friction_fc2;
+   const double tau_max2 = p->tau_max[1];
+   c[17] = tau_max2;
+   const double k21 = p->k[1][0];
+   c[18] = k21;
+   const double k22 = p->k[1][1];
+   c[19] = k22;
+   const double plant_d2 = p->plant.d[1];
+   const double plant_m2 = p->plant.m[1];
+   const double x0 = plant_d2*plant_m2;
+   const double x1 = plant_l1*x0;
+   c[20] = x1;
+   const double ctrl_l1 = p->ctrl.l[0];
+   const double ctrl_m2 = p->ctrl.m[1];
+   const double x4 = ctrl_l1*ctrl_m2;
+   c[21] = x4;
+   const double ctrl_d2 = p->ctrl.d[1];
+   const double x5 = ctrl_d2*x4;
+   c[22] = x5;
+   const double friction_eps = p->friction_eps;
+   const double x30 = 1.0/friction_eps;
+   c[23] = x30;
+   const double plant_g = p->plant.g;
+   const double par0 = plant_g*x0;
+   c[24] = par0;
+   const double par1 = ctrl_d2*ctrl_g*ctrl_m2;
+   c[25] = par1;
+   const double plant_I1 = p->plant.I[0], plant_I2 = p->plant.I[1];
+   const double plant_d1 = p->plant.d[0];
+   const double plant_m1 = p->plant.m[0];
+   const double x3 = plant_I2 + plant_m2*(plant_d2*plant_d2);
+   const double par2 = plant_I1 + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + x3;
+   c[26] = par2;
+   const double par3 = -x3;
+   c[27] = par3;
+   const double M2_2 = x3;
+   c[28] = M2_2;
+   const double ctrl_I1 = p->ctrl.I[0], ctrl_I2 = p->ctrl.I[1];
+   const double ctrl_d1 = p->ctrl.d[0];
+   const double ctrl_m1 = p->ctrl.m[0];
+   const double x7 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
+   const double par4 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + x7;
+   c[29] = par4;
+   const double par5 = -x7;
+   c[30] = par5;
+   const double Mc2_2 = x7;
+   c[31] = Mc2_2;
+   const double par6 = plant_d2*plant_l1*plant_m2;
+   c[32] = par6;
+   const double par7 = plant_g*plant_m2;
+   c[33] = par7;
+   const double par8 = plant_d1*plant_g*plant_m1;
+   c[34] = par8;
+   const double par9 = ctrl_d2*ctrl_l1*ctrl_m2;
+   c[35] = par9;
+   const double par10 = ctrl_d1*ctrl_m1;
+   c[36] = par10;
+   const double par11 = -tau_max1;
+   c[37] = par11;
+   const double par12 = -tau_max2;
+   c[38] = par12;
+   const double friction_b1 = p->friction_b[0];
+   const double par13 = -friction_b1;
+   c[39] = par13;
+   const double friction_b2 = p->friction_b[1];
+   const double par14 = -friction_b2;
+   c[40] = par14;
+   const double theta1 = p->theta[0];
+   const double par15 = -2*theta1;
+   c[41] = par15;
+   const double par16 = -(theta1*theta1);
+   c[42] = par16;
+   const double theta2 = p->theta[1];
+   const double par17 = -2*theta2;
+   c[43] = par17;
+   const double par18 = -(theta2*theta2);
+   c[44] = par18;
+   const double par19 = -alpha1;
+   c[45] = par19;
+   const double par20 = -alpha2;
+   c[46] = par20;
+   c[47] = p->r[0][0];
+   c[48] = p->r[0][1];
+   c[49] = p->r[1][0];
+   c[50] = p->r[1][1];
+   return 51;
+}
+
 /* closed loop, with plant friction and actuator limit, section 6.3: HGO (27) -> DO (12) -> flatness law (28-29)
  *   in[10]: q1, q1dot, q2, q2dot, qhat1, what1, qhat2, what2, z1, z2
  *   dx[10]: dq1, dq1dot, dq2, dq2dot, dqhat1, dwhat1, dqhat2, dwhat2, dz1, dz2
  *   out[12] (optional, NULL: not computed): tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo2_hgo_do_lagrangian_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
+EXO_HOT void exo2_hgo_do_lagrangian_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
 {
    (void)t;
-   const exo2_params *p = (const exo2_params *)params;
-   const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
-   const double plant_l1 = p->plant.l[0], plant_l2 = p->plant.l[1];
-   const double plant_d1 = p->plant.d[0], plant_d2 = p->plant.d[1];
-   const double plant_I1 = p->plant.I[0], plant_I2 = p->plant.I[1];
-   const double plant_g = p->plant.g;
-   const double ctrl_m1 = p->ctrl.m[0], ctrl_m2 = p->ctrl.m[1];
-   const double ctrl_l1 = p->ctrl.l[0];
-   const double ctrl_d1 = p->ctrl.d[0], ctrl_d2 = p->ctrl.d[1];
-   const double ctrl_I1 = p->ctrl.I[0], ctrl_I2 = p->ctrl.I[1];
-   const double ctrl_g = p->ctrl.g;
-   const double hgo_uses_tauhat = p->hgo_uses_tauhat;
-   const double friction_eps = p->friction_eps;
-   const double kp1 = p->kp[0], kp2 = p->kp[1];
-   const double kd1 = p->kd[0], kd2 = p->kd[1];
-   const double alpha1 = p->alpha[0], alpha2 = p->alpha[1];
-   const double theta1 = p->theta[0], theta2 = p->theta[1];
-   const double tau_load1 = p->tau_load[0], tau_load2 = p->tau_load[1];
-   const double friction_b1 = p->friction_b[0], friction_b2 = p->friction_b[1];
-   const double friction_fc1 = p->friction_fc[0], friction_fc2 = p->friction_fc[1];
-   const double tau_max1 = p->tau_max[0], tau_max2 = p->tau_max[1];
-   const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
-   const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3], qhat1 = state[4];
-   const double what1 = state[5], qhat2 = state[6], what2 = state[7], z1 = state[8], z2 = state[9];
-   const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3], q1d_ddot = ref[4];
-   const double q2d_ddot = ref[5];
-   const double sin_q1 = trig[0], cos_q1 = trig[1], sin_q2 = trig[2], cos_q2 = trig[3], sin_qhat1 = trig[4];
-   const double cos_qhat1 = trig[5], sin_qhat2 = trig[6], cos_qhat2 = trig[7];
+   const double *pc = (const double *)params;
+   const double q1dot = state[1];
+   dx[0] = q1dot;
+   const double par2 = pc[26], x1 = pc[20];
+   const double cos_q2 = trig[3];
+   const double x2 = cos_q2*x1;
+   const double M1_1 = par2 + 2*x2;
+   const double M_D1 = M1_1;
+   const double M_iD1 = 1.0/M_D1;
+   const double par3 = pc[27];
+   const double M1_2 = par3 - x2;
+   const double M_U2_1 = M1_2;
+   const double M_L2_1 = M_U2_1*M_iD1;
+   const double friction_fc1 = pc[8], par13 = pc[39], x30 = pc[23], plant_l1 = pc[0], tau_load1 = pc[7];
+   const double cos_q1 = trig[1], sin_q1 = trig[0];
+   const double x10 = plant_l1*sin_q1;
+   const double k11 = pc[10], k21 = pc[18];
    double q1_del1, q1_del2, q2_del1, q2_del2;
    if (qdel) {
       q1_del1 = qdel[0];
@@ -2619,83 +4283,91 @@ void exo2_hgo_do_lagrangian_x(double t, const double * state, const void * param
       q2_del1 = qdel[2];
       q2_del2 = qdel[3];
    } else {
-      q1_del1 = state[0] - p->r[0][0] * state[1];
-      q1_del2 = state[0] - p->r[0][1] * state[1];
-      q2_del1 = state[2] - p->r[1][0] * state[3];
-      q2_del2 = state[2] - p->r[1][1] * state[3];
+      q1_del1 = state[0] - pc[47] * state[1];
+      q1_del2 = state[0] - pc[48] * state[1];
+      q2_del1 = state[2] - pc[49] * state[3];
+      q2_del2 = state[2] - pc[50] * state[3];
    }
-   const double x0 = plant_d2*plant_m2;
-   const double x1 = plant_l1*x0;
-   const double x2 = cos_q2*x1;
-   const double x3 = plant_I2 + plant_m2*(plant_d2*plant_d2);
-   const double x4 = ctrl_l1*ctrl_m2;
-   const double x5 = ctrl_d2*x4;
-   const double x6 = cos_qhat2*x5;
-   const double x7 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
-   const double x8 = sin_q2*x1;
-   const double x10 = plant_l1*sin_q1;
-   const double x11 = sin_qhat2*x5;
-   const double x12 = ctrl_g*sin_qhat1;
-   const double x14 = -what1;
-   const double x15 = -qhat1;
-   const double x16 = alpha1*what1 + z1;
-   const double x17 = kd1*(-q1d_dot - x14) + kp1*(-q1d - x15) - q1d_ddot + x16;
-   const double x18 = -x17;
-   const double x19 = -what2;
-   const double x20 = -qhat2;
-   const double x21 = alpha2*what2 + z2;
-   const double x22 = kd2*(-q2d_dot - x19) + kp2*(-q2d - x20) - q2d_ddot + x21;
-   const double x23 = -x22;
-   const double x30 = 1.0/friction_eps;
    const double x32 = k11*q1_del1 + k21*q2_del1;
+   const double k12 = pc[11], k22 = pc[19];
    const double x33 = k12*q1_del2 + k22*q2_del2;
-   const double x38 = -q1 - x15;
-   const double x39 = -q2 - x20;
+   const double plant_l2 = pc[1];
+   const double sin_q2 = trig[2];
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-   const double x9 = plant_g*sin_q1_m_q2*x0;
    const double x34 = plant_l2*sin_q1_m_q2;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double x31 = cos_q1_m_q2*plant_l2;
    const double x35 = tau_load1 + x32*(cos_q1*plant_l1 + x31) + x33*(x10 + x34);
-   const double x36 = tau_load2 - x31*x32 - x33*x34;
+   const double par6 = pc[32];
+   const double q2dot = state[3];
+   const double x8 = sin_q2*x1;
+   const double c_1 = par6*sin_q2*(q2dot*q2dot) - 2*q1dot*q2dot*x8;
+   const double par7 = pc[33], par8 = pc[34], par0 = pc[24];
+   const double x9 = par0*sin_q1_m_q2;
+   const double G_1 = par7*x10 + par8*sin_q1 + x9;
+   const double par11 = pc[37], tau_max1 = pc[9], kd1 = pc[5], kp1 = pc[4];
+   const double q1d = ref[0], q1d_ddot = ref[4], q1d_dot = ref[2];
+   const double what1 = state[5];
+   const double x14 = -what1;
+   const double qhat1 = state[4];
+   const double x15 = -qhat1;
+   const double alpha1 = pc[6];
+   const double z1 = state[8];
+   const double x16 = alpha1*what1 + z1;
+   const double x17 = kd1*(-q1d_dot - x14) + kp1*(-q1d - x15) - q1d_ddot + x16;
+   const double x18 = -x17;
+   const double kd2 = pc[13], kp2 = pc[12];
+   const double q2d = ref[1], q2d_ddot = ref[5], q2d_dot = ref[3];
+   const double what2 = state[7];
+   const double x19 = -what2;
+   const double qhat2 = state[6];
+   const double x20 = -qhat2;
+   const double alpha2 = pc[14];
+   const double z2 = state[9];
+   const double x21 = alpha2*what2 + z2;
+   const double x22 = kd2*(-q2d_dot - x19) + kp2*(-q2d - x20) - q2d_ddot + x21;
+   const double x23 = -x22;
+   const double par4 = pc[29], x5 = pc[22];
+   const double cos_qhat2 = trig[7];
+   const double x6 = cos_qhat2*x5;
+   const double Mc1_1 = par4 + 2*x6;
+   const double par5 = pc[30];
+   const double Mc1_2 = par5 - x6;
+   const double par9 = pc[35];
+   const double sin_qhat2 = trig[6];
+   const double x11 = sin_qhat2*x5;
+   const double cc_1 = par9*sin_qhat2*(what2*what2) - 2*what1*what2*x11;
+   const double par10 = pc[36], x4 = pc[21], ctrl_g = pc[2];
+   const double sin_qhat1 = trig[4];
+   const double x12 = ctrl_g*sin_qhat1;
+   const double par1 = pc[25];
+   const double cos_qhat1 = trig[5];
    const double sin_qhat1_m_qhat2 = -cos_qhat1*sin_qhat2 + cos_qhat2*sin_qhat1;
-   const double x13 = ctrl_d2*ctrl_g*ctrl_m2*sin_qhat1_m_qhat2;
-   const double M1_1 = plant_I1 + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + 2*x2 + x3;
-   const double M1_2 = -x2 - x3;
-   const double M2_2 = x3;
-   const double Mc1_1 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + 2*x6 + x7;
-   const double Mc1_2 = -x6 - x7;
-   const double Mc2_2 = x7;
-   const double c_1 = plant_d2*plant_l1*plant_m2*sin_q2*(q2dot*q2dot) - 2*q1dot*q2dot*x8;
-   const double c_2 = x8*(q1dot*q1dot);
-   const double G_1 = plant_d1*plant_g*plant_m1*sin_q1 + plant_g*plant_m2*x10 + x9;
-   const double G_2 = -x9;
-   const double cc_1 = ctrl_d2*ctrl_l1*ctrl_m2*sin_qhat2*(what2*what2) - 2*what1*what2*x11;
-   const double cc_2 = x11*(what1*what1);
-   const double Gc_1 = ctrl_d1*ctrl_m1*x12 + x12*x4 + x13;
+   const double x13 = par1*sin_qhat1_m_qhat2;
+   const double Gc_1 = par10*x12 + x12*x4 + x13;
    const double x24 = Gc_1 + Mc1_1*x18 + Mc1_2*x23 + cc_1;
-   const double x25 = fmin(fmax(x24, -tau_max1), tau_max1);
+   const double x25 = fmin(fmax(x24, par11), tau_max1);
    const double x26 = -x25;
-   const double Gc_2 = -x13;
-   const double x27 = Gc_2 + Mc1_2*x18 + Mc2_2*x23 + cc_2;
-   const double x28 = fmin(fmax(x27, -tau_max2), tau_max2);
-   const double x29 = -x28;
-   const double excess1 = x24 + x26;
-   const double x37 = -excess1;
-   const double excess2 = x27 + x29;
-   const double M_D1 = M1_1;
-   const double M_iD1 = 1.0/M_D1;
-   const double M_U2_1 = M1_2;
-   const double M_L2_1 = M_U2_1*M_iD1;
-   const double M_D2 = M2_2 - M_L2_1*M_U2_1;
-   const double M_iD2 = 1.0/M_D2;
-   const double M_y0_1 = -G_1 - c_1 + dist_on*x35 - friction_b1*q1dot - x26 - ((friction_fc1 == 0) ? (
+   const double M_y0_1 = -G_1 - c_1 + dist_on*x35 + par13*q1dot - x26 - ((friction_fc1 == 0) ? (
       0
    )
    : (
       friction_fc1*tanh(q1dot*x30)
    ));
-   const double M_y0_2 = -G_2 - M_L2_1*M_y0_1 - c_2 + dist_on*x36 - friction_b2*q2dot - x29 - ((friction_fc2 == 0) ? (
+   const double M2_2 = pc[28];
+   const double M_D2 = M2_2 - M_L2_1*M_U2_1;
+   const double M_iD2 = 1.0/M_D2;
+   const double friction_fc2 = pc[16], par14 = pc[40], tau_load2 = pc[15];
+   const double x36 = tau_load2 - x31*x32 - x33*x34;
+   const double c_2 = x8*(q1dot*q1dot);
+   const double G_2 = -x9;
+   const double par12 = pc[38], tau_max2 = pc[17], Mc2_2 = pc[31];
+   const double cc_2 = x11*(what1*what1);
+   const double Gc_2 = -x13;
+   const double x27 = Gc_2 + Mc1_2*x18 + Mc2_2*x23 + cc_2;
+   const double x28 = fmin(fmax(x27, par12), tau_max2);
+   const double x29 = -x28;
+   const double M_y0_2 = -G_2 - M_L2_1*M_y0_1 - c_2 + dist_on*x36 + par14*q2dot - x29 - ((friction_fc2 == 0) ? (
       0
    )
    : (
@@ -2703,30 +4375,42 @@ void exo2_hgo_do_lagrangian_x(double t, const double * state, const void * param
    ));
    const double M_x0_2 = M_iD2*M_y0_2;
    const double M_x0_1 = -M_L2_1*M_x0_2 + M_iD1*M_y0_1;
+   dx[1] = M_x0_1;
+   dx[2] = q2dot;
+   dx[3] = M_x0_2;
+   const double par15 = pc[41];
+   const double q1 = state[0];
+   const double x38 = -q1 - x15;
+   dx[4] = par15*x38 - x14;
+   const double hgo_uses_tauhat = pc[3], par16 = pc[42];
    const double Mc_D1 = Mc1_1;
    const double Mc_iD1 = 1.0/Mc_D1;
    const double Mc_U2_1 = Mc1_2;
    const double Mc_L2_1 = Mc_U2_1*Mc_iD1;
+   const double excess1 = x24 + x26;
+   const double x37 = -excess1;
+   const double Mc_y0_1 = x37;
    const double Mc_D2 = Mc2_2 - Mc_L2_1*Mc_U2_1;
    const double Mc_iD2 = 1.0/Mc_D2;
-   const double Mc_y0_1 = x37;
+   const double excess2 = x27 + x29;
    const double Mc_y0_2 = -Mc_L2_1*Mc_y0_1 - excess2;
    const double Mc_x0_2 = Mc_iD2*Mc_y0_2;
    const double Mc_x0_1 = -Mc_L2_1*Mc_x0_2 + Mc_iD1*Mc_y0_1;
+   dx[5] = Mc_x0_1 + hgo_uses_tauhat*x16 + par16*x38 - x17;
+   const double par17 = pc[43];
+   const double q2 = state[2];
+   const double x39 = -q2 - x20;
+   dx[6] = par17*x39 - x19;
+   const double par18 = pc[44];
+   dx[7] = Mc_x0_2 + hgo_uses_tauhat*x21 + par18*x39 - x22;
+   const double par19 = pc[45];
    const double Mc_y1_1 = x37;
    const double Mc_y1_2 = -Mc_L2_1*Mc_y1_1 - excess2;
    const double Mc_x1_2 = Mc_iD2*Mc_y1_2;
    const double Mc_x1_1 = -Mc_L2_1*Mc_x1_2 + Mc_iD1*Mc_y1_1;
-   dx[0] = q1dot;
-   dx[1] = M_x0_1;
-   dx[2] = q2dot;
-   dx[3] = M_x0_2;
-   dx[4] = -2*theta1*x38 - x14;
-   dx[5] = Mc_x0_1 + hgo_uses_tauhat*x16 - x17 - x38*theta1*theta1;
-   dx[6] = -2*theta2*x39 - x19;
-   dx[7] = Mc_x0_2 + hgo_uses_tauhat*x21 - x22 - x39*theta2*theta2;
-   dx[8] = -alpha1*x16 - alpha1*(Mc_x1_1 - x17);
-   dx[9] = -alpha2*x21 - alpha2*(Mc_x1_2 - x22);
+   dx[8] = par19*x16 + par19*(Mc_x1_1 - x17);
+   const double par20 = pc[46];
+   dx[9] = par20*x21 + par20*(Mc_x1_2 - x22);
    if (out) {
       out[0] = x25;
       out[1] = x28;
@@ -2743,38 +4427,138 @@ void exo2_hgo_do_lagrangian_x(double t, const double * state, const void * param
    }
 }
 
+/* The parameter-only values of exo2_hgo_do_paper (derive/constants.py), once per parameter
+ * set into c[42], which the closed loop reads as its params. c NULL: the count only. */
+int exo2_hgo_do_paper_constants(const void * params, double * c)
+{
+   if (!c)
+      return 42;
+   const exo2_params *p = (const exo2_params *)params;
+   const double plant_l1 = p->plant.l[0];
+   c[0] = plant_l1;
+   const double plant_l2 = p->plant.l[1];
+   c[1] = plant_l2;
+   const double ctrl_g = p->ctrl.g;
+   c[2] = ctrl_g;
+   const double hgo_uses_tauhat = p->hgo_uses_tauhat;
+   c[3] = hgo_uses_tauhat;
+   const double kp1 = p->kp[0];
+   c[4] = kp1;
+   const double kd1 = p->kd[0];
+   c[5] = kd1;
+   const double alpha1 = p->alpha[0];
+   c[6] = alpha1;
+   const double tau_load1 = p->tau_load[0];
+   c[7] = tau_load1;
+   const double k11 = p->k[0][0];
+   c[8] = k11;
+   const double k12 = p->k[0][1];
+   c[9] = k12;
+   const double kp2 = p->kp[1];
+   c[10] = kp2;
+   const double kd2 = p->kd[1];
+   c[11] = kd2;
+   const double alpha2 = p->alpha[1];
+   c[12] = alpha2;
+   const double tau_load2 = p->tau_load[1];
+   c[13] = tau_load2;
+   const double k21 = p->k[1][0];
+   c[14] = k21;
+   const double k22 = p->k[1][1];
+   c[15] = k22;
+   const double plant_d2 = p->plant.d[1];
+   const double plant_m2 = p->plant.m[1];
+   const double x0 = plant_d2*plant_m2;
+   const double x1 = plant_l1*x0;
+   c[16] = x1;
+   const double plant_I2 = p->plant.I[1];
+   const double x3 = plant_I2 + plant_m2*(plant_d2*plant_d2);
+   c[17] = x3;
+   const double ctrl_l1 = p->ctrl.l[0];
+   const double ctrl_m2 = p->ctrl.m[1];
+   const double x4 = ctrl_l1*ctrl_m2;
+   c[18] = x4;
+   const double ctrl_d2 = p->ctrl.d[1];
+   const double x5 = ctrl_d2*x4;
+   c[19] = x5;
+   const double ctrl_I2 = p->ctrl.I[1];
+   const double x7 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
+   c[20] = x7;
+   const double plant_g = p->plant.g;
+   const double par0 = plant_g*x0;
+   c[21] = par0;
+   const double par1 = ctrl_d2*ctrl_g*ctrl_m2;
+   c[22] = par1;
+   const double plant_I1 = p->plant.I[0];
+   const double plant_d1 = p->plant.d[0];
+   const double plant_m1 = p->plant.m[0];
+   const double par2 = plant_I1 + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + x3;
+   c[23] = par2;
+   const double M2_2 = x3;
+   c[24] = M2_2;
+   const double ctrl_I1 = p->ctrl.I[0];
+   const double ctrl_d1 = p->ctrl.d[0];
+   const double ctrl_m1 = p->ctrl.m[0];
+   const double par3 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + x7;
+   c[25] = par3;
+   const double Mc2_2 = x7;
+   c[26] = Mc2_2;
+   const double par4 = plant_d2*plant_l1*plant_m2;
+   c[27] = par4;
+   const double par5 = plant_g*plant_m2;
+   c[28] = par5;
+   const double par6 = plant_d1*plant_g*plant_m1;
+   c[29] = par6;
+   const double par7 = ctrl_d2*ctrl_l1*ctrl_m2;
+   c[30] = par7;
+   const double par8 = ctrl_d1*ctrl_m1;
+   c[31] = par8;
+   const double theta1 = p->theta[0];
+   const double par9 = -2*theta1;
+   c[32] = par9;
+   const double par10 = -(theta1*theta1);
+   c[33] = par10;
+   const double theta2 = p->theta[1];
+   const double par11 = -2*theta2;
+   c[34] = par11;
+   const double par12 = -(theta2*theta2);
+   c[35] = par12;
+   const double par13 = -alpha1;
+   c[36] = par13;
+   const double par14 = -alpha2;
+   c[37] = par14;
+   c[38] = p->r[0][0];
+   c[39] = p->r[0][1];
+   c[40] = p->r[1][0];
+   c[41] = p->r[1][1];
+   return 42;
+}
+
 /* closed loop, section 6.3: HGO (27) -> DO (12) -> flatness law (28-29)
  *   in[10]: q1, q1dot, q2, q2dot, qhat1, what1, qhat2, what2, z1, z2
  *   dx[10]: dq1, dq1dot, dq2, dq2dot, dqhat1, dwhat1, dqhat2, dwhat2, dz1, dz2
  *   out[12] (optional, NULL: not computed): tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo2_hgo_do_paper(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
+EXO_HOT void exo2_hgo_do_paper(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
 {
    (void)t;
-   const exo2_params *p = (const exo2_params *)params;
-   const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
-   const double plant_l1 = p->plant.l[0], plant_l2 = p->plant.l[1];
-   const double plant_d1 = p->plant.d[0], plant_d2 = p->plant.d[1];
-   const double plant_I1 = p->plant.I[0], plant_I2 = p->plant.I[1];
-   const double plant_g = p->plant.g;
-   const double ctrl_m1 = p->ctrl.m[0], ctrl_m2 = p->ctrl.m[1];
-   const double ctrl_l1 = p->ctrl.l[0];
-   const double ctrl_d1 = p->ctrl.d[0], ctrl_d2 = p->ctrl.d[1];
-   const double ctrl_I1 = p->ctrl.I[0], ctrl_I2 = p->ctrl.I[1];
-   const double ctrl_g = p->ctrl.g;
-   const double hgo_uses_tauhat = p->hgo_uses_tauhat;
-   const double kp1 = p->kp[0], kp2 = p->kp[1];
-   const double kd1 = p->kd[0], kd2 = p->kd[1];
-   const double alpha1 = p->alpha[0], alpha2 = p->alpha[1];
-   const double theta1 = p->theta[0], theta2 = p->theta[1];
-   const double tau_load1 = p->tau_load[0], tau_load2 = p->tau_load[1];
-   const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
-   const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3], qhat1 = state[4];
-   const double what1 = state[5], qhat2 = state[6], what2 = state[7], z1 = state[8], z2 = state[9];
-   const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3], q1d_ddot = ref[4];
-   const double q2d_ddot = ref[5];
-   const double sin_q1 = trig[0], cos_q1 = trig[1], sin_q2 = trig[2], cos_q2 = trig[3], sin_qhat1 = trig[4];
-   const double cos_qhat1 = trig[5], sin_qhat2 = trig[6], cos_qhat2 = trig[7];
+   const double *pc = (const double *)params;
+   const double q1dot = state[1];
+   dx[0] = q1dot;
+   const double par2 = pc[23], x1 = pc[16];
+   const double cos_q2 = trig[3];
+   const double x2 = cos_q2*x1;
+   const double M1_1 = par2 + 2*x2;
+   const double M_D1 = M1_1;
+   const double M_iD1 = 1.0/M_D1;
+   const double x3 = pc[17];
+   const double M1_2 = x2 + x3;
+   const double M_U2_1 = M1_2;
+   const double M_L2_1 = M_U2_1*M_iD1;
+   const double cos_q1 = trig[1], sin_q1 = trig[0];
+   const double plant_l1 = pc[0], tau_load1 = pc[7];
+   const double x10 = plant_l1*sin_q1;
+   const double k11 = pc[8], k21 = pc[14];
    double q1_del1, q1_del2, q2_del1, q2_del2;
    if (qdel) {
       q1_del1 = qdel[0];
@@ -2782,82 +4566,103 @@ void exo2_hgo_do_paper(double t, const double * state, const void * params, int 
       q2_del1 = qdel[2];
       q2_del2 = qdel[3];
    } else {
-      q1_del1 = state[0] - p->r[0][0] * state[1];
-      q1_del2 = state[0] - p->r[0][1] * state[1];
-      q2_del1 = state[2] - p->r[1][0] * state[3];
-      q2_del2 = state[2] - p->r[1][1] * state[3];
+      q1_del1 = state[0] - pc[38] * state[1];
+      q1_del2 = state[0] - pc[39] * state[1];
+      q2_del1 = state[2] - pc[40] * state[3];
+      q2_del2 = state[2] - pc[41] * state[3];
    }
-   const double x0 = plant_d2*plant_m2;
-   const double x1 = plant_l1*x0;
-   const double x2 = cos_q2*x1;
-   const double x3 = plant_I2 + plant_m2*(plant_d2*plant_d2);
-   const double x4 = ctrl_l1*ctrl_m2;
-   const double x5 = ctrl_d2*x4;
-   const double x6 = cos_qhat2*x5;
-   const double x7 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
-   const double x8 = sin_q2*x1;
-   const double x10 = plant_l1*sin_q1;
-   const double x11 = sin_qhat2*x5;
-   const double x12 = ctrl_g*sin_qhat1;
    const double x15 = k11*q1_del1 + k21*q2_del1;
+   const double k12 = pc[9], k22 = pc[15];
    const double x16 = k12*q1_del2 + k22*q2_del2;
-   const double x19 = -what1;
-   const double x20 = -qhat1;
-   const double x21 = alpha1*what1 + z1;
-   const double x22 = kd1*(-q1d_dot - x19) + kp1*(-q1d - x20) - q1d_ddot + x21;
-   const double x23 = -x22;
-   const double x24 = -what2;
-   const double x25 = -qhat2;
-   const double x26 = alpha2*what2 + z2;
-   const double x27 = kd2*(-q2d_dot - x24) + kp2*(-q2d - x25) - q2d_ddot + x26;
-   const double x28 = -x27;
-   const double x32 = -q1 - x20;
-   const double x33 = -q2 - x25;
+   const double plant_l2 = pc[1];
+   const double sin_q2 = trig[2];
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-   const double x9 = plant_g*sin_q1_m_q2*x0;
    const double x17 = plant_l2*sin_q1_m_q2;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double x14 = cos_q1_m_q2*plant_l2;
    const double x18 = dist_on*(tau_load1 + x15*(cos_q1*plant_l1 + x14) + x16*(x10 + x17));
-   const double x30 = dist_on*(tau_load2 - x14*x15 - x16*x17);
-   const double sin_qhat1_m_qhat2 = -cos_qhat1*sin_qhat2 + cos_qhat2*sin_qhat1;
-   const double x13 = ctrl_d2*ctrl_g*ctrl_m2*sin_qhat1_m_qhat2;
-   const double M1_1 = plant_I1 + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + 2*x2 + x3;
-   const double M1_2 = x2 + x3;
-   const double M2_2 = x3;
-   const double Mc1_1 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + 2*x6 + x7;
+   const double par4 = pc[27];
+   const double q2dot = state[3];
+   const double x8 = sin_q2*x1;
+   const double c_1 = par4*sin_q2*(q2dot*q2dot) - 2*q1dot*q2dot*x8;
+   const double par5 = pc[28], par6 = pc[29], par0 = pc[21];
+   const double x9 = par0*sin_q1_m_q2;
+   const double G_1 = par5*x10 + par6*sin_q1 + x9;
+   const double kd1 = pc[5], kp1 = pc[4];
+   const double q1d = ref[0], q1d_ddot = ref[4], q1d_dot = ref[2];
+   const double what1 = state[5];
+   const double x19 = -what1;
+   const double qhat1 = state[4];
+   const double x20 = -qhat1;
+   const double alpha1 = pc[6];
+   const double z1 = state[8];
+   const double x21 = alpha1*what1 + z1;
+   const double x22 = kd1*(-q1d_dot - x19) + kp1*(-q1d - x20) - q1d_ddot + x21;
+   const double x23 = -x22;
+   const double kd2 = pc[11], kp2 = pc[10];
+   const double q2d = ref[1], q2d_ddot = ref[5], q2d_dot = ref[3];
+   const double what2 = state[7];
+   const double x24 = -what2;
+   const double qhat2 = state[6];
+   const double x25 = -qhat2;
+   const double alpha2 = pc[12];
+   const double z2 = state[9];
+   const double x26 = alpha2*what2 + z2;
+   const double x27 = kd2*(-q2d_dot - x24) + kp2*(-q2d - x25) - q2d_ddot + x26;
+   const double x28 = -x27;
+   const double par3 = pc[25], x5 = pc[19];
+   const double cos_qhat2 = trig[7];
+   const double x6 = cos_qhat2*x5;
+   const double Mc1_1 = par3 + 2*x6;
+   const double x7 = pc[20];
    const double Mc1_2 = x6 + x7;
-   const double Mc2_2 = x7;
-   const double c_1 = plant_d2*plant_l1*plant_m2*sin_q2*(q2dot*q2dot) - 2*q1dot*q2dot*x8;
-   const double c_2 = x8*(q1dot*q1dot);
-   const double G_1 = plant_d1*plant_g*plant_m1*sin_q1 + plant_g*plant_m2*x10 + x9;
-   const double G_2 = x9;
-   const double cc_1 = ctrl_d2*ctrl_l1*ctrl_m2*sin_qhat2*(what2*what2) - 2*what1*what2*x11;
-   const double cc_2 = x11*(what1*what1);
-   const double Gc_1 = ctrl_d1*ctrl_m1*x12 + x12*x4 + x13;
+   const double par7 = pc[30];
+   const double sin_qhat2 = trig[6];
+   const double x11 = sin_qhat2*x5;
+   const double cc_1 = par7*sin_qhat2*(what2*what2) - 2*what1*what2*x11;
+   const double par8 = pc[31], x4 = pc[18], ctrl_g = pc[2];
+   const double sin_qhat1 = trig[4];
+   const double x12 = ctrl_g*sin_qhat1;
+   const double par1 = pc[22];
+   const double cos_qhat1 = trig[5];
+   const double sin_qhat1_m_qhat2 = -cos_qhat1*sin_qhat2 + cos_qhat2*sin_qhat1;
+   const double x13 = par1*sin_qhat1_m_qhat2;
+   const double Gc_1 = par8*x12 + x12*x4 + x13;
    const double x29 = Gc_1 + Mc1_1*x23 + Mc1_2*x28 + cc_1;
-   const double Gc_2 = x13;
-   const double x31 = Gc_2 + Mc1_2*x23 + Mc2_2*x28 + cc_2;
-   const double M_D1 = M1_1;
-   const double M_iD1 = 1.0/M_D1;
-   const double M_U2_1 = M1_2;
-   const double M_L2_1 = M_U2_1*M_iD1;
+   const double M_y0_1 = -G_1 - c_1 + x18 + x29;
+   const double M2_2 = pc[24];
    const double M_D2 = M2_2 - M_L2_1*M_U2_1;
    const double M_iD2 = 1.0/M_D2;
-   const double M_y0_1 = -G_1 - c_1 + x18 + x29;
+   const double tau_load2 = pc[13];
+   const double x30 = dist_on*(tau_load2 - x14*x15 - x16*x17);
+   const double c_2 = x8*(q1dot*q1dot);
+   const double G_2 = x9;
+   const double Mc2_2 = pc[26];
+   const double cc_2 = x11*(what1*what1);
+   const double Gc_2 = x13;
+   const double x31 = Gc_2 + Mc1_2*x23 + Mc2_2*x28 + cc_2;
    const double M_y0_2 = -G_2 - M_L2_1*M_y0_1 - c_2 + x30 + x31;
    const double M_x0_2 = M_iD2*M_y0_2;
    const double M_x0_1 = -M_L2_1*M_x0_2 + M_iD1*M_y0_1;
-   dx[0] = q1dot;
    dx[1] = M_x0_1;
    dx[2] = q2dot;
    dx[3] = M_x0_2;
-   dx[4] = -2*theta1*x32 - x19;
-   dx[5] = hgo_uses_tauhat*x21 - x22 - x32*theta1*theta1;
-   dx[6] = -2*theta2*x33 - x24;
-   dx[7] = hgo_uses_tauhat*x26 - x27 - x33*theta2*theta2;
-   dx[8] = -alpha1*x21 - alpha1*x23;
-   dx[9] = -alpha2*x26 - alpha2*x28;
+   const double par9 = pc[32];
+   const double q1 = state[0];
+   const double x32 = -q1 - x20;
+   dx[4] = par9*x32 - x19;
+   const double hgo_uses_tauhat = pc[3], par10 = pc[33];
+   dx[5] = hgo_uses_tauhat*x21 + par10*x32 - x22;
+   const double par11 = pc[34];
+   const double q2 = state[2];
+   const double x33 = -q2 - x25;
+   dx[6] = par11*x33 - x24;
+   const double par12 = pc[35];
+   dx[7] = hgo_uses_tauhat*x26 + par12*x33 - x27;
+   const double par13 = pc[36];
+   dx[8] = par13*x21 + par13*x23;
+   const double par14 = pc[37];
+   dx[9] = par14*x26 + par14*x28;
    if (out) {
       out[0] = x29;
       out[1] = x31;
@@ -2874,42 +4679,159 @@ void exo2_hgo_do_paper(double t, const double * state, const void * params, int 
    }
 }
 
+/* The parameter-only values of exo2_hgo_do_paper_x (derive/constants.py), once per parameter
+ * set into c[51], which the closed loop reads as its params. c NULL: the count only. */
+int exo2_hgo_do_paper_x_constants(const void * params, double * c)
+{
+   if (!c)
+      return 51;
+   const exo2_params *p = (const exo2_params *)params;
+   const double plant_l1 = p->plant.l[0];
+   c[0] = plant_l1;
+   const double plant_l2 = p->plant.l[1];
+   c[1] = plant_l2;
+   const double ctrl_g = p->ctrl.g;
+   c[2] = ctrl_g;
+   const double hgo_uses_tauhat = p->hgo_uses_tauhat;
+   c[3] = hgo_uses_tauhat;
+   const double kp1 = p->kp[0];
+   c[4] = kp1;
+   const double kd1 = p->kd[0];
+   c[5] = kd1;
+   const double alpha1 = p->alpha[0];
+   c[6] = alpha1;
+   const double tau_load1 = p->tau_load[0];
+   c[7] = tau_load1;
+   const double friction_fc1 = p->friction_fc[0];
+   c[8] = friction_fc1;
+   const double tau_max1 = p->tau_max[0];
+   c[9] = tau_max1;
+   const double k11 = p->k[0][0];
+   c[10] = k11;
+   const double k12 = p->k[0][1];
+   c[11] = k12;
+   const double kp2 = p->kp[1];
+   c[12] = kp2;
+   const double kd2 = p->kd[1];
+   c[13] = kd2;
+   const double alpha2 = p->alpha[1];
+   c[14] = alpha2;
+   const double tau_load2 = p->tau_load[1];
+   c[15] = tau_load2;
+   const double friction_fc2 = p->friction_fc[1];
+   c[16] = friction_fc2;
+   const double tau_max2 = p->tau_max[1];
+   c[17] = tau_max2;
+   const double k21 = p->k[1][0];
+   c[18] = k21;
+   const double k22 = p->k[1][1];
+   c[19] = k22;
+   const double plant_d2 = p->plant.d[1];
+   const double plant_m2 = p->plant.m[1];
+   const double x0 = plant_d2*plant_m2;
+   const double x1 = plant_l1*x0;
+   c[20] = x1;
+   const double plant_I2 = p->plant.I[1];
+   const double x3 = plant_I2 + plant_m2*(plant_d2*plant_d2);
+   c[21] = x3;
+   const double ctrl_l1 = p->ctrl.l[0];
+   const double ctrl_m2 = p->ctrl.m[1];
+   const double x4 = ctrl_l1*ctrl_m2;
+   c[22] = x4;
+   const double ctrl_d2 = p->ctrl.d[1];
+   const double x5 = ctrl_d2*x4;
+   c[23] = x5;
+   const double ctrl_I2 = p->ctrl.I[1];
+   const double x7 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
+   c[24] = x7;
+   const double friction_eps = p->friction_eps;
+   const double x30 = 1.0/friction_eps;
+   c[25] = x30;
+   const double plant_g = p->plant.g;
+   const double par0 = plant_g*x0;
+   c[26] = par0;
+   const double par1 = ctrl_d2*ctrl_g*ctrl_m2;
+   c[27] = par1;
+   const double plant_I1 = p->plant.I[0];
+   const double plant_d1 = p->plant.d[0];
+   const double plant_m1 = p->plant.m[0];
+   const double par2 = plant_I1 + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + x3;
+   c[28] = par2;
+   const double M2_2 = x3;
+   c[29] = M2_2;
+   const double ctrl_I1 = p->ctrl.I[0];
+   const double ctrl_d1 = p->ctrl.d[0];
+   const double ctrl_m1 = p->ctrl.m[0];
+   const double par3 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + x7;
+   c[30] = par3;
+   const double Mc2_2 = x7;
+   c[31] = Mc2_2;
+   const double par4 = plant_d2*plant_l1*plant_m2;
+   c[32] = par4;
+   const double par5 = plant_g*plant_m2;
+   c[33] = par5;
+   const double par6 = plant_d1*plant_g*plant_m1;
+   c[34] = par6;
+   const double par7 = ctrl_d2*ctrl_l1*ctrl_m2;
+   c[35] = par7;
+   const double par8 = ctrl_d1*ctrl_m1;
+   c[36] = par8;
+   const double par9 = -tau_max1;
+   c[37] = par9;
+   const double par10 = -tau_max2;
+   c[38] = par10;
+   const double friction_b1 = p->friction_b[0];
+   const double par11 = -friction_b1;
+   c[39] = par11;
+   const double friction_b2 = p->friction_b[1];
+   const double par12 = -friction_b2;
+   c[40] = par12;
+   const double theta1 = p->theta[0];
+   const double par13 = -2*theta1;
+   c[41] = par13;
+   const double par14 = -(theta1*theta1);
+   c[42] = par14;
+   const double theta2 = p->theta[1];
+   const double par15 = -2*theta2;
+   c[43] = par15;
+   const double par16 = -(theta2*theta2);
+   c[44] = par16;
+   const double par17 = -alpha1;
+   c[45] = par17;
+   const double par18 = -alpha2;
+   c[46] = par18;
+   c[47] = p->r[0][0];
+   c[48] = p->r[0][1];
+   c[49] = p->r[1][0];
+   c[50] = p->r[1][1];
+   return 51;
+}
+
 /* closed loop, with plant friction and actuator limit, section 6.3: HGO (27) -> DO (12) -> flatness law (28-29)
  *   in[10]: q1, q1dot, q2, q2dot, qhat1, what1, qhat2, what2, z1, z2
  *   dx[10]: dq1, dq1dot, dq2, dq2dot, dqhat1, dwhat1, dqhat2, dwhat2, dz1, dz2
  *   out[12] (optional, NULL: not computed): tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo2_hgo_do_paper_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
+EXO_HOT void exo2_hgo_do_paper_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
 {
    (void)t;
-   const exo2_params *p = (const exo2_params *)params;
-   const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
-   const double plant_l1 = p->plant.l[0], plant_l2 = p->plant.l[1];
-   const double plant_d1 = p->plant.d[0], plant_d2 = p->plant.d[1];
-   const double plant_I1 = p->plant.I[0], plant_I2 = p->plant.I[1];
-   const double plant_g = p->plant.g;
-   const double ctrl_m1 = p->ctrl.m[0], ctrl_m2 = p->ctrl.m[1];
-   const double ctrl_l1 = p->ctrl.l[0];
-   const double ctrl_d1 = p->ctrl.d[0], ctrl_d2 = p->ctrl.d[1];
-   const double ctrl_I1 = p->ctrl.I[0], ctrl_I2 = p->ctrl.I[1];
-   const double ctrl_g = p->ctrl.g;
-   const double hgo_uses_tauhat = p->hgo_uses_tauhat;
-   const double friction_eps = p->friction_eps;
-   const double kp1 = p->kp[0], kp2 = p->kp[1];
-   const double kd1 = p->kd[0], kd2 = p->kd[1];
-   const double alpha1 = p->alpha[0], alpha2 = p->alpha[1];
-   const double theta1 = p->theta[0], theta2 = p->theta[1];
-   const double tau_load1 = p->tau_load[0], tau_load2 = p->tau_load[1];
-   const double friction_b1 = p->friction_b[0], friction_b2 = p->friction_b[1];
-   const double friction_fc1 = p->friction_fc[0], friction_fc2 = p->friction_fc[1];
-   const double tau_max1 = p->tau_max[0], tau_max2 = p->tau_max[1];
-   const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
-   const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3], qhat1 = state[4];
-   const double what1 = state[5], qhat2 = state[6], what2 = state[7], z1 = state[8], z2 = state[9];
-   const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3], q1d_ddot = ref[4];
-   const double q2d_ddot = ref[5];
-   const double sin_q1 = trig[0], cos_q1 = trig[1], sin_q2 = trig[2], cos_q2 = trig[3], sin_qhat1 = trig[4];
-   const double cos_qhat1 = trig[5], sin_qhat2 = trig[6], cos_qhat2 = trig[7];
+   const double *pc = (const double *)params;
+   const double q1dot = state[1];
+   dx[0] = q1dot;
+   const double par2 = pc[28], x1 = pc[20];
+   const double cos_q2 = trig[3];
+   const double x2 = cos_q2*x1;
+   const double M1_1 = par2 + 2*x2;
+   const double M_D1 = M1_1;
+   const double M_iD1 = 1.0/M_D1;
+   const double x3 = pc[21];
+   const double M1_2 = x2 + x3;
+   const double M_U2_1 = M1_2;
+   const double M_L2_1 = M_U2_1*M_iD1;
+   const double friction_fc1 = pc[8], par11 = pc[39], x30 = pc[25], plant_l1 = pc[0], tau_load1 = pc[7];
+   const double cos_q1 = trig[1], sin_q1 = trig[0];
+   const double x10 = plant_l1*sin_q1;
+   const double k11 = pc[10], k21 = pc[18];
    double q1_del1, q1_del2, q2_del1, q2_del2;
    if (qdel) {
       q1_del1 = qdel[0];
@@ -2917,83 +4839,91 @@ void exo2_hgo_do_paper_x(double t, const double * state, const void * params, in
       q2_del1 = qdel[2];
       q2_del2 = qdel[3];
    } else {
-      q1_del1 = state[0] - p->r[0][0] * state[1];
-      q1_del2 = state[0] - p->r[0][1] * state[1];
-      q2_del1 = state[2] - p->r[1][0] * state[3];
-      q2_del2 = state[2] - p->r[1][1] * state[3];
+      q1_del1 = state[0] - pc[47] * state[1];
+      q1_del2 = state[0] - pc[48] * state[1];
+      q2_del1 = state[2] - pc[49] * state[3];
+      q2_del2 = state[2] - pc[50] * state[3];
    }
-   const double x0 = plant_d2*plant_m2;
-   const double x1 = plant_l1*x0;
-   const double x2 = cos_q2*x1;
-   const double x3 = plant_I2 + plant_m2*(plant_d2*plant_d2);
-   const double x4 = ctrl_l1*ctrl_m2;
-   const double x5 = ctrl_d2*x4;
-   const double x6 = cos_qhat2*x5;
-   const double x7 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
-   const double x8 = sin_q2*x1;
-   const double x10 = plant_l1*sin_q1;
-   const double x11 = sin_qhat2*x5;
-   const double x12 = ctrl_g*sin_qhat1;
-   const double x14 = -what1;
-   const double x15 = -qhat1;
-   const double x16 = alpha1*what1 + z1;
-   const double x17 = kd1*(-q1d_dot - x14) + kp1*(-q1d - x15) - q1d_ddot + x16;
-   const double x18 = -x17;
-   const double x19 = -what2;
-   const double x20 = -qhat2;
-   const double x21 = alpha2*what2 + z2;
-   const double x22 = kd2*(-q2d_dot - x19) + kp2*(-q2d - x20) - q2d_ddot + x21;
-   const double x23 = -x22;
-   const double x30 = 1.0/friction_eps;
    const double x32 = k11*q1_del1 + k21*q2_del1;
+   const double k12 = pc[11], k22 = pc[19];
    const double x33 = k12*q1_del2 + k22*q2_del2;
-   const double x38 = -q1 - x15;
-   const double x39 = -q2 - x20;
+   const double plant_l2 = pc[1];
+   const double sin_q2 = trig[2];
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-   const double x9 = plant_g*sin_q1_m_q2*x0;
    const double x34 = plant_l2*sin_q1_m_q2;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double x31 = cos_q1_m_q2*plant_l2;
    const double x35 = tau_load1 + x32*(cos_q1*plant_l1 + x31) + x33*(x10 + x34);
-   const double x36 = tau_load2 - x31*x32 - x33*x34;
-   const double sin_qhat1_m_qhat2 = -cos_qhat1*sin_qhat2 + cos_qhat2*sin_qhat1;
-   const double x13 = ctrl_d2*ctrl_g*ctrl_m2*sin_qhat1_m_qhat2;
-   const double M1_1 = plant_I1 + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + 2*x2 + x3;
-   const double M1_2 = x2 + x3;
-   const double M2_2 = x3;
-   const double Mc1_1 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + 2*x6 + x7;
+   const double par4 = pc[32];
+   const double q2dot = state[3];
+   const double x8 = sin_q2*x1;
+   const double c_1 = par4*sin_q2*(q2dot*q2dot) - 2*q1dot*q2dot*x8;
+   const double par5 = pc[33], par6 = pc[34], par0 = pc[26];
+   const double x9 = par0*sin_q1_m_q2;
+   const double G_1 = par5*x10 + par6*sin_q1 + x9;
+   const double par9 = pc[37], tau_max1 = pc[9], kd1 = pc[5], kp1 = pc[4];
+   const double q1d = ref[0], q1d_ddot = ref[4], q1d_dot = ref[2];
+   const double what1 = state[5];
+   const double x14 = -what1;
+   const double qhat1 = state[4];
+   const double x15 = -qhat1;
+   const double alpha1 = pc[6];
+   const double z1 = state[8];
+   const double x16 = alpha1*what1 + z1;
+   const double x17 = kd1*(-q1d_dot - x14) + kp1*(-q1d - x15) - q1d_ddot + x16;
+   const double x18 = -x17;
+   const double kd2 = pc[13], kp2 = pc[12];
+   const double q2d = ref[1], q2d_ddot = ref[5], q2d_dot = ref[3];
+   const double what2 = state[7];
+   const double x19 = -what2;
+   const double qhat2 = state[6];
+   const double x20 = -qhat2;
+   const double alpha2 = pc[14];
+   const double z2 = state[9];
+   const double x21 = alpha2*what2 + z2;
+   const double x22 = kd2*(-q2d_dot - x19) + kp2*(-q2d - x20) - q2d_ddot + x21;
+   const double x23 = -x22;
+   const double par3 = pc[30], x5 = pc[23];
+   const double cos_qhat2 = trig[7];
+   const double x6 = cos_qhat2*x5;
+   const double Mc1_1 = par3 + 2*x6;
+   const double x7 = pc[24];
    const double Mc1_2 = x6 + x7;
-   const double Mc2_2 = x7;
-   const double c_1 = plant_d2*plant_l1*plant_m2*sin_q2*(q2dot*q2dot) - 2*q1dot*q2dot*x8;
-   const double c_2 = x8*(q1dot*q1dot);
-   const double G_1 = plant_d1*plant_g*plant_m1*sin_q1 + plant_g*plant_m2*x10 + x9;
-   const double G_2 = x9;
-   const double cc_1 = ctrl_d2*ctrl_l1*ctrl_m2*sin_qhat2*(what2*what2) - 2*what1*what2*x11;
-   const double cc_2 = x11*(what1*what1);
-   const double Gc_1 = ctrl_d1*ctrl_m1*x12 + x12*x4 + x13;
+   const double par7 = pc[35];
+   const double sin_qhat2 = trig[6];
+   const double x11 = sin_qhat2*x5;
+   const double cc_1 = par7*sin_qhat2*(what2*what2) - 2*what1*what2*x11;
+   const double par8 = pc[36], x4 = pc[22], ctrl_g = pc[2];
+   const double sin_qhat1 = trig[4];
+   const double x12 = ctrl_g*sin_qhat1;
+   const double par1 = pc[27];
+   const double cos_qhat1 = trig[5];
+   const double sin_qhat1_m_qhat2 = -cos_qhat1*sin_qhat2 + cos_qhat2*sin_qhat1;
+   const double x13 = par1*sin_qhat1_m_qhat2;
+   const double Gc_1 = par8*x12 + x12*x4 + x13;
    const double x24 = Gc_1 + Mc1_1*x18 + Mc1_2*x23 + cc_1;
-   const double x25 = fmin(fmax(x24, -tau_max1), tau_max1);
+   const double x25 = fmin(fmax(x24, par9), tau_max1);
    const double x26 = -x25;
-   const double Gc_2 = x13;
-   const double x27 = Gc_2 + Mc1_2*x18 + Mc2_2*x23 + cc_2;
-   const double x28 = fmin(fmax(x27, -tau_max2), tau_max2);
-   const double x29 = -x28;
-   const double excess1 = x24 + x26;
-   const double x37 = -excess1;
-   const double excess2 = x27 + x29;
-   const double M_D1 = M1_1;
-   const double M_iD1 = 1.0/M_D1;
-   const double M_U2_1 = M1_2;
-   const double M_L2_1 = M_U2_1*M_iD1;
-   const double M_D2 = M2_2 - M_L2_1*M_U2_1;
-   const double M_iD2 = 1.0/M_D2;
-   const double M_y0_1 = -G_1 - c_1 + dist_on*x35 - friction_b1*q1dot - x26 - ((friction_fc1 == 0) ? (
+   const double M_y0_1 = -G_1 - c_1 + dist_on*x35 + par11*q1dot - x26 - ((friction_fc1 == 0) ? (
       0
    )
    : (
       friction_fc1*tanh(q1dot*x30)
    ));
-   const double M_y0_2 = -G_2 - M_L2_1*M_y0_1 - c_2 + dist_on*x36 - friction_b2*q2dot - x29 - ((friction_fc2 == 0) ? (
+   const double M2_2 = pc[29];
+   const double M_D2 = M2_2 - M_L2_1*M_U2_1;
+   const double M_iD2 = 1.0/M_D2;
+   const double friction_fc2 = pc[16], par12 = pc[40], tau_load2 = pc[15];
+   const double x36 = tau_load2 - x31*x32 - x33*x34;
+   const double c_2 = x8*(q1dot*q1dot);
+   const double G_2 = x9;
+   const double par10 = pc[38], tau_max2 = pc[17], Mc2_2 = pc[31];
+   const double cc_2 = x11*(what1*what1);
+   const double Gc_2 = x13;
+   const double x27 = Gc_2 + Mc1_2*x18 + Mc2_2*x23 + cc_2;
+   const double x28 = fmin(fmax(x27, par10), tau_max2);
+   const double x29 = -x28;
+   const double M_y0_2 = -G_2 - M_L2_1*M_y0_1 - c_2 + dist_on*x36 + par12*q2dot - x29 - ((friction_fc2 == 0) ? (
       0
    )
    : (
@@ -3001,30 +4931,42 @@ void exo2_hgo_do_paper_x(double t, const double * state, const void * params, in
    ));
    const double M_x0_2 = M_iD2*M_y0_2;
    const double M_x0_1 = -M_L2_1*M_x0_2 + M_iD1*M_y0_1;
+   dx[1] = M_x0_1;
+   dx[2] = q2dot;
+   dx[3] = M_x0_2;
+   const double par13 = pc[41];
+   const double q1 = state[0];
+   const double x38 = -q1 - x15;
+   dx[4] = par13*x38 - x14;
+   const double hgo_uses_tauhat = pc[3], par14 = pc[42];
    const double Mc_D1 = Mc1_1;
    const double Mc_iD1 = 1.0/Mc_D1;
    const double Mc_U2_1 = Mc1_2;
    const double Mc_L2_1 = Mc_U2_1*Mc_iD1;
+   const double excess1 = x24 + x26;
+   const double x37 = -excess1;
+   const double Mc_y0_1 = x37;
    const double Mc_D2 = Mc2_2 - Mc_L2_1*Mc_U2_1;
    const double Mc_iD2 = 1.0/Mc_D2;
-   const double Mc_y0_1 = x37;
+   const double excess2 = x27 + x29;
    const double Mc_y0_2 = -Mc_L2_1*Mc_y0_1 - excess2;
    const double Mc_x0_2 = Mc_iD2*Mc_y0_2;
    const double Mc_x0_1 = -Mc_L2_1*Mc_x0_2 + Mc_iD1*Mc_y0_1;
+   dx[5] = Mc_x0_1 + hgo_uses_tauhat*x16 + par14*x38 - x17;
+   const double par15 = pc[43];
+   const double q2 = state[2];
+   const double x39 = -q2 - x20;
+   dx[6] = par15*x39 - x19;
+   const double par16 = pc[44];
+   dx[7] = Mc_x0_2 + hgo_uses_tauhat*x21 + par16*x39 - x22;
+   const double par17 = pc[45];
    const double Mc_y1_1 = x37;
    const double Mc_y1_2 = -Mc_L2_1*Mc_y1_1 - excess2;
    const double Mc_x1_2 = Mc_iD2*Mc_y1_2;
    const double Mc_x1_1 = -Mc_L2_1*Mc_x1_2 + Mc_iD1*Mc_y1_1;
-   dx[0] = q1dot;
-   dx[1] = M_x0_1;
-   dx[2] = q2dot;
-   dx[3] = M_x0_2;
-   dx[4] = -2*theta1*x38 - x14;
-   dx[5] = Mc_x0_1 + hgo_uses_tauhat*x16 - x17 - x38*theta1*theta1;
-   dx[6] = -2*theta2*x39 - x19;
-   dx[7] = Mc_x0_2 + hgo_uses_tauhat*x21 - x22 - x39*theta2*theta2;
-   dx[8] = -alpha1*x16 - alpha1*(Mc_x1_1 - x17);
-   dx[9] = -alpha2*x21 - alpha2*(Mc_x1_2 - x22);
+   dx[8] = par17*x16 + par17*(Mc_x1_1 - x17);
+   const double par18 = pc[46];
+   dx[9] = par18*x21 + par18*(Mc_x1_2 - x22);
    if (out) {
       out[0] = x25;
       out[1] = x28;
@@ -3041,34 +4983,126 @@ void exo2_hgo_do_paper_x(double t, const double * state, const void * params, in
    }
 }
 
+/* The parameter-only values of exo2_do_full_state_momentum_lagrangian (derive/constants.py), once per parameter
+ * set into c[35], which the closed loop reads as its params. c NULL: the count only. */
+int exo2_do_full_state_momentum_lagrangian_constants(const void * params, double * c)
+{
+   if (!c)
+      return 35;
+   const exo2_params *p = (const exo2_params *)params;
+   const double plant_l1 = p->plant.l[0];
+   c[0] = plant_l1;
+   const double plant_l2 = p->plant.l[1];
+   c[1] = plant_l2;
+   const double ctrl_g = p->ctrl.g;
+   c[2] = ctrl_g;
+   const double alpha1 = p->alpha[0];
+   c[3] = alpha1;
+   const double tau_load1 = p->tau_load[0];
+   c[4] = tau_load1;
+   const double k11 = p->k[0][0];
+   c[5] = k11;
+   const double k12 = p->k[0][1];
+   c[6] = k12;
+   const double alpha2 = p->alpha[1];
+   c[7] = alpha2;
+   const double tau_load2 = p->tau_load[1];
+   c[8] = tau_load2;
+   const double k21 = p->k[1][0];
+   c[9] = k21;
+   const double k22 = p->k[1][1];
+   c[10] = k22;
+   const double plant_d2 = p->plant.d[1];
+   const double plant_m2 = p->plant.m[1];
+   const double x0 = plant_d2*plant_m2;
+   const double x1 = plant_l1*x0;
+   c[11] = x1;
+   const double ctrl_l1 = p->ctrl.l[0];
+   const double ctrl_m2 = p->ctrl.m[1];
+   const double x4 = ctrl_l1*ctrl_m2;
+   c[12] = x4;
+   const double ctrl_d2 = p->ctrl.d[1];
+   const double x5 = ctrl_d2*x4;
+   c[13] = x5;
+   const double kd1 = p->kd[0];
+   const double par0 = -kd1;
+   c[14] = par0;
+   const double kp1 = p->kp[0];
+   const double par1 = -kp1;
+   c[15] = par1;
+   const double kd2 = p->kd[1];
+   const double par2 = -kd2;
+   c[16] = par2;
+   const double kp2 = p->kp[1];
+   const double par3 = -kp2;
+   c[17] = par3;
+   const double plant_g = p->plant.g;
+   const double par4 = plant_g*x0;
+   c[18] = par4;
+   const double par5 = ctrl_d2*ctrl_g*ctrl_m2;
+   c[19] = par5;
+   const double plant_I1 = p->plant.I[0], plant_I2 = p->plant.I[1];
+   const double plant_d1 = p->plant.d[0];
+   const double plant_m1 = p->plant.m[0];
+   const double x3 = plant_I2 + plant_m2*(plant_d2*plant_d2);
+   const double par6 = plant_I1 + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + x3;
+   c[20] = par6;
+   const double par7 = -x3;
+   c[21] = par7;
+   const double M2_2 = x3;
+   c[22] = M2_2;
+   const double ctrl_I1 = p->ctrl.I[0], ctrl_I2 = p->ctrl.I[1];
+   const double ctrl_d1 = p->ctrl.d[0];
+   const double ctrl_m1 = p->ctrl.m[0];
+   const double x7 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
+   const double par8 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + x7;
+   c[23] = par8;
+   const double par9 = -x7;
+   c[24] = par9;
+   const double Mc2_2 = x7;
+   c[25] = Mc2_2;
+   const double par10 = plant_d2*plant_l1*plant_m2;
+   c[26] = par10;
+   const double par11 = plant_g*plant_m2;
+   c[27] = par11;
+   const double par12 = plant_d1*plant_g*plant_m1;
+   c[28] = par12;
+   const double par13 = ctrl_d2*ctrl_l1*ctrl_m2;
+   c[29] = par13;
+   const double par14 = ctrl_d1*ctrl_m1;
+   c[30] = par14;
+   c[31] = p->r[0][0];
+   c[32] = p->r[0][1];
+   c[33] = p->r[1][0];
+   c[34] = p->r[1][1];
+   return 35;
+}
+
 /* closed loop, beyond the paper: momentum DO, full state
  *   in[6]: q1, q1dot, q2, q2dot, xi1, xi2
  *   dx[6]: dq1, dq1dot, dq2, dq2dot, dxi1, dxi2
  *   out[12] (optional, NULL: not computed): tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo2_do_full_state_momentum_lagrangian(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
+EXO_HOT void exo2_do_full_state_momentum_lagrangian(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
 {
    (void)t;
-   const exo2_params *p = (const exo2_params *)params;
-   const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
-   const double plant_l1 = p->plant.l[0], plant_l2 = p->plant.l[1];
-   const double plant_d1 = p->plant.d[0], plant_d2 = p->plant.d[1];
-   const double plant_I1 = p->plant.I[0], plant_I2 = p->plant.I[1];
-   const double plant_g = p->plant.g;
-   const double ctrl_m1 = p->ctrl.m[0], ctrl_m2 = p->ctrl.m[1];
-   const double ctrl_l1 = p->ctrl.l[0];
-   const double ctrl_d1 = p->ctrl.d[0], ctrl_d2 = p->ctrl.d[1];
-   const double ctrl_I1 = p->ctrl.I[0], ctrl_I2 = p->ctrl.I[1];
-   const double ctrl_g = p->ctrl.g;
-   const double kp1 = p->kp[0], kp2 = p->kp[1];
-   const double kd1 = p->kd[0], kd2 = p->kd[1];
-   const double alpha1 = p->alpha[0], alpha2 = p->alpha[1];
-   const double tau_load1 = p->tau_load[0], tau_load2 = p->tau_load[1];
-   const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
-   const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3], xi1 = state[4], xi2 = state[5];
-   const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3], q1d_ddot = ref[4];
-   const double q2d_ddot = ref[5];
-   const double sin_q1 = trig[0], cos_q1 = trig[1], sin_q2 = trig[2], cos_q2 = trig[3];
+   const double *pc = (const double *)params;
+   const double q1dot = state[1];
+   dx[0] = q1dot;
+   const double par6 = pc[20], x1 = pc[11];
+   const double cos_q2 = trig[3];
+   const double x2 = cos_q2*x1;
+   const double M1_1 = par6 + 2*x2;
+   const double M_D1 = M1_1;
+   const double M_iD1 = 1.0/M_D1;
+   const double par7 = pc[21];
+   const double M1_2 = par7 - x2;
+   const double M_U2_1 = M1_2;
+   const double M_L2_1 = M_U2_1*M_iD1;
+   const double cos_q1 = trig[1], sin_q1 = trig[0];
+   const double plant_l1 = pc[0], tau_load1 = pc[4];
+   const double x13 = plant_l1*sin_q1;
+   const double k11 = pc[5], k21 = pc[9];
    double q1_del1, q1_del2, q2_del1, q2_del2;
    if (qdel) {
       q1_del1 = qdel[0];
@@ -3076,64 +5110,72 @@ void exo2_do_full_state_momentum_lagrangian(double t, const double * state, cons
       q2_del1 = qdel[2];
       q2_del2 = qdel[3];
    } else {
-      q1_del1 = state[0] - p->r[0][0] * state[1];
-      q1_del2 = state[0] - p->r[0][1] * state[1];
-      q2_del1 = state[2] - p->r[1][0] * state[3];
-      q2_del2 = state[2] - p->r[1][1] * state[3];
+      q1_del1 = state[0] - pc[31] * state[1];
+      q1_del2 = state[0] - pc[32] * state[1];
+      q2_del1 = state[2] - pc[33] * state[3];
+      q2_del2 = state[2] - pc[34] * state[3];
    }
-   const double x0 = plant_d2*plant_m2;
-   const double x1 = plant_l1*x0;
-   const double x2 = cos_q2*x1;
-   const double x3 = plant_I2 + plant_m2*(plant_d2*plant_d2);
-   const double x4 = ctrl_l1*ctrl_m2;
-   const double x5 = ctrl_d2*x4;
-   const double x6 = cos_q2*x5;
-   const double x7 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
-   const double x8 = sin_q2*x1;
-   const double x9 = 2*q1dot;
-   const double x10 = q2dot*q2dot;
-   const double x11 = q1dot*q1dot;
-   const double x13 = plant_l1*sin_q1;
-   const double x14 = sin_q2*x5;
-   const double x15 = ctrl_g*sin_q1;
    const double x19 = k11*q1_del1 + k21*q2_del1;
+   const double k12 = pc[6], k22 = pc[10];
    const double x20 = k12*q1_del2 + k22*q2_del2;
-   const double x23 = -kd1*(-q1d_dot + q1dot) - kp1*(q1 - q1d) + q1d_ddot;
-   const double x24 = -kd2*(-q2d_dot + q2dot) - kp2*(q2 - q2d) + q2d_ddot;
+   const double plant_l2 = pc[1];
+   const double sin_q2 = trig[2];
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-   const double x12 = plant_g*sin_q1_m_q2*x0;
-   const double x16 = ctrl_d2*ctrl_g*ctrl_m2*sin_q1_m_q2;
    const double x21 = plant_l2*sin_q1_m_q2;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double x18 = cos_q1_m_q2*plant_l2;
    const double x22 = dist_on*(tau_load1 + x19*(cos_q1*plant_l1 + x18) + x20*(x13 + x21));
-   const double x29 = dist_on*(tau_load2 - x18*x19 - x20*x21);
-   const double M1_1 = plant_I1 + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + 2*x2 + x3;
-   const double M1_2 = -x2 - x3;
-   const double M2_2 = x3;
-   const double Mc1_1 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + 2*x6 + x7;
-   const double Mc1_2 = -x6 - x7;
+   const double par10 = pc[26];
+   const double q2dot = state[3];
+   const double x8 = sin_q2*x1;
+   const double x9 = 2*q1dot;
+   const double x10 = q2dot*q2dot;
+   const double c_1 = par10*sin_q2*x10 - q2dot*x8*x9;
+   const double par11 = pc[27], par12 = pc[28], par4 = pc[18];
+   const double x12 = par4*sin_q1_m_q2;
+   const double G_1 = par11*x13 + par12*sin_q1 + x12;
+   const double par14 = pc[30], x4 = pc[12], ctrl_g = pc[2];
+   const double x15 = ctrl_g*sin_q1;
+   const double par5 = pc[19];
+   const double x16 = par5*sin_q1_m_q2;
+   const double Gc_1 = par14*x15 + x15*x4 + x16;
+   const double par0 = pc[14], par1 = pc[15];
+   const double q1 = state[0];
+   const double q1d = ref[0], q1d_ddot = ref[4], q1d_dot = ref[2];
+   const double x23 = par0*(-q1d_dot + q1dot) + par1*(q1 - q1d) + q1d_ddot;
+   const double par2 = pc[16], par3 = pc[17];
+   const double q2 = state[2];
+   const double q2d = ref[1], q2d_ddot = ref[5], q2d_dot = ref[3];
+   const double x24 = par2*(-q2d_dot + q2dot) + par3*(q2 - q2d) + q2d_ddot;
+   const double par8 = pc[23], x5 = pc[13];
+   const double x6 = cos_q2*x5;
+   const double Mc1_1 = par8 + 2*x6;
+   const double par9 = pc[24];
+   const double Mc1_2 = par9 - x6;
+   const double par13 = pc[29];
+   const double x14 = sin_q2*x5;
+   const double cc_1 = par13*sin_q2*x10 - q2dot*x14*x9;
+   const double alpha1 = pc[3];
+   const double xi1 = state[4];
    const double x17 = alpha1*(Mc1_1*q1dot + Mc1_2*q2dot - xi1);
-   const double Mc2_2 = x7;
-   const double x27 = alpha2*(Mc1_2*q1dot + Mc2_2*q2dot - xi2);
-   const double c_1 = plant_d2*plant_l1*plant_m2*sin_q2*x10 - q2dot*x8*x9;
-   const double c_2 = x11*x8;
-   const double G_1 = plant_d1*plant_g*plant_m1*sin_q1 + plant_g*plant_m2*x13 + x12;
-   const double G_2 = -x12;
-   const double cc_1 = ctrl_d2*ctrl_l1*ctrl_m2*sin_q2*x10 - q2dot*x14*x9;
-   const double cc_2 = x11*x14;
-   const double Gc_1 = ctrl_d1*ctrl_m1*x15 + x15*x4 + x16;
-   const double Gc_2 = -x16;
-   const double M_D1 = M1_1;
-   const double M_iD1 = 1.0/M_D1;
-   const double M_U2_1 = M1_2;
-   const double M_L2_1 = M_U2_1*M_iD1;
-   const double M_D2 = M2_2 - M_L2_1*M_U2_1;
-   const double M_iD2 = 1.0/M_D2;
    const double r_do1 = x17;
    const double x25 = Mc1_1*x23 + Mc1_2*x24 + cc_1 - r_do1;
    const double x26 = Gc_1 + x25;
    const double M_y0_1 = -G_1 - c_1 + x22 + x26;
+   const double M2_2 = pc[22];
+   const double M_D2 = M2_2 - M_L2_1*M_U2_1;
+   const double M_iD2 = 1.0/M_D2;
+   const double tau_load2 = pc[8];
+   const double x29 = dist_on*(tau_load2 - x18*x19 - x20*x21);
+   const double x11 = q1dot*q1dot;
+   const double c_2 = x11*x8;
+   const double G_2 = -x12;
+   const double Gc_2 = -x16;
+   const double Mc2_2 = pc[25];
+   const double cc_2 = x11*x14;
+   const double alpha2 = pc[7];
+   const double xi2 = state[5];
+   const double x27 = alpha2*(Mc1_2*q1dot + Mc2_2*q2dot - xi2);
    const double r_do2 = x27;
    const double x28 = -r_do2;
    const double x30 = Mc1_2*x23 + Mc2_2*x24 + cc_2 + x28;
@@ -3141,13 +5183,16 @@ void exo2_do_full_state_momentum_lagrangian(double t, const double * state, cons
    const double M_y0_2 = -G_2 - M_L2_1*M_y0_1 - c_2 + x29 + x31;
    const double M_x0_2 = M_iD2*M_y0_2;
    const double M_x0_1 = -M_L2_1*M_x0_2 + M_iD1*M_y0_1;
-   dx[0] = q1dot;
    dx[1] = M_x0_1;
    dx[2] = q2dot;
    dx[3] = M_x0_2;
    dx[4] = x17 + x25;
-   dx[5] = q1dot*(ctrl_d2*ctrl_l1*ctrl_m2*q2dot*sin_q2 - q1dot*x14) + x27 + x30;
+   dx[5] = q1dot*(par13*q2dot*sin_q2 - q1dot*x14) + x27 + x30;
    if (out) {
+      out[0] = x26;
+      out[1] = x31;
+      out[2] = x22;
+      out[3] = x29;
       const double Mc_D1 = Mc1_1;
       const double Mc_iD1 = 1.0/Mc_D1;
       const double Mc_U2_1 = Mc1_2;
@@ -3157,10 +5202,6 @@ void exo2_do_full_state_momentum_lagrangian(double t, const double * state, cons
       const double Mc_y0_2 = -Mc_L2_1*r_do1 - x28;
       const double Mc_x0_2 = Mc_iD2*Mc_y0_2;
       const double Mc_x0_1 = -Mc_L2_1*Mc_x0_2 + Mc_iD1*r_do1;
-      out[0] = x26;
-      out[1] = x31;
-      out[2] = x22;
-      out[3] = x29;
       out[4] = Mc_x0_1;
       out[5] = Mc_x0_2;
       out[6] = r_do1;
@@ -3172,38 +5213,147 @@ void exo2_do_full_state_momentum_lagrangian(double t, const double * state, cons
    }
 }
 
+/* The parameter-only values of exo2_do_full_state_momentum_lagrangian_x (derive/constants.py), once per parameter
+ * set into c[44], which the closed loop reads as its params. c NULL: the count only. */
+int exo2_do_full_state_momentum_lagrangian_x_constants(const void * params, double * c)
+{
+   if (!c)
+      return 44;
+   const exo2_params *p = (const exo2_params *)params;
+   const double plant_l1 = p->plant.l[0];
+   c[0] = plant_l1;
+   const double plant_l2 = p->plant.l[1];
+   c[1] = plant_l2;
+   const double ctrl_g = p->ctrl.g;
+   c[2] = ctrl_g;
+   const double alpha1 = p->alpha[0];
+   c[3] = alpha1;
+   const double tau_load1 = p->tau_load[0];
+   c[4] = tau_load1;
+   const double friction_fc1 = p->friction_fc[0];
+   c[5] = friction_fc1;
+   const double tau_max1 = p->tau_max[0];
+   c[6] = tau_max1;
+   const double k11 = p->k[0][0];
+   c[7] = k11;
+   const double k12 = p->k[0][1];
+   c[8] = k12;
+   const double alpha2 = p->alpha[1];
+   c[9] = alpha2;
+   const double tau_load2 = p->tau_load[1];
+   c[10] = tau_load2;
+   const double friction_fc2 = p->friction_fc[1];
+   c[11] = friction_fc2;
+   const double tau_max2 = p->tau_max[1];
+   c[12] = tau_max2;
+   const double k21 = p->k[1][0];
+   c[13] = k21;
+   const double k22 = p->k[1][1];
+   c[14] = k22;
+   const double plant_d2 = p->plant.d[1];
+   const double plant_m2 = p->plant.m[1];
+   const double x0 = plant_d2*plant_m2;
+   const double x1 = plant_l1*x0;
+   c[15] = x1;
+   const double ctrl_l1 = p->ctrl.l[0];
+   const double ctrl_m2 = p->ctrl.m[1];
+   const double x4 = ctrl_l1*ctrl_m2;
+   c[16] = x4;
+   const double ctrl_d2 = p->ctrl.d[1];
+   const double x5 = ctrl_d2*x4;
+   c[17] = x5;
+   const double kd1 = p->kd[0];
+   const double par0 = -kd1;
+   c[18] = par0;
+   const double kp1 = p->kp[0];
+   const double par1 = -kp1;
+   c[19] = par1;
+   const double kd2 = p->kd[1];
+   const double par2 = -kd2;
+   c[20] = par2;
+   const double kp2 = p->kp[1];
+   const double par3 = -kp2;
+   c[21] = par3;
+   const double friction_eps = p->friction_eps;
+   const double x24 = 1.0/friction_eps;
+   c[22] = x24;
+   const double plant_g = p->plant.g;
+   const double par4 = plant_g*x0;
+   c[23] = par4;
+   const double par5 = ctrl_d2*ctrl_g*ctrl_m2;
+   c[24] = par5;
+   const double plant_I1 = p->plant.I[0], plant_I2 = p->plant.I[1];
+   const double plant_d1 = p->plant.d[0];
+   const double plant_m1 = p->plant.m[0];
+   const double x3 = plant_I2 + plant_m2*(plant_d2*plant_d2);
+   const double par6 = plant_I1 + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + x3;
+   c[25] = par6;
+   const double par7 = -x3;
+   c[26] = par7;
+   const double M2_2 = x3;
+   c[27] = M2_2;
+   const double ctrl_I1 = p->ctrl.I[0], ctrl_I2 = p->ctrl.I[1];
+   const double ctrl_d1 = p->ctrl.d[0];
+   const double ctrl_m1 = p->ctrl.m[0];
+   const double x7 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
+   const double par8 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + x7;
+   c[28] = par8;
+   const double par9 = -x7;
+   c[29] = par9;
+   const double Mc2_2 = x7;
+   c[30] = Mc2_2;
+   const double par10 = plant_d2*plant_l1*plant_m2;
+   c[31] = par10;
+   const double par11 = plant_g*plant_m2;
+   c[32] = par11;
+   const double par12 = plant_d1*plant_g*plant_m1;
+   c[33] = par12;
+   const double par13 = ctrl_d2*ctrl_l1*ctrl_m2;
+   c[34] = par13;
+   const double par14 = ctrl_d1*ctrl_m1;
+   c[35] = par14;
+   const double par15 = -tau_max1;
+   c[36] = par15;
+   const double friction_b1 = p->friction_b[0];
+   const double par16 = -friction_b1;
+   c[37] = par16;
+   const double par17 = -tau_max2;
+   c[38] = par17;
+   const double friction_b2 = p->friction_b[1];
+   const double par18 = -friction_b2;
+   c[39] = par18;
+   c[40] = p->r[0][0];
+   c[41] = p->r[0][1];
+   c[42] = p->r[1][0];
+   c[43] = p->r[1][1];
+   return 44;
+}
+
 /* closed loop, with plant friction and actuator limit, beyond the paper: momentum DO, full state
  *   in[6]: q1, q1dot, q2, q2dot, xi1, xi2
  *   dx[6]: dq1, dq1dot, dq2, dq2dot, dxi1, dxi2
  *   out[12] (optional, NULL: not computed): tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo2_do_full_state_momentum_lagrangian_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
+EXO_HOT void exo2_do_full_state_momentum_lagrangian_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
 {
    (void)t;
-   const exo2_params *p = (const exo2_params *)params;
-   const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
-   const double plant_l1 = p->plant.l[0], plant_l2 = p->plant.l[1];
-   const double plant_d1 = p->plant.d[0], plant_d2 = p->plant.d[1];
-   const double plant_I1 = p->plant.I[0], plant_I2 = p->plant.I[1];
-   const double plant_g = p->plant.g;
-   const double ctrl_m1 = p->ctrl.m[0], ctrl_m2 = p->ctrl.m[1];
-   const double ctrl_l1 = p->ctrl.l[0];
-   const double ctrl_d1 = p->ctrl.d[0], ctrl_d2 = p->ctrl.d[1];
-   const double ctrl_I1 = p->ctrl.I[0], ctrl_I2 = p->ctrl.I[1];
-   const double ctrl_g = p->ctrl.g;
-   const double friction_eps = p->friction_eps;
-   const double kp1 = p->kp[0], kp2 = p->kp[1];
-   const double kd1 = p->kd[0], kd2 = p->kd[1];
-   const double alpha1 = p->alpha[0], alpha2 = p->alpha[1];
-   const double tau_load1 = p->tau_load[0], tau_load2 = p->tau_load[1];
-   const double friction_b1 = p->friction_b[0], friction_b2 = p->friction_b[1];
-   const double friction_fc1 = p->friction_fc[0], friction_fc2 = p->friction_fc[1];
-   const double tau_max1 = p->tau_max[0], tau_max2 = p->tau_max[1];
-   const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
-   const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3], xi1 = state[4], xi2 = state[5];
-   const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3], q1d_ddot = ref[4];
-   const double q2d_ddot = ref[5];
-   const double sin_q1 = trig[0], cos_q1 = trig[1], sin_q2 = trig[2], cos_q2 = trig[3];
+   const double *pc = (const double *)params;
+   const double q1dot = state[1];
+   dx[0] = q1dot;
+   const double par6 = pc[25], x1 = pc[15];
+   const double cos_q2 = trig[3];
+   const double x2 = cos_q2*x1;
+   const double M1_1 = par6 + 2*x2;
+   const double M_D1 = M1_1;
+   const double M_iD1 = 1.0/M_D1;
+   const double par7 = pc[26];
+   const double M1_2 = par7 - x2;
+   const double M_U2_1 = M1_2;
+   const double M_L2_1 = M_U2_1*M_iD1;
+   const double friction_fc1 = pc[5], par16 = pc[37], x24 = pc[22], plant_l1 = pc[0], tau_load1 = pc[4];
+   const double cos_q1 = trig[1], sin_q1 = trig[0];
+   const double x13 = plant_l1*sin_q1;
+   const double k11 = pc[7], k21 = pc[13];
    double q1_del1, q1_del2, q2_del1, q2_del2;
    if (qdel) {
       q1_del1 = qdel[0];
@@ -3211,81 +5361,87 @@ void exo2_do_full_state_momentum_lagrangian_x(double t, const double * state, co
       q2_del1 = qdel[2];
       q2_del2 = qdel[3];
    } else {
-      q1_del1 = state[0] - p->r[0][0] * state[1];
-      q1_del2 = state[0] - p->r[0][1] * state[1];
-      q2_del1 = state[2] - p->r[1][0] * state[3];
-      q2_del2 = state[2] - p->r[1][1] * state[3];
+      q1_del1 = state[0] - pc[40] * state[1];
+      q1_del2 = state[0] - pc[41] * state[1];
+      q2_del1 = state[2] - pc[42] * state[3];
+      q2_del2 = state[2] - pc[43] * state[3];
    }
-   const double x0 = plant_d2*plant_m2;
-   const double x1 = plant_l1*x0;
-   const double x2 = cos_q2*x1;
-   const double x3 = plant_I2 + plant_m2*(plant_d2*plant_d2);
-   const double x4 = ctrl_l1*ctrl_m2;
-   const double x5 = ctrl_d2*x4;
-   const double x6 = cos_q2*x5;
-   const double x7 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
-   const double x8 = sin_q2*x1;
-   const double x9 = 2*q1dot;
-   const double x10 = q2dot*q2dot;
-   const double x11 = q1dot*q1dot;
-   const double x13 = plant_l1*sin_q1;
-   const double x14 = sin_q2*x5;
-   const double x15 = ctrl_g*sin_q1;
-   const double x18 = -kd1*(-q1d_dot + q1dot) - kp1*(q1 - q1d) + q1d_ddot;
-   const double x19 = -kd2*(-q2d_dot + q2dot) - kp2*(q2 - q2d) + q2d_ddot;
-   const double x24 = 1.0/friction_eps;
    const double x26 = k11*q1_del1 + k21*q2_del1;
+   const double k12 = pc[8], k22 = pc[14];
    const double x27 = k12*q1_del2 + k22*q2_del2;
+   const double plant_l2 = pc[1];
+   const double sin_q2 = trig[2];
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-   const double x12 = plant_g*sin_q1_m_q2*x0;
-   const double x16 = ctrl_d2*ctrl_g*ctrl_m2*sin_q1_m_q2;
    const double x28 = plant_l2*sin_q1_m_q2;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double x25 = cos_q1_m_q2*plant_l2;
    const double x29 = tau_load1 + x26*(cos_q1*plant_l1 + x25) + x27*(x13 + x28);
-   const double x36 = tau_load2 - x25*x26 - x27*x28;
-   const double M1_1 = plant_I1 + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + 2*x2 + x3;
-   const double M1_2 = -x2 - x3;
-   const double M2_2 = x3;
-   const double Mc1_1 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + 2*x6 + x7;
-   const double Mc1_2 = -x6 - x7;
+   const double par10 = pc[31];
+   const double q2dot = state[3];
+   const double x8 = sin_q2*x1;
+   const double x9 = 2*q1dot;
+   const double x10 = q2dot*q2dot;
+   const double c_1 = par10*sin_q2*x10 - q2dot*x8*x9;
+   const double par11 = pc[32], par12 = pc[33], par4 = pc[23];
+   const double x12 = par4*sin_q1_m_q2;
+   const double G_1 = par11*x13 + par12*sin_q1 + x12;
+   const double par15 = pc[36], tau_max1 = pc[6], par14 = pc[35], x4 = pc[16], ctrl_g = pc[2];
+   const double x15 = ctrl_g*sin_q1;
+   const double par5 = pc[24];
+   const double x16 = par5*sin_q1_m_q2;
+   const double Gc_1 = par14*x15 + x15*x4 + x16;
+   const double par0 = pc[18], par1 = pc[19];
+   const double q1 = state[0];
+   const double q1d = ref[0], q1d_ddot = ref[4], q1d_dot = ref[2];
+   const double x18 = par0*(-q1d_dot + q1dot) + par1*(q1 - q1d) + q1d_ddot;
+   const double par2 = pc[20], par3 = pc[21];
+   const double q2 = state[2];
+   const double q2d = ref[1], q2d_ddot = ref[5], q2d_dot = ref[3];
+   const double x19 = par2*(-q2d_dot + q2dot) + par3*(q2 - q2d) + q2d_ddot;
+   const double par8 = pc[28], x5 = pc[17];
+   const double x6 = cos_q2*x5;
+   const double Mc1_1 = par8 + 2*x6;
+   const double par9 = pc[29];
+   const double Mc1_2 = par9 - x6;
+   const double par13 = pc[34];
+   const double x14 = sin_q2*x5;
+   const double cc_1 = par13*sin_q2*x10 - q2dot*x14*x9;
+   const double alpha1 = pc[3];
+   const double xi1 = state[4];
    const double x17 = alpha1*(Mc1_1*q1dot + Mc1_2*q2dot - xi1);
-   const double Mc2_2 = x7;
-   const double x30 = alpha2*(Mc1_2*q1dot + Mc2_2*q2dot - xi2);
-   const double c_1 = plant_d2*plant_l1*plant_m2*sin_q2*x10 - q2dot*x8*x9;
-   const double c_2 = x11*x8;
-   const double G_1 = plant_d1*plant_g*plant_m1*sin_q1 + plant_g*plant_m2*x13 + x12;
-   const double G_2 = -x12;
-   const double cc_1 = ctrl_d2*ctrl_l1*ctrl_m2*sin_q2*x10 - q2dot*x14*x9;
-   const double cc_2 = x11*x14;
-   const double Gc_1 = ctrl_d1*ctrl_m1*x15 + x15*x4 + x16;
-   const double Gc_2 = -x16;
-   const double M_D1 = M1_1;
-   const double M_iD1 = 1.0/M_D1;
-   const double M_U2_1 = M1_2;
-   const double M_L2_1 = M_U2_1*M_iD1;
-   const double M_D2 = M2_2 - M_L2_1*M_U2_1;
-   const double M_iD2 = 1.0/M_D2;
    const double r_do1 = x17;
    const double x20 = Mc1_1*x18 + Mc1_2*x19 + cc_1 - r_do1;
    const double x21 = Gc_1 + x20;
-   const double x22 = fmin(fmax(x21, -tau_max1), tau_max1);
+   const double x22 = fmin(fmax(x21, par15), tau_max1);
    const double x23 = -x22;
-   const double excess1 = x21 + x23;
-   const double M_y0_1 = -G_1 - c_1 + dist_on*x29 - friction_b1*q1dot - x23 - ((friction_fc1 == 0) ? (
+   const double M_y0_1 = -G_1 - c_1 + dist_on*x29 + par16*q1dot - x23 - ((friction_fc1 == 0) ? (
       0
    )
    : (
       friction_fc1*tanh(q1dot*x24)
    ));
+   const double M2_2 = pc[27];
+   const double M_D2 = M2_2 - M_L2_1*M_U2_1;
+   const double M_iD2 = 1.0/M_D2;
+   const double friction_fc2 = pc[11], par18 = pc[39], tau_load2 = pc[10];
+   const double x36 = tau_load2 - x25*x26 - x27*x28;
+   const double x11 = q1dot*q1dot;
+   const double c_2 = x11*x8;
+   const double G_2 = -x12;
+   const double par17 = pc[38], tau_max2 = pc[12];
+   const double Gc_2 = -x16;
+   const double Mc2_2 = pc[30];
+   const double cc_2 = x11*x14;
+   const double alpha2 = pc[9];
+   const double xi2 = state[5];
+   const double x30 = alpha2*(Mc1_2*q1dot + Mc2_2*q2dot - xi2);
    const double r_do2 = x30;
    const double x31 = -r_do2;
    const double x32 = Mc1_2*x18 + Mc2_2*x19 + cc_2 + x31;
    const double x33 = Gc_2 + x32;
-   const double x34 = fmin(fmax(x33, -tau_max2), tau_max2);
+   const double x34 = fmin(fmax(x33, par17), tau_max2);
    const double x35 = -x34;
-   const double excess2 = x33 + x35;
-   const double M_y0_2 = -G_2 - M_L2_1*M_y0_1 - c_2 + dist_on*x36 - friction_b2*q2dot - x35 - ((friction_fc2 == 0) ? (
+   const double M_y0_2 = -G_2 - M_L2_1*M_y0_1 - c_2 + dist_on*x36 + par18*q2dot - x35 - ((friction_fc2 == 0) ? (
       0
    )
    : (
@@ -3293,13 +5449,18 @@ void exo2_do_full_state_momentum_lagrangian_x(double t, const double * state, co
    ));
    const double M_x0_2 = M_iD2*M_y0_2;
    const double M_x0_1 = -M_L2_1*M_x0_2 + M_iD1*M_y0_1;
-   dx[0] = q1dot;
    dx[1] = M_x0_1;
    dx[2] = q2dot;
    dx[3] = M_x0_2;
+   const double excess1 = x21 + x23;
    dx[4] = -excess1 + x17 + x20;
-   dx[5] = -excess2 + q1dot*(ctrl_d2*ctrl_l1*ctrl_m2*q2dot*sin_q2 - q1dot*x14) + x30 + x32;
+   const double excess2 = x33 + x35;
+   dx[5] = -excess2 + q1dot*(par13*q2dot*sin_q2 - q1dot*x14) + x30 + x32;
    if (out) {
+      out[0] = x22;
+      out[1] = x34;
+      out[2] = dist_on*x29;
+      out[3] = dist_on*x36;
       const double Mc_D1 = Mc1_1;
       const double Mc_iD1 = 1.0/Mc_D1;
       const double Mc_U2_1 = Mc1_2;
@@ -3309,10 +5470,6 @@ void exo2_do_full_state_momentum_lagrangian_x(double t, const double * state, co
       const double Mc_y0_2 = -Mc_L2_1*r_do1 - x31;
       const double Mc_x0_2 = Mc_iD2*Mc_y0_2;
       const double Mc_x0_1 = -Mc_L2_1*Mc_x0_2 + Mc_iD1*r_do1;
-      out[0] = x22;
-      out[1] = x34;
-      out[2] = dist_on*x29;
-      out[3] = dist_on*x36;
       out[4] = Mc_x0_1;
       out[5] = Mc_x0_2;
       out[6] = r_do1;
@@ -3324,34 +5481,126 @@ void exo2_do_full_state_momentum_lagrangian_x(double t, const double * state, co
    }
 }
 
+/* The parameter-only values of exo2_do_full_state_momentum_paper (derive/constants.py), once per parameter
+ * set into c[35], which the closed loop reads as its params. c NULL: the count only. */
+int exo2_do_full_state_momentum_paper_constants(const void * params, double * c)
+{
+   if (!c)
+      return 35;
+   const exo2_params *p = (const exo2_params *)params;
+   const double plant_l1 = p->plant.l[0];
+   c[0] = plant_l1;
+   const double plant_l2 = p->plant.l[1];
+   c[1] = plant_l2;
+   const double ctrl_g = p->ctrl.g;
+   c[2] = ctrl_g;
+   const double alpha1 = p->alpha[0];
+   c[3] = alpha1;
+   const double tau_load1 = p->tau_load[0];
+   c[4] = tau_load1;
+   const double k11 = p->k[0][0];
+   c[5] = k11;
+   const double k12 = p->k[0][1];
+   c[6] = k12;
+   const double alpha2 = p->alpha[1];
+   c[7] = alpha2;
+   const double tau_load2 = p->tau_load[1];
+   c[8] = tau_load2;
+   const double k21 = p->k[1][0];
+   c[9] = k21;
+   const double k22 = p->k[1][1];
+   c[10] = k22;
+   const double plant_d2 = p->plant.d[1];
+   const double plant_m2 = p->plant.m[1];
+   const double x0 = plant_d2*plant_m2;
+   const double x1 = plant_l1*x0;
+   c[11] = x1;
+   const double plant_I2 = p->plant.I[1];
+   const double x3 = plant_I2 + plant_m2*(plant_d2*plant_d2);
+   c[12] = x3;
+   const double ctrl_l1 = p->ctrl.l[0];
+   const double ctrl_m2 = p->ctrl.m[1];
+   const double x4 = ctrl_l1*ctrl_m2;
+   c[13] = x4;
+   const double ctrl_d2 = p->ctrl.d[1];
+   const double x5 = ctrl_d2*x4;
+   c[14] = x5;
+   const double ctrl_I2 = p->ctrl.I[1];
+   const double x7 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
+   c[15] = x7;
+   const double kd1 = p->kd[0];
+   const double par0 = -kd1;
+   c[16] = par0;
+   const double kp1 = p->kp[0];
+   const double par1 = -kp1;
+   c[17] = par1;
+   const double kd2 = p->kd[1];
+   const double par2 = -kd2;
+   c[18] = par2;
+   const double kp2 = p->kp[1];
+   const double par3 = -kp2;
+   c[19] = par3;
+   const double plant_g = p->plant.g;
+   const double par4 = plant_g*x0;
+   c[20] = par4;
+   const double par5 = ctrl_d2*ctrl_g*ctrl_m2;
+   c[21] = par5;
+   const double plant_I1 = p->plant.I[0];
+   const double plant_d1 = p->plant.d[0];
+   const double plant_m1 = p->plant.m[0];
+   const double par6 = plant_I1 + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + x3;
+   c[22] = par6;
+   const double M2_2 = x3;
+   c[23] = M2_2;
+   const double ctrl_I1 = p->ctrl.I[0];
+   const double ctrl_d1 = p->ctrl.d[0];
+   const double ctrl_m1 = p->ctrl.m[0];
+   const double par7 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + x7;
+   c[24] = par7;
+   const double Mc2_2 = x7;
+   c[25] = Mc2_2;
+   const double par8 = plant_d2*plant_l1*plant_m2;
+   c[26] = par8;
+   const double par9 = plant_g*plant_m2;
+   c[27] = par9;
+   const double par10 = plant_d1*plant_g*plant_m1;
+   c[28] = par10;
+   const double par11 = ctrl_d2*ctrl_l1*ctrl_m2;
+   c[29] = par11;
+   const double par12 = ctrl_d1*ctrl_m1;
+   c[30] = par12;
+   c[31] = p->r[0][0];
+   c[32] = p->r[0][1];
+   c[33] = p->r[1][0];
+   c[34] = p->r[1][1];
+   return 35;
+}
+
 /* closed loop, beyond the paper: momentum DO, full state
  *   in[6]: q1, q1dot, q2, q2dot, xi1, xi2
  *   dx[6]: dq1, dq1dot, dq2, dq2dot, dxi1, dxi2
  *   out[12] (optional, NULL: not computed): tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo2_do_full_state_momentum_paper(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
+EXO_HOT void exo2_do_full_state_momentum_paper(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
 {
    (void)t;
-   const exo2_params *p = (const exo2_params *)params;
-   const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
-   const double plant_l1 = p->plant.l[0], plant_l2 = p->plant.l[1];
-   const double plant_d1 = p->plant.d[0], plant_d2 = p->plant.d[1];
-   const double plant_I1 = p->plant.I[0], plant_I2 = p->plant.I[1];
-   const double plant_g = p->plant.g;
-   const double ctrl_m1 = p->ctrl.m[0], ctrl_m2 = p->ctrl.m[1];
-   const double ctrl_l1 = p->ctrl.l[0];
-   const double ctrl_d1 = p->ctrl.d[0], ctrl_d2 = p->ctrl.d[1];
-   const double ctrl_I1 = p->ctrl.I[0], ctrl_I2 = p->ctrl.I[1];
-   const double ctrl_g = p->ctrl.g;
-   const double kp1 = p->kp[0], kp2 = p->kp[1];
-   const double kd1 = p->kd[0], kd2 = p->kd[1];
-   const double alpha1 = p->alpha[0], alpha2 = p->alpha[1];
-   const double tau_load1 = p->tau_load[0], tau_load2 = p->tau_load[1];
-   const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
-   const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3], xi1 = state[4], xi2 = state[5];
-   const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3], q1d_ddot = ref[4];
-   const double q2d_ddot = ref[5];
-   const double sin_q1 = trig[0], cos_q1 = trig[1], sin_q2 = trig[2], cos_q2 = trig[3];
+   const double *pc = (const double *)params;
+   const double q1dot = state[1];
+   dx[0] = q1dot;
+   const double par6 = pc[22], x1 = pc[11];
+   const double cos_q2 = trig[3];
+   const double x2 = cos_q2*x1;
+   const double M1_1 = par6 + 2*x2;
+   const double M_D1 = M1_1;
+   const double M_iD1 = 1.0/M_D1;
+   const double x3 = pc[12];
+   const double M1_2 = x2 + x3;
+   const double M_U2_1 = M1_2;
+   const double M_L2_1 = M_U2_1*M_iD1;
+   const double cos_q1 = trig[1], sin_q1 = trig[0];
+   const double plant_l1 = pc[0], tau_load1 = pc[4];
+   const double x13 = plant_l1*sin_q1;
+   const double k11 = pc[5], k21 = pc[9];
    double q1_del1, q1_del2, q2_del1, q2_del2;
    if (qdel) {
       q1_del1 = qdel[0];
@@ -3359,64 +5608,72 @@ void exo2_do_full_state_momentum_paper(double t, const double * state, const voi
       q2_del1 = qdel[2];
       q2_del2 = qdel[3];
    } else {
-      q1_del1 = state[0] - p->r[0][0] * state[1];
-      q1_del2 = state[0] - p->r[0][1] * state[1];
-      q2_del1 = state[2] - p->r[1][0] * state[3];
-      q2_del2 = state[2] - p->r[1][1] * state[3];
+      q1_del1 = state[0] - pc[31] * state[1];
+      q1_del2 = state[0] - pc[32] * state[1];
+      q2_del1 = state[2] - pc[33] * state[3];
+      q2_del2 = state[2] - pc[34] * state[3];
    }
-   const double x0 = plant_d2*plant_m2;
-   const double x1 = plant_l1*x0;
-   const double x2 = cos_q2*x1;
-   const double x3 = plant_I2 + plant_m2*(plant_d2*plant_d2);
-   const double x4 = ctrl_l1*ctrl_m2;
-   const double x5 = ctrl_d2*x4;
-   const double x6 = cos_q2*x5;
-   const double x7 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
-   const double x8 = sin_q2*x1;
-   const double x9 = 2*q1dot;
-   const double x10 = q2dot*q2dot;
-   const double x11 = q1dot*q1dot;
-   const double x13 = plant_l1*sin_q1;
-   const double x14 = sin_q2*x5;
-   const double x15 = ctrl_g*sin_q1;
    const double x19 = k11*q1_del1 + k21*q2_del1;
+   const double k12 = pc[6], k22 = pc[10];
    const double x20 = k12*q1_del2 + k22*q2_del2;
-   const double x23 = -kd1*(-q1d_dot + q1dot) - kp1*(q1 - q1d) + q1d_ddot;
-   const double x24 = -kd2*(-q2d_dot + q2dot) - kp2*(q2 - q2d) + q2d_ddot;
+   const double plant_l2 = pc[1];
+   const double sin_q2 = trig[2];
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-   const double x12 = plant_g*sin_q1_m_q2*x0;
-   const double x16 = ctrl_d2*ctrl_g*ctrl_m2*sin_q1_m_q2;
    const double x21 = plant_l2*sin_q1_m_q2;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double x18 = cos_q1_m_q2*plant_l2;
    const double x22 = dist_on*(tau_load1 + x19*(cos_q1*plant_l1 + x18) + x20*(x13 + x21));
-   const double x29 = dist_on*(tau_load2 - x18*x19 - x20*x21);
-   const double M1_1 = plant_I1 + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + 2*x2 + x3;
-   const double M1_2 = x2 + x3;
-   const double M2_2 = x3;
-   const double Mc1_1 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + 2*x6 + x7;
+   const double par8 = pc[26];
+   const double q2dot = state[3];
+   const double x8 = sin_q2*x1;
+   const double x9 = 2*q1dot;
+   const double x10 = q2dot*q2dot;
+   const double c_1 = par8*sin_q2*x10 - q2dot*x8*x9;
+   const double par10 = pc[28], par9 = pc[27], par4 = pc[20];
+   const double x12 = par4*sin_q1_m_q2;
+   const double G_1 = par10*sin_q1 + par9*x13 + x12;
+   const double par12 = pc[30], x4 = pc[13], ctrl_g = pc[2];
+   const double x15 = ctrl_g*sin_q1;
+   const double par5 = pc[21];
+   const double x16 = par5*sin_q1_m_q2;
+   const double Gc_1 = par12*x15 + x15*x4 + x16;
+   const double par0 = pc[16], par1 = pc[17];
+   const double q1 = state[0];
+   const double q1d = ref[0], q1d_ddot = ref[4], q1d_dot = ref[2];
+   const double x23 = par0*(-q1d_dot + q1dot) + par1*(q1 - q1d) + q1d_ddot;
+   const double par2 = pc[18], par3 = pc[19];
+   const double q2 = state[2];
+   const double q2d = ref[1], q2d_ddot = ref[5], q2d_dot = ref[3];
+   const double x24 = par2*(-q2d_dot + q2dot) + par3*(q2 - q2d) + q2d_ddot;
+   const double par7 = pc[24], x5 = pc[14];
+   const double x6 = cos_q2*x5;
+   const double Mc1_1 = par7 + 2*x6;
+   const double x7 = pc[15];
    const double Mc1_2 = x6 + x7;
+   const double par11 = pc[29];
+   const double x14 = sin_q2*x5;
+   const double cc_1 = par11*sin_q2*x10 - q2dot*x14*x9;
+   const double alpha1 = pc[3];
+   const double xi1 = state[4];
    const double x17 = alpha1*(Mc1_1*q1dot + Mc1_2*q2dot - xi1);
-   const double Mc2_2 = x7;
-   const double x27 = alpha2*(Mc1_2*q1dot + Mc2_2*q2dot - xi2);
-   const double c_1 = plant_d2*plant_l1*plant_m2*sin_q2*x10 - q2dot*x8*x9;
-   const double c_2 = x11*x8;
-   const double G_1 = plant_d1*plant_g*plant_m1*sin_q1 + plant_g*plant_m2*x13 + x12;
-   const double G_2 = x12;
-   const double cc_1 = ctrl_d2*ctrl_l1*ctrl_m2*sin_q2*x10 - q2dot*x14*x9;
-   const double cc_2 = x11*x14;
-   const double Gc_1 = ctrl_d1*ctrl_m1*x15 + x15*x4 + x16;
-   const double Gc_2 = x16;
-   const double M_D1 = M1_1;
-   const double M_iD1 = 1.0/M_D1;
-   const double M_U2_1 = M1_2;
-   const double M_L2_1 = M_U2_1*M_iD1;
-   const double M_D2 = M2_2 - M_L2_1*M_U2_1;
-   const double M_iD2 = 1.0/M_D2;
    const double r_do1 = x17;
    const double x25 = Mc1_1*x23 + Mc1_2*x24 + cc_1 - r_do1;
    const double x26 = Gc_1 + x25;
    const double M_y0_1 = -G_1 - c_1 + x22 + x26;
+   const double M2_2 = pc[23];
+   const double M_D2 = M2_2 - M_L2_1*M_U2_1;
+   const double M_iD2 = 1.0/M_D2;
+   const double tau_load2 = pc[8];
+   const double x29 = dist_on*(tau_load2 - x18*x19 - x20*x21);
+   const double x11 = q1dot*q1dot;
+   const double c_2 = x11*x8;
+   const double G_2 = x12;
+   const double Gc_2 = x16;
+   const double Mc2_2 = pc[25];
+   const double cc_2 = x11*x14;
+   const double alpha2 = pc[7];
+   const double xi2 = state[5];
+   const double x27 = alpha2*(Mc1_2*q1dot + Mc2_2*q2dot - xi2);
    const double r_do2 = x27;
    const double x28 = -r_do2;
    const double x30 = Mc1_2*x23 + Mc2_2*x24 + cc_2 + x28;
@@ -3424,13 +5681,16 @@ void exo2_do_full_state_momentum_paper(double t, const double * state, const voi
    const double M_y0_2 = -G_2 - M_L2_1*M_y0_1 - c_2 + x29 + x31;
    const double M_x0_2 = M_iD2*M_y0_2;
    const double M_x0_1 = -M_L2_1*M_x0_2 + M_iD1*M_y0_1;
-   dx[0] = q1dot;
    dx[1] = M_x0_1;
    dx[2] = q2dot;
    dx[3] = M_x0_2;
    dx[4] = x17 + x25;
-   dx[5] = q1dot*(ctrl_d2*ctrl_l1*ctrl_m2*q2dot*sin_q2 - q1dot*x14) + x27 + x30;
+   dx[5] = q1dot*(par11*q2dot*sin_q2 - q1dot*x14) + x27 + x30;
    if (out) {
+      out[0] = x26;
+      out[1] = x31;
+      out[2] = x22;
+      out[3] = x29;
       const double Mc_D1 = Mc1_1;
       const double Mc_iD1 = 1.0/Mc_D1;
       const double Mc_U2_1 = Mc1_2;
@@ -3440,10 +5700,6 @@ void exo2_do_full_state_momentum_paper(double t, const double * state, const voi
       const double Mc_y0_2 = -Mc_L2_1*r_do1 - x28;
       const double Mc_x0_2 = Mc_iD2*Mc_y0_2;
       const double Mc_x0_1 = -Mc_L2_1*Mc_x0_2 + Mc_iD1*r_do1;
-      out[0] = x26;
-      out[1] = x31;
-      out[2] = x22;
-      out[3] = x29;
       out[4] = Mc_x0_1;
       out[5] = Mc_x0_2;
       out[6] = r_do1;
@@ -3455,38 +5711,147 @@ void exo2_do_full_state_momentum_paper(double t, const double * state, const voi
    }
 }
 
+/* The parameter-only values of exo2_do_full_state_momentum_paper_x (derive/constants.py), once per parameter
+ * set into c[44], which the closed loop reads as its params. c NULL: the count only. */
+int exo2_do_full_state_momentum_paper_x_constants(const void * params, double * c)
+{
+   if (!c)
+      return 44;
+   const exo2_params *p = (const exo2_params *)params;
+   const double plant_l1 = p->plant.l[0];
+   c[0] = plant_l1;
+   const double plant_l2 = p->plant.l[1];
+   c[1] = plant_l2;
+   const double ctrl_g = p->ctrl.g;
+   c[2] = ctrl_g;
+   const double alpha1 = p->alpha[0];
+   c[3] = alpha1;
+   const double tau_load1 = p->tau_load[0];
+   c[4] = tau_load1;
+   const double friction_fc1 = p->friction_fc[0];
+   c[5] = friction_fc1;
+   const double tau_max1 = p->tau_max[0];
+   c[6] = tau_max1;
+   const double k11 = p->k[0][0];
+   c[7] = k11;
+   const double k12 = p->k[0][1];
+   c[8] = k12;
+   const double alpha2 = p->alpha[1];
+   c[9] = alpha2;
+   const double tau_load2 = p->tau_load[1];
+   c[10] = tau_load2;
+   const double friction_fc2 = p->friction_fc[1];
+   c[11] = friction_fc2;
+   const double tau_max2 = p->tau_max[1];
+   c[12] = tau_max2;
+   const double k21 = p->k[1][0];
+   c[13] = k21;
+   const double k22 = p->k[1][1];
+   c[14] = k22;
+   const double plant_d2 = p->plant.d[1];
+   const double plant_m2 = p->plant.m[1];
+   const double x0 = plant_d2*plant_m2;
+   const double x1 = plant_l1*x0;
+   c[15] = x1;
+   const double plant_I2 = p->plant.I[1];
+   const double x3 = plant_I2 + plant_m2*(plant_d2*plant_d2);
+   c[16] = x3;
+   const double ctrl_l1 = p->ctrl.l[0];
+   const double ctrl_m2 = p->ctrl.m[1];
+   const double x4 = ctrl_l1*ctrl_m2;
+   c[17] = x4;
+   const double ctrl_d2 = p->ctrl.d[1];
+   const double x5 = ctrl_d2*x4;
+   c[18] = x5;
+   const double ctrl_I2 = p->ctrl.I[1];
+   const double x7 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
+   c[19] = x7;
+   const double kd1 = p->kd[0];
+   const double par0 = -kd1;
+   c[20] = par0;
+   const double kp1 = p->kp[0];
+   const double par1 = -kp1;
+   c[21] = par1;
+   const double kd2 = p->kd[1];
+   const double par2 = -kd2;
+   c[22] = par2;
+   const double kp2 = p->kp[1];
+   const double par3 = -kp2;
+   c[23] = par3;
+   const double friction_eps = p->friction_eps;
+   const double x24 = 1.0/friction_eps;
+   c[24] = x24;
+   const double plant_g = p->plant.g;
+   const double par4 = plant_g*x0;
+   c[25] = par4;
+   const double par5 = ctrl_d2*ctrl_g*ctrl_m2;
+   c[26] = par5;
+   const double plant_I1 = p->plant.I[0];
+   const double plant_d1 = p->plant.d[0];
+   const double plant_m1 = p->plant.m[0];
+   const double par6 = plant_I1 + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + x3;
+   c[27] = par6;
+   const double M2_2 = x3;
+   c[28] = M2_2;
+   const double ctrl_I1 = p->ctrl.I[0];
+   const double ctrl_d1 = p->ctrl.d[0];
+   const double ctrl_m1 = p->ctrl.m[0];
+   const double par7 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + x7;
+   c[29] = par7;
+   const double Mc2_2 = x7;
+   c[30] = Mc2_2;
+   const double par8 = plant_d2*plant_l1*plant_m2;
+   c[31] = par8;
+   const double par9 = plant_g*plant_m2;
+   c[32] = par9;
+   const double par10 = plant_d1*plant_g*plant_m1;
+   c[33] = par10;
+   const double par11 = ctrl_d2*ctrl_l1*ctrl_m2;
+   c[34] = par11;
+   const double par12 = ctrl_d1*ctrl_m1;
+   c[35] = par12;
+   const double par13 = -tau_max1;
+   c[36] = par13;
+   const double friction_b1 = p->friction_b[0];
+   const double par14 = -friction_b1;
+   c[37] = par14;
+   const double par15 = -tau_max2;
+   c[38] = par15;
+   const double friction_b2 = p->friction_b[1];
+   const double par16 = -friction_b2;
+   c[39] = par16;
+   c[40] = p->r[0][0];
+   c[41] = p->r[0][1];
+   c[42] = p->r[1][0];
+   c[43] = p->r[1][1];
+   return 44;
+}
+
 /* closed loop, with plant friction and actuator limit, beyond the paper: momentum DO, full state
  *   in[6]: q1, q1dot, q2, q2dot, xi1, xi2
  *   dx[6]: dq1, dq1dot, dq2, dq2dot, dxi1, dxi2
  *   out[12] (optional, NULL: not computed): tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo2_do_full_state_momentum_paper_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
+EXO_HOT void exo2_do_full_state_momentum_paper_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
 {
    (void)t;
-   const exo2_params *p = (const exo2_params *)params;
-   const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
-   const double plant_l1 = p->plant.l[0], plant_l2 = p->plant.l[1];
-   const double plant_d1 = p->plant.d[0], plant_d2 = p->plant.d[1];
-   const double plant_I1 = p->plant.I[0], plant_I2 = p->plant.I[1];
-   const double plant_g = p->plant.g;
-   const double ctrl_m1 = p->ctrl.m[0], ctrl_m2 = p->ctrl.m[1];
-   const double ctrl_l1 = p->ctrl.l[0];
-   const double ctrl_d1 = p->ctrl.d[0], ctrl_d2 = p->ctrl.d[1];
-   const double ctrl_I1 = p->ctrl.I[0], ctrl_I2 = p->ctrl.I[1];
-   const double ctrl_g = p->ctrl.g;
-   const double friction_eps = p->friction_eps;
-   const double kp1 = p->kp[0], kp2 = p->kp[1];
-   const double kd1 = p->kd[0], kd2 = p->kd[1];
-   const double alpha1 = p->alpha[0], alpha2 = p->alpha[1];
-   const double tau_load1 = p->tau_load[0], tau_load2 = p->tau_load[1];
-   const double friction_b1 = p->friction_b[0], friction_b2 = p->friction_b[1];
-   const double friction_fc1 = p->friction_fc[0], friction_fc2 = p->friction_fc[1];
-   const double tau_max1 = p->tau_max[0], tau_max2 = p->tau_max[1];
-   const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
-   const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3], xi1 = state[4], xi2 = state[5];
-   const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3], q1d_ddot = ref[4];
-   const double q2d_ddot = ref[5];
-   const double sin_q1 = trig[0], cos_q1 = trig[1], sin_q2 = trig[2], cos_q2 = trig[3];
+   const double *pc = (const double *)params;
+   const double q1dot = state[1];
+   dx[0] = q1dot;
+   const double par6 = pc[27], x1 = pc[15];
+   const double cos_q2 = trig[3];
+   const double x2 = cos_q2*x1;
+   const double M1_1 = par6 + 2*x2;
+   const double M_D1 = M1_1;
+   const double M_iD1 = 1.0/M_D1;
+   const double x3 = pc[16];
+   const double M1_2 = x2 + x3;
+   const double M_U2_1 = M1_2;
+   const double M_L2_1 = M_U2_1*M_iD1;
+   const double friction_fc1 = pc[5], par14 = pc[37], x24 = pc[24], plant_l1 = pc[0], tau_load1 = pc[4];
+   const double cos_q1 = trig[1], sin_q1 = trig[0];
+   const double x13 = plant_l1*sin_q1;
+   const double k11 = pc[7], k21 = pc[13];
    double q1_del1, q1_del2, q2_del1, q2_del2;
    if (qdel) {
       q1_del1 = qdel[0];
@@ -3494,81 +5859,87 @@ void exo2_do_full_state_momentum_paper_x(double t, const double * state, const v
       q2_del1 = qdel[2];
       q2_del2 = qdel[3];
    } else {
-      q1_del1 = state[0] - p->r[0][0] * state[1];
-      q1_del2 = state[0] - p->r[0][1] * state[1];
-      q2_del1 = state[2] - p->r[1][0] * state[3];
-      q2_del2 = state[2] - p->r[1][1] * state[3];
+      q1_del1 = state[0] - pc[40] * state[1];
+      q1_del2 = state[0] - pc[41] * state[1];
+      q2_del1 = state[2] - pc[42] * state[3];
+      q2_del2 = state[2] - pc[43] * state[3];
    }
-   const double x0 = plant_d2*plant_m2;
-   const double x1 = plant_l1*x0;
-   const double x2 = cos_q2*x1;
-   const double x3 = plant_I2 + plant_m2*(plant_d2*plant_d2);
-   const double x4 = ctrl_l1*ctrl_m2;
-   const double x5 = ctrl_d2*x4;
-   const double x6 = cos_q2*x5;
-   const double x7 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
-   const double x8 = sin_q2*x1;
-   const double x9 = 2*q1dot;
-   const double x10 = q2dot*q2dot;
-   const double x11 = q1dot*q1dot;
-   const double x13 = plant_l1*sin_q1;
-   const double x14 = sin_q2*x5;
-   const double x15 = ctrl_g*sin_q1;
-   const double x18 = -kd1*(-q1d_dot + q1dot) - kp1*(q1 - q1d) + q1d_ddot;
-   const double x19 = -kd2*(-q2d_dot + q2dot) - kp2*(q2 - q2d) + q2d_ddot;
-   const double x24 = 1.0/friction_eps;
    const double x26 = k11*q1_del1 + k21*q2_del1;
+   const double k12 = pc[8], k22 = pc[14];
    const double x27 = k12*q1_del2 + k22*q2_del2;
+   const double plant_l2 = pc[1];
+   const double sin_q2 = trig[2];
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-   const double x12 = plant_g*sin_q1_m_q2*x0;
-   const double x16 = ctrl_d2*ctrl_g*ctrl_m2*sin_q1_m_q2;
    const double x28 = plant_l2*sin_q1_m_q2;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double x25 = cos_q1_m_q2*plant_l2;
    const double x29 = tau_load1 + x26*(cos_q1*plant_l1 + x25) + x27*(x13 + x28);
-   const double x36 = tau_load2 - x25*x26 - x27*x28;
-   const double M1_1 = plant_I1 + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + 2*x2 + x3;
-   const double M1_2 = x2 + x3;
-   const double M2_2 = x3;
-   const double Mc1_1 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + 2*x6 + x7;
+   const double par8 = pc[31];
+   const double q2dot = state[3];
+   const double x8 = sin_q2*x1;
+   const double x9 = 2*q1dot;
+   const double x10 = q2dot*q2dot;
+   const double c_1 = par8*sin_q2*x10 - q2dot*x8*x9;
+   const double par10 = pc[33], par9 = pc[32], par4 = pc[25];
+   const double x12 = par4*sin_q1_m_q2;
+   const double G_1 = par10*sin_q1 + par9*x13 + x12;
+   const double par13 = pc[36], tau_max1 = pc[6], par12 = pc[35], x4 = pc[17], ctrl_g = pc[2];
+   const double x15 = ctrl_g*sin_q1;
+   const double par5 = pc[26];
+   const double x16 = par5*sin_q1_m_q2;
+   const double Gc_1 = par12*x15 + x15*x4 + x16;
+   const double par0 = pc[20], par1 = pc[21];
+   const double q1 = state[0];
+   const double q1d = ref[0], q1d_ddot = ref[4], q1d_dot = ref[2];
+   const double x18 = par0*(-q1d_dot + q1dot) + par1*(q1 - q1d) + q1d_ddot;
+   const double par2 = pc[22], par3 = pc[23];
+   const double q2 = state[2];
+   const double q2d = ref[1], q2d_ddot = ref[5], q2d_dot = ref[3];
+   const double x19 = par2*(-q2d_dot + q2dot) + par3*(q2 - q2d) + q2d_ddot;
+   const double par7 = pc[29], x5 = pc[18];
+   const double x6 = cos_q2*x5;
+   const double Mc1_1 = par7 + 2*x6;
+   const double x7 = pc[19];
    const double Mc1_2 = x6 + x7;
+   const double par11 = pc[34];
+   const double x14 = sin_q2*x5;
+   const double cc_1 = par11*sin_q2*x10 - q2dot*x14*x9;
+   const double alpha1 = pc[3];
+   const double xi1 = state[4];
    const double x17 = alpha1*(Mc1_1*q1dot + Mc1_2*q2dot - xi1);
-   const double Mc2_2 = x7;
-   const double x30 = alpha2*(Mc1_2*q1dot + Mc2_2*q2dot - xi2);
-   const double c_1 = plant_d2*plant_l1*plant_m2*sin_q2*x10 - q2dot*x8*x9;
-   const double c_2 = x11*x8;
-   const double G_1 = plant_d1*plant_g*plant_m1*sin_q1 + plant_g*plant_m2*x13 + x12;
-   const double G_2 = x12;
-   const double cc_1 = ctrl_d2*ctrl_l1*ctrl_m2*sin_q2*x10 - q2dot*x14*x9;
-   const double cc_2 = x11*x14;
-   const double Gc_1 = ctrl_d1*ctrl_m1*x15 + x15*x4 + x16;
-   const double Gc_2 = x16;
-   const double M_D1 = M1_1;
-   const double M_iD1 = 1.0/M_D1;
-   const double M_U2_1 = M1_2;
-   const double M_L2_1 = M_U2_1*M_iD1;
-   const double M_D2 = M2_2 - M_L2_1*M_U2_1;
-   const double M_iD2 = 1.0/M_D2;
    const double r_do1 = x17;
    const double x20 = Mc1_1*x18 + Mc1_2*x19 + cc_1 - r_do1;
    const double x21 = Gc_1 + x20;
-   const double x22 = fmin(fmax(x21, -tau_max1), tau_max1);
+   const double x22 = fmin(fmax(x21, par13), tau_max1);
    const double x23 = -x22;
-   const double excess1 = x21 + x23;
-   const double M_y0_1 = -G_1 - c_1 + dist_on*x29 - friction_b1*q1dot - x23 - ((friction_fc1 == 0) ? (
+   const double M_y0_1 = -G_1 - c_1 + dist_on*x29 + par14*q1dot - x23 - ((friction_fc1 == 0) ? (
       0
    )
    : (
       friction_fc1*tanh(q1dot*x24)
    ));
+   const double M2_2 = pc[28];
+   const double M_D2 = M2_2 - M_L2_1*M_U2_1;
+   const double M_iD2 = 1.0/M_D2;
+   const double friction_fc2 = pc[11], par16 = pc[39], tau_load2 = pc[10];
+   const double x36 = tau_load2 - x25*x26 - x27*x28;
+   const double x11 = q1dot*q1dot;
+   const double c_2 = x11*x8;
+   const double G_2 = x12;
+   const double par15 = pc[38], tau_max2 = pc[12];
+   const double Gc_2 = x16;
+   const double Mc2_2 = pc[30];
+   const double cc_2 = x11*x14;
+   const double alpha2 = pc[9];
+   const double xi2 = state[5];
+   const double x30 = alpha2*(Mc1_2*q1dot + Mc2_2*q2dot - xi2);
    const double r_do2 = x30;
    const double x31 = -r_do2;
    const double x32 = Mc1_2*x18 + Mc2_2*x19 + cc_2 + x31;
    const double x33 = Gc_2 + x32;
-   const double x34 = fmin(fmax(x33, -tau_max2), tau_max2);
+   const double x34 = fmin(fmax(x33, par15), tau_max2);
    const double x35 = -x34;
-   const double excess2 = x33 + x35;
-   const double M_y0_2 = -G_2 - M_L2_1*M_y0_1 - c_2 + dist_on*x36 - friction_b2*q2dot - x35 - ((friction_fc2 == 0) ? (
+   const double M_y0_2 = -G_2 - M_L2_1*M_y0_1 - c_2 + dist_on*x36 + par16*q2dot - x35 - ((friction_fc2 == 0) ? (
       0
    )
    : (
@@ -3576,13 +5947,18 @@ void exo2_do_full_state_momentum_paper_x(double t, const double * state, const v
    ));
    const double M_x0_2 = M_iD2*M_y0_2;
    const double M_x0_1 = -M_L2_1*M_x0_2 + M_iD1*M_y0_1;
-   dx[0] = q1dot;
    dx[1] = M_x0_1;
    dx[2] = q2dot;
    dx[3] = M_x0_2;
+   const double excess1 = x21 + x23;
    dx[4] = -excess1 + x17 + x20;
-   dx[5] = -excess2 + q1dot*(ctrl_d2*ctrl_l1*ctrl_m2*q2dot*sin_q2 - q1dot*x14) + x30 + x32;
+   const double excess2 = x33 + x35;
+   dx[5] = -excess2 + q1dot*(par11*q2dot*sin_q2 - q1dot*x14) + x30 + x32;
    if (out) {
+      out[0] = x22;
+      out[1] = x34;
+      out[2] = dist_on*x29;
+      out[3] = dist_on*x36;
       const double Mc_D1 = Mc1_1;
       const double Mc_iD1 = 1.0/Mc_D1;
       const double Mc_U2_1 = Mc1_2;
@@ -3592,10 +5968,6 @@ void exo2_do_full_state_momentum_paper_x(double t, const double * state, const v
       const double Mc_y0_2 = -Mc_L2_1*r_do1 - x31;
       const double Mc_x0_2 = Mc_iD2*Mc_y0_2;
       const double Mc_x0_1 = -Mc_L2_1*Mc_x0_2 + Mc_iD1*r_do1;
-      out[0] = x22;
-      out[1] = x34;
-      out[2] = dist_on*x29;
-      out[3] = dist_on*x36;
       out[4] = Mc_x0_1;
       out[5] = Mc_x0_2;
       out[6] = r_do1;
@@ -3605,6 +5977,109 @@ void exo2_do_full_state_momentum_paper_x(double t, const double * state, const v
       out[10] = q2d;
       out[11] = q2d_dot;
    }
+}
+
+/* The parameter-only values of exo2_hgo_do_momentum_lagrangian (derive/constants.py), once per parameter
+ * set into c[40], which the closed loop reads as its params. c NULL: the count only. */
+int exo2_hgo_do_momentum_lagrangian_constants(const void * params, double * c)
+{
+   if (!c)
+      return 40;
+   const exo2_params *p = (const exo2_params *)params;
+   const double plant_l1 = p->plant.l[0];
+   c[0] = plant_l1;
+   const double plant_l2 = p->plant.l[1];
+   c[1] = plant_l2;
+   const double ctrl_g = p->ctrl.g;
+   c[2] = ctrl_g;
+   const double hgo_uses_tauhat = p->hgo_uses_tauhat;
+   c[3] = hgo_uses_tauhat;
+   const double kp1 = p->kp[0];
+   c[4] = kp1;
+   const double kd1 = p->kd[0];
+   c[5] = kd1;
+   const double alpha1 = p->alpha[0];
+   c[6] = alpha1;
+   const double tau_load1 = p->tau_load[0];
+   c[7] = tau_load1;
+   const double k11 = p->k[0][0];
+   c[8] = k11;
+   const double k12 = p->k[0][1];
+   c[9] = k12;
+   const double kp2 = p->kp[1];
+   c[10] = kp2;
+   const double kd2 = p->kd[1];
+   c[11] = kd2;
+   const double alpha2 = p->alpha[1];
+   c[12] = alpha2;
+   const double tau_load2 = p->tau_load[1];
+   c[13] = tau_load2;
+   const double k21 = p->k[1][0];
+   c[14] = k21;
+   const double k22 = p->k[1][1];
+   c[15] = k22;
+   const double plant_d2 = p->plant.d[1];
+   const double plant_m2 = p->plant.m[1];
+   const double x0 = plant_d2*plant_m2;
+   const double x1 = plant_l1*x0;
+   c[16] = x1;
+   const double ctrl_l1 = p->ctrl.l[0];
+   const double ctrl_m2 = p->ctrl.m[1];
+   const double x4 = ctrl_l1*ctrl_m2;
+   c[17] = x4;
+   const double ctrl_d2 = p->ctrl.d[1];
+   const double x5 = ctrl_d2*x4;
+   c[18] = x5;
+   const double plant_g = p->plant.g;
+   const double par0 = plant_g*x0;
+   c[19] = par0;
+   const double par1 = ctrl_d2*ctrl_g*ctrl_m2;
+   c[20] = par1;
+   const double plant_I1 = p->plant.I[0], plant_I2 = p->plant.I[1];
+   const double plant_d1 = p->plant.d[0];
+   const double plant_m1 = p->plant.m[0];
+   const double x3 = plant_I2 + plant_m2*(plant_d2*plant_d2);
+   const double par2 = plant_I1 + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + x3;
+   c[21] = par2;
+   const double par3 = -x3;
+   c[22] = par3;
+   const double M2_2 = x3;
+   c[23] = M2_2;
+   const double ctrl_I1 = p->ctrl.I[0], ctrl_I2 = p->ctrl.I[1];
+   const double ctrl_d1 = p->ctrl.d[0];
+   const double ctrl_m1 = p->ctrl.m[0];
+   const double x7 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
+   const double par4 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + x7;
+   c[24] = par4;
+   const double par5 = -x7;
+   c[25] = par5;
+   const double Mc2_2 = x7;
+   c[26] = Mc2_2;
+   const double par6 = plant_d2*plant_l1*plant_m2;
+   c[27] = par6;
+   const double par7 = plant_g*plant_m2;
+   c[28] = par7;
+   const double par8 = plant_d1*plant_g*plant_m1;
+   c[29] = par8;
+   const double par9 = ctrl_d2*ctrl_l1*ctrl_m2;
+   c[30] = par9;
+   const double par10 = ctrl_d1*ctrl_m1;
+   c[31] = par10;
+   const double theta1 = p->theta[0];
+   const double par11 = -2*theta1;
+   c[32] = par11;
+   const double par12 = -(theta1*theta1);
+   c[33] = par12;
+   const double theta2 = p->theta[1];
+   const double par13 = -2*theta2;
+   c[34] = par13;
+   const double par14 = -(theta2*theta2);
+   c[35] = par14;
+   c[36] = p->r[0][0];
+   c[37] = p->r[0][1];
+   c[38] = p->r[1][0];
+   c[39] = p->r[1][1];
+   return 40;
 }
 
 /* closed loop, beyond the paper: HGO (27) -> momentum DO -> flatness law
@@ -3612,33 +6087,26 @@ void exo2_do_full_state_momentum_paper_x(double t, const double * state, const v
  *   dx[10]: dq1, dq1dot, dq2, dq2dot, dqhat1, dwhat1, dqhat2, dwhat2, dxi1, dxi2
  *   out[12] (optional, NULL: not computed): tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo2_hgo_do_momentum_lagrangian(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
+EXO_HOT void exo2_hgo_do_momentum_lagrangian(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
 {
    (void)t;
-   const exo2_params *p = (const exo2_params *)params;
-   const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
-   const double plant_l1 = p->plant.l[0], plant_l2 = p->plant.l[1];
-   const double plant_d1 = p->plant.d[0], plant_d2 = p->plant.d[1];
-   const double plant_I1 = p->plant.I[0], plant_I2 = p->plant.I[1];
-   const double plant_g = p->plant.g;
-   const double ctrl_m1 = p->ctrl.m[0], ctrl_m2 = p->ctrl.m[1];
-   const double ctrl_l1 = p->ctrl.l[0];
-   const double ctrl_d1 = p->ctrl.d[0], ctrl_d2 = p->ctrl.d[1];
-   const double ctrl_I1 = p->ctrl.I[0], ctrl_I2 = p->ctrl.I[1];
-   const double ctrl_g = p->ctrl.g;
-   const double hgo_uses_tauhat = p->hgo_uses_tauhat;
-   const double kp1 = p->kp[0], kp2 = p->kp[1];
-   const double kd1 = p->kd[0], kd2 = p->kd[1];
-   const double alpha1 = p->alpha[0], alpha2 = p->alpha[1];
-   const double theta1 = p->theta[0], theta2 = p->theta[1];
-   const double tau_load1 = p->tau_load[0], tau_load2 = p->tau_load[1];
-   const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
-   const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3], qhat1 = state[4];
-   const double what1 = state[5], qhat2 = state[6], what2 = state[7], xi1 = state[8], xi2 = state[9];
-   const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3], q1d_ddot = ref[4];
-   const double q2d_ddot = ref[5];
-   const double sin_q1 = trig[0], cos_q1 = trig[1], sin_q2 = trig[2], cos_q2 = trig[3], sin_qhat1 = trig[4];
-   const double cos_qhat1 = trig[5], sin_qhat2 = trig[6], cos_qhat2 = trig[7];
+   const double *pc = (const double *)params;
+   const double q1dot = state[1];
+   dx[0] = q1dot;
+   const double par2 = pc[21], x1 = pc[16];
+   const double cos_q2 = trig[3];
+   const double x2 = cos_q2*x1;
+   const double M1_1 = par2 + 2*x2;
+   const double M_D1 = M1_1;
+   const double M_iD1 = 1.0/M_D1;
+   const double par3 = pc[22];
+   const double M1_2 = par3 - x2;
+   const double M_U2_1 = M1_2;
+   const double M_L2_1 = M_U2_1*M_iD1;
+   const double cos_q1 = trig[1], sin_q1 = trig[0];
+   const double plant_l1 = pc[0], tau_load1 = pc[7];
+   const double x10 = plant_l1*sin_q1;
+   const double k11 = pc[8], k21 = pc[14];
    double q1_del1, q1_del2, q2_del1, q2_del2;
    if (qdel) {
       q1_del1 = qdel[0];
@@ -3646,103 +6114,124 @@ void exo2_hgo_do_momentum_lagrangian(double t, const double * state, const void 
       q2_del1 = qdel[2];
       q2_del2 = qdel[3];
    } else {
-      q1_del1 = state[0] - p->r[0][0] * state[1];
-      q1_del2 = state[0] - p->r[0][1] * state[1];
-      q2_del1 = state[2] - p->r[1][0] * state[3];
-      q2_del2 = state[2] - p->r[1][1] * state[3];
+      q1_del1 = state[0] - pc[36] * state[1];
+      q1_del2 = state[0] - pc[37] * state[1];
+      q2_del1 = state[2] - pc[38] * state[3];
+      q2_del2 = state[2] - pc[39] * state[3];
    }
-   const double x0 = plant_d2*plant_m2;
-   const double x1 = plant_l1*x0;
-   const double x2 = cos_q2*x1;
-   const double x3 = plant_I2 + plant_m2*(plant_d2*plant_d2);
-   const double x4 = ctrl_l1*ctrl_m2;
-   const double x5 = ctrl_d2*x4;
-   const double x6 = cos_qhat2*x5;
-   const double x7 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
-   const double x8 = sin_q2*x1;
-   const double x10 = plant_l1*sin_q1;
-   const double x11 = sin_qhat2*x5;
-   const double x12 = ctrl_g*sin_qhat1;
    const double x16 = k11*q1_del1 + k21*q2_del1;
+   const double k12 = pc[9], k22 = pc[15];
    const double x17 = k12*q1_del2 + k22*q2_del2;
-   const double x21 = -what1;
-   const double x22 = kd1*(-q1d_dot - x21);
-   const double x23 = -qhat1;
-   const double x24 = kp1*(-q1d - x23);
-   const double x25 = q1d_ddot - x22 - x24;
-   const double x26 = -what2;
-   const double x27 = kd2*(-q2d_dot - x26);
-   const double x28 = -qhat2;
-   const double x29 = kp2*(-q2d - x28);
-   const double x30 = q2d_ddot - x27 - x29;
-   const double x38 = -q1 - x23;
-   const double x39 = -q2 - x28;
+   const double plant_l2 = pc[1];
+   const double sin_q2 = trig[2];
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-   const double x9 = plant_g*sin_q1_m_q2*x0;
    const double x18 = plant_l2*sin_q1_m_q2;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double x15 = cos_q1_m_q2*plant_l2;
    const double x19 = dist_on*(tau_load1 + x16*(cos_q1*plant_l1 + x15) + x17*(x10 + x18));
-   const double x35 = dist_on*(tau_load2 - x15*x16 - x17*x18);
+   const double par6 = pc[27];
+   const double q2dot = state[3];
+   const double x8 = sin_q2*x1;
+   const double c_1 = par6*sin_q2*(q2dot*q2dot) - 2*q1dot*q2dot*x8;
+   const double par7 = pc[28], par8 = pc[29], par0 = pc[19];
+   const double x9 = par0*sin_q1_m_q2;
+   const double G_1 = par7*x10 + par8*sin_q1 + x9;
+   const double par10 = pc[31], x4 = pc[17], ctrl_g = pc[2];
+   const double sin_qhat1 = trig[4];
+   const double x12 = ctrl_g*sin_qhat1;
+   const double par1 = pc[20];
+   const double cos_qhat1 = trig[5], cos_qhat2 = trig[7], sin_qhat2 = trig[6];
    const double sin_qhat1_m_qhat2 = -cos_qhat1*sin_qhat2 + cos_qhat2*sin_qhat1;
-   const double x13 = ctrl_d2*ctrl_g*ctrl_m2*sin_qhat1_m_qhat2;
-   const double M1_1 = plant_I1 + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + 2*x2 + x3;
-   const double M1_2 = -x2 - x3;
-   const double M2_2 = x3;
-   const double Mc1_1 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + 2*x6 + x7;
-   const double Mc1_2 = -x6 - x7;
+   const double x13 = par1*sin_qhat1_m_qhat2;
+   const double Gc_1 = par10*x12 + x12*x4 + x13;
+   const double q1d_ddot = ref[4], q1d_dot = ref[2];
+   const double kd1 = pc[5];
+   const double what1 = state[5];
+   const double x21 = -what1;
+   const double x22 = kd1*(-q1d_dot - x21);
+   const double kp1 = pc[4];
+   const double q1d = ref[0];
+   const double qhat1 = state[4];
+   const double x23 = -qhat1;
+   const double x24 = kp1*(-q1d - x23);
+   const double x25 = q1d_ddot - x22 - x24;
+   const double q2d_ddot = ref[5], q2d_dot = ref[3];
+   const double kd2 = pc[11];
+   const double what2 = state[7];
+   const double x26 = -what2;
+   const double x27 = kd2*(-q2d_dot - x26);
+   const double kp2 = pc[10];
+   const double q2d = ref[1];
+   const double qhat2 = state[6];
+   const double x28 = -qhat2;
+   const double x29 = kp2*(-q2d - x28);
+   const double x30 = q2d_ddot - x27 - x29;
+   const double par4 = pc[24], x5 = pc[18];
+   const double x6 = cos_qhat2*x5;
+   const double Mc1_1 = par4 + 2*x6;
+   const double par5 = pc[25];
+   const double Mc1_2 = par5 - x6;
+   const double par9 = pc[30];
+   const double x11 = sin_qhat2*x5;
+   const double cc_1 = par9*sin_qhat2*(what2*what2) - 2*what1*what2*x11;
+   const double alpha1 = pc[6];
+   const double xi1 = state[8];
    const double x14 = alpha1*(Mc1_1*what1 + Mc1_2*what2 - xi1);
-   const double Mc2_2 = x7;
-   const double x33 = alpha2*(Mc1_2*what1 + Mc2_2*what2 - xi2);
-   const double c_1 = plant_d2*plant_l1*plant_m2*sin_q2*(q2dot*q2dot) - 2*q1dot*q2dot*x8;
+   const double r_do1 = x14;
+   const double x20 = -r_do1;
+   const double x31 = Mc1_1*x25 + Mc1_2*x30 + cc_1 + x20;
+   const double x32 = Gc_1 + x31;
+   const double M_y0_1 = -G_1 - c_1 + x19 + x32;
+   const double M2_2 = pc[23];
+   const double M_D2 = M2_2 - M_L2_1*M_U2_1;
+   const double M_iD2 = 1.0/M_D2;
+   const double tau_load2 = pc[13];
+   const double x35 = dist_on*(tau_load2 - x15*x16 - x17*x18);
    const double c_2 = x8*(q1dot*q1dot);
-   const double G_1 = plant_d1*plant_g*plant_m1*sin_q1 + plant_g*plant_m2*x10 + x9;
    const double G_2 = -x9;
-   const double cc_1 = ctrl_d2*ctrl_l1*ctrl_m2*sin_qhat2*(what2*what2) - 2*what1*what2*x11;
-   const double cc_2 = x11*(what1*what1);
-   const double Gc_1 = ctrl_d1*ctrl_m1*x12 + x12*x4 + x13;
    const double Gc_2 = -x13;
+   const double Mc2_2 = pc[26];
+   const double cc_2 = x11*(what1*what1);
+   const double alpha2 = pc[12];
+   const double xi2 = state[9];
+   const double x33 = alpha2*(Mc1_2*what1 + Mc2_2*what2 - xi2);
+   const double r_do2 = x33;
+   const double x34 = -r_do2;
+   const double x36 = Mc1_2*x25 + Mc2_2*x30 + cc_2 + x34;
+   const double x37 = Gc_2 + x36;
+   const double M_y0_2 = -G_2 - M_L2_1*M_y0_1 - c_2 + x35 + x37;
+   const double M_x0_2 = M_iD2*M_y0_2;
+   const double M_x0_1 = -M_L2_1*M_x0_2 + M_iD1*M_y0_1;
+   dx[1] = M_x0_1;
+   dx[2] = q2dot;
+   dx[3] = M_x0_2;
+   const double par11 = pc[32];
+   const double q1 = state[0];
+   const double x38 = -q1 - x23;
+   dx[4] = par11*x38 - x21;
+   const double hgo_uses_tauhat = pc[3], par12 = pc[33];
    const double Mc_D1 = Mc1_1;
    const double Mc_iD1 = 1.0/Mc_D1;
    const double Mc_U2_1 = Mc1_2;
    const double Mc_L2_1 = Mc_U2_1*Mc_iD1;
    const double Mc_D2 = Mc2_2 - Mc_L2_1*Mc_U2_1;
    const double Mc_iD2 = 1.0/Mc_D2;
-   const double M_D1 = M1_1;
-   const double M_iD1 = 1.0/M_D1;
-   const double M_U2_1 = M1_2;
-   const double M_L2_1 = M_U2_1*M_iD1;
-   const double M_D2 = M2_2 - M_L2_1*M_U2_1;
-   const double M_iD2 = 1.0/M_D2;
-   const double r_do1 = x14;
-   const double x20 = -r_do1;
-   const double x31 = Mc1_1*x25 + Mc1_2*x30 + cc_1 + x20;
-   const double x32 = Gc_1 + x31;
-   const double M_y0_1 = -G_1 - c_1 + x19 + x32;
-   const double Mc_y1_1 = x20;
-   const double r_do2 = x33;
-   const double x34 = -r_do2;
-   const double x36 = Mc1_2*x25 + Mc2_2*x30 + cc_2 + x34;
-   const double x37 = Gc_2 + x36;
    const double Mc_y0_2 = -Mc_L2_1*r_do1 - x34;
    const double Mc_x0_2 = Mc_iD2*Mc_y0_2;
    const double Mc_x0_1 = -Mc_L2_1*Mc_x0_2 + Mc_iD1*r_do1;
-   const double M_y0_2 = -G_2 - M_L2_1*M_y0_1 - c_2 + x35 + x37;
-   const double M_x0_2 = M_iD2*M_y0_2;
-   const double M_x0_1 = -M_L2_1*M_x0_2 + M_iD1*M_y0_1;
+   const double Mc_y1_1 = x20;
    const double Mc_y1_2 = -Mc_L2_1*Mc_y1_1 - r_do2;
    const double Mc_x1_2 = Mc_iD2*Mc_y1_2;
    const double Mc_x1_1 = -Mc_L2_1*Mc_x1_2 + Mc_iD1*Mc_y1_1;
-   dx[0] = q1dot;
-   dx[1] = M_x0_1;
-   dx[2] = q2dot;
-   dx[3] = M_x0_2;
-   dx[4] = -2*theta1*x38 - x21;
-   dx[5] = Mc_x0_1*hgo_uses_tauhat + Mc_x1_1 + q1d_ddot - x22 - x24 - x38*theta1*theta1;
-   dx[6] = -2*theta2*x39 - x26;
-   dx[7] = Mc_x0_2*hgo_uses_tauhat + Mc_x1_2 + q2d_ddot - x27 - x29 - x39*theta2*theta2;
+   dx[5] = Mc_x0_1*hgo_uses_tauhat + Mc_x1_1 + par12*x38 + q1d_ddot - x22 - x24;
+   const double par13 = pc[34];
+   const double q2 = state[2];
+   const double x39 = -q2 - x28;
+   dx[6] = par13*x39 - x26;
+   const double par14 = pc[35];
+   dx[7] = Mc_x0_2*hgo_uses_tauhat + Mc_x1_2 + par14*x39 + q2d_ddot - x27 - x29;
    dx[8] = x14 + x31;
-   dx[9] = what1*(ctrl_d2*ctrl_l1*ctrl_m2*sin_qhat2*what2 - what1*x11) + x33 + x36;
+   dx[9] = what1*(par9*sin_qhat2*what2 - what1*x11) + x33 + x36;
    if (out) {
       out[0] = x32;
       out[1] = x37;
@@ -3759,42 +6248,155 @@ void exo2_hgo_do_momentum_lagrangian(double t, const double * state, const void 
    }
 }
 
+/* The parameter-only values of exo2_hgo_do_momentum_lagrangian_x (derive/constants.py), once per parameter
+ * set into c[49], which the closed loop reads as its params. c NULL: the count only. */
+int exo2_hgo_do_momentum_lagrangian_x_constants(const void * params, double * c)
+{
+   if (!c)
+      return 49;
+   const exo2_params *p = (const exo2_params *)params;
+   const double plant_l1 = p->plant.l[0];
+   c[0] = plant_l1;
+   const double plant_l2 = p->plant.l[1];
+   c[1] = plant_l2;
+   const double ctrl_g = p->ctrl.g;
+   c[2] = ctrl_g;
+   const double hgo_uses_tauhat = p->hgo_uses_tauhat;
+   c[3] = hgo_uses_tauhat;
+   const double kp1 = p->kp[0];
+   c[4] = kp1;
+   const double kd1 = p->kd[0];
+   c[5] = kd1;
+   const double alpha1 = p->alpha[0];
+   c[6] = alpha1;
+   const double tau_load1 = p->tau_load[0];
+   c[7] = tau_load1;
+   const double friction_fc1 = p->friction_fc[0];
+   c[8] = friction_fc1;
+   const double tau_max1 = p->tau_max[0];
+   c[9] = tau_max1;
+   const double k11 = p->k[0][0];
+   c[10] = k11;
+   const double k12 = p->k[0][1];
+   c[11] = k12;
+   const double kp2 = p->kp[1];
+   c[12] = kp2;
+   const double kd2 = p->kd[1];
+   c[13] = kd2;
+   const double alpha2 = p->alpha[1];
+   c[14] = alpha2;
+   const double tau_load2 = p->tau_load[1];
+   c[15] = tau_load2;
+   const double friction_fc2 = p->friction_fc[1];
+   c[16] = friction_fc2;
+   const double tau_max2 = p->tau_max[1];
+   c[17] = tau_max2;
+   const double k21 = p->k[1][0];
+   c[18] = k21;
+   const double k22 = p->k[1][1];
+   c[19] = k22;
+   const double plant_d2 = p->plant.d[1];
+   const double plant_m2 = p->plant.m[1];
+   const double x0 = plant_d2*plant_m2;
+   const double x1 = plant_l1*x0;
+   c[20] = x1;
+   const double ctrl_l1 = p->ctrl.l[0];
+   const double ctrl_m2 = p->ctrl.m[1];
+   const double x4 = ctrl_l1*ctrl_m2;
+   c[21] = x4;
+   const double ctrl_d2 = p->ctrl.d[1];
+   const double x5 = ctrl_d2*x4;
+   c[22] = x5;
+   const double friction_eps = p->friction_eps;
+   const double x29 = 1.0/friction_eps;
+   c[23] = x29;
+   const double plant_g = p->plant.g;
+   const double par0 = plant_g*x0;
+   c[24] = par0;
+   const double par1 = ctrl_d2*ctrl_g*ctrl_m2;
+   c[25] = par1;
+   const double plant_I1 = p->plant.I[0], plant_I2 = p->plant.I[1];
+   const double plant_d1 = p->plant.d[0];
+   const double plant_m1 = p->plant.m[0];
+   const double x3 = plant_I2 + plant_m2*(plant_d2*plant_d2);
+   const double par2 = plant_I1 + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + x3;
+   c[26] = par2;
+   const double par3 = -x3;
+   c[27] = par3;
+   const double M2_2 = x3;
+   c[28] = M2_2;
+   const double ctrl_I1 = p->ctrl.I[0], ctrl_I2 = p->ctrl.I[1];
+   const double ctrl_d1 = p->ctrl.d[0];
+   const double ctrl_m1 = p->ctrl.m[0];
+   const double x7 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
+   const double par4 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + x7;
+   c[29] = par4;
+   const double par5 = -x7;
+   c[30] = par5;
+   const double Mc2_2 = x7;
+   c[31] = Mc2_2;
+   const double par6 = plant_d2*plant_l1*plant_m2;
+   c[32] = par6;
+   const double par7 = plant_g*plant_m2;
+   c[33] = par7;
+   const double par8 = plant_d1*plant_g*plant_m1;
+   c[34] = par8;
+   const double par9 = ctrl_d2*ctrl_l1*ctrl_m2;
+   c[35] = par9;
+   const double par10 = ctrl_d1*ctrl_m1;
+   c[36] = par10;
+   const double par11 = -tau_max1;
+   c[37] = par11;
+   const double friction_b1 = p->friction_b[0];
+   const double par12 = -friction_b1;
+   c[38] = par12;
+   const double par13 = -tau_max2;
+   c[39] = par13;
+   const double friction_b2 = p->friction_b[1];
+   const double par14 = -friction_b2;
+   c[40] = par14;
+   const double theta1 = p->theta[0];
+   const double par15 = -2*theta1;
+   c[41] = par15;
+   const double par16 = -(theta1*theta1);
+   c[42] = par16;
+   const double theta2 = p->theta[1];
+   const double par17 = -2*theta2;
+   c[43] = par17;
+   const double par18 = -(theta2*theta2);
+   c[44] = par18;
+   c[45] = p->r[0][0];
+   c[46] = p->r[0][1];
+   c[47] = p->r[1][0];
+   c[48] = p->r[1][1];
+   return 49;
+}
+
 /* closed loop, with plant friction and actuator limit, beyond the paper: HGO (27) -> momentum DO -> flatness law
  *   in[10]: q1, q1dot, q2, q2dot, qhat1, what1, qhat2, what2, xi1, xi2
  *   dx[10]: dq1, dq1dot, dq2, dq2dot, dqhat1, dwhat1, dqhat2, dwhat2, dxi1, dxi2
  *   out[12] (optional, NULL: not computed): tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo2_hgo_do_momentum_lagrangian_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
+EXO_HOT void exo2_hgo_do_momentum_lagrangian_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
 {
    (void)t;
-   const exo2_params *p = (const exo2_params *)params;
-   const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
-   const double plant_l1 = p->plant.l[0], plant_l2 = p->plant.l[1];
-   const double plant_d1 = p->plant.d[0], plant_d2 = p->plant.d[1];
-   const double plant_I1 = p->plant.I[0], plant_I2 = p->plant.I[1];
-   const double plant_g = p->plant.g;
-   const double ctrl_m1 = p->ctrl.m[0], ctrl_m2 = p->ctrl.m[1];
-   const double ctrl_l1 = p->ctrl.l[0];
-   const double ctrl_d1 = p->ctrl.d[0], ctrl_d2 = p->ctrl.d[1];
-   const double ctrl_I1 = p->ctrl.I[0], ctrl_I2 = p->ctrl.I[1];
-   const double ctrl_g = p->ctrl.g;
-   const double hgo_uses_tauhat = p->hgo_uses_tauhat;
-   const double friction_eps = p->friction_eps;
-   const double kp1 = p->kp[0], kp2 = p->kp[1];
-   const double kd1 = p->kd[0], kd2 = p->kd[1];
-   const double alpha1 = p->alpha[0], alpha2 = p->alpha[1];
-   const double theta1 = p->theta[0], theta2 = p->theta[1];
-   const double tau_load1 = p->tau_load[0], tau_load2 = p->tau_load[1];
-   const double friction_b1 = p->friction_b[0], friction_b2 = p->friction_b[1];
-   const double friction_fc1 = p->friction_fc[0], friction_fc2 = p->friction_fc[1];
-   const double tau_max1 = p->tau_max[0], tau_max2 = p->tau_max[1];
-   const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
-   const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3], qhat1 = state[4];
-   const double what1 = state[5], qhat2 = state[6], what2 = state[7], xi1 = state[8], xi2 = state[9];
-   const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3], q1d_ddot = ref[4];
-   const double q2d_ddot = ref[5];
-   const double sin_q1 = trig[0], cos_q1 = trig[1], sin_q2 = trig[2], cos_q2 = trig[3], sin_qhat1 = trig[4];
-   const double cos_qhat1 = trig[5], sin_qhat2 = trig[6], cos_qhat2 = trig[7];
+   const double *pc = (const double *)params;
+   const double q1dot = state[1];
+   dx[0] = q1dot;
+   const double par2 = pc[26], x1 = pc[20];
+   const double cos_q2 = trig[3];
+   const double x2 = cos_q2*x1;
+   const double M1_1 = par2 + 2*x2;
+   const double M_D1 = M1_1;
+   const double M_iD1 = 1.0/M_D1;
+   const double par3 = pc[27];
+   const double M1_2 = par3 - x2;
+   const double M_U2_1 = M1_2;
+   const double M_L2_1 = M_U2_1*M_iD1;
+   const double friction_fc1 = pc[8], par12 = pc[38], x29 = pc[23], plant_l1 = pc[0], tau_load1 = pc[7];
+   const double cos_q1 = trig[1], sin_q1 = trig[0];
+   const double x10 = plant_l1*sin_q1;
+   const double k11 = pc[10], k21 = pc[18];
    double q1_del1, q1_del2, q2_del1, q2_del2;
    if (qdel) {
       q1_del1 = qdel[0];
@@ -3802,99 +6404,101 @@ void exo2_hgo_do_momentum_lagrangian_x(double t, const double * state, const voi
       q2_del1 = qdel[2];
       q2_del2 = qdel[3];
    } else {
-      q1_del1 = state[0] - p->r[0][0] * state[1];
-      q1_del2 = state[0] - p->r[0][1] * state[1];
-      q2_del1 = state[2] - p->r[1][0] * state[3];
-      q2_del2 = state[2] - p->r[1][1] * state[3];
+      q1_del1 = state[0] - pc[45] * state[1];
+      q1_del2 = state[0] - pc[46] * state[1];
+      q2_del1 = state[2] - pc[47] * state[3];
+      q2_del2 = state[2] - pc[48] * state[3];
    }
-   const double x0 = plant_d2*plant_m2;
-   const double x1 = plant_l1*x0;
-   const double x2 = cos_q2*x1;
-   const double x3 = plant_I2 + plant_m2*(plant_d2*plant_d2);
-   const double x4 = ctrl_l1*ctrl_m2;
-   const double x5 = ctrl_d2*x4;
-   const double x6 = cos_qhat2*x5;
-   const double x7 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
-   const double x8 = sin_q2*x1;
-   const double x10 = plant_l1*sin_q1;
-   const double x11 = sin_qhat2*x5;
-   const double x12 = ctrl_g*sin_qhat1;
-   const double x15 = -what1;
-   const double x16 = kd1*(-q1d_dot - x15);
-   const double x17 = -qhat1;
-   const double x18 = kp1*(-q1d - x17);
-   const double x19 = q1d_ddot - x16 - x18;
-   const double x20 = -what2;
-   const double x21 = kd2*(-q2d_dot - x20);
-   const double x22 = -qhat2;
-   const double x23 = kp2*(-q2d - x22);
-   const double x24 = q2d_ddot - x21 - x23;
-   const double x29 = 1.0/friction_eps;
    const double x31 = k11*q1_del1 + k21*q2_del1;
+   const double k12 = pc[11], k22 = pc[19];
    const double x32 = k12*q1_del2 + k22*q2_del2;
-   const double x42 = -q1 - x17;
-   const double x43 = -q2 - x22;
+   const double plant_l2 = pc[1];
+   const double sin_q2 = trig[2];
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-   const double x9 = plant_g*sin_q1_m_q2*x0;
    const double x33 = plant_l2*sin_q1_m_q2;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double x30 = cos_q1_m_q2*plant_l2;
    const double x34 = tau_load1 + x31*(cos_q1*plant_l1 + x30) + x32*(x10 + x33);
-   const double x41 = tau_load2 - x30*x31 - x32*x33;
+   const double par6 = pc[32];
+   const double q2dot = state[3];
+   const double x8 = sin_q2*x1;
+   const double c_1 = par6*sin_q2*(q2dot*q2dot) - 2*q1dot*q2dot*x8;
+   const double par7 = pc[33], par8 = pc[34], par0 = pc[24];
+   const double x9 = par0*sin_q1_m_q2;
+   const double G_1 = par7*x10 + par8*sin_q1 + x9;
+   const double par11 = pc[37], tau_max1 = pc[9], par10 = pc[36], x4 = pc[21], ctrl_g = pc[2];
+   const double sin_qhat1 = trig[4];
+   const double x12 = ctrl_g*sin_qhat1;
+   const double par1 = pc[25];
+   const double cos_qhat1 = trig[5], cos_qhat2 = trig[7], sin_qhat2 = trig[6];
    const double sin_qhat1_m_qhat2 = -cos_qhat1*sin_qhat2 + cos_qhat2*sin_qhat1;
-   const double x13 = ctrl_d2*ctrl_g*ctrl_m2*sin_qhat1_m_qhat2;
-   const double M1_1 = plant_I1 + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + 2*x2 + x3;
-   const double M1_2 = -x2 - x3;
-   const double M2_2 = x3;
-   const double Mc1_1 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + 2*x6 + x7;
-   const double Mc1_2 = -x6 - x7;
+   const double x13 = par1*sin_qhat1_m_qhat2;
+   const double Gc_1 = par10*x12 + x12*x4 + x13;
+   const double q1d_ddot = ref[4], q1d_dot = ref[2];
+   const double kd1 = pc[5];
+   const double what1 = state[5];
+   const double x15 = -what1;
+   const double x16 = kd1*(-q1d_dot - x15);
+   const double kp1 = pc[4];
+   const double q1d = ref[0];
+   const double qhat1 = state[4];
+   const double x17 = -qhat1;
+   const double x18 = kp1*(-q1d - x17);
+   const double x19 = q1d_ddot - x16 - x18;
+   const double q2d_ddot = ref[5], q2d_dot = ref[3];
+   const double kd2 = pc[13];
+   const double what2 = state[7];
+   const double x20 = -what2;
+   const double x21 = kd2*(-q2d_dot - x20);
+   const double kp2 = pc[12];
+   const double q2d = ref[1];
+   const double qhat2 = state[6];
+   const double x22 = -qhat2;
+   const double x23 = kp2*(-q2d - x22);
+   const double x24 = q2d_ddot - x21 - x23;
+   const double par4 = pc[29], x5 = pc[22];
+   const double x6 = cos_qhat2*x5;
+   const double Mc1_1 = par4 + 2*x6;
+   const double par5 = pc[30];
+   const double Mc1_2 = par5 - x6;
+   const double par9 = pc[35];
+   const double x11 = sin_qhat2*x5;
+   const double cc_1 = par9*sin_qhat2*(what2*what2) - 2*what1*what2*x11;
+   const double alpha1 = pc[6];
+   const double xi1 = state[8];
    const double x14 = alpha1*(Mc1_1*what1 + Mc1_2*what2 - xi1);
-   const double Mc2_2 = x7;
-   const double x35 = alpha2*(Mc1_2*what1 + Mc2_2*what2 - xi2);
-   const double c_1 = plant_d2*plant_l1*plant_m2*sin_q2*(q2dot*q2dot) - 2*q1dot*q2dot*x8;
-   const double c_2 = x8*(q1dot*q1dot);
-   const double G_1 = plant_d1*plant_g*plant_m1*sin_q1 + plant_g*plant_m2*x10 + x9;
-   const double G_2 = -x9;
-   const double cc_1 = ctrl_d2*ctrl_l1*ctrl_m2*sin_qhat2*(what2*what2) - 2*what1*what2*x11;
-   const double cc_2 = x11*(what1*what1);
-   const double Gc_1 = ctrl_d1*ctrl_m1*x12 + x12*x4 + x13;
-   const double Gc_2 = -x13;
-   const double Mc_D1 = Mc1_1;
-   const double Mc_iD1 = 1.0/Mc_D1;
-   const double Mc_U2_1 = Mc1_2;
-   const double Mc_L2_1 = Mc_U2_1*Mc_iD1;
-   const double Mc_D2 = Mc2_2 - Mc_L2_1*Mc_U2_1;
-   const double Mc_iD2 = 1.0/Mc_D2;
-   const double M_D1 = M1_1;
-   const double M_iD1 = 1.0/M_D1;
-   const double M_U2_1 = M1_2;
-   const double M_L2_1 = M_U2_1*M_iD1;
-   const double M_D2 = M2_2 - M_L2_1*M_U2_1;
-   const double M_iD2 = 1.0/M_D2;
    const double r_do1 = x14;
    const double x25 = Mc1_1*x19 + Mc1_2*x24 + cc_1 - r_do1;
    const double x26 = Gc_1 + x25;
-   const double x27 = fmin(fmax(x26, -tau_max1), tau_max1);
+   const double x27 = fmin(fmax(x26, par11), tau_max1);
    const double x28 = -x27;
-   const double excess1 = x26 + x28;
-   const double M_y0_1 = -G_1 - c_1 + dist_on*x34 - friction_b1*q1dot - x28 - ((friction_fc1 == 0) ? (
+   const double M_y0_1 = -G_1 - c_1 + dist_on*x34 + par12*q1dot - x28 - ((friction_fc1 == 0) ? (
       0
    )
    : (
       friction_fc1*tanh(q1dot*x29)
    ));
-   const double Mc_y1_1 = -excess1 - r_do1;
+   const double M2_2 = pc[28];
+   const double M_D2 = M2_2 - M_L2_1*M_U2_1;
+   const double M_iD2 = 1.0/M_D2;
+   const double friction_fc2 = pc[16], par14 = pc[40], tau_load2 = pc[15];
+   const double x41 = tau_load2 - x30*x31 - x32*x33;
+   const double c_2 = x8*(q1dot*q1dot);
+   const double G_2 = -x9;
+   const double par13 = pc[39], tau_max2 = pc[17];
+   const double Gc_2 = -x13;
+   const double Mc2_2 = pc[31];
+   const double cc_2 = x11*(what1*what1);
+   const double alpha2 = pc[14];
+   const double xi2 = state[9];
+   const double x35 = alpha2*(Mc1_2*what1 + Mc2_2*what2 - xi2);
    const double r_do2 = x35;
    const double x36 = -r_do2;
    const double x37 = Mc1_2*x19 + Mc2_2*x24 + cc_2 + x36;
    const double x38 = Gc_2 + x37;
-   const double x39 = fmin(fmax(x38, -tau_max2), tau_max2);
+   const double x39 = fmin(fmax(x38, par13), tau_max2);
    const double x40 = -x39;
-   const double Mc_y0_2 = -Mc_L2_1*r_do1 - x36;
-   const double Mc_x0_2 = Mc_iD2*Mc_y0_2;
-   const double Mc_x0_1 = -Mc_L2_1*Mc_x0_2 + Mc_iD1*r_do1;
-   const double excess2 = x38 + x40;
-   const double M_y0_2 = -G_2 - M_L2_1*M_y0_1 - c_2 + dist_on*x41 - friction_b2*q2dot - x40 - ((friction_fc2 == 0) ? (
+   const double M_y0_2 = -G_2 - M_L2_1*M_y0_1 - c_2 + dist_on*x41 + par14*q2dot - x40 - ((friction_fc2 == 0) ? (
       0
    )
    : (
@@ -3902,19 +6506,38 @@ void exo2_hgo_do_momentum_lagrangian_x(double t, const double * state, const voi
    ));
    const double M_x0_2 = M_iD2*M_y0_2;
    const double M_x0_1 = -M_L2_1*M_x0_2 + M_iD1*M_y0_1;
-   const double Mc_y1_2 = -Mc_L2_1*Mc_y1_1 - excess2 - r_do2;
-   const double Mc_x1_2 = Mc_iD2*Mc_y1_2;
-   const double Mc_x1_1 = -Mc_L2_1*Mc_x1_2 + Mc_iD1*Mc_y1_1;
-   dx[0] = q1dot;
    dx[1] = M_x0_1;
    dx[2] = q2dot;
    dx[3] = M_x0_2;
-   dx[4] = -2*theta1*x42 - x15;
-   dx[5] = Mc_x0_1*hgo_uses_tauhat + Mc_x1_1 + q1d_ddot - x16 - x18 - x42*theta1*theta1;
-   dx[6] = -2*theta2*x43 - x20;
-   dx[7] = Mc_x0_2*hgo_uses_tauhat + Mc_x1_2 + q2d_ddot - x21 - x23 - x43*theta2*theta2;
+   const double par15 = pc[41];
+   const double q1 = state[0];
+   const double x42 = -q1 - x17;
+   dx[4] = par15*x42 - x15;
+   const double hgo_uses_tauhat = pc[3], par16 = pc[42];
+   const double Mc_D1 = Mc1_1;
+   const double Mc_iD1 = 1.0/Mc_D1;
+   const double Mc_U2_1 = Mc1_2;
+   const double Mc_L2_1 = Mc_U2_1*Mc_iD1;
+   const double Mc_D2 = Mc2_2 - Mc_L2_1*Mc_U2_1;
+   const double Mc_iD2 = 1.0/Mc_D2;
+   const double Mc_y0_2 = -Mc_L2_1*r_do1 - x36;
+   const double Mc_x0_2 = Mc_iD2*Mc_y0_2;
+   const double Mc_x0_1 = -Mc_L2_1*Mc_x0_2 + Mc_iD1*r_do1;
+   const double excess1 = x26 + x28;
+   const double Mc_y1_1 = -excess1 - r_do1;
+   const double excess2 = x38 + x40;
+   const double Mc_y1_2 = -Mc_L2_1*Mc_y1_1 - excess2 - r_do2;
+   const double Mc_x1_2 = Mc_iD2*Mc_y1_2;
+   const double Mc_x1_1 = -Mc_L2_1*Mc_x1_2 + Mc_iD1*Mc_y1_1;
+   dx[5] = Mc_x0_1*hgo_uses_tauhat + Mc_x1_1 + par16*x42 + q1d_ddot - x16 - x18;
+   const double par17 = pc[43];
+   const double q2 = state[2];
+   const double x43 = -q2 - x22;
+   dx[6] = par17*x43 - x20;
+   const double par18 = pc[44];
+   dx[7] = Mc_x0_2*hgo_uses_tauhat + Mc_x1_2 + par18*x43 + q2d_ddot - x21 - x23;
    dx[8] = -excess1 + x14 + x25;
-   dx[9] = -excess2 + what1*(ctrl_d2*ctrl_l1*ctrl_m2*sin_qhat2*what2 - what1*x11) + x35 + x37;
+   dx[9] = -excess2 + what1*(par9*sin_qhat2*what2 - what1*x11) + x35 + x37;
    if (out) {
       out[0] = x27;
       out[1] = x39;
@@ -3931,38 +6554,134 @@ void exo2_hgo_do_momentum_lagrangian_x(double t, const double * state, const voi
    }
 }
 
+/* The parameter-only values of exo2_hgo_do_momentum_paper (derive/constants.py), once per parameter
+ * set into c[40], which the closed loop reads as its params. c NULL: the count only. */
+int exo2_hgo_do_momentum_paper_constants(const void * params, double * c)
+{
+   if (!c)
+      return 40;
+   const exo2_params *p = (const exo2_params *)params;
+   const double plant_l1 = p->plant.l[0];
+   c[0] = plant_l1;
+   const double plant_l2 = p->plant.l[1];
+   c[1] = plant_l2;
+   const double ctrl_g = p->ctrl.g;
+   c[2] = ctrl_g;
+   const double hgo_uses_tauhat = p->hgo_uses_tauhat;
+   c[3] = hgo_uses_tauhat;
+   const double kp1 = p->kp[0];
+   c[4] = kp1;
+   const double kd1 = p->kd[0];
+   c[5] = kd1;
+   const double alpha1 = p->alpha[0];
+   c[6] = alpha1;
+   const double tau_load1 = p->tau_load[0];
+   c[7] = tau_load1;
+   const double k11 = p->k[0][0];
+   c[8] = k11;
+   const double k12 = p->k[0][1];
+   c[9] = k12;
+   const double kp2 = p->kp[1];
+   c[10] = kp2;
+   const double kd2 = p->kd[1];
+   c[11] = kd2;
+   const double alpha2 = p->alpha[1];
+   c[12] = alpha2;
+   const double tau_load2 = p->tau_load[1];
+   c[13] = tau_load2;
+   const double k21 = p->k[1][0];
+   c[14] = k21;
+   const double k22 = p->k[1][1];
+   c[15] = k22;
+   const double plant_d2 = p->plant.d[1];
+   const double plant_m2 = p->plant.m[1];
+   const double x0 = plant_d2*plant_m2;
+   const double x1 = plant_l1*x0;
+   c[16] = x1;
+   const double plant_I2 = p->plant.I[1];
+   const double x3 = plant_I2 + plant_m2*(plant_d2*plant_d2);
+   c[17] = x3;
+   const double ctrl_l1 = p->ctrl.l[0];
+   const double ctrl_m2 = p->ctrl.m[1];
+   const double x4 = ctrl_l1*ctrl_m2;
+   c[18] = x4;
+   const double ctrl_d2 = p->ctrl.d[1];
+   const double x5 = ctrl_d2*x4;
+   c[19] = x5;
+   const double ctrl_I2 = p->ctrl.I[1];
+   const double x7 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
+   c[20] = x7;
+   const double plant_g = p->plant.g;
+   const double par0 = plant_g*x0;
+   c[21] = par0;
+   const double par1 = ctrl_d2*ctrl_g*ctrl_m2;
+   c[22] = par1;
+   const double plant_I1 = p->plant.I[0];
+   const double plant_d1 = p->plant.d[0];
+   const double plant_m1 = p->plant.m[0];
+   const double par2 = plant_I1 + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + x3;
+   c[23] = par2;
+   const double M2_2 = x3;
+   c[24] = M2_2;
+   const double ctrl_I1 = p->ctrl.I[0];
+   const double ctrl_d1 = p->ctrl.d[0];
+   const double ctrl_m1 = p->ctrl.m[0];
+   const double par3 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + x7;
+   c[25] = par3;
+   const double Mc2_2 = x7;
+   c[26] = Mc2_2;
+   const double par4 = plant_d2*plant_l1*plant_m2;
+   c[27] = par4;
+   const double par5 = plant_g*plant_m2;
+   c[28] = par5;
+   const double par6 = plant_d1*plant_g*plant_m1;
+   c[29] = par6;
+   const double par7 = ctrl_d2*ctrl_l1*ctrl_m2;
+   c[30] = par7;
+   const double par8 = ctrl_d1*ctrl_m1;
+   c[31] = par8;
+   const double theta1 = p->theta[0];
+   const double par9 = -2*theta1;
+   c[32] = par9;
+   const double par10 = -(theta1*theta1);
+   c[33] = par10;
+   const double theta2 = p->theta[1];
+   const double par11 = -2*theta2;
+   c[34] = par11;
+   const double par12 = -(theta2*theta2);
+   c[35] = par12;
+   c[36] = p->r[0][0];
+   c[37] = p->r[0][1];
+   c[38] = p->r[1][0];
+   c[39] = p->r[1][1];
+   return 40;
+}
+
 /* closed loop, beyond the paper: HGO (27) -> momentum DO -> flatness law
  *   in[10]: q1, q1dot, q2, q2dot, qhat1, what1, qhat2, what2, xi1, xi2
  *   dx[10]: dq1, dq1dot, dq2, dq2dot, dqhat1, dwhat1, dqhat2, dwhat2, dxi1, dxi2
  *   out[12] (optional, NULL: not computed): tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo2_hgo_do_momentum_paper(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
+EXO_HOT void exo2_hgo_do_momentum_paper(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
 {
    (void)t;
-   const exo2_params *p = (const exo2_params *)params;
-   const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
-   const double plant_l1 = p->plant.l[0], plant_l2 = p->plant.l[1];
-   const double plant_d1 = p->plant.d[0], plant_d2 = p->plant.d[1];
-   const double plant_I1 = p->plant.I[0], plant_I2 = p->plant.I[1];
-   const double plant_g = p->plant.g;
-   const double ctrl_m1 = p->ctrl.m[0], ctrl_m2 = p->ctrl.m[1];
-   const double ctrl_l1 = p->ctrl.l[0];
-   const double ctrl_d1 = p->ctrl.d[0], ctrl_d2 = p->ctrl.d[1];
-   const double ctrl_I1 = p->ctrl.I[0], ctrl_I2 = p->ctrl.I[1];
-   const double ctrl_g = p->ctrl.g;
-   const double hgo_uses_tauhat = p->hgo_uses_tauhat;
-   const double kp1 = p->kp[0], kp2 = p->kp[1];
-   const double kd1 = p->kd[0], kd2 = p->kd[1];
-   const double alpha1 = p->alpha[0], alpha2 = p->alpha[1];
-   const double theta1 = p->theta[0], theta2 = p->theta[1];
-   const double tau_load1 = p->tau_load[0], tau_load2 = p->tau_load[1];
-   const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
-   const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3], qhat1 = state[4];
-   const double what1 = state[5], qhat2 = state[6], what2 = state[7], xi1 = state[8], xi2 = state[9];
-   const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3], q1d_ddot = ref[4];
-   const double q2d_ddot = ref[5];
-   const double sin_q1 = trig[0], cos_q1 = trig[1], sin_q2 = trig[2], cos_q2 = trig[3], sin_qhat1 = trig[4];
-   const double cos_qhat1 = trig[5], sin_qhat2 = trig[6], cos_qhat2 = trig[7];
+   const double *pc = (const double *)params;
+   const double q1dot = state[1];
+   dx[0] = q1dot;
+   const double par2 = pc[23], x1 = pc[16];
+   const double cos_q2 = trig[3];
+   const double x2 = cos_q2*x1;
+   const double M1_1 = par2 + 2*x2;
+   const double M_D1 = M1_1;
+   const double M_iD1 = 1.0/M_D1;
+   const double x3 = pc[17];
+   const double M1_2 = x2 + x3;
+   const double M_U2_1 = M1_2;
+   const double M_L2_1 = M_U2_1*M_iD1;
+   const double cos_q1 = trig[1], sin_q1 = trig[0];
+   const double plant_l1 = pc[0], tau_load1 = pc[7];
+   const double x10 = plant_l1*sin_q1;
+   const double k11 = pc[8], k21 = pc[14];
    double q1_del1, q1_del2, q2_del1, q2_del2;
    if (qdel) {
       q1_del1 = qdel[0];
@@ -3970,103 +6689,124 @@ void exo2_hgo_do_momentum_paper(double t, const double * state, const void * par
       q2_del1 = qdel[2];
       q2_del2 = qdel[3];
    } else {
-      q1_del1 = state[0] - p->r[0][0] * state[1];
-      q1_del2 = state[0] - p->r[0][1] * state[1];
-      q2_del1 = state[2] - p->r[1][0] * state[3];
-      q2_del2 = state[2] - p->r[1][1] * state[3];
+      q1_del1 = state[0] - pc[36] * state[1];
+      q1_del2 = state[0] - pc[37] * state[1];
+      q2_del1 = state[2] - pc[38] * state[3];
+      q2_del2 = state[2] - pc[39] * state[3];
    }
-   const double x0 = plant_d2*plant_m2;
-   const double x1 = plant_l1*x0;
-   const double x2 = cos_q2*x1;
-   const double x3 = plant_I2 + plant_m2*(plant_d2*plant_d2);
-   const double x4 = ctrl_l1*ctrl_m2;
-   const double x5 = ctrl_d2*x4;
-   const double x6 = cos_qhat2*x5;
-   const double x7 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
-   const double x8 = sin_q2*x1;
-   const double x10 = plant_l1*sin_q1;
-   const double x11 = sin_qhat2*x5;
-   const double x12 = ctrl_g*sin_qhat1;
    const double x16 = k11*q1_del1 + k21*q2_del1;
+   const double k12 = pc[9], k22 = pc[15];
    const double x17 = k12*q1_del2 + k22*q2_del2;
-   const double x21 = -what1;
-   const double x22 = kd1*(-q1d_dot - x21);
-   const double x23 = -qhat1;
-   const double x24 = kp1*(-q1d - x23);
-   const double x25 = q1d_ddot - x22 - x24;
-   const double x26 = -what2;
-   const double x27 = kd2*(-q2d_dot - x26);
-   const double x28 = -qhat2;
-   const double x29 = kp2*(-q2d - x28);
-   const double x30 = q2d_ddot - x27 - x29;
-   const double x38 = -q1 - x23;
-   const double x39 = -q2 - x28;
+   const double plant_l2 = pc[1];
+   const double sin_q2 = trig[2];
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-   const double x9 = plant_g*sin_q1_m_q2*x0;
    const double x18 = plant_l2*sin_q1_m_q2;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double x15 = cos_q1_m_q2*plant_l2;
    const double x19 = dist_on*(tau_load1 + x16*(cos_q1*plant_l1 + x15) + x17*(x10 + x18));
-   const double x35 = dist_on*(tau_load2 - x15*x16 - x17*x18);
+   const double par4 = pc[27];
+   const double q2dot = state[3];
+   const double x8 = sin_q2*x1;
+   const double c_1 = par4*sin_q2*(q2dot*q2dot) - 2*q1dot*q2dot*x8;
+   const double par5 = pc[28], par6 = pc[29], par0 = pc[21];
+   const double x9 = par0*sin_q1_m_q2;
+   const double G_1 = par5*x10 + par6*sin_q1 + x9;
+   const double par8 = pc[31], x4 = pc[18], ctrl_g = pc[2];
+   const double sin_qhat1 = trig[4];
+   const double x12 = ctrl_g*sin_qhat1;
+   const double par1 = pc[22];
+   const double cos_qhat1 = trig[5], cos_qhat2 = trig[7], sin_qhat2 = trig[6];
    const double sin_qhat1_m_qhat2 = -cos_qhat1*sin_qhat2 + cos_qhat2*sin_qhat1;
-   const double x13 = ctrl_d2*ctrl_g*ctrl_m2*sin_qhat1_m_qhat2;
-   const double M1_1 = plant_I1 + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + 2*x2 + x3;
-   const double M1_2 = x2 + x3;
-   const double M2_2 = x3;
-   const double Mc1_1 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + 2*x6 + x7;
+   const double x13 = par1*sin_qhat1_m_qhat2;
+   const double Gc_1 = par8*x12 + x12*x4 + x13;
+   const double q1d_ddot = ref[4], q1d_dot = ref[2];
+   const double kd1 = pc[5];
+   const double what1 = state[5];
+   const double x21 = -what1;
+   const double x22 = kd1*(-q1d_dot - x21);
+   const double kp1 = pc[4];
+   const double q1d = ref[0];
+   const double qhat1 = state[4];
+   const double x23 = -qhat1;
+   const double x24 = kp1*(-q1d - x23);
+   const double x25 = q1d_ddot - x22 - x24;
+   const double q2d_ddot = ref[5], q2d_dot = ref[3];
+   const double kd2 = pc[11];
+   const double what2 = state[7];
+   const double x26 = -what2;
+   const double x27 = kd2*(-q2d_dot - x26);
+   const double kp2 = pc[10];
+   const double q2d = ref[1];
+   const double qhat2 = state[6];
+   const double x28 = -qhat2;
+   const double x29 = kp2*(-q2d - x28);
+   const double x30 = q2d_ddot - x27 - x29;
+   const double par3 = pc[25], x5 = pc[19];
+   const double x6 = cos_qhat2*x5;
+   const double Mc1_1 = par3 + 2*x6;
+   const double x7 = pc[20];
    const double Mc1_2 = x6 + x7;
+   const double par7 = pc[30];
+   const double x11 = sin_qhat2*x5;
+   const double cc_1 = par7*sin_qhat2*(what2*what2) - 2*what1*what2*x11;
+   const double alpha1 = pc[6];
+   const double xi1 = state[8];
    const double x14 = alpha1*(Mc1_1*what1 + Mc1_2*what2 - xi1);
-   const double Mc2_2 = x7;
-   const double x33 = alpha2*(Mc1_2*what1 + Mc2_2*what2 - xi2);
-   const double c_1 = plant_d2*plant_l1*plant_m2*sin_q2*(q2dot*q2dot) - 2*q1dot*q2dot*x8;
+   const double r_do1 = x14;
+   const double x20 = -r_do1;
+   const double x31 = Mc1_1*x25 + Mc1_2*x30 + cc_1 + x20;
+   const double x32 = Gc_1 + x31;
+   const double M_y0_1 = -G_1 - c_1 + x19 + x32;
+   const double M2_2 = pc[24];
+   const double M_D2 = M2_2 - M_L2_1*M_U2_1;
+   const double M_iD2 = 1.0/M_D2;
+   const double tau_load2 = pc[13];
+   const double x35 = dist_on*(tau_load2 - x15*x16 - x17*x18);
    const double c_2 = x8*(q1dot*q1dot);
-   const double G_1 = plant_d1*plant_g*plant_m1*sin_q1 + plant_g*plant_m2*x10 + x9;
    const double G_2 = x9;
-   const double cc_1 = ctrl_d2*ctrl_l1*ctrl_m2*sin_qhat2*(what2*what2) - 2*what1*what2*x11;
-   const double cc_2 = x11*(what1*what1);
-   const double Gc_1 = ctrl_d1*ctrl_m1*x12 + x12*x4 + x13;
    const double Gc_2 = x13;
+   const double Mc2_2 = pc[26];
+   const double cc_2 = x11*(what1*what1);
+   const double alpha2 = pc[12];
+   const double xi2 = state[9];
+   const double x33 = alpha2*(Mc1_2*what1 + Mc2_2*what2 - xi2);
+   const double r_do2 = x33;
+   const double x34 = -r_do2;
+   const double x36 = Mc1_2*x25 + Mc2_2*x30 + cc_2 + x34;
+   const double x37 = Gc_2 + x36;
+   const double M_y0_2 = -G_2 - M_L2_1*M_y0_1 - c_2 + x35 + x37;
+   const double M_x0_2 = M_iD2*M_y0_2;
+   const double M_x0_1 = -M_L2_1*M_x0_2 + M_iD1*M_y0_1;
+   dx[1] = M_x0_1;
+   dx[2] = q2dot;
+   dx[3] = M_x0_2;
+   const double par9 = pc[32];
+   const double q1 = state[0];
+   const double x38 = -q1 - x23;
+   dx[4] = par9*x38 - x21;
+   const double hgo_uses_tauhat = pc[3], par10 = pc[33];
    const double Mc_D1 = Mc1_1;
    const double Mc_iD1 = 1.0/Mc_D1;
    const double Mc_U2_1 = Mc1_2;
    const double Mc_L2_1 = Mc_U2_1*Mc_iD1;
    const double Mc_D2 = Mc2_2 - Mc_L2_1*Mc_U2_1;
    const double Mc_iD2 = 1.0/Mc_D2;
-   const double M_D1 = M1_1;
-   const double M_iD1 = 1.0/M_D1;
-   const double M_U2_1 = M1_2;
-   const double M_L2_1 = M_U2_1*M_iD1;
-   const double M_D2 = M2_2 - M_L2_1*M_U2_1;
-   const double M_iD2 = 1.0/M_D2;
-   const double r_do1 = x14;
-   const double x20 = -r_do1;
-   const double x31 = Mc1_1*x25 + Mc1_2*x30 + cc_1 + x20;
-   const double x32 = Gc_1 + x31;
-   const double M_y0_1 = -G_1 - c_1 + x19 + x32;
-   const double Mc_y1_1 = x20;
-   const double r_do2 = x33;
-   const double x34 = -r_do2;
-   const double x36 = Mc1_2*x25 + Mc2_2*x30 + cc_2 + x34;
-   const double x37 = Gc_2 + x36;
    const double Mc_y0_2 = -Mc_L2_1*r_do1 - x34;
    const double Mc_x0_2 = Mc_iD2*Mc_y0_2;
    const double Mc_x0_1 = -Mc_L2_1*Mc_x0_2 + Mc_iD1*r_do1;
-   const double M_y0_2 = -G_2 - M_L2_1*M_y0_1 - c_2 + x35 + x37;
-   const double M_x0_2 = M_iD2*M_y0_2;
-   const double M_x0_1 = -M_L2_1*M_x0_2 + M_iD1*M_y0_1;
+   const double Mc_y1_1 = x20;
    const double Mc_y1_2 = -Mc_L2_1*Mc_y1_1 - r_do2;
    const double Mc_x1_2 = Mc_iD2*Mc_y1_2;
    const double Mc_x1_1 = -Mc_L2_1*Mc_x1_2 + Mc_iD1*Mc_y1_1;
-   dx[0] = q1dot;
-   dx[1] = M_x0_1;
-   dx[2] = q2dot;
-   dx[3] = M_x0_2;
-   dx[4] = -2*theta1*x38 - x21;
-   dx[5] = Mc_x0_1*hgo_uses_tauhat + Mc_x1_1 + q1d_ddot - x22 - x24 - x38*theta1*theta1;
-   dx[6] = -2*theta2*x39 - x26;
-   dx[7] = Mc_x0_2*hgo_uses_tauhat + Mc_x1_2 + q2d_ddot - x27 - x29 - x39*theta2*theta2;
+   dx[5] = Mc_x0_1*hgo_uses_tauhat + Mc_x1_1 + par10*x38 + q1d_ddot - x22 - x24;
+   const double par11 = pc[34];
+   const double q2 = state[2];
+   const double x39 = -q2 - x28;
+   dx[6] = par11*x39 - x26;
+   const double par12 = pc[35];
+   dx[7] = Mc_x0_2*hgo_uses_tauhat + Mc_x1_2 + par12*x39 + q2d_ddot - x27 - x29;
    dx[8] = x14 + x31;
-   dx[9] = what1*(ctrl_d2*ctrl_l1*ctrl_m2*sin_qhat2*what2 - what1*x11) + x33 + x36;
+   dx[9] = what1*(par7*sin_qhat2*what2 - what1*x11) + x33 + x36;
    if (out) {
       out[0] = x32;
       out[1] = x37;
@@ -4083,42 +6823,155 @@ void exo2_hgo_do_momentum_paper(double t, const double * state, const void * par
    }
 }
 
+/* The parameter-only values of exo2_hgo_do_momentum_paper_x (derive/constants.py), once per parameter
+ * set into c[49], which the closed loop reads as its params. c NULL: the count only. */
+int exo2_hgo_do_momentum_paper_x_constants(const void * params, double * c)
+{
+   if (!c)
+      return 49;
+   const exo2_params *p = (const exo2_params *)params;
+   const double plant_l1 = p->plant.l[0];
+   c[0] = plant_l1;
+   const double plant_l2 = p->plant.l[1];
+   c[1] = plant_l2;
+   const double ctrl_g = p->ctrl.g;
+   c[2] = ctrl_g;
+   const double hgo_uses_tauhat = p->hgo_uses_tauhat;
+   c[3] = hgo_uses_tauhat;
+   const double kp1 = p->kp[0];
+   c[4] = kp1;
+   const double kd1 = p->kd[0];
+   c[5] = kd1;
+   const double alpha1 = p->alpha[0];
+   c[6] = alpha1;
+   const double tau_load1 = p->tau_load[0];
+   c[7] = tau_load1;
+   const double friction_fc1 = p->friction_fc[0];
+   c[8] = friction_fc1;
+   const double tau_max1 = p->tau_max[0];
+   c[9] = tau_max1;
+   const double k11 = p->k[0][0];
+   c[10] = k11;
+   const double k12 = p->k[0][1];
+   c[11] = k12;
+   const double kp2 = p->kp[1];
+   c[12] = kp2;
+   const double kd2 = p->kd[1];
+   c[13] = kd2;
+   const double alpha2 = p->alpha[1];
+   c[14] = alpha2;
+   const double tau_load2 = p->tau_load[1];
+   c[15] = tau_load2;
+   const double friction_fc2 = p->friction_fc[1];
+   c[16] = friction_fc2;
+   const double tau_max2 = p->tau_max[1];
+   c[17] = tau_max2;
+   const double k21 = p->k[1][0];
+   c[18] = k21;
+   const double k22 = p->k[1][1];
+   c[19] = k22;
+   const double plant_d2 = p->plant.d[1];
+   const double plant_m2 = p->plant.m[1];
+   const double x0 = plant_d2*plant_m2;
+   const double x1 = plant_l1*x0;
+   c[20] = x1;
+   const double plant_I2 = p->plant.I[1];
+   const double x3 = plant_I2 + plant_m2*(plant_d2*plant_d2);
+   c[21] = x3;
+   const double ctrl_l1 = p->ctrl.l[0];
+   const double ctrl_m2 = p->ctrl.m[1];
+   const double x4 = ctrl_l1*ctrl_m2;
+   c[22] = x4;
+   const double ctrl_d2 = p->ctrl.d[1];
+   const double x5 = ctrl_d2*x4;
+   c[23] = x5;
+   const double ctrl_I2 = p->ctrl.I[1];
+   const double x7 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
+   c[24] = x7;
+   const double friction_eps = p->friction_eps;
+   const double x29 = 1.0/friction_eps;
+   c[25] = x29;
+   const double plant_g = p->plant.g;
+   const double par0 = plant_g*x0;
+   c[26] = par0;
+   const double par1 = ctrl_d2*ctrl_g*ctrl_m2;
+   c[27] = par1;
+   const double plant_I1 = p->plant.I[0];
+   const double plant_d1 = p->plant.d[0];
+   const double plant_m1 = p->plant.m[0];
+   const double par2 = plant_I1 + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + x3;
+   c[28] = par2;
+   const double M2_2 = x3;
+   c[29] = M2_2;
+   const double ctrl_I1 = p->ctrl.I[0];
+   const double ctrl_d1 = p->ctrl.d[0];
+   const double ctrl_m1 = p->ctrl.m[0];
+   const double par3 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + x7;
+   c[30] = par3;
+   const double Mc2_2 = x7;
+   c[31] = Mc2_2;
+   const double par4 = plant_d2*plant_l1*plant_m2;
+   c[32] = par4;
+   const double par5 = plant_g*plant_m2;
+   c[33] = par5;
+   const double par6 = plant_d1*plant_g*plant_m1;
+   c[34] = par6;
+   const double par7 = ctrl_d2*ctrl_l1*ctrl_m2;
+   c[35] = par7;
+   const double par8 = ctrl_d1*ctrl_m1;
+   c[36] = par8;
+   const double par9 = -tau_max1;
+   c[37] = par9;
+   const double friction_b1 = p->friction_b[0];
+   const double par10 = -friction_b1;
+   c[38] = par10;
+   const double par11 = -tau_max2;
+   c[39] = par11;
+   const double friction_b2 = p->friction_b[1];
+   const double par12 = -friction_b2;
+   c[40] = par12;
+   const double theta1 = p->theta[0];
+   const double par13 = -2*theta1;
+   c[41] = par13;
+   const double par14 = -(theta1*theta1);
+   c[42] = par14;
+   const double theta2 = p->theta[1];
+   const double par15 = -2*theta2;
+   c[43] = par15;
+   const double par16 = -(theta2*theta2);
+   c[44] = par16;
+   c[45] = p->r[0][0];
+   c[46] = p->r[0][1];
+   c[47] = p->r[1][0];
+   c[48] = p->r[1][1];
+   return 49;
+}
+
 /* closed loop, with plant friction and actuator limit, beyond the paper: HGO (27) -> momentum DO -> flatness law
  *   in[10]: q1, q1dot, q2, q2dot, qhat1, what1, qhat2, what2, xi1, xi2
  *   dx[10]: dq1, dq1dot, dq2, dq2dot, dqhat1, dwhat1, dqhat2, dwhat2, dxi1, dxi2
  *   out[12] (optional, NULL: not computed): tau1, tau2, tau_d1, tau_d2, tauhat1, tauhat2, tauhat_d1, tauhat_d2, q1d, q1d_dot, q2d, q2d_dot
  */
-void exo2_hgo_do_momentum_paper_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
+EXO_HOT void exo2_hgo_do_momentum_paper_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out)
 {
    (void)t;
-   const exo2_params *p = (const exo2_params *)params;
-   const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
-   const double plant_l1 = p->plant.l[0], plant_l2 = p->plant.l[1];
-   const double plant_d1 = p->plant.d[0], plant_d2 = p->plant.d[1];
-   const double plant_I1 = p->plant.I[0], plant_I2 = p->plant.I[1];
-   const double plant_g = p->plant.g;
-   const double ctrl_m1 = p->ctrl.m[0], ctrl_m2 = p->ctrl.m[1];
-   const double ctrl_l1 = p->ctrl.l[0];
-   const double ctrl_d1 = p->ctrl.d[0], ctrl_d2 = p->ctrl.d[1];
-   const double ctrl_I1 = p->ctrl.I[0], ctrl_I2 = p->ctrl.I[1];
-   const double ctrl_g = p->ctrl.g;
-   const double hgo_uses_tauhat = p->hgo_uses_tauhat;
-   const double friction_eps = p->friction_eps;
-   const double kp1 = p->kp[0], kp2 = p->kp[1];
-   const double kd1 = p->kd[0], kd2 = p->kd[1];
-   const double alpha1 = p->alpha[0], alpha2 = p->alpha[1];
-   const double theta1 = p->theta[0], theta2 = p->theta[1];
-   const double tau_load1 = p->tau_load[0], tau_load2 = p->tau_load[1];
-   const double friction_b1 = p->friction_b[0], friction_b2 = p->friction_b[1];
-   const double friction_fc1 = p->friction_fc[0], friction_fc2 = p->friction_fc[1];
-   const double tau_max1 = p->tau_max[0], tau_max2 = p->tau_max[1];
-   const double k11 = p->k[0][0], k12 = p->k[0][1], k21 = p->k[1][0], k22 = p->k[1][1];
-   const double q1 = state[0], q1dot = state[1], q2 = state[2], q2dot = state[3], qhat1 = state[4];
-   const double what1 = state[5], qhat2 = state[6], what2 = state[7], xi1 = state[8], xi2 = state[9];
-   const double q1d = ref[0], q2d = ref[1], q1d_dot = ref[2], q2d_dot = ref[3], q1d_ddot = ref[4];
-   const double q2d_ddot = ref[5];
-   const double sin_q1 = trig[0], cos_q1 = trig[1], sin_q2 = trig[2], cos_q2 = trig[3], sin_qhat1 = trig[4];
-   const double cos_qhat1 = trig[5], sin_qhat2 = trig[6], cos_qhat2 = trig[7];
+   const double *pc = (const double *)params;
+   const double q1dot = state[1];
+   dx[0] = q1dot;
+   const double par2 = pc[28], x1 = pc[20];
+   const double cos_q2 = trig[3];
+   const double x2 = cos_q2*x1;
+   const double M1_1 = par2 + 2*x2;
+   const double M_D1 = M1_1;
+   const double M_iD1 = 1.0/M_D1;
+   const double x3 = pc[21];
+   const double M1_2 = x2 + x3;
+   const double M_U2_1 = M1_2;
+   const double M_L2_1 = M_U2_1*M_iD1;
+   const double friction_fc1 = pc[8], par10 = pc[38], x29 = pc[25], plant_l1 = pc[0], tau_load1 = pc[7];
+   const double cos_q1 = trig[1], sin_q1 = trig[0];
+   const double x10 = plant_l1*sin_q1;
+   const double k11 = pc[10], k21 = pc[18];
    double q1_del1, q1_del2, q2_del1, q2_del2;
    if (qdel) {
       q1_del1 = qdel[0];
@@ -4126,99 +6979,101 @@ void exo2_hgo_do_momentum_paper_x(double t, const double * state, const void * p
       q2_del1 = qdel[2];
       q2_del2 = qdel[3];
    } else {
-      q1_del1 = state[0] - p->r[0][0] * state[1];
-      q1_del2 = state[0] - p->r[0][1] * state[1];
-      q2_del1 = state[2] - p->r[1][0] * state[3];
-      q2_del2 = state[2] - p->r[1][1] * state[3];
+      q1_del1 = state[0] - pc[45] * state[1];
+      q1_del2 = state[0] - pc[46] * state[1];
+      q2_del1 = state[2] - pc[47] * state[3];
+      q2_del2 = state[2] - pc[48] * state[3];
    }
-   const double x0 = plant_d2*plant_m2;
-   const double x1 = plant_l1*x0;
-   const double x2 = cos_q2*x1;
-   const double x3 = plant_I2 + plant_m2*(plant_d2*plant_d2);
-   const double x4 = ctrl_l1*ctrl_m2;
-   const double x5 = ctrl_d2*x4;
-   const double x6 = cos_qhat2*x5;
-   const double x7 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
-   const double x8 = sin_q2*x1;
-   const double x10 = plant_l1*sin_q1;
-   const double x11 = sin_qhat2*x5;
-   const double x12 = ctrl_g*sin_qhat1;
-   const double x15 = -what1;
-   const double x16 = kd1*(-q1d_dot - x15);
-   const double x17 = -qhat1;
-   const double x18 = kp1*(-q1d - x17);
-   const double x19 = q1d_ddot - x16 - x18;
-   const double x20 = -what2;
-   const double x21 = kd2*(-q2d_dot - x20);
-   const double x22 = -qhat2;
-   const double x23 = kp2*(-q2d - x22);
-   const double x24 = q2d_ddot - x21 - x23;
-   const double x29 = 1.0/friction_eps;
    const double x31 = k11*q1_del1 + k21*q2_del1;
+   const double k12 = pc[11], k22 = pc[19];
    const double x32 = k12*q1_del2 + k22*q2_del2;
-   const double x42 = -q1 - x17;
-   const double x43 = -q2 - x22;
+   const double plant_l2 = pc[1];
+   const double sin_q2 = trig[2];
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-   const double x9 = plant_g*sin_q1_m_q2*x0;
    const double x33 = plant_l2*sin_q1_m_q2;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double x30 = cos_q1_m_q2*plant_l2;
    const double x34 = tau_load1 + x31*(cos_q1*plant_l1 + x30) + x32*(x10 + x33);
-   const double x41 = tau_load2 - x30*x31 - x32*x33;
+   const double par4 = pc[32];
+   const double q2dot = state[3];
+   const double x8 = sin_q2*x1;
+   const double c_1 = par4*sin_q2*(q2dot*q2dot) - 2*q1dot*q2dot*x8;
+   const double par5 = pc[33], par6 = pc[34], par0 = pc[26];
+   const double x9 = par0*sin_q1_m_q2;
+   const double G_1 = par5*x10 + par6*sin_q1 + x9;
+   const double par9 = pc[37], tau_max1 = pc[9], par8 = pc[36], x4 = pc[22], ctrl_g = pc[2];
+   const double sin_qhat1 = trig[4];
+   const double x12 = ctrl_g*sin_qhat1;
+   const double par1 = pc[27];
+   const double cos_qhat1 = trig[5], cos_qhat2 = trig[7], sin_qhat2 = trig[6];
    const double sin_qhat1_m_qhat2 = -cos_qhat1*sin_qhat2 + cos_qhat2*sin_qhat1;
-   const double x13 = ctrl_d2*ctrl_g*ctrl_m2*sin_qhat1_m_qhat2;
-   const double M1_1 = plant_I1 + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + 2*x2 + x3;
-   const double M1_2 = x2 + x3;
-   const double M2_2 = x3;
-   const double Mc1_1 = ctrl_I1 + ctrl_m1*(ctrl_d1*ctrl_d1) + ctrl_m2*(ctrl_l1*ctrl_l1) + 2*x6 + x7;
+   const double x13 = par1*sin_qhat1_m_qhat2;
+   const double Gc_1 = par8*x12 + x12*x4 + x13;
+   const double q1d_ddot = ref[4], q1d_dot = ref[2];
+   const double kd1 = pc[5];
+   const double what1 = state[5];
+   const double x15 = -what1;
+   const double x16 = kd1*(-q1d_dot - x15);
+   const double kp1 = pc[4];
+   const double q1d = ref[0];
+   const double qhat1 = state[4];
+   const double x17 = -qhat1;
+   const double x18 = kp1*(-q1d - x17);
+   const double x19 = q1d_ddot - x16 - x18;
+   const double q2d_ddot = ref[5], q2d_dot = ref[3];
+   const double kd2 = pc[13];
+   const double what2 = state[7];
+   const double x20 = -what2;
+   const double x21 = kd2*(-q2d_dot - x20);
+   const double kp2 = pc[12];
+   const double q2d = ref[1];
+   const double qhat2 = state[6];
+   const double x22 = -qhat2;
+   const double x23 = kp2*(-q2d - x22);
+   const double x24 = q2d_ddot - x21 - x23;
+   const double par3 = pc[30], x5 = pc[23];
+   const double x6 = cos_qhat2*x5;
+   const double Mc1_1 = par3 + 2*x6;
+   const double x7 = pc[24];
    const double Mc1_2 = x6 + x7;
+   const double par7 = pc[35];
+   const double x11 = sin_qhat2*x5;
+   const double cc_1 = par7*sin_qhat2*(what2*what2) - 2*what1*what2*x11;
+   const double alpha1 = pc[6];
+   const double xi1 = state[8];
    const double x14 = alpha1*(Mc1_1*what1 + Mc1_2*what2 - xi1);
-   const double Mc2_2 = x7;
-   const double x35 = alpha2*(Mc1_2*what1 + Mc2_2*what2 - xi2);
-   const double c_1 = plant_d2*plant_l1*plant_m2*sin_q2*(q2dot*q2dot) - 2*q1dot*q2dot*x8;
-   const double c_2 = x8*(q1dot*q1dot);
-   const double G_1 = plant_d1*plant_g*plant_m1*sin_q1 + plant_g*plant_m2*x10 + x9;
-   const double G_2 = x9;
-   const double cc_1 = ctrl_d2*ctrl_l1*ctrl_m2*sin_qhat2*(what2*what2) - 2*what1*what2*x11;
-   const double cc_2 = x11*(what1*what1);
-   const double Gc_1 = ctrl_d1*ctrl_m1*x12 + x12*x4 + x13;
-   const double Gc_2 = x13;
-   const double Mc_D1 = Mc1_1;
-   const double Mc_iD1 = 1.0/Mc_D1;
-   const double Mc_U2_1 = Mc1_2;
-   const double Mc_L2_1 = Mc_U2_1*Mc_iD1;
-   const double Mc_D2 = Mc2_2 - Mc_L2_1*Mc_U2_1;
-   const double Mc_iD2 = 1.0/Mc_D2;
-   const double M_D1 = M1_1;
-   const double M_iD1 = 1.0/M_D1;
-   const double M_U2_1 = M1_2;
-   const double M_L2_1 = M_U2_1*M_iD1;
-   const double M_D2 = M2_2 - M_L2_1*M_U2_1;
-   const double M_iD2 = 1.0/M_D2;
    const double r_do1 = x14;
    const double x25 = Mc1_1*x19 + Mc1_2*x24 + cc_1 - r_do1;
    const double x26 = Gc_1 + x25;
-   const double x27 = fmin(fmax(x26, -tau_max1), tau_max1);
+   const double x27 = fmin(fmax(x26, par9), tau_max1);
    const double x28 = -x27;
-   const double excess1 = x26 + x28;
-   const double M_y0_1 = -G_1 - c_1 + dist_on*x34 - friction_b1*q1dot - x28 - ((friction_fc1 == 0) ? (
+   const double M_y0_1 = -G_1 - c_1 + dist_on*x34 + par10*q1dot - x28 - ((friction_fc1 == 0) ? (
       0
    )
    : (
       friction_fc1*tanh(q1dot*x29)
    ));
-   const double Mc_y1_1 = -excess1 - r_do1;
+   const double M2_2 = pc[29];
+   const double M_D2 = M2_2 - M_L2_1*M_U2_1;
+   const double M_iD2 = 1.0/M_D2;
+   const double friction_fc2 = pc[16], par12 = pc[40], tau_load2 = pc[15];
+   const double x41 = tau_load2 - x30*x31 - x32*x33;
+   const double c_2 = x8*(q1dot*q1dot);
+   const double G_2 = x9;
+   const double par11 = pc[39], tau_max2 = pc[17];
+   const double Gc_2 = x13;
+   const double Mc2_2 = pc[31];
+   const double cc_2 = x11*(what1*what1);
+   const double alpha2 = pc[14];
+   const double xi2 = state[9];
+   const double x35 = alpha2*(Mc1_2*what1 + Mc2_2*what2 - xi2);
    const double r_do2 = x35;
    const double x36 = -r_do2;
    const double x37 = Mc1_2*x19 + Mc2_2*x24 + cc_2 + x36;
    const double x38 = Gc_2 + x37;
-   const double x39 = fmin(fmax(x38, -tau_max2), tau_max2);
+   const double x39 = fmin(fmax(x38, par11), tau_max2);
    const double x40 = -x39;
-   const double Mc_y0_2 = -Mc_L2_1*r_do1 - x36;
-   const double Mc_x0_2 = Mc_iD2*Mc_y0_2;
-   const double Mc_x0_1 = -Mc_L2_1*Mc_x0_2 + Mc_iD1*r_do1;
-   const double excess2 = x38 + x40;
-   const double M_y0_2 = -G_2 - M_L2_1*M_y0_1 - c_2 + dist_on*x41 - friction_b2*q2dot - x40 - ((friction_fc2 == 0) ? (
+   const double M_y0_2 = -G_2 - M_L2_1*M_y0_1 - c_2 + dist_on*x41 + par12*q2dot - x40 - ((friction_fc2 == 0) ? (
       0
    )
    : (
@@ -4226,19 +7081,38 @@ void exo2_hgo_do_momentum_paper_x(double t, const double * state, const void * p
    ));
    const double M_x0_2 = M_iD2*M_y0_2;
    const double M_x0_1 = -M_L2_1*M_x0_2 + M_iD1*M_y0_1;
-   const double Mc_y1_2 = -Mc_L2_1*Mc_y1_1 - excess2 - r_do2;
-   const double Mc_x1_2 = Mc_iD2*Mc_y1_2;
-   const double Mc_x1_1 = -Mc_L2_1*Mc_x1_2 + Mc_iD1*Mc_y1_1;
-   dx[0] = q1dot;
    dx[1] = M_x0_1;
    dx[2] = q2dot;
    dx[3] = M_x0_2;
-   dx[4] = -2*theta1*x42 - x15;
-   dx[5] = Mc_x0_1*hgo_uses_tauhat + Mc_x1_1 + q1d_ddot - x16 - x18 - x42*theta1*theta1;
-   dx[6] = -2*theta2*x43 - x20;
-   dx[7] = Mc_x0_2*hgo_uses_tauhat + Mc_x1_2 + q2d_ddot - x21 - x23 - x43*theta2*theta2;
+   const double par13 = pc[41];
+   const double q1 = state[0];
+   const double x42 = -q1 - x17;
+   dx[4] = par13*x42 - x15;
+   const double hgo_uses_tauhat = pc[3], par14 = pc[42];
+   const double Mc_D1 = Mc1_1;
+   const double Mc_iD1 = 1.0/Mc_D1;
+   const double Mc_U2_1 = Mc1_2;
+   const double Mc_L2_1 = Mc_U2_1*Mc_iD1;
+   const double Mc_D2 = Mc2_2 - Mc_L2_1*Mc_U2_1;
+   const double Mc_iD2 = 1.0/Mc_D2;
+   const double Mc_y0_2 = -Mc_L2_1*r_do1 - x36;
+   const double Mc_x0_2 = Mc_iD2*Mc_y0_2;
+   const double Mc_x0_1 = -Mc_L2_1*Mc_x0_2 + Mc_iD1*r_do1;
+   const double excess1 = x26 + x28;
+   const double Mc_y1_1 = -excess1 - r_do1;
+   const double excess2 = x38 + x40;
+   const double Mc_y1_2 = -Mc_L2_1*Mc_y1_1 - excess2 - r_do2;
+   const double Mc_x1_2 = Mc_iD2*Mc_y1_2;
+   const double Mc_x1_1 = -Mc_L2_1*Mc_x1_2 + Mc_iD1*Mc_y1_1;
+   dx[5] = Mc_x0_1*hgo_uses_tauhat + Mc_x1_1 + par14*x42 + q1d_ddot - x16 - x18;
+   const double par15 = pc[43];
+   const double q2 = state[2];
+   const double x43 = -q2 - x22;
+   dx[6] = par15*x43 - x20;
+   const double par16 = pc[44];
+   dx[7] = Mc_x0_2*hgo_uses_tauhat + Mc_x1_2 + par16*x43 + q2d_ddot - x21 - x23;
    dx[8] = -excess1 + x14 + x25;
-   dx[9] = -excess2 + what1*(ctrl_d2*ctrl_l1*ctrl_m2*sin_qhat2*what2 - what1*x11) + x35 + x37;
+   dx[9] = -excess2 + what1*(par7*sin_qhat2*what2 - what1*x11) + x35 + x37;
    if (out) {
       out[0] = x27;
       out[1] = x39;

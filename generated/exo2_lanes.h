@@ -14,7 +14,7 @@
 #define EXO_LANES 8
 #endif
 
-/* Operations after CSE per kernel (M x = b by LDL^T: ops of qddot + hgo_do after CSE adjugate 252, LDL^T 250):
+/* Operations after CSE per kernel (M x = b by LDL^T: ops of qddot + hgo_do after CSE adjugate 207, LDL^T 205):
  *   exo2_lanes_nominal_lagrangian: 149 ops, 0 sin/cos
  *   exo2_lanes_nominal_lagrangian_x: 170 ops, 0 sin/cos
  *   exo2_lanes_nominal_paper: 145 ops, 0 sin/cos

@@ -9,7 +9,13 @@
 
 #include "exo3_params.h"
 
-/* Operations after CSE per kernel (M x = b by LDL^T: ops of qddot + hgo_do after CSE adjugate 686, LDL^T 646):
+/* EXO_HOT marks the closed loops. Empty by default (plain C99); exogen._native's build defines it
+ * as GCC's target_clones, one copy per x86-64 level, the CPU's picked at load. */
+#ifndef EXO_HOT
+#define EXO_HOT
+#endif
+
+/* Operations after CSE per kernel (M x = b by LDL^T: ops of qddot + hgo_do after CSE adjugate 601, LDL^T 561):
  *   exo3_lagrangian_M: 47 ops, 4 sin/cos
  *   exo3_lagrangian_c: 73 ops, 4 sin/cos
  *   exo3_lagrangian_G: 21 ops, 3 sin/cos
@@ -19,20 +25,20 @@
  *   exo3_lagrangian_linearize: 513 ops, 6 sin/cos
  *   exo3_lagrangian_tau_d_jacobian: 127 ops, 6 sin/cos
  *   exo3_lagrangian_momentum_jacobian: 184 ops, 6 sin/cos
- *   exo3_passive_lagrangian: 213 ops (+3 with out), 0 sin/cos
- *   exo3_passive_lagrangian_x: 235 ops (+3 with out), 0 sin/cos
- *   exo3_driven_lagrangian: 216 ops (+3 with out), 0 sin/cos
- *   exo3_driven_lagrangian_x: 247 ops (+3 with out), 0 sin/cos
- *   exo3_nominal_lagrangian: 372 ops, 0 sin/cos
- *   exo3_nominal_lagrangian_x: 403 ops (+3 with out), 0 sin/cos
- *   exo3_do_full_state_lagrangian: 393 ops (+15 with out), 0 sin/cos
- *   exo3_do_full_state_lagrangian_x: 468 ops (+18 with out), 0 sin/cos
- *   exo3_hgo_do_lagrangian: 464 ops (+15 with out), 0 sin/cos
- *   exo3_hgo_do_lagrangian_x: 556 ops (+18 with out), 0 sin/cos
- *   exo3_do_full_state_momentum_lagrangian: 444 ops (+31 with out), 0 sin/cos
- *   exo3_do_full_state_momentum_lagrangian_x: 484 ops (+34 with out), 0 sin/cos
- *   exo3_hgo_do_momentum_lagrangian: 566 ops, 0 sin/cos
- *   exo3_hgo_do_momentum_lagrangian_x: 609 ops (+3 with out), 0 sin/cos
+ *   exo3_passive_lagrangian: 175 ops (+3 with out), 0 sin/cos; 35 constants (37 ops per parameter set)
+ *   exo3_passive_lagrangian_x: 196 ops (+3 with out), 0 sin/cos; 42 constants (41 ops per parameter set)
+ *   exo3_driven_lagrangian: 178 ops (+3 with out), 0 sin/cos; 35 constants (37 ops per parameter set)
+ *   exo3_driven_lagrangian_x: 205 ops (+3 with out), 0 sin/cos; 48 constants (44 ops per parameter set)
+ *   exo3_nominal_lagrangian: 299 ops, 0 sin/cos; 60 constants (77 ops per parameter set)
+ *   exo3_nominal_lagrangian_x: 326 ops (+3 with out), 0 sin/cos; 73 constants (84 ops per parameter set)
+ *   exo3_do_full_state_lagrangian: 317 ops (+15 with out), 0 sin/cos; 66 constants (80 ops per parameter set)
+ *   exo3_do_full_state_lagrangian_x: 388 ops (+18 with out), 0 sin/cos; 79 constants (81 ops per parameter set)
+ *   exo3_hgo_do_lagrangian: 379 ops (+15 with out), 0 sin/cos; 73 constants (86 ops per parameter set)
+ *   exo3_hgo_do_lagrangian_x: 467 ops (+18 with out), 0 sin/cos; 86 constants (93 ops per parameter set)
+ *   exo3_do_full_state_momentum_lagrangian: 371 ops (+31 with out), 0 sin/cos; 61 constants (75 ops per parameter set)
+ *   exo3_do_full_state_momentum_lagrangian_x: 407 ops (+34 with out), 0 sin/cos; 74 constants (82 ops per parameter set)
+ *   exo3_hgo_do_momentum_lagrangian: 484 ops, 0 sin/cos; 68 constants (81 ops per parameter set)
+ *   exo3_hgo_do_momentum_lagrangian_x: 523 ops (+3 with out), 0 sin/cos; 81 constants (88 ops per parameter set)
  */
 void exo3_lagrangian_M(const double * in, const void * params, double * out);
 void exo3_lagrangian_c(const double * in, const void * params, double * out);
@@ -43,19 +49,49 @@ void exo3_lagrangian_qddot(const double * in, const void * params, double * out)
 void exo3_lagrangian_linearize(const double * in, const void * params, double * out);
 void exo3_lagrangian_tau_d_jacobian(const double * in, const void * params, double * out);
 void exo3_lagrangian_momentum_jacobian(const double * in, const void * params, double * out);
-void exo3_passive_lagrangian(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out);
-void exo3_passive_lagrangian_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out);
-void exo3_driven_lagrangian(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out);
-void exo3_driven_lagrangian_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out);
-void exo3_nominal_lagrangian(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out);
-void exo3_nominal_lagrangian_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out);
-void exo3_do_full_state_lagrangian(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out);
-void exo3_do_full_state_lagrangian_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out);
-void exo3_hgo_do_lagrangian(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out);
-void exo3_hgo_do_lagrangian_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out);
-void exo3_do_full_state_momentum_lagrangian(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out);
-void exo3_do_full_state_momentum_lagrangian_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out);
-void exo3_hgo_do_momentum_lagrangian(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out);
-void exo3_hgo_do_momentum_lagrangian_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out);
+EXO_HOT void exo3_passive_lagrangian(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out);
+int exo3_passive_lagrangian_constants(const void * params, double * c);
+EXO_HOT void exo3_passive_lagrangian_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out);
+int exo3_passive_lagrangian_x_constants(const void * params, double * c);
+EXO_HOT void exo3_driven_lagrangian(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out);
+int exo3_driven_lagrangian_constants(const void * params, double * c);
+EXO_HOT void exo3_driven_lagrangian_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out);
+int exo3_driven_lagrangian_x_constants(const void * params, double * c);
+EXO_HOT void exo3_nominal_lagrangian(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out);
+int exo3_nominal_lagrangian_constants(const void * params, double * c);
+EXO_HOT void exo3_nominal_lagrangian_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out);
+int exo3_nominal_lagrangian_x_constants(const void * params, double * c);
+EXO_HOT void exo3_do_full_state_lagrangian(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out);
+int exo3_do_full_state_lagrangian_constants(const void * params, double * c);
+EXO_HOT void exo3_do_full_state_lagrangian_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out);
+int exo3_do_full_state_lagrangian_x_constants(const void * params, double * c);
+EXO_HOT void exo3_hgo_do_lagrangian(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out);
+int exo3_hgo_do_lagrangian_constants(const void * params, double * c);
+EXO_HOT void exo3_hgo_do_lagrangian_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out);
+int exo3_hgo_do_lagrangian_x_constants(const void * params, double * c);
+EXO_HOT void exo3_do_full_state_momentum_lagrangian(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out);
+int exo3_do_full_state_momentum_lagrangian_constants(const void * params, double * c);
+EXO_HOT void exo3_do_full_state_momentum_lagrangian_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out);
+int exo3_do_full_state_momentum_lagrangian_x_constants(const void * params, double * c);
+EXO_HOT void exo3_hgo_do_momentum_lagrangian(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out);
+int exo3_hgo_do_momentum_lagrangian_constants(const void * params, double * c);
+EXO_HOT void exo3_hgo_do_momentum_lagrangian_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out);
+int exo3_hgo_do_momentum_lagrangian_x_constants(const void * params, double * c);
+
+/* The closed loops' constants (NAME_LOOP_constants): doubles per parameter set. */
+#define EXO3_PASSIVE_LAGRANGIAN_CONSTANTS 35
+#define EXO3_PASSIVE_LAGRANGIAN_X_CONSTANTS 42
+#define EXO3_DRIVEN_LAGRANGIAN_CONSTANTS 35
+#define EXO3_DRIVEN_LAGRANGIAN_X_CONSTANTS 48
+#define EXO3_NOMINAL_LAGRANGIAN_CONSTANTS 60
+#define EXO3_NOMINAL_LAGRANGIAN_X_CONSTANTS 73
+#define EXO3_DO_FULL_STATE_LAGRANGIAN_CONSTANTS 66
+#define EXO3_DO_FULL_STATE_LAGRANGIAN_X_CONSTANTS 79
+#define EXO3_HGO_DO_LAGRANGIAN_CONSTANTS 73
+#define EXO3_HGO_DO_LAGRANGIAN_X_CONSTANTS 86
+#define EXO3_DO_FULL_STATE_MOMENTUM_LAGRANGIAN_CONSTANTS 61
+#define EXO3_DO_FULL_STATE_MOMENTUM_LAGRANGIAN_X_CONSTANTS 74
+#define EXO3_HGO_DO_MOMENTUM_LAGRANGIAN_CONSTANTS 68
+#define EXO3_HGO_DO_MOMENTUM_LAGRANGIAN_X_CONSTANTS 81
 
 #endif

@@ -14,7 +14,7 @@
 #define EXO_LANES 8
 #endif
 
-/* Operations after CSE per kernel (M x = b by LDL^T: ops of qddot + hgo_do after CSE adjugate 686, LDL^T 646):
+/* Operations after CSE per kernel (M x = b by LDL^T: ops of qddot + hgo_do after CSE adjugate 601, LDL^T 561):
  *   exo3_lanes_nominal_lagrangian: 384 ops, 0 sin/cos
  *   exo3_lanes_nominal_lagrangian_x: 415 ops, 0 sin/cos
  *   exo3_lanes_do_full_state_lagrangian: 405 ops, 0 sin/cos

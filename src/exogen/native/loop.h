@@ -8,12 +8,20 @@
 #ifndef EXOGEN_LOOP_H
 #define EXOGEN_LOOP_H
 
+#include <float.h>
 #include <math.h>
 #include <string.h>
 
 #include "metrics.h"
 #include "reference.h"
 #include "trig.h"
+
+/* The runtime's entry points (exo_trig_start, exo_advance, exo_record_outputs), like the closed
+ * loops: exogen._native's build defines EXO_HOT as GCC's target_clones, one copy per x86-64 level, the
+ * CPU's picked at load (so every path of a process runs the same arithmetic); empty, plain C99. */
+#ifndef EXO_HOT
+#define EXO_HOT
+#endif
 
 #define EXO_MAX_JOINTS 16
 #define EXO_MAX_ANGLES (2 * EXO_MAX_JOINTS)
@@ -25,6 +33,9 @@
 /* The kernel ABI of generated/NAME_kernels.h and the controllers' shims (generated/exo_models.pxi). */
 typedef void (*exo_loop_fn)(double t, const double *state, const void *params, int dist_on, const double *trig,
                             const double *ref, const double *qdel, double *dx, double *out);
+/* A closed loop's constants (generated NAME_LOOP_constants): its parameter-only values from the record into
+ * c, which the kernel reads as its params; returns their count (c NULL: the count only). */
+typedef int (*exo_consts_fn)(const void *params, double *c);
 typedef int (*exo_ctrl_step_fn)(void *c, const void *p, const double *q, const double *w, const double *qd,
                                 const double *qdd, const double *qddd, double *tau);
 typedef int (*exo_ctrl_log_fn)(const void *c, double *out);
@@ -54,11 +65,14 @@ typedef struct {
 } exo_sampler;
 
 /* One closed loop of one model: its kernel, its reference, its parameters. The kernel's trig input: sin
- * and cos of each angle state angles[j]; its ref input: the reference (reference.h). */
+ * and cos of each angle state angles[j]; its ref input: the reference (reference.h); its params: the
+ * constants of the record p (consts, into the work buffer by exo_trig_start: exo_consts_at). */
 typedef struct {
     exo_loop_fn f;
+    exo_consts_fn consts;
     const exo_reference *ref;    /* q_d, qdot_d, qddot_d of the kernels' ref input */
-    const void *p;
+    const void *p;               /* the parameter record */
+    int n_consts;                /* consts(NULL, NULL) */
     int n, n_out;                /* state entries, recorded outputs */
     int n_angles, angles[EXO_MAX_ANGLES];
     double h;
@@ -82,10 +96,16 @@ typedef struct {
 } exo_track;
 
 /* The work buffer of exo_advance: k1, outputs, k2, k3, k4, stage state, qdel, then the reference
- * [at t | at t + h/2 | at t + h], 3 joints each (exo_ref_at). */
-static inline long exo_work_size(int n, int n_out, int joints)
+ * [at t | at t + h/2 | at t + h], 3 joints each (exo_ref_at), then the kernel's constants (exo_consts_at). */
+static inline long exo_work_size(int n, int n_out, int joints, int n_consts)
 {
-    return 5L * n + n_out + 11L * joints;
+    return 5L * n + n_out + 11L * joints + n_consts;
+}
+
+/* The kernel's constants in the work buffer (exo_trig_start computes them from the record). */
+static inline double *exo_consts_at(const exo_system *s, double *work)
+{
+    return work + 5 * s->n + s->n_out + 11 * s->ref->joints;
 }
 
 /* The reference slots of the work buffer: at t, then t + h/2, then t + h. */
@@ -143,11 +163,13 @@ static inline void exo_refresh(const exo_system *s, double t, const double *x, d
         exo_sine_at(s, t, trig, ref);
 }
 
-/* A run's trig buffer and reference at step k and state x (before its first step, and after x is
- * changed from outside): exo_refresh, a sine's rotations by h/2 and h, any other kind by its evaluator. */
-static inline void exo_trig_start(const exo_system *s, long k, const double *x, double *trig, double *work)
+/* A run's constants, trig buffer and reference at step k and state x (before its first step, and after x
+ * or the record is changed from outside): the kernel's constants, exo_refresh, a sine's rotations by h/2
+ * and h, any other kind by its evaluator. */
+EXO_HOT static inline void exo_trig_start(const exo_system *s, long k, const double *x, double *trig, double *work)
 {
     const double t = (double)k * s->h;
+    s->consts(s->p, exo_consts_at(s, work));
     exo_refresh(s, t, x, trig, exo_ref_at(s, work));
     if (s->ref->kind != EXO_REF_SINE) {
         exo_reference_eval(s->ref, t, exo_ref_at(s, work));
@@ -190,6 +212,27 @@ static inline const double *exo_qdel(const exo_system *s, long k, double t, doub
     return qdel;
 }
 
+/* A stage's state: xs = x + a k (restrict: the loop vectorises). */
+static inline void exo_stage(int n, const double *restrict x, double a, const double *restrict k, double *restrict xs)
+{
+    for (int i = 0; i < n; ++i)
+        xs[i] = x[i] + a * k[i];
+}
+
+/* RK4's update x <- x + h/6 (k1 + 2 k2 + 2 k3 + k4), the old x kept in x0; 1 if every new entry is finite. */
+static inline int exo_combine(int n, double h, const double *restrict k1, const double *restrict k2,
+                              const double *restrict k3, const double *restrict k4, double *restrict x,
+                              double *restrict x0)
+{
+    int finite = 1;
+    for (int i = 0; i < n; ++i) {
+        x0[i] = x[i];
+        x[i] = x[i] + (h / 6.0) * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
+        finite &= fabs(x[i]) <= DBL_MAX;
+    }
+    return finite;
+}
+
 /* Classical RK4 from step k: x <- x + h/6 (k1 + 2 k2 + 2 k3 + k4). 0 if the new state is not finite.
  * Stage 1 also records the outputs at the step's start when asked (work + n). trig (exo_trig_size): the
  * kernel's trig at step k's (t, x) on entry, at step k + 1's on return. Every EXO_REFRESH steps it comes
@@ -201,32 +244,23 @@ static inline int exo_rk4_step(const exo_system *s, long k, double *x, double *w
     double *k1 = work, *k2 = work + n + s->n_out, *k3 = k2 + n, *k4 = k3 + n, *xs = k4 + n, *qdel = xs + n;
     double *trig_half = trig + m, *trig_end = trig_half + m;
     double *ref = exo_ref_at(s, work), *ref_half = ref + R, *ref_end = ref_half + R;
-    const double *angles0 = trig;
+    const double *angles0 = trig, *c = exo_consts_at(s, work);
     const double h = s->h, half = 0.5 * s->h, t = (double)k * s->h;
     const int on = k >= s->k_on;
-    int finite = 1;
     if (k % EXO_REFRESH == 0)
         exo_refresh(s, t, x, trig, ref);
-    s->f(t, x, s->p, on, trig, ref, exo_qdel(s, k, t, qdel), k1, outputs ? work + n : NULL);
+    s->f(t, x, c, on, trig, ref, exo_qdel(s, k, t, qdel), k1, outputs ? work + n : NULL);
     exo_reference_stages(s, t, trig, ref_half, ref_end);
-    for (int i = 0; i < n; ++i)
-        xs[i] = x[i] + half * k1[i];
+    exo_stage(n, x, half, k1, xs);
     exo_sincos_from(1, A, s->angles, x, xs, angles0, trig_half);
-    s->f(t + half, xs, s->p, on, trig_half, ref_half, exo_qdel(s, k, t + half, qdel), k2, NULL);
-    for (int i = 0; i < n; ++i)
-        xs[i] = x[i] + half * k2[i];
+    s->f(t + half, xs, c, on, trig_half, ref_half, exo_qdel(s, k, t + half, qdel), k2, NULL);
+    exo_stage(n, x, half, k2, xs);
     exo_sincos_from(1, A, s->angles, x, xs, angles0, trig_half);
-    s->f(t + half, xs, s->p, on, trig_half, ref_half, exo_qdel(s, k, t + half, qdel), k3, NULL);
-    for (int i = 0; i < n; ++i)
-        xs[i] = x[i] + h * k3[i];
+    s->f(t + half, xs, c, on, trig_half, ref_half, exo_qdel(s, k, t + half, qdel), k3, NULL);
+    exo_stage(n, x, h, k3, xs);
     exo_sincos_from(1, A, s->angles, x, xs, angles0, trig_end);
-    s->f(t + h, xs, s->p, on, trig_end, ref_end, exo_qdel(s, k, t + h, qdel), k4, NULL);
-    memcpy(xs, x, (size_t)n * sizeof(double));
-    for (int i = 0; i < n; ++i) {
-        x[i] = x[i] + (h / 6.0) * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
-        if (!isfinite(x[i]))
-            finite = 0;
-    }
+    s->f(t + h, xs, c, on, trig_end, ref_end, exo_qdel(s, k, t + h, qdel), k4, NULL);
+    const int finite = exo_combine(n, h, k1, k2, k3, k4, x, xs);
     if ((k + 1) % EXO_REFRESH != 0)
         exo_sincos_from(1, A, s->angles, xs, x, angles0, trig_end);
     memcpy(trig, trig_end, (size_t)m * sizeof(double));
@@ -236,12 +270,12 @@ static inline int exo_rk4_step(const exo_system *s, long k, double *x, double *w
 
 /* The outputs at step k's state without stepping (the last sample; the Stepper's outputs()), at work + n.
  * At a refresh step the trig comes from libm first, as exo_rk4_step's would. */
-static inline void exo_record_outputs(const exo_system *s, long k, const double *x, double *work, double *trig)
+EXO_HOT static inline void exo_record_outputs(const exo_system *s, long k, const double *x, double *work, double *trig)
 {
     const double t = (double)k * s->h;
     if (k % EXO_REFRESH == 0)
         exo_refresh(s, t, x, trig, exo_ref_at(s, work));
-    s->f(t, x, s->p, k >= s->k_on, trig, exo_ref_at(s, work), exo_qdel(s, k, t, work + 5 * s->n + s->n_out), work,
+    s->f(t, x, exo_consts_at(s, work), k >= s->k_on, trig, exo_ref_at(s, work), exo_qdel(s, k, t, work + 5 * s->n + s->n_out), work,
          work + s->n);
 }
 
@@ -288,7 +322,7 @@ static inline void exo_remember(exo_delay *d, long k, const double *x)
  * the sampler's hook, the history, the stored sample and the metrics' error at the step's start, then
  * one exo_rk4_step. Returns the step after the last one taken, or -(k + 1) when step k produced a
  * non-finite state (nothing is stored after it). */
-static inline long exo_advance(const exo_system *s, double *x, long k, long k_end, long n_steps, exo_store *st,
+EXO_HOT static inline long exo_advance(const exo_system *s, double *x, long k, long k_end, long n_steps, exo_store *st,
                                exo_track *tr, exo_sampler *smp, double *work, double *trig)
 {
     const int outputs = st != NULL || tr != NULL;

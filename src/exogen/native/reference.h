@@ -11,6 +11,11 @@
 
 #include <math.h>
 
+/* exogen._native compiles EXO_HOT functions once per x86-64 level (loop.h); empty, plain C99. */
+#ifndef EXO_HOT
+#define EXO_HOT
+#endif
+
 enum { EXO_REF_SINE = 0, EXO_REF_FOURIER = 1, EXO_REF_TABLE = 2 };
 
 typedef struct {
@@ -39,9 +44,10 @@ static inline void exo_reference_sincos(const exo_reference *r, double t, double
 static inline void exo_reference_sine_joint(const exo_reference *r, int i, double s, double c, double *ref)
 {
     const int J = r->joints;
-    ref[i] = r->amp[i] * s + r->offset[i];
-    ref[J + i] = r->amp[i] * r->freq[i] * c;
-    ref[2 * J + i] = -r->amp[i] * r->freq[i] * r->freq[i] * s;
+    const double amp = r->amp[i], freq = r->freq[i], offset = r->offset[i];
+    ref[i] = amp * s + offset;
+    ref[J + i] = amp * freq * c;
+    ref[2 * J + i] = -amp * freq * freq * s;
 }
 
 /* The sine reference from sc = sin, cos of freq_i t per joint (exo_reference_sincos's order). */
@@ -130,6 +136,14 @@ static inline void exo_reference_eval(const exo_reference *r, double t, double *
         exo_reference_table(r, t, ref);
     else
         exo_reference_sine(r, t, ref);
+}
+
+/* ref[3 J i ..] at t[i], i < n: the evaluator in the copy of the run loop (EXO_HOT), so that its values
+ * equal the loop's bit for bit. */
+EXO_HOT static inline void exo_reference_eval_at(const exo_reference *r, long n, const double *t, double *ref)
+{
+    for (long i = 0; i < n; ++i)
+        exo_reference_eval(r, t[i], ref + 3 * r->joints * i);
 }
 
 #endif
