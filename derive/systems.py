@@ -77,10 +77,11 @@ def angle_states(names):
 
 # --- model kernels ----------------------------------------------------------
 
-def model_kernels(variant, chain, form):
+def model_kernels(variant, chain, form=None):
     """M, c, G, J, foot and the forward dynamics qddot of one variant, on the plant's parameters (eq. 1-6);
-    form: how M x = b is solved (linalg.FORMS)."""
+    form: how M x = b is solved (linalg.FORMS; default: solve_form's choice)."""
     n = chain.n
+    form = form or solve_form(chain, (variant,))[0]
     S = syms(n)
     q, qdot, tau, y = vec("q", n), vec("qdot", n), vec("tau", n), vec("y", n)
     e = evaluate(variant, q, qdot, S.plant, chain)
@@ -187,7 +188,8 @@ def _controller(key, S, s, cc, Gc, Fc, qc, wc, z, defs):
     """(tau seen by the observers, applied torque, tauhat, r) of the mode's control law (eq. 12, 18-19).
 
     Fc: the linalg.Factor of the controller's M, cc and Gc its c and G as symbols; they and the opaque
-    entries Fc.Ms enter the flatness torque, so that Phi of it cancels to v (observers.phi). r: the momentum DO's estimate, symbols assigned in the caller.
+    entries Fc.Ms enter the flatness torque, so that Phi of it cancels to v (observers.phi). r: the momentum
+    DO's estimate, symbols assigned in the caller.
     """
     n, momentum = S.n, key.mode.endswith("_momentum")
     zero = sp.zeros(n, 1)
@@ -214,14 +216,16 @@ def _controller(key, S, s, cc, Gc, Fc, qc, wc, z, defs):
     return tau_cmd - excess, applied, tauhat, r
 
 
-def closed_loop(key, chain, form):
+def closed_loop(key, chain, form=None):
     """The closed loop of `key` on `chain`: dx always, the recorded outputs optional (docs/design.md 3-6).
 
     qddot = M^-1 (...) and the observers' Phi are solved in `form` (linalg.Factor, one factorisation of
     the plant's M and one of the controller's, shared by every solve); the delayed angles qdel are opaque
-    symbols, read from qdel or, without it, the Taylor form q_i - r_ij qdot_i (eq. 7-8).
+    symbols, read from qdel or, without it, the Taylor form q_i - r_ij qdot_i (eq. 7-8). form: default
+    solve_form's choice.
     """
     n = chain.n
+    form = form or solve_form(chain, (key.variant,))[0]
     S = syms(n)
     names = state_names(key.mode, n)
     s = sp.Matrix([sp.Symbol(nm, real=True) for nm in names])
@@ -331,7 +335,8 @@ def _sum_trig(a, base, defs, done):
     if a in base or a in done:
         return
     done.add(a)
-    const, lin = a.as_coeff_Add()
+    const = sp.Add(*[t for t in sp.Add.make_args(a) if not t.free_symbols])      # a rest angle: pi/2, 55 pi/144
+    lin = a - const
     if const != 0 and lin != 0:
         b, t_sin, t_cos = lin, sp.sin(const), sp.cos(const)
         t_sin, t_cos = (v if v.is_Rational else v.evalf(20) for v in (t_sin, t_cos))

@@ -141,8 +141,9 @@ def test_loop_kernel_equals_its_sympy_expression(name, index, rng):
                                   qdel[i].reshape(m.n, 2) if given[i] else None) for i in range(N_POINTS)])
     where = dict(t=ts, on=ons.astype(float), trig=loop_trig(states, m.meta["angles"][key.mode]),
                  ref=reference_values(params, ts), qdel=qdel)
-    assert_close(np.array(dx), evaluate_sympy(kernel.outputs, kernel.loads, params, states, kernel.defs, **where), kernel.name)
-    assert_close(np.array(out), evaluate_sympy(kernel.extra, kernel.loads, params, states, kernel.defs, **where), kernel.name)
+    for got, exprs in ((dx, kernel.outputs), (out, kernel.extra)):
+        assert_close(np.array(got), evaluate_sympy(exprs, kernel.loads, params, states, kernel.defs, **where),
+                     kernel.name)
 
 
 def reference_state(rng, mode, n_points):

@@ -379,8 +379,16 @@ def test_a_general_rest_angle_derives_into_lane_kernels_equal_to_the_loop():
     from derive.model import Chain
     from derive.systems import LoopKey, angle_input, closed_loop, lane_kernel
     chain = Chain(signs=(1, -1), rest=(sp.Integer(0), sp.Rational("68.75") * sp.pi / 180))
+    def resolved(k):
+        """k's outputs with its defs (M's entries, the solve, the sums' sin and cos) substituted."""
+        out = [sp.sympify(e) for e in k.outputs]
+        for sym, value in reversed(k.defs):
+            out = [e.xreplace({sym: value}) for e in out]
+        return out
+
     loop = closed_loop(LoopKey("nominal", "lagrangian", False), chain)       # the reference: the ref input
     lanes = lane_kernel(angle_input(loop, 2), 2)
+    loop.outputs, lanes.outputs = resolved(loop), resolved(lanes)
     assert not any(sp.sympify(e).atoms(sp.sin, sp.cos) for e in lanes.outputs)
     rng = np.random.default_rng(5)
     symbols = set().union(*[sp.sympify(e).free_symbols for e in loop.outputs + lanes.outputs])
