@@ -6,6 +6,7 @@ cos per distinct angle), the outputs are put through common-subexpression
 elimination together, small integer powers become multiplications, and
 SymPy's C99 printer writes the statements.
 """
+import functools
 import re
 from dataclasses import dataclass
 
@@ -128,6 +129,10 @@ HOT = ("/* EXO_HOT marks the closed loops. Empty by default (plain C99); exogen.
 #: where each signature writes its outputs and (optionally) its extra outputs
 TARGETS = {"block": "out", "loop": "dx", "lanes": "dx", "ctrl": "out"}
 
+
+#: sp.count_ops per expression, once: a statement counted in both the kernel's costs (with and without
+#: out), in its lane kernel (unchanged by the Taylor delay) and in both precisions of the controller
+_count_ops = functools.lru_cache(maxsize=None)(sp.count_ops)
 
 #: id(kernel) -> (kernel, _optimized's result)
 _OPTIMIZED = {}
@@ -315,7 +320,7 @@ class CGenerator:
             text += "\nif (out) {\n" + "\n".join("   " + line for line in inner.splitlines()) + "\n}"
         st = self._stats(k, decls, outs, extra, need_req, need_all)
         if consts is not None:
-            st.consts, st.const_ops = n_consts, sum(sp.count_ops(e) for _, e in consts)
+            st.consts, st.const_ops = n_consts, sum(_count_ops(e) for _, e in consts)
         return head + self._assemble(k, text, lanes), st
 
     def _constants(self, k, consts, reads, need):
@@ -405,8 +410,8 @@ class CGenerator:
 
     def _stats(self, k, decls, outs, extra, need_req, need_all):
         def ops(exprs, keep):
-            return sum(sp.count_ops(e) for e in exprs) + sum(
-                sp.count_ops(e) for s, e in decls if s in keep and not isinstance(e, (sp.sin, sp.cos)))
+            return sum(_count_ops(e) for e in exprs) + sum(
+                _count_ops(e) for s, e in decls if s in keep and not isinstance(e, (sp.sin, sp.cos)))
         calls = sum(1 for s, e in decls if s in need_all and isinstance(e, (sp.sin, sp.cos)))
         st = Stats(self._cname(k), ops(outs, need_req), calls)
         st.ops_out = ops(outs + extra, need_all) - st.ops
