@@ -1,9 +1,11 @@
 # Batches in SIMD lanes: EXO_LANES runs side by side through a model's structure-of-arrays kernels.
-# Included by _lanes.pyx. The same RK4 and metrics as the scalar loop, per lane. The kernels call
-# no sin or cos: the loop computes the angles' at each step's start with glibc's vector variants
-# (libmvec), and at the later stages by the addition formula from the step's start; the reference
-# (native/reference.h) once per distinct time for the whole group when its runs share it, else a
-# sine per lane (libmvec). Results agree with the scalar loop to rounding, not bit for bit.
+# Included by _lanes.pyx. The same RK4 step, carried sin and cos and metrics as the scalar loop
+# (native/loop.h), per lane (docs/design.md section 9, the SIMD lanes). The kernels call no sin or cos:
+# the loop carries the angles' from step to step and to the stages by the addition formula (trig.h),
+# taking them from glibc's vector variants (libmvec) every REFRESH steps; a sine reference's sin and
+# cos of freq_i t likewise, rotated by h/2 and h (libm once for the group when its runs share the sine,
+# else per lane by libmvec); any other reference once per distinct time for the group (reference.h).
+# Results agree with the scalar loop to rounding, not bit for bit.
 
 cdef extern from *:
     """
@@ -21,25 +23,57 @@ cdef extern from *:
             for (int l = 0; l < lanes; ++l) o[l] = v[r];
         }
     }
-    /* The sine reference (reference.h exo_reference_sine) per lane, from the amp, freq, offset rows of
-     * the lanes' parameters, into the ref rows (q_d per joint, then qdot_d, then qddot_d). */
-    static inline void exo_lanes_sine(int lanes, int joints, const double *restrict amp,
-                                      const double *restrict freq, const double *restrict off, double t,
-                                      double *restrict ref) {
+    /* The sine reference (reference.h exo_reference_sine_joint) per lane from sc = sin, cos of freq t
+     * (rows, trig.h's pairs), with the amp, freq, offset rows of the lanes' parameters, into the ref rows
+     * (q_d per joint, then qdot_d, then qddot_d). */
+    static inline void exo_lanes_sine_sc(int lanes, int joints, const double *restrict amp,
+                                         const double *restrict freq, const double *restrict off,
+                                         const double *restrict sc, double *restrict ref) {
         for (int j = 0; j < joints; ++j) {
             const double *restrict A = amp + (size_t)j * lanes, *restrict F = freq + (size_t)j * lanes;
             const double *restrict O = off + (size_t)j * lanes;
+            const double *restrict s = sc + (size_t)(2 * j) * lanes, *restrict c = s + lanes;
             double *restrict q = ref + (size_t)j * lanes, *restrict qd = ref + (size_t)(joints + j) * lanes;
             double *restrict qdd = ref + (size_t)(2 * joints + j) * lanes;
     #ifdef EXO_OMP_SIMD
     #pragma omp simd
     #endif
             for (int l = 0; l < lanes; ++l) {
-                const double s = sin(F[l] * t), c = cos(F[l] * t);
-                q[l] = A[l] * s + O[l];
-                qd[l] = A[l] * F[l] * c;
-                qdd[l] = -A[l] * F[l] * F[l] * s;
+                q[l] = A[l] * s[l] + O[l];
+                qd[l] = A[l] * F[l] * c[l];
+                qdd[l] = -A[l] * F[l] * F[l] * s[l];
             }
+        }
+    }
+    /* out = f t, row by row: the sine's arguments freq_i t per lane. */
+    static inline void exo_lanes_scale(int n, const double *restrict f, double t, double *restrict out) {
+    #ifdef EXO_OMP_SIMD
+    #pragma omp simd
+    #endif
+        for (int i = 0; i < n; ++i) out[i] = f[i] * t;
+    }
+    /* Step k's disturbance switch per lane from its onset step kon: on (k >= kon), after (k > kon). */
+    static inline void exo_lanes_onset(int lanes, long k, const double *restrict kon, double *restrict on,
+                                       double *restrict after) {
+        const double kk = (double)k;
+    #ifdef EXO_OMP_SIMD
+    #pragma omp simd
+    #endif
+        for (int l = 0; l < lanes; ++l) {
+            on[l] = kk >= kon[l] ? 1.0 : 0.0;
+            after[l] = kk > kon[l] ? 1.0 : 0.0;
+        }
+    }
+    /* The tracking error e = q - q_d per joint and lane: x's rows q_index[j] less the ref rows j. */
+    static inline void exo_lanes_error(int lanes, int joints, const int *q_index, const double *restrict x,
+                                       const double *restrict ref, double *restrict e) {
+        for (int j = 0; j < joints; ++j) {
+            const double *restrict q = x + (size_t)q_index[j] * lanes, *restrict qd = ref + (size_t)j * lanes;
+            double *restrict ej = e + (size_t)j * lanes;
+    #ifdef EXO_OMP_SIMD
+    #pragma omp simd
+    #endif
+            for (int l = 0; l < lanes; ++l) ej[l] = q[l] - qd[l];
         }
     }
     /* The lane loop's RK4 arithmetic, vectorised (restrict, omp simd): the same operations in the
@@ -52,38 +86,53 @@ cdef extern from *:
     #endif
         for (int i = 0; i < m; ++i) out[i] = x[i] + a * k[i];
     }
-    /* x += h/6 (k1 + 2 k2 + 2 k3 + k4); fin[l] = sum of (x - x) over lane l's entries: 0, or NaN
-     * when one is not finite. */
-    static inline void exo_lanes_rk4_update(int n, int lanes, double *restrict x, double h,
-                                            const double *restrict k1, const double *restrict k2,
-                                            const double *restrict k3, const double *restrict k4,
-                                            double *restrict fin) {
+    /* xn = x + h/6 (k1 + 2 k2 + 2 k3 + k4); fin[l] = sum of (xn - xn) over lane l's entries: 0, or NaN
+     * when one is not finite. Returns 1 if some lane's fin is not 0. */
+    static inline int exo_lanes_rk4_update(int n, int lanes, const double *restrict x, double h,
+                                           const double *restrict k1, const double *restrict k2,
+                                           const double *restrict k3, const double *restrict k4,
+                                           double *restrict xn, double *restrict fin) {
+        int bad = 0;
         for (int l = 0; l < lanes; ++l) fin[l] = 0.0;
         for (int i = 0; i < n; ++i) {
             /* row pointers: with Python's -fwrapv an index i * lanes + l defeats the vectoriser */
-            double *restrict xi = x + (size_t)i * lanes;
+            const double *restrict xi = x + (size_t)i * lanes;
             const double *restrict a = k1 + (size_t)i * lanes, *restrict b = k2 + (size_t)i * lanes;
             const double *restrict c = k3 + (size_t)i * lanes, *restrict d = k4 + (size_t)i * lanes;
+            double *restrict o = xn + (size_t)i * lanes;
     #ifdef EXO_OMP_SIMD
     #pragma omp simd
     #endif
             for (int l = 0; l < lanes; ++l) {
                 const double v = xi[l] + (h / 6.0) * (a[l] + 2.0 * b[l] + 2.0 * c[l] + d[l]);
-                xi[l] = v;
+                o[l] = v;
                 fin[l] += v - v;
             }
         }
+    #ifdef EXO_OMP_SIMD
+    #pragma omp simd reduction(|:bad)
+    #endif
+        for (int l = 0; l < lanes; ++l) bad |= fin[l] != 0.0;
+        return bad;
     }
     """
     void exo_lanes_broadcast(int lanes, int rows, const double *v, double *out) nogil
-    void exo_lanes_sine(int lanes, int joints, const double *amp, const double *freq, const double *off, double t,
-                        double *ref) nogil
+    void exo_lanes_sine_sc(int lanes, int joints, const double *amp, const double *freq, const double *off,
+                           const double *sc, double *ref) nogil
+    void exo_lanes_scale(int n, const double *f, double t, double *out) nogil
+    void exo_lanes_onset(int lanes, long k, const double *kon, double *on, double *after) nogil
+    void exo_lanes_error(int lanes, int joints, const int *q_index, const double *x, const double *ref,
+                         double *e) nogil
     void exo_sincos_rows(int lanes, int n_angles, const int *idx, const double *x, double *sc) nogil
     void exo_sincos_from(int lanes, int n_angles, const int *idx, const double *x, const double *xs,
                          const double *sc0, double *sc) nogil
+    void exo_rotation(int lanes, int pairs, const double *half, const double *full, double *rot) nogil
+    void exo_rotate(int lanes, int pairs, const double *sc0, const double *rot, double *sc) nogil
+    void exo_reference_sincos(const Reference *r, double t, double *sc) nogil
+    void exo_reference_sine_sc(const Reference *r, const double *sc, double *ref) nogil
     void exo_lanes_axpy(int m, double *out, const double *x, double a, const double *k) nogil
-    void exo_lanes_rk4_update(int n, int lanes, double *x, double h, const double *k1, const double *k2,
-                              const double *k3, const double *k4, double *fin) nogil
+    int exo_lanes_rk4_update(int n, int lanes, const double *x, double h, const double *k1, const double *k2,
+                             const double *k3, const double *k4, double *xn, double *fin) nogil
 
 cdef extern from *:
     """
@@ -97,13 +146,15 @@ LANES = EXO_LANES
 cdef enum:
     MAX_JOINTS = 16
     MAX_ANGLES = 2 * MAX_JOINTS
-    # every REFRESH steps the step's sin and cos come from libmvec again; in between each step's
-    # from the last by the addition formula, so that their rounding error never grows past a few ulp
+    # every REFRESH steps the step's sin and cos (of the angles and of a sine reference) come from libm or
+    # libmvec again; in between from the last step's by the addition formula (trig.h), as loop.h's
+    # EXO_REFRESH, so that their rounding error never grows past a few ulp
     REFRESH = 8
 
 
 cdef struct Lanes:
-    # The buffers of one group of EXO_LANES runs (rows of EXO_LANES doubles), and its reference.
+    # The buffers of one group of EXO_LANES runs (rows of EXO_LANES doubles), and its reference. X and X0,
+    # T1 and T2, R1 and R4, SC and SCE trade places instead of being copied.
     double *P
     double *X
     double *K1
@@ -112,6 +163,7 @@ cdef struct Lanes:
     double *K4
     double *XS
     double *X0
+    double *KON
     double *ON
     double *AFTER
     double *ALIVE
@@ -127,52 +179,119 @@ cdef struct Lanes:
     double *R2
     double *R4
     double *RV
+    double *SC
+    double *SCH
+    double *SCE
+    double *ROT
+    double *FT
+    int ID[MAX_JOINTS]
     Reference rr
     int shared
+    int sine
+    int w
+
+
+cdef inline double *_take(double **at, Py_ssize_t count) noexcept nogil:
+    cdef double *p = at[0]
+    at[0] = p + count
+    return p
 
 
 cdef double *_lanes_alloc(Lanes *b, int npar, int n, int joints, int rows) noexcept nogil:
-    cdef int L = EXO_LANES
-    cdef double *buf = <double *>malloc(((npar + 8 * n + 4 + 2 * joints + 6 * joints + 4 * rows + 9 * joints) * L
+    cdef Py_ssize_t L = EXO_LANES
+    cdef double *buf = <double *>malloc(((npar + 7 * n + 5 + 8 * joints + 4 * rows + 9 * joints + 11 * joints) * L
                                          + 3 * joints) * sizeof(double))
     if buf == NULL:
         return NULL
-    b.P = buf
-    b.X = b.P + npar * L
-    b.K1, b.K2, b.K3, b.K4 = b.X + n * L, b.X + 2 * n * L, b.X + 3 * n * L, b.X + 4 * n * L
-    b.XS, b.X0 = b.X + 5 * n * L, b.X + 6 * n * L
-    b.ON = b.X + 8 * n * L
-    b.AFTER, b.ALIVE, b.FIN = b.ON + L, b.ON + 2 * L, b.ON + 3 * L
-    b.E = b.ON + 4 * L
-    b.PREV = b.E + joints * L
-    b.MET = b.PREV + joints * L
-    b.T1 = b.MET + 6 * joints * L
-    b.T2, b.T3, b.T4 = b.T1 + rows * L, b.T1 + 2 * rows * L, b.T1 + 3 * rows * L
-    b.R1 = b.T1 + 4 * rows * L
-    b.R2, b.R4 = b.R1 + 3 * joints * L, b.R1 + 6 * joints * L
-    b.RV = b.R1 + 9 * joints * L
+    cdef double *at = buf
+    b.P = _take(&at, npar * L)
+    b.X, b.K1, b.K2, b.K3 = _take(&at, n * L), _take(&at, n * L), _take(&at, n * L), _take(&at, n * L)
+    b.K4, b.XS, b.X0 = _take(&at, n * L), _take(&at, n * L), _take(&at, n * L)
+    b.KON, b.ON, b.AFTER, b.ALIVE, b.FIN = _take(&at, L), _take(&at, L), _take(&at, L), _take(&at, L), _take(&at, L)
+    b.E, b.PREV, b.MET = _take(&at, joints * L), _take(&at, joints * L), _take(&at, 6 * joints * L)
+    b.T1, b.T2, b.T3, b.T4 = _take(&at, rows * L), _take(&at, rows * L), _take(&at, rows * L), _take(&at, rows * L)
+    b.R1, b.R2, b.R4 = _take(&at, 3 * joints * L), _take(&at, 3 * joints * L), _take(&at, 3 * joints * L)
+    b.SC, b.SCH, b.SCE = _take(&at, 2 * joints * L), _take(&at, 2 * joints * L), _take(&at, 2 * joints * L)
+    b.ROT, b.FT, b.RV = _take(&at, 4 * joints * L), _take(&at, joints * L), _take(&at, 3 * joints)
+    for j in range(joints):
+        b.ID[j] = j
     return buf
 
 
+cdef inline void _swap(double **a, double **b) noexcept nogil:
+    cdef double *t = a[0]
+    a[0] = b[0]
+    b[0] = t
+
+
 cdef void _lanes_ref(Lanes *b, const Group *c, double t, double *out) noexcept nogil:
-    """The reference at t into the ref rows `out`: once for the group when its runs share it, else a sine
-    per lane from the lanes' parameters (native/reference.h)."""
+    """A reference other than a sine at t into the ref rows `out`: once for the group (native/reference.h)."""
+    reference_eval(&b.rr, t, b.RV)
+    exo_lanes_broadcast(EXO_LANES, 3 * c.joints, b.RV, out)
+
+
+cdef void _lanes_sine_ref(Lanes *b, const Group *c, const double *sc, double *out) noexcept nogil:
+    """A sine reference's ref rows `out` from its sin and cos sc of freq_i t (b.w wide: 1 shared, else per lane)."""
     cdef int L = EXO_LANES
     if b.shared:
-        reference_eval(&b.rr, t, b.RV)
+        exo_reference_sine_sc(&b.rr, sc, b.RV)
         exo_lanes_broadcast(L, 3 * c.joints, b.RV, out)
     else:
-        exo_lanes_sine(L, c.joints, b.P + c.ref_rows[0] * L, b.P + c.ref_rows[1] * L, b.P + c.ref_rows[2] * L, t,
-                       out)
+        exo_lanes_sine_sc(L, c.joints, b.P + c.ref_rows[0] * L, b.P + c.ref_rows[1] * L, b.P + c.ref_rows[2] * L, sc,
+                          out)
 
 
-cdef void _lanes_step(Lanes *b, const Group *c, double t, double h) noexcept nogil:
-    """One RK4 step of every lane from (t, X) with stage 1 already in K1 (rk4_step's stages, per lane)."""
-    cdef int L = EXO_LANES, n = c.n
-    cdef double half = 0.5 * h
+cdef void _lanes_sine_sincos(Lanes *b, const Group *c, double t, double *sc) noexcept nogil:
+    """sin and cos of freq_i t: by libm once for the group when shared (reference.h), else per lane (libmvec)."""
+    cdef int L = EXO_LANES
+    if b.shared:
+        exo_reference_sincos(&b.rr, t, sc)
+    else:
+        exo_lanes_scale(c.joints * L, b.P + c.ref_rows[1] * L, t, b.FT)
+        exo_sincos_rows(L, c.joints, b.ID, b.FT, sc)
+
+
+cdef void _lanes_sine_start(Lanes *b, const Group *c) noexcept nogil:
+    """A sine reference's rotations by h/2 and h (trig.h exo_rotation), as loop.h's exo_trig_start."""
+    cdef int J = c.joints
+    _lanes_sine_sincos(b, c, 0.25 * c.h, b.SCH)
+    _lanes_sine_sincos(b, c, 0.5 * c.h, b.SCE)
+    exo_rotation(b.w, J, b.SCH, b.SCE, b.ROT)
+    _lanes_sine_sincos(b, c, c.h, b.SCH)
+    exo_rotation(b.w, J, b.SCE, b.SCH, b.ROT + 2 * J * b.w)
+
+
+cdef void _lanes_refresh(Lanes *b, const Group *c, double t) noexcept nogil:
+    """The carried values at (t, X) from libm or libmvec (loop.h exo_refresh): the angles' sin and cos in T1,
+    a sine reference's sin and cos of freq_i t in SC and its ref rows R1."""
+    exo_sincos_rows(EXO_LANES, c.n_angles, c.angles, b.X, b.T1)
+    if b.sine:
+        _lanes_sine_sincos(b, c, t, b.SC)
+        _lanes_sine_ref(b, c, b.SC, b.R1)
+
+
+cdef void _lanes_ref_stages(Lanes *b, const Group *c, double t) noexcept nogil:
+    """The reference at t + h/2 (R2) and t + h (R4): a sine's by rotating its carried sin and cos (loop.h
+    exo_reference_stages), any other kind by its evaluator."""
+    cdef int J = c.joints
+    if not b.sine:
+        _lanes_ref(b, c, t + 0.5 * c.h, b.R2)
+        _lanes_ref(b, c, t + c.h, b.R4)
+        return
+    exo_rotate(b.w, J, b.SC, b.ROT, b.SCH)
+    exo_rotate(b.w, J, b.SC, b.ROT + 2 * J * b.w, b.SCE)
+    _lanes_sine_ref(b, c, b.SCH, b.R2)
+    _lanes_sine_ref(b, c, b.SCE, b.R4)
+    _swap(&b.SC, &b.SCE)
+
+
+cdef int _lanes_step(Lanes *b, const Group *c, double t, long k) noexcept nogil:
+    """One RK4 step of every lane from (t, X) with stage 1 already in K1 (loop.h exo_rk4_step's stages, per
+    lane); on return X, T1 and R1 are step k + 1's. 1 if some lane's new state is not finite."""
+    cdef int L = EXO_LANES, n = c.n, bad
+    cdef double h = c.h, half = 0.5 * c.h
     cdef lanes_fn f = c.f
-    _lanes_ref(b, c, t + half, b.R2)
-    _lanes_ref(b, c, t + h, b.R4)
+    _lanes_ref_stages(b, c, t)
     exo_lanes_axpy(n * L, b.XS, b.X, half, b.K1)
     exo_sincos_from(L, c.n_angles, c.angles, b.X, b.XS, b.T1, b.T2)
     f(t + half, b.XS, b.P, b.ON, b.T2, b.R2, b.K2)
@@ -182,19 +301,13 @@ cdef void _lanes_step(Lanes *b, const Group *c, double t, double h) noexcept nog
     exo_lanes_axpy(n * L, b.XS, b.X, h, b.K3)
     exo_sincos_from(L, c.n_angles, c.angles, b.X, b.XS, b.T1, b.T4)
     f(t + h, b.XS, b.P, b.ON, b.T4, b.R4, b.K4)
-    memcpy(b.X0, b.X, n * L * sizeof(double))
-    exo_lanes_rk4_update(n, L, b.X, h, b.K1, b.K2, b.K3, b.K4, b.FIN)
-    memcpy(b.R1, b.R4, 3 * c.joints * L * sizeof(double))      # the reference at the next step's start
-
-
-cdef void _lanes_next_trig(Lanes *b, int n_angles, const int *angles, long k) noexcept nogil:
-    """The next step's stage-1 sin and cos: libmvec every REFRESH steps, else by the addition formula."""
-    cdef int L = EXO_LANES
-    if (k + 1) % REFRESH == 0:
-        exo_sincos_rows(L, n_angles, angles, b.X, b.T1)
-    else:
-        exo_sincos_from(L, n_angles, angles, b.X0, b.X, b.T1, b.T2)
-        memcpy(b.T1, b.T2, 2 * n_angles * L * sizeof(double))
+    bad = exo_lanes_rk4_update(n, L, b.X, h, b.K1, b.K2, b.K3, b.K4, b.X0, b.FIN)
+    _swap(&b.X, &b.X0)                   # X: the new state, X0: the step's start
+    if (k + 1) % REFRESH != 0:           # else _lanes_refresh at the next step's start
+        exo_sincos_from(L, c.n_angles, c.angles, b.X0, b.X, b.T1, b.T2)
+        _swap(&b.T1, &b.T2)
+    _swap(&b.R1, &b.R4)                  # the reference at the next step's start
+    return bad
 
 
 def run_lanes_chunk(int model, int index, double[:, ::1] flat, double[:, ::1] x, double h, long n_steps,
@@ -282,6 +395,7 @@ cdef void _lanes_load(Lanes *b, const Group *c, Py_ssize_t g, Py_ssize_t width) 
             b.P[j * L + l] = c.flat[run * c.npar + j]
         for i in range(c.n):
             b.X[i * L + l] = c.x[run * c.n + i]
+        b.KON[l] = <double>c.k_on[run]
         b.ALIVE[l] = 1.0
         if l < width:
             c.t_bad[run] = NAN
@@ -289,12 +403,16 @@ cdef void _lanes_load(Lanes *b, const Group *c, Py_ssize_t g, Py_ssize_t width) 
     memset(b.PREV, 0, c.joints * L * sizeof(double))
     b.rr = ref_bound(c.reference, c.fields, <const unsigned char *>(c.flat + g * c.npar))
     b.shared = 1
-    if b.rr.kind == EXO_REF_SINE:
+    b.sine = b.rr.kind == EXO_REF_SINE
+    if b.sine:
         for i in range(3):
             for j in range(c.joints):
                 for l in range(1, L):
                     if b.P[(c.ref_rows[i] + j) * L + l] != b.P[(c.ref_rows[i] + j) * L]:
                         b.shared = 0
+    b.w = 1 if b.shared else L
+
+
 cdef void _lanes_save(Lanes *b, const Group *c, Py_ssize_t run, int l) noexcept nogil:
     cdef int L = EXO_LANES, i, j
     for i in range(c.n):
@@ -304,44 +422,34 @@ cdef void _lanes_save(Lanes *b, const Group *c, Py_ssize_t run, int l) noexcept 
     b.ALIVE[l] = 0.0
 
 
-cdef void _lanes_error(Lanes *b, const Group *c, double t) noexcept nogil:
-    """Stage 1 of every lane at (t, X), and the tracking error e = q - q_d in E."""
-    cdef int L = EXO_LANES, j, l
-    for j in range(c.joints):
-        for l in range(L):
-            b.E[j * L + l] = b.X[c.q_index[j] * L + l]
-    c.f(t, b.X, b.P, b.ON, b.T1, b.R1, b.K1)
-    for j in range(c.joints):
-        for l in range(L):
-            b.E[j * L + l] -= b.R1[j * L + l]
-
-
 cdef void _lanes_group(Lanes *b, const Group *c, Py_ssize_t g, Py_ssize_t width) noexcept nogil:
-    """One group of runs from their initial states to n_steps: the lane form of the scalar run loop."""
-    cdef int L = EXO_LANES, i, l
-    cdef Py_ssize_t run, s = 0
+    """One group of runs from their initial states to n_steps: the lane form of loop.h's exo_advance."""
+    cdef int L = EXO_LANES, i, l, bad = 0
+    cdef Py_ssize_t s = 0
     cdef long k = 0
     cdef double h = c.h, t
     _lanes_load(b, c, g, width)
-    _lanes_ref(b, c, 0.0, b.R1)
-    exo_sincos_rows(L, c.n_angles, c.angles, b.X, b.T1)
+    if b.sine:
+        _lanes_sine_start(b, c)
+    else:
+        _lanes_ref(b, c, 0.0, b.R1)
     while True:
         t = k * h
-        for l in range(L):
-            run = g + l if l < width else g + width - 1
-            b.ON[l] = 1.0 if k >= c.k_on[run] else 0.0
-            b.AFTER[l] = 1.0 if k > c.k_on[run] else 0.0
+        if k % REFRESH == 0:
+            _lanes_refresh(b, c, t)
+        exo_lanes_onset(L, k, b.KON, b.ON, b.AFTER)
         if c.samples and k % c.decimate == 0:
             for l in range(width):
                 for i in range(c.n):
                     c.traj[((g + l) * c.samples + s) * c.n + i] = b.X[i * L + l]
             s += 1
-        _lanes_error(b, c, t)
+        exo_lanes_error(L, c.joints, c.q_index, b.X, b.R1, b.E)
+        c.f(t, b.X, b.P, b.ON, b.T1, b.R1, b.K1)
+        bad = 0
         if k < c.n_steps:
-            _lanes_step(b, c, t, h)
-            _lanes_next_trig(b, c.n_angles, c.angles, k)
+            bad = _lanes_step(b, c, t, k)
         exo_metrics_step(L, c.joints, k > 0, h, b.E, b.PREV, b.ON, b.AFTER, b.MET)
-        if k < c.n_steps:
+        if bad:
             for l in range(width):
                 if b.ALIVE[l] != 0.0 and b.FIN[l] != 0.0:      # NaN: this lane's state is not finite
                     c.t_bad[g + l] = (k + 1) * h
