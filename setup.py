@@ -54,14 +54,19 @@ def lanes_source(target):
 
 
 def lanes(target, flags):
+    """The lane module of one target. No -ffast-math: the kernels' operations in their order; -fno-trapping-math
+    lets the vectoriser blend the metrics' branches (no FP exception is read). The targets with FMA (all
+    but base) contract a * b + c into one rounding: results stay within rounding of the scalar loop's, which
+    is the lanes' contract (docs/design.md, the SIMD lanes), not bit for bit."""
+    contract = "off" if target == "base" else "fast"
     return Extension(
         f"exogen._lanes_{target}",
         sources=[lanes_source(target)] + generated("*_lanes.c"),
         include_dirs=INCLUDE,
         define_macros=MACROS + [("EXO_OMP_SIMD", "1")] + ([("EXO_LIBMVEC", "1")] if LIBMVEC else []),
-        # no -ffast-math: the arithmetic is the scalar kernels' (no FMA contraction either); only sin/cos differ
-        extra_compile_args=["-O3", "-fno-math-errno", "-fopenmp-simd", "-ffp-contract=off",
-                            "-fno-builtin-sin", "-fno-builtin-cos", "-fno-builtin-tanh"] + flags,
+        extra_compile_args=["-O3", "-fno-math-errno", "-fno-trapping-math", "-fopenmp-simd",
+                            f"-ffp-contract={contract}", "-fno-builtin-sin", "-fno-builtin-cos",
+                            "-fno-builtin-tanh"] + flags,
         libraries=(["mvec"] if LIBMVEC else []) + ["m"],
     )
 
