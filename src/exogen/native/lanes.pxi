@@ -188,7 +188,6 @@ cdef struct Lanes:
     Reference rr
     int shared
     int sine
-    int w
 
 
 cdef inline double *_take(double **at, Py_ssize_t count) noexcept nogil:
@@ -230,35 +229,32 @@ cdef void _lanes_ref(Lanes *b, const Group *c, double t, double *out) noexcept n
     exo_lanes_broadcast(EXO_LANES, 3 * c.joints, b.RV, out)
 
 
-cdef void _lanes_sine_ref(Lanes *b, const Group *c, const double *sc, double *out) noexcept nogil:
-    """A sine reference's ref rows `out` from its sin and cos sc of freq_i t (b.w wide: 1 shared, else per lane)."""
-    cdef int L = EXO_LANES
-    if b.shared:
-        exo_reference_sine_sc(&b.rr, sc, b.RV)
-        exo_lanes_broadcast(L, 3 * c.joints, b.RV, out)
-    else:
-        exo_lanes_sine_sc(L, c.joints, b.P + c.ref_rows[0] * L, b.P + c.ref_rows[1] * L, b.P + c.ref_rows[2] * L, sc,
-                          out)
-
-
 cdef void _lanes_sine_sincos(Lanes *b, const Group *c, double t, double *sc) noexcept nogil:
-    """sin and cos of freq_i t: by libm once for the group when shared (reference.h), else per lane (libmvec)."""
+    """sin and cos of freq_i t into the rows sc: by libm once for the group when its runs share the sine
+    (reference.h), else per lane (libmvec)."""
     cdef int L = EXO_LANES
     if b.shared:
-        exo_reference_sincos(&b.rr, t, sc)
+        exo_reference_sincos(&b.rr, t, b.RV)
+        exo_lanes_broadcast(L, 2 * c.joints, b.RV, sc)
     else:
         exo_lanes_scale(c.joints * L, b.P + c.ref_rows[1] * L, t, b.FT)
         exo_sincos_rows(L, c.joints, b.ID, b.FT, sc)
 
 
+cdef void _lanes_sine_ref(Lanes *b, const Group *c, const double *sc, double *out) noexcept nogil:
+    """A sine reference's ref rows `out` from its sin and cos sc of freq_i t, per lane."""
+    cdef int L = EXO_LANES
+    exo_lanes_sine_sc(L, c.joints, b.P + c.ref_rows[0] * L, b.P + c.ref_rows[1] * L, b.P + c.ref_rows[2] * L, sc, out)
+
+
 cdef void _lanes_sine_start(Lanes *b, const Group *c) noexcept nogil:
     """A sine reference's rotations by h/2 and h (trig.h exo_rotation), as loop.h's exo_trig_start."""
-    cdef int J = c.joints
+    cdef int L = EXO_LANES, J = c.joints
     _lanes_sine_sincos(b, c, 0.25 * c.h, b.SCH)
     _lanes_sine_sincos(b, c, 0.5 * c.h, b.SCE)
-    exo_rotation(b.w, J, b.SCH, b.SCE, b.ROT)
+    exo_rotation(L, J, b.SCH, b.SCE, b.ROT)
     _lanes_sine_sincos(b, c, c.h, b.SCH)
-    exo_rotation(b.w, J, b.SCE, b.SCH, b.ROT + 2 * J * b.w)
+    exo_rotation(L, J, b.SCE, b.SCH, b.ROT + 2 * J * L)
 
 
 cdef void _lanes_refresh(Lanes *b, const Group *c, double t) noexcept nogil:
@@ -273,13 +269,13 @@ cdef void _lanes_refresh(Lanes *b, const Group *c, double t) noexcept nogil:
 cdef void _lanes_ref_stages(Lanes *b, const Group *c, double t) noexcept nogil:
     """The reference at t + h/2 (R2) and t + h (R4): a sine's by rotating its carried sin and cos (loop.h
     exo_reference_stages), any other kind by its evaluator."""
-    cdef int J = c.joints
+    cdef int L = EXO_LANES, J = c.joints
     if not b.sine:
         _lanes_ref(b, c, t + 0.5 * c.h, b.R2)
         _lanes_ref(b, c, t + c.h, b.R4)
         return
-    exo_rotate(b.w, J, b.SC, b.ROT, b.SCH)
-    exo_rotate(b.w, J, b.SC, b.ROT + 2 * J * b.w, b.SCE)
+    exo_rotate(L, J, b.SC, b.ROT, b.SCH)
+    exo_rotate(L, J, b.SC, b.ROT + 2 * J * L, b.SCE)
     _lanes_sine_ref(b, c, b.SCH, b.R2)
     _lanes_sine_ref(b, c, b.SCE, b.R4)
     _swap(&b.SC, &b.SCE)
@@ -410,7 +406,6 @@ cdef void _lanes_load(Lanes *b, const Group *c, Py_ssize_t g, Py_ssize_t width) 
                 for l in range(1, L):
                     if b.P[(c.ref_rows[i] + j) * L + l] != b.P[(c.ref_rows[i] + j) * L]:
                         b.shared = 0
-    b.w = 1 if b.shared else L
 
 
 cdef void _lanes_save(Lanes *b, const Group *c, Py_ssize_t run, int l) noexcept nogil:
