@@ -54,19 +54,21 @@ def lanes_source(target):
 
 
 def lanes(target, flags):
-    """The lane module of one target. No -ffast-math: the kernels' operations in their order; -fno-trapping-math
-    lets the vectoriser blend the metrics' branches (no FP exception is read). The targets with FMA (all
-    but base) contract a * b + c into one rounding: results stay within rounding of the scalar loop's, which
-    is the lanes' contract (docs/design.md, the SIMD lanes), not bit for bit."""
+    """The lane module of one target, EXO_LANES = exogen.lanes.WIDTH[target] runs per group. No -ffast-math:
+    the kernels' operations in their order. -fno-trapping-math lets the vectoriser blend the metrics'
+    branches (no FP exception is read); -fschedule-insns (with -funroll-loops) interleaves a group's vectors
+    in the kernels. The targets with FMA (all but base) contract a * b + c into one rounding: results stay
+    within rounding of the scalar loop's, the lanes' contract (docs/design.md, the SIMD lanes)."""
     contract = "off" if target == "base" else "fast"
     return Extension(
         f"exogen._lanes_{target}",
         sources=[lanes_source(target)] + generated("*_lanes.c"),
         include_dirs=INCLUDE,
-        define_macros=MACROS + [("EXO_OMP_SIMD", "1")] + ([("EXO_LIBMVEC", "1")] if LIBMVEC else []),
+        define_macros=MACROS + [("EXO_OMP_SIMD", "1"), ("EXO_LANES", str(LANES["WIDTH"][target]))]
+        + ([("EXO_LIBMVEC", "1")] if LIBMVEC else []),
         extra_compile_args=["-O3", "-fno-math-errno", "-fno-trapping-math", "-fopenmp-simd",
-                            f"-ffp-contract={contract}", "-fno-builtin-sin", "-fno-builtin-cos",
-                            "-fno-builtin-tanh"] + flags,
+                            f"-ffp-contract={contract}", "-funroll-loops", "-fschedule-insns", "-fsched-pressure",
+                            "-fno-builtin-sin", "-fno-builtin-cos", "-fno-builtin-tanh"] + flags,
         libraries=(["mvec"] if LIBMVEC else []) + ["m"],
     )
 

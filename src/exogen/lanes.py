@@ -7,11 +7,12 @@ machines the base only. With EXOGEN_MARCH set at build time it compiles one
 module for that -march instead (exogen._lanes_native). module() imports the
 best target the CPU supports, as exogen._cpu's probe reports it
 (__builtin_cpu_supports), or the one EXOGEN_LANES names. The targets differ
-in the vector width of the arithmetic and in libmvec's sin/cos variant only:
-each equals the scalar loop to rounding (docs/design.md, the SIMD batch).
+in the vector width of the arithmetic, the runs per group (WIDTH), FMA
+contraction (all but base) and libmvec's sin/cos variant only: each equals
+the scalar loop to rounding (docs/design.md, the SIMD batch).
 
 This file imports nothing at the top but the standard library: setup.py reads
-TARGETS from it.
+TARGETS and WIDTH from it.
 """
 import functools
 import importlib
@@ -26,6 +27,9 @@ TARGETS = {
     "avx512": ("avx2", "fma", "avx512f", "avx512dq", "avx512cd", "avx512bw", "avx512vl"),
 }
 MARCH = "native"          # the one target of an EXOGEN_MARCH build
+# runs per group (EXO_LANES, setup.py): two of the target's vectors of doubles at least, so that a kernel's
+# dependency chains (the division by det M) overlap; 16 for avx512 measured faster than 8 and 32
+WIDTH = {"base": 8, "avx2": 8, "avx512": 16, MARCH: 8}
 ENV = "EXOGEN_LANES"
 
 
