@@ -1,0 +1,69 @@
+"""The SIMD lanes' carried sin and cos (docs/design.md section 9, the SIMD lanes) against the scalar batch.
+
+Every lane kernel of every bundled model (each mode, variant and the extended `_x` family) runs a batch
+across several REFRESH boundaries (every 8 steps the angles' and the sine reference's sin and cos come
+from libm or libmvec again, the addition formula in between), with a sine reference that a group's runs
+share (one evaluation broadcast to the lanes) or that differs from run to run (one per lane); every step
+of every run must equal the scalar batch (native/loop.h, its own carried trig) to 1e-12 of each state's
+scale, and the metrics to 1e-12.
+"""
+import numpy as np
+import pytest
+
+import exogen
+from exogen import lanes, models
+
+MODES = {"nominal": ["mode=nominal"], "do_full_state": ["mode=do-full-state"], "hgo_do": ["mode=hgo-do"],
+         "do_full_state_momentum": ["mode=do-full-state", "controller.do=momentum"],
+         "hgo_do_momentum": ["mode=hgo-do", "controller.do=momentum"]}
+BASE = {"exo2": "nominal", "exo3": "exo3-nominal"}
+CASES = [(name, *row) for name in BASE for row in models.model(name).meta["lanes"]]
+RUNS = 19          # more than one group of every target's width, and a part group
+
+
+def lane_batch(name, mode, variant, ext, sine, steps):
+    """(scenario, records) of `name` in one lane mode: RUNS runs of `steps` steps, masses jittered; the
+    sine's amp, freq and offset the same for all runs ("shared") or different per run ("per-lane");
+    friction in every record for the extended kernels."""
+    sc = exogen.load_scenario(BASE[name], MODES[mode] + [f"model={variant}", f"simulation.duration={steps / 1000}",
+                                                         "simulation.h=0.001", "reference.freq=7.0"])
+    rng = np.random.default_rng(steps)
+    p = np.repeat(sc.params()[None], RUNS)
+    p["plant"]["m"] *= rng.uniform(0.9, 1.1, p["plant"]["m"].shape)
+    p["t_on"] = 0.05
+    if sine == "per-lane":
+        p["ref_amp"] *= rng.uniform(0.5, 1.5, p["ref_amp"].shape)
+        p["ref_freq"] *= rng.uniform(0.5, 2.0, p["ref_freq"].shape)
+        p["ref_offset"] += rng.uniform(-0.2, 0.2, p["ref_offset"].shape)
+    if ext:
+        p["friction_b"] = 0.2
+        p["friction_fc"] = 0.1
+        p["friction_eps"] = 0.05
+    assert sc.n_steps == steps and sc.kernel_mode == mode and bool(exogen.batch.extended(p).all()) == ext
+    return sc, p
+
+
+@pytest.mark.parametrize("sine", ["shared", "per-lane"])
+@pytest.mark.parametrize("name, mode, variant, ext", CASES)
+def test_carried_trig_across_refreshes_equals_the_scalar_batch(name, mode, variant, ext, sine):
+    for steps in (203, 200):              # the last step between refreshes, and on one
+        sc, p = lane_batch(name, mode, variant, ext, sine, steps)
+        a = exogen.simulate_batch(sc, p, trajectories=True)
+        b = exogen.simulate_batch(sc, p, trajectories=True, simd=True)
+        scale = np.abs(a.states).max(axis=(0, 1))
+        assert np.all(np.abs(a.states - b.states).max(axis=(0, 1)) <= 1e-12 * scale), (steps, sine)
+        for field in ("iae", "ise", "rmse", "iae_on", "ise_on", "rmse_on"):
+            assert np.allclose(getattr(a, field), getattr(b, field), rtol=1e-12, atol=0), field
+        assert not b.diverged.any()
+        # the reference moves the runs: with it frozen the states differ by far more than the tolerance
+        still = p.copy()
+        still["ref_amp"] = 0.0
+        frozen = exogen.simulate_batch(sc, still, simd=True)
+        assert np.abs(frozen.final_state - b.final_state).max() > 1e-6 * scale.max()
+
+
+def test_each_built_target_groups_its_width():
+    info = exogen.native_info()
+    for target in info["runnable"]:
+        mod = __import__(f"exogen._lanes_{target}", fromlist=["LANES"])
+        assert mod.LANES == lanes.WIDTH[target], target
