@@ -8,7 +8,7 @@ from libc.math cimport NAN
 
 import numpy as np
 from libc.stdlib cimport free, malloc
-from libc.string cimport memcpy, memset
+from libc.string cimport memset
 
 include "exo_lanes.pxi"
 include "native/metrics.pxi"
