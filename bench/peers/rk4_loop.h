@@ -10,6 +10,7 @@
  * prints: the final state (PEER_N numbers), then the median ns per RK4 step of REPS runs (CPU time of the
  * thread, as bench/peers/table.py times exogen.simulate: on a loaded machine wall time counts the waits).
  * peer_run is never inlined: callgrind counts it alone (--toggle-collect="peer_run*").
+ * PEER_NO_MAIN: peer_run alone, for a harness with its own main (bench/passive_pydy.c).
  */
 #include <math.h>
 #include <stdio.h>
@@ -42,6 +43,7 @@ static double peer_run(const peer_params *P, const double *x0, long n_steps, lon
     return ((double)(b.tv_sec - a.tv_sec) * 1e9 + (double)(b.tv_nsec - a.tv_nsec)) / (double)n_steps;
 }
 
+#ifndef PEER_NO_MAIN
 static int peer_cmp(const void *a, const void *b)
 {
     const double x = *(const double *)a, y = *(const double *)b;
@@ -73,3 +75,4 @@ int main(int argc, char **argv)
     printf("\n%.3f\n", ns[reps / 2]);
     return 0;
 }
+#endif
