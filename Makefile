@@ -7,7 +7,7 @@ SCENARIO ?= hgo-do
 CORE_SOURCES := $(wildcard generated/*.c generated/*.h generated/*.pxi generated/*.py) \
                 $(wildcard src/exogen/*.pyx src/exogen/native/*) src/exogen/lanes.py setup.py pyproject.toml
 
-.PHONY: all install install-test derive check-generated build run test docs bench bench-pinocchio bench-derive embedded embedded-size clean
+.PHONY: all install install-test derive check-generated build run test docs bench bench-pinocchio bench-passive bench-derive embedded embedded-size clean
 
 all: test
 
@@ -71,6 +71,10 @@ bench: $(VENV)/.installed-bench
 ## bench-pinocchio: generated forward dynamics vs Pinocchio's ABA in C++, n = 2..7 (bench/pinocchio.json, docs)
 bench-pinocchio: $(VENV)/.installed-bench
 	$(PY) bench/pinocchio_aba.py
+
+## bench-passive: the passive plant per right-hand side, PyDy's generated C vs exogen's loop (bench/passive_pydy.json, docs)
+bench-passive: $(VENV)/.installed-bench
+	$(PY) bench/passive_pydy.py
 
 ## bench-compare: this build against REF's (default 0057b72), interleaved rounds (writes bench/compare.json)
 REF ?= 0057b72

@@ -8,7 +8,9 @@ numpy right-hand side. Then the peers on hgo-do (bench/peers/table.py: numba,
 CasADi's and SymForce's generated code in a C/C++ RK4 loop, the hand-written C
 loop, each skipped when not installed; final states checked against
 simulate's, interleaved rounds, callgrind instructions per step), written also
-as a markdown table into docs/benchmarks.md. Then the
+as a markdown table into docs/benchmarks.md. Then the passive plant per
+right-hand side against PyDy's generated C (bench/passive_pydy.py; its own
+table and JSON come from `make bench-passive`). Then the
 batch: simulate_batch (scalar and simd=True) against the batched numpy
 reference with jittered parameters, for N runs of BATCH_DURATION, in
 interleaved rounds (each round times all three), the speed-ups the median of
@@ -33,6 +35,7 @@ from scipy.integrate import solve_ivp
 
 import exogen
 from exogen import _native, batch, reference, sampled
+import passive_pydy
 from peers import table as peers_table, write_section
 
 # exogen.simulate is the function (loaded lazily); importing the module exogen.simulate by name first
@@ -304,6 +307,8 @@ def main(argv=None):
     results["scenarios"] = {name: scenario_rows(name, args.repeats) for name in scenarios}
     results["peers"] = peers_table.peers_section(args)
     write_section(Path(args.docs), "peers", peers_table.markdown(results["peers"], results["machine"], command))
+    print()
+    results["passive_pydy"] = passive_pydy.section(args.quick, not args.no_callgrind, command)
     results["batch"] = batch_section(args, sizes)
     results["models"] = models_section(args)
     results["extended_kernel"] = extended_section(args)

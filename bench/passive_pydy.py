@@ -194,8 +194,8 @@ def random_states(n, count, seed=16):
 
 
 def check_conventions(name, harness):
-    """Worst relative deviation of PyDy's compiled qddot (mapped) from exogen.model(NAME).qddot and from the
-    passive kernel's, at random states; raises past 1e-12."""
+    """Worst relative deviations of PyDy's compiled qddot (mapped) from exogen.model(NAME).qddot, and of the
+    passive kernel's from it, at random states."""
     import exogen
     model, n, mp = exogen.model(name), harness.n, harness.map
     x = random_states(n, CHECK_STATES)
@@ -203,11 +203,7 @@ def check_conventions(name, harness):
     ref = np.array([model.qddot(row[0::2], row[1::2], np.zeros(n)) for row in x])
     kernel = harness.rhs("exo", x)[:, 1::2]
     worst = max(deviation(p, r) for p, r in zip(pydy, ref))
-    worst_kernel = max(deviation(k, r) for k, r in zip(kernel, ref))
-    if worst > TOL or worst_kernel > TOL:
-        raise SystemExit(f"error: {name}: PyDy's qddot deviates from exogen's by {worst:.1e} (the passive kernel "
-                         f"by {worst_kernel:.1e}), more than {TOL:g}: the mapping or the equations differ")
-    return worst, worst_kernel
+    return worst, max(deviation(k, r) for k, r in zip(kernel, ref))
 
 
 def initial_state(n):
@@ -248,6 +244,9 @@ def measure(name, work, args):
     exe, s = build(name, work / name, args.march)
     h = Harness(exe, s, initial_state(s.n))
     qddot_dev, kernel_dev = check_conventions(name, h)
+    if qddot_dev > TOL or kernel_dev > TOL:
+        raise SystemExit(f"error: {name}: PyDy's qddot deviates from exogen.model's by {qddot_dev:.1e} (the passive "
+                         f"kernel's by {kernel_dev:.1e}), more than {TOL:g}: the mapping or the equations differ")
     steps = int(round(args.duration / H))
     lines = h.call("time", steps, args.rounds)
     got = dict(line.split() for line in lines[:5])
@@ -287,6 +286,12 @@ def markdown(rows, info, command, march):
               "|---|---:|---:|---:|"]
     lines += [f"| {r['model']} | {r['exo_over_pydy']:.2f} | {r['qddot_vs_pydy']:.1e} | {r['final_vs_pydy']:.1e} |"
               for r in rows]
+    for r in rows:
+        if r.get("ir") and None not in r["ir"].values():
+            ir = r["ir"]
+            lines += ["", f"{r['model']}: exogen's loop spends {ir['exo_loop'] - r['ir_kernel']['exo_loop']:,.0f} "
+                      f"instructions per right-hand side outside its kernel ({r['ir_libm']['exo_loop']:,.0f} in libm); "
+                      f"the RK4 loop around PyDy's right-hand side {ir['pydy_loop'] - ir['pydy_rhs']:,.0f}."]
     lines += ["", f"ns: CPU time of the thread, medians of {rows[0]['rounds']} interleaved rounds "
               f"({rows[0]['steps']} RK4 steps at h = 1 ms per loop and round; the right-hand sides alone: as many "
               "calls on 64 precomputed states, independent, so that they overlap where the loop's stages wait on "
@@ -304,7 +309,7 @@ def march_flags(march):
     return [] if march == "none" else [f"-march={march}"]
 
 
-def main(argv=None):
+def parser():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--models", nargs="+", help="model names (default: every generated model)")
     ap.add_argument("--quick", action="store_true", help="exo2 only, 15 rounds")
@@ -315,7 +320,18 @@ def main(argv=None):
     ap.add_argument("--no-callgrind", action="store_true")
     ap.add_argument("--out", default=str(ROOT / "bench" / "passive_pydy.json"))
     ap.add_argument("--docs", default=str(ROOT / "docs" / "benchmarks.md"))
-    args = ap.parse_args(argv)
+    return ap
+
+
+def section(quick, callgrind, command):
+    """bench.py's row: run() with --quick (exo2, 15 rounds) or the defaults; nothing written."""
+    args = parser().parse_args((["--quick"] if quick else []) + ([] if callgrind else ["--no-callgrind"]))
+    args.command = command
+    return run(args)
+
+
+def main(argv=None):
+    args = parser().parse_args(argv)
     args.command = " ".join(["python bench/passive_pydy.py", *(sys.argv[1:] if argv is None else argv)])
     result = run(args)
     if result is None:
