@@ -2,8 +2,10 @@
 
 For each model file (default: every generated model), the plant alone, tau = 0
 (docs/design.md section 2, eq. 1), two ways in one C executable
-(bench/passive_pydy.c), compiled once with one set of flags (exogen's scalar
--O3 -fno-math-errno and -march=x86-64-v3, which valgrind decodes):
+(bench/passive_pydy.c), compiled once with one set of flags: exogen's scalar
+-O3 -fno-math-errno, -march=x86-64-v3 (which valgrind decodes; exogen's build
+picks its x86-64 level at load) and that build's FMA contraction and
+flattened loop (FLAGS):
 
 - PyDy: the chain built independently in sympy.physics.mechanics (a frame per
   link rotated about z by its relative angle theta_j, the centre of mass at
@@ -49,6 +51,9 @@ from peers import CFLAGS, write_section  # noqa: E402
 from peers.table import IR_STEPS, TOL, deviation  # noqa: E402
 
 H = 1e-3
+#: both sides' flags beyond exogen's scalar CFLAGS and -march: the contraction of exogen's build (GNU C's
+#: default, which -std=c99 turns off) and its EXO_HOT (setup.py) without target_clones, the -march given instead
+FLAGS = ["-ffp-contract=fast", "-DEXO_HOT=__attribute__((flatten))"]
 #: the measures, in table order: (key, label, callgrind toggle)
 MEASURES = [("pydy_loop", "PyDy C, common RK4 loop (per step / 4)", "peer_run*"),
             ("exo_loop", "exogen passive kernel, exogen's loop (per step / 4)", "run_exo_loop*"),
@@ -148,7 +153,7 @@ def build(name, work, march):
     (work / "params.bin").write_bytes(params_record(name, s).tobytes())
     exe = work / f"passive_pydy_{name}"
     angles = ", ".join(map(str, info["angles"]["passive"]))
-    cmd = ["gcc", "-std=c99", *CFLAGS, *march_flags(march), f"-DPEER_DOF={s.n}", f"-DMODEL_PARAMS={name}_params",
+    cmd = ["gcc", "-std=c99", *CFLAGS, *march_flags(march), *FLAGS, f"-DPEER_DOF={s.n}", f"-DMODEL_PARAMS={name}_params",
            f"-DMODEL_PASSIVE={name}_passive_lagrangian", f'-DMODEL_KERNELS="{name}_kernels.h"',
            f"-DMODEL_NOUT={len(info['outputs'])}", f"-DMODEL_ANGLES={{{angles}}}", f"-I{work}",
            f"-I{ROOT / 'generated'}", f"-I{ROOT / 'src' / 'exogen' / 'native'}", f"-I{ROOT / 'bench'}",
@@ -274,7 +279,7 @@ def irs(r, key):
 
 
 def markdown(rows, info, command, march):
-    flags = " ".join([*CFLAGS, *march_flags(march)])
+    flags = " ".join([*CFLAGS, *march_flags(march), *FLAGS])
     lines = [f"Measured by `{command}` on {info['cpu']} ({info['cpus']} cpus, {info['platform']}), one thread; "
              f"both sides compiled together by `gcc -std=c99 {flags}`.", "",
              "| model | per right-hand side | ns | instructions | of which libm | of which the passive kernel |",
@@ -372,7 +377,7 @@ def run(args):
             print(f"  {name:5s} {label:54s} {r['ns'][key]:6.1f} ns {ir:>6s} Ir ({libm:>4s} libm, {kernel:>4s} kernel)")
         print(f"  {name:5s} exogen loop / PyDy loop {r['exo_over_pydy']:.2f}; qddot {r['qddot_vs_pydy']:.1e}, "
               f"final state {r['final_vs_pydy']:.1e} from PyDy's", flush=True)
-    return {"machine": machine(), "command": args.command, "march": args.march, "cflags": CFLAGS,
+    return {"machine": machine(), "command": args.command, "march": args.march, "cflags": [*CFLAGS, *FLAGS],
             "rounds": args.rounds, "quick": args.quick, "rows": rows}
 
 
