@@ -153,9 +153,10 @@ def build(name, work, march):
     (work / "params.bin").write_bytes(params_record(name, s).tobytes())
     exe = work / f"passive_pydy_{name}"
     angles = ", ".join(map(str, info["angles"]["passive"]))
-    cmd = ["gcc", "-std=c99", *CFLAGS, *march_flags(march), *FLAGS, f"-DPEER_DOF={s.n}", f"-DMODEL_PARAMS={name}_params",
-           f"-DMODEL_PASSIVE={name}_passive_lagrangian", f'-DMODEL_KERNELS="{name}_kernels.h"',
-           f"-DMODEL_NOUT={len(info['outputs'])}", f"-DMODEL_ANGLES={{{angles}}}", f"-I{work}",
+    cmd = ["gcc", "-std=c99", *CFLAGS, *march_flags(march), *FLAGS, f"-DPEER_DOF={s.n}",
+           f"-DMODEL_PARAMS={name}_params", f"-DMODEL_PASSIVE={name}_passive_lagrangian",
+           f'-DMODEL_KERNELS="{name}_kernels.h"', f"-DMODEL_NOUT={len(info['outputs'])}",
+           f"-DMODEL_ANGLES={{{angles}}}", f"-I{work}",
            f"-I{ROOT / 'generated'}", f"-I{ROOT / 'src' / 'exogen' / 'native'}", f"-I{ROOT / 'bench'}",
            str(ROOT / "bench" / "passive_pydy.c"), str(ROOT / "generated" / f"{name}_kernels.c"), "-o", str(exe),
            "-lm"]
@@ -294,9 +295,10 @@ def markdown(rows, info, command, march):
     for r in rows:
         if r.get("ir") and None not in r["ir"].values():
             ir = r["ir"]
-            lines += ["", f"{r['model']}: exogen's loop spends {ir['exo_loop'] - r['ir_kernel']['exo_loop']:,.0f} "
-                      f"instructions per right-hand side outside its kernel ({r['ir_libm']['exo_loop']:,.0f} in libm); "
-                      f"the RK4 loop around PyDy's right-hand side {ir['pydy_loop'] - ir['pydy_rhs']:,.0f}."]
+            outside, libm = ir["exo_loop"] - r["ir_kernel"]["exo_loop"], r["ir_libm"]["exo_loop"]
+            lines += ["", f"{r['model']}: exogen's loop spends {outside:,.0f} instructions per right-hand side outside "
+                      f"its kernel ({libm:,.0f} of them in libm); PyDy's loop "
+                      f"{ir['pydy_loop'] - ir['pydy_rhs']:,.0f} more than its right-hand side called alone."]
     lines += ["", f"ns: CPU time of the thread, medians of {rows[0]['rounds']} interleaved rounds "
               f"({rows[0]['steps']} RK4 steps at h = 1 ms per loop and round; the right-hand sides alone: as many "
               "calls on 64 precomputed states, independent, so that they overlap where the loop's stages wait on "
