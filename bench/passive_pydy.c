@@ -3,7 +3,8 @@
  * in one executable built with one set of flags by bench/passive_pydy.py, which writes pydy_rhs.c (PyDy's
  * `evaluate`: the mass matrix and forcing of sympy.physics.mechanics' KanesMethod) and defines
  *   PEER_DOF       joints n
- *   MODEL_PARAMS   NAME_params, MODEL_PASSIVE NAME_passive_lagrangian, MODEL_KERNELS "NAME_kernels.h"
+ *   MODEL_PARAMS   NAME_params, MODEL_PASSIVE NAME_passive_lagrangian (and its NAME_passive_lagrangian_constants),
+ *                  MODEL_KERNELS "NAME_kernels.h"
  *   MODEL_NOUT     the closed loops' recorded outputs, MODEL_ANGLES {the passive loop's angle states}
  * PyDy's state is [theta_1..n, u_1..n] (relative link angles about z, their rates); exogen's is
  * [q1, q1dot, ..]; bench/passive_pydy.py maps one to the other (theta_j = s_j q_j + rest_j).
@@ -39,7 +40,10 @@
 #define RING 64                 /* precomputed inputs of the kernels called alone (a power of two) */
 #define MAX_ROUNDS 201
 #define N_ANGLES PEER_DOF
-#define WORK (5 * PEER_N + MODEL_NOUT + 11 * PEER_DOF)
+#define MAX_CONSTS 512          /* the passive loop's constants (NAME_LOOP_constants), at most */
+#define WORK (5 * PEER_N + MODEL_NOUT + 11 * PEER_DOF + MAX_CONSTS)
+#define CAT_(a, b) a##b
+#define CAT(a, b) CAT_(a, b)
 #define TRIG (6 * N_ANGLES + 6 * PEER_DOF)
 
 typedef struct {
@@ -94,7 +98,8 @@ static void peer_rhs(const peer_params *P, double t, const double *x, double on,
 #define PEER_NO_MAIN
 #include "peers/rk4_loop.h"
 
-/* exogen's side: the passive closed loop, its reference, its work and trig buffers (loop.h). */
+/* exogen's side: the passive closed loop, its reference, its work and trig buffers (loop.h); the loop's
+ * constants (its parameter-only values) in the work buffer, as exo_trig_start computes them per run. */
 typedef struct {
     exo_system s;
     exo_reference ref;
@@ -108,7 +113,7 @@ static double cpu_ns(void)
     return (double)a.tv_sec * 1e9 + (double)a.tv_nsec;
 }
 
-static void exo_side_init(exo_side *e, const MODEL_PARAMS *p, double h)
+static int exo_side_init(exo_side *e, const MODEL_PARAMS *p, double h)
 {
     static const int angles[N_ANGLES] = MODEL_ANGLES;
     memset(e, 0, sizeof *e);
@@ -118,6 +123,8 @@ static void exo_side_init(exo_side *e, const MODEL_PARAMS *p, double h)
     e->ref.freq = p->ref_freq;
     e->ref.offset = p->ref_offset;
     e->s.f = MODEL_PASSIVE;
+    e->s.consts = CAT(MODEL_PASSIVE, _constants);
+    e->s.n_consts = e->s.consts(NULL, NULL);
     e->s.ref = &e->ref;
     e->s.p = p;
     e->s.n = PEER_N;
@@ -128,6 +135,10 @@ static void exo_side_init(exo_side *e, const MODEL_PARAMS *p, double h)
     e->s.h = h;
     e->s.k_on = LONG_MAX;             /* no interaction, no load: the plant alone */
     e->s.delay = NULL;
+    if (e->s.n_consts > MAX_CONSTS)
+        return 0;
+    e->s.consts(p, exo_consts_at(&e->s, e->work));
+    return 1;
 }
 
 /* exogen's loop: n_steps RK4 steps of exo_advance (no stored samples, no metrics), as Stepper.step(n);
@@ -144,16 +155,17 @@ static double run_exo_loop(exo_side *e, const double *x0, long n_steps, double *
     return k == n_steps ? (cpu_ns() - a) / (double)n_steps : -1.0;
 }
 
-/* exogen's passive kernel alone, `calls` times on RING precomputed states and their libm sin and cos. */
+/* exogen's passive kernel alone, `calls` times on RING precomputed states and their libm sin and cos (its
+ * constants computed before). */
 #if defined(__GNUC__)
 __attribute__((noinline))
 #endif
 static double run_exo_kernel(exo_side *e, const double *X, const double *T, long calls, double *dx)
 {
-    const double *ref = exo_ref_at(&e->s, e->work), a = cpu_ns();
+    const double *ref = exo_ref_at(&e->s, e->work), *c = exo_consts_at(&e->s, e->work), a = cpu_ns();
     for (long i = 0; i < calls; ++i) {
         const long r = i & (RING - 1);
-        e->s.f(0.0, X + r * PEER_N, e->s.p, 0, T + r * 2 * N_ANGLES, ref, NULL, dx + r * PEER_N, NULL);
+        e->s.f(0.0, X + r * PEER_N, c, 0, T + r * 2 * N_ANGLES, ref, NULL, dx + r * PEER_N, NULL);
     }
     return (cpu_ns() - a) / (double)calls;
 }
@@ -269,7 +281,7 @@ static int rhs_lines(int exo, exo_side *e, const peer_params *P)
                 return i == 0 ? 0 : 2;
         if (exo) {
             exo_trig_at(&e->s, x, trig);
-            e->s.f(0.0, x, e->s.p, 0, trig, exo_ref_at(&e->s, e->work), NULL, dx, NULL);
+            e->s.f(0.0, x, exo_consts_at(&e->s, e->work), 0, trig, exo_ref_at(&e->s, e->work), NULL, dx, NULL);
         } else {
             peer_rhs(P, 0.0, x, 0.0, dx);
         }
@@ -317,7 +329,10 @@ int main(int argc, char **argv)
     }
     exo_side e;
     inputs in;
-    exo_side_init(&e, &p, h);
+    if (!exo_side_init(&e, &p, h)) {
+        fprintf(stderr, "%s: the passive loop has more than %d constants\n", argv[0], MAX_CONSTS);
+        return 2;
+    }
     const char *mode = argv[1];
     if (strcmp(mode, "final") == 0) {
         peer_run(&P, y0, steps, LONG_MAX, h, y);
