@@ -2,10 +2,9 @@
 
 For each model file (default: every generated model), the plant alone, tau = 0
 (docs/design.md section 2, eq. 1), two ways in one C executable
-(bench/passive_pydy.c), compiled once with one set of flags: exogen's scalar
--O3 -fno-math-errno, -march=x86-64-v3 (which valgrind decodes; exogen's build
-picks its x86-64 level at load) and that build's FMA contraction and
-flattened loop (FLAGS):
+(bench/passive_pydy.c), compiled once with one set of flags (flags()): the
+compiled peers' (bench/peers CFLAGS: those of exogen's x86-64-v3 copy, a level
+valgrind decodes, with FMA contraction) and exogen's flattened loop:
 
 - PyDy: the chain built independently in sympy.physics.mechanics (a frame per
   link rotated about z by its relative angle theta_j, the centre of mass at
@@ -52,9 +51,8 @@ from peers import CFLAGS, write_section  # noqa: E402
 from peers.table import IR_STEPS, TOL, deviation  # noqa: E402
 
 H = 1e-3
-#: both sides' flags beyond exogen's scalar CFLAGS and -march: the contraction of exogen's build (GNU C's
-#: default, which -std=c99 turns off) and its EXO_HOT (setup.py) without target_clones, the -march given instead
-FLAGS = ["-ffp-contract=fast", "-DEXO_HOT=__attribute__((flatten))"]
+#: both sides' flags beyond the peers' CFLAGS: exogen's EXO_HOT (setup.py) without target_clones (-march instead)
+FLAGS = ["-DEXO_HOT=__attribute__((flatten))"]
 #: the measures, in table order: (key, label, callgrind toggle)
 MEASURES = [("pydy_loop", "PyDy C, common RK4 loop (per step / 4)", "peer_run*"),
             ("exo_loop", "exogen passive kernel, exogen's loop (per step / 4)", "run_exo_loop*"),
@@ -154,7 +152,7 @@ def build(name, work, march):
     (work / "params.bin").write_bytes(params_record(name, s).tobytes())
     exe = work / f"passive_pydy_{name}"
     angles = ", ".join(map(str, info["angles"]["passive"]))
-    cmd = ["gcc", "-std=c99", *CFLAGS, *march_flags(march), *FLAGS, f"-DPEER_DOF={s.n}",
+    cmd = ["gcc", "-std=c99", *flags(march), f"-DPEER_DOF={s.n}",
            f"-DMODEL_PARAMS={name}_params", f"-DMODEL_PASSIVE={name}_passive_lagrangian",
            f'-DMODEL_KERNELS="{name}_kernels.h"', f"-DMODEL_NOUT={len(info['outputs'])}",
            f"-DMODEL_ANGLES={{{angles}}}", f"-I{work}",
@@ -281,9 +279,9 @@ def irs(r, key):
 
 
 def markdown(rows, info, command, march):
-    flags = " ".join([*CFLAGS, *march_flags(march), *FLAGS])
+    flags_ = " ".join(flags(march))
     lines = [f"Measured by `{command}` on {info['cpu']} ({info['cpus']} cpus, {info['platform']}), one thread; "
-             f"both sides compiled together by `gcc -std=c99 {flags}`.", "",
+             f"both sides compiled together by `gcc -std=c99 {flags_}`.", "",
              "| model | per right-hand side | ns | instructions | of which libm | of which the passive kernel |",
              "|---|---|---:|---:|---:|---:|"]
     for r in rows:
@@ -312,9 +310,10 @@ def markdown(rows, info, command, march):
     return "\n".join(lines) + "\n"
 
 
-def march_flags(march):
-    """-march=MARCH, or none for `none` (exogen's shipped scalar flags)."""
-    return [] if march == "none" else [f"-march={march}"]
+def flags(march):
+    """Both sides' flags: the peers' CFLAGS with -march=MARCH in place of theirs (none: no -march), FLAGS."""
+    return [*(f for f in CFLAGS if not f.startswith("-march=")), *([] if march == "none" else [f"-march={march}"]),
+            *FLAGS]
 
 
 def parser():
@@ -324,7 +323,7 @@ def parser():
     ap.add_argument("--rounds", type=int, default=51, help="interleaved rounds (at most 201)")
     ap.add_argument("--duration", type=float, default=5.0, help="simulated seconds per timed run")
     ap.add_argument("--march", default="x86-64-v3", help="-march of both sides (one valgrind decodes; none: no "
-                    "-march, as exogen's extension is built)")
+                    "-march, exogen's portable copy)")
     ap.add_argument("--no-callgrind", action="store_true")
     ap.add_argument("--out", default=str(ROOT / "bench" / "passive_pydy.json"))
     ap.add_argument("--docs", default=str(ROOT / "docs" / "benchmarks.md"))
@@ -380,7 +379,7 @@ def run(args):
             print(f"  {name:5s} {label:54s} {r['ns'][key]:6.1f} ns {ir:>6s} Ir ({libm:>4s} libm, {kernel:>4s} kernel)")
         print(f"  {name:5s} exogen loop / PyDy loop {r['exo_over_pydy']:.2f}; qddot {r['qddot_vs_pydy']:.1e}, "
               f"final state {r['final_vs_pydy']:.1e} from PyDy's", flush=True)
-    return {"machine": machine(), "command": args.command, "march": args.march, "cflags": [*CFLAGS, *FLAGS],
+    return {"machine": machine(), "command": args.command, "march": args.march, "cflags": flags(args.march),
             "rounds": args.rounds, "quick": args.quick, "rows": rows}
 
 
