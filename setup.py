@@ -76,12 +76,13 @@ def lanes(target, flags):
 
 def hot():
     """(macros, flags) of the scalar core's closed loops and loop entry points (EXO_HOT): with EXOGEN_MARCH,
-    -march=MARCH; on x86-64 Linux (ifuncs), GCC's target_clones, one copy per x86-64 level (v3, v4: FMA
-    contraction), the CPU's picked at load; elsewhere the portable build only."""
+    -march=MARCH; on x86-64 Linux (ifuncs), GCC's target_clones, a copy for x86-64-v3 (AVX2, FMA contraction)
+    and the baseline, the CPU's picked at load; elsewhere the portable build only. No x86-64-v4 copy: on
+    the AVX-512 Xeon measured it ran hgo-do's steps at 458 ns against the v3 copy's 279 (docs/install.md)."""
     if MARCH:
         return [], [f"-march={MARCH}"]
     if IFUNC:
-        return [("EXO_HOT", '__attribute__((target_clones("arch=x86-64-v4","arch=x86-64-v3","default"), flatten))'),
+        return [("EXO_HOT", '__attribute__((target_clones("arch=x86-64-v3","default"), flatten))'),
                 ("EXO_CLONES", "1")], []
     return [], []
 

@@ -2,7 +2,7 @@
 loop per x86-64 level, the CPU's picked at load; docs/install.md): the copy this CPU runs, and on emulated
 older CPUs (qemu-x86_64 -cpu) the one each picks. In every copy simulate, the Stepper and the scalar batch
 agree bit for bit, and each copy agrees with this process's to 1e-12 of each state's scale (copies
-differ in rounding only: FMA contraction in x86-64-v3 and v4)."""
+differ in rounding only: FMA contraction in x86-64-v3)."""
 import json
 import subprocess
 import sys
@@ -26,7 +26,6 @@ b = exogen.simulate_batch(sc, np.repeat(sc.params()[None], 2), simd=False)
 print(json.dumps({"scalar": exogen.native_info()["scalar"], "simulate": res.state[-1].tolist(),
                   "stepper": st.state.tolist(), "batch": b.final_state.tolist()}))
 '''
-V4 = {"avx512f", "avx512bw", "avx512cd", "avx512dq", "avx512vl"}
 V3 = {"avx2", "fma", "bmi1", "bmi2", "f16c", "movbe", "abm"}
 
 
@@ -52,8 +51,8 @@ def test_this_cpu_runs_the_copy_of_its_level():
     if got == "portable":
         pytest.skip("this build made one copy (EXOGEN_MARCH)")
     flags = cpuinfo_flags()
-    want = "x86-64-v4" if V3 | V4 <= flags else "x86-64-v3" if V3 <= flags else "default"
-    assert got == want, (got, sorted(flags & (V3 | V4)))
+    want = "x86-64-v3" if V3 <= flags else "default"
+    assert got == want, (got, sorted(flags & V3))
 
 
 @pytest.mark.parametrize("name", ["hgo-do", "exo3-hgo-do-fb"])

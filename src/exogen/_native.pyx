@@ -33,7 +33,6 @@ cdef extern from *:
     static const char *exo_scalar_copy(void) {
     #if defined(EXO_CLONES) && defined(__GNUC__) && defined(__x86_64__)
         __builtin_cpu_init();
-        if (__builtin_cpu_supports("x86-64-v4")) return "x86-64-v4";
         if (__builtin_cpu_supports("x86-64-v3")) return "x86-64-v3";
         return "default";
     #else
@@ -45,7 +44,7 @@ cdef extern from *:
 
 
 def scalar_copy():
-    """Which copy of the scalar core this CPU runs: x86-64-v4, x86-64-v3, default, or portable (one copy)."""
+    """Which copy of the scalar core this CPU runs: x86-64-v3, default, or portable (one copy)."""
     return exo_scalar_copy().decode()
 include "native/controller.pxi"
 
