@@ -2,7 +2,7 @@
 
 exogen._native: every model's kernels and embedded controllers, the one RK4
 step and run loop, the Stepper and the scalar batch (portable flags; on x86-64
-Linux the closed loops and the loop once per x86-64 level: hot()).
+Linux the closed loops and the loop for x86-64-v3 and the baseline: hot()).
 exogen._lanes_TARGET: every model's structure-of-arrays kernels for SIMD
 batches (src/exogen/_lanes.pyx), once per target of exogen.lanes.TARGETS on
 x86 (base, avx2, avx512: -m flags of each target's features), the base only

@@ -124,7 +124,7 @@ SIGNATURES = {
 }
 #: the closed loops' mark: empty, plain C99; exogen._native defines it (setup.py) as GCC's target_clones
 HOT = ("/* EXO_HOT marks the closed loops. Empty by default (plain C99); exogen._native's build defines it\n"
-       " * as GCC's target_clones, one copy per x86-64 level, the CPU's picked at load. */\n"
+       " * as GCC's target_clones, a copy for x86-64-v3 and one for the baseline, the CPU's picked at load. */\n"
        "#ifndef EXO_HOT\n#define EXO_HOT\n#endif\n\n")
 #: where each signature writes its outputs and (optionally) its extra outputs
 TARGETS = {"block": "out", "loop": "dx", "lanes": "dx", "ctrl": "out"}
@@ -177,20 +177,21 @@ class _Order:
     def text(self, gen, assignments):
         """The statements of assignments [(target, expr)] and of what they need, as C."""
         lines, reads = [], []
+
+        def statement(node):
+            if reads:                       # the reads just before it, one declaration per group
+                lines.append(gen._reads(reads).rstrip("\n"))
+                reads.clear()
+            lines.append(gen.printer.doprint(CodeBlock(node)))
         for target, e in assignments:
             for sym in self._needed(e):
-                if sym in self.reads:
-                    delayed = self.reads[sym][1].startswith("(qdel ?")
-                    reads += self._delayed() if delayed else [self.reads[sym]]
-                    continue
-                if reads:
-                    lines.append(gen._reads(reads).rstrip("\n"))
-                    reads = []
-                lines.append(gen.printer.doprint(CodeBlock(gen._const(sym, self.expr[sym]))))
-            if reads:
-                lines.append(gen._reads(reads).rstrip("\n"))
-                reads = []
-            lines.append(gen.printer.doprint(CodeBlock(Assignment(target, e))))
+                if sym not in self.reads:
+                    statement(gen._const(sym, self.expr[sym]))
+                elif self.reads[sym][1].startswith("(qdel ?"):
+                    reads += self._delayed()
+                else:
+                    reads.append(self.reads[sym])
+            statement(Assignment(target, e))
         return "\n".join(lines)
 
 

@@ -10,7 +10,7 @@
 #include "exo3_params.h"
 
 /* EXO_HOT marks the closed loops. Empty by default (plain C99); exogen._native's build defines it
- * as GCC's target_clones, one copy per x86-64 level, the CPU's picked at load. */
+ * as GCC's target_clones, a copy for x86-64-v3 and one for the baseline, the CPU's picked at load. */
 #ifndef EXO_HOT
 #define EXO_HOT
 #endif

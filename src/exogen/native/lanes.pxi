@@ -133,6 +133,8 @@ cdef extern from *:
     void exo_lanes_axpy(int m, double *out, const double *x, double a, const double *k) nogil
     int exo_lanes_rk4_update(int n, int lanes, const double *x, double h, const double *k1, const double *k2,
                              const double *k3, const double *k4, double *xn, double *fin) nogil
+    enum:
+        EXO_REFRESH
 
 cdef extern from *:
     """
@@ -147,9 +149,9 @@ cdef enum:
     MAX_JOINTS = 16
     MAX_ANGLES = 2 * MAX_JOINTS
     # every REFRESH steps the step's sin and cos (of the angles and of a sine reference) come from libm or
-    # libmvec again; in between from the last step's by the addition formula (trig.h), as loop.h's
-    # EXO_REFRESH, so that their rounding error never grows past a few ulp
-    REFRESH = 8
+    # libmvec again; in between from the last step's by the addition formula (trig.h EXO_REFRESH, the
+    # scalar loop's), so that their rounding error never grows past a few ulp
+    REFRESH = EXO_REFRESH
 
 
 cdef struct Lanes:

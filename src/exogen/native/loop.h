@@ -16,19 +16,12 @@
 #include "reference.h"
 #include "trig.h"
 
-/* The runtime's entry points (exo_trig_start, exo_advance, exo_record_outputs), like the closed
- * loops: exogen._native's build defines EXO_HOT as GCC's target_clones, one copy per x86-64 level, the
- * CPU's picked at load (so every path of a process runs the same arithmetic); empty, plain C99. */
-#ifndef EXO_HOT
-#define EXO_HOT
-#endif
+/* EXO_HOT (reference.h) marks the runtime's entry points (exo_trig_start, exo_advance, exo_record_outputs),
+ * like the closed loops: exogen._native's build makes them GCC's target_clones, a copy for x86-64-v3 and
+ * one for the baseline, the CPU's picked at load (so every path of a process runs the same arithmetic). */
 
 #define EXO_MAX_JOINTS 16
 #define EXO_MAX_ANGLES (2 * EXO_MAX_JOINTS)
-/* steps between libm refreshes of the carried sin and cos (the addition formula in between) */
-#ifndef EXO_REFRESH
-#define EXO_REFRESH 8
-#endif
 
 /* The kernel ABI of generated/NAME_kernels.h and the controllers' shims (generated/exo_models.pxi). */
 typedef void (*exo_loop_fn)(double t, const double *state, const void *params, int dist_on, const double *trig,
@@ -102,16 +95,17 @@ static inline long exo_work_size(int n, int n_out, int joints, int n_consts)
     return 5L * n + n_out + 11L * joints + n_consts;
 }
 
-/* The kernel's constants in the work buffer (exo_trig_start computes them from the record). */
-static inline double *exo_consts_at(const exo_system *s, double *work)
-{
-    return work + 5 * s->n + s->n_out + 11 * s->ref->joints;
-}
-
 /* The reference slots of the work buffer: at t, then t + h/2, then t + h. */
 static inline double *exo_ref_at(const exo_system *s, double *work)
 {
     return work + 5 * s->n + s->n_out + 2 * s->ref->joints;
+}
+
+/* The kernel's constants in the work buffer, after the reference's 3 x 3 joints (exo_trig_start computes
+ * them from the record). */
+static inline double *exo_consts_at(const exo_system *s, double *work)
+{
+    return exo_ref_at(s, work) + 9 * s->ref->joints;
 }
 
 /* The trig buffer a run carries from step to step: the kernel's trig at t, t + h/2 and t + h; then, for a

@@ -11,7 +11,8 @@
 
 #include <math.h>
 
-/* exogen._native compiles EXO_HOT functions once per x86-64 level (loop.h); empty, plain C99. */
+/* EXO_HOT marks the functions exogen._native's build compiles twice, for x86-64-v3 and the baseline (GCC's
+ * target_clones, setup.py hot()); empty, plain C99. */
 #ifndef EXO_HOT
 #define EXO_HOT
 #endif
