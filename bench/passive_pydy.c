@@ -32,6 +32,7 @@
 #include "pydy_rhs.c"
 #undef evaluate
 
+#include "exo_shapes.h"          /* exogen's loop specialised for the models' shapes, as exogen._native builds it */
 #include "loop.h"
 #include MODEL_KERNELS
 

@@ -14,7 +14,8 @@ valgrind decodes, with FMA contraction) and exogen's flattened loop:
   bench/peers/rk4_loop.h; state [theta, u], libm sin and cos in every call;
 - exogen: the generated passive closed loop NAME_passive_lagrangian in
   exogen's own loop (loop.h exo_advance over exo_rk4_step, as Stepper.step(n):
-  no stored samples), its parameter-only constants computed once per run
+  no stored samples; specialised for the models' shapes, generated/exo_shapes.h,
+  as exogen._native builds it), its parameter-only constants computed once per run
   (NAME_passive_lagrangian_constants), its sin and cos carried from step to step.
 
 The conventions are mapped, not assumed: theta_j = s_j q_j + rest_j (section 1,

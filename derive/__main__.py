@@ -77,6 +77,7 @@ def main(argv=None):
         print(f"error: {e}", file=sys.stderr)
         return 2
     from .emit_cython import models_pxi, package_init
+    from .emit_shapes import shapes_h
     start = time.perf_counter()
     files, stats, tables = {}, [], []
     for index, spec in enumerate(specs):
@@ -90,6 +91,7 @@ def main(argv=None):
                   file=sys.stderr, flush=True)
     files["exo_models.pxi"], files["exo_lanes.pxi"] = models_pxi(tables)
     files["__init__.py"] = package_init([s.name for s in specs])
+    files["exo_shapes.h"] = shapes_h(specs)
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     for name, text in sorted(files.items()):

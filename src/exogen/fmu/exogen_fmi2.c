@@ -23,6 +23,8 @@
 #define EXO_KIND_PLANT 2
 
 #include "exogen_fmu_config.h"
+/* the one shape this FMU's loop has: loop.h's steps with constant sizes */
+#define EXO_SHAPES(X) X(EXO_N_STATE, EXO_N_ANGLES, EXO_J)
 #include "loop.h"
 
 #define EXO_HAS_PLANT (EXO_KIND != EXO_KIND_CONTROLLER)

@@ -125,7 +125,7 @@ static inline void exo_sine_at(const exo_system *s, double t, double *trig, doub
 
 /* The reference at t + h/2 and t + h from the slot at t: a sine's by rotating its carried sin and cos
  * (exactly as the SIMD lanes do), any other kind by its evaluator. */
-static inline void exo_reference_stages(const exo_system *s, double t, double *trig, double *ref_half,
+static inline void exo_reference_stages(const exo_system *s, const int J, double t, double *trig, double *ref_half,
                                         double *ref_end)
 {
     if (s->ref->kind != EXO_REF_SINE) {
@@ -133,7 +133,6 @@ static inline void exo_reference_stages(const exo_system *s, double t, double *t
         exo_reference_eval(s->ref, t + s->h, ref_end);
         return;
     }
-    const int J = s->ref->joints;
     double *sc = trig + 6 * s->n_angles, *rot = sc + 2 * J, sc_half[2 * EXO_MAX_JOINTS], sc_end[2 * EXO_MAX_JOINTS];
     exo_rotate(1, J, sc, rot, sc_half);
     exo_rotate(1, J, sc, rot + 2 * J, sc_end);
@@ -232,9 +231,10 @@ static inline int exo_combine(int n, double h, const double *restrict k1, const 
  * kernel's trig at step k's (t, x) on entry, at step k + 1's on return. Every EXO_REFRESH steps it comes
  * from libm; otherwise, and at the stages, by the addition formula from the step's start. The reference
  * slots (exo_ref_at): at t on entry, at t + h on return. Stages 2 and 3 share t + h/2. */
-static inline int exo_rk4_step(const exo_system *s, long k, double *x, double *work, double *trig, int outputs)
+static inline int exo_rk4_shaped(const exo_system *s, const int n, const int A, const int J, long k, double *x,
+                                  double *work, double *trig, int outputs)
 {
-    const int n = s->n, m = 2 * s->n_angles, A = s->n_angles, R = 3 * s->ref->joints;
+    const int m = 2 * A, R = 3 * J;
     double *k1 = work, *k2 = work + n + s->n_out, *k3 = k2 + n, *k4 = k3 + n, *xs = k4 + n, *qdel = xs + n;
     double *trig_half = trig + m, *trig_end = trig_half + m;
     double *ref = exo_ref_at(s, work), *ref_half = ref + R, *ref_end = ref_half + R;
@@ -244,7 +244,7 @@ static inline int exo_rk4_step(const exo_system *s, long k, double *x, double *w
     if (k % EXO_REFRESH == 0)
         exo_refresh(s, t, x, trig, ref);
     s->f(t, x, c, on, trig, ref, exo_qdel(s, k, t, qdel), k1, outputs ? work + n : NULL);
-    exo_reference_stages(s, t, trig, ref_half, ref_end);
+    exo_reference_stages(s, J, t, trig, ref_half, ref_end);
     exo_stage(n, x, half, k1, xs);
     exo_sincos_from(1, A, s->angles, x, xs, angles0, trig_half);
     s->f(t + half, xs, c, on, trig_half, ref_half, exo_qdel(s, k, t + half, qdel), k2, NULL);
@@ -260,6 +260,25 @@ static inline int exo_rk4_step(const exo_system *s, long k, double *x, double *w
     memcpy(trig, trig_end, (size_t)m * sizeof(double));
     memcpy(ref, ref_end, (size_t)R * sizeof(double));
     return finite;
+}
+
+
+/* The shapes (state entries, angle states, joints) the build specialises the step for, EXO_SHAPES(X) = X(n, A,
+ * J) ...: generated/exo_shapes.h lists every closed loop's (exogen._native), an FMU its one. A system of another
+ * shape runs the same steps with its sizes read at run time. */
+#ifndef EXO_SHAPES
+#define EXO_SHAPES(X)
+#endif
+#define EXO_IS_SHAPE(N, A, J) (s->n == (N) && s->n_angles == (A) && s->ref->joints == (J))
+
+/* One RK4 step (exo_rk4_shaped) with constant sizes when EXO_SHAPES lists the system's shape. */
+#define EXO_SHAPE_STEP(N, A, J) \
+    if (EXO_IS_SHAPE(N, A, J))  \
+        return exo_rk4_shaped(s, (N), (A), (J), k, x, work, trig, outputs);
+static inline int exo_rk4_step(const exo_system *s, long k, double *x, double *work, double *trig, int outputs)
+{
+    EXO_SHAPES(EXO_SHAPE_STEP)
+    return exo_rk4_shaped(s, s->n, s->n_angles, s->ref->joints, k, x, work, trig, outputs);
 }
 
 /* The outputs at step k's state without stepping (the last sample; the Stepper's outputs()), at work + n.
@@ -312,12 +331,13 @@ static inline void exo_remember(exo_delay *d, long k, const double *x)
     }
 }
 
-/* Steps k .. k_end - 1 of a run of n_steps (k_end = n_steps + 1 also records the last sample). Per step:
- * the sampler's hook, the history, the stored sample and the metrics' error at the step's start, then
- * one exo_rk4_step. Returns the step after the last one taken, or -(k + 1) when step k produced a
- * non-finite state (nothing is stored after it). */
-EXO_HOT static inline long exo_advance(const exo_system *s, double *x, long k, long k_end, long n_steps, exo_store *st,
-                               exo_track *tr, exo_sampler *smp, double *work, double *trig)
+/* Steps k .. k_end - 1 of a run of n_steps (k_end = n_steps + 1 also records the last sample), of a system
+ * of n state entries, A angle states and J joints. Per step: the sampler's hook, the history, the stored
+ * sample and the metrics' error at the step's start, then one exo_rk4_shaped. Returns the step after the
+ * last one taken, or -(k + 1) when step k produced a non-finite state (nothing is stored after it). */
+static inline long exo_advance_shaped(const exo_system *s, const int n, const int A, const int J, double *x, long k,
+                                      long k_end, long n_steps, exo_store *st, exo_track *tr, exo_sampler *smp,
+                                      double *work, double *trig)
 {
     const int outputs = st != NULL || tr != NULL;
     while (k < k_end) {
@@ -327,7 +347,7 @@ EXO_HOT static inline long exo_advance(const exo_system *s, double *x, long k, l
             exo_remember(s->delay, k, x);
         const int store = st != NULL && k % st->decimate == 0;
         if (store) {
-            memcpy(st->x + st->count * s->n, x, (size_t)s->n * sizeof(double));
+            memcpy(st->x + st->count * n, x, (size_t)n * sizeof(double));
             st->t[st->count] = (double)k * s->h;
         }
         if (tr != NULL)
@@ -337,21 +357,49 @@ EXO_HOT static inline long exo_advance(const exo_system *s, double *x, long k, l
         if (k == n_steps)
             exo_record_outputs(s, k, x, work, trig);
         else
-            finite = exo_rk4_step(s, k, x, work, trig, outputs);
+            finite = exo_rk4_shaped(s, n, A, J, k, x, work, trig, outputs);
         if (store) {
             if (st->y != NULL)
-                memcpy(st->y + st->count * s->n_out, work + s->n, (size_t)s->n_out * sizeof(double));
+                memcpy(st->y + st->count * s->n_out, work + n, (size_t)s->n_out * sizeof(double));
             if (st->log != NULL)
                 smp->log(smp->ctrl, st->log + st->count * st->n_log);
             st->count += 1;
         }
         if (tr != NULL)
-            exo_track_step(tr, work + s->n, k, s->k_on, s->h);
+            exo_track_step(tr, work + n, k, s->k_on, s->h);
         if (!finite)
             return -(k + 1);
         k += 1;
     }
     return k;
+}
+
+/* exo_advance_shaped with constant sizes, a function per shape that EXO_SHAPES lists (its loops unrolled). */
+#if defined(__GNUC__)
+#define EXO_NOINLINE __attribute__((noinline))
+#else
+#define EXO_NOINLINE
+#endif
+#define EXO_SHAPE_FN(N, A, J)                                                                                    \
+    EXO_HOT EXO_NOINLINE static long exo_advance_##N##_##A##_##J(const exo_system *s, double *x, long k,         \
+                                                                  long k_end, long n_steps, exo_store *st,         \
+                                                                  exo_track *tr, exo_sampler *smp, double *work,   \
+                                                                  double *trig)                                    \
+    {                                                                                                            \
+        return exo_advance_shaped(s, (N), (A), (J), x, k, k_end, n_steps, st, tr, smp, work, trig);              \
+    }
+EXO_SHAPES(EXO_SHAPE_FN)
+
+/* The steps of exo_advance_shaped: by the function of the system's shape when EXO_SHAPES lists it, with the
+ * sizes read at run time otherwise. */
+#define EXO_SHAPE_CASE(N, A, J) \
+    if (EXO_IS_SHAPE(N, A, J))  \
+        return exo_advance_##N##_##A##_##J(s, x, k, k_end, n_steps, st, tr, smp, work, trig);
+EXO_HOT static inline long exo_advance(const exo_system *s, double *x, long k, long k_end, long n_steps, exo_store *st,
+                                       exo_track *tr, exo_sampler *smp, double *work, double *trig)
+{
+    EXO_SHAPES(EXO_SHAPE_CASE)
+    return exo_advance_shaped(s, s->n, s->n_angles, s->ref->joints, x, k, k_end, n_steps, st, tr, smp, work, trig);
 }
 
 #endif

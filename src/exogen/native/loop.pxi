@@ -2,6 +2,9 @@
 # _native.pyx. Hooks: the exact-delay history (Delay), the sampled-data controller (Sampler), stored
 # samples (Store) and the tracking metrics (Track); each NULL when unused.
 
+cdef extern from "exo_shapes.h":
+    pass
+
 cdef extern from "native/loop.h" nogil:
     enum:
         EXO_MAX_JOINTS
