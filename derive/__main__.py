@@ -38,11 +38,12 @@ def model_files(spec, index):
     from .symbolic import symbolic_py
     from .kernels import flat_layout, model_fields, param_fields
     from .linalg import ADJUGATE_MAX_N
-    from .systems import catalogue, solve_form
+    from .systems import catalogue, solve_costs, solve_form
     n, p = spec.n, spec.prefix
-    form, ops = solve_form(spec.chain, spec.variants)
-    note = (f"M x = b by {form}: ops of qddot + hgo_do after CSE " + ", ".join(f"{f} {o}" for f, o in ops.items())
-            if ops else f"M x = b by {form}: the adjugate is a candidate for n <= {ADJUGATE_MAX_N} only")
+    form, costs = solve_form(spec.chain, spec.variants)[0], solve_costs(spec.chain, spec.variants)
+    note = (f"M x = b by {form}: critical path of hgo_do (cycles) and ops of qddot + hgo_do after CSE "
+            + ", ".join(f"{f} {c} and {o}" for f, (c, o) in costs.items())
+            if costs else f"M x = b by {form}: the adjugate is a candidate for n <= {ADJUGATE_MAX_N} only")
     blocks, keys, loops, lanes = catalogue(spec, form)
     c = CGenerator(p, flat=flat_layout(n))
     files = {f"{p}params.h": c.params_header(model_fields(n), param_fields(n))}

@@ -24,6 +24,7 @@ import sympy as sp
 from . import controller, interaction, observers
 from .kernels import (ON, T, Kernel, evaluate, flat, in_loads, interleave, jacobian, matrix_names, syms, vec, diff)
 from .emit import CGenerator, _ident
+from .latency import critical_path
 from .linalg import ADJUGATE_MAX_N, FORMS, Factor, opaque, ordered, used
 
 #: every closed loop; the SIMD batch runs the controlled ones (LANE_MODES)
@@ -404,17 +405,28 @@ def catalogue(spec, form=None):
 
 
 @functools.lru_cache(maxsize=None)
-def solve_form(chain, variants):
-    """(form, {form: ops}) for a model: the form of M x = b with fewer operations after CSE (linalg.FORMS).
+def solve_costs(chain, variants):
+    """{form: (cycles, ops)} of the forms of M x = b (linalg.FORMS) for a model; {} for n > ADJUGATE_MAX_N.
 
     Both forms are printed (derive/emit.py) for the forward dynamics and the hgo_do loop of the model's
-    first variant, and their operations counted; the adjugate is a candidate for n <= ADJUGATE_MAX_N only.
+    first variant: cycles, the critical path of the loop (derive/latency.py); ops, the operations of both
+    after CSE. The adjugate is a candidate for n <= ADJUGATE_MAX_N only.
     """
     if chain.n > ADJUGATE_MAX_N:
-        return FORMS[1], {}
-    n, variant, gen, ops = chain.n, variants[0], CGenerator(), {}
+        return {}
+    n, variant, gen, costs = chain.n, variants[0], CGenerator(), {}
     for form in FORMS:
         qddot = next(k for k in model_kernels(variant, chain, form) if k.name.endswith("_qddot"))
         loop = angle_input(closed_loop(LoopKey("hgo_do", variant, False), chain, form), n)
-        ops[form] = sum(gen.function(k)[1].ops for k in (qddot, loop))
-    return min(FORMS, key=lambda f: (ops[f], FORMS.index(f))), ops
+        decls, outs, _, _ = gen._optimized(loop)
+        costs[form] = (critical_path(decls, outs), sum(gen.function(k)[1].ops for k in (qddot, loop)))
+    return costs
+
+
+def solve_form(chain, variants):
+    """(form, {form: ops}) for a model: the form of M x = b whose closed loop waits least (solve_costs:
+    the shorter critical path, then the fewer operations); LDL^T for n > ADJUGATE_MAX_N."""
+    costs = solve_costs(chain, variants)
+    if not costs:
+        return FORMS[1], {}
+    return min(FORMS, key=lambda f: (*costs[f], FORMS.index(f))), {f: c[1] for f, c in costs.items()}

@@ -118,43 +118,39 @@ void exo2_lagrangian_foot(const double * in, const void * params, double * out)
 void exo2_lagrangian_qddot(const double * in, const void * params, double * out)
 {
    const exo2_params *p = (const exo2_params *)params;
-   const double plant_I1 = p->plant.I[0];
-   const double plant_d1 = p->plant.d[0];
-   const double plant_l1 = p->plant.l[0];
-   const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
-   const double q2 = in[2];
-   const double cos_q2 = cos(q2);
+   const double qdot1 = in[1], tau2 = in[5], q1 = in[0];
    const double plant_d2 = p->plant.d[1];
+   const double plant_g = p->plant.g;
+   const double plant_m2 = p->plant.m[1];
+   const double sin_q1 = sin(q1);
+   const double cos_q1 = cos(q1);
+   const double q2 = in[2];
+   const double sin_q2 = sin(q2);
+   const double cos_q2 = cos(q2);
+   const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
+   const double x4 = plant_d2*plant_g*plant_m2*sin_q1_m_q2;
+   const double plant_l1 = p->plant.l[0];
    const double x0 = plant_l1*plant_m2;
    const double x1 = plant_d2*x0;
+   const double x5 = sin_q2*x1;
+   const double x6 = tau2 + x4 - x5*qdot1*qdot1;
+   const double plant_d1 = p->plant.d[0];
+   const double plant_m1 = p->plant.m[0];
+   const double qdot2 = in[3], tau1 = in[4];
+   const double x7 = plant_g*sin_q1;
+   const double x8 = -plant_d1*plant_m1*x7 + 2*plant_d2*plant_l1*plant_m2*qdot1*qdot2*sin_q2 + tau1 - x0*x7 - x4 - x5*qdot2*qdot2;
    const double x2 = cos_q2*x1;
    const double plant_I2 = p->plant.I[1];
    const double x3 = plant_I2 + plant_m2*(plant_d2*plant_d2);
-   const double M1_1 = plant_I1 + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + 2*x2 + x3;
-   const double M_D1 = M1_1;
-   const double M_iD1 = 1.0/M_D1;
    const double M1_2 = -x2 - x3;
-   const double M_U2_1 = M1_2;
-   const double M_L2_1 = M_U2_1*M_iD1;
-   const double qdot1 = in[1], qdot2 = in[3], tau1 = in[4];
-   const double sin_q2 = sin(q2);
-   const double plant_g = p->plant.g;
-   const double q1 = in[0];
-   const double sin_q1 = sin(q1);
-   const double x4 = plant_g*sin_q1;
-   const double cos_q1 = cos(q1);
-   const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-   const double x5 = plant_d2*plant_g*plant_m2*sin_q1_m_q2;
-   const double x6 = sin_q2*x1;
-   const double M_y0_1 = -plant_d1*plant_m1*x4 + 2*plant_d2*plant_l1*plant_m2*qdot1*qdot2*sin_q2 + tau1 - x0*x4 - x5 - x6*qdot2*qdot2;
    const double M2_2 = x3;
-   const double M_D2 = M2_2 - M_L2_1*M_U2_1;
-   const double M_iD2 = 1.0/M_D2;
-   const double tau2 = in[5];
-   const double M_y0_2 = -M_L2_1*M_y0_1 + tau2 + x5 - x6*qdot1*qdot1;
-   const double M_x0_2 = M_iD2*M_y0_2;
-   const double M_x0_1 = -M_L2_1*M_x0_2 + M_iD1*M_y0_1;
+   const double plant_I1 = p->plant.I[0];
+   const double M1_1 = plant_I1 + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + 2*x2 + x3;
+   const double M_det = M1_1*M2_2 - (M1_2*M1_2);
+   const double M_idet = 1.0/M_det;
+   const double M_x0_1 = M_idet*(-M1_2*x6 + M2_2*x8);
    out[0] = M_x0_1;
+   const double M_x0_2 = M_idet*(M1_1*x6 - M1_2*x8);
    out[1] = M_x0_2;
 }
 
@@ -169,128 +165,121 @@ void exo2_lagrangian_linearize(const double * in, const void * params, double * 
    out[1] = 1;
    out[2] = 0;
    out[3] = 0;
-   const double plant_I1 = p->plant.I[0];
-   const double plant_d1 = p->plant.d[0];
-   const double plant_l1 = p->plant.l[0];
-   const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
+   const double q1 = in[0];
+   const double sin_q1 = sin(q1);
+   const double cos_q1 = cos(q1);
    const double q2 = in[2];
+   const double sin_q2 = sin(q2);
    const double cos_q2 = cos(q2);
+   const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double plant_d2 = p->plant.d[1];
+   const double plant_g = p->plant.g;
+   const double plant_m2 = p->plant.m[1];
+   const double x5 = plant_d2*plant_g*plant_m2;
+   const double x19 = cos_q1_m_q2*x5;
+   const double plant_l1 = p->plant.l[0];
    const double x0 = plant_l1*plant_m2;
+   const double plant_d1 = p->plant.d[0];
+   const double plant_m1 = p->plant.m[0];
+   const double x14 = plant_d1*plant_m1;
+   const double x20 = cos_q1*plant_g;
+   const double x21 = -x0*x20 - x14*x20 - x19;
    const double x1 = plant_d2*x0;
    const double x2 = cos_q2*x1;
-   const double x3 = 2*x2;
    const double plant_I2 = p->plant.I[1];
    const double x4 = plant_I2 + plant_m2*(plant_d2*plant_d2);
-   const double M1_1 = plant_I1 + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + x3 + x4;
-   const double M_D1 = M1_1;
-   const double M_iD1 = 1.0/M_D1;
    const double M1_2 = -x2 - x4;
-   const double M_U2_1 = M1_2;
-   const double M_L2_1 = M_U2_1*M_iD1;
-   const double x6 = plant_d1*plant_m1;
-   const double plant_g = p->plant.g;
-   const double q1 = in[0];
-   const double cos_q1 = cos(q1);
-   const double x17 = cos_q1*plant_g;
-   const double sin_q1 = sin(q1);
-   const double sin_q2 = sin(q2);
-   const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
-   const double x7 = plant_d2*plant_g*plant_m2;
-   const double x18 = cos_q1_m_q2*x7;
-   const double M_y1_1 = -x0*x17 - x17*x6 - x18;
    const double M2_2 = x4;
-   const double M_D2 = M2_2 - M_L2_1*M_U2_1;
-   const double M_iD2 = 1.0/M_D2;
-   const double M_y1_2 = -M_L2_1*M_y1_1 + x18;
-   const double M_x1_2 = M_iD2*M_y1_2;
-   const double M_x1_1 = -M_L2_1*M_x1_2 + M_iD1*M_y1_1;
+   const double plant_I1 = p->plant.I[0];
+   const double x3 = 2*x2;
+   const double M1_1 = plant_I1 + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + x3 + x4;
+   const double M_det = M1_1*M2_2 - (M1_2*M1_2);
+   const double M_idet = 1.0/M_det;
+   const double M_x1_1 = M_idet*(-M1_2*x19 + M2_2*x21);
    out[4] = M_x1_1;
+   const double qdot1 = in[1];
+   const double x8 = sin_q2*x1;
+   const double x22 = 2*x8;
+   const double x23 = qdot1*x22;
    const double friction_b1 = p->friction_b[0];
    const double friction_fc1 = p->friction_fc[0];
-   const double x11 = friction_fc1 == 0;
    const double friction_eps = p->friction_eps;
-   const double x12 = 1.0/friction_eps;
-   const double qdot1 = in[1];
-   const double x13 = tanh(qdot1*x12);
+   const double x10 = 1.0/friction_eps;
+   const double x16 = friction_fc1 == 0;
+   const double x17 = tanh(qdot1*x10);
    const double qdot2 = in[3];
-   const double x10 = sin_q2*x1;
-   const double x19 = 2*x10;
-   const double x20 = -qdot2*x19;
-   const double M_y2_1 = -friction_b1 - x20 - ((x11) ? (
+   const double x24 = -qdot2*x22;
+   const double x25 = -friction_b1 - x24 - ((x16) ? (
       0
    )
    : (
-      friction_fc1*x12*(1 - (x13*x13))
+      friction_fc1*x10*(1 - (x17*x17))
    ));
-   const double x21 = qdot1*x19;
-   const double M_y2_2 = -M_L2_1*M_y2_1 - x21;
-   const double M_x2_2 = M_iD2*M_y2_2;
-   const double M_x2_1 = -M_L2_1*M_x2_2 + M_iD1*M_y2_1;
+   const double M_x2_1 = M_idet*(M1_2*x23 + M2_2*x25);
    out[5] = M_x2_1;
-   const double x9 = qdot2*qdot2;
+   const double x7 = qdot1*qdot1;
    const double friction_b2 = p->friction_b[1];
    const double friction_fc2 = p->friction_fc[1];
    const double tau2 = in[5];
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-   const double x8 = sin_q1_m_q2*x7;
-   const double x14 = qdot1*qdot1;
-   const double x15 = friction_fc2 == 0;
-   const double x16 = tanh(qdot2*x12);
+   const double x6 = sin_q1_m_q2*x5;
+   const double x9 = friction_fc2 == 0;
+   const double x11 = tanh(qdot2*x10);
+   const double x12 = -friction_b2*qdot2 + tau2 + x6 - x7*x8 - ((x9) ? (
+      0
+   )
+   : (
+      friction_fc2*x11
+   ));
    const double tau1 = in[4];
-   const double x5 = plant_g*sin_q1;
-   const double M_y0_1 = -friction_b1*qdot1 + 2*plant_d2*plant_l1*plant_m2*qdot1*qdot2*sin_q2 + tau1 - x0*x5 - x10*x9 - x5*x6 - x8 - ((x11) ? (
+   const double x13 = plant_g*sin_q1;
+   const double x15 = qdot2*qdot2;
+   const double x18 = -friction_b1*qdot1 + 2*plant_d2*plant_l1*plant_m2*qdot1*qdot2*sin_q2 + tau1 - x0*x13 - x13*x14 - x15*x8 - x6 - ((x16) ? (
       0
    )
    : (
-      friction_fc1*x13
+      friction_fc1*x17
    ));
-   const double M_y0_2 = -M_L2_1*M_y0_1 - friction_b2*qdot2 + tau2 - x10*x14 + x8 - ((x15) ? (
-      0
-   )
-   : (
-      friction_fc2*x16
-   ));
-   const double M_x0_2 = M_iD2*M_y0_2;
-   const double M_x0_1 = -M_L2_1*M_x0_2 + M_iD1*M_y0_1;
-   const double x22 = M_x0_1*x10;
-   const double M_y3_1 = -M_x0_2*x10 + qdot1*qdot2*x3 + x18 - x2*x9 + 2*x22;
-   const double M_y3_2 = -M_L2_1*M_y3_1 - x14*x2 - x18 - x22;
-   const double M_x3_2 = M_iD2*M_y3_2;
-   const double M_x3_1 = -M_L2_1*M_x3_2 + M_iD1*M_y3_1;
+   const double M_x0_1 = M_idet*(-M1_2*x12 + M2_2*x18);
+   const double x26 = M_x0_1*x8;
+   const double x27 = -x19 - x2*x7 - x26;
+   const double M_x0_2 = M_idet*(M1_1*x12 - M1_2*x18);
+   const double x28 = -M_x0_2*x8 + qdot1*qdot2*x3 - x15*x2 + x19 + 2*x26;
+   const double M_x3_1 = M_idet*(-M1_2*x27 + M2_2*x28);
    out[6] = M_x3_1;
-   const double M_y4_1 = x20 + x21;
-   const double M_y4_2 = -M_L2_1*M_y4_1 - friction_b2 - ((x15) ? (
+   const double x29 = x23 + x24;
+   const double x30 = -friction_b2 - ((x9) ? (
       0
    )
    : (
-      friction_fc2*x12*(1 - (x16*x16))
+      friction_fc2*x10*(1 - (x11*x11))
    ));
-   const double M_x4_2 = M_iD2*M_y4_2;
-   const double M_x4_1 = -M_L2_1*M_x4_2 + M_iD1*M_y4_1;
+   const double M_x4_1 = M_idet*(-M1_2*x30 + M2_2*x29);
    out[7] = M_x4_1;
    out[8] = 0;
    out[9] = 0;
    out[10] = 0;
    out[11] = 1;
+   const double M_x1_2 = M_idet*(M1_1*x19 - M1_2*x21);
    out[12] = M_x1_2;
+   const double M_x2_2 = M_idet*(-M1_1*x23 - M1_2*x25);
    out[13] = M_x2_2;
+   const double M_x3_2 = M_idet*(M1_1*x27 - M1_2*x28);
    out[14] = M_x3_2;
+   const double M_x4_2 = M_idet*(M1_1*x30 - M1_2*x29);
    out[15] = M_x4_2;
    out[16] = 0;
    out[17] = 0;
-   const double M_y5_1 = 1;
-   const double M_y5_2 = -M_L2_1*M_y5_1;
-   const double M_x5_2 = M_iD2*M_y5_2;
-   const double M_x5_1 = -M_L2_1*M_x5_2 + M_iD1*M_y5_1;
+   const double M_x5_1 = M2_2*M_idet;
    out[18] = M_x5_1;
-   const double M_y6_2 = 1;
-   const double M_x6_2 = M_iD2*M_y6_2;
-   const double M_x6_1 = -M_L2_1*M_x6_2;
+   const double x31 = -M1_2*M_idet;
+   const double M_x6_1 = x31;
    out[19] = M_x6_1;
    out[20] = 0;
    out[21] = 0;
+   const double M_x5_2 = x31;
    out[22] = M_x5_2;
+   const double M_x6_2 = M1_1*M_idet;
    out[23] = M_x6_2;
 }
 
@@ -496,43 +485,39 @@ void exo2_paper_foot(const double * in, const void * params, double * out)
 void exo2_paper_qddot(const double * in, const void * params, double * out)
 {
    const exo2_params *p = (const exo2_params *)params;
-   const double plant_I1 = p->plant.I[0];
-   const double plant_d1 = p->plant.d[0];
-   const double plant_l1 = p->plant.l[0];
-   const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
-   const double q2 = in[2];
-   const double cos_q2 = cos(q2);
+   const double qdot1 = in[1], tau2 = in[5], q1 = in[0];
    const double plant_d2 = p->plant.d[1];
+   const double plant_g = p->plant.g;
+   const double plant_m2 = p->plant.m[1];
+   const double sin_q1 = sin(q1);
+   const double cos_q1 = cos(q1);
+   const double q2 = in[2];
+   const double sin_q2 = sin(q2);
+   const double cos_q2 = cos(q2);
+   const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
+   const double x4 = plant_d2*plant_g*plant_m2*sin_q1_m_q2;
+   const double plant_l1 = p->plant.l[0];
    const double x0 = plant_l1*plant_m2;
    const double x1 = plant_d2*x0;
+   const double x5 = sin_q2*x1;
+   const double x6 = tau2 - x4 - x5*qdot1*qdot1;
+   const double plant_d1 = p->plant.d[0];
+   const double plant_m1 = p->plant.m[0];
+   const double qdot2 = in[3], tau1 = in[4];
+   const double x7 = plant_g*sin_q1;
+   const double x8 = -plant_d1*plant_m1*x7 + 2*plant_d2*plant_l1*plant_m2*qdot1*qdot2*sin_q2 + tau1 - x0*x7 - x4 - x5*qdot2*qdot2;
    const double x2 = cos_q2*x1;
    const double plant_I2 = p->plant.I[1];
    const double x3 = plant_I2 + plant_m2*(plant_d2*plant_d2);
-   const double M1_1 = plant_I1 + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + 2*x2 + x3;
-   const double M_D1 = M1_1;
-   const double M_iD1 = 1.0/M_D1;
    const double M1_2 = x2 + x3;
-   const double M_U2_1 = M1_2;
-   const double M_L2_1 = M_U2_1*M_iD1;
-   const double qdot1 = in[1], qdot2 = in[3], tau1 = in[4];
-   const double sin_q2 = sin(q2);
-   const double plant_g = p->plant.g;
-   const double q1 = in[0];
-   const double sin_q1 = sin(q1);
-   const double x4 = plant_g*sin_q1;
-   const double cos_q1 = cos(q1);
-   const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-   const double x5 = plant_d2*plant_g*plant_m2*sin_q1_m_q2;
-   const double x6 = sin_q2*x1;
-   const double M_y0_1 = -plant_d1*plant_m1*x4 + 2*plant_d2*plant_l1*plant_m2*qdot1*qdot2*sin_q2 + tau1 - x0*x4 - x5 - x6*qdot2*qdot2;
    const double M2_2 = x3;
-   const double M_D2 = M2_2 - M_L2_1*M_U2_1;
-   const double M_iD2 = 1.0/M_D2;
-   const double tau2 = in[5];
-   const double M_y0_2 = -M_L2_1*M_y0_1 + tau2 - x5 - x6*qdot1*qdot1;
-   const double M_x0_2 = M_iD2*M_y0_2;
-   const double M_x0_1 = -M_L2_1*M_x0_2 + M_iD1*M_y0_1;
+   const double plant_I1 = p->plant.I[0];
+   const double M1_1 = plant_I1 + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + 2*x2 + x3;
+   const double M_det = M1_1*M2_2 - (M1_2*M1_2);
+   const double M_idet = 1.0/M_det;
+   const double M_x0_1 = M_idet*(-M1_2*x6 + M2_2*x8);
    out[0] = M_x0_1;
+   const double M_x0_2 = M_idet*(M1_1*x6 - M1_2*x8);
    out[1] = M_x0_2;
 }
 
@@ -547,127 +532,121 @@ void exo2_paper_linearize(const double * in, const void * params, double * out)
    out[1] = 1;
    out[2] = 0;
    out[3] = 0;
-   const double plant_I1 = p->plant.I[0];
-   const double plant_d1 = p->plant.d[0];
-   const double plant_l1 = p->plant.l[0];
-   const double plant_m1 = p->plant.m[0], plant_m2 = p->plant.m[1];
+   const double q1 = in[0];
+   const double sin_q1 = sin(q1);
+   const double cos_q1 = cos(q1);
    const double q2 = in[2];
+   const double sin_q2 = sin(q2);
    const double cos_q2 = cos(q2);
+   const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
    const double plant_d2 = p->plant.d[1];
+   const double plant_g = p->plant.g;
+   const double plant_m2 = p->plant.m[1];
+   const double x5 = plant_d2*plant_g*plant_m2;
+   const double x19 = cos_q1_m_q2*x5;
+   const double plant_l1 = p->plant.l[0];
    const double x0 = plant_l1*plant_m2;
+   const double plant_d1 = p->plant.d[0];
+   const double plant_m1 = p->plant.m[0];
+   const double x14 = plant_d1*plant_m1;
+   const double x20 = cos_q1*plant_g;
+   const double x21 = -x0*x20 - x14*x20 - x19;
    const double x1 = plant_d2*x0;
    const double x2 = cos_q2*x1;
-   const double x3 = 2*x2;
    const double plant_I2 = p->plant.I[1];
    const double x4 = plant_I2 + plant_m2*(plant_d2*plant_d2);
-   const double M1_1 = plant_I1 + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + x3 + x4;
-   const double M_D1 = M1_1;
-   const double M_iD1 = 1.0/M_D1;
    const double M1_2 = x2 + x4;
-   const double M_U2_1 = M1_2;
-   const double M_L2_1 = M_U2_1*M_iD1;
-   const double x6 = plant_d1*plant_m1;
-   const double plant_g = p->plant.g;
-   const double q1 = in[0];
-   const double cos_q1 = cos(q1);
-   const double x17 = cos_q1*plant_g;
-   const double sin_q1 = sin(q1);
-   const double sin_q2 = sin(q2);
-   const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
-   const double x7 = plant_d2*plant_g*plant_m2;
-   const double x18 = cos_q1_m_q2*x7;
-   const double M_y1_1 = -x0*x17 - x17*x6 - x18;
    const double M2_2 = x4;
-   const double M_D2 = M2_2 - M_L2_1*M_U2_1;
-   const double M_iD2 = 1.0/M_D2;
-   const double M_y1_2 = -M_L2_1*M_y1_1 - x18;
-   const double M_x1_2 = M_iD2*M_y1_2;
-   const double M_x1_1 = -M_L2_1*M_x1_2 + M_iD1*M_y1_1;
+   const double plant_I1 = p->plant.I[0];
+   const double x3 = 2*x2;
+   const double M1_1 = plant_I1 + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + x3 + x4;
+   const double M_det = M1_1*M2_2 - (M1_2*M1_2);
+   const double M_idet = 1.0/M_det;
+   const double M_x1_1 = M_idet*(M1_2*x19 + M2_2*x21);
    out[4] = M_x1_1;
+   const double qdot1 = in[1];
+   const double x8 = sin_q2*x1;
+   const double x22 = 2*x8;
+   const double x23 = qdot1*x22;
    const double friction_b1 = p->friction_b[0];
    const double friction_fc1 = p->friction_fc[0];
-   const double x11 = friction_fc1 == 0;
    const double friction_eps = p->friction_eps;
-   const double x12 = 1.0/friction_eps;
-   const double qdot1 = in[1];
-   const double x13 = tanh(qdot1*x12);
+   const double x10 = 1.0/friction_eps;
+   const double x16 = friction_fc1 == 0;
+   const double x17 = tanh(qdot1*x10);
    const double qdot2 = in[3];
-   const double x10 = sin_q2*x1;
-   const double x19 = 2*x10;
-   const double x20 = -qdot2*x19;
-   const double M_y2_1 = -friction_b1 - x20 - ((x11) ? (
+   const double x24 = -qdot2*x22;
+   const double x25 = -friction_b1 - x24 - ((x16) ? (
       0
    )
    : (
-      friction_fc1*x12*(1 - (x13*x13))
+      friction_fc1*x10*(1 - (x17*x17))
    ));
-   const double x21 = qdot1*x19;
-   const double M_y2_2 = -M_L2_1*M_y2_1 - x21;
-   const double M_x2_2 = M_iD2*M_y2_2;
-   const double M_x2_1 = -M_L2_1*M_x2_2 + M_iD1*M_y2_1;
+   const double M_x2_1 = M_idet*(M1_2*x23 + M2_2*x25);
    out[5] = M_x2_1;
-   const double x9 = qdot2*qdot2;
+   const double x7 = qdot1*qdot1;
    const double friction_b2 = p->friction_b[1];
    const double friction_fc2 = p->friction_fc[1];
    const double tau2 = in[5];
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-   const double x8 = sin_q1_m_q2*x7;
-   const double x14 = qdot1*qdot1;
-   const double x15 = friction_fc2 == 0;
-   const double x16 = tanh(qdot2*x12);
+   const double x6 = sin_q1_m_q2*x5;
+   const double x9 = friction_fc2 == 0;
+   const double x11 = tanh(qdot2*x10);
+   const double x12 = -friction_b2*qdot2 + tau2 - x6 - x7*x8 - ((x9) ? (
+      0
+   )
+   : (
+      friction_fc2*x11
+   ));
    const double tau1 = in[4];
-   const double x5 = plant_g*sin_q1;
-   const double M_y0_1 = -friction_b1*qdot1 + 2*plant_d2*plant_l1*plant_m2*qdot1*qdot2*sin_q2 + tau1 - x0*x5 - x10*x9 - x5*x6 - x8 - ((x11) ? (
+   const double x13 = plant_g*sin_q1;
+   const double x15 = qdot2*qdot2;
+   const double x18 = -friction_b1*qdot1 + 2*plant_d2*plant_l1*plant_m2*qdot1*qdot2*sin_q2 + tau1 - x0*x13 - x13*x14 - x15*x8 - x6 - ((x16) ? (
       0
    )
    : (
-      friction_fc1*x13
+      friction_fc1*x17
    ));
-   const double M_y0_2 = -M_L2_1*M_y0_1 - friction_b2*qdot2 + tau2 - x10*x14 - x8 - ((x15) ? (
-      0
-   )
-   : (
-      friction_fc2*x16
-   ));
-   const double M_x0_2 = M_iD2*M_y0_2;
-   const double M_x0_1 = -M_L2_1*M_x0_2 + M_iD1*M_y0_1;
-   const double M_y3_1 = 2*M_x0_1*x10 + M_x0_2*x10 + qdot1*qdot2*x3 + x18 - x2*x9;
-   const double M_y3_2 = -M_L2_1*M_y3_1 + M_x0_1*plant_d2*plant_l1*plant_m2*sin_q2 - x14*x2 + x18;
-   const double M_x3_2 = M_iD2*M_y3_2;
-   const double M_x3_1 = -M_L2_1*M_x3_2 + M_iD1*M_y3_1;
+   const double M_x0_1 = M_idet*(-M1_2*x12 + M2_2*x18);
+   const double x26 = M_x0_1*x8;
+   const double x27 = x19 - x2*x7 + x26;
+   const double M_x0_2 = M_idet*(M1_1*x12 - M1_2*x18);
+   const double x28 = M_x0_2*x8 + qdot1*qdot2*x3 - x15*x2 + x19 + 2*x26;
+   const double M_x3_1 = M_idet*(-M1_2*x27 + M2_2*x28);
    out[6] = M_x3_1;
-   const double M_y4_1 = x20 + x21;
-   const double M_y4_2 = -M_L2_1*M_y4_1 - friction_b2 - ((x15) ? (
+   const double x29 = x23 + x24;
+   const double x30 = -friction_b2 - ((x9) ? (
       0
    )
    : (
-      friction_fc2*x12*(1 - (x16*x16))
+      friction_fc2*x10*(1 - (x11*x11))
    ));
-   const double M_x4_2 = M_iD2*M_y4_2;
-   const double M_x4_1 = -M_L2_1*M_x4_2 + M_iD1*M_y4_1;
+   const double M_x4_1 = M_idet*(-M1_2*x30 + M2_2*x29);
    out[7] = M_x4_1;
    out[8] = 0;
    out[9] = 0;
    out[10] = 0;
    out[11] = 1;
+   const double M_x1_2 = M_idet*(-M1_1*x19 - M1_2*x21);
    out[12] = M_x1_2;
+   const double M_x2_2 = M_idet*(-M1_1*x23 - M1_2*x25);
    out[13] = M_x2_2;
+   const double M_x3_2 = M_idet*(M1_1*x27 - M1_2*x28);
    out[14] = M_x3_2;
+   const double M_x4_2 = M_idet*(M1_1*x30 - M1_2*x29);
    out[15] = M_x4_2;
    out[16] = 0;
    out[17] = 0;
-   const double M_y5_1 = 1;
-   const double M_y5_2 = -M_L2_1*M_y5_1;
-   const double M_x5_2 = M_iD2*M_y5_2;
-   const double M_x5_1 = -M_L2_1*M_x5_2 + M_iD1*M_y5_1;
+   const double M_x5_1 = M2_2*M_idet;
    out[18] = M_x5_1;
-   const double M_y6_2 = 1;
-   const double M_x6_2 = M_iD2*M_y6_2;
-   const double M_x6_1 = -M_L2_1*M_x6_2;
+   const double x31 = -M1_2*M_idet;
+   const double M_x6_1 = x31;
    out[19] = M_x6_1;
    out[20] = 0;
    out[21] = 0;
+   const double M_x5_2 = x31;
    out[22] = M_x5_2;
+   const double M_x6_2 = M1_1*M_idet;
    out[23] = M_x6_2;
 }
 
@@ -828,16 +807,10 @@ EXO_HOT void exo2_passive_lagrangian(double t, const double * state, const void 
    const double *pc = (const double *)params;
    const double q1dot = state[1];
    dx[0] = q1dot;
-   const double par1 = pc[10], x1 = pc[8];
+   const double M2_2 = pc[12], par2 = pc[11], x1 = pc[8];
    const double cos_q2 = trig[3];
    const double x2 = cos_q2*x1;
-   const double M1_1 = par1 + 2*x2;
-   const double M_D1 = M1_1;
-   const double M_iD1 = 1.0/M_D1;
-   const double par2 = pc[11];
    const double M1_2 = par2 - x2;
-   const double M_U2_1 = M1_2;
-   const double M_L2_1 = M_U2_1*M_iD1;
    const double cos_q1 = trig[1], sin_q1 = trig[0];
    const double plant_l1 = pc[0], tau_load1 = pc[2];
    const double x6 = plant_l1*sin_q1;
@@ -854,7 +827,7 @@ EXO_HOT void exo2_passive_lagrangian(double t, const double * state, const void 
       q2_del1 = state[2] - pc[18] * state[3];
       q2_del2 = state[2] - pc[19] * state[3];
    }
-   const double x8 = k11*q1_del1 + k21*q2_del1;
+   const double x7 = k11*q1_del1 + k21*q2_del1;
    const double k12 = pc[4], k22 = pc[7];
    const double x9 = k12*q1_del2 + k22*q2_del2;
    const double plant_l2 = pc[1];
@@ -862,8 +835,8 @@ EXO_HOT void exo2_passive_lagrangian(double t, const double * state, const void 
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double x10 = plant_l2*sin_q1_m_q2;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
-   const double x7 = cos_q1_m_q2*plant_l2;
-   const double x11 = tau_load1 + x8*(cos_q1*plant_l1 + x7) + x9*(x10 + x6);
+   const double x8 = cos_q1_m_q2*plant_l2;
+   const double x13 = tau_load1 + x7*(cos_q1*plant_l1 + x8) + x9*(x10 + x6);
    const double par3 = pc[13];
    const double q2dot = state[3];
    const double x4 = sin_q2*x1;
@@ -871,25 +844,26 @@ EXO_HOT void exo2_passive_lagrangian(double t, const double * state, const void 
    const double par4 = pc[14], par5 = pc[15], par0 = pc[9];
    const double x5 = par0*sin_q1_m_q2;
    const double G_1 = par4*x6 + par5*sin_q1 + x5;
-   const double M_y0_1 = -G_1 - c_1 + dist_on*x11;
-   const double M2_2 = pc[12];
-   const double M_D2 = M2_2 - M_L2_1*M_U2_1;
-   const double M_iD2 = 1.0/M_D2;
+   const double x14 = -G_1 - c_1 + dist_on*x13;
    const double tau_load2 = pc[5];
-   const double x12 = tau_load2 - x10*x9 - x7*x8;
+   const double x11 = tau_load2 - x10*x9 - x7*x8;
    const double c_2 = x4*(q1dot*q1dot);
    const double G_2 = -x5;
-   const double M_y0_2 = -G_2 - M_L2_1*M_y0_1 - c_2 + dist_on*x12;
-   const double M_x0_2 = M_iD2*M_y0_2;
-   const double M_x0_1 = -M_L2_1*M_x0_2 + M_iD1*M_y0_1;
+   const double x12 = -G_2 - c_2 + dist_on*x11;
+   const double par1 = pc[10];
+   const double M1_1 = par1 + 2*x2;
+   const double M_det = M1_1*M2_2 - (M1_2*M1_2);
+   const double M_idet = 1.0/M_det;
+   const double M_x0_1 = M_idet*(-M1_2*x12 + M2_2*x14);
    dx[1] = M_x0_1;
    dx[2] = q2dot;
+   const double M_x0_2 = M_idet*(M1_1*x12 - M1_2*x14);
    dx[3] = M_x0_2;
    if (out) {
       out[0] = 0;
       out[1] = 0;
-      out[2] = dist_on*x11;
-      out[3] = dist_on*x12;
+      out[2] = dist_on*x13;
+      out[3] = dist_on*x11;
       out[4] = 0;
       out[5] = 0;
       out[6] = 0;
@@ -983,16 +957,10 @@ EXO_HOT void exo2_passive_lagrangian_x(double t, const double * state, const voi
    const double *pc = (const double *)params;
    const double q1dot = state[1];
    dx[0] = q1dot;
-   const double par1 = pc[13], x1 = pc[10];
+   const double M2_2 = pc[15], par2 = pc[14], x1 = pc[10];
    const double cos_q2 = trig[3];
    const double x2 = cos_q2*x1;
-   const double M1_1 = par1 + 2*x2;
-   const double M_D1 = M1_1;
-   const double M_iD1 = 1.0/M_D1;
-   const double par2 = pc[14];
    const double M1_2 = par2 - x2;
-   const double M_U2_1 = M1_2;
-   const double M_L2_1 = M_U2_1*M_iD1;
    const double friction_fc1 = pc[3], par6 = pc[19], x7 = pc[11], plant_l1 = pc[0], tau_load1 = pc[2];
    const double cos_q1 = trig[1], sin_q1 = trig[0];
    const double x6 = plant_l1*sin_q1;
@@ -1009,7 +977,7 @@ EXO_HOT void exo2_passive_lagrangian_x(double t, const double * state, const voi
       q2_del1 = state[2] - pc[23] * state[3];
       q2_del2 = state[2] - pc[24] * state[3];
    }
-   const double x9 = k11*q1_del1 + k21*q2_del1;
+   const double x8 = k11*q1_del1 + k21*q2_del1;
    const double k12 = pc[5], k22 = pc[9];
    const double x10 = k12*q1_del2 + k22*q2_del2;
    const double plant_l2 = pc[1];
@@ -1017,8 +985,8 @@ EXO_HOT void exo2_passive_lagrangian_x(double t, const double * state, const voi
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double x11 = plant_l2*sin_q1_m_q2;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
-   const double x8 = cos_q1_m_q2*plant_l2;
-   const double x12 = tau_load1 + x10*(x11 + x6) + x9*(cos_q1*plant_l1 + x8);
+   const double x9 = cos_q1_m_q2*plant_l2;
+   const double x14 = tau_load1 + x10*(x11 + x6) + x8*(cos_q1*plant_l1 + x9);
    const double par3 = pc[16];
    const double q2dot = state[3];
    const double x4 = sin_q2*x1;
@@ -1026,35 +994,36 @@ EXO_HOT void exo2_passive_lagrangian_x(double t, const double * state, const voi
    const double par4 = pc[17], par5 = pc[18], par0 = pc[12];
    const double x5 = par0*sin_q1_m_q2;
    const double G_1 = par4*x6 + par5*sin_q1 + x5;
-   const double M_y0_1 = -G_1 - c_1 + dist_on*x12 + par6*q1dot - ((friction_fc1 == 0) ? (
+   const double x15 = -G_1 - c_1 + dist_on*x14 + par6*q1dot - ((friction_fc1 == 0) ? (
       0
    )
    : (
       friction_fc1*tanh(q1dot*x7)
    ));
-   const double M2_2 = pc[15];
-   const double M_D2 = M2_2 - M_L2_1*M_U2_1;
-   const double M_iD2 = 1.0/M_D2;
    const double friction_fc2 = pc[7], par7 = pc[20], tau_load2 = pc[6];
-   const double x13 = tau_load2 - x10*x11 - x8*x9;
+   const double x12 = tau_load2 - x10*x11 - x8*x9;
    const double c_2 = x4*(q1dot*q1dot);
    const double G_2 = -x5;
-   const double M_y0_2 = -G_2 - M_L2_1*M_y0_1 - c_2 + dist_on*x13 + par7*q2dot - ((friction_fc2 == 0) ? (
+   const double x13 = -G_2 - c_2 + dist_on*x12 + par7*q2dot - ((friction_fc2 == 0) ? (
       0
    )
    : (
       friction_fc2*tanh(q2dot*x7)
    ));
-   const double M_x0_2 = M_iD2*M_y0_2;
-   const double M_x0_1 = -M_L2_1*M_x0_2 + M_iD1*M_y0_1;
+   const double par1 = pc[13];
+   const double M1_1 = par1 + 2*x2;
+   const double M_det = M1_1*M2_2 - (M1_2*M1_2);
+   const double M_idet = 1.0/M_det;
+   const double M_x0_1 = M_idet*(-M1_2*x13 + M2_2*x15);
    dx[1] = M_x0_1;
    dx[2] = q2dot;
+   const double M_x0_2 = M_idet*(M1_1*x13 - M1_2*x15);
    dx[3] = M_x0_2;
    if (out) {
       out[0] = 0;
       out[1] = 0;
-      out[2] = dist_on*x12;
-      out[3] = dist_on*x13;
+      out[2] = dist_on*x14;
+      out[3] = dist_on*x12;
       out[4] = 0;
       out[5] = 0;
       out[6] = 0;
@@ -1135,16 +1104,10 @@ EXO_HOT void exo2_passive_paper(double t, const double * state, const void * par
    const double *pc = (const double *)params;
    const double q1dot = state[1];
    dx[0] = q1dot;
-   const double par1 = pc[11], x1 = pc[8];
+   const double M2_2 = pc[12], x3 = pc[9], x1 = pc[8];
    const double cos_q2 = trig[3];
    const double x2 = cos_q2*x1;
-   const double M1_1 = par1 + 2*x2;
-   const double M_D1 = M1_1;
-   const double M_iD1 = 1.0/M_D1;
-   const double x3 = pc[9];
    const double M1_2 = x2 + x3;
-   const double M_U2_1 = M1_2;
-   const double M_L2_1 = M_U2_1*M_iD1;
    const double cos_q1 = trig[1], sin_q1 = trig[0];
    const double plant_l1 = pc[0], tau_load1 = pc[2];
    const double x6 = plant_l1*sin_q1;
@@ -1161,7 +1124,7 @@ EXO_HOT void exo2_passive_paper(double t, const double * state, const void * par
       q2_del1 = state[2] - pc[18] * state[3];
       q2_del2 = state[2] - pc[19] * state[3];
    }
-   const double x8 = k11*q1_del1 + k21*q2_del1;
+   const double x7 = k11*q1_del1 + k21*q2_del1;
    const double k12 = pc[4], k22 = pc[7];
    const double x9 = k12*q1_del2 + k22*q2_del2;
    const double plant_l2 = pc[1];
@@ -1169,8 +1132,8 @@ EXO_HOT void exo2_passive_paper(double t, const double * state, const void * par
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double x10 = plant_l2*sin_q1_m_q2;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
-   const double x7 = cos_q1_m_q2*plant_l2;
-   const double x11 = tau_load1 + x8*(cos_q1*plant_l1 + x7) + x9*(x10 + x6);
+   const double x8 = cos_q1_m_q2*plant_l2;
+   const double x13 = tau_load1 + x7*(cos_q1*plant_l1 + x8) + x9*(x10 + x6);
    const double par2 = pc[13];
    const double q2dot = state[3];
    const double x4 = sin_q2*x1;
@@ -1178,25 +1141,26 @@ EXO_HOT void exo2_passive_paper(double t, const double * state, const void * par
    const double par3 = pc[14], par4 = pc[15], par0 = pc[10];
    const double x5 = par0*sin_q1_m_q2;
    const double G_1 = par3*x6 + par4*sin_q1 + x5;
-   const double M_y0_1 = -G_1 - c_1 + dist_on*x11;
-   const double M2_2 = pc[12];
-   const double M_D2 = M2_2 - M_L2_1*M_U2_1;
-   const double M_iD2 = 1.0/M_D2;
+   const double x14 = -G_1 - c_1 + dist_on*x13;
    const double tau_load2 = pc[5];
-   const double x12 = tau_load2 - x10*x9 - x7*x8;
+   const double x11 = tau_load2 - x10*x9 - x7*x8;
    const double c_2 = x4*(q1dot*q1dot);
    const double G_2 = x5;
-   const double M_y0_2 = -G_2 - M_L2_1*M_y0_1 - c_2 + dist_on*x12;
-   const double M_x0_2 = M_iD2*M_y0_2;
-   const double M_x0_1 = -M_L2_1*M_x0_2 + M_iD1*M_y0_1;
+   const double x12 = -G_2 - c_2 + dist_on*x11;
+   const double par1 = pc[11];
+   const double M1_1 = par1 + 2*x2;
+   const double M_det = M1_1*M2_2 - (M1_2*M1_2);
+   const double M_idet = 1.0/M_det;
+   const double M_x0_1 = M_idet*(-M1_2*x12 + M2_2*x14);
    dx[1] = M_x0_1;
    dx[2] = q2dot;
+   const double M_x0_2 = M_idet*(M1_1*x12 - M1_2*x14);
    dx[3] = M_x0_2;
    if (out) {
       out[0] = 0;
       out[1] = 0;
-      out[2] = dist_on*x11;
-      out[3] = dist_on*x12;
+      out[2] = dist_on*x13;
+      out[3] = dist_on*x11;
       out[4] = 0;
       out[5] = 0;
       out[6] = 0;
@@ -1290,16 +1254,10 @@ EXO_HOT void exo2_passive_paper_x(double t, const double * state, const void * p
    const double *pc = (const double *)params;
    const double q1dot = state[1];
    dx[0] = q1dot;
-   const double par1 = pc[14], x1 = pc[10];
+   const double M2_2 = pc[15], x3 = pc[11], x1 = pc[10];
    const double cos_q2 = trig[3];
    const double x2 = cos_q2*x1;
-   const double M1_1 = par1 + 2*x2;
-   const double M_D1 = M1_1;
-   const double M_iD1 = 1.0/M_D1;
-   const double x3 = pc[11];
    const double M1_2 = x2 + x3;
-   const double M_U2_1 = M1_2;
-   const double M_L2_1 = M_U2_1*M_iD1;
    const double friction_fc1 = pc[3], par5 = pc[19], x7 = pc[12], plant_l1 = pc[0], tau_load1 = pc[2];
    const double cos_q1 = trig[1], sin_q1 = trig[0];
    const double x6 = plant_l1*sin_q1;
@@ -1316,7 +1274,7 @@ EXO_HOT void exo2_passive_paper_x(double t, const double * state, const void * p
       q2_del1 = state[2] - pc[23] * state[3];
       q2_del2 = state[2] - pc[24] * state[3];
    }
-   const double x9 = k11*q1_del1 + k21*q2_del1;
+   const double x8 = k11*q1_del1 + k21*q2_del1;
    const double k12 = pc[5], k22 = pc[9];
    const double x10 = k12*q1_del2 + k22*q2_del2;
    const double plant_l2 = pc[1];
@@ -1324,8 +1282,8 @@ EXO_HOT void exo2_passive_paper_x(double t, const double * state, const void * p
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double x11 = plant_l2*sin_q1_m_q2;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
-   const double x8 = cos_q1_m_q2*plant_l2;
-   const double x12 = tau_load1 + x10*(x11 + x6) + x9*(cos_q1*plant_l1 + x8);
+   const double x9 = cos_q1_m_q2*plant_l2;
+   const double x14 = tau_load1 + x10*(x11 + x6) + x8*(cos_q1*plant_l1 + x9);
    const double par2 = pc[16];
    const double q2dot = state[3];
    const double x4 = sin_q2*x1;
@@ -1333,35 +1291,36 @@ EXO_HOT void exo2_passive_paper_x(double t, const double * state, const void * p
    const double par3 = pc[17], par4 = pc[18], par0 = pc[13];
    const double x5 = par0*sin_q1_m_q2;
    const double G_1 = par3*x6 + par4*sin_q1 + x5;
-   const double M_y0_1 = -G_1 - c_1 + dist_on*x12 + par5*q1dot - ((friction_fc1 == 0) ? (
+   const double x15 = -G_1 - c_1 + dist_on*x14 + par5*q1dot - ((friction_fc1 == 0) ? (
       0
    )
    : (
       friction_fc1*tanh(q1dot*x7)
    ));
-   const double M2_2 = pc[15];
-   const double M_D2 = M2_2 - M_L2_1*M_U2_1;
-   const double M_iD2 = 1.0/M_D2;
    const double friction_fc2 = pc[7], par6 = pc[20], tau_load2 = pc[6];
-   const double x13 = tau_load2 - x10*x11 - x8*x9;
+   const double x12 = tau_load2 - x10*x11 - x8*x9;
    const double c_2 = x4*(q1dot*q1dot);
    const double G_2 = x5;
-   const double M_y0_2 = -G_2 - M_L2_1*M_y0_1 - c_2 + dist_on*x13 + par6*q2dot - ((friction_fc2 == 0) ? (
+   const double x13 = -G_2 - c_2 + dist_on*x12 + par6*q2dot - ((friction_fc2 == 0) ? (
       0
    )
    : (
       friction_fc2*tanh(q2dot*x7)
    ));
-   const double M_x0_2 = M_iD2*M_y0_2;
-   const double M_x0_1 = -M_L2_1*M_x0_2 + M_iD1*M_y0_1;
+   const double par1 = pc[14];
+   const double M1_1 = par1 + 2*x2;
+   const double M_det = M1_1*M2_2 - (M1_2*M1_2);
+   const double M_idet = 1.0/M_det;
+   const double M_x0_1 = M_idet*(-M1_2*x13 + M2_2*x15);
    dx[1] = M_x0_1;
    dx[2] = q2dot;
+   const double M_x0_2 = M_idet*(M1_1*x13 - M1_2*x15);
    dx[3] = M_x0_2;
    if (out) {
       out[0] = 0;
       out[1] = 0;
-      out[2] = dist_on*x12;
-      out[3] = dist_on*x13;
+      out[2] = dist_on*x14;
+      out[3] = dist_on*x12;
       out[4] = 0;
       out[5] = 0;
       out[6] = 0;
@@ -1442,16 +1401,10 @@ EXO_HOT void exo2_driven_lagrangian(double t, const double * state, const void *
    const double *pc = (const double *)params;
    const double q1dot = state[1];
    dx[0] = q1dot;
-   const double par1 = pc[10], x1 = pc[8];
+   const double M2_2 = pc[12], par2 = pc[11], x1 = pc[8];
    const double cos_q2 = trig[3];
    const double x2 = cos_q2*x1;
-   const double M1_1 = par1 + 2*x2;
-   const double M_D1 = M1_1;
-   const double M_iD1 = 1.0/M_D1;
-   const double par2 = pc[11];
    const double M1_2 = par2 - x2;
-   const double M_U2_1 = M1_2;
-   const double M_L2_1 = M_U2_1*M_iD1;
    const double u1 = state[4];
    const double cos_q1 = trig[1], sin_q1 = trig[0];
    const double plant_l1 = pc[0], tau_load1 = pc[2];
@@ -1469,7 +1422,7 @@ EXO_HOT void exo2_driven_lagrangian(double t, const double * state, const void *
       q2_del1 = state[2] - pc[18] * state[3];
       q2_del2 = state[2] - pc[19] * state[3];
    }
-   const double x8 = k11*q1_del1 + k21*q2_del1;
+   const double x7 = k11*q1_del1 + k21*q2_del1;
    const double k12 = pc[4], k22 = pc[7];
    const double x9 = k12*q1_del2 + k22*q2_del2;
    const double plant_l2 = pc[1];
@@ -1477,8 +1430,8 @@ EXO_HOT void exo2_driven_lagrangian(double t, const double * state, const void *
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double x10 = plant_l2*sin_q1_m_q2;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
-   const double x7 = cos_q1_m_q2*plant_l2;
-   const double x11 = tau_load1 + x8*(cos_q1*plant_l1 + x7) + x9*(x10 + x6);
+   const double x8 = cos_q1_m_q2*plant_l2;
+   const double x13 = tau_load1 + x7*(cos_q1*plant_l1 + x8) + x9*(x10 + x6);
    const double par3 = pc[13];
    const double q2dot = state[3];
    const double x4 = sin_q2*x1;
@@ -1486,28 +1439,29 @@ EXO_HOT void exo2_driven_lagrangian(double t, const double * state, const void *
    const double par4 = pc[14], par5 = pc[15], par0 = pc[9];
    const double x5 = par0*sin_q1_m_q2;
    const double G_1 = par4*x6 + par5*sin_q1 + x5;
-   const double M_y0_1 = -G_1 - c_1 + dist_on*x11 + u1;
-   const double M2_2 = pc[12];
-   const double M_D2 = M2_2 - M_L2_1*M_U2_1;
-   const double M_iD2 = 1.0/M_D2;
+   const double x14 = -G_1 - c_1 + dist_on*x13 + u1;
    const double u2 = state[5];
    const double tau_load2 = pc[5];
-   const double x12 = tau_load2 - x10*x9 - x7*x8;
+   const double x11 = tau_load2 - x10*x9 - x7*x8;
    const double c_2 = x4*(q1dot*q1dot);
    const double G_2 = -x5;
-   const double M_y0_2 = -G_2 - M_L2_1*M_y0_1 - c_2 + dist_on*x12 + u2;
-   const double M_x0_2 = M_iD2*M_y0_2;
-   const double M_x0_1 = -M_L2_1*M_x0_2 + M_iD1*M_y0_1;
+   const double x12 = -G_2 - c_2 + dist_on*x11 + u2;
+   const double par1 = pc[10];
+   const double M1_1 = par1 + 2*x2;
+   const double M_det = M1_1*M2_2 - (M1_2*M1_2);
+   const double M_idet = 1.0/M_det;
+   const double M_x0_1 = M_idet*(-M1_2*x12 + M2_2*x14);
    dx[1] = M_x0_1;
    dx[2] = q2dot;
+   const double M_x0_2 = M_idet*(M1_1*x12 - M1_2*x14);
    dx[3] = M_x0_2;
    dx[4] = 0;
    dx[5] = 0;
    if (out) {
       out[0] = u1;
       out[1] = u2;
-      out[2] = dist_on*x11;
-      out[3] = dist_on*x12;
+      out[2] = dist_on*x13;
+      out[3] = dist_on*x11;
       out[4] = 0;
       out[5] = 0;
       out[6] = 0;
@@ -1559,12 +1513,12 @@ int exo2_driven_lagrangian_x_constants(const void * params, double * c)
    const double x0 = plant_d2*plant_m2;
    const double x1 = plant_l1*x0;
    c[12] = x1;
-   const double par0 = -tau_max1;
+   const double par0 = -tau_max2;
    c[13] = par0;
    const double friction_eps = p->friction_eps;
    const double x8 = 1.0/friction_eps;
    c[14] = x8;
-   const double par1 = -tau_max2;
+   const double par1 = -tau_max1;
    c[15] = par1;
    const double plant_g = p->plant.g;
    const double par2 = plant_g*x0;
@@ -1609,19 +1563,13 @@ EXO_HOT void exo2_driven_lagrangian_x(double t, const double * state, const void
    const double *pc = (const double *)params;
    const double q1dot = state[1];
    dx[0] = q1dot;
-   const double par3 = pc[17], x1 = pc[12];
+   const double M2_2 = pc[19], par4 = pc[18], x1 = pc[12];
    const double cos_q2 = trig[3];
    const double x2 = cos_q2*x1;
-   const double M1_1 = par3 + 2*x2;
-   const double M_D1 = M1_1;
-   const double M_iD1 = 1.0/M_D1;
-   const double par4 = pc[18];
    const double M1_2 = par4 - x2;
-   const double M_U2_1 = M1_2;
-   const double M_L2_1 = M_U2_1*M_iD1;
-   const double friction_fc1 = pc[3], par8 = pc[23], x8 = pc[14], par0 = pc[13], tau_max1 = pc[4];
+   const double friction_fc1 = pc[3], par8 = pc[23], x8 = pc[14], par1 = pc[15], tau_max1 = pc[4];
    const double u1 = state[4];
-   const double x7 = fmin(fmax(u1, par0), tau_max1);
+   const double x15 = fmin(fmax(u1, par1), tau_max1);
    const double cos_q1 = trig[1], sin_q1 = trig[0];
    const double plant_l1 = pc[0], tau_load1 = pc[2];
    const double x6 = plant_l1*sin_q1;
@@ -1638,7 +1586,7 @@ EXO_HOT void exo2_driven_lagrangian_x(double t, const double * state, const void
       q2_del1 = state[2] - pc[27] * state[3];
       q2_del2 = state[2] - pc[28] * state[3];
    }
-   const double x10 = k11*q1_del1 + k21*q2_del1;
+   const double x9 = k11*q1_del1 + k21*q2_del1;
    const double k12 = pc[6], k22 = pc[11];
    const double x11 = k12*q1_del2 + k22*q2_del2;
    const double plant_l2 = pc[1];
@@ -1646,8 +1594,8 @@ EXO_HOT void exo2_driven_lagrangian_x(double t, const double * state, const void
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double x12 = plant_l2*sin_q1_m_q2;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
-   const double x9 = cos_q1_m_q2*plant_l2;
-   const double x13 = tau_load1 + x10*(cos_q1*plant_l1 + x9) + x11*(x12 + x6);
+   const double x10 = cos_q1_m_q2*plant_l2;
+   const double x16 = tau_load1 + x11*(x12 + x6) + x9*(cos_q1*plant_l1 + x10);
    const double par5 = pc[20];
    const double q2dot = state[3];
    const double x4 = sin_q2*x1;
@@ -1655,40 +1603,41 @@ EXO_HOT void exo2_driven_lagrangian_x(double t, const double * state, const void
    const double par6 = pc[21], par7 = pc[22], par2 = pc[16];
    const double x5 = par2*sin_q1_m_q2;
    const double G_1 = par6*x6 + par7*sin_q1 + x5;
-   const double M_y0_1 = -G_1 - c_1 + dist_on*x13 + par8*q1dot + x7 - ((friction_fc1 == 0) ? (
+   const double x17 = -G_1 - c_1 + dist_on*x16 + par8*q1dot + x15 - ((friction_fc1 == 0) ? (
       0
    )
    : (
       friction_fc1*tanh(q1dot*x8)
    ));
-   const double M2_2 = pc[19];
-   const double M_D2 = M2_2 - M_L2_1*M_U2_1;
-   const double M_iD2 = 1.0/M_D2;
-   const double friction_fc2 = pc[8], par9 = pc[24], par1 = pc[15], tau_max2 = pc[9];
+   const double friction_fc2 = pc[8], par9 = pc[24], par0 = pc[13], tau_max2 = pc[9];
    const double u2 = state[5];
-   const double x14 = fmin(fmax(u2, par1), tau_max2);
+   const double x7 = fmin(fmax(u2, par0), tau_max2);
    const double tau_load2 = pc[7];
-   const double x15 = tau_load2 - x10*x9 - x11*x12;
+   const double x13 = tau_load2 - x10*x9 - x11*x12;
    const double c_2 = x4*(q1dot*q1dot);
    const double G_2 = -x5;
-   const double M_y0_2 = -G_2 - M_L2_1*M_y0_1 - c_2 + dist_on*x15 + par9*q2dot + x14 - ((friction_fc2 == 0) ? (
+   const double x14 = -G_2 - c_2 + dist_on*x13 + par9*q2dot + x7 - ((friction_fc2 == 0) ? (
       0
    )
    : (
       friction_fc2*tanh(q2dot*x8)
    ));
-   const double M_x0_2 = M_iD2*M_y0_2;
-   const double M_x0_1 = -M_L2_1*M_x0_2 + M_iD1*M_y0_1;
+   const double par3 = pc[17];
+   const double M1_1 = par3 + 2*x2;
+   const double M_det = M1_1*M2_2 - (M1_2*M1_2);
+   const double M_idet = 1.0/M_det;
+   const double M_x0_1 = M_idet*(-M1_2*x14 + M2_2*x17);
    dx[1] = M_x0_1;
    dx[2] = q2dot;
+   const double M_x0_2 = M_idet*(M1_1*x14 - M1_2*x17);
    dx[3] = M_x0_2;
    dx[4] = 0;
    dx[5] = 0;
    if (out) {
-      out[0] = x7;
-      out[1] = x14;
-      out[2] = dist_on*x13;
-      out[3] = dist_on*x15;
+      out[0] = x15;
+      out[1] = x7;
+      out[2] = dist_on*x16;
+      out[3] = dist_on*x13;
       out[4] = 0;
       out[5] = 0;
       out[6] = 0;
@@ -1769,16 +1718,10 @@ EXO_HOT void exo2_driven_paper(double t, const double * state, const void * para
    const double *pc = (const double *)params;
    const double q1dot = state[1];
    dx[0] = q1dot;
-   const double par1 = pc[11], x1 = pc[8];
+   const double M2_2 = pc[12], x3 = pc[9], x1 = pc[8];
    const double cos_q2 = trig[3];
    const double x2 = cos_q2*x1;
-   const double M1_1 = par1 + 2*x2;
-   const double M_D1 = M1_1;
-   const double M_iD1 = 1.0/M_D1;
-   const double x3 = pc[9];
    const double M1_2 = x2 + x3;
-   const double M_U2_1 = M1_2;
-   const double M_L2_1 = M_U2_1*M_iD1;
    const double u1 = state[4];
    const double cos_q1 = trig[1], sin_q1 = trig[0];
    const double plant_l1 = pc[0], tau_load1 = pc[2];
@@ -1796,7 +1739,7 @@ EXO_HOT void exo2_driven_paper(double t, const double * state, const void * para
       q2_del1 = state[2] - pc[18] * state[3];
       q2_del2 = state[2] - pc[19] * state[3];
    }
-   const double x8 = k11*q1_del1 + k21*q2_del1;
+   const double x7 = k11*q1_del1 + k21*q2_del1;
    const double k12 = pc[4], k22 = pc[7];
    const double x9 = k12*q1_del2 + k22*q2_del2;
    const double plant_l2 = pc[1];
@@ -1804,8 +1747,8 @@ EXO_HOT void exo2_driven_paper(double t, const double * state, const void * para
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double x10 = plant_l2*sin_q1_m_q2;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
-   const double x7 = cos_q1_m_q2*plant_l2;
-   const double x11 = tau_load1 + x8*(cos_q1*plant_l1 + x7) + x9*(x10 + x6);
+   const double x8 = cos_q1_m_q2*plant_l2;
+   const double x13 = tau_load1 + x7*(cos_q1*plant_l1 + x8) + x9*(x10 + x6);
    const double par2 = pc[13];
    const double q2dot = state[3];
    const double x4 = sin_q2*x1;
@@ -1813,28 +1756,29 @@ EXO_HOT void exo2_driven_paper(double t, const double * state, const void * para
    const double par3 = pc[14], par4 = pc[15], par0 = pc[10];
    const double x5 = par0*sin_q1_m_q2;
    const double G_1 = par3*x6 + par4*sin_q1 + x5;
-   const double M_y0_1 = -G_1 - c_1 + dist_on*x11 + u1;
-   const double M2_2 = pc[12];
-   const double M_D2 = M2_2 - M_L2_1*M_U2_1;
-   const double M_iD2 = 1.0/M_D2;
+   const double x14 = -G_1 - c_1 + dist_on*x13 + u1;
    const double u2 = state[5];
    const double tau_load2 = pc[5];
-   const double x12 = tau_load2 - x10*x9 - x7*x8;
+   const double x11 = tau_load2 - x10*x9 - x7*x8;
    const double c_2 = x4*(q1dot*q1dot);
    const double G_2 = x5;
-   const double M_y0_2 = -G_2 - M_L2_1*M_y0_1 - c_2 + dist_on*x12 + u2;
-   const double M_x0_2 = M_iD2*M_y0_2;
-   const double M_x0_1 = -M_L2_1*M_x0_2 + M_iD1*M_y0_1;
+   const double x12 = -G_2 - c_2 + dist_on*x11 + u2;
+   const double par1 = pc[11];
+   const double M1_1 = par1 + 2*x2;
+   const double M_det = M1_1*M2_2 - (M1_2*M1_2);
+   const double M_idet = 1.0/M_det;
+   const double M_x0_1 = M_idet*(-M1_2*x12 + M2_2*x14);
    dx[1] = M_x0_1;
    dx[2] = q2dot;
+   const double M_x0_2 = M_idet*(M1_1*x12 - M1_2*x14);
    dx[3] = M_x0_2;
    dx[4] = 0;
    dx[5] = 0;
    if (out) {
       out[0] = u1;
       out[1] = u2;
-      out[2] = dist_on*x11;
-      out[3] = dist_on*x12;
+      out[2] = dist_on*x13;
+      out[3] = dist_on*x11;
       out[4] = 0;
       out[5] = 0;
       out[6] = 0;
@@ -1889,12 +1833,12 @@ int exo2_driven_paper_x_constants(const void * params, double * c)
    const double plant_I2 = p->plant.I[1];
    const double x3 = plant_I2 + plant_m2*(plant_d2*plant_d2);
    c[13] = x3;
-   const double par0 = -tau_max1;
+   const double par0 = -tau_max2;
    c[14] = par0;
    const double friction_eps = p->friction_eps;
    const double x8 = 1.0/friction_eps;
    c[15] = x8;
-   const double par1 = -tau_max2;
+   const double par1 = -tau_max1;
    c[16] = par1;
    const double plant_g = p->plant.g;
    const double par2 = plant_g*x0;
@@ -1936,19 +1880,13 @@ EXO_HOT void exo2_driven_paper_x(double t, const double * state, const void * pa
    const double *pc = (const double *)params;
    const double q1dot = state[1];
    dx[0] = q1dot;
-   const double par3 = pc[18], x1 = pc[12];
+   const double M2_2 = pc[19], x3 = pc[13], x1 = pc[12];
    const double cos_q2 = trig[3];
    const double x2 = cos_q2*x1;
-   const double M1_1 = par3 + 2*x2;
-   const double M_D1 = M1_1;
-   const double M_iD1 = 1.0/M_D1;
-   const double x3 = pc[13];
    const double M1_2 = x2 + x3;
-   const double M_U2_1 = M1_2;
-   const double M_L2_1 = M_U2_1*M_iD1;
-   const double friction_fc1 = pc[3], par7 = pc[23], x8 = pc[15], par0 = pc[14], tau_max1 = pc[4];
+   const double friction_fc1 = pc[3], par7 = pc[23], x8 = pc[15], par1 = pc[16], tau_max1 = pc[4];
    const double u1 = state[4];
-   const double x7 = fmin(fmax(u1, par0), tau_max1);
+   const double x15 = fmin(fmax(u1, par1), tau_max1);
    const double cos_q1 = trig[1], sin_q1 = trig[0];
    const double plant_l1 = pc[0], tau_load1 = pc[2];
    const double x6 = plant_l1*sin_q1;
@@ -1965,7 +1903,7 @@ EXO_HOT void exo2_driven_paper_x(double t, const double * state, const void * pa
       q2_del1 = state[2] - pc[27] * state[3];
       q2_del2 = state[2] - pc[28] * state[3];
    }
-   const double x10 = k11*q1_del1 + k21*q2_del1;
+   const double x9 = k11*q1_del1 + k21*q2_del1;
    const double k12 = pc[6], k22 = pc[11];
    const double x11 = k12*q1_del2 + k22*q2_del2;
    const double plant_l2 = pc[1];
@@ -1973,8 +1911,8 @@ EXO_HOT void exo2_driven_paper_x(double t, const double * state, const void * pa
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double x12 = plant_l2*sin_q1_m_q2;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
-   const double x9 = cos_q1_m_q2*plant_l2;
-   const double x13 = tau_load1 + x10*(cos_q1*plant_l1 + x9) + x11*(x12 + x6);
+   const double x10 = cos_q1_m_q2*plant_l2;
+   const double x16 = tau_load1 + x11*(x12 + x6) + x9*(cos_q1*plant_l1 + x10);
    const double par4 = pc[20];
    const double q2dot = state[3];
    const double x4 = sin_q2*x1;
@@ -1982,40 +1920,41 @@ EXO_HOT void exo2_driven_paper_x(double t, const double * state, const void * pa
    const double par5 = pc[21], par6 = pc[22], par2 = pc[17];
    const double x5 = par2*sin_q1_m_q2;
    const double G_1 = par5*x6 + par6*sin_q1 + x5;
-   const double M_y0_1 = -G_1 - c_1 + dist_on*x13 + par7*q1dot + x7 - ((friction_fc1 == 0) ? (
+   const double x17 = -G_1 - c_1 + dist_on*x16 + par7*q1dot + x15 - ((friction_fc1 == 0) ? (
       0
    )
    : (
       friction_fc1*tanh(q1dot*x8)
    ));
-   const double M2_2 = pc[19];
-   const double M_D2 = M2_2 - M_L2_1*M_U2_1;
-   const double M_iD2 = 1.0/M_D2;
-   const double friction_fc2 = pc[8], par8 = pc[24], par1 = pc[16], tau_max2 = pc[9];
+   const double friction_fc2 = pc[8], par8 = pc[24], par0 = pc[14], tau_max2 = pc[9];
    const double u2 = state[5];
-   const double x14 = fmin(fmax(u2, par1), tau_max2);
+   const double x7 = fmin(fmax(u2, par0), tau_max2);
    const double tau_load2 = pc[7];
-   const double x15 = tau_load2 - x10*x9 - x11*x12;
+   const double x13 = tau_load2 - x10*x9 - x11*x12;
    const double c_2 = x4*(q1dot*q1dot);
    const double G_2 = x5;
-   const double M_y0_2 = -G_2 - M_L2_1*M_y0_1 - c_2 + dist_on*x15 + par8*q2dot + x14 - ((friction_fc2 == 0) ? (
+   const double x14 = -G_2 - c_2 + dist_on*x13 + par8*q2dot + x7 - ((friction_fc2 == 0) ? (
       0
    )
    : (
       friction_fc2*tanh(q2dot*x8)
    ));
-   const double M_x0_2 = M_iD2*M_y0_2;
-   const double M_x0_1 = -M_L2_1*M_x0_2 + M_iD1*M_y0_1;
+   const double par3 = pc[18];
+   const double M1_1 = par3 + 2*x2;
+   const double M_det = M1_1*M2_2 - (M1_2*M1_2);
+   const double M_idet = 1.0/M_det;
+   const double M_x0_1 = M_idet*(-M1_2*x14 + M2_2*x17);
    dx[1] = M_x0_1;
    dx[2] = q2dot;
+   const double M_x0_2 = M_idet*(M1_1*x14 - M1_2*x17);
    dx[3] = M_x0_2;
    dx[4] = 0;
    dx[5] = 0;
    if (out) {
-      out[0] = x7;
-      out[1] = x14;
-      out[2] = dist_on*x13;
-      out[3] = dist_on*x15;
+      out[0] = x15;
+      out[1] = x7;
+      out[2] = dist_on*x16;
+      out[3] = dist_on*x13;
       out[4] = 0;
       out[5] = 0;
       out[6] = 0;
@@ -2133,16 +2072,10 @@ EXO_HOT void exo2_nominal_lagrangian(double t, const double * state, const void 
    const double *pc = (const double *)params;
    const double q1dot = state[1];
    dx[0] = q1dot;
-   const double par6 = pc[18], x1 = pc[9];
+   const double M2_2 = pc[20], par7 = pc[19], x1 = pc[9];
    const double cos_q2 = trig[3];
    const double x2 = cos_q2*x1;
-   const double M1_1 = par6 + 2*x2;
-   const double M_D1 = M1_1;
-   const double M_iD1 = 1.0/M_D1;
-   const double par7 = pc[19];
    const double M1_2 = par7 - x2;
-   const double M_U2_1 = M1_2;
-   const double M_L2_1 = M_U2_1*M_iD1;
    const double cos_q1 = trig[1], sin_q1 = trig[0];
    const double plant_l1 = pc[0], tau_load1 = pc[3];
    const double x13 = plant_l1*sin_q1;
@@ -2159,7 +2092,7 @@ EXO_HOT void exo2_nominal_lagrangian(double t, const double * state, const void 
       q2_del1 = state[2] - pc[31] * state[3];
       q2_del2 = state[2] - pc[32] * state[3];
    }
-   const double x18 = k11*q1_del1 + k21*q2_del1;
+   const double x17 = k11*q1_del1 + k21*q2_del1;
    const double k12 = pc[5], k22 = pc[8];
    const double x19 = k12*q1_del2 + k22*q2_del2;
    const double plant_l2 = pc[1];
@@ -2167,8 +2100,8 @@ EXO_HOT void exo2_nominal_lagrangian(double t, const double * state, const void 
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double x20 = plant_l2*sin_q1_m_q2;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
-   const double x17 = cos_q1_m_q2*plant_l2;
-   const double x21 = dist_on*(tau_load1 + x18*(cos_q1*plant_l1 + x17) + x19*(x13 + x20));
+   const double x18 = cos_q1_m_q2*plant_l2;
+   const double x26 = dist_on*(tau_load1 + x17*(cos_q1*plant_l1 + x18) + x19*(x13 + x20));
    const double par10 = pc[24];
    const double x8 = sin_q2*x1;
    const double q2dot = state[3];
@@ -2199,31 +2132,32 @@ EXO_HOT void exo2_nominal_lagrangian(double t, const double * state, const void 
    const double par5 = pc[17];
    const double x16 = par5*sin_q1_m_q2;
    const double Gc_1 = par14*x15 + x15*x4 + x16;
-   const double x24 = Gc_1 + Mc1_1*x22 + Mc1_2*x23 + cc_1;
-   const double M_y0_1 = -G_1 - c_1 + x21 + x24;
-   const double M2_2 = pc[20];
-   const double M_D2 = M2_2 - M_L2_1*M_U2_1;
-   const double M_iD2 = 1.0/M_D2;
+   const double x27 = Gc_1 + Mc1_1*x22 + Mc1_2*x23 + cc_1;
+   const double x28 = -G_1 - c_1 + x26 + x27;
    const double tau_load2 = pc[6];
-   const double x25 = dist_on*(tau_load2 - x17*x18 - x19*x20);
+   const double x21 = dist_on*(tau_load2 - x17*x18 - x19*x20);
    const double x11 = q1dot*q1dot;
    const double c_2 = x11*x8;
    const double G_2 = -x12;
    const double Mc2_2 = pc[23];
    const double cc_2 = x11*x14;
    const double Gc_2 = -x16;
-   const double x26 = Gc_2 + Mc1_2*x22 + Mc2_2*x23 + cc_2;
-   const double M_y0_2 = -G_2 - M_L2_1*M_y0_1 - c_2 + x25 + x26;
-   const double M_x0_2 = M_iD2*M_y0_2;
-   const double M_x0_1 = -M_L2_1*M_x0_2 + M_iD1*M_y0_1;
+   const double x24 = Gc_2 + Mc1_2*x22 + Mc2_2*x23 + cc_2;
+   const double x25 = -G_2 - c_2 + x21 + x24;
+   const double par6 = pc[18];
+   const double M1_1 = par6 + 2*x2;
+   const double M_det = M1_1*M2_2 - (M1_2*M1_2);
+   const double M_idet = 1.0/M_det;
+   const double M_x0_1 = M_idet*(-M1_2*x25 + M2_2*x28);
    dx[1] = M_x0_1;
    dx[2] = q2dot;
+   const double M_x0_2 = M_idet*(M1_1*x25 - M1_2*x28);
    dx[3] = M_x0_2;
    if (out) {
-      out[0] = x24;
-      out[1] = x26;
-      out[2] = x21;
-      out[3] = x25;
+      out[0] = x27;
+      out[1] = x24;
+      out[2] = x26;
+      out[3] = x21;
       out[4] = 0;
       out[5] = 0;
       out[6] = 0;
@@ -2332,10 +2266,10 @@ int exo2_nominal_lagrangian_x_constants(const void * params, double * c)
    c[33] = par14;
    const double par15 = -tau_max1;
    c[34] = par15;
-   const double par16 = -tau_max2;
-   c[35] = par16;
    const double friction_b1 = p->friction_b[0];
-   const double par17 = -friction_b1;
+   const double par16 = -friction_b1;
+   c[35] = par16;
+   const double par17 = -tau_max2;
    c[36] = par17;
    const double friction_b2 = p->friction_b[1];
    const double par18 = -friction_b2;
@@ -2358,17 +2292,11 @@ EXO_HOT void exo2_nominal_lagrangian_x(double t, const double * state, const voi
    const double *pc = (const double *)params;
    const double q1dot = state[1];
    dx[0] = q1dot;
-   const double par6 = pc[23], x1 = pc[13];
+   const double M2_2 = pc[25], par7 = pc[24], x1 = pc[13];
    const double cos_q2 = trig[3];
    const double x2 = cos_q2*x1;
-   const double M1_1 = par6 + 2*x2;
-   const double M_D1 = M1_1;
-   const double M_iD1 = 1.0/M_D1;
-   const double par7 = pc[24];
    const double M1_2 = par7 - x2;
-   const double M_U2_1 = M1_2;
-   const double M_L2_1 = M_U2_1*M_iD1;
-   const double friction_fc1 = pc[4], par17 = pc[36], x17 = pc[16], plant_l1 = pc[0], tau_load1 = pc[3];
+   const double friction_fc1 = pc[4], par16 = pc[35], x17 = pc[16], plant_l1 = pc[0], tau_load1 = pc[3];
    const double cos_q1 = trig[1], sin_q1 = trig[0];
    const double x13 = plant_l1*sin_q1;
    const double k11 = pc[6], k21 = pc[11];
@@ -2384,7 +2312,7 @@ EXO_HOT void exo2_nominal_lagrangian_x(double t, const double * state, const voi
       q2_del1 = state[2] - pc[40] * state[3];
       q2_del2 = state[2] - pc[41] * state[3];
    }
-   const double x19 = k11*q1_del1 + k21*q2_del1;
+   const double x18 = k11*q1_del1 + k21*q2_del1;
    const double k12 = pc[7], k22 = pc[12];
    const double x20 = k12*q1_del2 + k22*q2_del2;
    const double plant_l2 = pc[1];
@@ -2392,8 +2320,8 @@ EXO_HOT void exo2_nominal_lagrangian_x(double t, const double * state, const voi
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double x21 = plant_l2*sin_q1_m_q2;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
-   const double x18 = cos_q1_m_q2*plant_l2;
-   const double x22 = tau_load1 + x19*(cos_q1*plant_l1 + x18) + x20*(x13 + x21);
+   const double x19 = cos_q1_m_q2*plant_l2;
+   const double x27 = tau_load1 + x18*(cos_q1*plant_l1 + x19) + x20*(x13 + x21);
    const double par10 = pc[29];
    const double x8 = sin_q2*x1;
    const double q2dot = state[3];
@@ -2424,41 +2352,42 @@ EXO_HOT void exo2_nominal_lagrangian_x(double t, const double * state, const voi
    const double par5 = pc[22];
    const double x16 = par5*sin_q1_m_q2;
    const double Gc_1 = par14*x15 + x15*x4 + x16;
-   const double x25 = fmin(fmax(Gc_1 + Mc1_1*x23 + Mc1_2*x24 + cc_1, par15), tau_max1);
-   const double M_y0_1 = -G_1 - c_1 + dist_on*x22 + par17*q1dot + x25 - ((friction_fc1 == 0) ? (
+   const double x28 = fmin(fmax(Gc_1 + Mc1_1*x23 + Mc1_2*x24 + cc_1, par15), tau_max1);
+   const double x29 = -G_1 - c_1 + dist_on*x27 + par16*q1dot + x28 - ((friction_fc1 == 0) ? (
       0
    )
    : (
       friction_fc1*tanh(q1dot*x17)
    ));
-   const double M2_2 = pc[25];
-   const double M_D2 = M2_2 - M_L2_1*M_U2_1;
-   const double M_iD2 = 1.0/M_D2;
    const double friction_fc2 = pc[9], par18 = pc[37], tau_load2 = pc[8];
-   const double x26 = tau_load2 - x18*x19 - x20*x21;
+   const double x22 = tau_load2 - x18*x19 - x20*x21;
    const double x11 = q1dot*q1dot;
    const double c_2 = x11*x8;
    const double G_2 = -x12;
-   const double Mc2_2 = pc[28], par16 = pc[35], tau_max2 = pc[10];
+   const double Mc2_2 = pc[28], par17 = pc[36], tau_max2 = pc[10];
    const double cc_2 = x11*x14;
    const double Gc_2 = -x16;
-   const double x27 = fmin(fmax(Gc_2 + Mc1_2*x23 + Mc2_2*x24 + cc_2, par16), tau_max2);
-   const double M_y0_2 = -G_2 - M_L2_1*M_y0_1 - c_2 + dist_on*x26 + par18*q2dot + x27 - ((friction_fc2 == 0) ? (
+   const double x25 = fmin(fmax(Gc_2 + Mc1_2*x23 + Mc2_2*x24 + cc_2, par17), tau_max2);
+   const double x26 = -G_2 - c_2 + dist_on*x22 + par18*q2dot + x25 - ((friction_fc2 == 0) ? (
       0
    )
    : (
       friction_fc2*tanh(q2dot*x17)
    ));
-   const double M_x0_2 = M_iD2*M_y0_2;
-   const double M_x0_1 = -M_L2_1*M_x0_2 + M_iD1*M_y0_1;
+   const double par6 = pc[23];
+   const double M1_1 = par6 + 2*x2;
+   const double M_det = M1_1*M2_2 - (M1_2*M1_2);
+   const double M_idet = 1.0/M_det;
+   const double M_x0_1 = M_idet*(-M1_2*x26 + M2_2*x29);
    dx[1] = M_x0_1;
    dx[2] = q2dot;
+   const double M_x0_2 = M_idet*(M1_1*x26 - M1_2*x29);
    dx[3] = M_x0_2;
    if (out) {
-      out[0] = x25;
-      out[1] = x27;
-      out[2] = dist_on*x22;
-      out[3] = dist_on*x26;
+      out[0] = x28;
+      out[1] = x25;
+      out[2] = dist_on*x27;
+      out[3] = dist_on*x22;
       out[4] = 0;
       out[5] = 0;
       out[6] = 0;
@@ -2572,16 +2501,10 @@ EXO_HOT void exo2_nominal_paper(double t, const double * state, const void * par
    const double *pc = (const double *)params;
    const double q1dot = state[1];
    dx[0] = q1dot;
-   const double par6 = pc[20], x1 = pc[9];
+   const double M2_2 = pc[21], x3 = pc[10], x1 = pc[9];
    const double cos_q2 = trig[3];
    const double x2 = cos_q2*x1;
-   const double M1_1 = par6 + 2*x2;
-   const double M_D1 = M1_1;
-   const double M_iD1 = 1.0/M_D1;
-   const double x3 = pc[10];
    const double M1_2 = x2 + x3;
-   const double M_U2_1 = M1_2;
-   const double M_L2_1 = M_U2_1*M_iD1;
    const double cos_q1 = trig[1], sin_q1 = trig[0];
    const double plant_l1 = pc[0], tau_load1 = pc[3];
    const double x13 = plant_l1*sin_q1;
@@ -2598,7 +2521,7 @@ EXO_HOT void exo2_nominal_paper(double t, const double * state, const void * par
       q2_del1 = state[2] - pc[31] * state[3];
       q2_del2 = state[2] - pc[32] * state[3];
    }
-   const double x18 = k11*q1_del1 + k21*q2_del1;
+   const double x17 = k11*q1_del1 + k21*q2_del1;
    const double k12 = pc[5], k22 = pc[8];
    const double x19 = k12*q1_del2 + k22*q2_del2;
    const double plant_l2 = pc[1];
@@ -2606,8 +2529,8 @@ EXO_HOT void exo2_nominal_paper(double t, const double * state, const void * par
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double x20 = plant_l2*sin_q1_m_q2;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
-   const double x17 = cos_q1_m_q2*plant_l2;
-   const double x21 = dist_on*(tau_load1 + x18*(cos_q1*plant_l1 + x17) + x19*(x13 + x20));
+   const double x18 = cos_q1_m_q2*plant_l2;
+   const double x26 = dist_on*(tau_load1 + x17*(cos_q1*plant_l1 + x18) + x19*(x13 + x20));
    const double par8 = pc[24];
    const double x8 = sin_q2*x1;
    const double q2dot = state[3];
@@ -2638,31 +2561,32 @@ EXO_HOT void exo2_nominal_paper(double t, const double * state, const void * par
    const double par5 = pc[19];
    const double x16 = par5*sin_q1_m_q2;
    const double Gc_1 = par12*x15 + x15*x4 + x16;
-   const double x24 = Gc_1 + Mc1_1*x22 + Mc1_2*x23 + cc_1;
-   const double M_y0_1 = -G_1 - c_1 + x21 + x24;
-   const double M2_2 = pc[21];
-   const double M_D2 = M2_2 - M_L2_1*M_U2_1;
-   const double M_iD2 = 1.0/M_D2;
+   const double x27 = Gc_1 + Mc1_1*x22 + Mc1_2*x23 + cc_1;
+   const double x28 = -G_1 - c_1 + x26 + x27;
    const double tau_load2 = pc[6];
-   const double x25 = dist_on*(tau_load2 - x17*x18 - x19*x20);
+   const double x21 = dist_on*(tau_load2 - x17*x18 - x19*x20);
    const double x11 = q1dot*q1dot;
    const double c_2 = x11*x8;
    const double G_2 = x12;
    const double Mc2_2 = pc[23];
    const double cc_2 = x11*x14;
    const double Gc_2 = x16;
-   const double x26 = Gc_2 + Mc1_2*x22 + Mc2_2*x23 + cc_2;
-   const double M_y0_2 = -G_2 - M_L2_1*M_y0_1 - c_2 + x25 + x26;
-   const double M_x0_2 = M_iD2*M_y0_2;
-   const double M_x0_1 = -M_L2_1*M_x0_2 + M_iD1*M_y0_1;
+   const double x24 = Gc_2 + Mc1_2*x22 + Mc2_2*x23 + cc_2;
+   const double x25 = -G_2 - c_2 + x21 + x24;
+   const double par6 = pc[20];
+   const double M1_1 = par6 + 2*x2;
+   const double M_det = M1_1*M2_2 - (M1_2*M1_2);
+   const double M_idet = 1.0/M_det;
+   const double M_x0_1 = M_idet*(-M1_2*x25 + M2_2*x28);
    dx[1] = M_x0_1;
    dx[2] = q2dot;
+   const double M_x0_2 = M_idet*(M1_1*x25 - M1_2*x28);
    dx[3] = M_x0_2;
    if (out) {
-      out[0] = x24;
-      out[1] = x26;
-      out[2] = x21;
-      out[3] = x25;
+      out[0] = x27;
+      out[1] = x24;
+      out[2] = x26;
+      out[3] = x21;
       out[4] = 0;
       out[5] = 0;
       out[6] = 0;
@@ -2771,10 +2695,10 @@ int exo2_nominal_paper_x_constants(const void * params, double * c)
    c[33] = par12;
    const double par13 = -tau_max1;
    c[34] = par13;
-   const double par14 = -tau_max2;
-   c[35] = par14;
    const double friction_b1 = p->friction_b[0];
-   const double par15 = -friction_b1;
+   const double par14 = -friction_b1;
+   c[35] = par14;
+   const double par15 = -tau_max2;
    c[36] = par15;
    const double friction_b2 = p->friction_b[1];
    const double par16 = -friction_b2;
@@ -2797,17 +2721,11 @@ EXO_HOT void exo2_nominal_paper_x(double t, const double * state, const void * p
    const double *pc = (const double *)params;
    const double q1dot = state[1];
    dx[0] = q1dot;
-   const double par6 = pc[25], x1 = pc[13];
+   const double M2_2 = pc[26], x3 = pc[14], x1 = pc[13];
    const double cos_q2 = trig[3];
    const double x2 = cos_q2*x1;
-   const double M1_1 = par6 + 2*x2;
-   const double M_D1 = M1_1;
-   const double M_iD1 = 1.0/M_D1;
-   const double x3 = pc[14];
    const double M1_2 = x2 + x3;
-   const double M_U2_1 = M1_2;
-   const double M_L2_1 = M_U2_1*M_iD1;
-   const double friction_fc1 = pc[4], par15 = pc[36], x17 = pc[18], plant_l1 = pc[0], tau_load1 = pc[3];
+   const double friction_fc1 = pc[4], par14 = pc[35], x17 = pc[18], plant_l1 = pc[0], tau_load1 = pc[3];
    const double cos_q1 = trig[1], sin_q1 = trig[0];
    const double x13 = plant_l1*sin_q1;
    const double k11 = pc[6], k21 = pc[11];
@@ -2823,7 +2741,7 @@ EXO_HOT void exo2_nominal_paper_x(double t, const double * state, const void * p
       q2_del1 = state[2] - pc[40] * state[3];
       q2_del2 = state[2] - pc[41] * state[3];
    }
-   const double x19 = k11*q1_del1 + k21*q2_del1;
+   const double x18 = k11*q1_del1 + k21*q2_del1;
    const double k12 = pc[7], k22 = pc[12];
    const double x20 = k12*q1_del2 + k22*q2_del2;
    const double plant_l2 = pc[1];
@@ -2831,8 +2749,8 @@ EXO_HOT void exo2_nominal_paper_x(double t, const double * state, const void * p
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double x21 = plant_l2*sin_q1_m_q2;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
-   const double x18 = cos_q1_m_q2*plant_l2;
-   const double x22 = tau_load1 + x19*(cos_q1*plant_l1 + x18) + x20*(x13 + x21);
+   const double x19 = cos_q1_m_q2*plant_l2;
+   const double x27 = tau_load1 + x18*(cos_q1*plant_l1 + x19) + x20*(x13 + x21);
    const double par8 = pc[29];
    const double x8 = sin_q2*x1;
    const double q2dot = state[3];
@@ -2863,41 +2781,42 @@ EXO_HOT void exo2_nominal_paper_x(double t, const double * state, const void * p
    const double par5 = pc[24];
    const double x16 = par5*sin_q1_m_q2;
    const double Gc_1 = par12*x15 + x15*x4 + x16;
-   const double x25 = fmin(fmax(Gc_1 + Mc1_1*x23 + Mc1_2*x24 + cc_1, par13), tau_max1);
-   const double M_y0_1 = -G_1 - c_1 + dist_on*x22 + par15*q1dot + x25 - ((friction_fc1 == 0) ? (
+   const double x28 = fmin(fmax(Gc_1 + Mc1_1*x23 + Mc1_2*x24 + cc_1, par13), tau_max1);
+   const double x29 = -G_1 - c_1 + dist_on*x27 + par14*q1dot + x28 - ((friction_fc1 == 0) ? (
       0
    )
    : (
       friction_fc1*tanh(q1dot*x17)
    ));
-   const double M2_2 = pc[26];
-   const double M_D2 = M2_2 - M_L2_1*M_U2_1;
-   const double M_iD2 = 1.0/M_D2;
    const double friction_fc2 = pc[9], par16 = pc[37], tau_load2 = pc[8];
-   const double x26 = tau_load2 - x18*x19 - x20*x21;
+   const double x22 = tau_load2 - x18*x19 - x20*x21;
    const double x11 = q1dot*q1dot;
    const double c_2 = x11*x8;
    const double G_2 = x12;
-   const double Mc2_2 = pc[28], par14 = pc[35], tau_max2 = pc[10];
+   const double Mc2_2 = pc[28], par15 = pc[36], tau_max2 = pc[10];
    const double cc_2 = x11*x14;
    const double Gc_2 = x16;
-   const double x27 = fmin(fmax(Gc_2 + Mc1_2*x23 + Mc2_2*x24 + cc_2, par14), tau_max2);
-   const double M_y0_2 = -G_2 - M_L2_1*M_y0_1 - c_2 + dist_on*x26 + par16*q2dot + x27 - ((friction_fc2 == 0) ? (
+   const double x25 = fmin(fmax(Gc_2 + Mc1_2*x23 + Mc2_2*x24 + cc_2, par15), tau_max2);
+   const double x26 = -G_2 - c_2 + dist_on*x22 + par16*q2dot + x25 - ((friction_fc2 == 0) ? (
       0
    )
    : (
       friction_fc2*tanh(q2dot*x17)
    ));
-   const double M_x0_2 = M_iD2*M_y0_2;
-   const double M_x0_1 = -M_L2_1*M_x0_2 + M_iD1*M_y0_1;
+   const double par6 = pc[25];
+   const double M1_1 = par6 + 2*x2;
+   const double M_det = M1_1*M2_2 - (M1_2*M1_2);
+   const double M_idet = 1.0/M_det;
+   const double M_x0_1 = M_idet*(-M1_2*x26 + M2_2*x29);
    dx[1] = M_x0_1;
    dx[2] = q2dot;
+   const double M_x0_2 = M_idet*(M1_1*x26 - M1_2*x29);
    dx[3] = M_x0_2;
    if (out) {
-      out[0] = x25;
-      out[1] = x27;
-      out[2] = dist_on*x22;
-      out[3] = dist_on*x26;
+      out[0] = x28;
+      out[1] = x25;
+      out[2] = dist_on*x27;
+      out[3] = dist_on*x22;
       out[4] = 0;
       out[5] = 0;
       out[6] = 0;
@@ -3019,16 +2938,10 @@ EXO_HOT void exo2_do_full_state_lagrangian(double t, const double * state, const
    const double *pc = (const double *)params;
    const double q1dot = state[1];
    dx[0] = q1dot;
-   const double par6 = pc[20], x1 = pc[11];
+   const double M2_2 = pc[22], par7 = pc[21], x1 = pc[11];
    const double cos_q2 = trig[3];
    const double x2 = cos_q2*x1;
-   const double M1_1 = par6 + 2*x2;
-   const double M_D1 = M1_1;
-   const double M_iD1 = 1.0/M_D1;
-   const double par7 = pc[21];
    const double M1_2 = par7 - x2;
-   const double M_U2_1 = M1_2;
-   const double M_L2_1 = M_U2_1*M_iD1;
    const double cos_q1 = trig[1], sin_q1 = trig[0];
    const double plant_l1 = pc[0], tau_load1 = pc[4];
    const double x13 = plant_l1*sin_q1;
@@ -3045,7 +2958,7 @@ EXO_HOT void exo2_do_full_state_lagrangian(double t, const double * state, const
       q2_del1 = state[2] - pc[35] * state[3];
       q2_del2 = state[2] - pc[36] * state[3];
    }
-   const double x18 = k11*q1_del1 + k21*q2_del1;
+   const double x17 = k11*q1_del1 + k21*q2_del1;
    const double k12 = pc[6], k22 = pc[10];
    const double x19 = k12*q1_del2 + k22*q2_del2;
    const double plant_l2 = pc[1];
@@ -3053,8 +2966,8 @@ EXO_HOT void exo2_do_full_state_lagrangian(double t, const double * state, const
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double x20 = plant_l2*sin_q1_m_q2;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
-   const double x17 = cos_q1_m_q2*plant_l2;
-   const double x21 = dist_on*(tau_load1 + x18*(cos_q1*plant_l1 + x17) + x19*(x13 + x20));
+   const double x18 = cos_q1_m_q2*plant_l2;
+   const double x28 = dist_on*(tau_load1 + x17*(cos_q1*plant_l1 + x18) + x19*(x13 + x20));
    const double par10 = pc[26];
    const double x8 = sin_q2*x1;
    const double q2dot = state[3];
@@ -3087,35 +3000,36 @@ EXO_HOT void exo2_do_full_state_lagrangian(double t, const double * state, const
    const double par5 = pc[19];
    const double x16 = par5*sin_q1_m_q2;
    const double Gc_1 = par14*x15 + x15*x4 + x16;
-   const double x26 = Gc_1 + Mc1_1*x23 + Mc1_2*x25 + cc_1;
-   const double M_y0_1 = -G_1 - c_1 + x21 + x26;
-   const double M2_2 = pc[22];
-   const double M_D2 = M2_2 - M_L2_1*M_U2_1;
-   const double M_iD2 = 1.0/M_D2;
+   const double x29 = Gc_1 + Mc1_1*x23 + Mc1_2*x25 + cc_1;
+   const double x30 = -G_1 - c_1 + x28 + x29;
    const double tau_load2 = pc[8];
-   const double x27 = dist_on*(tau_load2 - x17*x18 - x19*x20);
+   const double x21 = dist_on*(tau_load2 - x17*x18 - x19*x20);
    const double x11 = q1dot*q1dot;
    const double c_2 = x11*x8;
    const double G_2 = -x12;
    const double Mc2_2 = pc[25];
    const double cc_2 = x11*x14;
    const double Gc_2 = -x16;
-   const double x28 = Gc_2 + Mc1_2*x23 + Mc2_2*x25 + cc_2;
-   const double M_y0_2 = -G_2 - M_L2_1*M_y0_1 - c_2 + x27 + x28;
-   const double M_x0_2 = M_iD2*M_y0_2;
-   const double M_x0_1 = -M_L2_1*M_x0_2 + M_iD1*M_y0_1;
+   const double x26 = Gc_2 + Mc1_2*x23 + Mc2_2*x25 + cc_2;
+   const double x27 = -G_2 - c_2 + x21 + x26;
+   const double par6 = pc[20];
+   const double M1_1 = par6 + 2*x2;
+   const double M_det = M1_1*M2_2 - (M1_2*M1_2);
+   const double M_idet = 1.0/M_det;
+   const double M_x0_1 = M_idet*(-M1_2*x27 + M2_2*x30);
    dx[1] = M_x0_1;
    dx[2] = q2dot;
+   const double M_x0_2 = M_idet*(M1_1*x27 - M1_2*x30);
    dx[3] = M_x0_2;
    const double par15 = pc[31];
    dx[4] = par15*x22 + par15*x23;
    const double par16 = pc[32];
    dx[5] = par16*x24 + par16*x25;
    if (out) {
-      out[0] = x26;
-      out[1] = x28;
-      out[2] = x21;
-      out[3] = x27;
+      out[0] = x29;
+      out[1] = x26;
+      out[2] = x28;
+      out[3] = x21;
       out[4] = x22;
       out[5] = x24;
       out[6] = Mc1_1*x22 + Mc1_2*x24;
@@ -3128,11 +3042,11 @@ EXO_HOT void exo2_do_full_state_lagrangian(double t, const double * state, const
 }
 
 /* The parameter-only values of exo2_do_full_state_lagrangian_x (derive/constants.py), once per parameter
- * set into c[46], which the closed loop reads as its params. c NULL: the count only. */
+ * set into c[47], which the closed loop reads as its params. c NULL: the count only. */
 int exo2_do_full_state_lagrangian_x_constants(const void * params, double * c)
 {
    if (!c)
-      return 46;
+      return 47;
    const exo2_params *p = (const exo2_params *)params;
    const double plant_l1 = p->plant.l[0];
    c[0] = plant_l1;
@@ -3224,23 +3138,25 @@ int exo2_do_full_state_lagrangian_x_constants(const void * params, double * c)
    c[35] = par10;
    const double par11 = -tau_max1;
    c[36] = par11;
-   const double par12 = -tau_max2;
-   c[37] = par12;
    const double friction_b1 = p->friction_b[0];
-   const double par13 = -friction_b1;
+   const double par12 = -friction_b1;
+   c[37] = par12;
+   const double par13 = -tau_max2;
    c[38] = par13;
    const double friction_b2 = p->friction_b[1];
    const double par14 = -friction_b2;
    c[39] = par14;
-   const double par15 = -alpha1;
+   const double par15 = -Mc2_2;
    c[40] = par15;
-   const double par16 = -alpha2;
+   const double par16 = -alpha1;
    c[41] = par16;
-   c[42] = p->r[0][0];
-   c[43] = p->r[0][1];
-   c[44] = p->r[1][0];
-   c[45] = p->r[1][1];
-   return 46;
+   const double par17 = -alpha2;
+   c[42] = par17;
+   c[43] = p->r[0][0];
+   c[44] = p->r[0][1];
+   c[45] = p->r[1][0];
+   c[46] = p->r[1][1];
+   return 47;
 }
 
 /* closed loop, with plant friction and actuator limit, section 6.2: flatness law with DO (12), full state
@@ -3254,17 +3170,11 @@ EXO_HOT void exo2_do_full_state_lagrangian_x(double t, const double * state, con
    const double *pc = (const double *)params;
    const double q1dot = state[1];
    dx[0] = q1dot;
-   const double par2 = pc[25], x1 = pc[19];
+   const double M2_2 = pc[27], par3 = pc[26], x1 = pc[19];
    const double cos_q2 = trig[3];
    const double x2 = cos_q2*x1;
-   const double M1_1 = par2 + 2*x2;
-   const double M_D1 = M1_1;
-   const double M_iD1 = 1.0/M_D1;
-   const double par3 = pc[26];
    const double M1_2 = par3 - x2;
-   const double M_U2_1 = M1_2;
-   const double M_L2_1 = M_U2_1*M_iD1;
-   const double friction_fc1 = pc[7], par13 = pc[38], x29 = pc[22], plant_l1 = pc[0], tau_load1 = pc[6];
+   const double friction_fc1 = pc[7], par12 = pc[37], x29 = pc[22], plant_l1 = pc[0], tau_load1 = pc[6];
    const double cos_q1 = trig[1], sin_q1 = trig[0];
    const double x13 = plant_l1*sin_q1;
    const double k11 = pc[9], k21 = pc[17];
@@ -3275,12 +3185,12 @@ EXO_HOT void exo2_do_full_state_lagrangian_x(double t, const double * state, con
       q2_del1 = qdel[2];
       q2_del2 = qdel[3];
    } else {
-      q1_del1 = state[0] - pc[42] * state[1];
-      q1_del2 = state[0] - pc[43] * state[1];
-      q2_del1 = state[2] - pc[44] * state[3];
-      q2_del2 = state[2] - pc[45] * state[3];
+      q1_del1 = state[0] - pc[43] * state[1];
+      q1_del2 = state[0] - pc[44] * state[1];
+      q2_del1 = state[2] - pc[45] * state[3];
+      q2_del2 = state[2] - pc[46] * state[3];
    }
-   const double x31 = k11*q1_del1 + k21*q2_del1;
+   const double x30 = k11*q1_del1 + k21*q2_del1;
    const double k12 = pc[10], k22 = pc[18];
    const double x32 = k12*q1_del2 + k22*q2_del2;
    const double plant_l2 = pc[1];
@@ -3288,8 +3198,8 @@ EXO_HOT void exo2_do_full_state_lagrangian_x(double t, const double * state, con
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double x33 = plant_l2*sin_q1_m_q2;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
-   const double x30 = cos_q1_m_q2*plant_l2;
-   const double x34 = tau_load1 + x31*(cos_q1*plant_l1 + x30) + x32*(x13 + x33);
+   const double x31 = cos_q1_m_q2*plant_l2;
+   const double x36 = tau_load1 + x30*(cos_q1*plant_l1 + x31) + x32*(x13 + x33);
    const double par6 = pc[31];
    const double x8 = sin_q2*x1;
    const double q2dot = state[3];
@@ -3327,58 +3237,53 @@ EXO_HOT void exo2_do_full_state_lagrangian_x(double t, const double * state, con
    const double x23 = Gc_1 + Mc1_1*x19 + Mc1_2*x22 + cc_1;
    const double x24 = fmin(fmax(x23, par11), tau_max1);
    const double x25 = -x24;
-   const double M_y0_1 = -G_1 - c_1 + dist_on*x34 + par13*q1dot - x25 - ((friction_fc1 == 0) ? (
+   const double x37 = -G_1 - c_1 + dist_on*x36 + par12*q1dot - x25 - ((friction_fc1 == 0) ? (
       0
    )
    : (
       friction_fc1*tanh(q1dot*x29)
    ));
-   const double M2_2 = pc[27];
-   const double M_D2 = M2_2 - M_L2_1*M_U2_1;
-   const double M_iD2 = 1.0/M_D2;
    const double friction_fc2 = pc[15], par14 = pc[39], tau_load2 = pc[14];
-   const double x35 = tau_load2 - x30*x31 - x32*x33;
+   const double x34 = tau_load2 - x30*x31 - x32*x33;
    const double x11 = q1dot*q1dot;
    const double c_2 = x11*x8;
    const double G_2 = -x12;
-   const double par12 = pc[37], tau_max2 = pc[16], Mc2_2 = pc[30];
+   const double par13 = pc[38], tau_max2 = pc[16], Mc2_2 = pc[30];
    const double cc_2 = x11*x14;
    const double Gc_2 = -x16;
    const double x26 = Gc_2 + Mc1_2*x19 + Mc2_2*x22 + cc_2;
-   const double x27 = fmin(fmax(x26, par12), tau_max2);
+   const double x27 = fmin(fmax(x26, par13), tau_max2);
    const double x28 = -x27;
-   const double M_y0_2 = -G_2 - M_L2_1*M_y0_1 - c_2 + dist_on*x35 + par14*q2dot - x28 - ((friction_fc2 == 0) ? (
+   const double x35 = -G_2 - c_2 + dist_on*x34 + par14*q2dot - x28 - ((friction_fc2 == 0) ? (
       0
    )
    : (
       friction_fc2*tanh(q2dot*x29)
    ));
-   const double M_x0_2 = M_iD2*M_y0_2;
-   const double M_x0_1 = -M_L2_1*M_x0_2 + M_iD1*M_y0_1;
+   const double par2 = pc[25];
+   const double M1_1 = par2 + 2*x2;
+   const double M_det = M1_1*M2_2 - (M1_2*M1_2);
+   const double M_idet = 1.0/M_det;
+   const double M_x0_1 = M_idet*(-M1_2*x35 + M2_2*x37);
    dx[1] = M_x0_1;
    dx[2] = q2dot;
+   const double M_x0_2 = M_idet*(M1_1*x35 - M1_2*x37);
    dx[3] = M_x0_2;
-   const double par15 = pc[40];
-   const double Mc_D1 = Mc1_1;
-   const double Mc_iD1 = 1.0/Mc_D1;
-   const double Mc_U2_1 = Mc1_2;
-   const double Mc_L2_1 = Mc_U2_1*Mc_iD1;
+   const double par16 = pc[41], par15 = pc[40];
    const double excess1 = x23 + x25;
-   const double Mc_y0_1 = -excess1;
-   const double Mc_D2 = Mc2_2 - Mc_L2_1*Mc_U2_1;
-   const double Mc_iD2 = 1.0/Mc_D2;
    const double excess2 = x26 + x28;
-   const double Mc_y0_2 = -Mc_L2_1*Mc_y0_1 - excess2;
-   const double Mc_x0_2 = Mc_iD2*Mc_y0_2;
-   const double Mc_x0_1 = -Mc_L2_1*Mc_x0_2 + Mc_iD1*Mc_y0_1;
-   dx[4] = par15*x17 + par15*(Mc_x0_1 - x18);
-   const double par16 = pc[41];
-   dx[5] = par16*x20 + par16*(Mc_x0_2 - x21);
+   const double Mc_det = Mc1_1*Mc2_2 - (Mc1_2*Mc1_2);
+   const double Mc_idet = 1.0/Mc_det;
+   const double Mc_x0_1 = Mc_idet*(Mc1_2*excess2 + excess1*par15);
+   dx[4] = par16*x17 + par16*(Mc_x0_1 - x18);
+   const double par17 = pc[42];
+   const double Mc_x0_2 = Mc_idet*(-Mc1_1*excess2 + Mc1_2*excess1);
+   dx[5] = par17*x20 + par17*(Mc_x0_2 - x21);
    if (out) {
       out[0] = x24;
       out[1] = x27;
-      out[2] = dist_on*x34;
-      out[3] = dist_on*x35;
+      out[2] = dist_on*x36;
+      out[3] = dist_on*x34;
       out[4] = x17;
       out[5] = x20;
       out[6] = Mc1_1*x17 + Mc1_2*x20;
@@ -3500,16 +3405,10 @@ EXO_HOT void exo2_do_full_state_paper(double t, const double * state, const void
    const double *pc = (const double *)params;
    const double q1dot = state[1];
    dx[0] = q1dot;
-   const double par6 = pc[22], x1 = pc[11];
+   const double M2_2 = pc[23], x3 = pc[12], x1 = pc[11];
    const double cos_q2 = trig[3];
    const double x2 = cos_q2*x1;
-   const double M1_1 = par6 + 2*x2;
-   const double M_D1 = M1_1;
-   const double M_iD1 = 1.0/M_D1;
-   const double x3 = pc[12];
    const double M1_2 = x2 + x3;
-   const double M_U2_1 = M1_2;
-   const double M_L2_1 = M_U2_1*M_iD1;
    const double cos_q1 = trig[1], sin_q1 = trig[0];
    const double plant_l1 = pc[0], tau_load1 = pc[4];
    const double x13 = plant_l1*sin_q1;
@@ -3526,7 +3425,7 @@ EXO_HOT void exo2_do_full_state_paper(double t, const double * state, const void
       q2_del1 = state[2] - pc[35] * state[3];
       q2_del2 = state[2] - pc[36] * state[3];
    }
-   const double x18 = k11*q1_del1 + k21*q2_del1;
+   const double x17 = k11*q1_del1 + k21*q2_del1;
    const double k12 = pc[6], k22 = pc[10];
    const double x19 = k12*q1_del2 + k22*q2_del2;
    const double plant_l2 = pc[1];
@@ -3534,8 +3433,8 @@ EXO_HOT void exo2_do_full_state_paper(double t, const double * state, const void
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double x20 = plant_l2*sin_q1_m_q2;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
-   const double x17 = cos_q1_m_q2*plant_l2;
-   const double x21 = dist_on*(tau_load1 + x18*(cos_q1*plant_l1 + x17) + x19*(x13 + x20));
+   const double x18 = cos_q1_m_q2*plant_l2;
+   const double x28 = dist_on*(tau_load1 + x17*(cos_q1*plant_l1 + x18) + x19*(x13 + x20));
    const double par8 = pc[26];
    const double x8 = sin_q2*x1;
    const double q2dot = state[3];
@@ -3568,35 +3467,36 @@ EXO_HOT void exo2_do_full_state_paper(double t, const double * state, const void
    const double par5 = pc[21];
    const double x16 = par5*sin_q1_m_q2;
    const double Gc_1 = par12*x15 + x15*x4 + x16;
-   const double x26 = Gc_1 + Mc1_1*x23 + Mc1_2*x25 + cc_1;
-   const double M_y0_1 = -G_1 - c_1 + x21 + x26;
-   const double M2_2 = pc[23];
-   const double M_D2 = M2_2 - M_L2_1*M_U2_1;
-   const double M_iD2 = 1.0/M_D2;
+   const double x29 = Gc_1 + Mc1_1*x23 + Mc1_2*x25 + cc_1;
+   const double x30 = -G_1 - c_1 + x28 + x29;
    const double tau_load2 = pc[8];
-   const double x27 = dist_on*(tau_load2 - x17*x18 - x19*x20);
+   const double x21 = dist_on*(tau_load2 - x17*x18 - x19*x20);
    const double x11 = q1dot*q1dot;
    const double c_2 = x11*x8;
    const double G_2 = x12;
    const double Mc2_2 = pc[25];
    const double cc_2 = x11*x14;
    const double Gc_2 = x16;
-   const double x28 = Gc_2 + Mc1_2*x23 + Mc2_2*x25 + cc_2;
-   const double M_y0_2 = -G_2 - M_L2_1*M_y0_1 - c_2 + x27 + x28;
-   const double M_x0_2 = M_iD2*M_y0_2;
-   const double M_x0_1 = -M_L2_1*M_x0_2 + M_iD1*M_y0_1;
+   const double x26 = Gc_2 + Mc1_2*x23 + Mc2_2*x25 + cc_2;
+   const double x27 = -G_2 - c_2 + x21 + x26;
+   const double par6 = pc[22];
+   const double M1_1 = par6 + 2*x2;
+   const double M_det = M1_1*M2_2 - (M1_2*M1_2);
+   const double M_idet = 1.0/M_det;
+   const double M_x0_1 = M_idet*(-M1_2*x27 + M2_2*x30);
    dx[1] = M_x0_1;
    dx[2] = q2dot;
+   const double M_x0_2 = M_idet*(M1_1*x27 - M1_2*x30);
    dx[3] = M_x0_2;
    const double par13 = pc[31];
    dx[4] = par13*x22 + par13*x23;
    const double par14 = pc[32];
    dx[5] = par14*x24 + par14*x25;
    if (out) {
-      out[0] = x26;
-      out[1] = x28;
-      out[2] = x21;
-      out[3] = x27;
+      out[0] = x29;
+      out[1] = x26;
+      out[2] = x28;
+      out[3] = x21;
       out[4] = x22;
       out[5] = x24;
       out[6] = Mc1_1*x22 + Mc1_2*x24;
@@ -3609,11 +3509,11 @@ EXO_HOT void exo2_do_full_state_paper(double t, const double * state, const void
 }
 
 /* The parameter-only values of exo2_do_full_state_paper_x (derive/constants.py), once per parameter
- * set into c[46], which the closed loop reads as its params. c NULL: the count only. */
+ * set into c[47], which the closed loop reads as its params. c NULL: the count only. */
 int exo2_do_full_state_paper_x_constants(const void * params, double * c)
 {
    if (!c)
-      return 46;
+      return 47;
    const exo2_params *p = (const exo2_params *)params;
    const double plant_l1 = p->plant.l[0];
    c[0] = plant_l1;
@@ -3705,23 +3605,25 @@ int exo2_do_full_state_paper_x_constants(const void * params, double * c)
    c[35] = par8;
    const double par9 = -tau_max1;
    c[36] = par9;
-   const double par10 = -tau_max2;
-   c[37] = par10;
    const double friction_b1 = p->friction_b[0];
-   const double par11 = -friction_b1;
+   const double par10 = -friction_b1;
+   c[37] = par10;
+   const double par11 = -tau_max2;
    c[38] = par11;
    const double friction_b2 = p->friction_b[1];
    const double par12 = -friction_b2;
    c[39] = par12;
-   const double par13 = -alpha1;
+   const double par13 = -Mc2_2;
    c[40] = par13;
-   const double par14 = -alpha2;
+   const double par14 = -alpha1;
    c[41] = par14;
-   c[42] = p->r[0][0];
-   c[43] = p->r[0][1];
-   c[44] = p->r[1][0];
-   c[45] = p->r[1][1];
-   return 46;
+   const double par15 = -alpha2;
+   c[42] = par15;
+   c[43] = p->r[0][0];
+   c[44] = p->r[0][1];
+   c[45] = p->r[1][0];
+   c[46] = p->r[1][1];
+   return 47;
 }
 
 /* closed loop, with plant friction and actuator limit, section 6.2: flatness law with DO (12), full state
@@ -3735,17 +3637,11 @@ EXO_HOT void exo2_do_full_state_paper_x(double t, const double * state, const vo
    const double *pc = (const double *)params;
    const double q1dot = state[1];
    dx[0] = q1dot;
-   const double par2 = pc[27], x1 = pc[19];
+   const double M2_2 = pc[28], x3 = pc[20], x1 = pc[19];
    const double cos_q2 = trig[3];
    const double x2 = cos_q2*x1;
-   const double M1_1 = par2 + 2*x2;
-   const double M_D1 = M1_1;
-   const double M_iD1 = 1.0/M_D1;
-   const double x3 = pc[20];
    const double M1_2 = x2 + x3;
-   const double M_U2_1 = M1_2;
-   const double M_L2_1 = M_U2_1*M_iD1;
-   const double friction_fc1 = pc[7], par11 = pc[38], x29 = pc[24], plant_l1 = pc[0], tau_load1 = pc[6];
+   const double friction_fc1 = pc[7], par10 = pc[37], x29 = pc[24], plant_l1 = pc[0], tau_load1 = pc[6];
    const double cos_q1 = trig[1], sin_q1 = trig[0];
    const double x13 = plant_l1*sin_q1;
    const double k11 = pc[9], k21 = pc[17];
@@ -3756,12 +3652,12 @@ EXO_HOT void exo2_do_full_state_paper_x(double t, const double * state, const vo
       q2_del1 = qdel[2];
       q2_del2 = qdel[3];
    } else {
-      q1_del1 = state[0] - pc[42] * state[1];
-      q1_del2 = state[0] - pc[43] * state[1];
-      q2_del1 = state[2] - pc[44] * state[3];
-      q2_del2 = state[2] - pc[45] * state[3];
+      q1_del1 = state[0] - pc[43] * state[1];
+      q1_del2 = state[0] - pc[44] * state[1];
+      q2_del1 = state[2] - pc[45] * state[3];
+      q2_del2 = state[2] - pc[46] * state[3];
    }
-   const double x31 = k11*q1_del1 + k21*q2_del1;
+   const double x30 = k11*q1_del1 + k21*q2_del1;
    const double k12 = pc[10], k22 = pc[18];
    const double x32 = k12*q1_del2 + k22*q2_del2;
    const double plant_l2 = pc[1];
@@ -3769,8 +3665,8 @@ EXO_HOT void exo2_do_full_state_paper_x(double t, const double * state, const vo
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double x33 = plant_l2*sin_q1_m_q2;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
-   const double x30 = cos_q1_m_q2*plant_l2;
-   const double x34 = tau_load1 + x31*(cos_q1*plant_l1 + x30) + x32*(x13 + x33);
+   const double x31 = cos_q1_m_q2*plant_l2;
+   const double x36 = tau_load1 + x30*(cos_q1*plant_l1 + x31) + x32*(x13 + x33);
    const double par4 = pc[31];
    const double x8 = sin_q2*x1;
    const double q2dot = state[3];
@@ -3808,58 +3704,53 @@ EXO_HOT void exo2_do_full_state_paper_x(double t, const double * state, const vo
    const double x23 = Gc_1 + Mc1_1*x19 + Mc1_2*x22 + cc_1;
    const double x24 = fmin(fmax(x23, par9), tau_max1);
    const double x25 = -x24;
-   const double M_y0_1 = -G_1 - c_1 + dist_on*x34 + par11*q1dot - x25 - ((friction_fc1 == 0) ? (
+   const double x37 = -G_1 - c_1 + dist_on*x36 + par10*q1dot - x25 - ((friction_fc1 == 0) ? (
       0
    )
    : (
       friction_fc1*tanh(q1dot*x29)
    ));
-   const double M2_2 = pc[28];
-   const double M_D2 = M2_2 - M_L2_1*M_U2_1;
-   const double M_iD2 = 1.0/M_D2;
    const double friction_fc2 = pc[15], par12 = pc[39], tau_load2 = pc[14];
-   const double x35 = tau_load2 - x30*x31 - x32*x33;
+   const double x34 = tau_load2 - x30*x31 - x32*x33;
    const double x11 = q1dot*q1dot;
    const double c_2 = x11*x8;
    const double G_2 = x12;
-   const double par10 = pc[37], tau_max2 = pc[16], Mc2_2 = pc[30];
+   const double par11 = pc[38], tau_max2 = pc[16], Mc2_2 = pc[30];
    const double cc_2 = x11*x14;
    const double Gc_2 = x16;
    const double x26 = Gc_2 + Mc1_2*x19 + Mc2_2*x22 + cc_2;
-   const double x27 = fmin(fmax(x26, par10), tau_max2);
+   const double x27 = fmin(fmax(x26, par11), tau_max2);
    const double x28 = -x27;
-   const double M_y0_2 = -G_2 - M_L2_1*M_y0_1 - c_2 + dist_on*x35 + par12*q2dot - x28 - ((friction_fc2 == 0) ? (
+   const double x35 = -G_2 - c_2 + dist_on*x34 + par12*q2dot - x28 - ((friction_fc2 == 0) ? (
       0
    )
    : (
       friction_fc2*tanh(q2dot*x29)
    ));
-   const double M_x0_2 = M_iD2*M_y0_2;
-   const double M_x0_1 = -M_L2_1*M_x0_2 + M_iD1*M_y0_1;
+   const double par2 = pc[27];
+   const double M1_1 = par2 + 2*x2;
+   const double M_det = M1_1*M2_2 - (M1_2*M1_2);
+   const double M_idet = 1.0/M_det;
+   const double M_x0_1 = M_idet*(-M1_2*x35 + M2_2*x37);
    dx[1] = M_x0_1;
    dx[2] = q2dot;
+   const double M_x0_2 = M_idet*(M1_1*x35 - M1_2*x37);
    dx[3] = M_x0_2;
-   const double par13 = pc[40];
-   const double Mc_D1 = Mc1_1;
-   const double Mc_iD1 = 1.0/Mc_D1;
-   const double Mc_U2_1 = Mc1_2;
-   const double Mc_L2_1 = Mc_U2_1*Mc_iD1;
+   const double par14 = pc[41], par13 = pc[40];
    const double excess1 = x23 + x25;
-   const double Mc_y0_1 = -excess1;
-   const double Mc_D2 = Mc2_2 - Mc_L2_1*Mc_U2_1;
-   const double Mc_iD2 = 1.0/Mc_D2;
    const double excess2 = x26 + x28;
-   const double Mc_y0_2 = -Mc_L2_1*Mc_y0_1 - excess2;
-   const double Mc_x0_2 = Mc_iD2*Mc_y0_2;
-   const double Mc_x0_1 = -Mc_L2_1*Mc_x0_2 + Mc_iD1*Mc_y0_1;
-   dx[4] = par13*x17 + par13*(Mc_x0_1 - x18);
-   const double par14 = pc[41];
-   dx[5] = par14*x20 + par14*(Mc_x0_2 - x21);
+   const double Mc_det = Mc1_1*Mc2_2 - (Mc1_2*Mc1_2);
+   const double Mc_idet = 1.0/Mc_det;
+   const double Mc_x0_1 = Mc_idet*(Mc1_2*excess2 + excess1*par13);
+   dx[4] = par14*x17 + par14*(Mc_x0_1 - x18);
+   const double par15 = pc[42];
+   const double Mc_x0_2 = Mc_idet*(-Mc1_1*excess2 + Mc1_2*excess1);
+   dx[5] = par15*x20 + par15*(Mc_x0_2 - x21);
    if (out) {
       out[0] = x24;
       out[1] = x27;
-      out[2] = dist_on*x34;
-      out[3] = dist_on*x35;
+      out[2] = dist_on*x36;
+      out[3] = dist_on*x34;
       out[4] = x17;
       out[5] = x20;
       out[6] = Mc1_1*x17 + Mc1_2*x20;
@@ -3989,16 +3880,10 @@ EXO_HOT void exo2_hgo_do_lagrangian(double t, const double * state, const void *
    const double *pc = (const double *)params;
    const double q1dot = state[1];
    dx[0] = q1dot;
-   const double par2 = pc[21], x1 = pc[16];
+   const double M2_2 = pc[23], par3 = pc[22], x1 = pc[16];
    const double cos_q2 = trig[3];
    const double x2 = cos_q2*x1;
-   const double M1_1 = par2 + 2*x2;
-   const double M_D1 = M1_1;
-   const double M_iD1 = 1.0/M_D1;
-   const double par3 = pc[22];
    const double M1_2 = par3 - x2;
-   const double M_U2_1 = M1_2;
-   const double M_L2_1 = M_U2_1*M_iD1;
    const double cos_q1 = trig[1], sin_q1 = trig[0];
    const double plant_l1 = pc[0], tau_load1 = pc[7];
    const double x10 = plant_l1*sin_q1;
@@ -4015,7 +3900,7 @@ EXO_HOT void exo2_hgo_do_lagrangian(double t, const double * state, const void *
       q2_del1 = state[2] - pc[40] * state[3];
       q2_del2 = state[2] - pc[41] * state[3];
    }
-   const double x15 = k11*q1_del1 + k21*q2_del1;
+   const double x14 = k11*q1_del1 + k21*q2_del1;
    const double k12 = pc[9], k22 = pc[15];
    const double x16 = k12*q1_del2 + k22*q2_del2;
    const double plant_l2 = pc[1];
@@ -4023,8 +3908,8 @@ EXO_HOT void exo2_hgo_do_lagrangian(double t, const double * state, const void *
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double x17 = plant_l2*sin_q1_m_q2;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
-   const double x14 = cos_q1_m_q2*plant_l2;
-   const double x18 = dist_on*(tau_load1 + x15*(cos_q1*plant_l1 + x14) + x16*(x10 + x17));
+   const double x15 = cos_q1_m_q2*plant_l2;
+   const double x31 = dist_on*(tau_load1 + x14*(cos_q1*plant_l1 + x15) + x16*(x10 + x17));
    const double par6 = pc[27];
    const double q2dot = state[3];
    const double x8 = sin_q2*x1;
@@ -4072,46 +3957,47 @@ EXO_HOT void exo2_hgo_do_lagrangian(double t, const double * state, const void *
    const double sin_qhat1_m_qhat2 = -cos_qhat1*sin_qhat2 + cos_qhat2*sin_qhat1;
    const double x13 = par1*sin_qhat1_m_qhat2;
    const double Gc_1 = par10*x12 + x12*x4 + x13;
-   const double x29 = Gc_1 + Mc1_1*x23 + Mc1_2*x28 + cc_1;
-   const double M_y0_1 = -G_1 - c_1 + x18 + x29;
-   const double M2_2 = pc[23];
-   const double M_D2 = M2_2 - M_L2_1*M_U2_1;
-   const double M_iD2 = 1.0/M_D2;
+   const double x32 = Gc_1 + Mc1_1*x23 + Mc1_2*x28 + cc_1;
+   const double x33 = -G_1 - c_1 + x31 + x32;
    const double tau_load2 = pc[13];
-   const double x30 = dist_on*(tau_load2 - x14*x15 - x16*x17);
+   const double x18 = dist_on*(tau_load2 - x14*x15 - x16*x17);
    const double c_2 = x8*(q1dot*q1dot);
    const double G_2 = -x9;
    const double Mc2_2 = pc[26];
    const double cc_2 = x11*(what1*what1);
    const double Gc_2 = -x13;
-   const double x31 = Gc_2 + Mc1_2*x23 + Mc2_2*x28 + cc_2;
-   const double M_y0_2 = -G_2 - M_L2_1*M_y0_1 - c_2 + x30 + x31;
-   const double M_x0_2 = M_iD2*M_y0_2;
-   const double M_x0_1 = -M_L2_1*M_x0_2 + M_iD1*M_y0_1;
+   const double x29 = Gc_2 + Mc1_2*x23 + Mc2_2*x28 + cc_2;
+   const double x30 = -G_2 - c_2 + x18 + x29;
+   const double par2 = pc[21];
+   const double M1_1 = par2 + 2*x2;
+   const double M_det = M1_1*M2_2 - (M1_2*M1_2);
+   const double M_idet = 1.0/M_det;
+   const double M_x0_1 = M_idet*(-M1_2*x30 + M2_2*x33);
    dx[1] = M_x0_1;
    dx[2] = q2dot;
+   const double M_x0_2 = M_idet*(M1_1*x30 - M1_2*x33);
    dx[3] = M_x0_2;
    const double par11 = pc[32];
    const double q1 = state[0];
-   const double x32 = -q1 - x20;
-   dx[4] = par11*x32 - x19;
+   const double x34 = -q1 - x20;
+   dx[4] = par11*x34 - x19;
    const double hgo_uses_tauhat = pc[3], par12 = pc[33];
-   dx[5] = hgo_uses_tauhat*x21 + par12*x32 - x22;
+   dx[5] = hgo_uses_tauhat*x21 + par12*x34 - x22;
    const double par13 = pc[34];
    const double q2 = state[2];
-   const double x33 = -q2 - x25;
-   dx[6] = par13*x33 - x24;
+   const double x35 = -q2 - x25;
+   dx[6] = par13*x35 - x24;
    const double par14 = pc[35];
-   dx[7] = hgo_uses_tauhat*x26 + par14*x33 - x27;
+   dx[7] = hgo_uses_tauhat*x26 + par14*x35 - x27;
    const double par15 = pc[36];
    dx[8] = par15*x21 + par15*x23;
    const double par16 = pc[37];
    dx[9] = par16*x26 + par16*x28;
    if (out) {
-      out[0] = x29;
-      out[1] = x31;
-      out[2] = x18;
-      out[3] = x30;
+      out[0] = x32;
+      out[1] = x29;
+      out[2] = x31;
+      out[3] = x18;
       out[4] = x21;
       out[5] = x26;
       out[6] = Mc1_1*x21 + Mc1_2*x26;
@@ -4124,11 +4010,11 @@ EXO_HOT void exo2_hgo_do_lagrangian(double t, const double * state, const void *
 }
 
 /* The parameter-only values of exo2_hgo_do_lagrangian_x (derive/constants.py), once per parameter
- * set into c[51], which the closed loop reads as its params. c NULL: the count only. */
+ * set into c[52], which the closed loop reads as its params. c NULL: the count only. */
 int exo2_hgo_do_lagrangian_x_constants(const void * params, double * c)
 {
    if (!c)
-      return 51;
+      return 52;
    const exo2_params *p = (const exo2_params *)params;
    const double plant_l1 = p->plant.l[0];
    c[0] = plant_l1;
@@ -4222,33 +4108,35 @@ int exo2_hgo_do_lagrangian_x_constants(const void * params, double * c)
    c[36] = par10;
    const double par11 = -tau_max1;
    c[37] = par11;
-   const double par12 = -tau_max2;
-   c[38] = par12;
    const double friction_b1 = p->friction_b[0];
-   const double par13 = -friction_b1;
+   const double par12 = -friction_b1;
+   c[38] = par12;
+   const double par13 = -tau_max2;
    c[39] = par13;
    const double friction_b2 = p->friction_b[1];
    const double par14 = -friction_b2;
    c[40] = par14;
-   const double theta1 = p->theta[0];
-   const double par15 = -2*theta1;
+   const double par15 = -Mc2_2;
    c[41] = par15;
-   const double par16 = -(theta1*theta1);
+   const double theta1 = p->theta[0];
+   const double par16 = -2*theta1;
    c[42] = par16;
-   const double theta2 = p->theta[1];
-   const double par17 = -2*theta2;
+   const double par17 = -(theta1*theta1);
    c[43] = par17;
-   const double par18 = -(theta2*theta2);
+   const double theta2 = p->theta[1];
+   const double par18 = -2*theta2;
    c[44] = par18;
-   const double par19 = -alpha1;
+   const double par19 = -(theta2*theta2);
    c[45] = par19;
-   const double par20 = -alpha2;
+   const double par20 = -alpha1;
    c[46] = par20;
-   c[47] = p->r[0][0];
-   c[48] = p->r[0][1];
-   c[49] = p->r[1][0];
-   c[50] = p->r[1][1];
-   return 51;
+   const double par21 = -alpha2;
+   c[47] = par21;
+   c[48] = p->r[0][0];
+   c[49] = p->r[0][1];
+   c[50] = p->r[1][0];
+   c[51] = p->r[1][1];
+   return 52;
 }
 
 /* closed loop, with plant friction and actuator limit, section 6.3: HGO (27) -> DO (12) -> flatness law (28-29)
@@ -4262,17 +4150,11 @@ EXO_HOT void exo2_hgo_do_lagrangian_x(double t, const double * state, const void
    const double *pc = (const double *)params;
    const double q1dot = state[1];
    dx[0] = q1dot;
-   const double par2 = pc[26], x1 = pc[20];
+   const double M2_2 = pc[28], par3 = pc[27], x1 = pc[20];
    const double cos_q2 = trig[3];
    const double x2 = cos_q2*x1;
-   const double M1_1 = par2 + 2*x2;
-   const double M_D1 = M1_1;
-   const double M_iD1 = 1.0/M_D1;
-   const double par3 = pc[27];
    const double M1_2 = par3 - x2;
-   const double M_U2_1 = M1_2;
-   const double M_L2_1 = M_U2_1*M_iD1;
-   const double friction_fc1 = pc[8], par13 = pc[39], x30 = pc[23], plant_l1 = pc[0], tau_load1 = pc[7];
+   const double friction_fc1 = pc[8], par12 = pc[38], x30 = pc[23], plant_l1 = pc[0], tau_load1 = pc[7];
    const double cos_q1 = trig[1], sin_q1 = trig[0];
    const double x10 = plant_l1*sin_q1;
    const double k11 = pc[10], k21 = pc[18];
@@ -4283,12 +4165,12 @@ EXO_HOT void exo2_hgo_do_lagrangian_x(double t, const double * state, const void
       q2_del1 = qdel[2];
       q2_del2 = qdel[3];
    } else {
-      q1_del1 = state[0] - pc[47] * state[1];
-      q1_del2 = state[0] - pc[48] * state[1];
-      q2_del1 = state[2] - pc[49] * state[3];
-      q2_del2 = state[2] - pc[50] * state[3];
+      q1_del1 = state[0] - pc[48] * state[1];
+      q1_del2 = state[0] - pc[49] * state[1];
+      q2_del1 = state[2] - pc[50] * state[3];
+      q2_del2 = state[2] - pc[51] * state[3];
    }
-   const double x32 = k11*q1_del1 + k21*q2_del1;
+   const double x31 = k11*q1_del1 + k21*q2_del1;
    const double k12 = pc[11], k22 = pc[19];
    const double x33 = k12*q1_del2 + k22*q2_del2;
    const double plant_l2 = pc[1];
@@ -4296,8 +4178,8 @@ EXO_HOT void exo2_hgo_do_lagrangian_x(double t, const double * state, const void
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double x34 = plant_l2*sin_q1_m_q2;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
-   const double x31 = cos_q1_m_q2*plant_l2;
-   const double x35 = tau_load1 + x32*(cos_q1*plant_l1 + x31) + x33*(x10 + x34);
+   const double x32 = cos_q1_m_q2*plant_l2;
+   const double x37 = tau_load1 + x31*(cos_q1*plant_l1 + x32) + x33*(x10 + x34);
    const double par6 = pc[32];
    const double q2dot = state[3];
    const double x8 = sin_q2*x1;
@@ -4348,74 +4230,68 @@ EXO_HOT void exo2_hgo_do_lagrangian_x(double t, const double * state, const void
    const double x24 = Gc_1 + Mc1_1*x18 + Mc1_2*x23 + cc_1;
    const double x25 = fmin(fmax(x24, par11), tau_max1);
    const double x26 = -x25;
-   const double M_y0_1 = -G_1 - c_1 + dist_on*x35 + par13*q1dot - x26 - ((friction_fc1 == 0) ? (
+   const double x38 = -G_1 - c_1 + dist_on*x37 + par12*q1dot - x26 - ((friction_fc1 == 0) ? (
       0
    )
    : (
       friction_fc1*tanh(q1dot*x30)
    ));
-   const double M2_2 = pc[28];
-   const double M_D2 = M2_2 - M_L2_1*M_U2_1;
-   const double M_iD2 = 1.0/M_D2;
    const double friction_fc2 = pc[16], par14 = pc[40], tau_load2 = pc[15];
-   const double x36 = tau_load2 - x31*x32 - x33*x34;
+   const double x35 = tau_load2 - x31*x32 - x33*x34;
    const double c_2 = x8*(q1dot*q1dot);
    const double G_2 = -x9;
-   const double par12 = pc[38], tau_max2 = pc[17], Mc2_2 = pc[31];
+   const double par13 = pc[39], tau_max2 = pc[17], Mc2_2 = pc[31];
    const double cc_2 = x11*(what1*what1);
    const double Gc_2 = -x13;
    const double x27 = Gc_2 + Mc1_2*x18 + Mc2_2*x23 + cc_2;
-   const double x28 = fmin(fmax(x27, par12), tau_max2);
+   const double x28 = fmin(fmax(x27, par13), tau_max2);
    const double x29 = -x28;
-   const double M_y0_2 = -G_2 - M_L2_1*M_y0_1 - c_2 + dist_on*x36 + par14*q2dot - x29 - ((friction_fc2 == 0) ? (
+   const double x36 = -G_2 - c_2 + dist_on*x35 + par14*q2dot - x29 - ((friction_fc2 == 0) ? (
       0
    )
    : (
       friction_fc2*tanh(q2dot*x30)
    ));
-   const double M_x0_2 = M_iD2*M_y0_2;
-   const double M_x0_1 = -M_L2_1*M_x0_2 + M_iD1*M_y0_1;
+   const double par2 = pc[26];
+   const double M1_1 = par2 + 2*x2;
+   const double M_det = M1_1*M2_2 - (M1_2*M1_2);
+   const double M_idet = 1.0/M_det;
+   const double M_x0_1 = M_idet*(-M1_2*x36 + M2_2*x38);
    dx[1] = M_x0_1;
    dx[2] = q2dot;
+   const double M_x0_2 = M_idet*(M1_1*x36 - M1_2*x38);
    dx[3] = M_x0_2;
-   const double par15 = pc[41];
+   const double par16 = pc[42];
    const double q1 = state[0];
-   const double x38 = -q1 - x15;
-   dx[4] = par15*x38 - x14;
-   const double hgo_uses_tauhat = pc[3], par16 = pc[42];
-   const double Mc_D1 = Mc1_1;
-   const double Mc_iD1 = 1.0/Mc_D1;
-   const double Mc_U2_1 = Mc1_2;
-   const double Mc_L2_1 = Mc_U2_1*Mc_iD1;
+   const double x41 = -q1 - x15;
+   dx[4] = par16*x41 - x14;
+   const double hgo_uses_tauhat = pc[3], par17 = pc[43], par15 = pc[41];
    const double excess1 = x24 + x26;
-   const double x37 = -excess1;
-   const double Mc_y0_1 = x37;
-   const double Mc_D2 = Mc2_2 - Mc_L2_1*Mc_U2_1;
-   const double Mc_iD2 = 1.0/Mc_D2;
    const double excess2 = x27 + x29;
-   const double Mc_y0_2 = -Mc_L2_1*Mc_y0_1 - excess2;
-   const double Mc_x0_2 = Mc_iD2*Mc_y0_2;
-   const double Mc_x0_1 = -Mc_L2_1*Mc_x0_2 + Mc_iD1*Mc_y0_1;
-   dx[5] = Mc_x0_1 + hgo_uses_tauhat*x16 + par16*x38 - x17;
-   const double par17 = pc[43];
-   const double q2 = state[2];
-   const double x39 = -q2 - x20;
-   dx[6] = par17*x39 - x19;
+   const double Mc_det = Mc1_1*Mc2_2 - (Mc1_2*Mc1_2);
+   const double Mc_idet = 1.0/Mc_det;
+   const double x39 = Mc_idet*(Mc1_2*excess2 + excess1*par15);
+   const double Mc_x0_1 = x39;
+   dx[5] = Mc_x0_1 + hgo_uses_tauhat*x16 + par17*x41 - x17;
    const double par18 = pc[44];
-   dx[7] = Mc_x0_2 + hgo_uses_tauhat*x21 + par18*x39 - x22;
+   const double q2 = state[2];
+   const double x42 = -q2 - x20;
+   dx[6] = par18*x42 - x19;
    const double par19 = pc[45];
-   const double Mc_y1_1 = x37;
-   const double Mc_y1_2 = -Mc_L2_1*Mc_y1_1 - excess2;
-   const double Mc_x1_2 = Mc_iD2*Mc_y1_2;
-   const double Mc_x1_1 = -Mc_L2_1*Mc_x1_2 + Mc_iD1*Mc_y1_1;
-   dx[8] = par19*x16 + par19*(Mc_x1_1 - x17);
+   const double x40 = Mc_idet*(-Mc1_1*excess2 + Mc1_2*excess1);
+   const double Mc_x0_2 = x40;
+   dx[7] = Mc_x0_2 + hgo_uses_tauhat*x21 + par19*x42 - x22;
    const double par20 = pc[46];
-   dx[9] = par20*x21 + par20*(Mc_x1_2 - x22);
+   const double Mc_x1_1 = x39;
+   dx[8] = par20*x16 + par20*(Mc_x1_1 - x17);
+   const double par21 = pc[47];
+   const double Mc_x1_2 = x40;
+   dx[9] = par21*x21 + par21*(Mc_x1_2 - x22);
    if (out) {
       out[0] = x25;
       out[1] = x28;
-      out[2] = dist_on*x35;
-      out[3] = dist_on*x36;
+      out[2] = dist_on*x37;
+      out[3] = dist_on*x35;
       out[4] = x16;
       out[5] = x21;
       out[6] = Mc1_1*x16 + Mc1_2*x21;
@@ -4545,16 +4421,10 @@ EXO_HOT void exo2_hgo_do_paper(double t, const double * state, const void * para
    const double *pc = (const double *)params;
    const double q1dot = state[1];
    dx[0] = q1dot;
-   const double par2 = pc[23], x1 = pc[16];
+   const double M2_2 = pc[24], x3 = pc[17], x1 = pc[16];
    const double cos_q2 = trig[3];
    const double x2 = cos_q2*x1;
-   const double M1_1 = par2 + 2*x2;
-   const double M_D1 = M1_1;
-   const double M_iD1 = 1.0/M_D1;
-   const double x3 = pc[17];
    const double M1_2 = x2 + x3;
-   const double M_U2_1 = M1_2;
-   const double M_L2_1 = M_U2_1*M_iD1;
    const double cos_q1 = trig[1], sin_q1 = trig[0];
    const double plant_l1 = pc[0], tau_load1 = pc[7];
    const double x10 = plant_l1*sin_q1;
@@ -4571,7 +4441,7 @@ EXO_HOT void exo2_hgo_do_paper(double t, const double * state, const void * para
       q2_del1 = state[2] - pc[40] * state[3];
       q2_del2 = state[2] - pc[41] * state[3];
    }
-   const double x15 = k11*q1_del1 + k21*q2_del1;
+   const double x14 = k11*q1_del1 + k21*q2_del1;
    const double k12 = pc[9], k22 = pc[15];
    const double x16 = k12*q1_del2 + k22*q2_del2;
    const double plant_l2 = pc[1];
@@ -4579,8 +4449,8 @@ EXO_HOT void exo2_hgo_do_paper(double t, const double * state, const void * para
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double x17 = plant_l2*sin_q1_m_q2;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
-   const double x14 = cos_q1_m_q2*plant_l2;
-   const double x18 = dist_on*(tau_load1 + x15*(cos_q1*plant_l1 + x14) + x16*(x10 + x17));
+   const double x15 = cos_q1_m_q2*plant_l2;
+   const double x31 = dist_on*(tau_load1 + x14*(cos_q1*plant_l1 + x15) + x16*(x10 + x17));
    const double par4 = pc[27];
    const double q2dot = state[3];
    const double x8 = sin_q2*x1;
@@ -4628,46 +4498,47 @@ EXO_HOT void exo2_hgo_do_paper(double t, const double * state, const void * para
    const double sin_qhat1_m_qhat2 = -cos_qhat1*sin_qhat2 + cos_qhat2*sin_qhat1;
    const double x13 = par1*sin_qhat1_m_qhat2;
    const double Gc_1 = par8*x12 + x12*x4 + x13;
-   const double x29 = Gc_1 + Mc1_1*x23 + Mc1_2*x28 + cc_1;
-   const double M_y0_1 = -G_1 - c_1 + x18 + x29;
-   const double M2_2 = pc[24];
-   const double M_D2 = M2_2 - M_L2_1*M_U2_1;
-   const double M_iD2 = 1.0/M_D2;
+   const double x32 = Gc_1 + Mc1_1*x23 + Mc1_2*x28 + cc_1;
+   const double x33 = -G_1 - c_1 + x31 + x32;
    const double tau_load2 = pc[13];
-   const double x30 = dist_on*(tau_load2 - x14*x15 - x16*x17);
+   const double x18 = dist_on*(tau_load2 - x14*x15 - x16*x17);
    const double c_2 = x8*(q1dot*q1dot);
    const double G_2 = x9;
    const double Mc2_2 = pc[26];
    const double cc_2 = x11*(what1*what1);
    const double Gc_2 = x13;
-   const double x31 = Gc_2 + Mc1_2*x23 + Mc2_2*x28 + cc_2;
-   const double M_y0_2 = -G_2 - M_L2_1*M_y0_1 - c_2 + x30 + x31;
-   const double M_x0_2 = M_iD2*M_y0_2;
-   const double M_x0_1 = -M_L2_1*M_x0_2 + M_iD1*M_y0_1;
+   const double x29 = Gc_2 + Mc1_2*x23 + Mc2_2*x28 + cc_2;
+   const double x30 = -G_2 - c_2 + x18 + x29;
+   const double par2 = pc[23];
+   const double M1_1 = par2 + 2*x2;
+   const double M_det = M1_1*M2_2 - (M1_2*M1_2);
+   const double M_idet = 1.0/M_det;
+   const double M_x0_1 = M_idet*(-M1_2*x30 + M2_2*x33);
    dx[1] = M_x0_1;
    dx[2] = q2dot;
+   const double M_x0_2 = M_idet*(M1_1*x30 - M1_2*x33);
    dx[3] = M_x0_2;
    const double par9 = pc[32];
    const double q1 = state[0];
-   const double x32 = -q1 - x20;
-   dx[4] = par9*x32 - x19;
+   const double x34 = -q1 - x20;
+   dx[4] = par9*x34 - x19;
    const double hgo_uses_tauhat = pc[3], par10 = pc[33];
-   dx[5] = hgo_uses_tauhat*x21 + par10*x32 - x22;
+   dx[5] = hgo_uses_tauhat*x21 + par10*x34 - x22;
    const double par11 = pc[34];
    const double q2 = state[2];
-   const double x33 = -q2 - x25;
-   dx[6] = par11*x33 - x24;
+   const double x35 = -q2 - x25;
+   dx[6] = par11*x35 - x24;
    const double par12 = pc[35];
-   dx[7] = hgo_uses_tauhat*x26 + par12*x33 - x27;
+   dx[7] = hgo_uses_tauhat*x26 + par12*x35 - x27;
    const double par13 = pc[36];
    dx[8] = par13*x21 + par13*x23;
    const double par14 = pc[37];
    dx[9] = par14*x26 + par14*x28;
    if (out) {
-      out[0] = x29;
-      out[1] = x31;
-      out[2] = x18;
-      out[3] = x30;
+      out[0] = x32;
+      out[1] = x29;
+      out[2] = x31;
+      out[3] = x18;
       out[4] = x21;
       out[5] = x26;
       out[6] = Mc1_1*x21 + Mc1_2*x26;
@@ -4680,11 +4551,11 @@ EXO_HOT void exo2_hgo_do_paper(double t, const double * state, const void * para
 }
 
 /* The parameter-only values of exo2_hgo_do_paper_x (derive/constants.py), once per parameter
- * set into c[51], which the closed loop reads as its params. c NULL: the count only. */
+ * set into c[52], which the closed loop reads as its params. c NULL: the count only. */
 int exo2_hgo_do_paper_x_constants(const void * params, double * c)
 {
    if (!c)
-      return 51;
+      return 52;
    const exo2_params *p = (const exo2_params *)params;
    const double plant_l1 = p->plant.l[0];
    c[0] = plant_l1;
@@ -4778,33 +4649,35 @@ int exo2_hgo_do_paper_x_constants(const void * params, double * c)
    c[36] = par8;
    const double par9 = -tau_max1;
    c[37] = par9;
-   const double par10 = -tau_max2;
-   c[38] = par10;
    const double friction_b1 = p->friction_b[0];
-   const double par11 = -friction_b1;
+   const double par10 = -friction_b1;
+   c[38] = par10;
+   const double par11 = -tau_max2;
    c[39] = par11;
    const double friction_b2 = p->friction_b[1];
    const double par12 = -friction_b2;
    c[40] = par12;
-   const double theta1 = p->theta[0];
-   const double par13 = -2*theta1;
+   const double par13 = -Mc2_2;
    c[41] = par13;
-   const double par14 = -(theta1*theta1);
+   const double theta1 = p->theta[0];
+   const double par14 = -2*theta1;
    c[42] = par14;
-   const double theta2 = p->theta[1];
-   const double par15 = -2*theta2;
+   const double par15 = -(theta1*theta1);
    c[43] = par15;
-   const double par16 = -(theta2*theta2);
+   const double theta2 = p->theta[1];
+   const double par16 = -2*theta2;
    c[44] = par16;
-   const double par17 = -alpha1;
+   const double par17 = -(theta2*theta2);
    c[45] = par17;
-   const double par18 = -alpha2;
+   const double par18 = -alpha1;
    c[46] = par18;
-   c[47] = p->r[0][0];
-   c[48] = p->r[0][1];
-   c[49] = p->r[1][0];
-   c[50] = p->r[1][1];
-   return 51;
+   const double par19 = -alpha2;
+   c[47] = par19;
+   c[48] = p->r[0][0];
+   c[49] = p->r[0][1];
+   c[50] = p->r[1][0];
+   c[51] = p->r[1][1];
+   return 52;
 }
 
 /* closed loop, with plant friction and actuator limit, section 6.3: HGO (27) -> DO (12) -> flatness law (28-29)
@@ -4818,17 +4691,11 @@ EXO_HOT void exo2_hgo_do_paper_x(double t, const double * state, const void * pa
    const double *pc = (const double *)params;
    const double q1dot = state[1];
    dx[0] = q1dot;
-   const double par2 = pc[28], x1 = pc[20];
+   const double M2_2 = pc[29], x3 = pc[21], x1 = pc[20];
    const double cos_q2 = trig[3];
    const double x2 = cos_q2*x1;
-   const double M1_1 = par2 + 2*x2;
-   const double M_D1 = M1_1;
-   const double M_iD1 = 1.0/M_D1;
-   const double x3 = pc[21];
    const double M1_2 = x2 + x3;
-   const double M_U2_1 = M1_2;
-   const double M_L2_1 = M_U2_1*M_iD1;
-   const double friction_fc1 = pc[8], par11 = pc[39], x30 = pc[25], plant_l1 = pc[0], tau_load1 = pc[7];
+   const double friction_fc1 = pc[8], par10 = pc[38], x30 = pc[25], plant_l1 = pc[0], tau_load1 = pc[7];
    const double cos_q1 = trig[1], sin_q1 = trig[0];
    const double x10 = plant_l1*sin_q1;
    const double k11 = pc[10], k21 = pc[18];
@@ -4839,12 +4706,12 @@ EXO_HOT void exo2_hgo_do_paper_x(double t, const double * state, const void * pa
       q2_del1 = qdel[2];
       q2_del2 = qdel[3];
    } else {
-      q1_del1 = state[0] - pc[47] * state[1];
-      q1_del2 = state[0] - pc[48] * state[1];
-      q2_del1 = state[2] - pc[49] * state[3];
-      q2_del2 = state[2] - pc[50] * state[3];
+      q1_del1 = state[0] - pc[48] * state[1];
+      q1_del2 = state[0] - pc[49] * state[1];
+      q2_del1 = state[2] - pc[50] * state[3];
+      q2_del2 = state[2] - pc[51] * state[3];
    }
-   const double x32 = k11*q1_del1 + k21*q2_del1;
+   const double x31 = k11*q1_del1 + k21*q2_del1;
    const double k12 = pc[11], k22 = pc[19];
    const double x33 = k12*q1_del2 + k22*q2_del2;
    const double plant_l2 = pc[1];
@@ -4852,8 +4719,8 @@ EXO_HOT void exo2_hgo_do_paper_x(double t, const double * state, const void * pa
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double x34 = plant_l2*sin_q1_m_q2;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
-   const double x31 = cos_q1_m_q2*plant_l2;
-   const double x35 = tau_load1 + x32*(cos_q1*plant_l1 + x31) + x33*(x10 + x34);
+   const double x32 = cos_q1_m_q2*plant_l2;
+   const double x37 = tau_load1 + x31*(cos_q1*plant_l1 + x32) + x33*(x10 + x34);
    const double par4 = pc[32];
    const double q2dot = state[3];
    const double x8 = sin_q2*x1;
@@ -4904,74 +4771,68 @@ EXO_HOT void exo2_hgo_do_paper_x(double t, const double * state, const void * pa
    const double x24 = Gc_1 + Mc1_1*x18 + Mc1_2*x23 + cc_1;
    const double x25 = fmin(fmax(x24, par9), tau_max1);
    const double x26 = -x25;
-   const double M_y0_1 = -G_1 - c_1 + dist_on*x35 + par11*q1dot - x26 - ((friction_fc1 == 0) ? (
+   const double x38 = -G_1 - c_1 + dist_on*x37 + par10*q1dot - x26 - ((friction_fc1 == 0) ? (
       0
    )
    : (
       friction_fc1*tanh(q1dot*x30)
    ));
-   const double M2_2 = pc[29];
-   const double M_D2 = M2_2 - M_L2_1*M_U2_1;
-   const double M_iD2 = 1.0/M_D2;
    const double friction_fc2 = pc[16], par12 = pc[40], tau_load2 = pc[15];
-   const double x36 = tau_load2 - x31*x32 - x33*x34;
+   const double x35 = tau_load2 - x31*x32 - x33*x34;
    const double c_2 = x8*(q1dot*q1dot);
    const double G_2 = x9;
-   const double par10 = pc[38], tau_max2 = pc[17], Mc2_2 = pc[31];
+   const double par11 = pc[39], tau_max2 = pc[17], Mc2_2 = pc[31];
    const double cc_2 = x11*(what1*what1);
    const double Gc_2 = x13;
    const double x27 = Gc_2 + Mc1_2*x18 + Mc2_2*x23 + cc_2;
-   const double x28 = fmin(fmax(x27, par10), tau_max2);
+   const double x28 = fmin(fmax(x27, par11), tau_max2);
    const double x29 = -x28;
-   const double M_y0_2 = -G_2 - M_L2_1*M_y0_1 - c_2 + dist_on*x36 + par12*q2dot - x29 - ((friction_fc2 == 0) ? (
+   const double x36 = -G_2 - c_2 + dist_on*x35 + par12*q2dot - x29 - ((friction_fc2 == 0) ? (
       0
    )
    : (
       friction_fc2*tanh(q2dot*x30)
    ));
-   const double M_x0_2 = M_iD2*M_y0_2;
-   const double M_x0_1 = -M_L2_1*M_x0_2 + M_iD1*M_y0_1;
+   const double par2 = pc[28];
+   const double M1_1 = par2 + 2*x2;
+   const double M_det = M1_1*M2_2 - (M1_2*M1_2);
+   const double M_idet = 1.0/M_det;
+   const double M_x0_1 = M_idet*(-M1_2*x36 + M2_2*x38);
    dx[1] = M_x0_1;
    dx[2] = q2dot;
+   const double M_x0_2 = M_idet*(M1_1*x36 - M1_2*x38);
    dx[3] = M_x0_2;
-   const double par13 = pc[41];
+   const double par14 = pc[42];
    const double q1 = state[0];
-   const double x38 = -q1 - x15;
-   dx[4] = par13*x38 - x14;
-   const double hgo_uses_tauhat = pc[3], par14 = pc[42];
-   const double Mc_D1 = Mc1_1;
-   const double Mc_iD1 = 1.0/Mc_D1;
-   const double Mc_U2_1 = Mc1_2;
-   const double Mc_L2_1 = Mc_U2_1*Mc_iD1;
+   const double x41 = -q1 - x15;
+   dx[4] = par14*x41 - x14;
+   const double hgo_uses_tauhat = pc[3], par15 = pc[43], par13 = pc[41];
    const double excess1 = x24 + x26;
-   const double x37 = -excess1;
-   const double Mc_y0_1 = x37;
-   const double Mc_D2 = Mc2_2 - Mc_L2_1*Mc_U2_1;
-   const double Mc_iD2 = 1.0/Mc_D2;
    const double excess2 = x27 + x29;
-   const double Mc_y0_2 = -Mc_L2_1*Mc_y0_1 - excess2;
-   const double Mc_x0_2 = Mc_iD2*Mc_y0_2;
-   const double Mc_x0_1 = -Mc_L2_1*Mc_x0_2 + Mc_iD1*Mc_y0_1;
-   dx[5] = Mc_x0_1 + hgo_uses_tauhat*x16 + par14*x38 - x17;
-   const double par15 = pc[43];
-   const double q2 = state[2];
-   const double x39 = -q2 - x20;
-   dx[6] = par15*x39 - x19;
+   const double Mc_det = Mc1_1*Mc2_2 - (Mc1_2*Mc1_2);
+   const double Mc_idet = 1.0/Mc_det;
+   const double x39 = Mc_idet*(Mc1_2*excess2 + excess1*par13);
+   const double Mc_x0_1 = x39;
+   dx[5] = Mc_x0_1 + hgo_uses_tauhat*x16 + par15*x41 - x17;
    const double par16 = pc[44];
-   dx[7] = Mc_x0_2 + hgo_uses_tauhat*x21 + par16*x39 - x22;
+   const double q2 = state[2];
+   const double x42 = -q2 - x20;
+   dx[6] = par16*x42 - x19;
    const double par17 = pc[45];
-   const double Mc_y1_1 = x37;
-   const double Mc_y1_2 = -Mc_L2_1*Mc_y1_1 - excess2;
-   const double Mc_x1_2 = Mc_iD2*Mc_y1_2;
-   const double Mc_x1_1 = -Mc_L2_1*Mc_x1_2 + Mc_iD1*Mc_y1_1;
-   dx[8] = par17*x16 + par17*(Mc_x1_1 - x17);
+   const double x40 = Mc_idet*(-Mc1_1*excess2 + Mc1_2*excess1);
+   const double Mc_x0_2 = x40;
+   dx[7] = Mc_x0_2 + hgo_uses_tauhat*x21 + par17*x42 - x22;
    const double par18 = pc[46];
-   dx[9] = par18*x21 + par18*(Mc_x1_2 - x22);
+   const double Mc_x1_1 = x39;
+   dx[8] = par18*x16 + par18*(Mc_x1_1 - x17);
+   const double par19 = pc[47];
+   const double Mc_x1_2 = x40;
+   dx[9] = par19*x21 + par19*(Mc_x1_2 - x22);
    if (out) {
       out[0] = x25;
       out[1] = x28;
-      out[2] = dist_on*x35;
-      out[3] = dist_on*x36;
+      out[2] = dist_on*x37;
+      out[3] = dist_on*x35;
       out[4] = x16;
       out[5] = x21;
       out[6] = Mc1_1*x16 + Mc1_2*x21;
@@ -5089,16 +4950,14 @@ EXO_HOT void exo2_do_full_state_momentum_lagrangian(double t, const double * sta
    const double *pc = (const double *)params;
    const double q1dot = state[1];
    dx[0] = q1dot;
-   const double par6 = pc[20], x1 = pc[11];
+   const double M2_2 = pc[22], par7 = pc[21], x1 = pc[11];
    const double cos_q2 = trig[3];
    const double x2 = cos_q2*x1;
-   const double M1_1 = par6 + 2*x2;
-   const double M_D1 = M1_1;
-   const double M_iD1 = 1.0/M_D1;
-   const double par7 = pc[21];
    const double M1_2 = par7 - x2;
-   const double M_U2_1 = M1_2;
-   const double M_L2_1 = M_U2_1*M_iD1;
+   const double par6 = pc[20];
+   const double M1_1 = par6 + 2*x2;
+   const double M_det = M1_1*M2_2 - (M1_2*M1_2);
+   const double M_idet = 1.0/M_det;
    const double cos_q1 = trig[1], sin_q1 = trig[0];
    const double plant_l1 = pc[0], tau_load1 = pc[4];
    const double x13 = plant_l1*sin_q1;
@@ -5117,14 +4976,14 @@ EXO_HOT void exo2_do_full_state_momentum_lagrangian(double t, const double * sta
    }
    const double x19 = k11*q1_del1 + k21*q2_del1;
    const double k12 = pc[6], k22 = pc[10];
-   const double x20 = k12*q1_del2 + k22*q2_del2;
+   const double x21 = k12*q1_del2 + k22*q2_del2;
    const double plant_l2 = pc[1];
    const double sin_q2 = trig[2];
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-   const double x21 = plant_l2*sin_q1_m_q2;
+   const double x22 = plant_l2*sin_q1_m_q2;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
-   const double x18 = cos_q1_m_q2*plant_l2;
-   const double x22 = dist_on*(tau_load1 + x19*(cos_q1*plant_l1 + x18) + x20*(x13 + x21));
+   const double x20 = cos_q1_m_q2*plant_l2;
+   const double x29 = dist_on*(tau_load1 + x19*(cos_q1*plant_l1 + x20) + x21*(x13 + x22));
    const double par10 = pc[26];
    const double q2dot = state[3];
    const double x8 = sin_q2*x1;
@@ -5142,11 +5001,11 @@ EXO_HOT void exo2_do_full_state_momentum_lagrangian(double t, const double * sta
    const double par0 = pc[14], par1 = pc[15];
    const double q1 = state[0];
    const double q1d = ref[0], q1d_ddot = ref[4], q1d_dot = ref[2];
-   const double x23 = par0*(-q1d_dot + q1dot) + par1*(q1 - q1d) + q1d_ddot;
+   const double x24 = par0*(-q1d_dot + q1dot) + par1*(q1 - q1d) + q1d_ddot;
    const double par2 = pc[16], par3 = pc[17];
    const double q2 = state[2];
    const double q2d = ref[1], q2d_ddot = ref[5], q2d_dot = ref[3];
-   const double x24 = par2*(-q2d_dot + q2dot) + par3*(q2 - q2d) + q2d_ddot;
+   const double x25 = par2*(-q2d_dot + q2dot) + par3*(q2 - q2d) + q2d_ddot;
    const double par8 = pc[23], x5 = pc[13];
    const double x6 = cos_q2*x5;
    const double Mc1_1 = par8 + 2*x6;
@@ -5159,14 +5018,11 @@ EXO_HOT void exo2_do_full_state_momentum_lagrangian(double t, const double * sta
    const double xi1 = state[4];
    const double x17 = alpha1*(Mc1_1*q1dot + Mc1_2*q2dot - xi1);
    const double r_do1 = x17;
-   const double x25 = Mc1_1*x23 + Mc1_2*x24 + cc_1 - r_do1;
-   const double x26 = Gc_1 + x25;
-   const double M_y0_1 = -G_1 - c_1 + x22 + x26;
-   const double M2_2 = pc[22];
-   const double M_D2 = M2_2 - M_L2_1*M_U2_1;
-   const double M_iD2 = 1.0/M_D2;
+   const double x30 = Mc1_1*x24 + Mc1_2*x25 + cc_1 - r_do1;
+   const double x31 = Gc_1 + x30;
+   const double x32 = -G_1 - c_1 + x29 + x31;
    const double tau_load2 = pc[8];
-   const double x29 = dist_on*(tau_load2 - x18*x19 - x20*x21);
+   const double x23 = dist_on*(tau_load2 - x19*x20 - x21*x22);
    const double x11 = q1dot*q1dot;
    const double c_2 = x11*x8;
    const double G_2 = -x12;
@@ -5175,34 +5031,28 @@ EXO_HOT void exo2_do_full_state_momentum_lagrangian(double t, const double * sta
    const double cc_2 = x11*x14;
    const double alpha2 = pc[7];
    const double xi2 = state[5];
-   const double x27 = alpha2*(Mc1_2*q1dot + Mc2_2*q2dot - xi2);
-   const double r_do2 = x27;
-   const double x28 = -r_do2;
-   const double x30 = Mc1_2*x23 + Mc2_2*x24 + cc_2 + x28;
-   const double x31 = Gc_2 + x30;
-   const double M_y0_2 = -G_2 - M_L2_1*M_y0_1 - c_2 + x29 + x31;
-   const double M_x0_2 = M_iD2*M_y0_2;
-   const double M_x0_1 = -M_L2_1*M_x0_2 + M_iD1*M_y0_1;
+   const double x18 = alpha2*(Mc1_2*q1dot + Mc2_2*q2dot - xi2);
+   const double r_do2 = x18;
+   const double x26 = Mc1_2*x24 + Mc2_2*x25 + cc_2 - r_do2;
+   const double x27 = Gc_2 + x26;
+   const double x28 = -G_2 - c_2 + x23 + x27;
+   const double M_x0_1 = M_idet*(-M1_2*x28 + M2_2*x32);
    dx[1] = M_x0_1;
    dx[2] = q2dot;
+   const double M_x0_2 = M_idet*(M1_1*x28 - M1_2*x32);
    dx[3] = M_x0_2;
-   dx[4] = x17 + x25;
-   dx[5] = q1dot*(par13*q2dot*sin_q2 - q1dot*x14) + x27 + x30;
+   dx[4] = x17 + x30;
+   dx[5] = q1dot*(par13*q2dot*sin_q2 - q1dot*x14) + x18 + x26;
    if (out) {
-      out[0] = x26;
-      out[1] = x31;
-      out[2] = x22;
-      out[3] = x29;
-      const double Mc_D1 = Mc1_1;
-      const double Mc_iD1 = 1.0/Mc_D1;
-      const double Mc_U2_1 = Mc1_2;
-      const double Mc_L2_1 = Mc_U2_1*Mc_iD1;
-      const double Mc_D2 = Mc2_2 - Mc_L2_1*Mc_U2_1;
-      const double Mc_iD2 = 1.0/Mc_D2;
-      const double Mc_y0_2 = -Mc_L2_1*r_do1 - x28;
-      const double Mc_x0_2 = Mc_iD2*Mc_y0_2;
-      const double Mc_x0_1 = -Mc_L2_1*Mc_x0_2 + Mc_iD1*r_do1;
+      out[0] = x31;
+      out[1] = x27;
+      out[2] = x29;
+      out[3] = x23;
+      const double Mc_det = Mc1_1*Mc2_2 - (Mc1_2*Mc1_2);
+      const double Mc_idet = 1.0/Mc_det;
+      const double Mc_x0_1 = Mc_idet*(-Mc1_2*r_do2 + Mc2_2*r_do1);
       out[4] = Mc_x0_1;
+      const double Mc_x0_2 = Mc_idet*(Mc1_1*r_do2 - Mc1_2*r_do1);
       out[5] = Mc_x0_2;
       out[6] = r_do1;
       out[7] = r_do2;
@@ -5275,8 +5125,8 @@ int exo2_do_full_state_momentum_lagrangian_x_constants(const void * params, doub
    const double par3 = -kp2;
    c[21] = par3;
    const double friction_eps = p->friction_eps;
-   const double x24 = 1.0/friction_eps;
-   c[22] = x24;
+   const double x29 = 1.0/friction_eps;
+   c[22] = x29;
    const double plant_g = p->plant.g;
    const double par4 = plant_g*x0;
    c[23] = par4;
@@ -5340,17 +5190,15 @@ EXO_HOT void exo2_do_full_state_momentum_lagrangian_x(double t, const double * s
    const double *pc = (const double *)params;
    const double q1dot = state[1];
    dx[0] = q1dot;
-   const double par6 = pc[25], x1 = pc[15];
+   const double M2_2 = pc[27], par7 = pc[26], x1 = pc[15];
    const double cos_q2 = trig[3];
    const double x2 = cos_q2*x1;
-   const double M1_1 = par6 + 2*x2;
-   const double M_D1 = M1_1;
-   const double M_iD1 = 1.0/M_D1;
-   const double par7 = pc[26];
    const double M1_2 = par7 - x2;
-   const double M_U2_1 = M1_2;
-   const double M_L2_1 = M_U2_1*M_iD1;
-   const double friction_fc1 = pc[5], par16 = pc[37], x24 = pc[22], plant_l1 = pc[0], tau_load1 = pc[4];
+   const double par6 = pc[25];
+   const double M1_1 = par6 + 2*x2;
+   const double M_det = M1_1*M2_2 - (M1_2*M1_2);
+   const double M_idet = 1.0/M_det;
+   const double friction_fc1 = pc[5], par16 = pc[37], x29 = pc[22], plant_l1 = pc[0], tau_load1 = pc[4];
    const double cos_q1 = trig[1], sin_q1 = trig[0];
    const double x13 = plant_l1*sin_q1;
    const double k11 = pc[7], k21 = pc[13];
@@ -5366,16 +5214,16 @@ EXO_HOT void exo2_do_full_state_momentum_lagrangian_x(double t, const double * s
       q2_del1 = state[2] - pc[42] * state[3];
       q2_del2 = state[2] - pc[43] * state[3];
    }
-   const double x26 = k11*q1_del1 + k21*q2_del1;
+   const double x30 = k11*q1_del1 + k21*q2_del1;
    const double k12 = pc[8], k22 = pc[14];
-   const double x27 = k12*q1_del2 + k22*q2_del2;
+   const double x32 = k12*q1_del2 + k22*q2_del2;
    const double plant_l2 = pc[1];
    const double sin_q2 = trig[2];
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-   const double x28 = plant_l2*sin_q1_m_q2;
+   const double x33 = plant_l2*sin_q1_m_q2;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
-   const double x25 = cos_q1_m_q2*plant_l2;
-   const double x29 = tau_load1 + x26*(cos_q1*plant_l1 + x25) + x27*(x13 + x28);
+   const double x31 = cos_q1_m_q2*plant_l2;
+   const double x36 = tau_load1 + x30*(cos_q1*plant_l1 + x31) + x32*(x13 + x33);
    const double par10 = pc[31];
    const double q2dot = state[3];
    const double x8 = sin_q2*x1;
@@ -5414,17 +5262,14 @@ EXO_HOT void exo2_do_full_state_momentum_lagrangian_x(double t, const double * s
    const double x21 = Gc_1 + x20;
    const double x22 = fmin(fmax(x21, par15), tau_max1);
    const double x23 = -x22;
-   const double M_y0_1 = -G_1 - c_1 + dist_on*x29 + par16*q1dot - x23 - ((friction_fc1 == 0) ? (
+   const double x37 = -G_1 - c_1 + dist_on*x36 + par16*q1dot - x23 - ((friction_fc1 == 0) ? (
       0
    )
    : (
-      friction_fc1*tanh(q1dot*x24)
+      friction_fc1*tanh(q1dot*x29)
    ));
-   const double M2_2 = pc[27];
-   const double M_D2 = M2_2 - M_L2_1*M_U2_1;
-   const double M_iD2 = 1.0/M_D2;
    const double friction_fc2 = pc[11], par18 = pc[39], tau_load2 = pc[10];
-   const double x36 = tau_load2 - x25*x26 - x27*x28;
+   const double x34 = tau_load2 - x30*x31 - x32*x33;
    const double x11 = q1dot*q1dot;
    const double c_2 = x11*x8;
    const double G_2 = -x12;
@@ -5434,43 +5279,37 @@ EXO_HOT void exo2_do_full_state_momentum_lagrangian_x(double t, const double * s
    const double cc_2 = x11*x14;
    const double alpha2 = pc[9];
    const double xi2 = state[5];
-   const double x30 = alpha2*(Mc1_2*q1dot + Mc2_2*q2dot - xi2);
-   const double r_do2 = x30;
-   const double x31 = -r_do2;
-   const double x32 = Mc1_2*x18 + Mc2_2*x19 + cc_2 + x31;
-   const double x33 = Gc_2 + x32;
-   const double x34 = fmin(fmax(x33, par17), tau_max2);
-   const double x35 = -x34;
-   const double M_y0_2 = -G_2 - M_L2_1*M_y0_1 - c_2 + dist_on*x36 + par18*q2dot - x35 - ((friction_fc2 == 0) ? (
+   const double x24 = alpha2*(Mc1_2*q1dot + Mc2_2*q2dot - xi2);
+   const double r_do2 = x24;
+   const double x25 = Mc1_2*x18 + Mc2_2*x19 + cc_2 - r_do2;
+   const double x26 = Gc_2 + x25;
+   const double x27 = fmin(fmax(x26, par17), tau_max2);
+   const double x28 = -x27;
+   const double x35 = -G_2 - c_2 + dist_on*x34 + par18*q2dot - x28 - ((friction_fc2 == 0) ? (
       0
    )
    : (
-      friction_fc2*tanh(q2dot*x24)
+      friction_fc2*tanh(q2dot*x29)
    ));
-   const double M_x0_2 = M_iD2*M_y0_2;
-   const double M_x0_1 = -M_L2_1*M_x0_2 + M_iD1*M_y0_1;
+   const double M_x0_1 = M_idet*(-M1_2*x35 + M2_2*x37);
    dx[1] = M_x0_1;
    dx[2] = q2dot;
+   const double M_x0_2 = M_idet*(M1_1*x35 - M1_2*x37);
    dx[3] = M_x0_2;
    const double excess1 = x21 + x23;
    dx[4] = -excess1 + x17 + x20;
-   const double excess2 = x33 + x35;
-   dx[5] = -excess2 + q1dot*(par13*q2dot*sin_q2 - q1dot*x14) + x30 + x32;
+   const double excess2 = x26 + x28;
+   dx[5] = -excess2 + q1dot*(par13*q2dot*sin_q2 - q1dot*x14) + x24 + x25;
    if (out) {
       out[0] = x22;
-      out[1] = x34;
-      out[2] = dist_on*x29;
-      out[3] = dist_on*x36;
-      const double Mc_D1 = Mc1_1;
-      const double Mc_iD1 = 1.0/Mc_D1;
-      const double Mc_U2_1 = Mc1_2;
-      const double Mc_L2_1 = Mc_U2_1*Mc_iD1;
-      const double Mc_D2 = Mc2_2 - Mc_L2_1*Mc_U2_1;
-      const double Mc_iD2 = 1.0/Mc_D2;
-      const double Mc_y0_2 = -Mc_L2_1*r_do1 - x31;
-      const double Mc_x0_2 = Mc_iD2*Mc_y0_2;
-      const double Mc_x0_1 = -Mc_L2_1*Mc_x0_2 + Mc_iD1*r_do1;
+      out[1] = x27;
+      out[2] = dist_on*x36;
+      out[3] = dist_on*x34;
+      const double Mc_det = Mc1_1*Mc2_2 - (Mc1_2*Mc1_2);
+      const double Mc_idet = 1.0/Mc_det;
+      const double Mc_x0_1 = Mc_idet*(-Mc1_2*r_do2 + Mc2_2*r_do1);
       out[4] = Mc_x0_1;
+      const double Mc_x0_2 = Mc_idet*(Mc1_1*r_do2 - Mc1_2*r_do1);
       out[5] = Mc_x0_2;
       out[6] = r_do1;
       out[7] = r_do2;
@@ -5587,16 +5426,14 @@ EXO_HOT void exo2_do_full_state_momentum_paper(double t, const double * state, c
    const double *pc = (const double *)params;
    const double q1dot = state[1];
    dx[0] = q1dot;
-   const double par6 = pc[22], x1 = pc[11];
+   const double M2_2 = pc[23], x3 = pc[12], x1 = pc[11];
    const double cos_q2 = trig[3];
    const double x2 = cos_q2*x1;
-   const double M1_1 = par6 + 2*x2;
-   const double M_D1 = M1_1;
-   const double M_iD1 = 1.0/M_D1;
-   const double x3 = pc[12];
    const double M1_2 = x2 + x3;
-   const double M_U2_1 = M1_2;
-   const double M_L2_1 = M_U2_1*M_iD1;
+   const double par6 = pc[22];
+   const double M1_1 = par6 + 2*x2;
+   const double M_det = M1_1*M2_2 - (M1_2*M1_2);
+   const double M_idet = 1.0/M_det;
    const double cos_q1 = trig[1], sin_q1 = trig[0];
    const double plant_l1 = pc[0], tau_load1 = pc[4];
    const double x13 = plant_l1*sin_q1;
@@ -5615,14 +5452,14 @@ EXO_HOT void exo2_do_full_state_momentum_paper(double t, const double * state, c
    }
    const double x19 = k11*q1_del1 + k21*q2_del1;
    const double k12 = pc[6], k22 = pc[10];
-   const double x20 = k12*q1_del2 + k22*q2_del2;
+   const double x21 = k12*q1_del2 + k22*q2_del2;
    const double plant_l2 = pc[1];
    const double sin_q2 = trig[2];
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-   const double x21 = plant_l2*sin_q1_m_q2;
+   const double x22 = plant_l2*sin_q1_m_q2;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
-   const double x18 = cos_q1_m_q2*plant_l2;
-   const double x22 = dist_on*(tau_load1 + x19*(cos_q1*plant_l1 + x18) + x20*(x13 + x21));
+   const double x20 = cos_q1_m_q2*plant_l2;
+   const double x29 = dist_on*(tau_load1 + x19*(cos_q1*plant_l1 + x20) + x21*(x13 + x22));
    const double par8 = pc[26];
    const double q2dot = state[3];
    const double x8 = sin_q2*x1;
@@ -5640,11 +5477,11 @@ EXO_HOT void exo2_do_full_state_momentum_paper(double t, const double * state, c
    const double par0 = pc[16], par1 = pc[17];
    const double q1 = state[0];
    const double q1d = ref[0], q1d_ddot = ref[4], q1d_dot = ref[2];
-   const double x23 = par0*(-q1d_dot + q1dot) + par1*(q1 - q1d) + q1d_ddot;
+   const double x24 = par0*(-q1d_dot + q1dot) + par1*(q1 - q1d) + q1d_ddot;
    const double par2 = pc[18], par3 = pc[19];
    const double q2 = state[2];
    const double q2d = ref[1], q2d_ddot = ref[5], q2d_dot = ref[3];
-   const double x24 = par2*(-q2d_dot + q2dot) + par3*(q2 - q2d) + q2d_ddot;
+   const double x25 = par2*(-q2d_dot + q2dot) + par3*(q2 - q2d) + q2d_ddot;
    const double par7 = pc[24], x5 = pc[14];
    const double x6 = cos_q2*x5;
    const double Mc1_1 = par7 + 2*x6;
@@ -5657,14 +5494,11 @@ EXO_HOT void exo2_do_full_state_momentum_paper(double t, const double * state, c
    const double xi1 = state[4];
    const double x17 = alpha1*(Mc1_1*q1dot + Mc1_2*q2dot - xi1);
    const double r_do1 = x17;
-   const double x25 = Mc1_1*x23 + Mc1_2*x24 + cc_1 - r_do1;
-   const double x26 = Gc_1 + x25;
-   const double M_y0_1 = -G_1 - c_1 + x22 + x26;
-   const double M2_2 = pc[23];
-   const double M_D2 = M2_2 - M_L2_1*M_U2_1;
-   const double M_iD2 = 1.0/M_D2;
+   const double x30 = Mc1_1*x24 + Mc1_2*x25 + cc_1 - r_do1;
+   const double x31 = Gc_1 + x30;
+   const double x32 = -G_1 - c_1 + x29 + x31;
    const double tau_load2 = pc[8];
-   const double x29 = dist_on*(tau_load2 - x18*x19 - x20*x21);
+   const double x23 = dist_on*(tau_load2 - x19*x20 - x21*x22);
    const double x11 = q1dot*q1dot;
    const double c_2 = x11*x8;
    const double G_2 = x12;
@@ -5673,34 +5507,28 @@ EXO_HOT void exo2_do_full_state_momentum_paper(double t, const double * state, c
    const double cc_2 = x11*x14;
    const double alpha2 = pc[7];
    const double xi2 = state[5];
-   const double x27 = alpha2*(Mc1_2*q1dot + Mc2_2*q2dot - xi2);
-   const double r_do2 = x27;
-   const double x28 = -r_do2;
-   const double x30 = Mc1_2*x23 + Mc2_2*x24 + cc_2 + x28;
-   const double x31 = Gc_2 + x30;
-   const double M_y0_2 = -G_2 - M_L2_1*M_y0_1 - c_2 + x29 + x31;
-   const double M_x0_2 = M_iD2*M_y0_2;
-   const double M_x0_1 = -M_L2_1*M_x0_2 + M_iD1*M_y0_1;
+   const double x18 = alpha2*(Mc1_2*q1dot + Mc2_2*q2dot - xi2);
+   const double r_do2 = x18;
+   const double x26 = Mc1_2*x24 + Mc2_2*x25 + cc_2 - r_do2;
+   const double x27 = Gc_2 + x26;
+   const double x28 = -G_2 - c_2 + x23 + x27;
+   const double M_x0_1 = M_idet*(-M1_2*x28 + M2_2*x32);
    dx[1] = M_x0_1;
    dx[2] = q2dot;
+   const double M_x0_2 = M_idet*(M1_1*x28 - M1_2*x32);
    dx[3] = M_x0_2;
-   dx[4] = x17 + x25;
-   dx[5] = q1dot*(par11*q2dot*sin_q2 - q1dot*x14) + x27 + x30;
+   dx[4] = x17 + x30;
+   dx[5] = q1dot*(par11*q2dot*sin_q2 - q1dot*x14) + x18 + x26;
    if (out) {
-      out[0] = x26;
-      out[1] = x31;
-      out[2] = x22;
-      out[3] = x29;
-      const double Mc_D1 = Mc1_1;
-      const double Mc_iD1 = 1.0/Mc_D1;
-      const double Mc_U2_1 = Mc1_2;
-      const double Mc_L2_1 = Mc_U2_1*Mc_iD1;
-      const double Mc_D2 = Mc2_2 - Mc_L2_1*Mc_U2_1;
-      const double Mc_iD2 = 1.0/Mc_D2;
-      const double Mc_y0_2 = -Mc_L2_1*r_do1 - x28;
-      const double Mc_x0_2 = Mc_iD2*Mc_y0_2;
-      const double Mc_x0_1 = -Mc_L2_1*Mc_x0_2 + Mc_iD1*r_do1;
+      out[0] = x31;
+      out[1] = x27;
+      out[2] = x29;
+      out[3] = x23;
+      const double Mc_det = Mc1_1*Mc2_2 - (Mc1_2*Mc1_2);
+      const double Mc_idet = 1.0/Mc_det;
+      const double Mc_x0_1 = Mc_idet*(-Mc1_2*r_do2 + Mc2_2*r_do1);
       out[4] = Mc_x0_1;
+      const double Mc_x0_2 = Mc_idet*(Mc1_1*r_do2 - Mc1_2*r_do1);
       out[5] = Mc_x0_2;
       out[6] = r_do1;
       out[7] = r_do2;
@@ -5779,8 +5607,8 @@ int exo2_do_full_state_momentum_paper_x_constants(const void * params, double * 
    const double par3 = -kp2;
    c[23] = par3;
    const double friction_eps = p->friction_eps;
-   const double x24 = 1.0/friction_eps;
-   c[24] = x24;
+   const double x29 = 1.0/friction_eps;
+   c[24] = x29;
    const double plant_g = p->plant.g;
    const double par4 = plant_g*x0;
    c[25] = par4;
@@ -5838,17 +5666,15 @@ EXO_HOT void exo2_do_full_state_momentum_paper_x(double t, const double * state,
    const double *pc = (const double *)params;
    const double q1dot = state[1];
    dx[0] = q1dot;
-   const double par6 = pc[27], x1 = pc[15];
+   const double M2_2 = pc[28], x3 = pc[16], x1 = pc[15];
    const double cos_q2 = trig[3];
    const double x2 = cos_q2*x1;
-   const double M1_1 = par6 + 2*x2;
-   const double M_D1 = M1_1;
-   const double M_iD1 = 1.0/M_D1;
-   const double x3 = pc[16];
    const double M1_2 = x2 + x3;
-   const double M_U2_1 = M1_2;
-   const double M_L2_1 = M_U2_1*M_iD1;
-   const double friction_fc1 = pc[5], par14 = pc[37], x24 = pc[24], plant_l1 = pc[0], tau_load1 = pc[4];
+   const double par6 = pc[27];
+   const double M1_1 = par6 + 2*x2;
+   const double M_det = M1_1*M2_2 - (M1_2*M1_2);
+   const double M_idet = 1.0/M_det;
+   const double friction_fc1 = pc[5], par14 = pc[37], x29 = pc[24], plant_l1 = pc[0], tau_load1 = pc[4];
    const double cos_q1 = trig[1], sin_q1 = trig[0];
    const double x13 = plant_l1*sin_q1;
    const double k11 = pc[7], k21 = pc[13];
@@ -5864,16 +5690,16 @@ EXO_HOT void exo2_do_full_state_momentum_paper_x(double t, const double * state,
       q2_del1 = state[2] - pc[42] * state[3];
       q2_del2 = state[2] - pc[43] * state[3];
    }
-   const double x26 = k11*q1_del1 + k21*q2_del1;
+   const double x30 = k11*q1_del1 + k21*q2_del1;
    const double k12 = pc[8], k22 = pc[14];
-   const double x27 = k12*q1_del2 + k22*q2_del2;
+   const double x32 = k12*q1_del2 + k22*q2_del2;
    const double plant_l2 = pc[1];
    const double sin_q2 = trig[2];
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-   const double x28 = plant_l2*sin_q1_m_q2;
+   const double x33 = plant_l2*sin_q1_m_q2;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
-   const double x25 = cos_q1_m_q2*plant_l2;
-   const double x29 = tau_load1 + x26*(cos_q1*plant_l1 + x25) + x27*(x13 + x28);
+   const double x31 = cos_q1_m_q2*plant_l2;
+   const double x36 = tau_load1 + x30*(cos_q1*plant_l1 + x31) + x32*(x13 + x33);
    const double par8 = pc[31];
    const double q2dot = state[3];
    const double x8 = sin_q2*x1;
@@ -5912,17 +5738,14 @@ EXO_HOT void exo2_do_full_state_momentum_paper_x(double t, const double * state,
    const double x21 = Gc_1 + x20;
    const double x22 = fmin(fmax(x21, par13), tau_max1);
    const double x23 = -x22;
-   const double M_y0_1 = -G_1 - c_1 + dist_on*x29 + par14*q1dot - x23 - ((friction_fc1 == 0) ? (
+   const double x37 = -G_1 - c_1 + dist_on*x36 + par14*q1dot - x23 - ((friction_fc1 == 0) ? (
       0
    )
    : (
-      friction_fc1*tanh(q1dot*x24)
+      friction_fc1*tanh(q1dot*x29)
    ));
-   const double M2_2 = pc[28];
-   const double M_D2 = M2_2 - M_L2_1*M_U2_1;
-   const double M_iD2 = 1.0/M_D2;
    const double friction_fc2 = pc[11], par16 = pc[39], tau_load2 = pc[10];
-   const double x36 = tau_load2 - x25*x26 - x27*x28;
+   const double x34 = tau_load2 - x30*x31 - x32*x33;
    const double x11 = q1dot*q1dot;
    const double c_2 = x11*x8;
    const double G_2 = x12;
@@ -5932,43 +5755,37 @@ EXO_HOT void exo2_do_full_state_momentum_paper_x(double t, const double * state,
    const double cc_2 = x11*x14;
    const double alpha2 = pc[9];
    const double xi2 = state[5];
-   const double x30 = alpha2*(Mc1_2*q1dot + Mc2_2*q2dot - xi2);
-   const double r_do2 = x30;
-   const double x31 = -r_do2;
-   const double x32 = Mc1_2*x18 + Mc2_2*x19 + cc_2 + x31;
-   const double x33 = Gc_2 + x32;
-   const double x34 = fmin(fmax(x33, par15), tau_max2);
-   const double x35 = -x34;
-   const double M_y0_2 = -G_2 - M_L2_1*M_y0_1 - c_2 + dist_on*x36 + par16*q2dot - x35 - ((friction_fc2 == 0) ? (
+   const double x24 = alpha2*(Mc1_2*q1dot + Mc2_2*q2dot - xi2);
+   const double r_do2 = x24;
+   const double x25 = Mc1_2*x18 + Mc2_2*x19 + cc_2 - r_do2;
+   const double x26 = Gc_2 + x25;
+   const double x27 = fmin(fmax(x26, par15), tau_max2);
+   const double x28 = -x27;
+   const double x35 = -G_2 - c_2 + dist_on*x34 + par16*q2dot - x28 - ((friction_fc2 == 0) ? (
       0
    )
    : (
-      friction_fc2*tanh(q2dot*x24)
+      friction_fc2*tanh(q2dot*x29)
    ));
-   const double M_x0_2 = M_iD2*M_y0_2;
-   const double M_x0_1 = -M_L2_1*M_x0_2 + M_iD1*M_y0_1;
+   const double M_x0_1 = M_idet*(-M1_2*x35 + M2_2*x37);
    dx[1] = M_x0_1;
    dx[2] = q2dot;
+   const double M_x0_2 = M_idet*(M1_1*x35 - M1_2*x37);
    dx[3] = M_x0_2;
    const double excess1 = x21 + x23;
    dx[4] = -excess1 + x17 + x20;
-   const double excess2 = x33 + x35;
-   dx[5] = -excess2 + q1dot*(par11*q2dot*sin_q2 - q1dot*x14) + x30 + x32;
+   const double excess2 = x26 + x28;
+   dx[5] = -excess2 + q1dot*(par11*q2dot*sin_q2 - q1dot*x14) + x24 + x25;
    if (out) {
       out[0] = x22;
-      out[1] = x34;
-      out[2] = dist_on*x29;
-      out[3] = dist_on*x36;
-      const double Mc_D1 = Mc1_1;
-      const double Mc_iD1 = 1.0/Mc_D1;
-      const double Mc_U2_1 = Mc1_2;
-      const double Mc_L2_1 = Mc_U2_1*Mc_iD1;
-      const double Mc_D2 = Mc2_2 - Mc_L2_1*Mc_U2_1;
-      const double Mc_iD2 = 1.0/Mc_D2;
-      const double Mc_y0_2 = -Mc_L2_1*r_do1 - x31;
-      const double Mc_x0_2 = Mc_iD2*Mc_y0_2;
-      const double Mc_x0_1 = -Mc_L2_1*Mc_x0_2 + Mc_iD1*r_do1;
+      out[1] = x27;
+      out[2] = dist_on*x36;
+      out[3] = dist_on*x34;
+      const double Mc_det = Mc1_1*Mc2_2 - (Mc1_2*Mc1_2);
+      const double Mc_idet = 1.0/Mc_det;
+      const double Mc_x0_1 = Mc_idet*(-Mc1_2*r_do2 + Mc2_2*r_do1);
       out[4] = Mc_x0_1;
+      const double Mc_x0_2 = Mc_idet*(Mc1_1*r_do2 - Mc1_2*r_do1);
       out[5] = Mc_x0_2;
       out[6] = r_do1;
       out[7] = r_do2;
@@ -5980,11 +5797,11 @@ EXO_HOT void exo2_do_full_state_momentum_paper_x(double t, const double * state,
 }
 
 /* The parameter-only values of exo2_hgo_do_momentum_lagrangian (derive/constants.py), once per parameter
- * set into c[40], which the closed loop reads as its params. c NULL: the count only. */
+ * set into c[41], which the closed loop reads as its params. c NULL: the count only. */
 int exo2_hgo_do_momentum_lagrangian_constants(const void * params, double * c)
 {
    if (!c)
-      return 40;
+      return 41;
    const exo2_params *p = (const exo2_params *)params;
    const double plant_l1 = p->plant.l[0];
    c[0] = plant_l1;
@@ -6065,21 +5882,23 @@ int exo2_hgo_do_momentum_lagrangian_constants(const void * params, double * c)
    c[30] = par9;
    const double par10 = ctrl_d1*ctrl_m1;
    c[31] = par10;
-   const double theta1 = p->theta[0];
-   const double par11 = -2*theta1;
+   const double par11 = -Mc2_2;
    c[32] = par11;
-   const double par12 = -(theta1*theta1);
+   const double theta1 = p->theta[0];
+   const double par12 = -2*theta1;
    c[33] = par12;
-   const double theta2 = p->theta[1];
-   const double par13 = -2*theta2;
+   const double par13 = -(theta1*theta1);
    c[34] = par13;
-   const double par14 = -(theta2*theta2);
+   const double theta2 = p->theta[1];
+   const double par14 = -2*theta2;
    c[35] = par14;
-   c[36] = p->r[0][0];
-   c[37] = p->r[0][1];
-   c[38] = p->r[1][0];
-   c[39] = p->r[1][1];
-   return 40;
+   const double par15 = -(theta2*theta2);
+   c[36] = par15;
+   c[37] = p->r[0][0];
+   c[38] = p->r[0][1];
+   c[39] = p->r[1][0];
+   c[40] = p->r[1][1];
+   return 41;
 }
 
 /* closed loop, beyond the paper: HGO (27) -> momentum DO -> flatness law
@@ -6093,16 +5912,14 @@ EXO_HOT void exo2_hgo_do_momentum_lagrangian(double t, const double * state, con
    const double *pc = (const double *)params;
    const double q1dot = state[1];
    dx[0] = q1dot;
-   const double par2 = pc[21], x1 = pc[16];
+   const double M2_2 = pc[23], par3 = pc[22], x1 = pc[16];
    const double cos_q2 = trig[3];
    const double x2 = cos_q2*x1;
-   const double M1_1 = par2 + 2*x2;
-   const double M_D1 = M1_1;
-   const double M_iD1 = 1.0/M_D1;
-   const double par3 = pc[22];
    const double M1_2 = par3 - x2;
-   const double M_U2_1 = M1_2;
-   const double M_L2_1 = M_U2_1*M_iD1;
+   const double par2 = pc[21];
+   const double M1_1 = par2 + 2*x2;
+   const double M_det = M1_1*M2_2 - (M1_2*M1_2);
+   const double M_idet = 1.0/M_det;
    const double cos_q1 = trig[1], sin_q1 = trig[0];
    const double plant_l1 = pc[0], tau_load1 = pc[7];
    const double x10 = plant_l1*sin_q1;
@@ -6114,21 +5931,21 @@ EXO_HOT void exo2_hgo_do_momentum_lagrangian(double t, const double * state, con
       q2_del1 = qdel[2];
       q2_del2 = qdel[3];
    } else {
-      q1_del1 = state[0] - pc[36] * state[1];
-      q1_del2 = state[0] - pc[37] * state[1];
-      q2_del1 = state[2] - pc[38] * state[3];
-      q2_del2 = state[2] - pc[39] * state[3];
+      q1_del1 = state[0] - pc[37] * state[1];
+      q1_del2 = state[0] - pc[38] * state[1];
+      q2_del1 = state[2] - pc[39] * state[3];
+      q2_del2 = state[2] - pc[40] * state[3];
    }
-   const double x16 = k11*q1_del1 + k21*q2_del1;
+   const double x18 = k11*q1_del1 + k21*q2_del1;
    const double k12 = pc[9], k22 = pc[15];
-   const double x17 = k12*q1_del2 + k22*q2_del2;
+   const double x20 = k12*q1_del2 + k22*q2_del2;
    const double plant_l2 = pc[1];
    const double sin_q2 = trig[2];
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-   const double x18 = plant_l2*sin_q1_m_q2;
+   const double x21 = plant_l2*sin_q1_m_q2;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
-   const double x15 = cos_q1_m_q2*plant_l2;
-   const double x19 = dist_on*(tau_load1 + x16*(cos_q1*plant_l1 + x15) + x17*(x10 + x18));
+   const double x19 = cos_q1_m_q2*plant_l2;
+   const double x36 = dist_on*(tau_load1 + x18*(cos_q1*plant_l1 + x19) + x20*(x10 + x21));
    const double par6 = pc[27];
    const double q2dot = state[3];
    const double x8 = sin_q2*x1;
@@ -6147,25 +5964,25 @@ EXO_HOT void exo2_hgo_do_momentum_lagrangian(double t, const double * state, con
    const double q1d_ddot = ref[4], q1d_dot = ref[2];
    const double kd1 = pc[5];
    const double what1 = state[5];
-   const double x21 = -what1;
-   const double x22 = kd1*(-q1d_dot - x21);
+   const double x23 = -what1;
+   const double x24 = kd1*(-q1d_dot - x23);
    const double kp1 = pc[4];
    const double q1d = ref[0];
    const double qhat1 = state[4];
-   const double x23 = -qhat1;
-   const double x24 = kp1*(-q1d - x23);
-   const double x25 = q1d_ddot - x22 - x24;
+   const double x25 = -qhat1;
+   const double x26 = kp1*(-q1d - x25);
+   const double x27 = q1d_ddot - x24 - x26;
    const double q2d_ddot = ref[5], q2d_dot = ref[3];
    const double kd2 = pc[11];
    const double what2 = state[7];
-   const double x26 = -what2;
-   const double x27 = kd2*(-q2d_dot - x26);
+   const double x28 = -what2;
+   const double x29 = kd2*(-q2d_dot - x28);
    const double kp2 = pc[10];
    const double q2d = ref[1];
    const double qhat2 = state[6];
-   const double x28 = -qhat2;
-   const double x29 = kp2*(-q2d - x28);
-   const double x30 = q2d_ddot - x27 - x29;
+   const double x30 = -qhat2;
+   const double x31 = kp2*(-q2d - x30);
+   const double x32 = q2d_ddot - x29 - x31;
    const double par4 = pc[24], x5 = pc[18];
    const double x6 = cos_qhat2*x5;
    const double Mc1_1 = par4 + 2*x6;
@@ -6178,15 +5995,11 @@ EXO_HOT void exo2_hgo_do_momentum_lagrangian(double t, const double * state, con
    const double xi1 = state[8];
    const double x14 = alpha1*(Mc1_1*what1 + Mc1_2*what2 - xi1);
    const double r_do1 = x14;
-   const double x20 = -r_do1;
-   const double x31 = Mc1_1*x25 + Mc1_2*x30 + cc_1 + x20;
-   const double x32 = Gc_1 + x31;
-   const double M_y0_1 = -G_1 - c_1 + x19 + x32;
-   const double M2_2 = pc[23];
-   const double M_D2 = M2_2 - M_L2_1*M_U2_1;
-   const double M_iD2 = 1.0/M_D2;
+   const double x37 = Mc1_1*x27 + Mc1_2*x32 + cc_1 - r_do1;
+   const double x38 = Gc_1 + x37;
+   const double x39 = -G_1 - c_1 + x36 + x38;
    const double tau_load2 = pc[13];
-   const double x35 = dist_on*(tau_load2 - x15*x16 - x17*x18);
+   const double x22 = dist_on*(tau_load2 - x18*x19 - x20*x21);
    const double c_2 = x8*(q1dot*q1dot);
    const double G_2 = -x9;
    const double Gc_2 = -x13;
@@ -6194,49 +6007,44 @@ EXO_HOT void exo2_hgo_do_momentum_lagrangian(double t, const double * state, con
    const double cc_2 = x11*(what1*what1);
    const double alpha2 = pc[12];
    const double xi2 = state[9];
-   const double x33 = alpha2*(Mc1_2*what1 + Mc2_2*what2 - xi2);
-   const double r_do2 = x33;
-   const double x34 = -r_do2;
-   const double x36 = Mc1_2*x25 + Mc2_2*x30 + cc_2 + x34;
-   const double x37 = Gc_2 + x36;
-   const double M_y0_2 = -G_2 - M_L2_1*M_y0_1 - c_2 + x35 + x37;
-   const double M_x0_2 = M_iD2*M_y0_2;
-   const double M_x0_1 = -M_L2_1*M_x0_2 + M_iD1*M_y0_1;
+   const double x15 = alpha2*(Mc1_2*what1 + Mc2_2*what2 - xi2);
+   const double r_do2 = x15;
+   const double x33 = Mc1_2*x27 + Mc2_2*x32 + cc_2 - r_do2;
+   const double x34 = Gc_2 + x33;
+   const double x35 = -G_2 - c_2 + x22 + x34;
+   const double M_x0_1 = M_idet*(-M1_2*x35 + M2_2*x39);
    dx[1] = M_x0_1;
    dx[2] = q2dot;
+   const double M_x0_2 = M_idet*(M1_1*x35 - M1_2*x39);
    dx[3] = M_x0_2;
-   const double par11 = pc[32];
+   const double par12 = pc[33];
    const double q1 = state[0];
-   const double x38 = -q1 - x23;
-   dx[4] = par11*x38 - x21;
-   const double hgo_uses_tauhat = pc[3], par12 = pc[33];
-   const double Mc_D1 = Mc1_1;
-   const double Mc_iD1 = 1.0/Mc_D1;
-   const double Mc_U2_1 = Mc1_2;
-   const double Mc_L2_1 = Mc_U2_1*Mc_iD1;
-   const double Mc_D2 = Mc2_2 - Mc_L2_1*Mc_U2_1;
-   const double Mc_iD2 = 1.0/Mc_D2;
-   const double Mc_y0_2 = -Mc_L2_1*r_do1 - x34;
-   const double Mc_x0_2 = Mc_iD2*Mc_y0_2;
-   const double Mc_x0_1 = -Mc_L2_1*Mc_x0_2 + Mc_iD1*r_do1;
-   const double Mc_y1_1 = x20;
-   const double Mc_y1_2 = -Mc_L2_1*Mc_y1_1 - r_do2;
-   const double Mc_x1_2 = Mc_iD2*Mc_y1_2;
-   const double Mc_x1_1 = -Mc_L2_1*Mc_x1_2 + Mc_iD1*Mc_y1_1;
-   dx[5] = Mc_x0_1*hgo_uses_tauhat + Mc_x1_1 + par12*x38 + q1d_ddot - x22 - x24;
-   const double par13 = pc[34];
-   const double q2 = state[2];
-   const double x39 = -q2 - x28;
-   dx[6] = par13*x39 - x26;
+   const double x40 = -q1 - x25;
+   dx[4] = par12*x40 - x23;
+   const double hgo_uses_tauhat = pc[3], par13 = pc[34];
+   const double Mc_det = Mc1_1*Mc2_2 - (Mc1_2*Mc1_2);
+   const double Mc_idet = 1.0/Mc_det;
+   const double par11 = pc[32];
+   const double x16 = Mc1_2*r_do2 + par11*r_do1;
+   const double Mc_x0_1 = -Mc_idet*x16;
+   const double Mc_x1_1 = Mc_idet*x16;
+   dx[5] = Mc_x0_1*hgo_uses_tauhat + Mc_x1_1 + par13*x40 + q1d_ddot - x24 - x26;
    const double par14 = pc[35];
-   dx[7] = Mc_x0_2*hgo_uses_tauhat + Mc_x1_2 + par14*x39 + q2d_ddot - x27 - x29;
-   dx[8] = x14 + x31;
-   dx[9] = what1*(par9*sin_qhat2*what2 - what1*x11) + x33 + x36;
+   const double q2 = state[2];
+   const double x41 = -q2 - x30;
+   dx[6] = par14*x41 - x28;
+   const double par15 = pc[36];
+   const double x17 = Mc1_1*r_do2 - Mc1_2*r_do1;
+   const double Mc_x0_2 = Mc_idet*x17;
+   const double Mc_x1_2 = -Mc_idet*x17;
+   dx[7] = Mc_x0_2*hgo_uses_tauhat + Mc_x1_2 + par15*x41 + q2d_ddot - x29 - x31;
+   dx[8] = x14 + x37;
+   dx[9] = what1*(par9*sin_qhat2*what2 - what1*x11) + x15 + x33;
    if (out) {
-      out[0] = x32;
-      out[1] = x37;
-      out[2] = x19;
-      out[3] = x35;
+      out[0] = x38;
+      out[1] = x34;
+      out[2] = x36;
+      out[3] = x22;
       out[4] = Mc_x0_1;
       out[5] = Mc_x0_2;
       out[6] = r_do1;
@@ -6308,8 +6116,8 @@ int exo2_hgo_do_momentum_lagrangian_x_constants(const void * params, double * c)
    const double x5 = ctrl_d2*x4;
    c[22] = x5;
    const double friction_eps = p->friction_eps;
-   const double x29 = 1.0/friction_eps;
-   c[23] = x29;
+   const double x34 = 1.0/friction_eps;
+   c[23] = x34;
    const double plant_g = p->plant.g;
    const double par0 = plant_g*x0;
    c[24] = par0;
@@ -6383,17 +6191,15 @@ EXO_HOT void exo2_hgo_do_momentum_lagrangian_x(double t, const double * state, c
    const double *pc = (const double *)params;
    const double q1dot = state[1];
    dx[0] = q1dot;
-   const double par2 = pc[26], x1 = pc[20];
+   const double M2_2 = pc[28], par3 = pc[27], x1 = pc[20];
    const double cos_q2 = trig[3];
    const double x2 = cos_q2*x1;
-   const double M1_1 = par2 + 2*x2;
-   const double M_D1 = M1_1;
-   const double M_iD1 = 1.0/M_D1;
-   const double par3 = pc[27];
    const double M1_2 = par3 - x2;
-   const double M_U2_1 = M1_2;
-   const double M_L2_1 = M_U2_1*M_iD1;
-   const double friction_fc1 = pc[8], par12 = pc[38], x29 = pc[23], plant_l1 = pc[0], tau_load1 = pc[7];
+   const double par2 = pc[26];
+   const double M1_1 = par2 + 2*x2;
+   const double M_det = M1_1*M2_2 - (M1_2*M1_2);
+   const double M_idet = 1.0/M_det;
+   const double friction_fc1 = pc[8], par12 = pc[38], x34 = pc[23], plant_l1 = pc[0], tau_load1 = pc[7];
    const double cos_q1 = trig[1], sin_q1 = trig[0];
    const double x10 = plant_l1*sin_q1;
    const double k11 = pc[10], k21 = pc[18];
@@ -6409,16 +6215,16 @@ EXO_HOT void exo2_hgo_do_momentum_lagrangian_x(double t, const double * state, c
       q2_del1 = state[2] - pc[47] * state[3];
       q2_del2 = state[2] - pc[48] * state[3];
    }
-   const double x31 = k11*q1_del1 + k21*q2_del1;
+   const double x35 = k11*q1_del1 + k21*q2_del1;
    const double k12 = pc[11], k22 = pc[19];
-   const double x32 = k12*q1_del2 + k22*q2_del2;
+   const double x37 = k12*q1_del2 + k22*q2_del2;
    const double plant_l2 = pc[1];
    const double sin_q2 = trig[2];
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-   const double x33 = plant_l2*sin_q1_m_q2;
+   const double x38 = plant_l2*sin_q1_m_q2;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
-   const double x30 = cos_q1_m_q2*plant_l2;
-   const double x34 = tau_load1 + x31*(cos_q1*plant_l1 + x30) + x32*(x10 + x33);
+   const double x36 = cos_q1_m_q2*plant_l2;
+   const double x41 = tau_load1 + x35*(cos_q1*plant_l1 + x36) + x37*(x10 + x38);
    const double par6 = pc[32];
    const double q2dot = state[3];
    const double x8 = sin_q2*x1;
@@ -6472,17 +6278,14 @@ EXO_HOT void exo2_hgo_do_momentum_lagrangian_x(double t, const double * state, c
    const double x26 = Gc_1 + x25;
    const double x27 = fmin(fmax(x26, par11), tau_max1);
    const double x28 = -x27;
-   const double M_y0_1 = -G_1 - c_1 + dist_on*x34 + par12*q1dot - x28 - ((friction_fc1 == 0) ? (
+   const double x42 = -G_1 - c_1 + dist_on*x41 + par12*q1dot - x28 - ((friction_fc1 == 0) ? (
       0
    )
    : (
-      friction_fc1*tanh(q1dot*x29)
+      friction_fc1*tanh(q1dot*x34)
    ));
-   const double M2_2 = pc[28];
-   const double M_D2 = M2_2 - M_L2_1*M_U2_1;
-   const double M_iD2 = 1.0/M_D2;
    const double friction_fc2 = pc[16], par14 = pc[40], tau_load2 = pc[15];
-   const double x41 = tau_load2 - x30*x31 - x32*x33;
+   const double x39 = tau_load2 - x35*x36 - x37*x38;
    const double c_2 = x8*(q1dot*q1dot);
    const double G_2 = -x9;
    const double par13 = pc[39], tau_max2 = pc[17];
@@ -6491,58 +6294,52 @@ EXO_HOT void exo2_hgo_do_momentum_lagrangian_x(double t, const double * state, c
    const double cc_2 = x11*(what1*what1);
    const double alpha2 = pc[14];
    const double xi2 = state[9];
-   const double x35 = alpha2*(Mc1_2*what1 + Mc2_2*what2 - xi2);
-   const double r_do2 = x35;
-   const double x36 = -r_do2;
-   const double x37 = Mc1_2*x19 + Mc2_2*x24 + cc_2 + x36;
-   const double x38 = Gc_2 + x37;
-   const double x39 = fmin(fmax(x38, par13), tau_max2);
-   const double x40 = -x39;
-   const double M_y0_2 = -G_2 - M_L2_1*M_y0_1 - c_2 + dist_on*x41 + par14*q2dot - x40 - ((friction_fc2 == 0) ? (
+   const double x29 = alpha2*(Mc1_2*what1 + Mc2_2*what2 - xi2);
+   const double r_do2 = x29;
+   const double x30 = Mc1_2*x19 + Mc2_2*x24 + cc_2 - r_do2;
+   const double x31 = Gc_2 + x30;
+   const double x32 = fmin(fmax(x31, par13), tau_max2);
+   const double x33 = -x32;
+   const double x40 = -G_2 - c_2 + dist_on*x39 + par14*q2dot - x33 - ((friction_fc2 == 0) ? (
       0
    )
    : (
-      friction_fc2*tanh(q2dot*x29)
+      friction_fc2*tanh(q2dot*x34)
    ));
-   const double M_x0_2 = M_iD2*M_y0_2;
-   const double M_x0_1 = -M_L2_1*M_x0_2 + M_iD1*M_y0_1;
+   const double M_x0_1 = M_idet*(-M1_2*x40 + M2_2*x42);
    dx[1] = M_x0_1;
    dx[2] = q2dot;
+   const double M_x0_2 = M_idet*(M1_1*x40 - M1_2*x42);
    dx[3] = M_x0_2;
    const double par15 = pc[41];
    const double q1 = state[0];
-   const double x42 = -q1 - x17;
-   dx[4] = par15*x42 - x15;
+   const double x45 = -q1 - x17;
+   dx[4] = par15*x45 - x15;
    const double hgo_uses_tauhat = pc[3], par16 = pc[42];
-   const double Mc_D1 = Mc1_1;
-   const double Mc_iD1 = 1.0/Mc_D1;
-   const double Mc_U2_1 = Mc1_2;
-   const double Mc_L2_1 = Mc_U2_1*Mc_iD1;
-   const double Mc_D2 = Mc2_2 - Mc_L2_1*Mc_U2_1;
-   const double Mc_iD2 = 1.0/Mc_D2;
-   const double Mc_y0_2 = -Mc_L2_1*r_do1 - x36;
-   const double Mc_x0_2 = Mc_iD2*Mc_y0_2;
-   const double Mc_x0_1 = -Mc_L2_1*Mc_x0_2 + Mc_iD1*r_do1;
+   const double Mc_det = Mc1_1*Mc2_2 - (Mc1_2*Mc1_2);
+   const double Mc_idet = 1.0/Mc_det;
+   const double Mc_x0_1 = Mc_idet*(-Mc1_2*r_do2 + Mc2_2*r_do1);
    const double excess1 = x26 + x28;
-   const double Mc_y1_1 = -excess1 - r_do1;
-   const double excess2 = x38 + x40;
-   const double Mc_y1_2 = -Mc_L2_1*Mc_y1_1 - excess2 - r_do2;
-   const double Mc_x1_2 = Mc_iD2*Mc_y1_2;
-   const double Mc_x1_1 = -Mc_L2_1*Mc_x1_2 + Mc_iD1*Mc_y1_1;
-   dx[5] = Mc_x0_1*hgo_uses_tauhat + Mc_x1_1 + par16*x42 + q1d_ddot - x16 - x18;
+   const double x44 = -excess1 - r_do1;
+   const double excess2 = x31 + x33;
+   const double x43 = -excess2 - r_do2;
+   const double Mc_x1_1 = Mc_idet*(-Mc1_2*x43 + Mc2_2*x44);
+   dx[5] = Mc_x0_1*hgo_uses_tauhat + Mc_x1_1 + par16*x45 + q1d_ddot - x16 - x18;
    const double par17 = pc[43];
    const double q2 = state[2];
-   const double x43 = -q2 - x22;
-   dx[6] = par17*x43 - x20;
+   const double x46 = -q2 - x22;
+   dx[6] = par17*x46 - x20;
    const double par18 = pc[44];
-   dx[7] = Mc_x0_2*hgo_uses_tauhat + Mc_x1_2 + par18*x43 + q2d_ddot - x21 - x23;
+   const double Mc_x0_2 = Mc_idet*(Mc1_1*r_do2 - Mc1_2*r_do1);
+   const double Mc_x1_2 = Mc_idet*(Mc1_1*x43 - Mc1_2*x44);
+   dx[7] = Mc_x0_2*hgo_uses_tauhat + Mc_x1_2 + par18*x46 + q2d_ddot - x21 - x23;
    dx[8] = -excess1 + x14 + x25;
-   dx[9] = -excess2 + what1*(par9*sin_qhat2*what2 - what1*x11) + x35 + x37;
+   dx[9] = -excess2 + what1*(par9*sin_qhat2*what2 - what1*x11) + x29 + x30;
    if (out) {
       out[0] = x27;
-      out[1] = x39;
-      out[2] = dist_on*x34;
-      out[3] = dist_on*x41;
+      out[1] = x32;
+      out[2] = dist_on*x41;
+      out[3] = dist_on*x39;
       out[4] = Mc_x0_1;
       out[5] = Mc_x0_2;
       out[6] = r_do1;
@@ -6555,11 +6352,11 @@ EXO_HOT void exo2_hgo_do_momentum_lagrangian_x(double t, const double * state, c
 }
 
 /* The parameter-only values of exo2_hgo_do_momentum_paper (derive/constants.py), once per parameter
- * set into c[40], which the closed loop reads as its params. c NULL: the count only. */
+ * set into c[41], which the closed loop reads as its params. c NULL: the count only. */
 int exo2_hgo_do_momentum_paper_constants(const void * params, double * c)
 {
    if (!c)
-      return 40;
+      return 41;
    const exo2_params *p = (const exo2_params *)params;
    const double plant_l1 = p->plant.l[0];
    c[0] = plant_l1;
@@ -6640,21 +6437,23 @@ int exo2_hgo_do_momentum_paper_constants(const void * params, double * c)
    c[30] = par7;
    const double par8 = ctrl_d1*ctrl_m1;
    c[31] = par8;
-   const double theta1 = p->theta[0];
-   const double par9 = -2*theta1;
+   const double par9 = -Mc2_2;
    c[32] = par9;
-   const double par10 = -(theta1*theta1);
+   const double theta1 = p->theta[0];
+   const double par10 = -2*theta1;
    c[33] = par10;
-   const double theta2 = p->theta[1];
-   const double par11 = -2*theta2;
+   const double par11 = -(theta1*theta1);
    c[34] = par11;
-   const double par12 = -(theta2*theta2);
+   const double theta2 = p->theta[1];
+   const double par12 = -2*theta2;
    c[35] = par12;
-   c[36] = p->r[0][0];
-   c[37] = p->r[0][1];
-   c[38] = p->r[1][0];
-   c[39] = p->r[1][1];
-   return 40;
+   const double par13 = -(theta2*theta2);
+   c[36] = par13;
+   c[37] = p->r[0][0];
+   c[38] = p->r[0][1];
+   c[39] = p->r[1][0];
+   c[40] = p->r[1][1];
+   return 41;
 }
 
 /* closed loop, beyond the paper: HGO (27) -> momentum DO -> flatness law
@@ -6668,16 +6467,14 @@ EXO_HOT void exo2_hgo_do_momentum_paper(double t, const double * state, const vo
    const double *pc = (const double *)params;
    const double q1dot = state[1];
    dx[0] = q1dot;
-   const double par2 = pc[23], x1 = pc[16];
+   const double M2_2 = pc[24], x3 = pc[17], x1 = pc[16];
    const double cos_q2 = trig[3];
    const double x2 = cos_q2*x1;
-   const double M1_1 = par2 + 2*x2;
-   const double M_D1 = M1_1;
-   const double M_iD1 = 1.0/M_D1;
-   const double x3 = pc[17];
    const double M1_2 = x2 + x3;
-   const double M_U2_1 = M1_2;
-   const double M_L2_1 = M_U2_1*M_iD1;
+   const double par2 = pc[23];
+   const double M1_1 = par2 + 2*x2;
+   const double M_det = M1_1*M2_2 - (M1_2*M1_2);
+   const double M_idet = 1.0/M_det;
    const double cos_q1 = trig[1], sin_q1 = trig[0];
    const double plant_l1 = pc[0], tau_load1 = pc[7];
    const double x10 = plant_l1*sin_q1;
@@ -6689,21 +6486,21 @@ EXO_HOT void exo2_hgo_do_momentum_paper(double t, const double * state, const vo
       q2_del1 = qdel[2];
       q2_del2 = qdel[3];
    } else {
-      q1_del1 = state[0] - pc[36] * state[1];
-      q1_del2 = state[0] - pc[37] * state[1];
-      q2_del1 = state[2] - pc[38] * state[3];
-      q2_del2 = state[2] - pc[39] * state[3];
+      q1_del1 = state[0] - pc[37] * state[1];
+      q1_del2 = state[0] - pc[38] * state[1];
+      q2_del1 = state[2] - pc[39] * state[3];
+      q2_del2 = state[2] - pc[40] * state[3];
    }
-   const double x16 = k11*q1_del1 + k21*q2_del1;
+   const double x18 = k11*q1_del1 + k21*q2_del1;
    const double k12 = pc[9], k22 = pc[15];
-   const double x17 = k12*q1_del2 + k22*q2_del2;
+   const double x20 = k12*q1_del2 + k22*q2_del2;
    const double plant_l2 = pc[1];
    const double sin_q2 = trig[2];
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-   const double x18 = plant_l2*sin_q1_m_q2;
+   const double x21 = plant_l2*sin_q1_m_q2;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
-   const double x15 = cos_q1_m_q2*plant_l2;
-   const double x19 = dist_on*(tau_load1 + x16*(cos_q1*plant_l1 + x15) + x17*(x10 + x18));
+   const double x19 = cos_q1_m_q2*plant_l2;
+   const double x36 = dist_on*(tau_load1 + x18*(cos_q1*plant_l1 + x19) + x20*(x10 + x21));
    const double par4 = pc[27];
    const double q2dot = state[3];
    const double x8 = sin_q2*x1;
@@ -6722,25 +6519,25 @@ EXO_HOT void exo2_hgo_do_momentum_paper(double t, const double * state, const vo
    const double q1d_ddot = ref[4], q1d_dot = ref[2];
    const double kd1 = pc[5];
    const double what1 = state[5];
-   const double x21 = -what1;
-   const double x22 = kd1*(-q1d_dot - x21);
+   const double x23 = -what1;
+   const double x24 = kd1*(-q1d_dot - x23);
    const double kp1 = pc[4];
    const double q1d = ref[0];
    const double qhat1 = state[4];
-   const double x23 = -qhat1;
-   const double x24 = kp1*(-q1d - x23);
-   const double x25 = q1d_ddot - x22 - x24;
+   const double x25 = -qhat1;
+   const double x26 = kp1*(-q1d - x25);
+   const double x27 = q1d_ddot - x24 - x26;
    const double q2d_ddot = ref[5], q2d_dot = ref[3];
    const double kd2 = pc[11];
    const double what2 = state[7];
-   const double x26 = -what2;
-   const double x27 = kd2*(-q2d_dot - x26);
+   const double x28 = -what2;
+   const double x29 = kd2*(-q2d_dot - x28);
    const double kp2 = pc[10];
    const double q2d = ref[1];
    const double qhat2 = state[6];
-   const double x28 = -qhat2;
-   const double x29 = kp2*(-q2d - x28);
-   const double x30 = q2d_ddot - x27 - x29;
+   const double x30 = -qhat2;
+   const double x31 = kp2*(-q2d - x30);
+   const double x32 = q2d_ddot - x29 - x31;
    const double par3 = pc[25], x5 = pc[19];
    const double x6 = cos_qhat2*x5;
    const double Mc1_1 = par3 + 2*x6;
@@ -6753,15 +6550,11 @@ EXO_HOT void exo2_hgo_do_momentum_paper(double t, const double * state, const vo
    const double xi1 = state[8];
    const double x14 = alpha1*(Mc1_1*what1 + Mc1_2*what2 - xi1);
    const double r_do1 = x14;
-   const double x20 = -r_do1;
-   const double x31 = Mc1_1*x25 + Mc1_2*x30 + cc_1 + x20;
-   const double x32 = Gc_1 + x31;
-   const double M_y0_1 = -G_1 - c_1 + x19 + x32;
-   const double M2_2 = pc[24];
-   const double M_D2 = M2_2 - M_L2_1*M_U2_1;
-   const double M_iD2 = 1.0/M_D2;
+   const double x37 = Mc1_1*x27 + Mc1_2*x32 + cc_1 - r_do1;
+   const double x38 = Gc_1 + x37;
+   const double x39 = -G_1 - c_1 + x36 + x38;
    const double tau_load2 = pc[13];
-   const double x35 = dist_on*(tau_load2 - x15*x16 - x17*x18);
+   const double x22 = dist_on*(tau_load2 - x18*x19 - x20*x21);
    const double c_2 = x8*(q1dot*q1dot);
    const double G_2 = x9;
    const double Gc_2 = x13;
@@ -6769,49 +6562,44 @@ EXO_HOT void exo2_hgo_do_momentum_paper(double t, const double * state, const vo
    const double cc_2 = x11*(what1*what1);
    const double alpha2 = pc[12];
    const double xi2 = state[9];
-   const double x33 = alpha2*(Mc1_2*what1 + Mc2_2*what2 - xi2);
-   const double r_do2 = x33;
-   const double x34 = -r_do2;
-   const double x36 = Mc1_2*x25 + Mc2_2*x30 + cc_2 + x34;
-   const double x37 = Gc_2 + x36;
-   const double M_y0_2 = -G_2 - M_L2_1*M_y0_1 - c_2 + x35 + x37;
-   const double M_x0_2 = M_iD2*M_y0_2;
-   const double M_x0_1 = -M_L2_1*M_x0_2 + M_iD1*M_y0_1;
+   const double x15 = alpha2*(Mc1_2*what1 + Mc2_2*what2 - xi2);
+   const double r_do2 = x15;
+   const double x33 = Mc1_2*x27 + Mc2_2*x32 + cc_2 - r_do2;
+   const double x34 = Gc_2 + x33;
+   const double x35 = -G_2 - c_2 + x22 + x34;
+   const double M_x0_1 = M_idet*(-M1_2*x35 + M2_2*x39);
    dx[1] = M_x0_1;
    dx[2] = q2dot;
+   const double M_x0_2 = M_idet*(M1_1*x35 - M1_2*x39);
    dx[3] = M_x0_2;
-   const double par9 = pc[32];
+   const double par10 = pc[33];
    const double q1 = state[0];
-   const double x38 = -q1 - x23;
-   dx[4] = par9*x38 - x21;
-   const double hgo_uses_tauhat = pc[3], par10 = pc[33];
-   const double Mc_D1 = Mc1_1;
-   const double Mc_iD1 = 1.0/Mc_D1;
-   const double Mc_U2_1 = Mc1_2;
-   const double Mc_L2_1 = Mc_U2_1*Mc_iD1;
-   const double Mc_D2 = Mc2_2 - Mc_L2_1*Mc_U2_1;
-   const double Mc_iD2 = 1.0/Mc_D2;
-   const double Mc_y0_2 = -Mc_L2_1*r_do1 - x34;
-   const double Mc_x0_2 = Mc_iD2*Mc_y0_2;
-   const double Mc_x0_1 = -Mc_L2_1*Mc_x0_2 + Mc_iD1*r_do1;
-   const double Mc_y1_1 = x20;
-   const double Mc_y1_2 = -Mc_L2_1*Mc_y1_1 - r_do2;
-   const double Mc_x1_2 = Mc_iD2*Mc_y1_2;
-   const double Mc_x1_1 = -Mc_L2_1*Mc_x1_2 + Mc_iD1*Mc_y1_1;
-   dx[5] = Mc_x0_1*hgo_uses_tauhat + Mc_x1_1 + par10*x38 + q1d_ddot - x22 - x24;
-   const double par11 = pc[34];
-   const double q2 = state[2];
-   const double x39 = -q2 - x28;
-   dx[6] = par11*x39 - x26;
+   const double x40 = -q1 - x25;
+   dx[4] = par10*x40 - x23;
+   const double hgo_uses_tauhat = pc[3], par11 = pc[34];
+   const double Mc_det = Mc1_1*Mc2_2 - (Mc1_2*Mc1_2);
+   const double Mc_idet = 1.0/Mc_det;
+   const double par9 = pc[32];
+   const double x16 = Mc1_2*r_do2 + par9*r_do1;
+   const double Mc_x0_1 = -Mc_idet*x16;
+   const double Mc_x1_1 = Mc_idet*x16;
+   dx[5] = Mc_x0_1*hgo_uses_tauhat + Mc_x1_1 + par11*x40 + q1d_ddot - x24 - x26;
    const double par12 = pc[35];
-   dx[7] = Mc_x0_2*hgo_uses_tauhat + Mc_x1_2 + par12*x39 + q2d_ddot - x27 - x29;
-   dx[8] = x14 + x31;
-   dx[9] = what1*(par7*sin_qhat2*what2 - what1*x11) + x33 + x36;
+   const double q2 = state[2];
+   const double x41 = -q2 - x30;
+   dx[6] = par12*x41 - x28;
+   const double par13 = pc[36];
+   const double x17 = Mc1_1*r_do2 - Mc1_2*r_do1;
+   const double Mc_x0_2 = Mc_idet*x17;
+   const double Mc_x1_2 = -Mc_idet*x17;
+   dx[7] = Mc_x0_2*hgo_uses_tauhat + Mc_x1_2 + par13*x41 + q2d_ddot - x29 - x31;
+   dx[8] = x14 + x37;
+   dx[9] = what1*(par7*sin_qhat2*what2 - what1*x11) + x15 + x33;
    if (out) {
-      out[0] = x32;
-      out[1] = x37;
-      out[2] = x19;
-      out[3] = x35;
+      out[0] = x38;
+      out[1] = x34;
+      out[2] = x36;
+      out[3] = x22;
       out[4] = Mc_x0_1;
       out[5] = Mc_x0_2;
       out[6] = r_do1;
@@ -6889,8 +6677,8 @@ int exo2_hgo_do_momentum_paper_x_constants(const void * params, double * c)
    const double x7 = ctrl_I2 + ctrl_m2*(ctrl_d2*ctrl_d2);
    c[24] = x7;
    const double friction_eps = p->friction_eps;
-   const double x29 = 1.0/friction_eps;
-   c[25] = x29;
+   const double x34 = 1.0/friction_eps;
+   c[25] = x34;
    const double plant_g = p->plant.g;
    const double par0 = plant_g*x0;
    c[26] = par0;
@@ -6958,17 +6746,15 @@ EXO_HOT void exo2_hgo_do_momentum_paper_x(double t, const double * state, const 
    const double *pc = (const double *)params;
    const double q1dot = state[1];
    dx[0] = q1dot;
-   const double par2 = pc[28], x1 = pc[20];
+   const double M2_2 = pc[29], x3 = pc[21], x1 = pc[20];
    const double cos_q2 = trig[3];
    const double x2 = cos_q2*x1;
-   const double M1_1 = par2 + 2*x2;
-   const double M_D1 = M1_1;
-   const double M_iD1 = 1.0/M_D1;
-   const double x3 = pc[21];
    const double M1_2 = x2 + x3;
-   const double M_U2_1 = M1_2;
-   const double M_L2_1 = M_U2_1*M_iD1;
-   const double friction_fc1 = pc[8], par10 = pc[38], x29 = pc[25], plant_l1 = pc[0], tau_load1 = pc[7];
+   const double par2 = pc[28];
+   const double M1_1 = par2 + 2*x2;
+   const double M_det = M1_1*M2_2 - (M1_2*M1_2);
+   const double M_idet = 1.0/M_det;
+   const double friction_fc1 = pc[8], par10 = pc[38], x34 = pc[25], plant_l1 = pc[0], tau_load1 = pc[7];
    const double cos_q1 = trig[1], sin_q1 = trig[0];
    const double x10 = plant_l1*sin_q1;
    const double k11 = pc[10], k21 = pc[18];
@@ -6984,16 +6770,16 @@ EXO_HOT void exo2_hgo_do_momentum_paper_x(double t, const double * state, const 
       q2_del1 = state[2] - pc[47] * state[3];
       q2_del2 = state[2] - pc[48] * state[3];
    }
-   const double x31 = k11*q1_del1 + k21*q2_del1;
+   const double x35 = k11*q1_del1 + k21*q2_del1;
    const double k12 = pc[11], k22 = pc[19];
-   const double x32 = k12*q1_del2 + k22*q2_del2;
+   const double x37 = k12*q1_del2 + k22*q2_del2;
    const double plant_l2 = pc[1];
    const double sin_q2 = trig[2];
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-   const double x33 = plant_l2*sin_q1_m_q2;
+   const double x38 = plant_l2*sin_q1_m_q2;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
-   const double x30 = cos_q1_m_q2*plant_l2;
-   const double x34 = tau_load1 + x31*(cos_q1*plant_l1 + x30) + x32*(x10 + x33);
+   const double x36 = cos_q1_m_q2*plant_l2;
+   const double x41 = tau_load1 + x35*(cos_q1*plant_l1 + x36) + x37*(x10 + x38);
    const double par4 = pc[32];
    const double q2dot = state[3];
    const double x8 = sin_q2*x1;
@@ -7047,17 +6833,14 @@ EXO_HOT void exo2_hgo_do_momentum_paper_x(double t, const double * state, const 
    const double x26 = Gc_1 + x25;
    const double x27 = fmin(fmax(x26, par9), tau_max1);
    const double x28 = -x27;
-   const double M_y0_1 = -G_1 - c_1 + dist_on*x34 + par10*q1dot - x28 - ((friction_fc1 == 0) ? (
+   const double x42 = -G_1 - c_1 + dist_on*x41 + par10*q1dot - x28 - ((friction_fc1 == 0) ? (
       0
    )
    : (
-      friction_fc1*tanh(q1dot*x29)
+      friction_fc1*tanh(q1dot*x34)
    ));
-   const double M2_2 = pc[29];
-   const double M_D2 = M2_2 - M_L2_1*M_U2_1;
-   const double M_iD2 = 1.0/M_D2;
    const double friction_fc2 = pc[16], par12 = pc[40], tau_load2 = pc[15];
-   const double x41 = tau_load2 - x30*x31 - x32*x33;
+   const double x39 = tau_load2 - x35*x36 - x37*x38;
    const double c_2 = x8*(q1dot*q1dot);
    const double G_2 = x9;
    const double par11 = pc[39], tau_max2 = pc[17];
@@ -7066,58 +6849,52 @@ EXO_HOT void exo2_hgo_do_momentum_paper_x(double t, const double * state, const 
    const double cc_2 = x11*(what1*what1);
    const double alpha2 = pc[14];
    const double xi2 = state[9];
-   const double x35 = alpha2*(Mc1_2*what1 + Mc2_2*what2 - xi2);
-   const double r_do2 = x35;
-   const double x36 = -r_do2;
-   const double x37 = Mc1_2*x19 + Mc2_2*x24 + cc_2 + x36;
-   const double x38 = Gc_2 + x37;
-   const double x39 = fmin(fmax(x38, par11), tau_max2);
-   const double x40 = -x39;
-   const double M_y0_2 = -G_2 - M_L2_1*M_y0_1 - c_2 + dist_on*x41 + par12*q2dot - x40 - ((friction_fc2 == 0) ? (
+   const double x29 = alpha2*(Mc1_2*what1 + Mc2_2*what2 - xi2);
+   const double r_do2 = x29;
+   const double x30 = Mc1_2*x19 + Mc2_2*x24 + cc_2 - r_do2;
+   const double x31 = Gc_2 + x30;
+   const double x32 = fmin(fmax(x31, par11), tau_max2);
+   const double x33 = -x32;
+   const double x40 = -G_2 - c_2 + dist_on*x39 + par12*q2dot - x33 - ((friction_fc2 == 0) ? (
       0
    )
    : (
-      friction_fc2*tanh(q2dot*x29)
+      friction_fc2*tanh(q2dot*x34)
    ));
-   const double M_x0_2 = M_iD2*M_y0_2;
-   const double M_x0_1 = -M_L2_1*M_x0_2 + M_iD1*M_y0_1;
+   const double M_x0_1 = M_idet*(-M1_2*x40 + M2_2*x42);
    dx[1] = M_x0_1;
    dx[2] = q2dot;
+   const double M_x0_2 = M_idet*(M1_1*x40 - M1_2*x42);
    dx[3] = M_x0_2;
    const double par13 = pc[41];
    const double q1 = state[0];
-   const double x42 = -q1 - x17;
-   dx[4] = par13*x42 - x15;
+   const double x45 = -q1 - x17;
+   dx[4] = par13*x45 - x15;
    const double hgo_uses_tauhat = pc[3], par14 = pc[42];
-   const double Mc_D1 = Mc1_1;
-   const double Mc_iD1 = 1.0/Mc_D1;
-   const double Mc_U2_1 = Mc1_2;
-   const double Mc_L2_1 = Mc_U2_1*Mc_iD1;
-   const double Mc_D2 = Mc2_2 - Mc_L2_1*Mc_U2_1;
-   const double Mc_iD2 = 1.0/Mc_D2;
-   const double Mc_y0_2 = -Mc_L2_1*r_do1 - x36;
-   const double Mc_x0_2 = Mc_iD2*Mc_y0_2;
-   const double Mc_x0_1 = -Mc_L2_1*Mc_x0_2 + Mc_iD1*r_do1;
+   const double Mc_det = Mc1_1*Mc2_2 - (Mc1_2*Mc1_2);
+   const double Mc_idet = 1.0/Mc_det;
+   const double Mc_x0_1 = Mc_idet*(-Mc1_2*r_do2 + Mc2_2*r_do1);
    const double excess1 = x26 + x28;
-   const double Mc_y1_1 = -excess1 - r_do1;
-   const double excess2 = x38 + x40;
-   const double Mc_y1_2 = -Mc_L2_1*Mc_y1_1 - excess2 - r_do2;
-   const double Mc_x1_2 = Mc_iD2*Mc_y1_2;
-   const double Mc_x1_1 = -Mc_L2_1*Mc_x1_2 + Mc_iD1*Mc_y1_1;
-   dx[5] = Mc_x0_1*hgo_uses_tauhat + Mc_x1_1 + par14*x42 + q1d_ddot - x16 - x18;
+   const double x44 = -excess1 - r_do1;
+   const double excess2 = x31 + x33;
+   const double x43 = -excess2 - r_do2;
+   const double Mc_x1_1 = Mc_idet*(-Mc1_2*x43 + Mc2_2*x44);
+   dx[5] = Mc_x0_1*hgo_uses_tauhat + Mc_x1_1 + par14*x45 + q1d_ddot - x16 - x18;
    const double par15 = pc[43];
    const double q2 = state[2];
-   const double x43 = -q2 - x22;
-   dx[6] = par15*x43 - x20;
+   const double x46 = -q2 - x22;
+   dx[6] = par15*x46 - x20;
    const double par16 = pc[44];
-   dx[7] = Mc_x0_2*hgo_uses_tauhat + Mc_x1_2 + par16*x43 + q2d_ddot - x21 - x23;
+   const double Mc_x0_2 = Mc_idet*(Mc1_1*r_do2 - Mc1_2*r_do1);
+   const double Mc_x1_2 = Mc_idet*(Mc1_1*x43 - Mc1_2*x44);
+   dx[7] = Mc_x0_2*hgo_uses_tauhat + Mc_x1_2 + par16*x46 + q2d_ddot - x21 - x23;
    dx[8] = -excess1 + x14 + x25;
-   dx[9] = -excess2 + what1*(par7*sin_qhat2*what2 - what1*x11) + x35 + x37;
+   dx[9] = -excess2 + what1*(par7*sin_qhat2*what2 - what1*x11) + x29 + x30;
    if (out) {
       out[0] = x27;
-      out[1] = x39;
-      out[2] = dist_on*x34;
-      out[3] = dist_on*x41;
+      out[1] = x32;
+      out[2] = dist_on*x41;
+      out[3] = dist_on*x39;
       out[4] = Mc_x0_1;
       out[5] = Mc_x0_2;
       out[6] = r_do1;

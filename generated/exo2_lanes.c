@@ -31,22 +31,17 @@ void exo2_lanes_nominal_lagrangian(double t, const double * restrict state, cons
    for (int l = 0; l < EXO_LANES; ++l) {
       const double q1dot = state[1*EXO_LANES + l];
       dx[l] = q1dot;
-      const double plant_I1 = p[6*EXO_LANES + l];
-      const double plant_d1 = p[4*EXO_LANES + l], plant_d2 = p[5*EXO_LANES + l];
-      const double plant_l1 = p[2*EXO_LANES + l];
-      const double plant_m1 = p[0*EXO_LANES + l], plant_m2 = p[1*EXO_LANES + l];
       const double cos_q2 = trig[3*EXO_LANES + l];
+      const double plant_l1 = p[2*EXO_LANES + l];
+      const double plant_d2 = p[5*EXO_LANES + l];
+      const double plant_m2 = p[1*EXO_LANES + l];
       const double x0 = plant_d2*plant_m2;
       const double x1 = plant_l1*x0;
       const double x2 = cos_q2*x1;
       const double plant_I2 = p[7*EXO_LANES + l];
       const double x3 = plant_I2 + plant_m2*(plant_d2*plant_d2);
-      const double M1_1 = plant_I1 + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + 2*x2 + x3;
-      const double M_D1 = M1_1;
-      const double M_iD1 = 1.0/M_D1;
       const double M1_2 = -x2 - x3;
-      const double M_U2_1 = M1_2;
-      const double M_L2_1 = M_U2_1*M_iD1;
+      const double M2_2 = x3;
       const double cos_q1 = trig[1*EXO_LANES + l], sin_q1 = trig[0*EXO_LANES + l];
       const double on = dist_on[l];
       const double tau_load1 = p[40*EXO_LANES + l];
@@ -54,7 +49,7 @@ void exo2_lanes_nominal_lagrangian(double t, const double * restrict state, cons
       const double k11 = p[32*EXO_LANES + l], k21 = p[34*EXO_LANES + l];
       const double q1 = state[0*EXO_LANES + l], q2 = state[2*EXO_LANES + l], q2dot = state[3*EXO_LANES + l];
       const double r11 = p[36*EXO_LANES + l], r21 = p[38*EXO_LANES + l];
-      const double x18 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
+      const double x17 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
       const double k12 = p[33*EXO_LANES + l], k22 = p[35*EXO_LANES + l];
       const double r12 = p[37*EXO_LANES + l], r22 = p[39*EXO_LANES + l];
       const double x19 = k12*(q1 - q1dot*r12) + k22*(q2 - q2dot*r22);
@@ -63,13 +58,15 @@ void exo2_lanes_nominal_lagrangian(double t, const double * restrict state, cons
       const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
       const double x20 = plant_l2*sin_q1_m_q2;
       const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
-      const double x17 = cos_q1_m_q2*plant_l2;
-      const double x21 = on*(tau_load1 + x18*(cos_q1*plant_l1 + x17) + x19*(x13 + x20));
+      const double x18 = cos_q1_m_q2*plant_l2;
+      const double x26 = on*(tau_load1 + x17*(cos_q1*plant_l1 + x18) + x19*(x13 + x20));
       const double x8 = sin_q2*x1;
       const double x9 = 2*q1dot*q2dot;
       const double x10 = q2dot*q2dot;
       const double c_1 = plant_d2*plant_l1*plant_m2*sin_q2*x10 - x8*x9;
+      const double plant_d1 = p[4*EXO_LANES + l];
       const double plant_g = p[8*EXO_LANES + l];
+      const double plant_m1 = p[0*EXO_LANES + l];
       const double x12 = plant_g*sin_q1_m_q2*x0;
       const double G_1 = plant_d1*plant_g*plant_m1*sin_q1 + plant_g*plant_m2*x13 + x12;
       const double kd1 = p[20*EXO_LANES + l];
@@ -97,25 +94,26 @@ void exo2_lanes_nominal_lagrangian(double t, const double * restrict state, cons
       const double x15 = ctrl_g*sin_q1;
       const double x16 = ctrl_d2*ctrl_g*ctrl_m2*sin_q1_m_q2;
       const double Gc_1 = ctrl_d1*ctrl_m1*x15 + x15*x4 + x16;
-      const double x24 = Gc_1 + Mc1_1*x22 + Mc1_2*x23 + cc_1;
-      const double M_y0_1 = -G_1 - c_1 + x21 + x24;
-      const double M2_2 = x3;
-      const double M_D2 = M2_2 - M_L2_1*M_U2_1;
-      const double M_iD2 = 1.0/M_D2;
+      const double x27 = Gc_1 + Mc1_1*x22 + Mc1_2*x23 + cc_1;
+      const double x28 = -G_1 - c_1 + x26 + x27;
       const double tau_load2 = p[41*EXO_LANES + l];
-      const double x25 = on*(tau_load2 - x17*x18 - x19*x20);
+      const double x21 = on*(tau_load2 - x17*x18 - x19*x20);
       const double x11 = q1dot*q1dot;
       const double c_2 = x11*x8;
       const double G_2 = -x12;
       const double Mc2_2 = x7;
       const double cc_2 = x11*x14;
       const double Gc_2 = -x16;
-      const double x26 = Gc_2 + Mc1_2*x22 + Mc2_2*x23 + cc_2;
-      const double M_y0_2 = -G_2 - M_L2_1*M_y0_1 - c_2 + x25 + x26;
-      const double M_x0_2 = M_iD2*M_y0_2;
-      const double M_x0_1 = -M_L2_1*M_x0_2 + M_iD1*M_y0_1;
+      const double x24 = Gc_2 + Mc1_2*x22 + Mc2_2*x23 + cc_2;
+      const double x25 = -G_2 - c_2 + x21 + x24;
+      const double plant_I1 = p[6*EXO_LANES + l];
+      const double M1_1 = plant_I1 + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + 2*x2 + x3;
+      const double M_det = M1_1*M2_2 - (M1_2*M1_2);
+      const double M_idet = 1.0/M_det;
+      const double M_x0_1 = M_idet*(-M1_2*x25 + M2_2*x28);
       dx[EXO_LANES + l] = M_x0_1;
       dx[2*EXO_LANES + l] = q2dot;
+      const double M_x0_2 = M_idet*(M1_1*x25 - M1_2*x28);
       dx[3*EXO_LANES + l] = M_x0_2;
    }
 }
@@ -131,22 +129,17 @@ void exo2_lanes_nominal_lagrangian_x(double t, const double * restrict state, co
    for (int l = 0; l < EXO_LANES; ++l) {
       const double q1dot = state[1*EXO_LANES + l];
       dx[l] = q1dot;
-      const double plant_I1 = p[6*EXO_LANES + l];
-      const double plant_d1 = p[4*EXO_LANES + l], plant_d2 = p[5*EXO_LANES + l];
-      const double plant_l1 = p[2*EXO_LANES + l];
-      const double plant_m1 = p[0*EXO_LANES + l], plant_m2 = p[1*EXO_LANES + l];
       const double cos_q2 = trig[3*EXO_LANES + l];
+      const double plant_l1 = p[2*EXO_LANES + l];
+      const double plant_d2 = p[5*EXO_LANES + l];
+      const double plant_m2 = p[1*EXO_LANES + l];
       const double x0 = plant_d2*plant_m2;
       const double x1 = plant_l1*x0;
       const double x2 = cos_q2*x1;
       const double plant_I2 = p[7*EXO_LANES + l];
       const double x3 = plant_I2 + plant_m2*(plant_d2*plant_d2);
-      const double M1_1 = plant_I1 + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + 2*x2 + x3;
-      const double M_D1 = M1_1;
-      const double M_iD1 = 1.0/M_D1;
       const double M1_2 = -x2 - x3;
-      const double M_U2_1 = M1_2;
-      const double M_L2_1 = M_U2_1*M_iD1;
+      const double M2_2 = x3;
       const double friction_b1 = p[43*EXO_LANES + l];
       const double friction_fc1 = p[45*EXO_LANES + l];
       const double on = dist_on[l];
@@ -158,7 +151,7 @@ void exo2_lanes_nominal_lagrangian_x(double t, const double * restrict state, co
       const double k11 = p[32*EXO_LANES + l], k21 = p[34*EXO_LANES + l];
       const double q1 = state[0*EXO_LANES + l], q2 = state[2*EXO_LANES + l], q2dot = state[3*EXO_LANES + l];
       const double r11 = p[36*EXO_LANES + l], r21 = p[38*EXO_LANES + l];
-      const double x19 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
+      const double x18 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
       const double k12 = p[33*EXO_LANES + l], k22 = p[35*EXO_LANES + l];
       const double r12 = p[37*EXO_LANES + l], r22 = p[39*EXO_LANES + l];
       const double x20 = k12*(q1 - q1dot*r12) + k22*(q2 - q2dot*r22);
@@ -167,13 +160,15 @@ void exo2_lanes_nominal_lagrangian_x(double t, const double * restrict state, co
       const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
       const double x21 = plant_l2*sin_q1_m_q2;
       const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
-      const double x18 = cos_q1_m_q2*plant_l2;
-      const double x22 = tau_load1 + x19*(cos_q1*plant_l1 + x18) + x20*(x13 + x21);
+      const double x19 = cos_q1_m_q2*plant_l2;
+      const double x27 = tau_load1 + x18*(cos_q1*plant_l1 + x19) + x20*(x13 + x21);
       const double x8 = sin_q2*x1;
       const double x9 = 2*q1dot*q2dot;
       const double x10 = q2dot*q2dot;
       const double c_1 = plant_d2*plant_l1*plant_m2*sin_q2*x10 - x8*x9;
+      const double plant_d1 = p[4*EXO_LANES + l];
       const double plant_g = p[8*EXO_LANES + l];
+      const double plant_m1 = p[0*EXO_LANES + l];
       const double x12 = plant_g*sin_q1_m_q2*x0;
       const double G_1 = plant_d1*plant_g*plant_m1*sin_q1 + plant_g*plant_m2*x13 + x12;
       const double tau_max1 = p[48*EXO_LANES + l];
@@ -202,20 +197,17 @@ void exo2_lanes_nominal_lagrangian_x(double t, const double * restrict state, co
       const double x15 = ctrl_g*sin_q1;
       const double x16 = ctrl_d2*ctrl_g*ctrl_m2*sin_q1_m_q2;
       const double Gc_1 = ctrl_d1*ctrl_m1*x15 + x15*x4 + x16;
-      const double x25 = fmin(fmax(Gc_1 + Mc1_1*x23 + Mc1_2*x24 + cc_1, -tau_max1), tau_max1);
-      const double M_y0_1 = -G_1 - c_1 - friction_b1*q1dot + on*x22 + x25 - ((friction_fc1 == 0) ? (
+      const double x28 = fmin(fmax(Gc_1 + Mc1_1*x23 + Mc1_2*x24 + cc_1, -tau_max1), tau_max1);
+      const double x29 = -G_1 - c_1 - friction_b1*q1dot + on*x27 + x28 - ((friction_fc1 == 0) ? (
          0
       )
       : (
          friction_fc1*tanh(q1dot*x17)
       ));
-      const double M2_2 = x3;
-      const double M_D2 = M2_2 - M_L2_1*M_U2_1;
-      const double M_iD2 = 1.0/M_D2;
       const double friction_b2 = p[44*EXO_LANES + l];
       const double friction_fc2 = p[46*EXO_LANES + l];
       const double tau_load2 = p[41*EXO_LANES + l];
-      const double x26 = tau_load2 - x18*x19 - x20*x21;
+      const double x22 = tau_load2 - x18*x19 - x20*x21;
       const double x11 = q1dot*q1dot;
       const double c_2 = x11*x8;
       const double G_2 = -x12;
@@ -223,17 +215,21 @@ void exo2_lanes_nominal_lagrangian_x(double t, const double * restrict state, co
       const double Mc2_2 = x7;
       const double cc_2 = x11*x14;
       const double Gc_2 = -x16;
-      const double x27 = fmin(fmax(Gc_2 + Mc1_2*x23 + Mc2_2*x24 + cc_2, -tau_max2), tau_max2);
-      const double M_y0_2 = -G_2 - M_L2_1*M_y0_1 - c_2 - friction_b2*q2dot + on*x26 + x27 - ((friction_fc2 == 0) ? (
+      const double x25 = fmin(fmax(Gc_2 + Mc1_2*x23 + Mc2_2*x24 + cc_2, -tau_max2), tau_max2);
+      const double x26 = -G_2 - c_2 - friction_b2*q2dot + on*x22 + x25 - ((friction_fc2 == 0) ? (
          0
       )
       : (
          friction_fc2*tanh(q2dot*x17)
       ));
-      const double M_x0_2 = M_iD2*M_y0_2;
-      const double M_x0_1 = -M_L2_1*M_x0_2 + M_iD1*M_y0_1;
+      const double plant_I1 = p[6*EXO_LANES + l];
+      const double M1_1 = plant_I1 + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + 2*x2 + x3;
+      const double M_det = M1_1*M2_2 - (M1_2*M1_2);
+      const double M_idet = 1.0/M_det;
+      const double M_x0_1 = M_idet*(-M1_2*x26 + M2_2*x29);
       dx[EXO_LANES + l] = M_x0_1;
       dx[2*EXO_LANES + l] = q2dot;
+      const double M_x0_2 = M_idet*(M1_1*x26 - M1_2*x29);
       dx[3*EXO_LANES + l] = M_x0_2;
    }
 }
@@ -249,22 +245,17 @@ void exo2_lanes_nominal_paper(double t, const double * restrict state, const dou
    for (int l = 0; l < EXO_LANES; ++l) {
       const double q1dot = state[1*EXO_LANES + l];
       dx[l] = q1dot;
-      const double plant_I1 = p[6*EXO_LANES + l];
-      const double plant_d1 = p[4*EXO_LANES + l], plant_d2 = p[5*EXO_LANES + l];
-      const double plant_l1 = p[2*EXO_LANES + l];
-      const double plant_m1 = p[0*EXO_LANES + l], plant_m2 = p[1*EXO_LANES + l];
       const double cos_q2 = trig[3*EXO_LANES + l];
+      const double plant_l1 = p[2*EXO_LANES + l];
+      const double plant_d2 = p[5*EXO_LANES + l];
+      const double plant_m2 = p[1*EXO_LANES + l];
       const double x0 = plant_d2*plant_m2;
       const double x1 = plant_l1*x0;
       const double x2 = cos_q2*x1;
       const double plant_I2 = p[7*EXO_LANES + l];
       const double x3 = plant_I2 + plant_m2*(plant_d2*plant_d2);
-      const double M1_1 = plant_I1 + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + 2*x2 + x3;
-      const double M_D1 = M1_1;
-      const double M_iD1 = 1.0/M_D1;
       const double M1_2 = x2 + x3;
-      const double M_U2_1 = M1_2;
-      const double M_L2_1 = M_U2_1*M_iD1;
+      const double M2_2 = x3;
       const double cos_q1 = trig[1*EXO_LANES + l], sin_q1 = trig[0*EXO_LANES + l];
       const double on = dist_on[l];
       const double tau_load1 = p[40*EXO_LANES + l];
@@ -272,7 +263,7 @@ void exo2_lanes_nominal_paper(double t, const double * restrict state, const dou
       const double k11 = p[32*EXO_LANES + l], k21 = p[34*EXO_LANES + l];
       const double q1 = state[0*EXO_LANES + l], q2 = state[2*EXO_LANES + l], q2dot = state[3*EXO_LANES + l];
       const double r11 = p[36*EXO_LANES + l], r21 = p[38*EXO_LANES + l];
-      const double x18 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
+      const double x17 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
       const double k12 = p[33*EXO_LANES + l], k22 = p[35*EXO_LANES + l];
       const double r12 = p[37*EXO_LANES + l], r22 = p[39*EXO_LANES + l];
       const double x19 = k12*(q1 - q1dot*r12) + k22*(q2 - q2dot*r22);
@@ -281,13 +272,15 @@ void exo2_lanes_nominal_paper(double t, const double * restrict state, const dou
       const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
       const double x20 = plant_l2*sin_q1_m_q2;
       const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
-      const double x17 = cos_q1_m_q2*plant_l2;
-      const double x21 = on*(tau_load1 + x18*(cos_q1*plant_l1 + x17) + x19*(x13 + x20));
+      const double x18 = cos_q1_m_q2*plant_l2;
+      const double x26 = on*(tau_load1 + x17*(cos_q1*plant_l1 + x18) + x19*(x13 + x20));
       const double x8 = sin_q2*x1;
       const double x9 = 2*q1dot*q2dot;
       const double x10 = q2dot*q2dot;
       const double c_1 = plant_d2*plant_l1*plant_m2*sin_q2*x10 - x8*x9;
+      const double plant_d1 = p[4*EXO_LANES + l];
       const double plant_g = p[8*EXO_LANES + l];
+      const double plant_m1 = p[0*EXO_LANES + l];
       const double x12 = plant_g*sin_q1_m_q2*x0;
       const double G_1 = plant_d1*plant_g*plant_m1*sin_q1 + plant_g*plant_m2*x13 + x12;
       const double kd1 = p[20*EXO_LANES + l];
@@ -315,25 +308,26 @@ void exo2_lanes_nominal_paper(double t, const double * restrict state, const dou
       const double x15 = ctrl_g*sin_q1;
       const double x16 = ctrl_d2*ctrl_g*ctrl_m2*sin_q1_m_q2;
       const double Gc_1 = ctrl_d1*ctrl_m1*x15 + x15*x4 + x16;
-      const double x24 = Gc_1 + Mc1_1*x22 + Mc1_2*x23 + cc_1;
-      const double M_y0_1 = -G_1 - c_1 + x21 + x24;
-      const double M2_2 = x3;
-      const double M_D2 = M2_2 - M_L2_1*M_U2_1;
-      const double M_iD2 = 1.0/M_D2;
+      const double x27 = Gc_1 + Mc1_1*x22 + Mc1_2*x23 + cc_1;
+      const double x28 = -G_1 - c_1 + x26 + x27;
       const double tau_load2 = p[41*EXO_LANES + l];
-      const double x25 = on*(tau_load2 - x17*x18 - x19*x20);
+      const double x21 = on*(tau_load2 - x17*x18 - x19*x20);
       const double x11 = q1dot*q1dot;
       const double c_2 = x11*x8;
       const double G_2 = x12;
       const double Mc2_2 = x7;
       const double cc_2 = x11*x14;
       const double Gc_2 = x16;
-      const double x26 = Gc_2 + Mc1_2*x22 + Mc2_2*x23 + cc_2;
-      const double M_y0_2 = -G_2 - M_L2_1*M_y0_1 - c_2 + x25 + x26;
-      const double M_x0_2 = M_iD2*M_y0_2;
-      const double M_x0_1 = -M_L2_1*M_x0_2 + M_iD1*M_y0_1;
+      const double x24 = Gc_2 + Mc1_2*x22 + Mc2_2*x23 + cc_2;
+      const double x25 = -G_2 - c_2 + x21 + x24;
+      const double plant_I1 = p[6*EXO_LANES + l];
+      const double M1_1 = plant_I1 + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + 2*x2 + x3;
+      const double M_det = M1_1*M2_2 - (M1_2*M1_2);
+      const double M_idet = 1.0/M_det;
+      const double M_x0_1 = M_idet*(-M1_2*x25 + M2_2*x28);
       dx[EXO_LANES + l] = M_x0_1;
       dx[2*EXO_LANES + l] = q2dot;
+      const double M_x0_2 = M_idet*(M1_1*x25 - M1_2*x28);
       dx[3*EXO_LANES + l] = M_x0_2;
    }
 }
@@ -349,22 +343,17 @@ void exo2_lanes_nominal_paper_x(double t, const double * restrict state, const d
    for (int l = 0; l < EXO_LANES; ++l) {
       const double q1dot = state[1*EXO_LANES + l];
       dx[l] = q1dot;
-      const double plant_I1 = p[6*EXO_LANES + l];
-      const double plant_d1 = p[4*EXO_LANES + l], plant_d2 = p[5*EXO_LANES + l];
-      const double plant_l1 = p[2*EXO_LANES + l];
-      const double plant_m1 = p[0*EXO_LANES + l], plant_m2 = p[1*EXO_LANES + l];
       const double cos_q2 = trig[3*EXO_LANES + l];
+      const double plant_l1 = p[2*EXO_LANES + l];
+      const double plant_d2 = p[5*EXO_LANES + l];
+      const double plant_m2 = p[1*EXO_LANES + l];
       const double x0 = plant_d2*plant_m2;
       const double x1 = plant_l1*x0;
       const double x2 = cos_q2*x1;
       const double plant_I2 = p[7*EXO_LANES + l];
       const double x3 = plant_I2 + plant_m2*(plant_d2*plant_d2);
-      const double M1_1 = plant_I1 + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + 2*x2 + x3;
-      const double M_D1 = M1_1;
-      const double M_iD1 = 1.0/M_D1;
       const double M1_2 = x2 + x3;
-      const double M_U2_1 = M1_2;
-      const double M_L2_1 = M_U2_1*M_iD1;
+      const double M2_2 = x3;
       const double friction_b1 = p[43*EXO_LANES + l];
       const double friction_fc1 = p[45*EXO_LANES + l];
       const double on = dist_on[l];
@@ -376,7 +365,7 @@ void exo2_lanes_nominal_paper_x(double t, const double * restrict state, const d
       const double k11 = p[32*EXO_LANES + l], k21 = p[34*EXO_LANES + l];
       const double q1 = state[0*EXO_LANES + l], q2 = state[2*EXO_LANES + l], q2dot = state[3*EXO_LANES + l];
       const double r11 = p[36*EXO_LANES + l], r21 = p[38*EXO_LANES + l];
-      const double x19 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
+      const double x18 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
       const double k12 = p[33*EXO_LANES + l], k22 = p[35*EXO_LANES + l];
       const double r12 = p[37*EXO_LANES + l], r22 = p[39*EXO_LANES + l];
       const double x20 = k12*(q1 - q1dot*r12) + k22*(q2 - q2dot*r22);
@@ -385,13 +374,15 @@ void exo2_lanes_nominal_paper_x(double t, const double * restrict state, const d
       const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
       const double x21 = plant_l2*sin_q1_m_q2;
       const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
-      const double x18 = cos_q1_m_q2*plant_l2;
-      const double x22 = tau_load1 + x19*(cos_q1*plant_l1 + x18) + x20*(x13 + x21);
+      const double x19 = cos_q1_m_q2*plant_l2;
+      const double x27 = tau_load1 + x18*(cos_q1*plant_l1 + x19) + x20*(x13 + x21);
       const double x8 = sin_q2*x1;
       const double x9 = 2*q1dot*q2dot;
       const double x10 = q2dot*q2dot;
       const double c_1 = plant_d2*plant_l1*plant_m2*sin_q2*x10 - x8*x9;
+      const double plant_d1 = p[4*EXO_LANES + l];
       const double plant_g = p[8*EXO_LANES + l];
+      const double plant_m1 = p[0*EXO_LANES + l];
       const double x12 = plant_g*sin_q1_m_q2*x0;
       const double G_1 = plant_d1*plant_g*plant_m1*sin_q1 + plant_g*plant_m2*x13 + x12;
       const double tau_max1 = p[48*EXO_LANES + l];
@@ -420,20 +411,17 @@ void exo2_lanes_nominal_paper_x(double t, const double * restrict state, const d
       const double x15 = ctrl_g*sin_q1;
       const double x16 = ctrl_d2*ctrl_g*ctrl_m2*sin_q1_m_q2;
       const double Gc_1 = ctrl_d1*ctrl_m1*x15 + x15*x4 + x16;
-      const double x25 = fmin(fmax(Gc_1 + Mc1_1*x23 + Mc1_2*x24 + cc_1, -tau_max1), tau_max1);
-      const double M_y0_1 = -G_1 - c_1 - friction_b1*q1dot + on*x22 + x25 - ((friction_fc1 == 0) ? (
+      const double x28 = fmin(fmax(Gc_1 + Mc1_1*x23 + Mc1_2*x24 + cc_1, -tau_max1), tau_max1);
+      const double x29 = -G_1 - c_1 - friction_b1*q1dot + on*x27 + x28 - ((friction_fc1 == 0) ? (
          0
       )
       : (
          friction_fc1*tanh(q1dot*x17)
       ));
-      const double M2_2 = x3;
-      const double M_D2 = M2_2 - M_L2_1*M_U2_1;
-      const double M_iD2 = 1.0/M_D2;
       const double friction_b2 = p[44*EXO_LANES + l];
       const double friction_fc2 = p[46*EXO_LANES + l];
       const double tau_load2 = p[41*EXO_LANES + l];
-      const double x26 = tau_load2 - x18*x19 - x20*x21;
+      const double x22 = tau_load2 - x18*x19 - x20*x21;
       const double x11 = q1dot*q1dot;
       const double c_2 = x11*x8;
       const double G_2 = x12;
@@ -441,17 +429,21 @@ void exo2_lanes_nominal_paper_x(double t, const double * restrict state, const d
       const double Mc2_2 = x7;
       const double cc_2 = x11*x14;
       const double Gc_2 = x16;
-      const double x27 = fmin(fmax(Gc_2 + Mc1_2*x23 + Mc2_2*x24 + cc_2, -tau_max2), tau_max2);
-      const double M_y0_2 = -G_2 - M_L2_1*M_y0_1 - c_2 - friction_b2*q2dot + on*x26 + x27 - ((friction_fc2 == 0) ? (
+      const double x25 = fmin(fmax(Gc_2 + Mc1_2*x23 + Mc2_2*x24 + cc_2, -tau_max2), tau_max2);
+      const double x26 = -G_2 - c_2 - friction_b2*q2dot + on*x22 + x25 - ((friction_fc2 == 0) ? (
          0
       )
       : (
          friction_fc2*tanh(q2dot*x17)
       ));
-      const double M_x0_2 = M_iD2*M_y0_2;
-      const double M_x0_1 = -M_L2_1*M_x0_2 + M_iD1*M_y0_1;
+      const double plant_I1 = p[6*EXO_LANES + l];
+      const double M1_1 = plant_I1 + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + 2*x2 + x3;
+      const double M_det = M1_1*M2_2 - (M1_2*M1_2);
+      const double M_idet = 1.0/M_det;
+      const double M_x0_1 = M_idet*(-M1_2*x26 + M2_2*x29);
       dx[EXO_LANES + l] = M_x0_1;
       dx[2*EXO_LANES + l] = q2dot;
+      const double M_x0_2 = M_idet*(M1_1*x26 - M1_2*x29);
       dx[3*EXO_LANES + l] = M_x0_2;
    }
 }
@@ -467,22 +459,17 @@ void exo2_lanes_do_full_state_lagrangian(double t, const double * restrict state
    for (int l = 0; l < EXO_LANES; ++l) {
       const double q1dot = state[1*EXO_LANES + l];
       dx[l] = q1dot;
-      const double plant_I1 = p[6*EXO_LANES + l];
-      const double plant_d1 = p[4*EXO_LANES + l], plant_d2 = p[5*EXO_LANES + l];
-      const double plant_l1 = p[2*EXO_LANES + l];
-      const double plant_m1 = p[0*EXO_LANES + l], plant_m2 = p[1*EXO_LANES + l];
       const double cos_q2 = trig[3*EXO_LANES + l];
+      const double plant_l1 = p[2*EXO_LANES + l];
+      const double plant_d2 = p[5*EXO_LANES + l];
+      const double plant_m2 = p[1*EXO_LANES + l];
       const double x0 = plant_d2*plant_m2;
       const double x1 = plant_l1*x0;
       const double x2 = cos_q2*x1;
       const double plant_I2 = p[7*EXO_LANES + l];
       const double x3 = plant_I2 + plant_m2*(plant_d2*plant_d2);
-      const double M1_1 = plant_I1 + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + 2*x2 + x3;
-      const double M_D1 = M1_1;
-      const double M_iD1 = 1.0/M_D1;
       const double M1_2 = -x2 - x3;
-      const double M_U2_1 = M1_2;
-      const double M_L2_1 = M_U2_1*M_iD1;
+      const double M2_2 = x3;
       const double cos_q1 = trig[1*EXO_LANES + l], sin_q1 = trig[0*EXO_LANES + l];
       const double on = dist_on[l];
       const double tau_load1 = p[40*EXO_LANES + l];
@@ -490,7 +477,7 @@ void exo2_lanes_do_full_state_lagrangian(double t, const double * restrict state
       const double k11 = p[32*EXO_LANES + l], k21 = p[34*EXO_LANES + l];
       const double q1 = state[0*EXO_LANES + l], q2 = state[2*EXO_LANES + l], q2dot = state[3*EXO_LANES + l];
       const double r11 = p[36*EXO_LANES + l], r21 = p[38*EXO_LANES + l];
-      const double x18 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
+      const double x17 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
       const double k12 = p[33*EXO_LANES + l], k22 = p[35*EXO_LANES + l];
       const double r12 = p[37*EXO_LANES + l], r22 = p[39*EXO_LANES + l];
       const double x19 = k12*(q1 - q1dot*r12) + k22*(q2 - q2dot*r22);
@@ -499,13 +486,15 @@ void exo2_lanes_do_full_state_lagrangian(double t, const double * restrict state
       const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
       const double x20 = plant_l2*sin_q1_m_q2;
       const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
-      const double x17 = cos_q1_m_q2*plant_l2;
-      const double x21 = on*(tau_load1 + x18*(cos_q1*plant_l1 + x17) + x19*(x13 + x20));
+      const double x18 = cos_q1_m_q2*plant_l2;
+      const double x28 = on*(tau_load1 + x17*(cos_q1*plant_l1 + x18) + x19*(x13 + x20));
       const double x8 = sin_q2*x1;
       const double x9 = 2*q1dot*q2dot;
       const double x10 = q2dot*q2dot;
       const double c_1 = plant_d2*plant_l1*plant_m2*sin_q2*x10 - x8*x9;
+      const double plant_d1 = p[4*EXO_LANES + l];
       const double plant_g = p[8*EXO_LANES + l];
+      const double plant_m1 = p[0*EXO_LANES + l];
       const double x12 = plant_g*sin_q1_m_q2*x0;
       const double G_1 = plant_d1*plant_g*plant_m1*sin_q1 + plant_g*plant_m2*x13 + x12;
       const double kd1 = p[20*EXO_LANES + l];
@@ -539,25 +528,26 @@ void exo2_lanes_do_full_state_lagrangian(double t, const double * restrict state
       const double x15 = ctrl_g*sin_q1;
       const double x16 = ctrl_d2*ctrl_g*ctrl_m2*sin_q1_m_q2;
       const double Gc_1 = ctrl_d1*ctrl_m1*x15 + x15*x4 + x16;
-      const double x26 = Gc_1 + Mc1_1*x23 + Mc1_2*x25 + cc_1;
-      const double M_y0_1 = -G_1 - c_1 + x21 + x26;
-      const double M2_2 = x3;
-      const double M_D2 = M2_2 - M_L2_1*M_U2_1;
-      const double M_iD2 = 1.0/M_D2;
+      const double x29 = Gc_1 + Mc1_1*x23 + Mc1_2*x25 + cc_1;
+      const double x30 = -G_1 - c_1 + x28 + x29;
       const double tau_load2 = p[41*EXO_LANES + l];
-      const double x27 = on*(tau_load2 - x17*x18 - x19*x20);
+      const double x21 = on*(tau_load2 - x17*x18 - x19*x20);
       const double x11 = q1dot*q1dot;
       const double c_2 = x11*x8;
       const double G_2 = -x12;
       const double Mc2_2 = x7;
       const double cc_2 = x11*x14;
       const double Gc_2 = -x16;
-      const double x28 = Gc_2 + Mc1_2*x23 + Mc2_2*x25 + cc_2;
-      const double M_y0_2 = -G_2 - M_L2_1*M_y0_1 - c_2 + x27 + x28;
-      const double M_x0_2 = M_iD2*M_y0_2;
-      const double M_x0_1 = -M_L2_1*M_x0_2 + M_iD1*M_y0_1;
+      const double x26 = Gc_2 + Mc1_2*x23 + Mc2_2*x25 + cc_2;
+      const double x27 = -G_2 - c_2 + x21 + x26;
+      const double plant_I1 = p[6*EXO_LANES + l];
+      const double M1_1 = plant_I1 + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + 2*x2 + x3;
+      const double M_det = M1_1*M2_2 - (M1_2*M1_2);
+      const double M_idet = 1.0/M_det;
+      const double M_x0_1 = M_idet*(-M1_2*x27 + M2_2*x30);
       dx[EXO_LANES + l] = M_x0_1;
       dx[2*EXO_LANES + l] = q2dot;
+      const double M_x0_2 = M_idet*(M1_1*x27 - M1_2*x30);
       dx[3*EXO_LANES + l] = M_x0_2;
       dx[4*EXO_LANES + l] = -alpha1*x22 - alpha1*x23;
       dx[5*EXO_LANES + l] = -alpha2*x24 - alpha2*x25;
@@ -575,22 +565,17 @@ void exo2_lanes_do_full_state_lagrangian_x(double t, const double * restrict sta
    for (int l = 0; l < EXO_LANES; ++l) {
       const double q1dot = state[1*EXO_LANES + l];
       dx[l] = q1dot;
-      const double plant_I1 = p[6*EXO_LANES + l];
-      const double plant_d1 = p[4*EXO_LANES + l], plant_d2 = p[5*EXO_LANES + l];
-      const double plant_l1 = p[2*EXO_LANES + l];
-      const double plant_m1 = p[0*EXO_LANES + l], plant_m2 = p[1*EXO_LANES + l];
       const double cos_q2 = trig[3*EXO_LANES + l];
+      const double plant_l1 = p[2*EXO_LANES + l];
+      const double plant_d2 = p[5*EXO_LANES + l];
+      const double plant_m2 = p[1*EXO_LANES + l];
       const double x0 = plant_d2*plant_m2;
       const double x1 = plant_l1*x0;
       const double x2 = cos_q2*x1;
       const double plant_I2 = p[7*EXO_LANES + l];
       const double x3 = plant_I2 + plant_m2*(plant_d2*plant_d2);
-      const double M1_1 = plant_I1 + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + 2*x2 + x3;
-      const double M_D1 = M1_1;
-      const double M_iD1 = 1.0/M_D1;
       const double M1_2 = -x2 - x3;
-      const double M_U2_1 = M1_2;
-      const double M_L2_1 = M_U2_1*M_iD1;
+      const double M2_2 = x3;
       const double friction_b1 = p[43*EXO_LANES + l];
       const double friction_fc1 = p[45*EXO_LANES + l];
       const double on = dist_on[l];
@@ -602,7 +587,7 @@ void exo2_lanes_do_full_state_lagrangian_x(double t, const double * restrict sta
       const double k11 = p[32*EXO_LANES + l], k21 = p[34*EXO_LANES + l];
       const double q1 = state[0*EXO_LANES + l], q2 = state[2*EXO_LANES + l], q2dot = state[3*EXO_LANES + l];
       const double r11 = p[36*EXO_LANES + l], r21 = p[38*EXO_LANES + l];
-      const double x31 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
+      const double x30 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
       const double k12 = p[33*EXO_LANES + l], k22 = p[35*EXO_LANES + l];
       const double r12 = p[37*EXO_LANES + l], r22 = p[39*EXO_LANES + l];
       const double x32 = k12*(q1 - q1dot*r12) + k22*(q2 - q2dot*r22);
@@ -611,13 +596,15 @@ void exo2_lanes_do_full_state_lagrangian_x(double t, const double * restrict sta
       const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
       const double x33 = plant_l2*sin_q1_m_q2;
       const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
-      const double x30 = cos_q1_m_q2*plant_l2;
-      const double x34 = tau_load1 + x31*(cos_q1*plant_l1 + x30) + x32*(x13 + x33);
+      const double x31 = cos_q1_m_q2*plant_l2;
+      const double x36 = tau_load1 + x30*(cos_q1*plant_l1 + x31) + x32*(x13 + x33);
       const double x8 = sin_q2*x1;
       const double x9 = 2*q1dot*q2dot;
       const double x10 = q2dot*q2dot;
       const double c_1 = plant_d2*plant_l1*plant_m2*sin_q2*x10 - x8*x9;
+      const double plant_d1 = p[4*EXO_LANES + l];
       const double plant_g = p[8*EXO_LANES + l];
+      const double plant_m1 = p[0*EXO_LANES + l];
       const double x12 = plant_g*sin_q1_m_q2*x0;
       const double G_1 = plant_d1*plant_g*plant_m1*sin_q1 + plant_g*plant_m2*x13 + x12;
       const double tau_max1 = p[48*EXO_LANES + l];
@@ -657,19 +644,16 @@ void exo2_lanes_do_full_state_lagrangian_x(double t, const double * restrict sta
       const double x23 = Gc_1 + Mc1_1*x19 + Mc1_2*x22 + cc_1;
       const double x24 = fmin(fmax(x23, -tau_max1), tau_max1);
       const double x25 = -x24;
-      const double M_y0_1 = -G_1 - c_1 - friction_b1*q1dot + on*x34 - x25 - ((friction_fc1 == 0) ? (
+      const double x37 = -G_1 - c_1 - friction_b1*q1dot + on*x36 - x25 - ((friction_fc1 == 0) ? (
          0
       )
       : (
          friction_fc1*tanh(q1dot*x29)
       ));
-      const double M2_2 = x3;
-      const double M_D2 = M2_2 - M_L2_1*M_U2_1;
-      const double M_iD2 = 1.0/M_D2;
       const double friction_b2 = p[44*EXO_LANES + l];
       const double friction_fc2 = p[46*EXO_LANES + l];
       const double tau_load2 = p[41*EXO_LANES + l];
-      const double x35 = tau_load2 - x30*x31 - x32*x33;
+      const double x34 = tau_load2 - x30*x31 - x32*x33;
       const double x11 = q1dot*q1dot;
       const double c_2 = x11*x8;
       const double G_2 = -x12;
@@ -680,30 +664,28 @@ void exo2_lanes_do_full_state_lagrangian_x(double t, const double * restrict sta
       const double x26 = Gc_2 + Mc1_2*x19 + Mc2_2*x22 + cc_2;
       const double x27 = fmin(fmax(x26, -tau_max2), tau_max2);
       const double x28 = -x27;
-      const double M_y0_2 = -G_2 - M_L2_1*M_y0_1 - c_2 - friction_b2*q2dot + on*x35 - x28 - ((friction_fc2 == 0) ? (
+      const double x35 = -G_2 - c_2 - friction_b2*q2dot + on*x34 - x28 - ((friction_fc2 == 0) ? (
          0
       )
       : (
          friction_fc2*tanh(q2dot*x29)
       ));
-      const double M_x0_2 = M_iD2*M_y0_2;
-      const double M_x0_1 = -M_L2_1*M_x0_2 + M_iD1*M_y0_1;
+      const double plant_I1 = p[6*EXO_LANES + l];
+      const double M1_1 = plant_I1 + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + 2*x2 + x3;
+      const double M_det = M1_1*M2_2 - (M1_2*M1_2);
+      const double M_idet = 1.0/M_det;
+      const double M_x0_1 = M_idet*(-M1_2*x35 + M2_2*x37);
       dx[EXO_LANES + l] = M_x0_1;
       dx[2*EXO_LANES + l] = q2dot;
+      const double M_x0_2 = M_idet*(M1_1*x35 - M1_2*x37);
       dx[3*EXO_LANES + l] = M_x0_2;
-      const double Mc_D1 = Mc1_1;
-      const double Mc_iD1 = 1.0/Mc_D1;
-      const double Mc_U2_1 = Mc1_2;
-      const double Mc_L2_1 = Mc_U2_1*Mc_iD1;
       const double excess1 = x23 + x25;
-      const double Mc_y0_1 = -excess1;
-      const double Mc_D2 = Mc2_2 - Mc_L2_1*Mc_U2_1;
-      const double Mc_iD2 = 1.0/Mc_D2;
       const double excess2 = x26 + x28;
-      const double Mc_y0_2 = -Mc_L2_1*Mc_y0_1 - excess2;
-      const double Mc_x0_2 = Mc_iD2*Mc_y0_2;
-      const double Mc_x0_1 = -Mc_L2_1*Mc_x0_2 + Mc_iD1*Mc_y0_1;
+      const double Mc_det = Mc1_1*Mc2_2 - (Mc1_2*Mc1_2);
+      const double Mc_idet = 1.0/Mc_det;
+      const double Mc_x0_1 = Mc_idet*(Mc1_2*excess2 - Mc2_2*excess1);
       dx[4*EXO_LANES + l] = -alpha1*x17 - alpha1*(Mc_x0_1 - x18);
+      const double Mc_x0_2 = Mc_idet*(-Mc1_1*excess2 + Mc1_2*excess1);
       dx[5*EXO_LANES + l] = -alpha2*x20 - alpha2*(Mc_x0_2 - x21);
    }
 }
@@ -719,22 +701,17 @@ void exo2_lanes_do_full_state_paper(double t, const double * restrict state, con
    for (int l = 0; l < EXO_LANES; ++l) {
       const double q1dot = state[1*EXO_LANES + l];
       dx[l] = q1dot;
-      const double plant_I1 = p[6*EXO_LANES + l];
-      const double plant_d1 = p[4*EXO_LANES + l], plant_d2 = p[5*EXO_LANES + l];
-      const double plant_l1 = p[2*EXO_LANES + l];
-      const double plant_m1 = p[0*EXO_LANES + l], plant_m2 = p[1*EXO_LANES + l];
       const double cos_q2 = trig[3*EXO_LANES + l];
+      const double plant_l1 = p[2*EXO_LANES + l];
+      const double plant_d2 = p[5*EXO_LANES + l];
+      const double plant_m2 = p[1*EXO_LANES + l];
       const double x0 = plant_d2*plant_m2;
       const double x1 = plant_l1*x0;
       const double x2 = cos_q2*x1;
       const double plant_I2 = p[7*EXO_LANES + l];
       const double x3 = plant_I2 + plant_m2*(plant_d2*plant_d2);
-      const double M1_1 = plant_I1 + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + 2*x2 + x3;
-      const double M_D1 = M1_1;
-      const double M_iD1 = 1.0/M_D1;
       const double M1_2 = x2 + x3;
-      const double M_U2_1 = M1_2;
-      const double M_L2_1 = M_U2_1*M_iD1;
+      const double M2_2 = x3;
       const double cos_q1 = trig[1*EXO_LANES + l], sin_q1 = trig[0*EXO_LANES + l];
       const double on = dist_on[l];
       const double tau_load1 = p[40*EXO_LANES + l];
@@ -742,7 +719,7 @@ void exo2_lanes_do_full_state_paper(double t, const double * restrict state, con
       const double k11 = p[32*EXO_LANES + l], k21 = p[34*EXO_LANES + l];
       const double q1 = state[0*EXO_LANES + l], q2 = state[2*EXO_LANES + l], q2dot = state[3*EXO_LANES + l];
       const double r11 = p[36*EXO_LANES + l], r21 = p[38*EXO_LANES + l];
-      const double x18 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
+      const double x17 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
       const double k12 = p[33*EXO_LANES + l], k22 = p[35*EXO_LANES + l];
       const double r12 = p[37*EXO_LANES + l], r22 = p[39*EXO_LANES + l];
       const double x19 = k12*(q1 - q1dot*r12) + k22*(q2 - q2dot*r22);
@@ -751,13 +728,15 @@ void exo2_lanes_do_full_state_paper(double t, const double * restrict state, con
       const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
       const double x20 = plant_l2*sin_q1_m_q2;
       const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
-      const double x17 = cos_q1_m_q2*plant_l2;
-      const double x21 = on*(tau_load1 + x18*(cos_q1*plant_l1 + x17) + x19*(x13 + x20));
+      const double x18 = cos_q1_m_q2*plant_l2;
+      const double x28 = on*(tau_load1 + x17*(cos_q1*plant_l1 + x18) + x19*(x13 + x20));
       const double x8 = sin_q2*x1;
       const double x9 = 2*q1dot*q2dot;
       const double x10 = q2dot*q2dot;
       const double c_1 = plant_d2*plant_l1*plant_m2*sin_q2*x10 - x8*x9;
+      const double plant_d1 = p[4*EXO_LANES + l];
       const double plant_g = p[8*EXO_LANES + l];
+      const double plant_m1 = p[0*EXO_LANES + l];
       const double x12 = plant_g*sin_q1_m_q2*x0;
       const double G_1 = plant_d1*plant_g*plant_m1*sin_q1 + plant_g*plant_m2*x13 + x12;
       const double kd1 = p[20*EXO_LANES + l];
@@ -791,25 +770,26 @@ void exo2_lanes_do_full_state_paper(double t, const double * restrict state, con
       const double x15 = ctrl_g*sin_q1;
       const double x16 = ctrl_d2*ctrl_g*ctrl_m2*sin_q1_m_q2;
       const double Gc_1 = ctrl_d1*ctrl_m1*x15 + x15*x4 + x16;
-      const double x26 = Gc_1 + Mc1_1*x23 + Mc1_2*x25 + cc_1;
-      const double M_y0_1 = -G_1 - c_1 + x21 + x26;
-      const double M2_2 = x3;
-      const double M_D2 = M2_2 - M_L2_1*M_U2_1;
-      const double M_iD2 = 1.0/M_D2;
+      const double x29 = Gc_1 + Mc1_1*x23 + Mc1_2*x25 + cc_1;
+      const double x30 = -G_1 - c_1 + x28 + x29;
       const double tau_load2 = p[41*EXO_LANES + l];
-      const double x27 = on*(tau_load2 - x17*x18 - x19*x20);
+      const double x21 = on*(tau_load2 - x17*x18 - x19*x20);
       const double x11 = q1dot*q1dot;
       const double c_2 = x11*x8;
       const double G_2 = x12;
       const double Mc2_2 = x7;
       const double cc_2 = x11*x14;
       const double Gc_2 = x16;
-      const double x28 = Gc_2 + Mc1_2*x23 + Mc2_2*x25 + cc_2;
-      const double M_y0_2 = -G_2 - M_L2_1*M_y0_1 - c_2 + x27 + x28;
-      const double M_x0_2 = M_iD2*M_y0_2;
-      const double M_x0_1 = -M_L2_1*M_x0_2 + M_iD1*M_y0_1;
+      const double x26 = Gc_2 + Mc1_2*x23 + Mc2_2*x25 + cc_2;
+      const double x27 = -G_2 - c_2 + x21 + x26;
+      const double plant_I1 = p[6*EXO_LANES + l];
+      const double M1_1 = plant_I1 + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + 2*x2 + x3;
+      const double M_det = M1_1*M2_2 - (M1_2*M1_2);
+      const double M_idet = 1.0/M_det;
+      const double M_x0_1 = M_idet*(-M1_2*x27 + M2_2*x30);
       dx[EXO_LANES + l] = M_x0_1;
       dx[2*EXO_LANES + l] = q2dot;
+      const double M_x0_2 = M_idet*(M1_1*x27 - M1_2*x30);
       dx[3*EXO_LANES + l] = M_x0_2;
       dx[4*EXO_LANES + l] = -alpha1*x22 - alpha1*x23;
       dx[5*EXO_LANES + l] = -alpha2*x24 - alpha2*x25;
@@ -827,22 +807,17 @@ void exo2_lanes_do_full_state_paper_x(double t, const double * restrict state, c
    for (int l = 0; l < EXO_LANES; ++l) {
       const double q1dot = state[1*EXO_LANES + l];
       dx[l] = q1dot;
-      const double plant_I1 = p[6*EXO_LANES + l];
-      const double plant_d1 = p[4*EXO_LANES + l], plant_d2 = p[5*EXO_LANES + l];
-      const double plant_l1 = p[2*EXO_LANES + l];
-      const double plant_m1 = p[0*EXO_LANES + l], plant_m2 = p[1*EXO_LANES + l];
       const double cos_q2 = trig[3*EXO_LANES + l];
+      const double plant_l1 = p[2*EXO_LANES + l];
+      const double plant_d2 = p[5*EXO_LANES + l];
+      const double plant_m2 = p[1*EXO_LANES + l];
       const double x0 = plant_d2*plant_m2;
       const double x1 = plant_l1*x0;
       const double x2 = cos_q2*x1;
       const double plant_I2 = p[7*EXO_LANES + l];
       const double x3 = plant_I2 + plant_m2*(plant_d2*plant_d2);
-      const double M1_1 = plant_I1 + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + 2*x2 + x3;
-      const double M_D1 = M1_1;
-      const double M_iD1 = 1.0/M_D1;
       const double M1_2 = x2 + x3;
-      const double M_U2_1 = M1_2;
-      const double M_L2_1 = M_U2_1*M_iD1;
+      const double M2_2 = x3;
       const double friction_b1 = p[43*EXO_LANES + l];
       const double friction_fc1 = p[45*EXO_LANES + l];
       const double on = dist_on[l];
@@ -854,7 +829,7 @@ void exo2_lanes_do_full_state_paper_x(double t, const double * restrict state, c
       const double k11 = p[32*EXO_LANES + l], k21 = p[34*EXO_LANES + l];
       const double q1 = state[0*EXO_LANES + l], q2 = state[2*EXO_LANES + l], q2dot = state[3*EXO_LANES + l];
       const double r11 = p[36*EXO_LANES + l], r21 = p[38*EXO_LANES + l];
-      const double x31 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
+      const double x30 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
       const double k12 = p[33*EXO_LANES + l], k22 = p[35*EXO_LANES + l];
       const double r12 = p[37*EXO_LANES + l], r22 = p[39*EXO_LANES + l];
       const double x32 = k12*(q1 - q1dot*r12) + k22*(q2 - q2dot*r22);
@@ -863,13 +838,15 @@ void exo2_lanes_do_full_state_paper_x(double t, const double * restrict state, c
       const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
       const double x33 = plant_l2*sin_q1_m_q2;
       const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
-      const double x30 = cos_q1_m_q2*plant_l2;
-      const double x34 = tau_load1 + x31*(cos_q1*plant_l1 + x30) + x32*(x13 + x33);
+      const double x31 = cos_q1_m_q2*plant_l2;
+      const double x36 = tau_load1 + x30*(cos_q1*plant_l1 + x31) + x32*(x13 + x33);
       const double x8 = sin_q2*x1;
       const double x9 = 2*q1dot*q2dot;
       const double x10 = q2dot*q2dot;
       const double c_1 = plant_d2*plant_l1*plant_m2*sin_q2*x10 - x8*x9;
+      const double plant_d1 = p[4*EXO_LANES + l];
       const double plant_g = p[8*EXO_LANES + l];
+      const double plant_m1 = p[0*EXO_LANES + l];
       const double x12 = plant_g*sin_q1_m_q2*x0;
       const double G_1 = plant_d1*plant_g*plant_m1*sin_q1 + plant_g*plant_m2*x13 + x12;
       const double tau_max1 = p[48*EXO_LANES + l];
@@ -909,19 +886,16 @@ void exo2_lanes_do_full_state_paper_x(double t, const double * restrict state, c
       const double x23 = Gc_1 + Mc1_1*x19 + Mc1_2*x22 + cc_1;
       const double x24 = fmin(fmax(x23, -tau_max1), tau_max1);
       const double x25 = -x24;
-      const double M_y0_1 = -G_1 - c_1 - friction_b1*q1dot + on*x34 - x25 - ((friction_fc1 == 0) ? (
+      const double x37 = -G_1 - c_1 - friction_b1*q1dot + on*x36 - x25 - ((friction_fc1 == 0) ? (
          0
       )
       : (
          friction_fc1*tanh(q1dot*x29)
       ));
-      const double M2_2 = x3;
-      const double M_D2 = M2_2 - M_L2_1*M_U2_1;
-      const double M_iD2 = 1.0/M_D2;
       const double friction_b2 = p[44*EXO_LANES + l];
       const double friction_fc2 = p[46*EXO_LANES + l];
       const double tau_load2 = p[41*EXO_LANES + l];
-      const double x35 = tau_load2 - x30*x31 - x32*x33;
+      const double x34 = tau_load2 - x30*x31 - x32*x33;
       const double x11 = q1dot*q1dot;
       const double c_2 = x11*x8;
       const double G_2 = x12;
@@ -932,30 +906,28 @@ void exo2_lanes_do_full_state_paper_x(double t, const double * restrict state, c
       const double x26 = Gc_2 + Mc1_2*x19 + Mc2_2*x22 + cc_2;
       const double x27 = fmin(fmax(x26, -tau_max2), tau_max2);
       const double x28 = -x27;
-      const double M_y0_2 = -G_2 - M_L2_1*M_y0_1 - c_2 - friction_b2*q2dot + on*x35 - x28 - ((friction_fc2 == 0) ? (
+      const double x35 = -G_2 - c_2 - friction_b2*q2dot + on*x34 - x28 - ((friction_fc2 == 0) ? (
          0
       )
       : (
          friction_fc2*tanh(q2dot*x29)
       ));
-      const double M_x0_2 = M_iD2*M_y0_2;
-      const double M_x0_1 = -M_L2_1*M_x0_2 + M_iD1*M_y0_1;
+      const double plant_I1 = p[6*EXO_LANES + l];
+      const double M1_1 = plant_I1 + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + 2*x2 + x3;
+      const double M_det = M1_1*M2_2 - (M1_2*M1_2);
+      const double M_idet = 1.0/M_det;
+      const double M_x0_1 = M_idet*(-M1_2*x35 + M2_2*x37);
       dx[EXO_LANES + l] = M_x0_1;
       dx[2*EXO_LANES + l] = q2dot;
+      const double M_x0_2 = M_idet*(M1_1*x35 - M1_2*x37);
       dx[3*EXO_LANES + l] = M_x0_2;
-      const double Mc_D1 = Mc1_1;
-      const double Mc_iD1 = 1.0/Mc_D1;
-      const double Mc_U2_1 = Mc1_2;
-      const double Mc_L2_1 = Mc_U2_1*Mc_iD1;
       const double excess1 = x23 + x25;
-      const double Mc_y0_1 = -excess1;
-      const double Mc_D2 = Mc2_2 - Mc_L2_1*Mc_U2_1;
-      const double Mc_iD2 = 1.0/Mc_D2;
       const double excess2 = x26 + x28;
-      const double Mc_y0_2 = -Mc_L2_1*Mc_y0_1 - excess2;
-      const double Mc_x0_2 = Mc_iD2*Mc_y0_2;
-      const double Mc_x0_1 = -Mc_L2_1*Mc_x0_2 + Mc_iD1*Mc_y0_1;
+      const double Mc_det = Mc1_1*Mc2_2 - (Mc1_2*Mc1_2);
+      const double Mc_idet = 1.0/Mc_det;
+      const double Mc_x0_1 = Mc_idet*(Mc1_2*excess2 - Mc2_2*excess1);
       dx[4*EXO_LANES + l] = -alpha1*x17 - alpha1*(Mc_x0_1 - x18);
+      const double Mc_x0_2 = Mc_idet*(-Mc1_1*excess2 + Mc1_2*excess1);
       dx[5*EXO_LANES + l] = -alpha2*x20 - alpha2*(Mc_x0_2 - x21);
    }
 }
@@ -971,22 +943,17 @@ void exo2_lanes_hgo_do_lagrangian(double t, const double * restrict state, const
    for (int l = 0; l < EXO_LANES; ++l) {
       const double q1dot = state[1*EXO_LANES + l];
       dx[l] = q1dot;
-      const double plant_I1 = p[6*EXO_LANES + l];
-      const double plant_d1 = p[4*EXO_LANES + l], plant_d2 = p[5*EXO_LANES + l];
-      const double plant_l1 = p[2*EXO_LANES + l];
-      const double plant_m1 = p[0*EXO_LANES + l], plant_m2 = p[1*EXO_LANES + l];
       const double cos_q2 = trig[3*EXO_LANES + l];
+      const double plant_l1 = p[2*EXO_LANES + l];
+      const double plant_d2 = p[5*EXO_LANES + l];
+      const double plant_m2 = p[1*EXO_LANES + l];
       const double x0 = plant_d2*plant_m2;
       const double x1 = plant_l1*x0;
       const double x2 = cos_q2*x1;
       const double plant_I2 = p[7*EXO_LANES + l];
       const double x3 = plant_I2 + plant_m2*(plant_d2*plant_d2);
-      const double M1_1 = plant_I1 + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + 2*x2 + x3;
-      const double M_D1 = M1_1;
-      const double M_iD1 = 1.0/M_D1;
       const double M1_2 = -x2 - x3;
-      const double M_U2_1 = M1_2;
-      const double M_L2_1 = M_U2_1*M_iD1;
+      const double M2_2 = x3;
       const double cos_q1 = trig[1*EXO_LANES + l], sin_q1 = trig[0*EXO_LANES + l];
       const double on = dist_on[l];
       const double tau_load1 = p[40*EXO_LANES + l];
@@ -994,7 +961,7 @@ void exo2_lanes_hgo_do_lagrangian(double t, const double * restrict state, const
       const double k11 = p[32*EXO_LANES + l], k21 = p[34*EXO_LANES + l];
       const double q1 = state[0*EXO_LANES + l], q2 = state[2*EXO_LANES + l], q2dot = state[3*EXO_LANES + l];
       const double r11 = p[36*EXO_LANES + l], r21 = p[38*EXO_LANES + l];
-      const double x15 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
+      const double x14 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
       const double k12 = p[33*EXO_LANES + l], k22 = p[35*EXO_LANES + l];
       const double r12 = p[37*EXO_LANES + l], r22 = p[39*EXO_LANES + l];
       const double x16 = k12*(q1 - q1dot*r12) + k22*(q2 - q2dot*r22);
@@ -1003,11 +970,13 @@ void exo2_lanes_hgo_do_lagrangian(double t, const double * restrict state, const
       const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
       const double x17 = plant_l2*sin_q1_m_q2;
       const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
-      const double x14 = cos_q1_m_q2*plant_l2;
-      const double x18 = on*(tau_load1 + x15*(cos_q1*plant_l1 + x14) + x16*(x10 + x17));
+      const double x15 = cos_q1_m_q2*plant_l2;
+      const double x31 = on*(tau_load1 + x14*(cos_q1*plant_l1 + x15) + x16*(x10 + x17));
       const double x8 = sin_q2*x1;
       const double c_1 = plant_d2*plant_l1*plant_m2*sin_q2*(q2dot*q2dot) - 2*q1dot*q2dot*x8;
+      const double plant_d1 = p[4*EXO_LANES + l];
       const double plant_g = p[8*EXO_LANES + l];
+      const double plant_m1 = p[0*EXO_LANES + l];
       const double x9 = plant_g*sin_q1_m_q2*x0;
       const double G_1 = plant_d1*plant_g*plant_m1*sin_q1 + plant_g*plant_m2*x10 + x9;
       const double kd1 = p[20*EXO_LANES + l];
@@ -1056,34 +1025,35 @@ void exo2_lanes_hgo_do_lagrangian(double t, const double * restrict state, const
       const double sin_qhat1_m_qhat2 = -cos_qhat1*sin_qhat2 + cos_qhat2*sin_qhat1;
       const double x13 = ctrl_d2*ctrl_g*ctrl_m2*sin_qhat1_m_qhat2;
       const double Gc_1 = ctrl_d1*ctrl_m1*x12 + x12*x4 + x13;
-      const double x29 = Gc_1 + Mc1_1*x23 + Mc1_2*x28 + cc_1;
-      const double M_y0_1 = -G_1 - c_1 + x18 + x29;
-      const double M2_2 = x3;
-      const double M_D2 = M2_2 - M_L2_1*M_U2_1;
-      const double M_iD2 = 1.0/M_D2;
+      const double x32 = Gc_1 + Mc1_1*x23 + Mc1_2*x28 + cc_1;
+      const double x33 = -G_1 - c_1 + x31 + x32;
       const double tau_load2 = p[41*EXO_LANES + l];
-      const double x30 = on*(tau_load2 - x14*x15 - x16*x17);
+      const double x18 = on*(tau_load2 - x14*x15 - x16*x17);
       const double c_2 = x8*(q1dot*q1dot);
       const double G_2 = -x9;
       const double Mc2_2 = x7;
       const double cc_2 = x11*(what1*what1);
       const double Gc_2 = -x13;
-      const double x31 = Gc_2 + Mc1_2*x23 + Mc2_2*x28 + cc_2;
-      const double M_y0_2 = -G_2 - M_L2_1*M_y0_1 - c_2 + x30 + x31;
-      const double M_x0_2 = M_iD2*M_y0_2;
-      const double M_x0_1 = -M_L2_1*M_x0_2 + M_iD1*M_y0_1;
+      const double x29 = Gc_2 + Mc1_2*x23 + Mc2_2*x28 + cc_2;
+      const double x30 = -G_2 - c_2 + x18 + x29;
+      const double plant_I1 = p[6*EXO_LANES + l];
+      const double M1_1 = plant_I1 + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + 2*x2 + x3;
+      const double M_det = M1_1*M2_2 - (M1_2*M1_2);
+      const double M_idet = 1.0/M_det;
+      const double M_x0_1 = M_idet*(-M1_2*x30 + M2_2*x33);
       dx[EXO_LANES + l] = M_x0_1;
       dx[2*EXO_LANES + l] = q2dot;
+      const double M_x0_2 = M_idet*(M1_1*x30 - M1_2*x33);
       dx[3*EXO_LANES + l] = M_x0_2;
       const double theta1 = p[24*EXO_LANES + l];
-      const double x32 = -q1 - x20;
-      dx[4*EXO_LANES + l] = -2*theta1*x32 - x19;
+      const double x34 = -q1 - x20;
+      dx[4*EXO_LANES + l] = -2*theta1*x34 - x19;
       const double hgo_uses_tauhat = p[50*EXO_LANES + l];
-      dx[5*EXO_LANES + l] = hgo_uses_tauhat*x21 - x22 - x32*theta1*theta1;
+      dx[5*EXO_LANES + l] = hgo_uses_tauhat*x21 - x22 - x34*theta1*theta1;
       const double theta2 = p[25*EXO_LANES + l];
-      const double x33 = -q2 - x25;
-      dx[6*EXO_LANES + l] = -2*theta2*x33 - x24;
-      dx[7*EXO_LANES + l] = hgo_uses_tauhat*x26 - x27 - x33*theta2*theta2;
+      const double x35 = -q2 - x25;
+      dx[6*EXO_LANES + l] = -2*theta2*x35 - x24;
+      dx[7*EXO_LANES + l] = hgo_uses_tauhat*x26 - x27 - x35*theta2*theta2;
       dx[8*EXO_LANES + l] = -alpha1*x21 - alpha1*x23;
       dx[9*EXO_LANES + l] = -alpha2*x26 - alpha2*x28;
    }
@@ -1100,22 +1070,17 @@ void exo2_lanes_hgo_do_lagrangian_x(double t, const double * restrict state, con
    for (int l = 0; l < EXO_LANES; ++l) {
       const double q1dot = state[1*EXO_LANES + l];
       dx[l] = q1dot;
-      const double plant_I1 = p[6*EXO_LANES + l];
-      const double plant_d1 = p[4*EXO_LANES + l], plant_d2 = p[5*EXO_LANES + l];
-      const double plant_l1 = p[2*EXO_LANES + l];
-      const double plant_m1 = p[0*EXO_LANES + l], plant_m2 = p[1*EXO_LANES + l];
       const double cos_q2 = trig[3*EXO_LANES + l];
+      const double plant_l1 = p[2*EXO_LANES + l];
+      const double plant_d2 = p[5*EXO_LANES + l];
+      const double plant_m2 = p[1*EXO_LANES + l];
       const double x0 = plant_d2*plant_m2;
       const double x1 = plant_l1*x0;
       const double x2 = cos_q2*x1;
       const double plant_I2 = p[7*EXO_LANES + l];
       const double x3 = plant_I2 + plant_m2*(plant_d2*plant_d2);
-      const double M1_1 = plant_I1 + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + 2*x2 + x3;
-      const double M_D1 = M1_1;
-      const double M_iD1 = 1.0/M_D1;
       const double M1_2 = -x2 - x3;
-      const double M_U2_1 = M1_2;
-      const double M_L2_1 = M_U2_1*M_iD1;
+      const double M2_2 = x3;
       const double friction_b1 = p[43*EXO_LANES + l];
       const double friction_fc1 = p[45*EXO_LANES + l];
       const double on = dist_on[l];
@@ -1127,7 +1092,7 @@ void exo2_lanes_hgo_do_lagrangian_x(double t, const double * restrict state, con
       const double k11 = p[32*EXO_LANES + l], k21 = p[34*EXO_LANES + l];
       const double q1 = state[0*EXO_LANES + l], q2 = state[2*EXO_LANES + l], q2dot = state[3*EXO_LANES + l];
       const double r11 = p[36*EXO_LANES + l], r21 = p[38*EXO_LANES + l];
-      const double x32 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
+      const double x31 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
       const double k12 = p[33*EXO_LANES + l], k22 = p[35*EXO_LANES + l];
       const double r12 = p[37*EXO_LANES + l], r22 = p[39*EXO_LANES + l];
       const double x33 = k12*(q1 - q1dot*r12) + k22*(q2 - q2dot*r22);
@@ -1136,11 +1101,13 @@ void exo2_lanes_hgo_do_lagrangian_x(double t, const double * restrict state, con
       const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
       const double x34 = plant_l2*sin_q1_m_q2;
       const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
-      const double x31 = cos_q1_m_q2*plant_l2;
-      const double x35 = tau_load1 + x32*(cos_q1*plant_l1 + x31) + x33*(x10 + x34);
+      const double x32 = cos_q1_m_q2*plant_l2;
+      const double x37 = tau_load1 + x31*(cos_q1*plant_l1 + x32) + x33*(x10 + x34);
       const double x8 = sin_q2*x1;
       const double c_1 = plant_d2*plant_l1*plant_m2*sin_q2*(q2dot*q2dot) - 2*q1dot*q2dot*x8;
+      const double plant_d1 = p[4*EXO_LANES + l];
       const double plant_g = p[8*EXO_LANES + l];
+      const double plant_m1 = p[0*EXO_LANES + l];
       const double x9 = plant_g*sin_q1_m_q2*x0;
       const double G_1 = plant_d1*plant_g*plant_m1*sin_q1 + plant_g*plant_m2*x10 + x9;
       const double tau_max1 = p[48*EXO_LANES + l];
@@ -1193,19 +1160,16 @@ void exo2_lanes_hgo_do_lagrangian_x(double t, const double * restrict state, con
       const double x24 = Gc_1 + Mc1_1*x18 + Mc1_2*x23 + cc_1;
       const double x25 = fmin(fmax(x24, -tau_max1), tau_max1);
       const double x26 = -x25;
-      const double M_y0_1 = -G_1 - c_1 - friction_b1*q1dot + on*x35 - x26 - ((friction_fc1 == 0) ? (
+      const double x38 = -G_1 - c_1 - friction_b1*q1dot + on*x37 - x26 - ((friction_fc1 == 0) ? (
          0
       )
       : (
          friction_fc1*tanh(q1dot*x30)
       ));
-      const double M2_2 = x3;
-      const double M_D2 = M2_2 - M_L2_1*M_U2_1;
-      const double M_iD2 = 1.0/M_D2;
       const double friction_b2 = p[44*EXO_LANES + l];
       const double friction_fc2 = p[46*EXO_LANES + l];
       const double tau_load2 = p[41*EXO_LANES + l];
-      const double x36 = tau_load2 - x31*x32 - x33*x34;
+      const double x35 = tau_load2 - x31*x32 - x33*x34;
       const double c_2 = x8*(q1dot*q1dot);
       const double G_2 = -x9;
       const double tau_max2 = p[49*EXO_LANES + l];
@@ -1215,44 +1179,41 @@ void exo2_lanes_hgo_do_lagrangian_x(double t, const double * restrict state, con
       const double x27 = Gc_2 + Mc1_2*x18 + Mc2_2*x23 + cc_2;
       const double x28 = fmin(fmax(x27, -tau_max2), tau_max2);
       const double x29 = -x28;
-      const double M_y0_2 = -G_2 - M_L2_1*M_y0_1 - c_2 - friction_b2*q2dot + on*x36 - x29 - ((friction_fc2 == 0) ? (
+      const double x36 = -G_2 - c_2 - friction_b2*q2dot + on*x35 - x29 - ((friction_fc2 == 0) ? (
          0
       )
       : (
          friction_fc2*tanh(q2dot*x30)
       ));
-      const double M_x0_2 = M_iD2*M_y0_2;
-      const double M_x0_1 = -M_L2_1*M_x0_2 + M_iD1*M_y0_1;
+      const double plant_I1 = p[6*EXO_LANES + l];
+      const double M1_1 = plant_I1 + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + 2*x2 + x3;
+      const double M_det = M1_1*M2_2 - (M1_2*M1_2);
+      const double M_idet = 1.0/M_det;
+      const double M_x0_1 = M_idet*(-M1_2*x36 + M2_2*x38);
       dx[EXO_LANES + l] = M_x0_1;
       dx[2*EXO_LANES + l] = q2dot;
+      const double M_x0_2 = M_idet*(M1_1*x36 - M1_2*x38);
       dx[3*EXO_LANES + l] = M_x0_2;
       const double theta1 = p[24*EXO_LANES + l];
-      const double x38 = -q1 - x15;
-      dx[4*EXO_LANES + l] = -2*theta1*x38 - x14;
+      const double x41 = -q1 - x15;
+      dx[4*EXO_LANES + l] = -2*theta1*x41 - x14;
       const double hgo_uses_tauhat = p[50*EXO_LANES + l];
-      const double Mc_D1 = Mc1_1;
-      const double Mc_iD1 = 1.0/Mc_D1;
-      const double Mc_U2_1 = Mc1_2;
-      const double Mc_L2_1 = Mc_U2_1*Mc_iD1;
       const double excess1 = x24 + x26;
-      const double x37 = -excess1;
-      const double Mc_y0_1 = x37;
-      const double Mc_D2 = Mc2_2 - Mc_L2_1*Mc_U2_1;
-      const double Mc_iD2 = 1.0/Mc_D2;
       const double excess2 = x27 + x29;
-      const double Mc_y0_2 = -Mc_L2_1*Mc_y0_1 - excess2;
-      const double Mc_x0_2 = Mc_iD2*Mc_y0_2;
-      const double Mc_x0_1 = -Mc_L2_1*Mc_x0_2 + Mc_iD1*Mc_y0_1;
-      dx[5*EXO_LANES + l] = Mc_x0_1 + hgo_uses_tauhat*x16 - x17 - x38*theta1*theta1;
+      const double Mc_det = Mc1_1*Mc2_2 - (Mc1_2*Mc1_2);
+      const double Mc_idet = 1.0/Mc_det;
+      const double x39 = Mc_idet*(Mc1_2*excess2 - Mc2_2*excess1);
+      const double Mc_x0_1 = x39;
+      dx[5*EXO_LANES + l] = Mc_x0_1 + hgo_uses_tauhat*x16 - x17 - x41*theta1*theta1;
       const double theta2 = p[25*EXO_LANES + l];
-      const double x39 = -q2 - x20;
-      dx[6*EXO_LANES + l] = -2*theta2*x39 - x19;
-      dx[7*EXO_LANES + l] = Mc_x0_2 + hgo_uses_tauhat*x21 - x22 - x39*theta2*theta2;
-      const double Mc_y1_1 = x37;
-      const double Mc_y1_2 = -Mc_L2_1*Mc_y1_1 - excess2;
-      const double Mc_x1_2 = Mc_iD2*Mc_y1_2;
-      const double Mc_x1_1 = -Mc_L2_1*Mc_x1_2 + Mc_iD1*Mc_y1_1;
+      const double x42 = -q2 - x20;
+      dx[6*EXO_LANES + l] = -2*theta2*x42 - x19;
+      const double x40 = Mc_idet*(-Mc1_1*excess2 + Mc1_2*excess1);
+      const double Mc_x0_2 = x40;
+      dx[7*EXO_LANES + l] = Mc_x0_2 + hgo_uses_tauhat*x21 - x22 - x42*theta2*theta2;
+      const double Mc_x1_1 = x39;
       dx[8*EXO_LANES + l] = -alpha1*x16 - alpha1*(Mc_x1_1 - x17);
+      const double Mc_x1_2 = x40;
       dx[9*EXO_LANES + l] = -alpha2*x21 - alpha2*(Mc_x1_2 - x22);
    }
 }
@@ -1268,22 +1229,17 @@ void exo2_lanes_hgo_do_paper(double t, const double * restrict state, const doub
    for (int l = 0; l < EXO_LANES; ++l) {
       const double q1dot = state[1*EXO_LANES + l];
       dx[l] = q1dot;
-      const double plant_I1 = p[6*EXO_LANES + l];
-      const double plant_d1 = p[4*EXO_LANES + l], plant_d2 = p[5*EXO_LANES + l];
-      const double plant_l1 = p[2*EXO_LANES + l];
-      const double plant_m1 = p[0*EXO_LANES + l], plant_m2 = p[1*EXO_LANES + l];
       const double cos_q2 = trig[3*EXO_LANES + l];
+      const double plant_l1 = p[2*EXO_LANES + l];
+      const double plant_d2 = p[5*EXO_LANES + l];
+      const double plant_m2 = p[1*EXO_LANES + l];
       const double x0 = plant_d2*plant_m2;
       const double x1 = plant_l1*x0;
       const double x2 = cos_q2*x1;
       const double plant_I2 = p[7*EXO_LANES + l];
       const double x3 = plant_I2 + plant_m2*(plant_d2*plant_d2);
-      const double M1_1 = plant_I1 + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + 2*x2 + x3;
-      const double M_D1 = M1_1;
-      const double M_iD1 = 1.0/M_D1;
       const double M1_2 = x2 + x3;
-      const double M_U2_1 = M1_2;
-      const double M_L2_1 = M_U2_1*M_iD1;
+      const double M2_2 = x3;
       const double cos_q1 = trig[1*EXO_LANES + l], sin_q1 = trig[0*EXO_LANES + l];
       const double on = dist_on[l];
       const double tau_load1 = p[40*EXO_LANES + l];
@@ -1291,7 +1247,7 @@ void exo2_lanes_hgo_do_paper(double t, const double * restrict state, const doub
       const double k11 = p[32*EXO_LANES + l], k21 = p[34*EXO_LANES + l];
       const double q1 = state[0*EXO_LANES + l], q2 = state[2*EXO_LANES + l], q2dot = state[3*EXO_LANES + l];
       const double r11 = p[36*EXO_LANES + l], r21 = p[38*EXO_LANES + l];
-      const double x15 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
+      const double x14 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
       const double k12 = p[33*EXO_LANES + l], k22 = p[35*EXO_LANES + l];
       const double r12 = p[37*EXO_LANES + l], r22 = p[39*EXO_LANES + l];
       const double x16 = k12*(q1 - q1dot*r12) + k22*(q2 - q2dot*r22);
@@ -1300,11 +1256,13 @@ void exo2_lanes_hgo_do_paper(double t, const double * restrict state, const doub
       const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
       const double x17 = plant_l2*sin_q1_m_q2;
       const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
-      const double x14 = cos_q1_m_q2*plant_l2;
-      const double x18 = on*(tau_load1 + x15*(cos_q1*plant_l1 + x14) + x16*(x10 + x17));
+      const double x15 = cos_q1_m_q2*plant_l2;
+      const double x31 = on*(tau_load1 + x14*(cos_q1*plant_l1 + x15) + x16*(x10 + x17));
       const double x8 = sin_q2*x1;
       const double c_1 = plant_d2*plant_l1*plant_m2*sin_q2*(q2dot*q2dot) - 2*q1dot*q2dot*x8;
+      const double plant_d1 = p[4*EXO_LANES + l];
       const double plant_g = p[8*EXO_LANES + l];
+      const double plant_m1 = p[0*EXO_LANES + l];
       const double x9 = plant_g*sin_q1_m_q2*x0;
       const double G_1 = plant_d1*plant_g*plant_m1*sin_q1 + plant_g*plant_m2*x10 + x9;
       const double kd1 = p[20*EXO_LANES + l];
@@ -1353,34 +1311,35 @@ void exo2_lanes_hgo_do_paper(double t, const double * restrict state, const doub
       const double sin_qhat1_m_qhat2 = -cos_qhat1*sin_qhat2 + cos_qhat2*sin_qhat1;
       const double x13 = ctrl_d2*ctrl_g*ctrl_m2*sin_qhat1_m_qhat2;
       const double Gc_1 = ctrl_d1*ctrl_m1*x12 + x12*x4 + x13;
-      const double x29 = Gc_1 + Mc1_1*x23 + Mc1_2*x28 + cc_1;
-      const double M_y0_1 = -G_1 - c_1 + x18 + x29;
-      const double M2_2 = x3;
-      const double M_D2 = M2_2 - M_L2_1*M_U2_1;
-      const double M_iD2 = 1.0/M_D2;
+      const double x32 = Gc_1 + Mc1_1*x23 + Mc1_2*x28 + cc_1;
+      const double x33 = -G_1 - c_1 + x31 + x32;
       const double tau_load2 = p[41*EXO_LANES + l];
-      const double x30 = on*(tau_load2 - x14*x15 - x16*x17);
+      const double x18 = on*(tau_load2 - x14*x15 - x16*x17);
       const double c_2 = x8*(q1dot*q1dot);
       const double G_2 = x9;
       const double Mc2_2 = x7;
       const double cc_2 = x11*(what1*what1);
       const double Gc_2 = x13;
-      const double x31 = Gc_2 + Mc1_2*x23 + Mc2_2*x28 + cc_2;
-      const double M_y0_2 = -G_2 - M_L2_1*M_y0_1 - c_2 + x30 + x31;
-      const double M_x0_2 = M_iD2*M_y0_2;
-      const double M_x0_1 = -M_L2_1*M_x0_2 + M_iD1*M_y0_1;
+      const double x29 = Gc_2 + Mc1_2*x23 + Mc2_2*x28 + cc_2;
+      const double x30 = -G_2 - c_2 + x18 + x29;
+      const double plant_I1 = p[6*EXO_LANES + l];
+      const double M1_1 = plant_I1 + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + 2*x2 + x3;
+      const double M_det = M1_1*M2_2 - (M1_2*M1_2);
+      const double M_idet = 1.0/M_det;
+      const double M_x0_1 = M_idet*(-M1_2*x30 + M2_2*x33);
       dx[EXO_LANES + l] = M_x0_1;
       dx[2*EXO_LANES + l] = q2dot;
+      const double M_x0_2 = M_idet*(M1_1*x30 - M1_2*x33);
       dx[3*EXO_LANES + l] = M_x0_2;
       const double theta1 = p[24*EXO_LANES + l];
-      const double x32 = -q1 - x20;
-      dx[4*EXO_LANES + l] = -2*theta1*x32 - x19;
+      const double x34 = -q1 - x20;
+      dx[4*EXO_LANES + l] = -2*theta1*x34 - x19;
       const double hgo_uses_tauhat = p[50*EXO_LANES + l];
-      dx[5*EXO_LANES + l] = hgo_uses_tauhat*x21 - x22 - x32*theta1*theta1;
+      dx[5*EXO_LANES + l] = hgo_uses_tauhat*x21 - x22 - x34*theta1*theta1;
       const double theta2 = p[25*EXO_LANES + l];
-      const double x33 = -q2 - x25;
-      dx[6*EXO_LANES + l] = -2*theta2*x33 - x24;
-      dx[7*EXO_LANES + l] = hgo_uses_tauhat*x26 - x27 - x33*theta2*theta2;
+      const double x35 = -q2 - x25;
+      dx[6*EXO_LANES + l] = -2*theta2*x35 - x24;
+      dx[7*EXO_LANES + l] = hgo_uses_tauhat*x26 - x27 - x35*theta2*theta2;
       dx[8*EXO_LANES + l] = -alpha1*x21 - alpha1*x23;
       dx[9*EXO_LANES + l] = -alpha2*x26 - alpha2*x28;
    }
@@ -1397,22 +1356,17 @@ void exo2_lanes_hgo_do_paper_x(double t, const double * restrict state, const do
    for (int l = 0; l < EXO_LANES; ++l) {
       const double q1dot = state[1*EXO_LANES + l];
       dx[l] = q1dot;
-      const double plant_I1 = p[6*EXO_LANES + l];
-      const double plant_d1 = p[4*EXO_LANES + l], plant_d2 = p[5*EXO_LANES + l];
-      const double plant_l1 = p[2*EXO_LANES + l];
-      const double plant_m1 = p[0*EXO_LANES + l], plant_m2 = p[1*EXO_LANES + l];
       const double cos_q2 = trig[3*EXO_LANES + l];
+      const double plant_l1 = p[2*EXO_LANES + l];
+      const double plant_d2 = p[5*EXO_LANES + l];
+      const double plant_m2 = p[1*EXO_LANES + l];
       const double x0 = plant_d2*plant_m2;
       const double x1 = plant_l1*x0;
       const double x2 = cos_q2*x1;
       const double plant_I2 = p[7*EXO_LANES + l];
       const double x3 = plant_I2 + plant_m2*(plant_d2*plant_d2);
-      const double M1_1 = plant_I1 + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + 2*x2 + x3;
-      const double M_D1 = M1_1;
-      const double M_iD1 = 1.0/M_D1;
       const double M1_2 = x2 + x3;
-      const double M_U2_1 = M1_2;
-      const double M_L2_1 = M_U2_1*M_iD1;
+      const double M2_2 = x3;
       const double friction_b1 = p[43*EXO_LANES + l];
       const double friction_fc1 = p[45*EXO_LANES + l];
       const double on = dist_on[l];
@@ -1424,7 +1378,7 @@ void exo2_lanes_hgo_do_paper_x(double t, const double * restrict state, const do
       const double k11 = p[32*EXO_LANES + l], k21 = p[34*EXO_LANES + l];
       const double q1 = state[0*EXO_LANES + l], q2 = state[2*EXO_LANES + l], q2dot = state[3*EXO_LANES + l];
       const double r11 = p[36*EXO_LANES + l], r21 = p[38*EXO_LANES + l];
-      const double x32 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
+      const double x31 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
       const double k12 = p[33*EXO_LANES + l], k22 = p[35*EXO_LANES + l];
       const double r12 = p[37*EXO_LANES + l], r22 = p[39*EXO_LANES + l];
       const double x33 = k12*(q1 - q1dot*r12) + k22*(q2 - q2dot*r22);
@@ -1433,11 +1387,13 @@ void exo2_lanes_hgo_do_paper_x(double t, const double * restrict state, const do
       const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
       const double x34 = plant_l2*sin_q1_m_q2;
       const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
-      const double x31 = cos_q1_m_q2*plant_l2;
-      const double x35 = tau_load1 + x32*(cos_q1*plant_l1 + x31) + x33*(x10 + x34);
+      const double x32 = cos_q1_m_q2*plant_l2;
+      const double x37 = tau_load1 + x31*(cos_q1*plant_l1 + x32) + x33*(x10 + x34);
       const double x8 = sin_q2*x1;
       const double c_1 = plant_d2*plant_l1*plant_m2*sin_q2*(q2dot*q2dot) - 2*q1dot*q2dot*x8;
+      const double plant_d1 = p[4*EXO_LANES + l];
       const double plant_g = p[8*EXO_LANES + l];
+      const double plant_m1 = p[0*EXO_LANES + l];
       const double x9 = plant_g*sin_q1_m_q2*x0;
       const double G_1 = plant_d1*plant_g*plant_m1*sin_q1 + plant_g*plant_m2*x10 + x9;
       const double tau_max1 = p[48*EXO_LANES + l];
@@ -1490,19 +1446,16 @@ void exo2_lanes_hgo_do_paper_x(double t, const double * restrict state, const do
       const double x24 = Gc_1 + Mc1_1*x18 + Mc1_2*x23 + cc_1;
       const double x25 = fmin(fmax(x24, -tau_max1), tau_max1);
       const double x26 = -x25;
-      const double M_y0_1 = -G_1 - c_1 - friction_b1*q1dot + on*x35 - x26 - ((friction_fc1 == 0) ? (
+      const double x38 = -G_1 - c_1 - friction_b1*q1dot + on*x37 - x26 - ((friction_fc1 == 0) ? (
          0
       )
       : (
          friction_fc1*tanh(q1dot*x30)
       ));
-      const double M2_2 = x3;
-      const double M_D2 = M2_2 - M_L2_1*M_U2_1;
-      const double M_iD2 = 1.0/M_D2;
       const double friction_b2 = p[44*EXO_LANES + l];
       const double friction_fc2 = p[46*EXO_LANES + l];
       const double tau_load2 = p[41*EXO_LANES + l];
-      const double x36 = tau_load2 - x31*x32 - x33*x34;
+      const double x35 = tau_load2 - x31*x32 - x33*x34;
       const double c_2 = x8*(q1dot*q1dot);
       const double G_2 = x9;
       const double tau_max2 = p[49*EXO_LANES + l];
@@ -1512,44 +1465,41 @@ void exo2_lanes_hgo_do_paper_x(double t, const double * restrict state, const do
       const double x27 = Gc_2 + Mc1_2*x18 + Mc2_2*x23 + cc_2;
       const double x28 = fmin(fmax(x27, -tau_max2), tau_max2);
       const double x29 = -x28;
-      const double M_y0_2 = -G_2 - M_L2_1*M_y0_1 - c_2 - friction_b2*q2dot + on*x36 - x29 - ((friction_fc2 == 0) ? (
+      const double x36 = -G_2 - c_2 - friction_b2*q2dot + on*x35 - x29 - ((friction_fc2 == 0) ? (
          0
       )
       : (
          friction_fc2*tanh(q2dot*x30)
       ));
-      const double M_x0_2 = M_iD2*M_y0_2;
-      const double M_x0_1 = -M_L2_1*M_x0_2 + M_iD1*M_y0_1;
+      const double plant_I1 = p[6*EXO_LANES + l];
+      const double M1_1 = plant_I1 + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + 2*x2 + x3;
+      const double M_det = M1_1*M2_2 - (M1_2*M1_2);
+      const double M_idet = 1.0/M_det;
+      const double M_x0_1 = M_idet*(-M1_2*x36 + M2_2*x38);
       dx[EXO_LANES + l] = M_x0_1;
       dx[2*EXO_LANES + l] = q2dot;
+      const double M_x0_2 = M_idet*(M1_1*x36 - M1_2*x38);
       dx[3*EXO_LANES + l] = M_x0_2;
       const double theta1 = p[24*EXO_LANES + l];
-      const double x38 = -q1 - x15;
-      dx[4*EXO_LANES + l] = -2*theta1*x38 - x14;
+      const double x41 = -q1 - x15;
+      dx[4*EXO_LANES + l] = -2*theta1*x41 - x14;
       const double hgo_uses_tauhat = p[50*EXO_LANES + l];
-      const double Mc_D1 = Mc1_1;
-      const double Mc_iD1 = 1.0/Mc_D1;
-      const double Mc_U2_1 = Mc1_2;
-      const double Mc_L2_1 = Mc_U2_1*Mc_iD1;
       const double excess1 = x24 + x26;
-      const double x37 = -excess1;
-      const double Mc_y0_1 = x37;
-      const double Mc_D2 = Mc2_2 - Mc_L2_1*Mc_U2_1;
-      const double Mc_iD2 = 1.0/Mc_D2;
       const double excess2 = x27 + x29;
-      const double Mc_y0_2 = -Mc_L2_1*Mc_y0_1 - excess2;
-      const double Mc_x0_2 = Mc_iD2*Mc_y0_2;
-      const double Mc_x0_1 = -Mc_L2_1*Mc_x0_2 + Mc_iD1*Mc_y0_1;
-      dx[5*EXO_LANES + l] = Mc_x0_1 + hgo_uses_tauhat*x16 - x17 - x38*theta1*theta1;
+      const double Mc_det = Mc1_1*Mc2_2 - (Mc1_2*Mc1_2);
+      const double Mc_idet = 1.0/Mc_det;
+      const double x39 = Mc_idet*(Mc1_2*excess2 - Mc2_2*excess1);
+      const double Mc_x0_1 = x39;
+      dx[5*EXO_LANES + l] = Mc_x0_1 + hgo_uses_tauhat*x16 - x17 - x41*theta1*theta1;
       const double theta2 = p[25*EXO_LANES + l];
-      const double x39 = -q2 - x20;
-      dx[6*EXO_LANES + l] = -2*theta2*x39 - x19;
-      dx[7*EXO_LANES + l] = Mc_x0_2 + hgo_uses_tauhat*x21 - x22 - x39*theta2*theta2;
-      const double Mc_y1_1 = x37;
-      const double Mc_y1_2 = -Mc_L2_1*Mc_y1_1 - excess2;
-      const double Mc_x1_2 = Mc_iD2*Mc_y1_2;
-      const double Mc_x1_1 = -Mc_L2_1*Mc_x1_2 + Mc_iD1*Mc_y1_1;
+      const double x42 = -q2 - x20;
+      dx[6*EXO_LANES + l] = -2*theta2*x42 - x19;
+      const double x40 = Mc_idet*(-Mc1_1*excess2 + Mc1_2*excess1);
+      const double Mc_x0_2 = x40;
+      dx[7*EXO_LANES + l] = Mc_x0_2 + hgo_uses_tauhat*x21 - x22 - x42*theta2*theta2;
+      const double Mc_x1_1 = x39;
       dx[8*EXO_LANES + l] = -alpha1*x16 - alpha1*(Mc_x1_1 - x17);
+      const double Mc_x1_2 = x40;
       dx[9*EXO_LANES + l] = -alpha2*x21 - alpha2*(Mc_x1_2 - x22);
    }
 }
@@ -1565,22 +1515,23 @@ void exo2_lanes_do_full_state_momentum_lagrangian(double t, const double * restr
    for (int l = 0; l < EXO_LANES; ++l) {
       const double q1dot = state[1*EXO_LANES + l];
       dx[l] = q1dot;
-      const double plant_I1 = p[6*EXO_LANES + l];
-      const double plant_d1 = p[4*EXO_LANES + l], plant_d2 = p[5*EXO_LANES + l];
-      const double plant_l1 = p[2*EXO_LANES + l];
-      const double plant_m1 = p[0*EXO_LANES + l], plant_m2 = p[1*EXO_LANES + l];
       const double cos_q2 = trig[3*EXO_LANES + l];
+      const double plant_l1 = p[2*EXO_LANES + l];
+      const double plant_d2 = p[5*EXO_LANES + l];
+      const double plant_m2 = p[1*EXO_LANES + l];
       const double x0 = plant_d2*plant_m2;
       const double x1 = plant_l1*x0;
       const double x2 = cos_q2*x1;
       const double plant_I2 = p[7*EXO_LANES + l];
       const double x3 = plant_I2 + plant_m2*(plant_d2*plant_d2);
-      const double M1_1 = plant_I1 + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + 2*x2 + x3;
-      const double M_D1 = M1_1;
-      const double M_iD1 = 1.0/M_D1;
       const double M1_2 = -x2 - x3;
-      const double M_U2_1 = M1_2;
-      const double M_L2_1 = M_U2_1*M_iD1;
+      const double M2_2 = x3;
+      const double plant_I1 = p[6*EXO_LANES + l];
+      const double plant_d1 = p[4*EXO_LANES + l];
+      const double plant_m1 = p[0*EXO_LANES + l];
+      const double M1_1 = plant_I1 + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + 2*x2 + x3;
+      const double M_det = M1_1*M2_2 - (M1_2*M1_2);
+      const double M_idet = 1.0/M_det;
       const double cos_q1 = trig[1*EXO_LANES + l], sin_q1 = trig[0*EXO_LANES + l];
       const double on = dist_on[l];
       const double tau_load1 = p[40*EXO_LANES + l];
@@ -1591,14 +1542,14 @@ void exo2_lanes_do_full_state_momentum_lagrangian(double t, const double * restr
       const double x19 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
       const double k12 = p[33*EXO_LANES + l], k22 = p[35*EXO_LANES + l];
       const double r12 = p[37*EXO_LANES + l], r22 = p[39*EXO_LANES + l];
-      const double x20 = k12*(q1 - q1dot*r12) + k22*(q2 - q2dot*r22);
+      const double x21 = k12*(q1 - q1dot*r12) + k22*(q2 - q2dot*r22);
       const double plant_l2 = p[3*EXO_LANES + l];
       const double sin_q2 = trig[2*EXO_LANES + l];
       const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-      const double x21 = plant_l2*sin_q1_m_q2;
+      const double x22 = plant_l2*sin_q1_m_q2;
       const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
-      const double x18 = cos_q1_m_q2*plant_l2;
-      const double x22 = on*(tau_load1 + x19*(cos_q1*plant_l1 + x18) + x20*(x13 + x21));
+      const double x20 = cos_q1_m_q2*plant_l2;
+      const double x29 = on*(tau_load1 + x19*(cos_q1*plant_l1 + x20) + x21*(x13 + x22));
       const double x8 = sin_q2*x1;
       const double x9 = 2*q1dot;
       const double x10 = q2dot*q2dot;
@@ -1618,11 +1569,11 @@ void exo2_lanes_do_full_state_momentum_lagrangian(double t, const double * restr
       const double kd1 = p[20*EXO_LANES + l];
       const double kp1 = p[18*EXO_LANES + l];
       const double q1d = ref[0*EXO_LANES + l], q1d_ddot = ref[4*EXO_LANES + l], q1d_dot = ref[2*EXO_LANES + l];
-      const double x23 = -kd1*(-q1d_dot + q1dot) - kp1*(q1 - q1d) + q1d_ddot;
+      const double x24 = -kd1*(-q1d_dot + q1dot) - kp1*(q1 - q1d) + q1d_ddot;
       const double kd2 = p[21*EXO_LANES + l];
       const double kp2 = p[19*EXO_LANES + l];
       const double q2d = ref[1*EXO_LANES + l], q2d_ddot = ref[5*EXO_LANES + l], q2d_dot = ref[3*EXO_LANES + l];
-      const double x24 = -kd2*(-q2d_dot + q2dot) - kp2*(q2 - q2d) + q2d_ddot;
+      const double x25 = -kd2*(-q2d_dot + q2dot) - kp2*(q2 - q2d) + q2d_ddot;
       const double ctrl_I1 = p[15*EXO_LANES + l];
       const double x5 = ctrl_d2*x4;
       const double x6 = cos_q2*x5;
@@ -1636,14 +1587,11 @@ void exo2_lanes_do_full_state_momentum_lagrangian(double t, const double * restr
       const double xi1 = state[4*EXO_LANES + l];
       const double x17 = alpha1*(Mc1_1*q1dot + Mc1_2*q2dot - xi1);
       const double r_do1 = x17;
-      const double x25 = Mc1_1*x23 + Mc1_2*x24 + cc_1 - r_do1;
-      const double x26 = Gc_1 + x25;
-      const double M_y0_1 = -G_1 - c_1 + x22 + x26;
-      const double M2_2 = x3;
-      const double M_D2 = M2_2 - M_L2_1*M_U2_1;
-      const double M_iD2 = 1.0/M_D2;
+      const double x30 = Mc1_1*x24 + Mc1_2*x25 + cc_1 - r_do1;
+      const double x31 = Gc_1 + x30;
+      const double x32 = -G_1 - c_1 + x29 + x31;
       const double tau_load2 = p[41*EXO_LANES + l];
-      const double x29 = on*(tau_load2 - x18*x19 - x20*x21);
+      const double x23 = on*(tau_load2 - x19*x20 - x21*x22);
       const double x11 = q1dot*q1dot;
       const double c_2 = x11*x8;
       const double G_2 = -x12;
@@ -1652,19 +1600,18 @@ void exo2_lanes_do_full_state_momentum_lagrangian(double t, const double * restr
       const double cc_2 = x11*x14;
       const double alpha2 = p[23*EXO_LANES + l];
       const double xi2 = state[5*EXO_LANES + l];
-      const double x27 = alpha2*(Mc1_2*q1dot + Mc2_2*q2dot - xi2);
-      const double r_do2 = x27;
-      const double x28 = -r_do2;
-      const double x30 = Mc1_2*x23 + Mc2_2*x24 + cc_2 + x28;
-      const double x31 = Gc_2 + x30;
-      const double M_y0_2 = -G_2 - M_L2_1*M_y0_1 - c_2 + x29 + x31;
-      const double M_x0_2 = M_iD2*M_y0_2;
-      const double M_x0_1 = -M_L2_1*M_x0_2 + M_iD1*M_y0_1;
+      const double x18 = alpha2*(Mc1_2*q1dot + Mc2_2*q2dot - xi2);
+      const double r_do2 = x18;
+      const double x26 = Mc1_2*x24 + Mc2_2*x25 + cc_2 - r_do2;
+      const double x27 = Gc_2 + x26;
+      const double x28 = -G_2 - c_2 + x23 + x27;
+      const double M_x0_1 = M_idet*(-M1_2*x28 + M2_2*x32);
       dx[EXO_LANES + l] = M_x0_1;
       dx[2*EXO_LANES + l] = q2dot;
+      const double M_x0_2 = M_idet*(M1_1*x28 - M1_2*x32);
       dx[3*EXO_LANES + l] = M_x0_2;
-      dx[4*EXO_LANES + l] = x17 + x25;
-      dx[5*EXO_LANES + l] = q1dot*(ctrl_d2*ctrl_l1*ctrl_m2*q2dot*sin_q2 - q1dot*x14) + x27 + x30;
+      dx[4*EXO_LANES + l] = x17 + x30;
+      dx[5*EXO_LANES + l] = q1dot*(ctrl_d2*ctrl_l1*ctrl_m2*q2dot*sin_q2 - q1dot*x14) + x18 + x26;
    }
 }
 
@@ -1679,44 +1626,45 @@ void exo2_lanes_do_full_state_momentum_lagrangian_x(double t, const double * res
    for (int l = 0; l < EXO_LANES; ++l) {
       const double q1dot = state[1*EXO_LANES + l];
       dx[l] = q1dot;
-      const double plant_I1 = p[6*EXO_LANES + l];
-      const double plant_d1 = p[4*EXO_LANES + l], plant_d2 = p[5*EXO_LANES + l];
-      const double plant_l1 = p[2*EXO_LANES + l];
-      const double plant_m1 = p[0*EXO_LANES + l], plant_m2 = p[1*EXO_LANES + l];
       const double cos_q2 = trig[3*EXO_LANES + l];
+      const double plant_l1 = p[2*EXO_LANES + l];
+      const double plant_d2 = p[5*EXO_LANES + l];
+      const double plant_m2 = p[1*EXO_LANES + l];
       const double x0 = plant_d2*plant_m2;
       const double x1 = plant_l1*x0;
       const double x2 = cos_q2*x1;
       const double plant_I2 = p[7*EXO_LANES + l];
       const double x3 = plant_I2 + plant_m2*(plant_d2*plant_d2);
-      const double M1_1 = plant_I1 + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + 2*x2 + x3;
-      const double M_D1 = M1_1;
-      const double M_iD1 = 1.0/M_D1;
       const double M1_2 = -x2 - x3;
-      const double M_U2_1 = M1_2;
-      const double M_L2_1 = M_U2_1*M_iD1;
+      const double M2_2 = x3;
+      const double plant_I1 = p[6*EXO_LANES + l];
+      const double plant_d1 = p[4*EXO_LANES + l];
+      const double plant_m1 = p[0*EXO_LANES + l];
+      const double M1_1 = plant_I1 + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + 2*x2 + x3;
+      const double M_det = M1_1*M2_2 - (M1_2*M1_2);
+      const double M_idet = 1.0/M_det;
       const double friction_b1 = p[43*EXO_LANES + l];
       const double friction_fc1 = p[45*EXO_LANES + l];
       const double on = dist_on[l];
       const double friction_eps = p[47*EXO_LANES + l];
-      const double x24 = 1.0/friction_eps;
+      const double x29 = 1.0/friction_eps;
       const double cos_q1 = trig[1*EXO_LANES + l], sin_q1 = trig[0*EXO_LANES + l];
       const double tau_load1 = p[40*EXO_LANES + l];
       const double x13 = plant_l1*sin_q1;
       const double k11 = p[32*EXO_LANES + l], k21 = p[34*EXO_LANES + l];
       const double q1 = state[0*EXO_LANES + l], q2 = state[2*EXO_LANES + l], q2dot = state[3*EXO_LANES + l];
       const double r11 = p[36*EXO_LANES + l], r21 = p[38*EXO_LANES + l];
-      const double x26 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
+      const double x30 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
       const double k12 = p[33*EXO_LANES + l], k22 = p[35*EXO_LANES + l];
       const double r12 = p[37*EXO_LANES + l], r22 = p[39*EXO_LANES + l];
-      const double x27 = k12*(q1 - q1dot*r12) + k22*(q2 - q2dot*r22);
+      const double x32 = k12*(q1 - q1dot*r12) + k22*(q2 - q2dot*r22);
       const double plant_l2 = p[3*EXO_LANES + l];
       const double sin_q2 = trig[2*EXO_LANES + l];
       const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-      const double x28 = plant_l2*sin_q1_m_q2;
+      const double x33 = plant_l2*sin_q1_m_q2;
       const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
-      const double x25 = cos_q1_m_q2*plant_l2;
-      const double x29 = tau_load1 + x26*(cos_q1*plant_l1 + x25) + x27*(x13 + x28);
+      const double x31 = cos_q1_m_q2*plant_l2;
+      const double x36 = tau_load1 + x30*(cos_q1*plant_l1 + x31) + x32*(x13 + x33);
       const double x8 = sin_q2*x1;
       const double x9 = 2*q1dot;
       const double x10 = q2dot*q2dot;
@@ -1759,19 +1707,16 @@ void exo2_lanes_do_full_state_momentum_lagrangian_x(double t, const double * res
       const double x21 = Gc_1 + x20;
       const double x22 = fmin(fmax(x21, -tau_max1), tau_max1);
       const double x23 = -x22;
-      const double M_y0_1 = -G_1 - c_1 - friction_b1*q1dot + on*x29 - x23 - ((friction_fc1 == 0) ? (
+      const double x37 = -G_1 - c_1 - friction_b1*q1dot + on*x36 - x23 - ((friction_fc1 == 0) ? (
          0
       )
       : (
-         friction_fc1*tanh(q1dot*x24)
+         friction_fc1*tanh(q1dot*x29)
       ));
-      const double M2_2 = x3;
-      const double M_D2 = M2_2 - M_L2_1*M_U2_1;
-      const double M_iD2 = 1.0/M_D2;
       const double friction_b2 = p[44*EXO_LANES + l];
       const double friction_fc2 = p[46*EXO_LANES + l];
       const double tau_load2 = p[41*EXO_LANES + l];
-      const double x36 = tau_load2 - x25*x26 - x27*x28;
+      const double x34 = tau_load2 - x30*x31 - x32*x33;
       const double x11 = q1dot*q1dot;
       const double c_2 = x11*x8;
       const double G_2 = -x12;
@@ -1781,28 +1726,27 @@ void exo2_lanes_do_full_state_momentum_lagrangian_x(double t, const double * res
       const double cc_2 = x11*x14;
       const double alpha2 = p[23*EXO_LANES + l];
       const double xi2 = state[5*EXO_LANES + l];
-      const double x30 = alpha2*(Mc1_2*q1dot + Mc2_2*q2dot - xi2);
-      const double r_do2 = x30;
-      const double x31 = -r_do2;
-      const double x32 = Mc1_2*x18 + Mc2_2*x19 + cc_2 + x31;
-      const double x33 = Gc_2 + x32;
-      const double x34 = fmin(fmax(x33, -tau_max2), tau_max2);
-      const double x35 = -x34;
-      const double M_y0_2 = -G_2 - M_L2_1*M_y0_1 - c_2 - friction_b2*q2dot + on*x36 - x35 - ((friction_fc2 == 0) ? (
+      const double x24 = alpha2*(Mc1_2*q1dot + Mc2_2*q2dot - xi2);
+      const double r_do2 = x24;
+      const double x25 = Mc1_2*x18 + Mc2_2*x19 + cc_2 - r_do2;
+      const double x26 = Gc_2 + x25;
+      const double x27 = fmin(fmax(x26, -tau_max2), tau_max2);
+      const double x28 = -x27;
+      const double x35 = -G_2 - c_2 - friction_b2*q2dot + on*x34 - x28 - ((friction_fc2 == 0) ? (
          0
       )
       : (
-         friction_fc2*tanh(q2dot*x24)
+         friction_fc2*tanh(q2dot*x29)
       ));
-      const double M_x0_2 = M_iD2*M_y0_2;
-      const double M_x0_1 = -M_L2_1*M_x0_2 + M_iD1*M_y0_1;
+      const double M_x0_1 = M_idet*(-M1_2*x35 + M2_2*x37);
       dx[EXO_LANES + l] = M_x0_1;
       dx[2*EXO_LANES + l] = q2dot;
+      const double M_x0_2 = M_idet*(M1_1*x35 - M1_2*x37);
       dx[3*EXO_LANES + l] = M_x0_2;
       const double excess1 = x21 + x23;
       dx[4*EXO_LANES + l] = -excess1 + x17 + x20;
-      const double excess2 = x33 + x35;
-      dx[5*EXO_LANES + l] = -excess2 + q1dot*(ctrl_d2*ctrl_l1*ctrl_m2*q2dot*sin_q2 - q1dot*x14) + x30 + x32;
+      const double excess2 = x26 + x28;
+      dx[5*EXO_LANES + l] = -excess2 + q1dot*(ctrl_d2*ctrl_l1*ctrl_m2*q2dot*sin_q2 - q1dot*x14) + x24 + x25;
    }
 }
 
@@ -1817,22 +1761,23 @@ void exo2_lanes_do_full_state_momentum_paper(double t, const double * restrict s
    for (int l = 0; l < EXO_LANES; ++l) {
       const double q1dot = state[1*EXO_LANES + l];
       dx[l] = q1dot;
-      const double plant_I1 = p[6*EXO_LANES + l];
-      const double plant_d1 = p[4*EXO_LANES + l], plant_d2 = p[5*EXO_LANES + l];
-      const double plant_l1 = p[2*EXO_LANES + l];
-      const double plant_m1 = p[0*EXO_LANES + l], plant_m2 = p[1*EXO_LANES + l];
       const double cos_q2 = trig[3*EXO_LANES + l];
+      const double plant_l1 = p[2*EXO_LANES + l];
+      const double plant_d2 = p[5*EXO_LANES + l];
+      const double plant_m2 = p[1*EXO_LANES + l];
       const double x0 = plant_d2*plant_m2;
       const double x1 = plant_l1*x0;
       const double x2 = cos_q2*x1;
       const double plant_I2 = p[7*EXO_LANES + l];
       const double x3 = plant_I2 + plant_m2*(plant_d2*plant_d2);
-      const double M1_1 = plant_I1 + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + 2*x2 + x3;
-      const double M_D1 = M1_1;
-      const double M_iD1 = 1.0/M_D1;
       const double M1_2 = x2 + x3;
-      const double M_U2_1 = M1_2;
-      const double M_L2_1 = M_U2_1*M_iD1;
+      const double M2_2 = x3;
+      const double plant_I1 = p[6*EXO_LANES + l];
+      const double plant_d1 = p[4*EXO_LANES + l];
+      const double plant_m1 = p[0*EXO_LANES + l];
+      const double M1_1 = plant_I1 + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + 2*x2 + x3;
+      const double M_det = M1_1*M2_2 - (M1_2*M1_2);
+      const double M_idet = 1.0/M_det;
       const double cos_q1 = trig[1*EXO_LANES + l], sin_q1 = trig[0*EXO_LANES + l];
       const double on = dist_on[l];
       const double tau_load1 = p[40*EXO_LANES + l];
@@ -1843,14 +1788,14 @@ void exo2_lanes_do_full_state_momentum_paper(double t, const double * restrict s
       const double x19 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
       const double k12 = p[33*EXO_LANES + l], k22 = p[35*EXO_LANES + l];
       const double r12 = p[37*EXO_LANES + l], r22 = p[39*EXO_LANES + l];
-      const double x20 = k12*(q1 - q1dot*r12) + k22*(q2 - q2dot*r22);
+      const double x21 = k12*(q1 - q1dot*r12) + k22*(q2 - q2dot*r22);
       const double plant_l2 = p[3*EXO_LANES + l];
       const double sin_q2 = trig[2*EXO_LANES + l];
       const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-      const double x21 = plant_l2*sin_q1_m_q2;
+      const double x22 = plant_l2*sin_q1_m_q2;
       const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
-      const double x18 = cos_q1_m_q2*plant_l2;
-      const double x22 = on*(tau_load1 + x19*(cos_q1*plant_l1 + x18) + x20*(x13 + x21));
+      const double x20 = cos_q1_m_q2*plant_l2;
+      const double x29 = on*(tau_load1 + x19*(cos_q1*plant_l1 + x20) + x21*(x13 + x22));
       const double x8 = sin_q2*x1;
       const double x9 = 2*q1dot;
       const double x10 = q2dot*q2dot;
@@ -1870,11 +1815,11 @@ void exo2_lanes_do_full_state_momentum_paper(double t, const double * restrict s
       const double kd1 = p[20*EXO_LANES + l];
       const double kp1 = p[18*EXO_LANES + l];
       const double q1d = ref[0*EXO_LANES + l], q1d_ddot = ref[4*EXO_LANES + l], q1d_dot = ref[2*EXO_LANES + l];
-      const double x23 = -kd1*(-q1d_dot + q1dot) - kp1*(q1 - q1d) + q1d_ddot;
+      const double x24 = -kd1*(-q1d_dot + q1dot) - kp1*(q1 - q1d) + q1d_ddot;
       const double kd2 = p[21*EXO_LANES + l];
       const double kp2 = p[19*EXO_LANES + l];
       const double q2d = ref[1*EXO_LANES + l], q2d_ddot = ref[5*EXO_LANES + l], q2d_dot = ref[3*EXO_LANES + l];
-      const double x24 = -kd2*(-q2d_dot + q2dot) - kp2*(q2 - q2d) + q2d_ddot;
+      const double x25 = -kd2*(-q2d_dot + q2dot) - kp2*(q2 - q2d) + q2d_ddot;
       const double ctrl_I1 = p[15*EXO_LANES + l];
       const double x5 = ctrl_d2*x4;
       const double x6 = cos_q2*x5;
@@ -1888,14 +1833,11 @@ void exo2_lanes_do_full_state_momentum_paper(double t, const double * restrict s
       const double xi1 = state[4*EXO_LANES + l];
       const double x17 = alpha1*(Mc1_1*q1dot + Mc1_2*q2dot - xi1);
       const double r_do1 = x17;
-      const double x25 = Mc1_1*x23 + Mc1_2*x24 + cc_1 - r_do1;
-      const double x26 = Gc_1 + x25;
-      const double M_y0_1 = -G_1 - c_1 + x22 + x26;
-      const double M2_2 = x3;
-      const double M_D2 = M2_2 - M_L2_1*M_U2_1;
-      const double M_iD2 = 1.0/M_D2;
+      const double x30 = Mc1_1*x24 + Mc1_2*x25 + cc_1 - r_do1;
+      const double x31 = Gc_1 + x30;
+      const double x32 = -G_1 - c_1 + x29 + x31;
       const double tau_load2 = p[41*EXO_LANES + l];
-      const double x29 = on*(tau_load2 - x18*x19 - x20*x21);
+      const double x23 = on*(tau_load2 - x19*x20 - x21*x22);
       const double x11 = q1dot*q1dot;
       const double c_2 = x11*x8;
       const double G_2 = x12;
@@ -1904,19 +1846,18 @@ void exo2_lanes_do_full_state_momentum_paper(double t, const double * restrict s
       const double cc_2 = x11*x14;
       const double alpha2 = p[23*EXO_LANES + l];
       const double xi2 = state[5*EXO_LANES + l];
-      const double x27 = alpha2*(Mc1_2*q1dot + Mc2_2*q2dot - xi2);
-      const double r_do2 = x27;
-      const double x28 = -r_do2;
-      const double x30 = Mc1_2*x23 + Mc2_2*x24 + cc_2 + x28;
-      const double x31 = Gc_2 + x30;
-      const double M_y0_2 = -G_2 - M_L2_1*M_y0_1 - c_2 + x29 + x31;
-      const double M_x0_2 = M_iD2*M_y0_2;
-      const double M_x0_1 = -M_L2_1*M_x0_2 + M_iD1*M_y0_1;
+      const double x18 = alpha2*(Mc1_2*q1dot + Mc2_2*q2dot - xi2);
+      const double r_do2 = x18;
+      const double x26 = Mc1_2*x24 + Mc2_2*x25 + cc_2 - r_do2;
+      const double x27 = Gc_2 + x26;
+      const double x28 = -G_2 - c_2 + x23 + x27;
+      const double M_x0_1 = M_idet*(-M1_2*x28 + M2_2*x32);
       dx[EXO_LANES + l] = M_x0_1;
       dx[2*EXO_LANES + l] = q2dot;
+      const double M_x0_2 = M_idet*(M1_1*x28 - M1_2*x32);
       dx[3*EXO_LANES + l] = M_x0_2;
-      dx[4*EXO_LANES + l] = x17 + x25;
-      dx[5*EXO_LANES + l] = q1dot*(ctrl_d2*ctrl_l1*ctrl_m2*q2dot*sin_q2 - q1dot*x14) + x27 + x30;
+      dx[4*EXO_LANES + l] = x17 + x30;
+      dx[5*EXO_LANES + l] = q1dot*(ctrl_d2*ctrl_l1*ctrl_m2*q2dot*sin_q2 - q1dot*x14) + x18 + x26;
    }
 }
 
@@ -1931,44 +1872,45 @@ void exo2_lanes_do_full_state_momentum_paper_x(double t, const double * restrict
    for (int l = 0; l < EXO_LANES; ++l) {
       const double q1dot = state[1*EXO_LANES + l];
       dx[l] = q1dot;
-      const double plant_I1 = p[6*EXO_LANES + l];
-      const double plant_d1 = p[4*EXO_LANES + l], plant_d2 = p[5*EXO_LANES + l];
-      const double plant_l1 = p[2*EXO_LANES + l];
-      const double plant_m1 = p[0*EXO_LANES + l], plant_m2 = p[1*EXO_LANES + l];
       const double cos_q2 = trig[3*EXO_LANES + l];
+      const double plant_l1 = p[2*EXO_LANES + l];
+      const double plant_d2 = p[5*EXO_LANES + l];
+      const double plant_m2 = p[1*EXO_LANES + l];
       const double x0 = plant_d2*plant_m2;
       const double x1 = plant_l1*x0;
       const double x2 = cos_q2*x1;
       const double plant_I2 = p[7*EXO_LANES + l];
       const double x3 = plant_I2 + plant_m2*(plant_d2*plant_d2);
-      const double M1_1 = plant_I1 + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + 2*x2 + x3;
-      const double M_D1 = M1_1;
-      const double M_iD1 = 1.0/M_D1;
       const double M1_2 = x2 + x3;
-      const double M_U2_1 = M1_2;
-      const double M_L2_1 = M_U2_1*M_iD1;
+      const double M2_2 = x3;
+      const double plant_I1 = p[6*EXO_LANES + l];
+      const double plant_d1 = p[4*EXO_LANES + l];
+      const double plant_m1 = p[0*EXO_LANES + l];
+      const double M1_1 = plant_I1 + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + 2*x2 + x3;
+      const double M_det = M1_1*M2_2 - (M1_2*M1_2);
+      const double M_idet = 1.0/M_det;
       const double friction_b1 = p[43*EXO_LANES + l];
       const double friction_fc1 = p[45*EXO_LANES + l];
       const double on = dist_on[l];
       const double friction_eps = p[47*EXO_LANES + l];
-      const double x24 = 1.0/friction_eps;
+      const double x29 = 1.0/friction_eps;
       const double cos_q1 = trig[1*EXO_LANES + l], sin_q1 = trig[0*EXO_LANES + l];
       const double tau_load1 = p[40*EXO_LANES + l];
       const double x13 = plant_l1*sin_q1;
       const double k11 = p[32*EXO_LANES + l], k21 = p[34*EXO_LANES + l];
       const double q1 = state[0*EXO_LANES + l], q2 = state[2*EXO_LANES + l], q2dot = state[3*EXO_LANES + l];
       const double r11 = p[36*EXO_LANES + l], r21 = p[38*EXO_LANES + l];
-      const double x26 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
+      const double x30 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
       const double k12 = p[33*EXO_LANES + l], k22 = p[35*EXO_LANES + l];
       const double r12 = p[37*EXO_LANES + l], r22 = p[39*EXO_LANES + l];
-      const double x27 = k12*(q1 - q1dot*r12) + k22*(q2 - q2dot*r22);
+      const double x32 = k12*(q1 - q1dot*r12) + k22*(q2 - q2dot*r22);
       const double plant_l2 = p[3*EXO_LANES + l];
       const double sin_q2 = trig[2*EXO_LANES + l];
       const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-      const double x28 = plant_l2*sin_q1_m_q2;
+      const double x33 = plant_l2*sin_q1_m_q2;
       const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
-      const double x25 = cos_q1_m_q2*plant_l2;
-      const double x29 = tau_load1 + x26*(cos_q1*plant_l1 + x25) + x27*(x13 + x28);
+      const double x31 = cos_q1_m_q2*plant_l2;
+      const double x36 = tau_load1 + x30*(cos_q1*plant_l1 + x31) + x32*(x13 + x33);
       const double x8 = sin_q2*x1;
       const double x9 = 2*q1dot;
       const double x10 = q2dot*q2dot;
@@ -2011,19 +1953,16 @@ void exo2_lanes_do_full_state_momentum_paper_x(double t, const double * restrict
       const double x21 = Gc_1 + x20;
       const double x22 = fmin(fmax(x21, -tau_max1), tau_max1);
       const double x23 = -x22;
-      const double M_y0_1 = -G_1 - c_1 - friction_b1*q1dot + on*x29 - x23 - ((friction_fc1 == 0) ? (
+      const double x37 = -G_1 - c_1 - friction_b1*q1dot + on*x36 - x23 - ((friction_fc1 == 0) ? (
          0
       )
       : (
-         friction_fc1*tanh(q1dot*x24)
+         friction_fc1*tanh(q1dot*x29)
       ));
-      const double M2_2 = x3;
-      const double M_D2 = M2_2 - M_L2_1*M_U2_1;
-      const double M_iD2 = 1.0/M_D2;
       const double friction_b2 = p[44*EXO_LANES + l];
       const double friction_fc2 = p[46*EXO_LANES + l];
       const double tau_load2 = p[41*EXO_LANES + l];
-      const double x36 = tau_load2 - x25*x26 - x27*x28;
+      const double x34 = tau_load2 - x30*x31 - x32*x33;
       const double x11 = q1dot*q1dot;
       const double c_2 = x11*x8;
       const double G_2 = x12;
@@ -2033,28 +1972,27 @@ void exo2_lanes_do_full_state_momentum_paper_x(double t, const double * restrict
       const double cc_2 = x11*x14;
       const double alpha2 = p[23*EXO_LANES + l];
       const double xi2 = state[5*EXO_LANES + l];
-      const double x30 = alpha2*(Mc1_2*q1dot + Mc2_2*q2dot - xi2);
-      const double r_do2 = x30;
-      const double x31 = -r_do2;
-      const double x32 = Mc1_2*x18 + Mc2_2*x19 + cc_2 + x31;
-      const double x33 = Gc_2 + x32;
-      const double x34 = fmin(fmax(x33, -tau_max2), tau_max2);
-      const double x35 = -x34;
-      const double M_y0_2 = -G_2 - M_L2_1*M_y0_1 - c_2 - friction_b2*q2dot + on*x36 - x35 - ((friction_fc2 == 0) ? (
+      const double x24 = alpha2*(Mc1_2*q1dot + Mc2_2*q2dot - xi2);
+      const double r_do2 = x24;
+      const double x25 = Mc1_2*x18 + Mc2_2*x19 + cc_2 - r_do2;
+      const double x26 = Gc_2 + x25;
+      const double x27 = fmin(fmax(x26, -tau_max2), tau_max2);
+      const double x28 = -x27;
+      const double x35 = -G_2 - c_2 - friction_b2*q2dot + on*x34 - x28 - ((friction_fc2 == 0) ? (
          0
       )
       : (
-         friction_fc2*tanh(q2dot*x24)
+         friction_fc2*tanh(q2dot*x29)
       ));
-      const double M_x0_2 = M_iD2*M_y0_2;
-      const double M_x0_1 = -M_L2_1*M_x0_2 + M_iD1*M_y0_1;
+      const double M_x0_1 = M_idet*(-M1_2*x35 + M2_2*x37);
       dx[EXO_LANES + l] = M_x0_1;
       dx[2*EXO_LANES + l] = q2dot;
+      const double M_x0_2 = M_idet*(M1_1*x35 - M1_2*x37);
       dx[3*EXO_LANES + l] = M_x0_2;
       const double excess1 = x21 + x23;
       dx[4*EXO_LANES + l] = -excess1 + x17 + x20;
-      const double excess2 = x33 + x35;
-      dx[5*EXO_LANES + l] = -excess2 + q1dot*(ctrl_d2*ctrl_l1*ctrl_m2*q2dot*sin_q2 - q1dot*x14) + x30 + x32;
+      const double excess2 = x26 + x28;
+      dx[5*EXO_LANES + l] = -excess2 + q1dot*(ctrl_d2*ctrl_l1*ctrl_m2*q2dot*sin_q2 - q1dot*x14) + x24 + x25;
    }
 }
 
@@ -2069,22 +2007,23 @@ void exo2_lanes_hgo_do_momentum_lagrangian(double t, const double * restrict sta
    for (int l = 0; l < EXO_LANES; ++l) {
       const double q1dot = state[1*EXO_LANES + l];
       dx[l] = q1dot;
-      const double plant_I1 = p[6*EXO_LANES + l];
-      const double plant_d1 = p[4*EXO_LANES + l], plant_d2 = p[5*EXO_LANES + l];
-      const double plant_l1 = p[2*EXO_LANES + l];
-      const double plant_m1 = p[0*EXO_LANES + l], plant_m2 = p[1*EXO_LANES + l];
       const double cos_q2 = trig[3*EXO_LANES + l];
+      const double plant_l1 = p[2*EXO_LANES + l];
+      const double plant_d2 = p[5*EXO_LANES + l];
+      const double plant_m2 = p[1*EXO_LANES + l];
       const double x0 = plant_d2*plant_m2;
       const double x1 = plant_l1*x0;
       const double x2 = cos_q2*x1;
       const double plant_I2 = p[7*EXO_LANES + l];
       const double x3 = plant_I2 + plant_m2*(plant_d2*plant_d2);
-      const double M1_1 = plant_I1 + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + 2*x2 + x3;
-      const double M_D1 = M1_1;
-      const double M_iD1 = 1.0/M_D1;
       const double M1_2 = -x2 - x3;
-      const double M_U2_1 = M1_2;
-      const double M_L2_1 = M_U2_1*M_iD1;
+      const double M2_2 = x3;
+      const double plant_I1 = p[6*EXO_LANES + l];
+      const double plant_d1 = p[4*EXO_LANES + l];
+      const double plant_m1 = p[0*EXO_LANES + l];
+      const double M1_1 = plant_I1 + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + 2*x2 + x3;
+      const double M_det = M1_1*M2_2 - (M1_2*M1_2);
+      const double M_idet = 1.0/M_det;
       const double cos_q1 = trig[1*EXO_LANES + l], sin_q1 = trig[0*EXO_LANES + l];
       const double on = dist_on[l];
       const double tau_load1 = p[40*EXO_LANES + l];
@@ -2092,17 +2031,17 @@ void exo2_lanes_hgo_do_momentum_lagrangian(double t, const double * restrict sta
       const double k11 = p[32*EXO_LANES + l], k21 = p[34*EXO_LANES + l];
       const double q1 = state[0*EXO_LANES + l], q2 = state[2*EXO_LANES + l], q2dot = state[3*EXO_LANES + l];
       const double r11 = p[36*EXO_LANES + l], r21 = p[38*EXO_LANES + l];
-      const double x16 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
+      const double x18 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
       const double k12 = p[33*EXO_LANES + l], k22 = p[35*EXO_LANES + l];
       const double r12 = p[37*EXO_LANES + l], r22 = p[39*EXO_LANES + l];
-      const double x17 = k12*(q1 - q1dot*r12) + k22*(q2 - q2dot*r22);
+      const double x20 = k12*(q1 - q1dot*r12) + k22*(q2 - q2dot*r22);
       const double plant_l2 = p[3*EXO_LANES + l];
       const double sin_q2 = trig[2*EXO_LANES + l];
       const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-      const double x18 = plant_l2*sin_q1_m_q2;
+      const double x21 = plant_l2*sin_q1_m_q2;
       const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
-      const double x15 = cos_q1_m_q2*plant_l2;
-      const double x19 = on*(tau_load1 + x16*(cos_q1*plant_l1 + x15) + x17*(x10 + x18));
+      const double x19 = cos_q1_m_q2*plant_l2;
+      const double x36 = on*(tau_load1 + x18*(cos_q1*plant_l1 + x19) + x20*(x10 + x21));
       const double x8 = sin_q2*x1;
       const double c_1 = plant_d2*plant_l1*plant_m2*sin_q2*(q2dot*q2dot) - 2*q1dot*q2dot*x8;
       const double plant_g = p[8*EXO_LANES + l];
@@ -2124,25 +2063,25 @@ void exo2_lanes_hgo_do_momentum_lagrangian(double t, const double * restrict sta
       const double q1d_ddot = ref[4*EXO_LANES + l], q1d_dot = ref[2*EXO_LANES + l];
       const double kd1 = p[20*EXO_LANES + l];
       const double what1 = state[5*EXO_LANES + l];
-      const double x21 = -what1;
-      const double x22 = kd1*(-q1d_dot - x21);
+      const double x23 = -what1;
+      const double x24 = kd1*(-q1d_dot - x23);
       const double kp1 = p[18*EXO_LANES + l];
       const double q1d = ref[0*EXO_LANES + l];
       const double qhat1 = state[4*EXO_LANES + l];
-      const double x23 = -qhat1;
-      const double x24 = kp1*(-q1d - x23);
-      const double x25 = q1d_ddot - x22 - x24;
+      const double x25 = -qhat1;
+      const double x26 = kp1*(-q1d - x25);
+      const double x27 = q1d_ddot - x24 - x26;
       const double q2d_ddot = ref[5*EXO_LANES + l], q2d_dot = ref[3*EXO_LANES + l];
       const double kd2 = p[21*EXO_LANES + l];
       const double what2 = state[7*EXO_LANES + l];
-      const double x26 = -what2;
-      const double x27 = kd2*(-q2d_dot - x26);
+      const double x28 = -what2;
+      const double x29 = kd2*(-q2d_dot - x28);
       const double kp2 = p[19*EXO_LANES + l];
       const double q2d = ref[1*EXO_LANES + l];
       const double qhat2 = state[6*EXO_LANES + l];
-      const double x28 = -qhat2;
-      const double x29 = kp2*(-q2d - x28);
-      const double x30 = q2d_ddot - x27 - x29;
+      const double x30 = -qhat2;
+      const double x31 = kp2*(-q2d - x30);
+      const double x32 = q2d_ddot - x29 - x31;
       const double ctrl_I1 = p[15*EXO_LANES + l];
       const double x5 = ctrl_d2*x4;
       const double x6 = cos_qhat2*x5;
@@ -2156,15 +2095,11 @@ void exo2_lanes_hgo_do_momentum_lagrangian(double t, const double * restrict sta
       const double xi1 = state[8*EXO_LANES + l];
       const double x14 = alpha1*(Mc1_1*what1 + Mc1_2*what2 - xi1);
       const double r_do1 = x14;
-      const double x20 = -r_do1;
-      const double x31 = Mc1_1*x25 + Mc1_2*x30 + cc_1 + x20;
-      const double x32 = Gc_1 + x31;
-      const double M_y0_1 = -G_1 - c_1 + x19 + x32;
-      const double M2_2 = x3;
-      const double M_D2 = M2_2 - M_L2_1*M_U2_1;
-      const double M_iD2 = 1.0/M_D2;
+      const double x37 = Mc1_1*x27 + Mc1_2*x32 + cc_1 - r_do1;
+      const double x38 = Gc_1 + x37;
+      const double x39 = -G_1 - c_1 + x36 + x38;
       const double tau_load2 = p[41*EXO_LANES + l];
-      const double x35 = on*(tau_load2 - x15*x16 - x17*x18);
+      const double x22 = on*(tau_load2 - x18*x19 - x20*x21);
       const double c_2 = x8*(q1dot*q1dot);
       const double G_2 = -x9;
       const double Gc_2 = -x13;
@@ -2172,41 +2107,35 @@ void exo2_lanes_hgo_do_momentum_lagrangian(double t, const double * restrict sta
       const double cc_2 = x11*(what1*what1);
       const double alpha2 = p[23*EXO_LANES + l];
       const double xi2 = state[9*EXO_LANES + l];
-      const double x33 = alpha2*(Mc1_2*what1 + Mc2_2*what2 - xi2);
-      const double r_do2 = x33;
-      const double x34 = -r_do2;
-      const double x36 = Mc1_2*x25 + Mc2_2*x30 + cc_2 + x34;
-      const double x37 = Gc_2 + x36;
-      const double M_y0_2 = -G_2 - M_L2_1*M_y0_1 - c_2 + x35 + x37;
-      const double M_x0_2 = M_iD2*M_y0_2;
-      const double M_x0_1 = -M_L2_1*M_x0_2 + M_iD1*M_y0_1;
+      const double x15 = alpha2*(Mc1_2*what1 + Mc2_2*what2 - xi2);
+      const double r_do2 = x15;
+      const double x33 = Mc1_2*x27 + Mc2_2*x32 + cc_2 - r_do2;
+      const double x34 = Gc_2 + x33;
+      const double x35 = -G_2 - c_2 + x22 + x34;
+      const double M_x0_1 = M_idet*(-M1_2*x35 + M2_2*x39);
       dx[EXO_LANES + l] = M_x0_1;
       dx[2*EXO_LANES + l] = q2dot;
+      const double M_x0_2 = M_idet*(M1_1*x35 - M1_2*x39);
       dx[3*EXO_LANES + l] = M_x0_2;
       const double theta1 = p[24*EXO_LANES + l];
-      const double x38 = -q1 - x23;
-      dx[4*EXO_LANES + l] = -2*theta1*x38 - x21;
+      const double x40 = -q1 - x25;
+      dx[4*EXO_LANES + l] = -2*theta1*x40 - x23;
       const double hgo_uses_tauhat = p[50*EXO_LANES + l];
-      const double Mc_D1 = Mc1_1;
-      const double Mc_iD1 = 1.0/Mc_D1;
-      const double Mc_U2_1 = Mc1_2;
-      const double Mc_L2_1 = Mc_U2_1*Mc_iD1;
-      const double Mc_D2 = Mc2_2 - Mc_L2_1*Mc_U2_1;
-      const double Mc_iD2 = 1.0/Mc_D2;
-      const double Mc_y0_2 = -Mc_L2_1*r_do1 - x34;
-      const double Mc_x0_2 = Mc_iD2*Mc_y0_2;
-      const double Mc_x0_1 = -Mc_L2_1*Mc_x0_2 + Mc_iD1*r_do1;
-      const double Mc_y1_1 = x20;
-      const double Mc_y1_2 = -Mc_L2_1*Mc_y1_1 - r_do2;
-      const double Mc_x1_2 = Mc_iD2*Mc_y1_2;
-      const double Mc_x1_1 = -Mc_L2_1*Mc_x1_2 + Mc_iD1*Mc_y1_1;
-      dx[5*EXO_LANES + l] = Mc_x0_1*hgo_uses_tauhat + Mc_x1_1 + q1d_ddot - x22 - x24 - x38*theta1*theta1;
+      const double Mc_det = Mc1_1*Mc2_2 - (Mc1_2*Mc1_2);
+      const double Mc_idet = 1.0/Mc_det;
+      const double x16 = Mc1_2*r_do2 - Mc2_2*r_do1;
+      const double Mc_x0_1 = -Mc_idet*x16;
+      const double Mc_x1_1 = Mc_idet*x16;
+      dx[5*EXO_LANES + l] = Mc_x0_1*hgo_uses_tauhat + Mc_x1_1 + q1d_ddot - x24 - x26 - x40*theta1*theta1;
       const double theta2 = p[25*EXO_LANES + l];
-      const double x39 = -q2 - x28;
-      dx[6*EXO_LANES + l] = -2*theta2*x39 - x26;
-      dx[7*EXO_LANES + l] = Mc_x0_2*hgo_uses_tauhat + Mc_x1_2 + q2d_ddot - x27 - x29 - x39*theta2*theta2;
-      dx[8*EXO_LANES + l] = x14 + x31;
-      dx[9*EXO_LANES + l] = what1*(ctrl_d2*ctrl_l1*ctrl_m2*sin_qhat2*what2 - what1*x11) + x33 + x36;
+      const double x41 = -q2 - x30;
+      dx[6*EXO_LANES + l] = -2*theta2*x41 - x28;
+      const double x17 = Mc1_1*r_do2 - Mc1_2*r_do1;
+      const double Mc_x0_2 = Mc_idet*x17;
+      const double Mc_x1_2 = -Mc_idet*x17;
+      dx[7*EXO_LANES + l] = Mc_x0_2*hgo_uses_tauhat + Mc_x1_2 + q2d_ddot - x29 - x31 - x41*theta2*theta2;
+      dx[8*EXO_LANES + l] = x14 + x37;
+      dx[9*EXO_LANES + l] = what1*(ctrl_d2*ctrl_l1*ctrl_m2*sin_qhat2*what2 - what1*x11) + x15 + x33;
    }
 }
 
@@ -2221,44 +2150,45 @@ void exo2_lanes_hgo_do_momentum_lagrangian_x(double t, const double * restrict s
    for (int l = 0; l < EXO_LANES; ++l) {
       const double q1dot = state[1*EXO_LANES + l];
       dx[l] = q1dot;
-      const double plant_I1 = p[6*EXO_LANES + l];
-      const double plant_d1 = p[4*EXO_LANES + l], plant_d2 = p[5*EXO_LANES + l];
-      const double plant_l1 = p[2*EXO_LANES + l];
-      const double plant_m1 = p[0*EXO_LANES + l], plant_m2 = p[1*EXO_LANES + l];
       const double cos_q2 = trig[3*EXO_LANES + l];
+      const double plant_l1 = p[2*EXO_LANES + l];
+      const double plant_d2 = p[5*EXO_LANES + l];
+      const double plant_m2 = p[1*EXO_LANES + l];
       const double x0 = plant_d2*plant_m2;
       const double x1 = plant_l1*x0;
       const double x2 = cos_q2*x1;
       const double plant_I2 = p[7*EXO_LANES + l];
       const double x3 = plant_I2 + plant_m2*(plant_d2*plant_d2);
-      const double M1_1 = plant_I1 + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + 2*x2 + x3;
-      const double M_D1 = M1_1;
-      const double M_iD1 = 1.0/M_D1;
       const double M1_2 = -x2 - x3;
-      const double M_U2_1 = M1_2;
-      const double M_L2_1 = M_U2_1*M_iD1;
+      const double M2_2 = x3;
+      const double plant_I1 = p[6*EXO_LANES + l];
+      const double plant_d1 = p[4*EXO_LANES + l];
+      const double plant_m1 = p[0*EXO_LANES + l];
+      const double M1_1 = plant_I1 + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + 2*x2 + x3;
+      const double M_det = M1_1*M2_2 - (M1_2*M1_2);
+      const double M_idet = 1.0/M_det;
       const double friction_b1 = p[43*EXO_LANES + l];
       const double friction_fc1 = p[45*EXO_LANES + l];
       const double on = dist_on[l];
       const double friction_eps = p[47*EXO_LANES + l];
-      const double x29 = 1.0/friction_eps;
+      const double x34 = 1.0/friction_eps;
       const double cos_q1 = trig[1*EXO_LANES + l], sin_q1 = trig[0*EXO_LANES + l];
       const double tau_load1 = p[40*EXO_LANES + l];
       const double x10 = plant_l1*sin_q1;
       const double k11 = p[32*EXO_LANES + l], k21 = p[34*EXO_LANES + l];
       const double q1 = state[0*EXO_LANES + l], q2 = state[2*EXO_LANES + l], q2dot = state[3*EXO_LANES + l];
       const double r11 = p[36*EXO_LANES + l], r21 = p[38*EXO_LANES + l];
-      const double x31 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
+      const double x35 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
       const double k12 = p[33*EXO_LANES + l], k22 = p[35*EXO_LANES + l];
       const double r12 = p[37*EXO_LANES + l], r22 = p[39*EXO_LANES + l];
-      const double x32 = k12*(q1 - q1dot*r12) + k22*(q2 - q2dot*r22);
+      const double x37 = k12*(q1 - q1dot*r12) + k22*(q2 - q2dot*r22);
       const double plant_l2 = p[3*EXO_LANES + l];
       const double sin_q2 = trig[2*EXO_LANES + l];
       const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-      const double x33 = plant_l2*sin_q1_m_q2;
+      const double x38 = plant_l2*sin_q1_m_q2;
       const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
-      const double x30 = cos_q1_m_q2*plant_l2;
-      const double x34 = tau_load1 + x31*(cos_q1*plant_l1 + x30) + x32*(x10 + x33);
+      const double x36 = cos_q1_m_q2*plant_l2;
+      const double x41 = tau_load1 + x35*(cos_q1*plant_l1 + x36) + x37*(x10 + x38);
       const double x8 = sin_q2*x1;
       const double c_1 = plant_d2*plant_l1*plant_m2*sin_q2*(q2dot*q2dot) - 2*q1dot*q2dot*x8;
       const double plant_g = p[8*EXO_LANES + l];
@@ -2317,19 +2247,16 @@ void exo2_lanes_hgo_do_momentum_lagrangian_x(double t, const double * restrict s
       const double x26 = Gc_1 + x25;
       const double x27 = fmin(fmax(x26, -tau_max1), tau_max1);
       const double x28 = -x27;
-      const double M_y0_1 = -G_1 - c_1 - friction_b1*q1dot + on*x34 - x28 - ((friction_fc1 == 0) ? (
+      const double x42 = -G_1 - c_1 - friction_b1*q1dot + on*x41 - x28 - ((friction_fc1 == 0) ? (
          0
       )
       : (
-         friction_fc1*tanh(q1dot*x29)
+         friction_fc1*tanh(q1dot*x34)
       ));
-      const double M2_2 = x3;
-      const double M_D2 = M2_2 - M_L2_1*M_U2_1;
-      const double M_iD2 = 1.0/M_D2;
       const double friction_b2 = p[44*EXO_LANES + l];
       const double friction_fc2 = p[46*EXO_LANES + l];
       const double tau_load2 = p[41*EXO_LANES + l];
-      const double x41 = tau_load2 - x30*x31 - x32*x33;
+      const double x39 = tau_load2 - x35*x36 - x37*x38;
       const double c_2 = x8*(q1dot*q1dot);
       const double G_2 = -x9;
       const double tau_max2 = p[49*EXO_LANES + l];
@@ -2338,50 +2265,44 @@ void exo2_lanes_hgo_do_momentum_lagrangian_x(double t, const double * restrict s
       const double cc_2 = x11*(what1*what1);
       const double alpha2 = p[23*EXO_LANES + l];
       const double xi2 = state[9*EXO_LANES + l];
-      const double x35 = alpha2*(Mc1_2*what1 + Mc2_2*what2 - xi2);
-      const double r_do2 = x35;
-      const double x36 = -r_do2;
-      const double x37 = Mc1_2*x19 + Mc2_2*x24 + cc_2 + x36;
-      const double x38 = Gc_2 + x37;
-      const double x39 = fmin(fmax(x38, -tau_max2), tau_max2);
-      const double x40 = -x39;
-      const double M_y0_2 = -G_2 - M_L2_1*M_y0_1 - c_2 - friction_b2*q2dot + on*x41 - x40 - ((friction_fc2 == 0) ? (
+      const double x29 = alpha2*(Mc1_2*what1 + Mc2_2*what2 - xi2);
+      const double r_do2 = x29;
+      const double x30 = Mc1_2*x19 + Mc2_2*x24 + cc_2 - r_do2;
+      const double x31 = Gc_2 + x30;
+      const double x32 = fmin(fmax(x31, -tau_max2), tau_max2);
+      const double x33 = -x32;
+      const double x40 = -G_2 - c_2 - friction_b2*q2dot + on*x39 - x33 - ((friction_fc2 == 0) ? (
          0
       )
       : (
-         friction_fc2*tanh(q2dot*x29)
+         friction_fc2*tanh(q2dot*x34)
       ));
-      const double M_x0_2 = M_iD2*M_y0_2;
-      const double M_x0_1 = -M_L2_1*M_x0_2 + M_iD1*M_y0_1;
+      const double M_x0_1 = M_idet*(-M1_2*x40 + M2_2*x42);
       dx[EXO_LANES + l] = M_x0_1;
       dx[2*EXO_LANES + l] = q2dot;
+      const double M_x0_2 = M_idet*(M1_1*x40 - M1_2*x42);
       dx[3*EXO_LANES + l] = M_x0_2;
       const double theta1 = p[24*EXO_LANES + l];
-      const double x42 = -q1 - x17;
-      dx[4*EXO_LANES + l] = -2*theta1*x42 - x15;
+      const double x45 = -q1 - x17;
+      dx[4*EXO_LANES + l] = -2*theta1*x45 - x15;
       const double hgo_uses_tauhat = p[50*EXO_LANES + l];
-      const double Mc_D1 = Mc1_1;
-      const double Mc_iD1 = 1.0/Mc_D1;
-      const double Mc_U2_1 = Mc1_2;
-      const double Mc_L2_1 = Mc_U2_1*Mc_iD1;
-      const double Mc_D2 = Mc2_2 - Mc_L2_1*Mc_U2_1;
-      const double Mc_iD2 = 1.0/Mc_D2;
-      const double Mc_y0_2 = -Mc_L2_1*r_do1 - x36;
-      const double Mc_x0_2 = Mc_iD2*Mc_y0_2;
-      const double Mc_x0_1 = -Mc_L2_1*Mc_x0_2 + Mc_iD1*r_do1;
+      const double Mc_det = Mc1_1*Mc2_2 - (Mc1_2*Mc1_2);
+      const double Mc_idet = 1.0/Mc_det;
+      const double Mc_x0_1 = Mc_idet*(-Mc1_2*r_do2 + Mc2_2*r_do1);
       const double excess1 = x26 + x28;
-      const double Mc_y1_1 = -excess1 - r_do1;
-      const double excess2 = x38 + x40;
-      const double Mc_y1_2 = -Mc_L2_1*Mc_y1_1 - excess2 - r_do2;
-      const double Mc_x1_2 = Mc_iD2*Mc_y1_2;
-      const double Mc_x1_1 = -Mc_L2_1*Mc_x1_2 + Mc_iD1*Mc_y1_1;
-      dx[5*EXO_LANES + l] = Mc_x0_1*hgo_uses_tauhat + Mc_x1_1 + q1d_ddot - x16 - x18 - x42*theta1*theta1;
+      const double x44 = -excess1 - r_do1;
+      const double excess2 = x31 + x33;
+      const double x43 = -excess2 - r_do2;
+      const double Mc_x1_1 = Mc_idet*(-Mc1_2*x43 + Mc2_2*x44);
+      dx[5*EXO_LANES + l] = Mc_x0_1*hgo_uses_tauhat + Mc_x1_1 + q1d_ddot - x16 - x18 - x45*theta1*theta1;
       const double theta2 = p[25*EXO_LANES + l];
-      const double x43 = -q2 - x22;
-      dx[6*EXO_LANES + l] = -2*theta2*x43 - x20;
-      dx[7*EXO_LANES + l] = Mc_x0_2*hgo_uses_tauhat + Mc_x1_2 + q2d_ddot - x21 - x23 - x43*theta2*theta2;
+      const double x46 = -q2 - x22;
+      dx[6*EXO_LANES + l] = -2*theta2*x46 - x20;
+      const double Mc_x0_2 = Mc_idet*(Mc1_1*r_do2 - Mc1_2*r_do1);
+      const double Mc_x1_2 = Mc_idet*(Mc1_1*x43 - Mc1_2*x44);
+      dx[7*EXO_LANES + l] = Mc_x0_2*hgo_uses_tauhat + Mc_x1_2 + q2d_ddot - x21 - x23 - x46*theta2*theta2;
       dx[8*EXO_LANES + l] = -excess1 + x14 + x25;
-      dx[9*EXO_LANES + l] = -excess2 + what1*(ctrl_d2*ctrl_l1*ctrl_m2*sin_qhat2*what2 - what1*x11) + x35 + x37;
+      dx[9*EXO_LANES + l] = -excess2 + what1*(ctrl_d2*ctrl_l1*ctrl_m2*sin_qhat2*what2 - what1*x11) + x29 + x30;
    }
 }
 
@@ -2396,22 +2317,23 @@ void exo2_lanes_hgo_do_momentum_paper(double t, const double * restrict state, c
    for (int l = 0; l < EXO_LANES; ++l) {
       const double q1dot = state[1*EXO_LANES + l];
       dx[l] = q1dot;
-      const double plant_I1 = p[6*EXO_LANES + l];
-      const double plant_d1 = p[4*EXO_LANES + l], plant_d2 = p[5*EXO_LANES + l];
-      const double plant_l1 = p[2*EXO_LANES + l];
-      const double plant_m1 = p[0*EXO_LANES + l], plant_m2 = p[1*EXO_LANES + l];
       const double cos_q2 = trig[3*EXO_LANES + l];
+      const double plant_l1 = p[2*EXO_LANES + l];
+      const double plant_d2 = p[5*EXO_LANES + l];
+      const double plant_m2 = p[1*EXO_LANES + l];
       const double x0 = plant_d2*plant_m2;
       const double x1 = plant_l1*x0;
       const double x2 = cos_q2*x1;
       const double plant_I2 = p[7*EXO_LANES + l];
       const double x3 = plant_I2 + plant_m2*(plant_d2*plant_d2);
-      const double M1_1 = plant_I1 + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + 2*x2 + x3;
-      const double M_D1 = M1_1;
-      const double M_iD1 = 1.0/M_D1;
       const double M1_2 = x2 + x3;
-      const double M_U2_1 = M1_2;
-      const double M_L2_1 = M_U2_1*M_iD1;
+      const double M2_2 = x3;
+      const double plant_I1 = p[6*EXO_LANES + l];
+      const double plant_d1 = p[4*EXO_LANES + l];
+      const double plant_m1 = p[0*EXO_LANES + l];
+      const double M1_1 = plant_I1 + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + 2*x2 + x3;
+      const double M_det = M1_1*M2_2 - (M1_2*M1_2);
+      const double M_idet = 1.0/M_det;
       const double cos_q1 = trig[1*EXO_LANES + l], sin_q1 = trig[0*EXO_LANES + l];
       const double on = dist_on[l];
       const double tau_load1 = p[40*EXO_LANES + l];
@@ -2419,17 +2341,17 @@ void exo2_lanes_hgo_do_momentum_paper(double t, const double * restrict state, c
       const double k11 = p[32*EXO_LANES + l], k21 = p[34*EXO_LANES + l];
       const double q1 = state[0*EXO_LANES + l], q2 = state[2*EXO_LANES + l], q2dot = state[3*EXO_LANES + l];
       const double r11 = p[36*EXO_LANES + l], r21 = p[38*EXO_LANES + l];
-      const double x16 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
+      const double x18 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
       const double k12 = p[33*EXO_LANES + l], k22 = p[35*EXO_LANES + l];
       const double r12 = p[37*EXO_LANES + l], r22 = p[39*EXO_LANES + l];
-      const double x17 = k12*(q1 - q1dot*r12) + k22*(q2 - q2dot*r22);
+      const double x20 = k12*(q1 - q1dot*r12) + k22*(q2 - q2dot*r22);
       const double plant_l2 = p[3*EXO_LANES + l];
       const double sin_q2 = trig[2*EXO_LANES + l];
       const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-      const double x18 = plant_l2*sin_q1_m_q2;
+      const double x21 = plant_l2*sin_q1_m_q2;
       const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
-      const double x15 = cos_q1_m_q2*plant_l2;
-      const double x19 = on*(tau_load1 + x16*(cos_q1*plant_l1 + x15) + x17*(x10 + x18));
+      const double x19 = cos_q1_m_q2*plant_l2;
+      const double x36 = on*(tau_load1 + x18*(cos_q1*plant_l1 + x19) + x20*(x10 + x21));
       const double x8 = sin_q2*x1;
       const double c_1 = plant_d2*plant_l1*plant_m2*sin_q2*(q2dot*q2dot) - 2*q1dot*q2dot*x8;
       const double plant_g = p[8*EXO_LANES + l];
@@ -2451,25 +2373,25 @@ void exo2_lanes_hgo_do_momentum_paper(double t, const double * restrict state, c
       const double q1d_ddot = ref[4*EXO_LANES + l], q1d_dot = ref[2*EXO_LANES + l];
       const double kd1 = p[20*EXO_LANES + l];
       const double what1 = state[5*EXO_LANES + l];
-      const double x21 = -what1;
-      const double x22 = kd1*(-q1d_dot - x21);
+      const double x23 = -what1;
+      const double x24 = kd1*(-q1d_dot - x23);
       const double kp1 = p[18*EXO_LANES + l];
       const double q1d = ref[0*EXO_LANES + l];
       const double qhat1 = state[4*EXO_LANES + l];
-      const double x23 = -qhat1;
-      const double x24 = kp1*(-q1d - x23);
-      const double x25 = q1d_ddot - x22 - x24;
+      const double x25 = -qhat1;
+      const double x26 = kp1*(-q1d - x25);
+      const double x27 = q1d_ddot - x24 - x26;
       const double q2d_ddot = ref[5*EXO_LANES + l], q2d_dot = ref[3*EXO_LANES + l];
       const double kd2 = p[21*EXO_LANES + l];
       const double what2 = state[7*EXO_LANES + l];
-      const double x26 = -what2;
-      const double x27 = kd2*(-q2d_dot - x26);
+      const double x28 = -what2;
+      const double x29 = kd2*(-q2d_dot - x28);
       const double kp2 = p[19*EXO_LANES + l];
       const double q2d = ref[1*EXO_LANES + l];
       const double qhat2 = state[6*EXO_LANES + l];
-      const double x28 = -qhat2;
-      const double x29 = kp2*(-q2d - x28);
-      const double x30 = q2d_ddot - x27 - x29;
+      const double x30 = -qhat2;
+      const double x31 = kp2*(-q2d - x30);
+      const double x32 = q2d_ddot - x29 - x31;
       const double ctrl_I1 = p[15*EXO_LANES + l];
       const double x5 = ctrl_d2*x4;
       const double x6 = cos_qhat2*x5;
@@ -2483,15 +2405,11 @@ void exo2_lanes_hgo_do_momentum_paper(double t, const double * restrict state, c
       const double xi1 = state[8*EXO_LANES + l];
       const double x14 = alpha1*(Mc1_1*what1 + Mc1_2*what2 - xi1);
       const double r_do1 = x14;
-      const double x20 = -r_do1;
-      const double x31 = Mc1_1*x25 + Mc1_2*x30 + cc_1 + x20;
-      const double x32 = Gc_1 + x31;
-      const double M_y0_1 = -G_1 - c_1 + x19 + x32;
-      const double M2_2 = x3;
-      const double M_D2 = M2_2 - M_L2_1*M_U2_1;
-      const double M_iD2 = 1.0/M_D2;
+      const double x37 = Mc1_1*x27 + Mc1_2*x32 + cc_1 - r_do1;
+      const double x38 = Gc_1 + x37;
+      const double x39 = -G_1 - c_1 + x36 + x38;
       const double tau_load2 = p[41*EXO_LANES + l];
-      const double x35 = on*(tau_load2 - x15*x16 - x17*x18);
+      const double x22 = on*(tau_load2 - x18*x19 - x20*x21);
       const double c_2 = x8*(q1dot*q1dot);
       const double G_2 = x9;
       const double Gc_2 = x13;
@@ -2499,41 +2417,35 @@ void exo2_lanes_hgo_do_momentum_paper(double t, const double * restrict state, c
       const double cc_2 = x11*(what1*what1);
       const double alpha2 = p[23*EXO_LANES + l];
       const double xi2 = state[9*EXO_LANES + l];
-      const double x33 = alpha2*(Mc1_2*what1 + Mc2_2*what2 - xi2);
-      const double r_do2 = x33;
-      const double x34 = -r_do2;
-      const double x36 = Mc1_2*x25 + Mc2_2*x30 + cc_2 + x34;
-      const double x37 = Gc_2 + x36;
-      const double M_y0_2 = -G_2 - M_L2_1*M_y0_1 - c_2 + x35 + x37;
-      const double M_x0_2 = M_iD2*M_y0_2;
-      const double M_x0_1 = -M_L2_1*M_x0_2 + M_iD1*M_y0_1;
+      const double x15 = alpha2*(Mc1_2*what1 + Mc2_2*what2 - xi2);
+      const double r_do2 = x15;
+      const double x33 = Mc1_2*x27 + Mc2_2*x32 + cc_2 - r_do2;
+      const double x34 = Gc_2 + x33;
+      const double x35 = -G_2 - c_2 + x22 + x34;
+      const double M_x0_1 = M_idet*(-M1_2*x35 + M2_2*x39);
       dx[EXO_LANES + l] = M_x0_1;
       dx[2*EXO_LANES + l] = q2dot;
+      const double M_x0_2 = M_idet*(M1_1*x35 - M1_2*x39);
       dx[3*EXO_LANES + l] = M_x0_2;
       const double theta1 = p[24*EXO_LANES + l];
-      const double x38 = -q1 - x23;
-      dx[4*EXO_LANES + l] = -2*theta1*x38 - x21;
+      const double x40 = -q1 - x25;
+      dx[4*EXO_LANES + l] = -2*theta1*x40 - x23;
       const double hgo_uses_tauhat = p[50*EXO_LANES + l];
-      const double Mc_D1 = Mc1_1;
-      const double Mc_iD1 = 1.0/Mc_D1;
-      const double Mc_U2_1 = Mc1_2;
-      const double Mc_L2_1 = Mc_U2_1*Mc_iD1;
-      const double Mc_D2 = Mc2_2 - Mc_L2_1*Mc_U2_1;
-      const double Mc_iD2 = 1.0/Mc_D2;
-      const double Mc_y0_2 = -Mc_L2_1*r_do1 - x34;
-      const double Mc_x0_2 = Mc_iD2*Mc_y0_2;
-      const double Mc_x0_1 = -Mc_L2_1*Mc_x0_2 + Mc_iD1*r_do1;
-      const double Mc_y1_1 = x20;
-      const double Mc_y1_2 = -Mc_L2_1*Mc_y1_1 - r_do2;
-      const double Mc_x1_2 = Mc_iD2*Mc_y1_2;
-      const double Mc_x1_1 = -Mc_L2_1*Mc_x1_2 + Mc_iD1*Mc_y1_1;
-      dx[5*EXO_LANES + l] = Mc_x0_1*hgo_uses_tauhat + Mc_x1_1 + q1d_ddot - x22 - x24 - x38*theta1*theta1;
+      const double Mc_det = Mc1_1*Mc2_2 - (Mc1_2*Mc1_2);
+      const double Mc_idet = 1.0/Mc_det;
+      const double x16 = Mc1_2*r_do2 - Mc2_2*r_do1;
+      const double Mc_x0_1 = -Mc_idet*x16;
+      const double Mc_x1_1 = Mc_idet*x16;
+      dx[5*EXO_LANES + l] = Mc_x0_1*hgo_uses_tauhat + Mc_x1_1 + q1d_ddot - x24 - x26 - x40*theta1*theta1;
       const double theta2 = p[25*EXO_LANES + l];
-      const double x39 = -q2 - x28;
-      dx[6*EXO_LANES + l] = -2*theta2*x39 - x26;
-      dx[7*EXO_LANES + l] = Mc_x0_2*hgo_uses_tauhat + Mc_x1_2 + q2d_ddot - x27 - x29 - x39*theta2*theta2;
-      dx[8*EXO_LANES + l] = x14 + x31;
-      dx[9*EXO_LANES + l] = what1*(ctrl_d2*ctrl_l1*ctrl_m2*sin_qhat2*what2 - what1*x11) + x33 + x36;
+      const double x41 = -q2 - x30;
+      dx[6*EXO_LANES + l] = -2*theta2*x41 - x28;
+      const double x17 = Mc1_1*r_do2 - Mc1_2*r_do1;
+      const double Mc_x0_2 = Mc_idet*x17;
+      const double Mc_x1_2 = -Mc_idet*x17;
+      dx[7*EXO_LANES + l] = Mc_x0_2*hgo_uses_tauhat + Mc_x1_2 + q2d_ddot - x29 - x31 - x41*theta2*theta2;
+      dx[8*EXO_LANES + l] = x14 + x37;
+      dx[9*EXO_LANES + l] = what1*(ctrl_d2*ctrl_l1*ctrl_m2*sin_qhat2*what2 - what1*x11) + x15 + x33;
    }
 }
 
@@ -2548,44 +2460,45 @@ void exo2_lanes_hgo_do_momentum_paper_x(double t, const double * restrict state,
    for (int l = 0; l < EXO_LANES; ++l) {
       const double q1dot = state[1*EXO_LANES + l];
       dx[l] = q1dot;
-      const double plant_I1 = p[6*EXO_LANES + l];
-      const double plant_d1 = p[4*EXO_LANES + l], plant_d2 = p[5*EXO_LANES + l];
-      const double plant_l1 = p[2*EXO_LANES + l];
-      const double plant_m1 = p[0*EXO_LANES + l], plant_m2 = p[1*EXO_LANES + l];
       const double cos_q2 = trig[3*EXO_LANES + l];
+      const double plant_l1 = p[2*EXO_LANES + l];
+      const double plant_d2 = p[5*EXO_LANES + l];
+      const double plant_m2 = p[1*EXO_LANES + l];
       const double x0 = plant_d2*plant_m2;
       const double x1 = plant_l1*x0;
       const double x2 = cos_q2*x1;
       const double plant_I2 = p[7*EXO_LANES + l];
       const double x3 = plant_I2 + plant_m2*(plant_d2*plant_d2);
-      const double M1_1 = plant_I1 + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + 2*x2 + x3;
-      const double M_D1 = M1_1;
-      const double M_iD1 = 1.0/M_D1;
       const double M1_2 = x2 + x3;
-      const double M_U2_1 = M1_2;
-      const double M_L2_1 = M_U2_1*M_iD1;
+      const double M2_2 = x3;
+      const double plant_I1 = p[6*EXO_LANES + l];
+      const double plant_d1 = p[4*EXO_LANES + l];
+      const double plant_m1 = p[0*EXO_LANES + l];
+      const double M1_1 = plant_I1 + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + 2*x2 + x3;
+      const double M_det = M1_1*M2_2 - (M1_2*M1_2);
+      const double M_idet = 1.0/M_det;
       const double friction_b1 = p[43*EXO_LANES + l];
       const double friction_fc1 = p[45*EXO_LANES + l];
       const double on = dist_on[l];
       const double friction_eps = p[47*EXO_LANES + l];
-      const double x29 = 1.0/friction_eps;
+      const double x34 = 1.0/friction_eps;
       const double cos_q1 = trig[1*EXO_LANES + l], sin_q1 = trig[0*EXO_LANES + l];
       const double tau_load1 = p[40*EXO_LANES + l];
       const double x10 = plant_l1*sin_q1;
       const double k11 = p[32*EXO_LANES + l], k21 = p[34*EXO_LANES + l];
       const double q1 = state[0*EXO_LANES + l], q2 = state[2*EXO_LANES + l], q2dot = state[3*EXO_LANES + l];
       const double r11 = p[36*EXO_LANES + l], r21 = p[38*EXO_LANES + l];
-      const double x31 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
+      const double x35 = k11*(q1 - q1dot*r11) + k21*(q2 - q2dot*r21);
       const double k12 = p[33*EXO_LANES + l], k22 = p[35*EXO_LANES + l];
       const double r12 = p[37*EXO_LANES + l], r22 = p[39*EXO_LANES + l];
-      const double x32 = k12*(q1 - q1dot*r12) + k22*(q2 - q2dot*r22);
+      const double x37 = k12*(q1 - q1dot*r12) + k22*(q2 - q2dot*r22);
       const double plant_l2 = p[3*EXO_LANES + l];
       const double sin_q2 = trig[2*EXO_LANES + l];
       const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-      const double x33 = plant_l2*sin_q1_m_q2;
+      const double x38 = plant_l2*sin_q1_m_q2;
       const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
-      const double x30 = cos_q1_m_q2*plant_l2;
-      const double x34 = tau_load1 + x31*(cos_q1*plant_l1 + x30) + x32*(x10 + x33);
+      const double x36 = cos_q1_m_q2*plant_l2;
+      const double x41 = tau_load1 + x35*(cos_q1*plant_l1 + x36) + x37*(x10 + x38);
       const double x8 = sin_q2*x1;
       const double c_1 = plant_d2*plant_l1*plant_m2*sin_q2*(q2dot*q2dot) - 2*q1dot*q2dot*x8;
       const double plant_g = p[8*EXO_LANES + l];
@@ -2644,19 +2557,16 @@ void exo2_lanes_hgo_do_momentum_paper_x(double t, const double * restrict state,
       const double x26 = Gc_1 + x25;
       const double x27 = fmin(fmax(x26, -tau_max1), tau_max1);
       const double x28 = -x27;
-      const double M_y0_1 = -G_1 - c_1 - friction_b1*q1dot + on*x34 - x28 - ((friction_fc1 == 0) ? (
+      const double x42 = -G_1 - c_1 - friction_b1*q1dot + on*x41 - x28 - ((friction_fc1 == 0) ? (
          0
       )
       : (
-         friction_fc1*tanh(q1dot*x29)
+         friction_fc1*tanh(q1dot*x34)
       ));
-      const double M2_2 = x3;
-      const double M_D2 = M2_2 - M_L2_1*M_U2_1;
-      const double M_iD2 = 1.0/M_D2;
       const double friction_b2 = p[44*EXO_LANES + l];
       const double friction_fc2 = p[46*EXO_LANES + l];
       const double tau_load2 = p[41*EXO_LANES + l];
-      const double x41 = tau_load2 - x30*x31 - x32*x33;
+      const double x39 = tau_load2 - x35*x36 - x37*x38;
       const double c_2 = x8*(q1dot*q1dot);
       const double G_2 = x9;
       const double tau_max2 = p[49*EXO_LANES + l];
@@ -2665,49 +2575,43 @@ void exo2_lanes_hgo_do_momentum_paper_x(double t, const double * restrict state,
       const double cc_2 = x11*(what1*what1);
       const double alpha2 = p[23*EXO_LANES + l];
       const double xi2 = state[9*EXO_LANES + l];
-      const double x35 = alpha2*(Mc1_2*what1 + Mc2_2*what2 - xi2);
-      const double r_do2 = x35;
-      const double x36 = -r_do2;
-      const double x37 = Mc1_2*x19 + Mc2_2*x24 + cc_2 + x36;
-      const double x38 = Gc_2 + x37;
-      const double x39 = fmin(fmax(x38, -tau_max2), tau_max2);
-      const double x40 = -x39;
-      const double M_y0_2 = -G_2 - M_L2_1*M_y0_1 - c_2 - friction_b2*q2dot + on*x41 - x40 - ((friction_fc2 == 0) ? (
+      const double x29 = alpha2*(Mc1_2*what1 + Mc2_2*what2 - xi2);
+      const double r_do2 = x29;
+      const double x30 = Mc1_2*x19 + Mc2_2*x24 + cc_2 - r_do2;
+      const double x31 = Gc_2 + x30;
+      const double x32 = fmin(fmax(x31, -tau_max2), tau_max2);
+      const double x33 = -x32;
+      const double x40 = -G_2 - c_2 - friction_b2*q2dot + on*x39 - x33 - ((friction_fc2 == 0) ? (
          0
       )
       : (
-         friction_fc2*tanh(q2dot*x29)
+         friction_fc2*tanh(q2dot*x34)
       ));
-      const double M_x0_2 = M_iD2*M_y0_2;
-      const double M_x0_1 = -M_L2_1*M_x0_2 + M_iD1*M_y0_1;
+      const double M_x0_1 = M_idet*(-M1_2*x40 + M2_2*x42);
       dx[EXO_LANES + l] = M_x0_1;
       dx[2*EXO_LANES + l] = q2dot;
+      const double M_x0_2 = M_idet*(M1_1*x40 - M1_2*x42);
       dx[3*EXO_LANES + l] = M_x0_2;
       const double theta1 = p[24*EXO_LANES + l];
-      const double x42 = -q1 - x17;
-      dx[4*EXO_LANES + l] = -2*theta1*x42 - x15;
+      const double x45 = -q1 - x17;
+      dx[4*EXO_LANES + l] = -2*theta1*x45 - x15;
       const double hgo_uses_tauhat = p[50*EXO_LANES + l];
-      const double Mc_D1 = Mc1_1;
-      const double Mc_iD1 = 1.0/Mc_D1;
-      const double Mc_U2_1 = Mc1_2;
-      const double Mc_L2_1 = Mc_U2_1*Mc_iD1;
-      const double Mc_D2 = Mc2_2 - Mc_L2_1*Mc_U2_1;
-      const double Mc_iD2 = 1.0/Mc_D2;
-      const double Mc_y0_2 = -Mc_L2_1*r_do1 - x36;
-      const double Mc_x0_2 = Mc_iD2*Mc_y0_2;
-      const double Mc_x0_1 = -Mc_L2_1*Mc_x0_2 + Mc_iD1*r_do1;
+      const double Mc_det = Mc1_1*Mc2_2 - (Mc1_2*Mc1_2);
+      const double Mc_idet = 1.0/Mc_det;
+      const double Mc_x0_1 = Mc_idet*(-Mc1_2*r_do2 + Mc2_2*r_do1);
       const double excess1 = x26 + x28;
-      const double Mc_y1_1 = -excess1 - r_do1;
-      const double excess2 = x38 + x40;
-      const double Mc_y1_2 = -Mc_L2_1*Mc_y1_1 - excess2 - r_do2;
-      const double Mc_x1_2 = Mc_iD2*Mc_y1_2;
-      const double Mc_x1_1 = -Mc_L2_1*Mc_x1_2 + Mc_iD1*Mc_y1_1;
-      dx[5*EXO_LANES + l] = Mc_x0_1*hgo_uses_tauhat + Mc_x1_1 + q1d_ddot - x16 - x18 - x42*theta1*theta1;
+      const double x44 = -excess1 - r_do1;
+      const double excess2 = x31 + x33;
+      const double x43 = -excess2 - r_do2;
+      const double Mc_x1_1 = Mc_idet*(-Mc1_2*x43 + Mc2_2*x44);
+      dx[5*EXO_LANES + l] = Mc_x0_1*hgo_uses_tauhat + Mc_x1_1 + q1d_ddot - x16 - x18 - x45*theta1*theta1;
       const double theta2 = p[25*EXO_LANES + l];
-      const double x43 = -q2 - x22;
-      dx[6*EXO_LANES + l] = -2*theta2*x43 - x20;
-      dx[7*EXO_LANES + l] = Mc_x0_2*hgo_uses_tauhat + Mc_x1_2 + q2d_ddot - x21 - x23 - x43*theta2*theta2;
+      const double x46 = -q2 - x22;
+      dx[6*EXO_LANES + l] = -2*theta2*x46 - x20;
+      const double Mc_x0_2 = Mc_idet*(Mc1_1*r_do2 - Mc1_2*r_do1);
+      const double Mc_x1_2 = Mc_idet*(Mc1_1*x43 - Mc1_2*x44);
+      dx[7*EXO_LANES + l] = Mc_x0_2*hgo_uses_tauhat + Mc_x1_2 + q2d_ddot - x21 - x23 - x46*theta2*theta2;
       dx[8*EXO_LANES + l] = -excess1 + x14 + x25;
-      dx[9*EXO_LANES + l] = -excess2 + what1*(ctrl_d2*ctrl_l1*ctrl_m2*sin_qhat2*what2 - what1*x11) + x35 + x37;
+      dx[9*EXO_LANES + l] = -excess2 + what1*(ctrl_d2*ctrl_l1*ctrl_m2*sin_qhat2*what2 - what1*x11) + x29 + x30;
    }
 }

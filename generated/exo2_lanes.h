@@ -14,27 +14,27 @@
 #define EXO_LANES 8
 #endif
 
-/* Operations after CSE per kernel (M x = b by LDL^T: ops of qddot + hgo_do after CSE adjugate 207, LDL^T 205):
- *   exo2_lanes_nominal_lagrangian: 149 ops, 0 sin/cos
- *   exo2_lanes_nominal_lagrangian_x: 170 ops, 0 sin/cos
- *   exo2_lanes_nominal_paper: 145 ops, 0 sin/cos
- *   exo2_lanes_nominal_paper_x: 166 ops, 0 sin/cos
- *   exo2_lanes_do_full_state_lagrangian: 163 ops, 0 sin/cos
+/* Operations after CSE per kernel (M x = b by adjugate: critical path of hgo_do (cycles) and ops of qddot + hgo_do after CSE adjugate 114 and 207, LDL^T 132 and 205):
+ *   exo2_lanes_nominal_lagrangian: 150 ops, 0 sin/cos
+ *   exo2_lanes_nominal_lagrangian_x: 171 ops, 0 sin/cos
+ *   exo2_lanes_nominal_paper: 146 ops, 0 sin/cos
+ *   exo2_lanes_nominal_paper_x: 167 ops, 0 sin/cos
+ *   exo2_lanes_do_full_state_lagrangian: 164 ops, 0 sin/cos
  *   exo2_lanes_do_full_state_lagrangian_x: 205 ops, 0 sin/cos
- *   exo2_lanes_do_full_state_paper: 159 ops, 0 sin/cos
+ *   exo2_lanes_do_full_state_paper: 160 ops, 0 sin/cos
  *   exo2_lanes_do_full_state_paper_x: 201 ops, 0 sin/cos
- *   exo2_lanes_hgo_do_lagrangian: 202 ops, 0 sin/cos
- *   exo2_lanes_hgo_do_lagrangian_x: 251 ops, 0 sin/cos
- *   exo2_lanes_hgo_do_paper: 198 ops, 0 sin/cos
- *   exo2_lanes_hgo_do_paper_x: 247 ops, 0 sin/cos
+ *   exo2_lanes_hgo_do_lagrangian: 203 ops, 0 sin/cos
+ *   exo2_lanes_hgo_do_lagrangian_x: 244 ops, 0 sin/cos
+ *   exo2_lanes_hgo_do_paper: 199 ops, 0 sin/cos
+ *   exo2_lanes_hgo_do_paper_x: 240 ops, 0 sin/cos
  *   exo2_lanes_do_full_state_momentum_lagrangian: 173 ops, 0 sin/cos
  *   exo2_lanes_do_full_state_momentum_lagrangian_x: 200 ops, 0 sin/cos
  *   exo2_lanes_do_full_state_momentum_paper: 169 ops, 0 sin/cos
  *   exo2_lanes_do_full_state_momentum_paper_x: 196 ops, 0 sin/cos
- *   exo2_lanes_hgo_do_momentum_lagrangian: 235 ops, 0 sin/cos
- *   exo2_lanes_hgo_do_momentum_lagrangian_x: 264 ops, 0 sin/cos
- *   exo2_lanes_hgo_do_momentum_paper: 231 ops, 0 sin/cos
- *   exo2_lanes_hgo_do_momentum_paper_x: 260 ops, 0 sin/cos
+ *   exo2_lanes_hgo_do_momentum_lagrangian: 231 ops, 0 sin/cos
+ *   exo2_lanes_hgo_do_momentum_lagrangian_x: 266 ops, 0 sin/cos
+ *   exo2_lanes_hgo_do_momentum_paper: 227 ops, 0 sin/cos
+ *   exo2_lanes_hgo_do_momentum_paper_x: 262 ops, 0 sin/cos
  */
 void exo2_lanes_nominal_lagrangian(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, const double * restrict trig, const double * restrict ref, double * restrict dx);
 void exo2_lanes_nominal_lagrangian_x(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, const double * restrict trig, const double * restrict ref, double * restrict dx);
