@@ -14,7 +14,7 @@ import sympy as sp
 
 from . import controller, observers
 from .kernels import Kernel, evaluate, interleave, syms, vec
-from .linalg import Factor
+from .linalg import Factor, used
 from .systems import solve_form
 
 CONFIGS = ["NOMINAL", "DO", "HGO_DO", "HGO_DO_FB"]     # the scenarios' four controller configurations
@@ -73,14 +73,14 @@ def observer_kernels(spec):
     qhat, what, z, qm, u, eta = (vec(s, n) for s in ("qhat", "what", "z", "qm", "u", "eta"))
     w = vec("w", n)
     beta = sp.Symbol("beta", real=True)
-    eh = evaluate("lagrangian", qhat, what, S.ctrl, chain)
-    hat_defs, m_defs = [], []
+    eh = evaluate("lagrangian", qhat, what, S.ctrl, chain).terms
+    em = evaluate("lagrangian", qm, w, S.ctrl, chain).terms
+    hat_defs, m_defs = list(eh.defs), list(em.defs)
     Phi_hat = observers.phi(Factor(eh.M, hat_defs, "M", form), eh.c, eh.G, u)
     th_hat = observers.do_estimate(z, what, S.alpha)
     qhat_dot, what_dot = observers.hgo_rhs(qhat, what, qm, Phi_hat, S.theta, th_hat, beta)
     zdot_hat = observers.do_rhs(z, what, Phi_hat, S.alpha)
     fq_dot, fw_dot, eta_dot = observers.filtered_hgo_rhs(qhat, what, eta, qm, Phi_hat, S.theta, th_hat, beta)
-    em = evaluate("lagrangian", qm, w, S.ctrl, chain)
     Phi_m = observers.phi(Factor(em.M, m_defs, "M", form), em.c, em.G, u)
     names = lambda base: [f"{base}{i + 1}" for i in range(n)]   # noqa: E731
     ds = [*interleave(names("qhat_dot"), names("what_dot")), *names("zdot"), *names("eta_dot")]
@@ -105,7 +105,7 @@ def controller_kernels(spec):
     S = syms(n)
     z, q, w, tauhat = vec("z", n), vec("q", n), vec("w", n), vec("tauhat", n)
     qd, qd_dot, qd_ddot = vec("qd", n), vec("qd_dot", n), vec("qd_ddot", n)
-    em = evaluate("lagrangian", q, w, S.ctrl, spec.chain)
+    em = evaluate("lagrangian", q, w, S.ctrl, spec.chain).terms
     th = observers.do_estimate(z, w, S.alpha)
     v = controller.flatness_v(q, w, (qd, qd_dot, qd_ddot), S.kp, S.kd, tauhat)
     tau = controller.flatness_tau(em.M, em.c, em.G, v)
@@ -113,10 +113,11 @@ def controller_kernels(spec):
     x = _reads("x", q, 2) + _reads("x", w, 2, 1)
     return observer_kernels(spec) + [
         kernel("estimates", "tauhat = z + alpha w (12) and its torque form M(q) tauhat (17)", "est",
-               x + _reads("z", z), [*th, *(em.M * th)], [*names("tauhat"), *names("tauhat_d")], n),
+               x + _reads("z", z), [*th, *(em.M * th)], [*names("tauhat"), *names("tauhat_d")], n,
+               used(em.defs, em.M)),
         kernel("flatness", "flatness torque (18-19, 28-29) from (q, w), tauhat and the reference q_d, qdot_d, qddot_d",
                "flat", x + _reads("tauhat", tauhat) + _reads("qd", qd) + _reads("qd_dot", qd_dot)
-               + _reads("qd_ddot", qd_ddot), list(tau), names("tau"), n),
+               + _reads("qd_ddot", qd_ddot), list(tau), names("tau"), n, used(em.defs, tau)),
     ]
 
 

@@ -19,7 +19,7 @@ from dataclasses import dataclass, field
 
 import sympy as sp
 
-from . import interaction
+from . import interaction, recursive
 from .model import ModelParams, model
 
 
@@ -195,8 +195,8 @@ def jacobian(exprs, xs):
 class Evaluated:
     """A model's terms at one state vector (q, qdot) with one parameter set, each substituted when first read."""
 
-    def __init__(self, mdl, q, qdot, par):
-        self.mdl = mdl
+    def __init__(self, mdl, q, qdot, par, chain):
+        self.mdl, self.q, self.qdot, self.par, self.chain = mdl, q, qdot, par, chain
         self.sub = {mdl.q[i]: q[i] for i in range(mdl.n)}
         self.sub.update({mdl.qdot[i]: qdot[i] for i in range(mdl.n)})
         self.sub.update(dict(zip(mdl.params.all(), par.all())))
@@ -209,6 +209,15 @@ class Evaluated:
     def J(self):
         return interaction.jacobian(self.mdl).xreplace(self.sub)
 
+    @functools.cached_property
+    def terms(self):
+        """M, c, G and C^T qdot for the generated C: the Lagrangian variant's in O(n^2) named terms
+        (derive/recursive.py, defs named by the parameter set and the state), the printed variant as it is."""
+        if self.mdl.name != "lagrangian":
+            return recursive.expanded(self, self.qdot)
+        base = str(self.q[0]).rstrip("0123456789") if isinstance(self.q[0], sp.Symbol) else "x"
+        return recursive.terms(self.chain, self.q, self.qdot, self.par, f"{str(self.par.g)[:-1]}{base}_")
+
 
 def evaluate(variant, q, qdot, par, chain):
     """The model of `variant` on `chain` at (q, qdot) with parameters par (the same object for the same call)."""
@@ -217,7 +226,7 @@ def evaluate(variant, q, qdot, par, chain):
 
 @functools.lru_cache(maxsize=None)
 def _evaluate(variant, q, qdot, par, chain):
-    return Evaluated(model(variant, chain), q, qdot, par)
+    return Evaluated(model(variant, chain), q, qdot, par, chain)
 
 
 def interleave(q, w):

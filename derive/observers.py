@@ -43,17 +43,17 @@ def hgo_rhs(qhat, what, q, Phi_hat, theta, tauhat, uses_tauhat):
     return sp.Matrix(qhat_dot), sp.Matrix(what_dot)
 
 
-def momentum_rhs(xi, M, C, G, w, u, K):
+def momentum_rhs(xi, M, CTw, G, w, u, K):
     """Generalized-momentum disturbance observer (De Luca and Mattone), in torque units.
 
-    r = K (M(q) w - xi),   xi_dot = u + C(q, w)^T w - G(q) + r,
+    r = K (M(q) w - xi),   xi_dot = u + C(q, w)^T w - G(q) + r   (CTw: C(q, w)^T w),
 
     so that with Mdot = C + C^T, r_dot = K (tau_d - r): first-order tracking of
     tau_d itself, not of Minv tau_d (docs/design.md section 7: that one moves with
     q). Returns (xi_dot, r).
     """
     r = sp.Matrix([K[i] * e for i, e in enumerate(M * w - xi)])
-    return u + C.T * w - G + r, r
+    return u + CTw - G + r, r
 
 
 def filtered_hgo_rhs(qhat, what, eta, q, Phi_hat, theta, tauhat, uses_tauhat):

@@ -91,14 +91,18 @@ def model_kernels(variant, chain, form=None):
                       out_names, [str(s) for s in inputs], defs=list(defs))
 
     x = interleave(q, qdot)
-    qddot_defs, lin_defs = [], []
-    qddot = Factor(e.M, qddot_defs, "M", form).solve(tau - e.c - e.G)
+    # M, c, G and qddot from the named terms (derive/recursive.py); the Jacobians differentiate e's expressions
+    t, lin_defs = e.terms, []
+    qddot_defs = list(t.defs)
+    qddot = Factor(t.M, qddot_defs, "M", form).solve(tau - t.c - t.G)
     lin = plant_jacobians(e, S, q, qdot, tau, Factor(e.M, lin_defs, "M", form))
     return [
-        block("M", "inertia matrix M(q), row-major (eq. 1-2)", list(q), flat(e.M), matrix_names("M", n, n)),
-        block("c", "Coriolis and centrifugal vector c(q, qdot) = C(q, qdot) qdot (eq. 1-2)", x, list(e.c),
-              [f"c{i + 1}" for i in range(n)]),
-        block("G", "gravity vector G(q) = dV/dq (eq. 1-2)", list(q), list(e.G), [f"G{i + 1}" for i in range(n)]),
+        block("M", "inertia matrix M(q), row-major (eq. 1-2)", list(q), flat(t.M), matrix_names("M", n, n),
+              used(t.defs, t.M)),
+        block("c", "Coriolis and centrifugal vector c(q, qdot) = C(q, qdot) qdot (eq. 1-2)", x, list(t.c),
+              [f"c{i + 1}" for i in range(n)], used(t.defs, t.c)),
+        block("G", "gravity vector G(q) = dV/dq (eq. 1-2)", list(q), list(t.G), [f"G{i + 1}" for i in range(n)],
+              used(t.defs, t.G)),
         block("J", "J = d(x, y)/dq of the interaction point, row-major (eq. 6, erratum 4)", list(q), flat(e.J),
               matrix_names("J", 2, n)),
         block("foot", "interaction point (x, y), the hip at (0, sum l) (eq. 5, erratum 3)", list(q), list(e.foot),
@@ -231,12 +235,11 @@ def closed_loop(key, chain, form=None):
     s = sp.Matrix([sp.Symbol(nm, real=True) for nm in names])
     q, qdot, qc, wc, z = _split_state(key.mode, s, n)
     plant = evaluate(key.variant, q, qdot, S.plant, chain)
-    ctrl = evaluate(key.variant, qc, wc, S.ctrl, chain)
-    defs = []
-    Fp, Fc = Factor(plant.M, defs, "M", form), Factor(ctrl.M, defs, "Mc", form)
+    pt, ct = plant.terms, evaluate(key.variant, qc, wc, S.ctrl, chain).terms
+    defs = [*pt.defs, *ct.defs]
+    Fp, Fc = Factor(pt.M, defs, "M", form), Factor(ct.M, defs, "Mc", form)
     # c and G as symbols of their own: flatness torque and Phi cancel them symbol by symbol (eq. 20)
-    c, G, cc, Gc = (opaque(defs, nm, v) for nm, v in (("c_", plant.c), ("G_", plant.G), ("cc_", ctrl.c),
-                                                      ("Gc_", ctrl.G)))
+    c, G, cc, Gc = (opaque(defs, nm, v) for nm, v in (("c_", pt.c), ("G_", pt.G), ("cc_", ct.c), ("Gc_", ct.G)))
     tau, applied, tauhat, r = _controller(key, S, s, cc, Gc, Fc, qc, wc, z, defs)
     qdel = interaction.delayed_symbols(n)
     tau_d = interaction.tau_d(plant.J, interaction.force_delayed(S.ip, qdel), S.ip, ON)
@@ -248,7 +251,7 @@ def closed_loop(key, chain, form=None):
         Phi_hat = observers.phi(Fc, cc, Gc, tau)
         rhs += interleave(*observers.hgo_rhs(qc, wc, q, Phi_hat, S.theta, tauhat, S.uses_tauhat))
     if r is not None:
-        xi_dot, r_value = observers.momentum_rhs(z, Fc.Ms, ctrl.C, Gc, wc, tau, S.alpha)
+        xi_dot, r_value = observers.momentum_rhs(z, Fc.Ms, ct.CTw, Gc, wc, tau, S.alpha)
         rhs += list(xi_dot)
         defs += [(r[i], r_value[i]) for i in range(n)]
     elif z is not None:

@@ -15,13 +15,13 @@
 #define EXO_HOT
 #endif
 
-/* Operations after CSE per kernel (M x = b by LDL^T: ops of qddot + hgo_do after CSE adjugate 207, LDL^T 205):
+/* Operations after CSE per kernel (M x = b by LDL^T: ops of qddot + hgo_do after CSE adjugate 197, LDL^T 195):
  *   exo2_lagrangian_M: 17 ops, 1 sin/cos
- *   exo2_lagrangian_c: 14 ops, 1 sin/cos
- *   exo2_lagrangian_G: 11 ops, 2 sin/cos
+ *   exo2_lagrangian_c: 11 ops, 1 sin/cos
+ *   exo2_lagrangian_G: 10 ops, 2 sin/cos
  *   exo2_lagrangian_J: 8 ops, 4 sin/cos
  *   exo2_lagrangian_foot: 8 ops, 4 sin/cos
- *   exo2_lagrangian_qddot: 56 ops, 4 sin/cos
+ *   exo2_lagrangian_qddot: 51 ops, 4 sin/cos
  *   exo2_lagrangian_linearize: 151 ops, 4 sin/cos
  *   exo2_lagrangian_tau_d_jacobian: 58 ops, 4 sin/cos
  *   exo2_lagrangian_momentum_jacobian: 39 ops, 4 sin/cos
@@ -34,32 +34,32 @@
  *   exo2_paper_linearize: 154 ops, 4 sin/cos
  *   exo2_paper_tau_d_jacobian: 58 ops, 4 sin/cos
  *   exo2_paper_momentum_jacobian: 39 ops, 4 sin/cos
- *   exo2_passive_lagrangian: 63 ops (+2 with out), 0 sin/cos; 20 constants (19 ops per parameter set)
- *   exo2_passive_lagrangian_x: 77 ops (+2 with out), 0 sin/cos; 25 constants (22 ops per parameter set)
+ *   exo2_passive_lagrangian: 61 ops (+2 with out), 0 sin/cos; 18 constants (17 ops per parameter set)
+ *   exo2_passive_lagrangian_x: 75 ops (+2 with out), 0 sin/cos; 23 constants (20 ops per parameter set)
  *   exo2_passive_paper: 62 ops (+2 with out), 0 sin/cos; 20 constants (18 ops per parameter set)
  *   exo2_passive_paper_x: 76 ops (+2 with out), 0 sin/cos; 25 constants (21 ops per parameter set)
- *   exo2_driven_lagrangian: 65 ops (+2 with out), 0 sin/cos; 20 constants (19 ops per parameter set)
- *   exo2_driven_lagrangian_x: 83 ops (+2 with out), 0 sin/cos; 29 constants (24 ops per parameter set)
+ *   exo2_driven_lagrangian: 63 ops (+2 with out), 0 sin/cos; 18 constants (17 ops per parameter set)
+ *   exo2_driven_lagrangian_x: 81 ops (+2 with out), 0 sin/cos; 27 constants (22 ops per parameter set)
  *   exo2_driven_paper: 64 ops (+2 with out), 0 sin/cos; 20 constants (18 ops per parameter set)
  *   exo2_driven_paper_x: 82 ops (+2 with out), 0 sin/cos; 29 constants (23 ops per parameter set)
- *   exo2_nominal_lagrangian: 104 ops, 0 sin/cos; 33 constants (41 ops per parameter set)
- *   exo2_nominal_lagrangian_x: 122 ops (+2 with out), 0 sin/cos; 42 constants (46 ops per parameter set)
+ *   exo2_nominal_lagrangian: 103 ops, 0 sin/cos; 28 constants (38 ops per parameter set)
+ *   exo2_nominal_lagrangian_x: 121 ops (+2 with out), 0 sin/cos; 37 constants (43 ops per parameter set)
  *   exo2_nominal_paper: 102 ops, 0 sin/cos; 33 constants (39 ops per parameter set)
  *   exo2_nominal_paper_x: 120 ops (+2 with out), 0 sin/cos; 42 constants (44 ops per parameter set)
- *   exo2_do_full_state_lagrangian: 116 ops (+6 with out), 0 sin/cos; 37 constants (43 ops per parameter set)
- *   exo2_do_full_state_lagrangian_x: 155 ops (+8 with out), 0 sin/cos; 46 constants (44 ops per parameter set)
+ *   exo2_do_full_state_lagrangian: 115 ops (+6 with out), 0 sin/cos; 32 constants (40 ops per parameter set)
+ *   exo2_do_full_state_lagrangian_x: 154 ops (+8 with out), 0 sin/cos; 41 constants (41 ops per parameter set)
  *   exo2_do_full_state_paper: 114 ops (+6 with out), 0 sin/cos; 37 constants (41 ops per parameter set)
  *   exo2_do_full_state_paper_x: 153 ops (+8 with out), 0 sin/cos; 46 constants (42 ops per parameter set)
- *   exo2_hgo_do_lagrangian: 149 ops (+6 with out), 0 sin/cos; 42 constants (47 ops per parameter set)
- *   exo2_hgo_do_lagrangian_x: 195 ops (+8 with out), 0 sin/cos; 51 constants (52 ops per parameter set)
+ *   exo2_hgo_do_lagrangian: 144 ops (+6 with out), 0 sin/cos; 37 constants (44 ops per parameter set)
+ *   exo2_hgo_do_lagrangian_x: 190 ops (+8 with out), 0 sin/cos; 46 constants (49 ops per parameter set)
  *   exo2_hgo_do_paper: 147 ops (+6 with out), 0 sin/cos; 42 constants (45 ops per parameter set)
  *   exo2_hgo_do_paper_x: 193 ops (+8 with out), 0 sin/cos; 51 constants (50 ops per parameter set)
- *   exo2_do_full_state_momentum_lagrangian: 126 ops (+12 with out), 0 sin/cos; 35 constants (41 ops per parameter set)
- *   exo2_do_full_state_momentum_lagrangian_x: 150 ops (+14 with out), 0 sin/cos; 44 constants (46 ops per parameter set)
+ *   exo2_do_full_state_momentum_lagrangian: 125 ops (+12 with out), 0 sin/cos; 30 constants (38 ops per parameter set)
+ *   exo2_do_full_state_momentum_lagrangian_x: 149 ops (+14 with out), 0 sin/cos; 39 constants (43 ops per parameter set)
  *   exo2_do_full_state_momentum_paper: 124 ops (+12 with out), 0 sin/cos; 35 constants (39 ops per parameter set)
  *   exo2_do_full_state_momentum_paper_x: 148 ops (+14 with out), 0 sin/cos; 44 constants (44 ops per parameter set)
- *   exo2_hgo_do_momentum_lagrangian: 182 ops, 0 sin/cos; 40 constants (45 ops per parameter set)
- *   exo2_hgo_do_momentum_lagrangian_x: 208 ops (+2 with out), 0 sin/cos; 49 constants (50 ops per parameter set)
+ *   exo2_hgo_do_momentum_lagrangian: 178 ops, 0 sin/cos; 35 constants (42 ops per parameter set)
+ *   exo2_hgo_do_momentum_lagrangian_x: 204 ops (+2 with out), 0 sin/cos; 44 constants (47 ops per parameter set)
  *   exo2_hgo_do_momentum_paper: 180 ops, 0 sin/cos; 40 constants (43 ops per parameter set)
  *   exo2_hgo_do_momentum_paper_x: 206 ops (+2 with out), 0 sin/cos; 49 constants (48 ops per parameter set)
  */
@@ -139,32 +139,32 @@ EXO_HOT void exo2_hgo_do_momentum_paper_x(double t, const double * state, const 
 int exo2_hgo_do_momentum_paper_x_constants(const void * params, double * c);
 
 /* The closed loops' constants (NAME_LOOP_constants): doubles per parameter set. */
-#define EXO2_PASSIVE_LAGRANGIAN_CONSTANTS 20
-#define EXO2_PASSIVE_LAGRANGIAN_X_CONSTANTS 25
+#define EXO2_PASSIVE_LAGRANGIAN_CONSTANTS 18
+#define EXO2_PASSIVE_LAGRANGIAN_X_CONSTANTS 23
 #define EXO2_PASSIVE_PAPER_CONSTANTS 20
 #define EXO2_PASSIVE_PAPER_X_CONSTANTS 25
-#define EXO2_DRIVEN_LAGRANGIAN_CONSTANTS 20
-#define EXO2_DRIVEN_LAGRANGIAN_X_CONSTANTS 29
+#define EXO2_DRIVEN_LAGRANGIAN_CONSTANTS 18
+#define EXO2_DRIVEN_LAGRANGIAN_X_CONSTANTS 27
 #define EXO2_DRIVEN_PAPER_CONSTANTS 20
 #define EXO2_DRIVEN_PAPER_X_CONSTANTS 29
-#define EXO2_NOMINAL_LAGRANGIAN_CONSTANTS 33
-#define EXO2_NOMINAL_LAGRANGIAN_X_CONSTANTS 42
+#define EXO2_NOMINAL_LAGRANGIAN_CONSTANTS 28
+#define EXO2_NOMINAL_LAGRANGIAN_X_CONSTANTS 37
 #define EXO2_NOMINAL_PAPER_CONSTANTS 33
 #define EXO2_NOMINAL_PAPER_X_CONSTANTS 42
-#define EXO2_DO_FULL_STATE_LAGRANGIAN_CONSTANTS 37
-#define EXO2_DO_FULL_STATE_LAGRANGIAN_X_CONSTANTS 46
+#define EXO2_DO_FULL_STATE_LAGRANGIAN_CONSTANTS 32
+#define EXO2_DO_FULL_STATE_LAGRANGIAN_X_CONSTANTS 41
 #define EXO2_DO_FULL_STATE_PAPER_CONSTANTS 37
 #define EXO2_DO_FULL_STATE_PAPER_X_CONSTANTS 46
-#define EXO2_HGO_DO_LAGRANGIAN_CONSTANTS 42
-#define EXO2_HGO_DO_LAGRANGIAN_X_CONSTANTS 51
+#define EXO2_HGO_DO_LAGRANGIAN_CONSTANTS 37
+#define EXO2_HGO_DO_LAGRANGIAN_X_CONSTANTS 46
 #define EXO2_HGO_DO_PAPER_CONSTANTS 42
 #define EXO2_HGO_DO_PAPER_X_CONSTANTS 51
-#define EXO2_DO_FULL_STATE_MOMENTUM_LAGRANGIAN_CONSTANTS 35
-#define EXO2_DO_FULL_STATE_MOMENTUM_LAGRANGIAN_X_CONSTANTS 44
+#define EXO2_DO_FULL_STATE_MOMENTUM_LAGRANGIAN_CONSTANTS 30
+#define EXO2_DO_FULL_STATE_MOMENTUM_LAGRANGIAN_X_CONSTANTS 39
 #define EXO2_DO_FULL_STATE_MOMENTUM_PAPER_CONSTANTS 35
 #define EXO2_DO_FULL_STATE_MOMENTUM_PAPER_X_CONSTANTS 44
-#define EXO2_HGO_DO_MOMENTUM_LAGRANGIAN_CONSTANTS 40
-#define EXO2_HGO_DO_MOMENTUM_LAGRANGIAN_X_CONSTANTS 49
+#define EXO2_HGO_DO_MOMENTUM_LAGRANGIAN_CONSTANTS 35
+#define EXO2_HGO_DO_MOMENTUM_LAGRANGIAN_X_CONSTANTS 44
 #define EXO2_HGO_DO_MOMENTUM_PAPER_CONSTANTS 40
 #define EXO2_HGO_DO_MOMENTUM_PAPER_X_CONSTANTS 49
 

@@ -14,25 +14,25 @@
 #define EXO_LANES 8
 #endif
 
-/* Operations after CSE per kernel (M x = b by LDL^T: ops of qddot + hgo_do after CSE adjugate 207, LDL^T 205):
- *   exo2_lanes_nominal_lagrangian: 149 ops, 0 sin/cos
- *   exo2_lanes_nominal_lagrangian_x: 170 ops, 0 sin/cos
+/* Operations after CSE per kernel (M x = b by LDL^T: ops of qddot + hgo_do after CSE adjugate 197, LDL^T 195):
+ *   exo2_lanes_nominal_lagrangian: 145 ops, 0 sin/cos
+ *   exo2_lanes_nominal_lagrangian_x: 166 ops, 0 sin/cos
  *   exo2_lanes_nominal_paper: 145 ops, 0 sin/cos
  *   exo2_lanes_nominal_paper_x: 166 ops, 0 sin/cos
- *   exo2_lanes_do_full_state_lagrangian: 163 ops, 0 sin/cos
- *   exo2_lanes_do_full_state_lagrangian_x: 205 ops, 0 sin/cos
+ *   exo2_lanes_do_full_state_lagrangian: 159 ops, 0 sin/cos
+ *   exo2_lanes_do_full_state_lagrangian_x: 201 ops, 0 sin/cos
  *   exo2_lanes_do_full_state_paper: 159 ops, 0 sin/cos
  *   exo2_lanes_do_full_state_paper_x: 201 ops, 0 sin/cos
- *   exo2_lanes_hgo_do_lagrangian: 202 ops, 0 sin/cos
- *   exo2_lanes_hgo_do_lagrangian_x: 251 ops, 0 sin/cos
+ *   exo2_lanes_hgo_do_lagrangian: 194 ops, 0 sin/cos
+ *   exo2_lanes_hgo_do_lagrangian_x: 243 ops, 0 sin/cos
  *   exo2_lanes_hgo_do_paper: 198 ops, 0 sin/cos
  *   exo2_lanes_hgo_do_paper_x: 247 ops, 0 sin/cos
- *   exo2_lanes_do_full_state_momentum_lagrangian: 173 ops, 0 sin/cos
- *   exo2_lanes_do_full_state_momentum_lagrangian_x: 200 ops, 0 sin/cos
+ *   exo2_lanes_do_full_state_momentum_lagrangian: 167 ops, 0 sin/cos
+ *   exo2_lanes_do_full_state_momentum_lagrangian_x: 194 ops, 0 sin/cos
  *   exo2_lanes_do_full_state_momentum_paper: 169 ops, 0 sin/cos
  *   exo2_lanes_do_full_state_momentum_paper_x: 196 ops, 0 sin/cos
- *   exo2_lanes_hgo_do_momentum_lagrangian: 235 ops, 0 sin/cos
- *   exo2_lanes_hgo_do_momentum_lagrangian_x: 264 ops, 0 sin/cos
+ *   exo2_lanes_hgo_do_momentum_lagrangian: 226 ops, 0 sin/cos
+ *   exo2_lanes_hgo_do_momentum_lagrangian_x: 255 ops, 0 sin/cos
  *   exo2_lanes_hgo_do_momentum_paper: 231 ops, 0 sin/cos
  *   exo2_lanes_hgo_do_momentum_paper_x: 260 ops, 0 sin/cos
  */

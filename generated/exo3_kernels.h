@@ -15,30 +15,30 @@
 #define EXO_HOT
 #endif
 
-/* Operations after CSE per kernel (M x = b by LDL^T: ops of qddot + hgo_do after CSE adjugate 601, LDL^T 561):
- *   exo3_lagrangian_M: 47 ops, 4 sin/cos
- *   exo3_lagrangian_c: 73 ops, 4 sin/cos
- *   exo3_lagrangian_G: 21 ops, 3 sin/cos
+/* Operations after CSE per kernel (M x = b by LDL^T: ops of qddot + hgo_do after CSE adjugate 450, LDL^T 410):
+ *   exo3_lagrangian_M: 44 ops, 4 sin/cos
+ *   exo3_lagrangian_c: 33 ops, 4 sin/cos
+ *   exo3_lagrangian_G: 17 ops, 3 sin/cos
  *   exo3_lagrangian_J: 13 ops, 6 sin/cos
  *   exo3_lagrangian_foot: 13 ops, 6 sin/cos
- *   exo3_lagrangian_qddot: 182 ops, 6 sin/cos
+ *   exo3_lagrangian_qddot: 124 ops, 6 sin/cos
  *   exo3_lagrangian_linearize: 513 ops, 6 sin/cos
  *   exo3_lagrangian_tau_d_jacobian: 127 ops, 6 sin/cos
  *   exo3_lagrangian_momentum_jacobian: 184 ops, 6 sin/cos
- *   exo3_passive_lagrangian: 175 ops (+3 with out), 0 sin/cos; 35 constants (37 ops per parameter set)
- *   exo3_passive_lagrangian_x: 196 ops (+3 with out), 0 sin/cos; 42 constants (41 ops per parameter set)
- *   exo3_driven_lagrangian: 178 ops (+3 with out), 0 sin/cos; 35 constants (37 ops per parameter set)
- *   exo3_driven_lagrangian_x: 205 ops (+3 with out), 0 sin/cos; 48 constants (44 ops per parameter set)
- *   exo3_nominal_lagrangian: 299 ops, 0 sin/cos; 60 constants (77 ops per parameter set)
- *   exo3_nominal_lagrangian_x: 326 ops (+3 with out), 0 sin/cos; 73 constants (84 ops per parameter set)
- *   exo3_do_full_state_lagrangian: 317 ops (+15 with out), 0 sin/cos; 66 constants (80 ops per parameter set)
- *   exo3_do_full_state_lagrangian_x: 388 ops (+18 with out), 0 sin/cos; 79 constants (81 ops per parameter set)
- *   exo3_hgo_do_lagrangian: 379 ops (+15 with out), 0 sin/cos; 73 constants (86 ops per parameter set)
- *   exo3_hgo_do_lagrangian_x: 467 ops (+18 with out), 0 sin/cos; 86 constants (93 ops per parameter set)
- *   exo3_do_full_state_momentum_lagrangian: 371 ops (+31 with out), 0 sin/cos; 61 constants (75 ops per parameter set)
- *   exo3_do_full_state_momentum_lagrangian_x: 407 ops (+34 with out), 0 sin/cos; 74 constants (82 ops per parameter set)
- *   exo3_hgo_do_momentum_lagrangian: 484 ops, 0 sin/cos; 68 constants (81 ops per parameter set)
- *   exo3_hgo_do_momentum_lagrangian_x: 523 ops (+3 with out), 0 sin/cos; 81 constants (88 ops per parameter set)
+ *   exo3_passive_lagrangian: 130 ops (+3 with out), 0 sin/cos; 29 constants (34 ops per parameter set)
+ *   exo3_passive_lagrangian_x: 151 ops (+3 with out), 0 sin/cos; 36 constants (38 ops per parameter set)
+ *   exo3_driven_lagrangian: 133 ops (+3 with out), 0 sin/cos; 29 constants (34 ops per parameter set)
+ *   exo3_driven_lagrangian_x: 160 ops (+3 with out), 0 sin/cos; 42 constants (41 ops per parameter set)
+ *   exo3_nominal_lagrangian: 214 ops, 0 sin/cos; 46 constants (74 ops per parameter set)
+ *   exo3_nominal_lagrangian_x: 241 ops (+3 with out), 0 sin/cos; 59 constants (81 ops per parameter set)
+ *   exo3_do_full_state_lagrangian: 232 ops (+15 with out), 0 sin/cos; 52 constants (77 ops per parameter set)
+ *   exo3_do_full_state_lagrangian_x: 303 ops (+18 with out), 0 sin/cos; 65 constants (78 ops per parameter set)
+ *   exo3_hgo_do_lagrangian: 286 ops (+15 with out), 0 sin/cos; 59 constants (83 ops per parameter set)
+ *   exo3_hgo_do_lagrangian_x: 374 ops (+18 with out), 0 sin/cos; 72 constants (90 ops per parameter set)
+ *   exo3_do_full_state_momentum_lagrangian: 262 ops (+31 with out), 0 sin/cos; 49 constants (74 ops per parameter set)
+ *   exo3_do_full_state_momentum_lagrangian_x: 298 ops (+34 with out), 0 sin/cos; 62 constants (81 ops per parameter set)
+ *   exo3_hgo_do_momentum_lagrangian: 371 ops, 0 sin/cos; 56 constants (80 ops per parameter set)
+ *   exo3_hgo_do_momentum_lagrangian_x: 410 ops (+3 with out), 0 sin/cos; 69 constants (87 ops per parameter set)
  */
 void exo3_lagrangian_M(const double * in, const void * params, double * out);
 void exo3_lagrangian_c(const double * in, const void * params, double * out);
@@ -79,19 +79,19 @@ EXO_HOT void exo3_hgo_do_momentum_lagrangian_x(double t, const double * state, c
 int exo3_hgo_do_momentum_lagrangian_x_constants(const void * params, double * c);
 
 /* The closed loops' constants (NAME_LOOP_constants): doubles per parameter set. */
-#define EXO3_PASSIVE_LAGRANGIAN_CONSTANTS 35
-#define EXO3_PASSIVE_LAGRANGIAN_X_CONSTANTS 42
-#define EXO3_DRIVEN_LAGRANGIAN_CONSTANTS 35
-#define EXO3_DRIVEN_LAGRANGIAN_X_CONSTANTS 48
-#define EXO3_NOMINAL_LAGRANGIAN_CONSTANTS 60
-#define EXO3_NOMINAL_LAGRANGIAN_X_CONSTANTS 73
-#define EXO3_DO_FULL_STATE_LAGRANGIAN_CONSTANTS 66
-#define EXO3_DO_FULL_STATE_LAGRANGIAN_X_CONSTANTS 79
-#define EXO3_HGO_DO_LAGRANGIAN_CONSTANTS 73
-#define EXO3_HGO_DO_LAGRANGIAN_X_CONSTANTS 86
-#define EXO3_DO_FULL_STATE_MOMENTUM_LAGRANGIAN_CONSTANTS 61
-#define EXO3_DO_FULL_STATE_MOMENTUM_LAGRANGIAN_X_CONSTANTS 74
-#define EXO3_HGO_DO_MOMENTUM_LAGRANGIAN_CONSTANTS 68
-#define EXO3_HGO_DO_MOMENTUM_LAGRANGIAN_X_CONSTANTS 81
+#define EXO3_PASSIVE_LAGRANGIAN_CONSTANTS 29
+#define EXO3_PASSIVE_LAGRANGIAN_X_CONSTANTS 36
+#define EXO3_DRIVEN_LAGRANGIAN_CONSTANTS 29
+#define EXO3_DRIVEN_LAGRANGIAN_X_CONSTANTS 42
+#define EXO3_NOMINAL_LAGRANGIAN_CONSTANTS 46
+#define EXO3_NOMINAL_LAGRANGIAN_X_CONSTANTS 59
+#define EXO3_DO_FULL_STATE_LAGRANGIAN_CONSTANTS 52
+#define EXO3_DO_FULL_STATE_LAGRANGIAN_X_CONSTANTS 65
+#define EXO3_HGO_DO_LAGRANGIAN_CONSTANTS 59
+#define EXO3_HGO_DO_LAGRANGIAN_X_CONSTANTS 72
+#define EXO3_DO_FULL_STATE_MOMENTUM_LAGRANGIAN_CONSTANTS 49
+#define EXO3_DO_FULL_STATE_MOMENTUM_LAGRANGIAN_X_CONSTANTS 62
+#define EXO3_HGO_DO_MOMENTUM_LAGRANGIAN_CONSTANTS 56
+#define EXO3_HGO_DO_MOMENTUM_LAGRANGIAN_X_CONSTANTS 69
 
 #endif

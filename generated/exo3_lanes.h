@@ -14,17 +14,17 @@
 #define EXO_LANES 8
 #endif
 
-/* Operations after CSE per kernel (M x = b by LDL^T: ops of qddot + hgo_do after CSE adjugate 601, LDL^T 561):
- *   exo3_lanes_nominal_lagrangian: 384 ops, 0 sin/cos
- *   exo3_lanes_nominal_lagrangian_x: 415 ops, 0 sin/cos
- *   exo3_lanes_do_full_state_lagrangian: 405 ops, 0 sin/cos
- *   exo3_lanes_do_full_state_lagrangian_x: 480 ops, 0 sin/cos
- *   exo3_lanes_hgo_do_lagrangian: 476 ops, 0 sin/cos
- *   exo3_lanes_hgo_do_lagrangian_x: 568 ops, 0 sin/cos
- *   exo3_lanes_do_full_state_momentum_lagrangian: 456 ops, 0 sin/cos
- *   exo3_lanes_do_full_state_momentum_lagrangian_x: 496 ops, 0 sin/cos
- *   exo3_lanes_hgo_do_momentum_lagrangian: 578 ops, 0 sin/cos
- *   exo3_lanes_hgo_do_momentum_lagrangian_x: 621 ops, 0 sin/cos
+/* Operations after CSE per kernel (M x = b by LDL^T: ops of qddot + hgo_do after CSE adjugate 450, LDL^T 410):
+ *   exo3_lanes_nominal_lagrangian: 294 ops, 0 sin/cos
+ *   exo3_lanes_nominal_lagrangian_x: 325 ops, 0 sin/cos
+ *   exo3_lanes_do_full_state_lagrangian: 315 ops, 0 sin/cos
+ *   exo3_lanes_do_full_state_lagrangian_x: 390 ops, 0 sin/cos
+ *   exo3_lanes_hgo_do_lagrangian: 378 ops, 0 sin/cos
+ *   exo3_lanes_hgo_do_lagrangian_x: 470 ops, 0 sin/cos
+ *   exo3_lanes_do_full_state_momentum_lagrangian: 342 ops, 0 sin/cos
+ *   exo3_lanes_do_full_state_momentum_lagrangian_x: 382 ops, 0 sin/cos
+ *   exo3_lanes_hgo_do_momentum_lagrangian: 460 ops, 0 sin/cos
+ *   exo3_lanes_hgo_do_momentum_lagrangian_x: 503 ops, 0 sin/cos
  */
 void exo3_lanes_nominal_lagrangian(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, const double * restrict trig, const double * restrict ref, double * restrict dx);
 void exo3_lanes_nominal_lagrangian_x(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, const double * restrict trig, const double * restrict ref, double * restrict dx);
