@@ -6,14 +6,19 @@ included), with the operations after CSE and the sin/cos calls of each; the
 form of M x = b the generator chooses (derive/systems.py solve_form: both
 forms' operations for n <= 3); and the whole derive of the chain as a model
 file (`python -m derive`'s model_files: every model kernel, closed loop, lane
-kernel, the embedded controller in both precisions and the symbolic file).
-Writes bench/derive_scaling.json and the derive section of docs/benchmarks.md (--sizes, --out, --docs).
+kernel, the embedded controller in both precisions and the symbolic file),
+with the operations of its forward dynamics qddot. Over the sizes, the growth
+exponent of each operation count: the slope of the log-log least-squares line
+(ops ~ n^p, issue 16). Writes bench/derive_scaling.json ({"rows", "growth"})
+and the derive section of docs/benchmarks.md (--sizes, --out, --docs).
 """
 import argparse
 import json
 import sys
 import time
 from pathlib import Path
+
+import numpy as np
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
@@ -29,6 +34,8 @@ from compare_builds import machine  # noqa: E402
 from peers import write_section  # noqa: E402
 
 MODES = ("passive", "hgo_do")
+#: the operation counts whose growth exponent is fitted
+GROWTH = ("qddot_ops", "passive_ops", "hgo_do_ops")
 
 
 def chain(n):
@@ -70,20 +77,34 @@ def measure(n):
     t0 = time.process_time()
     files, stats, _ = model_files(spec(n), 0)
     row["derive_all_s"], row["kernels"] = round(time.process_time() - t0, 3), len(stats)
+    row["qddot_ops"] = next(st.ops for st in stats if st.name.endswith("lagrangian_qddot"))
     return row
 
 
-def markdown(rows, command):
-    """The derive section of docs/benchmarks.md: one row per n."""
+def growth(rows):
+    """{ops key: p} of ops ~ n^p, the least-squares slope of log ops over log n (two sizes at least)."""
+    if len(rows) < 2:
+        return {}
+    logn = np.log([r["n"] for r in rows])
+    return {key: round(float(np.polyfit(logn, np.log([r[key] for r in rows]), 1)[0]), 2) for key in GROWTH}
+
+
+def markdown(rows, fit, command):
+    """The derive section of docs/benchmarks.md: one row per n, then the growth exponents."""
     info = machine()
     lines = [f"Measured by `{command}` on {info['cpu']} ({info['cpus']} cpus), CPU seconds (the machine is shared: "
              "wall time is longer).", "",
              "| n | solve (ops adjugate / LDL^T) | Lagrangian [s] | passive [s] | ops | hgo_do [s] | ops "
-             "| whole derive [s] | kernels |", "|---:|---|---:|---:|---:|---:|---:|---:|---:|"]
+             "| qddot ops | whole derive [s] | kernels |", "|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|"]
     for r in rows:
         forms = f"{r['solve']} ({r['adjugate_ops']} / {r['ldl_ops']})" if "adjugate_ops" in r else r["solve"]
         lines.append(f"| {r['n']} | {forms} | {r['lagrangian_s']:.2f} | {r['passive_s']:.2f} | {r['passive_ops']} "
-                     f"| {r['hgo_do_s']:.2f} | {r['hgo_do_ops']} | {r['derive_all_s']:.1f} | {r['kernels']} |")
+                     f"| {r['hgo_do_s']:.2f} | {r['hgo_do_ops']} | {r['qddot_ops']} | {r['derive_all_s']:.1f} "
+                     f"| {r['kernels']} |")
+    if fit:
+        sizes = f"n = {rows[0]['n']}..{rows[-1]['n']}"
+        lines += ["", f"Growth of the operations over {sizes} (log-log least squares, ops ~ n^p): "
+                  + ", ".join(f"{key[:-4]} p = {p:.2f}" for key, p in fit.items()) + "."]
     return "\n".join(lines) + "\n"
 
 
@@ -104,10 +125,12 @@ def main(argv=None):
         print(f"{r['n']:>2} {r['solve']:>8} {r['lagrangian_s']:>10.2f}s " + " ".join(
             f"{r[m + '_s']:>15.2f}s {r[m + '_ops']:>6} {r[m + '_trig']:>7}" for m in MODES)
             + f" {r['derive_all_s']:>12.1f}s {r['kernels']:>7}")
-    Path(args.out).write_text(json.dumps(rows, indent=1) + "\n")
+    fit = growth(rows)
+    print("growth exponents (ops ~ n^p): " + ", ".join(f"{k} {p:.2f}" for k, p in fit.items()))
+    Path(args.out).write_text(json.dumps({"rows": rows, "growth": fit}, indent=1) + "\n")
     print(f"wrote {args.out} (CPU seconds)")
     command = "python bench/derive_scaling.py " + " ".join(sys.argv[1:] if argv is None else argv)
-    write_section(Path(args.docs), "derive", markdown(rows, command.strip()))
+    write_section(Path(args.docs), "derive", markdown(rows, fit, command.strip()))
 
 
 if __name__ == "__main__":
