@@ -42,15 +42,14 @@ CHAINS = ([pytest.param(spec.chain, id=spec.name) for spec in MODELS]
 def numeric(defs, exprs, args, values):
     """exprs evaluated at values (arrays, one per arg) through defs, each def lambdified in order."""
     env = dict(zip(args, values))
+
+    def at(e):
+        names = sorted(sp.sympify(e).free_symbols, key=str)
+        return np.broadcast_to(sp.lambdify(names, e, "numpy")(*[env[x] for x in names]), values[0].shape)
+
     for s, e in defs:
-        names = sorted(e.free_symbols, key=str)
-        env[s] = np.broadcast_to(sp.lambdify(names, e, "numpy")(*[env[x] for x in names]), values[0].shape)
-    out = []
-    for e in exprs:
-        e = sp.sympify(e)
-        names = sorted(e.free_symbols, key=str)
-        out.append(np.broadcast_to(sp.lambdify(names, e, "numpy")(*[env[x] for x in names]), values[0].shape))
-    return np.array(out)
+        env[s] = at(e)
+    return np.array([at(e) for e in exprs])
 
 
 def close(got, want):
