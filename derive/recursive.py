@@ -20,7 +20,7 @@ from dataclasses import dataclass
 
 import sympy as sp
 
-from .model import link_angles
+from .model import Chain, ModelParams, link_angles
 
 
 @dataclass
@@ -34,7 +34,7 @@ class Terms:
     defs: list
 
 
-def expanded(e, qdot):
+def expanded(e, qdot) -> Terms:
     """The Terms of an evaluated model's own expressions (the printed 'paper' variant): no defs."""
     return Terms(e.M, e.c, e.G, e.C.T * sp.Matrix(qdot), [])
 
@@ -90,7 +90,7 @@ def _mass_matrix(chain, K, phi, named):
     return sp.Matrix(n, n, lambda i, j: sign[i] * sign[j] * R[min(i, j), max(i, j)])
 
 
-def terms(chain, q, qdot, par, tag):
+def terms(chain: Chain, q, qdot, par: ModelParams, tag: str) -> Terms:
     """The Terms of `chain` at (q, qdot) with parameters par (derive/model.py ModelParams), named TAG..."""
     n, sign = chain.n, chain.signs
     named = _Named(tag)
