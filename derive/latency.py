@@ -57,6 +57,8 @@ def latency(e, ready):
         return latency(x, ready)
     if e.is_Symbol:
         return ready.get(e, 0)
+    if isinstance(e, sp.UnevaluatedExpr):          # the printer's x*x for x**2 (derive/emit.py optimize)
+        return at(e.args[0])
     if e.is_Number or not e.args:
         return 0
     if e.is_Add:
@@ -78,3 +80,4 @@ def critical_path(decls, outputs):
     for sym, e in decls:
         ready[sym] = latency(sp.sympify(e), ready)
     return max((latency(sp.sympify(e), ready) for e in outputs), default=0)
+

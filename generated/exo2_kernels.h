@@ -15,7 +15,7 @@
 #define EXO_HOT
 #endif
 
-/* Operations after CSE per kernel (M x = b by adjugate: critical path of hgo_do (cycles) and ops of qddot + hgo_do after CSE adjugate 110 and 197, LDL^T 132 and 195):
+/* Operations after CSE per kernel (M x = b by adjugate: critical path of hgo_do (cycles) and ops of qddot + hgo_do after CSE adjugate 44 and 197, LDL^T 52 and 195):
  *   exo2_lagrangian_M: 17 ops, 1 sin/cos
  *   exo2_lagrangian_c: 11 ops, 1 sin/cos
  *   exo2_lagrangian_G: 10 ops, 2 sin/cos

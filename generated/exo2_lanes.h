@@ -14,7 +14,7 @@
 #define EXO_LANES 8
 #endif
 
-/* Operations after CSE per kernel (M x = b by adjugate: critical path of hgo_do (cycles) and ops of qddot + hgo_do after CSE adjugate 110 and 197, LDL^T 132 and 195):
+/* Operations after CSE per kernel (M x = b by adjugate: critical path of hgo_do (cycles) and ops of qddot + hgo_do after CSE adjugate 44 and 197, LDL^T 52 and 195):
  *   exo2_lanes_nominal_lagrangian: 146 ops, 0 sin/cos
  *   exo2_lanes_nominal_lagrangian_x: 167 ops, 0 sin/cos
  *   exo2_lanes_nominal_paper: 146 ops, 0 sin/cos

@@ -15,7 +15,7 @@
 #define EXO_HOT
 #endif
 
-/* Operations after CSE per kernel (M x = b by adjugate: critical path of hgo_do (cycles) and ops of qddot + hgo_do after CSE adjugate 122 and 450, LDL^T 210 and 410):
+/* Operations after CSE per kernel (M x = b by adjugate: critical path of hgo_do (cycles) and ops of qddot + hgo_do after CSE adjugate 56 and 450, LDL^T 90 and 410):
  *   exo3_lagrangian_M: 44 ops, 4 sin/cos
  *   exo3_lagrangian_c: 33 ops, 4 sin/cos
  *   exo3_lagrangian_G: 17 ops, 3 sin/cos

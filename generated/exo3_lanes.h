@@ -14,7 +14,7 @@
 #define EXO_LANES 8
 #endif
 
-/* Operations after CSE per kernel (M x = b by adjugate: critical path of hgo_do (cycles) and ops of qddot + hgo_do after CSE adjugate 122 and 450, LDL^T 210 and 410):
+/* Operations after CSE per kernel (M x = b by adjugate: critical path of hgo_do (cycles) and ops of qddot + hgo_do after CSE adjugate 56 and 450, LDL^T 90 and 410):
  *   exo3_lanes_nominal_lagrangian: 314 ops, 0 sin/cos
  *   exo3_lanes_nominal_lagrangian_x: 345 ops, 0 sin/cos
  *   exo3_lanes_do_full_state_lagrangian: 335 ops, 0 sin/cos

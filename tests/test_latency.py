@@ -35,3 +35,9 @@ def test_the_adjugate_waits_less_than_ldlt_for_two_and_three_links():
         costs = solve_costs(chain, ("lagrangian",))
         assert costs["adjugate"][0] < costs["LDL^T"][0]
         assert solve_form(chain, ("lagrangian",))[0] == "adjugate"
+
+
+def test_the_printers_unevaluated_square_is_one_multiplication():
+    square = sp.UnevaluatedExpr(sp.Mul(a, a, evaluate=False))
+    assert critical_path([], [b * c - square]) == 2 * OP
+    assert critical_path([], [sp.Pow(sp.UnevaluatedExpr(a), -1)]) == DIV
