@@ -154,7 +154,8 @@ def worker(inner):
 
 
 def callgrind_target(spec):
-    """One run under valgrind: "simulate:NAME:SECONDS", "stepper:NAME:SECONDS" or "batch:hgo-do:RUNS"."""
+    """One run under valgrind: "simulate:NAME:SECONDS", "stepper:NAME:SECONDS" (a step() a call),
+    "advance:NAME:SECONDS" (one step(n) call) or "batch:hgo-do:RUNS"."""
     import exogen
     kind, name, size = spec.split(":")
     if kind == "batch":
@@ -164,6 +165,8 @@ def callgrind_target(spec):
     sc = exogen.load_scenario(name, [f"simulation.duration={float(size)}"])
     if kind == "simulate":
         exogen.simulate(sc)
+    elif kind == "advance":
+        exogen.Stepper(sc).step(sc.n_steps)
     else:
         _stepper_loop(exogen, sc)
 
@@ -177,7 +180,7 @@ def callgrind_target(spec):
 CALLGRIND_RUNS = [("simulate", name, 1, 11, 10000) for name in PAPER + EXO3] + [("stepper", "hgo-do", 1, 61, 60000)]
 CALLGRIND_BATCH = ("batch", "hgo-do", 16, 80, 64000)
 TOGGLES = {"simulate": ["__pyx_pw_6exogen_*run"], "batch": ["__pyx_pw_6exogen_*_lanes*run_lanes_chunk"],
-           "stepper": []}
+           "stepper": [], "advance": ["__pyx_pw_6exogen_*Stepper_*step"]}
 
 
 # --- the driver ---------------------------------------------------------------------------------------------

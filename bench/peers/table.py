@@ -26,6 +26,8 @@ ROOT = Path(__file__).resolve().parents[2]
 TOL = 1e-12
 SCENARIO = "hgo-do"
 SIMULATE = "exogen.simulate"
+#: exogen's loop as the peers run theirs: one Stepper.step(n) call, the final state only (no stored samples)
+ADVANCE = "exogen Stepper.step(n), final state only"
 #: callgrind: the short and the long run, in steps of h (the difference cancels start-up)
 IR_STEPS = (1000, 11000)
 
@@ -70,7 +72,13 @@ def rounds_of(sc, runners, n_rounds):
         exogen.simulate(sc)
         return (time.thread_time() - t0) / sc.n_steps * 1e9
 
-    fns = {SIMULATE: simulate, **{k: (lambda r=r: r.run(sc, 1)[1]) for k, r in runners.items()}}
+    def advance():
+        st = exogen.Stepper(sc)
+        t0 = time.thread_time()
+        st.step(sc.n_steps)
+        return (time.thread_time() - t0) / sc.n_steps * 1e9
+
+    fns = {SIMULATE: simulate, ADVANCE: advance, **{k: (lambda r=r: r.run(sc, 1)[1]) for k, r in runners.items()}}
     names = list(fns)
     out = []
     for i in range(n_rounds):
@@ -91,6 +99,9 @@ def instructions(sc, runners, where):
     a = callgrind_ir(ROOT / "src", f"simulate:{SCENARIO}:{short * h:g}", where)
     b = callgrind_ir(ROOT / "src", f"simulate:{SCENARIO}:{long * h:g}", where)
     out = {SIMULATE: None if a is None or b is None else (b - a) / extra}
+    a = callgrind_ir(ROOT / "src", f"advance:{SCENARIO}:{short * h:g}", where)
+    b = callgrind_ir(ROOT / "src", f"advance:{SCENARIO}:{long * h:g}", where)
+    out[ADVANCE] = None if a is None or b is None else (b - a) / extra
     for label, r in runners.items():
         if hasattr(r, "argv"):
             a, b = (count_ir(r.argv(sc, 1, n), where, toggles=["peer_run*"]) for n in IR_STEPS)
@@ -112,22 +123,28 @@ def peers_section(args):
     work = ROOT / "build" / "peers"
     work.mkdir(parents=True, exist_ok=True)
     runners, info = built_peers(sc, ref, work)
+    st = exogen.Stepper(sc)
+    st.step(sc.n_steps)
+    info = {ADVANCE: {"final_state_rel_dev": deviation(st.state, ref)}, **info}
     rounds = rounds_of(sc, runners, n_rounds)
     ir = instructions(sc, runners, work) if not args.no_callgrind else {}
     rows = []
     for label in [SIMULATE, *info]:
         r = {"what": label, **info.get(label, {})}
-        if label in runners or label == SIMULATE:
+        if label in runners or label in (SIMULATE, ADVANCE):
             r["ns_per_step"] = statistics.median(x[label] for x in rounds)
             r["simulate_over_peer"] = statistics.median(x[SIMULATE] / x[label] for x in rounds)
+            r["advance_over_peer"] = statistics.median(x[ADVANCE] / x[label] for x in rounds)
             r["ir_per_step"] = ir.get(label)
         rows.append(r)
-    print(f"  {'':44s} {'ns/step':>9s} {'simulate/peer':>14s} {'Ir/step':>9s} {'final vs simulate':>18s}")
+    print(f"  {'':44s} {'ns/step':>9s} {'simulate/peer':>14s} {'step(n)/peer':>13s} {'Ir/step':>9s} "
+          f"{'final vs simulate':>18s}")
     for r in rows:
         if "ns_per_step" in r:
             ir_s = f"{r['ir_per_step']:9.0f}" if r.get("ir_per_step") is not None else f"{'-':>9s}"
             dev = f"{r['final_state_rel_dev']:18.1e}" if "final_state_rel_dev" in r else f"{'':18s}"
-            print(f"  {r['what']:44s} {r['ns_per_step']:9.1f} {r['simulate_over_peer']:14.2f} {ir_s} {dev}")
+            print(f"  {r['what']:44s} {r['ns_per_step']:9.1f} {r['simulate_over_peer']:14.2f} "
+                  f"{r['advance_over_peer']:13.2f} {ir_s} {dev}")
     return {"scenario": SCENARIO, "rounds": n_rounds, "tolerance": TOL, "ir_steps": IR_STEPS, "rows": rows}
 
 
@@ -137,17 +154,20 @@ def markdown(result, machine, command):
              f"one thread; {result.get('scenario', SCENARIO)}, 30 s at 1 ms."]
     if "skipped" in result:
         return "\n".join(lines + ["", f"Skipped: {result['skipped']}."]) + "\n"
-    lines += ["", "| what | ns per RK4 step | simulate / peer (time) | instructions per step | final state vs simulate |",
-              "|---|---:|---:|---:|---:|"]
+    lines += ["", "| what | ns per RK4 step | simulate / peer (time) | step(n) / peer (time) | instructions per step "
+              "| final state vs simulate |", "|---|---:|---:|---:|---:|---:|"]
     for r in result["rows"]:
         if "ns_per_step" not in r:
-            lines.append(f"| {r['what']} | {r.get('skipped') or r.get('error')} | | | |")
+            lines.append(f"| {r['what']} | {r.get('skipped') or r.get('error')} | | | | |")
             continue
         ir = f"{r['ir_per_step']:,.0f}" if r.get("ir_per_step") is not None else "-"
         dev = f"{r['final_state_rel_dev']:.1e}" if "final_state_rel_dev" in r else "(reference)"
-        lines.append(f"| {r['what']} | {r['ns_per_step']:.0f} | {r['simulate_over_peer']:.2f} | {ir} | {dev} |")
+        ratio = f"{r['advance_over_peer']:.2f}" if "advance_over_peer" in r else "-"
+        lines.append(f"| {r['what']} | {r['ns_per_step']:.0f} | {r['simulate_over_peer']:.2f} | {ratio} | {ir} | {dev} |")
     lines += ["", f"ns per step: CPU time of the running thread, medians of {result['rounds']} interleaved rounds; simulate / peer: the median of the "
-              f"rounds' ratios (< 1: exogen faster); instructions: callgrind, ({IR_STEPS[1]}-step run - "
+              f"rounds' ratios (< 1: exogen faster); step(n) / peer: the same for one Stepper.step(n_steps) call, "
+              f"which like the peers keeps the final state only (simulate stores the state and outputs of every "
+              f"step); instructions: callgrind, ({IR_STEPS[1]}-step run - "
               f"{IR_STEPS[0]}-step run) / {IR_STEPS[1] - IR_STEPS[0]}, in the compiled run function only; "
               f"final state: max |x - x_simulate| / max |x_simulate| at t = 30 s."]
     return "\n".join(lines) + "\n"

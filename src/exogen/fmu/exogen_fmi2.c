@@ -400,7 +400,7 @@ static fmi2Status fmu_closed_step(exo_fmu *m, long steps)
     if (fmu_noise_rows(m, k_end))
         return fmi2Error;
     long k = -(m->k + 1);
-    if (exo_rk4_step(&m->sys, m->k, m->x, m->work, m->trig, 0))
+    if (exo_rk4_step(&m->sys, m->k, m->x, m->work, m->trig, NULL))
         k = exo_advance(&m->sys, m->x, m->k + 1, k_end, LONG_MAX, NULL, NULL, &m->smp, m->work, m->trig);
     if (k < 0)
         return fmu_diverged(m, k);

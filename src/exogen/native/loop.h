@@ -227,12 +227,13 @@ static inline int exo_combine(int n, double h, const double *restrict k1, const 
 }
 
 /* Classical RK4 from step k: x <- x + h/6 (k1 + 2 k2 + 2 k3 + k4). 0 if the new state is not finite.
- * Stage 1 also records the outputs at the step's start when asked (work + n). trig (exo_trig_size): the
+ * Stage 1 also records the outputs at the step's start into out (NULL: none; the store's row itself, so
+ * that they are written once). trig (exo_trig_size): the
  * kernel's trig at step k's (t, x) on entry, at step k + 1's on return. Every EXO_REFRESH steps it comes
  * from libm; otherwise, and at the stages, by the addition formula from the step's start. The reference
  * slots (exo_ref_at): at t on entry, at t + h on return. Stages 2 and 3 share t + h/2. */
 static inline int exo_rk4_shaped(const exo_system *s, const int n, const int A, const int J, long k, double *x,
-                                  double *work, double *trig, int outputs)
+                                  double *work, double *trig, double *out)
 {
     const int m = 2 * A, R = 3 * J;
     double *k1 = work, *k2 = work + n + s->n_out, *k3 = k2 + n, *k4 = k3 + n, *xs = k4 + n, *qdel = xs + n;
@@ -243,7 +244,7 @@ static inline int exo_rk4_shaped(const exo_system *s, const int n, const int A, 
     const int on = k >= s->k_on;
     if (k % EXO_REFRESH == 0)
         exo_refresh(s, t, x, trig, ref);
-    s->f(t, x, c, on, trig, ref, exo_qdel(s, k, t, qdel), k1, outputs ? work + n : NULL);
+    s->f(t, x, c, on, trig, ref, exo_qdel(s, k, t, qdel), k1, out);
     exo_reference_stages(s, J, t, trig, ref_half, ref_end);
     exo_stage(n, x, half, k1, xs);
     exo_sincos_from(1, A, s->angles, x, xs, angles0, trig_half);
@@ -274,11 +275,11 @@ static inline int exo_rk4_shaped(const exo_system *s, const int n, const int A, 
 /* One RK4 step (exo_rk4_shaped) with constant sizes when EXO_SHAPES lists the system's shape. */
 #define EXO_SHAPE_STEP(N, A, J) \
     if (EXO_IS_SHAPE(N, A, J))  \
-        return exo_rk4_shaped(s, (N), (A), (J), k, x, work, trig, outputs);
-static inline int exo_rk4_step(const exo_system *s, long k, double *x, double *work, double *trig, int outputs)
+        return exo_rk4_shaped(s, (N), (A), (J), k, x, work, trig, out);
+static inline int exo_rk4_step(const exo_system *s, long k, double *x, double *work, double *trig, double *out)
 {
     EXO_SHAPES(EXO_SHAPE_STEP)
-    return exo_rk4_shaped(s, s->n, s->n_angles, s->ref->joints, k, x, work, trig, outputs);
+    return exo_rk4_shaped(s, s->n, s->n_angles, s->ref->joints, k, x, work, trig, out);
 }
 
 /* The outputs at step k's state without stepping (the last sample; the Stepper's outputs()), at work + n.
@@ -339,7 +340,6 @@ static inline long exo_advance_shaped(const exo_system *s, const int n, const in
                                       long k_end, long n_steps, exo_store *st, exo_track *tr, exo_sampler *smp,
                                       double *work, double *trig)
 {
-    const int outputs = st != NULL || tr != NULL;
     while (k < k_end) {
         if (smp != NULL && k % smp->n_sub == 0)
             exo_sample(smp, k, s->h, x);
@@ -353,20 +353,24 @@ static inline long exo_advance_shaped(const exo_system *s, const int n, const in
         if (tr != NULL)
             for (int i = 0; i < tr->joints; ++i)
                 tr->e[i] = x[tr->q_index[i]];
+        /* the outputs straight into the stored row (a copy of them would wait for their stores), else the work
+         * buffer's slot when the metrics need them */
+        double *out = store && st->y != NULL ? st->y + st->count * s->n_out : tr != NULL ? work + n : NULL;
         int finite = 1;
-        if (k == n_steps)
+        if (k == n_steps) {
             exo_record_outputs(s, k, x, work, trig);
-        else
-            finite = exo_rk4_shaped(s, n, A, J, k, x, work, trig, outputs);
+            if (out != NULL && out != work + n)
+                memcpy(out, work + n, (size_t)s->n_out * sizeof(double));
+        } else {
+            finite = exo_rk4_shaped(s, n, A, J, k, x, work, trig, out);
+        }
         if (store) {
-            if (st->y != NULL)
-                memcpy(st->y + st->count * s->n_out, work + n, (size_t)s->n_out * sizeof(double));
             if (st->log != NULL)
                 smp->log(smp->ctrl, st->log + st->count * st->n_log);
             st->count += 1;
         }
         if (tr != NULL)
-            exo_track_step(tr, work + n, k, s->k_on, s->h);
+            exo_track_step(tr, out, k, s->k_on, s->h);
         if (!finite)
             return -(k + 1);
         k += 1;

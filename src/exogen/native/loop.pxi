@@ -61,7 +61,7 @@ cdef extern from "native/loop.h" nogil:
     long trig_size "exo_trig_size"(int n_angles, int joints)
     void trig_at "exo_trig_at"(const System *s, const double *x, double *trig)
     void trig_start "exo_trig_start"(const System *s, long k, const double *x, double *trig, double *work)
-    int rk4_step "exo_rk4_step"(const System *s, long k, double *x, double *work, double *trig, int outputs)
+    int rk4_step "exo_rk4_step"(const System *s, long k, double *x, double *work, double *trig, double *out)
     void record_outputs "exo_record_outputs"(const System *s, long k, const double *x, double *work,
                                              double *trig)
     long advance "exo_advance"(const System *s, double *x, long k, long k_end, long n_steps, Store *st, Track *tr,
