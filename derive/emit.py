@@ -138,19 +138,70 @@ _count_ops = functools.lru_cache(maxsize=None)(sp.count_ops)
 _OPTIMIZED = {}
 
 
+#: an access that C parses as one postfix expression (state[3], pc[17], p->plant.l[0], p[3*EXO_LANES + l]):
+#: safe to print in place of a symbol, with no parentheses
+_POSTFIX = re.compile(r"[A-Za-z_]\w*((->|\.)[A-Za-z_]\w*|\[[^\[\]?]*\])*")
+
+
+class _Printer(C99CodePrinter):
+    """SymPy's C99 printer, with the symbols of names printed as the text given (_Order: aliases, inlined
+    reads); the order of a sum's or product's terms is still the symbols' own, so the arithmetic is unchanged."""
+
+    def __init__(self, settings, names=None):
+        super().__init__(settings=settings)
+        self.names = names or {}
+
+    def _print_Symbol(self, expr):
+        return self.names[expr] if expr in self.names else super()._print_Symbol(expr)
+
+
+def _uses(exprs):
+    """{symbol: occurrences} in exprs, each occurrence counted (x*x twice)."""
+    out = {}
+    for e in exprs:
+        for a in sp.preorder_traversal(e):
+            if isinstance(a, sp.Symbol):
+                out[a] = out.get(a, 0) + 1
+    return out
+
+
 class _Order:
     """A kernel body in use order: each read and temporary just before the first statement that needs it,
     depth first from each output in turn, so that values live briefly and few are spilled to the stack
     (the arithmetic is CSE's, unchanged). Statements already printed (the required outputs' part) are
-    not printed again for the extra outputs."""
+    not printed again for the extra outputs. An alias (a temporary that is another symbol, M_D1 = M1_1)
+    is printed as that symbol; a read used once is printed in its use (x2 + pc[17]), not declared."""
 
-    def __init__(self, decls, reads):
-        """decls [(sym, expr)] in CSE order; reads {sym: (name, access, scalar)} (CGenerator._reads)."""
+    def __init__(self, gen, decls, reads, exprs, inline=None):
+        """decls [(sym, expr)] in CSE order; reads {sym: (name, access, scalar)} (CGenerator._reads); exprs:
+        all that will be printed; inline: the reads printed in their uses (None: those used once)."""
+        self.alias = {s: e for s, e in decls if isinstance(e, sp.Symbol)}
+        decls = [(s, e) for s, e in decls if s not in self.alias]
         self.expr, self.rank, self.reads = dict(decls), {s: i for i, (s, _) in enumerate(decls)}, reads
         self.done, self.printed = set(), set()
+        keep = {self.root(s) for e in exprs for s in e.free_symbols}
+        for s, e in reversed(decls):
+            keep |= {self.root(a) for a in e.free_symbols} if s in keep else set()
+        uses = _uses([e for s, e in decls if s in keep] + list(exprs))
+        count = {}
+        for s, n in uses.items():
+            count[self.root(s)] = count.get(self.root(s), 0) + n
+        if inline is None:
+            inline = {s for s, r in reads.items() if count.get(s) == 1 and _POSTFIX.fullmatch(r[1])}
+        self.inline = set(inline)
+        names = {s: reads[s][1] for s in self.inline}
+        names.update({a: names.get(self.root(a), str(self.root(a))) for a in self.alias})
+        self.printer = _Printer(gen.settings, names)
+
+    def root(self, s):
+        """The symbol s stands for, through aliases."""
+        while s in self.alias:
+            s = self.alias[s]
+        return s
 
     def _deps(self, e):
-        syms = [s for s in e.free_symbols if s in self.expr or s in self.reads]
+        syms = {self.root(s) for s in e.free_symbols}
+        syms = [s for s in syms if s in self.expr or s in self.reads]
         return sorted(syms, key=lambda s: (s in self.expr, self.rank.get(s, 0), str(s)))
 
     def _needed(self, root):
@@ -179,12 +230,14 @@ class _Order:
         lines, reads = [], []
 
         def statement(node):
-            if reads:                       # the reads just before it, one declaration per group
+            if reads:                       # the reads just before it, in as few declarations as fit
                 lines.append(gen._reads(reads).rstrip("\n"))
                 reads.clear()
-            lines.append(gen.printer.doprint(CodeBlock(node)))
+            lines.append(self.printer.doprint(CodeBlock(node)))
         for target, e in assignments:
             for sym in self._needed(e):
+                if sym in self.inline:
+                    continue
                 if sym not in self.reads:
                     statement(gen._const(sym, self.expr[sym]))
                 elif self.reads[sym][1].startswith("(qdel ?"):
@@ -208,8 +261,8 @@ class CGenerator:
         self.real = Type(real_type)
         self.flat = flat
         # unknown functions print by name: fmin, fmax (derive/systems.py) are C99's
-        self.printer = C99CodePrinter(settings={"allow_unknown_functions": True,
-                                                **({"type_aliases": {real: float32}} if single else {})})
+        self.settings = {"allow_unknown_functions": True, **({"type_aliases": {real: float32}} if single else {})}
+        self.printer = _Printer(self.settings)
         self.pow = [create_expand_pow_optimization(4)]
 
     def _args(self, signature):
@@ -314,7 +367,7 @@ class CGenerator:
             outs = [e.xreplace(on) for e in outs]
         index = (lambda i: i * self.LANES + self.LANE) if lanes else (lambda i: i)
         target = TARGETS.get(k.signature, "out")
-        order = _Order(decls, reads)
+        order = _Order(self, decls, reads, outs + extra)
         text = order.text(self, [(Element(target, [index(i)]), e) for i, e in enumerate(outs)])
         if extra:
             inner = order.text(self, [(Element("out", [i]), e) for i, e in enumerate(extra)])
@@ -327,10 +380,12 @@ class CGenerator:
     def _constants(self, k, consts, reads, need):
         """A closed loop's reads of its constants (pc[i]), and the C of NAME_LOOP_constants: the values the
         kernel needs (need) among consts, the parameters it reads as they are, and the record members of
-        its delayed angles' Taylor form (eq. 7-8). Returns (reads, C text, number of constants)."""
-        raw = [s for s, r in reads.items() if r[1].startswith("p->")]
-        slots = raw + [s for s, _ in consts if s in need]
-        out = {s: r for s, r in reads.items() if s not in raw}
+        its delayed angles' Taylor form (eq. 7-8), one statement each: c[16] = p->plant.l[0]*x0, the record
+        read in place, a value stored before read back as c[i], a local only for a value not stored.
+        Returns (reads, C text, number of constants)."""
+        params = {s: (str(s), a, a) for s, a in k.loads.items() if a.startswith("p->")}
+        slots = [s for s in params if s in need] + [s for s, _ in consts if s in need]
+        out = {s: r for s, r in reads.items() if s not in params}
         out.update({s: (str(s), f"pc[{i}]", "pc") for i, s in enumerate(slots)})
         members = []
 
@@ -340,14 +395,16 @@ class CGenerator:
         for s, (name, access, scalar) in list(out.items()):
             if access.startswith("(qdel ?"):
                 out[s] = (name, re.sub(r"p->[A-Za-z_][\w.]*(\[\d+\])*", slot, access), scalar)
-        params = {s: (str(s), a, a) for s, a in k.loads.items() if a.startswith("p->")}
-        body = _Order(consts, params).text(self, [(Element("c", [i]), s) for i, s in enumerate(slots)])
+        stored = {s: (f"c[{i}]", f"c[{i}]", "c") for i, s in enumerate(slots) if s not in params}
+        unstored = [(s, e) for s, e in consts if s not in stored]
+        values = [dict(consts).get(s, s) for s in slots]
+        body = _Order(self, unstored, {**params, **stored}, values, set(params) | set(stored)).text(
+            self, [(Element("c", [i]), e) for i, e in enumerate(values)])
         body += "".join(f"\nc[{len(slots) + j}] = {m};" for j, m in enumerate(members))
         n = len(slots) + len(members)
         cast = f"const {self.prefix}params *p = (const {self.prefix}params *)params;\n" if "p->" in body else "(void)params;\n"
-        text = (f"/* The parameter-only values of {self.prefix}{k.name} (derive/constants.py), once per parameter\n"
-                f" * set into c[{n}], which the closed loop reads as its params. c NULL: the count only. */\n"
-                f"{self.constants_prototype(k)[:-1]}\n{{\n   if (!c)\n      return {n};\n"
+        text = (f"/* {self.prefix}{k.name}'s parameter-only values into c[{n}] (derive/constants.py); c NULL: the count */\n"
+                f"{self.constants_prototype(k)[:-1]}\n{{\n   if (!c) return {n};\n"
                 + "".join(f"   {line}\n" for line in (cast + body).splitlines()) + f"   return {n};\n}}\n\n")
         return out, text, n
 
@@ -356,10 +413,10 @@ class CGenerator:
         return f"int {self.prefix}{k.name}_constants(const void * params, double * c);"
 
     def _reads(self, reads):
-        """The kernel's input reads as const locals, one declaration per struct member (wrapped).
+        """The kernel's input reads as const locals (_const_reads).
 
-        Reads of the form "(qdel ? qdel[k] : taylor)" (the delayed angles, systems.closed_loop) become
-        one branch: the given angles, or their Taylor form (eq. 7-8).
+        Reads of the form "(qdel ? qdel[k] : taylor)" (the delayed angles, systems.closed_loop) are one
+        conditional each: the given angles, or their Taylor form (eq. 7-8); the compiler makes them one branch.
         """
         delayed = [(name, re.fullmatch(r"\(qdel \? (qdel\[\d+\]) : (.*)\)", access)) for name, access, _ in reads]
         delayed = [(name, m.group(1), m.group(2)) for name, m in delayed if m]
@@ -370,26 +427,23 @@ class CGenerator:
         if not delayed:
             return ""
         real = self.printer.doprint(self.real)
-        return (f"{real} {', '.join(n for n, _, _ in delayed)};\nif (qdel) {{\n"
-                + "".join(f"   {n} = {given};\n" for n, given, _ in delayed) + "} else {\n"
-                + "".join(f"   {n} = {taylor};\n" for n, _, taylor in delayed) + "}\n")
+        return "".join(f"const {real} {n} = qdel ? {given} : {taylor};\n" for n, given, taylor in delayed)
 
     def _const_reads(self, reads):
+        """The reads as const locals, those of one struct member or array together, in declarations of at
+        most 110 characters."""
         groups = {}
         for name, access, scalar in reads:
             groups.setdefault(re.sub(r"\[[^\]]*\]", "", scalar.split("(")[0]) or scalar, []).append(
                 f"{name} = {access}")
         real = self.printer.doprint(self.real)
-        lines = []
-        for items in groups.values():
-            line = f"const {real} "
-            for i, item in enumerate(items):
-                if i and len(line) + len(item) > 110:
-                    lines.append(line[:-2] + ";")
-                    line = f"const {real} "
-                line += item + ", "
-            lines.append(line[:-2] + ";")
-        return "".join(line + "\n" for line in lines)
+        lines, line = [], ""
+        for item in (item for items in groups.values() for item in items):
+            if line and len(line) + len(item) > 110:
+                lines.append(line[:-2] + ";")
+                line = ""
+            line = (line or f"const {real} ") + item + ", "
+        return "".join(f"{line}\n" for line in lines + ([line[:-2] + ";"] if line else []))
 
     def _assemble(self, k, text, lanes):
         """Head, (void) casts of unused arguments, the params cast, and the body."""
