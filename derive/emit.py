@@ -148,7 +148,7 @@ class _Printer(C99CodePrinter):
     reads); the order of a sum's or product's terms is still the symbols' own, so the arithmetic is unchanged."""
 
     def __init__(self, settings, names=None):
-        super().__init__(settings=settings)
+        super().__init__(settings=dict(settings))       # SymPy pops type_aliases from the dict it is given
         self.names = names or {}
 
     def _print_Symbol(self, expr):
