@@ -7,6 +7,7 @@ repository does not ship (a 4-link chain), derived, built and run in a copy.
 """
 import json
 import os
+import re
 import subprocess
 import sys
 import textwrap
@@ -329,3 +330,35 @@ def check_chain4_runs(spec, r):
     errs = np.array(r["delays"])
     assert np.all(errs[:-1] / errs[1:] > 2.5) and errs[-1] < 5e-3, errs        # measured 2.1e-3 at r = 0.025
     assert r["limits"]["within"] and all(r["limits"]["hit"]) and r["limits"]["changed"] > 1e-3
+
+
+#: issue 12's budget: the generated C of the models shipped (exo2 and exo3), each fully featured
+GENERATED_C_LINES = 16_000
+
+
+def test_generated_c_is_within_issue_12s_line_budget():
+    files = sorted((ROOT / "generated").glob("*.c")) + sorted((ROOT / "generated").glob("*.h"))
+    for model in ("exo2", "exo3"):          # fully featured: every kind of generated file of each model
+        for kind in ("params.h", "kernels.c", "lanes.c", "controller.c", "controller_f32.c"):
+            assert ROOT / "generated" / f"{model}_{kind}" in files
+    lines = sum(f.read_text().count("\n") for f in files)          # as wc -l counts them
+    assert lines <= GENERATED_C_LINES, f"generated C is {lines} lines, over issue 12's {GENERATED_C_LINES}"
+
+
+def test_generated_bodies_declare_no_alias_and_no_read_used_once():
+    """derive/emit.py's printing (docs/design.md section 7): an alias (M_D1 = M1_1) is printed as the symbol it
+    stands for, and a read used once is printed in its use, so every declared read is used at least twice."""
+    decl = re.compile(r"^\s*const \w+ (\w+ = [^;]*);$", re.M)
+    read = re.compile(r"(\w+) = ([A-Za-z_]\w*(?:(?:->|\.)[A-Za-z_]\w*|\[[^\[\]?]*\])+)$")
+    checked = 0
+    for path in sorted((ROOT / "generated").glob("*.c")):
+        for body in re.findall(r"\n\{\n(.*?)\n\}\n", path.read_text(), re.S):
+            for items in decl.findall(body):
+                for item in re.split(r", (?=\w+ = )", items):
+                    assert not re.fullmatch(r"\w+ = [A-Za-z_]\w*", item), (path.name, item)
+                    m = read.fullmatch(item)
+                    if m:
+                        checked += 1
+                        uses = len(re.findall(rf"\b{m.group(1)}\b", body)) - 1
+                        assert uses >= 2, (path.name, item, uses)
+    assert checked > 1000
