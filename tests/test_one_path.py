@@ -346,7 +346,7 @@ def test_generated_c_is_within_issue_12s_line_budget():
 
 
 def test_generated_bodies_declare_no_alias_and_no_read_used_once():
-    """derive/emit.py's printing (docs/design.md section 7): an alias (M_D1 = M1_1) is printed as the symbol it
+    """derive/emit.py's printing (docs/design.md section 9): an alias (M_D1 = M1_1) is printed as the symbol it
     stands for, and a read used once is printed in its use, so every declared read is used at least twice."""
     decl = re.compile(r"^\s*const \w+ (\w+ = [^;]*);$", re.M)
     read = re.compile(r"(\w+) = ([A-Za-z_]\w*(?:(?:->|\.)[A-Za-z_]\w*|\[[^\[\]?]*\])+)$")
