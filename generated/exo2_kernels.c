@@ -17,14 +17,16 @@ void exo2_lagrangian_M(const double * in, const void * params, double * out)
    const exo2_params *p = (const exo2_params *)params;
    const double plant_d1 = p->plant.d[0], plant_d2 = p->plant.d[1], plant_l1 = p->plant.l[0];
    const double plant_m2 = p->plant.m[1];
+   const double plant_q_R2_2 = p->plant.I[1] + plant_m2*(plant_d2*plant_d2);
    const double cos_q2 = cos(in[1]);
-   const double x0 = cos_q2*plant_d2*plant_l1*plant_m2;
-   const double x1 = p->plant.I[1] + plant_m2*(plant_d2*plant_d2);
-   out[0] = p->plant.I[0] + p->plant.m[0]*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + 2*x0 + x1;
-   const double x2 = -x0 - x1;
-   out[1] = x2;
-   out[2] = x2;
-   out[3] = x1;
+   const double plant_q_s2 = plant_d2*plant_m2;
+   const double plant_q_R1_2 = cos_q2*plant_l1*plant_q_s2 + plant_q_R2_2;
+   const double plant_q_R1_1 = p->plant.I[0] + p->plant.m[0]*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + 2*plant_q_R1_2 - plant_q_R2_2;
+   out[0] = plant_q_R1_1;
+   const double x0 = -plant_q_R1_2;
+   out[1] = x0;
+   out[2] = x0;
+   out[3] = plant_q_R2_2;
 }
 
 /* Coriolis and centrifugal vector c(q, qdot) = C(q, qdot) qdot (eq. 1-2)
@@ -34,12 +36,17 @@ void exo2_lagrangian_M(const double * in, const void * params, double * out)
 void exo2_lagrangian_c(const double * in, const void * params, double * out)
 {
    const exo2_params *p = (const exo2_params *)params;
-   const double plant_d2 = p->plant.d[1], plant_l1 = p->plant.l[0], plant_m2 = p->plant.m[1], qdot1 = in[1];
-   const double qdot2 = in[3];
    const double sin_q2 = sin(in[2]);
-   const double x0 = plant_d2*plant_l1*plant_m2*sin_q2;
-   out[0] = plant_d2*plant_l1*plant_m2*sin_q2*(qdot2*qdot2) - 2*qdot1*qdot2*x0;
-   out[1] = x0*(qdot1*qdot1);
+   const double plant_q_s2 = p->plant.d[1]*p->plant.m[1];
+   const double plant_q_A1_2 = p->plant.l[0]*plant_q_s2*sin_q2;
+   const double qdot1 = in[1];
+   const double plant_q_w2 = qdot1 - in[3];
+   const double plant_q_wsq2 = plant_q_w2*plant_q_w2;
+   const double plant_q_wsq1 = qdot1*qdot1;
+   const double plant_q_csum2 = -plant_q_A1_2*plant_q_wsq1;
+   const double plant_q_csum1 = plant_q_A1_2*plant_q_wsq2 + plant_q_csum2;
+   out[0] = plant_q_csum1;
+   out[1] = -plant_q_csum2;
 }
 
 /* gravity vector G(q) = dV/dq (eq. 1-2)
@@ -49,13 +56,16 @@ void exo2_lagrangian_c(const double * in, const void * params, double * out)
 void exo2_lagrangian_G(const double * in, const void * params, double * out)
 {
    const exo2_params *p = (const exo2_params *)params;
-   const double plant_m2 = p->plant.m[1], plant_g = p->plant.g, q1 = in[0];
+   const double plant_g = p->plant.g, q1 = in[0];
    const double sin_q1 = sin(q1);
-   const double x0 = plant_g*sin_q1;
+   const double plant_m2 = p->plant.m[1];
+   const double plant_q_s1 = p->plant.d[0]*p->plant.m[0] + p->plant.l[0]*plant_m2;
    const double sin_q1_m_q2 = sin(q1 - in[1]);
-   const double x1 = p->plant.d[1]*plant_g*plant_m2*sin_q1_m_q2;
-   out[0] = p->plant.d[0]*p->plant.m[0]*x0 + p->plant.l[0]*plant_m2*x0 + x1;
-   out[1] = -x1;
+   const double plant_q_s2 = p->plant.d[1]*plant_m2;
+   const double plant_q_Gsum2 = plant_g*plant_q_s2*sin_q1_m_q2;
+   const double plant_q_Gsum1 = plant_g*plant_q_s1*sin_q1 + plant_q_Gsum2;
+   out[0] = plant_q_Gsum1;
+   out[1] = -plant_q_Gsum2;
 }
 
 /* J = d(x, y)/dq of the interaction point, row-major (eq. 6, erratum 4)
@@ -103,34 +113,39 @@ void exo2_lagrangian_foot(const double * in, const void * params, double * out)
 void exo2_lagrangian_qddot(const double * in, const void * params, double * out)
 {
    const exo2_params *p = (const exo2_params *)params;
-   const double plant_d1 = p->plant.d[0], plant_l1 = p->plant.l[0], plant_m1 = p->plant.m[0];
-   const double plant_m2 = p->plant.m[1], q2 = in[2];
-   const double cos_q2 = cos(q2);
-   const double plant_d2 = p->plant.d[1];
-   const double x0 = plant_l1*plant_m2;
-   const double x1 = plant_d2*x0;
-   const double x2 = cos_q2*x1;
-   const double x3 = p->plant.I[1] + plant_m2*(plant_d2*plant_d2);
-   const double M1_1 = p->plant.I[0] + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + 2*x2 + x3;
-   const double M_iD1 = 1.0/M1_1;
-   const double M1_2 = -x2 - x3;
-   const double M_L2_1 = M1_2*M_iD1;
-   const double qdot1 = in[1], qdot2 = in[3];
+   const double plant_d2 = p->plant.d[1], plant_m2 = p->plant.m[1];
+   const double plant_q_R2_2 = p->plant.I[1] + plant_m2*(plant_d2*plant_d2);
+   const double q2 = in[2];
    const double sin_q2 = sin(q2);
+   const double plant_l1 = p->plant.l[0];
+   const double plant_q_s2 = plant_d2*plant_m2;
+   const double x0 = plant_l1*plant_q_s2;
+   const double plant_q_A1_2 = sin_q2*x0;
+   const double qdot1 = in[1];
+   const double plant_q_wsq1 = qdot1*qdot1;
+   const double plant_q_csum2 = -plant_q_A1_2*plant_q_wsq1;
    const double plant_g = p->plant.g, q1 = in[0];
    const double sin_q1 = sin(q1);
-   const double x4 = plant_g*sin_q1;
    const double cos_q1 = cos(q1);
+   const double cos_q2 = cos(q2);
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-   const double x5 = plant_d2*plant_g*plant_m2*sin_q1_m_q2;
-   const double x6 = sin_q2*x1;
-   const double M_y0_1 = -plant_d1*plant_m1*x4 + 2*plant_d2*plant_l1*plant_m2*qdot1*qdot2*sin_q2 + in[4] - x0*x4 - x5 - x6*qdot2*qdot2;
-   const double M_D2 = x3 - M_L2_1*M1_2;
-   const double M_iD2 = 1.0/M_D2;
-   const double M_y0_2 = -M_L2_1*M_y0_1 + in[5] + x5 - x6*qdot1*qdot1;
-   const double M_x0_2 = M_iD2*M_y0_2;
-   const double M_x0_1 = -M_L2_1*M_x0_2 + M_iD1*M_y0_1;
+   const double plant_q_Gsum2 = plant_g*plant_q_s2*sin_q1_m_q2;
+   const double x2 = plant_q_Gsum2 + plant_q_csum2 + in[5];
+   const double plant_q_w2 = qdot1 - in[3];
+   const double plant_q_wsq2 = plant_q_w2*plant_q_w2;
+   const double plant_q_csum1 = plant_q_A1_2*plant_q_wsq2 + plant_q_csum2;
+   const double plant_d1 = p->plant.d[0], plant_m1 = p->plant.m[0];
+   const double plant_q_s1 = plant_d1*plant_m1 + plant_l1*plant_m2;
+   const double plant_q_Gsum1 = plant_g*plant_q_s1*sin_q1 + plant_q_Gsum2;
+   const double x3 = -plant_q_Gsum1 - plant_q_csum1 + in[4];
+   const double plant_q_R1_2 = cos_q2*x0 + plant_q_R2_2;
+   const double M1_2 = -plant_q_R1_2;
+   const double plant_q_R1_1 = p->plant.I[0] + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + 2*plant_q_R1_2 - plant_q_R2_2;
+   const double M_det = plant_q_R1_1*plant_q_R2_2 - (M1_2*M1_2);
+   const double M_idet = 1.0/M_det;
+   const double M_x0_1 = M_idet*(-M1_2*x2 + plant_q_R2_2*x3);
    out[0] = M_x0_1;
+   const double M_x0_2 = M_idet*(plant_q_R1_1*x2 - M1_2*x3);
    out[1] = M_x0_2;
 }
 
@@ -145,115 +160,109 @@ void exo2_lagrangian_linearize(const double * in, const void * params, double * 
    out[1] = 1;
    out[2] = 0;
    out[3] = 0;
-   const double plant_d1 = p->plant.d[0], plant_l1 = p->plant.l[0], plant_m1 = p->plant.m[0];
-   const double plant_m2 = p->plant.m[1], q2 = in[2];
+   const double plant_d2 = p->plant.d[1], plant_m2 = p->plant.m[1];
+   const double x4 = p->plant.I[1] + plant_m2*(plant_d2*plant_d2);
+   const double q1 = in[0];
+   const double sin_q1 = sin(q1);
+   const double cos_q1 = cos(q1);
+   const double q2 = in[2];
+   const double sin_q2 = sin(q2);
    const double cos_q2 = cos(q2);
-   const double plant_d2 = p->plant.d[1];
+   const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
+   const double plant_g = p->plant.g;
+   const double x5 = plant_d2*plant_g*plant_m2;
+   const double x19 = cos_q1_m_q2*x5;
+   const double plant_l1 = p->plant.l[0];
    const double x0 = plant_l1*plant_m2;
+   const double plant_d1 = p->plant.d[0], plant_m1 = p->plant.m[0];
+   const double x14 = plant_d1*plant_m1;
+   const double x20 = cos_q1*plant_g;
+   const double x21 = -x0*x20 - x14*x20 - x19;
    const double x1 = plant_d2*x0;
    const double x2 = cos_q2*x1;
-   const double x3 = 2*x2;
-   const double x4 = p->plant.I[1] + plant_m2*(plant_d2*plant_d2);
-   const double M1_1 = p->plant.I[0] + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + x3 + x4;
-   const double M_iD1 = 1.0/M1_1;
    const double M1_2 = -x2 - x4;
-   const double M_L2_1 = M1_2*M_iD1;
-   const double x6 = plant_d1*plant_m1;
-   const double plant_g = p->plant.g, q1 = in[0];
-   const double cos_q1 = cos(q1);
-   const double x17 = cos_q1*plant_g;
-   const double sin_q1 = sin(q1);
-   const double sin_q2 = sin(q2);
-   const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
-   const double x7 = plant_d2*plant_g*plant_m2;
-   const double x18 = cos_q1_m_q2*x7;
-   const double M_y1_1 = -x0*x17 - x17*x6 - x18;
-   const double M_D2 = x4 - M_L2_1*M1_2;
-   const double M_iD2 = 1.0/M_D2;
-   const double M_y1_2 = -M_L2_1*M_y1_1 + x18;
-   const double M_x1_2 = M_iD2*M_y1_2;
-   const double M_x1_1 = -M_L2_1*M_x1_2 + M_iD1*M_y1_1;
+   const double x3 = 2*x2;
+   const double M1_1 = p->plant.I[0] + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + x3 + x4;
+   const double M_det = M1_1*x4 - (M1_2*M1_2);
+   const double M_idet = 1.0/M_det;
+   const double M_x1_1 = M_idet*(-M1_2*x19 + x4*x21);
    out[4] = M_x1_1;
-   const double friction_b1 = p->friction_b[0], friction_fc1 = p->friction_fc[0];
-   const double x11 = friction_fc1 == 0;
-   const double x12 = 1.0/p->friction_eps;
    const double qdot1 = in[1];
-   const double x13 = tanh(qdot1*x12);
+   const double x8 = sin_q2*x1;
+   const double x22 = 2*x8;
+   const double x23 = qdot1*x22;
+   const double friction_b1 = p->friction_b[0], friction_fc1 = p->friction_fc[0];
+   const double x10 = 1.0/p->friction_eps;
+   const double x16 = friction_fc1 == 0;
+   const double x17 = tanh(qdot1*x10);
    const double qdot2 = in[3];
-   const double x10 = sin_q2*x1;
-   const double x19 = 2*x10;
-   const double x20 = -qdot2*x19;
-   const double M_y2_1 = -friction_b1 - x20 - ((x11) ? (
+   const double x24 = -qdot2*x22;
+   const double x25 = -friction_b1 - x24 - ((x16) ? (
       0
    )
    : (
-      friction_fc1*x12*(1 - (x13*x13))
+      friction_fc1*x10*(1 - (x17*x17))
    ));
-   const double x21 = qdot1*x19;
-   const double M_y2_2 = -M_L2_1*M_y2_1 - x21;
-   const double M_x2_2 = M_iD2*M_y2_2;
-   const double M_x2_1 = -M_L2_1*M_x2_2 + M_iD1*M_y2_1;
+   const double M_x2_1 = M_idet*(M1_2*x23 + x4*x25);
    out[5] = M_x2_1;
-   const double x9 = qdot2*qdot2;
+   const double x7 = qdot1*qdot1;
    const double friction_b2 = p->friction_b[1], friction_fc2 = p->friction_fc[1];
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-   const double x8 = sin_q1_m_q2*x7;
-   const double x14 = qdot1*qdot1;
-   const double x15 = friction_fc2 == 0;
-   const double x16 = tanh(qdot2*x12);
-   const double x5 = plant_g*sin_q1;
-   const double M_y0_1 = -friction_b1*qdot1 + 2*plant_d2*plant_l1*plant_m2*qdot1*qdot2*sin_q2 + in[4] - x0*x5 - x10*x9 - x5*x6 - x8 - ((x11) ? (
+   const double x6 = sin_q1_m_q2*x5;
+   const double x9 = friction_fc2 == 0;
+   const double x11 = tanh(qdot2*x10);
+   const double x12 = -friction_b2*qdot2 + in[5] + x6 - x7*x8 - ((x9) ? (
       0
    )
    : (
-      friction_fc1*x13
+      friction_fc2*x11
    ));
-   const double M_y0_2 = -M_L2_1*M_y0_1 - friction_b2*qdot2 + in[5] - x10*x14 + x8 - ((x15) ? (
+   const double x13 = plant_g*sin_q1;
+   const double x15 = qdot2*qdot2;
+   const double x18 = -friction_b1*qdot1 + 2*plant_d2*plant_l1*plant_m2*qdot1*qdot2*sin_q2 + in[4] - x0*x13 - x13*x14 - x15*x8 - x6 - ((x16) ? (
       0
    )
    : (
-      friction_fc2*x16
+      friction_fc1*x17
    ));
-   const double M_x0_2 = M_iD2*M_y0_2;
-   const double M_x0_1 = -M_L2_1*M_x0_2 + M_iD1*M_y0_1;
-   const double x22 = M_x0_1*x10;
-   const double M_y3_1 = -M_x0_2*x10 + qdot1*qdot2*x3 + x18 - x2*x9 + 2*x22;
-   const double M_y3_2 = -M_L2_1*M_y3_1 - x14*x2 - x18 - x22;
-   const double M_x3_2 = M_iD2*M_y3_2;
-   const double M_x3_1 = -M_L2_1*M_x3_2 + M_iD1*M_y3_1;
+   const double M_x0_1 = M_idet*(-M1_2*x12 + x4*x18);
+   const double x26 = M_x0_1*x8;
+   const double x27 = -x19 - x2*x7 - x26;
+   const double M_x0_2 = M_idet*(M1_1*x12 - M1_2*x18);
+   const double x28 = -M_x0_2*x8 + qdot1*qdot2*x3 - x15*x2 + x19 + 2*x26;
+   const double M_x3_1 = M_idet*(-M1_2*x27 + x4*x28);
    out[6] = M_x3_1;
-   const double M_y4_1 = x20 + x21;
-   const double M_y4_2 = -M_L2_1*M_y4_1 - friction_b2 - ((x15) ? (
+   const double x29 = x23 + x24;
+   const double x30 = -friction_b2 - ((x9) ? (
       0
    )
    : (
-      friction_fc2*x12*(1 - (x16*x16))
+      friction_fc2*x10*(1 - (x11*x11))
    ));
-   const double M_x4_2 = M_iD2*M_y4_2;
-   const double M_x4_1 = -M_L2_1*M_x4_2 + M_iD1*M_y4_1;
+   const double M_x4_1 = M_idet*(-M1_2*x30 + x4*x29);
    out[7] = M_x4_1;
    out[8] = 0;
    out[9] = 0;
    out[10] = 0;
    out[11] = 1;
+   const double M_x1_2 = M_idet*(M1_1*x19 - M1_2*x21);
    out[12] = M_x1_2;
+   const double M_x2_2 = M_idet*(-M1_1*x23 - M1_2*x25);
    out[13] = M_x2_2;
+   const double M_x3_2 = M_idet*(M1_1*x27 - M1_2*x28);
    out[14] = M_x3_2;
+   const double M_x4_2 = M_idet*(M1_1*x30 - M1_2*x29);
    out[15] = M_x4_2;
    out[16] = 0;
    out[17] = 0;
-   const double M_y5_1 = 1;
-   const double M_y5_2 = -M_L2_1*M_y5_1;
-   const double M_x5_2 = M_iD2*M_y5_2;
-   const double M_x5_1 = -M_L2_1*M_x5_2 + M_iD1*M_y5_1;
+   const double M_x5_1 = x4*M_idet;
    out[18] = M_x5_1;
-   const double M_y6_2 = 1;
-   const double M_x6_2 = M_iD2*M_y6_2;
-   const double M_x6_1 = -M_L2_1*M_x6_2;
-   out[19] = M_x6_1;
+   const double x31 = -M1_2*M_idet;
+   out[19] = x31;
    out[20] = 0;
    out[21] = 0;
-   out[22] = M_x5_2;
+   out[22] = x31;
+   const double M_x6_2 = M1_1*M_idet;
    out[23] = M_x6_2;
 }
 
@@ -432,34 +441,32 @@ void exo2_paper_foot(const double * in, const void * params, double * out)
 void exo2_paper_qddot(const double * in, const void * params, double * out)
 {
    const exo2_params *p = (const exo2_params *)params;
-   const double plant_d1 = p->plant.d[0], plant_l1 = p->plant.l[0], plant_m1 = p->plant.m[0];
-   const double plant_m2 = p->plant.m[1], q2 = in[2];
+   const double plant_d2 = p->plant.d[1], plant_m2 = p->plant.m[1];
+   const double x3 = p->plant.I[1] + plant_m2*(plant_d2*plant_d2);
+   const double qdot1 = in[1], q1 = in[0], plant_g = p->plant.g;
+   const double sin_q1 = sin(q1);
+   const double cos_q1 = cos(q1);
+   const double q2 = in[2];
+   const double sin_q2 = sin(q2);
    const double cos_q2 = cos(q2);
-   const double plant_d2 = p->plant.d[1];
+   const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
+   const double x4 = plant_d2*plant_g*plant_m2*sin_q1_m_q2;
+   const double plant_l1 = p->plant.l[0];
    const double x0 = plant_l1*plant_m2;
    const double x1 = plant_d2*x0;
+   const double x5 = sin_q2*x1;
+   const double x6 = in[5] - x4 - x5*qdot1*qdot1;
+   const double plant_d1 = p->plant.d[0], plant_m1 = p->plant.m[0], qdot2 = in[3];
+   const double x7 = plant_g*sin_q1;
+   const double x8 = -plant_d1*plant_m1*x7 + 2*plant_d2*plant_l1*plant_m2*qdot1*qdot2*sin_q2 + in[4] - x0*x7 - x4 - x5*qdot2*qdot2;
    const double x2 = cos_q2*x1;
-   const double x3 = p->plant.I[1] + plant_m2*(plant_d2*plant_d2);
-   const double M1_1 = p->plant.I[0] + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + 2*x2 + x3;
-   const double M_iD1 = 1.0/M1_1;
    const double M1_2 = x2 + x3;
-   const double M_L2_1 = M1_2*M_iD1;
-   const double qdot1 = in[1], qdot2 = in[3];
-   const double sin_q2 = sin(q2);
-   const double plant_g = p->plant.g, q1 = in[0];
-   const double sin_q1 = sin(q1);
-   const double x4 = plant_g*sin_q1;
-   const double cos_q1 = cos(q1);
-   const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-   const double x5 = plant_d2*plant_g*plant_m2*sin_q1_m_q2;
-   const double x6 = sin_q2*x1;
-   const double M_y0_1 = -plant_d1*plant_m1*x4 + 2*plant_d2*plant_l1*plant_m2*qdot1*qdot2*sin_q2 + in[4] - x0*x4 - x5 - x6*qdot2*qdot2;
-   const double M_D2 = x3 - M_L2_1*M1_2;
-   const double M_iD2 = 1.0/M_D2;
-   const double M_y0_2 = -M_L2_1*M_y0_1 + in[5] - x5 - x6*qdot1*qdot1;
-   const double M_x0_2 = M_iD2*M_y0_2;
-   const double M_x0_1 = -M_L2_1*M_x0_2 + M_iD1*M_y0_1;
+   const double M1_1 = p->plant.I[0] + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + 2*x2 + x3;
+   const double M_det = M1_1*x3 - (M1_2*M1_2);
+   const double M_idet = 1.0/M_det;
+   const double M_x0_1 = M_idet*(-M1_2*x6 + x3*x8);
    out[0] = M_x0_1;
+   const double M_x0_2 = M_idet*(M1_1*x6 - M1_2*x8);
    out[1] = M_x0_2;
 }
 
@@ -474,114 +481,109 @@ void exo2_paper_linearize(const double * in, const void * params, double * out)
    out[1] = 1;
    out[2] = 0;
    out[3] = 0;
-   const double plant_d1 = p->plant.d[0], plant_l1 = p->plant.l[0], plant_m1 = p->plant.m[0];
-   const double plant_m2 = p->plant.m[1], q2 = in[2];
+   const double plant_d2 = p->plant.d[1], plant_m2 = p->plant.m[1];
+   const double x4 = p->plant.I[1] + plant_m2*(plant_d2*plant_d2);
+   const double q1 = in[0];
+   const double sin_q1 = sin(q1);
+   const double cos_q1 = cos(q1);
+   const double q2 = in[2];
+   const double sin_q2 = sin(q2);
    const double cos_q2 = cos(q2);
-   const double plant_d2 = p->plant.d[1];
+   const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
+   const double plant_g = p->plant.g;
+   const double x5 = plant_d2*plant_g*plant_m2;
+   const double x19 = cos_q1_m_q2*x5;
+   const double plant_l1 = p->plant.l[0];
    const double x0 = plant_l1*plant_m2;
+   const double plant_d1 = p->plant.d[0], plant_m1 = p->plant.m[0];
+   const double x14 = plant_d1*plant_m1;
+   const double x20 = cos_q1*plant_g;
+   const double x21 = -x0*x20 - x14*x20 - x19;
    const double x1 = plant_d2*x0;
    const double x2 = cos_q2*x1;
-   const double x3 = 2*x2;
-   const double x4 = p->plant.I[1] + plant_m2*(plant_d2*plant_d2);
-   const double M1_1 = p->plant.I[0] + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + x3 + x4;
-   const double M_iD1 = 1.0/M1_1;
    const double M1_2 = x2 + x4;
-   const double M_L2_1 = M1_2*M_iD1;
-   const double x6 = plant_d1*plant_m1;
-   const double plant_g = p->plant.g, q1 = in[0];
-   const double cos_q1 = cos(q1);
-   const double x17 = cos_q1*plant_g;
-   const double sin_q1 = sin(q1);
-   const double sin_q2 = sin(q2);
-   const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
-   const double x7 = plant_d2*plant_g*plant_m2;
-   const double x18 = cos_q1_m_q2*x7;
-   const double M_y1_1 = -x0*x17 - x17*x6 - x18;
-   const double M_D2 = x4 - M_L2_1*M1_2;
-   const double M_iD2 = 1.0/M_D2;
-   const double M_y1_2 = -M_L2_1*M_y1_1 - x18;
-   const double M_x1_2 = M_iD2*M_y1_2;
-   const double M_x1_1 = -M_L2_1*M_x1_2 + M_iD1*M_y1_1;
+   const double x3 = 2*x2;
+   const double M1_1 = p->plant.I[0] + plant_m1*(plant_d1*plant_d1) + plant_m2*(plant_l1*plant_l1) + x3 + x4;
+   const double M_det = M1_1*x4 - (M1_2*M1_2);
+   const double M_idet = 1.0/M_det;
+   const double M_x1_1 = M_idet*(M1_2*x19 + x4*x21);
    out[4] = M_x1_1;
-   const double friction_b1 = p->friction_b[0], friction_fc1 = p->friction_fc[0];
-   const double x11 = friction_fc1 == 0;
-   const double x12 = 1.0/p->friction_eps;
    const double qdot1 = in[1];
-   const double x13 = tanh(qdot1*x12);
+   const double x8 = sin_q2*x1;
+   const double x22 = 2*x8;
+   const double x23 = qdot1*x22;
+   const double friction_b1 = p->friction_b[0], friction_fc1 = p->friction_fc[0];
+   const double x10 = 1.0/p->friction_eps;
+   const double x16 = friction_fc1 == 0;
+   const double x17 = tanh(qdot1*x10);
    const double qdot2 = in[3];
-   const double x10 = sin_q2*x1;
-   const double x19 = 2*x10;
-   const double x20 = -qdot2*x19;
-   const double M_y2_1 = -friction_b1 - x20 - ((x11) ? (
+   const double x24 = -qdot2*x22;
+   const double x25 = -friction_b1 - x24 - ((x16) ? (
       0
    )
    : (
-      friction_fc1*x12*(1 - (x13*x13))
+      friction_fc1*x10*(1 - (x17*x17))
    ));
-   const double x21 = qdot1*x19;
-   const double M_y2_2 = -M_L2_1*M_y2_1 - x21;
-   const double M_x2_2 = M_iD2*M_y2_2;
-   const double M_x2_1 = -M_L2_1*M_x2_2 + M_iD1*M_y2_1;
+   const double M_x2_1 = M_idet*(M1_2*x23 + x4*x25);
    out[5] = M_x2_1;
-   const double x9 = qdot2*qdot2;
+   const double x7 = qdot1*qdot1;
    const double friction_b2 = p->friction_b[1], friction_fc2 = p->friction_fc[1];
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-   const double x8 = sin_q1_m_q2*x7;
-   const double x14 = qdot1*qdot1;
-   const double x15 = friction_fc2 == 0;
-   const double x16 = tanh(qdot2*x12);
-   const double x5 = plant_g*sin_q1;
-   const double M_y0_1 = -friction_b1*qdot1 + 2*plant_d2*plant_l1*plant_m2*qdot1*qdot2*sin_q2 + in[4] - x0*x5 - x10*x9 - x5*x6 - x8 - ((x11) ? (
+   const double x6 = sin_q1_m_q2*x5;
+   const double x9 = friction_fc2 == 0;
+   const double x11 = tanh(qdot2*x10);
+   const double x12 = -friction_b2*qdot2 + in[5] - x6 - x7*x8 - ((x9) ? (
       0
    )
    : (
-      friction_fc1*x13
+      friction_fc2*x11
    ));
-   const double M_y0_2 = -M_L2_1*M_y0_1 - friction_b2*qdot2 + in[5] - x10*x14 - x8 - ((x15) ? (
+   const double x13 = plant_g*sin_q1;
+   const double x15 = qdot2*qdot2;
+   const double x18 = -friction_b1*qdot1 + 2*plant_d2*plant_l1*plant_m2*qdot1*qdot2*sin_q2 + in[4] - x0*x13 - x13*x14 - x15*x8 - x6 - ((x16) ? (
       0
    )
    : (
-      friction_fc2*x16
+      friction_fc1*x17
    ));
-   const double M_x0_2 = M_iD2*M_y0_2;
-   const double M_x0_1 = -M_L2_1*M_x0_2 + M_iD1*M_y0_1;
-   const double M_y3_1 = 2*M_x0_1*x10 + M_x0_2*x10 + qdot1*qdot2*x3 + x18 - x2*x9;
-   const double M_y3_2 = -M_L2_1*M_y3_1 + M_x0_1*plant_d2*plant_l1*plant_m2*sin_q2 - x14*x2 + x18;
-   const double M_x3_2 = M_iD2*M_y3_2;
-   const double M_x3_1 = -M_L2_1*M_x3_2 + M_iD1*M_y3_1;
+   const double M_x0_1 = M_idet*(-M1_2*x12 + x4*x18);
+   const double x26 = M_x0_1*x8;
+   const double x27 = x19 - x2*x7 + x26;
+   const double M_x0_2 = M_idet*(M1_1*x12 - M1_2*x18);
+   const double x28 = M_x0_2*x8 + qdot1*qdot2*x3 - x15*x2 + x19 + 2*x26;
+   const double M_x3_1 = M_idet*(-M1_2*x27 + x4*x28);
    out[6] = M_x3_1;
-   const double M_y4_1 = x20 + x21;
-   const double M_y4_2 = -M_L2_1*M_y4_1 - friction_b2 - ((x15) ? (
+   const double x29 = x23 + x24;
+   const double x30 = -friction_b2 - ((x9) ? (
       0
    )
    : (
-      friction_fc2*x12*(1 - (x16*x16))
+      friction_fc2*x10*(1 - (x11*x11))
    ));
-   const double M_x4_2 = M_iD2*M_y4_2;
-   const double M_x4_1 = -M_L2_1*M_x4_2 + M_iD1*M_y4_1;
+   const double M_x4_1 = M_idet*(-M1_2*x30 + x4*x29);
    out[7] = M_x4_1;
    out[8] = 0;
    out[9] = 0;
    out[10] = 0;
    out[11] = 1;
+   const double M_x1_2 = M_idet*(-M1_1*x19 - M1_2*x21);
    out[12] = M_x1_2;
+   const double M_x2_2 = M_idet*(-M1_1*x23 - M1_2*x25);
    out[13] = M_x2_2;
+   const double M_x3_2 = M_idet*(M1_1*x27 - M1_2*x28);
    out[14] = M_x3_2;
+   const double M_x4_2 = M_idet*(M1_1*x30 - M1_2*x29);
    out[15] = M_x4_2;
    out[16] = 0;
    out[17] = 0;
-   const double M_y5_1 = 1;
-   const double M_y5_2 = -M_L2_1*M_y5_1;
-   const double M_x5_2 = M_iD2*M_y5_2;
-   const double M_x5_1 = -M_L2_1*M_x5_2 + M_iD1*M_y5_1;
+   const double M_x5_1 = x4*M_idet;
    out[18] = M_x5_1;
-   const double M_y6_2 = 1;
-   const double M_x6_2 = M_iD2*M_y6_2;
-   const double M_x6_1 = -M_L2_1*M_x6_2;
-   out[19] = M_x6_1;
+   const double x31 = -M1_2*M_idet;
+   out[19] = x31;
    out[20] = 0;
    out[21] = 0;
-   out[22] = M_x5_2;
+   out[22] = x31;
+   const double M_x6_2 = M1_1*M_idet;
    out[23] = M_x6_2;
 }
 
@@ -666,10 +668,10 @@ void exo2_paper_momentum_jacobian(const double * in, const void * params, double
    out[11] = x6;
 }
 
-/* exo2_passive_lagrangian's parameter-only values into c[20] (derive/constants.py); c NULL: the count */
+/* exo2_passive_lagrangian's parameter-only values into c[18] (derive/constants.py); c NULL: the count */
 int exo2_passive_lagrangian_constants(const void * params, double * c)
 {
-   if (!c) return 20;
+   if (!c) return 18;
    const exo2_params *p = (const exo2_params *)params;
    c[0] = p->plant.l[0];
    c[1] = p->plant.l[1];
@@ -679,21 +681,19 @@ int exo2_passive_lagrangian_constants(const void * params, double * c)
    c[5] = p->tau_load[1];
    c[6] = p->k[1][0];
    c[7] = p->k[1][1];
-   const double x0 = p->plant.d[1]*p->plant.m[1];
-   c[8] = p->plant.l[0]*x0;
-   c[9] = p->plant.g*x0;
-   const double x3 = p->plant.I[1] + p->plant.m[1]*(p->plant.d[1]*p->plant.d[1]);
-   c[10] = p->plant.I[0] + p->plant.m[0]*(p->plant.d[0]*p->plant.d[0]) + p->plant.m[1]*(p->plant.l[0]*p->plant.l[0]) + x3;
-   c[11] = -x3;
-   c[12] = x3;
-   c[13] = p->plant.d[1]*p->plant.l[0]*p->plant.m[1];
-   c[14] = p->plant.g*p->plant.m[1];
-   c[15] = p->plant.d[0]*p->plant.g*p->plant.m[0];
-   c[16] = p->r[0][0];
-   c[17] = p->r[0][1];
-   c[18] = p->r[1][0];
-   c[19] = p->r[1][1];
-   return 20;
+   const double plant_q_s2 = p->plant.d[1]*p->plant.m[1];
+   c[8] = p->plant.l[0]*plant_q_s2;
+   c[9] = p->plant.I[1] + p->plant.m[1]*(p->plant.d[1]*p->plant.d[1]);
+   c[10] = p->plant.I[0] + p->plant.m[0]*(p->plant.d[0]*p->plant.d[0]) + p->plant.m[1]*(p->plant.l[0]*p->plant.l[0]) - c[9];
+   c[11] = p->plant.g*plant_q_s2;
+   const double plant_q_s1 = p->plant.d[0]*p->plant.m[0] + p->plant.l[0]*p->plant.m[1];
+   c[12] = p->plant.g*plant_q_s1;
+   c[13] = c[9];
+   c[14] = p->r[0][0];
+   c[15] = p->r[0][1];
+   c[16] = p->r[1][0];
+   c[17] = p->r[1][1];
+   return 18;
 }
 
 /* closed loop, the plant alone, tau = 0 (eq. 1)
@@ -707,48 +707,49 @@ EXO_HOT void exo2_passive_lagrangian(double t, const double * state, const void 
    const double *pc = (const double *)params;
    const double q1dot = state[1];
    dx[0] = q1dot;
-   const double cos_q2 = trig[3], x1 = pc[8];
-   const double x2 = cos_q2*x1;
-   const double M1_1 = pc[10] + 2*x2;
-   const double M_iD1 = 1.0/M1_1;
-   const double M1_2 = pc[11] - x2;
-   const double M_L2_1 = M1_2*M_iD1;
+   const double M2_2 = pc[13], x0 = pc[8], cos_q2 = trig[3];
+   const double plant_q_R1_2 = cos_q2*x0 + pc[9];
+   const double M1_2 = -plant_q_R1_2;
    const double cos_q1 = trig[1], sin_q1 = trig[0], plant_l1 = pc[0];
-   const double x6 = plant_l1*sin_q1;
-   const double q1_del1 = qdel ? qdel[0] : state[0] - pc[16] * state[1];
-   const double q1_del2 = qdel ? qdel[1] : state[0] - pc[17] * state[1];
-   const double q2_del1 = qdel ? qdel[2] : state[2] - pc[18] * state[3];
-   const double q2_del2 = qdel ? qdel[3] : state[2] - pc[19] * state[3];
-   const double x8 = pc[3]*q1_del1 + pc[6]*q2_del1;
-   const double x9 = pc[4]*q1_del2 + pc[7]*q2_del2;
+   const double q1_del1 = qdel ? qdel[0] : state[0] - pc[14] * state[1];
+   const double q1_del2 = qdel ? qdel[1] : state[0] - pc[15] * state[1];
+   const double q2_del1 = qdel ? qdel[2] : state[2] - pc[16] * state[3];
+   const double q2_del2 = qdel ? qdel[3] : state[2] - pc[17] * state[3];
+   const double x1 = pc[3]*q1_del1 + pc[6]*q2_del1;
+   const double x3 = pc[4]*q1_del2 + pc[7]*q2_del2;
    const double plant_l2 = pc[1], sin_q2 = trig[2];
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-   const double x10 = plant_l2*sin_q1_m_q2;
+   const double x4 = plant_l2*sin_q1_m_q2;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
-   const double x7 = cos_q1_m_q2*plant_l2;
-   const double x11 = pc[2] + x8*(cos_q1*plant_l1 + x7) + x9*(x10 + x6);
+   const double x2 = cos_q1_m_q2*plant_l2;
+   const double x7 = pc[2] + x1*(cos_q1*plant_l1 + x2) + x3*(plant_l1*sin_q1 + x4);
+   const double plant_q_A1_2 = sin_q2*x0;
    const double q2dot = state[3];
-   const double x4 = sin_q2*x1;
-   const double c_1 = pc[13]*sin_q2*(q2dot*q2dot) - 2*q1dot*q2dot*x4;
-   const double x5 = pc[9]*sin_q1_m_q2;
-   const double G_1 = pc[14]*x6 + pc[15]*sin_q1 + x5;
-   const double M_y0_1 = -G_1 - c_1 + dist_on*x11;
-   const double M_D2 = pc[12] - M_L2_1*M1_2;
-   const double M_iD2 = 1.0/M_D2;
-   const double x12 = pc[5] - x10*x9 - x7*x8;
-   const double c_2 = x4*(q1dot*q1dot);
-   const double G_2 = -x5;
-   const double M_y0_2 = -G_2 - M_L2_1*M_y0_1 - c_2 + dist_on*x12;
-   const double M_x0_2 = M_iD2*M_y0_2;
-   const double M_x0_1 = -M_L2_1*M_x0_2 + M_iD1*M_y0_1;
+   const double plant_q_w2 = q1dot - q2dot;
+   const double plant_q_wsq2 = plant_q_w2*plant_q_w2;
+   const double plant_q_wsq1 = q1dot*q1dot;
+   const double plant_q_csum2 = -plant_q_A1_2*plant_q_wsq1;
+   const double plant_q_csum1 = plant_q_A1_2*plant_q_wsq2 + plant_q_csum2;
+   const double plant_q_Gsum2 = pc[11]*sin_q1_m_q2;
+   const double plant_q_Gsum1 = pc[12]*sin_q1 + plant_q_Gsum2;
+   const double x8 = -plant_q_Gsum1 - plant_q_csum1 + dist_on*x7;
+   const double x5 = pc[5] - x1*x2 - x3*x4;
+   const double c_2 = -plant_q_csum2;
+   const double G_2 = -plant_q_Gsum2;
+   const double x6 = -G_2 - c_2 + dist_on*x5;
+   const double plant_q_R1_1 = pc[10] + 2*plant_q_R1_2;
+   const double M_det = plant_q_R1_1*M2_2 - (M1_2*M1_2);
+   const double M_idet = 1.0/M_det;
+   const double M_x0_1 = M_idet*(-M1_2*x6 + M2_2*x8);
    dx[1] = M_x0_1;
    dx[2] = q2dot;
+   const double M_x0_2 = M_idet*(plant_q_R1_1*x6 - M1_2*x8);
    dx[3] = M_x0_2;
    if (out) {
       out[0] = 0;
       out[1] = 0;
-      out[2] = dist_on*x11;
-      out[3] = dist_on*x12;
+      out[2] = dist_on*x7;
+      out[3] = dist_on*x5;
       out[4] = 0;
       out[5] = 0;
       out[6] = 0;
@@ -760,10 +761,10 @@ EXO_HOT void exo2_passive_lagrangian(double t, const double * state, const void 
    }
 }
 
-/* exo2_passive_lagrangian_x's parameter-only values into c[25] (derive/constants.py); c NULL: the count */
+/* exo2_passive_lagrangian_x's parameter-only values into c[23] (derive/constants.py); c NULL: the count */
 int exo2_passive_lagrangian_x_constants(const void * params, double * c)
 {
-   if (!c) return 25;
+   if (!c) return 23;
    const exo2_params *p = (const exo2_params *)params;
    c[0] = p->plant.l[0];
    c[1] = p->plant.l[1];
@@ -775,24 +776,22 @@ int exo2_passive_lagrangian_x_constants(const void * params, double * c)
    c[7] = p->friction_fc[1];
    c[8] = p->k[1][0];
    c[9] = p->k[1][1];
-   const double x0 = p->plant.d[1]*p->plant.m[1];
-   c[10] = p->plant.l[0]*x0;
-   c[11] = 1.0/p->friction_eps;
-   c[12] = p->plant.g*x0;
-   const double x3 = p->plant.I[1] + p->plant.m[1]*(p->plant.d[1]*p->plant.d[1]);
-   c[13] = p->plant.I[0] + p->plant.m[0]*(p->plant.d[0]*p->plant.d[0]) + p->plant.m[1]*(p->plant.l[0]*p->plant.l[0]) + x3;
-   c[14] = -x3;
-   c[15] = x3;
-   c[16] = p->plant.d[1]*p->plant.l[0]*p->plant.m[1];
-   c[17] = p->plant.g*p->plant.m[1];
-   c[18] = p->plant.d[0]*p->plant.g*p->plant.m[0];
-   c[19] = -p->friction_b[0];
-   c[20] = -p->friction_b[1];
-   c[21] = p->r[0][0];
-   c[22] = p->r[0][1];
-   c[23] = p->r[1][0];
-   c[24] = p->r[1][1];
-   return 25;
+   c[10] = 1.0/p->friction_eps;
+   const double plant_q_s2 = p->plant.d[1]*p->plant.m[1];
+   c[11] = p->plant.l[0]*plant_q_s2;
+   c[12] = p->plant.I[1] + p->plant.m[1]*(p->plant.d[1]*p->plant.d[1]);
+   c[13] = p->plant.I[0] + p->plant.m[0]*(p->plant.d[0]*p->plant.d[0]) + p->plant.m[1]*(p->plant.l[0]*p->plant.l[0]) - c[12];
+   c[14] = p->plant.g*plant_q_s2;
+   const double plant_q_s1 = p->plant.d[0]*p->plant.m[0] + p->plant.l[0]*p->plant.m[1];
+   c[15] = p->plant.g*plant_q_s1;
+   c[16] = c[12];
+   c[17] = -p->friction_b[0];
+   c[18] = -p->friction_b[1];
+   c[19] = p->r[0][0];
+   c[20] = p->r[0][1];
+   c[21] = p->r[1][0];
+   c[22] = p->r[1][1];
+   return 23;
 }
 
 /* closed loop, with plant friction and actuator limit, the plant alone, tau = 0 (eq. 1)
@@ -806,59 +805,60 @@ EXO_HOT void exo2_passive_lagrangian_x(double t, const double * state, const voi
    const double *pc = (const double *)params;
    const double q1dot = state[1];
    dx[0] = q1dot;
-   const double cos_q2 = trig[3], x1 = pc[10];
-   const double x2 = cos_q2*x1;
-   const double M1_1 = pc[13] + 2*x2;
-   const double M_iD1 = 1.0/M1_1;
-   const double M1_2 = pc[14] - x2;
-   const double M_L2_1 = M1_2*M_iD1;
-   const double friction_fc1 = pc[3], x7 = pc[11], plant_l1 = pc[0], cos_q1 = trig[1], sin_q1 = trig[0];
-   const double x6 = plant_l1*sin_q1;
-   const double q1_del1 = qdel ? qdel[0] : state[0] - pc[21] * state[1];
-   const double q1_del2 = qdel ? qdel[1] : state[0] - pc[22] * state[1];
-   const double q2_del1 = qdel ? qdel[2] : state[2] - pc[23] * state[3];
-   const double q2_del2 = qdel ? qdel[3] : state[2] - pc[24] * state[3];
-   const double x9 = pc[4]*q1_del1 + pc[8]*q2_del1;
-   const double x10 = pc[5]*q1_del2 + pc[9]*q2_del2;
+   const double M2_2 = pc[16], x0 = pc[11], cos_q2 = trig[3];
+   const double plant_q_R1_2 = cos_q2*x0 + pc[12];
+   const double M1_2 = -plant_q_R1_2;
+   const double friction_fc1 = pc[3], x1 = pc[10], plant_l1 = pc[0], cos_q1 = trig[1], sin_q1 = trig[0];
+   const double q1_del1 = qdel ? qdel[0] : state[0] - pc[19] * state[1];
+   const double q1_del2 = qdel ? qdel[1] : state[0] - pc[20] * state[1];
+   const double q2_del1 = qdel ? qdel[2] : state[2] - pc[21] * state[3];
+   const double q2_del2 = qdel ? qdel[3] : state[2] - pc[22] * state[3];
+   const double x2 = pc[4]*q1_del1 + pc[8]*q2_del1;
+   const double x4 = pc[5]*q1_del2 + pc[9]*q2_del2;
    const double plant_l2 = pc[1], sin_q2 = trig[2];
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-   const double x11 = plant_l2*sin_q1_m_q2;
+   const double x5 = plant_l2*sin_q1_m_q2;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
-   const double x8 = cos_q1_m_q2*plant_l2;
-   const double x12 = pc[2] + x10*(x11 + x6) + x9*(cos_q1*plant_l1 + x8);
+   const double x3 = cos_q1_m_q2*plant_l2;
+   const double x8 = pc[2] + x2*(cos_q1*plant_l1 + x3) + x4*(plant_l1*sin_q1 + x5);
+   const double plant_q_A1_2 = sin_q2*x0;
    const double q2dot = state[3];
-   const double x4 = sin_q2*x1;
-   const double c_1 = pc[16]*sin_q2*(q2dot*q2dot) - 2*q1dot*q2dot*x4;
-   const double x5 = pc[12]*sin_q1_m_q2;
-   const double G_1 = pc[17]*x6 + pc[18]*sin_q1 + x5;
-   const double M_y0_1 = -G_1 - c_1 + dist_on*x12 + pc[19]*q1dot - ((friction_fc1 == 0) ? (
+   const double plant_q_w2 = q1dot - q2dot;
+   const double plant_q_wsq2 = plant_q_w2*plant_q_w2;
+   const double plant_q_wsq1 = q1dot*q1dot;
+   const double plant_q_csum2 = -plant_q_A1_2*plant_q_wsq1;
+   const double plant_q_csum1 = plant_q_A1_2*plant_q_wsq2 + plant_q_csum2;
+   const double plant_q_Gsum2 = pc[14]*sin_q1_m_q2;
+   const double plant_q_Gsum1 = pc[15]*sin_q1 + plant_q_Gsum2;
+   const double x9 = -plant_q_Gsum1 - plant_q_csum1 + dist_on*x8 + pc[17]*q1dot - ((friction_fc1 == 0) ? (
       0
    )
    : (
-      friction_fc1*tanh(q1dot*x7)
+      friction_fc1*tanh(q1dot*x1)
    ));
-   const double M_D2 = pc[15] - M_L2_1*M1_2;
-   const double M_iD2 = 1.0/M_D2;
    const double friction_fc2 = pc[7];
-   const double x13 = pc[6] - x10*x11 - x8*x9;
-   const double c_2 = x4*(q1dot*q1dot);
-   const double G_2 = -x5;
-   const double M_y0_2 = -G_2 - M_L2_1*M_y0_1 - c_2 + dist_on*x13 + pc[20]*q2dot - ((friction_fc2 == 0) ? (
+   const double x6 = pc[6] - x2*x3 - x4*x5;
+   const double c_2 = -plant_q_csum2;
+   const double G_2 = -plant_q_Gsum2;
+   const double x7 = -G_2 - c_2 + dist_on*x6 + pc[18]*q2dot - ((friction_fc2 == 0) ? (
       0
    )
    : (
-      friction_fc2*tanh(q2dot*x7)
+      friction_fc2*tanh(q2dot*x1)
    ));
-   const double M_x0_2 = M_iD2*M_y0_2;
-   const double M_x0_1 = -M_L2_1*M_x0_2 + M_iD1*M_y0_1;
+   const double plant_q_R1_1 = pc[13] + 2*plant_q_R1_2;
+   const double M_det = plant_q_R1_1*M2_2 - (M1_2*M1_2);
+   const double M_idet = 1.0/M_det;
+   const double M_x0_1 = M_idet*(-M1_2*x7 + M2_2*x9);
    dx[1] = M_x0_1;
    dx[2] = q2dot;
+   const double M_x0_2 = M_idet*(plant_q_R1_1*x7 - M1_2*x9);
    dx[3] = M_x0_2;
    if (out) {
       out[0] = 0;
       out[1] = 0;
-      out[2] = dist_on*x12;
-      out[3] = dist_on*x13;
+      out[2] = dist_on*x8;
+      out[3] = dist_on*x6;
       out[4] = 0;
       out[5] = 0;
       out[6] = 0;
@@ -910,47 +910,45 @@ EXO_HOT void exo2_passive_paper(double t, const double * state, const void * par
    const double *pc = (const double *)params;
    const double q1dot = state[1];
    dx[0] = q1dot;
-   const double cos_q2 = trig[3], x1 = pc[8];
+   const double M2_2 = pc[12], x1 = pc[8], cos_q2 = trig[3];
    const double x2 = cos_q2*x1;
-   const double M1_1 = pc[11] + 2*x2;
-   const double M_iD1 = 1.0/M1_1;
    const double M1_2 = x2 + pc[9];
-   const double M_L2_1 = M1_2*M_iD1;
    const double cos_q1 = trig[1], sin_q1 = trig[0], plant_l1 = pc[0];
    const double x6 = plant_l1*sin_q1;
    const double q1_del1 = qdel ? qdel[0] : state[0] - pc[16] * state[1];
    const double q1_del2 = qdel ? qdel[1] : state[0] - pc[17] * state[1];
    const double q2_del1 = qdel ? qdel[2] : state[2] - pc[18] * state[3];
    const double q2_del2 = qdel ? qdel[3] : state[2] - pc[19] * state[3];
-   const double x8 = pc[3]*q1_del1 + pc[6]*q2_del1;
+   const double x7 = pc[3]*q1_del1 + pc[6]*q2_del1;
    const double x9 = pc[4]*q1_del2 + pc[7]*q2_del2;
    const double plant_l2 = pc[1], sin_q2 = trig[2];
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double x10 = plant_l2*sin_q1_m_q2;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
-   const double x7 = cos_q1_m_q2*plant_l2;
-   const double x11 = pc[2] + x8*(cos_q1*plant_l1 + x7) + x9*(x10 + x6);
+   const double x8 = cos_q1_m_q2*plant_l2;
+   const double x13 = pc[2] + x7*(cos_q1*plant_l1 + x8) + x9*(x10 + x6);
    const double q2dot = state[3];
    const double x4 = sin_q2*x1;
    const double c_1 = pc[13]*sin_q2*(q2dot*q2dot) - 2*q1dot*q2dot*x4;
    const double x5 = pc[10]*sin_q1_m_q2;
    const double G_1 = pc[14]*x6 + pc[15]*sin_q1 + x5;
-   const double M_y0_1 = -G_1 - c_1 + dist_on*x11;
-   const double M_D2 = pc[12] - M_L2_1*M1_2;
-   const double M_iD2 = 1.0/M_D2;
-   const double x12 = pc[5] - x10*x9 - x7*x8;
+   const double x14 = -G_1 - c_1 + dist_on*x13;
+   const double x11 = pc[5] - x10*x9 - x7*x8;
    const double c_2 = x4*(q1dot*q1dot);
-   const double M_y0_2 = -x5 - M_L2_1*M_y0_1 - c_2 + dist_on*x12;
-   const double M_x0_2 = M_iD2*M_y0_2;
-   const double M_x0_1 = -M_L2_1*M_x0_2 + M_iD1*M_y0_1;
+   const double x12 = -x5 - c_2 + dist_on*x11;
+   const double M1_1 = pc[11] + 2*x2;
+   const double M_det = M1_1*M2_2 - (M1_2*M1_2);
+   const double M_idet = 1.0/M_det;
+   const double M_x0_1 = M_idet*(-M1_2*x12 + M2_2*x14);
    dx[1] = M_x0_1;
    dx[2] = q2dot;
+   const double M_x0_2 = M_idet*(M1_1*x12 - M1_2*x14);
    dx[3] = M_x0_2;
    if (out) {
       out[0] = 0;
       out[1] = 0;
-      out[2] = dist_on*x11;
-      out[3] = dist_on*x12;
+      out[2] = dist_on*x13;
+      out[3] = dist_on*x11;
       out[4] = 0;
       out[5] = 0;
       out[6] = 0;
@@ -1007,58 +1005,56 @@ EXO_HOT void exo2_passive_paper_x(double t, const double * state, const void * p
    const double *pc = (const double *)params;
    const double q1dot = state[1];
    dx[0] = q1dot;
-   const double cos_q2 = trig[3], x1 = pc[10];
+   const double M2_2 = pc[15], x1 = pc[10], cos_q2 = trig[3];
    const double x2 = cos_q2*x1;
-   const double M1_1 = pc[14] + 2*x2;
-   const double M_iD1 = 1.0/M1_1;
    const double M1_2 = x2 + pc[11];
-   const double M_L2_1 = M1_2*M_iD1;
    const double friction_fc1 = pc[3], x7 = pc[12], plant_l1 = pc[0], cos_q1 = trig[1], sin_q1 = trig[0];
    const double x6 = plant_l1*sin_q1;
    const double q1_del1 = qdel ? qdel[0] : state[0] - pc[21] * state[1];
    const double q1_del2 = qdel ? qdel[1] : state[0] - pc[22] * state[1];
    const double q2_del1 = qdel ? qdel[2] : state[2] - pc[23] * state[3];
    const double q2_del2 = qdel ? qdel[3] : state[2] - pc[24] * state[3];
-   const double x9 = pc[4]*q1_del1 + pc[8]*q2_del1;
+   const double x8 = pc[4]*q1_del1 + pc[8]*q2_del1;
    const double x10 = pc[5]*q1_del2 + pc[9]*q2_del2;
    const double plant_l2 = pc[1], sin_q2 = trig[2];
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double x11 = plant_l2*sin_q1_m_q2;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
-   const double x8 = cos_q1_m_q2*plant_l2;
-   const double x12 = pc[2] + x10*(x11 + x6) + x9*(cos_q1*plant_l1 + x8);
+   const double x9 = cos_q1_m_q2*plant_l2;
+   const double x14 = pc[2] + x10*(x11 + x6) + x8*(cos_q1*plant_l1 + x9);
    const double q2dot = state[3];
    const double x4 = sin_q2*x1;
    const double c_1 = pc[16]*sin_q2*(q2dot*q2dot) - 2*q1dot*q2dot*x4;
    const double x5 = pc[13]*sin_q1_m_q2;
    const double G_1 = pc[17]*x6 + pc[18]*sin_q1 + x5;
-   const double M_y0_1 = -G_1 - c_1 + dist_on*x12 + pc[19]*q1dot - ((friction_fc1 == 0) ? (
+   const double x15 = -G_1 - c_1 + dist_on*x14 + pc[19]*q1dot - ((friction_fc1 == 0) ? (
       0
    )
    : (
       friction_fc1*tanh(q1dot*x7)
    ));
-   const double M_D2 = pc[15] - M_L2_1*M1_2;
-   const double M_iD2 = 1.0/M_D2;
    const double friction_fc2 = pc[7];
-   const double x13 = pc[6] - x10*x11 - x8*x9;
+   const double x12 = pc[6] - x10*x11 - x8*x9;
    const double c_2 = x4*(q1dot*q1dot);
-   const double M_y0_2 = -x5 - M_L2_1*M_y0_1 - c_2 + dist_on*x13 + pc[20]*q2dot - ((friction_fc2 == 0) ? (
+   const double x13 = -x5 - c_2 + dist_on*x12 + pc[20]*q2dot - ((friction_fc2 == 0) ? (
       0
    )
    : (
       friction_fc2*tanh(q2dot*x7)
    ));
-   const double M_x0_2 = M_iD2*M_y0_2;
-   const double M_x0_1 = -M_L2_1*M_x0_2 + M_iD1*M_y0_1;
+   const double M1_1 = pc[14] + 2*x2;
+   const double M_det = M1_1*M2_2 - (M1_2*M1_2);
+   const double M_idet = 1.0/M_det;
+   const double M_x0_1 = M_idet*(-M1_2*x13 + M2_2*x15);
    dx[1] = M_x0_1;
    dx[2] = q2dot;
+   const double M_x0_2 = M_idet*(M1_1*x13 - M1_2*x15);
    dx[3] = M_x0_2;
    if (out) {
       out[0] = 0;
       out[1] = 0;
-      out[2] = dist_on*x12;
-      out[3] = dist_on*x13;
+      out[2] = dist_on*x14;
+      out[3] = dist_on*x12;
       out[4] = 0;
       out[5] = 0;
       out[6] = 0;
@@ -1070,10 +1066,10 @@ EXO_HOT void exo2_passive_paper_x(double t, const double * state, const void * p
    }
 }
 
-/* exo2_driven_lagrangian's parameter-only values into c[20] (derive/constants.py); c NULL: the count */
+/* exo2_driven_lagrangian's parameter-only values into c[18] (derive/constants.py); c NULL: the count */
 int exo2_driven_lagrangian_constants(const void * params, double * c)
 {
-   if (!c) return 20;
+   if (!c) return 18;
    const exo2_params *p = (const exo2_params *)params;
    c[0] = p->plant.l[0];
    c[1] = p->plant.l[1];
@@ -1083,21 +1079,19 @@ int exo2_driven_lagrangian_constants(const void * params, double * c)
    c[5] = p->tau_load[1];
    c[6] = p->k[1][0];
    c[7] = p->k[1][1];
-   const double x0 = p->plant.d[1]*p->plant.m[1];
-   c[8] = p->plant.l[0]*x0;
-   c[9] = p->plant.g*x0;
-   const double x3 = p->plant.I[1] + p->plant.m[1]*(p->plant.d[1]*p->plant.d[1]);
-   c[10] = p->plant.I[0] + p->plant.m[0]*(p->plant.d[0]*p->plant.d[0]) + p->plant.m[1]*(p->plant.l[0]*p->plant.l[0]) + x3;
-   c[11] = -x3;
-   c[12] = x3;
-   c[13] = p->plant.d[1]*p->plant.l[0]*p->plant.m[1];
-   c[14] = p->plant.g*p->plant.m[1];
-   c[15] = p->plant.d[0]*p->plant.g*p->plant.m[0];
-   c[16] = p->r[0][0];
-   c[17] = p->r[0][1];
-   c[18] = p->r[1][0];
-   c[19] = p->r[1][1];
-   return 20;
+   const double plant_q_s2 = p->plant.d[1]*p->plant.m[1];
+   c[8] = p->plant.l[0]*plant_q_s2;
+   c[9] = p->plant.I[1] + p->plant.m[1]*(p->plant.d[1]*p->plant.d[1]);
+   c[10] = p->plant.I[0] + p->plant.m[0]*(p->plant.d[0]*p->plant.d[0]) + p->plant.m[1]*(p->plant.l[0]*p->plant.l[0]) - c[9];
+   c[11] = p->plant.g*plant_q_s2;
+   const double plant_q_s1 = p->plant.d[0]*p->plant.m[0] + p->plant.l[0]*p->plant.m[1];
+   c[12] = p->plant.g*plant_q_s1;
+   c[13] = c[9];
+   c[14] = p->r[0][0];
+   c[15] = p->r[0][1];
+   c[16] = p->r[1][0];
+   c[17] = p->r[1][1];
+   return 18;
 }
 
 /* closed loop, the plant with a held torque u (a sampled-data controller's zero-order hold)
@@ -1111,51 +1105,52 @@ EXO_HOT void exo2_driven_lagrangian(double t, const double * state, const void *
    const double *pc = (const double *)params;
    const double q1dot = state[1];
    dx[0] = q1dot;
-   const double cos_q2 = trig[3], x1 = pc[8];
-   const double x2 = cos_q2*x1;
-   const double M1_1 = pc[10] + 2*x2;
-   const double M_iD1 = 1.0/M1_1;
-   const double M1_2 = pc[11] - x2;
-   const double M_L2_1 = M1_2*M_iD1;
+   const double M2_2 = pc[13], x0 = pc[8], cos_q2 = trig[3];
+   const double plant_q_R1_2 = cos_q2*x0 + pc[9];
+   const double M1_2 = -plant_q_R1_2;
    const double u1 = state[4], cos_q1 = trig[1], sin_q1 = trig[0], plant_l1 = pc[0];
-   const double x6 = plant_l1*sin_q1;
-   const double q1_del1 = qdel ? qdel[0] : state[0] - pc[16] * state[1];
-   const double q1_del2 = qdel ? qdel[1] : state[0] - pc[17] * state[1];
-   const double q2_del1 = qdel ? qdel[2] : state[2] - pc[18] * state[3];
-   const double q2_del2 = qdel ? qdel[3] : state[2] - pc[19] * state[3];
-   const double x8 = pc[3]*q1_del1 + pc[6]*q2_del1;
-   const double x9 = pc[4]*q1_del2 + pc[7]*q2_del2;
+   const double q1_del1 = qdel ? qdel[0] : state[0] - pc[14] * state[1];
+   const double q1_del2 = qdel ? qdel[1] : state[0] - pc[15] * state[1];
+   const double q2_del1 = qdel ? qdel[2] : state[2] - pc[16] * state[3];
+   const double q2_del2 = qdel ? qdel[3] : state[2] - pc[17] * state[3];
+   const double x1 = pc[3]*q1_del1 + pc[6]*q2_del1;
+   const double x3 = pc[4]*q1_del2 + pc[7]*q2_del2;
    const double plant_l2 = pc[1], sin_q2 = trig[2];
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-   const double x10 = plant_l2*sin_q1_m_q2;
+   const double x4 = plant_l2*sin_q1_m_q2;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
-   const double x7 = cos_q1_m_q2*plant_l2;
-   const double x11 = pc[2] + x8*(cos_q1*plant_l1 + x7) + x9*(x10 + x6);
+   const double x2 = cos_q1_m_q2*plant_l2;
+   const double x7 = pc[2] + x1*(cos_q1*plant_l1 + x2) + x3*(plant_l1*sin_q1 + x4);
+   const double plant_q_A1_2 = sin_q2*x0;
    const double q2dot = state[3];
-   const double x4 = sin_q2*x1;
-   const double c_1 = pc[13]*sin_q2*(q2dot*q2dot) - 2*q1dot*q2dot*x4;
-   const double x5 = pc[9]*sin_q1_m_q2;
-   const double G_1 = pc[14]*x6 + pc[15]*sin_q1 + x5;
-   const double M_y0_1 = -G_1 - c_1 + dist_on*x11 + u1;
-   const double M_D2 = pc[12] - M_L2_1*M1_2;
-   const double M_iD2 = 1.0/M_D2;
+   const double plant_q_w2 = q1dot - q2dot;
+   const double plant_q_wsq2 = plant_q_w2*plant_q_w2;
+   const double plant_q_wsq1 = q1dot*q1dot;
+   const double plant_q_csum2 = -plant_q_A1_2*plant_q_wsq1;
+   const double plant_q_csum1 = plant_q_A1_2*plant_q_wsq2 + plant_q_csum2;
+   const double plant_q_Gsum2 = pc[11]*sin_q1_m_q2;
+   const double plant_q_Gsum1 = pc[12]*sin_q1 + plant_q_Gsum2;
+   const double x8 = -plant_q_Gsum1 - plant_q_csum1 + dist_on*x7 + u1;
    const double u2 = state[5];
-   const double x12 = pc[5] - x10*x9 - x7*x8;
-   const double c_2 = x4*(q1dot*q1dot);
-   const double G_2 = -x5;
-   const double M_y0_2 = -G_2 - M_L2_1*M_y0_1 - c_2 + dist_on*x12 + u2;
-   const double M_x0_2 = M_iD2*M_y0_2;
-   const double M_x0_1 = -M_L2_1*M_x0_2 + M_iD1*M_y0_1;
+   const double x5 = pc[5] - x1*x2 - x3*x4;
+   const double c_2 = -plant_q_csum2;
+   const double G_2 = -plant_q_Gsum2;
+   const double x6 = -G_2 - c_2 + dist_on*x5 + u2;
+   const double plant_q_R1_1 = pc[10] + 2*plant_q_R1_2;
+   const double M_det = plant_q_R1_1*M2_2 - (M1_2*M1_2);
+   const double M_idet = 1.0/M_det;
+   const double M_x0_1 = M_idet*(-M1_2*x6 + M2_2*x8);
    dx[1] = M_x0_1;
    dx[2] = q2dot;
+   const double M_x0_2 = M_idet*(plant_q_R1_1*x6 - M1_2*x8);
    dx[3] = M_x0_2;
    dx[4] = 0;
    dx[5] = 0;
    if (out) {
       out[0] = u1;
       out[1] = u2;
-      out[2] = dist_on*x11;
-      out[3] = dist_on*x12;
+      out[2] = dist_on*x7;
+      out[3] = dist_on*x5;
       out[4] = 0;
       out[5] = 0;
       out[6] = 0;
@@ -1167,10 +1162,10 @@ EXO_HOT void exo2_driven_lagrangian(double t, const double * state, const void *
    }
 }
 
-/* exo2_driven_lagrangian_x's parameter-only values into c[29] (derive/constants.py); c NULL: the count */
+/* exo2_driven_lagrangian_x's parameter-only values into c[27] (derive/constants.py); c NULL: the count */
 int exo2_driven_lagrangian_x_constants(const void * params, double * c)
 {
-   if (!c) return 29;
+   if (!c) return 27;
    const exo2_params *p = (const exo2_params *)params;
    c[0] = p->plant.l[0];
    c[1] = p->plant.l[1];
@@ -1184,26 +1179,24 @@ int exo2_driven_lagrangian_x_constants(const void * params, double * c)
    c[9] = p->tau_max[1];
    c[10] = p->k[1][0];
    c[11] = p->k[1][1];
-   const double x0 = p->plant.d[1]*p->plant.m[1];
-   c[12] = p->plant.l[0]*x0;
-   c[13] = -p->tau_max[0];
-   c[14] = 1.0/p->friction_eps;
-   c[15] = -p->tau_max[1];
-   c[16] = p->plant.g*x0;
-   const double x3 = p->plant.I[1] + p->plant.m[1]*(p->plant.d[1]*p->plant.d[1]);
-   c[17] = p->plant.I[0] + p->plant.m[0]*(p->plant.d[0]*p->plant.d[0]) + p->plant.m[1]*(p->plant.l[0]*p->plant.l[0]) + x3;
-   c[18] = -x3;
-   c[19] = x3;
-   c[20] = p->plant.d[1]*p->plant.l[0]*p->plant.m[1];
-   c[21] = p->plant.g*p->plant.m[1];
-   c[22] = p->plant.d[0]*p->plant.g*p->plant.m[0];
-   c[23] = -p->friction_b[0];
-   c[24] = -p->friction_b[1];
-   c[25] = p->r[0][0];
-   c[26] = p->r[0][1];
-   c[27] = p->r[1][0];
-   c[28] = p->r[1][1];
-   return 29;
+   c[12] = -p->tau_max[1];
+   c[13] = 1.0/p->friction_eps;
+   c[14] = -p->tau_max[0];
+   const double plant_q_s2 = p->plant.d[1]*p->plant.m[1];
+   c[15] = p->plant.l[0]*plant_q_s2;
+   c[16] = p->plant.I[1] + p->plant.m[1]*(p->plant.d[1]*p->plant.d[1]);
+   c[17] = p->plant.I[0] + p->plant.m[0]*(p->plant.d[0]*p->plant.d[0]) + p->plant.m[1]*(p->plant.l[0]*p->plant.l[0]) - c[16];
+   c[18] = p->plant.g*plant_q_s2;
+   const double plant_q_s1 = p->plant.d[0]*p->plant.m[0] + p->plant.l[0]*p->plant.m[1];
+   c[19] = p->plant.g*plant_q_s1;
+   c[20] = c[16];
+   c[21] = -p->friction_b[0];
+   c[22] = -p->friction_b[1];
+   c[23] = p->r[0][0];
+   c[24] = p->r[0][1];
+   c[25] = p->r[1][0];
+   c[26] = p->r[1][1];
+   return 27;
 }
 
 /* closed loop, with plant friction and actuator limit, the plant with a held torque u (a sampled-data controller's zero-order hold)
@@ -1217,64 +1210,65 @@ EXO_HOT void exo2_driven_lagrangian_x(double t, const double * state, const void
    const double *pc = (const double *)params;
    const double q1dot = state[1];
    dx[0] = q1dot;
-   const double cos_q2 = trig[3], x1 = pc[12];
-   const double x2 = cos_q2*x1;
-   const double M1_1 = pc[17] + 2*x2;
-   const double M_iD1 = 1.0/M1_1;
-   const double M1_2 = pc[18] - x2;
-   const double M_L2_1 = M1_2*M_iD1;
-   const double friction_fc1 = pc[3], x8 = pc[14];
-   const double x7 = fmin(fmax(state[4], pc[13]), pc[4]);
+   const double M2_2 = pc[20], x0 = pc[15], cos_q2 = trig[3];
+   const double plant_q_R1_2 = cos_q2*x0 + pc[16];
+   const double M1_2 = -plant_q_R1_2;
+   const double friction_fc1 = pc[3], x2 = pc[13];
+   const double x9 = fmin(fmax(state[4], pc[14]), pc[4]);
    const double cos_q1 = trig[1], sin_q1 = trig[0], plant_l1 = pc[0];
-   const double x6 = plant_l1*sin_q1;
-   const double q1_del1 = qdel ? qdel[0] : state[0] - pc[25] * state[1];
-   const double q1_del2 = qdel ? qdel[1] : state[0] - pc[26] * state[1];
-   const double q2_del1 = qdel ? qdel[2] : state[2] - pc[27] * state[3];
-   const double q2_del2 = qdel ? qdel[3] : state[2] - pc[28] * state[3];
-   const double x10 = pc[5]*q1_del1 + pc[10]*q2_del1;
-   const double x11 = pc[6]*q1_del2 + pc[11]*q2_del2;
+   const double q1_del1 = qdel ? qdel[0] : state[0] - pc[23] * state[1];
+   const double q1_del2 = qdel ? qdel[1] : state[0] - pc[24] * state[1];
+   const double q2_del1 = qdel ? qdel[2] : state[2] - pc[25] * state[3];
+   const double q2_del2 = qdel ? qdel[3] : state[2] - pc[26] * state[3];
+   const double x3 = pc[5]*q1_del1 + pc[10]*q2_del1;
+   const double x5 = pc[6]*q1_del2 + pc[11]*q2_del2;
    const double plant_l2 = pc[1], sin_q2 = trig[2];
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-   const double x12 = plant_l2*sin_q1_m_q2;
+   const double x6 = plant_l2*sin_q1_m_q2;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
-   const double x9 = cos_q1_m_q2*plant_l2;
-   const double x13 = pc[2] + x10*(cos_q1*plant_l1 + x9) + x11*(x12 + x6);
+   const double x4 = cos_q1_m_q2*plant_l2;
+   const double x10 = pc[2] + x3*(cos_q1*plant_l1 + x4) + x5*(plant_l1*sin_q1 + x6);
+   const double plant_q_A1_2 = sin_q2*x0;
    const double q2dot = state[3];
-   const double x4 = sin_q2*x1;
-   const double c_1 = pc[20]*sin_q2*(q2dot*q2dot) - 2*q1dot*q2dot*x4;
-   const double x5 = pc[16]*sin_q1_m_q2;
-   const double G_1 = pc[21]*x6 + pc[22]*sin_q1 + x5;
-   const double M_y0_1 = -G_1 - c_1 + dist_on*x13 + pc[23]*q1dot + x7 - ((friction_fc1 == 0) ? (
+   const double plant_q_w2 = q1dot - q2dot;
+   const double plant_q_wsq2 = plant_q_w2*plant_q_w2;
+   const double plant_q_wsq1 = q1dot*q1dot;
+   const double plant_q_csum2 = -plant_q_A1_2*plant_q_wsq1;
+   const double plant_q_csum1 = plant_q_A1_2*plant_q_wsq2 + plant_q_csum2;
+   const double plant_q_Gsum2 = pc[18]*sin_q1_m_q2;
+   const double plant_q_Gsum1 = pc[19]*sin_q1 + plant_q_Gsum2;
+   const double x11 = -plant_q_Gsum1 - plant_q_csum1 + dist_on*x10 + pc[21]*q1dot + x9 - ((friction_fc1 == 0) ? (
       0
    )
    : (
-      friction_fc1*tanh(q1dot*x8)
+      friction_fc1*tanh(q1dot*x2)
    ));
-   const double M_D2 = pc[19] - M_L2_1*M1_2;
-   const double M_iD2 = 1.0/M_D2;
    const double friction_fc2 = pc[8];
-   const double x14 = fmin(fmax(state[5], pc[15]), pc[9]);
-   const double x15 = pc[7] - x10*x9 - x11*x12;
-   const double c_2 = x4*(q1dot*q1dot);
-   const double G_2 = -x5;
-   const double M_y0_2 = -G_2 - M_L2_1*M_y0_1 - c_2 + dist_on*x15 + pc[24]*q2dot + x14 - ((friction_fc2 == 0) ? (
+   const double x1 = fmin(fmax(state[5], pc[12]), pc[9]);
+   const double x7 = pc[7] - x3*x4 - x5*x6;
+   const double c_2 = -plant_q_csum2;
+   const double G_2 = -plant_q_Gsum2;
+   const double x8 = -G_2 - c_2 + dist_on*x7 + pc[22]*q2dot + x1 - ((friction_fc2 == 0) ? (
       0
    )
    : (
-      friction_fc2*tanh(q2dot*x8)
+      friction_fc2*tanh(q2dot*x2)
    ));
-   const double M_x0_2 = M_iD2*M_y0_2;
-   const double M_x0_1 = -M_L2_1*M_x0_2 + M_iD1*M_y0_1;
+   const double plant_q_R1_1 = pc[17] + 2*plant_q_R1_2;
+   const double M_det = plant_q_R1_1*M2_2 - (M1_2*M1_2);
+   const double M_idet = 1.0/M_det;
+   const double M_x0_1 = M_idet*(-M1_2*x8 + M2_2*x11);
    dx[1] = M_x0_1;
    dx[2] = q2dot;
+   const double M_x0_2 = M_idet*(plant_q_R1_1*x8 - M1_2*x11);
    dx[3] = M_x0_2;
    dx[4] = 0;
    dx[5] = 0;
    if (out) {
-      out[0] = x7;
-      out[1] = x14;
-      out[2] = dist_on*x13;
-      out[3] = dist_on*x15;
+      out[0] = x9;
+      out[1] = x1;
+      out[2] = dist_on*x10;
+      out[3] = dist_on*x7;
       out[4] = 0;
       out[5] = 0;
       out[6] = 0;
@@ -1326,50 +1320,48 @@ EXO_HOT void exo2_driven_paper(double t, const double * state, const void * para
    const double *pc = (const double *)params;
    const double q1dot = state[1];
    dx[0] = q1dot;
-   const double cos_q2 = trig[3], x1 = pc[8];
+   const double M2_2 = pc[12], x1 = pc[8], cos_q2 = trig[3];
    const double x2 = cos_q2*x1;
-   const double M1_1 = pc[11] + 2*x2;
-   const double M_iD1 = 1.0/M1_1;
    const double M1_2 = x2 + pc[9];
-   const double M_L2_1 = M1_2*M_iD1;
    const double u1 = state[4], cos_q1 = trig[1], sin_q1 = trig[0], plant_l1 = pc[0];
    const double x6 = plant_l1*sin_q1;
    const double q1_del1 = qdel ? qdel[0] : state[0] - pc[16] * state[1];
    const double q1_del2 = qdel ? qdel[1] : state[0] - pc[17] * state[1];
    const double q2_del1 = qdel ? qdel[2] : state[2] - pc[18] * state[3];
    const double q2_del2 = qdel ? qdel[3] : state[2] - pc[19] * state[3];
-   const double x8 = pc[3]*q1_del1 + pc[6]*q2_del1;
+   const double x7 = pc[3]*q1_del1 + pc[6]*q2_del1;
    const double x9 = pc[4]*q1_del2 + pc[7]*q2_del2;
    const double plant_l2 = pc[1], sin_q2 = trig[2];
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double x10 = plant_l2*sin_q1_m_q2;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
-   const double x7 = cos_q1_m_q2*plant_l2;
-   const double x11 = pc[2] + x8*(cos_q1*plant_l1 + x7) + x9*(x10 + x6);
+   const double x8 = cos_q1_m_q2*plant_l2;
+   const double x13 = pc[2] + x7*(cos_q1*plant_l1 + x8) + x9*(x10 + x6);
    const double q2dot = state[3];
    const double x4 = sin_q2*x1;
    const double c_1 = pc[13]*sin_q2*(q2dot*q2dot) - 2*q1dot*q2dot*x4;
    const double x5 = pc[10]*sin_q1_m_q2;
    const double G_1 = pc[14]*x6 + pc[15]*sin_q1 + x5;
-   const double M_y0_1 = -G_1 - c_1 + dist_on*x11 + u1;
-   const double M_D2 = pc[12] - M_L2_1*M1_2;
-   const double M_iD2 = 1.0/M_D2;
+   const double x14 = -G_1 - c_1 + dist_on*x13 + u1;
    const double u2 = state[5];
-   const double x12 = pc[5] - x10*x9 - x7*x8;
+   const double x11 = pc[5] - x10*x9 - x7*x8;
    const double c_2 = x4*(q1dot*q1dot);
-   const double M_y0_2 = -x5 - M_L2_1*M_y0_1 - c_2 + dist_on*x12 + u2;
-   const double M_x0_2 = M_iD2*M_y0_2;
-   const double M_x0_1 = -M_L2_1*M_x0_2 + M_iD1*M_y0_1;
+   const double x12 = -x5 - c_2 + dist_on*x11 + u2;
+   const double M1_1 = pc[11] + 2*x2;
+   const double M_det = M1_1*M2_2 - (M1_2*M1_2);
+   const double M_idet = 1.0/M_det;
+   const double M_x0_1 = M_idet*(-M1_2*x12 + M2_2*x14);
    dx[1] = M_x0_1;
    dx[2] = q2dot;
+   const double M_x0_2 = M_idet*(M1_1*x12 - M1_2*x14);
    dx[3] = M_x0_2;
    dx[4] = 0;
    dx[5] = 0;
    if (out) {
       out[0] = u1;
       out[1] = u2;
-      out[2] = dist_on*x11;
-      out[3] = dist_on*x12;
+      out[2] = dist_on*x13;
+      out[3] = dist_on*x11;
       out[4] = 0;
       out[5] = 0;
       out[6] = 0;
@@ -1401,9 +1393,9 @@ int exo2_driven_paper_x_constants(const void * params, double * c)
    const double x0 = p->plant.d[1]*p->plant.m[1];
    c[12] = p->plant.l[0]*x0;
    c[13] = p->plant.I[1] + p->plant.m[1]*(p->plant.d[1]*p->plant.d[1]);
-   c[14] = -p->tau_max[0];
+   c[14] = -p->tau_max[1];
    c[15] = 1.0/p->friction_eps;
-   c[16] = -p->tau_max[1];
+   c[16] = -p->tau_max[0];
    c[17] = p->plant.g*x0;
    c[18] = p->plant.I[0] + p->plant.m[0]*(p->plant.d[0]*p->plant.d[0]) + p->plant.m[1]*(p->plant.l[0]*p->plant.l[0]) + c[13];
    c[19] = c[13];
@@ -1430,63 +1422,61 @@ EXO_HOT void exo2_driven_paper_x(double t, const double * state, const void * pa
    const double *pc = (const double *)params;
    const double q1dot = state[1];
    dx[0] = q1dot;
-   const double cos_q2 = trig[3], x1 = pc[12];
+   const double M2_2 = pc[19], x1 = pc[12], cos_q2 = trig[3];
    const double x2 = cos_q2*x1;
-   const double M1_1 = pc[18] + 2*x2;
-   const double M_iD1 = 1.0/M1_1;
    const double M1_2 = x2 + pc[13];
-   const double M_L2_1 = M1_2*M_iD1;
    const double friction_fc1 = pc[3], x8 = pc[15];
-   const double x7 = fmin(fmax(state[4], pc[14]), pc[4]);
+   const double x15 = fmin(fmax(state[4], pc[16]), pc[4]);
    const double cos_q1 = trig[1], sin_q1 = trig[0], plant_l1 = pc[0];
    const double x6 = plant_l1*sin_q1;
    const double q1_del1 = qdel ? qdel[0] : state[0] - pc[25] * state[1];
    const double q1_del2 = qdel ? qdel[1] : state[0] - pc[26] * state[1];
    const double q2_del1 = qdel ? qdel[2] : state[2] - pc[27] * state[3];
    const double q2_del2 = qdel ? qdel[3] : state[2] - pc[28] * state[3];
-   const double x10 = pc[5]*q1_del1 + pc[10]*q2_del1;
+   const double x9 = pc[5]*q1_del1 + pc[10]*q2_del1;
    const double x11 = pc[6]*q1_del2 + pc[11]*q2_del2;
    const double plant_l2 = pc[1], sin_q2 = trig[2];
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double x12 = plant_l2*sin_q1_m_q2;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
-   const double x9 = cos_q1_m_q2*plant_l2;
-   const double x13 = pc[2] + x10*(cos_q1*plant_l1 + x9) + x11*(x12 + x6);
+   const double x10 = cos_q1_m_q2*plant_l2;
+   const double x16 = pc[2] + x11*(x12 + x6) + x9*(cos_q1*plant_l1 + x10);
    const double q2dot = state[3];
    const double x4 = sin_q2*x1;
    const double c_1 = pc[20]*sin_q2*(q2dot*q2dot) - 2*q1dot*q2dot*x4;
    const double x5 = pc[17]*sin_q1_m_q2;
    const double G_1 = pc[21]*x6 + pc[22]*sin_q1 + x5;
-   const double M_y0_1 = -G_1 - c_1 + dist_on*x13 + pc[23]*q1dot + x7 - ((friction_fc1 == 0) ? (
+   const double x17 = -G_1 - c_1 + dist_on*x16 + pc[23]*q1dot + x15 - ((friction_fc1 == 0) ? (
       0
    )
    : (
       friction_fc1*tanh(q1dot*x8)
    ));
-   const double M_D2 = pc[19] - M_L2_1*M1_2;
-   const double M_iD2 = 1.0/M_D2;
    const double friction_fc2 = pc[8];
-   const double x14 = fmin(fmax(state[5], pc[16]), pc[9]);
-   const double x15 = pc[7] - x10*x9 - x11*x12;
+   const double x7 = fmin(fmax(state[5], pc[14]), pc[9]);
+   const double x13 = pc[7] - x10*x9 - x11*x12;
    const double c_2 = x4*(q1dot*q1dot);
-   const double M_y0_2 = -x5 - M_L2_1*M_y0_1 - c_2 + dist_on*x15 + pc[24]*q2dot + x14 - ((friction_fc2 == 0) ? (
+   const double x14 = -x5 - c_2 + dist_on*x13 + pc[24]*q2dot + x7 - ((friction_fc2 == 0) ? (
       0
    )
    : (
       friction_fc2*tanh(q2dot*x8)
    ));
-   const double M_x0_2 = M_iD2*M_y0_2;
-   const double M_x0_1 = -M_L2_1*M_x0_2 + M_iD1*M_y0_1;
+   const double M1_1 = pc[18] + 2*x2;
+   const double M_det = M1_1*M2_2 - (M1_2*M1_2);
+   const double M_idet = 1.0/M_det;
+   const double M_x0_1 = M_idet*(-M1_2*x14 + M2_2*x17);
    dx[1] = M_x0_1;
    dx[2] = q2dot;
+   const double M_x0_2 = M_idet*(M1_1*x14 - M1_2*x17);
    dx[3] = M_x0_2;
    dx[4] = 0;
    dx[5] = 0;
    if (out) {
-      out[0] = x7;
-      out[1] = x14;
-      out[2] = dist_on*x13;
-      out[3] = dist_on*x15;
+      out[0] = x15;
+      out[1] = x7;
+      out[2] = dist_on*x16;
+      out[3] = dist_on*x13;
       out[4] = 0;
       out[5] = 0;
       out[6] = 0;
@@ -1498,48 +1488,44 @@ EXO_HOT void exo2_driven_paper_x(double t, const double * state, const void * pa
    }
 }
 
-/* exo2_nominal_lagrangian's parameter-only values into c[33] (derive/constants.py); c NULL: the count */
+/* exo2_nominal_lagrangian's parameter-only values into c[28] (derive/constants.py); c NULL: the count */
 int exo2_nominal_lagrangian_constants(const void * params, double * c)
 {
-   if (!c) return 33;
+   if (!c) return 28;
    const exo2_params *p = (const exo2_params *)params;
    c[0] = p->plant.l[0];
    c[1] = p->plant.l[1];
-   c[2] = p->ctrl.g;
-   c[3] = p->tau_load[0];
-   c[4] = p->k[0][0];
-   c[5] = p->k[0][1];
-   c[6] = p->tau_load[1];
-   c[7] = p->k[1][0];
-   c[8] = p->k[1][1];
-   const double x0 = p->plant.d[1]*p->plant.m[1];
-   c[9] = p->plant.l[0]*x0;
-   c[10] = p->ctrl.l[0]*p->ctrl.m[1];
-   c[11] = p->ctrl.d[1]*c[10];
-   c[12] = -p->kd[0];
-   c[13] = -p->kp[0];
-   c[14] = -p->kd[1];
-   c[15] = -p->kp[1];
-   c[16] = p->plant.g*x0;
-   c[17] = p->ctrl.d[1]*p->ctrl.g*p->ctrl.m[1];
-   const double x3 = p->plant.I[1] + p->plant.m[1]*(p->plant.d[1]*p->plant.d[1]);
-   c[18] = p->plant.I[0] + p->plant.m[0]*(p->plant.d[0]*p->plant.d[0]) + p->plant.m[1]*(p->plant.l[0]*p->plant.l[0]) + x3;
-   c[19] = -x3;
-   c[20] = x3;
-   const double x7 = p->ctrl.I[1] + p->ctrl.m[1]*(p->ctrl.d[1]*p->ctrl.d[1]);
-   c[21] = p->ctrl.I[0] + p->ctrl.m[0]*(p->ctrl.d[0]*p->ctrl.d[0]) + p->ctrl.m[1]*(p->ctrl.l[0]*p->ctrl.l[0]) + x7;
-   c[22] = -x7;
-   c[23] = x7;
-   c[24] = p->plant.d[1]*p->plant.l[0]*p->plant.m[1];
-   c[25] = p->plant.g*p->plant.m[1];
-   c[26] = p->plant.d[0]*p->plant.g*p->plant.m[0];
-   c[27] = p->ctrl.d[1]*p->ctrl.l[0]*p->ctrl.m[1];
-   c[28] = p->ctrl.d[0]*p->ctrl.m[0];
-   c[29] = p->r[0][0];
-   c[30] = p->r[0][1];
-   c[31] = p->r[1][0];
-   c[32] = p->r[1][1];
-   return 33;
+   c[2] = p->tau_load[0];
+   c[3] = p->k[0][0];
+   c[4] = p->k[0][1];
+   c[5] = p->tau_load[1];
+   c[6] = p->k[1][0];
+   c[7] = p->k[1][1];
+   c[8] = -p->kd[0];
+   c[9] = -p->kp[0];
+   c[10] = -p->kd[1];
+   c[11] = -p->kp[1];
+   const double plant_q_s2 = p->plant.d[1]*p->plant.m[1];
+   c[12] = p->plant.l[0]*plant_q_s2;
+   c[13] = p->plant.I[1] + p->plant.m[1]*(p->plant.d[1]*p->plant.d[1]);
+   c[14] = p->plant.I[0] + p->plant.m[0]*(p->plant.d[0]*p->plant.d[0]) + p->plant.m[1]*(p->plant.l[0]*p->plant.l[0]) - c[13];
+   c[15] = p->plant.g*plant_q_s2;
+   const double plant_q_s1 = p->plant.d[0]*p->plant.m[0] + p->plant.l[0]*p->plant.m[1];
+   c[16] = p->plant.g*plant_q_s1;
+   const double ctrl_q_s2 = p->ctrl.d[1]*p->ctrl.m[1];
+   c[17] = p->ctrl.l[0]*ctrl_q_s2;
+   c[18] = p->ctrl.I[1] + p->ctrl.m[1]*(p->ctrl.d[1]*p->ctrl.d[1]);
+   c[19] = p->ctrl.I[0] + p->ctrl.m[0]*(p->ctrl.d[0]*p->ctrl.d[0]) + p->ctrl.m[1]*(p->ctrl.l[0]*p->ctrl.l[0]) - c[18];
+   c[20] = p->ctrl.g*ctrl_q_s2;
+   const double ctrl_q_s1 = p->ctrl.d[0]*p->ctrl.m[0] + p->ctrl.l[0]*p->ctrl.m[1];
+   c[21] = p->ctrl.g*ctrl_q_s1;
+   c[22] = c[13];
+   c[23] = c[18];
+   c[24] = p->r[0][0];
+   c[25] = p->r[0][1];
+   c[26] = p->r[1][0];
+   c[27] = p->r[1][1];
+   return 28;
 }
 
 /* closed loop, section 6.1: flatness law (18-19) without DO
@@ -1553,68 +1539,68 @@ EXO_HOT void exo2_nominal_lagrangian(double t, const double * state, const void 
    const double *pc = (const double *)params;
    const double q1dot = state[1];
    dx[0] = q1dot;
-   const double cos_q2 = trig[3], x1 = pc[9];
-   const double x2 = cos_q2*x1;
-   const double M1_1 = pc[18] + 2*x2;
-   const double M_iD1 = 1.0/M1_1;
-   const double M1_2 = pc[19] - x2;
-   const double M_L2_1 = M1_2*M_iD1;
+   const double M2_2 = pc[22], x2 = pc[12], cos_q2 = trig[3];
+   const double plant_q_R1_2 = cos_q2*x2 + pc[13];
+   const double M1_2 = -plant_q_R1_2;
    const double cos_q1 = trig[1], sin_q1 = trig[0], plant_l1 = pc[0];
-   const double x13 = plant_l1*sin_q1;
-   const double q1_del1 = qdel ? qdel[0] : state[0] - pc[29] * state[1];
-   const double q1_del2 = qdel ? qdel[1] : state[0] - pc[30] * state[1];
-   const double q2_del1 = qdel ? qdel[2] : state[2] - pc[31] * state[3];
-   const double q2_del2 = qdel ? qdel[3] : state[2] - pc[32] * state[3];
-   const double x18 = pc[4]*q1_del1 + pc[7]*q2_del1;
-   const double x19 = pc[5]*q1_del2 + pc[8]*q2_del2;
+   const double q1_del1 = qdel ? qdel[0] : state[0] - pc[24] * state[1];
+   const double q1_del2 = qdel ? qdel[1] : state[0] - pc[25] * state[1];
+   const double q2_del1 = qdel ? qdel[2] : state[2] - pc[26] * state[3];
+   const double q2_del2 = qdel ? qdel[3] : state[2] - pc[27] * state[3];
+   const double x5 = pc[3]*q1_del1 + pc[6]*q2_del1;
+   const double x7 = pc[4]*q1_del2 + pc[7]*q2_del2;
    const double plant_l2 = pc[1], sin_q2 = trig[2];
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-   const double x20 = plant_l2*sin_q1_m_q2;
+   const double x8 = plant_l2*sin_q1_m_q2;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
-   const double x17 = cos_q1_m_q2*plant_l2;
-   const double x21 = dist_on*(pc[3] + x18*(cos_q1*plant_l1 + x17) + x19*(x13 + x20));
-   const double x8 = sin_q2*x1;
+   const double x6 = cos_q1_m_q2*plant_l2;
+   const double x14 = dist_on*(pc[2] + x5*(cos_q1*plant_l1 + x6) + x7*(plant_l1*sin_q1 + x8));
+   const double plant_q_A1_2 = sin_q2*x2;
    const double q2dot = state[3];
-   const double x9 = 2*q1dot*q2dot;
-   const double x10 = q2dot*q2dot;
-   const double c_1 = pc[24]*sin_q2*x10 - x8*x9;
-   const double x12 = pc[16]*sin_q1_m_q2;
-   const double G_1 = pc[25]*x13 + pc[26]*sin_q1 + x12;
+   const double x0 = -q2dot;
+   const double x1 = q1dot + x0;
+   const double plant_q_wsq2 = x1*x1;
+   const double x3 = q1dot*q1dot;
+   const double plant_q_csum2 = -plant_q_A1_2*x3;
+   const double plant_q_csum1 = plant_q_A1_2*plant_q_wsq2 + plant_q_csum2;
+   const double plant_q_Gsum2 = pc[15]*sin_q1_m_q2;
+   const double plant_q_Gsum1 = pc[16]*sin_q1 + plant_q_Gsum2;
    const double q1d = ref[0], q1d_dot = ref[2];
-   const double x22 = pc[12]*(-q1d_dot + q1dot) + pc[13]*(state[0] - q1d) + ref[4];
+   const double x10 = pc[8]*(-q1d_dot + q1dot) + pc[9]*(state[0] - q1d) + ref[4];
    const double q2d = ref[1], q2d_dot = ref[3];
-   const double x23 = pc[14]*(-q2d_dot + q2dot) + pc[15]*(state[2] - q2d) + ref[5];
-   const double x5 = pc[11];
-   const double x6 = cos_q2*x5;
-   const double Mc1_1 = pc[21] + 2*x6;
-   const double Mc1_2 = pc[22] - x6;
-   const double x14 = sin_q2*x5;
-   const double cc_1 = pc[27]*sin_q2*x10 - x14*x9;
-   const double x15 = pc[2]*sin_q1;
-   const double x16 = pc[17]*sin_q1_m_q2;
-   const double Gc_1 = pc[28]*x15 + x15*pc[10] + x16;
-   const double x24 = Gc_1 + Mc1_1*x22 + Mc1_2*x23 + cc_1;
-   const double M_y0_1 = -G_1 - c_1 + x21 + x24;
-   const double M_D2 = pc[20] - M_L2_1*M1_2;
-   const double M_iD2 = 1.0/M_D2;
-   const double x25 = dist_on*(pc[6] - x17*x18 - x19*x20);
-   const double x11 = q1dot*q1dot;
-   const double c_2 = x11*x8;
-   const double G_2 = -x12;
-   const double cc_2 = x11*x14;
-   const double Gc_2 = -x16;
-   const double x26 = Gc_2 + Mc1_2*x22 + pc[23]*x23 + cc_2;
-   const double M_y0_2 = -G_2 - M_L2_1*M_y0_1 - c_2 + x25 + x26;
-   const double M_x0_2 = M_iD2*M_y0_2;
-   const double M_x0_1 = -M_L2_1*M_x0_2 + M_iD1*M_y0_1;
+   const double x11 = pc[10]*(-q2d_dot - x0) + pc[11]*(state[2] - q2d) + ref[5];
+   const double x4 = pc[17];
+   const double ctrl_q_R1_2 = cos_q2*x4 + pc[18];
+   const double ctrl_q_R1_1 = 2*ctrl_q_R1_2 + pc[19];
+   const double ctrl_q_A1_2 = sin_q2*x4;
+   const double ctrl_q_wsq2 = x1*x1;
+   const double ctrl_q_csum2 = -ctrl_q_A1_2*x3;
+   const double ctrl_q_csum1 = ctrl_q_A1_2*ctrl_q_wsq2 + ctrl_q_csum2;
+   const double ctrl_q_Gsum2 = pc[20]*sin_q1_m_q2;
+   const double ctrl_q_Gsum1 = ctrl_q_Gsum2 + pc[21]*sin_q1;
+   const double Mc1_2 = -ctrl_q_R1_2;
+   const double x15 = ctrl_q_Gsum1 + ctrl_q_R1_1*x10 + Mc1_2*x11 + ctrl_q_csum1;
+   const double x16 = -plant_q_Gsum1 - plant_q_csum1 + x14 + x15;
+   const double x9 = dist_on*(pc[5] - x5*x6 - x7*x8);
+   const double c_2 = -plant_q_csum2;
+   const double G_2 = -plant_q_Gsum2;
+   const double cc_2 = -ctrl_q_csum2;
+   const double Gc_2 = -ctrl_q_Gsum2;
+   const double x12 = Gc_2 + Mc1_2*x10 + pc[23]*x11 + cc_2;
+   const double x13 = -G_2 - c_2 + x12 + x9;
+   const double plant_q_R1_1 = pc[14] + 2*plant_q_R1_2;
+   const double M_det = plant_q_R1_1*M2_2 - (M1_2*M1_2);
+   const double M_idet = 1.0/M_det;
+   const double M_x0_1 = M_idet*(-M1_2*x13 + M2_2*x16);
    dx[1] = M_x0_1;
    dx[2] = q2dot;
+   const double M_x0_2 = M_idet*(plant_q_R1_1*x13 - M1_2*x16);
    dx[3] = M_x0_2;
    if (out) {
-      out[0] = x24;
-      out[1] = x26;
-      out[2] = x21;
-      out[3] = x25;
+      out[0] = x15;
+      out[1] = x12;
+      out[2] = x14;
+      out[3] = x9;
       out[4] = 0;
       out[5] = 0;
       out[6] = 0;
@@ -1626,57 +1612,53 @@ EXO_HOT void exo2_nominal_lagrangian(double t, const double * state, const void 
    }
 }
 
-/* exo2_nominal_lagrangian_x's parameter-only values into c[42] (derive/constants.py); c NULL: the count */
+/* exo2_nominal_lagrangian_x's parameter-only values into c[37] (derive/constants.py); c NULL: the count */
 int exo2_nominal_lagrangian_x_constants(const void * params, double * c)
 {
-   if (!c) return 42;
+   if (!c) return 37;
    const exo2_params *p = (const exo2_params *)params;
    c[0] = p->plant.l[0];
    c[1] = p->plant.l[1];
-   c[2] = p->ctrl.g;
-   c[3] = p->tau_load[0];
-   c[4] = p->friction_fc[0];
-   c[5] = p->tau_max[0];
-   c[6] = p->k[0][0];
-   c[7] = p->k[0][1];
-   c[8] = p->tau_load[1];
-   c[9] = p->friction_fc[1];
-   c[10] = p->tau_max[1];
-   c[11] = p->k[1][0];
-   c[12] = p->k[1][1];
-   const double x0 = p->plant.d[1]*p->plant.m[1];
-   c[13] = p->plant.l[0]*x0;
-   c[14] = p->ctrl.l[0]*p->ctrl.m[1];
-   c[15] = p->ctrl.d[1]*c[14];
-   c[16] = 1.0/p->friction_eps;
-   c[17] = -p->kd[0];
-   c[18] = -p->kp[0];
-   c[19] = -p->kd[1];
-   c[20] = -p->kp[1];
-   c[21] = p->plant.g*x0;
-   c[22] = p->ctrl.d[1]*p->ctrl.g*p->ctrl.m[1];
-   const double x3 = p->plant.I[1] + p->plant.m[1]*(p->plant.d[1]*p->plant.d[1]);
-   c[23] = p->plant.I[0] + p->plant.m[0]*(p->plant.d[0]*p->plant.d[0]) + p->plant.m[1]*(p->plant.l[0]*p->plant.l[0]) + x3;
-   c[24] = -x3;
-   c[25] = x3;
-   const double x7 = p->ctrl.I[1] + p->ctrl.m[1]*(p->ctrl.d[1]*p->ctrl.d[1]);
-   c[26] = p->ctrl.I[0] + p->ctrl.m[0]*(p->ctrl.d[0]*p->ctrl.d[0]) + p->ctrl.m[1]*(p->ctrl.l[0]*p->ctrl.l[0]) + x7;
-   c[27] = -x7;
-   c[28] = x7;
-   c[29] = p->plant.d[1]*p->plant.l[0]*p->plant.m[1];
-   c[30] = p->plant.g*p->plant.m[1];
-   c[31] = p->plant.d[0]*p->plant.g*p->plant.m[0];
-   c[32] = p->ctrl.d[1]*p->ctrl.l[0]*p->ctrl.m[1];
-   c[33] = p->ctrl.d[0]*p->ctrl.m[0];
-   c[34] = -p->tau_max[0];
-   c[35] = -p->tau_max[1];
-   c[36] = -p->friction_b[0];
-   c[37] = -p->friction_b[1];
-   c[38] = p->r[0][0];
-   c[39] = p->r[0][1];
-   c[40] = p->r[1][0];
-   c[41] = p->r[1][1];
-   return 42;
+   c[2] = p->tau_load[0];
+   c[3] = p->friction_fc[0];
+   c[4] = p->tau_max[0];
+   c[5] = p->k[0][0];
+   c[6] = p->k[0][1];
+   c[7] = p->tau_load[1];
+   c[8] = p->friction_fc[1];
+   c[9] = p->tau_max[1];
+   c[10] = p->k[1][0];
+   c[11] = p->k[1][1];
+   c[12] = 1.0/p->friction_eps;
+   c[13] = -p->kd[0];
+   c[14] = -p->kp[0];
+   c[15] = -p->kd[1];
+   c[16] = -p->kp[1];
+   const double plant_q_s2 = p->plant.d[1]*p->plant.m[1];
+   c[17] = p->plant.l[0]*plant_q_s2;
+   c[18] = p->plant.I[1] + p->plant.m[1]*(p->plant.d[1]*p->plant.d[1]);
+   c[19] = p->plant.I[0] + p->plant.m[0]*(p->plant.d[0]*p->plant.d[0]) + p->plant.m[1]*(p->plant.l[0]*p->plant.l[0]) - c[18];
+   c[20] = p->plant.g*plant_q_s2;
+   const double plant_q_s1 = p->plant.d[0]*p->plant.m[0] + p->plant.l[0]*p->plant.m[1];
+   c[21] = p->plant.g*plant_q_s1;
+   const double ctrl_q_s2 = p->ctrl.d[1]*p->ctrl.m[1];
+   c[22] = p->ctrl.l[0]*ctrl_q_s2;
+   c[23] = p->ctrl.I[1] + p->ctrl.m[1]*(p->ctrl.d[1]*p->ctrl.d[1]);
+   c[24] = p->ctrl.I[0] + p->ctrl.m[0]*(p->ctrl.d[0]*p->ctrl.d[0]) + p->ctrl.m[1]*(p->ctrl.l[0]*p->ctrl.l[0]) - c[23];
+   c[25] = p->ctrl.g*ctrl_q_s2;
+   const double ctrl_q_s1 = p->ctrl.d[0]*p->ctrl.m[0] + p->ctrl.l[0]*p->ctrl.m[1];
+   c[26] = p->ctrl.g*ctrl_q_s1;
+   c[27] = c[18];
+   c[28] = c[23];
+   c[29] = -p->tau_max[0];
+   c[30] = -p->friction_b[0];
+   c[31] = -p->tau_max[1];
+   c[32] = -p->friction_b[1];
+   c[33] = p->r[0][0];
+   c[34] = p->r[0][1];
+   c[35] = p->r[1][0];
+   c[36] = p->r[1][1];
+   return 37;
 }
 
 /* closed loop, with plant friction and actuator limit, section 6.1: flatness law (18-19) without DO
@@ -1690,79 +1672,79 @@ EXO_HOT void exo2_nominal_lagrangian_x(double t, const double * state, const voi
    const double *pc = (const double *)params;
    const double q1dot = state[1];
    dx[0] = q1dot;
-   const double cos_q2 = trig[3], x1 = pc[13];
-   const double x2 = cos_q2*x1;
-   const double M1_1 = pc[23] + 2*x2;
-   const double M_iD1 = 1.0/M1_1;
-   const double M1_2 = pc[24] - x2;
-   const double M_L2_1 = M1_2*M_iD1;
-   const double friction_fc1 = pc[4], x17 = pc[16], plant_l1 = pc[0], cos_q1 = trig[1], sin_q1 = trig[0];
-   const double x13 = plant_l1*sin_q1;
-   const double q1_del1 = qdel ? qdel[0] : state[0] - pc[38] * state[1];
-   const double q1_del2 = qdel ? qdel[1] : state[0] - pc[39] * state[1];
-   const double q2_del1 = qdel ? qdel[2] : state[2] - pc[40] * state[3];
-   const double q2_del2 = qdel ? qdel[3] : state[2] - pc[41] * state[3];
-   const double x19 = pc[6]*q1_del1 + pc[11]*q2_del1;
-   const double x20 = pc[7]*q1_del2 + pc[12]*q2_del2;
+   const double M2_2 = pc[27], x2 = pc[17], cos_q2 = trig[3];
+   const double plant_q_R1_2 = cos_q2*x2 + pc[18];
+   const double M1_2 = -plant_q_R1_2;
+   const double friction_fc1 = pc[3], x5 = pc[12], plant_l1 = pc[0], cos_q1 = trig[1], sin_q1 = trig[0];
+   const double q1_del1 = qdel ? qdel[0] : state[0] - pc[33] * state[1];
+   const double q1_del2 = qdel ? qdel[1] : state[0] - pc[34] * state[1];
+   const double q2_del1 = qdel ? qdel[2] : state[2] - pc[35] * state[3];
+   const double q2_del2 = qdel ? qdel[3] : state[2] - pc[36] * state[3];
+   const double x6 = pc[5]*q1_del1 + pc[10]*q2_del1;
+   const double x8 = pc[6]*q1_del2 + pc[11]*q2_del2;
    const double plant_l2 = pc[1], sin_q2 = trig[2];
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-   const double x21 = plant_l2*sin_q1_m_q2;
+   const double x9 = plant_l2*sin_q1_m_q2;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
-   const double x18 = cos_q1_m_q2*plant_l2;
-   const double x22 = pc[3] + x19*(cos_q1*plant_l1 + x18) + x20*(x13 + x21);
-   const double x8 = sin_q2*x1;
+   const double x7 = cos_q1_m_q2*plant_l2;
+   const double x15 = pc[2] + x6*(cos_q1*plant_l1 + x7) + x8*(plant_l1*sin_q1 + x9);
+   const double plant_q_A1_2 = sin_q2*x2;
    const double q2dot = state[3];
-   const double x9 = 2*q1dot*q2dot;
-   const double x10 = q2dot*q2dot;
-   const double c_1 = pc[29]*sin_q2*x10 - x8*x9;
-   const double x12 = pc[21]*sin_q1_m_q2;
-   const double G_1 = pc[30]*x13 + pc[31]*sin_q1 + x12;
+   const double x0 = -q2dot;
+   const double x1 = q1dot + x0;
+   const double plant_q_wsq2 = x1*x1;
+   const double x3 = q1dot*q1dot;
+   const double plant_q_csum2 = -plant_q_A1_2*x3;
+   const double plant_q_csum1 = plant_q_A1_2*plant_q_wsq2 + plant_q_csum2;
+   const double plant_q_Gsum2 = pc[20]*sin_q1_m_q2;
+   const double plant_q_Gsum1 = pc[21]*sin_q1 + plant_q_Gsum2;
    const double q1d = ref[0], q1d_dot = ref[2];
-   const double x23 = pc[17]*(-q1d_dot + q1dot) + pc[18]*(state[0] - q1d) + ref[4];
+   const double x11 = pc[13]*(-q1d_dot + q1dot) + pc[14]*(state[0] - q1d) + ref[4];
    const double q2d = ref[1], q2d_dot = ref[3];
-   const double x24 = pc[19]*(-q2d_dot + q2dot) + pc[20]*(state[2] - q2d) + ref[5];
-   const double x5 = pc[15];
-   const double x6 = cos_q2*x5;
-   const double Mc1_1 = pc[26] + 2*x6;
-   const double Mc1_2 = pc[27] - x6;
-   const double x14 = sin_q2*x5;
-   const double cc_1 = pc[32]*sin_q2*x10 - x14*x9;
-   const double x15 = pc[2]*sin_q1;
-   const double x16 = pc[22]*sin_q1_m_q2;
-   const double Gc_1 = pc[33]*x15 + x15*pc[14] + x16;
-   const double x25 = fmin(fmax(Gc_1 + Mc1_1*x23 + Mc1_2*x24 + cc_1, pc[34]), pc[5]);
-   const double M_y0_1 = -G_1 - c_1 + dist_on*x22 + pc[36]*q1dot + x25 - ((friction_fc1 == 0) ? (
+   const double x12 = pc[15]*(-q2d_dot - x0) + pc[16]*(state[2] - q2d) + ref[5];
+   const double x4 = pc[22];
+   const double ctrl_q_R1_2 = cos_q2*x4 + pc[23];
+   const double ctrl_q_R1_1 = 2*ctrl_q_R1_2 + pc[24];
+   const double ctrl_q_A1_2 = sin_q2*x4;
+   const double ctrl_q_wsq2 = x1*x1;
+   const double ctrl_q_csum2 = -ctrl_q_A1_2*x3;
+   const double ctrl_q_csum1 = ctrl_q_A1_2*ctrl_q_wsq2 + ctrl_q_csum2;
+   const double ctrl_q_Gsum2 = pc[25]*sin_q1_m_q2;
+   const double ctrl_q_Gsum1 = ctrl_q_Gsum2 + pc[26]*sin_q1;
+   const double Mc1_2 = -ctrl_q_R1_2;
+   const double x16 = fmin(fmax(ctrl_q_Gsum1 + ctrl_q_R1_1*x11 + Mc1_2*x12 + ctrl_q_csum1, pc[29]), pc[4]);
+   const double x17 = -plant_q_Gsum1 - plant_q_csum1 + dist_on*x15 + pc[30]*q1dot + x16 - ((friction_fc1 == 0) ? (
       0
    )
    : (
-      friction_fc1*tanh(q1dot*x17)
+      friction_fc1*tanh(q1dot*x5)
    ));
-   const double M_D2 = pc[25] - M_L2_1*M1_2;
-   const double M_iD2 = 1.0/M_D2;
-   const double friction_fc2 = pc[9];
-   const double x26 = pc[8] - x18*x19 - x20*x21;
-   const double x11 = q1dot*q1dot;
-   const double c_2 = x11*x8;
-   const double G_2 = -x12;
-   const double cc_2 = x11*x14;
-   const double Gc_2 = -x16;
-   const double x27 = fmin(fmax(Gc_2 + Mc1_2*x23 + pc[28]*x24 + cc_2, pc[35]), pc[10]);
-   const double M_y0_2 = -G_2 - M_L2_1*M_y0_1 - c_2 + dist_on*x26 + pc[37]*q2dot + x27 - ((friction_fc2 == 0) ? (
+   const double friction_fc2 = pc[8];
+   const double x10 = pc[7] - x6*x7 - x8*x9;
+   const double c_2 = -plant_q_csum2;
+   const double G_2 = -plant_q_Gsum2;
+   const double cc_2 = -ctrl_q_csum2;
+   const double Gc_2 = -ctrl_q_Gsum2;
+   const double x13 = fmin(fmax(Gc_2 + Mc1_2*x11 + pc[28]*x12 + cc_2, pc[31]), pc[9]);
+   const double x14 = -G_2 - c_2 + dist_on*x10 + pc[32]*q2dot + x13 - ((friction_fc2 == 0) ? (
       0
    )
    : (
-      friction_fc2*tanh(q2dot*x17)
+      friction_fc2*tanh(q2dot*x5)
    ));
-   const double M_x0_2 = M_iD2*M_y0_2;
-   const double M_x0_1 = -M_L2_1*M_x0_2 + M_iD1*M_y0_1;
+   const double plant_q_R1_1 = pc[19] + 2*plant_q_R1_2;
+   const double M_det = plant_q_R1_1*M2_2 - (M1_2*M1_2);
+   const double M_idet = 1.0/M_det;
+   const double M_x0_1 = M_idet*(-M1_2*x14 + M2_2*x17);
    dx[1] = M_x0_1;
    dx[2] = q2dot;
+   const double M_x0_2 = M_idet*(plant_q_R1_1*x14 - M1_2*x17);
    dx[3] = M_x0_2;
    if (out) {
-      out[0] = x25;
-      out[1] = x27;
-      out[2] = dist_on*x22;
-      out[3] = dist_on*x26;
+      out[0] = x16;
+      out[1] = x13;
+      out[2] = dist_on*x15;
+      out[3] = dist_on*x10;
       out[4] = 0;
       out[5] = 0;
       out[6] = 0;
@@ -1827,26 +1809,23 @@ EXO_HOT void exo2_nominal_paper(double t, const double * state, const void * par
    const double *pc = (const double *)params;
    const double q1dot = state[1];
    dx[0] = q1dot;
-   const double cos_q2 = trig[3], x1 = pc[9];
+   const double M2_2 = pc[21], x1 = pc[9], cos_q2 = trig[3];
    const double x2 = cos_q2*x1;
-   const double M1_1 = pc[20] + 2*x2;
-   const double M_iD1 = 1.0/M1_1;
    const double M1_2 = x2 + pc[10];
-   const double M_L2_1 = M1_2*M_iD1;
    const double cos_q1 = trig[1], sin_q1 = trig[0], plant_l1 = pc[0];
    const double x13 = plant_l1*sin_q1;
    const double q1_del1 = qdel ? qdel[0] : state[0] - pc[29] * state[1];
    const double q1_del2 = qdel ? qdel[1] : state[0] - pc[30] * state[1];
    const double q2_del1 = qdel ? qdel[2] : state[2] - pc[31] * state[3];
    const double q2_del2 = qdel ? qdel[3] : state[2] - pc[32] * state[3];
-   const double x18 = pc[4]*q1_del1 + pc[7]*q2_del1;
+   const double x17 = pc[4]*q1_del1 + pc[7]*q2_del1;
    const double x19 = pc[5]*q1_del2 + pc[8]*q2_del2;
    const double plant_l2 = pc[1], sin_q2 = trig[2];
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double x20 = plant_l2*sin_q1_m_q2;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
-   const double x17 = cos_q1_m_q2*plant_l2;
-   const double x21 = dist_on*(pc[3] + x18*(cos_q1*plant_l1 + x17) + x19*(x13 + x20));
+   const double x18 = cos_q1_m_q2*plant_l2;
+   const double x26 = dist_on*(pc[3] + x17*(cos_q1*plant_l1 + x18) + x19*(x13 + x20));
    const double x8 = sin_q2*x1;
    const double q2dot = state[3];
    const double x9 = 2*q1dot*q2dot;
@@ -1867,26 +1846,27 @@ EXO_HOT void exo2_nominal_paper(double t, const double * state, const void * par
    const double x15 = pc[2]*sin_q1;
    const double x16 = pc[19]*sin_q1_m_q2;
    const double Gc_1 = pc[28]*x15 + x15*pc[11] + x16;
-   const double x24 = Gc_1 + Mc1_1*x22 + Mc1_2*x23 + cc_1;
-   const double M_y0_1 = -G_1 - c_1 + x21 + x24;
-   const double M_D2 = pc[21] - M_L2_1*M1_2;
-   const double M_iD2 = 1.0/M_D2;
-   const double x25 = dist_on*(pc[6] - x17*x18 - x19*x20);
+   const double x27 = Gc_1 + Mc1_1*x22 + Mc1_2*x23 + cc_1;
+   const double x28 = -G_1 - c_1 + x26 + x27;
+   const double x21 = dist_on*(pc[6] - x17*x18 - x19*x20);
    const double x11 = q1dot*q1dot;
    const double c_2 = x11*x8;
    const double cc_2 = x11*x14;
-   const double x26 = x16 + Mc1_2*x22 + pc[23]*x23 + cc_2;
-   const double M_y0_2 = -x12 - M_L2_1*M_y0_1 - c_2 + x25 + x26;
-   const double M_x0_2 = M_iD2*M_y0_2;
-   const double M_x0_1 = -M_L2_1*M_x0_2 + M_iD1*M_y0_1;
+   const double x24 = x16 + Mc1_2*x22 + pc[23]*x23 + cc_2;
+   const double x25 = -x12 - c_2 + x21 + x24;
+   const double M1_1 = pc[20] + 2*x2;
+   const double M_det = M1_1*M2_2 - (M1_2*M1_2);
+   const double M_idet = 1.0/M_det;
+   const double M_x0_1 = M_idet*(-M1_2*x25 + M2_2*x28);
    dx[1] = M_x0_1;
    dx[2] = q2dot;
+   const double M_x0_2 = M_idet*(M1_1*x25 - M1_2*x28);
    dx[3] = M_x0_2;
    if (out) {
-      out[0] = x24;
-      out[1] = x26;
-      out[2] = x21;
-      out[3] = x25;
+      out[0] = x27;
+      out[1] = x24;
+      out[2] = x26;
+      out[3] = x21;
       out[4] = 0;
       out[5] = 0;
       out[6] = 0;
@@ -1939,8 +1919,8 @@ int exo2_nominal_paper_x_constants(const void * params, double * c)
    c[32] = p->ctrl.d[1]*p->ctrl.l[0]*p->ctrl.m[1];
    c[33] = p->ctrl.d[0]*p->ctrl.m[0];
    c[34] = -p->tau_max[0];
-   c[35] = -p->tau_max[1];
-   c[36] = -p->friction_b[0];
+   c[35] = -p->friction_b[0];
+   c[36] = -p->tau_max[1];
    c[37] = -p->friction_b[1];
    c[38] = p->r[0][0];
    c[39] = p->r[0][1];
@@ -1960,26 +1940,23 @@ EXO_HOT void exo2_nominal_paper_x(double t, const double * state, const void * p
    const double *pc = (const double *)params;
    const double q1dot = state[1];
    dx[0] = q1dot;
-   const double cos_q2 = trig[3], x1 = pc[13];
+   const double M2_2 = pc[26], x1 = pc[13], cos_q2 = trig[3];
    const double x2 = cos_q2*x1;
-   const double M1_1 = pc[25] + 2*x2;
-   const double M_iD1 = 1.0/M1_1;
    const double M1_2 = x2 + pc[14];
-   const double M_L2_1 = M1_2*M_iD1;
    const double friction_fc1 = pc[4], x17 = pc[18], plant_l1 = pc[0], cos_q1 = trig[1], sin_q1 = trig[0];
    const double x13 = plant_l1*sin_q1;
    const double q1_del1 = qdel ? qdel[0] : state[0] - pc[38] * state[1];
    const double q1_del2 = qdel ? qdel[1] : state[0] - pc[39] * state[1];
    const double q2_del1 = qdel ? qdel[2] : state[2] - pc[40] * state[3];
    const double q2_del2 = qdel ? qdel[3] : state[2] - pc[41] * state[3];
-   const double x19 = pc[6]*q1_del1 + pc[11]*q2_del1;
+   const double x18 = pc[6]*q1_del1 + pc[11]*q2_del1;
    const double x20 = pc[7]*q1_del2 + pc[12]*q2_del2;
    const double plant_l2 = pc[1], sin_q2 = trig[2];
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double x21 = plant_l2*sin_q1_m_q2;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
-   const double x18 = cos_q1_m_q2*plant_l2;
-   const double x22 = pc[3] + x19*(cos_q1*plant_l1 + x18) + x20*(x13 + x21);
+   const double x19 = cos_q1_m_q2*plant_l2;
+   const double x27 = pc[3] + x18*(cos_q1*plant_l1 + x19) + x20*(x13 + x21);
    const double x8 = sin_q2*x1;
    const double q2dot = state[3];
    const double x9 = 2*q1dot*q2dot;
@@ -2000,37 +1977,38 @@ EXO_HOT void exo2_nominal_paper_x(double t, const double * state, const void * p
    const double x15 = pc[2]*sin_q1;
    const double x16 = pc[24]*sin_q1_m_q2;
    const double Gc_1 = pc[33]*x15 + x15*pc[15] + x16;
-   const double x25 = fmin(fmax(Gc_1 + Mc1_1*x23 + Mc1_2*x24 + cc_1, pc[34]), pc[5]);
-   const double M_y0_1 = -G_1 - c_1 + dist_on*x22 + pc[36]*q1dot + x25 - ((friction_fc1 == 0) ? (
+   const double x28 = fmin(fmax(Gc_1 + Mc1_1*x23 + Mc1_2*x24 + cc_1, pc[34]), pc[5]);
+   const double x29 = -G_1 - c_1 + dist_on*x27 + pc[35]*q1dot + x28 - ((friction_fc1 == 0) ? (
       0
    )
    : (
       friction_fc1*tanh(q1dot*x17)
    ));
-   const double M_D2 = pc[26] - M_L2_1*M1_2;
-   const double M_iD2 = 1.0/M_D2;
    const double friction_fc2 = pc[9];
-   const double x26 = pc[8] - x18*x19 - x20*x21;
+   const double x22 = pc[8] - x18*x19 - x20*x21;
    const double x11 = q1dot*q1dot;
    const double c_2 = x11*x8;
    const double cc_2 = x11*x14;
-   const double x27 = fmin(fmax(x16 + Mc1_2*x23 + pc[28]*x24 + cc_2, pc[35]), pc[10]);
-   const double M_y0_2 = -x12 - M_L2_1*M_y0_1 - c_2 + dist_on*x26 + pc[37]*q2dot + x27 - ((friction_fc2 == 0) ? (
+   const double x25 = fmin(fmax(x16 + Mc1_2*x23 + pc[28]*x24 + cc_2, pc[36]), pc[10]);
+   const double x26 = -x12 - c_2 + dist_on*x22 + pc[37]*q2dot + x25 - ((friction_fc2 == 0) ? (
       0
    )
    : (
       friction_fc2*tanh(q2dot*x17)
    ));
-   const double M_x0_2 = M_iD2*M_y0_2;
-   const double M_x0_1 = -M_L2_1*M_x0_2 + M_iD1*M_y0_1;
+   const double M1_1 = pc[25] + 2*x2;
+   const double M_det = M1_1*M2_2 - (M1_2*M1_2);
+   const double M_idet = 1.0/M_det;
+   const double M_x0_1 = M_idet*(-M1_2*x26 + M2_2*x29);
    dx[1] = M_x0_1;
    dx[2] = q2dot;
+   const double M_x0_2 = M_idet*(M1_1*x26 - M1_2*x29);
    dx[3] = M_x0_2;
    if (out) {
-      out[0] = x25;
-      out[1] = x27;
-      out[2] = dist_on*x22;
-      out[3] = dist_on*x26;
+      out[0] = x28;
+      out[1] = x25;
+      out[2] = dist_on*x27;
+      out[3] = dist_on*x22;
       out[4] = 0;
       out[5] = 0;
       out[6] = 0;
@@ -2042,52 +2020,48 @@ EXO_HOT void exo2_nominal_paper_x(double t, const double * state, const void * p
    }
 }
 
-/* exo2_do_full_state_lagrangian's parameter-only values into c[37] (derive/constants.py); c NULL: the count */
+/* exo2_do_full_state_lagrangian's parameter-only values into c[32] (derive/constants.py); c NULL: the count */
 int exo2_do_full_state_lagrangian_constants(const void * params, double * c)
 {
-   if (!c) return 37;
+   if (!c) return 32;
    const exo2_params *p = (const exo2_params *)params;
    c[0] = p->plant.l[0];
    c[1] = p->plant.l[1];
-   c[2] = p->ctrl.g;
-   c[3] = p->alpha[0];
-   c[4] = p->tau_load[0];
-   c[5] = p->k[0][0];
-   c[6] = p->k[0][1];
-   c[7] = p->alpha[1];
-   c[8] = p->tau_load[1];
-   c[9] = p->k[1][0];
-   c[10] = p->k[1][1];
-   const double x0 = p->plant.d[1]*p->plant.m[1];
-   c[11] = p->plant.l[0]*x0;
-   c[12] = p->ctrl.l[0]*p->ctrl.m[1];
-   c[13] = p->ctrl.d[1]*c[12];
-   c[14] = -p->kd[0];
-   c[15] = -p->kp[0];
-   c[16] = -p->kd[1];
-   c[17] = -p->kp[1];
-   c[18] = p->plant.g*x0;
-   c[19] = p->ctrl.d[1]*p->ctrl.g*p->ctrl.m[1];
-   const double x3 = p->plant.I[1] + p->plant.m[1]*(p->plant.d[1]*p->plant.d[1]);
-   c[20] = p->plant.I[0] + p->plant.m[0]*(p->plant.d[0]*p->plant.d[0]) + p->plant.m[1]*(p->plant.l[0]*p->plant.l[0]) + x3;
-   c[21] = -x3;
-   c[22] = x3;
-   const double x7 = p->ctrl.I[1] + p->ctrl.m[1]*(p->ctrl.d[1]*p->ctrl.d[1]);
-   c[23] = p->ctrl.I[0] + p->ctrl.m[0]*(p->ctrl.d[0]*p->ctrl.d[0]) + p->ctrl.m[1]*(p->ctrl.l[0]*p->ctrl.l[0]) + x7;
-   c[24] = -x7;
-   c[25] = x7;
-   c[26] = p->plant.d[1]*p->plant.l[0]*p->plant.m[1];
-   c[27] = p->plant.g*p->plant.m[1];
-   c[28] = p->plant.d[0]*p->plant.g*p->plant.m[0];
-   c[29] = p->ctrl.d[1]*p->ctrl.l[0]*p->ctrl.m[1];
-   c[30] = p->ctrl.d[0]*p->ctrl.m[0];
-   c[31] = -p->alpha[0];
-   c[32] = -p->alpha[1];
-   c[33] = p->r[0][0];
-   c[34] = p->r[0][1];
-   c[35] = p->r[1][0];
-   c[36] = p->r[1][1];
-   return 37;
+   c[2] = p->alpha[0];
+   c[3] = p->tau_load[0];
+   c[4] = p->k[0][0];
+   c[5] = p->k[0][1];
+   c[6] = p->alpha[1];
+   c[7] = p->tau_load[1];
+   c[8] = p->k[1][0];
+   c[9] = p->k[1][1];
+   c[10] = -p->kd[0];
+   c[11] = -p->kp[0];
+   c[12] = -p->kd[1];
+   c[13] = -p->kp[1];
+   const double plant_q_s2 = p->plant.d[1]*p->plant.m[1];
+   c[14] = p->plant.l[0]*plant_q_s2;
+   c[15] = p->plant.I[1] + p->plant.m[1]*(p->plant.d[1]*p->plant.d[1]);
+   c[16] = p->plant.I[0] + p->plant.m[0]*(p->plant.d[0]*p->plant.d[0]) + p->plant.m[1]*(p->plant.l[0]*p->plant.l[0]) - c[15];
+   c[17] = p->plant.g*plant_q_s2;
+   const double plant_q_s1 = p->plant.d[0]*p->plant.m[0] + p->plant.l[0]*p->plant.m[1];
+   c[18] = p->plant.g*plant_q_s1;
+   const double ctrl_q_s2 = p->ctrl.d[1]*p->ctrl.m[1];
+   c[19] = p->ctrl.l[0]*ctrl_q_s2;
+   c[20] = p->ctrl.I[1] + p->ctrl.m[1]*(p->ctrl.d[1]*p->ctrl.d[1]);
+   c[21] = p->ctrl.I[0] + p->ctrl.m[0]*(p->ctrl.d[0]*p->ctrl.d[0]) + p->ctrl.m[1]*(p->ctrl.l[0]*p->ctrl.l[0]) - c[20];
+   c[22] = p->ctrl.g*ctrl_q_s2;
+   const double ctrl_q_s1 = p->ctrl.d[0]*p->ctrl.m[0] + p->ctrl.l[0]*p->ctrl.m[1];
+   c[23] = p->ctrl.g*ctrl_q_s1;
+   c[24] = c[15];
+   c[25] = c[20];
+   c[26] = -p->alpha[0];
+   c[27] = -p->alpha[1];
+   c[28] = p->r[0][0];
+   c[29] = p->r[0][1];
+   c[30] = p->r[1][0];
+   c[31] = p->r[1][1];
+   return 32;
 }
 
 /* closed loop, section 6.2: flatness law with DO (12), full state
@@ -2101,79 +2075,79 @@ EXO_HOT void exo2_do_full_state_lagrangian(double t, const double * state, const
    const double *pc = (const double *)params;
    const double q1dot = state[1];
    dx[0] = q1dot;
-   const double cos_q2 = trig[3], x1 = pc[11];
-   const double x2 = cos_q2*x1;
-   const double M1_1 = pc[20] + 2*x2;
-   const double M_iD1 = 1.0/M1_1;
-   const double M1_2 = pc[21] - x2;
-   const double M_L2_1 = M1_2*M_iD1;
+   const double M2_2 = pc[24], x2 = pc[14], cos_q2 = trig[3];
+   const double plant_q_R1_2 = cos_q2*x2 + pc[15];
+   const double M1_2 = -plant_q_R1_2;
    const double cos_q1 = trig[1], sin_q1 = trig[0], plant_l1 = pc[0];
-   const double x13 = plant_l1*sin_q1;
-   const double q1_del1 = qdel ? qdel[0] : state[0] - pc[33] * state[1];
-   const double q1_del2 = qdel ? qdel[1] : state[0] - pc[34] * state[1];
-   const double q2_del1 = qdel ? qdel[2] : state[2] - pc[35] * state[3];
-   const double q2_del2 = qdel ? qdel[3] : state[2] - pc[36] * state[3];
-   const double x18 = pc[5]*q1_del1 + pc[9]*q2_del1;
-   const double x19 = pc[6]*q1_del2 + pc[10]*q2_del2;
+   const double q1_del1 = qdel ? qdel[0] : state[0] - pc[28] * state[1];
+   const double q1_del2 = qdel ? qdel[1] : state[0] - pc[29] * state[1];
+   const double q2_del1 = qdel ? qdel[2] : state[2] - pc[30] * state[3];
+   const double q2_del2 = qdel ? qdel[3] : state[2] - pc[31] * state[3];
+   const double x5 = pc[4]*q1_del1 + pc[8]*q2_del1;
+   const double x7 = pc[5]*q1_del2 + pc[9]*q2_del2;
    const double plant_l2 = pc[1], sin_q2 = trig[2];
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-   const double x20 = plant_l2*sin_q1_m_q2;
+   const double x8 = plant_l2*sin_q1_m_q2;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
-   const double x17 = cos_q1_m_q2*plant_l2;
-   const double x21 = dist_on*(pc[4] + x18*(cos_q1*plant_l1 + x17) + x19*(x13 + x20));
-   const double x8 = sin_q2*x1;
+   const double x6 = cos_q1_m_q2*plant_l2;
+   const double x16 = dist_on*(pc[3] + x5*(cos_q1*plant_l1 + x6) + x7*(plant_l1*sin_q1 + x8));
+   const double plant_q_A1_2 = sin_q2*x2;
    const double q2dot = state[3];
-   const double x9 = 2*q1dot*q2dot;
-   const double x10 = q2dot*q2dot;
-   const double c_1 = pc[26]*sin_q2*x10 - x8*x9;
-   const double x12 = pc[18]*sin_q1_m_q2;
-   const double G_1 = pc[27]*x13 + pc[28]*sin_q1 + x12;
+   const double x0 = -q2dot;
+   const double x1 = q1dot + x0;
+   const double plant_q_wsq2 = x1*x1;
+   const double x3 = q1dot*q1dot;
+   const double plant_q_csum2 = -plant_q_A1_2*x3;
+   const double plant_q_csum1 = plant_q_A1_2*plant_q_wsq2 + plant_q_csum2;
+   const double plant_q_Gsum2 = pc[17]*sin_q1_m_q2;
+   const double plant_q_Gsum1 = pc[18]*sin_q1 + plant_q_Gsum2;
    const double q1d = ref[0], q1d_dot = ref[2];
-   const double x22 = pc[3]*q1dot + state[4];
-   const double x23 = pc[14]*(-q1d_dot + q1dot) + pc[15]*(state[0] - q1d) + ref[4] - x22;
+   const double x10 = pc[2]*q1dot + state[4];
+   const double x11 = pc[10]*(-q1d_dot + q1dot) + pc[11]*(state[0] - q1d) + ref[4] - x10;
    const double q2d = ref[1], q2d_dot = ref[3];
-   const double x24 = pc[7]*q2dot + state[5];
-   const double x25 = pc[16]*(-q2d_dot + q2dot) + pc[17]*(state[2] - q2d) + ref[5] - x24;
-   const double x5 = pc[13];
-   const double x6 = cos_q2*x5;
-   const double Mc1_1 = pc[23] + 2*x6;
-   const double Mc1_2 = pc[24] - x6;
-   const double x14 = sin_q2*x5;
-   const double cc_1 = pc[29]*sin_q2*x10 - x14*x9;
-   const double x15 = pc[2]*sin_q1;
-   const double x16 = pc[19]*sin_q1_m_q2;
-   const double Gc_1 = pc[30]*x15 + x15*pc[12] + x16;
-   const double x26 = Gc_1 + Mc1_1*x23 + Mc1_2*x25 + cc_1;
-   const double M_y0_1 = -G_1 - c_1 + x21 + x26;
-   const double M_D2 = pc[22] - M_L2_1*M1_2;
-   const double M_iD2 = 1.0/M_D2;
-   const double x27 = dist_on*(pc[8] - x17*x18 - x19*x20);
-   const double x11 = q1dot*q1dot;
-   const double c_2 = x11*x8;
-   const double G_2 = -x12;
+   const double x12 = pc[6]*q2dot + state[5];
+   const double x13 = pc[12]*(-q2d_dot - x0) + pc[13]*(state[2] - q2d) + ref[5] - x12;
+   const double x4 = pc[19];
+   const double ctrl_q_R1_2 = cos_q2*x4 + pc[20];
+   const double ctrl_q_R1_1 = 2*ctrl_q_R1_2 + pc[21];
+   const double ctrl_q_A1_2 = sin_q2*x4;
+   const double ctrl_q_wsq2 = x1*x1;
+   const double ctrl_q_csum2 = -ctrl_q_A1_2*x3;
+   const double ctrl_q_csum1 = ctrl_q_A1_2*ctrl_q_wsq2 + ctrl_q_csum2;
+   const double ctrl_q_Gsum2 = pc[22]*sin_q1_m_q2;
+   const double ctrl_q_Gsum1 = ctrl_q_Gsum2 + pc[23]*sin_q1;
+   const double Mc1_2 = -ctrl_q_R1_2;
+   const double x17 = ctrl_q_Gsum1 + ctrl_q_R1_1*x11 + Mc1_2*x13 + ctrl_q_csum1;
+   const double x18 = -plant_q_Gsum1 - plant_q_csum1 + x16 + x17;
+   const double x9 = dist_on*(pc[7] - x5*x6 - x7*x8);
+   const double c_2 = -plant_q_csum2;
+   const double G_2 = -plant_q_Gsum2;
    const double Mc2_2 = pc[25];
-   const double cc_2 = x11*x14;
-   const double Gc_2 = -x16;
-   const double x28 = Gc_2 + Mc1_2*x23 + Mc2_2*x25 + cc_2;
-   const double M_y0_2 = -G_2 - M_L2_1*M_y0_1 - c_2 + x27 + x28;
-   const double M_x0_2 = M_iD2*M_y0_2;
-   const double M_x0_1 = -M_L2_1*M_x0_2 + M_iD1*M_y0_1;
+   const double cc_2 = -ctrl_q_csum2;
+   const double Gc_2 = -ctrl_q_Gsum2;
+   const double x14 = Gc_2 + Mc1_2*x11 + Mc2_2*x13 + cc_2;
+   const double x15 = -G_2 - c_2 + x14 + x9;
+   const double plant_q_R1_1 = pc[16] + 2*plant_q_R1_2;
+   const double M_det = plant_q_R1_1*M2_2 - (M1_2*M1_2);
+   const double M_idet = 1.0/M_det;
+   const double M_x0_1 = M_idet*(-M1_2*x15 + M2_2*x18);
    dx[1] = M_x0_1;
    dx[2] = q2dot;
+   const double M_x0_2 = M_idet*(plant_q_R1_1*x15 - M1_2*x18);
    dx[3] = M_x0_2;
-   const double par15 = pc[31];
-   dx[4] = par15*x22 + par15*x23;
-   const double par16 = pc[32];
-   dx[5] = par16*x24 + par16*x25;
+   const double par10 = pc[26];
+   dx[4] = par10*x10 + par10*x11;
+   const double par11 = pc[27];
+   dx[5] = par11*x12 + par11*x13;
    if (out) {
-      out[0] = x26;
-      out[1] = x28;
-      out[2] = x21;
-      out[3] = x27;
-      out[4] = x22;
-      out[5] = x24;
-      out[6] = Mc1_1*x22 + Mc1_2*x24;
-      out[7] = Mc1_2*x22 + Mc2_2*x24;
+      out[0] = x17;
+      out[1] = x14;
+      out[2] = x16;
+      out[3] = x9;
+      out[4] = x10;
+      out[5] = x12;
+      out[6] = ctrl_q_R1_1*x10 + Mc1_2*x12;
+      out[7] = Mc1_2*x10 + Mc2_2*x12;
       out[8] = q1d;
       out[9] = q1d_dot;
       out[10] = q2d;
@@ -2181,61 +2155,58 @@ EXO_HOT void exo2_do_full_state_lagrangian(double t, const double * state, const
    }
 }
 
-/* exo2_do_full_state_lagrangian_x's parameter-only values into c[46] (derive/constants.py); c NULL: the count */
+/* exo2_do_full_state_lagrangian_x's parameter-only values into c[42] (derive/constants.py); c NULL: the count */
 int exo2_do_full_state_lagrangian_x_constants(const void * params, double * c)
 {
-   if (!c) return 46;
+   if (!c) return 42;
    const exo2_params *p = (const exo2_params *)params;
    c[0] = p->plant.l[0];
    c[1] = p->plant.l[1];
-   c[2] = p->ctrl.g;
-   c[3] = p->kp[0];
-   c[4] = p->kd[0];
-   c[5] = p->alpha[0];
-   c[6] = p->tau_load[0];
-   c[7] = p->friction_fc[0];
-   c[8] = p->tau_max[0];
-   c[9] = p->k[0][0];
-   c[10] = p->k[0][1];
-   c[11] = p->kp[1];
-   c[12] = p->kd[1];
-   c[13] = p->alpha[1];
-   c[14] = p->tau_load[1];
-   c[15] = p->friction_fc[1];
-   c[16] = p->tau_max[1];
-   c[17] = p->k[1][0];
-   c[18] = p->k[1][1];
-   const double x0 = p->plant.d[1]*p->plant.m[1];
-   c[19] = p->plant.l[0]*x0;
-   c[20] = p->ctrl.l[0]*p->ctrl.m[1];
-   c[21] = p->ctrl.d[1]*c[20];
-   c[22] = 1.0/p->friction_eps;
-   c[23] = p->plant.g*x0;
-   c[24] = p->ctrl.d[1]*p->ctrl.g*p->ctrl.m[1];
-   const double x3 = p->plant.I[1] + p->plant.m[1]*(p->plant.d[1]*p->plant.d[1]);
-   c[25] = p->plant.I[0] + p->plant.m[0]*(p->plant.d[0]*p->plant.d[0]) + p->plant.m[1]*(p->plant.l[0]*p->plant.l[0]) + x3;
-   c[26] = -x3;
-   c[27] = x3;
-   const double x7 = p->ctrl.I[1] + p->ctrl.m[1]*(p->ctrl.d[1]*p->ctrl.d[1]);
-   c[28] = p->ctrl.I[0] + p->ctrl.m[0]*(p->ctrl.d[0]*p->ctrl.d[0]) + p->ctrl.m[1]*(p->ctrl.l[0]*p->ctrl.l[0]) + x7;
-   c[29] = -x7;
-   c[30] = x7;
-   c[31] = p->plant.d[1]*p->plant.l[0]*p->plant.m[1];
-   c[32] = p->plant.g*p->plant.m[1];
-   c[33] = p->plant.d[0]*p->plant.g*p->plant.m[0];
-   c[34] = p->ctrl.d[1]*p->ctrl.l[0]*p->ctrl.m[1];
-   c[35] = p->ctrl.d[0]*p->ctrl.m[0];
-   c[36] = -p->tau_max[0];
-   c[37] = -p->tau_max[1];
-   c[38] = -p->friction_b[0];
-   c[39] = -p->friction_b[1];
-   c[40] = -p->alpha[0];
-   c[41] = -p->alpha[1];
-   c[42] = p->r[0][0];
-   c[43] = p->r[0][1];
-   c[44] = p->r[1][0];
-   c[45] = p->r[1][1];
-   return 46;
+   c[2] = p->kp[0];
+   c[3] = p->kd[0];
+   c[4] = p->alpha[0];
+   c[5] = p->tau_load[0];
+   c[6] = p->friction_fc[0];
+   c[7] = p->tau_max[0];
+   c[8] = p->k[0][0];
+   c[9] = p->k[0][1];
+   c[10] = p->kp[1];
+   c[11] = p->kd[1];
+   c[12] = p->alpha[1];
+   c[13] = p->tau_load[1];
+   c[14] = p->friction_fc[1];
+   c[15] = p->tau_max[1];
+   c[16] = p->k[1][0];
+   c[17] = p->k[1][1];
+   c[18] = 1.0/p->friction_eps;
+   const double plant_q_s2 = p->plant.d[1]*p->plant.m[1];
+   c[19] = p->plant.l[0]*plant_q_s2;
+   c[20] = p->plant.I[1] + p->plant.m[1]*(p->plant.d[1]*p->plant.d[1]);
+   c[21] = p->plant.I[0] + p->plant.m[0]*(p->plant.d[0]*p->plant.d[0]) + p->plant.m[1]*(p->plant.l[0]*p->plant.l[0]) - c[20];
+   c[22] = p->plant.g*plant_q_s2;
+   const double plant_q_s1 = p->plant.d[0]*p->plant.m[0] + p->plant.l[0]*p->plant.m[1];
+   c[23] = p->plant.g*plant_q_s1;
+   const double ctrl_q_s2 = p->ctrl.d[1]*p->ctrl.m[1];
+   c[24] = p->ctrl.l[0]*ctrl_q_s2;
+   c[25] = p->ctrl.I[1] + p->ctrl.m[1]*(p->ctrl.d[1]*p->ctrl.d[1]);
+   c[26] = p->ctrl.I[0] + p->ctrl.m[0]*(p->ctrl.d[0]*p->ctrl.d[0]) + p->ctrl.m[1]*(p->ctrl.l[0]*p->ctrl.l[0]) - c[25];
+   c[27] = p->ctrl.g*ctrl_q_s2;
+   const double ctrl_q_s1 = p->ctrl.d[0]*p->ctrl.m[0] + p->ctrl.l[0]*p->ctrl.m[1];
+   c[28] = p->ctrl.g*ctrl_q_s1;
+   c[29] = c[20];
+   c[30] = c[25];
+   c[31] = -p->tau_max[0];
+   c[32] = -p->friction_b[0];
+   c[33] = -p->tau_max[1];
+   c[34] = -p->friction_b[1];
+   c[35] = -c[30];
+   c[36] = -p->alpha[0];
+   c[37] = -p->alpha[1];
+   c[38] = p->r[0][0];
+   c[39] = p->r[0][1];
+   c[40] = p->r[1][0];
+   c[41] = p->r[1][1];
+   return 42;
 }
 
 /* closed loop, with plant friction and actuator limit, section 6.2: flatness law with DO (12), full state
@@ -2249,106 +2220,102 @@ EXO_HOT void exo2_do_full_state_lagrangian_x(double t, const double * state, con
    const double *pc = (const double *)params;
    const double q1dot = state[1];
    dx[0] = q1dot;
-   const double cos_q2 = trig[3], x1 = pc[19];
-   const double x2 = cos_q2*x1;
-   const double M1_1 = pc[25] + 2*x2;
-   const double M_iD1 = 1.0/M1_1;
-   const double M1_2 = pc[26] - x2;
-   const double M_L2_1 = M1_2*M_iD1;
-   const double friction_fc1 = pc[7], x29 = pc[22], plant_l1 = pc[0], cos_q1 = trig[1], sin_q1 = trig[0];
-   const double x13 = plant_l1*sin_q1;
-   const double q1_del1 = qdel ? qdel[0] : state[0] - pc[42] * state[1];
-   const double q1_del2 = qdel ? qdel[1] : state[0] - pc[43] * state[1];
-   const double q2_del1 = qdel ? qdel[2] : state[2] - pc[44] * state[3];
-   const double q2_del2 = qdel ? qdel[3] : state[2] - pc[45] * state[3];
-   const double x31 = pc[9]*q1_del1 + pc[17]*q2_del1;
-   const double x32 = pc[10]*q1_del2 + pc[18]*q2_del2;
+   const double M2_2 = pc[29], x2 = pc[19], cos_q2 = trig[3];
+   const double plant_q_R1_2 = cos_q2*x2 + pc[20];
+   const double M1_2 = -plant_q_R1_2;
+   const double friction_fc1 = pc[6], x17 = pc[18], plant_l1 = pc[0], cos_q1 = trig[1], sin_q1 = trig[0];
+   const double q1_del1 = qdel ? qdel[0] : state[0] - pc[38] * state[1];
+   const double q1_del2 = qdel ? qdel[1] : state[0] - pc[39] * state[1];
+   const double q2_del1 = qdel ? qdel[2] : state[2] - pc[40] * state[3];
+   const double q2_del2 = qdel ? qdel[3] : state[2] - pc[41] * state[3];
+   const double x18 = pc[8]*q1_del1 + pc[16]*q2_del1;
+   const double x20 = pc[9]*q1_del2 + pc[17]*q2_del2;
    const double plant_l2 = pc[1], sin_q2 = trig[2];
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-   const double x33 = plant_l2*sin_q1_m_q2;
+   const double x21 = plant_l2*sin_q1_m_q2;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
-   const double x30 = cos_q1_m_q2*plant_l2;
-   const double x34 = pc[6] + x31*(cos_q1*plant_l1 + x30) + x32*(x13 + x33);
-   const double x8 = sin_q2*x1;
+   const double x19 = cos_q1_m_q2*plant_l2;
+   const double x24 = pc[5] + x18*(cos_q1*plant_l1 + x19) + x20*(plant_l1*sin_q1 + x21);
+   const double plant_q_A1_2 = sin_q2*x2;
    const double q2dot = state[3];
-   const double x9 = 2*q1dot*q2dot;
-   const double x10 = q2dot*q2dot;
-   const double c_1 = pc[31]*sin_q2*x10 - x8*x9;
-   const double x12 = pc[23]*sin_q1_m_q2;
-   const double G_1 = pc[32]*x13 + pc[33]*sin_q1 + x12;
+   const double x0 = -q2dot;
+   const double x1 = q1dot + x0;
+   const double plant_q_wsq2 = x1*x1;
+   const double x3 = q1dot*q1dot;
+   const double plant_q_csum2 = -plant_q_A1_2*x3;
+   const double plant_q_csum1 = plant_q_A1_2*plant_q_wsq2 + plant_q_csum2;
+   const double plant_q_Gsum2 = pc[22]*sin_q1_m_q2;
+   const double plant_q_Gsum1 = pc[23]*sin_q1 + plant_q_Gsum2;
    const double q1d = ref[0], q1d_dot = ref[2];
-   const double x17 = pc[5]*q1dot + state[4];
-   const double x18 = pc[4]*(-q1d_dot + q1dot) + pc[3]*(state[0] - q1d) - ref[4] + x17;
-   const double x19 = -x18;
+   const double x5 = pc[4]*q1dot + state[4];
+   const double x6 = pc[3]*(-q1d_dot + q1dot) + pc[2]*(state[0] - q1d) - ref[4] + x5;
+   const double x7 = -x6;
    const double q2d = ref[1], q2d_dot = ref[3];
-   const double x20 = pc[13]*q2dot + state[5];
-   const double x21 = pc[12]*(-q2d_dot + q2dot) + pc[11]*(state[2] - q2d) - ref[5] + x20;
-   const double x22 = -x21;
-   const double x5 = pc[21];
-   const double x6 = cos_q2*x5;
-   const double Mc1_1 = pc[28] + 2*x6;
-   const double Mc1_2 = pc[29] - x6;
-   const double x14 = sin_q2*x5;
-   const double cc_1 = pc[34]*sin_q2*x10 - x14*x9;
-   const double x15 = pc[2]*sin_q1;
-   const double x16 = pc[24]*sin_q1_m_q2;
-   const double Gc_1 = pc[35]*x15 + x15*pc[20] + x16;
-   const double x23 = Gc_1 + Mc1_1*x19 + Mc1_2*x22 + cc_1;
-   const double x24 = fmin(fmax(x23, pc[36]), pc[8]);
-   const double x25 = -x24;
-   const double M_y0_1 = -G_1 - c_1 + dist_on*x34 + pc[38]*q1dot - x25 - ((friction_fc1 == 0) ? (
+   const double x8 = pc[12]*q2dot + state[5];
+   const double x9 = pc[11]*(-q2d_dot - x0) + pc[10]*(state[2] - q2d) - ref[5] + x8;
+   const double x10 = -x9;
+   const double x4 = pc[24];
+   const double ctrl_q_R1_2 = cos_q2*x4 + pc[25];
+   const double ctrl_q_R1_1 = 2*ctrl_q_R1_2 + pc[26];
+   const double ctrl_q_A1_2 = sin_q2*x4;
+   const double ctrl_q_wsq2 = x1*x1;
+   const double ctrl_q_csum2 = -ctrl_q_A1_2*x3;
+   const double ctrl_q_csum1 = ctrl_q_A1_2*ctrl_q_wsq2 + ctrl_q_csum2;
+   const double ctrl_q_Gsum2 = pc[27]*sin_q1_m_q2;
+   const double ctrl_q_Gsum1 = ctrl_q_Gsum2 + pc[28]*sin_q1;
+   const double Mc1_2 = -ctrl_q_R1_2;
+   const double x11 = ctrl_q_Gsum1 + ctrl_q_R1_1*x7 + Mc1_2*x10 + ctrl_q_csum1;
+   const double x12 = fmin(fmax(x11, pc[31]), pc[7]);
+   const double x13 = -x12;
+   const double x25 = -plant_q_Gsum1 - plant_q_csum1 + dist_on*x24 + pc[32]*q1dot - x13 - ((friction_fc1 == 0) ? (
       0
    )
    : (
-      friction_fc1*tanh(q1dot*x29)
+      friction_fc1*tanh(q1dot*x17)
    ));
-   const double M_D2 = pc[27] - M_L2_1*M1_2;
-   const double M_iD2 = 1.0/M_D2;
-   const double friction_fc2 = pc[15];
-   const double x35 = pc[14] - x30*x31 - x32*x33;
-   const double x11 = q1dot*q1dot;
-   const double c_2 = x11*x8;
-   const double G_2 = -x12;
+   const double friction_fc2 = pc[14];
+   const double x22 = pc[13] - x18*x19 - x20*x21;
+   const double c_2 = -plant_q_csum2;
+   const double G_2 = -plant_q_Gsum2;
    const double Mc2_2 = pc[30];
-   const double cc_2 = x11*x14;
-   const double Gc_2 = -x16;
-   const double x26 = Gc_2 + Mc1_2*x19 + Mc2_2*x22 + cc_2;
-   const double x27 = fmin(fmax(x26, pc[37]), pc[16]);
-   const double x28 = -x27;
-   const double M_y0_2 = -G_2 - M_L2_1*M_y0_1 - c_2 + dist_on*x35 + pc[39]*q2dot - x28 - ((friction_fc2 == 0) ? (
+   const double cc_2 = -ctrl_q_csum2;
+   const double Gc_2 = -ctrl_q_Gsum2;
+   const double x14 = Gc_2 + Mc1_2*x7 + Mc2_2*x10 + cc_2;
+   const double x15 = fmin(fmax(x14, pc[33]), pc[15]);
+   const double x16 = -x15;
+   const double x23 = -G_2 - c_2 + dist_on*x22 + pc[34]*q2dot - x16 - ((friction_fc2 == 0) ? (
       0
    )
    : (
-      friction_fc2*tanh(q2dot*x29)
+      friction_fc2*tanh(q2dot*x17)
    ));
-   const double M_x0_2 = M_iD2*M_y0_2;
-   const double M_x0_1 = -M_L2_1*M_x0_2 + M_iD1*M_y0_1;
+   const double plant_q_R1_1 = pc[21] + 2*plant_q_R1_2;
+   const double M_det = plant_q_R1_1*M2_2 - (M1_2*M1_2);
+   const double M_idet = 1.0/M_det;
+   const double M_x0_1 = M_idet*(-M1_2*x23 + M2_2*x25);
    dx[1] = M_x0_1;
    dx[2] = q2dot;
+   const double M_x0_2 = M_idet*(plant_q_R1_1*x23 - M1_2*x25);
    dx[3] = M_x0_2;
-   const double par15 = pc[40];
-   const double Mc_iD1 = 1.0/Mc1_1;
-   const double Mc_L2_1 = Mc1_2*Mc_iD1;
-   const double excess1 = x23 + x25;
-   const double Mc_y0_1 = -excess1;
-   const double Mc_D2 = Mc2_2 - Mc_L2_1*Mc1_2;
-   const double Mc_iD2 = 1.0/Mc_D2;
-   const double excess2 = x26 + x28;
-   const double Mc_y0_2 = -Mc_L2_1*Mc_y0_1 - excess2;
-   const double Mc_x0_2 = Mc_iD2*Mc_y0_2;
-   const double Mc_x0_1 = -Mc_L2_1*Mc_x0_2 + Mc_iD1*Mc_y0_1;
-   dx[4] = par15*x17 + par15*(Mc_x0_1 - x18);
-   const double par16 = pc[41];
-   dx[5] = par16*x20 + par16*(Mc_x0_2 - x21);
+   const double par11 = pc[36];
+   const double excess1 = x11 + x13;
+   const double excess2 = x14 + x16;
+   const double Mc_det = ctrl_q_R1_1*Mc2_2 - (Mc1_2*Mc1_2);
+   const double Mc_idet = 1.0/Mc_det;
+   const double Mc_x0_1 = Mc_idet*(Mc1_2*excess2 + excess1*pc[35]);
+   dx[4] = par11*x5 + par11*(Mc_x0_1 - x6);
+   const double par12 = pc[37];
+   const double Mc_x0_2 = Mc_idet*(-ctrl_q_R1_1*excess2 + Mc1_2*excess1);
+   dx[5] = par12*x8 + par12*(Mc_x0_2 - x9);
    if (out) {
-      out[0] = x24;
-      out[1] = x27;
-      out[2] = dist_on*x34;
-      out[3] = dist_on*x35;
-      out[4] = x17;
-      out[5] = x20;
-      out[6] = Mc1_1*x17 + Mc1_2*x20;
-      out[7] = Mc1_2*x17 + Mc2_2*x20;
+      out[0] = x12;
+      out[1] = x15;
+      out[2] = dist_on*x24;
+      out[3] = dist_on*x22;
+      out[4] = x5;
+      out[5] = x8;
+      out[6] = ctrl_q_R1_1*x5 + Mc1_2*x8;
+      out[7] = Mc1_2*x5 + Mc2_2*x8;
       out[8] = q1d;
       out[9] = q1d_dot;
       out[10] = q2d;
@@ -2413,26 +2380,23 @@ EXO_HOT void exo2_do_full_state_paper(double t, const double * state, const void
    const double *pc = (const double *)params;
    const double q1dot = state[1];
    dx[0] = q1dot;
-   const double cos_q2 = trig[3], x1 = pc[11];
+   const double M2_2 = pc[23], x1 = pc[11], cos_q2 = trig[3];
    const double x2 = cos_q2*x1;
-   const double M1_1 = pc[22] + 2*x2;
-   const double M_iD1 = 1.0/M1_1;
    const double M1_2 = x2 + pc[12];
-   const double M_L2_1 = M1_2*M_iD1;
    const double cos_q1 = trig[1], sin_q1 = trig[0], plant_l1 = pc[0];
    const double x13 = plant_l1*sin_q1;
    const double q1_del1 = qdel ? qdel[0] : state[0] - pc[33] * state[1];
    const double q1_del2 = qdel ? qdel[1] : state[0] - pc[34] * state[1];
    const double q2_del1 = qdel ? qdel[2] : state[2] - pc[35] * state[3];
    const double q2_del2 = qdel ? qdel[3] : state[2] - pc[36] * state[3];
-   const double x18 = pc[5]*q1_del1 + pc[9]*q2_del1;
+   const double x17 = pc[5]*q1_del1 + pc[9]*q2_del1;
    const double x19 = pc[6]*q1_del2 + pc[10]*q2_del2;
    const double plant_l2 = pc[1], sin_q2 = trig[2];
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double x20 = plant_l2*sin_q1_m_q2;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
-   const double x17 = cos_q1_m_q2*plant_l2;
-   const double x21 = dist_on*(pc[4] + x18*(cos_q1*plant_l1 + x17) + x19*(x13 + x20));
+   const double x18 = cos_q1_m_q2*plant_l2;
+   const double x28 = dist_on*(pc[4] + x17*(cos_q1*plant_l1 + x18) + x19*(x13 + x20));
    const double x8 = sin_q2*x1;
    const double q2dot = state[3];
    const double x9 = 2*q1dot*q2dot;
@@ -2455,31 +2419,32 @@ EXO_HOT void exo2_do_full_state_paper(double t, const double * state, const void
    const double x15 = pc[2]*sin_q1;
    const double x16 = pc[21]*sin_q1_m_q2;
    const double Gc_1 = pc[30]*x15 + x15*pc[13] + x16;
-   const double x26 = Gc_1 + Mc1_1*x23 + Mc1_2*x25 + cc_1;
-   const double M_y0_1 = -G_1 - c_1 + x21 + x26;
-   const double M_D2 = pc[23] - M_L2_1*M1_2;
-   const double M_iD2 = 1.0/M_D2;
-   const double x27 = dist_on*(pc[8] - x17*x18 - x19*x20);
+   const double x29 = Gc_1 + Mc1_1*x23 + Mc1_2*x25 + cc_1;
+   const double x30 = -G_1 - c_1 + x28 + x29;
+   const double x21 = dist_on*(pc[8] - x17*x18 - x19*x20);
    const double x11 = q1dot*q1dot;
    const double c_2 = x11*x8;
    const double Mc2_2 = pc[25];
    const double cc_2 = x11*x14;
-   const double x28 = x16 + Mc1_2*x23 + Mc2_2*x25 + cc_2;
-   const double M_y0_2 = -x12 - M_L2_1*M_y0_1 - c_2 + x27 + x28;
-   const double M_x0_2 = M_iD2*M_y0_2;
-   const double M_x0_1 = -M_L2_1*M_x0_2 + M_iD1*M_y0_1;
+   const double x26 = x16 + Mc1_2*x23 + Mc2_2*x25 + cc_2;
+   const double x27 = -x12 - c_2 + x21 + x26;
+   const double M1_1 = pc[22] + 2*x2;
+   const double M_det = M1_1*M2_2 - (M1_2*M1_2);
+   const double M_idet = 1.0/M_det;
+   const double M_x0_1 = M_idet*(-M1_2*x27 + M2_2*x30);
    dx[1] = M_x0_1;
    dx[2] = q2dot;
+   const double M_x0_2 = M_idet*(M1_1*x27 - M1_2*x30);
    dx[3] = M_x0_2;
    const double par13 = pc[31];
    dx[4] = par13*x22 + par13*x23;
    const double par14 = pc[32];
    dx[5] = par14*x24 + par14*x25;
    if (out) {
-      out[0] = x26;
-      out[1] = x28;
-      out[2] = x21;
-      out[3] = x27;
+      out[0] = x29;
+      out[1] = x26;
+      out[2] = x28;
+      out[3] = x21;
       out[4] = x22;
       out[5] = x24;
       out[6] = Mc1_1*x22 + Mc1_2*x24;
@@ -2491,10 +2456,10 @@ EXO_HOT void exo2_do_full_state_paper(double t, const double * state, const void
    }
 }
 
-/* exo2_do_full_state_paper_x's parameter-only values into c[46] (derive/constants.py); c NULL: the count */
+/* exo2_do_full_state_paper_x's parameter-only values into c[47] (derive/constants.py); c NULL: the count */
 int exo2_do_full_state_paper_x_constants(const void * params, double * c)
 {
-   if (!c) return 46;
+   if (!c) return 47;
    const exo2_params *p = (const exo2_params *)params;
    c[0] = p->plant.l[0];
    c[1] = p->plant.l[1];
@@ -2534,16 +2499,17 @@ int exo2_do_full_state_paper_x_constants(const void * params, double * c)
    c[34] = p->ctrl.d[1]*p->ctrl.l[0]*p->ctrl.m[1];
    c[35] = p->ctrl.d[0]*p->ctrl.m[0];
    c[36] = -p->tau_max[0];
-   c[37] = -p->tau_max[1];
-   c[38] = -p->friction_b[0];
+   c[37] = -p->friction_b[0];
+   c[38] = -p->tau_max[1];
    c[39] = -p->friction_b[1];
-   c[40] = -p->alpha[0];
-   c[41] = -p->alpha[1];
-   c[42] = p->r[0][0];
-   c[43] = p->r[0][1];
-   c[44] = p->r[1][0];
-   c[45] = p->r[1][1];
-   return 46;
+   c[40] = -c[30];
+   c[41] = -p->alpha[0];
+   c[42] = -p->alpha[1];
+   c[43] = p->r[0][0];
+   c[44] = p->r[0][1];
+   c[45] = p->r[1][0];
+   c[46] = p->r[1][1];
+   return 47;
 }
 
 /* closed loop, with plant friction and actuator limit, section 6.2: flatness law with DO (12), full state
@@ -2557,26 +2523,23 @@ EXO_HOT void exo2_do_full_state_paper_x(double t, const double * state, const vo
    const double *pc = (const double *)params;
    const double q1dot = state[1];
    dx[0] = q1dot;
-   const double cos_q2 = trig[3], x1 = pc[19];
+   const double M2_2 = pc[28], x1 = pc[19], cos_q2 = trig[3];
    const double x2 = cos_q2*x1;
-   const double M1_1 = pc[27] + 2*x2;
-   const double M_iD1 = 1.0/M1_1;
    const double M1_2 = x2 + pc[20];
-   const double M_L2_1 = M1_2*M_iD1;
    const double friction_fc1 = pc[7], x29 = pc[24], plant_l1 = pc[0], cos_q1 = trig[1], sin_q1 = trig[0];
    const double x13 = plant_l1*sin_q1;
-   const double q1_del1 = qdel ? qdel[0] : state[0] - pc[42] * state[1];
-   const double q1_del2 = qdel ? qdel[1] : state[0] - pc[43] * state[1];
-   const double q2_del1 = qdel ? qdel[2] : state[2] - pc[44] * state[3];
-   const double q2_del2 = qdel ? qdel[3] : state[2] - pc[45] * state[3];
-   const double x31 = pc[9]*q1_del1 + pc[17]*q2_del1;
+   const double q1_del1 = qdel ? qdel[0] : state[0] - pc[43] * state[1];
+   const double q1_del2 = qdel ? qdel[1] : state[0] - pc[44] * state[1];
+   const double q2_del1 = qdel ? qdel[2] : state[2] - pc[45] * state[3];
+   const double q2_del2 = qdel ? qdel[3] : state[2] - pc[46] * state[3];
+   const double x30 = pc[9]*q1_del1 + pc[17]*q2_del1;
    const double x32 = pc[10]*q1_del2 + pc[18]*q2_del2;
    const double plant_l2 = pc[1], sin_q2 = trig[2];
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double x33 = plant_l2*sin_q1_m_q2;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
-   const double x30 = cos_q1_m_q2*plant_l2;
-   const double x34 = pc[6] + x31*(cos_q1*plant_l1 + x30) + x32*(x13 + x33);
+   const double x31 = cos_q1_m_q2*plant_l2;
+   const double x36 = pc[6] + x30*(cos_q1*plant_l1 + x31) + x32*(x13 + x33);
    const double x8 = sin_q2*x1;
    const double q2dot = state[3];
    const double x9 = 2*q1dot*q2dot;
@@ -2604,53 +2567,50 @@ EXO_HOT void exo2_do_full_state_paper_x(double t, const double * state, const vo
    const double x23 = Gc_1 + Mc1_1*x19 + Mc1_2*x22 + cc_1;
    const double x24 = fmin(fmax(x23, pc[36]), pc[8]);
    const double x25 = -x24;
-   const double M_y0_1 = -G_1 - c_1 + dist_on*x34 + pc[38]*q1dot - x25 - ((friction_fc1 == 0) ? (
+   const double x37 = -G_1 - c_1 + dist_on*x36 + pc[37]*q1dot - x25 - ((friction_fc1 == 0) ? (
       0
    )
    : (
       friction_fc1*tanh(q1dot*x29)
    ));
-   const double M_D2 = pc[28] - M_L2_1*M1_2;
-   const double M_iD2 = 1.0/M_D2;
    const double friction_fc2 = pc[15];
-   const double x35 = pc[14] - x30*x31 - x32*x33;
+   const double x34 = pc[14] - x30*x31 - x32*x33;
    const double x11 = q1dot*q1dot;
    const double c_2 = x11*x8;
    const double Mc2_2 = pc[30];
    const double cc_2 = x11*x14;
    const double x26 = x16 + Mc1_2*x19 + Mc2_2*x22 + cc_2;
-   const double x27 = fmin(fmax(x26, pc[37]), pc[16]);
+   const double x27 = fmin(fmax(x26, pc[38]), pc[16]);
    const double x28 = -x27;
-   const double M_y0_2 = -x12 - M_L2_1*M_y0_1 - c_2 + dist_on*x35 + pc[39]*q2dot - x28 - ((friction_fc2 == 0) ? (
+   const double x35 = -x12 - c_2 + dist_on*x34 + pc[39]*q2dot - x28 - ((friction_fc2 == 0) ? (
       0
    )
    : (
       friction_fc2*tanh(q2dot*x29)
    ));
-   const double M_x0_2 = M_iD2*M_y0_2;
-   const double M_x0_1 = -M_L2_1*M_x0_2 + M_iD1*M_y0_1;
+   const double M1_1 = pc[27] + 2*x2;
+   const double M_det = M1_1*M2_2 - (M1_2*M1_2);
+   const double M_idet = 1.0/M_det;
+   const double M_x0_1 = M_idet*(-M1_2*x35 + M2_2*x37);
    dx[1] = M_x0_1;
    dx[2] = q2dot;
+   const double M_x0_2 = M_idet*(M1_1*x35 - M1_2*x37);
    dx[3] = M_x0_2;
-   const double par13 = pc[40];
-   const double Mc_iD1 = 1.0/Mc1_1;
-   const double Mc_L2_1 = Mc1_2*Mc_iD1;
-   const double excess1 = x23 + x25;
-   const double Mc_y0_1 = -excess1;
-   const double Mc_D2 = Mc2_2 - Mc_L2_1*Mc1_2;
-   const double Mc_iD2 = 1.0/Mc_D2;
-   const double excess2 = x26 + x28;
-   const double Mc_y0_2 = -Mc_L2_1*Mc_y0_1 - excess2;
-   const double Mc_x0_2 = Mc_iD2*Mc_y0_2;
-   const double Mc_x0_1 = -Mc_L2_1*Mc_x0_2 + Mc_iD1*Mc_y0_1;
-   dx[4] = par13*x17 + par13*(Mc_x0_1 - x18);
    const double par14 = pc[41];
-   dx[5] = par14*x20 + par14*(Mc_x0_2 - x21);
+   const double excess1 = x23 + x25;
+   const double excess2 = x26 + x28;
+   const double Mc_det = Mc1_1*Mc2_2 - (Mc1_2*Mc1_2);
+   const double Mc_idet = 1.0/Mc_det;
+   const double Mc_x0_1 = Mc_idet*(Mc1_2*excess2 + excess1*pc[40]);
+   dx[4] = par14*x17 + par14*(Mc_x0_1 - x18);
+   const double par15 = pc[42];
+   const double Mc_x0_2 = Mc_idet*(-Mc1_1*excess2 + Mc1_2*excess1);
+   dx[5] = par15*x20 + par15*(Mc_x0_2 - x21);
    if (out) {
       out[0] = x24;
       out[1] = x27;
-      out[2] = dist_on*x34;
-      out[3] = dist_on*x35;
+      out[2] = dist_on*x36;
+      out[3] = dist_on*x34;
       out[4] = x17;
       out[5] = x20;
       out[6] = Mc1_1*x17 + Mc1_2*x20;
@@ -2662,57 +2622,53 @@ EXO_HOT void exo2_do_full_state_paper_x(double t, const double * state, const vo
    }
 }
 
-/* exo2_hgo_do_lagrangian's parameter-only values into c[42] (derive/constants.py); c NULL: the count */
+/* exo2_hgo_do_lagrangian's parameter-only values into c[37] (derive/constants.py); c NULL: the count */
 int exo2_hgo_do_lagrangian_constants(const void * params, double * c)
 {
-   if (!c) return 42;
+   if (!c) return 37;
    const exo2_params *p = (const exo2_params *)params;
    c[0] = p->plant.l[0];
    c[1] = p->plant.l[1];
-   c[2] = p->ctrl.g;
-   c[3] = p->hgo_uses_tauhat;
-   c[4] = p->kp[0];
-   c[5] = p->kd[0];
-   c[6] = p->alpha[0];
-   c[7] = p->tau_load[0];
-   c[8] = p->k[0][0];
-   c[9] = p->k[0][1];
-   c[10] = p->kp[1];
-   c[11] = p->kd[1];
-   c[12] = p->alpha[1];
-   c[13] = p->tau_load[1];
-   c[14] = p->k[1][0];
-   c[15] = p->k[1][1];
-   const double x0 = p->plant.d[1]*p->plant.m[1];
-   c[16] = p->plant.l[0]*x0;
-   c[17] = p->ctrl.l[0]*p->ctrl.m[1];
-   c[18] = p->ctrl.d[1]*c[17];
-   c[19] = p->plant.g*x0;
-   c[20] = p->ctrl.d[1]*p->ctrl.g*p->ctrl.m[1];
-   const double x3 = p->plant.I[1] + p->plant.m[1]*(p->plant.d[1]*p->plant.d[1]);
-   c[21] = p->plant.I[0] + p->plant.m[0]*(p->plant.d[0]*p->plant.d[0]) + p->plant.m[1]*(p->plant.l[0]*p->plant.l[0]) + x3;
-   c[22] = -x3;
-   c[23] = x3;
-   const double x7 = p->ctrl.I[1] + p->ctrl.m[1]*(p->ctrl.d[1]*p->ctrl.d[1]);
-   c[24] = p->ctrl.I[0] + p->ctrl.m[0]*(p->ctrl.d[0]*p->ctrl.d[0]) + p->ctrl.m[1]*(p->ctrl.l[0]*p->ctrl.l[0]) + x7;
-   c[25] = -x7;
-   c[26] = x7;
-   c[27] = p->plant.d[1]*p->plant.l[0]*p->plant.m[1];
-   c[28] = p->plant.g*p->plant.m[1];
-   c[29] = p->plant.d[0]*p->plant.g*p->plant.m[0];
-   c[30] = p->ctrl.d[1]*p->ctrl.l[0]*p->ctrl.m[1];
-   c[31] = p->ctrl.d[0]*p->ctrl.m[0];
-   c[32] = -2*p->theta[0];
-   c[33] = -(p->theta[0]*p->theta[0]);
-   c[34] = -2*p->theta[1];
-   c[35] = -(p->theta[1]*p->theta[1]);
-   c[36] = -p->alpha[0];
-   c[37] = -p->alpha[1];
-   c[38] = p->r[0][0];
-   c[39] = p->r[0][1];
-   c[40] = p->r[1][0];
-   c[41] = p->r[1][1];
-   return 42;
+   c[2] = p->hgo_uses_tauhat;
+   c[3] = p->kp[0];
+   c[4] = p->kd[0];
+   c[5] = p->alpha[0];
+   c[6] = p->tau_load[0];
+   c[7] = p->k[0][0];
+   c[8] = p->k[0][1];
+   c[9] = p->kp[1];
+   c[10] = p->kd[1];
+   c[11] = p->alpha[1];
+   c[12] = p->tau_load[1];
+   c[13] = p->k[1][0];
+   c[14] = p->k[1][1];
+   const double plant_q_s2 = p->plant.d[1]*p->plant.m[1];
+   c[15] = p->plant.l[0]*plant_q_s2;
+   c[16] = p->plant.I[1] + p->plant.m[1]*(p->plant.d[1]*p->plant.d[1]);
+   c[17] = p->plant.I[0] + p->plant.m[0]*(p->plant.d[0]*p->plant.d[0]) + p->plant.m[1]*(p->plant.l[0]*p->plant.l[0]) - c[16];
+   c[18] = p->plant.g*plant_q_s2;
+   const double plant_q_s1 = p->plant.d[0]*p->plant.m[0] + p->plant.l[0]*p->plant.m[1];
+   c[19] = p->plant.g*plant_q_s1;
+   const double ctrl_qhat_s2 = p->ctrl.d[1]*p->ctrl.m[1];
+   c[20] = p->ctrl.l[0]*ctrl_qhat_s2;
+   c[21] = p->ctrl.I[1] + p->ctrl.m[1]*(p->ctrl.d[1]*p->ctrl.d[1]);
+   c[22] = p->ctrl.I[0] + p->ctrl.m[0]*(p->ctrl.d[0]*p->ctrl.d[0]) + p->ctrl.m[1]*(p->ctrl.l[0]*p->ctrl.l[0]) - c[21];
+   c[23] = p->ctrl.g*ctrl_qhat_s2;
+   const double ctrl_qhat_s1 = p->ctrl.d[0]*p->ctrl.m[0] + p->ctrl.l[0]*p->ctrl.m[1];
+   c[24] = p->ctrl.g*ctrl_qhat_s1;
+   c[25] = c[16];
+   c[26] = c[21];
+   c[27] = -2*p->theta[0];
+   c[28] = -(p->theta[0]*p->theta[0]);
+   c[29] = -2*p->theta[1];
+   c[30] = -(p->theta[1]*p->theta[1]);
+   c[31] = -p->alpha[0];
+   c[32] = -p->alpha[1];
+   c[33] = p->r[0][0];
+   c[34] = p->r[0][1];
+   c[35] = p->r[1][0];
+   c[36] = p->r[1][1];
+   return 37;
 }
 
 /* closed loop, section 6.3: HGO (27) -> DO (12) -> flatness law (28-29)
@@ -2726,92 +2682,96 @@ EXO_HOT void exo2_hgo_do_lagrangian(double t, const double * state, const void *
    const double *pc = (const double *)params;
    const double q1dot = state[1];
    dx[0] = q1dot;
-   const double cos_q2 = trig[3], x1 = pc[16];
-   const double x2 = cos_q2*x1;
-   const double M1_1 = pc[21] + 2*x2;
-   const double M_iD1 = 1.0/M1_1;
-   const double M1_2 = pc[22] - x2;
-   const double M_L2_1 = M1_2*M_iD1;
+   const double M2_2 = pc[25], x0 = pc[15], cos_q2 = trig[3];
+   const double plant_q_R1_2 = cos_q2*x0 + pc[16];
+   const double M1_2 = -plant_q_R1_2;
    const double cos_q1 = trig[1], sin_q1 = trig[0], plant_l1 = pc[0];
-   const double x10 = plant_l1*sin_q1;
-   const double q1_del1 = qdel ? qdel[0] : state[0] - pc[38] * state[1];
-   const double q1_del2 = qdel ? qdel[1] : state[0] - pc[39] * state[1];
-   const double q2_del1 = qdel ? qdel[2] : state[2] - pc[40] * state[3];
-   const double q2_del2 = qdel ? qdel[3] : state[2] - pc[41] * state[3];
-   const double x15 = pc[8]*q1_del1 + pc[14]*q2_del1;
-   const double x16 = pc[9]*q1_del2 + pc[15]*q2_del2;
+   const double q1_del1 = qdel ? qdel[0] : state[0] - pc[33] * state[1];
+   const double q1_del2 = qdel ? qdel[1] : state[0] - pc[34] * state[1];
+   const double q2_del1 = qdel ? qdel[2] : state[2] - pc[35] * state[3];
+   const double q2_del2 = qdel ? qdel[3] : state[2] - pc[36] * state[3];
+   const double x3 = pc[7]*q1_del1 + pc[13]*q2_del1;
+   const double x5 = pc[8]*q1_del2 + pc[14]*q2_del2;
    const double plant_l2 = pc[1], sin_q2 = trig[2];
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-   const double x17 = plant_l2*sin_q1_m_q2;
+   const double x6 = plant_l2*sin_q1_m_q2;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
-   const double x14 = cos_q1_m_q2*plant_l2;
-   const double x18 = dist_on*(pc[7] + x15*(cos_q1*plant_l1 + x14) + x16*(x10 + x17));
+   const double x4 = cos_q1_m_q2*plant_l2;
+   const double x19 = dist_on*(pc[6] + x3*(cos_q1*plant_l1 + x4) + x5*(plant_l1*sin_q1 + x6));
+   const double plant_q_A1_2 = sin_q2*x0;
    const double q2dot = state[3];
-   const double x8 = sin_q2*x1;
-   const double c_1 = pc[27]*sin_q2*(q2dot*q2dot) - 2*q1dot*q2dot*x8;
-   const double x9 = pc[19]*sin_q1_m_q2;
-   const double G_1 = pc[28]*x10 + pc[29]*sin_q1 + x9;
+   const double plant_q_w2 = q1dot - q2dot;
+   const double plant_q_wsq2 = plant_q_w2*plant_q_w2;
+   const double plant_q_wsq1 = q1dot*q1dot;
+   const double plant_q_csum2 = -plant_q_A1_2*plant_q_wsq1;
+   const double plant_q_csum1 = plant_q_A1_2*plant_q_wsq2 + plant_q_csum2;
+   const double plant_q_Gsum2 = pc[18]*sin_q1_m_q2;
+   const double plant_q_Gsum1 = pc[19]*sin_q1 + plant_q_Gsum2;
    const double q1d = ref[0], q1d_dot = ref[2], what1 = state[5];
-   const double x19 = -what1;
-   const double x20 = -state[4];
-   const double x21 = pc[6]*what1 + state[8];
-   const double x22 = pc[5]*(-q1d_dot - x19) + pc[4]*(-q1d - x20) - ref[4] + x21;
-   const double x23 = -x22;
+   const double x8 = -what1;
+   const double x9 = -state[4];
+   const double x10 = pc[5]*what1 + state[8];
+   const double x11 = pc[4]*(-q1d_dot - x8) + pc[3]*(-q1d - x9) - ref[4] + x10;
+   const double x12 = -x11;
    const double q2d = ref[1], q2d_dot = ref[3], what2 = state[7];
-   const double x24 = -what2;
-   const double x25 = -state[6];
-   const double x26 = pc[12]*what2 + state[9];
-   const double x27 = pc[11]*(-q2d_dot - x24) + pc[10]*(-q2d - x25) - ref[5] + x26;
-   const double x28 = -x27;
-   const double cos_qhat2 = trig[7], x5 = pc[18];
-   const double x6 = cos_qhat2*x5;
-   const double Mc1_1 = pc[24] + 2*x6;
-   const double Mc1_2 = pc[25] - x6;
+   const double x1 = -what2;
+   const double x13 = -state[6];
+   const double x14 = pc[11]*what2 + state[9];
+   const double x15 = pc[10]*(-q2d_dot - x1) + pc[9]*(-q2d - x13) - ref[5] + x14;
+   const double x16 = -x15;
+   const double cos_qhat2 = trig[7], x2 = pc[20];
+   const double ctrl_qhat_R1_2 = cos_qhat2*x2 + pc[21];
+   const double ctrl_qhat_R1_1 = 2*ctrl_qhat_R1_2 + pc[22];
    const double sin_qhat2 = trig[6];
-   const double x11 = sin_qhat2*x5;
-   const double cc_1 = pc[30]*sin_qhat2*(what2*what2) - 2*what1*what2*x11;
+   const double ctrl_qhat_A1_2 = sin_qhat2*x2;
+   const double ctrl_qhat_w2 = what1 + x1;
+   const double ctrl_qhat_wsq2 = ctrl_qhat_w2*ctrl_qhat_w2;
+   const double ctrl_qhat_wsq1 = what1*what1;
+   const double ctrl_qhat_csum2 = -ctrl_qhat_A1_2*ctrl_qhat_wsq1;
+   const double ctrl_qhat_csum1 = ctrl_qhat_A1_2*ctrl_qhat_wsq2 + ctrl_qhat_csum2;
    const double sin_qhat1 = trig[4];
-   const double x12 = pc[2]*sin_qhat1;
    const double sin_qhat1_m_qhat2 = -trig[5]*sin_qhat2 + cos_qhat2*sin_qhat1;
-   const double x13 = pc[20]*sin_qhat1_m_qhat2;
-   const double Gc_1 = pc[31]*x12 + x12*pc[17] + x13;
-   const double x29 = Gc_1 + Mc1_1*x23 + Mc1_2*x28 + cc_1;
-   const double M_y0_1 = -G_1 - c_1 + x18 + x29;
-   const double M_D2 = pc[23] - M_L2_1*M1_2;
-   const double M_iD2 = 1.0/M_D2;
-   const double x30 = dist_on*(pc[13] - x14*x15 - x16*x17);
-   const double c_2 = x8*(q1dot*q1dot);
-   const double G_2 = -x9;
+   const double ctrl_qhat_Gsum2 = pc[23]*sin_qhat1_m_qhat2;
+   const double ctrl_qhat_Gsum1 = ctrl_qhat_Gsum2 + pc[24]*sin_qhat1;
+   const double Mc1_2 = -ctrl_qhat_R1_2;
+   const double x20 = ctrl_qhat_Gsum1 + ctrl_qhat_R1_1*x12 + Mc1_2*x16 + ctrl_qhat_csum1;
+   const double x21 = -plant_q_Gsum1 - plant_q_csum1 + x19 + x20;
+   const double x7 = dist_on*(pc[12] - x3*x4 - x5*x6);
+   const double c_2 = -plant_q_csum2;
+   const double G_2 = -plant_q_Gsum2;
    const double Mc2_2 = pc[26];
-   const double cc_2 = x11*(what1*what1);
-   const double Gc_2 = -x13;
-   const double x31 = Gc_2 + Mc1_2*x23 + Mc2_2*x28 + cc_2;
-   const double M_y0_2 = -G_2 - M_L2_1*M_y0_1 - c_2 + x30 + x31;
-   const double M_x0_2 = M_iD2*M_y0_2;
-   const double M_x0_1 = -M_L2_1*M_x0_2 + M_iD1*M_y0_1;
+   const double cc_2 = -ctrl_qhat_csum2;
+   const double Gc_2 = -ctrl_qhat_Gsum2;
+   const double x17 = Gc_2 + Mc1_2*x12 + Mc2_2*x16 + cc_2;
+   const double x18 = -G_2 - c_2 + x17 + x7;
+   const double plant_q_R1_1 = pc[17] + 2*plant_q_R1_2;
+   const double M_det = plant_q_R1_1*M2_2 - (M1_2*M1_2);
+   const double M_idet = 1.0/M_det;
+   const double M_x0_1 = M_idet*(-M1_2*x18 + M2_2*x21);
    dx[1] = M_x0_1;
    dx[2] = q2dot;
+   const double M_x0_2 = M_idet*(plant_q_R1_1*x18 - M1_2*x21);
    dx[3] = M_x0_2;
-   const double x32 = -state[0] - x20;
-   dx[4] = pc[32]*x32 - x19;
-   const double hgo_uses_tauhat = pc[3];
-   dx[5] = hgo_uses_tauhat*x21 + pc[33]*x32 - x22;
-   const double x33 = -state[2] - x25;
-   dx[6] = pc[34]*x33 - x24;
-   dx[7] = hgo_uses_tauhat*x26 + pc[35]*x33 - x27;
-   const double par15 = pc[36];
-   dx[8] = par15*x21 + par15*x23;
-   const double par16 = pc[37];
-   dx[9] = par16*x26 + par16*x28;
+   const double x22 = -state[0] - x9;
+   dx[4] = pc[27]*x22 - x8;
+   const double hgo_uses_tauhat = pc[2];
+   dx[5] = hgo_uses_tauhat*x10 + pc[28]*x22 - x11;
+   const double x23 = -state[2] - x13;
+   dx[6] = pc[29]*x23 - x1;
+   dx[7] = hgo_uses_tauhat*x14 + pc[30]*x23 - x15;
+   const double par10 = pc[31];
+   dx[8] = par10*x10 + par10*x12;
+   const double par11 = pc[32];
+   dx[9] = par11*x14 + par11*x16;
    if (out) {
-      out[0] = x29;
-      out[1] = x31;
-      out[2] = x18;
-      out[3] = x30;
-      out[4] = x21;
-      out[5] = x26;
-      out[6] = Mc1_1*x21 + Mc1_2*x26;
-      out[7] = Mc1_2*x21 + Mc2_2*x26;
+      out[0] = x20;
+      out[1] = x17;
+      out[2] = x19;
+      out[3] = x7;
+      out[4] = x10;
+      out[5] = x14;
+      out[6] = ctrl_qhat_R1_1*x10 + Mc1_2*x14;
+      out[7] = Mc1_2*x10 + Mc2_2*x14;
       out[8] = q1d;
       out[9] = q1d_dot;
       out[10] = q2d;
@@ -2819,66 +2779,63 @@ EXO_HOT void exo2_hgo_do_lagrangian(double t, const double * state, const void *
    }
 }
 
-/* exo2_hgo_do_lagrangian_x's parameter-only values into c[51] (derive/constants.py); c NULL: the count */
+/* exo2_hgo_do_lagrangian_x's parameter-only values into c[47] (derive/constants.py); c NULL: the count */
 int exo2_hgo_do_lagrangian_x_constants(const void * params, double * c)
 {
-   if (!c) return 51;
+   if (!c) return 47;
    const exo2_params *p = (const exo2_params *)params;
    c[0] = p->plant.l[0];
    c[1] = p->plant.l[1];
-   c[2] = p->ctrl.g;
-   c[3] = p->hgo_uses_tauhat;
-   c[4] = p->kp[0];
-   c[5] = p->kd[0];
-   c[6] = p->alpha[0];
-   c[7] = p->tau_load[0];
-   c[8] = p->friction_fc[0];
-   c[9] = p->tau_max[0];
-   c[10] = p->k[0][0];
-   c[11] = p->k[0][1];
-   c[12] = p->kp[1];
-   c[13] = p->kd[1];
-   c[14] = p->alpha[1];
-   c[15] = p->tau_load[1];
-   c[16] = p->friction_fc[1];
-   c[17] = p->tau_max[1];
-   c[18] = p->k[1][0];
-   c[19] = p->k[1][1];
-   const double x0 = p->plant.d[1]*p->plant.m[1];
-   c[20] = p->plant.l[0]*x0;
-   c[21] = p->ctrl.l[0]*p->ctrl.m[1];
-   c[22] = p->ctrl.d[1]*c[21];
-   c[23] = 1.0/p->friction_eps;
-   c[24] = p->plant.g*x0;
-   c[25] = p->ctrl.d[1]*p->ctrl.g*p->ctrl.m[1];
-   const double x3 = p->plant.I[1] + p->plant.m[1]*(p->plant.d[1]*p->plant.d[1]);
-   c[26] = p->plant.I[0] + p->plant.m[0]*(p->plant.d[0]*p->plant.d[0]) + p->plant.m[1]*(p->plant.l[0]*p->plant.l[0]) + x3;
-   c[27] = -x3;
-   c[28] = x3;
-   const double x7 = p->ctrl.I[1] + p->ctrl.m[1]*(p->ctrl.d[1]*p->ctrl.d[1]);
-   c[29] = p->ctrl.I[0] + p->ctrl.m[0]*(p->ctrl.d[0]*p->ctrl.d[0]) + p->ctrl.m[1]*(p->ctrl.l[0]*p->ctrl.l[0]) + x7;
-   c[30] = -x7;
-   c[31] = x7;
-   c[32] = p->plant.d[1]*p->plant.l[0]*p->plant.m[1];
-   c[33] = p->plant.g*p->plant.m[1];
-   c[34] = p->plant.d[0]*p->plant.g*p->plant.m[0];
-   c[35] = p->ctrl.d[1]*p->ctrl.l[0]*p->ctrl.m[1];
-   c[36] = p->ctrl.d[0]*p->ctrl.m[0];
-   c[37] = -p->tau_max[0];
-   c[38] = -p->tau_max[1];
-   c[39] = -p->friction_b[0];
-   c[40] = -p->friction_b[1];
-   c[41] = -2*p->theta[0];
-   c[42] = -(p->theta[0]*p->theta[0]);
-   c[43] = -2*p->theta[1];
-   c[44] = -(p->theta[1]*p->theta[1]);
-   c[45] = -p->alpha[0];
-   c[46] = -p->alpha[1];
-   c[47] = p->r[0][0];
-   c[48] = p->r[0][1];
-   c[49] = p->r[1][0];
-   c[50] = p->r[1][1];
-   return 51;
+   c[2] = p->hgo_uses_tauhat;
+   c[3] = p->kp[0];
+   c[4] = p->kd[0];
+   c[5] = p->alpha[0];
+   c[6] = p->tau_load[0];
+   c[7] = p->friction_fc[0];
+   c[8] = p->tau_max[0];
+   c[9] = p->k[0][0];
+   c[10] = p->k[0][1];
+   c[11] = p->kp[1];
+   c[12] = p->kd[1];
+   c[13] = p->alpha[1];
+   c[14] = p->tau_load[1];
+   c[15] = p->friction_fc[1];
+   c[16] = p->tau_max[1];
+   c[17] = p->k[1][0];
+   c[18] = p->k[1][1];
+   c[19] = 1.0/p->friction_eps;
+   const double plant_q_s2 = p->plant.d[1]*p->plant.m[1];
+   c[20] = p->plant.l[0]*plant_q_s2;
+   c[21] = p->plant.I[1] + p->plant.m[1]*(p->plant.d[1]*p->plant.d[1]);
+   c[22] = p->plant.I[0] + p->plant.m[0]*(p->plant.d[0]*p->plant.d[0]) + p->plant.m[1]*(p->plant.l[0]*p->plant.l[0]) - c[21];
+   c[23] = p->plant.g*plant_q_s2;
+   const double plant_q_s1 = p->plant.d[0]*p->plant.m[0] + p->plant.l[0]*p->plant.m[1];
+   c[24] = p->plant.g*plant_q_s1;
+   const double ctrl_qhat_s2 = p->ctrl.d[1]*p->ctrl.m[1];
+   c[25] = p->ctrl.l[0]*ctrl_qhat_s2;
+   c[26] = p->ctrl.I[1] + p->ctrl.m[1]*(p->ctrl.d[1]*p->ctrl.d[1]);
+   c[27] = p->ctrl.I[0] + p->ctrl.m[0]*(p->ctrl.d[0]*p->ctrl.d[0]) + p->ctrl.m[1]*(p->ctrl.l[0]*p->ctrl.l[0]) - c[26];
+   c[28] = p->ctrl.g*ctrl_qhat_s2;
+   const double ctrl_qhat_s1 = p->ctrl.d[0]*p->ctrl.m[0] + p->ctrl.l[0]*p->ctrl.m[1];
+   c[29] = p->ctrl.g*ctrl_qhat_s1;
+   c[30] = c[21];
+   c[31] = c[26];
+   c[32] = -p->tau_max[0];
+   c[33] = -p->friction_b[0];
+   c[34] = -p->tau_max[1];
+   c[35] = -p->friction_b[1];
+   c[36] = -c[31];
+   c[37] = -2*p->theta[0];
+   c[38] = -(p->theta[0]*p->theta[0]);
+   c[39] = -2*p->theta[1];
+   c[40] = -(p->theta[1]*p->theta[1]);
+   c[41] = -p->alpha[0];
+   c[42] = -p->alpha[1];
+   c[43] = p->r[0][0];
+   c[44] = p->r[0][1];
+   c[45] = p->r[1][0];
+   c[46] = p->r[1][1];
+   return 47;
 }
 
 /* closed loop, with plant friction and actuator limit, section 6.3: HGO (27) -> DO (12) -> flatness law (28-29)
@@ -2892,120 +2849,117 @@ EXO_HOT void exo2_hgo_do_lagrangian_x(double t, const double * state, const void
    const double *pc = (const double *)params;
    const double q1dot = state[1];
    dx[0] = q1dot;
-   const double cos_q2 = trig[3], x1 = pc[20];
-   const double x2 = cos_q2*x1;
-   const double M1_1 = pc[26] + 2*x2;
-   const double M_iD1 = 1.0/M1_1;
-   const double M1_2 = pc[27] - x2;
-   const double M_L2_1 = M1_2*M_iD1;
-   const double friction_fc1 = pc[8], x30 = pc[23], plant_l1 = pc[0], cos_q1 = trig[1], sin_q1 = trig[0];
-   const double x10 = plant_l1*sin_q1;
-   const double q1_del1 = qdel ? qdel[0] : state[0] - pc[47] * state[1];
-   const double q1_del2 = qdel ? qdel[1] : state[0] - pc[48] * state[1];
-   const double q2_del1 = qdel ? qdel[2] : state[2] - pc[49] * state[3];
-   const double q2_del2 = qdel ? qdel[3] : state[2] - pc[50] * state[3];
-   const double x32 = pc[10]*q1_del1 + pc[18]*q2_del1;
-   const double x33 = pc[11]*q1_del2 + pc[19]*q2_del2;
+   const double M2_2 = pc[30], x0 = pc[20], cos_q2 = trig[3];
+   const double plant_q_R1_2 = cos_q2*x0 + pc[21];
+   const double M1_2 = -plant_q_R1_2;
+   const double friction_fc1 = pc[7], x18 = pc[19], plant_l1 = pc[0], cos_q1 = trig[1], sin_q1 = trig[0];
+   const double q1_del1 = qdel ? qdel[0] : state[0] - pc[43] * state[1];
+   const double q1_del2 = qdel ? qdel[1] : state[0] - pc[44] * state[1];
+   const double q2_del1 = qdel ? qdel[2] : state[2] - pc[45] * state[3];
+   const double q2_del2 = qdel ? qdel[3] : state[2] - pc[46] * state[3];
+   const double x19 = pc[9]*q1_del1 + pc[17]*q2_del1;
+   const double x21 = pc[10]*q1_del2 + pc[18]*q2_del2;
    const double plant_l2 = pc[1], sin_q2 = trig[2];
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-   const double x34 = plant_l2*sin_q1_m_q2;
+   const double x22 = plant_l2*sin_q1_m_q2;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
-   const double x31 = cos_q1_m_q2*plant_l2;
-   const double x35 = pc[7] + x32*(cos_q1*plant_l1 + x31) + x33*(x10 + x34);
+   const double x20 = cos_q1_m_q2*plant_l2;
+   const double x25 = pc[6] + x19*(cos_q1*plant_l1 + x20) + x21*(plant_l1*sin_q1 + x22);
+   const double plant_q_A1_2 = sin_q2*x0;
    const double q2dot = state[3];
-   const double x8 = sin_q2*x1;
-   const double c_1 = pc[32]*sin_q2*(q2dot*q2dot) - 2*q1dot*q2dot*x8;
-   const double x9 = pc[24]*sin_q1_m_q2;
-   const double G_1 = pc[33]*x10 + pc[34]*sin_q1 + x9;
+   const double plant_q_w2 = q1dot - q2dot;
+   const double plant_q_wsq2 = plant_q_w2*plant_q_w2;
+   const double plant_q_wsq1 = q1dot*q1dot;
+   const double plant_q_csum2 = -plant_q_A1_2*plant_q_wsq1;
+   const double plant_q_csum1 = plant_q_A1_2*plant_q_wsq2 + plant_q_csum2;
+   const double plant_q_Gsum2 = pc[23]*sin_q1_m_q2;
+   const double plant_q_Gsum1 = pc[24]*sin_q1 + plant_q_Gsum2;
    const double q1d = ref[0], q1d_dot = ref[2], what1 = state[5];
-   const double x14 = -what1;
-   const double x15 = -state[4];
-   const double x16 = pc[6]*what1 + state[8];
-   const double x17 = pc[5]*(-q1d_dot - x14) + pc[4]*(-q1d - x15) - ref[4] + x16;
-   const double x18 = -x17;
+   const double x3 = -what1;
+   const double x4 = -state[4];
+   const double x5 = pc[5]*what1 + state[8];
+   const double x6 = pc[4]*(-q1d_dot - x3) + pc[3]*(-q1d - x4) - ref[4] + x5;
+   const double x7 = -x6;
    const double q2d = ref[1], q2d_dot = ref[3], what2 = state[7];
-   const double x19 = -what2;
-   const double x20 = -state[6];
-   const double x21 = pc[14]*what2 + state[9];
-   const double x22 = pc[13]*(-q2d_dot - x19) + pc[12]*(-q2d - x20) - ref[5] + x21;
-   const double x23 = -x22;
-   const double cos_qhat2 = trig[7], x5 = pc[22];
-   const double x6 = cos_qhat2*x5;
-   const double Mc1_1 = pc[29] + 2*x6;
-   const double Mc1_2 = pc[30] - x6;
+   const double x1 = -what2;
+   const double x8 = -state[6];
+   const double x9 = pc[13]*what2 + state[9];
+   const double x10 = pc[12]*(-q2d_dot - x1) + pc[11]*(-q2d - x8) - ref[5] + x9;
+   const double x11 = -x10;
+   const double cos_qhat2 = trig[7], x2 = pc[25];
+   const double ctrl_qhat_R1_2 = cos_qhat2*x2 + pc[26];
+   const double ctrl_qhat_R1_1 = 2*ctrl_qhat_R1_2 + pc[27];
    const double sin_qhat2 = trig[6];
-   const double x11 = sin_qhat2*x5;
-   const double cc_1 = pc[35]*sin_qhat2*(what2*what2) - 2*what1*what2*x11;
+   const double ctrl_qhat_A1_2 = sin_qhat2*x2;
+   const double ctrl_qhat_w2 = what1 + x1;
+   const double ctrl_qhat_wsq2 = ctrl_qhat_w2*ctrl_qhat_w2;
+   const double ctrl_qhat_wsq1 = what1*what1;
+   const double ctrl_qhat_csum2 = -ctrl_qhat_A1_2*ctrl_qhat_wsq1;
+   const double ctrl_qhat_csum1 = ctrl_qhat_A1_2*ctrl_qhat_wsq2 + ctrl_qhat_csum2;
    const double sin_qhat1 = trig[4];
-   const double x12 = pc[2]*sin_qhat1;
    const double sin_qhat1_m_qhat2 = -trig[5]*sin_qhat2 + cos_qhat2*sin_qhat1;
-   const double x13 = pc[25]*sin_qhat1_m_qhat2;
-   const double Gc_1 = pc[36]*x12 + x12*pc[21] + x13;
-   const double x24 = Gc_1 + Mc1_1*x18 + Mc1_2*x23 + cc_1;
-   const double x25 = fmin(fmax(x24, pc[37]), pc[9]);
-   const double x26 = -x25;
-   const double M_y0_1 = -G_1 - c_1 + dist_on*x35 + pc[39]*q1dot - x26 - ((friction_fc1 == 0) ? (
+   const double ctrl_qhat_Gsum2 = pc[28]*sin_qhat1_m_qhat2;
+   const double ctrl_qhat_Gsum1 = ctrl_qhat_Gsum2 + pc[29]*sin_qhat1;
+   const double Mc1_2 = -ctrl_qhat_R1_2;
+   const double x12 = ctrl_qhat_Gsum1 + ctrl_qhat_R1_1*x7 + Mc1_2*x11 + ctrl_qhat_csum1;
+   const double x13 = fmin(fmax(x12, pc[32]), pc[8]);
+   const double x14 = -x13;
+   const double x26 = -plant_q_Gsum1 - plant_q_csum1 + dist_on*x25 + pc[33]*q1dot - x14 - ((friction_fc1 == 0) ? (
       0
    )
    : (
-      friction_fc1*tanh(q1dot*x30)
+      friction_fc1*tanh(q1dot*x18)
    ));
-   const double M_D2 = pc[28] - M_L2_1*M1_2;
-   const double M_iD2 = 1.0/M_D2;
-   const double friction_fc2 = pc[16];
-   const double x36 = pc[15] - x31*x32 - x33*x34;
-   const double c_2 = x8*(q1dot*q1dot);
-   const double G_2 = -x9;
+   const double friction_fc2 = pc[15];
+   const double x23 = pc[14] - x19*x20 - x21*x22;
+   const double c_2 = -plant_q_csum2;
+   const double G_2 = -plant_q_Gsum2;
    const double Mc2_2 = pc[31];
-   const double cc_2 = x11*(what1*what1);
-   const double Gc_2 = -x13;
-   const double x27 = Gc_2 + Mc1_2*x18 + Mc2_2*x23 + cc_2;
-   const double x28 = fmin(fmax(x27, pc[38]), pc[17]);
-   const double x29 = -x28;
-   const double M_y0_2 = -G_2 - M_L2_1*M_y0_1 - c_2 + dist_on*x36 + pc[40]*q2dot - x29 - ((friction_fc2 == 0) ? (
+   const double cc_2 = -ctrl_qhat_csum2;
+   const double Gc_2 = -ctrl_qhat_Gsum2;
+   const double x15 = Gc_2 + Mc1_2*x7 + Mc2_2*x11 + cc_2;
+   const double x16 = fmin(fmax(x15, pc[34]), pc[16]);
+   const double x17 = -x16;
+   const double x24 = -G_2 - c_2 + dist_on*x23 + pc[35]*q2dot - x17 - ((friction_fc2 == 0) ? (
       0
    )
    : (
-      friction_fc2*tanh(q2dot*x30)
+      friction_fc2*tanh(q2dot*x18)
    ));
-   const double M_x0_2 = M_iD2*M_y0_2;
-   const double M_x0_1 = -M_L2_1*M_x0_2 + M_iD1*M_y0_1;
+   const double plant_q_R1_1 = pc[22] + 2*plant_q_R1_2;
+   const double M_det = plant_q_R1_1*M2_2 - (M1_2*M1_2);
+   const double M_idet = 1.0/M_det;
+   const double M_x0_1 = M_idet*(-M1_2*x24 + M2_2*x26);
    dx[1] = M_x0_1;
    dx[2] = q2dot;
+   const double M_x0_2 = M_idet*(plant_q_R1_1*x24 - M1_2*x26);
    dx[3] = M_x0_2;
-   const double x38 = -state[0] - x15;
-   dx[4] = pc[41]*x38 - x14;
-   const double hgo_uses_tauhat = pc[3];
-   const double excess1 = x24 + x26;
-   const double x37 = -excess1;
-   const double Mc_iD1 = 1.0/Mc1_1;
-   const double Mc_L2_1 = Mc1_2*Mc_iD1;
-   const double Mc_D2 = Mc2_2 - Mc_L2_1*Mc1_2;
-   const double Mc_iD2 = 1.0/Mc_D2;
-   const double excess2 = x27 + x29;
-   const double Mc_y0_2 = -Mc_L2_1*x37 - excess2;
-   const double Mc_x0_2 = Mc_iD2*Mc_y0_2;
-   const double Mc_x0_1 = -Mc_L2_1*Mc_x0_2 + Mc_iD1*x37;
-   dx[5] = Mc_x0_1 + hgo_uses_tauhat*x16 + pc[42]*x38 - x17;
-   const double x39 = -state[2] - x20;
-   dx[6] = pc[43]*x39 - x19;
-   dx[7] = Mc_x0_2 + hgo_uses_tauhat*x21 + pc[44]*x39 - x22;
-   const double par19 = pc[45];
-   const double Mc_y1_2 = -Mc_L2_1*x37 - excess2;
-   const double Mc_x1_2 = Mc_iD2*Mc_y1_2;
-   const double Mc_x1_1 = -Mc_L2_1*Mc_x1_2 + Mc_iD1*x37;
-   dx[8] = par19*x16 + par19*(Mc_x1_1 - x17);
-   const double par20 = pc[46];
-   dx[9] = par20*x21 + par20*(Mc_x1_2 - x22);
+   const double x29 = -state[0] - x4;
+   dx[4] = pc[37]*x29 - x3;
+   const double hgo_uses_tauhat = pc[2];
+   const double excess1 = x12 + x14;
+   const double excess2 = x15 + x17;
+   const double Mc_det = ctrl_qhat_R1_1*Mc2_2 - (Mc1_2*Mc1_2);
+   const double Mc_idet = 1.0/Mc_det;
+   const double x27 = Mc_idet*(Mc1_2*excess2 + excess1*pc[36]);
+   dx[5] = x27 + hgo_uses_tauhat*x5 + pc[38]*x29 - x6;
+   const double x30 = -state[2] - x8;
+   dx[6] = pc[39]*x30 - x1;
+   const double x28 = Mc_idet*(-ctrl_qhat_R1_1*excess2 + Mc1_2*excess1);
+   dx[7] = x28 + hgo_uses_tauhat*x9 + pc[40]*x30 - x10;
+   const double par15 = pc[41];
+   dx[8] = par15*x5 + par15*(x27 - x6);
+   const double par16 = pc[42];
+   dx[9] = par16*x9 + par16*(x28 - x10);
    if (out) {
-      out[0] = x25;
-      out[1] = x28;
-      out[2] = dist_on*x35;
-      out[3] = dist_on*x36;
-      out[4] = x16;
-      out[5] = x21;
-      out[6] = Mc1_1*x16 + Mc1_2*x21;
-      out[7] = Mc1_2*x16 + Mc2_2*x21;
+      out[0] = x13;
+      out[1] = x16;
+      out[2] = dist_on*x25;
+      out[3] = dist_on*x23;
+      out[4] = x5;
+      out[5] = x9;
+      out[6] = ctrl_qhat_R1_1*x5 + Mc1_2*x9;
+      out[7] = Mc1_2*x5 + Mc2_2*x9;
       out[8] = q1d;
       out[9] = q1d_dot;
       out[10] = q2d;
@@ -3075,26 +3029,23 @@ EXO_HOT void exo2_hgo_do_paper(double t, const double * state, const void * para
    const double *pc = (const double *)params;
    const double q1dot = state[1];
    dx[0] = q1dot;
-   const double cos_q2 = trig[3], x1 = pc[16];
+   const double M2_2 = pc[24], x1 = pc[16], cos_q2 = trig[3];
    const double x2 = cos_q2*x1;
-   const double M1_1 = pc[23] + 2*x2;
-   const double M_iD1 = 1.0/M1_1;
    const double M1_2 = x2 + pc[17];
-   const double M_L2_1 = M1_2*M_iD1;
    const double cos_q1 = trig[1], sin_q1 = trig[0], plant_l1 = pc[0];
    const double x10 = plant_l1*sin_q1;
    const double q1_del1 = qdel ? qdel[0] : state[0] - pc[38] * state[1];
    const double q1_del2 = qdel ? qdel[1] : state[0] - pc[39] * state[1];
    const double q2_del1 = qdel ? qdel[2] : state[2] - pc[40] * state[3];
    const double q2_del2 = qdel ? qdel[3] : state[2] - pc[41] * state[3];
-   const double x15 = pc[8]*q1_del1 + pc[14]*q2_del1;
+   const double x14 = pc[8]*q1_del1 + pc[14]*q2_del1;
    const double x16 = pc[9]*q1_del2 + pc[15]*q2_del2;
    const double plant_l2 = pc[1], sin_q2 = trig[2];
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double x17 = plant_l2*sin_q1_m_q2;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
-   const double x14 = cos_q1_m_q2*plant_l2;
-   const double x18 = dist_on*(pc[7] + x15*(cos_q1*plant_l1 + x14) + x16*(x10 + x17));
+   const double x15 = cos_q1_m_q2*plant_l2;
+   const double x31 = dist_on*(pc[7] + x14*(cos_q1*plant_l1 + x15) + x16*(x10 + x17));
    const double q2dot = state[3];
    const double x8 = sin_q2*x1;
    const double c_1 = pc[27]*sin_q2*(q2dot*q2dot) - 2*q1dot*q2dot*x8;
@@ -3124,37 +3075,38 @@ EXO_HOT void exo2_hgo_do_paper(double t, const double * state, const void * para
    const double sin_qhat1_m_qhat2 = -trig[5]*sin_qhat2 + cos_qhat2*sin_qhat1;
    const double x13 = pc[22]*sin_qhat1_m_qhat2;
    const double Gc_1 = pc[31]*x12 + x12*pc[18] + x13;
-   const double x29 = Gc_1 + Mc1_1*x23 + Mc1_2*x28 + cc_1;
-   const double M_y0_1 = -G_1 - c_1 + x18 + x29;
-   const double M_D2 = pc[24] - M_L2_1*M1_2;
-   const double M_iD2 = 1.0/M_D2;
-   const double x30 = dist_on*(pc[13] - x14*x15 - x16*x17);
+   const double x32 = Gc_1 + Mc1_1*x23 + Mc1_2*x28 + cc_1;
+   const double x33 = -G_1 - c_1 + x31 + x32;
+   const double x18 = dist_on*(pc[13] - x14*x15 - x16*x17);
    const double c_2 = x8*(q1dot*q1dot);
    const double Mc2_2 = pc[26];
    const double cc_2 = x11*(what1*what1);
-   const double x31 = x13 + Mc1_2*x23 + Mc2_2*x28 + cc_2;
-   const double M_y0_2 = -x9 - M_L2_1*M_y0_1 - c_2 + x30 + x31;
-   const double M_x0_2 = M_iD2*M_y0_2;
-   const double M_x0_1 = -M_L2_1*M_x0_2 + M_iD1*M_y0_1;
+   const double x29 = x13 + Mc1_2*x23 + Mc2_2*x28 + cc_2;
+   const double x30 = -x9 - c_2 + x18 + x29;
+   const double M1_1 = pc[23] + 2*x2;
+   const double M_det = M1_1*M2_2 - (M1_2*M1_2);
+   const double M_idet = 1.0/M_det;
+   const double M_x0_1 = M_idet*(-M1_2*x30 + M2_2*x33);
    dx[1] = M_x0_1;
    dx[2] = q2dot;
+   const double M_x0_2 = M_idet*(M1_1*x30 - M1_2*x33);
    dx[3] = M_x0_2;
-   const double x32 = -state[0] - x20;
-   dx[4] = pc[32]*x32 - x19;
+   const double x34 = -state[0] - x20;
+   dx[4] = pc[32]*x34 - x19;
    const double hgo_uses_tauhat = pc[3];
-   dx[5] = hgo_uses_tauhat*x21 + pc[33]*x32 - x22;
-   const double x33 = -state[2] - x25;
-   dx[6] = pc[34]*x33 - x24;
-   dx[7] = hgo_uses_tauhat*x26 + pc[35]*x33 - x27;
+   dx[5] = hgo_uses_tauhat*x21 + pc[33]*x34 - x22;
+   const double x35 = -state[2] - x25;
+   dx[6] = pc[34]*x35 - x24;
+   dx[7] = hgo_uses_tauhat*x26 + pc[35]*x35 - x27;
    const double par13 = pc[36];
    dx[8] = par13*x21 + par13*x23;
    const double par14 = pc[37];
    dx[9] = par14*x26 + par14*x28;
    if (out) {
-      out[0] = x29;
-      out[1] = x31;
-      out[2] = x18;
-      out[3] = x30;
+      out[0] = x32;
+      out[1] = x29;
+      out[2] = x31;
+      out[3] = x18;
       out[4] = x21;
       out[5] = x26;
       out[6] = Mc1_1*x21 + Mc1_2*x26;
@@ -3166,10 +3118,10 @@ EXO_HOT void exo2_hgo_do_paper(double t, const double * state, const void * para
    }
 }
 
-/* exo2_hgo_do_paper_x's parameter-only values into c[51] (derive/constants.py); c NULL: the count */
+/* exo2_hgo_do_paper_x's parameter-only values into c[52] (derive/constants.py); c NULL: the count */
 int exo2_hgo_do_paper_x_constants(const void * params, double * c)
 {
-   if (!c) return 51;
+   if (!c) return 52;
    const exo2_params *p = (const exo2_params *)params;
    c[0] = p->plant.l[0];
    c[1] = p->plant.l[1];
@@ -3210,20 +3162,21 @@ int exo2_hgo_do_paper_x_constants(const void * params, double * c)
    c[35] = p->ctrl.d[1]*p->ctrl.l[0]*p->ctrl.m[1];
    c[36] = p->ctrl.d[0]*p->ctrl.m[0];
    c[37] = -p->tau_max[0];
-   c[38] = -p->tau_max[1];
-   c[39] = -p->friction_b[0];
+   c[38] = -p->friction_b[0];
+   c[39] = -p->tau_max[1];
    c[40] = -p->friction_b[1];
-   c[41] = -2*p->theta[0];
-   c[42] = -(p->theta[0]*p->theta[0]);
-   c[43] = -2*p->theta[1];
-   c[44] = -(p->theta[1]*p->theta[1]);
-   c[45] = -p->alpha[0];
-   c[46] = -p->alpha[1];
-   c[47] = p->r[0][0];
-   c[48] = p->r[0][1];
-   c[49] = p->r[1][0];
-   c[50] = p->r[1][1];
-   return 51;
+   c[41] = -c[31];
+   c[42] = -2*p->theta[0];
+   c[43] = -(p->theta[0]*p->theta[0]);
+   c[44] = -2*p->theta[1];
+   c[45] = -(p->theta[1]*p->theta[1]);
+   c[46] = -p->alpha[0];
+   c[47] = -p->alpha[1];
+   c[48] = p->r[0][0];
+   c[49] = p->r[0][1];
+   c[50] = p->r[1][0];
+   c[51] = p->r[1][1];
+   return 52;
 }
 
 /* closed loop, with plant friction and actuator limit, section 6.3: HGO (27) -> DO (12) -> flatness law (28-29)
@@ -3237,26 +3190,23 @@ EXO_HOT void exo2_hgo_do_paper_x(double t, const double * state, const void * pa
    const double *pc = (const double *)params;
    const double q1dot = state[1];
    dx[0] = q1dot;
-   const double cos_q2 = trig[3], x1 = pc[20];
+   const double M2_2 = pc[29], x1 = pc[20], cos_q2 = trig[3];
    const double x2 = cos_q2*x1;
-   const double M1_1 = pc[28] + 2*x2;
-   const double M_iD1 = 1.0/M1_1;
    const double M1_2 = x2 + pc[21];
-   const double M_L2_1 = M1_2*M_iD1;
    const double friction_fc1 = pc[8], x30 = pc[25], plant_l1 = pc[0], cos_q1 = trig[1], sin_q1 = trig[0];
    const double x10 = plant_l1*sin_q1;
-   const double q1_del1 = qdel ? qdel[0] : state[0] - pc[47] * state[1];
-   const double q1_del2 = qdel ? qdel[1] : state[0] - pc[48] * state[1];
-   const double q2_del1 = qdel ? qdel[2] : state[2] - pc[49] * state[3];
-   const double q2_del2 = qdel ? qdel[3] : state[2] - pc[50] * state[3];
-   const double x32 = pc[10]*q1_del1 + pc[18]*q2_del1;
+   const double q1_del1 = qdel ? qdel[0] : state[0] - pc[48] * state[1];
+   const double q1_del2 = qdel ? qdel[1] : state[0] - pc[49] * state[1];
+   const double q2_del1 = qdel ? qdel[2] : state[2] - pc[50] * state[3];
+   const double q2_del2 = qdel ? qdel[3] : state[2] - pc[51] * state[3];
+   const double x31 = pc[10]*q1_del1 + pc[18]*q2_del1;
    const double x33 = pc[11]*q1_del2 + pc[19]*q2_del2;
    const double plant_l2 = pc[1], sin_q2 = trig[2];
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
    const double x34 = plant_l2*sin_q1_m_q2;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
-   const double x31 = cos_q1_m_q2*plant_l2;
-   const double x35 = pc[7] + x32*(cos_q1*plant_l1 + x31) + x33*(x10 + x34);
+   const double x32 = cos_q1_m_q2*plant_l2;
+   const double x37 = pc[7] + x31*(cos_q1*plant_l1 + x32) + x33*(x10 + x34);
    const double q2dot = state[3];
    const double x8 = sin_q2*x1;
    const double c_1 = pc[32]*sin_q2*(q2dot*q2dot) - 2*q1dot*q2dot*x8;
@@ -3289,62 +3239,56 @@ EXO_HOT void exo2_hgo_do_paper_x(double t, const double * state, const void * pa
    const double x24 = Gc_1 + Mc1_1*x18 + Mc1_2*x23 + cc_1;
    const double x25 = fmin(fmax(x24, pc[37]), pc[9]);
    const double x26 = -x25;
-   const double M_y0_1 = -G_1 - c_1 + dist_on*x35 + pc[39]*q1dot - x26 - ((friction_fc1 == 0) ? (
+   const double x38 = -G_1 - c_1 + dist_on*x37 + pc[38]*q1dot - x26 - ((friction_fc1 == 0) ? (
       0
    )
    : (
       friction_fc1*tanh(q1dot*x30)
    ));
-   const double M_D2 = pc[29] - M_L2_1*M1_2;
-   const double M_iD2 = 1.0/M_D2;
    const double friction_fc2 = pc[16];
-   const double x36 = pc[15] - x31*x32 - x33*x34;
+   const double x35 = pc[15] - x31*x32 - x33*x34;
    const double c_2 = x8*(q1dot*q1dot);
    const double Mc2_2 = pc[31];
    const double cc_2 = x11*(what1*what1);
    const double x27 = x13 + Mc1_2*x18 + Mc2_2*x23 + cc_2;
-   const double x28 = fmin(fmax(x27, pc[38]), pc[17]);
+   const double x28 = fmin(fmax(x27, pc[39]), pc[17]);
    const double x29 = -x28;
-   const double M_y0_2 = -x9 - M_L2_1*M_y0_1 - c_2 + dist_on*x36 + pc[40]*q2dot - x29 - ((friction_fc2 == 0) ? (
+   const double x36 = -x9 - c_2 + dist_on*x35 + pc[40]*q2dot - x29 - ((friction_fc2 == 0) ? (
       0
    )
    : (
       friction_fc2*tanh(q2dot*x30)
    ));
-   const double M_x0_2 = M_iD2*M_y0_2;
-   const double M_x0_1 = -M_L2_1*M_x0_2 + M_iD1*M_y0_1;
+   const double M1_1 = pc[28] + 2*x2;
+   const double M_det = M1_1*M2_2 - (M1_2*M1_2);
+   const double M_idet = 1.0/M_det;
+   const double M_x0_1 = M_idet*(-M1_2*x36 + M2_2*x38);
    dx[1] = M_x0_1;
    dx[2] = q2dot;
+   const double M_x0_2 = M_idet*(M1_1*x36 - M1_2*x38);
    dx[3] = M_x0_2;
-   const double x38 = -state[0] - x15;
-   dx[4] = pc[41]*x38 - x14;
+   const double x41 = -state[0] - x15;
+   dx[4] = pc[42]*x41 - x14;
    const double hgo_uses_tauhat = pc[3];
    const double excess1 = x24 + x26;
-   const double x37 = -excess1;
-   const double Mc_iD1 = 1.0/Mc1_1;
-   const double Mc_L2_1 = Mc1_2*Mc_iD1;
-   const double Mc_D2 = Mc2_2 - Mc_L2_1*Mc1_2;
-   const double Mc_iD2 = 1.0/Mc_D2;
    const double excess2 = x27 + x29;
-   const double Mc_y0_2 = -Mc_L2_1*x37 - excess2;
-   const double Mc_x0_2 = Mc_iD2*Mc_y0_2;
-   const double Mc_x0_1 = -Mc_L2_1*Mc_x0_2 + Mc_iD1*x37;
-   dx[5] = Mc_x0_1 + hgo_uses_tauhat*x16 + pc[42]*x38 - x17;
-   const double x39 = -state[2] - x20;
-   dx[6] = pc[43]*x39 - x19;
-   dx[7] = Mc_x0_2 + hgo_uses_tauhat*x21 + pc[44]*x39 - x22;
-   const double par17 = pc[45];
-   const double Mc_y1_2 = -Mc_L2_1*x37 - excess2;
-   const double Mc_x1_2 = Mc_iD2*Mc_y1_2;
-   const double Mc_x1_1 = -Mc_L2_1*Mc_x1_2 + Mc_iD1*x37;
-   dx[8] = par17*x16 + par17*(Mc_x1_1 - x17);
+   const double Mc_det = Mc1_1*Mc2_2 - (Mc1_2*Mc1_2);
+   const double Mc_idet = 1.0/Mc_det;
+   const double x39 = Mc_idet*(Mc1_2*excess2 + excess1*pc[41]);
+   dx[5] = x39 + hgo_uses_tauhat*x16 + pc[43]*x41 - x17;
+   const double x42 = -state[2] - x20;
+   dx[6] = pc[44]*x42 - x19;
+   const double x40 = Mc_idet*(-Mc1_1*excess2 + Mc1_2*excess1);
+   dx[7] = x40 + hgo_uses_tauhat*x21 + pc[45]*x42 - x22;
    const double par18 = pc[46];
-   dx[9] = par18*x21 + par18*(Mc_x1_2 - x22);
+   dx[8] = par18*x16 + par18*(x39 - x17);
+   const double par19 = pc[47];
+   dx[9] = par19*x21 + par19*(x40 - x22);
    if (out) {
       out[0] = x25;
       out[1] = x28;
-      out[2] = dist_on*x35;
-      out[3] = dist_on*x36;
+      out[2] = dist_on*x37;
+      out[3] = dist_on*x35;
       out[4] = x16;
       out[5] = x21;
       out[6] = Mc1_1*x16 + Mc1_2*x21;
@@ -3356,50 +3300,46 @@ EXO_HOT void exo2_hgo_do_paper_x(double t, const double * state, const void * pa
    }
 }
 
-/* exo2_do_full_state_momentum_lagrangian's parameter-only values into c[35] (derive/constants.py); c NULL: the count */
+/* exo2_do_full_state_momentum_lagrangian's parameter-only values into c[30] (derive/constants.py); c NULL: the count */
 int exo2_do_full_state_momentum_lagrangian_constants(const void * params, double * c)
 {
-   if (!c) return 35;
+   if (!c) return 30;
    const exo2_params *p = (const exo2_params *)params;
    c[0] = p->plant.l[0];
    c[1] = p->plant.l[1];
-   c[2] = p->ctrl.g;
-   c[3] = p->alpha[0];
-   c[4] = p->tau_load[0];
-   c[5] = p->k[0][0];
-   c[6] = p->k[0][1];
-   c[7] = p->alpha[1];
-   c[8] = p->tau_load[1];
-   c[9] = p->k[1][0];
-   c[10] = p->k[1][1];
-   const double x0 = p->plant.d[1]*p->plant.m[1];
-   c[11] = p->plant.l[0]*x0;
-   c[12] = p->ctrl.l[0]*p->ctrl.m[1];
-   c[13] = p->ctrl.d[1]*c[12];
-   c[14] = -p->kd[0];
-   c[15] = -p->kp[0];
-   c[16] = -p->kd[1];
-   c[17] = -p->kp[1];
-   c[18] = p->plant.g*x0;
-   c[19] = p->ctrl.d[1]*p->ctrl.g*p->ctrl.m[1];
-   const double x3 = p->plant.I[1] + p->plant.m[1]*(p->plant.d[1]*p->plant.d[1]);
-   c[20] = p->plant.I[0] + p->plant.m[0]*(p->plant.d[0]*p->plant.d[0]) + p->plant.m[1]*(p->plant.l[0]*p->plant.l[0]) + x3;
-   c[21] = -x3;
-   c[22] = x3;
-   const double x7 = p->ctrl.I[1] + p->ctrl.m[1]*(p->ctrl.d[1]*p->ctrl.d[1]);
-   c[23] = p->ctrl.I[0] + p->ctrl.m[0]*(p->ctrl.d[0]*p->ctrl.d[0]) + p->ctrl.m[1]*(p->ctrl.l[0]*p->ctrl.l[0]) + x7;
-   c[24] = -x7;
-   c[25] = x7;
-   c[26] = p->plant.d[1]*p->plant.l[0]*p->plant.m[1];
-   c[27] = p->plant.g*p->plant.m[1];
-   c[28] = p->plant.d[0]*p->plant.g*p->plant.m[0];
-   c[29] = p->ctrl.d[1]*p->ctrl.l[0]*p->ctrl.m[1];
-   c[30] = p->ctrl.d[0]*p->ctrl.m[0];
-   c[31] = p->r[0][0];
-   c[32] = p->r[0][1];
-   c[33] = p->r[1][0];
-   c[34] = p->r[1][1];
-   return 35;
+   c[2] = p->alpha[0];
+   c[3] = p->tau_load[0];
+   c[4] = p->k[0][0];
+   c[5] = p->k[0][1];
+   c[6] = p->alpha[1];
+   c[7] = p->tau_load[1];
+   c[8] = p->k[1][0];
+   c[9] = p->k[1][1];
+   c[10] = -p->kd[0];
+   c[11] = -p->kp[0];
+   c[12] = -p->kd[1];
+   c[13] = -p->kp[1];
+   const double plant_q_s2 = p->plant.d[1]*p->plant.m[1];
+   c[14] = p->plant.l[0]*plant_q_s2;
+   c[15] = p->plant.I[1] + p->plant.m[1]*(p->plant.d[1]*p->plant.d[1]);
+   c[16] = p->plant.I[0] + p->plant.m[0]*(p->plant.d[0]*p->plant.d[0]) + p->plant.m[1]*(p->plant.l[0]*p->plant.l[0]) - c[15];
+   c[17] = p->plant.g*plant_q_s2;
+   const double plant_q_s1 = p->plant.d[0]*p->plant.m[0] + p->plant.l[0]*p->plant.m[1];
+   c[18] = p->plant.g*plant_q_s1;
+   const double ctrl_q_s2 = p->ctrl.d[1]*p->ctrl.m[1];
+   c[19] = p->ctrl.l[0]*ctrl_q_s2;
+   c[20] = p->ctrl.I[1] + p->ctrl.m[1]*(p->ctrl.d[1]*p->ctrl.d[1]);
+   c[21] = p->ctrl.I[0] + p->ctrl.m[0]*(p->ctrl.d[0]*p->ctrl.d[0]) + p->ctrl.m[1]*(p->ctrl.l[0]*p->ctrl.l[0]) - c[20];
+   c[22] = p->ctrl.g*ctrl_q_s2;
+   const double ctrl_q_s1 = p->ctrl.d[0]*p->ctrl.m[0] + p->ctrl.l[0]*p->ctrl.m[1];
+   c[23] = p->ctrl.g*ctrl_q_s1;
+   c[24] = c[15];
+   c[25] = c[20];
+   c[26] = p->r[0][0];
+   c[27] = p->r[0][1];
+   c[28] = p->r[1][0];
+   c[29] = p->r[1][1];
+   return 30;
 }
 
 /* closed loop, beyond the paper: momentum DO, full state
@@ -3413,88 +3353,86 @@ EXO_HOT void exo2_do_full_state_momentum_lagrangian(double t, const double * sta
    const double *pc = (const double *)params;
    const double q1dot = state[1];
    dx[0] = q1dot;
-   const double cos_q2 = trig[3], x1 = pc[11];
-   const double x2 = cos_q2*x1;
-   const double M1_1 = pc[20] + 2*x2;
-   const double M_iD1 = 1.0/M1_1;
-   const double M1_2 = pc[21] - x2;
-   const double M_L2_1 = M1_2*M_iD1;
+   const double M2_2 = pc[24], x2 = pc[14], cos_q2 = trig[3];
+   const double plant_q_R1_2 = cos_q2*x2 + pc[15];
+   const double M1_2 = -plant_q_R1_2;
+   const double plant_q_R1_1 = pc[16] + 2*plant_q_R1_2;
+   const double M_det = plant_q_R1_1*M2_2 - (M1_2*M1_2);
+   const double M_idet = 1.0/M_det;
    const double cos_q1 = trig[1], sin_q1 = trig[0], plant_l1 = pc[0];
-   const double x13 = plant_l1*sin_q1;
-   const double q1_del1 = qdel ? qdel[0] : state[0] - pc[31] * state[1];
-   const double q1_del2 = qdel ? qdel[1] : state[0] - pc[32] * state[1];
-   const double q2_del1 = qdel ? qdel[2] : state[2] - pc[33] * state[3];
-   const double q2_del2 = qdel ? qdel[3] : state[2] - pc[34] * state[3];
-   const double x19 = pc[5]*q1_del1 + pc[9]*q2_del1;
-   const double x20 = pc[6]*q1_del2 + pc[10]*q2_del2;
+   const double q1_del1 = qdel ? qdel[0] : state[0] - pc[26] * state[1];
+   const double q1_del2 = qdel ? qdel[1] : state[0] - pc[27] * state[1];
+   const double q2_del1 = qdel ? qdel[2] : state[2] - pc[28] * state[3];
+   const double q2_del2 = qdel ? qdel[3] : state[2] - pc[29] * state[3];
+   const double x9 = pc[4]*q1_del1 + pc[8]*q2_del1;
+   const double x11 = pc[5]*q1_del2 + pc[9]*q2_del2;
    const double plant_l2 = pc[1], sin_q2 = trig[2];
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-   const double x21 = plant_l2*sin_q1_m_q2;
+   const double x12 = plant_l2*sin_q1_m_q2;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
-   const double x18 = cos_q1_m_q2*plant_l2;
-   const double x22 = dist_on*(pc[4] + x19*(cos_q1*plant_l1 + x18) + x20*(x13 + x21));
+   const double x10 = cos_q1_m_q2*plant_l2;
+   const double x19 = dist_on*(pc[3] + x11*(plant_l1*sin_q1 + x12) + x9*(cos_q1*plant_l1 + x10));
+   const double plant_q_A1_2 = sin_q2*x2;
    const double q2dot = state[3];
-   const double x8 = sin_q2*x1;
-   const double x9 = 2*q1dot;
-   const double x10 = q2dot*q2dot;
-   const double c_1 = pc[26]*sin_q2*x10 - q2dot*x8*x9;
-   const double x12 = pc[18]*sin_q1_m_q2;
-   const double G_1 = pc[27]*x13 + pc[28]*sin_q1 + x12;
-   const double x15 = pc[2]*sin_q1;
-   const double x16 = pc[19]*sin_q1_m_q2;
-   const double Gc_1 = pc[30]*x15 + x15*pc[12] + x16;
+   const double x0 = -q2dot;
+   const double x1 = q1dot + x0;
+   const double plant_q_wsq2 = x1*x1;
+   const double x3 = q1dot*q1dot;
+   const double plant_q_csum2 = -plant_q_A1_2*x3;
+   const double plant_q_csum1 = plant_q_A1_2*plant_q_wsq2 + plant_q_csum2;
+   const double plant_q_Gsum2 = pc[17]*sin_q1_m_q2;
+   const double plant_q_Gsum1 = pc[18]*sin_q1 + plant_q_Gsum2;
+   const double ctrl_q_Gsum2 = pc[22]*sin_q1_m_q2;
+   const double ctrl_q_Gsum1 = ctrl_q_Gsum2 + pc[23]*sin_q1;
    const double q1d = ref[0], q1d_dot = ref[2];
-   const double x23 = pc[14]*(-q1d_dot + q1dot) + pc[15]*(state[0] - q1d) + ref[4];
+   const double x14 = pc[10]*(-q1d_dot + q1dot) + pc[11]*(state[0] - q1d) + ref[4];
    const double q2d = ref[1], q2d_dot = ref[3];
-   const double x24 = pc[16]*(-q2d_dot + q2dot) + pc[17]*(state[2] - q2d) + ref[5];
-   const double x5 = pc[13];
-   const double x6 = cos_q2*x5;
-   const double Mc1_1 = pc[23] + 2*x6;
-   const double Mc1_2 = pc[24] - x6;
-   const double x17 = pc[3]*(Mc1_1*q1dot + Mc1_2*q2dot - state[4]);
-   const double par13 = pc[29];
-   const double x14 = sin_q2*x5;
-   const double cc_1 = par13*sin_q2*x10 - q2dot*x14*x9;
-   const double x25 = Mc1_1*x23 + Mc1_2*x24 + cc_1 - x17;
-   const double x26 = Gc_1 + x25;
-   const double M_y0_1 = -G_1 - c_1 + x22 + x26;
-   const double M_D2 = pc[22] - M_L2_1*M1_2;
-   const double M_iD2 = 1.0/M_D2;
-   const double x29 = dist_on*(pc[8] - x18*x19 - x20*x21);
-   const double x11 = q1dot*q1dot;
-   const double c_2 = x11*x8;
-   const double G_2 = -x12;
-   const double Gc_2 = -x16;
+   const double x15 = pc[12]*(-q2d_dot - x0) + pc[13]*(state[2] - q2d) + ref[5];
+   const double x4 = pc[19];
+   const double ctrl_q_R1_2 = cos_q2*x4 + pc[20];
+   const double ctrl_q_R1_1 = 2*ctrl_q_R1_2 + pc[21];
+   const double ctrl_q_A1_2 = sin_q2*x4;
+   const double ctrl_q_wsq2 = x1*x1;
+   const double ctrl_q_csum2 = -ctrl_q_A1_2*x3;
+   const double ctrl_q_csum1 = ctrl_q_A1_2*ctrl_q_wsq2 + ctrl_q_csum2;
+   const double Mc1_2 = -ctrl_q_R1_2;
+   const double x7 = pc[2]*(ctrl_q_R1_1*q1dot + Mc1_2*q2dot - state[4]);
+   const double x20 = ctrl_q_R1_1*x14 + Mc1_2*x15 + ctrl_q_csum1 - x7;
+   const double x21 = ctrl_q_Gsum1 + x20;
+   const double x22 = -plant_q_Gsum1 - plant_q_csum1 + x19 + x21;
+   const double x13 = dist_on*(pc[7] - x10*x9 - x11*x12);
+   const double c_2 = -plant_q_csum2;
+   const double G_2 = -plant_q_Gsum2;
+   const double Gc_2 = -ctrl_q_Gsum2;
    const double Mc2_2 = pc[25];
-   const double cc_2 = x11*x14;
-   const double x27 = pc[7]*(Mc1_2*q1dot + Mc2_2*q2dot - state[5]);
-   const double x28 = -x27;
-   const double x30 = Mc1_2*x23 + Mc2_2*x24 + cc_2 + x28;
-   const double x31 = Gc_2 + x30;
-   const double M_y0_2 = -G_2 - M_L2_1*M_y0_1 - c_2 + x29 + x31;
-   const double M_x0_2 = M_iD2*M_y0_2;
-   const double M_x0_1 = -M_L2_1*M_x0_2 + M_iD1*M_y0_1;
+   const double x8 = pc[6]*(Mc1_2*q1dot + Mc2_2*q2dot - state[5]);
+   const double cc_2 = -ctrl_q_csum2;
+   const double x16 = Mc1_2*x14 + Mc2_2*x15 + cc_2 - x8;
+   const double x17 = Gc_2 + x16;
+   const double x18 = -G_2 - c_2 + x13 + x17;
+   const double M_x0_1 = M_idet*(-M1_2*x18 + M2_2*x22);
    dx[1] = M_x0_1;
    dx[2] = q2dot;
+   const double M_x0_2 = M_idet*(plant_q_R1_1*x18 - M1_2*x22);
    dx[3] = M_x0_2;
-   dx[4] = x17 + x25;
-   dx[5] = q1dot*(par13*q2dot*sin_q2 - q1dot*x14) + x27 + x30;
+   const double x5 = ctrl_q_A1_2*x1*q1dot;
+   const double x6 = -x5;
+   const double ctrl_q_tsum1 = -x5 - x6;
+   dx[4] = ctrl_q_tsum1 + x20 + x7;
+   dx[5] = x16 + x6 + x8;
    if (out) {
-      out[0] = x26;
-      out[1] = x31;
-      out[2] = x22;
-      out[3] = x29;
-      const double Mc_iD1 = 1.0/Mc1_1;
-      const double Mc_L2_1 = Mc1_2*Mc_iD1;
-      const double Mc_D2 = Mc2_2 - Mc_L2_1*Mc1_2;
-      const double Mc_iD2 = 1.0/Mc_D2;
-      const double Mc_y0_2 = -Mc_L2_1*x17 - x28;
-      const double Mc_x0_2 = Mc_iD2*Mc_y0_2;
-      const double Mc_x0_1 = -Mc_L2_1*Mc_x0_2 + Mc_iD1*x17;
+      out[0] = x21;
+      out[1] = x17;
+      out[2] = x19;
+      out[3] = x13;
+      const double Mc_det = ctrl_q_R1_1*Mc2_2 - (Mc1_2*Mc1_2);
+      const double Mc_idet = 1.0/Mc_det;
+      const double Mc_x0_1 = Mc_idet*(-Mc1_2*x8 + Mc2_2*x7);
       out[4] = Mc_x0_1;
+      const double Mc_x0_2 = Mc_idet*(ctrl_q_R1_1*x8 - Mc1_2*x7);
       out[5] = Mc_x0_2;
-      out[6] = x17;
-      out[7] = x27;
+      out[6] = x7;
+      out[7] = x8;
       out[8] = q1d;
       out[9] = q1d_dot;
       out[10] = q2d;
@@ -3502,59 +3440,55 @@ EXO_HOT void exo2_do_full_state_momentum_lagrangian(double t, const double * sta
    }
 }
 
-/* exo2_do_full_state_momentum_lagrangian_x's parameter-only values into c[44] (derive/constants.py); c NULL: the count */
+/* exo2_do_full_state_momentum_lagrangian_x's parameter-only values into c[39] (derive/constants.py); c NULL: the count */
 int exo2_do_full_state_momentum_lagrangian_x_constants(const void * params, double * c)
 {
-   if (!c) return 44;
+   if (!c) return 39;
    const exo2_params *p = (const exo2_params *)params;
    c[0] = p->plant.l[0];
    c[1] = p->plant.l[1];
-   c[2] = p->ctrl.g;
-   c[3] = p->alpha[0];
-   c[4] = p->tau_load[0];
-   c[5] = p->friction_fc[0];
-   c[6] = p->tau_max[0];
-   c[7] = p->k[0][0];
-   c[8] = p->k[0][1];
-   c[9] = p->alpha[1];
-   c[10] = p->tau_load[1];
-   c[11] = p->friction_fc[1];
-   c[12] = p->tau_max[1];
-   c[13] = p->k[1][0];
-   c[14] = p->k[1][1];
-   const double x0 = p->plant.d[1]*p->plant.m[1];
-   c[15] = p->plant.l[0]*x0;
-   c[16] = p->ctrl.l[0]*p->ctrl.m[1];
-   c[17] = p->ctrl.d[1]*c[16];
-   c[18] = -p->kd[0];
-   c[19] = -p->kp[0];
-   c[20] = -p->kd[1];
-   c[21] = -p->kp[1];
-   c[22] = 1.0/p->friction_eps;
-   c[23] = p->plant.g*x0;
-   c[24] = p->ctrl.d[1]*p->ctrl.g*p->ctrl.m[1];
-   const double x3 = p->plant.I[1] + p->plant.m[1]*(p->plant.d[1]*p->plant.d[1]);
-   c[25] = p->plant.I[0] + p->plant.m[0]*(p->plant.d[0]*p->plant.d[0]) + p->plant.m[1]*(p->plant.l[0]*p->plant.l[0]) + x3;
-   c[26] = -x3;
-   c[27] = x3;
-   const double x7 = p->ctrl.I[1] + p->ctrl.m[1]*(p->ctrl.d[1]*p->ctrl.d[1]);
-   c[28] = p->ctrl.I[0] + p->ctrl.m[0]*(p->ctrl.d[0]*p->ctrl.d[0]) + p->ctrl.m[1]*(p->ctrl.l[0]*p->ctrl.l[0]) + x7;
-   c[29] = -x7;
-   c[30] = x7;
-   c[31] = p->plant.d[1]*p->plant.l[0]*p->plant.m[1];
-   c[32] = p->plant.g*p->plant.m[1];
-   c[33] = p->plant.d[0]*p->plant.g*p->plant.m[0];
-   c[34] = p->ctrl.d[1]*p->ctrl.l[0]*p->ctrl.m[1];
-   c[35] = p->ctrl.d[0]*p->ctrl.m[0];
-   c[36] = -p->tau_max[0];
-   c[37] = -p->friction_b[0];
-   c[38] = -p->tau_max[1];
-   c[39] = -p->friction_b[1];
-   c[40] = p->r[0][0];
-   c[41] = p->r[0][1];
-   c[42] = p->r[1][0];
-   c[43] = p->r[1][1];
-   return 44;
+   c[2] = p->alpha[0];
+   c[3] = p->tau_load[0];
+   c[4] = p->friction_fc[0];
+   c[5] = p->tau_max[0];
+   c[6] = p->k[0][0];
+   c[7] = p->k[0][1];
+   c[8] = p->alpha[1];
+   c[9] = p->tau_load[1];
+   c[10] = p->friction_fc[1];
+   c[11] = p->tau_max[1];
+   c[12] = p->k[1][0];
+   c[13] = p->k[1][1];
+   c[14] = -p->kd[0];
+   c[15] = -p->kp[0];
+   c[16] = -p->kd[1];
+   c[17] = -p->kp[1];
+   c[18] = 1.0/p->friction_eps;
+   const double plant_q_s2 = p->plant.d[1]*p->plant.m[1];
+   c[19] = p->plant.l[0]*plant_q_s2;
+   c[20] = p->plant.I[1] + p->plant.m[1]*(p->plant.d[1]*p->plant.d[1]);
+   c[21] = p->plant.I[0] + p->plant.m[0]*(p->plant.d[0]*p->plant.d[0]) + p->plant.m[1]*(p->plant.l[0]*p->plant.l[0]) - c[20];
+   c[22] = p->plant.g*plant_q_s2;
+   const double plant_q_s1 = p->plant.d[0]*p->plant.m[0] + p->plant.l[0]*p->plant.m[1];
+   c[23] = p->plant.g*plant_q_s1;
+   const double ctrl_q_s2 = p->ctrl.d[1]*p->ctrl.m[1];
+   c[24] = p->ctrl.l[0]*ctrl_q_s2;
+   c[25] = p->ctrl.I[1] + p->ctrl.m[1]*(p->ctrl.d[1]*p->ctrl.d[1]);
+   c[26] = p->ctrl.I[0] + p->ctrl.m[0]*(p->ctrl.d[0]*p->ctrl.d[0]) + p->ctrl.m[1]*(p->ctrl.l[0]*p->ctrl.l[0]) - c[25];
+   c[27] = p->ctrl.g*ctrl_q_s2;
+   const double ctrl_q_s1 = p->ctrl.d[0]*p->ctrl.m[0] + p->ctrl.l[0]*p->ctrl.m[1];
+   c[28] = p->ctrl.g*ctrl_q_s1;
+   c[29] = c[20];
+   c[30] = c[25];
+   c[31] = -p->tau_max[0];
+   c[32] = -p->friction_b[0];
+   c[33] = -p->tau_max[1];
+   c[34] = -p->friction_b[1];
+   c[35] = p->r[0][0];
+   c[36] = p->r[0][1];
+   c[37] = p->r[1][0];
+   c[38] = p->r[1][1];
+   return 39;
 }
 
 /* closed loop, with plant friction and actuator limit, beyond the paper: momentum DO, full state
@@ -3568,105 +3502,103 @@ EXO_HOT void exo2_do_full_state_momentum_lagrangian_x(double t, const double * s
    const double *pc = (const double *)params;
    const double q1dot = state[1];
    dx[0] = q1dot;
-   const double cos_q2 = trig[3], x1 = pc[15];
-   const double x2 = cos_q2*x1;
-   const double M1_1 = pc[25] + 2*x2;
-   const double M_iD1 = 1.0/M1_1;
-   const double M1_2 = pc[26] - x2;
-   const double M_L2_1 = M1_2*M_iD1;
-   const double friction_fc1 = pc[5], x24 = pc[22], plant_l1 = pc[0], cos_q1 = trig[1], sin_q1 = trig[0];
-   const double x13 = plant_l1*sin_q1;
-   const double q1_del1 = qdel ? qdel[0] : state[0] - pc[40] * state[1];
-   const double q1_del2 = qdel ? qdel[1] : state[0] - pc[41] * state[1];
-   const double q2_del1 = qdel ? qdel[2] : state[2] - pc[42] * state[3];
-   const double q2_del2 = qdel ? qdel[3] : state[2] - pc[43] * state[3];
-   const double x26 = pc[7]*q1_del1 + pc[13]*q2_del1;
-   const double x27 = pc[8]*q1_del2 + pc[14]*q2_del2;
+   const double M2_2 = pc[29], x2 = pc[19], cos_q2 = trig[3];
+   const double plant_q_R1_2 = cos_q2*x2 + pc[20];
+   const double M1_2 = -plant_q_R1_2;
+   const double plant_q_R1_1 = pc[21] + 2*plant_q_R1_2;
+   const double M_det = plant_q_R1_1*M2_2 - (M1_2*M1_2);
+   const double M_idet = 1.0/M_det;
+   const double friction_fc1 = pc[4], x19 = pc[18], plant_l1 = pc[0], cos_q1 = trig[1], sin_q1 = trig[0];
+   const double q1_del1 = qdel ? qdel[0] : state[0] - pc[35] * state[1];
+   const double q1_del2 = qdel ? qdel[1] : state[0] - pc[36] * state[1];
+   const double q2_del1 = qdel ? qdel[2] : state[2] - pc[37] * state[3];
+   const double q2_del2 = qdel ? qdel[3] : state[2] - pc[38] * state[3];
+   const double x20 = pc[6]*q1_del1 + pc[12]*q2_del1;
+   const double x22 = pc[7]*q1_del2 + pc[13]*q2_del2;
    const double plant_l2 = pc[1], sin_q2 = trig[2];
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-   const double x28 = plant_l2*sin_q1_m_q2;
+   const double x23 = plant_l2*sin_q1_m_q2;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
-   const double x25 = cos_q1_m_q2*plant_l2;
-   const double x29 = pc[4] + x26*(cos_q1*plant_l1 + x25) + x27*(x13 + x28);
+   const double x21 = cos_q1_m_q2*plant_l2;
+   const double x26 = pc[3] + x20*(cos_q1*plant_l1 + x21) + x22*(plant_l1*sin_q1 + x23);
+   const double plant_q_A1_2 = sin_q2*x2;
    const double q2dot = state[3];
-   const double x8 = sin_q2*x1;
-   const double x9 = 2*q1dot;
-   const double x10 = q2dot*q2dot;
-   const double c_1 = pc[31]*sin_q2*x10 - q2dot*x8*x9;
-   const double x12 = pc[23]*sin_q1_m_q2;
-   const double G_1 = pc[32]*x13 + pc[33]*sin_q1 + x12;
-   const double x15 = pc[2]*sin_q1;
-   const double x16 = pc[24]*sin_q1_m_q2;
-   const double Gc_1 = pc[35]*x15 + x15*pc[16] + x16;
+   const double x0 = -q2dot;
+   const double x1 = q1dot + x0;
+   const double plant_q_wsq2 = x1*x1;
+   const double x3 = q1dot*q1dot;
+   const double plant_q_csum2 = -plant_q_A1_2*x3;
+   const double plant_q_csum1 = plant_q_A1_2*plant_q_wsq2 + plant_q_csum2;
+   const double plant_q_Gsum2 = pc[22]*sin_q1_m_q2;
+   const double plant_q_Gsum1 = pc[23]*sin_q1 + plant_q_Gsum2;
+   const double ctrl_q_Gsum2 = pc[27]*sin_q1_m_q2;
+   const double ctrl_q_Gsum1 = ctrl_q_Gsum2 + pc[28]*sin_q1;
    const double q1d = ref[0], q1d_dot = ref[2];
-   const double x18 = pc[18]*(-q1d_dot + q1dot) + pc[19]*(state[0] - q1d) + ref[4];
+   const double x8 = pc[14]*(-q1d_dot + q1dot) + pc[15]*(state[0] - q1d) + ref[4];
    const double q2d = ref[1], q2d_dot = ref[3];
-   const double x19 = pc[20]*(-q2d_dot + q2dot) + pc[21]*(state[2] - q2d) + ref[5];
-   const double x5 = pc[17];
-   const double x6 = cos_q2*x5;
-   const double Mc1_1 = pc[28] + 2*x6;
-   const double Mc1_2 = pc[29] - x6;
-   const double x17 = pc[3]*(Mc1_1*q1dot + Mc1_2*q2dot - state[4]);
-   const double par13 = pc[34];
-   const double x14 = sin_q2*x5;
-   const double cc_1 = par13*sin_q2*x10 - q2dot*x14*x9;
-   const double x20 = Mc1_1*x18 + Mc1_2*x19 + cc_1 - x17;
-   const double x21 = Gc_1 + x20;
-   const double x22 = fmin(fmax(x21, pc[36]), pc[6]);
-   const double x23 = -x22;
-   const double M_y0_1 = -G_1 - c_1 + dist_on*x29 + pc[37]*q1dot - x23 - ((friction_fc1 == 0) ? (
+   const double x9 = pc[16]*(-q2d_dot - x0) + pc[17]*(state[2] - q2d) + ref[5];
+   const double x4 = pc[24];
+   const double ctrl_q_R1_2 = cos_q2*x4 + pc[25];
+   const double ctrl_q_R1_1 = 2*ctrl_q_R1_2 + pc[26];
+   const double ctrl_q_A1_2 = sin_q2*x4;
+   const double ctrl_q_wsq2 = x1*x1;
+   const double ctrl_q_csum2 = -ctrl_q_A1_2*x3;
+   const double ctrl_q_csum1 = ctrl_q_A1_2*ctrl_q_wsq2 + ctrl_q_csum2;
+   const double Mc1_2 = -ctrl_q_R1_2;
+   const double x7 = pc[2]*(ctrl_q_R1_1*q1dot + Mc1_2*q2dot - state[4]);
+   const double x10 = ctrl_q_R1_1*x8 + Mc1_2*x9 + ctrl_q_csum1 - x7;
+   const double x11 = ctrl_q_Gsum1 + x10;
+   const double x12 = fmin(fmax(x11, pc[31]), pc[5]);
+   const double x13 = -x12;
+   const double x27 = -plant_q_Gsum1 - plant_q_csum1 + dist_on*x26 + pc[32]*q1dot - x13 - ((friction_fc1 == 0) ? (
       0
    )
    : (
-      friction_fc1*tanh(q1dot*x24)
+      friction_fc1*tanh(q1dot*x19)
    ));
-   const double M_D2 = pc[27] - M_L2_1*M1_2;
-   const double M_iD2 = 1.0/M_D2;
-   const double friction_fc2 = pc[11];
-   const double x36 = pc[10] - x25*x26 - x27*x28;
-   const double x11 = q1dot*q1dot;
-   const double c_2 = x11*x8;
-   const double G_2 = -x12;
-   const double Gc_2 = -x16;
+   const double friction_fc2 = pc[10];
+   const double x24 = pc[9] - x20*x21 - x22*x23;
+   const double c_2 = -plant_q_csum2;
+   const double G_2 = -plant_q_Gsum2;
+   const double Gc_2 = -ctrl_q_Gsum2;
    const double Mc2_2 = pc[30];
-   const double cc_2 = x11*x14;
-   const double x30 = pc[9]*(Mc1_2*q1dot + Mc2_2*q2dot - state[5]);
-   const double x31 = -x30;
-   const double x32 = Mc1_2*x18 + Mc2_2*x19 + cc_2 + x31;
-   const double x33 = Gc_2 + x32;
-   const double x34 = fmin(fmax(x33, pc[38]), pc[12]);
-   const double x35 = -x34;
-   const double M_y0_2 = -G_2 - M_L2_1*M_y0_1 - c_2 + dist_on*x36 + pc[39]*q2dot - x35 - ((friction_fc2 == 0) ? (
+   const double x14 = pc[8]*(Mc1_2*q1dot + Mc2_2*q2dot - state[5]);
+   const double cc_2 = -ctrl_q_csum2;
+   const double x15 = Mc1_2*x8 + Mc2_2*x9 + cc_2 - x14;
+   const double x16 = Gc_2 + x15;
+   const double x17 = fmin(fmax(x16, pc[33]), pc[11]);
+   const double x18 = -x17;
+   const double x25 = -G_2 - c_2 + dist_on*x24 + pc[34]*q2dot - x18 - ((friction_fc2 == 0) ? (
       0
    )
    : (
-      friction_fc2*tanh(q2dot*x24)
+      friction_fc2*tanh(q2dot*x19)
    ));
-   const double M_x0_2 = M_iD2*M_y0_2;
-   const double M_x0_1 = -M_L2_1*M_x0_2 + M_iD1*M_y0_1;
+   const double M_x0_1 = M_idet*(-M1_2*x25 + M2_2*x27);
    dx[1] = M_x0_1;
    dx[2] = q2dot;
+   const double M_x0_2 = M_idet*(plant_q_R1_1*x25 - M1_2*x27);
    dx[3] = M_x0_2;
-   const double excess1 = x21 + x23;
-   dx[4] = -excess1 + x17 + x20;
-   const double excess2 = x33 + x35;
-   dx[5] = -excess2 + q1dot*(par13*q2dot*sin_q2 - q1dot*x14) + x30 + x32;
+   const double x5 = ctrl_q_A1_2*x1*q1dot;
+   const double x6 = -x5;
+   const double ctrl_q_tsum1 = -x5 - x6;
+   const double excess1 = x11 + x13;
+   dx[4] = ctrl_q_tsum1 - excess1 + x10 + x7;
+   const double excess2 = x16 + x18;
+   dx[5] = -excess2 + x14 + x15 + x6;
    if (out) {
-      out[0] = x22;
-      out[1] = x34;
-      out[2] = dist_on*x29;
-      out[3] = dist_on*x36;
-      const double Mc_iD1 = 1.0/Mc1_1;
-      const double Mc_L2_1 = Mc1_2*Mc_iD1;
-      const double Mc_D2 = Mc2_2 - Mc_L2_1*Mc1_2;
-      const double Mc_iD2 = 1.0/Mc_D2;
-      const double Mc_y0_2 = -Mc_L2_1*x17 - x31;
-      const double Mc_x0_2 = Mc_iD2*Mc_y0_2;
-      const double Mc_x0_1 = -Mc_L2_1*Mc_x0_2 + Mc_iD1*x17;
+      out[0] = x12;
+      out[1] = x17;
+      out[2] = dist_on*x26;
+      out[3] = dist_on*x24;
+      const double Mc_det = ctrl_q_R1_1*Mc2_2 - (Mc1_2*Mc1_2);
+      const double Mc_idet = 1.0/Mc_det;
+      const double Mc_x0_1 = Mc_idet*(-Mc1_2*x14 + Mc2_2*x7);
       out[4] = Mc_x0_1;
+      const double Mc_x0_2 = Mc_idet*(ctrl_q_R1_1*x14 - Mc1_2*x7);
       out[5] = Mc_x0_2;
-      out[6] = x17;
-      out[7] = x30;
+      out[6] = x7;
+      out[7] = x14;
       out[8] = q1d;
       out[9] = q1d_dot;
       out[10] = q2d;
@@ -3729,12 +3661,12 @@ EXO_HOT void exo2_do_full_state_momentum_paper(double t, const double * state, c
    const double *pc = (const double *)params;
    const double q1dot = state[1];
    dx[0] = q1dot;
-   const double cos_q2 = trig[3], x1 = pc[11];
+   const double M2_2 = pc[23], x1 = pc[11], cos_q2 = trig[3];
    const double x2 = cos_q2*x1;
-   const double M1_1 = pc[22] + 2*x2;
-   const double M_iD1 = 1.0/M1_1;
    const double M1_2 = x2 + pc[12];
-   const double M_L2_1 = M1_2*M_iD1;
+   const double M1_1 = pc[22] + 2*x2;
+   const double M_det = M1_1*M2_2 - (M1_2*M1_2);
+   const double M_idet = 1.0/M_det;
    const double cos_q1 = trig[1], sin_q1 = trig[0], plant_l1 = pc[0];
    const double x13 = plant_l1*sin_q1;
    const double q1_del1 = qdel ? qdel[0] : state[0] - pc[31] * state[1];
@@ -3742,13 +3674,13 @@ EXO_HOT void exo2_do_full_state_momentum_paper(double t, const double * state, c
    const double q2_del1 = qdel ? qdel[2] : state[2] - pc[33] * state[3];
    const double q2_del2 = qdel ? qdel[3] : state[2] - pc[34] * state[3];
    const double x19 = pc[5]*q1_del1 + pc[9]*q2_del1;
-   const double x20 = pc[6]*q1_del2 + pc[10]*q2_del2;
+   const double x21 = pc[6]*q1_del2 + pc[10]*q2_del2;
    const double plant_l2 = pc[1], sin_q2 = trig[2];
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-   const double x21 = plant_l2*sin_q1_m_q2;
+   const double x22 = plant_l2*sin_q1_m_q2;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
-   const double x18 = cos_q1_m_q2*plant_l2;
-   const double x22 = dist_on*(pc[4] + x19*(cos_q1*plant_l1 + x18) + x20*(x13 + x21));
+   const double x20 = cos_q1_m_q2*plant_l2;
+   const double x29 = dist_on*(pc[4] + x19*(cos_q1*plant_l1 + x20) + x21*(x13 + x22));
    const double q2dot = state[3];
    const double x8 = sin_q2*x1;
    const double x9 = 2*q1dot;
@@ -3760,9 +3692,9 @@ EXO_HOT void exo2_do_full_state_momentum_paper(double t, const double * state, c
    const double x16 = pc[21]*sin_q1_m_q2;
    const double Gc_1 = pc[30]*x15 + x15*pc[13] + x16;
    const double q1d = ref[0], q1d_dot = ref[2];
-   const double x23 = pc[16]*(-q1d_dot + q1dot) + pc[17]*(state[0] - q1d) + ref[4];
+   const double x24 = pc[16]*(-q1d_dot + q1dot) + pc[17]*(state[0] - q1d) + ref[4];
    const double q2d = ref[1], q2d_dot = ref[3];
-   const double x24 = pc[18]*(-q2d_dot + q2dot) + pc[19]*(state[2] - q2d) + ref[5];
+   const double x25 = pc[18]*(-q2d_dot + q2dot) + pc[19]*(state[2] - q2d) + ref[5];
    const double x5 = pc[14];
    const double x6 = cos_q2*x5;
    const double Mc1_1 = pc[24] + 2*x6;
@@ -3771,44 +3703,38 @@ EXO_HOT void exo2_do_full_state_momentum_paper(double t, const double * state, c
    const double par11 = pc[29];
    const double x14 = sin_q2*x5;
    const double cc_1 = par11*sin_q2*x10 - q2dot*x14*x9;
-   const double x25 = Mc1_1*x23 + Mc1_2*x24 + cc_1 - x17;
-   const double x26 = Gc_1 + x25;
-   const double M_y0_1 = -G_1 - c_1 + x22 + x26;
-   const double M_D2 = pc[23] - M_L2_1*M1_2;
-   const double M_iD2 = 1.0/M_D2;
-   const double x29 = dist_on*(pc[8] - x18*x19 - x20*x21);
+   const double x30 = Mc1_1*x24 + Mc1_2*x25 + cc_1 - x17;
+   const double x31 = Gc_1 + x30;
+   const double x32 = -G_1 - c_1 + x29 + x31;
+   const double x23 = dist_on*(pc[8] - x19*x20 - x21*x22);
    const double x11 = q1dot*q1dot;
    const double c_2 = x11*x8;
    const double Mc2_2 = pc[25];
+   const double x18 = pc[7]*(Mc1_2*q1dot + Mc2_2*q2dot - state[5]);
    const double cc_2 = x11*x14;
-   const double x27 = pc[7]*(Mc1_2*q1dot + Mc2_2*q2dot - state[5]);
-   const double x28 = -x27;
-   const double x30 = Mc1_2*x23 + Mc2_2*x24 + cc_2 + x28;
-   const double x31 = x16 + x30;
-   const double M_y0_2 = -x12 - M_L2_1*M_y0_1 - c_2 + x29 + x31;
-   const double M_x0_2 = M_iD2*M_y0_2;
-   const double M_x0_1 = -M_L2_1*M_x0_2 + M_iD1*M_y0_1;
+   const double x26 = Mc1_2*x24 + Mc2_2*x25 + cc_2 - x18;
+   const double x27 = x16 + x26;
+   const double x28 = -x12 - c_2 + x23 + x27;
+   const double M_x0_1 = M_idet*(-M1_2*x28 + M2_2*x32);
    dx[1] = M_x0_1;
    dx[2] = q2dot;
+   const double M_x0_2 = M_idet*(M1_1*x28 - M1_2*x32);
    dx[3] = M_x0_2;
-   dx[4] = x17 + x25;
-   dx[5] = q1dot*(par11*q2dot*sin_q2 - q1dot*x14) + x27 + x30;
+   dx[4] = x17 + x30;
+   dx[5] = q1dot*(par11*q2dot*sin_q2 - q1dot*x14) + x18 + x26;
    if (out) {
-      out[0] = x26;
-      out[1] = x31;
-      out[2] = x22;
-      out[3] = x29;
-      const double Mc_iD1 = 1.0/Mc1_1;
-      const double Mc_L2_1 = Mc1_2*Mc_iD1;
-      const double Mc_D2 = Mc2_2 - Mc_L2_1*Mc1_2;
-      const double Mc_iD2 = 1.0/Mc_D2;
-      const double Mc_y0_2 = -Mc_L2_1*x17 - x28;
-      const double Mc_x0_2 = Mc_iD2*Mc_y0_2;
-      const double Mc_x0_1 = -Mc_L2_1*Mc_x0_2 + Mc_iD1*x17;
+      out[0] = x31;
+      out[1] = x27;
+      out[2] = x29;
+      out[3] = x23;
+      const double Mc_det = Mc1_1*Mc2_2 - (Mc1_2*Mc1_2);
+      const double Mc_idet = 1.0/Mc_det;
+      const double Mc_x0_1 = Mc_idet*(-Mc1_2*x18 + Mc2_2*x17);
       out[4] = Mc_x0_1;
+      const double Mc_x0_2 = Mc_idet*(Mc1_1*x18 - Mc1_2*x17);
       out[5] = Mc_x0_2;
       out[6] = x17;
-      out[7] = x27;
+      out[7] = x18;
       out[8] = q1d;
       out[9] = q1d_dot;
       out[10] = q2d;
@@ -3880,26 +3806,26 @@ EXO_HOT void exo2_do_full_state_momentum_paper_x(double t, const double * state,
    const double *pc = (const double *)params;
    const double q1dot = state[1];
    dx[0] = q1dot;
-   const double cos_q2 = trig[3], x1 = pc[15];
+   const double M2_2 = pc[28], x1 = pc[15], cos_q2 = trig[3];
    const double x2 = cos_q2*x1;
-   const double M1_1 = pc[27] + 2*x2;
-   const double M_iD1 = 1.0/M1_1;
    const double M1_2 = x2 + pc[16];
-   const double M_L2_1 = M1_2*M_iD1;
-   const double friction_fc1 = pc[5], x24 = pc[24], plant_l1 = pc[0], cos_q1 = trig[1], sin_q1 = trig[0];
+   const double M1_1 = pc[27] + 2*x2;
+   const double M_det = M1_1*M2_2 - (M1_2*M1_2);
+   const double M_idet = 1.0/M_det;
+   const double friction_fc1 = pc[5], x29 = pc[24], plant_l1 = pc[0], cos_q1 = trig[1], sin_q1 = trig[0];
    const double x13 = plant_l1*sin_q1;
    const double q1_del1 = qdel ? qdel[0] : state[0] - pc[40] * state[1];
    const double q1_del2 = qdel ? qdel[1] : state[0] - pc[41] * state[1];
    const double q2_del1 = qdel ? qdel[2] : state[2] - pc[42] * state[3];
    const double q2_del2 = qdel ? qdel[3] : state[2] - pc[43] * state[3];
-   const double x26 = pc[7]*q1_del1 + pc[13]*q2_del1;
-   const double x27 = pc[8]*q1_del2 + pc[14]*q2_del2;
+   const double x30 = pc[7]*q1_del1 + pc[13]*q2_del1;
+   const double x32 = pc[8]*q1_del2 + pc[14]*q2_del2;
    const double plant_l2 = pc[1], sin_q2 = trig[2];
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-   const double x28 = plant_l2*sin_q1_m_q2;
+   const double x33 = plant_l2*sin_q1_m_q2;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
-   const double x25 = cos_q1_m_q2*plant_l2;
-   const double x29 = pc[4] + x26*(cos_q1*plant_l1 + x25) + x27*(x13 + x28);
+   const double x31 = cos_q1_m_q2*plant_l2;
+   const double x36 = pc[4] + x30*(cos_q1*plant_l1 + x31) + x32*(x13 + x33);
    const double q2dot = state[3];
    const double x8 = sin_q2*x1;
    const double x9 = 2*q1dot;
@@ -3926,57 +3852,51 @@ EXO_HOT void exo2_do_full_state_momentum_paper_x(double t, const double * state,
    const double x21 = Gc_1 + x20;
    const double x22 = fmin(fmax(x21, pc[36]), pc[6]);
    const double x23 = -x22;
-   const double M_y0_1 = -G_1 - c_1 + dist_on*x29 + pc[37]*q1dot - x23 - ((friction_fc1 == 0) ? (
+   const double x37 = -G_1 - c_1 + dist_on*x36 + pc[37]*q1dot - x23 - ((friction_fc1 == 0) ? (
       0
    )
    : (
-      friction_fc1*tanh(q1dot*x24)
+      friction_fc1*tanh(q1dot*x29)
    ));
-   const double M_D2 = pc[28] - M_L2_1*M1_2;
-   const double M_iD2 = 1.0/M_D2;
    const double friction_fc2 = pc[11];
-   const double x36 = pc[10] - x25*x26 - x27*x28;
+   const double x34 = pc[10] - x30*x31 - x32*x33;
    const double x11 = q1dot*q1dot;
    const double c_2 = x11*x8;
    const double Mc2_2 = pc[30];
+   const double x24 = pc[9]*(Mc1_2*q1dot + Mc2_2*q2dot - state[5]);
    const double cc_2 = x11*x14;
-   const double x30 = pc[9]*(Mc1_2*q1dot + Mc2_2*q2dot - state[5]);
-   const double x31 = -x30;
-   const double x32 = Mc1_2*x18 + Mc2_2*x19 + cc_2 + x31;
-   const double x33 = x16 + x32;
-   const double x34 = fmin(fmax(x33, pc[38]), pc[12]);
-   const double x35 = -x34;
-   const double M_y0_2 = -x12 - M_L2_1*M_y0_1 - c_2 + dist_on*x36 + pc[39]*q2dot - x35 - ((friction_fc2 == 0) ? (
+   const double x25 = Mc1_2*x18 + Mc2_2*x19 + cc_2 - x24;
+   const double x26 = x16 + x25;
+   const double x27 = fmin(fmax(x26, pc[38]), pc[12]);
+   const double x28 = -x27;
+   const double x35 = -x12 - c_2 + dist_on*x34 + pc[39]*q2dot - x28 - ((friction_fc2 == 0) ? (
       0
    )
    : (
-      friction_fc2*tanh(q2dot*x24)
+      friction_fc2*tanh(q2dot*x29)
    ));
-   const double M_x0_2 = M_iD2*M_y0_2;
-   const double M_x0_1 = -M_L2_1*M_x0_2 + M_iD1*M_y0_1;
+   const double M_x0_1 = M_idet*(-M1_2*x35 + M2_2*x37);
    dx[1] = M_x0_1;
    dx[2] = q2dot;
+   const double M_x0_2 = M_idet*(M1_1*x35 - M1_2*x37);
    dx[3] = M_x0_2;
    const double excess1 = x21 + x23;
    dx[4] = -excess1 + x17 + x20;
-   const double excess2 = x33 + x35;
-   dx[5] = -excess2 + q1dot*(par11*q2dot*sin_q2 - q1dot*x14) + x30 + x32;
+   const double excess2 = x26 + x28;
+   dx[5] = -excess2 + q1dot*(par11*q2dot*sin_q2 - q1dot*x14) + x24 + x25;
    if (out) {
       out[0] = x22;
-      out[1] = x34;
-      out[2] = dist_on*x29;
-      out[3] = dist_on*x36;
-      const double Mc_iD1 = 1.0/Mc1_1;
-      const double Mc_L2_1 = Mc1_2*Mc_iD1;
-      const double Mc_D2 = Mc2_2 - Mc_L2_1*Mc1_2;
-      const double Mc_iD2 = 1.0/Mc_D2;
-      const double Mc_y0_2 = -Mc_L2_1*x17 - x31;
-      const double Mc_x0_2 = Mc_iD2*Mc_y0_2;
-      const double Mc_x0_1 = -Mc_L2_1*Mc_x0_2 + Mc_iD1*x17;
+      out[1] = x27;
+      out[2] = dist_on*x36;
+      out[3] = dist_on*x34;
+      const double Mc_det = Mc1_1*Mc2_2 - (Mc1_2*Mc1_2);
+      const double Mc_idet = 1.0/Mc_det;
+      const double Mc_x0_1 = Mc_idet*(-Mc1_2*x24 + Mc2_2*x17);
       out[4] = Mc_x0_1;
+      const double Mc_x0_2 = Mc_idet*(Mc1_1*x24 - Mc1_2*x17);
       out[5] = Mc_x0_2;
       out[6] = x17;
-      out[7] = x30;
+      out[7] = x24;
       out[8] = q1d;
       out[9] = q1d_dot;
       out[10] = q2d;
@@ -3984,55 +3904,52 @@ EXO_HOT void exo2_do_full_state_momentum_paper_x(double t, const double * state,
    }
 }
 
-/* exo2_hgo_do_momentum_lagrangian's parameter-only values into c[40] (derive/constants.py); c NULL: the count */
+/* exo2_hgo_do_momentum_lagrangian's parameter-only values into c[36] (derive/constants.py); c NULL: the count */
 int exo2_hgo_do_momentum_lagrangian_constants(const void * params, double * c)
 {
-   if (!c) return 40;
+   if (!c) return 36;
    const exo2_params *p = (const exo2_params *)params;
    c[0] = p->plant.l[0];
    c[1] = p->plant.l[1];
-   c[2] = p->ctrl.g;
-   c[3] = p->hgo_uses_tauhat;
-   c[4] = p->kp[0];
-   c[5] = p->kd[0];
-   c[6] = p->alpha[0];
-   c[7] = p->tau_load[0];
-   c[8] = p->k[0][0];
-   c[9] = p->k[0][1];
-   c[10] = p->kp[1];
-   c[11] = p->kd[1];
-   c[12] = p->alpha[1];
-   c[13] = p->tau_load[1];
-   c[14] = p->k[1][0];
-   c[15] = p->k[1][1];
-   const double x0 = p->plant.d[1]*p->plant.m[1];
-   c[16] = p->plant.l[0]*x0;
-   c[17] = p->ctrl.l[0]*p->ctrl.m[1];
-   c[18] = p->ctrl.d[1]*c[17];
-   c[19] = p->plant.g*x0;
-   c[20] = p->ctrl.d[1]*p->ctrl.g*p->ctrl.m[1];
-   const double x3 = p->plant.I[1] + p->plant.m[1]*(p->plant.d[1]*p->plant.d[1]);
-   c[21] = p->plant.I[0] + p->plant.m[0]*(p->plant.d[0]*p->plant.d[0]) + p->plant.m[1]*(p->plant.l[0]*p->plant.l[0]) + x3;
-   c[22] = -x3;
-   c[23] = x3;
-   const double x7 = p->ctrl.I[1] + p->ctrl.m[1]*(p->ctrl.d[1]*p->ctrl.d[1]);
-   c[24] = p->ctrl.I[0] + p->ctrl.m[0]*(p->ctrl.d[0]*p->ctrl.d[0]) + p->ctrl.m[1]*(p->ctrl.l[0]*p->ctrl.l[0]) + x7;
-   c[25] = -x7;
-   c[26] = x7;
-   c[27] = p->plant.d[1]*p->plant.l[0]*p->plant.m[1];
-   c[28] = p->plant.g*p->plant.m[1];
-   c[29] = p->plant.d[0]*p->plant.g*p->plant.m[0];
-   c[30] = p->ctrl.d[1]*p->ctrl.l[0]*p->ctrl.m[1];
-   c[31] = p->ctrl.d[0]*p->ctrl.m[0];
-   c[32] = -2*p->theta[0];
-   c[33] = -(p->theta[0]*p->theta[0]);
-   c[34] = -2*p->theta[1];
-   c[35] = -(p->theta[1]*p->theta[1]);
-   c[36] = p->r[0][0];
-   c[37] = p->r[0][1];
-   c[38] = p->r[1][0];
-   c[39] = p->r[1][1];
-   return 40;
+   c[2] = p->hgo_uses_tauhat;
+   c[3] = p->kp[0];
+   c[4] = p->kd[0];
+   c[5] = p->alpha[0];
+   c[6] = p->tau_load[0];
+   c[7] = p->k[0][0];
+   c[8] = p->k[0][1];
+   c[9] = p->kp[1];
+   c[10] = p->kd[1];
+   c[11] = p->alpha[1];
+   c[12] = p->tau_load[1];
+   c[13] = p->k[1][0];
+   c[14] = p->k[1][1];
+   const double plant_q_s2 = p->plant.d[1]*p->plant.m[1];
+   c[15] = p->plant.l[0]*plant_q_s2;
+   c[16] = p->plant.I[1] + p->plant.m[1]*(p->plant.d[1]*p->plant.d[1]);
+   c[17] = p->plant.I[0] + p->plant.m[0]*(p->plant.d[0]*p->plant.d[0]) + p->plant.m[1]*(p->plant.l[0]*p->plant.l[0]) - c[16];
+   c[18] = p->plant.g*plant_q_s2;
+   const double plant_q_s1 = p->plant.d[0]*p->plant.m[0] + p->plant.l[0]*p->plant.m[1];
+   c[19] = p->plant.g*plant_q_s1;
+   const double ctrl_qhat_s2 = p->ctrl.d[1]*p->ctrl.m[1];
+   c[20] = p->ctrl.l[0]*ctrl_qhat_s2;
+   c[21] = p->ctrl.I[1] + p->ctrl.m[1]*(p->ctrl.d[1]*p->ctrl.d[1]);
+   c[22] = p->ctrl.I[0] + p->ctrl.m[0]*(p->ctrl.d[0]*p->ctrl.d[0]) + p->ctrl.m[1]*(p->ctrl.l[0]*p->ctrl.l[0]) - c[21];
+   c[23] = p->ctrl.g*ctrl_qhat_s2;
+   const double ctrl_qhat_s1 = p->ctrl.d[0]*p->ctrl.m[0] + p->ctrl.l[0]*p->ctrl.m[1];
+   c[24] = p->ctrl.g*ctrl_qhat_s1;
+   c[25] = c[16];
+   c[26] = c[21];
+   c[27] = -c[26];
+   c[28] = -2*p->theta[0];
+   c[29] = -(p->theta[0]*p->theta[0]);
+   c[30] = -2*p->theta[1];
+   c[31] = -(p->theta[1]*p->theta[1]);
+   c[32] = p->r[0][0];
+   c[33] = p->r[0][1];
+   c[34] = p->r[1][0];
+   c[35] = p->r[1][1];
+   return 36;
 }
 
 /* closed loop, beyond the paper: HGO (27) -> momentum DO -> flatness law
@@ -4046,109 +3963,110 @@ EXO_HOT void exo2_hgo_do_momentum_lagrangian(double t, const double * state, con
    const double *pc = (const double *)params;
    const double q1dot = state[1];
    dx[0] = q1dot;
-   const double cos_q2 = trig[3], x1 = pc[16];
-   const double x2 = cos_q2*x1;
-   const double M1_1 = pc[21] + 2*x2;
-   const double M_iD1 = 1.0/M1_1;
-   const double M1_2 = pc[22] - x2;
-   const double M_L2_1 = M1_2*M_iD1;
+   const double M2_2 = pc[25], x0 = pc[15], cos_q2 = trig[3];
+   const double plant_q_R1_2 = cos_q2*x0 + pc[16];
+   const double M1_2 = -plant_q_R1_2;
+   const double plant_q_R1_1 = pc[17] + 2*plant_q_R1_2;
+   const double M_det = plant_q_R1_1*M2_2 - (M1_2*M1_2);
+   const double M_idet = 1.0/M_det;
    const double cos_q1 = trig[1], sin_q1 = trig[0], plant_l1 = pc[0];
-   const double x10 = plant_l1*sin_q1;
-   const double q1_del1 = qdel ? qdel[0] : state[0] - pc[36] * state[1];
-   const double q1_del2 = qdel ? qdel[1] : state[0] - pc[37] * state[1];
-   const double q2_del1 = qdel ? qdel[2] : state[2] - pc[38] * state[3];
-   const double q2_del2 = qdel ? qdel[3] : state[2] - pc[39] * state[3];
-   const double x16 = pc[8]*q1_del1 + pc[14]*q2_del1;
-   const double x17 = pc[9]*q1_del2 + pc[15]*q2_del2;
+   const double q1_del1 = qdel ? qdel[0] : state[0] - pc[32] * state[1];
+   const double q1_del2 = qdel ? qdel[1] : state[0] - pc[33] * state[1];
+   const double q2_del1 = qdel ? qdel[2] : state[2] - pc[34] * state[3];
+   const double q2_del2 = qdel ? qdel[3] : state[2] - pc[35] * state[3];
+   const double x9 = pc[7]*q1_del1 + pc[13]*q2_del1;
+   const double x11 = pc[8]*q1_del2 + pc[14]*q2_del2;
    const double plant_l2 = pc[1], sin_q2 = trig[2];
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-   const double x18 = plant_l2*sin_q1_m_q2;
+   const double x12 = plant_l2*sin_q1_m_q2;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
-   const double x15 = cos_q1_m_q2*plant_l2;
-   const double x19 = dist_on*(pc[7] + x16*(cos_q1*plant_l1 + x15) + x17*(x10 + x18));
+   const double x10 = cos_q1_m_q2*plant_l2;
+   const double x26 = dist_on*(pc[6] + x11*(plant_l1*sin_q1 + x12) + x9*(cos_q1*plant_l1 + x10));
+   const double plant_q_A1_2 = sin_q2*x0;
    const double q2dot = state[3];
-   const double x8 = sin_q2*x1;
-   const double c_1 = pc[27]*sin_q2*(q2dot*q2dot) - 2*q1dot*q2dot*x8;
-   const double x9 = pc[19]*sin_q1_m_q2;
-   const double G_1 = pc[28]*x10 + pc[29]*sin_q1 + x9;
-   const double sin_qhat1 = trig[4];
-   const double x12 = pc[2]*sin_qhat1;
-   const double cos_qhat2 = trig[7], sin_qhat2 = trig[6];
+   const double plant_q_w2 = q1dot - q2dot;
+   const double plant_q_wsq2 = plant_q_w2*plant_q_w2;
+   const double plant_q_wsq1 = q1dot*q1dot;
+   const double plant_q_csum2 = -plant_q_A1_2*plant_q_wsq1;
+   const double plant_q_csum1 = plant_q_A1_2*plant_q_wsq2 + plant_q_csum2;
+   const double plant_q_Gsum2 = pc[18]*sin_q1_m_q2;
+   const double plant_q_Gsum1 = pc[19]*sin_q1 + plant_q_Gsum2;
+   const double sin_qhat1 = trig[4], cos_qhat2 = trig[7], sin_qhat2 = trig[6];
    const double sin_qhat1_m_qhat2 = -trig[5]*sin_qhat2 + cos_qhat2*sin_qhat1;
-   const double x13 = pc[20]*sin_qhat1_m_qhat2;
-   const double Gc_1 = pc[31]*x12 + x12*pc[17] + x13;
+   const double ctrl_qhat_Gsum2 = pc[23]*sin_qhat1_m_qhat2;
+   const double ctrl_qhat_Gsum1 = ctrl_qhat_Gsum2 + pc[24]*sin_qhat1;
    const double q1d_ddot = ref[4], q1d_dot = ref[2], what1 = state[5];
-   const double x21 = -what1;
-   const double x22 = pc[5]*(-q1d_dot - x21);
+   const double x14 = -what1;
+   const double x15 = pc[4]*(-q1d_dot - x14);
    const double q1d = ref[0];
-   const double x23 = -state[4];
-   const double x24 = pc[4]*(-q1d - x23);
-   const double x25 = q1d_ddot - x22 - x24;
+   const double x16 = -state[4];
+   const double x17 = pc[3]*(-q1d - x16);
+   const double x18 = q1d_ddot - x15 - x17;
    const double q2d_ddot = ref[5], q2d_dot = ref[3], what2 = state[7];
-   const double x26 = -what2;
-   const double x27 = pc[11]*(-q2d_dot - x26);
+   const double x1 = -what2;
+   const double x19 = pc[10]*(-q2d_dot - x1);
    const double q2d = ref[1];
-   const double x28 = -state[6];
-   const double x29 = pc[10]*(-q2d - x28);
-   const double x30 = q2d_ddot - x27 - x29;
-   const double x5 = pc[18];
-   const double x6 = cos_qhat2*x5;
-   const double Mc1_1 = pc[24] + 2*x6;
-   const double Mc1_2 = pc[25] - x6;
-   const double par9 = pc[30];
-   const double x11 = sin_qhat2*x5;
-   const double cc_1 = par9*sin_qhat2*(what2*what2) - 2*what1*what2*x11;
-   const double x14 = pc[6]*(Mc1_1*what1 + Mc1_2*what2 - state[8]);
-   const double x20 = -x14;
-   const double x31 = Mc1_1*x25 + Mc1_2*x30 + cc_1 + x20;
-   const double x32 = Gc_1 + x31;
-   const double M_y0_1 = -G_1 - c_1 + x19 + x32;
-   const double M_D2 = pc[23] - M_L2_1*M1_2;
-   const double M_iD2 = 1.0/M_D2;
-   const double x35 = dist_on*(pc[13] - x15*x16 - x17*x18);
-   const double c_2 = x8*(q1dot*q1dot);
-   const double G_2 = -x9;
-   const double Gc_2 = -x13;
+   const double x20 = -state[6];
+   const double x21 = pc[9]*(-q2d - x20);
+   const double x22 = q2d_ddot - x19 - x21;
+   const double x2 = pc[20];
+   const double ctrl_qhat_R1_2 = cos_qhat2*x2 + pc[21];
+   const double ctrl_qhat_R1_1 = 2*ctrl_qhat_R1_2 + pc[22];
+   const double ctrl_qhat_A1_2 = sin_qhat2*x2;
+   const double ctrl_qhat_w2 = what1 + x1;
+   const double ctrl_qhat_wsq2 = ctrl_qhat_w2*ctrl_qhat_w2;
+   const double ctrl_qhat_wsq1 = what1*what1;
+   const double ctrl_qhat_csum2 = -ctrl_qhat_A1_2*ctrl_qhat_wsq1;
+   const double ctrl_qhat_csum1 = ctrl_qhat_A1_2*ctrl_qhat_wsq2 + ctrl_qhat_csum2;
+   const double Mc1_2 = -ctrl_qhat_R1_2;
+   const double x5 = pc[5]*(ctrl_qhat_R1_1*what1 + Mc1_2*what2 - state[8]);
+   const double x27 = ctrl_qhat_R1_1*x18 + Mc1_2*x22 + ctrl_qhat_csum1 - x5;
+   const double x28 = ctrl_qhat_Gsum1 + x27;
+   const double x29 = -plant_q_Gsum1 - plant_q_csum1 + x26 + x28;
+   const double x13 = dist_on*(pc[12] - x10*x9 - x11*x12);
+   const double c_2 = -plant_q_csum2;
+   const double G_2 = -plant_q_Gsum2;
+   const double Gc_2 = -ctrl_qhat_Gsum2;
    const double Mc2_2 = pc[26];
-   const double cc_2 = x11*(what1*what1);
-   const double x33 = pc[12]*(Mc1_2*what1 + Mc2_2*what2 - state[9]);
-   const double x34 = -x33;
-   const double x36 = Mc1_2*x25 + Mc2_2*x30 + cc_2 + x34;
-   const double x37 = Gc_2 + x36;
-   const double M_y0_2 = -G_2 - M_L2_1*M_y0_1 - c_2 + x35 + x37;
-   const double M_x0_2 = M_iD2*M_y0_2;
-   const double M_x0_1 = -M_L2_1*M_x0_2 + M_iD1*M_y0_1;
+   const double x6 = pc[11]*(Mc1_2*what1 + Mc2_2*what2 - state[9]);
+   const double cc_2 = -ctrl_qhat_csum2;
+   const double x23 = Mc1_2*x18 + Mc2_2*x22 + cc_2 - x6;
+   const double x24 = Gc_2 + x23;
+   const double x25 = -G_2 - c_2 + x13 + x24;
+   const double M_x0_1 = M_idet*(-M1_2*x25 + M2_2*x29);
    dx[1] = M_x0_1;
    dx[2] = q2dot;
+   const double M_x0_2 = M_idet*(plant_q_R1_1*x25 - M1_2*x29);
    dx[3] = M_x0_2;
-   const double x38 = -state[0] - x23;
-   dx[4] = pc[32]*x38 - x21;
-   const double hgo_uses_tauhat = pc[3];
-   const double Mc_iD1 = 1.0/Mc1_1;
-   const double Mc_L2_1 = Mc1_2*Mc_iD1;
-   const double Mc_D2 = Mc2_2 - Mc_L2_1*Mc1_2;
-   const double Mc_iD2 = 1.0/Mc_D2;
-   const double Mc_y0_2 = -Mc_L2_1*x14 - x34;
-   const double Mc_x0_2 = Mc_iD2*Mc_y0_2;
-   const double Mc_x0_1 = -Mc_L2_1*Mc_x0_2 + Mc_iD1*x14;
-   const double Mc_y1_2 = -Mc_L2_1*x20 - x33;
-   const double Mc_x1_2 = Mc_iD2*Mc_y1_2;
-   const double Mc_x1_1 = -Mc_L2_1*Mc_x1_2 + Mc_iD1*x20;
-   dx[5] = Mc_x0_1*hgo_uses_tauhat + Mc_x1_1 + pc[33]*x38 + q1d_ddot - x22 - x24;
-   const double x39 = -state[2] - x28;
-   dx[6] = pc[34]*x39 - x26;
-   dx[7] = Mc_x0_2*hgo_uses_tauhat + Mc_x1_2 + pc[35]*x39 + q2d_ddot - x27 - x29;
-   dx[8] = x14 + x31;
-   dx[9] = what1*(par9*sin_qhat2*what2 - what1*x11) + x33 + x36;
+   const double x30 = -state[0] - x16;
+   dx[4] = pc[28]*x30 - x14;
+   const double hgo_uses_tauhat = pc[2];
+   const double Mc_det = ctrl_qhat_R1_1*Mc2_2 - (Mc1_2*Mc1_2);
+   const double Mc_idet = 1.0/Mc_det;
+   const double x7 = Mc1_2*x6 + pc[27]*x5;
+   const double Mc_x0_1 = -Mc_idet*x7;
+   const double Mc_x1_1 = Mc_idet*x7;
+   dx[5] = Mc_x0_1*hgo_uses_tauhat + Mc_x1_1 + pc[29]*x30 + q1d_ddot - x15 - x17;
+   const double x31 = -state[2] - x20;
+   dx[6] = pc[30]*x31 - x1;
+   const double x8 = ctrl_qhat_R1_1*x6 - Mc1_2*x5;
+   const double Mc_x0_2 = Mc_idet*x8;
+   const double Mc_x1_2 = -Mc_idet*x8;
+   dx[7] = Mc_x0_2*hgo_uses_tauhat + Mc_x1_2 + pc[31]*x31 + q2d_ddot - x19 - x21;
+   const double x3 = ctrl_qhat_A1_2*ctrl_qhat_w2*what1;
+   const double x4 = -x3;
+   const double ctrl_qhat_tsum1 = -x3 - x4;
+   dx[8] = ctrl_qhat_tsum1 + x27 + x5;
+   dx[9] = x23 + x4 + x6;
    if (out) {
-      out[0] = x32;
-      out[1] = x37;
-      out[2] = x19;
-      out[3] = x35;
+      out[0] = x28;
+      out[1] = x24;
+      out[2] = x26;
+      out[3] = x13;
       out[4] = Mc_x0_1;
       out[5] = Mc_x0_2;
-      out[6] = x14;
-      out[7] = x33;
+      out[6] = x5;
+      out[7] = x6;
       out[8] = q1d;
       out[9] = q1d_dot;
       out[10] = q2d;
@@ -4156,64 +4074,60 @@ EXO_HOT void exo2_hgo_do_momentum_lagrangian(double t, const double * state, con
    }
 }
 
-/* exo2_hgo_do_momentum_lagrangian_x's parameter-only values into c[49] (derive/constants.py); c NULL: the count */
+/* exo2_hgo_do_momentum_lagrangian_x's parameter-only values into c[44] (derive/constants.py); c NULL: the count */
 int exo2_hgo_do_momentum_lagrangian_x_constants(const void * params, double * c)
 {
-   if (!c) return 49;
+   if (!c) return 44;
    const exo2_params *p = (const exo2_params *)params;
    c[0] = p->plant.l[0];
    c[1] = p->plant.l[1];
-   c[2] = p->ctrl.g;
-   c[3] = p->hgo_uses_tauhat;
-   c[4] = p->kp[0];
-   c[5] = p->kd[0];
-   c[6] = p->alpha[0];
-   c[7] = p->tau_load[0];
-   c[8] = p->friction_fc[0];
-   c[9] = p->tau_max[0];
-   c[10] = p->k[0][0];
-   c[11] = p->k[0][1];
-   c[12] = p->kp[1];
-   c[13] = p->kd[1];
-   c[14] = p->alpha[1];
-   c[15] = p->tau_load[1];
-   c[16] = p->friction_fc[1];
-   c[17] = p->tau_max[1];
-   c[18] = p->k[1][0];
-   c[19] = p->k[1][1];
-   const double x0 = p->plant.d[1]*p->plant.m[1];
-   c[20] = p->plant.l[0]*x0;
-   c[21] = p->ctrl.l[0]*p->ctrl.m[1];
-   c[22] = p->ctrl.d[1]*c[21];
-   c[23] = 1.0/p->friction_eps;
-   c[24] = p->plant.g*x0;
-   c[25] = p->ctrl.d[1]*p->ctrl.g*p->ctrl.m[1];
-   const double x3 = p->plant.I[1] + p->plant.m[1]*(p->plant.d[1]*p->plant.d[1]);
-   c[26] = p->plant.I[0] + p->plant.m[0]*(p->plant.d[0]*p->plant.d[0]) + p->plant.m[1]*(p->plant.l[0]*p->plant.l[0]) + x3;
-   c[27] = -x3;
-   c[28] = x3;
-   const double x7 = p->ctrl.I[1] + p->ctrl.m[1]*(p->ctrl.d[1]*p->ctrl.d[1]);
-   c[29] = p->ctrl.I[0] + p->ctrl.m[0]*(p->ctrl.d[0]*p->ctrl.d[0]) + p->ctrl.m[1]*(p->ctrl.l[0]*p->ctrl.l[0]) + x7;
-   c[30] = -x7;
-   c[31] = x7;
-   c[32] = p->plant.d[1]*p->plant.l[0]*p->plant.m[1];
-   c[33] = p->plant.g*p->plant.m[1];
-   c[34] = p->plant.d[0]*p->plant.g*p->plant.m[0];
-   c[35] = p->ctrl.d[1]*p->ctrl.l[0]*p->ctrl.m[1];
-   c[36] = p->ctrl.d[0]*p->ctrl.m[0];
-   c[37] = -p->tau_max[0];
-   c[38] = -p->friction_b[0];
-   c[39] = -p->tau_max[1];
-   c[40] = -p->friction_b[1];
-   c[41] = -2*p->theta[0];
-   c[42] = -(p->theta[0]*p->theta[0]);
-   c[43] = -2*p->theta[1];
-   c[44] = -(p->theta[1]*p->theta[1]);
-   c[45] = p->r[0][0];
-   c[46] = p->r[0][1];
-   c[47] = p->r[1][0];
-   c[48] = p->r[1][1];
-   return 49;
+   c[2] = p->hgo_uses_tauhat;
+   c[3] = p->kp[0];
+   c[4] = p->kd[0];
+   c[5] = p->alpha[0];
+   c[6] = p->tau_load[0];
+   c[7] = p->friction_fc[0];
+   c[8] = p->tau_max[0];
+   c[9] = p->k[0][0];
+   c[10] = p->k[0][1];
+   c[11] = p->kp[1];
+   c[12] = p->kd[1];
+   c[13] = p->alpha[1];
+   c[14] = p->tau_load[1];
+   c[15] = p->friction_fc[1];
+   c[16] = p->tau_max[1];
+   c[17] = p->k[1][0];
+   c[18] = p->k[1][1];
+   c[19] = 1.0/p->friction_eps;
+   const double plant_q_s2 = p->plant.d[1]*p->plant.m[1];
+   c[20] = p->plant.l[0]*plant_q_s2;
+   c[21] = p->plant.I[1] + p->plant.m[1]*(p->plant.d[1]*p->plant.d[1]);
+   c[22] = p->plant.I[0] + p->plant.m[0]*(p->plant.d[0]*p->plant.d[0]) + p->plant.m[1]*(p->plant.l[0]*p->plant.l[0]) - c[21];
+   c[23] = p->plant.g*plant_q_s2;
+   const double plant_q_s1 = p->plant.d[0]*p->plant.m[0] + p->plant.l[0]*p->plant.m[1];
+   c[24] = p->plant.g*plant_q_s1;
+   const double ctrl_qhat_s2 = p->ctrl.d[1]*p->ctrl.m[1];
+   c[25] = p->ctrl.l[0]*ctrl_qhat_s2;
+   c[26] = p->ctrl.I[1] + p->ctrl.m[1]*(p->ctrl.d[1]*p->ctrl.d[1]);
+   c[27] = p->ctrl.I[0] + p->ctrl.m[0]*(p->ctrl.d[0]*p->ctrl.d[0]) + p->ctrl.m[1]*(p->ctrl.l[0]*p->ctrl.l[0]) - c[26];
+   c[28] = p->ctrl.g*ctrl_qhat_s2;
+   const double ctrl_qhat_s1 = p->ctrl.d[0]*p->ctrl.m[0] + p->ctrl.l[0]*p->ctrl.m[1];
+   c[29] = p->ctrl.g*ctrl_qhat_s1;
+   c[30] = c[21];
+   c[31] = c[26];
+   c[32] = -p->tau_max[0];
+   c[33] = -p->friction_b[0];
+   c[34] = -p->tau_max[1];
+   c[35] = -p->friction_b[1];
+   c[36] = -2*p->theta[0];
+   c[37] = -(p->theta[0]*p->theta[0]);
+   c[38] = -2*p->theta[1];
+   c[39] = -(p->theta[1]*p->theta[1]);
+   c[40] = p->r[0][0];
+   c[41] = p->r[0][1];
+   c[42] = p->r[1][0];
+   c[43] = p->r[1][1];
+   return 44;
 }
 
 /* closed loop, with plant friction and actuator limit, beyond the paper: HGO (27) -> momentum DO -> flatness law
@@ -4227,126 +4141,127 @@ EXO_HOT void exo2_hgo_do_momentum_lagrangian_x(double t, const double * state, c
    const double *pc = (const double *)params;
    const double q1dot = state[1];
    dx[0] = q1dot;
-   const double cos_q2 = trig[3], x1 = pc[20];
-   const double x2 = cos_q2*x1;
-   const double M1_1 = pc[26] + 2*x2;
-   const double M_iD1 = 1.0/M1_1;
-   const double M1_2 = pc[27] - x2;
-   const double M_L2_1 = M1_2*M_iD1;
-   const double friction_fc1 = pc[8], x29 = pc[23], plant_l1 = pc[0], cos_q1 = trig[1], sin_q1 = trig[0];
-   const double x10 = plant_l1*sin_q1;
-   const double q1_del1 = qdel ? qdel[0] : state[0] - pc[45] * state[1];
-   const double q1_del2 = qdel ? qdel[1] : state[0] - pc[46] * state[1];
-   const double q2_del1 = qdel ? qdel[2] : state[2] - pc[47] * state[3];
-   const double q2_del2 = qdel ? qdel[3] : state[2] - pc[48] * state[3];
-   const double x31 = pc[10]*q1_del1 + pc[18]*q2_del1;
-   const double x32 = pc[11]*q1_del2 + pc[19]*q2_del2;
+   const double M2_2 = pc[30], x0 = pc[20], cos_q2 = trig[3];
+   const double plant_q_R1_2 = cos_q2*x0 + pc[21];
+   const double M1_2 = -plant_q_R1_2;
+   const double plant_q_R1_1 = pc[22] + 2*plant_q_R1_2;
+   const double M_det = plant_q_R1_1*M2_2 - (M1_2*M1_2);
+   const double M_idet = 1.0/M_det;
+   const double friction_fc1 = pc[7], x24 = pc[19], plant_l1 = pc[0], cos_q1 = trig[1], sin_q1 = trig[0];
+   const double q1_del1 = qdel ? qdel[0] : state[0] - pc[40] * state[1];
+   const double q1_del2 = qdel ? qdel[1] : state[0] - pc[41] * state[1];
+   const double q2_del1 = qdel ? qdel[2] : state[2] - pc[42] * state[3];
+   const double q2_del2 = qdel ? qdel[3] : state[2] - pc[43] * state[3];
+   const double x25 = pc[9]*q1_del1 + pc[17]*q2_del1;
+   const double x27 = pc[10]*q1_del2 + pc[18]*q2_del2;
    const double plant_l2 = pc[1], sin_q2 = trig[2];
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-   const double x33 = plant_l2*sin_q1_m_q2;
+   const double x28 = plant_l2*sin_q1_m_q2;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
-   const double x30 = cos_q1_m_q2*plant_l2;
-   const double x34 = pc[7] + x31*(cos_q1*plant_l1 + x30) + x32*(x10 + x33);
+   const double x26 = cos_q1_m_q2*plant_l2;
+   const double x31 = pc[6] + x25*(cos_q1*plant_l1 + x26) + x27*(plant_l1*sin_q1 + x28);
+   const double plant_q_A1_2 = sin_q2*x0;
    const double q2dot = state[3];
-   const double x8 = sin_q2*x1;
-   const double c_1 = pc[32]*sin_q2*(q2dot*q2dot) - 2*q1dot*q2dot*x8;
-   const double x9 = pc[24]*sin_q1_m_q2;
-   const double G_1 = pc[33]*x10 + pc[34]*sin_q1 + x9;
-   const double sin_qhat1 = trig[4];
-   const double x12 = pc[2]*sin_qhat1;
-   const double cos_qhat2 = trig[7], sin_qhat2 = trig[6];
+   const double plant_q_w2 = q1dot - q2dot;
+   const double plant_q_wsq2 = plant_q_w2*plant_q_w2;
+   const double plant_q_wsq1 = q1dot*q1dot;
+   const double plant_q_csum2 = -plant_q_A1_2*plant_q_wsq1;
+   const double plant_q_csum1 = plant_q_A1_2*plant_q_wsq2 + plant_q_csum2;
+   const double plant_q_Gsum2 = pc[23]*sin_q1_m_q2;
+   const double plant_q_Gsum1 = pc[24]*sin_q1 + plant_q_Gsum2;
+   const double sin_qhat1 = trig[4], cos_qhat2 = trig[7], sin_qhat2 = trig[6];
    const double sin_qhat1_m_qhat2 = -trig[5]*sin_qhat2 + cos_qhat2*sin_qhat1;
-   const double x13 = pc[25]*sin_qhat1_m_qhat2;
-   const double Gc_1 = pc[36]*x12 + x12*pc[21] + x13;
+   const double ctrl_qhat_Gsum2 = pc[28]*sin_qhat1_m_qhat2;
+   const double ctrl_qhat_Gsum1 = ctrl_qhat_Gsum2 + pc[29]*sin_qhat1;
    const double q1d_ddot = ref[4], q1d_dot = ref[2], what1 = state[5];
-   const double x15 = -what1;
-   const double x16 = pc[5]*(-q1d_dot - x15);
+   const double x6 = -what1;
+   const double x7 = pc[4]*(-q1d_dot - x6);
    const double q1d = ref[0];
-   const double x17 = -state[4];
-   const double x18 = pc[4]*(-q1d - x17);
-   const double x19 = q1d_ddot - x16 - x18;
+   const double x8 = -state[4];
+   const double x9 = pc[3]*(-q1d - x8);
+   const double x10 = q1d_ddot - x7 - x9;
    const double q2d_ddot = ref[5], q2d_dot = ref[3], what2 = state[7];
-   const double x20 = -what2;
-   const double x21 = pc[13]*(-q2d_dot - x20);
+   const double x1 = -what2;
+   const double x11 = pc[12]*(-q2d_dot - x1);
    const double q2d = ref[1];
-   const double x22 = -state[6];
-   const double x23 = pc[12]*(-q2d - x22);
-   const double x24 = q2d_ddot - x21 - x23;
-   const double x5 = pc[22];
-   const double x6 = cos_qhat2*x5;
-   const double Mc1_1 = pc[29] + 2*x6;
-   const double Mc1_2 = pc[30] - x6;
-   const double x14 = pc[6]*(Mc1_1*what1 + Mc1_2*what2 - state[8]);
-   const double par9 = pc[35];
-   const double x11 = sin_qhat2*x5;
-   const double cc_1 = par9*sin_qhat2*(what2*what2) - 2*what1*what2*x11;
-   const double x25 = Mc1_1*x19 + Mc1_2*x24 + cc_1 - x14;
-   const double x26 = Gc_1 + x25;
-   const double x27 = fmin(fmax(x26, pc[37]), pc[9]);
-   const double x28 = -x27;
-   const double M_y0_1 = -G_1 - c_1 + dist_on*x34 + pc[38]*q1dot - x28 - ((friction_fc1 == 0) ? (
+   const double x12 = -state[6];
+   const double x13 = pc[11]*(-q2d - x12);
+   const double x14 = q2d_ddot - x11 - x13;
+   const double x2 = pc[25];
+   const double ctrl_qhat_R1_2 = cos_qhat2*x2 + pc[26];
+   const double ctrl_qhat_R1_1 = 2*ctrl_qhat_R1_2 + pc[27];
+   const double ctrl_qhat_A1_2 = sin_qhat2*x2;
+   const double ctrl_qhat_w2 = what1 + x1;
+   const double ctrl_qhat_wsq2 = ctrl_qhat_w2*ctrl_qhat_w2;
+   const double ctrl_qhat_wsq1 = what1*what1;
+   const double ctrl_qhat_csum2 = -ctrl_qhat_A1_2*ctrl_qhat_wsq1;
+   const double ctrl_qhat_csum1 = ctrl_qhat_A1_2*ctrl_qhat_wsq2 + ctrl_qhat_csum2;
+   const double Mc1_2 = -ctrl_qhat_R1_2;
+   const double x5 = pc[5]*(ctrl_qhat_R1_1*what1 + Mc1_2*what2 - state[8]);
+   const double x15 = ctrl_qhat_R1_1*x10 + Mc1_2*x14 + ctrl_qhat_csum1 - x5;
+   const double x16 = ctrl_qhat_Gsum1 + x15;
+   const double x17 = fmin(fmax(x16, pc[32]), pc[8]);
+   const double x18 = -x17;
+   const double x32 = -plant_q_Gsum1 - plant_q_csum1 + dist_on*x31 + pc[33]*q1dot - x18 - ((friction_fc1 == 0) ? (
       0
    )
    : (
-      friction_fc1*tanh(q1dot*x29)
+      friction_fc1*tanh(q1dot*x24)
    ));
-   const double M_D2 = pc[28] - M_L2_1*M1_2;
-   const double M_iD2 = 1.0/M_D2;
-   const double friction_fc2 = pc[16];
-   const double x41 = pc[15] - x30*x31 - x32*x33;
-   const double c_2 = x8*(q1dot*q1dot);
-   const double G_2 = -x9;
-   const double Gc_2 = -x13;
+   const double friction_fc2 = pc[15];
+   const double x29 = pc[14] - x25*x26 - x27*x28;
+   const double c_2 = -plant_q_csum2;
+   const double G_2 = -plant_q_Gsum2;
+   const double Gc_2 = -ctrl_qhat_Gsum2;
    const double Mc2_2 = pc[31];
-   const double cc_2 = x11*(what1*what1);
-   const double x35 = pc[14]*(Mc1_2*what1 + Mc2_2*what2 - state[9]);
-   const double x36 = -x35;
-   const double x37 = Mc1_2*x19 + Mc2_2*x24 + cc_2 + x36;
-   const double x38 = Gc_2 + x37;
-   const double x39 = fmin(fmax(x38, pc[39]), pc[17]);
-   const double x40 = -x39;
-   const double M_y0_2 = -G_2 - M_L2_1*M_y0_1 - c_2 + dist_on*x41 + pc[40]*q2dot - x40 - ((friction_fc2 == 0) ? (
+   const double x19 = pc[13]*(Mc1_2*what1 + Mc2_2*what2 - state[9]);
+   const double cc_2 = -ctrl_qhat_csum2;
+   const double x20 = Mc1_2*x10 + Mc2_2*x14 + cc_2 - x19;
+   const double x21 = Gc_2 + x20;
+   const double x22 = fmin(fmax(x21, pc[34]), pc[16]);
+   const double x23 = -x22;
+   const double x30 = -G_2 - c_2 + dist_on*x29 + pc[35]*q2dot - x23 - ((friction_fc2 == 0) ? (
       0
    )
    : (
-      friction_fc2*tanh(q2dot*x29)
+      friction_fc2*tanh(q2dot*x24)
    ));
-   const double M_x0_2 = M_iD2*M_y0_2;
-   const double M_x0_1 = -M_L2_1*M_x0_2 + M_iD1*M_y0_1;
+   const double M_x0_1 = M_idet*(-M1_2*x30 + M2_2*x32);
    dx[1] = M_x0_1;
    dx[2] = q2dot;
+   const double M_x0_2 = M_idet*(plant_q_R1_1*x30 - M1_2*x32);
    dx[3] = M_x0_2;
-   const double x42 = -state[0] - x17;
-   dx[4] = pc[41]*x42 - x15;
-   const double hgo_uses_tauhat = pc[3];
-   const double Mc_iD1 = 1.0/Mc1_1;
-   const double Mc_L2_1 = Mc1_2*Mc_iD1;
-   const double Mc_D2 = Mc2_2 - Mc_L2_1*Mc1_2;
-   const double Mc_iD2 = 1.0/Mc_D2;
-   const double Mc_y0_2 = -Mc_L2_1*x14 - x36;
-   const double Mc_x0_2 = Mc_iD2*Mc_y0_2;
-   const double Mc_x0_1 = -Mc_L2_1*Mc_x0_2 + Mc_iD1*x14;
-   const double excess1 = x26 + x28;
-   const double Mc_y1_1 = -excess1 - x14;
-   const double excess2 = x38 + x40;
-   const double Mc_y1_2 = -Mc_L2_1*Mc_y1_1 - excess2 - x35;
-   const double Mc_x1_2 = Mc_iD2*Mc_y1_2;
-   const double Mc_x1_1 = -Mc_L2_1*Mc_x1_2 + Mc_iD1*Mc_y1_1;
-   dx[5] = Mc_x0_1*hgo_uses_tauhat + Mc_x1_1 + pc[42]*x42 + q1d_ddot - x16 - x18;
-   const double x43 = -state[2] - x22;
-   dx[6] = pc[43]*x43 - x20;
-   dx[7] = Mc_x0_2*hgo_uses_tauhat + Mc_x1_2 + pc[44]*x43 + q2d_ddot - x21 - x23;
-   dx[8] = -excess1 + x14 + x25;
-   dx[9] = -excess2 + what1*(par9*sin_qhat2*what2 - what1*x11) + x35 + x37;
+   const double x35 = -state[0] - x8;
+   dx[4] = pc[36]*x35 - x6;
+   const double hgo_uses_tauhat = pc[2];
+   const double Mc_det = ctrl_qhat_R1_1*Mc2_2 - (Mc1_2*Mc1_2);
+   const double Mc_idet = 1.0/Mc_det;
+   const double Mc_x0_1 = Mc_idet*(-Mc1_2*x19 + Mc2_2*x5);
+   const double excess1 = x16 + x18;
+   const double x34 = -excess1 - x5;
+   const double excess2 = x21 + x23;
+   const double x33 = -excess2 - x19;
+   const double Mc_x1_1 = Mc_idet*(-Mc1_2*x33 + Mc2_2*x34);
+   dx[5] = Mc_x0_1*hgo_uses_tauhat + Mc_x1_1 + pc[37]*x35 + q1d_ddot - x7 - x9;
+   const double x36 = -state[2] - x12;
+   dx[6] = pc[38]*x36 - x1;
+   const double Mc_x0_2 = Mc_idet*(ctrl_qhat_R1_1*x19 - Mc1_2*x5);
+   const double Mc_x1_2 = Mc_idet*(ctrl_qhat_R1_1*x33 - Mc1_2*x34);
+   dx[7] = Mc_x0_2*hgo_uses_tauhat + Mc_x1_2 + pc[39]*x36 + q2d_ddot - x11 - x13;
+   const double x3 = ctrl_qhat_A1_2*ctrl_qhat_w2*what1;
+   const double x4 = -x3;
+   const double ctrl_qhat_tsum1 = -x3 - x4;
+   dx[8] = ctrl_qhat_tsum1 - excess1 + x15 + x5;
+   dx[9] = -excess2 + x19 + x20 + x4;
    if (out) {
-      out[0] = x27;
-      out[1] = x39;
-      out[2] = dist_on*x34;
-      out[3] = dist_on*x41;
+      out[0] = x17;
+      out[1] = x22;
+      out[2] = dist_on*x31;
+      out[3] = dist_on*x29;
       out[4] = Mc_x0_1;
       out[5] = Mc_x0_2;
-      out[6] = x14;
-      out[7] = x35;
+      out[6] = x5;
+      out[7] = x19;
       out[8] = q1d;
       out[9] = q1d_dot;
       out[10] = q2d;
@@ -4354,10 +4269,10 @@ EXO_HOT void exo2_hgo_do_momentum_lagrangian_x(double t, const double * state, c
    }
 }
 
-/* exo2_hgo_do_momentum_paper's parameter-only values into c[40] (derive/constants.py); c NULL: the count */
+/* exo2_hgo_do_momentum_paper's parameter-only values into c[41] (derive/constants.py); c NULL: the count */
 int exo2_hgo_do_momentum_paper_constants(const void * params, double * c)
 {
-   if (!c) return 40;
+   if (!c) return 41;
    const exo2_params *p = (const exo2_params *)params;
    c[0] = p->plant.l[0];
    c[1] = p->plant.l[1];
@@ -4392,15 +4307,16 @@ int exo2_hgo_do_momentum_paper_constants(const void * params, double * c)
    c[29] = p->plant.d[0]*p->plant.g*p->plant.m[0];
    c[30] = p->ctrl.d[1]*p->ctrl.l[0]*p->ctrl.m[1];
    c[31] = p->ctrl.d[0]*p->ctrl.m[0];
-   c[32] = -2*p->theta[0];
-   c[33] = -(p->theta[0]*p->theta[0]);
-   c[34] = -2*p->theta[1];
-   c[35] = -(p->theta[1]*p->theta[1]);
-   c[36] = p->r[0][0];
-   c[37] = p->r[0][1];
-   c[38] = p->r[1][0];
-   c[39] = p->r[1][1];
-   return 40;
+   c[32] = -c[26];
+   c[33] = -2*p->theta[0];
+   c[34] = -(p->theta[0]*p->theta[0]);
+   c[35] = -2*p->theta[1];
+   c[36] = -(p->theta[1]*p->theta[1]);
+   c[37] = p->r[0][0];
+   c[38] = p->r[0][1];
+   c[39] = p->r[1][0];
+   c[40] = p->r[1][1];
+   return 41;
 }
 
 /* closed loop, beyond the paper: HGO (27) -> momentum DO -> flatness law
@@ -4414,26 +4330,26 @@ EXO_HOT void exo2_hgo_do_momentum_paper(double t, const double * state, const vo
    const double *pc = (const double *)params;
    const double q1dot = state[1];
    dx[0] = q1dot;
-   const double cos_q2 = trig[3], x1 = pc[16];
+   const double M2_2 = pc[24], x1 = pc[16], cos_q2 = trig[3];
    const double x2 = cos_q2*x1;
-   const double M1_1 = pc[23] + 2*x2;
-   const double M_iD1 = 1.0/M1_1;
    const double M1_2 = x2 + pc[17];
-   const double M_L2_1 = M1_2*M_iD1;
+   const double M1_1 = pc[23] + 2*x2;
+   const double M_det = M1_1*M2_2 - (M1_2*M1_2);
+   const double M_idet = 1.0/M_det;
    const double cos_q1 = trig[1], sin_q1 = trig[0], plant_l1 = pc[0];
    const double x10 = plant_l1*sin_q1;
-   const double q1_del1 = qdel ? qdel[0] : state[0] - pc[36] * state[1];
-   const double q1_del2 = qdel ? qdel[1] : state[0] - pc[37] * state[1];
-   const double q2_del1 = qdel ? qdel[2] : state[2] - pc[38] * state[3];
-   const double q2_del2 = qdel ? qdel[3] : state[2] - pc[39] * state[3];
-   const double x16 = pc[8]*q1_del1 + pc[14]*q2_del1;
-   const double x17 = pc[9]*q1_del2 + pc[15]*q2_del2;
+   const double q1_del1 = qdel ? qdel[0] : state[0] - pc[37] * state[1];
+   const double q1_del2 = qdel ? qdel[1] : state[0] - pc[38] * state[1];
+   const double q2_del1 = qdel ? qdel[2] : state[2] - pc[39] * state[3];
+   const double q2_del2 = qdel ? qdel[3] : state[2] - pc[40] * state[3];
+   const double x18 = pc[8]*q1_del1 + pc[14]*q2_del1;
+   const double x20 = pc[9]*q1_del2 + pc[15]*q2_del2;
    const double plant_l2 = pc[1], sin_q2 = trig[2];
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-   const double x18 = plant_l2*sin_q1_m_q2;
+   const double x21 = plant_l2*sin_q1_m_q2;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
-   const double x15 = cos_q1_m_q2*plant_l2;
-   const double x19 = dist_on*(pc[7] + x16*(cos_q1*plant_l1 + x15) + x17*(x10 + x18));
+   const double x19 = cos_q1_m_q2*plant_l2;
+   const double x36 = dist_on*(pc[7] + x18*(cos_q1*plant_l1 + x19) + x20*(x10 + x21));
    const double q2dot = state[3];
    const double x8 = sin_q2*x1;
    const double c_1 = pc[27]*sin_q2*(q2dot*q2dot) - 2*q1dot*q2dot*x8;
@@ -4446,75 +4362,69 @@ EXO_HOT void exo2_hgo_do_momentum_paper(double t, const double * state, const vo
    const double x13 = pc[22]*sin_qhat1_m_qhat2;
    const double Gc_1 = pc[31]*x12 + x12*pc[18] + x13;
    const double q1d_ddot = ref[4], q1d_dot = ref[2], what1 = state[5];
-   const double x21 = -what1;
-   const double x22 = pc[5]*(-q1d_dot - x21);
+   const double x23 = -what1;
+   const double x24 = pc[5]*(-q1d_dot - x23);
    const double q1d = ref[0];
-   const double x23 = -state[4];
-   const double x24 = pc[4]*(-q1d - x23);
-   const double x25 = q1d_ddot - x22 - x24;
+   const double x25 = -state[4];
+   const double x26 = pc[4]*(-q1d - x25);
+   const double x27 = q1d_ddot - x24 - x26;
    const double q2d_ddot = ref[5], q2d_dot = ref[3], what2 = state[7];
-   const double x26 = -what2;
-   const double x27 = pc[11]*(-q2d_dot - x26);
+   const double x28 = -what2;
+   const double x29 = pc[11]*(-q2d_dot - x28);
    const double q2d = ref[1];
-   const double x28 = -state[6];
-   const double x29 = pc[10]*(-q2d - x28);
-   const double x30 = q2d_ddot - x27 - x29;
+   const double x30 = -state[6];
+   const double x31 = pc[10]*(-q2d - x30);
+   const double x32 = q2d_ddot - x29 - x31;
    const double x5 = pc[19];
    const double x6 = cos_qhat2*x5;
    const double Mc1_1 = pc[25] + 2*x6;
    const double Mc1_2 = x6 + pc[20];
+   const double x14 = pc[6]*(Mc1_1*what1 + Mc1_2*what2 - state[8]);
    const double par7 = pc[30];
    const double x11 = sin_qhat2*x5;
    const double cc_1 = par7*sin_qhat2*(what2*what2) - 2*what1*what2*x11;
-   const double x14 = pc[6]*(Mc1_1*what1 + Mc1_2*what2 - state[8]);
-   const double x20 = -x14;
-   const double x31 = Mc1_1*x25 + Mc1_2*x30 + cc_1 + x20;
-   const double x32 = Gc_1 + x31;
-   const double M_y0_1 = -G_1 - c_1 + x19 + x32;
-   const double M_D2 = pc[24] - M_L2_1*M1_2;
-   const double M_iD2 = 1.0/M_D2;
-   const double x35 = dist_on*(pc[13] - x15*x16 - x17*x18);
+   const double x37 = Mc1_1*x27 + Mc1_2*x32 + cc_1 - x14;
+   const double x38 = Gc_1 + x37;
+   const double x39 = -G_1 - c_1 + x36 + x38;
+   const double x22 = dist_on*(pc[13] - x18*x19 - x20*x21);
    const double c_2 = x8*(q1dot*q1dot);
    const double Mc2_2 = pc[26];
+   const double x15 = pc[12]*(Mc1_2*what1 + Mc2_2*what2 - state[9]);
    const double cc_2 = x11*(what1*what1);
-   const double x33 = pc[12]*(Mc1_2*what1 + Mc2_2*what2 - state[9]);
-   const double x34 = -x33;
-   const double x36 = Mc1_2*x25 + Mc2_2*x30 + cc_2 + x34;
-   const double x37 = x13 + x36;
-   const double M_y0_2 = -x9 - M_L2_1*M_y0_1 - c_2 + x35 + x37;
-   const double M_x0_2 = M_iD2*M_y0_2;
-   const double M_x0_1 = -M_L2_1*M_x0_2 + M_iD1*M_y0_1;
+   const double x33 = Mc1_2*x27 + Mc2_2*x32 + cc_2 - x15;
+   const double x34 = x13 + x33;
+   const double x35 = -x9 - c_2 + x22 + x34;
+   const double M_x0_1 = M_idet*(-M1_2*x35 + M2_2*x39);
    dx[1] = M_x0_1;
    dx[2] = q2dot;
+   const double M_x0_2 = M_idet*(M1_1*x35 - M1_2*x39);
    dx[3] = M_x0_2;
-   const double x38 = -state[0] - x23;
-   dx[4] = pc[32]*x38 - x21;
+   const double x40 = -state[0] - x25;
+   dx[4] = pc[33]*x40 - x23;
    const double hgo_uses_tauhat = pc[3];
-   const double Mc_iD1 = 1.0/Mc1_1;
-   const double Mc_L2_1 = Mc1_2*Mc_iD1;
-   const double Mc_D2 = Mc2_2 - Mc_L2_1*Mc1_2;
-   const double Mc_iD2 = 1.0/Mc_D2;
-   const double Mc_y0_2 = -Mc_L2_1*x14 - x34;
-   const double Mc_x0_2 = Mc_iD2*Mc_y0_2;
-   const double Mc_x0_1 = -Mc_L2_1*Mc_x0_2 + Mc_iD1*x14;
-   const double Mc_y1_2 = -Mc_L2_1*x20 - x33;
-   const double Mc_x1_2 = Mc_iD2*Mc_y1_2;
-   const double Mc_x1_1 = -Mc_L2_1*Mc_x1_2 + Mc_iD1*x20;
-   dx[5] = Mc_x0_1*hgo_uses_tauhat + Mc_x1_1 + pc[33]*x38 + q1d_ddot - x22 - x24;
-   const double x39 = -state[2] - x28;
-   dx[6] = pc[34]*x39 - x26;
-   dx[7] = Mc_x0_2*hgo_uses_tauhat + Mc_x1_2 + pc[35]*x39 + q2d_ddot - x27 - x29;
-   dx[8] = x14 + x31;
-   dx[9] = what1*(par7*sin_qhat2*what2 - what1*x11) + x33 + x36;
+   const double Mc_det = Mc1_1*Mc2_2 - (Mc1_2*Mc1_2);
+   const double Mc_idet = 1.0/Mc_det;
+   const double x16 = Mc1_2*x15 + pc[32]*x14;
+   const double Mc_x0_1 = -Mc_idet*x16;
+   const double Mc_x1_1 = Mc_idet*x16;
+   dx[5] = Mc_x0_1*hgo_uses_tauhat + Mc_x1_1 + pc[34]*x40 + q1d_ddot - x24 - x26;
+   const double x41 = -state[2] - x30;
+   dx[6] = pc[35]*x41 - x28;
+   const double x17 = Mc1_1*x15 - Mc1_2*x14;
+   const double Mc_x0_2 = Mc_idet*x17;
+   const double Mc_x1_2 = -Mc_idet*x17;
+   dx[7] = Mc_x0_2*hgo_uses_tauhat + Mc_x1_2 + pc[36]*x41 + q2d_ddot - x29 - x31;
+   dx[8] = x14 + x37;
+   dx[9] = what1*(par7*sin_qhat2*what2 - what1*x11) + x15 + x33;
    if (out) {
-      out[0] = x32;
-      out[1] = x37;
-      out[2] = x19;
-      out[3] = x35;
+      out[0] = x38;
+      out[1] = x34;
+      out[2] = x36;
+      out[3] = x22;
       out[4] = Mc_x0_1;
       out[5] = Mc_x0_2;
       out[6] = x14;
-      out[7] = x33;
+      out[7] = x15;
       out[8] = q1d;
       out[9] = q1d_dot;
       out[10] = q2d;
@@ -4591,26 +4501,26 @@ EXO_HOT void exo2_hgo_do_momentum_paper_x(double t, const double * state, const 
    const double *pc = (const double *)params;
    const double q1dot = state[1];
    dx[0] = q1dot;
-   const double cos_q2 = trig[3], x1 = pc[20];
+   const double M2_2 = pc[29], x1 = pc[20], cos_q2 = trig[3];
    const double x2 = cos_q2*x1;
-   const double M1_1 = pc[28] + 2*x2;
-   const double M_iD1 = 1.0/M1_1;
    const double M1_2 = x2 + pc[21];
-   const double M_L2_1 = M1_2*M_iD1;
-   const double friction_fc1 = pc[8], x29 = pc[25], plant_l1 = pc[0], cos_q1 = trig[1], sin_q1 = trig[0];
+   const double M1_1 = pc[28] + 2*x2;
+   const double M_det = M1_1*M2_2 - (M1_2*M1_2);
+   const double M_idet = 1.0/M_det;
+   const double friction_fc1 = pc[8], x34 = pc[25], plant_l1 = pc[0], cos_q1 = trig[1], sin_q1 = trig[0];
    const double x10 = plant_l1*sin_q1;
    const double q1_del1 = qdel ? qdel[0] : state[0] - pc[45] * state[1];
    const double q1_del2 = qdel ? qdel[1] : state[0] - pc[46] * state[1];
    const double q2_del1 = qdel ? qdel[2] : state[2] - pc[47] * state[3];
    const double q2_del2 = qdel ? qdel[3] : state[2] - pc[48] * state[3];
-   const double x31 = pc[10]*q1_del1 + pc[18]*q2_del1;
-   const double x32 = pc[11]*q1_del2 + pc[19]*q2_del2;
+   const double x35 = pc[10]*q1_del1 + pc[18]*q2_del1;
+   const double x37 = pc[11]*q1_del2 + pc[19]*q2_del2;
    const double plant_l2 = pc[1], sin_q2 = trig[2];
    const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-   const double x33 = plant_l2*sin_q1_m_q2;
+   const double x38 = plant_l2*sin_q1_m_q2;
    const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
-   const double x30 = cos_q1_m_q2*plant_l2;
-   const double x34 = pc[7] + x31*(cos_q1*plant_l1 + x30) + x32*(x10 + x33);
+   const double x36 = cos_q1_m_q2*plant_l2;
+   const double x41 = pc[7] + x35*(cos_q1*plant_l1 + x36) + x37*(x10 + x38);
    const double q2dot = state[3];
    const double x8 = sin_q2*x1;
    const double c_1 = pc[32]*sin_q2*(q2dot*q2dot) - 2*q1dot*q2dot*x8;
@@ -4648,67 +4558,61 @@ EXO_HOT void exo2_hgo_do_momentum_paper_x(double t, const double * state, const 
    const double x26 = Gc_1 + x25;
    const double x27 = fmin(fmax(x26, pc[37]), pc[9]);
    const double x28 = -x27;
-   const double M_y0_1 = -G_1 - c_1 + dist_on*x34 + pc[38]*q1dot - x28 - ((friction_fc1 == 0) ? (
+   const double x42 = -G_1 - c_1 + dist_on*x41 + pc[38]*q1dot - x28 - ((friction_fc1 == 0) ? (
       0
    )
    : (
-      friction_fc1*tanh(q1dot*x29)
+      friction_fc1*tanh(q1dot*x34)
    ));
-   const double M_D2 = pc[29] - M_L2_1*M1_2;
-   const double M_iD2 = 1.0/M_D2;
    const double friction_fc2 = pc[16];
-   const double x41 = pc[15] - x30*x31 - x32*x33;
+   const double x39 = pc[15] - x35*x36 - x37*x38;
    const double c_2 = x8*(q1dot*q1dot);
    const double Mc2_2 = pc[31];
+   const double x29 = pc[14]*(Mc1_2*what1 + Mc2_2*what2 - state[9]);
    const double cc_2 = x11*(what1*what1);
-   const double x35 = pc[14]*(Mc1_2*what1 + Mc2_2*what2 - state[9]);
-   const double x36 = -x35;
-   const double x37 = Mc1_2*x19 + Mc2_2*x24 + cc_2 + x36;
-   const double x38 = x13 + x37;
-   const double x39 = fmin(fmax(x38, pc[39]), pc[17]);
-   const double x40 = -x39;
-   const double M_y0_2 = -x9 - M_L2_1*M_y0_1 - c_2 + dist_on*x41 + pc[40]*q2dot - x40 - ((friction_fc2 == 0) ? (
+   const double x30 = Mc1_2*x19 + Mc2_2*x24 + cc_2 - x29;
+   const double x31 = x13 + x30;
+   const double x32 = fmin(fmax(x31, pc[39]), pc[17]);
+   const double x33 = -x32;
+   const double x40 = -x9 - c_2 + dist_on*x39 + pc[40]*q2dot - x33 - ((friction_fc2 == 0) ? (
       0
    )
    : (
-      friction_fc2*tanh(q2dot*x29)
+      friction_fc2*tanh(q2dot*x34)
    ));
-   const double M_x0_2 = M_iD2*M_y0_2;
-   const double M_x0_1 = -M_L2_1*M_x0_2 + M_iD1*M_y0_1;
+   const double M_x0_1 = M_idet*(-M1_2*x40 + M2_2*x42);
    dx[1] = M_x0_1;
    dx[2] = q2dot;
+   const double M_x0_2 = M_idet*(M1_1*x40 - M1_2*x42);
    dx[3] = M_x0_2;
-   const double x42 = -state[0] - x17;
-   dx[4] = pc[41]*x42 - x15;
+   const double x45 = -state[0] - x17;
+   dx[4] = pc[41]*x45 - x15;
    const double hgo_uses_tauhat = pc[3];
-   const double Mc_iD1 = 1.0/Mc1_1;
-   const double Mc_L2_1 = Mc1_2*Mc_iD1;
-   const double Mc_D2 = Mc2_2 - Mc_L2_1*Mc1_2;
-   const double Mc_iD2 = 1.0/Mc_D2;
-   const double Mc_y0_2 = -Mc_L2_1*x14 - x36;
-   const double Mc_x0_2 = Mc_iD2*Mc_y0_2;
-   const double Mc_x0_1 = -Mc_L2_1*Mc_x0_2 + Mc_iD1*x14;
+   const double Mc_det = Mc1_1*Mc2_2 - (Mc1_2*Mc1_2);
+   const double Mc_idet = 1.0/Mc_det;
+   const double Mc_x0_1 = Mc_idet*(-Mc1_2*x29 + Mc2_2*x14);
    const double excess1 = x26 + x28;
-   const double Mc_y1_1 = -excess1 - x14;
-   const double excess2 = x38 + x40;
-   const double Mc_y1_2 = -Mc_L2_1*Mc_y1_1 - excess2 - x35;
-   const double Mc_x1_2 = Mc_iD2*Mc_y1_2;
-   const double Mc_x1_1 = -Mc_L2_1*Mc_x1_2 + Mc_iD1*Mc_y1_1;
-   dx[5] = Mc_x0_1*hgo_uses_tauhat + Mc_x1_1 + pc[42]*x42 + q1d_ddot - x16 - x18;
-   const double x43 = -state[2] - x22;
-   dx[6] = pc[43]*x43 - x20;
-   dx[7] = Mc_x0_2*hgo_uses_tauhat + Mc_x1_2 + pc[44]*x43 + q2d_ddot - x21 - x23;
+   const double x44 = -excess1 - x14;
+   const double excess2 = x31 + x33;
+   const double x43 = -excess2 - x29;
+   const double Mc_x1_1 = Mc_idet*(-Mc1_2*x43 + Mc2_2*x44);
+   dx[5] = Mc_x0_1*hgo_uses_tauhat + Mc_x1_1 + pc[42]*x45 + q1d_ddot - x16 - x18;
+   const double x46 = -state[2] - x22;
+   dx[6] = pc[43]*x46 - x20;
+   const double Mc_x0_2 = Mc_idet*(Mc1_1*x29 - Mc1_2*x14);
+   const double Mc_x1_2 = Mc_idet*(Mc1_1*x43 - Mc1_2*x44);
+   dx[7] = Mc_x0_2*hgo_uses_tauhat + Mc_x1_2 + pc[44]*x46 + q2d_ddot - x21 - x23;
    dx[8] = -excess1 + x14 + x25;
-   dx[9] = -excess2 + what1*(par7*sin_qhat2*what2 - what1*x11) + x35 + x37;
+   dx[9] = -excess2 + what1*(par7*sin_qhat2*what2 - what1*x11) + x29 + x30;
    if (out) {
       out[0] = x27;
-      out[1] = x39;
-      out[2] = dist_on*x34;
-      out[3] = dist_on*x41;
+      out[1] = x32;
+      out[2] = dist_on*x41;
+      out[3] = dist_on*x39;
       out[4] = Mc_x0_1;
       out[5] = Mc_x0_2;
       out[6] = x14;
-      out[7] = x35;
+      out[7] = x29;
       out[8] = q1d;
       out[9] = q1d_dot;
       out[10] = q2d;
