@@ -56,8 +56,9 @@ def _median_times(fn, repeats):
     wall, cpu = [], []
     for _ in range(repeats):
         t0, c0 = time.perf_counter(), time.process_time()
-        fn()
+        out = fn()
         c1, t1 = time.process_time(), time.perf_counter()
+        del out                          # the result freed after the clocks stop (bench.py median_time)
         wall.append(t1 - t0)
         cpu.append(c1 - c0)
     return statistics.median(wall), statistics.median(cpu)

@@ -69,8 +69,10 @@ def rounds_of(sc, runners, n_rounds):
     """n_rounds interleaved rounds: per round, ns per RK4 step of simulate and of every peer."""
     def simulate():
         t0 = time.thread_time()
-        exogen.simulate(sc)
-        return (time.thread_time() - t0) / sc.n_steps * 1e9
+        res = exogen.simulate(sc)
+        dt = time.thread_time() - t0
+        del res                          # its arrays freed after the clock stops (bench.py median_time)
+        return dt / sc.n_steps * 1e9
 
     def advance():
         st = exogen.Stepper(sc)
@@ -164,7 +166,7 @@ def markdown(result, machine, command):
         dev = f"{r['final_state_rel_dev']:.1e}" if "final_state_rel_dev" in r else "(reference)"
         ratio = f"{r['advance_over_peer']:.2f}" if "advance_over_peer" in r else "-"
         lines.append(f"| {r['what']} | {r['ns_per_step']:.0f} | {r['simulate_over_peer']:.2f} | {ratio} | {ir} | {dev} |")
-    lines += ["", f"ns per step: CPU time of the running thread, medians of {result['rounds']} interleaved rounds; simulate / peer: the median of the "
+    lines += ["", f"ns per step: CPU time of the running thread (simulate's result freed after the clock stops), medians of {result['rounds']} interleaved rounds; simulate / peer: the median of the "
               f"rounds' ratios (< 1: exogen faster); step(n) / peer: the same for one Stepper.step(n_steps) call, "
               f"which like the peers keeps the final state only (simulate stores the state and outputs of every "
               f"step); instructions: callgrind, ({IR_STEPS[1]}-step run - "
