@@ -63,8 +63,8 @@ def measure(n):
     t0 = time.process_time()
     lagrangian_model(chain(n))
     row = {"n": n, "lagrangian_s": round(time.process_time() - t0, 3)}
-    form, ops = systems.solve_form(chain(n), ("lagrangian",))
-    row.update(solve=form, **{f"{f}_ops" if f == "adjugate" else "ldl_ops": o for f, o in ops.items()})
+    form, costs = systems.solve_form(chain(n), ("lagrangian",))
+    row.update(solve=form, **{f"{f}_ops" if f == "adjugate" else "ldl_ops": o for f, (_, o) in costs.items()})
     gen = CGenerator(f"chain{n}_")
     for mode in MODES:
         t0 = time.process_time()

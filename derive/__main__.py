@@ -38,9 +38,9 @@ def model_files(spec, index):
     from .symbolic import symbolic_py
     from .kernels import flat_layout, model_fields, param_fields
     from .linalg import ADJUGATE_MAX_N
-    from .systems import catalogue, solve_costs, solve_form
+    from .systems import catalogue, solve_form
     n, p = spec.n, spec.prefix
-    form, costs = solve_form(spec.chain, spec.variants)[0], solve_costs(spec.chain, spec.variants)
+    form, costs = solve_form(spec.chain, spec.variants)
     note = (f"M x = b by {form}: critical path of hgo_do (cycles) and ops of qddot + hgo_do after CSE "
             + ", ".join(f"{f} {c} and {o}" for f, (c, o) in costs.items())
             if costs else f"M x = b by {form}: the adjugate is a candidate for n <= {ADJUGATE_MAX_N} only")

@@ -17,7 +17,7 @@ from sympy.codegen.cnodes import restrict
 from sympy.codegen.rewriting import create_expand_pow_optimization, optimize
 from sympy.printing.c import C99CodePrinter
 
-from . import constants
+from . import constants, latency
 from .linalg import needed as _needed, ordered
 
 GENERATED_BY = "derive/ (python -m derive, `make derive`)"
@@ -57,6 +57,7 @@ class Stats:
     trig: int
     consts: int | None = None      # a closed loop's constants (derive/constants.py), their operations
     const_ops: int = 0
+    cycles: int | None = None      # a closed loop's critical path (derive/latency.py)
 
 
 def _ident(expr):
@@ -375,6 +376,7 @@ class CGenerator:
         st = self._stats(k, decls, outs, extra, need_req, need_all)
         if consts is not None:
             st.consts, st.const_ops = n_consts, sum(_count_ops(e) for _, e in consts)
+            st.cycles = latency.critical_path(decls, outs)
         return head + self._assemble(k, text, lanes), st
 
     def _constants(self, k, consts, reads, need):

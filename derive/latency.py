@@ -8,7 +8,8 @@ when its operands are and its own operations are done, the latencies those of
 a current x86-64 core: add, multiply and fused multiply-add 4 cycles, a
 division 14, a square root 18, a library function 40. The longest chain to any
 output is what one call of the kernel waits for when nothing else overlaps it:
-solve_form (derive/systems.py) compares the forms of M x = b by it.
+derive/emit.py records it per closed loop (Stats.cycles), and solve_form (derive/systems.py) compares
+the forms of M x = b by it.
 """
 import sympy as sp
 

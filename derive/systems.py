@@ -24,7 +24,6 @@ import sympy as sp
 from . import controller, interaction, observers
 from .kernels import (ON, T, Kernel, evaluate, flat, in_loads, interleave, jacobian, matrix_names, syms, vec, diff)
 from .emit import CGenerator, _ident
-from .latency import critical_path
 from .linalg import ADJUGATE_MAX_N, FORMS, Factor, opaque, ordered, used
 
 #: every closed loop; the SIMD batch runs the controlled ones (LANE_MODES)
@@ -408,28 +407,19 @@ def catalogue(spec, form=None):
 
 
 @functools.lru_cache(maxsize=None)
-def solve_costs(chain, variants):
-    """{form: (cycles, ops)} of the forms of M x = b (linalg.FORMS) for a model; {} for n > ADJUGATE_MAX_N.
+def solve_form(chain, variants):
+    """(form, {form: (cycles, ops)}) for a model: the form of M x = b (linalg.FORMS) whose closed loop waits
+    least, the shorter critical path, then the fewer operations; LDL^T and {} for n > ADJUGATE_MAX_N.
 
     Both forms are printed (derive/emit.py) for the forward dynamics and the hgo_do loop of the model's
-    first variant: cycles, the critical path of the loop (derive/latency.py); ops, the operations of both
+    first variant: cycles, the loop's critical path (derive/latency.py); ops, the operations of both
     after CSE. The adjugate is a candidate for n <= ADJUGATE_MAX_N only.
     """
     if chain.n > ADJUGATE_MAX_N:
-        return {}
+        return FORMS[1], {}
     n, variant, gen, costs = chain.n, variants[0], CGenerator(), {}
     for form in FORMS:
         qddot = next(k for k in model_kernels(variant, chain, form) if k.name.endswith("_qddot"))
-        loop = angle_input(closed_loop(LoopKey("hgo_do", variant, False), chain, form), n)
-        decls, outs, _, _ = gen._optimized(loop)
-        costs[form] = (critical_path(decls, outs), sum(gen.function(k)[1].ops for k in (qddot, loop)))
-    return costs
-
-
-def solve_form(chain, variants):
-    """(form, {form: ops}) for a model: the form of M x = b whose closed loop waits least (solve_costs:
-    the shorter critical path, then the fewer operations); LDL^T for n > ADJUGATE_MAX_N."""
-    costs = solve_costs(chain, variants)
-    if not costs:
-        return FORMS[1], {}
-    return min(FORMS, key=lambda f: (*costs[f], FORMS.index(f))), {f: c[1] for f, c in costs.items()}
+        loop = gen.function(angle_input(closed_loop(LoopKey("hgo_do", variant, False), chain, form), n))[1]
+        costs[form] = (loop.cycles, gen.function(qddot)[1].ops + loop.ops)
+    return min(FORMS, key=lambda f: (*costs[f], FORMS.index(f))), costs

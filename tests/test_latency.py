@@ -4,7 +4,7 @@ import sympy as sp
 
 from derive.latency import DIV, OP, critical_path
 from derive.model import Chain
-from derive.systems import solve_costs, solve_form
+from derive.systems import solve_form
 
 a, b, c, d, x, y = sp.symbols("a b c d x y", real=True)
 
@@ -32,9 +32,9 @@ def test_statements_chain_through_their_symbols():
 def test_the_adjugate_waits_less_than_ldlt_for_two_and_three_links():
     for signs in ((1, -1), (1, -1, 1)):
         chain = Chain(signs=signs)
-        costs = solve_costs(chain, ("lagrangian",))
+        form, costs = solve_form(chain, ("lagrangian",))
         assert costs["adjugate"][0] < costs["LDL^T"][0]
-        assert solve_form(chain, ("lagrangian",))[0] == "adjugate"
+        assert form == "adjugate"
 
 
 def test_the_printers_unevaluated_square_is_one_multiplication():

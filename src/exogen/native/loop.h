@@ -16,9 +16,10 @@
 #include "reference.h"
 #include "trig.h"
 
-/* EXO_HOT (reference.h) marks the runtime's entry points (exo_trig_start, exo_advance, exo_record_outputs),
- * like the closed loops: exogen._native's build makes them GCC's target_clones, a copy for x86-64-v3 and
- * one for the baseline, the CPU's picked at load (so every path of a process runs the same arithmetic). */
+/* EXO_HOT (reference.h) marks the runtime's entry points (exo_trig_start, exo_advance and its function per
+ * shape, exo_record_outputs), like the closed loops: exogen._native's build makes them GCC's target_clones,
+ * a copy for x86-64-v3 and one for the baseline, the CPU's picked at load (so every path of a process runs
+ * the same arithmetic). */
 
 #define EXO_MAX_JOINTS 16
 #define EXO_MAX_ANGLES (2 * EXO_MAX_JOINTS)
@@ -262,7 +263,6 @@ static inline int exo_rk4_shaped(const exo_system *s, const int n, const int A, 
     memcpy(ref, ref_end, (size_t)R * sizeof(double));
     return finite;
 }
-
 
 /* The shapes (state entries, angle states, joints) the build specialises the step for, EXO_SHAPES(X) = X(n, A,
  * J) ...: generated/exo_shapes.h lists every closed loop's (exogen._native), an FMU its one. A system of another
