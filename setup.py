@@ -63,7 +63,7 @@ def lanes(target, flags):
     contract = "off" if target == "base" else "fast"
     return Extension(
         f"exogen._lanes_{target}",
-        sources=[lanes_source(target)] + generated("*_lanes.c"),
+        sources=[lanes_source(target)] + generated("*_lanes.c") + generated("*_constants.c"),
         include_dirs=INCLUDE,
         define_macros=MACROS + [("EXO_OMP_SIMD", "1"), ("EXO_LANES", str(LANES["WIDTH"][target]))]
         + ([("EXO_LIBMVEC", "1")] if LIBMVEC else []),
@@ -90,7 +90,8 @@ def hot():
 HOT_MACROS, HOT_FLAGS = hot()
 native = Extension(
     "exogen._native",
-    sources=["src/exogen/_native.pyx"] + generated("*_kernels.c") + generated("*_controller*.c"),
+    sources=["src/exogen/_native.pyx"] + generated("*_kernels.c") + generated("*_constants.c")
+    + generated("*_controller*.c"),
     include_dirs=INCLUDE, define_macros=MACROS + HOT_MACROS,
     # no loop distribution: the loops' short copies stay loops, not calls of memcpy
     extra_compile_args=["-O3", "-fno-math-errno", "-fno-tree-loop-distribute-patterns"] + HOT_FLAGS,

@@ -55,6 +55,7 @@ def fresh():
     for cached in (model, systems.solve_form, systems._trig_input, systems._trig_pair, kernels._evaluate):
         cached.cache_clear()
     emit._OPTIMIZED.clear()
+    emit._SPLIT.clear()
     clear_cache()
 
 

@@ -17,7 +17,7 @@ sys.path.insert(0, str(ROOT))
 
 from derive import interaction  # noqa: E402
 from derive.emit import CGenerator  # noqa: E402
-from derive.kernels import Kernel, flat_layout, syms  # noqa: E402
+from derive.kernels import Kernel, syms  # noqa: E402
 from derive.model_file import load_models  # noqa: E402
 from derive.systems import closed_loop, loop_keys, trig_input  # noqa: E402
 
@@ -25,7 +25,7 @@ from derive.systems import closed_loop, loop_keys, trig_input  # noqa: E402
 def main(name):
     spec = {s.name: s for s in load_models(ROOT / "models")}[name]
     n, total, cpu = spec.n, 0, 0.0
-    c, S, qdel = CGenerator(spec.prefix, flat=flat_layout(n)), syms(n), interaction.delayed_symbols(n)
+    c, S, qdel = CGenerator(spec.prefix), syms(n), interaction.delayed_symbols(n)
     for key in loop_keys(spec.variants):
         if key.extended:
             continue

@@ -158,8 +158,8 @@ def build(name, work, march):
            f'-DMODEL_KERNELS="{name}_kernels.h"', f"-DMODEL_NOUT={len(info['outputs'])}",
            f"-DMODEL_ANGLES={{{angles}}}", f"-I{work}",
            f"-I{ROOT / 'generated'}", f"-I{ROOT / 'src' / 'exogen' / 'native'}", f"-I{ROOT / 'bench'}",
-           str(ROOT / "bench" / "passive_pydy.c"), str(ROOT / "generated" / f"{name}_kernels.c"), "-o", str(exe),
-           "-lm"]
+           str(ROOT / "bench" / "passive_pydy.c"), str(ROOT / "generated" / f"{name}_kernels.c"),
+           str(ROOT / "generated" / f"{name}_constants.c"), "-o", str(exe), "-lm"]
     done = subprocess.run(cmd, capture_output=True, text=True)
     if done.returncode != 0:
         raise SystemExit(f"error: building the {name} harness failed:\n{done.stderr.strip()[-3000:]}")

@@ -84,7 +84,7 @@ def derive_qddot(n, work):
     t0 = time.process_time()             # CPU time: on a loaded machine wall time counts the waits
     form = systems.solve_form(chain(n), ("lagrangian",))[0]      # the generator's choice for this model
     k = next(k for k in systems.model_kernels("lagrangian", chain(n), form) if k.name == "lagrangian_qddot")
-    gen = CGenerator(f"chain{n}_", flat=kernels.flat_layout(n))
+    gen = CGenerator(f"chain{n}_")
     header, source, stats = gen.module(f"The {n}-link chain's forward dynamics (bench/pinocchio_aba.py).",
                                        f"chain{n}_kernels", [k])
     seconds = time.process_time() - t0

@@ -36,7 +36,7 @@ def model_files(spec, index):
     from .emit_controller import controller_files, controller_meta, controller_pxi
     from .emit_cython import meta, meta_py
     from .symbolic import symbolic_py
-    from .kernels import flat_layout, model_fields, param_fields
+    from .kernels import model_fields, param_fields
     from .linalg import ADJUGATE_MAX_N
     from .systems import catalogue, solve_form
     n, p = spec.n, spec.prefix
@@ -45,12 +45,15 @@ def model_files(spec, index):
             + ", ".join(f"{f} {c} and {o}" for f, (c, o) in costs.items())
             if costs else f"M x = b by {form}: the adjugate is a candidate for n <= {ADJUGATE_MAX_N} only")
     blocks, keys, loops, lanes = catalogue(spec, form)
-    c = CGenerator(p, flat=flat_layout(n))
+    c = CGenerator(p)
     files = {f"{p}params.h": c.params_header(model_fields(n), param_fields(n))}
     what = f"Model {spec.name} ({spec.description}) of models/{spec.name}.toml"
+    consts = []
     h, src, stats = c.module(f"{what}: model kernels and closed loops.", f"{p}kernels",
-                             blocks + loops, note=note)
+                             blocks + loops, note=note, constants=consts)
     files[f"{p}kernels.h"], files[f"{p}kernels.c"] = h, src
+    files[f"{p}constants.c"] = c.constants_source(f"{what}: the closed loops' parameter-only values.",
+                                                  f"{p}kernels.h", consts)
     h, src, lane_stats = c.module(f"{what}: closed loops, structure of arrays (batches).", f"{p}lanes",
                                   lanes, lanes=8, note=note)
     files[f"{p}lanes.h"], files[f"{p}lanes.c"] = h, src

@@ -118,8 +118,9 @@ SIGNATURES = {
     "loop": [("t", "double"), ("state", "const double *"), ("params", "const void *"), ("dist_on", "int"),
              ("trig", "const double *"), ("ref", "const double *"), ("qdel", "const double *"), ("dx", "double *"),
              ("out", "double *")],
-    # structure of arrays, EXO_LANES runs side by side: x[i] of lane l at x[i * EXO_LANES + l]
-    "lanes": [("t", "double"), ("state", "const double *restrict"), ("p", "const double *restrict"),
+    # structure of arrays, EXO_LANES runs side by side: x[i] of lane l at x[i * EXO_LANES + l]; pc: each
+    # lane's constants (NAME_lanes_LOOP_constants of its parameters), a row per constant
+    "lanes": [("t", "double"), ("state", "const double *restrict"), ("pc", "const double *restrict"),
               ("dist_on", "const double *restrict"), ("trig", "const double *restrict"),
               ("ref", "const double *restrict"), ("dx", "double *restrict")],
 }
@@ -135,8 +136,8 @@ TARGETS = {"block": "out", "loop": "dx", "lanes": "dx", "ctrl": "out"}
 #: out), in its lane kernel (unchanged by the Taylor delay) and in both precisions of the controller
 _count_ops = functools.lru_cache(maxsize=None)(sp.count_ops)
 
-#: id(kernel) -> (kernel, _optimized's result)
-_OPTIMIZED = {}
+#: id(kernel) -> (kernel, _cse's result); id(closed loop) -> (loop, _optimized's result)
+_OPTIMIZED, _SPLIT = {}, {}
 
 
 #: an access that C parses as one postfix expression (state[3], pc[17], p->plant.l[0], p[3*EXO_LANES + l]):
@@ -255,12 +256,10 @@ class CGenerator:
     SIGNATURES = SIGNATURES
     LANES, LANE = sp.Symbol("EXO_LANES", integer=True), sp.Symbol("l", integer=True)
 
-    def __init__(self, prefix="exo_", real_type="double", single=False, flat=None):
-        """real_type: the C type of locals; single: float literals and sinf/cosf; flat: the params layout
-        (kernels.flat_layout) that lane kernels index."""
+    def __init__(self, prefix="exo_", real_type="double", single=False):
+        """real_type: the C type of locals; single: float literals and sinf/cosf."""
         self.prefix = prefix
         self.real = Type(real_type)
-        self.flat = flat
         # unknown functions print by name: fmin, fmax (derive/systems.py) are C99's
         self.settings = {"allow_unknown_functions": True, **({"type_aliases": {real: float32}} if single else {})}
         self.printer = _Printer(self.settings)
@@ -297,8 +296,6 @@ class CGenerator:
             return f"{m.group(1)}[{m.group(2)}*EXO_LANES + l]"
         if access == "dist_on":
             return "dist_on[l]"
-        if access.startswith("p->"):
-            return f"p[{self.flat.index(access)}*EXO_LANES + l]"
         return access
 
     def _optimized(self, k):
@@ -307,9 +304,13 @@ class CGenerator:
 
         The kernel's defs (derive/linalg.py) go through CSE with the outputs, each kept as its own
         assignment; temporaries and defs are then put in dependency order (linalg.ordered). Each kernel
-        is put through CSE once (_cse: both precisions of the controller); a kernel with a source (a
-        lane kernel) takes its source's, with the substitution applied.
+        is put through CSE once (_cse: both precisions of the controller), a closed loop split once: a lane
+        kernel is its loop's (k.source), constants and all. Memoised.
         """
+        if k.signature == "lanes":
+            return self._optimized(k.source)
+        if id(k) in _SPLIT:
+            return _SPLIT[id(k)][1]
         trig, decls, outs, extra = self._cse(k)
         consts = None
         if k.signature == "loop":
@@ -318,36 +319,38 @@ class CGenerator:
             outs, extra = exprs[:len(outs)], exprs[len(outs):]
             consts = [(s, optimize(e, self.pow)) for s, e in consts]
         decls = trig + [(s, optimize(e, self.pow)) for s, e in decls]
-        return decls, [optimize(e, self.pow) for e in outs], [optimize(e, self.pow) for e in extra], consts
+        out = decls, [optimize(e, self.pow) for e in outs], [optimize(e, self.pow) for e in extra], consts
+        _SPLIT[id(k)] = (k, out)                # the kernel kept alive: its id is not reused
+        return out
 
     def _cse(self, k):
         """(trig, decls, outputs, extra) after hoisting sin/cos and CSE, before the power expansion; memoised."""
         if id(k) in _OPTIMIZED:
             return _OPTIMIZED[id(k)][1]
-        if k.source is not None:
-            base, sub = k.source
-            trig, decls, outs, _ = self._cse(base)
-            out = ([(s, e.xreplace(sub)) for s, e in trig], [(s, e.xreplace(sub)) for s, e in decls],
-                   [e.xreplace(sub) for e in outs], [])
-        else:
-            required, extra = [sp.sympify(e) for e in k.outputs], [sp.sympify(e) for e in k.extra]
-            names, values = [s for s, _ in k.defs], [e for _, e in k.defs]
-            trig, exprs = hoist_trig(values + required + extra)
-            trig, exprs = [(s, e.xreplace(PI)) for s, e in trig], [e.xreplace(PI) for e in exprs]
-            tmps, exprs = sp.cse(exprs, symbols=sp.numbered_symbols("x", real=True), order="canonical")
-            decls = ordered(tmps + list(zip(names, exprs[:len(names)])))
-            exprs = exprs[len(names):]
-            out = trig, decls, exprs[:len(required)], exprs[len(required):]
+        required, extra = [sp.sympify(e) for e in k.outputs], [sp.sympify(e) for e in k.extra]
+        names, values = [s for s, _ in k.defs], [e for _, e in k.defs]
+        trig, exprs = hoist_trig(values + required + extra)
+        trig, exprs = [(s, e.xreplace(PI)) for s, e in trig], [e.xreplace(PI) for e in exprs]
+        tmps, exprs = sp.cse(exprs, symbols=sp.numbered_symbols("x", real=True), order="canonical")
+        decls = ordered(tmps + list(zip(names, exprs[:len(names)])))
+        exprs = exprs[len(names):]
+        out = trig, decls, exprs[:len(required)], exprs[len(required):]
         _OPTIMIZED[id(k)] = (k, out)            # the kernel kept alive: its id is not reused
         return out
 
     def function(self, k):
-        """The C definition of kernel k, and its cost.
+        """The C definition of kernel k (a closed loop's after its constants function), and its cost.
 
         The outputs go to the signature's target (dx or out); a loop
         kernel's extra outputs go to out, computed only when out != NULL
         (the temporaries only they need inside the guard).
         """
+        head, text, st = self._parts(k)
+        return head + text, st
+
+    def _parts(self, k):
+        """(C of a closed loop's constants function or "", C of kernel k, its cost): function's. A lane kernel
+        reads its loop's constants (the loop prints their function), and computes dx only."""
         decls, outs, extra, consts = self._optimized(k)
         lanes = k.signature.startswith("lanes")
         need_req = _needed(decls, set().union(*(e.free_symbols for e in outs)))
@@ -363,6 +366,7 @@ class CGenerator:
         if consts is not None:
             reads, head, n_consts = self._constants(k, consts, reads, need_all)
         if lanes:
+            head, extra, need_all = "", [], need_req
             on = {sp.Symbol("dist_on", real=True): sp.Symbol("on")}
             decls = [(s, e.xreplace(on)) for s, e in decls]
             outs = [e.xreplace(on) for e in outs]
@@ -374,21 +378,23 @@ class CGenerator:
             inner = order.text(self, [(Element("out", [i]), e) for i, e in enumerate(extra)])
             text += "\nif (out) {\n" + "\n".join("   " + line for line in inner.splitlines()) + "\n}"
         st = self._stats(k, decls, outs, extra, need_req, need_all)
-        if consts is not None:
+        if k.signature == "loop":
             st.consts, st.const_ops = n_consts, sum(_count_ops(e) for _, e in consts)
             st.cycles = latency.critical_path(decls, outs)
-        return head + self._assemble(k, text, lanes), st
+        return head, self._assemble(k, text, lanes), st
 
     def _constants(self, k, consts, reads, need):
-        """A closed loop's reads of its constants (pc[i]), and the C of NAME_LOOP_constants: the values the
-        kernel needs (need) among consts, the parameters it reads as they are, and the record members of
-        its delayed angles' Taylor form (eq. 7-8), one statement each: c[16] = p->plant.l[0]*x0, the record
-        read in place, a value stored before read back as c[i], a local only for a value not stored.
-        Returns (reads, C text, number of constants)."""
+        """A closed loop's reads of its constants (pc[i]; its lane kernel's pc[i*EXO_LANES + l], a row per
+        constant, and the delayed angles by their Taylor form alone), and the C of NAME_LOOP_constants: the
+        values the kernel needs (need) among consts, the parameters it reads as they are, and the record
+        members of its delayed angles' Taylor form (eq. 7-8), one statement each: c[16] = p->plant.l[0]*x0,
+        the record read in place, a value stored before read back as c[i], a local only for a value not
+        stored. Returns (reads, C text, number of constants)."""
         params = {s: (str(s), a, a) for s, a in k.loads.items() if a.startswith("p->")}
         slots = [s for s in params if s in need] + [s for s, _ in consts if s in need]
         out = {s: r for s, r in reads.items() if s not in params}
-        out.update({s: (str(s), f"pc[{i}]", "pc") for i, s in enumerate(slots)})
+        row = "pc[{}*EXO_LANES + l]" if k.signature == "lanes" else "pc[{}]"
+        out.update({s: (str(s), row.format(i), "pc") for i, s in enumerate(slots)})
         members = []
 
         def slot(m):
@@ -396,7 +402,11 @@ class CGenerator:
             return f"pc[{len(slots) + members.index(m.group(0))}]"
         for s, (name, access, scalar) in list(out.items()):
             if access.startswith("(qdel ?"):
-                out[s] = (name, re.sub(r"p->[A-Za-z_][\w.]*(\[\d+\])*", slot, access), scalar)
+                access = re.sub(r"p->[A-Za-z_][\w.]*(\[\d+\])*", slot, access)
+                if k.signature == "lanes":
+                    taylor = re.fullmatch(r"\(qdel \? qdel\[\d+\] : (.*)\)", access).group(1)
+                    access = "(" + re.sub(r"\b(state|pc)\[(\d+)\]", r"\1[\2*EXO_LANES + l]", taylor) + ")"
+                out[s] = (name, access, scalar)
         stored = {s: (f"c[{i}]", f"c[{i}]", "c") for i, s in enumerate(slots) if s not in params}
         unstored = [(s, e) for s, e in consts if s not in stored]
         values = [dict(consts).get(s, s) for s in slots]
@@ -409,6 +419,11 @@ class CGenerator:
                 f"{self.constants_prototype(k)[:-1]}\n{{\n   if (!c) return {n};\n"
                 + "".join(f"   {line}\n" for line in (cast + body).splitlines()) + f"   return {n};\n}}\n\n")
         return out, text, n
+
+    def constants_source(self, what, header, texts):
+        """The source of the closed loops' constants functions (module's constants), declared in header: one
+        per loop, called by the scalar loop and the SIMD lanes alike."""
+        return banner(what) + f"#include <math.h>\n\n#include \"{header}\"\n\n" + "".join(texts)
 
     def constants_prototype(self, k):
         """The prototype of a closed loop's constants function (_constants)."""
@@ -455,7 +470,7 @@ class CGenerator:
         pre = "".join(f"   (void){nm};\n" for nm in unused)
         if any(t == "const void *" and nm == "params" for nm, t in self.SIGNATURES[sig]) and "p->" in text:
             pre += f"   const {self.prefix}params *p = (const {self.prefix}params *)params;\n"
-        if re.search(r"\bpc\[", text):
+        if re.search(r"\bpc\[", text) and not lanes:
             pre += "   const double *pc = (const double *)params;\n"
         head = self.prototype(k)[:-1]
         if lanes:
@@ -500,13 +515,15 @@ class CGenerator:
                 f"typedef struct {{\n{model}}} {self.prefix}model;\n\n"
                 f"typedef struct {{\n{params}}} {self.prefix}params;\n\n#endif\n")
 
-    def module(self, what, stem, kernels, lanes=None, note=""):
+    def module(self, what, stem, kernels, lanes=None, note="", constants=None):
         """Header and source text of one C module, and the kernels' costs (lanes: runs per call; note: a
-        line for the ops comment, the solve form of M x = b)."""
+        line for the ops comment, the solve form of M x = b; constants: a list that takes the closed loops'
+        constants functions, for constants_source, instead of the module's source)."""
         guard = f"{stem.upper()}_H"
         stats, parts = [], []
         for k in kernels:
-            text, st = self.function(k)
+            head, text, st = self._parts(k)
+            (parts if constants is None else constants).append(head)
             parts.append(text)
             stats.append(st)
         costs = "\n".join(f" *   {self.prefix}{st.name}: {st.ops} ops"

@@ -29,7 +29,7 @@ ABI = {"block": ("void", "const double *, const void *, double *"),
 ARGS = {"block": "const double *inp, const void *params, double *out",
         "loop": "double t, const double *state, const void *params, int dist_on, const double *trig, "
                 "const double *ref, const double *qdel, double *dx, double *out",
-        "lanes": "double t, const double *state, const double *p, const double *dist_on, const double *trig, "
+        "lanes": "double t, const double *state, const double *pc, const double *dist_on, const double *trig, "
                  "const double *ref, double *dx"}
 
 
@@ -87,7 +87,8 @@ def _declarations(spec, blocks, loops, extra_pxi):
 def _lane_declarations(spec, lanes):
     p = spec.prefix
     out = [f'cdef extern from "{p}lanes.h" nogil:']
-    return out + [f"    void {p}lanes_{k.name}({ARGS['lanes']})" for k in lanes] + [""]
+    out += [f"    void {p}lanes_{k.name}({ARGS['lanes']})" for k in lanes] + ["", f'cdef extern from "{p}kernels.h" nogil:']
+    return out + [f"    int {p}{k.name}_constants(const void *params, double *c)" for k in lanes] + [""]
 
 
 def _switch(fn, ret, models):
@@ -156,9 +157,11 @@ def models_pxi(models):
                                                    for m in models])
     out += _angles([(m[0], m[5]) for m in models])
     out += _controllers([m[0] for m in models])
-    lanes = _head("Every model's lane kernels", ("lanes",))
+    lanes = _head("Every model's lane kernels and their constants", ("lanes", "consts"))
     for spec, _, _, kernels, _, _ in models:
         lanes += _lane_declarations(spec, kernels)
     lanes += _switch("lanes_pointer", "lanes_fn", [(m[0], [f"{m[0].prefix}lanes_{k.name}" for k in m[3]])
                                                   for m in models])
+    lanes += _switch("lanes_consts_pointer", "consts_fn", [(m[0], [f"{m[0].prefix}{k.name}_constants"
+                                                                   for k in m[3]]) for m in models])
     return "\n".join(out), "\n".join(lanes)

@@ -37,7 +37,7 @@ class Kernel:
     extra: list = field(default_factory=list)          # optional outputs (written when out != NULL)
     extra_names: list = field(default_factory=list)
     defs: list = field(default_factory=list)           # [(symbol, expr)]: intermediate assignments (linalg.Factor)
-    source: tuple = None        # (kernel, substitution): printed as that kernel's CSE with the substitution applied
+    source: "Kernel" = None     # a lane kernel's closed loop: printed from that loop's CSE and constants
 
     @property
     def n_in(self):

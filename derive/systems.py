@@ -378,15 +378,10 @@ def _trig_input(angles, e):
     return e.xreplace(sub), used
 
 
-def lane_kernel(k, n):
-    """The loop kernel k (angle_input's) as the SIMD lanes take it: the Taylor delay, dx only."""
-    S = syms(n)
-    qdel = interaction.delayed_symbols(n)
-    taylor = {qdel[i, j]: sp.Symbol(k.in_names[2 * i], real=True) - S.ip.r[i, j] * sp.Symbol(
-        k.in_names[2 * i + 1], real=True) for i in range(n) for j in range(2)}
-    loads = {s: a for s, a in k.loads.items() if s not in taylor}
-    return Kernel(k.name, k.doc, "lanes", loads, [sp.sympify(e).xreplace(taylor) for e in k.outputs],
-                  k.out_names, k.in_names, defs=[(s, e.xreplace(taylor)) for s, e in k.defs], source=(k, taylor))
+def lane_kernel(k):
+    """The loop kernel k (angle_input's) as the SIMD lanes take it: printed from k's CSE with k's constants
+    (emit.py), the delayed angles by their Taylor form (eq. 7-8), dx only."""
+    return Kernel(k.name, k.doc, "lanes", k.loads, k.outputs, k.out_names, k.in_names, defs=k.defs, source=k)
 
 
 def loop_keys(variants):
@@ -402,7 +397,7 @@ def catalogue(spec, form=None):
     blocks = [k for v in spec.variants for k in model_kernels(v, spec.chain, form)]
     keys = loop_keys(spec.variants)
     loops = [angle_input(closed_loop(key, spec.chain, form), n) for key in keys]
-    lanes = [lane_kernel(k, n) for key, k in zip(keys, loops) if key.mode in LANE_MODES]
+    lanes = [lane_kernel(k) for key, k in zip(keys, loops) if key.mode in LANE_MODES]
     return blocks, keys, loops, lanes
 
 

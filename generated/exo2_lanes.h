@@ -15,46 +15,46 @@
 #endif
 
 /* Operations after CSE per kernel (M x = b by adjugate: critical path of hgo_do (cycles) and ops of qddot + hgo_do after CSE adjugate 44 and 197, LDL^T 52 and 195):
- *   exo2_lanes_nominal_lagrangian: 146 ops, 0 sin/cos
- *   exo2_lanes_nominal_lagrangian_x: 167 ops, 0 sin/cos
- *   exo2_lanes_nominal_paper: 146 ops, 0 sin/cos
- *   exo2_lanes_nominal_paper_x: 167 ops, 0 sin/cos
- *   exo2_lanes_do_full_state_lagrangian: 160 ops, 0 sin/cos
- *   exo2_lanes_do_full_state_lagrangian_x: 201 ops, 0 sin/cos
- *   exo2_lanes_do_full_state_paper: 160 ops, 0 sin/cos
- *   exo2_lanes_do_full_state_paper_x: 201 ops, 0 sin/cos
- *   exo2_lanes_hgo_do_lagrangian: 195 ops, 0 sin/cos
- *   exo2_lanes_hgo_do_lagrangian_x: 236 ops, 0 sin/cos
- *   exo2_lanes_hgo_do_paper: 199 ops, 0 sin/cos
- *   exo2_lanes_hgo_do_paper_x: 240 ops, 0 sin/cos
- *   exo2_lanes_do_full_state_momentum_lagrangian: 167 ops, 0 sin/cos
- *   exo2_lanes_do_full_state_momentum_lagrangian_x: 194 ops, 0 sin/cos
- *   exo2_lanes_do_full_state_momentum_paper: 169 ops, 0 sin/cos
- *   exo2_lanes_do_full_state_momentum_paper_x: 196 ops, 0 sin/cos
- *   exo2_lanes_hgo_do_momentum_lagrangian: 222 ops, 0 sin/cos
- *   exo2_lanes_hgo_do_momentum_lagrangian_x: 257 ops, 0 sin/cos
- *   exo2_lanes_hgo_do_momentum_paper: 227 ops, 0 sin/cos
- *   exo2_lanes_hgo_do_momentum_paper_x: 262 ops, 0 sin/cos
+ *   exo2_lanes_nominal_lagrangian: 104 ops, 0 sin/cos
+ *   exo2_lanes_nominal_lagrangian_x: 122 ops, 0 sin/cos
+ *   exo2_lanes_nominal_paper: 103 ops, 0 sin/cos
+ *   exo2_lanes_nominal_paper_x: 121 ops, 0 sin/cos
+ *   exo2_lanes_do_full_state_lagrangian: 116 ops, 0 sin/cos
+ *   exo2_lanes_do_full_state_lagrangian_x: 154 ops, 0 sin/cos
+ *   exo2_lanes_do_full_state_paper: 115 ops, 0 sin/cos
+ *   exo2_lanes_do_full_state_paper_x: 153 ops, 0 sin/cos
+ *   exo2_lanes_hgo_do_lagrangian: 145 ops, 0 sin/cos
+ *   exo2_lanes_hgo_do_lagrangian_x: 183 ops, 0 sin/cos
+ *   exo2_lanes_hgo_do_paper: 148 ops, 0 sin/cos
+ *   exo2_lanes_hgo_do_paper_x: 186 ops, 0 sin/cos
+ *   exo2_lanes_do_full_state_momentum_lagrangian: 125 ops, 0 sin/cos
+ *   exo2_lanes_do_full_state_momentum_lagrangian_x: 149 ops, 0 sin/cos
+ *   exo2_lanes_do_full_state_momentum_paper: 124 ops, 0 sin/cos
+ *   exo2_lanes_do_full_state_momentum_paper_x: 148 ops, 0 sin/cos
+ *   exo2_lanes_hgo_do_momentum_lagrangian: 174 ops, 0 sin/cos
+ *   exo2_lanes_hgo_do_momentum_lagrangian_x: 206 ops, 0 sin/cos
+ *   exo2_lanes_hgo_do_momentum_paper: 176 ops, 0 sin/cos
+ *   exo2_lanes_hgo_do_momentum_paper_x: 208 ops, 0 sin/cos
  */
-void exo2_lanes_nominal_lagrangian(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, const double * restrict trig, const double * restrict ref, double * restrict dx);
-void exo2_lanes_nominal_lagrangian_x(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, const double * restrict trig, const double * restrict ref, double * restrict dx);
-void exo2_lanes_nominal_paper(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, const double * restrict trig, const double * restrict ref, double * restrict dx);
-void exo2_lanes_nominal_paper_x(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, const double * restrict trig, const double * restrict ref, double * restrict dx);
-void exo2_lanes_do_full_state_lagrangian(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, const double * restrict trig, const double * restrict ref, double * restrict dx);
-void exo2_lanes_do_full_state_lagrangian_x(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, const double * restrict trig, const double * restrict ref, double * restrict dx);
-void exo2_lanes_do_full_state_paper(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, const double * restrict trig, const double * restrict ref, double * restrict dx);
-void exo2_lanes_do_full_state_paper_x(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, const double * restrict trig, const double * restrict ref, double * restrict dx);
-void exo2_lanes_hgo_do_lagrangian(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, const double * restrict trig, const double * restrict ref, double * restrict dx);
-void exo2_lanes_hgo_do_lagrangian_x(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, const double * restrict trig, const double * restrict ref, double * restrict dx);
-void exo2_lanes_hgo_do_paper(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, const double * restrict trig, const double * restrict ref, double * restrict dx);
-void exo2_lanes_hgo_do_paper_x(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, const double * restrict trig, const double * restrict ref, double * restrict dx);
-void exo2_lanes_do_full_state_momentum_lagrangian(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, const double * restrict trig, const double * restrict ref, double * restrict dx);
-void exo2_lanes_do_full_state_momentum_lagrangian_x(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, const double * restrict trig, const double * restrict ref, double * restrict dx);
-void exo2_lanes_do_full_state_momentum_paper(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, const double * restrict trig, const double * restrict ref, double * restrict dx);
-void exo2_lanes_do_full_state_momentum_paper_x(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, const double * restrict trig, const double * restrict ref, double * restrict dx);
-void exo2_lanes_hgo_do_momentum_lagrangian(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, const double * restrict trig, const double * restrict ref, double * restrict dx);
-void exo2_lanes_hgo_do_momentum_lagrangian_x(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, const double * restrict trig, const double * restrict ref, double * restrict dx);
-void exo2_lanes_hgo_do_momentum_paper(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, const double * restrict trig, const double * restrict ref, double * restrict dx);
-void exo2_lanes_hgo_do_momentum_paper_x(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, const double * restrict trig, const double * restrict ref, double * restrict dx);
+void exo2_lanes_nominal_lagrangian(double t, const double * restrict state, const double * restrict pc, const double * restrict dist_on, const double * restrict trig, const double * restrict ref, double * restrict dx);
+void exo2_lanes_nominal_lagrangian_x(double t, const double * restrict state, const double * restrict pc, const double * restrict dist_on, const double * restrict trig, const double * restrict ref, double * restrict dx);
+void exo2_lanes_nominal_paper(double t, const double * restrict state, const double * restrict pc, const double * restrict dist_on, const double * restrict trig, const double * restrict ref, double * restrict dx);
+void exo2_lanes_nominal_paper_x(double t, const double * restrict state, const double * restrict pc, const double * restrict dist_on, const double * restrict trig, const double * restrict ref, double * restrict dx);
+void exo2_lanes_do_full_state_lagrangian(double t, const double * restrict state, const double * restrict pc, const double * restrict dist_on, const double * restrict trig, const double * restrict ref, double * restrict dx);
+void exo2_lanes_do_full_state_lagrangian_x(double t, const double * restrict state, const double * restrict pc, const double * restrict dist_on, const double * restrict trig, const double * restrict ref, double * restrict dx);
+void exo2_lanes_do_full_state_paper(double t, const double * restrict state, const double * restrict pc, const double * restrict dist_on, const double * restrict trig, const double * restrict ref, double * restrict dx);
+void exo2_lanes_do_full_state_paper_x(double t, const double * restrict state, const double * restrict pc, const double * restrict dist_on, const double * restrict trig, const double * restrict ref, double * restrict dx);
+void exo2_lanes_hgo_do_lagrangian(double t, const double * restrict state, const double * restrict pc, const double * restrict dist_on, const double * restrict trig, const double * restrict ref, double * restrict dx);
+void exo2_lanes_hgo_do_lagrangian_x(double t, const double * restrict state, const double * restrict pc, const double * restrict dist_on, const double * restrict trig, const double * restrict ref, double * restrict dx);
+void exo2_lanes_hgo_do_paper(double t, const double * restrict state, const double * restrict pc, const double * restrict dist_on, const double * restrict trig, const double * restrict ref, double * restrict dx);
+void exo2_lanes_hgo_do_paper_x(double t, const double * restrict state, const double * restrict pc, const double * restrict dist_on, const double * restrict trig, const double * restrict ref, double * restrict dx);
+void exo2_lanes_do_full_state_momentum_lagrangian(double t, const double * restrict state, const double * restrict pc, const double * restrict dist_on, const double * restrict trig, const double * restrict ref, double * restrict dx);
+void exo2_lanes_do_full_state_momentum_lagrangian_x(double t, const double * restrict state, const double * restrict pc, const double * restrict dist_on, const double * restrict trig, const double * restrict ref, double * restrict dx);
+void exo2_lanes_do_full_state_momentum_paper(double t, const double * restrict state, const double * restrict pc, const double * restrict dist_on, const double * restrict trig, const double * restrict ref, double * restrict dx);
+void exo2_lanes_do_full_state_momentum_paper_x(double t, const double * restrict state, const double * restrict pc, const double * restrict dist_on, const double * restrict trig, const double * restrict ref, double * restrict dx);
+void exo2_lanes_hgo_do_momentum_lagrangian(double t, const double * restrict state, const double * restrict pc, const double * restrict dist_on, const double * restrict trig, const double * restrict ref, double * restrict dx);
+void exo2_lanes_hgo_do_momentum_lagrangian_x(double t, const double * restrict state, const double * restrict pc, const double * restrict dist_on, const double * restrict trig, const double * restrict ref, double * restrict dx);
+void exo2_lanes_hgo_do_momentum_paper(double t, const double * restrict state, const double * restrict pc, const double * restrict dist_on, const double * restrict trig, const double * restrict ref, double * restrict dx);
+void exo2_lanes_hgo_do_momentum_paper_x(double t, const double * restrict state, const double * restrict pc, const double * restrict dist_on, const double * restrict trig, const double * restrict ref, double * restrict dx);
 
 #endif

@@ -15,26 +15,26 @@
 #endif
 
 /* Operations after CSE per kernel (M x = b by adjugate: critical path of hgo_do (cycles) and ops of qddot + hgo_do after CSE adjugate 56 and 450, LDL^T 90 and 410):
- *   exo3_lanes_nominal_lagrangian: 314 ops, 0 sin/cos
- *   exo3_lanes_nominal_lagrangian_x: 345 ops, 0 sin/cos
- *   exo3_lanes_do_full_state_lagrangian: 335 ops, 0 sin/cos
- *   exo3_lanes_do_full_state_lagrangian_x: 430 ops, 0 sin/cos
- *   exo3_lanes_hgo_do_lagrangian: 398 ops, 0 sin/cos
- *   exo3_lanes_hgo_do_lagrangian_x: 493 ops, 0 sin/cos
- *   exo3_lanes_do_full_state_momentum_lagrangian: 360 ops, 0 sin/cos
- *   exo3_lanes_do_full_state_momentum_lagrangian_x: 400 ops, 0 sin/cos
- *   exo3_lanes_hgo_do_momentum_lagrangian: 484 ops, 0 sin/cos
- *   exo3_lanes_hgo_do_momentum_lagrangian_x: 542 ops, 0 sin/cos
+ *   exo3_lanes_nominal_lagrangian: 234 ops, 0 sin/cos
+ *   exo3_lanes_nominal_lagrangian_x: 261 ops, 0 sin/cos
+ *   exo3_lanes_do_full_state_lagrangian: 252 ops, 0 sin/cos
+ *   exo3_lanes_do_full_state_lagrangian_x: 343 ops, 0 sin/cos
+ *   exo3_lanes_hgo_do_lagrangian: 306 ops, 0 sin/cos
+ *   exo3_lanes_hgo_do_lagrangian_x: 397 ops, 0 sin/cos
+ *   exo3_lanes_do_full_state_momentum_lagrangian: 280 ops, 0 sin/cos
+ *   exo3_lanes_do_full_state_momentum_lagrangian_x: 316 ops, 0 sin/cos
+ *   exo3_lanes_hgo_do_momentum_lagrangian: 395 ops, 0 sin/cos
+ *   exo3_lanes_hgo_do_momentum_lagrangian_x: 449 ops, 0 sin/cos
  */
-void exo3_lanes_nominal_lagrangian(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, const double * restrict trig, const double * restrict ref, double * restrict dx);
-void exo3_lanes_nominal_lagrangian_x(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, const double * restrict trig, const double * restrict ref, double * restrict dx);
-void exo3_lanes_do_full_state_lagrangian(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, const double * restrict trig, const double * restrict ref, double * restrict dx);
-void exo3_lanes_do_full_state_lagrangian_x(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, const double * restrict trig, const double * restrict ref, double * restrict dx);
-void exo3_lanes_hgo_do_lagrangian(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, const double * restrict trig, const double * restrict ref, double * restrict dx);
-void exo3_lanes_hgo_do_lagrangian_x(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, const double * restrict trig, const double * restrict ref, double * restrict dx);
-void exo3_lanes_do_full_state_momentum_lagrangian(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, const double * restrict trig, const double * restrict ref, double * restrict dx);
-void exo3_lanes_do_full_state_momentum_lagrangian_x(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, const double * restrict trig, const double * restrict ref, double * restrict dx);
-void exo3_lanes_hgo_do_momentum_lagrangian(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, const double * restrict trig, const double * restrict ref, double * restrict dx);
-void exo3_lanes_hgo_do_momentum_lagrangian_x(double t, const double * restrict state, const double * restrict p, const double * restrict dist_on, const double * restrict trig, const double * restrict ref, double * restrict dx);
+void exo3_lanes_nominal_lagrangian(double t, const double * restrict state, const double * restrict pc, const double * restrict dist_on, const double * restrict trig, const double * restrict ref, double * restrict dx);
+void exo3_lanes_nominal_lagrangian_x(double t, const double * restrict state, const double * restrict pc, const double * restrict dist_on, const double * restrict trig, const double * restrict ref, double * restrict dx);
+void exo3_lanes_do_full_state_lagrangian(double t, const double * restrict state, const double * restrict pc, const double * restrict dist_on, const double * restrict trig, const double * restrict ref, double * restrict dx);
+void exo3_lanes_do_full_state_lagrangian_x(double t, const double * restrict state, const double * restrict pc, const double * restrict dist_on, const double * restrict trig, const double * restrict ref, double * restrict dx);
+void exo3_lanes_hgo_do_lagrangian(double t, const double * restrict state, const double * restrict pc, const double * restrict dist_on, const double * restrict trig, const double * restrict ref, double * restrict dx);
+void exo3_lanes_hgo_do_lagrangian_x(double t, const double * restrict state, const double * restrict pc, const double * restrict dist_on, const double * restrict trig, const double * restrict ref, double * restrict dx);
+void exo3_lanes_do_full_state_momentum_lagrangian(double t, const double * restrict state, const double * restrict pc, const double * restrict dist_on, const double * restrict trig, const double * restrict ref, double * restrict dx);
+void exo3_lanes_do_full_state_momentum_lagrangian_x(double t, const double * restrict state, const double * restrict pc, const double * restrict dist_on, const double * restrict trig, const double * restrict ref, double * restrict dx);
+void exo3_lanes_hgo_do_momentum_lagrangian(double t, const double * restrict state, const double * restrict pc, const double * restrict dist_on, const double * restrict trig, const double * restrict ref, double * restrict dx);
+void exo3_lanes_hgo_do_momentum_lagrangian_x(double t, const double * restrict state, const double * restrict pc, const double * restrict dist_on, const double * restrict trig, const double * restrict ref, double * restrict dx);
 
 #endif

@@ -339,7 +339,7 @@ GENERATED_C_LINES = 16_000
 def test_generated_c_is_within_issue_12s_line_budget():
     files = sorted((ROOT / "generated").glob("*.c")) + sorted((ROOT / "generated").glob("*.h"))
     for model in ("exo2", "exo3"):          # fully featured: every kind of generated file of each model
-        for kind in ("params.h", "kernels.c", "lanes.c", "controller.c", "controller_f32.c"):
+        for kind in ("params.h", "kernels.c", "constants.c", "lanes.c", "controller.c", "controller_f32.c"):
             assert ROOT / "generated" / f"{model}_{kind}" in files
     lines = sum(f.read_text().count("\n") for f in files)          # as wc -l counts them
     assert lines <= GENERATED_C_LINES, f"generated C is {lines} lines, over issue 12's {GENERATED_C_LINES}"

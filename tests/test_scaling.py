@@ -46,7 +46,7 @@ def compiled(tmp_path_factory):
     assert form == "LDL^T"                                   # n > 3: the factorisation, never the adjugate
     kernels = [k for k in systems.model_kernels("lagrangian", chain, form)
                if k.name in ("lagrangian_qddot", "lagrangian_linearize")]
-    gen = CGenerator("chain5_", flat=flat_layout(N))
+    gen = CGenerator("chain5_")
     work = tmp_path_factory.mktemp("chain5")
     header, source, _ = gen.module("test chain", "chain5_kernels", kernels)
     (work / "chain5_params.h").write_text(gen.params_header(model_fields(N), param_fields(N)))

@@ -45,7 +45,8 @@ def build(loop, shaped, where):
            f'-DKERNELS="{name}_kernels.h"', f"-DN_OUT={len(info['outputs'])}", f"-DN_ANGLES={len(angles)}",
            "-DANGLES={" + ", ".join(map(str, angles)) + "}", *([] if shaped else ["-DNO_SHAPES"]),
            f"-I{ROOT / 'generated'}", f"-I{ROOT / 'src' / 'exogen' / 'native'}", str(HARNESS),
-           str(ROOT / "generated" / f"{name}_kernels.c"), "-o", str(exe), "-lm"]
+           str(ROOT / "generated" / f"{name}_kernels.c"), str(ROOT / "generated" / f"{name}_constants.c"), "-o",
+           str(exe), "-lm"]
     done = subprocess.run(cmd, capture_output=True, text=True)
     assert done.returncode == 0, done.stderr[-3000:]
     return exe

@@ -387,19 +387,16 @@ def test_a_general_rest_angle_derives_into_lane_kernels_equal_to_the_loop():
         return out
 
     loop = closed_loop(LoopKey("nominal", "lagrangian", False), chain)       # the reference: the ref input
-    lanes = lane_kernel(angle_input(loop, 2), 2)
+    lanes = lane_kernel(angle_input(loop, 2))
     loop.outputs, lanes.outputs = resolved(loop), resolved(lanes)
     assert not any(sp.sympify(e).atoms(sp.sin, sp.cos) for e in lanes.outputs)
     rng = np.random.default_rng(5)
     symbols = set().union(*[sp.sympify(e).free_symbols for e in loop.outputs + lanes.outputs])
     value = {s.name: rng.uniform(0.2, 2.0) for s in symbols}
-    for name in value:                       # the lanes' inputs: sin and cos of the angles, the Taylor delay
+    for name in value:                       # the lanes' inputs: sin and cos of the angles
         kind, _, angle = name.partition("_")
         if kind in ("sin", "cos"):
             value[name] = getattr(math, kind)(value[angle])
-        elif "_del" in name:
-            q, _, j = name.partition("_del")
-            value[name] = value[q] - value[f"r{q[1:]}{j}"] * value[f"{q}dot"]
     value = {s: value[s.name] for s in symbols}
     for e_loop, e_lanes in zip(loop.outputs, lanes.outputs):
         a, b = float(sp.sympify(e_loop).evalf(subs=value)), float(sp.sympify(e_lanes).evalf(subs=value))

@@ -47,7 +47,7 @@ def c_sources(sc, kind):
     headers, c_files = [f"{name}_params.h"], []
     if kind != "controller":
         headers.append(f"{name}_kernels.h")
-        c_files.append(f"{name}_kernels.c")
+        c_files += [f"{name}_kernels.c", f"{name}_constants.c"]
     if kind != "plant":
         headers.append(f"{ctrl}.h")
         c_files.append(f"{ctrl}.c")

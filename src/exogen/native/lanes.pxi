@@ -3,8 +3,11 @@
 # (native/loop.h), per lane (docs/design.md section 9, the SIMD lanes). The kernels call no sin or cos:
 # the loop carries the angles' from step to step and to the stages by the addition formula (trig.h),
 # taking them from glibc's vector variants (libmvec) every REFRESH steps; a sine reference's sin and
-# cos of freq_i t likewise, rotated by h/2 and h (libm once for the group when its runs share the sine,
-# else per lane by libmvec); any other reference once per distinct time for the group (reference.h).
+# cos of freq_i t likewise, rotated by h/2 and h (once for the group when its runs share the sine, by libm
+# and in one lane, its ref rows copied into every lane; else per lane, by libmvec); any other reference
+# once per distinct time for the group (reference.h).
+# As in the scalar loop, what depends on a run's parameters alone is computed once per run, by the lane
+# kernel's constants function (derive/constants.py), into a row per constant.
 # Results agree with the scalar loop to rounding, not bit for bit.
 
 cdef extern from *:
@@ -16,11 +19,16 @@ cdef extern from *:
     __attribute__((simd("notinbranch"), const)) double cos(double);
     #endif
     #include "native/trig.h"
-    /* Rows v[0 .. rows - 1] copied into every lane: one reference for the whole group. */
+    /* Rows v[0 .. rows - 1] copied into every lane: one reference for the whole group. Each value is read
+     * alone (v was just stored by scalar code: a vector read of it would wait for the stores to retire). */
     static inline void exo_lanes_broadcast(int lanes, int rows, const double *restrict v, double *restrict out) {
         for (int r = 0; r < rows; ++r) {
+            const double x = v[r];
             double *restrict o = out + (size_t)r * lanes;
-            for (int l = 0; l < lanes; ++l) o[l] = v[r];
+    #ifdef EXO_OMP_SIMD
+    #pragma omp simd
+    #endif
+            for (int l = 0; l < lanes; ++l) o[l] = x;
         }
     }
     /* The sine reference (reference.h exo_reference_sine_joint) per lane from sc = sin, cos of freq t
@@ -155,9 +163,12 @@ cdef enum:
 
 
 cdef struct Lanes:
-    # The buffers of one group of EXO_LANES runs (rows of EXO_LANES doubles), and its reference. X and X0,
+    # The buffers of one group of EXO_LANES runs (rows of EXO_LANES doubles), and its reference: P the runs'
+    # parameter records (a sine reference's rows), C the kernel's constants of them, CT one run's. X and X0,
     # T1 and T2, R1 and R4, SC and SCE trade places instead of being copied.
     double *P
+    double *C
+    double *CT
     double *X
     double *K1
     double *K2
@@ -190,6 +201,7 @@ cdef struct Lanes:
     Reference rr
     int shared
     int sine
+    int sl                               # lanes of the sine's SC, SCH, SCE, ROT: 1 when shared, else EXO_LANES
 
 
 cdef inline double *_take(double **at, Py_ssize_t count) noexcept nogil:
@@ -198,14 +210,14 @@ cdef inline double *_take(double **at, Py_ssize_t count) noexcept nogil:
     return p
 
 
-cdef double *_lanes_alloc(Lanes *b, int npar, int n, int joints, int rows) noexcept nogil:
+cdef double *_lanes_alloc(Lanes *b, int npar, int nc, int n, int joints, int rows) noexcept nogil:
     cdef Py_ssize_t L = EXO_LANES
-    cdef double *buf = <double *>malloc(((npar + 7 * n + 5 + 8 * joints + 4 * rows + 9 * joints + 11 * joints) * L
-                                         + 3 * joints) * sizeof(double))
+    cdef double *buf = <double *>malloc(((npar + nc + 7 * n + 5 + 8 * joints + 4 * rows + 9 * joints
+                                          + 11 * joints) * L + 3 * joints + nc) * sizeof(double))
     if buf == NULL:
         return NULL
     cdef double *at = buf
-    b.P = _take(&at, npar * L)
+    b.P, b.C, b.CT = _take(&at, npar * L), _take(&at, nc * L), _take(&at, nc)
     b.X, b.K1, b.K2, b.K3 = _take(&at, n * L), _take(&at, n * L), _take(&at, n * L), _take(&at, n * L)
     b.K4, b.XS, b.X0 = _take(&at, n * L), _take(&at, n * L), _take(&at, n * L)
     b.KON, b.ON, b.AFTER, b.ALIVE, b.FIN = _take(&at, L), _take(&at, L), _take(&at, L), _take(&at, L), _take(&at, L)
@@ -232,26 +244,31 @@ cdef void _lanes_ref(Lanes *b, const Group *c, double t, double *out) noexcept n
 
 
 cdef void _lanes_sine_sincos(Lanes *b, const Group *c, double t, double *sc) noexcept nogil:
-    """sin and cos of freq_i t into the rows sc: by libm once for the group when its runs share the sine
-    (reference.h), else per lane (libmvec)."""
+    """sin and cos of freq_i t into sc: by libm once for the group when its runs share the sine (reference.h;
+    sc then holds one lane, b.sl = 1), else in rows per lane (libmvec)."""
     cdef int L = EXO_LANES
     if b.shared:
-        exo_reference_sincos(&b.rr, t, b.RV)
-        exo_lanes_broadcast(L, 2 * c.joints, b.RV, sc)
+        exo_reference_sincos(&b.rr, t, sc)
     else:
         exo_lanes_scale(c.joints * L, b.P + c.ref_rows[1] * L, t, b.FT)
         exo_sincos_rows(L, c.joints, b.ID, b.FT, sc)
 
 
 cdef void _lanes_sine_ref(Lanes *b, const Group *c, const double *sc, double *out) noexcept nogil:
-    """A sine reference's ref rows `out` from its sin and cos sc of freq_i t, per lane."""
+    """A sine reference's ref rows `out` from its sin and cos sc of freq_i t: once for the group, copied into
+    every lane, when its runs share the sine; else per lane."""
     cdef int L = EXO_LANES
-    exo_lanes_sine_sc(L, c.joints, b.P + c.ref_rows[0] * L, b.P + c.ref_rows[1] * L, b.P + c.ref_rows[2] * L, sc, out)
+    if b.shared:
+        exo_reference_sine_sc(&b.rr, sc, b.RV)
+        exo_lanes_broadcast(L, 3 * c.joints, b.RV, out)
+    else:
+        exo_lanes_sine_sc(L, c.joints, b.P + c.ref_rows[0] * L, b.P + c.ref_rows[1] * L, b.P + c.ref_rows[2] * L,
+                          sc, out)
 
 
 cdef void _lanes_sine_start(Lanes *b, const Group *c) noexcept nogil:
     """A sine reference's rotations by h/2 and h (trig.h exo_rotation), as loop.h's exo_trig_start."""
-    cdef int L = EXO_LANES, J = c.joints
+    cdef int L = b.sl, J = c.joints
     _lanes_sine_sincos(b, c, 0.25 * c.h, b.SCH)
     _lanes_sine_sincos(b, c, 0.5 * c.h, b.SCE)
     exo_rotation(L, J, b.SCH, b.SCE, b.ROT)
@@ -271,7 +288,7 @@ cdef void _lanes_refresh(Lanes *b, const Group *c, double t) noexcept nogil:
 cdef void _lanes_ref_stages(Lanes *b, const Group *c, double t) noexcept nogil:
     """The reference at t + h/2 (R2) and t + h (R4): a sine's by rotating its carried sin and cos (loop.h
     exo_reference_stages), any other kind by its evaluator."""
-    cdef int L = EXO_LANES, J = c.joints
+    cdef int L = b.sl, J = c.joints
     if not b.sine:
         _lanes_ref(b, c, t + 0.5 * c.h, b.R2)
         _lanes_ref(b, c, t + c.h, b.R4)
@@ -292,13 +309,13 @@ cdef int _lanes_step(Lanes *b, const Group *c, double t, long k) noexcept nogil:
     _lanes_ref_stages(b, c, t)
     exo_lanes_axpy(n * L, b.XS, b.X, half, b.K1)
     exo_sincos_from(L, c.n_angles, c.angles, b.X, b.XS, b.T1, b.T2)
-    f(t + half, b.XS, b.P, b.ON, b.T2, b.R2, b.K2)
+    f(t + half, b.XS, b.C, b.ON, b.T2, b.R2, b.K2)
     exo_lanes_axpy(n * L, b.XS, b.X, half, b.K2)
     exo_sincos_from(L, c.n_angles, c.angles, b.X, b.XS, b.T1, b.T3)
-    f(t + half, b.XS, b.P, b.ON, b.T3, b.R2, b.K3)
+    f(t + half, b.XS, b.C, b.ON, b.T3, b.R2, b.K3)
     exo_lanes_axpy(n * L, b.XS, b.X, h, b.K3)
     exo_sincos_from(L, c.n_angles, c.angles, b.X, b.XS, b.T1, b.T4)
-    f(t + h, b.XS, b.P, b.ON, b.T4, b.R4, b.K4)
+    f(t + h, b.XS, b.C, b.ON, b.T4, b.R4, b.K4)
     bad = exo_lanes_rk4_update(n, L, b.X, h, b.K1, b.K2, b.K3, b.K4, b.X0, b.FIN)
     _swap(&b.X, &b.X0)                   # X: the new state, X0: the step's start
     if (k + 1) % REFRESH != 0:           # else _lanes_refresh at the next step's start
@@ -318,7 +335,8 @@ def run_lanes_chunk(int model, int index, double[:, ::1] flat, double[:, ::1] x,
     own record).
     """
     cdef lanes_fn f = lanes_pointer(model, index)
-    if f == NULL:
+    cdef consts_fn cf = lanes_consts_pointer(model, index)
+    if f == NULL or cf == NULL:
         raise IndexError(f"model {model} has no lane kernel {index}")
     cdef Py_ssize_t N = x.shape[0]
     cdef int n = x.shape[1], L = EXO_LANES, npar = flat.shape[1], joints = q_index.shape[0]
@@ -340,11 +358,12 @@ def run_lanes_chunk(int model, int index, double[:, ::1] flat, double[:, ::1] x,
             raise ValueError("trajectory buffer has the wrong shape")
         tp = &tv[0, 0, 0]
     cdef Lanes b
-    cdef double *buf = _lanes_alloc(&b, npar, n, joints, rows)
+    cdef int nc = cf(NULL, NULL)
+    cdef double *buf = _lanes_alloc(&b, npar, nc, n, joints, rows)
     if buf == NULL:
         raise MemoryError()
     cdef Group grp
-    grp.f, grp.flat, grp.npar, grp.x, grp.n = f, &flat[0, 0], npar, &x[0, 0], n
+    grp.f, grp.cf, grp.nc, grp.flat, grp.npar, grp.x, grp.n = f, cf, nc, &flat[0, 0], npar, &x[0, 0], n
     grp.h, grp.n_steps, grp.k_on, grp.decimate, grp.traj, grp.samples = h, n_steps, &k_on[0], decimate, tp, samples
     grp.met, grp.t_bad, grp.angles, grp.n_angles = &met[0, 0], &t_bad[0], &angles[0] if n_angles else NULL, n_angles
     grp.q_index, grp.joints, grp.reference = &q_index[0], joints, reference.r
@@ -359,8 +378,11 @@ def run_lanes_chunk(int model, int index, double[:, ::1] flat, double[:, ::1] x,
 
 
 cdef struct Group:
-    # What every group of a lane chunk shares: the kernels, the runs' inputs and outputs, the reference.
+    # What every group of a lane chunk shares: the kernel and its constants (nc of them per run), the runs'
+    # inputs and outputs, the reference.
     lanes_fn f
+    consts_fn cf
+    int nc
     const double *flat
     int npar
     double *x
@@ -391,6 +413,9 @@ cdef void _lanes_load(Lanes *b, const Group *c, Py_ssize_t g, Py_ssize_t width) 
         run = g + l if l < width else g + width - 1
         for j in range(c.npar):
             b.P[j * L + l] = c.flat[run * c.npar + j]
+        c.cf(<const void *>(c.flat + run * c.npar), b.CT)
+        for j in range(c.nc):
+            b.C[j * L + l] = b.CT[j]
         for i in range(c.n):
             b.X[i * L + l] = c.x[run * c.n + i]
         b.KON[l] = <double>c.k_on[run]
@@ -408,6 +433,7 @@ cdef void _lanes_load(Lanes *b, const Group *c, Py_ssize_t g, Py_ssize_t width) 
                 for l in range(1, L):
                     if b.P[(c.ref_rows[i] + j) * L + l] != b.P[(c.ref_rows[i] + j) * L]:
                         b.shared = 0
+    b.sl = 1 if b.shared else L
 
 
 cdef void _lanes_save(Lanes *b, const Group *c, Py_ssize_t run, int l) noexcept nogil:
@@ -441,7 +467,7 @@ cdef void _lanes_group(Lanes *b, const Group *c, Py_ssize_t g, Py_ssize_t width)
                     c.traj[((g + l) * c.samples + s) * c.n + i] = b.X[i * L + l]
             s += 1
         exo_lanes_error(L, c.joints, c.q_index, b.X, b.R1, b.E)
-        c.f(t, b.X, b.P, b.ON, b.T1, b.R1, b.K1)
+        c.f(t, b.X, b.C, b.ON, b.T1, b.R1, b.K1)
         bad = 0
         if k < c.n_steps:
             bad = _lanes_step(b, c, t, k)
