@@ -8,7 +8,6 @@
 #ifndef EXOGEN_LOOP_H
 #define EXOGEN_LOOP_H
 
-#include <float.h>
 #include <math.h>
 #include <string.h>
 
@@ -213,18 +212,19 @@ static inline void exo_stage(int n, const double *restrict x, double a, const do
         xs[i] = x[i] + a * k[i];
 }
 
-/* RK4's update x <- x + h/6 (k1 + 2 k2 + 2 k3 + k4), the old x kept in x0; 1 if every new entry is finite. */
+/* RK4's update x <- x + h/6 (k1 + 2 k2 + 2 k3 + k4), the old x kept in x0; 1 if every new entry is finite
+ * (the sum of x - x over the entries: 0, or NaN when one is not; the SIMD lanes' check). */
 static inline int exo_combine(int n, double h, const double *restrict k1, const double *restrict k2,
                               const double *restrict k3, const double *restrict k4, double *restrict x,
                               double *restrict x0)
 {
-    int finite = 1;
+    double bad = 0.0;
     for (int i = 0; i < n; ++i) {
         x0[i] = x[i];
         x[i] = x[i] + (h / 6.0) * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
-        finite &= fabs(x[i]) <= DBL_MAX;
+        bad += x[i] - x[i];
     }
-    return finite;
+    return bad == 0.0;
 }
 
 /* Classical RK4 from step k: x <- x + h/6 (k1 + 2 k2 + 2 k3 + k4). 0 if the new state is not finite.
