@@ -245,6 +245,30 @@ def test_lane_kernels_call_no_sin_or_cos(source):
         assert not re.search(r"\b(?:sin|cos)\(", body), fname
 
 
+@pytest.mark.parametrize("name", MODELS)
+def test_lane_kernels_are_their_loops_on_the_loops_constants(name):
+    """A lane kernel is its closed loop printed again: the loop's operation count, no read of the parameter
+    record, and only rows below the count of the loop's constants (NAME_LOOP_constants, which the lanes
+    call: one function per loop, in NAME_constants.c)."""
+    prefix = exogen.models.meta(name)["name"] + "_"
+    kernels_h = (ROOT / "generated" / f"{prefix}kernels.h").read_text()
+    lanes_h = (ROOT / "generated" / f"{prefix}lanes.h").read_text()
+    lanes_c = (ROOT / "generated" / f"{prefix}lanes.c").read_text()
+    constants_c = (ROOT / "generated" / f"{prefix}constants.c").read_text()
+    ops = dict(re.findall(r"\*   (\w+): (\d+) ops", kernels_h))
+    count = {k.lower(): int(v) for k, v in re.findall(r"#define (\w+)_CONSTANTS (\d+)", kernels_h)}
+    lanes = re.findall(r"\*   (\w+): (\d+) ops", lanes_h)
+    assert len(lanes) == len(exogen.models.meta(name)["lanes"]) >= 5
+    assert "p->" not in lanes_c
+    for lane, n_ops in lanes:
+        loop = lane.replace(f"{prefix}lanes_", prefix, 1)
+        assert n_ops == ops[loop], lane
+        body = re.search(rf"void {lane}\(.*?\n\}}", lanes_c, re.S).group(0)
+        rows = [int(i) for i in re.findall(r"\bpc\[(\d+)\*EXO_LANES \+ l\]", body)]
+        assert rows and max(rows) < count[loop], lane
+        assert constants_c.count(f"int {loop}_constants(") == 1, loop
+
+
 def test_generated_files_say_they_are_generated():
     for f in (ROOT / "generated").iterdir():
         if f.is_file():
