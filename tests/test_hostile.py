@@ -434,8 +434,11 @@ def test_list_into_a_closed_pipe_ends_quietly(tmp_path):
 
 def test_ctrl_c_is_one_line_exit_130_and_writes_nothing(tmp_path):
     out = tmp_path / "out"
+    # Ctrl-C as a terminal delivers it, even when this test runs where SIGINT is ignored (a background job
+    # of a non-interactive shell), which the child would otherwise inherit
     p = subprocess.Popen([sys.executable, "-m", "exogen.run", "hgo-do", "--out", str(out), "--quiet",
-                          "--set", "simulation.duration=1000.0"], cwd=tmp_path, stderr=subprocess.PIPE, text=True)
+                          "--set", "simulation.duration=1000.0"], cwd=tmp_path, stderr=subprocess.PIPE, text=True,
+                         preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
     deadline = time.monotonic() + 30
     while not out.exists() and time.monotonic() < deadline:   # --out appears once the run is checked
         time.sleep(0.02)
