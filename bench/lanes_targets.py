@@ -6,8 +6,10 @@ Every target this CPU runs (exogen.native_info()["runnable"]), and any other
 build's lane module given by --extra (e.g. an older -march=native build's
 _lanes*.so), are loaded side by side and called in turn, round after round:
 simulate_batch(simd=True) of hgo-do at N = 1000 runs x 1 s, single thread.
-Prints per module the median and best run-steps per second in process CPU
-time, which a shared machine disturbs less than the wall clock. Writes nothing.
+Prints per module the median and best run-steps per second in CPU time of
+the calling thread, which runs the batch (threads = 1): a shared machine
+disturbs it less than the wall clock, and unlike the process's CPU time it
+leaves out other threads (OpenBLAS's idle workers spin). Writes nothing.
 """
 import argparse
 import importlib
@@ -51,13 +53,14 @@ def main(argv=None):
         for _ in range(args.rounds):
             for k, mod in mods.items():
                 lanes.module = lambda mod=mod: mod
-                t0 = time.process_time()
+                t0 = time.thread_time()
                 exogen.simulate_batch(sc, p, simd=True)
-                times[k].append(time.process_time() - t0)
+                times[k].append(time.thread_time() - t0)
     finally:
         lanes.module = pick
     steps = len(p) * sc.n_steps
-    print(f"default pick: {info['lanes']}; hgo-do, N = {len(p)} x 1 s, {args.rounds} rounds, process CPU time")
+    print(f"default pick: {info['lanes']}; hgo-do, N = {len(p)} x 1 s, {args.rounds} rounds, "
+          f"CPU time of the calling thread")
     for k, v in times.items():
         print(f"  {k:32s} median {steps / statistics.median(v) / 1e6:6.2f} M run-steps/s   "
               f"best {steps / min(v) / 1e6:6.2f} M")

@@ -7,6 +7,7 @@ sin/cos (setup.py); see native/lanes.pxi.
 from libc.math cimport NAN
 
 import numpy as np
+from libc.stdint cimport uintptr_t
 from libc.stdlib cimport free, malloc
 from libc.string cimport memset
 

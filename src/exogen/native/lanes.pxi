@@ -211,13 +211,16 @@ cdef inline double *_take(double **at, Py_ssize_t count) noexcept nogil:
 
 
 cdef double *_lanes_alloc(Lanes *b, int npar, int nc, int n, int joints, int rows) noexcept nogil:
+    """The group's buffers in one allocation (freed by the caller), each row of EXO_LANES doubles on a
+    64-byte boundary: the buffer's start aligned, the buffers of whole rows first (a vector read or write
+    that straddles two cache lines costs two)."""
     cdef Py_ssize_t L = EXO_LANES
     cdef double *buf = <double *>malloc(((npar + nc + 7 * n + 5 + 8 * joints + 4 * rows + 9 * joints
-                                          + 11 * joints) * L + 3 * joints + nc) * sizeof(double))
+                                          + 11 * joints) * L + 3 * joints + nc + 8) * sizeof(double))
     if buf == NULL:
         return NULL
-    cdef double *at = buf
-    b.P, b.C, b.CT = _take(&at, npar * L), _take(&at, nc * L), _take(&at, nc)
+    cdef double *at = <double *>((<uintptr_t>buf + 63) & ~(<uintptr_t>63))
+    b.P, b.C = _take(&at, npar * L), _take(&at, nc * L)
     b.X, b.K1, b.K2, b.K3 = _take(&at, n * L), _take(&at, n * L), _take(&at, n * L), _take(&at, n * L)
     b.K4, b.XS, b.X0 = _take(&at, n * L), _take(&at, n * L), _take(&at, n * L)
     b.KON, b.ON, b.AFTER, b.ALIVE, b.FIN = _take(&at, L), _take(&at, L), _take(&at, L), _take(&at, L), _take(&at, L)
@@ -226,6 +229,7 @@ cdef double *_lanes_alloc(Lanes *b, int npar, int nc, int n, int joints, int row
     b.R1, b.R2, b.R4 = _take(&at, 3 * joints * L), _take(&at, 3 * joints * L), _take(&at, 3 * joints * L)
     b.SC, b.SCH, b.SCE = _take(&at, 2 * joints * L), _take(&at, 2 * joints * L), _take(&at, 2 * joints * L)
     b.ROT, b.FT, b.RV = _take(&at, 4 * joints * L), _take(&at, joints * L), _take(&at, 3 * joints)
+    b.CT = _take(&at, nc)
     for j in range(joints):
         b.ID[j] = j
     return buf
