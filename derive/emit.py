@@ -119,7 +119,7 @@ SIGNATURES = {
              ("trig", "const double *"), ("ref", "const double *"), ("qdel", "const double *"), ("dx", "double *"),
              ("out", "double *")],
     # structure of arrays, EXO_LANES runs side by side: x[i] of lane l at x[i * EXO_LANES + l]; pc: each
-    # lane's constants (NAME_lanes_LOOP_constants of its parameters), a row per constant
+    # lane's values of its closed loop's constants (NAME_LOOP_constants), a row per constant
     "lanes": [("t", "double"), ("state", "const double *restrict"), ("pc", "const double *restrict"),
               ("dist_on", "const double *restrict"), ("trig", "const double *restrict"),
               ("ref", "const double *restrict"), ("dx", "double *restrict")],
@@ -140,7 +140,7 @@ _count_ops = functools.lru_cache(maxsize=None)(sp.count_ops)
 _OPTIMIZED, _SPLIT = {}, {}
 
 
-#: an access that C parses as one postfix expression (state[3], pc[17], p->plant.l[0], p[3*EXO_LANES + l]):
+#: an access that C parses as one postfix expression (state[3], pc[17], p->plant.l[0], pc[3*EXO_LANES + l]):
 #: safe to print in place of a symbol, with no parentheses
 _POSTFIX = re.compile(r"[A-Za-z_]\w*((->|\.)[A-Za-z_]\w*|\[[^\[\]?]*\])*")
 

@@ -86,8 +86,8 @@ def _declarations(spec, blocks, loops, extra_pxi):
 
 def _lane_declarations(spec, lanes):
     p = spec.prefix
-    out = [f'cdef extern from "{p}lanes.h" nogil:']
-    out += [f"    void {p}lanes_{k.name}({ARGS['lanes']})" for k in lanes] + ["", f'cdef extern from "{p}kernels.h" nogil:']
+    out = [f'cdef extern from "{p}lanes.h" nogil:'] + [f"    void {p}lanes_{k.name}({ARGS['lanes']})" for k in lanes]
+    out += ["", f'cdef extern from "{p}kernels.h" nogil:']         # the loops' constants, which the lanes take
     return out + [f"    int {p}{k.name}_constants(const void *params, double *c)" for k in lanes] + [""]
 
 
