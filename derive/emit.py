@@ -366,7 +366,7 @@ class CGenerator:
         if consts is not None:
             reads, head, n_consts = self._constants(k, consts, reads, need_all)
         if lanes:
-            head, extra, need_all = "", [], need_req
+            extra, need_all = [], need_req
             on = {sp.Symbol("dist_on", real=True): sp.Symbol("on")}
             decls = [(s, e.xreplace(on)) for s, e in decls]
             outs = [e.xreplace(on) for e in outs]
@@ -389,7 +389,7 @@ class CGenerator:
         values the kernel needs (need) among consts, the parameters it reads as they are, and the record
         members of its delayed angles' Taylor form (eq. 7-8), one statement each: c[16] = p->plant.l[0]*x0,
         the record read in place, a value stored before read back as c[i], a local only for a value not
-        stored. Returns (reads, C text, number of constants)."""
+        stored. Returns (reads, C text (none for a lane kernel), number of constants)."""
         params = {s: (str(s), a, a) for s, a in k.loads.items() if a.startswith("p->")}
         slots = [s for s in params if s in need] + [s for s, _ in consts if s in need]
         out = {s: r for s, r in reads.items() if s not in params}
@@ -407,6 +407,8 @@ class CGenerator:
                     taylor = re.fullmatch(r"\(qdel \? qdel\[\d+\] : (.*)\)", access).group(1)
                     access = "(" + re.sub(r"\b(state|pc)\[(\d+)\]", r"\1[\2*EXO_LANES + l]", taylor) + ")"
                 out[s] = (name, access, scalar)
+        if k.signature == "lanes":              # the loop's own call prints the function
+            return out, "", len(slots) + len(members)
         stored = {s: (f"c[{i}]", f"c[{i}]", "c") for i, s in enumerate(slots) if s not in params}
         unstored = [(s, e) for s, e in consts if s not in stored]
         values = [dict(consts).get(s, s) for s in slots]

@@ -101,10 +101,8 @@ def _do_state(scenario, p, x):
 
 def _first_bad(where, name, bad):
     """ScenarioError naming the first record whose row of `bad` (N, ...) holds a True."""
-    if not bad.any():
-        return
-    rows = np.flatnonzero(bad.reshape(len(bad), -1).any(axis=1))
-    if len(rows):
+    if bad.any():
+        rows = np.flatnonzero(bad.reshape(len(bad), -1).any(axis=1))
         raise ScenarioError(f"{where}[{rows[0]}]: {name}")
 
 

@@ -6,8 +6,8 @@
 # cos of freq_i t likewise, rotated by h/2 and h (once for the group when its runs share the sine, by libm
 # and in one lane, its ref rows copied into every lane; else per lane, by libmvec); any other reference
 # once per distinct time for the group (reference.h).
-# As in the scalar loop, what depends on a run's parameters alone is computed once per run, by the lane
-# kernel's constants function (derive/constants.py), into a row per constant.
+# As in the scalar loop, what depends on a run's parameters alone is computed once per run, by the closed
+# loop's constants function (NAME_LOOP_constants, derive/constants.py), into a row per constant.
 # Results agree with the scalar loop to rounding, not bit for bit.
 
 cdef extern from *:
@@ -201,7 +201,11 @@ cdef struct Lanes:
     Reference rr
     int shared
     int sine
-    int sl                               # lanes of the sine's SC, SCH, SCE, ROT: 1 when shared, else EXO_LANES
+
+
+cdef inline int _sine_lanes(const Lanes *b) noexcept nogil:
+    """The lanes of a sine's SC, SCH, SCE and ROT: one when the group shares the sine, else EXO_LANES."""
+    return 1 if b.shared else EXO_LANES
 
 
 cdef inline double *_take(double **at, Py_ssize_t count) noexcept nogil:
@@ -249,7 +253,7 @@ cdef void _lanes_ref(Lanes *b, const Group *c, double t, double *out) noexcept n
 
 cdef void _lanes_sine_sincos(Lanes *b, const Group *c, double t, double *sc) noexcept nogil:
     """sin and cos of freq_i t into sc: by libm once for the group when its runs share the sine (reference.h;
-    sc then holds one lane, b.sl = 1), else in rows per lane (libmvec)."""
+    sc then holds one lane, _sine_lanes), else in rows per lane (libmvec)."""
     cdef int L = EXO_LANES
     if b.shared:
         exo_reference_sincos(&b.rr, t, sc)
@@ -272,7 +276,7 @@ cdef void _lanes_sine_ref(Lanes *b, const Group *c, const double *sc, double *ou
 
 cdef void _lanes_sine_start(Lanes *b, const Group *c) noexcept nogil:
     """A sine reference's rotations by h/2 and h (trig.h exo_rotation), as loop.h's exo_trig_start."""
-    cdef int L = b.sl, J = c.joints
+    cdef int L = _sine_lanes(b), J = c.joints
     _lanes_sine_sincos(b, c, 0.25 * c.h, b.SCH)
     _lanes_sine_sincos(b, c, 0.5 * c.h, b.SCE)
     exo_rotation(L, J, b.SCH, b.SCE, b.ROT)
@@ -292,7 +296,7 @@ cdef void _lanes_refresh(Lanes *b, const Group *c, double t) noexcept nogil:
 cdef void _lanes_ref_stages(Lanes *b, const Group *c, double t) noexcept nogil:
     """The reference at t + h/2 (R2) and t + h (R4): a sine's by rotating its carried sin and cos (loop.h
     exo_reference_stages), any other kind by its evaluator."""
-    cdef int L = b.sl, J = c.joints
+    cdef int L = _sine_lanes(b), J = c.joints
     if not b.sine:
         _lanes_ref(b, c, t + 0.5 * c.h, b.R2)
         _lanes_ref(b, c, t + c.h, b.R4)
@@ -437,7 +441,6 @@ cdef void _lanes_load(Lanes *b, const Group *c, Py_ssize_t g, Py_ssize_t width) 
                 for l in range(1, L):
                     if b.P[(c.ref_rows[i] + j) * L + l] != b.P[(c.ref_rows[i] + j) * L]:
                         b.shared = 0
-    b.sl = 1 if b.shared else L
 
 
 cdef void _lanes_save(Lanes *b, const Group *c, Py_ssize_t run, int l) noexcept nogil:
