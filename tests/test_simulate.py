@@ -173,6 +173,24 @@ def test_stepper_divergence():
             st.step()
 
 
+def test_stepper_step_counts_and_refuses_bad_n():
+    """step(n) takes any whole number (a numpy integer, one past int64: the rest of the run) and returns the
+    steps taken, the state then simulate's at that step; a bool, a float or a negative n is refused with
+    nothing advanced."""
+    sc = exogen.load_scenario("hgo-do", ["simulation.duration=0.05"])
+    res = exogen.simulate(sc)
+    st = exogen.Stepper(sc)
+    assert (st.step(), st.step(np.int64(3)), st.step(0)) == (1, 3, 0)
+    assert np.array_equal(st.state, res.state[4])
+    for bad, error in ((True, TypeError), (1.0, TypeError), ("2", TypeError), (-1, ValueError),
+                       (np.int32(-2), ValueError), (-2 ** 70, ValueError)):
+        with pytest.raises(error, match="n must be a whole number >= 0"):
+            st.step(bad)
+        assert st.k == 4
+    assert st.step(2 ** 70) == sc.n_steps - 4 and st.step() == 0
+    assert np.array_equal(st.state, res.state[-1])
+
+
 @pytest.mark.parametrize("override, field", [
     ("parameters.m=[-3.0, 2.0]", "parameters.m[0]"),
     ("parameters.m=0", "parameters.m[0]"),

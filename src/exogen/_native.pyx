@@ -13,6 +13,8 @@ indexes with, so that no call can read or write out of bounds.
 """
 import numpy as np
 
+cimport cython
+from cpython.long cimport PyLong_AsLongAndOverflow
 from libc.math cimport NAN, cos, floor, isfinite, sin
 from libc.stdlib cimport free, malloc
 from libc.string cimport memcpy, memset
@@ -210,14 +212,17 @@ cdef class Stepper:
     def __dealloc__(self):
         free(self.buf)
 
+    @cython.binding(False)
     def step(self, n=1):
         """Advance n steps (default 1, never past the run's end); returns the number taken, or raises
         exogen.SimulationDiverged when the state stops being finite. Runs of more than GIL_STEPS steps
-        release the GIL; a shorter one costs less than releasing it would."""
-        cdef long m, k0 = self.k, k, end
-        if type(n) is int and 0 <= n <= 1 << 62:
-            m = n
-        else:
+        release the GIL; a shorter one costs less than releasing it would. Not a binding function: the
+        attribute is a builtin method, called without a bound-method object in between."""
+        cdef int over = 0
+        cdef long m = -1, k0 = self.k, k, end
+        if type(n) is int:
+            m = PyLong_AsLongAndOverflow(n, &over)
+        if m < 0 or over:
             m = self._count(n)
         end = self.k + m if m < self.n_steps - self.k else self.n_steps
         if end - self.k > GIL_STEPS:
