@@ -1,4 +1,5 @@
 """RK4 driver, Stepper, threads, divergence and parameter checks (issue 3)."""
+import inspect
 import threading
 
 import numpy as np
@@ -180,7 +181,8 @@ def test_stepper_step_counts_and_refuses_bad_n():
     sc = exogen.load_scenario("hgo-do", ["simulation.duration=0.05"])
     res = exogen.simulate(sc)
     st = exogen.Stepper(sc)
-    assert (st.step(), st.step(np.int64(3)), st.step(0)) == (1, 3, 0)
+    assert str(inspect.signature(st.step)) == "(n=1)"
+    assert (st.step(), st.step(np.int64(3)), st.step(n=0)) == (1, 3, 0)
     assert np.array_equal(st.state, res.state[4])
     for bad, error in ((True, TypeError), (1.0, TypeError), ("2", TypeError), (-1, ValueError),
                        (np.int32(-2), ValueError), (-2 ** 70, ValueError)):

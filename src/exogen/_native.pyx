@@ -212,12 +212,14 @@ cdef class Stepper:
     def __dealloc__(self):
         free(self.buf)
 
+    # not a binding function: the attribute is a builtin method, called with no bound-method object between
     @cython.binding(False)
+    @cython.embedsignature(True)
+    @cython.embedsignature.format("clinic")
     def step(self, n=1):
         """Advance n steps (default 1, never past the run's end); returns the number taken, or raises
         exogen.SimulationDiverged when the state stops being finite. Runs of more than GIL_STEPS steps
-        release the GIL; a shorter one costs less than releasing it would. Not a binding function: the
-        attribute is a builtin method, called without a bound-method object in between."""
+        release the GIL; a shorter one costs less than releasing it would."""
         cdef int over = 0
         cdef long m = -1, k0 = self.k, k, end
         if type(n) is int:
@@ -237,7 +239,7 @@ cdef class Stepper:
         return self.k - k0
 
     def _count(self, n):
-        """step()'s n when it is not a small int: a whole number >= 0 (huge: the rest of the run)."""
+        """step()'s n when it is not an int in 0..LONG_MAX: a whole number >= 0 (huge: the rest of the run)."""
         if type(n) is not int and (isinstance(n, bool) or not isinstance(n, np.integer)):
             raise TypeError(f"n must be a whole number >= 0, got {type(n).__name__}")
         if n < 0:
