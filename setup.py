@@ -93,8 +93,11 @@ native = Extension(
     sources=["src/exogen/_native.pyx"] + generated("*_kernels.c") + generated("*_constants.c")
     + generated("*_controller*.c"),
     include_dirs=INCLUDE, define_macros=MACROS + HOT_MACROS,
-    # no loop distribution: the loops' short copies stay loops, not calls of memcpy
-    extra_compile_args=["-O3", "-fno-math-errno", "-fno-tree-loop-distribute-patterns"] + HOT_FLAGS,
+    # no loop distribution: the loops' short copies stay loops, not calls of memcpy. No vectorisation: a step's
+    # values (a kernel's dx, the carried trig) are stored one by one, and a vector load of them that follows
+    # (a stage's x + a k, a copy) waits until those stores retire (store-to-load forwarding fails)
+    extra_compile_args=["-O3", "-fno-math-errno", "-fno-tree-loop-distribute-patterns", "-fno-tree-vectorize"]
+    + HOT_FLAGS,
     libraries=["m"],
 )
 

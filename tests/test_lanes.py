@@ -1,7 +1,7 @@
 """The SIMD lanes' carried sin and cos (docs/design.md section 9, the SIMD lanes) against the scalar batch.
 
 Every lane kernel of every bundled model (each mode, variant and the extended `_x` family) runs a batch
-across several REFRESH boundaries (every 8 steps the angles' and the sine reference's sin and cos come
+across several REFRESH boundaries (every 16 steps the angles' and the sine reference's sin and cos come
 from libm or libmvec again, the addition formula in between), with a sine reference that a group's runs
 share (one evaluation broadcast to the lanes) or that differs from run to run (one per lane); every step
 of every run must equal the scalar batch (native/loop.h, its own carried trig) to 1e-12 of each state's
@@ -46,7 +46,7 @@ def lane_batch(name, mode, variant, ext, sine, steps):
 @pytest.mark.parametrize("sine", ["shared", "per-lane"])
 @pytest.mark.parametrize("name, mode, variant, ext", CASES)
 def test_carried_trig_across_refreshes_equals_the_scalar_batch(name, mode, variant, ext, sine):
-    for steps in (203, 200):              # the last step between refreshes, and on one
+    for steps in (211, 208):              # ending between refreshes, and on one
         sc, p = lane_batch(name, mode, variant, ext, sine, steps)
         a = exogen.simulate_batch(sc, p, trajectories=True)
         b = exogen.simulate_batch(sc, p, trajectories=True, simd=True)

@@ -19,20 +19,28 @@ HARNESS = r"""
 #include <stdio.h>
 #include <stdlib.h>
 #include "trig.h"
-/* argv: N; stdin: N lines "a d"; stdout: sin, cos of a + d from (sin a, cos a) by exo_sincos_from. */
+/* argv: N [M]; stdin: N lines "a d"; stdout: x, sin x, cos x after M steps (default 1) x <- x + d from
+ * a, each by exo_sincos_from from the last step's (sin, cos), the first from libm's. N = 0: EXO_REFRESH. */
 int main(int argc, char **argv)
 {
-    const long n = atol(argv[1]);
+    const long n = atol(argv[1]), m = argc > 2 ? atol(argv[2]) : 1;
     const int idx[1] = {0};
+    if (n == 0)
+        printf("%d\n", EXO_REFRESH);
     for (long i = 0; i < n; ++i) {
         double a, d, x[1], xs[1], sc0[2], sc[2];
         if (scanf("%lf %lf", &a, &d) != 2)
             return 1;
         x[0] = a;
-        xs[0] = a + d;
         exo_sincos_rows(1, 1, idx, x, sc0);
-        exo_sincos_from(1, 1, idx, x, xs, sc0, sc);
-        printf("%.17g %.17g %.17g\n", xs[0], sc[0], sc[1]);
+        for (long k = 0; k < m; ++k) {
+            xs[0] = x[0] + d;
+            exo_sincos_from(1, 1, idx, x, xs, sc0, sc);
+            x[0] = xs[0];
+            sc0[0] = sc[0];
+            sc0[1] = sc[1];
+        }
+        printf("%.17g %.17g %.17g\n", x[0], sc0[0], sc0[1]);
     }
     return 0;
 }
@@ -67,11 +75,32 @@ def test_addition_formula_is_within_two_ulp_of_libm(harness, rng, scale):
     """20,000 angles in [-20, 20] rad, increments up to `scale` (0.03125: the series' limit, EXO_SERIES_MAX)."""
     n = 20000
     a, d = rng.uniform(-20, 20, n), rng.uniform(-scale, scale, n)
-    text = "\n".join(f"{float(x)!r} {float(y)!r}" for x, y in zip(a, d))
-    out = subprocess.run([str(harness), str(n)], input=text, capture_output=True, text=True, check=True).stdout
-    xs, s, c = np.loadtxt(out.splitlines()).T
+    xs, s, c = carried(harness, a, d, 1)
     # against |sin| and |cos| of order one: an ulp of 1 (not of a value near zero) bounds the absolute error
     for got, want in ((s, np.sin(xs)), (c, np.cos(xs))):
         err = np.abs(got - want) / np.spacing(1.0)
         assert err.max() <= 2.0, err.max()
     assert ulps(s, np.sin(xs))[np.abs(np.sin(xs)) > 0.1].max() <= 4.0
+
+
+def carried(harness, a, d, steps):
+    """(x, sin, cos) from the harness after `steps` carried steps from each a by d."""
+    text = "\n".join(f"{float(x)!r} {float(y)!r}" for x, y in zip(a, d))
+    out = subprocess.run([str(harness), str(len(a)), str(steps)], input=text, capture_output=True, text=True,
+                         check=True).stdout
+    return np.loadtxt(out.splitlines()).T
+
+
+def test_carried_values_stay_within_four_ulp_between_refreshes(harness, rng):
+    """The scalar loop and the lanes carry sin and cos EXO_REFRESH - 1 steps between libm's: 20,000 angles
+    in [-20, 20] rad, steps of up to 0.02 rad (20 rad/s at 1 ms), each step's error adding at most about
+    half an ulp of 1; after the last carried step, within 4 ulps of 1 of libm's (2 after one step)."""
+    refresh = int(subprocess.run([str(harness), "0"], capture_output=True, text=True, check=True).stdout)
+    n = 20000
+    a, d = rng.uniform(-20, 20, n), rng.uniform(-0.02, 0.02, n)
+    for steps, bound in ((1, 2.0), (refresh - 1, 4.0)):
+        xs, s, c = carried(harness, a, d, steps)
+        for got, want in ((s, np.sin(xs)), (c, np.cos(xs))):
+            err = np.abs(got - want) / np.spacing(1.0)
+            assert err.max() <= bound, (steps, err.max())
+

@@ -17,9 +17,9 @@ import numpy as np
 from . import equations
 
 HERE = Path(__file__).resolve().parent
-#: C flags of exogen._native's scalar core as its x86-64-v3 copy runs it (setup.py hot(): AVX2 and FMA
-#: contraction; the copy an AVX2 CPU and valgrind run), for every compiled peer
-CFLAGS = ["-O3", "-fno-math-errno", "-march=x86-64-v3", "-ffp-contract=fast"]
+#: C flags of exogen._native's scalar core as its x86-64-v3 copy runs it (setup.py: no vectoriser; hot(): AVX2
+#: and FMA contraction; the copy an AVX2 CPU and valgrind run), for every compiled peer
+CFLAGS = ["-O3", "-fno-math-errno", "-fno-tree-vectorize", "-march=x86-64-v3", "-ffp-contract=fast"]
 #: the peers in table order: module name (in this package) per row
 MODULES = ["numba_peer", "casadi_peer", "symforce_peer", "handwritten"]
 

@@ -15,7 +15,9 @@ from .. import models, sampled
 HERE = Path(__file__).resolve().parent
 NATIVE = HERE.parent / "native"
 FMI_HEADERS = ("fmi2Functions.h", "fmi2FunctionTypes.h", "fmi2TypesPlatform.h")
-CFLAGS = ("-std=c99", "-O3", "-fno-math-errno", "-fPIC", "-shared", "-fvisibility=hidden")
+# no vectorisation, as exogen._native (setup.py): the loop's values are stored one by one, and a vector load
+# of them would wait for those stores to retire
+CFLAGS = ("-std=c99", "-O3", "-fno-math-errno", "-fno-tree-vectorize", "-fPIC", "-shared", "-fvisibility=hidden")
 
 
 class FmuError(RuntimeError):

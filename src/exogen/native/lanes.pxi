@@ -31,28 +31,6 @@ cdef extern from *:
             for (int l = 0; l < lanes; ++l) o[l] = x;
         }
     }
-    /* The sine reference (reference.h exo_reference_sine_joint) per lane from sc = sin, cos of freq t
-     * (rows, trig.h's pairs), with the amp, freq, offset rows of the lanes' parameters, into the ref rows
-     * (q_d per joint, then qdot_d, then qddot_d). */
-    static inline void exo_lanes_sine_sc(int lanes, int joints, const double *restrict amp,
-                                         const double *restrict freq, const double *restrict off,
-                                         const double *restrict sc, double *restrict ref) {
-        for (int j = 0; j < joints; ++j) {
-            const double *restrict A = amp + (size_t)j * lanes, *restrict F = freq + (size_t)j * lanes;
-            const double *restrict O = off + (size_t)j * lanes;
-            const double *restrict s = sc + (size_t)(2 * j) * lanes, *restrict c = s + lanes;
-            double *restrict q = ref + (size_t)j * lanes, *restrict qd = ref + (size_t)(joints + j) * lanes;
-            double *restrict qdd = ref + (size_t)(2 * joints + j) * lanes;
-    #ifdef EXO_OMP_SIMD
-    #pragma omp simd
-    #endif
-            for (int l = 0; l < lanes; ++l) {
-                q[l] = A[l] * s[l] + O[l];
-                qd[l] = A[l] * F[l] * c[l];
-                qdd[l] = -A[l] * F[l] * F[l] * s[l];
-            }
-        }
-    }
     /* out = f t, row by row: the sine's arguments freq_i t per lane. */
     static inline void exo_lanes_scale(int n, const double *restrict f, double t, double *restrict out) {
     #ifdef EXO_OMP_SIMD
@@ -125,8 +103,6 @@ cdef extern from *:
     }
     """
     void exo_lanes_broadcast(int lanes, int rows, const double *v, double *out) nogil
-    void exo_lanes_sine_sc(int lanes, int joints, const double *amp, const double *freq, const double *off,
-                           const double *sc, double *ref) nogil
     void exo_lanes_scale(int n, const double *f, double t, double *out) nogil
     void exo_lanes_onset(int lanes, long k, const double *kon, double *on, double *after) nogil
     void exo_lanes_error(int lanes, int joints, const int *q_index, const double *x, const double *ref,
@@ -138,6 +114,8 @@ cdef extern from *:
     void exo_rotate(int lanes, int pairs, const double *sc0, const double *rot, double *sc) nogil
     void exo_reference_sincos(const Reference *r, double t, double *sc) nogil
     void exo_reference_sine_sc(const Reference *r, const double *sc, double *ref) nogil
+    void exo_reference_sine_rows(int lanes, int joints, const double *amp, const double *freq, const double *off,
+                                 const double *sc, double *ref) nogil
     void exo_lanes_axpy(int m, double *out, const double *x, double a, const double *k) nogil
     int exo_lanes_rk4_update(int n, int lanes, const double *x, double h, const double *k1, const double *k2,
                              const double *k3, const double *k4, double *xn, double *fin) nogil
@@ -270,8 +248,8 @@ cdef void _lanes_sine_ref(Lanes *b, const Group *c, const double *sc, double *ou
         exo_reference_sine_sc(&b.rr, sc, b.RV)
         exo_lanes_broadcast(L, 3 * c.joints, b.RV, out)
     else:
-        exo_lanes_sine_sc(L, c.joints, b.P + c.ref_rows[0] * L, b.P + c.ref_rows[1] * L, b.P + c.ref_rows[2] * L,
-                          sc, out)
+        exo_reference_sine_rows(L, c.joints, b.P + c.ref_rows[0] * L, b.P + c.ref_rows[1] * L,
+                                b.P + c.ref_rows[2] * L, sc, out)
 
 
 cdef void _lanes_sine_start(Lanes *b, const Group *c) noexcept nogil:

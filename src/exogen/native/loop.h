@@ -9,7 +9,6 @@
 #define EXOGEN_LOOP_H
 
 #include <math.h>
-#include <string.h>
 
 #include "metrics.h"
 #include "reference.h"
@@ -115,6 +114,14 @@ static inline long exo_trig_size(int n_angles, int joints)
     return 3L * 2L * n_angles + 6L * joints;
 }
 
+/* dst[0 .. n - 1] = src[...], value by value: the values were just stored one by one, and a wider load of
+ * them (memcpy's) would wait for those stores to retire. */
+static inline void exo_copy(int n, const double *restrict src, double *restrict dst)
+{
+    for (int i = 0; i < n; ++i)
+        dst[i] = src[i];
+}
+
 /* The sine reference's carried sin and cos, at t, by libm, and its ref slot from them. */
 static inline void exo_sine_at(const exo_system *s, double t, double *trig, double *ref)
 {
@@ -136,9 +143,10 @@ static inline void exo_reference_stages(const exo_system *s, const int J, double
     double *sc = trig + 6 * s->n_angles, *rot = sc + 2 * J, sc_half[2 * EXO_MAX_JOINTS], sc_end[2 * EXO_MAX_JOINTS];
     exo_rotate(1, J, sc, rot, sc_half);
     exo_rotate(1, J, sc, rot + 2 * J, sc_end);
-    exo_reference_sine_sc(s->ref, sc_half, ref_half);
-    exo_reference_sine_sc(s->ref, sc_end, ref_end);
-    memcpy(sc, sc_end, (size_t)(2 * J) * sizeof(double));
+    const exo_reference *r = s->ref;
+    exo_reference_sine_rows(1, J, r->amp, r->freq, r->offset, sc_half, ref_half);
+    exo_reference_sine_rows(1, J, r->amp, r->freq, r->offset, sc_end, ref_end);
+    exo_copy(2 * J, sc_end, sc);
 }
 
 /* The kernel's trig at (t, x) by libm. */
@@ -259,8 +267,8 @@ static inline int exo_rk4_shaped(const exo_system *s, const int n, const int A, 
     const int finite = exo_combine(n, h, k1, k2, k3, k4, x, xs);
     if ((k + 1) % EXO_REFRESH != 0)
         exo_sincos_from(1, A, s->angles, xs, x, angles0, trig_end);
-    memcpy(trig, trig_end, (size_t)m * sizeof(double));
-    memcpy(ref, ref_end, (size_t)R * sizeof(double));
+    exo_copy(m, trig_end, trig);
+    exo_copy(R, ref_end, ref);
     return finite;
 }
 
@@ -347,7 +355,7 @@ static inline long exo_advance_shaped(const exo_system *s, const int n, const in
             exo_remember(s->delay, k, x);
         const int store = st != NULL && k % st->decimate == 0;
         if (store) {
-            memcpy(st->x + st->count * n, x, (size_t)n * sizeof(double));
+            exo_copy(n, x, st->x + st->count * n);
             st->t[st->count] = (double)k * s->h;
         }
         if (tr != NULL)
@@ -360,7 +368,7 @@ static inline long exo_advance_shaped(const exo_system *s, const int n, const in
         if (k == n_steps) {
             exo_record_outputs(s, k, x, work, trig);
             if (out != NULL && out != work + n)
-                memcpy(out, work + n, (size_t)s->n_out * sizeof(double));
+                exo_copy(s->n_out, work + n, out);
         } else {
             finite = exo_rk4_shaped(s, n, A, J, k, x, work, trig, out);
         }

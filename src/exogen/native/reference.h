@@ -10,6 +10,7 @@
 #define EXOGEN_REFERENCE_H
 
 #include <math.h>
+#include <stddef.h>
 
 /* EXO_HOT marks the functions exogen._native's build compiles twice, for x86-64-v3 and the baseline (GCC's
  * target_clones, setup.py hot()); empty, plain C99. */
@@ -51,11 +52,34 @@ static inline void exo_reference_sine_joint(const exo_reference *r, int i, doubl
     ref[2 * J + i] = -amp * freq * freq * s;
 }
 
+/* The sine reference (exo_reference_sine_joint's arithmetic) in rows of `lanes` values (the SIMD lanes'
+ * structure of arrays; lanes = 1: one run) from sc = sin, cos of freq t (rows, trig.h's pairs), with amp,
+ * freq, offset rows (joints, lanes), into the ref rows (q_d per joint, then qdot_d, then qddot_d). */
+static inline void exo_reference_sine_rows(int lanes, int joints, const double *restrict amp,
+                                           const double *restrict freq, const double *restrict off,
+                                           const double *restrict sc, double *restrict ref)
+{
+    for (int j = 0; j < joints; ++j) {
+        const double *restrict A = amp + (size_t)j * lanes, *restrict F = freq + (size_t)j * lanes;
+        const double *restrict O = off + (size_t)j * lanes;
+        const double *restrict s = sc + (size_t)(2 * j) * lanes, *restrict c = s + lanes;
+        double *restrict q = ref + (size_t)j * lanes, *restrict qd = ref + (size_t)(joints + j) * lanes;
+        double *restrict qdd = ref + (size_t)(2 * joints + j) * lanes;
+#ifdef EXO_OMP_SIMD
+#pragma omp simd
+#endif
+        for (int l = 0; l < lanes; ++l) {
+            q[l] = A[l] * s[l] + O[l];
+            qd[l] = A[l] * F[l] * c[l];
+            qdd[l] = -A[l] * F[l] * F[l] * s[l];
+        }
+    }
+}
+
 /* The sine reference from sc = sin, cos of freq_i t per joint (exo_reference_sincos's order). */
 static inline void exo_reference_sine_sc(const exo_reference *r, const double *sc, double *ref)
 {
-    for (int i = 0; i < r->joints; ++i)
-        exo_reference_sine_joint(r, i, sc[2 * i], sc[2 * i + 1], ref);
+    exo_reference_sine_rows(1, r->joints, r->amp, r->freq, r->offset, sc, ref);
 }
 
 /* q_d = amp sin(freq t) + offset and its derivatives (section 6.1). */

@@ -67,7 +67,7 @@ static inline void exo_rotate(int lanes, int pairs, const double *restrict sc0, 
 /* Steps between libm refreshes of the carried sin and cos (the addition formula in between): the scalar
  * loop (loop.h) and the SIMD lanes (lanes.pxi). */
 #ifndef EXO_REFRESH
-#define EXO_REFRESH 8
+#define EXO_REFRESH 16
 #endif
 
 /* Increments past this take libm (exo_sincos_from): below it the series' truncation is under 1e-19. */
