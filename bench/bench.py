@@ -36,7 +36,7 @@ from scipy.integrate import solve_ivp
 import exogen
 from exogen import _native, batch, reference, sampled
 import passive_pydy
-from peers import table as peers_table, write_section
+from peers import section_file, table as peers_table, write_section
 
 # exogen.simulate is the function (loaded lazily); importing the module exogen.simulate by name first
 # would rebind the package attribute to the module, so its Loop is taken from sys.modules after
@@ -291,7 +291,8 @@ def main(argv=None):
     ap.add_argument("--no-callgrind", action="store_true", help="no instruction counts in the peers table")
     ap.add_argument("--peers-only", action="store_true", help="only the peers table (into --out's earlier results)")
     ap.add_argument("--out", default=str(Path(__file__).with_name("results.json")))
-    ap.add_argument("--docs", default=str(DOCS), help="the markdown file whose peers section is rewritten")
+    ap.add_argument("--docs", type=section_file("peers"), default=str(DOCS),
+                    help="the markdown file whose peers section is rewritten")
     args = ap.parse_args(argv)
     scenarios = ["hgo-do"] if args.quick else SCENARIOS
     sizes = [n for n in BATCH_SIZES if not args.quick or n <= 1000]

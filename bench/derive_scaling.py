@@ -31,7 +31,7 @@ from derive.emit import CGenerator  # noqa: E402
 from derive.model import Chain, lagrangian_model, model  # noqa: E402
 from derive.model_file import ModelSpec  # noqa: E402
 from compare_builds import machine  # noqa: E402
-from peers import write_section  # noqa: E402
+from peers import section_file, write_section  # noqa: E402
 
 MODES = ("passive", "hgo_do")
 #: the operation counts whose growth exponent is fitted
@@ -113,7 +113,7 @@ def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--sizes", type=int, nargs="+", default=[2, 3, 4, 5, 6, 7], help="chain sizes (default 2..7)")
     ap.add_argument("--out", default=str(ROOT / "bench" / "derive_scaling.json"))
-    ap.add_argument("--docs", default=str(ROOT / "docs" / "benchmarks.md"))
+    ap.add_argument("--docs", type=section_file("derive"), default=str(ROOT / "docs" / "benchmarks.md"))
     args = ap.parse_args(argv)
     rows = []
     for n in args.sizes:

@@ -48,7 +48,7 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path[:0] = [str(ROOT), str(ROOT / "bench")]
 
 from compare_builds import machine  # noqa: E402
-from peers import CFLAGS, write_section  # noqa: E402
+from peers import CFLAGS, section_file, write_section  # noqa: E402
 from peers.table import IR_STEPS, TOL, deviation  # noqa: E402
 
 H = 1e-3
@@ -327,7 +327,7 @@ def parser():
                     "-march, exogen's portable copy)")
     ap.add_argument("--no-callgrind", action="store_true")
     ap.add_argument("--out", default=str(ROOT / "bench" / "passive_pydy.json"))
-    ap.add_argument("--docs", default=str(ROOT / "docs" / "benchmarks.md"))
+    ap.add_argument("--docs", type=section_file("passive-pydy"), default=str(ROOT / "docs" / "benchmarks.md"))
     return ap
 
 

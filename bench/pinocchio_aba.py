@@ -29,7 +29,7 @@ sys.path.insert(0, str(ROOT))
 
 from compare_builds import count_ir, machine  # noqa: E402
 from derive_scaling import chain  # noqa: E402
-from peers import CFLAGS, write_section  # noqa: E402
+from peers import CFLAGS, section_file, write_section  # noqa: E402
 
 EIGEN = Path("/usr/include/eigen3")
 BOOST_FLAGS = ["-DBOOST_MPL_CFG_NO_PREPROCESSED_HEADERS", "-DBOOST_MPL_LIMIT_LIST_SIZE=30",
@@ -178,7 +178,7 @@ def main(argv=None):
     ap.add_argument("--derive", type=int, metavar="N", help="only derive the N-chain's kernel into build/ (for a "
                     "later run; several can run side by side)")
     ap.add_argument("--out", default=str(ROOT / "bench" / "pinocchio.json"))
-    ap.add_argument("--docs", default=str(ROOT / "docs" / "benchmarks.md"))
+    ap.add_argument("--docs", type=section_file("pinocchio"), default=str(ROOT / "docs" / "benchmarks.md"))
     args = ap.parse_args(argv)
     work = ROOT / "build" / "pinocchio"
     work.mkdir(parents=True, exist_ok=True)

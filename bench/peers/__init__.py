@@ -7,6 +7,7 @@ run(sc, reps) -> (final state, median ns per RK4 step); the compiled ones
 for callgrind. A peer whose package is not installed raises Skipped, which
 bench.py prints as one line.
 """
+import argparse
 import importlib
 import os
 import subprocess
@@ -56,6 +57,20 @@ class Compiled:
 def build(name, workdir):
     """The runner of peer `name` (a module of this package), built in workdir; raises Skipped."""
     return importlib.import_module(f"{__name__}.{name}").build(Path(workdir))
+
+
+def section_file(name: str):
+    """An argparse type for --docs: a readable markdown file with a <!-- NAME:begin --> ... <!-- NAME:end -->
+    section, checked before the run (not after it) with a one-line usage error."""
+    def check(value: str) -> Path:
+        try:
+            doc = Path(value).read_text()
+        except OSError as e:
+            raise argparse.ArgumentTypeError(f"cannot read {value}: {e.strerror}") from None
+        if f"<!-- {name}:begin -->" not in doc or f"<!-- {name}:end -->" not in doc:
+            raise argparse.ArgumentTypeError(f"{value} has no <!-- {name}:begin --> ... <!-- {name}:end --> section")
+        return Path(value)
+    return check
 
 
 def write_section(path: Path, name: str, text: str) -> None:

@@ -1,0 +1,26 @@
+"""The bench scripts' --docs (bench/peers section_file): a file without the script's section, or one that
+cannot be read, is refused before the run, with one usage line and exit 2, and nothing is written."""
+import subprocess
+import sys
+
+import pytest
+
+from conftest import ROOT
+
+SCRIPTS = {"bench.py": "peers", "derive_scaling.py": "derive", "passive_pydy.py": "passive-pydy",
+           "pinocchio_aba.py": "pinocchio"}
+
+
+@pytest.mark.parametrize("script", sorted(SCRIPTS))
+def test_docs_without_the_section_is_refused_before_the_run(script, tmp_path):
+    other = tmp_path / "other.md"
+    other.write_text("# no sections here\n")
+    for docs, says in ((tmp_path / "missing.md", "cannot read"), (other, f"<!-- {SCRIPTS[script]}:begin -->")):
+        before = sorted(p.name for p in tmp_path.iterdir())
+        done = subprocess.run([sys.executable, str(ROOT / "bench" / script), "--docs", str(docs),
+                               "--out", str(tmp_path / "out.json")], capture_output=True, text=True, timeout=120)
+        assert done.returncode == 2, done.stderr
+        last = done.stderr.strip().splitlines()[-1]
+        assert "--docs" in last and says in last, done.stderr
+        assert sorted(p.name for p in tmp_path.iterdir()) == before
+    assert other.read_text() == "# no sections here\n"
