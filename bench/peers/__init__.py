@@ -59,6 +59,11 @@ def build(name, workdir):
     return importlib.import_module(f"{__name__}.{name}").build(Path(workdir))
 
 
+def markers(name: str) -> tuple[str, str]:
+    """The comments that open and close section NAME of a markdown file (docs/benchmarks.md)."""
+    return f"<!-- {name}:begin -->", f"<!-- {name}:end -->"
+
+
 def section_file(name: str):
     """An argparse type for --docs: a readable markdown file with a <!-- NAME:begin --> ... <!-- NAME:end -->
     section, checked before the run (not after it) with a one-line usage error."""
@@ -67,8 +72,9 @@ def section_file(name: str):
             doc = Path(value).read_text()
         except OSError as e:
             raise argparse.ArgumentTypeError(f"cannot read {value}: {e.strerror}") from None
-        if f"<!-- {name}:begin -->" not in doc or f"<!-- {name}:end -->" not in doc:
-            raise argparse.ArgumentTypeError(f"{value} has no <!-- {name}:begin --> ... <!-- {name}:end --> section")
+        begin, end = markers(name)
+        if begin not in doc or end not in doc:
+            raise argparse.ArgumentTypeError(f"{value} has no {begin} ... {end} section")
         return Path(value)
     return check
 
@@ -76,7 +82,7 @@ def section_file(name: str):
 def write_section(path: Path, name: str, text: str) -> None:
     """Replace the text between <!-- NAME:begin --> and <!-- NAME:end --> in path (docs/benchmarks.md),
     atomically."""
-    begin, end = f"<!-- {name}:begin -->", f"<!-- {name}:end -->"
+    begin, end = markers(name)
     doc = path.read_text()
     if begin not in doc or end not in doc:
         raise SystemExit(f"error: {path} has no {begin} ... {end} section")

@@ -19,7 +19,6 @@
  * a copy for x86-64-v3 and one for the baseline, the CPU's picked at load (so every path of a process runs
  * the same arithmetic). */
 
-#define EXO_MAX_JOINTS 16
 #define EXO_MAX_ANGLES (2 * EXO_MAX_JOINTS)
 
 /* The kernel ABI of generated/NAME_kernels.h and the controllers' shims (generated/exo_models.pxi). */

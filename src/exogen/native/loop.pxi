@@ -7,7 +7,6 @@ cdef extern from "exo_shapes.h":
 
 cdef extern from "native/loop.h" nogil:
     enum:
-        EXO_MAX_JOINTS
         EXO_MAX_ANGLES
     ctypedef struct Delay "exo_delay":
         int joints

@@ -18,6 +18,9 @@
 #define EXO_HOT
 #endif
 
+/* Joints a reference (and a run loop, loop.h) has at most: exogen._native's references are checked against it. */
+#define EXO_MAX_JOINTS 16
+
 enum { EXO_REF_SINE = 0, EXO_REF_FOURIER = 1, EXO_REF_TABLE = 2 };
 
 typedef struct {
@@ -42,17 +45,7 @@ static inline void exo_reference_sincos(const exo_reference *r, double t, double
     }
 }
 
-/* Joint i's q_d = amp sin(freq t) + offset and its derivatives (section 6.1) from s, c = sin, cos of freq t. */
-static inline void exo_reference_sine_joint(const exo_reference *r, int i, double s, double c, double *ref)
-{
-    const int J = r->joints;
-    const double amp = r->amp[i], freq = r->freq[i], offset = r->offset[i];
-    ref[i] = amp * s + offset;
-    ref[J + i] = amp * freq * c;
-    ref[2 * J + i] = -amp * freq * freq * s;
-}
-
-/* The sine reference (exo_reference_sine_joint's arithmetic) in rows of `lanes` values (the SIMD lanes'
+/* q_d = amp sin(freq t) + offset and its derivatives (section 6.1) in rows of `lanes` values (the SIMD lanes'
  * structure of arrays; lanes = 1: one run) from sc = sin, cos of freq t (rows, trig.h's pairs), with amp,
  * freq, offset rows (joints, lanes), into the ref rows (q_d per joint, then qdot_d, then qddot_d). */
 static inline void exo_reference_sine_rows(int lanes, int joints, const double *restrict amp,
@@ -82,11 +75,12 @@ static inline void exo_reference_sine_sc(const exo_reference *r, const double *s
     exo_reference_sine_rows(1, r->joints, r->amp, r->freq, r->offset, sc, ref);
 }
 
-/* q_d = amp sin(freq t) + offset and its derivatives (section 6.1). */
+/* q_d = amp sin(freq t) + offset and its derivatives (section 6.1) at t, sin and cos by libm. */
 static inline void exo_reference_sine(const exo_reference *r, double t, double *ref)
 {
-    for (int i = 0; i < r->joints; ++i)
-        exo_reference_sine_joint(r, i, sin(r->freq[i] * t), cos(r->freq[i] * t), ref);
+    double sc[2 * EXO_MAX_JOINTS];
+    exo_reference_sincos(r, t, sc);
+    exo_reference_sine_sc(r, sc, ref);
 }
 
 /* a0 + sum_k (a_k cos(k w t) + b_k sin(k w t)), k = 1..K; sin and cos of k w t by the addition formula. */

@@ -3,6 +3,7 @@
 
 cdef extern from "native/reference.h" nogil:
     enum:
+        EXO_MAX_JOINTS
         EXO_REF_SINE
         EXO_REF_FOURIER
         EXO_REF_TABLE
@@ -47,8 +48,9 @@ cdef class _Reference:
 
     def __cinit__(self, int kind, int joints, fields, double w=0.0, a0=None, a=None, b=None, breaks=None,
                   coef=None, bint periodic=False):
-        if joints < 1 or joints > 16 or len(fields) != 3 or kind not in (EXO_REF_SINE, EXO_REF_FOURIER, EXO_REF_TABLE):
-            raise ValueError("reference: kind 0, 1 or 2, 1 to 16 joints, 3 field offsets")
+        if (joints < 1 or joints > EXO_MAX_JOINTS or len(fields) != 3
+                or kind not in (EXO_REF_SINE, EXO_REF_FOURIER, EXO_REF_TABLE)):
+            raise ValueError(f"reference: kind 0, 1 or 2, 1 to {EXO_MAX_JOINTS} joints, 3 field offsets")
         self.joints = joints
         self.r.kind, self.r.joints, self.r.periodic = kind, joints, periodic
         for i in range(3):
