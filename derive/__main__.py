@@ -81,6 +81,7 @@ def main(argv=None):
         print(f"error: {e}", file=sys.stderr)
         return 2
     from .emit_cython import models_pxi, package_init
+    from .emit_series import series_h
     from .emit_shapes import shapes_h
     start = time.perf_counter()
     files, stats, tables = {}, [], []
@@ -96,6 +97,7 @@ def main(argv=None):
     files["exo_models.pxi"], files["exo_lanes.pxi"] = models_pxi(tables)
     files["__init__.py"] = package_init([s.name for s in specs])
     files["exo_shapes.h"] = shapes_h(specs)
+    files["exo_series.h"] = series_h()
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     for name, text in sorted(files.items()):

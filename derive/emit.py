@@ -18,6 +18,7 @@ from sympy.codegen.rewriting import create_expand_pow_optimization, optimize
 from sympy.printing.c import C99CodePrinter
 
 from . import constants, latency
+from .kernels import angle_states
 from .linalg import needed as _needed, ordered
 
 GENERATED_BY = "derive/ (python -m derive, `make derive`)"
@@ -119,10 +120,13 @@ SIGNATURES = {
              ("trig", "const double *"), ("ref", "const double *"), ("qdel", "const double *"), ("dx", "double *"),
              ("out", "double *")],
     # structure of arrays, EXO_LANES runs side by side: x[i] of lane l at x[i * EXO_LANES + l]; pc: each
-    # lane's values of its closed loop's constants (NAME_LOOP_constants), a row per constant
-    "lanes": [("t", "double"), ("state", "const double *restrict"), ("pc", "const double *restrict"),
-              ("dist_on", "const double *restrict"), ("trig", "const double *restrict"),
-              ("ref", "const double *restrict"), ("dx", "double *restrict")],
+    # lane's values of its closed loop's constants function (NAME_LOOP_constants), a row per constant. The angles' sin and cos are
+    # carried from the state x_from where they were sc_from (exo_carry, exo_series.h) and written to sc;
+    # big[l] is 1 where an increment exceeds EXO_SERIES_MAX or is not finite (the caller takes libm)
+    "lanes": [("t", "double"), ("state", "const double *restrict"), ("x_from", "const double *restrict"),
+              ("sc_from", "const double *restrict"), ("pc", "const double *restrict"),
+              ("dist_on", "const double *restrict"), ("ref", "const double *restrict"), ("dx", "double *restrict"),
+              ("sc", "double *restrict"), ("big", "double *restrict")],
 }
 #: the closed loops' mark: empty, plain C99; exogen._native defines it (setup.py) as GCC's target_clones
 HOT = ("/* EXO_HOT marks the closed loops. Empty by default (plain C99); exogen._native's build defines it\n"
@@ -290,8 +294,11 @@ class CGenerator:
         return f"lanes_{k.name}" if k.signature.startswith("lanes") else k.name
 
     def _lane_access(self, access):
-        """The structure-of-arrays read of what `access` reads in the scalar kernel."""
+        """The structure-of-arrays read of what `access` reads in the scalar kernel; trig[i] is carried
+        (_carry)."""
         m = re.fullmatch(r"(state|trig|ref)\[(\d+)\]", access)
+        if m and m.group(1) == "trig":
+            return f"trig_{m.group(2)}"
         if m:
             return f"{m.group(1)}[{m.group(2)}*EXO_LANES + l]"
         if access == "dist_on":
@@ -464,9 +471,25 @@ class CGenerator:
             line = (line or f"const {real} ") + item + ", "
         return "".join(f"{line}\n" for line in lines + ([line[:-2] + ";"] if line else []))
 
+    def _carry(self, k):
+        """A lane kernel's sin and cos of its angles trig_0, trig_1, ... (the scalar kernel's trig[i]), carried
+        from x_from and sc_from by exo_carry and stored to sc; big[l] whether an increment is past the series."""
+        lines, fits = [], []
+        for j, i in enumerate(angle_states(k.in_names)):
+            s, c = (f"{r}*EXO_LANES + l" for r in (2 * j, 2 * j + 1))
+            lines += [f"double trig_{2 * j}, trig_{2 * j + 1};",
+                      f"const double carry_{j} = state[{i}*EXO_LANES + l] - x_from[{i}*EXO_LANES + l];",
+                      f"exo_carry(carry_{j}, sc_from[{s}], sc_from[{c}], &trig_{2 * j}, &trig_{2 * j + 1});",
+                      f"sc[{s}] = trig_{2 * j};", f"sc[{c}] = trig_{2 * j + 1};"]
+            fits.append(f"fabs(carry_{j}) <= EXO_SERIES_MAX")
+        flag = f"{' && '.join(fits)} ? 0.0 : 1.0" if fits else "0.0"
+        return "\n".join(lines + [f"big[l] = {flag};"]) + "\n"
+
     def _assemble(self, k, text, lanes):
         """Head, (void) casts of unused arguments, the params cast, and the body."""
         sig = k.signature
+        if lanes:
+            text = self._carry(k) + text
         unused = [nm for nm, _ in self.SIGNATURES[sig] if not re.search(rf"\b{nm}\b", text)
                   and nm != TARGETS.get(sig, "out") and not (nm == "params" and re.search(r"\bp->|\bpc\[", text))]
         pre = "".join(f"   (void){nm};\n" for nm in unused)
@@ -554,5 +577,6 @@ class CGenerator:
                        "#if defined(EXO_LIBMVEC) && defined(__GNUC__)\n"
                        "__attribute__((simd(\"notinbranch\"), const)) double tanh(double);\n#endif\n"
                        "#ifdef EXO_OMP_SIMD\n#define EXO_SIMD _Pragma(\"omp simd\")\n#else\n#define EXO_SIMD\n#endif\n\n")
-        source = banner(what) + f"#include <math.h>\n\n#include \"{stem}.h\"\n\n" + prelude + "\n".join(parts)
+        include = f"#include \"{stem}.h\"\n" + ("#include \"exo_series.h\"\n" if lanes else "")
+        source = banner(what) + f"#include <math.h>\n\n{include}\n" + prelude + "\n".join(parts)
         return header, source, stats

@@ -8,17 +8,19 @@ no kernel name is ever built or parsed at run time.
 """
 import pprint
 
-from .emit import GENERATED_BY
+from .emit import GENERATED_BY, SIGNATURES
 from .kernels import flat_layout, model_fields, param_fields
 from .systems import LANE_MODES, MODES, angle_states, output_names, reference_layout, state_names
 
-#: the kernel ABI: C signatures as the Cython tables declare them (derive/emit.py SIGNATURES)
-ABI = {"block": ("void", "const double *, const void *, double *"),
-       "loop": ("void", "double, const double *, const void *, int, const double *, const double *, "
-                        "const double *, double *, double *"),
+
+def _c_type(t):
+    """A C argument type of emit.SIGNATURES as Cython declares it (no restrict)."""
+    return t.replace("*restrict", "*")
+
+
+#: the kernel ABI: C signatures as the Cython tables declare them, the kernels' from derive/emit.py SIGNATURES
+ABI = {**{sig: ("void", ", ".join(_c_type(t) for _, t in args)) for sig, args in SIGNATURES.items()},
        "consts": ("int", "const void *, double *"),
-       "lanes": ("void", "double, const double *, const double *, const double *, const double *, "
-                         "const double *, double *"),
        # the embedded controllers' type-erased shims (derive/emit_controller.py controller_pxi)
        "ctrl_params": ("int", "void *, const double *, int, int, int"),
        "ctrl_init": ("int", "void *, const void *, const double *"),
@@ -26,11 +28,9 @@ ABI = {"block": ("void", "const double *, const void *, double *"),
                             "const double *, double *"),
        "ctrl_log": ("int", "const void *, double *"),
        "ctrl_set": ("int", "void *, const double *")}
-ARGS = {"block": "const double *inp, const void *params, double *out",
-        "loop": "double t, const double *state, const void *params, int dist_on, const double *trig, "
-                "const double *ref, const double *qdel, double *dx, double *out",
-        "lanes": "double t, const double *state, const double *pc, const double *dist_on, const double *trig, "
-                 "const double *ref, double *dx"}
+#: the kernels' C arguments as the Cython declarations spell them ("in" is a Python keyword)
+ARGS = {sig: ", ".join(_c_type(t) + ("" if t.endswith("*") else " ") + ("inp" if nm == "in" else nm) for nm, t in args)
+        for sig, args in SIGNATURES.items()}
 
 
 def meta(spec, index, blocks, keys, loops, lanes, extra=None):

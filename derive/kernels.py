@@ -15,12 +15,18 @@ limit (docs/design.md sections 2-7). Model kernels read `p->plant`;
 controller and observer terms read `p->ctrl`.
 """
 import functools
+import re
 from dataclasses import dataclass, field
 
 import sympy as sp
 
 from . import interaction, recursive
 from .model import ModelParams, model
+
+
+def angle_states(names):
+    """Indices of the state entries that are joint angles (q_i, qhat_i), in state order."""
+    return [i for i, nm in enumerate(names) if re.fullmatch(r"q(hat)?\d+", nm)]
 
 
 @dataclass

@@ -16,13 +16,12 @@ Every model (models/NAME.toml) gets the same catalogue (`catalogue`):
   no recorded outputs.
 """
 import functools
-import re
 from dataclasses import dataclass
 
 import sympy as sp
 
 from . import controller, interaction, observers
-from .kernels import (ON, T, Kernel, evaluate, flat, in_loads, interleave, jacobian, matrix_names, syms, vec, diff)
+from .kernels import (ON, T, Kernel, angle_states, evaluate, flat, in_loads, interleave, jacobian, matrix_names, syms, vec, diff)
 from .emit import CGenerator, _ident
 from .linalg import ADJUGATE_MAX_N, FORMS, Factor, opaque, ordered, used
 
@@ -68,11 +67,6 @@ def output_names(n):
     return [*[f"tau{i + 1}" for i in range(n)], *[f"tau_d{i + 1}" for i in range(n)],
             *[f"tauhat{i + 1}" for i in range(n)], *[f"tauhat_d{i + 1}" for i in range(n)],
             *interleave([f"q{i + 1}d" for i in range(n)], [f"q{i + 1}d_dot" for i in range(n)])]
-
-
-def angle_states(names):
-    """Indices of the state entries that are joint angles (q_i, qhat_i), in state order."""
-    return [i for i, nm in enumerate(names) if re.fullmatch(r"q(hat)?\d+", nm)]
 
 
 # --- model kernels ----------------------------------------------------------

@@ -7,6 +7,7 @@
 #include <math.h>
 
 #include "exo2_lanes.h"
+#include "exo_series.h"
 
 /* Built with -DEXO_OMP_SIMD -fopenmp-simd the lane loops are vectorised; with
  * -DEXO_LIBMVEC (GCC on x86-64 glibc >= 2.35, with -fno-builtin-tanh and -lmvec)
@@ -25,25 +26,35 @@ __attribute__((simd("notinbranch"), const)) double tanh(double);
  *   in[4]: q1, q1dot, q2, q2dot
  *   dx[4]: dq1, dq1dot, dq2, dq2dot
  */
-void exo2_lanes_nominal_lagrangian(double t, const double * restrict state, const double * restrict pc, const double * restrict dist_on, const double * restrict trig, const double * restrict ref, double * restrict dx)
+void exo2_lanes_nominal_lagrangian(double t, const double * restrict state, const double * restrict x_from, const double * restrict sc_from, const double * restrict pc, const double * restrict dist_on, const double * restrict ref, double * restrict dx, double * restrict sc, double * restrict big)
 {
    (void)t;
    EXO_SIMD
    for (int l = 0; l < EXO_LANES; ++l) {
+      double trig_0, trig_1;
+      const double carry_0 = state[0*EXO_LANES + l] - x_from[0*EXO_LANES + l];
+      exo_carry(carry_0, sc_from[0*EXO_LANES + l], sc_from[1*EXO_LANES + l], &trig_0, &trig_1);
+      sc[0*EXO_LANES + l] = trig_0;
+      sc[1*EXO_LANES + l] = trig_1;
+      double trig_2, trig_3;
+      const double carry_1 = state[2*EXO_LANES + l] - x_from[2*EXO_LANES + l];
+      exo_carry(carry_1, sc_from[2*EXO_LANES + l], sc_from[3*EXO_LANES + l], &trig_2, &trig_3);
+      sc[2*EXO_LANES + l] = trig_2;
+      sc[3*EXO_LANES + l] = trig_3;
+      big[l] = fabs(carry_0) <= EXO_SERIES_MAX && fabs(carry_1) <= EXO_SERIES_MAX ? 0.0 : 1.0;
       const double q1dot = state[1*EXO_LANES + l];
       dx[l] = q1dot;
-      const double M2_2 = pc[22*EXO_LANES + l], x2 = pc[12*EXO_LANES + l], cos_q2 = trig[3*EXO_LANES + l];
+      const double M2_2 = pc[22*EXO_LANES + l], x2 = pc[12*EXO_LANES + l], cos_q2 = trig_3;
       const double plant_q_R1_2 = cos_q2*x2 + pc[13*EXO_LANES + l];
       const double M1_2 = -plant_q_R1_2;
-      const double cos_q1 = trig[1*EXO_LANES + l], sin_q1 = trig[0*EXO_LANES + l], on = dist_on[l];
-      const double plant_l1 = pc[0*EXO_LANES + l];
+      const double cos_q1 = trig_1, sin_q1 = trig_0, on = dist_on[l], plant_l1 = pc[0*EXO_LANES + l];
       const double q1_del1 = (state[0*EXO_LANES + l] - pc[24*EXO_LANES + l] * state[1*EXO_LANES + l]);
       const double q2_del1 = (state[2*EXO_LANES + l] - pc[26*EXO_LANES + l] * state[3*EXO_LANES + l]);
       const double x5 = pc[3*EXO_LANES + l]*q1_del1 + pc[6*EXO_LANES + l]*q2_del1;
       const double q1_del2 = (state[0*EXO_LANES + l] - pc[25*EXO_LANES + l] * state[1*EXO_LANES + l]);
       const double q2_del2 = (state[2*EXO_LANES + l] - pc[27*EXO_LANES + l] * state[3*EXO_LANES + l]);
       const double x7 = pc[4*EXO_LANES + l]*q1_del2 + pc[7*EXO_LANES + l]*q2_del2;
-      const double plant_l2 = pc[1*EXO_LANES + l], sin_q2 = trig[2*EXO_LANES + l];
+      const double plant_l2 = pc[1*EXO_LANES + l], sin_q2 = trig_2;
       const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
       const double x8 = plant_l2*sin_q1_m_q2;
       const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
@@ -96,25 +107,36 @@ void exo2_lanes_nominal_lagrangian(double t, const double * restrict state, cons
  *   in[4]: q1, q1dot, q2, q2dot
  *   dx[4]: dq1, dq1dot, dq2, dq2dot
  */
-void exo2_lanes_nominal_lagrangian_x(double t, const double * restrict state, const double * restrict pc, const double * restrict dist_on, const double * restrict trig, const double * restrict ref, double * restrict dx)
+void exo2_lanes_nominal_lagrangian_x(double t, const double * restrict state, const double * restrict x_from, const double * restrict sc_from, const double * restrict pc, const double * restrict dist_on, const double * restrict ref, double * restrict dx, double * restrict sc, double * restrict big)
 {
    (void)t;
    EXO_SIMD
    for (int l = 0; l < EXO_LANES; ++l) {
+      double trig_0, trig_1;
+      const double carry_0 = state[0*EXO_LANES + l] - x_from[0*EXO_LANES + l];
+      exo_carry(carry_0, sc_from[0*EXO_LANES + l], sc_from[1*EXO_LANES + l], &trig_0, &trig_1);
+      sc[0*EXO_LANES + l] = trig_0;
+      sc[1*EXO_LANES + l] = trig_1;
+      double trig_2, trig_3;
+      const double carry_1 = state[2*EXO_LANES + l] - x_from[2*EXO_LANES + l];
+      exo_carry(carry_1, sc_from[2*EXO_LANES + l], sc_from[3*EXO_LANES + l], &trig_2, &trig_3);
+      sc[2*EXO_LANES + l] = trig_2;
+      sc[3*EXO_LANES + l] = trig_3;
+      big[l] = fabs(carry_0) <= EXO_SERIES_MAX && fabs(carry_1) <= EXO_SERIES_MAX ? 0.0 : 1.0;
       const double q1dot = state[1*EXO_LANES + l];
       dx[l] = q1dot;
-      const double M2_2 = pc[27*EXO_LANES + l], x2 = pc[17*EXO_LANES + l], cos_q2 = trig[3*EXO_LANES + l];
+      const double M2_2 = pc[27*EXO_LANES + l], x2 = pc[17*EXO_LANES + l], cos_q2 = trig_3;
       const double plant_q_R1_2 = cos_q2*x2 + pc[18*EXO_LANES + l];
       const double M1_2 = -plant_q_R1_2;
       const double friction_fc1 = pc[3*EXO_LANES + l], x5 = pc[12*EXO_LANES + l], plant_l1 = pc[0*EXO_LANES + l];
-      const double on = dist_on[l], cos_q1 = trig[1*EXO_LANES + l], sin_q1 = trig[0*EXO_LANES + l];
+      const double on = dist_on[l], cos_q1 = trig_1, sin_q1 = trig_0;
       const double q1_del1 = (state[0*EXO_LANES + l] - pc[33*EXO_LANES + l] * state[1*EXO_LANES + l]);
       const double q2_del1 = (state[2*EXO_LANES + l] - pc[35*EXO_LANES + l] * state[3*EXO_LANES + l]);
       const double x6 = pc[5*EXO_LANES + l]*q1_del1 + pc[10*EXO_LANES + l]*q2_del1;
       const double q1_del2 = (state[0*EXO_LANES + l] - pc[34*EXO_LANES + l] * state[1*EXO_LANES + l]);
       const double q2_del2 = (state[2*EXO_LANES + l] - pc[36*EXO_LANES + l] * state[3*EXO_LANES + l]);
       const double x8 = pc[6*EXO_LANES + l]*q1_del2 + pc[11*EXO_LANES + l]*q2_del2;
-      const double plant_l2 = pc[1*EXO_LANES + l], sin_q2 = trig[2*EXO_LANES + l];
+      const double plant_l2 = pc[1*EXO_LANES + l], sin_q2 = trig_2;
       const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
       const double x9 = plant_l2*sin_q1_m_q2;
       const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
@@ -178,18 +200,28 @@ void exo2_lanes_nominal_lagrangian_x(double t, const double * restrict state, co
  *   in[4]: q1, q1dot, q2, q2dot
  *   dx[4]: dq1, dq1dot, dq2, dq2dot
  */
-void exo2_lanes_nominal_paper(double t, const double * restrict state, const double * restrict pc, const double * restrict dist_on, const double * restrict trig, const double * restrict ref, double * restrict dx)
+void exo2_lanes_nominal_paper(double t, const double * restrict state, const double * restrict x_from, const double * restrict sc_from, const double * restrict pc, const double * restrict dist_on, const double * restrict ref, double * restrict dx, double * restrict sc, double * restrict big)
 {
    (void)t;
    EXO_SIMD
    for (int l = 0; l < EXO_LANES; ++l) {
+      double trig_0, trig_1;
+      const double carry_0 = state[0*EXO_LANES + l] - x_from[0*EXO_LANES + l];
+      exo_carry(carry_0, sc_from[0*EXO_LANES + l], sc_from[1*EXO_LANES + l], &trig_0, &trig_1);
+      sc[0*EXO_LANES + l] = trig_0;
+      sc[1*EXO_LANES + l] = trig_1;
+      double trig_2, trig_3;
+      const double carry_1 = state[2*EXO_LANES + l] - x_from[2*EXO_LANES + l];
+      exo_carry(carry_1, sc_from[2*EXO_LANES + l], sc_from[3*EXO_LANES + l], &trig_2, &trig_3);
+      sc[2*EXO_LANES + l] = trig_2;
+      sc[3*EXO_LANES + l] = trig_3;
+      big[l] = fabs(carry_0) <= EXO_SERIES_MAX && fabs(carry_1) <= EXO_SERIES_MAX ? 0.0 : 1.0;
       const double q1dot = state[1*EXO_LANES + l];
       dx[l] = q1dot;
-      const double M2_2 = pc[21*EXO_LANES + l], x1 = pc[9*EXO_LANES + l], cos_q2 = trig[3*EXO_LANES + l];
+      const double M2_2 = pc[21*EXO_LANES + l], x1 = pc[9*EXO_LANES + l], cos_q2 = trig_3;
       const double x2 = cos_q2*x1;
       const double M1_2 = x2 + pc[10*EXO_LANES + l];
-      const double cos_q1 = trig[1*EXO_LANES + l], sin_q1 = trig[0*EXO_LANES + l], on = dist_on[l];
-      const double plant_l1 = pc[0*EXO_LANES + l];
+      const double cos_q1 = trig_1, sin_q1 = trig_0, on = dist_on[l], plant_l1 = pc[0*EXO_LANES + l];
       const double x13 = plant_l1*sin_q1;
       const double q1_del1 = (state[0*EXO_LANES + l] - pc[29*EXO_LANES + l] * state[1*EXO_LANES + l]);
       const double q2_del1 = (state[2*EXO_LANES + l] - pc[31*EXO_LANES + l] * state[3*EXO_LANES + l]);
@@ -197,7 +229,7 @@ void exo2_lanes_nominal_paper(double t, const double * restrict state, const dou
       const double q1_del2 = (state[0*EXO_LANES + l] - pc[30*EXO_LANES + l] * state[1*EXO_LANES + l]);
       const double q2_del2 = (state[2*EXO_LANES + l] - pc[32*EXO_LANES + l] * state[3*EXO_LANES + l]);
       const double x19 = pc[5*EXO_LANES + l]*q1_del2 + pc[8*EXO_LANES + l]*q2_del2;
-      const double plant_l2 = pc[1*EXO_LANES + l], sin_q2 = trig[2*EXO_LANES + l];
+      const double plant_l2 = pc[1*EXO_LANES + l], sin_q2 = trig_2;
       const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
       const double x20 = plant_l2*sin_q1_m_q2;
       const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
@@ -245,18 +277,29 @@ void exo2_lanes_nominal_paper(double t, const double * restrict state, const dou
  *   in[4]: q1, q1dot, q2, q2dot
  *   dx[4]: dq1, dq1dot, dq2, dq2dot
  */
-void exo2_lanes_nominal_paper_x(double t, const double * restrict state, const double * restrict pc, const double * restrict dist_on, const double * restrict trig, const double * restrict ref, double * restrict dx)
+void exo2_lanes_nominal_paper_x(double t, const double * restrict state, const double * restrict x_from, const double * restrict sc_from, const double * restrict pc, const double * restrict dist_on, const double * restrict ref, double * restrict dx, double * restrict sc, double * restrict big)
 {
    (void)t;
    EXO_SIMD
    for (int l = 0; l < EXO_LANES; ++l) {
+      double trig_0, trig_1;
+      const double carry_0 = state[0*EXO_LANES + l] - x_from[0*EXO_LANES + l];
+      exo_carry(carry_0, sc_from[0*EXO_LANES + l], sc_from[1*EXO_LANES + l], &trig_0, &trig_1);
+      sc[0*EXO_LANES + l] = trig_0;
+      sc[1*EXO_LANES + l] = trig_1;
+      double trig_2, trig_3;
+      const double carry_1 = state[2*EXO_LANES + l] - x_from[2*EXO_LANES + l];
+      exo_carry(carry_1, sc_from[2*EXO_LANES + l], sc_from[3*EXO_LANES + l], &trig_2, &trig_3);
+      sc[2*EXO_LANES + l] = trig_2;
+      sc[3*EXO_LANES + l] = trig_3;
+      big[l] = fabs(carry_0) <= EXO_SERIES_MAX && fabs(carry_1) <= EXO_SERIES_MAX ? 0.0 : 1.0;
       const double q1dot = state[1*EXO_LANES + l];
       dx[l] = q1dot;
-      const double M2_2 = pc[26*EXO_LANES + l], x1 = pc[13*EXO_LANES + l], cos_q2 = trig[3*EXO_LANES + l];
+      const double M2_2 = pc[26*EXO_LANES + l], x1 = pc[13*EXO_LANES + l], cos_q2 = trig_3;
       const double x2 = cos_q2*x1;
       const double M1_2 = x2 + pc[14*EXO_LANES + l];
       const double friction_fc1 = pc[4*EXO_LANES + l], x17 = pc[18*EXO_LANES + l], plant_l1 = pc[0*EXO_LANES + l];
-      const double on = dist_on[l], cos_q1 = trig[1*EXO_LANES + l], sin_q1 = trig[0*EXO_LANES + l];
+      const double on = dist_on[l], cos_q1 = trig_1, sin_q1 = trig_0;
       const double x13 = plant_l1*sin_q1;
       const double q1_del1 = (state[0*EXO_LANES + l] - pc[38*EXO_LANES + l] * state[1*EXO_LANES + l]);
       const double q2_del1 = (state[2*EXO_LANES + l] - pc[40*EXO_LANES + l] * state[3*EXO_LANES + l]);
@@ -264,7 +307,7 @@ void exo2_lanes_nominal_paper_x(double t, const double * restrict state, const d
       const double q1_del2 = (state[0*EXO_LANES + l] - pc[39*EXO_LANES + l] * state[1*EXO_LANES + l]);
       const double q2_del2 = (state[2*EXO_LANES + l] - pc[41*EXO_LANES + l] * state[3*EXO_LANES + l]);
       const double x20 = pc[7*EXO_LANES + l]*q1_del2 + pc[12*EXO_LANES + l]*q2_del2;
-      const double plant_l2 = pc[1*EXO_LANES + l], sin_q2 = trig[2*EXO_LANES + l];
+      const double plant_l2 = pc[1*EXO_LANES + l], sin_q2 = trig_2;
       const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
       const double x21 = plant_l2*sin_q1_m_q2;
       const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
@@ -323,25 +366,35 @@ void exo2_lanes_nominal_paper_x(double t, const double * restrict state, const d
  *   in[6]: q1, q1dot, q2, q2dot, z1, z2
  *   dx[6]: dq1, dq1dot, dq2, dq2dot, dz1, dz2
  */
-void exo2_lanes_do_full_state_lagrangian(double t, const double * restrict state, const double * restrict pc, const double * restrict dist_on, const double * restrict trig, const double * restrict ref, double * restrict dx)
+void exo2_lanes_do_full_state_lagrangian(double t, const double * restrict state, const double * restrict x_from, const double * restrict sc_from, const double * restrict pc, const double * restrict dist_on, const double * restrict ref, double * restrict dx, double * restrict sc, double * restrict big)
 {
    (void)t;
    EXO_SIMD
    for (int l = 0; l < EXO_LANES; ++l) {
+      double trig_0, trig_1;
+      const double carry_0 = state[0*EXO_LANES + l] - x_from[0*EXO_LANES + l];
+      exo_carry(carry_0, sc_from[0*EXO_LANES + l], sc_from[1*EXO_LANES + l], &trig_0, &trig_1);
+      sc[0*EXO_LANES + l] = trig_0;
+      sc[1*EXO_LANES + l] = trig_1;
+      double trig_2, trig_3;
+      const double carry_1 = state[2*EXO_LANES + l] - x_from[2*EXO_LANES + l];
+      exo_carry(carry_1, sc_from[2*EXO_LANES + l], sc_from[3*EXO_LANES + l], &trig_2, &trig_3);
+      sc[2*EXO_LANES + l] = trig_2;
+      sc[3*EXO_LANES + l] = trig_3;
+      big[l] = fabs(carry_0) <= EXO_SERIES_MAX && fabs(carry_1) <= EXO_SERIES_MAX ? 0.0 : 1.0;
       const double q1dot = state[1*EXO_LANES + l];
       dx[l] = q1dot;
-      const double M2_2 = pc[24*EXO_LANES + l], x2 = pc[14*EXO_LANES + l], cos_q2 = trig[3*EXO_LANES + l];
+      const double M2_2 = pc[24*EXO_LANES + l], x2 = pc[14*EXO_LANES + l], cos_q2 = trig_3;
       const double plant_q_R1_2 = cos_q2*x2 + pc[15*EXO_LANES + l];
       const double M1_2 = -plant_q_R1_2;
-      const double cos_q1 = trig[1*EXO_LANES + l], sin_q1 = trig[0*EXO_LANES + l], on = dist_on[l];
-      const double plant_l1 = pc[0*EXO_LANES + l];
+      const double cos_q1 = trig_1, sin_q1 = trig_0, on = dist_on[l], plant_l1 = pc[0*EXO_LANES + l];
       const double q1_del1 = (state[0*EXO_LANES + l] - pc[28*EXO_LANES + l] * state[1*EXO_LANES + l]);
       const double q2_del1 = (state[2*EXO_LANES + l] - pc[30*EXO_LANES + l] * state[3*EXO_LANES + l]);
       const double x5 = pc[4*EXO_LANES + l]*q1_del1 + pc[8*EXO_LANES + l]*q2_del1;
       const double q1_del2 = (state[0*EXO_LANES + l] - pc[29*EXO_LANES + l] * state[1*EXO_LANES + l]);
       const double q2_del2 = (state[2*EXO_LANES + l] - pc[31*EXO_LANES + l] * state[3*EXO_LANES + l]);
       const double x7 = pc[5*EXO_LANES + l]*q1_del2 + pc[9*EXO_LANES + l]*q2_del2;
-      const double plant_l2 = pc[1*EXO_LANES + l], sin_q2 = trig[2*EXO_LANES + l];
+      const double plant_l2 = pc[1*EXO_LANES + l], sin_q2 = trig_2;
       const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
       const double x8 = plant_l2*sin_q1_m_q2;
       const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
@@ -400,25 +453,36 @@ void exo2_lanes_do_full_state_lagrangian(double t, const double * restrict state
  *   in[6]: q1, q1dot, q2, q2dot, z1, z2
  *   dx[6]: dq1, dq1dot, dq2, dq2dot, dz1, dz2
  */
-void exo2_lanes_do_full_state_lagrangian_x(double t, const double * restrict state, const double * restrict pc, const double * restrict dist_on, const double * restrict trig, const double * restrict ref, double * restrict dx)
+void exo2_lanes_do_full_state_lagrangian_x(double t, const double * restrict state, const double * restrict x_from, const double * restrict sc_from, const double * restrict pc, const double * restrict dist_on, const double * restrict ref, double * restrict dx, double * restrict sc, double * restrict big)
 {
    (void)t;
    EXO_SIMD
    for (int l = 0; l < EXO_LANES; ++l) {
+      double trig_0, trig_1;
+      const double carry_0 = state[0*EXO_LANES + l] - x_from[0*EXO_LANES + l];
+      exo_carry(carry_0, sc_from[0*EXO_LANES + l], sc_from[1*EXO_LANES + l], &trig_0, &trig_1);
+      sc[0*EXO_LANES + l] = trig_0;
+      sc[1*EXO_LANES + l] = trig_1;
+      double trig_2, trig_3;
+      const double carry_1 = state[2*EXO_LANES + l] - x_from[2*EXO_LANES + l];
+      exo_carry(carry_1, sc_from[2*EXO_LANES + l], sc_from[3*EXO_LANES + l], &trig_2, &trig_3);
+      sc[2*EXO_LANES + l] = trig_2;
+      sc[3*EXO_LANES + l] = trig_3;
+      big[l] = fabs(carry_0) <= EXO_SERIES_MAX && fabs(carry_1) <= EXO_SERIES_MAX ? 0.0 : 1.0;
       const double q1dot = state[1*EXO_LANES + l];
       dx[l] = q1dot;
-      const double M2_2 = pc[29*EXO_LANES + l], x2 = pc[19*EXO_LANES + l], cos_q2 = trig[3*EXO_LANES + l];
+      const double M2_2 = pc[29*EXO_LANES + l], x2 = pc[19*EXO_LANES + l], cos_q2 = trig_3;
       const double plant_q_R1_2 = cos_q2*x2 + pc[20*EXO_LANES + l];
       const double M1_2 = -plant_q_R1_2;
       const double friction_fc1 = pc[6*EXO_LANES + l], x17 = pc[18*EXO_LANES + l], plant_l1 = pc[0*EXO_LANES + l];
-      const double on = dist_on[l], cos_q1 = trig[1*EXO_LANES + l], sin_q1 = trig[0*EXO_LANES + l];
+      const double on = dist_on[l], cos_q1 = trig_1, sin_q1 = trig_0;
       const double q1_del1 = (state[0*EXO_LANES + l] - pc[38*EXO_LANES + l] * state[1*EXO_LANES + l]);
       const double q2_del1 = (state[2*EXO_LANES + l] - pc[40*EXO_LANES + l] * state[3*EXO_LANES + l]);
       const double x18 = pc[8*EXO_LANES + l]*q1_del1 + pc[16*EXO_LANES + l]*q2_del1;
       const double q1_del2 = (state[0*EXO_LANES + l] - pc[39*EXO_LANES + l] * state[1*EXO_LANES + l]);
       const double q2_del2 = (state[2*EXO_LANES + l] - pc[41*EXO_LANES + l] * state[3*EXO_LANES + l]);
       const double x20 = pc[9*EXO_LANES + l]*q1_del2 + pc[17*EXO_LANES + l]*q2_del2;
-      const double plant_l2 = pc[1*EXO_LANES + l], sin_q2 = trig[2*EXO_LANES + l];
+      const double plant_l2 = pc[1*EXO_LANES + l], sin_q2 = trig_2;
       const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
       const double x21 = plant_l2*sin_q1_m_q2;
       const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
@@ -501,18 +565,28 @@ void exo2_lanes_do_full_state_lagrangian_x(double t, const double * restrict sta
  *   in[6]: q1, q1dot, q2, q2dot, z1, z2
  *   dx[6]: dq1, dq1dot, dq2, dq2dot, dz1, dz2
  */
-void exo2_lanes_do_full_state_paper(double t, const double * restrict state, const double * restrict pc, const double * restrict dist_on, const double * restrict trig, const double * restrict ref, double * restrict dx)
+void exo2_lanes_do_full_state_paper(double t, const double * restrict state, const double * restrict x_from, const double * restrict sc_from, const double * restrict pc, const double * restrict dist_on, const double * restrict ref, double * restrict dx, double * restrict sc, double * restrict big)
 {
    (void)t;
    EXO_SIMD
    for (int l = 0; l < EXO_LANES; ++l) {
+      double trig_0, trig_1;
+      const double carry_0 = state[0*EXO_LANES + l] - x_from[0*EXO_LANES + l];
+      exo_carry(carry_0, sc_from[0*EXO_LANES + l], sc_from[1*EXO_LANES + l], &trig_0, &trig_1);
+      sc[0*EXO_LANES + l] = trig_0;
+      sc[1*EXO_LANES + l] = trig_1;
+      double trig_2, trig_3;
+      const double carry_1 = state[2*EXO_LANES + l] - x_from[2*EXO_LANES + l];
+      exo_carry(carry_1, sc_from[2*EXO_LANES + l], sc_from[3*EXO_LANES + l], &trig_2, &trig_3);
+      sc[2*EXO_LANES + l] = trig_2;
+      sc[3*EXO_LANES + l] = trig_3;
+      big[l] = fabs(carry_0) <= EXO_SERIES_MAX && fabs(carry_1) <= EXO_SERIES_MAX ? 0.0 : 1.0;
       const double q1dot = state[1*EXO_LANES + l];
       dx[l] = q1dot;
-      const double M2_2 = pc[23*EXO_LANES + l], x1 = pc[11*EXO_LANES + l], cos_q2 = trig[3*EXO_LANES + l];
+      const double M2_2 = pc[23*EXO_LANES + l], x1 = pc[11*EXO_LANES + l], cos_q2 = trig_3;
       const double x2 = cos_q2*x1;
       const double M1_2 = x2 + pc[12*EXO_LANES + l];
-      const double cos_q1 = trig[1*EXO_LANES + l], sin_q1 = trig[0*EXO_LANES + l], on = dist_on[l];
-      const double plant_l1 = pc[0*EXO_LANES + l];
+      const double cos_q1 = trig_1, sin_q1 = trig_0, on = dist_on[l], plant_l1 = pc[0*EXO_LANES + l];
       const double x13 = plant_l1*sin_q1;
       const double q1_del1 = (state[0*EXO_LANES + l] - pc[33*EXO_LANES + l] * state[1*EXO_LANES + l]);
       const double q2_del1 = (state[2*EXO_LANES + l] - pc[35*EXO_LANES + l] * state[3*EXO_LANES + l]);
@@ -520,7 +594,7 @@ void exo2_lanes_do_full_state_paper(double t, const double * restrict state, con
       const double q1_del2 = (state[0*EXO_LANES + l] - pc[34*EXO_LANES + l] * state[1*EXO_LANES + l]);
       const double q2_del2 = (state[2*EXO_LANES + l] - pc[36*EXO_LANES + l] * state[3*EXO_LANES + l]);
       const double x19 = pc[6*EXO_LANES + l]*q1_del2 + pc[10*EXO_LANES + l]*q2_del2;
-      const double plant_l2 = pc[1*EXO_LANES + l], sin_q2 = trig[2*EXO_LANES + l];
+      const double plant_l2 = pc[1*EXO_LANES + l], sin_q2 = trig_2;
       const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
       const double x20 = plant_l2*sin_q1_m_q2;
       const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
@@ -574,18 +648,29 @@ void exo2_lanes_do_full_state_paper(double t, const double * restrict state, con
  *   in[6]: q1, q1dot, q2, q2dot, z1, z2
  *   dx[6]: dq1, dq1dot, dq2, dq2dot, dz1, dz2
  */
-void exo2_lanes_do_full_state_paper_x(double t, const double * restrict state, const double * restrict pc, const double * restrict dist_on, const double * restrict trig, const double * restrict ref, double * restrict dx)
+void exo2_lanes_do_full_state_paper_x(double t, const double * restrict state, const double * restrict x_from, const double * restrict sc_from, const double * restrict pc, const double * restrict dist_on, const double * restrict ref, double * restrict dx, double * restrict sc, double * restrict big)
 {
    (void)t;
    EXO_SIMD
    for (int l = 0; l < EXO_LANES; ++l) {
+      double trig_0, trig_1;
+      const double carry_0 = state[0*EXO_LANES + l] - x_from[0*EXO_LANES + l];
+      exo_carry(carry_0, sc_from[0*EXO_LANES + l], sc_from[1*EXO_LANES + l], &trig_0, &trig_1);
+      sc[0*EXO_LANES + l] = trig_0;
+      sc[1*EXO_LANES + l] = trig_1;
+      double trig_2, trig_3;
+      const double carry_1 = state[2*EXO_LANES + l] - x_from[2*EXO_LANES + l];
+      exo_carry(carry_1, sc_from[2*EXO_LANES + l], sc_from[3*EXO_LANES + l], &trig_2, &trig_3);
+      sc[2*EXO_LANES + l] = trig_2;
+      sc[3*EXO_LANES + l] = trig_3;
+      big[l] = fabs(carry_0) <= EXO_SERIES_MAX && fabs(carry_1) <= EXO_SERIES_MAX ? 0.0 : 1.0;
       const double q1dot = state[1*EXO_LANES + l];
       dx[l] = q1dot;
-      const double M2_2 = pc[28*EXO_LANES + l], x1 = pc[19*EXO_LANES + l], cos_q2 = trig[3*EXO_LANES + l];
+      const double M2_2 = pc[28*EXO_LANES + l], x1 = pc[19*EXO_LANES + l], cos_q2 = trig_3;
       const double x2 = cos_q2*x1;
       const double M1_2 = x2 + pc[20*EXO_LANES + l];
       const double friction_fc1 = pc[7*EXO_LANES + l], x29 = pc[24*EXO_LANES + l], plant_l1 = pc[0*EXO_LANES + l];
-      const double on = dist_on[l], cos_q1 = trig[1*EXO_LANES + l], sin_q1 = trig[0*EXO_LANES + l];
+      const double on = dist_on[l], cos_q1 = trig_1, sin_q1 = trig_0;
       const double x13 = plant_l1*sin_q1;
       const double q1_del1 = (state[0*EXO_LANES + l] - pc[43*EXO_LANES + l] * state[1*EXO_LANES + l]);
       const double q2_del1 = (state[2*EXO_LANES + l] - pc[45*EXO_LANES + l] * state[3*EXO_LANES + l]);
@@ -593,7 +678,7 @@ void exo2_lanes_do_full_state_paper_x(double t, const double * restrict state, c
       const double q1_del2 = (state[0*EXO_LANES + l] - pc[44*EXO_LANES + l] * state[1*EXO_LANES + l]);
       const double q2_del2 = (state[2*EXO_LANES + l] - pc[46*EXO_LANES + l] * state[3*EXO_LANES + l]);
       const double x32 = pc[10*EXO_LANES + l]*q1_del2 + pc[18*EXO_LANES + l]*q2_del2;
-      const double plant_l2 = pc[1*EXO_LANES + l], sin_q2 = trig[2*EXO_LANES + l];
+      const double plant_l2 = pc[1*EXO_LANES + l], sin_q2 = trig_2;
       const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
       const double x33 = plant_l2*sin_q1_m_q2;
       const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
@@ -671,25 +756,45 @@ void exo2_lanes_do_full_state_paper_x(double t, const double * restrict state, c
  *   in[10]: q1, q1dot, q2, q2dot, qhat1, what1, qhat2, what2, z1, z2
  *   dx[10]: dq1, dq1dot, dq2, dq2dot, dqhat1, dwhat1, dqhat2, dwhat2, dz1, dz2
  */
-void exo2_lanes_hgo_do_lagrangian(double t, const double * restrict state, const double * restrict pc, const double * restrict dist_on, const double * restrict trig, const double * restrict ref, double * restrict dx)
+void exo2_lanes_hgo_do_lagrangian(double t, const double * restrict state, const double * restrict x_from, const double * restrict sc_from, const double * restrict pc, const double * restrict dist_on, const double * restrict ref, double * restrict dx, double * restrict sc, double * restrict big)
 {
    (void)t;
    EXO_SIMD
    for (int l = 0; l < EXO_LANES; ++l) {
+      double trig_0, trig_1;
+      const double carry_0 = state[0*EXO_LANES + l] - x_from[0*EXO_LANES + l];
+      exo_carry(carry_0, sc_from[0*EXO_LANES + l], sc_from[1*EXO_LANES + l], &trig_0, &trig_1);
+      sc[0*EXO_LANES + l] = trig_0;
+      sc[1*EXO_LANES + l] = trig_1;
+      double trig_2, trig_3;
+      const double carry_1 = state[2*EXO_LANES + l] - x_from[2*EXO_LANES + l];
+      exo_carry(carry_1, sc_from[2*EXO_LANES + l], sc_from[3*EXO_LANES + l], &trig_2, &trig_3);
+      sc[2*EXO_LANES + l] = trig_2;
+      sc[3*EXO_LANES + l] = trig_3;
+      double trig_4, trig_5;
+      const double carry_2 = state[4*EXO_LANES + l] - x_from[4*EXO_LANES + l];
+      exo_carry(carry_2, sc_from[4*EXO_LANES + l], sc_from[5*EXO_LANES + l], &trig_4, &trig_5);
+      sc[4*EXO_LANES + l] = trig_4;
+      sc[5*EXO_LANES + l] = trig_5;
+      double trig_6, trig_7;
+      const double carry_3 = state[6*EXO_LANES + l] - x_from[6*EXO_LANES + l];
+      exo_carry(carry_3, sc_from[6*EXO_LANES + l], sc_from[7*EXO_LANES + l], &trig_6, &trig_7);
+      sc[6*EXO_LANES + l] = trig_6;
+      sc[7*EXO_LANES + l] = trig_7;
+      big[l] = fabs(carry_0) <= EXO_SERIES_MAX && fabs(carry_1) <= EXO_SERIES_MAX && fabs(carry_2) <= EXO_SERIES_MAX && fabs(carry_3) <= EXO_SERIES_MAX ? 0.0 : 1.0;
       const double q1dot = state[1*EXO_LANES + l];
       dx[l] = q1dot;
-      const double M2_2 = pc[25*EXO_LANES + l], x0 = pc[15*EXO_LANES + l], cos_q2 = trig[3*EXO_LANES + l];
+      const double M2_2 = pc[25*EXO_LANES + l], x0 = pc[15*EXO_LANES + l], cos_q2 = trig_3;
       const double plant_q_R1_2 = cos_q2*x0 + pc[16*EXO_LANES + l];
       const double M1_2 = -plant_q_R1_2;
-      const double cos_q1 = trig[1*EXO_LANES + l], sin_q1 = trig[0*EXO_LANES + l], on = dist_on[l];
-      const double plant_l1 = pc[0*EXO_LANES + l];
+      const double cos_q1 = trig_1, sin_q1 = trig_0, on = dist_on[l], plant_l1 = pc[0*EXO_LANES + l];
       const double q1_del1 = (state[0*EXO_LANES + l] - pc[33*EXO_LANES + l] * state[1*EXO_LANES + l]);
       const double q2_del1 = (state[2*EXO_LANES + l] - pc[35*EXO_LANES + l] * state[3*EXO_LANES + l]);
       const double x3 = pc[7*EXO_LANES + l]*q1_del1 + pc[13*EXO_LANES + l]*q2_del1;
       const double q1_del2 = (state[0*EXO_LANES + l] - pc[34*EXO_LANES + l] * state[1*EXO_LANES + l]);
       const double q2_del2 = (state[2*EXO_LANES + l] - pc[36*EXO_LANES + l] * state[3*EXO_LANES + l]);
       const double x5 = pc[8*EXO_LANES + l]*q1_del2 + pc[14*EXO_LANES + l]*q2_del2;
-      const double plant_l2 = pc[1*EXO_LANES + l], sin_q2 = trig[2*EXO_LANES + l];
+      const double plant_l2 = pc[1*EXO_LANES + l], sin_q2 = trig_2;
       const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
       const double x6 = plant_l2*sin_q1_m_q2;
       const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
@@ -716,18 +821,18 @@ void exo2_lanes_hgo_do_lagrangian(double t, const double * restrict state, const
       const double x14 = pc[11*EXO_LANES + l]*what2 + state[9*EXO_LANES + l];
       const double x15 = pc[10*EXO_LANES + l]*(-ref[3*EXO_LANES + l] - x1) + pc[9*EXO_LANES + l]*(-ref[1*EXO_LANES + l] - x13) - ref[5*EXO_LANES + l] + x14;
       const double x16 = -x15;
-      const double cos_qhat2 = trig[7*EXO_LANES + l], x2 = pc[20*EXO_LANES + l];
+      const double cos_qhat2 = trig_7, x2 = pc[20*EXO_LANES + l];
       const double ctrl_qhat_R1_2 = cos_qhat2*x2 + pc[21*EXO_LANES + l];
       const double ctrl_qhat_R1_1 = 2*ctrl_qhat_R1_2 + pc[22*EXO_LANES + l];
-      const double sin_qhat2 = trig[6*EXO_LANES + l];
+      const double sin_qhat2 = trig_6;
       const double ctrl_qhat_A1_2 = sin_qhat2*x2;
       const double ctrl_qhat_w2 = what1 + x1;
       const double ctrl_qhat_wsq2 = ctrl_qhat_w2*ctrl_qhat_w2;
       const double ctrl_qhat_wsq1 = what1*what1;
       const double ctrl_qhat_csum2 = -ctrl_qhat_A1_2*ctrl_qhat_wsq1;
       const double ctrl_qhat_csum1 = ctrl_qhat_A1_2*ctrl_qhat_wsq2 + ctrl_qhat_csum2;
-      const double sin_qhat1 = trig[4*EXO_LANES + l];
-      const double sin_qhat1_m_qhat2 = -trig[5*EXO_LANES + l]*sin_qhat2 + cos_qhat2*sin_qhat1;
+      const double sin_qhat1 = trig_4;
+      const double sin_qhat1_m_qhat2 = -trig_5*sin_qhat2 + cos_qhat2*sin_qhat1;
       const double ctrl_qhat_Gsum2 = pc[23*EXO_LANES + l]*sin_qhat1_m_qhat2;
       const double ctrl_qhat_Gsum1 = ctrl_qhat_Gsum2 + pc[24*EXO_LANES + l]*sin_qhat1;
       const double Mc1_2 = -ctrl_qhat_R1_2;
@@ -767,25 +872,46 @@ void exo2_lanes_hgo_do_lagrangian(double t, const double * restrict state, const
  *   in[10]: q1, q1dot, q2, q2dot, qhat1, what1, qhat2, what2, z1, z2
  *   dx[10]: dq1, dq1dot, dq2, dq2dot, dqhat1, dwhat1, dqhat2, dwhat2, dz1, dz2
  */
-void exo2_lanes_hgo_do_lagrangian_x(double t, const double * restrict state, const double * restrict pc, const double * restrict dist_on, const double * restrict trig, const double * restrict ref, double * restrict dx)
+void exo2_lanes_hgo_do_lagrangian_x(double t, const double * restrict state, const double * restrict x_from, const double * restrict sc_from, const double * restrict pc, const double * restrict dist_on, const double * restrict ref, double * restrict dx, double * restrict sc, double * restrict big)
 {
    (void)t;
    EXO_SIMD
    for (int l = 0; l < EXO_LANES; ++l) {
+      double trig_0, trig_1;
+      const double carry_0 = state[0*EXO_LANES + l] - x_from[0*EXO_LANES + l];
+      exo_carry(carry_0, sc_from[0*EXO_LANES + l], sc_from[1*EXO_LANES + l], &trig_0, &trig_1);
+      sc[0*EXO_LANES + l] = trig_0;
+      sc[1*EXO_LANES + l] = trig_1;
+      double trig_2, trig_3;
+      const double carry_1 = state[2*EXO_LANES + l] - x_from[2*EXO_LANES + l];
+      exo_carry(carry_1, sc_from[2*EXO_LANES + l], sc_from[3*EXO_LANES + l], &trig_2, &trig_3);
+      sc[2*EXO_LANES + l] = trig_2;
+      sc[3*EXO_LANES + l] = trig_3;
+      double trig_4, trig_5;
+      const double carry_2 = state[4*EXO_LANES + l] - x_from[4*EXO_LANES + l];
+      exo_carry(carry_2, sc_from[4*EXO_LANES + l], sc_from[5*EXO_LANES + l], &trig_4, &trig_5);
+      sc[4*EXO_LANES + l] = trig_4;
+      sc[5*EXO_LANES + l] = trig_5;
+      double trig_6, trig_7;
+      const double carry_3 = state[6*EXO_LANES + l] - x_from[6*EXO_LANES + l];
+      exo_carry(carry_3, sc_from[6*EXO_LANES + l], sc_from[7*EXO_LANES + l], &trig_6, &trig_7);
+      sc[6*EXO_LANES + l] = trig_6;
+      sc[7*EXO_LANES + l] = trig_7;
+      big[l] = fabs(carry_0) <= EXO_SERIES_MAX && fabs(carry_1) <= EXO_SERIES_MAX && fabs(carry_2) <= EXO_SERIES_MAX && fabs(carry_3) <= EXO_SERIES_MAX ? 0.0 : 1.0;
       const double q1dot = state[1*EXO_LANES + l];
       dx[l] = q1dot;
-      const double M2_2 = pc[30*EXO_LANES + l], x0 = pc[20*EXO_LANES + l], cos_q2 = trig[3*EXO_LANES + l];
+      const double M2_2 = pc[30*EXO_LANES + l], x0 = pc[20*EXO_LANES + l], cos_q2 = trig_3;
       const double plant_q_R1_2 = cos_q2*x0 + pc[21*EXO_LANES + l];
       const double M1_2 = -plant_q_R1_2;
       const double friction_fc1 = pc[7*EXO_LANES + l], x18 = pc[19*EXO_LANES + l], plant_l1 = pc[0*EXO_LANES + l];
-      const double on = dist_on[l], cos_q1 = trig[1*EXO_LANES + l], sin_q1 = trig[0*EXO_LANES + l];
+      const double on = dist_on[l], cos_q1 = trig_1, sin_q1 = trig_0;
       const double q1_del1 = (state[0*EXO_LANES + l] - pc[43*EXO_LANES + l] * state[1*EXO_LANES + l]);
       const double q2_del1 = (state[2*EXO_LANES + l] - pc[45*EXO_LANES + l] * state[3*EXO_LANES + l]);
       const double x19 = pc[9*EXO_LANES + l]*q1_del1 + pc[17*EXO_LANES + l]*q2_del1;
       const double q1_del2 = (state[0*EXO_LANES + l] - pc[44*EXO_LANES + l] * state[1*EXO_LANES + l]);
       const double q2_del2 = (state[2*EXO_LANES + l] - pc[46*EXO_LANES + l] * state[3*EXO_LANES + l]);
       const double x21 = pc[10*EXO_LANES + l]*q1_del2 + pc[18*EXO_LANES + l]*q2_del2;
-      const double plant_l2 = pc[1*EXO_LANES + l], sin_q2 = trig[2*EXO_LANES + l];
+      const double plant_l2 = pc[1*EXO_LANES + l], sin_q2 = trig_2;
       const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
       const double x22 = plant_l2*sin_q1_m_q2;
       const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
@@ -812,18 +938,18 @@ void exo2_lanes_hgo_do_lagrangian_x(double t, const double * restrict state, con
       const double x9 = pc[13*EXO_LANES + l]*what2 + state[9*EXO_LANES + l];
       const double x10 = pc[12*EXO_LANES + l]*(-ref[3*EXO_LANES + l] - x1) + pc[11*EXO_LANES + l]*(-ref[1*EXO_LANES + l] - x8) - ref[5*EXO_LANES + l] + x9;
       const double x11 = -x10;
-      const double cos_qhat2 = trig[7*EXO_LANES + l], x2 = pc[25*EXO_LANES + l];
+      const double cos_qhat2 = trig_7, x2 = pc[25*EXO_LANES + l];
       const double ctrl_qhat_R1_2 = cos_qhat2*x2 + pc[26*EXO_LANES + l];
       const double ctrl_qhat_R1_1 = 2*ctrl_qhat_R1_2 + pc[27*EXO_LANES + l];
-      const double sin_qhat2 = trig[6*EXO_LANES + l];
+      const double sin_qhat2 = trig_6;
       const double ctrl_qhat_A1_2 = sin_qhat2*x2;
       const double ctrl_qhat_w2 = what1 + x1;
       const double ctrl_qhat_wsq2 = ctrl_qhat_w2*ctrl_qhat_w2;
       const double ctrl_qhat_wsq1 = what1*what1;
       const double ctrl_qhat_csum2 = -ctrl_qhat_A1_2*ctrl_qhat_wsq1;
       const double ctrl_qhat_csum1 = ctrl_qhat_A1_2*ctrl_qhat_wsq2 + ctrl_qhat_csum2;
-      const double sin_qhat1 = trig[4*EXO_LANES + l];
-      const double sin_qhat1_m_qhat2 = -trig[5*EXO_LANES + l]*sin_qhat2 + cos_qhat2*sin_qhat1;
+      const double sin_qhat1 = trig_4;
+      const double sin_qhat1_m_qhat2 = -trig_5*sin_qhat2 + cos_qhat2*sin_qhat1;
       const double ctrl_qhat_Gsum2 = pc[28*EXO_LANES + l]*sin_qhat1_m_qhat2;
       const double ctrl_qhat_Gsum1 = ctrl_qhat_Gsum2 + pc[29*EXO_LANES + l]*sin_qhat1;
       const double Mc1_2 = -ctrl_qhat_R1_2;
@@ -885,18 +1011,38 @@ void exo2_lanes_hgo_do_lagrangian_x(double t, const double * restrict state, con
  *   in[10]: q1, q1dot, q2, q2dot, qhat1, what1, qhat2, what2, z1, z2
  *   dx[10]: dq1, dq1dot, dq2, dq2dot, dqhat1, dwhat1, dqhat2, dwhat2, dz1, dz2
  */
-void exo2_lanes_hgo_do_paper(double t, const double * restrict state, const double * restrict pc, const double * restrict dist_on, const double * restrict trig, const double * restrict ref, double * restrict dx)
+void exo2_lanes_hgo_do_paper(double t, const double * restrict state, const double * restrict x_from, const double * restrict sc_from, const double * restrict pc, const double * restrict dist_on, const double * restrict ref, double * restrict dx, double * restrict sc, double * restrict big)
 {
    (void)t;
    EXO_SIMD
    for (int l = 0; l < EXO_LANES; ++l) {
+      double trig_0, trig_1;
+      const double carry_0 = state[0*EXO_LANES + l] - x_from[0*EXO_LANES + l];
+      exo_carry(carry_0, sc_from[0*EXO_LANES + l], sc_from[1*EXO_LANES + l], &trig_0, &trig_1);
+      sc[0*EXO_LANES + l] = trig_0;
+      sc[1*EXO_LANES + l] = trig_1;
+      double trig_2, trig_3;
+      const double carry_1 = state[2*EXO_LANES + l] - x_from[2*EXO_LANES + l];
+      exo_carry(carry_1, sc_from[2*EXO_LANES + l], sc_from[3*EXO_LANES + l], &trig_2, &trig_3);
+      sc[2*EXO_LANES + l] = trig_2;
+      sc[3*EXO_LANES + l] = trig_3;
+      double trig_4, trig_5;
+      const double carry_2 = state[4*EXO_LANES + l] - x_from[4*EXO_LANES + l];
+      exo_carry(carry_2, sc_from[4*EXO_LANES + l], sc_from[5*EXO_LANES + l], &trig_4, &trig_5);
+      sc[4*EXO_LANES + l] = trig_4;
+      sc[5*EXO_LANES + l] = trig_5;
+      double trig_6, trig_7;
+      const double carry_3 = state[6*EXO_LANES + l] - x_from[6*EXO_LANES + l];
+      exo_carry(carry_3, sc_from[6*EXO_LANES + l], sc_from[7*EXO_LANES + l], &trig_6, &trig_7);
+      sc[6*EXO_LANES + l] = trig_6;
+      sc[7*EXO_LANES + l] = trig_7;
+      big[l] = fabs(carry_0) <= EXO_SERIES_MAX && fabs(carry_1) <= EXO_SERIES_MAX && fabs(carry_2) <= EXO_SERIES_MAX && fabs(carry_3) <= EXO_SERIES_MAX ? 0.0 : 1.0;
       const double q1dot = state[1*EXO_LANES + l];
       dx[l] = q1dot;
-      const double M2_2 = pc[24*EXO_LANES + l], x1 = pc[16*EXO_LANES + l], cos_q2 = trig[3*EXO_LANES + l];
+      const double M2_2 = pc[24*EXO_LANES + l], x1 = pc[16*EXO_LANES + l], cos_q2 = trig_3;
       const double x2 = cos_q2*x1;
       const double M1_2 = x2 + pc[17*EXO_LANES + l];
-      const double cos_q1 = trig[1*EXO_LANES + l], sin_q1 = trig[0*EXO_LANES + l], on = dist_on[l];
-      const double plant_l1 = pc[0*EXO_LANES + l];
+      const double cos_q1 = trig_1, sin_q1 = trig_0, on = dist_on[l], plant_l1 = pc[0*EXO_LANES + l];
       const double x10 = plant_l1*sin_q1;
       const double q1_del1 = (state[0*EXO_LANES + l] - pc[38*EXO_LANES + l] * state[1*EXO_LANES + l]);
       const double q2_del1 = (state[2*EXO_LANES + l] - pc[40*EXO_LANES + l] * state[3*EXO_LANES + l]);
@@ -904,7 +1050,7 @@ void exo2_lanes_hgo_do_paper(double t, const double * restrict state, const doub
       const double q1_del2 = (state[0*EXO_LANES + l] - pc[39*EXO_LANES + l] * state[1*EXO_LANES + l]);
       const double q2_del2 = (state[2*EXO_LANES + l] - pc[41*EXO_LANES + l] * state[3*EXO_LANES + l]);
       const double x16 = pc[9*EXO_LANES + l]*q1_del2 + pc[15*EXO_LANES + l]*q2_del2;
-      const double plant_l2 = pc[1*EXO_LANES + l], sin_q2 = trig[2*EXO_LANES + l];
+      const double plant_l2 = pc[1*EXO_LANES + l], sin_q2 = trig_2;
       const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
       const double x17 = plant_l2*sin_q1_m_q2;
       const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
@@ -927,16 +1073,16 @@ void exo2_lanes_hgo_do_paper(double t, const double * restrict state, const doub
       const double x26 = pc[12*EXO_LANES + l]*what2 + state[9*EXO_LANES + l];
       const double x27 = pc[11*EXO_LANES + l]*(-ref[3*EXO_LANES + l] - x24) + pc[10*EXO_LANES + l]*(-ref[1*EXO_LANES + l] - x25) - ref[5*EXO_LANES + l] + x26;
       const double x28 = -x27;
-      const double cos_qhat2 = trig[7*EXO_LANES + l], x5 = pc[19*EXO_LANES + l];
+      const double cos_qhat2 = trig_7, x5 = pc[19*EXO_LANES + l];
       const double x6 = cos_qhat2*x5;
       const double Mc1_1 = pc[25*EXO_LANES + l] + 2*x6;
       const double Mc1_2 = x6 + pc[20*EXO_LANES + l];
-      const double sin_qhat2 = trig[6*EXO_LANES + l];
+      const double sin_qhat2 = trig_6;
       const double x11 = sin_qhat2*x5;
       const double cc_1 = pc[30*EXO_LANES + l]*sin_qhat2*(what2*what2) - 2*what1*what2*x11;
-      const double sin_qhat1 = trig[4*EXO_LANES + l];
+      const double sin_qhat1 = trig_4;
       const double x12 = pc[2*EXO_LANES + l]*sin_qhat1;
-      const double sin_qhat1_m_qhat2 = -trig[5*EXO_LANES + l]*sin_qhat2 + cos_qhat2*sin_qhat1;
+      const double sin_qhat1_m_qhat2 = -trig_5*sin_qhat2 + cos_qhat2*sin_qhat1;
       const double x13 = pc[22*EXO_LANES + l]*sin_qhat1_m_qhat2;
       const double Gc_1 = pc[31*EXO_LANES + l]*x12 + x12*pc[18*EXO_LANES + l] + x13;
       const double x32 = Gc_1 + Mc1_1*x23 + Mc1_2*x28 + cc_1;
@@ -973,18 +1119,39 @@ void exo2_lanes_hgo_do_paper(double t, const double * restrict state, const doub
  *   in[10]: q1, q1dot, q2, q2dot, qhat1, what1, qhat2, what2, z1, z2
  *   dx[10]: dq1, dq1dot, dq2, dq2dot, dqhat1, dwhat1, dqhat2, dwhat2, dz1, dz2
  */
-void exo2_lanes_hgo_do_paper_x(double t, const double * restrict state, const double * restrict pc, const double * restrict dist_on, const double * restrict trig, const double * restrict ref, double * restrict dx)
+void exo2_lanes_hgo_do_paper_x(double t, const double * restrict state, const double * restrict x_from, const double * restrict sc_from, const double * restrict pc, const double * restrict dist_on, const double * restrict ref, double * restrict dx, double * restrict sc, double * restrict big)
 {
    (void)t;
    EXO_SIMD
    for (int l = 0; l < EXO_LANES; ++l) {
+      double trig_0, trig_1;
+      const double carry_0 = state[0*EXO_LANES + l] - x_from[0*EXO_LANES + l];
+      exo_carry(carry_0, sc_from[0*EXO_LANES + l], sc_from[1*EXO_LANES + l], &trig_0, &trig_1);
+      sc[0*EXO_LANES + l] = trig_0;
+      sc[1*EXO_LANES + l] = trig_1;
+      double trig_2, trig_3;
+      const double carry_1 = state[2*EXO_LANES + l] - x_from[2*EXO_LANES + l];
+      exo_carry(carry_1, sc_from[2*EXO_LANES + l], sc_from[3*EXO_LANES + l], &trig_2, &trig_3);
+      sc[2*EXO_LANES + l] = trig_2;
+      sc[3*EXO_LANES + l] = trig_3;
+      double trig_4, trig_5;
+      const double carry_2 = state[4*EXO_LANES + l] - x_from[4*EXO_LANES + l];
+      exo_carry(carry_2, sc_from[4*EXO_LANES + l], sc_from[5*EXO_LANES + l], &trig_4, &trig_5);
+      sc[4*EXO_LANES + l] = trig_4;
+      sc[5*EXO_LANES + l] = trig_5;
+      double trig_6, trig_7;
+      const double carry_3 = state[6*EXO_LANES + l] - x_from[6*EXO_LANES + l];
+      exo_carry(carry_3, sc_from[6*EXO_LANES + l], sc_from[7*EXO_LANES + l], &trig_6, &trig_7);
+      sc[6*EXO_LANES + l] = trig_6;
+      sc[7*EXO_LANES + l] = trig_7;
+      big[l] = fabs(carry_0) <= EXO_SERIES_MAX && fabs(carry_1) <= EXO_SERIES_MAX && fabs(carry_2) <= EXO_SERIES_MAX && fabs(carry_3) <= EXO_SERIES_MAX ? 0.0 : 1.0;
       const double q1dot = state[1*EXO_LANES + l];
       dx[l] = q1dot;
-      const double M2_2 = pc[29*EXO_LANES + l], x1 = pc[20*EXO_LANES + l], cos_q2 = trig[3*EXO_LANES + l];
+      const double M2_2 = pc[29*EXO_LANES + l], x1 = pc[20*EXO_LANES + l], cos_q2 = trig_3;
       const double x2 = cos_q2*x1;
       const double M1_2 = x2 + pc[21*EXO_LANES + l];
       const double friction_fc1 = pc[8*EXO_LANES + l], x30 = pc[25*EXO_LANES + l], plant_l1 = pc[0*EXO_LANES + l];
-      const double on = dist_on[l], cos_q1 = trig[1*EXO_LANES + l], sin_q1 = trig[0*EXO_LANES + l];
+      const double on = dist_on[l], cos_q1 = trig_1, sin_q1 = trig_0;
       const double x10 = plant_l1*sin_q1;
       const double q1_del1 = (state[0*EXO_LANES + l] - pc[48*EXO_LANES + l] * state[1*EXO_LANES + l]);
       const double q2_del1 = (state[2*EXO_LANES + l] - pc[50*EXO_LANES + l] * state[3*EXO_LANES + l]);
@@ -992,7 +1159,7 @@ void exo2_lanes_hgo_do_paper_x(double t, const double * restrict state, const do
       const double q1_del2 = (state[0*EXO_LANES + l] - pc[49*EXO_LANES + l] * state[1*EXO_LANES + l]);
       const double q2_del2 = (state[2*EXO_LANES + l] - pc[51*EXO_LANES + l] * state[3*EXO_LANES + l]);
       const double x33 = pc[11*EXO_LANES + l]*q1_del2 + pc[19*EXO_LANES + l]*q2_del2;
-      const double plant_l2 = pc[1*EXO_LANES + l], sin_q2 = trig[2*EXO_LANES + l];
+      const double plant_l2 = pc[1*EXO_LANES + l], sin_q2 = trig_2;
       const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
       const double x34 = plant_l2*sin_q1_m_q2;
       const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
@@ -1015,16 +1182,16 @@ void exo2_lanes_hgo_do_paper_x(double t, const double * restrict state, const do
       const double x21 = pc[14*EXO_LANES + l]*what2 + state[9*EXO_LANES + l];
       const double x22 = pc[13*EXO_LANES + l]*(-ref[3*EXO_LANES + l] - x19) + pc[12*EXO_LANES + l]*(-ref[1*EXO_LANES + l] - x20) - ref[5*EXO_LANES + l] + x21;
       const double x23 = -x22;
-      const double cos_qhat2 = trig[7*EXO_LANES + l], x5 = pc[23*EXO_LANES + l];
+      const double cos_qhat2 = trig_7, x5 = pc[23*EXO_LANES + l];
       const double x6 = cos_qhat2*x5;
       const double Mc1_1 = pc[30*EXO_LANES + l] + 2*x6;
       const double Mc1_2 = x6 + pc[24*EXO_LANES + l];
-      const double sin_qhat2 = trig[6*EXO_LANES + l];
+      const double sin_qhat2 = trig_6;
       const double x11 = sin_qhat2*x5;
       const double cc_1 = pc[35*EXO_LANES + l]*sin_qhat2*(what2*what2) - 2*what1*what2*x11;
-      const double sin_qhat1 = trig[4*EXO_LANES + l];
+      const double sin_qhat1 = trig_4;
       const double x12 = pc[2*EXO_LANES + l]*sin_qhat1;
-      const double sin_qhat1_m_qhat2 = -trig[5*EXO_LANES + l]*sin_qhat2 + cos_qhat2*sin_qhat1;
+      const double sin_qhat1_m_qhat2 = -trig_5*sin_qhat2 + cos_qhat2*sin_qhat1;
       const double x13 = pc[27*EXO_LANES + l]*sin_qhat1_m_qhat2;
       const double Gc_1 = pc[36*EXO_LANES + l]*x12 + x12*pc[22*EXO_LANES + l] + x13;
       const double x24 = Gc_1 + Mc1_1*x18 + Mc1_2*x23 + cc_1;
@@ -1083,28 +1250,38 @@ void exo2_lanes_hgo_do_paper_x(double t, const double * restrict state, const do
  *   in[6]: q1, q1dot, q2, q2dot, xi1, xi2
  *   dx[6]: dq1, dq1dot, dq2, dq2dot, dxi1, dxi2
  */
-void exo2_lanes_do_full_state_momentum_lagrangian(double t, const double * restrict state, const double * restrict pc, const double * restrict dist_on, const double * restrict trig, const double * restrict ref, double * restrict dx)
+void exo2_lanes_do_full_state_momentum_lagrangian(double t, const double * restrict state, const double * restrict x_from, const double * restrict sc_from, const double * restrict pc, const double * restrict dist_on, const double * restrict ref, double * restrict dx, double * restrict sc, double * restrict big)
 {
    (void)t;
    EXO_SIMD
    for (int l = 0; l < EXO_LANES; ++l) {
+      double trig_0, trig_1;
+      const double carry_0 = state[0*EXO_LANES + l] - x_from[0*EXO_LANES + l];
+      exo_carry(carry_0, sc_from[0*EXO_LANES + l], sc_from[1*EXO_LANES + l], &trig_0, &trig_1);
+      sc[0*EXO_LANES + l] = trig_0;
+      sc[1*EXO_LANES + l] = trig_1;
+      double trig_2, trig_3;
+      const double carry_1 = state[2*EXO_LANES + l] - x_from[2*EXO_LANES + l];
+      exo_carry(carry_1, sc_from[2*EXO_LANES + l], sc_from[3*EXO_LANES + l], &trig_2, &trig_3);
+      sc[2*EXO_LANES + l] = trig_2;
+      sc[3*EXO_LANES + l] = trig_3;
+      big[l] = fabs(carry_0) <= EXO_SERIES_MAX && fabs(carry_1) <= EXO_SERIES_MAX ? 0.0 : 1.0;
       const double q1dot = state[1*EXO_LANES + l];
       dx[l] = q1dot;
-      const double M2_2 = pc[24*EXO_LANES + l], x2 = pc[14*EXO_LANES + l], cos_q2 = trig[3*EXO_LANES + l];
+      const double M2_2 = pc[24*EXO_LANES + l], x2 = pc[14*EXO_LANES + l], cos_q2 = trig_3;
       const double plant_q_R1_2 = cos_q2*x2 + pc[15*EXO_LANES + l];
       const double M1_2 = -plant_q_R1_2;
       const double plant_q_R1_1 = pc[16*EXO_LANES + l] + 2*plant_q_R1_2;
       const double M_det = plant_q_R1_1*M2_2 - (M1_2*M1_2);
       const double M_idet = 1.0/M_det;
-      const double cos_q1 = trig[1*EXO_LANES + l], sin_q1 = trig[0*EXO_LANES + l], on = dist_on[l];
-      const double plant_l1 = pc[0*EXO_LANES + l];
+      const double cos_q1 = trig_1, sin_q1 = trig_0, on = dist_on[l], plant_l1 = pc[0*EXO_LANES + l];
       const double q1_del1 = (state[0*EXO_LANES + l] - pc[26*EXO_LANES + l] * state[1*EXO_LANES + l]);
       const double q2_del1 = (state[2*EXO_LANES + l] - pc[28*EXO_LANES + l] * state[3*EXO_LANES + l]);
       const double x9 = pc[4*EXO_LANES + l]*q1_del1 + pc[8*EXO_LANES + l]*q2_del1;
       const double q1_del2 = (state[0*EXO_LANES + l] - pc[27*EXO_LANES + l] * state[1*EXO_LANES + l]);
       const double q2_del2 = (state[2*EXO_LANES + l] - pc[29*EXO_LANES + l] * state[3*EXO_LANES + l]);
       const double x11 = pc[5*EXO_LANES + l]*q1_del2 + pc[9*EXO_LANES + l]*q2_del2;
-      const double plant_l2 = pc[1*EXO_LANES + l], sin_q2 = trig[2*EXO_LANES + l];
+      const double plant_l2 = pc[1*EXO_LANES + l], sin_q2 = trig_2;
       const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
       const double x12 = plant_l2*sin_q1_m_q2;
       const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
@@ -1164,28 +1341,39 @@ void exo2_lanes_do_full_state_momentum_lagrangian(double t, const double * restr
  *   in[6]: q1, q1dot, q2, q2dot, xi1, xi2
  *   dx[6]: dq1, dq1dot, dq2, dq2dot, dxi1, dxi2
  */
-void exo2_lanes_do_full_state_momentum_lagrangian_x(double t, const double * restrict state, const double * restrict pc, const double * restrict dist_on, const double * restrict trig, const double * restrict ref, double * restrict dx)
+void exo2_lanes_do_full_state_momentum_lagrangian_x(double t, const double * restrict state, const double * restrict x_from, const double * restrict sc_from, const double * restrict pc, const double * restrict dist_on, const double * restrict ref, double * restrict dx, double * restrict sc, double * restrict big)
 {
    (void)t;
    EXO_SIMD
    for (int l = 0; l < EXO_LANES; ++l) {
+      double trig_0, trig_1;
+      const double carry_0 = state[0*EXO_LANES + l] - x_from[0*EXO_LANES + l];
+      exo_carry(carry_0, sc_from[0*EXO_LANES + l], sc_from[1*EXO_LANES + l], &trig_0, &trig_1);
+      sc[0*EXO_LANES + l] = trig_0;
+      sc[1*EXO_LANES + l] = trig_1;
+      double trig_2, trig_3;
+      const double carry_1 = state[2*EXO_LANES + l] - x_from[2*EXO_LANES + l];
+      exo_carry(carry_1, sc_from[2*EXO_LANES + l], sc_from[3*EXO_LANES + l], &trig_2, &trig_3);
+      sc[2*EXO_LANES + l] = trig_2;
+      sc[3*EXO_LANES + l] = trig_3;
+      big[l] = fabs(carry_0) <= EXO_SERIES_MAX && fabs(carry_1) <= EXO_SERIES_MAX ? 0.0 : 1.0;
       const double q1dot = state[1*EXO_LANES + l];
       dx[l] = q1dot;
-      const double M2_2 = pc[29*EXO_LANES + l], x2 = pc[19*EXO_LANES + l], cos_q2 = trig[3*EXO_LANES + l];
+      const double M2_2 = pc[29*EXO_LANES + l], x2 = pc[19*EXO_LANES + l], cos_q2 = trig_3;
       const double plant_q_R1_2 = cos_q2*x2 + pc[20*EXO_LANES + l];
       const double M1_2 = -plant_q_R1_2;
       const double plant_q_R1_1 = pc[21*EXO_LANES + l] + 2*plant_q_R1_2;
       const double M_det = plant_q_R1_1*M2_2 - (M1_2*M1_2);
       const double M_idet = 1.0/M_det;
       const double friction_fc1 = pc[4*EXO_LANES + l], x19 = pc[18*EXO_LANES + l], plant_l1 = pc[0*EXO_LANES + l];
-      const double on = dist_on[l], cos_q1 = trig[1*EXO_LANES + l], sin_q1 = trig[0*EXO_LANES + l];
+      const double on = dist_on[l], cos_q1 = trig_1, sin_q1 = trig_0;
       const double q1_del1 = (state[0*EXO_LANES + l] - pc[35*EXO_LANES + l] * state[1*EXO_LANES + l]);
       const double q2_del1 = (state[2*EXO_LANES + l] - pc[37*EXO_LANES + l] * state[3*EXO_LANES + l]);
       const double x20 = pc[6*EXO_LANES + l]*q1_del1 + pc[12*EXO_LANES + l]*q2_del1;
       const double q1_del2 = (state[0*EXO_LANES + l] - pc[36*EXO_LANES + l] * state[1*EXO_LANES + l]);
       const double q2_del2 = (state[2*EXO_LANES + l] - pc[38*EXO_LANES + l] * state[3*EXO_LANES + l]);
       const double x22 = pc[7*EXO_LANES + l]*q1_del2 + pc[13*EXO_LANES + l]*q2_del2;
-      const double plant_l2 = pc[1*EXO_LANES + l], sin_q2 = trig[2*EXO_LANES + l];
+      const double plant_l2 = pc[1*EXO_LANES + l], sin_q2 = trig_2;
       const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
       const double x23 = plant_l2*sin_q1_m_q2;
       const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
@@ -1262,21 +1450,31 @@ void exo2_lanes_do_full_state_momentum_lagrangian_x(double t, const double * res
  *   in[6]: q1, q1dot, q2, q2dot, xi1, xi2
  *   dx[6]: dq1, dq1dot, dq2, dq2dot, dxi1, dxi2
  */
-void exo2_lanes_do_full_state_momentum_paper(double t, const double * restrict state, const double * restrict pc, const double * restrict dist_on, const double * restrict trig, const double * restrict ref, double * restrict dx)
+void exo2_lanes_do_full_state_momentum_paper(double t, const double * restrict state, const double * restrict x_from, const double * restrict sc_from, const double * restrict pc, const double * restrict dist_on, const double * restrict ref, double * restrict dx, double * restrict sc, double * restrict big)
 {
    (void)t;
    EXO_SIMD
    for (int l = 0; l < EXO_LANES; ++l) {
+      double trig_0, trig_1;
+      const double carry_0 = state[0*EXO_LANES + l] - x_from[0*EXO_LANES + l];
+      exo_carry(carry_0, sc_from[0*EXO_LANES + l], sc_from[1*EXO_LANES + l], &trig_0, &trig_1);
+      sc[0*EXO_LANES + l] = trig_0;
+      sc[1*EXO_LANES + l] = trig_1;
+      double trig_2, trig_3;
+      const double carry_1 = state[2*EXO_LANES + l] - x_from[2*EXO_LANES + l];
+      exo_carry(carry_1, sc_from[2*EXO_LANES + l], sc_from[3*EXO_LANES + l], &trig_2, &trig_3);
+      sc[2*EXO_LANES + l] = trig_2;
+      sc[3*EXO_LANES + l] = trig_3;
+      big[l] = fabs(carry_0) <= EXO_SERIES_MAX && fabs(carry_1) <= EXO_SERIES_MAX ? 0.0 : 1.0;
       const double q1dot = state[1*EXO_LANES + l];
       dx[l] = q1dot;
-      const double M2_2 = pc[23*EXO_LANES + l], x1 = pc[11*EXO_LANES + l], cos_q2 = trig[3*EXO_LANES + l];
+      const double M2_2 = pc[23*EXO_LANES + l], x1 = pc[11*EXO_LANES + l], cos_q2 = trig_3;
       const double x2 = cos_q2*x1;
       const double M1_2 = x2 + pc[12*EXO_LANES + l];
       const double M1_1 = pc[22*EXO_LANES + l] + 2*x2;
       const double M_det = M1_1*M2_2 - (M1_2*M1_2);
       const double M_idet = 1.0/M_det;
-      const double cos_q1 = trig[1*EXO_LANES + l], sin_q1 = trig[0*EXO_LANES + l], on = dist_on[l];
-      const double plant_l1 = pc[0*EXO_LANES + l];
+      const double cos_q1 = trig_1, sin_q1 = trig_0, on = dist_on[l], plant_l1 = pc[0*EXO_LANES + l];
       const double x13 = plant_l1*sin_q1;
       const double q1_del1 = (state[0*EXO_LANES + l] - pc[31*EXO_LANES + l] * state[1*EXO_LANES + l]);
       const double q2_del1 = (state[2*EXO_LANES + l] - pc[33*EXO_LANES + l] * state[3*EXO_LANES + l]);
@@ -1284,7 +1482,7 @@ void exo2_lanes_do_full_state_momentum_paper(double t, const double * restrict s
       const double q1_del2 = (state[0*EXO_LANES + l] - pc[32*EXO_LANES + l] * state[1*EXO_LANES + l]);
       const double q2_del2 = (state[2*EXO_LANES + l] - pc[34*EXO_LANES + l] * state[3*EXO_LANES + l]);
       const double x21 = pc[6*EXO_LANES + l]*q1_del2 + pc[10*EXO_LANES + l]*q2_del2;
-      const double plant_l2 = pc[1*EXO_LANES + l], sin_q2 = trig[2*EXO_LANES + l];
+      const double plant_l2 = pc[1*EXO_LANES + l], sin_q2 = trig_2;
       const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
       const double x22 = plant_l2*sin_q1_m_q2;
       const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
@@ -1337,21 +1535,32 @@ void exo2_lanes_do_full_state_momentum_paper(double t, const double * restrict s
  *   in[6]: q1, q1dot, q2, q2dot, xi1, xi2
  *   dx[6]: dq1, dq1dot, dq2, dq2dot, dxi1, dxi2
  */
-void exo2_lanes_do_full_state_momentum_paper_x(double t, const double * restrict state, const double * restrict pc, const double * restrict dist_on, const double * restrict trig, const double * restrict ref, double * restrict dx)
+void exo2_lanes_do_full_state_momentum_paper_x(double t, const double * restrict state, const double * restrict x_from, const double * restrict sc_from, const double * restrict pc, const double * restrict dist_on, const double * restrict ref, double * restrict dx, double * restrict sc, double * restrict big)
 {
    (void)t;
    EXO_SIMD
    for (int l = 0; l < EXO_LANES; ++l) {
+      double trig_0, trig_1;
+      const double carry_0 = state[0*EXO_LANES + l] - x_from[0*EXO_LANES + l];
+      exo_carry(carry_0, sc_from[0*EXO_LANES + l], sc_from[1*EXO_LANES + l], &trig_0, &trig_1);
+      sc[0*EXO_LANES + l] = trig_0;
+      sc[1*EXO_LANES + l] = trig_1;
+      double trig_2, trig_3;
+      const double carry_1 = state[2*EXO_LANES + l] - x_from[2*EXO_LANES + l];
+      exo_carry(carry_1, sc_from[2*EXO_LANES + l], sc_from[3*EXO_LANES + l], &trig_2, &trig_3);
+      sc[2*EXO_LANES + l] = trig_2;
+      sc[3*EXO_LANES + l] = trig_3;
+      big[l] = fabs(carry_0) <= EXO_SERIES_MAX && fabs(carry_1) <= EXO_SERIES_MAX ? 0.0 : 1.0;
       const double q1dot = state[1*EXO_LANES + l];
       dx[l] = q1dot;
-      const double M2_2 = pc[28*EXO_LANES + l], x1 = pc[15*EXO_LANES + l], cos_q2 = trig[3*EXO_LANES + l];
+      const double M2_2 = pc[28*EXO_LANES + l], x1 = pc[15*EXO_LANES + l], cos_q2 = trig_3;
       const double x2 = cos_q2*x1;
       const double M1_2 = x2 + pc[16*EXO_LANES + l];
       const double M1_1 = pc[27*EXO_LANES + l] + 2*x2;
       const double M_det = M1_1*M2_2 - (M1_2*M1_2);
       const double M_idet = 1.0/M_det;
       const double friction_fc1 = pc[5*EXO_LANES + l], x29 = pc[24*EXO_LANES + l], plant_l1 = pc[0*EXO_LANES + l];
-      const double on = dist_on[l], cos_q1 = trig[1*EXO_LANES + l], sin_q1 = trig[0*EXO_LANES + l];
+      const double on = dist_on[l], cos_q1 = trig_1, sin_q1 = trig_0;
       const double x13 = plant_l1*sin_q1;
       const double q1_del1 = (state[0*EXO_LANES + l] - pc[40*EXO_LANES + l] * state[1*EXO_LANES + l]);
       const double q2_del1 = (state[2*EXO_LANES + l] - pc[42*EXO_LANES + l] * state[3*EXO_LANES + l]);
@@ -1359,7 +1568,7 @@ void exo2_lanes_do_full_state_momentum_paper_x(double t, const double * restrict
       const double q1_del2 = (state[0*EXO_LANES + l] - pc[41*EXO_LANES + l] * state[1*EXO_LANES + l]);
       const double q2_del2 = (state[2*EXO_LANES + l] - pc[43*EXO_LANES + l] * state[3*EXO_LANES + l]);
       const double x32 = pc[8*EXO_LANES + l]*q1_del2 + pc[14*EXO_LANES + l]*q2_del2;
-      const double plant_l2 = pc[1*EXO_LANES + l], sin_q2 = trig[2*EXO_LANES + l];
+      const double plant_l2 = pc[1*EXO_LANES + l], sin_q2 = trig_2;
       const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
       const double x33 = plant_l2*sin_q1_m_q2;
       const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
@@ -1429,28 +1638,48 @@ void exo2_lanes_do_full_state_momentum_paper_x(double t, const double * restrict
  *   in[10]: q1, q1dot, q2, q2dot, qhat1, what1, qhat2, what2, xi1, xi2
  *   dx[10]: dq1, dq1dot, dq2, dq2dot, dqhat1, dwhat1, dqhat2, dwhat2, dxi1, dxi2
  */
-void exo2_lanes_hgo_do_momentum_lagrangian(double t, const double * restrict state, const double * restrict pc, const double * restrict dist_on, const double * restrict trig, const double * restrict ref, double * restrict dx)
+void exo2_lanes_hgo_do_momentum_lagrangian(double t, const double * restrict state, const double * restrict x_from, const double * restrict sc_from, const double * restrict pc, const double * restrict dist_on, const double * restrict ref, double * restrict dx, double * restrict sc, double * restrict big)
 {
    (void)t;
    EXO_SIMD
    for (int l = 0; l < EXO_LANES; ++l) {
+      double trig_0, trig_1;
+      const double carry_0 = state[0*EXO_LANES + l] - x_from[0*EXO_LANES + l];
+      exo_carry(carry_0, sc_from[0*EXO_LANES + l], sc_from[1*EXO_LANES + l], &trig_0, &trig_1);
+      sc[0*EXO_LANES + l] = trig_0;
+      sc[1*EXO_LANES + l] = trig_1;
+      double trig_2, trig_3;
+      const double carry_1 = state[2*EXO_LANES + l] - x_from[2*EXO_LANES + l];
+      exo_carry(carry_1, sc_from[2*EXO_LANES + l], sc_from[3*EXO_LANES + l], &trig_2, &trig_3);
+      sc[2*EXO_LANES + l] = trig_2;
+      sc[3*EXO_LANES + l] = trig_3;
+      double trig_4, trig_5;
+      const double carry_2 = state[4*EXO_LANES + l] - x_from[4*EXO_LANES + l];
+      exo_carry(carry_2, sc_from[4*EXO_LANES + l], sc_from[5*EXO_LANES + l], &trig_4, &trig_5);
+      sc[4*EXO_LANES + l] = trig_4;
+      sc[5*EXO_LANES + l] = trig_5;
+      double trig_6, trig_7;
+      const double carry_3 = state[6*EXO_LANES + l] - x_from[6*EXO_LANES + l];
+      exo_carry(carry_3, sc_from[6*EXO_LANES + l], sc_from[7*EXO_LANES + l], &trig_6, &trig_7);
+      sc[6*EXO_LANES + l] = trig_6;
+      sc[7*EXO_LANES + l] = trig_7;
+      big[l] = fabs(carry_0) <= EXO_SERIES_MAX && fabs(carry_1) <= EXO_SERIES_MAX && fabs(carry_2) <= EXO_SERIES_MAX && fabs(carry_3) <= EXO_SERIES_MAX ? 0.0 : 1.0;
       const double q1dot = state[1*EXO_LANES + l];
       dx[l] = q1dot;
-      const double M2_2 = pc[25*EXO_LANES + l], x0 = pc[15*EXO_LANES + l], cos_q2 = trig[3*EXO_LANES + l];
+      const double M2_2 = pc[25*EXO_LANES + l], x0 = pc[15*EXO_LANES + l], cos_q2 = trig_3;
       const double plant_q_R1_2 = cos_q2*x0 + pc[16*EXO_LANES + l];
       const double M1_2 = -plant_q_R1_2;
       const double plant_q_R1_1 = pc[17*EXO_LANES + l] + 2*plant_q_R1_2;
       const double M_det = plant_q_R1_1*M2_2 - (M1_2*M1_2);
       const double M_idet = 1.0/M_det;
-      const double cos_q1 = trig[1*EXO_LANES + l], sin_q1 = trig[0*EXO_LANES + l], on = dist_on[l];
-      const double plant_l1 = pc[0*EXO_LANES + l];
+      const double cos_q1 = trig_1, sin_q1 = trig_0, on = dist_on[l], plant_l1 = pc[0*EXO_LANES + l];
       const double q1_del1 = (state[0*EXO_LANES + l] - pc[32*EXO_LANES + l] * state[1*EXO_LANES + l]);
       const double q2_del1 = (state[2*EXO_LANES + l] - pc[34*EXO_LANES + l] * state[3*EXO_LANES + l]);
       const double x9 = pc[7*EXO_LANES + l]*q1_del1 + pc[13*EXO_LANES + l]*q2_del1;
       const double q1_del2 = (state[0*EXO_LANES + l] - pc[33*EXO_LANES + l] * state[1*EXO_LANES + l]);
       const double q2_del2 = (state[2*EXO_LANES + l] - pc[35*EXO_LANES + l] * state[3*EXO_LANES + l]);
       const double x11 = pc[8*EXO_LANES + l]*q1_del2 + pc[14*EXO_LANES + l]*q2_del2;
-      const double plant_l2 = pc[1*EXO_LANES + l], sin_q2 = trig[2*EXO_LANES + l];
+      const double plant_l2 = pc[1*EXO_LANES + l], sin_q2 = trig_2;
       const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
       const double x12 = plant_l2*sin_q1_m_q2;
       const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
@@ -1465,9 +1694,8 @@ void exo2_lanes_hgo_do_momentum_lagrangian(double t, const double * restrict sta
       const double plant_q_csum1 = plant_q_A1_2*plant_q_wsq2 + plant_q_csum2;
       const double plant_q_Gsum2 = pc[18*EXO_LANES + l]*sin_q1_m_q2;
       const double plant_q_Gsum1 = pc[19*EXO_LANES + l]*sin_q1 + plant_q_Gsum2;
-      const double sin_qhat1 = trig[4*EXO_LANES + l], cos_qhat2 = trig[7*EXO_LANES + l];
-      const double sin_qhat2 = trig[6*EXO_LANES + l];
-      const double sin_qhat1_m_qhat2 = -trig[5*EXO_LANES + l]*sin_qhat2 + cos_qhat2*sin_qhat1;
+      const double sin_qhat1 = trig_4, cos_qhat2 = trig_7, sin_qhat2 = trig_6;
+      const double sin_qhat1_m_qhat2 = -trig_5*sin_qhat2 + cos_qhat2*sin_qhat1;
       const double ctrl_qhat_Gsum2 = pc[23*EXO_LANES + l]*sin_qhat1_m_qhat2;
       const double ctrl_qhat_Gsum1 = ctrl_qhat_Gsum2 + pc[24*EXO_LANES + l]*sin_qhat1;
       const double q1d_ddot = ref[4*EXO_LANES + l], what1 = state[5*EXO_LANES + l];
@@ -1539,28 +1767,49 @@ void exo2_lanes_hgo_do_momentum_lagrangian(double t, const double * restrict sta
  *   in[10]: q1, q1dot, q2, q2dot, qhat1, what1, qhat2, what2, xi1, xi2
  *   dx[10]: dq1, dq1dot, dq2, dq2dot, dqhat1, dwhat1, dqhat2, dwhat2, dxi1, dxi2
  */
-void exo2_lanes_hgo_do_momentum_lagrangian_x(double t, const double * restrict state, const double * restrict pc, const double * restrict dist_on, const double * restrict trig, const double * restrict ref, double * restrict dx)
+void exo2_lanes_hgo_do_momentum_lagrangian_x(double t, const double * restrict state, const double * restrict x_from, const double * restrict sc_from, const double * restrict pc, const double * restrict dist_on, const double * restrict ref, double * restrict dx, double * restrict sc, double * restrict big)
 {
    (void)t;
    EXO_SIMD
    for (int l = 0; l < EXO_LANES; ++l) {
+      double trig_0, trig_1;
+      const double carry_0 = state[0*EXO_LANES + l] - x_from[0*EXO_LANES + l];
+      exo_carry(carry_0, sc_from[0*EXO_LANES + l], sc_from[1*EXO_LANES + l], &trig_0, &trig_1);
+      sc[0*EXO_LANES + l] = trig_0;
+      sc[1*EXO_LANES + l] = trig_1;
+      double trig_2, trig_3;
+      const double carry_1 = state[2*EXO_LANES + l] - x_from[2*EXO_LANES + l];
+      exo_carry(carry_1, sc_from[2*EXO_LANES + l], sc_from[3*EXO_LANES + l], &trig_2, &trig_3);
+      sc[2*EXO_LANES + l] = trig_2;
+      sc[3*EXO_LANES + l] = trig_3;
+      double trig_4, trig_5;
+      const double carry_2 = state[4*EXO_LANES + l] - x_from[4*EXO_LANES + l];
+      exo_carry(carry_2, sc_from[4*EXO_LANES + l], sc_from[5*EXO_LANES + l], &trig_4, &trig_5);
+      sc[4*EXO_LANES + l] = trig_4;
+      sc[5*EXO_LANES + l] = trig_5;
+      double trig_6, trig_7;
+      const double carry_3 = state[6*EXO_LANES + l] - x_from[6*EXO_LANES + l];
+      exo_carry(carry_3, sc_from[6*EXO_LANES + l], sc_from[7*EXO_LANES + l], &trig_6, &trig_7);
+      sc[6*EXO_LANES + l] = trig_6;
+      sc[7*EXO_LANES + l] = trig_7;
+      big[l] = fabs(carry_0) <= EXO_SERIES_MAX && fabs(carry_1) <= EXO_SERIES_MAX && fabs(carry_2) <= EXO_SERIES_MAX && fabs(carry_3) <= EXO_SERIES_MAX ? 0.0 : 1.0;
       const double q1dot = state[1*EXO_LANES + l];
       dx[l] = q1dot;
-      const double M2_2 = pc[30*EXO_LANES + l], x0 = pc[20*EXO_LANES + l], cos_q2 = trig[3*EXO_LANES + l];
+      const double M2_2 = pc[30*EXO_LANES + l], x0 = pc[20*EXO_LANES + l], cos_q2 = trig_3;
       const double plant_q_R1_2 = cos_q2*x0 + pc[21*EXO_LANES + l];
       const double M1_2 = -plant_q_R1_2;
       const double plant_q_R1_1 = pc[22*EXO_LANES + l] + 2*plant_q_R1_2;
       const double M_det = plant_q_R1_1*M2_2 - (M1_2*M1_2);
       const double M_idet = 1.0/M_det;
       const double friction_fc1 = pc[7*EXO_LANES + l], x24 = pc[19*EXO_LANES + l], plant_l1 = pc[0*EXO_LANES + l];
-      const double on = dist_on[l], cos_q1 = trig[1*EXO_LANES + l], sin_q1 = trig[0*EXO_LANES + l];
+      const double on = dist_on[l], cos_q1 = trig_1, sin_q1 = trig_0;
       const double q1_del1 = (state[0*EXO_LANES + l] - pc[40*EXO_LANES + l] * state[1*EXO_LANES + l]);
       const double q2_del1 = (state[2*EXO_LANES + l] - pc[42*EXO_LANES + l] * state[3*EXO_LANES + l]);
       const double x25 = pc[9*EXO_LANES + l]*q1_del1 + pc[17*EXO_LANES + l]*q2_del1;
       const double q1_del2 = (state[0*EXO_LANES + l] - pc[41*EXO_LANES + l] * state[1*EXO_LANES + l]);
       const double q2_del2 = (state[2*EXO_LANES + l] - pc[43*EXO_LANES + l] * state[3*EXO_LANES + l]);
       const double x27 = pc[10*EXO_LANES + l]*q1_del2 + pc[18*EXO_LANES + l]*q2_del2;
-      const double plant_l2 = pc[1*EXO_LANES + l], sin_q2 = trig[2*EXO_LANES + l];
+      const double plant_l2 = pc[1*EXO_LANES + l], sin_q2 = trig_2;
       const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
       const double x28 = plant_l2*sin_q1_m_q2;
       const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
@@ -1575,9 +1824,8 @@ void exo2_lanes_hgo_do_momentum_lagrangian_x(double t, const double * restrict s
       const double plant_q_csum1 = plant_q_A1_2*plant_q_wsq2 + plant_q_csum2;
       const double plant_q_Gsum2 = pc[23*EXO_LANES + l]*sin_q1_m_q2;
       const double plant_q_Gsum1 = pc[24*EXO_LANES + l]*sin_q1 + plant_q_Gsum2;
-      const double sin_qhat1 = trig[4*EXO_LANES + l], cos_qhat2 = trig[7*EXO_LANES + l];
-      const double sin_qhat2 = trig[6*EXO_LANES + l];
-      const double sin_qhat1_m_qhat2 = -trig[5*EXO_LANES + l]*sin_qhat2 + cos_qhat2*sin_qhat1;
+      const double sin_qhat1 = trig_4, cos_qhat2 = trig_7, sin_qhat2 = trig_6;
+      const double sin_qhat1_m_qhat2 = -trig_5*sin_qhat2 + cos_qhat2*sin_qhat1;
       const double ctrl_qhat_Gsum2 = pc[28*EXO_LANES + l]*sin_qhat1_m_qhat2;
       const double ctrl_qhat_Gsum1 = ctrl_qhat_Gsum2 + pc[29*EXO_LANES + l]*sin_qhat1;
       const double q1d_ddot = ref[4*EXO_LANES + l], what1 = state[5*EXO_LANES + l];
@@ -1666,21 +1914,41 @@ void exo2_lanes_hgo_do_momentum_lagrangian_x(double t, const double * restrict s
  *   in[10]: q1, q1dot, q2, q2dot, qhat1, what1, qhat2, what2, xi1, xi2
  *   dx[10]: dq1, dq1dot, dq2, dq2dot, dqhat1, dwhat1, dqhat2, dwhat2, dxi1, dxi2
  */
-void exo2_lanes_hgo_do_momentum_paper(double t, const double * restrict state, const double * restrict pc, const double * restrict dist_on, const double * restrict trig, const double * restrict ref, double * restrict dx)
+void exo2_lanes_hgo_do_momentum_paper(double t, const double * restrict state, const double * restrict x_from, const double * restrict sc_from, const double * restrict pc, const double * restrict dist_on, const double * restrict ref, double * restrict dx, double * restrict sc, double * restrict big)
 {
    (void)t;
    EXO_SIMD
    for (int l = 0; l < EXO_LANES; ++l) {
+      double trig_0, trig_1;
+      const double carry_0 = state[0*EXO_LANES + l] - x_from[0*EXO_LANES + l];
+      exo_carry(carry_0, sc_from[0*EXO_LANES + l], sc_from[1*EXO_LANES + l], &trig_0, &trig_1);
+      sc[0*EXO_LANES + l] = trig_0;
+      sc[1*EXO_LANES + l] = trig_1;
+      double trig_2, trig_3;
+      const double carry_1 = state[2*EXO_LANES + l] - x_from[2*EXO_LANES + l];
+      exo_carry(carry_1, sc_from[2*EXO_LANES + l], sc_from[3*EXO_LANES + l], &trig_2, &trig_3);
+      sc[2*EXO_LANES + l] = trig_2;
+      sc[3*EXO_LANES + l] = trig_3;
+      double trig_4, trig_5;
+      const double carry_2 = state[4*EXO_LANES + l] - x_from[4*EXO_LANES + l];
+      exo_carry(carry_2, sc_from[4*EXO_LANES + l], sc_from[5*EXO_LANES + l], &trig_4, &trig_5);
+      sc[4*EXO_LANES + l] = trig_4;
+      sc[5*EXO_LANES + l] = trig_5;
+      double trig_6, trig_7;
+      const double carry_3 = state[6*EXO_LANES + l] - x_from[6*EXO_LANES + l];
+      exo_carry(carry_3, sc_from[6*EXO_LANES + l], sc_from[7*EXO_LANES + l], &trig_6, &trig_7);
+      sc[6*EXO_LANES + l] = trig_6;
+      sc[7*EXO_LANES + l] = trig_7;
+      big[l] = fabs(carry_0) <= EXO_SERIES_MAX && fabs(carry_1) <= EXO_SERIES_MAX && fabs(carry_2) <= EXO_SERIES_MAX && fabs(carry_3) <= EXO_SERIES_MAX ? 0.0 : 1.0;
       const double q1dot = state[1*EXO_LANES + l];
       dx[l] = q1dot;
-      const double M2_2 = pc[24*EXO_LANES + l], x1 = pc[16*EXO_LANES + l], cos_q2 = trig[3*EXO_LANES + l];
+      const double M2_2 = pc[24*EXO_LANES + l], x1 = pc[16*EXO_LANES + l], cos_q2 = trig_3;
       const double x2 = cos_q2*x1;
       const double M1_2 = x2 + pc[17*EXO_LANES + l];
       const double M1_1 = pc[23*EXO_LANES + l] + 2*x2;
       const double M_det = M1_1*M2_2 - (M1_2*M1_2);
       const double M_idet = 1.0/M_det;
-      const double cos_q1 = trig[1*EXO_LANES + l], sin_q1 = trig[0*EXO_LANES + l], on = dist_on[l];
-      const double plant_l1 = pc[0*EXO_LANES + l];
+      const double cos_q1 = trig_1, sin_q1 = trig_0, on = dist_on[l], plant_l1 = pc[0*EXO_LANES + l];
       const double x10 = plant_l1*sin_q1;
       const double q1_del1 = (state[0*EXO_LANES + l] - pc[37*EXO_LANES + l] * state[1*EXO_LANES + l]);
       const double q2_del1 = (state[2*EXO_LANES + l] - pc[39*EXO_LANES + l] * state[3*EXO_LANES + l]);
@@ -1688,7 +1956,7 @@ void exo2_lanes_hgo_do_momentum_paper(double t, const double * restrict state, c
       const double q1_del2 = (state[0*EXO_LANES + l] - pc[38*EXO_LANES + l] * state[1*EXO_LANES + l]);
       const double q2_del2 = (state[2*EXO_LANES + l] - pc[40*EXO_LANES + l] * state[3*EXO_LANES + l]);
       const double x20 = pc[9*EXO_LANES + l]*q1_del2 + pc[15*EXO_LANES + l]*q2_del2;
-      const double plant_l2 = pc[1*EXO_LANES + l], sin_q2 = trig[2*EXO_LANES + l];
+      const double plant_l2 = pc[1*EXO_LANES + l], sin_q2 = trig_2;
       const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
       const double x21 = plant_l2*sin_q1_m_q2;
       const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
@@ -1699,10 +1967,10 @@ void exo2_lanes_hgo_do_momentum_paper(double t, const double * restrict state, c
       const double c_1 = pc[27*EXO_LANES + l]*sin_q2*(q2dot*q2dot) - 2*q1dot*q2dot*x8;
       const double x9 = pc[21*EXO_LANES + l]*sin_q1_m_q2;
       const double G_1 = pc[28*EXO_LANES + l]*x10 + pc[29*EXO_LANES + l]*sin_q1 + x9;
-      const double sin_qhat1 = trig[4*EXO_LANES + l];
+      const double sin_qhat1 = trig_4;
       const double x12 = pc[2*EXO_LANES + l]*sin_qhat1;
-      const double cos_qhat2 = trig[7*EXO_LANES + l], sin_qhat2 = trig[6*EXO_LANES + l];
-      const double sin_qhat1_m_qhat2 = -trig[5*EXO_LANES + l]*sin_qhat2 + cos_qhat2*sin_qhat1;
+      const double cos_qhat2 = trig_7, sin_qhat2 = trig_6;
+      const double sin_qhat1_m_qhat2 = -trig_5*sin_qhat2 + cos_qhat2*sin_qhat1;
       const double x13 = pc[22*EXO_LANES + l]*sin_qhat1_m_qhat2;
       const double Gc_1 = pc[31*EXO_LANES + l]*x12 + x12*pc[18*EXO_LANES + l] + x13;
       const double q1d_ddot = ref[4*EXO_LANES + l], what1 = state[5*EXO_LANES + l];
@@ -1766,21 +2034,42 @@ void exo2_lanes_hgo_do_momentum_paper(double t, const double * restrict state, c
  *   in[10]: q1, q1dot, q2, q2dot, qhat1, what1, qhat2, what2, xi1, xi2
  *   dx[10]: dq1, dq1dot, dq2, dq2dot, dqhat1, dwhat1, dqhat2, dwhat2, dxi1, dxi2
  */
-void exo2_lanes_hgo_do_momentum_paper_x(double t, const double * restrict state, const double * restrict pc, const double * restrict dist_on, const double * restrict trig, const double * restrict ref, double * restrict dx)
+void exo2_lanes_hgo_do_momentum_paper_x(double t, const double * restrict state, const double * restrict x_from, const double * restrict sc_from, const double * restrict pc, const double * restrict dist_on, const double * restrict ref, double * restrict dx, double * restrict sc, double * restrict big)
 {
    (void)t;
    EXO_SIMD
    for (int l = 0; l < EXO_LANES; ++l) {
+      double trig_0, trig_1;
+      const double carry_0 = state[0*EXO_LANES + l] - x_from[0*EXO_LANES + l];
+      exo_carry(carry_0, sc_from[0*EXO_LANES + l], sc_from[1*EXO_LANES + l], &trig_0, &trig_1);
+      sc[0*EXO_LANES + l] = trig_0;
+      sc[1*EXO_LANES + l] = trig_1;
+      double trig_2, trig_3;
+      const double carry_1 = state[2*EXO_LANES + l] - x_from[2*EXO_LANES + l];
+      exo_carry(carry_1, sc_from[2*EXO_LANES + l], sc_from[3*EXO_LANES + l], &trig_2, &trig_3);
+      sc[2*EXO_LANES + l] = trig_2;
+      sc[3*EXO_LANES + l] = trig_3;
+      double trig_4, trig_5;
+      const double carry_2 = state[4*EXO_LANES + l] - x_from[4*EXO_LANES + l];
+      exo_carry(carry_2, sc_from[4*EXO_LANES + l], sc_from[5*EXO_LANES + l], &trig_4, &trig_5);
+      sc[4*EXO_LANES + l] = trig_4;
+      sc[5*EXO_LANES + l] = trig_5;
+      double trig_6, trig_7;
+      const double carry_3 = state[6*EXO_LANES + l] - x_from[6*EXO_LANES + l];
+      exo_carry(carry_3, sc_from[6*EXO_LANES + l], sc_from[7*EXO_LANES + l], &trig_6, &trig_7);
+      sc[6*EXO_LANES + l] = trig_6;
+      sc[7*EXO_LANES + l] = trig_7;
+      big[l] = fabs(carry_0) <= EXO_SERIES_MAX && fabs(carry_1) <= EXO_SERIES_MAX && fabs(carry_2) <= EXO_SERIES_MAX && fabs(carry_3) <= EXO_SERIES_MAX ? 0.0 : 1.0;
       const double q1dot = state[1*EXO_LANES + l];
       dx[l] = q1dot;
-      const double M2_2 = pc[29*EXO_LANES + l], x1 = pc[20*EXO_LANES + l], cos_q2 = trig[3*EXO_LANES + l];
+      const double M2_2 = pc[29*EXO_LANES + l], x1 = pc[20*EXO_LANES + l], cos_q2 = trig_3;
       const double x2 = cos_q2*x1;
       const double M1_2 = x2 + pc[21*EXO_LANES + l];
       const double M1_1 = pc[28*EXO_LANES + l] + 2*x2;
       const double M_det = M1_1*M2_2 - (M1_2*M1_2);
       const double M_idet = 1.0/M_det;
       const double friction_fc1 = pc[8*EXO_LANES + l], x34 = pc[25*EXO_LANES + l], plant_l1 = pc[0*EXO_LANES + l];
-      const double on = dist_on[l], cos_q1 = trig[1*EXO_LANES + l], sin_q1 = trig[0*EXO_LANES + l];
+      const double on = dist_on[l], cos_q1 = trig_1, sin_q1 = trig_0;
       const double x10 = plant_l1*sin_q1;
       const double q1_del1 = (state[0*EXO_LANES + l] - pc[45*EXO_LANES + l] * state[1*EXO_LANES + l]);
       const double q2_del1 = (state[2*EXO_LANES + l] - pc[47*EXO_LANES + l] * state[3*EXO_LANES + l]);
@@ -1788,7 +2077,7 @@ void exo2_lanes_hgo_do_momentum_paper_x(double t, const double * restrict state,
       const double q1_del2 = (state[0*EXO_LANES + l] - pc[46*EXO_LANES + l] * state[1*EXO_LANES + l]);
       const double q2_del2 = (state[2*EXO_LANES + l] - pc[48*EXO_LANES + l] * state[3*EXO_LANES + l]);
       const double x37 = pc[11*EXO_LANES + l]*q1_del2 + pc[19*EXO_LANES + l]*q2_del2;
-      const double plant_l2 = pc[1*EXO_LANES + l], sin_q2 = trig[2*EXO_LANES + l];
+      const double plant_l2 = pc[1*EXO_LANES + l], sin_q2 = trig_2;
       const double sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
       const double x38 = plant_l2*sin_q1_m_q2;
       const double cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
@@ -1799,10 +2088,10 @@ void exo2_lanes_hgo_do_momentum_paper_x(double t, const double * restrict state,
       const double c_1 = pc[32*EXO_LANES + l]*sin_q2*(q2dot*q2dot) - 2*q1dot*q2dot*x8;
       const double x9 = pc[26*EXO_LANES + l]*sin_q1_m_q2;
       const double G_1 = pc[33*EXO_LANES + l]*x10 + pc[34*EXO_LANES + l]*sin_q1 + x9;
-      const double sin_qhat1 = trig[4*EXO_LANES + l];
+      const double sin_qhat1 = trig_4;
       const double x12 = pc[2*EXO_LANES + l]*sin_qhat1;
-      const double cos_qhat2 = trig[7*EXO_LANES + l], sin_qhat2 = trig[6*EXO_LANES + l];
-      const double sin_qhat1_m_qhat2 = -trig[5*EXO_LANES + l]*sin_qhat2 + cos_qhat2*sin_qhat1;
+      const double cos_qhat2 = trig_7, sin_qhat2 = trig_6;
+      const double sin_qhat1_m_qhat2 = -trig_5*sin_qhat2 + cos_qhat2*sin_qhat1;
       const double x13 = pc[27*EXO_LANES + l]*sin_qhat1_m_qhat2;
       const double Gc_1 = pc[36*EXO_LANES + l]*x12 + x12*pc[22*EXO_LANES + l] + x13;
       const double q1d_ddot = ref[4*EXO_LANES + l], what1 = state[5*EXO_LANES + l];

@@ -7,6 +7,7 @@
 #include <math.h>
 
 #include "exo3_lanes.h"
+#include "exo_series.h"
 
 /* Built with -DEXO_OMP_SIMD -fopenmp-simd the lane loops are vectorised; with
  * -DEXO_LIBMVEC (GCC on x86-64 glibc >= 2.35, with -fno-builtin-tanh and -lmvec)
@@ -25,19 +26,35 @@ __attribute__((simd("notinbranch"), const)) double tanh(double);
  *   in[6]: q1, q1dot, q2, q2dot, q3, q3dot
  *   dx[6]: dq1, dq1dot, dq2, dq2dot, dq3, dq3dot
  */
-void exo3_lanes_nominal_lagrangian(double t, const double * restrict state, const double * restrict pc, const double * restrict dist_on, const double * restrict trig, const double * restrict ref, double * restrict dx)
+void exo3_lanes_nominal_lagrangian(double t, const double * restrict state, const double * restrict x_from, const double * restrict sc_from, const double * restrict pc, const double * restrict dist_on, const double * restrict ref, double * restrict dx, double * restrict sc, double * restrict big)
 {
    (void)t;
    EXO_SIMD
    for (int l = 0; l < EXO_LANES; ++l) {
+      double trig_0, trig_1;
+      const double carry_0 = state[0*EXO_LANES + l] - x_from[0*EXO_LANES + l];
+      exo_carry(carry_0, sc_from[0*EXO_LANES + l], sc_from[1*EXO_LANES + l], &trig_0, &trig_1);
+      sc[0*EXO_LANES + l] = trig_0;
+      sc[1*EXO_LANES + l] = trig_1;
+      double trig_2, trig_3;
+      const double carry_1 = state[2*EXO_LANES + l] - x_from[2*EXO_LANES + l];
+      exo_carry(carry_1, sc_from[2*EXO_LANES + l], sc_from[3*EXO_LANES + l], &trig_2, &trig_3);
+      sc[2*EXO_LANES + l] = trig_2;
+      sc[3*EXO_LANES + l] = trig_3;
+      double trig_4, trig_5;
+      const double carry_2 = state[4*EXO_LANES + l] - x_from[4*EXO_LANES + l];
+      exo_carry(carry_2, sc_from[4*EXO_LANES + l], sc_from[5*EXO_LANES + l], &trig_4, &trig_5);
+      sc[4*EXO_LANES + l] = trig_4;
+      sc[5*EXO_LANES + l] = trig_5;
+      big[l] = fabs(carry_0) <= EXO_SERIES_MAX && fabs(carry_1) <= EXO_SERIES_MAX && fabs(carry_2) <= EXO_SERIES_MAX ? 0.0 : 1.0;
       const double q1dot = state[1*EXO_LANES + l];
       dx[l] = q1dot;
-      const double M3_3 = pc[38*EXO_LANES + l], par7 = pc[21*EXO_LANES + l], sin_q3 = trig[4*EXO_LANES + l];
+      const double M3_3 = pc[38*EXO_LANES + l], par7 = pc[21*EXO_LANES + l], sin_q3 = trig_4;
       const double plant_q_R2_3 = par7*sin_q3 + pc[22*EXO_LANES + l];
       const double plant_q_R2_2 = pc[23*EXO_LANES + l] + 2*plant_q_R2_3;
       const double x7 = -plant_q_R2_3;
       const double x13 = x7*x7;
-      const double cos_q2 = trig[3*EXO_LANES + l], cos_q3 = trig[5*EXO_LANES + l], sin_q2 = trig[2*EXO_LANES + l];
+      const double cos_q2 = trig_3, cos_q3 = trig_5, sin_q2 = trig_2;
       const double sin_q2_m_q3 = -cos_q2*sin_q3 + cos_q3*sin_q2;
       const double plant_q_R1_3 = plant_q_R2_3 + sin_q2_m_q3*pc[19*EXO_LANES + l];
       const double x2 = pc[18*EXO_LANES + l];
@@ -46,8 +63,7 @@ void exo3_lanes_nominal_lagrangian(double t, const double * restrict state, cons
       const double x16 = M1_2*x7 - plant_q_R1_3*plant_q_R2_2;
       const double par22 = pc[39*EXO_LANES + l];
       const double x27 = M1_2*par22 + plant_q_R1_3*x7;
-      const double cos_q1 = trig[1*EXO_LANES + l], sin_q1 = trig[0*EXO_LANES + l], on = dist_on[l];
-      const double plant_l1 = pc[0*EXO_LANES + l];
+      const double cos_q1 = trig_1, sin_q1 = trig_0, on = dist_on[l], plant_l1 = pc[0*EXO_LANES + l];
       const double q1_del2 = (state[0*EXO_LANES + l] - pc[42*EXO_LANES + l] * state[1*EXO_LANES + l]);
       const double q2_del2 = (state[2*EXO_LANES + l] - pc[44*EXO_LANES + l] * state[3*EXO_LANES + l]);
       const double q3_del2 = (state[4*EXO_LANES + l] - pc[46*EXO_LANES + l] * state[5*EXO_LANES + l]);
@@ -143,19 +159,35 @@ void exo3_lanes_nominal_lagrangian(double t, const double * restrict state, cons
  *   in[6]: q1, q1dot, q2, q2dot, q3, q3dot
  *   dx[6]: dq1, dq1dot, dq2, dq2dot, dq3, dq3dot
  */
-void exo3_lanes_nominal_lagrangian_x(double t, const double * restrict state, const double * restrict pc, const double * restrict dist_on, const double * restrict trig, const double * restrict ref, double * restrict dx)
+void exo3_lanes_nominal_lagrangian_x(double t, const double * restrict state, const double * restrict x_from, const double * restrict sc_from, const double * restrict pc, const double * restrict dist_on, const double * restrict ref, double * restrict dx, double * restrict sc, double * restrict big)
 {
    (void)t;
    EXO_SIMD
    for (int l = 0; l < EXO_LANES; ++l) {
+      double trig_0, trig_1;
+      const double carry_0 = state[0*EXO_LANES + l] - x_from[0*EXO_LANES + l];
+      exo_carry(carry_0, sc_from[0*EXO_LANES + l], sc_from[1*EXO_LANES + l], &trig_0, &trig_1);
+      sc[0*EXO_LANES + l] = trig_0;
+      sc[1*EXO_LANES + l] = trig_1;
+      double trig_2, trig_3;
+      const double carry_1 = state[2*EXO_LANES + l] - x_from[2*EXO_LANES + l];
+      exo_carry(carry_1, sc_from[2*EXO_LANES + l], sc_from[3*EXO_LANES + l], &trig_2, &trig_3);
+      sc[2*EXO_LANES + l] = trig_2;
+      sc[3*EXO_LANES + l] = trig_3;
+      double trig_4, trig_5;
+      const double carry_2 = state[4*EXO_LANES + l] - x_from[4*EXO_LANES + l];
+      exo_carry(carry_2, sc_from[4*EXO_LANES + l], sc_from[5*EXO_LANES + l], &trig_4, &trig_5);
+      sc[4*EXO_LANES + l] = trig_4;
+      sc[5*EXO_LANES + l] = trig_5;
+      big[l] = fabs(carry_0) <= EXO_SERIES_MAX && fabs(carry_1) <= EXO_SERIES_MAX && fabs(carry_2) <= EXO_SERIES_MAX ? 0.0 : 1.0;
       const double q1dot = state[1*EXO_LANES + l];
       dx[l] = q1dot;
-      const double M3_3 = pc[45*EXO_LANES + l], par7 = pc[28*EXO_LANES + l], sin_q3 = trig[4*EXO_LANES + l];
+      const double M3_3 = pc[45*EXO_LANES + l], par7 = pc[28*EXO_LANES + l], sin_q3 = trig_4;
       const double plant_q_R2_3 = par7*sin_q3 + pc[29*EXO_LANES + l];
       const double plant_q_R2_2 = pc[30*EXO_LANES + l] + 2*plant_q_R2_3;
       const double x7 = -plant_q_R2_3;
       const double x13 = x7*x7;
-      const double cos_q2 = trig[3*EXO_LANES + l], cos_q3 = trig[5*EXO_LANES + l], sin_q2 = trig[2*EXO_LANES + l];
+      const double cos_q2 = trig_3, cos_q3 = trig_5, sin_q2 = trig_2;
       const double sin_q2_m_q3 = -cos_q2*sin_q3 + cos_q3*sin_q2;
       const double plant_q_R1_3 = plant_q_R2_3 + sin_q2_m_q3*pc[26*EXO_LANES + l];
       const double x2 = pc[25*EXO_LANES + l];
@@ -165,7 +197,7 @@ void exo3_lanes_nominal_lagrangian_x(double t, const double * restrict state, co
       const double par22 = pc[46*EXO_LANES + l];
       const double x28 = M1_2*par22 + plant_q_R1_3*x7;
       const double friction_fc1 = pc[4*EXO_LANES + l], x17 = pc[18*EXO_LANES + l], plant_l1 = pc[0*EXO_LANES + l];
-      const double on = dist_on[l], cos_q1 = trig[1*EXO_LANES + l], sin_q1 = trig[0*EXO_LANES + l];
+      const double on = dist_on[l], cos_q1 = trig_1, sin_q1 = trig_0;
       const double q1_del2 = (state[0*EXO_LANES + l] - pc[55*EXO_LANES + l] * state[1*EXO_LANES + l]);
       const double q2_del2 = (state[2*EXO_LANES + l] - pc[57*EXO_LANES + l] * state[3*EXO_LANES + l]);
       const double q3_del2 = (state[4*EXO_LANES + l] - pc[59*EXO_LANES + l] * state[5*EXO_LANES + l]);
@@ -278,19 +310,35 @@ void exo3_lanes_nominal_lagrangian_x(double t, const double * restrict state, co
  *   in[9]: q1, q1dot, q2, q2dot, q3, q3dot, z1, z2, z3
  *   dx[9]: dq1, dq1dot, dq2, dq2dot, dq3, dq3dot, dz1, dz2, dz3
  */
-void exo3_lanes_do_full_state_lagrangian(double t, const double * restrict state, const double * restrict pc, const double * restrict dist_on, const double * restrict trig, const double * restrict ref, double * restrict dx)
+void exo3_lanes_do_full_state_lagrangian(double t, const double * restrict state, const double * restrict x_from, const double * restrict sc_from, const double * restrict pc, const double * restrict dist_on, const double * restrict ref, double * restrict dx, double * restrict sc, double * restrict big)
 {
    (void)t;
    EXO_SIMD
    for (int l = 0; l < EXO_LANES; ++l) {
+      double trig_0, trig_1;
+      const double carry_0 = state[0*EXO_LANES + l] - x_from[0*EXO_LANES + l];
+      exo_carry(carry_0, sc_from[0*EXO_LANES + l], sc_from[1*EXO_LANES + l], &trig_0, &trig_1);
+      sc[0*EXO_LANES + l] = trig_0;
+      sc[1*EXO_LANES + l] = trig_1;
+      double trig_2, trig_3;
+      const double carry_1 = state[2*EXO_LANES + l] - x_from[2*EXO_LANES + l];
+      exo_carry(carry_1, sc_from[2*EXO_LANES + l], sc_from[3*EXO_LANES + l], &trig_2, &trig_3);
+      sc[2*EXO_LANES + l] = trig_2;
+      sc[3*EXO_LANES + l] = trig_3;
+      double trig_4, trig_5;
+      const double carry_2 = state[4*EXO_LANES + l] - x_from[4*EXO_LANES + l];
+      exo_carry(carry_2, sc_from[4*EXO_LANES + l], sc_from[5*EXO_LANES + l], &trig_4, &trig_5);
+      sc[4*EXO_LANES + l] = trig_4;
+      sc[5*EXO_LANES + l] = trig_5;
+      big[l] = fabs(carry_0) <= EXO_SERIES_MAX && fabs(carry_1) <= EXO_SERIES_MAX && fabs(carry_2) <= EXO_SERIES_MAX ? 0.0 : 1.0;
       const double q1dot = state[1*EXO_LANES + l];
       dx[l] = q1dot;
-      const double M3_3 = pc[41*EXO_LANES + l], par7 = pc[24*EXO_LANES + l], sin_q3 = trig[4*EXO_LANES + l];
+      const double M3_3 = pc[41*EXO_LANES + l], par7 = pc[24*EXO_LANES + l], sin_q3 = trig_4;
       const double plant_q_R2_3 = par7*sin_q3 + pc[25*EXO_LANES + l];
       const double plant_q_R2_2 = pc[26*EXO_LANES + l] + 2*plant_q_R2_3;
       const double x7 = -plant_q_R2_3;
       const double x13 = x7*x7;
-      const double cos_q2 = trig[3*EXO_LANES + l], cos_q3 = trig[5*EXO_LANES + l], sin_q2 = trig[2*EXO_LANES + l];
+      const double cos_q2 = trig_3, cos_q3 = trig_5, sin_q2 = trig_2;
       const double sin_q2_m_q3 = -cos_q2*sin_q3 + cos_q3*sin_q2;
       const double plant_q_R1_3 = plant_q_R2_3 + sin_q2_m_q3*pc[22*EXO_LANES + l];
       const double x2 = pc[21*EXO_LANES + l];
@@ -299,8 +347,7 @@ void exo3_lanes_do_full_state_lagrangian(double t, const double * restrict state
       const double x16 = M1_2*x7 - plant_q_R1_3*plant_q_R2_2;
       const double par22 = pc[42*EXO_LANES + l];
       const double x30 = M1_2*par22 + plant_q_R1_3*x7;
-      const double cos_q1 = trig[1*EXO_LANES + l], sin_q1 = trig[0*EXO_LANES + l], on = dist_on[l];
-      const double plant_l1 = pc[0*EXO_LANES + l];
+      const double cos_q1 = trig_1, sin_q1 = trig_0, on = dist_on[l], plant_l1 = pc[0*EXO_LANES + l];
       const double q1_del2 = (state[0*EXO_LANES + l] - pc[48*EXO_LANES + l] * state[1*EXO_LANES + l]);
       const double q2_del2 = (state[2*EXO_LANES + l] - pc[50*EXO_LANES + l] * state[3*EXO_LANES + l]);
       const double q3_del2 = (state[4*EXO_LANES + l] - pc[52*EXO_LANES + l] * state[5*EXO_LANES + l]);
@@ -405,19 +452,35 @@ void exo3_lanes_do_full_state_lagrangian(double t, const double * restrict state
  *   in[9]: q1, q1dot, q2, q2dot, q3, q3dot, z1, z2, z3
  *   dx[9]: dq1, dq1dot, dq2, dq2dot, dq3, dq3dot, dz1, dz2, dz3
  */
-void exo3_lanes_do_full_state_lagrangian_x(double t, const double * restrict state, const double * restrict pc, const double * restrict dist_on, const double * restrict trig, const double * restrict ref, double * restrict dx)
+void exo3_lanes_do_full_state_lagrangian_x(double t, const double * restrict state, const double * restrict x_from, const double * restrict sc_from, const double * restrict pc, const double * restrict dist_on, const double * restrict ref, double * restrict dx, double * restrict sc, double * restrict big)
 {
    (void)t;
    EXO_SIMD
    for (int l = 0; l < EXO_LANES; ++l) {
+      double trig_0, trig_1;
+      const double carry_0 = state[0*EXO_LANES + l] - x_from[0*EXO_LANES + l];
+      exo_carry(carry_0, sc_from[0*EXO_LANES + l], sc_from[1*EXO_LANES + l], &trig_0, &trig_1);
+      sc[0*EXO_LANES + l] = trig_0;
+      sc[1*EXO_LANES + l] = trig_1;
+      double trig_2, trig_3;
+      const double carry_1 = state[2*EXO_LANES + l] - x_from[2*EXO_LANES + l];
+      exo_carry(carry_1, sc_from[2*EXO_LANES + l], sc_from[3*EXO_LANES + l], &trig_2, &trig_3);
+      sc[2*EXO_LANES + l] = trig_2;
+      sc[3*EXO_LANES + l] = trig_3;
+      double trig_4, trig_5;
+      const double carry_2 = state[4*EXO_LANES + l] - x_from[4*EXO_LANES + l];
+      exo_carry(carry_2, sc_from[4*EXO_LANES + l], sc_from[5*EXO_LANES + l], &trig_4, &trig_5);
+      sc[4*EXO_LANES + l] = trig_4;
+      sc[5*EXO_LANES + l] = trig_5;
+      big[l] = fabs(carry_0) <= EXO_SERIES_MAX && fabs(carry_1) <= EXO_SERIES_MAX && fabs(carry_2) <= EXO_SERIES_MAX ? 0.0 : 1.0;
       const double q1dot = state[1*EXO_LANES + l];
       dx[l] = q1dot;
-      const double M3_3 = pc[48*EXO_LANES + l], par1 = pc[31*EXO_LANES + l], sin_q3 = trig[4*EXO_LANES + l];
+      const double M3_3 = pc[48*EXO_LANES + l], par1 = pc[31*EXO_LANES + l], sin_q3 = trig_4;
       const double plant_q_R2_3 = par1*sin_q3 + pc[32*EXO_LANES + l];
       const double plant_q_R2_2 = pc[33*EXO_LANES + l] + 2*plant_q_R2_3;
       const double x7 = -plant_q_R2_3;
       const double x31 = x7*x7;
-      const double cos_q2 = trig[3*EXO_LANES + l], cos_q3 = trig[5*EXO_LANES + l], sin_q2 = trig[2*EXO_LANES + l];
+      const double cos_q2 = trig_3, cos_q3 = trig_5, sin_q2 = trig_2;
       const double sin_q2_m_q3 = -cos_q2*sin_q3 + cos_q3*sin_q2;
       const double plant_q_R1_3 = plant_q_R2_3 + sin_q2_m_q3*pc[29*EXO_LANES + l];
       const double x2 = pc[28*EXO_LANES + l];
@@ -427,7 +490,7 @@ void exo3_lanes_do_full_state_lagrangian_x(double t, const double * restrict sta
       const double par16 = pc[49*EXO_LANES + l];
       const double x42 = M1_2*par16 + plant_q_R1_3*x7;
       const double friction_fc1 = pc[7*EXO_LANES + l], x35 = pc[27*EXO_LANES + l], plant_l1 = pc[0*EXO_LANES + l];
-      const double on = dist_on[l], cos_q1 = trig[1*EXO_LANES + l], sin_q1 = trig[0*EXO_LANES + l];
+      const double on = dist_on[l], cos_q1 = trig_1, sin_q1 = trig_0;
       const double q1_del2 = (state[0*EXO_LANES + l] - pc[62*EXO_LANES + l] * state[1*EXO_LANES + l]);
       const double q2_del2 = (state[2*EXO_LANES + l] - pc[64*EXO_LANES + l] * state[3*EXO_LANES + l]);
       const double q3_del2 = (state[4*EXO_LANES + l] - pc[66*EXO_LANES + l] * state[5*EXO_LANES + l]);
@@ -574,19 +637,50 @@ void exo3_lanes_do_full_state_lagrangian_x(double t, const double * restrict sta
  *   in[15]: q1, q1dot, q2, q2dot, q3, q3dot, qhat1, what1, qhat2, what2, qhat3, what3, z1, z2, z3
  *   dx[15]: dq1, dq1dot, dq2, dq2dot, dq3, dq3dot, dqhat1, dwhat1, dqhat2, dwhat2, dqhat3, dwhat3, dz1, dz2, dz3
  */
-void exo3_lanes_hgo_do_lagrangian(double t, const double * restrict state, const double * restrict pc, const double * restrict dist_on, const double * restrict trig, const double * restrict ref, double * restrict dx)
+void exo3_lanes_hgo_do_lagrangian(double t, const double * restrict state, const double * restrict x_from, const double * restrict sc_from, const double * restrict pc, const double * restrict dist_on, const double * restrict ref, double * restrict dx, double * restrict sc, double * restrict big)
 {
    (void)t;
    EXO_SIMD
    for (int l = 0; l < EXO_LANES; ++l) {
+      double trig_0, trig_1;
+      const double carry_0 = state[0*EXO_LANES + l] - x_from[0*EXO_LANES + l];
+      exo_carry(carry_0, sc_from[0*EXO_LANES + l], sc_from[1*EXO_LANES + l], &trig_0, &trig_1);
+      sc[0*EXO_LANES + l] = trig_0;
+      sc[1*EXO_LANES + l] = trig_1;
+      double trig_2, trig_3;
+      const double carry_1 = state[2*EXO_LANES + l] - x_from[2*EXO_LANES + l];
+      exo_carry(carry_1, sc_from[2*EXO_LANES + l], sc_from[3*EXO_LANES + l], &trig_2, &trig_3);
+      sc[2*EXO_LANES + l] = trig_2;
+      sc[3*EXO_LANES + l] = trig_3;
+      double trig_4, trig_5;
+      const double carry_2 = state[4*EXO_LANES + l] - x_from[4*EXO_LANES + l];
+      exo_carry(carry_2, sc_from[4*EXO_LANES + l], sc_from[5*EXO_LANES + l], &trig_4, &trig_5);
+      sc[4*EXO_LANES + l] = trig_4;
+      sc[5*EXO_LANES + l] = trig_5;
+      double trig_6, trig_7;
+      const double carry_3 = state[6*EXO_LANES + l] - x_from[6*EXO_LANES + l];
+      exo_carry(carry_3, sc_from[6*EXO_LANES + l], sc_from[7*EXO_LANES + l], &trig_6, &trig_7);
+      sc[6*EXO_LANES + l] = trig_6;
+      sc[7*EXO_LANES + l] = trig_7;
+      double trig_8, trig_9;
+      const double carry_4 = state[8*EXO_LANES + l] - x_from[8*EXO_LANES + l];
+      exo_carry(carry_4, sc_from[8*EXO_LANES + l], sc_from[9*EXO_LANES + l], &trig_8, &trig_9);
+      sc[8*EXO_LANES + l] = trig_8;
+      sc[9*EXO_LANES + l] = trig_9;
+      double trig_10, trig_11;
+      const double carry_5 = state[10*EXO_LANES + l] - x_from[10*EXO_LANES + l];
+      exo_carry(carry_5, sc_from[10*EXO_LANES + l], sc_from[11*EXO_LANES + l], &trig_10, &trig_11);
+      sc[10*EXO_LANES + l] = trig_10;
+      sc[11*EXO_LANES + l] = trig_11;
+      big[l] = fabs(carry_0) <= EXO_SERIES_MAX && fabs(carry_1) <= EXO_SERIES_MAX && fabs(carry_2) <= EXO_SERIES_MAX && fabs(carry_3) <= EXO_SERIES_MAX && fabs(carry_4) <= EXO_SERIES_MAX && fabs(carry_5) <= EXO_SERIES_MAX ? 0.0 : 1.0;
       const double q1dot = state[1*EXO_LANES + l];
       dx[l] = q1dot;
-      const double M3_3 = pc[42*EXO_LANES + l], par1 = pc[25*EXO_LANES + l], sin_q3 = trig[4*EXO_LANES + l];
+      const double M3_3 = pc[42*EXO_LANES + l], par1 = pc[25*EXO_LANES + l], sin_q3 = trig_4;
       const double plant_q_R2_3 = par1*sin_q3 + pc[26*EXO_LANES + l];
       const double plant_q_R2_2 = pc[27*EXO_LANES + l] + 2*plant_q_R2_3;
       const double x4 = -plant_q_R2_3;
       const double x11 = x4*x4;
-      const double cos_q2 = trig[3*EXO_LANES + l], cos_q3 = trig[5*EXO_LANES + l], sin_q2 = trig[2*EXO_LANES + l];
+      const double cos_q2 = trig_3, cos_q3 = trig_5, sin_q2 = trig_2;
       const double sin_q2_m_q3 = -cos_q2*sin_q3 + cos_q3*sin_q2;
       const double plant_q_R1_3 = plant_q_R2_3 + sin_q2_m_q3*pc[23*EXO_LANES + l];
       const double x0 = pc[22*EXO_LANES + l];
@@ -595,8 +689,7 @@ void exo3_lanes_hgo_do_lagrangian(double t, const double * restrict state, const
       const double x14 = M1_2*x4 - plant_q_R1_3*plant_q_R2_2;
       const double par16 = pc[43*EXO_LANES + l];
       const double x36 = M1_2*par16 + plant_q_R1_3*x4;
-      const double cos_q1 = trig[1*EXO_LANES + l], sin_q1 = trig[0*EXO_LANES + l], on = dist_on[l];
-      const double plant_l1 = pc[0*EXO_LANES + l];
+      const double cos_q1 = trig_1, sin_q1 = trig_0, on = dist_on[l], plant_l1 = pc[0*EXO_LANES + l];
       const double q1_del2 = (state[0*EXO_LANES + l] - pc[55*EXO_LANES + l] * state[1*EXO_LANES + l]);
       const double q2_del2 = (state[2*EXO_LANES + l] - pc[57*EXO_LANES + l] * state[3*EXO_LANES + l]);
       const double q3_del2 = (state[4*EXO_LANES + l] - pc[59*EXO_LANES + l] * state[5*EXO_LANES + l]);
@@ -651,8 +744,7 @@ void exo3_lanes_hgo_do_lagrangian(double t, const double * restrict state, const
       const double x31 = pc[18*EXO_LANES + l]*what3 + state[14*EXO_LANES + l];
       const double x32 = pc[17*EXO_LANES + l]*(-ref[5*EXO_LANES + l] - x29) + pc[16*EXO_LANES + l]*(-ref[2*EXO_LANES + l] - x30) - ref[8*EXO_LANES + l] + x31;
       const double x33 = -x32;
-      const double cos_qhat2 = trig[9*EXO_LANES + l], cos_qhat3 = trig[11*EXO_LANES + l];
-      const double sin_qhat2 = trig[8*EXO_LANES + l], sin_qhat3 = trig[10*EXO_LANES + l];
+      const double cos_qhat2 = trig_9, cos_qhat3 = trig_11, sin_qhat2 = trig_8, sin_qhat3 = trig_10;
       const double sin_qhat2_m_qhat3 = -cos_qhat2*sin_qhat3 + cos_qhat3*sin_qhat2;
       const double par9 = pc[35*EXO_LANES + l];
       const double ctrl_qhat_R2_3 = pc[36*EXO_LANES + l] + par9*sin_qhat3;
@@ -674,7 +766,7 @@ void exo3_lanes_hgo_do_lagrangian(double t, const double * restrict state, const
       const double ctrl_qhat_csum3 = -ctrl_qhat_A1_3*ctrl_qhat_wsq1 - ctrl_qhat_A2_3*ctrl_qhat_wsq2;
       const double ctrl_qhat_csum2 = -ctrl_qhat_A1_2*ctrl_qhat_wsq1 + ctrl_qhat_A2_3*ctrl_qhat_wsq3 + ctrl_qhat_csum3;
       const double ctrl_qhat_csum1 = ctrl_qhat_A1_2*ctrl_qhat_wsq2 + ctrl_qhat_A1_3*ctrl_qhat_wsq3 + ctrl_qhat_csum2;
-      const double sin_qhat1 = trig[6*EXO_LANES + l], cos_qhat1 = trig[7*EXO_LANES + l];
+      const double sin_qhat1 = trig_6, cos_qhat1 = trig_7;
       const double sin_qhat1_m_qhat2 = -cos_qhat1*sin_qhat2 + cos_qhat2*sin_qhat1;
       const double cos_qhat1_m_qhat2 = cos_qhat1*cos_qhat2 + sin_qhat1*sin_qhat2;
       const double cos_qhat1_m_qhat2_p_qhat3 = cos_qhat1_m_qhat2*cos_qhat3 - sin_qhat1_m_qhat2*sin_qhat3;
@@ -732,19 +824,50 @@ void exo3_lanes_hgo_do_lagrangian(double t, const double * restrict state, const
  *   in[15]: q1, q1dot, q2, q2dot, q3, q3dot, qhat1, what1, qhat2, what2, qhat3, what3, z1, z2, z3
  *   dx[15]: dq1, dq1dot, dq2, dq2dot, dq3, dq3dot, dqhat1, dwhat1, dqhat2, dwhat2, dqhat3, dwhat3, dz1, dz2, dz3
  */
-void exo3_lanes_hgo_do_lagrangian_x(double t, const double * restrict state, const double * restrict pc, const double * restrict dist_on, const double * restrict trig, const double * restrict ref, double * restrict dx)
+void exo3_lanes_hgo_do_lagrangian_x(double t, const double * restrict state, const double * restrict x_from, const double * restrict sc_from, const double * restrict pc, const double * restrict dist_on, const double * restrict ref, double * restrict dx, double * restrict sc, double * restrict big)
 {
    (void)t;
    EXO_SIMD
    for (int l = 0; l < EXO_LANES; ++l) {
+      double trig_0, trig_1;
+      const double carry_0 = state[0*EXO_LANES + l] - x_from[0*EXO_LANES + l];
+      exo_carry(carry_0, sc_from[0*EXO_LANES + l], sc_from[1*EXO_LANES + l], &trig_0, &trig_1);
+      sc[0*EXO_LANES + l] = trig_0;
+      sc[1*EXO_LANES + l] = trig_1;
+      double trig_2, trig_3;
+      const double carry_1 = state[2*EXO_LANES + l] - x_from[2*EXO_LANES + l];
+      exo_carry(carry_1, sc_from[2*EXO_LANES + l], sc_from[3*EXO_LANES + l], &trig_2, &trig_3);
+      sc[2*EXO_LANES + l] = trig_2;
+      sc[3*EXO_LANES + l] = trig_3;
+      double trig_4, trig_5;
+      const double carry_2 = state[4*EXO_LANES + l] - x_from[4*EXO_LANES + l];
+      exo_carry(carry_2, sc_from[4*EXO_LANES + l], sc_from[5*EXO_LANES + l], &trig_4, &trig_5);
+      sc[4*EXO_LANES + l] = trig_4;
+      sc[5*EXO_LANES + l] = trig_5;
+      double trig_6, trig_7;
+      const double carry_3 = state[6*EXO_LANES + l] - x_from[6*EXO_LANES + l];
+      exo_carry(carry_3, sc_from[6*EXO_LANES + l], sc_from[7*EXO_LANES + l], &trig_6, &trig_7);
+      sc[6*EXO_LANES + l] = trig_6;
+      sc[7*EXO_LANES + l] = trig_7;
+      double trig_8, trig_9;
+      const double carry_4 = state[8*EXO_LANES + l] - x_from[8*EXO_LANES + l];
+      exo_carry(carry_4, sc_from[8*EXO_LANES + l], sc_from[9*EXO_LANES + l], &trig_8, &trig_9);
+      sc[8*EXO_LANES + l] = trig_8;
+      sc[9*EXO_LANES + l] = trig_9;
+      double trig_10, trig_11;
+      const double carry_5 = state[10*EXO_LANES + l] - x_from[10*EXO_LANES + l];
+      exo_carry(carry_5, sc_from[10*EXO_LANES + l], sc_from[11*EXO_LANES + l], &trig_10, &trig_11);
+      sc[10*EXO_LANES + l] = trig_10;
+      sc[11*EXO_LANES + l] = trig_11;
+      big[l] = fabs(carry_0) <= EXO_SERIES_MAX && fabs(carry_1) <= EXO_SERIES_MAX && fabs(carry_2) <= EXO_SERIES_MAX && fabs(carry_3) <= EXO_SERIES_MAX && fabs(carry_4) <= EXO_SERIES_MAX && fabs(carry_5) <= EXO_SERIES_MAX ? 0.0 : 1.0;
       const double q1dot = state[1*EXO_LANES + l];
       dx[l] = q1dot;
-      const double M3_3 = pc[49*EXO_LANES + l], par1 = pc[32*EXO_LANES + l], sin_q3 = trig[4*EXO_LANES + l];
+      const double M3_3 = pc[49*EXO_LANES + l], par1 = pc[32*EXO_LANES + l], sin_q3 = trig_4;
       const double plant_q_R2_3 = par1*sin_q3 + pc[33*EXO_LANES + l];
       const double plant_q_R2_2 = pc[34*EXO_LANES + l] + 2*plant_q_R2_3;
       const double x4 = -plant_q_R2_3;
       const double x34 = x4*x4;
-      const double cos_q2 = trig[3*EXO_LANES + l], cos_q3 = trig[5*EXO_LANES + l], sin_q2 = trig[2*EXO_LANES + l];
+      const double cos_q2 = trig_3, cos_q3 = trig_5, sin_q2 = trig_2;
       const double sin_q2_m_q3 = -cos_q2*sin_q3 + cos_q3*sin_q2;
       const double plant_q_R1_3 = plant_q_R2_3 + sin_q2_m_q3*pc[30*EXO_LANES + l];
       const double x0 = pc[29*EXO_LANES + l];
@@ -754,7 +877,7 @@ void exo3_lanes_hgo_do_lagrangian_x(double t, const double * restrict state, con
       const double par16 = pc[50*EXO_LANES + l];
       const double x45 = M1_2*par16 + plant_q_R1_3*x4;
       const double friction_fc1 = pc[8*EXO_LANES + l], x38 = pc[28*EXO_LANES + l], plant_l1 = pc[0*EXO_LANES + l];
-      const double on = dist_on[l], cos_q1 = trig[1*EXO_LANES + l], sin_q1 = trig[0*EXO_LANES + l];
+      const double on = dist_on[l], cos_q1 = trig_1, sin_q1 = trig_0;
       const double q1_del2 = (state[0*EXO_LANES + l] - pc[69*EXO_LANES + l] * state[1*EXO_LANES + l]);
       const double q2_del2 = (state[2*EXO_LANES + l] - pc[71*EXO_LANES + l] * state[3*EXO_LANES + l]);
       const double q3_del2 = (state[4*EXO_LANES + l] - pc[73*EXO_LANES + l] * state[5*EXO_LANES + l]);
@@ -809,8 +932,7 @@ void exo3_lanes_hgo_do_lagrangian_x(double t, const double * restrict state, con
       const double x22 = pc[22*EXO_LANES + l]*what3 + state[14*EXO_LANES + l];
       const double x23 = pc[21*EXO_LANES + l]*(-ref[5*EXO_LANES + l] - x20) + pc[20*EXO_LANES + l]*(-ref[2*EXO_LANES + l] - x21) - ref[8*EXO_LANES + l] + x22;
       const double x24 = -x23;
-      const double cos_qhat2 = trig[9*EXO_LANES + l], cos_qhat3 = trig[11*EXO_LANES + l];
-      const double sin_qhat2 = trig[8*EXO_LANES + l], sin_qhat3 = trig[10*EXO_LANES + l];
+      const double cos_qhat2 = trig_9, cos_qhat3 = trig_11, sin_qhat2 = trig_8, sin_qhat3 = trig_10;
       const double sin_qhat2_m_qhat3 = -cos_qhat2*sin_qhat3 + cos_qhat3*sin_qhat2;
       const double par9 = pc[42*EXO_LANES + l];
       const double ctrl_qhat_R2_3 = pc[43*EXO_LANES + l] + par9*sin_qhat3;
@@ -832,7 +954,7 @@ void exo3_lanes_hgo_do_lagrangian_x(double t, const double * restrict state, con
       const double ctrl_qhat_csum3 = -ctrl_qhat_A1_3*ctrl_qhat_wsq1 - ctrl_qhat_A2_3*ctrl_qhat_wsq2;
       const double ctrl_qhat_csum2 = -ctrl_qhat_A1_2*ctrl_qhat_wsq1 + ctrl_qhat_A2_3*ctrl_qhat_wsq3 + ctrl_qhat_csum3;
       const double ctrl_qhat_csum1 = ctrl_qhat_A1_2*ctrl_qhat_wsq2 + ctrl_qhat_A1_3*ctrl_qhat_wsq3 + ctrl_qhat_csum2;
-      const double sin_qhat1 = trig[6*EXO_LANES + l], cos_qhat1 = trig[7*EXO_LANES + l];
+      const double sin_qhat1 = trig_6, cos_qhat1 = trig_7;
       const double sin_qhat1_m_qhat2 = -cos_qhat1*sin_qhat2 + cos_qhat2*sin_qhat1;
       const double cos_qhat1_m_qhat2 = cos_qhat1*cos_qhat2 + sin_qhat1*sin_qhat2;
       const double cos_qhat1_m_qhat2_p_qhat3 = cos_qhat1_m_qhat2*cos_qhat3 - sin_qhat1_m_qhat2*sin_qhat3;
@@ -929,19 +1051,35 @@ void exo3_lanes_hgo_do_lagrangian_x(double t, const double * restrict state, con
  *   in[9]: q1, q1dot, q2, q2dot, q3, q3dot, xi1, xi2, xi3
  *   dx[9]: dq1, dq1dot, dq2, dq2dot, dq3, dq3dot, dxi1, dxi2, dxi3
  */
-void exo3_lanes_do_full_state_momentum_lagrangian(double t, const double * restrict state, const double * restrict pc, const double * restrict dist_on, const double * restrict trig, const double * restrict ref, double * restrict dx)
+void exo3_lanes_do_full_state_momentum_lagrangian(double t, const double * restrict state, const double * restrict x_from, const double * restrict sc_from, const double * restrict pc, const double * restrict dist_on, const double * restrict ref, double * restrict dx, double * restrict sc, double * restrict big)
 {
    (void)t;
    EXO_SIMD
    for (int l = 0; l < EXO_LANES; ++l) {
+      double trig_0, trig_1;
+      const double carry_0 = state[0*EXO_LANES + l] - x_from[0*EXO_LANES + l];
+      exo_carry(carry_0, sc_from[0*EXO_LANES + l], sc_from[1*EXO_LANES + l], &trig_0, &trig_1);
+      sc[0*EXO_LANES + l] = trig_0;
+      sc[1*EXO_LANES + l] = trig_1;
+      double trig_2, trig_3;
+      const double carry_1 = state[2*EXO_LANES + l] - x_from[2*EXO_LANES + l];
+      exo_carry(carry_1, sc_from[2*EXO_LANES + l], sc_from[3*EXO_LANES + l], &trig_2, &trig_3);
+      sc[2*EXO_LANES + l] = trig_2;
+      sc[3*EXO_LANES + l] = trig_3;
+      double trig_4, trig_5;
+      const double carry_2 = state[4*EXO_LANES + l] - x_from[4*EXO_LANES + l];
+      exo_carry(carry_2, sc_from[4*EXO_LANES + l], sc_from[5*EXO_LANES + l], &trig_4, &trig_5);
+      sc[4*EXO_LANES + l] = trig_4;
+      sc[5*EXO_LANES + l] = trig_5;
+      big[l] = fabs(carry_0) <= EXO_SERIES_MAX && fabs(carry_1) <= EXO_SERIES_MAX && fabs(carry_2) <= EXO_SERIES_MAX ? 0.0 : 1.0;
       const double q1dot = state[1*EXO_LANES + l];
       dx[l] = q1dot;
-      const double M3_3 = pc[41*EXO_LANES + l], par7 = pc[24*EXO_LANES + l], sin_q3 = trig[4*EXO_LANES + l];
+      const double M3_3 = pc[41*EXO_LANES + l], par7 = pc[24*EXO_LANES + l], sin_q3 = trig_4;
       const double plant_q_R2_3 = par7*sin_q3 + pc[25*EXO_LANES + l];
       const double plant_q_R2_2 = pc[26*EXO_LANES + l] + 2*plant_q_R2_3;
       const double x7 = -plant_q_R2_3;
       const double x16 = x7*x7;
-      const double cos_q2 = trig[3*EXO_LANES + l], cos_q3 = trig[5*EXO_LANES + l], sin_q2 = trig[2*EXO_LANES + l];
+      const double cos_q2 = trig_3, cos_q3 = trig_5, sin_q2 = trig_2;
       const double sin_q2_m_q3 = -cos_q2*sin_q3 + cos_q3*sin_q2;
       const double plant_q_R1_3 = plant_q_R2_3 + sin_q2_m_q3*pc[22*EXO_LANES + l];
       const double x2 = pc[21*EXO_LANES + l];
@@ -955,8 +1093,7 @@ void exo3_lanes_do_full_state_momentum_lagrangian(double t, const double * restr
       const double x18 = plant_q_R1_3*plant_q_R1_3;
       const double M_det = plant_q_R1_1*plant_q_R2_2*M3_3 - plant_q_R1_1*x16 + 2*M1_2*plant_q_R1_3*x7 - plant_q_R2_2*x18 + par22*x17;
       const double M_idet = 1.0/M_det;
-      const double cos_q1 = trig[1*EXO_LANES + l], sin_q1 = trig[0*EXO_LANES + l], on = dist_on[l];
-      const double plant_l1 = pc[0*EXO_LANES + l];
+      const double cos_q1 = trig_1, sin_q1 = trig_0, on = dist_on[l], plant_l1 = pc[0*EXO_LANES + l];
       const double q1_del2 = (state[0*EXO_LANES + l] - pc[46*EXO_LANES + l] * state[1*EXO_LANES + l]);
       const double q2_del2 = (state[2*EXO_LANES + l] - pc[48*EXO_LANES + l] * state[3*EXO_LANES + l]);
       const double q3_del2 = (state[4*EXO_LANES + l] - pc[50*EXO_LANES + l] * state[5*EXO_LANES + l]);
@@ -1060,19 +1197,35 @@ void exo3_lanes_do_full_state_momentum_lagrangian(double t, const double * restr
  *   in[9]: q1, q1dot, q2, q2dot, q3, q3dot, xi1, xi2, xi3
  *   dx[9]: dq1, dq1dot, dq2, dq2dot, dq3, dq3dot, dxi1, dxi2, dxi3
  */
-void exo3_lanes_do_full_state_momentum_lagrangian_x(double t, const double * restrict state, const double * restrict pc, const double * restrict dist_on, const double * restrict trig, const double * restrict ref, double * restrict dx)
+void exo3_lanes_do_full_state_momentum_lagrangian_x(double t, const double * restrict state, const double * restrict x_from, const double * restrict sc_from, const double * restrict pc, const double * restrict dist_on, const double * restrict ref, double * restrict dx, double * restrict sc, double * restrict big)
 {
    (void)t;
    EXO_SIMD
    for (int l = 0; l < EXO_LANES; ++l) {
+      double trig_0, trig_1;
+      const double carry_0 = state[0*EXO_LANES + l] - x_from[0*EXO_LANES + l];
+      exo_carry(carry_0, sc_from[0*EXO_LANES + l], sc_from[1*EXO_LANES + l], &trig_0, &trig_1);
+      sc[0*EXO_LANES + l] = trig_0;
+      sc[1*EXO_LANES + l] = trig_1;
+      double trig_2, trig_3;
+      const double carry_1 = state[2*EXO_LANES + l] - x_from[2*EXO_LANES + l];
+      exo_carry(carry_1, sc_from[2*EXO_LANES + l], sc_from[3*EXO_LANES + l], &trig_2, &trig_3);
+      sc[2*EXO_LANES + l] = trig_2;
+      sc[3*EXO_LANES + l] = trig_3;
+      double trig_4, trig_5;
+      const double carry_2 = state[4*EXO_LANES + l] - x_from[4*EXO_LANES + l];
+      exo_carry(carry_2, sc_from[4*EXO_LANES + l], sc_from[5*EXO_LANES + l], &trig_4, &trig_5);
+      sc[4*EXO_LANES + l] = trig_4;
+      sc[5*EXO_LANES + l] = trig_5;
+      big[l] = fabs(carry_0) <= EXO_SERIES_MAX && fabs(carry_1) <= EXO_SERIES_MAX && fabs(carry_2) <= EXO_SERIES_MAX ? 0.0 : 1.0;
       const double q1dot = state[1*EXO_LANES + l];
       dx[l] = q1dot;
-      const double M3_3 = pc[48*EXO_LANES + l], par7 = pc[31*EXO_LANES + l], sin_q3 = trig[4*EXO_LANES + l];
+      const double M3_3 = pc[48*EXO_LANES + l], par7 = pc[31*EXO_LANES + l], sin_q3 = trig_4;
       const double plant_q_R2_3 = par7*sin_q3 + pc[32*EXO_LANES + l];
       const double plant_q_R2_2 = pc[33*EXO_LANES + l] + 2*plant_q_R2_3;
       const double x7 = -plant_q_R2_3;
       const double x16 = x7*x7;
-      const double cos_q2 = trig[3*EXO_LANES + l], cos_q3 = trig[5*EXO_LANES + l], sin_q2 = trig[2*EXO_LANES + l];
+      const double cos_q2 = trig_3, cos_q3 = trig_5, sin_q2 = trig_2;
       const double sin_q2_m_q3 = -cos_q2*sin_q3 + cos_q3*sin_q2;
       const double plant_q_R1_3 = plant_q_R2_3 + sin_q2_m_q3*pc[29*EXO_LANES + l];
       const double x2 = pc[28*EXO_LANES + l];
@@ -1087,7 +1240,7 @@ void exo3_lanes_do_full_state_momentum_lagrangian_x(double t, const double * res
       const double M_det = plant_q_R1_1*plant_q_R2_2*M3_3 - plant_q_R1_1*x16 + 2*M1_2*plant_q_R1_3*x7 - plant_q_R2_2*x18 + par22*x17;
       const double M_idet = 1.0/M_det;
       const double friction_fc1 = pc[5*EXO_LANES + l], x41 = pc[27*EXO_LANES + l], plant_l1 = pc[0*EXO_LANES + l];
-      const double on = dist_on[l], cos_q1 = trig[1*EXO_LANES + l], sin_q1 = trig[0*EXO_LANES + l];
+      const double on = dist_on[l], cos_q1 = trig_1, sin_q1 = trig_0;
       const double q1_del2 = (state[0*EXO_LANES + l] - pc[59*EXO_LANES + l] * state[1*EXO_LANES + l]);
       const double q2_del2 = (state[2*EXO_LANES + l] - pc[61*EXO_LANES + l] * state[3*EXO_LANES + l]);
       const double q3_del2 = (state[4*EXO_LANES + l] - pc[63*EXO_LANES + l] * state[5*EXO_LANES + l]);
@@ -1217,19 +1370,50 @@ void exo3_lanes_do_full_state_momentum_lagrangian_x(double t, const double * res
  *   in[15]: q1, q1dot, q2, q2dot, q3, q3dot, qhat1, what1, qhat2, what2, qhat3, what3, xi1, xi2, xi3
  *   dx[15]: dq1, dq1dot, dq2, dq2dot, dq3, dq3dot, dqhat1, dwhat1, dqhat2, dwhat2, dqhat3, dwhat3, dxi1, dxi2, dxi3
  */
-void exo3_lanes_hgo_do_momentum_lagrangian(double t, const double * restrict state, const double * restrict pc, const double * restrict dist_on, const double * restrict trig, const double * restrict ref, double * restrict dx)
+void exo3_lanes_hgo_do_momentum_lagrangian(double t, const double * restrict state, const double * restrict x_from, const double * restrict sc_from, const double * restrict pc, const double * restrict dist_on, const double * restrict ref, double * restrict dx, double * restrict sc, double * restrict big)
 {
    (void)t;
    EXO_SIMD
    for (int l = 0; l < EXO_LANES; ++l) {
+      double trig_0, trig_1;
+      const double carry_0 = state[0*EXO_LANES + l] - x_from[0*EXO_LANES + l];
+      exo_carry(carry_0, sc_from[0*EXO_LANES + l], sc_from[1*EXO_LANES + l], &trig_0, &trig_1);
+      sc[0*EXO_LANES + l] = trig_0;
+      sc[1*EXO_LANES + l] = trig_1;
+      double trig_2, trig_3;
+      const double carry_1 = state[2*EXO_LANES + l] - x_from[2*EXO_LANES + l];
+      exo_carry(carry_1, sc_from[2*EXO_LANES + l], sc_from[3*EXO_LANES + l], &trig_2, &trig_3);
+      sc[2*EXO_LANES + l] = trig_2;
+      sc[3*EXO_LANES + l] = trig_3;
+      double trig_4, trig_5;
+      const double carry_2 = state[4*EXO_LANES + l] - x_from[4*EXO_LANES + l];
+      exo_carry(carry_2, sc_from[4*EXO_LANES + l], sc_from[5*EXO_LANES + l], &trig_4, &trig_5);
+      sc[4*EXO_LANES + l] = trig_4;
+      sc[5*EXO_LANES + l] = trig_5;
+      double trig_6, trig_7;
+      const double carry_3 = state[6*EXO_LANES + l] - x_from[6*EXO_LANES + l];
+      exo_carry(carry_3, sc_from[6*EXO_LANES + l], sc_from[7*EXO_LANES + l], &trig_6, &trig_7);
+      sc[6*EXO_LANES + l] = trig_6;
+      sc[7*EXO_LANES + l] = trig_7;
+      double trig_8, trig_9;
+      const double carry_4 = state[8*EXO_LANES + l] - x_from[8*EXO_LANES + l];
+      exo_carry(carry_4, sc_from[8*EXO_LANES + l], sc_from[9*EXO_LANES + l], &trig_8, &trig_9);
+      sc[8*EXO_LANES + l] = trig_8;
+      sc[9*EXO_LANES + l] = trig_9;
+      double trig_10, trig_11;
+      const double carry_5 = state[10*EXO_LANES + l] - x_from[10*EXO_LANES + l];
+      exo_carry(carry_5, sc_from[10*EXO_LANES + l], sc_from[11*EXO_LANES + l], &trig_10, &trig_11);
+      sc[10*EXO_LANES + l] = trig_10;
+      sc[11*EXO_LANES + l] = trig_11;
+      big[l] = fabs(carry_0) <= EXO_SERIES_MAX && fabs(carry_1) <= EXO_SERIES_MAX && fabs(carry_2) <= EXO_SERIES_MAX && fabs(carry_3) <= EXO_SERIES_MAX && fabs(carry_4) <= EXO_SERIES_MAX && fabs(carry_5) <= EXO_SERIES_MAX ? 0.0 : 1.0;
       const double q1dot = state[1*EXO_LANES + l];
       dx[l] = q1dot;
-      const double M3_3 = pc[42*EXO_LANES + l], par1 = pc[25*EXO_LANES + l], sin_q3 = trig[4*EXO_LANES + l];
+      const double M3_3 = pc[42*EXO_LANES + l], par1 = pc[25*EXO_LANES + l], sin_q3 = trig_4;
       const double plant_q_R2_3 = par1*sin_q3 + pc[26*EXO_LANES + l];
       const double plant_q_R2_2 = pc[27*EXO_LANES + l] + 2*plant_q_R2_3;
       const double x4 = -plant_q_R2_3;
       const double x14 = x4*x4;
-      const double cos_q2 = trig[3*EXO_LANES + l], cos_q3 = trig[5*EXO_LANES + l], sin_q2 = trig[2*EXO_LANES + l];
+      const double cos_q2 = trig_3, cos_q3 = trig_5, sin_q2 = trig_2;
       const double sin_q2_m_q3 = -cos_q2*sin_q3 + cos_q3*sin_q2;
       const double plant_q_R1_3 = plant_q_R2_3 + sin_q2_m_q3*pc[23*EXO_LANES + l];
       const double x0 = pc[22*EXO_LANES + l];
@@ -1243,8 +1427,7 @@ void exo3_lanes_hgo_do_momentum_lagrangian(double t, const double * restrict sta
       const double x16 = plant_q_R1_3*plant_q_R1_3;
       const double M_det = plant_q_R1_1*plant_q_R2_2*M3_3 - plant_q_R1_1*x14 + 2*M1_2*plant_q_R1_3*x4 - plant_q_R2_2*x16 + par16*x15;
       const double M_idet = 1.0/M_det;
-      const double cos_q1 = trig[1*EXO_LANES + l], sin_q1 = trig[0*EXO_LANES + l], on = dist_on[l];
-      const double plant_l1 = pc[0*EXO_LANES + l];
+      const double cos_q1 = trig_1, sin_q1 = trig_0, on = dist_on[l], plant_l1 = pc[0*EXO_LANES + l];
       const double q1_del2 = (state[0*EXO_LANES + l] - pc[53*EXO_LANES + l] * state[1*EXO_LANES + l]);
       const double q2_del2 = (state[2*EXO_LANES + l] - pc[55*EXO_LANES + l] * state[3*EXO_LANES + l]);
       const double q3_del2 = (state[4*EXO_LANES + l] - pc[57*EXO_LANES + l] * state[5*EXO_LANES + l]);
@@ -1281,10 +1464,9 @@ void exo3_lanes_hgo_do_momentum_lagrangian(double t, const double * restrict sta
       const double plant_q_Gsum3 = cos_q1_m_q2_p_q3*pc[29*EXO_LANES + l];
       const double plant_q_Gsum2 = pc[30*EXO_LANES + l]*sin_q1_m_q2 + plant_q_Gsum3;
       const double plant_q_Gsum1 = pc[31*EXO_LANES + l]*sin_q1 + plant_q_Gsum2;
-      const double sin_qhat1 = trig[6*EXO_LANES + l], cos_qhat1 = trig[7*EXO_LANES + l];
-      const double cos_qhat2 = trig[9*EXO_LANES + l], sin_qhat2 = trig[8*EXO_LANES + l];
+      const double sin_qhat1 = trig_6, cos_qhat1 = trig_7, cos_qhat2 = trig_9, sin_qhat2 = trig_8;
       const double sin_qhat1_m_qhat2 = -cos_qhat1*sin_qhat2 + cos_qhat2*sin_qhat1;
-      const double cos_qhat3 = trig[11*EXO_LANES + l], sin_qhat3 = trig[10*EXO_LANES + l];
+      const double cos_qhat3 = trig_11, sin_qhat3 = trig_10;
       const double cos_qhat1_m_qhat2 = cos_qhat1*cos_qhat2 + sin_qhat1*sin_qhat2;
       const double cos_qhat1_m_qhat2_p_qhat3 = cos_qhat1_m_qhat2*cos_qhat3 - sin_qhat1_m_qhat2*sin_qhat3;
       const double ctrl_qhat_Gsum3 = cos_qhat1_m_qhat2_p_qhat3*pc[39*EXO_LANES + l];
@@ -1399,19 +1581,50 @@ void exo3_lanes_hgo_do_momentum_lagrangian(double t, const double * restrict sta
  *   in[15]: q1, q1dot, q2, q2dot, q3, q3dot, qhat1, what1, qhat2, what2, qhat3, what3, xi1, xi2, xi3
  *   dx[15]: dq1, dq1dot, dq2, dq2dot, dq3, dq3dot, dqhat1, dwhat1, dqhat2, dwhat2, dqhat3, dwhat3, dxi1, dxi2, dxi3
  */
-void exo3_lanes_hgo_do_momentum_lagrangian_x(double t, const double * restrict state, const double * restrict pc, const double * restrict dist_on, const double * restrict trig, const double * restrict ref, double * restrict dx)
+void exo3_lanes_hgo_do_momentum_lagrangian_x(double t, const double * restrict state, const double * restrict x_from, const double * restrict sc_from, const double * restrict pc, const double * restrict dist_on, const double * restrict ref, double * restrict dx, double * restrict sc, double * restrict big)
 {
    (void)t;
    EXO_SIMD
    for (int l = 0; l < EXO_LANES; ++l) {
+      double trig_0, trig_1;
+      const double carry_0 = state[0*EXO_LANES + l] - x_from[0*EXO_LANES + l];
+      exo_carry(carry_0, sc_from[0*EXO_LANES + l], sc_from[1*EXO_LANES + l], &trig_0, &trig_1);
+      sc[0*EXO_LANES + l] = trig_0;
+      sc[1*EXO_LANES + l] = trig_1;
+      double trig_2, trig_3;
+      const double carry_1 = state[2*EXO_LANES + l] - x_from[2*EXO_LANES + l];
+      exo_carry(carry_1, sc_from[2*EXO_LANES + l], sc_from[3*EXO_LANES + l], &trig_2, &trig_3);
+      sc[2*EXO_LANES + l] = trig_2;
+      sc[3*EXO_LANES + l] = trig_3;
+      double trig_4, trig_5;
+      const double carry_2 = state[4*EXO_LANES + l] - x_from[4*EXO_LANES + l];
+      exo_carry(carry_2, sc_from[4*EXO_LANES + l], sc_from[5*EXO_LANES + l], &trig_4, &trig_5);
+      sc[4*EXO_LANES + l] = trig_4;
+      sc[5*EXO_LANES + l] = trig_5;
+      double trig_6, trig_7;
+      const double carry_3 = state[6*EXO_LANES + l] - x_from[6*EXO_LANES + l];
+      exo_carry(carry_3, sc_from[6*EXO_LANES + l], sc_from[7*EXO_LANES + l], &trig_6, &trig_7);
+      sc[6*EXO_LANES + l] = trig_6;
+      sc[7*EXO_LANES + l] = trig_7;
+      double trig_8, trig_9;
+      const double carry_4 = state[8*EXO_LANES + l] - x_from[8*EXO_LANES + l];
+      exo_carry(carry_4, sc_from[8*EXO_LANES + l], sc_from[9*EXO_LANES + l], &trig_8, &trig_9);
+      sc[8*EXO_LANES + l] = trig_8;
+      sc[9*EXO_LANES + l] = trig_9;
+      double trig_10, trig_11;
+      const double carry_5 = state[10*EXO_LANES + l] - x_from[10*EXO_LANES + l];
+      exo_carry(carry_5, sc_from[10*EXO_LANES + l], sc_from[11*EXO_LANES + l], &trig_10, &trig_11);
+      sc[10*EXO_LANES + l] = trig_10;
+      sc[11*EXO_LANES + l] = trig_11;
+      big[l] = fabs(carry_0) <= EXO_SERIES_MAX && fabs(carry_1) <= EXO_SERIES_MAX && fabs(carry_2) <= EXO_SERIES_MAX && fabs(carry_3) <= EXO_SERIES_MAX && fabs(carry_4) <= EXO_SERIES_MAX && fabs(carry_5) <= EXO_SERIES_MAX ? 0.0 : 1.0;
       const double q1dot = state[1*EXO_LANES + l];
       dx[l] = q1dot;
-      const double M3_3 = pc[49*EXO_LANES + l], par1 = pc[32*EXO_LANES + l], sin_q3 = trig[4*EXO_LANES + l];
+      const double M3_3 = pc[49*EXO_LANES + l], par1 = pc[32*EXO_LANES + l], sin_q3 = trig_4;
       const double plant_q_R2_3 = par1*sin_q3 + pc[33*EXO_LANES + l];
       const double plant_q_R2_2 = pc[34*EXO_LANES + l] + 2*plant_q_R2_3;
       const double x4 = -plant_q_R2_3;
       const double x14 = x4*x4;
-      const double cos_q2 = trig[3*EXO_LANES + l], cos_q3 = trig[5*EXO_LANES + l], sin_q2 = trig[2*EXO_LANES + l];
+      const double cos_q2 = trig_3, cos_q3 = trig_5, sin_q2 = trig_2;
       const double sin_q2_m_q3 = -cos_q2*sin_q3 + cos_q3*sin_q2;
       const double plant_q_R1_3 = plant_q_R2_3 + sin_q2_m_q3*pc[30*EXO_LANES + l];
       const double x0 = pc[29*EXO_LANES + l];
@@ -1426,7 +1639,7 @@ void exo3_lanes_hgo_do_momentum_lagrangian_x(double t, const double * restrict s
       const double M_det = plant_q_R1_1*plant_q_R2_2*M3_3 - plant_q_R1_1*x14 + 2*M1_2*plant_q_R1_3*x4 - plant_q_R2_2*x16 + par16*x15;
       const double M_idet = 1.0/M_det;
       const double friction_fc1 = pc[8*EXO_LANES + l], x53 = pc[28*EXO_LANES + l], plant_l1 = pc[0*EXO_LANES + l];
-      const double on = dist_on[l], cos_q1 = trig[1*EXO_LANES + l], sin_q1 = trig[0*EXO_LANES + l];
+      const double on = dist_on[l], cos_q1 = trig_1, sin_q1 = trig_0;
       const double q1_del2 = (state[0*EXO_LANES + l] - pc[66*EXO_LANES + l] * state[1*EXO_LANES + l]);
       const double q2_del2 = (state[2*EXO_LANES + l] - pc[68*EXO_LANES + l] * state[3*EXO_LANES + l]);
       const double q3_del2 = (state[4*EXO_LANES + l] - pc[70*EXO_LANES + l] * state[5*EXO_LANES + l]);
@@ -1463,10 +1676,9 @@ void exo3_lanes_hgo_do_momentum_lagrangian_x(double t, const double * restrict s
       const double plant_q_Gsum3 = cos_q1_m_q2_p_q3*pc[36*EXO_LANES + l];
       const double plant_q_Gsum2 = pc[37*EXO_LANES + l]*sin_q1_m_q2 + plant_q_Gsum3;
       const double plant_q_Gsum1 = pc[38*EXO_LANES + l]*sin_q1 + plant_q_Gsum2;
-      const double sin_qhat1 = trig[6*EXO_LANES + l], cos_qhat1 = trig[7*EXO_LANES + l];
-      const double cos_qhat2 = trig[9*EXO_LANES + l], sin_qhat2 = trig[8*EXO_LANES + l];
+      const double sin_qhat1 = trig_6, cos_qhat1 = trig_7, cos_qhat2 = trig_9, sin_qhat2 = trig_8;
       const double sin_qhat1_m_qhat2 = -cos_qhat1*sin_qhat2 + cos_qhat2*sin_qhat1;
-      const double cos_qhat3 = trig[11*EXO_LANES + l], sin_qhat3 = trig[10*EXO_LANES + l];
+      const double cos_qhat3 = trig_11, sin_qhat3 = trig_10;
       const double cos_qhat1_m_qhat2 = cos_qhat1*cos_qhat2 + sin_qhat1*sin_qhat2;
       const double cos_qhat1_m_qhat2_p_qhat3 = cos_qhat1_m_qhat2*cos_qhat3 - sin_qhat1_m_qhat2*sin_qhat3;
       const double ctrl_qhat_Gsum3 = cos_qhat1_m_qhat2_p_qhat3*pc[46*EXO_LANES + l];

@@ -1,30 +1,30 @@
 # GENERATED FILE: written by exogen's derive/ (python -m derive, `make derive`). Do not edit by hand.
 # Every model's lane kernels and their constants: by (model, index), the rows of generated/NAME_meta.py's tables.
 
-ctypedef void (*lanes_fn)(double, const double *, const double *, const double *, const double *, const double *, double *) noexcept nogil
+ctypedef void (*lanes_fn)(double, const double *, const double *, const double *, const double *, const double *, const double *, double *, double *, double *) noexcept nogil
 ctypedef int (*consts_fn)(const void *, double *) noexcept nogil
 
 cdef extern from "exo2_lanes.h" nogil:
-    void exo2_lanes_nominal_lagrangian(double t, const double *state, const double *pc, const double *dist_on, const double *trig, const double *ref, double *dx)
-    void exo2_lanes_nominal_lagrangian_x(double t, const double *state, const double *pc, const double *dist_on, const double *trig, const double *ref, double *dx)
-    void exo2_lanes_nominal_paper(double t, const double *state, const double *pc, const double *dist_on, const double *trig, const double *ref, double *dx)
-    void exo2_lanes_nominal_paper_x(double t, const double *state, const double *pc, const double *dist_on, const double *trig, const double *ref, double *dx)
-    void exo2_lanes_do_full_state_lagrangian(double t, const double *state, const double *pc, const double *dist_on, const double *trig, const double *ref, double *dx)
-    void exo2_lanes_do_full_state_lagrangian_x(double t, const double *state, const double *pc, const double *dist_on, const double *trig, const double *ref, double *dx)
-    void exo2_lanes_do_full_state_paper(double t, const double *state, const double *pc, const double *dist_on, const double *trig, const double *ref, double *dx)
-    void exo2_lanes_do_full_state_paper_x(double t, const double *state, const double *pc, const double *dist_on, const double *trig, const double *ref, double *dx)
-    void exo2_lanes_hgo_do_lagrangian(double t, const double *state, const double *pc, const double *dist_on, const double *trig, const double *ref, double *dx)
-    void exo2_lanes_hgo_do_lagrangian_x(double t, const double *state, const double *pc, const double *dist_on, const double *trig, const double *ref, double *dx)
-    void exo2_lanes_hgo_do_paper(double t, const double *state, const double *pc, const double *dist_on, const double *trig, const double *ref, double *dx)
-    void exo2_lanes_hgo_do_paper_x(double t, const double *state, const double *pc, const double *dist_on, const double *trig, const double *ref, double *dx)
-    void exo2_lanes_do_full_state_momentum_lagrangian(double t, const double *state, const double *pc, const double *dist_on, const double *trig, const double *ref, double *dx)
-    void exo2_lanes_do_full_state_momentum_lagrangian_x(double t, const double *state, const double *pc, const double *dist_on, const double *trig, const double *ref, double *dx)
-    void exo2_lanes_do_full_state_momentum_paper(double t, const double *state, const double *pc, const double *dist_on, const double *trig, const double *ref, double *dx)
-    void exo2_lanes_do_full_state_momentum_paper_x(double t, const double *state, const double *pc, const double *dist_on, const double *trig, const double *ref, double *dx)
-    void exo2_lanes_hgo_do_momentum_lagrangian(double t, const double *state, const double *pc, const double *dist_on, const double *trig, const double *ref, double *dx)
-    void exo2_lanes_hgo_do_momentum_lagrangian_x(double t, const double *state, const double *pc, const double *dist_on, const double *trig, const double *ref, double *dx)
-    void exo2_lanes_hgo_do_momentum_paper(double t, const double *state, const double *pc, const double *dist_on, const double *trig, const double *ref, double *dx)
-    void exo2_lanes_hgo_do_momentum_paper_x(double t, const double *state, const double *pc, const double *dist_on, const double *trig, const double *ref, double *dx)
+    void exo2_lanes_nominal_lagrangian(double t, const double * state, const double * x_from, const double * sc_from, const double * pc, const double * dist_on, const double * ref, double * dx, double * sc, double * big)
+    void exo2_lanes_nominal_lagrangian_x(double t, const double * state, const double * x_from, const double * sc_from, const double * pc, const double * dist_on, const double * ref, double * dx, double * sc, double * big)
+    void exo2_lanes_nominal_paper(double t, const double * state, const double * x_from, const double * sc_from, const double * pc, const double * dist_on, const double * ref, double * dx, double * sc, double * big)
+    void exo2_lanes_nominal_paper_x(double t, const double * state, const double * x_from, const double * sc_from, const double * pc, const double * dist_on, const double * ref, double * dx, double * sc, double * big)
+    void exo2_lanes_do_full_state_lagrangian(double t, const double * state, const double * x_from, const double * sc_from, const double * pc, const double * dist_on, const double * ref, double * dx, double * sc, double * big)
+    void exo2_lanes_do_full_state_lagrangian_x(double t, const double * state, const double * x_from, const double * sc_from, const double * pc, const double * dist_on, const double * ref, double * dx, double * sc, double * big)
+    void exo2_lanes_do_full_state_paper(double t, const double * state, const double * x_from, const double * sc_from, const double * pc, const double * dist_on, const double * ref, double * dx, double * sc, double * big)
+    void exo2_lanes_do_full_state_paper_x(double t, const double * state, const double * x_from, const double * sc_from, const double * pc, const double * dist_on, const double * ref, double * dx, double * sc, double * big)
+    void exo2_lanes_hgo_do_lagrangian(double t, const double * state, const double * x_from, const double * sc_from, const double * pc, const double * dist_on, const double * ref, double * dx, double * sc, double * big)
+    void exo2_lanes_hgo_do_lagrangian_x(double t, const double * state, const double * x_from, const double * sc_from, const double * pc, const double * dist_on, const double * ref, double * dx, double * sc, double * big)
+    void exo2_lanes_hgo_do_paper(double t, const double * state, const double * x_from, const double * sc_from, const double * pc, const double * dist_on, const double * ref, double * dx, double * sc, double * big)
+    void exo2_lanes_hgo_do_paper_x(double t, const double * state, const double * x_from, const double * sc_from, const double * pc, const double * dist_on, const double * ref, double * dx, double * sc, double * big)
+    void exo2_lanes_do_full_state_momentum_lagrangian(double t, const double * state, const double * x_from, const double * sc_from, const double * pc, const double * dist_on, const double * ref, double * dx, double * sc, double * big)
+    void exo2_lanes_do_full_state_momentum_lagrangian_x(double t, const double * state, const double * x_from, const double * sc_from, const double * pc, const double * dist_on, const double * ref, double * dx, double * sc, double * big)
+    void exo2_lanes_do_full_state_momentum_paper(double t, const double * state, const double * x_from, const double * sc_from, const double * pc, const double * dist_on, const double * ref, double * dx, double * sc, double * big)
+    void exo2_lanes_do_full_state_momentum_paper_x(double t, const double * state, const double * x_from, const double * sc_from, const double * pc, const double * dist_on, const double * ref, double * dx, double * sc, double * big)
+    void exo2_lanes_hgo_do_momentum_lagrangian(double t, const double * state, const double * x_from, const double * sc_from, const double * pc, const double * dist_on, const double * ref, double * dx, double * sc, double * big)
+    void exo2_lanes_hgo_do_momentum_lagrangian_x(double t, const double * state, const double * x_from, const double * sc_from, const double * pc, const double * dist_on, const double * ref, double * dx, double * sc, double * big)
+    void exo2_lanes_hgo_do_momentum_paper(double t, const double * state, const double * x_from, const double * sc_from, const double * pc, const double * dist_on, const double * ref, double * dx, double * sc, double * big)
+    void exo2_lanes_hgo_do_momentum_paper_x(double t, const double * state, const double * x_from, const double * sc_from, const double * pc, const double * dist_on, const double * ref, double * dx, double * sc, double * big)
 
 cdef extern from "exo2_kernels.h" nogil:
     int exo2_nominal_lagrangian_constants(const void *params, double *c)
@@ -49,16 +49,16 @@ cdef extern from "exo2_kernels.h" nogil:
     int exo2_hgo_do_momentum_paper_x_constants(const void *params, double *c)
 
 cdef extern from "exo3_lanes.h" nogil:
-    void exo3_lanes_nominal_lagrangian(double t, const double *state, const double *pc, const double *dist_on, const double *trig, const double *ref, double *dx)
-    void exo3_lanes_nominal_lagrangian_x(double t, const double *state, const double *pc, const double *dist_on, const double *trig, const double *ref, double *dx)
-    void exo3_lanes_do_full_state_lagrangian(double t, const double *state, const double *pc, const double *dist_on, const double *trig, const double *ref, double *dx)
-    void exo3_lanes_do_full_state_lagrangian_x(double t, const double *state, const double *pc, const double *dist_on, const double *trig, const double *ref, double *dx)
-    void exo3_lanes_hgo_do_lagrangian(double t, const double *state, const double *pc, const double *dist_on, const double *trig, const double *ref, double *dx)
-    void exo3_lanes_hgo_do_lagrangian_x(double t, const double *state, const double *pc, const double *dist_on, const double *trig, const double *ref, double *dx)
-    void exo3_lanes_do_full_state_momentum_lagrangian(double t, const double *state, const double *pc, const double *dist_on, const double *trig, const double *ref, double *dx)
-    void exo3_lanes_do_full_state_momentum_lagrangian_x(double t, const double *state, const double *pc, const double *dist_on, const double *trig, const double *ref, double *dx)
-    void exo3_lanes_hgo_do_momentum_lagrangian(double t, const double *state, const double *pc, const double *dist_on, const double *trig, const double *ref, double *dx)
-    void exo3_lanes_hgo_do_momentum_lagrangian_x(double t, const double *state, const double *pc, const double *dist_on, const double *trig, const double *ref, double *dx)
+    void exo3_lanes_nominal_lagrangian(double t, const double * state, const double * x_from, const double * sc_from, const double * pc, const double * dist_on, const double * ref, double * dx, double * sc, double * big)
+    void exo3_lanes_nominal_lagrangian_x(double t, const double * state, const double * x_from, const double * sc_from, const double * pc, const double * dist_on, const double * ref, double * dx, double * sc, double * big)
+    void exo3_lanes_do_full_state_lagrangian(double t, const double * state, const double * x_from, const double * sc_from, const double * pc, const double * dist_on, const double * ref, double * dx, double * sc, double * big)
+    void exo3_lanes_do_full_state_lagrangian_x(double t, const double * state, const double * x_from, const double * sc_from, const double * pc, const double * dist_on, const double * ref, double * dx, double * sc, double * big)
+    void exo3_lanes_hgo_do_lagrangian(double t, const double * state, const double * x_from, const double * sc_from, const double * pc, const double * dist_on, const double * ref, double * dx, double * sc, double * big)
+    void exo3_lanes_hgo_do_lagrangian_x(double t, const double * state, const double * x_from, const double * sc_from, const double * pc, const double * dist_on, const double * ref, double * dx, double * sc, double * big)
+    void exo3_lanes_do_full_state_momentum_lagrangian(double t, const double * state, const double * x_from, const double * sc_from, const double * pc, const double * dist_on, const double * ref, double * dx, double * sc, double * big)
+    void exo3_lanes_do_full_state_momentum_lagrangian_x(double t, const double * state, const double * x_from, const double * sc_from, const double * pc, const double * dist_on, const double * ref, double * dx, double * sc, double * big)
+    void exo3_lanes_hgo_do_momentum_lagrangian(double t, const double * state, const double * x_from, const double * sc_from, const double * pc, const double * dist_on, const double * ref, double * dx, double * sc, double * big)
+    void exo3_lanes_hgo_do_momentum_lagrangian_x(double t, const double * state, const double * x_from, const double * sc_from, const double * pc, const double * dist_on, const double * ref, double * dx, double * sc, double * big)
 
 cdef extern from "exo3_kernels.h" nogil:
     int exo3_nominal_lagrangian_constants(const void *params, double *c)

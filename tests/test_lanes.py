@@ -67,3 +67,22 @@ def test_each_built_target_groups_its_width():
     for target in info["runnable"]:
         mod = __import__(f"exogen._lanes_{target}", fromlist=["LANES"])
         assert mod.LANES == lanes.WIDTH[target], target
+
+
+@pytest.mark.parametrize("name", sorted(BASE))
+def test_increments_past_the_series_take_libm_as_the_scalar_batch(name):
+    """Runs whose angles move 0.1-0.5 rad a step, past the series' EXO_SERIES_MAX (1/32), among slow ones: where
+    a lane's increment is past it, its group's kernel takes that angle's sin and cos from libm (trig.h's
+    exo_sincos_from), as the scalar loop does; the series alone would be off by up to 0.5^9/9! ~ 5e-9."""
+    sc = exogen.load_scenario(BASE[name], ["simulation.duration=0.06", "simulation.h=0.005"])
+    p = np.repeat(sc.params()[None], RUNS)
+    p["plant"]["m"] *= np.random.default_rng(1).uniform(0.9, 1.1, p["plant"]["m"].shape)
+    states = models.model(sc.model_file).states(sc.kernel_mode)
+    x0 = np.repeat(sc.initial_state()[None], RUNS, axis=0)
+    x0[::5, states.index("q1dot")] = np.linspace(20.0, 100.0, len(x0[::5]))
+    a = exogen.simulate_batch(sc, p, trajectories=True, x0=x0)
+    b = exogen.simulate_batch(sc, p, trajectories=True, x0=x0, simd=True)
+    step = np.abs(np.diff(a.states[:, :, states.index("q1")], axis=1)).max()
+    assert 0.1 < step and not a.diverged.any(), step
+    scale = np.abs(a.states).max(axis=(0, 1))
+    assert np.all(np.abs(a.states - b.states).max(axis=(0, 1)) <= 1e-12 * scale)

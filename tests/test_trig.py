@@ -61,7 +61,7 @@ def harness(request, tmp_path_factory):
     (d / "t.c").write_text(HARNESS)
     exe = d / "t"
     subprocess.run(["gcc", "-std=c99", "-O3", "-fno-math-errno", *FLAGS[request.param], "-I",
-                    str(ROOT / "src/exogen/native"), str(d / "t.c"), "-o", str(exe), "-lm"], check=True)
+                    str(ROOT / "src/exogen/native"), "-I", str(ROOT / "generated"), str(d / "t.c"), "-o", str(exe), "-lm"], check=True)
     return exe
 
 

@@ -122,12 +122,13 @@ def noise_table(sc, kind):
 
 
 def write_sources(folder, sc, kind, config):
-    """sources/: the generated C, loop.h, metrics.h and trig.h, the FMI layer, its config and FMPy's FMI headers."""
+    """sources/: the generated C (and exo_series.h, trig.h's series), loop.h, metrics.h and trig.h, the FMI layer,
+    its config and FMPy's FMI headers."""
     src = Path(folder) / "sources"
     src.mkdir(parents=True)
     headers, c_files = c_sources(sc, kind)
     gen = generated_dir()
-    for f in headers + c_files:
+    for f in headers + ["exo_series.h"] + c_files:
         if not (gen / f).is_file():
             raise FmuError(f"{gen / f}: missing (run `make derive`)")
         shutil.copy(gen / f, src / f)

@@ -1,8 +1,10 @@
 # Batches in SIMD lanes: EXO_LANES runs side by side through a model's structure-of-arrays kernels.
 # Included by _lanes.pyx. The same RK4 step, carried sin and cos and metrics as the scalar loop
 # (native/loop.h), per lane (docs/design.md section 9, the SIMD lanes). The kernels call no sin or cos:
-# the loop carries the angles' from step to step and to the stages by the addition formula (trig.h),
-# taking them from glibc's vector variants (libmvec) every REFRESH steps; a sine reference's sin and
+# each carries its angles' from the state the loop names by the addition formula (exo_carry,
+# generated/exo_series.h), to the stages and from step to step, and the loop takes them from glibc's vector
+# variants (libmvec) every REFRESH steps, or from trig.h's exo_sincos_from where an increment is past the
+# series (_lanes_stage); a sine reference's sin and
 # cos of freq_i t likewise, rotated by h/2 and h (once for the group when its runs share the sine, by libm
 # and in one lane, its ref rows copied into every lane; else per lane, by libmvec); any other reference
 # once per distinct time for the group (reference.h).
@@ -72,13 +74,21 @@ cdef extern from *:
     #endif
         for (int i = 0; i < m; ++i) out[i] = x[i] + a * k[i];
     }
+    /* 1 if some lane's v is not 0 (or is NaN), for v of 0, 1 or NaN: their sum, a vector add a row. */
+    static inline int exo_lanes_any(int lanes, const double *restrict v) {
+        double sum = 0.0;
+    #ifdef EXO_OMP_SIMD
+    #pragma omp simd reduction(+:sum)
+    #endif
+        for (int l = 0; l < lanes; ++l) sum += v[l];
+        return sum != 0.0;
+    }
     /* xn = x + h/6 (k1 + 2 k2 + 2 k3 + k4); fin[l] = sum of (xn - xn) over lane l's entries: 0, or NaN
      * when one is not finite. Returns 1 if some lane's fin is not 0. */
     static inline int exo_lanes_rk4_update(int n, int lanes, const double *restrict x, double h,
                                            const double *restrict k1, const double *restrict k2,
                                            const double *restrict k3, const double *restrict k4,
                                            double *restrict xn, double *restrict fin) {
-        int bad = 0;
         for (int l = 0; l < lanes; ++l) fin[l] = 0.0;
         for (int i = 0; i < n; ++i) {
             /* row pointers: with Python's -fwrapv an index i * lanes + l defeats the vectoriser */
@@ -95,11 +105,7 @@ cdef extern from *:
                 fin[l] += v - v;
             }
         }
-    #ifdef EXO_OMP_SIMD
-    #pragma omp simd reduction(|:bad)
-    #endif
-        for (int l = 0; l < lanes; ++l) bad |= fin[l] != 0.0;
-        return bad;
+        return exo_lanes_any(lanes, fin);
     }
     """
     void exo_lanes_broadcast(int lanes, int rows, const double *v, double *out) nogil
@@ -117,6 +123,7 @@ cdef extern from *:
     void exo_reference_sine_rows(int lanes, int joints, const double *amp, const double *freq, const double *off,
                                  const double *sc, double *ref) nogil
     void exo_lanes_axpy(int m, double *out, const double *x, double a, const double *k) nogil
+    int exo_lanes_any(int lanes, const double *v) nogil
     int exo_lanes_rk4_update(int n, int lanes, const double *x, double h, const double *k1, const double *k2,
                              const double *k3, const double *k4, double *xn, double *fin) nogil
     enum:
@@ -143,7 +150,8 @@ cdef enum:
 cdef struct Lanes:
     # The buffers of one group of EXO_LANES runs (rows of EXO_LANES doubles), and its reference: P the runs'
     # parameter records (a sine reference's rows), C the kernel's constants of them, CT one run's. X and X0,
-    # T1 and T2, R1 and R4, SC and SCE trade places instead of being copied.
+    # T1 and T2, R1 and R4, SC and SCE trade places instead of being copied. T1: the step's carried sin and
+    # cos, T2 a kernel's, T3 exo_sincos_from's; BIG the kernel's lanes past the series.
     double *P
     double *C
     double *CT
@@ -165,7 +173,7 @@ cdef struct Lanes:
     double *T1
     double *T2
     double *T3
-    double *T4
+    double *BIG
     double *R1
     double *R2
     double *R4
@@ -197,7 +205,7 @@ cdef double *_lanes_alloc(Lanes *b, int npar, int nc, int n, int joints, int row
     64-byte boundary: the buffer's start aligned, the buffers of whole rows first (a vector read or write
     that straddles two cache lines costs two)."""
     cdef Py_ssize_t L = EXO_LANES
-    cdef double *buf = <double *>malloc(((npar + nc + 7 * n + 5 + 8 * joints + 4 * rows + 9 * joints
+    cdef double *buf = <double *>malloc(((npar + nc + 7 * n + 6 + 8 * joints + 3 * rows + 9 * joints
                                           + 11 * joints) * L + 3 * joints + nc + 8) * sizeof(double))
     if buf == NULL:
         return NULL
@@ -206,8 +214,9 @@ cdef double *_lanes_alloc(Lanes *b, int npar, int nc, int n, int joints, int row
     b.X, b.K1, b.K2, b.K3 = _take(&at, n * L), _take(&at, n * L), _take(&at, n * L), _take(&at, n * L)
     b.K4, b.XS, b.X0 = _take(&at, n * L), _take(&at, n * L), _take(&at, n * L)
     b.KON, b.ON, b.AFTER, b.ALIVE, b.FIN = _take(&at, L), _take(&at, L), _take(&at, L), _take(&at, L), _take(&at, L)
+    b.BIG = _take(&at, L)
     b.E, b.PREV, b.MET = _take(&at, joints * L), _take(&at, joints * L), _take(&at, 6 * joints * L)
-    b.T1, b.T2, b.T3, b.T4 = _take(&at, rows * L), _take(&at, rows * L), _take(&at, rows * L), _take(&at, rows * L)
+    b.T1, b.T2, b.T3 = _take(&at, rows * L), _take(&at, rows * L), _take(&at, rows * L)
     b.R1, b.R2, b.R4 = _take(&at, 3 * joints * L), _take(&at, 3 * joints * L), _take(&at, 3 * joints * L)
     b.SC, b.SCH, b.SCE = _take(&at, 2 * joints * L), _take(&at, 2 * joints * L), _take(&at, 2 * joints * L)
     b.ROT, b.FT, b.RV = _take(&at, 4 * joints * L), _take(&at, joints * L), _take(&at, 3 * joints)
@@ -286,27 +295,31 @@ cdef void _lanes_ref_stages(Lanes *b, const Group *c, double t) noexcept nogil:
     _swap(&b.SC, &b.SCE)
 
 
-cdef int _lanes_step(Lanes *b, const Group *c, double t, long k) noexcept nogil:
+cdef inline void _lanes_stage(Lanes *b, const Group *c, double t, const double *xs, const double *x_from,
+                       const double *sc_from, const double *ref, double *k) noexcept nogil:
+    """k = f(t, xs), the kernel carrying xs's sin and cos from (x_from, sc_from) into T2; if an increment is past
+    the series in some lane, again with them from exo_sincos_from (libm for that angle in every lane, trig.h),
+    carried over no increment (exact), as the scalar loop's stages take them (loop.h)."""
+    c.f(t, xs, x_from, sc_from, b.C, b.ON, ref, k, b.T2, b.BIG)
+    if exo_lanes_any(EXO_LANES, b.BIG):
+        exo_sincos_from(EXO_LANES, c.n_angles, c.angles, x_from, xs, sc_from, b.T3)
+        c.f(t, xs, xs, b.T3, b.C, b.ON, ref, k, b.T2, b.BIG)
+
+
+cdef int _lanes_step(Lanes *b, const Group *c, double t) noexcept nogil:
     """One RK4 step of every lane from (t, X) with stage 1 already in K1 (loop.h exo_rk4_step's stages, per
-    lane); on return X, T1 and R1 are step k + 1's. 1 if some lane's new state is not finite."""
+    lane); on return X and R1 are step k + 1's, X0 step k's. 1 if some lane's new state is not finite."""
     cdef int L = EXO_LANES, n = c.n, bad
     cdef double h = c.h, half = 0.5 * c.h
-    cdef lanes_fn f = c.f
     _lanes_ref_stages(b, c, t)
     exo_lanes_axpy(n * L, b.XS, b.X, half, b.K1)
-    exo_sincos_from(L, c.n_angles, c.angles, b.X, b.XS, b.T1, b.T2)
-    f(t + half, b.XS, b.C, b.ON, b.T2, b.R2, b.K2)
+    _lanes_stage(b, c, t + half, b.XS, b.X, b.T1, b.R2, b.K2)
     exo_lanes_axpy(n * L, b.XS, b.X, half, b.K2)
-    exo_sincos_from(L, c.n_angles, c.angles, b.X, b.XS, b.T1, b.T3)
-    f(t + half, b.XS, b.C, b.ON, b.T3, b.R2, b.K3)
+    _lanes_stage(b, c, t + half, b.XS, b.X, b.T1, b.R2, b.K3)
     exo_lanes_axpy(n * L, b.XS, b.X, h, b.K3)
-    exo_sincos_from(L, c.n_angles, c.angles, b.X, b.XS, b.T1, b.T4)
-    f(t + h, b.XS, b.C, b.ON, b.T4, b.R4, b.K4)
+    _lanes_stage(b, c, t + h, b.XS, b.X, b.T1, b.R4, b.K4)
     bad = exo_lanes_rk4_update(n, L, b.X, h, b.K1, b.K2, b.K3, b.K4, b.X0, b.FIN)
     _swap(&b.X, &b.X0)                   # X: the new state, X0: the step's start
-    if (k + 1) % REFRESH != 0:           # else _lanes_refresh at the next step's start
-        exo_sincos_from(L, c.n_angles, c.angles, b.X0, b.X, b.T1, b.T2)
-        _swap(&b.T1, &b.T2)
     _swap(&b.R1, &b.R4)                  # the reference at the next step's start
     return bad
 
@@ -452,10 +465,12 @@ cdef void _lanes_group(Lanes *b, const Group *c, Py_ssize_t g, Py_ssize_t width)
                     c.traj[((g + l) * c.samples + s) * c.n + i] = b.X[i * L + l]
             s += 1
         exo_lanes_error(L, c.joints, c.q_index, b.X, b.R1, b.E)
-        c.f(t, b.X, b.C, b.ON, b.T1, b.R1, b.K1)
+        # stage 1 carries the last step's T1 from X0 to X (or, after a refresh, T1 over no increment)
+        _lanes_stage(b, c, t, b.X, b.X if k % REFRESH == 0 else b.X0, b.T1, b.R1, b.K1)
+        _swap(&b.T1, &b.T2)
         bad = 0
         if k < c.n_steps:
-            bad = _lanes_step(b, c, t, k)
+            bad = _lanes_step(b, c, t)
         exo_metrics_step(L, c.joints, k > 0, h, b.E, b.PREV, b.ON, b.AFTER, b.MET)
         if bad:
             for l in range(width):

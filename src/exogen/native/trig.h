@@ -9,6 +9,8 @@
 #include <math.h>
 #include <stddef.h>
 
+#include "exo_series.h"
+
 #if defined(EXO_OMP_SIMD)
 #define EXO_SIMD _Pragma("omp simd")
 #define EXO_SIMD_OR _Pragma("omp simd reduction(|:big)")
@@ -70,11 +72,8 @@ static inline void exo_rotate(int lanes, int pairs, const double *restrict sc0, 
 #define EXO_REFRESH 16
 #endif
 
-/* Increments past this take libm (exo_sincos_from): below it the series' truncation is under 1e-19. */
-#define EXO_SERIES_MAX 0.03125
-
-/* The angles' sin and cos at state xs from their values sc0 at state x: with d = xs - x, sin d and
- * cos d - 1 by their series to d^7 and d^8 (truncation below 1e-19 for |d| <= EXO_SERIES_MAX). An angle
+/* The angles' sin and cos at state xs from their values sc0 at state x: carried over d = xs - x by
+ * the series (exo_carry, generated/exo_series.h) while |d| <= EXO_SERIES_MAX. An angle
  * whose increment exceeds EXO_SERIES_MAX in any lane (or is not finite) takes libm instead; that check
  * runs in a loop of its own, so that the compiler cannot speculate libm's call into the series. */
 static inline void exo_sincos_from(int lanes, int n_angles, const int *idx, const double *restrict x,
@@ -97,13 +96,8 @@ static inline void exo_sincos_from(int lanes, int n_angles, const int *idx, cons
             continue;
         }
         EXO_SIMD
-        for (int l = 0; l < lanes; ++l) {
-            const double d = a[l] - a0[l], z = d * d;
-            const double sd = d + d * z * (-1.0 / 6.0 + z * (1.0 / 120.0 + z * (-1.0 / 5040.0)));
-            const double cm = z * (-0.5 + z * (1.0 / 24.0 + z * (-1.0 / 720.0 + z * (1.0 / 40320.0))));
-            s[l] = s0[l] + (s0[l] * cm + c0[l] * sd);
-            c[l] = c0[l] + (c0[l] * cm - s0[l] * sd);
-        }
+        for (int l = 0; l < lanes; ++l)
+            exo_carry(a[l] - a0[l], s0[l], c0[l], &s[l], &c[l]);
     }
 }
 
