@@ -120,9 +120,10 @@ SIGNATURES = {
              ("trig", "const double *"), ("ref", "const double *"), ("qdel", "const double *"), ("dx", "double *"),
              ("out", "double *")],
     # structure of arrays, EXO_LANES runs side by side: x[i] of lane l at x[i * EXO_LANES + l]; pc: each
-    # lane's values of its closed loop's constants function (NAME_LOOP_constants), a row per constant. The angles' sin and cos are
-    # carried from the state x_from where they were sc_from (exo_carry, exo_series.h) and written to sc;
-    # big[l] is 1 where an increment exceeds EXO_SERIES_MAX or is not finite (the caller takes libm)
+    # lane's values of its closed loop's constants (NAME_LOOP_constants), a row per constant. The angles'
+    # sin and cos are carried from the state x_from, where they were sc_from, to state (exo_carry,
+    # exo_series.h) and written to sc; big[l] is 1 where an increment exceeds
+    # EXO_SERIES_MAX or is not finite (the caller then takes libm)
     "lanes": [("t", "double"), ("state", "const double *restrict"), ("x_from", "const double *restrict"),
               ("sc_from", "const double *restrict"), ("pc", "const double *restrict"),
               ("dist_on", "const double *restrict"), ("ref", "const double *restrict"), ("dx", "double *restrict"),
@@ -178,9 +179,10 @@ class _Order:
     not printed again for the extra outputs. An alias (a temporary that is another symbol, M_D1 = M1_1)
     is printed as that symbol; a read used once is printed in its use (x2 + pc[17]), not declared."""
 
-    def __init__(self, gen, decls, reads, exprs, inline=None):
+    def __init__(self, gen, decls, reads, exprs, inline=None, carried=()):
         """decls [(sym, expr)] in CSE order; reads {sym: (name, access, scalar)} (CGenerator._reads); exprs:
-        all that will be printed; inline: the reads printed in their uses (None: those used once)."""
+        all that will be printed; inline: the reads printed in their uses (None: those used once); carried:
+        reads defined before the body (a lane kernel's sin and cos), never declared."""
         self.alias = {s: e for s, e in decls if isinstance(e, sp.Symbol)}
         decls = [(s, e) for s, e in decls if s not in self.alias]
         self.expr, self.rank, self.reads = dict(decls), {s: i for i, (s, _) in enumerate(decls)}, reads
@@ -194,7 +196,7 @@ class _Order:
             count[self.root(s)] = count.get(self.root(s), 0) + n
         if inline is None:
             inline = {s for s, r in reads.items() if count.get(s) == 1 and _POSTFIX.fullmatch(r[1])}
-        self.inline = set(inline)
+        self.inline = set(inline) | set(carried)
         names = {s: reads[s][1] for s in self.inline}
         names.update({a: names.get(self.root(a), str(self.root(a))) for a in self.alias})
         self.printer = _Printer(gen.settings, names)
@@ -294,11 +296,9 @@ class CGenerator:
         return f"lanes_{k.name}" if k.signature.startswith("lanes") else k.name
 
     def _lane_access(self, access):
-        """The structure-of-arrays read of what `access` reads in the scalar kernel; trig[i] is carried
-        (_carry)."""
+        """The structure-of-arrays read of what `access` reads in the scalar kernel (trig[i] is carried:
+        _carry)."""
         m = re.fullmatch(r"(state|trig|ref)\[(\d+)\]", access)
-        if m and m.group(1) == "trig":
-            return f"trig_{m.group(2)}"
         if m:
             return f"{m.group(1)}[{m.group(2)}*EXO_LANES + l]"
         if access == "dist_on":
@@ -363,9 +363,12 @@ class CGenerator:
         need_req = _needed(decls, set().union(*(e.free_symbols for e in outs)))
         need_all = _needed(decls, need_req.union(*(e.free_symbols for e in extra)))
         params = {name for name, _ in self.SIGNATURES[k.signature]}
-        reads = {}
+        reads, carried = {}, {}
         for sym, access in k.loads.items():
-            if sym in need_all and access not in params:
+            row = re.fullmatch(r"trig\[(\d+)\]", access)
+            if sym in need_all and lanes and row:        # the lane kernel's own (_carry)
+                reads[sym], carried[int(row.group(1))] = (str(sym), str(sym), access), str(sym)
+            elif sym in need_all and access not in params:
                 reads[sym] = (str(sym), self._lane_access(access) if lanes else access, access)
             elif sym in need_all and lanes and access == "dist_on":
                 reads[sp.Symbol("on")] = ("on", "dist_on[l]", access)
@@ -379,7 +382,7 @@ class CGenerator:
             outs = [e.xreplace(on) for e in outs]
         index = (lambda i: i * self.LANES + self.LANE) if lanes else (lambda i: i)
         target = TARGETS.get(k.signature, "out")
-        order = _Order(self, decls, reads, outs + extra)
+        order = _Order(self, decls, reads, outs + extra, carried=[s for s in reads if str(s) in carried.values()])
         text = order.text(self, [(Element(target, [index(i)]), e) for i, e in enumerate(outs)])
         if extra:
             inner = order.text(self, [(Element("out", [i]), e) for i, e in enumerate(extra)])
@@ -388,7 +391,7 @@ class CGenerator:
         if k.signature == "loop":
             st.consts, st.const_ops = n_consts, sum(_count_ops(e) for _, e in consts)
             st.cycles = latency.critical_path(decls, outs)
-        return head, self._assemble(k, text, lanes), st
+        return head, self._assemble(k, text, lanes, carried), st
 
     def _constants(self, k, consts, reads, need):
         """A closed loop's reads of its constants (pc[i]; its lane kernel's pc[i*EXO_LANES + l], a row per
@@ -471,25 +474,28 @@ class CGenerator:
             line = (line or f"const {real} ") + item + ", "
         return "".join(f"{line}\n" for line in lines + ([line[:-2] + ";"] if line else []))
 
-    def _carry(self, k):
-        """A lane kernel's sin and cos of its angles trig_0, trig_1, ... (the scalar kernel's trig[i]), carried
-        from x_from and sc_from by exo_carry and stored to sc; big[l] whether an increment is past the series."""
-        lines, fits = [], []
+    def _carry(self, k, names):
+        """A lane kernel's sin and cos of its angles (the scalar kernel's trig[i], named names[i], else trig_i),
+        carried from x_from and sc_from by exo_carry and stored to sc (unconditionally: a masked vector store
+        is slow on AMD's cores); big[l] = 1 where an increment is past the series."""
+        lines, stores, fits = [], [], []
         for j, i in enumerate(angle_states(k.in_names)):
             s, c = (f"{r}*EXO_LANES + l" for r in (2 * j, 2 * j + 1))
-            lines += [f"double trig_{2 * j}, trig_{2 * j + 1};",
+            sn, cn = (names.get(r, f"trig_{r}") for r in (2 * j, 2 * j + 1))
+            lines += [f"double {sn}, {cn};",
                       f"const double carry_{j} = state[{i}*EXO_LANES + l] - x_from[{i}*EXO_LANES + l];",
-                      f"exo_carry(carry_{j}, sc_from[{s}], sc_from[{c}], &trig_{2 * j}, &trig_{2 * j + 1});",
-                      f"sc[{s}] = trig_{2 * j};", f"sc[{c}] = trig_{2 * j + 1};"]
+                      f"exo_carry(carry_{j}, sc_from[{s}], sc_from[{c}], &{sn}, &{cn});"]
+            stores += [f"sc[{s}] = {sn};", f"sc[{c}] = {cn};"]
             fits.append(f"fabs(carry_{j}) <= EXO_SERIES_MAX")
         flag = f"{' && '.join(fits)} ? 0.0 : 1.0" if fits else "0.0"
-        return "\n".join(lines + [f"big[l] = {flag};"]) + "\n"
+        return "\n".join(lines + stores + [f"big[l] = {flag};"]) + "\n"
 
-    def _assemble(self, k, text, lanes):
-        """Head, (void) casts of unused arguments, the params cast, and the body."""
+    def _assemble(self, k, text, lanes, carried=None):
+        """Head, (void) casts of unused arguments, the params cast, and the body (a lane kernel's after its
+        carried sin and cos, named by carried: {trig row: name})."""
         sig = k.signature
         if lanes:
-            text = self._carry(k) + text
+            text = self._carry(k, carried or {}) + text
         unused = [nm for nm, _ in self.SIGNATURES[sig] if not re.search(rf"\b{nm}\b", text)
                   and nm != TARGETS.get(sig, "out") and not (nm == "params" and re.search(r"\bp->|\bpc\[", text))]
         pre = "".join(f"   (void){nm};\n" for nm in unused)

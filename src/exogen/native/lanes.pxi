@@ -296,7 +296,7 @@ cdef void _lanes_ref_stages(Lanes *b, const Group *c, double t) noexcept nogil:
 
 
 cdef inline void _lanes_stage(Lanes *b, const Group *c, double t, const double *xs, const double *x_from,
-                       const double *sc_from, const double *ref, double *k) noexcept nogil:
+                              const double *sc_from, const double *ref, double *k) noexcept nogil:
     """k = f(t, xs), the kernel carrying xs's sin and cos from (x_from, sc_from) into T2; if an increment is past
     the series in some lane, again with them from exo_sincos_from (libm for that angle in every lane, trig.h),
     carried over no increment (exact), as the scalar loop's stages take them (loop.h)."""
