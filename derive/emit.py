@@ -122,8 +122,8 @@ SIGNATURES = {
     # structure of arrays, EXO_LANES runs side by side: x[i] of lane l at x[i * EXO_LANES + l]; pc: each
     # lane's values of its closed loop's constants (NAME_LOOP_constants), a row per constant. The angles'
     # sin and cos are carried from the state x_from, where they were sc_from, to state (exo_carry,
-    # exo_series.h) and written to sc; big[l] is 1 where an increment exceeds
-    # EXO_SERIES_MAX or is not finite (the caller then takes libm)
+    # exo_series.h) and written to sc; big[l] is 1 where an increment exceeds EXO_SERIES_MAX or is not
+    # finite (the caller then takes libm)
     "lanes": [("t", "double"), ("state", "const double *restrict"), ("x_from", "const double *restrict"),
               ("sc_from", "const double *restrict"), ("pc", "const double *restrict"),
               ("dist_on", "const double *restrict"), ("ref", "const double *restrict"), ("dx", "double *restrict"),
@@ -367,7 +367,7 @@ class CGenerator:
         for sym, access in k.loads.items():
             row = re.fullmatch(r"trig\[(\d+)\]", access)
             if sym in need_all and lanes and row:        # the lane kernel's own (_carry)
-                reads[sym], carried[int(row.group(1))] = (str(sym), str(sym), access), str(sym)
+                reads[sym], carried[int(row.group(1))] = (str(sym), str(sym), access), sym
             elif sym in need_all and access not in params:
                 reads[sym] = (str(sym), self._lane_access(access) if lanes else access, access)
             elif sym in need_all and lanes and access == "dist_on":
@@ -382,7 +382,7 @@ class CGenerator:
             outs = [e.xreplace(on) for e in outs]
         index = (lambda i: i * self.LANES + self.LANE) if lanes else (lambda i: i)
         target = TARGETS.get(k.signature, "out")
-        order = _Order(self, decls, reads, outs + extra, carried=[s for s in reads if str(s) in carried.values()])
+        order = _Order(self, decls, reads, outs + extra, carried=carried.values())
         text = order.text(self, [(Element(target, [index(i)]), e) for i, e in enumerate(outs)])
         if extra:
             inner = order.text(self, [(Element("out", [i]), e) for i, e in enumerate(extra)])
@@ -391,7 +391,7 @@ class CGenerator:
         if k.signature == "loop":
             st.consts, st.const_ops = n_consts, sum(_count_ops(e) for _, e in consts)
             st.cycles = latency.critical_path(decls, outs)
-        return head, self._assemble(k, text, lanes, carried), st
+        return head, self._assemble(k, text, lanes, {row: str(s) for row, s in carried.items()}), st
 
     def _constants(self, k, consts, reads, need):
         """A closed loop's reads of its constants (pc[i]; its lane kernel's pc[i*EXO_LANES + l], a row per

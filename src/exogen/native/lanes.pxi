@@ -74,7 +74,8 @@ cdef extern from *:
     #endif
         for (int i = 0; i < m; ++i) out[i] = x[i] + a * k[i];
     }
-    /* 1 if some lane's v is not 0 (or is NaN), for v of 0, 1 or NaN: their sum, a vector add a row. */
+    /* 1 if some lane's v (0, 1 or NaN) is not 0: by their sum, which reduces in fewer instructions than an
+     * OR of comparisons. */
     static inline int exo_lanes_any(int lanes, const double *restrict v) {
         double sum = 0.0;
     #ifdef EXO_OMP_SIMD
