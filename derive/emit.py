@@ -296,9 +296,9 @@ class CGenerator:
         return f"lanes_{k.name}" if k.signature.startswith("lanes") else k.name
 
     def _lane_access(self, access):
-        """The structure-of-arrays read of what `access` reads in the scalar kernel (trig[i] is carried:
-        _carry)."""
-        m = re.fullmatch(r"(state|trig|ref)\[(\d+)\]", access)
+        """The structure-of-arrays read of what `access` reads in the scalar kernel (not trig[i]: a lane kernel
+        carries its sin and cos itself, _carry)."""
+        m = re.fullmatch(r"(state|ref)\[(\d+)\]", access)
         if m:
             return f"{m.group(1)}[{m.group(2)}*EXO_LANES + l]"
         if access == "dist_on":

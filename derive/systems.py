@@ -21,7 +21,8 @@ from dataclasses import dataclass
 import sympy as sp
 
 from . import controller, interaction, observers
-from .kernels import (ON, T, Kernel, angle_states, evaluate, flat, in_loads, interleave, jacobian, matrix_names, syms, vec, diff)
+from .kernels import (ON, T, Kernel, angle_states, evaluate, flat, in_loads, interleave, jacobian, matrix_names,
+                      syms, vec, diff)
 from .emit import CGenerator, _ident
 from .linalg import ADJUGATE_MAX_N, FORMS, Factor, opaque, ordered, used
 

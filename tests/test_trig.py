@@ -60,8 +60,9 @@ def harness(request, tmp_path_factory):
     d = tmp_path_factory.mktemp("trig")
     (d / "t.c").write_text(HARNESS)
     exe = d / "t"
-    subprocess.run(["gcc", "-std=c99", "-O3", "-fno-math-errno", *FLAGS[request.param], "-I",
-                    str(ROOT / "src/exogen/native"), "-I", str(ROOT / "generated"), str(d / "t.c"), "-o", str(exe), "-lm"], check=True)
+    subprocess.run(["gcc", "-std=c99", "-O3", "-fno-math-errno", *FLAGS[request.param],
+                    "-I", str(ROOT / "src/exogen/native"), "-I", str(ROOT / "generated"),  # exo_series.h
+                    str(d / "t.c"), "-o", str(exe), "-lm"], check=True)
     return exe
 
 

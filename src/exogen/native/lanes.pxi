@@ -140,7 +140,7 @@ cdef extern from *:
 
 LANES = EXO_LANES
 cdef enum:
-    MAX_JOINTS = 16
+    MAX_JOINTS = EXO_MAX_JOINTS          # reference.h's, as the scalar loop's
     MAX_ANGLES = 2 * MAX_JOINTS
     # every REFRESH steps the step's sin and cos (of the angles and of a sine reference) come from libm or
     # libmvec again; in between from the last step's by the addition formula (trig.h EXO_REFRESH, the
