@@ -35,6 +35,10 @@ def generated(pattern):
     return sorted(str(p) for p in GENERATED.glob(pattern))
 
 
+#: what the extensions include: build_ext rebuilds one when any of these is newer (it compares files only)
+HEADERS = generated("*.h") + generated("*.pxi") + sorted(str(p) for p in Path("src/exogen/native").iterdir())
+
+
 def targets():
     """{target: its -m flags}: EXOGEN_MARCH's one, or every exogen.lanes target on x86, or the base."""
     if MARCH:
@@ -64,7 +68,7 @@ def lanes(target, flags):
     return Extension(
         f"exogen._lanes_{target}",
         sources=[lanes_source(target)] + generated("*_lanes.c") + generated("*_constants.c"),
-        include_dirs=INCLUDE,
+        include_dirs=INCLUDE, depends=HEADERS,
         define_macros=MACROS + [("EXO_OMP_SIMD", "1"), ("EXO_LANES", str(LANES["WIDTH"][target]))]
         + ([("EXO_LIBMVEC", "1")] if LIBMVEC else []),
         extra_compile_args=["-O3", "-fno-math-errno", "-fno-trapping-math", "-fopenmp-simd",
@@ -92,7 +96,7 @@ native = Extension(
     "exogen._native",
     sources=["src/exogen/_native.pyx"] + generated("*_kernels.c") + generated("*_constants.c")
     + generated("*_controller*.c"),
-    include_dirs=INCLUDE, define_macros=MACROS + HOT_MACROS,
+    include_dirs=INCLUDE, depends=HEADERS, define_macros=MACROS + HOT_MACROS,
     # no loop distribution: the loops' short copies stay loops, not calls of memcpy. No vectorisation: a step's
     # values (a kernel's dx, the carried trig) are stored one by one, and a vector load of them that follows
     # (a stage's x + a k, a copy) waits until those stores retire (store-to-load forwarding fails)

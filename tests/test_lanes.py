@@ -71,9 +71,9 @@ def test_each_built_target_groups_its_width():
 
 @pytest.mark.parametrize("name", sorted(BASE))
 def test_increments_past_the_series_take_libm_as_the_scalar_batch(name):
-    """Runs whose angles move 0.1-0.5 rad a step, past the series' EXO_SERIES_MAX (1/32), among slow ones: where
+    """Runs whose angles move 0.1-0.5 rad a step, past the series' EXO_SERIES_MAX (1/64), among slow ones: where
     a lane's increment is past it, its group's kernel takes that angle's sin and cos from libm (trig.h's
-    exo_sincos_from), as the scalar loop does; the series alone would be off by up to 0.5^9/9! ~ 5e-9."""
+    exo_sincos_from), as the scalar loop does; the series alone would be off by up to 1.5e-6 at 0.5 rad."""
     sc = exogen.load_scenario(BASE[name], ["simulation.duration=0.06", "simulation.h=0.005"])
     p = np.repeat(sc.params()[None], RUNS)
     p["plant"]["m"] *= np.random.default_rng(1).uniform(0.9, 1.1, p["plant"]["m"].shape)

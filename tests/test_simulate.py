@@ -221,6 +221,48 @@ def test_bad_parameters_raise_value_error_naming_the_field(override, field):
     assert "\n" not in str(info.value)
 
 
+def _set(p, field, run, value):
+    """p[field] (a dotted path) of record `run`, entry 0, set to value."""
+    *path, leaf = field.split(".")
+    rec = p[run]
+    for key in path:
+        rec = rec[key]
+    if np.ndim(rec[leaf]):
+        rec[leaf].flat[0] = value
+    else:
+        rec[leaf] = value
+
+
+@pytest.mark.parametrize("field, value, says", [
+    ("plant.m", np.nan, "plant.m: must be finite"),
+    ("ctrl.I", np.inf, "ctrl.I: must be finite"),
+    ("kd", -np.inf, "kd: must be finite"),
+    ("k", np.nan, "k: must be finite"),
+    ("t_on", np.nan, "t_on: must be finite"),
+    ("tau_max", np.nan, "tau_max: must be finite and > 0"),
+    ("tau_max", 0.0, "tau_max: must be finite and > 0"),
+    ("plant.g", 0.0, "plant.g: link parameters and g must be > 0"),
+    ("ctrl.l", -0.5, "ctrl.l: link parameters and g must be > 0"),
+    ("plant.d", 0.9, "plant.d: centre of mass beyond the link (d > l)"),
+    ("ctrl.d", 0.9, "ctrl.d: centre of mass beyond the link (d > l)"),
+    ("alpha", 0.0, "alpha: must be in (0, 2785] at h = 0.001 s"),
+    ("theta", 5000.0, "theta: must be in (0, 2785] at h = 0.001 s"),
+    ("t_on", -1.0, "t_on: must be >= 0 s"),
+])
+def test_batch_records_are_checked_naming_the_first_bad_run_and_field(field, value, says):
+    sc = exogen.load_scenario("hgo-do", ["simulation.duration=0.01"])
+    p = np.repeat(sc.params()[None], 40)
+    _set(p, field, 23, value)
+    _set(p, field, 31, value)
+    for simd in (False, True):
+        with pytest.raises(exogen.ScenarioError) as info:
+            exogen.simulate_batch(sc, p, simd=simd)
+        assert str(info.value).startswith(f"params[23]: {says}"), str(info.value)
+    p["tau_max"] = np.inf                                   # no actuator limit: accepted
+    p["plant"]["d"] = p["plant"]["l"]                       # the centre of mass at the link's end
+    assert exogen.simulate_batch(sc, p[:2]).final_state.shape[0] == 2
+
+
 def test_custom_gain_checks():
     with pytest.raises(ValueError, match=r"controller\.kp\[0\]"):
         exogen.load_scenario("nominal", ["gains=custom", "controller.kp=[-1, 1]", "controller.kd=1"])

@@ -20,13 +20,14 @@ HARNESS = r"""
 #include <stdlib.h>
 #include "trig.h"
 /* argv: N [M]; stdin: N lines "a d"; stdout: x, sin x, cos x after M steps (default 1) x <- x + d from
- * a, each by exo_sincos_from from the last step's (sin, cos), the first from libm's. N = 0: EXO_REFRESH. */
+ * a, each by exo_sincos_from from the last step's (sin, cos), the first from libm's. N = 0: EXO_REFRESH and
+ * EXO_SERIES_MAX. */
 int main(int argc, char **argv)
 {
     const long n = atol(argv[1]), m = argc > 2 ? atol(argv[2]) : 1;
     const int idx[1] = {0};
     if (n == 0)
-        printf("%d\n", EXO_REFRESH);
+        printf("%d %.17g\n", EXO_REFRESH, EXO_SERIES_MAX);
     for (long i = 0; i < n; ++i) {
         double a, d, x[1], xs[1], sc0[2], sc[2];
         if (scanf("%lf %lf", &a, &d) != 2)
@@ -71,9 +72,17 @@ def ulps(got, want):
     return np.abs(got - want) / np.maximum(np.spacing(np.abs(want)), np.spacing(2.0 ** -1022))
 
 
-@pytest.mark.parametrize("scale", [1e-6, 1e-3, 0.03125])
+def constants(harness):
+    """(EXO_REFRESH, EXO_SERIES_MAX) as the harness was built with them."""
+    refresh, top = subprocess.run([str(harness), "0"], capture_output=True, text=True, check=True).stdout.split()
+    return int(refresh), float(top)
+
+
+@pytest.mark.parametrize("scale", [1e-6, 1e-3, "max", 0.1])
 def test_addition_formula_is_within_two_ulp_of_libm(harness, rng, scale):
-    """20,000 angles in [-20, 20] rad, increments up to `scale` (0.03125: the series' limit, EXO_SERIES_MAX)."""
+    """20,000 angles in [-20, 20] rad, increments up to `scale` (max: the series' limit, EXO_SERIES_MAX; 0.1:
+    most of them past it, where libm takes over)."""
+    scale = constants(harness)[1] if scale == "max" else scale
     n = 20000
     a, d = rng.uniform(-20, 20, n), rng.uniform(-scale, scale, n)
     xs, s, c = carried(harness, a, d, 1)
@@ -94,11 +103,12 @@ def carried(harness, a, d, steps):
 
 def test_carried_values_stay_within_four_ulp_between_refreshes(harness, rng):
     """The scalar loop and the lanes carry sin and cos EXO_REFRESH - 1 steps between libm's: 20,000 angles
-    in [-20, 20] rad, steps of up to 0.02 rad (20 rad/s at 1 ms), each step's error adding at most about
-    half an ulp of 1; after the last carried step, within 4 ulps of 1 of libm's (2 after one step)."""
-    refresh = int(subprocess.run([str(harness), "0"], capture_output=True, text=True, check=True).stdout)
+    in [-20, 20] rad, steps of up to EXO_SERIES_MAX (2^-6 rad: 15.6 rad/s at 1 ms), all by the series, each
+    step's error adding at most about half an ulp of 1; after the last carried step, within 4 ulps of 1 of
+    libm's (2 after one step)."""
+    refresh, top = constants(harness)
     n = 20000
-    a, d = rng.uniform(-20, 20, n), rng.uniform(-0.02, 0.02, n)
+    a, d = rng.uniform(-20, 20, n), rng.uniform(-top, top, n)
     for steps, bound in ((1, 2.0), (refresh - 1, 4.0)):
         xs, s, c = carried(harness, a, d, steps)
         for got, want in ((s, np.sin(xs)), (c, np.cos(xs))):

@@ -1,4 +1,6 @@
 """Parameter records and initial states of a scenario: what the compiled kernels take (docs/design.md 2-7)."""
+import functools
+
 import numpy as np
 
 from . import models
@@ -106,23 +108,48 @@ def _first_bad(where, name, bad):
         raise ScenarioError(f"{where}[{rows[0]}]: {name}")
 
 
+@functools.lru_cache(maxsize=None)
+def _fields(dtype):
+    """(label, first column, end column) of each entry of a record of doubles (models.params_dtype), in
+    record order: its columns in the records' flat view."""
+    out = []
+    for name in dtype.names:
+        base, kind = dtype.fields[name][1] // 8, dtype[name]
+        for sub in kind.names or (None,):
+            start = base + (0 if sub is None else kind.fields[sub][1] // 8)
+            size = (kind if sub is None else kind[sub]).itemsize // 8
+            out.append((name if sub is None else f"{name}.{sub}", start, start + size))
+    return tuple(out)
+
+
+def _first_bad_entry(fields, bad, says):
+    """ScenarioError naming the first entry (record order) with a True in bad (columns, N), and its first
+    record: params[run]: label: says(label)."""
+    hit = bad.any(axis=1)
+    if hit.any():
+        label, a, b = next(f for f in fields if hit[f[1]:f[2]].any())
+        raise ScenarioError(f"params[{np.flatnonzero(bad[a:b].any(axis=0))[0]}]: {label}: {says(label)}")
+
+
 def validate_records(scenario, params):
     """Check batch records as a scenario's own record is checked: finite, positive links, d <= l, the
-    gains inside RK4's stability bound, t_on >= 0; ScenarioError naming the first bad run and field."""
-    p = np.atleast_1d(params)
-    h = scenario.h
-    for name in p.dtype.names:
-        for sub in (p.dtype[name].names or (None,)):
-            v = p[name] if sub is None else p[name][sub]
-            bad = (np.isnan(v) | (v <= 0)) if name == "tau_max" else ~np.isfinite(v)
-            _first_bad("params", f"{name}{'.' + sub if sub else ''}: must be finite"
-                                 f"{' and > 0' if name == 'tau_max' else ''}", bad)
+    gains inside RK4's stability bound, t_on >= 0; ScenarioError naming the first bad run and field. The
+    rules test the records' columns (c, one row of N per column); the naming runs only where one fails."""
+    p = np.ascontiguousarray(np.atleast_1d(params))
+    fields, h = _fields(p.dtype), scenario.h
+    c = np.ascontiguousarray(p.view(np.float64).reshape(len(p), -1).T)
+    col = {label: slice(a, b) for label, a, b in fields}
+    bad = ~np.isfinite(c)
+    bad[col["tau_max"]] = np.isnan(c[col["tau_max"]]) | (c[col["tau_max"]] <= 0)     # +inf: no limit
+    _first_bad_entry(fields, bad, lambda label: "must be finite" + (" and > 0" if label == "tau_max" else ""))
     for where in ("plant", "ctrl"):
-        m = p[where]
-        for k in ("m", "l", "d", "I", "g"):
-            _first_bad("params", f"{where}.{k}: link parameters and g must be > 0", m[k] <= 0)
-        _first_bad("params", f"{where}.d: centre of mass beyond the link (d > l)", m["d"] > m["l"])
+        link = tuple(f for f in fields if f[0].startswith(where + "."))
+        bad = np.zeros(c.shape, dtype=bool)
+        bad[link[0][1]:link[-1][2]] = c[link[0][1]:link[-1][2]] <= 0
+        _first_bad_entry(link, bad, lambda label: "link parameters and g must be > 0")
+        _first_bad("params", f"{where}.d: centre of mass beyond the link (d > l)",
+                   (c[col[where + ".d"]] > c[col[where + ".l"]]).T)
     for key in ("alpha", "theta"):
         _first_bad("params", f"{key}: must be in (0, {RK4_REAL_BOUND / h:.4g}] at h = {h:g} s (RK4's "
-                             f"stability bound)", (h * p[key] > RK4_REAL_BOUND) | (p[key] <= 0))
-    _first_bad("params", "t_on: must be >= 0 s", ~(p["t_on"] >= 0))
+                             f"stability bound)", ((h * c[col[key]] > RK4_REAL_BOUND) | (c[col[key]] <= 0)).T)
+    _first_bad("params", "t_on: must be >= 0 s", ~(c[col["t_on"]] >= 0).T)
