@@ -1,4 +1,4 @@
-"""generated/exo_series.h: the carried sin and cos of an angle over a small increment (docs/design.md section 7).
+"""generated/exo_series.h: the carried sin and cos of an angle over a small increment (docs/design.md section 9).
 
 sin(a + d) and cos(a + d) from sin a and cos a by the addition formula, with
 sin d and cos d - 1 by short polynomials in z = d^2 whose coefficients come
@@ -7,7 +7,9 @@ omitted term is under TOLERANCE at |d| = SERIES_MAX, then shortened by one
 term where a Chebyshev economization over |d| <= SERIES_MAX keeps it under
 TOLERANCE. One C function, exo_carry, read by the run loop's trig
 (src/exogen/native/trig.h) and by every lane kernel, which carries its
-angles' sin and cos itself (NAME_lanes.c), so that the series is written once.
+angles' sin and cos itself (NAME_lanes.c), so that the series is written once;
+it turns by exo_turn, the addition formula that trig.h's fixed rotation of a
+sine reference (exo_rotate) uses too.
 """
 import sympy as sp
 
@@ -40,9 +42,9 @@ def economized(coeffs, zmax):
 
 
 def series(f, lead):
-    """(coefficients c_k of z^k, error bound over |d| <= SERIES_MAX, economized?) of (f(d) - ...) / d^lead as a polynomial
-    in z = d^2: f's Taylor terms d^lead, d^(lead+2), ... while the first omitted is above TOLERANCE, then one
-    fewer where the economization's error, times |d|^lead, stays under it."""
+    """(coefficients c_k, error bound over |d| <= SERIES_MAX, economized?) of f's series from d^lead on, divided
+    by d^lead, as a polynomial in z = d^2: f's Taylor terms d^lead, d^(lead+2), ... while the first omitted is
+    above TOLERANCE, then one fewer where the economization's error, times |d|^lead, stays under it."""
     d, top = sp.Symbol("d"), SERIES_MAX
     taylor = sp.series(f(d), d, 0, lead + 40).removeO()
     coeffs, k = [], lead
@@ -61,9 +63,9 @@ def series_h():
     sin_c, sin_err, sin_e = series(sp.sin, 3)
     cos_c, cos_err, cos_e = series(sp.cos, 2)
     bound = float(max(sin_err, cos_err))
-    how = {(False, False): "Taylor series", (True, False): "Taylor series, sin's economized",
-           (False, True): "Taylor series, cos's economized", (True, True): "Taylor series, economized"}
-    head = (f"/* The carried sin and cos of an angle over a small increment: docs/design.md section 7.\n *\n"
+    shorter = " and ".join(f"{name}'s" for name, e in (("sin", sin_e), ("cos", cos_e)) if e)
+    how = "Taylor series" + (f", {shorter} economized" if shorter else "")
+    head = (f"/* The carried sin and cos of an angle over a small increment: docs/design.md section 9.\n *\n"
             f" * GENERATED FILE: written by exogen's {GENERATED_BY}. Do not edit by hand:\n"
             f" * change derive/ and run `make derive`.\n */")
     return f"""{head}
@@ -74,16 +76,22 @@ def series_h():
  * cos d - 1. */
 #define EXO_SERIES_MAX {float(SERIES_MAX)!r}
 
+/* The addition formula: (sin(a + d), cos(a + d)) into *s, *c from s0 = sin a, c0 = cos a, sd = sin d and
+ * cm = cos d - 1, written as s0 + (small) so that each value is within about an ulp. */
+static inline void exo_turn(double s0, double c0, double sd, double cm, double *s, double *c)
+{{
+    *s = s0 + (s0 * cm + c0 * sd);
+    *c = c0 + (c0 * cm - s0 * sd);
+}}
+
 /* (sin(a + d), cos(a + d)) into *s, *c from s0 = sin a, c0 = cos a: sin d to d^{3 + 2 * len(sin_c) - 2} and
- * cos d - 1 to d^{2 + 2 * len(cos_c) - 2} (their {how[sin_e, cos_e]}),
- * written as s0 + (small) so that each value is within about an ulp. */
+ * cos d - 1 to d^{2 + 2 * len(cos_c) - 2} (their {how}), turned by exo_turn. */
 static inline void exo_carry(double d, double s0, double c0, double *s, double *c)
 {{
     const double z = d * d;
     const double sd = d + d * z * ({horner(sin_c, "z")});
     const double cm = z * ({horner(cos_c, "z")});
-    *s = s0 + (s0 * cm + c0 * sd);
-    *c = c0 + (c0 * cm - s0 * sd);
+    exo_turn(s0, c0, sd, cm, s, c);
 }}
 
 #endif

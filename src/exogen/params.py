@@ -123,11 +123,12 @@ def _fields(dtype):
 
 
 def _first_bad_entry(fields, bad, says):
-    """ScenarioError naming the first entry (record order) with a True in bad (columns, N), and its first
-    record: params[run]: label: says(label)."""
+    """ScenarioError naming the first of `fields` (record order) with a True in its columns of bad (columns,
+    N), and its first record: params[run]: label: says(label)."""
     hit = bad.any(axis=1)
-    if hit.any():
-        label, a, b = next(f for f in fields if hit[f[1]:f[2]].any())
+    first = next((f for f in fields if hit[f[1]:f[2]].any()), None) if hit.any() else None
+    if first is not None:
+        label, a, b = first
         raise ScenarioError(f"params[{np.flatnonzero(bad[a:b].any(axis=0))[0]}]: {label}: {says(label)}")
 
 
@@ -142,11 +143,10 @@ def validate_records(scenario, params):
     bad = ~np.isfinite(c)
     bad[col["tau_max"]] = np.isnan(c[col["tau_max"]]) | (c[col["tau_max"]] <= 0)     # +inf: no limit
     _first_bad_entry(fields, bad, lambda label: "must be finite" + (" and > 0" if label == "tau_max" else ""))
+    nonpositive = c <= 0
     for where in ("plant", "ctrl"):
         link = tuple(f for f in fields if f[0].startswith(where + "."))
-        bad = np.zeros(c.shape, dtype=bool)
-        bad[link[0][1]:link[-1][2]] = c[link[0][1]:link[-1][2]] <= 0
-        _first_bad_entry(link, bad, lambda label: "link parameters and g must be > 0")
+        _first_bad_entry(link, nonpositive, lambda label: "link parameters and g must be > 0")
         _first_bad("params", f"{where}.d: centre of mass beyond the link (d > l)",
                    (c[col[where + ".d"]] > c[col[where + ".l"]]).T)
     for key in ("alpha", "theta"):

@@ -1,4 +1,4 @@
-/* The sin and cos a run loop carries (docs/design.md section 7): rows of (sin, cos) pairs advanced by the
+/* The sin and cos a run loop carries (docs/design.md section 9): rows of (sin, cos) pairs advanced by the
  * addition formula, for the state's angles (a series in the increment) and a sine reference (a fixed
  * rotation per step). Plain C99, header only; shared by the scalar loop (loop.h, lanes = 1) and the SIMD
  * lanes (lanes.pxi), whose rows hold `lanes` values each (structure of arrays). Written as s0 + (small),
@@ -59,10 +59,8 @@ static inline void exo_rotate(int lanes, int pairs, const double *restrict sc0, 
         const double *restrict dc = ds + lanes;
         double *restrict s = sc + r, *restrict c = s + lanes;
         EXO_SIMD
-        for (int l = 0; l < lanes; ++l) {
-            s[l] = s0[l] + (s0[l] * dc[l] + c0[l] * ds[l]);
-            c[l] = c0[l] + (c0[l] * dc[l] - s0[l] * ds[l]);
-        }
+        for (int l = 0; l < lanes; ++l)
+            exo_turn(s0[l], c0[l], ds[l], dc[l], &s[l], &c[l]);
     }
 }
 
