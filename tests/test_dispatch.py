@@ -73,6 +73,12 @@ def assert_bit_equal(a, b):
         assert np.array_equal(getattr(a, k), getattr(b, k), equal_nan=True), k
 
 
+def emulated(cpu):
+    """The command prefix that runs a program on QEMU's `cpu` model. OpenBLAS (numpy's matmul) is told its
+    SSE3 kernels: under qemu-user its own CPU detection picks kernels the emulated model lacks."""
+    return [QEMU, "-cpu", cpu, "-E", "OPENBLAS_CORETYPE=Prescott"]
+
+
 def lanes_env(**kw):
     """This process's environment without EXOGEN_LANES, plus kw."""
     env = {k: v for k, v in os.environ.items() if k != lanes.ENV}
@@ -155,8 +161,12 @@ def qemu_version():
     return (int(m.group(1)), int(m.group(2))) if m else (0, 0)
 
 
+# a CPU model without AVX2 and FMA: Sandy Bridge (AVX only), since numpy 2.4's wheels die of an illegal
+# instruction on the older Nehalem and Westmere models before exogen is imported; less the two features
+# QEMU's TCG lacks, which it would warn of on stderr
+NO_AVX2 = "SandyBridge,-x2apic,-tsc-deadline"
 # the CPU model, the target it must pick; TCG runs AVX2 from QEMU 7.2 on
-EMULATED = [("Nehalem", "base", (0, 0)), ("Haswell", "avx2", (7, 2))]
+EMULATED = [(NO_AVX2, "base", (0, 0)), ("Haswell", "avx2", (7, 2))]
 
 
 @pytest.mark.skipif(QEMU is None, reason="qemu-x86_64 not installed (Debian: qemu-user)")
@@ -170,7 +180,7 @@ def test_an_emulated_older_cpu_picks_its_target_and_equals_the_scalar_batch(cpu,
         pytest.skip(f"qemu {qemu_version()} cannot run {cpu}'s instructions")
     sc = exogen.load_scenario("hgo-do", ["simulation.duration=0.05"])
     p = records(sc, 3, 16)
-    got, a, b = batch_in([QEMU, "-cpu", cpu], lanes_env(), "hgo-do", 0.05, p, tmp_path)
+    got, a, b = batch_in(emulated(cpu), lanes_env(), "hgo-do", 0.05, p, tmp_path)
     assert got["lanes"] == target and got["forced"] is None
     assert set(got["cpu"]) == set(lanes.TARGETS[target]), got["cpu"]
     assert_bit_equal(a, b)
@@ -178,7 +188,7 @@ def test_an_emulated_older_cpu_picks_its_target_and_equals_the_scalar_batch(cpu,
 
 
 @pytest.mark.skipif(QEMU is None, reason="qemu-x86_64 not installed (Debian: qemu-user)")
-def test_the_emulated_nehalem_lacks_avx2_and_a_forced_avx2_is_refused(tmp_path):
+def test_the_emulated_cpu_without_avx2_lacks_it_and_a_forced_avx2_is_refused(tmp_path):
     """The control: on the emulated CPU the AVX2 module itself dies of an illegal instruction (the issue's
     crash), so the test above runs where the portable path matters; forcing it is a one-line error."""
     if "avx2" not in _cpu.BUILT:
@@ -187,10 +197,10 @@ def test_the_emulated_nehalem_lacks_avx2_and_a_forced_avx2_is_refused(tmp_path):
               "mod = importlib.import_module('exogen._lanes_avx2'); lanes.module = lambda: mod\n"
               "sc = exogen.load_scenario('hgo-do', ['simulation.duration=0.01'])\n"
               "exogen.simulate_batch(sc, np.repeat(sc.params()[None], 2), simd=True)\n")
-    res = subprocess.run([QEMU, "-cpu", "Nehalem", sys.executable, "-c", direct], env=lanes_env(),
+    res = subprocess.run([*emulated(NO_AVX2), sys.executable, "-c", direct], env=lanes_env(),
                          cwd=tmp_path, capture_output=True, text=True, timeout=600)
     assert res.returncode in (-signal.SIGILL, 128 + signal.SIGILL), (res.returncode, res.stderr[-2000:])
-    res = subprocess.run([QEMU, "-cpu", "Nehalem", sys.executable, "-m", "exogen.sweep",
+    res = subprocess.run([*emulated(NO_AVX2), sys.executable, "-m", "exogen.sweep",
                           str(ROOT / "scenarios/sweeps/mass-inertia-mc.toml"), "--out", str(tmp_path / "out")],
                          env=lanes_env(**{lanes.ENV: "avx2"}), cwd=tmp_path, capture_output=True, text=True,
                          timeout=600)

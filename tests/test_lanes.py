@@ -18,7 +18,7 @@ MODES = {"nominal": ["mode=nominal"], "do_full_state": ["mode=do-full-state"], "
          "hgo_do_momentum": ["mode=hgo-do", "controller.do=momentum"]}
 BASE = {"exo2": "nominal", "exo3": "exo3-nominal"}
 CASES = [(name, *row) for name in BASE for row in models.model(name).meta["lanes"]]
-RUNS = 19          # more than one group of every target's width, and a part group
+RUNS = max(lanes.WIDTH.values()) + 3          # more than one group of every target's width, and a part group
 
 
 def lane_batch(name, mode, variant, ext, sine, steps):

@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 
 import exogen
-from test_dispatch import LINUX_X86, QEMU, cpuinfo_flags, lanes_env, qemu_version
+from test_dispatch import LINUX_X86, NO_AVX2, QEMU, cpuinfo_flags, emulated, lanes_env, qemu_version
 
 # simulate, the Stepper and the scalar batch of a scenario in one process: argv scenario, duration
 PATHS = r'''
@@ -62,7 +62,7 @@ def test_simulate_stepper_and_batch_agree_bit_for_bit_in_this_copy(name, tmp_pat
 
 
 # the CPU model and the copy it must run; TCG runs AVX2 from QEMU 7.2 on
-EMULATED = [("Nehalem", "default", (0, 0)), ("Haswell", "x86-64-v3", (7, 2))]
+EMULATED = [(NO_AVX2, "default", (0, 0)), ("Haswell", "x86-64-v3", (7, 2))]
 
 
 @pytest.mark.skipif(QEMU is None, reason="qemu-x86_64 not installed (Debian: qemu-user)")
@@ -73,6 +73,6 @@ def test_an_emulated_older_cpu_runs_its_copy_and_agrees(cpu, copy, since, tmp_pa
     if qemu_version() < since:
         pytest.skip(f"qemu {qemu_version()} cannot run {cpu}'s instructions")
     sc = exogen.load_scenario("hgo-do", ["simulation.duration=0.05"])
-    got = paths_in([QEMU, "-cpu", cpu], "hgo-do", 0.05, tmp_path)
+    got = paths_in(emulated(cpu), "hgo-do", 0.05, tmp_path)
     assert got["scalar"] == copy
     assert_paths(got, sc)

@@ -8,7 +8,7 @@ import pytest
 
 import exogen
 import exogen.plot
-from exogen import batch
+from exogen import batch, lanes
 from exogen.metrics import indices
 from exogen.sweep import draws, parse_spec, read_rows, sweep
 from exogen.sweep.__main__ import main
@@ -158,14 +158,14 @@ def test_dask_local_cluster_gives_the_local_result():
     sp = spec(samples=150, vary=[{"key": "plant.m", "dist": "uniform", "low": 0.8, "high": 1.2},
                                  {"key": "plant.friction_b", "dist": "uniform", "scale": "absolute",
                                   "low": 0.0, "high": 0.3}])
-    local, small = sweep(sp, threads=1), spec()
+    local, small = sweep(sp, threads=1), spec(samples=2 * lanes.module().LANES)
     with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
                                   dashboard_address=None) as cluster:
         remote = sweep(sp, dask=cluster.scheduler_address)
         with distributed.Client(cluster) as client, distributed.get_task_stream(client) as ts:
             remote_small = sweep(small, dask=client)
     assert remote.complete and remote.rows == local.rows
-    # a small sweep (24 samples, below the local 64-sample chunk) still splits across both workers
+    # a small sweep (two groups of lanes, below the local 64-sample chunk) still splits across both workers
     assert remote_small.complete and remote_small.rows == sweep(small, threads=1).rows
     assert len(ts.data) >= 2 and len({t["worker"] for t in ts.data}) == 2
 

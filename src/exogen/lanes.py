@@ -28,9 +28,9 @@ TARGETS = {
 }
 MARCH = "native"          # the one target of an EXOGEN_MARCH build
 # runs per group (EXO_LANES, setup.py): two of the target's vectors of doubles at least, so that a kernel's
-# dependency chains (the division by det M) overlap; 16 for avx512 measured faster than 8 and 32, and 16
-# (four vectors) for avx2 faster than 8 for every bundled model and mode (docs/install.md)
-WIDTH = {"base": 8, "avx2": 16, "avx512": 16, MARCH: 8}
+# dependency chains (the division by det M) overlap; 16 (four vectors) for avx2 faster than 8 for every
+# bundled model and mode, 24 (three) for avx512 faster than 16 and 32 on the whole (docs/install.md)
+WIDTH = {"base": 8, "avx2": 16, "avx512": 24, MARCH: 8}
 ENV = "EXOGEN_LANES"
 
 
