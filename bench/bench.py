@@ -19,7 +19,8 @@ and simulate_batch(simd=True) run-steps per second; the cost of the extended
 kernel (friction, actuator limit) with zero friction and no limit against
 the ideal kernel, interleaved; and the embedded controller's ns per step
 call per model, configuration and precision. Single-threaded unless
---threads is given. Ratios are within one run.
+--threads is given. Ratios are within one run. Last, the README's
+performance paragraph is rewritten from the results (bench/readme.py).
 """
 import argparse
 import json
@@ -36,6 +37,7 @@ from scipy.integrate import solve_ivp
 import exogen
 from exogen import _native, batch, reference, sampled
 import passive_pydy
+import readme
 from peers import section_file, table as peers_table, write_section
 
 # exogen.simulate is the function (loaded lazily); importing the module exogen.simulate by name first
@@ -62,15 +64,17 @@ HEAD = f"  {'':44s} {'wall [s]':>10s} {'us/RK4 step':>12s} {'RK4 steps/s':>14s} 
 
 
 def machine():
-    cpu = "unknown"
+    """The CPU's model name and x86 family (/proc/cpuinfo; a VM may name no more than the vendor's line),
+    the versions and the lane target."""
+    info = {"model name": "unknown", "cpu family": "unknown"}
     try:
         for line in Path("/proc/cpuinfo").read_text().splitlines():
-            if line.startswith("model name"):
-                cpu = line.split(":", 1)[1].strip()
-                break
+            key, _, value = line.partition(":")
+            if key.strip() in info and info[key.strip()] == "unknown":
+                info[key.strip()] = value.strip()
     except OSError:
         pass
-    return {"cpu": cpu, "python": sys.version.split()[0], "numpy": np.__version__, "platform": platform.platform(),
+    return {"cpu": info["model name"], "family": info["cpu family"], "python": sys.version.split()[0], "numpy": np.__version__, "platform": platform.platform(),
             "cpus": os.cpu_count(), "exogen": exogen.__file__, "lanes": exogen.native_info()}
 
 
@@ -281,6 +285,7 @@ def controller_section(args):
 
 
 DOCS = Path(__file__).resolve().parents[1] / "docs" / "benchmarks.md"
+README = DOCS.parents[1] / "README.md"
 
 
 def main(argv=None):
@@ -293,6 +298,8 @@ def main(argv=None):
     ap.add_argument("--out", default=str(Path(__file__).with_name("results.json")))
     ap.add_argument("--docs", type=section_file("peers"), default=str(DOCS),
                     help="the markdown file whose peers section is rewritten")
+    ap.add_argument("--readme", type=section_file(readme.SECTION), default=str(README),
+                    help="the markdown file whose performance paragraph is rewritten (not with --peers-only)")
     args = ap.parse_args(argv)
     scenarios = ["hgo-do"] if args.quick else SCENARIOS
     sizes = [n for n in BATCH_SIZES if not args.quick or n <= 1000]
@@ -319,6 +326,7 @@ def main(argv=None):
     results["controller_step_ns"] = controller_section(args)
     Path(args.out).write_text(json.dumps(results, indent=2) + "\n")
     print(f"\nwrote {args.out}")
+    write_section(Path(args.readme), readme.SECTION, readme.paragraph(results))
 
 
 if __name__ == "__main__":
