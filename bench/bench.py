@@ -74,8 +74,9 @@ def machine():
                 info[key.strip()] = value.strip()
     except OSError:
         pass
-    return {"cpu": info["model name"], "family": info["cpu family"], "python": sys.version.split()[0], "numpy": np.__version__, "platform": platform.platform(),
-            "cpus": os.cpu_count(), "exogen": exogen.__file__, "lanes": exogen.native_info()}
+    return {"cpu": info["model name"], "family": info["cpu family"], "python": sys.version.split()[0],
+            "numpy": np.__version__, "platform": platform.platform(), "cpus": os.cpu_count(),
+            "exogen": exogen.__file__, "lanes": exogen.native_info()}
 
 
 def median_time(fn, repeats):

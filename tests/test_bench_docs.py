@@ -33,11 +33,12 @@ def test_the_readme_performance_paragraph_is_the_one_bench_results_give():
     and the paragraph follows the results: a changed number changes it."""
     sys.path.insert(0, str(ROOT / "bench"))
     import readme
+    from peers import markers
     results = json.loads((ROOT / "bench" / "results.json").read_text())
-    begin, end = f"<!-- {readme.SECTION}:begin -->\n", f"<!-- {readme.SECTION}:end -->"
-    text = (ROOT / "README.md").read_text()
-    assert text.split(begin, 1)[1].split(end, 1)[0] == readme.paragraph(results)
+    begin, end = markers(readme.SECTION)
+    written = (ROOT / "README.md").read_text().split(begin + "\n", 1)[1].split(end, 1)[0]
+    assert written == readme.paragraph(results)
     batch = next(r for r in results["batch"]["1000"] if r["what"] == "simulate_batch N=1000 simd=True")
-    assert f"{batch['steps_per_s'] / 1e6:.1f} M RK4 steps" in readme.paragraph(results).replace("\n", " ")
+    assert f"{batch['steps_per_s'] / 1e6:.1f} M RK4 steps" in written.replace("\n", " ")
     batch["steps_per_s"] *= 2
-    assert readme.paragraph(results) != text.split(begin, 1)[1].split(end, 1)[0]
+    assert readme.paragraph(results) != written
