@@ -104,4 +104,4 @@ embedded-size:
 	sh examples/embedded/size-table.sh docs/embedded-size.md build/m4
 
 clean:
-	rm -rf build $(VENV) src/exogen/*.so src/exogen/_native.c src/exogen/_lanes.c src/*.egg-info
+	rm -rf build $(VENV) src/exogen/*.so src/exogen/_built src/exogen/_native.c src/exogen/_lanes.c src/*.egg-info

@@ -1,31 +1,30 @@
-"""Build exogen's compiled runtime from the generated C (generated/) and its Cython wrappers (src/exogen).
+"""Build exogen's compiled runtime (src/exogen) and the shipped models' libraries (generated/).
 
-exogen._native: every model's kernels and embedded controllers, the one RK4
-step and run loop, the Stepper and the scalar batch (portable flags; on x86-64
-Linux the closed loops and the loop for x86-64-v3 and the baseline: hot()).
-exogen._lanes_TARGET: every model's structure-of-arrays kernels for SIMD
-batches (src/exogen/_lanes.pyx), once per target of exogen.lanes.TARGETS on
-x86 (base, avx2, avx512: -m flags of each target's features), the base only
-elsewhere, with glibc's vector sin/cos (libmvec) on x86-64 Linux.
-EXOGEN_MARCH=ARCH (e.g. native) builds one module for -march=ARCH instead.
-exogen._cpu: the CPU probe and the list of targets built (portable flags);
-exogen.lanes picks a target at import.
+exogen._native: the one RK4 step and run loop over any model's kernel table,
+the Stepper, the scalar batch and the embedded controller's class (on x86-64
+Linux the loop for x86-64-v3 and the baseline: hot()). exogen._lanes_TARGET:
+the SIMD lane loop (src/exogen/_lanes.pyx), once per target of
+exogen.lanes.TARGETS on x86 (base, avx2, avx512: -m flags of each target's
+features), the base only elsewhere, with glibc's vector sin/cos (libmvec) on
+x86-64 Linux. EXOGEN_MARCH=ARCH (e.g. native) builds one module for
+-march=ARCH instead. exogen._cpu: the CPU probe and the list of targets built.
+The shipped models (every generated/NAME_table.c) are compiled by
+src/exogen/build.py, the same functions that compile a model loaded by path
+into the user's cache, into exogen/_built/ (build_models): one path for every
+model.
 """
 import os
-import platform
 import runpy
 import shutil
-import sys
+from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 import numpy
 from Cython.Build import cythonize
 from setuptools import Extension, setup
+from setuptools.command.build_ext import build_ext
 
-X86 = platform.machine().lower() in ("x86_64", "amd64", "i386", "i686")
-LIBMVEC = IFUNC = sys.platform.startswith("linux") and platform.machine() in ("x86_64", "AMD64")
-MARCH = os.environ.get("EXOGEN_MARCH", "")
-LANES = runpy.run_path("src/exogen/lanes.py")      # TARGETS and MARCH only: it imports no exogen module
+BUILD = runpy.run_path("src/exogen/build.py")      # the model compiler: it imports no exogen module at the top
 GENERATED = Path("generated")
 MACROS = [("NPY_NO_DEPRECATED_API", "NPY_1_7_API_VERSION")]
 INCLUDE = ["generated", "src/exogen", numpy.get_include()]
@@ -40,12 +39,8 @@ HEADERS = generated("*.h") + generated("*.pxi") + sorted(str(p) for p in Path("s
 
 
 def targets():
-    """{target: its -m flags}: EXOGEN_MARCH's one, or every exogen.lanes target on x86, or the base."""
-    if MARCH:
-        return {LANES["MARCH"]: [f"-march={MARCH}"]}
-    if not X86:
-        return {"base": []}
-    return {name: [f"-m{f}" for f in features] for name, features in LANES["TARGETS"].items()}
+    """{target: its -m flags} of the lane modules: exogen.build's (EXOGEN_MARCH's one, or every target on x86)."""
+    return BUILD["lane_targets"]()
 
 
 def lanes_source(target):
@@ -58,52 +53,24 @@ def lanes_source(target):
     return str(dst)
 
 
-def lanes(target, flags):
-    """The lane module of one target, EXO_LANES = exogen.lanes.WIDTH[target] runs per group. No -ffast-math:
-    the kernels' operations in their order. -fno-trapping-math lets the vectoriser blend the metrics'
-    branches (no FP exception is read); -fschedule-insns (with -funroll-loops) interleaves a group's vectors
-    in the kernels. The targets with FMA (all but base) contract a * b + c into one rounding: results stay
-    within rounding of the scalar loop's, the lanes' contract (docs/design.md, the SIMD lanes)."""
-    contract = "off" if target == "base" else "fast"
+def lanes(target):
+    """The lane module of one target, EXO_LANES = exogen.lanes.WIDTH[target] runs per group, with the flags
+    exogen.build gives the lane kernels of every model (build.lane_flags)."""
     return Extension(
-        f"exogen._lanes_{target}",
-        sources=[lanes_source(target)] + generated("*_lanes.c") + generated("*_constants.c"),
-        include_dirs=INCLUDE, depends=HEADERS,
-        define_macros=MACROS + [("EXO_OMP_SIMD", "1"), ("EXO_LANES", str(LANES["WIDTH"][target]))]
-        + ([("EXO_LIBMVEC", "1")] if LIBMVEC else []),
-        extra_compile_args=["-O3", "-fno-math-errno", "-fno-trapping-math", "-fopenmp-simd",
-                            f"-ffp-contract={contract}", "-funroll-loops", "-fschedule-insns", "-fsched-pressure",
-                            "-fno-builtin-sin", "-fno-builtin-cos", "-fno-builtin-tanh"] + flags,
-        libraries=(["mvec"] if LIBMVEC else []) + ["m"],
+        f"exogen._lanes_{target}", sources=[lanes_source(target)], include_dirs=INCLUDE, depends=HEADERS,
+        define_macros=MACROS, extra_compile_args=BUILD["lane_flags"](target),
+        libraries=(["mvec"] if BUILD["LINUX_X86_64"] else []) + ["m"],
     )
 
 
-def hot():
-    """(macros, flags) of the scalar core's closed loops and loop entry points (EXO_HOT): with EXOGEN_MARCH,
-    -march=MARCH; on x86-64 Linux (ifuncs), GCC's target_clones, a copy for x86-64-v3 (AVX2, FMA contraction)
-    and the baseline, the CPU's picked at load; elsewhere the portable build only. No x86-64-v4 copy: on
-    the AVX-512 Xeon measured it ran hgo-do's steps at 458 ns against the v3 copy's 279 (docs/install.md)."""
-    if MARCH:
-        return [], [f"-march={MARCH}"]
-    if IFUNC:
-        return [("EXO_HOT", '__attribute__((target_clones("arch=x86-64-v3","default"), flatten))'),
-                ("EXO_CLONES", "1")], []
-    return [], []
-
-
-HOT_MACROS, HOT_FLAGS = hot()
 native = Extension(
-    "exogen._native",
-    sources=["src/exogen/_native.pyx"] + generated("*_kernels.c") + generated("*_constants.c")
-    + generated("*_controller*.c"),
-    include_dirs=INCLUDE, depends=HEADERS, define_macros=MACROS + HOT_MACROS,
-    # no loop distribution: the loops' short copies stay loops, not calls of memcpy. No vectorisation: a step's
-    # values (a kernel's dx, the carried trig) are stored one by one, and a vector load of them that follows
-    # (a stage's x + a k, a copy) waits until those stores retire (store-to-load forwarding fails)
-    extra_compile_args=["-O3", "-fno-math-errno", "-fno-tree-loop-distribute-patterns", "-fno-tree-vectorize"]
-    + HOT_FLAGS,
-    libraries=["m"],
+    "exogen._native", sources=["src/exogen/_native.pyx"], include_dirs=INCLUDE, depends=HEADERS,
+    define_macros=MACROS,
+    # the flags of every model's scalar library (exogen.build.scalar_flags): the loop and the closed loops run
+    # the same copy (x86-64-v3 or the baseline, GCC's target_clones on x86-64 Linux), without the vectoriser
+    extra_compile_args=BUILD["scalar_flags"](), libraries=["m"],
 )
+
 
 def built_header():
     """build/lanes/exo_built.h: EXO_BUILT, the targets of this build, for exogen._cpu (a file, not a macro,
@@ -119,15 +86,42 @@ def built_header():
 cpu = Extension("exogen._cpu", sources=["src/exogen/_cpu.pyx"], include_dirs=["build/lanes"],
                 depends=[built_header()])
 
+
+class build_models(build_ext):
+    """build_ext, then every shipped model's libraries (exogen.build) into exogen/_built/ beside the modules:
+    src/exogen/_built for an in-place (editable) build. A library is compiled again when any file it is built
+    from is newer."""
+
+    def run(self):
+        super().run()
+        out = Path("src/exogen/_built" if self.inplace else Path(self.build_lib, "exogen", "_built"))
+        out.mkdir(parents=True, exist_ok=True)
+        deps = HEADERS + generated("*.c")
+        jobs = [(name, t) for name in sorted(p.name[:-len("_table.c")] for p in GENERATED.glob("*_table.c")
+                                             if not p.name.endswith("_lanes_table.c"))
+                for t in [None, *targets()]]
+        stale = [(name, t) for name, t in jobs if _newer(deps, out / BUILD["library"](name, t))]
+        with ThreadPoolExecutor(max_workers=os.cpu_count() or 1) as pool:
+            list(pool.map(lambda j: BUILD["compile_library"](GENERATED, j[0], out / BUILD["library"](*j), j[1]),
+                          stale))
+
+
+def _newer(deps, target):
+    return not target.exists() or any(Path(d).stat().st_mtime > target.stat().st_mtime for d in deps)
+
+
 setup(
     package_dir={"exogen": "src/exogen", "exogen.scenarios": "scenarios", "exogen.generated": "generated",
-                 "exogen.model_files": "models"},
-    packages=["exogen", "exogen.sweep", "exogen.fmu", "exogen.scenarios", "exogen.generated", "exogen.model_files"],
+                 "exogen.model_files": "models", "exogen.derive": "derive"},
+    packages=["exogen", "exogen.sweep", "exogen.fmu", "exogen.scenarios", "exogen.generated", "exogen.model_files",
+              "exogen.derive"],
+    cmdclass={"build_ext": build_models},
     # the model files, the scenarios, the embedded controllers' sources and what the FMUs compile travel
     # with the wheel (exogen.controller_sources, exogen.fmu); the Cython intermediate C does not
     package_data={"exogen.scenarios": ["*.toml", "*.csv", "sweeps/*.toml"], "exogen.model_files": ["*.toml"],
-                  "exogen.generated": ["*.c", "*.h"], "exogen.fmu": ["*.c"], "exogen": ["native/*.h"]},
+                  "exogen.generated": ["*.c", "*.h"], "exogen.fmu": ["*.c"], "exogen": ["native/*.h"],
+                  "exogen.derive": ["templates/*.c"]},
     include_package_data=False,
-    ext_modules=cythonize([native, cpu] + [lanes(t, f) for t, f in targets().items()],
+    ext_modules=cythonize([native, cpu] + [lanes(t) for t in targets()],
                           include_path=["generated", "src/exogen"], language_level=3),
 )

@@ -243,7 +243,7 @@ def extended_section(args):
         assert loop.index == idx[False], "the scenario should pick the ideal kernel"
 
         def run(ext):
-            return _native.run(m.index, idx[ext], loop.raw, x0, loop.n_out, m.n, sc.h, sc.n_steps, 1, sc.k_on,
+            return _native.run(m.kernels, idx[ext], loop.raw, x0, loop.n_out, m.n, sc.h, sc.n_steps, 1, sc.k_on,
                                loop.delay(), None, loop.reference)
 
         diff = float(np.abs(run(True)[1][-1] - run(False)[1][-1]).max())

@@ -98,7 +98,7 @@ def _run_loop(exogen, sc):
     loop = sys.modules[exogen.simulate.__module__].Loop(sc)
     m, x0 = loop.model, np.ascontiguousarray(loop.x0, dtype=float)
     ref = (loop.reference,) if hasattr(loop, "reference") else ()      # the reference's evaluator (issue 15)
-    return lambda: _native.run(m.index, loop.index, loop.raw, x0, loop.n_out, m.n, sc.h, sc.n_steps, 1, sc.k_on,
+    return lambda: _native.run(m.kernels, loop.index, loop.raw, x0, loop.n_out, m.n, sc.h, sc.n_steps, 1, sc.k_on,
                                loop.delay(), None, *ref)
 
 

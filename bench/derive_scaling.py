@@ -76,7 +76,7 @@ def measure(n):
         row[f"{mode}_ops"], row[f"{mode}_trig"] = stats.ops, stats.trig
     fresh()
     t0 = time.process_time()
-    files, stats, _ = model_files(spec(n), 0)
+    files, stats = model_files(spec(n))
     row["derive_all_s"], row["kernels"] = round(time.process_time() - t0, 3), len(stats)
     row["qddot_ops"] = next(st.ops for st in stats if st.name.endswith("lagrangian_qddot"))
     return row

@@ -1,4 +1,5 @@
-"""`python -m derive [--out DIR]`: derive every kernel and write the C into DIR (generated/).
+"""`python -m derive [MODEL.toml ...] [--out DIR]` (installed: `exogen-derive`): derive every kernel of the
+model files (default: every file of models/) and write the C into DIR (generated/).
 
 Output is deterministic: the process re-executes itself with PYTHONHASHSEED=0
 so that SymPy's set iteration, and so the emitted text, never varies.
@@ -30,11 +31,15 @@ def _stale(out, files):
                 yield path
 
 
-def model_files(spec, index):
-    """{file name: text} of one model's namespace, its kernel costs, and its metadata (docs/design.md)."""
+def model_files(spec):
+    """{file name: text} of one model: its kernels, controller, kernel tables and metadata (docs/design.md).
+
+    The derivation hash (derive/emit_table.py) is of every file but the tables and the metadata, which
+    carry it. Returns (files, kernel costs)."""
     from .emit import CGenerator
-    from .emit_controller import controller_files, controller_meta, controller_pxi
-    from .emit_cython import meta, meta_py
+    from .emit_controller import controller_files, controller_meta
+    from .emit_meta import meta, meta_py
+    from .emit_table import derivation_hash, lanes_table_c, table_c
     from .symbolic import symbolic_py
     from .kernels import model_fields, param_fields
     from .linalg import ADJUGATE_MAX_N
@@ -47,7 +52,7 @@ def model_files(spec, index):
     blocks, keys, loops, lanes = catalogue(spec, form)
     c = CGenerator(p)
     files = {f"{p}params.h": c.params_header(model_fields(n), param_fields(n))}
-    what = f"Model {spec.name} ({spec.description}) of models/{spec.name}.toml"
+    what = f"Model {spec.name} ({spec.description}) of {spec.name}.toml"
     consts = []
     h, src, stats = c.module(f"{what}: model kernels and closed loops.", f"{p}kernels",
                              blocks + loops, note=note, constants=consts)
@@ -58,59 +63,73 @@ def model_files(spec, index):
                                   lanes, lanes=8, note=note)
     files[f"{p}lanes.h"], files[f"{p}lanes.c"] = h, src
     files.update(controller_files(spec))
-    info = meta(spec, index, blocks, keys, loops, lanes, {"controller": controller_meta(spec)})
-    files[f"{spec.name}_meta.py"] = meta_py(info)
     files[f"{spec.name}_symbolic.py"] = symbolic_py(spec)
-    return files, stats + lane_stats, (spec, blocks, loops, lanes, controller_pxi(spec), keys)
+    digest = derivation_hash(files)
+    files[f"{p}table.c"] = table_c(spec, blocks, keys, loops, digest)
+    files[f"{p}lanes_table.c"] = lanes_table_c(spec, lanes, digest)
+    info = meta(spec, digest, blocks, keys, loops, lanes, {"controller": controller_meta(spec)})
+    files[f"{spec.name}_meta.py"] = meta_py(info)
+    return files, stats + lane_stats
 
 
-def main(argv=None):
-    if os.environ.get("PYTHONHASHSEED") != "0":
-        os.environ["PYTHONHASHSEED"] = "0"
-        os.execv(sys.executable, [sys.executable, "-m", "derive", *(sys.argv[1:] if argv is None else argv)])
-    ap = argparse.ArgumentParser(prog="python -m derive", description=__doc__)
+def write_files(out, files, prune=True):
+    """Write {name: text} into the folder out (atomically, identical files untouched); with prune, remove the
+    generated files of an earlier derivation that this one no longer writes."""
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    for name, text in sorted(files.items()):
+        _write(out / name, text)
+    if prune:
+        for path in _stale(out, files):
+            path.unlink()
+
+
+def _parser():
+    ap = argparse.ArgumentParser(prog="exogen-derive", description=__doc__)
+    ap.add_argument("model_file", nargs="*", help="model files (.toml) to derive (default: every file of --models)")
     ap.add_argument("--out", default="generated", help="output folder (default: generated)")
     ap.add_argument("--quiet", action="store_true", help="print nothing but errors")
     ap.add_argument("--costs", action="store_true", help="print the per-kernel cost table")
     ap.add_argument("--models", default="models", help="folder of model files (default: models)")
-    args = ap.parse_args(argv)
-    from .model_file import ModelFileError, load_models
+    return ap
+
+
+def main(argv=None):
+    """The command line: derive model files into --out; 0, or 2 with one error line for a bad model file."""
+    if os.environ.get("PYTHONHASHSEED") != "0":
+        os.environ["PYTHONHASHSEED"] = "0"
+        os.execv(sys.executable, [sys.executable, "-m", __package__, *(sys.argv[1:] if argv is None else argv)])
+    args = _parser().parse_args(argv)
+    from .model_file import ModelFileError, load_model, load_models
     try:
-        specs = load_models(args.models)
+        specs = [load_model(f) for f in args.model_file] if args.model_file else load_models(args.models)
     except ModelFileError as e:
         print(f"error: {e}", file=sys.stderr)
         return 2
-    from .emit_cython import models_pxi, package_init
+    from .emit_meta import package_init
     from .emit_series import series_h
     from .emit_shapes import shapes_h
     start = time.perf_counter()
-    files, stats, tables = {}, [], []
-    for index, spec in enumerate(specs):
+    files, stats = {}, []
+    for spec in specs:
         t0 = time.perf_counter()
-        more, st, table = model_files(spec, index)
+        more, st = model_files(spec)
         files.update(more)
         stats += st
-        tables.append(table)
         if not args.quiet:
             print(f"model {spec.name}: {spec.n} joints, {len(st)} kernels in {time.perf_counter() - t0:.1f} s",
                   file=sys.stderr, flush=True)
-    files["exo_models.pxi"], files["exo_lanes.pxi"] = models_pxi(tables)
-    files["__init__.py"] = package_init([s.name for s in specs])
+    files["__init__.py"] = package_init()
     files["exo_shapes.h"] = shapes_h(specs)
     files["exo_series.h"] = series_h()
-    out = Path(args.out)
-    out.mkdir(parents=True, exist_ok=True)
-    for name, text in sorted(files.items()):
-        _write(out / name, text)
-    for path in _stale(out, files):
-        path.unlink()
+    write_files(args.out, files)
     if args.costs:
         print(f"{'kernel':40s} {'ops':>8s} {'+out':>8s} {'sin/cos':>8s}")
         for s in stats:
             print(f"{s.name:40s} {s.ops:8d} {s.ops_out:8d} {s.trig:8d}")
     if not args.quiet:
-        print(f"derived {len(stats)} kernels of {len(specs)} models into {out}/ in {time.perf_counter() - start:.1f} s",
-              file=sys.stderr)
+        print(f"derived {len(stats)} kernels of {len(specs)} models into {args.out}/ in "
+              f"{time.perf_counter() - start:.1f} s", file=sys.stderr)
     return 0
 
 

@@ -7,14 +7,13 @@ printed by the C99 backend as static functions; the sample step around them
 (zero-order hold, RK4 or forward Euler over one sample period, the actuator
 limit, the finiteness checks) is the template below, written for n joints.
 
-controller_files(spec) gives the four files of a model, controller_pxi(spec)
-the Cython declarations and type-erased shims, controller_meta(spec) the
-layouts a runtime needs.
+controller_files(spec) gives the four files of a model, controller_meta(spec)
+the layouts a runtime needs (its type-erased shims: derive/emit_table.py).
 """
 import textwrap
 from string import Template
 
-from .emit import GENERATED_BY, CGenerator, banner, c_comment
+from .emit import CGenerator, banner, c_comment
 from .embedded import CONFIGS, STATUS, controller_kernels, model_fields, param_fields
 
 
@@ -326,111 +325,3 @@ def controller_meta(spec):
             "methods": ["RK4", "EULER"], "observers": ["HGO", "FILTERED_HGO"], "status": dict(STATUS),
             "log": [("s", 4 * n), ("tauhat", n), ("tauhat_d", n), ("tau", n)],
             "namespaces": {real: ns for ns, _, real in namespaces(spec)}}
-
-
-def _pxi_externs(spec, ns, stem, real):
-    """The opaque declarations of one precision, and field views of the same structs for the shims."""
-    n = spec.n
-    P = f"{ns}_controller_params"
-    C = f"{ns}_controller"
-    out = [f'cdef extern from "{stem}.h" nogil:',
-           f"    ctypedef struct {P}:", "        pass",
-           f"    ctypedef struct {C}:", "        pass",
-           f"    void {ns}_controller_init({C} *c, const {P} *p, const {real} *q0)",
-           f"    void {ns}_controller_reset({C} *c, const {P} *p, const {real} *q)",
-           f"    int {ns}_controller_step({C} *c, const {P} *p, const {real} *q_meas, const {real} *qdot_meas, "
-           f"const {real} *q_d, const {real} *qdot_d, const {real} *qddot_d, {real} *tau_out)", ""]
-    out += ["# field views of the same C structs, for the shims below only",
-            f'cdef extern from "{stem}.h" nogil:',
-            f'    ctypedef struct _{ns}_model_view "{ns}_controller_model":']
-    out += [f"        {real} {name}{'' if shape is None else f'[{shape}]'}" for name, shape, _ in model_fields(n)]
-    out += [f'    ctypedef struct _{ns}_params_view "{P}":']
-    out += [f"        _{ns}_model_view model" if shape == "model" else
-            f"        {real} {name}{'' if shape is None else f'[{shape}]'}" for name, shape, _ in param_fields(n)]
-    out += ["        int config", "        int method", "        int observer",
-            f'    ctypedef struct _{ns}_state_view "{C}":',
-            f"        {real} s[{4 * n}]", f"        {real} tau[{n}]", f"        {real} tauhat[{n}]",
-            f"        {real} tauhat_d[{n}]", "        long k", ""]
-    return out
-
-
-def _pxi_params_shim(spec, ns, real, suffix):
-    """NAME_ctrl_params_{d,f}: fill a params struct from the double values (controller_meta's order)."""
-    n = spec.n
-    cast = f"<{real}> " if real == "float" else ""
-    lines = [f"cdef int {spec.name}_ctrl_params_{suffix}(void *p, const double *values, int config, int method, "
-             f"int observer) noexcept nogil:",
-             f"    cdef _{ns}_params_view *q = <_{ns}_params_view *> p",
-             "    cdef int i",
-             "    if config < 0 or config > 3 or method < 0 or method > 1 or observer < 0 or observer > 1:",
-             "        return -1",
-             f"    if not values[{9 * n + 1}] > 0:",
-             "        return -1   # Ts",
-             f"    for i in range({n}):"]
-    at, scalars = 0, []
-    for where, fields in (("q.model.", model_fields(n)), ("q.", param_fields(n))):
-        for name, shape, _ in fields:
-            if shape == "model":
-                continue
-            if shape is None:
-                scalars.append(f"    {where}{name} = {cast}values[{at}]")
-                at += 1
-            else:
-                lines.append(f"        {where}{name}[i] = {cast}values[{at} + i]")
-                at += shape
-    return lines + scalars + ["    q.config = config", "    q.method = method", "    q.observer = observer",
-                              "    return 0", ""]
-
-
-def _pxi_state_shims(spec, ns, real, suffix):
-    """NAME_ctrl_{init,reset,step,log,set_observer}_{d,f}: the controller behind void pointers, double arrays."""
-    n, name = spec.n, spec.name
-    C, P, V = f"{ns}_controller", f"{ns}_controller_params", f"_{ns}_state_view"
-    lines = []
-    if real == "double":
-        for verb, q in (("init", "q0"), ("reset", "q")):
-            lines += [f"cdef int {name}_ctrl_{verb}_d(void *c, const void *p, const double *{q}) noexcept nogil:",
-                      f"    {ns}_controller_{verb}(<{C} *> c, <const {P} *> p, {q})", "    return 0", ""]
-        lines += [f"cdef int {name}_ctrl_step_d(void *c, const void *p, const double *q, const double *w, "
-                  f"const double *qd, const double *qdd, const double *qddd, double *tau) noexcept nogil:",
-                  f"    return {ns}_controller_step(<{C} *> c, <const {P} *> p, q, w, qd, qdd, qddd, tau)", ""]
-    else:
-        for verb, q in (("init", "q0"), ("reset", "q")):
-            lines += [f"cdef int {name}_ctrl_{verb}_f(void *c, const void *p, const double *{q}) noexcept nogil:",
-                      f"    cdef float qf[{n}]", "    cdef int i", f"    for i in range({n}):",
-                      f"        qf[i] = <float> {q}[i]",
-                      f"    {ns}_controller_{verb}(<{C} *> c, <const {P} *> p, qf)", "    return 0", ""]
-        lines += [f"cdef int {name}_ctrl_step_f(void *c, const void *p, const double *q, const double *w, "
-                  f"const double *qd, const double *qdd, const double *qddd, double *tau) noexcept nogil:",
-                  f"    cdef float qf[{n}]", f"    cdef float wf[{n}]", f"    cdef float r0[{n}]",
-                  f"    cdef float r1[{n}]", f"    cdef float r2[{n}]", f"    cdef float tf[{n}]",
-                  "    cdef int i, status", f"    for i in range({n}):",
-                  "        qf[i] = <float> q[i]", "        wf[i] = <float> w[i] if w != NULL else 0",
-                  "        r0[i] = <float> qd[i]", "        r1[i] = <float> qdd[i]", "        r2[i] = <float> qddd[i]",
-                  f"    status = {ns}_controller_step(<{C} *> c, <const {P} *> p, qf, wf if w != NULL else NULL, "
-                  "r0, r1, r2, tf)",
-                  f"    for i in range({n}):", "        tau[i] = tf[i]", "    return status", ""]
-    lines += [f"cdef int {name}_ctrl_log_{suffix}(const void *c, double *out) noexcept nogil:",
-              f"    cdef const {V} *x = <const {V} *> c", "    cdef int i",
-              f"    for i in range({4 * n}):", "        out[i] = x.s[i]",
-              f"    for i in range({n}):", f"        out[{4 * n} + i] = x.tauhat[i]",
-              f"        out[{5 * n} + i] = x.tauhat_d[i]", f"        out[{6 * n} + i] = x.tau[i]", "    return 0", "",
-              f"cdef int {name}_ctrl_set_observer_{suffix}(void *c, const double *s) noexcept nogil:",
-              f"    cdef {V} *x = <{V} *> c", "    cdef int i",
-              f"    for i in range({4 * n}):", f"        x.s[i] = {'<float> ' if real == 'float' else ''}s[i]",
-              "    return 0", ""]
-    return lines
-
-
-def controller_pxi(spec):
-    """Cython declarations of model spec's controller in both precisions, and type-erased shims
-    (NAME_ctrl_*_d for the double build, NAME_ctrl_*_f for the float one) taking double arrays."""
-    out = [f"# GENERATED FILE: written by exogen's {GENERATED_BY}. Do not edit by hand.",
-           f"# Model {spec.name}: its embedded controller (double: {spec.name}_, float: {spec.name}_f32_).",
-           f"# Shim values: {', '.join(f'{nm}[{k}]' for nm, k in controller_meta(spec)['param_values'])}.",
-           f"# Shim log: s[{4 * spec.n}], tauhat[{spec.n}], tauhat_d[{spec.n}], tau[{spec.n}].", ""]
-    for (ns, stem, real), suffix in zip(namespaces(spec), ("d", "f")):
-        out += _pxi_externs(spec, ns, stem, real)
-        out += _pxi_params_shim(spec, ns, real, suffix)
-        out += _pxi_state_shims(spec, ns, real, suffix)
-    return "\n".join(out).rstrip() + "\n"

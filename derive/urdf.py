@@ -438,7 +438,7 @@ class _Parser(argparse.ArgumentParser):
 
 
 def _args(argv):
-    ap = _Parser(prog="python -m derive.urdf", description=__doc__.split("\n")[0])
+    ap = _Parser(prog="exogen-urdf", description=__doc__.split("\n")[0])
     ap.add_argument("urdf", type=Path, help="the robot's URDF (plain XML: run xacro first)")
     ap.add_argument("--chain", required=True, help="ROOT_LINK:TIP_LINK, TIP fixed to the last moving link")
     ap.add_argument("--name", required=True, help="the model's name: lower-case letters and digits")

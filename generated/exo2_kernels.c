@@ -1,4 +1,4 @@
-/* Model exo2 (hip and knee, the paper's leg (Table 1)) of models/exo2.toml: model kernels and closed loops.
+/* Model exo2 (hip and knee, the paper's leg (Table 1)) of exo2.toml: model kernels and closed loops.
  *
  * GENERATED FILE: written by exogen's derive/ (python -m derive, `make derive`) from the
  * Euler-Lagrange model of docs/design.md. Do not edit by hand:

@@ -1,4 +1,4 @@
-/* Model exo3 (hip, knee and ankle: the paper's leg with a Winter-scaled foot) of models/exo3.toml: closed loops, structure of arrays (batches).
+/* Model exo3 (hip, knee and ankle: the paper's leg with a Winter-scaled foot) of exo3.toml: closed loops, structure of arrays (batches).
  *
  * GENERATED FILE: written by exogen's derive/ (python -m derive, `make derive`) from the
  * Euler-Lagrange model of docs/design.md. Do not edit by hand:

@@ -1,5 +1,5 @@
-"""Run inside a copy of the repository with models/chain4.toml derived and built (tests/test_one_path.py):
-every feature of exogen on the model "chain4", printed as one JSON object for the test to assert on.
+"""Every feature of exogen on the model file chain4.toml that a scenario names by path (tests/test_one_path.py),
+built into the cache on first use, printed as one JSON object for the test to assert on.
 
     python chain4_checks.py SCENARIO.toml POINTS.json
 """
@@ -11,7 +11,6 @@ import numpy as np
 import exogen
 import exogen._native
 import exogen.batch
-import exogen.generated
 
 
 def rmse(r, t0, t1=np.inf):
@@ -29,11 +28,11 @@ def modes(base):
         r = exogen.simulate(sc)
         out[label] = {"kernel_mode": sc.kernel_mode, "finite": bool(np.all(np.isfinite(r.state))),
                       "before": rmse(r, 3.0, 5.0), "after": rmse(r, 9.0)}
-    m = exogen.model("chain4")
+    m = exogen.model(base.model_file)
     p = m.params()
     p["k"] = 0.0
     x0 = np.array([0.6, 1.0, 0.4, 0.5, -0.3, -0.5, 0.2, -1.0])
-    _, x, _, _, bad = exogen._native.run(m.index, m.loop_index("passive"), exogen.models.check_record("chain4", p),
+    _, x, _, _, bad = exogen._native.run(m.kernels, m.loop_index("passive"), exogen.models.check_record(m.id, p),
                                          x0, len(m.outputs), m.n, 1e-3, 5000, 10, 10**9, None, None,
                                          exogen.desired.Desired("sine", m.n).native(m.dtype))
     out["passive"] = {"bad": bad is not None, "x": x.tolist()}
@@ -97,8 +96,8 @@ def limits(base):
             "changed": float(np.abs(r.x - free.x).max())}
 
 
-def terms(points):
-    m = exogen.model("chain4")
+def terms(points, model_file):
+    m = exogen.model(model_file)
     out = {"M": [], "c": [], "G": []}
     for pt in points:
         p = m.params(**pt["links"])
@@ -111,11 +110,12 @@ def terms(points):
 def main(scenario, points):
     base = exogen.load_scenario(scenario)
     exact = base.replace(["interaction.delay=exact", "mode=hgo-do", "controller.do=momentum"])
-    result = {"files": [exogen.__file__, exogen.generated.__file__, exogen._native.__file__],
-              "models": list(exogen.models.names()), "n": exogen.model("chain4").n,
+    m = exogen.model(base.model_file)
+    result = {"model_file": base.model_file, "library": str(m._libraries(None)),
+              "models": list(exogen.models.names()), "n": m.n,
               "modes": modes(base), "stepper": stepper(base.replace(["mode=hgo-do"])),
               "stepper_exact": stepper(exact), "batch": batches(base), "delays": delays(base),
-              "limits": limits(base), "terms": terms(json.loads(open(points).read()))}
+              "limits": limits(base), "terms": terms(json.loads(open(points).read()), base.model_file)}
     print(json.dumps(result))
 
 

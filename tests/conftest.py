@@ -1,12 +1,6 @@
 """Shared helpers: random parameter records and states for property checks, a direct run of one closed loop,
 and every model file's derived catalogue (derived once per session)."""
 import functools
-import os
-import shutil
-import signal
-import subprocess
-import sys
-import tempfile
 from pathlib import Path
 
 import numpy as np
@@ -57,7 +51,7 @@ def run_loop(name, mode, params, x0, h, n_steps, decimate=1, k_on=0, variant="la
              delay=None):
     """One closed loop of model `name` through the compiled run loop: (t, states, outputs, log, bad)."""
     m = exogen.model(name)
-    return _native.run(m.index, m.loop_index(mode, variant, extended), models.check_record(name, params),
+    return _native.run(m.kernels, m.loop_index(mode, variant, extended), models.check_record(name, params),
                        np.ascontiguousarray(x0, dtype=float), len(m.outputs), m.n, float(h), int(n_steps),
                        int(decimate), int(k_on), delay, None, exogen.desired.Desired("sine", m.n).native(m.dtype))
 
@@ -74,50 +68,6 @@ def catalogue(name):
     """derive.systems.catalogue of model `name`: (blocks, keys, loops, lanes)."""
     from derive.systems import catalogue as derive_catalogue
     return derive_catalogue(next(s for s in model_specs() if s.name == name))
-
-
-CHAIN4_TEST = "test_a_model_file_the_repository_does_not_ship"
-_chain4 = {}
-
-
-@pytest.hookimpl(trylast=True)                       # after -k and -m deselected what they deselect
-def pytest_collection_modifyitems(session, config, items):
-    """Start the 4-link copy's derive and build (tests/chain4_build.py) as soon as its test is selected,
-    so that it runs beside the other tests on the second core."""
-    if any(item.name == CHAIN4_TEST for item in items):
-        start_chain4_build()
-
-
-def start_chain4_build():
-    """Start tests/chain4_build.py once per session, in its own process group, into a fresh folder."""
-    if not _chain4:
-        dest = Path(tempfile.mkdtemp(prefix="exogen-chain4-"))
-        _chain4["dest"] = dest
-        _chain4["proc"] = subprocess.Popen([sys.executable, str(ROOT / "tests" / "chain4_build.py"), str(dest)],
-                                           stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
-                                           start_new_session=True)
-
-
-def pytest_sessionfinish(session, exitstatus):
-    proc = _chain4.get("proc")
-    if proc is not None and proc.poll() is None:
-        os.killpg(proc.pid, signal.SIGTERM)           # the builder this session started, and its derive/cc1
-        proc.wait()
-    if "dest" in _chain4:
-        shutil.rmtree(_chain4["dest"], ignore_errors=True)
-
-
-@pytest.fixture
-def chain4_build():
-    """A function waiting for the copy built by tests/chain4_build.py; returns its repository path."""
-    def wait(timeout=900):
-        start_chain4_build()
-        proc = _chain4["proc"]
-        proc.wait(timeout=timeout)
-        dest = _chain4["dest"]
-        assert (dest / "done").exists(), (dest / "failed").read_text() if (dest / "failed").exists() else proc.returncode
-        return Path((dest / "done").read_text())
-    return wait
 
 
 @pytest.fixture

@@ -11,14 +11,13 @@ import math
 import platform
 import shutil
 import subprocess
-import sys
 import tomllib
 from pathlib import Path
 
 import numpy as np
 import pytest
 
-from derive.emit_controller import c_comment, controller_files, controller_meta, controller_pxi
+from derive.emit_controller import c_comment, controller_files, controller_meta
 from derive.model_file import load_model
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -126,7 +125,7 @@ def test_a_description_with_a_comment_end_still_compiles(tmp_path):
 
 
 @pytest.mark.parametrize("name", MODELS)
-def test_meta_and_cython_declarations(name):
+def test_meta_and_table_shims(name):
     spec = load_model(ROOT / "models" / f"{name}.toml")
     n = spec.n
     meta = controller_meta(spec)
@@ -135,15 +134,12 @@ def test_meta_and_cython_declarations(name):
                                                     "tau_max", "Ts"]
     assert sum(k for _, k in meta["param_values"]) == 9 * n + 2
     assert meta["status"] == {"OK": 0, "SATURATED": 1, "BAD_MEASUREMENT": 2, "BAD_STATE": 3}
-    pxi = controller_pxi(spec)
-    for ns, real in ((name, "double"), (f"{name}_f32", "float")):
-        assert (f"    int {ns}_controller_step({ns}_controller *c, const {ns}_controller_params *p, "
-                f"const {real} *q_meas, const {real} *qdot_meas, const {real} *q_d, const {real} *qdot_d, "
-                f"const {real} *qddot_d, {real} *tau_out)") in pxi
-        assert f"    ctypedef struct {ns}_controller_params:\n        pass\n" in pxi
+    table = (ROOT / "generated" / f"{name}_table.c").read_text()
+    for ns in (name, f"{name}_f32"):
+        assert f"sizeof({ns}_controller_params), sizeof({ns}_controller)" in table
     for verb in ("params", "init", "reset", "step", "log", "set_observer"):
         for suffix in ("d", "f"):
-            assert f"cdef int {name}_ctrl_{verb}_{suffix}(" in pxi
+            assert f"static int {name}_ctrl_{verb}_{suffix}(" in table
 
 
 # --- ctypes driver ------------------------------------------------------------------------------------------
@@ -624,80 +620,37 @@ def test_qemu_cortex_m4f_replay_matches_the_host_float_build(gen, libs, name, tm
     assert worst < 1e-4 and m4_err < 2 * host_err
 
 
-# --- the Cython declarations and shims (controller_pxi) -------------------------------------------------------
+# --- the kernel table's shims (derive/emit_table.py) ------------------------------------------------------------
 
-SHIM_PYX = """# cython: language_level=3
-include "{name}_controller.pxi"
 
-ctypedef int (*params_fn)(void *, const double *, int, int, int) noexcept nogil
-ctypedef int (*init_fn)(void *, const void *, const double *) noexcept nogil
-ctypedef int (*step_fn)(void *, const void *, const double *, const double *, const double *, const double *,
-                        const double *, double *) noexcept nogil
-ctypedef int (*log_fn)(const void *, double *) noexcept nogil
-ctypedef int (*set_fn)(void *, const double *) noexcept nogil
-
-def run(list values, int config, list qs, list refs, bint single, list observer=None):
-    # one runtime loop for either precision, through the type-erased shims' pointers
-    cdef params_fn params = {name}_ctrl_params_f if single else {name}_ctrl_params_d
-    cdef init_fn init = {name}_ctrl_init_f if single else {name}_ctrl_init_d
-    cdef step_fn step = {name}_ctrl_step_f if single else {name}_ctrl_step_d
-    cdef log_fn log = {name}_ctrl_log_f if single else {name}_ctrl_log_d
-    cdef set_fn set_observer = {name}_ctrl_set_observer_f if single else {name}_ctrl_set_observer_d
-    cdef double v[128]
-    cdef double q[{n}]
-    cdef double r[{n3}]
-    cdef double tau[{n}]
-    cdef double out[{n7}]
-    cdef double s[{n4}]
-    cdef double pbuf[64]
-    cdef double cbuf[64]
-    cdef int i, k, rc
-    for i in range(len(values)):
-        v[i] = values[i]
-    rc = params(pbuf, v, config, 0, 0)
-    if rc != 0:
-        return rc, None, None
-    for i in range({n}):
-        q[i] = qs[0][i]
-    init(cbuf, pbuf, q)
+def shim_run(name, values, config, qs, refs, single, observer=None):
+    """Drive the shims of model `name`'s compiled kernel table (exogen._native.Controller): (status of the
+    params shim, [(status, tau) per step], the log), as a runtime loop of either precision does."""
+    import exogen
+    from exogen.models import native
+    m = exogen.model(name)
+    n_log = sum(size for _, size in m.meta["controller"]["log"])
+    try:
+        c = native().Controller(m.kernels, int(single), m.n, n_log, np.asarray(values, dtype=float), config, 0, 0,
+                                np.asarray(qs[0], dtype=float))
+    except ValueError:
+        return -1, None, None
     if observer is not None:
-        for i in range({n4}):
-            s[i] = observer[i]
-        set_observer(cbuf, s)
+        c.set_observer(np.asarray(observer, dtype=float))
     res = []
-    for k in range(len(qs)):
-        for i in range({n}):
-            q[i] = qs[k][i]
-        for i in range({n3}):
-            r[i] = refs[k][i]
-        st = step(cbuf, pbuf, q, NULL, r, r + {n}, r + {n2}, tau)
-        res.append((st, [tau[i] for i in range({n})]))
-    log(cbuf, out)
-    return rc, res, [out[i] for i in range({n7})]
-"""
+    for q, r in zip(qs, refs):
+        r = np.asarray(r, dtype=float)
+        tau, st = c.step(np.asarray(q, dtype=float), None, r[:m.n].copy(), r[m.n:2 * m.n].copy(), r[2 * m.n:].copy())
+        res.append((st, tau.tolist()))
+    return 0, res, c.log().tolist()
 
 
-def test_cython_shims_drive_both_precisions_like_the_c(gen, libs, tmp_path):
-    pytest.importorskip("Cython")
-    import sysconfig
+def test_table_shims_drive_both_precisions_like_the_c(libs):
+    """The shims of exo3's compiled kernel table (what exogen._native runs) against the controller's C driven
+    directly through ctypes: the same statuses, torques and logs bit for bit, in both precisions."""
     name = "exo3"
     spec = load_model(ROOT / "models" / f"{name}.toml")
     n = spec.n
-    for fname in controller_files(spec):
-        shutil.copy(gen[name] / fname, tmp_path / fname)
-    (tmp_path / f"{name}_controller.pxi").write_text(controller_pxi(spec))
-    (tmp_path / "shim.pyx").write_text(SHIM_PYX.format(name=name, n=n, n2=2 * n, n3=3 * n, n4=4 * n, n7=7 * n))
-    subprocess.run([sys.executable, "-m", "cython", "-3", str(tmp_path / "shim.pyx")], check=True,
-                   capture_output=True, text=True, cwd=tmp_path)
-    so = tmp_path / ("shim" + sysconfig.get_config_var("EXT_SUFFIX"))
-    subprocess.run([GCC, "-O2", "-shared", "-fPIC", "-I", sysconfig.get_paths()["include"], "-I", str(tmp_path),
-                    "shim.c", f"{name}_controller.c", f"{name}_controller_f32.c", "-lm", "-o", str(so)],
-                   check=True, cwd=tmp_path)
-    sys.path.insert(0, str(tmp_path))
-    try:
-        import shim
-    finally:
-        sys.path.remove(str(tmp_path))
     par = model_params(name, HGO_DO_FB, tau_max=5.0)
     meta = controller_meta(spec)
     values = [v for key, size in meta["param_values"] for v in (par[key] if size > 1 else [par[key]])]
@@ -706,7 +659,7 @@ def test_cython_shims_drive_both_precisions_like_the_c(gen, libs, tmp_path):
     qs = (ref[0] + 0.02 * np.sin(7 * t)[:, None]).tolist()
     refs = np.concatenate(ref, axis=1).tolist()
     for precision in ("double", "float"):
-        rc, res, log = shim.run(values, HGO_DO_FB, qs, refs, precision == "float")
+        rc, res, log = shim_run(name, values, HGO_DO_FB, qs, refs, precision == "float")
         assert rc == 0
         c = Controller(libs[name, precision], name, precision, par)
         c.init(qs[0])
@@ -715,11 +668,11 @@ def test_cython_shims_drive_both_precisions_like_the_c(gen, libs, tmp_path):
             assert st == st_c and np.array_equal(tau, tau_c), (precision, k)
         assert np.array_equal(log, np.concatenate([c.s, c.c.tauhat[:], c.c.tauhat_d[:], c.c.tau[:]]))
         s0 = np.linspace(0.1, 1.2, 4 * n).tolist()
-        rc, _, log = shim.run(values, HGO_DO_FB, qs[:1], refs[:1], precision == "float", s0)
+        rc, _, log = shim_run(name, values, HGO_DO_FB, qs[:1], refs[:1], precision == "float", s0)
         c.init(qs[0])
         c.c.s[:] = s0
         c.step(qs[0], None, (ref[0][0], ref[1][0], ref[2][0]))
         assert np.array_equal(log[:4 * n], c.s)     # the first step of a set state does not advance it
     bad_ts = values[:-1] + [0.0]
-    assert shim.run(bad_ts, HGO_DO_FB, qs, refs, False)[0] == -1
-    assert shim.run(values, 4, qs, refs, True)[0] == -1
+    assert shim_run(name, bad_ts, HGO_DO_FB, qs, refs, False)[0] == -1
+    assert shim_run(name, values, 4, qs, refs, True)[0] == -1

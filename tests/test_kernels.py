@@ -217,8 +217,8 @@ def test_kernel_results_are_never_a_shared_buffer(rng):
 @pytest.mark.skipif(shutil.which("gcc") is None, reason="gcc not installed")
 @pytest.mark.parametrize("source", sorted((ROOT / "generated").glob("*.c")), ids=lambda p: p.name)
 def test_generated_c_compiles_strict_c99(source, tmp_path):
-    cmd = ["gcc", "-std=c99", "-Wall", "-Wextra", "-Werror", "-pedantic", "-c", str(source),
-           "-o", str(tmp_path / "k.o")]
+    cmd = ["gcc", "-std=c99", "-Wall", "-Wextra", "-Werror", "-pedantic", "-I", str(ROOT / "src" / "exogen" / "native"),
+           "-c", str(source), "-o", str(tmp_path / "k.o")]
     res = subprocess.run(cmd, capture_output=True, text=True)
     assert res.returncode == 0, res.stderr
 

@@ -281,7 +281,7 @@ def test_symbolic_matches_the_compiled_model(name, variant):
 
 
 def test_symbolic_checks_its_arguments():
-    with pytest.raises(KeyError):
+    with pytest.raises(exogen.ModelError, match="no model 'nope'; shipped: exo2, exo3"):
         exogen.symbolic("nope")
     with pytest.raises(ValueError):
         exogen.symbolic("exo3", "paper")

@@ -174,7 +174,7 @@ def test_exo3_scenario_checks_sizes_against_the_models_joints():
         exogen.load_scenario("exo3-nominal", ["reference.amp=[0.5, 0.6]"])
     with pytest.raises(ScenarioError, match=r"parameters\.m: expected a list of 3 numbers"):
         exogen.load_scenario("nominal", ["model_file=exo3"])
-    with pytest.raises(ScenarioError, match=r"model_file: 'exo9' is not allowed; allowed: 'exo2', 'exo3'"):
+    with pytest.raises(ScenarioError, match=r"model_file: no model 'exo9'; shipped: exo2, exo3, or a model file's path"):
         exogen.load_scenario("nominal", ["model_file=exo9"])
 
 

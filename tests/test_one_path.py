@@ -21,7 +21,6 @@ from exogen import reference
 from exogen.metrics import indices
 from exogen.sweep import draws, load_spec, sweep
 
-from chain4_build import CHAIN4
 from conftest import ROOT, run_loop, assert_lanes_match_scalar
 
 BASES = {"exo2": "do-full-state", "exo3": "exo3-do-full-state"}
@@ -236,7 +235,7 @@ def test_theta_travels_scenario_record_kernel_once():
 SCENARIO4 = '''\
 name = "chain4-do"
 description = "the 4-link chain with the DO, full state"
-model_file = "chain4"
+model_file = "chain4.toml"
 mode = "do-full-state"
 gains = "chen"
 
@@ -285,22 +284,23 @@ def chain4_terms(spec, rng, count):
     return points, want
 
 
-def test_a_model_file_the_repository_does_not_ship(tmp_path, chain4_build):
-    """models/chain4.toml (4 links) in a copy: derived, built (tests/chain4_build.py, started with the
-    session so that it overlaps the other tests), and every feature run on it (tests/chain4_checks.py)."""
-    (tmp_path / "chain4.toml").write_text(CHAIN4)
-    spec = load_model(tmp_path / "chain4.toml")
-    points, want = chain4_terms(spec, np.random.default_rng(44), 1000)          # while the build runs
-    repo = chain4_build()
-    (tmp_path / "chain4-do.toml").write_text(SCENARIO4)
+def test_a_model_file_the_repository_does_not_ship(tmp_path):
+    """A 4-link model file beside its scenario (model_file = "chain4.toml"), loaded by path by the installed
+    exogen: derived and compiled into an empty cache, and every feature run on it (tests/chain4_checks.py)."""
+    work, cache = tmp_path / "study", tmp_path / "cache"
+    work.mkdir()
+    (work / "chain4.toml").write_text((ROOT / "tests" / "data" / "chain4.toml").read_text())
+    spec = load_model(work / "chain4.toml")
+    points, want = chain4_terms(spec, np.random.default_rng(44), 1000)
+    (work / "chain4-do.toml").write_text(SCENARIO4)
     (tmp_path / "points.json").write_text(json.dumps(points))
-    res = subprocess.run([sys.executable, str(ROOT / "tests" / "chain4_checks.py"), str(tmp_path / "chain4-do.toml"),
+    res = subprocess.run([sys.executable, str(ROOT / "tests" / "chain4_checks.py"), str(work / "chain4-do.toml"),
                           str(tmp_path / "points.json")], cwd=tmp_path, capture_output=True, text=True,
-                         env={**os.environ, "PYTHONPATH": str(repo / "src")}, timeout=600)
+                         env={**os.environ, "EXOGEN_CACHE": str(cache)}, timeout=900)
     assert res.returncode == 0, res.stderr[-3000:]
     r = json.loads(res.stdout)
-    assert all(f.startswith(str(repo / "src" / "exogen")) for f in r["files"]), r["files"]
-    assert "chain4" in r["models"] and r["n"] == 4
+    assert r["model_file"] == str(work / "chain4.toml") and r["n"] == 4 and "chain4" not in r["models"]
+    assert r["library"].startswith(str(cache / "models" / "chain4-")), r["library"]
     check_chain4_runs(spec, r)
     for (M, c, G), got in zip(want, zip(r["terms"]["M"], r["terms"]["c"], r["terms"]["G"])):
         for a, b in zip((M, c, G), got):

@@ -12,7 +12,7 @@ Reading models and scenarios imports no compiled code; the compiled runtime
 loads on the first run; exogen.native_info() says which target runs.
 """
 from .batch import BatchResult, simulate_batch
-from .errors import ScenarioError, SimulationDiverged
+from .errors import ModelError, ScenarioError, SimulationDiverged
 from .expressions import symbolic
 from .lanes import native_info
 from .models import Model, controller_sources, model
@@ -24,6 +24,6 @@ from .sweep import sweep  # the function; the package exogen.sweep is also `pyth
 
 __version__ = "0.2.0"
 
-__all__ = ["BatchResult", "Controller", "Model", "Result", "Scenario", "ScenarioError", "SimulationDiverged",
+__all__ = ["BatchResult", "Controller", "Model", "ModelError", "Result", "Scenario", "ScenarioError", "SimulationDiverged",
            "Stepper", "available", "controller_sources", "linearize", "load_scenario", "model", "native_info",
            "simulate", "simulate_batch", "sweep", "symbolic"]

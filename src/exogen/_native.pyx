@@ -1,9 +1,9 @@
 # cython: language_level=3, boundscheck=False, wraparound=False, cdivision=True, initializedcheck=False
 """exogen's compiled runtime: every model's generated kernels, one RK4 step and one run loop over them.
 
-The kernels come from generated/exo_models.pxi by (model, index), the rows
-of generated/NAME_meta.py's tables (exogen.models reads those); nothing here
-knows a model, a layout or a kernel name. Everything per step runs without
+The kernels come from a model's compiled kernel table (native/table.h, a
+Kernels) by index, the rows of its NAME_meta.py's tables (exogen.models
+reads those); nothing here knows a model, a layout or a kernel name. Everything per step runs without
 the GIL and without allocation; all state lives in the arguments or in the
 Stepper, so two runs in two threads share nothing.
 
@@ -19,7 +19,7 @@ from libc.math cimport NAN, cos, floor, isfinite, sin
 from libc.stdlib cimport free, malloc
 from libc.string cimport memcpy, memset
 
-include "exo_models.pxi"
+include "native/table.pxi"
 include "native/metrics.pxi"
 include "native/reference.pxi"
 include "native/loop.pxi"
@@ -27,6 +27,39 @@ include "native/sampled.pxi"
 
 cdef enum:
     MAX_JOINTS = EXO_MAX_JOINTS
+
+
+cdef class Kernels:
+    """One model's compiled kernel table (native/table.h), kept with the library that holds it (exogen.build).
+
+    address: what the library's exo_model_table_get() returned; lib: the loaded library, kept alive."""
+    cdef const ModelTable *t
+    cdef object lib
+
+    def __cinit__(self, size_t address, lib):
+        self.t = <const ModelTable *>_table_at(address, 0)
+        self.lib = lib
+
+    @property
+    def hash(self):
+        """The derivation hash the table was compiled with."""
+        return self.t.hash.decode()
+
+    @property
+    def name(self):
+        return self.t.name.decode()
+
+    @property
+    def joints(self):
+        return self.t.joints
+
+    @property
+    def sizes(self):
+        """(params_size, n_blocks, n_loops)."""
+        return self.t.params_size, self.t.n_blocks, self.t.n_loops
+
+    def __repr__(self):
+        return f"<exogen kernels of model {self.name!r}, {self.t.joints} joints>"
 
 cdef extern from *:
     """
@@ -70,20 +103,21 @@ def indices(double[::1] t, double[:, ::1] e):
     return met[:J].copy(), met[J:2 * J].copy(), np.sqrt(met[2 * J:3 * J] / m)
 
 
-cdef const unsigned char *_record(int model, object raw, Py_ssize_t count=1) except NULL:
+cdef const unsigned char *_record(Kernels model, object raw, Py_ssize_t count=1) except NULL:
     """The bytes of `count` parameter records of `model` (a C-contiguous uint8 array), checked by size."""
     cdef const unsigned char[::1] view = raw
-    if view.shape[0] != count * <Py_ssize_t>params_size(model) or view.shape[0] == 0:
-        raise ValueError(f"parameter records of model {model}: expected {count} x {params_size(model)} bytes, "
+    cdef Py_ssize_t size = <Py_ssize_t>model.t.params_size
+    if view.shape[0] != count * size or view.shape[0] == 0:
+        raise ValueError(f"parameter records of model {model.name}: expected {count} x {size} bytes, "
                          f"got {view.shape[0]}")
     return &view[0]
 
 
-def block(int model, int index, double[::1] inp, raw, int n_out):
+def block(Kernels model, int index, double[::1] inp, raw, int n_out):
     """Evaluate model kernel `index` of `model` at one input vector; a new array of n_out values."""
-    cdef block_fn f = block_pointer(model, index)
-    if f == NULL:
-        raise IndexError(f"model {model} has no model kernel {index}")
+    if not 0 <= index < model.t.n_blocks:
+        raise IndexError(f"model {model.name} has no model kernel {index}")
+    cdef block_fn f = model.t.blocks[index]
     cdef const unsigned char *p = _record(model, raw)
     result = np.empty(n_out)
     cdef double[::1] out = result
@@ -92,14 +126,14 @@ def block(int model, int index, double[::1] inp, raw, int n_out):
     return result
 
 
-def closed_loop(int model, int index, double t, double[::1] state, raw, int dist_on, int n_out, qdel,
+def closed_loop(Kernels model, int index, double t, double[::1] state, raw, int dist_on, int n_out, qdel,
                 _Reference reference not None):
     """(dx, outputs) of closed loop `index` at one state; qdel: the delayed angles (None: Taylor)."""
     cdef const unsigned char *p = _record(model, raw)
     cdef Reference rr = reference.bound(p)
     cdef double ref[3 * MAX_JOINTS]
     cdef System s
-    _system(&s, model, index, p, state.shape[0], n_out, model_joints(model), 0.0, 0, reference)
+    _system(&s, model, index, p, state.shape[0], n_out, model.t.joints, 0.0, 0, reference)
     s.ref = &rr
     cdef double[::1] d
     cdef const double *dp = NULL
@@ -119,17 +153,20 @@ def closed_loop(int model, int index, double t, double[::1] state, raw, int dist
     return dx, out
 
 
-cdef int _system(System *s, int model, int index, const void *p, int n, int n_out, int joints, double h,
+cdef int _system(System *s, Kernels model, int index, const void *p, int n, int n_out, int joints, double h,
                  long k_on, _Reference reference) except -1:
-    s.f, s.consts = loop_pointer(model, index), consts_pointer(model, index)
-    if s.f == NULL or s.consts == NULL:
-        raise IndexError(f"model {model} has no closed loop {index}")
+    if not 0 <= index < model.t.n_loops:
+        raise IndexError(f"model {model.name} has no closed loop {index}")
+    cdef const LoopEntry *e = &model.t.loops[index]
+    s.f, s.consts = e.f, e.consts
     s.n_consts = s.consts(NULL, NULL)
     if joints > MAX_JOINTS or joints < 1 or n < 2 * joints or reference is None or reference.joints != joints:
         raise ValueError(f"{joints} joints, {n} states, a reference of as many joints: at most {MAX_JOINTS} joints")
-    s.n_angles = loop_angles(model, index, s.angles)
-    if s.n_angles < 0 or any(a >= n for a in s.angles[:s.n_angles]):
-        raise ValueError(f"closed loop {index} of model {model}: its angle states do not fit {n} states")
+    if not 0 <= e.n_angles <= EXO_MAX_ANGLES or any(not 0 <= e.angles[a] < n for a in range(e.n_angles)):
+        raise ValueError(f"closed loop {index} of model {model.name}: its angle states do not fit {n} states")
+    s.n_angles = e.n_angles
+    for a in range(e.n_angles):
+        s.angles[a] = e.angles[a]
     s.p, s.n, s.n_out, s.h, s.k_on, s.delay, s.ref = p, n, n_out, h, k_on, NULL, NULL
     return 0
 
@@ -182,10 +219,10 @@ cdef class Stepper:
     cdef readonly long n_steps
     cdef readonly int n
 
-    def __cinit__(self, int model, int index, raw, double[::1] x0, int n_out, int joints, double h, long k_on,
+    def __cinit__(self, Kernels model, int index, raw, double[::1] x0, int n_out, int joints, double h, long k_on,
                   long n_steps, _Delay delay, _Sampled sampler, _Reference reference not None):
         cdef const unsigned char *p = _record(model, raw)
-        self.keep = (np.frombuffer(bytes(raw), dtype=np.uint8).copy(), delay, sampler, reference)
+        self.keep = (np.frombuffer(bytes(raw), dtype=np.uint8).copy(), delay, sampler, reference, model)
         cdef const unsigned char[::1] own = self.keep[0]
         _system(&self.s, model, index, &own[0], x0.shape[0], n_out, joints, h, k_on, reference)
         self.rr = reference.bound(&own[0])
@@ -285,7 +322,7 @@ cdef class Stepper:
         return t_arr[:m], states[:m], outputs[:m], None if log is None else log[:m], bad
 
 
-def run(int model, int index, raw, double[::1] x0, int n_out, int joints, double h, long n_steps, long decimate,
+def run(Kernels model, int index, raw, double[::1] x0, int n_out, int joints, double h, long n_steps, long decimate,
         long k_on, _Delay delay, _Sampled sampler, _Reference reference not None):
     """Integrate n_steps of RK4 from x0, storing every decimate-th step: a fresh Stepper's record()."""
     if n_steps < 1:
@@ -294,7 +331,7 @@ def run(int model, int index, raw, double[::1] x0, int n_out, int joints, double
                    reference).record(decimate)
 
 
-def run_batch_chunk(int model, int ideal, int extended, raw, unsigned char[::1] use_extended, double[:, ::1] x,
+def run_batch_chunk(Kernels model, int ideal, int extended, raw, unsigned char[::1] use_extended, double[:, ::1] x,
                     double h, long n_steps, long[::1] k_on, long decimate, traj, double[:, ::1] met,
                     double[::1] t_bad, int n_out, int[::1] q_index, int[::1] qd_index, _Reference reference,
                     Py_ssize_t start, Py_ssize_t stop):
@@ -305,7 +342,7 @@ def run_batch_chunk(int model, int ideal, int extended, raw, unsigned char[::1] 
     its numbers equal simulate()'s bit for bit.
     Releases the GIL: call it from several threads on disjoint ranges.
     """
-    cdef Py_ssize_t N = x.shape[0], size = params_size(model)
+    cdef Py_ssize_t N = x.shape[0], size = <Py_ssize_t>model.t.params_size
     cdef const unsigned char *pp = _record(model, raw, N)
     cdef int n = x.shape[1], joints = q_index.shape[0], i
     if not (met.shape[0] == N and met.shape[1] == 6 * joints and t_bad.shape[0] == N and k_on.shape[0] == N

@@ -133,14 +133,14 @@ def simulate_batch(scenario: Scenario, params: np.ndarray, threads: int | None =
         ext = bool(extended(params).any())            # one kernel family for the whole batch
         angles = np.array(m.meta["angles"][scenario.kernel_mode], dtype=np.intc)
         kernels = lanes.module()
-        args: tuple = (m.index, m.lane_index(scenario.kernel_mode, scenario.model, ext), flat, x, scenario.h,
+        args: tuple = (m.lane_kernels(kernels, lanes.target()), m.lane_index(scenario.kernel_mode, scenario.model, ext), flat, x, scenario.h,
                        scenario.n_steps, k_on, decimate, traj, met, t_bad, angles, q_index,
                        desired.from_scenario(scenario).native(params.dtype, kernels))
         runner, step = kernels.run_lanes_chunk, kernels.LANES
     else:
         use_ext = np.ascontiguousarray(extended(params), dtype=np.uint8)
         qd_index = np.array([m.outputs.index(f"q{i + 1}d") for i in range(J)], dtype=np.intc)
-        args = (m.index, m.loop_index(scenario.kernel_mode, scenario.model, False),
+        args = (m.kernels, m.loop_index(scenario.kernel_mode, scenario.model, False),
                 m.loop_index(scenario.kernel_mode, scenario.model, True), models.check_record(
                     scenario.model_file, params, n), use_ext, x, scenario.h, scenario.n_steps, k_on, decimate,
                 traj, met, t_bad, len(m.outputs), q_index, qd_index, desired.from_scenario(scenario).native(params.dtype))

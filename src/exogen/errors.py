@@ -28,3 +28,8 @@ class SimulationDiverged(RuntimeError):
 
 class UsageError(ValueError):
     """A request exogen cannot honour: the output folder, the memory, the cluster; the message says why."""
+
+
+class ModelError(ScenarioError):
+    """A model file is wrong, or its kernels could not be built or loaded: one line, saying what and how to mend
+    it (a compiler failure names its log)."""

@@ -5,10 +5,11 @@ strings (derive/symbolic.py); sympy is imported here only, on the first call
 (the optional extra `exogen[symbolic]`).
 """
 import functools
-import importlib
+from pathlib import Path
 from dataclasses import dataclass
 
-from .models import meta, optional
+from .cache import read_literal
+from .models import model, optional
 
 
 @dataclass(frozen=True)
@@ -36,11 +37,12 @@ class Symbolic:
 @functools.lru_cache(maxsize=None)
 def symbolic(name: str, variant: str = "lagrangian") -> Symbolic:
     """The SymPy model of model file `name` (exogen.symbolic("exo3")): M, C, G, c and the f/g form."""
-    info = meta(name)
+    m = model(name)
+    info = m.meta
     if variant not in info["variants"]:
         raise ValueError(f"model {name!r} has variants {', '.join(map(repr, info['variants']))}, not {variant!r}")
     sp = optional("sympy", "symbolic")
-    data = importlib.import_module(f"exogen.generated.{name}_symbolic").SYMBOLIC
+    data = read_literal(Path(str(m.src / f"{m.name}_symbolic.py")), "SYMBOLIC")
     ex = {k: sp.sympify(v) for k, v in data["variants"][variant].items()}
     by_name = {str(s): s for e in ex.values() for s in e.free_symbols}
     q, qdot = (sp.Matrix([by_name.get(nm, sp.Symbol(nm, real=True)) for nm in data[k]]) for k in ("q", "qdot"))

@@ -116,9 +116,9 @@ def closed_loop_jacobian(m, mode, variant, t, s, p, dist_on, ref):
     """A of closed loop (mode, variant) at (t, s) with record p, the Taylor delay and the reference ref (a
     compiled _Reference: the recorded outputs depend on it, A's entries through them) (docs/linearize.md)."""
     n, ext = m.n, extended(p)
-    raw, run, n_out = models.check_record(m.name, p), models.native().closed_loop, len(m.outputs)
-    out = run(m.index, m.loop_index(mode, variant, ext), t, s, raw, dist_on, n_out, None, ref)[1]
-    out_ideal = out if not ext else run(m.index, m.loop_index(mode, variant, False), t, s, raw, dist_on, n_out,
+    raw, run, n_out = models.check_record(m.id, p), models.native().closed_loop, len(m.outputs)
+    out = run(m.kernels, m.loop_index(mode, variant, ext), t, s, raw, dist_on, n_out, None, ref)[1]
+    out_ideal = out if not ext else run(m.kernels, m.loop_index(mode, variant, False), t, s, raw, dist_on, n_out,
                                         None, ref)[1]
     sel = _selectors(m, mode)
     Z, X = sel[3], sel[4]

@@ -64,6 +64,11 @@ def _chosen(forced: str | None):
     return target, importlib.import_module(f"exogen._lanes_{target}")
 
 
+def target() -> str:
+    """The name of the lane target this process runs (module()'s)."""
+    return _chosen(os.environ.get(ENV) or None)[0]
+
+
 def module() -> types.ModuleType:
     """The compiled lane kernels for this process, exogen._lanes_TARGET (run_lanes_chunk, LANES): the target
     EXOGEN_LANES names, else the best this CPU runs; UsageError (one line) for one it cannot run."""

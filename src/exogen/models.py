@@ -1,10 +1,14 @@
-"""Every model file (models/*.toml) as generated: the registry, parameter records and `exogen.model(NAME)`.
+"""Every model, shipped or loaded by path: the registry, parameter records and `exogen.model(NAME or PATH)`.
 
-The registry is plain data (exogen.generated, written by `make derive`), so
-reading it imports no compiled code; the Model's methods evaluate the
-generated C (exogen._native) on numpy arrays:
+A model is data: its metadata (NAME_meta.py, plain data that derive/ writes)
+and its compiled kernel table (exogen.build). The shipped models' metadata is
+exogen.generated's, their libraries were compiled with the wheel into
+exogen/_built/; a model file by path is derived and compiled on first use
+into the user's cache (exogen.cache). Both load the same way, and a library
+whose derivation hash is not its metadata's is refused. The Model's methods
+evaluate the compiled C (exogen._native) on numpy arrays:
 
-    m = exogen.model("exo3")
+    m = exogen.model("exo3")                     # or exogen.model("path/to/leg.toml")
     m.n, m.joints, m.links
     m.M(q), m.c(q, qdot), m.G(q), m.J(q), m.foot(q), m.qddot(q, qdot, tau)
     m.linearize(q, qdot, tau) -> (A, B), m.to_control(q, qdot, tau) (python-control)
@@ -14,18 +18,22 @@ override them by keyword (a number for every joint, or one per joint).
 """
 import functools
 import importlib
+import os
+from importlib import resources
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
 from numpy.typing import ArrayLike
 
-from .generated import MODELS as _META
+from .errors import ModelError  # noqa: F401  (models.ModelError)
 
 if TYPE_CHECKING:
     from .desired import Desired
 
 LINK_KEYS = ("m", "l", "d", "I", "g")
+BUILT = Path(__file__).resolve().parent / "_built"       # the shipped models' libraries (setup.py)
+REBUILD = "rebuild exogen (`make install` in a clone, or pip install it again)"
 
 
 def native(name="_native"):
@@ -48,29 +56,54 @@ def shown(value, width=60):
     return text if len(text) <= width else text[:width - 3] + "..."
 
 
+def _generated():
+    return resources.files("exogen.generated")
+
+
 def names():
-    """The generated models, in table order."""
-    return tuple(_META)
+    """The shipped models (every exogen.generated NAME_meta.py), sorted."""
+    return tuple(sorted(p.name[:-len("_meta.py")] for p in _generated().iterdir() if p.name.endswith("_meta.py")))
+
+
+def is_path(name) -> bool:
+    """Does `name` name a model file (a path: a .toml suffix or a path separator) rather than a shipped model?"""
+    s = os.fspath(name) if isinstance(name, os.PathLike) else name
+    return isinstance(name, os.PathLike) or (isinstance(s, str) and (s.endswith(".toml") or "/" in s or os.sep in s))
+
+
+def resolve(name, folder=None) -> str:
+    """The model's id: a shipped model's name, or a model file's absolute path (relative to `folder`, default
+    the current folder); ModelError (one line) for neither."""
+    if is_path(name):
+        path = Path(folder or os.getcwd()) / os.fspath(name)
+        if not path.is_file():
+            raise ModelError(f"{path}: {'not a regular file' if path.exists() else 'no such model file'}; "
+                             f"a model file is a .toml file (or a shipped name: {', '.join(names())})")
+        return str(path.resolve())
+    if not isinstance(name, str) or name not in names():
+        raise ModelError(f"no model {shown(name)}; shipped: {', '.join(names())}, or a model file's path "
+                         f"(a .toml suffix or a path separator)")
+    return name
 
 
 def meta(name):
-    """The generated metadata of model `name` (generated/NAME_meta.py)."""
-    if not isinstance(name, str) or name not in _META:
-        raise KeyError(f"no model {name!r}; generated: {', '.join(_META)} (add models/NAME.toml, then "
-                       f"`make derive && make install`)")
-    return _META[name]
+    """The metadata of model `name` (a shipped name or a model file's path): its NAME_meta.py."""
+    return model(name).meta
 
 
-@functools.lru_cache(maxsize=None)
 def params_dtype(name):
     """numpy structured dtype laid out exactly as the C struct NAME_params (doubles only)."""
-    info = meta(name)
+    return model(name).dtype
+
+
+def _dtype(info):
+    """The parameter record's dtype from the metadata's fields, checked against its size."""
     link = np.dtype([(f, np.float64) if s is None else (f, np.float64, s) for f, s, _ in info["model_fields"]])
     fields = [(f, link) if isinstance(s, str) else (f, np.float64) if s is None else (f, np.float64, tuple(s)
               if isinstance(s, list) else s) for f, s, _ in info["param_fields"]]
     dt = np.dtype(fields)
     if dt.itemsize != 8 * info["n_params"]:
-        raise ImportError(f"{name}_params: {dt.itemsize} bytes in numpy, {8 * info['n_params']} generated")
+        raise ModelError(f"{info['name']}_params: {dt.itemsize} bytes in numpy, {8 * info['n_params']} generated")
     return dt
 
 
@@ -121,32 +154,55 @@ def check_record(name, params, count=None):
 
 
 class Model:
-    """One generated model: its chain, its parameter layout, and its model kernels on numpy arrays."""
+    """One model, shipped or by path: its chain, its parameter layout, and its kernels on numpy arrays.
 
-    def __init__(self, name: str) -> None:
-        self.meta = meta(name)
-        self.name = name
-        self.index = self.meta["index"]
+    id: what exogen.model was given, resolved (a shipped name, or a model file's absolute path): scenarios
+    keep it as model_file; name: the model file's name; src: the folder of its generated C; libraries: a
+    function of a SIMD target (None: the scalar library) giving the path of that library, built if missing.
+    """
+
+    def __init__(self, id: str, info: dict, src: Any, libraries: Any, rebuild: str) -> None:
+        self.id, self.meta, self.src, self._libraries, self._rebuild = id, info, src, libraries, rebuild
+        self.name = info["name"]
+        self.hash = info["hash"]
         self.n = self.meta["n"]
         self.joints = tuple(self.meta["joints"])
         self.links = tuple(self.meta["links"])
         self.variants = tuple(self.meta["variants"])
-        self.dtype = params_dtype(name)
+        self.dtype = _dtype(info)
         self._blocks = {(b["variant"], b["name"]): (i, b) for i, b in enumerate(self.meta["blocks"])}
         self._loops = {tuple(k): i for i, k in enumerate(self.meta["loops"])}
         self._lanes = {tuple(k): i for i, k in enumerate(self.meta["lanes"])}
         # the closed loops' ref input as native/reference.h writes it: q_d, then qdot_d, then qddot_d
         layout = [f"q{i + 1}d{s}" for s in ("", "_dot", "_ddot") for i in range(self.n)]
         if self.meta["reference_layout"] != layout:
-            raise RuntimeError(f"generated/{name}_meta.py: reference_layout is not {layout}; run `make derive`")
+            raise ModelError(f"{self.name}_meta.py: reference_layout is not {layout}; {rebuild}")
 
     def __repr__(self) -> str:
-        return f"exogen.model({self.name!r}): {self.n} joints ({', '.join(self.joints)})"
+        return f"exogen.model({self.id!r}): {self.n} joints ({', '.join(self.joints)})"
+
+    @functools.cached_property
+    def kernels(self) -> Any:
+        """The compiled kernel table (exogen._native.Kernels), loaded on first use; its hash checked."""
+        from .build import BuildError, load_kernels
+        try:
+            return load_kernels(self._libraries(None), self.hash, self._rebuild)
+        except BuildError as e:
+            raise ModelError(str(e)) from None
+
+    @functools.lru_cache(maxsize=None)
+    def lane_kernels(self, module: Any, target: str) -> Any:
+        """The lane kernels for the lane module `module` of SIMD target `target` (exogen.lanes), built if missing."""
+        from .build import BuildError, load_lanes
+        try:
+            return load_lanes(self._libraries(target), self.hash, module, self._rebuild)
+        except BuildError as e:
+            raise ModelError(str(e)) from None
 
     def params(self, **links: ArrayLike) -> np.ndarray:
         """A parameter record with the model file's numbers, the plant's and the controller's model
         overridden by m=, l=, d=, I=, g= (see default_params)."""
-        p = default_params(self.name)
+        p = default_params(self.id)
         for key, value in links.items():
             if key not in LINK_KEYS:
                 raise TypeError(f"unknown parameter {shown(key)}; allowed: {', '.join(LINK_KEYS)}")
@@ -166,8 +222,8 @@ class Model:
         index, info = self._blocks[(self.variant(variant), what)]
         if params is not None and links:
             raise TypeError("give params or m=, l=, d=, I=, g=, not both")
-        raw = check_record(self.name, self.params(**links) if params is None else params)
-        return native().block(self.index, index, inp, raw, len(info["outputs"]))
+        raw = check_record(self.id, self.params(**links) if params is None else params)
+        return native().block(self.kernels, index, inp, raw, len(info["outputs"]))
 
     def _state(self, q, qdot):
         x = np.empty(2 * self.n)
@@ -283,8 +339,8 @@ class Model:
         d = None if qdel is None else as_vector(np.asarray(qdel, dtype=float).reshape(-1), 2 * self.n, "qdel")
         t = float(as_vector(t, 1, "t")[0])
         from .desired import Desired
-        ref = (reference or Desired("sine", self.n)).native(params_dtype(self.name))
-        return native().closed_loop(self.index, index, t, x, check_record(self.name, params), int(bool(dist_on)),
+        ref = (reference or Desired("sine", self.n)).native(self.dtype)
+        return native().closed_loop(self.kernels, index, t, x, check_record(self.id, params), int(bool(dist_on)),
                                    len(self.outputs), d, ref)
 
 
@@ -292,19 +348,66 @@ def controller_sources(name: str) -> list[Path]:
     """Paths of model `name`'s embedded controller sources, both precisions: NAME_controller{,_f32}.{c,h}.
 
     Plain C99 for a controller board (docs/design.md section 10.5): copy one precision's pair into the
-    firmware project.
+    firmware project. `name`: a shipped model or a model file's path.
     """
-    from importlib import resources
-    meta(name)
-    folder = resources.files("exogen.generated")
-    paths = [folder / f"{name}_controller{suffix}.{ext}" for suffix in ("", "_f32") for ext in ("c", "h")]
+    m = model(name)
+    paths = [m.src / f"{m.name}_controller{suffix}.{ext}" for suffix in ("", "_f32") for ext in ("c", "h")]
     missing = [str(p) for p in paths if not p.is_file()]
     if missing:
         raise FileNotFoundError(f"controller sources of {name!r} are not installed: {', '.join(missing)}")
     return [Path(str(p)) for p in paths]
 
 
+def model(name: str | os.PathLike) -> Model:
+    """The Model of a shipped model (exogen.model("exo3")) or of a model file by path
+    (exogen.model("path/to/leg.toml"): derived and compiled into the cache on first use)."""
+    if isinstance(name, Model):
+        return name
+    if not is_path(name):
+        return _shipped(resolve(name))
+    path = Path(resolve(name))
+    st = path.stat()
+    return _by_path(str(path), st.st_mtime_ns, st.st_size)
+
+
 @functools.lru_cache(maxsize=None)
-def model(name: str) -> Model:
-    """The Model of a generated model file: exogen.model("exo3")."""
-    return Model(meta(name)["name"])
+def _shipped(name: str) -> Model:
+    """A shipped model: exogen.generated's metadata, the libraries setup.py compiled into exogen/_built."""
+    from .cache import read_literal
+    src = _generated()
+    info = read_literal(Path(str(src / f"{name}_meta.py")), "META")
+
+    def libraries(target):
+        from .build import library
+        return BUILT / library(name, target)
+    return Model(name, info, src, libraries, REBUILD)
+
+
+@functools.lru_cache(maxsize=None)
+def _by_path(path: str, mtime_ns: int, size: int) -> Model:
+    """A model file by path: validated here (one line, before anything compiles), then its cache entry."""
+    from . import cache
+    from .build import BuildError
+    text = cache.read_model(Path(path))
+    try:
+        from .derive.model_file import ModelFileError, load_model
+    except ImportError as e:
+        raise ModelError(f"{path}: loading a model file needs sympy ({e}): pip install sympy") from None
+    try:
+        spec = load_model(path, text.decode("utf-8"))
+    except UnicodeDecodeError as e:
+        raise ModelError(f"{path}: not UTF-8 text ({e.reason} at byte {e.start})") from None
+    except ModelFileError as e:
+        raise ModelError(str(e)) from None
+    try:
+        entry = cache.ensure(Path(path), spec.name, text)
+    except BuildError as e:
+        raise ModelError(str(e)) from None
+
+    def libraries(target):
+        try:
+            return entry.library(target) if target is None else cache.ensure(Path(path), spec.name, text,
+                                                                              target).library(target)
+        except BuildError as e:
+            raise ModelError(str(e)) from None
+    return Model(path, entry.meta, entry.src, libraries, f"remove {entry.path} (or `exogen-cache clear`) to rebuild it")

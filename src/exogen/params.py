@@ -5,7 +5,7 @@ import numpy as np
 
 from . import models
 from .errors import ScenarioError
-from .schema import MODEL_FILES, RK4_REAL_BOUND
+from .schema import RK4_REAL_BOUND
 
 
 def friction_defaults(n):
@@ -55,7 +55,7 @@ def build_params(scenario):
     if r.get("kind", "sine") == "sine":          # the other kinds are not in the record (exogen.desired)
         p["ref_amp"], p["ref_freq"], p["ref_offset"] = r["amp"], r["freq"], r["offset"]
     ia = scenario.data["interaction"]
-    p["k"] = ia.get("k", MODEL_FILES[scenario.model_file]["defaults"]["k"])
+    p["k"] = ia.get("k", models.meta(scenario.model_file)["defaults"]["k"])
     p["r"] = np.zeros((n, 2)) if ia["delay"] == "none" else ia["r"]
     p["tau_load"] = scenario.data["disturbance"]["tau_load"]
     p["t_on"] = scenario.t_on

@@ -57,7 +57,7 @@ class Controller:
         values = np.concatenate([*(np.atleast_1d(p[k]) for k in ("m", "l", "d", "I", "g")), *gains, limit, [Ts]])
         self.config = _choice("config", config, CONFIGS)
         n_log = sum(size for _, size in m.meta["controller"]["log"])
-        self._c = native().Controller(m.index, int(bool(single)), m.n, n_log, values, self.config,
+        self._c = native().Controller(m.kernels, int(bool(single)), m.n, n_log, values, self.config,
                                      _choice("method", method, METHODS), _choice("observer", observer, OBSERVERS),
                                      as_vector(q0, m.n, "q0"))
 

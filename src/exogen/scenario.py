@@ -19,7 +19,8 @@ from . import desired
 from .errors import ScenarioError
 from .params import build_params, initial_state
 from .safety import huge_int, name_problem, read_text
-from .schema import (DEFAULT_MODEL, LINK, MAX_STEPS, MODEL_FILES, MODES, OPTIONAL_SECTIONS, RK4_REAL_BOUND, SCHEMA,
+from . import models
+from .schema import (DEFAULT_MODEL, LINK, MAX_STEPS, MODES, OPTIONAL_SECTIONS, RK4_REAL_BOUND, SCHEMA,
                      Where, _all_keys, _check, _unknown)
 
 #: --set strings 'section.key=value', or a {section: {key: value}} document
@@ -31,7 +32,10 @@ def _merge(where, base, doc):
     if not isinstance(doc, dict):
         where.fail("(document)", "expected a table of keys")
     model_file = _check(where, "model_file", SCHEMA["model_file"], doc.get("model_file", base["model_file"]))
-    n = MODEL_FILES[model_file]["n"]
+    try:
+        n = models.meta(model_file)["n"]
+    except models.ModelError as e:
+        where.fail("model_file", str(e))
     out = copy.deepcopy(base)
     if model_file != base["model_file"]:
         # the values the document keeps must fit the new model's joints
@@ -177,14 +181,15 @@ def from_document(doc: dict[str, Any], source: str = "<document>", overrides: Ov
     """Validate a scenario document (a dict as tomllib gives) and overrides into a Scenario; folder: where
     the files it names are (reference.file; default the current folder)."""
     _check_safe(source, doc)
-    data = _merge(Where(source), _defaults(), doc)
-    return Scenario(data=_apply_overrides(data, overrides), source=source, folder=folder or os.getcwd())
+    folder = folder or os.getcwd()
+    data = _merge(Where(source, folder), _defaults(), doc)
+    return Scenario(data=_apply_overrides(data, overrides), source=source, folder=folder)
 
 
 def _apply_overrides(data, overrides):
     ov = overrides if isinstance(overrides, dict) else _overrides_doc(overrides)
     _check_safe("--set", ov)
-    return _merge(Where("--set"), data, ov)
+    return _merge(Where("--set", os.getcwd()), data, ov)
 
 
 @dataclass(frozen=True)
@@ -235,18 +240,18 @@ class Scenario:
 
     @property
     def model_file(self) -> str:
-        """The chain: a name from models/ (exogen.scenario.MODEL_FILES)."""
+        """The chain: a shipped model's name, or a model file's absolute path (exogen.model takes either)."""
         return self.data["model_file"]
 
     @property
     def n_joints(self) -> int:
-        return MODEL_FILES[self.model_file]["n"]
+        return models.meta(self.model_file)["n"]
 
     @property
     def parameters(self) -> dict[str, Any]:
         """[parameters]: the controller's model (and the plant's, unless [plant] says otherwise), the
         model file's numbers where the scenario gives none."""
-        dflt = MODEL_FILES[self.model_file]["defaults"]
+        dflt = models.meta(self.model_file)["defaults"]
         return {**{k: dflt[k] for k in LINK}, **self.data["parameters"]}
 
     @property
@@ -306,9 +311,9 @@ class Scenario:
     def _validate(self):
         fail = Where(self.source).fail
         c = self.data["controller"]
-        if self.model not in MODEL_FILES[self.model_file]["variants"]:
+        if self.model not in models.meta(self.model_file)["variants"]:
             fail("model", f"{self.model!r}: model_file {self.model_file!r} has the variants "
-                          f"{', '.join(map(repr, MODEL_FILES[self.model_file]['variants']))} (the printed "
+                          f"{', '.join(map(repr, models.meta(self.model_file)['variants']))} (the printed "
                           f"eq. (2)-(3) exists for the paper's leg only)")
         for section in ("parameters", "plant"):
             link = {**self.parameters, **{k: v for k, v in self.data.get(section, {}).items() if k in LINK}}
@@ -366,7 +371,7 @@ class Scenario:
         """The fully resolved document as TOML text, the model file's defaults written out."""
         data = copy.deepcopy(self.data)
         data["parameters"] = self.parameters
-        data["interaction"].setdefault("k", MODEL_FILES[self.model_file]["defaults"]["k"])
+        data["interaction"].setdefault("k", models.meta(self.model_file)["defaults"]["k"])
         data["initial"].setdefault("xhat", [0.0] * 2 * self.n_joints)
         lines = []
         for key, value in data.items():

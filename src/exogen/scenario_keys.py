@@ -13,7 +13,8 @@ import sys
 import tomllib
 
 from .errors import ScenarioError
-from .schema import DEFAULT_MODEL, MODEL_FILES, OPTIONAL_SECTIONS, SCHEMA, Field
+from . import models
+from .schema import DEFAULT_MODEL, OPTIONAL_SECTIONS, SCHEMA, Field
 from .scenario import _defaults, from_document, scenario_dir
 
 HEADER = """# Scenario keys
@@ -39,6 +40,7 @@ def _kind(f: Field) -> str:
     low = "" if f.low is None else f" {'>' if f.strict else '>='} {f.low:g}"
     shapes = {"str": "string", "bool": "true or false", "number": f"number{low}",
               "choice": "one of " + ", ".join(f"`{c}`" for c in f.choices),
+              "model": "a shipped model (" + ", ".join(f"`{c}`" for c in f.choices) + ") or a model file's path",
               "joints": f"n numbers{low}, or one for all joints",
               "vector": f"{f.size}n numbers{low}", "matrix": f"n rows of 2 numbers{low}",
               "harmonics": "n rows of K >= 1 numbers each"}
@@ -70,7 +72,7 @@ def _default(section: str, key: str | None, f: Field) -> str:
     holder = defaults if key is None else defaults.get(section, {})
     if (section if key is None else key) in holder:
         return f"`{_toml(holder[section if key is None else key])}`"
-    if section not in OPTIONAL_SECTIONS and key in MODEL_FILES[DEFAULT_MODEL]["defaults"]:
+    if section not in OPTIONAL_SECTIONS and key in models.meta(DEFAULT_MODEL)["defaults"]:
         return "models/NAME.toml"
     if _required(section, key):
         return "required"

@@ -12,8 +12,6 @@ from .errors import ScenarioError
 
 #: the model file a scenario runs unless it names one (the paper's leg)
 DEFAULT_MODEL = "exo2"
-#: generated models (models/*.toml): name -> joints, defaults and layouts (plain data)
-MODEL_FILES = {name: models.meta(name) for name in models.names()}
 #: RK4's stability bound on the negative real axis: |h lambda| <= 2.785...
 RK4_REAL_BOUND = 2.785293563405282
 MODES = {"nominal": "nominal", "do-full-state": "do_full_state", "hgo-do": "hgo_do"}
@@ -47,8 +45,9 @@ SCHEMA: dict[str, Any] = {
     "description": Field("str", "what the scenario shows"),
     "mode": Field("choice", "closed loop", choices=tuple(MODES)),
     "model": Field("choice", "model variant (docs/design.md section 2)", choices=("lagrangian", "paper")),
-    "model_file": Field("choice", "the chain (models/NAME.toml): its joints and the defaults of [parameters] "
-                                  "and interaction.k", choices=tuple(MODEL_FILES)),
+    "model_file": Field("model", "the chain: a shipped model's name, or a model file's path (relative to the "
+                                 "scenario file): its joints and the defaults of [parameters] and interaction.k",
+                        choices=models.names()),
     "gains": Field("choice", "gain set (docs/design.md section 5)", choices=GAIN_SETS),
     "parameters": LINK,
     "plant": {**LINK, "friction_b": Field("joints", "unmodelled viscous friction b [N m s/rad]", 0.0),
@@ -106,8 +105,8 @@ OPTIONAL_SECTIONS = ("plant", "sensor", "actuator")
 class Where:
     """Where a value came from, for messages: a file, or an override."""
 
-    def __init__(self, source):
-        self.source = source
+    def __init__(self, source, folder=None):
+        self.source, self.folder = source, folder
 
     def fail(self, key, message):
         raise ScenarioError(f"{self.source}: {key}: {message}")
@@ -137,6 +136,14 @@ def _check(where, key, f, v, n=None):
         if v not in f.choices:
             where.fail(key, f"{v!r} is not allowed; allowed: {', '.join(map(repr, f.choices))}")
         return v
+    if f.kind == "model":
+        if not isinstance(v, str):
+            where.fail(key, f"expected a string (a shipped model: {', '.join(f.choices)}, or a model file's "
+                            f"path), got {type(v).__name__} {v!r}")
+        try:
+            return models.resolve(v, where.folder)
+        except models.ModelError as e:
+            where.fail(key, str(e))
     if f.kind == "bool":
         if not isinstance(v, bool):
             where.fail(key, f"expected true or false, got {v!r}")

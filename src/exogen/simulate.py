@@ -115,7 +115,7 @@ def simulate(scenario: Scenario, decimate: int = 1) -> Result:
     sc = loop.scenario
     sampler = None if loop.sampler is None else loop.sampler.fresh()
     t, states, outputs, log, bad = native().run(
-        loop.model.index, loop.index, loop.raw, np.ascontiguousarray(loop.x0, dtype=float), loop.n_out,
+        loop.model.kernels, loop.index, loop.raw, np.ascontiguousarray(loop.x0, dtype=float), loop.n_out,
         loop.model.n, sc.h, sc.n_steps, int(min(decimate, sc.n_steps + 1)), sc.k_on, loop.delay(), sampler,
         loop.reference)
     result = loop.result(t, states, outputs, log)
@@ -137,7 +137,7 @@ class Stepper:
         self._loop = loop = Loop(scenario)
         self.scenario = sc = loop.scenario
         self._sampler = None if loop.sampler is None else loop.sampler.fresh()
-        self._core = native().Stepper(loop.model.index, loop.index, loop.raw,
+        self._core = native().Stepper(loop.model.kernels, loop.index, loop.raw,
                                      np.ascontiguousarray(loop.x0, dtype=float), loop.n_out, loop.model.n, sc.h,
                                      sc.k_on, sc.n_steps, loop.delay(), self._sampler, loop.reference)
         self.step = self._core.step  # type: ignore[method-assign]  # the compiled step itself: no Python frame per call

@@ -1,5 +1,5 @@
 # The generated embedded controllers (NAME_controller.c, _f32.c) of every model, one class over all
-# of them through the generated shims (exo_models.pxi ctrl_*_pointer). Included by _native.pyx.
+# of them through the shims of the model's kernel table (native/table.h exo_ctrl_entry). Included by _native.pyx.
 
 
 cdef class Controller:
@@ -14,21 +14,22 @@ cdef class Controller:
     cdef ctrl_step_fn step_
     cdef ctrl_log_fn log_
     cdef ctrl_set_fn set_
+    cdef object kernels                  # the model's Kernels: its library holds the shims
     cdef readonly int joints
     cdef readonly int n_log
     cdef readonly int status
 
-    def __cinit__(self, int model, int single, int joints, int n_log, double[::1] values, int config, int method,
-                  int observer, double[::1] q0):
-        cdef ctrl_params_fn fill = ctrl_params_pointer(model, single)
-        cdef ctrl_init_fn init = ctrl_init_pointer(model, single)
-        self.reset_, self.step_ = ctrl_reset_pointer(model, single), ctrl_step_pointer(model, single)
-        self.log_, self.set_ = ctrl_log_pointer(model, single), ctrl_set_observer_pointer(model, single)
-        if fill == NULL or init == NULL or self.step_ == NULL or joints > MAX_JOINTS or q0.shape[0] != joints:
-            raise ValueError(f"model {model} has no controller of {joints} joints")
-        self.joints, self.n_log = joints, n_log
-        self.p = malloc(ctrl_size(model, 2 * single))
-        self.c = malloc(ctrl_size(model, 2 * single + 1))
+    def __cinit__(self, Kernels model, int single, int joints, int n_log, double[::1] values, int config,
+                  int method, int observer, double[::1] q0):
+        if single not in (0, 1) or joints != model.t.joints or joints > MAX_JOINTS or q0.shape[0] != joints:
+            raise ValueError(f"model {model.name} has no controller of {joints} joints")
+        cdef const CtrlEntry *e = &model.t.ctrl[single]
+        cdef ctrl_params_fn fill = e.params
+        cdef ctrl_init_fn init = e.init
+        self.reset_, self.step_, self.log_, self.set_ = e.reset, e.step, e.log, e.set_observer
+        self.joints, self.n_log, self.kernels = joints, n_log, model
+        self.p = malloc(e.params_size)
+        self.c = malloc(e.state_size)
         if self.p == NULL or self.c == NULL:
             raise MemoryError()
         if fill(self.p, &values[0], config, method, observer) != 0:

@@ -325,7 +325,25 @@ cdef int _lanes_step(Lanes *b, const Group *c, double t) noexcept nogil:
     return bad
 
 
-def run_lanes_chunk(int model, int index, double[:, ::1] flat, double[:, ::1] x, double h, long n_steps,
+cdef class LaneKernels:
+    """One model's compiled lane kernels for this module's target (native/table.h exo_lanes_table), kept with
+    the library that holds them (exogen.build). address: what exo_lanes_table_get() returned."""
+    cdef const LanesTable *t
+    cdef object lib
+
+    def __cinit__(self, size_t address, lib):
+        self.t = <const LanesTable *>_table_at(address, 0)
+        if self.t.width != EXO_LANES:
+            raise ImportError(f"lane kernels of {self.t.width} runs per group, this module runs {EXO_LANES}")
+        self.lib = lib
+
+    @property
+    def hash(self):
+        """The derivation hash the table was compiled with."""
+        return self.t.hash.decode()
+
+
+def run_lanes_chunk(LaneKernels model, int index, double[:, ::1] flat, double[:, ::1] x, double h, long n_steps,
                     long[::1] k_on, long decimate, traj, double[:, ::1] met, double[::1] t_bad, int[::1] angles,
                     int[::1] q_index, _Reference reference not None, Py_ssize_t start, Py_ssize_t stop):
     """Runs start..stop in groups of EXO_LANES, in place on x (N, n), met (N, 6 joints), t_bad (N,), traj or None.
@@ -334,10 +352,10 @@ def run_lanes_chunk(int model, int index, double[:, ::1] flat, double[:, ::1] x,
     q_index: the state entry of each q_i; reference: the _Reference every run tracks (a sine's from its
     own record).
     """
-    cdef lanes_fn f = lanes_pointer(model, index)
-    cdef consts_fn cf = lanes_consts_pointer(model, index)
-    if f == NULL or cf == NULL:
-        raise IndexError(f"model {model} has no lane kernel {index}")
+    if not 0 <= index < model.t.n_lanes:
+        raise IndexError(f"the model has no lane kernel {index}")
+    cdef lanes_fn f = model.t.f[index]
+    cdef consts_fn cf = model.t.consts[index]
     cdef Py_ssize_t N = x.shape[0]
     cdef int n = x.shape[1], L = EXO_LANES, npar = flat.shape[1], joints = q_index.shape[0]
     cdef int n_angles = angles.shape[0], rows = 2 * angles.shape[0]

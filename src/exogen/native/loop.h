@@ -12,6 +12,7 @@
 
 #include "metrics.h"
 #include "reference.h"
+#include "table.h"
 #include "trig.h"
 
 /* EXO_HOT (reference.h) marks the runtime's entry points (exo_trig_start, exo_advance and its function per
@@ -20,16 +21,6 @@
  * the same arithmetic). */
 
 #define EXO_MAX_ANGLES (2 * EXO_MAX_JOINTS)
-
-/* The kernel ABI of generated/NAME_kernels.h and the controllers' shims (generated/exo_models.pxi). */
-typedef void (*exo_loop_fn)(double t, const double *state, const void *params, int dist_on, const double *trig,
-                            const double *ref, const double *qdel, double *dx, double *out);
-/* A closed loop's constants (generated NAME_LOOP_constants): its parameter-only values from the record into
- * c, which the kernel reads as its params; returns their count (c NULL: the count only). */
-typedef int (*exo_consts_fn)(const void *params, double *c);
-typedef int (*exo_ctrl_step_fn)(void *c, const void *p, const double *q, const double *w, const double *qd,
-                                const double *qdd, const double *qddd, double *tau);
-typedef int (*exo_ctrl_log_fn)(const void *c, double *out);
 
 /* Exact delays: a ring of the plant's q_i, qdot_i at the step starts, for q_i(t - r_ij). */
 typedef struct {
