@@ -98,7 +98,7 @@ def test_a_scenario_names_a_model_file_beside_it(leg3, tmp_path):
     res = exogen.simulate(sc)
     assert np.all(np.isfinite(res.x)) and res.x.shape == (2001, 6)
     batch = exogen.simulate_batch(sc, np.repeat(sc.params()[None], 5), simd=True)
-    assert np.allclose(batch.final_state, res.x[-1], rtol=1e-10, atol=1e-12)
+    assert np.allclose(batch.final_state, res.state[-1], rtol=1e-10, atol=1e-12)
 
 
 def test_four_processes_building_one_new_model_end_with_one_entry(tmp_path):
