@@ -432,7 +432,8 @@ def test_list_into_a_closed_pipe_ends_quietly(tmp_path):
     assert p.wait(timeout=60) == 141 and err == ""
 
 
-def test_ctrl_c_is_one_line_exit_130_and_writes_nothing(tmp_path):
+@pytest.mark.parametrize("sig", [signal.SIGINT, signal.SIGTERM])
+def test_ctrl_c_or_sigterm_is_one_line_exit_130_and_writes_nothing(tmp_path, sig):
     out = tmp_path / "out"
     # Ctrl-C as a terminal delivers it, even when this test runs where SIGINT is ignored (a background job
     # of a non-interactive shell), which the child would otherwise inherit
@@ -443,7 +444,7 @@ def test_ctrl_c_is_one_line_exit_130_and_writes_nothing(tmp_path):
     while not out.exists() and time.monotonic() < deadline:   # --out appears once the run is checked
         time.sleep(0.02)
     time.sleep(0.1)                                           # into the simulation (~1 s)
-    p.send_signal(signal.SIGINT)
+    p.send_signal(sig)
     err = p.stderr.read()
     assert p.wait(timeout=60) == 130
     assert err.strip() == "error: interrupted"

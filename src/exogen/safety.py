@@ -1,9 +1,12 @@
 """Guards for hostile input: safe names, memory estimates, strict JSON, and the CLIs' one-line errors."""
 import argparse
+import contextlib
 import math
 import os
 import re
+import signal
 import sys
+import threading
 from pathlib import Path
 
 from .errors import UsageError
@@ -137,10 +140,31 @@ class Parser(argparse.ArgumentParser):
         sys.exit(2)
 
 
-def guard(main, argv):
-    """Run a CLI main(argv): Ctrl-C is one line and exit 130; a closed output pipe ends it quietly."""
+def _terminated(signum, frame):
+    raise KeyboardInterrupt
+
+
+@contextlib.contextmanager
+def sigterm_as_interrupt():
+    """SIGTERM (Slurm, systemd, docker stop, timeout) raises KeyboardInterrupt, as SIGINT does, while the
+    block runs; not where it is ignored, nor outside the main thread (where no handler can be set)."""
+    if threading.current_thread() is not threading.main_thread() or \
+            signal.getsignal(signal.SIGTERM) is not signal.SIG_DFL:
+        yield
+        return
+    signal.signal(signal.SIGTERM, _terminated)
     try:
-        status = main(argv)
+        yield
+    finally:
+        signal.signal(signal.SIGTERM, signal.SIG_DFL)
+
+
+def guard(main, argv):
+    """Run a CLI main(argv): Ctrl-C or SIGTERM is one line and exit 130 (unless main handles the
+    KeyboardInterrupt); a closed output pipe ends it quietly."""
+    try:
+        with sigterm_as_interrupt():
+            status = main(argv)
         sys.stdout.flush()
         return status
     except KeyboardInterrupt:
