@@ -1,7 +1,10 @@
 """Sweeps over scenario keys in the compiled batch (issue 7, the sweep part)."""
 import json
+import os
+import signal
 import subprocess
 import sys
+import time
 
 import numpy as np
 import pytest
@@ -9,8 +12,10 @@ import pytest
 import exogen
 import exogen.plot
 from exogen import batch, lanes
+from exogen.errors import UsageError
 from exogen.metrics import indices
-from exogen.sweep import draws, parse_spec, read_rows, sweep
+from exogen.sweep import draws, load_spec, parse_spec, read_rows, run_chunk, sweep
+from exogen.sweep.checkpoint import Checkpoint, WriterLock
 from exogen.sweep.__main__ import main
 
 BASE = {"base": "do-full-state", "set": ["simulation.duration=12.0"], "samples": 24, "seed": 5,
@@ -199,3 +204,213 @@ def test_plot_writes_histograms_line_and_heatmap(tmp_path):
     assert main([str(two), "--out", str(tmp_path), "--quiet", "--plot"]) == 0
     assert {p.name for p in (tmp_path / "one").glob("*.png")} == {"histograms.png", "sweep.png"}
     assert {p.name for p in (tmp_path / "two").glob("*.png")} == {"histograms.png", "heatmap.png"}
+
+
+# --- durable sweeps (issue 33 item 1): checkpoints, SIGTERM, resume after a kill, one writer --------------
+
+KILL_SPEC = ('name = "k"\nbase = "nominal"\nsamples = 4000\nseed = 3\n[[vary]]\nkey = "plant.m"\n'
+             'dist = "uniform"\nlow = 0.8\nhigh = 1.2\n')
+
+
+def sweep_cli(cwd, *args, **kw):
+    return subprocess.Popen([sys.executable, "-m", "exogen.sweep", *map(str, args)], cwd=cwd,
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, **kw)
+
+
+def wait_for(predicate, proc, timeout=60):
+    deadline = time.monotonic() + timeout
+    while not predicate():
+        assert proc.poll() is None, "the sweep ended before the test could interrupt it"
+        assert time.monotonic() < deadline, "timed out"
+        time.sleep(0.005)
+
+
+def files(folder):
+    """{name: bytes} of a result folder, summary.json without its wall time `seconds`."""
+    out = {p.name: p.read_bytes() for p in folder.iterdir()}
+    summary = json.loads(out.pop("summary.json"))
+    assert summary.pop("seconds") > 0
+    return out, summary
+
+
+@pytest.fixture(scope="module")
+def uninterrupted(tmp_path_factory):
+    """The spec KILL_SPEC and its result written by one uninterrupted sweep."""
+    root = tmp_path_factory.mktemp("uninterrupted")
+    (root / "k.toml").write_text(KILL_SPEC)
+    p = sweep_cli(root, "k.toml", "--out", "ref", "--quiet", "--threads", "1")
+    assert p.wait(timeout=300) == 0, p.stderr.read()
+    return root / "k.toml", files(root / "ref" / "k")
+
+
+@pytest.mark.parametrize("sig, status", [(signal.SIGKILL, -signal.SIGKILL), (signal.SIGTERM, 1)])
+def test_resume_after_a_kill_or_sigterm_is_byte_identical(tmp_path, uninterrupted, sig, status):
+    spec_file, want = uninterrupted
+    checkpoints = tmp_path / "out" / ".k.checkpoint"
+    p = sweep_cli(tmp_path, spec_file, "--out", "out", "--quiet", "--threads", "1")
+    wait_for(lambda: any(checkpoints.glob("rows-*.csv")), p)
+    p.send_signal(sig)
+    err = p.stderr.read()
+    assert p.wait(timeout=120) == status, err
+    out = tmp_path / "out"
+    if sig == signal.SIGKILL:                                 # nothing but the checkpoint (and a stale lock file)
+        assert not (out / "k").exists() and sorted(p.name for p in out.iterdir()) == [".k.checkpoint", ".k.lock"]
+        kept = sum(len(read_rows(f)) for f in checkpoints.glob("rows-*.csv"))
+    else:                                                     # as Ctrl-C: the finished samples written, exit 1
+        assert "Traceback" not in err and "--resume" in err.splitlines()[-1], err
+        assert sorted(p.name for p in out.iterdir()) == ["k"]
+        assert not json.loads((out / "k" / "summary.json").read_text())["complete"]
+        kept = len(read_rows(out / "k" / "samples.csv"))
+    assert 0 < kept < 4000
+    p = sweep_cli(tmp_path, spec_file, "--out", "out", "--resume", "--threads", "1")
+    stdout, err = p.communicate(timeout=300)
+    assert p.returncode == 0, err
+    assert f"resuming: {kept} of 4000 samples kept" in stdout
+    assert sorted(p.name for p in out.iterdir()) == ["k"]    # checkpoint and lock gone
+    assert files(out / "k") == want
+
+
+def test_a_second_writer_is_refused_before_it_starts_and_writes_nothing(tmp_path, uninterrupted):
+    spec_file, want = uninterrupted
+    first = sweep_cli(tmp_path, spec_file, "--out", "out", "--quiet", "--threads", "1")
+    lock = tmp_path / "out" / ".k.lock"
+    wait_for(lambda: lock.exists() and lock.read_text().strip(), first)
+    second = sweep_cli(tmp_path, spec_file, "--out", "out", "--quiet", "--force", "--threads", "1")
+    _, err = second.communicate(timeout=120)
+    assert second.returncode == 2 and err.count("\n") == 1
+    assert err.startswith("error: out/k: another exogen sweep is writing it") and f"pid {first.pid}" in err
+    assert first.wait(timeout=300) == 0, first.stderr.read()
+    assert files(tmp_path / "out" / "k") == want             # the first's result, untouched by the second
+    assert sorted(p.name for p in (tmp_path / "out").iterdir()) == ["k"]
+
+
+def test_a_killed_runs_checkpoint_needs_resume_or_force(tmp_path, uninterrupted):
+    spec_file, want = uninterrupted
+    sp = load_spec(spec_file)
+    (tmp_path / "out").mkdir()
+    cp = Checkpoint(tmp_path / "out" / "k", sp, budget=None)
+    inputs = draws(sp)
+    cp.save(run_chunk(sp.base, list(range(64)), inputs[:64]))
+    assert not cp.pending and sorted(p.name for p in cp.folder.iterdir()) == ["rows-000000000.csv", "spec.json"]
+    before = sorted((p.name, p.read_bytes()) for p in cp.folder.iterdir())
+    p = sweep_cli(tmp_path, spec_file, "--out", "out", "--quiet")
+    _, err = p.communicate(timeout=120)
+    assert p.returncode == 2 and err.count("\n") == 1 and "--resume" in err and "--force" in err
+    assert sorted((p.name, p.read_bytes()) for p in cp.folder.iterdir()) == before
+    assert sorted(p.name for p in (tmp_path / "out").iterdir()) == [".k.checkpoint"]
+    p = sweep_cli(tmp_path, spec_file, "--out", "out", "--quiet", "--force", "--threads", "1")
+    assert p.wait(timeout=300) == 0
+    assert files(tmp_path / "out" / "k") == want and not cp.exists()
+
+
+def test_checkpoint_writes_atomically_within_its_budget_with_umask_modes(tmp_path, monkeypatch):
+    sp = spec()
+    rows = sweep(sp, threads=1).rows
+    old = os.umask(0o027)
+    try:
+        cp = Checkpoint(tmp_path / "r", sp, budget=None)
+        cp.save(rows[:8])
+        cp.save(rows[8:16])
+    finally:
+        os.umask(old)
+    names = sorted(p.name for p in cp.folder.iterdir())
+    assert names == ["rows-000000000.csv", "rows-000000008.csv", "spec.json"]
+    assert {oct(p.stat().st_mode & 0o777) for p in cp.folder.iterdir()} == {oct(0o640)}
+    assert [r for _, chunk in cp.chunks() for r in chunk] == rows[:16]
+    # a write that fails leaves no temporary file and keeps the rows waiting for the next write
+    engine = sys.modules["exogen.sweep.checkpoint"]
+
+    def full(path, rows):
+        open(path, "w").write("sample,st")
+        raise OSError(28, "No space left on device")
+    monkeypatch.setattr(engine, "write_csv", full)
+    with pytest.raises(UsageError, match="No space left on device.*kept for --resume"):
+        cp.save(rows[16:])
+    assert sorted(p.name for p in cp.folder.iterdir()) == names and len(cp.pending) == 8
+    # a tiny budget: after the first write the next chunks wait (and go together)
+    slow = Checkpoint(tmp_path / "s", sp, budget=1e-9)
+    monkeypatch.undo()
+    for lo in range(0, 24, 8):
+        slow.save(rows[lo:lo + 8])
+    assert [p.name for p in slow.folder.glob("rows-*")] == ["rows-000000000.csv"] and len(slow.pending) == 16
+    slow.flush()
+    assert sorted(p.name for p in slow.folder.glob("rows-*")) == ["rows-000000000.csv", "rows-000000008.csv"]
+
+
+def test_checkpoint_of_another_spec_is_refused(tmp_path):
+    cp = Checkpoint(tmp_path / "r", spec(), budget=None)
+    cp.save(sweep(spec(), threads=1).rows[:4])
+    other = Checkpoint(tmp_path / "r", spec(seed=6))
+    with pytest.raises(UsageError, match="different spec"):
+        other.chunks()
+    (cp.folder / ".rows-000000004.csv.x.part").write_text("cut short by a kill")
+    assert len(cp.chunks()[0][1]) == 4 and not list(cp.folder.glob("*.part"))
+
+
+def test_writer_lock_is_exclusive_and_removed_on_release(tmp_path):
+    a, b = WriterLock().acquire(tmp_path / "r"), WriterLock()
+    with pytest.raises(UsageError, match=f"another exogen sweep is writing it \\(pid {os.getpid()}\\)"):
+        b.acquire(tmp_path / "r")
+    a.release()
+    assert not (tmp_path / ".r.lock").exists()
+    b.acquire(tmp_path / "r")
+    assert (tmp_path / ".r.lock").read_text() == f"{os.getpid()}\n"
+    b.release()
+
+
+def test_a_failing_checkpoint_is_one_line_exit_2_and_keeps_what_it_wrote(tmp_path, monkeypatch, capsys):
+    (tmp_path / "s.toml").write_text(KILL_SPEC.replace("4000", "400"))
+    engine = sys.modules["exogen.sweep.checkpoint"]
+    monkeypatch.setattr(engine.Checkpoint.__init__, "__defaults__", (None,))      # every chunk written
+    real, calls = engine.write_csv, []
+
+    def second_fails(path, rows):
+        calls.append(len(rows))
+        if len(calls) == 2:
+            raise OSError(28, "No space left on device")
+        real(path, rows)
+    monkeypatch.setattr(engine, "write_csv", second_fails)
+    assert main([str(tmp_path / "s.toml"), "--out", str(tmp_path / "out"), "--quiet", "--threads", "1"]) == 2
+    err = capsys.readouterr().err.splitlines()
+    assert len(err) == 1 and err[0].startswith("error: ") and "No space left" in err[0]
+    assert sorted(p.name for p in (tmp_path / "out").iterdir()) == [".k.checkpoint"]     # lock released
+    monkeypatch.setattr(engine, "write_csv", real)
+    assert main([str(tmp_path / "s.toml"), "--out", str(tmp_path / "out"), "--quiet", "--resume"]) == 0
+    assert len(read_rows(tmp_path / "out" / "k" / "samples.csv")) == 400
+
+
+# --- bundled specs by name (issue 34 item 1) ------------------------------------------------------------
+
+def test_bundled_spec_by_name_from_any_folder_and_list(tmp_path):
+    (tmp_path / "delay-sweep").mkdir()                       # a folder of that name does not shadow it
+    p = sweep_cli(tmp_path, "delay-sweep", "--out", "o", "--quiet", "--threads", "1")
+    assert p.wait(timeout=120) == 0, p.stderr.read()
+    summary = json.loads((tmp_path / "o" / "delay-sweep" / "summary.json").read_text())
+    assert summary["samples"] == 11 and summary["base"] == "hgo-do-fb"
+    out, err = sweep_cli(tmp_path, "--list").communicate(timeout=60)
+    lines = out.splitlines()
+    assert [ln.split()[0] for ln in lines] == sys.modules["exogen.sweep"].available_specs() == \
+        ["delay-sweep", "gain-grid", "mass-inertia-mc", "noise-sweep"]
+    assert all(len(ln.split(None, 1)[1]) > 20 for ln in lines) and "Monte Carlo" in lines[2] and err == ""
+    p = sweep_cli(tmp_path, "mass-inertia", "--out", "o")
+    _, err = p.communicate(timeout=60)
+    assert p.returncode == 2 and err.count("\n") == 1 and "unknown sweep spec 'mass-inertia'" in err
+    assert "mass-inertia-mc" in err and sorted(x.name for x in (tmp_path / "o").iterdir()) == ["delay-sweep"]
+
+
+def test_a_relative_base_path_is_found_beside_the_spec(tmp_path, monkeypatch):
+    studies = tmp_path / "studies"
+    studies.mkdir()
+    text = (exogen.scenario.scenario_dir() / "nominal.toml").read_text().replace('name = "nominal"',
+                                                                                 'name = "mine"')
+    (studies / "mine.toml").write_text(text)
+    (studies / "s.toml").write_text(KILL_SPEC.replace('"nominal"', '"mine.toml"'))
+    elsewhere = tmp_path / "elsewhere"
+    elsewhere.mkdir()
+    monkeypatch.chdir(elsewhere)
+    assert load_spec(studies / "s.toml").base.name == "mine"          # beside the spec, from any folder
+    (studies / "t.toml").write_text(KILL_SPEC.replace('"nominal"', '"studies/mine.toml"'))
+    with pytest.raises(exogen.ScenarioError, match="studies/mine.toml: no such scenario file"):
+        load_spec(studies / "t.toml")
+    monkeypatch.chdir(tmp_path)                # not beside it: from the working folder, as before
+    assert load_spec("studies/t.toml").base.name == "mine"

@@ -216,3 +216,50 @@ def _place(tmp, directory):
 def _version():
     from . import __version__
     return __version__
+
+
+def umask():
+    """The process's umask (read by setting it and putting it back)."""
+    mask = os.umask(0o022)
+    os.umask(mask)
+    return mask
+
+
+def check_file_target(path, force=False, flag="--out"):
+    """Before any work: `path` can become a file: its folder writable, no folder there, an existing file
+    only with force (which replaces a regular file, never a folder)."""
+    path = Path(path)
+    _probe(path.parent, flag)
+    if path.is_dir():
+        raise UsageError(f"{flag} {path}: is a folder, not a file; give the file's path (a folder is never "
+                         f"replaced)")
+    if os.path.lexists(path) and not path.is_file():
+        raise UsageError(f"{flag} {path}: exists and is not a regular file; refusing to replace it")
+    if os.path.lexists(path) and not force:
+        raise UsageError(f"{flag} {path}: exists; pass --force to replace it")
+
+
+@contextlib.contextmanager
+def atomic_file(path, replace=True):
+    """Yield a temporary file's path beside `path`; once the block ends it is flushed to disk (fsync), given
+    the mode 0o666 & ~umask and renamed to `path`, replacing a file there when `replace` (else
+    FileExistsError if one appeared). On any error the temporary file is removed and `path` is as it was."""
+    path = Path(path)
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".part")
+    os.close(fd)
+    try:
+        yield Path(tmp)
+        fd = os.open(tmp, os.O_RDONLY)
+        try:
+            os.fsync(fd)
+        finally:
+            os.close(fd)
+        os.chmod(tmp, 0o666 & ~umask())
+        if replace:
+            os.replace(tmp, path)
+        else:
+            rename_noreplace(tmp, path)
+    except BaseException:
+        with contextlib.suppress(OSError):
+            os.unlink(tmp)
+        raise

@@ -46,7 +46,7 @@ from ..plot import save
 from .. import stability
 from ..params import friction_defaults
 from ..safety import huge_int, name_problem, read_text, strict_json
-from ..scenario import check_t_on, load_scenario
+from ..scenario import check_t_on, load_scenario, scenario_dir
 from ..schema import SCHEMA
 
 SPEC_KEYS = {"base", "set", "samples", "seed", "threshold", "vary", "name", "description"}
@@ -114,8 +114,11 @@ def _number(source, key, v, positive=False):
     return float(v)
 
 
-def parse_spec(doc, source="<spec>"):
-    """Validate a sweep document (as tomllib gives) into a Spec; ScenarioError on anything wrong."""
+def parse_spec(doc, source="<spec>", folder=None):
+    """Validate a sweep document (as tomllib gives) into a Spec; ScenarioError on anything wrong.
+
+    folder: the spec file's folder, where a relative path in `base` is looked up first.
+    """
     if not isinstance(doc, dict):
         _fail(source, "(document)", "expected a table of keys")
     if huge_int(doc):
@@ -176,7 +179,7 @@ def parse_spec(doc, source="<spec>"):
             vary.append(Vary(key, dist, scale, values=[_number(source, f"{where}.values", x) for x in values]))
         else:
             _fail(source, f"{where}.dist", f"{dist!r} is not allowed; allowed: 'uniform', 'normal', 'grid'")
-    base = load_scenario(doc["base"], overrides)
+    base = load_scenario(_base_ref(doc["base"], folder), overrides)
     if batchable(base):
         for v in vary:
             if v.key in FIXED:
@@ -215,15 +218,47 @@ def _check_base(spec, source):
                                               f"none; use scale = \"absolute\"")
 
 
-def load_spec(path: str | os.PathLike[str]) -> Spec:
-    """Read and validate a sweep spec file; ScenarioError (one line) on anything wrong."""
-    p = Path(path)
-    text = read_text(p, "sweep spec")
+def spec_dir():
+    """The folder of the bundled sweep specs (scenarios/sweeps/ in the repository)."""
+    return scenario_dir() / "sweeps"
+
+
+def available_specs() -> list[str]:
+    """Names of the bundled sweep specs."""
+    return sorted(p.name[:-5] for p in spec_dir().iterdir() if p.name.endswith(".toml"))
+
+
+def _read_spec(name_or_path):
+    """(source, text, folder) of a spec: a path (a .toml suffix or a path separator) or a bundled name."""
+    s = str(name_or_path)
+    if isinstance(name_or_path, os.PathLike) or s.endswith(".toml") or "/" in s or os.sep in s:
+        return s, read_text(s, "sweep spec"), os.path.dirname(os.path.abspath(s))
+    res = spec_dir() / f"{s}.toml"
+    if not res.is_file():
+        raise ScenarioError(f"unknown sweep spec {s!r}; bundled: {', '.join(available_specs())} "
+                            f"(a file needs a .toml suffix or a path separator)")
+    return f"scenarios/sweeps/{s}.toml", res.read_text(encoding="utf-8"), str(spec_dir())
+
+
+def load_spec(name_or_path: str | os.PathLike[str]) -> Spec:
+    """Read and validate a sweep spec, a bundled one by name or a file; ScenarioError (one line) on
+    anything wrong."""
+    source, text, folder = _read_spec(name_or_path)
     try:
         doc = tomllib.loads(text)
     except tomllib.TOMLDecodeError as e:
-        raise ScenarioError(f"{p}: not valid TOML: {e}") from None
-    return parse_spec(doc, str(p))
+        raise ScenarioError(f"{source}: not valid TOML: {e}") from None
+    return parse_spec(doc, source, folder)
+
+
+def _base_ref(base, folder):
+    """The base scenario to load: a name as it is; a relative path beside the spec when a file is there
+    (else as given, from the working folder)."""
+    is_path = base.endswith(".toml") or "/" in base or os.sep in base
+    if folder is None or not is_path or os.path.isabs(base):
+        return base
+    beside = os.path.join(folder, base)
+    return beside if os.path.isfile(beside) else base
 
 
 def n_samples(spec):
@@ -397,14 +432,16 @@ def chunks(n, todo, size=None):
 
 
 def sweep(spec: "Spec | str | os.PathLike[str]", threads: int | None = None, done: list[dict] | None = None,
-          progress: bool = False, simd: bool = True, dask: Any = None) -> SweepResult:
-    """Run a Spec (or a path to one): returns a SweepResult.
+          progress: bool = False, simd: bool = True, dask: Any = None, checkpoint: Any = None) -> SweepResult:
+    """Run a Spec (or a bundled spec's name, or a path to one): returns a SweepResult.
 
     threads: batch threads (None: all cores). done: rows already finished (to
     resume); they are kept and not run again. dask: a dask.distributed
     scheduler address or Client; chunks of samples then run on its workers,
-    with the same results as locally. A KeyboardInterrupt returns what
-    finished, with complete=False.
+    with the same results as locally. checkpoint: an
+    exogen.sweep.checkpoint.Checkpoint that gets each finished chunk's rows
+    (written atomically while the sweep runs). A KeyboardInterrupt returns
+    what finished, with complete=False.
     """
     if not isinstance(spec, Spec):
         spec = load_spec(spec)
@@ -422,13 +459,11 @@ def sweep(spec: "Spec | str | os.PathLike[str]", threads: int | None = None, don
     try:
         if dask is None:
             for ids in chunks(len(inputs), todo):
-                rows.update((r["sample"], r) for r in run_chunk(spec.base, ids, [inputs[i] for i in ids], threads,
-                                                                  simd))
-                if bar is not None:
-                    bar.update(len(ids))
+                _finished(run_chunk(spec.base, ids, [inputs[i] for i in ids], threads, simd), rows, bar,
+                          checkpoint)
         else:
             client = _client(dask)
-            _run_on(client, spec, inputs, todo, simd, rows, bar)
+            _run_on(client, spec, inputs, todo, simd, rows, bar, checkpoint)
     except KeyboardInterrupt:
         complete = False
     finally:
@@ -441,6 +476,15 @@ def sweep(spec: "Spec | str | os.PathLike[str]", threads: int | None = None, don
                        complete and len(ordered) == len(inputs))
 
 
+def _finished(chunk_rows, rows, bar, checkpoint):
+    """A chunk is done: its rows join rows, the checkpoint and the progress bar."""
+    rows.update((r["sample"], r) for r in chunk_rows)
+    if checkpoint is not None:
+        checkpoint.save(chunk_rows)
+    if bar is not None:
+        bar.update(len(chunk_rows))
+
+
 def _client(dask):
     """A checked Client: the given one, or one connected to an address (cluster.connect)."""
     from . import cluster
@@ -450,7 +494,7 @@ def _client(dask):
     return dask
 
 
-def _run_on(client, spec, inputs, todo, simd, rows, bar):
+def _run_on(client, spec, inputs, todo, simd, rows, bar, checkpoint=None):
     """Run the todo samples on a dask cluster in chunks sized by its worker threads, into rows."""
     from distributed import as_completed
 
@@ -461,10 +505,7 @@ def _run_on(client, spec, inputs, todo, simd, rows, bar):
                for ids in chunks(len(inputs), todo, size)]
     try:
         for fut in as_completed(futures):
-            done_rows = fut.result()
-            rows.update((r["sample"], r) for r in done_rows)
-            if bar is not None:
-                bar.update(len(done_rows))
+            _finished(fut.result(), rows, bar, checkpoint)
     except KeyboardInterrupt:
         client.cancel(futures)
         raise
@@ -487,6 +528,15 @@ def columns(rows):
     return cols
 
 
+def write_csv(path, rows):
+    """Rows as CSV (floats as repr, which read_rows gives back exactly), the columns in order of appearance."""
+    with open(path, "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=columns(rows), restval="")
+        w.writeheader()
+        for r in rows:
+            w.writerow({k: (repr(v) if isinstance(v, float) else v) for k, v in r.items()})
+
+
 def write(directory, spec, result, force=False, figures=None, fig_format="png"):
     """samples.csv (and samples.parquet with pyarrow), summary.json, spec inputs; atomically.
 
@@ -494,12 +544,7 @@ def write(directory, spec, result, force=False, figures=None, fig_format="png"):
     """
     digest = spec_hash(spec)
     with atomic_dir(directory, force, kind="sweep", info={"spec_sha256": digest}) as tmp:
-        cols = columns(result.rows)
-        with open(tmp / "samples.csv", "w", newline="") as f:
-            w = csv.DictWriter(f, fieldnames=cols, restval="")
-            w.writeheader()
-            for r in result.rows:
-                w.writerow({k: (repr(v) if isinstance(v, float) else v) for k, v in r.items()})
+        write_csv(tmp / "samples.csv", result.rows)
         try:
             import pyarrow as pa
             import pyarrow.parquet as pq

@@ -1,18 +1,25 @@
-"""python -m exogen.sweep SPEC.toml: run a sweep, print its summary, write DIR/NAME/.
+"""python -m exogen.sweep SPEC: run a sweep, print its summary, write DIR/NAME/.
 
-Exit status: 0 done, 1 interrupted (the samples finished so far are written;
-rerun with --resume), 2 bad input (nothing written), 130 interrupted outside
+SPEC is a bundled spec's name (see --list) or a .toml path. While it runs,
+finished chunks are checkpointed in DIR/.NAME.checkpoint/, and DIR/.NAME.lock
+keeps a second sweep of DIR/NAME out.
+
+Exit status: 0 done, 1 interrupted by SIGINT or SIGTERM (the samples finished
+so far are written; rerun with --resume, which also continues a killed run
+from its checkpoint), 2 bad input (nothing written), 130 interrupted outside
 the sweep's loop (nothing written).
 """
 import argparse
 import sys
+import tomllib
 from pathlib import Path
 
 from .. import lanes, plot
 from ..errors import ScenarioError, UsageError
 from ..folders import check_target
 from ..safety import Parser, check_memory, fail, guard
-from . import METRICS, load_spec, n_samples, sweep, sweep_bytes, write
+from . import METRICS, available_specs, load_spec, n_samples, spec_dir, sweep, sweep_bytes, write
+from .checkpoint import Checkpoint, WriterLock
 
 METRIC_PREFIXES = tuple(METRICS)
 
@@ -20,11 +27,15 @@ METRIC_PREFIXES = tuple(METRICS)
 def parser():
     ap = Parser(prog="python -m exogen.sweep", description=__doc__,
                 formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("spec", help="a sweep spec (.toml), e.g. scenarios/sweeps/mass-inertia-mc.toml")
+    ap.add_argument("spec", nargs="?", help="a bundled sweep spec's name (see --list), e.g. mass-inertia-mc, "
+                                            "or a path to a .toml file")
+    ap.add_argument("--list", action="store_true", help="list the bundled sweep specs and exit")
     ap.add_argument("--out", default="results/sweeps", metavar="DIR", help="results folder (default results/sweeps)")
     ap.add_argument("--threads", type=int, default=None, help="batch threads (default: all cores)")
-    ap.add_argument("--force", action="store_true", help="replace an existing DIR/NAME (one exogen wrote)")
-    ap.add_argument("--resume", action="store_true", help="keep the finished samples of DIR/NAME, run the rest")
+    ap.add_argument("--force", action="store_true", help="replace an existing DIR/NAME (one exogen wrote) and "
+                                                         "its checkpoint")
+    ap.add_argument("--resume", action="store_true", help="keep the finished samples of DIR/NAME and of its "
+                                                          "checkpoint, run the rest")
     ap.add_argument("--plot", action="store_true", help="also write histograms (and a heatmap for 2-D grids)")
     ap.add_argument("--format", choices=plot.FORMATS, default="png",
                     help="file format of the figures with --plot: png, svg or pdf (default png), at 150 dpi")
@@ -40,9 +51,19 @@ def main(argv=None):
     return guard(_main, argv)
 
 
-def _prepare(args):
-    """(spec, target, done rows, client): everything checked before the first sample runs."""
-    from .resume import load_done
+def _describe(name):
+    """A bundled spec's one line: its description, else its first comment line."""
+    text = (spec_dir() / f"{name}.toml").read_text(encoding="utf-8")
+    try:
+        what = tomllib.loads(text).get("description")
+    except tomllib.TOMLDecodeError as e:
+        return f"(not valid TOML: {e})"
+    comments = [ln.lstrip("#").strip() for ln in text.splitlines() if ln.startswith("#")]
+    return what or (comments[0] if comments else "")
+
+
+def _check(args):
+    """(spec, target): the spec and the options, checked before anything is written."""
     spec = load_spec(args.spec)
     lanes.module()                  # the SIMD lanes' target: UsageError if EXOGEN_LANES names one not runnable
     if args.threads is not None and args.threads < 1:
@@ -54,26 +75,60 @@ def _prepare(args):
     check_memory(sweep_bytes(spec), f"{spec.name}: a sweep of {n_samples(spec):.4g} samples")
     target = Path(args.out) / spec.name
     check_target(target, "sweep", args.force, keep=args.resume)
+    return spec, target
+
+
+def _prepare(args, lock):
+    """(spec, target, checkpoint, done rows, client): everything checked, and the lock taken, before the
+    first sample runs."""
+    from .resume import load_done
+    spec, target = _check(args)
+    lock.acquire(target)
+    checkpoint = Checkpoint(target, spec)
     done = None
     if args.resume:
-        if not target.exists():
-            raise UsageError(f"--resume: no {target} to resume from")
-        done = load_done(target, spec)
+        done = load_done(target, spec, checkpoint)
+    elif checkpoint.exists() and not args.force:
+        raise UsageError(f"{checkpoint.folder}: a killed sweep of {spec.name} left its finished samples there; "
+                         f"continue it with --resume, or pass --force to start over")
     client = None
     if args.dask:
         from .cluster import connect
         client = connect(args.dask, args.dask_timeout)
-    return spec, target, done, client
+    if args.force and not args.resume:
+        checkpoint.remove()
+    return spec, target, checkpoint, done, client
 
 
 def _main(argv):
     args = parser().parse_args(argv)
+    if args.list:
+        for name in available_specs():
+            print(f"{name:18s} {_describe(name)}")
+        return 0
+    if not args.spec:
+        return fail(f"a sweep spec is required: a bundled name ({', '.join(available_specs())}; see --list) "
+                    f"or a .toml path")
+    lock = WriterLock()
     try:
-        spec, target, done, client = _prepare(args)
-    except (ScenarioError, UsageError) as e:
+        try:
+            spec, target, checkpoint, done, client = _prepare(args, lock)
+        except (ScenarioError, UsageError) as e:
+            return fail(str(e))
+        return _run(args, spec, target, checkpoint, done, client)
+    finally:
+        lock.release()
+
+
+def _run(args, spec, target, checkpoint, done, client):
+    """Run the sweep (checkpointed), write its folder, then drop the checkpoint."""
+    if done is not None and not args.quiet:
+        print(f"{spec.name}: resuming: {len(done)} of {n_samples(spec)} samples kept, running the rest")
+    try:
+        result = sweep(spec, threads=args.threads, done=done, progress=not args.quiet, dask=client,
+                       checkpoint=checkpoint)
+    except UsageError as e:
         return fail(str(e))
-    try:
-        result = sweep(spec, threads=args.threads, done=done, progress=not args.quiet, dask=client)
     finally:
         if client is not None:
             client.close()
@@ -82,6 +137,7 @@ def _main(argv):
         write(target, spec, result, force=args.force or args.resume, figures=figs, fig_format=args.format)
     except UsageError as e:
         return fail(str(e))
+    checkpoint.remove()
     return _report(args, spec, target, result)
 
 

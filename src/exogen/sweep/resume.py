@@ -1,13 +1,33 @@
 """--resume: the finished samples of an earlier run, checked to come from the same spec and to be intact."""
 import json
+import os
 
 from ..errors import ScenarioError, UsageError
 from ..folders import owned
 from . import METRICS, _flat, draws, read_rows, spec_hash
 
 
-def load_done(target, spec):
-    """The rows finished in target/ for this spec; UsageError or ScenarioError (one line) otherwise."""
+def load_done(target, spec, checkpoint=None):
+    """The rows finished for this spec in target/ and in the checkpoint (a killed run's); UsageError or
+    ScenarioError (one line) unless they are this spec's and intact."""
+    inputs = draws(spec)
+    rows = {}
+    if os.path.lexists(target):
+        path = target / "samples.csv"
+        kept = _result_rows(target, spec)
+        check_rows(path, kept, inputs)
+        rows.update((r["sample"], r) for r in kept)
+    if checkpoint is not None and checkpoint.exists():
+        for path, kept in checkpoint.chunks():
+            check_rows(path, kept, inputs)
+            rows.update((r["sample"], r) for r in kept)
+    elif not os.path.lexists(target):
+        raise UsageError(f"--resume: no {target} to resume from")
+    return [rows[i] for i in sorted(rows)]
+
+
+def _result_rows(target, spec):
+    """The rows of an earlier result folder target/ of this spec."""
     if not owned(target, "sweep"):
         raise UsageError(f"--resume: {target} is not a sweep result exogen wrote; nothing to resume")
     try:
@@ -17,10 +37,7 @@ def load_done(target, spec):
     if not isinstance(summary, dict) or summary.get("spec_sha256") != spec_hash(spec):
         raise UsageError(f"--resume: {target} was written from a different spec (its spec_sha256 differs); "
                          f"rerun with --force to start over, or use the spec that wrote it")
-    path = target / "samples.csv"
-    rows = read_rows(path)
-    check_rows(path, rows, draws(spec))
-    return rows
+    return read_rows(target / "samples.csv")
 
 
 def check_rows(path, rows, inputs):
