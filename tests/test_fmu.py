@@ -284,3 +284,42 @@ def test_the_sources_alone_rebuild_the_fmu(built, tmp_path):
     sc = exogen.load_scenario("exo3-hgo-do-fb", SHORT)
     time, fm = simulate_fmu(tmp_path / "fmu", sc.n_joints)
     assert agreement(time, fm, exogen.simulate(sc)) <= TOL
+
+
+def _fmu_cli(*args, env=None, umask=None):
+    import os
+    import sys
+    pre = (lambda: os.umask(umask)) if umask is not None else None
+    return subprocess.run([sys.executable, "-m", "exogen.fmu", "exo3-hgo-do-fb", "--kind", "plant",
+                           "--set", "simulation.duration=2", *map(str, args)], capture_output=True, text=True,
+                          env=env, preexec_fn=pre)
+
+
+def test_export_replaces_a_file_only_with_force_and_takes_the_umask_mode(tmp_path):
+    out = tmp_path / "notes.txt"
+    out.write_text("my notes")
+    refused = _fmu_cli("--out", out)
+    assert refused.returncode == 2 and refused.stderr.count("\n") == 1 and "--force" in refused.stderr
+    assert out.read_text() == "my notes" and sorted(p.name for p in tmp_path.iterdir()) == ["notes.txt"]
+    forced = _fmu_cli("--out", out, "--force", umask=0o027)
+    assert forced.returncode == 0, forced.stderr
+    assert validate_fmu(str(out)) == [] and oct(out.stat().st_mode & 0o777) == oct(0o640)
+    fresh = _fmu_cli("--out", tmp_path / "sub" / "p.fmu", umask=0o002)
+    assert fresh.returncode == 0 and oct((tmp_path / "sub" / "p.fmu").stat().st_mode & 0o777) == oct(0o664)
+    assert sorted(p.name for p in tmp_path.rglob("*")) == ["notes.txt", "p.fmu", "sub"]     # no temporaries
+
+
+@pytest.mark.parametrize("cc", ["false", "/nonexistent/cc"])
+def test_a_failed_build_is_one_line_and_leaves_nothing(tmp_path, cc):
+    import os
+    res = _fmu_cli("--out", tmp_path / "p.fmu", env={**os.environ, "CC": cc})
+    assert res.returncode == 2 and res.stderr.startswith("error: ") and res.stderr.count("\n") == 1
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_the_exogen_fmu_console_script():
+    import sys
+    from pathlib import Path
+    script = Path(sys.executable).parent / "exogen-fmu"
+    res = subprocess.run([str(script), "--help"], capture_output=True, text=True)
+    assert res.returncode == 0 and "--force" in res.stdout and "closed-loop" in res.stdout

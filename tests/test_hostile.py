@@ -283,6 +283,22 @@ SWEEP_CASES = [
 ]
 
 
+PLANT = ["nominal", "--kind", "plant"]
+FMU_CASES = [
+    ("fmu-out-folder", [*PLANT, "--out", "out/mine"], None, ["--out out/mine", "is a folder"]),
+    ("fmu-out-folder-force", [*PLANT, "--out", "out/mine", "--force"], None, ["--out out/mine", "is a folder"]),
+    ("fmu-out-symlink-folder", [*PLANT, "--out", "out/link", "--force"], _symlink("link"), ["is a folder"]),
+    ("fmu-out-under-file", [*PLANT, "--out", "out/notes.txt/x.fmu"], None, ["--out out/notes.txt", "not a folder"]),
+    ("fmu-exists-no-force", [*PLANT, "--out", "out/notes.txt"], None, ["--out out/notes.txt", "exists", "--force"]),
+    ("fmu-dev-null-force", [*PLANT, "--out", "/dev/null", "--force"], None, ["/dev/null", "not a regular file"]),
+    ("fmu-out-proc", [*PLANT, "--out", "/proc/exogen.fmu"], None, ["--out /proc", "cannot write"]),
+    pytest.param("fmu-out-read-only", [*PLANT, "--out", "ro/x.fmu"], _readonly("ro"), ["--out ro", "cannot write"],
+                 marks=SKIP_ROOT),
+    ("fmu-bad-scenario-first", ["nominal", "--out", "out/mine"], None, ["controller.rate_hz"]),
+    ("fmu-argparse-kind", [*PLANT[:1], "--kind", "both", "--out", "x.fmu"], None, ["--kind", "invalid choice"]),
+]
+
+
 def _prepare(tmp_path, made, setup):
     w = tmp_path / "w"
     (w / "out" / "mine").mkdir(parents=True)
@@ -293,10 +309,10 @@ def _prepare(tmp_path, made, setup):
     return w
 
 
-@pytest.mark.parametrize("case, args, setup, words", RUN_CASES + SWEEP_CASES,
-                         ids=[c.values[0] if hasattr(c, "marks") else c[0] for c in RUN_CASES + SWEEP_CASES])
+@pytest.mark.parametrize("case, args, setup, words", RUN_CASES + SWEEP_CASES + FMU_CASES,
+                         ids=[c.values[0] if hasattr(c, "marks") else c[0] for c in RUN_CASES + SWEEP_CASES + FMU_CASES])
 def test_hostile_cli_input_is_one_line_exit_2_nothing_written(tmp_path, made, case, args, setup, words):
-    module = "sweep" if case.startswith("sweep") else "run"
+    module = case.split("-")[0] if case.startswith(("sweep", "fmu")) else "run"
     w = _prepare(tmp_path, made, setup)
     before, outside = snapshot(tmp_path), [os.path.lexists(p) for p in OUTSIDE]
     res = cli(module, *args, *([] if "--out" in args else ["--out", "out"]), cwd=w)

@@ -1,6 +1,7 @@
 """FMI 2.0 Co-Simulation FMUs of a scenario, built from the generated C and a small FMI layer.
 
     python -m exogen.fmu hgo-do-fb --set controller.rate_hz=1000 --kind closed-loop --out hgo.fmu
+    exogen-fmu hgo-do-fb --set controller.rate_hz=1000 --out hgo.fmu --force    # replace hgo.fmu
 
 Three kinds:
 
@@ -28,13 +29,15 @@ quantization and initial states. Needs FMPy (its FMI headers) and gcc.
 """
 import hashlib
 import re
+import shutil
 import tempfile
 import uuid
 from pathlib import Path
 
 from .. import load_scenario, stability
 from ..scenario import Scenario
-from ..errors import ScenarioError
+from ..errors import ScenarioError, UsageError
+from ..folders import atomic_file, check_file_target
 from ._build import FmuError, compile_binary, config_header, noise_table, write_sources, zip_folder
 from ._layout import KINDS, layout
 from ._xml import model_description
@@ -63,11 +66,14 @@ def check(sc, kind):
         stability.check(sc)           # as exogen.simulate
 
 
-def build(scenario, kind="closed-loop", out=None, overrides=None):
+def build(scenario, kind="closed-loop", out=None, overrides=None, force=False):
     """Build the FMU of a scenario (a Scenario, a name or a path) as `out` (default IDENTIFIER.fmu).
 
     Returns the path of the .fmu. Raises ScenarioError for a scenario that
-    does not fit the kind and FmuError when the C cannot be compiled.
+    does not fit the kind, UsageError (before the build) when `out` cannot
+    take it (a folder, under a file, an unwritable folder, an existing file
+    without force=True) and FmuError when the C cannot be compiled. The file
+    appears whole or not at all, with the mode the umask gives.
     """
     if isinstance(scenario, Scenario):
         sc = scenario.replace(overrides) if overrides else scenario
@@ -75,17 +81,36 @@ def build(scenario, kind="closed-loop", out=None, overrides=None):
         sc = load_scenario(scenario, overrides)
     check(sc, kind)
     ident = identifier(sc, kind)
+    out = Path(out if out is not None else f"{ident}.fmu")
+    check_file_target(out, force)
     lay = layout(sc, kind)
     noise = noise_table(sc, kind)
     digest = hashlib.sha256((sc.to_toml() + kind + lay.start.tobytes().hex()).encode()).hexdigest()
     guid = "{" + str(uuid.uuid5(uuid.NAMESPACE_URL, "exogen.fmu:" + digest)) + "}"
     config = config_header(sc, kind, lay, ident, guid, 0 if noise is None else len(noise))
     with tempfile.TemporaryDirectory(prefix="exogen-fmu-") as tmp:
-        c_files = write_sources(tmp, sc, kind, config)
-        compile_binary(tmp, ident, c_files)
-        (Path(tmp) / "modelDescription.xml").write_text(
+        tree = Path(tmp) / "fmu"
+        c_files = write_sources(tree, sc, kind, config)
+        compile_binary(tree, ident, c_files)
+        (tree / "modelDescription.xml").write_text(
             model_description(sc, kind, lay, ident, guid, c_files, noise is not None), encoding="utf-8")
         if noise is not None:
-            (Path(tmp) / "resources").mkdir()
-            (Path(tmp) / "resources" / "noise.bin").write_bytes(noise.tobytes())
-        return zip_folder(tmp, out if out is not None else f"{ident}.fmu")
+            (tree / "resources").mkdir()
+            (tree / "resources" / "noise.bin").write_bytes(noise.tobytes())
+        return _place(zip_folder(tree, Path(tmp) / "zip" / out.name), out, force)
+
+
+def _place(staged, out, force):
+    """Copy the zipped FMU to `out` atomically (a temporary file beside it, fsync, rename)."""
+    try:
+        out.parent.mkdir(parents=True, exist_ok=True)
+        with atomic_file(out, replace=force) as part:
+            shutil.copyfile(staged, part)
+    except FileExistsError:
+        raise UsageError(f"--out {out}: appeared while the FMU was built; kept it (pass --force to replace "
+                         f"a file)") from None
+    except IsADirectoryError:
+        raise UsageError(f"--out {out}: became a folder while the FMU was built; kept it") from None
+    except OSError as e:
+        raise UsageError(f"--out {out}: cannot write the FMU ({e.strerror or e}); nothing written") from None
+    return out

@@ -1,31 +1,39 @@
-"""python -m exogen.fmu SCENARIO [--set KEY=VALUE ...] --kind closed-loop|controller|plant --out FILE.fmu"""
+"""python -m exogen.fmu SCENARIO [--set KEY=VALUE ...] --kind closed-loop|controller|plant --out FILE.fmu [--force]
+
+Exit status: 0 built, 2 bad input or a build that failed (one `error:` line; nothing written), 130
+interrupted (nothing written). An existing FILE is replaced only with --force, and a folder never.
+"""
 import argparse
 import sys
 
-from ..errors import ScenarioError
+from ..errors import ScenarioError, UsageError
+from ..safety import Parser, fail, guard
 from . import KINDS, FmuError, build
 
 
 def parser():
-    """The command line of python -m exogen.fmu."""
-    p = argparse.ArgumentParser(prog="python -m exogen.fmu",
-                                description="Build an FMI 2.0 Co-Simulation FMU of a scenario (linux64, gcc).")
+    """The command line of python -m exogen.fmu (exogen-fmu)."""
+    p = Parser(prog="python -m exogen.fmu", description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("scenario", help="a bundled scenario name or a .toml path")
     p.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY=VALUE",
                    help="override a scenario key, e.g. controller.rate_hz=1000 (repeatable)")
     p.add_argument("--kind", choices=KINDS, default="closed-loop", help="what the FMU simulates (default: %(default)s)")
     p.add_argument("--out", required=True, help="the .fmu file to write")
+    p.add_argument("--force", action="store_true", help="replace an existing --out file (never a folder)")
     return p
 
 
 def main(argv=None):
-    """Build the FMU; 0 on success, 2 (and a one-line message) for a scenario or build error."""
+    """Build the FMU; exit status as the module says."""
+    return guard(_main, argv)
+
+
+def _main(argv):
     args = parser().parse_args(argv)
     try:
-        path = build(args.scenario, args.kind, args.out, args.overrides)
-    except (ScenarioError, FmuError, ValueError) as e:
-        print(f"exogen.fmu: {e}", file=sys.stderr)
-        return 2
+        path = build(args.scenario, args.kind, args.out, args.overrides, force=args.force)
+    except (ScenarioError, UsageError, FmuError, ValueError) as e:
+        return fail(str(e))
     print(path)
     return 0
 
