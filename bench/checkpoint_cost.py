@@ -1,7 +1,7 @@
 """The cost of a sweep's checkpoints: a bundled sweep with and without them, alternately, and the time in
 Checkpoint.save itself.
 
-    .venv/bin/python bench/checkpoint_cost.py [SPEC] [--repeats N] [--threads N] [--samples N]
+    .venv/bin/python bench/checkpoint_cost.py [SPEC] [--repeats N] [--threads N] [--samples N] [--every-chunk]
 
 SPEC defaults to mass-inertia-mc (1,000 runs of 30 s). Prints the median wall time of each, the time in
 the checkpoint writes (rows CSV, fsync, rename), and the share of the sweep they take.
@@ -34,6 +34,7 @@ def main():
     ap.add_argument("--repeats", type=int, default=7)
     ap.add_argument("--threads", type=int, default=None)
     ap.add_argument("--samples", type=int, default=None, help="replace the spec's samples")
+    ap.add_argument("--every-chunk", action="store_true", help="write every chunk (no time budget)")
     args = ap.parse_args()
     spec = load_spec(args.spec)
     if args.samples:
@@ -44,12 +45,12 @@ def main():
             t = time.perf_counter()
             sweep(spec, threads=args.threads)
             plain.append(time.perf_counter() - t)
-            cp = Timed(Path(tmp) / spec.name, spec)
+            cp = Timed(Path(tmp) / spec.name, spec, **({"budget": None} if args.every_chunk else {}))
             t = time.perf_counter()
             res = sweep(spec, threads=args.threads, checkpoint=cp)
             checked.append(time.perf_counter() - t)
             saves.append(cp.seconds)
-            n_saves = len(list(cp.folder.glob("rows-*.csv")))
+            n_saves = len(list(cp.folder.glob("rows-*.json")))
             cp.remove()
     a, b, s = statistics.median(plain), statistics.median(checked), statistics.median(saves)
     print(f"{spec.name}: {len(res.rows)} samples, {n_saves} checkpoints, {args.repeats} repeats, medians")

@@ -248,14 +248,14 @@ def test_resume_after_a_kill_or_sigterm_is_byte_identical(tmp_path, uninterrupte
     spec_file, want = uninterrupted
     checkpoints = tmp_path / "out" / ".k.checkpoint"
     p = sweep_cli(tmp_path, spec_file, "--out", "out", "--quiet", "--threads", "1")
-    wait_for(lambda: any(checkpoints.glob("rows-*.csv")), p)
+    wait_for(lambda: any(checkpoints.glob("rows-*.json")), p)
     p.send_signal(sig)
     err = p.stderr.read()
     assert p.wait(timeout=120) == status, err
     out = tmp_path / "out"
     if sig == signal.SIGKILL:                                 # nothing but the checkpoint (and a stale lock file)
         assert not (out / "k").exists() and sorted(p.name for p in out.iterdir()) == [".k.checkpoint", ".k.lock"]
-        kept = sum(len(read_rows(f)) for f in checkpoints.glob("rows-*.csv"))
+        kept = sum(len(rows) for _, rows in Checkpoint(out / "k", load_spec(spec_file)).chunks())
     else:                                                     # as Ctrl-C: the finished samples written, exit 1
         assert "Traceback" not in err and "--resume" in err.splitlines()[-1], err
         assert sorted(p.name for p in out.iterdir()) == ["k"]
@@ -291,7 +291,7 @@ def test_a_killed_runs_checkpoint_needs_resume_or_force(tmp_path, uninterrupted)
     cp = Checkpoint(tmp_path / "out" / "k", sp, budget=None)
     inputs = draws(sp)
     cp.save(run_chunk(sp.base, list(range(64)), inputs[:64]))
-    assert not cp.pending and sorted(p.name for p in cp.folder.iterdir()) == ["rows-000000000.csv", "spec.json"]
+    assert not cp.pending and sorted(p.name for p in cp.folder.iterdir()) == ["rows-000000000.json"]
     before = sorted((p.name, p.read_bytes()) for p in cp.folder.iterdir())
     p = sweep_cli(tmp_path, spec_file, "--out", "out", "--quiet")
     _, err = p.communicate(timeout=120)
@@ -314,16 +314,15 @@ def test_checkpoint_writes_atomically_within_its_budget_with_umask_modes(tmp_pat
     finally:
         os.umask(old)
     names = sorted(p.name for p in cp.folder.iterdir())
-    assert names == ["rows-000000000.csv", "rows-000000008.csv", "spec.json"]
+    assert names == ["rows-000000000.json", "rows-000000008.json"]
     assert {oct(p.stat().st_mode & 0o777) for p in cp.folder.iterdir()} == {oct(0o640)}
     assert [r for _, chunk in cp.chunks() for r in chunk] == rows[:16]
     # a write that fails leaves no temporary file and keeps the rows waiting for the next write
     engine = sys.modules["exogen.sweep.checkpoint"]
 
-    def full(path, rows):
-        open(path, "w").write("sample,st")
+    def full(rows, digest):
         raise OSError(28, "No space left on device")
-    monkeypatch.setattr(engine, "write_csv", full)
+    monkeypatch.setattr(engine, "encode", full)
     with pytest.raises(UsageError, match="No space left on device.*kept for --resume"):
         cp.save(rows[16:])
     assert sorted(p.name for p in cp.folder.iterdir()) == names and len(cp.pending) == 8
@@ -332,9 +331,9 @@ def test_checkpoint_writes_atomically_within_its_budget_with_umask_modes(tmp_pat
     monkeypatch.undo()
     for lo in range(0, 24, 8):
         slow.save(rows[lo:lo + 8])
-    assert [p.name for p in slow.folder.glob("rows-*")] == ["rows-000000000.csv"] and len(slow.pending) == 16
+    assert [p.name for p in slow.folder.glob("rows-*")] == ["rows-000000000.json"] and len(slow.pending) == 16
     slow.flush()
-    assert sorted(p.name for p in slow.folder.glob("rows-*")) == ["rows-000000000.csv", "rows-000000008.csv"]
+    assert sorted(p.name for p in slow.folder.glob("rows-*")) == ["rows-000000000.json", "rows-000000008.json"]
 
 
 def test_checkpoint_of_another_spec_is_refused(tmp_path):
@@ -343,7 +342,7 @@ def test_checkpoint_of_another_spec_is_refused(tmp_path):
     other = Checkpoint(tmp_path / "r", spec(seed=6))
     with pytest.raises(UsageError, match="different spec"):
         other.chunks()
-    (cp.folder / ".rows-000000004.csv.x.part").write_text("cut short by a kill")
+    (cp.folder / ".rows-000000004.json.x.part").write_text("cut short by a kill")
     assert len(cp.chunks()[0][1]) == 4 and not list(cp.folder.glob("*.part"))
 
 
@@ -362,19 +361,19 @@ def test_a_failing_checkpoint_is_one_line_exit_2_and_keeps_what_it_wrote(tmp_pat
     (tmp_path / "s.toml").write_text(KILL_SPEC.replace("4000", "400"))
     engine = sys.modules["exogen.sweep.checkpoint"]
     monkeypatch.setattr(engine.Checkpoint.__init__, "__defaults__", (None,))      # every chunk written
-    real, calls = engine.write_csv, []
+    real, calls = engine.encode, []
 
-    def second_fails(path, rows):
+    def second_fails(rows, digest):
         calls.append(len(rows))
         if len(calls) == 2:
             raise OSError(28, "No space left on device")
-        real(path, rows)
-    monkeypatch.setattr(engine, "write_csv", second_fails)
+        return real(rows, digest)
+    monkeypatch.setattr(engine, "encode", second_fails)
     assert main([str(tmp_path / "s.toml"), "--out", str(tmp_path / "out"), "--quiet", "--threads", "1"]) == 2
     err = capsys.readouterr().err.splitlines()
     assert len(err) == 1 and err[0].startswith("error: ") and "No space left" in err[0]
     assert sorted(p.name for p in (tmp_path / "out").iterdir()) == [".k.checkpoint"]     # lock released
-    monkeypatch.setattr(engine, "write_csv", real)
+    monkeypatch.setattr(engine, "encode", real)
     assert main([str(tmp_path / "s.toml"), "--out", str(tmp_path / "out"), "--quiet", "--resume"]) == 0
     assert len(read_rows(tmp_path / "out" / "k" / "samples.csv")) == 400
 
@@ -414,3 +413,26 @@ def test_a_relative_base_path_is_found_beside_the_spec(tmp_path, monkeypatch):
         load_spec(studies / "t.toml")
     monkeypatch.chdir(tmp_path)                # not beside it: from the working folder, as before
     assert load_spec("studies/t.toml").base.name == "mine"
+
+
+def test_checkpoint_rows_come_back_exactly_in_their_order_and_damage_is_one_line(tmp_path):
+    from exogen.sweep.checkpoint import decode, encode
+    sp = spec(vary=[{"key": "parameters.d", "dist": "uniform", "low": 0.5, "high": 3.0}])
+    rows = sweep(sp, threads=1).rows
+    assert {r["status"] for r in rows} == {"ok", "invalid"}
+    odd = dict(rows[[r["status"] for r in rows].index("ok")], sample=99, status="diverged", t_diverged=-0.0,
+               rmse1=float("nan"), iae2=float("inf"))
+    rows = [*rows, odd]
+    path = tmp_path / "rows-000000000.json"
+    path.write_text(encode(rows, "abc"))
+    back = decode(path, "abc")
+    assert [list(r.items()) for r in back][:-1] == [list(r.items()) for r in rows][:-1]
+    assert repr(list(back[-1].items())) == repr(list(odd.items()))          # nan, inf, -0.0 as they were
+    with pytest.raises(UsageError, match="different spec"):
+        decode(path, "other")
+    text = path.read_text()
+    for bad in (text[:-30], text.replace('"ok"', '"fine"', 1), text.replace('"numbers": "', '"numbers": "AAAA', 1)):
+        path.write_text(bad)
+        with pytest.raises(exogen.ScenarioError, match="damaged checkpoint") as info:
+            decode(path, "abc")
+        assert "\n" not in str(info.value)

@@ -1,14 +1,20 @@
 """Checkpoints of a running sweep, and the lock that keeps a second writer away from its result.
 
 While `exogen-sweep` writes DIR/NAME/, it holds an flock'd DIR/.NAME.lock
-(a second sweep of the same folder is refused before it starts), and each
-finished chunk's rows go to DIR/.NAME.checkpoint/rows-FIRST.csv, written
-atomically (a temporary file in that folder, fsync, rename) beside
-spec.json (the spec's spec_sha256). A sweep that ends, done or interrupted
-(SIGINT, SIGTERM), writes DIR/NAME/ and removes both; one that is killed
-(SIGKILL, the out-of-memory killer) leaves the checkpoint, which --resume
-reads back.
+(a second sweep of the same folder is refused before it starts), and the
+finished chunks' rows go to DIR/.NAME.checkpoint/rows-FIRST.json, each
+written atomically (a temporary file in that folder, fsync, rename) with the
+spec's spec_sha256. A sweep that ends, done or interrupted (SIGINT,
+SIGTERM), writes DIR/NAME/ and removes both; one that is killed (SIGKILL,
+the out-of-memory killer) leaves the checkpoint, which --resume reads back.
+
+A file holds its rows' numbers as float64 bytes (base64), exact and ~5x
+cheaper to write than their decimal text, and the rest as JSON:
+{"spec_sha256", "columns", "text": [[sample, status, error or null]],
+"numbers": base64 (rows x number columns), "present": base64 (0/1 bytes)}.
 """
+import base64
+import binascii
 import contextlib
 import errno
 import fcntl
@@ -18,13 +24,15 @@ import shutil
 import time
 from pathlib import Path
 
+import numpy as np
+
 from ..errors import ScenarioError, UsageError
 from ..folders import atomic_file
-from . import read_rows, spec_hash, write_csv
+from . import STATUSES, columns, spec_hash
 
-SPEC_FILE = "spec.json"
-#: the share of a sweep's time its checkpoints may take (measured: a write of 64 rows ~3 ms, mostly fsync)
-BUDGET = 0.01
+#: the share of a sweep's time its checkpoints may take (measured: a write ~3 ms, mostly fsync)
+BUDGET = 0.02
+TEXT = ("sample", "status", "error")
 
 
 class Checkpoint:
@@ -60,13 +68,9 @@ class Checkpoint:
         if not rows:
             return
         try:
-            if not self.folder.is_dir():
-                self.folder.mkdir()
-                with atomic_file(self.folder / SPEC_FILE) as tmp:
-                    tmp.write_text(json.dumps({"written_by": "exogen", "kind": "sweep-checkpoint",
-                                               "spec_sha256": self.digest}) + "\n")
-            with atomic_file(self.folder / f"rows-{rows[0]['sample']:09d}.csv") as tmp:
-                write_csv(tmp, rows)
+            self.folder.mkdir(exist_ok=True)
+            with atomic_file(self.folder / f"rows-{rows[0]['sample']:09d}.json") as tmp:
+                tmp.write_text(encode(rows, self.digest))
             self.pending = []
         except OSError as e:
             raise UsageError(f"{self.folder}: cannot write the checkpoint ({e.strerror or e}); the samples "
@@ -76,25 +80,53 @@ class Checkpoint:
         """[(path, rows)] of the checkpointed chunks, from this spec; UsageError or ScenarioError otherwise."""
         if self.folder.is_symlink() or not self.folder.is_dir():
             raise UsageError(f"{self.folder}: not a folder exogen's checkpoints wrote; move it away")
-        files = sorted(self.folder.glob("rows-*.csv"))
-        try:
-            meta = json.loads((self.folder / SPEC_FILE).read_text(encoding="utf-8"))
-        except FileNotFoundError:
-            if files:
-                raise ScenarioError(f"{self.folder}: no {SPEC_FILE} beside the checkpoints; cannot resume") from None
-            return []                              # killed between making the folder and writing its spec
-        except (OSError, ValueError) as e:
-            raise ScenarioError(f"{self.folder / SPEC_FILE}: unreadable ({e}); cannot resume") from None
-        if not isinstance(meta, dict) or meta.get("spec_sha256") != self.digest:
-            raise UsageError(f"--resume: {self.folder} was written from a different spec (its spec_sha256 "
-                             f"differs); rerun with --force to start over, or use the spec that wrote it")
         for part in self.folder.glob(".*.part"):   # a write the kill cut short: never renamed, never counted
             with contextlib.suppress(OSError):
                 part.unlink()
-        return [(p, read_rows(p)) for p in files]
+        return [(p, decode(p, self.digest)) for p in sorted(self.folder.glob("rows-*.json"))]
 
     def remove(self):
         shutil.rmtree(self.folder, ignore_errors=True)
+
+
+def encode(rows, digest):
+    """The checkpoint file's text of rows (as the module says)."""
+    cols = columns(rows)
+    nums = [c for c in cols if c not in TEXT]
+    values = np.array([[r.get(c, 0.0) for c in nums] for r in rows], dtype="<f8").reshape(len(rows), len(nums))
+    present = np.array([[c in r for c in nums] for r in rows], dtype=np.uint8).reshape(values.shape)
+    b64 = lambda a: base64.b64encode(a.tobytes()).decode("ascii")        # noqa: E731
+    return json.dumps({"spec_sha256": digest, "columns": cols,
+                       "text": [[r["sample"], r["status"], r.get("error")] for r in rows],
+                       "numbers": b64(values), "present": b64(present)}) + "\n"
+
+
+def decode(path, digest):
+    """The rows of a checkpoint file, as they were written; UsageError (another spec's) or ScenarioError."""
+    damaged = f"{path}: a damaged checkpoint ({{}}); move it away or rerun with --force"
+    try:
+        doc = json.loads(path.read_text(encoding="utf-8"))
+        if doc["spec_sha256"] != digest:
+            raise UsageError(f"--resume: {path} was written from a different spec (its spec_sha256 differs); "
+                             f"rerun with --force to start over, or use the spec that wrote it")
+        cols, text = doc["columns"], doc["text"]
+        nums = [c for c in cols if c not in TEXT]
+        values = np.frombuffer(base64.b64decode(doc["numbers"], validate=True), "<f8").reshape(len(text), len(nums))
+        present = np.frombuffer(base64.b64decode(doc["present"], validate=True), np.uint8).reshape(values.shape)
+        rows = []
+        for (sample, status, error), vals, has in zip(text, values.tolist(), present.tolist()):
+            if type(sample) is not int or status not in STATUSES or not isinstance(error, (str, type(None))):
+                raise ValueError(f"row {sample!r}: sample, status or error of the wrong kind")
+            got = {"sample": sample, "status": status, "error": error, **dict(zip(nums, vals))}
+            keep = {c for c, h in zip(nums, has) if h} | {"sample", "status"} | ({"error"} if error is not None else set())
+            rows.append({c: got[c] for c in cols if c in keep})
+        return rows
+    except UsageError:
+        raise
+    except (OSError, UnicodeDecodeError) as e:
+        raise ScenarioError(damaged.format(getattr(e, "strerror", None) or e)) from None
+    except (ValueError, KeyError, TypeError, binascii.Error) as e:
+        raise ScenarioError(damaged.format(e)) from None
 
 
 class WriterLock:
