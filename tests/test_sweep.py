@@ -158,7 +158,7 @@ def test_bundled_example_specs_parse():
         assert load_spec(root / n).vary
 
 
-def test_dask_local_cluster_gives_the_local_result():
+def test_dask_local_cluster_gives_the_local_result(tmp_path):
     distributed = pytest.importorskip("distributed")     # installed by the test extras
     sp = spec(samples=150, vary=[{"key": "plant.m", "dist": "uniform", "low": 0.8, "high": 1.2},
                                  {"key": "plant.friction_b", "dist": "uniform", "scale": "absolute",
@@ -166,10 +166,12 @@ def test_dask_local_cluster_gives_the_local_result():
     local, small = sweep(sp, threads=1), spec(samples=2 * lanes.module().LANES)
     with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
                                   dashboard_address=None) as cluster:
-        remote = sweep(sp, dask=cluster.scheduler_address)
+        cp = Checkpoint(tmp_path / "r", sp, budget=None)
+        remote = sweep(sp, dask=cluster.scheduler_address, checkpoint=cp)
         with distributed.Client(cluster) as client, distributed.get_task_stream(client) as ts:
             remote_small = sweep(small, dask=client)
     assert remote.complete and remote.rows == local.rows
+    assert sorted((r for _, rows in cp.chunks() for r in rows), key=lambda r: r["sample"]) == local.rows
     # a small sweep (two groups of lanes, below the local 64-sample chunk) still splits across both workers
     assert remote_small.complete and remote_small.rows == sweep(small, threads=1).rows
     assert len(ts.data) >= 2 and len({t["worker"] for t in ts.data}) == 2
@@ -436,3 +438,18 @@ def test_checkpoint_rows_come_back_exactly_in_their_order_and_damage_is_one_line
         with pytest.raises(exogen.ScenarioError, match="damaged checkpoint") as info:
             decode(path, "abc")
         assert "\n" not in str(info.value)
+
+
+def test_a_failed_result_write_keeps_every_finished_sample_for_resume(tmp_path, monkeypatch, capsys):
+    (tmp_path / "s.toml").write_text(KILL_SPEC.replace("4000", "400"))
+    engine = sys.modules["exogen.sweep.checkpoint"]
+    monkeypatch.setattr(engine.Checkpoint.__init__, "__defaults__", (1e-9,))     # one write; the rest wait
+    cli = sys.modules["exogen.sweep.__main__"]
+
+    def refused(*a, **k):
+        raise UsageError("out/k: cannot write the results (No space left on device); nothing written")
+    monkeypatch.setattr(cli, "write", refused)
+    assert main([str(tmp_path / "s.toml"), "--out", str(tmp_path / "out"), "--quiet", "--threads", "1"]) == 2
+    assert capsys.readouterr().err.startswith("error: out/k: cannot write the results")
+    chunks = Checkpoint(tmp_path / "out" / "k", load_spec(tmp_path / "s.toml")).chunks()
+    assert len(chunks) == 2 and sum(len(rows) for _, rows in chunks) == 400

@@ -10,6 +10,7 @@ from its checkpoint), 2 bad input (nothing written), 130 interrupted outside
 the sweep's loop (nothing written).
 """
 import argparse
+import contextlib
 import sys
 import tomllib
 from pathlib import Path
@@ -135,8 +136,12 @@ def _run(args, spec, target, checkpoint, done, client):
     figs = plot.sweep_figures(result, spec) if args.plot else None
     try:
         write(target, spec, result, force=args.force or args.resume, figures=figs, fig_format=args.format)
-    except UsageError as e:
-        return fail(str(e))
+    except BaseException as e:
+        with contextlib.suppress(UsageError):
+            checkpoint.flush()              # what waited for the budget, kept for --resume
+        if isinstance(e, UsageError):
+            return fail(str(e))
+        raise
     checkpoint.remove()
     return _report(args, spec, target, result)
 
