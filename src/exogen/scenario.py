@@ -14,6 +14,7 @@ from importlib import resources
 from typing import Any, Sequence
 
 import numpy as np
+import tomli_w
 
 from . import desired
 from .errors import ScenarioError
@@ -363,27 +364,9 @@ class Scenario:
         return Scenario(data=_apply_overrides(self.data, overrides), source=self.source, folder=self.folder)
 
     def to_toml(self) -> str:
-        """The fully resolved document as TOML text, the model file's defaults written out."""
+        """The fully resolved document as TOML text (tomli-w), the model file's defaults written out."""
         data = copy.deepcopy(self.data)
         data["parameters"] = self.parameters
         data["interaction"].setdefault("k", MODEL_FILES[self.model_file]["defaults"]["k"])
         data["initial"].setdefault("xhat", [0.0] * 2 * self.n_joints)
-        lines = []
-        for key, value in data.items():
-            if not isinstance(value, dict):
-                lines.append(f"{key} = {_toml_value(value)}")
-        for key, value in data.items():
-            if isinstance(value, dict) and value:
-                lines.append(f"\n[{key}]")
-                lines += [f"{k} = {_toml_value(v)}" for k, v in value.items()]
-        return "\n".join(lines) + "\n"
-
-
-def _toml_value(v):
-    if isinstance(v, bool):
-        return "true" if v else "false"
-    if isinstance(v, str):
-        return '"' + v.replace("\\", "\\\\").replace('"', '\\"') + '"'
-    if isinstance(v, list):
-        return "[" + ", ".join(_toml_value(e) for e in v) + "]"
-    return repr(float(v))
+        return tomli_w.dumps({k: v for k, v in data.items() if v != {}})
