@@ -89,11 +89,16 @@ def result_frame(result):
 
 
 def result_dataset(result):
-    """Result.to_xarray(): a Dataset over dimension t, one variable per signal, each with attrs["units"]."""
+    """Result.to_xarray(): a Dataset over dimension t, one variable per signal, each with attrs["units"].
+
+    Every attribute is a string, so the Dataset writes to netCDF with any engine; the mode is "scenario_mode"
+    (scipy's netcdf_file, xarray's default writer, keeps "mode" for itself)."""
     xr = need("xarray", "Result.to_xarray()")
     cols = signals(result)
     data = {name: ("t", np.array(arr), {"units": u}) for name, u, arr in cols[1:]}
-    return xr.Dataset(data, coords={"t": ("t", np.array(result.t), {"units": "s"})}, attrs=_about(result.scenario))
+    about = _about(result.scenario)
+    about["scenario_mode"] = about.pop("mode")
+    return xr.Dataset(data, coords={"t": ("t", np.array(result.t), {"units": "s"})}, attrs=about)
 
 
 def record_columns(params, model_file: str) -> list:
