@@ -1,6 +1,7 @@
 """Where exogen meets other tools (issue 34): the resolved scenario.toml, netCDF, short metric windows, the CLIs'
 names and versions, the package's metadata."""
 import io
+import json
 import shutil
 import tomllib
 
@@ -8,6 +9,9 @@ import numpy as np
 import pytest
 
 import exogen
+from exogen.errors import ShortWindowWarning
+from exogen.metrics import metrics
+from exogen.run import main
 from exogen.scenario import scenario_dir
 
 TRICKY = 'a "quoted" word, a back\\slash,\na second line, a tab\t and an accent: é'
@@ -84,3 +88,70 @@ def test_to_xarray_writes_netcdf_and_reads_back(tmp_path, name, engine):
         for v in ds.variables:
             np.testing.assert_array_equal(back[v].to_numpy(), ds[v].to_numpy())
             assert back[v].attrs["units"] == ds[v].attrs["units"] != ""
+
+
+# --- short metric windows ----------------------------------------------------------------------------------------
+
+def trapezoid(t, e):
+    """IAE by the trapezoid rule, written out here (not exogen's compiled routine)."""
+    return [float(np.sum(0.5 * np.diff(t) * (np.abs(e[1:, j]) + np.abs(e[:-1, j])))) for j in range(e.shape[1])]
+
+
+def test_run_with_a_one_sample_window_gives_nan_and_a_note(tmp_path, capsys):
+    # hgo-do's t_on is 10 s: a 10 s run has one sample in the window t >= t_on
+    assert main(["hgo-do", "--set", "simulation.duration=10.0", "--out", str(tmp_path)]) == 0
+    out, err = capsys.readouterr()
+    rows = [line.split() for line in out.splitlines() if line.startswith("  t >= t_on")]
+    assert len(rows) == 6 and all(r[-3:] == ["nan", "nan", "nan"] for r in rows)
+    notes = [line for line in out.splitlines() if "note:" in line]
+    assert len(notes) == 3 and all("1 sample" in n and "NaN" in n for n in notes)
+    warned = err.strip().splitlines()
+    assert len(warned) == 1 and warned[0].startswith("warning: ") and "1 sample" in warned[0]
+    m = json.loads((tmp_path / "hgo-do" / "metrics.json").read_text())
+    for channel, windows in m.items():
+        assert windows["t >= t_on"]["IAE"] == windows["t >= t_on"]["RMSE"] == [None, None], channel
+        assert "1 sample" in windows["t >= t_on"]["note"]
+        assert all(v > 0 for v in windows["whole run"]["IAE"]) and "note" not in windows["whole run"]
+
+
+def test_a_two_sample_window_has_its_metrics(tmp_path, capsys):
+    assert main(["hgo-do", "--set", "simulation.duration=10.001", "--out", str(tmp_path), "--quiet"]) == 0
+    assert capsys.readouterr().err == ""
+    d = tmp_path / "hgo-do"
+    m = json.loads((d / "metrics.json").read_text())["tracking error q - q_d [rad]"]["t >= t_on"]
+    npz = np.load(d / "trajectory.npz")
+    t, e = npz["t"][-2:], npz["x"][-2:, 0::2] - npz["x_ref"][-2:, 0::2]
+    assert t[0] == pytest.approx(10.0) and "note" not in m
+    np.testing.assert_allclose(m["IAE"], trapezoid(t, e), rtol=1e-12)
+    np.testing.assert_allclose(m["RMSE"], np.sqrt(np.mean(e ** 2, axis=0)), rtol=1e-12)
+
+
+def test_library_metrics_of_an_empty_window_warn():
+    res = exogen.simulate(exogen.load_scenario("do-full-state", ["simulation.duration=1.0"]))   # t_on = 10 s
+    with pytest.warns(ShortWindowWarning, match="0 samples"):
+        m = metrics(res)
+    for windows in m.values():
+        assert np.isnan(windows["t >= t_on"]["ISE"]).all() and np.isfinite(windows["whole run"]["ISE"]).all()
+
+
+def test_batch_runs_with_a_short_window_have_nan_metrics_after_t_on():
+    sc = exogen.load_scenario("hgo-do-fb", ["simulation.duration=10.0"])           # t_on = 10 s: one sample
+    p = np.repeat(sc.params()[None], 4)
+    p["t_on"][[1, 3]] = 9.0, 9.999                                                  # 1001 and 2 samples
+    with pytest.warns(ShortWindowWarning, match="2 of 4 runs"):
+        b = exogen.simulate_batch(sc, p)
+    for name in ("iae_on", "ise_on", "rmse_on"):
+        on = getattr(b, name)
+        assert np.isnan(on[[0, 2]]).all() and np.isfinite(on[[1, 3]]).all() and (on[[1, 3]] > 0).all(), name
+    assert np.isfinite(b.iae).all() and np.isfinite(b.rmse).all()
+    one = exogen.simulate(sc.replace(["disturbance.t_on=9.999"]))
+    np.testing.assert_allclose(b.iae_on[3], trapezoid(one.t[-2:], one.error[-2:]), rtol=1e-12)
+
+
+@pytest.mark.parametrize("name, cited", [("hgo-do", True), ("do-full-state", True), ("hgo-do-fb", False),
+                                         ("exo3-hgo-do-fb", False)])
+def test_table_2_is_cited_beside_the_papers_scenarios_only(tmp_path, capsys, name, cited):
+    assert main([name, "--set", "simulation.duration=10.5", "--out", str(tmp_path)]) == 0
+    out = capsys.readouterr().out
+    assert ("paper Table 2" in out) == cited
+    assert "disturbance estimate error" in out

@@ -114,7 +114,7 @@ def test_batch_equals_single_runs_bit_for_bit(name):
 
 
 def test_batch_threads_equal_one_thread():
-    sc = exogen.load_scenario("hgo-do", ["simulation.duration=3.0"])
+    sc = exogen.load_scenario("hgo-do", ["simulation.duration=3.0", "disturbance.t_on=1.0"])  # windows of 2 s
     p = jittered(sc, 9)
     one, two = exogen.simulate_batch(sc, p, threads=1), exogen.simulate_batch(sc, p, threads=2)
     for field in ("final_state", "iae", "ise", "rmse", "iae_on", "rmse_on"):

@@ -8,6 +8,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from . import desired, lanes, models, stability
+from .metrics import MIN_SAMPLES, short_window
 from .models import native, shown
 from .params import extended, validate_records
 from .scenario import Scenario
@@ -153,10 +154,21 @@ def simulate_batch(scenario: Scenario, params: np.ndarray, threads: int | None =
     else:
         with ThreadPoolExecutor(len(bounds) - 1) as pool:
             list(pool.map(lambda ab: runner(*args, int(ab[0]), int(ab[1])), zip(bounds[:-1], bounds[1:])))
-    n_all = scenario.n_steps + 1
-    n_on = np.maximum(scenario.n_steps - k_on + 1, 1)[:, None]
-    return BatchResult(final_state=x, iae=met[:, 0:J], ise=met[:, J:2 * J], rmse=np.sqrt(met[:, 2 * J:3 * J] / n_all),
-                       iae_on=met[:, 3 * J:4 * J], ise_on=met[:, 4 * J:5 * J],
-                       rmse_on=np.sqrt(met[:, 5 * J:6 * J] / n_on), t_diverged=t_bad, params=params,
+    return BatchResult(final_state=x, **_metrics(met, J, scenario.n_steps, k_on), t_diverged=t_bad, params=params,
                        t=np.arange(samples) * decimate * scenario.h if trajectories else None, states=traj,
                        scenario=scenario)
+
+
+def _metrics(met, J, n_steps, k_on):
+    """The six metrics of METRICS from the compiled loops' sums (N, 6 J); each run's window t >= t_on from
+    its sample k_on on: NaN where it has fewer than metrics.MIN_SAMPLES samples (warned once)."""
+    n_on = np.maximum(n_steps - k_on + 1, 0)
+    out = {"iae": met[:, 0:J], "ise": met[:, J:2 * J], "rmse": np.sqrt(met[:, 2 * J:3 * J] / (n_steps + 1)),
+           "iae_on": met[:, 3 * J:4 * J], "ise_on": met[:, 4 * J:5 * J],
+           "rmse_on": np.sqrt(met[:, 5 * J:6 * J] / np.maximum(n_on, 1)[:, None])}
+    short = n_on < MIN_SAMPLES
+    if short.any():
+        short_window(int(n_on[short].max()), f"the window t >= t_on of {short.sum()} of {len(n_on)} runs")
+        for key in ("iae_on", "ise_on", "rmse_on"):
+            out[key][short] = np.nan
+    return out

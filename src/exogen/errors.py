@@ -28,3 +28,7 @@ class SimulationDiverged(RuntimeError):
 
 class UsageError(ValueError):
     """A request exogen cannot honour: the output folder, the memory, the cluster; the message says why."""
+
+
+class ShortWindowWarning(RuntimeWarning):
+    """A metric window has fewer than two samples (exogen.metrics.MIN_SAMPLES): its IAE, ISE and RMSE are NaN."""

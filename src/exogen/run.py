@@ -10,7 +10,7 @@ from pathlib import Path
 
 from . import output, plot, stability
 from .errors import ScenarioError, SimulationDiverged, UsageError
-from .metrics import WIDTH, metrics, table
+from .metrics import WIDTH, metrics, paper_scenario, table
 from .safety import Parser, check_memory, guard
 from .safety import fail as _fail
 from .scenario import available, check_t_on, load_scenario
@@ -86,7 +86,7 @@ def _main(argv):
         print(textwrap.fill(f"{sc.name}: {sc.mode}, {sc.model_file} ({sc.n_joints} joints), model {sc.model}, "
                             f"gains {sc.data['gains']}, {len(result.t)} samples to t = {result.t[-1]:g} s",
                             WIDTH, subsequent_indent="  "))
-        print(table(m))
+        print(table(m, paper_scenario(sc)))
         print(f"wrote {target}/")
     return status
 

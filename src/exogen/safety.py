@@ -4,6 +4,7 @@ import math
 import os
 import re
 import sys
+import warnings
 from pathlib import Path
 
 from .errors import UsageError
@@ -137,17 +138,25 @@ class Parser(argparse.ArgumentParser):
         sys.exit(2)
 
 
+def warning_line(message, category, filename, lineno, file=None, line=None):
+    """A warning as the CLIs print it: `warning: message` on one line of stderr."""
+    print(f"warning: {one_line(message)}", file=sys.stderr)
+
+
 def guard(main, argv):
-    """Run a CLI main(argv): Ctrl-C is one line and exit 130; a closed output pipe ends it quietly."""
-    try:
-        status = main(argv)
-        sys.stdout.flush()
-        return status
-    except KeyboardInterrupt:
-        print("error: interrupted", file=sys.stderr)
-        return EXIT_INTERRUPTED
-    except BrokenPipeError:
-        # the reader (e.g. `| head`) is gone: flush nothing more into the closed pipe
-        devnull = os.open(os.devnull, os.O_WRONLY)
-        os.dup2(devnull, sys.stdout.fileno())
-        return EXIT_PIPE
+    """Run a CLI main(argv): Ctrl-C is one line and exit 130; a closed output pipe ends it quietly; a warning
+    is one line (warning_line)."""
+    with warnings.catch_warnings():
+        warnings.showwarning = warning_line
+        try:
+            status = main(argv)
+            sys.stdout.flush()
+            return status
+        except KeyboardInterrupt:
+            print("error: interrupted", file=sys.stderr)
+            return EXIT_INTERRUPTED
+        except BrokenPipeError:
+            # the reader (e.g. `| head`) is gone: flush nothing more into the closed pipe
+            devnull = os.open(os.devnull, os.O_WRONLY)
+            os.dup2(devnull, sys.stdout.fileno())
+            return EXIT_PIPE
