@@ -1,9 +1,14 @@
 """Where exogen meets other tools (issue 34): the resolved scenario.toml, netCDF, short metric windows, the CLIs'
 names and versions, the package's metadata."""
+import importlib.metadata
 import io
 import json
+import re
 import shutil
+import subprocess
+import sys
 import tomllib
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -14,6 +19,7 @@ from exogen.metrics import metrics
 from exogen.run import main
 from exogen.scenario import scenario_dir
 
+ROOT = Path(__file__).resolve().parents[1]
 TRICKY = 'a "quoted" word, a back\\slash,\na second line, a tab\t and an accent: é'
 
 
@@ -155,3 +161,59 @@ def test_table_2_is_cited_beside_the_papers_scenarios_only(tmp_path, capsys, nam
     out = capsys.readouterr().out
     assert ("paper Table 2" in out) == cited
     assert "disturbance estimate error" in out
+
+
+# --- the command lines and the package's metadata ------------------------------------------------------------------
+
+def script(name):
+    path = Path(sys.executable).parent / name
+    if not path.exists():
+        pytest.skip(f"{name}: no console script beside {sys.executable} (not installed with pip)")
+    return str(path)
+
+
+@pytest.mark.parametrize("name, module", [("exogen-run", "exogen.run"), ("exogen-sweep", "exogen.sweep")])
+def test_every_console_script_prints_its_version(name, module):
+    version = importlib.metadata.version("exogen")          # the installed metadata, not exogen.__version__
+    for cmd in ([script(name), "--version"], [sys.executable, "-m", module, "--version"]):
+        res = subprocess.run(cmd, capture_output=True, text=True)
+        assert res.returncode == 0 and res.stdout.split()[-1] == version and res.stderr == "", cmd
+
+
+def test_exogen_run_names_itself_as_it_was_called():
+    res = subprocess.run([script("exogen-run"), "--help"], capture_output=True, text=True)
+    assert res.returncode == 0 and res.stdout.startswith("usage: exogen-run [-h] [--version]")
+    res = subprocess.run([script("exogen-run"), "--set"], capture_output=True, text=True)
+    assert res.returncode == 2 and res.stderr.strip().endswith("(see exogen-run --help)")
+    res = subprocess.run([sys.executable, "-m", "exogen.run", "--help"], capture_output=True, text=True)
+    assert res.stdout.startswith("usage: python -m exogen.run ")
+
+
+def test_metadata_classifiers():
+    meta = tomllib.loads((ROOT / "pyproject.toml").read_text())["project"]
+    classifiers = meta["classifiers"]
+    trove = pytest.importorskip("trove_classifiers")
+    assert set(classifiers) <= trove.classifiers
+    assert ("Typing :: Typed" in classifiers) == (ROOT / "src" / "exogen" / "py.typed").exists()
+    lowest = meta["requires-python"].removeprefix(">=")
+    assert f"Programming Language :: Python :: {lowest}" in classifiers
+
+
+def test_the_sdist_carries_every_file_the_readme_links():
+    """MANIFEST.in, applied as setuptools' sdist applies it to the files git keeps, takes every target of
+    the README's relative links (and the figures the docs show)."""
+    from setuptools._distutils.filelist import FileList
+    listed = subprocess.run(["git", "-C", str(ROOT), "ls-files", "--cached", "--others", "--exclude-standard"], capture_output=True, text=True)
+    if listed.returncode != 0:
+        pytest.skip("not a git checkout")
+    files = FileList()
+    files.allfiles = listed.stdout.split()
+    for line in (ROOT / "MANIFEST.in").read_text().splitlines():
+        if line.strip() and not line.startswith("#"):
+            files.process_template_line(line)
+    links = re.findall(r"\]\(([^)#:]+)(?:#[^)]*)?\)", (ROOT / "README.md").read_text())
+    figures = [f"docs/{m}" for m in re.findall(r"\]\((figures/[^)]+)\)", (ROOT / "docs" / "guide.md").read_text())]
+    assert len(links) > 10 and figures
+    missing = sorted(set(links + figures) - set(files.files))
+    assert not missing, missing
+    assert "src/exogen/py.typed" in files.files

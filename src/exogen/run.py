@@ -1,4 +1,4 @@
-"""python -m exogen.run SCENARIO: simulate a scenario, print its metrics, write its results.
+"""exogen-run SCENARIO (or python -m exogen.run): simulate a scenario, print its metrics, write its results.
 
 Exit status: 0 done, 1 the simulation diverged (what it computed is written),
 2 bad input (nothing written), 130 interrupted (nothing written).
@@ -18,7 +18,7 @@ from .simulate import simulate
 
 
 def parser():
-    ap = Parser(prog="python -m exogen.run", description=__doc__,
+    ap = Parser(script="exogen-run", module="exogen.run", description=__doc__,
                 formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("scenario", nargs="?", help="a name from scenarios/ (see --list) or a path to a .toml file")
     ap.add_argument("--list", action="store_true", help="list the bundled scenarios and exit")

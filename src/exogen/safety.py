@@ -130,8 +130,23 @@ def fail(message):
     return 2
 
 
+def cli_name(script, module):
+    """How a CLI was called: its console script's name (exogen-run) when sys.argv[0] is that script, else
+    `python -m MODULE`."""
+    return script if Path(sys.argv[0]).stem == script else f"python -m {module}"
+
+
 class Parser(argparse.ArgumentParser):
-    """argparse with one-line errors: `error: ...`, exit 2."""
+    """argparse with one-line errors (`error: ...`, exit 2) and `--version`; script and module (without
+    prog) name it as it was called (cli_name)."""
+
+    def __init__(self, *args, script=None, module=None, **kwargs):
+        if script is not None and "prog" not in kwargs:
+            kwargs["prog"] = cli_name(script, module)
+        super().__init__(*args, **kwargs)
+        from . import __version__
+        self.add_argument("--version", action="version", version=f"%(prog)s {__version__}",
+                          help="print the name and version of exogen and exit")
 
     def error(self, message):
         print(f"error: {one_line(message)} (see {self.prog} --help)", file=sys.stderr)
