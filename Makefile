@@ -100,6 +100,7 @@ embedded:
 	done
 
 ## embedded-size: every model's controller for a Cortex-M4F: code, data and stack into docs/embedded-size.md
+## (needs gcc-arm-none-eabi, or ARM_CC and ARM_SIZE; without it, one error line and nothing written)
 embedded-size:
 	sh examples/embedded/size-table.sh docs/embedded-size.md build/m4
 

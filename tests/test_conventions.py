@@ -3,6 +3,7 @@ names and versions, the package's metadata."""
 import importlib.metadata
 import io
 import json
+import os
 import re
 import shutil
 import subprocess
@@ -217,3 +218,58 @@ def test_the_sdist_carries_every_file_the_readme_links():
     missing = sorted(set(links + figures) - set(files.files))
     assert not missing, missing
     assert "src/exogen/py.typed" in files.files
+
+
+# --- make embedded-size --------------------------------------------------------------------------------------------
+
+SIZE_TABLE = ROOT / "examples" / "embedded" / "size-table.sh"
+#: a stand-in for arm-none-eabi-gcc: -dumpversion, or an empty object and a stack-usage file at -o's path
+FAKE_CC = """#!/bin/sh
+if [ "$1" = -dumpversion ]; then echo 13.2.1; exit 0; fi
+{fail}
+while [ $# -gt 0 ]; do if [ "$1" = -o ]; then obj=$2; fi; shift; done
+: > "$obj"
+printf 'x.c:1:1:exo_controller_step\\t48\\tstatic\\nx.c:2:1:exo_ctrl_observe\\t16\\tstatic\\n' > "${{obj%.o}}.su"
+"""
+FAKE_SIZE = "#!/bin/sh\nprintf '   text\\t   data\\t    bss\\t    dec\\t    hex\\tfilename\\n   1234\\t      0\\t      0\\t   1234\\t    4d2\\tx.o\\n'\n"
+
+
+def size_table(tmp_path, cc, size):
+    env = {**os.environ, "ARM_CC": str(cc), "ARM_SIZE": str(size)}
+    return subprocess.run(["sh", str(SIZE_TABLE), str(tmp_path / "out" / "sizes.md"), str(tmp_path / "m4")],
+                          cwd=ROOT, env=env, capture_output=True, text=True)
+
+
+def tool(path, text):
+    path.write_text(text)
+    path.chmod(0o755)
+    return path
+
+
+def test_size_table_without_the_toolchain_says_what_to_install_and_writes_nothing(tmp_path):
+    res = size_table(tmp_path, tmp_path / "no-such-gcc", tmp_path / "no-such-size")
+    assert res.returncode != 0 and res.stdout == ""
+    lines = res.stderr.strip().splitlines()
+    assert len(lines) == 1 and "no-such-gcc not found" in lines[0] and "apt-get install gcc-arm-none-eabi" in lines[0]
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_size_table_failing_midway_keeps_the_old_table_and_no_temporary(tmp_path):
+    (tmp_path / "out").mkdir()
+    (tmp_path / "out" / "sizes.md").write_text("the old table\n")
+    res = size_table(tmp_path, tool(tmp_path / "cc", FAKE_CC.format(fail="exit 1")), tool(tmp_path / "size", FAKE_SIZE))
+    assert res.returncode != 0
+    assert sorted(p.name for p in (tmp_path / "out").iterdir()) == ["sizes.md"]
+    assert (tmp_path / "out" / "sizes.md").read_text() == "the old table\n"
+
+
+def test_size_table_with_a_toolchain_writes_a_row_per_model_and_build(tmp_path):
+    res = size_table(tmp_path, tool(tmp_path / "cc", FAKE_CC.format(fail="")), tool(tmp_path / "size", FAKE_SIZE))
+    assert res.returncode == 0, res.stderr
+    assert sorted(p.name for p in (tmp_path / "out").iterdir()) == ["sizes.md"]
+    table = [r for r in (tmp_path / "out" / "sizes.md").read_text().splitlines() if r.startswith("|")]
+    assert table[0].startswith("| model | joints |")
+    rows = table[2:]
+    models = sorted(p.stem for p in (ROOT / "models").glob("*.toml"))
+    assert [r.split(" | ")[0][2:] for r in rows] == [m for m in models for _ in (0, 1)]
+    assert all(r.endswith("| 1234 | 0 | 0 | 64 |") for r in rows)

@@ -1,15 +1,25 @@
 #!/bin/sh
 # Code and data size of every model's firmware controller on a Cortex-M4F, and the stack of one step.
 # usage: size-table.sh OUT.md [BUILD_DIR]   (`make embedded-size`: docs/embedded-size.md)
+# ARM_CC and ARM_SIZE name another compiler and size tool. Without them: one error line saying what to
+# install, exit 1, nothing written. OUT.md is replaced only when the whole table is made.
 set -eu
 out=$1
 build=${2:-build/m4}
 cc=${ARM_CC:-arm-none-eabi-gcc}
 size=${ARM_SIZE:-arm-none-eabi-size}
+for tool in "$cc" "$size"; do
+    if ! command -v "$tool" >/dev/null 2>&1; then
+        echo "error: $tool not found: install the ARM toolchain (Debian, Ubuntu: apt-get install gcc-arm-none-eabi), or set ARM_CC and ARM_SIZE" >&2
+        exit 1
+    fi
+done
 flags="-std=c99 -Wall -Wextra -Werror -pedantic -Wconversion -Wshadow -Wdouble-promotion -Wcast-qual -Wstrict-prototypes -O2"
 m4="-mcpu=cortex-m4 -mthumb -mfpu=fpv4-sp-d16 -mfloat-abi=hard"
-mkdir -p "$build" "$(dirname "$out")"
 tmp=$out.tmp
+trap 'rm -f "$tmp"' EXIT
+trap 'exit 130' INT TERM HUP
+mkdir -p "$build" "$(dirname "$out")"
 {
     echo "# Firmware controller size on a Cortex-M4F"
     echo
