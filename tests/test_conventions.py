@@ -24,7 +24,7 @@ ROOT = Path(__file__).resolve().parents[1]
 TRICKY = 'a "quoted" word, a back\\slash,\na second line, a tab\t and an accent: é'
 
 
-@pytest.mark.parametrize("name", [n for n in exogen.available()])
+@pytest.mark.parametrize("name", exogen.available())
 def test_resolved_toml_reloads_to_the_same_scenario(tmp_path, name):
     source = scenario_dir() / f"{name}.toml"
     for extra in scenario_dir().glob(f"{name}*.csv"):     # a table reference's file, beside the scenario
