@@ -15,6 +15,7 @@ PAPER_TABLE_2 = {"IAE": 1.49, "ISE": 0.84, "RMSE": 0.20}
 PAPER_SCENARIOS = ("nominal", "do-full-state", "hgo-do")
 #: the fewest samples a metric window needs: IAE and ISE integrate between samples, one sample spans no time
 MIN_SAMPLES = 2
+#: exogen's folder: short_window warns at the first caller outside it
 PACKAGE = os.path.dirname(os.path.abspath(__file__)) + os.sep
 
 
