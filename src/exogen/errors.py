@@ -33,3 +33,7 @@ class UsageError(ValueError):
 class ModelError(ScenarioError):
     """A model file is wrong, or its kernels could not be built or loaded: one line, saying what and how to mend
     it (a compiler failure names its log)."""
+
+
+class ShortWindowWarning(RuntimeWarning):
+    """A metric window has fewer than two samples (exogen.metrics.MIN_SAMPLES): its IAE, ISE and RMSE are NaN."""

@@ -1,4 +1,4 @@
-"""python -m exogen.run SCENARIO: simulate a scenario, print its metrics, write its results.
+"""exogen-run SCENARIO (or python -m exogen.run): simulate a scenario, print its metrics, write its results.
 
 Exit status: 0 done, 1 the simulation diverged (what it computed is written),
 2 bad input (nothing written), 130 interrupted (nothing written).
@@ -10,7 +10,7 @@ from pathlib import Path
 
 from . import output, plot, stability
 from .errors import ScenarioError, SimulationDiverged, UsageError
-from .metrics import WIDTH, metrics, table
+from .metrics import WIDTH, metrics, paper_scenario, table
 from .safety import Parser, check_memory, guard
 from .safety import fail as _fail
 from .scenario import available, check_t_on, load_scenario
@@ -18,7 +18,7 @@ from .simulate import simulate
 
 
 def parser():
-    ap = Parser(prog="python -m exogen.run", description=__doc__,
+    ap = Parser(script="exogen-run", module="exogen.run", description=__doc__,
                 formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("scenario", nargs="?", help="a name from scenarios/ (see --list) or a path to a .toml file")
     ap.add_argument("--list", action="store_true", help="list the bundled scenarios and exit")
@@ -86,7 +86,7 @@ def _main(argv):
         print(textwrap.fill(f"{sc.name}: {sc.mode}, {sc.model_file} ({sc.n_joints} joints), model {sc.model}, "
                             f"gains {sc.data['gains']}, {len(result.t)} samples to t = {result.t[-1]:g} s",
                             WIDTH, subsequent_indent="  "))
-        print(table(m))
+        print(table(m, paper_scenario(sc)))
         print(f"wrote {target}/")
     return status
 

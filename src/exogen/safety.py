@@ -7,6 +7,7 @@ import re
 import signal
 import sys
 import threading
+import warnings
 from pathlib import Path
 
 from .errors import UsageError
@@ -132,8 +133,23 @@ def fail(message):
     return 2
 
 
+def cli_name(script, module):
+    """How a CLI was called: its console script's name (exogen-run) when sys.argv[0] is that script, else
+    `python -m MODULE`."""
+    return script if Path(sys.argv[0]).stem == script else f"python -m {module}"
+
+
 class Parser(argparse.ArgumentParser):
-    """argparse with one-line errors: `error: ...`, exit 2."""
+    """argparse with one-line errors (`error: ...`, exit 2) and `--version`; script and module (without
+    prog) name it as it was called (cli_name)."""
+
+    def __init__(self, *args, script=None, module=None, **kwargs):
+        if script is not None and "prog" not in kwargs:
+            kwargs["prog"] = cli_name(script, module)
+        super().__init__(*args, **kwargs)
+        from . import __version__
+        self.add_argument("--version", action="version", version=f"%(prog)s {__version__}",
+                          help="print the name and version of exogen and exit")
 
     def error(self, message):
         print(f"error: {one_line(message)} (see {self.prog} --help)", file=sys.stderr)
@@ -159,19 +175,26 @@ def sigterm_as_interrupt():
         signal.signal(signal.SIGTERM, signal.SIG_DFL)
 
 
+def warning_line(message, category, filename, lineno, file=None, line=None):
+    """A warning as the CLIs print it: `warning: message` on one line of stderr."""
+    print(f"warning: {one_line(message)}", file=sys.stderr)
+
+
 def guard(main, argv):
     """Run a CLI main(argv): Ctrl-C or SIGTERM is one line and exit 130 (unless main handles the
-    KeyboardInterrupt); a closed output pipe ends it quietly."""
-    try:
-        with sigterm_as_interrupt():
-            status = main(argv)
-        sys.stdout.flush()
-        return status
-    except KeyboardInterrupt:
-        print("error: interrupted", file=sys.stderr)
-        return EXIT_INTERRUPTED
-    except BrokenPipeError:
-        # the reader (e.g. `| head`) is gone: flush nothing more into the closed pipe
-        devnull = os.open(os.devnull, os.O_WRONLY)
-        os.dup2(devnull, sys.stdout.fileno())
-        return EXIT_PIPE
+    KeyboardInterrupt); a closed output pipe ends it quietly; a warning is one line (warning_line)."""
+    with warnings.catch_warnings():
+        warnings.showwarning = warning_line
+        try:
+            with sigterm_as_interrupt():
+                status = main(argv)
+            sys.stdout.flush()
+            return status
+        except KeyboardInterrupt:
+            print("error: interrupted", file=sys.stderr)
+            return EXIT_INTERRUPTED
+        except BrokenPipeError:
+            # the reader (e.g. `| head`) is gone: flush nothing more into the closed pipe
+            devnull = os.open(os.devnull, os.O_WRONLY)
+            os.dup2(devnull, sys.stdout.fileno())
+            return EXIT_PIPE
