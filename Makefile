@@ -7,7 +7,7 @@ SCENARIO ?= hgo-do
 CORE_SOURCES := $(wildcard generated/*.c generated/*.h generated/*.pxi generated/*.py) \
                 $(wildcard src/exogen/*.pyx src/exogen/native/*) src/exogen/lanes.py setup.py pyproject.toml
 
-.PHONY: all install install-test derive check-generated build run test docs bench bench-pinocchio bench-passive bench-derive embedded embedded-size clean
+.PHONY: all install install-test derive check-generated build run test docs bench bench-pinocchio bench-passive bench-derive bench-build embedded embedded-size clean
 
 all: test
 
@@ -85,6 +85,11 @@ bench-compare: $(VENV)/.installed-test
 ## bench-derive: derive time (CPU s), solve form and operation counts of n-link chains, n = 2..7 (SIZES= for others) (writes bench/derive_scaling.json)
 bench-derive: $(VENV)/.derive
 	$(PY) bench/derive_scaling.py $(if $(SIZES),--sizes $(SIZES))
+
+## bench-build: a model file by path: first use (derive + compile + run) and cached load for n = 2..7, and a copy
+## of exo3 by path against the shipped exo3 in instructions per step (callgrind) (writes bench/build_cost.json, docs)
+bench-build: $(VENV)/.installed-test
+	$(PY) bench/build_cost.py $(if $(SIZES),--sizes $(SIZES))
 
 ## embedded: build and run the board examples of exo2 and exo3 against generated/ (strict C99, any warning fails)
 EMBEDDED_CFLAGS := -std=c99 -Wall -Wextra -Werror -pedantic -Wconversion -Wshadow -Wdouble-promotion \

@@ -119,7 +119,7 @@ setup(
     # the model files, the scenarios, the embedded controllers' sources and what the FMUs compile travel
     # with the wheel (exogen.controller_sources, exogen.fmu); the Cython intermediate C does not
     package_data={"exogen.scenarios": ["*.toml", "*.csv", "sweeps/*.toml"], "exogen.model_files": ["*.toml"],
-                  "exogen.generated": ["*.c", "*.h"], "exogen.fmu": ["*.c"], "exogen": ["native/*.h"],
+                  "exogen.generated": ["*.c", "*.h"], "exogen.fmu": ["*.c"], "exogen": ["native/*.h", "py.typed"],
                   "exogen.derive": ["templates/*.c"]},
     include_package_data=False,
     ext_modules=cythonize([native, cpu] + [lanes(t) for t in targets()],

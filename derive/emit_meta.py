@@ -34,8 +34,21 @@ def meta(spec, digest, blocks, keys, loops, lanes, extra=None):
         "lanes": [[k.mode, k.variant, k.extended] for k in lane_keys],
         # the closed loops' `ref` input (3n doubles): q_d per joint, then qdot_d, then qddot_d
         "reference_layout": reference_layout(n),
+        "symbols": symbols(spec, loops),
         **(extra or {}),
     }
+
+
+def symbols(spec, loops):
+    """The C names a build outside the runtime compiles against (exogen.fmu): each closed loop's kernel, its
+    constants function and their count's macro, in the "loops" order; the files of the scalar kernels and of
+    each precision's controller (namespace, header, source)."""
+    p = spec.prefix
+    return {"params": f"{p}params",
+            "loops": [[p + k.name, f"{p}{k.name}_constants", f"{(p + k.name).upper()}_CONSTANTS"] for k in loops],
+            "headers": [f"{p}params.h", f"{p}kernels.h"], "sources": [f"{p}kernels.c", f"{p}constants.c"],
+            "controller": {"double": [spec.name, f"{p}controller.h", f"{p}controller.c"],
+                           "float": [f"{p}f32", f"{p}controller_f32.h", f"{p}controller_f32.c"]}}
 
 
 def meta_py(info):

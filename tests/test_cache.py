@@ -192,3 +192,31 @@ def test_cache_clear_removes_only_what_exogen_wrote(tmp_path, monkeypatch):
     (root / "mine").mkdir()
     assert cache.clear() == 3
     assert sorted(p.name for p in root.iterdir()) == ["mine", "notes.txt"]
+
+
+def test_every_feature_takes_a_model_file_by_path(leg3, tmp_path):
+    """exogen.symbolic, controller_sources, linearize, the FMU and a sweep on leg3.toml, as on a shipped model:
+    each against an independent value (the oracle, the scenario's own run)."""
+    sym = exogen.symbolic(leg3.id)
+    q = np.array([0.4, -0.9, 0.2])
+    subs = dict(zip(sym.q, q)) | dict(zip(sym.params, [*chain_oracle.LEG3["m"], *chain_oracle.LEG3["l"],
+                                                       *chain_oracle.LEG3["d"], *chain_oracle.LEG3["I"], 9.81]))
+    M = np.array(sym.M.evalf(subs=subs), dtype=float)
+    assert np.abs(M - chain_oracle.terms(chain_oracle.LEG3, q, np.zeros(3))[0]).max() < 1e-12
+    names = sorted(p.name for p in exogen.controller_sources(leg3.id))
+    assert names == ["leg3_controller.c", "leg3_controller.h", "leg3_controller_f32.c", "leg3_controller_f32.h"]
+    (tmp_path / "leg3.toml").write_text(chain_oracle.THREE_LINK)
+    text = (ROOT / "scenarios" / "exo3-hgo-do-fb.toml").read_text().replace('model_file = "exo3"',
+                                                                            'model_file = "leg3.toml"')
+    (tmp_path / "fb.toml").write_text(text)
+    sc = exogen.load_scenario(tmp_path / "fb.toml", ["simulation.duration=2.0"])
+    x = sc.initial_state()
+    A = exogen.linearize(sc, 0.0, x)
+    assert A.shape == (len(x), len(x)) and np.all(np.isfinite(A))
+    from exogen import fmu
+    path = fmu.build(sc.replace(["controller.rate_hz=1000"]), "controller", tmp_path / "leg3.fmu")
+    assert Path(path).is_file() and Path(path).stat().st_size > 10_000
+    (tmp_path / "sw.toml").write_text('name = "leg3-sweep"\nbase = "fb.toml"\n[[vary]]\nkey = "controller.alpha"\n'
+                                      'dist = "grid"\nscale = "absolute"\nvalues = [4.0, 8.0]\n')
+    result = exogen.sweep(tmp_path / "sw.toml", threads=1)
+    assert len(result.rows) == 2 and result.rows[0] != result.rows[1]

@@ -8,7 +8,7 @@ import argparse
 import sys
 
 from . import cache
-from .safety import guard
+from .safety import Parser, guard
 
 
 def _size(path):
@@ -16,8 +16,8 @@ def _size(path):
 
 
 def _main(argv):
-    ap = argparse.ArgumentParser(prog="exogen-cache", description=__doc__,
-                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap = Parser(script="exogen-cache", module="exogen.cache_cli", description=__doc__,
+                formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("command", choices=("list", "clear", "path"), help="what to do")
     args = ap.parse_args(argv)
     if args.command == "path":

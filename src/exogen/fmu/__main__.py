@@ -13,7 +13,7 @@ from . import KINDS, FmuError, build
 
 def parser():
     """The command line of python -m exogen.fmu (exogen-fmu)."""
-    p = Parser(prog="python -m exogen.fmu", description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p = Parser(script="exogen-fmu", module="exogen.fmu", description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("scenario", help="a bundled scenario name or a .toml path")
     p.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY=VALUE",
                    help="override a scenario key, e.g. controller.rate_hz=1000 (repeatable)")

@@ -26,7 +26,7 @@ METRIC_PREFIXES = tuple(METRICS)
 
 
 def parser():
-    ap = Parser(prog="python -m exogen.sweep", description=__doc__,
+    ap = Parser(script="exogen-sweep", module="exogen.sweep", description=__doc__,
                 formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("spec", nargs="?", help="a bundled sweep spec's name (see --list), e.g. mass-inertia-mc, "
                                             "or a path to a .toml file")
