@@ -27,6 +27,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from .errors import ModelError  # noqa: F401  (models.ModelError)
+from .safety import is_path
 
 if TYPE_CHECKING:
     from .desired import Desired
@@ -63,12 +64,6 @@ def _generated():
 def names():
     """The shipped models (every exogen.generated NAME_meta.py), sorted."""
     return tuple(sorted(p.name[:-len("_meta.py")] for p in _generated().iterdir() if p.name.endswith("_meta.py")))
-
-
-def is_path(name) -> bool:
-    """Does `name` name a model file (a path: a .toml suffix or a path separator) rather than a shipped model?"""
-    s = os.fspath(name) if isinstance(name, os.PathLike) else name
-    return isinstance(name, os.PathLike) or (isinstance(s, str) and (s.endswith(".toml") or "/" in s or os.sep in s))
 
 
 def resolve(name, folder=None) -> str:

@@ -46,6 +46,28 @@ def huge_int(value, key=""):
     return None
 
 
+def is_path(name) -> bool:
+    """Does `name` name a file (an os.PathLike, or a string with a .toml suffix or a path separator) rather
+    than a bundled name?"""
+    return isinstance(name, os.PathLike) or (isinstance(name, str) and (name.endswith(".toml") or "/" in name
+                                                                          or os.sep in name))
+
+
+def read_named(name_or_path, bundled, what, source, available):
+    """(source, text, folder) of a file given by path or by the name of a bundled .toml in the folder
+    `bundled` (source: its label's folder, e.g. "scenarios"; available: the bundled names); folder: where
+    the files it names are. A one-line ScenarioError for an unknown name or an unreadable file."""
+    from .errors import ScenarioError
+    s = str(name_or_path)
+    if is_path(name_or_path):
+        return s, read_text(s, f"{what} file" if what == "scenario" else what), os.path.dirname(os.path.abspath(s))
+    res = bundled / f"{s}.toml"
+    if not res.is_file():
+        raise ScenarioError(f"unknown {what} {s!r}; bundled: {', '.join(available)} "
+                            f"(a file needs a .toml suffix or a path separator)")
+    return f"{source}/{s}.toml", res.read_text(encoding="utf-8"), str(bundled)
+
+
 def read_text(path, what):
     """The UTF-8 text of a user's file, or a one-line ScenarioError naming it and what is wrong."""
     from .errors import ScenarioError

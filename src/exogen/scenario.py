@@ -19,7 +19,7 @@ import tomli_w
 from . import desired
 from .errors import ScenarioError
 from .params import build_params, initial_state
-from .safety import huge_int, name_problem, read_text
+from .safety import huge_int, name_problem, read_named
 from . import models
 from .schema import (DEFAULT_MODEL, LINK, MAX_STEPS, MODES, OPTIONAL_SECTIONS, RK4_REAL_BOUND, SCHEMA,
                      Where, _all_keys, _check, _unknown)
@@ -108,14 +108,7 @@ def available() -> list[str]:
 def _read(name_or_path):
     """(source, text, folder) of a scenario: a path (a .toml suffix or a path separator) or a bundled name;
     folder: where the files it names (reference.file) are."""
-    s = str(name_or_path)
-    if isinstance(name_or_path, os.PathLike) or s.endswith(".toml") or "/" in s or os.sep in s:
-        return s, read_text(s, "scenario file"), os.path.dirname(os.path.abspath(s))
-    res = scenario_dir() / f"{s}.toml"
-    if not res.is_file():
-        raise ScenarioError(f"unknown scenario {s!r}; available: {', '.join(available())} "
-                            f"(a file needs a .toml suffix or a path separator)")
-    return f"scenarios/{s}.toml", res.read_text(encoding="utf-8"), str(scenario_dir())
+    return read_named(name_or_path, scenario_dir(), "scenario", "scenarios", available())
 
 
 def _defaults():

@@ -45,7 +45,7 @@ from ..output import atomic_dir
 from ..plot import save
 from .. import stability
 from ..params import friction_defaults
-from ..safety import huge_int, name_problem, read_text, strict_json
+from ..safety import huge_int, is_path, name_problem, read_named, strict_json
 from ..scenario import check_t_on, load_scenario, scenario_dir
 from ..schema import SCHEMA
 
@@ -230,14 +230,7 @@ def available_specs() -> list[str]:
 
 def _read_spec(name_or_path):
     """(source, text, folder) of a spec: a path (a .toml suffix or a path separator) or a bundled name."""
-    s = str(name_or_path)
-    if isinstance(name_or_path, os.PathLike) or s.endswith(".toml") or "/" in s or os.sep in s:
-        return s, read_text(s, "sweep spec"), os.path.dirname(os.path.abspath(s))
-    res = spec_dir() / f"{s}.toml"
-    if not res.is_file():
-        raise ScenarioError(f"unknown sweep spec {s!r}; bundled: {', '.join(available_specs())} "
-                            f"(a file needs a .toml suffix or a path separator)")
-    return f"scenarios/sweeps/{s}.toml", res.read_text(encoding="utf-8"), str(spec_dir())
+    return read_named(name_or_path, spec_dir(), "sweep spec", "scenarios/sweeps", available_specs())
 
 
 def load_spec(name_or_path: str | os.PathLike[str]) -> Spec:
@@ -254,8 +247,7 @@ def load_spec(name_or_path: str | os.PathLike[str]) -> Spec:
 def _base_ref(base, folder):
     """The base scenario to load: a name as it is; a relative path beside the spec when a file is there
     (else as given, from the working folder)."""
-    is_path = base.endswith(".toml") or "/" in base or os.sep in base
-    if folder is None or not is_path or os.path.isabs(base):
+    if folder is None or not is_path(base) or os.path.isabs(base):
         return base
     beside = os.path.join(folder, base)
     return beside if os.path.isfile(beside) else base
