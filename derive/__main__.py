@@ -120,7 +120,7 @@ def main(argv=None):
             print(f"model {spec.name}: {spec.n} joints, {len(st)} kernels in {time.perf_counter() - t0:.1f} s",
                   file=sys.stderr, flush=True)
     files["__init__.py"] = package_init()
-    files["exo_shapes.h"] = shapes_h(specs)
+    files["exo_shapes.h"] = shapes_h()
     files["exo_series.h"] = series_h()
     write_files(args.out, files)
     if args.costs:

@@ -220,3 +220,24 @@ def test_every_feature_takes_a_model_file_by_path(leg3, tmp_path):
                                       'dist = "grid"\nscale = "absolute"\nvalues = [4.0, 8.0]\n')
     result = exogen.sweep(tmp_path / "sw.toml", threads=1)
     assert len(result.rows) == 2 and result.rows[0] != result.rows[1]
+
+
+def test_a_pickled_scenario_carries_its_model_file_to_a_machine_without_it(leg3, tmp_path, monkeypatch):
+    """A Dask worker on another machine: the scenario's model file is not there; the unpickled scenario names
+    a copy of the same bytes in the worker's own cache, and runs the same numbers."""
+    import pickle
+    work = tmp_path / "client"
+    work.mkdir()
+    (work / "leg3.toml").write_text(chain_oracle.THREE_LINK)
+    text = (ROOT / "scenarios" / "exo3-do-full-state.toml").read_text().replace('model_file = "exo3"',
+                                                                                'model_file = "leg3.toml"')
+    (work / "s.toml").write_text(text)
+    sc = exogen.load_scenario(work / "s.toml", ["simulation.duration=0.5"])
+    want = exogen.simulate(sc).state
+    blob = pickle.dumps(sc)
+    (work / "leg3.toml").unlink()                                  # the worker's machine has no such file
+    monkeypatch.setenv("EXOGEN_CACHE", str(tmp_path / "worker-cache"))
+    there = pickle.loads(blob)
+    assert there.model_file != sc.model_file and Path(there.model_file).read_text() == chain_oracle.THREE_LINK
+    assert str(tmp_path / "worker-cache") in there.model_file
+    assert np.array_equal(exogen.simulate(there).state, want)

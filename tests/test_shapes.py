@@ -26,11 +26,16 @@ def listed():
 
 
 def test_the_header_lists_every_closed_loops_shape():
+    """Every shipped model's closed loops, and no model's in particular: chains of 2..4 joints."""
     want = set()
     for name in exogen.models.names():
         info = meta(name)
         want |= {(len(info["modes"][m]), len(info["angles"][m]), info["n"]) for m in info["modes"]}
-    assert listed() == want
+    assert want <= listed()
+    # design.md sections 1, 4, 6: the plant (q, qdot per joint), + the DO's z, + the HGO's qhat, what and z
+    assert listed() >= {(2 * J, J, J) for J in (2, 3, 4)} | {(3 * J, J, J) for J in (2, 3, 4)} \
+        | {(5 * J, 2 * J, J) for J in (2, 3, 4)}
+    assert {j for _, _, j in listed()} == {2, 3, 4}
 
 
 def build(loop, shaped, where):

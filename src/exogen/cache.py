@@ -95,6 +95,24 @@ def read_model(path: Path) -> bytes:
     return path.read_bytes()
 
 
+def local_copy(path: str, text: bytes) -> str:
+    """`path` if it holds `text`, else a copy of `text` under the cache (sources/HASH/NAME.toml, written
+    atomically): where a process on another machine finds the model file that a pickled scenario named."""
+    try:
+        if Path(path).read_bytes() == text:
+            return path
+    except OSError:
+        pass
+    digest = hashlib.sha256(text).hexdigest()[:32]
+    copy = folder() / "sources" / digest / Path(path).name
+    if not copy.is_file() or copy.read_bytes() != text:
+        copy.parent.mkdir(parents=True, exist_ok=True)
+        tmp = copy.with_name(f".tmp-{copy.name}-{os.getpid()}-{secrets.token_hex(4)}")
+        tmp.write_bytes(text)
+        os.replace(tmp, copy)
+    return str(copy)
+
+
 class Entry:
     """One valid cache entry: its folder, the model's metadata (plain data) and its libraries."""
 

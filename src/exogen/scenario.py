@@ -19,7 +19,7 @@ import tomli_w
 from . import desired
 from .errors import ScenarioError
 from .params import build_params, initial_state
-from .safety import huge_int, name_problem, read_named
+from .safety import huge_int, is_path, name_problem, read_named
 from . import models
 from .schema import (DEFAULT_MODEL, LINK, MAX_STEPS, MODES, OPTIONAL_SECTIONS, RK4_REAL_BOUND, SCHEMA,
                      Where, _all_keys, _check, _unknown)
@@ -180,6 +180,18 @@ def from_document(doc: dict[str, Any], source: str = "<document>", overrides: Ov
     return Scenario(data=_apply_overrides(data, overrides), source=source, folder=folder)
 
 
+def _unpickled(data, source, folder, params, text):
+    """A pickled Scenario (Scenario.__reduce__): its model file where this machine has the same bytes."""
+    if text is not None:
+        from .cache import local_copy
+        data = {**data, "model_file": local_copy(data["model_file"], text)}
+    sc = object.__new__(Scenario)
+    for name, value in (("data", data), ("source", source), ("folder", folder), ("_params", params),
+                        ("cache", {})):
+        object.__setattr__(sc, name, value)
+    return sc
+
+
 def _apply_overrides(data, overrides):
     ov = overrides if isinstance(overrides, dict) else _overrides_doc(overrides)
     _check_safe("--set", ov)
@@ -203,6 +215,12 @@ class Scenario:
         desired.from_scenario(self)
         object.__setattr__(self, "_params", build_params(self))
         self._validate()
+
+    def __reduce__(self):
+        """Pickled with the bytes of the model file it names by path, so that a process on another machine
+        (a Dask worker) that lacks the file builds the same model into its own cache (cache.local_copy)."""
+        text = open(self.model_file, "rb").read() if is_path(self.model_file) else None
+        return (_unpickled, (self.data, self.source, self.folder, self._params, text))
 
     # names -----------------------------------------------------------------
     @property
