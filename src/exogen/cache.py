@@ -227,6 +227,21 @@ def _add_lanes(entry: Entry, target, cmd):
     _write_manifest(entry.path, {**entry.manifest, "files": files})
 
 
+def cached(path: Path, text: bytes):
+    """The valid entry of the model file at path (its bytes `text`) if the cache has one, else None (also
+    when its name cannot be read, is not the file's, or there is no compiler: the caller then validates the
+    file and builds it). It needs no SymPy: a cached load imports none."""
+    try:
+        import tomllib
+        name = tomllib.loads(text.decode("utf-8")).get("name")
+        if not isinstance(name, str) or not name.isidentifier() or name != path.stem:
+            return None
+        k = key(text, build.compiler())
+    except (ValueError, build.BuildError):
+        return None
+    return _valid(folder() / "models" / f"{name}-{k}", k)
+
+
 def ensure(path: Path, name: str, text: bytes, target=None) -> Entry:
     """The valid entry of the model file `path` (its bytes `text`, its model `name`), built if missing,
     incomplete or corrupted; with `target`, its lane library of that SIMD target too."""

@@ -378,30 +378,38 @@ def _shipped(name: str) -> Model:
     return Model(name, info, src, libraries, REBUILD)
 
 
+def _validated(path: str, text: bytes):
+    """The model file's ModelSpec (exogen.derive.model_file), or ModelError: the one line it gets."""
+    try:
+        from .derive.model_file import ModelFileError, load_model
+    except ImportError as e:
+        raise ModelError(f"{path}: loading a model file needs sympy ({e}): pip install sympy") from None
+    try:
+        return load_model(path, text.decode("utf-8"))
+    except UnicodeDecodeError as e:
+        raise ModelError(f"{path}: not UTF-8 text ({e.reason} at byte {e.start})") from None
+    except ModelFileError as e:
+        raise ModelError(str(e)) from None
+
+
 @functools.lru_cache(maxsize=None)
 def _by_path(path: str, mtime_ns: int, size: int) -> Model:
     """A model file by path: validated here (one line, before anything compiles), then its cache entry."""
     from . import cache
     from .build import BuildError
     text = cache.read_model(Path(path))
-    try:
-        from .derive.model_file import ModelFileError, load_model
-    except ImportError as e:
-        raise ModelError(f"{path}: loading a model file needs sympy ({e}): pip install sympy") from None
-    try:
-        spec = load_model(path, text.decode("utf-8"))
-    except UnicodeDecodeError as e:
-        raise ModelError(f"{path}: not UTF-8 text ({e.reason} at byte {e.start})") from None
-    except ModelFileError as e:
-        raise ModelError(str(e)) from None
-    try:
-        entry = cache.ensure(Path(path), spec.name, text)
-    except BuildError as e:
-        raise ModelError(str(e)) from None
+    entry = cache.cached(Path(path), text)
+    if entry is None:                       # a new file: validated (one line) before anything compiles
+        spec = _validated(path, text)
+        try:
+            entry = cache.ensure(Path(path), spec.name, text)
+        except BuildError as e:
+            raise ModelError(str(e)) from None
+    name = entry.name
 
     def libraries(target):
         try:
-            return entry.library(target) if target is None else cache.ensure(Path(path), spec.name, text,
+            return entry.library(target) if target is None else cache.ensure(Path(path), name, text,
                                                                               target).library(target)
         except BuildError as e:
             raise ModelError(str(e)) from None
