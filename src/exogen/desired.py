@@ -20,10 +20,15 @@ from .errors import ScenarioError
 from .safety import read_text
 
 KINDS = ("sine", "fourier", "table")
+#: the scenario's kinds: the evaluator's, and gait (the recorded walking cycle, exogen.gait, run as fourier)
+SCENARIO_KINDS = KINDS + ("gait",)
 #: the spline's degree: quintic, so qddot_d is twice continuously differentiable
 ORDER = 5
 #: which [reference] keys each kind takes (kind itself aside)
-KEYS = {"sine": ("amp", "freq", "offset"), "fourier": ("freq", "a0", "a", "b"), "table": ("file", "periodic")}
+KEYS = {"sine": ("amp", "freq", "offset"), "fourier": ("freq", "a0", "a", "b"), "table": ("file", "periodic"),
+        "gait": ("cycle_s", "blend_s")}
+#: the gait kind's defaults: a normal cadence's cycle, a blend of one second from the initial posture
+GAIT_DEFAULTS = {"cycle_s": 1.1, "blend_s": 1.0}
 #: a periodic table's last row repeats its first to this relative tolerance
 PERIODIC_TOL = 1e-9
 
@@ -43,6 +48,8 @@ class Desired:
     breaks: np.ndarray = None       # table: (m + 1,) the piecewise polynomials' breaks
     coef: np.ndarray = None         # table: (m, J, ORDER + 1), highest power first
     spline: object = None           # table: scipy's BSpline of the table, (J,) valued
+    blend: float = 0.0              # gait: q_d blends from q0 into the curve over [0, blend) [s]
+    q0: np.ndarray = None           # gait: (J,) the initial posture
 
     def native(self, dtype: np.dtype, module=None):
         """The compiled evaluator's _Reference for records of dtype, from module (exogen._native by default,
@@ -52,7 +59,7 @@ class Desired:
         fields = [dtype.fields[k][1] for k in ("ref_amp", "ref_freq", "ref_offset")]
         kind = KINDS.index(self.kind)
         if self.kind == "fourier":
-            return make(kind, self.joints, fields, self.w, self.a0, self.a, self.b)
+            return make(kind, self.joints, fields, self.w, self.a0, self.a, self.b, blend=self.blend, q0=self.q0)
         if self.kind == "table":
             return make(kind, self.joints, fields, breaks=self.breaks, coef=self.coef, periodic=self.periodic)
         return make(kind, self.joints, fields)
@@ -76,13 +83,36 @@ def _build(sc):
         if key != "kind" and key not in KEYS[kind]:
             fail(key, f"not used with kind = {kind!r}; it takes {', '.join(KEYS[kind])}")
     for key in KEYS[kind]:
-        if key not in r and key != "periodic":
+        if key not in r and key not in ("periodic", *GAIT_DEFAULTS):
             fail(key, f"missing: kind = {kind!r} needs {', '.join(k for k in KEYS[kind] if k != 'periodic')}")
     if kind == "sine":
         return Desired("sine", n)
     if kind == "fourier":
         return _fourier(r, n, fail)
+    if kind == "gait":
+        return _gait(sc, {**GAIT_DEFAULTS, **r}, fail)
     return _table(sc, r, n, fail)
+
+
+def _gait(sc, r, fail):
+    """The recorded walking cycle (exogen.gait) fitted per joint, run as a fourier series with w = 2 pi /
+    cycle_s, blended from the initial posture over blend_s (docs/references.md, "gait")."""
+    from . import gait
+    from .models import meta
+    joints = meta(sc.model_file)["joints"]
+    missing = [j for j in joints if j not in gait.COLUMNS]
+    if missing:
+        fail("kind", f"'gait' maps the model's joints by name onto {', '.join(gait.COLUMNS)}; model_file "
+                     f"{sc.model_file!r} has joints {', '.join(joints)} ({', '.join(missing)} not in the data)")
+    if not r["cycle_s"] > 0:
+        fail("cycle_s", f"the cycle's duration must be > 0 [s], got {r['cycle_s']!r}")
+    if not 0 <= r["blend_s"] <= sc.duration:
+        fail("blend_s", f"{r['blend_s']:g} s: allowed 0 <= blend_s <= the run (simulation.duration = "
+                        f"{sc.duration:g} s)")
+    a0, a, b = gait.fit(joints)
+    q0 = np.array(sc.data["initial"]["x"][0::2], dtype=float)
+    return Desired("fourier", len(joints), w=2 * np.pi / r["cycle_s"], a0=a0, a=a, b=b, blend=float(r["blend_s"]),
+                   q0=q0)
 
 
 def _fourier(r, n, fail):

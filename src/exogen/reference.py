@@ -66,9 +66,20 @@ def desired_signal(d, t):
     if d.kind == "fourier":
         kw = d.w * np.arange(1, d.a.shape[1] + 1)
         c, s = np.cos(kw * t), np.sin(kw * t)
-        return d.a0 + d.a @ c + d.b @ s, d.b @ (kw * c) - d.a @ (kw * s), -(d.a @ (kw**2 * c) + d.b @ (kw**2 * s))
+        q = d.a0 + d.a @ c + d.b @ s, d.b @ (kw * c) - d.a @ (kw * s), -(d.a @ (kw**2 * c) + d.b @ (kw**2 * s))
+        return blend(d, t, *q) if d.blend > 0 and t < d.blend else q
     ext = "periodic" if d.periodic else True
     return tuple(np.asarray(d.spline(t, nu, extrapolate=ext)) for nu in range(3))
+
+
+def blend(d, t, q, v, a):
+    """q0 + s (q - q0) and its derivatives by the product rule, s(u) = 10 u^3 - 15 u^4 + 6 u^5, u = t / blend
+    (docs/references.md, "gait": s, s', s'' are 0 at u = 0; 1, 0, 0 at u = 1)."""
+    u, T = max(t, 0.0) / d.blend, d.blend
+    s, ds, dds = 10 * u**3 - 15 * u**4 + 6 * u**5, (30 * u**2 - 60 * u**3 + 30 * u**4) / T, \
+        (60 * u - 180 * u**2 + 120 * u**3) / T**2
+    e = q - d.q0
+    return d.q0 + s * e, ds * e + s * v, dds * e + 2 * ds * v + s * a
 
 
 def reference_signal(P, t, i):

@@ -3,7 +3,8 @@
  * One evaluator for every path (the scalar loop, the Stepper, the batches, the SIMD lanes, the sampled-data
  * hook, the FMUs): kind sine (section 6.1: q_d = amp sin(freq t) + offset), fourier (a0 + sum_k a_k cos(k w t)
  * + b_k sin(k w t)) or table (a piecewise polynomial, the quintic spline of a recorded table, optionally
- * periodic). Plain C99, header only, no allocation, no globals: the arrays belong to the caller.
+ * periodic); fourier and table optionally blended from an initial posture q0 over [0, blend) (the gait kind,
+ * exo_reference_blend). Plain C99, header only, no allocation, no globals: the arrays belong to the caller.
  * The output ref[3 J] is the closed loops' `ref` input (generated NAME_meta.py "reference_layout"):
  * q_d per joint, then qdot_d, then qddot_d. */
 #ifndef EXOGEN_REFERENCE_H
@@ -34,6 +35,8 @@ typedef struct {
     const double *breaks;               /* table: (pieces + 1,) increasing */
     const double *coef;                 /* table: (pieces, J, order + 1), highest power first in (t - breaks[m]) */
     int periodic;                       /* table: t wraps into [breaks[0], breaks[pieces]) */
+    double blend;                       /* fourier, table: blend from q0 over [0, blend) [s]; 0: none */
+    const double *q0;                   /* (J,) the posture the blend starts from */
 } exo_reference;
 
 /* sc[2 i], sc[2 i + 1] = sin, cos of freq_i t: what a sine reference needs (libm). */
@@ -146,6 +149,25 @@ static inline void exo_reference_table(const exo_reference *r, double t, double 
     }
 }
 
+/* q_d = q0 + s (q - q0) for t < blend, s(u) = 10 u^3 - 15 u^4 + 6 u^5 at u = t / blend, with its derivatives
+ * by the product rule (docs/references.md, "gait"): q_d, its velocity and acceleration start at q0, 0, 0 and
+ * join the curve with both derivatives continuous at t = blend. */
+static inline void exo_reference_blend(const exo_reference *r, double t, double *ref)
+{
+    if (!(r->blend > 0.0) || t >= r->blend)
+        return;
+    const int J = r->joints;
+    const double T = r->blend, u = t > 0.0 ? t / T : 0.0, v = 1.0 - u;
+    const double s = u * u * u * (10.0 + u * (-15.0 + 6.0 * u));
+    const double ds = 30.0 * u * u * v * v / T, dds = 60.0 * u * v * (1.0 - 2.0 * u) / (T * T);
+    for (int i = 0; i < J; ++i) {
+        const double e = ref[i] - r->q0[i], w = ref[J + i], a = ref[2 * J + i];
+        ref[i] = r->q0[i] + s * e;
+        ref[J + i] = ds * e + s * w;
+        ref[2 * J + i] = dds * e + 2.0 * ds * w + s * a;
+    }
+}
+
 /* ref[3 J] = (q_d, qdot_d, qddot_d) at t. */
 static inline void exo_reference_eval(const exo_reference *r, double t, double *ref)
 {
@@ -153,8 +175,11 @@ static inline void exo_reference_eval(const exo_reference *r, double t, double *
         exo_reference_fourier(r, t, ref);
     else if (r->kind == EXO_REF_TABLE)
         exo_reference_table(r, t, ref);
-    else
+    else {
         exo_reference_sine(r, t, ref);
+        return;
+    }
+    exo_reference_blend(r, t, ref);
 }
 
 /* ref[3 J i ..] at t[i], i < n: the evaluator in the copy of the run loop (EXO_HOT), so that its values

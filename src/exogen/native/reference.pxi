@@ -23,6 +23,8 @@ cdef extern from "native/reference.h" nogil:
         const double *breaks
         const double *coef
         int periodic
+        double blend
+        const double *q0
     void reference_eval "exo_reference_eval"(const Reference *r, double t, double *ref)
     void reference_eval_at "exo_reference_eval_at"(const Reference *r, long n, const double *t, double *ref)
 
@@ -40,14 +42,14 @@ cdef inline Reference ref_bound(Reference r, const Py_ssize_t *fields, const uns
 cdef class _Reference:
     """One reference (reference.h): kind 0 sine (amp, freq, offset read from each run's parameter record at
     the byte offsets `fields`), 1 fourier (w, a0 (J,), a, b (J, K)), 2 table (breaks (m + 1,), coef
-    (m, J, order + 1), periodic)."""
+    (m, J, order + 1), periodic); fourier and table blended from q0 (J,) over [0, blend) when blend > 0."""
     cdef Reference r
     cdef object keep
     cdef Py_ssize_t fields[3]
     cdef readonly int joints
 
     def __cinit__(self, int kind, int joints, fields, double w=0.0, a0=None, a=None, b=None, breaks=None,
-                  coef=None, bint periodic=False):
+                  coef=None, bint periodic=False, double blend=0.0, q0=None):
         if (joints < 1 or joints > EXO_MAX_JOINTS or len(fields) != 3
                 or kind not in (EXO_REF_SINE, EXO_REF_FOURIER, EXO_REF_TABLE)):
             raise ValueError(f"reference: kind 0, 1 or 2, 1 to {EXO_MAX_JOINTS} joints, 3 field offsets")
@@ -56,7 +58,9 @@ cdef class _Reference:
         for i in range(3):
             self.fields[i] = fields[i]
         self.r.amp = self.r.freq = self.r.offset = NULL
+        self.r.blend, self.r.q0 = 0.0, NULL
         cdef double[::1] v0
+        cdef double[::1] vq
         cdef double[:, ::1] va
         cdef double[:, ::1] vb
         cdef double[::1] vx
@@ -75,6 +79,12 @@ cdef class _Reference:
                 raise ValueError("table reference: breaks (m + 1,), coef (m, J, order + 1)")
             self.keep = (breaks, coef)
             self.r.pieces, self.r.order, self.r.breaks, self.r.coef = vc.shape[0], vc.shape[2] - 1, &vx[0], &vc[0, 0, 0]
+        if blend > 0.0 and kind != EXO_REF_SINE:
+            vq = np.ascontiguousarray(q0, dtype=np.float64)
+            if vq.shape[0] != joints or not blend < float("inf"):
+                raise ValueError("reference blend: q0 (J,) and a finite blend > 0")
+            self.keep = (self.keep, vq)
+            self.r.blend, self.r.q0 = blend, &vq[0]
 
     cdef Reference bound(self, const unsigned char *record) noexcept nogil:
         """This reference for one run's record (ref_bound)."""
