@@ -21,9 +21,10 @@ from .scenario import Scenario, available, load_scenario
 from .simulate import Result, Stepper, simulate
 from .stability import linearize
 from .sweep import sweep  # the function; the package exogen.sweep is also `python -m exogen.sweep`
+from .wearer import wearer_segments
 
 __version__ = "0.2.0"
 
 __all__ = ["BatchResult", "Controller", "Model", "ModelError", "Result", "Scenario", "ScenarioError", "SimulationDiverged",
            "Stepper", "available", "controller_sources", "linearize", "load_scenario", "model", "native_info",
-           "simulate", "simulate_batch", "sweep", "symbolic"]
+           "simulate", "simulate_batch", "sweep", "symbolic", "wearer_segments"]

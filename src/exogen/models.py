@@ -256,6 +256,12 @@ class Model:
         inp = np.concatenate([self._state(q, qdot), as_vector(tau, self.n, "tau")])
         return self._block("qddot", variant, inp, params, links)
 
+    def inverse_dynamics(self, q: ArrayLike, qdot: ArrayLike, qddot: ArrayLike, variant: str = "lagrangian",
+                         params: np.ndarray | None = None, **links: ArrayLike) -> np.ndarray:
+        """Inverse dynamics tau = M(q) qddot + c(q, qdot) + G(q), (n,) (eq. 1, no interaction)."""
+        return (self.M(q, variant, params, **links) @ as_vector(qddot, self.n, "qddot")
+                + self.c(q, qdot, variant, params, **links) + self.G(q, variant, params, **links))
+
     def linearize(self, q: ArrayLike, qdot: ArrayLike, tau: ArrayLike, variant: str = "lagrangian",
                   params: np.ndarray | None = None, **links: ArrayLike) -> tuple[np.ndarray, np.ndarray]:
         """(A, B) of the plant xdot = f(x) + g(x) tau at (q, qdot, tau), x = [q1, q1dot, ...]: A (2n, 2n),

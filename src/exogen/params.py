@@ -3,7 +3,7 @@ import functools
 
 import numpy as np
 
-from . import models
+from . import models, wearer
 from .errors import ScenarioError
 from .schema import RK4_REAL_BOUND
 
@@ -63,6 +63,7 @@ def build_params(scenario):
     for k, default in friction_defaults(n).items():
         p[k] = plant.get(k, default)
     p["tau_max"] = scenario.data.get("actuator", {}).get("tau_max", [np.inf] * n)
+    wearer.apply(scenario, p)                    # the wearer's segments strapped to the links
     return p
 
 

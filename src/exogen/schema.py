@@ -55,7 +55,8 @@ SCHEMA: dict[str, Any] = {
               "friction_eps": _pos("velocity scale eps of the smooth Coulomb term [rad/s]", "number")},
     "actuator": {"tau_max": _pos("actuator limit |tau| <= tau_max [N m]; absent: none")},
     "reference": {"kind": Field("choice", "the reference q_d (docs/references.md): amp sin(freq t) + offset, a "
-                                          "Fourier series, or a recorded table", choices=("sine", "fourier", "table"),
+                                          "Fourier series, a recorded table, or the recorded walking cycle (gait)",
+                                  choices=("sine", "fourier", "table", "gait"),
                                   optional=True),
                   "amp": Field("joints", "sine: reference amplitude [rad]", optional=True),
                   "freq": Field("joints", "sine: reference frequency; fourier: the base frequency (one number) "
@@ -68,7 +69,11 @@ SCHEMA: dict[str, Any] = {
                              optional=True),
                   "file": Field("str", "table: CSV of t [s], then q_d [rad] per joint, relative to the scenario's "
                                        "folder", optional=True),
-                  "periodic": Field("bool", "table: repeat it with period t_last - t_first", optional=True)},
+                  "periodic": Field("bool", "table: repeat it with period t_last - t_first", optional=True),
+                  "cycle_s": Field("number", "gait: the walking cycle's duration, repeated (default 1.1) [s]", 0.0,
+                                   True, optional=True),
+                  "blend_s": Field("number", "gait: blend from the initial posture into the cycle over "
+                                             "[0, blend_s] (default 1.0) [s]", 0.0, optional=True)},
     "controller": {"Tp": _pos("prediction horizon of the gain sets [s]", "number"),
                    "kp": _pos("position gains, gains = 'custom' only [1/s^2]"),
                    "kd": _pos("velocity gains, gains = 'custom' only [1/s]"),
@@ -93,13 +98,23 @@ SCHEMA: dict[str, Any] = {
                     "r": Field("matrix", "r[i][j]: delay of joint i's angle in force j [s]", 0.0)},
     "disturbance": {"tau_load": Field("joints", "load torque step [N m]"),
                     "t_on": Field("number", "onset of interaction and load [s]", 0.0)},
+    "wearer": {"mass": Field("number", "the wearer's body mass (exogen.wearer_segments, Winter's Table 4.1; "
+                                       "20 to 250) [kg]", 20.0),
+               "height": Field("number", "the wearer's height (0.9 to 2.3) [m]", 0.9),
+               "capability": Field("number", "share of their own leg's inverse dynamics the wearer's muscles "
+                                             "supply, 0 passive to 1 walks alone (docs/wearer.md; default 0)", 0.0,
+                                   optional=True),
+               "in_model": Field("bool", "the controller's model includes the wearer's segments (default false: "
+                                         "model mismatch for the DO)", optional=True),
+               "segments": Field("links", "the model's links the wearer's thigh, shank, foot attach to, in that "
+                                          "order (default: the links named thigh, shank, foot)", optional=True)},
     "simulation": {"h": _pos("RK4 step [s]", "number"), "duration": _pos("simulated time [s]", "number")},
     "sensor": {"quantization_rad": Field("number", "encoder resolution [rad] (0: ideal)", 0.0),
                "noise_std_rad": Field("number", "standard deviation of the angle noise [rad]", 0.0),
                "seed": Field("number", "seed of the angle noise", 0.0)},
 }
 
-OPTIONAL_SECTIONS = ("plant", "sensor", "actuator")
+OPTIONAL_SECTIONS = ("plant", "sensor", "actuator", "wearer")
 
 
 class Where:
@@ -144,6 +159,10 @@ def _check(where, key, f, v, n=None):
             return models.resolve(v, where.folder)
         except models.ModelError as e:
             where.fail(key, str(e))
+    if f.kind == "links":
+        if not (isinstance(v, list) and 1 <= len(v) <= 3 and all(isinstance(e, str) for e in v)):
+            where.fail(key, f"expected a list of 1 to 3 link names ({f.doc}), got {v!r}")
+        return v
     if f.kind == "bool":
         if not isinstance(v, bool):
             where.fail(key, f"expected true or false, got {v!r}")
