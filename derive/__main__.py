@@ -84,8 +84,20 @@ def write_files(out, files, prune=True):
             path.unlink()
 
 
+def version():
+    """exogen's installed version, for --version (derive/ runs from a checkout without exogen too)."""
+    from importlib.metadata import PackageNotFoundError
+    from importlib.metadata import version as installed
+    try:
+        return installed("exogen")
+    except PackageNotFoundError:
+        return "(exogen not installed)"
+
+
 def _parser():
     ap = argparse.ArgumentParser(prog="exogen-derive", description=__doc__)
+    ap.add_argument("--version", action="version", version=f"%(prog)s {version()}",
+                    help="print the name and version of exogen and exit")
     ap.add_argument("model_file", nargs="*", help="model files (.toml) to derive (default: every file of --models)")
     ap.add_argument("--out", default="generated", help="output folder (default: generated)")
     ap.add_argument("--quiet", action="store_true", help="print nothing but errors")
@@ -131,6 +143,16 @@ def main(argv=None):
         print(f"derived {len(stats)} kernels of {len(specs)} models into {args.out}/ in "
               f"{time.perf_counter() - start:.1f} s", file=sys.stderr)
     return 0
+
+
+def urdf(argv=None):
+    """exogen-urdf: derive.urdf.main, and --version (its parser, in derive/urdf.py, has none)."""
+    argv = sys.argv[1:] if argv is None else list(argv)
+    if argv == ["--version"]:
+        print(f"exogen-urdf {version()}")
+        return 0
+    from .urdf import main as urdf_main
+    return urdf_main(argv)
 
 
 if __name__ == "__main__":

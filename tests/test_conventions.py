@@ -108,37 +108,39 @@ def test_run_with_a_one_sample_window_gives_nan_and_a_note(tmp_path, capsys):
     # hgo-do's t_on is 10 s: a 10 s run has one sample in the window t >= t_on
     assert main(["hgo-do", "--set", "simulation.duration=10.0", "--out", str(tmp_path)]) == 0
     out, err = capsys.readouterr()
-    rows = [line.split() for line in out.splitlines() if line.startswith("  t >= t_on")]
+    rows = [line.split() for line in out.splitlines() if line.startswith("  after_t_on")]
     assert len(rows) == 6 and all(r[-3:] == ["nan", "nan", "nan"] for r in rows)
     notes = [line for line in out.splitlines() if "note:" in line]
     assert len(notes) == 3 and all("1 sample" in n and "NaN" in n for n in notes)
     warned = err.strip().splitlines()
     assert len(warned) == 1 and warned[0].startswith("warning: ") and "1 sample" in warned[0]
     m = json.loads((tmp_path / "hgo-do" / "metrics.json").read_text())
+    assert m.pop("schema_version") == 2 and set(m) == {"tracking", "velocity_estimate", "disturbance_estimate"}
     for channel, windows in m.items():
-        assert windows["t >= t_on"]["IAE"] == windows["t >= t_on"]["RMSE"] == [None, None], channel
-        assert "1 sample" in windows["t >= t_on"]["note"]
-        assert all(v > 0 for v in windows["whole run"]["IAE"]) and "note" not in windows["whole run"]
+        assert windows["after_t_on"]["iae"] == windows["after_t_on"]["rmse"] == [None, None], channel
+        assert "1 sample" in windows["after_t_on"]["note"]
+        assert all(v > 0 for v in windows["whole_run"]["iae"]) and "note" not in windows["whole_run"]
 
 
 def test_a_two_sample_window_has_its_metrics(tmp_path, capsys):
     assert main(["hgo-do", "--set", "simulation.duration=10.001", "--out", str(tmp_path), "--quiet"]) == 0
     assert capsys.readouterr().err == ""
     d = tmp_path / "hgo-do"
-    m = json.loads((d / "metrics.json").read_text())["tracking error q - q_d [rad]"]["t >= t_on"]
+    m = json.loads((d / "metrics.json").read_text())["tracking"]["after_t_on"]
     npz = np.load(d / "trajectory.npz")
     t, e = npz["t"][-2:], npz["x"][-2:, 0::2] - npz["x_ref"][-2:, 0::2]
     assert t[0] == pytest.approx(10.0) and "note" not in m
-    np.testing.assert_allclose(m["IAE"], trapezoid(t, e), rtol=1e-12)
-    np.testing.assert_allclose(m["RMSE"], np.sqrt(np.mean(e ** 2, axis=0)), rtol=1e-12)
+    np.testing.assert_allclose(m["iae"], trapezoid(t, e), rtol=1e-12)
+    np.testing.assert_allclose(m["rmse"], np.sqrt(np.mean(e ** 2, axis=0)), rtol=1e-12)
 
 
 def test_library_metrics_of_an_empty_window_warn():
     res = exogen.simulate(exogen.load_scenario("do-full-state", ["simulation.duration=1.0"]))   # t_on = 10 s
     with pytest.warns(ShortWindowWarning, match="0 samples"):
         m = metrics(res)
+    assert m.pop("schema_version") == 2 and set(m) == {"tracking", "disturbance_estimate"}
     for windows in m.values():
-        assert np.isnan(windows["t >= t_on"]["ISE"]).all() and np.isfinite(windows["whole run"]["ISE"]).all()
+        assert np.isnan(windows["after_t_on"]["ise"]).all() and np.isfinite(windows["whole_run"]["ise"]).all()
 
 
 def test_batch_runs_with_a_short_window_have_nan_metrics_after_t_on():

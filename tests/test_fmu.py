@@ -23,6 +23,8 @@ KINDS = ["closed-loop", "controller", "plant"]
 # 1 kHz controller, 3 s (CI), the load on at 1.5 s so that tau_d moves
 SHORT = ["controller.rate_hz=1000", "simulation.duration=3", "disturbance.t_on=1.5"]
 TOL = 1e-9
+#: the FMU's output names by base name, joints from 1 (exogen.names; docs/results.md), written out here
+SIGNALS = {"q": "q{i}", "qdot": "q{i}dot", "tau": "tau{i}", "tau_d": "tau{i}_d"}
 
 
 @pytest.fixture(scope="module")
@@ -33,13 +35,13 @@ def built(tmp_path_factory):
 
 
 def columns(result, names, n):
-    """(samples, n) arrays of fmpy's result by base name: q -> q1..qn."""
-    return {k: np.stack([result[f"{k}{i + 1}"] for i in range(n)], axis=1) for k in names}
+    """(samples, n) arrays of fmpy's result by base name: q -> q1..qn, tau_d -> tau1_d..taun_d (SIGNALS)."""
+    return {k: np.stack([result[SIGNALS[k].format(i=i + 1)] for i in range(n)], axis=1) for k in names}
 
 
 def simulate_fmu(path, n, duration=3.0):
     """FMPy's run of a closed-loop FMU, every 1 ms: (time, columns)."""
-    names = [f"{k}{i + 1}" for k in ("q", "qdot", "tau", "tau_d") for i in range(n)]
+    names = [SIGNALS[k].format(i=i + 1) for k in ("q", "qdot", "tau", "tau_d") for i in range(n)]
     r = fmpy.simulate_fmu(str(path), start_time=0.0, stop_time=duration, step_size=1e-3, output_interval=1e-3,
                           output=names)
     return r["time"], columns(r, ("q", "qdot", "tau", "tau_d"), n)
@@ -104,17 +106,17 @@ def co_simulate(ctrl_path, plant_path, n, steps, Ts, reference=None):
     reference(t) -> (q_d, qdot_d, qddot_d): fed to the controller's reference inputs (reference_inputs)."""
     (ctrl, cv, cdir), (plant, pv, pdir) = slave(ctrl_path, "controller", reference is not None), \
         slave(plant_path, "plant")
-    ref_vr = [cv[f"{k}{i + 1}"] for k in ("q_d", "qdot_d", "qddot_d") for i in range(n)]
+    ref_vr = [cv[p.format(i=i + 1)] for p in ("q{i}_d", "q{i}dot_d", "q{i}ddot_d") for i in range(n)]
     qs, ws, taus = [], [], []
     vq = [pv[f"q{i + 1}"] for i in range(n)]
-    vw = [pv[f"qdot{i + 1}"] for i in range(n)]
+    vw = [pv[f"q{i + 1}dot"] for i in range(n)]
     try:
         for k in range(steps + 1):
             t = k * Ts
             q, w = plant.getReal(vq), plant.getReal(vw)
             ctrl.setReal([cv[f"q{i + 1}"] for i in range(n)], q)
-            if "qdot1" in cv:                   # the NOMINAL and DO configurations measure qdot too
-                ctrl.setReal([cv[f"qdot{i + 1}"] for i in range(n)], w)
+            if "q1dot" in cv:                   # the NOMINAL and DO configurations measure qdot too
+                ctrl.setReal([cv[f"q{i + 1}dot"] for i in range(n)], w)
             if reference is not None:
                 ctrl.setReal(ref_vr, list(np.concatenate(reference(t))))
             ctrl.doStep(currentCommunicationPoint=t, communicationStepSize=Ts)
@@ -221,9 +223,9 @@ def test_start_values_of_parameters_act_as_the_scenario_keys(built):
     """Gains, reference and initial state set as start values: the run of the scenario with those keys."""
     sc = exogen.load_scenario("hgo-do-fb", SHORT + ["controller.alpha=[6.0, 7.0]", "reference.amp=[0.3, 0.4]",
                                                     "initial.x=[0.2, 0.1, 0.1, 0.0]", "plant.m=[3.5, 2.0]"])
-    start = {"alpha1": 6.0, "alpha2": 7.0, "ref_amp1": 0.3, "ref_amp2": 0.4, "q1_0": 0.2, "qdot1_0": 0.1,
+    start = {"alpha1": 6.0, "alpha2": 7.0, "ref_amp1": 0.3, "ref_amp2": 0.4, "q1_0": 0.2, "q1dot_0": 0.1,
              "plant.m1": 3.5}
-    names = [f"{k}{i + 1}" for k in ("q", "qdot", "tau", "tau_d") for i in range(2)]
+    names = [SIGNALS[k].format(i=i + 1) for k in ("q", "qdot", "tau", "tau_d") for i in range(2)]
     r = fmpy.simulate_fmu(str(built[("hgo-do-fb", "closed-loop")]), stop_time=3.0, step_size=1e-3,
                           output_interval=1e-3, output=names, start_values=start)
     assert agreement(r["time"], columns(r, ("q", "qdot", "tau", "tau_d"), 2), exogen.simulate(sc)) <= TOL
@@ -245,7 +247,7 @@ def test_measured_velocity_configuration_couples_too(tmp_path):
     """do-full-state (the DO on measured qdot): the controller FMU takes qdot inputs as well."""
     sc = exogen.load_scenario("do-full-state", SHORT)
     paths = {k: fmu.build(sc, k, tmp_path / f"{k}.fmu") for k in KINDS}
-    assert "qdot1" in {v.name for v in read_model_description(str(paths["controller"])).modelVariables}
+    assert "q1dot" in {v.name for v in read_model_description(str(paths["controller"])).modelVariables}
     time, closed = simulate_fmu(paths["closed-loop"], 2)
     assert agreement(time, closed, exogen.simulate(sc)) <= TOL
     co = co_simulate(paths["controller"], paths["plant"], 2, sc.n_steps, 1e-3)

@@ -201,7 +201,7 @@ def test_exo3_plant_mismatch_is_a_parameter_not_a_rebuild():
 def test_run_cli_writes_a_3dof_scenario(tmp_path, capsys):
     assert run_main(["exo3-hgo-do-fb", "--out", str(tmp_path), "--quiet"]) == 0
     header = (tmp_path / "exo3-hgo-do-fb" / "trajectory.csv").read_text().splitlines()[0]
-    assert "q3 [rad]" in header and "what3 [rad/s]" in header and "tau_d3 [N m]" in header
+    assert {"q3", "q3dothat", "tau3_d"} <= set(header.split(","))
 
 
 def test_resolved_scenario_writes_the_model_files_numbers_and_reloads_the_same(tmp_path):

@@ -104,8 +104,8 @@ def test_batch_equals_single_runs_bit_for_bit(name):
         e = states[:, 0:4:2] - outputs[:, 8:12:2]
         on = t >= sc.t_on
         whole, after = indices(t, e), indices(t[on], e[on])
-        for got, want in ((b.iae[i], whole["IAE"]), (b.ise[i], whole["ISE"]), (b.rmse[i], whole["RMSE"]),
-                          (b.iae_on[i], after["IAE"]), (b.ise_on[i], after["ISE"]), (b.rmse_on[i], after["RMSE"])):
+        for got, want in ((b.iae[i], whole["iae"]), (b.ise[i], whole["ise"]), (b.rmse[i], whole["rmse"]),
+                          (b.iae_on[i], after["iae"]), (b.ise_on[i], after["ise"]), (b.rmse_on[i], after["rmse"])):
             assert np.allclose(got, want, rtol=1e-12, atol=0)
         mine = trapezoid_indices(t, e) + trapezoid_indices(t[on], e[on])      # independent of _native.indices
         for got, want in zip((b.iae[i], b.ise[i], b.rmse[i], b.iae_on[i], b.ise_on[i], b.rmse_on[i]), mine):

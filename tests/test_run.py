@@ -23,13 +23,15 @@ def test_run_writes_all_outputs(tmp_path, capsys):
     assert main(["hgo-do", "--out", str(tmp_path), *SHORT]) == 0
     out = capsys.readouterr().out
     assert "paper Table 2: IAE 1.49, ISE 0.84, RMSE 0.2" in out
-    assert "velocity estimate error" in out and "t >= t_on" in out
+    assert "velocity_estimate: qdothat - qdot [rad/s]" in out and "after_t_on" in out
     d = tmp_path / "hgo-do"
     assert sorted(p.name for p in d.iterdir()) == [".exogen-result.json", "metrics.json", "scenario.toml", "trajectory.csv",
-                                                     "trajectory.npz"]
+                                                     "trajectory.json", "trajectory.npz"]
     m = json.loads((d / "metrics.json").read_text())
-    assert set(m) == {"tracking error q - q_d [rad]", "velocity estimate error what - qdot [rad/s]",
-                      "disturbance estimate error tau_d - tauhat_d [N m]"}
+    assert set(m) == {"schema_version", "tracking", "velocity_estimate", "disturbance_estimate"}
+    assert m["schema_version"] == 2 and m["tracking"]["units"] == {"iae": "rad s", "ise": "rad^2 s", "rmse": "rad"}
+    assert all(len(m[c][w][k]) == 2 for c in ("tracking", "velocity_estimate", "disturbance_estimate")
+               for w in ("whole_run", "after_t_on") for k in ("iae", "ise", "rmse"))
     # the resolved scenario reloads to the same scenario
     again = exogen.load_scenario(d / "scenario.toml")
     assert again.data == exogen.load_scenario("hgo-do", ["simulation.duration=11.0"]).data
@@ -39,13 +41,20 @@ def test_csv_round_trips_to_the_npz(tmp_path):
     assert main(["do-full-state", "--out", str(tmp_path), "--quiet", *SHORT]) == 0
     d = tmp_path / "do-full-state"
     header = (d / "trajectory.csv").read_text().splitlines()[0].split(",")
-    assert header[:3] == ["t [s]", "q1 [rad]", "q1dot [rad/s]"]
+    assert header[:3] == ["t", "q1", "q1dot"]
+    side = json.loads((d / "trajectory.json").read_text())
+    assert side["columns"] == header and side["units"]["q1dot"] == "rad/s" and side["units"]["tau2_d"] == "N m"
+    assert side["units"]["z1"] == "rad/s^2" and side["npz_columns"]["x_ref"] == ["q1_d", "q1dot_d", "q2_d", "q2dot_d"]
     csv = np.loadtxt(d / "trajectory.csv", delimiter=",", skiprows=1)
     npz = np.load(d / "trajectory.npz")
     assert np.array_equal(csv[:, 0], npz["t"])
     assert np.array_equal(csv[:, 1:5], npz["x"])
-    assert np.array_equal(csv[:, header.index("tauhat_d1 [N m]")], npz["tauhat_d"][:, 0])
-    assert np.array_equal(csv[:, header.index("tau_d2 [N m]")], npz["tau_d"][:, 1])
+    assert np.array_equal(csv[:, header.index("tau1hat_d")], npz["tauhat_d"][:, 0])
+    assert np.array_equal(csv[:, header.index("tau2_d")], npz["tau_d"][:, 1])
+    for name, cols in side["npz_columns"].items():          # every npz array's columns named, in CSV order
+        arr = npz[name].reshape(len(npz["t"]), -1)
+        assert arr.shape[1] == len(cols)
+        assert all(np.array_equal(arr[:, k], csv[:, header.index(c)]) for k, c in enumerate(cols) if c in header)
 
 
 def test_existing_results_are_kept_unless_force(tmp_path, capsys):

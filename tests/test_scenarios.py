@@ -99,8 +99,8 @@ def test_readme_metrics_table(name, channel, win, iae, ise, rms):
     r = run(name)
     assert r.scenario.t_on == 10.0                       # the table's "t >= 10 s"
     (m,) = [v for k, v in metrics(r).items() if k.startswith(channel)]
-    ix = m[win]
-    for key, printed in (("IAE", iae), ("ISE", ise), ("RMSE", rms)):
+    ix = m[{"whole run": "whole_run", "t >= t_on": "after_t_on"}[win]]
+    for key, printed in (("iae", iae), ("ise", ise), ("rmse", rms)):
         assert_printed(ix[key], printed)
 
 
@@ -118,7 +118,7 @@ def test_table_defaults_and_the_hgo_do_fb_start_up():
 
 
 def test_paper_table_2_as_printed():
-    assert PAPER_TABLE_2 == {"IAE": 1.49, "ISE": 0.84, "RMSE": 0.20}
+    assert PAPER_TABLE_2 == {"iae": 1.49, "ise": 0.84, "rmse": 0.20}
 
 
 def test_nominal_tracks_before_the_load_and_not_after(runs):

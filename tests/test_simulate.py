@@ -194,23 +194,23 @@ def test_stepper_step_counts_and_refuses_bad_n():
 
 
 @pytest.mark.parametrize("override, field", [
-    ("parameters.m=[-3.0, 2.0]", "parameters.m[0]"),
-    ("parameters.m=0", "parameters.m[0]"),
-    ("plant.m=[3.0, -1.0]", "plant.m[1]"),
-    ("parameters.l=[0.5, 0.0]", "parameters.l[1]"),
-    ("parameters.I=[-0.05, 0.02]", "parameters.I[0]"),
-    ("parameters.d=[0.6, 0.2]", "parameters.d[0]"),
-    ("parameters.d=[0.25, 0.5]", "parameters.d[1]"),
+    ("parameters.m=[-3.0, 2.0]", "parameters.m1"),
+    ("parameters.m=0", "parameters.m1"),
+    ("plant.m=[3.0, -1.0]", "plant.m2"),
+    ("parameters.l=[0.5, 0.0]", "parameters.l2"),
+    ("parameters.I=[-0.05, 0.02]", "parameters.I1"),
+    ("parameters.d=[0.6, 0.2]", "parameters.d1"),
+    ("parameters.d=[0.25, 0.5]", "parameters.d2"),
     ("parameters.g=0", "parameters.g"),
-    ("controller.alpha=[8, -1]", "controller.alpha[1]"),
-    ("controller.theta=0", "controller.theta[0]"),
+    ("controller.alpha=[8, -1]", "controller.alpha2"),
+    ("controller.theta=0", "controller.theta1"),
     ("controller.Tp=-0.5", "controller.Tp"),
     ("simulation.h=0", "simulation.h"),
     ("simulation.h=-0.001", "simulation.h"),
     ("simulation.duration=0", "simulation.duration"),
     ("simulation.h=40.0", "simulation.h"),
-    ("controller.theta=3000", "controller.theta[0]"),
-    ("controller.alpha=[8, 2800]", "controller.alpha[1]"),
+    ("controller.theta=3000", "controller.theta1"),
+    ("controller.alpha=[8, 2800]", "controller.alpha2"),
     ("disturbance.t_on=10.0005", "disturbance.t_on"),
 ])
 def test_bad_parameters_raise_value_error_naming_the_field(override, field):
@@ -264,9 +264,9 @@ def test_batch_records_are_checked_naming_the_first_bad_run_and_field(field, val
 
 
 def test_custom_gain_checks():
-    with pytest.raises(ValueError, match=r"controller\.kp\[0\]"):
+    with pytest.raises(ValueError, match=r"controller\.kp1"):
         exogen.load_scenario("nominal", ["gains=custom", "controller.kp=[-1, 1]", "controller.kd=1"])
-    with pytest.raises(ValueError, match=r"controller\.kd\[1\]"):
+    with pytest.raises(ValueError, match=r"controller\.kd2"):
         exogen.load_scenario("nominal", ["gains=custom", "controller.kp=1", "controller.kd=[1, 0]"])
     with pytest.raises(ValueError, match="gains = 'custom'"):
         exogen.load_scenario("nominal", ["controller.kp=5"])

@@ -35,10 +35,10 @@ def test_each_sample_equals_its_own_simulation():
         sc = sp.base.replace({"plant": {"m": inputs[i]["plant.m"]}})
         r = exogen.simulate(sc)
         on = r.t >= sc.t_on
-        want = indices(r.t[on], r.error[on])["RMSE"]
+        want = indices(r.t[on], r.error[on])["rmse"]
         got = [res.rows[i]["rmse_on1"], res.rows[i]["rmse_on2"]]
         assert np.allclose(got, want, rtol=1e-9, atol=0)
-        assert res.rows[i]["plant.m[0]"] == inputs[i]["plant.m"][0]
+        assert res.rows[i]["plant.m1"] == inputs[i]["plant.m"][0]
 
 
 def test_same_seed_same_samples_other_seed_other():
@@ -186,7 +186,7 @@ def test_sampled_data_base_runs_sample_by_sample():
     one = exogen.simulate(sp.base.replace(["sensor.noise_std_rad=0.001"]))
     on = one.t >= one.scenario.t_on
     assert np.allclose([res.rows[1]["rmse_on1"], res.rows[1]["rmse_on2"]],
-                       indices(one.t[on], one.error[on])["RMSE"], rtol=1e-15)
+                       indices(one.t[on], one.error[on])["rmse"], rtol=1e-15)
     assert res.rows[0]["rmse_on1"] != res.rows[1]["rmse_on1"]
     with pytest.raises(exogen.ScenarioError, match="sample by sample"):
         parse_spec({"base": "hgo-do-fb", "vary": [{"key": "sensor.noise_std_rad", "dist": "grid",

@@ -19,9 +19,9 @@ needs_plot = pytest.mark.skipif(not plot.available(), reason="matplotlib (exogen
 
 SHORT = ["simulation.duration=11.0"]
 #: the SI units of docs/design.md section 1, written out here by the signal's meaning (not exogen.tables.UNITS)
-EXPECTED_UNITS = [(r"t", "s"), (r"q\d", "rad"), (r"q\ddot", "rad/s"), (r"q\dd", "rad"), (r"q\dd_dot", "rad/s"),
-                  (r"qhat\d", "rad"), (r"what\d", "rad/s"), (r"tau\d", "N m"), (r"tau_d\d", "N m"),
-                  (r"tauhat\d", "rad/s^2"), (r"tauhat_d\d", "N m"), (r"z\d", "rad/s^2"), (r"xi\d", "N m s"),
+EXPECTED_UNITS = [(r"t", "s"), (r"q\d", "rad"), (r"q\ddot", "rad/s"), (r"q\d_d", "rad"), (r"q\ddot_d", "rad/s"),
+                  (r"q\dhat", "rad"), (r"q\ddothat", "rad/s"), (r"tau\d", "N m"), (r"tau\d_d", "N m"),
+                  (r"tau\dhat", "rad/s^2"), (r"tau\dhat_d", "N m"), (r"z\d", "rad/s^2"), (r"xi\d", "N m s"),
                   (r"eta\d", "rad")]
 
 
@@ -37,12 +37,12 @@ def per_joint(result):
     want = {}
     for i in range(n):
         want[f"q{i + 1}"], want[f"q{i + 1}dot"] = result.x[:, 2 * i], result.x[:, 2 * i + 1]
-        want[f"q{i + 1}d"], want[f"q{i + 1}d_dot"] = result.x_ref[:, 2 * i], result.x_ref[:, 2 * i + 1]
-        want[f"tau{i + 1}"], want[f"tau_d{i + 1}"] = result.tau[:, i], result.tau_d[:, i]
+        want[f"q{i + 1}_d"], want[f"q{i + 1}dot_d"] = result.x_ref[:, 2 * i], result.x_ref[:, 2 * i + 1]
+        want[f"tau{i + 1}"], want[f"tau{i + 1}_d"] = result.tau[:, i], result.tau_d[:, i]
         if result.xhat is not None:
-            want[f"qhat{i + 1}"], want[f"what{i + 1}"] = result.xhat[:, 2 * i], result.xhat[:, 2 * i + 1]
+            want[f"q{i + 1}hat"], want[f"q{i + 1}dothat"] = result.xhat[:, 2 * i], result.xhat[:, 2 * i + 1]
         if result.tauhat is not None:
-            want[f"tauhat{i + 1}"], want[f"tauhat_d{i + 1}"] = result.tauhat[:, i], result.tauhat_d[:, i]
+            want[f"tau{i + 1}hat"], want[f"tau{i + 1}hat_d"] = result.tauhat[:, i], result.tauhat_d[:, i]
     return want
 
 
@@ -81,11 +81,11 @@ def test_to_pandas_is_the_results_arrays_with_units(result):
             k = exogen.model(sc.model_file).states(sc.kernel_mode).index(c)
             np.testing.assert_array_equal(df[c].to_numpy(), result.state[:, k])
     if sc.has_do and not sc.momentum:
-        # docs/design.md eq. (12): tauhat = z + alpha w, with w = what (HGO) or the measured qdot
+        # docs/design.md eq. (12): tauhat = z + alpha w, with w = qdothat (HGO) or the measured qdot
         alpha = np.asarray(sc.params()["alpha"])
         for i in range(1, n + 1):
-            w = df[f"what{i}"] if sc.has_hgo else df[f"q{i}dot"]
-            np.testing.assert_allclose(df[f"tauhat{i}"], df[f"z{i}"] + alpha[i - 1] * w, rtol=1e-12, atol=1e-12)
+            w = df[f"q{i}dothat"] if sc.has_hgo else df[f"q{i}dot"]
+            np.testing.assert_allclose(df[f"tau{i}hat"], df[f"z{i}"] + alpha[i - 1] * w, rtol=1e-12, atol=1e-12)
 
 
 def test_to_xarray_has_the_same_variables_and_units(result):
@@ -116,10 +116,10 @@ def test_batch_to_pandas_one_row_per_run():
     sc, p, b = diverging_batch()
     df = b.to_pandas()
     assert len(df) == 3 and df.index.name == "run"
-    varied = ["plant.m[0]", "plant.m[1]", "kp[0]", "kp[1]", "kd[0]", "kd[1]", "t_on"]
+    varied = ["plant.m1", "plant.m2", "kp1", "kp2", "kd1", "kd2", "t_on"]
     assert [c for c in df.columns if not re.match(r"(rmse|iae|ise)|diverged|t_diverged|final_", c)] == varied
     np.testing.assert_array_equal(df["plant.m[1]"], p["plant"]["m"][:, 1])
-    np.testing.assert_array_equal(df["kd[0]"], p["kd"][:, 0])
+    np.testing.assert_array_equal(df["kd1"], p["kd"][:, 0])
     np.testing.assert_array_equal(df["t_on"], p["t_on"])
     for m in ("iae", "ise", "rmse", "iae_on", "ise_on", "rmse_on"):
         for j in range(2):
@@ -130,10 +130,10 @@ def test_batch_to_pandas_one_row_per_run():
     for k, name in enumerate(states):
         np.testing.assert_array_equal(df[f"final_{name}"], b.final_state[:, k])
     units = df.attrs["units"]
-    assert units["plant.m[0]"] == "kg" and units["kp[1]"] == "1/s^2" and units["t_on"] == "s"
+    assert units["plant.m1"] == "kg" and units["kp2"] == "1/s^2" and units["t_on"] == "s"
     assert units["rmse_on1"] == "rad" and units["iae2"] == "rad s" and units["final_q1dot"] == "rad/s"
     every = b.to_pandas(params="all")
-    assert len(every) == 3 and {"ctrl.m[0]", "alpha[1]", "k[1][0]", "plant.g"} <= set(every.columns)
+    assert len(every) == 3 and {"ctrl.m1", "alpha2", "k2_x", "plant.g"} <= set(every.columns)
     with pytest.raises(ValueError, match="allowed: 'varied', 'all'"):
         b.to_pandas(params="some")
     with pytest.raises(ValueError, match="simulate_batch"):
@@ -237,12 +237,12 @@ def gain_sweep():
 
 def test_sweep_worst_case_counts_the_diverged_run(gain_sweep, capsys):
     sp, res = gain_sweep
-    status = {(r["controller.alpha[0]"], r["controller.theta[0]"]): r["status"] for r in res.rows}
+    status = {(r["controller.alpha1"], r["controller.theta1"]): r["status"] for r in res.rows}
     assert status == {(8.0, 10.0): "ok", (8.0, 50.0): "ok", (64.0, 10.0): "diverged", (64.0, 50.0): "ok"}
     s = res.summary
     assert s["diverged"] == 1 and s["valid"] == 3
-    assert s["worst"]["status"] == "diverged" and s["worst"]["controller.alpha[0]"] == 64.0
-    assert s["worst"]["controller.theta[0]"] == 10.0 and 0 < s["worst"]["t_diverged"] < 11.0
+    assert s["worst"]["status"] == "diverged" and s["worst"]["controller.alpha1"] == 64.0
+    assert s["worst"]["controller.theta1"] == 10.0 and 0 < s["worst"]["t_diverged"] < 11.0
     ok = [r for r in res.rows if r["status"] == "ok"]
     finished = max(ok, key=lambda r: max(r["rmse_on1"], r["rmse_on2"]))
     assert s["worst_finished"] == finished
@@ -257,7 +257,7 @@ def test_sweep_report_names_the_diverged_runs(tmp_path, capsys):
     assert sweep_main([str(spec), "--out", str(tmp_path)]) == 0
     out = capsys.readouterr().out
     assert "worst case: 1 of 2 runs diverged, the first at t = " in out
-    assert "controller.alpha[0] = 64" in out.split("worst case:")[1].splitlines()[0]
+    assert "controller.alpha1 = 64" in out.split("worst case:")[1].splitlines()[0]
     assert "worst finished run (sample 0)" in out
 
 
@@ -281,7 +281,7 @@ def test_delay_sweep_axis_is_the_delay_in_seconds():
                      "vary": [{"key": "interaction.r", "dist": "grid", "scale": "relative", "values": [0.0, 2.0]}]})
     res = sweep(sp, threads=1)
     ax = plot.sweep_figures(res, sp)["sweep"].axes[0]
-    assert ax.get_xlabel().startswith("interaction.r[0][0] [s]") and "factor on the base" not in ax.get_xlabel()
+    assert ax.get_xlabel().startswith("interaction.r1_x [s]") and "factor on the base" not in ax.get_xlabel()
     base_r = exogen.load_scenario("hgo-do-fb").data["interaction"]["r"][0][0]
     xs = [list(ln.get_xdata()) for ln in ax.get_lines()]
     assert xs == [[0.0, 2.0 * base_r]] * 2                                  # seconds, one line per joint
@@ -294,6 +294,6 @@ def test_metrics_table_fits_100_columns(tmp_path, capsys):
         for extra in ([], ["--set", "actuator.tau_max=5.0"]):
             assert run_main([name, "--out", str(tmp_path / name), "--force", "--set", SHORT[0], *extra]) == 0
             out = capsys.readouterr().out
-            assert "IAE" in out and "RMSE" in out and (not extra or "actuator saturation" in out)
+            assert "IAE" in out and "RMSE" in out and (not extra or "saturation" in out)
             long = [line for line in out.splitlines()[:-1] if len(line) > 100]      # the last: wrote DIR/
             assert not long, (name, long)

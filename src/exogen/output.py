@@ -6,12 +6,10 @@ import numpy as np
 from .folders import atomic_dir, check_target  # noqa: F401  (check_target: the CLIs' check before a run)
 from .plot import save
 from .safety import strict_json
-from .tables import named, unit
+from .tables import array_columns, named, state_names, unit
 
-
-def columns(result):
-    """[(column name with unit, array)] of the trajectory, in CSV order (exogen.tables.named, UNITS)."""
-    return [(f"{name} [{unit(name)}]", arr) for name, arr in named(result)]
+#: version of trajectory.json's layout (docs/results.md)
+TRAJECTORY_SCHEMA = 1
 
 
 def npz_arrays(result):
@@ -23,14 +21,26 @@ def npz_arrays(result):
     return out
 
 
+def sidecar(result, names):
+    """trajectory.json: the units of trajectory.csv's columns (names) and the column names of each array of
+    trajectory.npz, with the scenario it ran (docs/results.md)."""
+    sc = result.scenario
+    arrays = array_columns(sc.n_joints)
+    npz = {k: ["t"] if k == "t" else state_names(result) if k == "state" else arrays[k] for k in npz_arrays(result)}
+    return {"schema_version": TRAJECTORY_SCHEMA, "scenario": sc.name, "model_file": sc.model_file, "model": sc.model,
+            "mode": sc.mode, "columns": names, "units": {name: unit(name) for name in [*names, *npz["state"]]},
+            "npz_columns": npz}
+
+
 def write_results(directory, result, metrics, force=False, figures=None, extra=None, fig_format="png"):
-    """Write trajectory.csv, trajectory.npz, metrics.json, scenario.toml (and figures, as fig_format) into
-    directory, atomically."""
+    """Write trajectory.csv (its units in trajectory.json), trajectory.npz, metrics.json, scenario.toml (and
+    figures, as fig_format) into directory, atomically."""
     with atomic_dir(directory, force, kind="run") as tmp:
-        cols = columns(result)
-        data = np.column_stack([c for _, c in cols])
-        np.savetxt(tmp / "trajectory.csv", data, delimiter=",", fmt="%.17g",
-                   header=",".join(n for n, _ in cols), comments="")
+        cols = named(result)
+        names = [n for n, _ in cols]
+        np.savetxt(tmp / "trajectory.csv", np.column_stack([c for _, c in cols]), delimiter=",", fmt="%.17g",
+                   header=",".join(names), comments="")
+        (tmp / "trajectory.json").write_text(strict_json(sidecar(result, names)))
         np.savez(tmp / "trajectory.npz", **npz_arrays(result))
         (tmp / "metrics.json").write_text(strict_json({**metrics, **(extra or {})}))
         (tmp / "scenario.toml").write_text(result.scenario.to_toml())

@@ -2,6 +2,7 @@
 
 figures() and sweep_figures() return {file stem: Figure}; save() writes them at DPI as png, svg or pdf.
 """
+import re
 from pathlib import Path
 
 import numpy as np
@@ -98,8 +99,9 @@ def figures(result):
 
 
 def _column(rows, key):
-    """The first sample column of a varied key: the key itself, or its first entry key[0]..."""
-    return next(k for k in rows[0] if k == key or k.startswith(key + "["))
+    """The first sample column of a varied key: the key itself, or its first entry key1, key1_x
+    (exogen.names.entry)."""
+    return next(k for k in rows[0] if k == key or re.fullmatch(re.escape(key) + r"\d+(_[xy])?", k))
 
 
 def sweep_figures(result, spec):
@@ -125,7 +127,7 @@ def sweep_figures(result, spec):
 
 
 def _axis_label(key, col):
-    """A varied key's sample column with the unit its schema text states: interaction.r[0][0] [s]."""
+    """A varied key's sample column with the unit its schema text states: interaction.r1_x [s]."""
     from .schema import SCHEMA
     from .tables import doc_unit
     section, sub = key.split(".")

@@ -313,8 +313,8 @@ class Scenario:
             link = {**self.parameters, **{k: v for k, v in self.data.get(section, {}).items() if k in LINK}}
             for i in range(self.n_joints):
                 if link["d"][i] > link["l"][i]:
-                    fail(f"{section}.d[{i}]", f"centre of mass beyond the link: d = {link['d'][i]:g} > "
-                                              f"l = {link['l'][i]:g}; allowed 0 < d <= l")
+                    fail(f"{section}.d{i + 1}", f"centre of mass beyond the link: d = {link['d'][i]:g} > "
+                                                f"l = {link['l'][i]:g}; allowed 0 < d <= l")
         h, T = self.h, self.duration
         if h > T:
             fail("simulation.h", f"step {h:g} s is longer than the duration {T:g} s; allowed 0 < h <= duration")
@@ -343,9 +343,9 @@ class Scenario:
         for key, used in (("alpha", self.has_do), ("theta", self.has_hgo)):
             for i, g in enumerate(c[key]):
                 if used and h * g > RK4_REAL_BOUND:
-                    fail(f"controller.{key}[{i}]", f"h*{key} = {h * g:.4g} is past RK4's stability bound "
-                                                   f"{RK4_REAL_BOUND:.4f}; allowed {key} <= {RK4_REAL_BOUND / h:.4g} "
-                                                   f"at h = {h:g} s")
+                    fail(f"controller.{key}{i + 1}", f"h*{key} = {h * g:.4g} is past RK4's stability bound "
+                                                     f"{RK4_REAL_BOUND:.4f}; allowed {key} <= {RK4_REAL_BOUND / h:.4g} "
+                                                     f"at h = {h:g} s")
 
     # what the kernels take -------------------------------------------------
     def params(self) -> np.ndarray:

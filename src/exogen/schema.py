@@ -9,6 +9,7 @@ from typing import Any
 
 from . import models
 from .errors import ScenarioError
+from .names import entry
 
 #: the model file a scenario runs unless it names one (the paper's leg)
 DEFAULT_MODEL = "exo2"
@@ -85,7 +86,7 @@ SCHEMA: dict[str, Any] = {
                    "do": Field("choice", "disturbance observer: eq. (12) in acceleration units, or the "
                                          "generalized-momentum observer in torque units", choices=("acceleration", "momentum"))},
     "initial": {"x": Field("vector", "plant state [q1, q1dot, q2, q2dot, ...]", size=2),
-                "xhat": Field("vector", "HGO estimate [qhat1, what1, qhat2, what2, ...]", size=2, optional=True)},
+                "xhat": Field("vector", "HGO estimate [q1hat, q1dothat, q2hat, q2dothat, ...]", size=2, optional=True)},
     "interaction": {"delay": Field("choice", "delay model of the foot force: first-order Taylor (eq. 7-8), "
                                              "the exact delayed angles from the history, or none (r = 0)",
                                    choices=("taylor", "exact", "none")),
@@ -157,7 +158,7 @@ def _check(where, key, f, v, n=None):
         if not isinstance(v, list) or len(v) != size:
             extra = " (or one number for all joints)" if f.kind == "joints" else ""
             where.fail(key, f"expected a list of {size} numbers{extra} ({f.doc}), got {v!r}")
-        return [_check_number(where, f"{key}[{i}]", f, e) for i, e in enumerate(v)]
+        return [_check_number(where, entry(key, (i,)), f, e) for i, e in enumerate(v)]
     if f.kind == "harmonics":
         if not (isinstance(v, list) and len(v) == n and all(isinstance(r, list) and r for r in v)
                 and len({len(r) for r in v}) == 1):
@@ -166,7 +167,7 @@ def _check(where, key, f, v, n=None):
     if f.kind == "matrix":
         if not (isinstance(v, list) and len(v) == n and all(isinstance(r, list) and len(r) == 2 for r in v)):
             where.fail(key, f"expected {n} rows of 2 numbers ({f.doc}), got {v!r}")
-        return [[_check_number(where, f"{key}[{i}][{j}]", f, e) for j, e in enumerate(r)] for i, r in enumerate(v)]
+        return [[_check_number(where, entry(key, (i, j)), f, e) for j, e in enumerate(r)] for i, r in enumerate(v)]
     raise AssertionError(f.kind)
 
 

@@ -20,7 +20,7 @@ class Result:
     """A simulated run: numpy arrays over n stored samples, and the scenario it ran.
 
     With J joints: t (n,); x (n, 2J) plant state [q1, q1dot, q2, q2dot, ...];
-    x_ref (n, 2J) [q1d, q1d_dot, ...]; xhat (n, 2J) HGO estimate or None;
+    x_ref (n, 2J) [q1_d, q1dot_d, ...]; xhat (n, 2J) HGO estimate [q1hat, q1dothat, ...] or None;
     tauhat (n, J) DO estimate in acceleration units (Minv tau_d) or None;
     tauhat_d (n, J) its torque-unit form M tauhat (eq. 17) or None; tau (n, J)
     applied torque; tau_d (n, J) disturbance torque the plant received;
@@ -44,8 +44,8 @@ class Result:
         return self.x[:, 0::2] - self.x_ref[:, 0::2]
 
     def to_pandas(self) -> "pandas.DataFrame":
-        """A pandas DataFrame indexed by t [s], one column per signal (q1, q1dot, q1d, ..., tau_d1, then the
-        rest of the closed-loop state: z1 or xi1, a sampled run's eta1); units in df.attrs["units"], the
+        """A pandas DataFrame indexed by t [s], one column per signal (q1, q1dot, q1_d, ..., tau1_d, then the
+        rest of the closed-loop state: z1 or xi1, a sampled run's eta1; exogen.names); units in df.attrs["units"], the
         scenario's name, model_file, model and mode in df.attrs (docs/results.md). Needs exogen[pandas]."""
         from .tables import result_frame
         return result_frame(self)

@@ -1,9 +1,11 @@
 """Results as tables: a run's signals by name and unit, as pandas DataFrames and xarray Datasets.
 
-The names are the generated layouts' (exogen.model(NAME).states(mode),
-.outputs, the embedded controller's log); the units are SI (docs/design.md
-section 1) from UNITS, the one unit table, keyed by a name without its joint
-number. pandas and xarray are optional extras, imported only here, on use.
+The names are exogen.names' scheme (q1, q1dot, q1hat, q1dothat, q1_d, tau1_d,
+...: joints from 1), mapped from the generated layouts (exogen.model(NAME)
+.states(mode), .outputs, the embedded controller's log); the units are SI
+(docs/design.md section 1) from UNITS, the one unit table, keyed by a name
+without its joint number. pandas and xarray are optional extras, imported only
+here, on use.
 """
 import importlib
 import re
@@ -11,9 +13,10 @@ import re
 import numpy as np
 
 from . import models
+from .names import entry, public
 
 #: unit of each signal, by its name without the joint number (q1dot -> qdot); metrics of the tracking error
-UNITS = {"t": "s", "q": "rad", "qdot": "rad/s", "qd": "rad", "qd_dot": "rad/s", "qhat": "rad", "what": "rad/s",
+UNITS = {"t": "s", "q": "rad", "qdot": "rad/s", "q_d": "rad", "qdot_d": "rad/s", "qhat": "rad", "qdothat": "rad/s",
          "z": "rad/s^2", "xi": "N m s", "eta": "rad", "u": "N m", "tau": "N m", "tau_d": "N m",
          "tauhat": "rad/s^2", "tauhat_d": "N m", "iae": "rad s", "ise": "rad^2 s", "rmse": "rad",
          "iae_on": "rad s", "ise_on": "rad^2 s", "rmse_on": "rad", "t_diverged": "s", "diverged": ""}
@@ -21,7 +24,7 @@ EXTRAS = {"pandas": "pandas", "xarray": "xarray"}
 
 
 def unit(name: str) -> str:
-    """The unit of a signal name (q1dot -> rad/s, final_q2 -> rad), from UNITS; KeyError if unknown."""
+    """The unit of a signal name (q1dothat -> rad/s, final_q2 -> rad), from UNITS; KeyError if unknown."""
     return UNITS[re.sub(r"\d+", "", name.removeprefix("final_"))]
 
 
@@ -42,16 +45,19 @@ def need(module: str, what: str):
 def named(result) -> list:
     """[(name, array)] of a Result's named signals, in trajectory.csv's order (t first)."""
     m = models.model(result.scenario.model_file)
-    per_joint = [("x", ("q{i}", "q{i}dot")), ("x_ref", ("q{i}d", "q{i}d_dot")), ("xhat", ("qhat{i}", "what{i}")),
-                 ("tauhat", ("tauhat{i}",)), ("tauhat_d", ("tauhat_d{i}",)), ("tau", ("tau{i}",)),
-                 ("tau_d", ("tau_d{i}",))]
     out = [("t", result.t)]
-    for field, patterns in per_joint:
+    for field, names in array_columns(m.n).items():
         arr = getattr(result, field)
         if arr is not None:
-            names = [p.format(i=i + 1) for i in range(m.n) for p in patterns]
             out += [(name, arr[:, k]) for k, name in enumerate(names)]
     return out
+
+
+def array_columns(n: int) -> dict:
+    """{Result field: the public names of its columns} for n joints, in trajectory.csv's order."""
+    per_joint = {"x": ("q{i}", "q{i}dot"), "x_ref": ("q{i}_d", "q{i}dot_d"), "xhat": ("q{i}hat", "q{i}dothat"),
+                 "tauhat": ("tau{i}hat",), "tauhat_d": ("tau{i}hat_d",), "tau": ("tau{i}",), "tau_d": ("tau{i}_d",)}
+    return {field: [p.format(i=i + 1) for i in range(n) for p in patterns] for field, patterns in per_joint.items()}
 
 
 def state_names(result) -> list:
@@ -60,8 +66,8 @@ def state_names(result) -> list:
     sc = result.scenario
     m = models.model(sc.model_file)
     if sc.rate_hz is None:
-        return m.states(sc.kernel_mode)
-    return [p.format(i=i + 1) for i in range(m.n) for p in ("q{i}", "q{i}dot")] + m.log_names()
+        return [public(name) for name in m.states(sc.kernel_mode)]
+    return array_columns(m.n)["x"] + [public(name) for name in m.log_names()]
 
 
 def signals(result) -> list:
@@ -102,7 +108,7 @@ def result_dataset(result):
 
 
 def record_columns(params, model_file: str) -> list:
-    """[(name, unit, array (N,))] of a batch's parameter records, flattened: plant.m[0], kp[1], k[0][1], t_on."""
+    """[(name, unit, array (N,))] of a batch's parameter records, flattened: plant.m1, kp2, k1_y, t_on."""
     info = models.meta(model_file)
     docs = {f: doc for f, _, doc in info["param_fields"]}
     docs.update({f"{where}.{f}": doc for where in ("plant", "ctrl") for f, _, doc in info["model_fields"]})
@@ -112,7 +118,7 @@ def record_columns(params, model_file: str) -> list:
         inner = [(f"{name}.{f}", sub[f]) for f in sub.dtype.names] if sub.dtype.names else [(name, sub)]
         for key, arr in inner:
             for idx in np.ndindex(arr.shape[1:]):
-                out.append((key + "".join(f"[{i}]" for i in idx), doc_unit(docs[key]), arr[(slice(None), *idx)]))
+                out.append((entry(key, idx), doc_unit(docs[key]), arr[(slice(None), *idx)]))
     return out
 
 
@@ -128,7 +134,7 @@ def batch_frame(batch, params: str = "varied"):
             if params == "all" or not np.all(c[2] == c[2][:1])]
     cols += [(name, unit(name), arr) for name, arr in batch.metric_columns().items()]
     cols += [("diverged", "", batch.diverged), ("t_diverged", "s", batch.t_diverged)]
-    names = models.model(sc.model_file).states(sc.kernel_mode)
+    names = [public(name) for name in models.model(sc.model_file).states(sc.kernel_mode)]
     cols += [(f"final_{name}", unit(name), batch.final_state[:, k]) for k, name in enumerate(names)]
     df = pd.DataFrame({name: np.array(arr) for name, _, arr in cols},
                       index=pd.RangeIndex(len(batch.params), name="run"))

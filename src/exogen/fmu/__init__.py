@@ -10,22 +10,23 @@ Three kinds:
   controller sampled every Ts = 1/controller.rate_hz on the measured angles,
   its torque held: the run loop of exogen.simulate (native/loop.h
   exo_advance with the sampler), so the numbers agree to rounding. Any
-  communication step that is a whole number of steps h. Outputs q, qdot,
-  tau, tau_d per joint; the output tau at t is the sample taken at t.
+  communication step that is a whole number of steps h. Outputs q1, q1dot,
+  tau1, tau1_d, ... per joint; the output tau at t is the sample taken at t.
   [sensor] quantization is a parameter; [sensor] noise is the scenario's
   seeded table (resources/noise.bin), which ends at simulation.duration.
 - controller: the embedded controller alone, one sample per communication
-  step of exactly Ts: inputs q (and qdot for the NOMINAL and DO
-  configurations), optionally the reference q_d, qdot_d, qddot_d
+  step of exactly Ts: inputs q1 (and q1dot for the NOMINAL and DO
+  configurations), optionally the reference q1_d, q1dot_d, q1ddot_d
   (reference_inputs = true; default: the scenario's sine at the FMU's
-  time); output tau, the torque of the sample taken at the step's start,
+  time); output tau1, the torque of the sample taken at the step's start,
   held over the step. No sensor noise (the inputs are the measurement).
 - plant: the plant alone: input tau held over a communication step of a
-  whole number of RK4 steps h; outputs q, qdot.
+  whole number of RK4 steps h; outputs q1, q1dot.
 
 Parameters: the scenario's record (exogen.Scenario.params(), NAME_params)
 as tunable parameters (the delays r and t_on fixed), the FMU's own h, Ts,
-quantization and initial states. Needs FMPy (its FMI headers) and gcc.
+quantization and initial states (q1_0, q1dot_0, q1hat_0, q1dothat_0).
+Variable names follow exogen.names (joints from 1). Needs FMPy (its FMI headers) and gcc.
 """
 import hashlib
 import re

@@ -10,6 +10,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .. import models, sampled
+from ..names import entry
 
 KINDS = ("closed-loop", "controller", "plant")
 
@@ -68,15 +69,6 @@ def _entries(dtype, prefix=""):
             yield name, name.split(".")[-1], i
 
 
-def _record_name(name, index):
-    """'plant.m1', 'kp2', 'k1_x', 't_on': the FMU's name of one record entry."""
-    if not index:
-        return name
-    if len(index) == 2:
-        return f"{name}{index[0] + 1}_{'xy'[index[1]]}"
-    return f"{name}{index[0] + 1}"
-
-
 def _docs(meta):
     """{field: description} of the generated record and link fields."""
     docs = {f: d for f, _, d in meta["param_fields"]}
@@ -96,14 +88,14 @@ def record_vars(sc, kind):
         where = {"plant": "plant: ", "ctrl": "controller's model: "}.get(top, "")
         joint = f", joint {index[0] + 1} ({joints[index[0]]})" if index and index[0] < len(joints) else ""
         comp = f", force {'xy'[index[1]]}" if len(index) == 2 else ""
-        out.append(Var(_record_name(name, index), vr, "parameter", "fixed" if top in FIXED else "tunable",
+        out.append(Var(entry(name, index), vr, "parameter", "fixed" if top in FIXED else "tunable",
                        UNITS[field], f"{where}{docs[field]}{joint}{comp}", float(flat[vr])))
     return out
 
 
 def _per_joint(name, vr, joints, causality, variability, unit, text, starts=None):
-    """NAME1..NAMEn at value references vr.., one per joint."""
-    return [Var(f"{name}{i + 1}", vr + i, causality, variability, unit, f"{text}, joint {i + 1} ({j})",
+    """name.format(i=1..n) (exogen.names: q{i}dot -> q1dot, ...) at value references vr.., one per joint."""
+    return [Var(name.format(i=i + 1), vr + i, causality, variability, unit, f"{text}, joint {i + 1} ({j})",
                 None if starts is None else float(starts[i])) for i, j in enumerate(joints)]
 
 
@@ -116,13 +108,13 @@ def _initial_vars(sc, at, kind, joints):
         for i, j in enumerate(joints):
             out += [Var(f"q{i + 1}_0", at["x0"] + 2 * i, "parameter", "fixed", "rad",
                         f"initial angle, joint {i + 1} ({j})", float(x0[2 * i])),
-                    Var(f"qdot{i + 1}_0", at["x0"] + 2 * i + 1, "parameter", "fixed", "rad/s",
+                    Var(f"q{i + 1}dot_0", at["x0"] + 2 * i + 1, "parameter", "fixed", "rad/s",
                         f"initial angular velocity, joint {i + 1} ({j})", float(x0[2 * i + 1]))]
     if kind != "plant" and sc.has_hgo:
         for i, j in enumerate(joints):
-            out += [Var(f"qhat{i + 1}_0", at["xhat0"] + 2 * i, "parameter", "fixed", "rad",
+            out += [Var(f"q{i + 1}hat_0", at["xhat0"] + 2 * i, "parameter", "fixed", "rad",
                         f"initial HGO angle estimate, joint {i + 1} ({j})", float(xhat0[2 * i])),
-                    Var(f"what{i + 1}_0", at["xhat0"] + 2 * i + 1, "parameter", "fixed", "rad/s",
+                    Var(f"q{i + 1}dothat_0", at["xhat0"] + 2 * i + 1, "parameter", "fixed", "rad/s",
                         f"initial HGO velocity estimate, joint {i + 1} ({j})", float(xhat0[2 * i + 1]))]
     return out
 
@@ -143,24 +135,25 @@ def own_vars(sc, kind, at):
     out += _initial_vars(sc, at, kind, joints)
     io = _per_joint
     if kind == "plant":
-        out += io("tau", at["tau"], joints, "input", "continuous", "N.m", "applied joint torque, held over a "
+        out += io("tau{i}", at["tau"], joints, "input", "continuous", "N.m", "applied joint torque, held over a "
                   "communication step", np.zeros(len(joints)))
     if kind == "controller":
-        out += io("q", at["q"], joints, "input", "continuous", "rad", "measured joint angle", x0[0::2])
+        out += io("q{i}", at["q"], joints, "input", "continuous", "rad", "measured joint angle", x0[0::2])
         if sampled.config(sc) in ("NOMINAL", "DO"):
-            out += io("qdot", at["qdot"], joints, "input", "continuous", "rad/s", "measured joint velocity",
+            out += io("q{i}dot", at["qdot"], joints, "input", "continuous", "rad/s", "measured joint velocity",
                       x0[1::2])
-        for name, unit, text in (("q_d", "rad", "reference angle"), ("qdot_d", "rad/s", "reference velocity"),
-                                 ("qddot_d", "rad/s2", "reference acceleration")):
-            out += io(name, at[name], joints, "input", "continuous", unit, f"{text} (read when reference_inputs "
+        for own, name, unit, text in (("q_d", "q{i}_d", "rad", "reference angle"),
+                                      ("qdot_d", "q{i}dot_d", "rad/s", "reference velocity"),
+                                      ("qddot_d", "q{i}ddot_d", "rad/s2", "reference acceleration")):
+            out += io(name, at[own], joints, "input", "continuous", unit, f"{text} (read when reference_inputs "
                       f"is true; else the scenario's sine at the FMU's time)", np.zeros(len(joints)))
-        out += io("tau", at["tau"], joints, "output", "continuous", "N.m", "torque to hold until the next sample")
+        out += io("tau{i}", at["tau"], joints, "output", "continuous", "N.m", "torque to hold until the next sample")
     else:
-        out += io("q", at["q"], joints, "output", "continuous", "rad", "joint angle")
-        out += io("qdot", at["qdot"], joints, "output", "continuous", "rad/s", "joint angular velocity")
+        out += io("q{i}", at["q"], joints, "output", "continuous", "rad", "joint angle")
+        out += io("q{i}dot", at["qdot"], joints, "output", "continuous", "rad/s", "joint angular velocity")
     if kind == "closed-loop":
-        out += io("tau", at["tau"], joints, "output", "continuous", "N.m", "applied torque (the sample's, held)")
-        out += io("tau_d", at["tau_d"], joints, "output", "continuous", "N.m",
+        out += io("tau{i}", at["tau"], joints, "output", "continuous", "N.m", "applied torque (the sample's, held)")
+        out += io("tau{i}_d", at["tau_d"], joints, "output", "continuous", "N.m",
                   "disturbance torque on the plant (interaction and load)")
     return out
 
@@ -198,5 +191,5 @@ def layout(sc, kind):
     booleans = []
     if kind == "controller":
         booleans.append(Var("reference_inputs", 0, "parameter", "fixed", None, "true: the reference from the "
-                            "inputs q_d, qdot_d, qddot_d; false: the scenario's sine reference", False, "Boolean"))
+                            "inputs q1_d, q1dot_d, q1ddot_d, ...; false: the scenario's sine reference", False, "Boolean"))
     return Layout(variables, booleans, at, n_reals, n_params, start, "".join(code))

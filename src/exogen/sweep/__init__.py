@@ -8,6 +8,8 @@ vary, each with a distribution:
     samples = 1000                     # random draws (per grid point, when there is a grid)
     seed = 1
     threshold = 0.02                   # tracking RMSE after t_on [rad] a run must meet
+    design = "lhs"                     # random (default) | lhs | sobol | halton (exogen[sweep]; designs.py)
+    sensitivity = false                # true: Saltelli's design, Sobol indices S1, ST of the metrics
 
     [[vary]]
     key = "parameters.m"               # a per-joint key varies per joint
@@ -22,6 +24,7 @@ cores by default. A base that the batch cannot run (the sampled-data
 controller, controller.rate_hz, or exact delays) runs sample by sample through
 simulate(), and then any numeric key may vary, the sensor's included.
 """
+import copy
 import csv
 import dataclasses
 import hashlib
@@ -40,6 +43,7 @@ import numpy as np
 from ..batch import METRICS, simulate_batch
 from ..errors import ScenarioError, SimulationDiverged
 from ..metrics import indices
+from ..names import entry, legacy_entry
 from ..simulate import simulate
 from ..output import atomic_dir
 from ..plot import save
@@ -48,8 +52,10 @@ from ..params import friction_defaults
 from ..safety import huge_int, is_path, name_problem, read_named, strict_json
 from ..scenario import check_t_on, load_scenario, scenario_dir
 from ..schema import SCHEMA
+from . import designs
+from .designs import DESIGNS
 
-SPEC_KEYS = {"base", "set", "samples", "seed", "threshold", "vary", "name", "description"}
+SPEC_KEYS = {"base", "set", "samples", "seed", "threshold", "vary", "name", "description", "design", "sensitivity"}
 VARY_KEYS = {"key", "dist", "scale", "low", "high", "mean", "std", "values"}
 #: keys that a batch cannot vary: all runs of a batch share the loop, step and duration
 FIXED = {"mode", "model", "gains", "name", "description", "simulation.h", "simulation.duration",
@@ -72,8 +78,8 @@ def _metric_row(result):
     whole, after = indices(t, e), indices(t[on], e[on]) if on.any() else indices(t[:1], e[:1])
     row = {}
     for name, ix in (("", whole), ("_on", after)):
-        for m, key in (("rmse", "RMSE"), ("iae", "IAE"), ("ise", "ISE")):
-            row.update({f"{m}{name}{j + 1}": float(v) for j, v in enumerate(ix[key])})
+        for m in ("rmse", "iae", "ise"):
+            row.update({f"{m}{name}{j + 1}": float(v) for j, v in enumerate(ix[m])})
     return row
 
 
@@ -100,6 +106,8 @@ class Spec:
     seed: int = 0
     threshold: float | None = None
     overrides: list = field(default_factory=list)
+    design: str = "random"
+    sensitivity: bool = False
 
 
 def _fail(source, key, message):
@@ -190,9 +198,29 @@ def parse_spec(doc, source="<spec>", folder=None):
                 _fail(source, "vary", f"{v.key} cannot vary within a batch: its runs share the {kind} reference "
                                       f"(docs/references.md); only a sine's amp, freq, offset vary per run")
     spec = Spec(name=_spec_name(doc, source), base=base, vary=vary, samples=samples, seed=seed,
-                threshold=threshold, overrides=overrides)
+                threshold=threshold, overrides=overrides, **_design(doc, source, vary, samples))
     _check_base(spec, source)
     return spec
+
+
+def _design(doc, source, vary, samples):
+    """{design, sensitivity} of a spec, checked: a quasi-random design or Saltelli's needs a uniform or normal
+    key; Sobol points and Saltelli's base points come in powers of 2 (their balance); no grid with sensitivity."""
+    design, sensitivity = doc.get("design", "random"), doc.get("sensitivity", False)
+    if design not in DESIGNS:
+        _fail(source, "design", f"{design!r} is not allowed; allowed: {', '.join(map(repr, DESIGNS))}")
+    if not isinstance(sensitivity, bool):
+        _fail(source, "sensitivity", f"expected true or false, got {sensitivity!r}")
+    if (design != "random" or sensitivity) and all(v.dist == "grid" for v in vary):
+        _fail(source, "design", "a design or sensitivity needs a key with dist = 'uniform' or 'normal'")
+    if sensitivity and any(v.dist == "grid" for v in vary):
+        _fail(source, "sensitivity", "cannot combine with a grid; vary every key as uniform or normal")
+    if sensitivity and design not in ("random", "sobol"):
+        _fail(source, "design", f"sensitivity = true runs Saltelli's Sobol design; {design!r} is not allowed with it")
+    if (design == "sobol" or sensitivity) and samples & (samples - 1):
+        _fail(source, "samples", f"{samples} is not a power of 2, which Sobol points need for their balance; "
+                                 f"allowed e.g. {1 << (samples.bit_length() - 1)} or {1 << samples.bit_length()}")
+    return {"design": "sobol" if sensitivity else design, "sensitivity": sensitivity}
 
 
 def _spec_name(doc, source):
@@ -254,7 +282,9 @@ def _base_ref(base, folder):
 
 
 def n_samples(spec):
-    """How many samples the spec draws: samples x the grid points."""
+    """How many samples the spec draws: samples x the grid points; with sensitivity, samples x (D + 2)."""
+    if spec.sensitivity:
+        return spec.samples * (len(entries(spec)) + 2)
     return spec.samples * math.prod(len(v.values) for v in spec.vary if v.dist == "grid")
 
 
@@ -271,6 +301,8 @@ def spec_hash(spec):
     """SHA-256 of what decides the samples: the resolved base, the distributions, samples and seed."""
     doc = {"base": spec.base.to_toml(), "vary": [dataclasses.asdict(v) for v in spec.vary],
            "samples": spec.samples, "seed": spec.seed}
+    if spec.design != "random" or spec.sensitivity:          # a random sweep's hash is exogen 0.2's (--resume)
+        doc.update(design=spec.design, sensitivity=spec.sensitivity)
     return hashlib.sha256(json.dumps(doc, sort_keys=True).encode()).hexdigest()
 
 
@@ -291,17 +323,42 @@ def _base_value(spec, v):
 
 
 def draws(spec):
-    """The sample inputs: [{key: value}] in sample order, deterministic for the spec's seed."""
-    rng = np.random.default_rng(spec.seed)
+    """The sample inputs: [{key: value}] in sample order, deterministic for the spec's seed: numpy's draws
+    (design "random"), or a design's points (designs.py), per grid point."""
     grids = [v for v in spec.vary if v.dist == "grid"]
-    randoms = [v for v in spec.vary if v.dist != "grid"]
     points = list(itertools.product(*(v.values for v in grids))) or [()]
+    fixed = [{v.key: _apply(v, _base_value(spec, v), lambda shape, x=x: np.full(shape, x))
+              for v, x in zip(grids, point)} for point in points]
+    if spec.design == "random":
+        return _random_draws(spec, fixed)
+    names = entries(spec)
+    if spec.sensitivity:
+        u = designs.saltelli_points(spec.samples, names, spec.seed)
+    else:
+        u = designs.unit_points(spec.design, spec.samples, len(names), spec.seed)
     out = []
-    for point in points:
+    for sample in fixed:
+        for row in u:
+            at, drawn = 0, copy.deepcopy(sample)
+            for v in (v for v in spec.vary if v.dist != "grid"):
+                base = _base_value(spec, v)
+                k = int(np.size(base))
+                part = row[at:at + k]
+                drawn[v.key] = _apply(v, base, lambda shape, v=v, part=part: designs.to_value(
+                    v.dist, part.reshape(shape), v.low, v.high, v.mean, v.std))
+                at += k
+            out.append(drawn)
+    return out
+
+
+def _random_draws(spec, fixed):
+    """numpy's seeded draws (design "random"), the keys in spec order per sample, samples per grid point."""
+    rng = np.random.default_rng(spec.seed)
+    randoms = [v for v in spec.vary if v.dist != "grid"]
+    out = []
+    for grid_values in fixed:
         for _ in range(spec.samples):
-            sample = {}
-            for v, x in zip(grids, point):
-                sample[v.key] = _apply(v, _base_value(spec, v), lambda shape, x=x: np.full(shape, x))
+            sample = copy.deepcopy(grid_values)
             for v in randoms:
                 if v.dist == "uniform":
                     gen = lambda shape, v=v: rng.uniform(v.low, v.high, shape)   # noqa: E731
@@ -309,6 +366,15 @@ def draws(spec):
                     gen = lambda shape, v=v: rng.normal(v.mean, v.std, shape)    # noqa: E731
                 sample[v.key] = _apply(v, _base_value(spec, v), gen)
             out.append(sample)
+    return out
+
+
+def entries(spec):
+    """The names of the drawn (non-grid) entries, in a design point's coordinate order: plant.m1, plant.m2, ..."""
+    out = []
+    for v in spec.vary:
+        if v.dist != "grid":
+            out += list(_flat(v.key, _base_value(spec, v)))
     return out
 
 
@@ -321,11 +387,10 @@ def _apply(v, base, gen):
 
 
 def _flat(key, value):
-    """CSV columns of one input: parameters.m -> parameters.m[0], parameters.m[1]."""
+    """CSV columns of one input, by joint from 1 (exogen.names.entry): parameters.m -> parameters.m1,
+    parameters.m2; interaction.k -> interaction.k1_x, ..."""
     a = np.asarray(value, dtype=float)
-    if not a.shape:
-        return {key: float(a)}
-    return {f"{key}{''.join(f'[{i}]' for i in idx)}": float(a[idx]) for idx in np.ndindex(a.shape)}
+    return {entry(key, idx): float(a[idx]) for idx in np.ndindex(a.shape)}
 
 
 @dataclass
@@ -370,7 +435,22 @@ def _summary(spec, rows, elapsed):
         meets = [r for r in ok if worst_rmse_on(spec, r) <= spec.threshold]
         out["threshold"] = spec.threshold
         out["fraction_meeting_threshold"] = len(meets) / len(rows)
+    if spec.sensitivity:
+        out["sensitivity"] = sensitivity(spec, rows)
     return out
+
+
+def sensitivity(spec, rows):
+    """Sobol indices of each metric (rmse_on1, ...) over the drawn entries (designs.indices), or a "note"
+    when some sample did not run or finish (the estimators need every run of Saltelli's design)."""
+    names = entries(spec)
+    bad = n_samples(spec) - sum(r["status"] == "ok" for r in rows)
+    about = {"method": "Saltelli 2010 S1, Jansen 1999 ST (SALib), 95 % bootstrap half-widths", "inputs": names}
+    if bad:
+        return {**about, "note": f"{bad} of {n_samples(spec)} samples did not run or finish: no indices"}
+    ordered = sorted(rows, key=lambda r: r["sample"])
+    return {**about, "metrics": {f"{m}{j}": designs.indices([r[f"{m}{j}"] for r in ordered], names, spec.seed)
+                                 for m in METRICS for j in range(1, spec.base.n_joints + 1)}}
 
 
 def run_chunk(base, ids, inputs, threads=1, simd=True):
@@ -569,6 +649,7 @@ def read_rows(path):
     try:
         if not reader.fieldnames or not {"sample", "status"} <= set(reader.fieldnames):
             raise ValueError("the header lacks the sample and status columns")
+        reader.fieldnames = [legacy_entry(k) for k in reader.fieldnames]    # exogen 0.2's plant.m[0]: plant.m1
         for r in reader:
             rows.append(_parse_row(r))
     except (ValueError, csv.Error) as e:

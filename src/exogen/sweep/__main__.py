@@ -156,6 +156,19 @@ def _rmse_on(spec, row):
     return " / ".join(f"{row[f'rmse_on{j}']:.4g}" for j in range(1, spec.base.n_joints + 1)) + " rad"
 
 
+def _report_sensitivity(spec, sens):
+    """The Sobol indices of the tracking RMSE after t_on per joint, one line each (summary.json has all)."""
+    if sens is None:
+        return
+    if "note" in sens:
+        print(f"  Sobol indices: {sens['note']}")
+        return
+    for j in range(1, spec.base.n_joints + 1):
+        ix = sens["metrics"][f"rmse_on{j}"]
+        print(f"  Sobol indices of the tracking RMSE after t_on, joint {j} (S1 / ST): "
+              + ", ".join(f"{n} {ix['S1'][n]:.3f} / {ix['ST'][n]:.3f}" for n in sens["inputs"]))
+
+
 def _report(args, spec, target, result):
     s = result.summary
     if not args.quiet:
@@ -166,6 +179,7 @@ def _report(args, spec, target, result):
                 p = s["percentiles"][f"rmse_on{j}"]
                 print(f"  tracking RMSE after t_on, joint {j} ({s['valid']} finished runs): p5 {p['p5']:.4g}  "
                       f"p50 {p['p50']:.4g}  p95 {p['p95']:.4g}  max {p['max']:.4g} rad")
+        _report_sensitivity(spec, s.get("sensitivity"))
         if "fraction_meeting_threshold" in s:
             print(f"  meeting RMSE <= {s['threshold']:g} rad on every joint (a diverged run does not): "
                   f"{100 * s['fraction_meeting_threshold']:.1f} %")
