@@ -152,7 +152,8 @@ def test_cli_bad_spec_exits_2_one_line(tmp_path):
 def test_bundled_example_specs_parse():
     root = exogen.scenario.scenario_dir() / "sweeps"
     names = sorted(p.name for p in root.iterdir() if p.name.endswith(".toml"))
-    assert names == ["delay-sweep.toml", "gain-grid.toml", "mass-inertia-mc.toml", "noise-sweep.toml"]
+    assert names == ["delay-sweep.toml", "gain-grid.toml", "mass-inertia-mc.toml", "mass-inertia-sobol.toml",
+                     "noise-sweep.toml"]
     from exogen.sweep import load_spec
     for n in names:
         assert load_spec(root / n).vary
@@ -391,7 +392,7 @@ def test_bundled_spec_by_name_from_any_folder_and_list(tmp_path):
     out, err = sweep_cli(tmp_path, "--list").communicate(timeout=60)
     lines = out.splitlines()
     assert [ln.split()[0] for ln in lines] == sys.modules["exogen.sweep"].available_specs() == \
-        ["delay-sweep", "gain-grid", "mass-inertia-mc", "noise-sweep"]
+        ["delay-sweep", "gain-grid", "mass-inertia-mc", "mass-inertia-sobol", "noise-sweep"]
     assert all(len(ln.split(None, 1)[1]) > 20 for ln in lines) and "Monte Carlo" in lines[2] and err == ""
     p = sweep_cli(tmp_path, "mass-inertia", "--out", "o")
     _, err = p.communicate(timeout=60)
