@@ -163,7 +163,7 @@ def test_table_2_is_cited_beside_the_papers_scenarios_only(tmp_path, capsys, nam
     assert main([name, "--set", "simulation.duration=10.5", "--out", str(tmp_path)]) == 0
     out = capsys.readouterr().out
     assert ("paper Table 2" in out) == cited
-    assert "disturbance estimate error" in out
+    assert "disturbance_estimate: tau_d - tauhat_d [N m]" in out
 
 
 # --- the command lines and the package's metadata ------------------------------------------------------------------
@@ -175,10 +175,13 @@ def script(name):
     return str(path)
 
 
-@pytest.mark.parametrize("name, module", [("exogen-run", "exogen.run"), ("exogen-sweep", "exogen.sweep")])
+@pytest.mark.parametrize("name, module", [("exogen-run", "exogen.run"), ("exogen-sweep", "exogen.sweep"),
+                                          ("exogen-cache", "exogen.cache_cli"), ("exogen-fmu", "exogen.fmu"),
+                                          ("exogen-derive", "exogen.derive"), ("exogen-urdf", None)])
 def test_every_console_script_prints_its_version(name, module):
     version = importlib.metadata.version("exogen")          # the installed metadata, not exogen.__version__
-    for cmd in ([script(name), "--version"], [sys.executable, "-m", module, "--version"]):
+    cmds = [[script(name), "--version"]] + ([[sys.executable, "-m", module, "--version"]] if module else [])
+    for cmd in cmds:
         res = subprocess.run(cmd, capture_output=True, text=True)
         assert res.returncode == 0 and res.stdout.split()[-1] == version and res.stderr == "", cmd
 

@@ -202,7 +202,7 @@ RUN_CASES = [
                  marks=SKIP_ROOT),
     # numbers
     ("huge-int-file", ["bad.toml"], _scn(**{"controller__Tp": HUGE}), ["bad.toml", "controller.Tp", "too large"]),
-    ("huge-int-list", ["bad.toml"], _scn(**{"reference__amp": f"[0.5, {HUGE}]"}), ["reference.amp2", "too large"]),
+    ("huge-int-list", ["bad.toml"], _scn(**{"reference__amp": f"[0.5, {HUGE}]"}), ["reference.amp[1]", "too large"]),
     ("huge-int-top", ["bad.toml"], _scn(description=HUGE), ["bad.toml", "description", "too large"]),
     ("huge-int-set", ["nominal", "--set", f"controller.alpha={HUGE}"], None, ["--set", "controller.alpha", "too large"]),
     ("huge-int-set-list", ["nominal", "--set", f"initial.x=[0, 0, 0, {HUGE}]"], None, ["--set", "initial.x"]),
