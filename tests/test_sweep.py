@@ -35,10 +35,10 @@ def test_each_sample_equals_its_own_simulation():
         sc = sp.base.replace({"plant": {"m": inputs[i]["plant.m"]}})
         r = exogen.simulate(sc)
         on = r.t >= sc.t_on
-        want = indices(r.t[on], r.error[on])["RMSE"]
+        want = indices(r.t[on], r.error[on])["rmse"]
         got = [res.rows[i]["rmse_on1"], res.rows[i]["rmse_on2"]]
         assert np.allclose(got, want, rtol=1e-9, atol=0)
-        assert res.rows[i]["plant.m[0]"] == inputs[i]["plant.m"][0]
+        assert res.rows[i]["plant.m1"] == inputs[i]["plant.m"][0]
 
 
 def test_same_seed_same_samples_other_seed_other():
@@ -152,7 +152,8 @@ def test_cli_bad_spec_exits_2_one_line(tmp_path):
 def test_bundled_example_specs_parse():
     root = exogen.scenario.scenario_dir() / "sweeps"
     names = sorted(p.name for p in root.iterdir() if p.name.endswith(".toml"))
-    assert names == ["delay-sweep.toml", "gain-grid.toml", "mass-inertia-mc.toml", "noise-sweep.toml"]
+    assert names == ["delay-sweep.toml", "gain-grid.toml", "mass-inertia-mc.toml", "mass-inertia-sobol.toml",
+                     "noise-sweep.toml"]
     from exogen.sweep import load_spec
     for n in names:
         assert load_spec(root / n).vary
@@ -186,7 +187,7 @@ def test_sampled_data_base_runs_sample_by_sample():
     one = exogen.simulate(sp.base.replace(["sensor.noise_std_rad=0.001"]))
     on = one.t >= one.scenario.t_on
     assert np.allclose([res.rows[1]["rmse_on1"], res.rows[1]["rmse_on2"]],
-                       indices(one.t[on], one.error[on])["RMSE"], rtol=1e-15)
+                       indices(one.t[on], one.error[on])["rmse"], rtol=1e-15)
     assert res.rows[0]["rmse_on1"] != res.rows[1]["rmse_on1"]
     with pytest.raises(exogen.ScenarioError, match="sample by sample"):
         parse_spec({"base": "hgo-do-fb", "vary": [{"key": "sensor.noise_std_rad", "dist": "grid",
@@ -391,7 +392,7 @@ def test_bundled_spec_by_name_from_any_folder_and_list(tmp_path):
     out, err = sweep_cli(tmp_path, "--list").communicate(timeout=60)
     lines = out.splitlines()
     assert [ln.split()[0] for ln in lines] == sys.modules["exogen.sweep"].available_specs() == \
-        ["delay-sweep", "gain-grid", "mass-inertia-mc", "noise-sweep"]
+        ["delay-sweep", "gain-grid", "mass-inertia-mc", "mass-inertia-sobol", "noise-sweep"]
     assert all(len(ln.split(None, 1)[1]) > 20 for ln in lines) and "Monte Carlo" in lines[2] and err == ""
     p = sweep_cli(tmp_path, "mass-inertia", "--out", "o")
     _, err = p.communicate(timeout=60)
