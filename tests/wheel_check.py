@@ -13,14 +13,14 @@ import numpy as np
 
 import chain_oracle
 
-SCENARIO = '''\
-name = "leg3-study"
-description = "the installed wheel on a model file beside this scenario"
-model_file = "models/leg3.toml"
-mode = "hgo-do"
-[simulation]
-duration = 3.0
-'''
+
+
+def scenario_text():
+    """The installed wheel's exo3-hgo-do-fb scenario, on models/leg3.toml beside it, for 3 s."""
+    from importlib import resources
+    text = (resources.files("exogen.scenarios") / "exo3-hgo-do-fb.toml").read_text()
+    text = text.replace('name = "exo3-hgo-do-fb"', 'name = "leg3-study"')
+    return text.replace('model_file = "exo3"', 'model_file = "models/leg3.toml"')
 
 
 def run(*argv):
@@ -35,8 +35,9 @@ def main(clone):
     assert not Path(exogen.__file__).resolve().is_relative_to(Path(clone).resolve()), exogen.__file__
     (here / "models").mkdir()
     (here / "models" / "leg3.toml").write_text(chain_oracle.THREE_LINK)
-    (here / "study.toml").write_text(SCENARIO)
-    run("exogen-run", "study.toml", "--out", "results")
+    (here / "study.toml").write_text(scenario_text())
+    run("exogen-run", "study.toml", "--out", "results", "--set", "simulation.duration=3.0",
+        "--set", "disturbance.t_on=1.5")
     metrics = json.loads((here / "results" / "leg3-study" / "metrics.json").read_text())
     m = exogen.model("models/leg3.toml")
     rng = np.random.default_rng(7)
@@ -46,8 +47,8 @@ def main(clone):
         for got, want in zip((m.M(q), m.c(q, w), m.G(q)), chain_oracle.terms(chain_oracle.LEG3, q, w)):
             worst = max(worst, np.abs(got - want).max() / max(np.abs(want).max(), 1.0))
     assert worst <= 1e-12, worst
-    res = exogen.simulate(exogen.load_scenario("study.toml"))
-    assert np.all(np.isfinite(res.x)) and res.x.shape[1] == len(m.states("hgo_do"))
+    res = exogen.simulate(exogen.load_scenario("study.toml", ["simulation.duration=3.0", "disturbance.t_on=1.5"]))
+    assert np.all(np.isfinite(res.state)) and res.state.shape[1] == len(m.states(res.scenario.kernel_mode))
     listing = run("exogen-cache", "list")
     assert "leg3" in listing, listing
     run("exogen-derive", "models/leg3.toml", "--out", "generated", "--quiet")
