@@ -81,6 +81,7 @@ void ${ns}_controller_sine_reference(${ns}_real t, const ${ns}_real amp[${n}], c
 
 CTRL_SOURCE = Template('''#include <limits.h>
 #include <math.h>
+#include <stdint.h>
 
 #include "${stem}.h"
 
@@ -164,12 +165,19 @@ static int ${ns}_ctrl_law(const ${ns}_controller_params *p, const ${ns}_real *s,
     return sat;
 }
 
-/* 1 if x[0..m-1] are all finite. */
+/* 1 if x[0..m-1] are all finite: no entry has the IEEE 754 exponent of all ones (inf, NaN). A test of the
+ * bits through a union (C99 6.5.2.3), not isfinite(): -ffast-math and -ffinite-math-only let a compiler
+ * fold isfinite() to 1, never an integer mask. */
 static int ${ns}_ctrl_finite(const ${ns}_real *x, int m)
 {
+    union {
+        ${ns}_real f;
+        ${uint} u;
+    } b;
     int i, ok = 1;
     for (i = 0; i < m; ++i) {
-        ok &= isfinite(x[i]) != 0;
+        b.f = x[i];
+        ok &= (b.u & ${exp_mask}) != ${exp_mask};
     }
     return ok;
 }
@@ -303,7 +311,8 @@ class SpecControllerGenerator(CGenerator):
         single = self.real_name == "float"
         source = banner(what) + CTRL_SOURCE.substitute(
             ns=ns, NS=NS, stem=stem, kernels="\n".join(parts), copies=copies, reset=_reset_body(n), n=n,
-            n_obs=4 * n, sin="sinf" if single else "sin", cos="cosf" if single else "cos")
+            n_obs=4 * n, sin="sinf" if single else "sin", cos="cosf" if single else "cos",
+            uint="uint32_t" if single else "uint64_t", exp_mask="0x7F800000u" if single else "0x7FF0000000000000u")
         return {f"{stem}.h": header, f"{stem}.c": source}
 
 

@@ -6,6 +6,7 @@
  */
 #include <limits.h>
 #include <math.h>
+#include <stdint.h>
 
 #include "exo2_controller_f32.h"
 
@@ -332,12 +333,19 @@ static int exo2_f32_ctrl_law(const exo2_f32_controller_params *p, const exo2_f32
     return sat;
 }
 
-/* 1 if x[0..m-1] are all finite. */
+/* 1 if x[0..m-1] are all finite: no entry has the IEEE 754 exponent of all ones (inf, NaN). A test of the
+ * bits through a union (C99 6.5.2.3), not isfinite(): -ffast-math and -ffinite-math-only let a compiler
+ * fold isfinite() to 1, never an integer mask. */
 static int exo2_f32_ctrl_finite(const exo2_f32_real *x, int m)
 {
+    union {
+        exo2_f32_real f;
+        uint32_t u;
+    } b;
     int i, ok = 1;
     for (i = 0; i < m; ++i) {
-        ok &= isfinite(x[i]) != 0;
+        b.f = x[i];
+        ok &= (b.u & 0x7F800000u) != 0x7F800000u;
     }
     return ok;
 }

@@ -3,7 +3,7 @@
 Model exo2: layouts and kernel tables of generated/exo2_*.c, as plain data.
 """
 META = {'name': 'exo2',
- 'hash': '8938e89573f6a397fd4dc49f3ffb27e155d0af154b7cf781d8362b1c8377e013',
+ 'hash': '66dce1602c659fb6aa721ca7f742634aa25802772d6df76fb10d3e92cb5182ab',
  'description': "hip and knee, the paper's leg (Table 1)",
  'n': 2,
  'links': ['thigh', 'shank'],

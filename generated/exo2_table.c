@@ -245,7 +245,7 @@ static const exo_loop_entry loops[28] = {
 };
 
 static const exo_model_table table = {
-    EXO_TABLE_ABI, "8938e89573f6a397fd4dc49f3ffb27e155d0af154b7cf781d8362b1c8377e013", "exo2", 2, sizeof(exo2_params),
+    EXO_TABLE_ABI, "66dce1602c659fb6aa721ca7f742634aa25802772d6df76fb10d3e92cb5182ab", "exo2", 2, sizeof(exo2_params),
     18, blocks,
     28, loops,
     {{sizeof(exo2_controller_params), sizeof(exo2_controller), exo2_ctrl_params_d, exo2_ctrl_init_d,

@@ -33,7 +33,7 @@ static const exo_consts_fn consts[10] = {
     exo3_hgo_do_momentum_lagrangian_x_constants,
 };
 
-static const exo_lanes_table table = {EXO_TABLE_ABI, "9b795ceff0bef84d279e7cd4ce225af16396991f4a36f7604a1cca6f656a55b4", EXO_LANES, 10, lanes, consts};
+static const exo_lanes_table table = {EXO_TABLE_ABI, "db40a2570711dd3fc03969591f5a188c1eab24327bd4170b90a0a06e8e55073f", EXO_LANES, 10, lanes, consts};
 
 const exo_lanes_table *exo_lanes_table_get(void)
 {

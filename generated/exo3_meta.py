@@ -3,7 +3,7 @@
 Model exo3: layouts and kernel tables of generated/exo3_*.c, as plain data.
 """
 META = {'name': 'exo3',
- 'hash': '9b795ceff0bef84d279e7cd4ce225af16396991f4a36f7604a1cca6f656a55b4',
+ 'hash': 'db40a2570711dd3fc03969591f5a188c1eab24327bd4170b90a0a06e8e55073f',
  'description': "hip, knee and ankle: the paper's leg with a Winter-scaled foot",
  'n': 3,
  'links': ['thigh', 'shank', 'foot'],

@@ -222,7 +222,7 @@ static const exo_loop_entry loops[14] = {
 };
 
 static const exo_model_table table = {
-    EXO_TABLE_ABI, "9b795ceff0bef84d279e7cd4ce225af16396991f4a36f7604a1cca6f656a55b4", "exo3", 3, sizeof(exo3_params),
+    EXO_TABLE_ABI, "db40a2570711dd3fc03969591f5a188c1eab24327bd4170b90a0a06e8e55073f", "exo3", 3, sizeof(exo3_params),
     9, blocks,
     14, loops,
     {{sizeof(exo3_controller_params), sizeof(exo3_controller), exo3_ctrl_params_d, exo3_ctrl_init_d,
