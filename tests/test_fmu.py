@@ -323,3 +323,68 @@ def test_the_exogen_fmu_console_script():
     script = Path(sys.executable).parent / "exogen-fmu"
     res = subprocess.run([str(script), "--help"], capture_output=True, text=True)
     assert res.returncode == 0 and "--force" in res.stdout and "closed-loop" in res.stdout
+
+
+@pytest.mark.parametrize("kind", ["plant", "closed-loop"])
+def test_a_communication_step_above_the_bound_is_discarded_at_once_not_run(built, kind):
+    """1e6 s in one fmi2DoStep (1e9 steps of h = 1e-3 s, minutes of work) is refused with fmi2Discard within a
+    second, logged, the state untouched; the master goes on with shorter steps (docs/guide.md)."""
+    import time
+    from fmpy.fmi1 import FMICallException
+    from fmpy.fmi2 import fmi2CallbackFunctions, fmi2CallbackLoggerTYPE, fmi2CallbackAllocateMemoryTYPE, \
+        fmi2CallbackFreeMemoryTYPE, calloc, free, fmi2LastSuccessfulTime, fmi2Terminated
+    path = built[("hgo-do-fb", kind)]
+    md = read_model_description(str(path))
+    messages = []
+    cb = fmi2CallbackFunctions()
+    cb.logger = fmi2CallbackLoggerTYPE(lambda env, name, status, cat, msg, *a: messages.append((status, msg)))
+    cb.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
+    cb.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
+    folder = extract(str(path))
+    s = FMU2Slave(guid=md.guid, unzipDirectory=folder, modelIdentifier=md.coSimulation.modelIdentifier)
+    s.instantiate(callbacks=cb)
+    s.setupExperiment(startTime=0.0)
+    s.enterInitializationMode()
+    s.exitInitializationMode()
+    vr = [v.valueReference for v in md.modelVariables if v.name in ("q1", "qdot1", "q2", "qdot2")]
+    s.doStep(currentCommunicationPoint=0.0, communicationStepSize=0.1)
+    before = s.getReal(vr)
+    start = time.monotonic()
+    for H in (1e6, 1000.001, 1e300):
+        with pytest.raises(FMICallException) as info:
+            s.doStep(currentCommunicationPoint=0.1, communicationStepSize=H)
+        assert info.value.status == 2                                     # fmi2Discard
+    elapsed = time.monotonic() - start
+    assert elapsed < 1.0, elapsed
+    assert s.getReal(vr) == before
+    assert s.getRealStatus(fmi2LastSuccessfulTime) == pytest.approx(0.1, abs=1e-12)
+    assert s.getBooleanStatus(fmi2Terminated) == 0
+    s.doStep(currentCommunicationPoint=0.1, communicationStepSize=0.1)    # shorter steps go on
+    assert s.getReal(vr) != before
+    s.terminate()
+    s.freeInstance()
+    shutil.rmtree(folder, ignore_errors=True)
+    text = [m.decode() if isinstance(m, bytes) else str(m) for st, m in messages if st == 2]
+    assert len(text) == 3 and all("above the bound of 1000000 steps" in m for m in text), text
+
+
+def test_the_bound_takes_about_a_second_at_most(built, tmp_path):
+    """The largest allowed step, 1e6 steps of h, on the exo3 closed loop: prints its time (docs/guide.md)."""
+    import time
+    path = built[("exo3-hgo-do-fb", "closed-loop")]
+    md = read_model_description(str(path))
+    folder = extract(str(path))
+    s = FMU2Slave(guid=md.guid, unzipDirectory=folder, modelIdentifier=md.coSimulation.modelIdentifier)
+    s.instantiate()
+    s.setupExperiment(startTime=0.0)
+    s.enterInitializationMode()
+    s.exitInitializationMode()
+    h = next(v for v in md.modelVariables if v.name == "h").start
+    start = time.process_time()
+    s.doStep(currentCommunicationPoint=0.0, communicationStepSize=1e6 * float(h))
+    elapsed = time.process_time() - start
+    s.terminate()
+    s.freeInstance()
+    shutil.rmtree(folder, ignore_errors=True)
+    print(f"one fmi2DoStep of 1e6 steps of h = {h} s, exo3 closed loop: {elapsed:.2f} s CPU")
+    assert elapsed < 10.0

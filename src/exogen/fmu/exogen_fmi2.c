@@ -39,6 +39,10 @@
 
 enum { ST_INSTANTIATED, ST_INIT, ST_STEP, ST_TERMINATED, ST_ERROR };
 
+/* The most RK4 steps of h one fmi2DoStep may take (docs/guide.md): about a second of work; a longer
+ * communication step is refused with fmi2Discard instead of blocking the master. */
+#define EXO_MAX_DOSTEP_STEPS 1000000L
+
 typedef struct {
     fmi2CallbackFunctions cb;
     char name[128];
@@ -230,8 +234,8 @@ static int fmu_apply(exo_fmu *m)
 static long fmu_count(double span, double unit)
 {
     const double n = floor(span / unit + 0.5);
-    if (!(unit > 0) || !isfinite(n) || fabs(span - n * unit) > 1e-6 * unit)
-        return -1;
+    if (!(unit > 0) || !(fabs(n) <= 4e15) || fabs(span - n * unit) > 1e-6 * unit)
+        return -1;                       /* also what no long holds: the cast below is defined */
     return (long)n;
 }
 
@@ -798,6 +802,13 @@ fmi2Status fmi2DoStep(fmi2Component c, fmi2Real t, fmi2Real H, fmi2Boolean noSet
     const char *what = "a whole number of steps h";
     const long steps = fmu_count(H, unit);
 #endif
+    if (H > (double)EXO_MAX_DOSTEP_STEPS * unit) {
+        /* refused before any work, the state as it was: the master may retry with shorter steps */
+        fmu_log(m, fmi2Discard, "logStatusDiscard", "fmi2DoStep: communication step %.17g s is above the bound "
+                "of %ld steps of %.17g s (%.17g s) per call; take shorter communication steps", H,
+                (long)EXO_MAX_DOSTEP_STEPS, unit, (double)EXO_MAX_DOSTEP_STEPS * unit);
+        return fmi2Discard;
+    }
     if (steps < 1)
         return FAIL(m, "fmi2DoStep: communication step %.17g s: must be %s = %.17g s", H, what, unit);
     if (!(fabs(t - (double)m->k * unit) <= 1e-6 * unit))
@@ -887,7 +898,8 @@ fmi2Status fmi2GetRealOutputDerivatives(fmi2Component c, const fmi2ValueReferenc
 
 static fmi2Status fmu_no_status(fmi2Component c)
 {
-    return FAIL((exo_fmu *)c, "fmi2Get*Status: no asynchronous steps, so no status to report");
+    return FAIL((exo_fmu *)c, "fmi2Get*Status: no asynchronous steps; only fmi2LastSuccessfulTime and "
+                              "fmi2Terminated, while stepping");
 }
 
 fmi2Status fmi2GetStatus(fmi2Component c, const fmi2StatusKind s, fmi2Status *value)
@@ -896,10 +908,18 @@ fmi2Status fmi2GetStatus(fmi2Component c, const fmi2StatusKind s, fmi2Status *va
     return fmu_no_status(c);
 }
 
+/* After fmi2Discard (a step above EXO_MAX_DOSTEP_STEPS): the last time reached, which the refused step left. */
 fmi2Status fmi2GetRealStatus(fmi2Component c, const fmi2StatusKind s, fmi2Real *value)
 {
-    (void)s, (void)value;
-    return fmu_no_status(c);
+    exo_fmu *m = c;
+    if (m == NULL || s != fmi2LastSuccessfulTime || value == NULL || m->state != ST_STEP)
+        return fmu_no_status(c);
+#if EXO_KIND == EXO_KIND_CONTROLLER
+    *value = (double)m->k * m->r.v[EXO_VR_TS];
+#else
+    *value = (double)m->k * m->sys.h;
+#endif
+    return fmi2OK;
 }
 
 fmi2Status fmi2GetIntegerStatus(fmi2Component c, const fmi2StatusKind s, fmi2Integer *value)
@@ -908,10 +928,14 @@ fmi2Status fmi2GetIntegerStatus(fmi2Component c, const fmi2StatusKind s, fmi2Int
     return fmu_no_status(c);
 }
 
+/* After fmi2Discard: the FMU does not ask to terminate (fmi2Terminated is false); it can take shorter steps. */
 fmi2Status fmi2GetBooleanStatus(fmi2Component c, const fmi2StatusKind s, fmi2Boolean *value)
 {
-    (void)s, (void)value;
-    return fmu_no_status(c);
+    exo_fmu *m = c;
+    if (m == NULL || s != fmi2Terminated || value == NULL || m->state != ST_STEP)
+        return fmu_no_status(c);
+    *value = fmi2False;
+    return fmi2OK;
 }
 
 fmi2Status fmi2GetStringStatus(fmi2Component c, const fmi2StatusKind s, fmi2String *value)
