@@ -5,6 +5,7 @@ import math
 import os
 import re
 import signal
+import stat
 import sys
 import threading
 import warnings
@@ -15,6 +16,8 @@ from .errors import UsageError
 NAME_RE = re.compile(r"[A-Za-z0-9._-]+")
 #: exit status of an interrupted command (128 + SIGINT) and of one whose output pipe closed (128 + SIGPIPE)
 EXIT_INTERRUPTED, EXIT_PIPE = 130, 141
+#: the largest text file exogen reads (a scenario, a sweep spec, a reference table, a model file) [bytes]
+MAX_TEXT_BYTES = 64 * 10**6
 
 
 def name_problem(name):
@@ -69,19 +72,37 @@ def read_named(name_or_path, bundled, what, source, available):
 
 
 def read_text(path, what):
-    """The UTF-8 text of a user's file, or a one-line ScenarioError naming it and what is wrong."""
+    """The UTF-8 text of a user's file, or a one-line ScenarioError naming it and what is wrong: it must be
+    a regular file (not a FIFO, a device such as /dev/zero, a socket: refused at once, never read) of at most
+    MAX_TEXT_BYTES."""
     from .errors import ScenarioError
     p = Path(path)
     try:
-        return p.read_text(encoding="utf-8")
+        fd = os.open(p, os.O_RDONLY | getattr(os, "O_NONBLOCK", 0) | getattr(os, "O_CLOEXEC", 0))
     except (FileNotFoundError, NotADirectoryError):
         raise ScenarioError(f"{p}: no such {what}") from None
     except IsADirectoryError:
         raise ScenarioError(f"{p}: is a folder, not a {what}") from None
-    except UnicodeDecodeError as e:
-        raise ScenarioError(f"{p}: not UTF-8 text ({e.reason} at byte {e.start})") from None
     except (OSError, ValueError) as e:
         raise ScenarioError(f"{p}: cannot read it ({getattr(e, 'strerror', None) or e})") from None
+    try:
+        info = os.fstat(fd)
+        if stat.S_ISDIR(info.st_mode):
+            raise ScenarioError(f"{p}: is a folder, not a {what}")
+        if not stat.S_ISREG(info.st_mode):
+            raise ScenarioError(f"{p}: not a regular file (a FIFO, device or socket); allowed: a {what} on disk")
+        with os.fdopen(os.dup(fd), "rb") as f:
+            data = f.read(MAX_TEXT_BYTES + 1)
+    except OSError as e:
+        raise ScenarioError(f"{p}: cannot read it ({e.strerror or e})") from None
+    finally:
+        os.close(fd)
+    if len(data) > MAX_TEXT_BYTES:
+        raise ScenarioError(f"{p}: larger than {size_text(MAX_TEXT_BYTES)}; allowed: a {what} of at most that")
+    try:
+        return data.decode("utf-8")
+    except UnicodeDecodeError as e:
+        raise ScenarioError(f"{p}: not UTF-8 text ({e.reason} at byte {e.start})") from None
 
 
 def available_memory():
