@@ -7,6 +7,7 @@ against SCHEMA: unknown keys, wrong types and out-of-range values raise
 ScenarioError with a one-line message naming the key and what is allowed.
 """
 import copy
+import math
 import os
 import tomllib
 from dataclasses import dataclass, field
@@ -159,6 +160,13 @@ def _touches(overrides, sections):
     if isinstance(overrides, dict):
         return any(k in sections for k in overrides)
     return any(isinstance(o, str) and o.strip().split(".")[0] in sections for o in overrides or ())
+
+
+def _off_grid(x, h):
+    """Is x >= 0 not a whole number of steps h > 0 (to 1e-9)? Never an ArithmeticError: an x / h beyond
+    the doubles (inf) or an h * rate that underflows to 0 is off the grid."""
+    n = x / h if h > 0 else math.inf
+    return not math.isfinite(n) or abs(n - round(n)) > 1e-9 * max(1.0, n)
 
 
 def check_t_on(sc, overrides=None):
@@ -320,14 +328,17 @@ class Scenario:
             fail("simulation.h", f"step {h:g} s is longer than the duration {T:g} s; allowed 0 < h <= duration")
         if T / h > MAX_STEPS:
             fail("simulation.h", f"duration / h = {T / h:.3g} steps; allowed at most {MAX_STEPS:.0e}")
-        if abs(T / h - round(T / h)) > 1e-9 * max(1.0, T / h):
+        if _off_grid(T, h):
             fail("simulation.duration", f"{T:g} s is not a whole number of steps h = {h:g} s")
-        if abs(self.t_on / h - round(self.t_on / h)) > 1e-9 * max(1.0, self.t_on / h):
+        if _off_grid(self.t_on, h):
             fail("disturbance.t_on", f"{self.t_on:g} s is not on the step grid (a multiple of h = {h:g} s)")
+        kp, kd = self._params["kp"], self._params["kd"]
+        if not (np.all(np.isfinite(kp) & (kp > 0)) and np.all(np.isfinite(kd) & (kd > 0))):
+            fail("controller.Tp" if self.data["gains"] != "custom" else "controller.kp",
+                 f"gives the gains kp = {kp.tolist()}, kd = {kd.tolist()}; allowed: finite gains > 0")
         rate = c.get("rate_hz")
         if rate is not None:
-            n_sub = 1.0 / (rate * h)
-            if abs(n_sub - round(n_sub)) > 1e-9 * max(1.0, n_sub) or round(n_sub) < 1:
+            if _off_grid(1.0, rate * h) or 1.0 / (rate * h) < 0.5:
                 fail("controller.rate_hz", f"sample period 1/{rate:g} s is not a whole number of steps h = {h:g} s")
             if self.model != "lagrangian":
                 fail("controller.rate_hz", "the embedded controller uses the derived model: needs model = 'lagrangian'")
