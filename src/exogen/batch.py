@@ -118,7 +118,8 @@ def simulate_batch(scenario: Scenario, params: np.ndarray, threads: int | None =
     (vector sin/cos), built for the CPU target that exogen.lanes picks:
     several times faster, and equal to the scalar loop to rounding (the
     tests hold it to 1e-12), not bit for bit. Each run's
-    disturbance starts at its own record's t_on (rounded to the step grid).
+    disturbance starts at its own record's t_on (rounded to the step grid), within [0, duration], or never
+    for t_on = +inf (its metric window t >= t_on is then empty: NaN, with a ShortWindowWarning).
     """
     params, threads, decimate, x = _check(scenario, params, threads, decimate, x0)
     m = models.model(scenario.model_file)
@@ -126,7 +127,10 @@ def simulate_batch(scenario: Scenario, params: np.ndarray, threads: int | None =
     met, t_bad = np.zeros((n, 6 * J)), np.full(n, np.nan)
     samples = scenario.n_steps // decimate + 1
     traj = np.empty((n, samples, x.shape[1])) if trajectories else None
-    k_on = np.ascontiguousarray(np.rint(params["t_on"] / scenario.h), dtype=np.int_)
+    # t_on within [0, duration] (validate_records) or +inf: never, past the last step
+    never = params["t_on"] == np.inf
+    k_on = np.ascontiguousarray(np.where(never, scenario.n_steps + 1, np.rint(np.where(never, 0.0, params["t_on"])
+                                                                              / scenario.h)), dtype=np.int_)
     states = m.states(scenario.kernel_mode)
     q_index = np.array([states.index(f"q{i + 1}") for i in range(J)], dtype=np.intc)
     if simd:

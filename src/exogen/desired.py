@@ -26,6 +26,8 @@ ORDER = 5
 KEYS = {"sine": ("amp", "freq", "offset"), "fourier": ("freq", "a0", "a", "b"), "table": ("file", "periodic")}
 #: a periodic table's last row repeats its first to this relative tolerance
 PERIODIC_TOL = 1e-9
+#: the most a table's reference may move in one step h, by its velocity or its acceleration [rad]
+MAX_STEP_RAD = 0.1
 
 
 @dataclass(frozen=True)
@@ -165,7 +167,25 @@ def _table(sc, r, n, fail):
         fail("file", f"the table covers t = {t[0]:g} .. {t[-1]:g} s, the run 0 .. {sc.duration:g} s; allowed: "
                      f"a table covering the run, or periodic = true")
     spl, breaks, coef = _spline(t, q, periodic)
+    _check_resolved(spl, breaks, t, sc.h, fail)
     return Desired("table", n, table=data, periodic=bool(periodic), breaks=breaks, coef=coef, spline=spl)
+
+
+def _check_resolved(spl, breaks, t, h, fail):
+    """The spline through the table against the step h: one step may move q_d at most MAX_STEP_RAD by its
+    velocity (h max|qdot_d|) and by its acceleration (h^2 max|qddot_d|), the maxima over 9 points a piece;
+    rows closer than h are named, as the usual cause (RK4 at h cannot follow what changes between them)."""
+    x = (breaks[:-1, None] + np.diff(breaks)[:, None] * np.linspace(0.0, 1.0, 9)).ravel()
+    with np.errstate(all="ignore"):
+        moves = {"h max|qdot_d|": h * np.abs(spl(x, 1)).max(), "h^2 max|qddot_d|": h * h * np.abs(spl(x, 2)).max()}
+    worst = max(moves, key=lambda k: moves[k])
+    if not moves[worst] <= MAX_STEP_RAD:
+        gaps = np.diff(t)
+        close = f"data rows {int(np.argmin(gaps)) + 1} and {int(np.argmin(gaps)) + 2} are {gaps.min():.3g} s " \
+                f"apart, closer than the step h = {h:g} s; " if gaps.min() < h else ""
+        fail("file", f"{close}the spline through the table moves q_d by {worst} = {moves[worst]:.3g} rad in one "
+                     f"step h = {h:g} s; allowed at most {MAX_STEP_RAD:g} rad (a table RK4 at h resolves: smooth "
+                     f"it, or a smaller simulation.h)")
 
 
 def evaluate(desired: Desired, t, params, model_file: str) -> np.ndarray:

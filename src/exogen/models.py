@@ -26,6 +26,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 from numpy.typing import ArrayLike
 
+from .bounds import allowed, outside
 from .errors import ModelError  # noqa: F401  (models.ModelError)
 from .safety import is_path
 
@@ -137,7 +138,8 @@ def default_params(name):
 
 
 def check_record(name, params, count=None):
-    """params as a C-contiguous record array of model `name` (one record, or `count`), as bytes for _native."""
+    """params as a C-contiguous record array of model `name` (one record, or `count`), as bytes for _native;
+    its values checked as simulate_batch checks them (params.check_values: a one-line ScenarioError)."""
     dt = params_dtype(name)
     arr = np.asarray(params)
     if arr.dtype != dt:
@@ -145,7 +147,8 @@ def check_record(name, params, count=None):
     if (count is None and arr.size != 1) or (count is not None and arr.shape != (count,)):
         raise ValueError(f"params: expected {'one record' if count is None else f'{count} records'}, "
                          f"got shape {arr.shape}")
-    return np.ascontiguousarray(arr).reshape(-1).view(np.uint8)
+    from .params import check_values
+    return check_values(arr.reshape(-1))[0].view(np.uint8)
 
 
 class Model:
@@ -202,8 +205,9 @@ class Model:
             if key not in LINK_KEYS:
                 raise TypeError(f"unknown parameter {shown(key)}; allowed: {', '.join(LINK_KEYS)}")
             v = as_vector(value, 1, key)[0] if key == "g" else as_vector(value, self.n, key)
-            if np.any(v <= 0):
-                raise ValueError(f"{key}: must be > 0, got {np.atleast_1d(v).tolist()}")
+            if any(outside(key, x) for x in np.atleast_1d(v)):
+                raise ValueError(f"{key}: must be within {allowed(key)} (physical bounds), got "
+                                 f"{np.atleast_1d(v).tolist()}")
             p["plant"][key] = p["ctrl"][key] = v
         return p
 

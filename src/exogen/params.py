@@ -1,9 +1,11 @@
 """Parameter records and initial states of a scenario: what the compiled kernels take (docs/design.md 2-7)."""
 import functools
+import math
 
 import numpy as np
 
 from . import models
+from .bounds import LINK_BOUNDS, allowed
 from .errors import ScenarioError
 from .schema import RK4_REAL_BOUND
 
@@ -24,10 +26,14 @@ def extended(params):
 
 
 def gains(kind, Tp):
-    """(kp, kd) of a gain set: Chen's kp = 10/(3 Tp^2), kd = 5/(2 Tp), or the paper's print."""
-    if kind == "chen":
-        return 10.0 / (3.0 * Tp**2), 5.0 / (2.0 * Tp)
-    return 2.5 / Tp, 3.3 / Tp**2
+    """(kp, kd) of a gain set: Chen's kp = 10/(3 Tp^2), kd = 5/(2 Tp), or the paper's print; (nan, nan) where
+    Tp^2 leaves the doubles (it overflows or underflows to 0), which the scenario then refuses."""
+    try:
+        if kind == "chen":
+            return 10.0 / (3.0 * Tp**2), 5.0 / (2.0 * Tp)
+        return 2.5 / Tp, 3.3 / Tp**2
+    except ArithmeticError:
+        return math.nan, math.nan
 
 
 def kp_kd(scenario):
@@ -132,24 +138,44 @@ def _first_bad_entry(fields, bad, says):
         raise ScenarioError(f"params[{np.flatnonzero(bad[a:b].any(axis=0))[0]}]: {label}: {says(label)}")
 
 
-def validate_records(scenario, params):
-    """Check batch records as a scenario's own record is checked: finite, positive links, d <= l, the
-    gains inside RK4's stability bound, t_on >= 0; ScenarioError naming the first bad run and field. The
-    rules test the records' columns (c, one row of N per column); the naming runs only where one fails."""
+def _link_bounds(fields, c, col):
+    """The link parameters and g of both models within exogen.bounds.LINK_BOUNDS, d <= l."""
+    for where in ("plant", "ctrl"):
+        for key, (lo, hi, _, what) in LINK_BOUNDS.items():
+            label = f"{where}.{key}"
+            _first_bad_entry(tuple(f for f in fields if f[0] == label), (c < lo) | (c > hi),
+                             lambda _: f"{what} must be within {allowed(key)} (physical bounds)")
+        _first_bad("params", f"{where}.d: centre of mass beyond the link (d > l)",
+                   (c[col[where + ".d"]] > c[col[where + ".l"]]).T)
+
+
+def check_values(params):
+    """The rules of a parameter record (or record array) that need no scenario: finite (tau_max may be
+    +inf, no limit; t_on +inf, never), the links and g within their physical bounds (exogen.bounds), d <= l,
+    t_on >= 0; ScenarioError naming the first bad run and field. Every public call that
+    takes a record runs it (models.check_record). The rules test the records' columns (c, one row of N per
+    column); the naming runs only where one fails."""
     p = np.ascontiguousarray(np.atleast_1d(params))
-    fields, h = _fields(p.dtype), scenario.h
+    fields = _fields(p.dtype)
     c = np.ascontiguousarray(p.view(np.float64).reshape(len(p), -1).T)
     col = {label: slice(a, b) for label, a, b in fields}
     bad = ~np.isfinite(c)
     bad[col["tau_max"]] = np.isnan(c[col["tau_max"]]) | (c[col["tau_max"]] <= 0)     # +inf: no limit
-    _first_bad_entry(fields, bad, lambda label: "must be finite" + (" and > 0" if label == "tau_max" else ""))
-    nonpositive = c <= 0
-    for where in ("plant", "ctrl"):
-        link = tuple(f for f in fields if f[0].startswith(where + "."))
-        _first_bad_entry(link, nonpositive, lambda label: "link parameters and g must be > 0")
-        _first_bad("params", f"{where}.d: centre of mass beyond the link (d > l)",
-                   (c[col[where + ".d"]] > c[col[where + ".l"]]).T)
+    bad[col["t_on"]] = ~(c[col["t_on"]] >= 0)                                          # +inf: never
+    _first_bad_entry(fields, bad, lambda label: {"tau_max": "must be > 0 (+inf: no limit)",
+                                                 "t_on": "must be >= 0 s (+inf: never)"}.get(label, "must be finite"))
+    _link_bounds(fields, c, col)
+    return p, c, col
+
+
+def validate_records(scenario, params):
+    """Check batch records as a scenario's own record is checked: check_values, then the gains inside RK4's
+    stability bound at the scenario's h and t_on within [0, duration] or +inf (never)."""
+    _, c, col = check_values(params)
+    h, T = scenario.h, scenario.duration
     for key in ("alpha", "theta"):
         _first_bad("params", f"{key}: must be in (0, {RK4_REAL_BOUND / h:.4g}] at h = {h:g} s (RK4's "
                              f"stability bound)", ((h * c[col[key]] > RK4_REAL_BOUND) | (c[col[key]] <= 0)).T)
-    _first_bad("params", "t_on: must be >= 0 s", ~(c[col["t_on"]] >= 0).T)
+    t_on = c[col["t_on"]]
+    _first_bad("params", f"t_on: must be within [0, {T:g}] s (simulation.duration) or +inf (never)",
+               ((t_on > T) & (t_on != np.inf)).T)

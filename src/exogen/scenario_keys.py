@@ -38,6 +38,7 @@ error naming the key and what is allowed.
 def _kind(f: Field) -> str:
     """What a value of this key looks like."""
     low = "" if f.low is None else f" {'>' if f.strict else '>='} {f.low:g}"
+    low += "" if f.high is None else f", <= {f.high:g}"
     shapes = {"str": "string", "bool": "true or false", "number": f"number{low}",
               "choice": "one of " + ", ".join(f"`{c}`" for c in f.choices),
               "model": "a shipped model (" + ", ".join(f"`{c}`" for c in f.choices) + ") or a model file's path",

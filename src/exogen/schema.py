@@ -8,6 +8,7 @@ from dataclasses import dataclass
 from typing import Any
 
 from . import models
+from .bounds import LINK_BOUNDS, allowed
 from .errors import ScenarioError
 
 #: the model file a scenario runs unless it names one (the paper's leg)
@@ -30,15 +31,22 @@ class Field:
     choices: tuple = ()
     size: int = 1        # joints, vector, matrix rows: this many per joint of the scenario's model
     optional: bool = False
+    high: float = None   # numbers: inclusive upper bound
 
 
 def _pos(doc, kind="joints"):
     return Field(kind, doc, 0.0, True)
 
 
-LINK = {"m": _pos("link masses [kg]"), "l": _pos("link lengths [m]"),
-        "d": _pos("centre-of-mass distance from the proximal joint [m]"),
-        "I": _pos("link inertias about the centre of mass [kg m^2]"), "g": _pos("gravity [m/s^2]", "number")}
+def _link(key, doc, kind="joints"):
+    """A link key within its physical bounds (exogen.bounds)."""
+    lo, hi, _, _ = LINK_BOUNDS[key]
+    return Field(kind, f"{doc}, within {allowed(key)}", lo, high=hi)
+
+
+LINK = {"m": _link("m", "link masses [kg]"), "l": _link("l", "link lengths [m]"),
+        "d": _link("d", "centre-of-mass distance from the proximal joint [m]"),
+        "I": _link("I", "link inertias about the centre of mass [kg m^2]"), "g": _link("g", "gravity [m/s^2]", "number")}
 
 SCHEMA: dict[str, Any] = {
     "name": Field("str", "scenario name"),
@@ -123,6 +131,8 @@ def _check_number(where, key, f, v):
         where.fail(key, f"must be finite, got {v!r}")
     if f.low is not None and (v <= f.low if f.strict else v < f.low):
         where.fail(key, f"must be {'>' if f.strict else '>='} {f.low:g} ({f.doc}), got {v!r}")
+    if f.high is not None and v > f.high:
+        where.fail(key, f"must be <= {f.high:g} ({f.doc}), got {v!r}")
     return float(v)
 
 
