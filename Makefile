@@ -7,7 +7,7 @@ SCENARIO ?= hgo-do
 CORE_SOURCES := $(wildcard generated/*.c generated/*.h generated/*.pxi generated/*.py) \
                 $(wildcard src/exogen/*.pyx src/exogen/native/*) src/exogen/lanes.py setup.py pyproject.toml
 
-.PHONY: all install install-test derive check-generated build run test docs bench bench-pinocchio bench-passive bench-derive bench-build embedded embedded-size clean
+.PHONY: all install install-test derive check-generated build run test docs bench bench-pinocchio bench-passive bench-derive bench-build embedded embedded-size fuzz clean
 
 all: test
 
@@ -108,6 +108,12 @@ embedded:
 ## (needs gcc-arm-none-eabi, or ARM_CC and ARM_SIZE; without it, one error line and nothing written)
 embedded-size:
 	sh examples/embedded/size-table.sh docs/embedded-size.md build/m4
+
+## fuzz: the property test that reaches the integrator (tests/test_fuzz.py), fresh examples for five minutes
+## (FUZZ_SECONDS=); CI runs its small fixed-seed form in the test suite, not this
+FUZZ_SECONDS ?= 300
+fuzz: $(VENV)/.installed-test
+	$(PY) tests/test_fuzz.py $(FUZZ_SECONDS)
 
 clean:
 	rm -rf build $(VENV) src/exogen/*.so src/exogen/_built src/exogen/_native.c src/exogen/_lanes.c src/*.egg-info

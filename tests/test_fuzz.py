@@ -127,10 +127,89 @@ fuzz_stepper()
 '''
 
 
+INTEGRATOR = PRELUDE + '''
+import time, warnings
+from exogen.errors import ShortWindowWarning
+SEED = int(sys.argv[2]) if len(sys.argv) > 2 else 0
+RUN = settings(CFG, derandomize=SEED == 0, database=None)
+count = {"valid": 0, "all": 0}
+
+# plausible values (most examples are valid scenarios that reach RK4), now and then one hostile one
+plausible = {"parameters.m": st.floats(0.3, 8.0), "parameters.l": st.floats(0.3, 0.6),
+             "plant.m": st.floats(0.3, 8.0), "controller.Tp": st.floats(0.2, 1.5),
+             "controller.alpha": st.floats(1.0, 60.0), "controller.theta": st.floats(5.0, 200.0),
+             "interaction.r": st.floats(0.0, 0.05).map(lambda r: [[r, r]] * 2),
+             "disturbance.tau_load": st.floats(-20.0, 20.0), "plant.friction_b": st.floats(0.0, 2.0),
+             "actuator.tau_max": st.floats(5.0, 200.0), "reference.amp": st.floats(0.0, 1.0),
+             "initial.x": st.lists(st.floats(-0.5, 0.5), min_size=4, max_size=4)}
+hostile = st.sampled_from(list(plausible)).flatmap(lambda k: st.tuples(st.just(k), numbers))
+
+
+@RUN
+@given(st.sampled_from(["nominal", "hgo-do", "hgo-do-fb", "do-full-state"]),
+       st.dictionaries(st.sampled_from(list(plausible)), st.none(), max_size=5).flatmap(
+           lambda ks: st.fixed_dictionaries({k: plausible[k] for k in ks})),
+       st.sampled_from([0.001, 0.002, 0.005]), st.integers(10, 200), st.one_of(st.none(), st.none(), st.none(), hostile))
+def fuzz_integrator(base, values, h, steps, bad):
+    doc = {"simulation": {"h": h, "duration": h * steps}, "disturbance": {"t_on": h * (steps // 2)}}
+    items = list(values.items()) + ([bad] if bad is not None else [])
+    for k, v in items:
+        section, _, sub = k.partition(".")
+        doc.setdefault(section, {})[sub] = v
+    count["all"] += 1
+    sc = survive(exogen.load_scenario, base, doc)
+    if sc is None:
+        return
+    count["valid"] += 1
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", ShortWindowWarning)
+        res = survive(exogen.simulate, sc)
+        assert res is None or (res.t[-1] == sc.n_steps * sc.h and np.all(np.isfinite(res.x)))
+        p = np.repeat(sc.params()[None], 3)
+        p["t_on"][1] = np.inf
+        batch = survive(exogen.simulate_batch, sc, p)
+        if batch is not None and res is not None:
+            assert np.array_equal(batch.final_state[0], res.state[-1])
+
+
+fuzz_integrator()
+print(f"valid {count['valid']} of {count['all']}")
+assert count["valid"] >= count["all"] / 2, count
+'''
+
+
 @pytest.mark.parametrize("what, script, examples", [("scenario loader", SCENARIOS, 300),
-                                                     ("array arguments", ARRAYS, 150)], ids=["scenarios", "arrays"])
+                                                     ("array arguments", ARRAYS, 150),
+                                                     ("integrator", INTEGRATOR, 60)],
+                         ids=["scenarios", "arrays", "integrator"])
 def test_fuzz_never_crashes_the_interpreter(what, script, examples):
     res = subprocess.run([sys.executable, "-c", textwrap.dedent(script), str(examples)], capture_output=True,
                          text=True, timeout=600)
     errors = [line for line in res.stderr.splitlines() if "Error" in line][-3:]
     assert res.returncode == 0, f"{what}: exit {res.returncode}: {errors}\n{res.stderr[-2000:]}"
+    if what == "integrator":
+        valid, total = map(int, res.stdout.split()[1::2])
+        print(res.stdout.strip())
+        assert total == examples and valid >= total / 2
+
+
+def fuzz_for(seconds, examples=200):
+    """`make fuzz`: the integrator's property test in rounds of `examples` with fresh seeds until `seconds`
+    have passed; exit 1 at the first failing round."""
+    import time
+    start, seed, valid, total = time.monotonic(), 1, 0, 0
+    while time.monotonic() - start < seconds:
+        res = subprocess.run([sys.executable, "-c", textwrap.dedent(INTEGRATOR), str(examples), str(seed)],
+                             capture_output=True, text=True)
+        if res.returncode != 0:
+            print(f"round {seed}: exit {res.returncode}\n{res.stderr[-3000:]}", file=sys.stderr)
+            return 1
+        v, t = map(int, res.stdout.split()[1::2])
+        valid, total, seed = valid + v, total + t, seed + 1
+        print(f"round {seed - 1}: valid {v} of {t}; {valid} of {total} in {time.monotonic() - start:.0f} s",
+              flush=True)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(fuzz_for(float(sys.argv[1]) if len(sys.argv) > 1 else 300.0))

@@ -10,6 +10,7 @@ import importlib
 import os
 import shutil
 import signal
+import stat
 import subprocess
 import sys
 import time
@@ -53,6 +54,8 @@ def snapshot(root):
                 out[rel] = ("link", os.readlink(p))
             elif p.is_dir():
                 out[rel] = None
+            elif not p.is_file():                      # a FIFO or a device: never read (it would block)
+                out[rel] = ("special", stat.S_IFMT(p.lstat().st_mode))
             else:
                 try:
                     out[rel] = p.read_bytes()
@@ -152,6 +155,20 @@ def _unreadable(name, text):
     return make
 
 
+def _fifo(name):
+    return lambda w, made: os.mkfifo(w / name)
+
+
+def _table_scn(csv_setup):
+    """bad.toml: nominal with a [reference] table t.csv, which csv_setup makes."""
+    def make(w, made):
+        text = NOMINAL.split("[reference]")
+        rest = text[1].split("\n[", 1)[1]
+        (w / "bad.toml").write_text(text[0] + '[reference]\nkind = "table"\nfile = "t.csv"\n\n[' + rest)
+        csv_setup(w, made)
+    return make
+
+
 def _grid(n, samples):
     values = ", ".join(f"{1 + i / 1e5:.5f}" for i in range(n))
     return (f'name = "g"\nbase = "nominal"\nsamples = {samples}\n'
@@ -159,8 +176,9 @@ def _grid(n, samples):
             f'[[vary]]\nkey = "controller.alpha"\ndist = "grid"\nscale = "absolute"\nvalues = [{values}]\n')
 
 
-#: absolute names the cases give: nothing may appear there
-OUTSIDE = ("/tmp/exogen-abs", "/tmp/sw")
+#: an absolute name the cases give, outside the working folder: {ABS} becomes tmp_path/abs (no fixed name
+#: under the shared temporary folder); snapshot(tmp_path) then proves nothing appeared there
+ABS = "{ABS}"
 SKIP_ROOT = pytest.mark.skipif(ROOT, reason="root ignores file permissions")
 
 RUN_CASES = [
@@ -169,7 +187,7 @@ RUN_CASES = [
     ("name-dot", ["nominal", "--set", 'name="."', "--force"], None, ["--set", "name", "'.'"]),
     ("name-empty", ["nominal", "--set", 'name=""', "--force"], None, ["--set", "name", "''"]),
     ("name-up", ["nominal", "--set", 'name="../../x"'], None, ["--set", "name", "../../x"]),
-    ("name-absolute", ["nominal", "--set", 'name="/tmp/exogen-abs"'], None, ["--set", "name", "/tmp/exogen-abs"]),
+    ("name-absolute", ["nominal", "--set", f'name="{ABS}/exogen-abs"'], None, ["--set", "name", f"{ABS}/exogen-abs"]),
     ("name-separator", ["nominal", "--set", 'name="a/b"'], None, ["--set", "name"]),
     ("name-space", ["nominal", "--set", 'name="a b"'], None, ["--set", "name", "allowed"]),
     ("name-long", ["nominal", "--set", f'name="{"x" * 300}"'], None, ["--set", "name"]),
@@ -214,6 +232,23 @@ RUN_CASES = [
     ("set-blamed-missing", ["nominal", "--set", "gains=custom"], None, ["error: --set: controller.kp"]),
     ("memory-1e9-steps", ["nominal", "--set", "simulation.h=1e-8", "--set", "simulation.duration=10.0"], None,
      ["memory", "available"]),
+    # arithmetic in validation (issue 33): never an ArithmeticError, the key named
+    ("tp-overflow", ["nominal", "--set", "controller.Tp=1e200"], None, ["--set", "controller.Tp", "gains"]),
+    ("tp-underflow", ["nominal", "--set", "controller.Tp=1e-170"], None, ["--set", "controller.Tp", "gains"]),
+    ("h-smallest-double", ["nominal", "--set", "simulation.h=5e-324", "--set", "simulation.duration=5e-324"], None,
+     ["--set", "disturbance.t_on", "step grid"]),
+    ("rate-underflow", ["hgo-do-fb", "--set", "controller.rate_hz=1e-320"], None, ["--set", "controller.rate_hz"]),
+    # physical bounds (exogen.bounds)
+    ("mass-1e308", ["nominal", "--set", "plant.m=1e308"], None, ["--set", "plant.m[0]", "<= 1e+06"]),
+    ("mass-near-zero", ["nominal", "--set", "parameters.m=1e-300"], None, ["--set", "parameters.m[0]", ">= 1e-06"]),
+    ("inertia-huge-file", ["bad.toml"], _scn(**{"parameters__I": "[1e300, 0.02]"}), ["bad.toml", "parameters.I[0]"]),
+    # special files: refused at once, never read (a FIFO would block, /dev/zero never ends)
+    ("scenario-fifo", ["fifo.toml"], _fifo("fifo.toml"), ["fifo.toml", "not a regular file"]),
+    ("scenario-dev-zero", ["/dev/zero"], None, ["/dev/zero", "not a regular file"]),
+    ("table-fifo", ["bad.toml"], _table_scn(_fifo("t.csv")), ["reference.file", "t.csv", "not a regular file"]),
+    ("table-rows-closer-than-h", ["bad.toml"], _table_scn(_file("t.csv", "t,q1,q2\n" + "".join(
+        f"{i * 1e-5 if i < 6 else 30.0 * i / 40:.6g},{0.3 + 0.01 * (i % 2):g},0.2\n" for i in range(41)))),
+     ["reference.file", "closer than the step", "allowed at most 0.1 rad"]),
     # the command line itself
     ("argparse-unknown", ["nominal", "--bogus"], None, ["unrecognized arguments: --bogus"]),
     ("argparse-choice", ["nominal", "--model", "quantum"], None, ["--model", "invalid choice"]),
@@ -227,7 +262,7 @@ SWEEP_CASES = [
     ("sweep-name-up", ["s.toml"], _file("s.toml", spec_text(name='"../../x"')), ["s.toml", "name", "../../x"]),
     ("sweep-name-dot", ["s.toml", "--force"], _file("s.toml", spec_text(name='"."')), ["name", "'.'"]),
     ("sweep-name-empty", ["s.toml", "--force"], _file("s.toml", spec_text(name='""')), ["name", "''"]),
-    ("sweep-name-absolute", ["s.toml"], _file("s.toml", spec_text(name='"/tmp/sw"')), ["name", "/tmp/sw"]),
+    ("sweep-name-absolute", ["s.toml"], _file("s.toml", spec_text(name=f'"{ABS}/sw"')), ["name", f"{ABS}/sw"]),
     ("sweep-name-from-file", ["my sweep.toml"], _file("my sweep.toml", SPEC.replace('name = "sw"\n', "")),
      ["name", "set name"]),
     ("sweep-not-utf8", ["s.toml"], _bytes("s.toml", b'base = "nominal\xff"\n'), ["s.toml", "not UTF-8"]),
@@ -314,11 +349,16 @@ def _prepare(tmp_path, made, setup):
 def test_hostile_cli_input_is_one_line_exit_2_nothing_written(tmp_path, made, case, args, setup, words):
     module = case.split("-")[0] if case.startswith(("sweep", "fmu")) else "run"
     w = _prepare(tmp_path, made, setup)
-    before, outside = snapshot(tmp_path), [os.path.lexists(p) for p in OUTSIDE]
+    outside = tmp_path / "abs"
+    outside.mkdir()
+    args, words = ([a.replace(ABS, str(outside)) for a in x] for x in (args, words))
+    for f in w.glob("*.toml"):
+        if f.is_file() and not f.is_symlink() and ABS in f.read_text(errors="replace"):
+            f.write_text(f.read_text().replace(ABS, str(outside)))
+    before = snapshot(tmp_path)
     res = cli(module, *args, *([] if "--out" in args else ["--out", "out"]), cwd=w)
     assert_one_error(res, words)
     assert snapshot(tmp_path) == before
-    assert [os.path.lexists(p) for p in OUTSIDE] == outside
 
 
 def test_enough_cases():
