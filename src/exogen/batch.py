@@ -127,10 +127,8 @@ def simulate_batch(scenario: Scenario, params: np.ndarray, threads: int | None =
     met, t_bad = np.zeros((n, 6 * J)), np.full(n, np.nan)
     samples = scenario.n_steps // decimate + 1
     traj = np.empty((n, samples, x.shape[1])) if trajectories else None
-    # t_on within [0, duration] (validate_records) or +inf: never, past the last step
-    never = params["t_on"] == np.inf
-    k_on = np.ascontiguousarray(np.where(never, scenario.n_steps + 1, np.rint(np.where(never, 0.0, params["t_on"])
-                                                                              / scenario.h)), dtype=np.int_)
+    # t_on >= 0 (validate_records); from after the end (+inf: never) the sample past the last step, no cast overflow
+    k_on = np.ascontiguousarray(np.minimum(np.rint(params["t_on"] / scenario.h), scenario.n_steps + 1), dtype=np.int_)
     states = m.states(scenario.kernel_mode)
     q_index = np.array([states.index(f"q{i + 1}") for i in range(J)], dtype=np.intc)
     if simd:

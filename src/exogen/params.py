@@ -170,12 +170,13 @@ def check_values(params):
 
 def validate_records(scenario, params):
     """Check batch records as a scenario's own record is checked: check_values, then the gains inside RK4's
-    stability bound at the scenario's h and t_on within [0, duration] or +inf (never)."""
+    stability bound at the scenario's h and t_on within [0, duration] or +inf (never); the scenario's own
+    t_on too, which simulate() runs even after the end (the API's rule; the CLIs refuse it)."""
     _, c, col = check_values(params)
     h, T = scenario.h, scenario.duration
     for key in ("alpha", "theta"):
         _first_bad("params", f"{key}: must be in (0, {RK4_REAL_BOUND / h:.4g}] at h = {h:g} s (RK4's "
                              f"stability bound)", ((h * c[col[key]] > RK4_REAL_BOUND) | (c[col[key]] <= 0)).T)
     t_on = c[col["t_on"]]
-    _first_bad("params", f"t_on: must be within [0, {T:g}] s (simulation.duration) or +inf (never)",
-               ((t_on > T) & (t_on != np.inf)).T)
+    _first_bad("params", f"t_on: must be within [0, {T:g}] s (simulation.duration) or +inf (never), or the "
+                         f"scenario's own {scenario.t_on:g} s", ((t_on > T) & (t_on != np.inf) & (t_on != scenario.t_on)).T)

@@ -385,9 +385,9 @@ def run_chunk(base, ids, inputs, threads=1, simd=True):
         for key, value in sample.items():
             row.update(_flat(key, value))
         try:
-            scs[i] = base.replace(_nest(sample))
-            check_t_on(scs[i], _nest(sample))
-            row["status"] = "ok"
+            sc = base.replace(_nest(sample))
+            check_t_on(sc, _nest(sample))
+            scs[i], row["status"] = sc, "ok"          # an invalid sample is not run
         except ScenarioError as e:
             row.update(status="invalid", error=str(e))
         rows[i] = row
