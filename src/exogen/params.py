@@ -161,9 +161,10 @@ def check_values(params):
     col = {label: slice(a, b) for label, a, b in fields}
     bad = ~np.isfinite(c)
     bad[col["tau_max"]] = np.isnan(c[col["tau_max"]]) | (c[col["tau_max"]] <= 0)     # +inf: no limit
-    bad[col["t_on"]] = ~(c[col["t_on"]] >= 0)                                          # +inf: never
-    _first_bad_entry(fields, bad, lambda label: {"tau_max": "must be > 0 (+inf: no limit)",
-                                                 "t_on": "must be >= 0 s (+inf: never)"}.get(label, "must be finite"))
+    bad[col["t_on"]] = np.isnan(c[col["t_on"]]) | (c[col["t_on"]] == -np.inf)          # +inf: never
+    _first_bad_entry(fields, bad, lambda label: "must be finite" + {"tau_max": " and > 0 (or +inf: no limit)",
+                                                                    "t_on": " (or +inf: never)"}.get(label, ""))
+    _first_bad("params", "t_on: must be >= 0 s", (c[col["t_on"]] < 0).T)
     _link_bounds(fields, c, col)
     return p, c, col
 
