@@ -9,7 +9,8 @@ import pytest
 import exogen
 
 ROOT = Path(__file__).resolve().parents[1]
-CLASSES = (exogen.Model, exogen.Result, exogen.Stepper, exogen.Controller, exogen.BatchResult, exogen.Scenario)
+CLASSES = (exogen.Model, exogen.Result, exogen.Stepper, exogen.Controller, exogen.BatchResult, exogen.Scenario,
+           exogen.Plant, exogen.Plants)
 
 
 def mypy(*args, cwd=ROOT):

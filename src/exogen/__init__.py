@@ -16,6 +16,7 @@ from .errors import ModelError, ScenarioError, SimulationDiverged
 from .expressions import symbolic
 from .lanes import native_info
 from .models import Model, controller_sources, model
+from .plant import Plant, Plants
 from .sampled import Controller
 from .scenario import Scenario, available, load_scenario
 from .simulate import Result, Stepper, simulate
@@ -25,6 +26,7 @@ from .wearer import wearer_segments
 
 __version__ = "0.2.0"
 
-__all__ = ["BatchResult", "Controller", "Model", "ModelError", "Result", "Scenario", "ScenarioError", "SimulationDiverged",
-           "Stepper", "available", "controller_sources", "linearize", "load_scenario", "model", "native_info",
-           "simulate", "simulate_batch", "sweep", "symbolic", "wearer_segments"]
+__all__ = ["BatchResult", "Controller", "Model", "ModelError", "Plant", "Plants", "Result", "Scenario",
+           "ScenarioError", "SimulationDiverged", "Stepper", "available", "controller_sources", "linearize",
+           "load_scenario", "model", "native_info", "simulate", "simulate_batch", "sweep", "symbolic",
+           "wearer_segments"]

@@ -14,10 +14,13 @@ indexes with, so that no call can read or write out of bounds.
 import numpy as np
 
 cimport cython
+cimport numpy as cnp
 from cpython.long cimport PyLong_AsLongAndOverflow
 from libc.math cimport NAN, cos, floor, isfinite, sin
 from libc.stdlib cimport free, malloc
 from libc.string cimport memcpy, memset
+
+cnp.import_array()
 
 include "native/table.pxi"
 include "native/metrics.pxi"
@@ -196,6 +199,42 @@ cdef class _Delay:
         free(self.d.w)
 
 
+cdef bint _floats(object tau, int J, double *v):
+    """v[0 .. J - 1] = tau when it is a 1-D float64 ndarray or a list or tuple of J floats; 0 otherwise."""
+    cdef char *data
+    cdef Py_ssize_t stride
+    cdef int i
+    if cnp.PyArray_CheckExact(tau):
+        if (cnp.PyArray_TYPE(<cnp.ndarray>tau) != cnp.NPY_DOUBLE or cnp.PyArray_NDIM(<cnp.ndarray>tau) != 1
+                or cnp.PyArray_DIM(<cnp.ndarray>tau, 0) != J):
+            return 0
+        data, stride = cnp.PyArray_BYTES(<cnp.ndarray>tau), cnp.PyArray_STRIDE(<cnp.ndarray>tau, 0)
+        for i in range(J):
+            v[i] = (<double *>(data + i * stride))[0]
+        return 1
+    if (type(tau) is not list and type(tau) is not tuple) or len(tau) != J:
+        return 0
+    for i in range(J):
+        item = tau[i]
+        if type(item) is not float:
+            return 0
+        v[i] = <double>item
+    return 1
+
+
+def _torque(tau):
+    """tau as a float64 ndarray, or TypeError naming it (Stepper.drive's slow path: not a float64 vector)."""
+    if isinstance(tau, (str, bytes, bool, np.bool_)) or tau is None:
+        raise TypeError(f"tau: expected numbers (one per joint), got {type(tau).__name__}")
+    try:
+        arr = np.asarray(tau, dtype=np.float64)
+    except (TypeError, ValueError):
+        raise TypeError(f"tau: expected numbers (one per joint), got {type(tau).__name__}") from None
+    if arr.ndim != 1:
+        raise ValueError(f"tau: expected one number per joint (a vector), got shape {arr.shape}")
+    return arr
+
+
 cdef enum:
     GIL_STEPS = 16            # Stepper.step(n) releases the GIL only for more steps than this
 
@@ -204,7 +243,8 @@ cdef class Stepper:
     """One closed loop advanced step by step from Python: the run loop of `run`, the same numbers bit for bit.
 
     model, index: the closed loop (exogen.models tables); raw: the parameter record's bytes; reference:
-    the _Reference it tracks; delay: a _Delay or None; sampler: a _Sampled or None.
+    the _Reference it tracks; delay: a _Delay or None; sampler: a _Sampled or None; u_index: the first
+    entry of the held torque in a driven plant's state (drive(); -1: none).
     """
     cdef System s
     cdef Reference rr
@@ -218,9 +258,10 @@ cdef class Stepper:
     cdef readonly long k
     cdef readonly long n_steps
     cdef readonly int n
+    cdef int joints, u_index
 
     def __cinit__(self, Kernels model, int index, raw, double[::1] x0, int n_out, int joints, double h, long k_on,
-                  long n_steps, _Delay delay, _Sampled sampler, _Reference reference not None):
+                  long n_steps, _Delay delay, _Sampled sampler, _Reference reference not None, int u_index=-1):
         cdef const unsigned char *p = _record(model, raw)
         self.keep = (np.frombuffer(bytes(raw), dtype=np.uint8).copy(), delay, sampler, reference, model)
         cdef const unsigned char[::1] own = self.keep[0]
@@ -235,6 +276,9 @@ cdef class Stepper:
         if sampler is not None:
             sampler.s.ref = &self.rr
         self.n, self.k, self.n_steps = x0.shape[0], 0, n_steps
+        if not (u_index == -1 or (sampler is None and 2 * joints <= u_index <= self.n - joints)):
+            raise ValueError(f"u_index {u_index}: the held torque's {joints} entries must follow the plant's state")
+        self.joints, self.u_index = joints, u_index
         cdef int n = self.n
         cdef long size = work_size(n, n_out, joints, self.s.n_consts)
         self.buf = <double *>malloc((n + size + trig_size(self.s.n_angles, joints)) * sizeof(double))
@@ -257,6 +301,46 @@ cdef class Stepper:
         """Advance n steps (default 1, never past the run's end); returns the number taken, or raises
         exogen.SimulationDiverged when the state stops being finite. Runs of more than GIL_STEPS steps
         release the GIL; a shorter one costs less than releasing it would."""
+        return self._advance(n)
+
+    @cython.binding(False)
+    @cython.embedsignature(True)
+    @cython.embedsignature.format("clinic")
+    def drive(self, tau, n=1):
+        """Hold the torque tau (the driven plant's u: joints finite numbers) and advance n steps, as step(n);
+        a bad tau raises before anything is written."""
+        cdef double v[MAX_JOINTS]
+        cdef int i
+        if self.u_index < 0:
+            raise ValueError("this closed loop has no held torque (a driven plant's, u_index)")
+        if not _floats(tau, self.joints, v):
+            tau = _torque(tau)
+            if not _floats(tau, self.joints, v):
+                raise ValueError(f"tau: expected {self.joints} numbers (one per joint), got shape {tau.shape}")
+        for i in range(self.joints):
+            if not isfinite(v[i]):
+                raise ValueError(f"tau: must be finite, got {[v[j] for j in range(self.joints)]}")
+        for i in range(self.joints):
+            self.x[self.u_index + i] = v[i]
+        return self._advance(n)
+
+    def set_state(self, x):
+        """Overwrite the state (n finite numbers) at the current step; the trig and reference carried from
+        step to step restart from it (exo_trig_start). An exact-delay history keeps its past."""
+        cdef double[::1] v
+        cdef int i
+        try:
+            v = np.ascontiguousarray(x, dtype=np.float64).reshape(-1)
+        except (TypeError, ValueError):
+            raise TypeError(f"state: expected {self.n} numbers, got {type(x).__name__}") from None
+        if np.ndim(x) != 1 or v.shape[0] != self.n or not np.all(np.isfinite(v)):
+            raise ValueError(f"state: expected {self.n} finite numbers, got shape {np.shape(x)}"
+                             f"{'' if np.all(np.isfinite(v)) else ' with a non-finite entry'}")
+        for i in range(self.n):
+            self.x[i] = v[i]
+        trig_start(&self.s, self.k, self.x, self.trig, self.work)
+
+    cdef object _advance(self, n):
         cdef int over = 0
         cdef long m = -1, k0 = self.k, k, end
         if type(n) is int:

@@ -58,22 +58,25 @@ class Result:
 
 
 class Loop:
-    """What the compiled loop needs of a scenario: its model's closed loop, record, initial state, hooks."""
+    """What the compiled loop needs of a scenario: its model's closed loop, record, initial state, hooks.
 
-    def __init__(self, scenario):
+    plant=True: the driven plant alone (exogen.Plant), its torque the caller's, no controller and no sampler."""
+
+    def __init__(self, scenario, plant=False):
         if not isinstance(scenario, Scenario):
             raise TypeError(f"expected a Scenario (exogen.load_scenario), got {type(scenario).__name__}")
         self.scenario = sc = scenario
-        stability.check(sc)
+        if not plant:
+            stability.check(sc)
         self.model = models.model(sc.model_file)
         self.params = sc.params()
-        mode = sc.loop_mode
+        mode = "driven" if plant else sc.loop_mode
         self.index = self.model.loop_index(mode, sc.model, extended(self.params))
         self.raw = models.check_record(sc.model_file, self.params)
         self.reference = desired.from_scenario(sc).native(self.params.dtype)
         self.n_out = len(self.model.outputs)
-        self.sampler = sampled.Sampling(sc) if sc.rate_hz is not None else None
-        self.x0 = sampled.driven_state(sc) if self.sampler is not None else sc.initial_state()
+        self.sampler = sampled.Sampling(sc) if sc.rate_hz is not None and not plant else None
+        self.x0 = sampled.driven_state(sc) if mode == "driven" else sc.initial_state()
 
     def delay(self):
         """A fresh exact-delay history for one run (interaction.delay = "exact"), or None."""
