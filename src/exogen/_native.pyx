@@ -130,8 +130,9 @@ def block(Kernels model, int index, double[::1] inp, raw, int n_out):
 
 
 def closed_loop(Kernels model, int index, double t, double[::1] state, raw, int dist_on, int n_out, qdel,
-                _Reference reference not None):
-    """(dx, outputs) of closed loop `index` at one state; qdel: the delayed angles (None: Taylor)."""
+                _Reference reference not None, ref_at=None):
+    """(dx, outputs) of closed loop `index` at one state; qdel: the delayed angles (None: Taylor); ref_at:
+    the kernel's reference input (q_d, qdot_d, qddot_d, 3 joints numbers) in place of reference's at t."""
     cdef const unsigned char *p = _record(model, raw)
     cdef Reference rr = reference.bound(p)
     cdef double ref[3 * MAX_JOINTS]
@@ -148,8 +149,15 @@ def closed_loop(Kernels model, int index, double t, double[::1] state, raw, int 
     cdef double[::1] ov = out
     cdef double[::1] cv = consts
     cdef double trig[2 * EXO_MAX_ANGLES]
+    cdef double[::1] at
+    reference_eval(&rr, t, ref)
+    if ref_at is not None:
+        at = ref_at
+        if at.shape[0] != 3 * model.t.joints:
+            raise ValueError(f"ref_at: expected {3 * model.t.joints} numbers (q_d, qdot_d, qddot_d per joint)")
+        for i in range(at.shape[0]):
+            ref[i] = at[i]
     with nogil:
-        reference_eval(&rr, t, ref)
         trig_at(&s, &state[0], trig)
         s.consts(p, &cv[0])
         s.f(t, &state[0], &cv[0], dist_on, trig, ref, dp, &dv[0], &ov[0])
