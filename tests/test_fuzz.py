@@ -120,10 +120,22 @@ def fuzz_stepper(sc, n):
     survive(exogen.simulate, sc, decimate=n)
 
 
+@CFG
+@given(st.sampled_from([sc2, sc3]), arrays, arrays, st.one_of(st.integers(-5, 100), numbers))
+def fuzz_plant(sc, tau, x, n):
+    p = exogen.Plant(sc)
+    survive(p.step, tau)
+    survive(p.step, tau, n)
+    survive(p.set_state, x)
+    survive(exogen.Plants(sc, 2).step, tau)
+    survive(exogen.to_control, sc, 0.0, x)
+
+
 fuzz_model()
 fuzz_batch()
 fuzz_controller()
 fuzz_stepper()
+fuzz_plant()
 '''
 
 

@@ -102,6 +102,7 @@ def test_plants_batch_equals_single_plants():
     ("ab", TypeError, "tau: expected numbers"),
     (None, TypeError, "tau: expected numbers"),
     ([object(), 1.0], TypeError, "tau: expected numbers"),
+    ([10**400, 1.0], ValueError, "too large"),
 ])
 def test_bad_torque_is_one_line_and_writes_nothing(tau, error, match):
     plant = exogen.Plant(exogen.load_scenario("nominal"))

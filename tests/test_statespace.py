@@ -96,6 +96,8 @@ def test_bad_input():
         exogen.to_control(sc.replace(["controller.rate_hz=1000"]), 0.0, [0.0] * 6)
     with pytest.raises(ValueError, match="state"):
         exogen.to_control(sc, 0.0, [0.0] * 3)
+    with pytest.raises(ValueError, match="not finite"):
+        exogen.to_control(sc, 0.0, [1e300, 1e300, 0.0, 0.0])
     with pytest.raises(ValueError, match="eps"):
         exogen.to_control(sc, 0.0, [0.0] * 4, eps=0.5)
     with pytest.raises(TypeError, match="Scenario"):

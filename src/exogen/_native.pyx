@@ -236,6 +236,8 @@ def _torque(tau):
         raise TypeError(f"tau: expected numbers (one per joint), got {type(tau).__name__}")
     try:
         arr = np.asarray(tau, dtype=np.float64)
+    except OverflowError:
+        raise ValueError("tau: a number too large for a float") from None
     except (TypeError, ValueError):
         raise TypeError(f"tau: expected numbers (one per joint), got {type(tau).__name__}") from None
     if arr.ndim != 1:
@@ -339,6 +341,8 @@ cdef class Stepper:
         cdef int i
         try:
             v = np.ascontiguousarray(x, dtype=np.float64).reshape(-1)
+        except OverflowError:
+            raise ValueError("state: a number too large for a float") from None
         except (TypeError, ValueError):
             raise TypeError(f"state: expected {self.n} numbers, got {type(x).__name__}") from None
         if np.ndim(x) != 1 or v.shape[0] != self.n or not np.all(np.isfinite(v)):

@@ -135,6 +135,8 @@ class Plants:
         """tau as an (N, n) finite float array, or a one-line error."""
         try:
             arr = np.asarray(tau, dtype=float)
+        except OverflowError:
+            raise ValueError("tau: a number too large for a float") from None
         except (TypeError, ValueError):
             raise TypeError(f"tau: expected ({len(self)}, {self.n}) numbers, got {type(tau).__name__}") from None
         if arr.shape != (len(self), self.n):
@@ -152,6 +154,8 @@ class Plants:
         """Overwrite every plant's state from x, (N, 2 n)."""
         try:
             arr = np.asarray(x, dtype=float)
+        except OverflowError:
+            raise ValueError("state: a number too large for a float") from None
         except (TypeError, ValueError):
             raise TypeError(f"state: expected ({len(self)}, {2 * self.n}) numbers, got {type(x).__name__}") from None
         if arr.shape != (len(self), 2 * self.n) or not np.all(np.isfinite(arr)):

@@ -80,9 +80,12 @@ def to_control(scenario: "Scenario", t: float, state: ArrayLike, eps: float = 1e
     w0 = np.concatenate([np.asarray(p["tau_load"], dtype=float).reshape(-1),
                          desired.evaluate(desired.from_scenario(sc), t, p, sc.model_file)[0]])
     f = _loop(m, sc, t, p, ref)
-    B = _central(lambda w: f(x, w)[0], w0, eps)
-    C = _central(lambda z: f(z, w0)[1], x, eps)
-    D = _central(lambda w: f(x, w)[1], w0, eps)
+    with np.errstate(all="ignore"):
+        B = _central(lambda w: f(x, w)[0], w0, eps)
+        C = _central(lambda z: f(z, w0)[1], x, eps)
+        D = _central(lambda w: f(x, w)[1], w0, eps)
+    if not all(np.all(np.isfinite(M)) for M in (A, B, C, D)):
+        raise ValueError(f"state: the closed loop's linearisation at t = {t:g} and this state is not finite")
     inputs, outputs, picks = _names(m, sc)
     for row, (kind, i) in enumerate(picks):       # a state out: its row exactly
         if kind == "x":
