@@ -103,6 +103,16 @@ def _dtype(info):
     return dt
 
 
+def as_array(value, what):
+    """value as a float64 array of any shape, or TypeError/ValueError naming `what` (never OverflowError)."""
+    try:
+        return np.asarray(value, dtype=np.float64)
+    except (TypeError, ValueError):
+        raise TypeError(f"{what}: expected numbers, got {type(value).__name__}") from None
+    except OverflowError:
+        raise ValueError(f"{what}: a number too large for a float") from None
+
+
 def as_vector(value, size, what, finite=True):
     """A float64 vector of `size` entries (a number stands for all of them), finite unless finite=False,
     or ValueError/TypeError naming `what`."""
@@ -341,7 +351,7 @@ class Model:
         sine (section 6.1)."""
         index = self.loop_index(mode, variant, extended)
         x = as_vector(state, len(self.states(mode)), "state")
-        d = None if qdel is None else as_vector(np.asarray(qdel, dtype=float).reshape(-1), 2 * self.n, "qdel")
+        d = None if qdel is None else as_vector(np.ravel(as_array(qdel, "qdel")), 2 * self.n, "qdel")
         t = float(as_vector(t, 1, "t")[0])
         from .desired import Desired
         ref = (reference or Desired("sine", self.n)).native(self.dtype)
