@@ -56,8 +56,14 @@ def model_file(n):
 
 
 def scenario(n):
-    return (f'name = "chain{n}-run"\nmodel_file = "chain{n}.toml"\nmode = "nominal"\n[controller]\nTp = 0.5\n'
-            f"[simulation]\nduration = 1.0\n")
+    """A 1 s nominal run of chain{n}.toml: the paper's sine on every joint, the load from 0.5 s."""
+    rows = ", ".join("[0.1, 0.1]" for _ in range(n))
+    return (f'name = "chain{n}-run"\nmodel_file = "chain{n}.toml"\nmode = "nominal"\n'
+            f"[reference]\namp = 0.5\nfreq = 0.4\noffset = 0.4\n"
+            f"[controller]\nTp = 0.5\nalpha = 8.0\ntheta = 10.0\nhgo_uses_tauhat = false\n"
+            f"[initial]\nx = [{', '.join(['0.1, 0.0'] * n)}]\nxhat = [{', '.join(['0.0'] * (2 * n))}]\n"
+            f'[interaction]\ndelay = "taylor"\nr = [{rows}]\n'
+            f"[disturbance]\ntau_load = 0.1\nt_on = 0.5\n[simulation]\nh = 0.001\nduration = 1.0\n")
 
 
 def timed(folder, n, cache):

@@ -169,7 +169,7 @@ def test_scalar_batch_equals_simulate_per_run_bit_for_bit(name):
         r = exogen.simulate(s)
         assert np.array_equal(b.states[i], r.state), i
         on = r.t >= s.t_on
-        assert np.allclose(b.rmse_on[i], indices(r.t[on], r.error[on])["RMSE"], rtol=1e-12, atol=0)
+        assert np.allclose(b.rmse_on[i], indices(r.t[on], r.error[on])["rmse"], rtol=1e-12, atol=0)
 
 
 @pytest.mark.parametrize("mode", ["do-full-state", "hgo-do", "nominal"])
@@ -205,7 +205,7 @@ def test_sweep_on_an_exo3_base_equals_its_own_simulations(tmp_path):
         assert sc.model_file == "exo3"
         r = exogen.simulate(sc)
         on = r.t >= sc.t_on
-        want = indices(r.t[on], r.error[on])["RMSE"]
+        want = indices(r.t[on], r.error[on])["rmse"]
         assert np.allclose([res.rows[i][f"rmse_on{j + 1}"] for j in range(3)], want, rtol=1e-9, atol=0)
 
 

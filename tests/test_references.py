@@ -276,7 +276,7 @@ FOURIER_BAD = {
     "rows": ({"a": [[0.1]]}, "reference.a: expected 2 rows"),
     "amp": ({"amp": [0.1, 0.1]}, "reference.amp: not used with kind = 'fourier'"),
     "missing": ({"a0": None}, "reference.a0: missing"),
-    "not-finite": ({"a0": [0.1, "nan"]}, "reference.a0[1]"),
+    "not-finite": ({"a0": [0.1, "nan"]}, "reference.a0_2"),
 }
 
 

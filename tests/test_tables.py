@@ -118,7 +118,7 @@ def test_batch_to_pandas_one_row_per_run():
     assert len(df) == 3 and df.index.name == "run"
     varied = ["plant.m1", "plant.m2", "kp1", "kp2", "kd1", "kd2", "t_on"]
     assert [c for c in df.columns if not re.match(r"(rmse|iae|ise)|diverged|t_diverged|final_", c)] == varied
-    np.testing.assert_array_equal(df["plant.m[1]"], p["plant"]["m"][:, 1])
+    np.testing.assert_array_equal(df["plant.m2"], p["plant"]["m"][:, 1])
     np.testing.assert_array_equal(df["kd1"], p["kd"][:, 0])
     np.testing.assert_array_equal(df["t_on"], p["t_on"])
     for m in ("iae", "ise", "rmse", "iae_on", "ise_on", "rmse_on"):

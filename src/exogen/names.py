@@ -38,14 +38,16 @@ def public(name: str) -> str:
 
 
 def entry(key: str, index: tuple) -> str:
-    """The name of one entry of a key's value: ('plant.m', (0,)) -> plant.m1, ('k', (0, 1)) -> k1_y; a
-    scalar (index ()) is the key itself."""
+    """The name of one entry of a key's value: ('plant.m', (0,)) -> plant.m1, ('k', (0, 1)) -> k1_y, a key
+    that ends in a digit takes an underscore ('reference.a0', (1,)) -> reference.a0_2; a scalar (index ())
+    is the key itself."""
     if not index:
         return key
+    sep = "_" if key[-1:].isdigit() else ""          # reference.a0's joint 2 is a0_2, not a02
     if len(index) == 1:
-        return f"{key}{index[0] + 1}"
+        return f"{key}{sep}{index[0] + 1}"
     if len(index) == 2 and index[1] in (0, 1):
-        return f"{key}{index[0] + 1}_{'xy'[index[1]]}"
+        return f"{key}{sep}{index[0] + 1}_{'xy'[index[1]]}"
     raise ValueError(f"{key}: no entry name for index {index}; allowed: per joint (i,) or per joint and force (i, j)")
 
 
