@@ -5,8 +5,8 @@ cache (EXOGEN_CACHE in a temporary folder): the wall time from `import exogen` t
 (derive + compile + a 1 s nominal run: the first use), then, in another fresh process, the cached load
 (exogen.model(PATH) and its kernel table, the manifest's digests checked) and the same run. Then, under
 callgrind, the instructions per RK4 step of a copy of exo3 loaded by path against the shipped exo3
-(hgo-do-fb, two run lengths in one process each: the difference over the extra steps, so that start-up
-cancels). Writes bench/build_cost.json and the section of docs/benchmarks.md between its markers.
+(exo3-hgo-do-fb, inside the compiled run function, a 1 s and an 11 s run: the difference over the extra
+10,000 steps, so that start-up cancels). Writes bench/build_cost.json and the section of docs/benchmarks.md between its markers.
 """
 import argparse
 import json
@@ -90,12 +90,16 @@ def sizes_rows(sizes, work):
 
 
 def instructions(model, seconds, cache):
-    """Total instructions (callgrind) of a process running hgo-do-fb on `model` for `seconds`."""
+    """Instructions (callgrind) inside the compiled run function (exogen._native.run, the kernels it calls
+    included) of a process running exo3-hgo-do-fb on `model` for `seconds`."""
+    env = {**os.environ, "EXOGEN_CACHE": str(cache), "PYTHONHASHSEED": "0"}
+    subprocess.run([sys.executable, "-c", STEPS, "exo3-hgo-do-fb", model, "0.01"], check=True, env=env,
+                   capture_output=True)                         # built into the cache before it is counted
     with tempfile.TemporaryDirectory() as tmp:
         out = Path(tmp) / "cg.out"
-        subprocess.run(["valgrind", "--tool=callgrind", f"--callgrind-out-file={out}", sys.executable, "-c", STEPS,
-                        "exo3-hgo-do-fb", model, str(seconds)], check=True, capture_output=True,
-                       env={**os.environ, "EXOGEN_CACHE": str(cache)})
+        subprocess.run(["valgrind", "--tool=callgrind", f"--callgrind-out-file={out}",
+                        "--toggle-collect=__pyx_pw_6exogen_*run", sys.executable, "-c", STEPS,
+                        "exo3-hgo-do-fb", model, str(seconds)], check=True, capture_output=True, env=env)
         for line in out.read_text().splitlines():
             if line.startswith("summary:") or line.startswith("totals:"):
                 return int(line.split()[1])
@@ -109,8 +113,8 @@ def per_step(work):
     shutil.copy(ROOT / "models" / "exo3.toml", copy)
     out = {}
     for label, model in (("shipped", "exo3"), ("by_path", str(copy))):
-        short, long = (instructions(model, s, work / "cache-copy") for s in (1.0, 3.0))
-        out[label] = (long - short) / 2000           # 2 s more at h = 1 ms
+        short, long = (instructions(model, s, work / "cache-copy") for s in (1.0, 11.0))
+        out[label] = (long - short) / 10000          # 10 s more at h = 1 ms
     out["ratio"] = out["by_path"] / out["shipped"]
     return out
 

@@ -41,10 +41,25 @@ def built(tmp_path_factory):
             srcs += [str(ROOT / "generated" / f"{stem}.c"), str(d / f"sizes_{ns}.c")]
         for label, extra in FLAGS.items():
             so = d / f"lib{name}-{label}.so"
-            subprocess.run([GCC, *STRICT, *extra, "-shared", "-fPIC", "-I", str(ROOT / "generated"), *srcs, "-lm",
-                            "-o", str(so)], check=True, capture_output=True, text=True)
+            objs = [compile_object(src, d / f"{Path(src).stem}-{label}.o", [*STRICT, *extra, "-fPIC", "-I",
+                                                                              str(ROOT / "generated")])
+                    for src in srcs]
+            link(objs, so)
             out[name, label] = ctypes.CDLL(str(so))
     return out
+
+
+def compile_object(src, obj, flags):
+    """src compiled with flags into obj (the flags, -ffast-math among them, at compile time only)."""
+    subprocess.run([GCC, *flags, "-c", str(src), "-o", str(obj)], check=True, capture_output=True, text=True)
+    return obj
+
+
+def link(objs, so):
+    """A shared library of objs, linked without -ffast-math: linked with it, GCC 12 adds crtfastmath.o,
+    which sets flush-to-zero in this whole test process when the library loads (and 5e-324 reads as 0)."""
+    subprocess.run([GCC, "-shared", *map(str, objs), "-lm", "-o", str(so)], check=True, capture_output=True,
+                   text=True)
 
 
 def test_the_flags_do_remove_isfinite_on_this_compiler(tmp_path):
@@ -55,7 +70,7 @@ def test_the_flags_do_remove_isfinite_on_this_compiler(tmp_path):
                    "int bit_test(double x) { union { double f; uint64_t u; } b; b.f = x;\n"
                    "  return (b.u & 0x7FF0000000000000u) != 0x7FF0000000000000u; }\n")
     so = tmp_path / "probe.so"
-    subprocess.run([GCC, "-std=c99", "-O2", "-ffast-math", "-shared", "-fPIC", str(src), "-o", str(so)], check=True)
+    link([compile_object(src, tmp_path / "probe.o", ["-std=c99", "-O2", "-ffast-math", "-fPIC"])], so)
     lib = ctypes.CDLL(str(so))
     for f in (lib.libc_test, lib.bit_test):
         f.argtypes = [ctypes.c_double]

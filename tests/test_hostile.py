@@ -239,9 +239,9 @@ RUN_CASES = [
      ["--set", "disturbance.t_on", "step grid"]),
     ("rate-underflow", ["hgo-do-fb", "--set", "controller.rate_hz=1e-320"], None, ["--set", "controller.rate_hz"]),
     # physical bounds (exogen.bounds)
-    ("mass-1e308", ["nominal", "--set", "plant.m=1e308"], None, ["--set", "plant.m[0]", "<= 1e+06"]),
-    ("mass-near-zero", ["nominal", "--set", "parameters.m=1e-300"], None, ["--set", "parameters.m[0]", ">= 1e-06"]),
-    ("inertia-huge-file", ["bad.toml"], _scn(**{"parameters__I": "[1e300, 0.02]"}), ["bad.toml", "parameters.I[0]"]),
+    ("mass-1e308", ["nominal", "--set", "plant.m=1e308"], None, ["--set", "plant.m1", "<= 1e+06"]),
+    ("mass-near-zero", ["nominal", "--set", "parameters.m=1e-300"], None, ["--set", "parameters.m1", ">= 1e-06"]),
+    ("inertia-huge-file", ["bad.toml"], _scn(**{"parameters__I": "[1e300, 0.02]"}), ["bad.toml", "parameters.I1"]),
     # special files: refused at once, never read (a FIFO would block, /dev/zero never ends)
     ("scenario-fifo", ["fifo.toml"], _fifo("fifo.toml"), ["fifo.toml", "not a regular file"]),
     ("scenario-dev-zero", ["/dev/zero"], None, ["/dev/zero", "not a regular file"]),
