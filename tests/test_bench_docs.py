@@ -10,7 +10,7 @@ import pytest
 from conftest import ROOT
 
 SCRIPTS = {"bench.py": "peers", "derive_scaling.py": "derive", "passive_pydy.py": "passive-pydy",
-           "pinocchio_aba.py": "pinocchio"}
+           "pinocchio_aba.py": "pinocchio", "build_cost.py": "build"}
 
 
 @pytest.mark.parametrize("script", sorted(SCRIPTS))
