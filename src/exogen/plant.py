@@ -12,9 +12,10 @@ from numpy.typing import ArrayLike
 
 from .models import as_vector, native, shown
 from .scenario import Scenario
+from .simulate import Clock
 
 
-class Plant:
+class Plant(Clock):
     """The scenario's plant driven by a caller's torque, one RK4 step of h per step() call.
 
     plant.step(tau) holds tau (N m per joint, clipped by actuator.tau_max when
@@ -52,16 +53,6 @@ class Plant:
     def step(self, tau: ArrayLike, n: int = 1) -> int:
         """Hold tau (one finite number per joint) for n steps (default 1); returns the number taken."""
         return self._core.drive(tau, n)
-
-    @property
-    def k(self) -> int:
-        """Steps taken."""
-        return self._core.k
-
-    @property
-    def t(self) -> float:
-        """Time of the current state: k h."""
-        return self._core.k * self.scenario.h
 
     @property
     def done(self) -> bool:

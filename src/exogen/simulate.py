@@ -1,6 +1,6 @@
 """Fixed-step RK4 simulation of a scenario's closed loop (compiled: exogen._native), and its Result."""
 from dataclasses import dataclass
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
@@ -127,7 +127,24 @@ def simulate(scenario: Scenario, decimate: int = 1) -> Result:
     return result
 
 
-class Stepper:
+class Clock:
+    """k and t of a compiled stepper (self._core) over a scenario's step h: the Stepper's and the Plant's."""
+
+    _core: Any
+    scenario: Scenario
+
+    @property
+    def k(self) -> int:
+        """Steps taken."""
+        return self._core.k
+
+    @property
+    def t(self) -> float:
+        """Time of the current state: k h."""
+        return self._core.k * self.scenario.h
+
+
+class Stepper(Clock):
     """The integrator of simulate(), one RK4 step per call; its numbers equal simulate()'s bit for bit.
 
     stepper.step() advances by h, stepper.step(n) by n steps in one call
@@ -148,16 +165,6 @@ class Stepper:
     def step(self, n: int = 1) -> int:
         """Advance n steps (default 1); returns the number taken (fewer at the end of the run)."""
         return self._core.step(n)
-
-    @property
-    def k(self) -> int:
-        """Steps taken."""
-        return self._core.k
-
-    @property
-    def t(self) -> float:
-        """Time of the current state: k h."""
-        return self._core.k * self.scenario.h
 
     @property
     def state(self) -> np.ndarray:
