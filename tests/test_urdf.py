@@ -446,3 +446,13 @@ def test_general_rest_angles_and_signs_matches_pinocchio_through_the_derived_mod
     worst = pinocchio_worst(text, lambda q, v: (M(q, v), c(q, v), G(q, v)), ["hip", "knee", "ankle"], spec.g, 7)
     print(f"general rest angles (derived model) vs Pinocchio, worst relative difference over {STATES} states: {worst}")
     assert max(worst.values()) < 1e-12, worst
+
+
+def test_the_docs_example_urdf_imports_as_exo3s_numbers(tmp_path):
+    """docs/urdf.md's command on examples/urdf/leg.urdf writes a model file with models/exo3.toml's chain."""
+    res = subprocess.run([sys.executable, "-m", "derive.urdf", str(ROOT / "examples" / "urdf" / "leg.urdf"), "--chain",
+                          "pelvis:toe", "--name", "myleg", "--contact", "foot:com", "--out", str(tmp_path)],
+                         capture_output=True, text=True, cwd=ROOT)
+    assert res.returncode == 0, res.stderr
+    got, want = load_model(tmp_path / "myleg.toml"), load_model(ROOT / "models" / "exo3.toml")
+    assert got.chain == want.chain and (got.m, got.l, got.d, got.I) == (want.m, want.l, want.d, want.I)
