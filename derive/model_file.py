@@ -59,9 +59,17 @@ class ModelSpec:
         return f"{self.name}_"
 
 
+#: a link's or joint's name: what the C comments, the metadata and the outputs print
+PART_NAME_RE = re.compile(r"[A-Za-z0-9][A-Za-z0-9_]{0,63}")
+#: the largest model file read (exogen.cache.MAX_MODEL_BYTES is the same bound for files by path)
+MAX_BYTES = 1 << 20
+
+
 def _number(fail, where, key, value, positive=True):
     if isinstance(value, bool) or not isinstance(value, (int, float)):
-        fail(f"{where}: {key}: expected a number, got {value!r}")
+        fail(f"{where}: {key}: expected a number, got {str(value)[:40]!r}")
+    if isinstance(value, int) and abs(value) > 2 ** 1023:
+        fail(f"{where}: {key}: an integer too large for a float; allowed: finite numbers")
     if not math.isfinite(value) or (positive and value <= 0):
         fail(f"{where}: {key}: must be a finite number{' > 0' if positive else ''}, got {value!r}")
     return float(value)
@@ -91,6 +99,10 @@ def load_model(path, text=None):
     def fail(message):
         raise ModelFileError(f"{path}: {message}")
 
+    if text is None and path.exists() and not path.is_file():
+        fail("not a regular file; a model file is a .toml file")
+    if text is None and path.is_file() and path.stat().st_size > MAX_BYTES:
+        fail(f"{path.stat().st_size} bytes; a model file has at most {MAX_BYTES}")
     try:
         doc = tomllib.loads(path.read_text(encoding="utf-8") if text is None else text)
     except OSError as e:
@@ -113,7 +125,7 @@ def load_model(path, text=None):
     values = {f: [] for f in LINK_FIELDS}
     link_names = []
     for i, link in enumerate(links):
-        lname = link.get("name", f"{i + 1}")
+        lname = _part_name(fail, f"link {i + 1}", link.get("name", f"{i + 1}"), link_names)
         where = f"link {i + 1} ({lname})"
         _unknown(fail, where, link, ("name", *LINK_FIELDS))
         for f, doc_f in LINK_FIELDS.items():
@@ -123,12 +135,12 @@ def load_model(path, text=None):
         if values["com"][-1] > values["length"][-1]:
             fail(f"{where}: com: {values['com'][-1]:g} is beyond the link's length {values['length'][-1]:g}; "
                  f"allowed 0 < com <= length")
-        link_names.append(str(lname))
+        link_names.append(lname)
     if len(joints) != len(links):
         fail(f"joints: {len(joints)} joints for {len(links)} links; one joint per link")
     signs, rests, joint_names = [], [], []
     for i, joint in enumerate(joints):
-        jname = joint.get("name", f"{i + 1}")
+        jname = _part_name(fail, f"joint {i + 1}", joint.get("name", f"{i + 1}"), joint_names)
         where = f"joint {i + 1} ({jname})"
         _unknown(fail, where, joint, ("name", "sign", "rest_deg"))
         if "sign" not in joint:
@@ -138,7 +150,7 @@ def load_model(path, text=None):
         signs.append(int(joint["sign"]))
         rest = _number(fail, where, "rest_deg", joint.get("rest_deg", 0), positive=False)
         rests.append(sp.Rational(str(rest)) * sp.pi / 180)
-        joint_names.append(str(jname))
+        joint_names.append(jname)
     ia = doc.get("interaction")
     if not isinstance(ia, dict):
         fail("interaction: missing ([interaction] with link, point and k)")
@@ -160,6 +172,16 @@ def load_model(path, text=None):
     return ModelSpec(name, description, chain, tuple(link_names), tuple(joint_names),
                      tuple(values["mass"]), tuple(values["length"]), tuple(values["com"]),
                      tuple(values["inertia"]), g, k, _variants(fail, doc, chain))
+
+
+def _part_name(fail, where, name, taken):
+    """A link's or joint's name: a string of PART_NAME_RE, not one of `taken` (the names before it)."""
+    if not isinstance(name, str) or not PART_NAME_RE.fullmatch(name):
+        fail(f"{where}: name: {str(name)[:40]!r}; allowed: a letter or digit, then letters, digits or _ "
+             f"(at most 64)")
+    if name in taken:
+        fail(f"{where}: name: {name!r} is taken by an earlier one; names are unique")
+    return name
 
 
 def _variants(fail, doc, chain):

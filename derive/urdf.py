@@ -83,14 +83,19 @@ def read_xml(path: Path) -> ET.Element:
     return root
 
 
+#: a number as XML Schema's xs:double writes it (URDF's attributes): no '_' digit separators, no 'nan' or 'inf'
+#: spelled as Python reads them, no hexadecimal; float() alone accepts '2_0' as 20
+XML_NUMBER = re.compile(r"[+-]?(\d+(\.\d*)?|\.\d+)([eE][+-]?\d+)?")
+
+
 def _numbers(el, attr, default, where, count=3):
     text = el.get(attr) if el is not None else None
     if text is None:
         return np.array(default, dtype=float)
-    try:
-        v = np.array([float(s) for s in text.split()], dtype=float)
-    except ValueError:
-        raise URDFError(f"{where}: {attr}={text!r}; allowed: {count} numbers") from None
+    parts = text.split()
+    if not all(XML_NUMBER.fullmatch(s) for s in parts):
+        raise URDFError(f"{where}: {attr}={text!r}; allowed: {count} numbers (decimal, as XML writes them)")
+    v = np.array([float(s) for s in parts], dtype=float)
     if v.shape != (count,) or not np.all(np.isfinite(v)):
         raise URDFError(f"{where}: {attr}={text!r}; allowed: {count} finite numbers")
     return v
@@ -129,7 +134,22 @@ def _inertial(link, where):
         raise URDFError(f"{where}: <inertia> needs finite ixx, ixy, ixz, iyy, iyz, izz")
     tensor = np.array([[c["ixx"], c["ixy"], c["ixz"]], [c["ixy"], c["iyy"], c["iyz"]],
                        [c["ixz"], c["iyz"], c["izz"]]])
+    _check_tensor(tensor, where)
     return Inertial(float(mass), xyz, R @ tensor @ R.T)
+
+
+def _check_tensor(tensor, where):
+    """A body's inertia tensor: positive semi-definite (zero moments: a point mass or a thin rod, the
+    idealisations URDFs use) and its principal moments within the triangle inequality (I1 + I2 >= I3), to
+    rounding; URDFError otherwise: no body has such a tensor."""
+    moments = np.linalg.eigvalsh(tensor)
+    tol = 1e-9 * max(float(np.abs(moments).max()), 1e-300)
+    if moments[0] < -tol:
+        raise URDFError(f"{where}: <inertia> has a negative principal moment ({', '.join(f'{v:.6g}' for v in moments)}"
+                        f"); no body has it")
+    if moments[0] + moments[1] < moments[2] - tol:
+        raise URDFError(f"{where}: <inertia>'s principal moments {', '.join(f'{v:.6g}' for v in moments)} break "
+                        f"the triangle inequality I1 + I2 >= I3; no body has them")
 
 
 def _joint(el):
@@ -373,6 +393,12 @@ def import_chain(root_el: ET.Element, root: str, tip: str, gravity: np.ndarray, 
 
 # ---------------------------------------------------------------------------- writing
 
+def _comment(s):
+    """Text made safe for one TOML comment line: printable ASCII, no line break (a user's file name or
+    --chain could otherwise end the comment and write a live key)."""
+    return "".join(ch if " " <= ch <= "~" else f"\\u{ord(ch):04x}" for ch in str(s))
+
+
 def _toml_str(s):
     return json.dumps(str(s), ensure_ascii=False).replace("\x7f", "\\u007f")
 
@@ -380,7 +406,7 @@ def _toml_str(s):
 def model_toml(name: str, model: Imported, source: str, chain: str, contact: tuple) -> str:
     """The model file's text (the format of derive/model_file.py)."""
     n = len(model.links)
-    lines = [f"# Imported from {source} by `python -m derive.urdf` (docs/urdf.md), chain {chain}:",
+    lines = [f"# Imported from {_comment(source)} by `exogen-urdf` (docs/urdf.md), chain {_comment(chain)}:",
              "# the joint angles q_i are the URDF's joint positions.",
              f"name = {_toml_str(name)}",
              f"description = {_toml_str(f'imported from {source}, chain {chain}')}",

@@ -211,3 +211,29 @@ def test_resolved_scenario_writes_the_model_files_numbers_and_reloads_the_same(t
     again = exogen.load_scenario(path)
     assert again.data["parameters"]["m"] == [3.0, 2.0, 0.62] and len(again.data["interaction"]["k"]) == 3
     assert again.params().tobytes() == sc.params().tobytes()
+
+
+@pytest.mark.parametrize("edit, says", [
+    (('name = "shank"', 'name = "thigh"'), "link 2: name: 'thigh' is taken by an earlier one"),
+    (('name = "knee"', 'name = "hip"'), "joint 2: name: 'hip' is taken by an earlier one"),
+    (('name = "shank"', 'name = "sh\\nank"'), "link 2: name: 'sh\\nank'; allowed: a letter or digit"),
+    (('name = "shank"', "name = 3"), "link 2: name: '3'; allowed"),
+    (("mass = 2.0", "mass = " + "9" * 400), "link 2 (shank): mass: an integer too large for a float"),
+])
+def test_a_model_file_is_refused_in_one_line(tmp_path, edit, says):
+    """Duplicate or malformed link and joint names, a 400-digit number (issue 33): one line, no traceback."""
+    from derive.model_file import ModelFileError, load_model
+    text = (ROOT / "models" / "exo2.toml").read_text()
+    assert edit[0] in text
+    (tmp_path / "exo2.toml").write_text(text.replace(edit[0], edit[1], 1))
+    with pytest.raises(ModelFileError) as info:
+        load_model(tmp_path / "exo2.toml")
+    assert says in str(info.value) and "\n" not in str(info.value), str(info.value)
+
+
+def test_a_model_file_must_be_a_regular_file(tmp_path):
+    import os
+    from derive.model_file import ModelFileError, load_model
+    os.mkfifo(tmp_path / "exo2.toml")
+    with pytest.raises(ModelFileError, match="not a regular file"):
+        load_model(tmp_path / "exo2.toml")

@@ -62,7 +62,7 @@ def chain_urdf(model):
     for i, (link, joint) in enumerate(zip(model["links"], model["joints"])):
         I = link["inertia"]
         parts.append(link_xml(link["name"], link["mass"], (0, 0, -link["com"]), (0, 0, 0),
-                              (1.7 * I, 0.1 * I, 0.2 * I, I, 0.05 * I, 0.4 * I)))
+                              (1.2 * I, 0.1 * I, 0.05 * I, I, 0.02 * I, 0.4 * I)))
         rest = math.radians(joint.get("rest_deg", 0))
         parts.append(joint_xml(joint["name"], "revolute", parent, link["name"], (0, 0, -before), (0, -rest, 0),
                                (0, -joint["sign"], 0)))
@@ -456,3 +456,45 @@ def test_the_docs_example_urdf_imports_as_exo3s_numbers(tmp_path):
     assert res.returncode == 0, res.stderr
     got, want = load_model(tmp_path / "myleg.toml"), load_model(ROOT / "models" / "exo3.toml")
     assert got.chain == want.chain and (got.m, got.l, got.d, got.I) == (want.m, want.l, want.d, want.I)
+
+
+@pytest.mark.parametrize("inertia, says", [
+    ((0.1, 0.0, 0.0, -0.2, 0.0, 0.1), "negative principal moment"),
+    ((0.01, 0.0, 0.0, 0.01, 0.0, 0.5), "triangle inequality"),
+])
+def test_an_inertia_no_body_has_is_refused(tmp_path, inertia, says):
+    """A tensor with a negative principal moment, or moments with I1 + I2 < I3 (no mass distribution has them)."""
+    parts = [link_xml("base"), link_xml("arm", 1.0, (0, 0, -0.2), (0, 0, 0), inertia),
+             joint_xml("j", "revolute", "base", "arm", (0, 0, 0), (0, 0, 0), (0, -1, 0)),
+             link_xml("tip"), joint_xml("tip_frame", "fixed", "arm", "tip", (0, 0, -0.4))]
+    (tmp_path / "r.urdf").write_text(robot(parts, "r"))
+    res = subprocess.run([sys.executable, "-m", "derive.urdf", str(tmp_path / "r.urdf"), "--chain", "base:tip",
+                          "--name", "arm", "--out", str(tmp_path)], capture_output=True, text=True, cwd=ROOT)
+    assert res.returncode == 2 and says in res.stderr and res.stderr.count("\n") == 1, res.stderr
+    assert not (tmp_path / "arm.toml").exists()
+
+
+@pytest.mark.parametrize("value", ["2_0", "0x10", "nan", "1e", "inf"])
+def test_numbers_follow_the_xml_grammar(tmp_path, value):
+    """float() takes '2_0' as 20 and '0x10'... not: a URDF number is XML's decimal."""
+    parts = [link_xml("base"), f'<link name="arm"><inertial><origin xyz="0 0 -0.2"/><mass value="{value}"/>'
+             '<inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial></link>',
+             joint_xml("j", "revolute", "base", "arm", (0, 0, 0), (0, 0, 0), (0, -1, 0)),
+             link_xml("tip"), joint_xml("tip_frame", "fixed", "arm", "tip", (0, 0, -0.4))]
+    (tmp_path / "r.urdf").write_text(robot(parts, "r"))
+    res = subprocess.run([sys.executable, "-m", "derive.urdf", str(tmp_path / "r.urdf"), "--chain", "base:tip",
+                          "--name", "arm", "--out", str(tmp_path)], capture_output=True, text=True, cwd=ROOT)
+    assert res.returncode == 2 and "mass" in res.stderr and res.stderr.count("\n") == 1, res.stderr
+
+
+def test_the_written_comment_escapes_the_file_name(tmp_path):
+    """A line break in the URDF's file name (it goes into the file's first comment) cannot end the comment and
+    write a live key: the model file keeps its one name and its first line is one comment line."""
+    name = 'leg\nname = "evil"\n.urdf'
+    (tmp_path / name).write_text(E3)
+    res = subprocess.run([sys.executable, "-m", "derive.urdf", str(tmp_path / name), "--chain", "base:tip",
+                          "--name", "myleg", "--out", str(tmp_path)], capture_output=True, text=True, cwd=ROOT)
+    assert res.returncode == 0, res.stderr
+    text = (tmp_path / "myleg.toml").read_text()
+    assert text.splitlines()[0].startswith("# Imported from ") and "\\u000a" in text.splitlines()[0]
+    assert load_model(tmp_path / "myleg.toml").name == "myleg"
