@@ -13,6 +13,7 @@ from pathlib import Path
 
 import sympy as sp
 
+from .bounds import allowed, outside
 from .model import EXO2, Chain
 
 LINK_FIELDS = {"mass": "link mass [kg]", "length": "link length [m]",
@@ -65,11 +66,17 @@ PART_NAME_RE = re.compile(r"[A-Za-z0-9][A-Za-z0-9_]{0,63}")
 MAX_BYTES = 1 << 20
 
 
+#: the model file's fields by the parameter record's names (exogen.derive.bounds)
+BOUNDED = {"mass": "m", "length": "l", "com": "d", "inertia": "I", "g": "g"}
+
+
 def _number(fail, where, key, value, positive=True):
     if isinstance(value, bool) or not isinstance(value, (int, float)):
         fail(f"{where}: {key}: expected a number, got {str(value)[:40]!r}")
     if isinstance(value, int) and abs(value) > 2 ** 1023:
         fail(f"{where}: {key}: an integer too large for a float; allowed: finite numbers")
+    if key in BOUNDED and math.isfinite(value) and value > 0 and outside(BOUNDED[key], value):
+        fail(f"{where}: {key}: {value!r} is outside the physical bounds; allowed: {allowed(BOUNDED[key])}")
     if not math.isfinite(value) or (positive and value <= 0):
         fail(f"{where}: {key}: must be a finite number{' > 0' if positive else ''}, got {value!r}")
     return float(value)

@@ -5,6 +5,8 @@ import sys
 from pathlib import Path
 
 import numpy as np
+import re
+
 import pytest
 
 import exogen
@@ -236,4 +238,15 @@ def test_a_model_file_must_be_a_regular_file(tmp_path):
     from derive.model_file import ModelFileError, load_model
     os.mkfifo(tmp_path / "exo2.toml")
     with pytest.raises(ModelFileError, match="not a regular file"):
+        load_model(tmp_path / "exo2.toml")
+
+
+def test_a_model_files_numbers_are_within_the_physical_bounds(tmp_path):
+    """A mass of 1e308 (issue 33) is refused where it is written, with the bounds the runtime checks too."""
+    from derive.model_file import ModelFileError, load_model
+    from exogen.bounds import allowed
+    text = (ROOT / "models" / "exo2.toml").read_text()
+    (tmp_path / "exo2.toml").write_text(text.replace("mass = 2.0", "mass = 1e308", 1))
+    with pytest.raises(ModelFileError, match=rf"link 2 \(shank\): mass: 1e\+308 is outside the physical bounds; "
+                                             rf"allowed: {re.escape(allowed('m'))}"):
         load_model(tmp_path / "exo2.toml")
