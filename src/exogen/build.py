@@ -19,6 +19,7 @@ only a C compiler is needed (CC, else the compiler Python was built with, else c
 This file imports only the standard library at the top: setup.py runs it as a file.
 """
 import ctypes
+import functools
 import os
 import platform
 import shlex
@@ -61,7 +62,12 @@ def compiler():
 
 
 def compiler_id(cmd):
-    """The compiler's path and first line of --version (part of the cache key)."""
+    """The compiler's path and first line of --version (part of the cache key), asked once per process."""
+    return _compiler_id(tuple(cmd))
+
+
+@functools.lru_cache(maxsize=None)
+def _compiler_id(cmd):
     try:
         out = subprocess.run([*cmd, "--version"], capture_output=True, text=True, timeout=30).stdout
     except (OSError, subprocess.SubprocessError) as e:

@@ -10,7 +10,7 @@ caller holds over each step. `measure()` is what the sensor reports
 import numpy as np
 from numpy.typing import ArrayLike
 
-from .models import as_vector, native, shown
+from .models import as_array, as_vector, native, shown
 from .scenario import Scenario
 from .simulate import Clock
 
@@ -124,12 +124,7 @@ class Plants:
 
     def _torques(self, tau: ArrayLike) -> np.ndarray:
         """tau as an (N, n) finite float array, or a one-line error."""
-        try:
-            arr = np.asarray(tau, dtype=float)
-        except OverflowError:
-            raise ValueError("tau: a number too large for a float") from None
-        except (TypeError, ValueError):
-            raise TypeError(f"tau: expected ({len(self)}, {self.n}) numbers, got {type(tau).__name__}") from None
+        arr = as_array(tau, "tau")
         if arr.shape != (len(self), self.n):
             raise ValueError(f"tau: expected shape ({len(self)}, {self.n}) (plants, joints), got {arr.shape}")
         if not np.all(np.isfinite(arr)):
@@ -143,12 +138,7 @@ class Plants:
 
     def set_state(self, x: ArrayLike) -> None:
         """Overwrite every plant's state from x, (N, 2 n)."""
-        try:
-            arr = np.asarray(x, dtype=float)
-        except OverflowError:
-            raise ValueError("state: a number too large for a float") from None
-        except (TypeError, ValueError):
-            raise TypeError(f"state: expected ({len(self)}, {2 * self.n}) numbers, got {type(x).__name__}") from None
+        arr = as_array(x, "state")
         if arr.shape != (len(self), 2 * self.n) or not np.all(np.isfinite(arr)):
             raise ValueError(f"state: expected ({len(self)}, {2 * self.n}) finite numbers, got shape {arr.shape}")
         for p, row in zip(self.plants, arr):
