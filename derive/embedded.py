@@ -21,13 +21,6 @@ CONFIGS = ["NOMINAL", "DO", "HGO_DO", "HGO_DO_FB"]     # the scenarios' four con
 STATUS = {"OK": 0, "SATURATED": 1, "BAD_MEASUREMENT": 2, "BAD_STATE": 3}
 
 
-def model_fields(n):
-    """Members of NAME_controller_model: the controller's model of the chain."""
-    return [("m", n, "link masses [kg]"), ("l", n, "link lengths [m]"),
-            ("d", n, "centre-of-mass distances [m]"), ("I", n, "link inertias [kg m^2]"),
-            ("g", None, "gravity [m/s^2]")]
-
-
 def param_fields(n):
     """Members of NAME_controller_params before the three ints (config, method, observer)."""
     return [("model", "model", "the controller's model of the chain"),
@@ -43,7 +36,8 @@ def loads(n):
     out = {}
     for i in range(n):
         for sym, name in [(S.ctrl.m, "model.m"), (S.ctrl.l, "model.l"), (S.ctrl.d, "model.d"),
-                          (S.ctrl.I, "model.I"), (S.kp, "kp"), (S.kd, "kd"), (S.alpha, "alpha"), (S.theta, "theta")]:
+                          (S.ctrl.d_perp, "model.d_perp"), (S.ctrl.I, "model.I"), (S.kp, "kp"), (S.kd, "kd"),
+                          (S.alpha, "alpha"), (S.theta, "theta")]:
             out[sym[i]] = f"p->{name}[{i}]"
     out[S.ctrl.g] = "p->model.g"
     return out

@@ -14,7 +14,8 @@ import textwrap
 from string import Template
 
 from .emit import CGenerator, banner, c_comment
-from .embedded import CONFIGS, STATUS, controller_kernels, model_fields, param_fields
+from .embedded import CONFIGS, STATUS, controller_kernels, param_fields
+from .kernels import model_fields
 
 
 def namespaces(spec):

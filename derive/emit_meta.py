@@ -20,7 +20,8 @@ def meta(spec, digest, blocks, keys, loops, lanes, extra=None):
     return {
         "name": spec.name, "hash": digest, "description": spec.description, "n": n,
         "links": list(spec.link_names), "joints": list(spec.joint_names), "variants": list(spec.variants),
-        "defaults": {"m": list(spec.m), "l": list(spec.l), "d": list(spec.d), "I": list(spec.I), "g": spec.g,
+        "defaults": {"m": list(spec.m), "l": list(spec.l), "d": list(spec.d),
+                     "d_perp": list(spec.d_perp), "I": list(spec.I), "g": spec.g,
                      "k": [list(r) for r in spec.k]},
         "model_fields": [list(f) for f in model_fields(n)],
         "param_fields": [list(f) for f in param_fields(n)],

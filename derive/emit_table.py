@@ -11,7 +11,8 @@ from pathlib import Path
 from string import Template
 
 from .emit import GENERATED_BY
-from .embedded import model_fields, param_fields
+from .embedded import param_fields
+from .kernels import model_fields
 from .systems import angle_states, state_names
 
 TEMPLATES = Path(__file__).with_name("templates")

@@ -59,7 +59,8 @@ class Kernel:
 def model_fields(n):
     """Members of the struct NAME_model (one set of link parameters)."""
     return [("m", n, "link masses [kg]"), ("l", n, "link lengths [m]"),
-            ("d", n, "centre-of-mass distances from the proximal joint [m]"),
+            ("d", n, "centre of mass along the link from the proximal joint [m]"),
+            ("d_perp", n, "centre of mass across the link, positive towards its turning side [m] (docs/design.md 1)"),
             ("I", n, "link inertias about the centre of mass [kg m^2]"),
             ("g", None, "gravity [m/s^2]")]
 
@@ -104,6 +105,7 @@ def model_loads(par, where):
         loads[par.m[i]] = f"{where}.m[{i}]"
         loads[par.l[i]] = f"{where}.l[{i}]"
         loads[par.d[i]] = f"{where}.d[{i}]"
+        loads[par.d_perp[i]] = f"{where}.d_perp[{i}]"
         loads[par.I[i]] = f"{where}.I[{i}]"
     loads[par.g] = f"{where}.g"
     return loads

@@ -1,7 +1,7 @@
 """Euler-Lagrange model of a planar serial chain (docs/design.md sections 1-2, eq. 1-4).
 
-The chain is described by its links (mass, length, centre-of-mass distance,
-inertia) and by the sign with which each joint angle adds to the previous
+The chain is described by its links (mass, length, centre of mass along and
+across the link, inertia) and by the sign with which each joint angle adds to the previous
 link's absolute angle. Nothing here assumes two links, except `paper_model`,
 which is eq. (2) exactly as printed.
 """
@@ -42,23 +42,29 @@ EXO2 = Chain(signs=(1, -1))
 
 @dataclass(frozen=True)
 class ModelParams:
-    """Symbols of one set of model parameters (the plant's, or the controller's model)."""
+    """Symbols of one set of model parameters (the plant's, or the controller's model).
+
+    d, d_perp: the centre of mass along the link from its joint and across it, positive on the side the
+    link turns to as its angle grows (docs/design.md section 1); both of any sign.
+    """
 
     m: tuple
     l: tuple
     d: tuple
+    d_perp: tuple
     I: tuple
     g: sp.Symbol
 
     @classmethod
     def symbols(cls, n, prefix=""):
-        def vec(name):
-            return tuple(sp.Symbol(f"{prefix}{name}{i + 1}", positive=True) for i in range(n))
+        def vec(name, **kind):
+            return tuple(sp.Symbol(f"{prefix}{name}{i + 1}", **kind) for i in range(n))
 
-        return cls(vec("m"), vec("l"), vec("d"), vec("I"), sp.Symbol(f"{prefix}g", positive=True))
+        return cls(vec("m", positive=True), vec("l", positive=True), vec("d", real=True), vec("d_perp", real=True),
+                   vec("I", positive=True), sp.Symbol(f"{prefix}g", positive=True))
 
     def all(self):
-        return [*self.m, *self.l, *self.d, *self.I, self.g]
+        return [*self.m, *self.l, *self.d, *self.d_perp, *self.I, self.g]
 
 
 @dataclass
@@ -100,14 +106,15 @@ def link_angles(chain, q):
 
 
 def kinematics(chain, q, par):
-    """Centre-of-mass positions of the links and the interaction point (chain.contact)."""
+    """Centre-of-mass positions of the links and the interaction point (chain.contact): link i's centre is
+    its joint + d_i e(phi_i) + d_perp_i e'(phi_i), e = (sin, -cos) along the link, e' = (cos, sin) across."""
     phi = link_angles(chain, q)
     height = sum(par.l)
     joint = sp.Matrix([0, height])
     centres = []
     for i, ph in enumerate(phi):
-        axis = sp.Matrix([sp.sin(ph), -sp.cos(ph)])
-        centres.append(joint + par.d[i] * axis)
+        axis, across = sp.Matrix([sp.sin(ph), -sp.cos(ph)]), sp.Matrix([sp.cos(ph), sp.sin(ph)])
+        centres.append(joint + par.d[i] * axis + par.d_perp[i] * across)
         joint = joint + par.l[i] * axis
         if i == chain.contact[0]:
             contact = joint if chain.contact[1] == "end" else centres[-1]
@@ -129,11 +136,11 @@ def christoffel_C(M, q, qdot):
 def lagrangian_model(chain=EXO2, par=None):
     """Derive M, C, G from T and V (docs/design.md section 2): M = d^2 T / dqdot^2, G = dV/dq.
 
-    For a planar chain the centre-of-mass speeds are written with the
-    identity |sum_a L_a e(phi_a) phidot_a|^2 = sum_ab L_a L_b cos(phi_a - phi_b)
-    phidot_a phidot_b (e(phi) the unit vector along a link), so that M comes
-    out in relative angles without trigonometric simplification, which for
-    n >= 4 links takes minutes.
+    For a planar chain the centre-of-mass velocity of link k is sum_a phidot_a (alpha_a e'(phi_a) + beta_a
+    e(phi_a)), alpha_a = l_a, beta_a = 0 for a < k, alpha_k = d_k, beta_k = -d_perp_k (e along a link, e' =
+    de/dphi across it), and its square is written with e'_a.e'_b = e_a.e_b = cos(phi_a - phi_b), e_a.e'_b =
+    sin(phi_a - phi_b), so that M comes out in relative angles without trigonometric simplification, which
+    for n >= 4 links takes minutes.
     """
     n = chain.n
     par = par or ModelParams.symbols(n)
@@ -143,8 +150,10 @@ def lagrangian_model(chain=EXO2, par=None):
     T = sp.Integer(0)
     V = sp.Integer(0)
     for k in range(n):
-        arms = [par.l[a] for a in range(k)] + [par.d[k]]      # lever of link a in the centre of link k
-        vsq = sum(arms[a] * arms[b] * sp.cos(phi[a] - phi[b]) * phidot[a] * phidot[b]
+        alpha = [par.l[a] for a in range(k)] + [par.d[k]]     # lever of link a in the centre of link k
+        beta = [sp.Integer(0)] * k + [-par.d_perp[k]]
+        vsq = sum(((alpha[a] * alpha[b] + beta[a] * beta[b]) * sp.cos(phi[a] - phi[b])
+                   + (beta[a] * alpha[b] - alpha[a] * beta[b]) * sp.sin(phi[a] - phi[b])) * phidot[a] * phidot[b]
                   for a in range(k + 1) for b in range(k + 1))
         T += sp.Rational(1, 2) * par.m[k] * vsq + sp.Rational(1, 2) * par.I[k] * phidot[k] ** 2
         V += par.m[k] * par.g * centres[k][1]

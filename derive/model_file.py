@@ -16,13 +16,16 @@ import sympy as sp
 from .model import EXO2, Chain
 
 LINK_FIELDS = {"mass": "link mass [kg]", "length": "link length [m]",
-               "com": "centre-of-mass distance from the proximal joint [m]",
+               "com": "centre of mass [m]: along the link from its joint, or [along, across] (across positive on "
+                      "the side the link turns to as its angle grows, docs/design.md section 1)",
                "inertia": "inertia about the centre of mass [kg m^2]"}
 SIGNS = (1, -1)
 POINTS = ("end", "com")
 RESERVED = ("exo",)
 #: a model's name: a lower-case C identifier without underscores (the kernels' prefix NAME_)
 NAME_RE = re.compile(r"[a-z][a-z0-9]*")
+#: a link's or joint's name: a letter, then up to 63 letters, digits, '_', '-' or '.' (URDF's usual names)
+PART_RE = re.compile(r"[A-Za-z][A-Za-z0-9_.\-]{0,63}")
 TOP_KEYS = ("name", "description", "g", "variants", "links", "joints", "interaction")
 #: model variants: the derived model, and eq. (2)-(3) as printed (the paper's chain only)
 VARIANTS = ("lagrangian", "paper")
@@ -44,6 +47,7 @@ class ModelSpec:
     m: tuple
     l: tuple
     d: tuple
+    d_perp: tuple       # centre of mass across the link (0 where com is one number)
     I: tuple
     g: float
     k: tuple            # k[i][j]: joint i's angle in force component j (x, y) [N/rad]
@@ -110,25 +114,27 @@ def load_model(path, text=None):
     g = _number(fail, "(top level)", "g", doc.get("g", 9.81))
     links = _table_list(fail, doc, "links")
     joints = _table_list(fail, doc, "joints")
-    values = {f: [] for f in LINK_FIELDS}
+    values = {f: [] for f in (*LINK_FIELDS, "across")}
     link_names = []
     for i, link in enumerate(links):
-        lname = link.get("name", f"{i + 1}")
+        lname = _part_name(fail, f"link {i + 1}", link.get("name", f"link{i + 1}"), link_names)
         where = f"link {i + 1} ({lname})"
         _unknown(fail, where, link, ("name", *LINK_FIELDS))
         for f, doc_f in LINK_FIELDS.items():
             if f not in link:
                 fail(f"{where}: {f}: missing ({doc_f})")
-            values[f].append(_number(fail, where, f, link[f]))
-        if values["com"][-1] > values["length"][-1]:
-            fail(f"{where}: com: {values['com'][-1]:g} is beyond the link's length {values['length'][-1]:g}; "
-                 f"allowed 0 < com <= length")
-        link_names.append(str(lname))
+            if f == "com":
+                along, across = _com(fail, where, link[f])
+                values["com"].append(along)
+                values["across"].append(across)
+            else:
+                values[f].append(_number(fail, where, f, link[f]))
+        link_names.append(lname)
     if len(joints) != len(links):
         fail(f"joints: {len(joints)} joints for {len(links)} links; one joint per link")
     signs, rests, joint_names = [], [], []
     for i, joint in enumerate(joints):
-        jname = joint.get("name", f"{i + 1}")
+        jname = _part_name(fail, f"joint {i + 1}", joint.get("name", f"joint{i + 1}"), joint_names)
         where = f"joint {i + 1} ({jname})"
         _unknown(fail, where, joint, ("name", "sign", "rest_deg"))
         if "sign" not in joint:
@@ -138,7 +144,7 @@ def load_model(path, text=None):
         signs.append(int(joint["sign"]))
         rest = _number(fail, where, "rest_deg", joint.get("rest_deg", 0), positive=False)
         rests.append(sp.Rational(str(rest)) * sp.pi / 180)
-        joint_names.append(str(jname))
+        joint_names.append(jname)
     ia = doc.get("interaction")
     if not isinstance(ia, dict):
         fail("interaction: missing ([interaction] with link, point and k)")
@@ -158,8 +164,27 @@ def load_model(path, text=None):
     if not isinstance(description, str):
         fail(f"description: expected a string, got {description!r}")
     return ModelSpec(name, description, chain, tuple(link_names), tuple(joint_names),
-                     tuple(values["mass"]), tuple(values["length"]), tuple(values["com"]),
+                     tuple(values["mass"]), tuple(values["length"]), tuple(values["com"]), tuple(values["across"]),
                      tuple(values["inertia"]), g, k, _variants(fail, doc, chain))
+
+
+def _part_name(fail, where, name, taken):
+    """A link's or joint's name: a string of PART_RE, not one of `taken` (names are unique)."""
+    if not isinstance(name, str) or not PART_RE.fullmatch(name):
+        shown = repr(name) if len(repr(name)) <= 70 else repr(name)[:67] + "..."
+        fail(f"{where}: name: {shown}; allowed: a letter, then up to 63 letters, digits, '_', '-' or '.'")
+    if name in taken:
+        fail(f"{where}: name: {name!r} is used twice; allowed: a name of its own")
+    return name
+
+
+def _com(fail, where, value):
+    """(along, across) of a link's com: a number (along, across 0) or [along, across], finite, any sign."""
+    if isinstance(value, list):
+        if len(value) != 2:
+            fail(f"{where}: com: expected a number or [along, across], got {len(value)} numbers")
+        return tuple(_number(fail, where, f"com[{j}]", v, positive=False) for j, v in enumerate(value))
+    return _number(fail, where, "com", value, positive=False), 0.0
 
 
 def _variants(fail, doc, chain):

@@ -24,8 +24,9 @@ typedef enum { EXO2_OK = 0, EXO2_SATURATED = 1, EXO2_BAD_MEASUREMENT = 2, EXO2_B
 typedef struct {
     exo2_real m[2];  /* link masses [kg] */
     exo2_real l[2];  /* link lengths [m] */
-    exo2_real d[2];  /* centre-of-mass distances [m] */
-    exo2_real I[2];  /* link inertias [kg m^2] */
+    exo2_real d[2];  /* centre of mass along the link from the proximal joint [m] */
+    exo2_real d_perp[2];  /* centre of mass across the link, positive towards its turning side [m] (docs/design.md 1) */
+    exo2_real I[2];  /* link inertias about the centre of mass [kg m^2] */
     exo2_real g;  /* gravity [m/s^2] */
 } exo2_controller_model;
 

@@ -53,7 +53,7 @@ static const exo_consts_fn consts[20] = {
     exo2_hgo_do_momentum_paper_x_constants,
 };
 
-static const exo_lanes_table table = {EXO_TABLE_ABI, "8938e89573f6a397fd4dc49f3ffb27e155d0af154b7cf781d8362b1c8377e013", EXO_LANES, 20, lanes, consts};
+static const exo_lanes_table table = {EXO_TABLE_ABI, "a8bcd69acc981dd02f7fd93ad9821cf1445fb0299d794285eb09e00b3ad0776f", EXO_LANES, 20, lanes, consts};
 
 const exo_lanes_table *exo_lanes_table_get(void)
 {

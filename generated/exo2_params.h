@@ -10,7 +10,8 @@
 typedef struct {
     double m[2];  /* link masses [kg] */
     double l[2];  /* link lengths [m] */
-    double d[2];  /* centre-of-mass distances from the proximal joint [m] */
+    double d[2];  /* centre of mass along the link from the proximal joint [m] */
+    double d_perp[2];  /* centre of mass across the link, positive towards its turning side [m] (docs/design.md 1) */
     double I[2];  /* link inertias about the centre of mass [kg m^2] */
     double g;  /* gravity [m/s^2] */
 } exo2_model;

@@ -15,21 +15,22 @@ static int exo2_ctrl_params_d(void *p, const double *values, int config, int met
     int i;
     if (config < 0 || config > 3 || method < 0 || method > 1 || observer < 0 || observer > 1)
         return -1;
-    if (!(values[19] > 0))
+    if (!(values[21] > 0))
         return -1;
     for (i = 0; i < 2; i++) {
         q->model.m[i] = values[0 + i];
         q->model.l[i] = values[2 + i];
         q->model.d[i] = values[4 + i];
-        q->model.I[i] = values[6 + i];
-        q->kp[i] = values[9 + i];
-        q->kd[i] = values[11 + i];
-        q->alpha[i] = values[13 + i];
-        q->theta[i] = values[15 + i];
-        q->tau_max[i] = values[17 + i];
+        q->model.d_perp[i] = values[6 + i];
+        q->model.I[i] = values[8 + i];
+        q->kp[i] = values[11 + i];
+        q->kd[i] = values[13 + i];
+        q->alpha[i] = values[15 + i];
+        q->theta[i] = values[17 + i];
+        q->tau_max[i] = values[19 + i];
     }
-    q->model.g = values[8];
-    q->Ts = values[19];
+    q->model.g = values[10];
+    q->Ts = values[21];
     q->config = config;
     q->method = method;
     q->observer = observer;
@@ -106,21 +107,22 @@ static int exo2_ctrl_params_f(void *p, const double *values, int config, int met
     int i;
     if (config < 0 || config > 3 || method < 0 || method > 1 || observer < 0 || observer > 1)
         return -1;
-    if (!(values[19] > 0))
+    if (!(values[21] > 0))
         return -1;
     for (i = 0; i < 2; i++) {
         q->model.m[i] = (float)values[0 + i];
         q->model.l[i] = (float)values[2 + i];
         q->model.d[i] = (float)values[4 + i];
-        q->model.I[i] = (float)values[6 + i];
-        q->kp[i] = (float)values[9 + i];
-        q->kd[i] = (float)values[11 + i];
-        q->alpha[i] = (float)values[13 + i];
-        q->theta[i] = (float)values[15 + i];
-        q->tau_max[i] = (float)values[17 + i];
+        q->model.d_perp[i] = (float)values[6 + i];
+        q->model.I[i] = (float)values[8 + i];
+        q->kp[i] = (float)values[11 + i];
+        q->kd[i] = (float)values[13 + i];
+        q->alpha[i] = (float)values[15 + i];
+        q->theta[i] = (float)values[17 + i];
+        q->tau_max[i] = (float)values[19 + i];
     }
-    q->model.g = (float)values[8];
-    q->Ts = (float)values[19];
+    q->model.g = (float)values[10];
+    q->Ts = (float)values[21];
     q->config = config;
     q->method = method;
     q->observer = observer;
@@ -245,7 +247,7 @@ static const exo_loop_entry loops[28] = {
 };
 
 static const exo_model_table table = {
-    EXO_TABLE_ABI, "8938e89573f6a397fd4dc49f3ffb27e155d0af154b7cf781d8362b1c8377e013", "exo2", 2, sizeof(exo2_params),
+    EXO_TABLE_ABI, "a8bcd69acc981dd02f7fd93ad9821cf1445fb0299d794285eb09e00b3ad0776f", "exo2", 2, sizeof(exo2_params),
     18, blocks,
     28, loops,
     {{sizeof(exo2_controller_params), sizeof(exo2_controller), exo2_ctrl_params_d, exo2_ctrl_init_d,

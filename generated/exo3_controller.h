@@ -24,8 +24,9 @@ typedef enum { EXO3_OK = 0, EXO3_SATURATED = 1, EXO3_BAD_MEASUREMENT = 2, EXO3_B
 typedef struct {
     exo3_real m[3];  /* link masses [kg] */
     exo3_real l[3];  /* link lengths [m] */
-    exo3_real d[3];  /* centre-of-mass distances [m] */
-    exo3_real I[3];  /* link inertias [kg m^2] */
+    exo3_real d[3];  /* centre of mass along the link from the proximal joint [m] */
+    exo3_real d_perp[3];  /* centre of mass across the link, positive towards its turning side [m] (docs/design.md 1) */
+    exo3_real I[3];  /* link inertias about the centre of mass [kg m^2] */
     exo3_real g;  /* gravity [m/s^2] */
 } exo3_controller_model;
 

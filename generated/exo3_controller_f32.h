@@ -24,8 +24,9 @@ typedef enum { EXO3_F32_OK = 0, EXO3_F32_SATURATED = 1, EXO3_F32_BAD_MEASUREMENT
 typedef struct {
     exo3_f32_real m[3];  /* link masses [kg] */
     exo3_f32_real l[3];  /* link lengths [m] */
-    exo3_f32_real d[3];  /* centre-of-mass distances [m] */
-    exo3_f32_real I[3];  /* link inertias [kg m^2] */
+    exo3_f32_real d[3];  /* centre of mass along the link from the proximal joint [m] */
+    exo3_f32_real d_perp[3];  /* centre of mass across the link, positive towards its turning side [m] (docs/design.md 1) */
+    exo3_f32_real I[3];  /* link inertias about the centre of mass [kg m^2] */
     exo3_f32_real g;  /* gravity [m/s^2] */
 } exo3_f32_controller_model;
 

@@ -33,7 +33,7 @@ static const exo_consts_fn consts[10] = {
     exo3_hgo_do_momentum_lagrangian_x_constants,
 };
 
-static const exo_lanes_table table = {EXO_TABLE_ABI, "9b795ceff0bef84d279e7cd4ce225af16396991f4a36f7604a1cca6f656a55b4", EXO_LANES, 10, lanes, consts};
+static const exo_lanes_table table = {EXO_TABLE_ABI, "224467ac7a6f9df9d33ed944584111f520116a225e8c05df63979dec169cbb96", EXO_LANES, 10, lanes, consts};
 
 const exo_lanes_table *exo_lanes_table_get(void)
 {

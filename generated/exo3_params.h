@@ -10,7 +10,8 @@
 typedef struct {
     double m[3];  /* link masses [kg] */
     double l[3];  /* link lengths [m] */
-    double d[3];  /* centre-of-mass distances from the proximal joint [m] */
+    double d[3];  /* centre of mass along the link from the proximal joint [m] */
+    double d_perp[3];  /* centre of mass across the link, positive towards its turning side [m] (docs/design.md 1) */
     double I[3];  /* link inertias about the centre of mass [kg m^2] */
     double g;  /* gravity [m/s^2] */
 } exo3_model;

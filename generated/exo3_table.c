@@ -15,21 +15,22 @@ static int exo3_ctrl_params_d(void *p, const double *values, int config, int met
     int i;
     if (config < 0 || config > 3 || method < 0 || method > 1 || observer < 0 || observer > 1)
         return -1;
-    if (!(values[28] > 0))
+    if (!(values[31] > 0))
         return -1;
     for (i = 0; i < 3; i++) {
         q->model.m[i] = values[0 + i];
         q->model.l[i] = values[3 + i];
         q->model.d[i] = values[6 + i];
-        q->model.I[i] = values[9 + i];
-        q->kp[i] = values[13 + i];
-        q->kd[i] = values[16 + i];
-        q->alpha[i] = values[19 + i];
-        q->theta[i] = values[22 + i];
-        q->tau_max[i] = values[25 + i];
+        q->model.d_perp[i] = values[9 + i];
+        q->model.I[i] = values[12 + i];
+        q->kp[i] = values[16 + i];
+        q->kd[i] = values[19 + i];
+        q->alpha[i] = values[22 + i];
+        q->theta[i] = values[25 + i];
+        q->tau_max[i] = values[28 + i];
     }
-    q->model.g = values[12];
-    q->Ts = values[28];
+    q->model.g = values[15];
+    q->Ts = values[31];
     q->config = config;
     q->method = method;
     q->observer = observer;
@@ -106,21 +107,22 @@ static int exo3_ctrl_params_f(void *p, const double *values, int config, int met
     int i;
     if (config < 0 || config > 3 || method < 0 || method > 1 || observer < 0 || observer > 1)
         return -1;
-    if (!(values[28] > 0))
+    if (!(values[31] > 0))
         return -1;
     for (i = 0; i < 3; i++) {
         q->model.m[i] = (float)values[0 + i];
         q->model.l[i] = (float)values[3 + i];
         q->model.d[i] = (float)values[6 + i];
-        q->model.I[i] = (float)values[9 + i];
-        q->kp[i] = (float)values[13 + i];
-        q->kd[i] = (float)values[16 + i];
-        q->alpha[i] = (float)values[19 + i];
-        q->theta[i] = (float)values[22 + i];
-        q->tau_max[i] = (float)values[25 + i];
+        q->model.d_perp[i] = (float)values[9 + i];
+        q->model.I[i] = (float)values[12 + i];
+        q->kp[i] = (float)values[16 + i];
+        q->kd[i] = (float)values[19 + i];
+        q->alpha[i] = (float)values[22 + i];
+        q->theta[i] = (float)values[25 + i];
+        q->tau_max[i] = (float)values[28 + i];
     }
-    q->model.g = (float)values[12];
-    q->Ts = (float)values[28];
+    q->model.g = (float)values[15];
+    q->Ts = (float)values[31];
     q->config = config;
     q->method = method;
     q->observer = observer;
@@ -222,7 +224,7 @@ static const exo_loop_entry loops[14] = {
 };
 
 static const exo_model_table table = {
-    EXO_TABLE_ABI, "9b795ceff0bef84d279e7cd4ce225af16396991f4a36f7604a1cca6f656a55b4", "exo3", 3, sizeof(exo3_params),
+    EXO_TABLE_ABI, "224467ac7a6f9df9d33ed944584111f520116a225e8c05df63979dec169cbb96", "exo3", 3, sizeof(exo3_params),
     9, blocks,
     14, loops,
     {{sizeof(exo3_controller_params), sizeof(exo3_controller), exo3_ctrl_params_d, exo3_ctrl_init_d,

@@ -3,10 +3,11 @@ exogen): for tests/test_cache.py and the installed-wheel check (tests/wheel_chec
 
 Conventions of docs/design.md section 9: link i's absolute angle phi_i = sum_{j<=i} (sign_j q_j + rest_j);
 it hangs along u(phi) = (sin phi, -cos phi) at phi = 0; its centre of mass lies d_i along it from its
-joint. With J_i = d p_i / dq (p_i: the centre of mass) and w_i = d phi_i / dq:
+joint and d_perp_i (optional, default 0) across it along u'(phi) = (cos phi, sin phi) (docs/design.md
+section 1). With J_i = d p_i / dq (p_i: the centre of mass) and w_i = d phi_i / dq:
 
     M = sum_i m_i J_i^T J_i + I_i w_i^T w_i
-    c = sum_i m_i J_i^T a_i,  a_i = -sum_{k<i} l_k phidot_k^2 u(phi_k) - d_i phidot_i^2 u(phi_i)
+    c = sum_i m_i J_i^T a_i,  a_i = -sum_{k<i} l_k phidot_k^2 u(phi_k) - phidot_i^2 (d_i u(phi_i) + d_perp_i u'(phi_i))
         (the centre's acceleration at qddot = 0: u'' = -u)
     G = sum_i m_i g J_i^T (0, 1)   (the gradient of sum_i m_i g y_i)
 """
@@ -62,7 +63,7 @@ LEG3 = {"signs": [1, -1, 1], "rest": [0.0, 0.0, np.pi / 2], "m": [6.5, 2.9, 0.9]
 
 
 def terms(chain, q, qdot):
-    """(M, c, G) of the chain {signs, rest, m, l, d, I, g} at (q, qdot), from its kinematics."""
+    """(M, c, G) of the chain {signs, rest, m, l, d, I, g, optional d_perp} at (q, qdot), from its kinematics."""
     n = len(q)
     s, rest = np.asarray(chain["signs"], float), np.asarray(chain["rest"], float)
     phi = np.cumsum(s * np.asarray(q) + rest)
@@ -71,13 +72,15 @@ def terms(chain, q, qdot):
     du = np.stack([np.cos(phi), np.sin(phi)], axis=1)
     W = np.tril(np.ones((n, n))) * s                  # W[i, j] = d phi_i / d q_j
     M, c, G = np.zeros((n, n)), np.zeros(n), np.zeros(n)
+    across = chain.get("d_perp", [0.0] * n)
     for i in range(n):
         J = np.zeros((2, n))
         a = np.zeros(2)
-        for k in range(i + 1):
-            r = chain["d"][i] if k == i else chain["l"][k]
-            J += r * np.outer(du[k], W[k])
-            a -= r * phidot[k] ** 2 * u[k]
+        for k in range(i):
+            J += chain["l"][k] * np.outer(du[k], W[k])
+            a -= chain["l"][k] * phidot[k] ** 2 * u[k]
+        J += np.outer(chain["d"][i] * du[i] - across[i] * u[i], W[i])       # d/dphi of d u + d_perp u'
+        a -= phidot[i] ** 2 * (chain["d"][i] * u[i] + across[i] * du[i])
         M += chain["m"][i] * J.T @ J + chain["I"][i] * np.outer(W[i], W[i])
         c += chain["m"][i] * J.T @ a
         G += chain["m"][i] * chain["g"] * J.T @ np.array([0.0, 1.0])

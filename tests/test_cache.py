@@ -200,7 +200,8 @@ def test_every_feature_takes_a_model_file_by_path(leg3, tmp_path):
     sym = exogen.symbolic(leg3.id)
     q = np.array([0.4, -0.9, 0.2])
     subs = dict(zip(sym.q, q)) | dict(zip(sym.params, [*chain_oracle.LEG3["m"], *chain_oracle.LEG3["l"],
-                                                       *chain_oracle.LEG3["d"], *chain_oracle.LEG3["I"], 9.81]))
+                                                       *chain_oracle.LEG3["d"], 0.0, 0.0, 0.0,
+                                                       *chain_oracle.LEG3["I"], 9.81]))
     M = np.array(sym.M.evalf(subs=subs), dtype=float)
     assert np.abs(M - chain_oracle.terms(chain_oracle.LEG3, q, np.zeros(3))[0]).max() < 1e-12
     names = sorted(p.name for p in exogen.controller_sources(leg3.id))

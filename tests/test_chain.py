@@ -29,7 +29,7 @@ def independent(chain, par):
         angle = angle + chain.signs[i] * q[i] + chain.rest[i]
         A = N.orientnew(f"A{i}", "Axis", (angle, N.z))
         down = -A.y                       # the link hangs along -y when its absolute angle is 0
-        com = joint.locatenew(f"C{i}", par.d[i] * down)
+        com = joint.locatenew(f"C{i}", par.d[i] * down + par.d_perp[i] * A.x)    # across: A.x, x at angle 0
         com.v2pt_theory(joint, N, A)
         body = me.RigidBody(f"B{i}", com, A, par.m[i], (me.inertia(A, 0, 0, par.I[i]), com))
         body.potential_energy = par.m[i] * par.g * com.pos_from(hip).dot(N.y)
@@ -45,6 +45,15 @@ def independent(chain, par):
     return lm.mass_matrix.xreplace(sub), lm.forcing.xreplace(sub)
 
 
+def off_the_line(rng, p):
+    """Record p with the plant's centres of mass anywhere in the plane: behind the joint or beyond the next one,
+    on either side of the line (docs/design.md section 1)."""
+    pl = p["plant"]
+    pl["d"] = rng.uniform(-0.5, 1.5, pl["l"].shape) * pl["l"]
+    pl["d_perp"] = rng.uniform(-0.3, 0.3, pl["l"].shape) * pl["l"]
+    return p
+
+
 def test_three_link_chain_agrees_with_lagranges_method_at_random_states():
     par = ModelParams.symbols(3)
     mdl = lagrangian_model(CHAIN3, par)
@@ -55,7 +64,8 @@ def test_three_link_chain_agrees_with_lagranges_method_at_random_states():
     rng = np.random.default_rng(3)
     for _ in range(1000):
         x = [*rng.uniform(-np.pi, np.pi, 3), *rng.uniform(-3, 3, 3), *rng.uniform(0.5, 5, 3),
-             *rng.uniform(0.2, 1, 3), *rng.uniform(0.05, 0.2, 3), *rng.uniform(0.01, 0.2, 3), 9.81]
+             *rng.uniform(0.2, 1, 3), *rng.uniform(-0.3, 0.6, 3), *rng.uniform(-0.2, 0.2, 3),
+             *rng.uniform(0.01, 0.2, 3), 9.81]
         (Ma, fa), (Mb, fb) = ours(*x), theirs(*x)
         assert np.allclose(Ma, Mb, rtol=1e-12, atol=1e-12 * np.abs(Mb).max())
         assert np.allclose(np.ravel(fa), np.ravel(fb), rtol=1e-12, atol=1e-12 * np.abs(fb).max())
@@ -70,7 +80,8 @@ def test_three_link_M_spd_and_Mdot_minus_2C_skew_at_random_states():
     rng = np.random.default_rng(4)
     for _ in range(1000):
         x = [*rng.uniform(-np.pi, np.pi, 3), *rng.uniform(-3, 3, 3), *rng.uniform(0.5, 5, 3),
-             *rng.uniform(0.2, 1, 3), *rng.uniform(0.05, 0.2, 3), *rng.uniform(0.01, 0.2, 3), 9.81]
+             *rng.uniform(0.2, 1, 3), *rng.uniform(-0.3, 0.6, 3), *rng.uniform(-0.2, 0.2, 3),
+             *rng.uniform(0.01, 0.2, 3), 9.81]
         M, S = (np.array(a, dtype=float) for a in f(*x))
         assert np.all(np.linalg.eigvalsh(M) > 0)
         assert np.abs(S + S.T).max() <= 1e-12 * max(1.0, np.abs(S).max())
@@ -81,7 +92,8 @@ def test_five_link_chain_derives_with_relative_angles_only():
     mdl = lagrangian_model(Chain(signs=(1, -1, 1, -1, 1)), ModelParams.symbols(5))
     assert mdl.M.shape == (5, 5) and mdl.M.is_symmetric()
     assert mdl.q[0] not in mdl.M.free_symbols                # M never depends on the hip angle
-    assert sp.expand(mdl.M[4, 4] - (mdl.params.m[4] * mdl.params.d[4] ** 2 + mdl.params.I[4])) == 0
+    par = mdl.params
+    assert sp.expand(mdl.M[4, 4] - (par.m[4] * (par.d[4] ** 2 + par.d_perp[4] ** 2) + par.I[4])) == 0
 
 
 def test_model_file_chain_is_hip_knee_ankle_with_the_foot_forward():
@@ -102,11 +114,12 @@ def test_compiled_exo3_acceleration_equals_lagranges_method_solved_by_numpy(rng)
     m = exogen.model("exo3")
     worst = 0.0
     for _ in range(1000):
-        p = random_params(rng, m.dtype)
+        p = off_the_line(rng, random_params(rng, m.dtype))
         x = np.column_stack([rng.uniform(-np.pi, np.pi, 3), rng.uniform(-3, 3, 3)]).ravel()
         out, _ = m.closed_loop("passive", 0.0, x, p)
         pl = p["plant"]
-        M, F = f(*x[0::2], *x[1::2], *pl["m"], *pl["l"], *pl["d"], *pl["I"], float(pl["g"]))
+        M, F = f(*x[0::2], *x[1::2], *pl["m"], *pl["l"], *pl["d"], *pl["d_perp"], *pl["I"],
+                 float(pl["g"]))
         qddot = np.linalg.solve(np.array(M, dtype=float), np.array(F, dtype=float).ravel())
         assert np.array_equal(out[0::2], x[1::2])
         worst = max(worst, np.abs(out[1::2] - qddot).max() / max(1.0, np.abs(qddot).max()))
@@ -131,11 +144,11 @@ def test_compiled_exo3_M_c_G_qddot_equal_lagranges_method(rng):
     f = lagranges_terms(CHAIN3)
     m = exogen.model("exo3")
     for _ in range(1000):
-        p = random_params(rng, m.dtype)
+        p = off_the_line(rng, random_params(rng, m.dtype))
         q, w, tau = rng.uniform(-np.pi, np.pi, 3), rng.uniform(-3, 3, 3), rng.uniform(-5, 5, 3)
         pl = p["plant"]
         M, c, G = (np.array(a, dtype=float).reshape(-1) for a in f(*q, *w, *pl["m"], *pl["l"], *pl["d"],
-                                                                     *pl["I"], float(pl["g"])))
+                                                                     *pl["d_perp"], *pl["I"], float(pl["g"])))
         M = M.reshape(3, 3)
         for got, want in ((m.M(q, params=p), M), (m.c(q, w, params=p), c), (m.G(q, params=p), G),
                           (m.qddot(q, w, tau, params=p), np.linalg.solve(M, tau - c - G))):

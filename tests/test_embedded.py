@@ -91,10 +91,10 @@ int main(void)
     NAME_controller_params p;
     NAME_controller c;
     double s[4 * N], q[N], w[N], tau[N], amp[N], freq[N], off[N], qd[N], qdd[N], qddd[N], t;
-    double *fields[] = {p.model.m, p.model.l, p.model.d, p.model.I, p.kp, p.kd, p.alpha, p.theta, p.tau_max,
-                        amp, freq, off};
+    double *fields[] = {p.model.m, p.model.l, p.model.d, p.model.d_perp, p.model.I, p.kp, p.kd, p.alpha, p.theta,
+                        p.tau_max, amp, freq, off};
     int i, j, n;
-    for (j = 0; j < 12; ++j) for (i = 0; i < N; ++i) if (scanf("%lf", &fields[j][i]) != 1) return 1;
+    for (j = 0; j < 13; ++j) for (i = 0; i < N; ++i) if (scanf("%lf", &fields[j][i]) != 1) return 1;
     if (scanf("%lf %lf %d %d %d", &p.model.g, &p.Ts, &p.config, &p.method, &p.observer) != 5) return 1;
     for (i = 0; i < 4 * N; ++i) if (scanf("%lf", &s[i]) != 1) return 1;
     if (scanf("%d", &n) != 1) return 1;
@@ -117,7 +117,7 @@ int main(void)
 def harness_input(sc, res, idx):
     """The harness's stdin: the scenario's controller parameters, the initial observer state, the samples."""
     p, c, n = sc.params(), sc.data["controller"], sc.n_joints
-    rows = [p["ctrl"][k] for k in ("m", "l", "d", "I")] + [p[k] for k in ("kp", "kd", "alpha", "theta")]
+    rows = [p["ctrl"][k] for k in ("m", "l", "d", "d_perp", "I")] + [p[k] for k in ("kp", "kd", "alpha", "theta")]
     rows += [np.where(np.isfinite(p["tau_max"]), p["tau_max"], 1e300)] + [p[k] for k in ("ref_amp", "ref_freq",
                                                                                          "ref_offset")]
     lines = [" ".join(repr(float(v)) for v in r) for r in rows]

@@ -130,9 +130,9 @@ def test_meta_and_table_shims(name):
     n = spec.n
     meta = controller_meta(spec)
     assert meta["n_obs"] == 4 * n
-    assert [v for v, _ in meta["param_values"]] == ["m", "l", "d", "I", "g", "kp", "kd", "alpha", "theta",
-                                                    "tau_max", "Ts"]
-    assert sum(k for _, k in meta["param_values"]) == 9 * n + 2
+    assert [v for v, _ in meta["param_values"]] == ["m", "l", "d", "d_perp", "I", "g", "kp", "kd", "alpha",
+                                                    "theta", "tau_max", "Ts"]
+    assert sum(k for _, k in meta["param_values"]) == 10 * n + 2
     assert meta["status"] == {"OK": 0, "SATURATED": 1, "BAD_MEASUREMENT": 2, "BAD_STATE": 3}
     table = (ROOT / "generated" / f"{name}_table.c").read_text()
     for ns in (name, f"{name}_f32"):
@@ -176,6 +176,9 @@ def libs(gen):
     return out
 
 
+#: the members of NAME_controller_model before g, in order (the generated header)
+LINK = ("m", "l", "d", "d_perp", "I")
+
 class Controller:
     """One controller (model, precision) through ctypes, with the struct layouts of the header."""
 
@@ -185,7 +188,7 @@ class Controller:
         self.dtype = np.float64 if precision == "double" else np.float32
         self.ns = name if precision == "double" else f"{name}_f32"
         R = self.real
-        Model = type("Model", (ctypes.Structure,), {"_fields_": [(f, R * n) for f in "mldI"] + [("g", R)]})
+        Model = type("Model", (ctypes.Structure,), {"_fields_": [(f, R * n) for f in LINK] + [("g", R)]})
         Params = type("Params", (ctypes.Structure,), {"_fields_": [("model", Model)] + [
             (f, R * n) for f in ("kp", "kd", "alpha", "theta", "tau_max")] + [
             ("Ts", R), ("config", ctypes.c_int), ("method", ctypes.c_int), ("observer", ctypes.c_int)]})
@@ -195,7 +198,7 @@ class Controller:
         sizeof.restype = ctypes.c_size_t
         assert (sizeof(0), sizeof(1)) == (ctypes.sizeof(Params), ctypes.sizeof(State))
         self.p, self.c = Params(), State()
-        for f in "mldI":
+        for f in LINK:
             getattr(self.p.model, f)[:] = par[f]
         self.p.model.g = par["g"]
         for f in ("kp", "kd", "alpha", "theta", "tau_max"):
@@ -230,7 +233,7 @@ class Controller:
 def model_params(name, config=HGO_DO_FB, tau_max=math.inf, method=0, observer=0, folder=ROOT / "models"):
     spec = load_model(folder / f"{name}.toml")
     n = spec.n
-    return {"n": n, "m": spec.m, "l": spec.l, "d": spec.d, "I": spec.I, "g": spec.g,
+    return {"n": n, "m": spec.m, "l": spec.l, "d": spec.d, "d_perp": spec.d_perp, "I": spec.I, "g": spec.g,
             "kp": [13.333333333333334] * n, "kd": [5.0] * n, "alpha": [8.0] * n, "theta": [30.0] * n,
             "tau_max": [tau_max] * n, "Ts": TS, "config": config, "method": method, "observer": observer}
 
@@ -566,7 +569,7 @@ def replay_header(name, par, q, ref):
     """replay.h for examples/embedded/m4/replay.c: the parameters, the recorded angles q[k] and the reference
     ref = (q_d, qdot_d, qddot_d), [k][i] each, as float literals (hexadecimal: exact)."""
     ns = f"{name}_f32"
-    p = (f"{{{{{c_floats(par['m'])}, {c_floats(par['l'])}, {c_floats(par['d'])}, {c_floats(par['I'])}, "
+    p = (f"{{{{{', '.join(c_floats(par[k]) for k in LINK)}, "
          f"{c_float(par['g'])}}}, {c_floats(par['kp'])}, {c_floats(par['kd'])}, {c_floats(par['alpha'])}, "
          f"{c_floats(par['theta'])}, {c_floats(par['tau_max'])}, {c_float(par['Ts'])}, {par['config']}, "
          f"{par['method']}, {par['observer']}}}")

@@ -97,7 +97,7 @@ def test_exo2_model_file_numbers_are_the_papers_table_1():
     assert {k: list(getattr(spec, k)) if k != "g" else spec.g for k in ("m", "l", "d", "I", "g")} == \
         {k: v for k, v in table_1.items() if k != "k"}
     assert [list(r) for r in spec.k] == table_1["k"]
-    assert exogen.models.meta("exo2")["defaults"] == table_1
+    assert exogen.models.meta("exo2")["defaults"] == {**table_1, "d_perp": [0.0, 0.0]}    # on the links' lines
     p = exogen.load_scenario("nominal").params()
     for k in ("m", "l", "d", "I", "g"):
         assert np.array_equal(p["plant"][k], table_1[k]) and np.array_equal(p["ctrl"][k], table_1[k])

@@ -3,7 +3,7 @@
 M, c, G, C^T qdot and qddot (M x = b solved by derive/linalg.py's Factor in both forms) of the named
 terms equal those of lagrangian_model (M the Hessian of T, C from Christoffel symbols, G = dV/dq):
 symbolically for the models' chains, numerically to 1e-13 relative for n = 2..7 with mixed signs and
-rest angles, at random states and parameters.
+rest angles, at random states and parameters (centres of mass off the links' lines on either side).
 """
 import sys
 from pathlib import Path
@@ -65,9 +65,14 @@ def test_named_terms_equal_euler_lagrange(chain):
     t = terms(chain, mdl.q, mdl.qdot, mdl.params, "T_")
     tau = sp.Matrix([sp.Symbol(f"tau{i + 1}", real=True) for i in range(n)])
     args = [*mdl.q, *mdl.qdot, *tau, *mdl.params.all()]
+    signed = set(mdl.params.d_perp)                   # across the link: either side (docs/design.md section 1)
     values = ([RNG.uniform(-np.pi, np.pi, SAMPLES) for _ in range(n)] + [RNG.uniform(-5, 5, SAMPLES)
-              for _ in range(2 * n)] + [RNG.uniform(0.05, 3.0, SAMPLES) for _ in mdl.params.all()])
-    want = numeric([], [*mdl.M, *mdl.c, *mdl.G, *(mdl.C.T * mdl.qdot)], args, values)
+              for _ in range(2 * n)] + [RNG.uniform(-1.5, 1.5, SAMPLES) if s in signed else
+                                        RNG.uniform(0.05, 3.0, SAMPLES) for s in mdl.params.all()])
+    # the expanded Euler-Lagrange sums (thousands of terms at n = 7) in extended precision: their own rounding
+    # is not what is compared
+    wide = [v.astype(np.longdouble) for v in values]
+    want = numeric([], [*mdl.M, *mdl.c, *mdl.G, *(mdl.C.T * mdl.qdot)], args, wide).astype(np.float64)
     got = numeric(t.defs, [*t.M, *t.c, *t.G, *t.CTw], args, values)
     for k in range(4):
         rows = slice(k * n * n, (k + 1) * n * n) if k == 0 else slice(n * n + (k - 1) * n, n * n + k * n)

@@ -199,8 +199,8 @@ def test_stepper_step_counts_and_refuses_bad_n():
     ("plant.m=[3.0, -1.0]", "plant.m[1]"),
     ("parameters.l=[0.5, 0.0]", "parameters.l[1]"),
     ("parameters.I=[-0.05, 0.02]", "parameters.I[0]"),
-    ("parameters.d=[0.6, 0.2]", "parameters.d[0]"),
-    ("parameters.d=[0.25, 0.5]", "parameters.d[1]"),
+    ("parameters.d=[nan, 0.2]", "parameters.d[0]"),
+    ("plant.d_perp=[0.0, inf]", "plant.d_perp[1]"),
     ("parameters.g=0", "parameters.g"),
     ("controller.alpha=[8, -1]", "controller.alpha[1]"),
     ("controller.theta=0", "controller.theta[0]"),
@@ -241,10 +241,10 @@ def _set(p, field, run, value):
     ("t_on", np.nan, "t_on: must be finite"),
     ("tau_max", np.nan, "tau_max: must be finite and > 0"),
     ("tau_max", 0.0, "tau_max: must be finite and > 0"),
-    ("plant.g", 0.0, "plant.g: link parameters and g must be > 0"),
-    ("ctrl.l", -0.5, "ctrl.l: link parameters and g must be > 0"),
-    ("plant.d", 0.9, "plant.d: centre of mass beyond the link (d > l)"),
-    ("ctrl.d", 0.9, "ctrl.d: centre of mass beyond the link (d > l)"),
+    ("plant.g", 0.0, "plant.g: masses, lengths, inertias and g must be > 0"),
+    ("ctrl.l", -0.5, "ctrl.l: masses, lengths, inertias and g must be > 0"),
+    ("plant.d_perp", np.nan, "plant.d_perp: must be finite"),
+    ("ctrl.d", -np.inf, "ctrl.d: must be finite"),
     ("alpha", 0.0, "alpha: must be in (0, 2785] at h = 0.001 s"),
     ("theta", 5000.0, "theta: must be in (0, 2785] at h = 0.001 s"),
     ("t_on", -1.0, "t_on: must be >= 0 s"),
@@ -259,7 +259,8 @@ def test_batch_records_are_checked_naming_the_first_bad_run_and_field(field, val
             exogen.simulate_batch(sc, p, simd=simd)
         assert str(info.value).startswith(f"params[23]: {says}"), str(info.value)
     p["tau_max"] = np.inf                                   # no actuator limit: accepted
-    p["plant"]["d"] = p["plant"]["l"]                       # the centre of mass at the link's end
+    p["plant"]["d"] = -0.5 * p["plant"]["l"]                # the centre of mass behind the joint, off the line:
+    p["plant"]["d_perp"] = [0.1, -0.05]                     # anywhere in the plane (docs/design.md section 1)
     assert exogen.simulate_batch(sc, p[:2]).final_state.shape[0] == 2
 
 

@@ -39,7 +39,7 @@ int main(void)
 {
     /* Table 1 of the paper; Chen's gains for Tp = 0.5 s, DO alpha = 8, HGO theta = 30 fed by the DO. */
     const exo2_f32_controller_params p = {
-        {{3.0f, 2.0f}, {0.5f, 0.4f}, {0.25f, 0.2f}, {0.05f, 0.02f}, 9.81f},
+        {{3.0f, 2.0f}, {0.5f, 0.4f}, {0.25f, 0.2f}, {0.0f, 0.0f}, {0.05f, 0.02f}, 9.81f},   /* m, l, d, d_perp, I, g */
         {13.333333f, 13.333333f}, {5.0f, 5.0f}, {8.0f, 8.0f}, {30.0f, 30.0f},
         {40.0f, 30.0f},            /* tau_max [N m]: the motors' limits */
         1e-3f,                     /* Ts: 1 kHz */

@@ -40,7 +40,8 @@ int main(void)
 {
     /* Table 1 of the paper and models/exo3.toml's foot; Chen's gains for Tp = 0.5 s, DO alpha = 8, HGO theta = 30 fed by the DO. */
     const exo3_f32_controller_params p = {
-        {{3.0f, 2.0f, 0.62f}, {0.5f, 0.4f, 0.25f}, {0.25f, 0.2f, 0.125f}, {0.05f, 0.02f, 0.0087f}, 9.81f},
+        {{3.0f, 2.0f, 0.62f}, {0.5f, 0.4f, 0.25f}, {0.25f, 0.2f, 0.125f}, {0.0f, 0.0f, 0.0f},   /* m, l, d, d_perp */
+         {0.05f, 0.02f, 0.0087f}, 9.81f},                                                     /* I, g */
         {13.333333f, 13.333333f, 13.333333f}, {5.0f, 5.0f, 5.0f}, {8.0f, 8.0f, 8.0f}, {30.0f, 30.0f, 30.0f},
         {40.0f, 30.0f, 15.0f},     /* tau_max [N m]: the motors' limits */
         1e-3f,                     /* Ts: 1 kHz */

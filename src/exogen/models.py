@@ -13,7 +13,7 @@ evaluate the compiled C (exogen._native) on numpy arrays:
     m.M(q), m.c(q, qdot), m.G(q), m.J(q), m.foot(q), m.qddot(q, qdot, tau)
     m.linearize(q, qdot, tau) -> (A, B), m.to_control(q, qdot, tau) (python-control)
 
-Parameters default to the model file's numbers; m=, l=, d=, I=, g=
+Parameters default to the model file's numbers; m=, l=, d=, d_perp=, I=, g=
 override them by keyword (a number for every joint, or one per joint).
 """
 import functools
@@ -32,7 +32,9 @@ from .safety import is_path
 if TYPE_CHECKING:
     from .desired import Desired
 
-LINK_KEYS = ("m", "l", "d", "I", "g")
+LINK_KEYS = ("m", "l", "d", "d_perp", "I", "g")
+#: the link parameters of any sign: the centre of mass along and across the link (docs/design.md section 1)
+SIGNED_KEYS = ("d", "d_perp")
 BUILT = Path(__file__).resolve().parent / "_built"       # the shipped models' libraries (setup.py)
 REBUILD = "rebuild exogen (`make install` in a clone, or pip install it again)"
 
@@ -196,13 +198,13 @@ class Model:
 
     def params(self, **links: ArrayLike) -> np.ndarray:
         """A parameter record with the model file's numbers, the plant's and the controller's model
-        overridden by m=, l=, d=, I=, g= (see default_params)."""
+        overridden by m=, l=, d=, d_perp=, I=, g= (see default_params); d and d_perp of any sign."""
         p = default_params(self.id)
         for key, value in links.items():
             if key not in LINK_KEYS:
                 raise TypeError(f"unknown parameter {shown(key)}; allowed: {', '.join(LINK_KEYS)}")
             v = as_vector(value, 1, key)[0] if key == "g" else as_vector(value, self.n, key)
-            if np.any(v <= 0):
+            if key not in SIGNED_KEYS and np.any(v <= 0):
                 raise ValueError(f"{key}: must be > 0, got {np.atleast_1d(v).tolist()}")
             p["plant"][key] = p["ctrl"][key] = v
         return p
@@ -216,7 +218,7 @@ class Model:
     def _block(self, what, variant, inp, params, links):
         index, info = self._blocks[(self.variant(variant), what)]
         if params is not None and links:
-            raise TypeError("give params or m=, l=, d=, I=, g=, not both")
+            raise TypeError("give params or m=, l=, d=, d_perp=, I=, g=, not both")
         raw = check_record(self.id, self.params(**links) if params is None else params)
         return native().block(self.kernels, index, inp, raw, len(info["outputs"]))
 

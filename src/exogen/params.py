@@ -46,7 +46,7 @@ def build_params(scenario):
     base = scenario.parameters
     plant = {**base, **scenario.data.get("plant", {})}
     for where, link in (("plant", plant), ("ctrl", base)):
-        for k in ("m", "l", "d", "I", "g"):
+        for k in models.LINK_KEYS:
             p[where][k] = link[k]
     c = scenario.data["controller"]
     p["kp"], p["kd"] = kp_kd(scenario)
@@ -133,7 +133,7 @@ def _first_bad_entry(fields, bad, says):
 
 
 def validate_records(scenario, params):
-    """Check batch records as a scenario's own record is checked: finite, positive links, d <= l, the
+    """Check batch records as a scenario's own record is checked: finite, positive links (d, d_perp any sign), the
     gains inside RK4's stability bound, t_on >= 0; ScenarioError naming the first bad run and field. The
     rules test the records' columns (c, one row of N per column); the naming runs only where one fails."""
     p = np.ascontiguousarray(np.atleast_1d(params))
@@ -145,10 +145,9 @@ def validate_records(scenario, params):
     _first_bad_entry(fields, bad, lambda label: "must be finite" + (" and > 0" if label == "tau_max" else ""))
     nonpositive = c <= 0
     for where in ("plant", "ctrl"):
-        link = tuple(f for f in fields if f[0].startswith(where + "."))
-        _first_bad_entry(link, nonpositive, lambda label: "link parameters and g must be > 0")
-        _first_bad("params", f"{where}.d: centre of mass beyond the link (d > l)",
-                   (c[col[where + ".d"]] > c[col[where + ".l"]]).T)
+        link = tuple(f for f in fields if f[0].startswith(where + ".")
+                     and f[0].split(".")[1] not in models.SIGNED_KEYS)
+        _first_bad_entry(link, nonpositive, lambda label: "masses, lengths, inertias and g must be > 0")
     for key in ("alpha", "theta"):
         _first_bad("params", f"{key}: must be in (0, {RK4_REAL_BOUND / h:.4g}] at h = {h:g} s (RK4's "
                              f"stability bound)", ((h * c[col[key]] > RK4_REAL_BOUND) | (c[col[key]] <= 0)).T)

@@ -54,7 +54,7 @@ class Controller:
         Ts = float(as_vector(Ts, 1, "Ts")[0])
         if Ts <= 0:
             raise ValueError(f"Ts: must be > 0, got {shown(Ts)}")
-        values = np.concatenate([*(np.atleast_1d(p[k]) for k in ("m", "l", "d", "I", "g")), *gains, limit, [Ts]])
+        values = np.concatenate([*(np.atleast_1d(p[k]) for k in models.LINK_KEYS), *gains, limit, [Ts]])
         self.config = _choice("config", config, CONFIGS)
         n_log = sum(size for _, size in m.meta["controller"]["log"])
         self._c = native().Controller(m.kernels, int(bool(single)), m.n, n_log, values, self.config,

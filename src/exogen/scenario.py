@@ -309,12 +309,6 @@ class Scenario:
             fail("model", f"{self.model!r}: model_file {self.model_file!r} has the variants "
                           f"{', '.join(map(repr, models.meta(self.model_file)['variants']))} (the printed "
                           f"eq. (2)-(3) exists for the paper's leg only)")
-        for section in ("parameters", "plant"):
-            link = {**self.parameters, **{k: v for k, v in self.data.get(section, {}).items() if k in LINK}}
-            for i in range(self.n_joints):
-                if link["d"][i] > link["l"][i]:
-                    fail(f"{section}.d[{i}]", f"centre of mass beyond the link: d = {link['d'][i]:g} > "
-                                              f"l = {link['l'][i]:g}; allowed 0 < d <= l")
         h, T = self.h, self.duration
         if h > T:
             fail("simulation.h", f"step {h:g} s is longer than the duration {T:g} s; allowed 0 < h <= duration")

@@ -37,7 +37,10 @@ def _pos(doc, kind="joints"):
 
 
 LINK = {"m": _pos("link masses [kg]"), "l": _pos("link lengths [m]"),
-        "d": _pos("centre-of-mass distance from the proximal joint [m]"),
+        "d": Field("joints", "centre of mass along the link from the proximal joint [m], any sign"),
+        "d_perp": Field("joints", "centre of mass across the link [m], positive on the side the link turns to as "
+                                  "its angle grows (docs/design.md section 1); default: the model file's",
+                        optional=True),
         "I": _pos("link inertias about the centre of mass [kg m^2]"), "g": _pos("gravity [m/s^2]", "number")}
 
 SCHEMA: dict[str, Any] = {

@@ -14,9 +14,9 @@ from .. import models, sampled
 KINDS = ("closed-loop", "controller", "plant")
 
 #: unit and description of each record field (the generated meta gives the rest of the text)
-UNITS = {"m": "kg", "l": "m", "d": "m", "I": "kg.m2", "g": "m/s2", "kp": "1/s2", "kd": "1/s", "alpha": "1/s",
-         "theta": "1/s", "ref_amp": "rad", "ref_freq": "rad/s", "ref_offset": "rad", "k": "N/rad", "r": "s",
-         "tau_load": "N.m", "t_on": "s", "friction_b": "N.m.s/rad", "friction_fc": "N.m", "friction_eps": "rad/s",
+UNITS = {"m": "kg", "l": "m", "d": "m", "d_perp": "m", "I": "kg.m2", "g": "m/s2", "kp": "1/s2", "kd": "1/s",
+         "alpha": "1/s", "theta": "1/s", "ref_amp": "rad", "ref_freq": "rad/s", "ref_offset": "rad", "k": "N/rad",
+         "r": "s", "tau_load": "N.m", "t_on": "s", "friction_b": "N.m.s/rad", "friction_fc": "N.m", "friction_eps": "rad/s",
          "tau_max": "N.m"}
 
 #: record fields each kind exposes as parameters; FIXED: set before initialization only

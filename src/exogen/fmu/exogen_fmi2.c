@@ -129,6 +129,7 @@ static void fmu_fill_cparams(exo_cparams *c, const exo_params *p, double Ts)
         c->model.m[i] = (exo_creal)p->ctrl.m[i];
         c->model.l[i] = (exo_creal)p->ctrl.l[i];
         c->model.d[i] = (exo_creal)p->ctrl.d[i];
+        c->model.d_perp[i] = (exo_creal)p->ctrl.d_perp[i];
         c->model.I[i] = (exo_creal)p->ctrl.I[i];
         c->kp[i] = (exo_creal)p->kp[i];
         c->kd[i] = (exo_creal)p->kd[i];
@@ -163,25 +164,28 @@ static void fmu_ctrl_start(exo_fmu *m)
 
 /* ---- parameters ---- */
 
-static int fmu_bad_links(const double *m, const double *l, const double *d, const double *I, double g)
+static int fmu_bad_links(const double *m, const double *l, const double *d, const double *d_perp, const double *I,
+                         double g)
 {
     for (int i = 0; i < EXO_J; ++i)
-        if (!(m[i] > 0 && l[i] > 0 && d[i] > 0 && I[i] > 0 && d[i] <= l[i] && isfinite(m[i] + l[i] + I[i])))
+        if (!(m[i] > 0 && l[i] > 0 && I[i] > 0 && isfinite(m[i] + l[i] + I[i]) && isfinite(d[i])
+              && isfinite(d_perp[i])))
             return 1;
     return !(g > 0 && isfinite(g));
 }
 
-/* The parameters' checks (links positive, d <= l, gains positive, tau_max > 0); 0 if fine. */
+/* The parameters' checks (m, l, I, g positive, d and d_perp finite, gains positive, tau_max > 0); 0 if fine. */
 static int fmu_check_params(exo_fmu *m)
 {
     const exo_params *p = &m->r.rec;
 #if EXO_HAS_PLANT
-    if (fmu_bad_links(p->plant.m, p->plant.l, p->plant.d, p->plant.I, p->plant.g))
-        return LOG_ERROR(m, "plant link parameters: m, l, d, I and g must be finite and > 0 with d <= l"), 1;
+    if (fmu_bad_links(p->plant.m, p->plant.l, p->plant.d, p->plant.d_perp, p->plant.I, p->plant.g))
+        return LOG_ERROR(m, "plant link parameters: m, l, I and g must be finite and > 0, d and d_perp finite"), 1;
 #endif
 #if EXO_HAS_CTRL
-    if (fmu_bad_links(p->ctrl.m, p->ctrl.l, p->ctrl.d, p->ctrl.I, p->ctrl.g))
-        return LOG_ERROR(m, "controller link parameters: m, l, d, I and g must be finite and > 0 with d <= l"), 1;
+    if (fmu_bad_links(p->ctrl.m, p->ctrl.l, p->ctrl.d, p->ctrl.d_perp, p->ctrl.I, p->ctrl.g))
+        return LOG_ERROR(m, "controller link parameters: m, l, I and g must be finite and > 0, d and d_perp "
+                            "finite"), 1;
     for (int i = 0; i < EXO_J; ++i)
         if (!(p->kp[i] > 0 && p->kd[i] > 0 && p->alpha[i] > 0 && p->theta[i] > 0 && p->tau_max[i] > 0)
             || !isfinite(p->kp[i] + p->kd[i] + p->alpha[i] + p->theta[i]))
