@@ -163,7 +163,7 @@ def lagrangian_model(chain=EXO2, par=None):
 
 
 def paper_model(par=None):
-    """Eq. (2)-(3) as printed (M12 and G2 with the paper's sign); not energy-consistent.
+    """Eq. (2)-(3) as printed (M12 and G2 with the paper's sign); not energy-consistent; no d_perp.
 
     The paper prints the Coriolis vector only; its C matrix here is the
     Christoffel factorisation of that vector (the printed C1, C2 equal the
@@ -183,7 +183,9 @@ def paper_model(par=None):
     M = sp.Matrix([[M11, M12], [M12, M22]]).applyfunc(sp.expand)
     G = sp.Matrix([(m1 * g * d1 + m2 * g * l1) * sp.sin(q1) + m2 * g * d2 * sp.sin(q1 - q2),
                    m2 * g * d2 * sp.sin(q1 - q2)]).applyfunc(sp.expand)
-    return Model("paper", base.q, base.qdot, par, M, base.C, G, base.phi, base.foot)
+    on_line = {s: 0 for s in par.d_perp}                 # the paper's links: centres of mass on their lines
+    return Model("paper", base.q, base.qdot, par, M, base.C.xreplace(on_line), G, base.phi,
+                 base.foot.xreplace(on_line))
 
 
 @functools.lru_cache(maxsize=None)

@@ -53,7 +53,7 @@ static const exo_consts_fn consts[20] = {
     exo2_hgo_do_momentum_paper_x_constants,
 };
 
-static const exo_lanes_table table = {EXO_TABLE_ABI, "a8bcd69acc981dd02f7fd93ad9821cf1445fb0299d794285eb09e00b3ad0776f", EXO_LANES, 20, lanes, consts};
+static const exo_lanes_table table = {EXO_TABLE_ABI, "e15338d1839f042f18809fd0ed391f8d41d045e64c60b6ded3fbbe512b59c444", EXO_LANES, 20, lanes, consts};
 
 const exo_lanes_table *exo_lanes_table_get(void)
 {

@@ -3,7 +3,7 @@
 Model exo2: layouts and kernel tables of generated/exo2_*.c, as plain data.
 """
 META = {'name': 'exo2',
- 'hash': 'a8bcd69acc981dd02f7fd93ad9821cf1445fb0299d794285eb09e00b3ad0776f',
+ 'hash': 'e15338d1839f042f18809fd0ed391f8d41d045e64c60b6ded3fbbe512b59c444',
  'description': "hip and knee, the paper's leg (Table 1)",
  'n': 2,
  'links': ['thigh', 'shank'],

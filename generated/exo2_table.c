@@ -247,7 +247,7 @@ static const exo_loop_entry loops[28] = {
 };
 
 static const exo_model_table table = {
-    EXO_TABLE_ABI, "a8bcd69acc981dd02f7fd93ad9821cf1445fb0299d794285eb09e00b3ad0776f", "exo2", 2, sizeof(exo2_params),
+    EXO_TABLE_ABI, "e15338d1839f042f18809fd0ed391f8d41d045e64c60b6ded3fbbe512b59c444", "exo2", 2, sizeof(exo2_params),
     18, blocks,
     28, loops,
     {{sizeof(exo2_controller_params), sizeof(exo2_controller), exo2_ctrl_params_d, exo2_ctrl_init_d,

@@ -1,5 +1,6 @@
 """The derived model against docs/design.md section 2 and the paper's eq. (2); its structure (issue 2);
 the interaction point and torque against sympy.physics.mechanics point kinematics (issue 13)."""
+import dataclasses
 from pathlib import Path
 
 import numpy as np
@@ -26,8 +27,14 @@ def zero(expr):
     return sp.simplify(sp.expand(expr)) == 0
 
 
+def on_the_line(mdl):
+    """mdl with every d_perp = 0: the paper's links, whose centres of mass lie on the links' lines."""
+    at0 = {s: 0 for s in mdl.params.d_perp}
+    return dataclasses.replace(mdl, M=mdl.M.xreplace(at0), C=mdl.C.xreplace(at0), G=mdl.G.xreplace(at0))
+
+
 def test_lagrangian_equals_design_section_2():
-    mdl = lagrangian_model()
+    mdl = on_the_line(lagrangian_model())
     q1, q2 = mdl.q
     q1d, q2d = mdl.qdot
     b = m2 * l1 * d2
@@ -44,7 +51,7 @@ def test_lagrangian_equals_design_section_2():
 
 def test_lagrangian_is_euler_lagrange_of_T_and_V():
     """d/dt dL/dqdot - dL/dq = M qddot + c + G, with L written out from docs/design.md section 1."""
-    mdl = lagrangian_model()
+    mdl = on_the_line(lagrangian_model())
     t = sp.Symbol("t")
     q1f, q2f = sp.Function("q1")(t), sp.Function("q2")(t)
     xc1, yc1 = d1 * sp.sin(q1f), -d1 * sp.cos(q1f)
@@ -75,7 +82,7 @@ def test_paper_equals_eq_2_as_printed():
 
 
 def test_M_symmetric_positive_definite_for_positive_parameters():
-    for mdl in (lagrangian_model(), paper_model()):
+    for mdl in (on_the_line(lagrangian_model()), paper_model()):
         M = mdl.M
         assert zero(M[0, 1] - M[1, 0])
         q2 = mdl.q[1]
@@ -110,7 +117,7 @@ def contact_point(chain, par):
     joint, frame = hip, N
     for i in range(chain.contact[0] + 1):
         frame = frame.orientnew(f"A{i}", "Axis", (chain.signs[i] * q[i] + chain.rest[i], frame.z))
-        com = joint.locatenew(f"C{i}", par.d[i] * -frame.y)
+        com = joint.locatenew(f"C{i}", par.d[i] * -frame.y + par.d_perp[i] * frame.x)     # across: frame.x
         end = joint.locatenew(f"E{i}", par.l[i] * -frame.y)
         for pt in (com, end):
             pt.v2pt_theory(joint, N, frame)
@@ -203,8 +210,9 @@ def test_tau_d_does_the_virtual_work_of_the_foot_force():
 
 def test_phi_of_the_flatness_torque_is_v():
     """eq. (20): with u = M v + c + G (M's entries opaque), Phi = Minv (u - c - G) = v exactly, with no solve,
-    for both variants and both solve forms; for a general u, Phi is Minv (u - c - G) (M.inv() by SymPy)."""
-    for mdl in (lagrangian_model(), paper_model()):
+    for both variants and both solve forms; for a general u, Phi is Minv (u - c - G) (M.inv() by SymPy; on the
+    links' lines, which keeps SymPy's simplification in seconds: the identity does not depend on M's entries)."""
+    for mdl in (on_the_line(lagrangian_model()), paper_model()):
         for form in FORMS:
             defs = []
             F = Factor(mdl.M, defs, "M", form)
