@@ -62,7 +62,7 @@ def chain_urdf(model):
     for i, (link, joint) in enumerate(zip(model["links"], model["joints"])):
         I = link["inertia"]
         parts.append(link_xml(link["name"], link["mass"], (0, 0, -link["com"]), (0, 0, 0),
-                              (1.7 * I, 0.1 * I, 0.2 * I, I, 0.05 * I, 0.4 * I)))
+                              (1.2 * I, 0.1 * I, 0.05 * I, I, 0.05 * I, 0.4 * I)))
         rest = math.radians(joint.get("rest_deg", 0))
         parts.append(joint_xml(joint["name"], "revolute", parent, link["name"], (0, 0, -before), (0, -rest, 0),
                                (0, -joint["sign"], 0)))
@@ -270,7 +270,26 @@ BAD = [
     ("origin out of the plane", swap(E3, KNEE, swap(KNEE, 'xyz="0.0 0.0 -0.5"', 'xyz="0.0 0.05 -0.5"')),
      (), "base:tip", "joint 'knee': origin: 0.05 m off the chain's plane"),
     ("prismatic joint", swap(E3, KNEE, swap(KNEE, 'type="revolute"', 'type="prismatic"')), (), "base:tip",
-     "joint 'knee': prismatic joint in the chain; allowed: revolute and continuous"),
+     "joint 'knee': a moving prismatic joint is not supported yet; allowed: revolute and continuous joints, or "
+     "hold it with --lock knee"),
+    ("lock off the chain", E3, ("--lock", "elbow"), "base:tip",
+     "--lock elbow: not a revolute, continuous or prismatic joint of the chain base:tip"),
+    ("lock outside the limits", E3, ("--lock", "knee=7"), "base:tip",
+     "--lock knee=7: outside the joint's limits [-6, 6]"),
+    ("lock position not a number", E3, ("--lock", "knee=1_0"), "base:tip",
+     "--lock 'knee=1_0'; allowed: JOINT or JOINT=POSITION"),
+    ("everything locked", E3, ("--lock", "hip", "--lock", "knee", "--lock", "ankle"), "base:tip",
+     "no moving joint between them (locked: hip, knee, ankle)"),
+    ("a number with an underscore", swap(E3, SHANK, swap(SHANK, 'mass value="2.0"', 'mass value="2_0"')), (),
+     "base:tip", "link 'shank' <mass>: value='2_0'; allowed: 1 finite number"),
+    ("inf as a number", swap(E3, KNEE, swap(KNEE, 'xyz="0.0 0.0 -0.5"', 'xyz="0.0 0.0 -inf"')), (),
+     "base:tip", "joint 'knee' <origin>: xyz='0.0 0.0 -inf'; allowed: 3 finite numbers"),
+    ("inertia breaks the triangle inequality", swap(E3, SHANK, swap(SHANK, 'izz="0.008"', 'izz="0.06"')), (),
+     "base:tip", "link 'shank': inertia tensor's principal moments"),
+    ("inertia not positive definite", swap(E3, SHANK, swap(SHANK, 'iyy="0.02"', 'iyy="-0.02"')), (),
+     "base:tip", "link 'shank': inertia tensor not positive definite"),
+    ("a link name outside the alphabet", E3.replace('"shank"', '"shank&#10;name = 1"'), (), "base:tip",
+     "link 2: name: 'shank\\nname = 1'; allowed: a letter"),
     ("floating joint", swap(E3, KNEE, swap(KNEE, 'type="revolute"', 'type="floating"')), (), "base:tip",
      "joint 'knee': floating joint in the chain"),
     ("unknown joint type", swap(E3, KNEE, swap(KNEE, 'type="revolute"', 'type="ball"')), (), "base:tip",
@@ -279,20 +298,12 @@ BAD = [
      "joint 'knee': <mimic>"),
     ("zero axis", swap(E3, KNEE, swap(KNEE, '<axis xyz="0.0 1.0 0.0"/>', '<axis xyz="0 0 0"/>')),
      (), "base:tip", "joint 'knee': <axis xyz> is zero"),
-    ("moving joint off the chain", swap(E3, "</robot>", link_xml("spur", 1.0, inertia=(1, 0, 0, 1, 0, 1))
-                                              + joint_xml("spur_joint", "revolute", "shank", "spur", axis=(0, 1, 0))
-                                              + "</robot>"),
-     (), "base:tip", "joint 'spur_joint': revolute joint moving link 'spur' off the chain"),
     ("missing inertial", swap(E3, SHANK, '<link name="shank"/>'), (), "base:tip",
      "link 'shank' (moved by joint 'knee'): no <inertial>"),
     ("negative mass", swap(E3, SHANK, swap(SHANK, 'mass value="2.0"', 'mass value="-2.0"')), (), "base:tip",
      "link 'shank': <mass value> missing or not a finite number >= 0"),
     ("nan inertia", swap(E3, SHANK, swap(SHANK, 'iyy="0.02"', 'iyy="nan"')), (), "base:tip",
      "link 'shank' <inertia>: iyy='nan'"),
-    ("centre of mass beyond the link", swap(E3, SHANK, swap(SHANK, 'xyz="0.0 0.0 -0.2"', 'xyz="0.0 0.0 -0.5"')),
-     (), "base:tip", "link 'shank' (joint 'knee'): centre of mass 0.5 m along the link of length 0.4 m"),
-    ("centre of mass off the line", two_link_urdf(com_off=0.03), (), "world:heel",
-     "link 'shank' (joint 'knee'): centre of mass 0.03 m off the line"),
     ("lateral offset without the flag", two_link_urdf(lateral=0.07), (), "world:heel",
      "joint 'knee': origin: 0.07 m off the chain's plane"),
     ("duplicate link", swap(E3, "</robot>", '<link name="thigh"/></robot>'), (), "base:tip",
@@ -305,10 +316,11 @@ BAD = [
      "joint 'back': closes a loop at link 'base'"),
     ("no path", E3, (), "thigh:base", "--chain thigh:base: link 'thigh' is not an ancestor of 'base'"),
     ("unknown chain link", E3, (), "base:toe", "--chain: link 'toe' is not in the URDF"),
-    ("no revolute joint", E3, (), "foot:tip", "no revolute joint between them"),
-    ("tip without an end point", E3, (), "base:foot", "link 'foot': the chain's last link needs an end point"),
+    ("no revolute joint", E3, (), "foot:tip", "no moving joint between them"),
     ("gravity along the axes", E3, ("--gravity", "0,9.81,0"), "base:tip",
-     "--gravity (0 9.81 0) is not perpendicular to the joint axes"),
+     "--gravity (0 9.81 0) is along the joint axes (0 -1 0): no torque in the chain's plane"),
+    ("gravity not in the plane", E3, ("--gravity", "0,1,-9.81"), "base:tip",
+     "--gravity (0 1 -9.81) is not perpendicular to the joint axes"),
     ("bad gravity", E3, ("--gravity", "0,0,nan"), "base:tip", "--gravity '0,0,nan'; allowed: three finite"),
     ("bad contact", E3, ("--contact", "toe:end"), "base:tip", "--contact 'toe:end'; allowed: LINK:end or LINK:com"),
     ("bad chain", E3, (), "base", "--chain 'base'; allowed: ROOT_LINK:TIP_LINK"),
@@ -440,7 +452,7 @@ def test_general_rest_angles_and_signs_matches_pinocchio_through_the_derived_mod
     assert [j["rest_deg"] for j in doc["joints"]] == pytest.approx([17.3, -41.9, 68.75], abs=1e-12)
     spec = load_model(path)
     lm = lagrangian_model(spec.chain)
-    numbers = dict(zip(lm.params.all(), [*spec.m, *spec.l, *spec.d, *spec.I, spec.g]))
+    numbers = dict(zip(lm.params.all(), [*spec.m, *spec.l, *spec.d, *spec.d_perp, *spec.I, spec.g]))
     qs, vs = list(lm.q), list(lm.qdot)
     M, c, G = (sp.lambdify([qs, vs], e.xreplace(numbers), "numpy") for e in (lm.M, lm.C * lm.qdot, lm.G))
     worst = pinocchio_worst(text, lambda q, v: (M(q, v), c(q, v), G(q, v)), ["hip", "knee", "ankle"], spec.g, 7)
