@@ -17,7 +17,8 @@ from .bounds import allowed, outside
 from .model import EXO2, Chain
 
 LINK_FIELDS = {"mass": "link mass [kg]", "length": "link length [m]",
-               "com": "centre-of-mass distance from the proximal joint [m]",
+               "com": "centre of mass [m]: along the link from its joint, or [along, across] (across positive on "
+                      "the side the link turns to as its angle grows, docs/design.md section 1)",
                "inertia": "inertia about the centre of mass [kg m^2]"}
 SIGNS = (1, -1)
 POINTS = ("end", "com")
@@ -45,6 +46,7 @@ class ModelSpec:
     m: tuple
     l: tuple
     d: tuple
+    d_perp: tuple       # centre of mass across the link (0 where com is one number)
     I: tuple
     g: float
     k: tuple            # k[i][j]: joint i's angle in force component j (x, y) [N/rad]
@@ -67,7 +69,7 @@ MAX_BYTES = 1 << 20
 
 
 #: the model file's fields by the parameter record's names (exogen.derive.bounds)
-BOUNDED = {"mass": "m", "length": "l", "com": "d", "inertia": "I", "g": "g"}
+BOUNDED = {"mass": "m", "length": "l", "com": "d", "com[0]": "d", "com[1]": "d_perp", "inertia": "I", "g": "g"}
 
 
 def _number(fail, where, key, value, positive=True):
@@ -75,7 +77,7 @@ def _number(fail, where, key, value, positive=True):
         fail(f"{where}: {key}: expected a number, got {str(value)[:40]!r}")
     if isinstance(value, int) and abs(value) > 2 ** 1023:
         fail(f"{where}: {key}: an integer too large for a float; allowed: finite numbers")
-    if key in BOUNDED and math.isfinite(value) and value > 0 and outside(BOUNDED[key], value):
+    if key in BOUNDED and math.isfinite(value) and (value > 0 or not positive) and outside(BOUNDED[key], value):
         fail(f"{where}: {key}: {value!r} is outside the physical bounds; allowed: {allowed(BOUNDED[key])}")
     if not math.isfinite(value) or (positive and value <= 0):
         fail(f"{where}: {key}: must be a finite number{' > 0' if positive else ''}, got {value!r}")
@@ -129,7 +131,7 @@ def load_model(path, text=None):
     g = _number(fail, "(top level)", "g", doc.get("g", 9.81))
     links = _table_list(fail, doc, "links")
     joints = _table_list(fail, doc, "joints")
-    values = {f: [] for f in LINK_FIELDS}
+    values = {f: [] for f in (*LINK_FIELDS, "across")}
     link_names = []
     for i, link in enumerate(links):
         lname = _part_name(fail, f"link {i + 1}", link.get("name", f"{i + 1}"), link_names)
@@ -138,10 +140,12 @@ def load_model(path, text=None):
         for f, doc_f in LINK_FIELDS.items():
             if f not in link:
                 fail(f"{where}: {f}: missing ({doc_f})")
-            values[f].append(_number(fail, where, f, link[f]))
-        if values["com"][-1] > values["length"][-1]:
-            fail(f"{where}: com: {values['com'][-1]:g} is beyond the link's length {values['length'][-1]:g}; "
-                 f"allowed 0 < com <= length")
+            if f == "com":
+                along, across = _com(fail, where, link[f])
+                values["com"].append(along)
+                values["across"].append(across)
+            else:
+                values[f].append(_number(fail, where, f, link[f]))
         link_names.append(lname)
     if len(joints) != len(links):
         fail(f"joints: {len(joints)} joints for {len(links)} links; one joint per link")
@@ -177,7 +181,7 @@ def load_model(path, text=None):
     if not isinstance(description, str):
         fail(f"description: expected a string, got {description!r}")
     return ModelSpec(name, description, chain, tuple(link_names), tuple(joint_names),
-                     tuple(values["mass"]), tuple(values["length"]), tuple(values["com"]),
+                     tuple(values["mass"]), tuple(values["length"]), tuple(values["com"]), tuple(values["across"]),
                      tuple(values["inertia"]), g, k, _variants(fail, doc, chain))
 
 
@@ -189,6 +193,15 @@ def _part_name(fail, where, name, taken):
     if name in taken:
         fail(f"{where}: name: {name!r} is taken by an earlier one; names are unique")
     return name
+
+
+def _com(fail, where, value):
+    """(along, across) of a link's com: a number (along, across 0) or [along, across], finite, any sign."""
+    if isinstance(value, list):
+        if len(value) != 2:
+            fail(f"{where}: com: expected a number or [along, across], got {len(value)} numbers")
+        return tuple(_number(fail, where, f"com[{j}]", v, positive=False) for j, v in enumerate(value))
+    return _number(fail, where, "com", value, positive=False), 0.0
 
 
 def _variants(fail, doc, chain):

@@ -53,7 +53,7 @@ static const exo_consts_fn consts[20] = {
     exo2_hgo_do_momentum_paper_x_constants,
 };
 
-static const exo_lanes_table table = {EXO_TABLE_ABI, "66dce1602c659fb6aa721ca7f742634aa25802772d6df76fb10d3e92cb5182ab", EXO_LANES, 20, lanes, consts};
+static const exo_lanes_table table = {EXO_TABLE_ABI, "ddc35d8542c60425177c9566aea678f359b1188299d9963926183d9cdb3f907a", EXO_LANES, 20, lanes, consts};
 
 const exo_lanes_table *exo_lanes_table_get(void)
 {

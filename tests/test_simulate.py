@@ -199,8 +199,9 @@ def test_stepper_step_counts_and_refuses_bad_n():
     ("plant.m=[3.0, -1.0]", "plant.m2"),
     ("parameters.l=[0.5, 0.0]", "parameters.l2"),
     ("parameters.I=[-0.05, 0.02]", "parameters.I1"),
-    ("parameters.d=[0.6, 0.2]", "parameters.d1"),
-    ("parameters.d=[0.25, 0.5]", "parameters.d2"),
+    ("parameters.d=[nan, 0.2]", "parameters.d1"),
+    ("parameters.d=[0.25, -2000.0]", "parameters.d2"),
+    ("plant.d_perp=[0.0, inf]", "plant.d_perp2"),
     ("parameters.g=0", "parameters.g"),
     ("controller.alpha=[8, -1]", "controller.alpha2"),
     ("controller.theta=0", "controller.theta1"),
@@ -246,8 +247,9 @@ def _set(p, field, run, value):
     ("plant.m", 1e-300, "plant.m: link mass must be within [1e-06, 1e+06] kg (physical bounds)"),
     ("ctrl.I", 1e300, "ctrl.I: link inertia about the centre of mass must be within [1e-12, 1e+06] kg m^2"),
     ("t_on", 0.02, "t_on: must be within [0, 0.01] s (simulation.duration) or +inf (never)"),
-    ("plant.d", 0.9, "plant.d: centre of mass beyond the link (d > l)"),
-    ("ctrl.d", 0.9, "ctrl.d: centre of mass beyond the link (d > l)"),
+    ("plant.d_perp", np.nan, "plant.d_perp: must be finite"),
+    ("ctrl.d", -np.inf, "ctrl.d: must be finite"),
+    ("plant.d_perp", 2e3, "plant.d_perp: centre of mass across the link must be within [-1000, 1000] m"),
     ("alpha", 0.0, "alpha: must be in (0, 2785] at h = 0.001 s"),
     ("theta", 5000.0, "theta: must be in (0, 2785] at h = 0.001 s"),
     ("t_on", -1.0, "t_on: must be >= 0 s"),
@@ -262,7 +264,8 @@ def test_batch_records_are_checked_naming_the_first_bad_run_and_field(field, val
             exogen.simulate_batch(sc, p, simd=simd)
         assert str(info.value).startswith(f"params[23]: {says}"), str(info.value)
     p["tau_max"] = np.inf                                   # no actuator limit: accepted
-    p["plant"]["d"] = p["plant"]["l"]                       # the centre of mass at the link's end
+    p["plant"]["d"] = -0.5 * p["plant"]["l"]                # the centre of mass behind the joint, off the line:
+    p["plant"]["d_perp"] = [0.1, -0.05]                     # anywhere in the plane (docs/design.md section 1)
     assert exogen.simulate_batch(sc, p[:2]).final_state.shape[0] == 2
 
 

@@ -13,7 +13,7 @@ evaluate the compiled C (exogen._native) on numpy arrays:
     m.M(q), m.c(q, qdot), m.G(q), m.J(q), m.foot(q), m.qddot(q, qdot, tau)
     m.linearize(q, qdot, tau) -> (A, B), m.to_control(q, qdot, tau) (python-control)
 
-Parameters default to the model file's numbers; m=, l=, d=, I=, g=
+Parameters default to the model file's numbers; m=, l=, d=, d_perp=, I=, g=
 override them by keyword (a number for every joint, or one per joint).
 """
 import functools
@@ -33,7 +33,7 @@ from .safety import is_path
 if TYPE_CHECKING:
     from .desired import Desired
 
-LINK_KEYS = ("m", "l", "d", "I", "g")
+LINK_KEYS = ("m", "l", "d", "d_perp", "I", "g")
 BUILT = Path(__file__).resolve().parent / "_built"       # the shipped models' libraries (setup.py)
 REBUILD = "rebuild exogen (`make install` in a clone, or pip install it again)"
 
@@ -209,7 +209,7 @@ class Model:
 
     def params(self, **links: ArrayLike) -> np.ndarray:
         """A parameter record with the model file's numbers, the plant's and the controller's model
-        overridden by m=, l=, d=, I=, g= (see default_params)."""
+        overridden by m=, l=, d=, d_perp=, I=, g= (see default_params); d and d_perp of any sign."""
         p = default_params(self.id)
         for key, value in links.items():
             if key not in LINK_KEYS:
@@ -230,7 +230,7 @@ class Model:
     def _block(self, what, variant, inp, params, links):
         index, info = self._blocks[(self.variant(variant), what)]
         if params is not None and links:
-            raise TypeError("give params or m=, l=, d=, I=, g=, not both")
+            raise TypeError("give params or m=, l=, d=, d_perp=, I=, g=, not both")
         raw = check_record(self.id, self.params(**links) if params is None else params)
         return native().block(self.kernels, index, inp, raw, len(info["outputs"]))
 

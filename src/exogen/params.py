@@ -52,7 +52,7 @@ def build_params(scenario):
     base = scenario.parameters
     plant = {**base, **scenario.data.get("plant", {})}
     for where, link in (("plant", plant), ("ctrl", base)):
-        for k in ("m", "l", "d", "I", "g"):
+        for k in models.LINK_KEYS:
             p[where][k] = link[k]
     c = scenario.data["controller"]
     p["kp"], p["kd"] = kp_kd(scenario)
@@ -140,19 +140,17 @@ def _first_bad_entry(fields, bad, says):
 
 
 def _link_bounds(fields, c, col):
-    """The link parameters and g of both models within exogen.bounds.LINK_BOUNDS, d <= l."""
+    """The link parameters and g of both models within exogen.bounds.LINK_BOUNDS."""
     for where in ("plant", "ctrl"):
         for key, (lo, hi, _, what) in LINK_BOUNDS.items():
             label = f"{where}.{key}"
             _first_bad_entry(tuple(f for f in fields if f[0] == label), (c < lo) | (c > hi),
                              lambda _: f"{what} must be within {allowed(key)} (physical bounds)")
-        _first_bad("params", f"{where}.d: centre of mass beyond the link (d > l)",
-                   (c[col[where + ".d"]] > c[col[where + ".l"]]).T)
 
 
 def check_values(params):
     """The rules of a parameter record (or record array) that need no scenario: finite (tau_max may be
-    +inf, no limit; t_on +inf, never), the links and g within their physical bounds (exogen.bounds), d <= l,
+    +inf, no limit; t_on +inf, never), the links and g within their physical bounds (exogen.bounds),
     t_on >= 0; ScenarioError naming the first bad run and field. Every public call that
     takes a record runs it (models.check_record). The rules test the records' columns (c, one row of N per
     column); the naming runs only where one fails."""

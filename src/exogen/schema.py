@@ -39,14 +39,17 @@ def _pos(doc, kind="joints"):
     return Field(kind, doc, 0.0, True)
 
 
-def _link(key, doc, kind="joints"):
+def _link(key, doc, kind="joints", optional=False):
     """A link key within its physical bounds (exogen.bounds)."""
     lo, hi, _, _ = LINK_BOUNDS[key]
-    return Field(kind, f"{doc}, within {allowed(key)}", lo, high=hi)
+    return Field(kind, f"{doc}, within {allowed(key)}", lo, high=hi, optional=optional)
 
 
 LINK = {"m": _link("m", "link masses [kg]"), "l": _link("l", "link lengths [m]"),
-        "d": _link("d", "centre-of-mass distance from the proximal joint [m]"),
+        "d": _link("d", "centre of mass along the link from the proximal joint [m], either side"),
+        "d_perp": _link("d_perp", "centre of mass across the link [m], positive on the side the link turns to "
+                                  "as its angle grows (docs/design.md section 1); default: the model file's",
+                        optional=True),
         "I": _link("I", "link inertias about the centre of mass [kg m^2]"), "g": _link("g", "gravity [m/s^2]", "number")}
 
 SCHEMA: dict[str, Any] = {
