@@ -119,7 +119,8 @@ setup(
     # the model files, the scenarios, the embedded controllers' sources and what the FMUs compile travel
     # with the wheel (exogen.controller_sources, exogen.fmu); the Cython intermediate C does not
     package_data={"exogen.scenarios": ["*.toml", "*.csv", "NOTICE-myosuite.md", "LICENSE-myosuite-Apache-2.0.txt",
-                                      "sweeps/*.toml"], "exogen.model_files": ["*.toml"],
+                                      "sweeps/*.toml", "robots/*.toml", "robots/*.urdf", "robots/NOTICE.md",
+                                      "robots/LICENSE-example-robot-data.txt"], "exogen.model_files": ["*.toml"],
                   "exogen.generated": ["*.c", "*.h"], "exogen.fmu": ["*.c"], "exogen": ["native/*.h", "py.typed"],
                   "exogen.derive": ["templates/*.c"]},
     include_package_data=False,

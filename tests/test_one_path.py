@@ -274,10 +274,10 @@ def chain4_terms(spec, rng, count):
     points, want = [], []
     for _ in range(count):
         l = rng.uniform(0.2, 1.0, 4)
-        links = {"m": rng.uniform(0.5, 5, 4), "l": l, "d": rng.uniform(0.1, 0.9, 4) * l,
-                 "I": rng.uniform(0.01, 0.2, 4), "g": rng.uniform(9.0, 10.0)}
+        links = {"m": rng.uniform(0.5, 5, 4), "l": l, "d": rng.uniform(-0.2, 1.2, 4) * l,
+                 "d_perp": rng.uniform(-0.2, 0.2, 4) * l, "I": rng.uniform(0.01, 0.2, 4), "g": rng.uniform(9.0, 10.0)}
         q, w = rng.uniform(-np.pi, np.pi, 4), rng.uniform(-3, 3, 4)
-        M, c, G = f(*q, *w, *links["m"], *links["l"], *links["d"], *links["I"], links["g"])
+        M, c, G = f(*q, *w, *(links[k][i] for k in ("m", "l", "d", "d_perp", "I") for i in range(4)), links["g"])
         points.append({"q": q.tolist(), "qdot": w.tolist(), "links": {k: np.asarray(v).tolist()
                                                                          for k, v in links.items()}})
         want.append([np.array(M, dtype=float), np.array(c, dtype=float).ravel(), np.array(G, dtype=float).ravel()])

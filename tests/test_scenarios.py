@@ -78,7 +78,7 @@ def test_assert_printed_rejects(value, printed):
 def test_bundled_scenarios():
     assert exogen.available() == ["do-full-state", "do-full-state-fourier", "exo3-do-full-state", "exo3-gait",
                                   "exo3-gait-table", "exo3-hgo-do-fb", "exo3-nominal", "gait", "hgo-do", "hgo-do-fb",
-                                  "nominal"]
+                                  "nominal", "solo-leg"]
 
 
 # docs/guide.md's metrics table: (scenario, channel, window, IAE, ISE, RMSE), joint 1 / joint 2.

@@ -1,7 +1,7 @@
 """Published robots through `exogen-urdf` (issue 29, docs/urdf.md): imported with joints locked, loaded with
 exogen.model(PATH), and checked against Pinocchio's reduced model of the same URDF.
 
-The URDFs are example-robot-data's (tests/data/urdf/NOTICE.md): Solo-12's front-left leg (FL_HAA locked),
+The URDFs are example-robot-data's (tests/data/urdf/NOTICE.md, scenarios/robots/NOTICE.md): Solo-12's front-left leg (FL_HAA locked),
 the SolidWorks double pendulum (centres of mass off the links' lines; TIP is the last moving link), a UR5
 cut to its three parallel axes (shoulder pan and two wrist joints locked at non-zero positions) and its
 wrist joints held off the chain, and Romeo's left leg (hip yaw, hip roll and ankle roll locked). Pinocchio
@@ -19,12 +19,14 @@ import pytest
 import exogen
 from derive.urdf import main
 
-DATA = Path(__file__).resolve().parent / "data" / "urdf"
+ROOT = Path(__file__).resolve().parents[1]
+DATA = ROOT / "tests" / "data" / "urdf"
+ROBOTS_DIR = ROOT / "scenarios" / "robots"       # the shipped robot (Solo-12) and the model file it imports to
 STATES = 40
 
 #: name: (URDF, --chain, --lock options, the model's joints, --allow-lateral)
 ROBOTS = {
-    "sololeg": ("solo12.urdf", "base_link:FL_FOOT", ["FL_HAA"], ["FL_HFE", "FL_KFE"]),
+    "sololeg": (ROBOTS_DIR / "solo12.urdf", "base_link:FL_FOOT", ["FL_HAA"], ["FL_HFE", "FL_KFE"]),
     "pendulum": ("double_pendulum.urdf", "base_link:link2", [], ["joint1", "joint2"]),
     "urarm": ("ur5_robot.urdf", "world:ee_link", ["shoulder_pan_joint=0.4", "wrist_2_joint=0.7",
                                                    "wrist_3_joint=-0.3"],
@@ -148,3 +150,33 @@ def test_wrist_joints_off_the_chain_are_held_at_zero_and_listed(tmp_path):
         assert a["mass"] == pytest.approx(b["mass"], rel=1e-14)
         assert a["inertia"] == pytest.approx(b["inertia"], rel=1e-12)
     assert held["links"][-1]["mass"] == pytest.approx(1.219 + 1.219 + 0.1879, rel=1e-14)
+
+
+def test_the_shipped_solo_leg_is_what_exogen_urdf_writes(tmp_path):
+    """scenarios/robots/sololeg.toml is the importer's output for the shipped URDF, byte for byte (docs/urdf.md's
+    first command), so the scenario solo-leg runs the robot that test_imported_robot_matches_... checks."""
+    status, path = import_robot("sololeg", tmp_path)
+    assert status == 0
+    assert path.read_bytes() == (ROBOTS_DIR / "sololeg.toml").read_bytes()
+
+
+def _printed(text, label):
+    """The numbers docs/urdf.md prints on the line that starts with label, as floats."""
+    line = next(row for row in text.splitlines() if row.strip().lstrip("- ").startswith(label))
+    return [float(v) for v in line.split(":", 1)[1].split("/")]
+
+
+def test_solo_leg_scenario_tracks_as_docs_urdf_prints():
+    """The shipped scenario (hgo-do, the HGO fed by the DO estimate) on the imported leg: after the load step,
+    tracking RMSE per joint and the DO's RMSE, at the precision docs/urdf.md prints them."""
+    r = exogen.simulate(exogen.load_scenario("solo-leg"))
+    assert exogen.model(r.scenario.model_file).joints == ("FL_HFE", "FL_KFE")
+    after = r.t >= r.scenario.t_on
+    rmse = lambda e: np.sqrt(np.mean(e[after] ** 2, axis=0))   # noqa: E731
+    text = (ROOT / "docs" / "urdf.md").read_text()
+    for label, measured in (("tracking RMSE", rmse(r.error)), ("disturbance RMSE", rmse(r.tau_d - r.tauhat_d))):
+        printed = _printed(text, label)
+        assert len(printed) == 2
+        for v, p in zip(measured, printed):
+            assert float(f"{v:.2g}") == p, (label, measured, printed)
+    assert np.all(rmse(r.error) < 0.005)                          # the leg follows to a few mrad

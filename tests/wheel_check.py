@@ -1,8 +1,10 @@
 """The installed wheel, outside the clone (CI, .ci/run): a model file the repository does not ship, run
-through a scenario file, exogen-run and the Python API, checked against the numpy oracle of its chain.
+through a scenario file, exogen-run and the Python API, checked against the numpy oracle of its chain; and
+docs/urdf.md's walkthrough on the shipped Solo-12 URDF.
 
     python wheel_check.py CLONE      # in an empty folder, with the wheel's environment first on PATH
 """
+import importlib.resources
 import json
 import os
 import subprocess
@@ -53,7 +55,14 @@ def main(clone):
     assert "leg3" in listing, listing
     run("exogen-derive", "models/leg3.toml", "--out", "generated", "--quiet")
     assert (here / "generated" / "leg3_kernels.c").is_file() and (here / "generated" / "leg3_table.c").is_file()
-    run("exogen-urdf", "--help")
+    solo = importlib.resources.files("exogen.scenarios") / "robots"          # docs/urdf.md's walkthrough
+    run("exogen-urdf", str(solo / "solo12.urdf"), "--chain", "base_link:FL_FOOT", "--lock", "FL_HAA",
+        "--allow-lateral", "--name", "sololeg", "--out", "robots")
+    assert (here / "robots" / "sololeg.toml").read_bytes() == (solo / "sololeg.toml").read_bytes()
+    assert (solo / "NOTICE.md").is_file() and (solo / "LICENSE-example-robot-data.txt").is_file()
+    run("exogen-run", "solo-leg", "--out", "results", "--set", "simulation.duration=2.0", "--set",
+        "disturbance.t_on=1.0")
+    assert (here / "results" / "solo-leg" / "metrics.json").is_file()
     print(f"installed wheel: {exogen.__file__}; leg3.toml by path: M, c, G within {worst:.1e} of the oracle; "
           f"exogen-run wrote {len(metrics)} metric groups; cache: {os.environ.get('EXOGEN_CACHE')}")
 
