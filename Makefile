@@ -5,7 +5,7 @@ PY     := $(VENV)/bin/python
 PIP    := $(PY) -m pip
 SCENARIO ?= hgo-do
 CORE_SOURCES := $(wildcard generated/*.c generated/*.h generated/*.pxi generated/*.py) \
-                $(wildcard src/exogen/*.pyx src/exogen/native/*) src/exogen/lanes.py setup.py pyproject.toml
+                $(wildcard src/exogen/*.pyx src/exogen/native/*) src/exogen/models/lanes.py setup.py pyproject.toml
 
 .PHONY: all install install-test derive check-generated build run test docs bench bench-pinocchio bench-passive bench-derive bench-build embedded embedded-size fuzz clean
 
@@ -56,7 +56,7 @@ test: $(VENV)/.installed-test
 
 ## docs: regenerate docs/scenario-keys.md from the schema (tests/test_docs.py fails when it is stale)
 docs: $(VENV)/.installed
-	$(PY) -m exogen.scenario_keys > docs/scenario-keys.md.tmp && mv docs/scenario-keys.md.tmp docs/scenario-keys.md
+	$(PY) -m exogen.scenario.keys > docs/scenario-keys.md.tmp && mv docs/scenario-keys.md.tmp docs/scenario-keys.md
 
 # the bench extra (the peers, Pinocchio); where it does not install, its peers are skipped with a line
 $(VENV)/.installed-bench: $(VENV)/.installed-test

@@ -4,12 +4,12 @@ exogen._native: the one RK4 step and run loop over any model's kernel table,
 the Stepper, the scalar batch and the embedded controller's class (on x86-64
 Linux the loop for x86-64-v3 and the baseline: hot()). exogen._lanes_TARGET:
 the SIMD lane loop (src/exogen/_lanes.pyx), once per target of
-exogen.lanes.TARGETS on x86 (base, avx2, avx512: -m flags of each target's
+exogen.models.lanes.TARGETS on x86 (base, avx2, avx512: -m flags of each target's
 features), the base only elsewhere, with glibc's vector sin/cos (libmvec) on
 x86-64 Linux. EXOGEN_MARCH=ARCH (e.g. native) builds one module for
 -march=ARCH instead. exogen._cpu: the CPU probe and the list of targets built.
 The shipped models (every generated/NAME_table.c) are compiled by
-src/exogen/build.py, the same functions that compile a model loaded by path
+src/exogen/models/build.py, the same functions that compile a model loaded by path
 into the user's cache, into exogen/_built/ (build_models): one path for every
 model.
 """
@@ -24,7 +24,7 @@ from Cython.Build import cythonize
 from setuptools import Extension, setup
 from setuptools.command.build_ext import build_ext
 
-BUILD = runpy.run_path("src/exogen/build.py")      # the model compiler: it imports no exogen module at the top
+BUILD = runpy.run_path("src/exogen/models/build.py")      # the model compiler: it imports no exogen module at the top
 GENERATED = Path("generated")
 MACROS = [("NPY_NO_DEPRECATED_API", "NPY_1_7_API_VERSION")]
 INCLUDE = ["generated", "src/exogen", numpy.get_include()]
@@ -39,7 +39,7 @@ HEADERS = generated("*.h") + generated("*.pxi") + sorted(str(p) for p in Path("s
 
 
 def targets():
-    """{target: its -m flags} of the lane modules: exogen.build's (EXOGEN_MARCH's one, or every target on x86)."""
+    """{target: its -m flags} of the lane modules: exogen.models.build's (EXOGEN_MARCH's one, or every target on x86)."""
     return BUILD["lane_targets"]()
 
 
@@ -54,8 +54,8 @@ def lanes_source(target):
 
 
 def lanes(target):
-    """The lane module of one target, EXO_LANES = exogen.lanes.WIDTH[target] runs per group, with the flags
-    exogen.build gives the lane kernels of every model (build.lane_flags)."""
+    """The lane module of one target, EXO_LANES = exogen.models.lanes.WIDTH[target] runs per group, with the flags
+    exogen.models.build gives the lane kernels of every model (build.lane_flags)."""
     return Extension(
         f"exogen._lanes_{target}", sources=[lanes_source(target)], include_dirs=INCLUDE, depends=HEADERS,
         define_macros=MACROS, extra_compile_args=BUILD["lane_flags"](target),
@@ -66,7 +66,7 @@ def lanes(target):
 native = Extension(
     "exogen._native", sources=["src/exogen/_native.pyx"], include_dirs=INCLUDE, depends=HEADERS,
     define_macros=MACROS,
-    # the flags of every model's scalar library (exogen.build.scalar_flags): the loop and the closed loops run
+    # the flags of every model's scalar library (exogen.models.build.scalar_flags): the loop and the closed loops run
     # the same copy (x86-64-v3 or the baseline, GCC's target_clones on x86-64 Linux), without the vectoriser
     extra_compile_args=BUILD["scalar_flags"](), libraries=["m"],
 )
@@ -88,7 +88,7 @@ cpu = Extension("exogen._cpu", sources=["src/exogen/_cpu.pyx"], include_dirs=["b
 
 
 class build_models(build_ext):
-    """build_ext, then every shipped model's libraries (exogen.build) into exogen/_built/ beside the modules:
+    """build_ext, then every shipped model's libraries (exogen.models.build) into exogen/_built/ beside the modules:
     src/exogen/_built for an in-place (editable) build. A library is compiled again when any file it is built
     from is newer."""
 
@@ -113,8 +113,8 @@ def _newer(deps, target):
 setup(
     package_dir={"exogen": "src/exogen", "exogen.scenarios": "scenarios", "exogen.generated": "generated",
                  "exogen.model_files": "models", "exogen.derive": "derive"},
-    packages=["exogen", "exogen.sweep", "exogen.fmu", "exogen.scenarios", "exogen.generated", "exogen.model_files",
-              "exogen.derive"],
+    packages=["exogen", "exogen.models", "exogen.scenario", "exogen.results", "exogen.sim", "exogen.sweep",
+              "exogen.fmu", "exogen.scenarios", "exogen.generated", "exogen.model_files", "exogen.derive"],
     cmdclass={"build_ext": build_models},
     # the model files, the scenarios, the embedded controllers' sources and what the FMUs compile travel
     # with the wheel (exogen.controller_sources, exogen.fmu); the Cython intermediate C does not

@@ -35,7 +35,10 @@ import numpy as np
 from scipy.integrate import solve_ivp
 
 import exogen
-from exogen import _native, batch, reference, sampled
+from exogen import _native
+from exogen.sim import batch
+from exogen.sim import reference
+from exogen.sim import sampled
 import passive_pydy
 import readme
 from peers import section_file, table as peers_table, write_section

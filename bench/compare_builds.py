@@ -3,7 +3,7 @@
 Checks REF out in a temporary git worktree (git worktree add --detach), builds
 its extensions in place there (setup.py build_ext --inplace, EXOGEN_MARCH
 --march, default "native": older revisions' default; this tree's build has
-the portable targets of exogen.lanes and picks one at run time), then times both builds in interleaved
+the portable targets of exogen.models.lanes and picks one at run time), then times both builds in interleaved
 rounds: old, new, old, new, ..., each round a fresh subprocess per build with
 PYTHONPATH at that build's src/ (the subprocess reports exogen.__file__, the
 scenario folder it read and every exogen module it loaded, all checked to be
@@ -177,7 +177,7 @@ def callgrind_target(spec):
 # interpreter's start-up, which varies by a few million instructions from run to run, stays out;
 # the Stepper's Python loop counts the whole process (PYTHONHASHSEED=0) over 60000 extra steps.
 # The SIMD batch only with --callgrind-batch: valgrind cannot decode the AVX-512 (EVEX) instructions
-# that gcc emits for _lanes at EXOGEN_MARCH=native on an AVX-512 machine (exogen.lanes picks avx2 under it).
+# that gcc emits for _lanes at EXOGEN_MARCH=native on an AVX-512 machine (exogen.models.lanes picks avx2 under it).
 CALLGRIND_RUNS = [("simulate", name, 1, 11, 10000) for name in PAPER + EXO3] + [("stepper", "hgo-do", 1, 61, 60000)]
 CALLGRIND_BATCH = ("batch", "hgo-do", 16, 80, 64000)
 TOGGLES = {"simulate": ["__pyx_pw_6exogen_*run"], "batch": ["__pyx_pw_6exogen_*_lanes*run_lanes_chunk"],

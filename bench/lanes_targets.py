@@ -21,7 +21,7 @@ from pathlib import Path
 import numpy as np
 
 import exogen
-from exogen import lanes
+from exogen.models import lanes
 
 
 def extra_module(spec):

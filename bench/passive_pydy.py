@@ -144,7 +144,7 @@ def build(name, work, march):
     """PyDy's C for the model and the harness, compiled with one set of flags: the executable's path."""
     from pydy.codegen.c_code import CMatrixGenerator
 
-    from exogen.models import meta
+    from exogen.models.registry import meta
     s, info = spec(name), meta(name)
     work.mkdir(parents=True, exist_ok=True)
     consts, theta, u, M, F = mechanics(s.n)
@@ -360,7 +360,7 @@ def run(args):
     except ImportError:
         print("passive plant vs PyDy: skipped: pydy is not installed (pip install -e '.[bench]')")
         return None
-    from exogen.models import names
+    from exogen.models.registry import names
     models = ["exo2"] if args.quick else (args.models or names())
     unknown = [m for m in models if m not in names()]
     if unknown:

@@ -64,7 +64,7 @@ class ModelSpec:
 
 #: a link's or joint's name: what the C comments, the metadata and the outputs print
 PART_NAME_RE = re.compile(r"[A-Za-z0-9][A-Za-z0-9_]{0,63}")
-#: the largest model file read (exogen.cache.MAX_MODEL_BYTES is the same bound for files by path)
+#: the largest model file read (exogen.models.cache.MAX_MODEL_BYTES is the same bound for files by path)
 MAX_BYTES = 1 << 20
 
 

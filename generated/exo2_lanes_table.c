@@ -1,5 +1,5 @@
 /* Model exo2 of exo2.toml: its lane kernels' table (src/exogen/native/table.h) for one SIMD target,
- * compiled with EXO_LANES runs per group (src/exogen/build.py).
+ * compiled with EXO_LANES runs per group (src/exogen/models/build.py).
  *
  * GENERATED FILE: written by exogen's derive/ (python -m derive, `make derive`). Do not edit by hand.
  */

@@ -10,7 +10,7 @@ import numpy as np
 
 import exogen
 import exogen._native
-import exogen.batch
+import exogen.sim.batch
 
 
 def rmse(r, t0, t1=np.inf):
@@ -34,7 +34,7 @@ def modes(base):
     x0 = np.array([0.6, 1.0, 0.4, 0.5, -0.3, -0.5, 0.2, -1.0])
     _, x, _, _, bad = exogen._native.run(m.kernels, m.loop_index("passive"), exogen.models.check_record(m.id, p),
                                          x0, len(m.outputs), m.n, 1e-3, 5000, 10, 10**9, None, None,
-                                         exogen.desired.Desired("sine", m.n).native(m.dtype))
+                                         exogen.scenario.desired.Desired("sine", m.n).native(m.dtype))
     out["passive"] = {"bad": bad is not None, "x": x.tolist()}
     return out
 
@@ -53,7 +53,7 @@ def simd_vs_scalar(base, q):
     a = exogen.simulate_batch(base, q, trajectories=True, decimate=10)
     b = exogen.simulate_batch(base, q, trajectories=True, decimate=10, simd=True)
     scale = np.abs(a.states).max(axis=(0, 1))
-    x0, ulp = exogen.batch.initial_states(base, q), 0.0
+    x0, ulp = exogen.sim.batch.initial_states(base, q), 0.0
     for i in range(x0.shape[1]):
         nudged = x0.copy()
         nudged[:, i] = np.nextafter(nudged[:, i], np.inf)

@@ -53,7 +53,7 @@ def run_loop(name, mode, params, x0, h, n_steps, decimate=1, k_on=0, variant="la
     m = exogen.model(name)
     return _native.run(m.kernels, m.loop_index(mode, variant, extended), models.check_record(name, params),
                        np.ascontiguousarray(x0, dtype=float), len(m.outputs), m.n, float(h), int(n_steps),
-                       int(decimate), int(k_on), delay, None, exogen.desired.Desired("sine", m.n).native(m.dtype))
+                       int(decimate), int(k_on), delay, None, exogen.scenario.desired.Desired("sine", m.n).native(m.dtype))
 
 
 @functools.lru_cache(maxsize=None)

@@ -17,7 +17,9 @@ import numpy as np
 import pytest
 
 import exogen
-from exogen import build, cache, models
+from exogen import models
+from exogen.models import build
+from exogen.models import cache
 from exogen.errors import ModelError
 
 import chain_oracle

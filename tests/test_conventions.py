@@ -16,9 +16,9 @@ import pytest
 
 import exogen
 from exogen.errors import ShortWindowWarning
-from exogen.metrics import metrics
+from exogen.results.metrics import metrics
 from exogen.run import main
-from exogen.scenario import scenario_dir
+from exogen.scenario.file import scenario_dir
 
 ROOT = Path(__file__).resolve().parents[1]
 TRICKY = 'a "quoted" word, a back\\slash,\na second line, a tab\t and an accent: é'
@@ -42,6 +42,9 @@ def test_resolved_toml_reloads_to_the_same_scenario(tmp_path, name):
     for key, value in given.items():
         for sub, v in (value.items() if isinstance(value, dict) else [(None, value)]):
             got = written[key] if sub is None else written[key][sub]
+            if key == "model_file" and v.endswith(".toml"):        # a path: resolved against the scenario's folder
+                assert Path(got) == (Path(str(source)).parent / v).resolve(), (key, got)
+                continue
             assert got == (v if isinstance(got, type(v)) else [v] * len(got)), (key, sub)
 
 

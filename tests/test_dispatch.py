@@ -1,4 +1,4 @@
-"""The SIMD lanes' CPU targets (exogen.lanes, docs/install.md): the probe, the pick, each target's results,
+"""The SIMD lanes' CPU targets (exogen.models.lanes, docs/install.md): the probe, the pick, each target's results,
 and the baseline and AVX2 targets on emulated older CPUs (qemu-x86_64 -cpu, where installed)."""
 import json
 import os
@@ -15,8 +15,9 @@ import pytest
 
 import exogen
 from conftest import ROOT, assert_matches_scalar
-from exogen import _cpu, lanes
-from exogen.batch import BatchResult
+from exogen import _cpu
+from exogen.models import lanes
+from exogen.sim.batch import BatchResult
 from exogen.errors import UsageError
 
 FIELDS = ("final_state", "iae", "ise", "rmse", "iae_on", "ise_on", "rmse_on", "t_diverged", "t", "states")

@@ -7,8 +7,8 @@ from pathlib import Path
 
 import pytest
 
-from exogen import scenario_keys
-from exogen.schema import SCHEMA
+from exogen.scenario import keys as scenario_keys
+from exogen.scenario.schema import SCHEMA
 
 ROOT = Path(__file__).resolve().parents[1]
 DOCS = [ROOT / "README.md", ROOT / "CHANGELOG.md", *sorted((ROOT / "docs").glob("*.md"))]
@@ -23,7 +23,7 @@ def test_scenario_keys_md_is_generated_from_the_schema():
 
 
 def test_scenario_keys_cli_prints_every_key():
-    out = subprocess.run([sys.executable, "-m", "exogen.scenario_keys"], capture_output=True, text=True, check=True)
+    out = subprocess.run([sys.executable, "-m", "exogen.scenario.keys"], capture_output=True, text=True, check=True)
     assert out.stdout == scenario_keys.markdown()
     for key, spec in SCHEMA.items():
         for name in ([f"{key}.{s}" for s in spec] if isinstance(spec, dict) else [key]):

@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 
 import exogen
-from exogen import sampled
+from exogen.sim import sampled
 
 ROOT = Path(__file__).resolve().parents[1]
 GEN = ROOT / "generated"

@@ -630,7 +630,7 @@ def shim_run(name, values, config, qs, refs, single, observer=None):
     """Drive the shims of model `name`'s compiled kernel table (exogen._native.Controller): (status of the
     params shim, [(status, tau) per step], the log), as a runtime loop of either precision does."""
     import exogen
-    from exogen.models import native
+    from exogen.models.registry import native
     m = exogen.model(name)
     n_log = sum(size for _, size in m.meta["controller"]["log"])
     try:

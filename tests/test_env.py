@@ -1,4 +1,4 @@
-"""exogen.env.TrackingEnv: a Gymnasium environment on exogen.Plant (issue 32, item 4)."""
+"""exogen.sim.env.TrackingEnv: a Gymnasium environment on exogen.Plant (issue 32, item 4)."""
 import importlib
 import sys
 import warnings
@@ -14,7 +14,7 @@ SC = ["controller.rate_hz=100", "simulation.duration=1.0", "sensor.noise_std_rad
 def test_gymnasiums_checker_passes():
     pytest.importorskip("gymnasium")
     from gymnasium.utils.env_checker import check_env
-    from exogen.env import TrackingEnv
+    from exogen.sim.env import TrackingEnv
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")           # its advice (normalised boxes, finite bounds), not failures
         check_env(TrackingEnv(exogen.load_scenario("hgo-do-fb", SC)))
@@ -24,7 +24,7 @@ def test_reward_observation_and_truncation_follow_the_docs():
     """The sine reference of section 6.1 (amp sin(freq t) + offset) and the reward -sum e^2 dt, written here
     from docs/api.md; the episode ends at simulation.duration (truncated)."""
     pytest.importorskip("gymnasium")
-    from exogen.env import TrackingEnv
+    from exogen.sim.env import TrackingEnv
     sc = exogen.load_scenario("hgo-do-fb", SC)
     env = TrackingEnv(sc)
     amp, freq, off = (np.array(sc.data["reference"][k]) for k in ("amp", "freq", "offset"))
@@ -53,7 +53,7 @@ def test_reward_observation_and_truncation_follow_the_docs():
 
 def test_actions_are_bounded_by_the_actuator_and_divergence_terminates():
     pytest.importorskip("gymnasium")
-    from exogen.env import DEFAULT_TAU_LIMIT, DIVERGED_REWARD, TrackingEnv
+    from exogen.sim.env import DEFAULT_TAU_LIMIT, DIVERGED_REWARD, TrackingEnv
     limited = TrackingEnv(exogen.load_scenario("nominal", ["actuator.tau_max=[3.0, 2.0]"]))
     assert np.array_equal(limited.action_space.high, [3.0, 2.0]) and limited.hold == 1
     assert np.array_equal(TrackingEnv(exogen.load_scenario("nominal")).action_space.high, [DEFAULT_TAU_LIMIT] * 2)
@@ -69,7 +69,7 @@ def test_actions_are_bounded_by_the_actuator_and_divergence_terminates():
 
 def test_bad_arguments():
     pytest.importorskip("gymnasium")
-    from exogen.env import TrackingEnv
+    from exogen.sim.env import TrackingEnv
     sc = exogen.load_scenario("nominal")
     with pytest.raises(RuntimeError, match="reset"):
         TrackingEnv(sc).step([0.0, 0.0])
@@ -85,7 +85,7 @@ def test_bad_arguments():
 
 def test_missing_gymnasium_is_one_line(monkeypatch):
     monkeypatch.setitem(sys.modules, "gymnasium", None)
-    monkeypatch.delitem(sys.modules, "exogen.env", raising=False)
+    monkeypatch.delitem(sys.modules, "exogen.sim.env", raising=False)
     with pytest.raises(ImportError, match=r"exogen\[gymnasium\]") as info:
-        importlib.import_module("exogen.env")
+        importlib.import_module("exogen.sim.env")
     assert "\n" not in str(info.value)

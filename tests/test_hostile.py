@@ -20,7 +20,8 @@ import numpy as np
 import pytest
 
 import exogen
-from exogen import folders, output, safety, scenario
+from exogen import folders, safety, scenario
+from exogen.results import output
 from exogen.errors import ScenarioError, UsageError
 
 SWEEP = importlib.import_module("exogen.sweep")

@@ -9,7 +9,7 @@ import pytest
 import sympy as sp
 
 import exogen
-from exogen import reference
+from exogen.sim import reference
 
 from conftest import ROOT, catalogue, ideal, model_specs, random_params
 
@@ -102,7 +102,7 @@ def call_block(m, what, variant, x, p):
         return m.qddot(x[0:2 * n:2], x[1:2 * n:2], x[2 * n:], variant, p)
     if what == "linearize":
         return np.concatenate([a.ravel() for a in m.linearize(x[0:2 * n:2], x[1:2 * n:2], x[2 * n:], variant, p)])
-    if what.endswith("_jacobian"):             # exogen.linearize's pieces (src/exogen/jacobian.py)
+    if what.endswith("_jacobian"):             # exogen.linearize's pieces (src/exogen/sim/jacobian.py)
         return m._block(what, variant, x, p, {})
     return getattr(m, what)(x, variant, p).ravel()
 
@@ -156,7 +156,7 @@ def reference_state(rng, mode, n_points):
 @pytest.mark.parametrize("variant", ["lagrangian", "paper"])
 @pytest.mark.parametrize("mode", exogen.model("exo2").meta["modes"])
 def test_exo2_closed_loop_equals_the_numpy_reference(mode, variant, extended, rng):
-    """The compiled loop against src/exogen/reference.py (written by hand from the equations), at 1,000
+    """The compiled loop against src/exogen/sim/reference.py (written by hand from the equations), at 1,000
     random states and records, to 1e-12 of each point's scale; with the Taylor delay in the kernel and
     with the same delayed angles q_i - r_ij qdot_i given as qdel."""
     m = exogen.model("exo2")

@@ -11,7 +11,8 @@ import numpy as np
 import pytest
 
 import exogen
-from exogen import lanes, models
+from exogen import models
+from exogen.models import lanes
 
 MODES = {"nominal": ["mode=nominal"], "do_full_state": ["mode=do-full-state"], "hgo_do": ["mode=hgo-do"],
          "do_full_state_momentum": ["mode=do-full-state", "controller.do=momentum"],
@@ -39,7 +40,7 @@ def lane_batch(name, mode, variant, ext, sine, steps):
         p["friction_b"] = 0.2
         p["friction_fc"] = 0.1
         p["friction_eps"] = 0.05
-    assert sc.n_steps == steps and sc.kernel_mode == mode and bool(exogen.batch.extended(p).all()) == ext
+    assert sc.n_steps == steps and sc.kernel_mode == mode and bool(exogen.sim.batch.extended(p).all()) == ext
     return sc, p
 
 

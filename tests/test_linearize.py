@@ -7,8 +7,8 @@ import numpy as np
 import pytest
 
 import exogen
-from exogen import desired
-from exogen.params import extended
+from exogen.scenario import desired
+from exogen.models.record import extended
 
 PLANTS = [("exo2", "lagrangian"), ("exo2", "paper"), ("exo3", "lagrangian")]
 #: the hanging leg at rest (docs/design.md section 1): every link along the downward vertical
@@ -263,7 +263,7 @@ def test_symbolic_matches_the_compiled_model(name, variant):
     assert s.M.shape == (n, n) and s.C.shape == (n, n) and s.G.shape == (n, 1)
     assert s.f.shape == (2 * n, 1) and s.g.shape == (2 * n, n)
     d = m.meta["defaults"]
-    values = {**{f"{k}{i + 1}": d[k][i] for k in ("m", "l", "d", "I") for i in range(n)}, "g": d["g"]}
+    values = {**{f"{k}{i + 1}": d[k][i] for k in ("m", "l", "d", "d_perp", "I") for i in range(n)}, "g": d["g"]}
     par = [values[str(p)] for p in s.params]
     args = [*s.q, *s.qdot, *s.params]
     fM, fC, fG, fc, ff, fg = (sp.lambdify(args, e, "numpy") for e in (s.M, s.C, s.G, s.c, s.f, s.g))

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 import exogen
-from exogen.metrics import read_metrics
+from exogen.results.metrics import read_metrics
 from exogen.names import legacy_entry, public
 from exogen.run import main as run_main
 from exogen.sweep import read_rows

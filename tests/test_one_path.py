@@ -17,8 +17,8 @@ import pytest
 
 import exogen
 from derive.model_file import load_model
-from exogen import reference
-from exogen.metrics import indices
+from exogen.sim import reference
+from exogen.results.metrics import indices
 from exogen.sweep import draws, load_spec, sweep
 
 from conftest import ROOT, run_loop, assert_lanes_match_scalar

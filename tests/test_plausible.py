@@ -13,7 +13,8 @@ import numpy as np
 import pytest
 
 import exogen
-from exogen import bounds, safety, stability
+from exogen import bounds, safety
+from exogen.sim import stability
 from exogen.errors import ScenarioError, ShortWindowWarning
 
 SHORT = ["simulation.duration=1.0", "simulation.h=0.001", "disturbance.t_on=0.5"]
@@ -88,7 +89,7 @@ def test_text_inputs_have_a_size_cap(tmp_path, monkeypatch):
 
 def _table_scenario(tmp_path, t, q, h=0.001):
     pytest.importorskip("scipy")
-    from exogen.scenario import from_document
+    from exogen.scenario.file import from_document
     lines = ["t,q1,q2"] + [",".join(repr(float(v)) for v in row) for row in zip(t, q[:, 0], q[:, 1])]
     (tmp_path / "t.csv").write_text("\n".join(lines) + "\n")
     d = dict(exogen.load_scenario("nominal", [f"simulation.h={h}", "simulation.duration=1.0",
@@ -115,7 +116,7 @@ def test_a_smooth_table_finer_than_h_loads_and_tracks_its_numbers(tmp_path):
     t = np.linspace(0.0, 1.0, 2001)
     q = np.stack([0.3 * np.sin(2 * t), 0.2 * np.cos(3 * t)], axis=1)
     sc = _table_scenario(tmp_path, t, q)()
-    from exogen import desired
+    from exogen.scenario import desired
     out = desired.evaluate(desired.from_scenario(sc), np.array([0.25, 0.5]), sc.params(), sc.model_file)
     assert np.allclose(out[:, :2], [[0.3 * np.sin(0.5), 0.2 * np.cos(0.75)], [0.3 * np.sin(1.0), 0.2 * np.cos(1.5)]],
                        atol=1e-9)

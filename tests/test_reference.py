@@ -4,9 +4,9 @@ import pytest
 from scipy.integrate import solve_ivp
 
 import exogen
-import exogen.batch
-from exogen import reference
-from exogen.metrics import indices
+import exogen.sim.batch
+from exogen.sim import reference
+from exogen.results.metrics import indices
 
 from conftest import run_loop, assert_lanes_match_scalar
 
@@ -71,7 +71,7 @@ def test_batched_reference_agrees_with_scipy_solve_ivp(name):
     side, integrated piecewise around the load step at t_on: the difference is RK4's error, below 1e-8."""
     sc = exogen.load_scenario(name, ["simulation.duration=2.5", "disturbance.t_on=1.0"])
     p = jittered(sc, 3)
-    x0 = exogen.batch.initial_states(sc, p)
+    x0 = exogen.sim.batch.initial_states(sc, p)
     final = reference.run_batch(sc.kernel_mode, sc.model, p, x0, sc.h, sc.n_steps, sc.k_on)
     for i in range(len(p)):
         P = reference.prepare(p[i])
@@ -95,7 +95,7 @@ def test_batch_equals_single_runs_bit_for_bit(name):
     sc = exogen.load_scenario(name, ["simulation.duration=12.0"])
     p = jittered(sc, 5)
     b = exogen.simulate_batch(sc, p, trajectories=True)
-    x0 = exogen.batch.initial_states(sc, p)
+    x0 = exogen.sim.batch.initial_states(sc, p)
     for i in range(len(p)):
         t, states, outputs, _, bad = run_loop("exo2", sc.kernel_mode, p[i], x0[i], sc.h, sc.n_steps, 1, sc.k_on,
                                               sc.model)
@@ -139,7 +139,7 @@ def test_batch_bad_input():
         exogen.simulate_batch(sc, np.zeros(3))
     with pytest.raises(ValueError, match="threads"):
         exogen.simulate_batch(sc, np.repeat(sc.params()[None], 2), threads=0)
-    assert exogen.batch.trajectory_bytes(sc, 1000) == 1000 * 30001 * 4 * 8
+    assert exogen.sim.batch.trajectory_bytes(sc, 1000) == 1000 * 30001 * 4 * 8
 
 
 SIMD_CASES = [(n, m) for m in ("lagrangian", "paper") for n in ("nominal", "do-full-state", "hgo-do", "hgo-do-fb")
@@ -167,7 +167,7 @@ def test_simd_on_the_printed_hgo_do_stays_within_the_loops_own_rounding_sensitiv
     """
     sc = exogen.load_scenario("hgo-do", ["model=paper"])
     p = jittered(sc, 11)
-    x0 = exogen.batch.initial_states(sc, p)
+    x0 = exogen.sim.batch.initial_states(sc, p)
     a = exogen.simulate_batch(sc, p, trajectories=True, decimate=10)
     b = exogen.simulate_batch(sc, p, trajectories=True, decimate=10, simd=True)
     scale = np.abs(a.states).max(axis=1)
@@ -234,7 +234,7 @@ def test_friction_and_actuator_limit_equal_reference(name):
     t, states, outputs = reference.simulate(sc)
     assert np.abs(states - res.state).max() <= 1e-10
     assert np.abs(outputs[:, 0:2] - res.tau).max() <= 1e-10
-    frac = exogen.metrics.saturation(res)
+    frac = exogen.results.metrics.saturation(res)
     assert 0 < max(frac) < 1                                   # the limit is hit, not always
     assert np.all(np.abs(res.tau) <= np.array([4.0, 2.0]) * (1 + 1e-15))
 
@@ -289,7 +289,7 @@ def test_momentum_batch_and_errors():
     sc = exogen.load_scenario("do-full-state", ["controller.do=momentum", "simulation.duration=11.0"])
     p = jittered(sc, 3)
     b = exogen.simulate_batch(sc, p, trajectories=True)
-    x0 = exogen.batch.initial_states(sc, p)
+    x0 = exogen.sim.batch.initial_states(sc, p)
     for i in range(3):
         _, states, _, _, _ = run_loop("exo2", sc.kernel_mode, p[i], x0[i], sc.h, sc.n_steps, 1, sc.k_on, sc.model)
         assert np.array_equal(b.states[i], states)

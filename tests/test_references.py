@@ -3,7 +3,7 @@
 The C evaluator (src/exogen/native/reference.h) against the series written out
 here and against scipy's own spline object; the closed loops with fourier and
 table references through simulate, Stepper, the scalar and SIMD batches and a
-sampled-data run, against the numpy reference (exogen.reference) or each
+sampled-data run, against the numpy reference (exogen.sim.reference) or each
 other; and every validation error from the CLI (exit 2, one line, nothing
 written).
 """
@@ -14,7 +14,8 @@ import numpy as np
 import pytest
 
 import exogen
-from exogen import desired, reference
+from exogen.scenario import desired
+from exogen.sim import reference
 from exogen.errors import ScenarioError
 
 from conftest import assert_lanes_match_scalar
@@ -52,7 +53,7 @@ def scenario_file(folder, base, ref, overrides=()):
     data = dict(exogen.load_scenario(base, list(overrides)).data)
     data["reference"] = ref
     data["name"] = "ref-test"
-    from exogen.scenario import from_document
+    from exogen.scenario.file import from_document
     path = folder / "ref-test.toml"
     path.write_text(from_document(data, folder=str(folder)).to_toml())
     return path
@@ -114,7 +115,7 @@ def test_table_evaluator_equals_scipys_spline(tmp_path, name, periodic):
 # --- the closed loops --------------------------------------------------------
 
 def test_fourier_and_table_loops_equal_the_numpy_reference(tmp_path, rng):
-    """exo2 (the numpy reference's leg): simulate with each kind against exogen.reference.simulate."""
+    """exo2 (the numpy reference's leg): simulate with each kind against exogen.sim.reference.simulate."""
     cases = [fourier_doc(2, rng), {"kind": "table", "file": write_table(tmp_path, 2, True), "periodic": True},
              {"kind": "table", "file": write_table(tmp_path, 2, False, rows=60, period=3.5, name="open.csv"),
               "periodic": False}]

@@ -9,7 +9,9 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 import exogen
-from exogen import plot, scenario
+from exogen import scenario
+from exogen.scenario import schema
+from exogen.results import plot
 from exogen.run import main
 
 SHORT = ["--set", "simulation.duration=11.0"]
@@ -33,8 +35,10 @@ def test_run_writes_all_outputs(tmp_path, capsys):
     assert all(len(m[c][w][k]) == 2 for c in ("tracking", "velocity_estimate", "disturbance_estimate")
                for w in ("whole_run", "after_t_on") for k in ("iae", "ise", "rmse"))
     # the resolved scenario reloads to the same scenario
-    again = exogen.load_scenario(d / "scenario.toml")
-    assert again.data == exogen.load_scenario("hgo-do", ["simulation.duration=11.0"]).data
+    again, first = exogen.load_scenario(d / "scenario.toml"), exogen.load_scenario("hgo-do", ["simulation.duration=11.0"])
+    assert again.to_toml() == first.to_toml() and again.params().tobytes() == first.params().tobytes()
+    assert {k: v for k, v in again.data.items() if k != "parameters"} == \
+        {k: v for k, v in first.data.items() if k != "parameters"}        # [parameters] gains the defaults (d_perp)
 
 
 def test_csv_round_trips_to_the_npz(tmp_path):
@@ -142,7 +146,7 @@ def test_plot_writes_the_paper_figures(tmp_path):
 
 # --- the loader under random input ------------------------------------------------------------
 
-keys = st.sampled_from(scenario._all_keys() + ["mode", "model", "gains", "name", "bogus", "controller.bogus"])
+keys = st.sampled_from(schema._all_keys() + ["mode", "model", "gains", "name", "bogus", "controller.bogus"])
 values = st.recursive(st.none() | st.booleans() | st.integers(-10**6, 10**6) | st.floats(allow_nan=True)
                       | st.text(max_size=8), lambda c: st.lists(c, max_size=4), max_leaves=8)
 toml_values = st.sampled_from(["20", "0", "-1", "1e400", "[8, 8]", "[8]", "[[0.1, 0.1], [0.2, 0.2]]", "true",

@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 
 import exogen
-from exogen.metrics import PAPER_TABLE_2, metrics
+from exogen.results.metrics import PAPER_TABLE_2, metrics
 
 _CACHE = {}
 

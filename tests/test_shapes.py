@@ -11,8 +11,8 @@ import numpy as np
 import pytest
 
 import exogen
-from exogen.models import meta
-from exogen.simulate import Loop
+from exogen.models.registry import meta
+from exogen.sim.simulate import Loop
 
 ROOT = Path(__file__).resolve().parents[1]
 HARNESS = ROOT / "tests" / "data" / "shape_harness.c"

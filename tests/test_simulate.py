@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 import exogen
-from exogen import reference
+from exogen.sim import reference
 
 from conftest import run_loop
 

@@ -10,10 +10,11 @@ import numpy as np
 import pytest
 
 import exogen
-import exogen.plot
-from exogen import batch, lanes
+import exogen.results.plot
+from exogen.sim import batch
+from exogen.models import lanes
 from exogen.errors import UsageError
-from exogen.metrics import indices
+from exogen.results.metrics import indices
 from exogen.sweep import draws, load_spec, parse_spec, read_rows, run_chunk, sweep
 from exogen.sweep.checkpoint import Checkpoint, WriterLock
 from exogen.sweep.__main__ import main
@@ -59,10 +60,11 @@ def test_grid_is_the_product_times_samples():
 
 
 def test_invalid_samples_are_reported_not_run():
-    sp = spec(vary=[{"key": "parameters.d", "dist": "uniform", "low": 0.5, "high": 3.0}])
+    sp = spec(vary=[{"key": "parameters.d", "dist": "uniform", "low": 0.5, "high": 8000.0}])   # d beyond 1000 m
     res = sweep(sp, threads=1)
     bad = [r for r in res.rows if r["status"] == "invalid"]
-    assert bad and all("d = " in r["error"] and "rmse_on1" not in r for r in bad)
+    assert bad and all("parameters.d" in r["error"] and "must be <= 1000" in r["error"] and "rmse_on1" not in r
+                       for r in bad)
     assert res.summary["invalid"] == len(bad) and res.summary["valid"] == 24 - len(bad)
 
 
@@ -194,7 +196,7 @@ def test_sampled_data_base_runs_sample_by_sample():
                                                     "values": [0.0]}]})
 
 
-@pytest.mark.skipif(not exogen.plot.available(), reason="matplotlib (exogen[plot]) not installed")
+@pytest.mark.skipif(not exogen.results.plot.available(), reason="matplotlib (exogen[plot]) not installed")
 def test_plot_writes_histograms_line_and_heatmap(tmp_path):
     one = tmp_path / "one.toml"
     one.write_text('base = "nominal"\nset = ["simulation.duration=11.0"]\n[[vary]]\nkey = "controller.Tp"\n'
@@ -420,7 +422,7 @@ def test_a_relative_base_path_is_found_beside_the_spec(tmp_path, monkeypatch):
 
 def test_checkpoint_rows_come_back_exactly_in_their_order_and_damage_is_one_line(tmp_path):
     from exogen.sweep.checkpoint import decode, encode
-    sp = spec(vary=[{"key": "parameters.d", "dist": "uniform", "low": 0.5, "high": 3.0}])
+    sp = spec(vary=[{"key": "parameters.d", "dist": "uniform", "low": 0.5, "high": 8000.0}])   # d beyond 1000 m
     rows = sweep(sp, threads=1).rows
     assert {r["status"] for r in rows} == {"ok", "invalid"}
     odd = dict(rows[[r["status"] for r in rows].index("ok")], sample=99, status="diverged", t_diverged=-0.0,

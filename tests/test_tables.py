@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 import exogen
-from exogen import plot
+from exogen.results import plot
 from exogen.run import main as run_main
 from exogen.sweep import parse_spec, sweep
 from exogen.sweep.__main__ import main as sweep_main
@@ -18,7 +18,7 @@ xr = pytest.importorskip("xarray")
 needs_plot = pytest.mark.skipif(not plot.available(), reason="matplotlib (exogen[plot]) not installed")
 
 SHORT = ["simulation.duration=11.0"]
-#: the SI units of docs/design.md section 1, written out here by the signal's meaning (not exogen.tables.UNITS)
+#: the SI units of docs/design.md section 1, written out here by the signal's meaning (not exogen.results.tables.UNITS)
 EXPECTED_UNITS = [(r"t", "s"), (r"q\d", "rad"), (r"q\ddot", "rad/s"), (r"q\d_d", "rad"), (r"q\ddot_d", "rad/s"),
                   (r"q\dhat", "rad"), (r"q\ddothat", "rad/s"), (r"tau\d", "N m"), (r"tau\d_d", "N m"),
                   (r"tau\dhat", "rad/s^2"), (r"tau\dhat_d", "N m"), (r"z\d", "rad/s^2"), (r"xi\d", "N m s"),

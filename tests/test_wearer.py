@@ -11,7 +11,9 @@ import numpy as np
 import pytest
 
 import exogen
-from exogen import desired, gait, wearer
+from exogen.scenario import desired
+from exogen.scenario import gait
+from exogen.scenario import wearer
 from exogen.errors import ScenarioError
 
 SCENARIOS = Path(__file__).resolve().parents[1] / "scenarios"
@@ -57,7 +59,7 @@ def _positions(q, l, d_w, foot_at_end):
 def test_the_strapped_leg_adds_its_kinetic_and_potential_energy_on_exo2():
     """M and G of exo2 with a 70 kg, 1.75 m wearer, less the exoskeleton's own, equal the wearer's segments'
     sum_k m_k Jv_k^T Jv_k + I_k Jw_k^T Jw_k and dV/dq of V = g sum_k m_k y_k, written here from positions (the
-    foot carried at the shank's end, exogen.wearer's rule for a segment without a link)."""
+    foot carried at the shank's end, exogen.scenario.wearer's rule for a segment without a link)."""
     sc = exogen.load_scenario("gait")
     m = exogen.model("exo2")
     seg = exogen.wearer_segments(70.0, 1.75)

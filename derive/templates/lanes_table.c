@@ -1,5 +1,5 @@
 /* Model ${NAME} of ${SOURCE}: its lane kernels' table (src/exogen/native/table.h) for one SIMD target,
- * compiled with EXO_LANES runs per group (src/exogen/build.py).
+ * compiled with EXO_LANES runs per group (src/exogen/models/build.py).
  *
  * GENERATED FILE: written by exogen's ${GENERATED_BY}. Do not edit by hand.
  */

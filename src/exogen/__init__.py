@@ -8,24 +8,24 @@
     s = exogen.symbolic("exo3")        # SymPy: s.M, s.C, s.G, s.f, s.g (docs/linearize.md)
 
 Reading models and scenarios imports no compiled code; the compiled runtime
-(exogen._native, and the SIMD lanes' target that exogen.lanes picks for this CPU)
+(exogen._native, and the SIMD lanes' target that exogen.models.lanes picks for this CPU)
 loads on the first run; exogen.native_info() says which target runs.
 """
-from .batch import BatchResult, simulate_batch
 from .errors import ModelError, ScenarioError, SimulationDiverged
-from .expressions import symbolic
-from .lanes import native_info
-from .models import Model, controller_sources, model
-from .plant import Plant, Plants
-from .sampled import Controller
-from .scenario import Scenario, available, load_scenario
-from .simulate import Result, Stepper, simulate
-from .stability import linearize
-from .statespace import to_control
+from .models.lanes import native_info
+from .models.registry import Model, controller_sources, model
+from .models.symbolic import symbolic
+from .scenario.file import Scenario, available, load_scenario
+from .scenario.wearer import wearer_segments
+from .sim.batch import BatchResult, simulate_batch
+from .sim.plant import Plant, Plants
+from .sim.sampled import Controller
+from .sim.simulate import Result, Stepper, simulate
+from .sim.stability import linearize
+from .sim.statespace import to_control
 from .sweep import sweep  # the function; the package exogen.sweep is also `python -m exogen.sweep`
-from .wearer import wearer_segments
 
-__version__ = "0.2.0"
+from ._version import __version__  # noqa: F401  (exogen.__version__)
 
 __all__ = ["BatchResult", "Controller", "Model", "ModelError", "Plant", "Plants", "Result", "Scenario",
            "ScenarioError", "SimulationDiverged", "Stepper", "available", "controller_sources", "linearize",

@@ -1,4 +1,4 @@
-"""exogen-cache: show or empty the model cache (exogen.cache), where model files loaded by path are built.
+"""exogen-cache: show or empty the model cache (exogen.models.cache), where model files loaded by path are built.
 
     exogen-cache list      every entry: its model, size, when and how long it took to build, its folder
     exogen-cache clear     remove every entry (and what builds left half-way); nothing else in the folder
@@ -7,7 +7,7 @@
 import argparse
 import sys
 
-from . import cache
+from .models import cache
 from .safety import Parser, guard
 
 

@@ -1,10 +1,8 @@
 """Errors exogen raises on purpose."""
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 if TYPE_CHECKING:
     import numpy as np
-
-    from .simulate import Result
 
 
 class ScenarioError(ValueError):
@@ -18,9 +16,10 @@ class ScenarioError(ValueError):
 
 
 class SimulationDiverged(RuntimeError):
-    """The closed loop left the finite numbers: `t` and `state` where, `result` what was computed before."""
+    """The closed loop left the finite numbers: `t` and `state` where, `result` what was computed before (an
+    exogen.Result, or None)."""
 
-    def __init__(self, t: float, state: "np.ndarray", result: "Result | None") -> None:
+    def __init__(self, t: float, state: "np.ndarray", result: Any) -> None:
         self.t, self.state, self.result = t, state, result
         super().__init__(f"simulation diverged at t = {t:.6g} s: state = {[float(v) for v in state]}; "
                          f"{0 if result is None else len(result.t)} samples kept")
@@ -36,4 +35,4 @@ class ModelError(ScenarioError):
 
 
 class ShortWindowWarning(RuntimeWarning):
-    """A metric window has fewer than two samples (exogen.metrics.MIN_SAMPLES): its IAE, ISE and RMSE are NaN."""
+    """A metric window has fewer than two samples (exogen.results.metrics.MIN_SAMPLES): its IAE, ISE and RMSE are NaN."""

@@ -16,6 +16,7 @@ import socket
 import tempfile
 from pathlib import Path
 
+from ._version import __version__
 from .errors import UsageError
 from .safety import name_problem
 
@@ -188,7 +189,7 @@ def atomic_dir(directory, force=False, kind="run", info=None):
     try:
         os.chmod(tmp, 0o755)
         yield tmp
-        manifest = {"written_by": "exogen", "version": _version(), "kind": kind, "name": directory.name,
+        manifest = {"written_by": "exogen", "version": __version__, "kind": kind, "name": directory.name,
                     **(info or {})}
         (tmp / MANIFEST).write_text(json.dumps(manifest, indent=2) + "\n")
         if os.path.lexists(directory) and force:
@@ -211,11 +212,6 @@ def _place(tmp, directory):
     except FileExistsError:
         raise UsageError(f"{directory} appeared while this ran; kept it (pass --force to replace an exogen "
                          f"result)") from None
-
-
-def _version():
-    from . import __version__
-    return __version__
 
 
 def umask():

@@ -8,13 +8,14 @@ import sys
 import textwrap
 from pathlib import Path
 
-from . import output, plot, stability
 from .errors import ScenarioError, SimulationDiverged, UsageError
-from .metrics import WIDTH, metrics, paper_scenario, table
-from .safety import Parser, check_memory, guard
-from .safety import fail as _fail
-from .scenario import available, check_t_on, load_scenario
-from .simulate import simulate
+from .folders import check_target
+from .results import output, plot
+from .results.metrics import WIDTH, metrics, paper_scenario, table
+from .safety import Parser, check_memory, fail as _fail, guard
+from .scenario.file import available, check_t_on, load_scenario
+from .sim import stability
+from .sim.simulate import simulate
 
 
 def parser():
@@ -64,7 +65,7 @@ def _main(argv):
         stability.check(sc, overrides)
         check_memory(output.run_bytes(sc), f"{sc.name}: a run of {sc.n_steps + 1:.4g} samples")
         target = Path(args.out) / sc.name
-        output.check_target(target, "run", args.force)
+        check_target(target, "run", args.force)
     except (ScenarioError, UsageError) as e:
         return fail(str(e))
 

@@ -11,6 +11,7 @@ import threading
 import warnings
 from pathlib import Path
 
+from ._version import __version__
 from .errors import UsageError
 
 NAME_RE = re.compile(r"[A-Za-z0-9._-]+")
@@ -190,7 +191,6 @@ class Parser(argparse.ArgumentParser):
         if script is not None and "prog" not in kwargs:
             kwargs["prog"] = cli_name(script, module)
         super().__init__(*args, **kwargs)
-        from . import __version__
         self.add_argument("--version", action="version", version=f"%(prog)s {__version__}",
                           help="print the name and version of exogen and exit")
 

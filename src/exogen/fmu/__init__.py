@@ -35,10 +35,10 @@ import tempfile
 import uuid
 from pathlib import Path
 
-from .. import load_scenario, stability
-from ..scenario import Scenario
 from ..errors import ScenarioError, UsageError
 from ..folders import atomic_file, check_file_target
+from ..scenario.file import Scenario, load_scenario
+from ..sim import stability
 from ._build import FmuError, compile_binary, config_header, noise_table, write_sources, zip_folder
 from ._layout import KINDS, layout
 from ._xml import model_description

@@ -6,9 +6,9 @@ interrupted (nothing written). An existing FILE is replaced only with --force, a
 import argparse
 import sys
 
+from . import FmuError, KINDS, build
 from ..errors import ScenarioError, UsageError
 from ..safety import Parser, fail, guard
-from . import KINDS, FmuError, build
 
 
 def parser():

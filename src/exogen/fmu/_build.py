@@ -9,7 +9,8 @@ from pathlib import Path
 
 import numpy as np
 
-from .. import models, sampled
+from .. import models
+from ..sim import sampled
 
 HERE = Path(__file__).resolve().parent
 NATIVE = HERE.parent / "native"
@@ -118,7 +119,7 @@ def config_header(sc, kind, lay, identifier, guid, noise_rows):
 
 
 def noise_table(sc, kind):
-    """The closed loop's [sensor] angle noise per sample (exogen.sampled.measurement_noise), or None."""
+    """The closed loop's [sensor] angle noise per sample (exogen.sim.sampled.measurement_noise), or None."""
     if kind != "closed-loop" or sc.data.get("sensor", {}).get("noise_std_rad", 0.0) == 0.0:
         return None
     n_sub = int(round(1.0 / (sc.rate_hz * sc.h)))

@@ -9,8 +9,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .. import models, sampled
+from .. import models
 from ..names import entry
+from ..sim import sampled
 
 KINDS = ("closed-loop", "controller", "plant")
 

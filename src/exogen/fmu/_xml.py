@@ -3,7 +3,7 @@ import xml.etree.ElementTree as ET
 
 import numpy as np
 
-from .. import __version__
+from .._version import __version__
 
 #: SI base-unit exponents of every unit the FMUs use
 UNIT_BASE = {"rad": {"rad": 1}, "rad/s": {"rad": 1, "s": -1}, "rad/s2": {"rad": 1, "s": -2},

@@ -148,7 +148,7 @@ static void fmu_fill_cparams(exo_cparams *c, const exo_params *p, double Ts)
     c->observer = EXO_OBSERVER;
 }
 
-/* Start the observers as exogen.sampled.Sampling: xhat(0), z = -alpha what(0) (tauhat(0) = 0), eta = 0. */
+/* Start the observers as exogen.sim.sampled.Sampling: xhat(0), z = -alpha what(0) (tauhat(0) = 0), eta = 0. */
 static void fmu_ctrl_start(exo_fmu *m)
 {
     const double *xhat = m->r.v + EXO_VR_XHAT0;
@@ -202,7 +202,7 @@ static int fmu_check_params(exo_fmu *m)
 }
 
 #if EXO_HAS_PLANT
-/* The extended closed loop when the record has friction or a finite actuator limit (exogen.params.extended),
+/* The extended closed loop when the record has friction or a finite actuator limit (exogen.scenario.params.extended),
  * and its constants. */
 static void fmu_kernel(exo_system *s, const exo_params *p)
 {

@@ -1,6 +1,6 @@
 /* The kernel table of one model (docs/design.md section 9): the one seam between a model's compiled code
  * and the runtime. derive/ emits one instance per model (generated/NAME_table.c, NAME_lanes_table.c);
- * exogen's loader (src/exogen/build.py) compiles it with the model's kernels into a shared library, reads
+ * exogen's loader (src/exogen/models/build.py) compiles it with the model's kernels into a shared library, reads
  * the table through exo_model_table_get() (exo_lanes_table_get()) and refuses it unless its hash is the
  * derivation hash of the model's metadata. The runtime (_native, _lanes_*) reads kernels, sizes and angle
  * states from here only: it never names a model or a kernel.

@@ -40,19 +40,19 @@ from typing import Any
 
 import numpy as np
 
-from ..batch import METRICS, simulate_batch
-from ..errors import ScenarioError, SimulationDiverged
-from ..metrics import indices
-from ..names import entry, legacy_entry
-from ..simulate import simulate
-from ..output import atomic_dir
-from ..plot import save
-from .. import stability
-from ..params import friction_defaults
-from ..safety import huge_int, is_path, name_problem, read_named, strict_json
-from ..scenario import check_t_on, load_scenario, scenario_dir
-from ..schema import SCHEMA
 from . import designs
+from ..errors import ScenarioError, SimulationDiverged
+from ..models.record import friction_defaults
+from ..names import entry, legacy_entry
+from ..results.metrics import indices, worst_rmse_on
+from ..results.output import atomic_dir
+from ..results.plot import save
+from ..safety import huge_int, is_path, name_problem, read_named, strict_json
+from ..scenario.file import check_t_on, load_scenario, scenario_dir
+from ..scenario.schema import SCHEMA
+from ..sim import stability
+from ..sim.batch import METRICS, simulate_batch
+from ..sim.simulate import simulate
 from .designs import DESIGNS
 
 SPEC_KEYS = {"base", "set", "samples", "seed", "threshold", "vary", "name", "description", "design", "sensitivity"}
@@ -402,11 +402,6 @@ class SweepResult:
     complete: bool
 
 
-def worst_rmse_on(spec, row):
-    """The largest tracking RMSE after t_on over the joints of one row."""
-    return max(row[f"rmse_on{j + 1}"] for j in range(spec.base.n_joints))
-
-
 def _summary(spec, rows, elapsed):
     """Counts, percentiles over the runs that finished, the worst case and the threshold's share.
 
@@ -570,7 +565,7 @@ def _run_on(client, spec, inputs, todo, simd, rows, bar, checkpoint=None):
     """Run the todo samples on a dask cluster in chunks sized by its worker threads, into rows."""
     from distributed import as_completed
 
-    from .. import lanes
+    from ..models import lanes
     from . import cluster
     size = cluster.chunk_size(len(inputs), cluster.cores(client), lanes.module().LANES)
     futures = [client.submit(run_chunk, spec.base, ids, [inputs[i] for i in ids], 1, simd, pure=False)

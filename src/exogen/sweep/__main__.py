@@ -15,11 +15,12 @@ import sys
 import tomllib
 from pathlib import Path
 
-from .. import lanes, plot
+from . import METRICS, available_specs, load_spec, n_samples, spec_dir, sweep, sweep_bytes, write
 from ..errors import ScenarioError, UsageError
 from ..folders import check_target
+from ..models import lanes
+from ..results import plot
 from ..safety import Parser, check_memory, fail, guard
-from . import METRICS, available_specs, load_spec, n_samples, spec_dir, sweep, sweep_bytes, write
 from .checkpoint import Checkpoint, WriterLock
 
 METRIC_PREFIXES = tuple(METRICS)

@@ -26,9 +26,9 @@ from pathlib import Path
 
 import numpy as np
 
+from . import STATUSES, columns, spec_hash
 from ..errors import ScenarioError, UsageError
 from ..folders import atomic_file
-from . import STATUSES, columns, spec_hash
 
 #: the share of a sweep's time its checkpoints may take (measured: a write ~3 ms, mostly fsync)
 BUDGET = 0.02

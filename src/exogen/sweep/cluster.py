@@ -1,4 +1,5 @@
 """A dask.distributed cluster for a sweep: connect fast or fail in one line, check the workers' exogen."""
+from .._version import __version__
 from ..errors import UsageError
 
 #: seconds to wait for the scheduler before giving up
@@ -39,7 +40,6 @@ def connect(address, timeout=CONNECT_TIMEOUT):
 
 def check_workers(client, timeout=CONNECT_TIMEOUT):
     """UsageError unless the cluster has workers and each runs this exogen version."""
-    from .. import __version__
     want = f"exogen {__version__}"
     try:
         client.wait_for_workers(1, timeout=timeout)

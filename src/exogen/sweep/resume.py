@@ -2,9 +2,9 @@
 import json
 import os
 
+from . import METRICS, _flat, draws, read_rows, spec_hash
 from ..errors import ScenarioError, UsageError
 from ..folders import owned
-from . import METRICS, _flat, draws, read_rows, spec_hash
 
 
 def load_done(target, spec, checkpoint=None):

@@ -1,15 +1,15 @@
 """Compile a model's generated C into its libraries, and load their kernel tables (docs/design.md section 9).
 
 One path for every model: setup.py compiles the shipped models with these
-functions when the wheel is built (into exogen/_built/), exogen.cache
+functions when the wheel is built (into exogen/_built/), exogen.models.cache
 compiles a model loaded by path into the user's cache; both are loaded by
 load_kernels / load_lanes, which refuse a table whose derivation hash is not
 the metadata's. A model's libraries:
 
     NAME.so              its kernels, closed loops, constants, embedded controllers and
                          kernel table (NAME_table.c): exogen._native runs them
-    NAME_lanes_TARGET.so its lane kernels for one SIMD target (exogen.lanes), with
-                         exogen.lanes.WIDTH[TARGET] runs per group: exogen._lanes_TARGET runs them
+    NAME_lanes_TARGET.so its lane kernels for one SIMD target (exogen.models.lanes), with
+                         exogen.models.lanes.WIDTH[TARGET] runs per group: exogen._lanes_TARGET runs them
 
 The scalar flags are exogen._native's own (no vectoriser; on x86-64 Linux the
 closed loops as GCC target_clones for x86-64-v3 and the baseline); the lane
@@ -29,7 +29,7 @@ import sys
 import sysconfig
 from pathlib import Path
 
-HERE = Path(__file__).resolve().parent
+HERE = Path(__file__).resolve().parents[1]       # the exogen package
 NATIVE = HERE / "native"                 # table.h, trig.h ...: the runtime's headers, shipped in the wheel
 X86 = platform.machine().lower() in ("x86_64", "amd64", "i386", "i686")
 LINUX_X86_64 = sys.platform.startswith("linux") and platform.machine().lower() in ("x86_64", "amd64")
@@ -40,14 +40,14 @@ class BuildError(RuntimeError):
 
 
 def _lanes():
-    """exogen.lanes (TARGETS, WIDTH, MARCH), also when this file runs outside the package (setup.py)."""
+    """exogen.models.lanes (TARGETS, WIDTH, MARCH), also when this file runs outside the package (setup.py)."""
     try:
         from . import lanes
         return lanes
     except ImportError:
         import runpy
         import types
-        return types.SimpleNamespace(**runpy.run_path(str(HERE / "lanes.py")))
+        return types.SimpleNamespace(**runpy.run_path(str(HERE / "models" / "lanes.py")))
 
 
 def compiler():
@@ -94,7 +94,7 @@ def scalar_flags():
 
 
 def lane_targets():
-    """{target: its -m flags}: EXOGEN_MARCH's one, or every exogen.lanes target on x86, or the base."""
+    """{target: its -m flags}: EXOGEN_MARCH's one, or every exogen.models.lanes target on x86, or the base."""
     lanes = _lanes()
     if march():
         return {lanes.MARCH: [f"-march={march()}"]}
@@ -168,7 +168,7 @@ def _check(table, digest, path, how):
 def load_kernels(path, digest, how):
     """The Kernels of the scalar library at path, refused (BuildError, saying `how` to rebuild) unless its
     table's hash is `digest`, the model metadata's derivation hash."""
-    from . import _native
+    from .. import _native
     address, lib = _table(path, "exo_model_table_get")
     return _check(_native.Kernels(address, lib), digest, path, how)
 

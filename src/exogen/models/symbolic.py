@@ -9,7 +9,7 @@ from pathlib import Path
 from dataclasses import dataclass
 
 from .cache import read_literal
-from .models import model, optional
+from .registry import model, optional
 
 
 @dataclass(frozen=True)

@@ -18,8 +18,8 @@ compiled loop.
 """
 import numpy as np
 
-from . import models
-from .params import extended
+from .. import models
+from ..models.record import extended
 
 
 def _selectors(m, mode):

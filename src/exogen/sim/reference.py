@@ -13,7 +13,7 @@ import numpy as np
 
 def prepare(params, desired=None):
     """Parameters as plain numbers: floats for one record, (N,) arrays for a record array; desired: the
-    scenario's exogen.desired.Desired (None: the record's sine)."""
+    scenario's exogen.scenario.desired.Desired (None: the record's sine)."""
     p = np.asarray(params)
     one = p.ndim == 0
     get = (lambda a: float(a)) if one else (lambda a: np.ascontiguousarray(a, dtype=float))
@@ -189,7 +189,7 @@ def _run(mode, variant, P, s, h, n_steps, k_on, store):
 
 def simulate(scenario, store=True):
     """One scenario on the reference, in Python floats: (t, states (n+1, k), outputs (n+1, 12))."""
-    from .desired import from_scenario
+    from ..scenario.desired import from_scenario
     P = prepare(scenario.params(), from_scenario(scenario))
     s = [float(v) for v in scenario.initial_state()]
     final, states, outputs = _run(scenario.kernel_mode, scenario.model, P, s, scenario.h, scenario.n_steps,

@@ -3,9 +3,9 @@ from pathlib import Path
 
 import numpy as np
 
-from .folders import atomic_dir, check_target  # noqa: F401  (check_target: the CLIs' check before a run)
+from ..folders import atomic_dir
+from ..safety import strict_json
 from .plot import save
-from .safety import strict_json
 from .tables import array_columns, named, state_names, unit
 
 #: version of trajectory.json's layout (docs/results.md)

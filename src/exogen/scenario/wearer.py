@@ -22,8 +22,8 @@ import math
 
 import numpy as np
 
-from . import models
-from .errors import ScenarioError
+from .. import models
+from ..errors import ScenarioError
 
 #: Winter (2009) Table 4.1 and Fig. 4.1: segment -> (mass / body mass, length / height,
 #: centre of mass / length from the proximal joint, radius of gyration about the centre of mass / length)

@@ -8,8 +8,8 @@ from pathlib import Path
 
 import numpy as np
 
-from .errors import ShortWindowWarning
-from .models import native
+from ..errors import ShortWindowWarning
+from ..models.registry import native
 
 #: The paper's Table 2 (disturbance estimation, section 6.3), for magnitudes it does not state.
 PAPER_TABLE_2 = {"iae": 1.49, "ise": 0.84, "rmse": 0.20}
@@ -18,7 +18,7 @@ PAPER_SCENARIOS = ("nominal", "do-full-state", "hgo-do")
 #: the fewest samples a metric window needs: IAE and ISE integrate between samples, one sample spans no time
 MIN_SAMPLES = 2
 #: exogen's folder: short_window warns at the first caller outside it
-PACKAGE = os.path.dirname(os.path.abspath(__file__)) + os.sep
+PACKAGE = os.path.dirname(os.path.dirname(os.path.abspath(__file__))) + os.sep   # exogen/
 
 
 def short_window(n, what):
@@ -161,3 +161,8 @@ def table(m, paper=False):
         rows.append(f"{SATURATION}: share of the samples with the torque at its limit")
         rows += [f"  {'':22s} {j + 1:5d} {100 * f:10.1f} %" for j, f in enumerate(frac)]
     return "\n".join(rows)
+
+
+def worst_rmse_on(spec, row):
+    """The largest tracking RMSE after t_on over the joints of one row of a sweep (spec: its SweepSpec)."""
+    return max(row[f"rmse_on{j + 1}"] for j in range(spec.base.n_joints))

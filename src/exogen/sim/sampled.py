@@ -11,11 +11,11 @@ from typing import TYPE_CHECKING
 import numpy as np
 from numpy.typing import ArrayLike
 
-from . import models
-from .models import as_vector, native, shown
+from .. import models
+from ..models.registry import as_vector, native, shown
 
 if TYPE_CHECKING:
-    from .scenario import Scenario
+    from ..scenario.file import Scenario
 
 CONFIGS = ("NOMINAL", "DO", "HGO_DO", "HGO_DO_FB")
 METHODS = ("rk4", "euler")

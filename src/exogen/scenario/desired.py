@@ -16,11 +16,12 @@ from pathlib import Path
 
 import numpy as np
 
-from .errors import ScenarioError
-from .safety import read_text
+from ..errors import ScenarioError
+from ..models.registry import REFERENCE_FIELDS, check_record, meta, native, record_sine
+from ..safety import read_text
 
 KINDS = ("sine", "fourier", "table")
-#: the scenario's kinds: the evaluator's, and gait (the recorded walking cycle, exogen.gait, run as fourier)
+#: the scenario's kinds: the evaluator's, and gait (the recorded walking cycle, exogen.scenario.gait, run as fourier)
 SCENARIO_KINDS = KINDS + ("gait",)
 #: the spline's degree: quintic, so qddot_d is twice continuously differentiable
 ORDER = 5
@@ -55,16 +56,15 @@ class Desired:
 
     def native(self, dtype: np.dtype, module=None):
         """The compiled evaluator's _Reference for records of dtype, from module (exogen._native by default,
-        or the lane module exogen.lanes.module() picked)."""
-        from .models import native
+        or the lane module exogen.models.lanes.module() picked)."""
+        if self.kind == "sine":
+            return record_sine(dtype, self.joints, module)
         make = (native() if module is None else module)._Reference
-        fields = [dtype.fields[k][1] for k in ("ref_amp", "ref_freq", "ref_offset")]
+        fields = [dtype.fields[k][1] for k in REFERENCE_FIELDS]
         kind = KINDS.index(self.kind)
         if self.kind == "fourier":
             return make(kind, self.joints, fields, self.w, self.a0, self.a, self.b, blend=self.blend, q0=self.q0)
-        if self.kind == "table":
-            return make(kind, self.joints, fields, breaks=self.breaks, coef=self.coef, periodic=self.periodic)
-        return make(kind, self.joints, fields)
+        return make(kind, self.joints, fields, breaks=self.breaks, coef=self.coef, periodic=self.periodic)
 
 
 def from_scenario(scenario) -> Desired:
@@ -97,10 +97,9 @@ def _build(sc):
 
 
 def _gait(sc, r, fail):
-    """The recorded walking cycle (exogen.gait) fitted per joint, run as a fourier series with w = 2 pi /
+    """The recorded walking cycle (exogen.scenario.gait) fitted per joint, run as a fourier series with w = 2 pi /
     cycle_s, blended from the initial posture over blend_s (docs/references.md, "gait")."""
     from . import gait
-    from .models import meta
     joints = meta(sc.model_file)["joints"]
     missing = [j for j in joints if j not in gait.COLUMNS]
     if missing:
@@ -221,7 +220,6 @@ def _check_resolved(spl, breaks, t, h, fail):
 def evaluate(desired: Desired, t, params, model_file: str) -> np.ndarray:
     """(len(t), 3 J): q_d per joint, then qdot_d, then qddot_d by the compiled evaluator (reference.h);
     params: the record a sine reads its amp, freq and offset from."""
-    from .models import check_record
     p = np.asarray(params)
     return desired.native(p.dtype).eval(np.ascontiguousarray(np.atleast_1d(t), dtype=float),
                                         check_record(model_file, p))

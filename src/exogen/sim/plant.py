@@ -10,8 +10,8 @@ caller holds over each step. `measure()` is what the sensor reports
 import numpy as np
 from numpy.typing import ArrayLike
 
-from .models import as_array, as_vector, native, shown
-from .scenario import Scenario
+from ..models.registry import as_array, as_vector, native, shown
+from ..scenario.file import Scenario
 from .simulate import Clock
 
 

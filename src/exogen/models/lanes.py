@@ -44,7 +44,7 @@ def pick(built: tuple, supports: Callable[[str], bool], forced: str | None) -> s
 
     A forced target that is not built or that the CPU lacks is a UsageError (one line).
     """
-    from .errors import UsageError
+    from ..errors import UsageError
     ok = runnable(built, supports)
     if not forced:
         return ok[-1]
@@ -59,7 +59,7 @@ def pick(built: tuple, supports: Callable[[str], bool], forced: str | None) -> s
 
 @functools.lru_cache(maxsize=None)
 def _chosen(forced: str | None):
-    from . import _cpu
+    from .. import _cpu
     target = pick(_cpu.BUILT, _cpu.supports, forced)
     return target, importlib.import_module(f"exogen._lanes_{target}")
 
@@ -82,7 +82,8 @@ def native_info() -> dict:
     that the targets use, as __builtin_cpu_supports reports them; scalar: the copy of the scalar core
     (simulate, Stepper, the scalar batch) this CPU runs (exogen._native.scalar_copy).
     """
-    from . import _cpu, _native
+    from .. import _cpu
+    from .. import _native
     forced = os.environ.get(ENV) or None
     target, mod = _chosen(forced)
     features = sorted({f for t in TARGETS.values() for f in t})

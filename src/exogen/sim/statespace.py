@@ -12,13 +12,14 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 from numpy.typing import ArrayLike
 
-from . import desired, models
-from .models import as_vector, native, optional
-from .params import extended
+from .. import models
+from ..models.record import extended
+from ..models.registry import as_vector, native, optional
+from ..scenario import desired
 from .stability import linearize
 
 if TYPE_CHECKING:
-    from .scenario import Scenario
+    from ..scenario.file import Scenario
 
 
 def _names(m, sc):
@@ -64,7 +65,7 @@ def _central(f, z, eps):
 def to_control(scenario: "Scenario", t: float, state: ArrayLike, eps: float = 1e-6) -> Any:
     """The continuous closed loop linearised at (t, state) as control.StateSpace(A, B, C, D), states, inputs
     and outputs named (docs/linearize.md); needs exogen[control]. eps: the central differences' relative step."""
-    from .scenario import Scenario
+    from ..scenario.file import Scenario
     control = optional("control", "control")
     if isinstance(scenario, Scenario) and scenario.rate_hz is not None:
         raise ValueError("to_control: the scenario has controller.rate_hz (a sampled-data controller); "

@@ -1,10 +1,10 @@
 """Every model, shipped or loaded by path: the registry, parameter records and `exogen.model(NAME or PATH)`.
 
 A model is data: its metadata (NAME_meta.py, plain data that derive/ writes)
-and its compiled kernel table (exogen.build). The shipped models' metadata is
+and its compiled kernel table (exogen.models.build). The shipped models' metadata is
 exogen.generated's, their libraries were compiled with the wheel into
 exogen/_built/; a model file by path is derived and compiled on first use
-into the user's cache (exogen.cache). Both load the same way, and a library
+into the user's cache (exogen.models.cache). Both load the same way, and a library
 whose derivation hash is not its metadata's is refused. The Model's methods
 evaluate the compiled C (exogen._native) on numpy arrays:
 
@@ -21,26 +21,27 @@ import importlib
 import os
 from importlib import resources
 from pathlib import Path
-from typing import TYPE_CHECKING, Any
+from typing import Any
 
 import numpy as np
 from numpy.typing import ArrayLike
 
-from .bounds import allowed, outside
-from .errors import ModelError  # noqa: F401  (models.ModelError)
-from .safety import is_path
-
-if TYPE_CHECKING:
-    from .desired import Desired
+from ..bounds import allowed, outside
+from ..errors import ModelError  # noqa: F401  (models.ModelError)
+from ..safety import is_path
+from . import cache
+from .build import BuildError, library, load_kernels, load_lanes
+from .cache import read_literal
+from .record import check_values
 
 LINK_KEYS = ("m", "l", "d", "d_perp", "I", "g")
-BUILT = Path(__file__).resolve().parent / "_built"       # the shipped models' libraries (setup.py)
+BUILT = Path(__file__).resolve().parents[1] / "_built"       # the shipped models' libraries (setup.py)
 REBUILD = "rebuild exogen (`make install` in a clone, or pip install it again)"
 
 
 def native(name="_native"):
     """The compiled runtime (exogen._native), imported on first use: reading models and scenarios loads no
-    compiled code (the SIMD lanes: exogen.lanes.module())."""
+    compiled code (the SIMD lanes: exogen.models.lanes.module())."""
     return importlib.import_module(f"exogen.{name}")
 
 
@@ -157,7 +158,6 @@ def check_record(name, params, count=None):
     if (count is None and arr.size != 1) or (count is not None and arr.shape != (count,)):
         raise ValueError(f"params: expected {'one record' if count is None else f'{count} records'}, "
                          f"got shape {arr.shape}")
-    from .params import check_values
     return check_values(arr.reshape(-1))[0].view(np.uint8)
 
 
@@ -192,7 +192,6 @@ class Model:
     @functools.cached_property
     def kernels(self) -> Any:
         """The compiled kernel table (exogen._native.Kernels), loaded on first use; its hash checked."""
-        from .build import BuildError, load_kernels
         try:
             return load_kernels(self._libraries(None), self.hash, self._rebuild)
         except BuildError as e:
@@ -200,8 +199,7 @@ class Model:
 
     @functools.lru_cache(maxsize=None)
     def lane_kernels(self, module: Any, target: str) -> Any:
-        """The lane kernels for the lane module `module` of SIMD target `target` (exogen.lanes), built if missing."""
-        from .build import BuildError, load_lanes
+        """The lane kernels for the lane module `module` of SIMD target `target` (exogen.models.lanes), built if missing."""
         try:
             return load_lanes(self._libraries(target), self.hash, module, self._rebuild)
         except BuildError as e:
@@ -345,18 +343,28 @@ class Model:
     def closed_loop(self, mode: str, t: float, state: ArrayLike, params: np.ndarray, dist_on: bool = False,
                     variant: str = "lagrangian", extended: bool = False,
                     qdel: ArrayLike | None = None,
-                    reference: "Desired | None" = None) -> tuple[np.ndarray, np.ndarray]:
+                    reference=None) -> tuple[np.ndarray, np.ndarray]:
         """(dx, outputs) of one closed loop at one state (eq. 1-29); qdel: q_i(t - r_ij), (n, 2), or the
-        Taylor delay (eq. 7-8) when None; reference: an exogen.desired.Desired, or None for the record's
-        sine (section 6.1)."""
+        Taylor delay (eq. 7-8) when None; reference: an exogen.scenario.desired.Desired, or None for the
+        record's sine (section 6.1)."""
         index = self.loop_index(mode, variant, extended)
         x = as_vector(state, len(self.states(mode)), "state")
         d = None if qdel is None else as_vector(np.ravel(as_array(qdel, "qdel")), 2 * self.n, "qdel")
         t = float(as_vector(t, 1, "t")[0])
-        from .desired import Desired
-        ref = (reference or Desired("sine", self.n)).native(self.dtype)
+        ref = reference.native(self.dtype) if reference is not None else record_sine(self.dtype, self.n)
         return native().closed_loop(self.kernels, index, t, x, check_record(self.id, params), int(bool(dist_on)),
                                    len(self.outputs), d, ref)
+
+
+#: the record's reference fields (q_d,i = ref_amp sin(ref_freq t) + ref_offset, section 6.1), in the order
+#: native/reference.h's sine reads them
+REFERENCE_FIELDS = ("ref_amp", "ref_freq", "ref_offset")
+
+
+def record_sine(dtype, n, module=None):
+    """The compiled _Reference of a record's own sine (kind 0 of native/reference.h), from module
+    (exogen._native by default, or a lane module)."""
+    return (native() if module is None else module)._Reference(0, n, [dtype.fields[k][1] for k in REFERENCE_FIELDS])
 
 
 def controller_sources(name: str) -> list[Path]:
@@ -388,12 +396,10 @@ def model(name: str | os.PathLike) -> Model:
 @functools.lru_cache(maxsize=None)
 def _shipped(name: str) -> Model:
     """A shipped model: exogen.generated's metadata, the libraries setup.py compiled into exogen/_built."""
-    from .cache import read_literal
     src = _generated()
     info = read_literal(Path(str(src / f"{name}_meta.py")), "META")
 
     def libraries(target):
-        from .build import library
         return BUILT / library(name, target)
     return Model(name, info, src, libraries, REBUILD)
 
@@ -401,7 +407,7 @@ def _shipped(name: str) -> Model:
 def _validated(path: str, text: bytes):
     """The model file's ModelSpec (exogen.derive.model_file), or ModelError: the one line it gets."""
     try:
-        from .derive.model_file import ModelFileError, load_model
+        from ..derive.model_file import ModelFileError, load_model
     except ImportError as e:
         raise ModelError(f"{path}: loading a model file needs sympy ({e}): pip install sympy") from None
     try:
@@ -415,8 +421,6 @@ def _validated(path: str, text: bytes):
 @functools.lru_cache(maxsize=None)
 def _by_path(path: str, mtime_ns: int, size: int) -> Model:
     """A model file by path: validated here (one line, before anything compiles), then its cache entry."""
-    from . import cache
-    from .build import BuildError
     text = cache.read_model(Path(path))
     entry = cache.cached(Path(path), text)
     if entry is None:                       # a new file: validated (one line) before anything compiles

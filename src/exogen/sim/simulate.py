@@ -4,11 +4,13 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from . import desired, models, sampled, stability
-from .models import native, shown
-from .errors import SimulationDiverged
-from .params import extended
-from .scenario import Scenario
+from . import sampled, stability
+from .. import models
+from ..errors import SimulationDiverged
+from ..models.record import extended
+from ..models.registry import native, shown
+from ..scenario import desired
+from ..scenario.file import Scenario
 
 if TYPE_CHECKING:                  # the optional extras, for type checkers only
     import pandas
@@ -47,13 +49,13 @@ class Result:
         """A pandas DataFrame indexed by t [s], one column per signal (q1, q1dot, q1_d, ..., tau1_d, then the
         rest of the closed-loop state: z1 or xi1, a sampled run's eta1; exogen.names); units in df.attrs["units"], the
         scenario's name, model_file, model and mode in df.attrs (docs/results.md). Needs exogen[pandas]."""
-        from .tables import result_frame
+        from ..results.tables import result_frame
         return result_frame(self)
 
     def to_xarray(self) -> "xarray.Dataset":
         """An xarray Dataset over dimension t with the columns of to_pandas() as variables, each with
         attrs["units"] (docs/results.md). Needs exogen[xarray]."""
-        from .tables import result_dataset
+        from ..results.tables import result_dataset
         return result_dataset(self)
 
 

@@ -13,10 +13,10 @@ try:
     import gymnasium
     from gymnasium import spaces
 except ImportError:                 # the optional extra
-    raise ImportError("exogen.env needs the gymnasium extra: pip install 'exogen[gymnasium]'") from None
+    raise ImportError("exogen.sim.env needs the gymnasium extra: pip install 'exogen[gymnasium]'") from None
 
-from .errors import SimulationDiverged
-from .models import as_vector, shown
+from ..errors import SimulationDiverged
+from ..models.registry import as_vector, shown
 from .plant import Plant
 
 #: the action bound [N m] per joint of a scenario without actuator.tau_max

@@ -5,7 +5,7 @@ user's cache folder, e.g. ~/.cache/exogen). KEY is a hash of the model file's
 bytes, exogen's version, the derivation's own sources, the C compiler and the
 scalar flags; inside it, src/ (what exogen.derive writes for the file), the
 scalar library and one lane library per SIMD target (its flags are its own
-part of the key: exogen.build.library names it by target), and manifest.json,
+part of the key: exogen.models.build.library names it by target), and manifest.json,
 which lists every file with its sha256. An entry is trusted only through
 its manifest: a manifest is written last, atomically, after every file it
 names, and a load checks every digest (a truncated or altered entry is
@@ -33,6 +33,7 @@ from contextlib import contextmanager
 from pathlib import Path
 
 from . import build
+from .._version import __version__
 
 log = logging.getLogger("exogen")
 FORMAT = 1                      # of manifest.json
@@ -75,7 +76,6 @@ def _derive_digest():
 
 def key(text: bytes, cmd) -> str:
     """The entry's key: the model file, exogen's version and derivation, the compiler and its scalar flags."""
-    from . import __version__
     parts = [b"exogen " + __version__.encode(), _derive_digest().encode(), build.compiler_id(cmd).encode(),
              repr(build.scalar_flags()).encode(), hashlib.sha256(text).hexdigest().encode()]
     return hashlib.sha256(b"\n".join(parts)).hexdigest()[:32]
@@ -83,7 +83,7 @@ def key(text: bytes, cmd) -> str:
 
 def read_model(path: Path) -> bytes:
     """The bytes of a model file: a regular file of at most MAX_MODEL_BYTES (ModelError otherwise)."""
-    from .errors import ModelError
+    from ..errors import ModelError
     try:
         st = path.stat()
     except OSError as e:

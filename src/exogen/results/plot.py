@@ -7,7 +7,7 @@ from pathlib import Path
 
 import numpy as np
 
-from . import models
+from .. import models
 
 INSTALL_HINT = "plots need matplotlib: pip install 'exogen[plot]' (or pip install matplotlib)"
 DPI = 150
@@ -128,7 +128,7 @@ def sweep_figures(result, spec):
 
 def _axis_label(key, col):
     """A varied key's sample column with the unit its schema text states: interaction.r1_x [s]."""
-    from .schema import SCHEMA
+    from ..scenario.schema import SCHEMA
     from .tables import doc_unit
     section, sub = key.split(".")
     u = doc_unit(SCHEMA[section][sub].doc)
@@ -162,7 +162,7 @@ def _heatmap(spec, rows, grids):
     invalid ones (//), both left out of the colour scale."""
     from matplotlib.patches import Patch, Rectangle
 
-    from .sweep import worst_rmse_on
+    from .metrics import worst_rmse_on
     a, b = (_column(rows, g.key) for g in grids)
     xs, ys = sorted({r[a] for r in rows}), sorted({r[b] for r in rows})
     grid = np.full((len(ys), len(xs)), np.nan)

@@ -1,6 +1,6 @@
-"""The scenario-key reference, docs/scenario-keys.md, written from exogen.schema.SCHEMA (docs/design.md section 7).
+"""The scenario-key reference, docs/scenario-keys.md, written from exogen.scenario.schema.SCHEMA (docs/design.md section 7).
 
-    python -m exogen.scenario_keys > docs/scenario-keys.md      # what `make docs` runs
+    python -m exogen.scenario.keys > docs/scenario-keys.md      # what `make docs` runs
 
 Every row comes from the schema's Field (kind, range, meaning) and from the
 loader itself: a key's default is the loader's (exogen.scenario), "models/NAME.toml"
@@ -12,14 +12,14 @@ import copy
 import sys
 import tomllib
 
-from .errors import ScenarioError
-from . import models
-from .schema import DEFAULT_MODEL, OPTIONAL_SECTIONS, SCHEMA, Field
-from .scenario import _defaults, from_document, scenario_dir
+from .. import models
+from ..errors import ScenarioError
+from .file import _defaults, from_document, scenario_dir
+from .schema import DEFAULT_MODEL, Field, OPTIONAL_SECTIONS, SCHEMA
 
 HEADER = """# Scenario keys
 
-Generated from `src/exogen/schema.py` by `make docs` (`python -m exogen.scenario_keys`);
+Generated from `src/exogen/scenario/schema.py` by `make docs` (`python -m exogen.scenario.keys`);
 do not edit by hand: `tests/test_docs.py` fails when this file differs from the schema.
 
 A scenario is a TOML file (`scenarios/*.toml`, or any path ending in `.toml`);

@@ -18,12 +18,12 @@ import numpy as np
 import tomli_w
 
 from . import desired
-from .errors import ScenarioError
+from .. import models
+from ..errors import ScenarioError
+from ..safety import huge_int, is_path, name_problem, read_named
 from .params import build_params, initial_state
-from .safety import huge_int, is_path, name_problem, read_named
-from . import models
-from .schema import (DEFAULT_MODEL, LINK, MAX_STEPS, MODES, OPTIONAL_SECTIONS, RK4_REAL_BOUND, SCHEMA,
-                     Where, _all_keys, _check, _unknown)
+from .schema import (DEFAULT_MODEL, LINK, MAX_STEPS, MODES, OPTIONAL_SECTIONS, RK4_REAL_BOUND, SCHEMA, Where, _all_keys,
+                     _check, _unknown)
 
 #: --set strings 'section.key=value', or a {section: {key: value}} document
 Overrides = Sequence[str] | dict[str, Any] | None
@@ -191,7 +191,7 @@ def from_document(doc: dict[str, Any], source: str = "<document>", overrides: Ov
 def _unpickled(data, source, folder, params, text):
     """A pickled Scenario (Scenario.__reduce__): its model file where this machine has the same bytes."""
     if text is not None:
-        from .cache import local_copy
+        from ..models.cache import local_copy
         data = {**data, "model_file": local_copy(data["model_file"], text)}
     sc = object.__new__(Scenario)
     for name, value in (("data", data), ("source", source), ("folder", folder), ("_params", params),

@@ -7,10 +7,10 @@ import math
 from dataclasses import dataclass
 from typing import Any
 
-from . import models
-from .bounds import LINK_BOUNDS, allowed
-from .errors import ScenarioError
-from .names import entry
+from .. import models
+from ..bounds import LINK_BOUNDS, allowed
+from ..errors import ScenarioError
+from ..names import entry
 
 #: the model file a scenario runs unless it names one (the paper's leg)
 DEFAULT_MODEL = "exo2"

@@ -4,20 +4,17 @@ RK4 multiplies a mode exp(lambda t) by R(h lambda) = 1 + z + z^2/2 + z^3/6 +
 z^4/24 per step. A mode the loop damps (Re lambda <= 0) needs |R| <= 1, or
 RK4 makes it grow where the physics does not; a mode that grows must still
 be resolved (|h lambda| <= 1). The closed loop is linearised at the initial
-state (`linearize`, exact: src/exogen/jacobian.py); kp, kd, alpha, theta,
+state (`linearize`, exact: src/exogen/sim/jacobian.py); kp, kd, alpha, theta,
 the plant and the interaction all enter it.
 """
-from typing import TYPE_CHECKING
-
 import numpy as np
 from numpy.typing import ArrayLike
 
-from . import desired, models
-from .errors import ScenarioError
+from .. import models
+from ..errors import ScenarioError
+from ..scenario import desired
+from ..scenario.file import Scenario, _touches
 from .jacobian import closed_loop_jacobian
-
-if TYPE_CHECKING:
-    from .scenario import Scenario
 
 
 def amplification(z):
@@ -31,7 +28,6 @@ def linearize(scenario: "Scenario", t: float, state: ArrayLike, params: np.ndarr
     sampled-data runs the driven plant), the disturbance on from t_on (section 3), the Taylor delay
     (eq. 7-8), the ideal or extended loop as the record needs (section 10.4); params: a record of the
     scenario's model file (default: the scenario's)."""
-    from .scenario import Scenario
     if not isinstance(scenario, Scenario):
         raise TypeError(f"scenario: expected an exogen.Scenario (exogen.load_scenario), got {type(scenario).__name__}")
     m = models.model(scenario.model_file)
@@ -78,7 +74,6 @@ def check(scenario, overrides=None):
     bad = _unresolved(lam, scenario.h)
     if len(bad):
         fastest = bad[np.argmax(np.abs(bad))]
-        from .scenario import _touches
         source = "--set" if _touches(overrides, SECTIONS) else scenario.source
         raise ScenarioError(
             f"{source}: simulation.h: {scenario.h:g} s is outside RK4's stability region for the closed "

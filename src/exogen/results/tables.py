@@ -12,8 +12,8 @@ import re
 
 import numpy as np
 
-from . import models
-from .names import entry, public
+from .. import models
+from ..names import entry, public
 
 #: unit of each signal, by its name without the joint number (q1dot -> qdot); metrics of the tracking error
 UNITS = {"t": "s", "q": "rad", "qdot": "rad/s", "q_d": "rad", "qdot_d": "rad/s", "qhat": "rad", "qdothat": "rad/s",

@@ -7,11 +7,15 @@ from typing import TYPE_CHECKING
 import numpy as np
 from numpy.typing import ArrayLike
 
-from . import desired, lanes, models, stability
-from .metrics import MIN_SAMPLES, short_window
-from .models import native, shown
-from .params import extended, validate_records
-from .scenario import Scenario
+from . import stability
+from .. import models
+from ..models import lanes
+from ..models.record import extended
+from ..models.registry import native, shown
+from ..results.metrics import MIN_SAMPLES, short_window
+from ..scenario import desired
+from ..scenario.file import Scenario
+from ..scenario.params import validate_records
 
 if TYPE_CHECKING:                  # the optional extras, for type checkers only
     import pandas
@@ -57,7 +61,7 @@ class BatchResult:
         """A pandas DataFrame, one row per run (index "run"): the parameter record's entries that differ
         between runs (params="all": every entry), the metrics (metric_columns), diverged, t_diverged and
         the final state (final_q1, ...); units in df.attrs["units"] (docs/results.md). Needs exogen[pandas]."""
-        from .tables import batch_frame
+        from ..results.tables import batch_frame
         return batch_frame(self, params)
 
 
@@ -115,7 +119,7 @@ def simulate_batch(scenario: Scenario, params: np.ndarray, threads: int | None =
     decimate-th state of every run, which costs trajectory_bytes(scenario, N,
     decimate). Each run's numbers equal simulate() with that run's parameters
     bit for bit. simd=True runs LANES runs side by side in SIMD lanes
-    (vector sin/cos), built for the CPU target that exogen.lanes picks:
+    (vector sin/cos), built for the CPU target that exogen.models.lanes picks:
     several times faster, and equal to the scalar loop to rounding (the
     tests hold it to 1e-12), not bit for bit. Each run's
     disturbance starts at its own record's t_on (rounded to the step grid), within [0, duration], or never
