@@ -34,7 +34,7 @@ def main(name):
         s = [sp.Symbol(nm, real=True) for nm in k.in_names]
         taylor = {qdel[i, j]: s[2 * i] - S.ip.r[i, j] * s[2 * i + 1] for i in range(n) for j in range(2)}
         A = sp.Matrix([sp.sympify(e).xreplace(taylor) for e in k.outputs]).jacobian(s)
-        loads = {sym: a for sym, a in k.loads.items() if sym not in taylor}
+        loads = {sym: a for sym, a in k.inputs.items() if sym not in taylor}
         text, st = c.function(Kernel(f"{key.name}_A", "A", "loop", loads, list(A),
                                      [f"A{i}" for i in range(len(A))], k.in_names))
         dt = time.process_time() - t0

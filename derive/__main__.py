@@ -41,7 +41,7 @@ def model_files(spec):
     from .emit_meta import meta, meta_py
     from .emit_table import derivation_hash, lanes_table_c, table_c
     from .symbolic import symbolic_py
-    from .kernels import model_fields, param_fields
+    from .kernels import model_fields, param_fields, param_paths
     from .linalg import ADJUGATE_MAX_N
     from .systems import catalogue, solve_form
     n, p = spec.n, spec.prefix
@@ -53,15 +53,8 @@ def model_files(spec):
     c = CGenerator(p)
     files = {f"{p}params.h": c.params_header(model_fields(n), param_fields(n))}
     what = f"Model {spec.name} ({spec.description}) of {spec.name}.toml"
-    consts = []
-    h, src, stats = c.module(f"{what}: model kernels and closed loops.", f"{p}kernels",
-                             blocks + loops, note=note, constants=consts)
-    files[f"{p}kernels.h"], files[f"{p}kernels.c"] = h, src
-    files[f"{p}constants.c"] = c.constants_source(f"{what}: the closed loops' parameter-only values.",
-                                                  f"{p}kernels.h", consts)
-    h, src, lane_stats = c.module(f"{what}: closed loops, structure of arrays (batches).", f"{p}lanes",
-                                  lanes, lanes=8, note=note)
-    files[f"{p}lanes.h"], files[f"{p}lanes.c"] = h, src
+    more, stats = c.model_module(what, param_paths(n), blocks, loops, lanes, note=note)
+    files.update(more)
     files.update(controller_files(spec))
     files[f"{spec.name}_symbolic.py"] = symbolic_py(spec)
     digest = derivation_hash(files)
@@ -69,7 +62,7 @@ def model_files(spec):
     files[f"{p}lanes_table.c"] = lanes_table_c(spec, lanes, digest)
     info = meta(spec, digest, blocks, keys, loops, lanes, {"controller": controller_meta(spec)})
     files[f"{spec.name}_meta.py"] = meta_py(info)
-    return files, stats + lane_stats
+    return files, stats
 
 
 def write_files(out, files, prune=True):

@@ -13,7 +13,8 @@ kernel).
 import sympy as sp
 
 from . import controller, observers
-from .kernels import Kernel, evaluate, interleave, syms, vec
+from .emit import scalar_read
+from .kernels import Arg, Is, Kernel, Param, evaluate, interleave, syms, vec
 from .linalg import Factor, used
 from .systems import solve_form
 
@@ -31,28 +32,28 @@ def param_fields(n):
 
 
 def loads(n):
-    """C reads of the controller's parameter symbols: p->model.m[i], p->kp[i], ..."""
+    """The record members of the controller's parameter symbols: p->model.m[i], p->kp[i], ..."""
     S = syms(n)
     out = {}
     for i in range(n):
-        for sym, name in [(S.ctrl.m, "model.m"), (S.ctrl.l, "model.l"), (S.ctrl.d, "model.d"),
-                          (S.ctrl.d_perp, "model.d_perp"), (S.ctrl.I, "model.I"), (S.kp, "kp"), (S.kd, "kd"),
-                          (S.alpha, "alpha"), (S.theta, "theta")]:
-            out[sym[i]] = f"p->{name}[{i}]"
-    out[S.ctrl.g] = "p->model.g"
+        for sym, path in [(S.ctrl.m, ("model", "m")), (S.ctrl.l, ("model", "l")), (S.ctrl.d, ("model", "d")),
+                          (S.ctrl.d_perp, ("model", "d_perp")), (S.ctrl.I, ("model", "I")), (S.kp, ("kp",)),
+                          (S.kd, ("kd",)), (S.alpha, ("alpha",)), (S.theta, ("theta",))]:
+            out[sym[i]] = Param((*path, i))
+    out[S.ctrl.g] = Param(("model", "g"))
     return out
 
 
 def kernel(name, doc, signature, inputs, outputs, out_names, n, defs=()):
-    """A controller kernel; inputs: [(symbol, C read)] (the arrays of the signature, derive/emit_controller.py);
+    """A controller kernel; inputs: [(symbol, its read)] (the arrays of the signature, derive/emit_controller.py);
     defs: its intermediate assignments (linalg.Factor)."""
     ld = {**loads(n), **dict(inputs)}
-    return Kernel(name, doc, signature, ld, list(outputs), out_names, [f"{s}={a}" for s, a in inputs],
+    return Kernel(name, doc, signature, ld, list(outputs), out_names, [f"{s}={scalar_read(a)}" for s, a in inputs],
                   defs=list(defs))
 
 
 def _reads(array, symbols, stride=1, offset=0):
-    return [(s, f"{array}[{offset + stride * i}]") for i, s in enumerate(symbols)]
+    return [(s, Arg(array, offset + stride * i)) for i, s in enumerate(symbols)]
 
 
 def observer_kernels(spec):
@@ -79,7 +80,7 @@ def observer_kernels(spec):
     names = lambda base: [f"{base}{i + 1}" for i in range(n)]   # noqa: E731
     ds = [*interleave(names("qhat_dot"), names("what_dot")), *names("zdot"), *names("eta_dot")]
     state = (_reads("s", qhat, 2) + _reads("s", what, 2, 1) + _reads("s", z, 1, 2 * n) + _reads("s", eta, 1, 3 * n))
-    common = _reads("qm", qm) + _reads("u", u) + [(beta, f"(p->config == {CONFIGS.index('HGO_DO_FB')})")]
+    common = _reads("qm", qm) + _reads("u", u) + [(beta, Is(("config",), CONFIGS.index("HGO_DO_FB")))]
     zero = [sp.Integer(0)] * n
     return [
         kernel("obs_hgo", "HGO (27) and DO (12) on the estimate, torque u held; beta: HGO fed tauhat", "obs",

@@ -5,10 +5,21 @@ angle it needs are computed once (so each state vector costs one sin and one
 cos per distinct angle), the outputs are put through common-subexpression
 elimination together, small integer powers become multiplications, and
 SymPy's C99 printer writes the statements.
+
+Each backend prints a kernel's typed reads (derive/kernels.py Arg, Param, Is,
+Delayed) its own way: the model kernels and the controller read their
+arguments and the record (SCALAR); a closed loop's body is printed once
+(NAME_loops.h) with a macro per read kind (BODY: EXO_STATE(i), EXO_PC(i),
+EXO_QDEL(k, taylor), ...), which the scalar kernels (NAME_kernels.c) and the
+SIMD lanes (NAME_lanes.c) define through their template files
+(templates/loop_scalar.c, loop_lanes.c) and include; the loops' parameter-only
+values are one vector per model (NAME_constants.c, _Pool).
 """
 import functools
 import re
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
+from pathlib import Path
+from string import Template
 
 import sympy as sp
 from sympy.codegen.ast import (Assignment, CodeBlock, Declaration, Element,
@@ -18,7 +29,7 @@ from sympy.codegen.rewriting import create_expand_pow_optimization, optimize
 from sympy.printing.c import C99CodePrinter
 
 from . import constants, latency
-from .kernels import angle_states
+from .kernels import Arg, Delayed, Is, Param, angle_states, member
 from .linalg import needed as _needed, ordered
 
 GENERATED_BY = "derive/ (python -m derive, `make derive`)"
@@ -135,6 +146,7 @@ HOT = ("/* EXO_HOT marks the closed loops. Empty by default (plain C99); exogen.
        "#ifndef EXO_HOT\n#define EXO_HOT\n#endif\n\n")
 #: where each signature writes its outputs and (optionally) its extra outputs
 TARGETS = {"block": "out", "loop": "dx", "lanes": "dx", "ctrl": "out"}
+TEMPLATES = Path(__file__).with_name("templates")
 
 
 #: sp.count_ops per expression, once: a statement counted in both the kernel's costs (with and without
@@ -145,9 +157,39 @@ _count_ops = functools.lru_cache(maxsize=None)(sp.count_ops)
 _OPTIMIZED, _SPLIT = {}, {}
 
 
-#: an access that C parses as one postfix expression (state[3], pc[17], p->plant.l[0], pc[3*EXO_LANES + l]):
-#: safe to print in place of a symbol, with no parentheses
-_POSTFIX = re.compile(r"[A-Za-z_]\w*((->|\.)[A-Za-z_]\w*|\[[^\[\]?]*\])*")
+# --- the backends' reads ------------------------------------------------------
+
+def scalar_read(r):
+    """C of a read in a plain function: in[3], t, p->plant.m[0], (p->config == 3), the given or Taylor angle."""
+    if isinstance(r, Arg):
+        return r.array if r.index is None else f"{r.array}[{r.index}]"
+    if isinstance(r, Param):
+        return member(r.path)
+    if isinstance(r, Is):
+        return f"({member(r.path)} == {r.value})"
+    return f"qdel ? qdel[{r.slot}] : {_taylor(r, scalar_read)}"
+
+
+def body_read(r):
+    """C of a read in a closed loop's shared body: a macro per argument (EXO_STATE(3), EXO_PC(17), EXO_T),
+    which the scalar and the lane template define; a delayed angle EXO_QDEL(k, its Taylor form)."""
+    if isinstance(r, Arg):
+        return f"EXO_{r.array.upper()}" + ("" if r.index is None else f"({r.index})")
+    if isinstance(r, Delayed):
+        return f"EXO_QDEL({r.slot}, {_taylor(r, body_read)})"
+    raise TypeError(f"a closed loop's body reads {r}: its parameters are constants (_Pool)")
+
+
+def _taylor(r, read):
+    """The first-order Taylor delay q_i - r_ij qdot_i (eq. 7-8) of a Delayed read."""
+    return f"{read(r.q)} - {read(r.r)} * {read(r.qdot)}"
+
+
+def _group(r):
+    """Reads of one argument array or record member are declared together (_const_reads)."""
+    if isinstance(r, Arg):
+        return r.array
+    return ".".join(str(x) for x in r.path if isinstance(x, str))
 
 
 class _Printer(C99CodePrinter):
@@ -179,13 +221,12 @@ class _Order:
     not printed again for the extra outputs. An alias (a temporary that is another symbol, M_D1 = M1_1)
     is printed as that symbol; a read used once is printed in its use (x2 + pc[17]), not declared."""
 
-    def __init__(self, gen, decls, reads, exprs, inline=None, carried=()):
-        """decls [(sym, expr)] in CSE order; reads {sym: (name, access, scalar)} (CGenerator._reads); exprs:
-        all that will be printed; inline: the reads printed in their uses (None: those used once); carried:
-        reads defined before the body (a lane kernel's sin and cos), never declared."""
+    def __init__(self, gen, decls, reads, exprs, read):
+        """decls [(sym, expr)] in CSE order; reads {sym: typed read}; exprs: all that will be printed; read:
+        the backend's printer of a read (scalar_read, body_read)."""
         self.alias = {s: e for s, e in decls if isinstance(e, sp.Symbol)}
         decls = [(s, e) for s, e in decls if s not in self.alias]
-        self.expr, self.rank, self.reads = dict(decls), {s: i for i, (s, _) in enumerate(decls)}, reads
+        self.expr, self.rank, self.reads, self.read = dict(decls), {s: i for i, (s, _) in enumerate(decls)}, reads, read
         self.done, self.printed = set(), set()
         keep = {self.root(s) for e in exprs for s in e.free_symbols}
         for s, e in reversed(decls):
@@ -194,10 +235,11 @@ class _Order:
         count = {}
         for s, n in uses.items():
             count[self.root(s)] = count.get(self.root(s), 0) + n
-        if inline is None:
-            inline = {s for s, r in reads.items() if count.get(s) == 1 and _POSTFIX.fullmatch(r[1])}
-        self.inline = set(inline) | set(carried)
-        names = {s: reads[s][1] for s in self.inline}
+        # a read used once, and a scalar argument (t, dist_on), is printed in its use; a delayed angle (a
+        # branch) and a test never are
+        self.inline = {s for s, r in reads.items() if isinstance(r, (Arg, Param))
+                       and (count.get(s) == 1 or (isinstance(r, Arg) and r.index is None))}
+        names = {s: read(reads[s]) for s in self.inline}
         names.update({a: names.get(self.root(a), str(self.root(a))) for a in self.alias})
         self.printer = _Printer(gen.settings, names)
 
@@ -229,9 +271,9 @@ class _Order:
 
     def _delayed(self):
         """The delayed angles' reads not yet printed: printed together, as one branch (CGenerator._reads)."""
-        rest = [s for s, r in self.reads.items() if r[1].startswith("(qdel ?") and s not in self.printed]
+        rest = [s for s, r in self.reads.items() if isinstance(r, Delayed) and s not in self.printed]
         self.printed.update(rest)
-        return [self.reads[s] for s in sorted(rest, key=str)]
+        return [(s, self.reads[s]) for s in sorted(rest, key=str)]
 
     def text(self, gen, assignments):
         """The statements of assignments [(target, expr)] and of what they need, as C."""
@@ -239,7 +281,7 @@ class _Order:
 
         def statement(node):
             if reads:                       # the reads just before it, in as few declarations as fit
-                lines.append(gen._reads(reads).rstrip("\n"))
+                lines.append(gen._reads(reads, self.read).rstrip("\n"))
                 reads.clear()
             lines.append(self.printer.doprint(CodeBlock(node)))
         for target, e in assignments:
@@ -248,19 +290,90 @@ class _Order:
                     continue
                 if sym not in self.reads:
                     statement(gen._const(sym, self.expr[sym]))
-                elif self.reads[sym][1].startswith("(qdel ?"):
+                elif isinstance(self.reads[sym], Delayed):
                     reads += self._delayed()
                 else:
-                    reads.append(self.reads[sym])
+                    reads.append((sym, self.reads[sym]))
             statement(Assignment(target, e))
         return "\n".join(lines)
+
+
+class _Pool:
+    """The closed loops' parameter-only values of one model, one vector for all of them (NAME_constants):
+    the record's doubles a loop reads as they are (copied: copies, [slot, flat index]) and each distinct
+    value of derive/constants.py once (values, [slot, expr]), an expression of record members (params) and
+    earlier slots; a loop reads its own by slot (EXO_PC(slot))."""
+
+    def __init__(self, paths):
+        self.flat = {path: i for i, path in enumerate(paths)}
+        self.params, self.slot, self.copies, self.values, self.memo = {}, {}, [], [], {}
+        self.n = 0
+
+    def _param(self, path):
+        if path not in self.params:
+            self.params[path] = sp.Symbol("p_" + "_".join(map(str, path)), real=True)
+        return self.params[path]
+
+    def _slot(self, sym, path=None):
+        """The slot of a pool symbol (a record double: copied on first use)."""
+        if sym not in self.slot:
+            self.slot[sym], self.n = self.n, self.n + 1
+            self.copies.append((self.slot[sym], self.flat[path]))
+        return self.slot[sym]
+
+    def add(self, k, consts, reads, need):
+        """The reads of loop k with its record members and its constants (consts, need: the symbols its body
+        needs) as slots of the pool (Arg("pc", slot)), a delayed angle's r too."""
+        local = {s: self._param(r.path) for s, r in k.inputs.items() if isinstance(r, Param)}
+        path = {sym: p for p, sym in self.params.items()}
+        for s, e in consts:
+            # the value in the pool's names, the same in every loop; a value that equals another (M22 = R22)
+            # keeps a row of its own: reading one row for both made some loops' machine code longer
+            key = e.xreplace(local)
+            key = ("alias", key) if isinstance(key, sp.Symbol) else key
+            if key not in self.memo:
+                self.memo[key] = sym = sp.Symbol(f"pool{len(self.values)}", real=True)
+                self.slot[sym], self.n = self.n, self.n + 1
+                self.values.append((self.slot[sym], e, dict(local)))      # printed as the loop has it
+            local[s] = self.memo[key]
+        out = {s: r for s, r in reads.items() if s not in local}
+        for s in need:
+            if s in local:
+                out[s] = Arg("pc", self._slot(local[s], path.get(local[s])))
+        for s, r in out.items():
+            if isinstance(r, Delayed):
+                out[s] = replace(r, r=Arg("pc", self._slot(self._param(r.r.path), r.r.path)))
+        return out
+
+    def source(self, gen):
+        """The C function NAME_constants(params, c) of the pool (c NULL: the count)."""
+        record = {sym: member(p) for p, sym in self.params.items()}
+        rows = {sym: f"c[{slot}]" for sym, slot in self.slot.items() if sym not in record}
+
+        def value(slot, e, local):
+            names = {s: record.get(v, rows.get(v)) for s, v in local.items()}
+            return _Printer(gen.settings, names).doprint(Assignment(sp.Symbol(f"c[{slot}]"), e))
+        pairs = [f"{{{a}, {b}}}" for a, b in self.copies]
+        lines, line = [], ""
+        for item in pairs:
+            if line and len(line) + len(item) > 100:
+                lines.append(line.rstrip())
+                line = ""
+            line += item + ", "
+        table = "".join(f"      {r}\n" for r in lines + [line.rstrip(", ")])
+        values = "".join(f"   {value(*v)}\n" for v in self.values)
+        return _template("constants.c").substitute(
+            PREFIX=gen.prefix, N=self.n, N_COPIES=len(self.copies), COPIES=table, VALUES=values)
+
+
+def _template(name):
+    return Template((TEMPLATES / name).read_text())
 
 
 class CGenerator:
     """Prints kernels as C99 functions; `real` is the floating type (double, or float for boards)."""
 
     SIGNATURES = SIGNATURES
-    LANES, LANE = sp.Symbol("EXO_LANES", integer=True), sp.Symbol("l", integer=True)
 
     def __init__(self, prefix="exo_", real_type="double", single=False):
         """real_type: the C type of locals; single: float literals and sinf/cosf."""
@@ -270,6 +383,7 @@ class CGenerator:
         self.settings = {"allow_unknown_functions": True, **({"type_aliases": {real: float32}} if single else {})}
         self.printer = _Printer(self.settings)
         self.pow = [create_expand_pow_optimization(4)]
+        self.pool = None
 
     def _args(self, signature):
         out = []
@@ -295,16 +409,6 @@ class CGenerator:
     def _cname(self, k):
         return f"lanes_{k.name}" if k.signature.startswith("lanes") else k.name
 
-    def _lane_access(self, access):
-        """The structure-of-arrays read of what `access` reads in the scalar kernel (not trig[i]: a lane kernel
-        carries its sin and cos itself, _carry)."""
-        m = re.fullmatch(r"(state|ref)\[(\d+)\]", access)
-        if m:
-            return f"{m.group(1)}[{m.group(2)}*EXO_LANES + l]"
-        if access == "dist_on":
-            return "dist_on[l]"
-        return access
-
     def _optimized(self, k):
         """(decls, outputs, extra, consts) after hoisting sin/cos and CSE: decls [(sym, expr)] in order;
         consts: a closed loop's parameter-only values (derive/constants.py), None for other kernels.
@@ -321,7 +425,7 @@ class CGenerator:
         trig, decls, outs, extra = self._cse(k)
         consts = None
         if k.signature == "loop":
-            params = [s for s, access in k.loads.items() if access.startswith("p->")]
+            params = [s for s, r in k.inputs.items() if isinstance(r, Param)]
             consts, decls, exprs = constants.split(decls, outs + extra, params)
             outs, extra = exprs[:len(outs)], exprs[len(outs):]
             consts = [(s, optimize(e, self.pow)) for s, e in consts]
@@ -331,9 +435,11 @@ class CGenerator:
         return out
 
     def _cse(self, k):
-        """(trig, decls, outputs, extra) after hoisting sin/cos and CSE, before the power expansion; memoised."""
+        """(trig, decls, outputs, extra) after hoisting sin/cos and CSE, before the power expansion; memoised.
+        First every free symbol is checked to be an input (Kernel.check)."""
         if id(k) in _OPTIMIZED:
             return _OPTIMIZED[id(k)][1]
+        k.check()
         required, extra = [sp.sympify(e) for e in k.outputs], [sp.sympify(e) for e in k.extra]
         names, values = [s for s, _ in k.defs], [e for _, e in k.defs]
         trig, exprs = hoist_trig(values + required + extra)
@@ -346,125 +452,59 @@ class CGenerator:
         return out
 
     def function(self, k):
-        """The C definition of kernel k (a closed loop's after its constants function), and its cost.
+        """The C definition of kernel k (a closed loop's body, NAME_loops.h), and its cost.
 
         The outputs go to the signature's target (dx or out); a loop
         kernel's extra outputs go to out, computed only when out != NULL
         (the temporaries only they need inside the guard).
         """
-        head, text, st = self._parts(k)
-        return head + text, st
+        if k.signature == "loop" and self.pool is None:     # a loop on its own: a pool of its own
+            self.pool = _Pool(_record_paths(k))
+            try:
+                return self._parts(k)
+            finally:
+                self.pool = None
+        return self._parts(k)
 
     def _parts(self, k):
-        """(C of a closed loop's constants function or "", C of kernel k, its cost): function's. A lane kernel
-        reads its loop's constants (the loop prints their function), and computes dx only."""
+        """(C of kernel k, its cost); a closed loop's is its shared body (EXO_LOOP(name) ...), its parameter-only
+        values added to the model's pool (self.pool)."""
         decls, outs, extra, consts = self._optimized(k)
-        lanes = k.signature.startswith("lanes")
         need_req = _needed(decls, set().union(*(e.free_symbols for e in outs)))
         need_all = _needed(decls, need_req.union(*(e.free_symbols for e in extra)))
-        params = {name for name, _ in self.SIGNATURES[k.signature]}
-        reads, carried = {}, {}
-        for sym, access in k.loads.items():
-            row = re.fullmatch(r"trig\[(\d+)\]", access)
-            if sym in need_all and lanes and row:        # the lane kernel's own (_carry)
-                reads[sym], carried[int(row.group(1))] = (str(sym), str(sym), access), sym
-            elif sym in need_all and access not in params:
-                reads[sym] = (str(sym), self._lane_access(access) if lanes else access, access)
-            elif sym in need_all and lanes and access == "dist_on":
-                reads[sp.Symbol("on")] = ("on", "dist_on[l]", access)
-        head = ""
-        if consts is not None:
-            reads, head, n_consts = self._constants(k, consts, reads, need_all)
-        if lanes:
-            extra, need_all = [], need_req
-            on = {sp.Symbol("dist_on", real=True): sp.Symbol("on")}
-            decls = [(s, e.xreplace(on)) for s, e in decls]
-            outs = [e.xreplace(on) for e in outs]
-        index = (lambda i: i * self.LANES + self.LANE) if lanes else (lambda i: i)
-        target = TARGETS.get(k.signature, "out")
-        order = _Order(self, decls, reads, outs + extra, carried=carried.values())
-        text = order.text(self, [(Element(target, [index(i)]), e) for i, e in enumerate(outs)])
+        reads = {s: r for s, r in k.inputs.items() if s in need_all}
+        loop = k.signature == "loop"
+        if loop:
+            reads = self.pool.add(k, consts, reads, need_all)
+        read = body_read if loop else scalar_read
+        target = (lambda i: sp.Symbol(f"EXO_DX({i})")) if loop else (lambda i: Element(TARGETS.get(k.signature, "out"), [i]))
+        order = _Order(self, decls, reads, outs + extra, read)
+        text = order.text(self, [(target(i), e) for i, e in enumerate(outs)])
         if extra:
             inner = order.text(self, [(Element("out", [i]), e) for i, e in enumerate(extra)])
             text += "\nif (out) {\n" + "\n".join("   " + line for line in inner.splitlines()) + "\n}"
         st = self._stats(k, decls, outs, extra, need_req, need_all)
-        if k.signature == "loop":
-            st.consts, st.const_ops = n_consts, sum(_count_ops(e) for _, e in consts)
+        if loop:
+            st.consts, st.const_ops = len(consts), sum(_count_ops(e) for _, e in consts)
             st.cycles = latency.critical_path(decls, outs)
-        return head, self._assemble(k, text, lanes, {row: str(s) for row, s in carried.items()}), st
+            return self._body(k, text), st
+        return self._assemble(k, text, reads.values()), st
 
-    def _constants(self, k, consts, reads, need):
-        """A closed loop's reads of its constants (pc[i]; its lane kernel's pc[i*EXO_LANES + l], a row per
-        constant, and the delayed angles by their Taylor form alone), and the C of NAME_LOOP_constants: the
-        values the kernel needs (need) among consts, the parameters it reads as they are, and the record
-        members of its delayed angles' Taylor form (eq. 7-8), one statement each: c[16] = p->plant.l[0]*x0,
-        the record read in place, a value stored before read back as c[i], a local only for a value not
-        stored. Returns (reads, C text (none for a lane kernel), number of constants)."""
-        params = {s: (str(s), a, a) for s, a in k.loads.items() if a.startswith("p->")}
-        slots = [s for s in params if s in need] + [s for s, _ in consts if s in need]
-        out = {s: r for s, r in reads.items() if s not in params}
-        row = "pc[{}*EXO_LANES + l]" if k.signature == "lanes" else "pc[{}]"
-        out.update({s: (str(s), row.format(i), "pc") for i, s in enumerate(slots)})
-        members = []
-
-        def slot(m):
-            members.extend([m.group(0)] if m.group(0) not in members else [])
-            return f"pc[{len(slots) + members.index(m.group(0))}]"
-        for s, (name, access, scalar) in list(out.items()):
-            if access.startswith("(qdel ?"):
-                access = re.sub(r"p->[A-Za-z_][\w.]*(\[\d+\])*", slot, access)
-                if k.signature == "lanes":
-                    taylor = re.fullmatch(r"\(qdel \? qdel\[\d+\] : (.*)\)", access).group(1)
-                    access = "(" + re.sub(r"\b(state|pc)\[(\d+)\]", r"\1[\2*EXO_LANES + l]", taylor) + ")"
-                out[s] = (name, access, scalar)
-        if k.signature == "lanes":              # the loop's own call prints the function
-            return out, "", len(slots) + len(members)
-        stored = {s: (f"c[{i}]", f"c[{i}]", "c") for i, s in enumerate(slots) if s not in params}
-        unstored = [(s, e) for s, e in consts if s not in stored]
-        values = [dict(consts).get(s, s) for s in slots]
-        body = _Order(self, unstored, {**params, **stored}, values, set(params) | set(stored)).text(
-            self, [(Element("c", [i]), e) for i, e in enumerate(values)])
-        body += "".join(f"\nc[{len(slots) + j}] = {m};" for j, m in enumerate(members))
-        n = len(slots) + len(members)
-        cast = f"const {self.prefix}params *p = (const {self.prefix}params *)params;\n" if "p->" in body else "(void)params;\n"
-        text = (f"/* {self.prefix}{k.name}'s parameter-only values into c[{n}] (derive/constants.py); c NULL: the count */\n"
-                f"{self.constants_prototype(k)[:-1]}\n{{\n   if (!c) return {n};\n"
-                + "".join(f"   {line}\n" for line in (cast + body).splitlines()) + f"   return {n};\n}}\n\n")
-        return out, text, n
-
-    def constants_source(self, what, header, texts):
-        """The source of the closed loops' constants functions (module's constants), declared in header: one
-        per loop, called by the scalar loop and the SIMD lanes alike."""
-        return banner(what) + f"#include <math.h>\n\n#include \"{header}\"\n\n" + "".join(texts)
-
-    def constants_prototype(self, k):
-        """The prototype of a closed loop's constants function (_constants)."""
-        return f"int {self.prefix}{k.name}_constants(const void * params, double * c);"
-
-    def _reads(self, reads):
-        """The kernel's input reads as const locals (_const_reads).
-
-        Reads of the form "(qdel ? qdel[k] : taylor)" (the delayed angles, systems.closed_loop) are one
-        conditional each: the given angles, or their Taylor form (eq. 7-8); the compiler makes them one branch.
-        """
-        delayed = [(name, re.fullmatch(r"\(qdel \? (qdel\[\d+\]) : (.*)\)", access)) for name, access, _ in reads]
-        delayed = [(name, m.group(1), m.group(2)) for name, m in delayed if m]
-        reads = [r for r in reads if not r[1].startswith("(qdel ?")]
-        return self._const_reads(reads) + self._delayed_reads(delayed)
-
-    def _delayed_reads(self, delayed):
-        if not delayed:
-            return ""
+    def _reads(self, reads, read):
+        """The kernel's input reads [(sym, typed read)] as const locals, those of one argument or record member
+        together (_const_reads); the delayed angles (systems.closed_loop) one conditional each, the given angle
+        or its Taylor form (eq. 7-8): the compiler makes them one branch."""
+        plain = [(s, r) for s, r in reads if not isinstance(r, Delayed)]
         real = self.printer.doprint(self.real)
-        return "".join(f"const {real} {n} = qdel ? {given} : {taylor};\n" for n, given, taylor in delayed)
+        return self._const_reads(plain, read) + "".join(
+            f"const {real} {s} = {read(r)};\n" for s, r in reads if isinstance(r, Delayed))
 
-    def _const_reads(self, reads):
+    def _const_reads(self, reads, read):
         """The reads as const locals, those of one struct member or array together, in declarations of at
         most 110 characters."""
         groups = {}
-        for name, access, scalar in reads:
-            groups.setdefault(re.sub(r"\[[^\]]*\]", "", scalar.split("(")[0]) or scalar, []).append(
-                f"{name} = {access}")
+        for sym, r in reads:
+            groups.setdefault(_group(r), []).append(f"{sym} = {read(r)}")
         real = self.printer.doprint(self.real)
         lines, line = [], ""
         for item in (item for items in groups.values() for item in items):
@@ -474,42 +514,28 @@ class CGenerator:
             line = (line or f"const {real} ") + item + ", "
         return "".join(f"{line}\n" for line in lines + ([line[:-2] + ";"] if line else []))
 
-    def _carry(self, k, names):
-        """A lane kernel's sin and cos of its angles (the scalar kernel's trig[i], named names[i], else trig_i),
-        carried from x_from and sc_from by exo_carry and stored to sc (unconditionally: a masked vector store
-        is slow on AMD's cores); big[l] = 1 where an increment is past the series."""
-        lines, stores, fits = [], [], []
-        for j, i in enumerate(angle_states(k.in_names)):
-            s, c = (f"{r}*EXO_LANES + l" for r in (2 * j, 2 * j + 1))
-            sn, cn = (names.get(r, f"trig_{r}") for r in (2 * j, 2 * j + 1))
-            lines += [f"double {sn}, {cn};",
-                      f"const double carry_{j} = state[{i}*EXO_LANES + l] - x_from[{i}*EXO_LANES + l];",
-                      f"exo_carry(carry_{j}, sc_from[{s}], sc_from[{c}], &{sn}, &{cn});"]
-            stores += [f"sc[{s}] = {sn};", f"sc[{c}] = {cn};"]
-            fits.append(f"fabs(carry_{j}) <= EXO_SERIES_MAX")
-        flag = f"{' && '.join(fits)} ? 0.0 : 1.0" if fits else "0.0"
-        return "\n".join(lines + stores + [f"big[l] = {flag};"]) + "\n"
+    def _body(self, k, text):
+        """A closed loop's body for NAME_loops.h: EXO_LOOP(name), EXO_BEGIN, the lanes' carried sin and cos of
+        its angles (EXO_CARRY(state row, sin row, cos row), EXO_BIG: an increment past the series), the
+        statements, EXO_END (the templates' macros: templates/loop_scalar.c, loop_lanes.c)."""
+        angles = angle_states(k.in_names)
+        carry = [f"EXO_CARRY({i}, {2 * j}, {2 * j + 1})" for j, i in enumerate(angles)]
+        fits = " && ".join(f"EXO_FIT({2 * j})" for j in range(len(angles))) or "1"
+        body = "\n".join(["EXO_BEGIN", *carry, f"EXO_BIG({fits})", text, "EXO_END"])
+        inner = "\n".join("   " + line for line in body.splitlines())
+        return f"{self._doc(k)}EXO_LOOP({k.name})\n{{\n{inner}\n}}\n"
 
-    def _assemble(self, k, text, lanes, carried=None):
-        """Head, (void) casts of unused arguments, the params cast, and the body (a lane kernel's after its
-        carried sin and cos, named by carried: {trig row: name})."""
-        sig = k.signature
-        if lanes:
-            text = self._carry(k, carried or {}) + text
-        unused = [nm for nm, _ in self.SIGNATURES[sig] if not re.search(rf"\b{nm}\b", text)
-                  and nm != TARGETS.get(sig, "out") and not (nm == "params" and re.search(r"\bp->|\bpc\[", text))]
-        pre = "".join(f"   (void){nm};\n" for nm in unused)
-        if any(t == "const void *" and nm == "params" for nm, t in self.SIGNATURES[sig]) and "p->" in text:
+    def _assemble(self, k, text, reads):
+        """Head, (void) casts of the arguments the kernel does not read, the params cast, and the body."""
+        sig, reads = k.signature, list(reads)
+        used = {r.array for r in reads if isinstance(r, Arg)} | {TARGETS.get(sig, "out")}
+        record = any(isinstance(r, (Param, Is)) for r in reads)
+        pre = "".join(f"   (void){nm};\n" for nm, _ in self.SIGNATURES[sig]
+                      if nm not in used and not (record and nm in ("params", "p")))
+        if record and any(t == "const void *" and nm == "params" for nm, t in self.SIGNATURES[sig]):
             pre += f"   const {self.prefix}params *p = (const {self.prefix}params *)params;\n"
-        if re.search(r"\bpc\[", text) and not lanes:
-            pre += "   const double *pc = (const double *)params;\n"
-        head = self.prototype(k)[:-1]
-        if lanes:
-            inner = "\n".join("      " + line for line in text.splitlines())
-            text = f"   EXO_SIMD\n   for (int l = 0; l < EXO_LANES; ++l) {{\n{inner}\n   }}"
-        else:
-            text = "\n".join("   " + line for line in text.splitlines())
-        return f"{self._doc(k)}{head}\n{{\n{pre}{text}\n}}\n"
+        body = "\n".join("   " + line for line in text.splitlines())
+        return f"{self._doc(k)}{self.prototype(k)[:-1]}\n{{\n{pre}{body}\n}}\n"
 
     def _stats(self, k, decls, outs, extra, need_req, need_all):
         def ops(exprs, keep):
@@ -525,6 +551,8 @@ class CGenerator:
 
     def _doc(self, k):
         ins = ", ".join(k.in_names)
+        if k.signature == "loop":         # dx: the state's derivative; out: the outputs NAME_loops.h's head lists
+            return f"/* {c_comment(k.doc)}\n *   state[{k.n_in}] (dx: its derivative): {ins} */\n"
         extra = f"\n *   out[{len(k.extra)}] (optional, NULL: not computed): {', '.join(k.extra_names)}" if k.extra else ""
         return (f"/* {c_comment(k.doc)}\n"
                 f" *   in[{k.n_in}]: {ins}\n"
@@ -546,43 +574,75 @@ class CGenerator:
                 f"typedef struct {{\n{model}}} {self.prefix}model;\n\n"
                 f"typedef struct {{\n{params}}} {self.prefix}params;\n\n#endif\n")
 
-    def module(self, what, stem, kernels, lanes=None, note="", constants=None):
-        """Header and source text of one C module, and the kernels' costs (lanes: runs per call; note: a
-        line for the ops comment, the solve form of M x = b; constants: a list that takes the closed loops'
-        constants functions, for constants_source, instead of the module's source)."""
-        guard = f"{stem.upper()}_H"
-        stats, parts = [], []
-        for k in kernels:
-            head, text, st = self._parts(k)
-            (parts if constants is None else constants).append(head)
-            parts.append(text)
-            stats.append(st)
+    def module(self, what, stem, kernels, note=""):
+        """Header and source text of a C module of kernels (not closed loops: model_module), and their costs
+        (note: a line for the ops comment, the solve form of M x = b)."""
+        texts, stats = zip(*[self.function(k) for k in kernels]) if kernels else ((), ())
+        header = self._header(what, stem, kernels, stats, note, "\n".join(self.prototype(k) for k in kernels))
+        source = banner(what) + f"#include <math.h>\n\n#include \"{stem}.h\"\n\n" + "\n".join(texts)
+        return header, source, list(stats)
+
+    def _header(self, what, stem, kernels, stats, note, protos, extra=""):
         costs = "\n".join(f" *   {self.prefix}{st.name}: {st.ops} ops"
                           + (f" (+{st.ops_out} with out)" if st.ops_out else "") + f", {st.trig} sin/cos"
                           + (f"; {st.consts} constants ({st.const_ops} ops per parameter set)"
                              if st.consts is not None else "")
                           for st in stats)
         note_text = f" ({c_comment(note)})" if note else ""
-        protos = "\n".join(self.prototype(k) + (f"\n{self.constants_prototype(k)}" if k.signature == "loop" else "")
-                           for k in kernels)
-        counts = "".join(f"#define {(self.prefix + st.name).upper()}_CONSTANTS {st.consts}\n"
-                         for st in stats if st.consts is not None)
-        extra = (f"/* Runs side by side per call; arrays are [entry][lane]. */\n#ifndef EXO_LANES\n"
-                 f"#define EXO_LANES {lanes}\n#endif\n\n" if lanes else "")
-        if any(k.signature == "loop" for k in kernels):
-            extra += HOT
-        header = (banner(what) + f"#ifndef {guard}\n#define {guard}\n\n#include \"{self.prefix}params.h\"\n\n"
-                  f"{extra}/* Operations after CSE per kernel{note_text}:\n{costs}\n */\n{protos}\n\n"
-                  + (f"/* The closed loops' constants (NAME_LOOP_constants): doubles per parameter set. */\n{counts}\n"
-                     if counts else "") + "#endif\n")
-        prelude = ""
-        if lanes:
-            prelude = ("/* Built with -DEXO_OMP_SIMD -fopenmp-simd the lane loops are vectorised; with\n"
-                       " * -DEXO_LIBMVEC (GCC on x86-64 glibc >= 2.35, with -fno-builtin-tanh and -lmvec)\n"
-                       " * tanh is glibc's vector variant. errno is not read. */\n"
-                       "#if defined(EXO_LIBMVEC) && defined(__GNUC__)\n"
-                       "__attribute__((simd(\"notinbranch\"), const)) double tanh(double);\n#endif\n"
-                       "#ifdef EXO_OMP_SIMD\n#define EXO_SIMD _Pragma(\"omp simd\")\n#else\n#define EXO_SIMD\n#endif\n\n")
-        include = f"#include \"{stem}.h\"\n" + ("#include \"exo_series.h\"\n" if lanes else "")
-        source = banner(what) + f"#include <math.h>\n\n{include}\n" + prelude + "\n".join(parts)
-        return header, source, stats
+        guard = f"{stem.upper()}_H"
+        return (banner(what) + f"#ifndef {guard}\n#define {guard}\n\n#include \"{self.prefix}params.h\"\n\n"
+                f"{extra}/* Operations after CSE per kernel{note_text}:\n{costs}\n */\n{protos}\n\n#endif\n")
+
+    def model_module(self, what, paths, blocks, loops, lanes, note="", width=8):
+        """{file: text} of a model's kernels and its closed loops, and their costs: NAME_kernels.{h,c} (the
+        model kernels, the loops' scalar instances), NAME_loops.h (each loop's body, once), NAME_constants.c
+        (the loops' pool of parameter-only values), NAME_lanes.{h,c} (the lane instances, width runs per
+        call); paths: the record's member paths (kernels.param_paths)."""
+        p, self.pool = self.prefix, _Pool(paths)
+        try:
+            block_texts, block_stats = zip(*[self.function(k) for k in blocks])
+            bodies, loop_stats = zip(*[self.function(k) for k in loops])
+            consts = self.pool.source(self)
+            n_consts = self.pool.n
+        finally:
+            self.pool = None
+        pool_proto = f"int {p}constants(const void * params, double * c);"
+        protos = "\n".join(self.prototype(k) for k in blocks + loops)
+        counts = (f"/* The closed loops' parameter-only values, one vector for all (NAME_constants, a loop's table\n"
+                  f" * entry): doubles per parameter set. */\n{pool_proto}\n#define {p.upper()}CONSTANTS {n_consts}\n")
+        lane_of = {id(k.source): k for k in lanes}
+        lane_stats = [_lane_stats(st) for k, st in zip(loops, loop_stats) if id(k) in lane_of]
+        skip = {k.name for k in loops if id(k) not in lane_of}
+        fills = dict(PREFIX=p, NAME=p[:-1], LOOPS=f"{p}loops.h", WIDTH=width)
+        files = {
+            f"{p}kernels.h": self._header(what + ": model kernels and closed loops.", f"{p}kernels", blocks + loops,
+                                          block_stats + loop_stats, note, protos + "\n\n" + counts, HOT),
+            f"{p}kernels.c": banner(what + ": model kernels and closed loops.") + f"#include <math.h>\n\n#include \"{p}kernels.h\"\n\n"
+                             + "\n".join(block_texts) + "\n" + _template("loop_scalar.c").substitute(fills),
+            f"{p}loops.h": banner(what + ": the closed loops' bodies, included by the scalar kernels and the lanes.")
+                           + f"/* Every loop's optional outputs out[{len(loops[0].extra)}] (NULL: not computed): "
+                           + c_comment(", ".join(loops[0].extra_names)) + " */\n\n" + "\n".join(f"#ifndef EXO_LANES_BODY\n{b}#endif\n" if k.name in skip else b
+                                       for k, b in zip(loops, bodies)),
+            f"{p}constants.c": banner(what + ": the closed loops' parameter-only values.")
+                               + f"#include <math.h>\n\n#include \"{p}kernels.h\"\n\n" + consts,
+            f"{p}lanes.h": self._header(what + ": closed loops, structure of arrays (batches).", f"{p}lanes", lanes,
+                                        lane_stats, note, "\n".join(self.prototype(k) for k in lanes),
+                                        f"/* Runs side by side per call; arrays are [entry][lane]. */\n#ifndef EXO_LANES\n"
+                                        f"#define EXO_LANES {width}\n#endif\n\n"),
+            f"{p}lanes.c": banner(what + ": closed loops, structure of arrays (batches).")
+                           + _template("loop_lanes.c").substitute(fills),
+        }
+        return files, list(block_stats + loop_stats) + lane_stats
+
+
+def _lane_stats(st):
+    """A lane kernel's costs: its loop's, dx only."""
+    out = replace(st, name=f"lanes_{st.name}")
+    out.ops_out = 0
+    return out
+
+
+def _record_paths(k):
+    """The record paths a kernel reads (a pool for one loop on its own: CGenerator.function)."""
+    paths = {r.path for r in k.inputs.values() if isinstance(r, Param)}
+    return sorted(paths, key=str)

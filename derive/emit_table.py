@@ -67,7 +67,7 @@ def table_c(spec, blocks, keys, loops, digest):
     for key, loop in zip(keys, loops):
         rows = tuple(angle_states(state_names(key.mode, spec.n)))
         names.setdefault(rows, f"angles_{len(names)}")
-        entries.append(f"    {{{p}{loop.name}, {p}{loop.name}_constants, {len(rows)}, {names[rows]}}},")
+        entries.append(f"    {{{p}{loop.name}, {p}constants, {len(rows)}, {names[rows]}}},")
     angles = [f"static const int {nm}[{max(len(rows), 1)}] = {{{', '.join(map(str, rows)) or '0'}}};"
               for rows, nm in names.items()]
     return _template("table.c").substitute(
@@ -82,4 +82,4 @@ def lanes_table_c(spec, lanes, digest):
     return _template("lanes_table.c").substitute(
         NAME=spec.name, SOURCE=f"{spec.name}.toml", GENERATED_BY=GENERATED_BY, HASH=digest, N_LANES=len(lanes),
         LANES="\n".join(f"    {p}lanes_{k.name}," for k in lanes),
-        CONSTS="\n".join(f"    {p}{k.name}_constants," for k in lanes))
+        CONSTS="\n".join(f"    {p}constants," for k in lanes))

@@ -1,8 +1,11 @@
 """The kernel IR: typed inputs (where each symbol is read from) -> SymPy outputs, no C text.
 
-A Kernel is what a backend prints (derive/emit.py for C99, scalar and
-lanes). Its signature names the C argument list (emit.SIGNATURES); `loads`
-maps each input symbol to the C expression that reads it; `outputs` are
+A Kernel is what a backend prints (derive/emit.py for C99: the scalar kernels,
+the SIMD lanes, the parameter constants). Its signature names the C argument
+list (emit.SIGNATURES); `inputs` maps each input symbol to a typed read (Arg:
+an argument or an element of an argument array; Param: a double of the
+parameter record; Delayed: a delayed angle, given or its Taylor form), which
+each backend prints its own way; `outputs` are
 always written, `extra` (the recorded outputs of a closed loop) only when the
 caller passes an output buffer; `defs` are intermediate symbols (M's entries,
 its factorisation, the solutions of M x = b: derive/linalg.py), each assigned
@@ -29,14 +32,62 @@ def angle_states(names):
     return [i for i, nm in enumerate(names) if re.fullmatch(r"q(hat)?\d+", nm)]
 
 
+# --- the typed reads of a kernel's inputs -------------------------------------
+
+@dataclass(frozen=True)
+class Arg:
+    """A read of argument `array`: its element `index`, or the scalar argument itself (index None)."""
+
+    array: str
+    index: int | None = None
+
+
+@dataclass(frozen=True)
+class Param:
+    """A double of a parameter record, by its member path: ("plant", "m", 0) is p->plant.m[0]."""
+
+    path: tuple
+
+
+@dataclass(frozen=True)
+class Is:
+    """1 where the record's integer member `path` equals `value`, else 0 (the controller's configuration)."""
+
+    path: tuple
+    value: int
+
+
+@dataclass(frozen=True)
+class Delayed:
+    """The delayed angle q_i(t - r_ij) (eq. 7-8): qdel[slot] when the caller gives it, else q - r qdot."""
+
+    slot: int
+    q: Arg
+    qdot: Arg
+    r: Param
+
+
+@dataclass(frozen=True)
+class Array:
+    """An argument array of a kernel: its name, its size and whether the kernel reads or writes it."""
+
+    name: str
+    size: int
+    kind: str           # "read" or "write"
+
+
+class UnknownSymbol(ValueError):
+    """An expression of a kernel reads a symbol that is neither an input nor an intermediate."""
+
+
 @dataclass
 class Kernel:
-    """One emitted C function: `loads` maps each input symbol to the C that reads it."""
+    """One emitted C function: `inputs` maps each input symbol to its typed read (Arg, Param, Delayed)."""
 
     name: str
     doc: str
     signature: str
-    loads: dict
+    inputs: dict
     outputs: list
     out_names: list
     in_names: list = field(default_factory=list)
@@ -52,6 +103,28 @@ class Kernel:
     @property
     def n_out(self):
         return len(self.outputs)
+
+    def arrays(self, target="out"):
+        """The argument arrays the kernel reads (from its inputs) and writes (its outputs to target, its extra
+        outputs to out), with their sizes."""
+        sizes = {}
+        for r in self.inputs.values():
+            for a in ((r.q, r.qdot, Arg("qdel", r.slot)) if isinstance(r, Delayed) else (r,)):
+                if isinstance(a, Arg) and a.index is not None:
+                    sizes[a.array] = max(sizes.get(a.array, 0), a.index + 1)
+        writes = [(target, self.n_out)] + ([("out", len(self.extra))] if self.extra else [])
+        return [Array(nm, size, "read") for nm, size in sizes.items()] + [Array(nm, n, "write") for nm, n in writes]
+
+    def check(self):
+        """Every free symbol of every expression is an input or an intermediate (PyDy's C printer checks the
+        same); else UnknownSymbol, one line naming the symbol."""
+        known = set(self.inputs) | {s for s, _ in self.defs}
+        for what, exprs in (("an intermediate", [e for _, e in self.defs]), ("an output", self.outputs + self.extra)):
+            for e in exprs:
+                unknown = sp.sympify(e).free_symbols - known
+                if unknown:
+                    raise UnknownSymbol(f"kernel {self.name}: {what} reads {sorted(map(str, unknown))[0]}, which is "
+                                        f"neither an input nor an intermediate of the kernel")
 
 
 # --- the parameter struct ---------------------------------------------------
@@ -83,32 +156,41 @@ def param_fields(n):
             ("hgo_uses_tauhat", None, "1: HGO fed by the DO estimate, 0: as printed (docs/design.md section 6)")]
 
 
-def flat_layout(n):
-    """C access of every double of NAME_params, in memory order."""
+def param_paths(n):
+    """The member path (Param.path) of every double of NAME_params, in memory order."""
     out = []
     for name, shape, _ in param_fields(n):
         if isinstance(shape, str):
             for fname, fshape, _ in model_fields(n):
-                out += [f"p->{name}.{fname}"] if fshape is None else [f"p->{name}.{fname}[{i}]" for i in range(fshape)]
+                out += [(name, fname)] if fshape is None else [(name, fname, i) for i in range(fshape)]
         elif shape is None:
-            out.append(f"p->{name}")
+            out.append((name,))
         elif isinstance(shape, tuple):
-            out += [f"p->{name}[{i}][{j}]" for i in range(shape[0]) for j in range(shape[1])]
+            out += [(name, i, j) for i in range(shape[0]) for j in range(shape[1])]
         else:
-            out += [f"p->{name}[{i}]" for i in range(shape)]
+            out += [(name, i) for i in range(shape)]
     return out
 
 
-def model_loads(par, where):
-    loads = {}
+def member(path):
+    """The C access of a record member path: ("plant", "m", 0) -> p->plant.m[0]."""
+    names = [str(x) for x in path if isinstance(x, str)]
+    return "p->" + ".".join(names) + "".join(f"[{x}]" for x in path if not isinstance(x, str))
+
+
+def flat_layout(n):
+    """C access of every double of NAME_params, in memory order."""
+    return [member(path) for path in param_paths(n)]
+
+
+def model_inputs(par, where):
+    """The reads of one set of link parameters, the record's member `where` (plant, ctrl, model)."""
+    out = {}
     for i in range(len(par.m)):
-        loads[par.m[i]] = f"{where}.m[{i}]"
-        loads[par.l[i]] = f"{where}.l[{i}]"
-        loads[par.d[i]] = f"{where}.d[{i}]"
-        loads[par.d_perp[i]] = f"{where}.d_perp[{i}]"
-        loads[par.I[i]] = f"{where}.I[{i}]"
-    loads[par.g] = f"{where}.g"
-    return loads
+        for name in ("m", "l", "d", "d_perp", "I"):
+            out[getattr(par, name)[i]] = Param((where, name, i))
+    out[par.g] = Param((where, "g"))
+    return out
 
 
 def vec(name, n):
@@ -117,7 +199,7 @@ def vec(name, n):
 
 @dataclass(eq=False)
 class Syms:
-    """The symbols of one n-joint parameter struct, and the C that reads each (loads)."""
+    """The symbols of one n-joint parameter struct, and the record member each is read from (inputs)."""
 
     n: int
     plant: ModelParams
@@ -138,17 +220,17 @@ class Syms:
     friction_eps: sp.Symbol = sp.Symbol("friction_eps", positive=True)
 
     @property
-    def loads(self):
-        out = {**model_loads(self.plant, "p->plant"), **model_loads(self.ctrl, "p->ctrl"), self.t_on: "p->t_on",
-               self.uses_tauhat: "p->hgo_uses_tauhat", self.friction_eps: "p->friction_eps"}
+    def inputs(self):
+        out = {**model_inputs(self.plant, "plant"), **model_inputs(self.ctrl, "ctrl"), self.t_on: Param(("t_on",)),
+               self.uses_tauhat: Param(("hgo_uses_tauhat",)), self.friction_eps: Param(("friction_eps",))}
         for i in range(self.n):
             for name in ("kp", "kd", "alpha", "theta", "ref_amp", "ref_freq", "ref_offset", "tau_load", "friction_b",
                          "friction_fc", "tau_max"):
                 sym = self.ip.tau_load if name == "tau_load" else getattr(self, name)
-                out[sym[i]] = f"p->{name}[{i}]"
+                out[sym[i]] = Param((name, i))
             for j in range(2):
-                out[self.ip.k[i, j]] = f"p->k[{i}][{j}]"
-                out[self.ip.r[i, j]] = f"p->r[{i}][{j}]"
+                out[self.ip.k[i, j]] = Param(("k", i, j))
+                out[self.ip.r[i, j]] = Param(("r", i, j))
         return out
 
 
@@ -241,8 +323,9 @@ def interleave(q, w):
     return [e for pair in zip(q, w) for e in pair]
 
 
-def in_loads(name, symbols):
-    return {s: f"{name}[{i}]" for i, s in enumerate(symbols)}
+def array_inputs(name, symbols):
+    """symbols[i] read from name[i]."""
+    return {s: Arg(name, i) for i, s in enumerate(symbols)}
 
 
 def flat(mat):

@@ -21,8 +21,8 @@ from dataclasses import dataclass
 import sympy as sp
 
 from . import controller, interaction, observers
-from .kernels import (ON, T, Kernel, angle_states, evaluate, flat, in_loads, interleave, jacobian, matrix_names,
-                      syms, vec, diff)
+from .kernels import (ON, T, Arg, Delayed, Kernel, Param, angle_states, array_inputs, evaluate, flat, interleave,
+                      jacobian, matrix_names, syms, vec, diff)
 from .emit import CGenerator, _ident
 from .linalg import ADJUGATE_MAX_N, FORMS, Factor, opaque, ordered, used
 
@@ -82,7 +82,7 @@ def model_kernels(variant, chain, form=None):
     e = evaluate(variant, q, qdot, S.plant, chain)
 
     def block(name, doc, inputs, outputs, out_names, defs=()):
-        return Kernel(f"{variant}_{name}", doc, "block", {**S.loads, **in_loads("in", inputs)}, list(outputs),
+        return Kernel(f"{variant}_{name}", doc, "block", {**S.inputs, **array_inputs("in", inputs)}, list(outputs),
                       out_names, [str(s) for s in inputs], defs=list(defs))
 
     x = interleave(q, qdot)
@@ -252,15 +252,15 @@ def closed_loop(key, chain, form=None):
     elif z is not None:
         rhs += list(observers.do_rhs(z, wc, observers.phi(Fc, cc, Gc, tau), S.alpha))
     estimate_d = r if r is not None else (Fc.Ms * tauhat if z is not None else sp.zeros(n, 1))
-    ref, ref_loads = reference_input(n)
+    ref, ref_inputs = reference_input(n)
     outputs = [*applied, *tau_d, *tauhat, *estimate_d, *interleave(ref[0], ref[1])]
-    loads = {**S.loads, **in_loads("state", list(s)), **ref_loads, T: "t", ON: "dist_on"}
+    inputs = {**S.inputs, **array_inputs("state", list(s)), **ref_inputs, T: Arg("t"), ON: Arg("dist_on")}
     for i in range(n):
         for j in range(2):
-            loads[qdel[i, j]] = f"(qdel ? qdel[{2 * i + j}] : state[{2 * i}] - p->r[{i}][{j}] * state[{2 * i + 1}])"
+            inputs[qdel[i, j]] = Delayed(2 * i + j, Arg("state", 2 * i), Arg("state", 2 * i + 1), Param(("r", i, j)))
     what = ", with plant friction and actuator limit" if key.extended else ""
     rhs, outputs = [sp.sympify(e) for e in rhs], [sp.sympify(e) for e in outputs]
-    return Kernel(key.name, f"closed loop{what}, {CITE[key.mode]}", "loop", loads, rhs, [f"d{nm}" for nm in names],
+    return Kernel(key.name, f"closed loop{what}, {CITE[key.mode]}", "loop", inputs, rhs, [f"d{nm}" for nm in names],
                   names, outputs, output_names(n), used(defs, rhs + outputs))
 
 
@@ -273,11 +273,11 @@ def reference_layout(n):
 
 
 def reference_input(n):
-    """((q_d, qdot_d, qddot_d) as symbols, their loads ref[j]): the reference the runtime evaluates
+    """((q_d, qdot_d, qddot_d) as symbols, their reads ref[j]): the reference the runtime evaluates
     (src/exogen/native/reference.h; sine, fourier or table, section 6.1 and docs/references.md)."""
     syms_ = [sp.Symbol(nm, real=True) for nm in reference_layout(n)]
     ref = tuple(sp.Matrix(syms_[k * n:(k + 1) * n]) for k in range(3))
-    return ref, {sym: f"ref[{j}]" for j, sym in enumerate(syms_)}
+    return ref, array_inputs("ref", syms_)
 
 
 def angle_input(k, n):
@@ -291,10 +291,10 @@ def angle_input(k, n):
     the later stages.
     """
     angles = tuple(sp.Symbol(k.in_names[i], real=True) for i in angle_states(k.in_names))
-    loads = dict(k.loads)
+    inputs = dict(k.inputs)
     for j, a in enumerate(angles):
         for row, f in ((2 * j, sp.sin), (2 * j + 1, sp.cos)):
-            loads[sp.Symbol(f"{f.__name__}_{a}", real=True)] = f"trig[{row}]"
+            inputs[sp.Symbol(f"{f.__name__}_{a}", real=True)] = Arg("trig", row)
     sums = {}
 
     def rewrite(e):
@@ -308,7 +308,7 @@ def angle_input(k, n):
     trig, done = [], set()
     for a in sorted(sums, key=lambda a: (len(sp.Add.make_args(a)), sp.default_sort_key(a))):
         _sum_trig(a, set(angles), trig, done)
-    return Kernel(k.name, k.doc, k.signature, loads, outputs, k.out_names, k.in_names, extra, k.extra_names,
+    return Kernel(k.name, k.doc, k.signature, inputs, outputs, k.out_names, k.in_names, extra, k.extra_names,
                   ordered(trig + defs))
 
 
@@ -376,7 +376,7 @@ def _trig_input(angles, e):
 def lane_kernel(k):
     """The loop kernel k (angle_input's) as the SIMD lanes take it: printed from k's CSE with k's constants
     (emit.py), the delayed angles by their Taylor form (eq. 7-8), dx only."""
-    return Kernel(k.name, k.doc, "lanes", k.loads, k.outputs, k.out_names, k.in_names, defs=k.defs, source=k)
+    return Kernel(k.name, k.doc, "lanes", k.inputs, k.outputs, k.out_names, k.in_names, defs=k.defs, source=k)
 
 
 def loop_keys(variants):

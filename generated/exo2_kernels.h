@@ -34,34 +34,34 @@
  *   exo2_paper_linearize: 154 ops, 4 sin/cos
  *   exo2_paper_tau_d_jacobian: 58 ops, 4 sin/cos
  *   exo2_paper_momentum_jacobian: 39 ops, 4 sin/cos
- *   exo2_passive_lagrangian: 72 ops (+2 with out), 0 sin/cos; 23 constants (23 ops per parameter set)
- *   exo2_passive_lagrangian_x: 86 ops (+2 with out), 0 sin/cos; 28 constants (26 ops per parameter set)
- *   exo2_passive_paper: 63 ops (+2 with out), 0 sin/cos; 20 constants (18 ops per parameter set)
- *   exo2_passive_paper_x: 77 ops (+2 with out), 0 sin/cos; 25 constants (21 ops per parameter set)
- *   exo2_driven_lagrangian: 74 ops (+2 with out), 0 sin/cos; 23 constants (23 ops per parameter set)
- *   exo2_driven_lagrangian_x: 92 ops (+2 with out), 0 sin/cos; 32 constants (28 ops per parameter set)
- *   exo2_driven_paper: 65 ops (+2 with out), 0 sin/cos; 20 constants (18 ops per parameter set)
- *   exo2_driven_paper_x: 83 ops (+2 with out), 0 sin/cos; 29 constants (23 ops per parameter set)
- *   exo2_nominal_lagrangian: 124 ops, 0 sin/cos; 38 constants (50 ops per parameter set)
- *   exo2_nominal_lagrangian_x: 142 ops (+2 with out), 0 sin/cos; 47 constants (55 ops per parameter set)
- *   exo2_nominal_paper: 103 ops, 0 sin/cos; 33 constants (39 ops per parameter set)
- *   exo2_nominal_paper_x: 121 ops (+2 with out), 0 sin/cos; 42 constants (44 ops per parameter set)
- *   exo2_do_full_state_lagrangian: 136 ops (+6 with out), 0 sin/cos; 42 constants (52 ops per parameter set)
- *   exo2_do_full_state_lagrangian_x: 174 ops (+8 with out), 0 sin/cos; 52 constants (54 ops per parameter set)
- *   exo2_do_full_state_paper: 115 ops (+6 with out), 0 sin/cos; 37 constants (41 ops per parameter set)
- *   exo2_do_full_state_paper_x: 153 ops (+8 with out), 0 sin/cos; 47 constants (43 ops per parameter set)
- *   exo2_hgo_do_lagrangian: 168 ops (+6 with out), 0 sin/cos; 47 constants (56 ops per parameter set)
- *   exo2_hgo_do_lagrangian_x: 206 ops (+8 with out), 0 sin/cos; 57 constants (62 ops per parameter set)
- *   exo2_hgo_do_paper: 148 ops (+6 with out), 0 sin/cos; 42 constants (45 ops per parameter set)
- *   exo2_hgo_do_paper_x: 186 ops (+8 with out), 0 sin/cos; 52 constants (51 ops per parameter set)
- *   exo2_do_full_state_momentum_lagrangian: 145 ops (+12 with out), 0 sin/cos; 40 constants (50 ops per parameter set)
- *   exo2_do_full_state_momentum_lagrangian_x: 169 ops (+14 with out), 0 sin/cos; 49 constants (55 ops per parameter set)
- *   exo2_do_full_state_momentum_paper: 124 ops (+12 with out), 0 sin/cos; 35 constants (39 ops per parameter set)
- *   exo2_do_full_state_momentum_paper_x: 148 ops (+14 with out), 0 sin/cos; 44 constants (44 ops per parameter set)
- *   exo2_hgo_do_momentum_lagrangian: 197 ops, 0 sin/cos; 46 constants (55 ops per parameter set)
- *   exo2_hgo_do_momentum_lagrangian_x: 229 ops (+2 with out), 0 sin/cos; 54 constants (59 ops per parameter set)
- *   exo2_hgo_do_momentum_paper: 176 ops, 0 sin/cos; 41 constants (44 ops per parameter set)
- *   exo2_hgo_do_momentum_paper_x: 208 ops (+2 with out), 0 sin/cos; 49 constants (48 ops per parameter set)
+ *   exo2_passive_lagrangian: 72 ops (+2 with out), 0 sin/cos; 10 constants (23 ops per parameter set)
+ *   exo2_passive_lagrangian_x: 86 ops (+2 with out), 0 sin/cos; 13 constants (26 ops per parameter set)
+ *   exo2_passive_paper: 63 ops (+2 with out), 0 sin/cos; 9 constants (18 ops per parameter set)
+ *   exo2_passive_paper_x: 77 ops (+2 with out), 0 sin/cos; 12 constants (21 ops per parameter set)
+ *   exo2_driven_lagrangian: 74 ops (+2 with out), 0 sin/cos; 10 constants (23 ops per parameter set)
+ *   exo2_driven_lagrangian_x: 92 ops (+2 with out), 0 sin/cos; 15 constants (28 ops per parameter set)
+ *   exo2_driven_paper: 65 ops (+2 with out), 0 sin/cos; 9 constants (18 ops per parameter set)
+ *   exo2_driven_paper_x: 83 ops (+2 with out), 0 sin/cos; 14 constants (23 ops per parameter set)
+ *   exo2_nominal_lagrangian: 124 ops, 0 sin/cos; 24 constants (50 ops per parameter set)
+ *   exo2_nominal_lagrangian_x: 142 ops (+2 with out), 0 sin/cos; 29 constants (55 ops per parameter set)
+ *   exo2_nominal_paper: 103 ops, 0 sin/cos; 22 constants (39 ops per parameter set)
+ *   exo2_nominal_paper_x: 121 ops (+2 with out), 0 sin/cos; 27 constants (44 ops per parameter set)
+ *   exo2_do_full_state_lagrangian: 136 ops (+6 with out), 0 sin/cos; 26 constants (52 ops per parameter set)
+ *   exo2_do_full_state_lagrangian_x: 174 ops (+8 with out), 0 sin/cos; 28 constants (54 ops per parameter set)
+ *   exo2_do_full_state_paper: 115 ops (+6 with out), 0 sin/cos; 24 constants (41 ops per parameter set)
+ *   exo2_do_full_state_paper_x: 153 ops (+8 with out), 0 sin/cos; 26 constants (43 ops per parameter set)
+ *   exo2_hgo_do_lagrangian: 168 ops (+6 with out), 0 sin/cos; 26 constants (56 ops per parameter set)
+ *   exo2_hgo_do_lagrangian_x: 206 ops (+8 with out), 0 sin/cos; 32 constants (62 ops per parameter set)
+ *   exo2_hgo_do_paper: 148 ops (+6 with out), 0 sin/cos; 24 constants (45 ops per parameter set)
+ *   exo2_hgo_do_paper_x: 186 ops (+8 with out), 0 sin/cos; 30 constants (51 ops per parameter set)
+ *   exo2_do_full_state_momentum_lagrangian: 145 ops (+12 with out), 0 sin/cos; 24 constants (50 ops per parameter set)
+ *   exo2_do_full_state_momentum_lagrangian_x: 169 ops (+14 with out), 0 sin/cos; 29 constants (55 ops per parameter set)
+ *   exo2_do_full_state_momentum_paper: 124 ops (+12 with out), 0 sin/cos; 22 constants (39 ops per parameter set)
+ *   exo2_do_full_state_momentum_paper_x: 148 ops (+14 with out), 0 sin/cos; 27 constants (44 ops per parameter set)
+ *   exo2_hgo_do_momentum_lagrangian: 197 ops, 0 sin/cos; 25 constants (55 ops per parameter set)
+ *   exo2_hgo_do_momentum_lagrangian_x: 229 ops (+2 with out), 0 sin/cos; 29 constants (59 ops per parameter set)
+ *   exo2_hgo_do_momentum_paper: 176 ops, 0 sin/cos; 23 constants (44 ops per parameter set)
+ *   exo2_hgo_do_momentum_paper_x: 208 ops (+2 with out), 0 sin/cos; 27 constants (48 ops per parameter set)
  */
 void exo2_lagrangian_M(const double * in, const void * params, double * out);
 void exo2_lagrangian_c(const double * in, const void * params, double * out);
@@ -82,90 +82,38 @@ void exo2_paper_linearize(const double * in, const void * params, double * out);
 void exo2_paper_tau_d_jacobian(const double * in, const void * params, double * out);
 void exo2_paper_momentum_jacobian(const double * in, const void * params, double * out);
 EXO_HOT void exo2_passive_lagrangian(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out);
-int exo2_passive_lagrangian_constants(const void * params, double * c);
 EXO_HOT void exo2_passive_lagrangian_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out);
-int exo2_passive_lagrangian_x_constants(const void * params, double * c);
 EXO_HOT void exo2_passive_paper(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out);
-int exo2_passive_paper_constants(const void * params, double * c);
 EXO_HOT void exo2_passive_paper_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out);
-int exo2_passive_paper_x_constants(const void * params, double * c);
 EXO_HOT void exo2_driven_lagrangian(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out);
-int exo2_driven_lagrangian_constants(const void * params, double * c);
 EXO_HOT void exo2_driven_lagrangian_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out);
-int exo2_driven_lagrangian_x_constants(const void * params, double * c);
 EXO_HOT void exo2_driven_paper(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out);
-int exo2_driven_paper_constants(const void * params, double * c);
 EXO_HOT void exo2_driven_paper_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out);
-int exo2_driven_paper_x_constants(const void * params, double * c);
 EXO_HOT void exo2_nominal_lagrangian(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out);
-int exo2_nominal_lagrangian_constants(const void * params, double * c);
 EXO_HOT void exo2_nominal_lagrangian_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out);
-int exo2_nominal_lagrangian_x_constants(const void * params, double * c);
 EXO_HOT void exo2_nominal_paper(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out);
-int exo2_nominal_paper_constants(const void * params, double * c);
 EXO_HOT void exo2_nominal_paper_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out);
-int exo2_nominal_paper_x_constants(const void * params, double * c);
 EXO_HOT void exo2_do_full_state_lagrangian(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out);
-int exo2_do_full_state_lagrangian_constants(const void * params, double * c);
 EXO_HOT void exo2_do_full_state_lagrangian_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out);
-int exo2_do_full_state_lagrangian_x_constants(const void * params, double * c);
 EXO_HOT void exo2_do_full_state_paper(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out);
-int exo2_do_full_state_paper_constants(const void * params, double * c);
 EXO_HOT void exo2_do_full_state_paper_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out);
-int exo2_do_full_state_paper_x_constants(const void * params, double * c);
 EXO_HOT void exo2_hgo_do_lagrangian(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out);
-int exo2_hgo_do_lagrangian_constants(const void * params, double * c);
 EXO_HOT void exo2_hgo_do_lagrangian_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out);
-int exo2_hgo_do_lagrangian_x_constants(const void * params, double * c);
 EXO_HOT void exo2_hgo_do_paper(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out);
-int exo2_hgo_do_paper_constants(const void * params, double * c);
 EXO_HOT void exo2_hgo_do_paper_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out);
-int exo2_hgo_do_paper_x_constants(const void * params, double * c);
 EXO_HOT void exo2_do_full_state_momentum_lagrangian(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out);
-int exo2_do_full_state_momentum_lagrangian_constants(const void * params, double * c);
 EXO_HOT void exo2_do_full_state_momentum_lagrangian_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out);
-int exo2_do_full_state_momentum_lagrangian_x_constants(const void * params, double * c);
 EXO_HOT void exo2_do_full_state_momentum_paper(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out);
-int exo2_do_full_state_momentum_paper_constants(const void * params, double * c);
 EXO_HOT void exo2_do_full_state_momentum_paper_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out);
-int exo2_do_full_state_momentum_paper_x_constants(const void * params, double * c);
 EXO_HOT void exo2_hgo_do_momentum_lagrangian(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out);
-int exo2_hgo_do_momentum_lagrangian_constants(const void * params, double * c);
 EXO_HOT void exo2_hgo_do_momentum_lagrangian_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out);
-int exo2_hgo_do_momentum_lagrangian_x_constants(const void * params, double * c);
 EXO_HOT void exo2_hgo_do_momentum_paper(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out);
-int exo2_hgo_do_momentum_paper_constants(const void * params, double * c);
 EXO_HOT void exo2_hgo_do_momentum_paper_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out);
-int exo2_hgo_do_momentum_paper_x_constants(const void * params, double * c);
 
-/* The closed loops' constants (NAME_LOOP_constants): doubles per parameter set. */
-#define EXO2_PASSIVE_LAGRANGIAN_CONSTANTS 23
-#define EXO2_PASSIVE_LAGRANGIAN_X_CONSTANTS 28
-#define EXO2_PASSIVE_PAPER_CONSTANTS 20
-#define EXO2_PASSIVE_PAPER_X_CONSTANTS 25
-#define EXO2_DRIVEN_LAGRANGIAN_CONSTANTS 23
-#define EXO2_DRIVEN_LAGRANGIAN_X_CONSTANTS 32
-#define EXO2_DRIVEN_PAPER_CONSTANTS 20
-#define EXO2_DRIVEN_PAPER_X_CONSTANTS 29
-#define EXO2_NOMINAL_LAGRANGIAN_CONSTANTS 38
-#define EXO2_NOMINAL_LAGRANGIAN_X_CONSTANTS 47
-#define EXO2_NOMINAL_PAPER_CONSTANTS 33
-#define EXO2_NOMINAL_PAPER_X_CONSTANTS 42
-#define EXO2_DO_FULL_STATE_LAGRANGIAN_CONSTANTS 42
-#define EXO2_DO_FULL_STATE_LAGRANGIAN_X_CONSTANTS 52
-#define EXO2_DO_FULL_STATE_PAPER_CONSTANTS 37
-#define EXO2_DO_FULL_STATE_PAPER_X_CONSTANTS 47
-#define EXO2_HGO_DO_LAGRANGIAN_CONSTANTS 47
-#define EXO2_HGO_DO_LAGRANGIAN_X_CONSTANTS 57
-#define EXO2_HGO_DO_PAPER_CONSTANTS 42
-#define EXO2_HGO_DO_PAPER_X_CONSTANTS 52
-#define EXO2_DO_FULL_STATE_MOMENTUM_LAGRANGIAN_CONSTANTS 40
-#define EXO2_DO_FULL_STATE_MOMENTUM_LAGRANGIAN_X_CONSTANTS 49
-#define EXO2_DO_FULL_STATE_MOMENTUM_PAPER_CONSTANTS 35
-#define EXO2_DO_FULL_STATE_MOMENTUM_PAPER_X_CONSTANTS 44
-#define EXO2_HGO_DO_MOMENTUM_LAGRANGIAN_CONSTANTS 46
-#define EXO2_HGO_DO_MOMENTUM_LAGRANGIAN_X_CONSTANTS 54
-#define EXO2_HGO_DO_MOMENTUM_PAPER_CONSTANTS 41
-#define EXO2_HGO_DO_MOMENTUM_PAPER_X_CONSTANTS 49
+/* The closed loops' parameter-only values, one vector for all (NAME_constants, a loop's table
+ * entry): doubles per parameter set. */
+int exo2_constants(const void * params, double * c);
+#define EXO2_CONSTANTS 76
+
 
 #endif

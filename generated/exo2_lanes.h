@@ -15,26 +15,26 @@
 #endif
 
 /* Operations after CSE per kernel (M x = b by adjugate: critical path of hgo_do (cycles) and ops of qddot + hgo_do after CSE adjugate 48 and 239, LDL^T 56 and 237):
- *   exo2_lanes_nominal_lagrangian: 124 ops, 0 sin/cos
- *   exo2_lanes_nominal_lagrangian_x: 142 ops, 0 sin/cos
- *   exo2_lanes_nominal_paper: 103 ops, 0 sin/cos
- *   exo2_lanes_nominal_paper_x: 121 ops, 0 sin/cos
- *   exo2_lanes_do_full_state_lagrangian: 136 ops, 0 sin/cos
- *   exo2_lanes_do_full_state_lagrangian_x: 174 ops, 0 sin/cos
- *   exo2_lanes_do_full_state_paper: 115 ops, 0 sin/cos
- *   exo2_lanes_do_full_state_paper_x: 153 ops, 0 sin/cos
- *   exo2_lanes_hgo_do_lagrangian: 168 ops, 0 sin/cos
- *   exo2_lanes_hgo_do_lagrangian_x: 206 ops, 0 sin/cos
- *   exo2_lanes_hgo_do_paper: 148 ops, 0 sin/cos
- *   exo2_lanes_hgo_do_paper_x: 186 ops, 0 sin/cos
- *   exo2_lanes_do_full_state_momentum_lagrangian: 145 ops, 0 sin/cos
- *   exo2_lanes_do_full_state_momentum_lagrangian_x: 169 ops, 0 sin/cos
- *   exo2_lanes_do_full_state_momentum_paper: 124 ops, 0 sin/cos
- *   exo2_lanes_do_full_state_momentum_paper_x: 148 ops, 0 sin/cos
- *   exo2_lanes_hgo_do_momentum_lagrangian: 197 ops, 0 sin/cos
- *   exo2_lanes_hgo_do_momentum_lagrangian_x: 229 ops, 0 sin/cos
- *   exo2_lanes_hgo_do_momentum_paper: 176 ops, 0 sin/cos
- *   exo2_lanes_hgo_do_momentum_paper_x: 208 ops, 0 sin/cos
+ *   exo2_lanes_nominal_lagrangian: 124 ops, 0 sin/cos; 24 constants (50 ops per parameter set)
+ *   exo2_lanes_nominal_lagrangian_x: 142 ops, 0 sin/cos; 29 constants (55 ops per parameter set)
+ *   exo2_lanes_nominal_paper: 103 ops, 0 sin/cos; 22 constants (39 ops per parameter set)
+ *   exo2_lanes_nominal_paper_x: 121 ops, 0 sin/cos; 27 constants (44 ops per parameter set)
+ *   exo2_lanes_do_full_state_lagrangian: 136 ops, 0 sin/cos; 26 constants (52 ops per parameter set)
+ *   exo2_lanes_do_full_state_lagrangian_x: 174 ops, 0 sin/cos; 28 constants (54 ops per parameter set)
+ *   exo2_lanes_do_full_state_paper: 115 ops, 0 sin/cos; 24 constants (41 ops per parameter set)
+ *   exo2_lanes_do_full_state_paper_x: 153 ops, 0 sin/cos; 26 constants (43 ops per parameter set)
+ *   exo2_lanes_hgo_do_lagrangian: 168 ops, 0 sin/cos; 26 constants (56 ops per parameter set)
+ *   exo2_lanes_hgo_do_lagrangian_x: 206 ops, 0 sin/cos; 32 constants (62 ops per parameter set)
+ *   exo2_lanes_hgo_do_paper: 148 ops, 0 sin/cos; 24 constants (45 ops per parameter set)
+ *   exo2_lanes_hgo_do_paper_x: 186 ops, 0 sin/cos; 30 constants (51 ops per parameter set)
+ *   exo2_lanes_do_full_state_momentum_lagrangian: 145 ops, 0 sin/cos; 24 constants (50 ops per parameter set)
+ *   exo2_lanes_do_full_state_momentum_lagrangian_x: 169 ops, 0 sin/cos; 29 constants (55 ops per parameter set)
+ *   exo2_lanes_do_full_state_momentum_paper: 124 ops, 0 sin/cos; 22 constants (39 ops per parameter set)
+ *   exo2_lanes_do_full_state_momentum_paper_x: 148 ops, 0 sin/cos; 27 constants (44 ops per parameter set)
+ *   exo2_lanes_hgo_do_momentum_lagrangian: 197 ops, 0 sin/cos; 25 constants (55 ops per parameter set)
+ *   exo2_lanes_hgo_do_momentum_lagrangian_x: 229 ops, 0 sin/cos; 29 constants (59 ops per parameter set)
+ *   exo2_lanes_hgo_do_momentum_paper: 176 ops, 0 sin/cos; 23 constants (44 ops per parameter set)
+ *   exo2_lanes_hgo_do_momentum_paper_x: 208 ops, 0 sin/cos; 27 constants (48 ops per parameter set)
  */
 void exo2_lanes_nominal_lagrangian(double t, const double * restrict state, const double * restrict x_from, const double * restrict sc_from, const double * restrict pc, const double * restrict dist_on, const double * restrict ref, double * restrict dx, double * restrict sc, double * restrict big);
 void exo2_lanes_nominal_lagrangian_x(double t, const double * restrict state, const double * restrict x_from, const double * restrict sc_from, const double * restrict pc, const double * restrict dist_on, const double * restrict ref, double * restrict dx, double * restrict sc, double * restrict big);

@@ -31,29 +31,29 @@ static const exo_lanes_fn lanes[20] = {
 };
 
 static const exo_consts_fn consts[20] = {
-    exo2_nominal_lagrangian_constants,
-    exo2_nominal_lagrangian_x_constants,
-    exo2_nominal_paper_constants,
-    exo2_nominal_paper_x_constants,
-    exo2_do_full_state_lagrangian_constants,
-    exo2_do_full_state_lagrangian_x_constants,
-    exo2_do_full_state_paper_constants,
-    exo2_do_full_state_paper_x_constants,
-    exo2_hgo_do_lagrangian_constants,
-    exo2_hgo_do_lagrangian_x_constants,
-    exo2_hgo_do_paper_constants,
-    exo2_hgo_do_paper_x_constants,
-    exo2_do_full_state_momentum_lagrangian_constants,
-    exo2_do_full_state_momentum_lagrangian_x_constants,
-    exo2_do_full_state_momentum_paper_constants,
-    exo2_do_full_state_momentum_paper_x_constants,
-    exo2_hgo_do_momentum_lagrangian_constants,
-    exo2_hgo_do_momentum_lagrangian_x_constants,
-    exo2_hgo_do_momentum_paper_constants,
-    exo2_hgo_do_momentum_paper_x_constants,
+    exo2_constants,
+    exo2_constants,
+    exo2_constants,
+    exo2_constants,
+    exo2_constants,
+    exo2_constants,
+    exo2_constants,
+    exo2_constants,
+    exo2_constants,
+    exo2_constants,
+    exo2_constants,
+    exo2_constants,
+    exo2_constants,
+    exo2_constants,
+    exo2_constants,
+    exo2_constants,
+    exo2_constants,
+    exo2_constants,
+    exo2_constants,
+    exo2_constants,
 };
 
-static const exo_lanes_table table = {EXO_TABLE_ABI, "ddc35d8542c60425177c9566aea678f359b1188299d9963926183d9cdb3f907a", EXO_LANES, 20, lanes, consts};
+static const exo_lanes_table table = {EXO_TABLE_ABI, "76af3409b3dc0f9914ddcb58d082859e8fc7ce59ab3cd275ee8f23c0c788e8dd", EXO_LANES, 20, lanes, consts};
 
 const exo_lanes_table *exo_lanes_table_get(void)
 {

@@ -25,20 +25,20 @@
  *   exo3_lagrangian_linearize: 683 ops, 6 sin/cos
  *   exo3_lagrangian_tau_d_jacobian: 127 ops, 6 sin/cos
  *   exo3_lagrangian_momentum_jacobian: 283 ops, 6 sin/cos
- *   exo3_passive_lagrangian: 177 ops (+3 with out), 0 sin/cos; 41 constants (50 ops per parameter set)
- *   exo3_passive_lagrangian_x: 198 ops (+3 with out), 0 sin/cos; 48 constants (54 ops per parameter set)
- *   exo3_driven_lagrangian: 180 ops (+3 with out), 0 sin/cos; 41 constants (50 ops per parameter set)
- *   exo3_driven_lagrangian_x: 207 ops (+3 with out), 0 sin/cos; 54 constants (57 ops per parameter set)
- *   exo3_nominal_lagrangian: 282 ops, 0 sin/cos; 67 constants (104 ops per parameter set)
- *   exo3_nominal_lagrangian_x: 309 ops (+3 with out), 0 sin/cos; 80 constants (111 ops per parameter set)
- *   exo3_do_full_state_lagrangian: 300 ops (+15 with out), 0 sin/cos; 73 constants (107 ops per parameter set)
- *   exo3_do_full_state_lagrangian_x: 391 ops (+18 with out), 0 sin/cos; 87 constants (109 ops per parameter set)
- *   exo3_hgo_do_lagrangian: 357 ops (+15 with out), 0 sin/cos; 80 constants (113 ops per parameter set)
- *   exo3_hgo_do_lagrangian_x: 448 ops (+18 with out), 0 sin/cos; 94 constants (121 ops per parameter set)
- *   exo3_do_full_state_momentum_lagrangian: 328 ops (+49 with out), 0 sin/cos; 71 constants (105 ops per parameter set)
- *   exo3_do_full_state_momentum_lagrangian_x: 364 ops (+52 with out), 0 sin/cos; 84 constants (112 ops per parameter set)
- *   exo3_hgo_do_momentum_lagrangian: 446 ops, 0 sin/cos; 78 constants (111 ops per parameter set)
- *   exo3_hgo_do_momentum_lagrangian_x: 500 ops (+3 with out), 0 sin/cos; 91 constants (118 ops per parameter set)
+ *   exo3_passive_lagrangian: 177 ops (+3 with out), 0 sin/cos; 27 constants (50 ops per parameter set)
+ *   exo3_passive_lagrangian_x: 198 ops (+3 with out), 0 sin/cos; 31 constants (54 ops per parameter set)
+ *   exo3_driven_lagrangian: 180 ops (+3 with out), 0 sin/cos; 27 constants (50 ops per parameter set)
+ *   exo3_driven_lagrangian_x: 207 ops (+3 with out), 0 sin/cos; 34 constants (57 ops per parameter set)
+ *   exo3_nominal_lagrangian: 282 ops, 0 sin/cos; 58 constants (104 ops per parameter set)
+ *   exo3_nominal_lagrangian_x: 309 ops (+3 with out), 0 sin/cos; 65 constants (111 ops per parameter set)
+ *   exo3_do_full_state_lagrangian: 300 ops (+15 with out), 0 sin/cos; 61 constants (107 ops per parameter set)
+ *   exo3_do_full_state_lagrangian_x: 391 ops (+18 with out), 0 sin/cos; 63 constants (109 ops per parameter set)
+ *   exo3_hgo_do_lagrangian: 357 ops (+15 with out), 0 sin/cos; 61 constants (113 ops per parameter set)
+ *   exo3_hgo_do_lagrangian_x: 448 ops (+18 with out), 0 sin/cos; 69 constants (121 ops per parameter set)
+ *   exo3_do_full_state_momentum_lagrangian: 328 ops (+49 with out), 0 sin/cos; 59 constants (105 ops per parameter set)
+ *   exo3_do_full_state_momentum_lagrangian_x: 364 ops (+52 with out), 0 sin/cos; 66 constants (112 ops per parameter set)
+ *   exo3_hgo_do_momentum_lagrangian: 446 ops, 0 sin/cos; 59 constants (111 ops per parameter set)
+ *   exo3_hgo_do_momentum_lagrangian_x: 500 ops (+3 with out), 0 sin/cos; 66 constants (118 ops per parameter set)
  */
 void exo3_lagrangian_M(const double * in, const void * params, double * out);
 void exo3_lagrangian_c(const double * in, const void * params, double * out);
@@ -50,48 +50,24 @@ void exo3_lagrangian_linearize(const double * in, const void * params, double * 
 void exo3_lagrangian_tau_d_jacobian(const double * in, const void * params, double * out);
 void exo3_lagrangian_momentum_jacobian(const double * in, const void * params, double * out);
 EXO_HOT void exo3_passive_lagrangian(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out);
-int exo3_passive_lagrangian_constants(const void * params, double * c);
 EXO_HOT void exo3_passive_lagrangian_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out);
-int exo3_passive_lagrangian_x_constants(const void * params, double * c);
 EXO_HOT void exo3_driven_lagrangian(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out);
-int exo3_driven_lagrangian_constants(const void * params, double * c);
 EXO_HOT void exo3_driven_lagrangian_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out);
-int exo3_driven_lagrangian_x_constants(const void * params, double * c);
 EXO_HOT void exo3_nominal_lagrangian(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out);
-int exo3_nominal_lagrangian_constants(const void * params, double * c);
 EXO_HOT void exo3_nominal_lagrangian_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out);
-int exo3_nominal_lagrangian_x_constants(const void * params, double * c);
 EXO_HOT void exo3_do_full_state_lagrangian(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out);
-int exo3_do_full_state_lagrangian_constants(const void * params, double * c);
 EXO_HOT void exo3_do_full_state_lagrangian_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out);
-int exo3_do_full_state_lagrangian_x_constants(const void * params, double * c);
 EXO_HOT void exo3_hgo_do_lagrangian(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out);
-int exo3_hgo_do_lagrangian_constants(const void * params, double * c);
 EXO_HOT void exo3_hgo_do_lagrangian_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out);
-int exo3_hgo_do_lagrangian_x_constants(const void * params, double * c);
 EXO_HOT void exo3_do_full_state_momentum_lagrangian(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out);
-int exo3_do_full_state_momentum_lagrangian_constants(const void * params, double * c);
 EXO_HOT void exo3_do_full_state_momentum_lagrangian_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out);
-int exo3_do_full_state_momentum_lagrangian_x_constants(const void * params, double * c);
 EXO_HOT void exo3_hgo_do_momentum_lagrangian(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out);
-int exo3_hgo_do_momentum_lagrangian_constants(const void * params, double * c);
 EXO_HOT void exo3_hgo_do_momentum_lagrangian_x(double t, const double * state, const void * params, int dist_on, const double * trig, const double * ref, const double * qdel, double * dx, double * out);
-int exo3_hgo_do_momentum_lagrangian_x_constants(const void * params, double * c);
 
-/* The closed loops' constants (NAME_LOOP_constants): doubles per parameter set. */
-#define EXO3_PASSIVE_LAGRANGIAN_CONSTANTS 41
-#define EXO3_PASSIVE_LAGRANGIAN_X_CONSTANTS 48
-#define EXO3_DRIVEN_LAGRANGIAN_CONSTANTS 41
-#define EXO3_DRIVEN_LAGRANGIAN_X_CONSTANTS 54
-#define EXO3_NOMINAL_LAGRANGIAN_CONSTANTS 67
-#define EXO3_NOMINAL_LAGRANGIAN_X_CONSTANTS 80
-#define EXO3_DO_FULL_STATE_LAGRANGIAN_CONSTANTS 73
-#define EXO3_DO_FULL_STATE_LAGRANGIAN_X_CONSTANTS 87
-#define EXO3_HGO_DO_LAGRANGIAN_CONSTANTS 80
-#define EXO3_HGO_DO_LAGRANGIAN_X_CONSTANTS 94
-#define EXO3_DO_FULL_STATE_MOMENTUM_LAGRANGIAN_CONSTANTS 71
-#define EXO3_DO_FULL_STATE_MOMENTUM_LAGRANGIAN_X_CONSTANTS 84
-#define EXO3_HGO_DO_MOMENTUM_LAGRANGIAN_CONSTANTS 78
-#define EXO3_HGO_DO_MOMENTUM_LAGRANGIAN_X_CONSTANTS 91
+/* The closed loops' parameter-only values, one vector for all (NAME_constants, a loop's table
+ * entry): doubles per parameter set. */
+int exo3_constants(const void * params, double * c);
+#define EXO3_CONSTANTS 112
+
 
 #endif

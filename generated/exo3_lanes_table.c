@@ -21,19 +21,19 @@ static const exo_lanes_fn lanes[10] = {
 };
 
 static const exo_consts_fn consts[10] = {
-    exo3_nominal_lagrangian_constants,
-    exo3_nominal_lagrangian_x_constants,
-    exo3_do_full_state_lagrangian_constants,
-    exo3_do_full_state_lagrangian_x_constants,
-    exo3_hgo_do_lagrangian_constants,
-    exo3_hgo_do_lagrangian_x_constants,
-    exo3_do_full_state_momentum_lagrangian_constants,
-    exo3_do_full_state_momentum_lagrangian_x_constants,
-    exo3_hgo_do_momentum_lagrangian_constants,
-    exo3_hgo_do_momentum_lagrangian_x_constants,
+    exo3_constants,
+    exo3_constants,
+    exo3_constants,
+    exo3_constants,
+    exo3_constants,
+    exo3_constants,
+    exo3_constants,
+    exo3_constants,
+    exo3_constants,
+    exo3_constants,
 };
 
-static const exo_lanes_table table = {EXO_TABLE_ABI, "58949492ae18e9c3b55c1e69ecb1f2caffd90ecf8875fe43ff1c13a83d1d355d", EXO_LANES, 10, lanes, consts};
+static const exo_lanes_table table = {EXO_TABLE_ABI, "2bd857f5b1705917eff9a87d9c7d770feb849e96987f833389fe6d5f264fe9e9", EXO_LANES, 10, lanes, consts};
 
 const exo_lanes_table *exo_lanes_table_get(void)
 {

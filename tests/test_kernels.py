@@ -9,6 +9,7 @@ import pytest
 import sympy as sp
 
 import exogen
+from derive.kernels import Delayed, Kernel, Param, UnknownSymbol
 from exogen import reference
 
 from conftest import ROOT, catalogue, ideal, model_specs, random_params
@@ -17,34 +18,27 @@ N_POINTS = 1000
 MODELS = [s.name for s in model_specs()]
 BLOCK_CASES = [(name, i) for name in MODELS for i in range(len(exogen.model(name).meta["blocks"]))]
 LOOP_CASES = [(name, i) for name in MODELS for i in range(len(exogen.model(name).meta["loops"]))]
-QDEL = re.compile(r"\(qdel \? qdel\[(\d+)\] : state\[(\d+)\] - p->r\[(\d+)\]\[(\d+)\] \* state\[(\d+)\]\)")
 
 
 def record_value(p, path):
-    """The record field a C access string p->field[i][j] / p->plant.m[i] reads, over records p (N,)."""
-    m = re.fullmatch(r"p->(\w+)(?:\.(\w+))?((?:\[\d+\])*)", path)
-    value = p[m.group(1)]
-    if m.group(2):
-        value = value[m.group(2)]
-    idx = tuple(int(i) for i in re.findall(r"\[(\d+)\]", m.group(3)))
-    return value[(Ellipsis, *idx)]
+    """The record member at a typed read's path (derive.kernels.Param: ("plant", "m", 0)), over records p (N,)."""
+    value = p
+    for x in (x for x in path if isinstance(x, str)):
+        value = value[x]
+    return value[(Ellipsis, *(x for x in path if not isinstance(x, str)))]
 
 
-def access(path, p, inputs, t=None, on=None, trig=None, qdel=None, ref=None):
-    """Read what the C expression `path` reads, from Python values (qdel: (N, 2n) or None per point)."""
-    if path == "t":
-        return t
-    if path == "dist_on":
-        return on
-    m = re.fullmatch(r"(in|state|trig|ref)\[(\d+)\]", path)
-    if m:
-        return {"trig": trig, "ref": ref}.get(m.group(1), inputs)[:, int(m.group(2))]
-    m = QDEL.fullmatch(path)
-    if m:
-        k, a, i, j, b = (int(g) for g in m.groups())
-        taylor = inputs[:, a] - p["r"][:, i, j] * inputs[:, b]
-        return taylor if qdel is None else np.where(np.isnan(qdel[:, k]), taylor, qdel[:, k])
-    return record_value(p, path)
+def access(read, p, inputs, t=None, on=None, trig=None, qdel=None, ref=None):
+    """The values a kernel's typed input read (derive.kernels Arg, Param, Delayed) takes, from Python values
+    (qdel: (N, 2n), NaN where a point has no delayed angles)."""
+    if isinstance(read, Param):
+        return record_value(p, read.path)
+    if isinstance(read, Delayed):
+        taylor = inputs[:, read.q.index] - record_value(p, read.r.path) * inputs[:, read.qdot.index]
+        return taylor if qdel is None else np.where(np.isnan(qdel[:, read.slot]), taylor, qdel[:, read.slot])
+    if read.index is None:
+        return {"t": t, "dist_on": on}[read.array]
+    return {"trig": trig, "ref": ref}.get(read.array, inputs)[:, read.index]
 
 
 def random_inputs(rng, names, size):
@@ -71,7 +65,7 @@ def loop_trig(states, angles):
     return np.stack([np.sin(w), np.cos(w)], axis=2).reshape(len(states), -1)
 
 
-def evaluate_sympy(exprs, loads, p, inputs, defs=(), **where):
+def evaluate_sympy(exprs, inputs_of, p, inputs, defs=(), **where):
     """SymPy expressions lambdified once and evaluated over all points (p: records (N,)); defs: the
     kernel's intermediate assignments [(symbol, expr)], each evaluated in turn (each reads earlier ones)."""
     values = {}
@@ -79,7 +73,7 @@ def evaluate_sympy(exprs, loads, p, inputs, defs=(), **where):
     def lambdified(es):
         syms = sorted(set().union(*(sp.sympify(e).free_symbols for e in es)), key=str)
         f = sp.lambdify(syms, es, modules="numpy", cse=True)
-        return f(*[values[s] if s in values else access(loads[s], p, inputs, **where) for s in syms])
+        return f(*[values[s] if s in values else access(inputs_of[s], p, inputs, **where) for s in syms])
 
     for sym, e in defs:
         values[sym] = np.broadcast_to(np.asarray(lambdified([e])[0], dtype=float), (inputs.shape[0],))
@@ -119,7 +113,7 @@ def test_block_kernel_equals_its_sympy_expression(name, index, rng):
     params = np.array([random_params(rng, m.dtype) for _ in range(N_POINTS)])
     compiled = np.array([call_block(m, info["name"], info["variant"], inputs[i], params[i])
                          for i in range(N_POINTS)])
-    expected = evaluate_sympy(kernel.outputs, kernel.loads, params, inputs, kernel.defs)
+    expected = evaluate_sympy(kernel.outputs, kernel.inputs, params, inputs, kernel.defs)
     assert_close(compiled, expected, f"{name}_{kernel.name}")
 
 
@@ -142,7 +136,7 @@ def test_loop_kernel_equals_its_sympy_expression(name, index, rng):
     where = dict(t=ts, on=ons.astype(float), trig=loop_trig(states, m.meta["angles"][key.mode]),
                  ref=reference_values(params, ts), qdel=qdel)
     for got, exprs in ((dx, kernel.outputs), (out, kernel.extra)):
-        assert_close(np.array(got), evaluate_sympy(exprs, kernel.loads, params, states, kernel.defs, **where),
+        assert_close(np.array(got), evaluate_sympy(exprs, kernel.inputs, params, states, kernel.defs, **where),
                      kernel.name)
 
 
@@ -225,8 +219,9 @@ def test_generated_c_compiles_strict_c99(source, tmp_path):
 
 @pytest.mark.parametrize("source", sorted((ROOT / "generated").glob("*_kernels.c")), ids=lambda p: p.name)
 def test_sin_cos_computed_once_per_angle(source):
-    """Each function calls sin and cos at most once per distinct argument (docs: once per state vector)."""
-    text = source.read_text()
+    """Each function (the model kernels, the closed loops' bodies) calls sin and cos at most once per distinct
+    argument (docs: once per state vector)."""
+    text = source.read_text() + source.with_name(source.name.replace("_kernels.c", "_loops.h")).read_text()
     bodies = re.findall(r"\{\n(.*?)\n\}", text, re.S)
     assert len(bodies) >= 10
     for body in bodies:
@@ -235,38 +230,56 @@ def test_sin_cos_computed_once_per_angle(source):
         assert len(re.findall(r"\b(?:sin|cos)\(", body)) == len(calls)
 
 
-@pytest.mark.parametrize("source", sorted((ROOT / "generated").glob("*_lanes.c")), ids=lambda p: p.name)
-def test_lane_kernels_call_no_sin_or_cos(source):
-    """The SIMD lanes take every angle's sin and cos as an input, the reference as ref: none calls them."""
+@pytest.mark.parametrize("source", sorted((ROOT / "generated").glob("*_loops.h")), ids=lambda p: p.name)
+def test_closed_loops_call_no_sin_or_cos(source):
+    """The closed loops (scalar and SIMD lanes, one body each) take every angle's sin and cos as an input, the
+    reference as ref: none calls them."""
     text = source.read_text()
-    functions = re.findall(r"\n(?:static )?(?:inline )?void (\w+)\([^)]*\)\s*\{(.*?)\n\}", text, re.S)
-    assert len(functions) >= 5
+    functions = re.findall(r"\nEXO_LOOP\((\w+)\)\n\{(.*?)\n\}", text, re.S)
+    assert len(functions) >= 7
     for fname, body in functions:
         assert not re.search(r"\b(?:sin|cos)\(", body), fname
 
 
 @pytest.mark.parametrize("name", MODELS)
 def test_lane_kernels_are_their_loops_on_the_loops_constants(name):
-    """A lane kernel is its closed loop printed again: the loop's operation count, no read of the parameter
-    record, and only rows below the count of the loop's constants (NAME_LOOP_constants, which the lanes
-    call: one function per loop, in NAME_constants.c)."""
+    """A lane kernel is its closed loop's body (NAME_loops.h) instantiated again: the loop's operation count,
+    no read of the parameter record in any body, and only rows below the count of the model's constants
+    (NAME_constants, one function for every loop, in NAME_constants.c, which the lanes' table names)."""
     prefix = exogen.models.meta(name)["name"] + "_"
     kernels_h = (ROOT / "generated" / f"{prefix}kernels.h").read_text()
     lanes_h = (ROOT / "generated" / f"{prefix}lanes.h").read_text()
-    lanes_c = (ROOT / "generated" / f"{prefix}lanes.c").read_text()
+    loops_h = (ROOT / "generated" / f"{prefix}loops.h").read_text()
     constants_c = (ROOT / "generated" / f"{prefix}constants.c").read_text()
+    table_c = (ROOT / "generated" / f"{prefix}lanes_table.c").read_text()
     ops = dict(re.findall(r"\*   (\w+): (\d+) ops", kernels_h))
-    count = {k.lower(): int(v) for k, v in re.findall(r"#define (\w+)_CONSTANTS (\d+)", kernels_h)}
+    count = int(re.search(rf"#define {prefix.upper()}CONSTANTS (\d+)", kernels_h).group(1))
     lanes = re.findall(r"\*   (\w+): (\d+) ops", lanes_h)
     assert len(lanes) == len(exogen.models.meta(name)["lanes"]) >= 5
-    assert "p->" not in lanes_c
+    assert "p->" not in loops_h
     for lane, n_ops in lanes:
         loop = lane.replace(f"{prefix}lanes_", prefix, 1)
         assert n_ops == ops[loop], lane
-        body = re.search(rf"void {lane}\(.*?\n\}}", lanes_c, re.S).group(0)
-        rows = [int(i) for i in re.findall(r"\bpc\[(\d+)\*EXO_LANES \+ l\]", body)]
-        assert rows and max(rows) < count[loop], lane
-        assert constants_c.count(f"int {loop}_constants(") == 1, loop
+        body = re.search(rf"EXO_LOOP\({loop[len(prefix):]}\)\n\{{.*?\n\}}", loops_h, re.S).group(0)
+        rows = [int(i) for i in re.findall(r"\bEXO_PC\((\d+)\)", body)]
+        assert rows and max(rows) < count, lane
+    assert constants_c.count(f"int {prefix}constants(") == 1
+    assert table_c.count(f"{prefix}constants,") == len(lanes)
+
+
+def test_a_symbol_that_is_no_input_is_refused_naming_it():
+    """Generation-time check (as PyDy's C printer): every free symbol of a kernel is an input or an intermediate."""
+    from derive.emit import CGenerator
+    from derive.kernels import Arg
+    x, y, w, stray = sp.symbols("x y w stray", real=True)
+    good = Kernel("k", "a kernel", "block", {x: Arg("in", 0), y: Arg("in", 1)}, [x * w + y], ["o"], ["x", "y"],
+                  defs=[(w, x + 1)])
+    assert "out[0] = " in CGenerator("t_").function(good)[0]
+    for k in (Kernel("k", "a kernel", "block", {x: Arg("in", 0)}, [x + stray], ["o"], ["x"]),
+              Kernel("k", "a kernel", "block", {x: Arg("in", 0)}, [x], ["o"], ["x"], defs=[(w, stray * x)])):
+        with pytest.raises(UnknownSymbol, match=r"^kernel k: an? \w+ reads stray, which is neither") as e:
+            CGenerator("t_").function(k)
+        assert "\n" not in str(e.value)
 
 
 def test_generated_files_say_they_are_generated():
