@@ -349,9 +349,9 @@ def test_generated_bodies_declare_no_alias_and_no_read_used_once():
     """derive/emit.py's printing (docs/design.md section 9): an alias (M_D1 = M1_1) is printed as the symbol it
     stands for, and a read used once is printed in its use, so every declared read is used at least twice."""
     decl = re.compile(r"^\s*const \w+ (\w+ = [^;]*);$", re.M)
-    read = re.compile(r"(\w+) = ([A-Za-z_]\w*(?:(?:->|\.)[A-Za-z_]\w*|\[[^\[\]?]*\])+)$")
+    read = re.compile(r"(\w+) = ([A-Za-z_]\w*(?:(?:->|\.)[A-Za-z_]\w*|\[[^\[\]?]*\])+|EXO_\w+\(\d+\))$")
     checked = 0
-    for path in sorted((ROOT / "generated").glob("*.c")):
+    for path in sorted((ROOT / "generated").glob("*.c")) + sorted((ROOT / "generated").glob("*_loops.h")):
         for body in re.findall(r"\n\{\n(.*?)\n\}\n", path.read_text(), re.S):
             for items in decl.findall(body):
                 for item in re.split(r", (?=\w+ = )", items):

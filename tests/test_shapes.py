@@ -47,6 +47,7 @@ def build(loop, shaped, where):
     exe = where / f"{name}_{mode}_{variant}_{int(ext)}_{int(shaped)}"
     cmd = ["gcc", "-std=c99", "-O2", "-Wall", "-Wextra", "-Werror", "-fno-math-errno",
            f"-DLOOP={name}_{mode}_{variant}{'_x' if ext else ''}", f"-DPARAMS={name}_params",
+           f"-DCONSTS={info['symbols']['loops'][loop.index][1]}",
            f'-DKERNELS="{name}_kernels.h"', f"-DN_OUT={len(info['outputs'])}", f"-DN_ANGLES={len(angles)}",
            "-DANGLES={" + ", ".join(map(str, angles)) + "}", *([] if shaped else ["-DNO_SHAPES"]),
            f"-I{ROOT / 'generated'}", f"-I{ROOT / 'src' / 'exogen' / 'native'}", str(HARNESS),

@@ -1,6 +1,6 @@
 /* One closed loop in loop.h's run loop, for tests/test_shapes.py: built with generated/exo_shapes.h (the steps
  * specialised for every closed loop's shape, as exogen._native builds them) or without it (-DNO_SHAPES: the
- * sizes read at run time). Defines: LOOP (the closed loop), PARAMS (its model's record type), KERNELS (its
+ * sizes read at run time). Defines: LOOP (the closed loop), CONSTS (its constants function), PARAMS (its model's record type), KERNELS (its
  * header), N_OUT (the recorded outputs), ANGLES {its angle states}, N_ANGLES.
  * usage: EXE RECORD_FILE H STEPS K_ON X_1..X_n: prints the state after STEPS steps (%.17g, one line). */
 #include <stdio.h>
@@ -41,7 +41,7 @@ int main(int argc, char **argv)
     ref.offset = p.ref_offset;
     exo_system s = {0};
     s.f = LOOP;
-    s.consts = CAT(LOOP, _constants);
+    s.consts = CONSTS;
     s.n_consts = s.consts(NULL, NULL);
     s.ref = &ref;
     s.p = &p;
