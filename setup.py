@@ -121,7 +121,7 @@ setup(
     package_data={"exogen.scenarios": ["*.toml", "*.csv", "NOTICE-myosuite.md", "LICENSE-myosuite-Apache-2.0.txt",
                                       "sweeps/*.toml"], "exogen.model_files": ["*.toml"],
                   "exogen.generated": ["*.c", "*.h"], "exogen.fmu": ["*.c"], "exogen": ["native/*.h", "py.typed"],
-                  "exogen.derive": ["templates/*.c"]},
+                  "exogen.derive": ["templates/*.c", "templates/*.h"]},
     include_package_data=False,
     ext_modules=cythonize([native, cpu] + [lanes(t) for t in targets()],
                           include_path=["generated", "src/exogen"], language_level=3),

@@ -199,7 +199,7 @@ class _Order:
         self.inline = set(inline) | set(carried)
         names = {s: reads[s][1] for s in self.inline}
         names.update({a: names.get(self.root(a), str(self.root(a))) for a in self.alias})
-        self.printer = _Printer(gen.settings, names)
+        self.printer = type(gen.printer)(gen.settings, names)     # the generator's printer class
 
     def root(self, s):
         """The symbol s stands for, through aliases."""

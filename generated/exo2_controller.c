@@ -1,4 +1,4 @@
-/* Embedded sampled-data controller of model exo2 (hip and knee, the paper's leg (Table 1)), double precision: HGO (27), DO (12), flatness law (18-19, 28-29); models/exo2.toml.
+/* Embedded sampled-data controller of model exo2 (hip and knee, the paper's leg (Table 1)), double precision, or single with EXO_SINGLE: HGO (27), DO (12), flatness law (18-19, 28-29); models/exo2.toml.
  *
  * GENERATED FILE: written by exogen's derive/ (python -m derive, `make derive`) from the
  * Euler-Lagrange model of docs/design.md. Do not edit by hand:
@@ -8,63 +8,96 @@
 #include <math.h>
 #include <stdint.h>
 
+/* One source for both precisions: double, or float where EXO_SINGLE is defined (exo2_controller_f32.c
+ * defines it). CTRL_(x) is the name x of this precision's API (exo2_x or exo2_f32_x), CTRL_C(X) its
+ * constant X (EXO2_X or EXO2_F32_X). */
+#ifdef EXO_SINGLE
+#include "exo2_controller_f32.h"
+#define CTRL_(name) exo2_f32_##name
+#define CTRL_C(name) EXO2_F32_##name
+#else
 #include "exo2_controller.h"
+#define CTRL_(name) exo2_##name
+#define CTRL_C(name) EXO2_##name
+#endif
+
+/* The rest of this file is derive/templates/controller.c, but for the kernels and copies of the model. */
+#ifdef EXO_SINGLE
+#define CTRL_R(x) x##F                  /* a literal of the precision: 1.0F */
+#define CTRL_SIN sinf
+#define CTRL_COS cosf
+#define CTRL_EXP_MASK 0x7F800000u       /* the IEEE 754 exponent bits */
+typedef uint32_t ctrl_bits;
+#else
+#define CTRL_R(x) x
+#define CTRL_SIN sin
+#define CTRL_COS cos
+#define CTRL_EXP_MASK 0x7FF0000000000000u
+typedef uint64_t ctrl_bits;
+#endif
+#define CTRL_N CTRL_C(JOINTS)
+#define CTRL_N_OBS CTRL_C(N_OBS)
+
+typedef CTRL_(real) ctrl_real;
+typedef CTRL_(controller_params) ctrl_params;
+typedef CTRL_(controller) ctrl_state;
+typedef CTRL_(status) ctrl_status;
 
 /* HGO (27) and DO (12) on the estimate, torque u held; beta: HGO fed tauhat
  *   reads: qhat1=s[0], qhat2=s[2], what1=s[1], what2=s[3], z1=s[4], z2=s[5], eta1=s[6], eta2=s[7], qm1=qm[0],
  *          qm2=qm[1], u1=u[0], u2=u[1], beta=(p->config == 3)
  *   out[8]: qhat_dot1, what_dot1, qhat_dot2, what_dot2, zdot1, zdot2, eta_dot1, eta_dot2
  */
-static void exo2_ctrl_obs_hgo(const exo2_real * s, const exo2_real * qm, const exo2_real * wm, const exo2_real * u, const exo2_controller_params * p, exo2_real * out)
+static void ctrl_obs_hgo(const ctrl_real * s, const ctrl_real * qm, const ctrl_real * wm, const ctrl_real * u, const ctrl_params * p, ctrl_real * out)
 {
    (void)wm;
-   const exo2_real theta1 = p->theta[0], what1 = s[1], qhat1 = s[0];
-   const exo2_real x5 = qhat1 - qm[0];
+   const ctrl_real theta1 = p->theta[0], what1 = s[1], qhat1 = s[0];
+   const ctrl_real x5 = qhat1 - qm[0];
    out[0] = -2*theta1*x5 + what1;
-   const exo2_real beta = (p->config == 3), alpha1 = p->alpha[0];
-   const exo2_real x6 = alpha1*what1 + s[4];
-   const exo2_real ctrl_d2 = p->model.d[1], ctrl_d_perp2 = p->model.d_perp[1], ctrl_m2 = p->model.m[1];
-   const exo2_real ctrl_qhat_R2_2 = p->model.I[1] + ctrl_m2*(ctrl_d2*ctrl_d2 + ctrl_d_perp2*ctrl_d_perp2);
-   const exo2_real ctrl_l1 = p->model.l[0], qhat2 = s[2];
-   const exo2_real sin_qhat2 = sin(qhat2);
-   const exo2_real cos_qhat2 = cos(qhat2);
-   const exo2_real ctrl_qhat_s2 = ctrl_d2*ctrl_m2;
-   const exo2_real ctrl_qhat_h2 = ctrl_d_perp2*ctrl_m2;
-   const exo2_real x1 = ctrl_l1*ctrl_qhat_h2;
-   const exo2_real ctrl_qhat_A1_2 = -cos_qhat2*x1 + ctrl_l1*ctrl_qhat_s2*sin_qhat2;
-   const exo2_real ctrl_qhat_wsq1 = what1*what1;
-   const exo2_real ctrl_qhat_csum2 = -ctrl_qhat_A1_2*ctrl_qhat_wsq1;
-   const exo2_real ctrl_g = p->model.g;
-   const exo2_real sin_qhat1 = sin(qhat1);
-   const exo2_real cos_qhat1 = cos(qhat1);
-   const exo2_real sin_qhat1_m_qhat2 = -cos_qhat1*sin_qhat2 + cos_qhat2*sin_qhat1;
-   const exo2_real cos_qhat1_m_qhat2 = cos_qhat1*cos_qhat2 + sin_qhat1*sin_qhat2;
-   const exo2_real ctrl_qhat_Gsum2 = ctrl_g*(cos_qhat1_m_qhat2*ctrl_qhat_h2 + ctrl_qhat_s2*sin_qhat1_m_qhat2);
-   const exo2_real x3 = ctrl_qhat_Gsum2 + ctrl_qhat_csum2 + u[1];
-   const exo2_real what2 = s[3];
-   const exo2_real x0 = -what2;
-   const exo2_real ctrl_qhat_w2 = what1 + x0;
-   const exo2_real ctrl_qhat_wsq2 = ctrl_qhat_w2*ctrl_qhat_w2;
-   const exo2_real ctrl_qhat_csum1 = ctrl_qhat_A1_2*ctrl_qhat_wsq2 + ctrl_qhat_csum2;
-   const exo2_real ctrl_d1 = p->model.d[0], ctrl_m1 = p->model.m[0];
-   const exo2_real ctrl_qhat_s1 = ctrl_d1*ctrl_m1 + ctrl_l1*ctrl_m2;
-   const exo2_real ctrl_d_perp1 = p->model.d_perp[0];
-   const exo2_real ctrl_qhat_h1 = ctrl_d_perp1*ctrl_m1;
-   const exo2_real ctrl_qhat_Gsum1 = ctrl_g*(cos_qhat1*ctrl_qhat_h1 + ctrl_qhat_s1*sin_qhat1) + ctrl_qhat_Gsum2;
-   const exo2_real x4 = -ctrl_qhat_Gsum1 - ctrl_qhat_csum1 + u[0];
-   const exo2_real ctrl_qhat_R1_2 = cos_qhat2*ctrl_l1*ctrl_qhat_s2 + ctrl_qhat_R2_2 + sin_qhat2*x1;
-   const exo2_real M1_2 = -ctrl_qhat_R1_2;
-   const exo2_real ctrl_qhat_R1_1 = p->model.I[0] + ctrl_m1*(ctrl_d1*ctrl_d1 + ctrl_d_perp1*ctrl_d_perp1) + ctrl_m2*(ctrl_l1*ctrl_l1) + 2*ctrl_qhat_R1_2 - ctrl_qhat_R2_2;
-   const exo2_real M_det = ctrl_qhat_R1_1*ctrl_qhat_R2_2 - (M1_2*M1_2);
-   const exo2_real M_idet = 1.0/M_det;
-   const exo2_real M_x0_1 = M_idet*(-M1_2*x3 + ctrl_qhat_R2_2*x4);
+   const ctrl_real beta = (p->config == 3), alpha1 = p->alpha[0];
+   const ctrl_real x6 = alpha1*what1 + s[4];
+   const ctrl_real ctrl_d2 = p->model.d[1], ctrl_d_perp2 = p->model.d_perp[1], ctrl_m2 = p->model.m[1];
+   const ctrl_real ctrl_qhat_R2_2 = p->model.I[1] + ctrl_m2*(ctrl_d2*ctrl_d2 + ctrl_d_perp2*ctrl_d_perp2);
+   const ctrl_real ctrl_l1 = p->model.l[0], qhat2 = s[2];
+   const ctrl_real sin_qhat2 = CTRL_SIN(qhat2);
+   const ctrl_real cos_qhat2 = CTRL_COS(qhat2);
+   const ctrl_real ctrl_qhat_s2 = ctrl_d2*ctrl_m2;
+   const ctrl_real ctrl_qhat_h2 = ctrl_d_perp2*ctrl_m2;
+   const ctrl_real x1 = ctrl_l1*ctrl_qhat_h2;
+   const ctrl_real ctrl_qhat_A1_2 = -cos_qhat2*x1 + ctrl_l1*ctrl_qhat_s2*sin_qhat2;
+   const ctrl_real ctrl_qhat_wsq1 = what1*what1;
+   const ctrl_real ctrl_qhat_csum2 = -ctrl_qhat_A1_2*ctrl_qhat_wsq1;
+   const ctrl_real ctrl_g = p->model.g;
+   const ctrl_real sin_qhat1 = CTRL_SIN(qhat1);
+   const ctrl_real cos_qhat1 = CTRL_COS(qhat1);
+   const ctrl_real sin_qhat1_m_qhat2 = -cos_qhat1*sin_qhat2 + cos_qhat2*sin_qhat1;
+   const ctrl_real cos_qhat1_m_qhat2 = cos_qhat1*cos_qhat2 + sin_qhat1*sin_qhat2;
+   const ctrl_real ctrl_qhat_Gsum2 = ctrl_g*(cos_qhat1_m_qhat2*ctrl_qhat_h2 + ctrl_qhat_s2*sin_qhat1_m_qhat2);
+   const ctrl_real x3 = ctrl_qhat_Gsum2 + ctrl_qhat_csum2 + u[1];
+   const ctrl_real what2 = s[3];
+   const ctrl_real x0 = -what2;
+   const ctrl_real ctrl_qhat_w2 = what1 + x0;
+   const ctrl_real ctrl_qhat_wsq2 = ctrl_qhat_w2*ctrl_qhat_w2;
+   const ctrl_real ctrl_qhat_csum1 = ctrl_qhat_A1_2*ctrl_qhat_wsq2 + ctrl_qhat_csum2;
+   const ctrl_real ctrl_d1 = p->model.d[0], ctrl_m1 = p->model.m[0];
+   const ctrl_real ctrl_qhat_s1 = ctrl_d1*ctrl_m1 + ctrl_l1*ctrl_m2;
+   const ctrl_real ctrl_d_perp1 = p->model.d_perp[0];
+   const ctrl_real ctrl_qhat_h1 = ctrl_d_perp1*ctrl_m1;
+   const ctrl_real ctrl_qhat_Gsum1 = ctrl_g*(cos_qhat1*ctrl_qhat_h1 + ctrl_qhat_s1*sin_qhat1) + ctrl_qhat_Gsum2;
+   const ctrl_real x4 = -ctrl_qhat_Gsum1 - ctrl_qhat_csum1 + u[0];
+   const ctrl_real ctrl_qhat_R1_2 = cos_qhat2*ctrl_l1*ctrl_qhat_s2 + ctrl_qhat_R2_2 + sin_qhat2*x1;
+   const ctrl_real M1_2 = -ctrl_qhat_R1_2;
+   const ctrl_real ctrl_qhat_R1_1 = p->model.I[0] + ctrl_m1*(ctrl_d1*ctrl_d1 + ctrl_d_perp1*ctrl_d_perp1) + ctrl_m2*(ctrl_l1*ctrl_l1) + 2*ctrl_qhat_R1_2 - ctrl_qhat_R2_2;
+   const ctrl_real M_det = ctrl_qhat_R1_1*ctrl_qhat_R2_2 - (M1_2*M1_2);
+   const ctrl_real M_idet = CTRL_R(1.0)/M_det;
+   const ctrl_real M_x0_1 = M_idet*(-M1_2*x3 + ctrl_qhat_R2_2*x4);
    out[1] = M_x0_1 + beta*x6 - x5*theta1*theta1;
-   const exo2_real theta2 = p->theta[1];
-   const exo2_real x7 = qhat2 - qm[1];
+   const ctrl_real theta2 = p->theta[1];
+   const ctrl_real x7 = qhat2 - qm[1];
    out[2] = -2*theta2*x7 - x0;
-   const exo2_real alpha2 = p->alpha[1];
-   const exo2_real x8 = alpha2*what2 + s[5];
-   const exo2_real M_x0_2 = M_idet*(ctrl_qhat_R1_1*x3 - M1_2*x4);
+   const ctrl_real alpha2 = p->alpha[1];
+   const ctrl_real x8 = alpha2*what2 + s[5];
+   const ctrl_real M_x0_2 = M_idet*(ctrl_qhat_R1_1*x3 - M1_2*x4);
    out[3] = M_x0_2 + beta*x8 - x7*theta2*theta2;
    out[4] = -M_x0_1*alpha1 - alpha1*x6;
    out[5] = -M_x0_2*alpha2 - alpha2*x8;
@@ -77,55 +110,55 @@ static void exo2_ctrl_obs_hgo(const exo2_real * s, const exo2_real * qm, const e
  *          qm2=qm[1], u1=u[0], u2=u[1], beta=(p->config == 3)
  *   out[8]: qhat_dot1, what_dot1, qhat_dot2, what_dot2, zdot1, zdot2, eta_dot1, eta_dot2
  */
-static void exo2_ctrl_obs_fhgo(const exo2_real * s, const exo2_real * qm, const exo2_real * wm, const exo2_real * u, const exo2_controller_params * p, exo2_real * out)
+static void ctrl_obs_fhgo(const ctrl_real * s, const ctrl_real * qm, const ctrl_real * wm, const ctrl_real * u, const ctrl_params * p, ctrl_real * out)
 {
    (void)wm;
-   const exo2_real eta1 = s[6], what1 = s[1], theta1 = p->theta[0];
+   const ctrl_real eta1 = s[6], what1 = s[1], theta1 = p->theta[0];
    out[0] = -eta1*theta1 + what1;
-   const exo2_real beta = (p->config == 3), alpha1 = p->alpha[0];
-   const exo2_real x5 = alpha1*what1 + s[4];
-   const exo2_real ctrl_d2 = p->model.d[1], ctrl_d_perp2 = p->model.d_perp[1], ctrl_m2 = p->model.m[1];
-   const exo2_real ctrl_qhat_R2_2 = p->model.I[1] + ctrl_m2*(ctrl_d2*ctrl_d2 + ctrl_d_perp2*ctrl_d_perp2);
-   const exo2_real ctrl_l1 = p->model.l[0], qhat2 = s[2];
-   const exo2_real sin_qhat2 = sin(qhat2);
-   const exo2_real cos_qhat2 = cos(qhat2);
-   const exo2_real ctrl_qhat_s2 = ctrl_d2*ctrl_m2;
-   const exo2_real ctrl_qhat_h2 = ctrl_d_perp2*ctrl_m2;
-   const exo2_real x1 = ctrl_l1*ctrl_qhat_h2;
-   const exo2_real ctrl_qhat_A1_2 = -cos_qhat2*x1 + ctrl_l1*ctrl_qhat_s2*sin_qhat2;
-   const exo2_real ctrl_qhat_wsq1 = what1*what1;
-   const exo2_real ctrl_qhat_csum2 = -ctrl_qhat_A1_2*ctrl_qhat_wsq1;
-   const exo2_real ctrl_g = p->model.g, qhat1 = s[0];
-   const exo2_real sin_qhat1 = sin(qhat1);
-   const exo2_real cos_qhat1 = cos(qhat1);
-   const exo2_real sin_qhat1_m_qhat2 = -cos_qhat1*sin_qhat2 + cos_qhat2*sin_qhat1;
-   const exo2_real cos_qhat1_m_qhat2 = cos_qhat1*cos_qhat2 + sin_qhat1*sin_qhat2;
-   const exo2_real ctrl_qhat_Gsum2 = ctrl_g*(cos_qhat1_m_qhat2*ctrl_qhat_h2 + ctrl_qhat_s2*sin_qhat1_m_qhat2);
-   const exo2_real x3 = ctrl_qhat_Gsum2 + ctrl_qhat_csum2 + u[1];
-   const exo2_real what2 = s[3];
-   const exo2_real x0 = -what2;
-   const exo2_real ctrl_qhat_w2 = what1 + x0;
-   const exo2_real ctrl_qhat_wsq2 = ctrl_qhat_w2*ctrl_qhat_w2;
-   const exo2_real ctrl_qhat_csum1 = ctrl_qhat_A1_2*ctrl_qhat_wsq2 + ctrl_qhat_csum2;
-   const exo2_real ctrl_d1 = p->model.d[0], ctrl_m1 = p->model.m[0];
-   const exo2_real ctrl_qhat_s1 = ctrl_d1*ctrl_m1 + ctrl_l1*ctrl_m2;
-   const exo2_real ctrl_d_perp1 = p->model.d_perp[0];
-   const exo2_real ctrl_qhat_h1 = ctrl_d_perp1*ctrl_m1;
-   const exo2_real ctrl_qhat_Gsum1 = ctrl_g*(cos_qhat1*ctrl_qhat_h1 + ctrl_qhat_s1*sin_qhat1) + ctrl_qhat_Gsum2;
-   const exo2_real x4 = -ctrl_qhat_Gsum1 - ctrl_qhat_csum1 + u[0];
-   const exo2_real ctrl_qhat_R1_2 = cos_qhat2*ctrl_l1*ctrl_qhat_s2 + ctrl_qhat_R2_2 + sin_qhat2*x1;
-   const exo2_real M1_2 = -ctrl_qhat_R1_2;
-   const exo2_real ctrl_qhat_R1_1 = p->model.I[0] + ctrl_m1*(ctrl_d1*ctrl_d1 + ctrl_d_perp1*ctrl_d_perp1) + ctrl_m2*(ctrl_l1*ctrl_l1) + 2*ctrl_qhat_R1_2 - ctrl_qhat_R2_2;
-   const exo2_real M_det = ctrl_qhat_R1_1*ctrl_qhat_R2_2 - (M1_2*M1_2);
-   const exo2_real M_idet = 1.0/M_det;
-   const exo2_real M_x0_1 = M_idet*(-M1_2*x3 + ctrl_qhat_R2_2*x4);
-   out[1] = M_x0_1 + beta*x5 - 1.0/3.0*eta1*theta1*theta1;
-   const exo2_real eta2 = s[7], theta2 = p->theta[1];
+   const ctrl_real beta = (p->config == 3), alpha1 = p->alpha[0];
+   const ctrl_real x5 = alpha1*what1 + s[4];
+   const ctrl_real ctrl_d2 = p->model.d[1], ctrl_d_perp2 = p->model.d_perp[1], ctrl_m2 = p->model.m[1];
+   const ctrl_real ctrl_qhat_R2_2 = p->model.I[1] + ctrl_m2*(ctrl_d2*ctrl_d2 + ctrl_d_perp2*ctrl_d_perp2);
+   const ctrl_real ctrl_l1 = p->model.l[0], qhat2 = s[2];
+   const ctrl_real sin_qhat2 = CTRL_SIN(qhat2);
+   const ctrl_real cos_qhat2 = CTRL_COS(qhat2);
+   const ctrl_real ctrl_qhat_s2 = ctrl_d2*ctrl_m2;
+   const ctrl_real ctrl_qhat_h2 = ctrl_d_perp2*ctrl_m2;
+   const ctrl_real x1 = ctrl_l1*ctrl_qhat_h2;
+   const ctrl_real ctrl_qhat_A1_2 = -cos_qhat2*x1 + ctrl_l1*ctrl_qhat_s2*sin_qhat2;
+   const ctrl_real ctrl_qhat_wsq1 = what1*what1;
+   const ctrl_real ctrl_qhat_csum2 = -ctrl_qhat_A1_2*ctrl_qhat_wsq1;
+   const ctrl_real ctrl_g = p->model.g, qhat1 = s[0];
+   const ctrl_real sin_qhat1 = CTRL_SIN(qhat1);
+   const ctrl_real cos_qhat1 = CTRL_COS(qhat1);
+   const ctrl_real sin_qhat1_m_qhat2 = -cos_qhat1*sin_qhat2 + cos_qhat2*sin_qhat1;
+   const ctrl_real cos_qhat1_m_qhat2 = cos_qhat1*cos_qhat2 + sin_qhat1*sin_qhat2;
+   const ctrl_real ctrl_qhat_Gsum2 = ctrl_g*(cos_qhat1_m_qhat2*ctrl_qhat_h2 + ctrl_qhat_s2*sin_qhat1_m_qhat2);
+   const ctrl_real x3 = ctrl_qhat_Gsum2 + ctrl_qhat_csum2 + u[1];
+   const ctrl_real what2 = s[3];
+   const ctrl_real x0 = -what2;
+   const ctrl_real ctrl_qhat_w2 = what1 + x0;
+   const ctrl_real ctrl_qhat_wsq2 = ctrl_qhat_w2*ctrl_qhat_w2;
+   const ctrl_real ctrl_qhat_csum1 = ctrl_qhat_A1_2*ctrl_qhat_wsq2 + ctrl_qhat_csum2;
+   const ctrl_real ctrl_d1 = p->model.d[0], ctrl_m1 = p->model.m[0];
+   const ctrl_real ctrl_qhat_s1 = ctrl_d1*ctrl_m1 + ctrl_l1*ctrl_m2;
+   const ctrl_real ctrl_d_perp1 = p->model.d_perp[0];
+   const ctrl_real ctrl_qhat_h1 = ctrl_d_perp1*ctrl_m1;
+   const ctrl_real ctrl_qhat_Gsum1 = ctrl_g*(cos_qhat1*ctrl_qhat_h1 + ctrl_qhat_s1*sin_qhat1) + ctrl_qhat_Gsum2;
+   const ctrl_real x4 = -ctrl_qhat_Gsum1 - ctrl_qhat_csum1 + u[0];
+   const ctrl_real ctrl_qhat_R1_2 = cos_qhat2*ctrl_l1*ctrl_qhat_s2 + ctrl_qhat_R2_2 + sin_qhat2*x1;
+   const ctrl_real M1_2 = -ctrl_qhat_R1_2;
+   const ctrl_real ctrl_qhat_R1_1 = p->model.I[0] + ctrl_m1*(ctrl_d1*ctrl_d1 + ctrl_d_perp1*ctrl_d_perp1) + ctrl_m2*(ctrl_l1*ctrl_l1) + 2*ctrl_qhat_R1_2 - ctrl_qhat_R2_2;
+   const ctrl_real M_det = ctrl_qhat_R1_1*ctrl_qhat_R2_2 - (M1_2*M1_2);
+   const ctrl_real M_idet = CTRL_R(1.0)/M_det;
+   const ctrl_real M_x0_1 = M_idet*(-M1_2*x3 + ctrl_qhat_R2_2*x4);
+   out[1] = M_x0_1 + beta*x5 - CTRL_R(1.0)/CTRL_R(3.0)*eta1*theta1*theta1;
+   const ctrl_real eta2 = s[7], theta2 = p->theta[1];
    out[2] = -eta2*theta2 - x0;
-   const exo2_real alpha2 = p->alpha[1];
-   const exo2_real x6 = alpha2*what2 + s[5];
-   const exo2_real M_x0_2 = M_idet*(ctrl_qhat_R1_1*x3 - M1_2*x4);
-   out[3] = M_x0_2 + beta*x6 - 1.0/3.0*eta2*theta2*theta2;
+   const ctrl_real alpha2 = p->alpha[1];
+   const ctrl_real x6 = alpha2*what2 + s[5];
+   const ctrl_real M_x0_2 = M_idet*(ctrl_qhat_R1_1*x3 - M1_2*x4);
+   out[3] = M_x0_2 + beta*x6 - CTRL_R(1.0)/CTRL_R(3.0)*eta2*theta2*theta2;
    out[4] = -M_x0_1*alpha1 - alpha1*x5;
    out[5] = -M_x0_2*alpha2 - alpha2*x6;
    out[6] = 3*theta1*(-eta1 + qhat1 - qm[0]);
@@ -136,50 +169,50 @@ static void exo2_ctrl_obs_fhgo(const exo2_real * s, const exo2_real * qm, const 
  *   reads: z1=s[4], z2=s[5], qm1=qm[0], qm2=qm[1], w1=wm[0], w2=wm[1], u1=u[0], u2=u[1]
  *   out[8]: qhat_dot1, what_dot1, qhat_dot2, what_dot2, zdot1, zdot2, eta_dot1, eta_dot2
  */
-static void exo2_ctrl_obs_do(const exo2_real * s, const exo2_real * qm, const exo2_real * wm, const exo2_real * u, const exo2_controller_params * p, exo2_real * out)
+static void ctrl_obs_do(const ctrl_real * s, const ctrl_real * qm, const ctrl_real * wm, const ctrl_real * u, const ctrl_params * p, ctrl_real * out)
 {
    out[0] = 0;
    out[1] = 0;
    out[2] = 0;
    out[3] = 0;
-   const exo2_real alpha1 = p->alpha[0], w1 = wm[0], ctrl_d2 = p->model.d[1], ctrl_d_perp2 = p->model.d_perp[1];
-   const exo2_real ctrl_m2 = p->model.m[1];
-   const exo2_real ctrl_qm_R2_2 = p->model.I[1] + ctrl_m2*(ctrl_d2*ctrl_d2 + ctrl_d_perp2*ctrl_d_perp2);
-   const exo2_real ctrl_l1 = p->model.l[0], qm2 = qm[1];
-   const exo2_real sin_qm2 = sin(qm2);
-   const exo2_real cos_qm2 = cos(qm2);
-   const exo2_real ctrl_qm_s2 = ctrl_d2*ctrl_m2;
-   const exo2_real ctrl_qm_h2 = ctrl_d_perp2*ctrl_m2;
-   const exo2_real x0 = ctrl_l1*ctrl_qm_h2;
-   const exo2_real ctrl_qm_A1_2 = -cos_qm2*x0 + ctrl_l1*ctrl_qm_s2*sin_qm2;
-   const exo2_real ctrl_qm_wsq1 = w1*w1;
-   const exo2_real ctrl_qm_csum2 = -ctrl_qm_A1_2*ctrl_qm_wsq1;
-   const exo2_real ctrl_g = p->model.g, qm1 = qm[0];
-   const exo2_real sin_qm1 = sin(qm1);
-   const exo2_real cos_qm1 = cos(qm1);
-   const exo2_real sin_qm1_m_qm2 = -cos_qm1*sin_qm2 + cos_qm2*sin_qm1;
-   const exo2_real cos_qm1_m_qm2 = cos_qm1*cos_qm2 + sin_qm1*sin_qm2;
-   const exo2_real ctrl_qm_Gsum2 = ctrl_g*(cos_qm1_m_qm2*ctrl_qm_h2 + ctrl_qm_s2*sin_qm1_m_qm2);
-   const exo2_real x2 = ctrl_qm_Gsum2 + ctrl_qm_csum2 + u[1];
-   const exo2_real w2 = wm[1];
-   const exo2_real ctrl_qm_w2 = w1 - w2;
-   const exo2_real ctrl_qm_wsq2 = ctrl_qm_w2*ctrl_qm_w2;
-   const exo2_real ctrl_qm_csum1 = ctrl_qm_A1_2*ctrl_qm_wsq2 + ctrl_qm_csum2;
-   const exo2_real ctrl_d1 = p->model.d[0], ctrl_m1 = p->model.m[0];
-   const exo2_real ctrl_qm_s1 = ctrl_d1*ctrl_m1 + ctrl_l1*ctrl_m2;
-   const exo2_real ctrl_d_perp1 = p->model.d_perp[0];
-   const exo2_real ctrl_qm_h1 = ctrl_d_perp1*ctrl_m1;
-   const exo2_real ctrl_qm_Gsum1 = ctrl_g*(cos_qm1*ctrl_qm_h1 + ctrl_qm_s1*sin_qm1) + ctrl_qm_Gsum2;
-   const exo2_real x3 = -ctrl_qm_Gsum1 - ctrl_qm_csum1 + u[0];
-   const exo2_real ctrl_qm_R1_2 = cos_qm2*ctrl_l1*ctrl_qm_s2 + ctrl_qm_R2_2 + sin_qm2*x0;
-   const exo2_real M1_2 = -ctrl_qm_R1_2;
-   const exo2_real ctrl_qm_R1_1 = p->model.I[0] + ctrl_m1*(ctrl_d1*ctrl_d1 + ctrl_d_perp1*ctrl_d_perp1) + ctrl_m2*(ctrl_l1*ctrl_l1) + 2*ctrl_qm_R1_2 - ctrl_qm_R2_2;
-   const exo2_real M_det = ctrl_qm_R1_1*ctrl_qm_R2_2 - (M1_2*M1_2);
-   const exo2_real M_idet = 1.0/M_det;
-   const exo2_real M_x0_1 = M_idet*(-M1_2*x2 + ctrl_qm_R2_2*x3);
+   const ctrl_real alpha1 = p->alpha[0], w1 = wm[0], ctrl_d2 = p->model.d[1], ctrl_d_perp2 = p->model.d_perp[1];
+   const ctrl_real ctrl_m2 = p->model.m[1];
+   const ctrl_real ctrl_qm_R2_2 = p->model.I[1] + ctrl_m2*(ctrl_d2*ctrl_d2 + ctrl_d_perp2*ctrl_d_perp2);
+   const ctrl_real ctrl_l1 = p->model.l[0], qm2 = qm[1];
+   const ctrl_real sin_qm2 = CTRL_SIN(qm2);
+   const ctrl_real cos_qm2 = CTRL_COS(qm2);
+   const ctrl_real ctrl_qm_s2 = ctrl_d2*ctrl_m2;
+   const ctrl_real ctrl_qm_h2 = ctrl_d_perp2*ctrl_m2;
+   const ctrl_real x0 = ctrl_l1*ctrl_qm_h2;
+   const ctrl_real ctrl_qm_A1_2 = -cos_qm2*x0 + ctrl_l1*ctrl_qm_s2*sin_qm2;
+   const ctrl_real ctrl_qm_wsq1 = w1*w1;
+   const ctrl_real ctrl_qm_csum2 = -ctrl_qm_A1_2*ctrl_qm_wsq1;
+   const ctrl_real ctrl_g = p->model.g, qm1 = qm[0];
+   const ctrl_real sin_qm1 = CTRL_SIN(qm1);
+   const ctrl_real cos_qm1 = CTRL_COS(qm1);
+   const ctrl_real sin_qm1_m_qm2 = -cos_qm1*sin_qm2 + cos_qm2*sin_qm1;
+   const ctrl_real cos_qm1_m_qm2 = cos_qm1*cos_qm2 + sin_qm1*sin_qm2;
+   const ctrl_real ctrl_qm_Gsum2 = ctrl_g*(cos_qm1_m_qm2*ctrl_qm_h2 + ctrl_qm_s2*sin_qm1_m_qm2);
+   const ctrl_real x2 = ctrl_qm_Gsum2 + ctrl_qm_csum2 + u[1];
+   const ctrl_real w2 = wm[1];
+   const ctrl_real ctrl_qm_w2 = w1 - w2;
+   const ctrl_real ctrl_qm_wsq2 = ctrl_qm_w2*ctrl_qm_w2;
+   const ctrl_real ctrl_qm_csum1 = ctrl_qm_A1_2*ctrl_qm_wsq2 + ctrl_qm_csum2;
+   const ctrl_real ctrl_d1 = p->model.d[0], ctrl_m1 = p->model.m[0];
+   const ctrl_real ctrl_qm_s1 = ctrl_d1*ctrl_m1 + ctrl_l1*ctrl_m2;
+   const ctrl_real ctrl_d_perp1 = p->model.d_perp[0];
+   const ctrl_real ctrl_qm_h1 = ctrl_d_perp1*ctrl_m1;
+   const ctrl_real ctrl_qm_Gsum1 = ctrl_g*(cos_qm1*ctrl_qm_h1 + ctrl_qm_s1*sin_qm1) + ctrl_qm_Gsum2;
+   const ctrl_real x3 = -ctrl_qm_Gsum1 - ctrl_qm_csum1 + u[0];
+   const ctrl_real ctrl_qm_R1_2 = cos_qm2*ctrl_l1*ctrl_qm_s2 + ctrl_qm_R2_2 + sin_qm2*x0;
+   const ctrl_real M1_2 = -ctrl_qm_R1_2;
+   const ctrl_real ctrl_qm_R1_1 = p->model.I[0] + ctrl_m1*(ctrl_d1*ctrl_d1 + ctrl_d_perp1*ctrl_d_perp1) + ctrl_m2*(ctrl_l1*ctrl_l1) + 2*ctrl_qm_R1_2 - ctrl_qm_R2_2;
+   const ctrl_real M_det = ctrl_qm_R1_1*ctrl_qm_R2_2 - (M1_2*M1_2);
+   const ctrl_real M_idet = CTRL_R(1.0)/M_det;
+   const ctrl_real M_x0_1 = M_idet*(-M1_2*x2 + ctrl_qm_R2_2*x3);
    out[4] = -M_x0_1*alpha1 - alpha1*(alpha1*w1 + s[4]);
-   const exo2_real alpha2 = p->alpha[1];
-   const exo2_real M_x0_2 = M_idet*(ctrl_qm_R1_1*x2 - M1_2*x3);
+   const ctrl_real alpha2 = p->alpha[1];
+   const ctrl_real M_x0_2 = M_idet*(ctrl_qm_R1_1*x2 - M1_2*x3);
    out[5] = -M_x0_2*alpha2 - alpha2*(alpha2*w2 + s[5]);
    out[6] = 0;
    out[7] = 0;
@@ -189,23 +222,23 @@ static void exo2_ctrl_obs_do(const exo2_real * s, const exo2_real * qm, const ex
  *   reads: q1=x[0], q2=x[2], w1=x[1], w2=x[3], z1=z[0], z2=z[1]
  *   out[4]: tauhat1, tauhat2, tauhat_d1, tauhat_d2
  */
-static void exo2_ctrl_estimates(const exo2_real * x, const exo2_real * z, const exo2_controller_params * p, exo2_real * out)
+static void ctrl_estimates(const ctrl_real * x, const ctrl_real * z, const ctrl_params * p, ctrl_real * out)
 {
-   const exo2_real x0 = p->alpha[0]*x[1] + z[0];
+   const ctrl_real x0 = p->alpha[0]*x[1] + z[0];
    out[0] = x0;
-   const exo2_real x1 = p->alpha[1]*x[3] + z[1];
+   const ctrl_real x1 = p->alpha[1]*x[3] + z[1];
    out[1] = x1;
-   const exo2_real ctrl_l1 = p->model.l[0], q2 = x[2];
-   const exo2_real sin_q2 = sin(q2);
-   const exo2_real cos_q2 = cos(q2);
-   const exo2_real ctrl_d2 = p->model.d[1], ctrl_m2 = p->model.m[1];
-   const exo2_real ctrl_q_s2 = ctrl_d2*ctrl_m2;
-   const exo2_real ctrl_d_perp2 = p->model.d_perp[1];
-   const exo2_real ctrl_q_h2 = ctrl_d_perp2*ctrl_m2;
-   const exo2_real ctrl_q_R2_2 = p->model.I[1] + ctrl_m2*(ctrl_d2*ctrl_d2 + ctrl_d_perp2*ctrl_d_perp2);
-   const exo2_real ctrl_q_R1_2 = cos_q2*ctrl_l1*ctrl_q_s2 + ctrl_l1*ctrl_q_h2*sin_q2 + ctrl_q_R2_2;
-   const exo2_real ctrl_d1 = p->model.d[0], ctrl_d_perp1 = p->model.d_perp[0];
-   const exo2_real ctrl_q_R1_1 = p->model.I[0] + p->model.m[0]*(ctrl_d1*ctrl_d1 + ctrl_d_perp1*ctrl_d_perp1) + ctrl_m2*(ctrl_l1*ctrl_l1) + 2*ctrl_q_R1_2 - ctrl_q_R2_2;
+   const ctrl_real ctrl_l1 = p->model.l[0], q2 = x[2];
+   const ctrl_real sin_q2 = CTRL_SIN(q2);
+   const ctrl_real cos_q2 = CTRL_COS(q2);
+   const ctrl_real ctrl_d2 = p->model.d[1], ctrl_m2 = p->model.m[1];
+   const ctrl_real ctrl_q_s2 = ctrl_d2*ctrl_m2;
+   const ctrl_real ctrl_d_perp2 = p->model.d_perp[1];
+   const ctrl_real ctrl_q_h2 = ctrl_d_perp2*ctrl_m2;
+   const ctrl_real ctrl_q_R2_2 = p->model.I[1] + ctrl_m2*(ctrl_d2*ctrl_d2 + ctrl_d_perp2*ctrl_d_perp2);
+   const ctrl_real ctrl_q_R1_2 = cos_q2*ctrl_l1*ctrl_q_s2 + ctrl_l1*ctrl_q_h2*sin_q2 + ctrl_q_R2_2;
+   const ctrl_real ctrl_d1 = p->model.d[0], ctrl_d_perp1 = p->model.d_perp[0];
+   const ctrl_real ctrl_q_R1_1 = p->model.I[0] + p->model.m[0]*(ctrl_d1*ctrl_d1 + ctrl_d_perp1*ctrl_d_perp1) + ctrl_m2*(ctrl_l1*ctrl_l1) + 2*ctrl_q_R1_2 - ctrl_q_R2_2;
    out[2] = ctrl_q_R1_1*x0 - ctrl_q_R1_2*x1;
    out[3] = -ctrl_q_R1_2*x0 + ctrl_q_R2_2*x1;
 }
@@ -215,46 +248,46 @@ static void exo2_ctrl_estimates(const exo2_real * x, const exo2_real * z, const 
  *          qd_dot1=qd_dot[0], qd_dot2=qd_dot[1], qd_ddot1=qd_ddot[0], qd_ddot2=qd_ddot[1]
  *   out[2]: tau1, tau2
  */
-static void exo2_ctrl_flatness(const exo2_real * x, const exo2_real * tauhat, const exo2_real * qd, const exo2_real * qd_dot, const exo2_real * qd_ddot, const exo2_controller_params * p, exo2_real * out)
+static void ctrl_flatness(const ctrl_real * x, const ctrl_real * tauhat, const ctrl_real * qd, const ctrl_real * qd_dot, const ctrl_real * qd_ddot, const ctrl_params * p, ctrl_real * out)
 {
-   const exo2_real q1 = x[0], w1 = x[1];
-   const exo2_real x2 = -p->kd[0]*(-qd_dot[0] + w1) - p->kp[0]*(q1 - qd[0]) + qd_ddot[0] - tauhat[0];
-   const exo2_real q2 = x[2];
-   const exo2_real x0 = -x[3];
-   const exo2_real x3 = -p->kd[1]*(-qd_dot[1] - x0) - p->kp[1]*(q2 - qd[1]) + qd_ddot[1] - tauhat[1];
-   const exo2_real ctrl_l1 = p->model.l[0];
-   const exo2_real sin_q2 = sin(q2);
-   const exo2_real cos_q2 = cos(q2);
-   const exo2_real ctrl_d2 = p->model.d[1], ctrl_m2 = p->model.m[1];
-   const exo2_real ctrl_q_s2 = ctrl_d2*ctrl_m2;
-   const exo2_real ctrl_d_perp2 = p->model.d_perp[1];
-   const exo2_real ctrl_q_h2 = ctrl_d_perp2*ctrl_m2;
-   const exo2_real x1 = ctrl_l1*ctrl_q_h2;
-   const exo2_real ctrl_q_R2_2 = p->model.I[1] + ctrl_m2*(ctrl_d2*ctrl_d2 + ctrl_d_perp2*ctrl_d_perp2);
-   const exo2_real ctrl_q_R1_2 = cos_q2*ctrl_l1*ctrl_q_s2 + ctrl_q_R2_2 + sin_q2*x1;
-   const exo2_real ctrl_d1 = p->model.d[0], ctrl_d_perp1 = p->model.d_perp[0], ctrl_m1 = p->model.m[0];
-   const exo2_real ctrl_q_R1_1 = p->model.I[0] + ctrl_m1*(ctrl_d1*ctrl_d1 + ctrl_d_perp1*ctrl_d_perp1) + ctrl_m2*(ctrl_l1*ctrl_l1) + 2*ctrl_q_R1_2 - ctrl_q_R2_2;
-   const exo2_real ctrl_q_A1_2 = -cos_q2*x1 + ctrl_l1*ctrl_q_s2*sin_q2;
-   const exo2_real ctrl_q_w2 = w1 + x0;
-   const exo2_real ctrl_q_wsq2 = ctrl_q_w2*ctrl_q_w2;
-   const exo2_real ctrl_q_wsq1 = w1*w1;
-   const exo2_real ctrl_q_csum2 = -ctrl_q_A1_2*ctrl_q_wsq1;
-   const exo2_real ctrl_q_csum1 = ctrl_q_A1_2*ctrl_q_wsq2 + ctrl_q_csum2;
-   const exo2_real ctrl_g = p->model.g;
-   const exo2_real sin_q1 = sin(q1);
-   const exo2_real cos_q1 = cos(q1);
-   const exo2_real ctrl_q_s1 = ctrl_d1*ctrl_m1 + ctrl_l1*ctrl_m2;
-   const exo2_real ctrl_q_h1 = ctrl_d_perp1*ctrl_m1;
-   const exo2_real sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
-   const exo2_real cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
-   const exo2_real ctrl_q_Gsum2 = ctrl_g*(cos_q1_m_q2*ctrl_q_h2 + ctrl_q_s2*sin_q1_m_q2);
-   const exo2_real ctrl_q_Gsum1 = ctrl_g*(cos_q1*ctrl_q_h1 + ctrl_q_s1*sin_q1) + ctrl_q_Gsum2;
+   const ctrl_real q1 = x[0], w1 = x[1];
+   const ctrl_real x2 = -p->kd[0]*(-qd_dot[0] + w1) - p->kp[0]*(q1 - qd[0]) + qd_ddot[0] - tauhat[0];
+   const ctrl_real q2 = x[2];
+   const ctrl_real x0 = -x[3];
+   const ctrl_real x3 = -p->kd[1]*(-qd_dot[1] - x0) - p->kp[1]*(q2 - qd[1]) + qd_ddot[1] - tauhat[1];
+   const ctrl_real ctrl_l1 = p->model.l[0];
+   const ctrl_real sin_q2 = CTRL_SIN(q2);
+   const ctrl_real cos_q2 = CTRL_COS(q2);
+   const ctrl_real ctrl_d2 = p->model.d[1], ctrl_m2 = p->model.m[1];
+   const ctrl_real ctrl_q_s2 = ctrl_d2*ctrl_m2;
+   const ctrl_real ctrl_d_perp2 = p->model.d_perp[1];
+   const ctrl_real ctrl_q_h2 = ctrl_d_perp2*ctrl_m2;
+   const ctrl_real x1 = ctrl_l1*ctrl_q_h2;
+   const ctrl_real ctrl_q_R2_2 = p->model.I[1] + ctrl_m2*(ctrl_d2*ctrl_d2 + ctrl_d_perp2*ctrl_d_perp2);
+   const ctrl_real ctrl_q_R1_2 = cos_q2*ctrl_l1*ctrl_q_s2 + ctrl_q_R2_2 + sin_q2*x1;
+   const ctrl_real ctrl_d1 = p->model.d[0], ctrl_d_perp1 = p->model.d_perp[0], ctrl_m1 = p->model.m[0];
+   const ctrl_real ctrl_q_R1_1 = p->model.I[0] + ctrl_m1*(ctrl_d1*ctrl_d1 + ctrl_d_perp1*ctrl_d_perp1) + ctrl_m2*(ctrl_l1*ctrl_l1) + 2*ctrl_q_R1_2 - ctrl_q_R2_2;
+   const ctrl_real ctrl_q_A1_2 = -cos_q2*x1 + ctrl_l1*ctrl_q_s2*sin_q2;
+   const ctrl_real ctrl_q_w2 = w1 + x0;
+   const ctrl_real ctrl_q_wsq2 = ctrl_q_w2*ctrl_q_w2;
+   const ctrl_real ctrl_q_wsq1 = w1*w1;
+   const ctrl_real ctrl_q_csum2 = -ctrl_q_A1_2*ctrl_q_wsq1;
+   const ctrl_real ctrl_q_csum1 = ctrl_q_A1_2*ctrl_q_wsq2 + ctrl_q_csum2;
+   const ctrl_real ctrl_g = p->model.g;
+   const ctrl_real sin_q1 = CTRL_SIN(q1);
+   const ctrl_real cos_q1 = CTRL_COS(q1);
+   const ctrl_real ctrl_q_s1 = ctrl_d1*ctrl_m1 + ctrl_l1*ctrl_m2;
+   const ctrl_real ctrl_q_h1 = ctrl_d_perp1*ctrl_m1;
+   const ctrl_real sin_q1_m_q2 = -cos_q1*sin_q2 + cos_q2*sin_q1;
+   const ctrl_real cos_q1_m_q2 = cos_q1*cos_q2 + sin_q1*sin_q2;
+   const ctrl_real ctrl_q_Gsum2 = ctrl_g*(cos_q1_m_q2*ctrl_q_h2 + ctrl_q_s2*sin_q1_m_q2);
+   const ctrl_real ctrl_q_Gsum1 = ctrl_g*(cos_q1*ctrl_q_h1 + ctrl_q_s1*sin_q1) + ctrl_q_Gsum2;
    out[0] = ctrl_q_Gsum1 + ctrl_q_R1_1*x2 - ctrl_q_R1_2*x3 + ctrl_q_csum1;
    out[1] = -ctrl_q_Gsum2 - ctrl_q_R1_2*x2 + ctrl_q_R2_2*x3 - ctrl_q_csum2;
 }
 
 /* dst = src, the observer state (straight-line: no library copy) */
-static void exo2_ctrl_copy_obs(exo2_real *dst, const exo2_real *src)
+static void ctrl_copy_obs(ctrl_real *dst, const ctrl_real *src)
 {
     dst[0] = src[0];
     dst[1] = src[1];
@@ -267,84 +300,83 @@ static void exo2_ctrl_copy_obs(exo2_real *dst, const exo2_real *src)
 }
 
 /* dst = src, one value per joint (straight-line: no library copy) */
-static void exo2_ctrl_copy_joints(exo2_real *dst, const exo2_real *src)
+static void ctrl_copy_joints(ctrl_real *dst, const ctrl_real *src)
 {
     dst[0] = src[0];
     dst[1] = src[1];
 }
 
-/* Observer state derivative ds[8] at s: HGO (27) or filtered HGO with the DO (12), or the DO alone on
- * the measurements (qm, wm); the torque held at u. */
-static void exo2_ctrl_observe(const exo2_controller_params *p, const exo2_real *s, const exo2_real *qm,
-                               const exo2_real *wm, const exo2_real *u, exo2_real *ds)
+/* Observer state derivative ds[CTRL_N_OBS] at s: HGO (27) or filtered HGO with the DO (12), or the DO alone
+ * on the measurements (qm, wm); the torque held at u. */
+static void ctrl_observe(const ctrl_params *p, const ctrl_real *s, const ctrl_real *qm, const ctrl_real *wm,
+                         const ctrl_real *u, ctrl_real *ds)
 {
-    if (p->config == EXO2_CTRL_DO) {
-        exo2_ctrl_obs_do(s, qm, wm, u, p, ds);
-    } else if (p->observer == EXO2_FILTERED_HGO) {
-        exo2_ctrl_obs_fhgo(s, qm, wm, u, p, ds);
+    if (p->config == CTRL_C(CTRL_DO)) {
+        ctrl_obs_do(s, qm, wm, u, p, ds);
+    } else if (p->observer == CTRL_C(FILTERED_HGO)) {
+        ctrl_obs_fhgo(s, qm, wm, u, p, ds);
     } else {
-        exo2_ctrl_obs_hgo(s, qm, wm, u, p, ds);
+        ctrl_obs_hgo(s, qm, wm, u, p, ds);
     }
 }
 
 /* The observers over one sample period Ts from src into dst, torque u held: RK4 or forward Euler. */
-static void exo2_ctrl_advance(const exo2_controller_params *p, const exo2_real *qm, const exo2_real *wm,
-                               const exo2_real *u, const exo2_real *src, exo2_real *dst)
+static void ctrl_advance(const ctrl_params *p, const ctrl_real *qm, const ctrl_real *wm, const ctrl_real *u,
+                         const ctrl_real *src, ctrl_real *dst)
 {
-    exo2_real k1[8], k2[8], k3[8], k4[8], xs[8];
-    const exo2_real h = p->Ts;
-    const exo2_real half = h / 2;
+    ctrl_real k1[CTRL_N_OBS], k2[CTRL_N_OBS], k3[CTRL_N_OBS], k4[CTRL_N_OBS], xs[CTRL_N_OBS];
+    const ctrl_real h = p->Ts;
+    const ctrl_real half = h / 2;
     int i;
-    exo2_ctrl_observe(p, src, qm, wm, u, k1);
-    if (p->method == EXO2_EULER) {
-        for (i = 0; i < 8; ++i) {
+    ctrl_observe(p, src, qm, wm, u, k1);
+    if (p->method == CTRL_C(EULER)) {
+        for (i = 0; i < CTRL_N_OBS; ++i) {
             dst[i] = src[i] + h * k1[i];
         }
         return;
     }
-    for (i = 0; i < 8; ++i) {
+    for (i = 0; i < CTRL_N_OBS; ++i) {
         xs[i] = src[i] + half * k1[i];
     }
-    exo2_ctrl_observe(p, xs, qm, wm, u, k2);
-    for (i = 0; i < 8; ++i) {
+    ctrl_observe(p, xs, qm, wm, u, k2);
+    for (i = 0; i < CTRL_N_OBS; ++i) {
         xs[i] = src[i] + half * k2[i];
     }
-    exo2_ctrl_observe(p, xs, qm, wm, u, k3);
-    for (i = 0; i < 8; ++i) {
+    ctrl_observe(p, xs, qm, wm, u, k3);
+    for (i = 0; i < CTRL_N_OBS; ++i) {
         xs[i] = src[i] + h * k3[i];
     }
-    exo2_ctrl_observe(p, xs, qm, wm, u, k4);
-    for (i = 0; i < 8; ++i) {
+    ctrl_observe(p, xs, qm, wm, u, k4);
+    for (i = 0; i < CTRL_N_OBS; ++i) {
         dst[i] = src[i] + (h / 6) * (k1[i] + 2 * k2[i] + 2 * k3[i] + k4[i]);
     }
 }
 
 /* Estimates (12, 17) and the flatness torque (18-19, 28-29) at the controller's view of the state
  * (the estimates with an HGO, the measurements otherwise), clipped to the limit: 1 if any joint clipped. */
-static int exo2_ctrl_law(const exo2_controller_params *p, const exo2_real *s, const exo2_real *qm,
-                          const exo2_real *wm, const exo2_real *const ref[3], exo2_real *tauhat,
-                          exo2_real *tauhat_d, exo2_real *tau)
+static int ctrl_law(const ctrl_params *p, const ctrl_real *s, const ctrl_real *qm, const ctrl_real *wm,
+                    const ctrl_real *const ref[3], ctrl_real *tauhat, ctrl_real *tauhat_d, ctrl_real *tau)
 {
-    exo2_real xm[2 * 2], out[2 * 2];
-    const exo2_real *x = s;
-    const int nominal = p->config == EXO2_CTRL_NOMINAL;
+    ctrl_real xm[2 * CTRL_N], out[2 * CTRL_N];
+    const ctrl_real *x = s;
+    const int nominal = p->config == CTRL_C(CTRL_NOMINAL);
     int i, sat = 0;
-    if (nominal || p->config == EXO2_CTRL_DO) {
-        for (i = 0; i < 2; ++i) {
+    if (nominal || p->config == CTRL_C(CTRL_DO)) {
+        for (i = 0; i < CTRL_N; ++i) {
             xm[2 * i] = qm[i];
             xm[2 * i + 1] = wm[i];
         }
         x = xm;
     }
-    exo2_ctrl_estimates(x, s + 2 * 2, p, out);
-    for (i = 0; i < 2; ++i) {
+    ctrl_estimates(x, s + 2 * CTRL_N, p, out);
+    for (i = 0; i < CTRL_N; ++i) {
         tauhat[i] = nominal ? 0 : out[i];
-        tauhat_d[i] = nominal ? 0 : out[2 + i];
+        tauhat_d[i] = nominal ? 0 : out[CTRL_N + i];
     }
-    exo2_ctrl_flatness(x, tauhat, ref[0], ref[1], ref[2], p, out);
-    for (i = 0; i < 2; ++i) {
-        const exo2_real lim = p->tau_max[i];
-        const exo2_real t = out[i];
+    ctrl_flatness(x, tauhat, ref[0], ref[1], ref[2], p, out);
+    for (i = 0; i < CTRL_N; ++i) {
+        const ctrl_real lim = p->tau_max[i];
+        const ctrl_real t = out[i];
         sat |= (t > lim) | (t < -lim);
         tau[i] = t > lim ? lim : (t < -lim ? -lim : t);
     }
@@ -354,21 +386,21 @@ static int exo2_ctrl_law(const exo2_controller_params *p, const exo2_real *s, co
 /* 1 if x[0..m-1] are all finite: no entry has the IEEE 754 exponent of all ones (inf, NaN). A test of the
  * bits through a union (C99 6.5.2.3), not isfinite(): -ffast-math and -ffinite-math-only let a compiler
  * fold isfinite() to 1, never an integer mask. */
-static int exo2_ctrl_finite(const exo2_real *x, int m)
+static int ctrl_finite(const ctrl_real *x, int m)
 {
     union {
-        exo2_real f;
-        uint64_t u;
+        ctrl_real f;
+        ctrl_bits u;
     } b;
     int i, ok = 1;
     for (i = 0; i < m; ++i) {
         b.f = x[i];
-        ok &= (b.u & 0x7FF0000000000000u) != 0x7FF0000000000000u;
+        ok &= (b.u & CTRL_EXP_MASK) != CTRL_EXP_MASK;
     }
     return ok;
 }
 
-void exo2_controller_reset(exo2_controller *c, const exo2_controller_params *p, const exo2_real q[2])
+void CTRL_(controller_reset)(ctrl_state *c, const ctrl_params *p, const ctrl_real q[CTRL_N])
 {
     /* qhat = q, what = 0, z = -alpha what = 0 (tauhat(0) = 0), eta = 0; no torque applied yet */
     (void)p;
@@ -389,57 +421,57 @@ void exo2_controller_reset(exo2_controller *c, const exo2_controller_params *p, 
     c->k = 0;
 }
 
-void exo2_controller_init(exo2_controller *c, const exo2_controller_params *p, const exo2_real q0[2])
+void CTRL_(controller_init)(ctrl_state *c, const ctrl_params *p, const ctrl_real q0[CTRL_N])
 {
-    exo2_controller_reset(c, p, q0);
+    CTRL_(controller_reset)(c, p, q0);
 }
 
-exo2_status exo2_controller_step(exo2_controller *c, const exo2_controller_params *p,
-    const exo2_real q_meas[2], const exo2_real qdot_meas[2], const exo2_real q_d[2],
-    const exo2_real qdot_d[2], const exo2_real qddot_d[2], exo2_real tau_out[2])
+ctrl_status CTRL_(controller_step)(ctrl_state *c, const ctrl_params *p, const ctrl_real q_meas[CTRL_N],
+    const ctrl_real qdot_meas[CTRL_N], const ctrl_real q_d[CTRL_N], const ctrl_real qdot_d[CTRL_N],
+    const ctrl_real qddot_d[CTRL_N], ctrl_real tau_out[CTRL_N])
 {
-    exo2_real s[8], tau[2], tauhat[2], tauhat_d[2];
-    const exo2_real *const ref[3] = {q_d, qdot_d, qddot_d};
-    const int full = p->config == EXO2_CTRL_NOMINAL || p->config == EXO2_CTRL_DO;   /* reads qdot_meas */
+    ctrl_real s[CTRL_N_OBS], tau[CTRL_N], tauhat[CTRL_N], tauhat_d[CTRL_N];
+    const ctrl_real *const ref[3] = {q_d, qdot_d, qddot_d};
+    const int full = p->config == CTRL_C(CTRL_NOMINAL) || p->config == CTRL_C(CTRL_DO);   /* reads qdot_meas */
     int i, sat, ok;
-    ok = exo2_ctrl_finite(q_meas, 2) && (!full || exo2_ctrl_finite(qdot_meas, 2));
+    ok = ctrl_finite(q_meas, CTRL_N) && (!full || ctrl_finite(qdot_meas, CTRL_N));
     if (!ok) {
-        exo2_ctrl_copy_joints(tau_out, c->tau);   /* hold the last good torque */
-        return EXO2_BAD_MEASUREMENT;
+        ctrl_copy_joints(tau_out, c->tau);   /* hold the last good torque */
+        return CTRL_C(BAD_MEASUREMENT);
     }
-    if (c->k > 0 && p->config != EXO2_CTRL_NOMINAL) {
-        exo2_ctrl_advance(p, q_meas, qdot_meas, c->tau, c->s, s);
+    if (c->k > 0 && p->config != CTRL_C(CTRL_NOMINAL)) {
+        ctrl_advance(p, q_meas, qdot_meas, c->tau, c->s, s);
     } else {
-        exo2_ctrl_copy_obs(s, c->s);
-        if (p->config == EXO2_CTRL_DO) {
-            for (i = 0; i < 2; ++i) {
-                s[2 * 2 + i] = -p->alpha[i] * qdot_meas[i];   /* tauhat(0) = 0 at the measured qdot */
+        ctrl_copy_obs(s, c->s);
+        if (p->config == CTRL_C(CTRL_DO)) {
+            for (i = 0; i < CTRL_N; ++i) {
+                s[2 * CTRL_N + i] = -p->alpha[i] * qdot_meas[i];   /* tauhat(0) = 0 at the measured qdot */
             }
         }
     }
-    sat = exo2_ctrl_law(p, s, q_meas, qdot_meas, ref, tauhat, tauhat_d, tau);
-    ok = exo2_ctrl_finite(s, 8) & exo2_ctrl_finite(tau, 2) & exo2_ctrl_finite(tauhat, 2) &
-         exo2_ctrl_finite(tauhat_d, 2);
+    sat = ctrl_law(p, s, q_meas, qdot_meas, ref, tauhat, tauhat_d, tau);
+    ok = ctrl_finite(s, CTRL_N_OBS) & ctrl_finite(tau, CTRL_N) & ctrl_finite(tauhat, CTRL_N) &
+         ctrl_finite(tauhat_d, CTRL_N);
     if (!ok) {
-        exo2_ctrl_copy_joints(tau_out, c->tau);   /* c untouched: the state as before this step */
-        return EXO2_BAD_STATE;
+        ctrl_copy_joints(tau_out, c->tau);   /* c untouched: the state as before this step */
+        return CTRL_C(BAD_STATE);
     }
-    exo2_ctrl_copy_obs(c->s, s);
-    exo2_ctrl_copy_joints(c->tau, tau);
-    exo2_ctrl_copy_joints(c->tauhat, tauhat);
-    exo2_ctrl_copy_joints(c->tauhat_d, tauhat_d);
-    exo2_ctrl_copy_joints(tau_out, tau);
+    ctrl_copy_obs(c->s, s);
+    ctrl_copy_joints(c->tau, tau);
+    ctrl_copy_joints(c->tauhat, tauhat);
+    ctrl_copy_joints(c->tauhat_d, tauhat_d);
+    ctrl_copy_joints(tau_out, tau);
     c->k += c->k < LONG_MAX;   /* stops at LONG_MAX (24 days at 1 kHz with a 32-bit long): no overflow */
-    return sat ? EXO2_SATURATED : EXO2_OK;
+    return sat ? CTRL_C(SATURATED) : CTRL_C(OK);
 }
 
-void exo2_controller_sine_reference(exo2_real t, const exo2_real amp[2], const exo2_real freq[2],
-    const exo2_real offset[2], exo2_real q_d[2], exo2_real qdot_d[2], exo2_real qddot_d[2])
+void CTRL_(controller_sine_reference)(ctrl_real t, const ctrl_real amp[CTRL_N], const ctrl_real freq[CTRL_N],
+    const ctrl_real offset[CTRL_N], ctrl_real q_d[CTRL_N], ctrl_real qdot_d[CTRL_N], ctrl_real qddot_d[CTRL_N])
 {
     int i;
-    for (i = 0; i < 2; ++i) {
-        const exo2_real sn = sin(freq[i] * t);
-        const exo2_real cs = cos(freq[i] * t);
+    for (i = 0; i < CTRL_N; ++i) {
+        const ctrl_real sn = CTRL_SIN(freq[i] * t);
+        const ctrl_real cs = CTRL_COS(freq[i] * t);
         q_d[i] = amp[i] * sn + offset[i];
         qdot_d[i] = amp[i] * freq[i] * cs;
         qddot_d[i] = -amp[i] * freq[i] * freq[i] * sn;

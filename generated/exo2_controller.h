@@ -10,6 +10,7 @@
 typedef double exo2_real;
 
 /* Joints, in the order of every array of 2: q1 hip (thigh), q2 knee (shank). */
+enum { EXO2_JOINTS = 2, EXO2_N_OBS = 8 };
 
 /* Controller configurations (the scenarios' four), observer discretizations and observers. */
 enum { EXO2_CTRL_NOMINAL = 0, EXO2_CTRL_DO = 1, EXO2_CTRL_HGO_DO = 2, EXO2_CTRL_HGO_DO_FB = 3 };
@@ -29,6 +30,9 @@ typedef struct {
     exo2_real I[2];  /* link inertias about the centre of mass [kg m^2] */
     exo2_real g;  /* gravity [m/s^2] */
 } exo2_controller_model;
+
+/* The model file's chain (models/exo2.toml): an initialiser of exo2_controller_model. */
+#define EXO2_MODEL_FILE_VALUES {{3.0, 2.0}, {0.5, 0.4}, {0.25, 0.2}, {0.0, 0.0}, {0.05, 0.02}, 9.81}
 
 typedef struct {
     exo2_controller_model model;  /* the controller's model of the chain */

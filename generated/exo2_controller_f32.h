@@ -10,6 +10,7 @@
 typedef float exo2_f32_real;
 
 /* Joints, in the order of every array of 2: q1 hip (thigh), q2 knee (shank). */
+enum { EXO2_F32_JOINTS = 2, EXO2_F32_N_OBS = 8 };
 
 /* Controller configurations (the scenarios' four), observer discretizations and observers. */
 enum { EXO2_F32_CTRL_NOMINAL = 0, EXO2_F32_CTRL_DO = 1, EXO2_F32_CTRL_HGO_DO = 2, EXO2_F32_CTRL_HGO_DO_FB = 3 };
@@ -29,6 +30,9 @@ typedef struct {
     exo2_f32_real I[2];  /* link inertias about the centre of mass [kg m^2] */
     exo2_f32_real g;  /* gravity [m/s^2] */
 } exo2_f32_controller_model;
+
+/* The model file's chain (models/exo2.toml): an initialiser of exo2_f32_controller_model. */
+#define EXO2_F32_MODEL_FILE_VALUES {{3.0F, 2.0F}, {0.5F, 0.4F}, {0.25F, 0.2F}, {0.0F, 0.0F}, {0.05F, 0.02F}, 9.81F}
 
 typedef struct {
     exo2_f32_controller_model model;  /* the controller's model of the chain */

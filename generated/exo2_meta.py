@@ -3,7 +3,7 @@
 Model exo2: layouts and kernel tables of generated/exo2_*.c, as plain data.
 """
 META = {'name': 'exo2',
- 'hash': 'ddc35d8542c60425177c9566aea678f359b1188299d9963926183d9cdb3f907a',
+ 'hash': '0291bc662fed443db33b916223c3820979ebf1cddda43ac4435c2f925ea67729',
  'description': "hip and knee, the paper's leg (Table 1)",
  'n': 2,
  'links': ['thigh', 'shank'],

@@ -247,7 +247,7 @@ static const exo_loop_entry loops[28] = {
 };
 
 static const exo_model_table table = {
-    EXO_TABLE_ABI, "ddc35d8542c60425177c9566aea678f359b1188299d9963926183d9cdb3f907a", "exo2", 2, sizeof(exo2_params),
+    EXO_TABLE_ABI, "0291bc662fed443db33b916223c3820979ebf1cddda43ac4435c2f925ea67729", "exo2", 2, sizeof(exo2_params),
     18, blocks,
     28, loops,
     {{sizeof(exo2_controller_params), sizeof(exo2_controller), exo2_ctrl_params_d, exo2_ctrl_init_d,

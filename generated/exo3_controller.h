@@ -10,6 +10,7 @@
 typedef double exo3_real;
 
 /* Joints, in the order of every array of 3: q1 hip (thigh), q2 knee (shank), q3 ankle (foot). */
+enum { EXO3_JOINTS = 3, EXO3_N_OBS = 12 };
 
 /* Controller configurations (the scenarios' four), observer discretizations and observers. */
 enum { EXO3_CTRL_NOMINAL = 0, EXO3_CTRL_DO = 1, EXO3_CTRL_HGO_DO = 2, EXO3_CTRL_HGO_DO_FB = 3 };
@@ -29,6 +30,9 @@ typedef struct {
     exo3_real I[3];  /* link inertias about the centre of mass [kg m^2] */
     exo3_real g;  /* gravity [m/s^2] */
 } exo3_controller_model;
+
+/* The model file's chain (models/exo3.toml): an initialiser of exo3_controller_model. */
+#define EXO3_MODEL_FILE_VALUES {{3.0, 2.0, 0.62}, {0.5, 0.4, 0.25}, {0.25, 0.2, 0.125}, {0.0, 0.0, 0.0}, {0.05, 0.02, 0.0087}, 9.81}
 
 typedef struct {
     exo3_controller_model model;  /* the controller's model of the chain */

@@ -10,6 +10,7 @@
 typedef float exo3_f32_real;
 
 /* Joints, in the order of every array of 3: q1 hip (thigh), q2 knee (shank), q3 ankle (foot). */
+enum { EXO3_F32_JOINTS = 3, EXO3_F32_N_OBS = 12 };
 
 /* Controller configurations (the scenarios' four), observer discretizations and observers. */
 enum { EXO3_F32_CTRL_NOMINAL = 0, EXO3_F32_CTRL_DO = 1, EXO3_F32_CTRL_HGO_DO = 2, EXO3_F32_CTRL_HGO_DO_FB = 3 };
@@ -29,6 +30,9 @@ typedef struct {
     exo3_f32_real I[3];  /* link inertias about the centre of mass [kg m^2] */
     exo3_f32_real g;  /* gravity [m/s^2] */
 } exo3_f32_controller_model;
+
+/* The model file's chain (models/exo3.toml): an initialiser of exo3_f32_controller_model. */
+#define EXO3_F32_MODEL_FILE_VALUES {{3.0F, 2.0F, 0.62F}, {0.5F, 0.4F, 0.25F}, {0.25F, 0.2F, 0.125F}, {0.0F, 0.0F, 0.0F}, {0.05F, 0.02F, 0.0087F}, 9.81F}
 
 typedef struct {
     exo3_f32_controller_model model;  /* the controller's model of the chain */

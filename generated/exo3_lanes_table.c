@@ -33,7 +33,7 @@ static const exo_consts_fn consts[10] = {
     exo3_hgo_do_momentum_lagrangian_x_constants,
 };
 
-static const exo_lanes_table table = {EXO_TABLE_ABI, "58949492ae18e9c3b55c1e69ecb1f2caffd90ecf8875fe43ff1c13a83d1d355d", EXO_LANES, 10, lanes, consts};
+static const exo_lanes_table table = {EXO_TABLE_ABI, "a9c9ece2c65da262cee70a46c00880ade0c4c66de01a8bcafcf0061589d65d4c", EXO_LANES, 10, lanes, consts};
 
 const exo_lanes_table *exo_lanes_table_get(void)
 {

@@ -3,7 +3,7 @@
 Model exo3: layouts and kernel tables of generated/exo3_*.c, as plain data.
 """
 META = {'name': 'exo3',
- 'hash': '58949492ae18e9c3b55c1e69ecb1f2caffd90ecf8875fe43ff1c13a83d1d355d',
+ 'hash': 'a9c9ece2c65da262cee70a46c00880ade0c4c66de01a8bcafcf0061589d65d4c',
  'description': "hip, knee and ankle: the paper's leg with a Winter-scaled foot",
  'n': 3,
  'links': ['thigh', 'shank', 'foot'],
