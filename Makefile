@@ -91,17 +91,26 @@ bench-derive: $(VENV)/.derive
 bench-build: $(VENV)/.installed-test
 	$(PY) bench/build_cost.py $(if $(SIZES),--sizes $(SIZES))
 
-## embedded: build and run the board examples of exo2 and exo3 against generated/ (strict C99, any warning fails)
+## embedded: build and run the one board example (examples/embedded/board.c) for every model of models/, in double
+## and in float (NAME_controller.c with -DEXO_SINGLE), against generated/ (strict C99, any warning fails);
+## EMBEDDED_MODELS, EMBEDDED_SRC and EMBEDDED_OUT name other models, their generated folder and the build folder
 EMBEDDED_CFLAGS := -std=c99 -Wall -Wextra -Werror -pedantic -Wconversion -Wshadow -Wdouble-promotion \
                    -Wcast-qual -Wstrict-prototypes -O2
-EMBEDDED_EXAMPLES := exo2 exo3
+EMBEDDED_MODELS ?= $(sort $(basename $(notdir $(wildcard models/*.toml))))
+EMBEDDED_SRC ?= generated
+EMBEDDED_OUT ?= build
 embedded:
-	mkdir -p build
-	for m in $(EMBEDDED_EXAMPLES); do \
-	  $(CC) $(EMBEDDED_CFLAGS) -c generated/$${m}_controller.c -o build/$${m}_controller.o && \
-	  $(CC) $(EMBEDDED_CFLAGS) -I generated -I examples/embedded examples/embedded/$${m}_main.c \
-	    examples/embedded/gait.c generated/$${m}_controller_f32.c -lm -o build/$${m}-example && \
-	  ./build/$${m}-example || exit 1; \
+	mkdir -p $(EMBEDDED_OUT)
+	for m in $(EMBEDDED_MODELS); do \
+	  M=$$(echo $$m | tr a-z A-Z); \
+	  for v in "" _f32; do \
+	    V=$$(echo $$v | tr a-z A-Z); single=$${v:+-DEXO_SINGLE}; \
+	    $(CC) $(EMBEDDED_CFLAGS) $$single -I $(EMBEDDED_SRC) -I examples/embedded \
+	      -DEXO_BOARD_HEADER="\"$${m}_controller$$v.h\"" -DEXO_BOARD_NS=$$m$$v -DEXO_BOARD_NSU=$$M$$V \
+	      examples/embedded/board.c examples/embedded/gait.c $(EMBEDDED_SRC)/$${m}_controller.c -lm \
+	      -o $(EMBEDDED_OUT)/$$m$$v-board && \
+	    echo "$(EMBEDDED_OUT)/$$m$$v-board:" && $(EMBEDDED_OUT)/$$m$$v-board || exit 1; \
+	  done; \
 	done
 
 ## embedded-size: every model's controller for a Cortex-M4F: code, data and stack into docs/embedded-size.md

@@ -30,7 +30,8 @@ mkdir -p "$build" "$(dirname "$out")"
     echo "state. The double build runs on the M4F's single-precision FPU through libgcc's soft double"
     echo "routines, which are not counted. Step stack: the deepest path of one \`NAME_controller_step\` call,"
     echo "the \`-fstack-usage\` frames of step and of the one static function left out of line under it"
-    echo "(\`NAME_ctrl_observe\`, into which GCC inlines the kernels); libm's sinf/cosf frames not counted."
+    echo "(\`ctrl_observe\`, into which GCC inlines the kernels); libm's sinf/cosf frames not counted. One source per"
+    echo "model, NAME_controller.c, compiled twice: as it is (double) and with \`-DEXO_SINGLE\` (float)."
     echo
     echo "| model | joints | build | text | data | bss | step stack |"
     echo "|---|---:|---|---:|---:|---:|---:|"
@@ -39,7 +40,8 @@ mkdir -p "$build" "$(dirname "$out")"
         joints=$(grep -c '^\[\[joints\]\]' "$toml")
         for v in _f32 ""; do
             obj=$build/${m}_controller$v.o
-            $cc $flags $m4 -fstack-usage -c "generated/${m}_controller$v.c" -o "$obj"
+            if [ -n "$v" ]; then single=-DEXO_SINGLE; else single=; fi
+            $cc $flags $m4 $single -fstack-usage -c "generated/${m}_controller.c" -o "$obj"
             set -- $($size "$obj" | awk 'NR == 2 {print $1, $2, $3}')
             stack=$(awk '/controller_step/ {s = $2} /ctrl_observe/ {o = $2} END {print s + o}' "${obj%.o}.su")
             if [ -n "$v" ]; then build_name=float; else build_name=double; fi
