@@ -43,13 +43,15 @@ def meta(spec, digest, blocks, keys, loops, lanes, extra=None):
 def symbols(spec, loops):
     """The C names a build outside the runtime compiles against (exogen.fmu): each closed loop's kernel, its
     constants function and their count's macro, in the "loops" order; the files of the scalar kernels and of
-    each precision's controller (namespace, header, source)."""
+    each precision's controller (namespace, header, source), and the source the float one includes (copied
+    with it, not compiled alone: NAME_controller_f32.c is NAME_controller.c with EXO_SINGLE)."""
     p = spec.prefix
     return {"params": f"{p}params",
             "loops": [[p + k.name, f"{p}{k.name}_constants", f"{(p + k.name).upper()}_CONSTANTS"] for k in loops],
             "headers": [f"{p}params.h", f"{p}kernels.h"], "sources": [f"{p}kernels.c", f"{p}constants.c"],
             "controller": {"double": [spec.name, f"{p}controller.h", f"{p}controller.c"],
-                           "float": [f"{p}f32", f"{p}controller_f32.h", f"{p}controller_f32.c"]}}
+                           "float": [f"{p}f32", f"{p}controller_f32.h", f"{p}controller_f32.c"]},
+            "controller_includes": [f"{p}controller.c"]}
 
 
 def meta_py(info):

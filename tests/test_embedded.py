@@ -5,6 +5,7 @@ reset against numpy plants) is tested in tests/test_embedded_c.py.
 """
 import shutil
 import subprocess
+import zipfile
 from pathlib import Path
 
 import numpy as np
@@ -211,3 +212,26 @@ def test_filtered_hgo_lowers_velocity_noise_at_equal_convergence_time():
 def test_filtered_hgo_needs_the_embedded_controller():
     with pytest.raises(exogen.ScenarioError, match="controller.rate_hz"):
         exogen.load_scenario("hgo-do", ["controller.observer=filtered-hgo"])
+
+
+@needs_gcc
+def test_float_controller_fmu_builds_from_its_sources_and_agrees_with_simulate(tmp_path):
+    """The float build in an FMU: sources/ holds the wrapper NAME_controller_f32.c and the one source it includes
+    (copied, not listed), and the closed loop's numbers are exogen.simulate's with controller.precision=float."""
+    fmpy = pytest.importorskip("fmpy")
+    from exogen import fmu
+    over = ["controller.rate_hz=1000", "simulation.duration=1", "controller.precision=float"]
+    path = fmu.build("exo3-hgo-do-fb", "closed-loop", tmp_path / "f.fmu", over)
+    files = set(zipfile.ZipFile(path).namelist())
+    assert {"sources/exo3_controller_f32.c", "sources/exo3_controller.c", "sources/exo3_controller_f32.h"} <= files
+    listed = zipfile.ZipFile(path).read("modelDescription.xml").decode()
+    assert 'name="exo3_controller_f32.c"' in listed and 'name="exo3_controller.c"' not in listed
+    sc = exogen.load_scenario("exo3-hgo-do-fb", over)
+    res = exogen.simulate(sc)
+    names = [f"q{i + 1}" for i in range(3)] + [f"tau{i + 1}" for i in range(3)]
+    r = fmpy.simulate_fmu(str(path), start_time=0.0, stop_time=1.0, step_size=1e-3, output_interval=1e-3,
+                          output=names)
+    q = np.stack([r[f"q{i + 1}"] for i in range(3)], axis=1)
+    tau = np.stack([r[f"tau{i + 1}"] for i in range(3)], axis=1)
+    assert len(r["time"]) == len(res.t)
+    assert np.abs(q - res.x[:, 0:6:2]).max() <= 1e-9 and np.abs(tau - res.tau).max() <= 1e-9

@@ -1,4 +1,4 @@
-"""The firmware controllers NAME_controller{,_f32}.{c,h} of every model file (issue 14).
+"""The firmware controllers of every model file, NAME_controller.c (both precisions) and its headers (issue 14).
 
 Generated into tmp_path by derive.emit_controller.controller_files, compiled with
 the strict flags in both precisions, checked for globals and library calls, for
@@ -85,9 +85,13 @@ def test_strict_build_has_no_globals_and_calls_only_sin_cos_sqrt(gen, name, prec
 @pytest.mark.skipif(CPPCHECK is None, reason="cppcheck not installed")
 @pytest.mark.parametrize("name", MODELS)
 def test_cppcheck_clean(gen, name):
-    for stem in stems(name).values():
+    # one preprocessor configuration per build: the one source as it is (double, -UEXO_SINGLE, else cppcheck
+    # mixes both precisions' sizes), and the float wrapper, which defines EXO_SINGLE
+    for precision, stem in stems(name).items():
+        config = ["-UEXO_SINGLE"] if precision == "double" else []
         r = subprocess.run([CPPCHECK, "-q", "--enable=warning,performance,portability", "--error-exitcode=1",
-                            "--std=c99", str(gen[name] / f"{stem}.c")], capture_output=True, text=True)
+                            "--std=c99", *config, "-I", str(gen[name]), str(gen[name] / f"{stem}.c")],
+                           capture_output=True, text=True)
         assert r.returncode == 0, r.stdout + r.stderr
 
 

@@ -28,7 +28,8 @@ A, TS = 50.0, 1e-2          # the stand-in observers' rate [1/s] and the sample 
 HEADER_FILL = {
     "BANNER": "/* test stand-in */\n", "N": 2, "N_OBS": 8, "JOINTS": "q1 a, q2 b", "SOURCE": "none",
     "MODEL": "    {ns}_real m[2];\n    {ns}_real g;\n", "MODEL_VALUES": "{{1, 2}, 9.81}",
-    "PARAMS": "    {ns}_controller_model model;\n    {ns}_real alpha[2];\n    {ns}_real tau_max[2];\n    {ns}_real Ts;\n",
+    "PARAMS": ("    {ns}_controller_model model;\n    {ns}_real alpha[2];\n    {ns}_real tau_max[2];\n"
+               "    {ns}_real Ts;\n"),
 }
 
 # Stand-in kernels, in the generated kernels' names and signatures: every observer state relaxes to the

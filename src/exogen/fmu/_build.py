@@ -53,7 +53,8 @@ def _controller(sc):
 
 
 def c_sources(sc, kind):
-    """The generated files of this FMU: (headers, .c files) by name, in the model's generated folder."""
+    """The generated files of this FMU: (files copied only, .c files compiled) by name, in the model's generated
+    folder; the controller's included source (the float build's: emit_meta symbols) is copied only."""
     sym = _symbols(sc)
     headers, c_files = sym["headers"][:1], []
     if kind != "controller":
@@ -61,7 +62,7 @@ def c_sources(sc, kind):
         c_files += sym["sources"]
     if kind != "plant":
         _, header, source = _controller(sc)
-        headers.append(header)
+        headers += [header] + [f for f in sym["controller_includes"] if f != source]
         c_files.append(source)
     return headers, c_files
 
