@@ -12,7 +12,7 @@ from dataclasses import dataclass
 
 import sympy as sp
 from sympy.codegen.ast import (Assignment, CodeBlock, Declaration, Element,
-                               FunctionPrototype, Pointer, Type, Variable, float32, intc, real, value_const)
+                               FunctionPrototype, Pointer, Type, Variable, intc, real, value_const)
 from sympy.codegen.cnodes import restrict
 from sympy.codegen.rewriting import create_expand_pow_optimization, optimize
 from sympy.printing.c import C99CodePrinter
@@ -262,12 +262,12 @@ class CGenerator:
     SIGNATURES = SIGNATURES
     LANES, LANE = sp.Symbol("EXO_LANES", integer=True), sp.Symbol("l", integer=True)
 
-    def __init__(self, prefix="exo_", real_type="double", single=False):
-        """real_type: the C type of locals; single: float literals and sinf/cosf."""
+    def __init__(self, prefix="exo_", real_type="double"):
+        """real_type: the C type of locals (the board controller prints neither precision: emit_controller.py)."""
         self.prefix = prefix
         self.real = Type(real_type)
         # unknown functions print by name: fmin, fmax (derive/systems.py) are C99's
-        self.settings = {"allow_unknown_functions": True, **({"type_aliases": {real: float32}} if single else {})}
+        self.settings = {"allow_unknown_functions": True}
         self.printer = _Printer(self.settings)
         self.pow = [create_expand_pow_optimization(4)]
 

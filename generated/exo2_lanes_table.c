@@ -53,7 +53,7 @@ static const exo_consts_fn consts[20] = {
     exo2_hgo_do_momentum_paper_x_constants,
 };
 
-static const exo_lanes_table table = {EXO_TABLE_ABI, "0291bc662fed443db33b916223c3820979ebf1cddda43ac4435c2f925ea67729", EXO_LANES, 20, lanes, consts};
+static const exo_lanes_table table = {EXO_TABLE_ABI, "e7710bc0a4f0c573c31cf4cc870240bd41d0e690511e4755f79a0f5ffe2b1ef7", EXO_LANES, 20, lanes, consts};
 
 const exo_lanes_table *exo_lanes_table_get(void)
 {

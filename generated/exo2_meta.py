@@ -3,7 +3,7 @@
 Model exo2: layouts and kernel tables of generated/exo2_*.c, as plain data.
 """
 META = {'name': 'exo2',
- 'hash': '0291bc662fed443db33b916223c3820979ebf1cddda43ac4435c2f925ea67729',
+ 'hash': 'e7710bc0a4f0c573c31cf4cc870240bd41d0e690511e4755f79a0f5ffe2b1ef7',
  'description': "hip and knee, the paper's leg (Table 1)",
  'n': 2,
  'links': ['thigh', 'shank'],

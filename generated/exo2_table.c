@@ -247,7 +247,7 @@ static const exo_loop_entry loops[28] = {
 };
 
 static const exo_model_table table = {
-    EXO_TABLE_ABI, "0291bc662fed443db33b916223c3820979ebf1cddda43ac4435c2f925ea67729", "exo2", 2, sizeof(exo2_params),
+    EXO_TABLE_ABI, "e7710bc0a4f0c573c31cf4cc870240bd41d0e690511e4755f79a0f5ffe2b1ef7", "exo2", 2, sizeof(exo2_params),
     18, blocks,
     28, loops,
     {{sizeof(exo2_controller_params), sizeof(exo2_controller), exo2_ctrl_params_d, exo2_ctrl_init_d,

@@ -33,7 +33,7 @@ static const exo_consts_fn consts[10] = {
     exo3_hgo_do_momentum_lagrangian_x_constants,
 };
 
-static const exo_lanes_table table = {EXO_TABLE_ABI, "a9c9ece2c65da262cee70a46c00880ade0c4c66de01a8bcafcf0061589d65d4c", EXO_LANES, 10, lanes, consts};
+static const exo_lanes_table table = {EXO_TABLE_ABI, "b3debf9442f1338f545cb64e7734bc7f75e8e87d05522d9f4a65940d65827eee", EXO_LANES, 10, lanes, consts};
 
 const exo_lanes_table *exo_lanes_table_get(void)
 {

@@ -3,7 +3,7 @@
 Model exo3: layouts and kernel tables of generated/exo3_*.c, as plain data.
 """
 META = {'name': 'exo3',
- 'hash': 'a9c9ece2c65da262cee70a46c00880ade0c4c66de01a8bcafcf0061589d65d4c',
+ 'hash': 'b3debf9442f1338f545cb64e7734bc7f75e8e87d05522d9f4a65940d65827eee',
  'description': "hip, knee and ankle: the paper's leg with a Winter-scaled foot",
  'n': 3,
  'links': ['thigh', 'shank', 'foot'],

@@ -224,7 +224,7 @@ static const exo_loop_entry loops[14] = {
 };
 
 static const exo_model_table table = {
-    EXO_TABLE_ABI, "a9c9ece2c65da262cee70a46c00880ade0c4c66de01a8bcafcf0061589d65d4c", "exo3", 3, sizeof(exo3_params),
+    EXO_TABLE_ABI, "b3debf9442f1338f545cb64e7734bc7f75e8e87d05522d9f4a65940d65827eee", "exo3", 3, sizeof(exo3_params),
     9, blocks,
     14, loops,
     {{sizeof(exo3_controller_params), sizeof(exo3_controller), exo3_ctrl_params_d, exo3_ctrl_init_d,

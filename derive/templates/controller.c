@@ -15,7 +15,7 @@ ${BANNER}#include <limits.h>
 #define CTRL_C(name) ${NS}_##name
 #endif
 
-/* The rest of this file is derive/templates/controller.c, but for the kernels and copies of the model. */
+/* The rest of this file is derive/templates/controller.c as written, but for the model's kernels, copies and reset. */
 #ifdef EXO_SINGLE
 #define CTRL_R(x) x##F                  /* a literal of the precision: 1.0F */
 #define CTRL_SIN sinf
