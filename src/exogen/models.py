@@ -360,10 +360,11 @@ class Model:
 
 
 def controller_sources(name: str) -> list[Path]:
-    """Paths of model `name`'s embedded controller sources, both precisions: NAME_controller{,_f32}.{c,h}.
+    """Paths of model `name`'s embedded controller sources: NAME_controller.c (both precisions: double, or
+    float with -DEXO_SINGLE), the headers NAME_controller{,_f32}.h and the float wrapper NAME_controller_f32.c.
 
-    Plain C99 for a controller board (docs/design.md section 10.5): copy one precision's pair into the
-    firmware project. `name`: a shipped model or a model file's path.
+    Plain C99 for a controller board (docs/embedded.md, docs/design.md section 10.5): copy the source and one
+    precision's header into the firmware project. `name`: a shipped model or a model file's path.
     """
     m = model(name)
     paths = [m.src / f"{m.name}_controller{suffix}.{ext}" for suffix in ("", "_f32") for ext in ("c", "h")]
