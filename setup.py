@@ -122,7 +122,7 @@ setup(
                                       "sweeps/*.toml", "robots/*.toml", "robots/*.urdf", "robots/NOTICE.md",
                                       "robots/LICENSE-example-robot-data.txt"], "exogen.model_files": ["*.toml"],
                   "exogen.generated": ["*.c", "*.h"], "exogen.fmu": ["*.c"], "exogen": ["native/*.h", "py.typed"],
-                  "exogen.derive": ["templates/*.c"]},
+                  "exogen.derive": ["templates/*.c", "templates/*.h"]},
     include_package_data=False,
     ext_modules=cythonize([native, cpu] + [lanes(t) for t in targets()],
                           include_path=["generated", "src/exogen"], language_level=3),

@@ -53,7 +53,7 @@ static const exo_consts_fn consts[20] = {
     exo2_constants,
 };
 
-static const exo_lanes_table table = {EXO_TABLE_ABI, "76af3409b3dc0f9914ddcb58d082859e8fc7ce59ab3cd275ee8f23c0c788e8dd", EXO_LANES, 20, lanes, consts};
+static const exo_lanes_table table = {EXO_TABLE_ABI, "03ed98752f6918cd1992ef5553ff1444f7dce7955e8ad51a5b40afe790e5cdf2", EXO_LANES, 20, lanes, consts};
 
 const exo_lanes_table *exo_lanes_table_get(void)
 {

@@ -3,7 +3,7 @@
 Model exo2: layouts and kernel tables of generated/exo2_*.c, as plain data.
 """
 META = {'name': 'exo2',
- 'hash': '76af3409b3dc0f9914ddcb58d082859e8fc7ce59ab3cd275ee8f23c0c788e8dd',
+ 'hash': '03ed98752f6918cd1992ef5553ff1444f7dce7955e8ad51a5b40afe790e5cdf2',
  'description': "hip and knee, the paper's leg (Table 1)",
  'n': 2,
  'links': ['thigh', 'shank'],
@@ -340,7 +340,8 @@ META = {'name': 'exo2',
              'headers': ['exo2_params.h', 'exo2_kernels.h', 'exo2_loops.h'],
              'sources': ['exo2_kernels.c', 'exo2_constants.c'],
              'controller': {'double': ['exo2', 'exo2_controller.h', 'exo2_controller.c'],
-                            'float': ['exo2_f32', 'exo2_controller_f32.h', 'exo2_controller_f32.c']}},
+                            'float': ['exo2_f32', 'exo2_controller_f32.h', 'exo2_controller_f32.c']},
+             'controller_includes': ['exo2_controller.c']},
  'controller': {'n': 2,
                 'n_obs': 8,
                 'param_values': [('m', 2),

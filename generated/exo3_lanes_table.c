@@ -33,7 +33,7 @@ static const exo_consts_fn consts[10] = {
     exo3_constants,
 };
 
-static const exo_lanes_table table = {EXO_TABLE_ABI, "2bd857f5b1705917eff9a87d9c7d770feb849e96987f833389fe6d5f264fe9e9", EXO_LANES, 10, lanes, consts};
+static const exo_lanes_table table = {EXO_TABLE_ABI, "531f2b5bc3e6cb616618a8030101c82c9a74c7e26ec59bda8a5745270bb291c0", EXO_LANES, 10, lanes, consts};
 
 const exo_lanes_table *exo_lanes_table_get(void)
 {

@@ -3,7 +3,7 @@
 Model exo3: layouts and kernel tables of generated/exo3_*.c, as plain data.
 """
 META = {'name': 'exo3',
- 'hash': '2bd857f5b1705917eff9a87d9c7d770feb849e96987f833389fe6d5f264fe9e9',
+ 'hash': '531f2b5bc3e6cb616618a8030101c82c9a74c7e26ec59bda8a5745270bb291c0',
  'description': "hip, knee and ankle: the paper's leg with a Winter-scaled foot",
  'n': 3,
  'links': ['thigh', 'shank', 'foot'],
@@ -301,7 +301,8 @@ META = {'name': 'exo3',
              'headers': ['exo3_params.h', 'exo3_kernels.h', 'exo3_loops.h'],
              'sources': ['exo3_kernels.c', 'exo3_constants.c'],
              'controller': {'double': ['exo3', 'exo3_controller.h', 'exo3_controller.c'],
-                            'float': ['exo3_f32', 'exo3_controller_f32.h', 'exo3_controller_f32.c']}},
+                            'float': ['exo3_f32', 'exo3_controller_f32.h', 'exo3_controller_f32.c']},
+             'controller_includes': ['exo3_controller.c']},
  'controller': {'n': 3,
                 'n_obs': 12,
                 'param_values': [('m', 3),
