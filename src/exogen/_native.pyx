@@ -390,16 +390,38 @@ cdef class Stepper:
             record_outputs(&self.s, self.k, self.x, self.work, self.trig)
         return np.array(<double[:self.s.n_out]>(self.work + self.n))
 
+    def set_record(self, raw):
+        """Overwrite the parameter record (raw: a record's bytes, this model's size) at the current step: the
+        kernel's constants, the trig and the reference restart from it (exo_trig_start), as after set_state. A
+        run whose record changes between chunks of steps (exogen.schedule) calls it between segment() calls."""
+        cdef const unsigned char[::1] new = np.frombuffer(bytes(raw), dtype=np.uint8)
+        cdef unsigned char[::1] own = self.keep[0]
+        if new.shape[0] != own.shape[0]:
+            raise ValueError(f"record: {new.shape[0]} bytes, this model's record has {own.shape[0]}")
+        own[:] = new
+        self.rr = (<_Reference>self.keep[3]).bound(&own[0])
+        trig_start(&self.s, self.k, self.x, self.trig, self.work)
+
     def record(self, long decimate):
-        """Run from step 0 to the end, storing every decimate-th step (simulate()): (t, states, outputs, log,
-        bad); log the sampler's per sample (or None); bad None or (t, state) of the first non-finite state,
-        after which nothing is stored."""
-        if self.k != 0 or decimate < 1:
-            raise ValueError("record() runs a fresh Stepper, every decimate >= 1 steps")
+        """Run from step 0 to the end, storing every decimate-th step (simulate()): segment() of a fresh
+        Stepper to the end."""
+        if self.k != 0:
+            raise ValueError("record() runs a fresh Stepper")
+        return self.segment(self.n_steps + 1, decimate)
+
+    def segment(self, long k_end, long decimate):
+        """Run from the current step to step k_end (n_steps + 1: the end, its last sample recorded), storing
+        the steps k with k % decimate == 0: (t, states, outputs, log, bad); log the sampler's per sample (or
+        None); bad None or (t, state) of the first non-finite state, after which nothing is stored."""
+        if decimate < 1 or not self.k <= k_end <= self.n_steps + 1:
+            raise ValueError(f"segment: decimate >= 1 and k_end in {self.k}..{self.n_steps + 1}")
         cdef int n = self.n
-        samples = self.n_steps // decimate + 1
+        cdef long k0 = self.k
+        samples = (k_end - 1) // decimate - (k0 - 1) // decimate if k_end > k0 else 0
         t_arr, states, outputs = np.empty(samples), np.empty((samples, n)), np.empty((samples, self.s.n_out))
         log = None if self.smp == NULL else np.empty((samples, self.keep[2].n_log))
+        if samples == 0:
+            return t_arr, states, outputs, log, None
         cdef double[::1] tv = t_arr
         cdef double[:, ::1] xs = states
         cdef double[:, ::1] ys = outputs
@@ -411,8 +433,8 @@ cdef class Stepper:
             st.log, st.n_log = &lg[0, 0], lg.shape[1]
         cdef long k
         with nogil:
-            k = advance(&self.s, self.x, 0, self.n_steps + 1, self.n_steps, &st, NULL, self.smp, self.work, self.trig)
-        self.k = self.n_steps if k >= 0 else -k
+            k = advance(&self.s, self.x, k0, k_end, self.n_steps, &st, NULL, self.smp, self.work, self.trig)
+        self.k = (k_end if k_end <= self.n_steps else self.n_steps) if k >= 0 else -k
         m = st.count
         bad = None if k >= 0 else (-k * self.s.h, self.state)
         return t_arr[:m], states[:m], outputs[:m], None if log is None else log[:m], bad

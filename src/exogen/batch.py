@@ -7,7 +7,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 from numpy.typing import ArrayLike
 
-from . import desired, lanes, models, stability
+from . import desired, lanes, models, schedule, stability
 from .metrics import MIN_SAMPLES, short_window
 from .models import native, shown
 from .params import extended, validate_records
@@ -78,6 +78,7 @@ def _check(scenario, params, threads, decimate, x0):
     if scenario.rate_hz is not None:
         raise ValueError("simulate_batch runs the continuous-time controller; controller.rate_hz runs in "
                          "simulate() (a sweep runs such a base sample by sample)")
+    schedule.refuse(scenario, "simulate_batch")
     if scenario.data["interaction"]["delay"] == "exact":
         raise ValueError("simulate_batch runs the Taylor or no delay; interaction.delay = 'exact' runs in simulate()")
     params = np.ascontiguousarray(np.atleast_1d(params))

@@ -276,6 +276,17 @@ class Model:
         return (self.M(q, variant, params, **links) @ as_vector(qddot, self.n, "qddot")
                 + self.c(q, qdot, variant, params, **links) + self.G(q, variant, params, **links))
 
+    def rows(self, what: str, inputs: ArrayLike, params: np.ndarray, variant: str = "lagrangian") -> np.ndarray:
+        """Block `what` (M, c, G, qddot, ...) at each row of inputs (N, its input size), one record checked
+        once: (N, its output size)."""
+        index, info = self._blocks[(self.variant(variant), what)]
+        raw = check_record(self.id, params)
+        inp = np.ascontiguousarray(as_array(inputs, "inputs"))
+        if inp.ndim != 2 or not np.all(np.isfinite(inp)):
+            raise ValueError(f"inputs: expected finite rows (N, k), got shape {inp.shape}")
+        block, kernels, k = native().block, self.kernels, len(info["outputs"])
+        return np.array([block(kernels, index, row, raw, k) for row in inp]).reshape(len(inp), k)
+
     def linearize(self, q: ArrayLike, qdot: ArrayLike, tau: ArrayLike, variant: str = "lagrangian",
                   params: np.ndarray | None = None, **links: ArrayLike) -> tuple[np.ndarray, np.ndarray]:
         """(A, B) of the plant xdot = f(x) + g(x) tau at (q, qdot, tau), x = [q1, q1dot, ...]: A (2n, 2n),

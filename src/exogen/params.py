@@ -45,15 +45,21 @@ def kp_kd(scenario):
     return np.full(scenario.n_joints, kp), np.full(scenario.n_joints, kd)
 
 
+def links(scenario):
+    """{plant, ctrl: {m, l, d, d_perp, I, g}}: the exoskeleton's links of the plant ([parameters] under
+    [plant]) and of the controller's model ([parameters]), the wearer's segments not attached."""
+    base = scenario.parameters
+    return {"plant": {**base, **scenario.data.get("plant", {})}, "ctrl": base}
+
+
 def build_params(scenario):
     """The kernels' parameter record of a scenario: scenario -> record, the one place a key becomes a field."""
     n = scenario.n_joints
     p = np.zeros((), dtype=models.params_dtype(scenario.model_file))
-    base = scenario.parameters
-    plant = {**base, **scenario.data.get("plant", {})}
-    for where, link in (("plant", plant), ("ctrl", base)):
+    for where, link in links(scenario).items():
         for k in models.LINK_KEYS:
             p[where][k] = link[k]
+    plant = links(scenario)["plant"]
     c = scenario.data["controller"]
     p["kp"], p["kd"] = kp_kd(scenario)
     p["alpha"], p["theta"] = c["alpha"], c["theta"]

@@ -28,7 +28,10 @@ class Plant(Clock):
     """
 
     def __init__(self, scenario: Scenario, seed: int | None = None) -> None:
+        from .schedule import refuse
         from .simulate import Loop
+        if isinstance(scenario, Scenario):
+            refuse(scenario, "exogen.Plant")
         self._loop = loop = Loop(scenario, plant=True)
         self.scenario = sc = loop.scenario
         self.n = loop.model.n

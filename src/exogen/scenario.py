@@ -17,7 +17,7 @@ from typing import Any, Sequence
 import numpy as np
 import tomli_w
 
-from . import desired
+from . import desired, schedule
 from .errors import ScenarioError
 from .params import build_params, initial_state
 from .safety import huge_int, is_path, name_problem, read_named
@@ -363,6 +363,7 @@ class Scenario:
         sensor = self.data.get("sensor", {})
         if "seed" in sensor and sensor["seed"] != int(sensor["seed"]):
             fail("sensor.seed", f"expected a whole number, got {sensor['seed']!r}")
+        schedule.check(self, fail)
         for key, used in (("alpha", self.has_do), ("theta", self.has_hgo)):
             for i, g in enumerate(c[key]):
                 if used and h * g > RK4_REAL_BOUND:

@@ -100,7 +100,18 @@ SCHEMA: dict[str, Any] = {
                    "observer": Field("choice", "state observer: the HGO of eq. (27), or the filtered HGO "
                                                "(embedded controller, controller.rate_hz)", choices=("hgo", "filtered-hgo")),
                    "do": Field("choice", "disturbance observer: eq. (12) in acceleration units, or the "
-                                         "generalized-momentum observer in torque units", choices=("acceleration", "momentum"))},
+                                         "generalized-momentum observer in torque units", choices=("acceleration", "momentum")),
+                   "assist": Field("choice", "full: the flatness law as derived; as-needed: its feedback and DO "
+                                             "bandwidth scaled per gait cycle by Emken et al. (2007)'s error-based "
+                                             "law with forgetting (docs/wearer.md; default full)",
+                                   choices=("full", "as-needed"), optional=True),
+                   "assist_forgetting": Field("number", "as-needed: forgetting factor f of the assistance level, "
+                                                        "0 <= f < 1 (default 0.7)", 0.0, optional=True, high=0.999),
+                   "assist_gain": Field("number", "as-needed: error gain g of the assistance level per degree of "
+                                                  "RMS tracking error over a cycle (default 0.3) [1/deg]", 0.0,
+                                        optional=True),
+                   "assist_min": Field("number", "as-needed: the lowest assistance level lambda_min, 0 < lambda_min "
+                                                 "<= 1 (default 0.1)", 0.0, True, optional=True, high=1.0)},
     "initial": {"x": Field("vector", "plant state [q1, q1dot, q2, q2dot, ...]", size=2),
                 "xhat": Field("vector", "HGO estimate [q1hat, q1dothat, q2hat, q2dothat, ...]", size=2, optional=True)},
     "interaction": {"delay": Field("choice", "delay model of the foot force: first-order Taylor (eq. 7-8), "
@@ -113,9 +124,18 @@ SCHEMA: dict[str, Any] = {
     "wearer": {"mass": Field("number", "the wearer's body mass (exogen.wearer_segments, Winter's Table 4.1; "
                                        "20 to 250) [kg]", 20.0),
                "height": Field("number", "the wearer's height (0.9 to 2.3) [m]", 0.9),
-               "capability": Field("number", "share of their own leg's inverse dynamics the wearer's muscles "
-                                             "supply, 0 passive to 1 walks alone (docs/wearer.md; default 0)", 0.0,
-                                   optional=True),
+               "capability": Field("joints", "share c_i of the inverse dynamics of the wearer's segments on link i "
+                                             "(turning at joint i) their muscles supply, 0 passive to 1 walks alone; "
+                                             "one number or one per joint (docs/wearer.md; default 0)", 0.0,
+                                   optional=True, high=1.0),
+               "capability_end": Field("joints", "the capability at the end of the run: a linear ramp from "
+                                                 "wearer.capability (recovery or fatigue), in stairs of 10 ms "
+                                                 "(docs/wearer.md); absent: constant", 0.0, optional=True, high=1.0),
+               "spasticity": Field("joints", "spastic resistance B (qdot - v tanh(qdot / v)) per joint: its gain B, "
+                                             "velocity-dependent above the threshold speed v (docs/wearer.md) "
+                                             "[N m s/rad]", 0.0, optional=True),
+               "spasticity_speed": Field("number", "the spastic resistance's threshold speed v, one for all joints "
+                                                   "[rad/s]", 0.0, True, optional=True),
                "in_model": Field("bool", "the controller's model includes the wearer's segments (default false: "
                                          "model mismatch for the DO)", optional=True),
                "segments": Field("links", "the model's links the wearer's thigh, shank, foot attach to, in that "

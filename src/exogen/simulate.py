@@ -4,7 +4,7 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from . import desired, models, sampled, stability
+from . import desired, models, sampled, schedule, stability, wearer
 from .models import native, shown
 from .errors import SimulationDiverged
 from .params import extended
@@ -37,6 +37,8 @@ class Result:
     tau_d: np.ndarray
     state: np.ndarray
     scenario: Scenario
+    tau_w: np.ndarray | None = None
+    schedule: dict | None = None
 
     @property
     def error(self) -> np.ndarray:
@@ -116,12 +118,22 @@ def simulate(scenario: Scenario, decimate: int = 1) -> Result:
     if isinstance(decimate, bool) or not isinstance(decimate, (int, np.integer)) or decimate < 1:
         raise ValueError(f"decimate must be a whole number >= 1, got {shown(decimate)}")
     sc = loop.scenario
+    if schedule.needed(sc):
+        try:
+            result = schedule.simulate(loop, int(min(decimate, sc.n_steps + 1)))
+        except SimulationDiverged as e:
+            e.result.tau_w = wearer.wearer_torque(e.result)
+            raise
+        result.tau_w = wearer.wearer_torque(result)
+        return result
     sampler = None if loop.sampler is None else loop.sampler.fresh()
     t, states, outputs, log, bad = native().run(
         loop.model.kernels, loop.index, loop.raw, np.ascontiguousarray(loop.x0, dtype=float), loop.n_out,
         loop.model.n, sc.h, sc.n_steps, int(min(decimate, sc.n_steps + 1)), sc.k_on, loop.delay(), sampler,
         loop.reference)
     result = loop.result(t, states, outputs, log)
+    if sc.data.get("wearer"):
+        result.tau_w = wearer.wearer_torque(result)
     if bad is not None:
         raise SimulationDiverged(bad[0], bad[1], result)
     return result
@@ -154,6 +166,8 @@ class Stepper(Clock):
     """
 
     def __init__(self, scenario: Scenario) -> None:
+        if isinstance(scenario, Scenario):
+            schedule.refuse(scenario, "exogen.Stepper")
         self._loop = loop = Loop(scenario)
         self.scenario = sc = loop.scenario
         self._sampler = None if loop.sampler is None else loop.sampler.fresh()

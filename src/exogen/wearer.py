@@ -55,12 +55,13 @@ def wearer_segments(mass: float, height: float) -> dict[str, dict[str, float]]:
 
 
 def combine(link: tuple, segment: tuple) -> tuple:
-    """(m, d, I) of a link (m_e, d_e, I_e) and a segment (m_w, d_w, I_w) as one rigid body: the centre of
-    mass by first moments, the inertia about it by the parallel-axis theorem."""
-    (me, de, Ie), (mw, dw, Iw) = link, segment
+    """(m, d, d_perp, I) of a link (m_e, d_e, d_perp_e, I_e) and a segment (m_w, d_w, d_perp_w, I_w) as one rigid
+    body in the plane: the centre of mass by first moments along and across the link, the inertia about it by
+    the parallel-axis theorem, I = sum_k I_k + m_k |r_k - r|^2 (docs/wearer.md)."""
+    (me, de, pe, Ie), (mw, dw, pw, Iw) = link, segment
     m = me + mw
-    d = (me * de + mw * dw) / m
-    return m, d, Ie + me * (de - d) ** 2 + Iw + mw * (dw - d) ** 2
+    d, p = (me * de + mw * dw) / m, (me * pe + mw * pw) / m
+    return m, d, p, Ie + me * ((de - d) ** 2 + (pe - p) ** 2) + Iw + mw * ((dw - d) ** 2 + (pw - p) ** 2)
 
 
 def attachment(model_file: str, segments=None) -> list[str | None]:
@@ -79,11 +80,13 @@ def attachment(model_file: str, segments=None) -> list[str | None]:
 
 
 def body_parameters(model_file, link, wearer, share=1.0) -> dict[str, list[float]]:
-    """The links' m, d, I of the exoskeleton's links `link` ({m, l, d, I} per joint) with the wearer's
-    segments attached, their mass and inertia scaled by share (docs/wearer.md)."""
+    """The links' m, d, d_perp, I of the exoskeleton's links `link` ({m, l, d, d_perp, I} per joint) with the
+    wearer's segments attached, the mass and inertia of the segments on link i scaled by share (one number or
+    one per link) (docs/wearer.md)."""
     names = models.meta(model_file)["links"]
     segs = wearer_segments(wearer["mass"], wearer["height"])
-    m, d, I = (list(map(float, link[k])) for k in ("m", "d", "I"))
+    share = np.broadcast_to(np.asarray(share, dtype=float), (len(names),))
+    m, d, p, I = (list(map(float, link[k])) for k in ("m", "d", "d_perp", "I"))
     last = None
     for seg, at in zip(SEGMENTS, attachment(model_file, wearer.get("segments"))):
         s = segs[seg]
@@ -94,14 +97,29 @@ def body_parameters(model_file, link, wearer, share=1.0) -> dict[str, list[float
         if dw > link["l"][i]:
             raise ValueError(f"wearer: the {seg}'s centre of mass ({dw:.3g} m from its joint) lies beyond "
                              f"link {names[i]!r} (l = {link['l'][i]:g} m); allowed: a wearer whose segment fits")
-        m[i], d[i], I[i] = combine((m[i], d[i], I[i]), (share * s["mass"], dw, share * s["inertia"]))
+        m[i], d[i], p[i], I[i] = combine((m[i], d[i], p[i], I[i]), (share[i] * s["mass"], dw, 0.0,
+                                                                    share[i] * s["inertia"]))
         last = i if at is not None else last
-    return {"m": m, "d": d, "I": I}
+    return {"m": m, "d": d, "d_perp": p, "I": I}
+
+
+def _check_spasticity(scenario, w, fail):
+    """spasticity needs its threshold speed, and shares the record's one tanh scale with plant friction."""
+    if "spasticity_speed" in w and "spasticity" not in w:
+        fail("spasticity_speed", "without wearer.spasticity (the resistance's gain) it does nothing")
+    if "spasticity" not in w:
+        return
+    if "spasticity_speed" not in w:
+        fail("spasticity_speed", "missing: wearer.spasticity needs the threshold speed v [rad/s]")
+    plant = scenario.data.get("plant", {})
+    if any(plant.get("friction_fc", [])) and plant.get("friction_eps", 0.01) != w["spasticity_speed"]:
+        fail("spasticity_speed", f"{w['spasticity_speed']:g} rad/s with plant Coulomb friction of eps = "
+                                 f"{plant.get('friction_eps', 0.01):g} rad/s; allowed: equal (one tanh scale)")
 
 
 def apply(scenario, p) -> None:
-    """Attach the scenario's [wearer] to the record p: the plant with (1 - capability) of the leg, the
-    controller's model with all of it when in_model (docs/wearer.md)."""
+    """Attach the scenario's [wearer] to the record p at t = 0: the plant with (1 - capability) of the leg and
+    the spastic resistance, the controller's model with all of the leg when in_model (docs/wearer.md)."""
     w = scenario.data.get("wearer")
     if not w:
         return
@@ -114,55 +132,124 @@ def apply(scenario, p) -> None:
             fail(key, "missing: [wearer] needs mass [kg] and height [m]")
         if not allowed[0] <= w[key] <= allowed[1]:
             fail(key, f"{w[key]:g} is outside the table's range; allowed {allowed[0]:g} to {allowed[1]:g}")
-    cap = w.get("capability", 0.0)
-    if not 0.0 <= cap <= 1.0:
-        fail("capability", f"{cap:g}; allowed 0 (a passive leg) to 1 (a leg that walks alone)")
+    _check_spasticity(scenario, w, fail)
     try:
-        for where, share in (("plant", 1.0 - cap), ("ctrl", 1.0 if w.get("in_model", False) else 0.0)):
-            link = {k: p[where][k] for k in ("m", "l", "d", "I")}
-            for k, v in body_parameters(scenario.model_file, link, w, share).items():
-                p[where][k] = v
+        set_capability(scenario, p, capability_at(scenario, 0))
+        exo = links(scenario)["ctrl"]
+        share = 1.0 if w.get("in_model", False) else 0.0
+        for k, v in body_parameters(scenario.model_file, exo, w, share).items():
+            p["ctrl"][k] = v
     except ValueError as e:
         fail("segments", str(e).removeprefix("wearer.segments: "))
+    if "spasticity" in w:                         # B (qdot - v tanh(qdot / v)) as friction (docs/wearer.md)
+        B, v = np.asarray(w["spasticity"]), w["spasticity_speed"]
+        p["friction_b"] = p["friction_b"] + B
+        p["friction_fc"] = p["friction_fc"] - B * v
+        p["friction_eps"] = v
 
 
-def inverse_dynamics_wearer(scenario, q, qdot, qddot) -> np.ndarray:
-    """(n,) ID_w: the torque the wearer's own segments need at (q, qdot, qddot): M_w qddot + c_w + G_w of the
-    model with the segments alone (exoskeleton links massless), exogen.Model.inverse_dynamics."""
+def links(scenario):
+    from .params import links as exo_links
+    return exo_links(scenario)
+
+
+def set_capability(scenario, p, capability) -> None:
+    """The record p's plant links: the exoskeleton's with (1 - c_i) of the segments on link i (exact: tau_w =
+    sum_i c_i ID_w^(i), the inverse dynamics of link i's segments, docs/wearer.md)."""
+    w = scenario.data["wearer"]
+    exo = links(scenario)["plant"]
+    for k, v in body_parameters(scenario.model_file, exo, w, 1.0 - np.asarray(capability, dtype=float)).items():
+        p["plant"][k] = v
+
+
+#: the capability ramp's staircase: c held over RAMP_S, its value the ramp's at the middle of the stair [s]
+RAMP_S = 0.01
+
+
+def ramp_steps(scenario) -> int:
+    """Steps of one stair of the capability ramp (at least one)."""
+    return max(1, int(round(RAMP_S / scenario.h)))
+
+
+def ramps(scenario) -> bool:
+    """Does the scenario's capability change over the run (wearer.capability_end)?"""
+    return "capability_end" in (scenario.data.get("wearer") or {})
+
+
+def capability_at(scenario, k) -> np.ndarray:
+    """(n,) c at step k: wearer.capability, or on a ramp to capability_end at the end of the run, the ramp's
+    value at the middle of k's stair of ramp_steps steps (docs/wearer.md)."""
+    w = scenario.data.get("wearer") or {}
+    c0 = np.broadcast_to(np.asarray(w.get("capability", 0.0), dtype=float), (scenario.n_joints,))
+    if not ramps(scenario):
+        return c0.copy()
+    K = ramp_steps(scenario)
+    s = min(1.0, ((np.asarray(k) // K + 0.5) * K) / scenario.n_steps)
+    return c0 + (np.asarray(w["capability_end"], dtype=float) - c0) * s
+
+
+def wearer_record(scenario, share=1.0) -> np.ndarray:
+    """A record whose plant is the wearer's segments alone (the exoskeleton's links massless), those on link i
+    scaled by share_i."""
     m = models.model(scenario.model_file)
-    link = {k: np.zeros(m.n) for k in ("m", "d", "I")}
-    link["l"] = scenario.params()["plant"]["l"]
     p = scenario.params()
-    body = body_parameters(scenario.model_file, link, scenario.data["wearer"])
-    return m.inverse_dynamics(q, qdot, qddot, params=_record(p, body))
-
-
-def _record(p, body):
-    p = p.copy()
-    for k, v in body.items():
-        p["plant"][k] = p["ctrl"][k] = v
+    link = {k: np.zeros(m.n) for k in ("m", "d", "d_perp", "I")}
+    link["l"] = p["plant"]["l"]
+    for k, v in body_parameters(scenario.model_file, link, scenario.data["wearer"], share).items():
+        p["plant"][k] = v
     return p
 
 
+def inverse_dynamics_wearer(scenario, q, qdot, qddot, share=1.0) -> np.ndarray:
+    """(n,) sum_i share_i ID_w^(i): the torque share_i of the segments on link i need at (q, qdot, qddot)
+    (exogen.Model.inverse_dynamics of wearer_record)."""
+    return models.model(scenario.model_file).inverse_dynamics(q, qdot, qddot, params=wearer_record(scenario, share))
+
+
+def spastic_torque(scenario, qdot) -> np.ndarray:
+    """(..., n) the spastic resistance B (qdot - v tanh(qdot / v)) (docs/wearer.md); zeros without it."""
+    w = scenario.data.get("wearer") or {}
+    if "spasticity" not in w:
+        return np.zeros_like(qdot)
+    v = w["spasticity_speed"]
+    return np.asarray(w["spasticity"]) * (qdot - v * np.tanh(qdot / v))
+
+
 def wearer_torque(result) -> np.ndarray:
-    """(n, J) tau_w = c ID_w(q, qdot, qddot) along a run's plant motion, qddot by central differences of the
-    recorded qdot (second order in h); zeros without [wearer] (docs/wearer.md)."""
+    """(samples, n) tau_w: the wearer's muscles' torque along a run, sum_i c_i(t) ID_w^(i)(q, qdot, qddot) less
+    the spastic resistance, qddot the plant's exact acceleration at each sample (the record's forward dynamics
+    with the recorded tau + tau_d and friction); zeros without [wearer] (docs/wearer.md)."""
     sc = result.scenario
-    w = sc.data.get("wearer")
     q, qdot = result.x[:, 0::2], result.x[:, 1::2]
-    if not w or w.get("capability", 0.0) == 0.0:
+    if not sc.data.get("wearer"):
         return np.zeros_like(q)
-    qddot = np.gradient(qdot, result.t, axis=0)
-    cap = w["capability"]
-    return np.array([cap * inverse_dynamics_wearer(sc, *row) for row in zip(q, qdot, qddot)])
+    m = models.model(sc.model_file)
+    k = np.rint(result.t / sc.h).astype(int)
+    c = np.array([capability_at(sc, kj) for kj in k]) if ramps(sc) else np.tile(capability_at(sc, 0), (len(k), 1))
+    out = np.zeros_like(q)
+    for key in {tuple(row) for row in c if np.any(row)}:
+        at = np.flatnonzero(np.all(c == key, axis=1))
+        plant = sc.params()
+        set_capability(sc, plant, key)
+        x = np.empty((len(at), 2 * m.n))
+        x[:, 0::2], x[:, 1::2] = q[at], qdot[at]
+        w = qdot[at]
+        friction = plant["friction_b"] * w + plant["friction_fc"] * np.tanh(w / plant["friction_eps"])
+        qddot = m.rows("qddot", np.hstack([x, result.tau[at] + result.tau_d[at] - friction]), plant)
+        own = wearer_record(sc, key)
+        M = m.rows("M", q[at], own).reshape(len(at), m.n, m.n)
+        out[at] = np.einsum("kij,kj->ki", M, qddot) + m.rows("c", x, own) + m.rows("G", q[at], own)
+    return out - spastic_torque(sc, qdot)
 
 
 def cycle_metrics(result) -> list[dict]:
     """Per whole gait cycle k (t in [k T, (k + 1) T), T = reference.cycle_s): tracking RMSE per joint [rad],
-    RMS exoskeleton torque and RMS wearer torque per joint [N m], and the assistance ratio per joint,
-    rms_exo / (rms_exo + rms_w), the exoskeleton's share."""
+    RMS exoskeleton torque and RMS wearer torque per joint [N m], the assistance ratio per joint, rms_exo /
+    (rms_exo + rms_w), the exoskeleton's share; with controller.assist = "as-needed" the assistance level
+    lambda it ran the cycle with."""
     T = result.scenario.data["reference"].get("cycle_s", 1.1)
-    tau_w = wearer_torque(result)
+    tau_w = result.tau_w if getattr(result, "tau_w", None) is not None else wearer_torque(result)
+    level = (getattr(result, "schedule", None) or {}).get("level")
     rows = []
     for k in range(int(result.t[-1] / T + 1e-9)):
         sel = (result.t >= k * T - 1e-12) & (result.t < (k + 1) * T - 1e-12)
@@ -170,6 +257,9 @@ def cycle_metrics(result) -> list[dict]:
         exo, wt = rms(result.tau), rms(tau_w)
         with np.errstate(invalid="ignore"):
             ratio = np.where(exo + wt > 0, exo / (exo + wt), np.nan)
-        rows.append({"cycle": k + 1, "rmse": rms(result.error).tolist(), "tau_rms": exo.tolist(),
-                     "tau_w_rms": wt.tolist(), "assistance": ratio.tolist()})
+        row = {"cycle": k + 1, "rmse": rms(result.error).tolist(), "tau_rms": exo.tolist(),
+               "tau_w_rms": wt.tolist(), "assistance": ratio.tolist()}
+        if level is not None and k < len(level):
+            row["level"] = list(level[k])
+        rows.append(row)
     return rows
