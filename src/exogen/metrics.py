@@ -90,7 +90,8 @@ def _units(unit):
 def metrics(result):
     """metrics.json's layout (schema_version 2, docs/results.md): {channel: {"error", "units", "whole_run",
     "after_t_on"}}, each window {"iae", "ise", "rmse": [joint 1, joint 2, ...]} (a window of fewer than
-    MIN_SAMPLES samples: NaN and a "note"); with actuator.tau_max, "saturation": {"fraction_at_limit": [...]}.
+    MIN_SAMPLES samples: NaN and a "note"); with actuator.tau_max, "saturation": {"fraction_at_limit": [...]};
+    with a gait reference, "cycles": a row per gait cycle (exogen.wearer.cycle_metrics, also cycles.csv).
     """
     t, t_on = result.t, result.scenario.t_on
     after = t >= t_on
@@ -102,6 +103,9 @@ def metrics(result):
     sat = saturation(result)
     if sat is not None:
         out[SATURATION] = {"fraction_at_limit": sat}
+    if result.scenario.data["reference"].get("kind") == "gait":
+        from .wearer import cycle_metrics
+        out["cycles"] = cycle_metrics(result)
     return out
 
 

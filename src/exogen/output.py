@@ -4,6 +4,7 @@ from pathlib import Path
 import numpy as np
 
 from .folders import atomic_dir, check_target  # noqa: F401  (check_target: the CLIs' check before a run)
+from .names import entry
 from .plot import save
 from .safety import strict_json
 from .tables import array_columns, named, state_names, unit
@@ -15,10 +16,24 @@ TRAJECTORY_SCHEMA = 1
 def npz_arrays(result):
     out = {"t": result.t, "x": result.x, "x_ref": result.x_ref, "tau": result.tau, "tau_d": result.tau_d,
            "state": result.state}
-    for name in ("xhat", "tauhat", "tauhat_d"):
+    for name in ("xhat", "tauhat", "tauhat_d", "tau_w"):
         if getattr(result, name) is not None:
             out[name] = getattr(result, name)
     return out
+
+
+#: cycles.csv's columns after `cycle`: metrics.json's per-cycle keys, one column per joint (exogen.names.entry)
+CYCLE_KEYS = ("rmse", "tau_rms", "tau_w_rms", "assistance", "level")
+
+
+def cycle_table(cycles):
+    """(names, rows) of cycles.csv from metrics.json's "cycles" (exogen.wearer.cycle_metrics): a row per gait
+    cycle, its number, then per key of CYCLE_KEYS it has its joints' values (docs/wearer.md)."""
+    keys = [k for k in CYCLE_KEYS if cycles and k in cycles[0]]
+    n = len(cycles[0]["rmse"]) if cycles else 0
+    names = ["cycle"] + [entry(k, (i,)) for k in keys for i in range(n)]
+    rows = np.array([[c["cycle"]] + [v for k in keys for v in c[k]] for c in cycles], dtype=float)
+    return names, rows.reshape(len(cycles), len(names))
 
 
 def sidecar(result, names):
@@ -43,6 +58,9 @@ def write_results(directory, result, metrics, force=False, figures=None, extra=N
         (tmp / "trajectory.json").write_text(strict_json(sidecar(result, names)))
         np.savez(tmp / "trajectory.npz", **npz_arrays(result))
         (tmp / "metrics.json").write_text(strict_json({**metrics, **(extra or {})}))
+        if "cycles" in metrics:
+            names, rows = cycle_table(metrics["cycles"])
+            np.savetxt(tmp / "cycles.csv", rows, delimiter=",", fmt="%.17g", header=",".join(names), comments="")
         (tmp / "scenario.toml").write_text(result.scenario.to_toml())
         save(figures, tmp, fig_format)
     return Path(directory)

@@ -95,7 +95,41 @@ def figures(result):
             ax.plot(t, result.xhat[:, 2 * i + 1], "--", lw=1.2, label=rf"HGO estimate $\hat{{w}}_{{{i + 1}}}$")
             ax.legend(loc="upper right", fontsize=8)
         figs["velocity"] = fig
+    if sc.data["reference"].get("kind") == "gait" and result.t[-1] >= sc.data["reference"].get("cycle_s", 1.1):
+        figs["cycle"] = gait_cycle(result)
     return figs
+
+
+def gait_cycle(result):
+    """The last whole gait cycle over percent of gait: per joint, the recorded data (exogen.gait), the
+    reference and the simulated angle [deg]; then the exoskeleton's torque tau_i and the wearer's tau_i_w."""
+    from . import gait
+    sc = result.scenario
+    m = models.model(sc.model_file)
+    T = sc.data["reference"].get("cycle_s", 1.1)
+    k = int(result.t[-1] / T + 1e-9) - 1
+    sel = (result.t >= k * T - 1e-12) & (result.t < (k + 1) * T - 1e-12)
+    pct = 100.0 * (result.t[sel] - k * T) / T
+    fig = _figure(figsize=(8, 2.5 * m.n))
+    axes = fig.subplots(m.n, 2, sharex=True, squeeze=False)
+    fig.suptitle(f"{sc.name}: gait cycle {k + 1} over percent of gait")
+    for i, (ax, tax) in enumerate(axes):
+        ax.plot(100.0 * gait.phase(), np.degrees(gait.data()[gait.COLUMNS[m.joints[i]]]), "0.6", lw=3,
+                label="recorded (MyoSuite)")
+        ax.plot(pct, np.degrees(result.x_ref[sel, 2 * i]), "k--", lw=1, label="reference")
+        ax.plot(pct, np.degrees(result.x[sel, 2 * i]), lw=1.2, label="simulated")
+        ax.set_ylabel(f"$q_{{{i + 1}}}$ [deg]")
+        tax.plot(pct, result.tau[sel, i], lw=1.2, label=rf"exoskeleton $\tau_{{{i + 1}}}$")
+        if result.tau_w is not None:
+            tax.plot(pct, result.tau_w[sel, i], lw=1.2, label=rf"wearer $\tau_{{{i + 1},w}}$")
+        tax.set_ylabel("[N m]")
+        for a in (ax, tax):
+            a.set_title(_joint(m, i), fontsize=9, loc="left")
+            a.grid(alpha=0.3)
+            a.legend(loc="upper right", fontsize=7)
+    for a in axes[-1]:
+        a.set_xlabel("gait cycle [%]")
+    return fig
 
 
 def _column(rows, key):

@@ -18,7 +18,7 @@ from .names import entry, public
 #: unit of each signal, by its name without the joint number (q1dot -> qdot); metrics of the tracking error
 UNITS = {"t": "s", "q": "rad", "qdot": "rad/s", "q_d": "rad", "qdot_d": "rad/s", "qhat": "rad", "qdothat": "rad/s",
          "z": "rad/s^2", "xi": "N m s", "eta": "rad", "u": "N m", "tau": "N m", "tau_d": "N m",
-         "tauhat": "rad/s^2", "tauhat_d": "N m", "iae": "rad s", "ise": "rad^2 s", "rmse": "rad",
+         "tauhat": "rad/s^2", "tauhat_d": "N m", "tau_w": "N m", "iae": "rad s", "ise": "rad^2 s", "rmse": "rad",
          "iae_on": "rad s", "ise_on": "rad^2 s", "rmse_on": "rad", "t_diverged": "s", "diverged": ""}
 EXTRAS = {"pandas": "pandas", "xarray": "xarray"}
 
@@ -56,7 +56,8 @@ def named(result) -> list:
 def array_columns(n: int) -> dict:
     """{Result field: the public names of its columns} for n joints, in trajectory.csv's order."""
     per_joint = {"x": ("q{i}", "q{i}dot"), "x_ref": ("q{i}_d", "q{i}dot_d"), "xhat": ("q{i}hat", "q{i}dothat"),
-                 "tauhat": ("tau{i}hat",), "tauhat_d": ("tau{i}hat_d",), "tau": ("tau{i}",), "tau_d": ("tau{i}_d",)}
+                 "tauhat": ("tau{i}hat",), "tauhat_d": ("tau{i}hat_d",), "tau": ("tau{i}",), "tau_d": ("tau{i}_d",),
+                 "tau_w": ("tau{i}_w",)}
     return {field: [p.format(i=i + 1) for i in range(n) for p in patterns] for field, patterns in per_joint.items()}
 
 
