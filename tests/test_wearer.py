@@ -54,20 +54,25 @@ def _positions(q, l, d_w, foot_at_end):
     return pts
 
 
-def test_the_strapped_leg_adds_its_kinetic_and_potential_energy_on_exo2():
+@pytest.mark.parametrize("d_perp", [(0.0, 0.0), (0.04, -0.03)])
+def test_the_strapped_leg_adds_its_kinetic_and_potential_energy_on_exo2(d_perp):
     """M and G of exo2 with a 70 kg, 1.75 m wearer, less the exoskeleton's own, equal the wearer's segments'
     sum_k m_k Jv_k^T Jv_k + I_k Jw_k^T Jw_k and dV/dq of V = g sum_k m_k y_k, written here from positions (the
-    foot carried at the shank's end, exogen.wearer's rule for a segment without a link)."""
-    sc = exogen.load_scenario("gait")
+    foot carried at the shank's end, exogen.wearer's rule for a segment without a link); also with the links'
+    centres of mass off the line (d_perp), where the merged body's centre and inertia take both components."""
+    sc = exogen.load_scenario("gait", [f"parameters.d_perp={list(d_perp)}"])
     m = exogen.model("exo2")
+    exo = m.params(d_perp=list(d_perp))
     seg = exogen.wearer_segments(70.0, 1.75)
     l = np.array([0.5, 0.4])
     masses = [seg["thigh"]["mass"], seg["shank"]["mass"], seg["foot"]["mass"]]
     inert = [seg["thigh"]["inertia"], seg["shank"]["inertia"], seg["foot"]["inertia"]]
     Jw = [np.array([1.0, 0.0]), np.array([1.0, -1.0]), np.array([1.0, -1.0])]
     full = sc.params()
-    full["plant"]["m"], full["plant"]["d"], full["plant"]["I"] = (
-        wearer.body_parameters("exo2", {k: m.params()["plant"][k] for k in "mldI"}, sc.data["wearer"]).values())
+    body = wearer.body_parameters("exo2", {k: exo["plant"][k] for k in ("m", "l", "d", "d_perp", "I")},
+                                  sc.data["wearer"])
+    for k, v in body.items():
+        full["plant"][k] = v
     rng = np.random.default_rng(3)
     for q in rng.uniform(-1.2, 1.2, (5, 2)):
         def pos(qq):
@@ -78,8 +83,24 @@ def test_the_strapped_leg_adds_its_kinetic_and_potential_energy_on_exo2():
         M_w = sum(mk * J.T @ J + Ik * np.outer(w, w) for mk, Ik, J, w in zip(masses, inert, Jv, Jw))
         V = lambda qq: 9.81 * sum(mk * p[1] for mk, p in zip(masses, pos(qq)))   # noqa: E731
         G_w = np.array([(V(q + eps * e) - V(q - eps * e)) / (2 * eps) for e in np.eye(2)])
-        np.testing.assert_allclose(m.M(q, params=full) - m.M(q), M_w, atol=1e-7)
-        np.testing.assert_allclose(m.G(q, params=full) - m.G(q), G_w, atol=1e-6)
+        np.testing.assert_allclose(m.M(q, params=full) - m.M(q, params=exo), M_w, atol=1e-7)
+        np.testing.assert_allclose(m.G(q, params=full) - m.G(q, params=exo), G_w, atol=1e-6)
+
+
+def test_combine_off_the_line_against_point_masses():
+    """combine: two bodies, each a ring of point masses about its centre (mass, centre, inertia), merged; the
+    result's mass, centre and inertia about it summed here over the points."""
+    def ring(mass, c, inertia, k=8):
+        r = np.sqrt(inertia / mass)
+        a = 2 * np.pi * np.arange(k) / k
+        return np.full(k, mass / k), np.column_stack([c[0] + r * np.cos(a), c[1] + r * np.sin(a)])
+    pts = [ring(2.0, (0.2, 0.05), 0.03), ring(7.0, (0.18, 0.0), 0.13)]
+    mk = np.concatenate([p[0] for p in pts])
+    xy = np.vstack([p[1] for p in pts])
+    com = mk @ xy / mk.sum()
+    got = wearer.combine((2.0, 0.2, 0.05, 0.03), (7.0, 0.18, 0.0, 0.13))
+    np.testing.assert_allclose(got[:3], [mk.sum(), *com], rtol=1e-12)
+    np.testing.assert_allclose(got[3], mk @ np.sum((xy - com) ** 2, axis=1), rtol=1e-12)
 
 
 def test_capability_scales_the_legs_share_in_the_plant():
@@ -246,7 +267,7 @@ def test_the_exoskeleton_carries_a_passive_leg_and_its_torque_falls_with_capabil
 def test_with_the_leg_in_the_model_the_do_estimate_follows_the_wearer_torque():
     """in_model = true: the DO's torque-unit estimate M tauhat follows tau_w = c ID_w (the lumped disturbance
     is the wearer's torque and the weak foot spring); RMS error as docs/wearer.md prints it, well below tau_w."""
-    for cap, (err, tw) in {0.5: ((6.39, 1.78), (30.75, 9.18)), 1.0: ((12.51, 3.48), (60.19, 17.95))}.items():
+    for cap, (err, tw) in {0.5: ((6.39, 1.79), (30.76, 9.18)), 1.0: ((12.51, 3.48), (60.22, 17.96))}.items():
         r = _run("gait", f"wearer.capability={cap}", "wearer.in_model=true")
         sel = _over(r)
         tau_w = wearer.wearer_torque(r)
@@ -256,5 +277,6 @@ def test_with_the_leg_in_the_model_the_do_estimate_follows_the_wearer_torque():
         # and tau_w itself: c times Model.inverse_dynamics of the segments alone at one sample
         k = int(np.flatnonzero(sel)[100])
         qdd = (r.x[k + 1, 1::2] - r.x[k - 1, 1::2]) / (r.t[k + 1] - r.t[k - 1])
+        # (tau_w takes the plant's exact acceleration; central differences are second order in h)
         np.testing.assert_allclose(tau_w[k], cap * wearer.inverse_dynamics_wearer(r.scenario, r.x[k, 0::2],
-                                                                                   r.x[k, 1::2], qdd), rtol=1e-9)
+                                                                                   r.x[k, 1::2], qdd), rtol=2e-3)

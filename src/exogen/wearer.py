@@ -60,6 +60,8 @@ def combine(link: tuple, segment: tuple) -> tuple:
     the parallel-axis theorem, I = sum_k I_k + m_k |r_k - r|^2 (docs/wearer.md)."""
     (me, de, pe, Ie), (mw, dw, pw, Iw) = link, segment
     m = me + mw
+    if m == 0:                                       # no mass: the centre of mass is the link's
+        return 0.0, de, pe, Ie + Iw
     d, p = (me * de + mw * dw) / m, (me * pe + mw * pw) / m
     return m, d, p, Ie + me * ((de - d) ** 2 + (pe - p) ** 2) + Iw + mw * ((dw - d) ** 2 + (pw - p) ** 2)
 
@@ -188,22 +190,26 @@ def capability_at(scenario, k) -> np.ndarray:
     return c0 + (np.asarray(w["capability_end"], dtype=float) - c0) * s
 
 
-def wearer_record(scenario, share=1.0) -> np.ndarray:
-    """A record whose plant is the wearer's segments alone (the exoskeleton's links massless), those on link i
-    scaled by share_i."""
-    m = models.model(scenario.model_file)
+def wearer_records(scenario, share=1.0) -> tuple[np.ndarray, np.ndarray]:
+    """Two records whose plants differ by the wearer's segments (those on link i scaled by share_i): the
+    exoskeleton's links with them, and without. M, c and G are linear in each body's mass, first moment and
+    inertia, so the difference of the two records' dynamics is the segments' alone."""
     p = scenario.params()
-    link = {k: np.zeros(m.n) for k in ("m", "d", "d_perp", "I")}
-    link["l"] = p["plant"]["l"]
-    for k, v in body_parameters(scenario.model_file, link, scenario.data["wearer"], share).items():
-        p["plant"][k] = v
-    return p
+    exo = links(scenario)["plant"]
+    for k in ("m", "d", "d_perp", "I"):
+        p["plant"][k] = exo[k]
+    with_leg = p.copy()
+    for k, v in body_parameters(scenario.model_file, exo, scenario.data["wearer"], share).items():
+        with_leg["plant"][k] = v
+    return with_leg, p
 
 
 def inverse_dynamics_wearer(scenario, q, qdot, qddot, share=1.0) -> np.ndarray:
-    """(n,) sum_i share_i ID_w^(i): the torque share_i of the segments on link i need at (q, qdot, qddot)
-    (exogen.Model.inverse_dynamics of wearer_record)."""
-    return models.model(scenario.model_file).inverse_dynamics(q, qdot, qddot, params=wearer_record(scenario, share))
+    """(n,) sum_i share_i ID_w^(i): the torque share_i of the segments on link i need at (q, qdot, qddot), the
+    difference of exogen.Model.inverse_dynamics of wearer_records."""
+    m = models.model(scenario.model_file)
+    with_leg, without = wearer_records(scenario, share)
+    return m.inverse_dynamics(q, qdot, qddot, params=with_leg) - m.inverse_dynamics(q, qdot, qddot, params=without)
 
 
 def spastic_torque(scenario, qdot) -> np.ndarray:
@@ -236,9 +242,9 @@ def wearer_torque(result) -> np.ndarray:
         w = qdot[at]
         friction = plant["friction_b"] * w + plant["friction_fc"] * np.tanh(w / plant["friction_eps"])
         qddot = m.rows("qddot", np.hstack([x, result.tau[at] + result.tau_d[at] - friction]), plant)
-        own = wearer_record(sc, key)
-        M = m.rows("M", q[at], own).reshape(len(at), m.n, m.n)
-        out[at] = np.einsum("kij,kj->ki", M, qddot) + m.rows("c", x, own) + m.rows("G", q[at], own)
+        for rec, sign in zip(wearer_records(sc, key), (1.0, -1.0)):     # the segments' ID: with less without
+            M = m.rows("M", q[at], rec).reshape(len(at), m.n, m.n)
+            out[at] += sign * (np.einsum("kij,kj->ki", M, qddot) + m.rows("c", x, rec) + m.rows("G", q[at], rec))
     return out - spastic_torque(sc, qdot)
 
 
