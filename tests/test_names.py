@@ -14,7 +14,7 @@ from exogen.run import main as run_main
 from exogen.sweep import read_rows
 
 #: the scheme of docs/results.md, written out here: symbol, joint number from 1, dot, hat, then _d or _0
-SIGNAL = re.compile(r"(q|tau|z|xi|eta|u)[1-9]\d*(dot|ddot)?(hat)?(_d|_0)?")
+SIGNAL = re.compile(r"(q|tau|z|xi|eta|u)[1-9]\d*(dot|ddot)?(hat)?(_d|_w|_0)?")
 SHORT = ["simulation.duration=11.0"]
 
 

@@ -279,4 +279,5 @@ def test_with_the_leg_in_the_model_the_do_estimate_follows_the_wearer_torque():
         qdd = (r.x[k + 1, 1::2] - r.x[k - 1, 1::2]) / (r.t[k + 1] - r.t[k - 1])
         # (tau_w takes the plant's exact acceleration; central differences are second order in h)
         np.testing.assert_allclose(tau_w[k], cap * wearer.inverse_dynamics_wearer(r.scenario, r.x[k, 0::2],
-                                                                                   r.x[k, 1::2], qdd), rtol=2e-3)
+                                                                                   r.x[k, 1::2], qdd), rtol=0,
+                                   atol=1e-3 * np.abs(tau_w).max())

@@ -3,7 +3,7 @@
 Joints are numbered from 1, as in the paper (q1, q2). A signal is its symbol,
 the joint number, then its decorations in this order: `dot` (time
 derivative), `hat` (estimate), `_d` (the paper's subscript d: desired for q,
-disturbance for tau) or `_0` (initial value):
+disturbance for tau), `_w` (the wearer's, tau1_w) or `_0` (initial value):
 
     q1  q1dot  q1hat  q1dothat  q1_d  q1dot_d  q1ddot_d  tau1  tau1_d  tau1hat  tau1hat_d  z1  xi1  eta1  u1
 
