@@ -180,3 +180,16 @@ def test_a_bad_schedule_from_the_cli_exits_2_and_writes_nothing(tmp_path):
                         "mode=nominal", "--out", str(out)], capture_output=True, text=True)
     assert r.returncode == 2 and "controller.assist" in r.stderr and len(r.stderr.strip().splitlines()) == 1
     assert not out.exists()
+
+
+@pytest.mark.parametrize("decimate", [1, 7, 1000])
+def test_segments_store_the_samples_of_one_record(decimate):
+    """Stepper.segment in uneven pieces stores the steps k % decimate == 0, as one simulate() does."""
+    sc = exogen.load_scenario("nominal", ["simulation.duration=1.0"])
+    whole = exogen.simulate(sc, decimate=decimate)
+    core = exogen.Stepper(sc)._core
+    parts = [core.segment(k, decimate) for k in (3, 500, 501, 999, sc.n_steps + 1)]
+    t = np.concatenate([p[0] for p in parts])
+    x = np.concatenate([p[1] for p in parts])
+    np.testing.assert_array_equal(t, whole.t)
+    np.testing.assert_array_equal(x[:, :4], whole.x)

@@ -417,7 +417,8 @@ cdef class Stepper:
             raise ValueError(f"segment: decimate >= 1 and k_end in {self.k}..{self.n_steps + 1}")
         cdef int n = self.n
         cdef long k0 = self.k
-        samples = (k_end - 1) // decimate - (k0 - 1) // decimate if k_end > k0 else 0
+        # the multiples of decimate in [k0, k_end): those below k_end less those below k0 (no negative division)
+        samples = (k_end + decimate - 1) // decimate - (k0 + decimate - 1) // decimate
         t_arr, states, outputs = np.empty(samples), np.empty((samples, n)), np.empty((samples, self.s.n_out))
         log = None if self.smp == NULL else np.empty((samples, self.keep[2].n_log))
         if samples == 0:
