@@ -26,10 +26,10 @@ from typing import Any
 import numpy as np
 from numpy.typing import ArrayLike
 
+from . import cache
 from ..bounds import allowed, outside
 from ..errors import ModelError  # noqa: F401  (models.ModelError)
 from ..safety import is_path
-from . import cache
 from .build import BuildError, library, load_kernels, load_lanes
 from .cache import read_literal
 from .record import check_values
@@ -273,6 +273,17 @@ class Model:
         """Inverse dynamics tau = M(q) qddot + c(q, qdot) + G(q), (n,) (eq. 1, no interaction)."""
         return (self.M(q, variant, params, **links) @ as_vector(qddot, self.n, "qddot")
                 + self.c(q, qdot, variant, params, **links) + self.G(q, variant, params, **links))
+
+    def rows(self, what: str, inputs: ArrayLike, params: np.ndarray, variant: str = "lagrangian") -> np.ndarray:
+        """Block `what` (M, c, G, qddot, ...) at each row of inputs (N, its input size), one record checked
+        once: (N, its output size)."""
+        index, info = self._blocks[(self.variant(variant), what)]
+        raw = check_record(self.id, params)
+        inp = np.ascontiguousarray(as_array(inputs, "inputs"))
+        if inp.ndim != 2 or not np.all(np.isfinite(inp)):
+            raise ValueError(f"inputs: expected finite rows (N, k), got shape {inp.shape}")
+        block, kernels, k = native().block, self.kernels, len(info["outputs"])
+        return np.array([block(kernels, index, row, raw, k) for row in inp]).reshape(len(inp), k)
 
     def linearize(self, q: ArrayLike, qdot: ArrayLike, tau: ArrayLike, variant: str = "lagrangian",
                   params: np.ndarray | None = None, **links: ArrayLike) -> tuple[np.ndarray, np.ndarray]:

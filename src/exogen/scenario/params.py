@@ -34,11 +34,10 @@ def build_params(scenario):
     """The kernels' parameter record of a scenario: scenario -> record, the one place a key becomes a field."""
     n = scenario.n_joints
     p = np.zeros((), dtype=models.params_dtype(scenario.model_file))
-    base = scenario.parameters
-    plant = {**base, **scenario.data.get("plant", {})}
-    for where, link in (("plant", plant), ("ctrl", base)):
+    for where, link in wearer.links(scenario).items():
         for k in models.LINK_KEYS:
             p[where][k] = link[k]
+    plant = wearer.links(scenario)["plant"]
     c = scenario.data["controller"]
     p["kp"], p["kd"] = kp_kd(scenario)
     p["alpha"], p["theta"] = c["alpha"], c["theta"]

@@ -7,7 +7,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 from numpy.typing import ArrayLike
 
-from . import stability
+from . import schedule, stability
 from .. import models
 from ..models import lanes
 from ..models.record import extended
@@ -82,6 +82,7 @@ def _check(scenario, params, threads, decimate, x0):
     if scenario.rate_hz is not None:
         raise ValueError("simulate_batch runs the continuous-time controller; controller.rate_hz runs in "
                          "simulate() (a sweep runs such a base sample by sample)")
+    schedule.refuse(scenario, "simulate_batch")
     if scenario.data["interaction"]["delay"] == "exact":
         raise ValueError("simulate_batch runs the Taylor or no delay; interaction.delay = 'exact' runs in simulate()")
     params = np.ascontiguousarray(np.atleast_1d(params))
