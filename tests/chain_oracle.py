@@ -62,25 +62,37 @@ LEG3 = {"signs": [1, -1, 1], "rest": [0.0, 0.0, np.pi / 2], "m": [6.5, 2.9, 0.9]
         "d": [0.19, 0.18, 0.07], "I": [0.11, 0.04, 0.004], "g": 9.81}
 
 
+def angles(chain, q):
+    """phi (n,) and W (n, n), W[i, j] = d phi_i / d q_j (docs/design.md section 1)."""
+    s, rest = np.asarray(chain["signs"], float), np.asarray(chain["rest"], float)
+    return np.cumsum(s * np.asarray(q, float) + rest), np.tril(np.ones((len(s), len(s)))) * s
+
+
+def point_jacobian(chain, q, i, along, across):
+    """(J, dJ) of the point `along` link i's direction u and `across` it (along u') from link i's joint:
+    J (2, n) = dp/dq, dJ (n, 2, n), dJ[k] = dJ/dq_k (u' = du/dphi, u'' = -u)."""
+    n = len(q)
+    phi, W = angles(chain, q)
+    u = np.stack([np.sin(phi), -np.cos(phi)], axis=1)
+    du = np.stack([np.cos(phi), np.sin(phi)], axis=1)
+    J, dJ = np.zeros((2, n)), np.zeros((n, 2, n))
+    for a in range(i + 1):
+        lever, side = (chain["l"][a], 0.0) if a < i else (along, across)
+        J += np.outer(lever * du[a] - side * u[a], W[a])
+        dJ -= W[a][:, None, None] * np.outer(lever * u[a] + side * du[a], W[a])[None]
+    return J, dJ
+
+
 def terms(chain, q, qdot):
     """(M, c, G) of the chain {signs, rest, m, l, d, I, g, optional d_perp} at (q, qdot), from its kinematics."""
     n = len(q)
-    s, rest = np.asarray(chain["signs"], float), np.asarray(chain["rest"], float)
-    phi = np.cumsum(s * np.asarray(q) + rest)
-    phidot = np.cumsum(s * np.asarray(qdot))
-    u = np.stack([np.sin(phi), -np.cos(phi)], axis=1)
-    du = np.stack([np.cos(phi), np.sin(phi)], axis=1)
-    W = np.tril(np.ones((n, n))) * s                  # W[i, j] = d phi_i / d q_j
+    _, W = angles(chain, q)
+    qdot = np.asarray(qdot, float)
     M, c, G = np.zeros((n, n)), np.zeros(n), np.zeros(n)
     across = chain.get("d_perp", [0.0] * n)
     for i in range(n):
-        J = np.zeros((2, n))
-        a = np.zeros(2)
-        for k in range(i):
-            J += chain["l"][k] * np.outer(du[k], W[k])
-            a -= chain["l"][k] * phidot[k] ** 2 * u[k]
-        J += np.outer(chain["d"][i] * du[i] - across[i] * u[i], W[i])       # d/dphi of d u + d_perp u'
-        a -= phidot[i] ** 2 * (chain["d"][i] * u[i] + across[i] * du[i])
+        J, dJ = point_jacobian(chain, q, i, chain["d"][i], across[i])
+        a = np.einsum("k,kij,j->i", qdot, dJ, qdot)          # the centre's acceleration at qddot = 0
         M += chain["m"][i] * J.T @ J + chain["I"][i] * np.outer(W[i], W[i])
         c += chain["m"][i] * J.T @ a
         G += chain["m"][i] * chain["g"] * J.T @ np.array([0.0, 1.0])
