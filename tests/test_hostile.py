@@ -14,13 +14,14 @@ import stat
 import subprocess
 import sys
 import time
+import tracemalloc
 from pathlib import Path
 
 import numpy as np
 import pytest
 
 import exogen
-from exogen import folders, output, safety, scenario
+from exogen import folders, output, safety, scenario, tables
 from exogen.errors import ScenarioError, UsageError
 
 SWEEP = importlib.import_module("exogen.sweep")
@@ -551,15 +552,44 @@ def test_a_sample_with_t_on_after_the_end_is_invalid_not_run():
     assert rows[0]["status"] == "ok" and rows[1]["status"] == "invalid" and "t_on" in rows[1]["error"]
 
 
-def test_memory_estimate_reads_the_machine():
+def test_memory_check_reads_the_machine():
     avail = safety.available_memory()
     assert avail is None or avail > 0
-    sp = SWEEP.parse_spec({"base": "nominal", "samples": 1000, "vary": [
-        {"key": "plant.m", "dist": "uniform", "low": 0.8, "high": 1.2}]})
-    assert 1e6 < SWEEP.sweep_bytes(sp) < 1e7                  # ~3 kB a sample, measured
-    assert output.run_bytes(exogen.load_scenario("nominal")) == 2 * 8 * 30001 * (1 + 4 + 12 + 8)
     with pytest.raises(UsageError, match="needs about 1e\\+03 PB"):
         safety.check_memory(10**18, "this")
+
+
+def traced_peak(work):
+    """The peak of the memory Python and numpy allocate (tracemalloc) while work() runs, in bytes."""
+    tracemalloc.start()
+    try:
+        work()
+        return tracemalloc.get_traced_memory()[1]
+    finally:
+        tracemalloc.stop()
+
+
+@pytest.mark.parametrize("name", ["nominal", "exo3-hgo-do-fb"])
+def test_run_memory_estimate_covers_a_measured_run(name):
+    """output.run_bytes against what a run allocates: the simulation and the table trajectory.csv is written
+    from, traced; the estimate is at least that and at most twice it (measured: 1.3-1.7x)."""
+    sc = exogen.load_scenario(name)
+    peak = traced_peak(lambda: np.column_stack([c for _, c in tables.named(exogen.simulate(sc))]))
+    assert peak <= output.run_bytes(sc) <= 2 * peak, (output.run_bytes(sc), peak)
+
+
+def test_sweep_memory_estimate_covers_a_measured_sweep(tmp_path):
+    """SWEEP.sweep_bytes against what a sweep of 4,000 batched samples allocates, run and written, traced (after
+    one small sweep has imported and warmed everything): at least that, at most 3x (measured: 2.4x)."""
+    def spec(samples):
+        return SWEEP.parse_spec({"base": "nominal", "samples": samples, "set": [
+            "simulation.duration=0.5", "disturbance.t_on=0.2"], "vary": [
+            {"key": "plant.m", "dist": "uniform", "low": 0.8, "high": 1.2}]})
+    SWEEP.write(tmp_path / "warm", spec(10), exogen.sweep(spec(10), threads=1))
+    sp = spec(4000)
+    peak = traced_peak(lambda: SWEEP.write(tmp_path / "out", sp, exogen.sweep(sp, threads=1)))
+    assert len(SWEEP.read_rows(tmp_path / "out" / "samples.csv")) == 4000
+    assert peak <= SWEEP.sweep_bytes(sp) <= 3 * peak, (SWEEP.sweep_bytes(sp), peak)
 
 
 def test_a_worker_without_exogen_fails_in_one_line(tmp_path):

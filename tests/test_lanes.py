@@ -62,11 +62,34 @@ def test_carried_trig_across_refreshes_equals_the_scalar_batch(name, mode, varia
         assert np.abs(frozen.final_state - b.final_state).max() > 1e-6 * scale.max()
 
 
-def test_each_built_target_groups_its_width():
+def group_of(fast, runs=3 * max(lanes.WIDTH.values())):
+    """The runs that share run `fast`'s group, measured: every run alike but `fast`, whose angle moves past
+    the series' EXO_SERIES_MAX each step, so that its group's kernel takes that angle's sin and cos from
+    libm in every lane (exo_sincos_from) where the others' groups carry it by the series; the runs whose
+    trajectories are not bit for bit those of a batch without the fast run (and differ by rounding only)."""
+    sc = exogen.load_scenario("nominal", ["simulation.duration=0.2", "simulation.h=0.005", "disturbance.t_on=0.1"])
+    p = np.repeat(sc.params()[None], runs)
+    x0 = np.repeat(sc.initial_state()[None], runs, axis=0)
+    slow = exogen.simulate_batch(sc, p, trajectories=True, x0=x0, simd=True).states
+    x0[fast, models.model("exo2").states(sc.kernel_mode).index("q1dot")] = 60.0
+    mixed = exogen.simulate_batch(sc, p, trajectories=True, x0=x0, simd=True).states
+    changed = [i for i in range(runs) if i != fast and not np.array_equal(slow[i], mixed[i])]
+    scale = np.abs(slow).max(axis=(0, 1))
+    assert all(np.all(np.abs(slow[i] - mixed[i]).max(axis=0) <= 1e-12 * scale) for i in changed)
+    return sorted(changed + [fast])
+
+
+def test_each_built_target_groups_its_width(monkeypatch):
+    """The runs per group each target runs, measured from what one fast run changes: a whole group, aligned,
+    of the width docs/design.md states (8 on base, 16 on avx2, 24 on avx512), which the module reports."""
     info = exogen.native_info()
     for target in info["runnable"]:
-        mod = __import__(f"exogen._lanes_{target}", fromlist=["LANES"])
-        assert mod.LANES == lanes.WIDTH[target], target
+        monkeypatch.setenv(lanes.ENV, target)
+        width = {"base": 8, "avx2": 16, "avx512": 24}.get(target, lanes.WIDTH[target])
+        fast = 29                                   # in the second group of every width, not its first lane
+        start = fast // width * width
+        assert group_of(fast) == list(range(start, start + width)), target
+        assert lanes.module().LANES == width and exogen.native_info()["width"] == width, target
 
 
 @pytest.mark.parametrize("name", sorted(BASE))
