@@ -14,6 +14,8 @@ from derive.model_file import load_model
 from exogen.errors import ScenarioError
 from exogen.run import main as run_main
 
+import chain_oracle
+import loop_oracle
 from conftest import run_loop
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -193,11 +195,40 @@ def test_exo3_accepts_every_feature(override, field, value):
     assert sc.kernel_mode == ("do_full_state_momentum" if "momentum" in override else "do_full_state")
 
 
-def test_exo3_plant_mismatch_is_a_parameter_not_a_rebuild():
+def mismatch_prediction(r):
+    """The DO's estimate of a run with full state before t_on, predicted from its recorded x and applied tau by
+    the numpy oracle (tests/chain_oracle.py) and docs/design.md section 4: tau_bar = q'' - Phi(x, u) =
+    M^-1 (u - c - G) - M_c^-1 (u - c_c - G_c) (no tau_d yet: only the model's error), and tauhat' =
+    alpha (tau_bar - tauhat) from tauhat(0) = 0, solved exactly over each step with tau_bar linear in it."""
+    sc, p = r.scenario, r.scenario.params()
+    chain = loop_oracle.chain_of(ROOT / "models" / f"{sc.model_file}.toml")          # a shipped model
+    plant, ctrl = loop_oracle.bodies(chain, p["plant"]), loop_oracle.bodies(chain, p["ctrl"])
+    k = r.t < sc.t_on
+    bar = []
+    for x, u in zip(r.x[k], r.tau[k]):
+        (Mp, cp, Gp), (Mc, cc, Gc) = (chain_oracle.terms(b, x[0::2], x[1::2]) for b in (plant, ctrl))
+        bar.append(np.linalg.solve(Mp, u - cp - Gp) - np.linalg.solve(Mc, u - cc - Gc))
+    alpha, h = np.asarray(p["alpha"]), sc.h
+    decay, est = np.exp(-alpha * h), [np.zeros(len(alpha))]
+    for b0, b1 in zip(bar[:-1], bar[1:]):
+        slope = (b1 - b0) / h / alpha
+        est.append(b1 - slope + (est[-1] - b0 + slope) * decay)
+    return r.tauhat[k], np.array(est)
+
+
+def test_exo3_plant_mismatch_is_a_parameter_and_the_do_estimates_its_error():
+    """A [plant] mass mismatch is a parameter (no rebuild), and its effect is the predicted one: before the
+    load the DO's tauhat is the filtered model error (1e-5 of its size: the prediction's own step error is
+    ~1e-6), several rad/s^2 here, where the matched model's stays at rounding."""
     sc = exogen.load_scenario("exo3-do-full-state", ["plant.m=[3.3, 2.2, 0.7]"])
     p = sc.params()
     assert list(p["plant"]["m"]) == [3.3, 2.2, 0.7] and list(p["ctrl"]["m"]) == [3.0, 2.0, 0.62]
-    assert exogen.simulate(sc).x.shape == (30001, 6)
+    tauhat, predicted = mismatch_prediction(exogen.simulate(sc))
+    scale = np.abs(predicted).max(axis=0)
+    assert np.all(scale > 1.0), scale
+    assert np.all(np.abs(tauhat - predicted).max(axis=0) <= 1e-5 * scale)
+    matched, zero = mismatch_prediction(exogen.simulate(exogen.load_scenario("exo3-do-full-state")))
+    assert np.abs(matched).max() < 1e-12 and np.abs(zero).max() < 1e-12
 
 
 def test_run_cli_writes_a_3dof_scenario(tmp_path, capsys):
