@@ -7,6 +7,7 @@ import numpy as np
 import sympy as sp
 from sympy.physics import mechanics as me
 
+import chain_oracle
 import exogen
 from derive import interaction
 from derive.model import EXO2, ModelParams, lagrangian_model, paper_model
@@ -67,18 +68,32 @@ def test_lagrangian_is_euler_lagrange_of_T_and_V():
         assert zero(el - lhs[i])
 
 
-def test_paper_equals_eq_2_as_printed():
+def test_paper_is_the_lagrangian_with_erratum_1s_signs_and_its_printed_c():
+    """The paper variant against tests/chain_oracle.py (the chain's kinematics in numpy, not derive/): M and G
+    are the Lagrangian ones with M12, M21 and G2 of the opposite sign (docs/design.md section 8, erratum 1),
+    c is the Lagrangian one, at 200 random states and parameter sets (to 1e-13 of the size of their terms);
+    and c is eq. (2)'s as printed."""
     mdl = paper_model()
     q1, q2 = mdl.q
     q1d, q2d = mdl.qdot
-    M12 = m2 * (d2**2 + l1 * d2 * sp.cos(q2)) + I2
-    assert zero(mdl.M[0, 1] - M12) and zero(mdl.M[1, 0] - M12)
-    assert zero(mdl.M[0, 0] - (m1 * d1**2 + I1 + m2 * (l1**2 + d2**2 + 2 * l1 * d2 * sp.cos(q2)) + I2))
-    assert zero(mdl.M[1, 1] - (m2 * d2**2 + I2))
+    args = [*mdl.q, *mdl.qdot, *P.m, *P.l, *P.d, *P.I, g]
+    M, c, G = (sp.lambdify(args, e, modules="numpy") for e in (mdl.M, mdl.c, mdl.G))
+    flip = np.array([1.0, -1.0])
+    rng = np.random.default_rng(63)
+    for _ in range(200):
+        q, qd = rng.uniform(-np.pi, np.pi, 2), rng.uniform(-5, 5, 2)
+        m, ln, I = rng.uniform(0.5, 5, 2), rng.uniform(0.2, 1, 2), rng.uniform(0.01, 0.2, 2)
+        d, gv = rng.uniform(-0.5, 1.5, 2) * ln, rng.uniform(9, 10)
+        chain = {"signs": [1, -1], "rest": [0.0, 0.0], "m": m, "l": ln, "d": d, "I": I, "g": gv}
+        want_M, want_c, want_G = chain_oracle.terms(chain, q, qd)
+        at = [*q, *qd, *m, *ln, *d, *I, gv]
+        lever = ln + np.abs(d)                     # the size of the terms that c and G sum (and cancel)
+        c_size, G_size = m @ lever**2 * np.max(qd**2), gv * m @ lever
+        assert np.abs(np.array(M(*at), float) - np.outer(flip, flip) * want_M).max() <= 1e-13 * want_M.max()
+        assert np.abs(np.array(G(*at), float).ravel() - flip * want_G).max() <= 1e-13 * G_size
+        assert np.abs(np.array(c(*at), float).ravel() - want_c).max() <= 1e-13 * c_size
     assert zero(mdl.c[0] + m2 * l1 * d2 * sp.sin(q2) * q2d * (2 * q1d - q2d))
     assert zero(mdl.c[1] - m2 * l1 * d2 * sp.sin(q2) * q1d**2)
-    assert zero(mdl.G[0] - ((m1 * g * d1 + m2 * g * l1) * sp.sin(q1) + m2 * g * d2 * sp.sin(q1 - q2)))
-    assert zero(mdl.G[1] - m2 * g * d2 * sp.sin(q1 - q2))
 
 
 def test_M_symmetric_positive_definite_for_positive_parameters():
