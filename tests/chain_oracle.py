@@ -1,7 +1,8 @@
 """An independent numpy oracle of a planar serial chain's M, c and G, from its kinematics only (no SymPy, no
-exogen): for tests/test_cache.py and the installed-wheel check (tests/wheel_check.py).
+exogen): for tests/test_cache.py, the installed-wheel check (tests/wheel_check.py), the closed-loop oracle
+(tests/loop_oracle.py) and the paper variant's check (tests/test_derive.py).
 
-Conventions of docs/design.md section 9: link i's absolute angle phi_i = sum_{j<=i} (sign_j q_j + rest_j);
+Conventions of docs/design.md sections 1 and 9: link i's absolute angle phi_i = sum_{j<=i} (sign_j q_j + rest_j);
 it hangs along u(phi) = (sin phi, -cos phi) at phi = 0; its centre of mass lies d_i along it from its
 joint and d_perp_i (optional, default 0) across it along u'(phi) = (cos phi, sin phi) (docs/design.md
 section 1). With J_i = d p_i / dq (p_i: the centre of mass) and w_i = d phi_i / dq:

@@ -96,8 +96,7 @@ def closed_loop(chain, mode, t, state, p, on, extended=False, qdel=None):
     else:
         v = qd_ddot - p["kd"] * (w - qd_dot) - p["kp"] * (qc - qd) - tauhat     # eq. 18, 29
         tau_cmd = Mc @ v + cc + Gc                                 # eq. 19, 28
-    limited = extended or mode == "driven"
-    tau = np.clip(tau_cmd, -p["tau_max"], p["tau_max"]) if limited else tau_cmd
+    tau = np.clip(tau_cmd, -p["tau_max"], p["tau_max"]) if extended else tau_cmd      # `_x`: the limit
     tau_d = interaction_torque(plant, x[0::2], x[1::2], p, on, qdel)
     qddot = plant_acceleration(plant, x, tau, tau_d, p, extended)
     dx = [np.column_stack([x[1::2], qddot]).ravel()]

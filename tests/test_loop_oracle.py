@@ -1,7 +1,7 @@
 """The compiled closed loops of exo2, exo3 and a 4-link model file loaded by path (tests/data/chain4.toml)
 against tests/loop_oracle.py, a numpy oracle written from docs/design.md (issue 31): the right-hand side and
 the recorded outputs of every mode (hgo-do with beta = 0 and hgo-do-fb with beta = 1), ideal and with friction
-and the actuator limit, at random states, records and times, to 1e-12 of each point's scale."""
+and the actuator limit (`_x`), at random states, records and times, to 1e-12 of each point's scale."""
 from pathlib import Path
 
 import numpy as np
@@ -10,7 +10,7 @@ import pytest
 import exogen
 
 import loop_oracle
-from conftest import ROOT, ideal, random_params
+from conftest import ROOT, random_params
 
 N_POINTS = 300
 MODES = [("passive", None), ("driven", None), ("nominal", None), ("do_full_state", None), ("hgo_do", 0.0),
@@ -30,16 +30,17 @@ def models(tmp_path_factory):
     return {"exo2": exogen.model("exo2"), "exo3": exogen.model("exo3"), "chain4": chain4}
 
 
-def record(rng, m, beta, extended):
+def record(rng, m, beta):
     """A random record with centres of mass anywhere near the links (d from -0.5 l to 1.5 l, d_perp up to
-    0.3 l either side), plant and controller drawn apart (a mismatch); beta = hgo_uses_tauhat."""
+    0.3 l either side), plant and controller drawn apart (a mismatch); beta = hgo_uses_tauhat; friction
+    and a finite limit on some joints (which only the `_x` loops have, section 10.4)."""
     p = random_params(rng, m.dtype)
     for where in ("plant", "ctrl"):
         p[where]["d"] = rng.uniform(-0.5, 1.5, m.n) * p[where]["l"]
         p[where]["d_perp"] = rng.uniform(-0.3, 0.3, m.n) * p[where]["l"]
     if beta is not None:
         p["hgo_uses_tauhat"] = beta
-    return p if extended else ideal(p)
+    return p
 
 
 def relative_error(got, want):
@@ -56,7 +57,7 @@ def test_closed_loop_equals_the_design_oracle(models, name, mode, beta, extended
     assert len(chain["signs"]) == m.n and m.states(mode)[:2] == ["q1", "q1dot"]
     worst = 0.0
     for i in range(N_POINTS):
-        p = record(rng, m, beta, extended)
+        p = record(rng, m, beta)
         x = rng.uniform(-2.0, 2.0, len(m.states(mode)))
         t, on = rng.uniform(0.0, 30.0), bool(rng.integers(0, 2))
         qdel = rng.uniform(-np.pi, np.pi, (m.n, 2)) if i % 2 else None
@@ -71,7 +72,7 @@ def test_the_oracle_sees_a_wrong_term(models, rng):
     record says 1) or with the interaction point moved off the link's centre differs from the kernel."""
     m = models["chain4"]
     chain = loop_oracle.chain_of(FILES["chain4"])
-    p = record(rng, m, 1.0, False)
+    p = record(rng, m, 1.0)
     x = rng.uniform(-2.0, 2.0, len(m.states("hgo_do")))
     dx, _ = m.closed_loop("hgo_do", 1.0, x, p, True)
     q = p.copy()
