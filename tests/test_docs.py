@@ -1,5 +1,7 @@
-"""The documentation stays true: the scenario-key reference is the schema's, the API examples run, and every
-relative link in README.md, CHANGELOG.md and docs/*.md resolves (to a file, and to a heading where it names one)."""
+"""The documentation stays true: the scenario-key reference is the schema's, the API examples run, every
+relative link in README.md, CHANGELOG.md and docs/*.md resolves (to a file, and to a heading where it names one),
+every repository path and `make` target README.md and docs/*.md cite exists, and docs/design.md's layout
+names every top folder, package, module and Makefile target, and nothing that is gone."""
 import re
 import subprocess
 import sys
