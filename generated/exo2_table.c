@@ -100,6 +100,17 @@ static int exo2_ctrl_set_observer_d(void *c, const double *s)
     return 0;
 }
 
+/* The torque held since the last sample (the observers' u over the next one): a caller's law that applies
+ * its own torque (exogen's state feedback, native/feedback.h) sets it after each step. */
+static int exo2_ctrl_set_torque_d(void *c, const double *tau)
+{
+    exo2_controller *x = (exo2_controller *)c;
+    int i;
+    for (i = 0; i < 2; i++)
+        x->tau[i] = (double)tau[i];
+    return 0;
+}
+
 /* exo2_f32: the controller's parameters from the values in controller_meta's order ("param_values"). */
 static int exo2_ctrl_params_f(void *p, const double *values, int config, int method, int observer)
 {
@@ -192,6 +203,17 @@ static int exo2_ctrl_set_observer_f(void *c, const double *s)
     return 0;
 }
 
+/* The torque held since the last sample (the observers' u over the next one): a caller's law that applies
+ * its own torque (exogen's state feedback, native/feedback.h) sets it after each step. */
+static int exo2_ctrl_set_torque_f(void *c, const double *tau)
+{
+    exo2_f32_controller *x = (exo2_f32_controller *)c;
+    int i;
+    for (i = 0; i < 2; i++)
+        x->tau[i] = (float)tau[i];
+    return 0;
+}
+
 static const exo_block_fn blocks[18] = {
     exo2_lagrangian_M,
     exo2_lagrangian_c,
@@ -251,10 +273,11 @@ static const exo_model_table table = {
     18, blocks,
     28, loops,
     {{sizeof(exo2_controller_params), sizeof(exo2_controller), exo2_ctrl_params_d, exo2_ctrl_init_d,
-      exo2_ctrl_reset_d, exo2_ctrl_step_d, exo2_ctrl_log_d, exo2_ctrl_set_observer_d},
+      exo2_ctrl_reset_d, exo2_ctrl_step_d, exo2_ctrl_log_d, exo2_ctrl_set_observer_d,
+      exo2_ctrl_set_torque_d},
      {sizeof(exo2_f32_controller_params), sizeof(exo2_f32_controller), exo2_ctrl_params_f,
       exo2_ctrl_init_f, exo2_ctrl_reset_f, exo2_ctrl_step_f, exo2_ctrl_log_f,
-      exo2_ctrl_set_observer_f}},
+      exo2_ctrl_set_observer_f, exo2_ctrl_set_torque_f}},
 };
 
 const exo_model_table *exo_model_table_get(void)

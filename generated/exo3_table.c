@@ -100,6 +100,17 @@ static int exo3_ctrl_set_observer_d(void *c, const double *s)
     return 0;
 }
 
+/* The torque held since the last sample (the observers' u over the next one): a caller's law that applies
+ * its own torque (exogen's state feedback, native/feedback.h) sets it after each step. */
+static int exo3_ctrl_set_torque_d(void *c, const double *tau)
+{
+    exo3_controller *x = (exo3_controller *)c;
+    int i;
+    for (i = 0; i < 3; i++)
+        x->tau[i] = (double)tau[i];
+    return 0;
+}
+
 /* exo3_f32: the controller's parameters from the values in controller_meta's order ("param_values"). */
 static int exo3_ctrl_params_f(void *p, const double *values, int config, int method, int observer)
 {
@@ -192,6 +203,17 @@ static int exo3_ctrl_set_observer_f(void *c, const double *s)
     return 0;
 }
 
+/* The torque held since the last sample (the observers' u over the next one): a caller's law that applies
+ * its own torque (exogen's state feedback, native/feedback.h) sets it after each step. */
+static int exo3_ctrl_set_torque_f(void *c, const double *tau)
+{
+    exo3_f32_controller *x = (exo3_f32_controller *)c;
+    int i;
+    for (i = 0; i < 3; i++)
+        x->tau[i] = (float)tau[i];
+    return 0;
+}
+
 static const exo_block_fn blocks[9] = {
     exo3_lagrangian_M,
     exo3_lagrangian_c,
@@ -228,10 +250,11 @@ static const exo_model_table table = {
     9, blocks,
     14, loops,
     {{sizeof(exo3_controller_params), sizeof(exo3_controller), exo3_ctrl_params_d, exo3_ctrl_init_d,
-      exo3_ctrl_reset_d, exo3_ctrl_step_d, exo3_ctrl_log_d, exo3_ctrl_set_observer_d},
+      exo3_ctrl_reset_d, exo3_ctrl_step_d, exo3_ctrl_log_d, exo3_ctrl_set_observer_d,
+      exo3_ctrl_set_torque_d},
      {sizeof(exo3_f32_controller_params), sizeof(exo3_f32_controller), exo3_ctrl_params_f,
       exo3_ctrl_init_f, exo3_ctrl_reset_f, exo3_ctrl_step_f, exo3_ctrl_log_f,
-      exo3_ctrl_set_observer_f}},
+      exo3_ctrl_set_observer_f, exo3_ctrl_set_torque_f}},
 };
 
 const exo_model_table *exo_model_table_get(void)

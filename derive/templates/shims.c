@@ -79,3 +79,14 @@ static int ${NAME}_ctrl_set_observer_${SUFFIX}(void *c, const double *s)
         x->s[i] = (${REAL})s[i];
     return 0;
 }
+
+/* The torque held since the last sample (the observers' u over the next one): a caller's law that applies
+ * its own torque (exogen's state feedback, native/feedback.h) sets it after each step. */
+static int ${NAME}_ctrl_set_torque_${SUFFIX}(void *c, const double *tau)
+{
+    ${NS}_controller *x = (${NS}_controller *)c;
+    int i;
+    for (i = 0; i < ${JOINTS}; i++)
+        x->tau[i] = (${REAL})tau[i];
+    return 0;
+}

@@ -23,10 +23,11 @@ static const exo_model_table table = {
     ${N_BLOCKS}, blocks,
     ${N_LOOPS}, loops,
     {{sizeof(${NAME}_controller_params), sizeof(${NAME}_controller), ${NAME}_ctrl_params_d, ${NAME}_ctrl_init_d,
-      ${NAME}_ctrl_reset_d, ${NAME}_ctrl_step_d, ${NAME}_ctrl_log_d, ${NAME}_ctrl_set_observer_d},
+      ${NAME}_ctrl_reset_d, ${NAME}_ctrl_step_d, ${NAME}_ctrl_log_d, ${NAME}_ctrl_set_observer_d,
+      ${NAME}_ctrl_set_torque_d},
      {sizeof(${NAME}_f32_controller_params), sizeof(${NAME}_f32_controller), ${NAME}_ctrl_params_f,
       ${NAME}_ctrl_init_f, ${NAME}_ctrl_reset_f, ${NAME}_ctrl_step_f, ${NAME}_ctrl_log_f,
-      ${NAME}_ctrl_set_observer_f}},
+      ${NAME}_ctrl_set_observer_f, ${NAME}_ctrl_set_torque_f}},
 };
 
 const exo_model_table *exo_model_table_get(void)

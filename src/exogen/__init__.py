@@ -21,13 +21,13 @@ from .sampled import Controller
 from .scenario import Scenario, available, load_scenario
 from .simulate import Result, Stepper, simulate
 from .stability import linearize
-from .statespace import to_control
+from .statespace import controller_system, plant_system, to_control
 from .sweep import sweep  # the function; the package exogen.sweep is also `python -m exogen.sweep`
 from .wearer import wearer_segments
 
 __version__ = "0.2.0"
 
 __all__ = ["BatchResult", "Controller", "Model", "ModelError", "Plant", "Plants", "Result", "Scenario",
-           "ScenarioError", "SimulationDiverged", "Stepper", "available", "controller_sources", "linearize",
-           "load_scenario", "model", "native_info", "simulate", "simulate_batch", "sweep", "symbolic", "to_control",
-           "wearer_segments"]
+           "ScenarioError", "SimulationDiverged", "Stepper", "available", "controller_sources", "controller_system",
+           "linearize", "load_scenario", "model", "native_info", "plant_system", "simulate", "simulate_batch", "sweep",
+           "symbolic", "to_control", "wearer_segments"]

@@ -85,6 +85,7 @@ def scalar_copy():
     """Which copy of the scalar core this CPU runs: x86-64-v3, default, or portable (one copy)."""
     return exo_scalar_copy().decode()
 include "native/controller.pxi"
+include "native/feedback.pxi"
 
 
 def indices(double[::1] t, double[:, ::1] e):

@@ -64,16 +64,16 @@ class Controller:
     @classmethod
     def from_scenario(cls, scenario: "Scenario", q0: ArrayLike | None = None,
                       single: bool | None = None) -> "Controller":
-        """The controller a scenario with controller.rate_hz runs (its gains, model and actuator limit)."""
+        """The controller a scenario with controller.rate_hz runs (its gains, model and actuator limit); with
+        state feedback, the observers it feeds (sampled every sample_period)."""
         p, c = scenario.params(), scenario.data["controller"]
-        rate = scenario.rate_hz
-        if rate is None:
+        if not scenario.sampled:
             raise ValueError("the scenario has no controller.rate_hz (the continuous-time controller)")
         if single is None:
             single = c["precision"] == "float"
         q0 = np.array(scenario.data["initial"]["x"])[0::2] if q0 is None else q0
         return cls(scenario.model_file, q0, kp=p["kp"], kd=p["kd"], alpha=p["alpha"], theta=p["theta"],
-                   Ts=1.0 / rate, tau_max=p["tau_max"], config=config(scenario), method=c["discretization"],
+                   Ts=scenario.sample_period, tau_max=p["tau_max"], config=config(scenario), method=c["discretization"],
                    observer=c["observer"], single=single, **{k: p["ctrl"][k] for k in models.LINK_KEYS})
 
     def step(self, q: ArrayLike, qdot: ArrayLike | None = None, q_d: ArrayLike | None = None,
@@ -137,7 +137,7 @@ class Sampling:
 
     def __init__(self, scenario):
         self.scenario = sc = scenario
-        self.n_sub = int(round(1.0 / (sc.rate_hz * sc.h)))
+        self.n_sub = int(round(sc.sample_period / sc.h))
         self.noise = measurement_noise(sc, sc.n_steps // self.n_sub + 1)
         p = sc.params()
         xhat0 = np.array(sc.data["initial"].get("xhat", [0.0] * 2 * sc.n_joints))
@@ -145,10 +145,15 @@ class Sampling:
         self.s0 = np.concatenate([xhat0, -p["alpha"] * xhat0[1::2], np.zeros(sc.n_joints)])
 
     def fresh(self):
+        """A new controller (the state-feedback law around it: exogen.feedback) and its sampler for one run."""
         ctrl = Controller.from_scenario(self.scenario)
         ctrl.set_observer(self.s0)
         u = models.model(self.scenario.model_file).states("driven").index("u1")
-        return ctrl._c.sampler(self.n_sub, self.noise, self.scenario.data.get("sensor", {}).get(
+        law = ctrl._c
+        if self.scenario.state_feedback:
+            from .feedback import compiled
+            law = compiled(self.scenario, ctrl)
+        return law.sampler(self.n_sub, self.noise, self.scenario.data.get("sensor", {}).get(
             "quantization_rad", 0.0), u)
 
 

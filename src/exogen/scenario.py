@@ -43,7 +43,7 @@ def _merge(where, base, doc):
         # the values the document keeps must fit the new model's joints
         for key, section in base.items():
             for sub, v in (section.items() if isinstance(section, dict) else ()):
-                if SCHEMA[key][sub].kind in ("joints", "vector", "matrix", "harmonics") and sub not in doc.get(key, {}):
+                if SCHEMA[key][sub].kind in ("joints", "vector", "matrix", "gain", "harmonics") and sub not in doc.get(key, {}):
                     _check(where, f"{key}.{sub}", SCHEMA[key][sub], v, n)
     for key, value in doc.items():
         spec = SCHEMA.get(key)
@@ -252,7 +252,22 @@ class Scenario:
     @property
     def loop_mode(self) -> str:
         """The closed loop the run integrates: the plant with the held torque (driven) for sampled-data runs."""
-        return "driven" if self.rate_hz is not None else self.kernel_mode
+        return "driven" if self.sampled else self.kernel_mode
+
+    @property
+    def state_feedback(self) -> bool:
+        """Is the law state feedback (controller.mode = "state-feedback", docs/state-feedback.md)?"""
+        return self.data["controller"].get("mode", "flatness") == "state-feedback"
+
+    @property
+    def sampled(self) -> bool:
+        """Does a sampled-data law run (controller.rate_hz, or state feedback, every h without a rate)?"""
+        return self.rate_hz is not None or self.state_feedback
+
+    @property
+    def sample_period(self) -> float:
+        """The sampled law's period: 1 / controller.rate_hz, else h."""
+        return self.h if self.rate_hz is None else 1.0 / self.rate_hz
 
     @property
     def model(self) -> str:
@@ -349,11 +364,13 @@ class Scenario:
             fail("controller.Tp" if self.data["gains"] != "custom" else "controller.kp",
                  f"gives the gains kp = {kp.tolist()}, kd = {kd.tolist()}; allowed: finite gains > 0")
         rate = c.get("rate_hz")
-        if rate is not None:
-            if _off_grid(1.0, rate * h) or 1.0 / (rate * h) < 0.5:
-                fail("controller.rate_hz", f"sample period 1/{rate:g} s is not a whole number of steps h = {h:g} s")
+        if rate is not None and (_off_grid(1.0, rate * h) or 1.0 / (rate * h) < 0.5):
+            fail("controller.rate_hz", f"sample period 1/{rate:g} s is not a whole number of steps h = {h:g} s")
+        self._validate_feedback()
+        if self.sampled:
+            why = "controller.rate_hz" if rate is not None else "controller.mode"
             if self.model != "lagrangian":
-                fail("controller.rate_hz", "the embedded controller uses the derived model: needs model = 'lagrangian'")
+                fail(why, "the embedded controller uses the derived model: needs model = 'lagrangian'")
             if c["do"] != "acceleration":
                 fail("controller.do", "the embedded controller has the acceleration-unit DO: needs do = 'acceleration'")
         elif c["observer"] != "hgo":
@@ -371,6 +388,27 @@ class Scenario:
                                                      f"at h = {h:g} s")
 
     # what the kernels take -------------------------------------------------
+    def _validate_feedback(self):
+        """controller.mode = "state-feedback"'s keys: K given, each key only where it is used."""
+        fail, c = Where(self.source).fail, self.data["controller"]
+        keys = ("K", "x_eq", "u_eq", "feedback", "feedforward", "do_feedforward")
+        if not self.state_feedback:
+            for k in keys:
+                if k in c:
+                    fail(f"controller.{k}", "only used with controller.mode = 'state-feedback'")
+            return
+        if "K" not in c:
+            fail("controller.K", f"missing: controller.mode = 'state-feedback' needs K ({self.n_joints} rows of "
+                                 f"{2 * self.n_joints} numbers)")
+        for k in ("x_eq", "u_eq"):
+            if k in c and c.get("feedforward") == "reference":
+                fail(f"controller.{k}", "only used with feedforward = 'none' (feedforward = 'reference' moves "
+                                        "the operating point along the reference)")
+        if c.get("feedback") == "hgo" and not self.has_hgo:
+            fail("controller.feedback", f"'hgo' needs the HGO: mode = 'hgo-do' (mode is {self.mode!r})")
+        if c.get("do_feedforward") and not self.has_do:
+            fail("controller.do_feedforward", "needs the DO: mode = 'do-full-state' or 'hgo-do' (mode is 'nominal')")
+
     def params(self) -> np.ndarray:
         """The kernels' parameter record, a fresh copy (dtype exogen.model(model_file).dtype)."""
         return self._params.copy()

@@ -25,7 +25,7 @@ MAX_STEPS = 10**9
 class Field:
     """One scenario key: its kind, its allowed range and its meaning."""
 
-    kind: str            # "str", "choice", "bool", "number", "joints", "vector", "matrix", "harmonics"
+    kind: str            # "str", "choice", "bool", "number", "joints", "vector", "matrix", "gain", "harmonics"
     doc: str
     low: float = None    # numbers: inclusive lower bound unless strict
     strict: bool = False
@@ -100,7 +100,25 @@ SCHEMA: dict[str, Any] = {
                    "observer": Field("choice", "state observer: the HGO of eq. (27), or the filtered HGO "
                                                "(embedded controller, controller.rate_hz)", choices=("hgo", "filtered-hgo")),
                    "do": Field("choice", "disturbance observer: eq. (12) in acceleration units, or the "
-                                         "generalized-momentum observer in torque units", choices=("acceleration", "momentum"))},
+                                         "generalized-momentum observer in torque units", choices=("acceleration", "momentum")),
+                   "mode": Field("choice", "the control law: the paper's flatness law (eq. 18-19), or state feedback "
+                                           "tau = u_eq - K (x - x_eq) sampled every 1/rate_hz, else every h "
+                                           "(docs/state-feedback.md); default flatness",
+                                 choices=("flatness", "state-feedback"), optional=True),
+                   "K": Field("gain", "state-feedback gain: n rows of 2 n numbers on the state [q1, q1dot, q2, "
+                                      "q2dot, ...] [N m/rad, N m s/rad]", optional=True),
+                   "x_eq": Field("vector", "state feedback's operating point [q1, q1dot, ...] (default 0)", size=2,
+                                 optional=True),
+                   "u_eq": Field("joints", "state feedback's torque at x_eq [N m] (default 0)", optional=True),
+                   "feedback": Field("choice", "what the state feedback is fed: the measured state (the sensor's "
+                                               "angles, the plant's velocities) or the HGO's estimate (mode = "
+                                               "'hgo-do'); default state", choices=("state", "hgo"), optional=True),
+                   "feedforward": Field("choice", "reference: x_eq and u_eq follow the reference, (q_d, qdot_d) and "
+                                                  "M qddot_d + c + G of the controller's model at it (computed "
+                                                  "torque); default none", choices=("none", "reference"),
+                                        optional=True),
+                   "do_feedforward": Field("bool", "state feedback minus the DO's estimate M tauhat (eq. 17), as "
+                                                   "the flatness law; needs a DO (default false)", optional=True)},
     "initial": {"x": Field("vector", "plant state [q1, q1dot, q2, q2dot, ...]", size=2),
                 "xhat": Field("vector", "HGO estimate [q1hat, q1dothat, q2hat, q2dothat, ...]", size=2, optional=True)},
     "interaction": {"delay": Field("choice", "delay model of the foot force: first-order Taylor (eq. 7-8), "
@@ -195,6 +213,11 @@ def _check(where, key, f, v, n=None):
         if not (isinstance(v, list) and len(v) == n and all(isinstance(r, list) and r for r in v)
                 and len({len(r) for r in v}) == 1):
             where.fail(key, f"expected {n} rows (one per joint) of K >= 1 numbers each ({f.doc}), got {v!r}")
+        return [[_check_number(where, f"{key}[{i}][{j}]", f, e) for j, e in enumerate(r)] for i, r in enumerate(v)]
+    if f.kind == "gain":
+        v = v.tolist() if hasattr(v, "tolist") else v
+        if not (isinstance(v, list) and len(v) == n and all(isinstance(r, list) and len(r) == 2 * n for r in v)):
+            where.fail(key, f"expected {n} rows of {2 * n} numbers ({f.doc}), got {v!r}")
         return [[_check_number(where, f"{key}[{i}][{j}]", f, e) for j, e in enumerate(r)] for i, r in enumerate(v)]
     if f.kind == "matrix":
         if not (isinstance(v, list) and len(v) == n and all(isinstance(r, list) and len(r) == 2 for r in v)):

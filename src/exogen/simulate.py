@@ -75,7 +75,7 @@ class Loop:
         self.raw = models.check_record(sc.model_file, self.params)
         self.reference = desired.from_scenario(sc).native(self.params.dtype)
         self.n_out = len(self.model.outputs)
-        self.sampler = sampled.Sampling(sc) if sc.rate_hz is not None and not plant else None
+        self.sampler = sampled.Sampling(sc) if sc.sampled and not plant else None
         self.x0 = sampled.driven_state(sc) if mode == "driven" else sc.initial_state()
 
     def delay(self):

@@ -69,8 +69,14 @@ def check(scenario, overrides=None):
     """ScenarioError naming the fastest mode and the largest safe h when RK4 at simulation.h cannot
     integrate the scenario's closed loop (its linearisation at the initial state); it blames --set when
     the overrides set a key that enters the loop."""
-    if scenario.rate_hz is not None or scenario.cache.get("rk4_stable"):
-        return                       # sampled: the plant alone between samples, its own modes are slow
+    if scenario.cache.get("rk4_stable"):
+        return
+    if scenario.sampled:             # sampled: the plant alone between samples, its own modes are slow
+        if scenario.state_feedback:
+            from .feedback import check as check_gain
+            check_gain(scenario, overrides)
+            scenario.cache["rk4_stable"] = True
+        return
     lam = np.linalg.eigvals(linearize(scenario, 0.0, scenario.initial_state()))
     if not np.all(np.isfinite(lam)):
         raise ScenarioError(f"{scenario.source}: initial: the closed loop's linearisation at the initial state "

@@ -65,7 +65,7 @@ def state_names(result) -> list:
     (controller.rate_hz, docs/design.md section 10.5)."""
     sc = result.scenario
     m = models.model(sc.model_file)
-    if sc.rate_hz is None:
+    if not sc.sampled:
         return [public(name) for name in m.states(sc.kernel_mode)]
     return array_columns(m.n)["x"] + [public(name) for name in m.log_names()]
 

@@ -14,6 +14,7 @@ cdef class Controller:
     cdef ctrl_step_fn step_
     cdef ctrl_log_fn log_
     cdef ctrl_set_fn set_
+    cdef ctrl_set_fn torque_
     cdef object kernels                  # the model's Kernels: its library holds the shims
     cdef readonly int joints
     cdef readonly int n_log
@@ -26,7 +27,7 @@ cdef class Controller:
         cdef const CtrlEntry *e = &model.t.ctrl[single]
         cdef ctrl_params_fn fill = e.params
         cdef ctrl_init_fn init = e.init
-        self.reset_, self.step_, self.log_, self.set_ = e.reset, e.step, e.log, e.set_observer
+        self.reset_, self.step_, self.log_, self.set_, self.torque_ = e.reset, e.step, e.log, e.set_observer, e.set_torque
         self.joints, self.n_log, self.kernels = joints, n_log, model
         self.p = malloc(e.params_size)
         self.c = malloc(e.state_size)
@@ -59,6 +60,12 @@ cdef class Controller:
     def set_observer(self, double[::1] s):
         """Overwrite the observer state s (4 joints: qhat, what per joint, then z, then eta)."""
         self.set_(self.c, &s[0])
+
+    def set_torque(self, double[::1] tau):
+        """Overwrite the torque held since the last sample (joints entries: the observers' input over the next)."""
+        if tau.shape[0] != self.joints:
+            raise ValueError(f"tau: expected {self.joints} numbers")
+        self.torque_(self.c, &tau[0])
 
     def log(self):
         """[observer state (4 joints), tauhat, tauhat_d, the torque held], as the sampled runs log it."""

@@ -11,7 +11,7 @@
 
 #include <stddef.h>
 
-#define EXO_TABLE_ABI 1          /* raised whenever a struct below changes */
+#define EXO_TABLE_ABI 2          /* raised whenever a struct below changes */
 
 /* The kernel ABI of generated/NAME_kernels.h (derive/emit.py SIGNATURES). */
 typedef void (*exo_block_fn)(const double *in, const void *params, double *out);
@@ -48,6 +48,7 @@ typedef struct {
     exo_ctrl_step_fn step;
     exo_ctrl_log_fn log;
     exo_ctrl_set_fn set_observer;
+    exo_ctrl_set_fn set_torque;  /* the held torque (the observers' u): a caller's own law's */
 } exo_ctrl_entry;
 
 /* A model's scalar kernels, in the order of its metadata's tables ("blocks", "loops"). */

@@ -31,6 +31,7 @@ cdef extern from "native/table.h" nogil:
         ctrl_step_fn step
         ctrl_log_fn log
         ctrl_set_fn set_observer
+        ctrl_set_fn set_torque
     ctypedef struct ModelTable "exo_model_table":
         int abi
         const char *hash

@@ -68,7 +68,7 @@ PER_SAMPLE_OK = {"simulation.h", "simulation.duration", "controller.rate_hz", "s
 
 def batchable(scenario):
     """Can simulate_batch run the scenario (no sampled-data controller, no exact delays)?"""
-    return scenario.rate_hz is None and scenario.data["interaction"]["delay"] != "exact"
+    return not scenario.sampled and scenario.data["interaction"]["delay"] != "exact"
 
 
 def _metric_row(result):

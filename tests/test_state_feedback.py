@@ -1,0 +1,209 @@
+"""State feedback in the loop (controller.mode = "state-feedback", docs/state-feedback.md), against oracles:
+a numpy RK4 of the plant (the Model's M, c, G) with the same law, the linearisation A - B K of the Model's
+own (A, B), a numpy HGO + DO written from docs/design.md eq. (12), (27); and its bad input."""
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import exogen
+from exogen import feedback
+from exogen.metrics import read_metrics
+
+control = pytest.importorskip("control")
+ROOT = Path(__file__).resolve().parents[1]
+
+#: a plant with nothing but M, c, G (no interaction, no load, no friction): the oracle's
+BARE = {"interaction": {"k": [[0.0, 0.0], [0.0, 0.0]], "r": [[0.0, 0.0], [0.0, 0.0]]},
+        "disturbance": {"tau_load": [0.0, 0.0]}, "simulation": {"duration": 2.0}}
+K0 = [[40.0, 8.0, 5.0, 1.0], [4.0, 1.0, 30.0, 6.0]]
+
+
+def scenario(extra=None, base="nominal"):
+    sc = exogen.load_scenario(base, BARE)
+    return sc.replace({"controller": {"mode": "state-feedback", "K": K0, **(extra or {})}})
+
+
+def rk4_oracle(sc, law):
+    """x_k of RK4 at h with tau = law(k, x_k) held over each step, xdot = (qdot, M^-1 (tau - c - G))."""
+    m, p = exogen.model(sc.model_file), sc.params()
+    n, h = m.n, sc.h
+
+    def f(x, tau):
+        q, w = x[0::2], x[1::2]
+        a = np.linalg.solve(m.M(q, params=p), tau - m.c(q, w, params=p) - m.G(q, params=p))
+        dx = np.empty(2 * n)
+        dx[0::2], dx[1::2] = w, a
+        return dx
+    x = np.array(sc.data["initial"]["x"], dtype=float)
+    out = [x]
+    for k in range(sc.n_steps):
+        tau = law(k, x)
+        k1 = f(x, tau)
+        k2 = f(x + h / 2 * k1, tau)
+        k3 = f(x + h / 2 * k2, tau)
+        k4 = f(x + h * k3, tau)
+        x = x + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
+        out.append(x)
+    return np.array(out)
+
+
+def test_true_state_loop_is_the_rk4_of_the_law():
+    x_eq, u_eq = [0.3, 0.0, 0.5, 0.0], [2.0, 1.0]
+    sc = scenario({"x_eq": x_eq, "u_eq": u_eq})
+    r = exogen.simulate(sc)
+    K = np.array(K0)
+    ref = rk4_oracle(sc, lambda k, x: np.array(u_eq) - K @ (x - np.array(x_eq)))
+    assert np.max(np.abs(r.x - ref)) < 1e-10
+    assert np.allclose(r.tau[:-1], np.array(u_eq) - (K @ (ref[:-1] - np.array(x_eq)).T).T, atol=1e-10)
+
+
+def test_reference_feedforward_is_computed_torque_at_the_reference():
+    sc = scenario({"feedforward": "reference"})
+    m, p, n = exogen.model(sc.model_file), sc.params(), 2
+    amp, freq, off = (np.array(sc.data["reference"][k]) for k in ("amp", "freq", "offset"))
+    K = np.array(K0)
+
+    def law(k, x):
+        t = k * sc.h
+        qd, wd, ad = amp * np.sin(freq * t) + off, amp * freq * np.cos(freq * t), -amp * freq**2 * np.sin(freq * t)
+        xd = np.empty(2 * n)
+        xd[0::2], xd[1::2] = qd, wd
+        u = m.M(qd, params=p) @ ad + m.c(qd, wd, params=p) + m.G(qd, params=p)
+        return u - K @ (x - xd)
+    assert np.max(np.abs(exogen.simulate(sc).x - rk4_oracle(sc, law))) < 1e-10
+
+
+def test_the_sampled_loop_linearises_to_a_minus_bk():
+    """Central differences of one compiled sample of the loop against RK4's Phi - Gamma K from the Model's
+    (A, B), and its continuous limit (F - I) / h against A - B K."""
+    x_eq = np.array([0.3, 0.0, 0.5, 0.0])
+    m = exogen.model("exo2")
+    sc0 = scenario({"x_eq": x_eq.tolist()})
+    u_eq = m.G(x_eq[0::2], params=sc0.params())
+    P = m.to_control(x_eq[0::2], x_eq[1::2], u_eq, params=sc0.params())
+    K, _, _ = control.lqr(P.A, P.B, np.diag([1e4, 1e2, 1e4, 1e2]), np.eye(2) / 25)
+    sc = sc0.replace({"controller": {"K": np.asarray(K).tolist(), "u_eq": u_eq.tolist()}})
+
+    def one_sample(x):
+        st = exogen.Stepper(sc)
+        st._core.set_state(np.concatenate([x, np.zeros(2)]))
+        st.step(1)
+        return st.state[:4]
+    eps = 1e-6
+    F = np.array([(one_sample(x_eq + eps * e) - one_sample(x_eq - eps * e)) / (2 * eps) for e in np.eye(4)]).T
+    assert np.allclose(F, feedback.sampled_loop(P.A, P.B, np.asarray(K), sc.h, 1), atol=1e-7)
+    assert np.allclose((F - np.eye(4)) / sc.h, P.A - P.B @ K, rtol=0.05, atol=0.05 * np.abs(P.A - P.B @ K).max())
+
+
+def test_hgo_fed_law_with_do_feedforward_against_numpy_observers():
+    sc = scenario({"feedback": "hgo", "do_feedforward": True}, base="hgo-do-fb").replace(
+        {"initial": {"xhat": [0.1, 0.0, 0.1, 0.0]}, "simulation": {"duration": 0.5}})
+    """The HGO-fed law with the DO feed-forward, every step, in numpy from docs/design.md: the HGO (27) fed
+    tauhat (section 6) and the DO (12) in z, integrated by RK4 over Ts = h with q and tau held, then tau =
+    -K xhat - M(qhat) tauhat (eq. 17); the plant by RK4 as rk4_oracle."""
+    m, p, n, h = exogen.model(sc.model_file), sc.params(), 2, sc.h
+    th, al = np.array(sc.data["controller"]["theta"]), np.array(sc.data["controller"]["alpha"])
+    K = np.array(K0)
+
+    def obs(s, q, u):
+        qh, wh, z = s[0:4:2], s[1:4:2], s[4:6]
+        a = m.qddot(qh, wh, u, params=p)
+        tauhat = z + al * wh
+        ds = np.zeros(8)
+        ds[0:4:2] = wh + 2 * th * (q - qh)
+        ds[1:4:2] = a + tauhat + th**2 * (q - qh)
+        ds[4:6] = -al * (a + tauhat)
+        return ds
+    state = {"s": np.array([0.1, 0.0, 0.1, 0.0, 0.0, 0.0, 0.0, 0.0]), "u": np.zeros(n)}
+
+    def law(k, x):
+        s, u, q = state["s"], state["u"], x[0::2]
+        if k > 0:
+            k1 = obs(s, q, u)
+            k2 = obs(s + h / 2 * k1, q, u)
+            k3 = obs(s + h / 2 * k2, q, u)
+            k4 = obs(s + h * k3, q, u)
+            s = s + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
+        tauhat = s[4:6] + al * s[1:4:2]
+        u = -K @ s[:4] - m.M(s[0:4:2], params=p) @ tauhat
+        state["s"], state["u"] = s, u
+        return u
+    ref = rk4_oracle(sc, law)
+    r = exogen.simulate(sc)
+    assert np.max(np.abs(r.x - ref)) < 1e-9
+    assert np.allclose(r.xhat[-2], state["s"][:4], atol=1e-9)      # the last law: at step n_steps - 1
+
+
+def test_lqr_example_runs_and_the_doc_prints_its_numbers():
+    sys.path.insert(0, str(ROOT / "examples" / "state_feedback"))
+    try:
+        import lqr_vs_cascade as ex
+    finally:
+        sys.path.pop(0)
+    rows = ex.compare()
+    assert [r[0] for r in rows] == ["hgo-do-fb", "lqr-state", "lqr-hgo-do"]
+    assert all(np.all(np.isfinite(r[1:])) for r in rows)
+    assert ex.table(rows) in (ROOT / "docs" / "state-feedback.md").read_text()
+
+
+@pytest.mark.parametrize("extra, message", [
+    ({"K": [[1.0, 2.0]]}, "controller.K: expected 2 rows of 4 numbers"),
+    ({"K": [[1.0, 2.0, 3.0, float("nan")], [1.0, 2.0, 3.0, 4.0]]}, "controller.K[0][3]: must be finite"),
+    ({"x_eq": [0.0, 0.0]}, "controller.x_eq: expected a list of 4 numbers"),
+    ({"u_eq": [0.0, float("inf")]}, "controller.u_eq2: must be finite"),
+    ({"feedback": "hgo"}, "controller.feedback: 'hgo' needs the HGO"),
+    ({"do_feedforward": True}, "controller.do_feedforward: needs the DO"),
+    ({"feedforward": "reference", "x_eq": [0.0] * 4}, "controller.x_eq: only used with feedforward = 'none'"),
+])
+def test_bad_keys_are_one_line_errors(extra, message):
+    with pytest.raises(exogen.ScenarioError, match=message.replace("[", r"\[").replace("]", r"\]")) as e:
+        scenario(extra)
+    assert "\n" not in str(e.value)
+
+
+def test_k_without_the_mode_and_the_mode_without_k():
+    with pytest.raises(exogen.ScenarioError, match="controller.K: only used with controller.mode"):
+        exogen.load_scenario("nominal", {"controller": {"K": K0}})
+    with pytest.raises(exogen.ScenarioError, match="controller.K: missing"):
+        exogen.load_scenario("nominal", {"controller": {"mode": "state-feedback"}})
+
+
+def test_a_k_unstable_at_h_names_the_bound():
+    sc = scenario({"K": [[4e5, 2e3, 0.0, 0.0], [0.0, 0.0, 4e5, 2e3]]})
+    with pytest.raises(exogen.ScenarioError, match=r"controller.K: the sampled loop at h = 0.001 s .* spectral "
+                                                   r"radius .* > 1; allowed h <= ") as e:
+        exogen.simulate(sc)
+    assert "\n" not in str(e.value)
+    safe = float(str(e.value).split("allowed h <= ")[1].split(" s")[0])
+    assert 0 < safe < 1e-3
+    h = 0.9 * safe
+    exogen.simulate(sc.replace({"simulation": {"h": h, "duration": 1000 * h}, "disturbance": {"t_on": 0.0}}))
+
+
+def test_a_destabilising_k_is_refused():
+    with pytest.raises(exogen.ScenarioError, match="controller.K: does not stabilise the plant at x_eq"):
+        exogen.simulate(scenario({"K": [[-100.0, 0.0, 0.0, 0.0], [0.0, 0.0, 0.0, 0.0]]}))
+
+
+def test_cli_exit_2_and_nothing_written(tmp_path):
+    out = tmp_path / "out"
+    proc = subprocess.run([sys.executable, "-m", "exogen.run", "nominal", "--set", "controller.mode=state-feedback",
+                           "--set", "controller.K=[[1.0, 2.0]]", "--out", str(out)], capture_output=True, text=True)
+    assert proc.returncode == 2
+    assert "controller.K: expected 2 rows of 4 numbers" in proc.stderr
+    assert len(proc.stderr.strip().splitlines()) == 1
+    assert not out.exists()
+
+
+def test_cli_runs_state_feedback(tmp_path):
+    proc = subprocess.run([sys.executable, "-m", "exogen.run", "nominal", "--set", "controller.mode=state-feedback",
+                           "--set", f"controller.K={K0}", "--set", "controller.feedforward=reference",
+                           "--set", "simulation.duration=2.0", "--set", "disturbance.t_on=1.0",
+                           "--out", str(tmp_path / "o"), "--quiet"],
+                          capture_output=True, text=True)
+    assert proc.returncode == 0, proc.stderr
+    metrics = read_metrics(next((tmp_path / "o").rglob("metrics.json")))
+    assert max(metrics["tracking"]["after_t_on"]["rmse"]) < 0.05
