@@ -207,3 +207,97 @@ def test_cli_runs_state_feedback(tmp_path):
     assert proc.returncode == 0, proc.stderr
     metrics = read_metrics(next((tmp_path / "o").rglob("metrics.json")))
     assert max(metrics["tracking"]["after_t_on"]["rmse"]) < 0.05
+
+
+# ---- exogen.to_control's noise input, the plant as a NonlinearIOSystem, the sampled controller (item 3) ----
+
+def test_noise_enters_the_hgo_innovation_only():
+    """hgo-do: the angle noise enters qhat_i' with 2 theta_i and what_i' with theta_i^2 (eq. 27), nothing else."""
+    sc = exogen.load_scenario("hgo-do-fb")
+    sys_ = exogen.to_control(sc, 12.0, sc.initial_state())
+    names, th = sys_.state_labels, sc.data["controller"]["theta"]
+    Bn = sys_.B[:, [sys_.input_labels.index(f"noise{i + 1}") for i in range(2)]]
+    expect = np.zeros_like(Bn)
+    for i in range(2):
+        expect[names.index(f"qhat{i + 1}"), i], expect[names.index(f"what{i + 1}"), i] = 2 * th[i], th[i] ** 2
+    assert np.allclose(Bn, expect, atol=1e-6 * th[0] ** 2)
+    assert not np.any(sys_.D[:, -2:])
+
+
+def test_noise_of_the_nominal_loop_is_the_flatness_laws_sensitivity():
+    """nominal: tau = M(q) (qddot_d + kd (qdot_d - qdot) + kp (q_d - q)) + c + G (eq. 18) reads q + noise:
+    D of tau in the noise is dtau/dq of that law (numpy, the Model's M, c, G), B of qddot M^-1 of it."""
+    sc = exogen.load_scenario("nominal")
+    m, p, t = exogen.model(sc.model_file), sc.params(), 3.0
+    x = np.array([0.3, -0.4, 0.7, 0.2])
+    amp, freq, off = (np.array(sc.data["reference"][k]) for k in ("amp", "freq", "offset"))
+    qd, wd, ad = amp * np.sin(freq * t) + off, amp * freq * np.cos(freq * t), -amp * freq**2 * np.sin(freq * t)
+
+    def law(q):
+        v = ad + p["kd"] * (wd - x[1::2]) + p["kp"] * (qd - q)
+        return m.M(q, params=p) @ v + m.c(q, x[1::2], params=p) + m.G(q, params=p)
+    dtau = np.array([(law(x[0::2] + 1e-6 * e) - law(x[0::2] - 1e-6 * e)) / 2e-6 for e in np.eye(2)]).T
+    sys_ = exogen.to_control(sc, t, x)
+    cols = [sys_.input_labels.index(f"noise{i + 1}") for i in range(2)]
+    rows = [sys_.output_labels.index(f"tau{i + 1}") for i in range(2)]
+    assert np.allclose(sys_.D[np.ix_(rows, cols)], dtau, rtol=1e-6, atol=1e-6)
+    Minv = np.linalg.inv(m.M(x[0::2], params=p))
+    assert np.allclose(sys_.B[[1, 3]][:, cols], Minv @ dtau, rtol=1e-6, atol=1e-6)
+    assert np.allclose(sys_.B[[0, 2]][:, cols], 0.0)
+
+
+def test_plant_system_steps_as_the_plant():
+    """RK4 in numpy of plant_system's update with a held torque and load against exogen.Plant.step."""
+    sc = exogen.load_scenario("hgo-do-fb", {"disturbance": {"t_on": 0.0}})
+    P, plant, h = exogen.plant_system(sc), exogen.Plant(sc), sc.h
+    tau, load = np.array([3.0, -1.0]), np.asarray(sc.params()["tau_load"], dtype=float)
+    u = np.concatenate([tau, load])
+    x = np.array(sc.data["initial"]["x"], dtype=float)
+    for k in range(200):
+        t = k * h
+        k1 = P.updfcn(t, x, u, None)
+        k2 = P.updfcn(t + h / 2, x + h / 2 * k1, u, None)
+        k3 = P.updfcn(t + h / 2, x + h / 2 * k2, u, None)
+        k4 = P.updfcn(t + h, x + h * k3, u, None)
+        x = x + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
+    plant.step(tau, 200)
+    assert np.max(np.abs(plant.state - x)) < 1e-11
+    assert P.input_labels == ["tau1", "tau2", "tau_load1", "tau_load2"] and P.state_labels[1] == "q1dot"
+
+
+def test_controller_system_is_the_flatness_law_in_the_reference():
+    """NOMINAL at 1 kHz: D of tau in q_d, qdot_d, qddot_d is M kp, M kd, M (eq. 18) of the Model's M."""
+    sc = exogen.load_scenario("nominal", ["controller.rate_hz=1000"])
+    m, p, x = exogen.model(sc.model_file), sc.params(), np.array([0.3, -0.4, 0.7, 0.2])
+    Cd = exogen.controller_system(sc, 2.0, x)
+    assert Cd.dt == pytest.approx(1e-3) and "q1dot_meas" in Cd.input_labels
+    M = m.M(x[0::2], params=p)
+    D = Cd.D
+    for block, gain in (("", p["kp"]), ("_dot", p["kd"]), ("_ddot", np.ones(2))):
+        cols = [Cd.input_labels.index(f"q{i + 1}d{block}") for i in range(2)]
+        assert np.allclose(D[:, cols], M * gain[None, :], rtol=1e-6, atol=1e-6)
+
+
+def _doc_block(path, marker):
+    text = (ROOT / "docs" / path).read_text()
+    start = text.index("```python", text.index(marker)) + len("```python")
+    return text[start:text.index("```", start)], text
+
+
+def test_the_margin_example_prints_what_the_doc_says(capsys):
+    code, text = _doc_block("linearize.md", "margins and sensitivity")
+    scope = {}
+    exec(code, scope)
+    line = capsys.readouterr().out.strip()
+    assert line.startswith("Ms = ") and f"    {line}\n" in text
+    # the assembled sampled loop against the continuous loop: its slow poles are exp(lambda Ts)
+    S, Ts, t, x = scope["S"], scope["Ts"], scope["t"], scope["x"]
+    sc = exogen.load_scenario("hgo-do-fb")
+    x0 = np.concatenate([x, x, -np.array(sc.data["controller"]["alpha"]) * x[1::2]])
+    lam = np.linalg.eigvals(exogen.linearize(sc, t, x0))
+    z = S.poles()
+    assert max(abs(z)) < 1
+    s_plane = np.log(z[np.abs(z) > 1e-6]) / Ts          # the held torque's poles at z = 0 have no s
+    assert len(s_plane) == len(lam)
+    for lm in lam:
+        assert np.min(np.abs(s_plane - lm)) < 0.05 * abs(lm)

@@ -190,5 +190,7 @@ def controller_system(scenario: "Scenario", t: float, state: ArrayLike, eps: flo
     states = obs + [f"z{i + 1}" for i in range(n)] + [f"eta{i + 1}" for i in range(n)] + [f"u{i + 1}" for i in range(n)]
     inputs = [f"q{i + 1}_meas" for i in range(n)] + ([f"q{i + 1}dot_meas" for i in range(n)] if w_in else []) \
         + [f"q{i + 1}d{s}" for s in ("", "_dot", "_ddot") for i in range(n)]
-    return control.ss(A, B, C, D, 1.0 / sc.rate_hz, states=states, inputs=inputs,
+    keep = [i for i, nm in enumerate(states) if not (nm.startswith("eta") and sc.data["controller"]["observer"] == "hgo")]
+    A, B, C = A[np.ix_(keep, keep)], B[keep], C[:, keep]          # the plain HGO's eta: unused, eta' = 0
+    return control.ss(A, B, C, D, 1.0 / sc.rate_hz, states=[states[i] for i in keep], inputs=inputs,
                       outputs=[f"tau{i + 1}" for i in range(n)], name=f"{sc.name}_controller")
