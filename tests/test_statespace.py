@@ -34,7 +34,7 @@ def test_nominal_loop_inputs_follow_the_flatness_law():
     kp, kd = p["kp"], p["kd"]
     tau, ref = [sys_.output_labels.index(f"tau{i}") for i in (1, 2)], slice(2, 8)
     assert sys_.input_labels == ["tau_load1", "tau_load2", "q1d", "q2d", "q1d_dot", "q2d_dot", "q1d_ddot",
-                                 "q2d_ddot"]
+                                 "q2d_ddot", "noise1", "noise2"]
     assert np.allclose(sys_.D[tau][:, ref], np.hstack([M * kp, M * kd, M]), rtol=1e-8, atol=1e-9)
     assert np.allclose(sys_.B[1::2, :2], np.linalg.inv(M), rtol=1e-7, atol=1e-9)
     assert np.allclose(sys_.B[1::2, ref], np.linalg.inv(M) @ sys_.D[tau][:, ref], rtol=1e-7, atol=1e-8)
@@ -62,7 +62,7 @@ def test_state_space_predicts_the_nonlinear_loop(name):
     moved["ref_amp"] = p["ref_amp"] + damp
     f = p["ref_freq"]
     dref = np.concatenate([doff + damp * np.sin(f * t), damp * f * np.cos(f * t), -damp * f**2 * np.sin(f * t)])
-    dw = np.concatenate([dload, dref])
+    dw = np.concatenate([dload, dref, np.zeros(n)])      # no noise: the model's loop reads the true q
     ext = bool(np.isfinite(p["tau_max"]).any())
     f0, y0 = m.closed_loop(sc.loop_mode, t, x, p, True, sc.model, ext)
     f1, y1 = m.closed_loop(sc.loop_mode, t, x + dx, moved, True, sc.model, ext)
