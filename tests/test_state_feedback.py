@@ -301,3 +301,39 @@ def test_the_margin_example_prints_what_the_doc_says(capsys):
     assert len(s_plane) == len(lam)
     for lm in lam:
         assert np.min(np.abs(s_plane - lm)) < 0.05 * abs(lm)
+
+
+def test_a_batch_of_state_feedback_runs_is_simulate_per_record():
+    """simulate_batch on a state-feedback scenario: each run's metrics and final state are simulate()'s with
+    that run's parameters (the plant's link masses varied)."""
+    sc = scenario({"feedback": "hgo", "do_feedforward": True, "feedforward": "reference"}, base="hgo-do-fb").replace(
+        {"disturbance": {"t_on": 1.0, "tau_load": [0.5, 0.1]}})
+    p = np.repeat(sc.params()[None], 3)
+    p["plant"]["m"][:, 0] = [3.0, 3.5, 4.0]
+    b = exogen.simulate_batch(sc, p, threads=2, trajectories=True, decimate=10)
+    for i, m1 in enumerate([3.0, 3.5, 4.0]):
+        r = exogen.simulate(sc.replace({"plant": {"m": [m1, 2.0]}}))
+        after = r.t >= sc.t_on
+        e = r.error[after]
+        assert np.allclose(b.rmse_on[i], np.sqrt(np.mean(e**2, axis=0)), rtol=1e-12, atol=0)
+        assert np.allclose(b.final_state[i][:4], r.x[-1], rtol=0, atol=1e-13)
+        assert np.allclose(b.states[i][:, :4], r.x[::10], rtol=0, atol=1e-13)
+    assert len(set(np.round(b.rmse_on[:, 0], 12))) == 3
+
+
+def test_a_sweep_over_a_state_feedback_base(tmp_path):
+    """A sweep of the sensor's noise on an HGO-fed LQR-like law: each row is simulate()'s metrics."""
+    from exogen.metrics import indices
+    from exogen.sweep import parse_spec, sweep
+    sp = parse_spec({"base": "hgo-do-fb", "set": ["controller.mode=state-feedback", f"controller.K={K0}",
+                                                  "controller.feedback=hgo", "controller.feedforward=reference",
+                                                  "simulation.duration=11.0"],
+                     "vary": [{"key": "sensor.noise_std_rad", "dist": "grid", "scale": "absolute",
+                               "values": [0.0, 1e-3]}]}, str(tmp_path / "sf.toml"))
+    res = sweep(sp, threads=1)
+    assert [r["status"] for r in res.rows] == ["ok", "ok"]
+    one = exogen.simulate(sp.base.replace(["sensor.noise_std_rad=0.001"]))
+    on = one.t >= one.scenario.t_on
+    assert np.allclose([res.rows[1]["rmse_on1"], res.rows[1]["rmse_on2"]],
+                       indices(one.t[on], one.error[on])["rmse"], rtol=1e-15)
+    assert res.rows[0]["rmse_on1"] != res.rows[1]["rmse_on1"]

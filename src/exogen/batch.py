@@ -75,10 +75,7 @@ def _check(scenario, params, threads, decimate, x0):
     """The batch's records, thread count and initial states, checked before anything is compiled."""
     if not isinstance(scenario, Scenario):
         raise TypeError(f"simulate_batch() takes a Scenario, got {type(scenario).__name__}")
-    if scenario.rate_hz is not None:
-        raise ValueError("simulate_batch runs the continuous-time controller; controller.rate_hz runs in "
-                         "simulate() (a sweep runs such a base sample by sample)")
-    if scenario.data["interaction"]["delay"] == "exact":
+    if scenario.data["interaction"]["delay"] == "exact" and not scenario.sampled:
         raise ValueError("simulate_batch runs the Taylor or no delay; interaction.delay = 'exact' runs in simulate()")
     params = np.ascontiguousarray(np.atleast_1d(params))
     dt = models.params_dtype(scenario.model_file)
@@ -92,9 +89,10 @@ def _check(scenario, params, threads, decimate, x0):
         raise ValueError(f"threads must be a whole number >= 1, got {shown(threads)}")
     if isinstance(decimate, bool) or not isinstance(decimate, (int, np.integer)) or decimate < 1:
         raise ValueError(f"decimate must be a whole number >= 1, got {shown(decimate)}")
-    n_state = len(scenario.initial_state())
+    n_state = 2 * scenario.n_joints if scenario.sampled else len(scenario.initial_state())
     try:
-        x = initial_states(scenario, params) if x0 is None else np.array(x0, dtype=float)
+        x = (np.tile(np.asarray(scenario.data["initial"]["x"], dtype=float), (len(params), 1)) if scenario.sampled
+             else initial_states(scenario, params)) if x0 is None else np.array(x0, dtype=float)
     except (TypeError, ValueError, OverflowError):
         raise ValueError(f"x0 must be numbers, shape ({len(params)}, {n_state}) (one initial state per run)") from None
     if x.shape != (len(params), n_state) or not np.all(np.isfinite(x)):
@@ -119,9 +117,12 @@ def simulate_batch(scenario: Scenario, params: np.ndarray, threads: int | None =
     several times faster, and equal to the scalar loop to rounding (the
     tests hold it to 1e-12), not bit for bit. Each run's
     disturbance starts at its own record's t_on (rounded to the step grid), within [0, duration], or never
-    for t_on = +inf (its metric window t >= t_on is then empty: NaN, with a ShortWindowWarning).
+    for t_on = +inf (its metric window t >= t_on is then empty: NaN, with a ShortWindowWarning). A sampled-data
+    scenario (controller.rate_hz, state feedback) runs each record in simulate()'s loop (_sampled).
     """
     params, threads, decimate, x = _check(scenario, params, threads, decimate, x0)
+    if scenario.sampled:
+        return _sampled(scenario, params, threads, trajectories, decimate, x)
     m = models.model(scenario.model_file)
     n, J = len(params), m.n
     met, t_bad = np.zeros((n, 6 * J)), np.full(n, np.nan)
@@ -159,6 +160,45 @@ def simulate_batch(scenario: Scenario, params: np.ndarray, threads: int | None =
     return BatchResult(final_state=x, **_metrics(met, J, scenario.n_steps, k_on), t_diverged=t_bad, params=params,
                        t=np.arange(samples) * decimate * scenario.h if trajectories else None, states=traj,
                        scenario=scenario)
+
+
+def _sampled(scenario, params, threads, trajectories, decimate, x):
+    """simulate_batch of a sampled-data scenario (controller.rate_hz, state feedback): run i is simulate()'s
+    loop on record i (its plant, reference, observers and law; the driven plant from x[i]), on `threads`
+    threads; the metrics from every step, as the compiled batch's. x: (N, 2 n) plant states, final_state the
+    driven plant's [x, u]."""
+    from .simulate import Loop
+    sc, J, n = scenario, scenario.n_joints, len(params)
+    loops = [Loop(sc, params=p) for p in params]
+    k_on = np.ascontiguousarray(np.minimum(np.rint(params["t_on"] / sc.h), sc.n_steps + 1), dtype=np.int_)
+
+    def one(i):
+        lp = loops[i]
+        x0 = np.concatenate([x[i], np.zeros(J)])
+        return native().run(lp.model.kernels, lp.index, lp.raw, x0, lp.n_out, J, sc.h, sc.n_steps, 1, int(k_on[i]),
+                            lp.delay(), lp.sampler.fresh(), lp.reference)
+    with ThreadPoolExecutor(max(1, min(threads, n))) as pool:
+        runs = list(pool.map(one, range(n)))
+    m = loops[0].model
+    qi, qdi = m.view(m.states("driven"), "q{i}"), m.view(m.outputs, "q{i}d")
+    met, t_bad = np.zeros((n, 6 * J)), np.full(n, np.nan)
+    final = np.empty((n, 3 * J))
+    samples = sc.n_steps // decimate + 1
+    traj = np.empty((n, samples, 3 * J)) if trajectories else None
+    for i, (t, states, outputs, _, bad) in enumerate(runs):
+        e = states[:, qi] - outputs[:, qdi]
+        on = t >= k_on[i] * sc.h - 0.5 * sc.h
+        for at, rows in ((0, slice(None)), (3 * J, on)):
+            if len(t[rows]):                 # the sums of eq. (30)-(32) over the window (_metrics divides)
+                iae, ise, rmse = native().indices(np.ascontiguousarray(t[rows]), np.ascontiguousarray(e[rows]))
+                met[i, at:at + 3 * J] = np.concatenate([iae, ise, rmse**2 * len(t[rows])])
+        final[i] = states[-1] if bad is None else bad[1]
+        t_bad[i] = np.nan if bad is None else bad[0]
+        if traj is not None:
+            traj[i, :len(states[::decimate])] = states[::decimate]
+            traj[i, len(states[::decimate]):] = np.nan
+    return BatchResult(final_state=final, **_metrics(met, J, sc.n_steps, k_on), t_diverged=t_bad, params=params,
+                       t=np.arange(samples) * decimate * sc.h if trajectories else None, states=traj, scenario=sc)
 
 
 def _metrics(met, J, n_steps, k_on):

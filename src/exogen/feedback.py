@@ -45,23 +45,26 @@ def operating_point(scenario, t):
     return x, m.inverse_dynamics(q, w, a, params=p)
 
 
-def controller_record(scenario):
-    """The scenario's record with its plant set to the controller's model (the blocks M, c, G read the plant)."""
-    p = scenario.params()
+def controller_record(scenario, params=None):
+    """The scenario's record (or params, a copy) with its plant set to the controller's model (the blocks M, c,
+    G read the plant)."""
+    p = scenario.params() if params is None else params.copy()
     p["plant"] = p["ctrl"]
     return p
 
 
-def compiled(scenario, ctrl):
-    """The compiled law (native Feedback) of a state-feedback scenario around its embedded controller."""
+def compiled(scenario, ctrl, params=None):
+    """The compiled law (native Feedback) of a state-feedback scenario around its embedded controller; params:
+    the run's record (default the scenario's)."""
     c, m = scenario.data["controller"], models.model(scenario.model_file)
     K, x_eq, u_eq = gains(scenario)
-    tau_max = np.ascontiguousarray(np.asarray(scenario.params()["tau_max"], dtype=float).reshape(-1))
+    p = scenario.params() if params is None else params
+    tau_max = np.ascontiguousarray(np.asarray(p["tau_max"], dtype=float).reshape(-1))
     blocks = np.array([m._blocks[("lagrangian", b)][0] for b in ("M", "c", "G")], dtype=np.intc)
     return native().Feedback(m.kernels, ctrl._c, np.ascontiguousarray(K), x_eq, u_eq, tau_max,
                              SOURCES.index(c.get("feedback", "state")), int(c.get("feedforward") == "reference"),
                              int(bool(c.get("do_feedforward", False))),
-                             models.check_record(scenario.model_file, controller_record(scenario)), blocks)
+                             models.check_record(scenario.model_file, controller_record(scenario, p)), blocks)
 
 
 def plant_ab(scenario, x_eq, u_eq):

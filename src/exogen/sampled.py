@@ -63,10 +63,11 @@ class Controller:
 
     @classmethod
     def from_scenario(cls, scenario: "Scenario", q0: ArrayLike | None = None,
-                      single: bool | None = None) -> "Controller":
+                      single: bool | None = None, params: "np.ndarray | None" = None) -> "Controller":
         """The controller a scenario with controller.rate_hz runs (its gains, model and actuator limit); with
-        state feedback, the observers it feeds (sampled every sample_period)."""
-        p, c = scenario.params(), scenario.data["controller"]
+        state feedback, the observers it feeds (sampled every sample_period); params: a record of the
+        scenario's model file in place of its own (a batch's run)."""
+        p, c = scenario.params() if params is None else params, scenario.data["controller"]
         if not scenario.sampled:
             raise ValueError("the scenario has no controller.rate_hz (the continuous-time controller)")
         if single is None:
@@ -135,24 +136,24 @@ def measurement_noise(scenario, n_samples):
 class Sampling:
     """A scenario's sampled-data hook: fresh() gives a new controller and its sampler for one run."""
 
-    def __init__(self, scenario):
+    def __init__(self, scenario, params=None):
         self.scenario = sc = scenario
+        self.params = p = sc.params() if params is None else params
         self.n_sub = int(round(sc.sample_period / sc.h))
         self.noise = measurement_noise(sc, sc.n_steps // self.n_sub + 1)
-        p = sc.params()
         xhat0 = np.array(sc.data["initial"].get("xhat", [0.0] * 2 * sc.n_joints))
         # the observer state: the scenario's initial estimate, z = -alpha what (tauhat(0) = 0), eta = 0
         self.s0 = np.concatenate([xhat0, -p["alpha"] * xhat0[1::2], np.zeros(sc.n_joints)])
 
     def fresh(self):
         """A new controller (the state-feedback law around it: exogen.feedback) and its sampler for one run."""
-        ctrl = Controller.from_scenario(self.scenario)
+        ctrl = Controller.from_scenario(self.scenario, params=self.params)
         ctrl.set_observer(self.s0)
         u = models.model(self.scenario.model_file).states("driven").index("u1")
         law = ctrl._c
         if self.scenario.state_feedback:
             from .feedback import compiled
-            law = compiled(self.scenario, ctrl)
+            law = compiled(self.scenario, ctrl, self.params)
         return law.sampler(self.n_sub, self.noise, self.scenario.data.get("sensor", {}).get(
             "quantization_rad", 0.0), u)
 

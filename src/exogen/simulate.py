@@ -60,22 +60,23 @@ class Result:
 class Loop:
     """What the compiled loop needs of a scenario: its model's closed loop, record, initial state, hooks.
 
-    plant=True: the driven plant alone (exogen.Plant), its torque the caller's, no controller and no sampler."""
+    plant=True: the driven plant alone (exogen.Plant), its torque the caller's, no controller and no sampler;
+    params: a record in place of the scenario's (a batch's run of a sampled-data scenario)."""
 
-    def __init__(self, scenario, plant=False):
+    def __init__(self, scenario, plant=False, params=None):
         if not isinstance(scenario, Scenario):
             raise TypeError(f"expected a Scenario (exogen.load_scenario), got {type(scenario).__name__}")
         self.scenario = sc = scenario
         if not plant:
             stability.check(sc)
         self.model = models.model(sc.model_file)
-        self.params = sc.params()
+        self.params = sc.params() if params is None else params
         mode = "driven" if plant else sc.loop_mode
         self.index = self.model.loop_index(mode, sc.model, extended(self.params))
         self.raw = models.check_record(sc.model_file, self.params)
         self.reference = desired.from_scenario(sc).native(self.params.dtype)
         self.n_out = len(self.model.outputs)
-        self.sampler = sampled.Sampling(sc) if sc.sampled and not plant else None
+        self.sampler = sampled.Sampling(sc, self.params) if sc.sampled and not plant else None
         self.x0 = sampled.driven_state(sc) if mode == "driven" else sc.initial_state()
 
     def delay(self):
