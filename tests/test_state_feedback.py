@@ -337,3 +337,30 @@ def test_a_sweep_over_a_state_feedback_base(tmp_path):
     assert np.allclose([res.rows[1]["rmse_on1"], res.rows[1]["rmse_on2"]],
                        indices(one.t[on], one.error[on])["rmse"], rtol=1e-15)
     assert res.rows[0]["rmse_on1"] != res.rows[1]["rmse_on1"]
+
+
+def test_bad_input_to_the_control_systems():
+    sc = exogen.load_scenario("hgo-do-fb", ["controller.rate_hz=1000"])
+    with pytest.raises(ValueError, match=r"state: expected shape \(4,\), got \(2,\)"):
+        exogen.controller_system(sc, 0.0, [0.1, 0.2])
+    with pytest.raises(ValueError, match="t: must be finite"):
+        exogen.controller_system(sc, float("nan"), np.zeros(4))
+    with pytest.raises(ValueError, match="needs controller.rate_hz"):
+        exogen.controller_system(exogen.load_scenario("hgo-do-fb"), 0.0, np.zeros(4))
+    with pytest.raises(TypeError, match="plant_system: expected an exogen.Scenario"):
+        exogen.plant_system("hgo-do-fb")
+    P = exogen.plant_system(sc)
+    with pytest.raises(ValueError, match=r"state: expected shape \(4,\), got \(2,\)"):
+        P.updfcn(0.0, np.zeros(2), np.zeros(4), None)
+    with pytest.raises(ValueError, match=r"u \(tau, tau_load\): must be finite"):
+        P.updfcn(0.0, np.zeros(4), [0.0, np.inf, 0.0, 0.0], None)
+    with pytest.raises(ValueError, match="to_control: the scenario has"):
+        exogen.to_control(scenario(), 0.0, np.zeros(6))
+
+
+def test_the_controller_without_qdot_where_it_reads_it():
+    """The DO and nominal configurations read the measured qdot: without it one line, not a crash."""
+    c = exogen.Controller("exo2", [0.0, 0.0], kp=[1, 1], kd=[1, 1], alpha=[1, 1], theta=[1, 1], Ts=1e-3, config="DO")
+    with pytest.raises(ValueError, match="qdot: the DO configuration reads the measured qdot"):
+        c.step([0.0, 0.0])
+    assert np.all(np.isfinite(c.step([0.0, 0.0], [0.0, 0.0])))

@@ -85,6 +85,9 @@ class Controller:
                                                                     ("qddot_d", qddot_d))]
         # measurements may be non-finite: the controller reports it (BAD_MEASUREMENT) and holds its torque
         q = as_vector(q, n, "q", finite=False)
+        if qdot is None and CONFIGS[self.config] in ("NOMINAL", "DO"):
+            raise ValueError(f"qdot: the {CONFIGS[self.config]} configuration reads the measured qdot "
+                             f"({n} numbers); only the HGO configurations run without it")
         w = None if qdot is None else as_vector(qdot, n, "qdot", finite=False)
         tau, _ = self._c.step(q, w, *ref)
         return tau

@@ -122,20 +122,29 @@ def to_control(scenario: "Scenario", t: float, state: ArrayLike, eps: float = 1e
                       name=f"{sc.name}_closed_loop")
 
 
+def _scenario(scenario, what):
+    """scenario, or TypeError naming what takes one."""
+    from .scenario import Scenario
+    if not isinstance(scenario, Scenario):
+        raise TypeError(f"{what}: expected an exogen.Scenario (exogen.load_scenario), got {type(scenario).__name__}")
+    return scenario
+
+
 def plant_system(scenario: "Scenario") -> Any:
     """The scenario's plant as a control.NonlinearIOSystem: states x = [q1, q1dot, ...], inputs tau1..n and
     tau_load1..n (the load, eq. 9, on from t_on with the interaction), outputs the state; its update is the
     compiled driven plant (exogen.Plant's kernel, Taylor delay), friction and mismatch as the scenario's."""
     control = optional("control", "control")
-    sc, m = scenario, models.model(scenario.model_file)
+    sc = _scenario(scenario, "plant_system")
+    m = models.model(sc.model_file)
     p, n = sc.params(), m.n
     index, ref = m.loop_index("driven", sc.model, extended(p)), desired.from_scenario(sc).native(p.dtype)
     names = m.states("passive")
 
     def update(t, x, u, params=None):
-        rec = p.copy()
+        rec, u = p.copy(), as_vector(u, 2 * n, "u (tau, tau_load)")
         rec["tau_load"] = u[n:]
-        z = np.concatenate([np.asarray(x, dtype=float), np.asarray(u[:n], dtype=float)])
+        z = np.concatenate([as_vector(x, 2 * n, "state"), u[:n]])
         return native().closed_loop(m.kernels, index, float(t), z, models.check_record(sc.model_file, rec),
                                     int(t >= sc.t_on), len(m.outputs), None, ref)[0][:2 * n]
 
@@ -169,13 +178,14 @@ def controller_system(scenario: "Scenario", t: float, state: ArrayLike, eps: flo
     configurations), the reference q1d.., q1d_dot.., q1d_ddot..; output tau1.. (central differences)."""
     from .sampled import config
     control = optional("control", "control")
-    sc, m = scenario, models.model(scenario.model_file)
+    sc = _scenario(scenario, "controller_system")
+    m = models.model(sc.model_file)
     if sc.rate_hz is None or sc.state_feedback:
         raise ValueError("controller_system: needs controller.rate_hz and the flatness law (controller.mode)")
     n, p = m.n, sc.params()
-    x = as_vector(state, 2 * n, "state")
+    x, t = as_vector(state, 2 * n, "state"), float(as_vector(t, 1, "t")[0])
     w_in = config(sc) in ("NOMINAL", "DO")
-    ref = desired.evaluate(desired.from_scenario(sc), float(t), p, sc.model_file)[0]
+    ref = desired.evaluate(desired.from_scenario(sc), t, p, sc.model_file)[0]
     s0 = np.concatenate([x, -np.asarray(p["alpha"], dtype=float).reshape(-1) * x[1::2], np.zeros(n)])
     w0 = np.concatenate([x[0::2], x[1::2] if w_in else [], ref])
     step = _controller_map(sc, n, w_in)
