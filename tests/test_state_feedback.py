@@ -364,3 +364,22 @@ def test_the_controller_without_qdot_where_it_reads_it():
     with pytest.raises(ValueError, match="qdot: the DO configuration reads the measured qdot"):
         c.step([0.0, 0.0])
     assert np.all(np.isfinite(c.step([0.0, 0.0], [0.0, 0.0])))
+
+
+def test_the_closed_loop_fmu_runs_the_law_as_simulate(tmp_path):
+    """The closed-loop FMU of an HGO-fed law with both feed-forwards: FMPy's run against exogen.simulate."""
+    fmpy = pytest.importorskip("fmpy")
+    from exogen import fmu
+    sets = ["controller.mode=state-feedback", f"controller.K={K0}", "controller.feedback=hgo",
+            "controller.feedforward=reference", "controller.do_feedforward=true", "simulation.duration=3",
+            "disturbance.t_on=1.5"]
+    path = fmu.build("hgo-do-fb", "closed-loop", tmp_path / "sf.fmu", sets)
+    names = [f"{k}{i}" for k in ("q", "tau") for i in (1, 2)]
+    r = fmpy.simulate_fmu(str(path), start_time=0.0, stop_time=3.0, step_size=1e-3, output_interval=1e-3,
+                          output=names)
+    res = exogen.simulate(exogen.load_scenario("hgo-do-fb", sets))
+    assert np.abs(np.stack([r["q1"], r["q2"]], axis=1) - res.x[:, 0::2]).max() < 1e-9
+    assert np.abs(np.stack([r["tau1"], r["tau2"]], axis=1) - res.tau).max() < 1e-9
+    with pytest.raises(exogen.ScenarioError, match="controller.mode: the controller FMU runs the flatness law"):
+        fmu.build("hgo-do-fb", "controller", tmp_path / "c.fmu", sets)
+    assert not (tmp_path / "c.fmu").exists()

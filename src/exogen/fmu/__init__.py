@@ -56,7 +56,10 @@ def check(sc, kind):
     """ScenarioError unless the scenario can become an FMU of this kind."""
     if kind not in KINDS:
         raise ValueError(f"kind: {kind!r}; allowed: {', '.join(KINDS)}")
-    if kind != "plant" and sc.rate_hz is None:
+    if kind == "controller" and sc.state_feedback:
+        raise ScenarioError(f"{sc.source}: controller.mode: the controller FMU runs the flatness law; a "
+                            f"state-feedback law runs in the closed-loop FMU (--kind closed-loop)")
+    if kind != "plant" and not sc.sampled:
         raise ScenarioError(f"{sc.source}: controller.rate_hz: missing; the {kind} FMU runs the embedded "
                             f"controller (e.g. --set controller.rate_hz=1000)")
     ref_kind = sc.data["reference"].get("kind", "sine")

@@ -114,14 +114,32 @@ def config_header(sc, kind, lay, identifier, guid, noise_rows):
         lines += [f'#include "{sym["headers"][1]}"', f"#define EXO_LOOP {f}", f"#define EXO_LOOP_X {fx}",
                   f"#define EXO_LOOP_CONSTS_FN {consts}", f"#define EXO_LOOP_X_CONSTS_FN {consts_x}",
                   f"#define EXO_LOOP_CONSTANTS {count}", f"#define EXO_LOOP_X_CONSTANTS {count_x}"]
-    return "\n".join(lines + _config_controller(sc, kind) + ["#endif", ""])
+    return "\n".join(lines + _config_controller(sc, kind) + _config_feedback(sc, kind) + ["#endif", ""])
+
+
+def _config_feedback(sc, kind):
+    """A state-feedback closed loop's lines (docs/state-feedback.md): the law of native/feedback.h, its K,
+    x_eq, u_eq compiled in, and the model's blocks M, c, G for the reference's computed torque."""
+    if kind != "closed-loop" or not sc.state_feedback:
+        return []
+    from ..feedback import SOURCES, gains
+    c = sc.data["controller"]
+    K, x_eq, u_eq = gains(sc)
+    prefix = models.model(sc.model_file).meta["symbols"]["params"][:-len("_params")]
+    arr = lambda v: "{" + ", ".join(_c_double(x) for x in np.ravel(v)) + "}"  # noqa: E731
+    return ["#define EXO_FEEDBACK 1", f"#define EXO_FB_SOURCE {SOURCES.index(c.get('feedback', 'state'))}",
+            f"#define EXO_FB_TRACK {int(c.get('feedforward') == 'reference')}",
+            f"#define EXO_FB_DO_FF {int(bool(c.get('do_feedforward', False)))}",
+            f"#define EXO_FB_K {arr(K)}", f"#define EXO_FB_X_EQ {arr(x_eq)}", f"#define EXO_FB_U_EQ {arr(u_eq)}",
+            f"#define EXO_FB_M {prefix}_lagrangian_M", f"#define EXO_FB_C {prefix}_lagrangian_c",
+            f"#define EXO_FB_G {prefix}_lagrangian_G"]
 
 
 def noise_table(sc, kind):
     """The closed loop's [sensor] angle noise per sample (exogen.sampled.measurement_noise), or None."""
     if kind != "closed-loop" or sc.data.get("sensor", {}).get("noise_std_rad", 0.0) == 0.0:
         return None
-    n_sub = int(round(1.0 / (sc.rate_hz * sc.h)))
+    n_sub = int(round(sc.sample_period / sc.h))
     return np.ascontiguousarray(sampled.measurement_noise(sc, sc.n_steps // n_sub + 1), dtype="<f8")
 
 
@@ -136,7 +154,7 @@ def write_sources(folder, sc, kind, config):
         if not (gen / f).is_file():
             raise FmuError(f"{gen / f}: missing (run `make derive`)")
         shutil.copy(gen / f, src / f)
-    for f in ("loop.h", "metrics.h", "reference.h", "table.h", "trig.h"):
+    for f in ("feedback.h", "loop.h", "metrics.h", "reference.h", "table.h", "trig.h"):
         shutil.copy(NATIVE / f, src / f)
     for h in fmi_headers():
         shutil.copy(h, src / h.name)

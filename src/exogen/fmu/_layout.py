@@ -128,7 +128,7 @@ def own_vars(sc, kind, at):
         out.append(Var("h", at["h"], "parameter", "fixed", "s", "RK4 step of the plant (simulation.h)", sc.h))
     if kind != "plant":
         out.append(Var("Ts", at["Ts"], "parameter", "fixed", "s", "sample period of the embedded controller "
-                       "(1 / controller.rate_hz)", 1.0 / sc.rate_hz))
+                       "(1 / controller.rate_hz; a state-feedback law without a rate: h)", sc.sample_period))
         out.append(Var("quantization", at["quantization"], "parameter", "tunable", "rad",
                        "encoder resolution of the measured angles (sensor.quantization_rad; 0: none)",
                        float(sc.data.get("sensor", {}).get("quantization_rad", 0.0))))

@@ -75,7 +75,7 @@ def model_description(sc, kind, lay, identifier, guid, source_files, noise):
     cats = ET.SubElement(root, "LogCategories")
     for name, text in (("logStatusError", "errors of the FMI layer"), ("logStatusWarning", "warnings")):
         ET.SubElement(cats, "Category", {"name": name, "description": text})
-    step = sc.h if kind == "plant" else 1.0 / sc.rate_hz
+    step = sc.h if kind == "plant" else sc.sample_period
     ET.SubElement(root, "DefaultExperiment", {"startTime": "0.0", "stopTime": repr(float(sc.duration)),
                                               "stepSize": repr(float(step))})
     mv = ET.SubElement(root, "ModelVariables")

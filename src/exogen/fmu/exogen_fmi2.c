@@ -26,6 +26,9 @@
 /* the one shape this FMU's loop has: loop.h's steps with constant sizes */
 #define EXO_SHAPES(X) X(EXO_N_STATE, EXO_N_ANGLES, EXO_J)
 #include "loop.h"
+#ifdef EXO_FEEDBACK
+#include "feedback.h"                    /* a state-feedback closed loop (docs/state-feedback.md) */
+#endif
 
 #define EXO_HAS_PLANT (EXO_KIND != EXO_KIND_CONTROLLER)
 #define EXO_HAS_CTRL (EXO_KIND != EXO_KIND_PLANT)
@@ -71,6 +74,10 @@ typedef struct {
     double *noise;                       /* (rows, J) angle noise per sample (closed loop) */
     long noise_rows;
     int noise_fixed;                     /* 1: the [sensor] table of the resources; 0: zeros, grown on demand */
+#endif
+#ifdef EXO_FEEDBACK
+    exo_feedback fb;                     /* the state-feedback law around ctrl, the sampler's step */
+    exo_params fb_rec;                   /* the record with its plant set to the controller's model (M, c, G) */
 #endif
 } exo_fmu;
 
@@ -166,6 +173,62 @@ static void fmu_ctrl_start(exo_fmu *m)
 }
 #endif
 
+#ifdef EXO_FEEDBACK
+/* The controller's log for the state-feedback law (native/feedback.h), in the shims' order: s, tauhat,
+ * tauhat_d, tau. */
+static int fmu_ctrl_log(const void *c, double *out)
+{
+    const exo_ctrl *x = (const exo_ctrl *)c;
+    for (int i = 0; i < 4 * EXO_J; ++i)
+        out[i] = (double)x->s[i];
+    for (int i = 0; i < EXO_J; ++i) {
+        out[4 * EXO_J + i] = (double)x->tauhat[i];
+        out[5 * EXO_J + i] = (double)x->tauhat_d[i];
+        out[6 * EXO_J + i] = (double)x->tau[i];
+    }
+    return 0;
+}
+
+/* The torque the observers integrate over the next sample: the one the law applied. */
+static int fmu_ctrl_torque(void *c, const double *tau)
+{
+    exo_ctrl *x = (exo_ctrl *)c;
+    for (int i = 0; i < EXO_J; ++i)
+        x->tau[i] = (exo_creal)tau[i];
+    return 0;
+}
+
+/* The law: K, x_eq, u_eq compiled in (exogen.fmu), tau_max and the controller's model from the record. */
+static void fmu_feedback_fill(exo_fmu *m)
+{
+    exo_feedback *f = &m->fb;
+    const double K[2 * EXO_J * EXO_J] = EXO_FB_K, x_eq[2 * EXO_J] = EXO_FB_X_EQ, u_eq[EXO_J] = EXO_FB_U_EQ;
+    f->joints = EXO_J;
+    f->source = EXO_FB_SOURCE;
+    f->track = EXO_FB_TRACK;
+    f->do_ff = EXO_FB_DO_FF;
+    for (int i = 0; i < 2 * EXO_J * EXO_J; ++i)
+        f->K[i] = K[i];
+    for (int i = 0; i < EXO_J; ++i) {
+        f->x_eq[2 * i] = x_eq[2 * i];
+        f->x_eq[2 * i + 1] = x_eq[2 * i + 1];
+        f->u_eq[i] = u_eq[i];
+        f->tau_max[i] = m->r.rec.tau_max[i];
+    }
+    m->fb_rec = m->r.rec;
+    m->fb_rec.plant = m->r.rec.ctrl;
+    f->M = EXO_FB_M;
+    f->c = EXO_FB_C;
+    f->G = EXO_FB_G;
+    f->record = &m->fb_rec;
+    f->inner = &m->ctrl;
+    f->inner_p = &m->cp;
+    f->inner_step = fmu_ctrl_step;
+    f->inner_log = fmu_ctrl_log;
+    f->inner_torque = fmu_ctrl_torque;
+}
+#endif
+
 /* ---- parameters ---- */
 
 static int fmu_bad_links(const double *m, const double *l, const double *d, const double *d_perp, const double *I,
@@ -229,6 +292,9 @@ static int fmu_apply(exo_fmu *m)
 #if EXO_HAS_CTRL
     fmu_fill_cparams(&m->cp, &m->r.rec, m->r.v[EXO_VR_TS]);
     m->smp.quantum = m->r.v[EXO_VR_QUANTIZATION];
+#endif
+#ifdef EXO_FEEDBACK
+    fmu_feedback_fill(m);
 #endif
     m->dirty = 0;
     return 0;
@@ -389,6 +455,14 @@ static int fmu_closed_start(exo_fmu *m)
     smp->ctrl = &m->ctrl;
     smp->cparams = &m->cp;
     smp->step = fmu_ctrl_step;
+#ifdef EXO_FEEDBACK
+    fmu_feedback_fill(m);
+    for (int i = 0; i < EXO_J; ++i)
+        m->fb.tau[i] = 0.0;
+    smp->ctrl = &m->fb;
+    smp->cparams = NULL;
+    smp->step = exo_feedback_step;
+#endif
     smp->log = NULL;
     smp->noise = m->noise;
     smp->quantum = m->r.v[EXO_VR_QUANTIZATION];
