@@ -55,16 +55,6 @@ cdef class Feedback:
         self.f.inner, self.f.inner_p = inner.c, inner.p
         self.f.inner_step, self.f.inner_log, self.f.inner_torque = inner.step_, inner.log_, inner.torque_
 
-    def step(self, double[::1] q, double[::1] w, double[::1] qd, double[::1] qdd, double[::1] qddd):
-        """One sample: (torque to hold, status) from the measured q, qdot and the reference."""
-        cdef int J = self.f.joints
-        if q.shape[0] != J or w.shape[0] != J or qd.shape[0] != J or qdd.shape[0] != J or qddd.shape[0] != J:
-            raise ValueError(f"q, qdot and the reference take {J} entries")
-        tau = np.empty(J)
-        cdef double[::1] tv = tau
-        status = feedback_step(&self.f, NULL, &q[0], &w[0], &qd[0], &qdd[0], &qddd[0], &tv[0])
-        return tau, status
-
     def sampler(self, long n_sub, double[:, ::1] noise, double quantum, int u_index):
         """The run loop's sampled-data hook (Sampler) around this law, for one run."""
         cdef int J = self.f.joints
