@@ -22,12 +22,12 @@ from .sim.plant import Plant, Plants
 from .sim.sampled import Controller
 from .sim.simulate import Result, Stepper, simulate
 from .sim.stability import linearize
-from .sim.statespace import to_control
+from .sim.statespace import controller_system, plant_system, to_control
 from .sweep import sweep  # the function; the package exogen.sweep is also `python -m exogen.sweep`
 
 from ._version import __version__  # noqa: F401  (exogen.__version__)
 
 __all__ = ["BatchResult", "Controller", "Model", "ModelError", "Plant", "Plants", "Result", "Scenario",
-           "ScenarioError", "SimulationDiverged", "Stepper", "available", "controller_sources", "linearize",
-           "load_scenario", "model", "native_info", "simulate", "simulate_batch", "sweep", "symbolic", "to_control",
-           "wearer_segments"]
+           "ScenarioError", "SimulationDiverged", "Stepper", "available", "controller_sources", "controller_system",
+           "linearize", "load_scenario", "model", "native_info", "plant_system", "simulate", "simulate_batch", "sweep",
+           "symbolic", "to_control", "wearer_segments"]

@@ -63,17 +63,18 @@ class Controller:
 
     @classmethod
     def from_scenario(cls, scenario: "Scenario", q0: ArrayLike | None = None,
-                      single: bool | None = None) -> "Controller":
-        """The controller a scenario with controller.rate_hz runs (its gains, model and actuator limit)."""
-        p, c = scenario.params(), scenario.data["controller"]
-        rate = scenario.rate_hz
-        if rate is None:
+                      single: bool | None = None, params: "np.ndarray | None" = None) -> "Controller":
+        """The controller a scenario with controller.rate_hz runs (its gains, model and actuator limit); with
+        state feedback, the observers it feeds (sampled every sample_period); params: a record of the
+        scenario's model file in place of its own (a batch's run)."""
+        p, c = scenario.params() if params is None else params, scenario.data["controller"]
+        if not scenario.sampled:
             raise ValueError("the scenario has no controller.rate_hz (the continuous-time controller)")
         if single is None:
             single = c["precision"] == "float"
         q0 = np.array(scenario.data["initial"]["x"])[0::2] if q0 is None else q0
         return cls(scenario.model_file, q0, kp=p["kp"], kd=p["kd"], alpha=p["alpha"], theta=p["theta"],
-                   Ts=1.0 / rate, tau_max=p["tau_max"], config=config(scenario), method=c["discretization"],
+                   Ts=scenario.sample_period, tau_max=p["tau_max"], config=config(scenario), method=c["discretization"],
                    observer=c["observer"], single=single, **{k: p["ctrl"][k] for k in models.LINK_KEYS})
 
     def step(self, q: ArrayLike, qdot: ArrayLike | None = None, q_d: ArrayLike | None = None,
@@ -84,6 +85,9 @@ class Controller:
                                                                     ("qddot_d", qddot_d))]
         # measurements may be non-finite: the controller reports it (BAD_MEASUREMENT) and holds its torque
         q = as_vector(q, n, "q", finite=False)
+        if qdot is None and CONFIGS[self.config] in ("NOMINAL", "DO"):
+            raise ValueError(f"qdot: the {CONFIGS[self.config]} configuration reads the measured qdot "
+                             f"({n} numbers); only the HGO configurations run without it")
         w = None if qdot is None else as_vector(qdot, n, "qdot", finite=False)
         tau, _ = self._c.step(q, w, *ref)
         return tau
@@ -135,20 +139,25 @@ def measurement_noise(scenario, n_samples):
 class Sampling:
     """A scenario's sampled-data hook: fresh() gives a new controller and its sampler for one run."""
 
-    def __init__(self, scenario):
+    def __init__(self, scenario, params=None):
         self.scenario = sc = scenario
-        self.n_sub = int(round(1.0 / (sc.rate_hz * sc.h)))
+        self.params = p = sc.params() if params is None else params
+        self.n_sub = int(round(sc.sample_period / sc.h))
         self.noise = measurement_noise(sc, sc.n_steps // self.n_sub + 1)
-        p = sc.params()
         xhat0 = np.array(sc.data["initial"].get("xhat", [0.0] * 2 * sc.n_joints))
         # the observer state: the scenario's initial estimate, z = -alpha what (tauhat(0) = 0), eta = 0
         self.s0 = np.concatenate([xhat0, -p["alpha"] * xhat0[1::2], np.zeros(sc.n_joints)])
 
     def fresh(self):
-        ctrl = Controller.from_scenario(self.scenario)
+        """A new controller (the state-feedback law around it: exogen.sim.feedback) and its sampler for one run."""
+        ctrl = Controller.from_scenario(self.scenario, params=self.params)
         ctrl.set_observer(self.s0)
         u = models.model(self.scenario.model_file).states("driven").index("u1")
-        return ctrl._c.sampler(self.n_sub, self.noise, self.scenario.data.get("sensor", {}).get(
+        law = ctrl._c
+        if self.scenario.state_feedback:
+            from .feedback import compiled
+            law = compiled(self.scenario, ctrl, self.params)
+        return law.sampler(self.n_sub, self.noise, self.scenario.data.get("sensor", {}).get(
             "quantization_rad", 0.0), u)
 
 
