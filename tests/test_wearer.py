@@ -60,14 +60,9 @@ def _positions(q, l, d_w, foot_at_end):
 def test_the_strapped_leg_adds_its_kinetic_and_potential_energy_on_exo2(d_perp):
     """M and G of exo2 with a 70 kg, 1.75 m wearer, less the exoskeleton's own, equal the wearer's segments'
     sum_k m_k Jv_k^T Jv_k + I_k Jw_k^T Jw_k and dV/dq of V = g sum_k m_k y_k, written here from positions (the
-<<<<<<< HEAD
-    foot carried at the shank's end, exogen.scenario.wearer's rule for a segment without a link)."""
-    sc = exogen.load_scenario("gait")
-=======
     foot carried at the shank's end, exogen.scenario.wearer's rule for a segment without a link); also with the links'
     centres of mass off the line (d_perp), where the merged body's centre and inertia take both components."""
     sc = exogen.load_scenario("gait", [f"parameters.d_perp={list(d_perp)}"])
->>>>>>> aan
     m = exogen.model("exo2")
     exo = m.params(d_perp=list(d_perp))
     seg = exogen.wearer_segments(70.0, 1.75)
