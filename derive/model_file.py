@@ -131,22 +131,7 @@ def load_model(path, text=None):
     g = _number(fail, "(top level)", "g", doc.get("g", 9.81))
     links = _table_list(fail, doc, "links")
     joints = _table_list(fail, doc, "joints")
-    values = {f: [] for f in (*LINK_FIELDS, "across")}
-    link_names = []
-    for i, link in enumerate(links):
-        lname = _part_name(fail, f"link {i + 1}", link.get("name", f"{i + 1}"), link_names)
-        where = f"link {i + 1} ({lname})"
-        _unknown(fail, where, link, ("name", *LINK_FIELDS))
-        for f, doc_f in LINK_FIELDS.items():
-            if f not in link:
-                fail(f"{where}: {f}: missing ({doc_f})")
-            if f == "com":
-                along, across = _com(fail, where, link[f])
-                values["com"].append(along)
-                values["across"].append(across)
-            else:
-                values[f].append(_number(fail, where, f, link[f]))
-        link_names.append(lname)
+    values, link_names = _links(fail, links)
     if len(joints) != len(links):
         fail(f"joints: {len(joints)} joints for {len(links)} links; one joint per link")
     signs, rests, joint_names = [], [], []
@@ -183,6 +168,27 @@ def load_model(path, text=None):
     return ModelSpec(name, description, chain, tuple(link_names), tuple(joint_names),
                      tuple(values["mass"]), tuple(values["length"]), tuple(values["com"]), tuple(values["across"]),
                      tuple(values["inertia"]), g, k, _variants(fail, doc, chain))
+
+
+def _links(fail, links):
+    """({field: [per link]}, with "across" beside "com"; [link names]) of the [[links]] tables, checked."""
+    values = {f: [] for f in (*LINK_FIELDS, "across")}
+    link_names = []
+    for i, link in enumerate(links):
+        lname = _part_name(fail, f"link {i + 1}", link.get("name", f"{i + 1}"), link_names)
+        where = f"link {i + 1} ({lname})"
+        _unknown(fail, where, link, ("name", *LINK_FIELDS))
+        for f, doc_f in LINK_FIELDS.items():
+            if f not in link:
+                fail(f"{where}: {f}: missing ({doc_f})")
+            if f == "com":
+                along, across = _com(fail, where, link[f])
+                values["com"].append(along)
+                values["across"].append(across)
+            else:
+                values[f].append(_number(fail, where, f, link[f]))
+        link_names.append(lname)
+    return values, link_names
 
 
 def _part_name(fail, where, name, taken):
