@@ -177,19 +177,24 @@ def compiled(model, numbers):
 
 
 def pinocchio_worst(urdf_text, ours, joints, g, seed, down=(0.0, 0.0, -1.0)):
-    """Worst relative difference (to each quantity's largest entry) of ours(q, v) = (M, c, G) against
-    Pinocchio's crba, rnea(q, v, 0) - rnea(q, 0, 0) and computeGeneralizedGravity, at random states."""
+    """Worst relative difference of ours(q, v) = (M, c, G) against Pinocchio's model of urdf_text (worst_relative)."""
     pin = pytest.importorskip("pinocchio")
     pm = pin.buildModelFromXML(urdf_text)
-    n = len(joints)
-    assert pm.nq == pm.nv == n
+    assert pm.nq == pm.nv == len(joints)
     pm.gravity.linear = g * np.array(down)                            # the model's gravity, in the root's frame
-    data = pm.createData()
     order = [pm.idx_qs[pm.getJointId(j)] for j in joints]            # Pinocchio's index of each model joint
+    return worst_relative(pin, pm, order, ours, seed)
+
+
+def worst_relative(pin, pm, order, ours, seed, states=STATES):
+    """Worst relative difference (to each quantity's largest entry) of ours(q, v) = (M, c, G) against
+    Pinocchio's crba, rnea(q, v, 0) - rnea(q, 0, 0) and computeGeneralizedGravity of pm at random states;
+    order: Pinocchio's index of each of our joints."""
+    data, n = pm.createData(), len(order)
     rng = np.random.default_rng(seed)
     worst = {"M": 0.0, "c": 0.0, "G": 0.0}
     zero = np.zeros(n)
-    for _ in range(STATES):
+    for _ in range(states):
         q, v = rng.uniform(-math.pi, math.pi, n), rng.uniform(-5, 5, n)
         qp, vp = np.empty(n), np.empty(n)
         qp[order], vp[order] = q, v                                   # the same angles: no sign, no offset

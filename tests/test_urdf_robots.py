@@ -9,7 +9,6 @@ wrist joints held off the chain, and Romeo's left leg (hip yaw, hip roll and ank
 the model's locked at the same positions, the same gravity; M (crba), c (rnea(q, v, 0) - rnea(q, 0, 0))
 and G at random states, to 1e-12 of each quantity's largest entry.
 """
-import math
 import tomllib
 from pathlib import Path
 
@@ -18,6 +17,7 @@ import pytest
 
 import exogen
 from derive.urdf import main
+from test_urdf import worst_relative
 
 ROOT = Path(__file__).resolve().parents[1]
 DATA = ROOT / "tests" / "data" / "urdf"
@@ -79,23 +79,8 @@ def pinocchio_reduced(name):
 def worst_against_pinocchio(name, model, seed):
     """Worst relative difference of model's M, c, G against Pinocchio's reduced model at STATES states."""
     pin, pm, order = pinocchio_reduced(name)
-    data, n = pm.createData(), model.n
     assert np.allclose(pm.gravity.linear, [0.0, 0.0, -9.81])            # --gravity's default, the same g
-    rng = np.random.default_rng(seed)
-    worst = {"M": 0.0, "c": 0.0, "G": 0.0}
-    zero = np.zeros(n)
-    for _ in range(STATES):
-        q, v = rng.uniform(-math.pi, math.pi, n), rng.uniform(-5, 5, n)
-        qp, vp = np.empty(n), np.empty(n)
-        qp[order], vp[order] = q, v                                       # the same angles: no sign, no offset
-        M = pin.crba(pm, data, qp).copy()
-        M = np.triu(M) + np.triu(M, 1).T
-        c = pin.rnea(pm, data, qp, vp, zero) - pin.rnea(pm, data, qp, zero, zero)
-        G = pin.computeGeneralizedGravity(pm, data, qp).copy()
-        theirs = {"M": M[np.ix_(order, order)], "c": c[order], "G": G[order]}
-        for k, mine in (("M", model.M(q)), ("c", model.c(q, v)), ("G", model.G(q))):
-            worst[k] = max(worst[k], float(np.abs(mine - theirs[k]).max() / np.abs(theirs[k]).max()))
-    return worst
+    return worst_relative(pin, pm, order, lambda q, v: (model.M(q), model.c(q, v), model.G(q)), seed, STATES)
 
 
 @pytest.mark.parametrize("name", list(ROBOTS))
