@@ -12,6 +12,7 @@ evaluate the compiled C (exogen._native) on numpy arrays:
     m.n, m.joints, m.links
     m.M(q), m.c(q, qdot), m.G(q), m.J(q), m.foot(q), m.qddot(q, qdot, tau)
     m.linearize(q, qdot, tau) -> (A, B), m.to_control(q, qdot, tau) (python-control)
+    m.inverse_dynamics(q, qdot, qddot), m.energy(q, qdot) -> (T, V), m.positions(q) -> (joints, coms)
 
 Parameters default to the model file's numbers; m=, l=, d=, d_perp=, I=, g=
 override them by keyword (a number for every joint, or one per joint).
@@ -26,7 +27,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import ArrayLike
 
-from . import cache
+from . import cache, kinematics
 from ..bounds import allowed, outside
 from ..errors import ModelError  # noqa: F401  (models.ModelError)
 from ..safety import is_path
@@ -169,8 +170,9 @@ class Model:
     function of a SIMD target (None: the scalar library) giving the path of that library, built if missing.
     """
 
-    def __init__(self, id: str, info: dict, src: Any, libraries: Any, rebuild: str) -> None:
+    def __init__(self, id: str, info: dict, src: Any, libraries: Any, rebuild: str, text: Any = None) -> None:
         self.id, self.meta, self.src, self._libraries, self._rebuild = id, info, src, libraries, rebuild
+        self._text = text               # () -> the model file's bytes the kernels were derived from
         self.name = info["name"]
         self.hash = info["hash"]
         self.n = self.meta["n"]
@@ -273,6 +275,42 @@ class Model:
         """Inverse dynamics tau = M(q) qddot + c(q, qdot) + G(q), (n,) (eq. 1, no interaction)."""
         return (self.M(q, variant, params, **links) @ as_vector(qddot, self.n, "qddot")
                 + self.c(q, qdot, variant, params, **links) + self.G(q, variant, params, **links))
+
+    @functools.cached_property
+    def chain(self) -> kinematics.Chain:
+        """The joints' signs, rest angles and interaction point, read from the model file the kernels were
+        derived from; checked once against the derived interaction point (the foot kernel)."""
+        chain = kinematics.chain_of(self.id, self._text())
+        q = np.linspace(0.3, -0.2, self.n)
+        p = default_params(self.id)["plant"]
+        if not np.allclose(kinematics.contact_point(chain, *kinematics.points(chain, p, q)), self.foot(q),
+                           rtol=1e-12, atol=1e-12):
+            raise ModelError(f"{self.id}: the model file's chain is not the derived one; {self._rebuild}")
+        return chain
+
+    def _record(self, params, links):
+        """One parameter record: params (checked), or the model file's numbers with m=, l=, ... overriding."""
+        if params is not None and links:
+            raise TypeError("give params or m=, l=, d=, d_perp=, I=, g=, not both")
+        record = self.params(**links) if params is None else params
+        check_record(self.id, record)
+        return np.asarray(record).reshape(())
+
+    def positions(self, q: ArrayLike, params: np.ndarray | None = None,
+                  **links: ArrayLike) -> tuple[np.ndarray, np.ndarray]:
+        """(joints (n + 1, 2): the hip p_0 = (0, sum l), then each link's distal end p_i; centres of mass
+        c_i (n, 2)) at q, in (x forward, y up) [m] (docs/design.md section 1), with the record's plant."""
+        q = as_vector(q, self.n, "q")
+        return kinematics.points(self.chain, self._record(params, links)["plant"], q)
+
+    def energy(self, q: ArrayLike, qdot: ArrayLike, params: np.ndarray | None = None,
+               **links: ArrayLike) -> tuple[float, float]:
+        """(T, V) of the plant [J]: T = 1/2 qdot' M(q) qdot (the lagrangian M), V = sum_i m_i g y(c_i) with
+        the ground at y = 0 (docs/design.md section 2: G = dV/dq)."""
+        q, qdot = as_vector(q, self.n, "q"), as_vector(qdot, self.n, "qdot")
+        record = self._record(params, links)
+        T = 0.5 * float(qdot @ self.M(q, "lagrangian", record) @ qdot)
+        return T, kinematics.potential(record["plant"], kinematics.points(self.chain, record["plant"], q)[1])
 
     def rows(self, what: str, inputs: ArrayLike, params: np.ndarray, variant: str = "lagrangian") -> np.ndarray:
         """Block `what` (M, c, G, qddot, ...) at each row of inputs (N, its input size), one record checked
@@ -413,7 +451,8 @@ def _shipped(name: str) -> Model:
 
     def libraries(target):
         return BUILT / library(name, target)
-    return Model(name, info, src, libraries, REBUILD)
+    return Model(name, info, src, libraries, REBUILD,
+                 lambda: resources.files("exogen.model_files").joinpath(f"{name}.toml").read_bytes())
 
 
 def _validated(path: str, text: bytes):
@@ -449,4 +488,5 @@ def _by_path(path: str, mtime_ns: int, size: int) -> Model:
                                                                               target).library(target)
         except BuildError as e:
             raise ModelError(str(e)) from None
-    return Model(path, entry.meta, entry.src, libraries, f"remove {entry.path} (or `exogen-cache clear`) to rebuild it")
+    return Model(path, entry.meta, entry.src, libraries, f"remove {entry.path} (or `exogen-cache clear`) to rebuild it",
+                 lambda: text)
