@@ -390,3 +390,24 @@ def test_the_bound_takes_about_a_second_at_most(built, tmp_path):
     shutil.rmtree(folder, ignore_errors=True)
     print(f"one fmi2DoStep of 1e6 steps of h = {h} s, exo3 closed loop: {elapsed:.2f} s CPU")
     assert elapsed < 10.0
+
+
+@pytest.mark.parametrize("scenario, extra, key", [
+    ("hgo-do-fb", ["wearer.mass=70", "wearer.height=1.75", "wearer.capability=0.2", "wearer.capability_end=0.6"],
+     "wearer.capability_end"),
+    ("gait", ["controller.assist=as-needed", "wearer.capability=0.5"], "controller.assist"),
+])
+@pytest.mark.parametrize("kind", KINDS)
+def test_a_record_that_changes_between_chunks_is_refused_in_one_line(tmp_path, scenario, extra, key, kind):
+    """An FMU runs one record throughout: a capability ramp or assist-as-needed (exogen.sim.schedule) would run
+    the t = 0 record silently, so the export refuses them before anything is built (exit 2, nothing written)."""
+    import sys
+    out = tmp_path / "x.fmu"
+    sc = exogen.load_scenario(scenario, extra)                 # the scenario itself runs (exogen.simulate)
+    with pytest.raises(exogen.ScenarioError) as e:
+        fmu.build(sc, kind, out)
+    assert str(e.value).count("\n") == 0 and key in str(e.value) and "FMU runs one record" in str(e.value)
+    cli = subprocess.run([sys.executable, "-m", "exogen.fmu", scenario, *(a for x in extra for a in ("--set", x)),
+                          "--kind", kind, "--out", str(out)], capture_output=True, text=True)
+    assert cli.returncode == 2 and cli.stderr.count("\n") == 1 and key in cli.stderr, cli.stderr
+    assert list(tmp_path.iterdir()) == []

@@ -38,7 +38,7 @@ from pathlib import Path
 from ..errors import ScenarioError, UsageError
 from ..folders import atomic_file, check_file_target
 from ..scenario.file import Scenario, load_scenario
-from ..sim import stability
+from ..sim import schedule, stability
 from ._build import FmuError, compile_binary, config_header, noise_table, write_sources, zip_folder
 from ._layout import KINDS, layout
 from ._xml import model_description
@@ -56,6 +56,10 @@ def check(sc, kind):
     """ScenarioError unless the scenario can become an FMU of this kind."""
     if kind not in KINDS:
         raise ValueError(f"kind: {kind!r}; allowed: {', '.join(KINDS)}")
+    try:                              # a capability ramp or assist-as-needed changes the record between chunks
+        schedule.refuse(sc, f"the {kind} FMU")
+    except ValueError as e:
+        raise ScenarioError(f"{sc.source}: {e}") from None
     if kind != "plant" and sc.rate_hz is None:
         raise ScenarioError(f"{sc.source}: controller.rate_hz: missing; the {kind} FMU runs the embedded "
                             f"controller (e.g. --set controller.rate_hz=1000)")
