@@ -245,7 +245,7 @@ BAD = {
     "outside": (None, {"file": "../outside.csv"}, "relative to the scenario's folder"),
     "absolute": (None, {"file": "/etc/passwd.csv"}, "relative to the scenario's folder"),
     "missing-file": (None, {"file": "none.csv"}, "no such reference table"),
-    "not-csv": (None, {"file": "table.txt"}, "a .csv path"),
+    "not-csv": (None, {"file": "table.txt"}, "a .csv, .mot or .sto path"),
 }
 
 

@@ -3,7 +3,9 @@
 sine is section 6.1's q_d = amp sin(freq t) + offset, read from each run's
 parameter record (so batches and sweeps vary it per run); fourier is
 a0 + sum_k a_k cos(k w t) + b_k sin(k w t) over a base frequency w; table is
-a recorded CSV (columns t, then q_d per joint) smoothed by a quintic spline
+a recorded CSV (columns t, then q_d per joint) or an OpenSim motion file (.mot / .sto: a header to
+`endheader`, then a `time` column and named columns, chosen by `columns`, degrees converted when
+inDegrees=yes; docs/references.md), each column times its `signs`, smoothed by a quintic spline
 (scipy, periodic or not), converted to piecewise polynomials that the
 compiled loop evaluates (src/exogen/native/reference.h), so q_d, qdot_d and
 qddot_d are exact derivatives of one curve. Everything here is checked when
@@ -26,8 +28,12 @@ SCENARIO_KINDS = KINDS + ("gait",)
 #: the spline's degree: quintic, so qddot_d is twice continuously differentiable
 ORDER = 5
 #: which [reference] keys each kind takes (kind itself aside)
-KEYS = {"sine": ("amp", "freq", "offset"), "fourier": ("freq", "a0", "a", "b"), "table": ("file", "periodic"),
+KEYS = {"sine": ("amp", "freq", "offset"), "fourier": ("freq", "a0", "a", "b"), "table": ("file", "periodic", "columns", "signs"),
         "gait": ("cycle_s", "blend_s")}
+#: the keys a kind needs (the others are optional)
+REQUIRED = ("amp", "freq", "offset", "a0", "a", "b", "file")
+#: a table file's suffixes: CSV, and OpenSim's motion (.mot) and storage (.sto) files
+TABLE_SUFFIXES = (".csv", ".mot", ".sto")
 #: the gait kind's defaults: a normal cadence's cycle, a blend of one second from the initial posture
 GAIT_DEFAULTS = {"cycle_s": 1.1, "blend_s": 1.0}
 #: a periodic table's last row repeats its first to this relative tolerance
@@ -85,8 +91,8 @@ def _build(sc):
         if key != "kind" and key not in KEYS[kind]:
             fail(key, f"not used with kind = {kind!r}; it takes {', '.join(KEYS[kind])}")
     for key in KEYS[kind]:
-        if key not in r and key not in ("periodic", *GAIT_DEFAULTS):
-            fail(key, f"missing: kind = {kind!r} needs {', '.join(k for k in KEYS[kind] if k != 'periodic')}")
+        if key not in r and key not in ("periodic", "columns", "signs", *GAIT_DEFAULTS):
+            fail(key, f"missing: kind = {kind!r} needs {', '.join(k for k in KEYS[kind] if k in REQUIRED)}")
     if kind == "sine":
         return Desired("sine", n)
     if kind == "fourier":
@@ -127,10 +133,11 @@ def _fourier(r, n, fail):
 
 
 def _table_path(sc, name, fail):
-    """The table file's path: relative to the scenario's folder, inside it, a .csv."""
+    """The table file's path: relative to the scenario's folder, inside it, a .csv, .mot or .sto."""
     p = Path(name)
-    if p.is_absolute() or ".." in p.parts or not name.endswith(".csv"):
-        fail("file", f"{name!r}: allowed: a .csv path relative to the scenario's folder, inside it (no '..')")
+    if p.is_absolute() or ".." in p.parts or p.suffix.lower() not in TABLE_SUFFIXES:
+        fail("file", f"{name!r}: allowed: a .csv, .mot or .sto path relative to the scenario's folder, inside it "
+                     f"(no '..')")
     base = Path(sc.folder)
     full = (base / p).resolve()
     if os.path.commonpath([full, base.resolve()]) != str(base.resolve()):
@@ -151,6 +158,11 @@ def read_table(text: str, n: int, fail) -> np.ndarray:
         fail("file", f"every row needs {1 + n} numbers ({str(e).splitlines()[0]})")
     if data.shape[1] != 1 + n:
         fail("file", f"every row needs {1 + n} numbers (t, then q_d per joint), got {data.shape[1]}")
+    return _checked_rows(data, fail)
+
+
+def _checked_rows(data, fail):
+    """data (rows, 1 + n): finite, at least ORDER + 1 rows, t strictly increasing; or fail('file', ...)."""
     if not np.all(np.isfinite(data)):
         row = int(np.flatnonzero(~np.isfinite(data).all(axis=1))[0])
         fail("file", f"data row {row + 1}: every value must be finite")
@@ -161,6 +173,55 @@ def read_table(text: str, n: int, fail) -> np.ndarray:
         fail("file", f"data row {bad[0] + 2}: t = {data[bad[0] + 1, 0]:g} s does not increase; allowed: "
                      f"strictly increasing times")
     return data
+
+
+def _motion_header(lines, fail):
+    """({key: value} of an OpenSim motion file's header, the index of the line after `endheader`)."""
+    end = next((i for i, ln in enumerate(lines) if ln.strip().lower() == "endheader"), None)
+    if end is None:
+        fail("file", "no 'endheader' line; an OpenSim .mot / .sto file has a header (name, version=, nRows=, "
+                     "nColumns=, inDegrees=) ending in endheader")
+    head = {}
+    for ln in lines[:end]:
+        key, eq, value = ln.partition("=")
+        if eq:
+            head[key.strip().lower()] = value.strip()
+        elif ln.split() and ln.split()[0].lower() in ("datarows", "datacolumns"):   # the old .mot header
+            head[{"datarows": "nrows", "datacolumns": "ncolumns"}[ln.split()[0].lower()]] = ln.split()[-1]
+    degrees = head.get("indegrees", "no").lower()
+    if degrees not in ("yes", "no"):
+        fail("file", f"inDegrees={head['indegrees']!r}; allowed: yes or no (absent: no, radians, as OpenSim)")
+    head["indegrees"] = degrees
+    return head, end + 1
+
+
+def read_motion(text: str, columns, n: int, fail) -> np.ndarray:
+    """(rows, 1 + n): time and the named columns [rad] of an OpenSim .mot / .sto file's text (a header to
+    endheader, a row of labels from `time`, rows of numbers separated by tabs or spaces), degrees
+    converted when inDegrees=yes; nRows and nColumns, when given, checked."""
+    if not (isinstance(columns, list) and len(columns) == n):
+        fail("columns", f"a .mot / .sto file needs columns: the file's column of each of the model's {n} "
+                        f"joints, got {columns!r}")
+    lines = [ln for ln in text.splitlines() if ln.strip()]
+    head, at = _motion_header(lines, fail)
+    labels = lines[at].split() if at < len(lines) else []
+    if not labels or labels[0].lower() != "time":
+        fail("file", f"the row after endheader must label the columns from 'time', got {' '.join(labels[:4])!r}")
+    missing = [c for c in columns if c not in labels]
+    if missing:
+        fail("columns", f"{', '.join(map(repr, missing))} not in the file; it has {', '.join(labels)}")
+    try:
+        data = np.loadtxt(io.StringIO("\n".join(lines[at + 1:])), ndmin=2)
+    except ValueError as e:
+        fail("file", f"every row needs {len(labels)} numbers ({str(e).splitlines()[0]})")
+    for key, label, got in (("nrows", "nRows", len(data)), ("ncolumns", "nColumns", data.shape[1])):
+        if key in head and head[key] != str(got):
+            fail("file", f"the header says {label}={head[key]}, the table has {got}")
+    if data.shape[1] != len(labels):
+        fail("file", f"{len(labels)} labels, {data.shape[1]} numbers a row")
+    q = data[:, [labels.index(c) for c in columns]]
+    return _checked_rows(np.column_stack([data[:, 0], np.radians(q) if head["indegrees"] == "yes" else q]),
+                         fail)
 
 
 def _spline(t, q, periodic):
@@ -187,7 +248,7 @@ def _table(sc, r, n, fail):
         text = read_text(path, "reference table")
     except ScenarioError as e:
         fail("file", str(e))
-    data = read_table(text, n, fail)
+    data = _read_file(path, text, r, n, fail)
     t, q = data[:, 0], data[:, 1:]
     if periodic and not np.allclose(q[-1], q[0], rtol=PERIODIC_TOL, atol=PERIODIC_TOL):
         fail("periodic", f"a periodic table's last row must repeat its first (q_d at t = {t[-1]:g} s equals "
@@ -198,6 +259,21 @@ def _table(sc, r, n, fail):
     spl, breaks, coef = _spline(t, q, periodic)
     _check_resolved(spl, breaks, t, sc.h, fail)
     return Desired("table", n, table=data, periodic=bool(periodic), breaks=breaks, coef=coef, spline=spl)
+
+
+def _read_file(path, text, r, n, fail):
+    """The table's (rows, 1 + n) t and q_d [rad]: a CSV's, or the named columns of a .mot / .sto, times signs."""
+    if path.suffix.lower() == ".csv":
+        if "columns" in r:
+            fail("columns", "names the columns of a .mot or .sto file; a CSV's are t, then q_d per joint")
+        data = read_table(text, n, fail)
+    else:
+        data = read_motion(text, r.get("columns"), n, fail)
+    signs = np.array(r.get("signs", [1.0] * n), dtype=float)
+    if not np.all(np.abs(signs) == 1):
+        fail("signs", f"each +1 or -1 (the file's convention against the model's joint), got {signs.tolist()}")
+    data[:, 1:] *= signs
+    return data
 
 
 def _check_resolved(spl, breaks, t, h, fail):

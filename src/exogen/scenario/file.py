@@ -43,7 +43,7 @@ def _merge(where, base, doc):
         # the values the document keeps must fit the new model's joints
         for key, section in base.items():
             for sub, v in (section.items() if isinstance(section, dict) else ()):
-                if SCHEMA[key][sub].kind in ("joints", "vector", "matrix", "harmonics") and sub not in doc.get(key, {}):
+                if SCHEMA[key][sub].kind in ("joints", "vector", "matrix", "harmonics", "names") and sub not in doc.get(key, {}):
                     _check(where, f"{key}.{sub}", SCHEMA[key][sub], v, n)
     for key, value in doc.items():
         spec = SCHEMA.get(key)

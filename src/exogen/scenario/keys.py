@@ -44,7 +44,7 @@ def _kind(f: Field) -> str:
               "model": "a shipped model (" + ", ".join(f"`{c}`" for c in f.choices) + ") or a model file's path",
               "joints": f"n numbers{low}, or one for all joints",
               "vector": f"{f.size}n numbers{low}", "matrix": f"n rows of 2 numbers{low}",
-              "harmonics": "n rows of K >= 1 numbers each"}
+              "harmonics": "n rows of K >= 1 numbers each", "names": "n strings, one per joint"}
     return shapes.get(f.kind, f.kind)
 
 

@@ -25,7 +25,7 @@ MAX_STEPS = 10**9
 class Field:
     """One scenario key: its kind, its allowed range and its meaning."""
 
-    kind: str            # "str", "choice", "bool", "number", "joints", "vector", "matrix", "harmonics"
+    kind: str            # "str", "choice", "bool", "number", "joints", "vector", "matrix", "harmonics", "names"
     doc: str
     low: float = None    # numbers: inclusive lower bound unless strict
     strict: bool = False
@@ -79,9 +79,13 @@ SCHEMA: dict[str, Any] = {
                              optional=True),
                   "b": Field("harmonics", "fourier: b[i][k], sine coefficient of harmonic k + 1 of joint i [rad]",
                              optional=True),
-                  "file": Field("str", "table: CSV of t [s], then q_d [rad] per joint, relative to the scenario's "
-                                       "folder", optional=True),
+                  "file": Field("str", "table: CSV of t [s], then q_d [rad] per joint, or an OpenSim .mot / .sto "
+                                       "motion file, relative to the scenario's folder", optional=True),
                   "periodic": Field("bool", "table: repeat it with period t_last - t_first", optional=True),
+                  "columns": Field("names", "table, a .mot / .sto file: its column of each joint (e.g. "
+                                            "hip_flexion_r, knee_angle_r)", optional=True),
+                  "signs": Field("joints", "table: +1 or -1 per joint, the file's sign convention against the "
+                                           "model's joint (default 1)", optional=True),
                   "cycle_s": Field("number", "gait: the walking cycle's duration, repeated (default 1.1) [s]", 0.0,
                                    True, optional=True),
                   "blend_s": Field("number", "gait: blend from the initial posture into the cycle over "
@@ -196,6 +200,10 @@ def _check(where, key, f, v, n=None):
     if f.kind == "links":
         if not (isinstance(v, list) and 1 <= len(v) <= 3 and all(isinstance(e, str) for e in v)):
             where.fail(key, f"expected a list of 1 to 3 link names ({f.doc}), got {v!r}")
+        return v
+    if f.kind == "names":
+        if not (isinstance(v, list) and len(v) == n and all(isinstance(e, str) and e for e in v)):
+            where.fail(key, f"expected a list of {n} names, one per joint ({f.doc}), got {v!r}")
         return v
     if f.kind == "bool":
         if not isinstance(v, bool):
