@@ -30,6 +30,8 @@ def parser():
     ap.add_argument("--plot", action="store_true", help="also write the figures (needs exogen[plot])")
     ap.add_argument("--format", choices=plot.FORMATS, default="png",
                     help="file format of the figures with --plot: png, svg or pdf (default png), at 150 dpi")
+    ap.add_argument("--animate", action="store_true", help="also write a stick-figure animation of the run "
+                    "(animation.gif with Pillow, else .mp4 with ffmpeg; needs exogen[plot])")
     ap.add_argument("--force", action="store_true", help="replace an existing DIR/SCENARIO")
     ap.add_argument("--quiet", action="store_true", help="print nothing but errors")
     return ap
@@ -57,7 +59,7 @@ def _main(argv):
     if not args.scenario:
         return fail("no scenario given; choose one of: " + ", ".join(available()) + " (or a .toml path)")
     overrides = list(args.set) + ([f"model={args.model}"] if args.model else [])
-    if args.plot and not plot.available():
+    if (args.plot or args.animate) and not plot.available():
         return fail(plot.INSTALL_HINT)
     try:
         sc = load_scenario(args.scenario, overrides)
@@ -80,7 +82,7 @@ def _main(argv):
     figs = plot.figures(result) if args.plot else None
     try:
         output.write_results(target, result, m, force=args.force, figures=figs, extra=extra,
-                             fig_format=args.format)
+                             fig_format=args.format, animate=args.animate)
     except UsageError as e:
         return fail(str(e))
     if not args.quiet:

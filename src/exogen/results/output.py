@@ -1,4 +1,5 @@
 """Writing a run's results atomically: DIR/NAME/ appears complete or not at all."""
+import sys
 from pathlib import Path
 
 import numpy as np
@@ -47,9 +48,10 @@ def sidecar(result, names):
             "npz_columns": npz}
 
 
-def write_results(directory, result, metrics, force=False, figures=None, extra=None, fig_format="png"):
+def write_results(directory, result, metrics, force=False, figures=None, extra=None, fig_format="png",
+                  animate=False):
     """Write trajectory.csv (its units in trajectory.json), trajectory.npz, metrics.json, scenario.toml (and
-    figures, as fig_format) into directory, atomically."""
+    figures, as fig_format; with animate, the stick-figure animation) into directory, atomically."""
     with atomic_dir(directory, force, kind="run") as tmp:
         cols = named(result)
         names = [n for n, _ in cols]
@@ -63,6 +65,11 @@ def write_results(directory, result, metrics, force=False, figures=None, extra=N
             np.savetxt(tmp / "cycles.csv", rows, delimiter=",", fmt="%.17g", header=",".join(names), comments="")
         (tmp / "scenario.toml").write_text(result.scenario.to_toml())
         save(figures, tmp, fig_format)
+        if animate:                   # the stick figure beside the figures (results.animate)
+            from .animate import write
+            note = write(result, tmp)
+            if not note.startswith("animation."):
+                print(note, file=sys.stderr)
     return Path(directory)
 
 
