@@ -45,7 +45,7 @@ def _kind(f: Field) -> str:
               "joints": f"n numbers{low}, or one for all joints",
               "vector": f"{f.size}n numbers{low}", "matrix": f"n rows of 2 numbers{low}",
               "gain": "n rows of 2n numbers",
-              "harmonics": "n rows of K >= 1 numbers each"}
+              "harmonics": "n rows of K >= 1 numbers each", "names": "n strings, one per joint"}
     return shapes.get(f.kind, f.kind)
 
 
