@@ -173,8 +173,8 @@ def _bad_records(m):
     p["ctrl"]["I"][1] = 1e308
     out["ctrl.I"] = p
     p = m.params()
-    p["plant"]["d"][0] = 2 * p["plant"]["l"][0]
-    out["plant.d"] = p
+    p["plant"]["d_perp"][0] = -2e3                     # a centre of mass 2 km across the link
+    out["plant.d_perp"] = p
     return out
 
 

@@ -300,17 +300,16 @@ class Model:
                   **links: ArrayLike) -> tuple[np.ndarray, np.ndarray]:
         """(joints (n + 1, 2): the hip p_0 = (0, sum l), then each link's distal end p_i; centres of mass
         c_i (n, 2)) at q, in (x forward, y up) [m] (docs/design.md section 1), with the record's plant."""
-        q = as_vector(q, self.n, "q")
-        return kinematics.points(self.chain, self._record(params, links)["plant"], q)
+        return kinematics.points(self.chain, self._record(params, links)["plant"], as_vector(q, self.n, "q"))
 
     def energy(self, q: ArrayLike, qdot: ArrayLike, params: np.ndarray | None = None,
                **links: ArrayLike) -> tuple[float, float]:
         """(T, V) of the plant [J]: T = 1/2 qdot' M(q) qdot (the lagrangian M), V = sum_i m_i g y(c_i) with
         the ground at y = 0 (docs/design.md section 2: G = dV/dq)."""
-        q, qdot = as_vector(q, self.n, "q"), as_vector(qdot, self.n, "qdot")
+        qv, w = as_vector(q, self.n, "q"), as_vector(qdot, self.n, "qdot")
         record = self._record(params, links)
-        T = 0.5 * float(qdot @ self.M(q, "lagrangian", record) @ qdot)
-        return T, kinematics.potential(record["plant"], kinematics.points(self.chain, record["plant"], q)[1])
+        T = 0.5 * float(w @ self.M(qv, "lagrangian", record) @ w)
+        return T, kinematics.potential(record["plant"], kinematics.points(self.chain, record["plant"], qv)[1])
 
     def rows(self, what: str, inputs: ArrayLike, params: np.ndarray, variant: str = "lagrangian") -> np.ndarray:
         """Block `what` (M, c, G, qddot, ...) at each row of inputs (N, its input size), one record checked
@@ -392,7 +391,7 @@ class Model:
     def closed_loop(self, mode: str, t: float, state: ArrayLike, params: np.ndarray, dist_on: bool = False,
                     variant: str = "lagrangian", extended: bool = False,
                     qdel: ArrayLike | None = None,
-                    reference=None) -> tuple[np.ndarray, np.ndarray]:
+                    reference: Any = None) -> tuple[np.ndarray, np.ndarray]:
         """(dx, outputs) of one closed loop at one state (eq. 1-29); qdel: q_i(t - r_ij), (n, 2), or the
         Taylor delay (eq. 7-8) when None; reference: an exogen.scenario.desired.Desired, or None for the
         record's sine (section 6.1)."""
