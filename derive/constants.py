@@ -10,9 +10,12 @@ The arithmetic of each value is unchanged but for the grouping of those terms.
 """
 import sympy as sp
 
+from .kernels import XSel
+
 
 def _fixed(e, known):
-    return e.free_symbols <= known
+    """e reads constants only, and is the same for both plants (no XSel: a selection is compiled per loop)."""
+    return e.free_symbols <= known and not e.has(XSel)
 
 
 class _Lift:

@@ -29,7 +29,7 @@ from sympy.codegen.rewriting import create_expand_pow_optimization, optimize
 from sympy.printing.c import C99CodePrinter
 
 from . import constants, latency
-from .kernels import Arg, Delayed, Is, Param, angle_states, member
+from .kernels import Arg, Delayed, Is, Param, XSel, angle_states, member, pick, twin
 from .linalg import needed as _needed, ordered
 
 GENERATED_BY = "derive/ (python -m derive, `make derive`)"
@@ -221,27 +221,33 @@ class _Order:
     not printed again for the extra outputs. An alias (a temporary that is another symbol, M_D1 = M1_1)
     is printed as that symbol; a read used once is printed in its use (x2 + pc[17]), not declared."""
 
-    def __init__(self, gen, decls, reads, exprs, read):
+    def __init__(self, gen, decls, reads, exprs, read, only=None):
         """decls [(sym, expr)] in CSE order; reads {sym: typed read}; exprs: all that will be printed; read:
-        the backend's printer of a read (scalar_read, body_read)."""
+        the backend's printer of a read (scalar_read, body_read); only {sym: 0 or 1}: a twin's symbols
+        that its ideal (0) or its extended loop (1) alone needs."""
+        self.only = only or {}
         self.alias = {s: e for s, e in decls if isinstance(e, sp.Symbol)}
         decls = [(s, e) for s, e in decls if s not in self.alias]
         self.expr, self.rank, self.reads, self.read = dict(decls), {s: i for i, (s, _) in enumerate(decls)}, reads, read
         self.done, self.printed = set(), set()
-        keep = {self.root(s) for e in exprs for s in e.free_symbols}
-        for s, e in reversed(decls):
-            keep |= {self.root(a) for a in e.free_symbols} if s in keep else set()
-        uses = _uses([e for s, e in decls if s in keep] + list(exprs))
-        count = {}
-        for s, n in uses.items():
-            count[self.root(s)] = count.get(self.root(s), 0) + n
         # a read used once, and a scalar argument (t, dist_on), is printed in its use; a delayed angle (a
-        # branch) and a test never are
-        self.inline = {s for s, r in reads.items() if isinstance(r, (Arg, Param))
-                       and (count.get(s) == 1 or (isinstance(r, Arg) and r.index is None))}
+        # branch) and a test never are. A twin's: used once by its ideal loop, or by the extended alone once
+        ideal, ext = (self._count(decls, [pick(e, x) for e in exprs]) for x in (False, True))
+        self.inline = {s for s, r in reads.items() if isinstance(r, (Arg, Param)) and (
+            ideal.get(s, 0) == 1 or (ideal.get(s, 0) == 0 and ext.get(s) == 1) or (isinstance(r, Arg) and r.index is None))}
         names = {s: read(reads[s]) for s in self.inline}
         names.update({a: names.get(self.root(a), str(self.root(a))) for a in self.alias})
         self.printer = type(gen.printer)(gen.settings, names)     # the generator's printer class
+
+    def _count(self, decls, exprs):
+        """{symbol: its uses} in exprs and the decls they need, through aliases."""
+        keep = {self.root(s) for e in exprs for s in e.free_symbols}
+        for s, e in reversed(decls):
+            keep |= {self.root(a) for a in e.free_symbols} if s in keep else set()
+        count = {}
+        for s, n in _uses([e for s, e in decls if s in keep] + list(exprs)).items():
+            count[self.root(s)] = count.get(self.root(s), 0) + n
+        return count
 
     def root(self, s):
         """The symbol s stands for, through aliases."""
@@ -276,26 +282,45 @@ class _Order:
         return [(s, self.reads[s]) for s in sorted(rest, key=str)]
 
     def text(self, gen, assignments):
-        """The statements of assignments [(target, expr)] and of what they need, as C."""
+        """The statements of assignments [(target, expr)] and of what they need, as C; in a twin's body
+        (kernels.twin) those that one of its loops alone needs inside #if EXO_X or #if !EXO_X (self.only)."""
         lines, reads = [], []
 
-        def statement(node):
-            if reads:                       # the reads just before it, in as few declarations as fit
-                lines.append(gen._reads(reads, self.read).rstrip("\n"))
-                reads.clear()
-            lines.append(self.printer.doprint(CodeBlock(node)))
+        def statement(node, only=None):
+            for g in dict.fromkeys(self.only.get(s) for s, _ in reads):   # the reads just before it, in as
+                part = [(s, r) for s, r in reads if self.only.get(s) == g]    # few declarations as fit
+                lines.append((g, gen._reads(part, self.read).rstrip("\n")))
+            reads.clear()
+            lines.append((only, self.printer.doprint(CodeBlock(node))))
+        # a twin's: what its ideal loop needs first, in the ideal loop's own order, then what the extended adds
+        parts = (lambda e: [pick(e, False), pick(e, True)]) if self.only else (lambda e: [e])
         for target, e in assignments:
-            for sym in self._needed(e):
+            for sym in (sym for part in parts(e) for sym in self._needed(part)):
                 if sym in self.inline:
                     continue
                 if sym not in self.reads:
-                    statement(gen._const(sym, self.expr[sym]))
+                    statement(gen._const(sym, self.expr[sym]), self.only.get(sym))
                 elif isinstance(self.reads[sym], Delayed):
                     reads += self._delayed()
                 else:
                     reads.append((sym, self.reads[sym]))
             statement(Assignment(target, e))
-        return "\n".join(lines)
+        return _guarded(lines)
+
+
+def _guarded(lines):
+    """Lines [(only, C)] as C, each run of one `only` inside #if EXO_X (1: the extended loop's alone) or
+    #if !EXO_X (0: the ideal loop's alone)."""
+    out, at = [], None
+    for only, text in lines:
+        if only != at:
+            if at is not None and only is not None:
+                out.append("#else")
+            else:
+                out += ["#endif"] if at is not None else ["#if EXO_X" if only else "#if !EXO_X"]
+            at = only
+        out.append(text)
+    return "\n".join(out + (["#endif"] if at is not None else []))
 
 
 class _Pool:
@@ -440,6 +465,10 @@ class CGenerator:
         if id(k) in _OPTIMIZED:
             return _OPTIMIZED[id(k)][1]
         k.check()
+        if k.ideal is not None:
+            out = self._cse_twin(k)
+            _OPTIMIZED[id(k)] = (k, out)
+            return out
         required, extra = [sp.sympify(e) for e in k.outputs], [sp.sympify(e) for e in k.extra]
         names, values = [s for s, _ in k.defs], [e for _, e in k.defs]
         trig, exprs = hoist_trig(values + required + extra)
@@ -450,6 +479,44 @@ class CGenerator:
         out = trig, decls, exprs[:len(required)], exprs[len(required):]
         _OPTIMIZED[id(k)] = (k, out)            # the kernel kept alive: its id is not reused
         return out
+
+    def _cse_twin(self, k):
+        """_cse of a twin (kernels.twin): the ideal loop's CSE as it is (so its arithmetic is the ideal
+        loop's, statement for statement), then a CSE of what the extended loop adds, its subexpressions that
+        are the ideal's temporaries read from them, its own numbered after them."""
+        trig, decls, outs, extra = self._cse(k.ideal)
+        mine = {s for s, _ in k.ideal.defs}
+        own = [(s, e) for s, e in k.defs if s not in mine]
+        rev = {e: s for s, e in decls if not e.is_Atom}
+
+        def shared(e):              # the ideal's temporaries in e, innermost first, until none is left
+            while True:
+                done = e.xreplace(rev)
+                if done == e:
+                    return e
+                e = done
+        ext = [e.args[1] for e in k.outputs + k.extra if isinstance(e, XSel)]
+        trig2, exprs = hoist_trig([e for _, e in own] + ext)
+        exprs = [shared(e.xreplace(PI)) for e in exprs]
+        start = 1 + max((int(s.name[1:]) for s, _ in decls if re.fullmatch(r"x\d+", s.name)), default=-1)
+        tmps, exprs = sp.cse(exprs, symbols=sp.numbered_symbols("x", start=start, real=True), order="canonical")
+        alias, more = {}, []
+        for s, e in tmps:               # a temporary that is one of the ideal's: an alias of it
+            e = e.xreplace(alias)
+            if e in rev:
+                alias[s] = rev[e]
+            else:
+                more.append((s, e))
+        exprs = [e.xreplace(alias) for e in exprs]
+        more += [(s, e) for (s, _), e in zip(own, exprs)]
+        picked = iter(exprs[len(own):])
+
+        def both(e, ideal):
+            return XSel(ideal, next(picked)) if isinstance(e, XSel) else ideal
+        outs2 = [both(e, a) for e, a in zip(k.outputs, outs)]
+        extra2 = [both(e, a) for e, a in zip(k.extra, extra)]
+        known = {s for s, _ in trig}
+        return trig + [(s, e.xreplace(PI)) for s, e in trig2 if s not in known], ordered(decls + more), outs2, extra2
 
     def function(self, k):
         """The C definition of kernel k (a closed loop's body, NAME_loops.h), and its cost.
@@ -466,9 +533,10 @@ class CGenerator:
                 self.pool = None
         return self._parts(k)
 
-    def _parts(self, k):
+    def _parts(self, k, plants=None):
         """(C of kernel k, its cost); a closed loop's is its shared body (EXO_LOOP(name) ...), its parameter-only
-        values added to the model's pool (self.pool)."""
+        values added to the model's pool (self.pool). plants: the (ideal, extended) loops that k is the twin of
+        (kernels.twin), whose costs it returns, each of its own selection."""
         decls, outs, extra, consts = self._optimized(k)
         need_req = _needed(decls, set().union(*(e.free_symbols for e in outs)))
         need_all = _needed(decls, need_req.union(*(e.free_symbols for e in extra)))
@@ -478,17 +546,33 @@ class CGenerator:
             reads = self.pool.add(k, consts, reads, need_all)
         read = body_read if loop else scalar_read
         target = (lambda i: sp.Symbol(f"EXO_DX({i})")) if loop else (lambda i: Element(TARGETS.get(k.signature, "out"), [i]))
-        order = _Order(self, decls, reads, outs + extra, read)
+        only = {}
+        if plants is not None:
+            need = [_needed(decls, set().union(*(pick(e, x).free_symbols for e in outs + extra))) for x in (0, 1)]
+            only = {**{s: 0 for s in need[0] - need[1]}, **{s: 1 for s in need[1] - need[0]}}
+        order = _Order(self, decls, reads, outs + extra, read, only)
         text = order.text(self, [(target(i), e) for i, e in enumerate(outs)])
         if extra:
             inner = order.text(self, [(Element("out", [i]), e) for i, e in enumerate(extra)])
             text += "\nif (out) {\n" + "\n".join("   " + line for line in inner.splitlines()) + "\n}"
+        if not loop:
+            return self._assemble(k, text, reads.values()), self._stats(k, decls, outs, extra, need_req, need_all)
+        if plants is None:
+            return self._body(k, text), self._loop_stats(k, decls, outs, extra, consts)
+        return self._body(k, text), [self._loop_stats(kx, *([(s, pick(e, x)) for s, e in decls],
+                                                           [pick(e, x) for e in outs], [pick(e, x) for e in extra]),
+                                                         consts) for x, kx in enumerate(plants)]
+
+    def _loop_stats(self, k, decls, outs, extra, consts):
+        """A closed loop's costs: its operations, constants (those it reads) and critical path."""
+        need_req = _needed(decls, set().union(*(e.free_symbols for e in outs)))
+        need_all = _needed(decls, need_req.union(*(e.free_symbols for e in extra)))
+        reads = _needed(consts, need_all)
+        consts = [(s, e) for s, e in consts if s in reads]
         st = self._stats(k, decls, outs, extra, need_req, need_all)
-        if loop:
-            st.consts, st.const_ops = len(consts), sum(_count_ops(e) for _, e in consts)
-            st.cycles = latency.critical_path(decls, outs)
-            return self._body(k, text), st
-        return self._assemble(k, text, reads.values()), st
+        st.consts, st.const_ops = len(consts), sum(_count_ops(e) for _, e in consts)
+        st.cycles = latency.critical_path(decls, outs)
+        return st
 
     def _reads(self, reads, read):
         """The kernel's input reads [(sym, typed read)] as const locals, those of one argument or record member
@@ -593,6 +677,18 @@ class CGenerator:
         return (banner(what) + f"#ifndef {guard}\n#define {guard}\n\n#include \"{self.prefix}params.h\"\n\n"
                 f"{extra}/* Operations after CSE per kernel{note_text}:\n{costs}\n */\n{protos}\n\n#endif\n")
 
+    def _twins(self, loops):
+        """(bodies, costs in loops' order) of a model's closed loops: one body per ideal loop NAME and its
+        extended twin NAME_x (kernels.twin), compiled once with EXO_X 0 and once with EXO_X 1."""
+        by_name, bodies, stats = {k.name: k for k in loops}, [], {}
+        for k in loops:
+            if k.name.endswith("_x") and k.name[:-2] in by_name:
+                continue
+            ext = by_name[k.name + "_x"]
+            text, (stats[k.name], stats[ext.name]) = self._parts(twin(k, ext), (k, ext))
+            bodies.append((k, text))
+        return bodies, tuple(stats[k.name] for k in loops)
+
     def model_module(self, what, paths, blocks, loops, lanes, note="", width=8):
         """{file: text} of a model's kernels and its closed loops, and their costs: NAME_kernels.{h,c} (the
         model kernels, the loops' scalar instances), NAME_loops.h (each loop's body, once), NAME_constants.c
@@ -601,7 +697,7 @@ class CGenerator:
         p, self.pool = self.prefix, _Pool(paths)
         try:
             block_texts, block_stats = zip(*[self.function(k) for k in blocks])
-            bodies, loop_stats = zip(*[self.function(k) for k in loops])
+            bodies, loop_stats = self._twins(loops)
             consts = self.pool.source(self)
             n_consts = self.pool.n
         finally:
@@ -621,8 +717,9 @@ class CGenerator:
                              + "\n".join(block_texts) + "\n" + _template("loop_scalar.c").substitute(fills),
             f"{p}loops.h": banner(what + ": the closed loops' bodies, included by the scalar kernels and the lanes.")
                            + f"/* Every loop's optional outputs out[{len(loops[0].extra)}] (NULL: not computed): "
-                           + c_comment(", ".join(loops[0].extra_names)) + " */\n\n" + "\n".join(f"#ifndef EXO_LANES_BODY\n{b}#endif\n" if k.name in skip else b
-                                       for k, b in zip(loops, bodies)),
+                           + c_comment(", ".join(loops[0].extra_names)) + " */\n" + _template("loops.h").template
+                           + "\n".join(f"#ifndef EXO_LANES_BODY\n{b}#endif\n" if k.name in skip else b
+                                        for k, b in bodies),
             f"{p}constants.c": banner(what + ": the closed loops' parameter-only values.")
                                + f"#include <math.h>\n\n#include \"{p}kernels.h\"\n\n" + consts,
             f"{p}lanes.h": self._header(what + ": closed loops, structure of arrays (batches).", f"{p}lanes", lanes,

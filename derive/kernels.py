@@ -95,6 +95,7 @@ class Kernel:
     extra_names: list = field(default_factory=list)
     defs: list = field(default_factory=list)           # [(symbol, expr)]: intermediate assignments (linalg.Factor)
     source: "Kernel" = None     # a lane kernel's closed loop: printed from that loop's CSE and constants
+    ideal: "Kernel" = None      # a twin (twin()): the ideal loop, whose CSE it extends
 
     @property
     def n_in(self):
@@ -334,3 +335,44 @@ def flat(mat):
 
 def matrix_names(name, rows, cols):
     return [f"{name}{i + 1}{j + 1}" for i in range(rows) for j in range(cols)]
+
+
+# --- one body for a closed loop's ideal and extended plant ----------------------
+
+class XSel(sp.Function):
+    """EXO_XSEL(ideal, extended): the ideal loop's value where the body is compiled with EXO_X 0, the
+    extended loop's (plant friction, actuator limit) with EXO_X 1 (NAME_loops.h, included once for each)."""
+
+    nargs = 2
+
+    def _ccode(self, printer):
+        return f"EXO_XSEL({printer._print(self.args[0])}, {printer._print(self.args[1])})"
+
+
+def pick(e, extended):
+    """e with every XSel(ideal, extended) replaced by its ideal or its extended value."""
+    return e.replace(lambda a: isinstance(a, XSel), lambda a: a.args[int(extended)]) if e.has(XSel) else e
+
+
+def twin(ideal, extended):
+    """One kernel of a closed loop for both plants: the defs and outputs the two loops share once, where
+    they differ XSel(ideal's, extended's), an extended def that differs from the ideal one of its name
+    renamed NAME_x. pick(., False) of each expression is the ideal loop's exactly, so its cancellations
+    (Phi = v, docs/design.md section 6) stay; the kernel is named as the ideal one."""
+    mine, rename, defs = dict(ideal.defs), {}, list(ideal.defs)
+    for s, e in extended.defs:
+        e = e.xreplace(rename)
+        if s not in mine:
+            defs.append((s, e))
+        elif mine[s] != e:
+            rename[s] = sp.Symbol(f"{s.name}_x", real=True)
+            defs.append((rename[s], e))
+
+    def both(a, b):
+        a, b = sp.sympify(a), sp.sympify(b).xreplace(rename)
+        return a if a == b else XSel(a, b)
+    outputs = [both(a, b) for a, b in zip(ideal.outputs, extended.outputs)]
+    extra = [both(a, b) for a, b in zip(ideal.extra, extended.extra)]
+    doc = f"{ideal.doc}; {extended.name} (EXO_X 1): with plant friction and actuator limit"
+    return Kernel(ideal.name, doc, ideal.signature, {**ideal.inputs, **extended.inputs}, outputs,
+                  ideal.out_names, ideal.in_names, extra, ideal.extra_names, defs, ideal=ideal)

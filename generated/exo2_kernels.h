@@ -35,33 +35,33 @@
  *   exo2_paper_tau_d_jacobian: 58 ops, 4 sin/cos
  *   exo2_paper_momentum_jacobian: 39 ops, 4 sin/cos
  *   exo2_passive_lagrangian: 72 ops (+2 with out), 0 sin/cos; 10 constants (23 ops per parameter set)
- *   exo2_passive_lagrangian_x: 86 ops (+2 with out), 0 sin/cos; 13 constants (26 ops per parameter set)
+ *   exo2_passive_lagrangian_x: 88 ops (+6 with out), 0 sin/cos; 14 constants (27 ops per parameter set)
  *   exo2_passive_paper: 63 ops (+2 with out), 0 sin/cos; 9 constants (18 ops per parameter set)
- *   exo2_passive_paper_x: 77 ops (+2 with out), 0 sin/cos; 12 constants (21 ops per parameter set)
+ *   exo2_passive_paper_x: 79 ops (+6 with out), 0 sin/cos; 13 constants (22 ops per parameter set)
  *   exo2_driven_lagrangian: 74 ops (+2 with out), 0 sin/cos; 10 constants (23 ops per parameter set)
- *   exo2_driven_lagrangian_x: 92 ops (+2 with out), 0 sin/cos; 15 constants (28 ops per parameter set)
+ *   exo2_driven_lagrangian_x: 94 ops (+6 with out), 0 sin/cos; 16 constants (29 ops per parameter set)
  *   exo2_driven_paper: 65 ops (+2 with out), 0 sin/cos; 9 constants (18 ops per parameter set)
- *   exo2_driven_paper_x: 83 ops (+2 with out), 0 sin/cos; 14 constants (23 ops per parameter set)
+ *   exo2_driven_paper_x: 85 ops (+6 with out), 0 sin/cos; 15 constants (24 ops per parameter set)
  *   exo2_nominal_lagrangian: 124 ops, 0 sin/cos; 24 constants (50 ops per parameter set)
- *   exo2_nominal_lagrangian_x: 142 ops (+2 with out), 0 sin/cos; 29 constants (55 ops per parameter set)
+ *   exo2_nominal_lagrangian_x: 143 ops (+5 with out), 0 sin/cos; 30 constants (56 ops per parameter set)
  *   exo2_nominal_paper: 103 ops, 0 sin/cos; 22 constants (39 ops per parameter set)
- *   exo2_nominal_paper_x: 121 ops (+2 with out), 0 sin/cos; 27 constants (44 ops per parameter set)
+ *   exo2_nominal_paper_x: 123 ops (+5 with out), 0 sin/cos; 28 constants (45 ops per parameter set)
  *   exo2_do_full_state_lagrangian: 136 ops (+6 with out), 0 sin/cos; 26 constants (52 ops per parameter set)
- *   exo2_do_full_state_lagrangian_x: 174 ops (+8 with out), 0 sin/cos; 28 constants (54 ops per parameter set)
+ *   exo2_do_full_state_lagrangian_x: 179 ops (+11 with out), 0 sin/cos; 29 constants (55 ops per parameter set)
  *   exo2_do_full_state_paper: 115 ops (+6 with out), 0 sin/cos; 24 constants (41 ops per parameter set)
- *   exo2_do_full_state_paper_x: 153 ops (+8 with out), 0 sin/cos; 26 constants (43 ops per parameter set)
+ *   exo2_do_full_state_paper_x: 159 ops (+11 with out), 0 sin/cos; 27 constants (44 ops per parameter set)
  *   exo2_hgo_do_lagrangian: 168 ops (+6 with out), 0 sin/cos; 26 constants (56 ops per parameter set)
- *   exo2_hgo_do_lagrangian_x: 206 ops (+8 with out), 0 sin/cos; 32 constants (62 ops per parameter set)
+ *   exo2_hgo_do_lagrangian_x: 214 ops (+11 with out), 0 sin/cos; 33 constants (63 ops per parameter set)
  *   exo2_hgo_do_paper: 148 ops (+6 with out), 0 sin/cos; 24 constants (45 ops per parameter set)
- *   exo2_hgo_do_paper_x: 186 ops (+8 with out), 0 sin/cos; 30 constants (51 ops per parameter set)
+ *   exo2_hgo_do_paper_x: 194 ops (+11 with out), 0 sin/cos; 31 constants (52 ops per parameter set)
  *   exo2_do_full_state_momentum_lagrangian: 145 ops (+12 with out), 0 sin/cos; 24 constants (50 ops per parameter set)
- *   exo2_do_full_state_momentum_lagrangian_x: 169 ops (+14 with out), 0 sin/cos; 29 constants (55 ops per parameter set)
+ *   exo2_do_full_state_momentum_lagrangian_x: 170 ops (+17 with out), 0 sin/cos; 30 constants (56 ops per parameter set)
  *   exo2_do_full_state_momentum_paper: 124 ops (+12 with out), 0 sin/cos; 22 constants (39 ops per parameter set)
- *   exo2_do_full_state_momentum_paper_x: 148 ops (+14 with out), 0 sin/cos; 27 constants (44 ops per parameter set)
+ *   exo2_do_full_state_momentum_paper_x: 151 ops (+17 with out), 0 sin/cos; 29 constants (48 ops per parameter set)
  *   exo2_hgo_do_momentum_lagrangian: 197 ops, 0 sin/cos; 25 constants (55 ops per parameter set)
- *   exo2_hgo_do_momentum_lagrangian_x: 229 ops (+2 with out), 0 sin/cos; 29 constants (59 ops per parameter set)
+ *   exo2_hgo_do_momentum_lagrangian_x: 234 ops (+5 with out), 0 sin/cos; 31 constants (61 ops per parameter set)
  *   exo2_hgo_do_momentum_paper: 176 ops, 0 sin/cos; 23 constants (44 ops per parameter set)
- *   exo2_hgo_do_momentum_paper_x: 208 ops (+2 with out), 0 sin/cos; 27 constants (48 ops per parameter set)
+ *   exo2_hgo_do_momentum_paper_x: 214 ops (+5 with out), 0 sin/cos; 30 constants (53 ops per parameter set)
  */
 void exo2_lagrangian_M(const double * in, const void * params, double * out);
 void exo2_lagrangian_c(const double * in, const void * params, double * out);
@@ -113,7 +113,7 @@ EXO_HOT void exo2_hgo_do_momentum_paper_x(double t, const double * state, const 
 /* The closed loops' parameter-only values, one vector for all (NAME_constants, a loop's table
  * entry): doubles per parameter set. */
 int exo2_constants(const void * params, double * c);
-#define EXO2_CONSTANTS 76
+#define EXO2_CONSTANTS 78
 
 
 #endif

@@ -26,9 +26,10 @@ __attribute__((simd("notinbranch"), const)) double tanh(double);
  * loop's constants, a row per constant; a delayed angle is its Taylor form (eq. 7-8); no recorded outputs.
  * The angles' sin and cos are carried from the state x_from, where they were sc_from, to state (exo_carry,
  * exo_series.h) and written to sc (unconditionally: a masked vector store is slow on AMD's cores); big[l]
- * is 1 where an increment exceeds EXO_SERIES_MAX or is not finite (the caller then takes libm). */
+ * is 1 where an increment exceeds EXO_SERIES_MAX or is not finite (the caller then takes libm). Included
+ * twice: the ideal loops (EXO_X 0), their extended twins. */
 #define EXO_LANES_BODY 1
-#define EXO_LOOP(name) void exo2_lanes_##name(double t, const double * restrict state, \
+#define EXO_LOOP(name) void EXO_FN(name)(double t, const double * restrict state, \
     const double * restrict x_from, const double * restrict sc_from, const double * restrict pc, \
     const double * restrict dist_on, const double * restrict ref, double * restrict dx, double * restrict sc, \
     double * restrict big)
@@ -49,4 +50,11 @@ __attribute__((simd("notinbranch"), const)) double tanh(double);
 #define EXO_DX(i) dx[(i)*EXO_LANES + l]
 #define EXO_QDEL(k, taylor) (taylor)
 
+#define EXO_X 0
+#define EXO_FN(name) exo2_lanes_##name
+#include "exo2_loops.h"
+#undef EXO_X
+#undef EXO_FN
+#define EXO_X 1
+#define EXO_FN(name) exo2_lanes_##name##_x
 #include "exo2_loops.h"

@@ -53,7 +53,7 @@ static const exo_consts_fn consts[20] = {
     exo2_constants,
 };
 
-static const exo_lanes_table table = {EXO_TABLE_ABI, "03ed98752f6918cd1992ef5553ff1444f7dce7955e8ad51a5b40afe790e5cdf2", EXO_LANES, 20, lanes, consts};
+static const exo_lanes_table table = {EXO_TABLE_ABI, "b9a1d7990417c9ea0c2203eccdb5e1e50f187944f585477cf7e6b31e2fca601b", EXO_LANES, 20, lanes, consts};
 
 const exo_lanes_table *exo_lanes_table_get(void)
 {

@@ -3,7 +3,7 @@
 Model exo2: layouts and kernel tables of generated/exo2_*.c, as plain data.
 """
 META = {'name': 'exo2',
- 'hash': '03ed98752f6918cd1992ef5553ff1444f7dce7955e8ad51a5b40afe790e5cdf2',
+ 'hash': 'b9a1d7990417c9ea0c2203eccdb5e1e50f187944f585477cf7e6b31e2fca601b',
  'description': "hip and knee, the paper's leg (Table 1)",
  'n': 2,
  'links': ['thigh', 'shank'],

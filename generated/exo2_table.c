@@ -247,7 +247,7 @@ static const exo_loop_entry loops[28] = {
 };
 
 static const exo_model_table table = {
-    EXO_TABLE_ABI, "03ed98752f6918cd1992ef5553ff1444f7dce7955e8ad51a5b40afe790e5cdf2", "exo2", 2, sizeof(exo2_params),
+    EXO_TABLE_ABI, "b9a1d7990417c9ea0c2203eccdb5e1e50f187944f585477cf7e6b31e2fca601b", "exo2", 2, sizeof(exo2_params),
     18, blocks,
     28, loops,
     {{sizeof(exo2_controller_params), sizeof(exo2_controller), exo2_ctrl_params_d, exo2_ctrl_init_d,

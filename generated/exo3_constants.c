@@ -8,18 +8,18 @@
 
 #include "exo3_kernels.h"
 
-/* The closed loops' parameter-only values (derive/constants.py) into c[112], one vector for every loop of
+/* The closed loops' parameter-only values (derive/constants.py) into c[113], one vector for every loop of
  * the model, each loop reading its own rows (derive/templates/constants.c); c NULL: the count. */
 int exo3_constants(const void * params, double * c)
 {
    /* {row, index}: the record's doubles the loops read as they are (the record holds doubles only) */
    static const unsigned short copies[37][2] = {
-      {27, 67}, {28, 58}, {29, 11}, {30, 65}, {31, 66}, {32, 4}, {33, 57}, {34, 3}, {35, 55}, {36, 53},
-      {37, 56}, {38, 15}, {39, 8}, {40, 54}, {41, 59}, {42, 60}, {43, 61}, {44, 62}, {45, 63}, {46, 64},
-      {51, 72}, {52, 73}, {53, 74}, {57, 78}, {58, 77}, {59, 76}, {91, 31}, {95, 39}, {96, 40}, {97, 38},
-      {99, 36}, {100, 37}, {101, 33}, {102, 35}, {103, 32}, {104, 34}, {111, 79}
+      {32, 67}, {33, 58}, {34, 65}, {35, 66}, {36, 4}, {37, 54}, {38, 72}, {39, 11}, {40, 57}, {41, 3},
+      {42, 55}, {43, 53}, {44, 56}, {45, 73}, {46, 15}, {47, 8}, {48, 74}, {49, 59}, {50, 60}, {51, 61},
+      {52, 62}, {53, 63}, {54, 64}, {58, 78}, {59, 77}, {60, 76}, {92, 31}, {97, 36}, {98, 37}, {99, 39},
+      {100, 38}, {101, 35}, {102, 32}, {103, 33}, {104, 40}, {105, 34}, {112, 79}
    };
-   if (!c) return 112;
+   if (!c) return 113;
    const double *record = (const double *)params;
    const exo3_params *p = (const exo3_params *)params;
    for (int i = 0; i < 37; ++i)
@@ -51,54 +51,55 @@ int exo3_constants(const void * params, double * c)
    c[24] = -c[10];
    c[25] = c[18];
    c[26] = -c[25];
-   c[47] = 1.0/p->friction_eps;
-   c[48] = -p->friction_b[0];
-   c[49] = -p->friction_b[1];
-   c[50] = -p->friction_b[2];
-   c[54] = -p->tau_max[2];
-   c[55] = -p->tau_max[1];
-   c[56] = -p->tau_max[0];
-   c[60] = -p->kd[0];
-   c[61] = -p->kp[0];
-   c[62] = -p->kd[1];
-   c[63] = -p->kp[1];
-   c[64] = -p->kd[2];
-   c[65] = -p->kp[2];
-   c[66] = p->ctrl.m[1] + p->ctrl.m[2];
-   c[67] = p->ctrl.d[0]*p->ctrl.m[0] + p->ctrl.l[0]*c[66];
-   c[68] = p->ctrl.d[1]*p->ctrl.m[1] + p->ctrl.l[1]*p->ctrl.m[2];
-   c[69] = p->ctrl.d[2]*p->ctrl.m[2];
-   c[70] = p->ctrl.l[0]*c[69];
-   c[71] = p->ctrl.l[1]*c[69];
-   c[72] = p->ctrl.d_perp[0]*p->ctrl.m[0];
-   c[73] = p->ctrl.d_perp[1]*p->ctrl.m[1];
-   c[74] = p->ctrl.l[0]*c[73];
-   c[75] = p->ctrl.d_perp[2]*p->ctrl.m[2];
-   c[76] = p->ctrl.l[0]*c[75];
-   c[77] = -c[74];
-   c[78] = p->ctrl.l[0]*c[68];
-   c[79] = -c[70];
-   c[80] = -c[76];
-   c[81] = -c[71];
-   c[82] = p->ctrl.l[1]*c[75];
-   c[83] = p->ctrl.I[2] + p->ctrl.m[2]*(p->ctrl.d[2]*p->ctrl.d[2] + p->ctrl.d_perp[2]*p->ctrl.d_perp[2]);
-   c[84] = -c[83];
-   c[85] = -p->ctrl.l[1]*c[75];
-   c[86] = -c[84];
-   c[87] = p->ctrl.I[1] + p->ctrl.m[1]*(p->ctrl.d[1]*p->ctrl.d[1] + p->ctrl.d_perp[1]*p->ctrl.d_perp[1]) + p->ctrl.m[2]*(p->ctrl.l[1]*p->ctrl.l[1]) + c[84];
-   c[88] = p->ctrl.I[0] + p->ctrl.m[0]*(p->ctrl.d[0]*p->ctrl.d[0] + p->ctrl.d_perp[0]*p->ctrl.d_perp[0]) + c[66]*(p->ctrl.l[0]*p->ctrl.l[0]);
-   c[89] = -c[75];
-   c[90] = c[83];
-   c[92] = -p->alpha[0];
-   c[93] = -p->alpha[1];
-   c[94] = -p->alpha[2];
-   c[98] = -c[90];
-   c[105] = -2*p->theta[0];
-   c[106] = -(p->theta[0]*p->theta[0]);
-   c[107] = -2*p->theta[1];
-   c[108] = -(p->theta[1]*p->theta[1]);
-   c[109] = -2*p->theta[2];
-   c[110] = -(p->theta[2]*p->theta[2]);
+   c[27] = 1.0/p->friction_eps;
+   c[28] = -p->friction_b[2];
+   c[29] = -p->plant.l[1];
+   c[30] = -p->friction_b[1];
+   c[31] = -p->friction_b[0];
+   c[55] = -p->tau_max[2];
+   c[56] = -p->tau_max[1];
+   c[57] = -p->tau_max[0];
+   c[61] = -p->kd[0];
+   c[62] = -p->kp[0];
+   c[63] = -p->kd[1];
+   c[64] = -p->kp[1];
+   c[65] = -p->kd[2];
+   c[66] = -p->kp[2];
+   c[67] = p->ctrl.m[1] + p->ctrl.m[2];
+   c[68] = p->ctrl.d[0]*p->ctrl.m[0] + p->ctrl.l[0]*c[67];
+   c[69] = p->ctrl.d[1]*p->ctrl.m[1] + p->ctrl.l[1]*p->ctrl.m[2];
+   c[70] = p->ctrl.d[2]*p->ctrl.m[2];
+   c[71] = p->ctrl.l[0]*c[70];
+   c[72] = p->ctrl.l[1]*c[70];
+   c[73] = p->ctrl.d_perp[0]*p->ctrl.m[0];
+   c[74] = p->ctrl.d_perp[1]*p->ctrl.m[1];
+   c[75] = p->ctrl.l[0]*c[74];
+   c[76] = p->ctrl.d_perp[2]*p->ctrl.m[2];
+   c[77] = p->ctrl.l[0]*c[76];
+   c[78] = -c[75];
+   c[79] = p->ctrl.l[0]*c[69];
+   c[80] = -c[71];
+   c[81] = -c[77];
+   c[82] = -c[72];
+   c[83] = p->ctrl.l[1]*c[76];
+   c[84] = p->ctrl.I[2] + p->ctrl.m[2]*(p->ctrl.d[2]*p->ctrl.d[2] + p->ctrl.d_perp[2]*p->ctrl.d_perp[2]);
+   c[85] = -c[84];
+   c[86] = -p->ctrl.l[1]*c[76];
+   c[87] = -c[85];
+   c[88] = p->ctrl.I[1] + p->ctrl.m[1]*(p->ctrl.d[1]*p->ctrl.d[1] + p->ctrl.d_perp[1]*p->ctrl.d_perp[1]) + p->ctrl.m[2]*(p->ctrl.l[1]*p->ctrl.l[1]) + c[85];
+   c[89] = p->ctrl.I[0] + p->ctrl.m[0]*(p->ctrl.d[0]*p->ctrl.d[0] + p->ctrl.d_perp[0]*p->ctrl.d_perp[0]) + c[67]*(p->ctrl.l[0]*p->ctrl.l[0]);
+   c[90] = -c[76];
+   c[91] = c[84];
+   c[93] = -c[91];
+   c[94] = -p->alpha[0];
+   c[95] = -p->alpha[1];
+   c[96] = -p->alpha[2];
+   c[106] = -2*p->theta[0];
+   c[107] = -(p->theta[0]*p->theta[0]);
+   c[108] = -2*p->theta[1];
+   c[109] = -(p->theta[1]*p->theta[1]);
+   c[110] = -2*p->theta[2];
+   c[111] = -(p->theta[2]*p->theta[2]);
    (void)p;
-   return 112;
+   return 113;
 }

@@ -26,19 +26,19 @@
  *   exo3_lagrangian_tau_d_jacobian: 127 ops, 6 sin/cos
  *   exo3_lagrangian_momentum_jacobian: 283 ops, 6 sin/cos
  *   exo3_passive_lagrangian: 177 ops (+3 with out), 0 sin/cos; 27 constants (50 ops per parameter set)
- *   exo3_passive_lagrangian_x: 198 ops (+3 with out), 0 sin/cos; 31 constants (54 ops per parameter set)
+ *   exo3_passive_lagrangian_x: 204 ops (+25 with out), 0 sin/cos; 32 constants (55 ops per parameter set)
  *   exo3_driven_lagrangian: 180 ops (+3 with out), 0 sin/cos; 27 constants (50 ops per parameter set)
- *   exo3_driven_lagrangian_x: 207 ops (+3 with out), 0 sin/cos; 34 constants (57 ops per parameter set)
+ *   exo3_driven_lagrangian_x: 213 ops (+25 with out), 0 sin/cos; 35 constants (58 ops per parameter set)
  *   exo3_nominal_lagrangian: 282 ops, 0 sin/cos; 58 constants (104 ops per parameter set)
- *   exo3_nominal_lagrangian_x: 309 ops (+3 with out), 0 sin/cos; 65 constants (111 ops per parameter set)
+ *   exo3_nominal_lagrangian_x: 314 ops (+25 with out), 0 sin/cos; 66 constants (112 ops per parameter set)
  *   exo3_do_full_state_lagrangian: 300 ops (+15 with out), 0 sin/cos; 61 constants (107 ops per parameter set)
- *   exo3_do_full_state_lagrangian_x: 391 ops (+18 with out), 0 sin/cos; 63 constants (109 ops per parameter set)
+ *   exo3_do_full_state_lagrangian_x: 402 ops (+40 with out), 0 sin/cos; 64 constants (110 ops per parameter set)
  *   exo3_hgo_do_lagrangian: 357 ops (+15 with out), 0 sin/cos; 61 constants (113 ops per parameter set)
- *   exo3_hgo_do_lagrangian_x: 448 ops (+18 with out), 0 sin/cos; 69 constants (121 ops per parameter set)
+ *   exo3_hgo_do_lagrangian_x: 463 ops (+40 with out), 0 sin/cos; 70 constants (122 ops per parameter set)
  *   exo3_do_full_state_momentum_lagrangian: 328 ops (+49 with out), 0 sin/cos; 59 constants (105 ops per parameter set)
- *   exo3_do_full_state_momentum_lagrangian_x: 364 ops (+52 with out), 0 sin/cos; 66 constants (112 ops per parameter set)
+ *   exo3_do_full_state_momentum_lagrangian_x: 369 ops (+74 with out), 0 sin/cos; 67 constants (113 ops per parameter set)
  *   exo3_hgo_do_momentum_lagrangian: 446 ops, 0 sin/cos; 59 constants (111 ops per parameter set)
- *   exo3_hgo_do_momentum_lagrangian_x: 500 ops (+3 with out), 0 sin/cos; 66 constants (118 ops per parameter set)
+ *   exo3_hgo_do_momentum_lagrangian_x: 515 ops (+25 with out), 0 sin/cos; 67 constants (119 ops per parameter set)
  */
 void exo3_lagrangian_M(const double * in, const void * params, double * out);
 void exo3_lagrangian_c(const double * in, const void * params, double * out);
@@ -67,7 +67,7 @@ EXO_HOT void exo3_hgo_do_momentum_lagrangian_x(double t, const double * state, c
 /* The closed loops' parameter-only values, one vector for all (NAME_constants, a loop's table
  * entry): doubles per parameter set. */
 int exo3_constants(const void * params, double * c);
-#define EXO3_CONSTANTS 112
+#define EXO3_CONSTANTS 113
 
 
 #endif

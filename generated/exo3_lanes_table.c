@@ -33,7 +33,7 @@ static const exo_consts_fn consts[10] = {
     exo3_constants,
 };
 
-static const exo_lanes_table table = {EXO_TABLE_ABI, "531f2b5bc3e6cb616618a8030101c82c9a74c7e26ec59bda8a5745270bb291c0", EXO_LANES, 10, lanes, consts};
+static const exo_lanes_table table = {EXO_TABLE_ABI, "abda53e39d085c7e731cbd5cc9b8d3892efbe04240bc1450b619707297fcb17d", EXO_LANES, 10, lanes, consts};
 
 const exo_lanes_table *exo_lanes_table_get(void)
 {

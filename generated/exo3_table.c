@@ -224,7 +224,7 @@ static const exo_loop_entry loops[14] = {
 };
 
 static const exo_model_table table = {
-    EXO_TABLE_ABI, "531f2b5bc3e6cb616618a8030101c82c9a74c7e26ec59bda8a5745270bb291c0", "exo3", 3, sizeof(exo3_params),
+    EXO_TABLE_ABI, "abda53e39d085c7e731cbd5cc9b8d3892efbe04240bc1450b619707297fcb17d", "exo3", 3, sizeof(exo3_params),
     9, blocks,
     14, loops,
     {{sizeof(exo3_controller_params), sizeof(exo3_controller), exo3_ctrl_params_d, exo3_ctrl_init_d,

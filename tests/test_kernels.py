@@ -260,7 +260,8 @@ def test_lane_kernels_are_their_loops_on_the_loops_constants(name):
     for lane, n_ops in lanes:
         loop = lane.replace(f"{prefix}lanes_", prefix, 1)
         assert n_ops == ops[loop], lane
-        body = re.search(rf"EXO_LOOP\({loop[len(prefix):]}\)\n\{{.*?\n\}}", loops_h, re.S).group(0)
+        body_of = loop[len(prefix):].removesuffix("_x")        # an extended loop NAME_x: the body of NAME
+        body = re.search(rf"EXO_LOOP\({body_of}\)\n\{{.*?\n\}}", loops_h, re.S).group(0)
         rows = [int(i) for i in re.findall(r"\bEXO_PC\((\d+)\)", body)]
         assert rows and max(rows) < count, lane
     assert constants_c.count(f"int {prefix}constants(") == 1

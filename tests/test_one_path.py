@@ -345,6 +345,35 @@ def test_generated_c_is_within_issue_12s_line_budget():
     assert lines <= GENERATED_C_LINES, f"generated C is {lines} lines, over issue 12's {GENERATED_C_LINES}"
 
 
+#: issue 28's budget (item 6): the generated C (.c + .h) of each shipped model, every feature
+MODEL_C_LINES = 4_000
+
+
+@pytest.mark.parametrize("model", ["exo2", "exo3"])
+def test_each_models_generated_c_is_within_issue_28s_line_budget(model):
+    files = sorted((ROOT / "generated").glob(f"{model}_*.c")) + sorted((ROOT / "generated").glob(f"{model}_*.h"))
+    for kind in ("params.h", "kernels.c", "kernels.h", "loops.h", "constants.c", "lanes.c", "lanes.h", "table.c",
+                 "lanes_table.c", "controller.c", "controller.h", "controller_f32.c"):
+        assert ROOT / "generated" / f"{model}_{kind}" in files
+    lines = sum(f.read_text().count("\n") for f in files)          # as cat ... | wc -l counts them
+    assert lines <= MODEL_C_LINES, f"{model}'s generated C is {lines} lines, over issue 28's {MODEL_C_LINES}"
+
+
+def test_an_extended_loop_is_its_ideal_loops_body_compiled_again():
+    """NAME_loops.h prints each closed loop's body once for the ideal plant and its extended twin NAME_x
+    (EXO_X 0 and 1), and the scalar kernels and the lanes include it once for each."""
+    for model in ("exo2", "exo3"):
+        info = exogen.models.meta(model)
+        loops_h = (ROOT / "generated" / f"{model}_loops.h").read_text()
+        bodies = re.findall(r"^EXO_LOOP\((\w+)\)$", loops_h, re.M)
+        ideal = [f"{m}_{v}" for m, v, ext in info["loops"] if not ext]
+        assert bodies == ideal and len(info["loops"]) == 2 * len(ideal)
+        for kind in ("kernels.c", "lanes.c"):
+            text = (ROOT / "generated" / f"{model}_{kind}").read_text()
+            assert re.findall(r"#define EXO_X (\d)\n.*?#include \"([\w.]+)\"", text, re.S) == [
+                ("0", f"{model}_loops.h"), ("1", f"{model}_loops.h")], kind
+
+
 def test_generated_bodies_declare_no_alias_and_no_read_used_once():
     """derive/emit.py's printing (docs/design.md section 9): an alias (M_D1 = M1_1) is printed as the symbol it
     stands for, and a read used once is printed in its use, so every declared read is used at least twice."""
