@@ -390,4 +390,4 @@ def test_generated_bodies_declare_no_alias_and_no_read_used_once():
                         checked += 1
                         uses = len(re.findall(rf"\b{m.group(1)}\b", body)) - 1
                         assert uses >= 2, (path.name, item, uses)
-    assert checked > 1000
+    assert checked > 900        # NAME_loops.h prints each loop's body once for both plants (issue 28 item 6)
