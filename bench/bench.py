@@ -246,8 +246,9 @@ def extended_section(args):
         assert loop.index == idx[False], "the scenario should pick the ideal kernel"
 
         def run(ext):
-            return _native.run(m.kernels, idx[ext], loop.raw, x0, loop.n_out, m.n, sc.h, sc.n_steps, 1, sc.k_on,
-                               loop.delay(), None, loop.reference)
+            spec = _native.Run(m.kernels, idx[ext], loop.raw, x0, n_out=loop.n_out, h=sc.h, k_on=sc.k_on,
+                               delay=loop.delay(), reference=loop.reference)
+            return _native.run(spec, sc.n_steps, 1)
 
         diff = float(np.abs(run(True)[1][-1] - run(False)[1][-1]).max())
         # interleaved rounds, the order alternating (ideal first, then extended first), so that which

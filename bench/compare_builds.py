@@ -98,8 +98,10 @@ def _run_loop(exogen, sc):
     loop = sys.modules[exogen.simulate.__module__].Loop(sc)
     m, x0 = loop.model, np.ascontiguousarray(loop.x0, dtype=float)
     ref = (loop.reference,) if hasattr(loop, "reference") else ()      # the reference's evaluator (issue 15)
-    return lambda: _native.run(getattr(m, "kernels", None) or m.index, loop.index, loop.raw, x0, loop.n_out, m.n, sc.h, sc.n_steps, 1, sc.k_on,
-                               loop.delay(), None, *ref)
+    if hasattr(loop, "spec"):                                          # the typed spec (issue 31)
+        return lambda: _native.run(loop.spec(), sc.n_steps, 1)
+    return lambda: _native.run(getattr(m, "kernels", None) or m.index, loop.index, loop.raw, x0, loop.n_out, m.n, sc.h,
+                               sc.n_steps, 1, sc.k_on, loop.delay(), None, *ref)
 
 
 RUN_LOOP = ["hgo-do", "exo3-hgo-do-fb"]

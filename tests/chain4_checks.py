@@ -32,9 +32,10 @@ def modes(base):
     p = m.params()
     p["k"] = 0.0
     x0 = np.array([0.6, 1.0, 0.4, 0.5, -0.3, -0.5, 0.2, -1.0])
-    _, x, _, _, bad = exogen._native.run(m.kernels, m.loop_index("passive"), exogen.models.check_record(m.id, p),
-                                         x0, len(m.outputs), m.n, 1e-3, 5000, 10, 10**9, None, None,
-                                         exogen.scenario.desired.Desired("sine", m.n).native(m.dtype))
+    spec = exogen._native.Run(m.kernels, m.loop_index("passive"), exogen.models.check_record(m.id, p), x0,
+                              n_out=len(m.outputs), h=1e-3, k_on=10**9,
+                              reference=exogen.scenario.desired.Desired("sine", m.n).native(m.dtype))
+    _, x, _, _, bad = exogen._native.run(spec, 5000, 10)
     out["passive"] = {"bad": bad is not None, "x": x.tolist()}
     return out
 

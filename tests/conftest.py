@@ -51,9 +51,10 @@ def run_loop(name, mode, params, x0, h, n_steps, decimate=1, k_on=0, variant="la
              delay=None):
     """One closed loop of model `name` through the compiled run loop: (t, states, outputs, log, bad)."""
     m = exogen.model(name)
-    return _native.run(m.kernels, m.loop_index(mode, variant, extended), models.check_record(name, params),
-                       np.ascontiguousarray(x0, dtype=float), len(m.outputs), m.n, float(h), int(n_steps),
-                       int(decimate), int(k_on), delay, None, exogen.scenario.desired.Desired("sine", m.n).native(m.dtype))
+    spec = _native.Run(m.kernels, m.loop_index(mode, variant, extended), models.check_record(name, params),
+                       np.ascontiguousarray(x0, dtype=float), n_out=len(m.outputs), h=float(h), k_on=int(k_on),
+                       delay=delay, reference=exogen.scenario.desired.Desired("sine", m.n).native(m.dtype))
+    return _native.run(spec, int(n_steps), int(decimate))
 
 
 @functools.lru_cache(maxsize=None)

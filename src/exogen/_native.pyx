@@ -250,12 +250,49 @@ cdef enum:
     GIL_STEPS = 16            # Stepper.step(n) releases the GIL only for more steps than this
 
 
+cdef class Run:
+    """What one compiled run integrates, the boundary's typed spec (docs/design.md section 9): closed loop
+    `index` of `model`, its parameter record (raw: the record's bytes, the model's size), the initial state
+    x0 (float64, one axis, at least two entries per joint), n_out outputs per sample, the step h [s], the
+    load's first step k_on, the exact delays (a _Delay, or None: Taylor), the sampled controller (a _Sampled,
+    or None) and the reference (a _Reference of the model's joints). Checked by type, shape and dtype here,
+    so that Stepper and run take it as it is."""
+    cdef readonly Kernels model
+    cdef readonly int index, n_out, joints
+    cdef readonly object raw
+    cdef readonly object x0
+    cdef readonly double h
+    cdef readonly long k_on
+    cdef readonly _Delay delay
+    cdef readonly _Sampled sampler
+    cdef readonly _Reference reference
+
+    def __init__(self, Kernels model not None, int index, raw, x0, *, int n_out, double h, long k_on,
+                 _Reference reference not None, _Delay delay=None, _Sampled sampler=None):
+        if not 0 <= index < model.t.n_loops:
+            raise IndexError(f"model {model.name} has no closed loop {index}")
+        _record(model, raw)
+        if not isinstance(x0, np.ndarray) or x0.dtype != np.float64 or x0.ndim != 1:
+            raise TypeError(f"x0: expected a float64 vector, got {type(x0).__name__} "
+                            f"{getattr(x0, 'dtype', '')} {getattr(x0, 'shape', '')}")
+        if x0.shape[0] < 2 * model.t.joints or not np.all(np.isfinite(x0)):
+            raise ValueError(f"x0: {x0.shape[0]} states; expected finite numbers, at least two per joint "
+                             f"({model.t.joints} joints)")
+        if not (h > 0 and h < float("inf")) or n_out < 0 or k_on < 0:
+            raise ValueError(f"h = {h!r} s must be finite and > 0, n_out = {n_out} and k_on = {k_on} >= 0")
+        if reference.joints != model.t.joints:
+            raise ValueError(f"the reference has {reference.joints} joints, model {model.name} {model.t.joints}")
+        self.model, self.index, self.n_out, self.joints = model, index, n_out, model.t.joints
+        self.raw = np.frombuffer(bytes(raw), dtype=np.uint8).copy()
+        self.x0 = np.array(x0, dtype=np.float64)
+        self.h, self.k_on, self.reference, self.delay, self.sampler = h, k_on, reference, delay, sampler
+
+
 cdef class Stepper:
     """One closed loop advanced step by step from Python: the run loop of `run`, the same numbers bit for bit.
 
-    model, index: the closed loop (exogen.models tables); raw: the parameter record's bytes; reference:
-    the _Reference it tracks; delay: a _Delay or None; sampler: a _Sampled or None; u_index: the first
-    entry of the held torque in a driven plant's state (drive(); -1: none).
+    spec: the Run (the closed loop, its record, x0, h, k_on, delays, sampler, reference); n_steps: the run's
+    length; u_index: the first entry of the held torque in a driven plant's state (drive(); -1: none).
     """
     cdef System s
     cdef Reference rr
@@ -271,12 +308,16 @@ cdef class Stepper:
     cdef readonly int n
     cdef int joints, u_index
 
-    def __cinit__(self, Kernels model, int index, raw, double[::1] x0, int n_out, int joints, double h, long k_on,
-                  long n_steps, _Delay delay, _Sampled sampler, _Reference reference not None, int u_index=-1):
-        cdef const unsigned char *p = _record(model, raw)
-        self.keep = (np.frombuffer(bytes(raw), dtype=np.uint8).copy(), delay, sampler, reference, model)
+    def __cinit__(self, Run spec not None, long n_steps, int u_index=-1):
+        cdef Kernels model = spec.model
+        cdef _Delay delay = spec.delay
+        cdef _Sampled sampler = spec.sampler
+        cdef _Reference reference = spec.reference
+        cdef double[::1] x0 = spec.x0
+        cdef int joints = spec.joints
+        self.keep = (spec.raw.copy(), delay, sampler, reference, model)
         cdef const unsigned char[::1] own = self.keep[0]
-        _system(&self.s, model, index, &own[0], x0.shape[0], n_out, joints, h, k_on, reference)
+        _system(&self.s, model, spec.index, &own[0], x0.shape[0], spec.n_out, joints, spec.h, spec.k_on, reference)
         self.rr = reference.bound(&own[0])
         self.s.ref = &self.rr
         if delay is not None:
@@ -291,7 +332,7 @@ cdef class Stepper:
             raise ValueError(f"u_index {u_index}: the held torque's {joints} entries must follow the plant's state")
         self.joints, self.u_index = joints, u_index
         cdef int n = self.n
-        cdef long size = work_size(n, n_out, joints, self.s.n_consts)
+        cdef long size = work_size(n, spec.n_out, joints, self.s.n_consts)
         self.buf = <double *>malloc((n + size + trig_size(self.s.n_angles, joints)) * sizeof(double))
         if self.buf == NULL:
             raise MemoryError()
@@ -442,31 +483,79 @@ cdef class Stepper:
         return t_arr[:m], states[:m], outputs[:m], None if log is None else log[:m], bad
 
 
-def run(Kernels model, int index, raw, double[::1] x0, int n_out, int joints, double h, long n_steps, long decimate,
-        long k_on, _Delay delay, _Sampled sampler, _Reference reference not None):
-    """Integrate n_steps of RK4 from x0, storing every decimate-th step: a fresh Stepper's record()."""
+def run(Run spec not None, long n_steps, long decimate):
+    """Integrate n_steps of RK4 from spec.x0, storing every decimate-th step: a fresh Stepper's record()."""
     if n_steps < 1:
         raise ValueError("n_steps must be >= 1")
-    return Stepper(model, index, raw, x0, n_out, joints, h, k_on, n_steps, delay, sampler,
-                   reference).record(decimate)
+    return Stepper(spec, n_steps).record(decimate)
 
 
-def run_batch_chunk(Kernels model, int ideal, int extended, raw, unsigned char[::1] use_extended, double[:, ::1] x,
-                    double h, long n_steps, long[::1] k_on, long decimate, traj, double[:, ::1] met,
-                    double[::1] t_bad, int n_out, int[::1] q_index, int[::1] qd_index, _Reference reference,
+def _vector(name, value, dtype, size):
+    """value as a C-contiguous vector of dtype and size, or TypeError/ValueError naming it."""
+    if not isinstance(value, np.ndarray) or value.dtype != dtype or value.ndim != 1:
+        raise TypeError(f"{name}: expected a {np.dtype(dtype).name} vector, got {type(value).__name__} "
+                        f"{getattr(value, 'dtype', '')}")
+    if value.shape[0] != size:
+        raise ValueError(f"{name}: {value.shape[0]} entries, expected {size}")
+    return np.ascontiguousarray(value)
+
+
+cdef class Batch:
+    """What a batch of N compiled runs integrates, the boundary's typed spec (docs/design.md section 9): the
+    closed loops `ideal` and `extended` of `model`, N records (raw: their bytes), which run takes the extended
+    loop (use_extended, uint8, N), the step h [s], n_steps, each run's load step k_on (int64, N), decimate,
+    n_out outputs, where each joint's q and q_d sit in the state and outputs (q_index, qd_index, int32) and
+    the reference. Checked by type, shape and dtype here."""
+    cdef readonly Kernels model
+    cdef readonly int ideal, extended, n_out
+    cdef readonly object raw, use_extended, k_on, q_index, qd_index
+    cdef readonly double h
+    cdef readonly long n_steps, decimate
+    cdef readonly _Reference reference
+
+    def __init__(self, Kernels model not None, int ideal, int extended, raw, *, use_extended, double h,
+                 long n_steps, k_on, long decimate, int n_out, q_index, qd_index, _Reference reference not None):
+        for index in (ideal, extended):
+            if not 0 <= index < model.t.n_loops:
+                raise IndexError(f"model {model.name} has no closed loop {index}")
+        cdef Py_ssize_t N = len(k_on) if hasattr(k_on, "__len__") else -1
+        _record(model, raw, N)
+        joints = model.t.joints
+        self.use_extended = _vector("use_extended", use_extended, np.uint8, N)
+        self.k_on = _vector("k_on", k_on, np.int_, N)
+        self.q_index = _vector("q_index", q_index, np.intc, joints)
+        self.qd_index = _vector("qd_index", qd_index, np.intc, joints)
+        if not (h > 0 and h < float("inf")) or n_steps < 1 or decimate < 1 or n_out < 0:
+            raise ValueError(f"h = {h!r} s finite and > 0, n_steps = {n_steps} and decimate = {decimate} >= 1, "
+                             f"n_out = {n_out} >= 0")
+        if reference.joints != joints:
+            raise ValueError(f"the reference has {reference.joints} joints, model {model.name} {joints}")
+        self.model, self.ideal, self.extended, self.raw = model, ideal, extended, raw
+        self.h, self.n_steps, self.decimate, self.n_out, self.reference = h, n_steps, decimate, n_out, reference
+
+
+def run_batch_chunk(Batch spec not None, double[:, ::1] x, traj, double[:, ::1] met, double[::1] t_bad,
                     Py_ssize_t start, Py_ssize_t stop):
     """Runs start..stop of a batch, in place on x (N, n), met (N, 6 joints), t_bad (N,), traj or None.
 
-    Each run is `run`'s loop with its record (raw: N records' bytes), its kernel (closed loop `ideal`,
-    or `extended` where use_extended[i]), its k_on and the reference (a sine's from its own record), so
-    its numbers equal simulate()'s bit for bit.
-    Releases the GIL: call it from several threads on disjoint ranges.
+    Each run is `run`'s loop with its record, its kernel (closed loop `ideal`, or `extended` where
+    use_extended[i]), its k_on and the reference (a sine's from its own record), so its numbers equal
+    simulate()'s bit for bit. Releases the GIL: call it from several threads on disjoint ranges.
     """
+    cdef Kernels model = spec.model
+    cdef int ideal = spec.ideal, extended = spec.extended, n_out = spec.n_out
+    cdef double h = spec.h
+    cdef long n_steps = spec.n_steps, decimate = spec.decimate
+    cdef _Reference reference = spec.reference
+    cdef const unsigned char[::1] use_extended = spec.use_extended
+    cdef const long[::1] k_on = spec.k_on
+    cdef const int[::1] q_index = spec.q_index
+    cdef const int[::1] qd_index = spec.qd_index
     cdef Py_ssize_t N = x.shape[0], size = <Py_ssize_t>model.t.params_size
-    cdef const unsigned char *pp = _record(model, raw, N)
+    cdef const unsigned char *pp = _record(model, spec.raw, N)
     cdef int n = x.shape[1], joints = q_index.shape[0], i
     if not (met.shape[0] == N and met.shape[1] == 6 * joints and t_bad.shape[0] == N and k_on.shape[0] == N
-            and use_extended.shape[0] == N and qd_index.shape[0] == joints and 0 <= start <= stop <= N):
+            and 0 <= start <= stop <= N):
         raise ValueError("batch buffers disagree with the number of runs")
     cdef System s
     cdef Reference rr

@@ -149,10 +149,13 @@ def simulate_batch(scenario: Scenario, params: np.ndarray, threads: int | None =
     else:
         use_ext = np.ascontiguousarray(extended(params), dtype=np.uint8)
         qd_index = np.array([m.outputs.index(f"q{i + 1}d") for i in range(J)], dtype=np.intc)
-        args = (m.kernels, m.loop_index(scenario.kernel_mode, scenario.model, False),
-                m.loop_index(scenario.kernel_mode, scenario.model, True), models.check_record(
-                    scenario.model_file, params, n), use_ext, x, scenario.h, scenario.n_steps, k_on, decimate,
-                traj, met, t_bad, len(m.outputs), q_index, qd_index, desired.from_scenario(scenario).native(params.dtype))
+        spec = native().Batch(m.kernels, m.loop_index(scenario.kernel_mode, scenario.model, False),
+                              m.loop_index(scenario.kernel_mode, scenario.model, True),
+                              models.check_record(scenario.model_file, params, n), use_extended=use_ext,
+                              h=scenario.h, n_steps=scenario.n_steps, k_on=k_on, decimate=decimate,
+                              n_out=len(m.outputs), q_index=q_index, qd_index=qd_index,
+                              reference=desired.from_scenario(scenario).native(params.dtype))
+        args = (spec, x, traj, met, t_bad)
         runner, step = native().run_batch_chunk, 1
     # chunk boundaries on whole groups of lanes, so that results do not depend on the thread count
     groups = -(-n // step)
@@ -180,8 +183,7 @@ def _sampled(scenario, params, threads, trajectories, decimate, x):
     def one(i):
         lp = loops[i]
         x0 = np.concatenate([x[i], np.zeros(J)])
-        return native().run(lp.model.kernels, lp.index, lp.raw, x0, lp.n_out, J, sc.h, sc.n_steps, 1, int(k_on[i]),
-                            lp.delay(), lp.sampler.fresh(), lp.reference)
+        return native().run(lp.spec(x0, k_on[i], lp.sampler.fresh()), sc.n_steps, 1)
     with ThreadPoolExecutor(max(1, min(threads, n))) as pool:
         runs = list(pool.map(one, range(n)))
     m = loops[0].model

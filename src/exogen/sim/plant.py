@@ -47,9 +47,7 @@ class Plant(Clock):
         if seed is not None:
             self._seed = _seed(seed)
         loop, sc = self._loop, self.scenario
-        self._core = native().Stepper(loop.model.kernels, loop.index, loop.raw,
-                                      np.ascontiguousarray(loop.x0, dtype=float), loop.n_out, self.n, sc.h,
-                                      sc.k_on, sc.n_steps, loop.delay(), None, loop.reference, self._u)
+        self._core = native().Stepper(loop.spec(), sc.n_steps, self._u)
         self._rng = np.random.default_rng(self._seed)
         self.step = self._core.drive  # type: ignore[method-assign]  # compiled: no Python frame per call
 

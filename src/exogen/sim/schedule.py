@@ -52,8 +52,7 @@ class _Run:
         self.record = loop.params.copy()
         self.gains = {k: np.array(self.record[k], dtype=float) for k in ("kp", "kd", "alpha")}
         self.level = [np.ones(m.n)]
-        self.core = native().Stepper(m.kernels, loop.index, loop.raw, np.ascontiguousarray(loop.x0, dtype=float),
-                                     loop.n_out, m.n, sc.h, sc.k_on, sc.n_steps, loop.delay(), None, loop.reference)
+        self.core = native().Stepper(loop.spec(), sc.n_steps)
         names = m.states(sc.kernel_mode)
         self.z = m.columns(names, "z{i}") if sc.has_do else []
         self.tauhat = m.columns(m.outputs, "tauhat{i}") if sc.has_do else []

@@ -83,6 +83,15 @@ class Loop:
         self.sampler = sampled.Sampling(sc, self.params) if sc.sampled and not plant else None
         self.x0 = sampled.driven_state(sc) if mode == "driven" else sc.initial_state()
 
+    def spec(self, x0=None, k_on=None, sampler=None):
+        """The compiled run's typed spec (exogen._native.Run): this loop from x0 (default its initial state),
+        the load's first step k_on (default the scenario's), a fresh delay history and the given sampler."""
+        sc = self.scenario
+        return native().Run(self.model.kernels, self.index, self.raw,
+                            np.ascontiguousarray(self.x0 if x0 is None else x0, dtype=float), n_out=self.n_out,
+                            h=sc.h, k_on=sc.k_on if k_on is None else int(k_on), reference=self.reference,
+                            delay=self.delay(), sampler=sampler)
+
     def delay(self):
         """A fresh exact-delay history for one run (interaction.delay = "exact"), or None."""
         sc = self.scenario
@@ -130,10 +139,8 @@ def simulate(scenario: Scenario, decimate: int = 1) -> Result:
         result.tau_w = wearer.wearer_torque(result)
         return result
     sampler = None if loop.sampler is None else loop.sampler.fresh()
-    t, states, outputs, log, bad = native().run(
-        loop.model.kernels, loop.index, loop.raw, np.ascontiguousarray(loop.x0, dtype=float), loop.n_out,
-        loop.model.n, sc.h, sc.n_steps, int(min(decimate, sc.n_steps + 1)), sc.k_on, loop.delay(), sampler,
-        loop.reference)
+    t, states, outputs, log, bad = native().run(loop.spec(sampler=sampler), sc.n_steps,
+                                                int(min(decimate, sc.n_steps + 1)))
     result = loop.result(t, states, outputs, log)
     if sc.data.get("wearer"):
         result.tau_w = wearer.wearer_torque(result)
@@ -174,9 +181,7 @@ class Stepper(Clock):
         self._loop = loop = Loop(scenario)
         self.scenario = sc = loop.scenario
         self._sampler = None if loop.sampler is None else loop.sampler.fresh()
-        self._core = native().Stepper(loop.model.kernels, loop.index, loop.raw,
-                                     np.ascontiguousarray(loop.x0, dtype=float), loop.n_out, loop.model.n, sc.h,
-                                     sc.k_on, sc.n_steps, loop.delay(), self._sampler, loop.reference)
+        self._core = native().Stepper(loop.spec(sampler=self._sampler), sc.n_steps)
         self.step = self._core.step  # type: ignore[method-assign]  # the compiled step itself: no Python frame per call
 
     def step(self, n: int = 1) -> int:
