@@ -194,7 +194,7 @@ def test_the_emulated_cpu_without_avx2_lacks_it_and_a_forced_avx2_is_refused(tmp
     crash), so the test above runs where the portable path matters; forcing it is a one-line error."""
     if "avx2" not in _cpu.BUILT:
         pytest.skip("no avx2 target in this build")
-    direct = ("import importlib, numpy as np, exogen; from exogen import lanes\n"
+    direct = ("import importlib, numpy as np, exogen; from exogen.models import lanes\n"
               "mod = importlib.import_module('exogen._lanes_avx2'); lanes.module = lambda: mod\n"
               "sc = exogen.load_scenario('hgo-do', ['simulation.duration=0.01'])\n"
               "exogen.simulate_batch(sc, np.repeat(sc.params()[None], 2), simd=True)\n")

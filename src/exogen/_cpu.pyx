@@ -1,9 +1,9 @@
 # cython: language_level=3
-"""What this CPU runs, for exogen.lanes: x86 features by __builtin_cpu_supports, and the lane targets built.
+"""What this CPU runs, for exogen.models.lanes: x86 features by __builtin_cpu_supports, and the lane targets built.
 
 Compiled with portable flags, so it loads on any CPU. BUILT: the lane
 targets this build compiled (exo_built.h, written by setup.py), in
-exogen.lanes.TARGETS' order (docs/install.md, CPU dispatch).
+exogen.models.lanes.TARGETS' order (docs/install.md, CPU dispatch).
 """
 
 cdef extern from *:
@@ -46,5 +46,5 @@ def supports(str feature) -> bool:
     cdef bytes b = feature.encode()
     cdef int r = exo_cpu_supports(b)
     if r < 0:
-        raise ValueError(f"unknown CPU feature {feature!r}: not one of exogen.lanes.TARGETS' features")
+        raise ValueError(f"unknown CPU feature {feature!r}: not one of exogen.models.lanes.TARGETS' features")
     return r == 1

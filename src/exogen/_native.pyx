@@ -33,7 +33,7 @@ cdef enum:
 
 
 cdef class Kernels:
-    """One model's compiled kernel table (native/table.h), kept with the library that holds it (exogen.build).
+    """One model's compiled kernel table (native/table.h), kept with the library that holds it (exogen.models.build).
 
     address: what the library's exo_model_table_get() returned; lib: the loaded library, kept alive."""
     cdef const ModelTable *t
@@ -435,7 +435,7 @@ cdef class Stepper:
     def set_record(self, raw):
         """Overwrite the parameter record (raw: a record's bytes, this model's size) at the current step: the
         kernel's constants, the trig and the reference restart from it (exo_trig_start), as after set_state. A
-        run whose record changes between chunks of steps (exogen.schedule) calls it between segment() calls."""
+        run whose record changes between chunks of steps (exogen.sim.schedule) calls it between segment() calls."""
         cdef const unsigned char[::1] new = np.frombuffer(bytes(raw), dtype=np.uint8)
         cdef unsigned char[::1] own = self.keep[0]
         if new.shape[0] != own.shape[0]:

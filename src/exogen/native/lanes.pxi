@@ -225,7 +225,7 @@ cdef int _lanes_step(Lanes *b, const Group *c, double t) noexcept nogil:
 
 cdef class LaneKernels:
     """One model's compiled lane kernels for this module's target (native/table.h exo_lanes_table), kept with
-    the library that holds them (exogen.build). address: what exo_lanes_table_get() returned."""
+    the library that holds them (exogen.models.build). address: what exo_lanes_table_get() returned."""
     cdef const LanesTable *t
     cdef object lib
 

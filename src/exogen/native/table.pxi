@@ -53,7 +53,7 @@ cdef extern from "native/table.h" nogil:
 
 
 cdef const void *_table_at(size_t address, int abi) except NULL:
-    """The table at address (exogen.build reads it from the library's exo_*_table_get), its ABI checked."""
+    """The table at address (exogen.models.build reads it from the library's exo_*_table_get), its ABI checked."""
     cdef const int *at = <const int *>address
     if at == NULL:
         raise ImportError("a model library returned no kernel table")
