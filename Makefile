@@ -92,7 +92,8 @@ bench-build: $(VENV)/.installed-test
 	$(PY) bench/build_cost.py $(if $(SIZES),--sizes $(SIZES))
 
 ## embedded: build and run the one board example (examples/embedded/board.c) for every model of models/, in double
-## and in float (NAME_controller.c with -DEXO_SINGLE), against generated/ (strict C99, any warning fails);
+## and in float (NAME_controller.c with -DEXO_SINGLE), with the flatness law and with the state feedback
+## (-DEXO_BOARD_STATE_FEEDBACK), against generated/ (strict C99, any warning fails);
 ## EMBEDDED_MODELS, EMBEDDED_SRC and EMBEDDED_OUT name other models, their generated folder and the build folder
 EMBEDDED_CFLAGS := -std=c99 -Wall -Wextra -Werror -pedantic -Wconversion -Wshadow -Wdouble-promotion \
                    -Wcast-qual -Wstrict-prototypes -O2
@@ -103,14 +104,14 @@ embedded:
 	mkdir -p $(EMBEDDED_OUT)
 	for m in $(EMBEDDED_MODELS); do \
 	  M=$$(echo $$m | tr a-z A-Z); \
-	  for v in "" _f32; do \
-	    V=$$(echo $$v | tr a-z A-Z); single=$${v:+-DEXO_SINGLE}; \
-	    $(CC) $(EMBEDDED_CFLAGS) $$single -I $(EMBEDDED_SRC) -I examples/embedded \
+	  for v in "" _f32; do for law in "" -sf; do \
+	    V=$$(echo $$v | tr a-z A-Z); single=$${v:+-DEXO_SINGLE}; sf=$${law:+-DEXO_BOARD_STATE_FEEDBACK}; \
+	    $(CC) $(EMBEDDED_CFLAGS) $$single $$sf -I $(EMBEDDED_SRC) -I examples/embedded \
 	      -DEXO_BOARD_HEADER="\"$${m}_controller$$v.h\"" -DEXO_BOARD_NS=$$m$$v -DEXO_BOARD_NSU=$$M$$V \
 	      examples/embedded/board.c examples/embedded/gait.c $(EMBEDDED_SRC)/$${m}_controller.c -lm \
-	      -o $(EMBEDDED_OUT)/$$m$$v-board && \
-	    echo "$(EMBEDDED_OUT)/$$m$$v-board:" && $(EMBEDDED_OUT)/$$m$$v-board || exit 1; \
-	  done; \
+	      -o $(EMBEDDED_OUT)/$$m$$v$$law-board && \
+	    echo "$(EMBEDDED_OUT)/$$m$$v$$law-board:" && $(EMBEDDED_OUT)/$$m$$v$$law-board || exit 1; \
+	  done; done; \
 	done
 
 ## embedded-size: every model's controller for a Cortex-M4F: code, data and stack into docs/embedded-size.md

@@ -6,6 +6,7 @@
  */
 #include <limits.h>
 #include <math.h>
+#include <stddef.h>
 #include <stdint.h>
 
 /* One source for both precisions: double, or float where EXO_SINGLE is defined (exo2_controller_f32.c
@@ -352,28 +353,58 @@ static void ctrl_advance(const ctrl_params *p, const ctrl_real *qm, const ctrl_r
     }
 }
 
-/* Estimates (12, 17) and the flatness torque (18-19, 28-29) at the controller's view of the state
- * (the estimates with an HGO, the measurements otherwise), clipped to the limit: 1 if any joint clipped. */
+/* The state feedback's torque (docs/state-feedback.md): tau = u_eq - K (x - x_eq), minus M tauhat (17)
+ * with do_ff; with FEEDFORWARD_REFERENCE x_eq = (q_d, qdot_d) and u_eq = M(q_d) qddot_d + c(q_d, qdot_d) +
+ * G(q_d) (eq. 1): the flatness kernel (19) at the reference with tauhat = 0, where v = qddot_d. */
+static void ctrl_state_feedback(const ctrl_params *p, const ctrl_real *x, const ctrl_real *const ref[3],
+                                const ctrl_real *tauhat_d, ctrl_real *out)
+{
+    ctrl_real xe[2 * CTRL_N], ue[CTRL_N], zero[CTRL_N];
+    const int track = p->feedforward == CTRL_C(FEEDFORWARD_REFERENCE);
+    int i, j;
+    for (i = 0; i < CTRL_N; ++i) {
+        xe[2 * i] = track ? ref[0][i] : p->x_eq[2 * i];
+        xe[2 * i + 1] = track ? ref[1][i] : p->x_eq[2 * i + 1];
+        ue[i] = p->u_eq[i];
+        zero[i] = 0;
+    }
+    if (track) {
+        ctrl_flatness(xe, zero, ref[0], ref[1], ref[2], p, ue);
+    }
+    for (i = 0; i < CTRL_N; ++i) {
+        ctrl_real t = ue[i];
+        for (j = 0; j < 2 * CTRL_N; ++j) {
+            t -= p->K[i * 2 * CTRL_N + j] * (x[j] - xe[j]);
+        }
+        out[i] = p->do_ff ? t - tauhat_d[i] : t;
+    }
+}
+
+/* Estimates (12, 17) at the controller's view of the state (the estimates with an HGO, the measurements
+ * otherwise), then the law: the flatness torque (18-19, 28-29) at that view, or the state feedback at its
+ * x (the measurements or the estimates, p->feedback); clipped to the limit: 1 if any joint clipped. */
 static int ctrl_law(const ctrl_params *p, const ctrl_real *s, const ctrl_real *qm, const ctrl_real *wm,
                     const ctrl_real *const ref[3], ctrl_real *tauhat, ctrl_real *tauhat_d, ctrl_real *tau)
 {
     ctrl_real xm[2 * CTRL_N], out[2 * CTRL_N];
-    const ctrl_real *x = s;
     const int nominal = p->config == CTRL_C(CTRL_NOMINAL);
+    const int measured = nominal || p->config == CTRL_C(CTRL_DO);
+    const int sf = p->law == CTRL_C(STATE_FEEDBACK);
     int i, sat = 0;
-    if (nominal || p->config == CTRL_C(CTRL_DO)) {
-        for (i = 0; i < CTRL_N; ++i) {
-            xm[2 * i] = qm[i];
-            xm[2 * i + 1] = wm[i];
-        }
-        x = xm;
+    for (i = 0; i < CTRL_N; ++i) {   /* the measured state (qdot_meas is NULL where no law reads it) */
+        xm[2 * i] = qm[i];
+        xm[2 * i + 1] = wm != NULL ? wm[i] : 0;
     }
-    ctrl_estimates(x, s + 2 * CTRL_N, p, out);
+    ctrl_estimates(measured ? xm : s, s + 2 * CTRL_N, p, out);
     for (i = 0; i < CTRL_N; ++i) {
         tauhat[i] = nominal ? 0 : out[i];
         tauhat_d[i] = nominal ? 0 : out[CTRL_N + i];
     }
-    ctrl_flatness(x, tauhat, ref[0], ref[1], ref[2], p, out);
+    if (sf) {
+        ctrl_state_feedback(p, p->feedback == CTRL_C(FEEDBACK_STATE) ? xm : s, ref, tauhat_d, out);
+    } else {
+        ctrl_flatness(measured ? xm : s, tauhat, ref[0], ref[1], ref[2], p, out);
+    }
     for (i = 0; i < CTRL_N; ++i) {
         const ctrl_real lim = p->tau_max[i];
         const ctrl_real t = out[i];
@@ -432,9 +463,10 @@ ctrl_status CTRL_(controller_step)(ctrl_state *c, const ctrl_params *p, const ct
 {
     ctrl_real s[CTRL_N_OBS], tau[CTRL_N], tauhat[CTRL_N], tauhat_d[CTRL_N];
     const ctrl_real *const ref[3] = {q_d, qdot_d, qddot_d};
-    const int full = p->config == CTRL_C(CTRL_NOMINAL) || p->config == CTRL_C(CTRL_DO);   /* reads qdot_meas */
+    const int full = p->config == CTRL_C(CTRL_NOMINAL) || p->config == CTRL_C(CTRL_DO) ||
+                     (p->law == CTRL_C(STATE_FEEDBACK) && p->feedback == CTRL_C(FEEDBACK_STATE));   /* reads qdot_meas */
     int i, sat, ok;
-    ok = ctrl_finite(q_meas, CTRL_N) && (!full || ctrl_finite(qdot_meas, CTRL_N));
+    ok = ctrl_finite(q_meas, CTRL_N) && (!full || (qdot_meas != NULL && ctrl_finite(qdot_meas, CTRL_N)));
     if (!ok) {
         ctrl_copy_joints(tau_out, c->tau);   /* hold the last good torque */
         return CTRL_C(BAD_MEASUREMENT);

@@ -16,6 +16,10 @@ enum { EXO2_F32_JOINTS = 2, EXO2_F32_N_OBS = 8 };
 enum { EXO2_F32_CTRL_NOMINAL = 0, EXO2_F32_CTRL_DO = 1, EXO2_F32_CTRL_HGO_DO = 2, EXO2_F32_CTRL_HGO_DO_FB = 3 };
 enum { EXO2_F32_RK4 = 0, EXO2_F32_EULER = 1 };
 enum { EXO2_F32_HGO = 0, EXO2_F32_FILTERED_HGO = 1 };
+/* Control laws (docs/state-feedback.md), what the state feedback is fed, and its operating point. */
+enum { EXO2_F32_FLATNESS = 0, EXO2_F32_STATE_FEEDBACK = 1 };
+enum { EXO2_F32_FEEDBACK_STATE = 0, EXO2_F32_FEEDBACK_HGO = 1 };
+enum { EXO2_F32_FEEDFORWARD_NONE = 0, EXO2_F32_FEEDFORWARD_REFERENCE = 1 };
 
 /* What a step did: OK; SATURATED: some joint's torque was clipped to its limit; BAD_MEASUREMENT:
  * a measurement it reads was not finite, nothing advanced, the last torque held; BAD_STATE: the
@@ -46,6 +50,17 @@ typedef struct {
                      _HGO_DO_FB (HGO fed tauhat) */
     int method;   /* EXO2_F32_RK4 (default) or EXO2_F32_EULER: the observers' integration over one sample */
     int observer; /* EXO2_F32_HGO (27) or EXO2_F32_FILTERED_HGO (low-pass filtered innovation) */
+    /* The law: EXO2_F32_FLATNESS (0, eq. 18-19, 28-29) or EXO2_F32_STATE_FEEDBACK, tau = u_eq - K (x - x_eq)
+     * (docs/state-feedback.md); the members below are read by the state feedback only (zero them otherwise). */
+    int law;
+    int feedback;    /* x: EXO2_F32_FEEDBACK_STATE the measured (q, qdot_meas), EXO2_F32_FEEDBACK_HGO the HGO's
+                        estimate (qhat, what; an HGO configuration) */
+    int feedforward; /* EXO2_F32_FEEDFORWARD_NONE: x_eq, u_eq below; _REFERENCE: x_eq = (q_d, qdot_d), u_eq =
+                        M(q_d) qddot_d + c(q_d, qdot_d) + G(q_d) of the controller's model (eq. 1) */
+    int do_ff;       /* 1: minus the DO's torque-unit estimate M tauhat (17), as the flatness law (18) */
+    exo2_f32_real K[2 * 2 * 2];  /* the gain, 2 rows of 2 x 2, row-major, on x = (q1, qdot1, q2, ...) */
+    exo2_f32_real x_eq[2 * 2];      /* the operating point's state, (q1, qdot1, q2, ...) */
+    exo2_f32_real u_eq[2];          /* and its torque [N m] */
 } exo2_f32_controller_params;
 
 typedef struct {
@@ -63,9 +78,10 @@ void exo2_f32_controller_init(exo2_f32_controller *c, const exo2_f32_controller_
 /* Restart the observers from the measurement q (as init): qhat = q, what = 0, tauhat = 0, torque 0. */
 void exo2_f32_controller_reset(exo2_f32_controller *c, const exo2_f32_controller_params *p, const exo2_f32_real q[2]);
 
-/* One sample: advance the observers over Ts with the held torque, then the flatness law toward the
- * reference q_d, qdot_d, qddot_d of this sample, clipped to [-tau_max, tau_max]. qdot_meas is read by
- * the NOMINAL and DO configurations only (NULL is fine with an HGO). tau_out: the torque to apply. */
+/* One sample: advance the observers over Ts with the held torque, then the law (the flatness law toward the
+ * reference q_d, qdot_d, qddot_d of this sample, or the state feedback), clipped to [-tau_max, tau_max].
+ * qdot_meas is read by the NOMINAL and DO configurations and by the state feedback fed the state (there
+ * NULL is a BAD_MEASUREMENT; NULL is fine otherwise: an HGO measures angles only). tau_out: the torque. */
 exo2_f32_status exo2_f32_controller_step(exo2_f32_controller *c, const exo2_f32_controller_params *p,
     const exo2_f32_real q_meas[2], const exo2_f32_real qdot_meas[2], const exo2_f32_real q_d[2],
     const exo2_f32_real qdot_d[2], const exo2_f32_real qddot_d[2], exo2_f32_real tau_out[2]);

@@ -53,7 +53,7 @@ static const exo_consts_fn consts[20] = {
     exo2_constants,
 };
 
-static const exo_lanes_table table = {EXO_TABLE_ABI, "03ed98752f6918cd1992ef5553ff1444f7dce7955e8ad51a5b40afe790e5cdf2", EXO_LANES, 20, lanes, consts};
+static const exo_lanes_table table = {EXO_TABLE_ABI, "13074e65467fed2bddf197688025c236618462bf1251429869ddff6f3458ee81", EXO_LANES, 20, lanes, consts};
 
 const exo_lanes_table *exo_lanes_table_get(void)
 {

@@ -3,7 +3,7 @@
 Model exo2: layouts and kernel tables of generated/exo2_*.c, as plain data.
 """
 META = {'name': 'exo2',
- 'hash': '03ed98752f6918cd1992ef5553ff1444f7dce7955e8ad51a5b40afe790e5cdf2',
+ 'hash': '13074e65467fed2bddf197688025c236618462bf1251429869ddff6f3458ee81',
  'description': "hip and knee, the paper's leg (Table 1)",
  'n': 2,
  'links': ['thigh', 'shank'],

@@ -269,7 +269,7 @@ static const exo_loop_entry loops[28] = {
 };
 
 static const exo_model_table table = {
-    EXO_TABLE_ABI, "03ed98752f6918cd1992ef5553ff1444f7dce7955e8ad51a5b40afe790e5cdf2", "exo2", 2, sizeof(exo2_params),
+    EXO_TABLE_ABI, "13074e65467fed2bddf197688025c236618462bf1251429869ddff6f3458ee81", "exo2", 2, sizeof(exo2_params),
     18, blocks,
     28, loops,
     {{sizeof(exo2_controller_params), sizeof(exo2_controller), exo2_ctrl_params_d, exo2_ctrl_init_d,

@@ -3,7 +3,7 @@
 Model exo3: layouts and kernel tables of generated/exo3_*.c, as plain data.
 """
 META = {'name': 'exo3',
- 'hash': '531f2b5bc3e6cb616618a8030101c82c9a74c7e26ec59bda8a5745270bb291c0',
+ 'hash': '7afa5c26ca75f4dcbb864f6869acfd6bc19c41b929f573790da57b33243fa0a4',
  'description': "hip, knee and ankle: the paper's leg with a Winter-scaled foot",
  'n': 3,
  'links': ['thigh', 'shank', 'foot'],

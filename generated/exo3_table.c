@@ -246,7 +246,7 @@ static const exo_loop_entry loops[14] = {
 };
 
 static const exo_model_table table = {
-    EXO_TABLE_ABI, "531f2b5bc3e6cb616618a8030101c82c9a74c7e26ec59bda8a5745270bb291c0", "exo3", 3, sizeof(exo3_params),
+    EXO_TABLE_ABI, "7afa5c26ca75f4dcbb864f6869acfd6bc19c41b929f573790da57b33243fa0a4", "exo3", 3, sizeof(exo3_params),
     9, blocks,
     14, loops,
     {{sizeof(exo3_controller_params), sizeof(exo3_controller), exo3_ctrl_params_d, exo3_ctrl_init_d,

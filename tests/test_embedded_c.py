@@ -195,7 +195,9 @@ class Controller:
         Model = type("Model", (ctypes.Structure,), {"_fields_": [(f, R * n) for f in LINK] + [("g", R)]})
         Params = type("Params", (ctypes.Structure,), {"_fields_": [("model", Model)] + [
             (f, R * n) for f in ("kp", "kd", "alpha", "theta", "tau_max")] + [
-            ("Ts", R), ("config", ctypes.c_int), ("method", ctypes.c_int), ("observer", ctypes.c_int)]})
+            ("Ts", R), ("config", ctypes.c_int), ("method", ctypes.c_int), ("observer", ctypes.c_int)] + [
+            (f, ctypes.c_int) for f in ("law", "feedback", "feedforward", "do_ff")] + [
+            ("K", R * (2 * n * n)), ("x_eq", R * (2 * n)), ("u_eq", R * n)]})
         State = type("State", (ctypes.Structure,), {"_fields_": [("s", R * (4 * n)), ("tau", R * n), (
             "tauhat", R * n), ("tauhat_d", R * n), ("k", ctypes.c_long)]})
         sizeof = getattr(lib, f"{self.ns}_sizeof")
@@ -209,6 +211,10 @@ class Controller:
             getattr(self.p, f)[:] = par[f]
         self.p.Ts, self.p.config, self.p.method, self.p.observer = par["Ts"], par["config"], par["method"], par[
             "observer"]
+        for f in ("law", "feedback", "feedforward", "do_ff"):
+            setattr(self.p, f, par.get(f, 0))
+        for f, size in (("K", 2 * n * n), ("x_eq", 2 * n), ("u_eq", n)):
+            getattr(self.p, f)[:] = np.ravel(par.get(f, np.zeros(size))).tolist()
         self._step = getattr(lib, f"{self.ns}_controller_step")
         self._step.restype = ctypes.c_int
         self._init = getattr(lib, f"{self.ns}_controller_init")
@@ -496,6 +502,70 @@ def test_nan_velocity_is_bad_only_where_it_is_read(libs, name, config):
     hgo.init(np.zeros(n))
     assert hgo.step(np.zeros(n), None, ref)[0] == OK      # NULL qdot: not read
     assert hgo.step(np.zeros(n), w, ref)[0] == OK
+
+
+def sf_params(name, config, feedback, feedforward, do_ff, tau_max=math.inf):
+    """model_params with the state-feedback law: K of 60 N m/rad and 12 N m s/rad per joint, a coupling of
+    4 N m/rad to the next joint's angle; x_eq, u_eq a posture and a torque (read with FEEDFORWARD_NONE)."""
+    par = model_params(name, config, tau_max=tau_max)
+    n = par["n"]
+    K = np.zeros((n, 2 * n))
+    for i in range(n):
+        K[i, 2 * i], K[i, 2 * i + 1], K[i, (2 * i + 2) % (2 * n)] = 60.0, 12.0, 4.0
+    x_eq = np.zeros(2 * n)
+    x_eq[0::2] = 0.2
+    return {**par, "law": 1, "feedback": feedback, "feedforward": feedforward, "do_ff": do_ff, "K": K,
+            "x_eq": x_eq, "u_eq": np.linspace(3.0, 1.0, n)}
+
+
+@pytest.mark.parametrize("name", MODELS)
+@pytest.mark.parametrize("precision", ["double", "float"])
+@pytest.mark.parametrize("config, feedback, feedforward, do_ff", [
+    (HGO_DO_FB, 1, 1, 1), (HGO_DO, 1, 0, 0), (DO, 0, 1, 1), (NOMINAL, 0, 0, 0), (HGO_DO_FB, 0, 1, 0)])
+def test_state_feedback_is_u_eq_minus_k_x_in_closed_loop(libs, name, precision, config, feedback, feedforward,
+                                                         do_ff):
+    """Every sample of a closed loop against the numpy plant: tau = clip(u_eq - K (x - x_eq) - do_ff M tauhat),
+    x the measured (q, qdot) or the HGO's estimate after the step, x_eq = (q_d, qdot_d) and u_eq = M(q_d)
+    qddot_d + c(q_d, qdot_d) + G(q_d) of the numpy plant with FEEDFORWARD_REFERENCE (docs/state-feedback.md)."""
+    par = sf_params(name, config, feedback, feedforward, do_ff, tau_max=25.0)
+    ctl, terms, n = Controller(libs[name, precision], name, precision, par), plant_for(name, par), par["n"]
+    K, seen, tol = np.asarray(par["K"]), [], (1e-9 if precision == "double" else 2e-4)
+
+    def hook(k, c, qm, wm):
+        seen.append((qm.copy(), wm.copy()))
+        return qm, wm
+    t, q, qd, tau, status = closed_loop(ctl, terms, 3.0, hook=hook)
+    # replay: the same measurements, the oracle after each step
+    ctl2, ref = Controller(libs[name, precision], name, precision, par), gait(n, t)
+    ctl2.init(seen[0][0])
+    for k, (qm, wm) in enumerate(seen):
+        st, got = ctl2.step(qm, wm, (ref[0][k], ref[1][k], ref[2][k]))
+        x = np.empty(2 * n)
+        x[0::2], x[1::2] = (qm, wm) if feedback == 0 else (ctl2.s[0:2 * n:2], ctl2.s[1:2 * n:2])
+        x_eq, u_eq = np.asarray(par["x_eq"]), np.asarray(par["u_eq"])
+        if feedforward:
+            x_eq = np.empty(2 * n)
+            x_eq[0::2], x_eq[1::2] = ref[0][k], ref[1][k]
+            M, c, G = terms(ref[0][k], ref[1][k])
+            u_eq = M @ ref[2][k] + c + G
+        want = u_eq - K @ (x - x_eq) - (np.array(ctl2.c.tauhat_d[:], dtype=float) if do_ff else 0.0)
+        assert np.allclose(got, np.clip(want, -25.0, 25.0), rtol=tol, atol=tol * 25.0), (k, got, want)
+        assert st == (SATURATED if np.abs(want).max() > 25.0 else OK), k
+        assert np.array_equal(got, tau[k])
+    if feedforward:      # the computed torque at the reference plus K: the loop tracks the gait
+        assert np.all(rmse_after(t, q, qd, 2.0) < 0.05), rmse_after(t, q, qd, 2.0)
+
+
+@pytest.mark.parametrize("name", MODELS)
+def test_state_feedback_fed_the_state_needs_qdot(libs, name):
+    """NULL qdot is a BAD_MEASUREMENT for the state feedback fed the state, even in an HGO configuration, and
+    not read when it is fed the HGO's estimate."""
+    n = model_params(name)["n"]
+    ref = [np.zeros(n)] * 3
+    for feedback, want in ((0, BAD_MEASUREMENT), (1, OK)):
+        ctl = Controller(libs[name, "double"], name, "double", sf_params(name, HGO_DO_FB, feedback, 0, 0))
+        ctl.init(np.zeros(n))
+        assert ctl.step(np.zeros(n), None, ref)[0] == want
 
 
 @pytest.mark.parametrize("name", MODELS)

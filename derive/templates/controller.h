@@ -10,6 +10,10 @@ enum { ${NS}_JOINTS = ${N}, ${NS}_N_OBS = ${N_OBS} };
 enum { ${CONFIGS} };
 enum { ${NS}_RK4 = 0, ${NS}_EULER = 1 };
 enum { ${NS}_HGO = 0, ${NS}_FILTERED_HGO = 1 };
+/* Control laws (docs/state-feedback.md), what the state feedback is fed, and its operating point. */
+enum { ${NS}_FLATNESS = 0, ${NS}_STATE_FEEDBACK = 1 };
+enum { ${NS}_FEEDBACK_STATE = 0, ${NS}_FEEDBACK_HGO = 1 };
+enum { ${NS}_FEEDFORWARD_NONE = 0, ${NS}_FEEDFORWARD_REFERENCE = 1 };
 
 /* What a step did: OK; SATURATED: some joint's torque was clipped to its limit; BAD_MEASUREMENT:
  * a measurement it reads was not finite, nothing advanced, the last torque held; BAD_STATE: the
@@ -27,6 +31,17 @@ ${PARAMS}    int config;   /* ${NS}_CTRL_NOMINAL, _DO (measured qdot), _HGO_DO (
                      _HGO_DO_FB (HGO fed tauhat) */
     int method;   /* ${NS}_RK4 (default) or ${NS}_EULER: the observers' integration over one sample */
     int observer; /* ${NS}_HGO (27) or ${NS}_FILTERED_HGO (low-pass filtered innovation) */
+    /* The law: ${NS}_FLATNESS (0, eq. 18-19, 28-29) or ${NS}_STATE_FEEDBACK, tau = u_eq - K (x - x_eq)
+     * (docs/state-feedback.md); the members below are read by the state feedback only (zero them otherwise). */
+    int law;
+    int feedback;    /* x: ${NS}_FEEDBACK_STATE the measured (q, qdot_meas), ${NS}_FEEDBACK_HGO the HGO's
+                        estimate (qhat, what; an HGO configuration) */
+    int feedforward; /* ${NS}_FEEDFORWARD_NONE: x_eq, u_eq below; _REFERENCE: x_eq = (q_d, qdot_d), u_eq =
+                        M(q_d) qddot_d + c(q_d, qdot_d) + G(q_d) of the controller's model (eq. 1) */
+    int do_ff;       /* 1: minus the DO's torque-unit estimate M tauhat (17), as the flatness law (18) */
+    ${ns}_real K[${N} * 2 * ${N}];  /* the gain, ${N} rows of 2 x ${N}, row-major, on x = (q1, qdot1, q2, ...) */
+    ${ns}_real x_eq[2 * ${N}];      /* the operating point's state, (q1, qdot1, q2, ...) */
+    ${ns}_real u_eq[${N}];          /* and its torque [N m] */
 } ${ns}_controller_params;
 
 typedef struct {
@@ -44,9 +59,10 @@ void ${ns}_controller_init(${ns}_controller *c, const ${ns}_controller_params *p
 /* Restart the observers from the measurement q (as init): qhat = q, what = 0, tauhat = 0, torque 0. */
 void ${ns}_controller_reset(${ns}_controller *c, const ${ns}_controller_params *p, const ${ns}_real q[${N}]);
 
-/* One sample: advance the observers over Ts with the held torque, then the flatness law toward the
- * reference q_d, qdot_d, qddot_d of this sample, clipped to [-tau_max, tau_max]. qdot_meas is read by
- * the NOMINAL and DO configurations only (NULL is fine with an HGO). tau_out: the torque to apply. */
+/* One sample: advance the observers over Ts with the held torque, then the law (the flatness law toward the
+ * reference q_d, qdot_d, qddot_d of this sample, or the state feedback), clipped to [-tau_max, tau_max].
+ * qdot_meas is read by the NOMINAL and DO configurations and by the state feedback fed the state (there
+ * NULL is a BAD_MEASUREMENT; NULL is fine otherwise: an HGO measures angles only). tau_out: the torque. */
 ${ns}_status ${ns}_controller_step(${ns}_controller *c, const ${ns}_controller_params *p,
     const ${ns}_real q_meas[${N}], const ${ns}_real qdot_meas[${N}], const ${ns}_real q_d[${N}],
     const ${ns}_real qdot_d[${N}], const ${ns}_real qddot_d[${N}], ${ns}_real tau_out[${N}]);

@@ -5,7 +5,8 @@
  *   EXO_BOARD_HEADER  its header, "exo3_controller.h" (double) or "exo3_controller_f32.h" (float)
  *   EXO_BOARD_NS      its names' prefix, exo3 or exo3_f32
  *   EXO_BOARD_NSU     its constants' prefix, EXO3 or EXO3_F32
- * and EXO_SINGLE, for the float build, compiles NAME_controller.c in single precision. On a board, replace
+ * and EXO_SINGLE, for the float build, compiles NAME_controller.c in single precision; EXO_BOARD_STATE_FEEDBACK
+ * runs the state-feedback law (docs/state-feedback.md) in place of the flatness law. On a board, replace
  * read_encoders() and write_motor_torques() with the drivers and run the loop body from the timer interrupt;
  * the single-precision build suits an FPU such as the Cortex-M4F's. The reference comes from a table: a
  * synthetic gait-like cycle (gait.h), stored in float as a board would keep it in flash.
@@ -53,7 +54,9 @@ static void write_motor_torques(const real tau[N], long k, NS(status) st)
 }
 
 /* The model file's chain (NSU(MODEL_FILE_VALUES)); Chen's gains for Tp = 0.5 s, DO alpha = 8, HGO theta = 30
- * fed by the DO; the motors' limits: 40, 30 and 15 N m at the first three joints, 15 N m further out. */
+ * fed by the DO; the motors' limits: 40, 30 and 15 N m at the first three joints, 15 N m further out. The
+ * state feedback (EXO_BOARD_STATE_FEEDBACK): a diagonal K of 100 N m/rad and 20 N m s/rad per joint on the
+ * HGO's estimate, the computed torque at the reference (FEEDFORWARD_REFERENCE) and minus the DO's M tauhat. */
 static void board_params(NS(controller_params) *p)
 {
     const NS(controller_model) model = NSU(MODEL_FILE_VALUES);
@@ -70,6 +73,21 @@ static void board_params(NS(controller_params) *p)
     p->config = NSU(CTRL_HGO_DO_FB);
     p->method = NSU(RK4);
     p->observer = NSU(HGO);
+    p->law = NSU(FLATNESS);
+#ifdef EXO_BOARD_STATE_FEEDBACK
+    p->law = NSU(STATE_FEEDBACK);
+#endif
+    p->feedback = NSU(FEEDBACK_HGO);
+    p->feedforward = NSU(FEEDFORWARD_REFERENCE);
+    p->do_ff = 1;
+    for (i = 0; i < 2 * N * N; ++i) {
+        p->K[i] = 0;
+    }
+    for (i = 0; i < N; ++i) {
+        p->K[i * 2 * N + 2 * i] = 100;
+        p->K[i * 2 * N + 2 * i + 1] = 20;
+        p->x_eq[2 * i] = p->x_eq[2 * i + 1] = p->u_eq[i] = 0;
+    }
 }
 
 int main(void)

@@ -33,6 +33,7 @@ cdef class Controller:
         self.c = malloc(e.state_size)
         if self.p == NULL or self.c == NULL:
             raise MemoryError()
+        memset(self.p, 0, e.params_size)      # members the shim does not set (law, K, ...): zero, the flatness law
         if fill(self.p, &values[0], config, method, observer) != 0:
             raise ValueError("controller parameters: Ts must be > 0 and the configuration known")
         init(self.c, self.p, &q0[0])
