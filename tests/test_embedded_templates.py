@@ -5,7 +5,8 @@ The templates are filled here with stand-ins written by hand (a two-joint chain'
 kernels, a proportional flatness law), not by derive/, so that a warning or a fault in the hand-written sample
 step shows without any generated code. The step's arithmetic is checked against the textbook forms: forward
 Euler and RK4 of the linear ODE x' = -a (x - c) (RK4 multiplies x - c by 1 - ah + (ah)^2/2 - (ah)^3/6 +
-(ah)^4/24), the actuator limit, the status codes and the held torque (docs/embedded.md).
+(ah)^4/24), the actuator limit, the status codes, the held torque (docs/embedded.md) and the state-feedback law
+(tau = u_eq - K (x - x_eq) - M tauhat, docs/state-feedback.md).
 """
 import shutil
 import subprocess
@@ -130,12 +131,13 @@ static void show(const char *what, int st, const NS(controller) *c, const real *
 }
 int main(void)
 {
-    NS(controller_params) p = {{{1, 2}, (real)${A}}, {0, 0}, {1000, 1000}, (real)${TS}, ${HGO_DO}, 0, 0};
+    NS(controller_params) p = {{{1, 2}, (real)${A}}, {0, 0}, {1000, 1000}, (real)${TS}, ${HGO_DO}, 0, 0,
+                               0, 0, 0, 0, {0}, {0}, {0}};
     NS(controller) c;
     const real q0[2] = {(real)0.5, (real)-0.25}, q[2] = {(real)1.5, (real)0.75}, w[2] = {(real)2, (real)-1};
     const real qd[2] = {(real)0.125, (real)-0.0625}, big[2] = {(real)40, (real)-40}, zero[2] = {0, 0};
     real tau[2], bad[2];
-    int method, observer, st;
+    int method, observer, st, i;
     for (method = 0; method < 2; ++method) {
         for (observer = 0; observer < 2; ++observer) {
             char name[8];
@@ -165,6 +167,26 @@ int main(void)
     bad[0] = (real)INFINITY;
     st = (int)NS(controller_step)(&c, &p, q, NULL, bad, zero, zero, tau);
     show("inf", st, &c, tau);
+    /* the state feedback on the HGO's estimate minus M tauhat, then on the measured state with the reference's
+     * feed-forward (the stand-in flatness law at x = (q_d, qdot_d): 100 q_d), then without qdot */
+    p.tau_max[0] = 1000;
+    p.law = 1;
+    p.feedback = 1;
+    p.do_ff = 1;
+    for (i = 0; i < 8; ++i) p.K[i] = (real)(i + 1);
+    for (i = 0; i < 4; ++i) p.x_eq[i] = (real)(0.125 * i);
+    p.u_eq[0] = 3;
+    p.u_eq[1] = -2;
+    NS(controller_reset)(&c, &p, q0);
+    st = (int)NS(controller_step)(&c, &p, q0, NULL, qd, zero, zero, tau);
+    st = (int)NS(controller_step)(&c, &p, q, NULL, qd, zero, zero, tau);
+    show("sf", st, &c, tau);
+    p.feedback = 0;
+    p.feedforward = 1;
+    st = (int)NS(controller_step)(&c, &p, q, w, qd, w, zero, tau);
+    show("sfref", st, &c, tau);
+    st = (int)NS(controller_step)(&c, &p, q, NULL, qd, w, zero, tau);
+    show("sfnull", st, &c, tau);
     return 0;
 }
 """
@@ -234,6 +256,14 @@ def test_the_templates_build_strict_and_step_as_written(tmp_path, single, how):
     assert st_nan == 2 and np.array_equal(v_nan, v)                           # nothing advanced, torque held
     st, v_inf = got["inf"]
     assert st == 3 and np.array_equal(v_inf, v)                               # rolled back, torque held
+    K, x_eq, u_eq = np.arange(1.0, 9.0).reshape(2, 4), 0.125 * np.arange(4.0), np.array([3.0, -2.0])
+    st, v = got["sf"]                        # tau = u_eq - K (xhat - x_eq) - M tauhat, M tauhat = 2 z here
+    assert st == 0 and np.allclose(v[8:10], u_eq - K @ (v[:4] - x_eq) - 2 * v[4:6], rtol=1e-6 if single else 1e-14)
+    st, v = got["sfref"]                     # x = (q, w) measured, x_eq = (q_d, qdot_d), u_eq = 100 q_d
+    x, xd = np.array([1.5, 2.0, 0.75, -1.0]), np.array([0.125, 2.0, -0.0625, -1.0])
+    assert st == 0 and np.allclose(v[8:10], 100 * xd[0::2] - K @ (x - xd) - 2 * v[4:6], rtol=1e-6 if single else 1e-14)
+    st_null, v_null = got["sfnull"]          # the law fed the state reads qdot: NULL is a bad measurement
+    assert st_null == 2 and np.array_equal(v_null, v)
 
 
 LANES_MAIN = r"""
