@@ -12,7 +12,7 @@ import numpy as np
 import pytest
 
 import exogen
-from exogen.sim import sampled
+from exogen.sim import feedback, sampled
 
 ROOT = Path(__file__).resolve().parents[1]
 GEN = ROOT / "generated"
@@ -97,6 +97,10 @@ int main(void)
     int i, j, n;
     for (j = 0; j < 13; ++j) for (i = 0; i < N; ++i) if (scanf("%lf", &fields[j][i]) != 1) return 1;
     if (scanf("%lf %lf %d %d %d", &p.model.g, &p.Ts, &p.config, &p.method, &p.observer) != 5) return 1;
+    if (scanf("%d %d %d %d", &p.law, &p.feedback, &p.feedforward, &p.do_ff) != 4) return 1;
+    for (i = 0; i < 2 * N * N; ++i) if (scanf("%lf", &p.K[i]) != 1) return 1;
+    for (i = 0; i < 2 * N; ++i) if (scanf("%lf", &p.x_eq[i]) != 1) return 1;
+    for (i = 0; i < N; ++i) if (scanf("%lf", &p.u_eq[i]) != 1) return 1;
     for (i = 0; i < 4 * N; ++i) if (scanf("%lf", &s[i]) != 1) return 1;
     if (scanf("%d", &n) != 1) return 1;
     for (i = 0; i < N; ++i) q[i] = 0;
@@ -115,6 +119,18 @@ int main(void)
 """
 
 
+def law_lines(sc):
+    """The harness's law lines: law, feedback, feedforward, do_ff, then K, x_eq, u_eq (zeros: the flatness law)."""
+    n, c = sc.n_joints, sc.data["controller"]
+    if not sc.state_feedback:
+        return ["0 0 0 0", " ".join(["0.0"] * 2 * n * n), " ".join(["0.0"] * 2 * n), " ".join(["0.0"] * n)]
+    K, reference = np.array(c["K"], dtype=float), c.get("feedforward") == "reference"
+    x_eq, u_eq = (np.zeros(2 * n), np.zeros(n)) if reference else feedback.gains(sc)[1:]
+    flags = [1, feedback.SOURCES.index(c.get("feedback", "state")), int(reference),
+             int(bool(c.get("do_feedforward", False)))]
+    return [" ".join(map(str, flags))] + [" ".join(repr(float(v)) for v in np.ravel(a)) for a in (K, x_eq, u_eq)]
+
+
 def harness_input(sc, res, idx):
     """The harness's stdin: the scenario's controller parameters, the initial observer state, the samples."""
     p, c, n = sc.params(), sc.data["controller"], sc.n_joints
@@ -124,6 +140,7 @@ def harness_input(sc, res, idx):
     lines = [" ".join(repr(float(v)) for v in r) for r in rows]
     lines.append(f"{float(p['ctrl']['g'])!r} {1 / sc.rate_hz!r} {sampled.CONFIGS.index(sampled.config(sc))} "
                  f"{sampled.METHODS.index(c['discretization'])} {sampled.OBSERVERS.index(c['observer'])}")
+    lines += law_lines(sc)
     lines += [" ".join(repr(float(v)) for v in sampled.Sampling(sc).s0), str(len(idx))]
     lines += [" ".join([repr(float(res.t[k]))] + [repr(float(v)) for v in res.x[k]]) for k in idx]
     return "\n".join(lines) + "\n"
@@ -134,7 +151,39 @@ def harness_input(sc, res, idx):
                                   "exo3-hgo-do-fb"])
 def test_the_c_controller_alone_gives_the_simulations_torques(name, tmp_path):
     """The generated controller in a C program of its own, fed the simulated measurements: the same torques."""
-    sc = exogen.load_scenario(name, ["controller.rate_hz=1000", "simulation.duration=12.0"])
+    board_matches_simulate(exogen.load_scenario(name, ["controller.rate_hz=1000", "simulation.duration=12.0"]),
+                           tmp_path)
+
+
+#: a state-feedback gain per model: 100 N m/rad and 20 N m s/rad per joint, a little coupling to the next joint
+def sf_gain(n):
+    K = np.zeros((n, 2 * n))
+    for i in range(n):
+        K[i, 2 * i], K[i, 2 * i + 1] = 100.0, 20.0
+        K[i, (2 * i + 2) % (2 * n)] = 5.0
+    return K.tolist()
+
+
+@needs_gcc
+@pytest.mark.parametrize("name, extra", [
+    ("hgo-do-fb", {"feedback": "hgo", "feedforward": "reference", "do_feedforward": True}),
+    ("hgo-do", {"feedback": "hgo"}),
+    ("exo3-hgo-do-fb", {"feedback": "hgo", "feedforward": "reference", "do_feedforward": True}),
+    ("do-full-state", {"feedback": "state", "do_feedforward": True, "x_eq": [0.3, 0.0, 0.6, 0.0],
+                       "u_eq": [5.0, 2.0]}),
+    ("hgo-do-fb", {"feedback": "state", "feedforward": "reference"}),
+])
+def test_the_board_s_state_feedback_gives_the_simulations_torques(name, extra, tmp_path):
+    """The board controller's state-feedback law (NAME_STATE_FEEDBACK), compiled alone and fed the measurements
+    of exogen.simulate's sampled run of the same scenario (native/feedback.h): the same torques to rounding."""
+    n = exogen.load_scenario(name).n_joints
+    sc = exogen.load_scenario(name, ["controller.rate_hz=1000", "simulation.duration=12.0"]).replace(
+        {"controller": {"mode": "state-feedback", "K": sf_gain(n), **extra}})
+    board_matches_simulate(sc, tmp_path)
+
+
+def board_matches_simulate(sc, tmp_path):
+    """Run the harness on sc's simulated measurements at every sample; its torques are the simulation's."""
     res = exogen.simulate(sc)
     idx = np.arange(0, sc.n_steps + 1, int(round(1 / (sc.rate_hz * sc.h))))
     model = sc.model_file
