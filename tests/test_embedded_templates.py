@@ -310,8 +310,8 @@ def test_lanes_header_builds_strict_alone(tmp_path, flags):
 
 def test_make_embedded_builds_the_board_example_for_a_model_by_path(tmp_path):
     """`make embedded` on a user's four-link model file (tests/data/chain4.toml, derived here into tmp_path): the one
-    board example builds strict in both precisions, holds the torque through the encoder dropout, resets, and
-    the float build's torques are the double build's to single-precision accuracy."""
+    board example builds strict in both precisions and both laws, holds the torque through the encoder dropout,
+    resets, and the float build's torques are the double build's to single-precision accuracy."""
     if shutil.which("make") is None:
         pytest.skip("make not installed")
     from derive.emit_controller import controller_files
@@ -329,11 +329,13 @@ def test_make_embedded_builds_the_board_example_for_a_model_by_path(tmp_path):
         elif line.startswith("sample") and "tau = [" in line:
             k, st = int(line.split()[1].rstrip(":")), int(line.split("status ")[1].split(",")[0])
             runs[which][k] = (st, [float(v) for v in line.split("[")[1].split("]")[0].split(",")])
-    assert sorted(runs) == ["chain4-board", "chain4_f32-board"]
+    assert sorted(runs) == ["chain4-board", "chain4-sf-board", "chain4_f32-board", "chain4_f32-sf-board"]
     for run in runs.values():
         assert [k for k, (st, _) in run.items() if st == 2] == [600, 601, 602]     # BAD_MEASUREMENT: held
         assert run[600][1] == run[601][1] == run[602][1]
         assert all(len(tau) == 4 and all(np.isfinite(tau)) for _, tau in run.values())
     assert "encoders back after 3 bad samples: reset" in out
-    d, f = (np.array([tau for _, tau in runs[r].values()]) for r in ("chain4-board", "chain4_f32-board"))
-    assert np.abs(d - f).max() <= 1e-3 * np.abs(d).max()
+    for law in ("", "-sf"):    # the flatness law and the state feedback (-DEXO_BOARD_STATE_FEEDBACK)
+        d, f = (np.array([tau for _, tau in runs[f"chain4{p}{law}-board"].values()]) for p in ("", "_f32"))
+        assert np.abs(d - f).max() <= 1e-3 * np.abs(d).max()
+    assert runs["chain4-board"] != runs["chain4-sf-board"]

@@ -55,8 +55,10 @@ static void write_motor_torques(const real tau[N], long k, NS(status) st)
 
 /* The model file's chain (NSU(MODEL_FILE_VALUES)); Chen's gains for Tp = 0.5 s, DO alpha = 8, HGO theta = 30
  * fed by the DO; the motors' limits: 40, 30 and 15 N m at the first three joints, 15 N m further out. The
- * state feedback (EXO_BOARD_STATE_FEEDBACK): a diagonal K of 100 N m/rad and 20 N m s/rad per joint on the
- * HGO's estimate, the computed torque at the reference (FEEDFORWARD_REFERENCE) and minus the DO's M tauhat. */
+ * state feedback (EXO_BOARD_STATE_FEEDBACK): a diagonal K on the HGO's estimate, (100 1/s^2, 20 1/s) times
+ * each link's inertia about its joint, I + m (d^2 + d_perp^2) (a lower bound of M's diagonal: a design
+ * offline, control.lqr say, would give the full K), the computed torque at the reference
+ * (FEEDFORWARD_REFERENCE) and minus the DO's M tauhat. */
 static void board_params(NS(controller_params) *p)
 {
     const NS(controller_model) model = NSU(MODEL_FILE_VALUES);
@@ -84,8 +86,9 @@ static void board_params(NS(controller_params) *p)
         p->K[i] = 0;
     }
     for (i = 0; i < N; ++i) {
-        p->K[i * 2 * N + 2 * i] = 100;
-        p->K[i * 2 * N + 2 * i + 1] = 20;
+        const real inertia = model.I[i] + model.m[i] * (model.d[i] * model.d[i] + model.d_perp[i] * model.d_perp[i]);
+        p->K[i * 2 * N + 2 * i] = 100 * inertia;
+        p->K[i * 2 * N + 2 * i + 1] = 20 * inertia;
         p->x_eq[2 * i] = p->x_eq[2 * i + 1] = p->u_eq[i] = 0;
     }
 }
