@@ -383,3 +383,29 @@ def test_the_closed_loop_fmu_runs_the_law_as_simulate(tmp_path):
     with pytest.raises(exogen.ScenarioError, match="controller.mode: the controller FMU runs the flatness law"):
         fmu.build("hgo-do-fb", "controller", tmp_path / "c.fmu", sets)
     assert not (tmp_path / "c.fmu").exists()
+
+
+def test_the_python_controller_runs_the_law_as_simulate():
+    """exogen.Controller.from_scenario of a sampled HGO-fed law with both feed-forwards, stepped on the run's
+    measurements: the run's torques, and at every sample u_eq - K (xhat - x_eq) - M tauhat in numpy with
+    u_eq = M(q_d) qddot_d + c(q_d, qdot_d) + G(q_d) of the Model."""
+    from exogen.sim import sampled
+    sc = scenario({"feedback": "hgo", "feedforward": "reference", "do_feedforward": True}, base="hgo-do-fb").replace(
+        {"controller": {"rate_hz": 1000.0}, "simulation": {"duration": 1.0}})
+    res, m, p, n, K = exogen.simulate(sc), exogen.model(sc.model_file), sc.params(), 2, np.array(K0)
+    amp, freq, off = (np.array(sc.data["reference"][k]) for k in ("amp", "freq", "offset"))
+    c = exogen.Controller.from_scenario(sc)
+    c.set_observer(sampled.Sampling(sc).s0)
+    for k in range(0, sc.n_steps, int(round(sc.sample_period / sc.h))):
+        t = res.t[k]
+        qd, wd, ad = amp * np.sin(freq * t) + off, amp * freq * np.cos(freq * t), -amp * freq**2 * np.sin(freq * t)
+        tau = c.step(res.x[k, 0::2], None, qd, wd, ad)
+        assert np.allclose(tau, res.tau[k], rtol=0, atol=1e-12 * np.abs(res.tau).max()), k
+        x_eq, xhat = np.empty(2 * n), c.observer[:2 * n]
+        x_eq[0::2], x_eq[1::2] = qd, wd
+        u_eq = m.M(qd, params=p) @ ad + m.c(qd, wd, params=p) + m.G(qd, params=p)
+        assert np.allclose(tau, u_eq - K @ (xhat - x_eq) - c.tauhat[1], rtol=1e-9, atol=1e-9), k
+        assert c.status == "OK"
+    fed_state = exogen.Controller.from_scenario(sc.replace({"controller": {"feedback": "state"}}))
+    with pytest.raises(ValueError, match="qdot: the state feedback fed the state reads the measured qdot"):
+        fed_state.step([0.0, 0.0])

@@ -55,6 +55,26 @@ cdef class Feedback:
         self.f.inner, self.f.inner_p = inner.c, inner.p
         self.f.inner_step, self.f.inner_log, self.f.inner_torque = inner.step_, inner.log_, inner.torque_
 
+    def step(self, double[::1] q, w, double[::1] qd, double[::1] qdd, double[::1] qddd):
+        """One sample of the law (exo_feedback_step): (torque to hold, status); w, the measured qdot, is read
+        with source 0 (the caller passes it there) and may be None with the HGO's estimate."""
+        cdef int J = self.f.joints
+        cdef double[::1] wv
+        cdef const double *wp = NULL
+        if q.shape[0] != J or qd.shape[0] != J or qdd.shape[0] != J or qddd.shape[0] != J:
+            raise ValueError(f"q and the reference take {J} entries")
+        if w is not None:
+            wv = w
+            if wv.shape[0] != J:
+                raise ValueError(f"qdot takes {J} entries")
+            wp = &wv[0]
+        elif self.f.source == 0:
+            raise ValueError("qdot: the state feedback fed the state reads the measured qdot")
+        tau = np.empty(J)
+        cdef double[::1] tv = tau
+        status = feedback_step(&self.f, NULL, &q[0], wp, &qd[0], &qdd[0], &qddd[0], &tv[0])
+        return tau, status
+
     def sampler(self, long n_sub, double[:, ::1] noise, double quantum, int u_index):
         """The run loop's sampled-data hook (Sampler) around this law, for one run."""
         cdef int J = self.f.joints

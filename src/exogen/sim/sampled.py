@@ -56,6 +56,7 @@ class Controller:
             raise ValueError(f"Ts: must be > 0, got {shown(Ts)}")
         values = np.concatenate([*(np.atleast_1d(p[k]) for k in models.LINK_KEYS), *gains, limit, [Ts]])
         self.config = _choice("config", config, CONFIGS)
+        self._law, self._status = None, 0     # the state-feedback law around it (from_scenario), the last status
         n_log = sum(size for _, size in m.meta["controller"]["log"])
         self._c = native().Controller(m.kernels, int(bool(single)), m.n, n_log, values, self.config,
                                      _choice("method", method, METHODS), _choice("observer", observer, OBSERVERS),
@@ -65,17 +66,21 @@ class Controller:
     def from_scenario(cls, scenario: "Scenario", q0: ArrayLike | None = None,
                       single: bool | None = None, params: "np.ndarray | None" = None) -> "Controller":
         """The controller a scenario with controller.rate_hz runs (its gains, model and actuator limit); with
-        state feedback, the observers it feeds (sampled every sample_period); params: a record of the
-        scenario's model file in place of its own (a batch's run)."""
+        state feedback, the law (exogen.sim.feedback, native/feedback.h) around the observers it feeds
+        (sampled every sample_period); params: a record of the scenario's model file in place of its own."""
         p, c = scenario.params() if params is None else params, scenario.data["controller"]
         if not scenario.sampled:
             raise ValueError("the scenario has no controller.rate_hz (the continuous-time controller)")
         if single is None:
             single = c["precision"] == "float"
         q0 = np.array(scenario.data["initial"]["x"])[0::2] if q0 is None else q0
-        return cls(scenario.model_file, q0, kp=p["kp"], kd=p["kd"], alpha=p["alpha"], theta=p["theta"],
-                   Ts=scenario.sample_period, tau_max=p["tau_max"], config=config(scenario), method=c["discretization"],
-                   observer=c["observer"], single=single, **{k: p["ctrl"][k] for k in models.LINK_KEYS})
+        out = cls(scenario.model_file, q0, kp=p["kp"], kd=p["kd"], alpha=p["alpha"], theta=p["theta"],
+                  Ts=scenario.sample_period, tau_max=p["tau_max"], config=config(scenario), method=c["discretization"],
+                  observer=c["observer"], single=single, **{k: p["ctrl"][k] for k in models.LINK_KEYS})
+        if scenario.state_feedback:
+            from .feedback import compiled
+            out._law = compiled(scenario, out, params)
+        return out
 
     def step(self, q: ArrayLike, qdot: ArrayLike | None = None, q_d: ArrayLike | None = None,
              qdot_d: ArrayLike | None = None, qddot_d: ArrayLike | None = None) -> np.ndarray:
@@ -89,13 +94,13 @@ class Controller:
             raise ValueError(f"qdot: the {CONFIGS[self.config]} configuration reads the measured qdot "
                              f"({n} numbers); only the HGO configurations run without it")
         w = None if qdot is None else as_vector(qdot, n, "qdot", finite=False)
-        tau, _ = self._c.step(q, w, *ref)
+        tau, self._status = (self._c if self._law is None else self._law).step(q, w, *ref)
         return tau
 
     @property
     def status(self) -> str:
         """The last step's status: 'OK', 'SATURATED', 'BAD_MEASUREMENT' or 'BAD_STATE'."""
-        return STATUS[self._c.status]
+        return STATUS[self._status]
 
     def reset(self, q: ArrayLike) -> None:
         """Restart the observers from the measured angles q."""
@@ -153,10 +158,7 @@ class Sampling:
         ctrl = Controller.from_scenario(self.scenario, params=self.params)
         ctrl.set_observer(self.s0)
         u = models.model(self.scenario.model_file).states("driven").index("u1")
-        law = ctrl._c
-        if self.scenario.state_feedback:
-            from .feedback import compiled
-            law = compiled(self.scenario, ctrl, self.params)
+        law = ctrl._c if ctrl._law is None else ctrl._law
         return law.sampler(self.n_sub, self.noise, self.scenario.data.get("sensor", {}).get(
             "quantization_rad", 0.0), u)
 
