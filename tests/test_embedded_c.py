@@ -646,7 +646,10 @@ def replay_header(name, par, q, ref):
     p = (f"{{{{{', '.join(c_floats(par[k]) for k in LINK)}, "
          f"{c_float(par['g'])}}}, {c_floats(par['kp'])}, {c_floats(par['kd'])}, {c_floats(par['alpha'])}, "
          f"{c_floats(par['theta'])}, {c_floats(par['tau_max'])}, {c_float(par['Ts'])}, {par['config']}, "
-         f"{par['method']}, {par['observer']}}}")
+         f"{par['method']}, {par['observer']}, {par.get('law', 0)}, {par.get('feedback', 0)}, "
+         f"{par.get('feedforward', 0)}, {par.get('do_ff', 0)}, "
+         + ", ".join(c_floats(np.ravel(par.get(k, np.zeros(size)))) for k, size in (
+             ("K", 2 * par["n"] ** 2), ("x_eq", 2 * par["n"]), ("u_eq", par["n"]))) + "}")
     rows_q = ",\n    ".join(c_floats(r) for r in q)
     rows_r = ",\n    ".join("{" + ", ".join(c_floats(ref[j][k]) for j in range(3)) + "}" for k in range(len(q)))
     return (f"#include <math.h>\n#include \"{name}_controller_f32.h\"\n"
@@ -658,10 +661,12 @@ def replay_header(name, par, q, ref):
 
 @pytest.mark.skipif(ARM is None or QEMU is None, reason="gcc-arm-none-eabi or qemu-system-arm not installed")
 @pytest.mark.parametrize("name", MODELS)
-def test_qemu_cortex_m4f_replay_matches_the_host_float_build(gen, libs, name, tmp_path):
+@pytest.mark.parametrize("law", ["flatness", "state-feedback"])
+def test_qemu_cortex_m4f_replay_matches_the_host_float_build(gen, libs, name, law, tmp_path):
     """A measurement sequence recorded in closed loop on the host, replayed through the float controller on an
-    emulated Cortex-M4F: its torques are the host float build's to float precision (libm's sinf, cosf differ)."""
-    par = model_params(name, HGO_DO_FB)
+    emulated Cortex-M4F: its torques are the host float build's to float precision (libm's sinf, cosf differ);
+    the flatness law and the state feedback on the HGO's estimate with both feed-forwards."""
+    par = model_params(name, HGO_DO_FB) if law == "flatness" else sf_params(name, HGO_DO_FB, 1, 1, 1)
     host = Controller(libs[name, "float"], name, "float", par)
     t, q, _, _, _ = closed_loop(host, plant_for(name, par), 1.0)
     q = q.astype(np.float32)
