@@ -5,7 +5,9 @@ from libc but sin and cos (sinf and cosf in single precision). The kernels of
 derive/embedded.py (HGO eq. 27, DO eq. 12, flatness law eq. 18-19, 28-29) are
 printed by the C99 backend once, in neither precision (ctrl_real, CTRL_R(1.0),
 CTRL_SIN); the sample step around them (zero-order hold, RK4 or forward Euler
-over one sample period, the actuator limit, the finiteness checks) is the
+over one sample period, the law: flatness or the state feedback tau = u_eq -
+K (x - x_eq) of docs/state-feedback.md, the actuator limit, the finiteness
+checks) is the
 hand-written C of templates/controller.c, filled with them by plain
 substitution. One source NAME_controller.c builds either precision: double, or
 float with EXO_SINGLE (NAME_controller_f32.c defines it and includes the
@@ -99,7 +101,8 @@ class SpecControllerGenerator(CGenerator):
     @staticmethod
     def _what(spec, precision):
         return c_comment(f"Embedded sampled-data controller of model {spec.name} ({spec.description}), "
-                         f"{precision}: HGO (27), DO (12), flatness law (18-19, 28-29); models/{spec.name}.toml.")
+                         f"{precision}: HGO (27), DO (12), flatness law (18-19, 28-29) or state feedback; "
+                         f"models/{spec.name}.toml.")
 
     def header(self, spec, ns, real):
         """NAME_controller.h (double) or NAME_controller_f32.h (float): the declarations of one precision."""

@@ -1,4 +1,4 @@
-/* Embedded sampled-data controller of model exo2 (hip and knee, the paper's leg (Table 1)), double precision, or single with EXO_SINGLE: HGO (27), DO (12), flatness law (18-19, 28-29); models/exo2.toml.
+/* Embedded sampled-data controller of model exo2 (hip and knee, the paper's leg (Table 1)), double precision, or single with EXO_SINGLE: HGO (27), DO (12), flatness law (18-19, 28-29) or state feedback; models/exo2.toml.
  *
  * GENERATED FILE: written by exogen's derive/ (python -m derive, `make derive`) from the
  * Euler-Lagrange model of docs/design.md. Do not edit by hand:

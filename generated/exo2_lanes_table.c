@@ -53,7 +53,7 @@ static const exo_consts_fn consts[20] = {
     exo2_constants,
 };
 
-static const exo_lanes_table table = {EXO_TABLE_ABI, "13074e65467fed2bddf197688025c236618462bf1251429869ddff6f3458ee81", EXO_LANES, 20, lanes, consts};
+static const exo_lanes_table table = {EXO_TABLE_ABI, "42bf698a95b18ae5b1117c8b00d4bc5ec1b91e740d97b1e03a6cd7fc90e38786", EXO_LANES, 20, lanes, consts};
 
 const exo_lanes_table *exo_lanes_table_get(void)
 {

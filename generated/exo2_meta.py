@@ -3,7 +3,7 @@
 Model exo2: layouts and kernel tables of generated/exo2_*.c, as plain data.
 """
 META = {'name': 'exo2',
- 'hash': '13074e65467fed2bddf197688025c236618462bf1251429869ddff6f3458ee81',
+ 'hash': '42bf698a95b18ae5b1117c8b00d4bc5ec1b91e740d97b1e03a6cd7fc90e38786',
  'description': "hip and knee, the paper's leg (Table 1)",
  'n': 2,
  'links': ['thigh', 'shank'],

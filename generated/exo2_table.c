@@ -269,7 +269,7 @@ static const exo_loop_entry loops[28] = {
 };
 
 static const exo_model_table table = {
-    EXO_TABLE_ABI, "13074e65467fed2bddf197688025c236618462bf1251429869ddff6f3458ee81", "exo2", 2, sizeof(exo2_params),
+    EXO_TABLE_ABI, "42bf698a95b18ae5b1117c8b00d4bc5ec1b91e740d97b1e03a6cd7fc90e38786", "exo2", 2, sizeof(exo2_params),
     18, blocks,
     28, loops,
     {{sizeof(exo2_controller_params), sizeof(exo2_controller), exo2_ctrl_params_d, exo2_ctrl_init_d,

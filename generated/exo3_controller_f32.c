@@ -1,4 +1,4 @@
-/* Embedded sampled-data controller of model exo3 (hip, knee and ankle: the paper's leg with a Winter-scaled foot), single precision: HGO (27), DO (12), flatness law (18-19, 28-29); models/exo3.toml.
+/* Embedded sampled-data controller of model exo3 (hip, knee and ankle: the paper's leg with a Winter-scaled foot), single precision: HGO (27), DO (12), flatness law (18-19, 28-29) or state feedback; models/exo3.toml.
  *
  * GENERATED FILE: written by exogen's derive/ (python -m derive, `make derive`) from the
  * Euler-Lagrange model of docs/design.md. Do not edit by hand:

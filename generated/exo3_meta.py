@@ -3,7 +3,7 @@
 Model exo3: layouts and kernel tables of generated/exo3_*.c, as plain data.
 """
 META = {'name': 'exo3',
- 'hash': '7afa5c26ca75f4dcbb864f6869acfd6bc19c41b929f573790da57b33243fa0a4',
+ 'hash': '78b5e1e0f563819b99b66026df53ce98973d1f276592c60274c55520364244b6',
  'description': "hip, knee and ankle: the paper's leg with a Winter-scaled foot",
  'n': 3,
  'links': ['thigh', 'shank', 'foot'],
