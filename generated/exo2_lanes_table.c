@@ -53,7 +53,7 @@ static const exo_consts_fn consts[20] = {
     exo2_constants,
 };
 
-static const exo_lanes_table table = {EXO_TABLE_ABI, "42bf698a95b18ae5b1117c8b00d4bc5ec1b91e740d97b1e03a6cd7fc90e38786", EXO_LANES, 20, lanes, consts};
+static const exo_lanes_table table = {EXO_TABLE_ABI, "189d9adb674e9a10b5afde11efb71438995fb0ab2f99de23b299bc9540f023ef", EXO_LANES, 20, lanes, consts};
 
 const exo_lanes_table *exo_lanes_table_get(void)
 {

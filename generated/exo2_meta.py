@@ -3,7 +3,7 @@
 Model exo2: layouts and kernel tables of generated/exo2_*.c, as plain data.
 """
 META = {'name': 'exo2',
- 'hash': '42bf698a95b18ae5b1117c8b00d4bc5ec1b91e740d97b1e03a6cd7fc90e38786',
+ 'hash': '189d9adb674e9a10b5afde11efb71438995fb0ab2f99de23b299bc9540f023ef',
  'description': "hip and knee, the paper's leg (Table 1)",
  'n': 2,
  'links': ['thigh', 'shank'],

@@ -269,7 +269,7 @@ static const exo_loop_entry loops[28] = {
 };
 
 static const exo_model_table table = {
-    EXO_TABLE_ABI, "42bf698a95b18ae5b1117c8b00d4bc5ec1b91e740d97b1e03a6cd7fc90e38786", "exo2", 2, sizeof(exo2_params),
+    EXO_TABLE_ABI, "189d9adb674e9a10b5afde11efb71438995fb0ab2f99de23b299bc9540f023ef", "exo2", 2, sizeof(exo2_params),
     18, blocks,
     28, loops,
     {{sizeof(exo2_controller_params), sizeof(exo2_controller), exo2_ctrl_params_d, exo2_ctrl_init_d,

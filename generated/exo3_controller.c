@@ -655,10 +655,11 @@ ctrl_status CTRL_(controller_step)(ctrl_state *c, const ctrl_params *p, const ct
 {
     ctrl_real s[CTRL_N_OBS], tau[CTRL_N], tauhat[CTRL_N], tauhat_d[CTRL_N];
     const ctrl_real *const ref[3] = {q_d, qdot_d, qddot_d};
-    const int full = p->config == CTRL_C(CTRL_NOMINAL) || p->config == CTRL_C(CTRL_DO) ||
-                     (p->law == CTRL_C(STATE_FEEDBACK) && p->feedback == CTRL_C(FEEDBACK_STATE));   /* reads qdot_meas */
+    const int full = p->config == CTRL_C(CTRL_NOMINAL) || p->config == CTRL_C(CTRL_DO) ||   /* reads qdot_meas */
+                     (p->law == CTRL_C(STATE_FEEDBACK) && p->feedback == CTRL_C(FEEDBACK_STATE));
     int i, sat, ok;
-    ok = ctrl_finite(q_meas, CTRL_N) && (!full || (qdot_meas != NULL && ctrl_finite(qdot_meas, CTRL_N)));
+    ok = ctrl_finite(q_meas, CTRL_N) &&
+         (!full || (qdot_meas != NULL && ctrl_finite(qdot_meas, CTRL_N)));   /* NULL where read: bad */
     if (!ok) {
         ctrl_copy_joints(tau_out, c->tau);   /* hold the last good torque */
         return CTRL_C(BAD_MEASUREMENT);

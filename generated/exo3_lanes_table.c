@@ -33,7 +33,7 @@ static const exo_consts_fn consts[10] = {
     exo3_constants,
 };
 
-static const exo_lanes_table table = {EXO_TABLE_ABI, "78b5e1e0f563819b99b66026df53ce98973d1f276592c60274c55520364244b6", EXO_LANES, 10, lanes, consts};
+static const exo_lanes_table table = {EXO_TABLE_ABI, "0c33736ef0180bb1cd112a903909da550f8e0e13b97e584a9f53bf5366d1f0eb", EXO_LANES, 10, lanes, consts};
 
 const exo_lanes_table *exo_lanes_table_get(void)
 {

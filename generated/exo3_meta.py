@@ -3,7 +3,7 @@
 Model exo3: layouts and kernel tables of generated/exo3_*.c, as plain data.
 """
 META = {'name': 'exo3',
- 'hash': '78b5e1e0f563819b99b66026df53ce98973d1f276592c60274c55520364244b6',
+ 'hash': '0c33736ef0180bb1cd112a903909da550f8e0e13b97e584a9f53bf5366d1f0eb',
  'description': "hip, knee and ankle: the paper's leg with a Winter-scaled foot",
  'n': 3,
  'links': ['thigh', 'shank', 'foot'],

@@ -246,7 +246,7 @@ static const exo_loop_entry loops[14] = {
 };
 
 static const exo_model_table table = {
-    EXO_TABLE_ABI, "78b5e1e0f563819b99b66026df53ce98973d1f276592c60274c55520364244b6", "exo3", 3, sizeof(exo3_params),
+    EXO_TABLE_ABI, "0c33736ef0180bb1cd112a903909da550f8e0e13b97e584a9f53bf5366d1f0eb", "exo3", 3, sizeof(exo3_params),
     9, blocks,
     14, loops,
     {{sizeof(exo3_controller_params), sizeof(exo3_controller), exo3_ctrl_params_d, exo3_ctrl_init_d,
