@@ -53,7 +53,7 @@ static const exo_consts_fn consts[20] = {
     exo2_constants,
 };
 
-static const exo_lanes_table table = {EXO_TABLE_ABI, "b9a1d7990417c9ea0c2203eccdb5e1e50f187944f585477cf7e6b31e2fca601b", EXO_LANES, 20, lanes, consts};
+static const exo_lanes_table table = {EXO_TABLE_ABI, "f7747f6bbeda918aca1e5e89ed6e43e09b183c5a69b6ad14f39465bc174edc5d", EXO_LANES, 20, lanes, consts};
 
 const exo_lanes_table *exo_lanes_table_get(void)
 {

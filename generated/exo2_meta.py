@@ -3,7 +3,7 @@
 Model exo2: layouts and kernel tables of generated/exo2_*.c, as plain data.
 """
 META = {'name': 'exo2',
- 'hash': 'b9a1d7990417c9ea0c2203eccdb5e1e50f187944f585477cf7e6b31e2fca601b',
+ 'hash': 'f7747f6bbeda918aca1e5e89ed6e43e09b183c5a69b6ad14f39465bc174edc5d',
  'description': "hip and knee, the paper's leg (Table 1)",
  'n': 2,
  'links': ['thigh', 'shank'],

@@ -269,7 +269,7 @@ static const exo_loop_entry loops[28] = {
 };
 
 static const exo_model_table table = {
-    EXO_TABLE_ABI, "b9a1d7990417c9ea0c2203eccdb5e1e50f187944f585477cf7e6b31e2fca601b", "exo2", 2, sizeof(exo2_params),
+    EXO_TABLE_ABI, "f7747f6bbeda918aca1e5e89ed6e43e09b183c5a69b6ad14f39465bc174edc5d", "exo2", 2, sizeof(exo2_params),
     18, blocks,
     28, loops,
     {{sizeof(exo2_controller_params), sizeof(exo2_controller), exo2_ctrl_params_d, exo2_ctrl_init_d,

@@ -33,7 +33,7 @@ static const exo_consts_fn consts[10] = {
     exo3_constants,
 };
 
-static const exo_lanes_table table = {EXO_TABLE_ABI, "abda53e39d085c7e731cbd5cc9b8d3892efbe04240bc1450b619707297fcb17d", EXO_LANES, 10, lanes, consts};
+static const exo_lanes_table table = {EXO_TABLE_ABI, "e2ec6d5e71819f29b68ce2f2b861e61eceb6b1ace759c1e61ddeab163b60419c", EXO_LANES, 10, lanes, consts};
 
 const exo_lanes_table *exo_lanes_table_get(void)
 {

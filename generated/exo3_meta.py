@@ -3,7 +3,7 @@
 Model exo3: layouts and kernel tables of generated/exo3_*.c, as plain data.
 """
 META = {'name': 'exo3',
- 'hash': 'abda53e39d085c7e731cbd5cc9b8d3892efbe04240bc1450b619707297fcb17d',
+ 'hash': 'e2ec6d5e71819f29b68ce2f2b861e61eceb6b1ace759c1e61ddeab163b60419c',
  'description': "hip, knee and ankle: the paper's leg with a Winter-scaled foot",
  'n': 3,
  'links': ['thigh', 'shank', 'foot'],

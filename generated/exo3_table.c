@@ -246,7 +246,7 @@ static const exo_loop_entry loops[14] = {
 };
 
 static const exo_model_table table = {
-    EXO_TABLE_ABI, "abda53e39d085c7e731cbd5cc9b8d3892efbe04240bc1450b619707297fcb17d", "exo3", 3, sizeof(exo3_params),
+    EXO_TABLE_ABI, "e2ec6d5e71819f29b68ce2f2b861e61eceb6b1ace759c1e61ddeab163b60419c", "exo3", 3, sizeof(exo3_params),
     9, blocks,
     14, loops,
     {{sizeof(exo3_controller_params), sizeof(exo3_controller), exo3_ctrl_params_d, exo3_ctrl_init_d,
