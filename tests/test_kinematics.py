@@ -15,7 +15,7 @@ import pytest
 
 import exogen
 from chain_oracle import LEG3, THREE_LINK, terms
-from test_urdf import joint_xml, link_xml, robot
+from test_urdf import chain_urdf
 
 ROOT = Path(__file__).resolve().parents[1]
 STATES = 40
@@ -23,28 +23,12 @@ STATES = 40
 D_PERP = {"exo2": [0.03, -0.02], "exo3": [0.03, -0.02, 0.015]}
 
 
-def urdf(doc, d_perp):
-    """The model file's chain as URDF (tests/test_urdf.py chain_urdf's frames), each centre of mass at
-    (d_perp, 0, -d) in its link's frame: x is the across direction e'(phi) of a link at angle phi."""
-    parts, parent, before = [link_xml("base")], "base", 0.0
-    for i, (link, joint) in enumerate(zip(doc["links"], doc["joints"])):
-        I = link["inertia"]
-        parts.append(link_xml(link["name"], link["mass"], (d_perp[i], 0, -link["com"]), (0, 0, 0),
-                              (1.2 * I, 0.1 * I, 0.05 * I, I, 0.05 * I, 0.4 * I)))
-        rest = math.radians(joint.get("rest_deg", 0))
-        parts.append(joint_xml(joint["name"], "revolute", parent, link["name"], (0, 0, -before), (0, -rest, 0),
-                               (0, -joint["sign"], 0)))
-        parent, before = link["name"], link["length"]
-    parts += [link_xml("tip"), joint_xml("tip_frame", "fixed", parent, "tip", (0, 0, -before))]
-    return robot(parts, doc["name"])
-
-
 @pytest.mark.parametrize("name", ["exo2", "exo3"])
 def test_energy_and_positions_match_pinocchio(name):
     pin = pytest.importorskip("pinocchio", reason="Pinocchio (pin, the test extra) is the oracle")
     doc = tomllib.loads((ROOT / "models" / f"{name}.toml").read_text())
     m = exogen.model(name)
-    pm = pin.buildModelFromXML(urdf(doc, D_PERP[name]))
+    pm = pin.buildModelFromXML(chain_urdf(doc, D_PERP[name]))
     pm.gravity.linear = np.array([0.0, 0.0, -doc["g"]])
     data, n = pm.createData(), m.n
     ids = [pm.getJointId(j["name"]) for j in doc["joints"]]
@@ -83,7 +67,7 @@ def test_the_pinocchio_check_can_fail():
     """A 1 mm change of one centre of mass across its link shows in Pinocchio's placements and energy."""
     pin = pytest.importorskip("pinocchio", reason="Pinocchio (pin, the test extra) is the oracle")
     doc = tomllib.loads((ROOT / "models" / "exo2.toml").read_text())
-    pm = pin.buildModelFromXML(urdf(doc, [0.03, -0.019]))
+    pm = pin.buildModelFromXML(chain_urdf(doc, [0.03, -0.019]))
     data = pm.createData()
     q = np.array([0.4, 0.9])
     pin.forwardKinematics(pm, data, q)

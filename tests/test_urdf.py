@@ -54,14 +54,16 @@ def swap(text, old, new):
     return text.replace(old, new, 1)
 
 
-def chain_urdf(model):
+def chain_urdf(model, d_perp=None):
     """A model file's chain as URDF: link i's frame pitched by its rest angle so that the link runs along its
     own -z; joint axis (0, -sign, 0) (a positive angle about -y swings a hanging link forward, +x); the tip
-    frame `tip` fixed at the last link's end."""
+    frame `tip` fixed at the last link's end; link i's centre of mass at (d_perp[i], 0, -com) in its frame
+    (x: the across direction e'(phi) of a link at angle phi; d_perp default 0)."""
     parts, parent, before = [link_xml("base")], "base", 0.0
+    across = [0.0] * len(model["links"]) if d_perp is None else d_perp
     for i, (link, joint) in enumerate(zip(model["links"], model["joints"])):
         I = link["inertia"]
-        parts.append(link_xml(link["name"], link["mass"], (0, 0, -link["com"]), (0, 0, 0),
+        parts.append(link_xml(link["name"], link["mass"], (across[i], 0, -link["com"]), (0, 0, 0),
                               (1.2 * I, 0.1 * I, 0.05 * I, I, 0.05 * I, 0.4 * I)))
         rest = math.radians(joint.get("rest_deg", 0))
         parts.append(joint_xml(joint["name"], "revolute", parent, link["name"], (0, 0, -before), (0, -rest, 0),

@@ -16,7 +16,9 @@ import numpy as np
 import pytest
 
 import exogen
+from exogen.results.metrics import metrics
 from derive.urdf import main
+from test_scenarios import assert_printed
 from test_urdf import worst_relative
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -146,22 +148,18 @@ def test_the_shipped_solo_leg_is_what_exogen_urdf_writes(tmp_path):
 
 
 def _printed(text, label):
-    """The numbers docs/urdf.md prints on the line that starts with label, as floats."""
+    """What docs/urdf.md prints on the line that starts with label: "joint 1 / joint 2"."""
     line = next(row for row in text.splitlines() if row.strip().lstrip("- ").startswith(label))
-    return [float(v) for v in line.split(":", 1)[1].split("/")]
+    return line.split(":", 1)[1].strip()
 
 
 def test_solo_leg_scenario_tracks_as_docs_urdf_prints():
     """The shipped scenario (hgo-do, the HGO fed by the DO estimate) on the imported leg: after the load step,
-    tracking RMSE per joint and the DO's RMSE, at the precision docs/urdf.md prints them."""
+    tracking RMSE per joint and the DO's RMSE (metrics.json's), at the precision docs/urdf.md prints them."""
     r = exogen.simulate(exogen.load_scenario("solo-leg"))
     assert exogen.model(r.scenario.model_file).joints == ("FL_HFE", "FL_KFE")
-    after = r.t >= r.scenario.t_on
-    rmse = lambda e: np.sqrt(np.mean(e[after] ** 2, axis=0))   # noqa: E731
+    m = metrics(r)
     text = (ROOT / "docs" / "urdf.md").read_text()
-    for label, measured in (("tracking RMSE", rmse(r.error)), ("disturbance RMSE", rmse(r.tau_d - r.tauhat_d))):
-        printed = _printed(text, label)
-        assert len(printed) == 2
-        for v, p in zip(measured, printed):
-            assert float(f"{v:.2g}") == p, (label, measured, printed)
-    assert np.all(rmse(r.error) < 0.005)                          # the leg follows to a few mrad
+    for label, channel in (("tracking RMSE", "tracking"), ("disturbance RMSE", "disturbance_estimate")):
+        assert_printed(m[channel]["after_t_on"]["rmse"], _printed(text, label))
+    assert np.all(np.array(m["tracking"]["after_t_on"]["rmse"]) < 0.005)     # the leg follows to a few mrad
